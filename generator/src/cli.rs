@@ -1,0 +1,194 @@
+//! The `kanegen` command line, as a library: the binary in `models/` passes
+//! its registry of models and the workspace root.
+//!
+//! - `generate [MODEL...]` derives and writes kernels, printing one row per
+//!   model (name, states, operations after CSE, derivation time) with a
+//!   progress bar while it works;
+//! - `generate --check` writes nothing and exits non-zero naming every stale
+//!   file;
+//! - `list` lists the models.
+
+use crate::codegen::{self, GeneratedFile, ModelReport};
+use crate::model::Model;
+use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Builds a model (its derivation).
+pub type BuildFn = fn() -> Result<Model, crate::Error>;
+
+/// One entry of the model registry.
+#[derive(Clone, Copy)]
+pub struct ModelEntry {
+    /// Module name of the model.
+    pub name: &'static str,
+    /// One line about it.
+    pub about: &'static str,
+    /// Derives it.
+    pub build: BuildFn,
+}
+
+#[derive(Parser)]
+#[command(
+    name = "kanegen",
+    version,
+    about = "Derives equations of motion symbolically and emits no_std Rust kernels"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Derive every model (or the named ones) and write its kernels.
+    Generate {
+        /// Models to generate (default: all).
+        models: Vec<String>,
+        /// Write nothing; exit non-zero if any committed file is stale.
+        #[arg(long)]
+        check: bool,
+        /// Workspace root (default: the one this binary was built in).
+        #[arg(long)]
+        root: Option<PathBuf>,
+    },
+    /// List the models.
+    List,
+}
+
+/// Everything the generator produces for the given models: their files
+/// (plus `lib.rs` and `real.rs` when all models are generated) and reports.
+pub fn generate_all(
+    registry: &[ModelEntry],
+    selected: &[ModelEntry],
+    progress: Option<&ProgressBar>,
+) -> Result<(Vec<GeneratedFile>, Vec<ModelReport>), crate::Error> {
+    let mut files = Vec::new();
+    let mut reports = Vec::new();
+    for entry in selected {
+        if let Some(p) = progress {
+            p.set_message(entry.name.to_string());
+        }
+        let t0 = Instant::now();
+        let model = (entry.build)()?;
+        let derive_time = t0.elapsed();
+        let t1 = Instant::now();
+        let (fs, ops, kernel_ops) = codegen::emit_model(&model)?;
+        let emit_time = t1.elapsed();
+        files.extend(fs);
+        reports.push(ModelReport {
+            name: model.name.clone(),
+            states: model.states,
+            ops,
+            kernel_ops,
+            derive_time,
+            emit_time,
+        });
+        if let Some(p) = progress {
+            p.inc(1);
+        }
+    }
+    let titles: Vec<(String, String)> = registry
+        .iter()
+        .map(|e| (e.name.to_string(), e.about.to_string()))
+        .collect();
+    files.push(codegen::lib_rs(&titles));
+    files.push(codegen::real_rs());
+    Ok((files, reports))
+}
+
+/// Runs the command line; returns the process exit code.
+pub fn main(registry: &[ModelEntry], default_root: &Path) -> i32 {
+    let cli = Cli::parse();
+    match run(cli, registry, default_root) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e}");
+            1
+        }
+    }
+}
+
+fn run(cli: Cli, registry: &[ModelEntry], default_root: &Path) -> Result<i32, crate::Error> {
+    match cli.command {
+        Command::List => {
+            for e in registry {
+                println!("{:<28} {}", e.name, e.about);
+            }
+            Ok(0)
+        }
+        Command::Generate {
+            models,
+            check,
+            root,
+        } => {
+            let root = root.unwrap_or_else(|| default_root.to_path_buf());
+            let selected: Vec<ModelEntry> = if models.is_empty() {
+                registry.to_vec()
+            } else {
+                let mut v = Vec::new();
+                for m in &models {
+                    match registry.iter().find(|e| e.name == m) {
+                        Some(e) => v.push(*e),
+                        None => {
+                            let known: Vec<&str> = registry.iter().map(|e| e.name).collect();
+                            return Err(crate::Error::UnknownModel {
+                                name: m.clone(),
+                                known: known.join(", "),
+                            });
+                        }
+                    }
+                }
+                v
+            };
+            let bar = ProgressBar::new(selected.len() as u64);
+            bar.set_style(
+                ProgressStyle::with_template("{spinner} [{bar:30}] {pos}/{len} deriving {msg}")
+                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
+            );
+            let (files, reports) = generate_all(registry, &selected, Some(&bar))?;
+            bar.finish_and_clear();
+            println!(
+                "{:<28} {:>7} {:>10} {:>12} {:>10}",
+                "model", "states", "ops (CSE)", "derive (ms)", "emit (ms)"
+            );
+            for r in &reports {
+                println!(
+                    "{:<28} {:>7} {:>10} {:>12.1} {:>10.1}",
+                    r.name,
+                    r.states,
+                    r.ops,
+                    r.derive_time.as_secs_f64() * 1e3,
+                    r.emit_time.as_secs_f64() * 1e3
+                );
+            }
+            if check {
+                // partial generation cannot judge files of other models
+                let mut stale = codegen::check(&root, &files);
+                if !models.is_empty() {
+                    stale.retain(|p| !p.ends_with("(no longer generated)"));
+                }
+                if stale.is_empty() {
+                    println!("generated code is fresh");
+                    Ok(0)
+                } else {
+                    eprintln!("stale generated files (run `cargo run --release -- generate`):");
+                    for s in &stale {
+                        eprintln!("  {s}");
+                    }
+                    Ok(1)
+                }
+            } else {
+                let written =
+                    codegen::write(&root, &files).map_err(|e| crate::Error::Io(e.to_string()))?;
+                println!(
+                    "{} file(s) written, {} unchanged",
+                    written.len(),
+                    files.len() - written.len()
+                );
+                Ok(0)
+            }
+        }
+    }
+}

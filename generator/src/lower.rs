@@ -1,0 +1,389 @@
+//! Lowering: the expression DAG reachable from a kernel's outputs becomes a
+//! straight-line program of scalar operations in topological order.
+//!
+//! - Common subexpressions are shared twice over: the DAG is hash-consed, and
+//!   every operation is value-numbered as it is pushed (so `x·x` made for
+//!   `x²` and for `x³` is one operation).
+//! - Operations on constants are folded.
+//! - Small integer powers become products (square-and-multiply), half-integer
+//!   powers a square root times a product, negative powers a division.
+//! - Sums become chains of `+`/`−` with positive terms first; products keep
+//!   their numeric coefficient as one multiplication.
+//!
+//! The program is what gets emitted as Rust, and [`Program::eval`] runs it
+//! directly, so tests can check that lowering never changes a value.
+
+use crate::expr::{clamp, Context, Expr, Func, Node, Symbol};
+use std::collections::HashMap;
+use std::ops::Neg;
+
+/// A slot: the index of an operation in a [`Program`].
+pub type Slot = u32;
+
+/// One scalar operation. Operands are earlier slots.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Op {
+    /// The i-th input of the program.
+    Input(u32),
+    /// A constant (f64 bits).
+    Const(u64),
+    /// π.
+    Pi,
+    /// a + b
+    Add(Slot, Slot),
+    /// a − b
+    Sub(Slot, Slot),
+    /// a · b
+    Mul(Slot, Slot),
+    /// a / b
+    Div(Slot, Slot),
+    /// −a
+    Neg(Slot),
+    /// √a
+    Sqrt(Slot),
+    /// a^b (real exponent)
+    Powf(Slot, Slot),
+    /// a one-argument function
+    Call1(Func, Slot),
+    /// atan2(y, x)
+    Atan2(Slot, Slot),
+    /// clamp(x, lo, hi)
+    Clamp(Slot, Slot, Slot),
+}
+
+impl Op {
+    /// The operand slots.
+    pub fn operands(&self) -> Vec<Slot> {
+        match *self {
+            Op::Input(_) | Op::Const(_) | Op::Pi => vec![],
+            Op::Neg(a) | Op::Sqrt(a) | Op::Call1(_, a) => vec![a],
+            Op::Add(a, b)
+            | Op::Sub(a, b)
+            | Op::Mul(a, b)
+            | Op::Div(a, b)
+            | Op::Powf(a, b)
+            | Op::Atan2(a, b) => {
+                vec![a, b]
+            }
+            Op::Clamp(a, b, c) => vec![a, b, c],
+        }
+    }
+
+    /// True for leaves (inputs and constants), which cost nothing.
+    pub fn is_leaf(&self) -> bool {
+        matches!(self, Op::Input(_) | Op::Const(_) | Op::Pi)
+    }
+}
+
+/// Why an expression could not be lowered.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum LowerError {
+    /// The expression uses a symbol that is not an input of the kernel.
+    #[error("symbol `{0}` is used by the kernel's outputs but is not one of its inputs")]
+    UnboundSymbol(String),
+}
+
+/// A straight-line program.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Program {
+    /// The inputs, in order: `Op::Input(i)` reads `inputs[i]`.
+    pub inputs: Vec<Symbol>,
+    /// Operations in topological order.
+    pub ops: Vec<Op>,
+    /// The output slots.
+    pub outputs: Vec<Slot>,
+    /// Slots that must be strictly positive (pivots), checked where computed.
+    pub guards: Vec<Slot>,
+}
+
+impl Program {
+    /// Number of arithmetic operations and function calls (leaves excluded):
+    /// the "operation count after CSE".
+    pub fn op_count(&self) -> usize {
+        self.ops.iter().filter(|o| !o.is_leaf()).count()
+    }
+
+    /// Runs the program on input values (in `inputs` order); returns the
+    /// outputs, or `Err(k)` if guard k is not strictly positive.
+    pub fn eval(&self, inputs: &[f64]) -> Result<Vec<f64>, usize> {
+        let mut v: Vec<f64> = Vec::with_capacity(self.ops.len());
+        let guard_at: HashMap<Slot, usize> = self
+            .guards
+            .iter()
+            .enumerate()
+            .map(|(k, &s)| (s, k))
+            .collect();
+        for (i, op) in self.ops.iter().enumerate() {
+            let x = apply(op, &|s| v[s as usize], inputs);
+            v.push(x);
+            if let Some(&k) = guard_at.get(&(i as Slot)) {
+                if x.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+                    return Err(k);
+                }
+            }
+        }
+        Ok(self.outputs.iter().map(|&s| v[s as usize]).collect())
+    }
+
+    /// How many times each slot is used (as an operand, an output, a guard).
+    pub fn use_counts(&self) -> Vec<u32> {
+        let mut n = vec![0u32; self.ops.len()];
+        for op in &self.ops {
+            for a in op.operands() {
+                n[a as usize] += 1;
+            }
+        }
+        for &s in self.outputs.iter().chain(&self.guards) {
+            n[s as usize] += 1;
+        }
+        n
+    }
+}
+
+fn apply(op: &Op, g: &dyn Fn(Slot) -> f64, inputs: &[f64]) -> f64 {
+    match *op {
+        Op::Input(i) => inputs.get(i as usize).copied().unwrap_or(f64::NAN),
+        Op::Const(b) => f64::from_bits(b),
+        Op::Pi => std::f64::consts::PI,
+        Op::Add(a, b) => g(a) + g(b),
+        Op::Sub(a, b) => g(a) - g(b),
+        Op::Mul(a, b) => g(a) * g(b),
+        Op::Div(a, b) => g(a) / g(b),
+        Op::Neg(a) => -g(a),
+        Op::Sqrt(a) => libm::sqrt(g(a)),
+        Op::Powf(a, b) => libm::pow(g(a), g(b)),
+        Op::Call1(f, a) => f.apply(&[g(a)]),
+        Op::Atan2(a, b) => libm::atan2(g(a), g(b)),
+        Op::Clamp(a, b, c) => clamp(g(a), g(b), g(c)),
+    }
+}
+
+struct Lowerer<'a> {
+    ctx: &'a Context,
+    input_index: HashMap<Symbol, u32>,
+    ops: Vec<Op>,
+    numbering: HashMap<Op, Slot>,
+    slot_of: HashMap<Expr, Slot>,
+}
+
+impl Lowerer<'_> {
+    fn push(&mut self, op: Op) -> Slot {
+        // fold operations on constants
+        let operands = op.operands();
+        if !op.is_leaf()
+            && operands
+                .iter()
+                .all(|&s| matches!(self.ops[s as usize], Op::Const(_)))
+        {
+            let ops = &self.ops;
+            let x = apply(
+                &op,
+                &|s| {
+                    if let Op::Const(b) = ops[s as usize] {
+                        f64::from_bits(b)
+                    } else {
+                        f64::NAN
+                    }
+                },
+                &[],
+            );
+            return self.constant(x);
+        }
+        if let Some(&s) = self.numbering.get(&op) {
+            return s;
+        }
+        let s = self.ops.len() as Slot;
+        self.ops.push(op);
+        self.numbering.insert(op, s);
+        s
+    }
+
+    fn constant(&mut self, x: f64) -> Slot {
+        let x = if x == 0.0 { 0.0 } else { x };
+        self.push(Op::Const(x.to_bits()))
+    }
+
+    fn powi(&mut self, b: Slot, n: u64) -> Slot {
+        // square-and-multiply, the same tree as `calculus::powi_f64`
+        let mut e = n;
+        let mut base = b;
+        let mut acc: Option<Slot> = None;
+        while e > 0 {
+            if e & 1 == 1 {
+                acc = Some(match acc {
+                    None => base,
+                    Some(a) => self.push(Op::Mul(a, base)),
+                });
+            }
+            e >>= 1;
+            if e > 0 {
+                base = self.push(Op::Mul(base, base));
+            }
+        }
+        match acc {
+            Some(a) => a,
+            None => self.constant(1.0),
+        }
+    }
+
+    fn product(&mut self, factors: &[Slot]) -> Option<Slot> {
+        let mut it = factors.iter().copied();
+        let first = it.next()?;
+        Some(it.fold(first, |acc, f| self.push(Op::Mul(acc, f))))
+    }
+
+    fn lower_node(&mut self, e: Expr) -> Result<Slot, LowerError> {
+        let s = |l: &Lowerer, x: &Expr| l.slot_of[x];
+        Ok(match self.ctx.node(e) {
+            Node::Num(n) => self.constant(n.to_f64()),
+            Node::Pi => self.push(Op::Pi),
+            Node::Sym(sym) => match self.input_index.get(sym) {
+                Some(&i) => self.push(Op::Input(i)),
+                None => {
+                    return Err(LowerError::UnboundSymbol(
+                        self.ctx.symbol_name(*sym).to_string(),
+                    ))
+                }
+            },
+            Node::Add(c, ts) => {
+                let mut pos = Vec::new();
+                let mut neg = Vec::new();
+                for (t, k) in ts.iter() {
+                    let st = s(self, t);
+                    let mag = if k.is_negative() { k.neg() } else { *k };
+                    let v = if mag.is_one() {
+                        st
+                    } else {
+                        let kc = self.constant(mag.to_f64());
+                        self.push(Op::Mul(kc, st))
+                    };
+                    if k.is_negative() {
+                        neg.push(v);
+                    } else {
+                        pos.push(v);
+                    }
+                }
+                let mut acc = match pos.split_first() {
+                    Some((&f, rest)) => rest.iter().fold(f, |a, &v| self.push(Op::Add(a, v))),
+                    None => {
+                        let f = neg.remove(0);
+                        self.push(Op::Neg(f))
+                    }
+                };
+                for v in neg {
+                    acc = self.push(Op::Sub(acc, v));
+                }
+                if !c.is_zero() {
+                    let cc = self.constant(c.to_f64().abs());
+                    acc = if c.is_negative() {
+                        self.push(Op::Sub(acc, cc))
+                    } else {
+                        self.push(Op::Add(acc, cc))
+                    };
+                }
+                acc
+            }
+            Node::Mul(c, fs) => {
+                let mut num = Vec::new();
+                let mut den = Vec::new();
+                for (b, k) in fs.iter() {
+                    let sb = s(self, b);
+                    match k.as_rational() {
+                        Some((p, 1)) => {
+                            let v = self.powi(sb, p.unsigned_abs() as u64);
+                            if p < 0 {
+                                den.push(v)
+                            } else {
+                                num.push(v)
+                            }
+                        }
+                        Some((p, 2)) => {
+                            let r = self.push(Op::Sqrt(sb));
+                            let v = self.powi(r, p.unsigned_abs() as u64);
+                            if p < 0 {
+                                den.push(v)
+                            } else {
+                                num.push(v)
+                            }
+                        }
+                        _ => {
+                            let kc = self.constant(k.to_f64());
+                            num.push(self.push(Op::Powf(sb, kc)));
+                        }
+                    }
+                }
+                let mag = if c.is_negative() { c.neg() } else { *c };
+                let mut acc = self.product(&num);
+                if !mag.is_one() {
+                    let kc = self.constant(mag.to_f64());
+                    acc = Some(match acc {
+                        Some(a) => self.push(Op::Mul(kc, a)),
+                        None => kc,
+                    });
+                }
+                if let Some(d) = self.product(&den) {
+                    let n = match acc {
+                        Some(a) => a,
+                        None => self.constant(1.0),
+                    };
+                    acc = Some(self.push(Op::Div(n, d)));
+                }
+                let acc = match acc {
+                    Some(a) => a,
+                    None => self.constant(1.0),
+                };
+                if c.is_negative() {
+                    self.push(Op::Neg(acc))
+                } else {
+                    acc
+                }
+            }
+            Node::Pow(b, x) => {
+                let (sb, sx) = (s(self, b), s(self, x));
+                self.push(Op::Powf(sb, sx))
+            }
+            Node::Call(f, a) => {
+                let args: Vec<Slot> = a.iter().map(|x| s(self, x)).collect();
+                match (f, args.as_slice()) {
+                    (Func::Atan2, [y, x]) => self.push(Op::Atan2(*y, *x)),
+                    (Func::Clamp, [x, lo, hi]) => self.push(Op::Clamp(*x, *lo, *hi)),
+                    (f, [x]) => self.push(Op::Call1(*f, *x)),
+                    _ => self.constant(f64::NAN),
+                }
+            }
+        })
+    }
+}
+
+/// Lowers the outputs (and guards) over the given inputs.
+pub fn lower(
+    ctx: &Context,
+    inputs: &[Symbol],
+    outputs: &[Expr],
+    guards: &[Expr],
+) -> Result<Program, LowerError> {
+    let mut l = Lowerer {
+        ctx,
+        input_index: inputs
+            .iter()
+            .enumerate()
+            .map(|(i, &s)| (s, i as u32))
+            .collect(),
+        ops: Vec::new(),
+        numbering: HashMap::new(),
+        slot_of: HashMap::new(),
+    };
+    let roots: Vec<Expr> = outputs.iter().chain(guards).copied().collect();
+    for e in ctx.reachable(&roots) {
+        let s = l.lower_node(e)?;
+        l.slot_of.insert(e, s);
+    }
+    let outputs = outputs.iter().map(|e| l.slot_of[e]).collect();
+    let guards = guards.iter().map(|e| l.slot_of[e]).collect();
+    Ok(Program {
+        inputs: inputs.to_vec(),
+        ops: l.ops,
+        outputs,
+        guards,
+    })
+}

@@ -1,0 +1,59 @@
+//! A model ready for emission: its expression context, its kernels and its
+//! manifest entries. The mechanics and rotor layers produce these; the
+//! code-generation layer writes them.
+
+use crate::emit::KernelSpec;
+use crate::expr::Context;
+use serde::Serialize;
+
+/// A named group of kernel inputs or outputs, listed in the manifest in
+/// the order the kernels take them.
+#[derive(Clone, Debug, Serialize)]
+pub struct Signal {
+    /// Name as declared.
+    pub name: String,
+    /// Unit, where declared.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unit: Option<String>,
+}
+
+/// A manifest section: e.g. `"q"` with its coordinate names in order.
+#[derive(Clone, Debug, Serialize)]
+pub struct Group {
+    /// Section name (also the kernel argument name where it is one).
+    pub name: String,
+    /// What it is.
+    pub description: String,
+    /// Its members, in order.
+    pub members: Vec<Signal>,
+}
+
+/// A derived model.
+pub struct Model {
+    /// Module name (snake case): `generated/src/<name>.rs`.
+    pub name: String,
+    /// One-line description.
+    pub title: String,
+    /// The declaration it comes from, e.g. `models/src/rigid_body.rs`.
+    pub source: String,
+    /// A fingerprint of the declaration (changes when the declaration does).
+    pub declaration_hash: String,
+    /// The expression arena holding every kernel's outputs.
+    pub ctx: Context,
+    /// Number of first-order states (for the `generate` report).
+    pub states: usize,
+    /// Manifest sections (coordinates, speeds, parameters, inputs, outputs…).
+    pub groups: Vec<Group>,
+    /// Kernels to emit, in order.
+    pub kernels: Vec<KernelSpec>,
+}
+
+/// FNV-1a 64-bit hash, as hex: a stable fingerprint of a declaration's text.
+pub fn fingerprint(text: &str) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}

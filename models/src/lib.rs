@@ -1,0 +1,18 @@
+//! Every kanegen model declaration, and the registry the `kanegen` binary
+//! generates from.
+
+pub mod euler_body;
+
+use kanegen::cli::ModelEntry;
+
+/// Every model, in generation order.
+pub const REGISTRY: &[ModelEntry] = &[ModelEntry {
+    name: "euler_body",
+    about: "Torque-free rigid body (Euler's equations) with inertial-frame gravity, built directly on the engine",
+    build: euler_body::build,
+}];
+
+/// The workspace root this crate was built in.
+pub fn workspace_root() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}

@@ -1,0 +1,2 @@
+//! Hand-written reference dynamics from the papers and independent
+//! derivations, used by the integration tests in `tests/tests/`.
