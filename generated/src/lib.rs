@@ -6,7 +6,9 @@
 //! `generated/manifests/*.json` for state and input ordering.
 #![no_std]
 #![forbid(unsafe_code)]
+#[rustfmt::skip]
 pub mod real;
 pub use real::{KernelError, Real};
 /// Torque-free rigid body (Euler's equations) with inertial-frame gravity, built directly on the engine
+#[rustfmt::skip]
 pub mod euler_body;

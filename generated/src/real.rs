@@ -67,10 +67,7 @@ impl core::fmt::Display for KernelError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
             KernelError::NonPositivePivot { index } => {
-                write!(
-                    f,
-                    "mass matrix is not positive definite (pivot {index} is not > 0)"
-                )
+                write!(f, "mass matrix is not positive definite (pivot {index} is not > 0)")
             }
         }
     }

@@ -189,7 +189,7 @@ pub fn lib_rs(models: &[(String, String)]) -> GeneratedFile {
     let mods = models.iter().map(|(name, title)| {
         let m = format_ident!("{}", name);
         let d = format!(" {title}");
-        quote!(#[doc = #d] pub mod #m;)
+        quote!(#[doc = #d] #[rustfmt::skip] pub mod #m;)
     });
     let doc = inner_doc(
         "Generated flight-dynamics kernels: `#![no_std]`, no heap, no `unsafe`,\n\
@@ -201,6 +201,7 @@ pub fn lib_rs(models: &[(String, String)]) -> GeneratedFile {
         #doc
         #![no_std]
         #![forbid(unsafe_code)]
+        #[rustfmt::skip]
         pub mod real;
         pub use real::{KernelError, Real};
         #(#mods)*
