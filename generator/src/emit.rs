@@ -98,8 +98,8 @@ pub enum EmitError {
 
 /// An emitted kernel and its figures.
 pub struct EmittedKernel {
-    /// The function's tokens.
-    pub tokens: TokenStream,
+    /// The function.
+    pub item: syn::ItemFn,
     /// The lowered program.
     pub program: Program,
 }
@@ -198,21 +198,8 @@ const PREC_MUL: u8 = 2;
 const PREC_UNARY: u8 = 3;
 const PREC_ATOM: u8 = 4;
 
-fn lit(x: f64) -> TokenStream {
-    if x.is_nan() {
-        quote!(T::nan())
-    } else if x == f64::INFINITY {
-        quote!(T::infinity())
-    } else if x == f64::NEG_INFINITY {
-        quote!(T::neg_infinity())
-    } else if x < 0.0 {
-        let l = Literal::f64_unsuffixed(-x);
-        quote!(T::lit(-#l))
-    } else {
-        let l = Literal::f64_unsuffixed(x);
-        quote!(T::lit(#l))
-    }
-}
+/// Deepest expression inlined into another before it gets its own `let`.
+const MAX_INLINE_DEPTH: u32 = 12;
 
 fn method(f: Func) -> &'static str {
     match f {
@@ -248,11 +235,11 @@ pub fn emit_kernel(ctx: &Context, spec: &KernelSpec) -> Result<EmittedKernel, Em
             kernel: spec.name.clone(),
             source,
         })?;
-    let tokens = emit_program(ctx, spec, &program);
-    Ok(EmittedKernel { tokens, program })
+    let item = emit_program(ctx, spec, &program);
+    Ok(EmittedKernel { item, program })
 }
 
-fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> TokenStream {
+fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::ItemFn {
     let names = binding_names(ctx, &spec.args);
     let input_names: Vec<&String> = names.iter().flatten().collect();
     let uses = program.use_counts();
@@ -314,128 +301,277 @@ fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> TokenStr
         flat += n;
     }
 
-    // slots: tokens and precedence; `let` for shared ones
-    let mut body = Vec::new();
-    let mut expr: Vec<(TokenStream, u8)> = Vec::with_capacity(program.ops.len());
+    // slots: expressions and precedence; `let` for shared ones
+    let mut body: Vec<syn::Stmt> = Vec::new();
+    let mut expr: Vec<Option<(syn::Expr, u8)>> = Vec::with_capacity(program.ops.len());
+    // nesting depth of each inlined expression: deep ones get a `let`, so
+    // that neither rustc nor the formatter recurses without bound
+    let mut depth: Vec<u32> = Vec::with_capacity(program.ops.len());
     let mut next_temp = 0usize;
+    let input_idents: Vec<syn::Ident> =
+        input_names.iter().map(|n| format_ident!("{}", n)).collect();
     for (i, op) in program.ops.iter().enumerate() {
-        let get = |s: u32, min: u8| -> TokenStream {
-            let (t, p) = &expr[s as usize];
-            if *p < min {
-                quote!((#t))
+        // an operand: a `let`-bound or leaf expression is cloned (cheap); an
+        // inlined one is used exactly once, so it is moved
+        let mut get = |s: u32, min: u8| -> syn::Expr {
+            let slot = &mut expr[s as usize];
+            let (e, p) = if uses[s as usize] > 1 || program.ops[s as usize].is_leaf() {
+                slot.clone()
+                    .unwrap_or_else(|| (path_expr(format_ident!("unreachable_slot")), PREC_ATOM))
             } else {
-                t.clone()
+                slot.take()
+                    .unwrap_or_else(|| (path_expr(format_ident!("unreachable_slot")), PREC_ATOM))
+            };
+            if p < min {
+                paren(e)
+            } else {
+                e
             }
         };
-        let (tokens, prec) = match *op {
-            Op::Input(k) => {
-                let id = format_ident!("{}", input_names[k as usize]);
-                (quote!(#id), PREC_ATOM)
-            }
+        let (e, prec) = match *op {
+            Op::Input(k) => (path_expr(input_idents[k as usize].clone()), PREC_ATOM),
             Op::Const(b) => {
                 let x = f64::from_bits(b);
                 (lit(x), if x < 0.0 { PREC_UNARY } else { PREC_ATOM })
             }
-            Op::Pi => (quote!(T::PI()), PREC_ATOM),
-            Op::Add(a, b) => {
-                let (a, b) = (get(a, PREC_ADD), get(b, PREC_ADD + 1));
-                (quote!(#a + #b), PREC_ADD)
-            }
-            Op::Sub(a, b) => {
-                let (a, b) = (get(a, PREC_ADD), get(b, PREC_ADD + 1));
-                (quote!(#a - #b), PREC_ADD)
-            }
-            Op::Mul(a, b) => {
-                let (a, b) = (get(a, PREC_MUL), get(b, PREC_MUL + 1));
-                (quote!(#a * #b), PREC_MUL)
-            }
-            Op::Div(a, b) => {
-                let (a, b) = (get(a, PREC_MUL), get(b, PREC_MUL + 1));
-                (quote!(#a / #b), PREC_MUL)
-            }
-            Op::Neg(a) => {
-                let a = get(a, PREC_UNARY + 1);
-                (quote!(-#a), PREC_UNARY)
-            }
-            Op::Sqrt(a) => {
-                let a = get(a, PREC_ATOM);
-                (quote!(#a.sqrt()), PREC_ATOM)
-            }
+            Op::Pi => (t_call("PI", vec![]), PREC_ATOM),
+            Op::Add(a, b) => (
+                binary(
+                    get(a, PREC_ADD),
+                    syn::BinOp::Add(Default::default()),
+                    get(b, PREC_ADD + 1),
+                ),
+                PREC_ADD,
+            ),
+            Op::Sub(a, b) => (
+                binary(
+                    get(a, PREC_ADD),
+                    syn::BinOp::Sub(Default::default()),
+                    get(b, PREC_ADD + 1),
+                ),
+                PREC_ADD,
+            ),
+            Op::Mul(a, b) => (
+                binary(
+                    get(a, PREC_MUL),
+                    syn::BinOp::Mul(Default::default()),
+                    get(b, PREC_MUL + 1),
+                ),
+                PREC_MUL,
+            ),
+            Op::Div(a, b) => (
+                binary(
+                    get(a, PREC_MUL),
+                    syn::BinOp::Div(Default::default()),
+                    get(b, PREC_MUL + 1),
+                ),
+                PREC_MUL,
+            ),
+            Op::Neg(a) => (negate(get(a, PREC_UNARY + 1)), PREC_UNARY),
+            Op::Sqrt(a) => (method_call(get(a, PREC_ATOM), "sqrt", vec![]), PREC_ATOM),
             Op::Powf(a, b) => {
-                let (a, b) = (get(a, PREC_ATOM), get(b, 0));
-                (quote!(#a.powf(#b)), PREC_ATOM)
+                let base = get(a, PREC_ATOM);
+                (method_call(base, "powf", vec![get(b, 0)]), PREC_ATOM)
             }
-            Op::Call1(f, a) => {
-                let a = get(a, PREC_ATOM);
-                let m = format_ident!("{}", method(f));
-                (quote!(#a.#m()), PREC_ATOM)
-            }
+            Op::Call1(f, a) => (method_call(get(a, PREC_ATOM), method(f), vec![]), PREC_ATOM),
             Op::Atan2(y, x) => {
-                let (y, x) = (get(y, PREC_ATOM), get(x, 0));
-                (quote!(#y.atan2(#x)), PREC_ATOM)
+                let y = get(y, PREC_ATOM);
+                (method_call(y, "atan2", vec![get(x, 0)]), PREC_ATOM)
             }
             Op::Clamp(x, lo, hi) => {
-                let (x, lo, hi) = (get(x, PREC_ATOM), get(lo, 0), get(hi, 0));
-                (quote!(#x.saturate(#lo, #hi)), PREC_ATOM)
+                let x = get(x, PREC_ATOM);
+                let lo = get(lo, 0);
+                (method_call(x, "saturate", vec![lo, get(hi, 0)]), PREC_ATOM)
             }
         };
-        let shared = !op.is_leaf() && (uses[i] > 1 || guard_index.contains_key(&(i as u32)));
-        if shared {
+        let d = 1 + op
+            .operands()
+            .iter()
+            .map(|&a| depth[a as usize])
+            .max()
+            .unwrap_or(0);
+        let guard = guard_index.get(&(i as u32)).copied();
+        let shared = !op.is_leaf() && (uses[i] > 1 || guard.is_some() || d > MAX_INLINE_DEPTH);
+        let value = if shared {
             let id = format_ident!("t{}", next_temp);
             next_temp += 1;
-            body.push(quote!(let #id = #tokens;));
-            if let Some(&k) = guard_index.get(&(i as u32)) {
-                let kl = Literal::usize_unsuffixed(k);
-                body.push(quote!(if !T::positive(#id) { return Err(crate::real::KernelError::NonPositivePivot { index: #kl }); }));
-            }
-            expr.push((quote!(#id), PREC_ATOM));
+            body.push(let_stmt(id.clone(), e));
+            depth.push(0);
+            path_expr(id)
         } else {
-            if let Some(&k) = guard_index.get(&(i as u32)) {
-                let kl = Literal::usize_unsuffixed(k);
-                body.push(quote!(if !T::positive(#tokens) { return Err(crate::real::KernelError::NonPositivePivot { index: #kl }); }));
-            }
-            expr.push((tokens, prec));
+            depth.push(d);
+            e
+        };
+        if let Some(k) = guard {
+            let kl = Literal::usize_unsuffixed(k);
+            let v = value.clone();
+            body.push(syn::parse_quote! {
+                if !T::positive(#v) {
+                    return Err(crate::real::KernelError::NonPositivePivot { index: #kl });
+                }
+            });
         }
+        expr.push(Some((value, if shared { PREC_ATOM } else { prec })));
     }
-    let out = |s: u32| expr[s as usize].0.clone();
+    let mut out = |s: u32| -> syn::Expr {
+        let slot = &mut expr[s as usize];
+        let e = if uses[s as usize] > 1 || program.ops[s as usize].is_leaf() {
+            slot.clone()
+        } else {
+            slot.take()
+        };
+        e.map(|(e, _)| e)
+            .unwrap_or_else(|| path_expr(format_ident!("unreachable_slot")))
+    };
     let (ret_ty, value) = match spec.shape {
         Shape::Scalar => (quote!(T), out(program.outputs[0])),
         Shape::Vector(n) => {
             let n = Literal::usize_unsuffixed(n);
-            let items: Vec<TokenStream> = program.outputs.iter().map(|&s| out(s)).collect();
-            (quote!([T; #n]), quote!([#(#items),*]))
+            let items: Vec<syn::Expr> = program.outputs.iter().map(|&s| out(s)).collect();
+            (quote!([T; #n]), array(items))
         }
         Shape::Matrix(r, c) => {
-            let rows: Vec<TokenStream> = program
+            let rows: Vec<syn::Expr> = program
                 .outputs
                 .chunks(c.max(1))
                 .map(|row| {
-                    let items: Vec<TokenStream> = row.iter().map(|&s| out(s)).collect();
-                    quote!([#(#items),*])
+                    let items: Vec<syn::Expr> = row.iter().map(|&s| out(s)).collect();
+                    array(items)
                 })
                 .collect();
             let (r, c) = (Literal::usize_unsuffixed(r), Literal::usize_unsuffixed(c));
-            (quote!([[T; #c]; #r]), quote!([#(#rows),*]))
+            (quote!([[T; #c]; #r]), array(rows))
         }
     };
     let (ret_ty, value) = if program.guards.is_empty() {
         (ret_ty, value)
     } else {
-        (
-            quote!(Result<#ret_ty, crate::real::KernelError>),
-            quote!(Ok(#value)),
-        )
+        let ok: syn::Expr = syn::parse_quote!(Ok(#value));
+        (quote!(Result<#ret_ty, crate::real::KernelError>), ok)
     };
     let name = format_ident!("{}", spec.name);
     let doc = doc_attrs(&spec.doc);
-    quote! {
+    let mut item: syn::ItemFn = syn::parse_quote! {
         #(#doc)*
         #[allow(clippy::excessive_precision, clippy::approx_constant)]
         pub fn #name<T: Real>(#(#params),*) -> #ret_ty {
             #(#destructure)*
-            #(#body)*
-            #value
         }
+    };
+    item.block.stmts.extend(body);
+    item.block.stmts.push(syn::Stmt::Expr(value, None));
+    item
+}
+
+fn path_expr(id: syn::Ident) -> syn::Expr {
+    syn::Expr::Path(syn::ExprPath {
+        attrs: vec![],
+        qself: None,
+        path: syn::Path::from(id),
+    })
+}
+
+fn paren(e: syn::Expr) -> syn::Expr {
+    syn::Expr::Paren(syn::ExprParen {
+        attrs: vec![],
+        paren_token: Default::default(),
+        expr: Box::new(e),
+    })
+}
+
+fn binary(l: syn::Expr, op: syn::BinOp, r: syn::Expr) -> syn::Expr {
+    syn::Expr::Binary(syn::ExprBinary {
+        attrs: vec![],
+        left: Box::new(l),
+        op,
+        right: Box::new(r),
+    })
+}
+
+fn negate(e: syn::Expr) -> syn::Expr {
+    syn::Expr::Unary(syn::ExprUnary {
+        attrs: vec![],
+        op: syn::UnOp::Neg(Default::default()),
+        expr: Box::new(e),
+    })
+}
+
+fn method_call(receiver: syn::Expr, name: &str, args: Vec<syn::Expr>) -> syn::Expr {
+    syn::Expr::MethodCall(syn::ExprMethodCall {
+        attrs: vec![],
+        receiver: Box::new(receiver),
+        dot_token: Default::default(),
+        method: format_ident!("{}", name),
+        turbofish: None,
+        paren_token: Default::default(),
+        args: args.into_iter().collect(),
+    })
+}
+
+/// `T::name(args)`
+fn t_call(name: &str, args: Vec<syn::Expr>) -> syn::Expr {
+    let mut path = syn::Path::from(format_ident!("T"));
+    path.segments
+        .push(syn::PathSegment::from(format_ident!("{}", name)));
+    syn::Expr::Call(syn::ExprCall {
+        attrs: vec![],
+        func: Box::new(syn::Expr::Path(syn::ExprPath {
+            attrs: vec![],
+            qself: None,
+            path,
+        })),
+        paren_token: Default::default(),
+        args: args.into_iter().collect(),
+    })
+}
+
+fn array(items: Vec<syn::Expr>) -> syn::Expr {
+    syn::Expr::Array(syn::ExprArray {
+        attrs: vec![],
+        bracket_token: Default::default(),
+        elems: items.into_iter().collect(),
+    })
+}
+
+fn let_stmt(id: syn::Ident, e: syn::Expr) -> syn::Stmt {
+    syn::Stmt::Local(syn::Local {
+        attrs: vec![],
+        let_token: Default::default(),
+        pat: syn::Pat::Ident(syn::PatIdent {
+            attrs: vec![],
+            by_ref: None,
+            mutability: None,
+            ident: id,
+            subpat: None,
+        }),
+        init: Some(syn::LocalInit {
+            eq_token: Default::default(),
+            expr: Box::new(e),
+            diverge: None,
+        }),
+        semi_token: Default::default(),
+    })
+}
+
+fn float_lit(x: f64) -> syn::Expr {
+    syn::Expr::Lit(syn::ExprLit {
+        attrs: vec![],
+        lit: syn::Lit::Float(syn::LitFloat::from(Literal::f64_unsuffixed(x))),
+    })
+}
+
+/// A constant: `T::lit(x)`, `T::lit(-x)`, or NaN/infinities.
+fn lit(x: f64) -> syn::Expr {
+    if x.is_nan() {
+        t_call("nan", vec![])
+    } else if x == f64::INFINITY {
+        t_call("infinity", vec![])
+    } else if x == f64::NEG_INFINITY {
+        t_call("neg_infinity", vec![])
+    } else if x < 0.0 {
+        t_call("lit", vec![negate(float_lit(-x))])
+    } else {
+        t_call("lit", vec![float_lit(x)])
     }
 }
 
@@ -450,13 +586,19 @@ pub fn doc_attrs(doc: &str) -> Vec<TokenStream> {
 }
 
 /// Formats a module: a header comment (source declaration, "do not edit"),
-/// then the items, pretty-printed.
-pub fn format_file(header: &str, items: TokenStream) -> String {
-    let file: syn::File = match syn::parse2(items.clone()) {
+/// then the prelude items (docs, constants), then the kernels, pretty-printed.
+pub fn format_file(header: &str, prelude: TokenStream, kernels: Vec<syn::ItemFn>) -> String {
+    let mut file: syn::File = match syn::parse2(prelude.clone()) {
         Ok(f) => f,
         // emission bug: keep the raw tokens so the failure is visible in the diff
-        Err(e) => return format!("{header}\ncompile_error!({:?});\n{items}\n", e.to_string()),
+        Err(e) => {
+            return format!(
+                "// {header}\ncompile_error!({:?});\n{prelude}\n",
+                e.to_string()
+            )
+        }
     };
+    file.items.extend(kernels.into_iter().map(syn::Item::Fn));
     let mut out = String::new();
     for line in header.lines() {
         out.push_str("// ");

@@ -1,2 +1,3 @@
 //! Hand-written reference dynamics from the papers and independent
 //! derivations, used by the integration tests in `tests/tests/`.
+pub mod random_expr;
