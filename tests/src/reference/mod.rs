@@ -1,0 +1,76 @@
+//! Independent, hand-written reference dynamics in plain `f64` Rust.
+//!
+//! Nothing in this module is produced by, or copied from, the kanegen
+//! generator: every equation is written out by hand from the cited source or
+//! from a Newton–Euler derivation documented in the module, and every unit
+//! test checks a physical property (conservation laws, constraints,
+//! equilibria, agreement with published check-case data) rather than
+//! comparing against generated output.
+//!
+//! - [`rigid_body`]: standard 6-DOF rigid-body equations in body axes.
+//! - [`rolling_disc`]: thin disc rolling without slipping (nonholonomic).
+//! - [`nesc`]: loader for the NASA NESC 6-DOF check-case CSV and DAVE-ML files.
+
+pub mod nesc;
+pub mod rigid_body;
+pub mod rolling_disc;
+
+/// One classical fourth-order Runge–Kutta step of size `dt` for the
+/// autonomous system `ẋ = f(x)`.
+///
+/// Shared by the reference modules' tests and by the NESC comparison; it is
+/// the textbook scheme (Butcher tableau 0, ½, ½, 1 with weights 1/6, 1/3,
+/// 1/3, 1/6) and has global error O(dt⁴).
+pub fn rk4_step<const N: usize>(
+    f: impl Fn(&[f64; N]) -> [f64; N],
+    x: &[f64; N],
+    dt: f64,
+) -> [f64; N] {
+    let add = |a: &[f64; N], k: &[f64; N], s: f64| -> [f64; N] {
+        let mut out = *a;
+        for (o, ki) in out.iter_mut().zip(k) {
+            *o += s * ki;
+        }
+        out
+    };
+    let k1 = f(x);
+    let k2 = f(&add(x, &k1, 0.5 * dt));
+    let k3 = f(&add(x, &k2, 0.5 * dt));
+    let k4 = f(&add(x, &k3, dt));
+    let mut out = *x;
+    for i in 0..N {
+        out[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    out
+}
+
+/// A small deterministic pseudo-random generator (xorshift64*) for the
+/// tests' "random points"; no external crate needed.
+#[cfg(test)]
+pub(crate) struct TestRng(u64);
+
+#[cfg(test)]
+impl TestRng {
+    /// A generator from a non-zero seed.
+    pub(crate) fn new(seed: u64) -> Self {
+        Self(seed.max(1))
+    }
+
+    /// Uniform in `[lo, hi)`.
+    pub(crate) fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let bits = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11;
+        lo + (hi - lo) * (bits as f64 / (1u64 << 53) as f64)
+    }
+
+    /// Three independent uniforms in `[lo, hi)`.
+    pub(crate) fn vec3(&mut self, lo: f64, hi: f64) -> [f64; 3] {
+        [
+            self.uniform(lo, hi),
+            self.uniform(lo, hi),
+            self.uniform(lo, hi),
+        ]
+    }
+}
