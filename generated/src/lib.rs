@@ -12,3 +12,6 @@ pub use real::{KernelError, Real};
 /// Torque-free rigid body (Euler's equations) with inertial-frame gravity, built directly on the engine
 #[rustfmt::skip]
 pub mod euler_body;
+/// Free rigid body in body axes (seed 001, Appendix A), by Kane's method
+#[rustfmt::skip]
+pub mod rigid_body;

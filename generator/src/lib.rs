@@ -8,6 +8,7 @@
 //!   interpretation, `simplify`, the polynomial view, printing;
 //! - [`lower`], [`emit`]: lowering to a CSE'd straight-line program and Rust
 //!   emission;
+//! - [`mechanics`]: frames, bodies, loads and Kane's method;
 //! - [`model`], [`codegen`], [`cli`]: models, generated files, the command
 //!   line.
 #![warn(missing_docs)]
@@ -18,6 +19,7 @@ pub mod codegen;
 pub mod emit;
 pub mod expr;
 pub mod lower;
+pub mod mechanics;
 pub mod model;
 pub mod number;
 pub mod poly;

@@ -107,10 +107,12 @@ impl Program {
     /// outputs, or `Err(k)` if guard k is not strictly positive.
     pub fn eval(&self, inputs: &[f64]) -> Result<Vec<f64>, usize> {
         let mut v: Vec<f64> = Vec::with_capacity(self.ops.len());
+        // the first guard on a slot names it
         let guard_at: HashMap<Slot, usize> = self
             .guards
             .iter()
             .enumerate()
+            .rev()
             .map(|(k, &s)| (s, k))
             .collect();
         for (i, op) in self.ops.iter().enumerate() {

@@ -2,15 +2,23 @@
 //! generates from.
 
 pub mod euler_body;
+pub mod rigid_body;
 
 use kanegen::cli::ModelEntry;
 
 /// Every model, in generation order.
-pub const REGISTRY: &[ModelEntry] = &[ModelEntry {
+pub const REGISTRY: &[ModelEntry] = &[
+    ModelEntry {
     name: "euler_body",
     about: "Torque-free rigid body (Euler's equations) with inertial-frame gravity, built directly on the engine",
-    build: euler_body::build,
-}];
+        build: euler_body::build,
+    },
+    ModelEntry {
+        name: "rigid_body",
+        about: "Free rigid body in body axes (seed 001, Appendix A), by Kane's method",
+        build: rigid_body::build,
+    },
+];
 
 /// The workspace root this crate was built in.
 pub fn workspace_root() -> std::path::PathBuf {
