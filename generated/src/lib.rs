@@ -15,3 +15,6 @@ pub mod euler_body;
 /// Free rigid body in body axes (seed 001, Appendix A), by Kane's method
 #[rustfmt::skip]
 pub mod rigid_body;
+/// Planar 3-link pendulum on a cart (particle bobs), by Kane's method
+#[rustfmt::skip]
+pub mod nlink_cart_3;

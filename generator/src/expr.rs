@@ -175,6 +175,9 @@ pub struct Context {
     symbols: Vec<SymbolInfo>,
     symbol_index: HashMap<String, Symbol>,
     pub(crate) diff_cache: HashMap<(Expr, Symbol), Expr>,
+    /// Visit marks for [`Context::reachable`]: mark[i] == epoch ⇔ visited,
+    /// so a traversal costs O(visited), not O(arena).
+    marks: std::cell::RefCell<(Vec<u32>, u32)>,
 }
 
 impl Context {
@@ -661,15 +664,30 @@ impl Context {
     /// All nodes reachable from the roots, in topological order (children
     /// first). Iterative: safe on arbitrarily deep graphs.
     pub fn reachable(&self, roots: &[Expr]) -> Vec<Expr> {
-        let mut seen = vec![false; self.nodes.len()];
+        let mut guard = self.marks.borrow_mut();
+        let (marks, epoch) = &mut *guard;
+        if marks.len() < self.nodes.len() {
+            marks.resize(self.nodes.len(), 0);
+        }
+        *epoch = epoch.wrapping_add(1);
+        if *epoch == 0 {
+            marks.iter_mut().for_each(|m| *m = 0);
+            *epoch = 1;
+        }
+        let epoch = *epoch;
         let mut stack: Vec<Expr> = roots.to_vec();
         let mut out = Vec::new();
         while let Some(e) = stack.pop() {
-            if std::mem::replace(&mut seen[e.index()], true) {
+            if std::mem::replace(&mut marks[e.index()], epoch) == epoch {
                 continue;
             }
             out.push(e);
-            stack.extend(self.node(e).children());
+            match &self.nodes[e.index()] {
+                Node::Num(_) | Node::Sym(_) | Node::Pi => {}
+                Node::Add(_, t) | Node::Mul(_, t) => stack.extend(t.iter().map(|&(c, _)| c)),
+                Node::Pow(b, x) => stack.extend([*b, *x]),
+                Node::Call(_, a) => stack.extend(a.iter().copied()),
+            }
         }
         out.sort_unstable();
         out

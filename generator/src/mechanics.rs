@@ -557,14 +557,6 @@ impl System {
         self.dt_inertial(&pos, &map)
     }
 
-    fn partial(&mut self, v: &Vector, u: Symbol) -> Vector {
-        Vector(
-            v.0.iter()
-                .map(|&(f, c)| (f, c.map(|x| self.ctx.diff(x, u))))
-                .collect(),
-        )
-    }
-
     /// Kane's equations in mass-matrix form.
     pub fn kane(&mut self) -> Equations {
         let n = self.u.len();
@@ -582,7 +574,9 @@ impl System {
         let mut fr = vec![zero; n];
         let mut frstar = vec![zero; n];
 
-        // generalized active forces
+        // generalized active forces: each load and its point's velocity (or
+        // its frame's angular velocity) expressed once, in the velocity's
+        // natural basis; partial velocities are derivatives of the components
         for li in 0..self.loads.len() {
             let (vel, load) = match &self.loads[li] {
                 Load::Force(p, f) => (Ok(*p), f.clone()),
@@ -592,21 +586,35 @@ impl System {
                 Ok(p) => self.velocity(p),
                 Err(f) => self.angular_velocity(f),
             };
+            let basis = natural_basis(&vel);
+            let lc = self.express(&load, basis);
+            let vc = self.express(&vel, basis);
             for (r, acc) in fr.iter_mut().enumerate() {
-                let vr = self.partial(&vel, self.u[r]);
-                let d = self.dot(&vr, &load);
+                let ur = self.u[r];
+                let terms: Vec<Expr> = (0..3)
+                    .map(|i| {
+                        let d = self.ctx.diff(vc[i], ur);
+                        self.ctx.mul(d, lc[i])
+                    })
+                    .collect();
+                let d = self.ctx.add_all(terms);
                 *acc = self.ctx.add(*acc, d);
             }
         }
 
-        // generalized inertia forces
+        // generalized inertia forces: translation in the velocity's natural
+        // basis, rotation in the body frame
         for bi in 0..self.bodies.len() {
             let (mass, centre, frame, inertia) = {
                 let b = &self.bodies[bi];
                 (b.mass, b.centre, b.frame, b.inertia.m)
             };
             let v = self.velocity(centre);
-            let a = self.dt_inertial(&v, &amap);
+            let basis = natural_basis(&v);
+            let vc = self.express(&v, basis);
+            let vb = Vector(vec![(basis, vc)]);
+            let a = self.dt_inertial(&vb, &amap);
+            let ac = self.express(&a, basis);
             let w = self.angular_velocity(frame);
             let wc = self.express(&w, frame);
             // α = ᴺdω/dt = ᴮdω/dt (ω × ω = 0): differentiate B-components
@@ -618,16 +626,20 @@ impl System {
                 let s = self.ctx.add(ia[i], gyro[i]);
                 self.ctx.neg(s)
             });
-            let tstar = Vector(vec![(frame, tstar)]);
-            let nm = self.ctx.neg(mass);
-            let rstar = self.scale(&a, nm);
-            let wvec = Vector(vec![(frame, wc)]);
+            let rstar: [Expr; 3] = std::array::from_fn(|i| {
+                let s = self.ctx.mul(mass, ac[i]);
+                self.ctx.neg(s)
+            });
             for (r, acc) in frstar.iter_mut().enumerate() {
-                let vr = self.partial(&v, self.u[r]);
-                let wr = self.partial(&wvec, self.u[r]);
-                let d1 = self.dot(&vr, &rstar);
-                let d2 = self.dot(&wr, &tstar);
-                *acc = self.ctx.add_all([*acc, d1, d2]);
+                let ur = self.u[r];
+                let mut terms = vec![*acc];
+                for i in 0..3 {
+                    let dv = self.ctx.diff(vc[i], ur);
+                    terms.push(self.ctx.mul(dv, rstar[i]));
+                    let dw = self.ctx.diff(wc[i], ur);
+                    terms.push(self.ctx.mul(dw, tstar[i]));
+                }
+                *acc = self.ctx.add_all(terms);
             }
         }
 
@@ -648,6 +660,16 @@ impl System {
             forcing,
             qdot: self.qdot.clone(),
         }
+    }
+}
+
+/// The basis a vector is simplest in: its frame if it has one block, else
+/// the inertial frame (where a sum over a chain of frames has plain
+/// components, and differentiating them needs no transport term).
+fn natural_basis(v: &Vector) -> FrameId {
+    match v.0.as_slice() {
+        [(f, _)] => *f,
+        _ => FrameId(0),
     }
 }
 

@@ -2,6 +2,7 @@
 //! generates from.
 
 pub mod euler_body;
+pub mod nlink;
 pub mod rigid_body;
 
 use kanegen::cli::ModelEntry;
@@ -17,6 +18,11 @@ pub const REGISTRY: &[ModelEntry] = &[
         name: "rigid_body",
         about: "Free rigid body in body axes (seed 001, Appendix A), by Kane's method",
         build: rigid_body::build,
+    },
+    ModelEntry {
+        name: "nlink_cart_3",
+        about: "Planar 3-link pendulum on a cart (particle bobs), by Kane's method",
+        build: nlink::build_3,
     },
 ];
 
