@@ -243,14 +243,7 @@ fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::Ite
     let names = binding_names(ctx, &spec.args);
     let input_names: Vec<&String> = names.iter().flatten().collect();
     let uses = program.use_counts();
-    // the first guard on a slot names it
-    let guard_index: std::collections::HashMap<u32, usize> = program
-        .guards
-        .iter()
-        .enumerate()
-        .rev()
-        .map(|(k, &s)| (s, k))
-        .collect();
+    let guard_index = program.guard_of_slot();
 
     // which input bindings are used at all
     let mut input_used = vec![false; input_names.len()];

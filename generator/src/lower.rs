@@ -107,14 +107,7 @@ impl Program {
     /// outputs, or `Err(k)` if guard k is not strictly positive.
     pub fn eval(&self, inputs: &[f64]) -> Result<Vec<f64>, usize> {
         let mut v: Vec<f64> = Vec::with_capacity(self.ops.len());
-        // the first guard on a slot names it
-        let guard_at: HashMap<Slot, usize> = self
-            .guards
-            .iter()
-            .enumerate()
-            .rev()
-            .map(|(k, &s)| (s, k))
-            .collect();
+        let guard_at = self.guard_of_slot();
         for (i, op) in self.ops.iter().enumerate() {
             let x = apply(op, &|s| v[s as usize], inputs);
             v.push(x);
@@ -125,6 +118,17 @@ impl Program {
             }
         }
         Ok(self.outputs.iter().map(|&s| v[s as usize]).collect())
+    }
+
+    /// The guard index checked at each guarded slot (the first guard on a
+    /// slot names it when several guards share one value).
+    pub fn guard_of_slot(&self) -> HashMap<Slot, usize> {
+        self.guards
+            .iter()
+            .enumerate()
+            .rev()
+            .map(|(k, &s)| (s, k))
+            .collect()
     }
 
     /// How many times each slot is used (as an operand, an output, a guard).
