@@ -250,100 +250,16 @@ pub fn udot<T: Real>(
         t40 / t37,
     ])
 }
-/// State derivative [q̇; u̇] for ODE integration; `Err` if M is not positive definite.
-#[allow(clippy::excessive_precision, clippy::approx_constant)]
+/// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` if M is not positive definite.
 pub fn rhs<T: Real>(
-    _t: T,
+    t: T,
     q: &[T; 4],
     u: &[T; 4],
     params: &[T; 4],
-    _specified: &[T; 0],
+    specified: &[T; 0],
     inputs: &[T; 1],
 ) -> Result<[T; 8], crate::real::KernelError> {
-    let [_, q1, q2, q3] = *q;
-    let [ux, u1, u2, u3] = *u;
-    let [m0, m, l, g] = *params;
-    let [F] = *inputs;
-    let t0 = q1.cos();
-    let t1 = q1.sin();
-    let t2 = q2.cos();
-    let t3 = q2.sin();
-    let t4 = q3.cos();
-    let t5 = q3.sin();
-    let t6 = m * l;
-    let t7 = t6 * g;
-    let t8 = u1 * u1;
-    let t9 = l * t8;
-    let t10 = l * (u2 * u2);
-    let t11 = l * (u3 * u3);
-    let t12 = m0 + T::lit(3.0) * m;
-    if !T::positive(t12) {
-        return Err(crate::real::KernelError::NonPositivePivot {
-            index: 0,
-        });
-    }
-    let t13 = -(t9 * t1) - t10 * t3;
-    let t14 = t13 - t11 * t5;
-    let t15 = F + t6 * t8 * t1 - m * t13 - m * t14;
-    let t16 = l * l;
-    let t17 = t0 * t0;
-    let t18 = m * t16;
-    let t19 = t18 * t0;
-    let t20 = t18 * t1;
-    let t21 = t9 * t0 + t10 * t2;
-    let t22 = t6 * t0;
-    let t23 = t6 * t1;
-    let t24 = t21 + t11 * t4;
-    let t25 = t2 * t2;
-    let t26 = t6 * t2;
-    let t27 = t6 * t3;
-    let t28 = t4 * t4;
-    let t29 = t6 * t4;
-    let t30 = m * m * t16;
-    let t31 = T::lit(3.0) * (t18 * t17) + T::lit(3.0) * (t18 * (t1 * t1))
-        - T::lit(9.0) * (t30 * t17 / t12);
-    if !T::positive(t31) {
-        return Err(crate::real::KernelError::NonPositivePivot {
-            index: 1,
-        });
-    }
-    let t32 = t30 * t0;
-    let t33 = T::lit(2.0) * (t19 * t2) + T::lit(2.0) * (t20 * t3)
-        - T::lit(6.0) * (t32 * t2 / t12);
-    let t34 = t19 * t4 + t20 * t5 - T::lit(3.0) * (t32 * t4 / t12);
-    let t35 = T::lit(2.0) * (t18 * t25) + T::lit(2.0) * (t18 * (t3 * t3))
-        - t33 * t33 / t31 - T::lit(4.0) * (t30 * t25 / t12);
-    if !T::positive(t35) {
-        return Err(crate::real::KernelError::NonPositivePivot {
-            index: 2,
-        });
-    }
-    let t36 = t18 * t2 * t4 + t18 * t3 * t5 - t33 * t34 / t31
-        - T::lit(2.0) * (t30 * t2 * t4 / t12);
-    let t37 = t18 * t28 + t18 * (t5 * t5) - t30 * t28 / t12 - t34 * t34 / t31
-        - t36 * t36 / t35;
-    if !T::positive(t37) {
-        return Err(crate::real::KernelError::NonPositivePivot {
-            index: 3,
-        });
-    }
-    let t38 = -(T::lit(3.0) * (t7 * t1)) - t22 * t13 - t23 * t21 - t22 * t14 - t23 * t24
-        - T::lit(3.0) * (t22 * t15 / t12);
-    let t39 = -(T::lit(2.0) * (t7 * t3)) - t26 * t13 - t27 * t21 - t26 * t14 - t27 * t24
-        - t33 * t38 / t31 - T::lit(2.0) * (t26 * t15 / t12);
-    let t40 = -(t7 * t5) - t29 * t14 - t6 * t5 * t24 - t29 * t15 / t12 - t34 * t38 / t31
-        - t36 * t39 / t35;
-    let t41 = t39 / t35 - t36 * t40 / (t35 * t37);
-    let t42 = t38 / t31 - t33 * t41 / t31 - t34 * t40 / (t31 * t37);
-    Ok([
-        ux,
-        u1,
-        u2,
-        u3,
-        t15 / t12 - t29 * t40 / (t12 * t37) - T::lit(3.0) * (t22 * t42 / t12)
-            - T::lit(2.0) * (t26 * t41 / t12),
-        t42,
-        t41,
-        t40 / t37,
-    ])
+    let [p0_0, p0_1, p0_2, p0_3] = qdot(t, q, u, params, specified, inputs);
+    let [p1_0, p1_1, p1_2, p1_3] = udot(t, q, u, params, specified, inputs)?;
+    Ok([p0_0, p0_1, p0_2, p0_3, p1_0, p1_1, p1_2, p1_3])
 }

@@ -218,71 +218,16 @@ pub fn udot<T: Real>(
         t9 / t7,
     ])
 }
-/// State derivative [q̇; u̇] for ODE integration; `Err` if M is not positive definite.
-#[allow(clippy::excessive_precision, clippy::approx_constant)]
+/// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` if M is not positive definite.
 pub fn rhs<T: Real>(
-    _t: T,
+    t: T,
     q: &[T; 6],
     u: &[T; 6],
     params: &[T; 8],
-    _specified: &[T; 0],
+    specified: &[T; 0],
     inputs: &[T; 6],
 ) -> Result<[T; 12], crate::real::KernelError> {
-    let [_, _, _, phi, theta, psi] = *q;
-    let [u_2, v, w, p, q_2, r] = *u;
-    let [m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g] = *params;
-    let [X, Y, Z, L, M, N] = *inputs;
-    let t0 = psi.cos();
-    let t1 = psi.sin();
-    let t2 = theta.cos();
-    let t3 = theta.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t1 * t3;
-    let t8 = q_2 * t5 + r * t4;
-    if !T::positive(m) {
-        return Err(crate::real::KernelError::NonPositivePivot {
-            index: 0,
-        });
-    }
-    if !T::positive(Ixx) {
-        return Err(crate::real::KernelError::NonPositivePivot {
-            index: 3,
-        });
-    }
-    let t9 = p * Ixx - q_2 * Ixy - r * Ixz;
-    let t10 = q_2 * Iyy - p * Ixy - r * Iyz;
-    let t11 = r * Izz - p * Ixz - q_2 * Iyz;
-    let t12 = L + r * t10 - q_2 * t11;
-    let t13 = Iyy - Ixy * Ixy / Ixx;
-    if !T::positive(t13) {
-        return Err(crate::real::KernelError::NonPositivePivot {
-            index: 4,
-        });
-    }
-    let t14 = -Iyz - Ixy * Ixz / Ixx;
-    let t15 = Izz - Ixz * Ixz / Ixx - t14 * t14 / t13;
-    if !T::positive(t15) {
-        return Err(crate::real::KernelError::NonPositivePivot {
-            index: 5,
-        });
-    }
-    let t16 = M + p * t11 + Ixy * t12 / Ixx - r * t9;
-    let t17 = N + q_2 * t9 + Ixz * t12 / Ixx - p * t10 - t14 * t16 / t13;
-    let t18 = t16 / t13 - t14 * t17 / (t13 * t15);
-    Ok([
-        u_2 * t0 * t2 + v * (t6 * t5 - t1 * t4) + w * (t1 * t5 + t6 * t4),
-        u_2 * t1 * t2 + v * (t0 * t4 + t7 * t5) + w * (t7 * t4 - t0 * t5),
-        v * t2 * t5 + w * t2 * t4 - u_2 * t3,
-        p + theta.tan() * t8,
-        q_2 * t4 - r * t5,
-        t8 / t2,
-        (X - t3 * m * g - m * (w * q_2 - v * r)) / m,
-        (Y + t2 * t5 * m * g - m * (u_2 * r - w * p)) / m,
-        (Z + t2 * t4 * m * g - m * (v * p - u_2 * q_2)) / m,
-        t12 / Ixx + Ixy * t18 / Ixx + Ixz * t17 / (Ixx * t15),
-        t18,
-        t17 / t15,
-    ])
+    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5] = qdot(t, q, u, params, specified, inputs);
+    let [p1_0, p1_1, p1_2, p1_3, p1_4, p1_5] = udot(t, q, u, params, specified, inputs)?;
+    Ok([p0_0, p0_1, p0_2, p0_3, p0_4, p0_5, p1_0, p1_1, p1_2, p1_3, p1_4, p1_5])
 }

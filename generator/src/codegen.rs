@@ -7,7 +7,7 @@
 //! machine, no hash-map iteration order. [`check`] compares it with the files
 //! on disk (the freshness test and `generate --check`).
 
-use crate::emit::{doc_attrs, emit_kernel, format_file, EmitError};
+use crate::emit::{doc_attrs, emit_composite, emit_kernel, format_file, EmitError};
 use crate::model::{Group, Model};
 use crate::support::REAL_RS;
 use proc_macro2::TokenStream;
@@ -93,6 +93,39 @@ pub fn emit_model(model: &Model) -> Result<EmittedModel, EmitError> {
             fallible: !spec.guards.is_empty(),
         });
         items.push(k.item);
+    }
+    for comp in &model.composites {
+        let parts: Vec<&crate::emit::KernelSpec> = comp
+            .parts
+            .iter()
+            .map(|p| {
+                model
+                    .kernels
+                    .iter()
+                    .find(|k| &k.name == p)
+                    .ok_or_else(|| EmitError::Part {
+                        kernel: comp.name.clone(),
+                        part: p.clone(),
+                    })
+            })
+            .collect::<Result<_, _>>()?;
+        let item = emit_composite(comp, &parts)?;
+        // a composite computes what its parts compute, and nothing else
+        let ops = comp
+            .parts
+            .iter()
+            .filter_map(|p| kernel_ops.iter().find(|(n, _)| n == p))
+            .map(|(_, n)| n)
+            .sum();
+        let len: usize = parts.iter().map(|p| p.shape.len()).sum();
+        kernels_manifest.push(KernelManifest {
+            name: &comp.name,
+            arguments: parts[0].args.iter().map(|a| a.name.as_str()).collect(),
+            result: format!("{:?}", crate::emit::Shape::Vector(len)),
+            operations: ops,
+            fallible: parts.iter().any(|p| !p.guards.is_empty()),
+        });
+        items.push(item);
     }
     let consts = group_constants(&model.groups);
     let mut module_doc = format!(

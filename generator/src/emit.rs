@@ -73,6 +73,20 @@ pub struct KernelSpec {
     pub guards: Vec<Expr>,
 }
 
+/// A kernel that concatenates the vector results of other kernels of the
+/// same model, calling them instead of repeating their code (e.g. `rhs` =
+/// [`qdot`; `udot`]). It takes the same arguments as its parts.
+#[derive(Clone, Debug)]
+pub struct CompositeSpec {
+    /// Function name.
+    pub name: String,
+    /// Doc comment (Markdown).
+    pub doc: String,
+    /// Names of the parts, in order; each must be a vector kernel of the
+    /// model with the same arguments.
+    pub parts: Vec<String>,
+}
+
 /// Why a kernel could not be emitted.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum EmitError {
@@ -83,6 +97,17 @@ pub enum EmitError {
         kernel: String,
         /// the cause
         source: LowerError,
+    },
+    /// A composite names a part that is not a vector kernel of the model
+    /// with the composite's arguments.
+    #[error(
+        "composite kernel `{kernel}`: part `{part}` is not a vector kernel with the same arguments"
+    )]
+    Part {
+        /// the composite
+        kernel: String,
+        /// the part
+        part: String,
     },
     /// The output count does not match the shape.
     #[error("kernel `{kernel}`: {got} outputs for a result of {want}")]
@@ -568,6 +593,74 @@ fn lit(x: f64) -> syn::Expr {
     } else {
         t_call("lit", vec![float_lit(x)])
     }
+}
+
+/// Emits a composite kernel over `parts` (already validated specs, in
+/// order); it is fallible if any part is.
+pub fn emit_composite(
+    spec: &CompositeSpec,
+    parts: &[&KernelSpec],
+) -> Result<syn::ItemFn, EmitError> {
+    let part_error = |part: &str| EmitError::Part {
+        kernel: spec.name.clone(),
+        part: part.to_string(),
+    };
+    let first = parts.first().ok_or_else(|| part_error("(none)"))?;
+    let arg_names: Vec<&str> = first.args.iter().map(|a| a.name.as_str()).collect();
+    let mut params = Vec::new();
+    for a in &first.args {
+        let an = format_ident!("{}", a.name);
+        if a.scalar {
+            params.push(quote!(#an: T));
+        } else {
+            let n = Literal::usize_unsuffixed(a.symbols.len());
+            params.push(quote!(#an: &[T; #n]));
+        }
+    }
+    let call_args: Vec<syn::Ident> = arg_names.iter().map(|n| format_ident!("{}", n)).collect();
+    let fallible = parts.iter().any(|p| !p.guards.is_empty());
+    let mut stmts = Vec::new();
+    let mut values = Vec::new();
+    for (k, part) in parts.iter().enumerate() {
+        let Shape::Vector(len) = part.shape else {
+            return Err(part_error(&part.name));
+        };
+        if part
+            .args
+            .iter()
+            .map(|a| a.name.as_str())
+            .ne(arg_names.iter().copied())
+        {
+            return Err(part_error(&part.name));
+        }
+        let names: Vec<syn::Ident> = (0..len).map(|i| format_ident!("p{}_{}", k, i)).collect();
+        let f = format_ident!("{}", part.name);
+        let call = if part.guards.is_empty() {
+            quote!(#f(#(#call_args),*))
+        } else {
+            quote!(#f(#(#call_args),*)?)
+        };
+        stmts.push(quote!(let [#(#names),*] = #call;));
+        values.extend(names);
+    }
+    let total = Literal::usize_unsuffixed(values.len());
+    let (ret_ty, value) = if fallible {
+        (
+            quote!(Result<[T; #total], crate::real::KernelError>),
+            quote!(Ok([#(#values),*])),
+        )
+    } else {
+        (quote!([T; #total]), quote!([#(#values),*]))
+    };
+    let name = format_ident!("{}", spec.name);
+    let doc = doc_attrs(&spec.doc);
+    Ok(syn::parse_quote! {
+        #(#doc)*
+        pub fn #name<T: Real>(#(#params),*) -> #ret_ty {
+            #(#stmts)*
+            #value
+        }
+    })
 }
 
 /// `#[doc = "…"]` attributes, one per line.

@@ -767,7 +767,7 @@ impl System {
         params: &[Param],
         inputs: &[Param],
     ) -> Result<crate::model::Model, crate::Error> {
-        use crate::emit::{ArgSpec, KernelSpec, Shape};
+        use crate::emit::{ArgSpec, CompositeSpec, KernelSpec, Shape};
         use crate::model::{fingerprint, Group, Model, Signal};
         let eqs = self.kane();
         let n = self.u.len();
@@ -843,14 +843,11 @@ impl System {
                     guards,
                 }
             };
-        let mut rhs = qd.clone();
-        rhs.extend(&udot);
         let kernels = vec![
             kernel("mass_matrix", "Mass matrix M(q, t) of Kane's equations M u̇ = f (row-major, symmetric).", Shape::Matrix(n, n), m.iter().flatten().copied().collect(), vec![]),
             kernel("forcing", "Forcing f(q, u, t) of Kane's equations M u̇ = f.", Shape::Vector(n), f, vec![]),
             kernel("qdot", "Kinematic differential equations q̇ = W(q, t) u + w(q, t).", Shape::Vector(nq), qd, vec![]),
-            kernel("udot", "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M; `Err` if a pivot is not > 0.", Shape::Vector(n), udot, pivots.clone()),
-            kernel("rhs", "State derivative [q̇; u̇] for ODE integration; `Err` if M is not positive definite.", Shape::Vector(nq + n), rhs, pivots),
+            kernel("udot", "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M; `Err` if a pivot is not > 0.", Shape::Vector(n), udot, pivots),
         ];
         let sig = |name: String, unit: Option<String>| Signal { name, unit };
         let names = |c: &Context, ss: &[Symbol]| -> Vec<Signal> {
@@ -900,6 +897,11 @@ impl System {
             states: nq + n,
             groups,
             kernels,
+            composites: vec![CompositeSpec {
+                name: "rhs".into(),
+                doc: "State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` if M is not positive definite.".into(),
+                parts: vec!["qdot".into(), "udot".into()],
+            }],
         })
     }
 }

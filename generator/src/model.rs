@@ -2,7 +2,7 @@
 //! manifest entries. The mechanics and rotor layers produce these; the
 //! code-generation layer writes them.
 
-use crate::emit::KernelSpec;
+use crate::emit::{CompositeSpec, KernelSpec};
 use crate::expr::Context;
 use serde::Serialize;
 
@@ -46,6 +46,8 @@ pub struct Model {
     pub groups: Vec<Group>,
     /// Kernels to emit, in order.
     pub kernels: Vec<KernelSpec>,
+    /// Kernels made by calling others (emitted after `kernels`).
+    pub composites: Vec<CompositeSpec>,
 }
 
 /// FNV-1a 64-bit hash, as hex: a stable fingerprint of a declaration's text.

@@ -127,5 +127,6 @@ pub fn build() -> Result<Model, kanegen::Error> {
             },
         ],
         kernels: vec![kernel],
+        composites: vec![],
     })
 }

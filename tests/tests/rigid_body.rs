@@ -22,6 +22,20 @@ impl Rng {
     }
 }
 
+/// The kernel's parameter array for a body and gravity, by manifest name.
+fn kernel_params(b: &RigidBody, g: f64) -> [f64; params::LEN] {
+    let mut p = [0.0; params::LEN];
+    p[params::M] = b.m;
+    p[params::IXX] = b.ixx;
+    p[params::IYY] = b.iyy;
+    p[params::IZZ] = b.izz;
+    p[params::IXY] = b.ixy;
+    p[params::IYZ] = b.iyz;
+    p[params::IXZ] = b.ixz;
+    p[params::G] = g;
+    p
+}
+
 fn close(a: f64, b: f64, scale: f64) -> bool {
     (a - b).abs() <= 1e-12 * scale.max(1.0)
 }
@@ -72,15 +86,7 @@ fn agrees_with_newton_euler_at_1000_random_states() {
             rng.next(-10.0, 10.0),
             rng.next(-10.0, 10.0),
         ];
-        let mut p = [0.0; params::LEN];
-        p[params::M] = body.m;
-        p[params::IXX] = ixx;
-        p[params::IYY] = iyy;
-        p[params::IZZ] = izz;
-        p[params::IXY] = ixy;
-        p[params::IYZ] = iyz;
-        p[params::IXZ] = ixz;
-        p[params::G] = g;
+        let p = kernel_params(&body, g);
         let got = rhs(0.0, &q, &u, &p, &[], &inputs).expect("positive definite inertia");
 
         let (phi, theta, psi) = (q[3], q[4], q[5]);
@@ -152,15 +158,7 @@ fn nesc_case_2_tumbling_brick_body_rates() {
                 .expect("rate column")
         })
         .collect();
-    let mut p = [0.0; params::LEN];
-    p[params::M] = brick.m;
-    p[params::IXX] = brick.ixx;
-    p[params::IYY] = brick.iyy;
-    p[params::IZZ] = brick.izz;
-    p[params::IXY] = brick.ixy;
-    p[params::IYZ] = brick.iyz;
-    p[params::IXZ] = brick.ixz;
-    p[params::G] = 32.174;
+    let p = kernel_params(&brick, 32.174);
     let deg = std::f64::consts::PI / 180.0;
     let mut x = [0.0f64; 12];
     x[9] = 10.0 * deg;
