@@ -12,10 +12,10 @@
 //!   error per named output channel with the state that produced it
 //!   ([`Report`]), NaN and infinities counted as failures, kernel errors
 //!   counted as failures, an assertion with a tolerance and a readable report;
-//! - [`Worst`], [`rel_err`], [`worst_rel_err`], [`close`]: the one
-//!   NaN-propagating comparison and reduction helper — `f64::max` drops NaN,
-//!   so `worst = worst.max(err)` lets a kernel that returns NaN pass; a
-//!   [`Worst`] does not.
+//! - [`Worst`], [`rel_err`], [`worst_rel_err`], [`close`], [`nan_max`],
+//!   [`nan_min`]: the one NaN-propagating comparison and reduction of the
+//!   repository — `f64::max` drops NaN, so `worst = worst.max(err)` lets a
+//!   kernel that returns NaN pass; these do not.
 //!
 //! ```
 //! use kanegen_compare::{Comparison, Space};
@@ -46,4 +46,4 @@ pub use comparison::{Channel, Comparison, Outputs, Report};
 pub use error::Error;
 pub use manifest::{Group, Manifest, Member};
 pub use space::Space;
-pub use worst::{close, nan_max, rel_err, worst_rel_err, Worst};
+pub use worst::{close, nan_max, nan_min, rel_err, worst_rel_err, Worst};

@@ -89,6 +89,25 @@ pub fn nan_max(a: f64, b: f64) -> f64 {
     }
 }
 
+/// The smaller of `a` and `b`, NaN if either is NaN (`f64::min` drops a
+/// NaN the same way `f64::max` does): for a bound that must hold from below,
+/// such as "the printed formula is off by at least 0.2".
+///
+/// ```
+/// use kanegen_compare::nan_min;
+/// assert_eq!(nan_min(1.0, 2.0), 1.0);
+/// assert!([0.5, f64::NAN].into_iter().fold(f64::INFINITY, nan_min).is_nan());
+/// ```
+pub fn nan_min(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else if b < a {
+        b
+    } else {
+        a
+    }
+}
+
 /// A running worst error, with where it occurred (`A`: an index, a state, a
 /// sample number — `()` when the place does not matter).
 ///
@@ -337,5 +356,8 @@ mod tests {
         assert!(nan_max(f64::NAN, 0.0).is_nan());
         assert!(nan_max(0.0, f64::NAN).is_nan());
         assert_eq!(nan_max(-1.0, -2.0), -1.0);
+        assert!(nan_min(f64::NAN, 0.0).is_nan());
+        assert!(nan_min(0.0, f64::NAN).is_nan());
+        assert_eq!(nan_min(-1.0, -2.0), -2.0);
     }
 }

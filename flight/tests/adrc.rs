@@ -1,6 +1,7 @@
 //! ADRC behaviour tests: the observer against a known disturbance, and the
 //! pitch cascade on a hand-written short-period model.
 
+use kanegen_compare::nan_max;
 use kanegen_flight::adrc::{AdrcLoop, Eso, EsoGains, MgaAdrc, MgaAdrcConfig, Nlsef, OutputLimits};
 
 /// The extended state observer on `ẏ = f(t) + b u` with a known `f` and a
@@ -32,8 +33,8 @@ fn eso_estimates_a_known_disturbance() {
                                              // value so the observer's input is what the plant integrates.
             let u_step = (big_u(t + dt) - big_u(t)) / dt;
             if t >= 1.0 {
-                worst = worst.max((eso.z2() - f(t)).abs());
-                worst_y = worst_y.max((eso.z1() - y).abs());
+                worst = nan_max(worst, (eso.z2() - f(t)).abs());
+                worst_y = nan_max(worst_y, (eso.z1() - y).abs());
             }
             eso.update(y, u_step, dt).unwrap();
         }
@@ -100,15 +101,15 @@ fn run_step(plant: &ShortPeriod, g1_used: f64, cfg: &MgaAdrcConfig) -> StepResul
         let t = k as f64 * dt;
         let d = if t >= 3.0 { 0.3 } else { 0.0 };
         let out = ctl.step(x[0], x[1], cmd, g1_used, dt).unwrap();
-        max_elev = max_elev.max(out.delta_z.abs());
+        max_elev = nan_max(max_elev, out.delta_z.abs());
         x = plant.rk4(x, out.delta_z, d, dt);
         if t < 3.0 {
-            peak = peak.max(x[0]);
+            peak = nan_max(peak, x[0]);
             if (x[0] - cmd).abs() > 0.02 * cmd {
                 settle = t + dt;
             }
         } else if t >= 4.0 {
-            worst_dist = worst_dist.max((x[0] - cmd).abs());
+            worst_dist = nan_max(worst_dist, (x[0] - cmd).abs());
         }
     }
     StepResult {

@@ -5,6 +5,7 @@
 mod common;
 
 use common::Keep;
+use kanegen_compare::nan_max;
 use kanegen_flight::adrc::MgaAdrcConfig;
 use kanegen_kernels::registry;
 use kanegen_loops::compare::Deviation;
@@ -54,12 +55,12 @@ fn mga_closed_loop_in_f32() {
             (aoa(a) - aoa(b)).abs() * deg,
             (a[mga_adrc::ELEVATOR] - b[mga_adrc::ELEVATOR]).abs() * deg,
         );
-        alpha = alpha.max(da);
-        elevator = elevator.max(de);
+        alpha = nan_max(alpha, da);
+        elevator = nan_max(elevator, de);
         alpha_sq += da * da;
         elevator_sq += de * de;
-        altitude = altitude.max((a[2] - b[2]).abs());
-        speed = speed.max((vel(a) - vel(b)).abs() / vel(b));
+        altitude = nan_max(altitude, (a[2] - b[2]).abs());
+        speed = nan_max(speed, (vel(a) - vel(b)).abs() / vel(b));
     }
     // each run's own settled tracking error: max |α − α*| more than 1.5 s
     // after a step of α* (the scenario summary's measure)
@@ -75,7 +76,7 @@ fn mga_closed_loop_in_f32() {
                 prev = cmd;
             }
             if t - last_switch > 1.5 {
-                worst = worst.max(((-v[1 + 7]).atan2(v[1 + 6]) - cmd).abs() * deg);
+                worst = nan_max(worst, ((-v[1 + 7]).atan2(v[1 + 6]) - cmd).abs() * deg);
             }
         }
         worst

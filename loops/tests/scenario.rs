@@ -4,6 +4,7 @@
 mod common;
 
 use common::Keep;
+use kanegen_compare::nan_max;
 use kanegen_flight::adrc::MgaAdrcConfig;
 use kanegen_loops::{mga_adrc, Options, Outcome};
 use kanegen_scenarios::mga_adrc as scenario;
@@ -40,7 +41,7 @@ fn the_firmware_loop_is_the_scenario() {
             (v[mga_adrc::ELEVATOR + 2], sc.z12, 1.0),
             (v[mga_adrc::ELEVATOR + 3], sc.z22, 10.0),
         ] {
-            worst = worst.max((ours - theirs).abs() / scale);
+            worst = nan_max(worst, (ours - theirs).abs() / scale);
         }
     }
     // libm (here) and the platform's libm (the scenario: std) may differ in

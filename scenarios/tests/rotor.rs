@@ -6,6 +6,7 @@
 
 use kanegen::rotor::data::{self, HELICOPTERS};
 use kanegen::rotor::modes::FlapModel;
+use kanegen_compare::nan_max;
 use kanegen_kernels::helicopter as heli;
 use kanegen_scenarios::rotor::{
     compiled_flap_modes, eigenvalue_distance, flap_parameters, hover_flapping, params,
@@ -160,7 +161,7 @@ fn generated_jacobians_are_derivatives_of_the_right_hand_side() {
             for i in 0..18 {
                 let fd = (fp[i] - fm[i]) / (2.0 * h_);
                 let an = if k < 18 { js[i][k] } else { ji[i][k - 18] };
-                worst = worst.max((fd - an).abs() / (1.0 + an.abs()));
+                worst = nan_max(worst, (fd - an).abs() / (1.0 + an.abs()));
             }
         }
         println!("{}: Jacobians vs central differences {worst:.2e}", h.name);

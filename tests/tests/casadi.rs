@@ -13,6 +13,7 @@
 //! `.ci/run`, which installs the venv).
 
 use kanegen::emit::emit_kernel;
+use kanegen_compare::Worst;
 use kanegen_kernels::registry::{self, Arguments, Evaluation};
 use kanegen_models::{workspace_root, REGISTRY};
 use kanegen_tests::reference::TestRng;
@@ -215,7 +216,7 @@ fn casadi_models_evaluate_equal_to_the_rust_kernels() {
     let mut compared = 0;
     for (model, model_cases) in &cases {
         let mut index: BTreeMap<&str, usize> = BTreeMap::new();
-        let mut worst = 0.0f64;
+        let mut worst = Worst::new();
         for c in model_cases {
             let i = index.entry(c.kernel.as_str()).or_default();
             let got = &result[model][&c.kernel][*i];
@@ -241,13 +242,14 @@ fn casadi_models_evaluate_equal_to_the_rust_kernels() {
                     "{model}.{}[{k}]: CasADi {g} vs Rust {w} (relative {err:e})",
                     c.kernel
                 );
-                worst = worst.max(err);
+                worst.record(err);
             }
             compared += 1;
         }
         println!(
-            "{model}: CasADi vs Rust, {} kernel evaluations, worst relative difference {worst:.2e}",
-            model_cases.len()
+            "{model}: CasADi vs Rust, {} kernel evaluations, worst relative difference {:.2e}",
+            model_cases.len(),
+            worst.value()
         );
     }
     assert!(compared > 0);

@@ -8,6 +8,7 @@
 //! - `cartesian_pendulum` (a configuration constraint x² + y² = l²) against
 //!   the simple pendulum written in its angle.
 
+use kanegen_compare::{rel_err, Worst};
 use kanegen_kernels::{cartesian_pendulum, collar_pendulum, rolling_disc};
 use kanegen_tests::reference::collar_pendulum::{CollarPendulum, Prescribed};
 use kanegen_tests::reference::rolling_disc::{self as disc_ref, Disc};
@@ -36,14 +37,10 @@ fn disc_rhs(s: &[f64; 8]) -> [f64; 8] {
         .expect("disc mass matrix is positive definite")
 }
 
-fn rel_err(got: f64, want: f64) -> f64 {
-    (got - want).abs() / want.abs().max(1.0)
-}
-
 #[test]
 fn rolling_disc_matches_hand_equations_at_random_states() {
     let mut rng = TestRng::new(0xd15c_0001);
-    let mut worst = 0.0f64;
+    let mut worst = Worst::new();
     for _ in 0..1000 {
         let s = [
             rng.uniform(-3.0, 3.0),
@@ -58,7 +55,7 @@ fn rolling_disc_matches_hand_equations_at_random_states() {
         let got = disc_rhs(&s);
         let want = disc_ref::rhs(&DISC, s);
         for i in 0..8 {
-            worst = worst.max(rel_err(got[i], want[i]));
+            worst.record(rel_err(got[i], want[i], 1.0));
         }
         // the eliminated speeds are the contact point's velocity (constant
         // constraint pivots: the kernel cannot fail)
@@ -70,10 +67,10 @@ fn rolling_disc_matches_hand_equations_at_random_states() {
             &[],
             &[],
         );
-        worst = worst
-            .max(rel_err(dep[0], want[3]))
-            .max(rel_err(dep[1], want[4]));
+        worst.record(rel_err(dep[0], want[3], 1.0));
+        worst.record(rel_err(dep[1], want[4], 1.0));
     }
+    let worst = worst.value();
     println!("rolling disc: worst relative error {worst:.3e} over 1000 states");
     assert!(worst < 1e-12, "worst relative error {worst}");
 }
@@ -121,7 +118,7 @@ fn collar_params() -> [f64; collar_pendulum::params::LEN] {
 fn collar_pendulum_forces_match_newton_euler() {
     use collar_pendulum::specified as sp;
     let mut rng = TestRng::new(0xc011_a400);
-    let mut worst = 0.0f64;
+    let mut worst = Worst::new();
     for _ in 0..1000 {
         let (theta, omega) = (rng.uniform(-3.0, 3.0), rng.uniform(-5.0, 5.0));
         let pres = Prescribed {
@@ -140,11 +137,11 @@ fn collar_pendulum_forces_match_newton_euler() {
             .expect("positive definite");
         let (f, nt) = COLLAR.collar_forces(theta, omega, pres);
         use collar_pendulum::constraint_forces as cf;
-        worst = worst
-            .max(rel_err(acc[0], COLLAR.theta_ddot(theta, omega, pres)))
-            .max(rel_err(forces[cf::F], f))
-            .max(rel_err(forces[cf::NT], nt));
+        worst.record(rel_err(acc[0], COLLAR.theta_ddot(theta, omega, pres), 1.0));
+        worst.record(rel_err(forces[cf::F], f, 1.0));
+        worst.record(rel_err(forces[cf::NT], nt, 1.0));
     }
+    let worst = worst.value();
     println!("collar pendulum: worst relative error {worst:.3e} (θ̈, drive force, normal force)");
     assert!(worst < 1e-12, "worst relative error {worst}");
 }
@@ -155,7 +152,7 @@ const PEND: [f64; 3] = [0.8, 1.3, 9.81]; // m, l, g
 fn cartesian_pendulum_matches_the_angle_form() {
     let (l, g) = (PEND[1], PEND[2]);
     let mut rng = TestRng::new(0xca27_e5a1);
-    let mut worst = 0.0f64;
+    let mut worst = Worst::new();
     for _ in 0..1000 {
         // below the pivot (y < 0) the dependent speed uy is well defined
         let (theta, omega) = (rng.uniform(-1.4, 1.4), rng.uniform(-3.0, 3.0));
@@ -166,11 +163,11 @@ fn cartesian_pendulum_matches_the_angle_form() {
         let uy = l * theta.sin() * omega;
         let got = cartesian_pendulum::rhs(0.0, &[x, y], &[ux], &PEND, &[], &[])
             .expect("off the singular line y = 0");
-        worst = worst
-            .max(rel_err(got[0], ux))
-            .max(rel_err(got[1], uy))
-            .max(rel_err(got[2], ux_dot));
+        worst.record(rel_err(got[0], ux, 1.0));
+        worst.record(rel_err(got[1], uy, 1.0));
+        worst.record(rel_err(got[2], ux_dot, 1.0));
     }
+    let worst = worst.value();
     println!("cartesian pendulum: worst relative error {worst:.3e}");
     assert!(worst < 1e-12, "worst relative error {worst}");
     // on the singular line the kernel reports it instead of dividing by zero
@@ -185,7 +182,7 @@ fn cartesian_pendulum_residual_stays_small() {
     let f = |x: &[f64; 3]| {
         cartesian_pendulum::rhs(0.0, &[x[0], x[1]], &[x[2]], &PEND, &[], &[]).expect("y < 0")
     };
-    let mut worst = 0.0f64;
+    let mut worst = Worst::new();
     for _ in 0..5_000 {
         s = rk4_step(f, &s, 1e-3);
         let r = cartesian_pendulum::configuration_residuals(
@@ -196,8 +193,9 @@ fn cartesian_pendulum_residual_stays_small() {
             &[],
             &[],
         );
-        worst = worst.max(r[0].abs());
+        worst.record(r[0].abs());
     }
+    let worst = worst.value();
     println!("cartesian pendulum: max |x² + y² − l²| {worst:.3e} m² over 5 s");
     assert!(worst < 1e-9, "constraint drift {worst}");
 }

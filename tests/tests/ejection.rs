@@ -12,6 +12,7 @@
 //!   integrating the generated 15-equation model `rhs_with_mass`;
 //! - the shifted-CG formulation (§3.4) on the same motion.
 
+use kanegen_compare::{rel_err, Worst};
 use kanegen_kernels::aircraft_ejection::{
     impulse_response, inputs, mass_property_rates as rates, params, rhs_with_mass, udot,
 };
@@ -117,14 +118,10 @@ fn random_state(rng: &mut TestRng) -> [f64; 12] {
     })
 }
 
-fn rel(got: f64, want: f64, scale: f64) -> f64 {
-    (got - want).abs() / want.abs().max(scale)
-}
-
 #[test]
 fn matches_eq49_and_newton_euler_at_1000_random_states() {
     let mut rng = TestRng::new(0x5eed_0001);
-    let (mut worst49, mut worst_ne) = (0.0f64, 0.0f64);
+    let (mut worst49, mut worst_ne) = (Worst::new(), Worst::new());
     for _ in 0..1000 {
         let mp = random_mass(&mut rng);
         let s = random_state(&mut rng);
@@ -165,10 +162,11 @@ fn matches_eq49_and_newton_euler_at_1000_random_states() {
         let ane = accelerations_newton_euler(&mp, &s, &port, mdot, force, moment, G);
         let scale = a49.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
         for i in 0..6 {
-            worst49 = worst49.max(rel(got[i], a49[i], scale));
-            worst_ne = worst_ne.max(rel(got[i], ane[i], scale));
+            worst49.record(rel_err(got[i], a49[i], scale));
+            worst_ne.record(rel_err(got[i], ane[i], scale));
         }
     }
+    let (worst49, worst_ne) = (worst49.value(), worst_ne.value());
     println!("aircraft_ejection u̇: vs eq. (49) {worst49:.3e}, vs Newton–Euler {worst_ne:.3e} (1000 states)");
     assert!(worst49 < 1e-10 && worst_ne < 1e-10, "{worst49} {worst_ne}");
 }
@@ -176,7 +174,7 @@ fn matches_eq49_and_newton_euler_at_1000_random_states() {
 #[test]
 fn reduces_to_appendix_a_without_offset_or_ejection() {
     let mut rng = TestRng::new(0x5eed_0002);
-    let mut worst = 0.0f64;
+    let mut worst = Worst::new();
     for _ in 0..500 {
         let mut mp = random_mass(&mut rng);
         mp.inertia_o = mp.inertia_cg();
@@ -228,9 +226,10 @@ fn reduces_to_appendix_a_without_offset_or_ejection() {
         let want = [vdot[0], vdot[1], vdot[2], wdot[0], wdot[1], wdot[2]];
         let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
         for k in 0..6 {
-            worst = worst.max(rel(got[k], want[k], scale));
+            worst.record(rel_err(got[k], want[k], scale));
         }
     }
+    let worst = worst.value();
     println!("aircraft_ejection with r_cg = 0, ṁ = 0 vs Appendix A: {worst:.3e}");
     assert!(worst < 1e-12, "{worst}");
 }
@@ -238,7 +237,7 @@ fn reduces_to_appendix_a_without_offset_or_ejection() {
 #[test]
 fn mass_property_rates_and_the_discrete_jump() {
     let mut rng = TestRng::new(0x5eed_0003);
-    let (mut worst_rates, mut worst_jump) = (0.0f64, 0.0f64);
+    let (mut worst_rates, mut worst_jump) = (Worst::new(), Worst::new());
     for _ in 0..200 {
         let mp = random_mass(&mut rng);
         let s = random_state(&mut rng);
@@ -274,15 +273,16 @@ fn mass_property_rates_and_the_discrete_jump() {
             (rates::AIRFRAME_IXZ_DOT, -i[0][2]),
         ];
         for (slot, w) in want {
-            worst_rates = worst_rates.max(rel(k[slot], w, 1e-9));
+            worst_rates.record(rel_err(k[slot], w, 1e-9));
         }
         let jump = impulse_response(0.0, &q, &u, &kp, &[], &ki).expect("positive definite");
         let want = ej::impulse_eq52(&mp, &s, &port, dm);
         let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
         for k in 0..6 {
-            worst_jump = worst_jump.max(rel(jump[k], want[k], scale));
+            worst_jump.record(rel_err(jump[k], want[k], scale));
         }
     }
+    let (worst_rates, worst_jump) = (worst_rates.value(), worst_jump.value());
     println!("mass_property_rates vs eqs. (45)–(47): {worst_rates:.3e}; impulse_response vs eq. (52): {worst_jump:.3e}");
     assert!(
         worst_rates < 1e-12 && worst_jump < 1e-10,
@@ -445,7 +445,7 @@ fn shifted_cg_formulation_agrees_on_the_same_motion() {
     // shifted-CG equations (§3.4)
     let case = ej::paper_store_case();
     let mut rng = TestRng::new(0x5eed_0004);
-    let mut worst = 0.0f64;
+    let mut worst = Worst::new();
     for _ in 0..200 {
         let s = random_state(&mut rng);
         let force = [
@@ -491,12 +491,13 @@ fn shifted_cg_formulation_agrees_on_the_same_motion() {
         ];
         let scale = shifted.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
         for k in 0..3 {
-            worst = worst.max(rel(want_cg[k], shifted[k], scale));
+            worst.record(rel_err(want_cg[k], shifted[k], scale));
         }
         for k in 3..6 {
-            worst = worst.max(rel(got[k], shifted[k], scale));
+            worst.record(rel_err(got[k], shifted[k], scale));
         }
     }
+    let worst = worst.value();
     println!("shifted-CG equations (§3.4, with the moment transfer) vs the generated reference-point model: {worst:.3e}");
     assert!(worst < 1e-10, "{worst}");
 }

@@ -6,6 +6,7 @@
 use kanegen::emit::{emit_kernel, ArgSpec, KernelSpec, Shape};
 use kanegen::lower::lower;
 use kanegen::Context;
+use kanegen_compare::close;
 use kanegen_tests::random_expr::{
     ast, compiled_sample, sample_points, symbols, Ast, COMPILED_COUNT, VARS,
 };
@@ -20,9 +21,10 @@ fn point() -> impl Strategy<Value = [f64; VARS]> {
     proptest::array::uniform3(-1.5f64..1.5)
 }
 
-/// |a − b| within `rel` of the rounding magnitude.
-fn close(a: f64, b: f64, magnitude: f64, rel: f64) -> bool {
-    (a - b).abs() <= rel * (magnitude + b.abs()) + 1e-300 || (a.is_nan() && b.is_nan())
+/// |got − want| within `rel` of the rounding magnitude m + |want| (the
+/// kit's comparison: a NaN or an infinity on either side is a failure).
+fn within(got: f64, want: f64, magnitude: f64, rel: f64) -> bool {
+    close(got, want, rel, magnitude + want.abs())
 }
 
 fn interp(ctx: &Context, e: kanegen::Expr, x: &[f64; VARS]) -> f64 {
@@ -46,7 +48,7 @@ proptest! {
         let mut ctx = Context::new();
         let e = a.build(&mut ctx);
         let got = interp(&ctx, e, &x);
-        prop_assert!(close(got, want, m, 1e-12), "{} = {got}, tree says {want} (m = {m})", ctx.display(e));
+        prop_assert!(within(got, want, m, 1e-12), "{} = {got}, tree says {want} (m = {m})", ctx.display(e));
     }
 
     #[test]
@@ -56,7 +58,7 @@ proptest! {
         let e = a.build(&mut ctx);
         let s = ctx.simplify(e);
         let got = interp(&ctx, s, &x);
-        prop_assert!(close(got, want, m, 1e-12), "simplify gave {got}, tree says {want}");
+        prop_assert!(within(got, want, m, 1e-12), "simplify gave {got}, tree says {want}");
     }
 
     #[test]
@@ -95,7 +97,7 @@ proptest! {
             let (_, ma) = a.eval(&x);
             let (_, mb) = b.eval(&x);
             let m = (ma + 1.0) * (mb + 1.0);
-            prop_assert!(close(got[k], want, m, 1e-12), "output {k}: program {} vs interpreter {want}", got[k]);
+            prop_assert!(within(got[k], want, m, 1e-12), "output {k}: program {} vs interpreter {want}", got[k]);
         }
     }
 
@@ -135,7 +137,7 @@ proptest! {
             prop_assert!(p.degree() <= 2);
             let back = ctx.poly_to_expr(&p);
             let got = interp(&ctx, back, &x);
-            prop_assert!(close(got, want, m * 10.0, 1e-12));
+            prop_assert!(within(got, want, m * 10.0, 1e-12));
         }
     }
 }
@@ -227,7 +229,7 @@ fn compiled_kernels_agree_with_interpreter() {
             let (_, m) = a.eval(x);
             let got = random_kernels::call_f64(i, x);
             assert!(
-                close(got, want, m, 1e-12),
+                within(got, want, m, 1e-12),
                 "expr {i} at {x:?}: kernel {got}, interpreter {want}"
             );
             let xf = [x[0] as f32, x[1] as f32, x[2] as f32];

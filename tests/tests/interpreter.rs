@@ -10,6 +10,7 @@
 //! the committed files are the regenerated ones).
 
 use kanegen::Symbol;
+use kanegen_compare::Worst;
 use kanegen_kernels::registry::{self, Arguments, Evaluation};
 use kanegen_tests::reference::TestRng;
 use std::collections::HashMap;
@@ -38,7 +39,7 @@ fn compiled_kernels_agree_with_the_interpreter() {
                 .find(|k| k.name == name)
                 .expect("Kane kernel")
         };
-        let (mut worst, mut ok, mut samples) = (0.0f64, 0, 0);
+        let (mut worst, mut ok, mut samples) = (Worst::new(), 0, 0);
         // random inertias need not be positive definite: draw until 30
         // samples evaluate
         while ok < 30 && samples < 3000 {
@@ -114,10 +115,11 @@ fn compiled_kernels_agree_with_the_interpreter() {
                     .eval_many(&k.outputs, &|s| env.get(&s).copied().unwrap_or(f64::NAN));
                 let scale = want.iter().fold(1.0f64, |acc, x| acc.max(x.abs()));
                 for (g, w) in got.iter().zip(&want) {
-                    worst = worst.max((g - w).abs() / scale);
+                    worst.record((g - w).abs() / scale);
                 }
             }
         }
+        let worst = worst.value();
         println!(
             "{}: compiled vs interpreter, worst {worst:.3e} over {ok} of {samples} samples",
             entry.name

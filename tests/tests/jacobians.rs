@@ -3,6 +3,7 @@
 //! the free rigid body (12 states, 6 inputs) and the rolling disc (8 states,
 //! constraints eliminated).
 
+use kanegen_compare::{rel_err, Worst};
 use kanegen_kernels::{rigid_body, rolling_disc};
 use kanegen_tests::reference::TestRng;
 
@@ -28,11 +29,11 @@ fn numeric_jacobian<const N: usize, const M: usize>(
 fn worst_difference<const N: usize, const M: usize>(
     got: &[[f64; N]; M],
     want: &[[f64; N]; M],
-) -> f64 {
-    let mut worst = 0.0f64;
+) -> Worst {
+    let mut worst = Worst::new();
     for r in 0..M {
         for c in 0..N {
-            worst = worst.max((got[r][c] - want[r][c]).abs() / want[r][c].abs().max(1.0));
+            worst.record(rel_err(got[r][c], want[r][c], 1.0));
         }
     }
     worst
@@ -43,7 +44,7 @@ fn rigid_body_jacobians_match_central_differences() {
     // m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g
     let p = [3.0, 1.2, 2.3, 2.9, 0.1, -0.2, 0.15, 9.81];
     let mut rng = TestRng::new(0x5eed_1ac0);
-    let (mut worst_state, mut worst_input) = (0.0f64, 0.0f64);
+    let (mut worst_state, mut worst_input) = (Worst::new(), Worst::new());
     for _ in 0..50 {
         let x: [f64; 12] = std::array::from_fn(|i| {
             if i == 4 {
@@ -70,9 +71,10 @@ fn rigid_body_jacobians_match_central_differences() {
             rigid_body::jacobian_state(0.0, &q, &u, &p, &[], &inputs).expect("positive definite");
         let ji =
             rigid_body::jacobian_inputs(0.0, &q, &u, &p, &[], &inputs).expect("positive definite");
-        worst_state = worst_state.max(worst_difference(&js, &numeric_jacobian(f_state, &x)));
-        worst_input = worst_input.max(worst_difference(&ji, &numeric_jacobian(f_input, &inputs)));
+        worst_state.merge(worst_difference(&js, &numeric_jacobian(f_state, &x)));
+        worst_input.merge(worst_difference(&ji, &numeric_jacobian(f_input, &inputs)));
     }
+    let (worst_state, worst_input) = (worst_state.value(), worst_input.value());
     println!("rigid body: jacobian_state worst {worst_state:.3e}, jacobian_inputs worst {worst_input:.3e} (vs central differences)");
     assert!(worst_state < 1e-6, "jacobian_state {worst_state}");
     assert!(worst_input < 1e-6, "jacobian_inputs {worst_input}");
@@ -93,7 +95,7 @@ fn rolling_disc_state_jacobian_matches_central_differences() {
         .expect("positive definite")
     };
     let mut rng = TestRng::new(0x1ac0_b1a5);
-    let mut worst = 0.0f64;
+    let mut worst = Worst::new();
     for _ in 0..50 {
         let s: [f64; 8] = std::array::from_fn(|i| {
             if i == 1 {
@@ -111,8 +113,9 @@ fn rolling_disc_state_jacobian_matches_central_differences() {
             &[],
         )
         .expect("positive definite");
-        worst = worst.max(worst_difference(&got, &numeric_jacobian(f, &s)));
+        worst.merge(worst_difference(&got, &numeric_jacobian(f, &s)));
     }
+    let worst = worst.value();
     println!("rolling disc: jacobian_state worst {worst:.3e} (vs central differences)");
     assert!(worst < 1e-6, "worst {worst}");
 }

@@ -14,6 +14,7 @@
 //!   matrix; the longitudinal control effectiveness g₁ (eq. 15) against
 //!   ∂ṙ/∂M_z of the generated model.
 
+use kanegen_compare::{rel_err, Worst};
 use kanegen_kernels::{mga, mga_symmetric};
 use kanegen_tests::reference::mga::{self as ne, Aero, MgaParams, Morphing};
 use kanegen_tests::reference::mga_paper::{self as paper, SymmetricSpan};
@@ -121,16 +122,12 @@ fn random_aero(rng: &mut TestRng) -> Aero {
     }
 }
 
-fn rel_err(got: f64, want: f64, scale: f64) -> f64 {
-    (got - want).abs() / want.abs().max(scale)
-}
-
 #[test]
 fn general_model_matches_newton_euler_at_1000_random_states() {
     let p = params();
     let kp = kernel_params(&p);
     let mut rng = TestRng::new(0x3a6a_0001);
-    let (mut worst_acc, mut worst_force) = (0.0f64, 0.0f64);
+    let (mut worst_acc, mut worst_force) = (Worst::new(), Worst::new());
     for _ in 0..1000 {
         let s = random_state(&mut rng);
         let morph = random_morphing(&mut rng, false);
@@ -143,21 +140,22 @@ fn general_model_matches_newton_euler_at_1000_random_states() {
         // at 1e-3 of the largest (u̇ carries g and the aero force)
         let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
         for i in 0..6 {
-            worst_acc = worst_acc.max(rel_err(got[i], want[i], scale));
+            worst_acc.record(rel_err(got[i], want[i], scale));
         }
         let forces = mga::constraint_forces(0.0, &q, &u, &kp, &ks, &ki).expect("positive definite");
         let want_f = ne::actuator_forces(&p, &s, &morph, &aero);
         use mga::constraint_forces as cf;
         let scale_f = want_f.iter().fold(1.0f64, |m, x| m.max(x.abs())) * 1e-3;
         for (k, i) in [cf::F1, cf::F2, cf::F3, cf::F4].into_iter().enumerate() {
-            worst_force = worst_force.max(rel_err(forces[i], want_f[k], scale_f));
+            worst_force.record(rel_err(forces[i], want_f[k], scale_f));
         }
         let qd = mga::qdot(0.0, &q, &u, &kp, &ks, &ki);
         let want_qd = ne::kinematics(&s);
         for i in 0..6 {
-            worst_acc = worst_acc.max(rel_err(qd[i], want_qd[i], 1.0));
+            worst_acc.record(rel_err(qd[i], want_qd[i], 1.0));
         }
     }
+    let (worst_acc, worst_force) = (worst_acc.value(), worst_force.value());
     println!("mga: worst relative error u̇/q̇ {worst_acc:.3e}, actuator forces {worst_force:.3e} over 1000 states");
     assert!(worst_acc < 1e-10, "u̇ {worst_acc}");
     // the forces are small differences of large inertial and weight terms
@@ -170,7 +168,7 @@ fn symmetric_specialisation_equals_the_general_model_and_the_paper() {
     let p = params();
     let kp = kernel_params(&p);
     let mut rng = TestRng::new(0x3a6a_0002);
-    let (mut worst_general, mut worst_paper) = (0.0f64, 0.0f64);
+    let (mut worst_general, mut worst_paper) = (Worst::new(), Worst::new());
     for _ in 0..1000 {
         let s = random_state(&mut rng);
         let morph = random_morphing(&mut rng, true);
@@ -183,10 +181,11 @@ fn symmetric_specialisation_equals_the_general_model_and_the_paper() {
         let printed = paper::solve(&p, &s, &SymmetricSpan::from_morphing(&p, &morph), &aero);
         let scale = general.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
         for i in 0..6 {
-            worst_general = worst_general.max(rel_err(sym[i], general[i], scale));
-            worst_paper = worst_paper.max(rel_err(sym[i], printed[i], scale));
+            worst_general.record(rel_err(sym[i], general[i], scale));
+            worst_paper.record(rel_err(sym[i], printed[i], scale));
         }
     }
+    let (worst_general, worst_paper) = (worst_general.value(), worst_paper.value());
     println!("mga_symmetric: vs general {worst_general:.3e}, vs the paper's eqs. (12)–(13) + force equations {worst_paper:.3e}");
     assert!(worst_general < 1e-12, "vs general {worst_general}");
     assert!(worst_paper < 1e-9, "vs paper {worst_paper}");
@@ -197,7 +196,7 @@ fn equivalent_inertias_are_the_mass_matrix_diagonal() {
     let p = params();
     let kp = kernel_params(&p);
     let mut rng = TestRng::new(0x3a6a_0003);
-    let mut worst = 0.0f64;
+    let mut worst = Worst::new();
     for _ in 0..200 {
         let s = random_state(&mut rng);
         let morph = random_morphing(&mut rng, true);
@@ -212,9 +211,10 @@ fn equivalent_inertias_are_the_mass_matrix_diagonal() {
             (4, paper::i_yequ(&p, &sp)),
             (5, paper::i_zequ(&p, &sp)),
         ] {
-            worst = worst.max(rel_err(m[i][i], want, 1.0));
+            worst.record(rel_err(m[i][i], want, 1.0));
         }
     }
+    let worst = worst.value();
     println!(
         "mga_symmetric: mass-matrix diagonal vs I_xequ, I_yequ, I_zequ (eq. 13): worst {worst:.3e}"
     );
@@ -231,7 +231,7 @@ fn equivalent_inertias_are_the_mass_matrix_diagonal() {
 fn longitudinal_control_effectiveness() {
     let p = params();
     let kp = kernel_params(&p);
-    let mut worst_ratio_gap = 0.0f64;
+    let mut worst_ratio_gap = Worst::new();
     for (k, extension) in [0.0, 0.344, 0.688].into_iter().enumerate() {
         let morph = Morphing::fixed([extension; 4]);
         let s = [
@@ -255,7 +255,7 @@ fn longitudinal_control_effectiveness() {
         let printed = 1.0 / paper::i_zequ(&p, &SymmetricSpan::from_morphing(&p, &morph));
         let ratio = printed / generated;
         println!("Δ = {:.3} m: ∂ṙ/∂Mz generated {generated:.6e}, paper 1/I_zequ {printed:.6e}, ratio {ratio:.5}", 2.0 * extension);
-        worst_ratio_gap = worst_ratio_gap.max((ratio - 1.0).abs());
+        worst_ratio_gap.record((ratio - 1.0).abs());
         if k == 0 {
             assert!(
                 ratio < 1.0,
@@ -263,6 +263,7 @@ fn longitudinal_control_effectiveness() {
             );
         }
     }
+    let worst_ratio_gap = worst_ratio_gap.value();
     assert!(
         worst_ratio_gap < 1e-2,
         "paper's g₁ differs by {worst_ratio_gap}"
@@ -281,7 +282,8 @@ fn longitudinal_reduction() {
     let p = params();
     let kp = kernel_params(&p);
     let mut rng = TestRng::new(0x3a6a_0004);
-    let (mut worst_f_alpha, mut worst_f_r, mut printed_gap) = (0.0f64, 0.0f64, f64::INFINITY);
+    let (mut worst_f_alpha, mut worst_f_r, mut printed_gap) =
+        (Worst::new(), Worst::new(), f64::INFINITY);
     for _ in 0..200 {
         let (speed, alpha, theta) = (
             rng.uniform(1500.0, 2000.0),
@@ -309,7 +311,7 @@ fn longitudinal_reduction() {
             .expect("positive definite");
         let sp = SymmetricSpan::from_morphing(&p, &morph);
         let f_alpha = paper::f_alpha(&p, &sp, theta, u, r, acc[1], aero.mz);
-        worst_f_alpha = worst_f_alpha.max(rel_err(acc[5], f_alpha, 1e-6));
+        worst_f_alpha.record(rel_err(acc[5], f_alpha, 1e-6));
 
         // f_r with the wings held still: the offset terms remain, the
         // morphing ones vanish
@@ -324,9 +326,10 @@ fn longitudinal_reduction() {
         let printed = paper::f_r_as_printed(aero.l, m, speed, p.g, theta - alpha);
         // on the scale of the two terms, L/(M V) and g/V
         let scale = aero.l / (m * speed) + p.g / speed;
-        worst_f_r = worst_f_r.max((f_r - corrected).abs() / scale);
+        worst_f_r.record((f_r - corrected).abs() / scale);
         printed_gap = printed_gap.min((f_r - printed).abs() / scale);
     }
+    let (worst_f_alpha, worst_f_r) = (worst_f_alpha.value(), worst_f_r.value());
     println!(
         "longitudinal reduction: f_α vs generated ṙ {worst_f_alpha:.3e}; f_r generated vs corrected {worst_f_r:.3e}, printed f_r off by at least {printed_gap:.3} (on the scale L/(M V) + g/V)"
     );

@@ -5,6 +5,7 @@
 //! the generated mass matrix equals the hand-derived one, Mᵢⱼ = Σ_{k≥max(i,j)}
 //! m l² cos(qᵢ − qⱼ) for the links, with the cart row from ẋ coupling.
 
+use kanegen_compare::nan_max;
 use kanegen_kernels::nlink_cart_3::{mass_matrix, params, rhs};
 use kanegen_tests::reference::rk4_step;
 
@@ -46,7 +47,7 @@ fn energy_is_conserved_without_push() {
     let mut drift = 0.0f64;
     for _ in 0..100_000 {
         s = rk4_step(f, &s, dt);
-        drift = drift.max((energy(&s) - e0).abs());
+        drift = nan_max(drift, (energy(&s) - e0).abs());
     }
     println!("3-link cart: max energy drift {drift:.3e} J over 10 s (E0 = {e0:.6} J)");
     assert!(drift < 1e-8 * e0.abs().max(1.0), "energy drift {drift}");

@@ -3,6 +3,7 @@
 //! equations of seed 001, Appendix A (`kanegen_tests::reference::rigid_body`),
 //! and against NESC check case 2 (tumbling brick).
 
+use kanegen_compare::{close, nan_max};
 use kanegen_kernels::rigid_body::{params, rhs, udot};
 use kanegen_kernels::KernelError;
 use kanegen_tests::reference::nesc;
@@ -23,10 +24,6 @@ fn kernel_params(b: &RigidBody, g: f64) -> [f64; params::LEN] {
     p[params::IXZ] = b.ixz;
     p[params::G] = g;
     p
-}
-
-fn close(a: f64, b: f64, scale: f64) -> bool {
-    (a - b).abs() <= 1e-12 * scale.max(1.0)
 }
 
 #[test]
@@ -114,7 +111,7 @@ fn agrees_with_newton_euler_at_1000_random_states() {
         let scale = got.iter().chain(&want).fold(0.0f64, |m, x| m.max(x.abs()));
         for k in 0..12 {
             assert!(
-                close(got[k], want[k], scale),
+                close(got[k], want[k], 1e-12, scale.max(1.0)),
                 "case {case}, state derivative {k}: generated {} vs Newton–Euler {}",
                 got[k],
                 want[k]
@@ -171,7 +168,7 @@ fn nesc_case_2_tumbling_brick_body_rates() {
             t += dt;
         }
         for a in 0..3 {
-            max_err = max_err.max((x[9 + a] / deg - cols[a][row]).abs());
+            max_err = nan_max(max_err, (x[9 + a] / deg - cols[a][row]).abs());
         }
     }
     assert!(time.last().copied().unwrap_or(0.0) >= 30.0 - 1e-9);

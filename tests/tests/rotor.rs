@@ -15,6 +15,7 @@
 
 use kanegen::rotor::{self, names, Derivation, Options};
 use kanegen::{Context, Expr, Symbol};
+use kanegen_compare::{nan_max, nan_min};
 use kanegen_tests::reference::blade_sim::{self, Condition, Rotor};
 use kanegen_tests::reference::chen_rotor::{self as paper, Args, Reading};
 use kanegen_tests::reference::TestRng;
@@ -110,8 +111,8 @@ fn compare(
     for _ in 0..n {
         let a = random_args(&mut rng);
         let d = derived(&a);
-        ep = ep.max((d - printed(&a)).abs());
-        ec = ec.max((d - corrected(&a)).abs());
+        ep = nan_max(ep, (d - printed(&a)).abs());
+        ec = nan_max(ec, (d - corrected(&a)).abs());
         scale = scale.max(d.abs());
     }
     (ep / scale, ec / scale)
@@ -161,7 +162,7 @@ fn teetering_equation_is_the_papers_a1() {
         v.insert(names::MBETA, 1.5);
         v.insert(names::TPP[0][0], 0.0); // no precone in (A1)
         let got = eval(&d.ctx, teeter.residual, &v);
-        worst = worst.max((got - paper::a1(&a)).abs());
+        worst = nan_max(worst, (got - paper::a1(&a)).abs());
         scale = scale.max(got.abs());
     }
     println!("(A1): {:.2e}", worst / scale);
@@ -318,8 +319,8 @@ fn torque_against_the_papers_14_through_epsilon_squared() {
         };
         let p = low_order_in_eps(|e| at(e, Reading::Printed));
         let c = low_order_in_eps(|e| at(e, Reading::Corrected));
-        ep = ep.max(p.iter().fold(0.0, |m, x| m.max(x.abs())));
-        ec = ec.max(c.iter().fold(0.0, |m, x| m.max(x.abs())));
+        ep = nan_max(ep, p.iter().fold(0.0, |m, x| nan_max(m, x.abs())));
+        ec = nan_max(ec, c.iter().fold(0.0, |m, x| nan_max(m, x.abs())));
         let mut v = values(&a);
         v.insert(names::EPSILON, 0.0);
         scale = scale.max(eval(&d.ctx, d.loads.values[5], &v).abs());
@@ -397,15 +398,19 @@ fn control_phasing_is_the_papers_17_and_18() {
         for i in 0..2 {
             for j in 0..2 {
                 let g = eval(&d.ctx, cp.g[i][j], &v);
-                worst = worst.max((g - corrected[i][j]).abs() / (1.0 + g.abs()));
+                worst = nan_max(worst, (g - corrected[i][j]).abs() / (1.0 + g.abs()));
             }
         }
-        printed_min = printed_min.min((printed[1][1] - corrected[1][1]).abs());
+        printed_min = nan_min(printed_min, (printed[1][1] - corrected[1][1]).abs());
         let tan = eval(&d.ctx, cp.tan_phi, &v);
-        worst =
-            worst.max((tan - paper::tan_advance(&a, Reading::Corrected)).abs() / (1.0 + tan.abs()));
-        tan_printed_min =
-            tan_printed_min.min((tan - paper::tan_advance(&a, Reading::Printed)).abs());
+        worst = nan_max(
+            worst,
+            (tan - paper::tan_advance(&a, Reading::Corrected)).abs() / (1.0 + tan.abs()),
+        );
+        tan_printed_min = nan_min(
+            tan_printed_min,
+            (tan - paper::tan_advance(&a, Reading::Printed)).abs(),
+        );
     }
     println!("(17), (18): corrected {worst:.2e}");
     assert!(worst < 1e-12);
@@ -639,10 +644,10 @@ fn blade_by_blade_simulation_converges_to_the_tip_path_plane_model() {
             let amax = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             let flap = (0..3)
                 .map(|i| (sim.flapping[i] - a[i]).abs() / amax)
-                .fold(0.0, f64::max);
+                .fold(0.0, nan_max);
             let rel = |i: usize| (sim.loads[i] - l[i]).abs() / l[i].abs();
             let mmax = l[3].abs().max(l[4].abs());
-            let moments = (sim.loads[3] - l[3]).abs().max((sim.loads[4] - l[4]).abs()) / mmax;
+            let moments = nan_max((sim.loads[3] - l[3]).abs(), (sim.loads[4] - l[4]).abs()) / mmax;
             table.push_str(&format!(
                 "{name:<12} μ = {mu:.1}: flapping {flap:.1e}, thrust {:.1e}, hub moments {moments:.1e}; H {:.1e}, Y {:.1e}, Q {:.1e} (higher harmonics {:.1e} rad)\n",
                 rel(0), rel(1), rel(2), rel(5), sim.higher_harmonics
@@ -773,9 +778,7 @@ fn strip_theory_quadrature_decides_the_disputed_load_terms() {
         for (i, &(_, idx, f, aero)) in readings.iter().enumerate() {
             // derived = quadrature at the arguments' ε
             let got = eval(&d.ctx, d.loads.values[idx], &v);
-            worst[i].0 = worst[i]
-                .0
-                .max((got - q0[idx]).abs() / (1e-6 + q0[idx].abs()));
+            worst[i].0 = nan_max(worst[i].0, (got - q0[idx]).abs() / (1e-6 + q0[idx].abs()));
             let scale = q0[idx].abs().max(1e-9);
             for (k, reading) in [Reading::Printed, Reading::Corrected]
                 .into_iter()
@@ -791,11 +794,11 @@ fn strip_theory_quadrature_decides_the_disputed_load_terms() {
                     };
                     quad(eps)[idx] - paper
                 });
-                let m = dev.iter().fold(0.0f64, |m, x| m.max(x.abs())) / scale;
+                let m = dev.iter().fold(0.0f64, |m, x| nan_max(m, x.abs())) / scale;
                 if k == 0 {
-                    worst[i].1 = worst[i].1.max(m);
+                    worst[i].1 = nan_max(worst[i].1, m);
                 } else {
-                    worst[i].2 = worst[i].2.max(m);
+                    worst[i].2 = nan_max(worst[i].2, m);
                 }
             }
         }
@@ -880,9 +883,9 @@ fn helicopter_model_is_newton_euler_with_the_papers_corrected_rotor() {
             let weight = h.get("m") * h.get("g");
             let om2 = h.get("Omega").powi(2);
             for i in 0..3 {
-                worst[0] = worst[0].max(r[i].abs() / weight);
-                worst[1] = worst[1].max(r[3 + i].abs() / (weight * h.get("R")));
-                worst[2] = worst[2].max(r[6 + i].abs() / om2);
+                worst[0] = nan_max(worst[0], r[i].abs() / weight);
+                worst[1] = nan_max(worst[1], r[3 + i].abs() / (weight * h.get("R")));
+                worst[2] = nan_max(worst[2], r[6 + i].abs() / om2);
             }
         }
         println!(

@@ -1,7 +1,8 @@
-//! The seed-002 paper's printed rotor equations (Chen, "A simplified rotor
-//! system mathematical model for piloted flight dynamics simulation", NASA
-//! TM-78575), transcribed by hand from the OCR copy
-//! `../shared/seeds/002_77160e46e724d297.txt`, in nondimensional form:
+//! The seed-002 paper's printed rotor equations (R. T. N. Chen, "A
+//! simplified rotor system mathematical model for piloted flight dynamics
+//! simulation", NASA Technical Memorandum TM-78575, NASA Ames Research
+//! Center, 1979), transcribed by hand from an OCR copy of the report, in
+//! nondimensional form:
 //! rates p̄ = p/Ω, accelerations ṗ̄ = ṗ/Ω², flapping rates ȧ/Ω, ä/Ω².
 //!
 //! Each equation is given as printed ([`Reading::Printed`], with OCR

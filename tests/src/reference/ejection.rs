@@ -3,10 +3,10 @@
 //!
 //! # Source
 //!
-//! Seed paper `001`: Mukherjee & Sinha, "Extreme aircraft maneuver under
-//! sudden lateral CG movement: Modeling and control", Aerospace Science and
-//! Technology (2017), OCR text `../shared/seeds/001_947c13fc34d7c023.txt`
-//! (heavily garbled). §2 derives the equations of motion of an aircraft
+//! Seed paper `001`: B. K. Mukherjee and M. Sinha, "Extreme aircraft
+//! maneuver under sudden lateral CG movement: Modeling and control",
+//! Aerospace Science and Technology, 2017, read in an OCR copy (heavily
+//! garbled). §2 derives the equations of motion of an aircraft
 //! whose body axes stay at a reference point `o` in the plane of symmetry
 //! while mass leaves it at a port `r_e` with a relative velocity `V_R`:
 //! eqs. (16) and (44) (force and moment balance), (45)–(48) (mass-property
@@ -920,6 +920,7 @@ mod tests {
     use super::*;
     use crate::reference::rigid_body::{self, RigidBody};
     use crate::reference::{rk4_step, TestRng};
+    use kanegen_compare::{nan_max, Worst};
 
     fn norm(a: Vec3) -> f64 {
         dot(a, a).sqrt()
@@ -956,11 +957,18 @@ mod tests {
         }
     }
 
+    /// max |aᵢ − bᵢ| / (1 + max |bᵢ|), NaN-propagating (different lengths:
+    /// NaN).
     fn max_rel_diff(a: &[f64], b: &[f64]) -> f64 {
-        let scale = 1.0 + b.iter().fold(0.0_f64, |s, x| s.max(x.abs()));
-        a.iter()
-            .zip(b)
-            .fold(0.0_f64, |s, (x, y)| s.max((x - y).abs() / scale))
+        let scale = 1.0 + b.iter().fold(0.0_f64, |s, x| nan_max(s, x.abs()));
+        let mut worst = Worst::new();
+        for (x, y) in a.iter().zip(b) {
+            worst.record((x - y).abs() / scale);
+        }
+        if a.len() != b.len() {
+            worst.record(f64::NAN);
+        }
+        worst.value()
     }
 
     #[test]
@@ -1113,7 +1121,7 @@ mod tests {
             let g = rng.uniform(0.0, 10.0);
             let a49 = accelerations_eq49(&mp, &s, &port, mdot, f, mo, g);
             let ane = accelerations_newton_euler(&mp, &s, &port, mdot, f, mo, g);
-            worst = worst.max(max_rel_diff(&a49, &ane));
+            worst = nan_max(worst, max_rel_diff(&a49, &ane));
         }
         // the aircraft-scale store case as well
         let case = paper_store_case();
@@ -1125,7 +1133,7 @@ mod tests {
             for mp in [case.before, case.after] {
                 let a49 = accelerations_eq49(&mp, &s, &case.port, -900.0, f, mo, 9.80665);
                 let ane = accelerations_newton_euler(&mp, &s, &case.port, -900.0, f, mo, 9.80665);
-                worst = worst.max(max_rel_diff(&a49, &ane));
+                worst = nan_max(worst, max_rel_diff(&a49, &ane));
             }
         }
         println!("eq. (49) vs Newton–Euler: max relative difference {worst:.2e}");
@@ -1171,7 +1179,7 @@ mod tests {
                 accelerations_eq49(&mp, &s, &port, 0.0, f, mo, g),
                 accelerations_newton_euler(&mp, &s, &port, 0.0, f, mo, g),
             ] {
-                worst = worst.max(max_rel_diff(&a, &expect));
+                worst = nan_max(worst, max_rel_diff(&a, &expect));
             }
         }
         println!("r_cg = 0, ṁ = 0 vs Appendix A rigid body: {worst:.2e}");
@@ -1253,7 +1261,7 @@ mod tests {
         let mut worst: f64 = 0.0;
         for _ in 0..3000 {
             s = rk4_step(f, &s, 1e-3);
-            worst = worst.max((energy(&s) - e0).abs() / e0);
+            worst = nan_max(worst, (energy(&s) - e0).abs() / e0);
         }
         assert!(worst < 1e-10, "{worst:e}");
     }
@@ -1345,9 +1353,9 @@ mod tests {
                 let md = if k < 2000 { mdot } else { 0.0 };
                 x = rk4_step(|y| ejecting_rhs(y, &port, md, use_eq49), &x, dt);
                 let (p, h) = total_momenta(&x);
-                dp = dp.max(norm(sub(p, p0)));
-                dh = dh.max(norm(sub(h, h0)));
-                max_theta = max_theta.max(x[4].abs());
+                dp = nan_max(dp, norm(sub(p, p0)));
+                dh = nan_max(dh, norm(sub(h, h0)));
+                max_theta = nan_max(max_theta, x[4].abs());
             }
             let (mp, s, pe, he) = unpack(&x);
             let (pb, hb) = momenta(&mp, &s);
@@ -1391,7 +1399,7 @@ mod tests {
             let ep = norm(sub(add(p1, ps), p0)) / norm(p0);
             let eh = norm(sub(add(h1, hs), h0)) / norm(h0);
             assert!(ep < 1e-13 && eh < 1e-13, "jump: {ep:e} {eh:e}");
-            at_jump = at_jump.max(ep).max(eh);
+            at_jump = nan_max(nan_max(at_jump, ep), eh);
             // the jump is substantial
             assert!(norm(sub(p1, p0)) > 0.05 * norm(p0));
             // then coast 2 s
@@ -1405,14 +1413,13 @@ mod tests {
                     1e-3,
                 );
                 let (p, h) = momenta(&mp1, &x);
-                max_theta = max_theta.max(x[4].abs());
-                worst = worst
-                    .max(norm(sub(add(p, ps), p0)) / norm(p0))
-                    .max(norm(sub(add(h, hs), h0)) / norm(h0));
+                max_theta = nan_max(max_theta, x[4].abs());
+                worst = nan_max(worst, norm(sub(add(p, ps), p0)) / norm(p0));
+                worst = nan_max(worst, norm(sub(add(h, hs), h0)) / norm(h0));
             }
             assert!(max_theta < 1.4, "θ = {max_theta}");
             assert!(worst < 1e-11, "coast: {worst:e}");
-            after = after.max(worst);
+            after = nan_max(after, worst);
         }
         println!("discrete ejection: relative momentum error at the jump {at_jump:.2e}, coasting {after:.2e}");
     }
@@ -1473,7 +1480,7 @@ mod tests {
                 let lhs: f64 = row.iter().zip(ja).map(|(a, d)| a * d).sum();
                 assert!((lhs - delta_m * rhs[i]).abs() < 1e-10 * (1.0 + (delta_m * rhs[i]).abs()));
             }
-            gap = gap.max(max_rel_diff(&ja, &jb) / (-delta_m / mp.m));
+            gap = nan_max(gap, max_rel_diff(&ja, &jb) / (-delta_m / mp.m));
         }
         // A and B differ by O(μ/m) relative to the jump
         assert!(gap > 0.1, "{gap}");
@@ -1622,7 +1629,7 @@ mod tests {
             let expect = [vd_cg[0], vd_cg[1], vd_cg[2], wd[0], wd[1], wd[2]];
             let sc = shifted_cg_state(&s, mp.cg);
             let got = accelerations_shifted_cg(&mp, &sc, &port, mdot, f, mo, g);
-            worst = worst.max(max_rel_diff(&got, &expect));
+            worst = nan_max(worst, max_rel_diff(&got, &expect));
 
             // the printed reading: right with ṁ = 0 and no force
             let a0 = accelerations_newton_euler(&mp, &s, &port, 0.0, [0.0; 3], mo, g);
@@ -1630,7 +1637,7 @@ mod tests {
             let vd0 = add([a0[0], a0[1], a0[2]], cross(wd0, mp.cg));
             let printed = accelerations_shifted_cg_as_printed(&mp, &sc, [0.0; 3], mo, g);
             let e0 = [vd0[0], vd0[1], vd0[2], wd0[0], wd0[1], wd0[2]];
-            worst = worst.max(max_rel_diff(&printed, &e0));
+            worst = nan_max(worst, max_rel_diff(&printed, &e0));
             // ...and with a force it misses I_cg⁻¹ (r_cg × F) in ω̇
             let full = accelerations_shifted_cg(&mp, &sc, &port, 0.0, f, mo, g);
             let printed = accelerations_shifted_cg_as_printed(&mp, &sc, f, mo, g);

@@ -674,6 +674,7 @@ mod tests {
     use super::*;
     use crate::reference::rigid_body::{self, RigidBody};
     use crate::reference::{rk4_step, TestRng};
+    use kanegen_compare::nan_max;
 
     /// The documented parameters but with `I1 ≠ I3`, so that the segments'
     /// products of inertia in body axes are non-zero and exercised.
@@ -999,7 +1000,7 @@ mod tests {
                     let want = mat_vec(&c, seg[i]);
                     for k in 0..3 {
                         let fd = (v2[i][k] - v0[i][k]) / (2.0 * dt);
-                        worst = worst.max((fd - want[k]).abs());
+                        worst = nan_max(worst, (fd - want[k]).abs());
                     }
                 }
             }
@@ -1035,8 +1036,8 @@ mod tests {
         for _ in 0..5000 {
             s = rk4_step(f, &s, dt);
             let (pl, h) = mom(&s);
-            dp = dp.max(norm(sub(pl, p0)) / norm(p0));
-            dh = dh.max(norm(sub(h, h0)) / norm(h0));
+            dp = nan_max(dp, norm(sub(pl, p0)) / norm(p0));
+            dh = nan_max(dh, norm(sub(h, h0)) / norm(h0));
         }
         println!("momentum drift over 5 s: linear {dp:e}, angular {dh:e} (relative)");
         assert!(dp < 1e-12, "linear momentum drift {dp:e}");

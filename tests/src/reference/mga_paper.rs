@@ -377,6 +377,7 @@ mod tests {
     use super::*;
     use crate::reference::mga::{self, first_moment};
     use crate::reference::TestRng;
+    use kanegen_compare::close;
 
     /// `I1 ≠ I3` to exercise every inertia term (the paper's values have
     /// `I1 = I3`).
@@ -428,8 +429,10 @@ mod tests {
         }
     }
 
-    fn close(a: f64, b: f64, rel: f64) -> bool {
-        (a - b).abs() <= rel * (1.0 + a.abs().max(b.abs()))
+    /// Within `rel` of 1 + the larger magnitude (the kit's comparison: NaN
+    /// and infinities never agree).
+    fn agree(a: f64, b: f64, rel: f64) -> bool {
+        close(a, b, rel, 1.0 + a.abs().max(b.abs()))
     }
 
     /// The equivalent inertias of eq. (13) are the diagonal of the composite
@@ -443,9 +446,9 @@ mod tests {
             let m = symmetric_morphing(&mut rng);
             let sp = SymmetricSpan::from_morphing(&p, &m);
             let j = mga::inertia_about_o1(&p, &m);
-            assert!(close(i_xequ(&p, &sp), j[0][0], 1e-13));
-            assert!(close(i_yequ(&p, &sp), j[1][1], 1e-13));
-            assert!(close(i_zequ(&p, &sp), j[2][2], 1e-13));
+            assert!(agree(i_xequ(&p, &sp), j[0][0], 1e-13));
+            assert!(agree(i_yequ(&p, &sp), j[1][1], 1e-13));
+            assert!(agree(i_zequ(&p, &sp), j[2][2], 1e-13));
             assert!(j[0][1].abs() + j[0][2].abs() + j[1][2].abs() < 1e-10);
         }
     }
@@ -464,9 +467,9 @@ mod tests {
             let aero = random_aero(&mut rng);
             let sp = SymmetricSpan::from_morphing(&p, &m);
             let acc = mga::accelerations(&p, &s, &m, &aero);
-            assert!(close(p_dot(&p, &s, &sp, &aero), acc[3], 1e-11));
-            assert!(close(q_dot(&p, &s, &sp, &aero, acc[2]), acc[4], 1e-11));
-            assert!(close(r_dot(&p, &s, &sp, &aero, acc[1]), acc[5], 1e-11));
+            assert!(agree(p_dot(&p, &s, &sp, &aero), acc[3], 1e-11));
+            assert!(agree(q_dot(&p, &s, &sp, &aero, acc[2]), acc[4], 1e-11));
+            assert!(agree(r_dot(&p, &s, &sp, &aero, acc[1]), acc[5], 1e-11));
             let f = force_residuals(&p, &s, &sp, &aero, &acc);
             let scale = p.total_mass() * (p.g + 2000.0 * 2.0);
             for x in f {
@@ -474,7 +477,7 @@ mod tests {
             }
             let x = solve(&p, &s, &sp, &aero);
             for k in 0..6 {
-                assert!(close(x[k], acc[k], 1e-10), "{k}: {} vs {}", x[k], acc[k]);
+                assert!(agree(x[k], acc[k], 1e-10), "{k}: {} vs {}", x[k], acc[k]);
             }
         }
     }
@@ -508,7 +511,7 @@ mod tests {
             let acc = mga::accelerations(&p, &s, &m, &aero);
             let rd = f_alpha(&p, &sp, s[3], s[6], s[11], acc[1], m_other)
                 + g1(&p, &sp, c_dz, q_dyn, s_ref, l_ref) * delta_z;
-            assert!(close(rd, acc[5], 1e-11), "{rd} vs {}", acc[5]);
+            assert!(agree(rd, acc[5], 1e-11), "{rd} vs {}", acc[5]);
         }
     }
 
@@ -540,7 +543,7 @@ mod tests {
             let sx = first_moment(&p, &m)[0];
             let i_cm = i_zequ(&p, &sp) - sx * sx / p.total_mass();
             let want = c_dz * q_dyn * s_ref * l_ref / i_cm;
-            assert!(close(effectiveness, want, 1e-10));
+            assert!(agree(effectiveness, want, 1e-10));
             let g = g1(&p, &sp, c_dz, q_dyn, s_ref, l_ref);
             println!(
                 "Δ = {d}: S_x = {sx:.3} kg m, I_zequ = {:.2}, I_z about the mass centre = {i_cm:.2} kg m², g_1 / true = {:.6}",
@@ -589,12 +592,12 @@ mod tests {
             let mt = p.total_mass();
             let textbook = r - (aero.l - mt * p.g * gamma.cos()) / (mt * speed);
             assert!(
-                close(alpha_dot, textbook, 1e-12),
+                agree(alpha_dot, textbook, 1e-12),
                 "{alpha_dot} vs {textbook}"
             );
             let printed = f_r_as_printed(aero.l, mt, speed, p.g, gamma) + G2 * r;
             let err = printed - alpha_dot;
-            assert!(close(err, -2.0 * p.g * gamma.cos() / speed, 1e-9), "{err}");
+            assert!(agree(err, -2.0 * p.g * gamma.cos() / speed, 1e-9), "{err}");
         }
     }
 }

@@ -5,8 +5,8 @@
 //! NASA Engineering and Safety Center, "Check-Cases for Verification of
 //! 6-Degree-of-Freedom Flight Vehicle Simulations", NASA TM-2015-218675
 //! (NESC-RP-12-00770), as republished in nasa/simupy-flight `NESC_data/`
-//! (NASA Open Source Agreement 1.3). The files live in
-//! `../shared/data/nesc-check-cases/` (see its `README.md`):
+//! (NASA Open Source Agreement 1.3). The files are committed in
+//! `tests/data/nesc/` (its `README.md` gives their provenance and licence):
 //!
 //! - `Atmos_02_sim_0N.csv`: case 2, the tumbling brick without damping, as
 //!   computed by participating simulation tool `N`; `Atmos_03_sim_0N.csv`:
@@ -87,21 +87,12 @@ pub fn load(path: &Path) -> Result<Table, String> {
     parse(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// The directory holding the NESC check-case files.
-///
-/// If the environment variable `KANEGEN_SHARED` is set, it names the shared
-/// directory and the data are in `$KANEGEN_SHARED/data/nesc-check-cases`;
-/// otherwise the shared directory is taken to be the sibling of the
-/// workspace, `<this crate>/../../shared`.
+/// The directory holding the NESC check-case files, `tests/data/nesc/` of
+/// this repository.
 pub fn data_dir() -> PathBuf {
-    let shared = match std::env::var_os("KANEGEN_SHARED") {
-        Some(s) if !s.is_empty() => PathBuf::from(s),
-        _ => Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("..")
-            .join("..")
-            .join("shared"),
-    };
-    shared.join("data").join("nesc-check-cases")
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("data")
+        .join("nesc")
 }
 
 /// The number in the `initialValue` attribute of the DAVE-ML `variableDef`
@@ -149,6 +140,7 @@ mod tests {
     use super::*;
     use crate::reference::rigid_body::torque_free_omega_dot;
     use crate::reference::rk4_step;
+    use kanegen_compare::nan_max;
 
     const RATES: [&str; 3] = [
         "bodyAngularRateWrtEi_deg_s_Roll",
@@ -241,7 +233,7 @@ mod tests {
         let mut worst: f64 = 0.0;
         for (i, w) in ours.iter().enumerate() {
             for k in 0..3 {
-                worst = worst.max((w[k] - cols[k][i]).abs());
+                worst = nan_max(worst, (w[k] - cols[k][i]).abs());
             }
         }
         worst
