@@ -157,7 +157,7 @@ fn general_model_matches_newton_euler_at_1000_random_states() {
     }
     let (worst_acc, worst_force) = (worst_acc.value(), worst_force.value());
     println!("mga: worst relative error u̇/q̇ {worst_acc:.3e}, actuator forces {worst_force:.3e} over 1000 states");
-    assert!(worst_acc < 1e-10, "u̇ {worst_acc}");
+    assert!(worst_acc < 1e-12, "u̇ {worst_acc}");
     // the forces are small differences of large inertial and weight terms
     // (m a − m g along each slide): one decade more rounding than u̇
     assert!(worst_force < 1e-9, "actuator forces {worst_force}");
@@ -188,7 +188,7 @@ fn symmetric_specialisation_equals_the_general_model_and_the_paper() {
     let (worst_general, worst_paper) = (worst_general.value(), worst_paper.value());
     println!("mga_symmetric: vs general {worst_general:.3e}, vs the paper's eqs. (12)–(13) + force equations {worst_paper:.3e}");
     assert!(worst_general < 1e-12, "vs general {worst_general}");
-    assert!(worst_paper < 1e-9, "vs paper {worst_paper}");
+    assert!(worst_paper < 2e-10, "vs paper {worst_paper}");
 }
 
 #[test]
@@ -265,7 +265,7 @@ fn longitudinal_control_effectiveness() {
     }
     let worst_ratio_gap = worst_ratio_gap.value();
     assert!(
-        worst_ratio_gap < 1e-2,
+        worst_ratio_gap < 5e-3,
         "paper's g₁ differs by {worst_ratio_gap}"
     );
 }

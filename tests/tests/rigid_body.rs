@@ -176,5 +176,5 @@ fn nesc_case_2_tumbling_brick_body_rates() {
         "NESC case 2: max |body-rate error| = {max_err:.3e} deg/s over {} samples",
         time.len()
     );
-    assert!(max_err < 1e-6, "max body-rate error {max_err} deg/s");
+    assert!(max_err < 1e-8, "max body-rate error {max_err} deg/s");
 }

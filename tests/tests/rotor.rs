@@ -245,7 +245,7 @@ fn in_plane_forces_against_the_papers_7_and_8() {
             |a| half_gamma(a) * f(a, Reading::Corrected),
         );
         println!("{name}: printed {printed:.2e}, corrected {corrected:.2e}");
-        assert!(corrected < 1e-12, "{name} corrected differs by {corrected}");
+        assert!(corrected < 1e-14, "{name} corrected differs by {corrected}");
         assert!(printed > 1e-3, "{name} as printed should differ");
     }
 }
@@ -655,6 +655,9 @@ fn blade_by_blade_simulation_converges_to_the_tip_path_plane_model() {
             assert!(flap < 0.01, "{name} μ={mu}: flapping {flap}");
             assert!(rel(0) < 0.01, "{name} μ={mu}: thrust {}", rel(0));
             assert!(moments < 0.01, "{name} μ={mu}: hub moments {moments}");
+            for (i, load) in [(1, "H"), (2, "Y"), (5, "Q")] {
+                assert!(rel(i) < 0.025, "{name} μ={mu}: {load} {}", rel(i));
+            }
             if mu == 0.0 {
                 // constant coefficients: harmonic balance is exact
                 assert!(flap < 1e-8 && moments < 1e-8);
@@ -811,7 +814,7 @@ fn strip_theory_quadrature_decides_the_disputed_load_terms() {
             "{name}: derived differs from the quadrature by {derived}"
         );
         assert!(
-            corrected < 1e-7,
+            corrected < 1e-9,
             "{name}: corrected differs through ε² by {corrected}"
         );
         if i > 0 {
@@ -892,7 +895,7 @@ fn helicopter_model_is_newton_euler_with_the_papers_corrected_rotor() {
             "{name}: forces {:.1e}, moments {:.1e}, flapping {:.1e}",
             worst[0], worst[1], worst[2]
         );
-        assert!(worst.iter().all(|&w| w < 1e-11), "{name}: {worst:?}");
+        assert!(worst.iter().all(|&w| w < 1e-13), "{name}: {worst:?}");
     }
 }
 

@@ -1137,7 +1137,7 @@ mod tests {
             }
         }
         println!("eq. (49) vs Newton–Euler: max relative difference {worst:.2e}");
-        assert!(worst < 1e-12, "{worst:e}");
+        assert!(worst < 1e-13, "{worst:e}");
     }
 
     /// Deliverable 5: with `r_cg = 0` and `ṁ = 0` both forms are the
@@ -1183,7 +1183,7 @@ mod tests {
             }
         }
         println!("r_cg = 0, ṁ = 0 vs Appendix A rigid body: {worst:.2e}");
-        assert!(worst < 1e-12, "{worst:e}");
+        assert!(worst < 1e-14, "{worst:e}");
     }
 
     /// Mass leaving with `V_R = 0` causes no reaction: the accelerations do
@@ -1649,7 +1649,7 @@ mod tests {
             }
         }
         println!("shifted-CG vs transported Newton–Euler: {worst:.2e}");
-        assert!(worst < 1e-12, "{worst:e}");
+        assert!(worst < 1e-13, "{worst:e}");
     }
 
     /// The two formulations integrated side by side through a continuous
