@@ -1,16 +1,20 @@
 //! The Kane's-method free rigid body (`models/src/rigid_body.rs`, generated
 //! into `kanegen_kernels::rigid_body`) against the hand-written Newton–Euler
 //! equations of seed 001, Appendix A (`kanegen_tests::reference::rigid_body`),
-//! and against NESC check case 2 (tumbling brick).
+//! through the comparison kit (`kanegen-compare`) the way a user's test uses
+//! it — inputs named and ordered by the kernel's manifest, and a kernel made
+//! to return NaN in one channel must fail naming that channel and the
+//! state — and against NESC check case 2 (tumbling brick).
 
-use kanegen_compare::{close, nan_max};
+use kanegen_compare::{nan_max, Comparison, Manifest, Space};
 use kanegen_kernels::rigid_body::{params, rhs, udot};
 use kanegen_kernels::KernelError;
+use kanegen_models::workspace_root;
 use kanegen_tests::reference::nesc;
 use kanegen_tests::reference::rigid_body::{
     body_accelerations, dcm_body_from_inertial, euler_rates, gravity_body, RigidBody,
 };
-use kanegen_tests::reference::{rk4_step, TestRng};
+use kanegen_tests::reference::rk4_step;
 
 /// The kernel's parameter array for a body and gravity, by manifest name.
 fn kernel_params(b: &RigidBody, g: f64) -> [f64; params::LEN] {
@@ -26,98 +30,151 @@ fn kernel_params(b: &RigidBody, g: f64) -> [f64; params::LEN] {
     p
 }
 
+/// The groups the comparison samples, in the manifest's order.
+const GROUPS: [&str; 4] = ["q", "u", "params", "inputs"];
+
+fn manifest() -> Manifest {
+    Manifest::load(workspace_root().join("generated/manifests/rigid_body.json"))
+        .expect("the committed manifest")
+}
+
+/// Every sampled input by name: the principal inertias dominate the
+/// products, so the inertia is positive definite everywhere in the space.
+fn space(m: &Manifest) -> Space {
+    Space::from_manifest(m, &GROUPS)
+        .expect("groups of the manifest")
+        .range("x", -1e3, 1e3)
+        .range("y", -1e3, 1e3)
+        .range("z", -1e3, 1e3)
+        .range("phi", -3.0, 3.0)
+        .range("theta", -1.4, 1.4)
+        .range("psi", -3.0, 3.0)
+        .range("u", -50.0, 50.0)
+        .range("v", -50.0, 50.0)
+        .range("w", -50.0, 50.0)
+        .range("p", -3.0, 3.0)
+        .range("q", -3.0, 3.0)
+        .range("r", -3.0, 3.0)
+        .range("m", 0.5, 50.0)
+        .range("Ixx", 2.0, 10.0)
+        .range("Iyy", 2.0, 10.0)
+        .range("Izz", 2.0, 10.0)
+        .range("Ixy", -0.3, 0.3)
+        .range("Iyz", -0.3, 0.3)
+        .range("Ixz", -0.3, 0.3)
+        .range("g", 9.80665, 9.80665)
+        .range("X", -100.0, 100.0)
+        .range("Y", -100.0, 100.0)
+        .range("Z", -100.0, 100.0)
+        .range("L", -10.0, 10.0)
+        .range("M", -10.0, 10.0)
+        .range("N", -10.0, 10.0)
+}
+
+/// The output channels: q̇ then u̇, named after the manifest's states.
+fn channels(m: &Manifest) -> Vec<String> {
+    m.names(&["q", "u"])
+        .expect("states")
+        .into_iter()
+        .map(|n| format!("{n}_dot"))
+        .collect()
+}
+
+/// The generated side: `rhs` with the sample split into its groups.
+fn generated(x: &[f64]) -> Result<[f64; 12], kanegen_kernels::KernelError> {
+    let (q, rest) = x.split_at(6);
+    let (u, rest) = rest.split_at(6);
+    let (p, inputs) = rest.split_at(params::LEN);
+    let arr = |s: &[f64]| -> [f64; 6] { std::array::from_fn(|i| s[i]) };
+    let p: [f64; params::LEN] = std::array::from_fn(|i| p[i]);
+    rhs(0.0, &arr(q), &arr(u), &p, &[], &arr(inputs))
+}
+
+/// The hand-written side: Newton–Euler in body axes, Euler-angle rates and
+/// the body-to-inertial rotation of the velocity.
+fn hand_written(x: &[f64]) -> [f64; 12] {
+    let (q, u, p, f) = (&x[0..6], &x[6..12], &x[12..20], &x[20..26]);
+    let body = RigidBody {
+        m: p[params::M],
+        ixx: p[params::IXX],
+        iyy: p[params::IYY],
+        izz: p[params::IZZ],
+        ixy: p[params::IXY],
+        iyz: p[params::IYZ],
+        ixz: p[params::IXZ],
+    };
+    let (phi, theta, psi) = (q[3], q[4], q[5]);
+    let grav = gravity_body(phi, theta, body.m * p[params::G]);
+    let force = [f[0] + grav[0], f[1] + grav[1], f[2] + grav[2]];
+    let (vdot, wdot) = body_accelerations(
+        &body,
+        [u[0], u[1], u[2]],
+        [u[3], u[4], u[5]],
+        force,
+        [f[3], f[4], f[5]],
+    );
+    let rates = euler_rates(phi, theta, [u[3], u[4], u[5]]);
+    let cbn = dcm_body_from_inertial(phi, theta, psi);
+    let pos: [f64; 3] = std::array::from_fn(|i| (0..3).map(|k| cbn[k][i] * u[k]).sum());
+    [
+        pos[0], pos[1], pos[2], rates[0], rates[1], rates[2], vdot[0], vdot[1], vdot[2], wdot[0],
+        wdot[1], wdot[2],
+    ]
+}
+
 #[test]
 fn agrees_with_newton_euler_at_1000_random_states() {
-    let mut rng = TestRng::new(0x1234_5678_9abc_def1);
-    for case in 0..1000 {
-        // a physically valid inertia: principal moments and a random rotation
-        let (a, b, c) = (
-            rng.uniform(1.0, 5.0),
-            rng.uniform(1.0, 5.0),
-            rng.uniform(1.0, 5.0),
-        );
-        let (ixx, iyy, izz) = (b + c, a + c, a + b);
-        let (ixy, iyz, ixz) = (
-            rng.uniform(-0.3, 0.3),
-            rng.uniform(-0.3, 0.3),
-            rng.uniform(-0.3, 0.3),
-        );
-        let body = RigidBody {
-            m: rng.uniform(0.5, 50.0),
-            ixx,
-            iyy,
-            izz,
-            ixy,
-            iyz,
-            ixz,
-        };
-        let g = 9.80665;
-        let q = [
-            rng.uniform(-1e3, 1e3),
-            rng.uniform(-1e3, 1e3),
-            rng.uniform(-1e3, 1e3),
-            rng.uniform(-3.0, 3.0),
-            rng.uniform(-1.4, 1.4),
-            rng.uniform(-3.0, 3.0),
-        ];
-        let u = [
-            rng.uniform(-50.0, 50.0),
-            rng.uniform(-50.0, 50.0),
-            rng.uniform(-50.0, 50.0),
-            rng.uniform(-3.0, 3.0),
-            rng.uniform(-3.0, 3.0),
-            rng.uniform(-3.0, 3.0),
-        ];
-        let inputs = [
-            rng.uniform(-100.0, 100.0),
-            rng.uniform(-100.0, 100.0),
-            rng.uniform(-100.0, 100.0),
-            rng.uniform(-10.0, 10.0),
-            rng.uniform(-10.0, 10.0),
-            rng.uniform(-10.0, 10.0),
-        ];
-        let p = kernel_params(&body, g);
-        let got = rhs(0.0, &q, &u, &p, &[], &inputs).expect("positive definite inertia");
+    let m = manifest();
+    let report = Comparison::new(space(&m), channels(&m))
+        .seed(0x5eed_c0de)
+        .samples(1000)
+        .run(generated, hand_written)
+        .expect("a well-formed comparison");
+    println!("{report}");
+    assert_eq!(report.failed_evaluations(), 0);
+    report.assert_within(1e-12);
+}
 
-        let (phi, theta, psi) = (q[3], q[4], q[5]);
-        let grav = gravity_body(phi, theta, body.m * g);
-        let force = [
-            inputs[0] + grav[0],
-            inputs[1] + grav[1],
-            inputs[2] + grav[2],
-        ];
-        let moment = [inputs[3], inputs[4], inputs[5]];
-        let (vdot, wdot) =
-            body_accelerations(&body, [u[0], u[1], u[2]], [u[3], u[4], u[5]], force, moment);
-        let rates = euler_rates(phi, theta, [u[3], u[4], u[5]]);
-        let cbn = dcm_body_from_inertial(phi, theta, psi);
-        let pos_rate: Vec<f64> = (0..3)
-            .map(|i| (0..3).map(|k| cbn[k][i] * u[k]).sum())
-            .collect();
-        let want = [
-            pos_rate[0],
-            pos_rate[1],
-            pos_rate[2],
-            rates[0],
-            rates[1],
-            rates[2],
-            vdot[0],
-            vdot[1],
-            vdot[2],
-            wdot[0],
-            wdot[1],
-            wdot[2],
-        ];
-        let scale = got.iter().chain(&want).fold(0.0f64, |m, x| m.max(x.abs()));
-        for k in 0..12 {
-            assert!(
-                close(got[k], want[k], 1e-12, scale.max(1.0)),
-                "case {case}, state derivative {k}: generated {} vs Newton–Euler {}",
-                got[k],
-                want[k]
-            );
-        }
+#[test]
+fn a_nan_in_one_channel_fails_and_is_named_with_its_state() {
+    let m = manifest();
+    // the generated side with its pitch acceleration replaced by NaN above
+    // 30° of roll: the kind of failure `f64::max` reductions let through
+    let broken = |x: &[f64]| {
+        generated(x).map(|mut out| {
+            if x[3] > 0.5 {
+                out[10] = f64::NAN;
+            }
+            out
+        })
+    };
+    let report = Comparison::new(space(&m), channels(&m))
+        .seed(0x5eed_c0de)
+        .samples(200)
+        .run(broken, hand_written)
+        .expect("a well-formed comparison");
+    assert!(!report.is_within(f64::INFINITY));
+    let q_dot = report
+        .channel("q_dot")
+        .expect("channel named from the manifest");
+    assert!(q_dot.worst.value().is_nan());
+    assert!(q_dot.worst.failures() > 0);
+    let state = q_dot.state.as_ref().expect("the failing state");
+    assert!(
+        state[3] > 0.5,
+        "the state reported is one that produced the NaN"
+    );
+    for c in report.channels().iter().filter(|c| c.name != "q_dot") {
+        assert!(c.worst.is_within(1e-12), "{}: {}", c.name, c.worst);
     }
+    let text = std::panic::catch_unwind(|| report.assert_within(1e-12))
+        .expect_err("the assertion fails")
+        .downcast::<String>()
+        .expect("a message");
+    assert!(
+        text.contains("q_dot at sample") && text.contains("phi = "),
+        "{text}"
+    );
 }
 
 #[test]
