@@ -1,21 +1,21 @@
-//! kanegen-derive: the declaration language of kanegen, the function-like
-//! proc-macro [`model!`] (see `docs/declaration-language.md`).
+//! kanegen-derive: the proc-macro door of the kanegen declaration language,
+//! [`model!`] (see `docs/declaration-language.md`). A thin wrapper over the
+//! front end in `kanegen-lang`, which also reads `.kane` files:
 //!
-//! The macro is three passes over `proc_macro2` tokens, so each is testable
-//! outside a proc-macro context: [`parse`] (tokens → [`ast`]), [`check`]
-//! (names, kinds, connectivity, counts, types → [`ir`]) and [`expand`]
-//! (`ir` → the `build` function). Every mistake is a `syn::Error` spanned on
-//! the offending tokens; no input makes the macro panic.
-
-// the syntax tree keeps every keyword token (for spans), not all are read yet
-#[allow(dead_code)]
-mod ast;
-mod check;
-mod expand;
-mod ir;
-mod parse;
+//! - at compile time the macro parses and checks its input with
+//!   `kanegen_lang::check_tokens`; every mistake becomes a `compile_error!`
+//!   spanned on the offending tokens (no input makes the macro panic);
+//! - a declaration that checks expands to a `build()` that hands the
+//!   declaration's text to `kanegen_lang::build_declaration` at run time, so
+//!   the model is built by the front end's one interpreter, the same that
+//!   builds models from files. Nothing of the build logic lives here.
+//!
+//! The crate that invokes the macro depends on `kanegen` and `kanegen-lang`
+//! (with its default `build` feature).
 
 use proc_macro::TokenStream;
+use proc_macro2::Literal;
+use quote::quote;
 
 /// Declares a kanegen model and expands to
 /// `pub fn build() -> Result<::kanegen::model::Model, ::kanegen::Error>`.
@@ -41,7 +41,7 @@ use proc_macro::TokenStream;
 /// }
 /// ```
 ///
-/// The language (statements, expressions, checks and the expansion's phase
+/// The language (statements, expressions, checks and the build's phase
 /// order) is specified in `docs/declaration-language.md`.
 #[proc_macro]
 pub fn model(input: TokenStream) -> TokenStream {
@@ -51,12 +51,50 @@ pub fn model(input: TokenStream) -> TokenStream {
 /// The whole macro over `proc_macro2` tokens: the `build` function, or the
 /// errors as `compile_error!` invocations.
 fn model_tokens(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
+    // the declaration's text: fingerprinted into the manifests, and what
+    // `build()` re-reads at run time
     let declaration = input.to_string();
-    match syn::parse2::<ast::Model>(input).and_then(|m| check::check(&m)) {
-        Ok(model) => expand::expand(&model, &declaration),
+    match kanegen_lang::check_tokens(input) {
+        Ok(model) => expand(&model.name, &declaration),
         Err(e) => e.to_compile_error(),
     }
 }
 
+/// The `build` function of a checked declaration.
+fn expand(name: &str, declaration: &str) -> proc_macro2::TokenStream {
+    let decl = Literal::string(declaration);
+    let doc = Literal::string(&format!(
+        " Derives the model `{name}` (declared with `kanegen_derive::model!`)."
+    ));
+    quote! {
+        #[doc = #doc]
+        pub fn build() -> ::core::result::Result<::kanegen::model::Model, ::kanegen::Error> {
+            ::kanegen_lang::build_declaration(::core::file!(), #decl)
+        }
+    }
+}
+
 #[cfg(test)]
-mod tests;
+mod tests {
+    /// The expansion of a declaration that checks is one `build` function
+    /// handing the declaration's text to the front end; one that does not
+    /// check is its errors.
+    #[test]
+    fn expands_to_build_or_errors() {
+        let ok: proc_macro2::TokenStream = "name m; title \"T\"; inertial N, origin O;"
+            .parse()
+            .unwrap_or_default();
+        let text = ok.to_string();
+        let out = super::model_tokens(ok);
+        let f: syn::ItemFn = syn::parse2(out.clone()).unwrap_or_else(|e| panic!("{e}: {out}"));
+        assert_eq!(f.sig.ident, "build");
+        let s = out.to_string();
+        assert!(s.contains("build_declaration"), "{s}");
+        assert!(s.contains(&format!("{text:?}")), "{s}");
+
+        let bad: proc_macro2::TokenStream = "name m;".parse().unwrap_or_default();
+        let s = super::model_tokens(bad).to_string();
+        assert!(s.contains("compile_error"), "{s}");
+        assert!(!s.contains("build_declaration"), "{s}");
+    }
+}

@@ -1,5 +1,6 @@
-//! Unit tests of the parser, the checks and the expansion over
-//! `proc_macro2` tokens, and a property test that no input makes them panic.
+//! Unit tests of the parser, the checks and the interpreter over
+//! `proc_macro2` tokens and text, and property tests that no input makes
+//! them panic — the derivation included.
 
 use crate::ast::{BinOp, Expr, Item};
 use proc_macro2::{Delimiter, Spacing, TokenStream, TokenTree};
@@ -40,14 +41,12 @@ fn check_str(src: &str) -> Result<crate::ir::Model, String> {
 }
 
 fn check_tokens(ts: TokenStream) -> Result<crate::ir::Model, String> {
-    syn::parse2::<crate::ast::Model>(ts)
-        .and_then(|m| crate::check::check(&m))
-        .map_err(|e| {
-            e.into_iter()
-                .map(|e| e.to_string())
-                .collect::<Vec<_>>()
-                .join(" | ")
-        })
+    crate::check_tokens(ts).map_err(|e| {
+        e.into_iter()
+            .map(|e| e.to_string())
+            .collect::<Vec<_>>()
+            .join(" | ")
+    })
 }
 
 const HEAD: &str = r#"
@@ -88,40 +87,38 @@ fn assert_error(src: &str, needle: &str) {
 }
 
 #[test]
-fn the_model_declarations_check_and_expand() {
+fn the_model_declarations_check_and_build() {
     for (name, text) in MODELS {
         let decl = declaration(text);
         assert!(!decl.is_empty(), "{name}: no model! invocation");
         let m = check_tokens(decl.clone()).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(m.name, *name);
-        let out = crate::model_tokens(decl);
-        let f: syn::ItemFn =
-            syn::parse2(out).unwrap_or_else(|e| panic!("{name}: expansion is not a fn: {e}"));
-        assert_eq!(f.sig.ident, "build");
+        let model = crate::build_declaration("models.rs", &decl.to_string())
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(model.name, *name);
+        assert_eq!(model.source, "models.rs");
     }
 }
 
 #[test]
-fn the_pendulum_expands_in_phase_order() {
-    let out = crate::model_tokens(
-        pendulum("output height \"m\" = dot(position(P), N.y);")
-            .parse()
-            .unwrap_or_default(),
-    )
-    .to_string();
-    let at = |s: &str| {
-        out.find(s)
-            .unwrap_or_else(|| panic!("{s} missing from {out}"))
-    };
-    assert!(at("ctx . var (\"m\")") < at("coordinate (\"q\")"));
-    assert!(at("coordinate (\"q\")") < at("frame_rotate"));
-    assert!(at("frame_rotate") < at("point (\"P\""));
-    assert!(at("particle (\"bob\"") < at("set_qdot"));
-    assert!(at("set_qdot") < at("gravity"));
-    assert!(at("gravity") < at("output (\"height\""));
-    assert!(at("output (\"height\"") < at("into_model"));
-    assert!(out.contains("set_unit (\"height\" , \"m\")"));
-    assert!(out.contains("file ! ()"));
+fn the_pendulum_builds_with_its_declared_units_and_outputs() {
+    let src = pendulum("output height \"m\" = dot(position(P), N.y);");
+    let model = crate::load_str("pendulum.kane", &src).unwrap_or_else(|e| panic!("{e}"));
+    let kernels: Vec<&str> = model.kernels.iter().map(|k| k.name.as_str()).collect();
+    assert!(kernels.contains(&"outputs"), "{kernels:?}");
+    let units: Vec<(String, Option<String>)> = model
+        .groups
+        .iter()
+        .flat_map(|g| g.members.iter().map(|e| (e.name.clone(), e.unit.clone())))
+        .collect();
+    assert!(
+        units.contains(&(String::from("height"), Some(String::from("m")))),
+        "{units:?}"
+    );
+    assert!(
+        units.contains(&(String::from("q"), Some(String::from("rad")))),
+        "{units:?}"
+    );
 }
 
 #[test]
@@ -407,11 +404,12 @@ fn all_declarations() -> Vec<Vec<(String, bool)>> {
     v
 }
 
-/// Runs the whole macro on text; only a panic fails.
-fn run(text: &str) {
-    if let Ok(ts) = text.parse::<TokenStream>() {
-        let _ = crate::model_tokens(ts);
-    }
+/// Runs the whole front end on text, through the file door: lex, parse,
+/// check and, for a declaration that checks, the interpreter and the
+/// derivation (so errors raised while deriving are covered too); only a
+/// panic fails. Returns whether the text built a model.
+fn run(text: &str) -> bool {
+    crate::load_str("fuzz.kane", text).is_ok()
 }
 
 const VOCABULARY: &[&str] = &[

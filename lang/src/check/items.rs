@@ -1,0 +1,730 @@
+//! Pass 2: one function per statement kind, in declaration order — frames,
+//! points, bodies and particles (phase 2), kinematic equations (phase 3),
+//! gravity, loads, constraint forces, ejections, impulses and auxiliary
+//! velocities (phase 4), constraints, dependent speeds and outputs
+//! (phase 5) — each typing its expressions and producing its part of the
+//! checked model.
+
+use super::names::distance;
+use super::names::Declared;
+use super::types::{t_name, T};
+use super::{err_at, error, kind_name, validate, Checker, Kind, Phase};
+use crate::ast::{self, BinOp, Expr, Field, FrameDef, FrameSpec, Item, KinEq, Sp};
+use crate::ir::{Closing, Load, ScalarKind, Step, S, V};
+use proc_macro2::Span;
+use std::collections::HashMap;
+use syn::Ident;
+
+/// What pass 2 builds, and what the later checks count.
+pub(super) struct Statements<'a> {
+    pub(super) steps: Vec<Step>,
+    /// The kinematic equation of each coordinate, and where it is.
+    pub(super) kin: Vec<Option<S>>,
+    pub(super) kin_first: Vec<Option<Span>>,
+    pub(super) loads: Vec<Load>,
+    /// Bodies and particles in declaration order (the mechanics' body
+    /// indices): name → (index, declared about a reference point?).
+    body_index: HashMap<String, (usize, bool)>,
+    pub(super) closing: Vec<Closing>,
+    pub(super) applied_cf: Vec<usize>,
+    pub(super) constraints: Vec<&'a Ident>,
+    pub(super) dependent: Vec<&'a Ident>,
+    pub(super) dependent_kw: Option<&'a Ident>,
+    gravity_seen: bool,
+    frame_k: usize,
+    point_k: usize,
+}
+
+impl<'a> Statements<'a> {
+    pub(super) fn new(coordinates: usize) -> Statements<'a> {
+        Statements {
+            steps: Vec::new(),
+            kin: (0..coordinates).map(|_| None).collect(),
+            kin_first: vec![None; coordinates],
+            loads: Vec::new(),
+            body_index: HashMap::new(),
+            closing: Vec::new(),
+            applied_cf: Vec::new(),
+            constraints: Vec::new(),
+            dependent: Vec::new(),
+            dependent_kw: None,
+            gravity_seen: false,
+            frame_k: 0,
+            point_k: 0,
+        }
+    }
+
+    /// One statement (the declarations of pass 1 are skipped).
+    pub(super) fn item(&mut self, c: &mut Checker, d: &Declared<'_>, i: usize, item: &'a Item) {
+        let early = Phase::Declarations(i);
+        let late = Phase::Late;
+        match item {
+            Item::Frame { kw, name, spec } => self.frame(c, early, kw, name, spec.as_ref()),
+            Item::Point { kw, name, def } => self.point(c, d, early, kw, name, def.as_ref()),
+            Item::Body { name, fields, .. } => self.body(c, early, name, fields),
+            Item::Particle { name, fields, .. } => self.particle(c, early, name, fields),
+            Item::Kinematics(_, eqs) => self.kinematics(c, d, eqs),
+            Item::Gravity(kw, e) => {
+                if self.gravity_seen {
+                    c.push(err_at(kw.span(), "`gravity` is given twice: keep one"));
+                    return;
+                }
+                self.gravity_seen = true;
+                if let Some(v) = c.vector(e, late) {
+                    self.loads.push(Load::Gravity(v));
+                }
+            }
+            Item::Force(_, at, e) => {
+                let p = c.point(at, late);
+                let v = c.vector(e, late);
+                if let (Some(p), Some(v)) = (p, v) {
+                    self.loads.push(Load::Force(p, v));
+                }
+            }
+            Item::Torque(_, on, e) => {
+                let f = c.frame(on, late);
+                let v = c.vector(e, late);
+                if let (Some(f), Some(v)) = (f, v) {
+                    self.loads.push(Load::Torque(f, v));
+                }
+            }
+            Item::ConstraintForce {
+                lambda,
+                at,
+                direction,
+                ..
+            } => self.constraint_force(c, lambda, at, direction),
+            Item::Ejection {
+                body,
+                at,
+                rate,
+                velocity,
+                ..
+            } => self.ejection(c, body, at, rate, velocity),
+            Item::Impulse(_, at, e) => {
+                let p = c.point(at, late);
+                let v = c.vector(e, late);
+                if let (Some(p), Some(v)) = (p, v) {
+                    self.loads.push(Load::Impulse(p, v));
+                }
+            }
+            Item::AuxiliaryVelocity(_, at, e) => {
+                let p = c.point(at, late);
+                c.in_aux_velocity = true;
+                let v = c.vector(e, late);
+                c.in_aux_velocity = false;
+                if let (Some(p), Some(v)) = (p, v) {
+                    self.loads.push(Load::AuxiliaryVelocity(p, v));
+                }
+            }
+            Item::MotionConstraint(kw, l, r) | Item::ConfigurationConstraint(kw, l, r) => {
+                self.constraints.push(kw);
+                let l = c.scalar(l, late);
+                let r = c.scalar(r, late);
+                if let (Some(l), Some(r)) = (l, r) {
+                    let res = match r {
+                        S::Int(0) => l,
+                        r => S::Sub(Box::new(l), Box::new(r)),
+                    };
+                    self.closing
+                        .push(if matches!(item, Item::MotionConstraint(..)) {
+                            Closing::Motion(res)
+                        } else {
+                            Closing::Configuration(res)
+                        });
+                }
+            }
+            Item::DependentSpeeds(kw, ids) => self.dependent_speeds(c, kw, ids),
+            Item::Output(x, e) => {
+                if let Some(v) = c.scalar(e, late) {
+                    self.closing.push(Closing::Output(x.name.to_string(), v));
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn frame(
+        &mut self,
+        c: &mut Checker,
+        early: Phase,
+        kw: &Ident,
+        name: &Ident,
+        spec: Option<&FrameSpec>,
+    ) {
+        self.frame_k += 1;
+        let frame = self.frame_k;
+        let Some(spec) = spec else {
+            c.push(error(
+                Sp::one(kw.span()).to(Sp::one(name.span())),
+                format!(
+                    "frame `{name}` is not connected to the inertial frame {}: give its orientation, \
+                     e.g. `frame {name} = rotate({}, z, q);`",
+                    c.inertial, c.inertial
+                ),
+            ));
+            return;
+        };
+        let n = name.to_string();
+        let parent_id = match &spec.def {
+            FrameDef::Rotate { parent, .. }
+            | FrameDef::Sequence { parent, .. }
+            | FrameDef::Dcm { parent, .. } => parent,
+        };
+        let parent = c.frame(parent_id, early);
+        let omega = match &spec.omega {
+            Some((w, e)) => {
+                if matches!(spec.def, FrameDef::Rotate { .. }) {
+                    c.push(err_at(
+                        *w,
+                        "`rotate` derives its angular velocity from the angle's rate: drop `with \
+                         angular velocity …` (or use `sequence(P, z q) with angular velocity …`)",
+                    ));
+                    None
+                } else {
+                    c.triple(e, early, "the angular velocity's components")
+                }
+            }
+            None => None,
+        };
+        let declared = spec.omega.is_some()
+            && parent.is_some_and(|p| c.frame_declared_rate.get(p).copied().unwrap_or(false));
+        if let Some(slot) = c.frame_declared_rate.get_mut(frame) {
+            *slot = declared;
+        }
+        match &spec.def {
+            FrameDef::Rotate { axis, angle, .. } => {
+                let axis = c.axis(axis);
+                let angle = c.scalar(angle, early);
+                if let (Some(parent), Some(axis), Some(angle)) = (parent, axis, angle) {
+                    self.steps.push(Step::Rotate {
+                        frame,
+                        name: n,
+                        parent,
+                        axis,
+                        angle,
+                    });
+                }
+            }
+            FrameDef::Sequence { steps: st, .. } => {
+                let mut out = Vec::new();
+                let mut ok = true;
+                for (axis, angle) in st {
+                    let a = c.axis(axis);
+                    let s = c.scalar(angle, early);
+                    match (a, s) {
+                        (Some(a), Some(s)) => out.push((a, s)),
+                        _ => ok = false,
+                    }
+                }
+                if let (Some(parent), true) = (parent, ok) {
+                    if spec.omega.is_some() && omega.is_none() {
+                        return;
+                    }
+                    self.steps.push(Step::Sequence {
+                        frame,
+                        name: n,
+                        parent,
+                        steps: out,
+                        omega,
+                    });
+                }
+            }
+            FrameDef::Dcm { matrix, .. } => {
+                let m = match c.infer(matrix, early) {
+                    Some(T::Matrix(m)) => Some(m),
+                    Some(t) => {
+                        c.push(error(
+                            matrix.sp(),
+                            format!(
+                                "a direction-cosine matrix is `[[a, b, c], [d, e, f], [g, h, i]]` \
+                                 (columns: the new basis in the parent's), found {}",
+                                t_name(&t)
+                            ),
+                        ));
+                        None
+                    }
+                    None => None,
+                };
+                if spec.omega.is_none() {
+                    c.push(err_at(
+                        spec.kind.span(),
+                        format!(
+                            "a `dcm` frame needs its angular velocity: add `with angular velocity \
+                             [w1, w2, w3]` (components in `{name}`)"
+                        ),
+                    ));
+                }
+                if let (Some(parent), Some(dcm), Some(omega)) = (parent, m, omega) {
+                    self.steps.push(Step::Dcm {
+                        frame,
+                        name: n,
+                        parent,
+                        dcm,
+                        omega,
+                    });
+                }
+            }
+        }
+    }
+
+    fn point(
+        &mut self,
+        c: &mut Checker,
+        d: &Declared<'_>,
+        early: Phase,
+        kw: &Ident,
+        name: &Ident,
+        def: Option<&ast::PointDef>,
+    ) {
+        self.point_k += 1;
+        let point = self.point_k;
+        let n = name.to_string();
+        match def {
+            None => c.push(error(
+                Sp::one(kw.span()).to(Sp::one(name.span())),
+                format!(
+                    "point `{name}` is not connected to the inertial frame {}: give its position, \
+                     e.g. `point {name} = {} + [x, y, 0] in {};`, or its velocity, `point {name} \
+                     with velocity …;`",
+                    c.inertial,
+                    d.inertial.map_or(String::from("O"), |(_, o)| o.to_string()),
+                    c.inertial
+                ),
+            )),
+            Some(ast::PointDef::Velocity(_, e)) => {
+                if let Some(slot) = c.point_declared_velocity.get_mut(point) {
+                    *slot = true;
+                }
+                if let Some(velocity) = c.vector(e, early) {
+                    self.steps.push(Step::PointVelocity {
+                        point,
+                        name: n,
+                        velocity,
+                    });
+                }
+            }
+            Some(ast::PointDef::Position(e)) => {
+                if let Some((from, offset)) = position(c, early, name, e) {
+                    self.steps.push(Step::Point {
+                        point,
+                        name: n,
+                        from,
+                        offset,
+                    });
+                }
+            }
+        }
+    }
+
+    fn body(&mut self, c: &mut Checker, early: Phase, name: &Ident, fs: &[Field]) {
+        let (f, sugg) = fields(
+            c,
+            "body",
+            &["mass", "centre", "frame", "inertia", "about"],
+            fs,
+        );
+        let about = f
+            .get("about")
+            .and_then(|fd| {
+                c.name_arg_of(
+                    &fd.value,
+                    "a point (the reference point the inertia is about)",
+                )
+            })
+            .and_then(|id| c.point(id, early));
+        let next = self.body_index.len();
+        self.body_index
+            .insert(name.to_string(), (next, f.contains_key("about")));
+        let frame_name = match f.get("frame").map(|fd| &fd.value) {
+            Some(Expr::Name(id)) => id.to_string(),
+            _ => String::from("B"),
+        };
+        let mass = self.mass(c, early, name, &sugg, "body", f.get("mass"));
+        let centre = match f.get("centre") {
+            Some(fd) => c
+                .name_arg_of(&fd.value, "a point")
+                .and_then(|id| c.point(id, early)),
+            None => {
+                missing(
+                    c,
+                    name,
+                    &sugg,
+                    "body",
+                    "centre",
+                    "P` (the mass centre, a point)",
+                );
+                None
+            }
+        };
+        let frame = match f.get("frame") {
+            Some(fd) => c
+                .name_arg_of(&fd.value, "a frame")
+                .and_then(|id| c.frame(id, early)),
+            None => {
+                missing(c, name, &sugg, "body", "frame", "B` (the body-fixed frame)");
+                None
+            }
+        };
+        let inertia = match f.get("inertia") {
+            Some(fd) => match c.infer(&fd.value, early) {
+                Some(T::Dyadic(fr, m)) => Some((Some(fr), m)),
+                Some(T::Matrix(m)) => Some((None, m)),
+                Some(t) => {
+                    c.push(error(
+                        fd.value.sp(),
+                        format!(
+                            "an inertia is a matrix `[[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], [-Ixz, -Iyz, \
+                             Izz]] in B` or `diag(Ixx, Iyy, Izz) in B`, found {}",
+                            t_name(&t)
+                        ),
+                    ));
+                    None
+                }
+                None => None,
+            }
+            .filter(|(_, m)| validate::inertia(c, &fd.value, m)),
+            None => {
+                let example = format!(
+                    "diag(Ixx, Iyy, Izz) in {frame_name}` or `[[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], \
+                     [-Ixz, -Iyz, Izz]] in {frame_name}` (the central inertia, components in a frame's basis)"
+                );
+                missing(c, name, &sugg, "body", "inertia", &example);
+                None
+            }
+        };
+        if let (Some(mass), Some(centre), Some(frame), Some((inf, inertia))) =
+            (mass, centre, frame, inertia)
+        {
+            self.steps.push(Step::Body {
+                name: name.to_string(),
+                mass,
+                centre,
+                frame,
+                inertia,
+                inertia_frame: inf.unwrap_or(frame),
+                about,
+            });
+        }
+    }
+
+    /// A body's or particle's `mass`: a scalar, positive if it is a literal.
+    fn mass(
+        &mut self,
+        c: &mut Checker,
+        early: Phase,
+        name: &Ident,
+        sugg: &[String],
+        what: &str,
+        field: Option<&&Field>,
+    ) -> Option<S> {
+        match field {
+            Some(fd) => c
+                .scalar(&fd.value, early)
+                .filter(|m| validate::mass(c, &fd.value, m)),
+            None => {
+                missing(c, name, sugg, what, "mass", "m`");
+                None
+            }
+        }
+    }
+
+    fn particle(&mut self, c: &mut Checker, early: Phase, name: &Ident, fs: &[Field]) {
+        let (f, sugg) = fields(c, "particle", &["mass", "at"], fs);
+        let mass = self.mass(c, early, name, &sugg, "particle", f.get("mass"));
+        let at = match f.get("at") {
+            Some(fd) => c
+                .name_arg_of(&fd.value, "a point")
+                .and_then(|id| c.point(id, early)),
+            None => {
+                missing(c, name, &sugg, "particle", "at", "P` (a point)");
+                None
+            }
+        };
+        let next = self.body_index.len();
+        self.body_index.insert(name.to_string(), (next, false));
+        if let (Some(mass), Some(at)) = (mass, at) {
+            self.steps.push(Step::Particle {
+                name: name.to_string(),
+                mass,
+                at,
+            });
+        }
+    }
+
+    fn kinematics(&mut self, c: &mut Checker, d: &Declared<'_>, eqs: &[KinEq]) {
+        for eq in eqs {
+            let target = match &eq.lhs {
+                Expr::Call { func, args, .. } if func == "dot" => match args.as_slice() {
+                    [Expr::Name(id)] => Some(id),
+                    _ => None,
+                },
+                _ => None,
+            };
+            let rate = c.scalar(&eq.rhs, Phase::Kinematics);
+            let Some(id) = target else {
+                c.push(error(
+                    eq.lhs.sp(),
+                    "the left-hand side of a kinematic equation is `dot(q)` for a coordinate q",
+                ));
+                continue;
+            };
+            let Some((kind, _)) = c.lookup(id, "a coordinate", false) else {
+                continue;
+            };
+            let Kind::Scalar(ScalarKind::Coordinate, _) = kind else {
+                c.push(err_at(
+                    id.span(),
+                    format!(
+                        "`{id}` is {}, not a coordinate: kinematic equations give `dot(q)` of the \
+                         coordinates (declare it in `coordinates`)",
+                        kind_name(kind)
+                    ),
+                ));
+                continue;
+            };
+            let Some(index) = d.coordinates.iter().position(|x| x.name == *id) else {
+                continue;
+            };
+            if let Some(Some(_)) = self.kin_first.get(index) {
+                c.push(err_at(
+                    id.span(),
+                    format!(
+                        "a second kinematic equation for `{id}`: each coordinate has exactly one"
+                    ),
+                ));
+                continue;
+            }
+            if let Some(slot) = self.kin_first.get_mut(index) {
+                *slot = Some(id.span());
+            }
+            if let (Some(slot), Some(rate)) = (self.kin.get_mut(index), rate) {
+                *slot = Some(rate);
+            }
+        }
+    }
+
+    fn constraint_force(&mut self, c: &mut Checker, lambda: &Ident, at: &Ident, direction: &Expr) {
+        let slot = match c.lookup(lambda, "a constraint force", false) {
+            Some((Kind::Scalar(ScalarKind::ConstraintForce, s), _)) => Some(s),
+            Some((k, _)) => {
+                c.push(err_at(
+                    lambda.span(),
+                    format!(
+                        "`{lambda}` is {}, not a constraint force: declare it with `constraint forces \
+                         {lambda};`",
+                        kind_name(k)
+                    ),
+                ));
+                None
+            }
+            None => None,
+        };
+        let p = c.point(at, Phase::Late);
+        let v = c.vector(direction, Phase::Late);
+        if let Some(s) = slot {
+            self.applied_cf.push(s);
+        }
+        if let (Some(s), Some(p), Some(v)) = (slot, p, v) {
+            self.loads.push(Load::ConstraintForce(s, p, v));
+        }
+    }
+
+    fn ejection(
+        &mut self,
+        c: &mut Checker,
+        body: &Ident,
+        at: &Ident,
+        rate: &Expr,
+        velocity: &Expr,
+    ) {
+        let b = match c.lookup(body, "a body", true) {
+            Some((Kind::Body, _)) => {
+                match self.body_index.get(&body.to_string()) {
+                    Some(&(b, true)) => Some(b),
+                    Some(_) => {
+                        c.push(err_at(
+                        body.span(),
+                        format!(
+                            "mass leaving `{body}` changes its mass properties about a reference point: \
+                             give the body's inertia about that point (`about: O` in `body {body} {{ … }}`)"
+                        ),
+                    ));
+                        None
+                    }
+                    None => {
+                        c.push(err_at(
+                        body.span(),
+                        format!("body `{body}` is declared after its ejection: declare the body first"),
+                    ));
+                        None
+                    }
+                }
+            }
+            Some((k, _)) => {
+                c.push(err_at(
+                    body.span(),
+                    format!(
+                        "`{body}` is {}, not a body: mass can only leave a `body`",
+                        kind_name(k)
+                    ),
+                ));
+                None
+            }
+            None => None,
+        };
+        let p = c.point(at, Phase::Late);
+        let r = c.scalar(rate, Phase::Late);
+        let v = c.vector(velocity, Phase::Late);
+        if let (Some(b), Some(p), Some(r), Some(v)) = (b, p, r, v) {
+            self.loads.push(Load::Ejection(b, p, r, v));
+        }
+    }
+
+    fn dependent_speeds(&mut self, c: &mut Checker, kw: &'a Ident, ids: &'a [Ident]) {
+        self.dependent_kw.get_or_insert(kw);
+        let mut slots = Vec::new();
+        for id in ids {
+            if self.dependent.contains(&id) {
+                c.push(err_at(
+                    id.span(),
+                    format!("`{id}` is already a dependent speed"),
+                ));
+                continue;
+            }
+            self.dependent.push(id);
+            match c.lookup(id, "a speed", false) {
+                Some((Kind::Scalar(ScalarKind::Speed, s), _)) => slots.push(s),
+                Some((k, _)) => c.push(err_at(
+                    id.span(),
+                    format!(
+                        "`{id}` is {}, not a speed: the dependent speeds are chosen among the \
+                         generalized speeds",
+                        kind_name(k)
+                    ),
+                )),
+                None => {}
+            }
+        }
+        self.closing.push(Closing::Dependent(slots));
+    }
+}
+
+/// A point's position `Q ± offset ± …`: the left spine of `+`/`-` is a
+/// point, then offsets; (the point it starts from, the summed offset).
+fn position(c: &mut Checker, early: Phase, name: &Ident, e: &Expr) -> Option<(usize, V)> {
+    let mut terms: Vec<(BinOp, &Expr)> = Vec::new();
+    let mut cur = e;
+    while let Expr::Binary {
+        op: op @ (BinOp::Add | BinOp::Sub),
+        l,
+        r,
+        ..
+    } = cur
+    {
+        terms.push((*op, r));
+        cur = l;
+    }
+    let base = match cur {
+        Expr::Name(id)
+            if !c.names.contains_key(&(false, id.to_string()))
+                || c.names.contains_key(&(true, id.to_string())) =>
+        {
+            c.point(id, early)
+        }
+        _ => {
+            c.push(error(
+                cur.sp(),
+                format!(
+                    "a point's position starts from an earlier point: `point {name} = Q + \
+                     offset;` with Q a point"
+                ),
+            ));
+            None
+        }
+    };
+    let mut offset: Option<V> = Some(V::Zero);
+    let mut first = true;
+    for (op, t) in terms.into_iter().rev() {
+        let v = c.vector(t, early);
+        offset = match (offset, v) {
+            (Some(acc), Some(v)) => Some(match (first, op) {
+                (true, BinOp::Sub) => V::Neg(Box::new(v)),
+                (true, _) => v,
+                (false, BinOp::Sub) => V::Sub(Box::new(acc), Box::new(v)),
+                (false, _) => V::Add(Box::new(acc), Box::new(v)),
+            }),
+            _ => None,
+        };
+        first = false;
+    }
+    Some((base?, offset?))
+}
+
+/// A body's or particle's fields by name, with errors for unknown and
+/// repeated ones; also the known fields suggested for misspelt ones (not
+/// reported missing again).
+fn fields<'a>(
+    c: &mut Checker,
+    what: &str,
+    known: &[&str],
+    fs: &'a [Field],
+) -> (HashMap<String, &'a Field>, Vec<String>) {
+    let mut out: HashMap<String, &Field> = HashMap::new();
+    let mut suggested = Vec::new();
+    let list = known
+        .iter()
+        .map(|k| format!("`{k}`"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    for f in fs {
+        let n = f.name.to_string();
+        if !known.contains(&n.as_str()) {
+            let close = known.iter().find(|k| distance(&n, k) <= 2);
+            if let Some(k) = close {
+                suggested.push(k.to_string());
+            }
+            let hint = close.map_or(String::new(), |k| format!(" (did you mean `{k}`?)"));
+            c.push(err_at(
+                f.name.span(),
+                format!("unknown field `{n}` of a {what}{hint}: the fields are {list}"),
+            ));
+        } else if let std::collections::hash_map::Entry::Vacant(slot) = out.entry(n.clone()) {
+            slot.insert(f);
+        } else {
+            c.push(err_at(f.name.span(), format!("field `{n}` is given twice")));
+        }
+    }
+    (out, suggested)
+}
+
+/// `example` ends where its code ends; a note may follow in the text.
+fn missing(
+    c: &mut Checker,
+    name: &Ident,
+    suggested: &[String],
+    what: &str,
+    field: &str,
+    example: &str,
+) {
+    if suggested.iter().any(|s| s == field) {
+        return; // reported as a misspelling
+    }
+    c.push(err_at(
+        name.span(),
+        format!("{what} `{name}` has no `{field}`: add `{field}: {example}"),
+    ));
+}
+
+impl Checker {
+    /// A field whose value is a name (`centre: G`).
+    fn name_arg_of<'e>(&mut self, e: &'e Expr, what: &str) -> Option<&'e Ident> {
+        match e {
+            Expr::Name(id) => Some(id),
+            _ => {
+                self.push(error(e.sp(), format!("expected the name of {what}")));
+                None
+            }
+        }
+    }
+}

@@ -1,0 +1,251 @@
+//! The checks: resolves every name of a parsed declaration, types every
+//! expression (scalar or vector), checks connectivity (frames and points
+//! reach the inertial frame, in declaration order), counts (speeds against
+//! coordinates, dependent speeds against constraints, one kinematic equation
+//! per coordinate), use (every constraint force and auxiliary speed
+//! applied) and the literal values (masses, inertias, the kinematic map),
+//! and produces the [`ir::Model`] the interpreter builds.
+//!
+//! Split by what each part does (the layout of serde_derive's internals):
+//! [`names`] (pass 1: every declaration; lookups), [`types`] (expressions),
+//! [`items`] (pass 2: one function per statement kind), [`uses`] (the
+//! counts and uses that need every statement) and [`validate`] (literal
+//! values and the structure of the kinematic map). [`check`] runs them in
+//! that order.
+//!
+//! Errors are collected rather than stopping at the first, and combined into
+//! one `syn::Error`; each is spanned on the offending tokens and says what to
+//! do.
+
+mod items;
+mod names;
+mod types;
+mod uses;
+mod validate;
+
+use crate::ast::{self, Expr, Item, Sp};
+use crate::ir::{self, Scalar, ScalarKind};
+use proc_macro2::{Span, TokenStream, TokenTree};
+use std::collections::HashMap;
+
+/// A `syn::Error` underlining the tokens from `sp.lo` to `sp.hi`.
+pub fn error(sp: Sp, msg: impl std::fmt::Display) -> syn::Error {
+    let mut ts = TokenStream::new();
+    ts.extend([
+        TokenTree::Ident(proc_macro2::Ident::new("lo", sp.lo)),
+        TokenTree::Ident(proc_macro2::Ident::new("hi", sp.hi)),
+    ]);
+    syn::Error::new_spanned(ts, msg)
+}
+
+fn err_at(span: Span, msg: impl std::fmt::Display) -> syn::Error {
+    syn::Error::new(span, msg)
+}
+
+/// What a name is.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Kind {
+    Frame(usize),
+    Point(usize),
+    Scalar(ScalarKind, usize),
+    /// `r_dot`, `r_ddot` of a specified function `r`: (slot, 1 or 2).
+    SpecifiedRate(usize, u8),
+    /// The derivative of a speed (an unknown of the equations).
+    SpeedRate,
+    Body,
+    Particle,
+    Output,
+    /// A `let` definition: (slot in `Checker::lets`).
+    Let(usize),
+}
+
+fn kind_name(k: Kind) -> &'static str {
+    match k {
+        Kind::Frame(_) => "a frame",
+        Kind::Point(_) => "a point",
+        Kind::Scalar(ScalarKind::Parameter, _) => "a parameter",
+        Kind::Scalar(ScalarKind::Input, _) => "an input",
+        Kind::Scalar(ScalarKind::Coordinate, _) => "a coordinate",
+        Kind::Scalar(ScalarKind::Speed, _) => "a speed",
+        Kind::Scalar(ScalarKind::Specified, _) => "a specified function",
+        Kind::Scalar(ScalarKind::AuxiliarySpeed, _) => "an auxiliary speed",
+        Kind::Scalar(ScalarKind::ConstraintForce, _) => "a constraint force",
+        Kind::SpecifiedRate(_, 1) => "the rate of a specified function",
+        Kind::SpecifiedRate(..) => "the acceleration of a specified function",
+        Kind::SpeedRate => "the derivative of a speed",
+        Kind::Body => "a body",
+        Kind::Particle => "a particle",
+        Kind::Output => "an output",
+        Kind::Let(_) => "a `let` definition",
+    }
+}
+
+/// Whether a kind lives in the geometry namespace (frames, points, bodies,
+/// particles) rather than the scalar one.
+fn geometric(k: Kind) -> bool {
+    matches!(
+        k,
+        Kind::Frame(_) | Kind::Point(_) | Kind::Body | Kind::Particle
+    )
+}
+
+struct Entry {
+    kind: Kind,
+    /// Where it is declared.
+    span: Span,
+    /// The statement that declares it.
+    item: usize,
+}
+
+/// Where an expression is: what it may refer to.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Phase {
+    /// Frames, points and bodies (phase 2): frames and points must be
+    /// declared earlier, and only declared velocities are available.
+    Declarations(usize),
+    /// Kinematic equations (phase 3): only declared velocities.
+    Kinematics,
+    /// Loads, constraints, outputs: everything.
+    Late,
+}
+
+struct Checker {
+    /// (geometry namespace?, name) → its declaration.
+    names: HashMap<(bool, String), Entry>,
+    errors: Vec<syn::Error>,
+    scalars: Vec<Scalar>,
+    frames: usize,
+    points: usize,
+    /// Frames whose angular velocity is declared all the way to N.
+    frame_declared_rate: Vec<bool>,
+    /// Points whose velocity is declared.
+    point_declared_velocity: Vec<bool>,
+    /// Auxiliary speeds used in an `auxiliary velocity`, by slot.
+    aux_used: Vec<usize>,
+    in_aux_velocity: bool,
+    inertial: String,
+    /// `let` definitions (inlined where they are named) and whether each is used.
+    lets: Vec<(Expr, bool)>,
+    /// The definitions being expanded (to reject one that names itself).
+    let_stack: Vec<usize>,
+    /// Baked parameter values by slot (literal values for the validation).
+    baked: HashMap<usize, f64>,
+}
+
+/// The first token of a statement.
+pub(super) fn keyword(item: &Item) -> Span {
+    match item {
+        Item::Name(k, _)
+        | Item::Title(k, _)
+        | Item::Inertial { kw: k, .. }
+        | Item::Parameter(k, _)
+        | Item::Input(k, _)
+        | Item::Coordinates(k, _)
+        | Item::Speeds(k, _)
+        | Item::Specified(k, _)
+        | Item::AuxiliarySpeeds(k, _)
+        | Item::ConstraintForces(k, _)
+        | Item::Frame { kw: k, .. }
+        | Item::Point { kw: k, .. }
+        | Item::Body { kw: k, .. }
+        | Item::Particle { kw: k, .. }
+        | Item::Kinematics(k, _)
+        | Item::Gravity(k, _)
+        | Item::Force(k, _, _)
+        | Item::Torque(k, _, _)
+        | Item::ConstraintForce { kw: k, .. }
+        | Item::MotionConstraint(k, _, _)
+        | Item::ConfigurationConstraint(k, _, _)
+        | Item::DependentSpeeds(k, _)
+        | Item::AuxiliaryVelocity(k, _, _)
+        | Item::Ejection { kw: k, .. }
+        | Item::Impulse(k, _, _)
+        | Item::Let(k, _, _) => k.span(),
+        Item::Output(d, _) => d.name.span(),
+    }
+}
+
+impl Checker {
+    fn new() -> Checker {
+        Checker {
+            names: HashMap::new(),
+            errors: Vec::new(),
+            scalars: Vec::new(),
+            frames: 1,
+            points: 1,
+            frame_declared_rate: vec![true],
+            point_declared_velocity: vec![true],
+            aux_used: Vec::new(),
+            in_aux_velocity: false,
+            inertial: String::from("N"),
+            lets: Vec::new(),
+            let_stack: Vec::new(),
+            baked: HashMap::new(),
+        }
+    }
+
+    /// Whether a scalar slot is a generalized speed.
+    fn is_speed(&self, slot: usize) -> bool {
+        self.scalars
+            .iter()
+            .any(|s| s.slot == slot && s.kind == ScalarKind::Speed)
+    }
+
+    fn push(&mut self, e: syn::Error) {
+        self.errors.push(e);
+    }
+}
+
+/// Checks a parsed declaration and resolves it into the model the
+/// interpreter builds.
+pub fn check(model: &ast::Model) -> Result<ir::Model, syn::Error> {
+    let mut c = Checker::new();
+    let decl = names::declare_all(&mut c, model);
+    uses::speed_count(&mut c, &decl);
+    let mut st = items::Statements::new(decl.coordinates.len());
+    for (i, item) in model.items.iter().enumerate() {
+        st.item(&mut c, &decl, i, item);
+    }
+    uses::every_statement(&mut c, &decl, &st, model);
+    validate::kinematic_map(&mut c, &decl, &st);
+
+    let required =
+        "a declaration starts with `name <module>;`, `title \"…\";` and `inertial N, origin O;`";
+    let mut errors = std::mem::take(&mut c.errors).into_iter();
+    if let Some(mut first) = errors.next() {
+        for e in errors {
+            first.combine(e);
+        }
+        return Err(first);
+    }
+    let (Some(name), Some(title), Some((frame, origin))) = (decl.name, decl.title, decl.inertial)
+    else {
+        return Err(err_at(Span::call_site(), required));
+    };
+    let mut kinematics = Vec::new();
+    for (i, k) in st.kin.into_iter().enumerate() {
+        match k {
+            Some(s) => kinematics.push((i, s)),
+            None => {
+                return Err(err_at(
+                    Span::call_site(),
+                    "internal: a kinematic equation is missing",
+                ))
+            }
+        }
+    }
+    Ok(ir::Model {
+        name: name.to_string(),
+        title: title.value(),
+        inertial: frame.to_string(),
+        origin: origin.to_string(),
+        scalars: c.scalars,
+        output_units: decl.output_units,
+        params: decl.params,
+        inputs: decl.inputs,
+        steps: st.steps,
+        kinematics,
+        loads: st.loads,
+        closing: st.closing,
+    })
+}

@@ -1,0 +1,150 @@
+//! The counts and uses that need every statement: one speed per
+//! coordinate, one kinematic equation per coordinate, one dependent speed
+//! per constraint, every constraint force applied, every auxiliary speed
+//! and `let` used, and the required singletons.
+
+use super::items::Statements;
+use super::names::Declared;
+use super::{err_at, keyword, Checker, Kind};
+use crate::ast::{self, Item};
+use proc_macro2::Span;
+use syn::Ident;
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
+    }
+}
+
+/// Speeds against coordinates.
+pub(super) fn speed_count(c: &mut Checker, d: &Declared<'_>) {
+    let (coordinates, speeds) = (&d.coordinates, &d.speeds);
+    if speeds.len() == coordinates.len() {
+        return;
+    }
+    let msg = format!(
+        "{} coordinate{} but {} speed{}: declare one generalized speed per coordinate",
+        coordinates.len(),
+        plural(coordinates.len()),
+        speeds.len(),
+        plural(speeds.len()),
+    );
+    let span = if let Some(extra) = speeds.get(coordinates.len()) {
+        Some(extra.name.span())
+    } else if let Some(last) = speeds.last() {
+        Some(last.name.span())
+    } else {
+        d.coordinates_kw.map(Ident::span)
+    };
+    c.push(err_at(span.unwrap_or_else(Span::call_site), msg));
+}
+
+/// Everything checked once every statement has been seen.
+pub(super) fn every_statement(
+    c: &mut Checker,
+    d: &Declared<'_>,
+    st: &Statements<'_>,
+    model: &ast::Model,
+) {
+    for (x, k) in d.coordinates.iter().zip(&st.kin_first) {
+        if k.is_none() {
+            c.push(err_at(
+                x.name.span(),
+                format!(
+                    "coordinate `{}` has no kinematic equation: add `dot({}) = …;` to `kinematics {{ … }}`",
+                    x.name, x.name
+                ),
+            ));
+        }
+    }
+    dependent_count(c, st);
+    for (x, s) in &d.cforces {
+        if !st.applied_cf.contains(s) {
+            c.push(err_at(
+                x.name.span(),
+                format!(
+                    "constraint force `{}` is declared but never applied: add `constraint force {} on P: \
+                     direction;`",
+                    x.name, x.name
+                ),
+            ));
+        }
+    }
+    for (x, s) in &d.aux {
+        if !c.aux_used.contains(s) {
+            c.push(err_at(
+                x.name.span(),
+                format!(
+                    "auxiliary speed `{}` is declared but never used: add `auxiliary velocity P += {} * \
+                     direction;`",
+                    x.name, x.name
+                ),
+            ));
+        }
+    }
+    for item in &model.items {
+        if let Item::Let(_, n, _) = item {
+            let used = c
+                .names
+                .get(&(false, n.to_string()))
+                .and_then(|e| match e.kind {
+                    Kind::Let(slot) => c.lets.get(slot).map(|l| l.1),
+                    _ => None,
+                })
+                .unwrap_or(true);
+            if !used {
+                c.push(err_at(
+                    n.span(),
+                    format!("`{n}` is defined but never used: use it in an expression or remove the `let`"),
+                ));
+            }
+        }
+    }
+    let required =
+        "a declaration starts with `name <module>;`, `title \"…\";` and `inertial N, origin O;`";
+    // no token is missing: point at the first statement
+    let anchor = model.items.first().map_or_else(Span::call_site, keyword);
+    if d.name.is_none() {
+        c.push(err_at(anchor, format!("missing `name`: {required}")));
+    }
+    if d.title.is_none() {
+        c.push(err_at(anchor, format!("missing `title`: {required}")));
+    }
+    if d.inertial.is_none() {
+        c.push(err_at(anchor, format!("missing `inertial`: {required}")));
+    }
+}
+
+/// Dependent speeds against motion and configuration constraints.
+fn dependent_count(c: &mut Checker, st: &Statements<'_>) {
+    let (dependent, constraints) = (&st.dependent, &st.constraints);
+    if dependent.len() == constraints.len() {
+        return;
+    }
+    let msg = format!(
+        "{} dependent speed{} for {} constraint{}: name one dependent speed per motion or \
+         configuration constraint",
+        dependent.len(),
+        plural(dependent.len()),
+        constraints.len(),
+        plural(constraints.len()),
+    );
+    let span = match (
+        dependent.get(constraints.len()),
+        st.dependent_kw,
+        constraints.first(),
+    ) {
+        (Some(extra), _, _) => extra.span(),
+        (None, Some(kw), _) => kw.span(),
+        (None, None, Some(first)) => first.span(),
+        (None, None, None) => Span::call_site(),
+    };
+    let msg = if dependent.is_empty() {
+        format!("{msg} (add `dependent speeds …;`)")
+    } else {
+        msg
+    };
+    c.push(err_at(span, msg));
+}

@@ -1,0 +1,468 @@
+//! The interpreter: walks a checked [`ir::Model`] and calls
+//! `kanegen::mechanics::System` in the phase order of the specification
+//! (declarations, frames/points/bodies, kinematics, loads, constraints and
+//! outputs, `into_model`), producing the derived `kanegen::model::Model`.
+//!
+//! The calls, their arguments and their order are those the macro's former
+//! code generation printed (operands left to right, each before the call
+//! that combines them), so the expression arena — and so every derived
+//! expression and generated kernel — is the same whichever door a
+//! declaration comes through.
+
+use crate::ir::{self, Axis, Closing, Func, Load, ScalarKind, Step, S, V};
+use kanegen::mechanics::{self, FrameId, PointId, System, Vector};
+use kanegen::Expr;
+
+/// The locals of a build: the system and what each index of the checked
+/// model names (scalar slots, frames, points).
+struct Interp {
+    s: System,
+    model: String,
+    vars: Vec<Option<Expr>>,
+    frames: Vec<Option<FrameId>>,
+    points: Vec<Option<PointId>>,
+}
+
+type R<T> = Result<T, kanegen::Error>;
+
+fn axis(a: Axis) -> mechanics::Axis {
+    match a {
+        Axis::X => mechanics::Axis::X,
+        Axis::Y => mechanics::Axis::Y,
+        Axis::Z => mechanics::Axis::Z,
+    }
+}
+
+fn set<T: Copy>(v: &mut Vec<Option<T>>, i: usize, x: T) {
+    if v.len() <= i {
+        v.resize(i + 1, None);
+    }
+    if let Some(slot) = v.get_mut(i) {
+        *slot = Some(x);
+    }
+}
+
+impl Interp {
+    /// An inconsistency of the checked model (a bug of the checks, never a
+    /// user's mistake): an error, not a panic.
+    fn internal(&self, what: &str) -> kanegen::Error {
+        kanegen::Error::Model {
+            model: self.model.clone(),
+            message: format!("internal: {what} of the checked declaration is undefined"),
+        }
+    }
+
+    fn var(&self, slot: usize) -> R<Expr> {
+        self.vars
+            .get(slot)
+            .copied()
+            .flatten()
+            .ok_or_else(|| self.internal("a scalar"))
+    }
+
+    fn frame(&self, i: usize) -> R<FrameId> {
+        self.frames
+            .get(i)
+            .copied()
+            .flatten()
+            .ok_or_else(|| self.internal("a frame"))
+    }
+
+    fn point(&self, i: usize) -> R<PointId> {
+        self.points
+            .get(i)
+            .copied()
+            .flatten()
+            .ok_or_else(|| self.internal("a point"))
+    }
+
+    fn bin(&mut self, a: &S, b: &S, f: fn(&mut kanegen::Context, Expr, Expr) -> Expr) -> R<Expr> {
+        let a = self.scalar(a)?;
+        let b = self.scalar(b)?;
+        Ok(f(&mut self.s.ctx, a, b))
+    }
+
+    fn scalar(&mut self, e: &S) -> R<Expr> {
+        Ok(match e {
+            S::Int(v) => self.s.ctx.int(*v),
+            // the parser rejects non-finite literals; stay total anyway
+            S::Float(v) => self.s.ctx.float(if v.is_finite() { *v } else { f64::NAN }),
+            S::Var(slot) => self.var(*slot)?,
+            S::Pi => self.s.ctx.pi(),
+            S::Time => {
+                let t = self.s.t;
+                self.s.ctx.sym(t)
+            }
+            S::Neg(a) => {
+                let a = self.scalar(a)?;
+                self.s.ctx.neg(a)
+            }
+            S::Add(a, b) => self.bin(a, b, kanegen::Context::add)?,
+            S::Sub(a, b) => self.bin(a, b, kanegen::Context::sub)?,
+            S::Mul(a, b) => self.bin(a, b, kanegen::Context::mul)?,
+            S::Div(a, b) => self.bin(a, b, kanegen::Context::div)?,
+            S::Pow(a, b) => self.bin(a, b, kanegen::Context::pow)?,
+            S::Atan2(a, b) => self.bin(a, b, kanegen::Context::atan2)?,
+            S::Powi(a, k) => {
+                let a = self.scalar(a)?;
+                self.s.ctx.powi(a, *k)
+            }
+            S::Call(f, a) => {
+                let a = self.scalar(a)?;
+                let c = &mut self.s.ctx;
+                match f {
+                    Func::Sin => c.sin(a),
+                    Func::Cos => c.cos(a),
+                    Func::Tan => c.tan(a),
+                    Func::Atan => c.atan(a),
+                    Func::Exp => c.exp(a),
+                    Func::Ln => c.ln(a),
+                    Func::Sqrt => c.sqrt(a),
+                    Func::Abs => c.abs(a),
+                    Func::Sign => c.sign(a),
+                }
+            }
+            S::Dot(a, b) => {
+                let a = self.vector(a)?;
+                let b = self.vector(b)?;
+                self.s.dot(&a, &b)
+            }
+        })
+    }
+
+    fn triple(&mut self, c: &[S; 3]) -> R<[Expr; 3]> {
+        let [a, b, cc] = c;
+        let a = self.scalar(a)?;
+        let b = self.scalar(b)?;
+        let cc = self.scalar(cc)?;
+        Ok([a, b, cc])
+    }
+
+    fn matrix(&mut self, m: &[[S; 3]; 3]) -> R<[[Expr; 3]; 3]> {
+        let [r0, r1, r2] = m;
+        let r0 = self.triple(r0)?;
+        let r1 = self.triple(r1)?;
+        let r2 = self.triple(r2)?;
+        Ok([r0, r1, r2])
+    }
+
+    fn vbin(&mut self, a: &V, b: &V, f: fn(&mut System, &Vector, &Vector) -> Vector) -> R<Vector> {
+        let a = self.vector(a)?;
+        let b = self.vector(b)?;
+        Ok(f(&mut self.s, &a, &b))
+    }
+
+    fn vector(&mut self, e: &V) -> R<Vector> {
+        Ok(match e {
+            V::Components(f, c) => {
+                let f = self.frame(*f)?;
+                let c = self.triple(c)?;
+                self.s.vector(f, c)
+            }
+            V::Unit(f, a) => {
+                let f = self.frame(*f)?;
+                self.s.unit(f, axis(*a))
+            }
+            V::Velocity(p) => {
+                let p = self.point(*p)?;
+                self.s.velocity(p)
+            }
+            V::AngularVelocity(f) => {
+                let f = self.frame(*f)?;
+                self.s.angular_velocity(f)
+            }
+            V::Position(p) => {
+                let p = self.point(*p)?;
+                self.s.position(p)
+            }
+            V::Zero => {
+                let z = self.s.ctx.zero();
+                let n = self.s.inertial();
+                self.s.vector(n, [z, z, z])
+            }
+            V::Cross(a, b) => self.vbin(a, b, System::cross)?,
+            V::Add(a, b) => self.vbin(a, b, System::vadd)?,
+            V::Sub(a, b) => self.vbin(a, b, System::vsub)?,
+            V::Neg(a) => {
+                let a = self.vector(a)?;
+                self.s.vneg(&a)
+            }
+            V::Scale(k, a) => {
+                let k = self.scalar(k)?;
+                let a = self.vector(a)?;
+                self.s.scale(&a, k)
+            }
+        })
+    }
+
+    /// Phase 1: parameters and inputs, then the other scalars in
+    /// declaration order.
+    fn declarations(&mut self, m: &ir::Model) {
+        let order = [ScalarKind::Parameter, ScalarKind::Input];
+        let firsts = m.scalars.iter().filter(|x| order.contains(&x.kind));
+        let rest = m.scalars.iter().filter(|x| !order.contains(&x.kind));
+        for sc in firsts.chain(rest) {
+            let name = sc.name.as_str();
+            match sc.kind {
+                ScalarKind::Parameter | ScalarKind::Input => {
+                    let v = self.s.ctx.var(name);
+                    set(&mut self.vars, sc.slot, v);
+                }
+                ScalarKind::Coordinate => {
+                    let v = self.s.coordinate(name);
+                    set(&mut self.vars, sc.slot, v);
+                }
+                ScalarKind::Speed => {
+                    let v = self.s.speed(name);
+                    set(&mut self.vars, sc.slot, v);
+                }
+                ScalarKind::AuxiliarySpeed => {
+                    let v = self.s.auxiliary_speed(name);
+                    set(&mut self.vars, sc.slot, v);
+                }
+                ScalarKind::ConstraintForce => {
+                    let v = self.s.constraint_force(name);
+                    set(&mut self.vars, sc.slot, v);
+                }
+                ScalarKind::Specified => {
+                    let [v, r, a] = self.s.specified(name);
+                    set(&mut self.vars, sc.slot, v);
+                    set(&mut self.vars, sc.slot + 1, r);
+                    set(&mut self.vars, sc.slot + 2, a);
+                }
+            }
+            let unit_kind = !order.contains(&sc.kind);
+            if let (true, Some(u)) = (unit_kind, &sc.unit) {
+                self.s.set_unit(name, u);
+            }
+        }
+    }
+
+    /// Phase 2: one frame, point, body or particle.
+    fn step(&mut self, st: &Step) -> R<()> {
+        match st {
+            Step::Rotate {
+                frame,
+                name,
+                parent,
+                axis: a,
+                angle,
+            } => {
+                let p = self.frame(*parent)?;
+                let angle = self.scalar(angle)?;
+                let f = self.s.frame_rotate(name, p, axis(*a), angle);
+                set(&mut self.frames, *frame, f);
+            }
+            Step::Sequence {
+                frame,
+                name,
+                parent,
+                steps,
+                omega,
+            } => {
+                let p = self.frame(*parent)?;
+                let mut angles = Vec::with_capacity(steps.len());
+                for (_, e) in steps {
+                    angles.push(self.scalar(e)?);
+                }
+                let w = match omega {
+                    Some(w) => Some(self.triple(w)?),
+                    None => None,
+                };
+                let axes: Vec<_> = steps.iter().map(|(a, _)| axis(*a)).collect();
+                let f = self.s.frame_sequence(name, p, &axes, &angles, w);
+                set(&mut self.frames, *frame, f);
+            }
+            Step::Dcm {
+                frame,
+                name,
+                parent,
+                dcm,
+                omega,
+            } => {
+                let p = self.frame(*parent)?;
+                let d = self.matrix(dcm)?;
+                let w = self.triple(omega)?;
+                let f = self.s.frame_dcm(name, p, d, w);
+                set(&mut self.frames, *frame, f);
+            }
+            Step::Point {
+                point,
+                name,
+                from,
+                offset,
+            } => {
+                let from = self.point(*from)?;
+                let o = self.vector(offset)?;
+                let p = self.s.point(name, from, o);
+                set(&mut self.points, *point, p);
+            }
+            Step::PointVelocity {
+                point,
+                name,
+                velocity,
+            } => {
+                let v = self.vector(velocity)?;
+                let p = self.s.point_with_velocity(name, v);
+                set(&mut self.points, *point, p);
+            }
+            Step::Body {
+                name,
+                mass,
+                centre,
+                frame,
+                inertia,
+                inertia_frame,
+                about,
+            } => {
+                let (c, f, fi) = (
+                    self.point(*centre)?,
+                    self.frame(*frame)?,
+                    self.frame(*inertia_frame)?,
+                );
+                let about = match about {
+                    Some(a) => Some(self.point(*a)?),
+                    None => None,
+                };
+                let m = self.scalar(mass)?;
+                let i = self.matrix(inertia)?;
+                match about {
+                    Some(a) => {
+                        self.s.body_about(name, m, c, f, i, fi, a);
+                    }
+                    None => {
+                        self.s.body(name, m, c, f, i, fi);
+                    }
+                }
+            }
+            Step::Particle { name, mass, at } => {
+                let p = self.point(*at)?;
+                let m = self.scalar(mass)?;
+                self.s.particle(name, m, p);
+            }
+        }
+        Ok(())
+    }
+
+    /// Phase 4: gravity, one load, constraint force or auxiliary velocity.
+    fn load(&mut self, l: &Load) -> R<()> {
+        match l {
+            Load::Gravity(g) => {
+                let g = self.vector(g)?;
+                self.s.gravity(g);
+            }
+            Load::Force(p, f) => {
+                let p = self.point(*p)?;
+                let f = self.vector(f)?;
+                self.s.load(mechanics::Load::Force(p, f));
+            }
+            Load::Torque(fr, t) => {
+                let fr = self.frame(*fr)?;
+                let t = self.vector(t)?;
+                self.s.load(mechanics::Load::Torque(fr, t));
+            }
+            Load::ConstraintForce(slot, p, d) => {
+                let (lam, p) = (self.var(*slot)?, self.point(*p)?);
+                let d = self.vector(d)?;
+                self.s.apply_constraint_force(lam, p, d);
+            }
+            Load::AuxiliaryVelocity(p, vel) => {
+                let p = self.point(*p)?;
+                let v = self.vector(vel)?;
+                self.s.auxiliary_velocity(p, v);
+            }
+            Load::Ejection(b, p, rate, vel) => {
+                let p = self.point(*p)?;
+                let r = self.scalar(rate)?;
+                let v = self.vector(vel)?;
+                self.s.ejection(*b, p, r, v);
+            }
+            Load::Impulse(p, j) => {
+                let p = self.point(*p)?;
+                let j = self.vector(j)?;
+                self.s.impulse(p, j);
+            }
+        }
+        Ok(())
+    }
+
+    /// Phase 5: one constraint, the dependent speeds or an output.
+    fn closing(&mut self, c: &Closing) -> R<()> {
+        match c {
+            Closing::Motion(r) => {
+                let r = self.scalar(r)?;
+                self.s.motion_constraint(r);
+            }
+            Closing::Configuration(r) => {
+                let r = self.scalar(r)?;
+                self.s.configuration_constraint(r);
+            }
+            Closing::Dependent(slots) => {
+                let mut ids = Vec::with_capacity(slots.len());
+                for x in slots {
+                    ids.push(self.var(*x)?);
+                }
+                self.s.dependent_speeds(&ids);
+            }
+            Closing::Output(name, value) => {
+                let v = self.scalar(value)?;
+                self.s.output(name, v);
+            }
+        }
+        Ok(())
+    }
+}
+
+fn param(p: &ir::Param) -> mechanics::Param {
+    mechanics::Param {
+        name: p.name.clone(),
+        unit: p.unit.clone(),
+        baked: p.baked.map(|b| if b.is_finite() { b } else { f64::NAN }),
+    }
+}
+
+/// Builds and derives a checked declaration. `source` is the declaring file
+/// (recorded in the model), `declaration` the text fingerprinted into its
+/// manifest.
+pub fn build(m: &ir::Model, source: &str, declaration: &str) -> R<kanegen::model::Model> {
+    let s = System::new(&m.inertial, &m.origin);
+    let (n, o) = (s.inertial(), s.origin());
+    let mut it = Interp {
+        s,
+        model: m.name.clone(),
+        vars: Vec::new(),
+        frames: vec![Some(n)],
+        points: vec![Some(o)],
+    };
+    it.declarations(m);
+    for st in &m.steps {
+        it.step(st)?;
+    }
+    // phase 3: kinematic equations
+    for (i, rate) in &m.kinematics {
+        let r = it.scalar(rate)?;
+        it.s.set_qdot(*i, r);
+    }
+    for l in &m.loads {
+        it.load(l)?;
+    }
+    for c in &m.closing {
+        it.closing(c)?;
+    }
+    for (name, unit) in &m.output_units {
+        it.s.set_unit(name, unit);
+    }
+    // phase 6
+    let params: Vec<_> = m.params.iter().map(param).collect();
+    let inputs: Vec<_> = m.inputs.iter().map(param).collect();
+    it.s.into_model(
+        mechanics::ModelInfo {
+            name: &m.name,
+            title: &m.title,
+            source,
+            declaration,
+        },
+        &params,
+        &inputs,
+    )
+}
