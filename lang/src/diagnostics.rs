@@ -35,7 +35,7 @@ pub struct Diagnostic {
 /// to render them against. `Display` renders them all like rustc.
 ///
 /// ```
-/// let d = kanegen_lang::parse_str("x.kane", "name m;\ntitle \"T\";\n").unwrap_err();
+/// let d = kanegen_lang::parse_str("x.kane", "name m;\ntitle \"T\";\n").err().unwrap();
 /// let first = d.iter().next().unwrap();
 /// assert!(first.message.starts_with("missing `inertial`"));
 /// assert_eq!(first.location.as_ref().map(|l| (l.line, l.column)), Some((1, 1)));

@@ -1,7 +1,8 @@
-//! The checked model: every name resolved to a local of the generated
-//! function (scalar slots, frame and point indices), every expression typed
+//! The checked model: every name resolved to an index of the interpreter's
+//! tables (scalar slots, frame and point indices), every expression typed
 //! (scalar [`S`] or vector [`V`]) and every statement sorted into its
-//! expansion phase. The expansion only prints this, so it cannot fail.
+//! building phase. The interpreter only walks this: the checks have
+//! resolved everything it needs.
 
 /// A coordinate axis.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -38,6 +39,7 @@ pub enum Func {
 }
 
 /// A scalar expression.
+#[derive(Clone)]
 pub enum S {
     /// An exact integer.
     Int(i64),
@@ -72,6 +74,7 @@ pub enum S {
 }
 
 /// A vector expression.
+#[derive(Clone)]
 pub enum V {
     /// Components in a frame's basis.
     Components(usize, Box<[S; 3]>),

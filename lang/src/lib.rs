@@ -57,7 +57,7 @@ use std::str::FromStr;
 /// assert_eq!(model.name, "m");
 ///
 /// let bad: proc_macro2::TokenStream = "name m; title \"T\";".parse().unwrap();
-/// let err = kanegen_lang::check_tokens(bad).unwrap_err();
+/// let err = kanegen_lang::check_tokens(bad).err().unwrap();
 /// assert!(err.to_string().starts_with("missing `inertial`"));
 /// ```
 pub fn check_tokens(tokens: TokenStream) -> Result<ir::Model, syn::Error> {
@@ -70,7 +70,7 @@ pub fn check_tokens(tokens: TokenStream) -> Result<ir::Model, syn::Error> {
 ///
 /// ```
 /// let src = "name m;\ntitle \"T\";\ninertial N, origin O;\npoint P = O + lenght * N.x;\n";
-/// let err = kanegen_lang::parse_str("m.kane", src).unwrap_err();
+/// let err = kanegen_lang::parse_str("m.kane", src).err().unwrap();
 /// assert_eq!(err.len(), 1);
 /// assert!(err.to_string().contains("m.kane:4:15"), "{err}");
 /// ```
@@ -111,7 +111,7 @@ fn lex(name: &str, source: &str) -> Result<TokenStream, Diagnostics> {
 ///
 /// // a misspelt name: `file:line:col`, the line, the span underlined
 /// let bad = src.replace("O - l * A.y", "O - len * A.y");
-/// let err = kanegen_lang::load_str("pendulum.kane", &bad).unwrap_err();
+/// let err = kanegen_lang::load_str("pendulum.kane", &bad).err().unwrap();
 /// let text = err.to_string();
 /// assert!(text.contains("pendulum.kane:9:19"), "{text}");
 /// assert!(text.contains("unknown name `len`"), "{text}");
@@ -129,7 +129,7 @@ pub fn load_str(name: &str, source: &str) -> Result<kanegen::model::Model, Diagn
 /// is a diagnostic too.
 ///
 /// ```
-/// let err = kanegen_lang::load_file("no/such/model.kane").unwrap_err();
+/// let err = kanegen_lang::load_file("no/such/model.kane").err().unwrap();
 /// assert!(err.to_string().contains("no/such/model.kane"), "{err}");
 /// ```
 #[cfg(feature = "build")]
@@ -159,7 +159,7 @@ pub fn load_file(path: impl AsRef<std::path::Path>) -> Result<kanegen::model::Mo
 /// )
 /// .unwrap();
 /// assert_eq!(model.name, "m");
-/// let err = kanegen_lang::build_declaration("example.rs", "name m ;").unwrap_err();
+/// let err = kanegen_lang::build_declaration("example.rs", "name m ;").err().unwrap();
 /// assert!(err.to_string().contains("missing `title`"), "{err}");
 /// ```
 #[cfg(feature = "build")]

@@ -547,3 +547,98 @@ fn every_truncation_of_every_declaration_is_handled() {
         }
     }
 }
+
+/// The whole-file error of a declaration that checks but fails to derive.
+fn derivation_error(src: &str) -> String {
+    match crate::load_str("x.kane", src) {
+        Ok(_) => String::from("(derived)"),
+        Err(d) => {
+            assert!(
+                d.iter().all(|x| x.location.is_none()),
+                "a check error, not a derivation error: {d}"
+            );
+            d.to_string()
+        }
+    }
+}
+
+#[test]
+fn a_speed_that_moves_nothing_is_an_error_at_generation_naming_it() {
+    let src = format!(
+        "{HEAD} coordinates q1, q2; speeds u1, u2; frame A = rotate(N, z, q1); \
+         point P = O - l * A.y; particle bob {{ mass: m, at: P }} \
+         kinematics {{ dot(q1) = u1; dot(q2) = u2; }} gravity [0, -g, 0] in N;"
+    );
+    let e = derivation_error(&src);
+    assert!(
+        e.contains("pivot for speed `u2` is identically zero"),
+        "{e}"
+    );
+    assert!(e.contains("--> x.kane"), "{e}");
+}
+
+#[test]
+fn a_structurally_singular_constraint_matrix_is_an_error_naming_the_dependent_speeds() {
+    let src = format!(
+        "{HEAD} coordinates x, y; speeds ux, uy; point P = O + [x, y, 0] in N; \
+         particle bob {{ mass: m, at: P }} kinematics {{ dot(x) = ux; dot(y) = uy; }} \
+         motion constraint ux = 0; dependent speeds uy;"
+    );
+    let e = derivation_error(&src);
+    assert!(
+        e.contains("do not determine the dependent speeds uy"),
+        "{e}"
+    );
+}
+
+#[test]
+fn build_declaration_errors_are_typed() {
+    // a declaration the macro would not accept, handed over at run time
+    match crate::build_declaration("x.rs", "name m ; title \"T\" ;") {
+        Err(kanegen::Error::Model { model, message }) => {
+            assert_eq!(model, "x.rs");
+            assert!(message.contains("missing `inertial`"), "{message}");
+        }
+        Err(e) => panic!("another error: {e}"),
+        Ok(_) => panic!("accepted"),
+    }
+}
+
+#[test]
+fn literal_values_are_validated_at_the_source() {
+    let body = |inertia: &str| {
+        format!(
+            "{HEAD} coordinates q; speeds u; frame A = rotate(N, z, q); point G = O - l * A.y; \
+             body rod {{ mass: m, centre: G, frame: A, inertia: {inertia} }} \
+             kinematics {{ dot(q) = u; }} gravity [0, -g, 0] in N;"
+        )
+    };
+    // the six-component form is symmetric by construction, and builds
+    let six = body("inertia(m, 2 * m, 2.5 * m, 0.1 * m, 0, m / 10) in A");
+    crate::load_str("x.kane", &six).unwrap_or_else(|e| panic!("{e}"));
+    assert_error(
+        &body("inertia(1, 1, 3, 0, 0, 0) in A"),
+        "violate the triangle inequality: Izz = 3 exceeds Ixx + Iyy = 2",
+    );
+    assert_error(
+        &body("[[1, 0, 0], [0, 1, m], [0, l, 1]] in A"),
+        "component (z, y) is not the same as (y, z)",
+    );
+    // the same expression on both sides is symmetric
+    check_str(&body("[[1, 0, 0], [0, 1, -m * l], [0, -m * l, 1]] in A"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_error(
+        &body("diag(1, -1e-3, 1) in A"),
+        "a moment of inertia is never negative: Iyy is -0.001",
+    );
+    // a slender rod: zero about its axis
+    check_str(&body("diag(1, 0, 1) in A")).unwrap_or_else(|e| panic!("{e}"));
+    assert_error(
+        &pendulum("particle two { mass: 0, at: P }"),
+        "a mass is positive: this one is 0",
+    );
+    assert_error(
+        &pendulum("parameter mb = -1; particle two { mass: 3 * mb, at: P }"),
+        "a mass is positive: this one is -3",
+    );
+}

@@ -111,6 +111,15 @@ impl System {
         let factors = Ldlt::factor(c, &m);
         let udot = factors.solve(c, &f);
         let pivots = factors.pivots().to_vec();
+        // an identically zero pivot: `udot` could never return `Ok`
+        if let Some(j) = pivots.iter().position(|&p| c.is_zero(p)) {
+            let speed = eqs.speeds.get(j).map_or("?", |&u| c.symbol_name(u));
+            return Err(model_error(format!(
+                "the mass matrix is singular: its LDLᵀ pivot for speed `{speed}` is identically \
+                 zero (the speed moves no mass, or only moves it as the speeds before it do): \
+                 give the bodies it moves mass and inertia, or choose other speeds"
+            )));
+        }
         let impulse_response = if eqs.impulse.is_some() {
             factors.solve(c, &impulse)
         } else {

@@ -11,7 +11,7 @@ use syn::Ident;
 
 /// The functions of expressions (for messages).
 const FUNCTIONS: &str = "sin, cos, tan, atan, atan2(y, x), exp, ln, sqrt, abs, sign, dot(a, b), \
-     cross(a, b), velocity(P), angular_velocity(F), position(P) and diag(a, b, c)";
+     cross(a, b), velocity(P), angular_velocity(F), position(P), diag(a, b, c) and inertia(Ixx, Iyy, Izz, Ixy, Iyz, Izx)";
 
 /// A typed expression.
 pub(super) enum T {
@@ -514,6 +514,33 @@ impl Checker {
                     [a, S::Int(0), S::Int(0)],
                     [S::Int(0), b, S::Int(0)],
                     [S::Int(0), S::Int(0), c],
+                ])))
+            }
+            "inertia" => {
+                let [xx, yy, zz, xy, yz, zx] = self.args_n(
+                    func,
+                    args,
+                    close,
+                    6,
+                    "inertia(Ixx, Iyy, Izz, Ixy, Iyz, Izx)",
+                )?
+                else {
+                    return None;
+                };
+                let mut parts = Vec::with_capacity(6);
+                for e in [xx, yy, zz, xy, yz, zx] {
+                    parts.push(self.scalar(e, phase));
+                }
+                let mut it = parts.into_iter();
+                let mut next = || it.next().flatten();
+                let (xx, yy, zz, xy, yz, zx) = (next(), next(), next(), next(), next(), next());
+                let (xx, yy, zz, xy, yz, zx) = (xx?, yy?, zz?, xy?, yz?, zx?);
+                // the products of inertia ∫xy dm … enter the tensor negated
+                let neg = |s: &S| S::Neg(Box::new(s.clone()));
+                Some(T::Matrix(Box::new([
+                    [xx, neg(&xy), neg(&zx)],
+                    [neg(&xy), yy, neg(&yz)],
+                    [neg(&zx), neg(&yz), zz],
                 ])))
             }
             _ => {

@@ -79,7 +79,9 @@ fn component(e: &Expr, i: usize, j: usize) -> Option<Sp> {
             Expr::List { items, .. } => items.get(j).map(Expr::sp),
             _ => None,
         },
-        Expr::Call { func, args, .. } if func == "diag" && i == j => args.get(i).map(Expr::sp),
+        Expr::Call { func, args, .. } if (func == "diag" || func == "inertia") && i == j => {
+            args.get(i).map(Expr::sp)
+        }
         _ => None,
     }
 }
