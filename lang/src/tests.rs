@@ -1,5 +1,6 @@
-//! Unit tests of the parser, the checks and the expansion over
-//! `proc_macro2` tokens, and a property test that no input makes them panic.
+//! Unit tests of the parser, the checks and the interpreter over
+//! `proc_macro2` tokens and text, and property tests that no input makes
+//! them panic — the derivation included.
 
 use crate::ast::{BinOp, Expr, Item};
 use proc_macro2::{Delimiter, Spacing, TokenStream, TokenTree};
@@ -40,14 +41,12 @@ fn check_str(src: &str) -> Result<crate::ir::Model, String> {
 }
 
 fn check_tokens(ts: TokenStream) -> Result<crate::ir::Model, String> {
-    syn::parse2::<crate::ast::Model>(ts)
-        .and_then(|m| crate::check::check(&m))
-        .map_err(|e| {
-            e.into_iter()
-                .map(|e| e.to_string())
-                .collect::<Vec<_>>()
-                .join(" | ")
-        })
+    crate::check_tokens(ts).map_err(|e| {
+        e.into_iter()
+            .map(|e| e.to_string())
+            .collect::<Vec<_>>()
+            .join(" | ")
+    })
 }
 
 const HEAD: &str = r#"
@@ -88,40 +87,38 @@ fn assert_error(src: &str, needle: &str) {
 }
 
 #[test]
-fn the_model_declarations_check_and_expand() {
+fn the_model_declarations_check_and_build() {
     for (name, text) in MODELS {
         let decl = declaration(text);
         assert!(!decl.is_empty(), "{name}: no model! invocation");
         let m = check_tokens(decl.clone()).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(m.name, *name);
-        let out = crate::model_tokens(decl);
-        let f: syn::ItemFn =
-            syn::parse2(out).unwrap_or_else(|e| panic!("{name}: expansion is not a fn: {e}"));
-        assert_eq!(f.sig.ident, "build");
+        let model = crate::build_declaration("models.rs", &decl.to_string())
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(model.name, *name);
+        assert_eq!(model.source, "models.rs");
     }
 }
 
 #[test]
-fn the_pendulum_expands_in_phase_order() {
-    let out = crate::model_tokens(
-        pendulum("output height \"m\" = dot(position(P), N.y);")
-            .parse()
-            .unwrap_or_default(),
-    )
-    .to_string();
-    let at = |s: &str| {
-        out.find(s)
-            .unwrap_or_else(|| panic!("{s} missing from {out}"))
-    };
-    assert!(at("ctx . var (\"m\")") < at("coordinate (\"q\")"));
-    assert!(at("coordinate (\"q\")") < at("frame_rotate"));
-    assert!(at("frame_rotate") < at("point (\"P\""));
-    assert!(at("particle (\"bob\"") < at("set_qdot"));
-    assert!(at("set_qdot") < at("gravity"));
-    assert!(at("gravity") < at("output (\"height\""));
-    assert!(at("output (\"height\"") < at("into_model"));
-    assert!(out.contains("set_unit (\"height\" , \"m\")"));
-    assert!(out.contains("file ! ()"));
+fn the_pendulum_builds_with_its_declared_units_and_outputs() {
+    let src = pendulum("output height \"m\" = dot(position(P), N.y);");
+    let model = crate::load_str("pendulum.kane", &src).unwrap_or_else(|e| panic!("{e}"));
+    let kernels: Vec<&str> = model.kernels.iter().map(|k| k.name.as_str()).collect();
+    assert!(kernels.contains(&"outputs"), "{kernels:?}");
+    let units: Vec<(String, Option<String>)> = model
+        .groups
+        .iter()
+        .flat_map(|g| g.members.iter().map(|e| (e.name.clone(), e.unit.clone())))
+        .collect();
+    assert!(
+        units.contains(&(String::from("height"), Some(String::from("m")))),
+        "{units:?}"
+    );
+    assert!(
+        units.contains(&(String::from("q"), Some(String::from("rad")))),
+        "{units:?}"
+    );
 }
 
 #[test]
@@ -407,11 +404,12 @@ fn all_declarations() -> Vec<Vec<(String, bool)>> {
     v
 }
 
-/// Runs the whole macro on text; only a panic fails.
-fn run(text: &str) {
-    if let Ok(ts) = text.parse::<TokenStream>() {
-        let _ = crate::model_tokens(ts);
-    }
+/// Runs the whole front end on text, through the file door: lex, parse,
+/// check and, for a declaration that checks, the interpreter and the
+/// derivation (so errors raised while deriving are covered too); only a
+/// panic fails. Returns whether the text built a model.
+fn run(text: &str) -> bool {
+    crate::load_str("fuzz.kane", text).is_ok()
 }
 
 const VOCABULARY: &[&str] = &[
@@ -548,4 +546,99 @@ fn every_truncation_of_every_declaration_is_handled() {
             run(&join(base.get(..n).unwrap_or_default()));
         }
     }
+}
+
+/// The whole-file error of a declaration that checks but fails to derive.
+fn derivation_error(src: &str) -> String {
+    match crate::load_str("x.kane", src) {
+        Ok(_) => String::from("(derived)"),
+        Err(d) => {
+            assert!(
+                d.iter().all(|x| x.location.is_none()),
+                "a check error, not a derivation error: {d}"
+            );
+            d.to_string()
+        }
+    }
+}
+
+#[test]
+fn a_speed_that_moves_nothing_is_an_error_at_generation_naming_it() {
+    let src = format!(
+        "{HEAD} coordinates q1, q2; speeds u1, u2; frame A = rotate(N, z, q1); \
+         point P = O - l * A.y; particle bob {{ mass: m, at: P }} \
+         kinematics {{ dot(q1) = u1; dot(q2) = u2; }} gravity [0, -g, 0] in N;"
+    );
+    let e = derivation_error(&src);
+    assert!(
+        e.contains("pivot for speed `u2` is identically zero"),
+        "{e}"
+    );
+    assert!(e.contains("--> x.kane"), "{e}");
+}
+
+#[test]
+fn a_structurally_singular_constraint_matrix_is_an_error_naming_the_dependent_speeds() {
+    let src = format!(
+        "{HEAD} coordinates x, y; speeds ux, uy; point P = O + [x, y, 0] in N; \
+         particle bob {{ mass: m, at: P }} kinematics {{ dot(x) = ux; dot(y) = uy; }} \
+         motion constraint ux = 0; dependent speeds uy;"
+    );
+    let e = derivation_error(&src);
+    assert!(
+        e.contains("do not determine the dependent speeds uy"),
+        "{e}"
+    );
+}
+
+#[test]
+fn build_declaration_errors_are_typed() {
+    // a declaration the macro would not accept, handed over at run time
+    match crate::build_declaration("x.rs", "name m ; title \"T\" ;") {
+        Err(kanegen::Error::Model { model, message }) => {
+            assert_eq!(model, "x.rs");
+            assert!(message.contains("missing `inertial`"), "{message}");
+        }
+        Err(e) => panic!("another error: {e}"),
+        Ok(_) => panic!("accepted"),
+    }
+}
+
+#[test]
+fn literal_values_are_validated_at_the_source() {
+    let body = |inertia: &str| {
+        format!(
+            "{HEAD} coordinates q; speeds u; frame A = rotate(N, z, q); point G = O - l * A.y; \
+             body rod {{ mass: m, centre: G, frame: A, inertia: {inertia} }} \
+             kinematics {{ dot(q) = u; }} gravity [0, -g, 0] in N;"
+        )
+    };
+    // the six-component form is symmetric by construction, and builds
+    let six = body("inertia(m, 2 * m, 2.5 * m, 0.1 * m, 0, m / 10) in A");
+    crate::load_str("x.kane", &six).unwrap_or_else(|e| panic!("{e}"));
+    assert_error(
+        &body("inertia(1, 1, 3, 0, 0, 0) in A"),
+        "violate the triangle inequality: Izz = 3 exceeds Ixx + Iyy = 2",
+    );
+    assert_error(
+        &body("[[1, 0, 0], [0, 1, m], [0, l, 1]] in A"),
+        "component (z, y) is not the same as (y, z)",
+    );
+    // the same expression on both sides is symmetric
+    check_str(&body("[[1, 0, 0], [0, 1, -m * l], [0, -m * l, 1]] in A"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_error(
+        &body("diag(1, -1e-3, 1) in A"),
+        "a moment of inertia is never negative: Iyy is -0.001",
+    );
+    // a slender rod: zero about its axis
+    check_str(&body("diag(1, 0, 1) in A")).unwrap_or_else(|e| panic!("{e}"));
+    assert_error(
+        &pendulum("particle two { mass: 0, at: P }"),
+        "a mass is positive: this one is 0",
+    );
+    assert_error(
+        &pendulum("parameter mb = -1; particle two { mass: 3 * mb, at: P }"),
+        "a mass is positive: this one is -3",
+    );
 }
