@@ -23,37 +23,11 @@
 //! module (`#![allow(unsafe_code)]` there, `deny` elsewhere; the crate
 //! forbids it when the feature is off).
 
-use crate::codegen::GeneratedFile;
-use crate::emit::{doc_attrs, format_file, rust_name, Shape};
-use crate::model::Group;
+use crate::emit::{doc_attrs, format_file, inner_doc, rust_name, Shape};
+use crate::files::{GeneratedFile, Layout};
+use crate::lowered::{Arg, LoweredModel, Signature};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
-
-/// One argument of a kernel as the C ABI sees it.
-#[derive(Clone, Debug)]
-pub struct CArg {
-    /// The argument's name (`t`, `q`, …).
-    pub name: String,
-    /// Number of values (1 for a scalar).
-    pub len: usize,
-    /// Passed by value rather than through a pointer.
-    pub scalar: bool,
-}
-
-/// One kernel (or composite) as the C ABI sees it.
-#[derive(Clone, Debug)]
-pub struct CKernel {
-    /// The kernel's name.
-    pub name: String,
-    /// Its doc comment.
-    pub doc: String,
-    /// Its arguments, in order.
-    pub args: Vec<CArg>,
-    /// Its result.
-    pub shape: Shape,
-    /// Whether it can fail (pivot guards).
-    pub fallible: bool,
-}
 
 /// The two precisions: (Rust type, C type, suffix).
 const PRECISIONS: [(&str, &str); 2] = [("f64", "double"), ("f32", "float")];
@@ -63,7 +37,7 @@ pub fn symbol(model: &str, kernel: &str, precision: &str) -> String {
     format!("kanegen_{model}_{kernel}_{precision}")
 }
 
-fn out_name(k: &CKernel) -> &'static str {
+fn out_name(k: &Signature) -> &'static str {
     if k.args.iter().any(|a| a.name == "out") {
         "out_values"
     } else {
@@ -93,12 +67,14 @@ fn shape_text(shape: Shape) -> String {
     }
 }
 
-/// `generated/src/c_abi/<model>.rs`: the entry points and `ENTRIES`.
-pub fn model_rs(header: &str, model: &str, title: &str, kernels: &[CKernel]) -> GeneratedFile {
+/// `src/c_abi/<model>.rs`: the entry points and `ENTRIES`.
+pub fn model_rs(layout: &Layout, lowered: &LoweredModel<'_>) -> GeneratedFile {
+    let (model, title) = (lowered.model.name.as_str(), lowered.model.title.as_str());
+    let header = layout.model_header(&lowered.model.source, model);
     let module = format_ident!("{}", model);
     let mut items: Vec<syn::ItemFn> = Vec::new();
     let mut entries = Vec::new();
-    for k in kernels {
+    for k in lowered.signatures() {
         let kernel = format_ident!("{}", k.name);
         let out = format_ident!("{}", out_name(k));
         let mut calls = Vec::new();
@@ -114,7 +90,7 @@ pub fn model_rs(header: &str, model: &str, title: &str, kernels: &[CKernel]) -> 
                     quote!(#id: *const #t)
                 }
             });
-            let arrays: Vec<&CArg> = k.args.iter().filter(|a| !a.scalar).collect();
+            let arrays: Vec<&Arg> = k.args.iter().filter(|a| !a.scalar).collect();
             let checks = if arrays.is_empty() {
                 quote!()
             } else {
@@ -162,10 +138,11 @@ pub fn model_rs(header: &str, model: &str, title: &str, kernels: &[CKernel]) -> 
                  input has been read (it may alias an input).\n\n\
                  # Safety\n\n\
                  Every non-null pointer must point to as many values as its array has (see\n\
-                 `generated/include/kanegen/{model}.h`), readable (inputs) or writable (`{}`).",
+                 `{}`), readable (inputs) or writable (`{}`).",
                 k.name,
                 out_name(k),
                 shape_text(k.shape),
+                layout.header_h(model),
                 out_name(k),
             );
             let doc = doc_attrs(&doc);
@@ -241,8 +218,10 @@ pub fn model_rs(header: &str, model: &str, title: &str, kernels: &[CKernel]) -> 
     }
     let doc = inner_doc(&format!(
         "C entry points of model `{model}` ({title}), f64 and f32.\n\n\
-         Prototypes: `generated/include/kanegen/{model}.h`; orderings: the constants of\n\
-         [`crate::{model}`] and `generated/manifests/{model}.json`."
+         Prototypes: `{}`; orderings: the constants of\n\
+         [`crate::{model}`] and `{}`.",
+        layout.header_h(model),
+        layout.manifest(model),
     ));
     let tokens = quote! {
         #doc
@@ -251,21 +230,13 @@ pub fn model_rs(header: &str, model: &str, title: &str, kernels: &[CKernel]) -> 
         pub const ENTRIES: &[super::Entry] = &[#(#entries),*];
     };
     GeneratedFile {
-        path: format!("generated/src/c_abi/{model}.rs"),
-        contents: format_file(header, tokens, items),
+        path: layout.c_abi_rs(model),
+        contents: format_file(&header, tokens, items),
     }
 }
 
-fn inner_doc(text: &str) -> TokenStream {
-    let lines = text.lines().map(|l| {
-        let l = format!(" {l}");
-        quote!(#![doc = #l])
-    });
-    quote!(#(#lines)*)
-}
-
-/// `generated/src/c_abi.rs`: the shared part, from the model names only.
-pub fn root_rs(models: &[String]) -> GeneratedFile {
+/// `src/c_abi.rs`: the shared part, from the model names only.
+pub fn root_rs(layout: &Layout, models: &[String]) -> GeneratedFile {
     let mods = models.iter().map(|m| {
         let id = format_ident!("{}", m);
         quote!(#[rustfmt::skip] pub mod #id;)
@@ -274,15 +245,16 @@ pub fn root_rs(models: &[String]) -> GeneratedFile {
         let id = format_ident!("{}", m);
         quote!((#m, #id::ENTRIES))
     });
-    let doc = inner_doc(
+    let doc = inner_doc(&format!(
         "The C ABI (feature `c-abi`): `extern \"C\"` entry points\n\
          `kanegen_<model>_<kernel>_<f64|f32>` for every kernel of every model, declared in\n\
-         `generated/include/kanegen.h`, and [`MODELS`], every entry point behind a uniform\n\
+         `{}`, and [`MODELS`], every entry point behind a uniform\n\
          adapter (for tools and tests that iterate over the kernels).\n\n\
          This module is the only place of the crate with `unsafe` code: raw pointers\n\
          from C are checked for null and alignment, read into the kernels' arrays, and\n\
          the result is written once the kernel has succeeded.",
-    );
+        layout.path("include/kanegen.h")
+    ));
     let tokens = quote! {
         #doc
         #![allow(unsafe_code)]
@@ -393,12 +365,8 @@ pub fn root_rs(models: &[String]) -> GeneratedFile {
         #(#mods)*
     };
     GeneratedFile {
-        path: "generated/src/c_abi.rs".into(),
-        contents: format_file(
-            "@generated by kanegen from every model in `models/`.\nDo not edit: run `cargo run --release -- generate`.",
-            tokens,
-            vec![],
-        ),
+        path: layout.path("src/c_abi.rs"),
+        contents: format_file(&layout.crate_header(), tokens, vec![]),
     }
 }
 
@@ -407,43 +375,46 @@ fn c_comment(s: &str) -> String {
     s.replace("*/", "* /").replace("/*", "/ *")
 }
 
-/// `generated/include/kanegen/common.h`.
-pub fn common_h() -> GeneratedFile {
-    let text = "/* @generated by kanegen (C ABI support header).\n * Do not edit: run `cargo run --release -- generate`. */\n\
-#ifndef KANEGEN_COMMON_H\n#define KANEGEN_COMMON_H\n\n#include <stdint.h>\n\n\
+/// `include/kanegen/common.h`: the status codes.
+pub fn common_h(layout: &Layout) -> GeneratedFile {
+    let mut text = c_header(&layout.support_header("C ABI support header"));
+    text.push_str("#ifndef KANEGEN_COMMON_H\n#define KANEGEN_COMMON_H\n\n#include <stdint.h>\n\n\
 /* Status codes of every kanegen_<model>_<kernel>_<f64|f32> entry point. */\n\
 /* Success: the output has been written. */\n#define KANEGEN_OK 0\n\
 /* A pointer to a non-empty array is null or misaligned; nothing was written. */\n#define KANEGEN_ERR_POINTER (-1)\n\
 /* Not returned by the C entry points (Rust's uniform adapters only). */\n#define KANEGEN_ERR_LENGTH (-2)\n\
 /* KANEGEN_ERR_PIVOT + i: pivot i of the mass matrix's LDL^T factorisation is\n   not positive (the mass matrix is not positive definite); nothing was written. */\n#define KANEGEN_ERR_PIVOT 1\n\n\
-#endif /* KANEGEN_COMMON_H */\n";
+#endif /* KANEGEN_COMMON_H */\n");
     GeneratedFile {
-        path: "generated/include/kanegen/common.h".into(),
-        contents: text.into(),
+        path: layout.path("include/kanegen/common.h"),
+        contents: text,
     }
 }
 
-/// `generated/include/kanegen.h`: every model's header.
-pub fn umbrella_h(models: &[String]) -> GeneratedFile {
-    let mut s = String::from(
-        "/* @generated by kanegen from every model in `models/`.\n * Do not edit: run `cargo run --release -- generate`.\n *\n\
-         * The C ABI of the kanegen kernels (Rust crate kanegen-kernels, feature c-abi;\n\
-         * link the static library of the kanegen-c-abi crate). Every kernel of every\n\
+/// `include/kanegen.h`: every model's header.
+pub fn umbrella_h(layout: &Layout, models: &[String]) -> GeneratedFile {
+    let mut s = format!(
+        "/* {} *\n\
+         * The C ABI of the kanegen kernels (Rust crate {}, feature c-abi;\n\
+         * {}). Every kernel of every\n\
          * model has two entry points, kanegen_<model>_<kernel>_f64 and _f32. */\n\
          #ifndef KANEGEN_H\n#define KANEGEN_H\n\n#include \"kanegen/common.h\"\n",
+        c_comment(&layout.crate_header()).replace('\n', "\n * ") + "\n",
+        layout.crate_name,
+        layout.link,
     );
     for m in models {
         s.push_str(&format!("#include \"kanegen/{m}.h\"\n"));
     }
     s.push_str("\n#endif /* KANEGEN_H */\n");
     GeneratedFile {
-        path: "generated/include/kanegen.h".into(),
+        path: layout.path("include/kanegen.h"),
         contents: s,
     }
 }
 
 /// The C names of a group's members (the Rust constants' names).
-fn member_names(g: &Group) -> Vec<String> {
+fn member_names(g: &crate::model::Group) -> Vec<String> {
     let mut used = std::collections::HashSet::new();
     g.members
         .iter()
@@ -466,18 +437,17 @@ fn c_float(x: f64) -> String {
     }
 }
 
-/// `generated/include/kanegen/<model>.h`: the group constants and prototypes.
-pub fn model_h(
-    header: &str,
-    model: &str,
-    title: &str,
-    groups: &[Group],
-    kernels: &[CKernel],
-) -> GeneratedFile {
+/// A C block comment of a header's lines.
+fn c_header(header: &str) -> String {
+    format!("/* {} */\n", c_comment(header).replace('\n', "\n * "))
+}
+
+/// `include/kanegen/<model>.h`: the group constants and prototypes.
+pub fn model_h(layout: &Layout, lowered: &LoweredModel<'_>) -> GeneratedFile {
+    let m = lowered.model;
+    let (model, title, groups) = (m.name.as_str(), m.title.as_str(), &m.groups);
     let upper = model.to_uppercase();
-    let mut s = String::from("/* ");
-    s.push_str(&c_comment(header).replace('\n', "\n * "));
-    s.push_str(" */\n");
+    let mut s = c_header(&layout.model_header(&m.source, model));
     s.push_str(&format!(
         "/* {} */\n#ifndef KANEGEN_{upper}_H\n#define KANEGEN_{upper}_H\n\n#include \"common.h\"\n\n\
          #ifdef __cplusplus\nextern \"C\" {{\n#endif\n\n",
@@ -517,7 +487,7 @@ pub fn model_h(
         }
         s.push('\n');
     }
-    for k in kernels {
+    for k in lowered.signatures() {
         let first = k.doc.lines().next().unwrap_or("").trim();
         s.push_str(&format!(
             "/* {}\n * {}: {}; returns KANEGEN_OK, KANEGEN_ERR_POINTER{}. */\n",
@@ -562,7 +532,7 @@ pub fn model_h(
         "#ifdef __cplusplus\n}}\n#endif\n\n#endif /* KANEGEN_{upper}_H */\n"
     ));
     GeneratedFile {
-        path: format!("generated/include/kanegen/{model}.h"),
+        path: layout.header_h(model),
         contents: s,
     }
 }

@@ -13,11 +13,11 @@
 //! kernels are not checked here: a non-positive pivot gives NaN or a wrong
 //! value instead of `Err`.
 
-use crate::codegen::GeneratedFile;
-use crate::emit::{CompositeSpec, KernelSpec, Shape};
+use crate::emit::{KernelSpec, Shape};
 use crate::expr::Func;
+use crate::files::{GeneratedFile, Layout};
 use crate::lower::{Op, Program};
-use crate::model::Model;
+use crate::lowered::LoweredModel;
 use std::fmt::Write;
 
 /// Deepest expression inlined into another before it gets its own variable.
@@ -165,29 +165,36 @@ fn shape(s: Shape) -> String {
     }
 }
 
-/// `generated/casadi/<model>.py` for the model's kernels (with their lowered
-/// programs, in `model.kernels` order) and composites.
-pub fn module(
-    model: &Model,
-    header: &str,
-    kernels: &[(&KernelSpec, &Program)],
-    composites: &[(&CompositeSpec, Vec<&KernelSpec>)],
-) -> GeneratedFile {
+/// `casadi/<model>.py`: the model's kernels from their lowered programs
+/// (in the model's order), then its composites.
+pub fn module(layout: &Layout, lowered: &LoweredModel<'_>) -> GeneratedFile {
+    let model = lowered.model;
+    let kernels: Vec<(&KernelSpec, &Program)> = lowered
+        .kernels
+        .iter()
+        .map(|k| (k.spec, &k.program))
+        .collect();
+    let composites: Vec<_> = lowered
+        .composites
+        .iter()
+        .map(|c| (c.spec, &c.parts))
+        .collect();
     let mut s = String::new();
-    for line in header.lines() {
+    for line in layout.model_header(&model.source, &model.name).lines() {
         let _ = writeln!(s, "# {line}");
     }
     let _ = writeln!(
         s,
         "\"\"\"{title}\n\n\
-         CasADi (SX) form of the kernels of `generated/src/{name}.rs`, built from the\n\
+         CasADi (SX) form of the kernels of `{module}`, built from the\n\
          same lowered programs; arguments and orderings as in\n\
-         `generated/manifests/{name}.json`. Each kernel is a Python function of its\n\
+         `{manifest}`. Each kernel is a Python function of its\n\
          arguments (anything CasADi can index: SX or MX symbols, DM, numbers) that\n\
          returns its result; `functions()` returns a `casadi.Function` per kernel.\n\
          The LDLT pivot guards of the Rust kernels are not checked here.\n\"\"\"\n",
         title = model.title,
-        name = model.name
+        module = layout.module_rs(&model.name),
+        manifest = layout.manifest(&model.name),
     );
     let _ = writeln!(s, "import casadi as ca\n");
     let _ = writeln!(s, "MODEL = {}", py_str(&model.name));
@@ -197,7 +204,7 @@ pub fn module(
         "# kernel: (arguments as (name, length, scalar), result shape)"
     );
     let _ = writeln!(s, "KERNELS = {{");
-    for (spec, _) in kernels {
+    for (spec, _) in &kernels {
         let _ = writeln!(
             s,
             "    {}: ({}, {}),",
@@ -206,7 +213,7 @@ pub fn module(
             shape(spec.shape)
         );
     }
-    for (comp, parts) in composites {
+    for (comp, parts) in &composites {
         let len: usize = parts.iter().map(|p| p.shape.len()).sum();
         if let Some(first) = parts.first() {
             let _ = writeln!(
@@ -225,13 +232,13 @@ pub fn module(
          # row-major values into a rows x cols matrix\n    \
          return ca.reshape(ca.vertcat(*out), cols, rows).T\n",
     );
-    for (spec, program) in kernels {
+    for (spec, program) in &kernels {
         let params: Vec<&str> = spec.args.iter().map(|a| a.name.as_str()).collect();
         let _ = writeln!(s, "\n\ndef {}({}):", spec.name, params.join(", "));
         let _ = writeln!(s, "    {}", py_str(spec.doc.lines().next().unwrap_or("")));
         kernel_body(spec, program, &mut s);
     }
-    for (comp, parts) in composites {
+    for (comp, parts) in &composites {
         let Some(first) = parts.first() else { continue };
         let params: Vec<&str> = first.args.iter().map(|a| a.name.as_str()).collect();
         let args = params.join(", ");
@@ -257,7 +264,7 @@ pub fn module(
          return result\n",
     );
     GeneratedFile {
-        path: format!("generated/casadi/{}.py", model.name),
+        path: layout.casadi(&model.name),
         contents: s,
     }
 }

@@ -680,6 +680,15 @@ pub fn doc_attrs(doc: &str) -> Vec<TokenStream> {
         .collect()
 }
 
+/// `#![doc = "…"]` attributes (a module's inner doc), one per line.
+pub fn inner_doc(text: &str) -> TokenStream {
+    let lines = text.lines().map(|l| {
+        let l = format!(" {l}");
+        quote!(#![doc = #l])
+    });
+    quote!(#(#lines)*)
+}
+
 /// Formats a module: a header comment (source declaration, "do not edit"),
 /// then the prelude items (docs, constants), then the kernels, pretty-printed.
 pub fn format_file(header: &str, prelude: TokenStream, kernels: Vec<syn::ItemFn>) -> String {

@@ -10,7 +10,7 @@
 //! written `group.name` too (`u.q`), which is required where a name is in
 //! more than one group. Every name is required; unknown keys are an error.
 
-use crate::codegen::{REGISTRY_ARRAYS, REGISTRY_KERNELS};
+use crate::registry::{REGISTRY_ARRAYS, REGISTRY_KERNELS};
 use crate::Error;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;

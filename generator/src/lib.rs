@@ -9,26 +9,42 @@
 //! - [`lower`], [`emit`]: lowering to a CSE'd straight-line program and Rust
 //!   emission;
 //! - [`mechanics`]: frames, bodies, loads and Kane's method;
-//! - [`model`], [`codegen`], [`c_abi`], [`cli`], [`evaluate`]: models,
-//!   generated files (the C ABI and header among them), the command line
-//!   and its `eval` subcommand.
+//! - [`rotor`]: Chen's rotor by harmonic balance, its documents and modes;
+//! - [`model`]: a model ready for emission;
+//! - [`files`]: generated files — headers, layouts, the freshness check and
+//!   the all-or-nothing writer (the leaf of the output layers);
+//! - [`lowered`]: a model lowered once, with one signature per kernel;
+//! - the backends, siblings that each turn a lowered model into files:
+//!   [`rust`] (model modules, crate root, [`support`]'s `real.rs`),
+//!   [`manifest`], [`registry`], [`c_abi`] (entry points and headers),
+//!   [`casadi`];
+//! - [`codegen`]: the orchestration (models → lowered → every backend → the
+//!   file set), for this repository's kernels crate and for self-contained
+//!   crates;
+//! - [`evaluate`], [`scenario`]: what the `kanegen` binary's `eval` and
+//!   `simulate` run (the command line itself is the binary's, in `models/`).
 #![warn(missing_docs)]
 
 pub mod c_abi;
 pub mod calculus;
 pub mod casadi;
-pub mod cli;
 pub mod codegen;
 pub mod emit;
 pub mod evaluate;
 pub mod expr;
+pub mod files;
 pub mod lower;
+pub mod lowered;
+pub mod manifest;
 pub mod mechanics;
 pub mod model;
 pub mod number;
 pub mod poly;
 pub mod print;
+pub mod registry;
 pub mod rotor;
+pub mod rust;
+pub mod scenario;
 pub mod support;
 
 pub use expr::{Context, Expr, Func, Node, Symbol};
@@ -75,6 +91,23 @@ pub enum Error {
     /// Reading or writing files failed.
     #[error("i/o: {0}")]
     Io(String),
+    /// Writing generated files failed (the path is named); nothing changed.
+    #[error(transparent)]
+    Files(#[from] files::Error),
+    /// A crate name that cargo would refuse.
+    #[error("crate name `{name}`: {reason}")]
+    CrateName {
+        /// the name given
+        name: String,
+        /// why it is refused
+        reason: &'static str,
+    },
+    /// Two models of one name in one crate.
+    #[error("model `{name}` is given twice")]
+    DuplicateModel {
+        /// the name
+        name: String,
+    },
     /// A manifest is unreadable or not a manifest.
     #[error("manifest {path}: {message}")]
     Manifest {

@@ -1,9 +1,10 @@
 //! Every kanegen model declaration, the registry the `kanegen` binary
-//! generates from, and (feature `eval`, on by default) the evaluator of the
-//! compiled kernels behind `kanegen eval`.
+//! generates from, the command line ([`cli`]), and (feature `eval`, on by
+//! default) the evaluator of the compiled kernels behind `kanegen eval`.
 
 pub mod aircraft_ejection;
 pub mod cartesian_pendulum;
+pub mod cli;
 pub mod collar_pendulum;
 pub mod euler_body;
 #[cfg(feature = "eval")]
@@ -15,7 +16,7 @@ pub mod rigid_body;
 pub mod rolling_disc;
 pub mod rotor_tpp;
 
-use kanegen::cli::ModelEntry;
+use kanegen::codegen::ModelEntry;
 
 /// What runs compiled kernels for `kanegen eval`: the generated crate's
 /// registry with the `eval` feature (the default), nothing without it.
@@ -29,11 +30,11 @@ pub const EVALUATOR: Option<kanegen::evaluate::Evaluator> = None;
 /// The closed-loop scenarios `kanegen simulate` flies (feature `simulate`,
 /// on by default).
 #[cfg(feature = "simulate")]
-pub const SCENARIOS: &[kanegen::cli::Scenario] = kanegen_scenarios::SCENARIOS;
+pub const SCENARIOS: &[kanegen::scenario::Scenario] = kanegen_scenarios::SCENARIOS;
 /// The closed-loop scenarios `kanegen simulate` flies (none without the
 /// `simulate` feature).
 #[cfg(not(feature = "simulate"))]
-pub const SCENARIOS: &[kanegen::cli::Scenario] = &[];
+pub const SCENARIOS: &[kanegen::scenario::Scenario] = &[];
 
 /// Every model, in generation order.
 pub const REGISTRY: &[ModelEntry] = &[

@@ -1,8 +1,9 @@
-//! The `kanegen` command-line tool: `generate`, `generate --check`, `list`,
-//! `eval` (feature `eval`), `simulate` (feature `simulate`).
+//! The `kanegen` command-line tool: `generate`, `generate --check`,
+//! `generate --out DIR`, `list`, `eval` (feature `eval`), `simulate`
+//! (feature `simulate`), `rotor-modes` ([`kanegen_models::cli`]).
 
 fn main() {
-    let code = kanegen::cli::main(
+    let code = kanegen_models::cli::main(
         kanegen_models::REGISTRY,
         &kanegen_models::workspace_root(),
         kanegen_models::EVALUATOR,

@@ -18,7 +18,7 @@ pub mod figures;
 pub mod mga_adrc;
 pub mod rotor;
 
-use kanegen::cli::Scenario;
+use kanegen::scenario::Scenario;
 
 /// Every scenario, for the `kanegen` binary.
 pub const SCENARIOS: &[Scenario] = &[

@@ -1,44 +1,36 @@
-//! The `kanegen` command line, as a library: the binary in `models/` passes
-//! its registry of models and the workspace root.
+//! The `kanegen` command line (this crate's binary): the registry of models,
+//! the evaluator and the scenarios are passed in by `main`.
 //!
-//! - `generate [MODEL...]` derives and writes kernels, printing one row per
-//!   model (name, states, operations after CSE, derivation time) with a
-//!   progress bar while it works;
-//! - `generate --check` writes nothing and exits non-zero naming every stale
-//!   file;
+//! - `generate [MODEL...]` derives and writes kernels into this repository's
+//!   `generated/` crate (all or nothing; orphaned generated files are
+//!   removed and named), printing one row per model (name, states,
+//!   operations after CSE, derivation time) with a progress bar while it
+//!   works;
+//! - `generate --check` writes nothing and exits non-zero naming every stale,
+//!   missing or orphaned file (orphans whatever models are named);
+//! - `generate [MODEL...] --out DIR [--crate-name NAME] [--check]` writes (or
+//!   checks) a self-contained `#![no_std]` kernels crate of those models in
+//!   DIR ([`kanegen::codegen::standalone_crate`]);
 //! - `list` lists the models;
 //! - `eval MODEL --json FILE` evaluates the compiled kernels of a model at
-//!   the values in FILE and prints JSON ([`crate::evaluate`]); the
-//!   evaluation itself is injected by the binary, which alone may depend on
-//!   the generated crate;
-//! - `simulate NAME [--out DIR]` flies a closed-loop scenario (also injected
-//!   by the binary, [`Scenario`]) and writes its CSV, figures and summary;
+//!   the values in FILE and prints JSON ([`kanegen::evaluate`]); the
+//!   evaluation itself is injected by `main`, since only the binary may
+//!   depend on the generated crate;
+//! - `simulate NAME [--out DIR]` flies a closed-loop scenario (also injected,
+//!   [`Scenario`]) and writes its CSV, figures and summary;
 //! - `rotor-modes` prints the linearised tip-path-plane flapping modes (per
-//!   rev) of the derived rotor equations ([`crate::rotor::modes`]) for given
-//!   γ, P², ε, K1 and μ, or for the documented helicopters
-//!   ([`crate::rotor::data`]).
+//!   rev) of the derived rotor equations ([`kanegen::rotor::modes`]) for
+//!   given γ, P², ε, K1 and μ, or for the documented helicopters
+//!   ([`kanegen::rotor::data`]).
 
-use crate::codegen::{self, GeneratedFile, ModelReport};
-use crate::evaluate::{self, Evaluator};
-use crate::model::Model;
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
+use kanegen::codegen::{self, ModelEntry, ModelReport};
+use kanegen::evaluate::{self, Evaluator};
+use kanegen::files::{self, FileSet, Problem};
+use kanegen::scenario::Scenario;
+use kanegen::Error;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
-
-/// Builds a model (its derivation).
-pub type BuildFn = fn() -> Result<Model, crate::Error>;
-
-/// One entry of the model registry.
-#[derive(Clone, Copy)]
-pub struct ModelEntry {
-    /// Module name of the model.
-    pub name: &'static str,
-    /// One line about it.
-    pub about: &'static str,
-    /// Derives it.
-    pub build: BuildFn,
-}
 
 #[derive(Parser)]
 #[command(
@@ -57,9 +49,17 @@ enum Command {
     Generate {
         /// Models to generate (default: all).
         models: Vec<String>,
-        /// Write nothing; exit non-zero if any committed file is stale.
+        /// Write nothing; exit non-zero naming every stale, missing or
+        /// orphaned file.
         #[arg(long)]
         check: bool,
+        /// Write a self-contained kernels crate of the models into DIR
+        /// instead of this repository's `generated/` crate.
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// The self-contained crate's name (with `--out`; default: DIR's name).
+        #[arg(long, value_name = "NAME", requires = "out")]
+        crate_name: Option<String>,
         /// Workspace root (default: the one this binary was built in).
         #[arg(long)]
         root: Option<PathBuf>,
@@ -131,68 +131,6 @@ enum Command {
     },
 }
 
-/// Everything the generator produces for the given models: their files
-/// (plus `lib.rs`, `registry.rs`, `real.rs` and `docs/rotor-equations.md`)
-/// and reports.
-pub fn generate_all(
-    registry: &[ModelEntry],
-    selected: &[ModelEntry],
-    progress: Option<&ProgressBar>,
-) -> Result<(Vec<GeneratedFile>, Vec<ModelReport>), crate::Error> {
-    let mut files = Vec::new();
-    let mut reports = Vec::new();
-    for entry in selected {
-        if let Some(p) = progress {
-            p.set_message(entry.name.to_string());
-        }
-        let t0 = Instant::now();
-        let model = (entry.build)()?;
-        let derive_time = t0.elapsed();
-        let t1 = Instant::now();
-        let (fs, ops, kernel_ops) = codegen::emit_model(&model)?;
-        let emit_time = t1.elapsed();
-        files.extend(fs);
-        reports.push(ModelReport {
-            name: model.name.clone(),
-            states: model.states,
-            ops,
-            kernel_ops,
-            derive_time,
-            emit_time,
-        });
-        if let Some(p) = progress {
-            p.inc(1);
-        }
-    }
-    let titles: Vec<(String, String)> = registry
-        .iter()
-        .map(|e| (e.name.to_string(), e.about.to_string()))
-        .collect();
-    files.push(codegen::lib_rs(&titles));
-    let names: Vec<String> = registry.iter().map(|e| e.name.to_string()).collect();
-    files.push(codegen::registry_rs(&names));
-    files.push(codegen::real_rs());
-    files.push(crate::c_abi::root_rs(&names));
-    files.push(crate::c_abi::umbrella_h(&names));
-    files.push(crate::c_abi::common_h());
-    // the derived rotor equations, printed from the symbolic result
-    files.push(crate::rotor::docs::file());
-    Ok((files, reports))
-}
-
-/// A closed-loop scenario the binary can fly (`simulate NAME`): it runs on
-/// the compiled kernels, so it is injected by the binary like the evaluator.
-#[derive(Clone, Copy)]
-pub struct Scenario {
-    /// Its name on the command line.
-    pub name: &'static str,
-    /// One line about it.
-    pub about: &'static str,
-    /// Runs it, writing its files (CSV, figures, summary) under the given
-    /// directory; returns the summary to print.
-    pub run: fn(&Path) -> Result<String, String>,
-}
-
 /// Runs the command line; returns the process exit code. `evaluator` runs
 /// compiled kernels for `eval` (`None` in a binary built without them);
 /// `scenarios` are what `simulate` can fly (empty without them).
@@ -221,8 +159,8 @@ pub fn rotor_modes(
     k1: f64,
     mbeta: Option<f64>,
     mu: &[f64],
-) -> Result<String, crate::Error> {
-    use crate::rotor::{data, modes};
+) -> Result<String, Error> {
+    use kanegen::rotor::{data, modes};
     let model = modes::FlapModel::new();
     let mut rotors: Vec<(String, modes::FlapParameters)> = Vec::new();
     match helicopter {
@@ -241,7 +179,7 @@ pub fn rotor_modes(
             let chosen: Vec<&data::Helicopter> = if name == "all" {
                 data::HELICOPTERS.iter().collect()
             } else {
-                vec![data::find(name).ok_or_else(|| crate::Error::UnknownModel {
+                vec![data::find(name).ok_or_else(|| Error::UnknownModel {
                     name: name.to_string(),
                     known: data::HELICOPTERS
                         .iter()
@@ -279,7 +217,7 @@ pub fn rotor_modes(
     for (title, p) in rotors {
         for &m in mu {
             let q = modes::FlapParameters { mu: m, ..p };
-            let ev = model.modes(&q).map_err(|message| crate::Error::Model {
+            let ev = model.modes(&q).map_err(|message| Error::Model {
                 model: "rotor".into(),
                 message,
             })?;
@@ -289,9 +227,9 @@ pub fn rotor_modes(
     Ok(out)
 }
 
-fn unknown_model(registry: &[ModelEntry], name: &str) -> crate::Error {
+fn unknown_model(registry: &[ModelEntry], name: &str) -> Error {
     let known: Vec<&str> = registry.iter().map(|e| e.name).collect();
-    crate::Error::UnknownModel {
+    Error::UnknownModel {
         name: name.to_string(),
         known: known.join(", "),
     }
@@ -303,7 +241,7 @@ fn run(
     default_root: &Path,
     evaluator: Option<Evaluator>,
     scenarios: &[Scenario],
-) -> Result<i32, crate::Error> {
+) -> Result<i32, Error> {
     match cli.command {
         Command::RotorModes {
             helicopter,
@@ -323,7 +261,7 @@ fn run(
         Command::Simulate { name, out, root } => {
             let Some(scenario) = scenarios.iter().find(|s| s.name == name) else {
                 let known: Vec<&str> = scenarios.iter().map(|s| s.name).collect();
-                return Err(crate::Error::UnknownScenario {
+                return Err(Error::UnknownScenario {
                     name,
                     known: if known.is_empty() {
                         "none: this kanegen was built without the `simulate` feature".into()
@@ -335,8 +273,8 @@ fn run(
             let root = root.unwrap_or_else(|| default_root.to_path_buf());
             let out = out.unwrap_or_else(|| root.join("docs").join("results").join(scenario.name));
             std::fs::create_dir_all(&out)
-                .map_err(|e| crate::Error::Io(format!("{}: {e}", out.display())))?;
-            let summary = (scenario.run)(&out).map_err(|message| crate::Error::Scenario {
+                .map_err(|e| files::Error::new("create directory", &out, e))?;
+            let summary = (scenario.run)(&out).map_err(|message| Error::Scenario {
                 name: scenario.name.to_string(),
                 message,
             })?;
@@ -349,7 +287,7 @@ fn run(
             if !registry.iter().any(|e| e.name == model) {
                 return Err(unknown_model(registry, &model));
             }
-            let evaluator = evaluator.ok_or_else(|| crate::Error::NotEvaluable {
+            let evaluator = evaluator.ok_or_else(|| Error::NotEvaluable {
                 model: model.clone(),
                 reason: "this kanegen was built without the `eval` feature".to_string(),
             })?;
@@ -369,9 +307,10 @@ fn run(
         Command::Generate {
             models,
             check,
+            out,
+            crate_name,
             root,
         } => {
-            let root = root.unwrap_or_else(|| default_root.to_path_buf());
             let selected: Vec<ModelEntry> = if models.is_empty() {
                 registry.to_vec()
             } else {
@@ -389,48 +328,90 @@ fn run(
                 ProgressStyle::with_template("{spinner} [{bar:30}] {pos}/{len} deriving {msg}")
                     .unwrap_or_else(|_| ProgressStyle::default_bar()),
             );
-            let (files, reports) = generate_all(registry, &selected, Some(&bar))?;
-            bar.finish_and_clear();
-            println!(
-                "{:<28} {:>7} {:>10} {:>12} {:>10}",
-                "model", "states", "ops (CSE)", "derive (ms)", "emit (ms)"
-            );
-            for r in &reports {
-                println!(
-                    "{:<28} {:>7} {:>10} {:>12.1} {:>10.1}",
-                    r.name,
-                    r.states,
-                    r.ops,
-                    r.derive_time.as_secs_f64() * 1e3,
-                    r.emit_time.as_secs_f64() * 1e3
-                );
-            }
-            if check {
-                // partial generation cannot judge files of other models
-                let mut stale = codegen::check(&root, &files);
-                if !models.is_empty() {
-                    stale.retain(|p| !p.ends_with("(no longer generated)"));
-                }
-                if stale.is_empty() {
-                    println!("generated code is fresh");
-                    Ok(0)
-                } else {
-                    eprintln!("stale generated files (run `cargo run --release -- generate`):");
-                    for s in &stale {
-                        eprintln!("  {s}");
+            let mut progress = |i: usize, name: &str| {
+                bar.set_position(i as u64);
+                bar.set_message(name.to_string());
+            };
+            match out {
+                Some(dir) => {
+                    let name = match crate_name {
+                        Some(n) => n,
+                        None => dir
+                            .file_name()
+                            .map(|n| n.to_string_lossy().into_owned())
+                            .unwrap_or_default(),
+                    };
+                    let mut built = Vec::new();
+                    for (i, e) in selected.iter().enumerate() {
+                        progress(i, e.name);
+                        built.push((e.build)()?);
                     }
-                    Ok(1)
+                    let set = codegen::standalone_crate(&built, &name)?;
+                    bar.finish_and_clear();
+                    let what = format!("crate `{name}` in {}", dir.display());
+                    let fix = format!(
+                        "run `kanegen generate {} --out {}`",
+                        models.join(" "),
+                        dir.display()
+                    );
+                    finish(&dir, &set, check, &what, &fix)
                 }
-            } else {
-                let written =
-                    codegen::write(&root, &files).map_err(|e| crate::Error::Io(e.to_string()))?;
-                println!(
-                    "{} file(s) written, {} unchanged",
-                    written.len(),
-                    files.len() - written.len()
-                );
-                Ok(0)
+                None => {
+                    let root = root.unwrap_or_else(|| default_root.to_path_buf());
+                    let generation = codegen::generate_all(registry, &selected, &mut progress)?;
+                    bar.finish_and_clear();
+                    print_reports(&generation.reports);
+                    let fix = "run `cargo run --release -- generate`";
+                    finish(&root, &generation.files, check, "generated code", fix)
+                }
             }
         }
+    }
+}
+
+/// The rows `generate` prints, one per model.
+fn print_reports(reports: &[ModelReport]) {
+    println!(
+        "{:<28} {:>7} {:>10} {:>12} {:>10}",
+        "model", "states", "ops (CSE)", "derive (ms)", "emit (ms)"
+    );
+    for r in reports {
+        println!(
+            "{:<28} {:>7} {:>10} {:>12.1} {:>10.1}",
+            r.name,
+            r.states,
+            r.ops,
+            r.derive_time.as_secs_f64() * 1e3,
+            r.emit_time.as_secs_f64() * 1e3
+        );
+    }
+}
+
+/// Checks (`check`) or writes the file set under `root`; the exit code.
+fn finish(root: &Path, set: &FileSet, check: bool, what: &str, fix: &str) -> Result<i32, Error> {
+    if check {
+        let problems: Vec<Problem> = files::check(root, set);
+        if problems.is_empty() {
+            println!("{what} is fresh");
+            Ok(0)
+        } else {
+            eprintln!("stale generated files ({fix}):");
+            for p in &problems {
+                eprintln!("  {p}");
+            }
+            Ok(1)
+        }
+    } else {
+        let written = files::write(root, set)?;
+        for r in &written.removed {
+            println!("removed {r} (no longer generated)");
+        }
+        println!(
+            "{} file(s) written, {} unchanged, {} orphan(s) removed",
+            written.written.len(),
+            written.unchanged,
+            written.removed.len()
+        );
+        Ok(0)
     }
 }
