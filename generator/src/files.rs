@@ -284,13 +284,9 @@ pub fn write(root: &Path, set: &FileSet) -> Result<Written, Error> {
     for f in &set.files {
         let target = root.join(&f.path);
         match std::fs::symlink_metadata(&target) {
-            Ok(m) if m.is_dir() => {
-                return Err(Error::new(
-                    "replace",
-                    &target,
-                    std::io::Error::other("a directory is in the way"),
-                ))
-            }
+            // a directory in the way: the rename into place will fail, and
+            // undo what was renamed before it
+            Ok(m) if m.is_dir() => changes.push((f, target, None)),
             Ok(_) => {
                 let before = std::fs::read(&target).map_err(|e| Error::new("read", &target, e))?;
                 if before == f.contents.as_bytes() {
