@@ -190,8 +190,6 @@ fn cargo_toml(layout: &Layout, models: &[Model]) -> GeneratedFile {
          edition = \"2021\"\n\
          description = \"Generated no_std flight-dynamics kernels of {models} (kanegen {version})\"\n\
          publish = false\n\n\
-         [lib]\n\
-         path = \"src/lib.rs\"\n\n\
          [dependencies]\n\
          num-traits = {{ version = \"0.2\", default-features = false, features = [\"libm\"] }}\n\n\
          [features]\n\
