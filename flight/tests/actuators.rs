@@ -1,5 +1,6 @@
 //! First-order actuators with position and rate limits (seed 001).
 
+use kanegen_compare::nan_max;
 use kanegen_flight::actuators::{
     Actuator, ActuatorError, ActuatorLimits, ActuatorSet, ActuatorSetLimits, EffectorPositions,
 };
@@ -35,7 +36,7 @@ fn rate_and_position_limits_hold() {
             let cmd = if (k / 250) % 2 == 0 { 10.0 } else { -10.0 };
             let before = a.position();
             a.step(cmd, dt).unwrap();
-            max_rate = max_rate.max((a.position() - before).abs() / dt);
+            max_rate = nan_max(max_rate, (a.position() - before).abs() / dt);
             assert!(a.position() <= l.max + 1e-15 && a.position() >= l.min - 1e-15);
         }
         assert!(

@@ -3,6 +3,7 @@
 //! Fig. 5 claim), the observers' estimates follow the plant's true total
 //! disturbances (Fig. 6), and the symmetric flight stays symmetric.
 
+use kanegen_compare::nan_max;
 use kanegen_scenarios::mga_adrc::{extension, simulate, summarise, Options, EXTENSION_MAX};
 
 #[test]
@@ -63,7 +64,7 @@ fn paper_gains_track_through_the_morphing() {
     let worst = tail
         .iter()
         .map(|x| (x.z22 - x.f_alpha).abs())
-        .fold(0.0f64, f64::max);
+        .fold(0.0f64, nan_max);
     let scale = run.iter().map(|x| x.f_alpha.abs()).fold(0.0f64, f64::max);
     println!(
         "inner ESO: |z22 − f_α| RMS {rms:.3e}, worst {worst:.3e} rad/s² (max |f_α| {scale:.3})"

@@ -14,7 +14,7 @@
 //!   matrix; the longitudinal control effectiveness g₁ (eq. 15) against
 //!   ∂ṙ/∂M_z of the generated model.
 
-use kanegen_compare::{rel_err, Worst};
+use kanegen_compare::{nan_min, rel_err, Worst};
 use kanegen_kernels::{mga, mga_symmetric};
 use kanegen_tests::reference::mga::{self as ne, Aero, MgaParams, Morphing};
 use kanegen_tests::reference::mga_paper::{self as paper, SymmetricSpan};
@@ -327,7 +327,7 @@ fn longitudinal_reduction() {
         // on the scale of the two terms, L/(M V) and g/V
         let scale = aero.l / (m * speed) + p.g / speed;
         worst_f_r.record((f_r - corrected).abs() / scale);
-        printed_gap = printed_gap.min((f_r - printed).abs() / scale);
+        printed_gap = nan_min(printed_gap, (f_r - printed).abs() / scale);
     }
     let (worst_f_alpha, worst_f_r) = (worst_f_alpha.value(), worst_f_r.value());
     println!(

@@ -323,7 +323,7 @@ pub fn steady_state(r: &Rotor, c: &Condition, revolutions: usize, steps: usize) 
         let a = sums.map(|s| s / steps as f64);
         let drift = (0..3)
             .map(|i| (a[i] - previous[i]).abs())
-            .fold(0.0, f64::max);
+            .fold(0.0, kanegen_compare::nan_max);
         previous = a;
         if rev + 1 == revolutions {
             let higher = samples

@@ -1543,7 +1543,7 @@ mod tests {
                 let d = |x: &[f64; 6]| {
                     x.iter()
                         .zip(&b)
-                        .fold(0.0_f64, |s, (p, q)| s.max((p - q).abs()))
+                        .fold(0.0_f64, |s, (p, q)| nan_max(s, (p - q).abs()))
                         / size
                 };
                 (d(&a), d(&c))

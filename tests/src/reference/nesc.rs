@@ -264,11 +264,12 @@ mod tests {
         let mut spread: f64 = 0.0;
         for c in RATES {
             let (a, b) = (t1.column(c).unwrap(), t2.column(c).unwrap());
-            spread = spread.max(
+            spread = nan_max(
+                spread,
                 a.iter()
                     .zip(&b)
                     .map(|(x, y)| (x - y).abs())
-                    .fold(0.0, f64::max),
+                    .fold(0.0, nan_max),
             );
         }
         println!(
@@ -286,7 +287,7 @@ mod tests {
         );
         // The rates really do change (the brick tumbles), so agreement is
         // not trivial.
-        let swing = ours.iter().map(|w| (w[0] - 10.0).abs()).fold(0.0, f64::max);
+        let swing = ours.iter().map(|w| (w[0] - 10.0).abs()).fold(0.0, nan_max);
         assert!(swing > 5.0, "roll rate swing {swing} deg/s");
     }
 }

@@ -217,6 +217,7 @@ fn inverse3(a: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
 mod tests {
     use super::*;
     use crate::reference::{rk4_step, TestRng};
+    use kanegen_compare::nan_max;
 
     fn norm(a: [f64; 3]) -> f64 {
         dot(a, a).sqrt()
@@ -341,9 +342,9 @@ mod tests {
         let mut max_change: f64 = 0.0;
         for _ in 0..10_000 {
             w = rk4_step(|x| torque_free_omega_dot(&b, *x), &w, dt);
-            max_dh = max_dh.max((norm(b.angular_momentum(w)) - h0).abs() / h0);
-            max_dt = max_dt.max((b.rotational_energy(w) - t0).abs() / t0);
-            max_change = max_change.max((w[0] - 0.7).abs());
+            max_dh = nan_max(max_dh, (norm(b.angular_momentum(w)) - h0).abs() / h0);
+            max_dt = nan_max(max_dt, (b.rotational_energy(w) - t0).abs() / t0);
+            max_change = nan_max(max_change, (w[0] - 0.7).abs());
         }
         // The motion is genuinely non-trivial...
         assert!(max_change > 0.1, "ω barely moved: {max_change}");
@@ -555,7 +556,7 @@ mod tests {
         let mut max_theta: f64 = 0.0;
         for _ in 0..3000 {
             s = rk4_step(f, &s, dt);
-            max_theta = max_theta.max(s[1].abs());
+            max_theta = nan_max(max_theta, s[1].abs());
         }
         assert!(max_theta < 1.3, "passed near gimbal lock: θ = {max_theta}");
         let t = 3.0;

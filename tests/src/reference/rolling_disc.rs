@@ -126,6 +126,7 @@ mod tests {
     //! `B`-frame formulas used by [`rhs`].
     use super::*;
     use crate::reference::{rk4_step, TestRng};
+    use kanegen_compare::nan_max;
 
     type M3 = [[f64; 3]; 3];
 
@@ -274,7 +275,7 @@ mod tests {
         let mut lean_range = (f64::MAX, f64::MIN);
         for _ in 0..100_000 {
             s = rk4_step(|x| rhs(&d, *x), &s, dt);
-            max_rel = max_rel.max((energy(&d, s) - e0).abs() / e0.abs());
+            max_rel = nan_max(max_rel, (energy(&d, s) - e0).abs() / e0.abs());
             lean_range = (lean_range.0.min(s[1]), lean_range.1.max(s[1]));
         }
         // The motion is non-trivial (the lean oscillates) but the disc never
