@@ -135,7 +135,7 @@ fn blade_flapping_equation_is_the_papers_a2() {
     println!("(A2): printed {printed:.2e}, corrected {corrected:.2e}");
     assert!(corrected < 1e-13, "(A2) corrected differs by {corrected}");
     assert!(
-        printed > 1e-4,
+        printed > 1e-2,
         "(A2) as printed should lack (1 + eMβ/Iβ) on ṗ, q̇"
     );
     // the difference is exactly eMβ/Iβ (ṗ_w sin ψ + q̇_w cos ψ)
@@ -246,7 +246,7 @@ fn in_plane_forces_against_the_papers_7_and_8() {
         );
         println!("{name}: printed {printed:.2e}, corrected {corrected:.2e}");
         assert!(corrected < 1e-14, "{name} corrected differs by {corrected}");
-        assert!(printed > 1e-3, "{name} as printed should differ");
+        assert!(printed > 5e-2, "{name} as printed should differ");
     }
 }
 
@@ -266,7 +266,7 @@ fn hub_moments_against_the_papers_11_and_12() {
         );
         println!("{name}: printed {printed:.2e}, corrected {corrected:.2e}");
         assert!(corrected < 1e-13, "{name} corrected differs by {corrected}");
-        assert!(printed > 1e-3, "{name} as printed lacks the Coriolis shear");
+        assert!(printed > 0.3, "{name} as printed lacks the Coriolis shear");
     }
 }
 
@@ -369,7 +369,7 @@ fn torque_sign_of_the_cyclic_groups_follows_from_feathering_equivalence() {
         println!("{reading:?}: ΔQ = {dq:.3e}");
         match reading {
             Reading::Corrected => assert!(dq.abs() < 1e-15),
-            Reading::Printed => assert!(dq.abs() > 1e-4),
+            Reading::Printed => assert!(dq.abs() > 5e-4),
         }
     }
     let mut vb = values(&Args { eps: 1e-9, ..b });
@@ -716,7 +716,7 @@ fn hub_motion_terms_are_exact_at_hover() {
                 "{name}: Coriolis shear is {:.0} % of the hub moment",
                 100.0 * off
             );
-            assert!(off > 0.05);
+            assert!(off > 0.2);
         }
     }
 }
