@@ -550,7 +550,7 @@ mod tests {
                 i_zequ(&p, &sp),
                 g / effectiveness
             );
-            assert!(g / effectiveness < 1.0 && g / effectiveness > 0.99);
+            assert!(g / effectiveness < 1.0 && g / effectiveness > 0.995);
         }
     }
 
