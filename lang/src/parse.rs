@@ -153,25 +153,7 @@ fn item(input: ParseStream) -> Result<Item> {
             semi(input)?;
             Item::Inertial { kw, frame, origin }
         }
-        "parameter" => {
-            let mut v = Vec::new();
-            loop {
-                let d = decl(input, "a parameter name")?;
-                let baked = if input.peek(Token![=]) {
-                    input.parse::<Token![=]>()?;
-                    Some(number(input)?)
-                } else {
-                    None
-                };
-                v.push((d, baked));
-                if !input.peek(Token![,]) {
-                    break;
-                }
-                input.parse::<Token![,]>()?;
-            }
-            semi(input)?;
-            Item::Parameter(kw, v)
-        }
+        "parameter" => parameters(input, kw)?,
         "input" => Item::Input(kw, decls(input, "an input name")?),
         "coordinates" => Item::Coordinates(kw, decls(input, "a coordinate name")?),
         "speeds" => Item::Speeds(kw, decls(input, "a speed name")?),
@@ -242,75 +224,8 @@ fn item(input: ParseStream) -> Result<Item> {
             semi(input)?;
             Item::Point { kw, name: n, def }
         }
-        "body" | "particle" => {
-            let n = name(
-                input,
-                if k == "body" {
-                    "the body's name"
-                } else {
-                    "the particle's name"
-                },
-            )?;
-            if !input.peek(syn::token::Brace) {
-                return Err(input.error(if k == "body" {
-                    "expected `{ mass: …, centre: …, frame: …, inertia: … }`"
-                } else {
-                    "expected `{ mass: …, at: … }`"
-                }));
-            }
-            let content;
-            let brace = braced!(content in input);
-            let mut fields = Vec::new();
-            while !content.is_empty() {
-                let fname = name(&content, "a field name")?;
-                colon(&content, "`field: value`")?;
-                let value = expr(&content)?;
-                fields.push(Field { name: fname, value });
-                if content.is_empty() {
-                    break;
-                }
-                if !content.peek(Token![,]) {
-                    return Err(content.error("expected `,` between fields"));
-                }
-                content.parse::<Token![,]>()?;
-            }
-            let close = brace.span.close();
-            if k == "body" {
-                Item::Body {
-                    kw,
-                    name: n,
-                    fields,
-                    close,
-                }
-            } else {
-                Item::Particle {
-                    kw,
-                    name: n,
-                    fields,
-                    close,
-                }
-            }
-        }
-        "kinematics" => {
-            if !input.peek(syn::token::Brace) {
-                return Err(input.error("expected `{ dot(q) = …; … }`"));
-            }
-            let content;
-            braced!(content in input);
-            let mut eqs = Vec::new();
-            while !content.is_empty() {
-                if content.peek(Token![;]) {
-                    content.parse::<Token![;]>()?;
-                    continue;
-                }
-                let lhs = expr(&content)?;
-                equals(&content, "`dot(q) = rate;`")?;
-                let rhs = expr(&content)?;
-                semi(&content)?;
-                eqs.push(KinEq { lhs, rhs });
-            }
-            Item::Kinematics(kw, eqs)
-        }
+        "body" | "particle" => mass_item(input, kw)?,
+        "kinematics" => kinematics(input, kw)?,
         "gravity" => {
             let e = expr(input)?;
             semi(input)?;
@@ -358,36 +273,7 @@ fn item(input: ParseStream) -> Result<Item> {
             semi(input)?;
             Item::DependentSpeeds(kw, v)
         }
-        "ejection" => {
-            let example = "(`ejection from airframe at E: rate mdot, relative velocity [VRx, VRy, VRz] in B;`)";
-            word(input, "from", example)?;
-            let body = name(input, "the body mass leaves")?;
-            word(input, "at", example)?;
-            let at = name(input, "the ejection port (a point)")?;
-            colon(
-                input,
-                "`ejection from b at E: rate mdot, relative velocity v;`",
-            )?;
-            word(input, "rate", example)?;
-            let rate = expr(input)?;
-            if !input.peek(Token![,]) {
-                return Err(
-                    input.error(format!("expected `,` and the relative velocity {example}"))
-                );
-            }
-            input.parse::<Token![,]>()?;
-            word(input, "relative", example)?;
-            word(input, "velocity", example)?;
-            let velocity = expr(input)?;
-            semi(input)?;
-            Item::Ejection {
-                kw,
-                body,
-                at,
-                rate,
-                velocity,
-            }
-        }
+        "ejection" => ejection(input, kw)?,
         "impulse" => {
             word(input, "at", "(`impulse at E: J;`)")?;
             let at = name(input, "a point")?;
@@ -418,6 +304,132 @@ fn item(input: ParseStream) -> Result<Item> {
         }
     };
     Ok(item)
+}
+
+/// `parameter a "unit" = 1.5, b, …;`
+fn parameters(input: ParseStream, kw: Ident) -> Result<Item> {
+    let mut v = Vec::new();
+    loop {
+        let d = decl(input, "a parameter name")?;
+        let baked = if input.peek(Token![=]) {
+            input.parse::<Token![=]>()?;
+            Some(number(input)?)
+        } else {
+            None
+        };
+        v.push((d, baked));
+        if !input.peek(Token![,]) {
+            break;
+        }
+        input.parse::<Token![,]>()?;
+    }
+    semi(input)?;
+    Ok(Item::Parameter(kw, v))
+}
+
+/// `body b { field: value, … }` or `particle p { … }`.
+fn mass_item(input: ParseStream, kw: Ident) -> Result<Item> {
+    let k = kw.to_string();
+    let n = name(
+        input,
+        if k == "body" {
+            "the body's name"
+        } else {
+            "the particle's name"
+        },
+    )?;
+    if !input.peek(syn::token::Brace) {
+        return Err(input.error(if k == "body" {
+            "expected `{ mass: …, centre: …, frame: …, inertia: … }`"
+        } else {
+            "expected `{ mass: …, at: … }`"
+        }));
+    }
+    let content;
+    let brace = braced!(content in input);
+    let mut fields = Vec::new();
+    while !content.is_empty() {
+        let fname = name(&content, "a field name")?;
+        colon(&content, "`field: value`")?;
+        let value = expr(&content)?;
+        fields.push(Field { name: fname, value });
+        if content.is_empty() {
+            break;
+        }
+        if !content.peek(Token![,]) {
+            return Err(content.error("expected `,` between fields"));
+        }
+        content.parse::<Token![,]>()?;
+    }
+    let close = brace.span.close();
+    Ok(if k == "body" {
+        Item::Body {
+            kw,
+            name: n,
+            fields,
+            close,
+        }
+    } else {
+        Item::Particle {
+            kw,
+            name: n,
+            fields,
+            close,
+        }
+    })
+}
+
+/// `kinematics { dot(q) = rate; … }`
+fn kinematics(input: ParseStream, kw: Ident) -> Result<Item> {
+    if !input.peek(syn::token::Brace) {
+        return Err(input.error("expected `{ dot(q) = …; … }`"));
+    }
+    let content;
+    braced!(content in input);
+    let mut eqs = Vec::new();
+    while !content.is_empty() {
+        if content.peek(Token![;]) {
+            content.parse::<Token![;]>()?;
+            continue;
+        }
+        let lhs = expr(&content)?;
+        equals(&content, "`dot(q) = rate;`")?;
+        let rhs = expr(&content)?;
+        semi(&content)?;
+        eqs.push(KinEq { lhs, rhs });
+    }
+    Ok(Item::Kinematics(kw, eqs))
+}
+
+/// `ejection from b at E: rate mdot, relative velocity v;`
+fn ejection(input: ParseStream, kw: Ident) -> Result<Item> {
+    let example =
+        "(`ejection from airframe at E: rate mdot, relative velocity [VRx, VRy, VRz] in B;`)";
+    word(input, "from", example)?;
+    let body = name(input, "the body mass leaves")?;
+    word(input, "at", example)?;
+    let at = name(input, "the ejection port (a point)")?;
+    colon(
+        input,
+        "`ejection from b at E: rate mdot, relative velocity v;`",
+    )?;
+    word(input, "rate", example)?;
+    let rate = expr(input)?;
+    if !input.peek(Token![,]) {
+        return Err(input.error(format!("expected `,` and the relative velocity {example}")));
+    }
+    input.parse::<Token![,]>()?;
+    word(input, "relative", example)?;
+    word(input, "velocity", example)?;
+    let velocity = expr(input)?;
+    semi(input)?;
+    Ok(Item::Ejection {
+        kw,
+        body,
+        at,
+        rate,
+        velocity,
+    })
 }
 
 fn colon(input: ParseStream, example: &str) -> Result<()> {
