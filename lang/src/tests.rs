@@ -409,7 +409,15 @@ fn all_declarations() -> Vec<Vec<(String, bool)>> {
 /// derivation (so errors raised while deriving are covered too); only a
 /// panic fails. Returns whether the text built a model.
 fn run(text: &str) -> bool {
-    crate::load_str("fuzz.kane", text).is_ok()
+    match crate::load_str("fuzz.kane", text) {
+        Ok(_) => true,
+        Err(d) => {
+            // every diagnostic renders, with its place when it has one
+            let shown = d.to_string();
+            assert!(!d.is_empty() && shown.contains("error: "), "{shown}");
+            false
+        }
+    }
 }
 
 const VOCABULARY: &[&str] = &[
@@ -511,6 +519,13 @@ proptest! {
         run(&join(&tokens));
         // and after a valid head
         run(&format!("{HEAD} {}", join(&tokens)));
+    }
+
+    #[test]
+    fn arbitrary_text_never_panics(text in "\\PC{0,160}", bytes in proptest::collection::vec(any::<u8>(), 0..160)) {
+        run(&text);
+        run(&String::from_utf8_lossy(&bytes));
+        run(&format!("{HEAD} {text}"));
     }
 
     #[test]
