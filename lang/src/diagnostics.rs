@@ -111,6 +111,7 @@ impl Diagnostics {
     }
 
     /// One error about the whole file (no place in it).
+    #[cfg(feature = "build")]
     pub(crate) fn whole(name: &str, source: &str, message: String) -> Diagnostics {
         Diagnostics {
             name: name.to_string(),

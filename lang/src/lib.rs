@@ -178,5 +178,5 @@ pub fn build_declaration(
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "build"))]
 mod tests;

@@ -166,16 +166,14 @@ fn a_rendered_file_diagnostic() {
         .err()
         .expect("a misspelt name");
     let want = "\
-error: unknown name `lenght` (did you mean `length`?): declare it (`parameter lenght;`, `input lenght;`, `coordinates lenght;`, `specified lenght;`, …)
+error: unknown name `lenght`: declare it (`parameter lenght;`, `input lenght;`, `coordinates lenght;`, `specified lenght;`, …)
   --> x.kane:8:15
   |
 8 | point P = O - lenght * A.y;
   |               ^^^^^^
 
 ";
-    // `length` is not declared here: the suggestion is the declared `l`?
-    // No: `l` is too short to be suggested for a 6-letter name, so none.
-    let want = want.replace(" (did you mean `length`?)", "");
+    // (no "did you mean": the declared `l` is too far from `lenght`)
     assert_eq!(d.to_string(), want);
 }
 
