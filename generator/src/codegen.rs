@@ -62,7 +62,7 @@ pub struct ModelReport {
 /// manifest, CasADi module, C entry points, C header.
 pub fn model_files(layout: &Layout, lowered: &LoweredModel<'_>) -> Vec<GeneratedFile> {
     vec![
-        crate::rust::model_module(layout, lowered),
+        crate::rust::model_module(layout, lowered, crate::registry::entry(lowered)),
         crate::manifest::file(layout, lowered),
         crate::casadi::module(layout, lowered),
         crate::c_abi::model_rs(layout, lowered),

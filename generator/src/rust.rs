@@ -1,6 +1,6 @@
 //! The Rust backend: every model's module (`src/<model>.rs`: its group
-//! index constants, its kernels and composites as emitted at lowering, its
-//! registry entry), the crate root `src/lib.rs` and the support module
+//! index constants, its kernels and composites as emitted at lowering, the
+//! registry entry the orchestration hands over from [`crate::registry`]), the crate root `src/lib.rs` and the support module
 //! `src/real.rs` (the `Real` trait and `KernelError`, [`crate::support`]), so
 //! that everything under `src` is generator output.
 //!
@@ -15,13 +15,17 @@ use crate::support::REAL_RS;
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-/// A model's module: its group constants, its kernels and composites, its
-/// registry entry.
-pub fn model_module(layout: &Layout, lowered: &LoweredModel<'_>) -> GeneratedFile {
+/// A model's module: its group constants, its kernels and composites, and
+/// its registry entry (`descriptor` and `adapters`, from the registry
+/// backend's `entry`).
+pub fn model_module(
+    layout: &Layout,
+    lowered: &LoweredModel<'_>,
+    (descriptor, adapters): (TokenStream, Vec<syn::ItemFn>),
+) -> GeneratedFile {
     let model = lowered.model;
     let mut items: Vec<syn::ItemFn> = lowered.kernels.iter().map(|k| k.item.clone()).collect();
     items.extend(lowered.composites.iter().map(|c| c.item.clone()));
-    let (descriptor, adapters) = crate::registry::entry(lowered);
     items.extend(adapters);
     let consts = group_constants(&model.groups);
     let mut module_doc = format!(

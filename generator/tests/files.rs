@@ -38,8 +38,11 @@ fn scratch(name: &str) -> PathBuf {
     std::fs::create_dir_all(root.join("generated/src")).expect("a scratch tree");
     std::fs::write(root.join("generated/src/a.rs"), format!("{HEADER}old a\n")).expect("written");
     std::fs::write(root.join("generated/src/b.rs"), format!("{HEADER}old b\n")).expect("written");
-    std::fs::write(root.join("generated/src/orphan.rs"), format!("{HEADER}gone\n"))
-        .expect("written");
+    std::fs::write(
+        root.join("generated/src/orphan.rs"),
+        format!("{HEADER}gone\n"),
+    )
+    .expect("written");
     root
 }
 
@@ -131,7 +134,10 @@ fn a_write_replaces_changed_files_removes_orphans_and_leaves_no_temporaries() {
         ]
     );
     let written = write(&root, &set).expect("writes");
-    assert_eq!(written.written, ["generated/src/a.rs", "generated/casadi/m.py"]);
+    assert_eq!(
+        written.written,
+        ["generated/src/a.rs", "generated/casadi/m.py"]
+    );
     assert_eq!(written.unchanged, 1);
     assert_eq!(written.removed, ["generated/src/orphan.rs"]);
     assert!(check(&root, &set).is_empty());
