@@ -40,6 +40,7 @@ use core::fmt;
 
 use crate::atmosphere::{us1976, Atmosphere, AtmosphereError};
 use crate::saturate;
+use crate::vec3::cross;
 
 const DEG: f64 = core::f64::consts::PI / 180.0;
 
@@ -213,14 +214,6 @@ impl Propulsion {
             moment: cross(&arm, &force),
         }
     }
-}
-
-pub(crate) fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 /// Multipliers on the aerodynamic data, per coefficient
@@ -793,7 +786,13 @@ pub fn trim_level_flight(
 }
 
 // ---------------------------------------------------------------------------
-// Tables (generated from the reduction described in docs/seed001-aero.md).
+// Tables: data, not generated. Reduced once, off line, from the NASA TP-1538
+// F-16 low-speed wind-tunnel tables (Nguyen et al., 1979) as distributed with
+// the University of Minnesota F-16 simulation; neither the source tables nor
+// the reduction's script are in this repository. The reduction (β = 0
+// slices, least-squares control slopes, β-increments (anti)symmetrised over
+// ±β, the 18 α and five |β| breakpoints kept) is described value by value in
+// docs/seed001-aero.md; a change to these numbers is a change of data.
 // Rows are the α breakpoints −10°…90°; derivatives are per radian.
 // ---------------------------------------------------------------------------
 

@@ -19,6 +19,9 @@
 //! - [`smc`] (seed 001): the cascaded sliding-mode controller of the
 //!   paper's eqs. 53–59 in its nominal, ad-hoc and accurate variants.
 //! - [`manoeuvres`] (seed 001): the cobra and Herbst reference profiles.
+//! - [`attitude`]: the rigid aircraft's state (quaternion attitude) as the
+//!   simulations fly it, its DCM, Euler and air angles, the angle wrap.
+//! - [`vec3`]: the f64 3-vector and 3×3 helpers every module here uses.
 //!
 //! Everything is `f64`, `#![no_std]`, heap-free and panic-free: invalid
 //! inputs give typed errors (or saturate, where documented), never a panic.
@@ -42,10 +45,12 @@
 pub mod actuators;
 pub mod adrc;
 pub mod atmosphere;
+pub mod attitude;
 pub mod fighter_aero;
 pub mod manoeuvres;
 pub mod mga_aero;
 pub mod smc;
+pub mod vec3;
 
 /// `min(max(x, lo), hi)` that never panics (unlike `f64::clamp`, which
 /// panics when `lo > hi` or either bound is NaN). A NaN `x` stays NaN.

@@ -72,10 +72,12 @@ use core::fmt;
 
 use crate::actuators::{ActuatorLimits, ActuatorSetLimits};
 use crate::atmosphere::{us1976, AtmosphereError};
+use crate::attitude::wrap;
 use crate::fighter_aero::{
-    cross, AeroState, FighterAero, FighterAeroError, MassProperties, Propulsion, Surfaces,
+    AeroState, FighterAero, FighterAeroError, MassProperties, Propulsion, Surfaces,
 };
 use crate::saturate;
+use crate::vec3::{cross, dot, inverse3, mat_vec};
 
 /// Which model the controller is designed on (§3.2–3.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -407,14 +409,6 @@ fn wind_axes(alpha: f64, beta: f64) -> [[f64; 3]; 3] {
     ]
 }
 
-fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn mat_vec(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
-    [dot(&m[0], v), dot(&m[1], v), dot(&m[2], v)]
-}
-
 /// Below this airspeed the wind-axis kinematics are not used, m/s.
 pub const MIN_AIRSPEED: f64 = 1.0;
 /// Smallest |cos β| and cos γ the kinematics accept.
@@ -513,18 +507,6 @@ impl fmt::Display for SmcError {
 /// sat(S/b): linear in the band ±b, ±1 outside.
 pub fn sat(s: f64, boundary: f64) -> f64 {
     saturate(s / boundary, -1.0, 1.0)
-}
-
-/// An angle wrapped into (−π, π].
-fn wrap(angle: f64) -> f64 {
-    let two_pi = 2.0 * core::f64::consts::PI;
-    let mut a = libm::fmod(angle, two_pi);
-    if a > core::f64::consts::PI {
-        a -= two_pi;
-    } else if a <= -core::f64::consts::PI {
-        a += two_pi;
-    }
-    a
 }
 
 /// The loads, frames and effectiveness the controller derives from one
@@ -699,26 +681,6 @@ fn rates_from_wind(alpha: f64, beta: f64, y: &[f64; 3]) -> [f64; 3] {
     let rs = -y[1];
     let q = y[0] + y[2] * libm::sin(beta);
     [ps * ca - rs * sa, q, ps * sa + rs * ca]
-}
-
-fn inverse3(m: &[[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
-    let [[a, b, c], [d, e, f], [g, h, i]] = *m;
-    let co = [
-        [e * i - f * h, c * h - b * i, b * f - c * e],
-        [f * g - d * i, a * i - c * g, c * d - a * f],
-        [d * h - e * g, b * g - a * h, a * e - b * d],
-    ];
-    let det = a * co[0][0] + b * co[1][0] + c * co[2][0];
-    if det == 0.0 || !det.is_finite() {
-        return None;
-    }
-    let mut out = [[0.0; 3]; 3];
-    for (o, r) in out.iter_mut().zip(co.iter()) {
-        for (x, y) in o.iter_mut().zip(r.iter()) {
-            *x = y / det;
-        }
-    }
-    Some(out)
 }
 
 /// The columns of G (one per effector).

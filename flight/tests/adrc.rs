@@ -2,6 +2,7 @@
 //! pitch cascade on a hand-written short-period model.
 
 use kanegen_flight::adrc::{AdrcLoop, Eso, EsoGains, MgaAdrc, MgaAdrcConfig, Nlsef, OutputLimits};
+use kanegen_loops::integrate::rk4_infallible;
 
 /// The extended state observer on `ẏ = f(t) + b u` with a known `f` and a
 /// known open-loop input `u`: after the transient `z2` follows `f`.
@@ -64,15 +65,7 @@ impl ShortPeriod {
     }
 
     fn rk4(&self, x: [f64; 2], delta: f64, d: f64, h: f64) -> [f64; 2] {
-        let add = |a: [f64; 2], b: [f64; 2], s: f64| [a[0] + s * b[0], a[1] + s * b[1]];
-        let k1 = self.deriv(x, delta, d);
-        let k2 = self.deriv(add(x, k1, h / 2.0), delta, d);
-        let k3 = self.deriv(add(x, k2, h / 2.0), delta, d);
-        let k4 = self.deriv(add(x, k3, h), delta, d);
-        [
-            x[0] + h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),
-            x[1] + h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]),
-        ]
+        rk4_infallible(|_, y| self.deriv(*y, delta, d), 0.0, h, &x)
     }
 }
 

@@ -16,6 +16,7 @@
 use kanegen_flight::adrc::{MgaAdrc, MgaAdrcConfig};
 use kanegen_flight::atmosphere::us1976;
 use kanegen_flight::mga_aero::{forces, pitch_control_gain, trim_elevator, AeroParams, AeroState};
+use kanegen_loops::integrate::rk4_infallible;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 const MASS: f64 = 1550.0 + 4.0 * 30.0;
@@ -77,22 +78,7 @@ fn deriv(x: &X, elevator: f64, ext: f64, p: &AeroParams) -> X {
 }
 
 fn rk4(x: &X, elevator: f64, t: f64, h: f64, p: &AeroParams) -> X {
-    let add = |a: &X, k: &X, s: f64| -> X {
-        let mut o = *a;
-        for i in 0..5 {
-            o[i] += s * k[i];
-        }
-        o
-    };
-    let k1 = deriv(x, elevator, extension(t), p);
-    let k2 = deriv(&add(x, &k1, h / 2.0), elevator, extension(t + h / 2.0), p);
-    let k3 = deriv(&add(x, &k2, h / 2.0), elevator, extension(t + h / 2.0), p);
-    let k4 = deriv(&add(x, &k3, h), elevator, extension(t + h), p);
-    let mut o = *x;
-    for i in 0..5 {
-        o[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    }
-    o
+    rk4_infallible(|t, y| deriv(y, elevator, extension(t), p), t, h, x)
 }
 
 struct Summary {

@@ -13,6 +13,8 @@
 //!   (`scenarios/src/mga_adrc.rs`) with the plant kernels in `T`; the
 //!   atmosphere, aerodynamics and controller are f64 (as `kanegen-flight` is).
 //! - [`compare`]: the relative deviation of two trajectories.
+//! - [`integrate`]: the one fixed-step RK4 of the tree, which these loops,
+//!   the scenarios and the flight and reference tests step with.
 //!
 //! Results go to a [`Sink`] as f64 values (exact for f32 runs): one sample
 //! every [`Options::sample_every`] steps, then the run's [`Outcome`].
@@ -33,6 +35,7 @@
 )]
 
 pub mod compare;
+pub mod integrate;
 pub mod mga_adrc;
 pub mod open_loop;
 pub mod precision;
@@ -101,6 +104,17 @@ impl RunError {
             RunError::Atmosphere => 3,
             RunError::Aerodynamics => 4,
             RunError::Controller => 5,
+        }
+    }
+}
+
+impl core::fmt::Display for RunError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            RunError::Kernel(e) => write!(f, "{e}"),
+            RunError::Atmosphere => f.write_str("the altitude left the atmosphere model's range"),
+            RunError::Aerodynamics => f.write_str("the aerodynamic model refused the state"),
+            RunError::Controller => f.write_str("the controller refused its inputs"),
         }
     }
 }

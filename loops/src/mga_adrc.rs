@@ -1,8 +1,8 @@
 //! Seed 000 closed loop: the morphing glide aircraft at Mach 6, 30 km under
-//! the paper's ADRC, as `kanegen simulate mga-adrc` flies it
-//! (`scenarios/src/mga_adrc.rs`: the same command, retraction ramp, initial
-//! trim, plant inputs and RK4 arithmetic), with the generated plant `mga`
-//! in precision `T`. The US 1976 atmosphere, the aerodynamic model and the
+//! the paper's ADRC, with the generated plant `mga` in precision `T`. This
+//! module is the one MGA plant of the tree (command, retraction ramp, trim,
+//! plant inputs, g₁, RK4 step): `kanegen simulate mga-adrc`
+//! (`scenarios/src/mga_adrc.rs`) flies it in f64 and records more. The US 1976 atmosphere, the aerodynamic model and the
 //! controller are `kanegen-flight`'s, in f64; the state is converted at the
 //! boundary (exactly, from f32).
 //!
@@ -63,7 +63,9 @@ pub fn alpha_command(t: f64) -> f64 {
     (3.0 * sign + 7.0) * DEG
 }
 
-fn specified(t: f64) -> [f64; mga::specified::LEN] {
+/// The kernels' `specified` array: Δ1…Δ4 with rates and accelerations,
+/// each slide taking half of the side's extension.
+pub fn specified(t: f64) -> [f64; mga::specified::LEN] {
     let (d, dd, ddd) = extension(t);
     let mut s = [0.0; mga::specified::LEN];
     for c in s.chunks_exact_mut(3) {
@@ -76,7 +78,8 @@ fn specified(t: f64) -> [f64; mga::specified::LEN] {
     s
 }
 
-fn air_angles(u: f64, v: f64, w: f64) -> (f64, f64, f64) {
+/// Angle of attack, sideslip and airspeed of body-axis velocity (u, v, w).
+pub fn air_angles(u: f64, v: f64, w: f64) -> (f64, f64, f64) {
     (
         libm::atan2(-v, u),
         libm::atan2(w, libm::hypot(u, v)),
@@ -84,15 +87,22 @@ fn air_angles(u: f64, v: f64, w: f64) -> (f64, f64, f64) {
     )
 }
 
-struct PlantInputs {
-    params: [f64; mga::params::LEN],
-    specified: [f64; mga::specified::LEN],
-    inputs: [f64; mga::inputs::LEN],
-    dynamic_pressure: f64,
-    mach: f64,
+/// Everything the plant needs at one instant (f64).
+pub struct PlantInputs {
+    /// The kernels' `params` (vehicle and g(h)).
+    pub params: [f64; mga::params::LEN],
+    /// The kernels' `specified` (the extension).
+    pub specified: [f64; mga::specified::LEN],
+    /// The kernels' `inputs` (aerodynamic loads).
+    pub inputs: [f64; mga::inputs::LEN],
+    /// Dynamic pressure, Pa.
+    pub dynamic_pressure: f64,
+    /// Mach number.
+    pub mach: f64,
 }
 
-fn plant_inputs(
+/// The plant's inputs at time `t`, state `x` (q then u) and elevator.
+pub fn plant_inputs(
     t: f64,
     x: &[f64; 12],
     elevator: f64,
@@ -125,15 +135,21 @@ fn plant_inputs(
 }
 
 /// The plant's arguments in `T`.
-struct Args<T> {
-    q: [T; 6],
-    u: [T; 6],
-    params: [T; mga::params::LEN],
-    specified: [T; mga::specified::LEN],
-    inputs: [T; mga::inputs::LEN],
+pub struct Args<T> {
+    /// Coordinates.
+    pub q: [T; 6],
+    /// Speeds.
+    pub u: [T; 6],
+    /// Parameters.
+    pub params: [T; mga::params::LEN],
+    /// Specified functions.
+    pub specified: [T; mga::specified::LEN],
+    /// Inputs.
+    pub inputs: [T; mga::inputs::LEN],
 }
 
-fn args<T: Precision>(x: &[T; 12], p: &PlantInputs) -> Args<T> {
+/// The kernels' arguments for state `x` and the plant's inputs, in `T`.
+pub fn args<T: Precision>(x: &[T; 12], p: &PlantInputs) -> Args<T> {
     let [q0, q1, q2, q3, q4, q5, u0, u1, u2, u3, u4, u5] = *x;
     let mut a = Args {
         q: [q0, q1, q2, q3, q4, q5],
@@ -154,7 +170,8 @@ fn wide<T: Precision>(x: &[T; 12]) -> [f64; 12] {
     o
 }
 
-fn derivative<T: Precision>(
+/// The state derivative at `(t, x)` with the elevator held.
+pub fn derivative<T: Precision>(
     t: f64,
     x: &[T; 12],
     elevator: f64,
@@ -172,36 +189,19 @@ fn derivative<T: Precision>(
     )?)
 }
 
-fn axpy<T: Precision>(a: &[T; 12], k: &[T; 12], s: T) -> [T; 12] {
-    let mut o = *a;
-    for (o, k) in o.iter_mut().zip(k) {
-        *o = *o + s * *k;
-    }
-    o
-}
-
-fn rk4<T: Precision>(
+/// One RK4 step of the plant, elevator held.
+pub fn rk4<T: Precision>(
     t: f64,
     x: &[T; 12],
     elevator: f64,
     dt: f64,
     aero: &AeroParams,
 ) -> Result<[T; 12], RunError> {
-    let half = T::from_f64(dt / 2.0);
-    let k1 = derivative(t, x, elevator, aero)?;
-    let k2 = derivative(t + dt / 2.0, &axpy(x, &k1, half), elevator, aero)?;
-    let k3 = derivative(t + dt / 2.0, &axpy(x, &k2, half), elevator, aero)?;
-    let k4 = derivative(t + dt, &axpy(x, &k3, T::from_f64(dt)), elevator, aero)?;
-    let (dt, two, six) = (T::from_f64(dt), T::from_f64(2.0), T::from_f64(6.0));
-    let mut o = *x;
-    for ((((o, a), b), c), d) in o.iter_mut().zip(&k1).zip(&k2).zip(&k3).zip(&k4) {
-        *o = *o + dt / six * (*a + two * *b + two * *c + *d);
-    }
-    Ok(o)
+    crate::integrate::rk4(|t, y| derivative(t, y, elevator, aero), t, dt, x)
 }
 
 /// g₁ = C_mz,δz Q S l / I_zequ, I_zequ from the generated mass matrix.
-fn g1<T: Precision>(t: f64, x: &[T; 12], p: &PlantInputs, aero: &AeroParams) -> f64 {
+pub fn g1<T: Precision>(t: f64, x: &[T; 12], p: &PlantInputs, aero: &AeroParams) -> f64 {
     let a = args(x, p);
     let m = mga::mass_matrix(
         T::from_f64(t),

@@ -2,6 +2,7 @@
 //! right-hand side from the values of [`crate::setup`], specified functions
 //! and inputs held constant.
 
+use crate::integrate::{rk4_in_place, Stages};
 use crate::precision::Precision;
 use crate::{setup, Options, Outcome, RunError, Sink, Skip};
 use kanegen_kernels::registry::{ModelKernels, Rhs, MODELS};
@@ -72,7 +73,6 @@ fn fly<T: Precision>(
         setup::fill(m.name, "u", u);
     }
     let (params, specified, inputs) = (&*params, &*specified, &*inputs);
-    let dt = T::from_f64(opts.dt);
     for step in 0..=opts.steps {
         let t = step as f64 * opts.dt;
         if opts.sampled(step) {
@@ -86,34 +86,18 @@ fn fly<T: Precision>(
         if step == opts.steps {
             break;
         }
-        rk4(
-            rhs,
-            t,
-            opts.dt,
-            dt,
-            n_x,
-            (params, specified, inputs),
-            &mut w,
-        )
-        .map_err(|error| Outcome::Failed { step, error })?;
+        rk4(rhs, t, opts.dt, n_x, (params, specified, inputs), &mut w)
+            .map_err(|error| Outcome::Failed { step, error })?;
     }
     Ok(Outcome::Completed { steps: opts.steps })
 }
 
-/// `out = a + s·k` over the first `n` values.
-fn axpy<T: Precision>(out: &mut [T], a: &[T], s: T, k: &[T]) {
-    for ((o, a), k) in out.iter_mut().zip(a).zip(k) {
-        *o = *a + s * *k;
-    }
-}
-
-/// One classical RK4 step of `x` (in place), with the arithmetic of
-/// `scenarios/src/mga_adrc.rs`.
+/// One RK4 step of `x` (in place) through the model's slice right-hand
+/// side, over the first `n` values of the work buffers.
 fn rk4<T: Precision>(
     rhs: Rhs<T>,
     t: f64,
-    dt_f64: f64,
-    dt: T,
+    dt: f64,
     n: usize,
     (p, s, i): (&[T], &[T], &[T]),
     w: &mut Work<T>,
@@ -123,27 +107,20 @@ fn rk4<T: Precision>(
         expected: n,
         got: MAX_STATES,
     });
-    let half = T::from_f64(dt_f64 / 2.0);
-    let t_half = T::from_f64(t + dt_f64 / 2.0);
     let x = w.x.get_mut(..n).ok_or(length)?;
-    let tmp = w.tmp.get_mut(..n).ok_or(length)?;
+    let y = w.tmp.get_mut(..n).ok_or(length)?;
     let [k1, k2, k3, k4] = &mut w.k;
-    let (k1, k2, k3, k4) = (
+    let k = [
         k1.get_mut(..n).ok_or(length)?,
         k2.get_mut(..n).ok_or(length)?,
         k3.get_mut(..n).ok_or(length)?,
         k4.get_mut(..n).ok_or(length)?,
-    );
-    rhs(T::from_f64(t), x, p, s, i, k1)?;
-    axpy(tmp, x, half, k1);
-    rhs(t_half, tmp, p, s, i, k2)?;
-    axpy(tmp, x, half, k2);
-    rhs(t_half, tmp, p, s, i, k3)?;
-    axpy(tmp, x, dt, k3);
-    rhs(T::from_f64(t + dt_f64), tmp, p, s, i, k4)?;
-    let (two, six) = (T::from_f64(2.0), T::from_f64(6.0));
-    for ((((x, a), b), c), d) in x.iter_mut().zip(&*k1).zip(&*k2).zip(&*k3).zip(&*k4) {
-        *x = *x + dt / six * (*a + two * *b + two * *c + *d);
-    }
-    Ok(())
+    ];
+    rk4_in_place(
+        |t, y: &[T], dy: &mut [T]| rhs(T::from_f64(t), y, p, s, i, dy).map_err(RunError::from),
+        t,
+        dt,
+        x,
+        Stages { k, y },
+    )
 }

@@ -22,21 +22,14 @@
 use crate::figures::{write_svg, Curve, Figure};
 use kanegen_flight::adrc::{MgaAdrc, MgaAdrcConfig};
 use kanegen_flight::atmosphere::us1976;
-use kanegen_flight::mga_aero::{cmz_delta_z, forces, trim_elevator, AeroParams, AeroState};
+use kanegen_flight::mga_aero::{trim_elevator, AeroParams};
 use kanegen_kernels::mga;
+use kanegen_loops::mga_adrc::{self as plant, air_angles, args, plant_inputs, rk4};
+pub use kanegen_loops::mga_adrc::{alpha_command, extension, EXTENSION_MAX};
+use kanegen_loops::RunError;
 use std::path::Path;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
-/// Total extension per side, wings out (eq. 18).
-pub const EXTENSION_MAX: f64 = 1.376;
-/// Retraction rate (eq. 18), m/s.
-const RETRACTION_RATE: f64 = 0.5504;
-/// Blend time of the ramp's corners, s.
-const BLEND: f64 = 0.1;
-
-/// Vehicle parameters (paper and `docs/mga-model.md`; geometry is baked in
-/// the kernel): M_F, M_W, I_x, I_y, I_z, I1, I2, I3.
-const VEHICLE: [f64; 8] = [1550.0, 30.0, 300.0, 2612.0, 2612.0, 50.0, 20.0, 50.0];
 
 /// What to fly.
 #[derive(Clone, Copy, Debug)]
@@ -56,151 +49,6 @@ impl Options {
         duration: 10.0,
         dt: 1e-3,
     };
-}
-
-/// Total extension per side Δ(t), its rate and acceleration.
-pub fn extension(t: f64) -> (f64, f64, f64) {
-    // rate profile: 0, blended to −RATE around t = 2, −RATE, blended back
-    // to 0 around t = 4.5; Δ integrates it exactly
-    let (t1, t2, h) = (2.0, 4.5, BLEND / 2.0);
-    let k = RETRACTION_RATE / BLEND; // |Δ̈| in the blends
-    if t <= t1 - h {
-        (EXTENSION_MAX, 0.0, 0.0)
-    } else if t < t1 + h {
-        let s = t - (t1 - h);
-        (EXTENSION_MAX - 0.5 * k * s * s, -k * s, -k)
-    } else if t <= t2 - h {
-        let d = EXTENSION_MAX - RETRACTION_RATE * (t - t1);
-        (d, -RETRACTION_RATE, 0.0)
-    } else if t < t2 + h {
-        let s = (t2 + h) - t;
-        (0.5 * k * s * s, -k * s, k)
-    } else {
-        (0.0, 0.0, 0.0)
-    }
-}
-
-/// The command α*(t), rad.
-pub fn alpha_command(t: f64) -> f64 {
-    let s = t.sin();
-    let sign = if s > 0.0 {
-        1.0
-    } else if s < 0.0 {
-        -1.0
-    } else {
-        0.0
-    };
-    (3.0 * sign + 7.0) * DEG
-}
-
-/// The kernels' `specified` array: Δ1…Δ4 with rates and accelerations, each
-/// slide taking half of the side's extension.
-fn specified(t: f64) -> [f64; mga::specified::LEN] {
-    let (d, dd, ddd) = extension(t);
-    let mut s = [0.0; mga::specified::LEN];
-    for i in 0..4 {
-        s[3 * i] = d / 2.0;
-        s[3 * i + 1] = dd / 2.0;
-        s[3 * i + 2] = ddd / 2.0;
-    }
-    s
-}
-
-/// Angle of attack, sideslip and airspeed of body-axis velocity (u, v, w).
-fn air_angles(u: f64, v: f64, w: f64) -> (f64, f64, f64) {
-    (
-        f64::atan2(-v, u),
-        f64::atan2(w, u.hypot(v)),
-        (u * u + v * v + w * w).sqrt(),
-    )
-}
-
-/// Everything the plant needs at one instant.
-struct PlantInputs {
-    params: [f64; mga::params::LEN],
-    specified: [f64; mga::specified::LEN],
-    inputs: [f64; mga::inputs::LEN],
-    dynamic_pressure: f64,
-    mach: f64,
-}
-
-fn plant_inputs(
-    t: f64,
-    x: &[f64; 12],
-    elevator: f64,
-    aero: &AeroParams,
-) -> Result<PlantInputs, String> {
-    let atm = us1976(x[1]).map_err(|e| format!("t = {t:.3} s: {e}"))?;
-    let (alpha, beta, speed) = air_angles(x[6], x[7], x[8]);
-    let (d, _, _) = extension(t);
-    let state = AeroState {
-        alpha,
-        beta,
-        p: x[9],
-        q: x[10],
-        r: x[11],
-        airspeed: speed,
-        elevator,
-        extension_left: d,
-        extension_right: d,
-    };
-    let loads =
-        forces(&state, &atm, aero).map_err(|e| format!("t = {t:.3} s: aerodynamics: {e}"))?;
-    let mut params = [0.0; mga::params::LEN];
-    params[..8].copy_from_slice(&VEHICLE);
-    params[mga::params::G] = atm.gravity_m_s2;
-    let mut inputs = [0.0; mga::inputs::LEN];
-    inputs[mga::inputs::D] = loads.d;
-    inputs[mga::inputs::L] = loads.l;
-    inputs[mga::inputs::Y] = loads.y;
-    inputs[mga::inputs::MX] = loads.mx;
-    inputs[mga::inputs::MY] = loads.my;
-    inputs[mga::inputs::MZ] = loads.mz;
-    Ok(PlantInputs {
-        params,
-        specified: specified(t),
-        inputs,
-        dynamic_pressure: loads.dynamic_pressure,
-        mach: loads.mach,
-    })
-}
-
-fn split(x: &[f64; 12]) -> ([f64; 6], [f64; 6]) {
-    (
-        std::array::from_fn(|i| x[i]),
-        std::array::from_fn(|i| x[6 + i]),
-    )
-}
-
-fn derivative(
-    t: f64,
-    x: &[f64; 12],
-    elevator: f64,
-    aero: &AeroParams,
-) -> Result<[f64; 12], String> {
-    let p = plant_inputs(t, x, elevator, aero)?;
-    let (q, u) = split(x);
-    mga::rhs(t, &q, &u, &p.params, &p.specified, &p.inputs)
-        .map_err(|e| format!("t = {t:.3} s: {e}"))
-}
-
-fn rk4(
-    t: f64,
-    x: &[f64; 12],
-    elevator: f64,
-    dt: f64,
-    aero: &AeroParams,
-) -> Result<[f64; 12], String> {
-    let add = |a: &[f64; 12], k: &[f64; 12], s: f64| -> [f64; 12] {
-        std::array::from_fn(|i| a[i] + s * k[i])
-    };
-    let k1 = derivative(t, x, elevator, aero)?;
-    let k2 = derivative(t + dt / 2.0, &add(x, &k1, dt / 2.0), elevator, aero)?;
-    let k3 = derivative(t + dt / 2.0, &add(x, &k2, dt / 2.0), elevator, aero)?;
-    let k4 = derivative(t + dt, &add(x, &k3, dt), elevator, aero)?;
-    Ok(std::array::from_fn(|i| {
-        x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-    }))
 }
 
 /// One recorded instant.
@@ -257,14 +105,10 @@ pub fn simulate(opts: &Options) -> Result<Vec<Sample>, String> {
     x[3] = alpha0;
     x[6] = speed * alpha0.cos();
     x[7] = -speed * alpha0.sin();
-    let g1_at = |t: f64, x: &[f64; 12], p: &PlantInputs| -> Result<f64, String> {
-        let (q, u) = split(x);
-        let m = mga::mass_matrix(t, &q, &u, &p.params, &p.specified, &p.inputs);
-        let i_zequ = m[5][5];
-        Ok(cmz_delta_z(p.mach, &aero) * p.dynamic_pressure * aero.s_ref * aero.l_ref / i_zequ)
-    };
-    let p0 = plant_inputs(0.0, &x, trim, &aero)?;
-    let mut ctl = MgaAdrc::new(&opts.config, g1_at(0.0, &x, &p0)?).map_err(|e| e.to_string())?;
+    let at = |t: f64| move |e: RunError| format!("t = {t:.3} s: {e}");
+    let p0 = plant_inputs(0.0, &x, trim, &aero).map_err(at(0.0))?;
+    let mut ctl =
+        MgaAdrc::new(&opts.config, plant::g1(0.0, &x, &p0, &aero)).map_err(|e| e.to_string())?;
     ctl.reset(alpha0, 0.0, trim).map_err(|e| e.to_string())?;
     let steps = (opts.duration / opts.dt).round() as usize;
     let mut elevator = trim;
@@ -273,16 +117,17 @@ pub fn simulate(opts: &Options) -> Result<Vec<Sample>, String> {
         let t = k as f64 * opts.dt;
         let (alpha, beta, _) = air_angles(x[6], x[7], x[8]);
         let r = x[11];
-        let p_now = plant_inputs(t, &x, elevator, &aero)?;
-        let g1 = g1_at(t, &x, &p_now)?;
+        let p_now = plant_inputs(t, &x, elevator, &aero).map_err(at(t))?;
+        let g1 = plant::g1(t, &x, &p_now, &aero);
         let cmd = alpha_command(t);
         let command = ctl
             .step(alpha, r, cmd, g1, opts.dt)
             .map_err(|e| format!("t = {t:.3} s: {e}"))?;
         elevator = command.delta_z;
         // the plant at this instant with the new elevator: true disturbances
-        let p = plant_inputs(t, &x, elevator, &aero)?;
-        let (q, u) = split(&x);
+        let p = plant_inputs(t, &x, elevator, &aero).map_err(at(t))?;
+        let a = args(&x, &p);
+        let (q, u) = (a.q, a.u);
         let xd = mga::rhs(t, &q, &u, &p.params, &p.specified, &p.inputs)
             .map_err(|e| format!("t = {t:.3} s: {e}"))?;
         let alpha_dot = (x[7] * xd[6] - x[6] * xd[7]) / (x[6] * x[6] + x[7] * x[7]);
@@ -315,7 +160,7 @@ pub fn simulate(opts: &Options) -> Result<Vec<Sample>, String> {
             ],
         });
         if k < steps {
-            x = rk4(t, &x, elevator, opts.dt, &aero)?;
+            x = rk4(t, &x, elevator, opts.dt, &aero).map_err(at(t))?;
         }
     }
     Ok(out)

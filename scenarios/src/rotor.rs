@@ -20,6 +20,7 @@ use crate::write_csv;
 use kanegen::rotor::data::{self, Helicopter, HELICOPTERS};
 use kanegen::rotor::modes::{eigenvalues, solve_dyn, FlapModel, FlapParameters};
 use kanegen_kernels::{helicopter as heli, rotor_tpp as tpp};
+use kanegen_loops::integrate::rk4;
 use std::path::Path;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -259,20 +260,7 @@ pub fn step_response(
         }
         // controls held over the step (a step input lands on a step boundary)
         let c = inputs(t + 0.5 * dt);
-        let add = |a: &[f64; 18], k: &[f64; 18], s: f64| {
-            let mut o = *a;
-            for i in 0..18 {
-                o[i] += s * k[i];
-            }
-            o
-        };
-        let k1 = f(&x, &c)?;
-        let k2 = f(&add(&x, &k1, 0.5 * dt), &c)?;
-        let k3 = f(&add(&x, &k2, 0.5 * dt), &c)?;
-        let k4 = f(&add(&x, &k3, dt), &c)?;
-        for i in 0..18 {
-            x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        }
+        x = rk4(|_, y| f(y, &c), t, dt, &x)?;
     }
     Ok(out)
 }

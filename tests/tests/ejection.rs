@@ -15,6 +15,7 @@
 use kanegen_kernels::aircraft_ejection::{
     impulse_response, inputs, mass_property_rates as rates, params, rhs_with_mass, udot,
 };
+use kanegen_loops::integrate::rk4_infallible;
 use kanegen_tests::reference::ejection::{
     self as ej, accelerations_eq49, accelerations_newton_euler, MassProperties, Port,
 };
@@ -388,14 +389,8 @@ fn momentum_is_conserved_through_discrete_and_continuous_ejection() {
             _ => he[i - 25],
         })
     };
-    let rk4 = |x: &Aug, rate: f64, dt: f64| -> Aug {
-        let add = |a: &Aug, k: &Aug, s: f64| -> Aug { std::array::from_fn(|i| a[i] + s * k[i]) };
-        let k1 = f(x, rate);
-        let k2 = f(&add(x, &k1, dt / 2.0), rate);
-        let k3 = f(&add(x, &k2, dt / 2.0), rate);
-        let k4 = f(&add(x, &k3, dt), rate);
-        std::array::from_fn(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
-    };
+    let rk4 =
+        |x: &Aug, rate: f64, dt: f64| -> Aug { rk4_infallible(|_, y| f(y, rate), 0.0, dt, x) };
     let start = pack(&s, &case.before);
     let (p0, h0) = ej::momenta(&case.before, &s);
     let run = |dt: f64| -> (f64, f64, f64) {

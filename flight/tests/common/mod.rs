@@ -17,6 +17,7 @@ use kanegen_flight::atmosphere::us1976;
 use kanegen_flight::fighter_aero::{AeroState, FighterAero, MassProperties, Propulsion, Surfaces};
 use kanegen_flight::manoeuvres::Reference;
 use kanegen_flight::smc::{ControlModel, Deflections, Measurements, Smc};
+use kanegen_loops::integrate::rk4_infallible;
 
 pub const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -222,34 +223,31 @@ pub fn derivative(ac: &Aircraft, s: &State, eff: &EffectorPositions) -> State {
     }
 }
 
-fn axpy(s: &State, k: &State, h: f64) -> State {
-    let mut out = *s;
-    for j in 0..3 {
-        out.v[j] += h * k.v[j];
-        out.w[j] += h * k.w[j];
-        out.pos[j] += h * k.pos[j];
+impl State {
+    /// The state as one array: velocity, rates, quaternion, position.
+    fn to_array(self) -> [f64; 13] {
+        let mut x = [0.0; 13];
+        x[..3].copy_from_slice(&self.v);
+        x[3..6].copy_from_slice(&self.w);
+        x[6..10].copy_from_slice(&self.quat);
+        x[10..].copy_from_slice(&self.pos);
+        x
     }
-    for j in 0..4 {
-        out.quat[j] += h * k.quat[j];
+    fn from_array(x: &[f64; 13]) -> State {
+        let [v0, v1, v2, w0, w1, w2, q0, q1, q2, q3, p0, p1, p2] = *x;
+        State {
+            v: [v0, v1, v2],
+            w: [w0, w1, w2],
+            quat: [q0, q1, q2, q3],
+            pos: [p0, p1, p2],
+        }
     }
-    out
 }
 
 /// One RK4 step (quaternion renormalised).
 pub fn rk4(ac: &Aircraft, s: &State, eff: &EffectorPositions, dt: f64) -> State {
-    let k1 = derivative(ac, s, eff);
-    let k2 = derivative(ac, &axpy(s, &k1, dt / 2.0), eff);
-    let k3 = derivative(ac, &axpy(s, &k2, dt / 2.0), eff);
-    let k4 = derivative(ac, &axpy(s, &k3, dt), eff);
-    let mut out = *s;
-    for j in 0..3 {
-        out.v[j] += dt / 6.0 * (k1.v[j] + 2.0 * k2.v[j] + 2.0 * k3.v[j] + k4.v[j]);
-        out.w[j] += dt / 6.0 * (k1.w[j] + 2.0 * k2.w[j] + 2.0 * k3.w[j] + k4.w[j]);
-        out.pos[j] += dt / 6.0 * (k1.pos[j] + 2.0 * k2.pos[j] + 2.0 * k3.pos[j] + k4.pos[j]);
-    }
-    for j in 0..4 {
-        out.quat[j] += dt / 6.0 * (k1.quat[j] + 2.0 * k2.quat[j] + 2.0 * k3.quat[j] + k4.quat[j]);
-    }
+    let f = |_, y: &[f64; 13]| derivative(ac, &State::from_array(y), eff).to_array();
+    let mut out = State::from_array(&rk4_infallible(f, 0.0, dt, &s.to_array()));
     let n = out.quat.iter().map(|x| x * x).sum::<f64>().sqrt();
     for x in out.quat.iter_mut() {
         *x /= n;

@@ -31,6 +31,9 @@
 //! - pitching moment −cos ψ(εF_z + k̄_ββ), rolling moment
 //!   −sin ψ(εF_z + k̄_ββ), torque −(γ/2)∫x f_t dx.
 
+use core::convert::Infallible;
+use kanegen_loops::integrate::{rk4_in_place, Stages};
+
 /// Gauss–Legendre nodes and weights on [−1, 1] (12 points).
 const GL12: [(f64, f64); 6] = [
     (0.125_233_408_511_468_9, 0.249_147_045_813_402_8),
@@ -151,23 +154,26 @@ fn derivative(r: &Rotor, c: &Condition, psi: f64, x: &State) -> State {
 }
 
 fn rk4(r: &Rotor, c: &Condition, psi: f64, x: &State, h: f64) -> State {
-    let add = |a: &State, k: &State, s: f64| -> State {
-        a.iter()
-            .zip(k)
-            .map(|(a, k)| [a[0] + s * k[0], a[1] + s * k[1]])
-            .collect()
+    // the integrator works on flat slices: (β, β′) of blade i at 2i, 2i + 1
+    let f = |psi: f64, y: &[f64], dy: &mut [f64]| -> Result<(), Infallible> {
+        let y: State = y.chunks_exact(2).map(|b| [b[0], b[1]]).collect();
+        dy.copy_from_slice(derivative(r, c, psi, &y).as_flattened());
+        Ok(())
     };
-    let k1 = derivative(r, c, psi, x);
-    let k2 = derivative(r, c, psi + 0.5 * h, &add(x, &k1, 0.5 * h));
-    let k3 = derivative(r, c, psi + 0.5 * h, &add(x, &k2, 0.5 * h));
-    let k4 = derivative(r, c, psi + h, &add(x, &k3, h));
-    x.iter()
-        .enumerate()
-        .map(|(i, a)| {
-            let f = |j: usize| k1[i][j] + 2.0 * k2[i][j] + 2.0 * k3[i][j] + k4[i][j];
-            [a[0] + h / 6.0 * f(0), a[1] + h / 6.0 * f(1)]
-        })
-        .collect()
+    let mut out = x.clone();
+    let n = 2 * x.len();
+    let mut buf = vec![0.0; 5 * n];
+    let mut parts = buf.chunks_exact_mut(n);
+    let mut part = || parts.next().unwrap_or_default();
+    let (k1, k2, k3, k4, y) = (part(), part(), part(), part(), part());
+    let stages = Stages {
+        k: [k1, k2, k3, k4],
+        y,
+    };
+    match rk4_in_place(f, psi, h, out.as_flattened_mut(), stages) {
+        Ok(()) => out,
+        Err(never) => match never {},
+    }
 }
 
 /// The blades' flap angles, rates and accelerations at ψ (blade i at

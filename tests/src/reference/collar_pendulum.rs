@@ -86,6 +86,7 @@ impl CollarPendulum {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use kanegen_loops::integrate::rk4_infallible;
 
     /// With the collar held still at the pin the rod is a compound
     /// pendulum: θ̈ = −(3 g / 2 L) sin θ.
@@ -154,19 +155,7 @@ mod tests {
         let mut t = 0.0;
         let mut traj = vec![(t, x)];
         for _ in 0..20_000 {
-            let k1 = f(t, x);
-            let k2 = f(
-                t + dt / 2.0,
-                [x[0] + dt / 2.0 * k1[0], x[1] + dt / 2.0 * k1[1]],
-            );
-            let k3 = f(
-                t + dt / 2.0,
-                [x[0] + dt / 2.0 * k2[0], x[1] + dt / 2.0 * k2[1]],
-            );
-            let k4 = f(t + dt, [x[0] + dt * k3[0], x[1] + dt * k3[1]]);
-            for i in 0..2 {
-                x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-            }
+            x = rk4_infallible(|t, y| f(t, *y), t, dt, &x);
             t += dt;
             traj.push((t, x));
         }

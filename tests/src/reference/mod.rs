@@ -40,7 +40,8 @@ pub mod rigid_body;
 pub mod rolling_disc;
 
 /// One classical fourth-order Runge–Kutta step of size `dt` for the
-/// autonomous system `ẋ = f(x)`.
+/// autonomous system `ẋ = f(x)`: `kanegen_loops::integrate`'s RK4 (the one
+/// integrator of the tree) with the time left out.
 ///
 /// Shared by the reference modules' tests and by the NESC comparison; it is
 /// the textbook scheme (Butcher tableau 0, ½, ½, 1 with weights 1/6, 1/3,
@@ -50,22 +51,7 @@ pub fn rk4_step<const N: usize>(
     x: &[f64; N],
     dt: f64,
 ) -> [f64; N] {
-    let add = |a: &[f64; N], k: &[f64; N], s: f64| -> [f64; N] {
-        let mut out = *a;
-        for (o, ki) in out.iter_mut().zip(k) {
-            *o += s * ki;
-        }
-        out
-    };
-    let k1 = f(x);
-    let k2 = f(&add(x, &k1, 0.5 * dt));
-    let k3 = f(&add(x, &k2, 0.5 * dt));
-    let k4 = f(&add(x, &k3, dt));
-    let mut out = *x;
-    for i in 0..N {
-        out[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    }
-    out
+    kanegen_loops::integrate::rk4_infallible(|_, y| f(y), 0.0, dt, x)
 }
 
 /// A small deterministic pseudo-random generator (xorshift64*) for the

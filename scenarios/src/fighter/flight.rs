@@ -1,0 +1,263 @@
+//! One closed-loop run: trim, the SMC on the measured state, the inserted
+//! loop gain or delay (for the margins), the actuators, the store's firing
+//! (eq. 52) and the plant's step, until the end or a departure.
+
+use super::plant::{
+    kernel_inputs, kernel_params, kernel_state, quat_from_euler, rk4, Aircraft, State,
+};
+use super::{Manoeuvre, RunSpec, Sample, DEG, DT, FIRE_TIME, STORE_MASS, STORE_POSITION};
+use kanegen_flight::actuators::{ActuatorSet, ActuatorSetLimits, EffectorPositions};
+use kanegen_flight::atmosphere::us1976;
+use kanegen_flight::fighter_aero::{
+    trim_level_flight, AeroUncertainty, FighterAero, MassProperties, Propulsion, Trim,
+};
+use kanegen_flight::manoeuvres::{Cobra, Herbst, Reference};
+use kanegen_flight::smc::{
+    ControlModel, Deflections, Measurements, Smc, SmcConfig, SmcGains, SmcVariant,
+};
+use kanegen_kernels::aircraft_ejection as plant_kernels;
+use std::collections::VecDeque;
+
+pub(super) fn trim() -> Result<Trim, String> {
+    trim_level_flight(
+        &FighterAero::PAPER,
+        &Propulsion::PAPER,
+        &MassProperties::PAPER,
+        3000.0,
+        0.6,
+        25.0 * DEG,
+    )
+    .map_err(|e| format!("trim: {e}"))
+}
+
+pub(super) fn measurements(s: &State, eff: &EffectorPositions) -> Measurements {
+    Measurements {
+        velocity: s.v,
+        rates: s.w,
+        down: s.down(),
+        altitude: -s.pos[2],
+        deflections: Deflections {
+            elevator: eff.elevator,
+            aileron: eff.aileron,
+            rudder: eff.rudder,
+            pitch_vector: eff.pitch_vector,
+            yaw_vector: eff.yaw_vector,
+        },
+        throttle: eff.throttle,
+    }
+}
+
+/// Flies one run.
+pub fn fly(spec: &RunSpec) -> Result<Vec<Sample>, String> {
+    match fly_until_departure(spec)? {
+        (run, None) => Ok(run),
+        (_, Some(e)) => Err(e),
+    }
+}
+
+/// Flies one run; on a departure from controlled flight returns the
+/// samples so far with the reason.
+pub(super) fn fly_until_departure(spec: &RunSpec) -> Result<(Vec<Sample>, Option<String>), String> {
+    let mut flight = Flight::new(spec)?;
+    let duration = match spec.manoeuvre {
+        Manoeuvre::Cobra => 16.0,
+        Manoeuvre::Herbst => 28.0,
+    };
+    let steps = (duration / DT).round() as usize;
+    let mut out = Vec::with_capacity(steps);
+    for k in 0..steps {
+        if let Some(departure) = flight.step(k as f64 * DT, &mut out)? {
+            return Ok((out, Some(departure)));
+        }
+    }
+    Ok((out, None))
+}
+
+/// The manoeuvre's reference profile.
+#[derive(Clone, Copy, Debug)]
+enum Profile {
+    Cobra(Cobra),
+    Herbst(Herbst),
+}
+
+impl Profile {
+    fn reference(&self, t: f64) -> Reference {
+        match self {
+            Profile::Cobra(c) => c.reference(t),
+            Profile::Herbst(h) => h.reference(t),
+        }
+    }
+}
+
+/// A run in flight: everything its steps change, and what they read.
+#[derive(Clone, Debug)]
+struct Flight {
+    spec: RunSpec,
+    profile: Profile,
+    /// Mass properties before and after the store leaves.
+    before: MassProperties,
+    after: MassProperties,
+    ac: Aircraft,
+    smc: Smc,
+    /// The trimmed effectors (the inserted gain scales departures from them).
+    trim_eff: EffectorPositions,
+    actuators: ActuatorSet,
+    s: State,
+    /// The inserted delay, in steps, and the commands it holds.
+    delay_steps: usize,
+    pipeline: VecDeque<EffectorPositions>,
+    fired: bool,
+}
+
+impl Flight {
+    /// Trimmed level flight at the start of the run.
+    fn new(spec: &RunSpec) -> Result<Flight, String> {
+        let tr = trim()?;
+        let (gains, profile) = match spec.manoeuvre {
+            Manoeuvre::Cobra => (
+                SmcGains::COBRA,
+                Profile::Cobra(Cobra::paper(tr.alpha, tr.throttle)),
+            ),
+            Manoeuvre::Herbst => (
+                SmcGains::HERBST,
+                Profile::Herbst(Herbst::paper(tr.alpha, tr.throttle)),
+            ),
+        };
+        let before = MassProperties::PAPER;
+        let after = before.with_point_mass(-STORE_MASS, STORE_POSITION);
+        let ac = Aircraft {
+            aero: FighterAero::PAPER.with_uncertainty(AeroUncertainty::random(spec.seed, 0.10)),
+            propulsion: Propulsion::PAPER,
+            mass: before,
+        };
+        let smc = Smc::new(SmcConfig::paper(gains, spec.variant)).map_err(|e| e.to_string())?;
+        let trim_eff = EffectorPositions {
+            elevator: tr.elevator,
+            throttle: tr.throttle,
+            ..EffectorPositions::default()
+        };
+        let actuators =
+            ActuatorSet::new(&ActuatorSetLimits::PAPER, &trim_eff).map_err(|e| e.to_string())?;
+        let s = State {
+            pos: [0.0, 0.0, -3000.0],
+            quat: quat_from_euler(0.0, tr.alpha, 0.0),
+            v: [
+                tr.airspeed * tr.alpha.cos(),
+                0.0,
+                tr.airspeed * tr.alpha.sin(),
+            ],
+            w: [0.0; 3],
+        };
+        Ok(Flight {
+            spec: *spec,
+            profile,
+            before,
+            after,
+            ac,
+            smc,
+            trim_eff,
+            actuators,
+            s,
+            delay_steps: (spec.delay / DT).round() as usize,
+            pipeline: VecDeque::new(),
+            fired: false,
+        })
+    }
+
+    /// The mass properties the controller's model assumes.
+    fn model_mass(&self) -> MassProperties {
+        match (self.spec.variant, self.fired) {
+            (SmcVariant::Nominal, _) | (_, false) => self.before,
+            (_, true) => self.after,
+        }
+    }
+
+    /// Eq. (52): the jump of the speeds with the mass properties before the
+    /// store leaves; then the store's point mass is gone.
+    fn fire_store(&mut self, t: f64) -> Result<(), String> {
+        let s = &mut self.s;
+        let atm = us1976(-s.pos[2]).map_err(|e| e.to_string())?;
+        let (q, u) = kernel_state(s);
+        let jump = plant_kernels::impulse_response(
+            t,
+            &q,
+            &u,
+            &kernel_params(&self.ac.mass, atm.gravity_m_s2),
+            &[],
+            &kernel_inputs([0.0; 3], [0.0; 3], -STORE_MASS),
+        )
+        .map_err(|e| e.to_string())?;
+        for i in 0..3 {
+            s.v[i] += jump[i];
+            s.w[i] += jump[3 + i];
+        }
+        self.ac.mass = self.after;
+        self.fired = true;
+        Ok(())
+    }
+
+    /// The command the actuators receive: the controller's through the
+    /// inserted gain (on the deflections' departures from trim) and delay.
+    fn inserted(&mut self, cmd: &Deflections, throttle: f64) -> EffectorPositions {
+        let (g, trim_eff) = (self.spec.loop_gain, self.trim_eff);
+        let scaled = EffectorPositions {
+            elevator: trim_eff.elevator + g * (cmd.elevator - trim_eff.elevator),
+            aileron: g * cmd.aileron,
+            rudder: g * cmd.rudder,
+            pitch_vector: g * cmd.pitch_vector,
+            yaw_vector: g * cmd.yaw_vector,
+            throttle,
+        };
+        self.pipeline.push_back(scaled);
+        if self.pipeline.len() > self.delay_steps {
+            self.pipeline.pop_front().unwrap_or(scaled)
+        } else {
+            trim_eff
+        }
+    }
+
+    /// One step at time `t`: fire the store when due, control, record the
+    /// sample, drive the actuators, integrate. `Some(reason)` on a departure
+    /// from controlled flight.
+    fn step(&mut self, t: f64, out: &mut Vec<Sample>) -> Result<Option<String>, String> {
+        if self.spec.ejection && !self.fired && t >= FIRE_TIME {
+            self.fire_store(t)?;
+        }
+        let eff = self.actuators.positions();
+        let r = self.profile.reference(t);
+        let model = ControlModel {
+            aero: FighterAero::PAPER,
+            propulsion: Propulsion::PAPER,
+            mass: self.model_mass(),
+        };
+        let cmd = match self
+            .smc
+            .step(&measurements(&self.s, &eff), &r.commands, &model, DT)
+        {
+            Ok(c) => c,
+            Err(e) => return Ok(Some(format!("t = {t:.3} s: {e}"))),
+        };
+        out.push(Sample {
+            t,
+            state: self.s,
+            reference: r,
+            mu: self.smc.diagnostics().wind.mu,
+            effectors: eff,
+        });
+        let command = self.inserted(&cmd, r.throttle);
+        let eff = self
+            .actuators
+            .step(&command, DT)
+            .map_err(|e| e.to_string())?;
+        let s = match rk4(&self.ac, &self.s, &eff, DT) {
+            Ok(next) => next,
+            Err(e) => return Ok(Some(format!("t = {t:.3} s: {e}"))),
+        };
+        self.s = s;
+        if !(s.v.iter().chain(&s.w).all(|x| x.is_finite()) && s.airspeed() > 5.0 && -s.pos[2] > 0.0)
+        {
+            return Ok(Some(format!("the aircraft departed at t = {t:.2} s")));
+        }
+        Ok(None)
+    }
+}
