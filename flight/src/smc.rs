@@ -74,7 +74,7 @@ use crate::actuators::{ActuatorLimits, ActuatorSetLimits};
 use crate::atmosphere::{us1976, AtmosphereError};
 use crate::attitude::wrap;
 use crate::fighter_aero::{
-    AeroState, FighterAero, FighterAeroError, MassProperties, Propulsion, Surfaces,
+    AeroState, FighterAero, FighterAeroError, Loads, MassProperties, Propulsion, Surfaces,
 };
 use crate::saturate;
 use crate::vec3::{cross, dot, inverse3, mat_vec};
@@ -520,6 +520,128 @@ struct Plant {
     dynamic_pressure: f64,
 }
 
+/// The model's loads at o for one measurement: what every variant starts
+/// from.
+struct LoadsAtO {
+    /// Wind state at o.
+    at_o: WindState,
+    /// Gravity, m/s².
+    gravity: f64,
+    /// Dynamic pressure, Pa.
+    qbar: f64,
+    /// Thrust, N.
+    thrust: f64,
+    /// Aerodynamic loads at the measured deflections.
+    aero_now: Loads,
+    /// The total force at the measured deflections, N.
+    force: [f64; 3],
+    /// The moment with every effector at zero (thrust unvectored), N m.
+    free_moment: [f64; 3],
+    /// The thrust's loads, unvectored.
+    thrust_free: Loads,
+}
+
+fn loads_at_o(meas: &Measurements, model: &ControlModel) -> Result<LoadsAtO, SmcError> {
+    let at_o = wind_state(&meas.velocity, &meas.down)?;
+    let atmosphere = us1976(meas.altitude).map_err(SmcError::Atmosphere)?;
+    let qbar = atmosphere.dynamic_pressure(at_o.airspeed);
+    let mach = atmosphere.mach(at_o.airspeed);
+    let thrust = model.propulsion.thrust(meas.throttle, &atmosphere, mach);
+    let state = AeroState {
+        alpha: at_o.alpha,
+        beta: at_o.beta,
+        airspeed: at_o.airspeed,
+        rates: meas.rates,
+        alpha_dot: 0.0,
+    };
+    let d = &meas.deflections;
+    let aero_now = model
+        .aero
+        .loads(&state, &d.surfaces(), qbar)
+        .map_err(SmcError::Aero)?;
+    let aero_free = model
+        .aero
+        .loads(&state, &Surfaces::default(), qbar)
+        .map_err(SmcError::Aero)?;
+    let thrust_now = model.propulsion.loads(thrust, d.pitch_vector, d.yaw_vector);
+    let thrust_free = model.propulsion.loads(thrust, 0.0, 0.0);
+    Ok(LoadsAtO {
+        at_o,
+        gravity: atmosphere.gravity_m_s2,
+        qbar,
+        thrust,
+        aero_now,
+        force: aero_now.plus(&thrust_now).force,
+        free_moment: aero_free.plus(&thrust_free).moment,
+        thrust_free,
+    })
+}
+
+/// Control effectiveness G about o (rows l, m, n; columns δe, δa, δr, δp,
+/// δy), thrust vectoring linearised at 0.
+fn effectiveness_at_o(
+    model: &ControlModel,
+    at_o: &WindState,
+    qbar: f64,
+    thrust: f64,
+) -> [[f64; 5]; 3] {
+    let geo = &model.aero.geometry;
+    let cd = model.aero.control_derivatives(at_o.alpha, at_o.beta);
+    let qsb = qbar * geo.s_ref * geo.b_ref;
+    let qsc = qbar * geo.s_ref * geo.c_ref;
+    let xn = model.propulsion.nozzle_x;
+    let zn = model.propulsion.nozzle_z;
+    [
+        [0.0, qsb * cd.cl_da, qsb * cd.cl_dr, 0.0, -zn * thrust],
+        [qsc * cd.cm_de, 0.0, 0.0, xn * thrust, 0.0],
+        [0.0, qsb * cd.cn_da, qsb * cd.cn_dr, 0.0, xn * thrust],
+    ]
+}
+
+/// The outer-loop kinematics (ȧ = A ω + F_a) at the variant's velocity.
+fn outer_kinematics(
+    velocity: &[f64; 3],
+    down: &[f64; 3],
+    force: &[f64; 3],
+    mass: f64,
+    gravity: f64,
+) -> Result<OuterModel, SmcError> {
+    let wind = wind_state(velocity, down)?;
+    let (sa, ca) = (libm::sin(wind.alpha), libm::cos(wind.alpha));
+    let cb = libm::cos(wind.beta);
+    let cg = libm::cos(wind.gamma);
+    if libm::fabs(cb) < MIN_COS || cg < MIN_COS {
+        return Err(SmcError::SingularKinematics);
+    }
+    let tb = libm::tan(wind.beta);
+    let tg = libm::tan(wind.gamma);
+    let axes = wind_axes(wind.alpha, wind.beta);
+    let fw = mat_vec(&axes, force);
+    let (fyw, fzw) = (fw[1], fw[2]);
+    let v = wind.airspeed;
+    let mv = mass * v;
+    let (smu, cmu) = (libm::sin(wind.mu), libm::cos(wind.mu));
+    let drift = [
+        (fzw + mass * gravity * cg * cmu) / (mv * cb),
+        (fyw + mass * gravity * cg * smu) / mv,
+        -fzw * (tg * smu + tb) / mv + fyw * tg * cmu / mv - gravity / v * cg * cmu * tb,
+    ];
+    let a_matrix = [
+        [-ca * tb, 1.0, -sa * tb],
+        [sa, 0.0, -ca],
+        [ca / cb, 0.0, sa / cb],
+    ];
+    Ok(OuterModel {
+        wind,
+        a_matrix,
+        drift,
+    })
+}
+
+/// The loads, frames and effectiveness of `variant` for one measurement:
+/// the loads at o, then the variant's reference point (o, or the CG with
+/// the ad-hoc weight moment, or the CG's velocity and moments for the
+/// accurate one), then the outer-loop kinematics.
 fn evaluate(
     variant: SmcVariant,
     meas: &Measurements,
@@ -538,48 +660,11 @@ fn evaluate(
         SmcVariant::Accurate => model.mass.inertia_about_cg(),
     };
     let omega = meas.rates;
-
-    // Aerodynamics at o, with α, β at o.
-    let at_o = wind_state(&meas.velocity, &meas.down)?;
-    let atmosphere = us1976(meas.altitude).map_err(SmcError::Atmosphere)?;
-    let qbar = atmosphere.dynamic_pressure(at_o.airspeed);
-    let mach = atmosphere.mach(at_o.airspeed);
-    let thrust = model.propulsion.thrust(meas.throttle, &atmosphere, mach);
-    let state = AeroState {
-        alpha: at_o.alpha,
-        beta: at_o.beta,
-        airspeed: at_o.airspeed,
-        rates: omega,
-        alpha_dot: 0.0,
-    };
-    let d = &meas.deflections;
-    let aero_now = model
-        .aero
-        .loads(&state, &d.surfaces(), qbar)
-        .map_err(SmcError::Aero)?;
-    let aero_free = model
-        .aero
-        .loads(&state, &Surfaces::default(), qbar)
-        .map_err(SmcError::Aero)?;
-    let thrust_now = model.propulsion.loads(thrust, d.pitch_vector, d.yaw_vector);
-    let thrust_free = model.propulsion.loads(thrust, 0.0, 0.0);
-    let force = aero_now.plus(&thrust_now).force;
-
-    // Control effectiveness about o (thrust vectoring linearised at 0).
-    let geo = &model.aero.geometry;
-    let cd = model.aero.control_derivatives(at_o.alpha, at_o.beta);
-    let qsb = qbar * geo.s_ref * geo.b_ref;
-    let qsc = qbar * geo.s_ref * geo.c_ref;
-    let xn = model.propulsion.nozzle_x;
-    let zn = model.propulsion.nozzle_z;
-    let mut g = [
-        [0.0, qsb * cd.cl_da, qsb * cd.cl_dr, 0.0, -zn * thrust],
-        [qsc * cd.cm_de, 0.0, 0.0, xn * thrust, 0.0],
-        [0.0, qsb * cd.cn_da, qsb * cd.cn_dr, 0.0, xn * thrust],
-    ];
-
-    let mut free_moment = aero_free.plus(&thrust_free).moment;
-    let gravity = atmosphere.gravity_m_s2;
+    let o = loads_at_o(meas, model)?;
+    let thrust = o.thrust;
+    let mut g = effectiveness_at_o(model, &o.at_o, o.qbar, thrust);
+    let mut free_moment = o.free_moment;
+    let gravity = o.gravity;
     let weight = [
         mass * gravity * meas.down[0],
         mass * gravity * meas.down[1],
@@ -607,7 +692,7 @@ fn evaluate(
         SmcVariant::Accurate => {
             // Moments about the CG: M_o − r × F (controls change moments
             // only: the force at the measured surfaces, thrust unvectored).
-            let f_free = aero_now.plus(&thrust_free).force;
+            let f_free = o.aero_now.plus(&o.thrust_free).force;
             let transfer = cross(&r, &f_free);
             for (m, x) in free_moment.iter_mut().zip(transfer.iter()) {
                 *m -= x;
@@ -621,44 +706,13 @@ fn evaluate(
             }
         }
     }
-
-    // Outer-loop kinematics in the variant's frame.
-    let wind = wind_state(&velocity, &meas.down)?;
-    let (sa, ca) = (libm::sin(wind.alpha), libm::cos(wind.alpha));
-    let cb = libm::cos(wind.beta);
-    let cg = libm::cos(wind.gamma);
-    if libm::fabs(cb) < MIN_COS || cg < MIN_COS {
-        return Err(SmcError::SingularKinematics);
-    }
-    let tb = libm::tan(wind.beta);
-    let tg = libm::tan(wind.gamma);
-    let axes = wind_axes(wind.alpha, wind.beta);
-    let fw = mat_vec(&axes, &force);
-    let (fyw, fzw) = (fw[1], fw[2]);
-    let v = wind.airspeed;
-    let mv = mass * v;
-    let (smu, cmu) = (libm::sin(wind.mu), libm::cos(wind.mu));
-    let drift = [
-        (fzw + mass * gravity * cg * cmu) / (mv * cb),
-        (fyw + mass * gravity * cg * smu) / mv,
-        -fzw * (tg * smu + tb) / mv + fyw * tg * cmu / mv - gravity / v * cg * cmu * tb,
-    ];
-    let a_matrix = [
-        [-ca * tb, 1.0, -sa * tb],
-        [sa, 0.0, -ca],
-        [ca / cb, 0.0, sa / cb],
-    ];
     Ok(Plant {
-        outer: OuterModel {
-            wind,
-            a_matrix,
-            drift,
-        },
+        outer: outer_kinematics(&velocity, &meas.down, &o.force, mass, gravity)?,
         inertia,
         free_moment,
         effectiveness: g,
         thrust,
-        dynamic_pressure: qbar,
+        dynamic_pressure: o.qbar,
     })
 }
 
@@ -734,6 +788,121 @@ fn allocate(
     Ok(out)
 }
 
+/// The outer loop's results at one step.
+struct OuterStep {
+    error: [f64; 3],
+    integral: [f64; 3],
+    surface: [f64; 3],
+    rate_command: [f64; 3],
+}
+
+/// The inner loop's results at one step.
+struct InnerStep {
+    integral: [f64; 3],
+    surface: [f64; 3],
+    nu: [f64; 3],
+}
+
+/// Every input finite and the step positive.
+fn check_inputs(meas: &Measurements, cmd: &Commands, dt: f64) -> Result<(), SmcError> {
+    let numbers = [
+        cmd.alpha,
+        cmd.beta,
+        cmd.mu,
+        cmd.alpha_dot,
+        cmd.beta_dot,
+        cmd.mu_dot,
+        meas.altitude,
+        meas.throttle,
+        dt,
+    ];
+    let vectors = meas
+        .velocity
+        .iter()
+        .chain(meas.rates.iter())
+        .chain(meas.down.iter());
+    let deflections = meas.deflections.to_array();
+    if numbers
+        .iter()
+        .chain(vectors)
+        .chain(deflections.iter())
+        .any(|x| !x.is_finite())
+    {
+        return Err(SmcError::NonFinite);
+    }
+    if dt <= 0.0 {
+        return Err(SmcError::NonPositiveStep);
+    }
+    Ok(())
+}
+
+/// The moment demand I ν + ω × I ω − M_free.
+fn moment_demand(plant: &Plant, nu: &[f64; 3], omega: &[f64; 3]) -> Result<[f64; 3], SmcError> {
+    if inverse3(&plant.inertia).is_none() {
+        return Err(SmcError::SingularInertia);
+    }
+    let i_nu = mat_vec(&plant.inertia, nu);
+    let i_omega = mat_vec(&plant.inertia, omega);
+    let gyro = cross(omega, &i_omega);
+    Ok([
+        i_nu[0] + gyro[0] - plant.free_moment[0],
+        i_nu[1] + gyro[1] - plant.free_moment[1],
+        i_nu[2] + gyro[2] - plant.free_moment[2],
+    ])
+}
+
+/// The deflections for a moment demand: the unconstrained allocation, and
+/// the one within the limits (redistributed over the effectors still free
+/// when configured, then saturated).
+fn allocate_within_limits(
+    cfg: &SmcConfig,
+    cols: &[[f64; 3]; 5],
+    demand: &[f64; 3],
+) -> Result<([f64; 5], [f64; 5]), SmcError> {
+    let mut free = [true; 5];
+    let unconstrained = allocate(cols, &cfg.weights, &free, demand)?;
+    let mut delta = unconstrained;
+    if cfg.allocation == Allocation::Redistributed {
+        let mut fixed = [0.0; 5];
+        let mut remaining = *demand;
+        for _ in 0..5 {
+            let trial = allocate(cols, &cfg.weights, &free, &remaining)?;
+            let mut violated = false;
+            for ((t, (l, col)), (f, fx)) in trial
+                .iter()
+                .zip(cfg.limits.iter().zip(cols.iter()))
+                .zip(free.iter_mut().zip(fixed.iter_mut()))
+            {
+                if *f && (*t > l.max || *t < l.min) {
+                    violated = true;
+                    *f = false;
+                    *fx = saturate(*t, l.min, l.max);
+                    for (rem, c) in remaining.iter_mut().zip(col.iter()) {
+                        *rem -= c * *fx;
+                    }
+                }
+            }
+            for ((d, t), (f, fx)) in delta
+                .iter_mut()
+                .zip(trial.iter())
+                .zip(free.iter().zip(fixed.iter()))
+            {
+                *d = if *f { *t } else { *fx };
+            }
+            if !violated || !free.iter().any(|f| *f) {
+                break;
+            }
+        }
+    }
+    for (d, l) in delta.iter_mut().zip(cfg.limits.iter()) {
+        *d = saturate(*d, l.min, l.max);
+    }
+    if delta.iter().any(|d| !d.is_finite()) {
+        return Err(SmcError::NonFinite);
+    }
+    Ok((unconstrained, delta))
+}
+
 /// The cascaded sliding-mode controller.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Smc {
@@ -778,7 +947,11 @@ impl Smc {
     }
 
     /// One control step of length `dt`: measurements and commands in,
-    /// deflection commands (within the configured limits) out.
+    /// deflection commands (within the configured limits) out. The stages:
+    /// [`check_inputs`], the model's loads and kinematics ([`evaluate`]),
+    /// the outer loop (eqs. 53–56), the filtered rate-command derivative,
+    /// the inner loop (eqs. 57–59), the moment demand, the allocation; the
+    /// controller's state changes only when every stage succeeded.
     pub fn step(
         &mut self,
         meas: &Measurements,
@@ -786,61 +959,64 @@ impl Smc {
         model: &ControlModel,
         dt: f64,
     ) -> Result<Deflections, SmcError> {
-        let numbers = [
-            cmd.alpha,
-            cmd.beta,
-            cmd.mu,
-            cmd.alpha_dot,
-            cmd.beta_dot,
-            cmd.mu_dot,
-            meas.altitude,
-            meas.throttle,
-            dt,
-        ];
-        let vectors = meas
-            .velocity
-            .iter()
-            .chain(meas.rates.iter())
-            .chain(meas.down.iter());
-        let deflections = meas.deflections.to_array();
-        if numbers
-            .iter()
-            .chain(vectors)
-            .chain(deflections.iter())
-            .any(|x| !x.is_finite())
-        {
-            return Err(SmcError::NonFinite);
-        }
-        if dt <= 0.0 {
-            return Err(SmcError::NonPositiveStep);
-        }
+        check_inputs(meas, cmd, dt)?;
         let cfg = &self.config;
-        let gains = &cfg.gains;
-        let b = gains.boundary;
         let plant = evaluate(cfg.variant, meas, model)?;
         let wind = plant.outer.wind;
+        let outer = self.outer_loop(&plant.outer, cmd, dt);
+        let rate_command_dot = self.rate_command_dot(&outer.rate_command, dt);
+        let inner = self.inner_loop(&outer.rate_command, &rate_command_dot, &meas.rates, dt);
+        let demand = moment_demand(&plant, &inner.nu, &meas.rates)?;
+        let g = &plant.effectiveness;
+        let (unconstrained, delta) = allocate_within_limits(cfg, &columns(g), &demand)?;
 
-        // Outer loop, eqs. 53–56.
-        let outer_error = [
+        // Commit.
+        self.outer_integral = outer.integral;
+        self.inner_integral = inner.integral;
+        self.previous_rate_command = Some(outer.rate_command);
+        self.rate_command_dot = rate_command_dot;
+        self.diagnostics = SmcDiagnostics {
+            wind,
+            outer_error: outer.error,
+            outer_surface: outer.surface,
+            rate_command: outer.rate_command,
+            rate_command_dot,
+            inner_surface: inner.surface,
+            moment_demand: demand,
+            effectiveness: *g,
+            unconstrained,
+            thrust: plant.thrust,
+            dynamic_pressure: plant.dynamic_pressure,
+        };
+        Ok(Deflections::from_array(&delta))
+    }
+
+    /// The outer loop, eqs. 53–56: errors of (α, β, μ), their integrals
+    /// and sliding surfaces, and the body-rate command.
+    fn outer_loop(&self, outer: &OuterModel, cmd: &Commands, dt: f64) -> OuterStep {
+        let gains = &self.config.gains;
+        let b = gains.boundary;
+        let wind = outer.wind;
+        let error = [
             cmd.alpha - wind.alpha,
             cmd.beta - wind.beta,
             wrap(cmd.mu - wind.mu),
         ];
         let a_d_dot = [cmd.alpha_dot, cmd.beta_dot, cmd.mu_dot];
-        let mut outer_integral = self.outer_integral;
-        let mut outer_surface = [0.0; 3];
+        let mut integral = self.outer_integral;
+        let mut surface = [0.0; 3];
         let mut y = [0.0; 3];
         for (((yi, si), ii), ((e, ad), ((k, ks), f))) in y
             .iter_mut()
-            .zip(outer_surface.iter_mut())
-            .zip(outer_integral.iter_mut())
+            .zip(surface.iter_mut())
+            .zip(integral.iter_mut())
             .zip(
-                outer_error.iter().zip(a_d_dot.iter()).zip(
+                error.iter().zip(a_d_dot.iter()).zip(
                     gains
                         .k_outer
                         .iter()
                         .zip(gains.k_outer_switch.iter())
-                        .zip(plant.outer.drift.iter()),
+                        .zip(outer.drift.iter()),
                 ),
             )
         {
@@ -848,12 +1024,20 @@ impl Smc {
             *si = e + k * *ii;
             *yi = ad + k * e + ks * sat(*si, b) - f;
         }
-        let rate_command = rates_from_wind(wind.alpha, wind.beta, &y);
+        OuterStep {
+            error,
+            integral,
+            surface,
+            rate_command: rates_from_wind(wind.alpha, wind.beta, &y),
+        }
+    }
 
-        // ω̇_d: backward difference through a first-order filter.
+    /// ω̇_d: backward difference of the rate command through a first-order
+    /// filter (zero until a previous command exists).
+    fn rate_command_dot(&self, rate_command: &[f64; 3], dt: f64) -> [f64; 3] {
         let mut rate_command_dot = self.rate_command_dot;
         if let Some(prev) = self.previous_rate_command {
-            let blend = dt / (cfg.rate_filter_tau + dt);
+            let blend = dt / (self.config.rate_filter_tau + dt);
             for (d, (now, before)) in rate_command_dot
                 .iter_mut()
                 .zip(rate_command.iter().zip(prev.iter()))
@@ -862,16 +1046,27 @@ impl Smc {
                 *d += blend * (raw - *d);
             }
         }
+        rate_command_dot
+    }
 
-        // Inner loop, eqs. 57–59.
-        let omega = meas.rates;
-        let mut inner_integral = self.inner_integral;
-        let mut inner_surface = [0.0; 3];
+    /// The inner loop, eqs. 57–59: rate errors, their integrals and sliding
+    /// surfaces, and the commanded angular acceleration ν.
+    fn inner_loop(
+        &self,
+        rate_command: &[f64; 3],
+        rate_command_dot: &[f64; 3],
+        omega: &[f64; 3],
+        dt: f64,
+    ) -> InnerStep {
+        let gains = &self.config.gains;
+        let b = gains.boundary;
+        let mut integral = self.inner_integral;
+        let mut surface = [0.0; 3];
         let mut nu = [0.0; 3];
         for (((n, si), ii), ((wc, w), ((k, ks), wd))) in nu
             .iter_mut()
-            .zip(inner_surface.iter_mut())
-            .zip(inner_integral.iter_mut())
+            .zip(surface.iter_mut())
+            .zip(integral.iter_mut())
             .zip(
                 rate_command.iter().zip(omega.iter()).zip(
                     gains
@@ -887,81 +1082,10 @@ impl Smc {
             *si = e + k * *ii;
             *n = wd + k * e + ks * sat(*si, b);
         }
-        if inverse3(&plant.inertia).is_none() {
-            return Err(SmcError::SingularInertia);
+        InnerStep {
+            integral,
+            surface,
+            nu,
         }
-        let i_nu = mat_vec(&plant.inertia, &nu);
-        let i_omega = mat_vec(&plant.inertia, &omega);
-        let gyro = cross(&omega, &i_omega);
-        let demand = [
-            i_nu[0] + gyro[0] - plant.free_moment[0],
-            i_nu[1] + gyro[1] - plant.free_moment[1],
-            i_nu[2] + gyro[2] - plant.free_moment[2],
-        ];
-
-        // Allocation.
-        let g = &plant.effectiveness;
-        let cols = columns(g);
-        let mut free = [true; 5];
-        let unconstrained = allocate(&cols, &cfg.weights, &free, &demand)?;
-        let mut delta = unconstrained;
-        if cfg.allocation == Allocation::Redistributed {
-            let mut fixed = [0.0; 5];
-            let mut remaining = demand;
-            for _ in 0..5 {
-                let trial = allocate(&cols, &cfg.weights, &free, &remaining)?;
-                let mut violated = false;
-                for ((t, (l, col)), (f, fx)) in trial
-                    .iter()
-                    .zip(cfg.limits.iter().zip(cols.iter()))
-                    .zip(free.iter_mut().zip(fixed.iter_mut()))
-                {
-                    if *f && (*t > l.max || *t < l.min) {
-                        violated = true;
-                        *f = false;
-                        *fx = saturate(*t, l.min, l.max);
-                        for (rem, c) in remaining.iter_mut().zip(col.iter()) {
-                            *rem -= c * *fx;
-                        }
-                    }
-                }
-                for ((d, t), (f, fx)) in delta
-                    .iter_mut()
-                    .zip(trial.iter())
-                    .zip(free.iter().zip(fixed.iter()))
-                {
-                    *d = if *f { *t } else { *fx };
-                }
-                if !violated || !free.iter().any(|f| *f) {
-                    break;
-                }
-            }
-        }
-        for (d, l) in delta.iter_mut().zip(cfg.limits.iter()) {
-            *d = saturate(*d, l.min, l.max);
-        }
-        if delta.iter().any(|d| !d.is_finite()) {
-            return Err(SmcError::NonFinite);
-        }
-
-        // Commit.
-        self.outer_integral = outer_integral;
-        self.inner_integral = inner_integral;
-        self.previous_rate_command = Some(rate_command);
-        self.rate_command_dot = rate_command_dot;
-        self.diagnostics = SmcDiagnostics {
-            wind,
-            outer_error,
-            outer_surface,
-            rate_command,
-            rate_command_dot,
-            inner_surface,
-            moment_demand: demand,
-            effectiveness: *g,
-            unconstrained,
-            thrust: plant.thrust,
-            dynamic_pressure: plant.dynamic_pressure,
-        };
-        Ok(Deflections::from_array(&delta))
     }
 }

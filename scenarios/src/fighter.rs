@@ -37,8 +37,8 @@ mod report;
 mod summary;
 
 pub use flight::fly;
+pub use kanegen_flight::attitude::State;
 pub use margins::margins;
-pub use plant::State;
 pub use report::{run_cobra, run_herbst};
 pub use summary::{summarise, Summary};
 

@@ -14,22 +14,16 @@
 
 use kanegen_flight::actuators::{ActuatorSet, ActuatorSetLimits, EffectorPositions};
 use kanegen_flight::atmosphere::us1976;
+use kanegen_flight::attitude::{dcm, wrap};
+pub use kanegen_flight::attitude::{quat_from_euler, State};
 use kanegen_flight::fighter_aero::{AeroState, FighterAero, MassProperties, Propulsion, Surfaces};
 use kanegen_flight::manoeuvres::Reference;
 use kanegen_flight::smc::{ControlModel, Deflections, Measurements, Smc};
+pub use kanegen_flight::vec3::cross;
+use kanegen_flight::vec3::mat_vec;
 use kanegen_loops::integrate::rk4_infallible;
 
 pub const DEG: f64 = std::f64::consts::PI / 180.0;
-
-/// State: velocity of o (body), rates, quaternion body→NED (w, x, y, z),
-/// NED position.
-#[derive(Clone, Copy, Debug)]
-pub struct State {
-    pub v: [f64; 3],
-    pub w: [f64; 3],
-    pub quat: [f64; 4],
-    pub pos: [f64; 3],
-}
 
 #[derive(Clone, Copy, Debug)]
 pub struct Aircraft {
@@ -38,123 +32,14 @@ pub struct Aircraft {
     pub mass: MassProperties,
 }
 
-pub fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn mat_vec(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
-    [
-        m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
-        m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
-        m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2],
-    ]
-}
-
-/// Body→NED rotation matrix of a unit quaternion.
-pub fn dcm(q: &[f64; 4]) -> [[f64; 3]; 3] {
-    let [w, x, y, z] = *q;
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-}
-
-pub fn quat_from_euler(roll: f64, pitch: f64, yaw: f64) -> [f64; 4] {
-    let (sr, cr) = ((roll / 2.0).sin(), (roll / 2.0).cos());
-    let (sp, cp) = ((pitch / 2.0).sin(), (pitch / 2.0).cos());
-    let (sy, cy) = ((yaw / 2.0).sin(), (yaw / 2.0).cos());
-    [
-        cr * cp * cy + sr * sp * sy,
-        sr * cp * cy - cr * sp * sy,
-        cr * sp * cy + sr * cp * sy,
-        cr * cp * sy - sr * sp * cy,
-    ]
-}
-
-impl State {
-    /// The local vertical (down) in body axes.
-    pub fn down(&self) -> [f64; 3] {
-        let c = dcm(&self.quat);
-        [c[2][0], c[2][1], c[2][2]]
-    }
-    /// (roll, pitch, yaw), rad.
-    pub fn euler(&self) -> (f64, f64, f64) {
-        let c = dcm(&self.quat);
-        (
-            c[2][1].atan2(c[2][2]),
-            -(c[2][0].clamp(-1.0, 1.0)).asin(),
-            c[1][0].atan2(c[0][0]),
-        )
-    }
-    /// Velocity of o in NED.
-    pub fn velocity_ned(&self) -> [f64; 3] {
-        mat_vec(&dcm(&self.quat), &self.v)
-    }
-    pub fn altitude(&self) -> f64 {
-        -self.pos[2]
-    }
-    pub fn airspeed(&self) -> f64 {
-        (self.v[0] * self.v[0] + self.v[1] * self.v[1] + self.v[2] * self.v[2]).sqrt()
-    }
-    pub fn alpha(&self) -> f64 {
-        self.v[2].atan2(self.v[0])
-    }
-    pub fn beta(&self) -> f64 {
-        (self.v[1] / self.airspeed()).asin()
-    }
-    /// Flight-path heading χ (of the velocity of o), rad.
-    pub fn heading(&self) -> f64 {
-        let v = self.velocity_ned();
-        v[1].atan2(v[0])
-    }
-}
-
-/// Solve the 6×6 system `a x = b` by Gaussian elimination with partial
-/// pivoting.
-fn solve6(mut a: [[f64; 6]; 6], mut b: [f64; 6]) -> [f64; 6] {
-    for col in 0..6 {
-        let mut piv = col;
-        for row in col + 1..6 {
-            if a[row][col].abs() > a[piv][col].abs() {
-                piv = row;
-            }
-        }
-        a.swap(col, piv);
-        b.swap(col, piv);
-        for row in col + 1..6 {
-            let f = a[row][col] / a[col][col];
-            for k in col..6 {
-                a[row][k] -= f * a[col][k];
-            }
-            b[row] -= f * b[col];
-        }
-    }
-    let mut x = [0.0; 6];
-    for row in (0..6).rev() {
-        let mut s = b[row];
-        for k in row + 1..6 {
-            s -= a[row][k] * x[k];
-        }
-        x[row] = s / a[row][row];
-    }
-    x
+/// Solve the 6×6 system `a x = b` (LU with partial pivoting, nalgebra).
+fn solve6(a: [[f64; 6]; 6], b: [f64; 6]) -> [f64; 6] {
+    let m = nalgebra::Matrix6::from_fn(|i, j| a[i][j]);
+    let x = m
+        .lu()
+        .solve(&nalgebra::Vector6::from(b))
+        .expect("regular mass matrix");
+    std::array::from_fn(|i| x[i])
 }
 
 /// Time derivative of the state, surfaces and thrust held.
@@ -208,51 +93,18 @@ pub fn derivative(ac: &Aircraft, s: &State, eff: &EffectorPositions) -> State {
         b[3 + k] = loads.moment[k] + rxg[k] - gyro[k] - m * rxwxv[k];
     }
     let x = solve6(a, b);
-    let [qw, qx, qy, qz] = s.quat;
-    let [p, q, rr] = w;
     State {
         v: [x[0], x[1], x[2]],
         w: [x[3], x[4], x[5]],
-        quat: [
-            0.5 * (-qx * p - qy * q - qz * rr),
-            0.5 * (qw * p + qy * rr - qz * q),
-            0.5 * (qw * q + qz * p - qx * rr),
-            0.5 * (qw * rr + qx * q - qy * p),
-        ],
+        quat: s.quat_rate(),
         pos: s.velocity_ned(),
-    }
-}
-
-impl State {
-    /// The state as one array: velocity, rates, quaternion, position.
-    fn to_array(self) -> [f64; 13] {
-        let mut x = [0.0; 13];
-        x[..3].copy_from_slice(&self.v);
-        x[3..6].copy_from_slice(&self.w);
-        x[6..10].copy_from_slice(&self.quat);
-        x[10..].copy_from_slice(&self.pos);
-        x
-    }
-    fn from_array(x: &[f64; 13]) -> State {
-        let [v0, v1, v2, w0, w1, w2, q0, q1, q2, q3, p0, p1, p2] = *x;
-        State {
-            v: [v0, v1, v2],
-            w: [w0, w1, w2],
-            quat: [q0, q1, q2, q3],
-            pos: [p0, p1, p2],
-        }
     }
 }
 
 /// One RK4 step (quaternion renormalised).
 pub fn rk4(ac: &Aircraft, s: &State, eff: &EffectorPositions, dt: f64) -> State {
     let f = |_, y: &[f64; 13]| derivative(ac, &State::from_array(y), eff).to_array();
-    let mut out = State::from_array(&rk4_infallible(f, 0.0, dt, &s.to_array()));
-    let n = out.quat.iter().map(|x| x * x).sum::<f64>().sqrt();
-    for x in out.quat.iter_mut() {
-        *x /= n;
-    }
-    out
+    State::from_array(&rk4_infallible(f, 0.0, dt, &s.to_array())).renormalised()
 }
 
 pub fn measurements(s: &State, eff: &EffectorPositions) -> Measurements {
@@ -361,16 +213,6 @@ pub struct Summary {
     pub max_rate_fraction: f64,
     /// Largest |position| / position limit over all six effectors.
     pub max_position_fraction: f64,
-}
-
-fn wrap(a: f64) -> f64 {
-    let mut a = a % (2.0 * std::f64::consts::PI);
-    if a > std::f64::consts::PI {
-        a -= 2.0 * std::f64::consts::PI;
-    } else if a <= -std::f64::consts::PI {
-        a += 2.0 * std::f64::consts::PI;
-    }
-    a
 }
 
 pub fn summarise(run: &[Sample]) -> Summary {

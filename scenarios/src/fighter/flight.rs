@@ -2,12 +2,11 @@
 //! loop gain or delay (for the margins), the actuators, the store's firing
 //! (eq. 52) and the plant's step, until the end or a departure.
 
-use super::plant::{
-    kernel_inputs, kernel_params, kernel_state, quat_from_euler, rk4, Aircraft, State,
-};
+use super::plant::{kernel_inputs, kernel_params, kernel_state, rk4, Aircraft};
 use super::{Manoeuvre, RunSpec, Sample, DEG, DT, FIRE_TIME, STORE_MASS, STORE_POSITION};
 use kanegen_flight::actuators::{ActuatorSet, ActuatorSetLimits, EffectorPositions};
 use kanegen_flight::atmosphere::us1976;
+use kanegen_flight::attitude::{quat_from_euler, State};
 use kanegen_flight::fighter_aero::{
     trim_level_flight, AeroUncertainty, FighterAero, MassProperties, Propulsion, Trim,
 };

@@ -3,9 +3,7 @@
 //! error and oscillation frequency the margin estimate reads.
 
 use super::{Sample, DEG};
-pub(super) fn wrap(a: f64) -> f64 {
-    (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
-}
+use kanegen_flight::attitude::wrap;
 
 /// Figures of a run.
 #[derive(Clone, Copy, Debug)]
