@@ -13,6 +13,9 @@
 //!   (`scenarios/src/mga_adrc.rs`) with the plant kernels in `T`; the
 //!   atmosphere, aerodynamics and controller are f64 (as `kanegen-flight` is).
 //! - [`compare`]: the relative deviation of two trajectories.
+//! - [`fighter`]: seed 001's plant (the generated `aircraft_ejection` with
+//!   the fighter aerodynamics), flown by the cobra/Herbst scenarios and the
+//!   flight tests.
 //! - [`integrate`]: the one fixed-step RK4 of the tree, which these loops,
 //!   the scenarios and the flight and reference tests step with.
 //!
@@ -35,6 +38,7 @@
 )]
 
 pub mod compare;
+pub mod fighter;
 pub mod integrate;
 pub mod mga_adrc;
 pub mod open_loop;

@@ -24,15 +24,14 @@
 //! is 20 log₁₀ k_c, the phase margin ω τ_c at the frequency of the resulting
 //! oscillation.
 //!
-//! The module by what it does: [`plant`] (the aircraft and its RK4 step on
-//! the generated kernels), [`flight`] (one closed-loop run: trim, SMC,
+//! The module by what it does: the plant is `kanegen_loops::fighter` (the
+//! aircraft and its RK4 step on the generated kernels), [`flight`] (one closed-loop run: trim, SMC,
 //! actuators, the store's firing), [`summary`] (a run's figures),
 //! [`margins`] (the §3.2 estimate) and [`report`] (the CSV, figures and
 //! summary of `kanegen simulate cobra|herbst`).
 
 mod flight;
 mod margins;
-mod plant;
 mod report;
 mod summary;
 
@@ -42,16 +41,10 @@ pub use margins::margins;
 pub use report::{run_cobra, run_herbst};
 pub use summary::{summarise, Summary};
 
-use kanegen_flight::actuators::EffectorPositions;
-use kanegen_flight::manoeuvres::Reference;
 use kanegen_flight::smc::SmcVariant;
 
 pub(super) const DEG: f64 = std::f64::consts::PI / 180.0;
 pub(super) const DT: f64 = 0.002;
-/// The port store: position from o, relative ejection velocity, mass.
-pub(super) const STORE_POSITION: [f64; 3] = [0.0, -1.76, 0.45];
-pub(super) const STORE_VELOCITY: [f64; 3] = [100.0, 0.0, 10.0];
-pub(super) const STORE_MASS: f64 = 900.0;
 /// The store is fired just before the manoeuvre starts (t = 5 s).
 pub(super) const FIRE_TIME: f64 = 4.9;
 
@@ -92,20 +85,7 @@ impl RunSpec {
     }
 }
 
-/// One recorded instant.
-#[derive(Clone, Copy, Debug)]
-pub struct Sample {
-    /// Time, s.
-    pub t: f64,
-    /// The state.
-    pub state: State,
-    /// The reference.
-    pub reference: Reference,
-    /// Velocity-axis bank μ measured by the controller, rad.
-    pub mu: f64,
-    /// Effector positions.
-    pub effectors: EffectorPositions,
-}
+pub use kanegen_loops::fighter::Sample;
 
 /// The four runs of a manoeuvre: symmetric, then the store fired with each
 /// controller.

@@ -25,17 +25,17 @@ fn cobra_and_herbst_with_and_without_the_store() {
         let symmetric = &summaries[0].2;
         // the Herbst rolls the aircraft: a few degrees of sideslip
         assert!(
-            symmetric.max_beta < 8.0,
+            symmetric.max_abs_beta_deg < 8.0,
             "symmetric β {}",
-            symmetric.max_beta
+            symmetric.max_abs_beta_deg
         );
         if manoeuvre == Manoeuvre::Cobra {
             assert!(
-                symmetric.max_beta < 1e-6,
+                symmetric.max_abs_beta_deg < 1e-6,
                 "the symmetric cobra has no sideslip"
             );
             assert!(
-                symmetric.max_nose_elevation > 90.0,
+                symmetric.max_nose_elevation_deg > 90.0,
                 "the nose passes vertical"
             );
         }
@@ -52,15 +52,16 @@ fn cobra_and_herbst_with_and_without_the_store() {
             by(SmcVariant::Accurate),
         );
         assert!(
-            nominal.max_beta > 3.0 * symmetric.max_beta.max(1.0),
+            nominal.max_abs_beta_deg > 3.0 * symmetric.max_abs_beta_deg.max(1.0),
             "the ejection disturbs the nominal SMC"
         );
         assert!(
-            accurate.max_beta < adhoc.max_beta && adhoc.max_beta < nominal.max_beta,
+            accurate.max_abs_beta_deg < adhoc.max_abs_beta_deg
+                && adhoc.max_abs_beta_deg < nominal.max_abs_beta_deg,
             "paper's ordering of β"
         );
         assert!(
-            accurate.mu_error < nominal.mu_error,
+            accurate.max_mu_error_deg < nominal.max_mu_error_deg,
             "accurate tracks μ better"
         );
     }

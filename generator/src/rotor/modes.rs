@@ -2,8 +2,8 @@
 //! a″ + D a′ + K a = f, i.e. of [[0, I], [−K, −D]], with D and K the
 //! derived matrices evaluated at given γ, P², ε, K1, μ (the hinge spring
 //! follows from P², the hover flapping frequency); and the small dense
-//! numerics they need (a linear solve, the eigenvalues of a real matrix by
-//! Hessenberg reduction and the shifted QR algorithm).
+//! numerics they need (a linear solve, the eigenvalues of a real matrix),
+//! by nalgebra.
 
 // index arithmetic is the natural form of these dense algorithms
 #![allow(clippy::needless_range_loop)]
@@ -12,258 +12,49 @@ use super::{derive, names, Derivation, Options};
 use crate::expr::Symbol;
 use std::collections::HashMap;
 
-/// x = A⁻¹ b by Gaussian elimination with partial pivoting (NaNs if A is
-/// singular).
+/// x = A⁻¹ b for a fixed-size A ([`solve_dyn`]; NaNs if A is singular).
 pub fn solve<const N: usize>(a: &[[f64; N]; N], b: &[f64; N]) -> [f64; N] {
     let rows: Vec<Vec<f64>> = a.iter().map(|r| r.to_vec()).collect();
-    let x = solve_dyn(&rows, b).unwrap_or_else(|| vec![f64::NAN; N]);
     let mut out = [f64::NAN; N];
-    out.copy_from_slice(&x);
+    if let Some(x) = solve_dyn(&rows, b) {
+        out.copy_from_slice(&x);
+    }
     out
 }
 
-/// x = A⁻¹ b for a square A given by rows; `None` if A is singular.
+/// x = A⁻¹ b for a square A given by rows (LU with partial pivoting,
+/// nalgebra); `None` if A is singular or not square.
 pub fn solve_dyn(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
     let n = b.len();
-    let mut m: Vec<Vec<f64>> = a.to_vec();
-    let mut x = b.to_vec();
-    for col in 0..n {
-        let piv = (col..n).max_by(|&i, &j| m[i][col].abs().total_cmp(&m[j][col].abs()))?;
-        if m[piv][col] == 0.0 || !m[piv][col].is_finite() {
-            return None;
-        }
-        m.swap(col, piv);
-        x.swap(col, piv);
-        for i in col + 1..n {
-            let f = m[i][col] / m[col][col];
-            if f != 0.0 {
-                for j in col..n {
-                    m[i][j] -= f * m[col][j];
-                }
-                x[i] -= f * x[col];
-            }
-        }
+    if a.len() != n || a.iter().any(|r| r.len() != n) {
+        return None;
     }
-    for i in (0..n).rev() {
-        let s: f64 = (i + 1..n).map(|j| m[i][j] * x[j]).sum();
-        x[i] = (x[i] - s) / m[i][i];
-    }
-    Some(x)
+    let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[i][j]);
+    let x = m.lu().solve(&nalgebra::DVector::from_column_slice(b))?;
+    x.iter()
+        .all(|v| v.is_finite())
+        .then(|| x.iter().copied().collect())
 }
 
 /// The eigenvalues (re, im) of a real square matrix given by rows, sorted
-/// by decreasing real part, then imaginary part. Reduction to upper
-/// Hessenberg form by stabilised elimination, then the Francis
-/// double-shift QR iteration; `Err` if it does not converge.
+/// by decreasing real part, then imaginary part: nalgebra's real Schur
+/// decomposition (Hessenberg reduction, Francis double-shift QR); `Err` if
+/// it does not converge.
 pub fn eigenvalues(a: &[Vec<f64>]) -> Result<Vec<(f64, f64)>, String> {
     let n = a.len();
     if a.iter().any(|r| r.len() != n) {
         return Err("the matrix is not square".into());
     }
-    let mut h: Vec<Vec<f64>> = a.to_vec();
-    hessenberg(&mut h);
-    let mut ev = hqr(&mut h)?;
+    let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[i][j]);
+    let schur = nalgebra::Schur::try_new(m, f64::EPSILON, 100 * n.max(1))
+        .ok_or("the QR iteration did not converge")?;
+    let mut ev: Vec<(f64, f64)> = schur
+        .complex_eigenvalues()
+        .iter()
+        .map(|z| (z.re, z.im))
+        .collect();
     ev.sort_by(|x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
     Ok(ev)
-}
-
-fn hessenberg(a: &mut [Vec<f64>]) {
-    let n = a.len();
-    for m in 1..n.saturating_sub(1) {
-        let mut x = 0.0f64;
-        let mut i = m;
-        for (j, row) in a.iter().enumerate().skip(m) {
-            if row[m - 1].abs() > x.abs() {
-                x = row[m - 1];
-                i = j;
-            }
-        }
-        if i != m {
-            a.swap(i, m);
-            for row in a.iter_mut() {
-                row.swap(i, m);
-            }
-        }
-        if x != 0.0 {
-            for i in m + 1..n {
-                let mut y = a[i][m - 1];
-                if y != 0.0 {
-                    y /= x;
-                    a[i][m - 1] = y;
-                    for j in m..n {
-                        a[i][j] -= y * a[m][j];
-                    }
-                    for row in a.iter_mut() {
-                        row[m] += y * row[i];
-                    }
-                }
-            }
-        }
-    }
-    for (i, row) in a.iter_mut().enumerate() {
-        for (j, v) in row.iter_mut().enumerate() {
-            if i > j + 1 {
-                *v = 0.0;
-            }
-        }
-    }
-}
-
-#[allow(clippy::many_single_char_names)]
-fn hqr(a: &mut [Vec<f64>]) -> Result<Vec<(f64, f64)>, String> {
-    let n = a.len();
-    let mut out = vec![(0.0, 0.0); n];
-    let mut anorm = 0.0;
-    for (i, row) in a.iter().enumerate() {
-        for v in row.iter().skip(i.saturating_sub(1)) {
-            anorm += v.abs();
-        }
-    }
-    let mut nn = n as isize - 1;
-    let mut t = 0.0;
-    let at = |i: isize| i as usize;
-    while nn >= 0 {
-        let mut its = 0;
-        loop {
-            let mut l = nn;
-            while l >= 1 {
-                let mut s = a[at(l - 1)][at(l - 1)].abs() + a[at(l)][at(l)].abs();
-                if s == 0.0 {
-                    s = anorm;
-                }
-                if a[at(l)][at(l - 1)].abs() + s == s {
-                    a[at(l)][at(l - 1)] = 0.0;
-                    break;
-                }
-                l -= 1;
-            }
-            let mut x = a[at(nn)][at(nn)];
-            if l == nn {
-                out[at(nn)] = (x + t, 0.0);
-                nn -= 1;
-                break;
-            }
-            let mut y = a[at(nn - 1)][at(nn - 1)];
-            let mut w = a[at(nn)][at(nn - 1)] * a[at(nn - 1)][at(nn)];
-            if l == nn - 1 {
-                let p = 0.5 * (y - x);
-                let q = p * p + w;
-                let z = q.abs().sqrt();
-                x += t;
-                if q >= 0.0 {
-                    let z = p + z.copysign(p);
-                    let hi = x + z;
-                    let lo = if z != 0.0 { x - w / z } else { hi };
-                    out[at(nn - 1)] = (hi, 0.0);
-                    out[at(nn)] = (lo, 0.0);
-                } else {
-                    out[at(nn - 1)] = (x + p, -z);
-                    out[at(nn)] = (x + p, z);
-                }
-                nn -= 2;
-                break;
-            }
-            if its == 60 {
-                return Err("the QR iteration did not converge".into());
-            }
-            if its == 10 || its == 20 {
-                t += x;
-                for i in 0..=at(nn) {
-                    a[i][i] -= x;
-                }
-                let s = a[at(nn)][at(nn - 1)].abs() + a[at(nn - 1)][at(nn - 2)].abs();
-                x = 0.75 * s;
-                y = x;
-                w = -0.4375 * s * s;
-            }
-            its += 1;
-            let mut m = nn - 2;
-            let (mut p, mut q, mut r);
-            loop {
-                let z = a[at(m)][at(m)];
-                let rr = x - z;
-                let ss = y - z;
-                p = (rr * ss - w) / a[at(m + 1)][at(m)] + a[at(m)][at(m + 1)];
-                q = a[at(m + 1)][at(m + 1)] - z - rr - ss;
-                r = a[at(m + 2)][at(m + 1)];
-                let s = p.abs() + q.abs() + r.abs();
-                p /= s;
-                q /= s;
-                r /= s;
-                if m == l {
-                    break;
-                }
-                let u = a[at(m)][at(m - 1)].abs() * (q.abs() + r.abs());
-                let v = p.abs()
-                    * (a[at(m - 1)][at(m - 1)].abs() + z.abs() + a[at(m + 1)][at(m + 1)].abs());
-                if u + v == v {
-                    break;
-                }
-                m -= 1;
-            }
-            for i in at(m + 2)..=at(nn) {
-                a[i][i - 2] = 0.0;
-                if i != at(m + 2) {
-                    a[i][i - 3] = 0.0;
-                }
-            }
-            let mut k = m;
-            while k < nn {
-                if k != m {
-                    p = a[at(k)][at(k - 1)];
-                    q = a[at(k + 1)][at(k - 1)];
-                    r = if k != nn - 1 {
-                        a[at(k + 2)][at(k - 1)]
-                    } else {
-                        0.0
-                    };
-                    x = p.abs() + q.abs() + r.abs();
-                    if x != 0.0 {
-                        p /= x;
-                        q /= x;
-                        r /= x;
-                    }
-                }
-                let s = (p * p + q * q + r * r).sqrt().copysign(p);
-                if s != 0.0 {
-                    if k == m {
-                        if l != m {
-                            a[at(k)][at(k - 1)] = -a[at(k)][at(k - 1)];
-                        }
-                    } else {
-                        a[at(k)][at(k - 1)] = -s * x;
-                    }
-                    p += s;
-                    x = p / s;
-                    y = q / s;
-                    let z = r / s;
-                    q /= p;
-                    r /= p;
-                    for j in at(k)..=at(nn) {
-                        let mut pp = a[at(k)][j] + q * a[at(k + 1)][j];
-                        if k != nn - 1 {
-                            pp += r * a[at(k + 2)][j];
-                            a[at(k + 2)][j] -= pp * z;
-                        }
-                        a[at(k + 1)][j] -= pp * y;
-                        a[at(k)][j] -= pp * x;
-                    }
-                    let mmin = if nn < k + 3 { nn } else { k + 3 };
-                    for row in a.iter_mut().take(at(mmin) + 1).skip(at(l)) {
-                        let mut pp = x * row[at(k)] + y * row[at(k + 1)];
-                        if k != nn - 1 {
-                            pp += z * row[at(k + 2)];
-                            row[at(k + 2)] -= pp * r;
-                        }
-                        row[at(k + 1)] -= pp * q;
-                        row[at(k)] -= pp;
-                    }
-                }
-                k += 1;
-            }
-        }
-    }
-    Ok(out)
 }
 
 /// The rotor parameters of a mode calculation.

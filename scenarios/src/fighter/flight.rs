@@ -2,10 +2,8 @@
 //! loop gain or delay (for the margins), the actuators, the store's firing
 //! (eq. 52) and the plant's step, until the end or a departure.
 
-use super::plant::{kernel_inputs, kernel_params, kernel_state, rk4, Aircraft};
-use super::{Manoeuvre, RunSpec, Sample, DEG, DT, FIRE_TIME, STORE_MASS, STORE_POSITION};
+use super::{Manoeuvre, RunSpec, Sample, DEG, DT, FIRE_TIME};
 use kanegen_flight::actuators::{ActuatorSet, ActuatorSetLimits, EffectorPositions};
-use kanegen_flight::atmosphere::us1976;
 use kanegen_flight::attitude::{quat_from_euler, State};
 use kanegen_flight::fighter_aero::{
     trim_level_flight, AeroUncertainty, FighterAero, MassProperties, Propulsion, Trim,
@@ -14,7 +12,7 @@ use kanegen_flight::manoeuvres::{Cobra, Herbst, Reference};
 use kanegen_flight::smc::{
     ControlModel, Deflections, Measurements, Smc, SmcConfig, SmcGains, SmcVariant,
 };
-use kanegen_kernels::aircraft_ejection as plant_kernels;
+use kanegen_loops::fighter::{fire_store, rk4, Aircraft, STORE_MASS, STORE_POSITION};
 use std::collections::VecDeque;
 
 pub(super) fn trim() -> Result<Trim, String> {
@@ -174,22 +172,7 @@ impl Flight {
     /// Eq. (52): the jump of the speeds with the mass properties before the
     /// store leaves; then the store's point mass is gone.
     fn fire_store(&mut self, t: f64) -> Result<(), String> {
-        let s = &mut self.s;
-        let atm = us1976(-s.pos[2]).map_err(|e| e.to_string())?;
-        let (q, u) = kernel_state(s);
-        let jump = plant_kernels::impulse_response(
-            t,
-            &q,
-            &u,
-            &kernel_params(&self.ac.mass, atm.gravity_m_s2),
-            &[],
-            &kernel_inputs([0.0; 3], [0.0; 3], -STORE_MASS),
-        )
-        .map_err(|e| e.to_string())?;
-        for i in 0..3 {
-            s.v[i] += jump[i];
-            s.w[i] += jump[3 + i];
-        }
+        self.s = fire_store(&self.ac, &self.s, t).map_err(|e| e.to_string())?;
         self.ac.mass = self.after;
         self.fired = true;
         Ok(())
@@ -240,8 +223,9 @@ impl Flight {
             t,
             state: self.s,
             reference: r,
-            mu: self.smc.diagnostics().wind.mu,
             effectors: eff,
+            rates: self.actuators.rates(),
+            mu: self.smc.diagnostics().wind.mu,
         });
         let command = self.inserted(&cmd, r.throttle);
         let eff = self

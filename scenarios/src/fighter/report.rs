@@ -14,15 +14,15 @@ pub(super) fn table(title: &str, rows: &[(String, Summary)]) -> String {
     for (name, x) in rows {
         s.push_str(&format!(
             "| {name} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {:.2} / {:.2} | {:.2} | {:.0} |\n",
-            x.max_pitch,
-            x.max_nose_elevation,
-            x.max_alpha,
-            x.max_beta,
-            x.heading_change,
-            x.alpha_error.0,
-            x.alpha_error.1,
-            x.mu_error,
-            x.lateral_deviation
+            x.max_pitch_deg,
+            x.max_nose_elevation_deg,
+            x.max_alpha_deg,
+            x.max_abs_beta_deg,
+            x.heading_change_deg,
+            x.max_alpha_error_deg,
+            x.rms_alpha_error_deg,
+            x.max_mu_error_deg,
+            x.max_lateral_deviation_m
         ));
     }
     s

@@ -1,71 +1,12 @@
-//! A run's figures: extremes of θ, nose elevation, α, β, the heading
-//! change, the α and μ tracking errors, the lateral deviation; the tail
-//! error and oscillation frequency the margin estimate reads.
+//! A run's figures: `kanegen_loops::fighter::summarise` (extremes of θ,
+//! nose elevation, α, β, the heading change, the α and μ tracking errors,
+//! the lateral deviation, the effectors; shared with the flight tests),
+//! and the tail error and oscillation frequency the margin estimate reads.
 
 use super::{Sample, DEG};
-use kanegen_flight::attitude::wrap;
+pub use kanegen_loops::fighter::{summarise, Summary};
 
-/// Figures of a run.
-#[derive(Clone, Copy, Debug)]
-pub struct Summary {
-    /// Largest Euler pitch angle θ, deg.
-    pub max_pitch: f64,
-    /// Largest elevation of the nose in the initial heading's vertical
-    /// plane (past 90° when the nose passes vertical), deg: the cobra's
-    /// measure.
-    pub max_nose_elevation: f64,
-    /// Largest α, deg.
-    pub max_alpha: f64,
-    /// Largest |β|, deg.
-    pub max_beta: f64,
-    /// Change of the flight-path heading, deg (unwrapped).
-    pub heading_change: f64,
-    /// Largest and RMS |α − α*|, deg.
-    pub alpha_error: (f64, f64),
-    /// Largest |μ − μ*|, deg.
-    pub mu_error: f64,
-    /// Largest lateral deviation of the ground track from the initial line, m.
-    pub lateral_deviation: f64,
-}
-
-/// Summarises a run.
-pub fn summarise(run: &[Sample]) -> Summary {
-    let (mut s, mut sq) = (
-        Summary {
-            max_pitch: f64::MIN,
-            max_nose_elevation: f64::MIN,
-            max_alpha: f64::MIN,
-            max_beta: 0.0,
-            heading_change: 0.0,
-            alpha_error: (0.0, 0.0),
-            mu_error: 0.0,
-            lateral_deviation: 0.0,
-        },
-        0.0,
-    );
-    let mut heading = run.first().map_or(0.0, |x| x.state.heading());
-    let mut unwrapped = 0.0;
-    for x in run {
-        s.max_pitch = s.max_pitch.max(x.state.euler().1 / DEG);
-        s.max_nose_elevation = s.max_nose_elevation.max(x.state.nose_elevation() / DEG);
-        s.max_alpha = s.max_alpha.max(x.state.alpha() / DEG);
-        s.max_beta = s.max_beta.max(x.state.beta().abs() / DEG);
-        let h = x.state.heading();
-        unwrapped += wrap(h - heading);
-        heading = h;
-        let e = (x.state.alpha() - x.reference.commands.alpha).abs() / DEG;
-        s.alpha_error.0 = s.alpha_error.0.max(e);
-        sq += e * e;
-        s.mu_error = s
-            .mu_error
-            .max(wrap(x.mu - x.reference.commands.mu).abs() / DEG);
-        s.lateral_deviation = s.lateral_deviation.max(x.state.pos[1].abs());
-    }
-    s.heading_change = unwrapped / DEG;
-    s.alpha_error.1 = (sq / run.len().max(1) as f64).sqrt();
-    s
-}
-
+/// The largest α error plus body rates over the last 3 s of a run, deg.
 pub(super) fn tail_error(run: &[Sample]) -> f64 {
     let end = run.last().map_or(0.0, |x| x.t);
     run.iter()
