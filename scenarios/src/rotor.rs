@@ -442,6 +442,20 @@ pub fn run(out: &Path) -> Result<String, String> {
     std::fs::write(out.join("data-sets.md"), data_table())
         .map_err(|e| format!("{}: {e}", out.display()))?;
     let mut md = String::from(SUMMARY_HEAD);
+    let phasing = Phasing::new();
+    let flap = FlapModel::new();
+    let trims = trim_section(out, &mut md)?;
+    steps_section(out, &mut md, &trims, &phasing, &flap)?;
+    phasing_section(out, &mut md, &phasing, &flap)?;
+    modes_section(&mut md, &trims, &flap)?;
+    md.push_str(SUMMARY_TAIL);
+    std::fs::write(out.join("summary.md"), &md).map_err(|e| format!("{}: {e}", out.display()))?;
+    Ok(md)
+}
+
+/// The trim tables, `trim.csv` and the trim curves: every data set at
+/// every advance ratio.
+fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, String> {
     // ----- trim ------------------------------------------------------------
     let mut trims = Vec::new();
     let mut rows = Vec::new();
@@ -558,14 +572,24 @@ pub fn run(out: &Path) -> Result<String, String> {
             "μ (V/ΩR)",
         )?;
     }
+    Ok(trims)
+}
+
+/// The responses to 1° cyclic steps from trim at μ = 0.1, `steps.csv` and
+/// their figures.
+fn steps_section(
+    out: &Path,
+    md: &mut String,
+    trims: &[Trim],
+    phasing: &Phasing,
+    flap: &FlapModel,
+) -> Result<(), String> {
     // ----- cyclic steps ------------------------------------------------------
     md.push_str("## Responses to 1° cyclic steps from trim at μ = 0.1\n\n");
     md.push_str("Peak rate changes in the first second after the step (on-axis, off-axis) and the off-axis ratio; the last column flies the same stick step through the control phasing of (16)–(17) (hover G, k1 = k2 = 1).\n\n| helicopter | step | on-axis peak (°/s) | off-axis peak (°/s) | off/on | off/on with phasing |\n|---|---|---|---|---|---|\n");
     let mut step_rows = Vec::new();
-    let phasing = Phasing::new();
-    let flap = FlapModel::new();
     for h in HELICOPTERS.iter() {
-        let fp = flap_parameters(h, &flap, 0.0);
+        let fp = flap_parameters(h, flap, 0.0);
         let g = phasing.matrix(fp.gamma, fp.epsilon, h.kbeta(), fp.k1, fp.mbeta);
         let t0 = trims
             .iter()
@@ -681,6 +705,17 @@ pub fn run(out: &Path) -> Result<String, String> {
         ],
         &step_rows,
     )?;
+    Ok(())
+}
+
+/// The control phasing: its advance against K̄β, γ and ε, `phasing.csv`,
+/// and each data set's phasing.
+fn phasing_section(
+    out: &Path,
+    md: &mut String,
+    phasing: &Phasing,
+    flap: &FlapModel,
+) -> Result<(), String> {
     // ----- control phasing ---------------------------------------------------
     md.push_str(PHASING_TEXT);
     let mut ph_rows = Vec::new();
@@ -746,7 +781,7 @@ pub fn run(out: &Path) -> Result<String, String> {
     )?;
     md.push_str("| helicopter | γ | P² | φ (°) | off-axis flapping without phasing | with phasing |\n|---|---|---|---|---|---|\n");
     for h in HELICOPTERS.iter() {
-        let fp = flap_parameters(h, &flap, 0.0);
+        let fp = flap_parameters(h, flap, 0.0);
         let p = tpp_params(h);
         let g = phasing.matrix(fp.gamma, fp.epsilon, h.kbeta(), fp.k1, fp.mbeta);
         let adv = phasing.advance(fp.gamma, fp.epsilon, h.kbeta(), fp.k1, fp.mbeta);
@@ -765,11 +800,17 @@ pub fn run(out: &Path) -> Result<String, String> {
         ));
     }
     md.push('\n');
+    Ok(())
+}
+
+/// The flapping modes (derived and compiled) and the helicopter's
+/// rigid-body modes at trim.
+fn modes_section(md: &mut String, trims: &[Trim], flap: &FlapModel) -> Result<(), String> {
     // ----- modes -------------------------------------------------------------
     md.push_str("## Flapping modes (per rev), derived D, K and compiled `rotor_tpp`\n\n| helicopter | μ | eigenvalues (per rev) | compiled − derived |\n|---|---|---|---|\n");
     for h in HELICOPTERS.iter() {
         for mu in [0.0, 0.3] {
-            let fp = flap_parameters(h, &flap, mu);
+            let fp = flap_parameters(h, flap, mu);
             let derived = flap.modes(&fp)?;
             let compiled = compiled_flap_modes(h, mu)?;
             let diff = eigenvalue_distance(&derived, &compiled);
@@ -821,9 +862,7 @@ pub fn run(out: &Path) -> Result<String, String> {
             .collect();
         md.push_str(&format!("| {} | {} |\n", h.name, txt.join(", ")));
     }
-    md.push_str(SUMMARY_TAIL);
-    std::fs::write(out.join("summary.md"), &md).map_err(|e| format!("{}: {e}", out.display()))?;
-    Ok(md)
+    Ok(())
 }
 
 /// `kanegen simulate rotor`.
