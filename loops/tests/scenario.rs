@@ -43,8 +43,8 @@ fn the_firmware_loop_is_the_scenario() {
             worst = worst.max((ours - theirs).abs() / scale);
         }
     }
-    // libm (here) and the platform's libm (the scenario: std) may differ in
-    // the last bit of a sine or an arctangent
+    // one plant (this crate's), flown by both; α here is std's arctangent
+    // of the loop's velocity, the scenario's libm's
     assert!(
         worst < 1e-9,
         "the loop departs from the scenario by {worst:e}"
