@@ -5,9 +5,15 @@
 //!   Dynamics*, 2nd ed. (Blackwell/AIAA, 2007), Appendix 4B, Table 4B.1
 //!   (configuration data of the Lynx, Bo105 and Puma), rotor as Padfield's
 //!   centre-spring equivalent (ε = 0, K_β with λ_β² = 1.193).
-//! - **Bo105** (hingeless, MBB): the same table; rotor as an offset-hinge
-//!   equivalent with no spring, ε chosen so that the hover flap frequency
-//!   is Padfield's λ_β² = 1.248 (ε = 0.142).
+//! - **Bo105** (hingeless, MBB): the same table; rotor as Padfield's
+//!   centre-spring equivalent (ε = 0, K_β = 113 330 N m/rad, λ_β² = 1.248).
+//!   An offset hinge with no spring (ε = 0.142) has the same hover flap
+//!   frequency ratio, but not the same flap damping or control phasing: the
+//!   aerodynamic moment about an offset hinge acts on the outboard span only,
+//!   so its Lock number is effectively lower (flap damping a third lower in
+//!   this model: −0.210 against −0.317 per rev) and the control-advance angle
+//!   larger (30.6° against 21.4° for the centre spring). Padfield tabulates
+//!   the centre-spring form.
 //! - **UH-60A** (articulated, Sikorsky): Howlett, *UH-60A Black Hawk
 //!   engineering simulation program*, NASA CR-166309 (1981), and Ballin,
 //!   NASA TM-88360 (1987): e = 0.381 m, no spring.
@@ -151,7 +157,7 @@ const fn uniform(i_beta: f64, r: f64, e: f64) -> (f64, f64) {
 }
 
 const LYNX_BLADE: (f64, f64) = uniform(678.14, 6.4, 0.0);
-const BO105_BLADE: (f64, f64) = uniform(231.7, 4.91, 0.142 * 4.91);
+const BO105_BLADE: (f64, f64) = uniform(231.7, 4.91, 0.0);
 const UH60_BLADE: (f64, f64) = uniform(2050.0, 8.178, 0.381);
 const UH1_BLADE: (f64, f64) = uniform(1900.0, 7.315, 0.0);
 
@@ -208,7 +214,7 @@ pub const HELICOPTERS: [Helicopter; 4] = [
     },
     Helicopter {
         name: "bo105",
-        title: "MBB Bo105 (Padfield 2007, Table 4B.1), offset-hinge equivalent rotor",
+        title: "MBB Bo105 (Padfield 2007, Table 4B.1), centre-spring rotor",
         rotor: "hingeless",
         values: [
             2200.0,
@@ -224,8 +230,8 @@ pub const HELICOPTERS: [Helicopter; 4] = [
             6.113,
             0.27,
             231.7,
-            0.142,
             0.0,
+            113330.0,
             0.0, // rotor
             BO105_BLADE.0,
             BO105_BLADE.1,
@@ -369,8 +375,8 @@ mod tests {
 
     #[test]
     fn padfield_spring_data_reproduce_the_tabulated_flap_frequencies() {
-        // λ_β² = 1 + K_β/(I_βΩ²) (centre spring), 1.193 for the Lynx; the
-        // Bo105's offset-hinge equivalent 1 + εR M_β/I_β = 1.248
+        // λ_β² = 1 + K_β/(I_βΩ²) (centre spring), 1.193 for the Lynx and
+        // 1.248 for the Bo105 (Padfield's Table 4B.1)
         let lynx = find("lynx").expect("lynx");
         assert!(
             (1.0 + lynx.kbeta() - 1.193).abs() < 5e-4,
@@ -378,7 +384,8 @@ mod tests {
             lynx.kbeta()
         );
         let bo = find("bo105").expect("bo105");
-        let p2 = 1.0 + bo.get("epsilon") * bo.mbeta();
+        assert_eq!(bo.get("epsilon"), 0.0);
+        let p2 = 1.0 + bo.kbeta();
         assert!((p2 - 1.248).abs() < 2e-3, "{p2}");
         // Lock numbers near the tabulated 7.12 (Lynx) and 5.09 (Bo105)
         assert!(
