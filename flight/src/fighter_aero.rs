@@ -177,12 +177,14 @@ pub struct Propulsion {
 const RHO0: f64 = 1.225;
 
 impl Propulsion {
-    /// Values for the paper's aircraft (`docs/seed001-aero.md`): 160 kN
-    /// sea-level maximum thrust (two 80 kN-class afterburning turbofans,
-    /// thrust-to-weight 0.68 at 24 t), n = 0.7, k_M = 0.25, nozzles 6.0 m
+    /// Values for the paper's aircraft (`docs/seed001-aero.md`): 245 kN
+    /// sea-level maximum thrust — two engines of the class of the Saturn
+    /// AL-31FP (published static thrust 122.6 kN with afterburner each), the
+    /// thrust-vectoring engines of the Su-30MKI, a ≈ 25 t fighter —
+    /// thrust-to-weight 1.04 at 24 t; n = 0.7, k_M = 0.25, nozzles 6.0 m
     /// behind o on the thrust line through o.
     pub const PAPER: Self = Self {
-        max_thrust_sl: 160_000.0,
+        max_thrust_sl: 245_000.0,
         density_exponent: 0.7,
         mach_gain: 0.25,
         nozzle_x: -6.0,

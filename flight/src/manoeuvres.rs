@@ -4,17 +4,20 @@
 //! - **Cobra**: a bell-shaped α command from the trim value up to ~90° and
 //!   back, β = μ = 0; 6 s starting at t = 5 s.
 //! - **Herbst**: α up to 60–70°, then a velocity-axis bank to a high angle
-//!   at a high rate, held, then both returned; 18 s starting at t = 5 s.
+//!   at a high rate, held, then the bank and α returned; 18 s starting at
+//!   t = 5 s ([`HerbstTiming`]).
 //!
 //! The defaults ([`Cobra::paper`], [`Herbst::paper`]) are sized to what
 //! the aircraft of [`crate::fighter_aero`] can fly with ±20° vectoring:
 //! α to 80° in the cobra (the pitch angle then passes 90°, "90° or even
-//! more" in the paper), α 70° and μ 90° in the Herbst.
+//! more" in the paper), α 70° and μ 150° in the Herbst (α up in 3 s; μ
+//! from t = 8 s, up in 4 s, held 6 s, back in 2.5 s; α back in the last
+//! 2.5 s).
 //!
 //! In both the throttle, open loop, is raised from its trim value during
 //! the manoeuvre (the paper: "throttle is approximately doubled by the
 //! pilot during the maneuver time"; see `docs/seed001-aero.md` for why the
-//! defaults here go to full throttle).
+//! defaults here go to full afterburner).
 //!
 //! Every profile is built from [`Pulse`]: base → peak → base with
 //! quintic "smootherstep" transitions `s(x) = 10x³ − 15x⁴ + 6x⁵`, so the
@@ -155,6 +158,44 @@ impl Cobra {
     }
 }
 
+/// The timing of a Herbst manoeuvre (all s; the manoeuvre starts at
+/// t = 5 s): α rises, the bank follows once α is up, is held, and comes
+/// back; α comes back after it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HerbstTiming {
+    /// Duration of α's rise.
+    pub alpha_rise: f64,
+    /// Start of the bank after the manoeuvre's start.
+    pub mu_delay: f64,
+    /// Duration of the bank's rise (a high rate: short).
+    pub mu_rise: f64,
+    /// Duration at the peak bank.
+    pub mu_hold: f64,
+    /// Duration of the bank's return.
+    pub mu_fall: f64,
+    /// Duration of α's return (it starts when the bank is back).
+    pub alpha_fall: f64,
+}
+
+impl HerbstTiming {
+    /// The paper's description (§3.2): pitch up to 60–70°, then a bank at a
+    /// high rate, then pitch and bank back after a few seconds, 18 s in all
+    /// (`docs/seed001-aero.md`).
+    pub const PAPER: Self = Self {
+        alpha_rise: 3.0,
+        mu_delay: 3.0,
+        mu_rise: 4.0,
+        mu_hold: 6.0,
+        mu_fall: 2.5,
+        alpha_fall: 2.5,
+    };
+
+    /// Total duration, s.
+    pub fn duration(&self) -> f64 {
+        self.mu_delay + self.mu_rise + self.mu_hold + self.mu_fall + self.alpha_fall
+    }
+}
+
 /// The Herbst manoeuvre.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Herbst {
@@ -168,16 +209,23 @@ pub struct Herbst {
 
 impl Herbst {
     /// The Herbst manoeuvre of `docs/seed001-aero.md`: [`Herbst::new`]
-    /// with α up to 70°, μ up to 90° and full throttle.
+    /// with [`HerbstTiming::PAPER`], α up to 70°, μ up to 150° and full
+    /// throttle.
     pub fn paper(alpha_trim: f64, throttle_trim: f64) -> Self {
-        Self::new(alpha_trim, throttle_trim, 70.0 * DEG, 90.0 * DEG, 1.0)
+        Self::new(
+            alpha_trim,
+            throttle_trim,
+            70.0 * DEG,
+            150.0 * DEG,
+            1.0,
+            &HerbstTiming::PAPER,
+        )
     }
 
     /// A Herbst manoeuvre from a trim at `alpha_trim` (rad) and
-    /// `throttle_trim`: 18 s from t = 5 s; α up to `alpha_peak` in 3 s,
-    /// held, and back in the last 3 s; μ up to `mu_peak` in 4 s once α is
-    /// up (from t = 8 s), held, and back in 4 s ending 4 s before the
-    /// manoeuvre ends (t = 19 s); the throttle raised to `throttle_peak` (1 s
+    /// `throttle_trim`, starting at t = 5 s with `timing`: α up to
+    /// `alpha_peak`, μ up to `mu_peak` once α is up, held, back, then α
+    /// back; the throttle raised to `throttle_peak` over the manoeuvre (1 s
     /// transitions).
     pub fn new(
         alpha_trim: f64,
@@ -185,25 +233,25 @@ impl Herbst {
         alpha_peak: f64,
         mu_peak: f64,
         throttle_peak: f64,
+        timing: &HerbstTiming,
     ) -> Self {
         let start = 5.0;
-        let duration = 18.0;
-        let mu_start = start + 3.0;
-        let mu_end = start + duration - 4.0;
+        let t = timing;
+        let duration = t.duration();
         Self {
             alpha: Pulse {
                 start,
-                rise: 3.0,
-                hold: duration - 6.0,
-                fall: 3.0,
+                rise: t.alpha_rise,
+                hold: duration - t.alpha_rise - t.alpha_fall,
+                fall: t.alpha_fall,
                 base: alpha_trim,
                 peak: alpha_peak,
             },
             mu: Pulse {
-                start: mu_start,
-                rise: 4.0,
-                hold: mu_end - mu_start - 8.0,
-                fall: 4.0,
+                start: start + t.mu_delay,
+                rise: t.mu_rise,
+                hold: t.mu_hold,
+                fall: t.mu_fall,
                 base: 0.0,
                 peak: mu_peak,
             },

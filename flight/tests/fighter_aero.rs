@@ -197,9 +197,10 @@ fn uncertainty_multipliers() {
 fn thrust_and_vectoring() {
     let p = Propulsion::PAPER;
     let atm = us1976(0.0).unwrap();
-    assert!((p.max_thrust(&atm, 0.0) - 160_000.0).abs() < 1.0);
+    // two AL-31FP-class engines, 12 500 kgf each with afterburner
+    assert!((p.max_thrust(&atm, 0.0) - 2.0 * 12_500.0 * 9.80665).abs() < 500.0);
     let t = p.thrust(0.5, &atm, 0.0);
-    assert!((t - 80_000.0).abs() < 1.0);
+    assert!((t - 0.5 * p.max_thrust(&atm, 0.0)).abs() < 1e-6);
     assert_eq!(p.thrust(1.5, &atm, 0.0), p.thrust(1.0, &atm, 0.0));
     let high = us1976(3000.0).unwrap();
     assert!(p.max_thrust(&high, 0.6) < p.max_thrust(&atm, 0.6));

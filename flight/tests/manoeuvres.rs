@@ -1,7 +1,7 @@
 //! Seed 001 reference profiles: the derivatives are those of the values,
 //! the transitions are smooth, and the timing is the paper's.
 
-use kanegen_flight::manoeuvres::{smootherstep, Cobra, Herbst, Pulse};
+use kanegen_flight::manoeuvres::{smootherstep, Cobra, Herbst, HerbstTiming, Pulse};
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -50,8 +50,12 @@ fn cobra_and_herbst_timing() {
     assert_eq!(h.end(), 23.0);
     assert!((h.reference(10.0).commands.alpha - 70.0 * DEG).abs() < 1e-12);
     assert_eq!(h.reference(8.0).commands.mu, 0.0);
-    assert!((h.reference(12.0).commands.mu - 90.0 * DEG).abs() < 1e-12);
-    assert!((h.reference(15.0).commands.mu - 90.0 * DEG).abs() < 1e-12);
-    assert!(h.reference(19.0).commands.mu.abs() < 1e-12);
+    // the bank once α is up (t = 8 s), held from 12 s to 18 s, back by
+    // 20.5 s; α back in the last 2.5 s, 18 s from t = 5 s in all
+    assert!((h.reference(12.0).commands.mu - 150.0 * DEG).abs() < 1e-12);
+    assert!((h.reference(18.0).commands.mu - 150.0 * DEG).abs() < 1e-12);
+    assert!(h.reference(20.5).commands.mu.abs() < 1e-12);
+    assert!((h.reference(20.5).commands.alpha - 70.0 * DEG).abs() < 1e-12);
     assert!((h.reference(23.0).commands.alpha - trim_alpha).abs() < 1e-12);
+    assert_eq!(HerbstTiming::PAPER.duration(), 18.0);
 }

@@ -413,10 +413,13 @@ fn nominal_herbst() {
             "α error {}",
             s.max_alpha_error_deg
         );
-        assert!(s.max_mu_error_deg < 5.0, "μ error {}", s.max_mu_error_deg);
+        // the bank to 150° in 4 s saturates the aileron and yaw vectoring
+        // (position limit reached): μ lags by up to ~10°
+        assert!(s.max_mu_error_deg < 12.0, "μ error {}", s.max_mu_error_deg);
         assert!(s.max_abs_beta_deg < 8.0, "β {}", s.max_abs_beta_deg);
+        // the paper's Fig. 5: the flight direction reversed, 180° ± 10°
         assert!(
-            s.heading_change_deg > 45.0,
+            (s.heading_change_deg - 180.0).abs() < 10.0,
             "heading change {}",
             s.heading_change_deg
         );

@@ -36,11 +36,11 @@ mod plant;
 mod report;
 mod summary;
 
-pub use flight::fly;
-pub use margins::margins;
+pub use flight::{fly, fly_until_departure};
+pub use margins::{margins, ChannelMargins};
 pub use plant::State;
 pub use report::{run_cobra, run_herbst};
-pub use summary::{summarise, Summary};
+pub use summary::{nan_max, summarise, wrap, Summary};
 
 use kanegen_flight::actuators::EffectorPositions;
 use kanegen_flight::manoeuvres::Reference;
@@ -64,6 +64,19 @@ pub enum Manoeuvre {
     Herbst,
 }
 
+/// Where the margin estimate's gain and delay are inserted (§3.2: one
+/// channel at a time).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Channel {
+    /// Every effector.
+    All,
+    /// The longitudinal (α) channel: stabilator and pitch vectoring.
+    Alpha,
+    /// The lateral–directional (bank) channel: aileron, rudder, yaw
+    /// vectoring.
+    Bank,
+}
+
 /// One closed-loop run's setting.
 #[derive(Clone, Copy, Debug)]
 pub struct RunSpec {
@@ -77,11 +90,27 @@ pub struct RunSpec {
     pub loop_gain: f64,
     /// Pure delay inserted there, s (0: none).
     pub delay: f64,
+    /// The channel the gain and delay act on.
+    pub channel: Channel,
     /// Seed of the ±10 % aerodynamic uncertainty.
     pub seed: u64,
 }
 
 impl RunSpec {
+    /// The symmetric aircraft (no store fired) under the nominal SMC with
+    /// nothing inserted, uncertainty seed 1.
+    pub fn nominal(manoeuvre: Manoeuvre) -> Self {
+        Self {
+            manoeuvre,
+            ejection: false,
+            variant: SmcVariant::Nominal,
+            loop_gain: 1.0,
+            delay: 0.0,
+            channel: Channel::All,
+            seed: 1,
+        }
+    }
+
     fn label(&self) -> String {
         let ej = if self.ejection {
             "store fired"
@@ -111,12 +140,9 @@ pub struct Sample {
 /// controller.
 pub fn runs(manoeuvre: Manoeuvre) -> [RunSpec; 4] {
     let spec = |ejection, variant| RunSpec {
-        manoeuvre,
         ejection,
         variant,
-        loop_gain: 1.0,
-        delay: 0.0,
-        seed: 1,
+        ..RunSpec::nominal(manoeuvre)
     };
     [
         spec(false, SmcVariant::Nominal),

@@ -5,7 +5,7 @@
 use super::plant::{
     kernel_inputs, kernel_params, kernel_state, quat_from_euler, rk4, Aircraft, State,
 };
-use super::{Manoeuvre, RunSpec, Sample, DEG, DT, FIRE_TIME, STORE_MASS, STORE_POSITION};
+use super::{Channel, Manoeuvre, RunSpec, Sample, DEG, DT, FIRE_TIME, STORE_MASS, STORE_POSITION};
 use kanegen_flight::actuators::{ActuatorSet, ActuatorSetLimits, EffectorPositions};
 use kanegen_flight::atmosphere::us1976;
 use kanegen_flight::fighter_aero::{
@@ -57,7 +57,7 @@ pub fn fly(spec: &RunSpec) -> Result<Vec<Sample>, String> {
 
 /// Flies one run; on a departure from controlled flight returns the
 /// samples so far with the reason.
-pub(super) fn fly_until_departure(spec: &RunSpec) -> Result<(Vec<Sample>, Option<String>), String> {
+pub fn fly_until_departure(spec: &RunSpec) -> Result<(Vec<Sample>, Option<String>), String> {
     let mut flight = Flight::new(spec)?;
     let duration = match spec.manoeuvre {
         Manoeuvre::Cobra => 16.0,
@@ -198,8 +198,18 @@ impl Flight {
 
     /// The command the actuators receive: the controller's through the
     /// inserted gain (on the deflections' departures from trim) and delay.
+    /// Only the effectors of `spec.channel` pass through the gain and the
+    /// delay; the others receive the controller's command directly.
     fn inserted(&mut self, cmd: &Deflections, throttle: f64) -> EffectorPositions {
         let (g, trim_eff) = (self.spec.loop_gain, self.trim_eff);
+        let direct = EffectorPositions {
+            elevator: cmd.elevator,
+            aileron: cmd.aileron,
+            rudder: cmd.rudder,
+            pitch_vector: cmd.pitch_vector,
+            yaw_vector: cmd.yaw_vector,
+            throttle,
+        };
         let scaled = EffectorPositions {
             elevator: trim_eff.elevator + g * (cmd.elevator - trim_eff.elevator),
             aileron: g * cmd.aileron,
@@ -209,10 +219,23 @@ impl Flight {
             throttle,
         };
         self.pipeline.push_back(scaled);
-        if self.pipeline.len() > self.delay_steps {
+        let passed = if self.pipeline.len() > self.delay_steps {
             self.pipeline.pop_front().unwrap_or(scaled)
         } else {
             trim_eff
+        };
+        let (alpha, bank) = match self.spec.channel {
+            Channel::All => (passed, passed),
+            Channel::Alpha => (passed, direct),
+            Channel::Bank => (direct, passed),
+        };
+        EffectorPositions {
+            elevator: alpha.elevator,
+            pitch_vector: alpha.pitch_vector,
+            aileron: bank.aileron,
+            rudder: bank.rudder,
+            yaw_vector: bank.yaw_vector,
+            throttle,
         }
     }
 
@@ -261,3 +284,4 @@ impl Flight {
         Ok(None)
     }
 }
+

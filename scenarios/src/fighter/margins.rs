@@ -1,15 +1,18 @@
-//! The margin estimate of the paper's §3.2: a pure gain k (or a pure delay
-//! τ) inserted between the controller and the actuators of the nominal
-//! Herbst until the closed loop no longer settles; the gain margin is
-//! 20 log₁₀ k_c, the phase margin ω τ_c at the frequency of the resulting
-//! oscillation.
+//! The margin estimate of the paper's §3.2, one channel at a time: a pure
+//! gain k (then a pure delay τ) is inserted between the controller and the
+//! actuators of one channel of the nominal Herbst — the α channel
+//! (stabilator, pitch vectoring) or the bank channel (aileron, rudder, yaw
+//! vectoring) — and raised until the closed loop no longer settles
+//! (sustained or growing oscillation). The gain margin is 20 log₁₀ k_c; the
+//! period T of the oscillation at the onset is measured from the channel's
+//! body rate (q, or p), and the phase margin is 360° τ_c / T.
 
 use super::flight::{fly, fly_until_departure};
-use super::summary::{oscillation_frequency, tail_error};
-use super::{Manoeuvre, RunSpec, DEG};
-use kanegen_flight::smc::SmcVariant;
-/// Whether a run settles: its α error over the last 3 s (after the
-/// manoeuvre) stays below 3× that of the reference run.
+use super::summary::{oscillation_period, tail_error};
+use super::{Channel, Manoeuvre, RunSpec, Sample};
+
+/// Whether a run settles: its α error and rates over the last 3 s (after
+/// the manoeuvre) stay below 3× those of the reference run.
 pub(super) fn settles(spec: &RunSpec, baseline_tail: f64) -> bool {
     match fly(spec) {
         Ok(run) => tail_error(&run) < 3.0 * baseline_tail.max(0.05),
@@ -17,69 +20,97 @@ pub(super) fn settles(spec: &RunSpec, baseline_tail: f64) -> bool {
     }
 }
 
-/// The paper's margin estimate (§3.2) for the nominal Herbst: the critical
-/// inserted gain and delay found by bisection. Returns (k_c, gain margin dB,
-/// τ_c s, oscillation frequency rad/s, phase margin deg).
-pub fn margins() -> Result<(f64, f64, f64, f64, f64), String> {
-    let base = RunSpec {
-        manoeuvre: Manoeuvre::Herbst,
-        ejection: false,
-        variant: SmcVariant::Nominal,
-        loop_gain: 1.0,
-        delay: 0.0,
-        seed: 1,
-    };
-    let baseline = tail_error(&fly(&base)?);
-    let (mut lo, mut hi) = (1.0, 64.0);
-    if settles(
-        &RunSpec {
-            loop_gain: hi,
-            ..base
-        },
-        baseline,
-    ) {
-        return Err("still settles with a loop gain of 64".into());
+/// One channel's margins.
+#[derive(Clone, Debug)]
+pub struct ChannelMargins {
+    /// The channel.
+    pub channel: Channel,
+    /// Critical inserted gain k_c.
+    pub gain: f64,
+    /// 20 log₁₀ k_c, dB.
+    pub gain_db: f64,
+    /// Oscillation period just beyond k_c, s.
+    pub gain_period: f64,
+    /// Critical inserted delay τ_c, s.
+    pub delay: f64,
+    /// Oscillation period just beyond τ_c, s.
+    pub delay_period: f64,
+    /// 360° τ_c / T, deg.
+    pub phase_margin: f64,
+    /// The onsets, for the figures: runs at 0.9 k_c and just beyond k_c,
+    /// at 0.9 τ_c and just beyond τ_c (up to a departure).
+    pub onsets: [Vec<Sample>; 4],
+}
+
+/// Bisection of the largest value of `param` that still settles, within
+/// `[lo, hi]` (geometric for gains, arithmetic for delays): (last settled,
+/// first unsettled).
+fn critical(
+    base: &RunSpec,
+    baseline: f64,
+    (mut lo, mut hi): (f64, f64),
+    geometric: bool,
+    set: fn(&RunSpec, f64) -> RunSpec,
+) -> Result<(f64, f64), String> {
+    if settles(&set(base, hi), baseline) {
+        return Err(format!("{:?} channel: still settles at {hi}", base.channel));
     }
-    for _ in 0..8 {
-        let mid = (lo * hi).sqrt();
-        if settles(
-            &RunSpec {
-                loop_gain: mid,
-                ..base
-            },
-            baseline,
-        ) {
+    for _ in 0..9 {
+        let mid = if geometric {
+            (lo * hi).sqrt()
+        } else {
+            0.5 * (lo + hi)
+        };
+        if settles(&set(base, mid), baseline) {
             lo = mid;
         } else {
             hi = mid;
         }
     }
-    let k_c = lo;
-    let (mut lo_d, mut hi_d) = (0.0, 0.5);
-    if settles(
-        &RunSpec {
-            delay: hi_d,
-            ..base
-        },
-        baseline,
-    ) {
-        return Err("still settles with a delay of 0.5 s".into());
-    }
-    for _ in 0..8 {
-        let mid = 0.5 * (lo_d + hi_d);
-        if settles(&RunSpec { delay: mid, ..base }, baseline) {
-            lo_d = mid;
-        } else {
-            hi_d = mid;
-        }
-    }
-    let tau_c = lo_d;
-    // the frequency of the oscillation that grows just beyond the critical
-    // delay, measured before the aircraft departs
-    let (run, _) = fly_until_departure(&RunSpec {
-        delay: hi_d,
-        ..base
-    })?;
-    let omega = oscillation_frequency(&run);
-    Ok((k_c, 20.0 * k_c.log10(), tau_c, omega, omega * tau_c / DEG))
+    Ok((lo, hi))
+}
+
+/// The §3.2 estimate for one channel of the nominal Herbst.
+pub fn channel_margins(channel: Channel) -> Result<ChannelMargins, String> {
+    let base = RunSpec {
+        channel,
+        ..RunSpec::nominal(Manoeuvre::Herbst)
+    };
+    let baseline = tail_error(&fly(&base)?);
+    let with_gain = |s: &RunSpec, k| RunSpec { loop_gain: k, ..*s };
+    let with_delay = |s: &RunSpec, d| RunSpec { delay: d, ..*s };
+    let (k_c, k_over) = critical(&base, baseline, (1.0, 64.0), true, with_gain)?;
+    let (tau_c, tau_over) = critical(&base, baseline, (0.0, 0.5), false, with_delay)?;
+    let rate = match channel {
+        Channel::Bank => 0,
+        Channel::Alpha | Channel::All => 1,
+    };
+    let beyond = |s: RunSpec| fly_until_departure(&s).map(|(run, _)| run);
+    let onsets = [
+        fly(&with_gain(&base, 0.9 * k_c))?,
+        beyond(with_gain(&base, k_over))?,
+        fly(&with_delay(&base, 0.9 * tau_c))?,
+        beyond(with_delay(&base, tau_over))?,
+    ];
+    let gain_period = oscillation_period(&onsets[1], rate);
+    let delay_period = oscillation_period(&onsets[3], rate);
+    Ok(ChannelMargins {
+        channel,
+        gain: k_c,
+        gain_db: 20.0 * k_c.log10(),
+        gain_period,
+        delay: tau_c,
+        delay_period,
+        phase_margin: 360.0 * tau_c / delay_period,
+        onsets,
+    })
+}
+
+/// Both channels' margins (α, then bank), computed in parallel.
+pub fn margins() -> Result<[ChannelMargins; 2], String> {
+    let (alpha, bank) = rayon::join(
+        || channel_margins(Channel::Alpha),
+        || channel_margins(Channel::Bank),
+    );
+    Ok([alpha?, bank?])
 }

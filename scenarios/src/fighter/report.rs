@@ -2,18 +2,18 @@
 //! CSV, SVG figures and summary table, and (Herbst) the margins.
 
 use super::flight::fly;
-use super::margins::margins;
+use super::margins::{margins, ChannelMargins};
 use super::summary::{summarise, Summary};
-use super::{runs, Manoeuvre, RunSpec, Sample, DEG};
-use crate::figures::{write_svg, Curve, Figure};
+use super::{runs, Channel, Manoeuvre, RunSpec, Sample, DEG};
+use crate::figures::{write_svg, write_svg_xy, Curve, Figure};
 use std::path::Path;
 pub(super) fn table(title: &str, rows: &[(String, Summary)]) -> String {
     let mut s = format!(
-        "## {title}\n\n| run | max θ (deg) | max nose elevation (deg) | max α (deg) | max \\|β\\| (deg) | heading change (deg) | max / RMS α error (deg) | max μ error (deg) | max lateral deviation (m) |\n|---|---|---|---|---|---|---|---|---|\n"
+        "## {title}\n\n| run | max θ (deg) | max nose elevation (deg) | max α (deg) | max \\|β\\| (deg) | heading change (deg) | max / RMS α error (deg) | max μ error (deg) | max lateral deviation (m) | largest deviation opposite the turn (m) |\n|---|---|---|---|---|---|---|---|---|---|\n"
     );
     for (name, x) in rows {
         s.push_str(&format!(
-            "| {name} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {:.2} / {:.2} | {:.2} | {:.0} |\n",
+            "| {name} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {:.2} / {:.2} | {:.2} | {:.0} | {:.0} |\n",
             x.max_pitch,
             x.max_nose_elevation,
             x.max_alpha,
@@ -22,7 +22,8 @@ pub(super) fn table(title: &str, rows: &[(String, Summary)]) -> String {
             x.alpha_error.0,
             x.alpha_error.1,
             x.mu_error,
-            x.lateral_deviation
+            x.lateral_deviation,
+            x.opposite_deviation
         ));
     }
     s
@@ -45,12 +46,37 @@ pub(super) fn run_manoeuvre(manoeuvre: Manoeuvre, out: &Path) -> Result<String, 
     write_figures(name, out, &flown)?;
     let outcome = match manoeuvre {
         Manoeuvre::Cobra => "The paper reports: nominal SMC after the ejection keeps the pitch below 70° (instead of ~90°) with a large sideslip and lateral deviation; the accurate SMC nearly recovers the nominal manoeuvre.",
-        Manoeuvre::Herbst => "(The nose elevation in the initial heading's vertical plane is the cobra's measure; in the Herbst turn it reads 180° once the heading has reversed past 90° of bank-turn geometry and is not meaningful.) With this aerodynamic model the nominal turn reverses the flight path by about 56°, not the paper's 180° (`docs/seed001-aero.md`). The paper reports: a 180° reversal nominally; after the ejection the nominal SMC's bank-angle error is excessive and the ground track first deviates the wrong way; ad-hoc reasonably recovers, accurate almost completely.",
+        Manoeuvre::Herbst => return Ok(format!(
+            "{}\n{}",
+            table(&format!("Seed 001, {name}"), &rows),
+            herbst_beside_paper(&rows)
+        )),
     };
     Ok(format!(
         "{}\n{outcome}\n",
         table(&format!("Seed 001, {name}"), &rows)
     ))
+}
+
+/// The paper's outcomes of the four Herbst runs (§3.2–3.4, Fig. 5 and the
+/// ejection figures) beside this project's.
+fn herbst_beside_paper(rows: &[(String, Summary)]) -> String {
+    const PAPER: [&str; 4] = [
+        "reverses the flight direction by 180° within about 18 s",
+        "the ground track first deviates the wrong way; the bank-angle error is excessive",
+        "reverses, still with the initial opposite deviation",
+        "nearly the nominal manoeuvre",
+    ];
+    let mut s = String::from(
+        "(The nose elevation in the initial heading's vertical plane is the cobra's measure; it is not meaningful in the Herbst turn.) Beside the paper:\n\n| run | the paper | here |\n|---|---|---|\n",
+    );
+    for ((name, x), paper) in rows.iter().zip(PAPER) {
+        s.push_str(&format!(
+            "| {name} | {paper} | heading change {:.0}°, max μ error {:.1}°, {:.0} m opposite the turn, max \\|β\\| {:.1}° |\n",
+            x.heading_change, x.mu_error, x.opposite_deviation, x.max_beta
+        ));
+    }
+    s
 }
 
 /// `NAME.csv`: every 10th sample of every run.
@@ -239,7 +265,25 @@ fn write_figures(name: &str, out: &Path, flown: &[(RunSpec, Vec<Sample>)]) -> Re
         };
         write_svg(&out.join(format!("{name}-{file}.svg")), &fig)?;
     }
-    Ok(())
+    let track: Vec<Curve> = labels
+        .iter()
+        .zip(flown)
+        .map(|(label, (_, run))| Curve {
+            label,
+            points: run
+                .iter()
+                .step_by(10)
+                .map(|x| (x.state.pos[1], x.state.pos[0]))
+                .collect(),
+            reference: false,
+        })
+        .collect();
+    let fig = Figure {
+        title: "Ground track (north against east)",
+        y_label: "north [m]",
+        curves: track,
+    };
+    write_svg_xy(&out.join(format!("{name}-ground-track.svg")), &fig, "east [m]")
 }
 
 /// `kanegen simulate cobra`.
@@ -249,16 +293,95 @@ pub fn run_cobra(out: &Path) -> Result<String, String> {
     Ok(report)
 }
 
-/// `kanegen simulate herbst` (with the margin estimate).
+/// `kanegen simulate herbst` (with the per-channel margins).
 pub fn run_herbst(out: &Path) -> Result<String, String> {
     let mut report = header("herbst") + &run_manoeuvre(Manoeuvre::Herbst, out)?;
-    let (k_c, gm, tau, omega, pm) = margins()?;
-    report.push_str(&format!(
-        "\n## Stability margins of the nominal Herbst (paper §3.2 method)\n\nA pure gain and a pure delay inserted between the SMC and the actuators until the closed loop no longer settles: critical gain k_c = {k_c:.2} (gain margin {gm:.1} dB); critical delay τ_c = {:.0} ms, oscillation at ω = {omega:.2} rad/s, phase margin ω τ_c = {pm:.0}°.\n",
-        tau * 1e3
-    ));
+    let margins = margins()?;
+    report.push_str(&margins_table(&margins));
+    for m in &margins {
+        write_onsets(out, m)?;
+    }
     std::fs::write(out.join("summary.md"), &report).map_err(|e| e.to_string())?;
     Ok(report)
+}
+
+/// The paper's §3.2 values per channel: gain, delay s, period s, PM ≥ deg.
+const PAPER_MARGINS: [(&str, f64, f64, f64, f64); 2] = [
+    ("α (longitudinal)", 3.5, 0.070, 1.2, 20.0),
+    ("bank (lateral–directional)", 2.5, 0.050, 1.2, 15.0),
+];
+
+fn margins_table(margins: &[ChannelMargins; 2]) -> String {
+    let mut s = String::from(
+        "\n## Stability margins of the nominal Herbst, one channel at a time (paper §3.2 method)\n\n\
+         A pure gain, then a pure delay, inserted between the SMC and the actuators of one channel \
+         (α: stabilator and pitch vectoring; bank: aileron, rudder and yaw vectoring) and raised until \
+         the closed loop no longer settles; the period is that of the channel's body rate (q; p) just \
+         beyond the critical value, the phase margin 360° τ_c / T (delay onset). Figures \
+         `herbst-margin-{alpha,bank}-{gain,delay}.svg`.\n\n\
+         | channel | critical gain (dB) | paper | critical delay (ms) | paper | period at the gain / delay onset (s) | paper | phase margin (deg) | paper |\n\
+         |---|---|---|---|---|---|---|---|---|\n",
+    );
+    for (m, (name, k, tau, period, pm)) in margins.iter().zip(PAPER_MARGINS) {
+        s.push_str(&format!(
+            "| {name} | {:.2} ({:.1} dB) | {k} ({:.1} dB) | {:.0} | {:.0} | {:.2} / {:.2} | {period} | {:.0} | ≥ {pm:.0} |\n",
+            m.gain,
+            m.gain_db,
+            20.0 * k.log10(),
+            m.delay * 1e3,
+            tau * 1e3,
+            m.gain_period,
+            m.delay_period,
+            m.phase_margin,
+        ));
+    }
+    s
+}
+
+/// `herbst-margin-CHANNEL-{gain,delay}.svg`: the channel's angle (α or μ)
+/// below and just beyond the critical gain and delay (Figs. 6–7 of the
+/// paper show the onsets so).
+fn write_onsets(out: &Path, m: &ChannelMargins) -> Result<(), String> {
+    let (file, angle, y): (&str, fn(&Sample) -> f64, &str) = match m.channel {
+        Channel::Bank => ("bank", |x| x.mu / DEG, "μ [deg]"),
+        Channel::Alpha | Channel::All => ("alpha", |x| x.state.alpha() / DEG, "α [deg]"),
+    };
+    let series = |run: &[Sample]| -> Vec<(f64, f64)> {
+        run.iter().step_by(10).map(|x| (x.t, angle(x))).collect()
+    };
+    let labels = [
+        (
+            "gain",
+            format!("0.9 k_c = {:.2}", 0.9 * m.gain),
+            format!("beyond k_c = {:.2}", m.gain),
+        ),
+        (
+            "delay",
+            format!("0.9 τ_c = {:.0} ms", 0.9 * m.delay * 1e3),
+            format!("beyond τ_c = {:.0} ms", m.delay * 1e3),
+        ),
+    ];
+    for (i, (what, below, beyond)) in labels.iter().enumerate() {
+        let title = format!("Herbst, inserted {what} in the {file} channel: onset");
+        let fig = Figure {
+            title: &title,
+            y_label: y,
+            curves: vec![
+                Curve {
+                    label: below,
+                    points: series(&m.onsets[2 * i]),
+                    reference: false,
+                },
+                Curve {
+                    label: beyond,
+                    points: series(&m.onsets[2 * i + 1]),
+                    reference: false,
+                },
+            ],
+        };
+        write_svg(&out.join(format!("herbst-margin-{file}-{what}.svg")), &fig)?;
+    }
+    Ok(())
 }
 
 pub(super) fn header(name: &str) -> String {
