@@ -11,11 +11,18 @@
 //!   and without firing a store;
 //! - [`rotor`]: seed 002's nine-degree-of-freedom helicopter (Lynx, Bo105,
 //!   UH-60A, a teetering rotor): trim from hover to μ = 0.3 by Newton's
-//!   method on the generated Jacobians, cyclic steps, control phasing, modes.
+//!   method on the generated Jacobians, cyclic steps, control phasing, modes;
+//! - [`montecarlo`]: dispersion campaigns of seed 001's manoeuvres under
+//!   ±10 % aerodynamic uncertainty, sharded and merged (`kanegen
+//!   montecarlo`).
+//!
+//! [`dispatch`] runs the subcommands that live here (`montecarlo`) for the
+//! binary.
 
 pub mod fighter;
 pub mod figures;
 pub mod mga_adrc;
+pub mod montecarlo;
 pub mod rotor;
 
 use kanegen::cli::Scenario;
@@ -43,6 +50,28 @@ pub const SCENARIOS: &[Scenario] = &[
         run: rotor::run_cli,
     },
 ];
+
+/// Runs `kanegen montecarlo ...` when the command line names it: `Some`
+/// exit code, or `None` for every other command (the generator's CLI).
+/// Results go under `root/docs/results/` unless `--out` says otherwise.
+pub fn dispatch(args: &[String], root: &std::path::Path) -> Option<i32> {
+    let (command, rest) = args.split_first()?;
+    let result = match command.as_str() {
+        "montecarlo" => montecarlo::cli(rest, &root.join("docs").join("results"))
+            .map_err(|e| e.to_string()),
+        _ => return None,
+    };
+    Some(match result {
+        Ok(text) => {
+            println!("{text}");
+            0
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            1
+        }
+    })
+}
 
 /// Writes a CSV file: a header row and one row per sample.
 pub fn write_csv(path: &std::path::Path, header: &[&str], rows: &[Vec<f64>]) -> Result<(), String> {
