@@ -3,7 +3,7 @@
 //! in `kanegen-scenarios`).
 
 fn main() {
-    // subcommands that live in kanegen-scenarios (`montecarlo`)
+    // subcommands that live in kanegen-scenarios (`montecarlo`, `tune`)
     #[cfg(feature = "simulate")]
     if let Some(code) = kanegen_scenarios::dispatch(
         &std::env::args().skip(1).collect::<Vec<_>>(),

@@ -14,16 +14,19 @@
 //!   method on the generated Jacobians, cyclic steps, control phasing, modes;
 //! - [`montecarlo`]: dispersion campaigns of seed 001's manoeuvres under
 //!   ±10 % aerodynamic uncertainty, sharded and merged (`kanegen
-//!   montecarlo`).
+//!   montecarlo`);
+//! - [`tune`]: seed 000's particle-swarm tuning of the MGA's inner observer
+//!   (`kanegen tune mga-adrc`).
 //!
-//! [`dispatch`] runs the subcommands that live here (`montecarlo`) for the
-//! binary.
+//! [`dispatch`] runs the subcommands that live here (`montecarlo`, `tune`)
+//! for the binary.
 
 pub mod fighter;
 pub mod figures;
 pub mod mga_adrc;
 pub mod montecarlo;
 pub mod rotor;
+pub mod tune;
 
 use kanegen::cli::Scenario;
 
@@ -51,14 +54,16 @@ pub const SCENARIOS: &[Scenario] = &[
     },
 ];
 
-/// Runs `kanegen montecarlo ...` when the command line names it: `Some`
+/// Runs `kanegen montecarlo ...` or `kanegen tune ...` when the command line names it: `Some`
 /// exit code, or `None` for every other command (the generator's CLI).
 /// Results go under `root/docs/results/` unless `--out` says otherwise.
 pub fn dispatch(args: &[String], root: &std::path::Path) -> Option<i32> {
     let (command, rest) = args.split_first()?;
     let result = match command.as_str() {
-        "montecarlo" => montecarlo::cli(rest, &root.join("docs").join("results"))
-            .map_err(|e| e.to_string()),
+        "montecarlo" => {
+            montecarlo::cli(rest, &root.join("docs").join("results")).map_err(|e| e.to_string())
+        }
+        "tune" => tune::cli(rest, &root.join("docs").join("results")).map_err(|e| e.to_string()),
         _ => return None,
     };
     Some(match result {

@@ -72,6 +72,8 @@ pub struct Sample {
     pub z12: f64,
     /// True f_r = α̇ − r, rad/s.
     pub f_r: f64,
+    /// Inner observer's estimate z21 of the pitch rate r, rad/s.
+    pub z21: f64,
     /// Inner observer's disturbance estimate z22 and the true f_α, rad/s².
     pub z22: f64,
     /// True f_α = ṙ − g₁ δz, rad/s².
@@ -144,6 +146,7 @@ pub fn simulate(opts: &Options) -> Result<Vec<Sample>, String> {
             elevator,
             z12: command.z12,
             f_r: alpha_dot - r,
+            z21: command.z21,
             z22: command.z22,
             f_alpha: xd[6 + 5] - g1 * elevator,
             g1,

@@ -178,6 +178,9 @@ fn parse_variant(name: &str) -> Result<Option<SmcVariant>, CampaignError> {
     }
 }
 
+/// One figure read off a record.
+type Read<T> = fn(&T) -> f64;
+
 /// SplitMix64's finaliser.
 fn mix(mut z: u64) -> u64 {
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -405,7 +408,7 @@ fn summary(c: &Campaign, records: &[RunRecord]) -> String {
         c.seed,
         records.len()
     );
-    let rows: [(&str, fn(&RunRecord) -> f64); 5] = [
+    let rows: [(&str, Read<RunRecord>); 5] = [
         ("max \\|β\\| (deg)", |r| r.max_beta),
         ("heading change (deg)", |r| r.heading_change),
         ("max α tracking error (deg)", |r| r.alpha_error),
@@ -432,7 +435,7 @@ fn write_envelopes(dir: &Path, c: &Campaign, records: &[RunRecord]) -> Result<()
         return Ok(());
     }
     let len = records.iter().map(|r| r.trace.len()).max().unwrap_or(0);
-    let panels: [(&str, &str, fn(&TracePoint) -> f64); 4] = [
+    let panels: [(&str, &str, Read<TracePoint>); 4] = [
         ("alpha", "Angle of attack α", |p| p.alpha),
         ("beta", "Sideslip β", |p| p.beta),
         ("mu", "Velocity-axis bank μ", |p| p.mu),

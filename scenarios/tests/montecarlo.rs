@@ -10,11 +10,11 @@
 //! on 2 loaded cores. `.ci/run` also compares the command's own output with
 //! `cmp`.
 
-use kanegen_scenarios::montecarlo::{
-    fly_campaign, merge, run_seed, shard_range, write_campaign, Campaign, CampaignError,
-    Scenario, Shard,
-};
 use kanegen_flight::smc::SmcVariant;
+use kanegen_scenarios::montecarlo::{
+    fly_campaign, merge, run_seed, shard_range, write_campaign, Campaign, CampaignError, Scenario,
+    Shard,
+};
 use std::path::{Path, PathBuf};
 
 const RUNS: usize = 64;
@@ -55,7 +55,9 @@ fn shards_merge_into_the_whole_campaign_byte_for_byte() {
     assert_eq!(records.len(), RUNS);
     // the draws differ from run to run, and so do the outcomes
     assert!(records.windows(2).all(|w| w[0].seed != w[1].seed));
-    assert!(records.windows(2).any(|w| w[0].max_beta != w[1].max_beta || w[0].alpha_error != w[1].alpha_error));
+    assert!(records
+        .windows(2)
+        .any(|w| w[0].max_beta != w[1].max_beta || w[0].alpha_error != w[1].alpha_error));
     write_campaign(&whole_dir, &whole, &records).expect("write");
 
     let mut shard_dirs = Vec::new();
@@ -79,7 +81,10 @@ fn shards_merge_into_the_whole_campaign_byte_for_byte() {
         b.iter().map(|x| &x.0).collect::<Vec<_>>()
     );
     for ((name, x), (_, y)) in a.iter().zip(&b) {
-        assert!(x == y, "{name} differs between the whole campaign and the merge");
+        assert!(
+            x == y,
+            "{name} differs between the whole campaign and the merge"
+        );
     }
 
     // one shard alone is not the campaign
@@ -102,9 +107,21 @@ fn shards_partition_the_runs_and_seeds_depend_on_s_and_i_only() {
     assert_eq!(run_seed(7, 3), run_seed(7, 3));
     assert_ne!(run_seed(7, 3), run_seed(7, 4));
     assert_ne!(run_seed(7, 3), run_seed(8, 3));
-    assert!(matches!(Shard::parse("3/2"), Err(CampaignError::BadShard(_))));
-    assert!(matches!(Shard::parse("0/2"), Err(CampaignError::BadShard(_))));
+    assert!(matches!(
+        Shard::parse("3/2"),
+        Err(CampaignError::BadShard(_))
+    ));
+    assert!(matches!(
+        Shard::parse("0/2"),
+        Err(CampaignError::BadShard(_))
+    ));
     assert!(matches!(Shard::parse("x"), Err(CampaignError::BadShard(_))));
-    assert_eq!(Shard::parse("2/4").expect("shard"), Shard { index: 2, count: 4 });
-    assert!(matches!(Scenario::parse("loop"), Err(CampaignError::UnknownScenario(_))));
+    assert_eq!(
+        Shard::parse("2/4").expect("shard"),
+        Shard { index: 2, count: 4 }
+    );
+    assert!(matches!(
+        Scenario::parse("loop"),
+        Err(CampaignError::UnknownScenario(_))
+    ));
 }

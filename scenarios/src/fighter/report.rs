@@ -283,7 +283,11 @@ fn write_figures(name: &str, out: &Path, flown: &[(RunSpec, Vec<Sample>)]) -> Re
         y_label: "north [m]",
         curves: track,
     };
-    write_svg_xy(&out.join(format!("{name}-ground-track.svg")), &fig, "east [m]")
+    write_svg_xy(
+        &out.join(format!("{name}-ground-track.svg")),
+        &fig,
+        "east [m]",
+    )
 }
 
 /// `kanegen simulate cobra`.
