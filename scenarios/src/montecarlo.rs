@@ -268,11 +268,11 @@ pub fn fly_run(c: &Campaign, run: usize) -> Result<RunRecord, CampaignError> {
         run,
         seed: spec.seed,
         departed: departure.is_some(),
-        max_beta: s.max_beta,
-        heading_change: s.heading_change,
-        alpha_error: s.alpha_error.0,
-        alpha_rms: s.alpha_error.1,
-        mu_error: s.mu_error,
+        max_beta: s.max_abs_beta_deg,
+        heading_change: s.heading_change_deg,
+        alpha_error: s.max_alpha_error_deg,
+        alpha_rms: s.rms_alpha_error_deg,
+        mu_error: s.max_mu_error_deg,
         trace,
     })
 }

@@ -3,27 +3,28 @@
 
 use super::flight::fly;
 use super::margins::{margins, ChannelMargins};
-use super::summary::{summarise, Summary};
+use super::summary::{opposite_deviation, summarise, Summary};
 use super::{runs, Channel, Manoeuvre, RunSpec, Sample, DEG};
 use crate::figures::{write_svg, write_svg_xy, Curve, Figure};
 use std::path::Path;
-pub(super) fn table(title: &str, rows: &[(String, Summary)]) -> String {
+pub(super) fn table(title: &str, rows: &[(String, Summary, f64)]) -> String {
     let mut s = format!(
         "## {title}\n\n| run | max θ (deg) | max nose elevation (deg) | max α (deg) | max \\|β\\| (deg) | heading change (deg) | max / RMS α error (deg) | max μ error (deg) | max lateral deviation (m) | largest deviation opposite the turn (m) |\n|---|---|---|---|---|---|---|---|---|---|\n"
     );
-    for (name, x) in rows {
+    for (name, x, opposite) in rows {
         s.push_str(&format!(
-            "| {name} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {:.2} / {:.2} | {:.2} | {:.0} | {:.0} |\n",
-            x.max_pitch,
-            x.max_nose_elevation,
-            x.max_alpha,
-            x.max_beta,
-            x.heading_change,
-            x.alpha_error.0,
-            x.alpha_error.1,
-            x.mu_error,
-            x.lateral_deviation,
-            x.opposite_deviation
+            "| {name} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {:.2} / {:.2} | {:.2} | {:.0} | {:.0} |
+",
+            x.max_pitch_deg,
+            x.max_nose_elevation_deg,
+            x.max_alpha_deg,
+            x.max_abs_beta_deg,
+            x.heading_change_deg,
+            x.max_alpha_error_deg,
+            x.rms_alpha_error_deg,
+            x.max_mu_error_deg,
+            x.max_lateral_deviation_m,
+            opposite
         ));
     }
     s
@@ -39,7 +40,9 @@ pub(super) fn run_manoeuvre(manoeuvre: Manoeuvre, out: &Path) -> Result<String, 
     let mut flown = Vec::new();
     for spec in runs(manoeuvre) {
         let run = fly(&spec)?;
-        rows.push((spec.label(), summarise(&run)));
+        let summary = summarise(&run);
+        let opposite = opposite_deviation(&run, summary.heading_change_deg);
+        rows.push((spec.label(), summary, opposite));
         flown.push((spec, run));
     }
     write_csv(name, out, &flown)?;
@@ -60,7 +63,7 @@ pub(super) fn run_manoeuvre(manoeuvre: Manoeuvre, out: &Path) -> Result<String, 
 
 /// The paper's outcomes of the four Herbst runs (§3.2–3.4, Fig. 5 and the
 /// ejection figures) beside this project's.
-fn herbst_beside_paper(rows: &[(String, Summary)]) -> String {
+fn herbst_beside_paper(rows: &[(String, Summary, f64)]) -> String {
     const PAPER: [&str; 4] = [
         "reverses the flight direction by 180° within about 18 s",
         "the ground track first deviates the wrong way; the bank-angle error is excessive",
@@ -70,10 +73,10 @@ fn herbst_beside_paper(rows: &[(String, Summary)]) -> String {
     let mut s = String::from(
         "(The nose elevation in the initial heading's vertical plane is the cobra's measure; it is not meaningful in the Herbst turn.) Beside the paper:\n\n| run | the paper | here |\n|---|---|---|\n",
     );
-    for ((name, x), paper) in rows.iter().zip(PAPER) {
+    for ((name, x, opposite), paper) in rows.iter().zip(PAPER) {
         s.push_str(&format!(
             "| {name} | {paper} | heading change {:.0}°, max μ error {:.1}°, {:.0} m opposite the turn, max \\|β\\| {:.1}° |\n",
-            x.heading_change, x.mu_error, x.opposite_deviation, x.max_beta
+            x.heading_change_deg, x.max_mu_error_deg, opposite, x.max_abs_beta_deg
         ));
     }
     s
