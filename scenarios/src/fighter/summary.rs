@@ -1,10 +1,30 @@
 //! A run's figures: `kanegen_loops::fighter::summarise` (extremes of θ,
 //! nose elevation, α, β, the heading change, the α and μ tracking errors,
 //! the lateral deviation, the effectors; shared with the flight tests),
-//! and the tail error and oscillation frequency the margin estimate reads.
+//! the deviation to the side opposite the turn, and the tail error and
+//! oscillation period the margin estimate reads.
 
 use super::{Sample, DEG};
 pub use kanegen_loops::fighter::{summarise, Summary};
+
+/// The larger of two values, NaN if either is (`f64::max` drops NaN).
+pub fn nan_max(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
+    }
+}
+
+/// Largest deviation of the ground track from the initial line to the side
+/// opposite the turn (the sign of `heading_change_deg`), m: the paper's
+/// "deviates the wrong way".
+pub fn opposite_deviation(run: &[Sample], heading_change_deg: f64) -> f64 {
+    let side = heading_change_deg.signum();
+    run.iter()
+        .map(|x| -side * x.state.pos[1])
+        .fold(0.0, nan_max)
+}
 
 /// The largest α error plus body rates over the last 3 s of a run, deg.
 pub(super) fn tail_error(run: &[Sample]) -> f64 {
@@ -15,17 +35,18 @@ pub(super) fn tail_error(run: &[Sample]) -> f64 {
             (x.state.alpha() - x.reference.commands.alpha).abs() / DEG
                 + x.state.w.iter().map(|w| w.abs()).sum::<f64>() / DEG
         })
-        .fold(0.0, f64::max)
+        .fold(0.0, nan_max)
 }
 
-/// The oscillation frequency (rad/s) of the roll rate p over the last 3 s
-/// of a run, from its mean-crossings.
-pub(super) fn oscillation_frequency(run: &[Sample]) -> f64 {
+/// The oscillation period (s) of body rate `axis` (0: p, 1: q, 2: r) over
+/// the last 3 s of a run, from its mean-crossings; NaN with fewer than
+/// three crossings.
+pub(super) fn oscillation_period(run: &[Sample], axis: usize) -> f64 {
     let end = run.last().map_or(0.0, |x| x.t);
     let tail: Vec<(f64, f64)> = run
         .iter()
         .filter(|x| x.t > end - 3.0)
-        .map(|x| (x.t, x.state.w[0]))
+        .map(|x| (x.t, x.state.w[axis]))
         .collect();
     let mean = tail.iter().map(|x| x.1).sum::<f64>() / tail.len().max(1) as f64;
     let crossings: Vec<f64> = tail
@@ -36,7 +57,5 @@ pub(super) fn oscillation_frequency(run: &[Sample]) -> f64 {
     if crossings.len() < 3 {
         return f64::NAN;
     }
-    let period =
-        2.0 * (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
-    2.0 * std::f64::consts::PI / period
+    2.0 * (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64
 }
