@@ -9,7 +9,14 @@
 //! (`q`, `u`, `params`, `specified`, `inputs`). A member can always be
 //! written `group.name` too (`u.q`), which is required where a name is in
 //! more than one group. Every name is required; unknown keys are an error.
+//!
+//! A model declared in a file has no compiled kernels: [`run_lowered`]
+//! evaluates it through its lowered programs ([`interpret`],
+//! `lower::Program::eval`) with the manifest it would be generated with, and
+//! prints the same report; [`describe`] lists what its values file must hold.
 
+use crate::files::Layout;
+use crate::lowered::LoweredModel;
 use crate::registry::{REGISTRY_ARRAYS, REGISTRY_KERNELS};
 use crate::Error;
 use serde::{Deserialize, Serialize};
@@ -57,11 +64,15 @@ pub type Evaluator = fn(&Request<'_>) -> Result<Output, Error>;
 #[derive(Deserialize)]
 struct Member {
     name: String,
+    #[serde(default)]
+    unit: Option<String>,
 }
 
 #[derive(Deserialize)]
 struct GroupIn {
     name: String,
+    #[serde(default)]
+    description: String,
     members: Vec<Member>,
 }
 
@@ -95,6 +106,16 @@ pub fn read_manifest(root: &Path, model: &str) -> Result<Manifest, Error> {
         return Err(err(format!("it describes model `{}`", m.model)));
     }
     Ok(m)
+}
+
+/// The manifest `lowered` would be generated with (the same backend that
+/// writes `manifests/<model>.json`), read back as `eval` reads it.
+pub fn manifest_of(lowered: &LoweredModel<'_>) -> Result<Manifest, Error> {
+    let file = crate::manifest::file(&Layout::standalone("kernels"), lowered);
+    serde_json::from_str(&file.contents).map_err(|e| Error::Manifest {
+        path: file.path,
+        message: e.to_string(),
+    })
 }
 
 /// A kernel argument: a scalar (`t`) or one of [`REGISTRY_ARRAYS`] with
@@ -377,7 +398,124 @@ fn report(
 /// row-major, as an array of rows; non-finite numbers print as `null`).
 pub fn run(root: &Path, model: &str, values: &Path, evaluator: Evaluator) -> Result<String, Error> {
     let manifest = read_manifest(root, model)?;
-    let args = arguments(&manifest)?;
+    report_for(&manifest, values, &evaluator)
+}
+
+/// `kanegen eval --model FILE.kane --json FILE`: [`run`]'s report for a
+/// model that is not compiled, its kernels run through their lowered
+/// programs ([`interpret`]).
+pub fn run_lowered(lowered: &LoweredModel<'_>, values: &Path) -> Result<String, Error> {
+    let manifest = manifest_of(lowered)?;
+    report_for(&manifest, values, &|req: &Request<'_>| {
+        interpret(lowered, req)
+    })
+}
+
+/// Evaluates `mass_matrix`, `forcing`, `qdot` and `udot` of a lowered model
+/// by running their programs (`lower::Program::eval`): what the compiled
+/// kernels compute, with nothing compiled. A non-positive pivot is the
+/// compiled kernels' error.
+pub fn interpret(lowered: &LoweredModel<'_>, req: &Request<'_>) -> Result<Output, Error> {
+    let model = &lowered.model.name;
+    let kernel_err = |message: String| Error::Kernel {
+        model: model.clone(),
+        message,
+    };
+    let mut results: Vec<Vec<f64>> = Vec::new();
+    for name in REGISTRY_KERNELS {
+        let k = lowered
+            .kernels
+            .iter()
+            .find(|k| k.spec.name == name)
+            .ok_or_else(|| Error::NotEvaluable {
+                model: model.clone(),
+                reason: format!("it lacks the kernel {name}"),
+            })?;
+        let mut inputs = Vec::new();
+        for a in &k.spec.args {
+            let values: &[f64] = match a.name.as_str() {
+                "t" => std::slice::from_ref(&req.t),
+                "q" => req.q,
+                "u" => req.u,
+                "params" => req.params,
+                "specified" => req.specified,
+                "inputs" => req.inputs,
+                other => {
+                    return Err(Error::NotEvaluable {
+                        model: model.clone(),
+                        reason: format!("kernel `{name}` takes `{other}`"),
+                    })
+                }
+            };
+            if values.len() != a.symbols.len() {
+                return Err(kernel_err(format!(
+                    "kernel `{name}`: `{}` has {} values, the kernel takes {}",
+                    a.name,
+                    values.len(),
+                    a.symbols.len()
+                )));
+            }
+            inputs.extend_from_slice(values);
+        }
+        let out = k.program.eval(&inputs).map_err(|index| {
+            kernel_err(format!(
+                "mass matrix is not positive definite (pivot {index} is not > 0)"
+            ))
+        })?;
+        results.push(out);
+    }
+    let mut results = results.into_iter();
+    let mut next = || results.next().unwrap_or_default();
+    Ok(Output {
+        mass_matrix: next(),
+        forcing: next(),
+        qdot: next(),
+        udot: next(),
+    })
+}
+
+/// `kanegen describe`: what a values file for `eval` must hold — every key
+/// in order (qualified as `group.name` where a bare name is ambiguous),
+/// grouped by kernel argument, with its unit.
+pub fn describe(manifest: &Manifest) -> Result<String, Error> {
+    let args = arguments(manifest)?;
+    let keys = Keys::new(&args);
+    let mut out = format!(
+        "model `{}`: a values file for `kanegen eval` is a JSON object holding every key below\n",
+        manifest.model
+    );
+    for (i, a) in args.iter().enumerate() {
+        let group = manifest.groups.iter().find(|g| g.name == a.name);
+        match &a.members {
+            None => out.push_str(&format!("\n{} (scalar): time\n  t\n", a.name)),
+            Some(ms) => {
+                let what = group.map_or("", |g| g.description.as_str());
+                out.push_str(&format!("\n{} ({} values): {what}\n", a.name, ms.len()));
+                for (j, _) in ms.iter().enumerate() {
+                    let unit = group
+                        .and_then(|g| g.members.get(j))
+                        .and_then(|m| m.unit.as_deref())
+                        .map_or(String::new(), |u| format!(" [{u}]"));
+                    out.push_str(&format!(
+                        "  {j:>3}  {}{unit}\n",
+                        keys.display(&args, (i, j))
+                    ));
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The report of one evaluation through `evaluate`, its arguments read
+/// from `values` with the manifest's names.
+fn report_for(
+    manifest: &Manifest,
+    values: &Path,
+    evaluate: &dyn Fn(&Request<'_>) -> Result<Output, Error>,
+) -> Result<String, Error> {
+    let model = manifest.model.as_str();
+    let args = arguments(manifest)?;
     let resolved = resolve(model, &args, values)?;
     let get = |name: &str| -> &[f64] {
         args.iter()
@@ -395,7 +533,7 @@ pub fn run(root: &Path, model: &str, values: &Path, evaluator: Evaluator) -> Res
         specified: get("specified"),
         inputs: get("inputs"),
     };
-    let out = evaluator(&request)?;
+    let out = evaluate(&request)?;
     let n = out.udot.len();
     if out.mass_matrix.len() != n * n || out.forcing.len() != n {
         return Err(Error::Kernel {

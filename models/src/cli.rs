@@ -8,14 +8,22 @@
 //!   works;
 //! - `generate --check` writes nothing and exits non-zero naming every stale,
 //!   missing or orphaned file (orphans whatever models are named);
-//! - `generate [MODEL...] --out DIR [--crate-name NAME] [--check]` writes (or
-//!   checks) a self-contained `#![no_std]` kernels crate of those models in
-//!   DIR ([`kanegen::codegen::standalone_crate`]);
+//! - `generate [MODEL...] [--model PATH.kane...] --out DIR [--crate-name
+//!   NAME] [--check]` writes (or checks) a self-contained `#![no_std]`
+//!   kernels crate of those models in DIR
+//!   ([`kanegen::codegen::standalone_crate`]); `--model` derives models
+//!   declared in files (`kanegen_lang::load_file`), nothing compiled; a
+//!   declaration error prints every `path:line:col` diagnostic and writes
+//!   nothing;
 //! - `list` lists the models;
 //! - `eval MODEL --json FILE` evaluates the compiled kernels of a model at
 //!   the values in FILE and prints JSON ([`kanegen::evaluate`]); the
 //!   evaluation itself is injected by `main`, since only the binary may
-//!   depend on the generated crate;
+//!   depend on the generated crate; `eval --model PATH.kane --json FILE`
+//!   prints the same report for a model declared in a file, through its
+//!   lowered programs ([`kanegen::evaluate::run_lowered`]);
+//! - `describe MODEL` / `describe --model PATH.kane` prints what a values
+//!   file for `eval` must hold: every name, in order, with its unit;
 //! - `simulate NAME [--out DIR]` flies a closed-loop scenario (also injected,
 //!   [`Scenario`]) and writes its CSV, figures and summary;
 //! - `rotor-modes` prints the linearised tip-path-plane flapping modes (per
@@ -28,6 +36,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use kanegen::codegen::{self, ModelEntry, ModelReport};
 use kanegen::evaluate::{self, Evaluator};
 use kanegen::files::{self, FileSet, Problem};
+use kanegen::lowered::LoweredModel;
+use kanegen::model::Model;
 use kanegen::scenario::Scenario;
 use kanegen::Error;
 use std::path::{Path, PathBuf};
@@ -47,8 +57,13 @@ struct Cli {
 enum Command {
     /// Derive every model (or the named ones) and write its kernels.
     Generate {
-        /// Models to generate (default: all).
+        /// Registered models to generate (default: all, unless `--model`
+        /// files are given).
         models: Vec<String>,
+        /// A declaration file (`.kane`) to derive and generate, with `--out`;
+        /// repeatable.
+        #[arg(long = "model", value_name = "PATH.kane", requires = "out")]
+        files: Vec<PathBuf>,
         /// Write nothing; exit non-zero naming every stale, missing or
         /// orphaned file.
         #[arg(long)]
@@ -119,8 +134,13 @@ enum Command {
     /// Non-finite results print as null.
     #[command(verbatim_doc_comment)]
     Eval {
-        /// The model (see `list`).
-        model: String,
+        /// The registered model (see `list`).
+        #[arg(required_unless_present = "file")]
+        model: Option<String>,
+        /// A declaration file (`.kane`) to evaluate instead, through its
+        /// lowered programs (nothing compiled).
+        #[arg(long = "model", value_name = "PATH.kane", conflicts_with = "model")]
+        file: Option<PathBuf>,
         /// The values file.
         #[arg(long, value_name = "FILE")]
         json: PathBuf,
@@ -129,6 +149,52 @@ enum Command {
         #[arg(long)]
         root: Option<PathBuf>,
     },
+    /// Print what a values file for `eval` must hold: every name, in order,
+    /// with its unit, grouped by kernel argument (t, q, u, params,
+    /// specified, inputs).
+    Describe {
+        /// The registered model (see `list`).
+        #[arg(required_unless_present = "file")]
+        model: Option<String>,
+        /// A declaration file (`.kane`) instead.
+        #[arg(long = "model", value_name = "PATH.kane", conflicts_with = "model")]
+        file: Option<PathBuf>,
+    },
+}
+
+/// Derives the models declared in `paths`; on any declaration error, every
+/// file's rendered diagnostics (`path:line:col`, the line, the span
+/// underlined), all of them in one text.
+fn load_files(paths: &[PathBuf]) -> Result<Vec<Model>, String> {
+    let mut models = Vec::new();
+    let mut errors = String::new();
+    for path in paths {
+        match kanegen_lang::load_file(path) {
+            Ok(m) => models.push(m),
+            Err(d) => errors.push_str(&d.to_string()),
+        }
+    }
+    if errors.is_empty() {
+        Ok(models)
+    } else {
+        Err(errors)
+    }
+}
+
+/// Prints declaration diagnostics and the summary line; the exit code.
+fn declaration_errors(diagnostics: &str, what: &str) -> i32 {
+    eprint!("{diagnostics}");
+    eprintln!("error: the declaration has errors; {what}");
+    1
+}
+
+/// A registered model by name.
+fn registered(registry: &[ModelEntry], name: &str) -> Result<ModelEntry, Error> {
+    registry
+        .iter()
+        .find(|e| e.name == name)
+        .copied()
+        .ok_or_else(|| unknown_model(registry, name))
 }
 
 /// Runs the command line; returns the process exit code. `evaluator` runs
@@ -283,7 +349,43 @@ fn run(
             println!("files written under {}", shown.display());
             Ok(0)
         }
-        Command::Eval { model, json, root } => {
+        Command::Eval {
+            file: Some(file),
+            json,
+            ..
+        } => {
+            let models = match load_files(std::slice::from_ref(&file)) {
+                Ok(m) => m,
+                Err(d) => return Ok(declaration_errors(&d, "nothing evaluated")),
+            };
+            let lowered = LoweredModel::new(&models[0])?;
+            println!("{}", evaluate::run_lowered(&lowered, &json)?);
+            Ok(0)
+        }
+        Command::Describe { model, file } => {
+            let built = match (file, model) {
+                (Some(file), _) => match load_files(std::slice::from_ref(&file)) {
+                    Ok(mut m) => m.remove(0),
+                    Err(d) => return Ok(declaration_errors(&d, "nothing described")),
+                },
+                (None, Some(name)) => (registered(registry, &name)?.build)()?,
+                (None, None) => return Err(unknown_model(registry, "")),
+            };
+            let lowered = LoweredModel::new(&built)?;
+            print!("{}", evaluate::describe(&evaluate::manifest_of(&lowered)?)?);
+            Ok(0)
+        }
+        Command::Eval {
+            model: None,
+            file: None,
+            ..
+        } => Err(unknown_model(registry, "")),
+        Command::Eval {
+            model: Some(model),
+            json,
+            root,
+            ..
+        } => {
             if !registry.iter().any(|e| e.name == model) {
                 return Err(unknown_model(registry, &model));
             }
@@ -306,22 +408,25 @@ fn run(
         }
         Command::Generate {
             models,
+            files,
             check,
             out,
             crate_name,
             root,
         } => {
-            let selected: Vec<ModelEntry> = if models.is_empty() {
+            let selected: Vec<ModelEntry> = if models.is_empty() && files.is_empty() {
                 registry.to_vec()
             } else {
                 let mut v = Vec::new();
                 for m in &models {
-                    match registry.iter().find(|e| e.name == m) {
-                        Some(e) => v.push(*e),
-                        None => return Err(unknown_model(registry, m)),
-                    }
+                    v.push(registered(registry, m)?);
                 }
                 v
+            };
+            // the declaration files first: a mistake writes nothing
+            let from_files = match load_files(&files) {
+                Ok(m) => m,
+                Err(d) => return Ok(declaration_errors(&d, "nothing written")),
             };
             let bar = ProgressBar::new(selected.len() as u64);
             bar.set_style(
@@ -346,12 +451,15 @@ fn run(
                         progress(i, e.name);
                         built.push((e.build)()?);
                     }
+                    built.extend(from_files);
                     let set = codegen::standalone_crate(&built, &name)?;
                     bar.finish_and_clear();
                     let what = format!("crate `{name}` in {}", dir.display());
+                    let mut args: Vec<String> = models.clone();
+                    args.extend(files.iter().map(|f| format!("--model {}", f.display())));
                     let fix = format!(
                         "run `kanegen generate {} --out {}`",
-                        models.join(" "),
+                        args.join(" "),
                         dir.display()
                     );
                     finish(&dir, &set, check, &what, &fix)

@@ -12,73 +12,16 @@
 //! on the fuselage; gravity on every body. Auxiliary speeds along the slides
 //! expose the morphing actuators' forces F1…F4.
 
-kanegen_derive::model! {
-    name mga;
-    title "Morphing glide aircraft (seed 000): fuselage and four telescoping wing segments, by Kane's method";
-    inertial N, origin O;
+/// The declaration, the text of `models/kane/mga.kane`.
+pub const DECLARATION: &str = include_str!("../kane/mga.kane");
 
-    parameter M_F "kg", M_W "kg", Ix "kg m^2", Iy "kg m^2", Iz "kg m^2",
-        I1 "kg m^2", I2 "kg m^2", I3 "kg m^2", g "m/s^2";
-    // geometry, baked at generation time (docs/mga-model.md)
-    parameter eta "rad" = 0.7, H "m" = 0.3, L_in "m" = 0.9, L_out "m" = 1.5968;
-    input D "N", L "N", Y "N", Mx "N m", My "N m", Mz "N m";
-
-    coordinates x "m", y "m", z "m", theta "rad", psi "rad", phi "rad";
-    speeds u "m/s", v "m/s", w "m/s", p "rad/s", q "rad/s", r "rad/s";
-    specified Delta1 "m", Delta2 "m", Delta3 "m", Delta4 "m";
-    auxiliary speeds ua1 "m/s", ua2 "m/s", ua3 "m/s", ua4 "m/s";
-    constraint forces F1 "N", F2 "N", F3 "N", F4 "N";
-
-    frame B = sequence(N, z theta, y psi, x phi) with angular velocity [p, q, r];
-    frame WL = rotate(B, y, eta);       // left segments: span axis WL.z, slide along -WL.z
-    frame WR = rotate(B, y, -eta);      // right segments: slide along +WR.z
-
-    point O1 with velocity [u, v, w] in B;
-    point CL1 = O1 + H * B.x - (L_in + Delta1) * WL.z;
-    point CL2 = O1 + H * B.x - (L_out + Delta1 + Delta2) * WL.z;
-    point CR1 = O1 + H * B.x + (L_in + Delta3) * WR.z;
-    point CR2 = O1 + H * B.x + (L_out + Delta3 + Delta4) * WR.z;
-
-    body fuselage { mass: M_F, centre: O1, frame: B, inertia: diag(Ix, Iy, Iz) in B }
-    body WL1 { mass: M_W, centre: CL1, frame: WL, inertia: diag(I1, I2, I3) in WL }
-    body WL2 { mass: M_W, centre: CL2, frame: WL, inertia: diag(I1, I2, I3) in WL }
-    body WR1 { mass: M_W, centre: CR1, frame: WR, inertia: diag(I1, I2, I3) in WR }
-    body WR2 { mass: M_W, centre: CR2, frame: WR, inertia: diag(I1, I2, I3) in WR }
-
-    kinematics {
-        dot(x) = dot(velocity(O1), N.x);
-        dot(y) = dot(velocity(O1), N.y);
-        dot(z) = dot(velocity(O1), N.z);
-        dot(theta) = (q * sin(phi) + r * cos(phi)) / cos(psi);
-        dot(psi) = q * cos(phi) - r * sin(phi);
-        dot(phi) = p + tan(psi) * (q * sin(phi) + r * cos(phi));
-    }
-
-    gravity [0, -g, 0] in N;
-    // angle of attack and sideslip of O1's velocity (paper eq. 5's resolution)
-    let alpha = atan2(-v, u);
-    let beta = atan2(w, sqrt(u^2 + v^2));
-    force on O1: D * [-cos(beta) * cos(alpha), cos(beta) * sin(alpha), -sin(beta)] in B
-        + L * [sin(alpha), cos(alpha), 0] in B
-        + Y * [-sin(beta) * cos(alpha), sin(beta) * sin(alpha), cos(beta)] in B;
-    torque on B: [Mx, My, Mz] in B;
-
-    // the morphing actuators: F1 pushes WL1 out of the fuselage, F2 pushes
-    // WL2 out of WL1 (WL1 feels the reaction); the right wing likewise
-    auxiliary velocity CL1 += -ua1 * WL.z;
-    auxiliary velocity CL2 += -(ua1 + ua2) * WL.z;
-    auxiliary velocity CR1 += ua3 * WR.z;
-    auxiliary velocity CR2 += (ua3 + ua4) * WR.z;
-    constraint force F1 on CL1: -WL.z;
-    constraint force F2 on CL2: -WL.z;
-    constraint force F2 on CL1: WL.z;
-    constraint force F3 on CR1: WR.z;
-    constraint force F4 on CR2: WR.z;
-    constraint force F4 on CR1: -WR.z;
-
-    output angle_of_attack "rad" = alpha;
-    output sideslip "rad" = beta;
-    output airspeed "m/s" = sqrt(u^2 + v^2 + w^2);
+/// Derives the model `mga` from [`DECLARATION`] through the front end's file
+/// door (`kanegen_lang::load_str`), the path `kanegen generate --model` takes.
+pub fn build() -> Result<kanegen::model::Model, kanegen::Error> {
+    kanegen_lang::load_str("models/kane/mga.kane", DECLARATION).map_err(|d| kanegen::Error::Model {
+        model: "mga".into(),
+        message: d.to_string(),
+    })
 }
 
 /// The symmetric specialisation (the paper's Δ1 = Δ3, Δ2 = Δ4): the general
