@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "07e78cc0751db8ba",
+    declaration_hash: "c599bf15ca944111",
     n_q: 9,
     n_u: 9,
     n_params: 42,

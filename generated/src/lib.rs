@@ -18,6 +18,10 @@ pub mod registry;
 #[cfg(feature = "c-abi")]
 #[rustfmt::skip]
 pub mod c_abi;
+/// nalgebra views of the kernels (feature `nalgebra`).
+#[cfg(feature = "nalgebra")]
+#[rustfmt::skip]
+pub mod nalgebra;
 pub use real::{KernelError, Real};
 /// Torque-free rigid body (Euler's equations) with inertial-frame gravity, built directly on the engine
 #[rustfmt::skip]

@@ -80,7 +80,7 @@ pub mod inputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "rotor_tpp",
-    declaration_hash: "d9e4566b27bf2182",
+    declaration_hash: "314a63a756d19627",
     n_q: 3,
     n_u: 3,
     n_params: 7,

@@ -6,6 +6,8 @@
 //!   progress bar while it works;
 //! - `generate --check` writes nothing and exits non-zero naming every stale
 //!   file;
+//! - `explain MODEL` prints the model's equations report
+//!   ([`crate::report`], the text of `docs/equations/MODEL.md`);
 //! - `list` lists the models;
 //! - `eval MODEL --json FILE` evaluates the compiled kernels of a model at
 //!   the values in FILE and prints JSON ([`crate::evaluate`]); the
@@ -63,6 +65,13 @@ enum Command {
         /// Workspace root (default: the one this binary was built in).
         #[arg(long)]
         root: Option<PathBuf>,
+    },
+    /// Print a model's equations report (the Markdown of
+    /// docs/equations/MODEL.md) to stdout.
+    // (`--model FILE.kane` comes with the declaration front-end)
+    Explain {
+        /// The model (see `list`).
+        model: String,
     },
     /// List the models and the scenarios.
     List,
@@ -146,12 +155,14 @@ pub fn generate_all(
             p.set_message(entry.name.to_string());
         }
         let t0 = Instant::now();
-        let model = (entry.build)()?;
+        let mut model = (entry.build)()?;
         let derive_time = t0.elapsed();
         let t1 = Instant::now();
         let (fs, ops, kernel_ops) = codegen::emit_model(&model)?;
         let emit_time = t1.elapsed();
         files.extend(fs);
+        // after the kernels: the report adds W = ∂q̇/∂u to the context
+        files.push(crate::report::file(&mut model));
         reports.push(ModelReport {
             name: model.name.clone(),
             states: model.states,
@@ -173,6 +184,7 @@ pub fn generate_all(
     files.push(codegen::registry_rs(&names));
     files.push(codegen::real_rs());
     files.push(crate::c_abi::root_rs(&names));
+    files.push(crate::nalgebra_views::root_rs(&names));
     files.push(crate::c_abi::umbrella_h(&names));
     files.push(crate::c_abi::common_h());
     // the derived rotor equations, printed from the symbolic result
@@ -355,6 +367,15 @@ fn run(
             })?;
             let root = root.unwrap_or_else(|| default_root.to_path_buf());
             println!("{}", evaluate::run(&root, &model, &json, evaluator)?);
+            Ok(0)
+        }
+        Command::Explain { model } => {
+            let entry = registry
+                .iter()
+                .find(|e| e.name == model)
+                .ok_or_else(|| unknown_model(registry, &model))?;
+            let mut m = (entry.build)()?;
+            print!("{}", crate::report::markdown(&mut m));
             Ok(0)
         }
         Command::List => {

@@ -229,6 +229,8 @@ pub fn emit_model(model: &Model) -> Result<EmittedModel, EmitError> {
                 contents: json,
             },
             casadi,
+            crate::sympy::module(model, &header(&model.source, &model.name)),
+            crate::nalgebra_views::model_rs(model, &header(&model.source, &model.name)),
             c_abi::model_rs(
                 &header(&model.source, &model.name),
                 &model.name,
@@ -763,6 +765,10 @@ pub fn lib_rs(models: &[(String, String)]) -> GeneratedFile {
         #[cfg(feature = "c-abi")]
         #[rustfmt::skip]
         pub mod c_abi;
+        /// nalgebra views of the kernels (feature `nalgebra`).
+        #[cfg(feature = "nalgebra")]
+        #[rustfmt::skip]
+        pub mod nalgebra;
         pub use real::{KernelError, Real};
         #(#mods)*
     };
@@ -787,13 +793,16 @@ pub fn real_rs() -> GeneratedFile {
 }
 
 /// The directories whose every file is generator output.
-pub const GENERATED_DIRS: [&str; 6] = [
+pub const GENERATED_DIRS: [&str; 9] = [
     "generated/src",
     "generated/src/c_abi",
     "generated/manifests",
     "generated/include",
     "generated/include/kanegen",
     "generated/casadi",
+    "generated/sympy",
+    "docs/equations",
+    "generated/src/nalgebra",
 ];
 
 /// Files that differ on disk (or are missing), and generated-looking files

@@ -22,14 +22,18 @@ pub mod codegen;
 pub mod emit;
 pub mod evaluate;
 pub mod expr;
+pub mod latex;
 pub mod lower;
 pub mod mechanics;
 pub mod model;
+pub mod nalgebra_views;
 pub mod number;
 pub mod poly;
 pub mod print;
+pub mod report;
 pub mod rotor;
 pub mod support;
+pub mod sympy;
 
 pub use expr::{Context, Expr, Func, Node, Symbol};
 pub use number::Number;

@@ -3,7 +3,7 @@
 //! code-generation layer writes them.
 
 use crate::emit::{CompositeSpec, KernelSpec};
-use crate::expr::Context;
+use crate::expr::{Context, Expr, Symbol};
 use serde::Serialize;
 
 /// A named group of kernel inputs or outputs, listed in the manifest in
@@ -51,6 +51,60 @@ pub struct Model {
     pub kernels: Vec<KernelSpec>,
     /// Kernels made by calling others (emitted after `kernels`).
     pub composites: Vec<CompositeSpec>,
+    /// The mechanics it was declared with, for the equations report
+    /// (`None` for models not built by [`crate::mechanics::System::into_model`]).
+    pub mechanics: Option<Mechanics>,
+}
+
+/// A named part of a declaration and a line about it (frames, points).
+#[derive(Clone, Debug)]
+pub struct Described {
+    /// Its name as declared.
+    pub name: String,
+    /// What it is (parent, rotation, offset…), as text.
+    pub about: String,
+}
+
+/// A body of the declaration.
+#[derive(Clone, Debug)]
+pub struct BodySummary {
+    /// Its name.
+    pub name: String,
+    /// Its mass (parameters baked as in the kernels).
+    pub mass: Expr,
+    /// Its mass centre's point name.
+    pub centre: String,
+    /// Its frame's name.
+    pub frame: String,
+}
+
+/// One row of the partial-velocity table: a point's partial velocities or a
+/// frame's partial angular velocities, one 3-vector per independent speed.
+#[derive(Clone, Debug)]
+pub struct PartialRow {
+    /// e.g. `v of P` or `ω of B`.
+    pub label: String,
+    /// The frame whose basis the components are in.
+    pub basis: String,
+    /// Components per speed, in the order of [`Mechanics::speeds`].
+    pub columns: Vec<[Expr; 3]>,
+}
+
+/// What a Kane model was declared with, captured at `into_model` time (in
+/// the model's context, parameters baked as in the kernels).
+#[derive(Clone, Debug, Default)]
+pub struct Mechanics {
+    /// Frames.
+    pub frames: Vec<Described>,
+    /// Points.
+    pub points: Vec<Described>,
+    /// Bodies.
+    pub bodies: Vec<BodySummary>,
+    /// The speeds the partial velocities are taken with respect to.
+    pub speeds: Vec<Symbol>,
+    /// Partial velocities of the mass centres, partial angular velocities
+    /// of the body frames.
+    pub partials: Vec<PartialRow>,
 }
 
 /// FNV-1a 64-bit hash, as hex: a stable fingerprint of a declaration's text.

@@ -129,5 +129,6 @@ pub fn build() -> Result<Model, kanegen::Error> {
         ],
         kernels: vec![kernel],
         composites: vec![],
+        mechanics: None,
     })
 }

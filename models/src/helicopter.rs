@@ -776,5 +776,6 @@ pub fn build() -> Result<Model, kanegen::Error> {
             doc: "State derivative [q̇; u̇] (calls `qdot` and `udot`); `Err` as `udot`.".into(),
             parts: vec!["qdot".into(), "udot".into()],
         }],
+        mechanics: None,
     })
 }

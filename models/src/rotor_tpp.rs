@@ -201,5 +201,6 @@ pub fn build() -> Result<Model, kanegen::Error> {
             doc: "[a′; a″] for ODE integration in ψ (calls `qdot` and `udot`).".into(),
             parts: vec!["qdot".into(), "udot".into()],
         }],
+        mechanics: None,
     })
 }

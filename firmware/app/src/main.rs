@@ -254,6 +254,40 @@ fn measure<T: Call>(out: &mut Out, e: &Entry, baseline: usize) {
     out.byte(b'\n');
 }
 
+/// One nalgebra view (feature `nalgebra` of the kernels), so that the panic
+/// check covers the views: the rigid body's u̇ at the setup values, as
+/// `nalgebra rigid_body udot STATUS VALUES…`.
+fn nalgebra_view(out: &mut Out) {
+    use kanegen_kernels::nalgebra::rigid_body;
+    use nalgebra::SVector;
+    let (mut q, mut u, mut params, mut inputs) = ([0.0f64; 6], [0.0f64; 6], [0.0f64; 8], [0.0f64; 6]);
+    setup::fill("rigid_body", "q", &mut q);
+    setup::fill("rigid_body", "u", &mut u);
+    setup::fill("rigid_body", "params", &mut params);
+    setup::fill("rigid_body", "inputs", &mut inputs);
+    let result = rigid_body::udot(
+        0.0,
+        &SVector::from(q),
+        &SVector::from(u),
+        &SVector::from(params),
+        &SVector::from([0.0f64; 0]),
+        &SVector::from(inputs),
+    );
+    out.str("nalgebra rigid_body udot ");
+    match result {
+        Ok(v) => {
+            out.int(0);
+            let [column] = v.data.0;
+            for x in column {
+                out.byte(b' ');
+                out.hex(x.to_bits());
+            }
+        }
+        Err(_) => out.int(1),
+    }
+    out.byte(b'\n');
+}
+
 #[entry]
 fn main() -> ! {
     let mut out = Out::new();
@@ -276,6 +310,7 @@ fn main() -> ! {
     out.flush();
     mga_adrc::run::<f64>(&opts, &MgaAdrcConfig::PAPER, &mut out);
     mga_adrc::run::<f32>(&opts, &MgaAdrcConfig::PAPER, &mut out);
+    nalgebra_view(&mut out);
     out.str("done\n");
     out.flush();
     debug::exit(debug::EXIT_SUCCESS);

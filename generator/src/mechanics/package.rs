@@ -19,7 +19,7 @@
 use super::{Ldlt, System};
 use crate::emit::{ArgSpec, CompositeSpec, KernelSpec, Shape};
 use crate::expr::{Context, Expr, Symbol};
-use crate::model::{fingerprint, Group, Model, Signal};
+use crate::model::{fingerprint, BodySummary, Described, Group, Mechanics, Model, PartialRow, Signal};
 use std::collections::HashMap;
 
 /// How one symbol enters a Kane model's kernels.
@@ -409,6 +409,9 @@ impl System {
                 parts: vec!["qdot".into(), "udot".into(), "mass_property_rates".into()],
             });
         }
+        // after every kernel, so that no node of theirs moves
+        let summary = self.declaration_summary();
+        let mechanics = Some(summary.baked(&mut self.ctx, &bake));
         Ok(Model {
             name: info.name.into(),
             title: info.title.into(),
@@ -419,6 +422,107 @@ impl System {
             groups,
             kernels,
             composites,
+            mechanics,
         })
+    }
+}
+
+impl System {
+    /// The frames, points, bodies and partial velocities of the declaration
+    /// (parameters not yet baked), for the equations report.
+    fn declaration_summary(&mut self) -> Mechanics {
+        use super::Rate;
+        let frames = (0..self.frames.len())
+            .map(|i| {
+                let f = &self.frames[i];
+                let about = match (f.parent, f.rate) {
+                    (None, _) => "the inertial frame".to_string(),
+                    (Some(p), Rate::Angle(axis, angle)) => format!(
+                        "from `{}`, a simple rotation about {:?} by ${}$",
+                        self.frames[p.0].name,
+                        axis,
+                        crate::latex::Latex::new(&self.ctx, &[]).expr(angle)
+                    ),
+                    (Some(p), Rate::Given(_)) => format!(
+                        "from `{}`, direction cosines and angular velocity as declared",
+                        self.frames[p.0].name
+                    ),
+                };
+                Described {
+                    name: f.name.clone(),
+                    about,
+                }
+            })
+            .collect();
+        let points = self
+            .points
+            .iter()
+            .enumerate()
+            .map(|(i, p)| Described {
+                name: p.name.clone(),
+                about: if i == 0 {
+                    "the inertial origin".to_string()
+                } else if p.velocity.is_some() {
+                    format!("velocity declared (from `{}`)", self.points[p.anchor.0].name)
+                } else {
+                    format!("offset from `{}`", self.points[p.anchor.0].name)
+                },
+            })
+            .collect();
+        let speeds = self.u.clone();
+        let mut partials = Vec::new();
+        let mut bodies = Vec::new();
+        for bi in 0..self.bodies.len() {
+            let (name, mass, centre, frame, rotational) = {
+                let b = &self.bodies[bi];
+                let rotational = b.inertia.m.iter().flatten().any(|&x| !self.ctx.is_zero(x));
+                (b.name.clone(), b.mass, b.centre, b.frame, rotational)
+            };
+            bodies.push(BodySummary {
+                name: name.clone(),
+                mass,
+                centre: self.point_name(centre).to_string(),
+                frame: self.frame_name(frame).to_string(),
+            });
+            let mut rows = vec![(format!("$\\mathbf v$ of `{}`", self.point_name(centre)), self.velocity(centre))];
+            if rotational {
+                rows.push((format!("$\\boldsymbol\\omega$ of `{}`", self.frame_name(frame)), self.angular_velocity(frame)));
+            }
+            for (label, v) in rows {
+                let basis = self.common_basis(&v);
+                let vc = self.express(&v, basis);
+                let columns = speeds
+                    .iter()
+                    .map(|&u| vc.map(|x| self.ctx.diff(x, u)))
+                    .collect();
+                partials.push(PartialRow {
+                    label,
+                    basis: self.frame_name(basis).to_string(),
+                    columns,
+                });
+            }
+        }
+        Mechanics {
+            frames,
+            points,
+            bodies,
+            speeds,
+            partials,
+        }
+    }
+}
+
+impl Mechanics {
+    /// The same with the baked parameters substituted.
+    fn baked(mut self, c: &mut Context, bake: &HashMap<Symbol, Expr>) -> Mechanics {
+        for b in &mut self.bodies {
+            b.mass = c.subst(b.mass, bake);
+        }
+        for r in &mut self.partials {
+            for col in &mut r.columns {
+                *col = col.map(|x| c.subst(x, bake));
+            }
+        }
+        self
     }
 }

@@ -1,0 +1,249 @@
+//! kanegen's SymPy modules (`generated/sympy/<model>.py`) against the Rust
+//! kernels: every kernel the module carries, of every registered model, at
+//! random points, through Python and SymPy, to 1e-12 relative (to the
+//! kernel's largest value, at least 1; NaN fails).
+//!
+//! The module is evaluated through `equations(values)` with 30-digit
+//! `sympy.Float` values: the module's own construction, in SymPy's
+//! arithmetic. For every model but the helicopter (whose symbolic form
+//! SymPy takes more than ten minutes to build: its automatic expansion of
+//! the rotor's polynomials), the symbolic matrices `equations()` are built
+//! too, checked to contain only the manifest's symbols, and evaluated at the
+//! first point through `sympy.lambdify` (mpmath, 30 digits).
+//!
+//! Expected values: the compiled kernels through the generated registry for
+//! `mass_matrix`, `forcing`, `qdot`, `udot` (and `rhs`); the lowered program
+//! (`Program::eval`, which `interpreter.rs` checks against the compiled
+//! code) for the others.
+//!
+//! Needs Python with `sympy` and `mpmath`: `$KANEGEN_PYTHON`, else the peers'
+//! venv `benches/peers/.venv` (`benches/peers/setup.sh`). Without one the
+//! test says so and passes, unless `KANEGEN_REQUIRE_CASADI` is set (as in
+//! `.ci/run`, which installs the venv).
+
+use kanegen::emit::emit_kernel;
+use kanegen_kernels::registry::{self, Arguments, Evaluation};
+use kanegen_models::{workspace_root, REGISTRY};
+use kanegen_tests::reference::TestRng;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::process::Command;
+
+const POINTS: usize = 6;
+const TOLERANCE: f64 = 1e-12;
+/// Models whose symbolic build is too slow for a test (see the module doc).
+const NUMERIC_ONLY: [&str; 1] = ["helicopter"];
+
+fn python() -> Option<PathBuf> {
+    let candidates: Vec<PathBuf> = match std::env::var_os("KANEGEN_PYTHON") {
+        Some(p) => vec![PathBuf::from(p)],
+        None => vec![workspace_root().join("benches/peers/.venv/bin/python")],
+    };
+    candidates.into_iter().find(|p| {
+        Command::new(p)
+            .args(["-c", "import sympy, mpmath"])
+            .output()
+            .map(|o| o.status.success())
+            .unwrap_or(false)
+    })
+}
+
+/// Values of one argument group for one point (as tests/casadi.rs draws them).
+fn draw(rng: &mut TestRng, arg: &str, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|_| match arg {
+            "params" => 10f64.powf(rng.uniform(-1.0, 1.0)),
+            "specified" => rng.uniform(-0.5, 0.5),
+            "t" => rng.uniform(0.0, 10.0),
+            _ => rng.uniform(-1.0, 1.0),
+        })
+        .collect()
+}
+
+/// Worst relative difference of `got` against `want` (NaN if any is NaN or
+/// missing, or the lengths differ).
+fn relative(got: &serde_json::Value, want: &[f64]) -> f64 {
+    let Some(got) = got.as_array() else {
+        return f64::NAN;
+    };
+    if got.len() != want.len() {
+        return f64::NAN;
+    }
+    let scale = want.iter().fold(1.0f64, |a, x| if x.abs() > a { x.abs() } else { a });
+    let mut worst = 0.0f64;
+    for (g, w) in got.iter().zip(want) {
+        let g = g.as_f64().unwrap_or(f64::NAN);
+        let err = (g - w).abs() / scale;
+        // NaN-propagating maximum
+        if !(err <= worst) {
+            worst = err;
+        }
+    }
+    worst
+}
+
+#[test]
+fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
+    let Some(py) = python() else {
+        if std::env::var_os("KANEGEN_REQUIRE_CASADI").is_some() {
+            panic!("KANEGEN_REQUIRE_CASADI is set but no Python with sympy was found (run benches/peers/setup.sh)");
+        }
+        println!("skipped: no Python with sympy (run benches/peers/setup.sh, or set KANEGEN_PYTHON)");
+        return;
+    };
+    let mut rng = TestRng::new(0x5_1a_b1e5);
+    let mut request = BTreeMap::new();
+    // model → per point: kernel → expected values
+    let mut expected: BTreeMap<String, Vec<BTreeMap<String, Vec<f64>>>> = BTreeMap::new();
+    for entry in REGISTRY {
+        let model = (entry.build)().expect("derives");
+        let programs: Vec<_> = model
+            .kernels
+            .iter()
+            .filter(|k| kanegen::sympy::included(k))
+            .map(|k| (k, emit_kernel(&model.ctx, k).expect("emits").program))
+            .collect();
+        let compiled = registry::find(entry.name).and_then(|c| c.evaluate.map(|e| (c, e)));
+        let mut points = Vec::new();
+        let mut wants = Vec::new();
+        let mut tries = 0;
+        while points.len() < POINTS {
+            tries += 1;
+            assert!(tries < 5000, "{}: no valid points", entry.name);
+            let mut values: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+            for (k, _) in &programs {
+                for a in &k.args {
+                    let n = if a.scalar { 1 } else { a.symbols.len() };
+                    if !values.contains_key(&a.name) {
+                        let v = draw(&mut rng, &a.name, n);
+                        values.insert(a.name.clone(), v);
+                    }
+                }
+            }
+            let mut want: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+            let mut ok = true;
+            for (k, p) in &programs {
+                let flat: Vec<f64> = k.args.iter().flat_map(|a| values[&a.name].clone()).collect();
+                match p.eval(&flat) {
+                    Ok(v) => {
+                        want.insert(k.name.clone(), v);
+                    }
+                    Err(_) => ok = false, // a non-positive pivot: draw again
+                }
+            }
+            if !ok {
+                continue;
+            }
+            if let Some((c, evaluate)) = compiled {
+                let v = |n: &str| values.get(n).cloned().unwrap_or_default();
+                let (q, u, params, specified, inputs) =
+                    (v("q"), v("u"), v("params"), v("specified"), v("inputs"));
+                let t = v("t").first().copied().unwrap_or(0.0);
+                let n = c.n_u;
+                let (mut m, mut f, mut qd, mut ud) =
+                    (vec![0.0; n * n], vec![0.0; n], vec![0.0; c.n_q], vec![0.0; n]);
+                let args = Arguments {
+                    t,
+                    q: &q,
+                    u: &u,
+                    params: &params,
+                    specified: &specified,
+                    inputs: &inputs,
+                };
+                let mut out = Evaluation {
+                    mass_matrix: &mut m,
+                    forcing: &mut f,
+                    qdot: &mut qd,
+                    udot: &mut ud,
+                };
+                evaluate(&args, &mut out).expect("the interpreter's pivots were positive");
+                want.insert("mass_matrix".into(), m);
+                want.insert("forcing".into(), f);
+                want.insert("qdot".into(), qd);
+                want.insert("udot".into(), ud);
+            }
+            for comp in &model.composites {
+                let parts: Option<Vec<Vec<f64>>> =
+                    comp.parts.iter().map(|p| want.get(p).cloned()).collect();
+                if let Some(parts) = parts {
+                    want.insert(comp.name.clone(), parts.concat());
+                }
+            }
+            points.push(values);
+            wants.push(want);
+        }
+        request.insert(
+            entry.name.to_string(),
+            serde_json::json!({
+                "points": points,
+                "symbolic": !NUMERIC_ONLY.contains(&entry.name),
+            }),
+        );
+        expected.insert(entry.name.to_string(), wants);
+    }
+
+    let dir = std::env::temp_dir().join(format!("kanegen-sympy-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let req_path = dir.join("request.json");
+    std::fs::write(
+        &req_path,
+        serde_json::to_string(&serde_json::json!({ "models": request })).expect("json"),
+    )
+    .expect("write request");
+    let root = workspace_root();
+    let output = Command::new(&py)
+        .arg(root.join("tests/python/sympy_eval.py"))
+        .arg(&root)
+        .arg(&req_path)
+        .env("PYTHONDONTWRITEBYTECODE", "1")
+        .output()
+        .expect("runs python");
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        output.status.success(),
+        "sympy_eval.py failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let result: serde_json::Value = serde_json::from_slice(&output.stdout).expect("json result");
+
+    let mut compared = 0;
+    for (model, wants) in &expected {
+        let mut worst = 0.0f64;
+        let mut kernels = 0;
+        for (i, want) in wants.iter().enumerate() {
+            for (kernel, w) in want {
+                let got = &result[model]["points"][i][kernel];
+                let err = relative(got, w);
+                assert!(
+                    err <= TOLERANCE,
+                    "{model}.{kernel} at point {i}: SymPy {got} vs Rust {w:?} (relative {err:e})"
+                );
+                if !(err <= worst) {
+                    worst = err;
+                }
+                kernels += 1;
+            }
+        }
+        let mut symbolic = String::from("numeric construction only");
+        if let Some(s) = result[model]["symbolic"].as_object() {
+            let mut worst_s = 0.0f64;
+            for (kernel, w) in &wants[0] {
+                let err = relative(&s[kernel], w);
+                assert!(
+                    err <= TOLERANCE,
+                    "{model}.{kernel}: lambdified SymPy {} vs Rust {w:?} (relative {err:e})",
+                    s[kernel]
+                );
+                if !(err <= worst_s) {
+                    worst_s = err;
+                }
+            }
+            symbolic = format!("symbolic matrices lambdified: worst {worst_s:.2e}");
+        }
+        println!(
+            "{model}: SymPy vs Rust, {kernels} kernel evaluations, worst relative difference {worst:.2e}; {symbolic}"
+        );
+        compared += kernels;
+    }
+    assert!(compared > 0);
+}
