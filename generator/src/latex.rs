@@ -113,7 +113,8 @@ pub fn symbol(name: &str, overrides: &[(&str, &str)]) -> String {
         }
     }
     let greek = |w: &str| GREEK.iter().any(|(n, _)| *n == w);
-    let plain_word = base.chars().count() > 1 && !greek(base) && !base.chars().any(|c| c.is_ascii_digit());
+    let plain_word =
+        base.chars().count() > 1 && !greek(base) && !base.chars().any(|c| c.is_ascii_digit());
     if plain_word && subs.iter().any(|w| w.chars().count() > 1 && !greek(w)) {
         // a phrase: angle_of_attack
         return format!(r"\mathrm{{{}}}", name.replace('_', r"\_"));
@@ -161,14 +162,17 @@ fn float(x: f64) -> String {
     // 1.5e-5 → 1.5 \cdot 10^{-5}; 7.64842e-1 → 0.764842
     match s.split_once('e') {
         Some((m, e)) => {
-            let m = if m.contains('.') { m.trim_end_matches('0').trim_end_matches('.') } else { m };
+            let m = if m.contains('.') {
+                m.trim_end_matches('0').trim_end_matches('.')
+            } else {
+                m
+            };
             match e.parse::<i32>() {
                 Ok(k) if (-3..=5).contains(&k) => {
                     let v: f64 = format!("{m}e{k}").parse().unwrap_or(x);
                     let t = format!("{v:?}");
                     t.strip_suffix(".0").unwrap_or(&t).to_string()
                 }
-                Ok(0) => m.to_string(),
                 _ => format!(r"{m} \cdot 10^{{{e}}}"),
             }
         }
@@ -251,10 +255,8 @@ impl<'a> Latex<'a> {
     pub fn terms(&self, e: Expr) -> Vec<(bool, String)> {
         match self.ctx.node(e) {
             Node::Add(c, ts) => {
-                let mut out: Vec<(bool, String)> = ts
-                    .iter()
-                    .map(|&(t, k)| self.scaled(t, k))
-                    .collect();
+                let mut out: Vec<(bool, String)> =
+                    ts.iter().map(|&(t, k)| self.scaled(t, k)).collect();
                 if !c.is_zero() {
                     out.push((c.is_negative(), number(*c)));
                 }
@@ -274,7 +276,11 @@ impl<'a> Latex<'a> {
             body
         } else {
             let (b, p) = self.wrapped(t);
-            let b = if p == 0 { format!(r"\left({b}\right)") } else { b };
+            let b = if p == 0 {
+                format!(r"\left({b}\right)")
+            } else {
+                b
+            };
             match k {
                 Number::Rat(p, q) if q != 1 => {
                     // a fraction over the whole product reads better: 1/2 m l²

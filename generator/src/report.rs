@@ -54,11 +54,7 @@ const SECTIONS: [(&str, &str, &str); 6] = [
         "The constraint-force magnitudes from the auxiliary speeds' equations, at the \
          accelerations u̇ of M u̇ = f.",
     ),
-    (
-        "outputs",
-        "Outputs",
-        "The declared outputs.",
-    ),
+    ("outputs", "Outputs", "The declared outputs."),
     (
         "mass_property_rates",
         "Mass-property rates",
@@ -307,10 +303,13 @@ fn mechanics(out: &mut String, model: &Model, p: &Latex<'_>) {
     }
 }
 
+/// q, u, W = ∂q̇/∂u and w = q̇(u = 0).
+type Kinematics = (Vec<Symbol>, Vec<Symbol>, Vec<Vec<Expr>>, Vec<Expr>);
+
 /// The report's Markdown.
 pub fn markdown(model: &mut Model) -> String {
     // W = ∂q̇/∂u and w = q̇(u = 0), made in the model's context
-    let mut kinematics: Option<(Vec<Symbol>, Vec<Symbol>, Vec<Vec<Expr>>, Vec<Expr>)> = None;
+    let mut kinematics: Option<Kinematics> = None;
     if let Some(k) = kernel(model, "qdot") {
         let (q, u, qd) = (arg_symbols(k, "q"), arg_symbols(k, "u"), k.outputs.clone());
         let c = &mut model.ctx;
@@ -405,7 +404,8 @@ pub fn markdown(model: &mut Model) -> String {
             let u: Vec<String> = speeds.iter().map(|&s| p.symbol_of(s)).collect();
             let _ = writeln!(out, "$u = ({})$.\n", u.join(",\\ "));
         }
-        let symmetric = (0..n).all(|i| (0..n).all(|j| m.outputs[i * n + j] == m.outputs[j * n + i]));
+        let symmetric =
+            (0..n).all(|i| (0..n).all(|j| m.outputs[i * n + j] == m.outputs[j * n + i]));
         out.push_str("### Mass matrix\n\n");
         out.push_str(if symmetric {
             "Entries on and above the diagonal (M is symmetric); entries not listed are zero.\n\n"
@@ -428,7 +428,9 @@ pub fn markdown(model: &mut Model) -> String {
     }
 
     for (name, title, note) in SECTIONS {
-        let Some(k) = kernel(model, name) else { continue };
+        let Some(k) = kernel(model, name) else {
+            continue;
+        };
         let _ = writeln!(out, "## {title}\n\n{note}\n");
         let (rows, cols) = match k.shape {
             Shape::Matrix(r, c) => (r, c),
@@ -448,7 +450,12 @@ pub fn markdown(model: &mut Model) -> String {
                 } else if cols == 1 {
                     format!(r"\mathrm{{{}}}_{{{}}}", name.replace('_', r"\_"), i + 1)
                 } else {
-                    format!(r"\mathrm{{{}}}_{{{},{}}}", name.replace('_', r"\_"), i + 1, j + 1)
+                    format!(
+                        r"\mathrm{{{}}}_{{{},{}}}",
+                        name.replace('_', r"\_"),
+                        i + 1,
+                        j + 1
+                    )
                 };
                 display(&mut out, &lhs, &p.terms(e));
             }

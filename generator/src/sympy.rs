@@ -41,10 +41,10 @@ const MAX_INLINE_DEPTH: u32 = 12;
 
 /// Python keywords and the names the module's function uses itself.
 const RESERVED: [&str; 40] = [
-    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class",
-    "continue", "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if",
-    "import", "in", "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try",
-    "while", "with", "yield", "sp", "values", "s", "out", "print",
+    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class", "continue",
+    "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if", "import",
+    "in", "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try", "while",
+    "with", "yield", "sp", "values", "s", "out", "print",
 ];
 
 /// The kernels the module carries (all but the Jacobians).
@@ -114,7 +114,11 @@ fn identifier(name: &str, k: usize, taken: &mut Vec<String>) -> String {
         && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
         && !RESERVED.contains(&name)
         && !taken.iter().any(|t| t == name);
-    let id = if ok { name.to_string() } else { format!("_s{k}") };
+    let id = if ok {
+        name.to_string()
+    } else {
+        format!("_s{k}")
+    };
     taken.push(id.clone());
     id
 }
@@ -264,7 +268,10 @@ pub fn module(model: &Model, header: &str) -> GeneratedFile {
     let _ = writeln!(s, "# argument group: manifest names, in order");
     let _ = writeln!(s, "ARGUMENTS = {{");
     for (g, _, syms) in &groups {
-        let names: Vec<String> = syms.iter().map(|&x| py_str(model.ctx.symbol_name(x))).collect();
+        let names: Vec<String> = syms
+            .iter()
+            .map(|&x| py_str(model.ctx.symbol_name(x)))
+            .collect();
         let _ = writeln!(s, "    {}: [{}],", py_str(g), names.join(", "));
     }
     let _ = writeln!(s, "}}");
@@ -273,7 +280,12 @@ pub fn module(model: &Model, header: &str) -> GeneratedFile {
     for k in &kernels {
         let args: Vec<String> = k.args.iter().map(|a| py_str(&a.name)).collect();
         let (r, c) = shape(k.shape);
-        let _ = writeln!(s, "    {}: ([{}], ({r}, {c})),", py_str(&k.name), args.join(", "));
+        let _ = writeln!(
+            s,
+            "    {}: ([{}], ({r}, {c})),",
+            py_str(&k.name),
+            args.join(", ")
+        );
     }
     for comp in &model.composites {
         let parts: Vec<&&KernelSpec> = comp
@@ -286,7 +298,12 @@ pub fn module(model: &Model, header: &str) -> GeneratedFile {
         }
         let args: Vec<String> = parts[0].args.iter().map(|a| py_str(&a.name)).collect();
         let n: usize = parts.iter().map(|p| p.shape.len()).sum();
-        let _ = writeln!(s, "    {}: ([{}], ({n}, 1)),", py_str(&comp.name), args.join(", "));
+        let _ = writeln!(
+            s,
+            "    {}: ([{}], ({n}, 1)),",
+            py_str(&comp.name),
+            args.join(", ")
+        );
     }
     let _ = writeln!(s, "}}\n");
     s.push_str(
@@ -320,7 +337,10 @@ pub fn module(model: &Model, header: &str) -> GeneratedFile {
             .collect();
         let _ = writeln!(s, "    [{}] = s[{}]", ids.join(", "), py_str(g));
     }
-    let roots: Vec<Expr> = kernels.iter().flat_map(|k| k.outputs.iter().copied()).collect();
+    let roots: Vec<Expr> = kernels
+        .iter()
+        .flat_map(|k| k.outputs.iter().copied())
+        .collect();
     let (body, texts) = build(&model.ctx, &roots, &names);
     s.push_str(&body);
     let _ = writeln!(s, "    out = {{}}");
@@ -337,10 +357,18 @@ pub fn module(model: &Model, header: &str) -> GeneratedFile {
         );
     }
     for comp in &model.composites {
-        if !comp.parts.iter().all(|p| kernels.iter().any(|k| &k.name == p)) {
+        if !comp
+            .parts
+            .iter()
+            .all(|p| kernels.iter().any(|k| &k.name == p))
+        {
             continue;
         }
-        let parts: Vec<String> = comp.parts.iter().map(|p| format!("out[{}]", py_str(p))).collect();
+        let parts: Vec<String> = comp
+            .parts
+            .iter()
+            .map(|p| format!("out[{}]", py_str(p)))
+            .collect();
         let _ = writeln!(
             s,
             "    out[{}] = sp.Matrix.vstack({})",

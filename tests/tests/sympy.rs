@@ -69,7 +69,9 @@ fn relative(got: &serde_json::Value, want: &[f64]) -> f64 {
     if got.len() != want.len() {
         return f64::NAN;
     }
-    let scale = want.iter().fold(1.0f64, |a, x| if x.abs() > a { x.abs() } else { a });
+    let scale = want
+        .iter()
+        .fold(1.0f64, |a, x| if x.abs() > a { x.abs() } else { a });
     let mut worst = 0.0f64;
     for (g, w) in got.iter().zip(want) {
         let g = g.as_f64().unwrap_or(f64::NAN);
@@ -88,7 +90,9 @@ fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
         if std::env::var_os("KANEGEN_REQUIRE_CASADI").is_some() {
             panic!("KANEGEN_REQUIRE_CASADI is set but no Python with sympy was found (run benches/peers/setup.sh)");
         }
-        println!("skipped: no Python with sympy (run benches/peers/setup.sh, or set KANEGEN_PYTHON)");
+        println!(
+            "skipped: no Python with sympy (run benches/peers/setup.sh, or set KANEGEN_PYTHON)"
+        );
         return;
     };
     let mut rng = TestRng::new(0x5_1a_b1e5);
@@ -123,7 +127,11 @@ fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
             let mut want: BTreeMap<String, Vec<f64>> = BTreeMap::new();
             let mut ok = true;
             for (k, p) in &programs {
-                let flat: Vec<f64> = k.args.iter().flat_map(|a| values[&a.name].clone()).collect();
+                let flat: Vec<f64> = k
+                    .args
+                    .iter()
+                    .flat_map(|a| values[&a.name].clone())
+                    .collect();
                 match p.eval(&flat) {
                     Ok(v) => {
                         want.insert(k.name.clone(), v);
@@ -140,8 +148,12 @@ fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
                     (v("q"), v("u"), v("params"), v("specified"), v("inputs"));
                 let t = v("t").first().copied().unwrap_or(0.0);
                 let n = c.n_u;
-                let (mut m, mut f, mut qd, mut ud) =
-                    (vec![0.0; n * n], vec![0.0; n], vec![0.0; c.n_q], vec![0.0; n]);
+                let (mut m, mut f, mut qd, mut ud) = (
+                    vec![0.0; n * n],
+                    vec![0.0; n],
+                    vec![0.0; c.n_q],
+                    vec![0.0; n],
+                );
                 let args = Arguments {
                     t,
                     q: &q,

@@ -19,7 +19,9 @@
 use super::{Ldlt, System};
 use crate::emit::{ArgSpec, CompositeSpec, KernelSpec, Shape};
 use crate::expr::{Context, Expr, Symbol};
-use crate::model::{fingerprint, BodySummary, Described, Group, Mechanics, Model, PartialRow, Signal};
+use crate::model::{
+    fingerprint, BodySummary, Described, Group, Mechanics, Model, PartialRow, Signal,
+};
 use std::collections::HashMap;
 
 /// How one symbol enters a Kane model's kernels.
@@ -463,7 +465,10 @@ impl System {
                 about: if i == 0 {
                     "the inertial origin".to_string()
                 } else if p.velocity.is_some() {
-                    format!("velocity declared (from `{}`)", self.points[p.anchor.0].name)
+                    format!(
+                        "velocity declared (from `{}`)",
+                        self.points[p.anchor.0].name
+                    )
                 } else {
                     format!("offset from `{}`", self.points[p.anchor.0].name)
                 },
@@ -484,9 +489,15 @@ impl System {
                 centre: self.point_name(centre).to_string(),
                 frame: self.frame_name(frame).to_string(),
             });
-            let mut rows = vec![(format!("$\\mathbf v$ of `{}`", self.point_name(centre)), self.velocity(centre))];
+            let mut rows = vec![(
+                format!("$\\mathbf v$ of `{}`", self.point_name(centre)),
+                self.velocity(centre),
+            )];
             if rotational {
-                rows.push((format!("$\\boldsymbol\\omega$ of `{}`", self.frame_name(frame)), self.angular_velocity(frame)));
+                rows.push((
+                    format!("$\\boldsymbol\\omega$ of `{}`", self.frame_name(frame)),
+                    self.angular_velocity(frame),
+                ));
             }
             for (label, v) in rows {
                 let basis = self.common_basis(&v);

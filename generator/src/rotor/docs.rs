@@ -2,7 +2,9 @@
 //! LaTeX, straight from the symbolic results (written by `kanegen
 //! generate`, checked by `generate --check` and the freshness test).
 //!
-//! Expressions are printed as nested polynomials: grouped first by the
+//! The printing pieces (symbol names, numbers, signed terms, non-polynomial
+//! leaves) are [`crate::latex`]'s, the printer of the equations reports;
+//! this document lays expressions out as nested polynomials: grouped first by the
 //! quantities of interest (states, controls, hub motion), then by powers of
 //! μ and the other rotor parameters, with a polynomial in ε (rational
 //! coefficients) innermost.
@@ -57,7 +59,7 @@ fn latex_name(name: &str) -> String {
             }
         }
     }
-    name.replace('_', r"\_")
+    crate::latex::symbol(name, &[])
 }
 
 /// The printing order of symbols in monomials.
@@ -96,13 +98,7 @@ struct Printer<'a> {
     atoms: HashMap<Expr, String>,
 }
 
-fn frac(n: Number) -> String {
-    match n {
-        Number::Rat(p, 1) => p.abs().to_string(),
-        Number::Rat(p, q) => format!(r"\tfrac{{{}}}{{{}}}", p.abs(), q),
-        Number::Float(x) => format!("{}", x.abs()),
-    }
-}
+use crate::latex::{join, number as frac};
 
 impl Printer<'_> {
     fn atom(&self, e: Expr) -> String {
@@ -111,7 +107,7 @@ impl Printer<'_> {
         }
         match self.c.node(e) {
             Node::Sym(s) => latex_name(self.c.symbol_name(*s)),
-            _ => self.c.display(e),
+            _ => crate::latex::Latex::new(self.c, &[]).expr(e),
         }
     }
 
@@ -161,7 +157,7 @@ impl Printer<'_> {
         };
         let rest: &[Vec<Expr>] = if levels.is_empty() { &[] } else { &levels[1..] };
         let Ok(p) = self.c.to_poly(e, &vars) else {
-            return vec![(false, self.c.display(e))];
+            return vec![(false, crate::latex::Latex::new(self.c, &[]).expr(e))];
         };
         let mut keys: Vec<&Vec<u32>> = p.terms.keys().collect();
         keys.sort_by(|a, b| {
@@ -209,20 +205,6 @@ impl Printer<'_> {
             join(&t)
         }
     }
-}
-
-fn join(terms: &[(bool, String)]) -> String {
-    let mut s = String::new();
-    for (i, (neg, body)) in terms.iter().enumerate() {
-        match (i, neg) {
-            (0, true) => s.push('-'),
-            (0, false) => {}
-            (_, true) => s.push_str(" - "),
-            (_, false) => s.push_str(" + "),
-        }
-        s.push_str(body);
-    }
-    s
 }
 
 /// The Markdown document.
