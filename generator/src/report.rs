@@ -338,6 +338,24 @@ pub fn markdown(model: &mut Model) -> String {
             roots.extend(&k.outputs);
         }
     }
+    // a model without M and f (euler_body: only its right-hand side): its
+    // kernels printed as they are
+    let direct: Vec<&KernelSpec> = if m.is_none() && f.is_none() {
+        model
+            .kernels
+            .iter()
+            .filter(|k| {
+                k.name != "qdot"
+                    && !k.name.starts_with("jacobian_")
+                    && !SECTIONS.iter().any(|(s, _, _)| *s == k.name)
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    for k in &direct {
+        roots.extend(&k.outputs);
+    }
     let mut p = Latex::new(&model.ctx, &[]);
     let named = name_subexpressions(model, &mut p, &roots);
 
@@ -427,6 +445,18 @@ pub fn markdown(model: &mut Model) -> String {
         }
     }
 
+    for k in &direct {
+        let _ = writeln!(
+            out,
+            "## `{}`\n\n{}\n",
+            k.name,
+            k.doc.lines().next().unwrap_or("")
+        );
+        for (i, &e) in k.outputs.iter().enumerate() {
+            let lhs = format!(r"\mathrm{{{}}}_{{{}}}", k.name.replace('_', r"\_"), i + 1);
+            display(&mut out, &lhs, &p.terms(e));
+        }
+    }
     for (name, title, note) in SECTIONS {
         let Some(k) = kernel(model, name) else {
             continue;
@@ -478,6 +508,7 @@ pub fn markdown(model: &mut Model) -> String {
         .filter(|n| {
             !["mass_matrix", "forcing", "qdot"].contains(n)
                 && !SECTIONS.iter().any(|(s, _, _)| s == n)
+                && !direct.iter().any(|k| k.name == *n)
         })
         .chain(model.composites.iter().map(|c| c.name.as_str()))
         .collect();
