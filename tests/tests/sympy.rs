@@ -60,6 +60,17 @@ fn draw(rng: &mut TestRng, arg: &str, n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// The larger of two, NaN if either is (`f64::max` would drop a NaN).
+fn nan_max(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else if b > a {
+        b
+    } else {
+        a
+    }
+}
+
 /// Worst relative difference of `got` against `want` (NaN if any is NaN or
 /// missing, or the lengths differ).
 fn relative(got: &serde_json::Value, want: &[f64]) -> f64 {
@@ -76,10 +87,7 @@ fn relative(got: &serde_json::Value, want: &[f64]) -> f64 {
     for (g, w) in got.iter().zip(want) {
         let g = g.as_f64().unwrap_or(f64::NAN);
         let err = (g - w).abs() / scale;
-        // NaN-propagating maximum
-        if !(err <= worst) {
-            worst = err;
-        }
+        worst = nan_max(worst, err);
     }
     worst
 }
@@ -95,7 +103,7 @@ fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
         );
         return;
     };
-    let mut rng = TestRng::new(0x5_1a_b1e5);
+    let mut rng = TestRng::new(0x051a_b1e5);
     let mut request = BTreeMap::new();
     // model → per point: kernel → expected values
     let mut expected: BTreeMap<String, Vec<BTreeMap<String, Vec<f64>>>> = BTreeMap::new();
@@ -230,9 +238,7 @@ fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
                     err <= TOLERANCE,
                     "{model}.{kernel} at point {i}: SymPy {got} vs Rust {w:?} (relative {err:e})"
                 );
-                if !(err <= worst) {
-                    worst = err;
-                }
+                worst = nan_max(worst, err);
                 kernels += 1;
             }
         }
@@ -246,9 +252,7 @@ fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
                     "{model}.{kernel}: lambdified SymPy {} vs Rust {w:?} (relative {err:e})",
                     s[kernel]
                 );
-                if !(err <= worst_s) {
-                    worst_s = err;
-                }
+                worst_s = nan_max(worst_s, err);
             }
             symbolic = format!("symbolic matrices lambdified: worst {worst_s:.2e}");
         }
