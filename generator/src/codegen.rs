@@ -23,9 +23,7 @@ use crate::lowered::LoweredModel;
 use crate::model::Model;
 use std::time::{Duration, Instant};
 
-/// Re-exported for the modules that build files outside the backends
-/// (`rotor::docs`); the type lives in [`crate::files`].
-pub use crate::files::GeneratedFile;
+use crate::files::GeneratedFile;
 
 /// Builds a model (its derivation).
 pub type BuildFn = fn() -> Result<Model, crate::Error>;
@@ -59,7 +57,9 @@ pub struct ModelReport {
 }
 
 /// Every file one lowered model gives, in a fixed order: Rust module (first),
-/// manifest, CasADi module, C entry points, C header.
+/// manifest, CasADi module, C entry points, C header, SymPy module, nalgebra
+/// views. (The equations report, which adds to the model's context, comes
+/// after: [`report_file`].)
 pub fn model_files(layout: &Layout, lowered: &LoweredModel<'_>) -> Vec<GeneratedFile> {
     vec![
         crate::rust::model_module(layout, lowered, crate::registry::entry(lowered)),
@@ -67,7 +67,15 @@ pub fn model_files(layout: &Layout, lowered: &LoweredModel<'_>) -> Vec<Generated
         crate::casadi::module(layout, lowered),
         crate::c_abi::model_rs(layout, lowered),
         crate::c_abi::model_h(layout, lowered),
+        crate::sympy::module(layout, lowered.model),
+        crate::nalgebra_views::model_rs(layout, lowered.model),
     ]
+}
+
+/// A model's equations report, once its kernels are lowered (the report
+/// derives W = ∂q̇/∂u in the model's context).
+pub fn report_file(layout: &Layout, model: &mut Model) -> GeneratedFile {
+    crate::report::file(layout, model)
 }
 
 /// The crate-level files, from the models' `(name, title)` in order: crate
@@ -80,6 +88,7 @@ pub fn crate_files(layout: &Layout, models: &[(String, String)]) -> Vec<Generate
         crate::registry::file(layout, &names),
         crate::rust::real_rs(layout),
         crate::c_abi::root_rs(layout, &names),
+        crate::nalgebra_views::root_rs(layout, &names),
         crate::c_abi::umbrella_h(layout, &names),
         crate::c_abi::common_h(layout),
     ]
@@ -124,17 +133,19 @@ pub fn generate_all(
     for (i, entry) in selected.iter().enumerate() {
         progress(i, entry.name);
         let t0 = Instant::now();
-        let model = (entry.build)()?;
+        let mut model = (entry.build)()?;
         let derive_time = t0.elapsed();
         let t1 = Instant::now();
         let lowered = LoweredModel::new(&model)?;
         files.extend(model_files(&layout, &lowered));
+        let (ops, kernel_ops) = (lowered.operations(), lowered.kernel_ops());
+        files.push(report_file(&layout, &mut model));
         let emit_time = t1.elapsed();
         reports.push(ModelReport {
             name: model.name.clone(),
             states: model.states,
-            ops: lowered.operations(),
-            kernel_ops: lowered.kernel_ops(),
+            ops,
+            kernel_ops,
             derive_time,
             emit_time,
         });
@@ -191,8 +202,11 @@ fn cargo_toml(layout: &Layout, models: &[Model]) -> GeneratedFile {
          description = \"Generated no_std flight-dynamics kernels of {models} (kanegen {version})\"\n\
          publish = false\n\n\
          [dependencies]\n\
-         num-traits = {{ version = \"0.2\", default-features = false, features = [\"libm\"] }}\n\n\
+         num-traits = {{ version = \"0.2\", default-features = false, features = [\"libm\"] }}\n\
+         nalgebra = {{ version = \"0.35\", default-features = false, optional = true }}\n\n\
          [features]\n\
+         # nalgebra views of every kernel (module `nalgebra`), still no_std.\n\
+         nalgebra = [\"dep:nalgebra\"]\n\
          # `extern \"C\"` entry points of every kernel (module `c_abi`, header\n\
          # `include/kanegen.h`); the only `unsafe` code of the crate.\n\
          c-abi = []\n",
@@ -215,7 +229,7 @@ fn cargo_toml(layout: &Layout, models: &[Model]) -> GeneratedFile {
 /// Write it with [`crate::files::write`], check it with
 /// [`crate::files::check`]. Models loaded from anywhere (registered or
 /// declared in files) go through the same call.
-pub fn standalone_crate(models: &[Model], crate_name: &str) -> Result<FileSet, crate::Error> {
+pub fn standalone_crate(models: &mut [Model], crate_name: &str) -> Result<FileSet, crate::Error> {
     if let Some(reason) = crate_name_error(crate_name) {
         return Err(crate::Error::CrateName {
             name: crate_name.to_string(),
@@ -231,9 +245,10 @@ pub fn standalone_crate(models: &[Model], crate_name: &str) -> Result<FileSet, c
     }
     let layout = Layout::standalone(crate_name);
     let mut files = vec![cargo_toml(&layout, models)];
-    for model in models {
+    for model in models.iter_mut() {
         let lowered = LoweredModel::new(model)?;
         files.extend(model_files(&layout, &lowered));
+        files.push(report_file(&layout, model));
     }
     let titles: Vec<(String, String)> = models
         .iter()

@@ -45,17 +45,22 @@ pub struct Layout {
     pub crate_name: String,
     /// How to link the C ABI, as the umbrella header says.
     pub link: String,
+    /// Directory of the equations reports (`docs/equations/` in this
+    /// repository, `equations/` in a crate of its own).
+    pub equations: String,
 }
 
 /// The directories of a kernels crate whose files are all generated,
 /// relative to [`Layout::root`].
-const DIRS: [&str; 6] = [
+const DIRS: [&str; 8] = [
     "src",
     "src/c_abi",
+    "src/nalgebra",
     "manifests",
     "include",
     "include/kanegen",
     "casadi",
+    "sympy",
 ];
 
 impl Layout {
@@ -67,6 +72,7 @@ impl Layout {
             from: "every model in `models/`".into(),
             crate_name: "kanegen-kernels".into(),
             link: "link the static library of the kanegen-c-abi crate".into(),
+            equations: "docs/equations/".into(),
         }
     }
 
@@ -78,6 +84,7 @@ impl Layout {
             from: format!("the models of crate `{crate_name}`"),
             crate_name: crate_name.into(),
             link: format!("build {crate_name} as a staticlib with this feature"),
+            equations: "equations/".into(),
         }
     }
 
@@ -88,7 +95,9 @@ impl Layout {
 
     /// The directories whose every file is generator output.
     pub fn dirs(&self) -> Vec<String> {
-        DIRS.iter().map(|d| self.path(d)).collect()
+        let mut dirs: Vec<String> = DIRS.iter().map(|d| self.path(d)).collect();
+        dirs.push(self.equations.trim_end_matches('/').to_string());
+        dirs
     }
 
     /// A model's Rust module.
@@ -116,15 +125,33 @@ impl Layout {
         self.path(&format!("include/kanegen/{model}.h"))
     }
 
+    /// A model's SymPy module.
+    pub fn sympy(&self, model: &str) -> String {
+        self.path(&format!("sympy/{model}.py"))
+    }
+
+    /// A model's nalgebra views (Rust, feature `nalgebra`).
+    pub fn nalgebra_rs(&self, model: &str) -> String {
+        self.path(&format!("src/nalgebra/{model}.rs"))
+    }
+
+    /// A model's equations report.
+    pub fn equations_md(&self, model: &str) -> String {
+        format!("{}{model}.md", self.equations)
+    }
+
     /// Every file one model produces, whatever the backends: the paths no
     /// run may treat as orphans while the model is registered.
-    pub fn model_paths(&self, model: &str) -> [String; 5] {
+    pub fn model_paths(&self, model: &str) -> [String; 8] {
         [
             self.module_rs(model),
             self.manifest(model),
             self.casadi(model),
             self.c_abi_rs(model),
             self.header_h(model),
+            self.sympy(model),
+            self.nalgebra_rs(model),
+            self.equations_md(model),
         ]
     }
 

@@ -17,7 +17,9 @@
 //! - the backends, siblings that each turn a lowered model into files:
 //!   [`rust`] (model modules, crate root, [`support`]'s `real.rs`),
 //!   [`manifest`], [`registry`], [`c_abi`] (entry points and headers),
-//!   [`casadi`];
+//!   [`casadi`], [`sympy`] (the SymPy module), [`nalgebra_views`] (the
+//!   kernels over nalgebra types), [`report`] (the equations report, printed
+//!   by [`latex`]);
 //! - [`codegen`]: the orchestration (models → lowered → every backend → the
 //!   file set), for this repository's kernels crate and for self-contained
 //!   crates;
@@ -33,19 +35,23 @@ pub mod emit;
 pub mod evaluate;
 pub mod expr;
 pub mod files;
+pub mod latex;
 pub mod lower;
 pub mod lowered;
 pub mod manifest;
 pub mod mechanics;
 pub mod model;
+pub mod nalgebra_views;
 pub mod number;
 pub mod poly;
 pub mod print;
 pub mod registry;
+pub mod report;
 pub mod rotor;
 pub mod rust;
 pub mod scenario;
 pub mod support;
+pub mod sympy;
 
 pub use expr::{Context, Expr, Func, Node, Symbol};
 pub use number::Number;

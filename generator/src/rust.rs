@@ -125,6 +125,10 @@ pub fn lib_rs(layout: &Layout, models: &[(String, String)]) -> GeneratedFile {
         #[cfg(feature = "c-abi")]
         #[rustfmt::skip]
         pub mod c_abi;
+        #[doc = " nalgebra views of the kernels (feature `nalgebra`)."]
+        #[cfg(feature = "nalgebra")]
+        #[rustfmt::skip]
+        pub mod nalgebra;
         pub use real::{KernelError, Real};
         #(#mods)*
     };

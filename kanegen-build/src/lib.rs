@@ -146,7 +146,7 @@ pub fn compile_to<P: AsRef<Path>>(files: &[P], out_dir: &Path) -> Result<PathBuf
     if !errors.is_empty() {
         return Err(Error::Declaration(errors));
     }
-    let text = render(&models)?;
+    let text = render(&mut models)?;
     let path = out_dir.join(OUTPUT);
     if std::fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
         std::fs::write(&path, text).map_err(|source| Error::Write {
@@ -161,7 +161,7 @@ pub fn compile_to<P: AsRef<Path>>(files: &[P], out_dir: &Path) -> Result<PathBuf
 /// of their self-contained crate (`real`, `registry`, one per model) as
 /// inline modules, paths from the crate root rewritten from the parent
 /// module, and `pub use real::{KernelError, Real};`.
-pub fn render(models: &[Model]) -> Result<String, Error> {
+pub fn render(models: &mut [Model]) -> Result<String, Error> {
     let set = kanegen::codegen::standalone_crate(models, "kanegen-kernels")?;
     let mut modules: Vec<String> = vec!["real".into(), "registry".into()];
     modules.extend(models.iter().map(|m| m.name.clone()));

@@ -44,7 +44,7 @@ fn code_tokens(text: &str) -> Vec<String> {
 #[test]
 fn the_file_holds_inline_modules_without_crate_paths() {
     let model = kanegen_lang::load_str("pendulum.kane", PENDULUM).unwrap();
-    let text = kanegen_build::render(&[model]).unwrap();
+    let text = kanegen_build::render(&mut [model]).unwrap();
     let file: syn::File = syn::parse_str(&text).unwrap();
     let mods: Vec<String> = file
         .items
@@ -67,7 +67,7 @@ fn the_file_holds_inline_modules_without_crate_paths() {
     assert!(tokens.windows(2).any(|w| w[0] == "super" && w[1] == ":"));
     // the same kernel functions as the self-contained crate's module
     let model = kanegen_lang::load_str("pendulum.kane", PENDULUM).unwrap();
-    let set = kanegen::codegen::standalone_crate(&[model], "k").unwrap();
+    let set = kanegen::codegen::standalone_crate(&mut [model], "k").unwrap();
     let crate_rs = &set
         .files
         .iter()

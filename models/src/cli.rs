@@ -24,6 +24,9 @@
 //!   lowered programs ([`kanegen::evaluate::run_lowered`]);
 //! - `describe MODEL` / `describe --model PATH.kane` prints what a values
 //!   file for `eval` must hold: every name, in order, with its unit;
+//! - `explain MODEL` / `explain --model PATH.kane` prints the model's
+//!   equations report ([`kanegen::report`], the text of
+//!   `docs/equations/MODEL.md`);
 //! - `simulate NAME [--out DIR]` flies a closed-loop scenario (also injected,
 //!   [`Scenario`]) and writes its CSV, figures and summary;
 //! - `rotor-modes` prints the linearised tip-path-plane flapping modes (per
@@ -153,6 +156,17 @@ enum Command {
     /// with its unit, grouped by kernel argument (t, q, u, params,
     /// specified, inputs).
     Describe {
+        /// The registered model (see `list`).
+        #[arg(required_unless_present = "file")]
+        model: Option<String>,
+        /// A declaration file (`.kane`) instead.
+        #[arg(long = "model", value_name = "PATH.kane", conflicts_with = "model")]
+        file: Option<PathBuf>,
+    },
+    /// Print a model's equations report (the Markdown of
+    /// docs/equations/MODEL.md: frames, points, bodies, q̇ = W u + w, partial
+    /// velocities, M and f with named subexpressions) to stdout.
+    Explain {
         /// The registered model (see `list`).
         #[arg(required_unless_present = "file")]
         model: Option<String>,
@@ -375,6 +389,18 @@ fn run(
             print!("{}", evaluate::describe(&evaluate::manifest_of(&lowered)?)?);
             Ok(0)
         }
+        Command::Explain { model, file } => {
+            let mut built = match (file, model) {
+                (Some(file), _) => match load_files(std::slice::from_ref(&file)) {
+                    Ok(mut m) => m.remove(0),
+                    Err(d) => return Ok(declaration_errors(&d, "nothing explained")),
+                },
+                (None, Some(name)) => (registered(registry, &name)?.build)()?,
+                (None, None) => return Err(unknown_model(registry, "")),
+            };
+            print!("{}", kanegen::report::markdown(&mut built));
+            Ok(0)
+        }
         Command::Eval {
             model: None,
             file: None,
@@ -452,7 +478,7 @@ fn run(
                         built.push((e.build)()?);
                     }
                     built.extend(from_files);
-                    let set = codegen::standalone_crate(&built, &name)?;
+                    let set = codegen::standalone_crate(&mut built, &name)?;
                     bar.finish_and_clear();
                     let what = format!("crate `{name}` in {}", dir.display());
                     let mut args: Vec<String> = models.clone();

@@ -57,7 +57,7 @@ fn a_standalone_crate_builds_for_thumbv7em_and_checks_clean() {
     let base = std::env::temp_dir().join(format!("kanegen-standalone-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&base);
     let dir = base.join("my-kernels");
-    let set = standalone_crate(&models(), "my-kernels").expect("a crate");
+    let set = standalone_crate(&mut models(), "my-kernels").expect("a crate");
 
     // self-contained: registry dependencies only, every file marked generated
     let cargo_toml = &set
@@ -144,22 +144,22 @@ fn a_standalone_crate_builds_for_thumbv7em_and_checks_clean() {
 
 #[test]
 fn bad_crate_names_and_duplicate_models_are_typed_errors() {
-    let m = models();
+    let mut m = models();
     for bad in ["", "9lives", "my kernels", "ker/nels"] {
         assert!(
             matches!(
-                standalone_crate(&m, bad),
+                standalone_crate(&mut m, bad),
                 Err(kanegen::Error::CrateName { .. })
             ),
             "{bad:?} accepted"
         );
     }
-    let twice = vec![
+    let mut twice = vec![
         (REGISTRY[1].build)().expect("derives"),
         (REGISTRY[1].build)().expect("derives"),
     ];
     assert!(matches!(
-        standalone_crate(&twice, "k"),
+        standalone_crate(&mut twice, "k"),
         Err(kanegen::Error::DuplicateModel { .. })
     ));
 }
