@@ -946,7 +946,8 @@ fn rotor_body_loads_are_the_papers_15() {
 #[test]
 fn rotor_modes_command_prints_the_classical_hover_roots() {
     // articulated, e = 0, no spring, γ = 8: −γ/16 ± i√(1 − (γ/16)²) ± i
-    let text = kanegen_models::cli::rotor_modes(None, 8.0, 1.0, 0.0, 0.0, None, &[0.0]).expect("modes");
+    let text =
+        kanegen_models::cli::rotor_modes(None, 8.0, 1.0, 0.0, 0.0, None, &[0.0]).expect("modes");
     println!("{text}");
     assert!(text.contains("-0.5000 ± 1.8660 i"), "{text}");
     assert!(text.contains("-0.5000 ± 0.8660 i"));
@@ -956,5 +957,7 @@ fn rotor_modes_command_prints_the_classical_hover_roots() {
     for h in kanegen::rotor::data::HELICOPTERS.iter() {
         assert!(all.contains(h.title));
     }
-    assert!(kanegen_models::cli::rotor_modes(Some("nope"), 0.0, 0.0, 0.0, 0.0, None, &[0.0]).is_err());
+    assert!(
+        kanegen_models::cli::rotor_modes(Some("nope"), 0.0, 0.0, 0.0, 0.0, None, &[0.0]).is_err()
+    );
 }

@@ -60,8 +60,16 @@ fn a_standalone_crate_builds_for_thumbv7em_and_checks_clean() {
     let set = standalone_crate(&models(), "my-kernels").expect("a crate");
 
     // self-contained: registry dependencies only, every file marked generated
-    let cargo_toml = &set.files.iter().find(|f| f.path == "Cargo.toml").expect("Cargo.toml");
-    assert!(!cargo_toml.contents.contains("path"), "{}", cargo_toml.contents);
+    let cargo_toml = &set
+        .files
+        .iter()
+        .find(|f| f.path == "Cargo.toml")
+        .expect("Cargo.toml");
+    assert!(
+        !cargo_toml.contents.contains("path"),
+        "{}",
+        cargo_toml.contents
+    );
     assert!(cargo_toml.contents.contains("num-traits"));
     for f in &set.files {
         assert!(
@@ -69,7 +77,11 @@ fn a_standalone_crate_builds_for_thumbv7em_and_checks_clean() {
             "{} carries no do-not-edit header",
             f.path
         );
-        assert!(!f.contents.contains("generated/"), "{} cites this repository's paths", f.path);
+        assert!(
+            !f.contents.contains("generated/"),
+            "{} cites this repository's paths",
+            f.path
+        );
     }
     for path in [
         "src/lib.rs",
@@ -94,9 +106,15 @@ fn a_standalone_crate_builds_for_thumbv7em_and_checks_clean() {
         build(&dir, &base.join("target"), &[]);
         build(&dir, &base.join("target"), &["--features", "c-abi"]);
     } else {
-        eprintln!("note: target {TARGET} is not installed; the standalone crate's build is skipped");
+        eprintln!(
+            "note: target {TARGET} is not installed; the standalone crate's build is skipped"
+        );
     }
-    assert_eq!(check(&dir, &set), [], "the check right after writing (and building)");
+    assert_eq!(
+        check(&dir, &set),
+        [],
+        "the check right after writing (and building)"
+    );
 
     // one changed file, one removed, one orphan: each is named
     let module = dir.join("src/rigid_body.rs");
@@ -129,7 +147,10 @@ fn bad_crate_names_and_duplicate_models_are_typed_errors() {
     let m = models();
     for bad in ["", "9lives", "my kernels", "ker/nels"] {
         assert!(
-            matches!(standalone_crate(&m, bad), Err(kanegen::Error::CrateName { .. })),
+            matches!(
+                standalone_crate(&m, bad),
+                Err(kanegen::Error::CrateName { .. })
+            ),
             "{bad:?} accepted"
         );
     }

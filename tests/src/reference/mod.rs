@@ -26,6 +26,8 @@
 //!   (see `docs/paper-notes.md`).
 //! - [`helicopter`]: seed 002's nine-degree-of-freedom helicopter assembled
 //!   by hand from Newton–Euler and the paper's corrected rotor equations.
+//! - [`tree_dynamics`]: tree-structured multibody M and f by CRBA and
+//!   recursive Newton–Euler (Featherstone 2008), for the random-system oracle.
 //! - [`nesc`]: loader for the NASA NESC 6-DOF check-case CSV and DAVE-ML files.
 
 pub mod blade_sim;
@@ -38,6 +40,7 @@ pub mod mga_paper;
 pub mod nesc;
 pub mod rigid_body;
 pub mod rolling_disc;
+pub mod tree_dynamics;
 
 /// One classical fourth-order Runge–Kutta step of size `dt` for the
 /// autonomous system `ẋ = f(x)`.
