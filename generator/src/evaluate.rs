@@ -221,6 +221,34 @@ impl Keys {
 
 /// Reads the values file and assigns every value to its argument; every
 /// name must be present exactly once and nothing else.
+/// The keys of a JSON object in file order, duplicates kept (values are
+/// skipped); `serde_json::Value` would keep only the last of a duplicate.
+struct Keyed(Vec<String>);
+
+impl<'de> Deserialize<'de> for Keyed {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl<'de> serde::de::Visitor<'de> for Visitor {
+            type Value = Keyed;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a JSON object")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> Result<Keyed, A::Error> {
+                let mut keys = Vec::new();
+                while let Some(key) = map.next_key::<String>()? {
+                    map.next_value::<serde::de::IgnoredAny>()?;
+                    keys.push(key);
+                }
+                Ok(Keyed(keys))
+            }
+        }
+        d.deserialize_map(Visitor)
+    }
+}
+
 fn resolve(model: &str, args: &[Argument], path: &Path) -> Result<Vec<Vec<f64>>, Error> {
     let shown = path.display().to_string();
     let file_err = |message: String| Error::ValuesFile {
@@ -235,6 +263,26 @@ fn resolve(model: &str, args: &[Argument], path: &Path) -> Result<Vec<Vec<f64>>,
             "expected a JSON object of name: number pairs".to_string(),
         ));
     };
+    // serde_json's map keeps the last of duplicate keys: read the keys again
+    // in order, and refuse any given twice
+    let Keyed(keys_in_order) =
+        serde_json::from_str(&text).map_err(|e| file_err(format!("not valid JSON: {e}")))?;
+    let mut seen = std::collections::BTreeSet::new();
+    let repeated: Vec<String> = keys_in_order
+        .into_iter()
+        .filter(|k| !seen.insert(k.clone()))
+        .collect();
+    if !repeated.is_empty() {
+        return Err(file_err(format!(
+            "key{} given twice: {} (each name once)",
+            if repeated.len() > 1 { "s" } else { "" },
+            repeated
+                .iter()
+                .map(|k| format!("`{k}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
     let keys = Keys::new(args);
     let unique = |slots: Option<&Vec<Slot>>| match slots.map(Vec::as_slice) {
         Some([s]) => Some(*s),
@@ -498,6 +546,26 @@ mod tests {
             panic!("{e}")
         };
         assert_eq!(names, &["t", "q.x", "v", "params.x"]);
+    }
+
+    #[test]
+    fn duplicate_keys_are_errors() {
+        // serde_json's map would keep the last `q.x` silently
+        let e = run_toy(
+            "dupkey",
+            r#"{"t": 1, "q.x": 2, "q.x": 7, "v": 3, "params.x": 4, "k": 5}"#,
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, Error::ValuesFile { ref message, .. } if message.contains("`q.x`") && message.contains("twice")),
+            "{e}"
+        );
+        // the same file without the repetition is evaluated
+        run_toy(
+            "dupkey-ok",
+            r#"{"t": 1, "q.x": 7, "v": 3, "params.x": 4, "k": 5}"#,
+        )
+        .unwrap();
     }
 
     #[test]
