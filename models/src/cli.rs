@@ -87,22 +87,22 @@ enum Command {
         #[arg(long)]
         helicopter: Option<String>,
         /// Lock number γ.
-        #[arg(long, default_value_t = 8.0)]
+        #[arg(long, default_value_t = 8.0, value_parser = arg_gamma)]
         gamma: f64,
         /// Hover flapping frequency squared P² (per rev²).
-        #[arg(long, default_value_t = 1.0)]
+        #[arg(long, default_value_t = 1.0, value_parser = arg_p2)]
         p2: f64,
         /// Hinge offset ε = e/R.
-        #[arg(long, default_value_t = 0.0)]
+        #[arg(long, default_value_t = 0.0, value_parser = arg_epsilon)]
         epsilon: f64,
         /// Pitch–flap coupling K1 = tan δ3.
-        #[arg(long, default_value_t = 0.0)]
+        #[arg(long, default_value_t = 0.0, value_parser = arg_k1)]
         k1: f64,
         /// R M_β/I_β (default: a uniform blade, 3/(2(1 − ε))).
-        #[arg(long)]
+        #[arg(long, value_parser = arg_mbeta)]
         mbeta: Option<f64>,
         /// Advance ratios (comma-separated).
-        #[arg(long, value_delimiter = ',', default_value = "0,0.1,0.2,0.3")]
+        #[arg(long, value_delimiter = ',', default_value = "0,0.1,0.2,0.3", value_parser = arg_mu)]
         mu: Vec<f64>,
     },
     /// Evaluate a model's compiled kernels at named values and print JSON.
@@ -148,6 +148,47 @@ pub fn main(
             1
         }
     }
+}
+
+/// A finite number in the range `lo..hi` (each end open or closed as
+/// `lo_closed`/`hi_closed` say): the checks of the numeric arguments, whose
+/// message clap prints with a non-zero exit (`1e308` or `nan` would print
+/// infinities and NaN as results otherwise).
+fn finite_in(s: &str, lo: f64, lo_closed: bool, hi: f64, hi_closed: bool) -> Result<f64, String> {
+    let x: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number"))?;
+    let above = if lo_closed { x >= lo } else { x > lo };
+    let below = if hi_closed { x <= hi } else { x < hi };
+    if !x.is_finite() || !above || !below {
+        let (l, h) = (
+            if lo_closed { '[' } else { '(' },
+            if hi_closed { ']' } else { ')' },
+        );
+        return Err(format!(
+            "{x} is outside the accepted range {l}{lo}, {hi}{h}"
+        ));
+    }
+    Ok(x)
+}
+fn arg_gamma(s: &str) -> Result<f64, String> {
+    finite_in(s, 0.0, false, 1e3, true)
+}
+fn arg_p2(s: &str) -> Result<f64, String> {
+    finite_in(s, 0.0, false, 1e2, true)
+}
+fn arg_epsilon(s: &str) -> Result<f64, String> {
+    finite_in(s, 0.0, true, 1.0, false)
+}
+fn arg_k1(s: &str) -> Result<f64, String> {
+    finite_in(s, -1e2, true, 1e2, true)
+}
+fn arg_mbeta(s: &str) -> Result<f64, String> {
+    finite_in(s, 0.0, false, 1e2, true)
+}
+fn arg_mu(s: &str) -> Result<f64, String> {
+    finite_in(s, 0.0, true, 1.0, true)
 }
 
 /// The text `rotor-modes` prints: one eigenvalue table per rotor and μ.
