@@ -422,7 +422,8 @@ fn report(
 
 /// `kanegen eval MODEL --json FILE`: the JSON report `{"model", "q_names",
 /// "u_names", "mass_matrix", "forcing", "udot", "qdot"}` (the mass matrix
-/// row-major, as an array of rows; non-finite numbers print as `null`).
+/// row-major, as an array of rows); a non-finite output is an
+/// [`Error::Kernel`] naming the kernel and the entry.
 pub fn run(root: &Path, model: &str, values: &Path, evaluator: Evaluator) -> Result<String, Error> {
     let manifest = read_manifest(root, model)?;
     let args = arguments(&manifest)?;
@@ -463,7 +464,37 @@ pub fn run(root: &Path, model: &str, values: &Path, evaluator: Evaluator) -> Res
             .map(|x| x.members.iter().map(|m| m.name.as_str()).collect())
             .unwrap_or_default()
     };
-    report(model, &names("q"), &names("u"), &out, n)
+    let (q_names, u_names) = (names("q"), names("u"));
+    // a NaN or infinite output is an error naming the kernel and the entry,
+    // never a `null` in a report that exits 0
+    let entry = |names: &[&str], i: usize| {
+        names
+            .get(i)
+            .map_or(format!("[{i}]"), |s| format!("[{i}] ({s})"))
+    };
+    let outputs: [(&str, &[f64]); 4] = [
+        ("mass_matrix", &out.mass_matrix),
+        ("forcing", &out.forcing),
+        ("udot", &out.udot),
+        ("qdot", &out.qdot),
+    ];
+    for (kernel, values) in outputs {
+        if let Some(i) = values.iter().position(|x| !x.is_finite()) {
+            let place = match kernel {
+                "mass_matrix" => format!("[{}][{}]", i / n.max(1), i % n.max(1)),
+                "qdot" => entry(&q_names, i),
+                _ => entry(&u_names, i),
+            };
+            return Err(Error::Kernel {
+                model: model.to_string(),
+                message: format!(
+                    "kernel `{kernel}` output {place} is not finite ({})",
+                    values[i]
+                ),
+            });
+        }
+    }
+    report(model, &q_names, &u_names, &out, n)
 }
 
 #[cfg(test)]
@@ -546,6 +577,25 @@ mod tests {
             panic!("{e}")
         };
         assert_eq!(names, &["t", "q.x", "v", "params.x"]);
+    }
+
+    #[test]
+    fn non_finite_outputs_are_errors() {
+        // the echo's forcing is q.x + params.x: 1e308 + 1e308 overflows
+        let e = run_toy(
+            "overflow",
+            r#"{"t": 1, "q.x": 1e308, "v": 3, "params.x": 1e308, "k": 5}"#,
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, Error::Kernel { ref message, .. } if message.contains("`forcing`") && message.contains("[0] (v)") && message.contains("inf")),
+            "{e}"
+        );
+        run_toy(
+            "finite",
+            r#"{"t": 1, "q.x": 1e307, "v": 3, "params.x": 1e307, "k": 5}"#,
+        )
+        .unwrap();
     }
 
     #[test]

@@ -116,7 +116,7 @@ enum Command {
     /// Prints {"model", "q_names", "u_names", "mass_matrix", "forcing",
     /// "udot", "qdot"}: the mass matrix M is row-major, an array of rows in
     /// u order; forcing f (M u̇ = f) and udot in u order, qdot in q order.
-    /// Non-finite results print as null.
+    /// A NaN or infinite result is an error naming the kernel and entry.
     #[command(verbatim_doc_comment)]
     Eval {
         /// The model (see `list`).
