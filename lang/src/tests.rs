@@ -408,8 +408,55 @@ fn all_declarations() -> Vec<Vec<(String, bool)>> {
 /// check and, for a declaration that checks, the interpreter and the
 /// derivation (so errors raised while deriving are covered too); only a
 /// panic fails. Returns whether the text built a model.
+///
+/// Fuzzing's other checks, on every case: a rejected text carries at least
+/// one diagnostic with a message; the same text lexed and given to the
+/// token door (`check_tokens`, the macro's) does not panic and, when it
+/// fails, says why; and the case takes less than [`CASE_BOUND`] (a hang is
+/// a failure, not a stuck CI).
 fn run(text: &str) -> bool {
-    crate::load_str("fuzz.kane", text).is_ok()
+    let start = std::time::Instant::now();
+    let built = match crate::load_str("fuzz.kane", text) {
+        Ok(_) => true,
+        Err(d) => {
+            assert!(
+                !d.is_empty() && !d.to_string().trim().is_empty(),
+                "no diagnostic for {text:?}"
+            );
+            false
+        }
+    };
+    if let Ok(tokens) = text.parse::<TokenStream>() {
+        if let Err(e) = crate::check_tokens(tokens) {
+            assert!(
+                !e.to_string().trim().is_empty(),
+                "an empty error for {text:?}"
+            );
+        }
+    }
+    let took = start.elapsed();
+    assert!(
+        took < CASE_BOUND,
+        "{took:?} (bound {CASE_BOUND:?}) for {text:?}"
+    );
+    let n = FUZZ_EXECUTIONS.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+    println!("fuzz: {n} front-end executions, this one {took:?}");
+    built
+}
+
+/// The longest one fuzz case may take (debug build, derivation included).
+const CASE_BOUND: std::time::Duration = std::time::Duration::from_secs(20);
+
+/// Fuzz cases run in this test binary (printed by the fuzz tests).
+static FUZZ_EXECUTIONS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// The property tests' case count: `KANEGEN_FUZZ_CASES` (the `.ci/run`
+/// fuzz step raises it), 512 by default.
+fn fuzz_cases() -> u32 {
+    std::env::var("KANEGEN_FUZZ_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(512)
 }
 
 const VOCABULARY: &[&str] = &[
@@ -499,7 +546,16 @@ const VOCABULARY: &[&str] = &[
 ];
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: fuzz_cases(), ..ProptestConfig::default() })]
+
+    /// Arbitrary bytes (as text where they are UTF-8, lossily otherwise),
+    /// alone and after a valid head.
+    #[test]
+    fn arbitrary_bytes_never_panic(bytes in proptest::collection::vec(any::<u8>(), 0..400)) {
+        let text = String::from_utf8_lossy(&bytes);
+        run(&text);
+        run(&format!("{HEAD} {text}"));
+    }
 
     #[test]
     fn token_soups_never_panic(words in proptest::collection::vec(0..VOCABULARY.len(), 0..80)) {
