@@ -579,6 +579,83 @@ mod tests {
         assert_eq!(names, &["t", "q.x", "v", "params.x"]);
     }
 
+    /// Fuzzing the values-file reader: arbitrary bytes and JSON-like soups
+    /// of the manifest's names, numbers and punctuation; each case must end
+    /// in a report or an error with a message, without panicking, within
+    /// a bound. `KANEGEN_FUZZ_CASES` sets the count (default 512); the
+    /// executions are printed.
+    #[test]
+    fn fuzz_values_files_never_panic() {
+        let cases: u64 = std::env::var("KANEGEN_FUZZ_CASES")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(512);
+        const WORDS: &[&str] = &[
+            "{",
+            "}",
+            "[",
+            "]",
+            ":",
+            ",",
+            "\"t\"",
+            "\"q.x\"",
+            "\"v\"",
+            "\"u.v\"",
+            "\"params.x\"",
+            "\"k\"",
+            "\"x\"",
+            "\"y\"",
+            "1",
+            "-2.5e3",
+            "1e999",
+            "null",
+            "true",
+            "\"s\"",
+            "0",
+            "\"\\u0000\"",
+            "\"",
+        ];
+        let (root, file) = setup("fuzz", MANIFEST, "{}");
+        let mut state: u64 = 0x0f0f_1234_5678_9abc;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut executions = 0u64;
+        for case in 0..cases {
+            let text: Vec<u8> = if case % 2 == 0 {
+                let len = next() % 300;
+                (0..len).map(|_| next() as u8).collect()
+            } else {
+                let len = next() % 40;
+                let words: Vec<&str> = (0..len)
+                    .map(|_| WORDS[(next() % WORDS.len() as u64) as usize])
+                    .collect();
+                words.join(" ").into_bytes()
+            };
+            std::fs::write(&file, &text).unwrap();
+            let start = std::time::Instant::now();
+            let out = run(&root, "toy", &file, echo);
+            let took = start.elapsed();
+            assert!(
+                took < std::time::Duration::from_secs(2),
+                "{took:?} for {text:?}"
+            );
+            if let Err(e) = out {
+                assert!(
+                    !e.to_string().trim().is_empty(),
+                    "an empty error for {text:?}"
+                );
+            }
+            executions += 1;
+        }
+        let _ = std::fs::remove_dir_all(&root);
+        println!("fuzz: {executions} values-file executions");
+        assert_eq!(executions, cases);
+    }
+
     #[test]
     fn non_finite_outputs_are_errors() {
         // the echo's forcing is q.x + params.x: 1e308 + 1e308 overflows
