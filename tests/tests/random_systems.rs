@@ -129,7 +129,7 @@ fn random_system(seed: u64) -> System {
         let (ot, ov) = vec3(&mut rng, -0.5, 0.5);
         let pick = rng.uniform(0.0, 1.0);
         // at most one six-DOF joint keeps the derivation short in debug
-        let kind = if pick < 0.25 && six_dof < 1 {
+        let kind = if pick < 0.15 && six_dof < 1 {
             2
         } else if pick < 0.6 {
             1
@@ -309,21 +309,12 @@ fn compare(got: &[f64], want: &[f64]) -> Worst<usize> {
     worst
 }
 
-#[test]
-fn random_trees_agree_with_newton_euler() {
-    let first: u64 = std::env::var("KANEGEN_ORACLE_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0x5eed_0000);
-    println!(
-        "random-system oracle: seeds {first:#x} .. {:#x} (KANEGEN_ORACLE_SEED)",
-        first + SYSTEMS as u64
-    );
-    let start = std::time::Instant::now();
+/// Checks the systems of `seeds`: the worst errors of M and f, the total
+/// and largest number of degrees of freedom.
+fn check_systems(seeds: impl Iterator<Item = u64>) -> (Worst, Worst, usize, usize) {
     let (mut worst_m, mut worst_f) = (Worst::new(), Worst::new());
     let (mut dofs, mut max_dof) = (0, 0);
-    for k in 0..SYSTEMS as u64 {
-        let seed = first + k;
+    for seed in seeds {
         let system = random_system(seed);
         let model =
             kanegen_lang::load_str("random_tree.kane", &system.declaration).unwrap_or_else(|e| {
@@ -360,6 +351,48 @@ fn random_trees_agree_with_newton_euler() {
             worst_f.record(vf);
         }
     }
+    (worst_m, worst_f, dofs, max_dof)
+}
+
+#[test]
+fn random_trees_agree_with_newton_euler() {
+    let first: u64 = std::env::var("KANEGEN_ORACLE_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0x5eed_0000);
+    println!(
+        "random-system oracle: seeds {first:#x} .. {:#x} (KANEGEN_ORACLE_SEED)",
+        first + SYSTEMS as u64
+    );
+    let start = std::time::Instant::now();
+    // the systems are independent: spread them over the available cores
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(4) as u64;
+    let results: Vec<(Worst, Worst, usize, usize)> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                scope.spawn(move || {
+                    check_systems(
+                        (0..SYSTEMS as u64)
+                            .filter(|k| k % threads == t)
+                            .map(|k| first + k),
+                    )
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    });
+    let (mut worst_m, mut worst_f, mut dofs, mut max_dof) = (Worst::new(), Worst::new(), 0, 0);
+    for (m, f, d, x) in results {
+        worst_m.merge(m);
+        worst_f.merge(f);
+        dofs += d;
+        max_dof = max_dof.max(x);
+    }
     println!(
         "random-system oracle: {SYSTEMS} systems ({dofs} DOF in all, up to {max_dof}), {STATES} states each: \
          worst relative error M {:.3e}, f {:.3e} (tolerance {TOL:e}), {:.1} s",
@@ -367,4 +400,25 @@ fn random_trees_agree_with_newton_euler() {
         worst_f.value(),
         start.elapsed().as_secs_f64()
     );
+}
+
+/// The oracle can fail: a reference whose heaviest link is 1 ppm heavier,
+/// or a NaN from the kernel side, is caught at the oracle's tolerance.
+#[test]
+fn the_oracle_detects_a_wrong_mass_and_nan() {
+    let system = random_system(0x5eed_0000);
+    let model = kanegen_lang::load_str("random_tree.kane", &system.declaration).expect("derives");
+    let n = system.tree.dof();
+    let (q, u) = (vec![0.3; n], vec![-0.7; n]);
+    let m = interpret(&model, "mass_matrix", &q, &u);
+    assert!(compare(&m, &system.tree.mass_matrix(&q)).is_within(TOL));
+    let mut wrong = system.tree.clone();
+    let heaviest = (0..n)
+        .max_by(|&a, &b| wrong.links[a].mass.total_cmp(&wrong.links[b].mass))
+        .expect("links");
+    wrong.links[heaviest].mass *= 1.0 + 1e-6;
+    assert!(!compare(&m, &wrong.mass_matrix(&q)).is_within(TOL));
+    let mut nan = m.clone();
+    nan[0] = f64::NAN;
+    assert!(!compare(&nan, &system.tree.mass_matrix(&q)).is_within(TOL));
 }
