@@ -167,7 +167,8 @@ fn finite_in(s: &str, lo: f64, lo_closed: bool, hi: f64, hi_closed: bool) -> Res
             if hi_closed { ']' } else { ')' },
         );
         return Err(format!(
-            "{x} is outside the accepted range {l}{lo}, {hi}{h}"
+            "{} is outside the accepted range {l}{lo}, {hi}{h}",
+            s.trim()
         ));
     }
     Ok(x)
