@@ -242,6 +242,34 @@ impl Keys {
 
 /// Reads the values file and assigns every value to its argument; every
 /// name must be present exactly once and nothing else.
+/// The keys of a JSON object in file order, duplicates kept (values are
+/// skipped); `serde_json::Value` would keep only the last of a duplicate.
+struct Keyed(Vec<String>);
+
+impl<'de> Deserialize<'de> for Keyed {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl<'de> serde::de::Visitor<'de> for Visitor {
+            type Value = Keyed;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a JSON object")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> Result<Keyed, A::Error> {
+                let mut keys = Vec::new();
+                while let Some(key) = map.next_key::<String>()? {
+                    map.next_value::<serde::de::IgnoredAny>()?;
+                    keys.push(key);
+                }
+                Ok(Keyed(keys))
+            }
+        }
+        d.deserialize_map(Visitor)
+    }
+}
+
 fn resolve(model: &str, args: &[Argument], path: &Path) -> Result<Vec<Vec<f64>>, Error> {
     let shown = path.display().to_string();
     let file_err = |message: String| Error::ValuesFile {
@@ -256,6 +284,26 @@ fn resolve(model: &str, args: &[Argument], path: &Path) -> Result<Vec<Vec<f64>>,
             "expected a JSON object of name: number pairs".to_string(),
         ));
     };
+    // serde_json's map keeps the last of duplicate keys: read the keys again
+    // in order, and refuse any given twice
+    let Keyed(keys_in_order) =
+        serde_json::from_str(&text).map_err(|e| file_err(format!("not valid JSON: {e}")))?;
+    let mut seen = std::collections::BTreeSet::new();
+    let repeated: Vec<String> = keys_in_order
+        .into_iter()
+        .filter(|k| !seen.insert(k.clone()))
+        .collect();
+    if !repeated.is_empty() {
+        return Err(file_err(format!(
+            "key{} given twice: {} (each name once)",
+            if repeated.len() > 1 { "s" } else { "" },
+            repeated
+                .iter()
+                .map(|k| format!("`{k}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
     let keys = Keys::new(args);
     let unique = |slots: Option<&Vec<Slot>>| match slots.map(Vec::as_slice) {
         Some([s]) => Some(*s),
@@ -395,7 +443,8 @@ fn report(
 
 /// `kanegen eval MODEL --json FILE`: the JSON report `{"model", "q_names",
 /// "u_names", "mass_matrix", "forcing", "udot", "qdot"}` (the mass matrix
-/// row-major, as an array of rows; non-finite numbers print as `null`).
+/// row-major, as an array of rows); a non-finite output is an
+/// [`Error::Kernel`] naming the kernel and the entry.
 pub fn run(root: &Path, model: &str, values: &Path, evaluator: Evaluator) -> Result<String, Error> {
     let manifest = read_manifest(root, model)?;
     report_for(&manifest, values, &evaluator)
@@ -553,7 +602,37 @@ fn report_for(
             .map(|x| x.members.iter().map(|m| m.name.as_str()).collect())
             .unwrap_or_default()
     };
-    report(model, &names("q"), &names("u"), &out, n)
+    let (q_names, u_names) = (names("q"), names("u"));
+    // a NaN or infinite output is an error naming the kernel and the entry,
+    // never a `null` in a report that exits 0
+    let entry = |names: &[&str], i: usize| {
+        names
+            .get(i)
+            .map_or(format!("[{i}]"), |s| format!("[{i}] ({s})"))
+    };
+    let outputs: [(&str, &[f64]); 4] = [
+        ("mass_matrix", &out.mass_matrix),
+        ("forcing", &out.forcing),
+        ("udot", &out.udot),
+        ("qdot", &out.qdot),
+    ];
+    for (kernel, values) in outputs {
+        if let Some(i) = values.iter().position(|x| !x.is_finite()) {
+            let place = match kernel {
+                "mass_matrix" => format!("[{}][{}]", i / n.max(1), i % n.max(1)),
+                "qdot" => entry(&q_names, i),
+                _ => entry(&u_names, i),
+            };
+            return Err(Error::Kernel {
+                model: model.to_string(),
+                message: format!(
+                    "kernel `{kernel}` output {place} is not finite ({})",
+                    values[i]
+                ),
+            });
+        }
+    }
+    report(model, &q_names, &u_names, &out, n)
 }
 
 #[cfg(test)]
@@ -636,6 +715,122 @@ mod tests {
             panic!("{e}")
         };
         assert_eq!(names, &["t", "q.x", "v", "params.x"]);
+    }
+
+    /// Fuzzing the values-file reader: arbitrary bytes and JSON-like soups
+    /// of the manifest's names, numbers and punctuation; each case must end
+    /// in a report or an error with a message, without panicking, within
+    /// a bound. `KANEGEN_FUZZ_CASES` sets the count (default 512); the
+    /// executions are printed.
+    #[test]
+    fn fuzz_values_files_never_panic() {
+        let cases: u64 = std::env::var("KANEGEN_FUZZ_CASES")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(512);
+        const WORDS: &[&str] = &[
+            "{",
+            "}",
+            "[",
+            "]",
+            ":",
+            ",",
+            "\"t\"",
+            "\"q.x\"",
+            "\"v\"",
+            "\"u.v\"",
+            "\"params.x\"",
+            "\"k\"",
+            "\"x\"",
+            "\"y\"",
+            "1",
+            "-2.5e3",
+            "1e999",
+            "null",
+            "true",
+            "\"s\"",
+            "0",
+            "\"\\u0000\"",
+            "\"",
+        ];
+        let (root, file) = setup("fuzz", MANIFEST, "{}");
+        let mut state: u64 = 0x0f0f_1234_5678_9abc;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut executions = 0u64;
+        for case in 0..cases {
+            let text: Vec<u8> = if case % 2 == 0 {
+                let len = next() % 300;
+                (0..len).map(|_| next() as u8).collect()
+            } else {
+                let len = next() % 40;
+                let words: Vec<&str> = (0..len)
+                    .map(|_| WORDS[(next() % WORDS.len() as u64) as usize])
+                    .collect();
+                words.join(" ").into_bytes()
+            };
+            std::fs::write(&file, &text).unwrap();
+            let start = std::time::Instant::now();
+            let out = run(&root, "toy", &file, echo);
+            let took = start.elapsed();
+            assert!(
+                took < std::time::Duration::from_secs(2),
+                "{took:?} for {text:?}"
+            );
+            if let Err(e) = out {
+                assert!(
+                    !e.to_string().trim().is_empty(),
+                    "an empty error for {text:?}"
+                );
+            }
+            executions += 1;
+        }
+        let _ = std::fs::remove_dir_all(&root);
+        println!("fuzz: {executions} values-file executions");
+        assert_eq!(executions, cases);
+    }
+
+    #[test]
+    fn non_finite_outputs_are_errors() {
+        // the echo's forcing is q.x + params.x: 1e308 + 1e308 overflows
+        let e = run_toy(
+            "overflow",
+            r#"{"t": 1, "q.x": 1e308, "v": 3, "params.x": 1e308, "k": 5}"#,
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, Error::Kernel { ref message, .. } if message.contains("`forcing`") && message.contains("[0] (v)") && message.contains("inf")),
+            "{e}"
+        );
+        run_toy(
+            "finite",
+            r#"{"t": 1, "q.x": 1e307, "v": 3, "params.x": 1e307, "k": 5}"#,
+        )
+        .unwrap();
+    }
+
+    #[test]
+    fn duplicate_keys_are_errors() {
+        // serde_json's map would keep the last `q.x` silently
+        let e = run_toy(
+            "dupkey",
+            r#"{"t": 1, "q.x": 2, "q.x": 7, "v": 3, "params.x": 4, "k": 5}"#,
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, Error::ValuesFile { ref message, .. } if message.contains("`q.x`") && message.contains("twice")),
+            "{e}"
+        );
+        // the same file without the repetition is evaluated
+        run_toy(
+            "dupkey-ok",
+            r#"{"t": 1, "q.x": 7, "v": 3, "params.x": 4, "k": 5}"#,
+        )
+        .unwrap();
     }
 
     #[test]
