@@ -18,7 +18,10 @@ use proc_macro2::Literal;
 use quote::quote;
 
 /// Declares a kanegen model and expands to
-/// `pub fn build() -> Result<::kanegen::model::Model, ::kanegen::Error>`.
+/// `pub fn build() -> Result<::kanegen::model::Model, ::kanegen::Error>`;
+/// a declaration with top-level `const`s (a family) also gets
+/// `pub fn build_with(&kanegen_lang::Instance) -> Result<…>`, which builds
+/// it with its `const`s overridden.
 ///
 /// ```
 /// kanegen_derive::model! {
@@ -55,7 +58,14 @@ fn model_tokens(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
     // `build()` re-reads at run time
     let declaration = input.to_string();
     match kanegen_lang::check_tokens(input) {
-        Ok(model) => expand(&model.name, &declaration),
+        Ok(model) => {
+            let family = !model.constants.is_empty();
+            let mut out = expand(&model.name, &declaration);
+            if family {
+                out.extend(expand_family(&model.name, &declaration));
+            }
+            out
+        }
         Err(e) => e.to_compile_error(),
     }
 }
@@ -70,6 +80,24 @@ fn expand(name: &str, declaration: &str) -> proc_macro2::TokenStream {
         #[doc = #doc]
         pub fn build() -> ::core::result::Result<::kanegen::model::Model, ::kanegen::Error> {
             ::kanegen_lang::build_declaration(::core::file!(), #decl)
+        }
+    }
+}
+
+/// The `build_with` of a declaration with `const`s (a family): one member,
+/// with the `const`s overridden, the Jacobians on or off.
+fn expand_family(name: &str, declaration: &str) -> proc_macro2::TokenStream {
+    let decl = Literal::string(declaration);
+    let doc = Literal::string(&format!(
+        " Derives one instance of the family `{name}`: its `const`s overridden by \
+         `instance.constants`, the Jacobians derived if `instance.jacobians`."
+    ));
+    quote! {
+        #[doc = #doc]
+        pub fn build_with(
+            instance: &::kanegen_lang::Instance<'_>,
+        ) -> ::core::result::Result<::kanegen::model::Model, ::kanegen::Error> {
+            ::kanegen_lang::build_declaration_with(::core::file!(), #decl, instance)
         }
     }
 }

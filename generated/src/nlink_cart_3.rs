@@ -61,7 +61,7 @@ pub mod inputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "nlink_cart_3",
-    declaration_hash: "838ec1c3d8e886dd",
+    declaration_hash: "191e8456803cb274",
     n_q: 4,
     n_u: 4,
     n_params: 4,
@@ -329,107 +329,108 @@ pub fn jacobian_state<T: Real>(
         });
     }
     let t43 = t40 * t38;
-    let t44 = t35 * t2;
-    let t45 = t27 * t4 + t28 * t5 - t43 * t39 - T::lit(2.0) * (t44 * t4 * t34);
-    let t46 = t4 * t4;
-    let t47 = T::lit(1.0) / t42;
-    let t48 = t20 - t35 * t46 * t34 - t40 * (t39 * t39) - t47 * (t45 * t45);
-    if !T::positive(t48) {
+    let t44 = t27 * t4 + t28 * t5 - t43 * t39 - T::lit(2.0) * (t35 * t2 * t4 * t34);
+    let t45 = t4 * t4;
+    let t46 = T::lit(1.0) / t42;
+    let t47 = t20 - t35 * t45 * t34 - t40 * (t39 * t39) - t46 * (t44 * t44);
+    if !T::positive(t47) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t49 = t24 * t34;
-    let t50 = -(T::lit(3.0) * (t7 * t1 + t49 * t18)) - t24 * t15 - t25 * t23 - t24 * t16
+    let t48 = t24 * t34;
+    let t49 = -(T::lit(3.0) * (t7 * t1 + t48 * t18)) - t24 * t15 - t25 * t23 - t24 * t16
         - t25 * t26;
-    let t51 = t29 * t34;
-    let t52 = -(T::lit(2.0) * (t7 * t3 + t51 * t18)) - t29 * t15 - t30 * t23 - t29 * t16
-        - t30 * t26 - t43 * t50;
-    let t53 = t31 * t34;
-    let t54 = t40 * t39;
-    let t55 = t47 * t45;
-    let t56 = -(t7 * t5) - t31 * t16 - t32 * t26 - t53 * t18 - t54 * t50 - t55 * t52;
-    let t57 = T::lit(1.0) / t48;
-    let t58 = t55 * t57;
-    let t59 = t47 * t52 - t58 * t56;
-    let t60 = t54 * t57;
-    let t61 = t40 * t50 - t43 * t59 - t60 * t56;
-    let t62 = t53 * t57;
-    let t63 = t34 * t18 - t62 * t56 - T::lit(3.0) * (t49 * t61)
-        - T::lit(2.0) * (t51 * t59);
-    let t64 = t20 * t8;
-    let t65 = t22 * t2;
-    let t66 = t21 * t3;
-    let t67 = T::lit(2.0) * (t66 - t65);
-    let t68 = t22 * t4;
-    let t69 = t21 * t5;
-    let t70 = t69 - t68;
-    let t71 = t64 * t0;
-    let t72 = t64 * t1;
-    let t73 = T::lit(3.0) * (t17 * t0 + t25 * t61);
-    let t74 = t57 * t56;
-    let t75 = t25 * t15 + t25 * t16 + T::lit(2.0) * (t64 * t33 + t64 * (t1 * t1))
-        - T::lit(3.0) * (t7 * t0 + t49 * t73 - t25 * t63) - t24 * t23 - t24 * t26
-        - t59 * t67 - t74 * t70;
-    let t76 = T::lit(2.0) * (t71 * t2 + t72 * t3 - t51 * t73) - t61 * t67 - t43 * t75;
-    let t77 = t71 * t4 + t72 * t5 - t61 * t70 - t53 * t73 - t54 * t75 - t55 * t76;
-    let t78 = t47 * t76 - t58 * t77;
-    let t79 = t40 * t75 - t43 * t78 - t60 * t77;
-    let t80 = T::lit(2.0) * (t65 - t66);
-    let t81 = t20 * t10;
-    let t82 = t28 * t4;
-    let t83 = t27 * t5;
-    let t84 = t83 - t82;
-    let t85 = T::lit(2.0) * (t6 * t10 * t2 + t30 * t59);
-    let t86 = T::lit(2.0) * (t21 * t10 * t2 + t22 * t10 * t3) - t59 * t80
-        - T::lit(3.0) * (t49 * t85);
-    let t87 = T::lit(2.0)
-        * (t81 * t41 + t81 * (t3 * t3) + t30 * t63 - t7 * t2 - t51 * t85) + t30 * t15
-        + t30 * t16 - t29 * t23 - t29 * t26 - t61 * t80 - t74 * t84;
-    let t88 = t87 - t43 * t86;
-    let t89 = t81 * t2 * t4 + t81 * t3 * t5 - t59 * t84 - t53 * t85 - t54 * t86
-        - t55 * t88;
-    let t90 = t47 * t88 - t58 * t89;
-    let t91 = t40 * t86 - t43 * t90 - t60 * t89;
-    let t92 = t68 - t69;
-    let t93 = t82 - t83;
-    let t94 = t20 * t12;
-    let t95 = t6 * t12 * t4 + t32 * t57 * t56;
-    let t96 = t21 * t12 * t4 + t22 * t12 * t5 - t74 * t92 - T::lit(3.0) * (t49 * t95);
-    let t97 = t27 * t12 * t4 + t28 * t12 * t5 - t74 * t93 - t43 * t96
-        - T::lit(2.0) * (t51 * t95);
-    let t98 = t32 * t16 + t94 * t46 + t94 * (t5 * t5) + t32 * t63 - t7 * t4 - t31 * t26
-        - t61 * t92 - t59 * t93 - t53 * t95 - t54 * t96 - t55 * t97;
-    let t99 = t47 * t97 - t58 * t98;
-    let t100 = t40 * t96 - t43 * t99 - t60 * t98;
-    let t101 = t20 * u1;
-    let t102 = t101 * t1;
-    let t103 = t101 * t0;
-    let t104 = t35 * u1;
-    let t105 = t104 * t1;
-    let t106 = t104 * t0 * t1 * t34 * t40;
-    let t107 = T::lit(4.0) * (t102 * t2 - t103 * t3) + T::lit(18.0) * (t106 * t38)
-        - T::lit(12.0) * (t105 * t2 * t34);
-    let t108 = T::lit(2.0) * (t102 * t4 - t103 * t5) + T::lit(18.0) * (t106 * t39)
-        - t55 * t107 - T::lit(6.0) * (t105 * t4 * t34);
-    let t109 = t47 * t107 - t58 * t108;
-    let t110 = -(t43 * t109) - t60 * t108 - T::lit(18.0) * t106;
-    let t111 = t20 * u2;
-    let t112 = T::lit(4.0) * (t21 * u2 * t3 - t22 * u2 * t2)
-        - T::lit(12.0) * (t37 * u2 * t3 * t34);
-    let t113 = t35 * u2;
-    let t114 = -(t43 * t112) - T::lit(8.0) * (t113 * t2 * t3 * t34);
-    let t115 = T::lit(2.0) * (t111 * t3 * t4 - t111 * t2 * t5) - t54 * t112 - t55 * t114
-        - T::lit(4.0) * (t113 * t3 * t4 * t34);
-    let t116 = t47 * t114 - t58 * t115;
-    let t117 = t40 * t112 - t43 * t116 - t60 * t115;
-    let t118 = T::lit(2.0) * (t21 * u3 * t5 - t22 * u3 * t4)
-        - T::lit(6.0) * (t37 * u3 * t5 * t34);
-    let t119 = T::lit(2.0) * (t27 * u3 * t5 - t28 * u3 * t4) - t43 * t118
-        - T::lit(4.0) * (t44 * u3 * t5 * t34);
-    let t120 = -(t54 * t118) - t55 * t119 - T::lit(2.0) * (t35 * u3 * t4 * t5 * t34);
-    let t121 = t47 * t119 - t58 * t120;
-    let t122 = t40 * t118 - t43 * t121 - t60 * t120;
+    let t50 = t29 * t34;
+    let t51 = -(T::lit(2.0) * (t7 * t3 + t50 * t18)) - t29 * t15 - t30 * t23 - t29 * t16
+        - t30 * t26 - t43 * t49;
+    let t52 = t31 * t34;
+    let t53 = t40 * t39;
+    let t54 = t46 * t44;
+    let t55 = -(t7 * t5) - t31 * t16 - t32 * t26 - t52 * t18 - t53 * t49 - t54 * t51;
+    let t56 = T::lit(1.0) / t47;
+    let t57 = t54 * t56;
+    let t58 = t46 * t51 - t57 * t55;
+    let t59 = t53 * t56;
+    let t60 = t40 * t49 - t43 * t58 - t59 * t55;
+    let t61 = t52 * t56;
+    let t62 = t34 * t18 - t61 * t55 - T::lit(3.0) * (t48 * t60)
+        - T::lit(2.0) * (t50 * t58);
+    let t63 = t20 * t8;
+    let t64 = t22 * t2;
+    let t65 = t21 * t3;
+    let t66 = T::lit(2.0) * (t65 - t64);
+    let t67 = t22 * t4;
+    let t68 = t21 * t5;
+    let t69 = t68 - t67;
+    let t70 = t63 * t0;
+    let t71 = t63 * t1;
+    let t72 = T::lit(3.0) * (t17 * t0 + t25 * t60);
+    let t73 = t56 * t55;
+    let t74 = t25 * t15 + t25 * t16 + T::lit(2.0) * (t63 * t33 + t63 * (t1 * t1))
+        - T::lit(3.0) * (t7 * t0 + t48 * t72 - t25 * t62) - t24 * t23 - t24 * t26
+        - t58 * t66 - t73 * t69;
+    let t75 = T::lit(2.0) * (t70 * t2 + t71 * t3 - t50 * t72) - t60 * t66 - t43 * t74;
+    let t76 = t70 * t4 + t71 * t5 - t60 * t69 - t52 * t72 - t53 * t74 - t54 * t75;
+    let t77 = t46 * t75 - t57 * t76;
+    let t78 = t40 * t74 - t43 * t77 - t59 * t76;
+    let t79 = t20 * t10;
+    let t80 = T::lit(2.0) * (t64 - t65);
+    let t81 = t28 * t4;
+    let t82 = t27 * t5;
+    let t83 = t82 - t81;
+    let t84 = T::lit(2.0) * (t6 * t10 * t2 + t30 * t58);
+    let t85 = T::lit(2.0) * (t79 * t0 * t2 + t79 * t1 * t3) - t58 * t80
+        - T::lit(3.0) * (t48 * t84);
+    let t86 = T::lit(2.0)
+        * (t79 * t41 + t79 * (t3 * t3) + t30 * t62 - t7 * t2 - t50 * t84) + t30 * t15
+        + t30 * t16 - t29 * t23 - t29 * t26 - t60 * t80 - t73 * t83;
+    let t87 = t86 - t43 * t85;
+    let t88 = t79 * t2 * t4 + t79 * t3 * t5 - t58 * t83 - t52 * t84 - t53 * t85
+        - t54 * t87;
+    let t89 = t46 * t87 - t57 * t88;
+    let t90 = t40 * t85 - t43 * t89 - t59 * t88;
+    let t91 = t20 * t12;
+    let t92 = t67 - t68;
+    let t93 = t81 - t82;
+    let t94 = t6 * t12 * t4 + t32 * t56 * t55;
+    let t95 = t91 * t0 * t4 + t91 * t1 * t5 - t73 * t92 - T::lit(3.0) * (t48 * t94);
+    let t96 = t91 * t2 * t4 + t91 * t3 * t5 - t73 * t93 - t43 * t95
+        - T::lit(2.0) * (t50 * t94);
+    let t97 = t32 * t16 + t91 * t45 + t91 * (t5 * t5) + t32 * t62 - t7 * t4 - t31 * t26
+        - t60 * t92 - t58 * t93 - t52 * t94 - t53 * t95 - t54 * t96;
+    let t98 = t46 * t96 - t57 * t97;
+    let t99 = t40 * t95 - t43 * t98 - t59 * t97;
+    let t100 = t20 * u1;
+    let t101 = t100 * t1;
+    let t102 = t100 * t0;
+    let t103 = t35 * u1;
+    let t104 = t103 * t1;
+    let t105 = t103 * t0 * t1 * t34 * t40;
+    let t106 = T::lit(4.0) * (t101 * t2 - t102 * t3) + T::lit(18.0) * (t105 * t38)
+        - T::lit(12.0) * (t104 * t2 * t34);
+    let t107 = T::lit(2.0) * (t101 * t4 - t102 * t5) + T::lit(18.0) * (t105 * t39)
+        - t54 * t106 - T::lit(6.0) * (t104 * t4 * t34);
+    let t108 = t46 * t106 - t57 * t107;
+    let t109 = -(t43 * t108) - t59 * t107 - T::lit(18.0) * t105;
+    let t110 = t20 * u2;
+    let t111 = t35 * u2;
+    let t112 = T::lit(4.0) * (t110 * t0 * t3 - t110 * t1 * t2)
+        - T::lit(12.0) * (t111 * t0 * t3 * t34);
+    let t113 = -(t43 * t112) - T::lit(8.0) * (t111 * t2 * t3 * t34);
+    let t114 = T::lit(2.0) * (t110 * t3 * t4 - t110 * t2 * t5) - t53 * t112 - t54 * t113
+        - T::lit(4.0) * (t111 * t3 * t4 * t34);
+    let t115 = t46 * t113 - t57 * t114;
+    let t116 = t40 * t112 - t43 * t115 - t59 * t114;
+    let t117 = t20 * u3;
+    let t118 = t35 * u3;
+    let t119 = T::lit(2.0) * (t117 * t0 * t5 - t117 * t1 * t4)
+        - T::lit(6.0) * (t118 * t0 * t5 * t34);
+    let t120 = T::lit(2.0) * (t117 * t2 * t5 - t117 * t3 * t4) - t43 * t119
+        - T::lit(4.0) * (t118 * t2 * t5 * t34);
+    let t121 = -(t53 * t119) - t54 * t120 - T::lit(2.0) * (t118 * t4 * t5 * t34);
+    let t122 = t46 * t120 - t57 * t121;
+    let t123 = t40 * t119 - t43 * t122 - t59 * t121;
     Ok([
         [
             T::lit(0.0),
@@ -473,31 +474,31 @@ pub fn jacobian_state<T: Real>(
         ],
         [
             T::lit(0.0),
-            t34 * t73 - t62 * t77 - T::lit(3.0) * (t49 * t79)
-                - T::lit(2.0) * (t51 * t78),
-            t34 * t85 - t62 * t89 - T::lit(3.0) * (t49 * t91)
-                - T::lit(2.0) * (t51 * t90),
-            t34 * t95 - t62 * t98 - T::lit(3.0) * (t49 * t100)
-                - T::lit(2.0) * (t51 * t99),
+            t34 * t72 - t61 * t76 - T::lit(3.0) * (t48 * t78)
+                - T::lit(2.0) * (t50 * t77),
+            t34 * t84 - t61 * t88 - T::lit(3.0) * (t48 * t90)
+                - T::lit(2.0) * (t50 * t89),
+            t34 * t94 - t61 * t97 - T::lit(3.0) * (t48 * t99)
+                - T::lit(2.0) * (t50 * t98),
             T::lit(0.0),
-            T::lit(6.0) * (t6 * u1 * t1 * t34) - t62 * t108 - T::lit(3.0) * (t49 * t110)
-                - T::lit(2.0) * (t51 * t109),
-            T::lit(4.0) * (t6 * u2 * t3 * t34) - t62 * t115 - T::lit(3.0) * (t49 * t117)
-                - T::lit(2.0) * (t51 * t116),
-            T::lit(2.0) * (t6 * u3 * t5 * t34 - t51 * t121) - t62 * t120
-                - T::lit(3.0) * (t49 * t122),
+            T::lit(6.0) * (t6 * u1 * t1 * t34) - t61 * t107 - T::lit(3.0) * (t48 * t109)
+                - T::lit(2.0) * (t50 * t108),
+            T::lit(4.0) * (t6 * u2 * t3 * t34) - t61 * t114 - T::lit(3.0) * (t48 * t116)
+                - T::lit(2.0) * (t50 * t115),
+            T::lit(2.0) * (t6 * u3 * t5 * t34 - t50 * t122) - t61 * t121
+                - T::lit(3.0) * (t48 * t123),
         ],
-        [T::lit(0.0), t79, t91, t100, T::lit(0.0), t110, t117, t122],
-        [T::lit(0.0), t78, t90, t99, T::lit(0.0), t109, t116, t121],
+        [T::lit(0.0), t78, t90, t99, T::lit(0.0), t109, t116, t123],
+        [T::lit(0.0), t77, t89, t98, T::lit(0.0), t108, t115, t122],
         [
             T::lit(0.0),
-            t57 * t77,
-            t57 * t89,
-            t57 * t98,
+            t56 * t76,
+            t56 * t88,
+            t56 * t97,
             T::lit(0.0),
-            t57 * t108,
-            t57 * t115,
-            t57 * t120,
+            t56 * t107,
+            t56 * t114,
+            t56 * t121,
         ],
     ])
 }

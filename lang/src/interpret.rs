@@ -424,8 +424,14 @@ fn param(p: &ir::Param) -> mechanics::Param {
 /// Builds and derives a checked declaration. `source` is the declaring file
 /// (recorded in the model), `declaration` the text fingerprinted into its
 /// manifest.
-pub fn build(m: &ir::Model, source: &str, declaration: &str) -> R<kanegen::model::Model> {
-    let s = System::new(&m.inertial, &m.origin);
+pub fn build(
+    m: &ir::Model,
+    source: &str,
+    declaration: &str,
+    jacobians: bool,
+) -> R<kanegen::model::Model> {
+    let mut s = System::new(&m.inertial, &m.origin);
+    s.jacobians = jacobians;
     let (n, o) = (s.inertial(), s.origin());
     let mut it = Interp {
         s,

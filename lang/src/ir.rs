@@ -290,4 +290,7 @@ pub struct Model {
     pub loads: Vec<Load>,
     /// Phase 5.
     pub closing: Vec<Closing>,
+    /// The top-level `const`s of a family, with the values this model was
+    /// expanded with (empty for a declaration without `const`).
+    pub constants: Vec<(String, i64)>,
 }

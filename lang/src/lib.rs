@@ -32,6 +32,7 @@
 mod ast;
 mod check;
 mod diagnostics;
+mod family;
 #[cfg(feature = "build")]
 mod interpret;
 pub mod ir;
@@ -61,7 +62,42 @@ use std::str::FromStr;
 /// assert!(err.to_string().starts_with("missing `inertial`"));
 /// ```
 pub fn check_tokens(tokens: TokenStream) -> Result<ir::Model, syn::Error> {
-    syn::parse2::<ast::Model>(tokens).and_then(|m| check::check(&m))
+    check_tokens_with(tokens, &[])
+}
+
+/// [`check_tokens`] with the values of top-level `const`s overridden (a
+/// family instantiated with another count); overriding a `const` the
+/// declaration does not declare is an error.
+pub fn check_tokens_with(
+    tokens: TokenStream,
+    constants: &[(&str, i64)],
+) -> Result<ir::Model, syn::Error> {
+    let flat = family::expand(tokens, constants)?;
+    let mut model = syn::parse2::<ast::Model>(flat.tokens.clone())
+        .and_then(|m| check::check(&m))
+        .map_err(|e| flat.remap(e))?;
+    model.constants = flat.constants;
+    Ok(model)
+}
+
+/// How to instantiate a declaration: values for its top-level `const`s (a
+/// family's counts) and whether to derive the linearisation kernels.
+#[derive(Clone, Copy, Debug)]
+pub struct Instance<'a> {
+    /// `(name, value)` of each overridden `const`.
+    pub constants: &'a [(&'a str, i64)],
+    /// Derive `jacobian_state` / `jacobian_inputs` (the default, as
+    /// `kanegen::mechanics::System::jacobians`).
+    pub jacobians: bool,
+}
+
+impl Default for Instance<'_> {
+    fn default() -> Self {
+        Instance {
+            constants: &[],
+            jacobians: true,
+        }
+    }
 }
 
 /// Lexes, parses and checks a declaration's text (the contents of a `.kane`
@@ -118,10 +154,47 @@ fn lex(name: &str, source: &str) -> Result<TokenStream, Diagnostics> {
 /// ```
 #[cfg(feature = "build")]
 pub fn load_str(name: &str, source: &str) -> Result<kanegen::model::Model, Diagnostics> {
+    load_str_with(name, source, &Instance::default())
+}
+
+/// [`load_str`] of one instance of a declaration: its `const`s overridden
+/// (a family with another count) and the Jacobians on or off.
+///
+/// ```
+/// let src = r#"
+///     const n = 2;
+///     name chain_[n];
+///     title "A {n}-link chain";
+///     inertial N, origin O;
+///     parameter m "kg", l "m", g "m/s^2";
+///     point P[0] = O;
+///     for i in 1..=n {
+///         coordinates q[i] "rad";
+///         speeds u[i] "rad/s";
+///         frame A[i] = rotate(N, z, q[i]);
+///         point P[i] = P[i-1] - l * A[i].y;
+///         particle bob[i] { mass: m, at: P[i] }
+///         kinematics { dot(q[i]) = u[i]; }
+///     }
+///     gravity [0, -g, 0] in N;
+/// "#;
+/// let two = kanegen_lang::load_str("chain.kane", src).unwrap();
+/// assert_eq!(two.name, "chain_2");
+/// let five = kanegen_lang::Instance { constants: &[("n", 5)], ..Default::default() };
+/// let five = kanegen_lang::load_str_with("chain.kane", src, &five).unwrap();
+/// assert_eq!((five.name.as_str(), five.title.as_str()), ("chain_5", "A 5-link chain"));
+/// ```
+#[cfg(feature = "build")]
+pub fn load_str_with(
+    name: &str,
+    source: &str,
+    instance: &Instance<'_>,
+) -> Result<kanegen::model::Model, Diagnostics> {
     let tokens = lex(name, source)?;
     let declaration = tokens.to_string();
-    let model = check_tokens(tokens).map_err(|e| Diagnostics::from_syn(name, source, e))?;
-    interpret::build(&model, name, &declaration)
+    let model = check_tokens_with(tokens, instance.constants)
+        .map_err(|e| Diagnostics::from_syn(name, source, e))?;
+    interpret::build(&model, name, &declaration, instance.jacobians)
         .map_err(|e| Diagnostics::whole(name, source, e.to_string()))
 }
 
@@ -167,10 +240,25 @@ pub fn build_declaration(
     source: &str,
     declaration: &str,
 ) -> Result<kanegen::model::Model, kanegen::Error> {
-    let checked = lex(source, declaration)
-        .and_then(|t| check_tokens(t).map_err(|e| Diagnostics::from_syn(source, declaration, e)));
+    build_declaration_with(source, declaration, &Instance::default())
+}
+
+/// [`build_declaration`] of one instance of a declaration (what the
+/// `build_with` of a `model!` with `const`s calls): its `const`s overridden
+/// and the Jacobians on or off. Overriding an undeclared `const` is a
+/// `kanegen::Error::Model`.
+#[cfg(feature = "build")]
+pub fn build_declaration_with(
+    source: &str,
+    declaration: &str,
+    instance: &Instance<'_>,
+) -> Result<kanegen::model::Model, kanegen::Error> {
+    let checked = lex(source, declaration).and_then(|t| {
+        check_tokens_with(t, instance.constants)
+            .map_err(|e| Diagnostics::from_syn(source, declaration, e))
+    });
     match checked {
-        Ok(model) => interpret::build(&model, source, declaration),
+        Ok(model) => interpret::build(&model, source, declaration, instance.jacobians),
         Err(d) => Err(kanegen::Error::Model {
             model: source.to_string(),
             message: d.to_string(),

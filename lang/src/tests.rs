@@ -21,17 +21,32 @@ const MODELS: &[(&str, &str)] = &[
         "cartesian_pendulum",
         include_str!("../../models/src/cartesian_pendulum.rs"),
     ),
+    ("nlink_cart_3", include_str!("../../models/src/nlink.rs")),
 ];
 
-/// The body of the first `{ … }` group of a file (the `model!` input).
+/// The body of a file's `model! { … }` (the macro input), searched into
+/// the file's `{ … }` groups (a declaration may sit inside a `mod`).
 fn declaration(file: &str) -> TokenStream {
-    let ts: TokenStream = file.parse().unwrap_or_default();
-    ts.into_iter()
-        .find_map(|t| match t {
-            TokenTree::Group(g) if g.delimiter() == Delimiter::Brace => Some(g.stream()),
-            _ => None,
-        })
-        .unwrap_or_default()
+    fn find(ts: TokenStream) -> Option<TokenStream> {
+        let mut bang = false;
+        for t in ts {
+            match t {
+                TokenTree::Group(g) if g.delimiter() == Delimiter::Brace => {
+                    if bang {
+                        return Some(g.stream());
+                    }
+                    if let Some(found) = find(g.stream()) {
+                        return Some(found);
+                    }
+                    bang = false;
+                }
+                TokenTree::Punct(p) => bang = p.as_char() == '!',
+                _ => bang = false,
+            }
+        }
+        None
+    }
+    find(file.parse().unwrap_or_default()).unwrap_or_default()
 }
 
 /// Parses and checks; the error messages joined by " | ".
@@ -421,6 +436,12 @@ fn run(text: &str) -> bool {
 }
 
 const VOCABULARY: &[&str] = &[
+    "const",
+    "for",
+    "..=",
+    "n",
+    "i",
+    "q[i]",
     "name",
     "title",
     "inertial",
@@ -656,4 +677,107 @@ fn literal_values_are_validated_at_the_source() {
         &pendulum("parameter mb = -1; particle two { mass: 3 * mb, at: P }"),
         "a mass is positive: this one is -3",
     );
+}
+
+/// A chain family of `n` links, with `body` appended inside the loop.
+fn chain(n: &str, body: &str) -> String {
+    format!(
+        "const n = {n};
+        name chain_[n];
+        title \"A {{n}}-link chain\";
+        inertial N, origin O;
+        parameter m \"kg\", l \"m\", g \"m/s^2\";
+        point P[0] = O;
+        for i in 1..=n {{
+            coordinates q[i] \"rad\";
+            speeds u[i] \"rad/s\";
+            frame A[i] = rotate(N, z, q[i]);
+            point P[i] = P[i - 1] - l * A[i].y;
+            particle bob[i] {{ mass: m, at: P[i] }}
+            kinematics {{ dot(q[i]) = u[i]; }}
+            {body}
+        }}
+        gravity [0, -g, 0] in N;"
+    )
+}
+
+#[test]
+fn families_expand_to_members() {
+    let m = check_str(&chain("3", "")).expect("checks");
+    assert_eq!(m.name, "chain_3");
+    assert_eq!(m.title, "A 3-link chain");
+    assert_eq!(m.constants, vec![("n".to_string(), 3)]);
+    assert_eq!(m.kinematics.len(), 3);
+    // an index and a constant as a number; nested loops; `a..b` excludes b
+    let nested = chain(
+        "2",
+        "for j in 0..i { output h[i][j] \"m\" = j * dot(position(P[i]), N.y) / n; }",
+    );
+    let m = check_str(&nested).expect("checks");
+    let outputs: Vec<&str> = m
+        .closing
+        .iter()
+        .filter_map(|c| match c {
+            crate::ir::Closing::Output(n, _) => Some(n.as_str()),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(outputs, ["h1_0", "h2_0", "h2_1"]);
+    // overriding the count from Rust
+    let ts: TokenStream = chain("3", "").parse().unwrap();
+    let m = crate::check_tokens_with(ts, &[("n", 7)]).expect("checks");
+    assert_eq!((m.name.as_str(), m.kinematics.len()), ("chain_7", 7));
+    let ts: TokenStream = chain("3", "").parse().unwrap();
+    let e = crate::check_tokens_with(ts, &[("k", 7)]).err().unwrap();
+    assert!(e.to_string().contains("no `const k` is declared"), "{e}");
+}
+
+#[test]
+fn family_mistakes_are_errors() {
+    assert_error(&chain("m", ""), "`m` is not a `const` or a `for` index");
+    assert_error(&chain("3 +", ""), "an integer is missing");
+    assert_error(&chain("3 / 0", ""), "division by zero");
+    assert_error(&chain("9223372036854775807 + 1", ""), "integer overflow");
+    assert_error(&chain("5000", ""), "at most 4096 members");
+    assert_error(
+        &chain("2", "output w \"m\" = dot(position(P[i - 2]), N.x);"),
+        "index -1 of `P` is out of range",
+    );
+    assert_error(
+        &chain("2", "output w[i] \"m\" = dot(position(P[i + 1]), N.x);"),
+        "index 3 of `P` is out of range: `P[3]` (`P3`) is not declared (the declared members are P[0], P[1], P[2])",
+    );
+    // one mistake in the loop body is reported once, not once per member
+    let e = errors_of(&chain("3", "output w[i] \"m\" = lenght;"));
+    assert_eq!(e.matches("unknown name `lenght`").count(), 1, "{e}");
+    assert_error(&chain("1..", ""), "unexpected `.`");
+}
+
+#[cfg(feature = "build")]
+#[test]
+fn a_family_member_builds_with_and_without_jacobians() {
+    let src = chain("2", "");
+    let with = crate::load_str("chain.kane", &src).expect("builds");
+    let inst = crate::Instance {
+        constants: &[("n", 4)],
+        jacobians: false,
+    };
+    let without = crate::load_str_with("chain.kane", &src, &inst).expect("builds");
+    assert_eq!((with.states, without.states), (4, 8));
+    assert!(with.kernels.iter().any(|k| k.name == "jacobian_state"));
+    assert!(without
+        .kernels
+        .iter()
+        .all(|k| !k.name.starts_with("jacobian")));
+    let err = crate::load_str_with(
+        "chain.kane",
+        &src,
+        &crate::Instance {
+            constants: &[("count", 4)],
+            jacobians: true,
+        },
+    )
+    .err()
+    .unwrap();
+    assert!(err.to_string().contains("no `const count`"), "{err}");
 }

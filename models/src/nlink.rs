@@ -3,71 +3,57 @@
 //! massless links of length l with a particle of mass m at each joint end.
 //! Link angles qᵢ are absolute, measured from the downward vertical; the
 //! speeds are the coordinate rates. Gravity g acts downward. A model family
-//! for benchmarks (derivation time and operation count against n).
+//! for benchmarks (derivation time and operation count against n), declared
+//! once with `const n` and a `for` over the links; [`build`] instantiates it
+//! with any n.
 
-use kanegen::mechanics::{Axis, Load, ModelInfo, Param, System};
-
-/// Derives the model with `n` links; `jacobians` adds the linearisation
-/// kernels (their size grows as n³: the benchmark times both).
-pub fn build(n: usize, jacobians: bool) -> Result<kanegen::model::Model, kanegen::Error> {
-    let mut s = System::new("N", "O");
-    s.jacobians = jacobians;
-    let nf = s.inertial();
-    let x = s.coordinate("x");
-    let ux = s.speed("ux");
-    s.set_qdot(0, ux);
-    let m0 = s.ctx.var("m0");
-    let m = s.ctx.var("m");
-    let l = s.ctx.var("l");
-    let g = s.ctx.var("g");
-    let zero = s.ctx.zero();
-    let cart_offset = s.vector(nf, [x, zero, zero]);
-    let origin = s.origin();
-    let cart = s.point("C", origin, cart_offset);
-    s.particle("cart", m0, cart);
-    let mut prev = cart;
-    for i in 1..=n {
-        let qi = s.coordinate(&format!("q{i}"));
-        let ui = s.speed(&format!("u{i}"));
-        s.set_qdot(i, ui);
-        let frame = s.frame_simple(&format!("A{i}"), nf, Axis::Z, qi, ui);
-        let nl = s.ctx.neg(l);
-        let link = s.vector(frame, [zero, nl, zero]);
-        let p = s.point(&format!("P{i}"), prev, link);
-        s.particle(&format!("bob{i}"), m, p);
-        prev = p;
+/// The declaration (its macro-made `build()` is the three-link member).
+mod declaration {
+    kanegen_derive::model! {
+        const n = 3;
+        name nlink_cart_[n];
+        title "Planar {n}-link pendulum on a cart (particle bobs), by Kane's method";
+        inertial N, origin O;
+        parameter m0 "kg", m "kg", l "m", g "m/s^2";
+        input F "N";
+        coordinates x;
+        speeds ux;
+        point P[0] = O + [x, 0, 0] in N;
+        particle cart { mass: m0, at: P[0] }
+        for i in 1..=n {
+            coordinates q[i];
+            speeds u[i];
+            frame A[i] = rotate(N, z, q[i]);
+            point P[i] = P[i - 1] - l * A[i].y;
+            particle bob[i] { mass: m, at: P[i] }
+        }
+        kinematics {
+            dot(x) = ux;
+            for i in 1..=n {
+                dot(q[i]) = u[i];
+            }
+        }
+        gravity [0, -g, 0] in N;
+        force on P[0]: [F, 0, 0] in N;
     }
-    let ng = s.ctx.neg(g);
-    let gv = s.vector(nf, [zero, ng, zero]);
-    s.gravity(gv);
-    let f = s.ctx.var("F");
-    let push = s.vector(nf, [f, zero, zero]);
-    s.load(Load::Force(cart, push));
-    let param = |name: &str, unit: &str| Param {
-        name: name.into(),
-        unit: Some(unit.into()),
-        baked: None,
-    };
-    let name = format!("nlink_cart_{n}");
-    let title = format!("Planar {n}-link pendulum on a cart (particle bobs), by Kane's method");
-    s.into_model(
-        ModelInfo {
-            name: &name,
-            title: &title,
-            source: "models/src/nlink.rs",
-            declaration: include_str!("nlink.rs"),
-        },
-        &[
-            param("m0", "kg"),
-            param("m", "kg"),
-            param("l", "m"),
-            param("g", "m/s^2"),
-        ],
-        &[param("F", "N")],
-    )
 }
 
-/// The registered member of the family (three links).
+/// Derives the model with `n` links; `jacobians` adds the linearisation
+/// kernels (their size grows as n³: the benchmark times both). An `n`
+/// beyond the front end's family bound is an error, not a panic.
+pub fn build(n: usize, jacobians: bool) -> Result<kanegen::model::Model, kanegen::Error> {
+    let count = i64::try_from(n).map_err(|_| kanegen::Error::Model {
+        model: "nlink_cart".into(),
+        message: format!("{n} links is too many"),
+    })?;
+    declaration::build_with(&kanegen_lang::Instance {
+        constants: &[("n", count)],
+        jacobians,
+    })
+}
+
+/// The registered member of the family (three links: the declaration's
+/// own `const n = 3`, with the Jacobians).
 pub fn build_3() -> Result<kanegen::model::Model, kanegen::Error> {
-    build(3, true)
+    declaration::build()
 }

@@ -247,5 +247,6 @@ pub fn check(model: &ast::Model) -> Result<ir::Model, syn::Error> {
         kinematics,
         loads: st.loads,
         closing: st.closing,
+        constants: Vec::new(),
     })
 }
