@@ -1,5 +1,8 @@
 //! Packaging a system's equations as a [`Model`]: baking parameters,
 //! solving for u̇, the Jacobians, and the kernel and manifest lists.
+//! [`System::into_model`] is [`System::derive`] (Kane's equations baked and
+//! solved, a [`Derived`]) then [`System::package`] (kernels, groups, `rhs`),
+//! the seam where extra coupled rows are to be added between the two.
 //!
 //! Kernels (all take `(t, q, u, params, specified, inputs)`; `u` holds the
 //! independent speeds, `specified` the value, rate and acceleration of each
@@ -45,20 +48,110 @@ pub struct ModelInfo<'a> {
     pub declaration: &'a str,
 }
 
+/// Kane's equations of a system, derived and solved (parameters baked,
+/// M factored, u̇ and the constraint forces solved): what
+/// [`System::derive`] hands to [`System::package`], the two halves of
+/// [`System::into_model`].
+pub struct Derived {
+    eqs: super::Equations,
+    m: Vec<Vec<Expr>>,
+    m_flat: Vec<Expr>,
+    f: Vec<Expr>,
+    qd: Vec<Expr>,
+    dependent: Vec<Expr>,
+    residuals: Vec<Expr>,
+    outputs: Vec<Expr>,
+    impulse_response: Vec<Expr>,
+    mass_rates: Vec<Expr>,
+    factors: Ldlt,
+    udot: Vec<Expr>,
+    constraint_guards: Vec<Expr>,
+    udot_guards: Vec<Expr>,
+    udot_map: HashMap<Symbol, Expr>,
+    constraint_forces: Vec<Expr>,
+}
+
+impl Derived {
+    /// ∂[q̇; u̇]/∂wrt (row-major): q̇ rows by differentiation; u̇ columns
+    /// from ∂u̇/∂x = M⁻¹ (∂f/∂x − (∂M/∂x) u̇), reusing the factorisation.
+    fn jacobian(&self, c: &mut Context, wrt: &[Symbol]) -> Vec<Expr> {
+        let (eqs, f, m, factors, udot_map, qd) = (
+            &self.eqs,
+            &self.f,
+            &self.m,
+            &self.factors,
+            &self.udot_map,
+            &self.qd,
+        );
+        let (n, nq) = (eqs.speeds.len(), qd.len());
+        let udot_syms: Vec<Expr> = eqs.udot.iter().map(|&s| c.sym(s)).collect();
+        let mut columns = Vec::with_capacity(wrt.len());
+        for &x in wrt {
+            let r: Vec<Expr> = (0..n)
+                .map(|i| {
+                    let mut terms = vec![c.diff(f[i], x)];
+                    for k in 0..n {
+                        let dm = c.diff(m[i][k], x);
+                        if !c.is_zero(dm) {
+                            let t = c.mul(dm, udot_syms[k]);
+                            terms.push(c.neg(t));
+                        }
+                    }
+                    c.add_all(terms)
+                })
+                .collect();
+            let col = factors.solve(c, &r);
+            columns.push(c.subst_many(&col, udot_map));
+        }
+        let mut out = Vec::with_capacity((nq + n) * wrt.len());
+        for &e in qd {
+            for &x in wrt {
+                out.push(c.diff(e, x));
+            }
+        }
+        for i in 0..n {
+            for col in &columns {
+                out.push(col[i]);
+            }
+        }
+        out
+    }
+}
+
+/// The parameters (or inputs) that stay runtime arguments.
+fn runtime(ps: &[Param]) -> Vec<&Param> {
+    ps.iter().filter(|p| p.baked.is_none()).collect()
+}
+
 impl System {
     /// Derives Kane's equations and packages them as a [`Model`] with the
-    /// kernels listed in the [module documentation](self).
+    /// kernels listed in the [module documentation](self):
+    /// [`System::derive`] then [`System::package`].
     pub fn into_model(
         mut self,
         info: ModelInfo<'_>,
         params: &[Param],
         inputs: &[Param],
     ) -> Result<Model, crate::Error> {
+        let derived = self.derive(info.name, params, inputs)?;
+        self.package(derived, info, params, inputs)
+    }
+
+    /// Derives Kane's equations and solves them (parameters baked, M
+    /// factored by LDLᵀ, u̇ and the constraint forces solved): the first
+    /// half of [`System::into_model`]. Extra coupled rows can be added to
+    /// the result before [`System::package`] turns it into kernels.
+    pub fn derive(
+        &mut self,
+        name: &str,
+        params: &[Param],
+        inputs: &[Param],
+    ) -> Result<Derived, crate::Error> {
         let model_error = |message: String| crate::Error::Model {
-            model: info.name.to_string(),
+            model: name.to_string(),
             message,
         };
-        let eqs = self.kane().map_err(model_error)?;
+        let eqs = self.kane().map_err(&model_error)?;
         let n = eqs.speeds.len();
         let nq = self.q.len();
         let c = &mut self.ctx;
@@ -135,53 +228,61 @@ impl System {
             eqs.udot.iter().copied().zip(udot.iter().copied()).collect();
         let constraint_forces = c.subst_many(&forces_in_udot, &udot_map);
 
-        // Jacobians of [q̇; u̇]: q̇ rows by differentiation; u̇ columns from
-        // ∂u̇/∂x = M⁻¹ (∂f/∂x − (∂M/∂x) u̇), reusing the factorisation
-        let states: Vec<Symbol> = self.q.iter().chain(&eqs.speeds).copied().collect();
-        fn runtime(ps: &[Param]) -> Vec<&Param> {
-            ps.iter().filter(|p| p.baked.is_none()).collect()
-        }
+        Ok(Derived {
+            eqs,
+            m,
+            m_flat,
+            f,
+            qd,
+            dependent,
+            residuals,
+            outputs,
+            impulse_response,
+            mass_rates,
+            factors,
+            udot,
+            constraint_guards,
+            udot_guards,
+            udot_map,
+            constraint_forces,
+        })
+    }
+
+    /// Packages derived equations as a [`Model`]: the kernels of the
+    /// [module documentation](self), the manifest groups and `rhs`.
+    pub fn package(
+        mut self,
+        d: Derived,
+        info: ModelInfo<'_>,
+        params: &[Param],
+        inputs: &[Param],
+    ) -> Result<Model, crate::Error> {
+        let states: Vec<Symbol> = self.q.iter().chain(&d.eqs.speeds).copied().collect();
+        let c = &mut self.ctx;
         let input_syms: Vec<Symbol> = runtime(inputs).iter().map(|p| c.symbol(&p.name)).collect();
         let param_syms: Vec<Symbol> = runtime(params).iter().map(|p| c.symbol(&p.name)).collect();
-        let jacobian = |c: &mut Context, wrt: &[Symbol]| -> Vec<Expr> {
-            let udot_syms: Vec<Expr> = eqs.udot.iter().map(|&s| c.sym(s)).collect();
-            let mut columns = Vec::with_capacity(wrt.len());
-            for &x in wrt {
-                let r: Vec<Expr> = (0..n)
-                    .map(|i| {
-                        let mut terms = vec![c.diff(f[i], x)];
-                        for k in 0..n {
-                            let dm = c.diff(m[i][k], x);
-                            if !c.is_zero(dm) {
-                                let t = c.mul(dm, udot_syms[k]);
-                                terms.push(c.neg(t));
-                            }
-                        }
-                        c.add_all(terms)
-                    })
-                    .collect();
-                let col = factors.solve(c, &r);
-                columns.push(c.subst_many(&col, &udot_map));
-            }
-            let mut out = Vec::with_capacity((nq + n) * wrt.len());
-            for &e in &qd {
-                for &x in wrt {
-                    out.push(c.diff(e, x));
-                }
-            }
-            for i in 0..n {
-                for col in &columns {
-                    out.push(col[i]);
-                }
-            }
-            out
-        };
         let (jac_state, jac_inputs) = if self.jacobians {
-            (jacobian(c, &states), jacobian(c, &input_syms))
+            (d.jacobian(c, &states), d.jacobian(c, &input_syms))
         } else {
             (vec![], vec![])
         };
-
+        let Derived {
+            eqs,
+            m_flat,
+            f,
+            qd,
+            dependent,
+            residuals,
+            outputs,
+            impulse_response,
+            mass_rates,
+            udot,
+            constraint_guards,
+            udot_guards,
+            constraint_forces,
+            ..
+        } = d;
+        let (n, nq) = (eqs.speeds.len(), self.q.len());
         let spec_syms: Vec<Symbol> = self.specified.iter().flatten().copied().collect();
         let arg = |name: &str, symbols: Vec<Symbol>, scalar: bool| ArgSpec {
             name: name.into(),
@@ -271,6 +372,35 @@ impl System {
             }
         }
 
+        let groups = self.groups(&eqs, params, inputs);
+        let mut composites = vec![CompositeSpec {
+            name: "rhs".into(),
+            doc: "State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.".into(),
+            parts: vec!["qdot".into(), "udot".into()],
+        }];
+        if has_mass_rates {
+            composites.push(CompositeSpec {
+                name: "rhs_with_mass".into(),
+                doc: "State derivative [q̇; u̇; mass-property rates] of the variable-mass model (calls `qdot`, `udot` and `mass_property_rates`); the caller integrates the mass properties, which the kernels take as parameters.".into(),
+                parts: vec!["qdot".into(), "udot".into(), "mass_property_rates".into()],
+            });
+        }
+        Ok(Model {
+            name: info.name.into(),
+            title: info.title.into(),
+            source: info.source.into(),
+            declaration_hash: fingerprint(info.declaration),
+            ctx: self.ctx,
+            states: ns,
+            groups,
+            kernels,
+            composites,
+        })
+    }
+
+    /// The manifest groups of a packaged model.
+    fn groups(&self, eqs: &super::Equations, params: &[Param], inputs: &[Param]) -> Vec<Group> {
+        let c = &self.ctx;
         let units = &self.units;
         let sig = |c: &Context, s: Symbol| {
             let name = c.symbol_name(s).to_string();
@@ -406,28 +536,6 @@ impl System {
                 members,
             ));
         }
-        let mut composites = vec![CompositeSpec {
-            name: "rhs".into(),
-            doc: "State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.".into(),
-            parts: vec!["qdot".into(), "udot".into()],
-        }];
-        if has_mass_rates {
-            composites.push(CompositeSpec {
-                name: "rhs_with_mass".into(),
-                doc: "State derivative [q̇; u̇; mass-property rates] of the variable-mass model (calls `qdot`, `udot` and `mass_property_rates`); the caller integrates the mass properties, which the kernels take as parameters.".into(),
-                parts: vec!["qdot".into(), "udot".into(), "mass_property_rates".into()],
-            });
-        }
-        Ok(Model {
-            name: info.name.into(),
-            title: info.title.into(),
-            source: info.source.into(),
-            declaration_hash: fingerprint(info.declaration),
-            ctx: self.ctx,
-            states: ns,
-            groups,
-            kernels,
-            composites,
-        })
+        groups
     }
 }
