@@ -10,6 +10,7 @@ use kanegen::lower::lower;
 use kanegen::mechanics::{Axis, Load, ModelInfo, Param, System};
 use kanegen::model::Model;
 use kanegen_compare::Worst;
+use kanegen_tests::reference::TestRng;
 
 /// The engine calls `models/src/nlink.rs` held before it became a
 /// declaration (the reference the declaration must reproduce).
@@ -70,25 +71,12 @@ fn engine_build(n: usize, jacobians: bool) -> Model {
     .expect("the reference derives")
 }
 
-/// splitmix64: a deterministic uniform in [lo, hi).
-struct Rng(u64);
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
-
 /// Worst relative error of every kernel of `got` against `want` over 1000
 /// random states; the kernels' names, arguments and shapes must match.
 fn compare(got: &Model, want: &Model) -> Worst<String> {
     let mut worst = Worst::located();
     assert_eq!(got.kernels.len(), want.kernels.len(), "kernel count");
-    let mut rng = Rng(0x5EED);
+    let mut rng = TestRng::new(0x5EED);
     for w in &want.kernels {
         let g = got
             .kernels
