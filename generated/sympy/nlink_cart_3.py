@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "nlink_cart_3"
-DECLARATION_HASH = "838ec1c3d8e886dd"
+DECLARATION_HASH = "191e8456803cb274"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "t": ["t"],
