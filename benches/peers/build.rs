@@ -1,6 +1,12 @@
 //! 1. Compiles the CasADi-generated C (`gen/casadi/*.c`, written by
 //!    `derive.py`) with `cc` at `-O3`, when it exists (`cfg(casadi)`).
-//! 2. Derives with kanegen and emits into `OUT_DIR` the kernels the
+//! 2. Compiles Pinocchio's ABA benchmark (`cpp/pinocchio_aba.cpp`) with `cc`
+//!    at `-O3` against the `pin` wheel of the peers' venv
+//!    (`$KANEGEN_PEERS_VENV`, default `.venv`: headers and
+//!    `libpinocchio_default` under `site-packages/cmeel.prefix`, Eigen from
+//!    `cmeel-eigen`), when the venv has them (`cfg(pinocchio)`); an rpath
+//!    to the wheel's `lib` lets the test and benchmark load the library.
+//! 3. Derives with kanegen and emits into `OUT_DIR` the kernels the
 //!    benchmark needs beyond the generated crate: the n-link pendulum on a
 //!    cart for each n of [`NS`] (`kanegen_models::nlink::build`, the API
 //!    build the `nlink` benchmark times) and the MGA with runtime geometry
@@ -35,6 +41,65 @@ fn emit(model: &kanegen::model::Model, out: &Path) {
     std::fs::write(out.join(format!("kanegen_{}.rs", model.name)), body).expect("writes");
 }
 
+/// The `cmeel.prefix` of the venv's site-packages, if Pinocchio's wheel and
+/// Eigen's headers are installed there.
+fn cmeel_prefix() -> Option<PathBuf> {
+    let venv = std::env::var_os("KANEGEN_PEERS_VENV")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(".venv"));
+    let lib = std::fs::read_dir(venv.join("lib")).ok()?;
+    lib.filter_map(|e| e.ok())
+        .map(|e| e.path().join("site-packages/cmeel.prefix"))
+        .find(|p| {
+            p.join("include/pinocchio/algorithm/aba.hpp").exists()
+                && p.join("include/eigen3/Eigen/Dense").exists()
+                && p.join("lib/libpinocchio_default.so").exists()
+        })
+}
+
+fn pinocchio() {
+    println!("cargo::rustc-check-cfg=cfg(pinocchio)");
+    println!("cargo::rerun-if-changed=cpp/pinocchio_aba.cpp");
+    println!("cargo::rerun-if-env-changed=KANEGEN_PEERS_VENV");
+    // (the venv is not watched, it is large: after creating it, `touch
+    // benches/peers/build.rs`)
+    println!("cargo::rerun-if-changed=setup.sh");
+    let Some(prefix) = cmeel_prefix() else {
+        return;
+    };
+    let prefix = prefix.canonicalize().expect("the venv's cmeel.prefix");
+    let mut build = cc::Build::new();
+    build
+        .cpp(true)
+        .file("cpp/pinocchio_aba.cpp")
+        .std("c++17")
+        .opt_level(3)
+        // no debug info: it triples the compile's time and memory (Pinocchio
+        // is template-heavy)
+        .debug(false)
+        .warnings(false)
+        .include(prefix.join("include"))
+        .include(prefix.join("include/eigen3"))
+        .define("NDEBUG", None);
+    // the compile definitions of the wheel's pinocchio::pinocchio_default
+    // CMake target
+    for (k, v) in [
+        ("BOOST_MPL_LIMIT_LIST_SIZE", Some("30")),
+        ("BOOST_MPL_LIMIT_VECTOR_SIZE", Some("30")),
+        ("BOOST_MPL_CFG_NO_PREPROCESSED_HEADERS", None),
+        ("BOOST_FUSION_INVOKE_MAX_ARITY", Some("12")),
+        ("PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION", None),
+    ] {
+        build.define(k, v);
+    }
+    build.compile("peers_pinocchio");
+    let lib = prefix.join("lib");
+    println!("cargo::rustc-link-search=native={}", lib.display());
+    println!("cargo::rustc-link-lib=dylib=pinocchio_default");
+    println!("cargo::rustc-link-arg=-Wl,-rpath,{}", lib.display());
+    println!("cargo::rustc-cfg=pinocchio");
+}
+
 fn main() {
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR"));
     println!("cargo::rustc-check-cfg=cfg(casadi)");
@@ -61,6 +126,8 @@ fn main() {
             .compile("peers_casadi");
         println!("cargo::rustc-cfg=casadi");
     }
+
+    pinocchio();
 
     for n in NS {
         emit(

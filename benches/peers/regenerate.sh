@@ -8,5 +8,5 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 "$here/setup.sh"
 venv="${KANEGEN_PEERS_VENV:-$here/.venv}"
-rm -rf "$here/gen/sympy" "$here/gen/casadi"
+rm -rf "$here/gen/sympy" "$here/gen/casadi" "$here/gen/wrenfold" "$here/gen/symforce" "$here/gen/symforce_unpatched"
 "$venv/bin/python" "$here/derive.py" "$@"

@@ -6,7 +6,9 @@
 
 Reads the divan tree (medians; with several runs, the least median of each
 benchmark, as the machine is shared) and the `kanegen-ops` lines from that output,
-and SymPy's and CasADi's figures from gen/figures.json (derive.py). Plain
+and SymPy's, CasADi's, wrenfold's and SymForce's figures from
+gen/figures.json (derive.py); the last tables (issue 17) put kanegen beside
+the best of the four peers and Pinocchio's ABA. Plain
 Python 3, no packages.
 """
 import json
@@ -66,7 +68,8 @@ def main():
         for k, v in m2.items():
             medians[k] = min(v, medians.get(k, v))
     fig = json.load(open(os.path.join(HERE, "gen", "figures.json")))
-    models = [m for m in ops]
+    models = [m for m in ops if m in fig["models"]]
+    large = [m for m in ops if m not in fig["models"]]
 
     print("### Derivation\n")
     print("| model | SymPy `KanesMethod` (M, f) | kanegen derive | SymPy / kanegen | target ≥ 50× |")
@@ -140,11 +143,97 @@ def main():
             kr = medians.get(f"mga_runtime/{kern}/kanegen")
         print(f"| {label} | {fmt_t(h)} | {fmt_t(kb)} | {fmt_t(kr)} | {ratio(kb, h)} |")
 
+    strongest(medians, ops, fig, models)
+
+    print("\n### Large n-link carts: kanegen's derivation + emission, operations; Pinocchio's ABA\n")
+    print("| n | kanegen derive + lower + emit | target < 2 s | kanegen `udot` operations | Pinocchio `aba` |")
+    print("|---|---|---|---|---|")
+    for m in large:
+        n = m.rsplit("_", 1)[1]
+        d = medians.get(f"derive/nlink_large_and_emit/{n}")
+        ok = "met" if d is not None and d < 2.0 else "**missed**"
+        print(f"| {n} | {fmt_t(d)} | {ok} | {ops[m].get('udot', '—')} | {fmt_t(medians.get(f'nlink_large/pinocchio_aba_{n}'))} |")
+
     print("\n### SymPy derivation, n = 1…24 (fresh interpreter each)\n")
     ns = sorted(fig["nlink_derive_s"], key=int)
     print("| n | " + " | ".join(ns) + " |")
     print("|---" * (len(ns) + 1) + "|")
     print("| SymPy (s) | " + " | ".join(f"{fig['nlink_derive_s'][n]:.3g}" for n in ns) + " |")
+
+
+def verdict(r, target):
+    return "met" if r is not None and r <= target else "**missed**"
+
+
+def strongest(medians, ops, fig, models):
+    """The tables of issue 17: kanegen against the best of SymPy, CasADi,
+    wrenfold and SymForce (kernel time and operation counts), and u̇ against
+    Pinocchio's ABA."""
+    peers = [("SymPy", "sympy"), ("CasADi", "casadi"), ("wrenfold", "wrenfold"), ("SymForce", "symforce")]
+
+    print("\n### Against the strongest peers: M and f (target ≤ 0.8× the best peer)\n")
+    print("| model | kernel | kanegen | SymPy | CasADi | wrenfold | SymForce | kanegen / best peer | target ≤ 0.8× |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for m in models:
+        for kern in ("mass_matrix", "forcing"):
+            k = medians.get(f"{m}/{kern}/kanegen")
+            got = {label: medians.get(f"{m}/{kern}/{key}") for label, key in peers}
+            avail = {l: v for l, v in got.items() if v}
+            if not avail or not k:
+                continue
+            best = min(avail, key=avail.get)
+            r = k / avail[best]
+            cells = " | ".join(fmt_t(got[l]) for l, _ in peers)
+            print(f"| {m} | `{kern}` | {fmt_t(k)} | {cells} | {r:.2f}× ({best}) | {verdict(r, 0.8)} |")
+
+    print("\n### Against the strongest peers: operations (target ≤ the best peer's)\n")
+    print("Each tool's own count: kanegen `Program::op_count`; SymPy `count_ops` after `cse`;"
+          " CasADi's arithmetic instructions; wrenfold's `// total:`; SymForce's `Total ops`.\n")
+    print("| model | kernel | kanegen | SymPy | CasADi | wrenfold | SymForce | kanegen / best | target ≤ 1× |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for m in models:
+        fm = fig["models"].get(m, {})
+        for kern in ("mass_matrix", "forcing"):
+            k = ops[m][kern]
+            got = {
+                "SymPy": fm.get("sympy", {}).get(kern, {}).get("ops_after_cse"),
+                "CasADi": fm.get("casadi", {}).get(kern, {}).get("arithmetic"),
+                "wrenfold": fm.get("wrenfold", {}).get("ops", {}).get(kern),
+                "SymForce": fm.get("symforce", {}).get("ops", {}).get(kern),
+            }
+            avail = {l: v for l, v in got.items() if v}
+            if not avail:
+                continue
+            best = min(avail, key=avail.get)
+            r = k / avail[best]
+            cells = " | ".join(str(got[l]) if got[l] is not None else "—" for l, _ in peers)
+            print(f"| {m} | `{kern}` | {k} | {cells} | {r:.2f}× ({best}) | {verdict(r, 1.0)} |")
+
+    print("\n### Against the strongest peers: u̇ (targets ≤ 0.4× the best peer's M, f + LU; ≤ 0.25× Pinocchio's ABA)\n")
+    print("| model | kanegen `udot` | SymPy + LU | CasADi + LU | wrenfold + LU | SymForce + LU | Pinocchio `aba` | kanegen / best M, f + LU | ≤ 0.4× | kanegen / Pinocchio | ≤ 0.25× |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for m in models + ["rigid_body"]:
+        k = medians.get(f"{m}/udot/kanegen")
+        if not k:
+            continue
+        got = {label: medians.get(f"{m}/udot/{key}_lu") for label, key in peers}
+        avail = {l: v for l, v in got.items() if v}
+        pin = medians.get(f"{m}/udot/pinocchio_aba") or medians.get(f"{m}/udot/pinocchio_aba_locked")
+        cells = " | ".join(fmt_t(got[l]) for l, _ in peers)
+        if avail:
+            best = min(avail, key=avail.get)
+            r = k / avail[best]
+            lu = f"{r:.2f}× ({best}) | {verdict(r, 0.4)}"
+        else:
+            lu = "— | —"
+        if pin:
+            rp = k / pin
+            # the 0.25× target is set for the n-link family, n ≤ 24
+            pv = verdict(rp, 0.25) if m.startswith("nlink_cart_") else ("ahead" if rp < 1 else "behind")
+            pr = f"{rp:.2f}× | {pv}"
+        else:
+            pr = "— | —"
+        print(f"| {m} | {fmt_t(k)} | {cells} | {fmt_t(pin)} | {lu} | {pr} |")
 
 
 if __name__ == "__main__":

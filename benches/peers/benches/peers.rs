@@ -5,6 +5,9 @@
 //! MGA with baked and with runtime geometry) and each implementation —
 //! `kanegen` (the generated kernels), `sympy` (SymPy `KanesMethod` +
 //! `sympy.cse`, printed as Rust), `casadi` (CasADi SX → C, `-O3`),
+//! `wrenfold` and `symforce` (the same SymPy expressions through each
+//! tool's Rust code generation; SymForce's printer patched, see
+//! `derive.py`),
 //! `hand_written` (the Newton–Euler MGA of `tests/src/reference/mga.rs`) —
 //! the benchmarks are
 //!
@@ -13,7 +16,10 @@
 //! - `udot`: u̇ including the solve — kanegen's `udot` (LDLᵀ unrolled over
 //!   M's structure), the peers' M and f plus an `nalgebra` LU
 //!   (`lu.rs`; `kanegen_mf_lu` is kanegen's M and f with the same LU), the
-//!   hand-written model's Gaussian elimination;
+//!   hand-written model's Gaussian elimination, and (`cfg(pinocchio)`)
+//!   Pinocchio's `aba()` from kanegen's state (`pinocchio_aba`; on the MGA
+//!   with its segments locked, `pinocchio_aba_locked`; also on the free
+//!   rigid body, `rigid_body/udot`);
 //! - `rhs`: [q̇; u̇], the full right-hand side.
 //!
 //! The arguments are one fixed state per system (`args_nlink`, `args_mga`);
@@ -21,7 +27,7 @@
 //! calls each (medians reported).
 
 use divan::{black_box, Bencher};
-use kanegen_peers::{kanegen as kg, sympy, NS};
+use kanegen_peers::{kanegen as kg, symforce, sympy, wrenfold, NS};
 
 #[path = "../lu.rs"]
 mod lu;
@@ -47,6 +53,12 @@ fn main() {
         "mga_runtime".into(),
         mga_runtime_geometry::build().expect("derives"),
     ));
+    for &n in &LARGE_NS {
+        models.push((
+            format!("nlink_cart_{n}"),
+            kanegen_models::nlink::build(n, false).expect("derives"),
+        ));
+    }
     for (name, model) in &models {
         let (_, _, ops) = kanegen::codegen::emit_model(model).expect("emits");
         let fields: Vec<String> = ops.iter().map(|(k, n)| format!("\"{k}\": {n}")).collect();
@@ -74,11 +86,50 @@ mod derive {
         super::mga_runtime_geometry::build().expect("derives")
     }
     /// Derivation plus lowering and emission (Rust, manifest, CasADi
+    /// Python) of the large family members (no kernels are compiled for
+    /// them: `LARGE_NS`).
+    #[divan::bench(args = super::LARGE_NS, sample_count = 3)]
+    fn nlink_large_and_emit(n: usize) -> usize {
+        let model = kanegen_models::nlink::build(n, false).expect("derives");
+        kanegen::codegen::emit_model(&model).expect("emits").1
+    }
+    /// Derivation plus lowering and emission (Rust, manifest, CasADi
     /// Python) of the largest family member.
     #[divan::bench(sample_count = 5)]
     fn nlink_24_and_emit() -> usize {
         let model = kanegen_models::nlink::build(24, false).expect("derives");
         kanegen::codegen::emit_model(&model).expect("emits").1
+    }
+}
+
+/// n of the n-link family beyond the kernels: derivation and emission are
+/// timed (`derive/nlink_large_and_emit`), their operation counts printed,
+/// and Pinocchio's ABA timed (`nlink_large`); SymPy's derivation is out of
+/// reach (12.7 s at n = 24, growing faster than n³).
+const LARGE_NS: [usize; 3] = [32, 48, 64];
+
+/// Pinocchio's ABA on the large n-link carts (kanegen's unrolled kernels
+/// are not compiled at these sizes).
+#[cfg(pinocchio)]
+mod nlink_large {
+    use super::*;
+    fn bench<const N: usize>(b: Bencher) {
+        let (q, u) = (arr::<N>(&lcg(1, N)), arr::<N>(&lcg(2, N)));
+        let (p, i) = ([2.0, 0.5, 0.4, 9.81], [1.5]);
+        let mut aba = kanegen_peers::pinocchio::nlink::<N>(&p).expect("builds");
+        b.bench_local(|| aba.udot(black_box(&q), black_box(&u), black_box(&i)));
+    }
+    #[divan::bench(sample_count = 200, sample_size = 1000)]
+    fn pinocchio_aba_32(b: Bencher) {
+        bench::<33>(b)
+    }
+    #[divan::bench(sample_count = 200, sample_size = 1000)]
+    fn pinocchio_aba_48(b: Bencher) {
+        bench::<49>(b)
+    }
+    #[divan::bench(sample_count = 200, sample_size = 1000)]
+    fn pinocchio_aba_64(b: Bencher) {
+        bench::<65>(b)
     }
 }
 
@@ -146,6 +197,34 @@ macro_rules! nlink {
                         )
                     });
                 }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn wrenfold(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        wrenfold::$m::mass_matrix(
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        )
+                    });
+                }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn symforce(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        symforce::$m::mass_matrix(
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        )
+                    });
+                }
                 #[cfg(casadi)]
                 #[divan::bench(sample_count = 200, sample_size = 1000)]
                 fn casadi(b: Bencher) {
@@ -190,6 +269,34 @@ macro_rules! nlink {
                     let (t, q, u, p, s, i) = args();
                     b.bench_local(|| {
                         sympy::$m::forcing(
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        )
+                    });
+                }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn wrenfold(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        wrenfold::$m::forcing(
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        )
+                    });
+                }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn symforce(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        symforce::$m::forcing(
                             black_box(t),
                             black_box(&q),
                             black_box(&u),
@@ -273,6 +380,49 @@ macro_rules! nlink {
                             &sympy::$m::forcing(t, q, u, p, s, i),
                         )
                     });
+                }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn wrenfold_lu(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        let (t, q, u, p, s, i) = (
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        );
+                        lu_solve(
+                            &wrenfold::$m::mass_matrix(t, q, u, p, s, i),
+                            &wrenfold::$m::forcing(t, q, u, p, s, i),
+                        )
+                    });
+                }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn symforce_lu(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        let (t, q, u, p, s, i) = (
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        );
+                        lu_solve(
+                            &symforce::$m::mass_matrix(t, q, u, p, s, i),
+                            &symforce::$m::forcing(t, q, u, p, s, i),
+                        )
+                    });
+                }
+                #[cfg(pinocchio)]
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn pinocchio_aba(b: Bencher) {
+                    let (_, q, u, p, _, i) = args();
+                    let mut aba = kanegen_peers::pinocchio::nlink::<N>(&p).expect("builds");
+                    b.bench_local(|| aba.udot(black_box(&q), black_box(&u), black_box(&i)));
                 }
                 #[cfg(casadi)]
                 #[divan::bench(sample_count = 200, sample_size = 1000)]
@@ -431,6 +581,34 @@ macro_rules! mga {
                         )
                     });
                 }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn wrenfold(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        wrenfold::$m::mass_matrix(
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        )
+                    });
+                }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn symforce(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        symforce::$m::mass_matrix(
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        )
+                    });
+                }
                 #[cfg(casadi)]
                 #[divan::bench(sample_count = 200, sample_size = 1000)]
                 fn casadi(b: Bencher) {
@@ -475,6 +653,34 @@ macro_rules! mga {
                     let (t, q, u, p, s, i) = args();
                     b.bench_local(|| {
                         sympy::$m::forcing(
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        )
+                    });
+                }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn wrenfold(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        wrenfold::$m::forcing(
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        )
+                    });
+                }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn symforce(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        symforce::$m::forcing(
                             black_box(t),
                             black_box(&q),
                             black_box(&u),
@@ -558,6 +764,53 @@ macro_rules! mga {
                             &sympy::$m::forcing(t, q, u, p, s, i),
                         )
                     });
+                }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn wrenfold_lu(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        let (t, q, u, p, s, i) = (
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        );
+                        lu_solve(
+                            &wrenfold::$m::mass_matrix(t, q, u, p, s, i),
+                            &wrenfold::$m::forcing(t, q, u, p, s, i),
+                        )
+                    });
+                }
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn symforce_lu(b: Bencher) {
+                    let (t, q, u, p, s, i) = args();
+                    b.bench_local(|| {
+                        let (t, q, u, p, s, i) = (
+                            black_box(t),
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        );
+                        lu_solve(
+                            &symforce::$m::mass_matrix(t, q, u, p, s, i),
+                            &symforce::$m::forcing(t, q, u, p, s, i),
+                        )
+                    });
+                }
+                /// The MGA with its segments locked at the state's Δ
+                /// (Pinocchio's joint model has no prescribed motion).
+                #[cfg(pinocchio)]
+                #[divan::bench(sample_count = 200, sample_size = 1000)]
+                fn pinocchio_aba_locked(b: Bencher) {
+                    let (_, q, u, p, s, i) = args_mga();
+                    let delta = [s[0], s[3], s[6], s[9]];
+                    let mut aba = kanegen_peers::pinocchio::mga_locked(&runtime_params(&p), &delta)
+                        .expect("builds");
+                    b.bench_local(|| aba.udot(black_box(&q), black_box(&u), black_box(&i)));
                 }
                 #[cfg(casadi)]
                 #[divan::bench(sample_count = 200, sample_size = 1000)]
@@ -647,6 +900,45 @@ fn baked(p: &[f64; 9]) -> [f64; 9] {
 
 mga!(mga, 9, baked);
 mga!(mga_runtime, 13, runtime_params);
+
+/// The free rigid body (`kanegen_kernels::rigid_body`) against Pinocchio's
+/// ABA on one free-flyer joint.
+mod rigid_body {
+    use super::*;
+    type Args = ([f64; 6], [f64; 6], [f64; 8], [f64; 6]);
+    fn args() -> Args {
+        (
+            [1.0, -2.0, 3.0, 0.3, -0.2, 0.9],
+            [5.0, -1.0, 0.5, 0.2, -0.4, 0.7],
+            [2.0, 3.0, 3.5, 2.5, 0.1, -0.2, 0.15, 9.81],
+            [1.0, -2.0, 3.0, 0.5, -0.3, 0.2],
+        )
+    }
+    mod udot {
+        use super::*;
+        #[divan::bench(sample_count = 200, sample_size = 1000)]
+        fn kanegen(b: Bencher) {
+            let (q, u, p, i) = args();
+            b.bench_local(|| {
+                kanegen_kernels::rigid_body::udot::<f64>(
+                    black_box(0.0),
+                    black_box(&q),
+                    black_box(&u),
+                    black_box(&p),
+                    black_box(&[0.0f64; 0]),
+                    black_box(&i),
+                )
+            });
+        }
+        #[cfg(pinocchio)]
+        #[divan::bench(sample_count = 200, sample_size = 1000)]
+        fn pinocchio_aba(b: Bencher) {
+            let (q, u, p, i) = args();
+            let mut aba = kanegen_peers::pinocchio::rigid_body(&p).expect("builds");
+            b.bench_local(|| aba.udot(black_box(&q), black_box(&u), black_box(&i)));
+        }
+    }
+}
 
 /// The hand-written Newton–Euler MGA (`tests/src/reference/mga.rs`): its
 /// geometry is a runtime parameter (`MgaParams`).

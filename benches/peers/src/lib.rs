@@ -12,9 +12,25 @@
 //!   by CasADi (committed in `gen/casadi/`) and compiled at `-O3` by
 //!   `build.rs`.
 //!
+//! - [`wrenfold`]: the same expressions through wrenfold (`from_sympy`,
+//!   `transpile` with its default optimisation, `RustGenerator`), committed
+//!   in `gen/wrenfold/`; its code is generic over the `wrenfold-traits`
+//!   crate's `Span2D`/`OutputSpan2D`, implemented here for the harness's
+//!   arrays ([`wrenfold_support`]).
+//! - [`symforce`]: the same expressions through SymForce's `Codegen` with
+//!   `RustConfig()` (nalgebra `SVector`/`SMatrix` arguments), its Rust
+//!   printer's `_print_Pow` patched to bracket a compound base (committed in
+//!   `gen/symforce/`); [`symforce_unpatched`] is the MGA through the printer
+//!   as released (`gen/symforce_unpatched/`), which the agreement test shows
+//!   to be wrong.
+//! - [`pinocchio`] (`cfg(pinocchio)`, when the venv has Pinocchio's wheel):
+//!   Pinocchio's `aba()` on the same n-link cart, the free rigid body and
+//!   the MGA with its segments locked, C++ (`cpp/pinocchio_aba.cpp`)
+//!   compiled by `build.rs` against the wheel's headers and
+//!   `libpinocchio_default`.
+//!
 //! The peers' u̇ = M⁻¹ f, an `nalgebra` LU with partial pivoting (static
-//! sizes), is `lu.rs`, included by the benchmark and the test (nalgebra is
-//! a dev-dependency only).
+//! sizes), is `lu.rs`, included by the benchmark and the test.
 
 pub use kanegen_kernels::{real, registry};
 
@@ -60,6 +76,95 @@ pub mod sympy {
         mga,
         mga_runtime
     );
+}
+
+/// The harness's arrays as the `wrenfold-traits` spans wrenfold's Rust
+/// takes: [`Col`] an input column vector, [`Vector`] and [`Mat`] (row-major)
+/// outputs. The generated code is `#[inline]` and the accessors
+/// `#[inline(always)]`, so the wrappers cost nothing.
+pub mod wrenfold_support {
+    use wrenfold_traits::{OutputSpan2D, Span2D};
+
+    /// An input column vector.
+    pub struct Col<'a, const N: usize>(pub &'a [f64; N]);
+    impl<const N: usize> Span2D<N, 1> for Col<'_, N> {
+        type ValueType = f64;
+        #[inline(always)]
+        fn get(&self, i: usize, _j: usize) -> f64 {
+            self.0[i]
+        }
+    }
+    /// An output column vector.
+    pub struct Vector<const N: usize>(pub [f64; N]);
+    impl<const N: usize> OutputSpan2D<N, 1> for Vector<N> {
+        type ValueType = f64;
+        #[inline(always)]
+        fn set(&mut self, i: usize, _j: usize, val: f64) {
+            self.0[i] = val;
+        }
+    }
+    /// An output matrix, row-major.
+    pub struct Mat<const N: usize>(pub [[f64; N]; N]);
+    impl<const N: usize> OutputSpan2D<N, N> for Mat<N> {
+        type ValueType = f64;
+        #[inline(always)]
+        fn set(&mut self, i: usize, j: usize, val: f64) {
+            self.0[i][j] = val;
+        }
+    }
+}
+
+macro_rules! rust_peer {
+    ($dir:literal, $($m:ident),*) => {
+        $(
+            #[allow(clippy::all, clippy::pedantic, unused_parens, non_snake_case)]
+            pub mod $m {
+                include!(concat!(env!("CARGO_MANIFEST_DIR"), "/gen/", $dir, "/", stringify!($m), ".rs"));
+            }
+        )*
+    };
+}
+
+/// wrenfold-generated Rust (`gen/wrenfold/<model>.rs`): `mass_matrix`,
+/// `forcing`, `qdot` of each model with the harness layout.
+pub mod wrenfold {
+    rust_peer!(
+        "wrenfold",
+        nlink_cart_1,
+        nlink_cart_2,
+        nlink_cart_3,
+        nlink_cart_4,
+        nlink_cart_8,
+        nlink_cart_12,
+        nlink_cart_16,
+        nlink_cart_24,
+        mga,
+        mga_runtime
+    );
+}
+
+/// SymForce-generated Rust, patched printer (`gen/symforce/<model>.rs`).
+pub mod symforce {
+    rust_peer!(
+        "symforce",
+        nlink_cart_1,
+        nlink_cart_2,
+        nlink_cart_3,
+        nlink_cart_4,
+        nlink_cart_8,
+        nlink_cart_12,
+        nlink_cart_16,
+        nlink_cart_24,
+        mga,
+        mga_runtime
+    );
+}
+
+/// SymForce-generated Rust of the MGA through SymForce 0.12's printer as
+/// released (`gen/symforce_unpatched/mga.rs`): not timed; the agreement
+/// test shows its forcing wrong.
+pub mod symforce_unpatched {
+    rust_peer!("symforce_unpatched", mga);
 }
 
 /// CasADi-generated C (`gen/casadi/<model>.c`), compiled at `-O3`, behind a
@@ -217,4 +322,140 @@ pub mod casadi {
         mga,
         mga_runtime
     );
+}
+
+/// Pinocchio's `aba()` (C++, `cpp/pinocchio_aba.cpp`), behind a safe
+/// wrapper: one [`Aba`] per model and parameter set, built once; `udot`
+/// takes kanegen's `(q, u, inputs)` and returns kanegen's u̇.
+#[cfg(pinocchio)]
+pub mod pinocchio {
+    use std::os::raw::{c_int, c_void};
+
+    extern "C" {
+        fn kpin_nlink_new(n: c_int, params: *const f64) -> *mut c_void;
+        fn kpin_nlink_udot(
+            h: *mut c_void,
+            q: *const f64,
+            u: *const f64,
+            inputs: *const f64,
+            udot: *mut f64,
+        ) -> c_int;
+        fn kpin_rigid_body_new(params: *const f64) -> *mut c_void;
+        fn kpin_rigid_body_udot(
+            h: *mut c_void,
+            q: *const f64,
+            u: *const f64,
+            inputs: *const f64,
+            udot: *mut f64,
+        ) -> c_int;
+        fn kpin_mga_locked_new(params: *const f64, delta: *const f64) -> *mut c_void;
+        fn kpin_mga_udot(
+            h: *mut c_void,
+            q: *const f64,
+            u: *const f64,
+            inputs: *const f64,
+            udot: *mut f64,
+        ) -> c_int;
+        fn kpin_free(h: *mut c_void);
+    }
+
+    type Udot =
+        unsafe extern "C" fn(*mut c_void, *const f64, *const f64, *const f64, *mut f64) -> c_int;
+
+    /// A Pinocchio model and its data, with the system's u̇.
+    pub struct Aba<const N: usize> {
+        handle: *mut c_void,
+        udot: Udot,
+        n_inputs: usize,
+    }
+
+    /// Pinocchio threw (the C++ side catches every exception).
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub struct AbaFailed;
+
+    impl<const N: usize> Aba<N> {
+        fn from(handle: *mut c_void, udot: Udot, n_inputs: usize) -> Result<Self, AbaFailed> {
+            if handle.is_null() {
+                Err(AbaFailed)
+            } else {
+                Ok(Aba {
+                    handle,
+                    udot,
+                    n_inputs,
+                })
+            }
+        }
+
+        /// u̇ at kanegen's `(q, u, inputs)` (the inputs the model reads:
+        /// `[F]` for the n-link cart, six body-frame loads otherwise).
+        #[inline]
+        pub fn udot(
+            &mut self,
+            q: &[f64; N],
+            u: &[f64; N],
+            inputs: &[f64],
+        ) -> Result<[f64; N], AbaFailed> {
+            let mut out = [0.0; N];
+            // SAFETY: `handle` is a live model of N speeds (`new`), the
+            // arrays have the lengths the C++ side reads and writes, and
+            // `inputs` is checked to be long enough.
+            let rc = if inputs.len() >= self.n_inputs {
+                unsafe {
+                    (self.udot)(
+                        self.handle,
+                        q.as_ptr(),
+                        u.as_ptr(),
+                        inputs.as_ptr(),
+                        out.as_mut_ptr(),
+                    )
+                }
+            } else {
+                1
+            };
+            if rc == 0 {
+                Ok(out)
+            } else {
+                Err(AbaFailed)
+            }
+        }
+    }
+
+    impl<const N: usize> Drop for Aba<N> {
+        fn drop(&mut self) {
+            // SAFETY: `handle` came from a `kpin_*_new` and is freed once.
+            unsafe { kpin_free(self.handle) }
+        }
+    }
+
+    /// The n-link cart (N = n + 1 speeds), params `[m0, m, l, g]`.
+    pub fn nlink<const N: usize>(params: &[f64; 4]) -> Result<Aba<N>, AbaFailed> {
+        let n = c_int::try_from(N.checked_sub(1).ok_or(AbaFailed)?).map_err(|_| AbaFailed)?;
+        // SAFETY: reads four parameters.
+        Aba::from(
+            unsafe { kpin_nlink_new(n, params.as_ptr()) },
+            kpin_nlink_udot,
+            1,
+        )
+    }
+
+    /// The free rigid body, params `[m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g]`.
+    pub fn rigid_body(params: &[f64; 8]) -> Result<Aba<6>, AbaFailed> {
+        // SAFETY: reads eight parameters.
+        Aba::from(
+            unsafe { kpin_rigid_body_new(params.as_ptr()) },
+            kpin_rigid_body_udot,
+            6,
+        )
+    }
+
+    /// The MGA with its segments locked at `delta`, params
+    /// `[M_F, M_W, Ix, Iy, Iz, I1, I2, I3, g, η, H, L_in, L_out]`.
+    pub fn mga_locked(params: &[f64; 13], delta: &[f64; 4]) -> Result<Aba<6>, AbaFailed> {
+        // SAFETY: reads thirteen parameters and four Δ.
+        Aba::from(
+            unsafe { kpin_mga_locked_new(params.as_ptr(), delta.as_ptr()) },
+            kpin_mga_udot,
+            6,
+        )
+    }
 }

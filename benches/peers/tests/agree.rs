@@ -1,10 +1,11 @@
 //! Every implementation in the harness computes the same thing: the peers
-//! (SymPy-printed Rust, CasADi C) against kanegen's kernels at random
-//! points, the runtime-geometry MGA against the baked one at the documented
+//! (SymPy-printed Rust, CasADi C, wrenfold's and SymForce's Rust, and with
+//! the venv Pinocchio's ABA) against kanegen's kernels at random points,
+//! SymForce 0.12's unpatched printer shown wrong on the MGA's forcing, the runtime-geometry MGA against the baked one at the documented
 //! geometry, and kanegen's u̇ against the hand-written Newton–Euler MGA.
 //! This is what makes the benchmark's ratios comparisons of equals.
 
-use kanegen_peers::{kanegen as kg, sympy};
+use kanegen_peers::{kanegen as kg, symforce, sympy, wrenfold};
 
 #[path = "../lu.rs"]
 mod lu;
@@ -12,9 +13,35 @@ use kanegen_tests::reference::mga::{self as hw, Aero, MgaParams, Morphing};
 use kanegen_tests::reference::TestRng;
 use lu::lu_solve;
 
+/// The larger of `a` and `b`, NaN if either is (`f64::max` drops NaN).
+fn nan_max(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
+    }
+}
+
+/// max |x|, at least 1; NaN if any element is.
+fn scale_of(want: &[f64]) -> f64 {
+    want.iter().fold(1.0, |a, x| nan_max(a, x.abs()))
+}
+
+/// max |got − want| / scale_of(want); NaN if any value is NaN.
+fn rel_err(got: &[f64], want: &[f64]) -> f64 {
+    assert_eq!(got.len(), want.len(), "length");
+    let scale = scale_of(want);
+    got.iter()
+        .zip(want)
+        .fold(0.0, |a, (g, w)| nan_max(a, (g - w).abs() / scale))
+}
+
+/// `got` equals `want` to 1e-10 relative to max(1, max |want|); a NaN
+/// anywhere fails (the comparisons are false for NaN).
 fn close(what: &str, got: &[f64], want: &[f64]) {
     assert_eq!(got.len(), want.len(), "{what}: length");
-    let scale = want.iter().fold(1.0f64, |a, x| a.max(x.abs()));
+    let scale = scale_of(want);
+    assert!(scale.is_finite(), "{what}: reference not finite: {want:?}");
     for (k, (g, w)) in got.iter().zip(want).enumerate() {
         assert!(
             (g - w).abs() <= 1e-10 * scale,
@@ -51,6 +78,33 @@ macro_rules! nlink_agrees {
                     &lu_solve(&sm, &sf).expect("regular"),
                     &ud,
                 );
+                let (wm, wf) = (
+                    wrenfold::$m::mass_matrix(0.0, &q, &u, &p, &s, &i),
+                    wrenfold::$m::forcing(0.0, &q, &u, &p, &s, &i),
+                );
+                close("wrenfold M", wm.as_flattened(), m.as_flattened());
+                close("wrenfold f", &wf, &f);
+                close(
+                    "wrenfold qdot",
+                    &wrenfold::$m::qdot(0.0, &q, &u, &p, &s, &i),
+                    &qd,
+                );
+                let (fm, ff) = (
+                    symforce::$m::mass_matrix(0.0, &q, &u, &p, &s, &i),
+                    symforce::$m::forcing(0.0, &q, &u, &p, &s, &i),
+                );
+                close("symforce M", fm.as_flattened(), m.as_flattened());
+                close("symforce f", &ff, &f);
+                close(
+                    "symforce qdot",
+                    &symforce::$m::qdot(0.0, &q, &u, &p, &s, &i),
+                    &qd,
+                );
+                #[cfg(pinocchio)]
+                {
+                    let mut aba = kanegen_peers::pinocchio::nlink::<$n>(&p).expect("builds");
+                    close("pinocchio aba", &aba.udot(&q, &u, &i).expect("runs"), &ud);
+                }
                 #[cfg(casadi)]
                 {
                     let [mut cm, mut cf, mut cq] = kanegen_peers::casadi::$m::functions();
@@ -155,6 +209,30 @@ fn mga_peers_runtime_geometry_and_hand_written_agree() {
                 sympy::mga_runtime::forcing(0.0, &q, &u, &pr, &s, &i),
                 sympy::mga_runtime::qdot(0.0, &q, &u, &pr, &s, &i),
             ),
+            (
+                "wrenfold mga",
+                wrenfold::mga::mass_matrix(0.0, &q, &u, &p, &s, &i),
+                wrenfold::mga::forcing(0.0, &q, &u, &p, &s, &i),
+                wrenfold::mga::qdot(0.0, &q, &u, &p, &s, &i),
+            ),
+            (
+                "wrenfold mga_runtime",
+                wrenfold::mga_runtime::mass_matrix(0.0, &q, &u, &pr, &s, &i),
+                wrenfold::mga_runtime::forcing(0.0, &q, &u, &pr, &s, &i),
+                wrenfold::mga_runtime::qdot(0.0, &q, &u, &pr, &s, &i),
+            ),
+            (
+                "symforce mga (patched printer)",
+                symforce::mga::mass_matrix(0.0, &q, &u, &p, &s, &i),
+                symforce::mga::forcing(0.0, &q, &u, &p, &s, &i),
+                symforce::mga::qdot(0.0, &q, &u, &p, &s, &i),
+            ),
+            (
+                "symforce mga_runtime (patched printer)",
+                symforce::mga_runtime::mass_matrix(0.0, &q, &u, &pr, &s, &i),
+                symforce::mga_runtime::forcing(0.0, &q, &u, &pr, &s, &i),
+                symforce::mga_runtime::qdot(0.0, &q, &u, &pr, &s, &i),
+            ),
         ] {
             close(&format!("{what} M"), sm.as_flattened(), m.as_flattened());
             close(&format!("{what} f"), &sf, &f);
@@ -207,7 +285,7 @@ fn mga_peers_runtime_geometry_and_hand_written_agree() {
         let rhs = hw::rhs(&params, &state, &morph, &aero);
         close("hand-written qdot", &rhs[..6], &qd);
         // u̇ to 1e-9 (the hand-written solve pivots differently)
-        let scale = ud.iter().fold(1.0f64, |a, x| a.max(x.abs()));
+        let scale = scale_of(&ud);
         for k in 0..6 {
             assert!(
                 (rhs[6 + k] - ud[k]).abs() < 1e-9 * scale,
@@ -216,6 +294,91 @@ fn mga_peers_runtime_geometry_and_hand_written_agree() {
                 ud[k]
             );
         }
+    }
+}
+
+/// SymForce 0.12's Rust printer as released (on SymPy 1.14) drops brackets
+/// twice: its `_print_Pow` around a compound base (`(a + u²)^(-1/2)` →
+/// `a + u.powf(2).powf(-1/2)`), and SymPy's `_print_Mul`, through the float
+/// cast it applies to SymForce's real symbols, around a sum factor
+/// (`e·(a·b + c·d)` → `e*a*b + c*d`). Its MGA forcing
+/// (`gen/symforce_unpatched/mga.rs`) is wrong at every point, by orders of
+/// magnitude; the patched printer (`gen/symforce/`, timed) is right
+/// (`mga_peers_runtime_geometry_and_hand_written_agree`).
+#[test]
+fn symforce_unpatched_printer_gets_the_mga_forcing_wrong() {
+    let mut rng = TestRng::new(0x5f);
+    let (mut least_f, mut most_m) = (f64::INFINITY, 0.0f64);
+    for _ in 0..50 {
+        let MgaPoint { q, u, p, s, i } = mga_point(&mut rng);
+        let f = kg::mga::forcing::<f64>(0.0, &q, &u, &p, &s, &i);
+        let m = kg::mga::mass_matrix::<f64>(0.0, &q, &u, &p, &s, &i);
+        let bad_f = kanegen_peers::symforce_unpatched::mga::forcing(0.0, &q, &u, &p, &s, &i);
+        let bad_m = kanegen_peers::symforce_unpatched::mga::mass_matrix(0.0, &q, &u, &p, &s, &i);
+        let (ef, em) = (
+            rel_err(&bad_f, &f),
+            rel_err(bad_m.as_flattened(), m.as_flattened()),
+        );
+        // NaN would count as wrong too, but it would hide the size of the error
+        assert!(!ef.is_nan() && !em.is_nan(), "unpatched output NaN");
+        least_f = least_f.min(ef);
+        most_m = nan_max(most_m, em);
+    }
+    println!(
+        "unpatched SymForce MGA: forcing's least relative error over 50 points {least_f:.3e}, \
+         mass matrix's largest {most_m:.3e}"
+    );
+    assert!(
+        least_f > 1e-3,
+        "the unpatched printer's forcing is right somewhere: {least_f}"
+    );
+}
+
+/// Pinocchio's ABA on the free rigid body and on the MGA with its segments
+/// locked (Δ drawn, Δ̇ = Δ̈ = 0) equals kanegen's u̇.
+#[cfg(pinocchio)]
+#[test]
+fn pinocchio_rigid_body_and_locked_mga_agree() {
+    use kanegen_peers::pinocchio;
+    let mut rng = TestRng::new(0x9b);
+    for _ in 0..50 {
+        // rigid body: m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g (products small
+        // enough for a positive-definite tensor)
+        let mut p = [0.0; 8];
+        p[0] = rng.uniform(0.5, 5.0);
+        for k in 1..4 {
+            p[k] = rng.uniform(2.0, 4.0);
+        }
+        for k in 4..7 {
+            p[k] = rng.uniform(-0.5, 0.5);
+        }
+        p[7] = 9.81;
+        let q: [f64; 6] = draw(&mut rng, -1.2, 1.2);
+        let u: [f64; 6] = draw(&mut rng, -3.0, 3.0);
+        let i: [f64; 6] = draw(&mut rng, -10.0, 10.0);
+        let want = kanegen_kernels::rigid_body::udot::<f64>(0.0, &q, &u, &p, &[], &i)
+            .expect("positive definite");
+        let mut aba = pinocchio::rigid_body(&p).expect("builds");
+        close(
+            "pinocchio rigid body",
+            &aba.udot(&q, &u, &i).expect("runs"),
+            &want,
+        );
+
+        // the MGA, segments locked
+        let MgaPoint { q, u, p, mut s, i } = mga_point(&mut rng);
+        for k in 0..4 {
+            s[3 * k + 1] = 0.0;
+            s[3 * k + 2] = 0.0;
+        }
+        let want = kg::mga::udot::<f64>(0.0, &q, &u, &p, &s, &i).expect("positive definite");
+        let delta = [s[0], s[3], s[6], s[9]];
+        let mut aba = pinocchio::mga_locked(&runtime(&p), &delta).expect("builds");
+        close(
+            "pinocchio locked mga",
+            &aba.udot(&q, &u, &i).expect("runs"),
+            &want,
+        );
     }
 }
 
