@@ -84,7 +84,8 @@ def main():
             kg = medians.get(f"derive/{m}")
         r = sym / kg if kg else None
         ok = "met" if r and r >= 50 else "**missed**"
-        print(f"| {m} | {fmt_t(sym)} | {fmt_t(kg)} | {r:.0f}× | {ok} |")
+        rs = f"{r:.0f}×" if r else "—"
+        print(f"| {m} | {fmt_t(sym)} | {fmt_t(kg)} | {rs} | {ok} |")
 
     print("\n### Operations after CSE (M + f)\n")
     print("| model | kanegen M | kanegen f | SymPy cse M | SymPy cse f | CasADi M | CasADi f | kanegen / SymPy | target ≤ 0.7× |")
