@@ -346,11 +346,11 @@ fn pinocchio_rigid_body_and_locked_mga_agree() {
         // enough for a positive-definite tensor)
         let mut p = [0.0; 8];
         p[0] = rng.uniform(0.5, 5.0);
-        for k in 1..4 {
-            p[k] = rng.uniform(2.0, 4.0);
+        for x in &mut p[1..4] {
+            *x = rng.uniform(2.0, 4.0);
         }
-        for k in 4..7 {
-            p[k] = rng.uniform(-0.5, 0.5);
+        for x in &mut p[4..7] {
+            *x = rng.uniform(-0.5, 0.5);
         }
         p[7] = 9.81;
         let q: [f64; 6] = draw(&mut rng, -1.2, 1.2);
