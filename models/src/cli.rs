@@ -440,7 +440,12 @@ fn run(
                 (None, Some(name)) => (registered(registry, &name)?.build)()?,
                 (None, None) => return Err(unknown_model(registry, "")),
             };
-            print!("{}", kanegen::report::markdown(&mut built));
+            let layout = if registry.iter().any(|e| e.name == built.name) {
+                kanegen::files::Layout::workspace()
+            } else {
+                kanegen::files::Layout::standalone(&built.name)
+            };
+            print!("{}", kanegen::report::markdown(&layout, &mut built));
             Ok(0)
         }
         Command::Eval {

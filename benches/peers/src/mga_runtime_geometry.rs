@@ -1,9 +1,9 @@
 //! The seed 000 MGA with its geometry (η, H, L_in, L_out) as runtime
-//! parameters rather than baked: the declaration of `models/src/mga.rs`
+//! parameters rather than baked: the declaration of `models/kane/mga.kane`
 //! with the `= value` of its geometry line removed (and another name). The
 //! build script derives it and emits its kernels into `OUT_DIR`, the
 //! runtime-geometry variant of the benchmark; `tests/agree.rs` checks that
-//! the declaration differs from `models/src/mga.rs` in nothing else and
+//! the declaration differs from `models/kane/mga.kane` in nothing else and
 //! that the kernels equal the baked model's at the documented geometry.
 
 kanegen_derive::model! {

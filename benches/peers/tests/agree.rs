@@ -382,30 +382,37 @@ fn pinocchio_rigid_body_and_locked_mga_agree() {
     }
 }
 
-/// The runtime-geometry declaration is `models/src/mga.rs`'s but for its
-/// name, its title and the geometry line (values removed).
+/// The runtime-geometry declaration is the MGA's (`models/kane/mga.kane`,
+/// which `models/src/mga.rs` builds) but for its name, its title and the
+/// geometry line (values removed): statement lines compared, comments and
+/// blank lines aside.
 #[test]
 fn runtime_geometry_declaration_is_the_mga_declaration() {
-    let body = |text: &str| -> Vec<String> {
-        let start = text
-            .find("kanegen_derive::model! {")
-            .expect("a declaration");
-        let end = start + text[start..].find("\n}\n").expect("its end");
-        text[start..end].lines().map(str::to_string).collect()
+    let statements = |text: &str| -> Vec<String> {
+        text.lines()
+            .map(str::trim)
+            .filter(|l| !l.is_empty() && !l.starts_with("//"))
+            .map(str::to_string)
+            .collect()
     };
     let root = kanegen_models::workspace_root();
-    let baked = body(&std::fs::read_to_string(root.join("models/src/mga.rs")).expect("reads"));
-    let runtime = body(include_str!("../src/mga_runtime_geometry.rs"));
-    assert_eq!(baked.len(), runtime.len());
+    let baked = statements(&std::fs::read_to_string(root.join("models/kane/mga.kane")).expect("reads"));
+    let runtime_file = include_str!("../src/mga_runtime_geometry.rs");
+    let start = runtime_file
+        .find("kanegen_derive::model! {")
+        .expect("a declaration")
+        + "kanegen_derive::model! {".len();
+    let end = start + runtime_file[start..].find("\n}\n").expect("its end");
+    let runtime = statements(&runtime_file[start..end]);
+    assert_eq!(baked.len(), runtime.len(), "{baked:#?}\n{runtime:#?}");
     let differ: Vec<(&String, &String)> =
         baked.iter().zip(&runtime).filter(|(a, b)| a != b).collect();
-    assert_eq!(differ.len(), 4, "{differ:#?}");
+    assert_eq!(differ.len(), 3, "{differ:#?}");
     for (a, b) in differ {
-        let ok = (a.trim_start().starts_with("name ") && b.trim_start().starts_with("name "))
-            || (a.trim_start().starts_with("title ") && b.trim_start().starts_with("title "))
-            || (a.trim_start().starts_with("//") && b.trim_start().starts_with("//"))
+        let ok = (a.starts_with("name ") && b.starts_with("name "))
+            || (a.starts_with("title ") && b.starts_with("title "))
             || (a.contains("parameter eta \"rad\" = 0.7")
-                && b.trim() == "parameter eta \"rad\", H \"m\", L_in \"m\", L_out \"m\";");
+                && b == "parameter eta \"rad\", H \"m\", L_in \"m\", L_out \"m\";");
         assert!(ok, "unexpected difference:\n{a}\n{b}");
     }
 }
