@@ -11,8 +11,8 @@
 //! check runs with the feature). nalgebra is used with
 //! `default-features = false`: the crate stays `no_std`.
 
-use crate::files::{GeneratedFile, Layout};
 use crate::emit::{KernelSpec, Shape};
+use crate::files::{GeneratedFile, Layout};
 use crate::model::Model;
 use std::fmt::Write;
 

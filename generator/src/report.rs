@@ -19,9 +19,9 @@
 //! of symbols (`m_1 l_1`) stay inline. Models with many subexpressions get
 //! them in a section of their own after the equations.
 
-use crate::files::{GeneratedFile, Layout};
 use crate::emit::{KernelSpec, Shape};
 use crate::expr::{Expr, Func, Node, Symbol};
+use crate::files::{GeneratedFile, Layout};
 use crate::latex::{self, Latex};
 use crate::model::Model;
 use std::collections::{HashMap, HashSet};

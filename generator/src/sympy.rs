@@ -27,9 +27,9 @@
 //! (`rhs`) are their parts stacked. The LDLᵀ pivot guards of the Rust kernels
 //! are not checked.
 
-use crate::files::{GeneratedFile, Layout};
 use crate::emit::{KernelSpec, Shape};
 use crate::expr::{Context, Expr, Func, Node, Symbol};
+use crate::files::{GeneratedFile, Layout};
 use crate::model::Model;
 use crate::number::Number;
 use std::collections::HashMap;

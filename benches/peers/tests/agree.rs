@@ -396,7 +396,8 @@ fn runtime_geometry_declaration_is_the_mga_declaration() {
             .collect()
     };
     let root = kanegen_models::workspace_root();
-    let baked = statements(&std::fs::read_to_string(root.join("models/kane/mga.kane")).expect("reads"));
+    let baked =
+        statements(&std::fs::read_to_string(root.join("models/kane/mga.kane")).expect("reads"));
     let runtime_file = include_str!("../src/mga_runtime_geometry.rs");
     let start = runtime_file
         .find("kanegen_derive::model! {")

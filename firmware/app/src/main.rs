@@ -260,7 +260,8 @@ fn measure<T: Call>(out: &mut Out, e: &Entry, baseline: usize) {
 fn nalgebra_view(out: &mut Out) {
     use kanegen_kernels::nalgebra::rigid_body;
     use nalgebra::SVector;
-    let (mut q, mut u, mut params, mut inputs) = ([0.0f64; 6], [0.0f64; 6], [0.0f64; 8], [0.0f64; 6]);
+    let (mut q, mut u, mut params, mut inputs) =
+        ([0.0f64; 6], [0.0f64; 6], [0.0f64; 8], [0.0f64; 6]);
     setup::fill("rigid_body", "q", &mut q);
     setup::fill("rigid_body", "u", &mut u);
     setup::fill("rigid_body", "params", &mut params);

@@ -13,8 +13,8 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::{control_phasing, derive, names, teetering_equation, teetering_tpp, Options};
-use crate::files::GeneratedFile;
 use crate::expr::{Context, Expr, Node};
+use crate::files::GeneratedFile;
 use crate::number::Number;
 use std::collections::HashMap;
 
