@@ -381,63 +381,12 @@ pub fn markdown(layout: &Layout, model: &mut Model) -> String {
         definitions(&mut out, model, &p, &named);
     }
 
-    if let Some((q, u, wm, w)) = &kinematics {
-        out.push_str("## Kinematic equations\n\n");
-        out.push_str("$\\dot q = W u + w$, row by row:\n\n");
-        for (i, &qi) in q.iter().enumerate() {
-            let mut terms = Vec::new();
-            for (j, &uj) in u.iter().enumerate() {
-                let e = wm[i][j];
-                if model.ctx.is_zero(e) {
-                    continue;
-                }
-                let us = p.symbol_of(uj);
-                let t = p.terms(e);
-                if let [(neg, body)] = t.as_slice() {
-                    let body = if body == "1" {
-                        us
-                    } else {
-                        format!("{body}\\, {us}")
-                    };
-                    terms.push((*neg, body));
-                } else {
-                    terms.push((false, format!(r"\left({}\right) {us}", latex::join(&t))));
-                }
-            }
-            terms.extend(p.terms(w[i]));
-            display(&mut out, &format!(r"\dot{{{}}}", p.symbol_of(qi)), &terms);
-        }
+    if let Some(kin) = &kinematics {
+        kinematics_section(&mut out, model, &p, kin);
     }
 
     if let (Some(m), Some(f)) = (m, f) {
-        let n = f.outputs.len();
-        let speeds = arg_symbols(f, "u");
-        out.push_str("## Equations of motion $M \\dot u = f$\n\n");
-        if !speeds.is_empty() {
-            let u: Vec<String> = speeds.iter().map(|&s| p.symbol_of(s)).collect();
-            let _ = writeln!(out, "$u = ({})$.\n", u.join(",\\ "));
-        }
-        let symmetric =
-            (0..n).all(|i| (0..n).all(|j| m.outputs[i * n + j] == m.outputs[j * n + i]));
-        out.push_str("### Mass matrix\n\n");
-        out.push_str(if symmetric {
-            "Entries on and above the diagonal (M is symmetric); entries not listed are zero.\n\n"
-        } else {
-            "Entries not listed are zero.\n\n"
-        });
-        for i in 0..n {
-            for j in 0..n {
-                let e = m.outputs[i * n + j];
-                if (symmetric && j < i) || model.ctx.is_zero(e) {
-                    continue;
-                }
-                display(&mut out, &format!("M_{{{},{}}}", i + 1, j + 1), &p.terms(e));
-            }
-        }
-        out.push_str("### Forcing (generalized active and inertia forces at u̇ = 0)\n\n");
-        for (i, &e) in f.outputs.iter().enumerate() {
-            display(&mut out, &format!("f_{{{}}}", i + 1), &p.terms(e));
-        }
+        motion_section(&mut out, model, &p, m, f);
     }
 
     for k in &direct {
@@ -453,37 +402,8 @@ pub fn markdown(layout: &Layout, model: &mut Model) -> String {
         }
     }
     for (name, title, note) in SECTIONS {
-        let Some(k) = kernel(model, name) else {
-            continue;
-        };
-        let _ = writeln!(out, "## {title}\n\n{note}\n");
-        let (rows, cols) = match k.shape {
-            Shape::Matrix(r, c) => (r, c),
-            s => (s.len(), 1),
-        };
-        for i in 0..rows {
-            for j in 0..cols {
-                let e = k.outputs[i * cols + j];
-                let member = model
-                    .groups
-                    .iter()
-                    .find(|g| g.name == name)
-                    .and_then(|g| g.members.get(i))
-                    .filter(|_| cols == 1);
-                let lhs = if let Some(m) = member {
-                    latex::symbol(&m.name, &[])
-                } else if cols == 1 {
-                    format!(r"\mathrm{{{}}}_{{{}}}", name.replace('_', r"\_"), i + 1)
-                } else {
-                    format!(
-                        r"\mathrm{{{}}}_{{{},{}}}",
-                        name.replace('_', r"\_"),
-                        i + 1,
-                        j + 1
-                    )
-                };
-                display(&mut out, &lhs, &p.terms(e));
-            }
+        if let Some(k) = kernel(model, name) {
+            kernel_section(&mut out, model, &p, k, (name, title, note));
         }
     }
 
@@ -519,6 +439,107 @@ pub fn markdown(layout: &Layout, model: &mut Model) -> String {
         );
     }
     out
+}
+
+/// `## Kinematic equations`: q̇ = W u + w, row by row.
+fn kinematics_section(out: &mut String, model: &Model, p: &Latex<'_>, kin: &Kinematics) {
+    let (q, u, wm, w) = kin;
+    out.push_str("## Kinematic equations\n\n");
+    out.push_str("$\\dot q = W u + w$, row by row:\n\n");
+    for (i, &qi) in q.iter().enumerate() {
+        let mut terms = Vec::new();
+        for (j, &uj) in u.iter().enumerate() {
+            let e = wm[i][j];
+            if model.ctx.is_zero(e) {
+                continue;
+            }
+            let us = p.symbol_of(uj);
+            let t = p.terms(e);
+            if let [(neg, body)] = t.as_slice() {
+                let body = if body == "1" {
+                    us
+                } else {
+                    format!("{body}\\, {us}")
+                };
+                terms.push((*neg, body));
+            } else {
+                terms.push((false, format!(r"\left({}\right) {us}", latex::join(&t))));
+            }
+        }
+        terms.extend(p.terms(w[i]));
+        display(out, &format!(r"\dot{{{}}}", p.symbol_of(qi)), &terms);
+    }
+}
+
+/// `## Equations of motion`: M (its upper triangle when symmetric) and f.
+fn motion_section(out: &mut String, model: &Model, p: &Latex<'_>, m: &KernelSpec, f: &KernelSpec) {
+    let n = f.outputs.len();
+    let speeds = arg_symbols(f, "u");
+    out.push_str("## Equations of motion $M \\dot u = f$\n\n");
+    if !speeds.is_empty() {
+        let u: Vec<String> = speeds.iter().map(|&s| p.symbol_of(s)).collect();
+        let _ = writeln!(out, "$u = ({})$.\n", u.join(",\\ "));
+    }
+    let symmetric = (0..n).all(|i| (0..n).all(|j| m.outputs[i * n + j] == m.outputs[j * n + i]));
+    out.push_str("### Mass matrix\n\n");
+    out.push_str(if symmetric {
+        "Entries on and above the diagonal (M is symmetric); entries not listed are zero.\n\n"
+    } else {
+        "Entries not listed are zero.\n\n"
+    });
+    for i in 0..n {
+        for j in 0..n {
+            let e = m.outputs[i * n + j];
+            if (symmetric && j < i) || model.ctx.is_zero(e) {
+                continue;
+            }
+            display(out, &format!("M_{{{},{}}}", i + 1, j + 1), &p.terms(e));
+        }
+    }
+    out.push_str("### Forcing (generalized active and inertia forces at u̇ = 0)\n\n");
+    for (i, &e) in f.outputs.iter().enumerate() {
+        display(out, &format!("f_{{{}}}", i + 1), &p.terms(e));
+    }
+}
+
+/// A section of one of the [`SECTIONS`] kernels (constraints, auxiliary
+/// speeds, outputs, …): every output entry as an equation.
+fn kernel_section(
+    out: &mut String,
+    model: &Model,
+    p: &Latex<'_>,
+    k: &KernelSpec,
+    (name, title, note): (&str, &str, &str),
+) {
+    let _ = writeln!(out, "## {title}\n\n{note}\n");
+    let (rows, cols) = match k.shape {
+        Shape::Matrix(r, c) => (r, c),
+        s => (s.len(), 1),
+    };
+    for i in 0..rows {
+        for j in 0..cols {
+            let e = k.outputs[i * cols + j];
+            let member = model
+                .groups
+                .iter()
+                .find(|g| g.name == name)
+                .and_then(|g| g.members.get(i))
+                .filter(|_| cols == 1);
+            let lhs = if let Some(m) = member {
+                latex::symbol(&m.name, &[])
+            } else if cols == 1 {
+                format!(r"\mathrm{{{}}}_{{{}}}", name.replace('_', r"\_"), i + 1)
+            } else {
+                format!(
+                    r"\mathrm{{{}}}_{{{},{}}}",
+                    name.replace('_', r"\_"),
+                    i + 1,
+                    j + 1
+                )
+            };
+            display(out, &lhs, &p.terms(e));
+        }
+    }
 }
 
 /// The model's equations report (`docs/equations/<model>.md` in this
