@@ -12,6 +12,18 @@ use std::ops::Add;
 
 impl Context {
     /// ∂e/∂s, memoised across calls.
+    ///
+    /// ```
+    /// use kanegen::Context;
+    /// let mut c = Context::default();
+    /// let x = c.symbol("x");
+    /// let xe = c.sym(x);
+    /// let s = c.sin(xe);
+    /// let e = c.mul(xe, s); // x sin x
+    /// let d = c.diff(e, x); // sin x + x cos x
+    /// let at = |v: f64| c.eval(d, &|_| v);
+    /// assert!((at(0.5) - (0.5f64.sin() + 0.5 * 0.5f64.cos())).abs() < 1e-15);
+    /// ```
     pub fn diff(&mut self, e: Expr, s: Symbol) -> Expr {
         if let Some(&d) = self.diff_cache.get(&(e, s)) {
             return d;

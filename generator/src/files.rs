@@ -2,13 +2,13 @@
 //! generated file is ([`GeneratedFile`]), where the files of a kernels crate
 //! go and what their do-not-edit headers say ([`Layout`]), how a generated
 //! file is recognised on disk ([`is_generated`]), the freshness check
-//! ([`check`]) and the all-or-nothing writer ([`write`]).
+//! ([`check`]) and the all-or-nothing writer ([`write()`]).
 //!
 //! Nothing here knows about models or backends; every backend builds its
 //! files through a [`Layout`], and the orchestration (`codegen`) hands the
-//! whole [`FileSet`] to [`check`] or [`write`].
+//! whole [`FileSet`] to [`check`] or [`write()`].
 //!
-//! [`write`] changes nothing until every file is written: each changed file
+//! [`write()`] changes nothing until every file is written: each changed file
 //! goes to a temporary file beside its target, and only once all of them are
 //! written are they renamed into place and the orphans removed. On a failure
 //! the temporaries (and directories the writer created) are removed and the
@@ -191,7 +191,7 @@ pub fn is_generated(text: &[u8]) -> bool {
         || (head.trim_start().starts_with('{') && head.contains("\"generator_version\""))
 }
 
-/// Every file of one generation, and what [`check`] and [`write`] need to
+/// Every file of one generation, and what [`check`] and [`write()`] need to
 /// judge the files on disk.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct FileSet {
@@ -282,7 +282,7 @@ impl Error {
     }
 }
 
-/// What [`write`] did.
+/// What [`write()`] did.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Written {
     /// Files written (new or changed), relative to the root.

@@ -4,7 +4,7 @@
 //! Layers, bottom up (see ARCHITECTURE.md):
 //! - [`number`], [`expr`]: the hash-consed expression arena and its canonical
 //!   constructors;
-//! - [`calculus`], [`poly`], [`print`]: differentiation, substitution,
+//! - [`calculus`], [`poly`], [`print`](mod@print): differentiation, substitution,
 //!   interpretation, `simplify`, the polynomial view, printing;
 //! - [`lower`], [`emit`]: lowering to a CSE'd straight-line program and Rust
 //!   emission;

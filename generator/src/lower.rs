@@ -414,6 +414,20 @@ impl Lowerer<'_> {
 }
 
 /// Lowers the outputs (and guards) over the given inputs.
+///
+/// ```
+/// use kanegen::{lower::lower, Context};
+/// let mut c = Context::default();
+/// let (x, y) = (c.symbol("x"), c.symbol("y"));
+/// let (xe, ye) = (c.sym(x), c.sym(y));
+/// let s = c.sin(xe);
+/// let a = c.mul(s, ye); // y sin x, computed once for both outputs
+/// let b = c.add(a, ye);
+/// let program = lower(&c, &[x, y], &[a, b], &[]).expect("lowers");
+/// let out = program.eval(&[0.3, 2.0]).expect("no guard");
+/// assert!((out[0] - 2.0 * 0.3f64.sin()).abs() < 1e-15);
+/// assert!((out[1] - (2.0 * 0.3f64.sin() + 2.0)).abs() < 1e-15);
+/// ```
 pub fn lower(
     ctx: &Context,
     inputs: &[Symbol],
