@@ -144,122 +144,136 @@ def forcing(t, q, u, params, specified, inputs):
 
 
 def qdot(t, q, u, params, specified, inputs):
-    "Kinematic differential equations q̇ = W(q, t) u + w(q, t)."
-    v0 = ca.cos(q[5])
-    v1 = ca.sin(q[5])
-    v2 = ca.cos(q[4])
+    "Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = ca.cos(q[4])
+    v1 = ca.cos(q[5])
+    v2 = ca.sin(q[5])
     v3 = ca.sin(q[4])
     v4 = ca.cos(q[3])
     v5 = ca.sin(q[3])
-    v6 = (v0 * v3)
-    v7 = (v1 * v3)
+    v6 = (v1 * v3)
+    v7 = (v2 * v3)
     v8 = ((u[4] * v5) + (u[5] * v4))
     out = [
-        ((((u[0] * v0) * v2) + (u[1] * ((v6 * v5) - (v1 * v4)))) + (u[2] * ((v1 * v5) + (v6 * v4)))),
-        ((((u[0] * v1) * v2) + (u[1] * ((v0 * v4) + (v7 * v5)))) + (u[2] * ((v7 * v4) - (v0 * v5)))),
-        ((((u[1] * v2) * v5) + ((u[2] * v2) * v4)) - (u[0] * v3)),
+        ((((u[0] * v1) * v0) + (u[1] * ((v6 * v5) - (v2 * v4)))) + (u[2] * ((v2 * v5) + (v6 * v4)))),
+        ((((u[0] * v2) * v0) + (u[1] * ((v1 * v4) + (v7 * v5)))) + (u[2] * ((v7 * v4) - (v1 * v5)))),
+        ((((u[1] * v0) * v5) + ((u[2] * v0) * v4)) - (u[0] * v3)),
         (u[3] + (v8 * ca.tan(q[4]))),
         ((u[4] * v4) - (u[5] * v5)),
-        (v8 / v2),
+        (v8 / v0),
     ]
     return _vector(out)
 
 
 def udot(t, q, u, params, specified, inputs):
-    "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds)."
-    v0 = ca.cos(q[4])
-    v1 = ca.sin(q[4])
-    v2 = ca.cos(q[3])
-    v3 = ca.sin(q[3])
-    v4 = (params[1] * params[1])
-    v5 = (params[2] * params[2])
-    v6 = (params[3] * params[3])
-    v7 = (params[4] - (params[0] * (v5 + v6)))
-    v8 = (params[0] * params[1])
-    v9 = ((v8 * params[2]) - params[7])
-    v10 = ((v8 * params[3]) - params[9])
-    v11 = (params[5] - (params[0] * (v4 + v6)))
-    v12 = (params[0] * params[2])
-    v13 = ((v12 * params[3]) - params[8])
-    v14 = (params[6] - (params[0] * (v4 + v5)))
-    v15 = (params[0] * params[13])
-    v16 = (v15 * v0)
-    v17 = ((u[0] + (params[3] * u[4])) - (params[2] * u[5]))
-    v18 = ((u[1] + (params[1] * u[5])) - (params[3] * u[3]))
-    v19 = ((u[2] + (params[2] * u[3])) - (params[1] * u[4]))
-    v20 = (v12 * params[13])
-    v21 = (params[0] * params[3])
-    v22 = (v21 * params[13])
-    v23 = ((v8 * params[13]) * v0)
-    v24 = (params[11] * inputs[6])
-    v25 = (params[12] * inputs[6])
-    v26 = (params[10] * inputs[6])
-    v27 = ((u[4] * v19) - (u[5] * v18))
-    v28 = ((u[5] * v17) - (u[3] * v19))
-    v29 = ((u[3] * v18) - (u[4] * v17))
-    v30 = (((u[3] * v7) + (u[4] * v9)) + (u[5] * v10))
-    v31 = (((u[3] * v9) + (u[4] * v11)) + (u[5] * v13))
-    v32 = (((u[3] * v10) + (u[4] * v13)) + (u[5] * v14))
-    v33 = (((inputs[0] + (inputs[6] * inputs[7])) - (v15 * v1)) - (params[0] * v27))
-    v34 = (((inputs[1] + (inputs[6] * inputs[8])) + (v16 * v3)) - (params[0] * v28))
-    v35 = (((inputs[2] + (inputs[6] * inputs[9])) + (v16 * v2)) - (params[0] * v29))
-    v36 = (1.0 / v7)
-    v37 = (v11 - (v36 * (v9 * v9)))
-    v38 = (v36 * v9)
-    v39 = (v13 - (v38 * v10))
-    v40 = (1.0 / v37)
-    v41 = ((v14 - (v36 * (v10 * v10))) - (v40 * (v39 * v39)))
-    v42 = ((((((((((inputs[3] + ((v20 * v0) * v2)) + (v24 * inputs[9])) + (u[5] * v31)) + (v21 * v28)) + (params[3] * v34)) - ((v22 * v0) * v3)) - (v25 * inputs[8])) - (u[4] * v32)) - (v12 * v29)) - (params[2] * v35))
-    v43 = (((((((((((inputs[4] + (v25 * inputs[7])) + (u[3] * v32)) + (v8 * v29)) + (params[1] * v35)) - (v22 * v1)) - (v23 * v2)) - (v26 * inputs[9])) - (u[5] * v30)) - (v21 * v27)) - (params[3] * v33)) - (v38 * v42))
-    v44 = (v36 * v10)
-    v45 = (v40 * v39)
-    v46 = ((((((((((((inputs[5] + (v20 * v1)) + (v23 * v3)) + (v26 * inputs[8])) + (u[4] * v30)) + (v12 * v27)) + (params[2] * v33)) - (v24 * inputs[7])) - (u[3] * v31)) - (v8 * v28)) - (params[1] * v34)) - (v44 * v42)) - (v45 * v43))
-    v47 = (1.0 / v41)
-    v48 = ((v40 * v43) - ((v45 * v47) * v46))
-    v49 = (((v36 * v42) - (v38 * v48)) - ((v44 * v47) * v46))
-    v50 = (1.0 / params[0])
+    "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (params[2] * params[2])
+    v2 = (params[3] * params[3])
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = (params[5] - v8)
+    v14 = (v13 - (v12 * (v10 * v10)))
+    v15 = (params[0] * (v7 + v1))
+    v16 = ((v9 * params[3]) - params[9])
+    v17 = (params[0] * params[2])
+    v18 = (v12 * v10)
+    v19 = ((v17 * params[3]) - params[8])
+    v20 = (v19 - (v18 * v16))
+    v21 = (1.0 / v14)
+    v22 = (params[6] - v15)
+    v23 = ((v22 - (v12 * (v16 * v16))) - (v21 * (v20 * v20)))
+    v24 = ca.cos(q[4])
+    v25 = ca.sin(q[4])
+    v26 = ca.cos(q[3])
+    v27 = ca.sin(q[3])
+    v28 = (params[0] * params[13])
+    v29 = (v28 * v24)
+    v30 = ((u[0] + (params[3] * u[4])) - (params[2] * u[5]))
+    v31 = ((u[1] + (params[1] * u[5])) - (params[3] * u[3]))
+    v32 = ((u[2] + (params[2] * u[3])) - (params[1] * u[4]))
+    v33 = (v17 * params[13])
+    v34 = (params[0] * params[3])
+    v35 = (v34 * params[13])
+    v36 = ((v9 * params[13]) * v24)
+    v37 = (params[11] * inputs[6])
+    v38 = (params[12] * inputs[6])
+    v39 = (params[10] * inputs[6])
+    v40 = ((u[4] * v32) - (u[5] * v31))
+    v41 = ((u[5] * v30) - (u[3] * v32))
+    v42 = ((u[3] * v31) - (u[4] * v30))
+    v43 = (((u[3] * v6) + (u[4] * v10)) + (u[5] * v16))
+    v44 = (((u[3] * v10) + (u[4] * v13)) + (u[5] * v19))
+    v45 = (((u[3] * v16) + (u[4] * v19)) + (u[5] * v22))
+    v46 = (((inputs[0] + (inputs[6] * inputs[7])) - (v28 * v25)) - (params[0] * v40))
+    v47 = (((inputs[1] + (inputs[6] * inputs[8])) + (v29 * v27)) - (params[0] * v41))
+    v48 = (((inputs[2] + (inputs[6] * inputs[9])) + (v29 * v26)) - (params[0] * v42))
+    v49 = ((((((((((inputs[3] + ((v33 * v24) * v26)) + (v37 * inputs[9])) + (u[5] * v44)) + (v34 * v41)) + (params[3] * v47)) - ((v35 * v24) * v27)) - (v38 * inputs[8])) - (u[4] * v45)) - (v17 * v42)) - (params[2] * v48))
+    v50 = (((((((((((inputs[4] + (v38 * inputs[7])) + (u[3] * v45)) + (v9 * v42)) + (params[1] * v48)) - (v35 * v25)) - (v36 * v26)) - (v39 * inputs[9])) - (u[5] * v43)) - (v34 * v40)) - (params[3] * v46)) - (v18 * v49))
+    v51 = (v12 * v16)
+    v52 = (v21 * v20)
+    v53 = ((((((((((((inputs[5] + (v33 * v25)) + (v36 * v27)) + (v39 * inputs[8])) + (u[4] * v43)) + (v17 * v40)) + (params[2] * v46)) - (v37 * inputs[7])) - (u[3] * v44)) - (v9 * v41)) - (params[1] * v47)) - (v51 * v49)) - (v52 * v50))
+    v54 = (1.0 / v23)
+    v55 = ((v21 * v50) - ((v52 * v54) * v53))
+    v56 = (((v12 * v49) - (v18 * v55)) - ((v51 * v54) * v53))
+    v57 = (1.0 / params[0])
     out = [
-        (((v50 * v33) + ((params[2] * v47) * v46)) - (params[3] * v48)),
-        (((v50 * v34) + (params[3] * v49)) - ((params[1] * v47) * v46)),
-        (((v50 * v35) + (params[1] * v48)) - (params[2] * v49)),
-        v49,
-        v48,
-        (v47 * v46),
+        (((v57 * v46) + ((params[2] * v54) * v53)) - (params[3] * v55)),
+        (((v57 * v47) + (params[3] * v56)) - ((params[1] * v54) * v53)),
+        (((v57 * v48) + (params[1] * v55)) - (params[2] * v56)),
+        v56,
+        v55,
+        (v54 * v53),
     ]
     return _vector(out)
 
 
 def impulse_response(t, q, u, params, specified, inputs):
-    "The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds)."
-    v0 = (params[1] * params[1])
+    "The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[4] - (params[0] * (v1 + v2)))
-    v4 = (params[0] * params[1])
-    v5 = ((v4 * params[2]) - params[7])
-    v6 = ((v4 * params[3]) - params[9])
-    v7 = (1.0 / v3)
-    v8 = ((params[5] - (params[0] * (v0 + v2))) - (v7 * (v5 * v5)))
-    v9 = (v7 * v5)
-    v10 = ((((params[0] * params[2]) * params[3]) - params[8]) - (v9 * v6))
-    v11 = (1.0 / v8)
-    v12 = (((params[6] - (params[0] * (v0 + v1))) - (v7 * (v6 * v6))) - (v11 * (v10 * v10)))
-    v13 = (((((params[11] * inputs[9]) * inputs[10]) + ((params[3] * inputs[8]) * inputs[10])) - ((params[12] * inputs[8]) * inputs[10])) - ((params[2] * inputs[9]) * inputs[10]))
-    v14 = ((((((params[12] * inputs[7]) * inputs[10]) + ((params[1] * inputs[9]) * inputs[10])) - ((params[10] * inputs[9]) * inputs[10])) - ((params[3] * inputs[7]) * inputs[10])) - (v9 * v13))
-    v15 = (v7 * v6)
-    v16 = (v11 * v10)
-    v17 = (((((((params[10] * inputs[8]) * inputs[10]) + ((params[2] * inputs[7]) * inputs[10])) - ((params[11] * inputs[7]) * inputs[10])) - ((params[1] * inputs[8]) * inputs[10])) - (v15 * v13)) - (v16 * v14))
-    v18 = (1.0 / v12)
-    v19 = ((v11 * v14) - ((v16 * v18) * v17))
-    v20 = (((v7 * v13) - (v9 * v19)) - ((v15 * v18) * v17))
-    v21 = (1.0 / params[0])
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = ((params[5] - v8) - (v12 * (v10 * v10)))
+    v14 = (params[0] * (v7 + v1))
+    v15 = ((v9 * params[3]) - params[9])
+    v16 = (v12 * v10)
+    v17 = ((((params[0] * params[2]) * params[3]) - params[8]) - (v16 * v15))
+    v18 = (1.0 / v13)
+    v19 = (((params[6] - v14) - (v12 * (v15 * v15))) - (v18 * (v17 * v17)))
+    v20 = (((((params[11] * inputs[9]) * inputs[10]) + ((params[3] * inputs[8]) * inputs[10])) - ((params[12] * inputs[8]) * inputs[10])) - ((params[2] * inputs[9]) * inputs[10]))
+    v21 = ((((((params[12] * inputs[7]) * inputs[10]) + ((params[1] * inputs[9]) * inputs[10])) - ((params[10] * inputs[9]) * inputs[10])) - ((params[3] * inputs[7]) * inputs[10])) - (v16 * v20))
+    v22 = (v12 * v15)
+    v23 = (v18 * v17)
+    v24 = (((((((params[10] * inputs[8]) * inputs[10]) + ((params[2] * inputs[7]) * inputs[10])) - ((params[11] * inputs[7]) * inputs[10])) - ((params[1] * inputs[8]) * inputs[10])) - (v22 * v20)) - (v23 * v21))
+    v25 = (1.0 / v19)
+    v26 = ((v18 * v21) - ((v23 * v25) * v24))
+    v27 = (((v12 * v20) - (v16 * v26)) - ((v22 * v25) * v24))
+    v28 = (1.0 / params[0])
     out = [
-        ((((v21 * inputs[7]) * inputs[10]) + ((params[2] * v18) * v17)) - (params[3] * v19)),
-        ((((v21 * inputs[8]) * inputs[10]) + (params[3] * v20)) - ((params[1] * v18) * v17)),
-        ((((v21 * inputs[9]) * inputs[10]) + (params[1] * v19)) - (params[2] * v20)),
-        v20,
-        v19,
-        (v18 * v17),
+        ((((v28 * inputs[7]) * inputs[10]) + ((params[2] * v25) * v24)) - (params[3] * v26)),
+        ((((v28 * inputs[8]) * inputs[10]) + (params[3] * v27)) - ((params[1] * v25) * v24)),
+        ((((v28 * inputs[9]) * inputs[10]) + (params[1] * v26)) - (params[2] * v27)),
+        v27,
+        v26,
+        (v25 * v24),
     ]
     return _vector(out)
 
@@ -286,203 +300,210 @@ def mass_property_rates(t, q, u, params, specified, inputs):
 
 
 def jacobian_state(t, q, u, params, specified, inputs):
-    "∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds)."
-    v0 = ca.cos(q[5])
-    v1 = ca.sin(q[5])
-    v2 = ca.cos(q[4])
-    v3 = ca.sin(q[4])
-    v4 = ca.cos(q[3])
-    v5 = ca.sin(q[3])
-    v6 = (v0 * v3)
-    v7 = (v6 * v5)
-    v8 = (v1 * v4)
-    v9 = (v7 - v8)
-    v10 = ((v1 * v5) + (v6 * v4))
-    v11 = (v0 * v4)
-    v12 = (v1 * v3)
-    v13 = (v12 * v5)
-    v14 = (v12 * v4)
-    v15 = (v0 * v5)
-    v16 = (v14 - v15)
-    v17 = (params[1] * params[1])
-    v18 = (params[2] * params[2])
-    v19 = (params[3] * params[3])
-    v20 = (params[4] - (params[0] * (v18 + v19)))
-    v21 = (params[0] * params[1])
-    v22 = ((v21 * params[2]) - params[7])
-    v23 = ((v21 * params[3]) - params[9])
-    v24 = (params[5] - (params[0] * (v17 + v19)))
-    v25 = (((params[0] * params[2]) * params[3]) - params[8])
-    v26 = (params[6] - (params[0] * (v17 + v18)))
-    v27 = (u[0] * v0)
-    v28 = (u[0] * v1)
-    v29 = (u[4] * v5)
-    v30 = (u[5] * v4)
-    v31 = (v29 + v30)
-    v32 = ca.tan(q[4])
-    v33 = ((u[4] * v4) - (u[5] * v5))
-    v34 = (params[3] * u[4])
-    v35 = (params[2] * u[5])
-    v36 = (params[1] * u[5])
-    v37 = (params[3] * u[3])
-    v38 = (params[2] * u[3])
-    v39 = (params[1] * u[4])
-    v40 = (u[3] * v20)
-    v41 = (u[4] * v22)
-    v42 = (u[5] * v23)
-    v43 = (u[3] * v22)
-    v44 = (u[4] * v24)
-    v45 = (u[5] * v25)
-    v46 = (u[3] * v23)
-    v47 = (u[4] * v25)
-    v48 = (u[5] * v26)
-    v49 = (1.0 / v20)
-    v50 = (v24 - (v49 * (v22 * v22)))
-    v51 = (v49 * v22)
-    v52 = (v25 - (v51 * v23))
-    v53 = (1.0 / v50)
-    v54 = ((v26 - (v49 * (v23 * v23))) - (v53 * (v52 * v52)))
-    v55 = (params[13] * v2)
-    v56 = (params[13] * v3)
-    v57 = (params[2] * u[4])
-    v58 = (params[3] * u[5])
-    v59 = (u[4] * v23)
-    v60 = (u[5] * v22)
-    v61 = (v60 - v59)
-    v62 = (((((2.0 * v46) + v47) + v48) - (u[5] * v20)) - (v51 * v61))
-    v63 = (v49 * v23)
-    v64 = (v53 * v52)
-    v65 = ((((((u[4] * v20) - (2.0 * v43)) - v44) - v45) - (v63 * v61)) - (v64 * v62))
-    v66 = (1.0 / v54)
-    v67 = (v64 * v66)
-    v68 = ((v53 * v62) - (v67 * v65))
-    v69 = (v63 * v66)
-    v70 = (((v49 * v61) - (v51 * v68)) - (v69 * v65))
-    v71 = (params[1] * v66)
-    v72 = (params[2] * v66)
-    v73 = (params[1] * u[3])
-    v74 = (u[3] * v25)
-    v75 = ((((u[5] * v24) - v46) - v48) - (2.0 * v47))
-    v76 = ((v74 - v60) - (v51 * v75))
-    v77 = (((((v40 + v42) + (2.0 * v41)) - (u[3] * v24)) - (v63 * v75)) - (v64 * v76))
-    v78 = ((v53 * v76) - (v67 * v77))
-    v79 = (((v49 * v75) - (v51 * v78)) - (v69 * v77))
-    v80 = (((v43 + v44) + (2.0 * v45)) - (u[4] * v26))
-    v81 = (((((u[3] * v26) - v40) - v41) - (v51 * v80)) - (2.0 * v42))
-    v82 = (((v59 - v74) - (v63 * v80)) - (v64 * v81))
-    v83 = ((v53 * v81) - (v67 * v82))
-    v84 = (((v49 * v80) - (v51 * v83)) - (v69 * v82))
-    v85 = ((-v11) - v13)
-    v86 = (1.0 / v2)
+    "∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (params[2] * params[2])
+    v2 = (params[3] * params[3])
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = (params[5] - v8)
+    v14 = (v13 - (v12 * (v10 * v10)))
+    v15 = (params[0] * (v7 + v1))
+    v16 = ((v9 * params[3]) - params[9])
+    v17 = (v12 * v10)
+    v18 = (((params[0] * params[2]) * params[3]) - params[8])
+    v19 = (v18 - (v17 * v16))
+    v20 = (1.0 / v14)
+    v21 = (params[6] - v15)
+    v22 = ((v21 - (v12 * (v16 * v16))) - (v20 * (v19 * v19)))
+    v23 = ca.cos(q[4])
+    v24 = ca.cos(q[5])
+    v25 = ca.sin(q[5])
+    v26 = ca.sin(q[4])
+    v27 = ca.cos(q[3])
+    v28 = ca.sin(q[3])
+    v29 = (v24 * v26)
+    v30 = (v29 * v28)
+    v31 = (v25 * v27)
+    v32 = (v30 - v31)
+    v33 = ((v25 * v28) + (v29 * v27))
+    v34 = (v24 * v27)
+    v35 = (v25 * v26)
+    v36 = (v35 * v28)
+    v37 = (v35 * v27)
+    v38 = (v24 * v28)
+    v39 = (v37 - v38)
+    v40 = (u[0] * v24)
+    v41 = (u[0] * v25)
+    v42 = (u[4] * v28)
+    v43 = (u[5] * v27)
+    v44 = (v42 + v43)
+    v45 = ca.tan(q[4])
+    v46 = ((u[4] * v27) - (u[5] * v28))
+    v47 = (params[3] * u[4])
+    v48 = (params[2] * u[5])
+    v49 = (params[1] * u[5])
+    v50 = (params[3] * u[3])
+    v51 = (params[2] * u[3])
+    v52 = (params[1] * u[4])
+    v53 = (u[3] * v6)
+    v54 = (u[4] * v10)
+    v55 = (u[5] * v16)
+    v56 = (u[3] * v10)
+    v57 = (u[4] * v13)
+    v58 = (u[5] * v18)
+    v59 = (u[3] * v16)
+    v60 = (u[4] * v18)
+    v61 = (u[5] * v21)
+    v62 = (params[13] * v23)
+    v63 = (params[13] * v26)
+    v64 = (params[2] * u[4])
+    v65 = (params[3] * u[5])
+    v66 = (u[4] * v16)
+    v67 = (u[5] * v10)
+    v68 = (v67 - v66)
+    v69 = (((((2.0 * v59) + v60) + v61) - (u[5] * v6)) - (v17 * v68))
+    v70 = (v12 * v16)
+    v71 = (v20 * v19)
+    v72 = ((((((u[4] * v6) - (2.0 * v56)) - v57) - v58) - (v70 * v68)) - (v71 * v69))
+    v73 = (1.0 / v22)
+    v74 = (v71 * v73)
+    v75 = ((v20 * v69) - (v74 * v72))
+    v76 = (v70 * v73)
+    v77 = (((v12 * v68) - (v17 * v75)) - (v76 * v72))
+    v78 = (params[1] * v73)
+    v79 = (params[2] * v73)
+    v80 = (params[1] * u[3])
+    v81 = (u[3] * v18)
+    v82 = ((((u[5] * v13) - v59) - v61) - (2.0 * v60))
+    v83 = ((v81 - v67) - (v17 * v82))
+    v84 = (((((v53 + v55) + (2.0 * v54)) - (u[3] * v13)) - (v70 * v82)) - (v71 * v83))
+    v85 = ((v20 * v83) - (v74 * v84))
+    v86 = (((v12 * v82) - (v17 * v85)) - (v76 * v84))
+    v87 = (((v56 + v57) + (2.0 * v58)) - (u[4] * v21))
+    v88 = (((((u[3] * v21) - v53) - v54) - (v17 * v87)) - (2.0 * v55))
+    v89 = (((v66 - v81) - (v70 * v87)) - (v71 * v88))
+    v90 = ((v20 * v88) - (v74 * v89))
+    v91 = (((v12 * v87) - (v17 * v90)) - (v76 * v89))
+    v92 = ((-v34) - v36)
+    v93 = (1.0 / v23)
     out = [
         0.0,
         0.0,
         0.0,
-        ((u[1] * v10) + (u[2] * (v8 - v7))),
-        (((((u[1] * v0) * v2) * v5) + (((u[2] * v0) * v2) * v4)) - (v27 * v3)),
-        (((u[1] * v85) + (u[2] * (v15 - v14))) - (v28 * v2)),
-        (v0 * v2),
-        v9,
-        v10,
+        ((u[1] * v33) + (u[2] * (v31 - v30))),
+        (((((u[1] * v24) * v23) * v28) + (((u[2] * v24) * v23) * v27)) - (v40 * v26)),
+        (((u[1] * v92) + (u[2] * (v38 - v37))) - (v41 * v23)),
+        (v24 * v23),
+        v32,
+        v33,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        ((u[1] * v16) + (u[2] * v85)),
-        (((((u[1] * v1) * v2) * v5) + (((u[2] * v1) * v2) * v4)) - (v28 * v3)),
-        (((v27 * v2) + (u[1] * v9)) + (u[2] * v10)),
-        (v1 * v2),
-        (v11 + v13),
-        v16,
+        ((u[1] * v39) + (u[2] * v92)),
+        (((((u[1] * v25) * v23) * v28) + (((u[2] * v25) * v23) * v27)) - (v41 * v26)),
+        (((v40 * v23) + (u[1] * v32)) + (u[2] * v33)),
+        (v25 * v23),
+        (v34 + v36),
+        v39,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        (((u[1] * v2) * v4) - ((u[2] * v2) * v5)),
-        (((-((u[1] * v3) * v5)) - ((u[2] * v3) * v4)) - (u[0] * v2)),
+        (((u[1] * v23) * v27) - ((u[2] * v23) * v28)),
+        (((-((u[1] * v26) * v28)) - ((u[2] * v26) * v27)) - (u[0] * v23)),
         0.0,
-        (-v3),
-        (v2 * v5),
-        (v2 * v4),
-        0.0,
-        0.0,
+        (-v26),
+        (v23 * v28),
+        (v23 * v27),
         0.0,
         0.0,
         0.0,
         0.0,
-        (v32 * v33),
-        (v31 * ((v32 * v32) + 1.0)),
+        0.0,
+        0.0,
+        (v45 * v46),
+        (v44 * ((v45 * v45) + 1.0)),
         0.0,
         0.0,
         0.0,
         0.0,
         1.0,
-        (v5 * v32),
-        (v4 * v32),
+        (v28 * v45),
+        (v27 * v45),
         0.0,
         0.0,
         0.0,
-        ((-v29) - v30),
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        v4,
-        (-v5),
-        0.0,
-        0.0,
-        0.0,
-        (v86 * v33),
-        (((v86 * v86) * v3) * v31),
+        ((-v42) - v43),
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        (v86 * v5),
-        (v86 * v4),
+        0.0,
+        v27,
+        (-v28),
+        0.0,
+        0.0,
+        0.0,
+        (v93 * v46),
+        (((v93 * v93) * v26) * v44),
         0.0,
         0.0,
         0.0,
         0.0,
-        (-v55),
+        0.0,
+        (v93 * v28),
+        (v93 * v27),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (-v62),
         0.0,
         0.0,
         u[5],
         (-u[4]),
-        ((((v72 * v65) - v57) - v58) - (params[3] * v68)),
-        (((((v72 * v77) + (2.0 * v39)) - u[2]) - v38) - (params[3] * v78)),
-        ((((u[1] + (v72 * v82)) + (2.0 * v36)) - v37) - (params[3] * v83)),
+        ((((v79 * v72) - v64) - v65) - (params[3] * v75)),
+        (((((v79 * v84) + (2.0 * v52)) - u[2]) - v51) - (params[3] * v85)),
+        ((((u[1] + (v79 * v89)) + (2.0 * v49)) - v50) - (params[3] * v90)),
         0.0,
         0.0,
         0.0,
-        (v55 * v4),
-        (-(v56 * v5)),
+        (v62 * v27),
+        (-(v63 * v28)),
         0.0,
         (-u[5]),
         0.0,
         u[3],
-        ((((u[2] + (params[3] * v70)) + (2.0 * v38)) - v39) - (v71 * v65)),
-        ((((params[3] * v79) - v58) - v73) - (v71 * v77)),
-        (((((params[3] * v84) + (2.0 * v35)) - u[0]) - v34) - (v71 * v82)),
+        ((((u[2] + (params[3] * v77)) + (2.0 * v51)) - v52) - (v78 * v72)),
+        ((((params[3] * v86) - v65) - v80) - (v78 * v84)),
+        (((((params[3] * v91) + (2.0 * v48)) - u[0]) - v47) - (v78 * v89)),
         0.0,
         0.0,
         0.0,
-        (-(v55 * v5)),
-        (-(v56 * v4)),
+        (-(v62 * v28)),
+        (-(v63 * v27)),
         0.0,
         u[4],
         (-u[3]),
         0.0,
-        (((((params[1] * v68) + (2.0 * v37)) - u[1]) - v36) - (params[2] * v70)),
-        ((((u[0] + (params[1] * v78)) + (2.0 * v34)) - v35) - (params[2] * v79)),
-        ((((params[1] * v83) - v57) - v73) - (params[2] * v84)),
+        (((((params[1] * v75) + (2.0 * v50)) - u[1]) - v49) - (params[2] * v77)),
+        ((((u[0] + (params[1] * v85)) + (2.0 * v47)) - v48) - (params[2] * v86)),
+        ((((params[1] * v90) - v64) - v80) - (params[2] * v91)),
         0.0,
         0.0,
         0.0,
@@ -492,9 +513,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v70,
-        v79,
-        v84,
+        v77,
+        v86,
+        v91,
         0.0,
         0.0,
         0.0,
@@ -504,9 +525,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v68,
-        v78,
-        v83,
+        v75,
+        v85,
+        v90,
         0.0,
         0.0,
         0.0,
@@ -516,87 +537,94 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        (v66 * v65),
-        (v66 * v77),
-        (v66 * v82),
+        (v73 * v72),
+        (v73 * v84),
+        (v73 * v89),
     ]
     return _matrix(out, 12, 12)
 
 
 def jacobian_inputs(t, q, u, params, specified, inputs):
-    "∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds)."
-    v0 = (params[1] * params[1])
+    "∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[4] - (params[0] * (v1 + v2)))
-    v4 = (params[0] * params[1])
-    v5 = ((v4 * params[2]) - params[7])
-    v6 = ((v4 * params[3]) - params[9])
-    v7 = (1.0 / params[0])
-    v8 = (v7 * inputs[6])
-    v9 = (1.0 / v3)
-    v10 = (v9 * v6)
-    v11 = ((params[5] - (params[0] * (v0 + v2))) - (v9 * (v5 * v5)))
-    v12 = (1.0 / v11)
-    v13 = (v9 * v5)
-    v14 = ((((params[0] * params[2]) * params[3]) - params[8]) - (v13 * v6))
-    v15 = (v14 * v14)
-    v16 = (((params[6] - (params[0] * (v0 + v1))) - (v9 * (v6 * v6))) - (v12 * v15))
-    v17 = (1.0 / v16)
-    v18 = (params[3] * v12)
-    v19 = (v18 * v14)
-    v20 = (params[2] + v19)
-    v21 = (v12 * v14)
-    v22 = (v21 * v17)
-    v23 = ((-(v22 * v20)) - v18)
-    v24 = (v10 * v17)
-    v25 = ((-(v13 * v23)) - (v24 * v20))
-    v26 = (params[1] * v17)
-    v27 = (params[2] * v17)
-    v28 = (params[3] * v9)
-    v29 = ((v28 * v5) * v12)
-    v30 = (((v29 * v14) - params[1]) - (v28 * v6))
-    v31 = ((-(v22 * v30)) - v29)
-    v32 = ((v28 - (v13 * v31)) - (v24 * v30))
-    v33 = (params[2] * v9)
-    v34 = (params[1] + (v33 * v5))
-    v35 = ((v33 * v6) - (v21 * v34))
-    v36 = ((v12 * v34) - (v22 * v35))
-    v37 = (((-(v13 * v36)) - (v24 * v35)) - v33)
-    v38 = (v13 * v12)
-    v39 = (v38 * v14)
-    v40 = (v39 - v10)
-    v41 = ((-(v22 * v40)) - v38)
-    v42 = ((v9 - (v13 * v41)) - (v24 * v40))
-    v43 = (-v22)
-    v44 = (v12 + (((v12 * v12) * v15) * v17))
-    v45 = ((((v10 * v12) * v14) * v17) - (v13 * v44))
-    v46 = (((params[1] * v12) * v14) * v17)
-    v47 = ((v39 * v17) - v24)
-    v48 = ((((params[11] * inputs[9]) + (params[3] * inputs[8])) - (params[12] * inputs[8])) - (params[2] * inputs[9]))
-    v49 = (((((params[12] * inputs[7]) + (params[1] * inputs[9])) - (params[10] * inputs[9])) - (params[3] * inputs[7])) - (v13 * v48))
-    v50 = ((((((params[10] * inputs[8]) + (params[2] * inputs[7])) - (params[11] * inputs[7])) - (params[1] * inputs[8])) - (v10 * v48)) - (v21 * v49))
-    v51 = ((v12 * v49) - (v22 * v50))
-    v52 = (((v9 * v48) - (v13 * v51)) - (v24 * v50))
-    v53 = (params[12] * inputs[6])
-    v54 = (params[11] * inputs[6])
-    v55 = (params[3] * inputs[6])
-    v56 = (v53 - v55)
-    v57 = (params[2] * inputs[6])
-    v58 = ((v57 - v54) - (v21 * v56))
-    v59 = ((v12 * v56) - (v22 * v58))
-    v60 = ((-(v13 * v59)) - (v24 * v58))
-    v61 = (params[10] * inputs[6])
-    v62 = (v55 - v53)
-    v63 = (params[1] * inputs[6])
-    v64 = (((v61 + (v39 * v62)) - v63) - (v10 * v62))
-    v65 = ((-(v22 * v64)) - (v38 * v62))
-    v66 = (((v9 * v62) - (v13 * v65)) - (v24 * v64))
-    v67 = (v54 - v57)
-    v68 = ((v63 - v61) - (v13 * v67))
-    v69 = ((-(v10 * v67)) - (v21 * v68))
-    v70 = ((v12 * v68) - (v22 * v69))
-    v71 = (((v9 * v67) - (v13 * v70)) - (v24 * v69))
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = ((params[5] - v8) - (v12 * (v10 * v10)))
+    v14 = (params[0] * (v7 + v1))
+    v15 = ((v9 * params[3]) - params[9])
+    v16 = (v12 * v10)
+    v17 = ((((params[0] * params[2]) * params[3]) - params[8]) - (v16 * v15))
+    v18 = (1.0 / v13)
+    v19 = (v17 * v17)
+    v20 = (((params[6] - v14) - (v12 * (v15 * v15))) - (v18 * v19))
+    v21 = (1.0 / params[0])
+    v22 = (v21 * inputs[6])
+    v23 = (v12 * v15)
+    v24 = (1.0 / v20)
+    v25 = (params[3] * v18)
+    v26 = (v25 * v17)
+    v27 = (params[2] + v26)
+    v28 = (v18 * v17)
+    v29 = (v28 * v24)
+    v30 = ((-(v29 * v27)) - v25)
+    v31 = (v23 * v24)
+    v32 = ((-(v16 * v30)) - (v31 * v27))
+    v33 = (params[1] * v24)
+    v34 = (params[2] * v24)
+    v35 = (params[3] * v12)
+    v36 = ((v35 * v10) * v18)
+    v37 = (((v36 * v17) - params[1]) - (v35 * v15))
+    v38 = ((-(v29 * v37)) - v36)
+    v39 = ((v35 - (v16 * v38)) - (v31 * v37))
+    v40 = (params[2] * v12)
+    v41 = (params[1] + (v40 * v10))
+    v42 = ((v40 * v15) - (v28 * v41))
+    v43 = ((v18 * v41) - (v29 * v42))
+    v44 = (((-(v16 * v43)) - (v31 * v42)) - v40)
+    v45 = (v16 * v18)
+    v46 = (v45 * v17)
+    v47 = (v46 - v23)
+    v48 = ((-(v29 * v47)) - v45)
+    v49 = ((v12 - (v16 * v48)) - (v31 * v47))
+    v50 = (-v29)
+    v51 = (v18 + (((v18 * v18) * v19) * v24))
+    v52 = ((((v23 * v18) * v17) * v24) - (v16 * v51))
+    v53 = (((params[1] * v18) * v17) * v24)
+    v54 = ((v46 * v24) - v31)
+    v55 = ((((params[11] * inputs[9]) + (params[3] * inputs[8])) - (params[12] * inputs[8])) - (params[2] * inputs[9]))
+    v56 = (((((params[12] * inputs[7]) + (params[1] * inputs[9])) - (params[10] * inputs[9])) - (params[3] * inputs[7])) - (v16 * v55))
+    v57 = ((((((params[10] * inputs[8]) + (params[2] * inputs[7])) - (params[11] * inputs[7])) - (params[1] * inputs[8])) - (v23 * v55)) - (v28 * v56))
+    v58 = ((v18 * v56) - (v29 * v57))
+    v59 = (((v12 * v55) - (v16 * v58)) - (v31 * v57))
+    v60 = (params[12] * inputs[6])
+    v61 = (params[11] * inputs[6])
+    v62 = (params[3] * inputs[6])
+    v63 = (v60 - v62)
+    v64 = (params[2] * inputs[6])
+    v65 = ((v64 - v61) - (v28 * v63))
+    v66 = ((v18 * v63) - (v29 * v65))
+    v67 = ((-(v16 * v66)) - (v31 * v65))
+    v68 = (params[10] * inputs[6])
+    v69 = (v62 - v60)
+    v70 = (params[1] * inputs[6])
+    v71 = (((v68 + (v46 * v69)) - v70) - (v23 * v69))
+    v72 = ((-(v29 * v71)) - (v45 * v69))
+    v73 = (((v12 * v69) - (v16 * v72)) - (v31 * v71))
+    v74 = (v61 - v64)
+    v75 = ((v70 - v68) - (v16 * v74))
+    v76 = ((-(v23 * v74)) - (v28 * v75))
+    v77 = ((v18 * v75) - (v29 * v76))
+    v78 = (((v12 * v74) - (v16 * v77)) - (v31 * v76))
     out = [
         0.0,
         0.0,
@@ -664,71 +692,71 @@ def jacobian_inputs(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        ((v7 + (v27 * v20)) - (params[3] * v23)),
-        ((v27 * v30) - (params[3] * v31)),
-        ((v27 * v35) - (params[3] * v36)),
-        ((v27 * v40) - (params[3] * v41)),
-        ((-(params[3] * v44)) - (((params[2] * v12) * v14) * v17)),
-        ((v19 * v17) + v27),
-        (((v7 * inputs[7]) + (v27 * v50)) - (params[3] * v51)),
-        ((v8 + (v27 * v58)) - (params[3] * v59)),
-        ((v27 * v64) - (params[3] * v65)),
-        ((v27 * v69) - (params[3] * v70)),
+        ((v21 + (v34 * v27)) - (params[3] * v30)),
+        ((v34 * v37) - (params[3] * v38)),
+        ((v34 * v42) - (params[3] * v43)),
+        ((v34 * v47) - (params[3] * v48)),
+        ((-(params[3] * v51)) - (((params[2] * v18) * v17) * v24)),
+        ((v26 * v24) + v34),
+        (((v21 * inputs[7]) + (v34 * v57)) - (params[3] * v58)),
+        ((v22 + (v34 * v65)) - (params[3] * v66)),
+        ((v34 * v71) - (params[3] * v72)),
+        ((v34 * v76) - (params[3] * v77)),
         0.0,
-        ((params[3] * v25) - (v26 * v20)),
-        ((v7 + (params[3] * v32)) - (v26 * v30)),
-        ((params[3] * v37) - (v26 * v35)),
-        ((params[3] * v42) - (v26 * v40)),
-        ((params[3] * v45) + v46),
-        ((params[3] * v47) - v26),
-        (((v7 * inputs[8]) + (params[3] * v52)) - (v26 * v50)),
-        ((params[3] * v60) - (v26 * v58)),
-        ((v8 + (params[3] * v66)) - (v26 * v64)),
-        ((params[3] * v71) - (v26 * v69)),
+        ((params[3] * v32) - (v33 * v27)),
+        ((v21 + (params[3] * v39)) - (v33 * v37)),
+        ((params[3] * v44) - (v33 * v42)),
+        ((params[3] * v49) - (v33 * v47)),
+        ((params[3] * v52) + v53),
+        ((params[3] * v54) - v33),
+        (((v21 * inputs[8]) + (params[3] * v59)) - (v33 * v57)),
+        ((params[3] * v67) - (v33 * v65)),
+        ((v22 + (params[3] * v73)) - (v33 * v71)),
+        ((params[3] * v78) - (v33 * v76)),
         0.0,
-        ((params[1] * v23) - (params[2] * v25)),
-        ((params[1] * v31) - (params[2] * v32)),
-        ((v7 + (params[1] * v36)) - (params[2] * v37)),
-        ((params[1] * v41) - (params[2] * v42)),
-        ((params[1] * v44) - (params[2] * v45)),
-        ((-v46) - (params[2] * v47)),
-        (((v7 * inputs[9]) + (params[1] * v51)) - (params[2] * v52)),
-        ((params[1] * v59) - (params[2] * v60)),
-        ((params[1] * v65) - (params[2] * v66)),
-        ((v8 + (params[1] * v70)) - (params[2] * v71)),
+        ((params[1] * v30) - (params[2] * v32)),
+        ((params[1] * v38) - (params[2] * v39)),
+        ((v21 + (params[1] * v43)) - (params[2] * v44)),
+        ((params[1] * v48) - (params[2] * v49)),
+        ((params[1] * v51) - (params[2] * v52)),
+        ((-v53) - (params[2] * v54)),
+        (((v21 * inputs[9]) + (params[1] * v58)) - (params[2] * v59)),
+        ((params[1] * v66) - (params[2] * v67)),
+        ((params[1] * v72) - (params[2] * v73)),
+        ((v22 + (params[1] * v77)) - (params[2] * v78)),
         0.0,
-        v25,
         v32,
-        v37,
-        v42,
-        v45,
-        v47,
-        v52,
-        v60,
-        v66,
-        v71,
-        0.0,
-        v23,
-        v31,
-        v36,
-        v41,
+        v39,
         v44,
-        v43,
-        v51,
+        v49,
+        v52,
+        v54,
         v59,
-        v65,
-        v70,
+        v67,
+        v73,
+        v78,
         0.0,
-        (v17 * v20),
-        (v17 * v30),
-        (v17 * v35),
-        (v17 * v40),
+        v30,
+        v38,
         v43,
-        v17,
-        (v17 * v50),
-        (v17 * v58),
-        (v17 * v64),
-        (v17 * v69),
+        v48,
+        v51,
+        v50,
+        v58,
+        v66,
+        v72,
+        v77,
+        0.0,
+        (v24 * v27),
+        (v24 * v37),
+        (v24 * v42),
+        (v24 * v47),
+        v50,
+        v24,
+        (v24 * v57),
+        (v24 * v65),
+        (v24 * v71),
+        (v24 * v76),
         0.0,
     ]
     return _matrix(out, 12, 11)

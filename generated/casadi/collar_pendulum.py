@@ -65,36 +65,36 @@ def qdot(t, q, u, params, specified, inputs):
 
 
 def udot(t, q, u, params, specified, inputs):
-    "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds)."
-    v0 = ca.sin(q[0])
-    v1 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
+    "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
+    v1 = ca.sin(q[0])
     out = [
-        ((((-(0.5 * (((params[0] * params[2]) * params[3]) * v0))) - (((params[1] * params[3]) * specified[0]) * v0)) - (2.0 * (((params[1] * u[0]) * specified[0]) * specified[1]))) / v1),
+        ((((-(0.5 * (((params[0] * params[2]) * params[3]) * v1))) - (((params[1] * params[3]) * specified[0]) * v1)) - (2.0 * (((params[1] * u[0]) * specified[0]) * specified[1]))) / v0),
     ]
     return _vector(out)
 
 
 def constraint_forces(t, q, u, params, specified, inputs):
-    "Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds)."
-    v0 = ca.sin(q[0])
-    v1 = (params[1] * params[3])
-    v2 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
+    "Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
+    v1 = ca.sin(q[0])
+    v2 = (params[1] * params[3])
     out = [
-        ((-(v1 * ca.cos(q[0]))) - (params[1] * (((u[0] * u[0]) * specified[0]) - specified[2]))),
-        ((v1 * v0) + (params[1] * ((2.0 * (u[0] * specified[1])) + ((specified[0] * (((-(0.5 * (((params[0] * params[2]) * params[3]) * v0))) - ((v1 * specified[0]) * v0)) - (2.0 * (((params[1] * u[0]) * specified[0]) * specified[1])))) / v2)))),
+        ((-(v2 * ca.cos(q[0]))) - (params[1] * (((u[0] * u[0]) * specified[0]) - specified[2]))),
+        ((v2 * v1) + (params[1] * ((2.0 * (u[0] * specified[1])) + ((specified[0] * (((-(0.5 * (((params[0] * params[2]) * params[3]) * v1))) - ((v2 * specified[0]) * v1)) - (2.0 * (((params[1] * u[0]) * specified[0]) * specified[1])))) / v0)))),
     ]
     return _vector(out)
 
 
 def jacobian_state(t, q, u, params, specified, inputs):
-    "∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds)."
-    v0 = ca.cos(q[0])
-    v1 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
-    v2 = (1.0 / v1)
+    "∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
+    v1 = ca.cos(q[0])
+    v2 = (1.0 / v0)
     out = [
         0.0,
         1.0,
-        (v2 * ((-(0.5 * (((params[0] * params[2]) * params[3]) * v0))) - (((params[1] * params[3]) * specified[0]) * v0))),
+        (v2 * ((-(0.5 * (((params[0] * params[2]) * params[3]) * v1))) - (((params[1] * params[3]) * specified[0]) * v1))),
         (-(2.0 * (((params[1] * specified[0]) * specified[1]) * v2))),
     ]
     return _matrix(out, 2, 2)

@@ -104,202 +104,204 @@ def forcing(t, q, u, params, specified, inputs):
 
 
 def qdot(t, q, u, params, specified, inputs):
-    "Kinematic differential equations q̇ = W(q, t) u + w(q, t)."
-    v0 = ca.cos(q[5])
-    v1 = ca.sin(q[5])
-    v2 = ca.cos(q[4])
+    "Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = ca.cos(q[4])
+    v1 = ca.cos(q[5])
+    v2 = ca.sin(q[5])
     v3 = ca.sin(q[4])
     v4 = ca.cos(q[3])
     v5 = ca.sin(q[3])
-    v6 = (v0 * v3)
-    v7 = (v1 * v3)
+    v6 = (v1 * v3)
+    v7 = (v2 * v3)
     v8 = ((u[4] * v5) + (u[5] * v4))
     out = [
-        ((((u[0] * v0) * v2) + (u[1] * ((v6 * v5) - (v1 * v4)))) + (u[2] * ((v1 * v5) + (v6 * v4)))),
-        ((((u[0] * v1) * v2) + (u[1] * ((v0 * v4) + (v7 * v5)))) + (u[2] * ((v7 * v4) - (v0 * v5)))),
-        ((((u[1] * v2) * v5) + ((u[2] * v2) * v4)) - (u[0] * v3)),
+        ((((u[0] * v1) * v0) + (u[1] * ((v6 * v5) - (v2 * v4)))) + (u[2] * ((v2 * v5) + (v6 * v4)))),
+        ((((u[0] * v2) * v0) + (u[1] * ((v1 * v4) + (v7 * v5)))) + (u[2] * ((v7 * v4) - (v1 * v5)))),
+        ((((u[1] * v0) * v5) + ((u[2] * v0) * v4)) - (u[0] * v3)),
         (u[3] + (v8 * ca.tan(q[4]))),
         ((u[4] * v4) - (u[5] * v5)),
-        (v8 / v2),
+        (v8 / v0),
     ]
     return _vector(out)
 
 
 def udot(t, q, u, params, specified, inputs):
-    "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds)."
-    v0 = (params[0] * params[7])
-    v1 = (v0 * ca.cos(q[4]))
-    v2 = (((params[1] * u[3]) - (params[4] * u[4])) - (params[6] * u[5]))
-    v3 = (((params[2] * u[4]) - (params[4] * u[3])) - (params[5] * u[5]))
-    v4 = (((params[3] * u[5]) - (params[6] * u[3])) - (params[5] * u[4]))
-    v5 = ((inputs[3] + (u[5] * v3)) - (u[4] * v4))
-    v6 = (1.0 / params[1])
-    v7 = (params[2] - (v6 * (params[4] * params[4])))
-    v8 = (v6 * params[4])
-    v9 = ((-params[5]) - (v8 * params[6]))
-    v10 = (1.0 / v7)
-    v11 = ((params[3] - (v6 * (params[6] * params[6]))) - (v10 * (v9 * v9)))
-    v12 = (((inputs[4] + (u[3] * v4)) + (v8 * v5)) - (u[5] * v2))
-    v13 = (v6 * params[6])
-    v14 = (v10 * v9)
-    v15 = ((((inputs[5] + (u[4] * v2)) + (v13 * v5)) - (u[3] * v3)) - (v14 * v12))
-    v16 = (1.0 / v11)
-    v17 = ((v10 * v12) - ((v14 * v16) * v15))
-    v18 = (1.0 / params[0])
+    "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (1.0 / params[1])
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * (v4 * v4)))
+    v7 = (params[0] * params[7])
+    v8 = (v7 * ca.cos(q[4]))
+    v9 = (((params[1] * u[3]) - (params[4] * u[4])) - (params[6] * u[5]))
+    v10 = (((params[2] * u[4]) - (params[4] * u[3])) - (params[5] * u[5]))
+    v11 = (((params[3] * u[5]) - (params[6] * u[3])) - (params[5] * u[4]))
+    v12 = ((inputs[3] + (u[5] * v10)) - (u[4] * v11))
+    v13 = (((inputs[4] + (u[3] * v11)) + (v3 * v12)) - (u[5] * v9))
+    v14 = (v1 * params[6])
+    v15 = (v5 * v4)
+    v16 = ((((inputs[5] + (u[4] * v9)) + (v14 * v12)) - (u[3] * v10)) - (v15 * v13))
+    v17 = (1.0 / v6)
+    v18 = ((v5 * v13) - ((v15 * v17) * v16))
+    v19 = (1.0 / params[0])
     out = [
-        (v18 * ((inputs[0] - (v0 * ca.sin(q[4]))) - (params[0] * ((u[2] * u[4]) - (u[1] * u[5]))))),
-        (v18 * ((inputs[1] + (v1 * ca.sin(q[3]))) - (params[0] * ((u[0] * u[5]) - (u[2] * u[3]))))),
-        (v18 * ((inputs[2] + (v1 * ca.cos(q[3]))) - (params[0] * ((u[1] * u[3]) - (u[0] * u[4]))))),
-        (((v6 * v5) + (v8 * v17)) + ((v13 * v16) * v15)),
-        v17,
-        (v16 * v15),
+        (v19 * ((inputs[0] - (v7 * ca.sin(q[4]))) - (params[0] * ((u[2] * u[4]) - (u[1] * u[5]))))),
+        (v19 * ((inputs[1] + (v8 * ca.sin(q[3]))) - (params[0] * ((u[0] * u[5]) - (u[2] * u[3]))))),
+        (v19 * ((inputs[2] + (v8 * ca.cos(q[3]))) - (params[0] * ((u[1] * u[3]) - (u[0] * u[4]))))),
+        (((v1 * v12) + (v3 * v18)) + ((v14 * v17) * v16)),
+        v18,
+        (v17 * v16),
     ]
     return _vector(out)
 
 
 def jacobian_state(t, q, u, params, specified, inputs):
-    "∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds)."
-    v0 = ca.cos(q[5])
-    v1 = ca.sin(q[5])
-    v2 = ca.cos(q[4])
-    v3 = ca.sin(q[4])
-    v4 = ca.cos(q[3])
-    v5 = ca.sin(q[3])
-    v6 = (v0 * v3)
-    v7 = (v6 * v5)
-    v8 = (v1 * v4)
-    v9 = (v7 - v8)
-    v10 = ((v1 * v5) + (v6 * v4))
-    v11 = (v0 * v4)
-    v12 = (v1 * v3)
-    v13 = (v12 * v5)
-    v14 = (v12 * v4)
-    v15 = (v0 * v5)
+    "∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (1.0 / params[1])
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * (v4 * v4)))
+    v7 = ca.cos(q[4])
+    v8 = ca.cos(q[5])
+    v9 = ca.sin(q[5])
+    v10 = ca.sin(q[4])
+    v11 = ca.cos(q[3])
+    v12 = ca.sin(q[3])
+    v13 = (v8 * v10)
+    v14 = (v13 * v12)
+    v15 = (v9 * v11)
     v16 = (v14 - v15)
-    v17 = (u[0] * v0)
-    v18 = (u[0] * v1)
-    v19 = (u[4] * v5)
-    v20 = (u[5] * v4)
-    v21 = (v19 + v20)
-    v22 = ca.tan(q[4])
-    v23 = ((u[4] * v4) - (u[5] * v5))
-    v24 = (params[1] * u[3])
-    v25 = (params[4] * u[4])
-    v26 = (params[6] * u[5])
-    v27 = (params[2] * u[4])
-    v28 = (params[4] * u[3])
-    v29 = (params[5] * u[5])
-    v30 = (params[3] * u[5])
-    v31 = (params[6] * u[3])
-    v32 = (params[5] * u[4])
-    v33 = (1.0 / params[1])
-    v34 = (params[2] - (v33 * (params[4] * params[4])))
-    v35 = (v33 * params[4])
-    v36 = ((-params[5]) - (v35 * params[6]))
-    v37 = (1.0 / v34)
-    v38 = ((params[3] - (v33 * (params[6] * params[6]))) - (v37 * (v36 * v36)))
-    v39 = (params[7] * v2)
-    v40 = (params[7] * v3)
-    v41 = (params[6] * u[4])
-    v42 = (params[4] * u[5])
-    v43 = (v41 - v42)
-    v44 = ((((v30 + (v35 * v43)) - v32) - (params[1] * u[5])) - (2.0 * v31))
-    v45 = (v33 * params[6])
-    v46 = (v37 * v36)
-    v47 = (((((v29 + (params[1] * u[4])) + (v45 * v43)) + (2.0 * v28)) - v27) - (v46 * v44))
-    v48 = (1.0 / v38)
-    v49 = (v46 * v48)
-    v50 = ((v37 * v44) - (v49 * v47))
-    v51 = (v45 * v48)
-    v52 = (((v31 + (params[2] * u[5])) + (2.0 * v32)) - v30)
-    v53 = (params[5] * u[3])
-    v54 = ((v42 + (v35 * v52)) - v53)
-    v55 = (((((v24 + (v45 * v52)) - v26) - (params[2] * u[3])) - (v46 * v54)) - (2.0 * v25))
-    v56 = ((v37 * v54) - (v49 * v55))
-    v57 = (((v27 - v28) - (params[3] * u[4])) - (2.0 * v29))
-    v58 = ((((v25 + (params[3] * u[3])) + (v35 * v57)) + (2.0 * v26)) - v24)
-    v59 = (((v53 + (v45 * v57)) - v41) - (v46 * v58))
-    v60 = ((v37 * v58) - (v49 * v59))
-    v61 = ((-v11) - v13)
-    v62 = (1.0 / v2)
+    v17 = ((v9 * v12) + (v13 * v11))
+    v18 = (v8 * v11)
+    v19 = (v9 * v10)
+    v20 = (v19 * v12)
+    v21 = (v19 * v11)
+    v22 = (v8 * v12)
+    v23 = (v21 - v22)
+    v24 = (u[0] * v8)
+    v25 = (u[0] * v9)
+    v26 = (u[4] * v12)
+    v27 = (u[5] * v11)
+    v28 = (v26 + v27)
+    v29 = ca.tan(q[4])
+    v30 = ((u[4] * v11) - (u[5] * v12))
+    v31 = (params[1] * u[3])
+    v32 = (params[4] * u[4])
+    v33 = (params[6] * u[5])
+    v34 = (params[2] * u[4])
+    v35 = (params[4] * u[3])
+    v36 = (params[5] * u[5])
+    v37 = (params[3] * u[5])
+    v38 = (params[6] * u[3])
+    v39 = (params[5] * u[4])
+    v40 = (params[7] * v7)
+    v41 = (params[7] * v10)
+    v42 = (params[6] * u[4])
+    v43 = (params[4] * u[5])
+    v44 = (v42 - v43)
+    v45 = ((((v37 + (v3 * v44)) - v39) - (params[1] * u[5])) - (2.0 * v38))
+    v46 = (v1 * params[6])
+    v47 = (v5 * v4)
+    v48 = (((((v36 + (params[1] * u[4])) + (v46 * v44)) + (2.0 * v35)) - v34) - (v47 * v45))
+    v49 = (1.0 / v6)
+    v50 = (v47 * v49)
+    v51 = ((v5 * v45) - (v50 * v48))
+    v52 = (v46 * v49)
+    v53 = (((v38 + (params[2] * u[5])) + (2.0 * v39)) - v37)
+    v54 = (params[5] * u[3])
+    v55 = ((v43 + (v3 * v53)) - v54)
+    v56 = (((((v31 + (v46 * v53)) - v33) - (params[2] * u[3])) - (v47 * v55)) - (2.0 * v32))
+    v57 = ((v5 * v55) - (v50 * v56))
+    v58 = (((v34 - v35) - (params[3] * u[4])) - (2.0 * v36))
+    v59 = ((((v32 + (params[3] * u[3])) + (v3 * v58)) + (2.0 * v33)) - v31)
+    v60 = (((v54 + (v46 * v58)) - v42) - (v47 * v59))
+    v61 = ((v5 * v59) - (v50 * v60))
+    v62 = ((-v18) - v20)
+    v63 = (1.0 / v7)
     out = [
         0.0,
         0.0,
         0.0,
-        ((u[1] * v10) + (u[2] * (v8 - v7))),
-        (((((u[1] * v0) * v2) * v5) + (((u[2] * v0) * v2) * v4)) - (v17 * v3)),
-        (((u[1] * v61) + (u[2] * (v15 - v14))) - (v18 * v2)),
-        (v0 * v2),
-        v9,
-        v10,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        ((u[1] * v16) + (u[2] * v61)),
-        (((((u[1] * v1) * v2) * v5) + (((u[2] * v1) * v2) * v4)) - (v18 * v3)),
-        (((v17 * v2) + (u[1] * v9)) + (u[2] * v10)),
-        (v1 * v2),
-        (v11 + v13),
+        ((u[1] * v17) + (u[2] * (v15 - v14))),
+        (((((u[1] * v8) * v7) * v12) + (((u[2] * v8) * v7) * v11)) - (v24 * v10)),
+        (((u[1] * v62) + (u[2] * (v22 - v21))) - (v25 * v7)),
+        (v8 * v7),
         v16,
+        v17,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        (((u[1] * v2) * v4) - ((u[2] * v2) * v5)),
-        (((-((u[1] * v3) * v5)) - ((u[2] * v3) * v4)) - (u[0] * v2)),
-        0.0,
-        (-v3),
-        (v2 * v5),
-        (v2 * v4),
-        0.0,
-        0.0,
+        ((u[1] * v23) + (u[2] * v62)),
+        (((((u[1] * v9) * v7) * v12) + (((u[2] * v9) * v7) * v11)) - (v25 * v10)),
+        (((v24 * v7) + (u[1] * v16)) + (u[2] * v17)),
+        (v9 * v7),
+        (v18 + v20),
+        v23,
         0.0,
         0.0,
         0.0,
         0.0,
-        (v22 * v23),
-        (v21 * ((v22 * v22) + 1.0)),
+        0.0,
+        0.0,
+        (((u[1] * v7) * v11) - ((u[2] * v7) * v12)),
+        (((-((u[1] * v10) * v12)) - ((u[2] * v10) * v11)) - (u[0] * v7)),
+        0.0,
+        (-v10),
+        (v7 * v12),
+        (v7 * v11),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (v29 * v30),
+        (v28 * ((v29 * v29) + 1.0)),
         0.0,
         0.0,
         0.0,
         0.0,
         1.0,
-        (v5 * v22),
-        (v4 * v22),
+        (v12 * v29),
+        (v11 * v29),
         0.0,
         0.0,
         0.0,
-        ((-v19) - v20),
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        v4,
-        (-v5),
-        0.0,
-        0.0,
-        0.0,
-        (v62 * v23),
-        (((v62 * v62) * v3) * v21),
+        ((-v26) - v27),
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        (v62 * v5),
-        (v62 * v4),
+        0.0,
+        v11,
+        (-v12),
+        0.0,
+        0.0,
+        0.0,
+        (v63 * v30),
+        (((v63 * v63) * v10) * v28),
         0.0,
         0.0,
         0.0,
         0.0,
-        (-v39),
+        0.0,
+        (v63 * v12),
+        (v63 * v11),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (-v40),
         0.0,
         0.0,
         u[5],
@@ -310,8 +312,8 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        (v39 * v4),
-        (-(v40 * v5)),
+        (v40 * v11),
+        (-(v41 * v12)),
         0.0,
         (-u[5]),
         0.0,
@@ -322,8 +324,8 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        (-(v39 * v5)),
-        (-(v40 * v4)),
+        (-(v40 * v12)),
+        (-(v41 * v11)),
         0.0,
         u[4],
         (-u[3]),
@@ -340,9 +342,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        (((v33 * v43) + (v35 * v50)) + (v51 * v47)),
-        (((v33 * v52) + (v35 * v56)) + (v51 * v55)),
-        (((v33 * v57) + (v35 * v60)) + (v51 * v59)),
+        (((v1 * v44) + (v3 * v51)) + (v52 * v48)),
+        (((v1 * v53) + (v3 * v57)) + (v52 * v56)),
+        (((v1 * v58) + (v3 * v61)) + (v52 * v60)),
         0.0,
         0.0,
         0.0,
@@ -352,9 +354,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v50,
-        v56,
-        v60,
+        v51,
+        v57,
+        v61,
         0.0,
         0.0,
         0.0,
@@ -364,33 +366,34 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        (v48 * v47),
-        (v48 * v55),
-        (v48 * v59),
+        (v49 * v48),
+        (v49 * v56),
+        (v49 * v60),
     ]
     return _matrix(out, 12, 12)
 
 
 def jacobian_inputs(t, q, u, params, specified, inputs):
-    "∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds)."
-    v0 = (1.0 / params[0])
+    "∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (1.0 / params[1])
     v2 = (params[2] - (v1 * (params[4] * params[4])))
-    v3 = (1.0 / v2)
-    v4 = (v1 * params[4])
-    v5 = ((-params[5]) - (v4 * params[6]))
-    v6 = (v5 * v5)
-    v7 = ((params[3] - (v1 * (params[6] * params[6]))) - (v3 * v6))
-    v8 = (1.0 / v7)
-    v9 = (v1 * params[6])
-    v10 = (v4 * v3)
-    v11 = (v10 * v5)
-    v12 = (v9 - v11)
-    v13 = ((v3 * v5) * v8)
-    v14 = (v10 - (v13 * v12))
-    v15 = (v9 * v8)
-    v16 = (-v13)
-    v17 = (v3 + (((v3 * v3) * v6) * v8))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = (v4 * v4)
+    v7 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * v6))
+    v8 = (1.0 / params[0])
+    v9 = (1.0 / v7)
+    v10 = (v1 * params[6])
+    v11 = (v3 * v5)
+    v12 = (v11 * v4)
+    v13 = (v10 - v12)
+    v14 = ((v5 * v4) * v9)
+    v15 = (v11 - (v14 * v13))
+    v16 = (v10 * v9)
+    v17 = (-v14)
+    v18 = (v5 + (((v5 * v5) * v6) * v9))
     out = [
         0.0,
         0.0,
@@ -428,42 +431,42 @@ def jacobian_inputs(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        v0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        v0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        ((v1 + (v4 * v14)) + (v15 * v12)),
-        ((v4 * v17) - (((v9 * v3) * v5) * v8)),
-        (v15 - (v11 * v8)),
-        0.0,
-        0.0,
-        0.0,
-        v14,
-        v17,
-        v16,
-        0.0,
-        0.0,
-        0.0,
-        (v8 * v12),
-        v16,
         v8,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v8,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v8,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        ((v1 + (v3 * v15)) + (v16 * v13)),
+        ((v3 * v18) - (((v10 * v5) * v4) * v9)),
+        (v16 - (v12 * v9)),
+        0.0,
+        0.0,
+        0.0,
+        v15,
+        v18,
+        v17,
+        0.0,
+        0.0,
+        0.0,
+        (v9 * v13),
+        v17,
+        v9,
     ]
     return _matrix(out, 12, 6)
 

@@ -236,7 +236,7 @@ pub fn forcing<T: Real>(
             - t7 * t25,
     ]
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn qdot<T: Real>(
     _t: T,
@@ -245,28 +245,34 @@ pub fn qdot<T: Real>(
     _params: &[T; 14],
     _specified: &[T; 0],
     _inputs: &[T; 11],
-) -> [T; 6] {
+) -> Result<[T; 6], crate::real::KernelError> {
     let [_, _, _, phi, theta, psi] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
-    let t0 = psi.cos();
-    let t1 = psi.sin();
-    let t2 = theta.cos();
-    let t3 = theta.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t1 * t3;
-    let t8 = q_2 * t5 + r * t4;
-    [
-        u_2 * t0 * t2 + v * (t6 * t5 - t1 * t4) + w * (t1 * t5 + t6 * t4),
-        u_2 * t1 * t2 + v * (t0 * t4 + t7 * t5) + w * (t7 * t4 - t0 * t5),
-        v * t2 * t5 + w * t2 * t4 - u_2 * t3,
-        p + t8 * theta.tan(),
-        q_2 * t4 - r * t5,
-        t8 / t2,
-    ]
+    let t0 = theta.cos();
+    let t1 = t0.abs() - T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t2 = psi.cos();
+    let t3 = psi.sin();
+    let t4 = theta.sin();
+    let t5 = phi.cos();
+    let t6 = phi.sin();
+    let t7 = t2 * t4;
+    let t8 = t3 * t4;
+    let t9 = q_2 * t6 + r * t5;
+    Ok([
+        u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
+        u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
+        v * t0 * t6 + w * t0 * t5 - u_2 * t4,
+        p + t9 * theta.tan(),
+        q_2 * t5 - r * t6,
+        t9 / t0,
+    ])
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn udot<T: Real>(
     _t: T,
@@ -280,90 +286,100 @@ pub fn udot<T: Real>(
     let [u_2, v, w, p, q_2, r] = *u;
     let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, xe, ye, ze, g] = *params;
     let [X, Y, Z, L, M, N, mdot, VRx, VRy, VRz, _] = *inputs;
-    if !T::positive(m) {
+    let t0 = m - m * T::pivot_tolerance();
+    if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = phi.cos();
-    let t3 = phi.sin();
-    let t4 = xcg * xcg;
-    let t5 = ycg * ycg;
-    let t6 = zcg * zcg;
-    let t7 = Ixx - m * (t5 + t6);
+    let t1 = ycg * ycg;
+    let t2 = zcg * zcg;
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
     if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t8 = m * xcg;
-    let t9 = t8 * ycg - Ixy;
-    let t10 = t8 * zcg - Ixz;
-    let t11 = Iyy - m * (t4 + t6);
-    let t12 = m * ycg;
-    let t13 = t12 * zcg - Iyz;
-    let t14 = Izz - m * (t4 + t5);
-    let t15 = m * g;
-    let t16 = t15 * t0;
-    let t17 = u_2 + zcg * q_2 - ycg * r;
-    let t18 = v + xcg * r - zcg * p;
-    let t19 = w + ycg * p - xcg * q_2;
-    let t20 = t12 * g;
-    let t21 = m * zcg;
-    let t22 = t21 * g;
-    let t23 = t8 * g * t0;
-    let t24 = ye * mdot;
-    let t25 = ze * mdot;
-    let t26 = xe * mdot;
-    let t27 = q_2 * t19 - r * t18;
-    let t28 = r * t17 - p * t19;
-    let t29 = p * t18 - q_2 * t17;
-    let t30 = p * t7 + q_2 * t9 + r * t10;
-    let t31 = p * t9 + q_2 * t11 + r * t13;
-    let t32 = p * t10 + q_2 * t13 + r * t14;
-    let t33 = X + mdot * VRx - t15 * t1 - m * t27;
-    let t34 = Y + mdot * VRy + t16 * t3 - m * t28;
-    let t35 = Z + mdot * VRz + t16 * t2 - m * t29;
-    let t36 = T::lit(1.0) / t7;
-    let t37 = t11 - t36 * (t9 * t9);
-    if !T::positive(t37) {
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9;
+    let t15 = t14 - t13 * (t11 * t11);
+    let t16 = t15 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    if !T::positive(t16) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t38 = t36 * t9;
-    let t39 = t13 - t38 * t10;
-    let t40 = T::lit(1.0) / t37;
-    let t41 = t14 - t36 * (t10 * t10) - t40 * (t39 * t39);
-    if !T::positive(t41) {
+    let t17 = m * (t8 + t1);
+    let t18 = t10 * zcg - Ixz;
+    let t19 = m * ycg;
+    let t20 = t13 * t11;
+    let t21 = t19 * zcg - Iyz;
+    let t22 = t21 - t20 * t18;
+    let t23 = T::lit(1.0) / t15;
+    let t24 = Izz - t17;
+    let t25 = t24 - t13 * (t18 * t18) - t23 * (t22 * t22);
+    let t26 = t25 - (Izz + t5 + t12 - t17) * T::pivot_tolerance();
+    if !T::positive(t26) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t42 = L + t20 * t0 * t2 + t24 * VRz + r * t31 + t21 * t28 + zcg * t34
-        - t22 * t0 * t3 - t25 * VRy - q_2 * t32 - t12 * t29 - ycg * t35;
-    let t43 = M + t25 * VRx + p * t32 + t8 * t29 + xcg * t35 - t22 * t1 - t23 * t2
-        - t26 * VRz - r * t30 - t21 * t27 - zcg * t33 - t38 * t42;
-    let t44 = t36 * t10;
-    let t45 = t40 * t39;
-    let t46 = N + t20 * t1 + t23 * t3 + t26 * VRy + q_2 * t30 + t12 * t27 + ycg * t33
-        - t24 * VRx - p * t31 - t8 * t28 - xcg * t34 - t44 * t42 - t45 * t43;
-    let t47 = T::lit(1.0) / t41;
-    let t48 = t40 * t43 - t45 * t47 * t46;
-    let t49 = t36 * t42 - t38 * t48 - t44 * t47 * t46;
-    let t50 = T::lit(1.0) / m;
+    let t27 = theta.cos();
+    let t28 = theta.sin();
+    let t29 = phi.cos();
+    let t30 = phi.sin();
+    let t31 = m * g;
+    let t32 = t31 * t27;
+    let t33 = u_2 + zcg * q_2 - ycg * r;
+    let t34 = v + xcg * r - zcg * p;
+    let t35 = w + ycg * p - xcg * q_2;
+    let t36 = t19 * g;
+    let t37 = m * zcg;
+    let t38 = t37 * g;
+    let t39 = t10 * g * t27;
+    let t40 = ye * mdot;
+    let t41 = ze * mdot;
+    let t42 = xe * mdot;
+    let t43 = q_2 * t35 - r * t34;
+    let t44 = r * t33 - p * t35;
+    let t45 = p * t34 - q_2 * t33;
+    let t46 = p * t6 + q_2 * t11 + r * t18;
+    let t47 = p * t11 + q_2 * t14 + r * t21;
+    let t48 = p * t18 + q_2 * t21 + r * t24;
+    let t49 = X + mdot * VRx - t31 * t28 - m * t43;
+    let t50 = Y + mdot * VRy + t32 * t30 - m * t44;
+    let t51 = Z + mdot * VRz + t32 * t29 - m * t45;
+    let t52 = L + t36 * t27 * t29 + t40 * VRz + r * t47 + t37 * t44 + zcg * t50
+        - t38 * t27 * t30 - t41 * VRy - q_2 * t48 - t19 * t45 - ycg * t51;
+    let t53 = M + t41 * VRx + p * t48 + t10 * t45 + xcg * t51 - t38 * t28 - t39 * t29
+        - t42 * VRz - r * t46 - t37 * t43 - zcg * t49 - t20 * t52;
+    let t54 = t13 * t18;
+    let t55 = t23 * t22;
+    let t56 = N + t36 * t28 + t39 * t30 + t42 * VRy + q_2 * t46 + t19 * t43 + ycg * t49
+        - t40 * VRx - p * t47 - t10 * t44 - xcg * t50 - t54 * t52 - t55 * t53;
+    let t57 = T::lit(1.0) / t25;
+    let t58 = t23 * t53 - t55 * t57 * t56;
+    let t59 = t13 * t52 - t20 * t58 - t54 * t57 * t56;
+    let t60 = T::lit(1.0) / m;
     Ok([
-        t50 * t33 + ycg * t47 * t46 - zcg * t48,
-        t50 * t34 + zcg * t49 - xcg * t47 * t46,
-        t50 * t35 + xcg * t48 - ycg * t49,
-        t49,
-        t48,
-        t47 * t46,
+        t60 * t49 + ycg * t57 * t56 - zcg * t58,
+        t60 * t50 + zcg * t59 - xcg * t57 * t56,
+        t60 * t51 + xcg * t58 - ycg * t59,
+        t59,
+        t58,
+        t57 * t56,
     ])
 }
-/// The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn impulse_response<T: Real>(
     _t: T,
@@ -375,56 +391,67 @@ pub fn impulse_response<T: Real>(
 ) -> Result<[T; 6], crate::real::KernelError> {
     let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, xe, ye, ze, _] = *params;
     let [_, _, _, _, _, _, _, VRx, VRy, VRz, dm] = *inputs;
-    if !T::positive(m) {
+    let t0 = m - m * T::pivot_tolerance();
+    if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t0 = xcg * xcg;
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = Ixx - m * (t1 + t2);
-    if !T::positive(t3) {
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t4 = m * xcg;
-    let t5 = t4 * ycg - Ixy;
-    let t6 = t4 * zcg - Ixz;
-    let t7 = T::lit(1.0) / t3;
-    let t8 = Iyy - m * (t0 + t2) - t7 * (t5 * t5);
-    if !T::positive(t8) {
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9 - t13 * (t11 * t11);
+    let t15 = t14 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    if !T::positive(t15) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t9 = t7 * t5;
-    let t10 = m * ycg * zcg - Iyz - t9 * t6;
-    let t11 = T::lit(1.0) / t8;
-    let t12 = Izz - m * (t0 + t1) - t7 * (t6 * t6) - t11 * (t10 * t10);
-    if !T::positive(t12) {
+    let t16 = m * (t8 + t1);
+    let t17 = t10 * zcg - Ixz;
+    let t18 = t13 * t11;
+    let t19 = m * ycg * zcg - Iyz - t18 * t17;
+    let t20 = T::lit(1.0) / t14;
+    let t21 = Izz - t16 - t13 * (t17 * t17) - t20 * (t19 * t19);
+    let t22 = t21 - (Izz + t5 + t12 - t16) * T::pivot_tolerance();
+    if !T::positive(t22) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t13 = ye * VRz * dm + zcg * VRy * dm - ze * VRy * dm - ycg * VRz * dm;
-    let t14 = ze * VRx * dm + xcg * VRz * dm - xe * VRz * dm - zcg * VRx * dm - t9 * t13;
-    let t15 = t7 * t6;
-    let t16 = t11 * t10;
-    let t17 = xe * VRy * dm + ycg * VRx * dm - ye * VRx * dm - xcg * VRy * dm - t15 * t13
-        - t16 * t14;
-    let t18 = T::lit(1.0) / t12;
-    let t19 = t11 * t14 - t16 * t18 * t17;
-    let t20 = t7 * t13 - t9 * t19 - t15 * t18 * t17;
-    let t21 = T::lit(1.0) / m;
+    let t23 = ye * VRz * dm + zcg * VRy * dm - ze * VRy * dm - ycg * VRz * dm;
+    let t24 = ze * VRx * dm + xcg * VRz * dm - xe * VRz * dm - zcg * VRx * dm
+        - t18 * t23;
+    let t25 = t13 * t17;
+    let t26 = t20 * t19;
+    let t27 = xe * VRy * dm + ycg * VRx * dm - ye * VRx * dm - xcg * VRy * dm - t25 * t23
+        - t26 * t24;
+    let t28 = T::lit(1.0) / t21;
+    let t29 = t20 * t24 - t26 * t28 * t27;
+    let t30 = t13 * t23 - t18 * t29 - t25 * t28 * t27;
+    let t31 = T::lit(1.0) / m;
     Ok([
-        t21 * VRx * dm + ycg * t18 * t17 - zcg * t19,
-        t21 * VRy * dm + zcg * t20 - xcg * t18 * t17,
-        t21 * VRz * dm + xcg * t19 - ycg * t20,
-        t20,
-        t19,
-        t18 * t17,
+        t31 * VRx * dm + ycg * t28 * t27 - zcg * t29,
+        t31 * VRy * dm + zcg * t30 - xcg * t28 * t27,
+        t31 * VRz * dm + xcg * t29 - ycg * t30,
+        t30,
+        t29,
+        t28 * t27,
     ])
 }
 /// Rates of the variable-mass bodies' mass properties (seed 001 eqs. 45–47): ṁ, the mass centre's velocity relative to the body, and the rates of the moments and products (∫xy dm) of inertia about the reference point, in the inertia's basis (names in the manifest group `mass_property_rates`).
@@ -456,7 +483,7 @@ pub fn mass_property_rates<T: Real>(
         xe * ze * mdot,
     ]
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_state<T: Real>(
     _t: T,
@@ -469,124 +496,140 @@ pub fn jacobian_state<T: Real>(
     let [_, _, _, phi, theta, psi] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
     let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, _, _, _, g] = *params;
-    if !T::positive(m) {
+    let t0 = m - m * T::pivot_tolerance();
+    if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t0 = psi.cos();
-    let t1 = psi.sin();
-    let t2 = theta.cos();
-    let t3 = theta.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t6 * t5;
-    let t8 = t1 * t4;
-    let t9 = t7 - t8;
-    let t10 = t1 * t5 + t6 * t4;
-    let t11 = t0 * t4;
-    let t12 = t1 * t3;
-    let t13 = t12 * t5;
-    let t14 = t12 * t4;
-    let t15 = t0 * t5;
-    let t16 = t14 - t15;
-    let t17 = xcg * xcg;
-    let t18 = ycg * ycg;
-    let t19 = zcg * zcg;
-    let t20 = Ixx - m * (t18 + t19);
-    if !T::positive(t20) {
+    let t1 = ycg * ycg;
+    let t2 = zcg * zcg;
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t21 = m * xcg;
-    let t22 = t21 * ycg - Ixy;
-    let t23 = t21 * zcg - Ixz;
-    let t24 = Iyy - m * (t17 + t19);
-    let t25 = m * ycg * zcg - Iyz;
-    let t26 = Izz - m * (t17 + t18);
-    let t27 = u_2 * t0;
-    let t28 = u_2 * t1;
-    let t29 = q_2 * t5;
-    let t30 = r * t4;
-    let t31 = t29 + t30;
-    let t32 = theta.tan();
-    let t33 = q_2 * t4 - r * t5;
-    let t34 = zcg * q_2;
-    let t35 = ycg * r;
-    let t36 = xcg * r;
-    let t37 = zcg * p;
-    let t38 = ycg * p;
-    let t39 = xcg * q_2;
-    let t40 = p * t20;
-    let t41 = q_2 * t22;
-    let t42 = r * t23;
-    let t43 = p * t22;
-    let t44 = q_2 * t24;
-    let t45 = r * t25;
-    let t46 = p * t23;
-    let t47 = q_2 * t25;
-    let t48 = r * t26;
-    let t49 = T::lit(1.0) / t20;
-    let t50 = t24 - t49 * (t22 * t22);
-    if !T::positive(t50) {
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9;
+    let t15 = t14 - t13 * (t11 * t11);
+    let t16 = t15 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    if !T::positive(t16) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t51 = t49 * t22;
-    let t52 = t25 - t51 * t23;
-    let t53 = T::lit(1.0) / t50;
-    let t54 = t26 - t49 * (t23 * t23) - t53 * (t52 * t52);
-    if !T::positive(t54) {
+    let t17 = m * (t8 + t1);
+    let t18 = t10 * zcg - Ixz;
+    let t19 = t13 * t11;
+    let t20 = m * ycg * zcg - Iyz;
+    let t21 = t20 - t19 * t18;
+    let t22 = T::lit(1.0) / t15;
+    let t23 = Izz - t17;
+    let t24 = t23 - t13 * (t18 * t18) - t22 * (t21 * t21);
+    let t25 = t24 - (Izz + t5 + t12 - t17) * T::pivot_tolerance();
+    if !T::positive(t25) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t55 = g * t2;
-    let t56 = g * t3;
-    let t57 = ycg * q_2;
-    let t58 = zcg * r;
-    let t59 = q_2 * t23;
-    let t60 = r * t22;
-    let t61 = t60 - t59;
-    let t62 = T::lit(2.0) * t46 + t47 + t48 - r * t20 - t51 * t61;
-    let t63 = t49 * t23;
-    let t64 = t53 * t52;
-    let t65 = q_2 * t20 - T::lit(2.0) * t43 - t44 - t45 - t63 * t61 - t64 * t62;
-    let t66 = T::lit(1.0) / t54;
-    let t67 = t64 * t66;
-    let t68 = t53 * t62 - t67 * t65;
-    let t69 = t63 * t66;
-    let t70 = t49 * t61 - t51 * t68 - t69 * t65;
-    let t71 = xcg * t66;
-    let t72 = ycg * t66;
-    let t73 = xcg * p;
-    let t74 = p * t25;
-    let t75 = r * t24 - t46 - t48 - T::lit(2.0) * t47;
-    let t76 = t74 - t60 - t51 * t75;
-    let t77 = t40 + t42 + T::lit(2.0) * t41 - p * t24 - t63 * t75 - t64 * t76;
-    let t78 = t53 * t76 - t67 * t77;
-    let t79 = t49 * t75 - t51 * t78 - t69 * t77;
-    let t80 = t43 + t44 + T::lit(2.0) * t45 - q_2 * t26;
-    let t81 = p * t26 - t40 - t41 - t51 * t80 - T::lit(2.0) * t42;
-    let t82 = t59 - t74 - t63 * t80 - t64 * t81;
-    let t83 = t53 * t81 - t67 * t82;
-    let t84 = t49 * t80 - t51 * t83 - t69 * t82;
-    let t85 = -t11 - t13;
-    let t86 = T::lit(1.0) / t2;
+    let t26 = theta.cos();
+    let t27 = t26.abs() - T::singular_tolerance();
+    if !T::positive(t27) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t28 = psi.cos();
+    let t29 = psi.sin();
+    let t30 = theta.sin();
+    let t31 = phi.cos();
+    let t32 = phi.sin();
+    let t33 = t28 * t30;
+    let t34 = t33 * t32;
+    let t35 = t29 * t31;
+    let t36 = t34 - t35;
+    let t37 = t29 * t32 + t33 * t31;
+    let t38 = t28 * t31;
+    let t39 = t29 * t30;
+    let t40 = t39 * t32;
+    let t41 = t39 * t31;
+    let t42 = t28 * t32;
+    let t43 = t41 - t42;
+    let t44 = u_2 * t28;
+    let t45 = u_2 * t29;
+    let t46 = q_2 * t32;
+    let t47 = r * t31;
+    let t48 = t46 + t47;
+    let t49 = theta.tan();
+    let t50 = q_2 * t31 - r * t32;
+    let t51 = zcg * q_2;
+    let t52 = ycg * r;
+    let t53 = xcg * r;
+    let t54 = zcg * p;
+    let t55 = ycg * p;
+    let t56 = xcg * q_2;
+    let t57 = p * t6;
+    let t58 = q_2 * t11;
+    let t59 = r * t18;
+    let t60 = p * t11;
+    let t61 = q_2 * t14;
+    let t62 = r * t20;
+    let t63 = p * t18;
+    let t64 = q_2 * t20;
+    let t65 = r * t23;
+    let t66 = g * t26;
+    let t67 = g * t30;
+    let t68 = ycg * q_2;
+    let t69 = zcg * r;
+    let t70 = q_2 * t18;
+    let t71 = r * t11;
+    let t72 = t71 - t70;
+    let t73 = T::lit(2.0) * t63 + t64 + t65 - r * t6 - t19 * t72;
+    let t74 = t13 * t18;
+    let t75 = t22 * t21;
+    let t76 = q_2 * t6 - T::lit(2.0) * t60 - t61 - t62 - t74 * t72 - t75 * t73;
+    let t77 = T::lit(1.0) / t24;
+    let t78 = t75 * t77;
+    let t79 = t22 * t73 - t78 * t76;
+    let t80 = t74 * t77;
+    let t81 = t13 * t72 - t19 * t79 - t80 * t76;
+    let t82 = xcg * t77;
+    let t83 = ycg * t77;
+    let t84 = xcg * p;
+    let t85 = p * t20;
+    let t86 = r * t14 - t63 - t65 - T::lit(2.0) * t64;
+    let t87 = t85 - t71 - t19 * t86;
+    let t88 = t57 + t59 + T::lit(2.0) * t58 - p * t14 - t74 * t86 - t75 * t87;
+    let t89 = t22 * t87 - t78 * t88;
+    let t90 = t13 * t86 - t19 * t89 - t80 * t88;
+    let t91 = t60 + t61 + T::lit(2.0) * t62 - q_2 * t23;
+    let t92 = p * t23 - t57 - t58 - t19 * t91 - T::lit(2.0) * t59;
+    let t93 = t70 - t85 - t74 * t91 - t75 * t92;
+    let t94 = t22 * t92 - t78 * t93;
+    let t95 = t13 * t91 - t19 * t94 - t80 * t93;
+    let t96 = -t38 - t40;
+    let t97 = T::lit(1.0) / t26;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t10 + w * (t8 - t7),
-            v * t0 * t2 * t5 + w * t0 * t2 * t4 - t27 * t3,
-            v * t85 + w * (t15 - t14) - t28 * t2,
-            t0 * t2,
-            t9,
-            t10,
+            v * t37 + w * (t35 - t34),
+            v * t28 * t26 * t32 + w * t28 * t26 * t31 - t44 * t30,
+            v * t96 + w * (t42 - t41) - t45 * t26,
+            t28 * t26,
+            t36,
+            t37,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -595,12 +638,12 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t16 + w * t85,
-            v * t1 * t2 * t5 + w * t1 * t2 * t4 - t28 * t3,
-            t27 * t2 + v * t9 + w * t10,
-            t1 * t2,
-            t11 + t13,
-            t16,
+            v * t43 + w * t96,
+            v * t29 * t26 * t32 + w * t29 * t26 * t31 - t45 * t30,
+            t44 * t26 + v * t36 + w * t37,
+            t29 * t26,
+            t38 + t40,
+            t43,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -609,12 +652,12 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t2 * t4 - w * t2 * t5,
-            -(v * t3 * t5) - w * t3 * t4 - u_2 * t2,
+            v * t26 * t31 - w * t26 * t32,
+            -(v * t30 * t32) - w * t30 * t31 - u_2 * t26,
             T::lit(0.0),
-            -t3,
-            t2 * t5,
-            t2 * t4,
+            -t30,
+            t26 * t32,
+            t26 * t31,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -623,85 +666,85 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t32 * t33,
-            t31 * (t32 * t32 + T::lit(1.0)),
+            t49 * t50,
+            t48 * (t49 * t49 + T::lit(1.0)),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            t5 * t32,
-            t4 * t32,
+            t32 * t49,
+            t31 * t49,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t29 - t30,
+            -t46 - t47,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t4,
-            -t5,
+            t31,
+            -t32,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t86 * t33,
-            t86 * t86 * t3 * t31,
+            t97 * t50,
+            t97 * t97 * t30 * t48,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t86 * t5,
-            t86 * t4,
+            t97 * t32,
+            t97 * t31,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t55,
+            -t66,
             T::lit(0.0),
             T::lit(0.0),
             r,
             -q_2,
-            t72 * t65 - t57 - t58 - zcg * t68,
-            t72 * t77 + T::lit(2.0) * t39 - w - t38 - zcg * t78,
-            v + t72 * t82 + T::lit(2.0) * t36 - t37 - zcg * t83,
+            t83 * t76 - t68 - t69 - zcg * t79,
+            t83 * t88 + T::lit(2.0) * t56 - w - t55 - zcg * t89,
+            v + t83 * t93 + T::lit(2.0) * t53 - t54 - zcg * t94,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t55 * t4,
-            -(t56 * t5),
+            t66 * t31,
+            -(t67 * t32),
             T::lit(0.0),
             -r,
             T::lit(0.0),
             p,
-            w + zcg * t70 + T::lit(2.0) * t38 - t39 - t71 * t65,
-            zcg * t79 - t58 - t73 - t71 * t77,
-            zcg * t84 + T::lit(2.0) * t35 - u_2 - t34 - t71 * t82,
+            w + zcg * t81 + T::lit(2.0) * t55 - t56 - t82 * t76,
+            zcg * t90 - t69 - t84 - t82 * t88,
+            zcg * t95 + T::lit(2.0) * t52 - u_2 - t51 - t82 * t93,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t55 * t5),
-            -(t56 * t4),
+            -(t66 * t32),
+            -(t67 * t31),
             T::lit(0.0),
             q_2,
             -p,
             T::lit(0.0),
-            xcg * t68 + T::lit(2.0) * t37 - v - t36 - ycg * t70,
-            u_2 + xcg * t78 + T::lit(2.0) * t34 - t35 - ycg * t79,
-            xcg * t83 - t57 - t73 - ycg * t84,
+            xcg * t79 + T::lit(2.0) * t54 - v - t53 - ycg * t81,
+            u_2 + xcg * t89 + T::lit(2.0) * t51 - t52 - ycg * t90,
+            xcg * t94 - t68 - t84 - ycg * t95,
         ],
         [
             T::lit(0.0),
@@ -713,9 +756,23 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t70,
+            t81,
+            t90,
+            t95,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
             t79,
-            t84,
+            t89,
+            t94,
         ],
         [
             T::lit(0.0),
@@ -727,27 +784,13 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t68,
-            t78,
-            t83,
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t66 * t65,
-            t66 * t77,
-            t66 * t82,
+            t77 * t76,
+            t77 * t88,
+            t77 * t93,
         ],
     ])
 }
-/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_inputs<T: Real>(
     _t: T,
@@ -759,98 +802,108 @@ pub fn jacobian_inputs<T: Real>(
 ) -> Result<[[T; 11]; 12], crate::real::KernelError> {
     let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, xe, ye, ze, _] = *params;
     let [_, _, _, _, _, _, mdot, VRx, VRy, VRz, _] = *inputs;
-    if !T::positive(m) {
+    let t0 = m - m * T::pivot_tolerance();
+    if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t0 = xcg * xcg;
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = Ixx - m * (t1 + t2);
-    if !T::positive(t3) {
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t4 = m * xcg;
-    let t5 = t4 * ycg - Ixy;
-    let t6 = t4 * zcg - Ixz;
-    let t7 = T::lit(1.0) / m;
-    let t8 = t7 * mdot;
-    let t9 = T::lit(1.0) / t3;
-    let t10 = t9 * t6;
-    let t11 = Iyy - m * (t0 + t2) - t9 * (t5 * t5);
-    if !T::positive(t11) {
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9 - t13 * (t11 * t11);
+    let t15 = t14 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    if !T::positive(t15) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t12 = T::lit(1.0) / t11;
-    let t13 = t9 * t5;
-    let t14 = m * ycg * zcg - Iyz - t13 * t6;
-    let t15 = t14 * t14;
-    let t16 = Izz - m * (t0 + t1) - t9 * (t6 * t6) - t12 * t15;
-    if !T::positive(t16) {
+    let t16 = m * (t8 + t1);
+    let t17 = t10 * zcg - Ixz;
+    let t18 = t13 * t11;
+    let t19 = m * ycg * zcg - Iyz - t18 * t17;
+    let t20 = T::lit(1.0) / t14;
+    let t21 = t19 * t19;
+    let t22 = Izz - t16 - t13 * (t17 * t17) - t20 * t21;
+    let t23 = t22 - (Izz + t5 + t12 - t16) * T::pivot_tolerance();
+    if !T::positive(t23) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t17 = T::lit(1.0) / t16;
-    let t18 = zcg * t12;
-    let t19 = t18 * t14;
-    let t20 = ycg + t19;
-    let t21 = t12 * t14;
-    let t22 = t21 * t17;
-    let t23 = -(t22 * t20) - t18;
-    let t24 = t10 * t17;
-    let t25 = -(t13 * t23) - t24 * t20;
-    let t26 = xcg * t17;
-    let t27 = ycg * t17;
-    let t28 = zcg * t9;
-    let t29 = t28 * t5 * t12;
-    let t30 = t29 * t14 - xcg - t28 * t6;
-    let t31 = -(t22 * t30) - t29;
-    let t32 = t28 - t13 * t31 - t24 * t30;
-    let t33 = ycg * t9;
-    let t34 = xcg + t33 * t5;
-    let t35 = t33 * t6 - t21 * t34;
-    let t36 = t12 * t34 - t22 * t35;
-    let t37 = -(t13 * t36) - t24 * t35 - t33;
-    let t38 = t13 * t12;
-    let t39 = t38 * t14;
-    let t40 = t39 - t10;
-    let t41 = -(t22 * t40) - t38;
-    let t42 = t9 - t13 * t41 - t24 * t40;
-    let t43 = -t22;
-    let t44 = t12 + t12 * t12 * t15 * t17;
-    let t45 = t10 * t12 * t14 * t17 - t13 * t44;
-    let t46 = xcg * t12 * t14 * t17;
-    let t47 = t39 * t17 - t24;
-    let t48 = ye * VRz + zcg * VRy - ze * VRy - ycg * VRz;
-    let t49 = ze * VRx + xcg * VRz - xe * VRz - zcg * VRx - t13 * t48;
-    let t50 = xe * VRy + ycg * VRx - ye * VRx - xcg * VRy - t10 * t48 - t21 * t49;
-    let t51 = t12 * t49 - t22 * t50;
-    let t52 = t9 * t48 - t13 * t51 - t24 * t50;
-    let t53 = ze * mdot;
-    let t54 = ye * mdot;
-    let t55 = zcg * mdot;
-    let t56 = t53 - t55;
-    let t57 = ycg * mdot;
-    let t58 = t57 - t54 - t21 * t56;
-    let t59 = t12 * t56 - t22 * t58;
-    let t60 = -(t13 * t59) - t24 * t58;
-    let t61 = xe * mdot;
-    let t62 = t55 - t53;
-    let t63 = xcg * mdot;
-    let t64 = t61 + t39 * t62 - t63 - t10 * t62;
-    let t65 = -(t22 * t64) - t38 * t62;
-    let t66 = t9 * t62 - t13 * t65 - t24 * t64;
-    let t67 = t54 - t57;
-    let t68 = t63 - t61 - t13 * t67;
-    let t69 = -(t10 * t67) - t21 * t68;
-    let t70 = t12 * t68 - t22 * t69;
-    let t71 = t9 * t67 - t13 * t70 - t24 * t69;
+    let t24 = T::lit(1.0) / m;
+    let t25 = t24 * mdot;
+    let t26 = t13 * t17;
+    let t27 = T::lit(1.0) / t22;
+    let t28 = zcg * t20;
+    let t29 = t28 * t19;
+    let t30 = ycg + t29;
+    let t31 = t20 * t19;
+    let t32 = t31 * t27;
+    let t33 = -(t32 * t30) - t28;
+    let t34 = t26 * t27;
+    let t35 = -(t18 * t33) - t34 * t30;
+    let t36 = xcg * t27;
+    let t37 = ycg * t27;
+    let t38 = zcg * t13;
+    let t39 = t38 * t11 * t20;
+    let t40 = t39 * t19 - xcg - t38 * t17;
+    let t41 = -(t32 * t40) - t39;
+    let t42 = t38 - t18 * t41 - t34 * t40;
+    let t43 = ycg * t13;
+    let t44 = xcg + t43 * t11;
+    let t45 = t43 * t17 - t31 * t44;
+    let t46 = t20 * t44 - t32 * t45;
+    let t47 = -(t18 * t46) - t34 * t45 - t43;
+    let t48 = t18 * t20;
+    let t49 = t48 * t19;
+    let t50 = t49 - t26;
+    let t51 = -(t32 * t50) - t48;
+    let t52 = t13 - t18 * t51 - t34 * t50;
+    let t53 = -t32;
+    let t54 = t20 + t20 * t20 * t21 * t27;
+    let t55 = t26 * t20 * t19 * t27 - t18 * t54;
+    let t56 = xcg * t20 * t19 * t27;
+    let t57 = t49 * t27 - t34;
+    let t58 = ye * VRz + zcg * VRy - ze * VRy - ycg * VRz;
+    let t59 = ze * VRx + xcg * VRz - xe * VRz - zcg * VRx - t18 * t58;
+    let t60 = xe * VRy + ycg * VRx - ye * VRx - xcg * VRy - t26 * t58 - t31 * t59;
+    let t61 = t20 * t59 - t32 * t60;
+    let t62 = t13 * t58 - t18 * t61 - t34 * t60;
+    let t63 = ze * mdot;
+    let t64 = ye * mdot;
+    let t65 = zcg * mdot;
+    let t66 = t63 - t65;
+    let t67 = ycg * mdot;
+    let t68 = t67 - t64 - t31 * t66;
+    let t69 = t20 * t66 - t32 * t68;
+    let t70 = -(t18 * t69) - t34 * t68;
+    let t71 = xe * mdot;
+    let t72 = t65 - t63;
+    let t73 = xcg * mdot;
+    let t74 = t71 + t49 * t72 - t73 - t26 * t72;
+    let t75 = -(t32 * t74) - t48 * t72;
+    let t76 = t13 * t72 - t18 * t75 - t34 * t74;
+    let t77 = t64 - t67;
+    let t78 = t73 - t71 - t18 * t77;
+    let t79 = -(t26 * t77) - t31 * t78;
+    let t80 = t20 * t78 - t32 * t79;
+    let t81 = t13 * t77 - t18 * t80 - t34 * t79;
     Ok([
         [
             T::lit(0.0),
@@ -931,57 +984,57 @@ pub fn jacobian_inputs<T: Real>(
             T::lit(0.0),
         ],
         [
-            t7 + t27 * t20 - zcg * t23,
-            t27 * t30 - zcg * t31,
-            t27 * t35 - zcg * t36,
-            t27 * t40 - zcg * t41,
-            -(zcg * t44) - ycg * t12 * t14 * t17,
-            t19 * t17 + t27,
-            t7 * VRx + t27 * t50 - zcg * t51,
-            t8 + t27 * t58 - zcg * t59,
-            t27 * t64 - zcg * t65,
-            t27 * t69 - zcg * t70,
+            t24 + t37 * t30 - zcg * t33,
+            t37 * t40 - zcg * t41,
+            t37 * t45 - zcg * t46,
+            t37 * t50 - zcg * t51,
+            -(zcg * t54) - ycg * t20 * t19 * t27,
+            t29 * t27 + t37,
+            t24 * VRx + t37 * t60 - zcg * t61,
+            t25 + t37 * t68 - zcg * t69,
+            t37 * t74 - zcg * t75,
+            t37 * t79 - zcg * t80,
             T::lit(0.0),
         ],
         [
-            zcg * t25 - t26 * t20,
-            t7 + zcg * t32 - t26 * t30,
-            zcg * t37 - t26 * t35,
-            zcg * t42 - t26 * t40,
-            zcg * t45 + t46,
-            zcg * t47 - t26,
-            t7 * VRy + zcg * t52 - t26 * t50,
-            zcg * t60 - t26 * t58,
-            t8 + zcg * t66 - t26 * t64,
-            zcg * t71 - t26 * t69,
+            zcg * t35 - t36 * t30,
+            t24 + zcg * t42 - t36 * t40,
+            zcg * t47 - t36 * t45,
+            zcg * t52 - t36 * t50,
+            zcg * t55 + t56,
+            zcg * t57 - t36,
+            t24 * VRy + zcg * t62 - t36 * t60,
+            zcg * t70 - t36 * t68,
+            t25 + zcg * t76 - t36 * t74,
+            zcg * t81 - t36 * t79,
             T::lit(0.0),
         ],
         [
-            xcg * t23 - ycg * t25,
-            xcg * t31 - ycg * t32,
-            t7 + xcg * t36 - ycg * t37,
+            xcg * t33 - ycg * t35,
             xcg * t41 - ycg * t42,
-            xcg * t44 - ycg * t45,
-            -t46 - ycg * t47,
-            t7 * VRz + xcg * t51 - ycg * t52,
-            xcg * t59 - ycg * t60,
-            xcg * t65 - ycg * t66,
-            t8 + xcg * t70 - ycg * t71,
+            t24 + xcg * t46 - ycg * t47,
+            xcg * t51 - ycg * t52,
+            xcg * t54 - ycg * t55,
+            -t56 - ycg * t57,
+            t24 * VRz + xcg * t61 - ycg * t62,
+            xcg * t69 - ycg * t70,
+            xcg * t75 - ycg * t76,
+            t25 + xcg * t80 - ycg * t81,
             T::lit(0.0),
         ],
-        [t25, t32, t37, t42, t45, t47, t52, t60, t66, t71, T::lit(0.0)],
-        [t23, t31, t36, t41, t44, t43, t51, t59, t65, t70, T::lit(0.0)],
+        [t35, t42, t47, t52, t55, t57, t62, t70, t76, t81, T::lit(0.0)],
+        [t33, t41, t46, t51, t54, t53, t61, t69, t75, t80, T::lit(0.0)],
         [
-            t17 * t20,
-            t17 * t30,
-            t17 * t35,
-            t17 * t40,
-            t43,
-            t17,
-            t17 * t50,
-            t17 * t58,
-            t17 * t64,
-            t17 * t69,
+            t27 * t30,
+            t27 * t40,
+            t27 * t45,
+            t27 * t50,
+            t53,
+            t27,
+            t27 * t60,
+            t27 * t68,
+            t27 * t74,
+            t27 * t79,
             T::lit(0.0),
         ],
     ])
@@ -995,7 +1048,7 @@ pub fn rhs<T: Real>(
     specified: &[T; 0],
     inputs: &[T; 11],
 ) -> Result<[T; 12], crate::real::KernelError> {
-    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5] = qdot(t, q, u, params, specified, inputs);
+    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5] = qdot(t, q, u, params, specified, inputs)?;
     let [p1_0, p1_1, p1_2, p1_3, p1_4, p1_5] = udot(t, q, u, params, specified, inputs)?;
     Ok([p0_0, p0_1, p0_2, p0_3, p0_4, p0_5, p1_0, p1_1, p1_2, p1_3, p1_4, p1_5])
 }
@@ -1008,7 +1061,7 @@ pub fn rhs_with_mass<T: Real>(
     specified: &[T; 0],
     inputs: &[T; 11],
 ) -> Result<[T; 22], crate::real::KernelError> {
-    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5] = qdot(t, q, u, params, specified, inputs);
+    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5] = qdot(t, q, u, params, specified, inputs)?;
     let [p1_0, p1_1, p1_2, p1_3, p1_4, p1_5] = udot(t, q, u, params, specified, inputs)?;
     let [p2_0, p2_1, p2_2, p2_3, p2_4, p2_5, p2_6, p2_7, p2_8, p2_9] = mass_property_rates(
         t,
@@ -1063,7 +1116,7 @@ pub fn evaluate(
     let udot_out: &mut [f64; 6] = fixed_mut("udot", out.udot)?;
     let mass_matrix_value = mass_matrix(args.t, q, u, params, specified, inputs);
     let forcing_value = forcing(args.t, q, u, params, specified, inputs);
-    let qdot_value = qdot(args.t, q, u, params, specified, inputs);
+    let qdot_value = qdot(args.t, q, u, params, specified, inputs)?;
     let udot_value = udot(args.t, q, u, params, specified, inputs)?;
     for (o, v) in mass_matrix_out.iter_mut().zip(mass_matrix_value.iter().flatten()) {
         *o = *v;
@@ -1093,7 +1146,7 @@ pub fn rhs_slices<T: Real>(
     let specified: &[T; 0] = fixed("specified", specified)?;
     let inputs: &[T; 11] = fixed("inputs", inputs)?;
     let xdot: &mut [T; 12] = fixed_mut("xdot", xdot)?;
-    let qdot_value = qdot(t, &q, &u, params, specified, inputs);
+    let qdot_value = qdot(t, &q, &u, params, specified, inputs)?;
     let udot_value = udot(t, &q, &u, params, specified, inputs)?;
     for (o, v) in xdot.iter_mut().zip(qdot_value.iter().chain(udot_value.iter())) {
         *o = *v;

@@ -19,12 +19,20 @@ pub const KANEGEN_ERR_LENGTH: i32 = -2;
 /// `KANEGEN_ERR_PIVOT + i`: pivot `i` of the mass matrix's LDLᵀ is not
 /// positive (the mass matrix is not positive definite); nothing was written.
 pub const KANEGEN_ERR_PIVOT: i32 = 1;
+/// `KANEGEN_ERR_SINGULAR - i`: singular-configuration guard `i` failed (a
+/// denominator of the kinematic equations or of the constraint solve is
+/// within √ε of zero, `KernelError::SingularConfiguration`); nothing was written.
+pub const KANEGEN_ERR_SINGULAR: i32 = -100;
 /// The status code of a kernel error.
 pub fn status(e: KernelError) -> i32 {
     match e {
         KernelError::NonPositivePivot { index } => {
             i32::try_from(index)
                 .map_or(i32::MAX, |i| i.saturating_add(KANEGEN_ERR_PIVOT))
+        }
+        KernelError::SingularConfiguration { index } => {
+            i32::try_from(index)
+                .map_or(i32::MIN, |i| KANEGEN_ERR_SINGULAR.saturating_sub(i))
         }
         KernelError::Length { .. } => KANEGEN_ERR_LENGTH,
     }

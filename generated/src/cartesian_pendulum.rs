@@ -103,7 +103,7 @@ pub fn forcing<T: Real>(
     let t1 = ux * ux;
     [-(x * t0 * (-(m * g) - m * (-(t0 * t1) - x * x * (t0 * (t0 * t0)) * t1)))]
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn qdot<T: Real>(
     _t: T,
@@ -112,12 +112,19 @@ pub fn qdot<T: Real>(
     _params: &[T; 3],
     _specified: &[T; 0],
     _inputs: &[T; 0],
-) -> [T; 2] {
+) -> Result<[T; 2], crate::real::KernelError> {
     let [x, y] = *q;
     let [ux] = *u;
-    [ux, -(x * ux / y)]
+    let t0 = (T::lit(2.0) * y).abs();
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    Ok([ux, -(x * ux / y)])
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn udot<T: Real>(
     _t: T,
@@ -130,23 +137,25 @@ pub fn udot<T: Real>(
     let [x, y] = *q;
     let [ux] = *u;
     let [m, _, g] = *params;
-    let t0 = T::lit(1.0) / y;
-    let t1 = ux * ux;
+    let t0 = (T::lit(2.0) * y).abs();
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
     let t2 = x * x;
-    let t3 = t0 * t0;
-    let t4 = m + m * t2 * t3;
-    if !T::positive(t4) {
+    let t3 = T::lit(1.0) / y;
+    let t4 = t3 * t3;
+    let t5 = m + m * t2 * t4;
+    let t6 = t5 - t5 * T::pivot_tolerance();
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t5 = (T::lit(2.0) * y).abs();
-    if !T::positive(t5) {
-        return Err(crate::real::KernelError::NonPositivePivot {
-            index: 1,
-        });
-    }
-    Ok([-(x * t0 * (-(m * g) - m * (-(t0 * t1) - t2 * (t0 * t3) * t1)) / t4)])
+    let t7 = ux * ux;
+    Ok([-(x * t3 * (-(m * g) - m * (-(t3 * t7) - t2 * (t3 * t4) * t7)) / t5)])
 }
 /// The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -161,8 +170,9 @@ pub fn dependent_speeds<T: Real>(
     let [x, y] = *q;
     let [ux] = *u;
     let t0 = (T::lit(2.0) * y).abs();
-    if !T::positive(t0) {
-        return Err(crate::real::KernelError::NonPositivePivot {
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
@@ -182,7 +192,7 @@ pub fn configuration_residuals<T: Real>(
     let [_, l, _] = *params;
     [x * x + y * y - l * l]
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_state<T: Real>(
     _t: T,
@@ -195,40 +205,42 @@ pub fn jacobian_state<T: Real>(
     let [x, y] = *q;
     let [ux] = *u;
     let [m, _, g] = *params;
-    let t0 = T::lit(1.0) / y;
-    let t1 = ux * ux;
+    let t0 = (T::lit(2.0) * y).abs();
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
     let t2 = x * x;
-    let t3 = t0 * t0;
-    let t4 = t0 * t3;
-    let t5 = t2 * t4;
-    let t6 = m * t2;
-    let t7 = m + t6 * t3;
+    let t3 = T::lit(1.0) / y;
+    let t4 = t3 * t3;
+    let t5 = m * t2;
+    let t6 = m + t5 * t4;
+    let t7 = t6 - t6 * T::pivot_tolerance();
     if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t8 = -(m * g) - m * (-(t0 * t1) - t5 * t1);
-    let t9 = (T::lit(2.0) * y).abs();
-    if !T::positive(t9) {
-        return Err(crate::real::KernelError::NonPositivePivot {
-            index: 1,
-        });
-    }
-    let t10 = t3 * t3;
-    let t11 = T::lit(1.0) / t7;
-    let t12 = x * t3;
-    let t13 = m * x * t0;
-    let t14 = t0 * ux;
+    let t8 = ux * ux;
+    let t9 = t3 * t4;
+    let t10 = t2 * t9;
+    let t11 = -(m * g) - m * (-(t3 * t8) - t10 * t8);
+    let t12 = t4 * t4;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = x * t4;
+    let t15 = m * x * t3;
+    let t16 = t3 * ux;
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(1.0)],
-        [-t14, t12 * ux, -(x * t0)],
+        [-t16, t14 * ux, -(x * t3)],
         [
-            t11 * (T::lit(2.0) * (t6 * t4 * t11 * t8 - t6 * t10 * t1) - t0 * t8),
-            t11
-                * (t12 * t8 + t13 * (t3 * t1 + T::lit(3.0) * (t2 * t10 * t1))
-                    - T::lit(2.0) * (m * (x * t2) * t10 * t11 * t8)),
-            t13 * t11 * -(T::lit(2.0) * (t14 + t5 * ux)),
+            t13 * (T::lit(2.0) * (t5 * t9 * t13 * t11 - t5 * t12 * t8) - t3 * t11),
+            t13
+                * (t14 * t11 + t15 * (t4 * t8 + T::lit(3.0) * (t2 * t12 * t8))
+                    - T::lit(2.0) * (m * (x * t2) * t12 * t13 * t11)),
+            t15 * t13 * -(T::lit(2.0) * (t16 + t10 * ux)),
         ],
     ])
 }
@@ -241,7 +253,7 @@ pub fn rhs<T: Real>(
     specified: &[T; 0],
     inputs: &[T; 0],
 ) -> Result<[T; 3], crate::real::KernelError> {
-    let [p0_0, p0_1] = qdot(t, q, u, params, specified, inputs);
+    let [p0_0, p0_1] = qdot(t, q, u, params, specified, inputs)?;
     let [p1_0] = udot(t, q, u, params, specified, inputs)?;
     Ok([p0_0, p0_1, p1_0])
 }
@@ -265,7 +277,7 @@ pub fn evaluate(
     let udot_out: &mut [f64; 1] = fixed_mut("udot", out.udot)?;
     let mass_matrix_value = mass_matrix(args.t, q, u, params, specified, inputs);
     let forcing_value = forcing(args.t, q, u, params, specified, inputs);
-    let qdot_value = qdot(args.t, q, u, params, specified, inputs);
+    let qdot_value = qdot(args.t, q, u, params, specified, inputs)?;
     let udot_value = udot(args.t, q, u, params, specified, inputs)?;
     for (o, v) in mass_matrix_out.iter_mut().zip(mass_matrix_value.iter().flatten()) {
         *o = *v;
@@ -295,7 +307,7 @@ pub fn rhs_slices<T: Real>(
     let specified: &[T; 0] = fixed("specified", specified)?;
     let inputs: &[T; 0] = fixed("inputs", inputs)?;
     let xdot: &mut [T; 3] = fixed_mut("xdot", xdot)?;
-    let qdot_value = qdot(t, &q, &u, params, specified, inputs);
+    let qdot_value = qdot(t, &q, &u, params, specified, inputs)?;
     let udot_value = udot(t, &q, &u, params, specified, inputs)?;
     for (o, v) in xdot.iter_mut().zip(qdot_value.iter().chain(udot_value.iter())) {
         *o = *v;

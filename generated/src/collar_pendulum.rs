@@ -120,7 +120,7 @@ pub fn qdot<T: Real>(
     let [w] = *u;
     [w]
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn udot<T: Real>(
     _t: T,
@@ -134,19 +134,20 @@ pub fn udot<T: Real>(
     let [w] = *u;
     let [M, m, L, g] = *params;
     let [r, r_dot, _] = *specified;
-    let t0 = theta.sin();
-    let t1 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
+    let t2 = theta.sin();
     Ok([
-        (-(T::lit(0.5) * (M * L * g * t0)) - m * g * r * t0
-            - T::lit(2.0) * (m * w * r * r_dot)) / t1,
+        (-(T::lit(0.5) * (M * L * g * t2)) - m * g * r * t2
+            - T::lit(2.0) * (m * w * r * r_dot)) / t0,
     ])
 }
-/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn constraint_forces<T: Real>(
     _t: T,
@@ -160,23 +161,24 @@ pub fn constraint_forces<T: Real>(
     let [w] = *u;
     let [M, m, L, g] = *params;
     let [r, r_dot, r_ddot] = *specified;
-    let t0 = theta.sin();
-    let t1 = m * g;
-    let t2 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
-    if !T::positive(t2) {
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t3 = t1 * t0
+    let t2 = theta.sin();
+    let t3 = m * g;
+    let t4 = t3 * t2
         + m
             * (T::lit(2.0) * (w * r_dot)
                 + r
-                    * (-(T::lit(0.5) * (M * L * g * t0)) - t1 * r * t0
-                        - T::lit(2.0) * (m * w * r * r_dot)) / t2);
-    Ok([-(t1 * theta.cos()) - m * (w * w * r - r_ddot), t3])
+                    * (-(T::lit(0.5) * (M * L * g * t2)) - t3 * r * t2
+                        - T::lit(2.0) * (m * w * r * r_dot)) / t0);
+    Ok([-(t3 * theta.cos()) - m * (w * w * r - r_ddot), t4])
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_state<T: Real>(
     _t: T,
@@ -189,19 +191,20 @@ pub fn jacobian_state<T: Real>(
     let [theta] = *q;
     let [M, m, L, g] = *params;
     let [r, r_dot, _] = *specified;
-    let t0 = theta.cos();
-    let t1 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t2 = T::lit(1.0) / t1;
+    let t2 = theta.cos();
+    let t3 = T::lit(1.0) / t0;
     Ok([
         [T::lit(0.0), T::lit(1.0)],
         [
-            t2 * (-(T::lit(0.5) * (M * L * g * t0)) - m * g * r * t0),
-            -(T::lit(2.0) * (m * r * r_dot * t2)),
+            t3 * (-(T::lit(0.5) * (M * L * g * t2)) - m * g * r * t2),
+            -(T::lit(2.0) * (m * r * r_dot * t3)),
         ],
     ])
 }

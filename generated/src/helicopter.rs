@@ -1375,1102 +1375,1099 @@ pub fn udot<T: Real>(
     sigma_t, a_t, x_t, z_t, S_x, S_y, S_z, S_ht, a_ht, x_ht, alpha_ht, S_vf, a_vf, x_vf,
     z_vf] = *params;
     let [theta0, A1s, B1s, theta_tr] = *inputs;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = phi.cos();
-    let t3 = m * g;
-    let t4 = t3 * t0;
-    let t5 = t4 * t2;
-    let t6 = w * q_2;
-    let t7 = v * r;
-    let t8 = v * p;
-    let t9 = u_2 * q_2;
-    let t10 = p * Ixx - r * Ixz;
-    let t11 = r * Izz - p * Ixz;
-    let t12 = q_2 * t11;
-    let t13 = r * t10;
-    let t14 = m * (t8 - t9);
-    let t15 = T::lit(1.0) / Omega;
-    let t16 = t15 * t15;
-    let t17 = i_s.sin();
-    let t18 = i_s.cos();
-    let t19 = q_2 * z_h;
-    let t20 = r * y_h;
-    let t21 = r * x_h;
-    let t22 = p * z_h;
-    let t23 = t21 - t22;
-    let t24 = p * y_h;
-    let t25 = q_2 * x_h;
-    let t26 = u_2 + t19 - t20;
-    let t27 = v + t21 - t22;
-    let t28 = w + t24 - t25;
-    let t29 = t18 * t26 + t17 * t28;
-    let t30 = t18 * t28 - t17 * t26;
-    let t31 = T::lit(1.0) / R;
-    let t32 = p * t18 + r * t17;
-    let t33 = R * R;
-    let t34 = t33 * t33;
-    let t35 = T::lit(1.0) / I_beta;
-    let t36 = rho * t34;
-    let t37 = t36 * a * chord * t35;
-    let t38 = R * t33;
-    let t39 = rho * t38;
-    let t40 = t39 * t15;
-    let t41 = t40 * a * chord * t35;
-    let t42 = t41 * epsilon;
-    let t43 = t42 * t29;
-    let t44 = t43 * theta0;
-    let t45 = q_2 * R * t15 * t35 * epsilon * M_beta;
-    let t46 = R * t15 * t35 * epsilon * M_beta;
-    let t47 = t46 * t32;
-    let t48 = q_2 * rho;
-    let t49 = t48 * t34;
-    let t50 = t49 * t15 * a * chord * t35;
-    let t51 = t36 * t15 * a * chord * t35;
-    let t52 = t51 * t32;
-    let t53 = t37 * B1s;
-    let t54 = t37 * A1s;
-    let t55 = t37 * theta_t;
-    let t56 = t37 * theta0;
-    let t57 = t31 * t31;
-    let t58 = t27 * t27;
-    let t59 = t57 * t16;
-    let t60 = rho * t33 * t16;
-    let t61 = t60 * a * chord * t35;
-    let t62 = t61 * t58;
-    let t63 = t61 * theta_t;
-    let t64 = t63 * t58;
-    let t65 = t62 * theta0;
-    let t66 = t39 * t16 * a * chord * t35;
-    let t67 = t66 * t29 * t32;
-    let t68 = t41 * t29;
-    let t69 = t68 * B1s;
-    let t70 = t41 * theta_t;
-    let t71 = t70 * t29;
-    let t72 = t68 * theta0;
-    let t73 = t29 * t29;
-    let t74 = t61 * t73;
-    let t75 = t63 * t73;
-    let t76 = t74 * theta0;
-    let t77 = t50 * epsilon;
-    let t78 = t51 * epsilon;
-    let t79 = t78 * t32;
-    let t80 = t37 * epsilon;
-    let t81 = t80 * B1s;
-    let t82 = t80 * A1s;
-    let t83 = t80 * theta_t;
-    let t84 = t61 * epsilon;
-    let t85 = t84 * t58;
-    let t86 = t85 * B1s;
-    let t87 = t85 * A1s;
-    let t88 = t84 * theta_t;
-    let t89 = t85 * theta0;
-    let t90 = t66 * epsilon;
-    let t91 = t42 * theta_t;
-    let t92 = t91 * t29;
-    let t93 = t84 * t73;
-    let t94 = t93 * B1s;
-    let t95 = t93 * A1s;
-    let t96 = t93 * theta0;
-    let t97 = epsilon * epsilon;
-    let t98 = t61 * t97;
-    let t99 = t98 * t58;
-    let t100 = t99 * B1s;
-    let t101 = t99 * A1s;
-    let t102 = t98 * t73;
-    let t103 = t102 * B1s;
-    let t104 = t102 * A1s;
-    let t105 = epsilon * t97;
-    let t106 = t61 * t105 * theta_t;
-    let t107 = t66 * t105;
-    let t108 = t107 * t29 * t32;
-    let t109 = t41 * t105;
-    let t110 = t109 * t29;
-    let t111 = t110 * theta0;
-    let t112 = t97 * t97;
-    let t113 = t50 * t112;
-    let t114 = t51 * t112;
-    let t115 = t114 * t32;
-    let t116 = t37 * t112;
-    let t117 = t116 * B1s;
-    let t118 = t116 * A1s;
-    let t119 = t41 * t112 * theta_t;
-    let t120 = t119 * t29;
-    let t121 = epsilon * t112;
-    let t122 = t16 * t35;
-    let t123 = t122 * K_beta;
-    let t124 = t123 * b1;
-    let t125 = t123 * a1;
-    let t126 = R * t35 * epsilon * M_beta;
-    let t127 = t126 * b1;
-    let t128 = t126 * a1;
-    let t129 = t51 * a0_dot;
-    let t130 = t37 * K1;
-    let t131 = t130 * a0;
-    let t132 = t130 * b1;
-    let t133 = t130 * a1;
-    let t134 = t61 * K1;
-    let t135 = t134 * a0;
-    let t136 = t135 * t73;
-    let t137 = t134 * b1;
-    let t138 = t134 * a1;
-    let t139 = t78 * a0_dot;
-    let t140 = t80 * K1;
-    let t141 = t140 * a0;
-    let t142 = t140 * b1;
-    let t143 = t140 * a1;
-    let t144 = t84 * K1;
-    let t145 = t144 * a0;
-    let t146 = t145 * t73;
-    let t147 = t144 * b1;
-    let t148 = t147 * t73;
-    let t149 = t144 * a1;
-    let t150 = t149 * t73;
-    let t151 = t51 * t97;
-    let t152 = t98 * K1;
-    let t153 = t152 * a0;
-    let t154 = t152 * b1;
-    let t155 = t154 * t73;
-    let t156 = t152 * a1;
-    let t157 = t156 * t73;
-    let t158 = t114 * a0_dot;
-    let t159 = t116 * K1;
-    let t160 = t159 * b1;
-    let t161 = t159 * a1;
-    let t162 = t61 * b1;
-    let t163 = t162 * t58;
-    let t164 = t61 * a1;
-    let t165 = t164 * t58;
-    let t166 = t66 * a0_dot;
-    let t167 = t166 * t29;
-    let t168 = t41 * a0;
-    let t169 = t168 * t29;
-    let t170 = t162 * t73;
-    let t171 = t164 * t73;
-    let t172 = t135 * t58;
-    let t173 = t41 * K1;
-    let t174 = t173 * a0;
-    let t175 = t174 * t29;
-    let t176 = t173 * b1 * t29;
-    let t177 = t84 * b1;
-    let t178 = t177 * t58;
-    let t179 = t84 * a1;
-    let t180 = t179 * t58;
-    let t181 = t90 * a0_dot;
-    let t182 = t181 * t29;
-    let t183 = t42 * a0;
-    let t184 = t183 * t29;
-    let t185 = t42 * a1;
-    let t186 = t185 * t29;
-    let t187 = t177 * t73;
-    let t188 = t179 * t73;
-    let t189 = t145 * t58;
-    let t190 = t147 * t58;
-    let t191 = t149 * t58;
-    let t192 = t42 * K1;
-    let t193 = t192 * a0;
-    let t194 = t193 * t29;
-    let t195 = t98 * b1;
-    let t196 = t195 * t58;
-    let t197 = t98 * a1;
-    let t198 = t197 * t58;
-    let t199 = t66 * t97;
-    let t200 = t199 * a0_dot;
-    let t201 = t200 * t29;
-    let t202 = t195 * t73;
-    let t203 = t197 * t73;
-    let t204 = t154 * t58;
-    let t205 = t156 * t58;
-    let t206 = t107 * a0_dot;
-    let t207 = t206 * t29;
-    let t208 = t109 * a0;
-    let t209 = t208 * t29;
-    let t210 = t109 * a1 * t29;
-    let t211 = t109 * K1;
-    let t212 = t211 * a0;
-    let t213 = t212 * t29;
-    let t214 = t66 * b1_dot;
-    let t215 = t214 * t29;
-    let t216 = t90 * b1_dot;
-    let t217 = t216 * t29;
-    let t218 = t199 * b1_dot;
-    let t219 = t218 * t29;
-    let t220 = t107 * b1_dot * t29;
-    let t221 = t41 * t97;
-    let t222 = t221 * a1;
-    let t223 = t222 * t29;
-    let t224 = t42 * t27;
-    let t225 = t48 * t38 * t16 * a * chord * t35;
-    let t226 = t225 * t27;
-    let t227 = t41 * t27;
-    let t228 = t227 * A1s;
-    let t229 = t225 * t105;
-    let t230 = t229 * t27;
-    let t231 = t109 * t27;
-    let t232 = t173 * a1;
-    let t233 = t232 * t27;
-    let t234 = t42 * b1;
-    let t235 = t234 * t27;
-    let t236 = t192 * a1;
-    let t237 = t109 * b1 * t27;
-    let t238 = t221 * b1;
-    let t239 = t238 * t27;
-    let t240 = t66 * a1_dot;
-    let t241 = t240 * t27;
-    let t242 = t90 * a1_dot;
-    let t243 = t242 * t27;
-    let t244 = t199 * a1_dot;
-    let t245 = t244 * t27;
-    let t246 = t107 * a1_dot * t27;
-    let t247 = t37 * b1;
-    let t248 = t80 * b1;
-    let t249 = t37 * t97;
-    let t250 = t249 * b1;
-    let t251 = t116 * b1;
-    let t252 = t51 * a1_dot;
-    let t253 = t78 * a1_dot;
-    let t254 = t151 * a1_dot;
-    let t255 = t114 * a1_dot;
-    let t256 = t84 * t27 * t29;
-    let t257 = t70 * t27;
-    let t258 = t227 * theta0;
-    let t259 = t61 * t27 * t29;
-    let t260 = t91 * t27;
-    let t261 = t224 * theta0;
-    let t262 = t98 * t27 * t29;
-    let t263 = t262 * B1s;
-    let t264 = t231 * theta0;
-    let t265 = t119 * t27;
-    let t266 = t164 * t27 * t29;
-    let t267 = t179 * t27 * t29;
-    let t268 = t197 * t27 * t29;
-    let t269 = t147 * t27 * t29;
-    let t270 = t166 * t27;
-    let t271 = t174 * t27;
-    let t272 = t181 * t27;
-    let t273 = t193 * t27;
-    let t274 = t200 * t27;
-    let t275 = t154 * t27 * t29;
-    let t276 = t206 * t27;
-    let t277 = t212 * t27;
-    let t278 = t51 * b1_dot;
-    let t279 = t78 * b1_dot;
-    let t280 = t151 * b1_dot;
-    let t281 = t114 * b1_dot;
-    let t282 = t37 * a1;
-    let t283 = t80 * a1;
-    let t284 = t249 * a1;
-    let t285 = t116 * a1;
-    let t286 = t256 * A1s;
-    let t287 = t262 * A1s;
-    let t288 = t162 * t27 * t29;
-    let t289 = t177 * t27 * t29;
-    let t290 = t195 * t27 * t29;
-    let t291 = t149 * t27 * t29;
-    let t292 = t168 * t27;
-    let t293 = t183 * t27;
-    let t294 = t156 * t27 * t29;
-    let t295 = t208 * t27;
-    let t296 = t98 * theta_t;
-    let t297 = t199 * t29 * t32;
-    let t298 = t221 * t29;
-    let t299 = t298 * B1s;
-    let t300 = t37 * t105;
-    let t301 = t300 * theta0;
-    let t302 = t116 * theta_t;
-    let t303 = t221 * K1;
-    let t304 = t303 * b1 * t29;
-    let t305 = t51 * t105;
-    let t306 = t305 * a0_dot;
-    let t307 = t300 * K1 * a0;
-    let t308 = t225 * t97;
-    let t309 = t308 * t27;
-    let t310 = t221 * t27;
-    let t311 = t310 * A1s;
-    let t312 = t303 * a1 * t27;
-    let t313 = t51 * theta_t;
-    let t314 = t225 * t29;
-    let t315 = t40 * chord * t35;
-    let t316 = t315 * delta;
-    let t317 = t308 * t29;
-    let t318 = t315 * t97 * delta;
-    let t319 = t114 * theta_t;
-    let t320 = t78 * theta_t;
-    let t321 = t225 * b1;
-    let t322 = t66 * K1;
-    let t323 = t322 * b1;
-    let t324 = t234 * t29;
-    let t325 = t308 * b1;
-    let t326 = t238 * t29;
-    let t327 = t199 * K1;
-    let t328 = t327 * b1;
-    let t329 = t323 * b1_dot;
-    let t330 = t90 * K1;
-    let t331 = t330 * b1;
-    let t332 = t331 * b1_dot;
-    let t333 = t328 * b1_dot;
-    let t334 = b1 * b1;
-    let t335 = t42 * t334;
-    let t336 = t221 * t334;
-    let t337 = t240 * t29;
-    let t338 = t242 * t29;
-    let t339 = t244 * t29;
-    let t340 = t66 * b1;
-    let t341 = t340 * a1_dot;
-    let t342 = t90 * b1;
-    let t343 = t342 * a1_dot;
-    let t344 = t199 * b1;
-    let t345 = t344 * a1_dot;
-    let t346 = t63 * a1;
-    let t347 = t66 * a1;
-    let t348 = t41 * a1;
-    let t349 = t348 * t29;
-    let t350 = t225 * K1;
-    let t351 = t350 * a1;
-    let t352 = t296 * a1;
-    let t353 = t199 * a1;
-    let t354 = t308 * K1;
-    let t355 = t354 * a1;
-    let t356 = t347 * b1_dot;
-    let t357 = t90 * a1;
-    let t358 = t357 * b1_dot;
-    let t359 = t353 * b1_dot;
-    let t360 = t232 * b1;
-    let t361 = t236 * b1;
-    let t362 = t322 * a1;
-    let t363 = t362 * a1_dot;
-    let t364 = t330 * a1;
-    let t365 = t364 * a1_dot;
-    let t366 = t327 * a1;
-    let t367 = t366 * a1_dot;
-    let t368 = a1 * a1;
-    let t369 = t42 * t368;
-    let t370 = t221 * t368;
-    let t371 = t36 * t16 * a * chord * t35;
-    let t372 = t371 * a0_dot;
-    let t373 = t66 * theta_t;
-    let t374 = t373 * a0_dot;
-    let t375 = t371 * epsilon;
-    let t376 = t375 * a0_dot;
-    let t377 = t90 * theta_t;
-    let t378 = t377 * a0_dot;
-    let t379 = t371 * t105 * a0_dot;
-    let t380 = t107 * theta_t * a0_dot;
-    let t381 = t371 * t97;
-    let t382 = t381 * a0_dot;
-    let t383 = t51 * K1;
-    let t384 = t383 * b1;
-    let t385 = t78 * K1;
-    let t386 = t385 * b1;
-    let t387 = t305 * K1;
-    let t388 = t51 * a1;
-    let t389 = t78 * a1;
-    let t390 = t151 * a1;
-    let t391 = t37 * a0;
-    let t392 = t61 * a0;
-    let t393 = t383 * a0;
-    let t394 = t84 * a0;
-    let t395 = t50 * t105;
-    let t396 = t300 * a0;
-    let t397 = t387 * a0;
-    let t398 = t385 * a0;
-    let t399 = t392 * b1;
-    let t400 = t80 * a0;
-    let t401 = t394 * b1;
-    let t402 = t51 * a0;
-    let t403 = t78 * a0;
-    let t404 = t305 * a0;
-    let t405 = t135 * a1;
-    let t406 = t145 * a1;
-    let t407 = t322 * a0;
-    let t408 = t407 * a0_dot;
-    let t409 = t330 * a0;
-    let t410 = t409 * a0_dot;
-    let t411 = t327 * a0 * a0_dot;
-    let t412 = a0 * a0;
-    let t413 = t41 * t412;
-    let t414 = t221 * t412;
-    let t415 = t66 * t27 * t32;
-    let t416 = t199 * t27 * t32;
-    let t417 = t214 * t27;
-    let t418 = t216 * t27;
-    let t419 = t218 * t27;
-    let t420 = t41 * b1;
-    let t421 = t420 * t27;
-    let t422 = t63 * b1;
-    let t423 = t350 * b1;
-    let t424 = t296 * b1;
-    let t425 = t354 * b1;
-    let t426 = t340 * b1_dot;
-    let t427 = t342 * b1_dot;
-    let t428 = t344 * b1_dot;
-    let t429 = t173 * t334;
-    let t430 = t192 * t334;
-    let t431 = t303 * t334;
-    let t432 = t323 * a1_dot;
-    let t433 = t331 * a1_dot;
-    let t434 = t328 * a1_dot;
-    let t435 = t225 * a1;
-    let t436 = t185 * t27;
-    let t437 = t308 * a1;
-    let t438 = t222 * t27;
-    let t439 = t362 * b1_dot;
-    let t440 = t364 * b1_dot;
-    let t441 = t366 * b1_dot;
-    let t442 = t348 * b1;
-    let t443 = t185 * b1;
-    let t444 = t347 * a1_dot;
-    let t445 = t357 * a1_dot;
-    let t446 = t353 * a1_dot;
-    let t447 = t173 * t368;
-    let t448 = t192 * t368;
-    let t449 = t303 * t368;
-    let t450 = t70 * a0;
-    let t451 = t392 * t27 * t29;
-    let t452 = t394 * t27 * t29;
-    let t453 = t221 * a0;
-    let t454 = t109 * theta_t * a0;
-    let t455 = t135 * b1;
-    let t456 = t145 * b1;
-    let t457 = t392 * a1;
-    let t458 = t394 * a1;
-    let t459 = t66 * a0;
-    let t460 = t459 * a0_dot;
-    let t461 = t90 * a0;
-    let t462 = t461 * a0_dot;
-    let t463 = t199 * a0 * a0_dot;
-    let t464 = t173 * t412;
-    let t465 = t303 * t412;
-    let t466 = t49 * t16 * a * chord * t35;
-    let t467 = t466 * epsilon;
-    let t468 = t51 * b1;
-    let t469 = t78 * b1;
-    let t470 = t151 * b1;
-    let t471 = t383 * a1;
-    let t472 = t385 * a1;
-    let t473 = t50 * K1;
-    let t474 = q_2 * q_2 * rho * t34 * t16 * a * chord * t35;
-    let t475 = t32 * t32;
-    let t476 = t36 * chord * t35;
-    let t477 = t60 * chord * t35;
-    let t478 = t477 * delta;
-    let t479 = t477 * t97 * delta;
-    let t480 = t371 * t112;
-    let t481 = t66 * t112 * theta_t;
-    let t482 = b1_dot * b1_dot;
-    let t483 = t114 * K1;
-    let t484 = t483 * b1;
-    let t485 = t61 * t334;
-    let t486 = t98 * t334;
-    let t487 = a1_dot * a1_dot;
-    let t488 = t114 * a1;
-    let t489 = t138 * b1;
-    let t490 = t156 * b1;
-    let t491 = t61 * t368;
-    let t492 = t98 * t368;
-    let t493 = t107 * K1;
-    let t494 = a0_dot * a0_dot;
-    let t495 = t493 * a0;
-    let t496 = t107 * a0;
-    let t497 = t61 * t412;
-    let t498 = t98 * t412;
-    let t499 = T::lit(0.25) * (t37 - t249);
-    let t500 = t55 + t64 + t67 + t75 + t215 + t219 + t226 + t241 + t245 - t296 * t58
-        - t297 - t296 * t73 - t302 - t309;
-    let t501 = t69 + t89 + t96 + t136 + t172 + t217 + t223 + t228 + t235 + t243 + t304
-        + t312;
-    let t502 = T::lit(0.08333333333333333) * t306;
-    let t503 = T::lit(0.125) * t500
-        - T::lit(0.16666666666666666) * (t129 + t131 + t301 - t56 - t307);
-    let t504 = t503
-        - T::lit(0.25)
-            * (t501 - t65 - t76 - t139 - t146 - t176 - t186 - t189 - t233 - t239 - t299
-                - t311);
-    let t505 = t57 * t57;
-    let t506 = T::lit(1.0) / T::PI();
-    let t507 = T::lit(1.0) / rho * Nb;
-    let t508 = t507 * (t31 * t505) * I_beta * t506;
-    let t509 = t508 * (t504 - t502);
-    let t510 = t509 + t507 * (t57 * t505) * t15 * I_beta * t30 * t506 * t499;
-    let t511 = (T::lit(0.5) * (t510 * t510 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t512 = t31 * t15 * t30 - t511;
-    let t513 = t59 * t58 + t59 * t73;
-    let t514 = t508 * t499;
-    let t515 = t509 + t514 * t512;
-    let t516 = (t513 + t512 * t512).sqrt();
-    let t517 = (T::lit(0.5) * (t515 / t516) - t511)
-        / (T::lit(0.5) * (t514 / t516 - t512 * t515 / (t516 * (t516 * t516)))
-            + T::lit(1.0));
-    let t518 = t512 - t517;
-    let t519 = t509 + t514 * t518;
-    let t520 = (t513 + t518 * t518).sqrt();
-    let t521 = (T::lit(0.5) * (t519 / t520) - t511 - t517)
-        / (T::lit(0.5) * (t514 / t520 - t518 * t519 / (t520 * (t520 * t520)))
-            + T::lit(1.0));
-    let t522 = t518 - t521;
-    let t523 = t509 + t514 * t522;
-    let t524 = (t513 + t522 * t522).sqrt();
-    let t525 = (T::lit(0.5) * (t523 / t524) - t511 - t517 - t521)
-        / (T::lit(0.5) * (t514 / t524 - t522 * t523 / (t524 * (t524 * t524)))
-            + T::lit(1.0));
-    let t526 = t522 - t525;
-    let t527 = t509 + t514 * t526;
-    let t528 = (t513 + t526 * t526).sqrt();
-    let t529 = (T::lit(0.5) * (t527 / t528) - t511 - t517 - t521 - t525)
-        / (T::lit(0.5) * (t514 / t528 - t526 * t527 / (t528 * (t528 * t528)))
-            + T::lit(1.0));
-    let t530 = t526 - t529;
-    let t531 = t509 + t514 * t530;
-    let t532 = (t513 + t530 * t530).sqrt();
-    let t533 = (T::lit(0.5) * (t531 / t532) - t511 - t517 - t521 - t525 - t529)
-        / (T::lit(0.5) * (t514 / t532 - t530 * t531 / (t532 * (t532 * t532)))
-            + T::lit(1.0));
-    let t534 = t530 - t533;
-    let t535 = t509 + t514 * t534;
-    let t536 = (t513 + t534 * t534).sqrt();
-    let t537 = (T::lit(0.5) * (t535 / t536) - t511 - t517 - t521 - t525 - t529 - t533)
-        / (T::lit(0.5) * (t514 / t536 - t534 * t535 / (t536 * (t536 * t536)))
-            + T::lit(1.0));
-    let t538 = t534 - t537;
-    let t539 = t509 + t514 * t538;
-    let t540 = (t513 + t538 * t538).sqrt();
-    let t541 = (T::lit(0.5) * (t539 / t540) - t511 - t517 - t521 - t525 - t529 - t533
-        - t537)
-        / (T::lit(0.5) * (t514 / t540 - t538 * t539 / (t540 * (t540 * t540)))
-            + T::lit(1.0));
-    let t542 = t538 - t541;
-    let t543 = t509 + t514 * t542;
-    let t544 = (t513 + t542 * t542).sqrt();
-    let t545 = t542
-        - (T::lit(0.5) * (t543 / t544) - t511 - t517 - t521 - t525 - t529 - t533 - t537
-            - t541)
-            / (T::lit(0.5) * (t514 / t544 - t542 * t543 / (t544 * (t544 * t544)))
-                + T::lit(1.0));
-    let t546 = t37 * t545;
-    let t547 = t43 * t545;
-    let t548 = t298 * t545;
-    let t549 = t224 * t545;
-    let t550 = t310 * t545;
-    let t551 = t221 * theta_t;
-    let t552 = t249 * K1;
-    let t553 = t313 * t32 + t313 * b1_dot + t324 * A1s + t336 * t29 + t338 * A1s
-        + t223 * B1s + t369 * t29 + t370 * t29 + t418 * A1s + t235 * B1s + t243 * B1s
-        + t448 * t27;
-    let t554 = t305 * t32 * theta0 + t320 * b1_dot + t374 * t29 + t379 * t32
-        + t384 * a0_dot + t391 * A1s + t393 * t32 + t395 * a0 + t393 * b1_dot
-        - t52 * theta0 - t278 * theta0 - t83 * a1;
-    let t555 = t317 * A1s + t321 * t29 + t341 * t29 + t345 * t29 + t347 * t29 * t32
-        + t351 * t29 + t356 * t29 + t359 * t29 + t363 * t29 + t367 * t29 + t309 * B1s
-        + t416 * A1s;
-    let t556 = t555 + t423 * t27 + t432 * t27 + t434 * t27 + t362 * t27 * t32
-        + t439 * t27 + t441 * t27 - t314 * A1s - t325 * t29 - t337 * A1s - t339 * A1s
-        - t353 * t29 * t32 - t355 * t29;
-    let t557 = t318 * t29 + t180 * theta0 + t376 * t32 + t182 * theta0 + t388 * a0_dot
-        + t394 * t58 * A1s + t131 * a1 + t289 * theta0 + t348 * t27 * A1s + t450 * t27
-        + t452 * B1s + t52 * t545;
-    let t558 = t557 + t72 * t545 + t278 * t545 + t280 * t545 + t194 * t545 - t316 * t29
-        - t165 * theta0 - t392 * t58 * A1s - t410 * t29 - t288 * theta0 - t447 * t27
-        - t451 * B1s - t454 * t27;
-    let t559 = t279 * theta0 + t55 * a1 + t346 * t58 + t360 * t29 + t41 * t368 * t29
-        + t167 * theta0 + t139 * B1s + t201 * theta0 + t305 * a1 * a0_dot + t400 * b1
-        + t403 * a1_dot + t141 * a1;
-    let t560 = t559 + t307 * a1 + t413 * t29 + t422 * t27 * t29 + t429 * t27 + t443 * t27
-        + t53 * t545 + t551 * t29 * t545 + t552 * b1 * t545 + t284 * t545 - t349 * B1s
-        - t283 * theta0;
-    let t561 = t560 - t352 * t58 - t361 * t29 - t378 * t29 - t386 * a0_dot
-        - t398 * b1_dot - t408 * t29 - t411 * t29 - t414 * t29 - t421 * B1s
-        - t424 * t27 * t29 - t442 * t27 - t71 * t545;
-    let t562 = t376 * b1_dot + t390 * a0_dot + t401 * t58 + t405 * t58 + t455 * t27 * t29
-        + t457 * t27 * t29 + t283 * t545 - t382 * b1_dot - t399 * t58 - t406 * t58
-        - t456 * t27 * t29 - t458 * t27 * t29;
-    let t563 = T::lit(0.08333333333333333)
-        * (t554 - t129 * B1s - t50 * a0 - t396 * A1s - t397 * t32 - t391 * b1
-            - t402 * a1_dot)
-        + T::lit(0.09375)
-            * (t67 * B1s + t215 * B1s + t219 * B1s + t328 * t29 * t32 - t297 * B1s
-                - t323 * t29 * t32 - t329 * t29 - t333 * t29)
-        + T::lit(0.125) * (t561 - t249 * B1s * t545 - t132 * t545)
-        + T::lit(0.1875)
-            * (t332 * t29 + t186 * B1s + t239 * B1s + t438 * A1s - t217 * B1s
-                - t431 * t27 - t449 * t27);
-    let t564 = t563
-        + T::lit(0.16666666666666666)
-            * (t282 * theta0 + t372 * t32 + t372 * b1_dot - t379 * b1_dot)
-        + T::lit(0.625) * (t389 * a0_dot)
-        + T::lit(0.21875)
-            * (t340 * t27 * t32 + t426 * t27 + t428 * t27 - t344 * t27 * t32)
-        + T::lit(0.15625) * (t435 * t27 + t444 * t27 + t446 * t27 - t437 * t27)
-        + T::lit(0.375)
-            * (t453 * t27 * theta0 + t460 * t27 + t463 * t27 + t464 * t27 + t282 * t545
-                - t292 * theta0 - t465 * t27)
-        - T::lit(0.0625)
-            * (t553 - t319 * t32 - t326 * A1s - t335 * t29 - t343 * t29 - t358 * t29
-                - t365 * t29 - t430 * t27 - t433 * t27 - t436 * A1s - t440 * t27);
-    let t565 = t564
-        - T::lit(0.03125)
-            * (t556 - t226 * B1s - t415 * A1s - t417 * A1s - t419 * A1s - t425 * t27
-                - t241 * B1s - t245 * B1s - t366 * t27 * t32)
-        - T::lit(0.25) * (t558 - t44 * t545 - t151 * t32 * t545 - t175 * t545);
-    let t566 = t565
-        - T::lit(0.041666666666666664)
-            * (t305 * b1_dot * theta0 + t300 * a1 * theta0 + t302 * a1 + t306 * B1s
-                + t396 * b1 + t404 * a1_dot - t380 * t29 - t387 * b1 * a0_dot
-                - t397 * b1_dot);
-    let t567 = t566 - T::lit(0.020833333333333332) * (t319 * b1_dot)
-        - T::lit(0.5) * (t562 - t279 * t545) - T::lit(0.4375) * (t427 * t27)
-        - T::lit(0.3125) * (t445 * t27)
-        - T::lit(0.75) * (t462 * t27 + t292 * t545 - t293 * t545);
-    let t568 = t50 * theta_t + t217 * A1s + t324 * B1s + t313 * a1_dot + t338 * B1s
-        + t448 * t29 + t418 * B1s + t335 * t27 + t336 * t27 + t343 * t27 + t438 * B1s
-        + t358 * t27;
-    let t569 = t395 * theta0 + t83 * b1 + t320 * a1_dot + t466 * t105 * a0_dot
-        + t471 * a0_dot + t402 * t32 + t473 * a0 + t396 * B1s + t402 * b1_dot
-        + t393 * a1_dot + t374 * t27 - t50 * theta0;
-    let t570 = t314 * B1s + t67 * A1s + t215 * A1s + t219 * A1s + t425 * t29 + t337 * B1s
-        + t339 * B1s + t366 * t29 * t32 + t415 * B1s + t417 * B1s + t419 * B1s
-        + t321 * t27;
-    let t571 = t570 + t328 * t27 * t32 + t341 * t27 + t345 * t27 + t347 * t27 * t32
-        + t356 * t27 + t359 * t27 - t317 * B1s - t297 * A1s - t423 * t29 - t432 * t29
-        - t434 * t29;
-    let t572 = t55 * b1 + t422 * t73 + t442 * t29 + t447 * t29 + t305 * b1 * a0_dot
-        + t472 * a0_dot + t403 * b1_dot + t141 * b1 + t307 * b1 + t398 * a1_dot
-        + t346 * t27 * t29 + t360 * t27;
-    let t573 = t572 + t378 * t27 + t408 * t27 + t411 * t27 + t414 * t27
-        + t249 * A1s * t545 + t250 * t545 + t133 * t545 + t257 * t545 - t248 * theta0
-        - t424 * t73 - t253 * theta0 - t349 * A1s;
-    let t574 = t573 - t443 * t29 - t139 * A1s - t400 * a1 - t421 * A1s - t41 * t334 * t27
-        - t352 * t27 * t29 - t361 * t27 - t270 * theta0 - t274 * theta0 - t413 * t27
-        - t54 * t545 - t552 * a1 * t545;
-    let t575 = t170 * theta0 + t429 * t29 + t467 * a0_dot + t392 * t73 * B1s + t454 * t29
-        + t318 * t27 + t266 * theta0 + t272 * theta0 + t451 * A1s + t50 * t545
-        + t252 * t545 + t254 * t545;
-    let t576 = t575 + t258 * t545 + t273 * t545 - t420 * t29 * B1s - t187 * theta0
-        - t468 * a0_dot - t450 * t29 - t394 * t73 * B1s - t131 * b1 - t316 * t27
-        - t267 * theta0 - t452 * A1s - t410 * t27;
-    let t577 = t470 * a0_dot + t382 * a1_dot + t455 * t73 + t457 * t73 + t401 * t27 * t29
-        + t405 * t27 * t29 + t248 * t545 + t253 * t545 - t376 * a1_dot - t456 * t73
-        - t458 * t73 - t399 * t27 * t29;
-    let t578 = T::lit(0.0625)
-        * (t568 + t370 * t27 - t113 * theta_t - t430 * t29 - t433 * t29 - t186 * A1s
-            - t440 * t29 - t239 * A1s - t332 * t27 - t436 * B1s - t369 * t27)
-        + T::lit(0.125) * (t574 - t551 * t27 * t545);
-    let t579 = t578
-        + T::lit(0.16666666666666666)
-            * (t247 * theta0 + t379 * a1_dot - t466 * a0_dot - t372 * a1_dot)
-        + T::lit(0.15625)
-            * (t340 * t29 * t32 + t426 * t29 + t428 * t29 - t344 * t29 * t32)
-        + T::lit(0.25) * (t576 - t50 * t97 * t545 - t261 * t545 - t271 * t545)
-        + T::lit(0.1875)
-            * (t326 * B1s + t223 * A1s + t235 * A1s + t243 * A1s - t431 * t29
-                - t449 * t29 - t365 * t27)
-        + T::lit(0.020833333333333332) * (t319 * a1_dot)
-        + T::lit(0.21875) * (t435 * t29 + t444 * t29 + t446 * t29 - t437 * t29)
-        + T::lit(0.625) * (t469 * a0_dot);
-    let t580 = t579
-        + T::lit(0.375)
-            * (t453 * t29 * theta0 + t460 * t29 + t463 * t29 + t464 * t29 + t247 * t545
-                - t169 * theta0 - t465 * t29)
-        + T::lit(0.09375)
-            * (t309 * A1s + t351 * t27 + t363 * t27 + t367 * t27 - t226 * A1s
-                - t241 * A1s - t245 * A1s - t355 * t27)
-        - T::lit(0.08333333333333333)
-            * (t569 - t252 * theta0 - t129 * A1s - t391 * B1s - t404 * t32
-                - t395 * K1 * a0 - t391 * a1)
-        - T::lit(0.03125)
-            * (t571 - t362 * t29 * t32 - t439 * t29 - t441 * t29 - t416 * B1s
-                - t323 * t27 * t32 - t325 * t27 - t329 * t27 - t333 * t27
-                - t353 * t27 * t32);
-    let t581 = t580
-        - T::lit(0.041666666666666664)
-            * (t300 * b1 * theta0 + t302 * b1 + t387 * a1 * a0_dot + t404 * b1_dot
-                + t397 * a1_dot + t380 * t27 - t305 * a1_dot * theta0 - t306 * A1s
-                - t396 * a1);
-    let t582 = t581 - T::lit(0.3125) * (t427 * t29) - T::lit(0.4375) * (t445 * t29)
-        - T::lit(0.5) * (t577 - t406 * t27 * t29)
-        - T::lit(0.75) * (t462 * t29 + t169 * t545 - t184 * t545);
-    let t583 = t545 * t545;
-    let t584 = t474 + t371 * t475 + t373 * t29 * t32 + t115 * B1s + t113 * A1s
-        + t373 * b1_dot * t29 + t371 * t482 + t384 * t32 + t384 * b1_dot + t37 * t334
-        + t371 * t487 + t282 * B1s + t473 * a1;
-    let t585 = t584 + t489 * t73 + t490 * t58 + t471 * a1_dot + t37 * t368
-        + t225 * theta_t * t27 + t288 * B1s + t152 * t334 * t27 * t29
-        + t373 * a1_dot * t27 + t268 * A1s + t134 * t368 * t27 * t29 - t52 * B1s
-        - t50 * A1s;
-    let t586 = t585 - t474 * t112 - t480 * t475 - t481 * t29 * t32 - t278 * B1s
-        - t247 * A1s - t484 * t32 - t252 * A1s - t113 * K1 * a1 - t489 * t58 - t490 * t73
-        - t225 * t112 * theta_t * t27 - t290 * B1s;
-    let t587 = t108 * theta0 + t377 * b1_dot * t29 + t386 * b1_dot + t283 * B1s
-        + t119 * a1 * t29 + t472 * a1_dot + t323 * a0_dot * t29
-        + t107 * a1 * a0_dot * t29 + t407 * t29 * t32 + t209 * A1s + t407 * b1_dot * t29;
-    let t588 = t587 + t208 * b1 * t29 + t496 * a1_dot * t29 + t174 * a1 * t29
-        + t230 * theta0 + t91 * b1 * t27 + t377 * a1_dot * t27 + t362 * a0_dot * t27
-        + t292 * B1s + t350 * a0 * t27 + t407 * a1_dot * t27;
-    let t589 = t588 + t208 * a1 * t27 - t67 * theta0 - t215 * theta0 - t279 * B1s
-        - t248 * A1s - t253 * A1s - t91 * a1 * t29 - t167 * B1s - t169 * A1s
-        - t495 * t29 * t32;
-    let t590 = t479 * t58 + t479 * t73 + t476 * t112 * delta + t371 * b1_dot * t32
-        + t381 * t482 + t50 * b1 + t249 * t334 + t466 * a1_dot + t468 * a1_dot
-        + t381 * t487 + t186 * theta0 + t249 * t368 + t320 * a0_dot;
-    let t591 = t590 + t331 * a0_dot * t29 + t371 * t494 + t409 * b1_dot * t29
-        + t393 * a0_dot + t497 * t58 + t497 * t73 + t237 * theta0 + t197 * b1 * t27 * t29
-        + t364 * a0_dot * t27 + t193 * b1 * t27;
-    let t592 = t591 + t409 * a1_dot * t27 + t55 * t545 + t299 * t545 + t176 * t545
-        + t311 * t545 + t233 * t545 - t476 * delta - t478 * t58 - t478 * t73
-        - t217 * theta0;
-    let t593 = t592 - t388 * t32 - t210 * theta0 - t388 * b1_dot - t129 * theta0
-        - t182 * B1s - t193 * a1 * t29 - t498 * t58 - t498 * t73 - t235 * theta0
-        - t243 * theta0 - t164 * b1 * t27 * t29 - t272 * A1s;
-    let t594 = t375 * b1_dot * t32 + t375 * t482 + t77 * b1 + t80 * t334 + t467 * a1_dot
-        + t375 * t487 + t80 * t368 + t347 * a0_dot * t29 + t225 * a0 * t29
-        + t168 * b1 * t29 + t459 * a1_dot * t29;
-    let t595 = t594 + t398 * a0_dot + t496 * t27 * t32 + t168 * a1 * t27 + t301 * t545
-        + t306 * t545 + t131 * t545 - t389 * t32 - t139 * theta0 - t229 * a0 * t29
-        - t340 * a0_dot * t27 - t459 * t27 * t32;
-    let t596 = t220 * theta0 + t480 * b1_dot * t32 + t113 * b1 + t466 * t112 * a1_dot
-        + t488 * b1_dot + t207 * B1s + t483 * a0 * a0_dot + t246 * theta0 + t276 * A1s
-        - t114 * b1 * a1_dot - t488 * t32;
-    let t597 = t281 * B1s + t480 * t482 + t251 * A1s + t116 * t334 + t255 * A1s
-        + t480 * t487 + t116 * t368 - t481 * b1_dot * t29 - t484 * b1_dot - t285 * B1s
-        - t483 * a1 * a1_dot - t481 * a1_dot * t27;
-    let t598 = t170 * A1s + t196 * A1s + t486 * t73 + t171 * B1s + t198 * B1s
-        + t492 * t58 - t163 * A1s - t202 * A1s - t485 * t73 - t165 * B1s - t203 * B1s
-        - t491 * t58;
-    let t599 = t470 * a1_dot + t357 * a0_dot * t29 + t381 * t494 + t183 * b1 * t29
-        + t461 * a1_dot * t29 + t183 * a1 * t27 + t37 * t583 + t349 * t545 + t239 * t545
-        - t390 * b1_dot - t342 * a0_dot * t27;
-    let t600 = T::lit(0.08333333333333333)
-        * (t589 - t226 * theta0 - t119 * b1 * t27 - t241 * theta0 - t270 * A1s
-            - t107 * b1 * a0_dot * t27 - t295 * B1s - t229 * K1 * a0 * t27
-            - t496 * b1_dot * t27 - t174 * b1 * t27)
-        + T::lit(0.16666666666666666)
-            * (t595 - t459 * b1_dot * t27 - t56 * t545 - t307 * t545);
-    let t601 = t600 + T::lit(0.020833333333333332) * t597 + T::lit(0.03125) * t598
-        + T::lit(0.09375) * (t486 * t58 + t492 * t73 - t485 * t58 - t491 * t73)
-        + T::lit(0.3333333333333333)
-            * (t469 * a1_dot + t375 * t494 + t129 * t545 - t389 * b1_dot)
-        + T::lit(0.1) * (t313 * a0_dot) + T::lit(0.025) * (t51 * t121 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t212 * b1 * t27 - t212 * a1 * t29)
-        - T::lit(0.0625)
-            * (t586 - t134 * t334 * t27 * t29 - t266 * A1s - t152 * t368 * t27 * t29)
-        - T::lit(0.125)
-            * (t593 - t69 * t545 - t302 * t545 - t304 * t545 - t228 * t545 - t312 * t545)
-        - T::lit(0.041666666666666664)
-            * (t596 - t158 * theta0 - t493 * b1 * a0_dot * t29 - t480 * t494
-                - t495 * b1_dot * t29 - t493 * a1 * a0_dot * t27 - t495 * a1_dot * t27);
-    let t602 = t601
-        - T::lit(0.25)
-            * (t599 - t461 * b1_dot * t27 - t249 * t583 - t223 * t545 - t421 * t545)
-        - T::lit(0.5) * (t139 * t545);
-    let t603 = Omega * Omega;
-    let t604 = Nb * t31 * t603 * I_beta;
-    let t605 = t604 * t18;
-    let t606 = t605 * t567;
-    let t607 = t604 * t17;
-    let t608 = t607 * t567;
-    let t609 = Nb * t603 * I_beta;
-    let t610 = t609 * t18;
-    let t611 = t609 * t17;
-    let t612 = t611 * t602;
-    let t613 = t604 * z_h * t582;
-    let t614 = u_2 * u_2;
-    let t615 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t616 = (t614 + T::lit(0.01)).sqrt();
-    let t617 = rho * S_ht * a_ht;
-    let t618 = t617 * x_ht * t616 * t615;
-    let t619 = u_2 + q_2 * z_vf;
-    let t620 = v + r * x_vf - p * z_vf;
-    let t621 = (t619 * t619 + T::lit(0.01)).sqrt();
-    let t622 = rho * S_vf * a_vf;
-    let t623 = t622 * z_vf * t620 * t621;
-    let t624 = u_2 + q_2 * z_t;
-    let t625 = v + r * x_t - p * z_t;
-    let t626 = w - q_2 * x_t;
-    let t627 = T::lit(1.0) / R_t;
-    let t628 = T::lit(1.0) / Omega_t;
-    let t629 = t627 * t627 * (t628 * t628);
-    let t630 = t627 * t628;
-    let t631 = t629 * (t624 * t624) + t629 * (t626 * t626);
-    let t632 = sigma_t * a_t;
-    let t633 = T::lit(0.5)
-        * (t632 * (T::lit(0.5) * t631 + T::lit(0.3333333333333333)) * theta_tr);
-    let t634 = t633 - T::lit(0.25) * (t630 * sigma_t * a_t * t625);
-    let t635 = (T::lit(0.5) * (t634 * t634 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t636 = -(t630 * t625) - t635;
-    let t637 = t633 + T::lit(0.25) * (t632 * t636);
-    let t638 = (t631 + t636 * t636).sqrt();
-    let t639 = (T::lit(0.5) * (t637 / t638) - t635)
-        / (T::lit(0.125) * (t632 / t638)
-            - T::lit(0.5) * (t636 * t637 / (t638 * (t638 * t638))) + T::lit(1.0));
-    let t640 = t636 - t639;
-    let t641 = t633 + T::lit(0.25) * (t632 * t640);
-    let t642 = (t631 + t640 * t640).sqrt();
-    let t643 = (T::lit(0.5) * (t641 / t642) - t635 - t639)
-        / (T::lit(0.125) * (t632 / t642)
-            - T::lit(0.5) * (t640 * t641 / (t642 * (t642 * t642))) + T::lit(1.0));
-    let t644 = t640 - t643;
-    let t645 = t633 + T::lit(0.25) * (t632 * t644);
-    let t646 = (t631 + t644 * t644).sqrt();
-    let t647 = (T::lit(0.5) * (t645 / t646) - t635 - t639 - t643)
-        / (T::lit(0.125) * (t632 / t646)
-            - T::lit(0.5) * (t644 * t645 / (t646 * (t646 * t646))) + T::lit(1.0));
-    let t648 = t644 - t647;
-    let t649 = t633 + T::lit(0.25) * (t632 * t648);
-    let t650 = (t631 + t648 * t648).sqrt();
-    let t651 = (T::lit(0.5) * (t649 / t650) - t635 - t639 - t643 - t647)
-        / (T::lit(0.125) * (t632 / t650)
-            - T::lit(0.5) * (t648 * t649 / (t650 * (t650 * t650))) + T::lit(1.0));
-    let t652 = t648 - t651;
-    let t653 = t633 + T::lit(0.25) * (t632 * t652);
-    let t654 = (t631 + t652 * t652).sqrt();
-    let t655 = (T::lit(0.5) * (t653 / t654) - t635 - t639 - t643 - t647 - t651)
-        / (T::lit(0.125) * (t632 / t654)
-            - T::lit(0.5) * (t652 * t653 / (t654 * (t654 * t654))) + T::lit(1.0));
-    let t656 = t652 - t655;
-    let t657 = t633 + T::lit(0.25) * (t632 * t656);
-    let t658 = (t631 + t656 * t656).sqrt();
-    let t659 = (T::lit(0.5) * (t657 / t658) - t635 - t639 - t643 - t647 - t651 - t655)
-        / (T::lit(0.125) * (t632 / t658)
-            - T::lit(0.5) * (t656 * t657 / (t658 * (t658 * t658))) + T::lit(1.0));
-    let t660 = t656 - t659;
-    let t661 = t633 + T::lit(0.25) * (t632 * t660);
-    let t662 = (t631 + t660 * t660).sqrt();
-    let t663 = (T::lit(0.5) * (t661 / t662) - t635 - t639 - t643 - t647 - t651 - t655
-        - t659)
-        / (T::lit(0.125) * (t632 / t662)
-            - T::lit(0.5) * (t660 * t661 / (t662 * (t662 * t662))) + T::lit(1.0));
-    let t664 = t660 - t663;
-    let t665 = t633 + T::lit(0.25) * (t632 * t664);
-    let t666 = (t631 + t664 * t664).sqrt();
-    let t667 = t632
-        * (t664
-            - (T::lit(0.5) * (t665 / t666) - t635 - t639 - t643 - t647 - t651 - t655
-                - t659 - t663)
-                / (T::lit(0.125) * (t632 / t666)
-                    - T::lit(0.5) * (t664 * t665 / (t666 * (t666 * t666)))
-                    + T::lit(1.0)));
-    let t668 = t633 + T::lit(0.25) * t667;
-    let t669 = R_t * R_t;
-    let t670 = rho * (t669 * t669) * (Omega_t * Omega_t);
-    let t671 = t670 * z_t * T::PI() * t668;
-    let t672 = (t614 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t673 = -teeter + T::lit(1.0);
-    let t674 = t501 + t249 * t545 - t65 - t76 - t139 - t146 - t176 - t186 - t189 - t233
-        - t239 - t299 - t311;
-    let t675 = t503 - T::lit(0.25) * (t674 - t546) - t502;
-    let t676 = t607 * t675;
-    let t677 = T::lit(0.5) * (u_2 * rho * S_x * t672);
-    let t678 = t676 - t3 * t1 - m * (t6 - t7) - t606;
-    let t679 = t605 * t675;
-    let t680 = T::lit(0.5) * (t617 * t616 * t615 + w * rho * S_z * t672);
-    let t681 = R * t16 * t35 * epsilon * M_beta;
-    let t682 = t44 + t201;
-    let t683 = t45 + q_2 * t33 * t15 * t35 * t97 * m_blade + t46 * a1_dot
-        + T::lit(0.08333333333333333)
-            * (t81 + t115 + t160 + t283 - t79 - t117 - t142 - t279)
-        + T::lit(0.0625) * (t86 + t180 + t203 + t204 - t100 - t188 - t190 - t198)
-        + T::lit(0.16666666666666666) * (t120 - t92)
-        + T::lit(0.1875) * (t94 + t155 - t103 - t148) + T::lit(0.5) * (t124 + t127);
-    let t684 = t683
-        + T::lit(0.125)
-            * (t182 + t207 + t280 + t286 + t289 + t294 + t295 - t284 - t287 - t290 - t291
-                - t293);
-    let t685 = t684 + T::lit(0.041666666666666664) * (t285 - t281)
-        - T::lit(0.25) * (t682 + t213 + t547 - t111 - t194 - t548);
-    let t686 = -t608 - t679;
-    let t687 = q_2 * r * Iyy + t610 * t685 + y_h * t686;
-    let t688 = t687 + T::lit(0.5) * t623 - t12 - t612 - t613 - t671;
-    let t689 = Nb * M_beta;
-    let t690 = t689 * z_h * t17 + t689 * x_h * t18;
-    let t691 = t184 + t250 + t254 + t256 * B1s;
-    let t692 = t261 + t274;
-    let t693 = T::lit(0.1875) * (t87 + t205 - t101 - t191)
-        + T::lit(0.0625) * (t95 + t157 + t178 + t202 - t104 - t150 - t187 - t196)
-        + T::lit(0.5) * (t125 + t128)
-        + T::lit(0.125) * (t691 + t268 + t272 + t275 + t276 - t209 - t263 - t267 - t269)
-        + T::lit(0.16666666666666666) * (t265 - t260) - t47;
-    let t694 = t676 - t606;
-    let t695 = x_h * t686;
-    let t696 = p * t11
-        + t609
-            * (t693 - t33 * t15 * t35 * t97 * m_blade * t32 - t46 * b1_dot
-                - T::lit(0.08333333333333333)
-                    * (t77 + t118 + t143 + t248 + t253 - t82 - t113 - t161)
-                - T::lit(0.041666666666666664) * (t251 + t255)
-                - T::lit(0.25) * (t692 + t277 + t549 - t264 - t273 - t550));
-    let t697 = t696 + z_h * t694;
-    let t698 = t697 + T::lit(0.5) * t618 - t13 - t695;
-    let t699 = t689 * y_h;
-    let t700 = Nb * R * epsilon * M_beta;
-    let t701 = -(x_h * t18) - z_h * t17;
-    let t702 = t83 + t88 * t58 + t90 * t29 * t32 + t88 * t73 + t129 + t131 + t136
-        + t153 * t73 + t172 + t153 * t58 + t225 * epsilon * t27 + t235 + t237;
-    let t703 = t64 + t67 + t75 + t211 * b1 * t29 + t215 + t226 + t211 * a1 * t27 + t241
-        + t300 * t545 - t110 * B1s - t220 - t231 * A1s - t246;
-    let t704 = t89 + t96 + t151 * a0_dot + t192 * b1 * t29 + t217 + t223 + t236 * t27
-        + t243 + t80 * t545 - t43 * B1s - t146 - t189 - t219;
-    let t705 = a0 + t123 * a0 + t126 * a0
-        + T::lit(0.125)
-            * (t702 - t56 - t65 - t76 - t99 * theta0 - t102 * theta0 - t186 - t210)
-        + T::lit(0.25) * (t704 - t224 * A1s - t239 - t245)
-        - t122 * M_beta
-            * (t18 * (t8 + p * t23 - t9 - q_2 * (t19 - t20) - g * t0 * t2)
-                - t17 * (t6 + q_2 * (t24 - t25) + g * t1 - t7 - r * t23))
-        - T::lit(0.1) * t55 - T::lit(0.08333333333333333) * t703;
-    let t706 = t16 + t681;
-    let t707 = t50 + t95 + t133 + t178 + t247 + t252 + t266 + t268 + t137 * t27 * t29
-        + t275 - t54 - t150 - t187 - t259 * B1s;
-    let t708 = T::lit(2.0) * (t15 * t32 + t15 * b1_dot + t47)
-        + T::lit(0.125) * (t707 - t263)
-        + T::lit(0.1875) * (t138 * t58 + t205 - t62 * A1s - t101)
-        + T::lit(0.0625)
-            * (t138 * t73 + t157 + t170 + t202 - t74 * A1s - t104 - t163 - t196)
-        + T::lit(0.375) * (t87 - t191) + t125 + t128;
-    let t709 = t603
-        * (t708 + T::lit(0.25) * (t691 + t257 + t227 * t545 + t550 - t267 - t269)
-            + T::lit(0.08333333333333333) * (t265 - t209)
-            - T::lit(0.16666666666666666)
-                * (t77 + t143 + t169 + t270 + t277 - t82 - t264 - t276)
-            - T::lit(0.041666666666666664) * (t118 + t251 + t255 - t113 - t161)
-            - T::lit(0.3333333333333333) * (t248 + t253 + t260 + t271 - t258)
-            - T::lit(0.5) * (t692 + t549 - t272 - t273));
-    let t710 = t16 * t18 + t681 * t18;
-    let t711 = t53 + t188 + t190 + t282 + t259 * A1s + t287 + t288 + t290 - t52 - t86
-        - t132 - t180 - t278 - t138 * t27 * t29;
-    let t712 = T::lit(0.0625)
-        * (t171 + t137 * t58 + t203 + t204 - t62 * B1s - t100 - t165 - t198)
-        + T::lit(0.25)
-            * (t71 + t280 + t286 + t289 + t68 * t545 + t548 - t284 - t291 - t293)
-        + T::lit(0.1875) * (t137 * t73 + t155 - t74 * B1s - t103)
-        + T::lit(0.16666666666666666)
-            * (t81 + t111 + t207 + t292 - t79 - t142 - t167 - t213)
-        + T::lit(0.375) * (t94 - t148);
-    let t713 = t712 + T::lit(0.041666666666666664) * (t115 + t160 + t285 - t117 - t281)
-        + T::lit(0.08333333333333333) * (t120 + t295) + t124 + t127
-        - T::lit(2.0) * (q_2 * t15 + t15 * a1_dot + t45)
-        - T::lit(0.5) * (t682 + t547 - t182 - t194) - T::lit(0.125) * (t711 - t294)
-        - T::lit(0.3333333333333333) * (t92 + t175 + t279 - t72 - t283);
-    let t714 = T::lit(1.0) / m;
-    let t715 = M_beta * M_beta;
-    let t716 = t714 * Nb * t35 * t715;
-    let t717 = t714 * t35 * M_beta;
-    let t718 = t18 * t18;
-    let t719 = T::lit(1.0) / Ixx;
-    let t720 = Izz - t719 * (Ixz * Ixz);
-    let t721 = t719 * Ixz;
-    let t722 = t721 * Nb;
-    let t723 = -(t699 * t17) - t722 * M_beta * y_h * t18;
-    let t724 = T::lit(0.5) * (t700 * t17 + t722 * R * epsilon * M_beta * t18);
-    let t725 = T::lit(0.5) * (t622 * x_vf * t620 * t621);
-    let t726 = q_2 * t10 + t610 * t602 + t604 * x_h * t582 + t670 * x_t * T::PI() * t668
-        + t611 * t685 + t721 * t688 - p * q_2 * Iyy - y_h * t694;
-    let t727 = -(t35 * M_beta * y_h * t17 * t673)
-        - t721 * t35 * M_beta * y_h * t18 * t673;
-    let t728 = t719 * Nb;
-    let t729 = t728 * R;
-    let t730 = t603 * (t16 * t17 + t681 * t17) + t721 * t603 * t710;
-    let t731 = T::lit(1.0) / Iyy;
-    let t732 = t731 * t35 * M_beta * t673;
-    let t733 = t731 * Nb * R;
-    let t734 = t731 * t603;
-    let t735 = T::lit(1.0) / t720;
-    let t736 = t735 * t723;
-    let t737 = t732 * t690 * t701 - t716 * (t17 * t17) * t673 - t716 * t718 * t673
-        - t728 * t35 * t715 * (y_h * y_h) * t718 * t673 - t736 * t727 + T::lit(1.0);
-    let t738 = t735 * t724;
-    let t739 = T::lit(0.5) * (t729 * t35 * epsilon * t715 * y_h * t718 * t673)
-        - t738 * t727;
-    let t740 = t735 * (t726 - t725);
-    let t741 = t717 * t18 * t673 * (t5 - t14 - t608 - t679 - t680)
-        + t719 * t35 * M_beta * y_h * t18 * t673 * t688 + t732 * t698 * t701
-        - t603 * t673
-            * (t705
-                - T::lit(0.16666666666666666)
-                    * (t141 + t176 + t233 + t546 - t69 - t80 * theta0 - t228)
-                - T::lit(0.041666666666666664)
-                    * (t106 * t58 + t108 + t106 * t73 + t116 * theta0 + t158 + t230
-                        - t159 * a0) - T::lit(0.025) * (t37 * t121 * theta_t)
-                - T::lit(0.3333333333333333) * t139);
-    let t742 = t741 - t717 * t17 * t673 * (t678 - t677) - t740 * t727;
-    let t743 = t728 * t603 * M_beta * y_h * t18 * t710 - t736 * t730;
-    let t744 = T::lit(1.0) / t737;
-    let t745 = t731 * t731 * Nb * R * t603 * t35 * epsilon * t715 * t673 * t690 * t701
-        * t706;
-    let t746 = T::lit(0.5) * (t745 * t744 - t733 * t603 * epsilon * M_beta * t706)
-        + T::lit(1.0);
-    let t747 = t734 * t690 * t706 * t744;
-    let t748 = t747 * t742 - t709 - t734 * t698 * t706;
-    let t749 = T::lit(1.0) / t746;
-    let t750 = T::lit(0.5)
-        * (t745 * (t744 * t744) * t739 * t743 * t749
-            - t729 * t603 * epsilon * M_beta * t18 * t710) - t738 * t730
-        - t744 * t739 * t743 + T::lit(1.0);
-    let t751 = t733 * t35 * epsilon * t715 * t673 * t701;
-    let t752 = T::lit(0.5) * (t751 * t744 * t743 * t749 * t748) - t603 * t713
-        - t719 * t603 * t688 * t710 - t740 * t730 - t744 * t742 * t743;
-    let t753 = T::lit(1.0) / t750;
-    let t754 = t748 - t747 * t739 * t753 * t752;
-    let t755 = t742 - t739 * t753 * t752 - T::lit(0.5) * (t751 * t749 * t754);
-    let t756 = t726 - t723 * t744 * t755 - t724 * t753 * t752 - t725;
-    let t757 = m.abs();
-    if !T::positive(t757) {
+    let t0 = m.abs();
+    if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t758 = Ixx.abs();
-    if !T::positive(t758) {
+    let t1 = Ixx.abs();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t759 = Iyy.abs();
-    if !T::positive(t759) {
+    let t2 = Iyy.abs();
+    if !T::positive(t2) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t760 = t720.abs();
-    if !T::positive(t760) {
+    let t3 = T::lit(1.0) / Ixx;
+    let t4 = Izz - t3 * (Ixz * Ixz);
+    let t5 = t4.abs();
+    if !T::positive(t5) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t761 = t737.abs();
-    if !T::positive(t761) {
+    let t6 = i_s.sin();
+    let t7 = i_s.cos();
+    let t8 = -teeter + T::lit(1.0);
+    let t9 = Nb * M_beta;
+    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
+    let t11 = t9 * y_h;
+    let t12 = -(x_h * t7) - z_h * t6;
+    let t13 = T::lit(1.0) / I_beta;
+    let t14 = T::lit(1.0) / m;
+    let t15 = M_beta * M_beta;
+    let t16 = t14 * Nb * t13 * t15;
+    let t17 = t7 * t7;
+    let t18 = t3 * Ixz;
+    let t19 = t18 * Nb;
+    let t20 = -(t11 * t6) - t19 * M_beta * y_h * t7;
+    let t21 = -(t13 * M_beta * y_h * t6 * t8) - t18 * t13 * M_beta * y_h * t7 * t8;
+    let t22 = t3 * Nb;
+    let t23 = T::lit(1.0) / Iyy;
+    let t24 = t23 * t13 * M_beta * t8;
+    let t25 = T::lit(1.0) / t4;
+    let t26 = t25 * t20;
+    let t27 = t24 * t10 * t12 - t16 * (t6 * t6) * t8 - t16 * t17 * t8
+        - t22 * t13 * t15 * (y_h * y_h) * t17 * t8 - t26 * t21 + T::lit(1.0);
+    let t28 = t27.abs();
+    if !T::positive(t28) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t762 = t746.abs();
-    if !T::positive(t762) {
+    let t29 = T::lit(1.0) / Omega;
+    let t30 = t29 * t29;
+    let t31 = R * t30 * t13 * epsilon * M_beta;
+    let t32 = t30 + t31;
+    let t33 = Omega * Omega;
+    let t34 = t23 * Nb * R;
+    let t35 = T::lit(1.0) / t27;
+    let t36 = t23 * t23 * Nb * R * t33 * t13 * epsilon * t15 * t8 * t10 * t12 * t32;
+    let t37 = T::lit(0.5) * (t36 * t35 - t34 * t33 * epsilon * M_beta * t32)
+        + T::lit(1.0);
+    let t38 = t37.abs();
+    if !T::positive(t38) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t763 = t750.abs();
-    if !T::positive(t763) {
+    let t39 = Nb * R * epsilon * M_beta;
+    let t40 = t30 * t7 + t31 * t7;
+    let t41 = T::lit(0.5) * (t39 * t6 + t19 * R * epsilon * M_beta * t7);
+    let t42 = t22 * R;
+    let t43 = t33 * (t30 * t6 + t31 * t6) + t18 * t33 * t40;
+    let t44 = t25 * t41;
+    let t45 = T::lit(0.5) * (t42 * t13 * epsilon * t15 * y_h * t17 * t8) - t44 * t21;
+    let t46 = t22 * t33 * M_beta * y_h * t7 * t40 - t26 * t43;
+    let t47 = T::lit(1.0) / t37;
+    let t48 = T::lit(0.5)
+        * (t36 * (t35 * t35) * t45 * t46 * t47 - t42 * t33 * epsilon * M_beta * t7 * t40)
+        - t44 * t43 - t35 * t45 * t46 + T::lit(1.0);
+    let t49 = t48.abs();
+    if !T::positive(t49) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
+    let t50 = theta.cos();
+    let t51 = theta.sin();
+    let t52 = phi.cos();
+    let t53 = m * g;
+    let t54 = t53 * t50;
+    let t55 = t54 * t52;
+    let t56 = w * q_2;
+    let t57 = v * r;
+    let t58 = v * p;
+    let t59 = u_2 * q_2;
+    let t60 = p * Ixx - r * Ixz;
+    let t61 = r * Izz - p * Ixz;
+    let t62 = q_2 * t61;
+    let t63 = r * t60;
+    let t64 = m * (t58 - t59);
+    let t65 = q_2 * z_h;
+    let t66 = r * y_h;
+    let t67 = r * x_h;
+    let t68 = p * z_h;
+    let t69 = t67 - t68;
+    let t70 = p * y_h;
+    let t71 = q_2 * x_h;
+    let t72 = u_2 + t65 - t66;
+    let t73 = v + t67 - t68;
+    let t74 = w + t70 - t71;
+    let t75 = t7 * t72 + t6 * t74;
+    let t76 = t7 * t74 - t6 * t72;
+    let t77 = T::lit(1.0) / R;
+    let t78 = p * t7 + r * t6;
+    let t79 = R * R;
+    let t80 = t79 * t79;
+    let t81 = rho * t80;
+    let t82 = t81 * a * chord * t13;
+    let t83 = R * t79;
+    let t84 = rho * t83;
+    let t85 = t84 * t29;
+    let t86 = t85 * a * chord * t13;
+    let t87 = t86 * epsilon;
+    let t88 = t87 * t75;
+    let t89 = t88 * theta0;
+    let t90 = q_2 * R * t29 * t13 * epsilon * M_beta;
+    let t91 = R * t29 * t13 * epsilon * M_beta;
+    let t92 = t91 * t78;
+    let t93 = q_2 * rho;
+    let t94 = t93 * t80;
+    let t95 = t94 * t29 * a * chord * t13;
+    let t96 = t81 * t29 * a * chord * t13;
+    let t97 = t96 * t78;
+    let t98 = t82 * B1s;
+    let t99 = t82 * A1s;
+    let t100 = t82 * theta_t;
+    let t101 = t82 * theta0;
+    let t102 = t77 * t77;
+    let t103 = t73 * t73;
+    let t104 = t102 * t30;
+    let t105 = rho * t79 * t30;
+    let t106 = t105 * a * chord * t13;
+    let t107 = t106 * t103;
+    let t108 = t106 * theta_t;
+    let t109 = t108 * t103;
+    let t110 = t107 * theta0;
+    let t111 = t84 * t30 * a * chord * t13;
+    let t112 = t111 * t75 * t78;
+    let t113 = t86 * t75;
+    let t114 = t113 * B1s;
+    let t115 = t86 * theta_t;
+    let t116 = t115 * t75;
+    let t117 = t113 * theta0;
+    let t118 = t75 * t75;
+    let t119 = t106 * t118;
+    let t120 = t108 * t118;
+    let t121 = t119 * theta0;
+    let t122 = t95 * epsilon;
+    let t123 = t96 * epsilon;
+    let t124 = t123 * t78;
+    let t125 = t82 * epsilon;
+    let t126 = t125 * B1s;
+    let t127 = t125 * A1s;
+    let t128 = t125 * theta_t;
+    let t129 = t106 * epsilon;
+    let t130 = t129 * t103;
+    let t131 = t130 * B1s;
+    let t132 = t130 * A1s;
+    let t133 = t129 * theta_t;
+    let t134 = t130 * theta0;
+    let t135 = t111 * epsilon;
+    let t136 = t87 * theta_t;
+    let t137 = t136 * t75;
+    let t138 = t129 * t118;
+    let t139 = t138 * B1s;
+    let t140 = t138 * A1s;
+    let t141 = t138 * theta0;
+    let t142 = epsilon * epsilon;
+    let t143 = t106 * t142;
+    let t144 = t143 * t103;
+    let t145 = t144 * B1s;
+    let t146 = t144 * A1s;
+    let t147 = t143 * t118;
+    let t148 = t147 * B1s;
+    let t149 = t147 * A1s;
+    let t150 = epsilon * t142;
+    let t151 = t106 * t150 * theta_t;
+    let t152 = t111 * t150;
+    let t153 = t152 * t75 * t78;
+    let t154 = t86 * t150;
+    let t155 = t154 * t75;
+    let t156 = t155 * theta0;
+    let t157 = t142 * t142;
+    let t158 = t95 * t157;
+    let t159 = t96 * t157;
+    let t160 = t159 * t78;
+    let t161 = t82 * t157;
+    let t162 = t161 * B1s;
+    let t163 = t161 * A1s;
+    let t164 = t86 * t157 * theta_t;
+    let t165 = t164 * t75;
+    let t166 = epsilon * t157;
+    let t167 = t30 * t13;
+    let t168 = t167 * K_beta;
+    let t169 = t168 * b1;
+    let t170 = t168 * a1;
+    let t171 = R * t13 * epsilon * M_beta;
+    let t172 = t171 * b1;
+    let t173 = t171 * a1;
+    let t174 = t96 * a0_dot;
+    let t175 = t82 * K1;
+    let t176 = t175 * a0;
+    let t177 = t175 * b1;
+    let t178 = t175 * a1;
+    let t179 = t106 * K1;
+    let t180 = t179 * a0;
+    let t181 = t180 * t118;
+    let t182 = t179 * b1;
+    let t183 = t179 * a1;
+    let t184 = t123 * a0_dot;
+    let t185 = t125 * K1;
+    let t186 = t185 * a0;
+    let t187 = t185 * b1;
+    let t188 = t185 * a1;
+    let t189 = t129 * K1;
+    let t190 = t189 * a0;
+    let t191 = t190 * t118;
+    let t192 = t189 * b1;
+    let t193 = t192 * t118;
+    let t194 = t189 * a1;
+    let t195 = t194 * t118;
+    let t196 = t96 * t142;
+    let t197 = t143 * K1;
+    let t198 = t197 * a0;
+    let t199 = t197 * b1;
+    let t200 = t199 * t118;
+    let t201 = t197 * a1;
+    let t202 = t201 * t118;
+    let t203 = t159 * a0_dot;
+    let t204 = t161 * K1;
+    let t205 = t204 * b1;
+    let t206 = t204 * a1;
+    let t207 = t106 * b1;
+    let t208 = t207 * t103;
+    let t209 = t106 * a1;
+    let t210 = t209 * t103;
+    let t211 = t111 * a0_dot;
+    let t212 = t211 * t75;
+    let t213 = t86 * a0;
+    let t214 = t213 * t75;
+    let t215 = t207 * t118;
+    let t216 = t209 * t118;
+    let t217 = t180 * t103;
+    let t218 = t86 * K1;
+    let t219 = t218 * a0;
+    let t220 = t219 * t75;
+    let t221 = t218 * b1 * t75;
+    let t222 = t129 * b1;
+    let t223 = t222 * t103;
+    let t224 = t129 * a1;
+    let t225 = t224 * t103;
+    let t226 = t135 * a0_dot;
+    let t227 = t226 * t75;
+    let t228 = t87 * a0;
+    let t229 = t228 * t75;
+    let t230 = t87 * a1;
+    let t231 = t230 * t75;
+    let t232 = t222 * t118;
+    let t233 = t224 * t118;
+    let t234 = t190 * t103;
+    let t235 = t192 * t103;
+    let t236 = t194 * t103;
+    let t237 = t87 * K1;
+    let t238 = t237 * a0;
+    let t239 = t238 * t75;
+    let t240 = t143 * b1;
+    let t241 = t240 * t103;
+    let t242 = t143 * a1;
+    let t243 = t242 * t103;
+    let t244 = t111 * t142;
+    let t245 = t244 * a0_dot;
+    let t246 = t245 * t75;
+    let t247 = t240 * t118;
+    let t248 = t242 * t118;
+    let t249 = t199 * t103;
+    let t250 = t201 * t103;
+    let t251 = t152 * a0_dot;
+    let t252 = t251 * t75;
+    let t253 = t154 * a0;
+    let t254 = t253 * t75;
+    let t255 = t154 * a1 * t75;
+    let t256 = t154 * K1;
+    let t257 = t256 * a0;
+    let t258 = t257 * t75;
+    let t259 = t111 * b1_dot;
+    let t260 = t259 * t75;
+    let t261 = t135 * b1_dot;
+    let t262 = t261 * t75;
+    let t263 = t244 * b1_dot;
+    let t264 = t263 * t75;
+    let t265 = t152 * b1_dot * t75;
+    let t266 = t86 * t142;
+    let t267 = t266 * a1;
+    let t268 = t267 * t75;
+    let t269 = t87 * t73;
+    let t270 = t93 * t83 * t30 * a * chord * t13;
+    let t271 = t270 * t73;
+    let t272 = t86 * t73;
+    let t273 = t272 * A1s;
+    let t274 = t270 * t150;
+    let t275 = t274 * t73;
+    let t276 = t154 * t73;
+    let t277 = t218 * a1;
+    let t278 = t277 * t73;
+    let t279 = t87 * b1;
+    let t280 = t279 * t73;
+    let t281 = t237 * a1;
+    let t282 = t154 * b1 * t73;
+    let t283 = t266 * b1;
+    let t284 = t283 * t73;
+    let t285 = t111 * a1_dot;
+    let t286 = t285 * t73;
+    let t287 = t135 * a1_dot;
+    let t288 = t287 * t73;
+    let t289 = t244 * a1_dot;
+    let t290 = t289 * t73;
+    let t291 = t152 * a1_dot * t73;
+    let t292 = t82 * b1;
+    let t293 = t125 * b1;
+    let t294 = t82 * t142;
+    let t295 = t294 * b1;
+    let t296 = t161 * b1;
+    let t297 = t96 * a1_dot;
+    let t298 = t123 * a1_dot;
+    let t299 = t196 * a1_dot;
+    let t300 = t159 * a1_dot;
+    let t301 = t129 * t73 * t75;
+    let t302 = t115 * t73;
+    let t303 = t272 * theta0;
+    let t304 = t106 * t73 * t75;
+    let t305 = t136 * t73;
+    let t306 = t269 * theta0;
+    let t307 = t143 * t73 * t75;
+    let t308 = t307 * B1s;
+    let t309 = t276 * theta0;
+    let t310 = t164 * t73;
+    let t311 = t209 * t73 * t75;
+    let t312 = t224 * t73 * t75;
+    let t313 = t242 * t73 * t75;
+    let t314 = t192 * t73 * t75;
+    let t315 = t211 * t73;
+    let t316 = t219 * t73;
+    let t317 = t226 * t73;
+    let t318 = t238 * t73;
+    let t319 = t245 * t73;
+    let t320 = t199 * t73 * t75;
+    let t321 = t251 * t73;
+    let t322 = t257 * t73;
+    let t323 = t96 * b1_dot;
+    let t324 = t123 * b1_dot;
+    let t325 = t196 * b1_dot;
+    let t326 = t159 * b1_dot;
+    let t327 = t82 * a1;
+    let t328 = t125 * a1;
+    let t329 = t294 * a1;
+    let t330 = t161 * a1;
+    let t331 = t301 * A1s;
+    let t332 = t307 * A1s;
+    let t333 = t207 * t73 * t75;
+    let t334 = t222 * t73 * t75;
+    let t335 = t240 * t73 * t75;
+    let t336 = t194 * t73 * t75;
+    let t337 = t213 * t73;
+    let t338 = t228 * t73;
+    let t339 = t201 * t73 * t75;
+    let t340 = t253 * t73;
+    let t341 = t143 * theta_t;
+    let t342 = t244 * t75 * t78;
+    let t343 = t266 * t75;
+    let t344 = t343 * B1s;
+    let t345 = t82 * t150;
+    let t346 = t345 * theta0;
+    let t347 = t161 * theta_t;
+    let t348 = t266 * K1;
+    let t349 = t348 * b1 * t75;
+    let t350 = t96 * t150;
+    let t351 = t350 * a0_dot;
+    let t352 = t345 * K1 * a0;
+    let t353 = t270 * t142;
+    let t354 = t353 * t73;
+    let t355 = t266 * t73;
+    let t356 = t355 * A1s;
+    let t357 = t348 * a1 * t73;
+    let t358 = t96 * theta_t;
+    let t359 = t270 * t75;
+    let t360 = t85 * chord * t13;
+    let t361 = t360 * delta;
+    let t362 = t353 * t75;
+    let t363 = t360 * t142 * delta;
+    let t364 = t159 * theta_t;
+    let t365 = t123 * theta_t;
+    let t366 = t270 * b1;
+    let t367 = t111 * K1;
+    let t368 = t367 * b1;
+    let t369 = t279 * t75;
+    let t370 = t353 * b1;
+    let t371 = t283 * t75;
+    let t372 = t244 * K1;
+    let t373 = t372 * b1;
+    let t374 = t368 * b1_dot;
+    let t375 = t135 * K1;
+    let t376 = t375 * b1;
+    let t377 = t376 * b1_dot;
+    let t378 = t373 * b1_dot;
+    let t379 = b1 * b1;
+    let t380 = t87 * t379;
+    let t381 = t266 * t379;
+    let t382 = t285 * t75;
+    let t383 = t287 * t75;
+    let t384 = t289 * t75;
+    let t385 = t111 * b1;
+    let t386 = t385 * a1_dot;
+    let t387 = t135 * b1;
+    let t388 = t387 * a1_dot;
+    let t389 = t244 * b1;
+    let t390 = t389 * a1_dot;
+    let t391 = t108 * a1;
+    let t392 = t111 * a1;
+    let t393 = t86 * a1;
+    let t394 = t393 * t75;
+    let t395 = t270 * K1;
+    let t396 = t395 * a1;
+    let t397 = t341 * a1;
+    let t398 = t244 * a1;
+    let t399 = t353 * K1;
+    let t400 = t399 * a1;
+    let t401 = t392 * b1_dot;
+    let t402 = t135 * a1;
+    let t403 = t402 * b1_dot;
+    let t404 = t398 * b1_dot;
+    let t405 = t277 * b1;
+    let t406 = t281 * b1;
+    let t407 = t367 * a1;
+    let t408 = t407 * a1_dot;
+    let t409 = t375 * a1;
+    let t410 = t409 * a1_dot;
+    let t411 = t372 * a1;
+    let t412 = t411 * a1_dot;
+    let t413 = a1 * a1;
+    let t414 = t87 * t413;
+    let t415 = t266 * t413;
+    let t416 = t81 * t30 * a * chord * t13;
+    let t417 = t416 * a0_dot;
+    let t418 = t111 * theta_t;
+    let t419 = t418 * a0_dot;
+    let t420 = t416 * epsilon;
+    let t421 = t420 * a0_dot;
+    let t422 = t135 * theta_t;
+    let t423 = t422 * a0_dot;
+    let t424 = t416 * t150 * a0_dot;
+    let t425 = t152 * theta_t * a0_dot;
+    let t426 = t416 * t142;
+    let t427 = t426 * a0_dot;
+    let t428 = t96 * K1;
+    let t429 = t428 * b1;
+    let t430 = t123 * K1;
+    let t431 = t430 * b1;
+    let t432 = t350 * K1;
+    let t433 = t96 * a1;
+    let t434 = t123 * a1;
+    let t435 = t196 * a1;
+    let t436 = t82 * a0;
+    let t437 = t106 * a0;
+    let t438 = t428 * a0;
+    let t439 = t129 * a0;
+    let t440 = t95 * t150;
+    let t441 = t345 * a0;
+    let t442 = t432 * a0;
+    let t443 = t430 * a0;
+    let t444 = t437 * b1;
+    let t445 = t125 * a0;
+    let t446 = t439 * b1;
+    let t447 = t96 * a0;
+    let t448 = t123 * a0;
+    let t449 = t350 * a0;
+    let t450 = t180 * a1;
+    let t451 = t190 * a1;
+    let t452 = t367 * a0;
+    let t453 = t452 * a0_dot;
+    let t454 = t375 * a0;
+    let t455 = t454 * a0_dot;
+    let t456 = t372 * a0 * a0_dot;
+    let t457 = a0 * a0;
+    let t458 = t86 * t457;
+    let t459 = t266 * t457;
+    let t460 = t111 * t73 * t78;
+    let t461 = t244 * t73 * t78;
+    let t462 = t259 * t73;
+    let t463 = t261 * t73;
+    let t464 = t263 * t73;
+    let t465 = t86 * b1;
+    let t466 = t465 * t73;
+    let t467 = t108 * b1;
+    let t468 = t395 * b1;
+    let t469 = t341 * b1;
+    let t470 = t399 * b1;
+    let t471 = t385 * b1_dot;
+    let t472 = t387 * b1_dot;
+    let t473 = t389 * b1_dot;
+    let t474 = t218 * t379;
+    let t475 = t237 * t379;
+    let t476 = t348 * t379;
+    let t477 = t368 * a1_dot;
+    let t478 = t376 * a1_dot;
+    let t479 = t373 * a1_dot;
+    let t480 = t270 * a1;
+    let t481 = t230 * t73;
+    let t482 = t353 * a1;
+    let t483 = t267 * t73;
+    let t484 = t407 * b1_dot;
+    let t485 = t409 * b1_dot;
+    let t486 = t411 * b1_dot;
+    let t487 = t393 * b1;
+    let t488 = t230 * b1;
+    let t489 = t392 * a1_dot;
+    let t490 = t402 * a1_dot;
+    let t491 = t398 * a1_dot;
+    let t492 = t218 * t413;
+    let t493 = t237 * t413;
+    let t494 = t348 * t413;
+    let t495 = t115 * a0;
+    let t496 = t437 * t73 * t75;
+    let t497 = t439 * t73 * t75;
+    let t498 = t266 * a0;
+    let t499 = t154 * theta_t * a0;
+    let t500 = t180 * b1;
+    let t501 = t190 * b1;
+    let t502 = t437 * a1;
+    let t503 = t439 * a1;
+    let t504 = t111 * a0;
+    let t505 = t504 * a0_dot;
+    let t506 = t135 * a0;
+    let t507 = t506 * a0_dot;
+    let t508 = t244 * a0 * a0_dot;
+    let t509 = t218 * t457;
+    let t510 = t348 * t457;
+    let t511 = t94 * t30 * a * chord * t13;
+    let t512 = t511 * epsilon;
+    let t513 = t96 * b1;
+    let t514 = t123 * b1;
+    let t515 = t196 * b1;
+    let t516 = t428 * a1;
+    let t517 = t430 * a1;
+    let t518 = t95 * K1;
+    let t519 = q_2 * q_2 * rho * t80 * t30 * a * chord * t13;
+    let t520 = t78 * t78;
+    let t521 = t81 * chord * t13;
+    let t522 = t105 * chord * t13;
+    let t523 = t522 * delta;
+    let t524 = t522 * t142 * delta;
+    let t525 = t416 * t157;
+    let t526 = t111 * t157 * theta_t;
+    let t527 = b1_dot * b1_dot;
+    let t528 = t159 * K1;
+    let t529 = t528 * b1;
+    let t530 = t106 * t379;
+    let t531 = t143 * t379;
+    let t532 = a1_dot * a1_dot;
+    let t533 = t159 * a1;
+    let t534 = t183 * b1;
+    let t535 = t201 * b1;
+    let t536 = t106 * t413;
+    let t537 = t143 * t413;
+    let t538 = t152 * K1;
+    let t539 = a0_dot * a0_dot;
+    let t540 = t538 * a0;
+    let t541 = t152 * a0;
+    let t542 = t106 * t457;
+    let t543 = t143 * t457;
+    let t544 = T::lit(0.25) * (t82 - t294);
+    let t545 = t100 + t109 + t112 + t120 + t260 + t264 + t271 + t286 + t290 - t341 * t103
+        - t342 - t341 * t118 - t347 - t354;
+    let t546 = t114 + t134 + t141 + t181 + t217 + t262 + t268 + t273 + t280 + t288 + t349
+        + t357;
+    let t547 = T::lit(0.08333333333333333) * t351;
+    let t548 = T::lit(0.125) * t545
+        - T::lit(0.16666666666666666) * (t174 + t176 + t346 - t101 - t352);
+    let t549 = t548
+        - T::lit(0.25)
+            * (t546 - t110 - t121 - t184 - t191 - t221 - t231 - t234 - t278 - t284 - t344
+                - t356);
+    let t550 = t102 * t102;
+    let t551 = T::lit(1.0) / T::PI();
+    let t552 = T::lit(1.0) / rho * Nb;
+    let t553 = t552 * (t77 * t550) * I_beta * t551;
+    let t554 = t553 * (t549 - t547);
+    let t555 = t554 + t552 * (t102 * t550) * t29 * I_beta * t76 * t551 * t544;
+    let t556 = (T::lit(0.5) * (t555 * t555 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t557 = t77 * t29 * t76 - t556;
+    let t558 = t104 * t103 + t104 * t118;
+    let t559 = t553 * t544;
+    let t560 = t554 + t559 * t557;
+    let t561 = (t558 + t557 * t557).sqrt();
+    let t562 = (T::lit(0.5) * (t560 / t561) - t556)
+        / (T::lit(0.5) * (t559 / t561 - t557 * t560 / (t561 * (t561 * t561)))
+            + T::lit(1.0));
+    let t563 = t557 - t562;
+    let t564 = t554 + t559 * t563;
+    let t565 = (t558 + t563 * t563).sqrt();
+    let t566 = (T::lit(0.5) * (t564 / t565) - t556 - t562)
+        / (T::lit(0.5) * (t559 / t565 - t563 * t564 / (t565 * (t565 * t565)))
+            + T::lit(1.0));
+    let t567 = t563 - t566;
+    let t568 = t554 + t559 * t567;
+    let t569 = (t558 + t567 * t567).sqrt();
+    let t570 = (T::lit(0.5) * (t568 / t569) - t556 - t562 - t566)
+        / (T::lit(0.5) * (t559 / t569 - t567 * t568 / (t569 * (t569 * t569)))
+            + T::lit(1.0));
+    let t571 = t567 - t570;
+    let t572 = t554 + t559 * t571;
+    let t573 = (t558 + t571 * t571).sqrt();
+    let t574 = (T::lit(0.5) * (t572 / t573) - t556 - t562 - t566 - t570)
+        / (T::lit(0.5) * (t559 / t573 - t571 * t572 / (t573 * (t573 * t573)))
+            + T::lit(1.0));
+    let t575 = t571 - t574;
+    let t576 = t554 + t559 * t575;
+    let t577 = (t558 + t575 * t575).sqrt();
+    let t578 = (T::lit(0.5) * (t576 / t577) - t556 - t562 - t566 - t570 - t574)
+        / (T::lit(0.5) * (t559 / t577 - t575 * t576 / (t577 * (t577 * t577)))
+            + T::lit(1.0));
+    let t579 = t575 - t578;
+    let t580 = t554 + t559 * t579;
+    let t581 = (t558 + t579 * t579).sqrt();
+    let t582 = (T::lit(0.5) * (t580 / t581) - t556 - t562 - t566 - t570 - t574 - t578)
+        / (T::lit(0.5) * (t559 / t581 - t579 * t580 / (t581 * (t581 * t581)))
+            + T::lit(1.0));
+    let t583 = t579 - t582;
+    let t584 = t554 + t559 * t583;
+    let t585 = (t558 + t583 * t583).sqrt();
+    let t586 = (T::lit(0.5) * (t584 / t585) - t556 - t562 - t566 - t570 - t574 - t578
+        - t582)
+        / (T::lit(0.5) * (t559 / t585 - t583 * t584 / (t585 * (t585 * t585)))
+            + T::lit(1.0));
+    let t587 = t583 - t586;
+    let t588 = t554 + t559 * t587;
+    let t589 = (t558 + t587 * t587).sqrt();
+    let t590 = t587
+        - (T::lit(0.5) * (t588 / t589) - t556 - t562 - t566 - t570 - t574 - t578 - t582
+            - t586)
+            / (T::lit(0.5) * (t559 / t589 - t587 * t588 / (t589 * (t589 * t589)))
+                + T::lit(1.0));
+    let t591 = t82 * t590;
+    let t592 = t88 * t590;
+    let t593 = t343 * t590;
+    let t594 = t269 * t590;
+    let t595 = t355 * t590;
+    let t596 = t266 * theta_t;
+    let t597 = t294 * K1;
+    let t598 = t358 * t78 + t358 * b1_dot + t369 * A1s + t381 * t75 + t383 * A1s
+        + t268 * B1s + t414 * t75 + t415 * t75 + t463 * A1s + t280 * B1s + t288 * B1s
+        + t493 * t73;
+    let t599 = t350 * t78 * theta0 + t365 * b1_dot + t419 * t75 + t424 * t78
+        + t429 * a0_dot + t436 * A1s + t438 * t78 + t440 * a0 + t438 * b1_dot
+        - t97 * theta0 - t323 * theta0 - t128 * a1;
+    let t600 = t362 * A1s + t366 * t75 + t386 * t75 + t390 * t75 + t392 * t75 * t78
+        + t396 * t75 + t401 * t75 + t404 * t75 + t408 * t75 + t412 * t75 + t354 * B1s
+        + t461 * A1s;
+    let t601 = t600 + t468 * t73 + t477 * t73 + t479 * t73 + t407 * t73 * t78
+        + t484 * t73 + t486 * t73 - t359 * A1s - t370 * t75 - t382 * A1s - t384 * A1s
+        - t398 * t75 * t78 - t400 * t75;
+    let t602 = t363 * t75 + t225 * theta0 + t421 * t78 + t227 * theta0 + t433 * a0_dot
+        + t439 * t103 * A1s + t176 * a1 + t334 * theta0 + t393 * t73 * A1s + t495 * t73
+        + t497 * B1s + t97 * t590;
+    let t603 = t602 + t117 * t590 + t323 * t590 + t325 * t590 + t239 * t590 - t361 * t75
+        - t210 * theta0 - t437 * t103 * A1s - t455 * t75 - t333 * theta0 - t492 * t73
+        - t496 * B1s - t499 * t73;
+    let t604 = t324 * theta0 + t100 * a1 + t391 * t103 + t405 * t75 + t86 * t413 * t75
+        + t212 * theta0 + t184 * B1s + t246 * theta0 + t350 * a1 * a0_dot + t445 * b1
+        + t448 * a1_dot + t186 * a1;
+    let t605 = t604 + t352 * a1 + t458 * t75 + t467 * t73 * t75 + t474 * t73 + t488 * t73
+        + t98 * t590 + t596 * t75 * t590 + t597 * b1 * t590 + t329 * t590 - t394 * B1s
+        - t328 * theta0;
+    let t606 = t605 - t397 * t103 - t406 * t75 - t423 * t75 - t431 * a0_dot
+        - t443 * b1_dot - t453 * t75 - t456 * t75 - t459 * t75 - t466 * B1s
+        - t469 * t73 * t75 - t487 * t73 - t116 * t590;
+    let t607 = t421 * b1_dot + t435 * a0_dot + t446 * t103 + t450 * t103
+        + t500 * t73 * t75 + t502 * t73 * t75 + t328 * t590 - t427 * b1_dot - t444 * t103
+        - t451 * t103 - t501 * t73 * t75 - t503 * t73 * t75;
+    let t608 = T::lit(0.08333333333333333)
+        * (t599 - t174 * B1s - t95 * a0 - t441 * A1s - t442 * t78 - t436 * b1
+            - t447 * a1_dot)
+        + T::lit(0.09375)
+            * (t112 * B1s + t260 * B1s + t264 * B1s + t373 * t75 * t78 - t342 * B1s
+                - t368 * t75 * t78 - t374 * t75 - t378 * t75)
+        + T::lit(0.125) * (t606 - t294 * B1s * t590 - t177 * t590)
+        + T::lit(0.1875)
+            * (t377 * t75 + t231 * B1s + t284 * B1s + t483 * A1s - t262 * B1s
+                - t476 * t73 - t494 * t73);
+    let t609 = t608
+        + T::lit(0.16666666666666666)
+            * (t327 * theta0 + t417 * t78 + t417 * b1_dot - t424 * b1_dot)
+        + T::lit(0.625) * (t434 * a0_dot)
+        + T::lit(0.21875)
+            * (t385 * t73 * t78 + t471 * t73 + t473 * t73 - t389 * t73 * t78)
+        + T::lit(0.15625) * (t480 * t73 + t489 * t73 + t491 * t73 - t482 * t73)
+        + T::lit(0.375)
+            * (t498 * t73 * theta0 + t505 * t73 + t508 * t73 + t509 * t73 + t327 * t590
+                - t337 * theta0 - t510 * t73)
+        - T::lit(0.0625)
+            * (t598 - t364 * t78 - t371 * A1s - t380 * t75 - t388 * t75 - t403 * t75
+                - t410 * t75 - t475 * t73 - t478 * t73 - t481 * A1s - t485 * t73);
+    let t610 = t609
+        - T::lit(0.03125)
+            * (t601 - t271 * B1s - t460 * A1s - t462 * A1s - t464 * A1s - t470 * t73
+                - t286 * B1s - t290 * B1s - t411 * t73 * t78)
+        - T::lit(0.25) * (t603 - t89 * t590 - t196 * t78 * t590 - t220 * t590);
+    let t611 = t610
+        - T::lit(0.041666666666666664)
+            * (t350 * b1_dot * theta0 + t345 * a1 * theta0 + t347 * a1 + t351 * B1s
+                + t441 * b1 + t449 * a1_dot - t425 * t75 - t432 * b1 * a0_dot
+                - t442 * b1_dot);
+    let t612 = t611 - T::lit(0.020833333333333332) * (t364 * b1_dot)
+        - T::lit(0.5) * (t607 - t324 * t590) - T::lit(0.4375) * (t472 * t73)
+        - T::lit(0.3125) * (t490 * t73)
+        - T::lit(0.75) * (t507 * t73 + t337 * t590 - t338 * t590);
+    let t613 = t95 * theta_t + t262 * A1s + t369 * B1s + t358 * a1_dot + t383 * B1s
+        + t493 * t75 + t463 * B1s + t380 * t73 + t381 * t73 + t388 * t73 + t483 * B1s
+        + t403 * t73;
+    let t614 = t440 * theta0 + t128 * b1 + t365 * a1_dot + t511 * t150 * a0_dot
+        + t516 * a0_dot + t447 * t78 + t518 * a0 + t441 * B1s + t447 * b1_dot
+        + t438 * a1_dot + t419 * t73 - t95 * theta0;
+    let t615 = t359 * B1s + t112 * A1s + t260 * A1s + t264 * A1s + t470 * t75
+        + t382 * B1s + t384 * B1s + t411 * t75 * t78 + t460 * B1s + t462 * B1s
+        + t464 * B1s + t366 * t73;
+    let t616 = t615 + t373 * t73 * t78 + t386 * t73 + t390 * t73 + t392 * t73 * t78
+        + t401 * t73 + t404 * t73 - t362 * B1s - t342 * A1s - t468 * t75 - t477 * t75
+        - t479 * t75;
+    let t617 = t100 * b1 + t467 * t118 + t487 * t75 + t492 * t75 + t350 * b1 * a0_dot
+        + t517 * a0_dot + t448 * b1_dot + t186 * b1 + t352 * b1 + t443 * a1_dot
+        + t391 * t73 * t75 + t405 * t73;
+    let t618 = t617 + t423 * t73 + t453 * t73 + t456 * t73 + t459 * t73
+        + t294 * A1s * t590 + t295 * t590 + t178 * t590 + t302 * t590 - t293 * theta0
+        - t469 * t118 - t298 * theta0 - t394 * A1s;
+    let t619 = t618 - t488 * t75 - t184 * A1s - t445 * a1 - t466 * A1s - t86 * t379 * t73
+        - t397 * t73 * t75 - t406 * t73 - t315 * theta0 - t319 * theta0 - t458 * t73
+        - t99 * t590 - t597 * a1 * t590;
+    let t620 = t215 * theta0 + t474 * t75 + t512 * a0_dot + t437 * t118 * B1s
+        + t499 * t75 + t363 * t73 + t311 * theta0 + t317 * theta0 + t496 * A1s
+        + t95 * t590 + t297 * t590 + t299 * t590;
+    let t621 = t620 + t303 * t590 + t318 * t590 - t465 * t75 * B1s - t232 * theta0
+        - t513 * a0_dot - t495 * t75 - t439 * t118 * B1s - t176 * b1 - t361 * t73
+        - t312 * theta0 - t497 * A1s - t455 * t73;
+    let t622 = t515 * a0_dot + t427 * a1_dot + t500 * t118 + t502 * t118
+        + t446 * t73 * t75 + t450 * t73 * t75 + t293 * t590 + t298 * t590 - t421 * a1_dot
+        - t501 * t118 - t503 * t118 - t444 * t73 * t75;
+    let t623 = T::lit(0.0625)
+        * (t613 + t415 * t73 - t158 * theta_t - t475 * t75 - t478 * t75 - t231 * A1s
+            - t485 * t75 - t284 * A1s - t377 * t73 - t481 * B1s - t414 * t73)
+        + T::lit(0.125) * (t619 - t596 * t73 * t590);
+    let t624 = t623
+        + T::lit(0.16666666666666666)
+            * (t292 * theta0 + t424 * a1_dot - t511 * a0_dot - t417 * a1_dot)
+        + T::lit(0.15625)
+            * (t385 * t75 * t78 + t471 * t75 + t473 * t75 - t389 * t75 * t78)
+        + T::lit(0.25) * (t621 - t95 * t142 * t590 - t306 * t590 - t316 * t590)
+        + T::lit(0.1875)
+            * (t371 * B1s + t268 * A1s + t280 * A1s + t288 * A1s - t476 * t75
+                - t494 * t75 - t410 * t73)
+        + T::lit(0.020833333333333332) * (t364 * a1_dot)
+        + T::lit(0.21875) * (t480 * t75 + t489 * t75 + t491 * t75 - t482 * t75)
+        + T::lit(0.625) * (t514 * a0_dot);
+    let t625 = t624
+        + T::lit(0.375)
+            * (t498 * t75 * theta0 + t505 * t75 + t508 * t75 + t509 * t75 + t292 * t590
+                - t214 * theta0 - t510 * t75)
+        + T::lit(0.09375)
+            * (t354 * A1s + t396 * t73 + t408 * t73 + t412 * t73 - t271 * A1s
+                - t286 * A1s - t290 * A1s - t400 * t73)
+        - T::lit(0.08333333333333333)
+            * (t614 - t297 * theta0 - t174 * A1s - t436 * B1s - t449 * t78
+                - t440 * K1 * a0 - t436 * a1)
+        - T::lit(0.03125)
+            * (t616 - t407 * t75 * t78 - t484 * t75 - t486 * t75 - t461 * B1s
+                - t368 * t73 * t78 - t370 * t73 - t374 * t73 - t378 * t73
+                - t398 * t73 * t78);
+    let t626 = t625
+        - T::lit(0.041666666666666664)
+            * (t345 * b1 * theta0 + t347 * b1 + t432 * a1 * a0_dot + t449 * b1_dot
+                + t442 * a1_dot + t425 * t73 - t350 * a1_dot * theta0 - t351 * A1s
+                - t441 * a1);
+    let t627 = t626 - T::lit(0.3125) * (t472 * t75) - T::lit(0.4375) * (t490 * t75)
+        - T::lit(0.5) * (t622 - t451 * t73 * t75)
+        - T::lit(0.75) * (t507 * t75 + t214 * t590 - t229 * t590);
+    let t628 = t590 * t590;
+    let t629 = t519 + t416 * t520 + t418 * t75 * t78 + t160 * B1s + t158 * A1s
+        + t418 * b1_dot * t75 + t416 * t527 + t429 * t78 + t429 * b1_dot + t82 * t379
+        + t416 * t532 + t327 * B1s + t518 * a1;
+    let t630 = t629 + t534 * t118 + t535 * t103 + t516 * a1_dot + t82 * t413
+        + t270 * theta_t * t73 + t333 * B1s + t197 * t379 * t73 * t75
+        + t418 * a1_dot * t73 + t313 * A1s + t179 * t413 * t73 * t75 - t97 * B1s
+        - t95 * A1s;
+    let t631 = t630 - t519 * t157 - t525 * t520 - t526 * t75 * t78 - t323 * B1s
+        - t292 * A1s - t529 * t78 - t297 * A1s - t158 * K1 * a1 - t534 * t103
+        - t535 * t118 - t270 * t157 * theta_t * t73 - t335 * B1s;
+    let t632 = t153 * theta0 + t422 * b1_dot * t75 + t431 * b1_dot + t328 * B1s
+        + t164 * a1 * t75 + t517 * a1_dot + t368 * a0_dot * t75
+        + t152 * a1 * a0_dot * t75 + t452 * t75 * t78 + t254 * A1s + t452 * b1_dot * t75;
+    let t633 = t632 + t253 * b1 * t75 + t541 * a1_dot * t75 + t219 * a1 * t75
+        + t275 * theta0 + t136 * b1 * t73 + t422 * a1_dot * t73 + t407 * a0_dot * t73
+        + t337 * B1s + t395 * a0 * t73 + t452 * a1_dot * t73;
+    let t634 = t633 + t253 * a1 * t73 - t112 * theta0 - t260 * theta0 - t324 * B1s
+        - t293 * A1s - t298 * A1s - t136 * a1 * t75 - t212 * B1s - t214 * A1s
+        - t540 * t75 * t78;
+    let t635 = t524 * t103 + t524 * t118 + t521 * t157 * delta + t416 * b1_dot * t78
+        + t426 * t527 + t95 * b1 + t294 * t379 + t511 * a1_dot + t513 * a1_dot
+        + t426 * t532 + t231 * theta0 + t294 * t413 + t365 * a0_dot;
+    let t636 = t635 + t376 * a0_dot * t75 + t416 * t539 + t454 * b1_dot * t75
+        + t438 * a0_dot + t542 * t103 + t542 * t118 + t282 * theta0
+        + t242 * b1 * t73 * t75 + t409 * a0_dot * t73 + t238 * b1 * t73;
+    let t637 = t636 + t454 * a1_dot * t73 + t100 * t590 + t344 * t590 + t221 * t590
+        + t356 * t590 + t278 * t590 - t521 * delta - t523 * t103 - t523 * t118
+        - t262 * theta0;
+    let t638 = t637 - t433 * t78 - t255 * theta0 - t433 * b1_dot - t174 * theta0
+        - t227 * B1s - t238 * a1 * t75 - t543 * t103 - t543 * t118 - t280 * theta0
+        - t288 * theta0 - t209 * b1 * t73 * t75 - t317 * A1s;
+    let t639 = t420 * b1_dot * t78 + t420 * t527 + t122 * b1 + t125 * t379
+        + t512 * a1_dot + t420 * t532 + t125 * t413 + t392 * a0_dot * t75
+        + t270 * a0 * t75 + t213 * b1 * t75 + t504 * a1_dot * t75;
+    let t640 = t639 + t443 * a0_dot + t541 * t73 * t78 + t213 * a1 * t73 + t346 * t590
+        + t351 * t590 + t176 * t590 - t434 * t78 - t184 * theta0 - t274 * a0 * t75
+        - t385 * a0_dot * t73 - t504 * t73 * t78;
+    let t641 = t265 * theta0 + t525 * b1_dot * t78 + t158 * b1 + t511 * t157 * a1_dot
+        + t533 * b1_dot + t252 * B1s + t528 * a0 * a0_dot + t291 * theta0 + t321 * A1s
+        - t159 * b1 * a1_dot - t533 * t78;
+    let t642 = t326 * B1s + t525 * t527 + t296 * A1s + t161 * t379 + t300 * A1s
+        + t525 * t532 + t161 * t413 - t526 * b1_dot * t75 - t529 * b1_dot - t330 * B1s
+        - t528 * a1 * a1_dot - t526 * a1_dot * t73;
+    let t643 = t215 * A1s + t241 * A1s + t531 * t118 + t216 * B1s + t243 * B1s
+        + t537 * t103 - t208 * A1s - t247 * A1s - t530 * t118 - t210 * B1s - t248 * B1s
+        - t536 * t103;
+    let t644 = t515 * a1_dot + t402 * a0_dot * t75 + t426 * t539 + t228 * b1 * t75
+        + t506 * a1_dot * t75 + t228 * a1 * t73 + t82 * t628 + t394 * t590 + t284 * t590
+        - t435 * b1_dot - t387 * a0_dot * t73;
+    let t645 = T::lit(0.08333333333333333)
+        * (t634 - t271 * theta0 - t164 * b1 * t73 - t286 * theta0 - t315 * A1s
+            - t152 * b1 * a0_dot * t73 - t340 * B1s - t274 * K1 * a0 * t73
+            - t541 * b1_dot * t73 - t219 * b1 * t73)
+        + T::lit(0.16666666666666666)
+            * (t640 - t504 * b1_dot * t73 - t101 * t590 - t352 * t590);
+    let t646 = t645 + T::lit(0.020833333333333332) * t642 + T::lit(0.03125) * t643
+        + T::lit(0.09375) * (t531 * t103 + t537 * t118 - t530 * t103 - t536 * t118)
+        + T::lit(0.3333333333333333)
+            * (t514 * a1_dot + t420 * t539 + t174 * t590 - t434 * b1_dot)
+        + T::lit(0.1) * (t358 * a0_dot) + T::lit(0.025) * (t96 * t166 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t257 * b1 * t73 - t257 * a1 * t75)
+        - T::lit(0.0625)
+            * (t631 - t179 * t379 * t73 * t75 - t311 * A1s - t197 * t413 * t73 * t75)
+        - T::lit(0.125)
+            * (t638 - t114 * t590 - t347 * t590 - t349 * t590 - t273 * t590
+                - t357 * t590)
+        - T::lit(0.041666666666666664)
+            * (t641 - t203 * theta0 - t538 * b1 * a0_dot * t75 - t525 * t539
+                - t540 * b1_dot * t75 - t538 * a1 * a0_dot * t73 - t540 * a1_dot * t73);
+    let t647 = t646
+        - T::lit(0.25)
+            * (t644 - t506 * b1_dot * t73 - t294 * t628 - t268 * t590 - t466 * t590)
+        - T::lit(0.5) * (t184 * t590);
+    let t648 = Nb * t77 * t33 * I_beta;
+    let t649 = t648 * t7;
+    let t650 = t649 * t612;
+    let t651 = t648 * t6;
+    let t652 = t651 * t612;
+    let t653 = Nb * t33 * I_beta;
+    let t654 = t653 * t7;
+    let t655 = t653 * t6;
+    let t656 = t655 * t647;
+    let t657 = t648 * z_h * t627;
+    let t658 = u_2 * u_2;
+    let t659 = w + u_2 * alpha_ht - q_2 * x_ht;
+    let t660 = (t658 + T::lit(0.01)).sqrt();
+    let t661 = rho * S_ht * a_ht;
+    let t662 = t661 * x_ht * t660 * t659;
+    let t663 = u_2 + q_2 * z_vf;
+    let t664 = v + r * x_vf - p * z_vf;
+    let t665 = (t663 * t663 + T::lit(0.01)).sqrt();
+    let t666 = rho * S_vf * a_vf;
+    let t667 = t666 * z_vf * t664 * t665;
+    let t668 = u_2 + q_2 * z_t;
+    let t669 = v + r * x_t - p * z_t;
+    let t670 = w - q_2 * x_t;
+    let t671 = T::lit(1.0) / R_t;
+    let t672 = T::lit(1.0) / Omega_t;
+    let t673 = t671 * t671 * (t672 * t672);
+    let t674 = t671 * t672;
+    let t675 = t673 * (t668 * t668) + t673 * (t670 * t670);
+    let t676 = sigma_t * a_t;
+    let t677 = T::lit(0.5)
+        * (t676 * (T::lit(0.5) * t675 + T::lit(0.3333333333333333)) * theta_tr);
+    let t678 = t677 - T::lit(0.25) * (t674 * sigma_t * a_t * t669);
+    let t679 = (T::lit(0.5) * (t678 * t678 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t680 = -(t674 * t669) - t679;
+    let t681 = t677 + T::lit(0.25) * (t676 * t680);
+    let t682 = (t675 + t680 * t680).sqrt();
+    let t683 = (T::lit(0.5) * (t681 / t682) - t679)
+        / (T::lit(0.125) * (t676 / t682)
+            - T::lit(0.5) * (t680 * t681 / (t682 * (t682 * t682))) + T::lit(1.0));
+    let t684 = t680 - t683;
+    let t685 = t677 + T::lit(0.25) * (t676 * t684);
+    let t686 = (t675 + t684 * t684).sqrt();
+    let t687 = (T::lit(0.5) * (t685 / t686) - t679 - t683)
+        / (T::lit(0.125) * (t676 / t686)
+            - T::lit(0.5) * (t684 * t685 / (t686 * (t686 * t686))) + T::lit(1.0));
+    let t688 = t684 - t687;
+    let t689 = t677 + T::lit(0.25) * (t676 * t688);
+    let t690 = (t675 + t688 * t688).sqrt();
+    let t691 = (T::lit(0.5) * (t689 / t690) - t679 - t683 - t687)
+        / (T::lit(0.125) * (t676 / t690)
+            - T::lit(0.5) * (t688 * t689 / (t690 * (t690 * t690))) + T::lit(1.0));
+    let t692 = t688 - t691;
+    let t693 = t677 + T::lit(0.25) * (t676 * t692);
+    let t694 = (t675 + t692 * t692).sqrt();
+    let t695 = (T::lit(0.5) * (t693 / t694) - t679 - t683 - t687 - t691)
+        / (T::lit(0.125) * (t676 / t694)
+            - T::lit(0.5) * (t692 * t693 / (t694 * (t694 * t694))) + T::lit(1.0));
+    let t696 = t692 - t695;
+    let t697 = t677 + T::lit(0.25) * (t676 * t696);
+    let t698 = (t675 + t696 * t696).sqrt();
+    let t699 = (T::lit(0.5) * (t697 / t698) - t679 - t683 - t687 - t691 - t695)
+        / (T::lit(0.125) * (t676 / t698)
+            - T::lit(0.5) * (t696 * t697 / (t698 * (t698 * t698))) + T::lit(1.0));
+    let t700 = t696 - t699;
+    let t701 = t677 + T::lit(0.25) * (t676 * t700);
+    let t702 = (t675 + t700 * t700).sqrt();
+    let t703 = (T::lit(0.5) * (t701 / t702) - t679 - t683 - t687 - t691 - t695 - t699)
+        / (T::lit(0.125) * (t676 / t702)
+            - T::lit(0.5) * (t700 * t701 / (t702 * (t702 * t702))) + T::lit(1.0));
+    let t704 = t700 - t703;
+    let t705 = t677 + T::lit(0.25) * (t676 * t704);
+    let t706 = (t675 + t704 * t704).sqrt();
+    let t707 = (T::lit(0.5) * (t705 / t706) - t679 - t683 - t687 - t691 - t695 - t699
+        - t703)
+        / (T::lit(0.125) * (t676 / t706)
+            - T::lit(0.5) * (t704 * t705 / (t706 * (t706 * t706))) + T::lit(1.0));
+    let t708 = t704 - t707;
+    let t709 = t677 + T::lit(0.25) * (t676 * t708);
+    let t710 = (t675 + t708 * t708).sqrt();
+    let t711 = t676
+        * (t708
+            - (T::lit(0.5) * (t709 / t710) - t679 - t683 - t687 - t691 - t695 - t699
+                - t703 - t707)
+                / (T::lit(0.125) * (t676 / t710)
+                    - T::lit(0.5) * (t708 * t709 / (t710 * (t710 * t710)))
+                    + T::lit(1.0)));
+    let t712 = t677 + T::lit(0.25) * t711;
+    let t713 = R_t * R_t;
+    let t714 = rho * (t713 * t713) * (Omega_t * Omega_t);
+    let t715 = t714 * z_t * T::PI() * t712;
+    let t716 = (t658 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t717 = t546 + t294 * t590 - t110 - t121 - t184 - t191 - t221 - t231 - t234 - t278
+        - t284 - t344 - t356;
+    let t718 = t548 - T::lit(0.25) * (t717 - t591) - t547;
+    let t719 = t651 * t718;
+    let t720 = T::lit(0.5) * (u_2 * rho * S_x * t716);
+    let t721 = t719 - t53 * t51 - m * (t56 - t57) - t650;
+    let t722 = t649 * t718;
+    let t723 = T::lit(0.5) * (t661 * t660 * t659 + w * rho * S_z * t716);
+    let t724 = t89 + t246;
+    let t725 = t90 + q_2 * t79 * t29 * t13 * t142 * m_blade + t91 * a1_dot
+        + T::lit(0.08333333333333333)
+            * (t126 + t160 + t205 + t328 - t124 - t162 - t187 - t324)
+        + T::lit(0.0625) * (t131 + t225 + t248 + t249 - t145 - t233 - t235 - t243)
+        + T::lit(0.16666666666666666) * (t165 - t137)
+        + T::lit(0.1875) * (t139 + t200 - t148 - t193) + T::lit(0.5) * (t169 + t172);
+    let t726 = t725
+        + T::lit(0.125)
+            * (t227 + t252 + t325 + t331 + t334 + t339 + t340 - t329 - t332 - t335 - t336
+                - t338);
+    let t727 = t726 + T::lit(0.041666666666666664) * (t330 - t326)
+        - T::lit(0.25) * (t724 + t258 + t592 - t156 - t239 - t593);
+    let t728 = -t652 - t722;
+    let t729 = q_2 * r * Iyy + t654 * t727 + y_h * t728;
+    let t730 = t729 + T::lit(0.5) * t667 - t62 - t656 - t657 - t715;
+    let t731 = t229 + t295 + t299 + t301 * B1s;
+    let t732 = t306 + t319;
+    let t733 = T::lit(0.1875) * (t132 + t250 - t146 - t236)
+        + T::lit(0.0625) * (t140 + t202 + t223 + t247 - t149 - t195 - t232 - t241)
+        + T::lit(0.5) * (t170 + t173)
+        + T::lit(0.125) * (t731 + t313 + t317 + t320 + t321 - t254 - t308 - t312 - t314)
+        + T::lit(0.16666666666666666) * (t310 - t305) - t92;
+    let t734 = t719 - t650;
+    let t735 = x_h * t728;
+    let t736 = p * t61
+        + t653
+            * (t733 - t79 * t29 * t13 * t142 * m_blade * t78 - t91 * b1_dot
+                - T::lit(0.08333333333333333)
+                    * (t122 + t163 + t188 + t293 + t298 - t127 - t158 - t206)
+                - T::lit(0.041666666666666664) * (t296 + t300)
+                - T::lit(0.25) * (t732 + t322 + t594 - t309 - t318 - t595));
+    let t737 = t736 + z_h * t734;
+    let t738 = t737 + T::lit(0.5) * t662 - t63 - t735;
+    let t739 = t128 + t133 * t103 + t135 * t75 * t78 + t133 * t118 + t174 + t176 + t181
+        + t198 * t118 + t217 + t198 * t103 + t270 * epsilon * t73 + t280 + t282;
+    let t740 = t109 + t112 + t120 + t256 * b1 * t75 + t260 + t271 + t256 * a1 * t73
+        + t286 + t345 * t590 - t155 * B1s - t265 - t276 * A1s - t291;
+    let t741 = t134 + t141 + t196 * a0_dot + t237 * b1 * t75 + t262 + t268 + t281 * t73
+        + t288 + t125 * t590 - t88 * B1s - t191 - t234 - t264;
+    let t742 = a0 + t168 * a0 + t171 * a0
+        + T::lit(0.125)
+            * (t739 - t101 - t110 - t121 - t144 * theta0 - t147 * theta0 - t231 - t255)
+        + T::lit(0.25) * (t741 - t269 * A1s - t284 - t290)
+        - t167 * M_beta
+            * (t7 * (t58 + p * t69 - t59 - q_2 * (t65 - t66) - g * t50 * t52)
+                - t6 * (t56 + q_2 * (t70 - t71) + g * t51 - t57 - r * t69))
+        - T::lit(0.1) * t100 - T::lit(0.08333333333333333) * t740;
+    let t743 = t95 + t140 + t178 + t223 + t292 + t297 + t311 + t313 + t182 * t73 * t75
+        + t320 - t99 - t195 - t232 - t304 * B1s;
+    let t744 = T::lit(2.0) * (t29 * t78 + t29 * b1_dot + t92)
+        + T::lit(0.125) * (t743 - t308)
+        + T::lit(0.1875) * (t183 * t103 + t250 - t107 * A1s - t146)
+        + T::lit(0.0625)
+            * (t183 * t118 + t202 + t215 + t247 - t119 * A1s - t149 - t208 - t241)
+        + T::lit(0.375) * (t132 - t236) + t170 + t173;
+    let t745 = t33
+        * (t744 + T::lit(0.25) * (t731 + t302 + t272 * t590 + t595 - t312 - t314)
+            + T::lit(0.08333333333333333) * (t310 - t254)
+            - T::lit(0.16666666666666666)
+                * (t122 + t188 + t214 + t315 + t322 - t127 - t309 - t321)
+            - T::lit(0.041666666666666664) * (t163 + t296 + t300 - t158 - t206)
+            - T::lit(0.3333333333333333) * (t293 + t298 + t305 + t316 - t303)
+            - T::lit(0.5) * (t732 + t594 - t317 - t318));
+    let t746 = t98 + t233 + t235 + t327 + t304 * A1s + t332 + t333 + t335 - t97 - t131
+        - t177 - t225 - t323 - t183 * t73 * t75;
+    let t747 = T::lit(0.0625)
+        * (t216 + t182 * t103 + t248 + t249 - t107 * B1s - t145 - t210 - t243)
+        + T::lit(0.25)
+            * (t116 + t325 + t331 + t334 + t113 * t590 + t593 - t329 - t336 - t338)
+        + T::lit(0.1875) * (t182 * t118 + t200 - t119 * B1s - t148)
+        + T::lit(0.16666666666666666)
+            * (t126 + t156 + t252 + t337 - t124 - t187 - t212 - t258)
+        + T::lit(0.375) * (t139 - t193);
+    let t748 = t747 + T::lit(0.041666666666666664) * (t160 + t205 + t330 - t162 - t326)
+        + T::lit(0.08333333333333333) * (t165 + t340) + t169 + t172
+        - T::lit(2.0) * (q_2 * t29 + t29 * a1_dot + t90)
+        - T::lit(0.5) * (t724 + t592 - t227 - t239) - T::lit(0.125) * (t746 - t339)
+        - T::lit(0.3333333333333333) * (t137 + t220 + t324 - t117 - t328);
+    let t749 = t14 * t13 * M_beta;
+    let t750 = T::lit(0.5) * (t666 * x_vf * t664 * t665);
+    let t751 = q_2 * t60 + t654 * t647 + t648 * x_h * t627 + t714 * x_t * T::PI() * t712
+        + t655 * t727 + t18 * t730 - p * q_2 * Iyy - y_h * t734;
+    let t752 = t23 * t33;
+    let t753 = t25 * (t751 - t750);
+    let t754 = t749 * t7 * t8 * (t55 - t64 - t652 - t722 - t723)
+        + t3 * t13 * M_beta * y_h * t7 * t8 * t730 + t24 * t738 * t12
+        - t33 * t8
+            * (t742
+                - T::lit(0.16666666666666666)
+                    * (t186 + t221 + t278 + t591 - t114 - t125 * theta0 - t273)
+                - T::lit(0.041666666666666664)
+                    * (t151 * t103 + t153 + t151 * t118 + t161 * theta0 + t203 + t275
+                        - t204 * a0) - T::lit(0.025) * (t82 * t166 * theta_t)
+                - T::lit(0.3333333333333333) * t184);
+    let t755 = t754 - t749 * t6 * t8 * (t721 - t720) - t753 * t21;
+    let t756 = t752 * t10 * t32 * t35;
+    let t757 = t756 * t755 - t745 - t752 * t738 * t32;
+    let t758 = t34 * t13 * epsilon * t15 * t8 * t12;
+    let t759 = T::lit(0.5) * (t758 * t35 * t46 * t47 * t757) - t33 * t748
+        - t3 * t33 * t730 * t40 - t753 * t43 - t35 * t755 * t46;
+    let t760 = T::lit(1.0) / t48;
+    let t761 = t757 - t756 * t45 * t760 * t759;
+    let t762 = t755 - t45 * t760 * t759 - T::lit(0.5) * (t758 * t47 * t761);
+    let t763 = t751 - t20 * t35 * t762 - t41 * t760 * t759 - t750;
     Ok([
-        t714 * (t678 - t689 * t17 * t744 * t755 - t677),
-        t714
-            * (t4 * phi.sin() + t604 * t582 + t670 * T::PI() * t668
+        t14 * (t721 - t9 * t6 * t35 * t762 - t720),
+        t14
+            * (t54 * phi.sin() + t648 * t627 + t714 * T::PI() * t712
                 - m * (u_2 * r - w * p)
-                - T::lit(0.5) * (t622 * t620 * t621 + v * rho * S_y * t672)),
-        t714 * (t5 + t689 * t18 * t744 * t755 - t14 - t608 - t679 - t680),
-        t719
-            * (t687 + Ixz * t735 * t756 + t699 * t18 * t744 * t755
-                + T::lit(0.5) * (t623 - t700 * t18 * t753 * t752) - t12 - t612 - t613
-                - t671),
-        t731
-            * (t697 + T::lit(0.5) * (t618 - t700 * t749 * t754) - t13 - t695
-                - t690 * t744 * t755),
-        t735 * t756,
-        t744 * t755,
-        t749 * t754,
-        t753 * t752,
+                - T::lit(0.5) * (t666 * t664 * t665 + v * rho * S_y * t716)),
+        t14 * (t55 + t9 * t7 * t35 * t762 - t64 - t652 - t722 - t723),
+        t3
+            * (t729 + Ixz * t25 * t763 + t11 * t7 * t35 * t762
+                + T::lit(0.5) * (t667 - t39 * t7 * t760 * t759) - t62 - t656 - t657
+                - t715),
+        t23
+            * (t737 + T::lit(0.5) * (t662 - t39 * t47 * t761) - t63 - t735
+                - t10 * t35 * t762),
+        t25 * t763,
+        t35 * t762,
+        t47 * t761,
+        t760 * t759,
     ])
 }
 /// Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
@@ -2488,1116 +2485,1113 @@ pub fn outputs<T: Real>(
     sigma_t, a_t, x_t, z_t, S_x, _, S_z, S_ht, a_ht, x_ht, alpha_ht, S_vf, a_vf, x_vf,
     z_vf] = *params;
     let [theta0, A1s, B1s, theta_tr] = *inputs;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = phi.cos();
-    let t3 = m * g;
-    let t4 = w * q_2;
-    let t5 = v * r;
-    let t6 = v * p;
-    let t7 = u_2 * q_2;
-    let t8 = p * Ixx - r * Ixz;
-    let t9 = r * Izz - p * Ixz;
-    let t10 = T::lit(1.0) / Omega;
-    let t11 = t10 * t10;
-    let t12 = i_s.sin();
-    let t13 = i_s.cos();
-    let t14 = q_2 * z_h;
-    let t15 = r * y_h;
-    let t16 = r * x_h;
-    let t17 = p * z_h;
-    let t18 = t16 - t17;
-    let t19 = p * y_h;
-    let t20 = q_2 * x_h;
-    let t21 = u_2 + t14 - t15;
-    let t22 = v + t16 - t17;
-    let t23 = w + t19 - t20;
-    let t24 = t13 * t21 + t12 * t23;
-    let t25 = t13 * t23 - t12 * t21;
-    let t26 = T::lit(1.0) / R;
-    let t27 = t26 * t10;
-    let t28 = p * t13 + r * t12;
-    let t29 = R * R;
-    let t30 = t29 * t29;
-    let t31 = T::lit(1.0) / I_beta;
-    let t32 = rho * t30;
-    let t33 = t32 * a * chord * t31;
-    let t34 = R * t29;
-    let t35 = rho * t34;
-    let t36 = t35 * t10;
-    let t37 = t36 * a * chord * t31;
-    let t38 = t37 * epsilon;
-    let t39 = t38 * t24;
-    let t40 = t39 * theta0;
-    let t41 = q_2 * R * t10 * t31 * epsilon * M_beta;
-    let t42 = R * t10 * t31 * epsilon * M_beta;
-    let t43 = t42 * t28;
-    let t44 = q_2 * rho;
-    let t45 = t44 * t30;
-    let t46 = t45 * t10 * a * chord * t31;
-    let t47 = t32 * t10 * a * chord * t31;
-    let t48 = t47 * t28;
-    let t49 = t33 * B1s;
-    let t50 = t33 * A1s;
-    let t51 = t33 * theta_t;
-    let t52 = t33 * theta0;
-    let t53 = t26 * t26;
-    let t54 = t22 * t22;
-    let t55 = t53 * t11;
-    let t56 = rho * t29 * t11;
-    let t57 = t56 * a * chord * t31;
-    let t58 = t57 * t54;
-    let t59 = t57 * theta_t;
-    let t60 = t59 * t54;
-    let t61 = t58 * theta0;
-    let t62 = t35 * t11 * a * chord * t31;
-    let t63 = t62 * t24 * t28;
-    let t64 = t37 * t24;
-    let t65 = t64 * B1s;
-    let t66 = t37 * theta_t;
-    let t67 = t66 * t24;
-    let t68 = t64 * theta0;
-    let t69 = t24 * t24;
-    let t70 = t57 * t69;
-    let t71 = t59 * t69;
-    let t72 = t70 * theta0;
-    let t73 = t46 * epsilon;
-    let t74 = t47 * epsilon;
-    let t75 = t74 * t28;
-    let t76 = t33 * epsilon;
-    let t77 = t76 * B1s;
-    let t78 = t76 * A1s;
-    let t79 = t76 * theta_t;
-    let t80 = t57 * epsilon;
-    let t81 = t80 * t54;
-    let t82 = t81 * B1s;
-    let t83 = t81 * A1s;
-    let t84 = t80 * theta_t;
-    let t85 = t81 * theta0;
-    let t86 = t62 * epsilon;
-    let t87 = t38 * theta_t;
-    let t88 = t87 * t24;
-    let t89 = t80 * t69;
-    let t90 = t89 * B1s;
-    let t91 = t89 * A1s;
-    let t92 = t89 * theta0;
-    let t93 = epsilon * epsilon;
-    let t94 = t57 * t93;
-    let t95 = t94 * t54;
-    let t96 = t95 * B1s;
-    let t97 = t95 * A1s;
-    let t98 = t94 * t69;
-    let t99 = t98 * B1s;
-    let t100 = t98 * A1s;
-    let t101 = epsilon * t93;
-    let t102 = t57 * t101 * theta_t;
-    let t103 = t62 * t101;
-    let t104 = t103 * t24 * t28;
-    let t105 = t37 * t101;
-    let t106 = t105 * t24;
-    let t107 = t106 * theta0;
-    let t108 = t93 * t93;
-    let t109 = t46 * t108;
-    let t110 = t47 * t108;
-    let t111 = t110 * t28;
-    let t112 = t33 * t108;
-    let t113 = t112 * B1s;
-    let t114 = t112 * A1s;
-    let t115 = t37 * t108 * theta_t;
-    let t116 = t115 * t24;
-    let t117 = epsilon * t108;
-    let t118 = t11 * t31;
-    let t119 = t118 * K_beta;
-    let t120 = t119 * b1;
-    let t121 = t119 * a1;
-    let t122 = R * t31 * epsilon * M_beta;
-    let t123 = t122 * b1;
-    let t124 = t122 * a1;
-    let t125 = t47 * a0_dot;
-    let t126 = t33 * K1;
-    let t127 = t126 * a0;
-    let t128 = t126 * b1;
-    let t129 = t126 * a1;
-    let t130 = t57 * K1;
-    let t131 = t130 * a0;
-    let t132 = t131 * t69;
-    let t133 = t130 * b1;
-    let t134 = t130 * a1;
-    let t135 = t74 * a0_dot;
-    let t136 = t76 * K1;
-    let t137 = t136 * a0;
-    let t138 = t136 * b1;
-    let t139 = t136 * a1;
-    let t140 = t80 * K1;
-    let t141 = t140 * a0;
-    let t142 = t141 * t69;
-    let t143 = t140 * b1;
-    let t144 = t143 * t69;
-    let t145 = t140 * a1;
-    let t146 = t145 * t69;
-    let t147 = t47 * t93;
-    let t148 = t94 * K1;
-    let t149 = t148 * a0;
-    let t150 = t148 * b1;
-    let t151 = t150 * t69;
-    let t152 = t148 * a1;
-    let t153 = t152 * t69;
-    let t154 = t110 * a0_dot;
-    let t155 = t112 * K1;
-    let t156 = t155 * b1;
-    let t157 = t155 * a1;
-    let t158 = t57 * b1;
-    let t159 = t158 * t54;
-    let t160 = t57 * a1;
-    let t161 = t160 * t54;
-    let t162 = t62 * a0_dot;
-    let t163 = t162 * t24;
-    let t164 = t37 * a0;
-    let t165 = t164 * t24;
-    let t166 = t158 * t69;
-    let t167 = t160 * t69;
-    let t168 = t131 * t54;
-    let t169 = t37 * K1;
-    let t170 = t169 * a0;
-    let t171 = t170 * t24;
-    let t172 = t169 * b1 * t24;
-    let t173 = t80 * b1;
-    let t174 = t173 * t54;
-    let t175 = t80 * a1;
-    let t176 = t175 * t54;
-    let t177 = t86 * a0_dot;
-    let t178 = t177 * t24;
-    let t179 = t38 * a0;
-    let t180 = t179 * t24;
-    let t181 = t38 * a1;
-    let t182 = t181 * t24;
-    let t183 = t173 * t69;
-    let t184 = t175 * t69;
-    let t185 = t141 * t54;
-    let t186 = t143 * t54;
-    let t187 = t145 * t54;
-    let t188 = t38 * K1;
-    let t189 = t188 * a0;
-    let t190 = t189 * t24;
-    let t191 = t94 * b1;
-    let t192 = t191 * t54;
-    let t193 = t94 * a1;
-    let t194 = t193 * t54;
-    let t195 = t62 * t93;
-    let t196 = t195 * a0_dot;
-    let t197 = t196 * t24;
-    let t198 = t191 * t69;
-    let t199 = t193 * t69;
-    let t200 = t150 * t54;
-    let t201 = t152 * t54;
-    let t202 = t103 * a0_dot;
-    let t203 = t202 * t24;
-    let t204 = t105 * a0;
-    let t205 = t204 * t24;
-    let t206 = t105 * a1 * t24;
-    let t207 = t105 * K1;
-    let t208 = t207 * a0;
-    let t209 = t208 * t24;
-    let t210 = t62 * b1_dot;
-    let t211 = t210 * t24;
-    let t212 = t86 * b1_dot;
-    let t213 = t212 * t24;
-    let t214 = t195 * b1_dot;
-    let t215 = t214 * t24;
-    let t216 = t103 * b1_dot * t24;
-    let t217 = t37 * t93;
-    let t218 = t217 * a1;
-    let t219 = t218 * t24;
-    let t220 = t38 * t22;
-    let t221 = t44 * t34 * t11 * a * chord * t31;
-    let t222 = t221 * t22;
-    let t223 = t37 * t22;
-    let t224 = t223 * A1s;
-    let t225 = t221 * t101;
-    let t226 = t225 * t22;
-    let t227 = t105 * t22;
-    let t228 = t169 * a1;
-    let t229 = t228 * t22;
-    let t230 = t38 * b1;
-    let t231 = t230 * t22;
-    let t232 = t188 * a1;
-    let t233 = t105 * b1 * t22;
-    let t234 = t217 * b1;
-    let t235 = t234 * t22;
-    let t236 = t62 * a1_dot;
-    let t237 = t236 * t22;
-    let t238 = t86 * a1_dot;
-    let t239 = t238 * t22;
-    let t240 = t195 * a1_dot;
-    let t241 = t240 * t22;
-    let t242 = t103 * a1_dot * t22;
-    let t243 = t33 * b1;
-    let t244 = t76 * b1;
-    let t245 = t33 * t93;
-    let t246 = t245 * b1;
-    let t247 = t112 * b1;
-    let t248 = t47 * a1_dot;
-    let t249 = t74 * a1_dot;
-    let t250 = t147 * a1_dot;
-    let t251 = t110 * a1_dot;
-    let t252 = t80 * t22 * t24;
-    let t253 = t66 * t22;
-    let t254 = t223 * theta0;
-    let t255 = t57 * t22 * t24;
-    let t256 = t87 * t22;
-    let t257 = t220 * theta0;
-    let t258 = t94 * t22 * t24;
-    let t259 = t258 * B1s;
-    let t260 = t227 * theta0;
-    let t261 = t115 * t22;
-    let t262 = t160 * t22 * t24;
-    let t263 = t175 * t22 * t24;
-    let t264 = t193 * t22 * t24;
-    let t265 = t143 * t22 * t24;
-    let t266 = t162 * t22;
-    let t267 = t170 * t22;
-    let t268 = t177 * t22;
-    let t269 = t189 * t22;
-    let t270 = t196 * t22;
-    let t271 = t150 * t22 * t24;
-    let t272 = t202 * t22;
-    let t273 = t208 * t22;
-    let t274 = t47 * b1_dot;
-    let t275 = t74 * b1_dot;
-    let t276 = t147 * b1_dot;
-    let t277 = t110 * b1_dot;
-    let t278 = t33 * a1;
-    let t279 = t76 * a1;
-    let t280 = t245 * a1;
-    let t281 = t112 * a1;
-    let t282 = t252 * A1s;
-    let t283 = t258 * A1s;
-    let t284 = t158 * t22 * t24;
-    let t285 = t173 * t22 * t24;
-    let t286 = t191 * t22 * t24;
-    let t287 = t145 * t22 * t24;
-    let t288 = t164 * t22;
-    let t289 = t179 * t22;
-    let t290 = t152 * t22 * t24;
-    let t291 = t204 * t22;
-    let t292 = t94 * theta_t;
-    let t293 = t195 * t24 * t28;
-    let t294 = t217 * t24;
-    let t295 = t294 * B1s;
-    let t296 = t33 * t101;
-    let t297 = t296 * theta0;
-    let t298 = t112 * theta_t;
-    let t299 = t217 * K1;
-    let t300 = t299 * b1 * t24;
-    let t301 = t47 * t101;
-    let t302 = t301 * a0_dot;
-    let t303 = t296 * K1 * a0;
-    let t304 = t221 * t93;
-    let t305 = t304 * t22;
-    let t306 = t217 * t22;
-    let t307 = t306 * A1s;
-    let t308 = t299 * a1 * t22;
-    let t309 = t47 * theta_t;
-    let t310 = t221 * t24;
-    let t311 = t36 * chord * t31;
-    let t312 = t311 * delta;
-    let t313 = t304 * t24;
-    let t314 = t311 * t93 * delta;
-    let t315 = t110 * theta_t;
-    let t316 = t74 * theta_t;
-    let t317 = t221 * b1;
-    let t318 = t62 * K1;
-    let t319 = t318 * b1;
-    let t320 = t230 * t24;
-    let t321 = t304 * b1;
-    let t322 = t234 * t24;
-    let t323 = t195 * K1;
-    let t324 = t323 * b1;
-    let t325 = t319 * b1_dot;
-    let t326 = t86 * K1;
-    let t327 = t326 * b1;
-    let t328 = t327 * b1_dot;
-    let t329 = t324 * b1_dot;
-    let t330 = b1 * b1;
-    let t331 = t38 * t330;
-    let t332 = t217 * t330;
-    let t333 = t236 * t24;
-    let t334 = t238 * t24;
-    let t335 = t240 * t24;
-    let t336 = t62 * b1;
-    let t337 = t336 * a1_dot;
-    let t338 = t86 * b1;
-    let t339 = t338 * a1_dot;
-    let t340 = t195 * b1;
-    let t341 = t340 * a1_dot;
-    let t342 = t59 * a1;
-    let t343 = t62 * a1;
-    let t344 = t37 * a1;
-    let t345 = t344 * t24;
-    let t346 = t221 * K1;
-    let t347 = t346 * a1;
-    let t348 = t292 * a1;
-    let t349 = t195 * a1;
-    let t350 = t304 * K1;
-    let t351 = t350 * a1;
-    let t352 = t343 * b1_dot;
-    let t353 = t86 * a1;
-    let t354 = t353 * b1_dot;
-    let t355 = t349 * b1_dot;
-    let t356 = t228 * b1;
-    let t357 = t232 * b1;
-    let t358 = t318 * a1;
-    let t359 = t358 * a1_dot;
-    let t360 = t326 * a1;
-    let t361 = t360 * a1_dot;
-    let t362 = t323 * a1;
-    let t363 = t362 * a1_dot;
-    let t364 = a1 * a1;
-    let t365 = t38 * t364;
-    let t366 = t217 * t364;
-    let t367 = t32 * t11 * a * chord * t31;
-    let t368 = t367 * a0_dot;
-    let t369 = t62 * theta_t;
-    let t370 = t369 * a0_dot;
-    let t371 = t367 * epsilon;
-    let t372 = t371 * a0_dot;
-    let t373 = t86 * theta_t;
-    let t374 = t373 * a0_dot;
-    let t375 = t367 * t101 * a0_dot;
-    let t376 = t103 * theta_t * a0_dot;
-    let t377 = t367 * t93;
-    let t378 = t377 * a0_dot;
-    let t379 = t47 * K1;
-    let t380 = t379 * b1;
-    let t381 = t74 * K1;
-    let t382 = t381 * b1;
-    let t383 = t301 * K1;
-    let t384 = t47 * a1;
-    let t385 = t74 * a1;
-    let t386 = t147 * a1;
-    let t387 = t33 * a0;
-    let t388 = t57 * a0;
-    let t389 = t379 * a0;
-    let t390 = t80 * a0;
-    let t391 = t46 * t101;
-    let t392 = t296 * a0;
-    let t393 = t383 * a0;
-    let t394 = t381 * a0;
-    let t395 = t388 * b1;
-    let t396 = t76 * a0;
-    let t397 = t390 * b1;
-    let t398 = t47 * a0;
-    let t399 = t74 * a0;
-    let t400 = t301 * a0;
-    let t401 = t131 * a1;
-    let t402 = t141 * a1;
-    let t403 = t318 * a0;
-    let t404 = t403 * a0_dot;
-    let t405 = t326 * a0;
-    let t406 = t405 * a0_dot;
-    let t407 = t323 * a0 * a0_dot;
-    let t408 = a0 * a0;
-    let t409 = t37 * t408;
-    let t410 = t217 * t408;
-    let t411 = t62 * t22 * t28;
-    let t412 = t195 * t22 * t28;
-    let t413 = t210 * t22;
-    let t414 = t212 * t22;
-    let t415 = t214 * t22;
-    let t416 = t37 * b1;
-    let t417 = t416 * t22;
-    let t418 = t59 * b1;
-    let t419 = t346 * b1;
-    let t420 = t292 * b1;
-    let t421 = t350 * b1;
-    let t422 = t336 * b1_dot;
-    let t423 = t338 * b1_dot;
-    let t424 = t340 * b1_dot;
-    let t425 = t169 * t330;
-    let t426 = t188 * t330;
-    let t427 = t299 * t330;
-    let t428 = t319 * a1_dot;
-    let t429 = t327 * a1_dot;
-    let t430 = t324 * a1_dot;
-    let t431 = t221 * a1;
-    let t432 = t181 * t22;
-    let t433 = t304 * a1;
-    let t434 = t218 * t22;
-    let t435 = t358 * b1_dot;
-    let t436 = t360 * b1_dot;
-    let t437 = t362 * b1_dot;
-    let t438 = t344 * b1;
-    let t439 = t181 * b1;
-    let t440 = t343 * a1_dot;
-    let t441 = t353 * a1_dot;
-    let t442 = t349 * a1_dot;
-    let t443 = t169 * t364;
-    let t444 = t188 * t364;
-    let t445 = t299 * t364;
-    let t446 = t66 * a0;
-    let t447 = t388 * t22 * t24;
-    let t448 = t390 * t22 * t24;
-    let t449 = t217 * a0;
-    let t450 = t105 * theta_t * a0;
-    let t451 = t131 * b1;
-    let t452 = t141 * b1;
-    let t453 = t388 * a1;
-    let t454 = t390 * a1;
-    let t455 = t62 * a0;
-    let t456 = t455 * a0_dot;
-    let t457 = t86 * a0;
-    let t458 = t457 * a0_dot;
-    let t459 = t195 * a0 * a0_dot;
-    let t460 = t169 * t408;
-    let t461 = t299 * t408;
-    let t462 = t45 * t11 * a * chord * t31;
-    let t463 = t462 * epsilon;
-    let t464 = t47 * b1;
-    let t465 = t74 * b1;
-    let t466 = t147 * b1;
-    let t467 = t379 * a1;
-    let t468 = t381 * a1;
-    let t469 = t46 * K1;
-    let t470 = t29 * t10 * t31 * t93 * m_blade * t28;
-    let t471 = t42 * b1_dot;
-    let t472 = q_2 * q_2 * rho * t30 * t11 * a * chord * t31;
-    let t473 = t28 * t28;
-    let t474 = t32 * chord * t31;
-    let t475 = t56 * chord * t31;
-    let t476 = t475 * delta;
-    let t477 = t475 * t93 * delta;
-    let t478 = t367 * t108;
-    let t479 = t62 * t108 * theta_t;
-    let t480 = b1_dot * b1_dot;
-    let t481 = t110 * K1;
-    let t482 = t481 * b1;
-    let t483 = t57 * t330;
-    let t484 = t94 * t330;
-    let t485 = a1_dot * a1_dot;
-    let t486 = t110 * a1;
-    let t487 = t134 * b1;
-    let t488 = t152 * b1;
-    let t489 = t57 * t364;
-    let t490 = t94 * t364;
-    let t491 = t103 * K1;
-    let t492 = a0_dot * a0_dot;
-    let t493 = t491 * a0;
-    let t494 = t103 * a0;
-    let t495 = t57 * t408;
-    let t496 = t94 * t408;
-    let t497 = T::lit(0.25) * (t33 - t245);
-    let t498 = t51 + t60 + t63 + t71 + t211 + t215 + t222 + t237 + t241 - t292 * t54
-        - t293 - t292 * t69 - t298 - t305;
-    let t499 = t65 + t85 + t92 + t132 + t168 + t213 + t219 + t224 + t231 + t239 + t300
-        + t308;
-    let t500 = T::lit(0.08333333333333333) * t302;
-    let t501 = T::lit(0.125) * t498
-        - T::lit(0.16666666666666666) * (t125 + t127 + t297 - t52 - t303);
-    let t502 = t501
-        - T::lit(0.25)
-            * (t499 - t61 - t72 - t135 - t142 - t172 - t182 - t185 - t229 - t235 - t295
-                - t307);
-    let t503 = t53 * t53;
-    let t504 = T::lit(1.0) / T::PI();
-    let t505 = T::lit(1.0) / rho * Nb;
-    let t506 = t505 * (t26 * t503) * I_beta * t504;
-    let t507 = t506 * (t502 - t500);
-    let t508 = t507 + t505 * (t53 * t503) * t10 * I_beta * t25 * t504 * t497;
-    let t509 = (T::lit(0.5) * (t508 * t508 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t510 = t27 * t25 - t509;
-    let t511 = t55 * t54 + t55 * t69;
-    let t512 = t506 * t497;
-    let t513 = t507 + t512 * t510;
-    let t514 = (t511 + t510 * t510).sqrt();
-    let t515 = (T::lit(0.5) * (t513 / t514) - t509)
-        / (T::lit(0.5) * (t512 / t514 - t510 * t513 / (t514 * (t514 * t514)))
-            + T::lit(1.0));
-    let t516 = t510 - t515;
-    let t517 = t507 + t512 * t516;
-    let t518 = (t511 + t516 * t516).sqrt();
-    let t519 = (T::lit(0.5) * (t517 / t518) - t509 - t515)
-        / (T::lit(0.5) * (t512 / t518 - t516 * t517 / (t518 * (t518 * t518)))
-            + T::lit(1.0));
-    let t520 = t516 - t519;
-    let t521 = t507 + t512 * t520;
-    let t522 = (t511 + t520 * t520).sqrt();
-    let t523 = (T::lit(0.5) * (t521 / t522) - t509 - t515 - t519)
-        / (T::lit(0.5) * (t512 / t522 - t520 * t521 / (t522 * (t522 * t522)))
-            + T::lit(1.0));
-    let t524 = t520 - t523;
-    let t525 = t507 + t512 * t524;
-    let t526 = (t511 + t524 * t524).sqrt();
-    let t527 = (T::lit(0.5) * (t525 / t526) - t509 - t515 - t519 - t523)
-        / (T::lit(0.5) * (t512 / t526 - t524 * t525 / (t526 * (t526 * t526)))
-            + T::lit(1.0));
-    let t528 = t524 - t527;
-    let t529 = t507 + t512 * t528;
-    let t530 = (t511 + t528 * t528).sqrt();
-    let t531 = (T::lit(0.5) * (t529 / t530) - t509 - t515 - t519 - t523 - t527)
-        / (T::lit(0.5) * (t512 / t530 - t528 * t529 / (t530 * (t530 * t530)))
-            + T::lit(1.0));
-    let t532 = t528 - t531;
-    let t533 = t507 + t512 * t532;
-    let t534 = (t511 + t532 * t532).sqrt();
-    let t535 = (T::lit(0.5) * (t533 / t534) - t509 - t515 - t519 - t523 - t527 - t531)
-        / (T::lit(0.5) * (t512 / t534 - t532 * t533 / (t534 * (t534 * t534)))
-            + T::lit(1.0));
-    let t536 = t532 - t535;
-    let t537 = t507 + t512 * t536;
-    let t538 = (t511 + t536 * t536).sqrt();
-    let t539 = (T::lit(0.5) * (t537 / t538) - t509 - t515 - t519 - t523 - t527 - t531
-        - t535)
-        / (T::lit(0.5) * (t512 / t538 - t536 * t537 / (t538 * (t538 * t538)))
-            + T::lit(1.0));
-    let t540 = t536 - t539;
-    let t541 = t507 + t512 * t540;
-    let t542 = (t511 + t540 * t540).sqrt();
-    let t543 = (T::lit(0.5) * (t541 / t542) - t509 - t515 - t519 - t523 - t527 - t531
-        - t535 - t539)
-        / (T::lit(0.5) * (t512 / t542 - t540 * t541 / (t542 * (t542 * t542)))
-            + T::lit(1.0));
-    let t544 = t540 - t543;
-    let t545 = t544 * t544;
-    let t546 = T::lit(0.5) * ((t507 + t512 * t544) / (t511 + t545).sqrt()) - t509 - t515
-        - t519 - t523 - t527 - t531 - t535 - t539 - t543;
-    let t547 = t33 * t544;
-    let t548 = t39 * t544;
-    let t549 = t294 * t544;
-    let t550 = t220 * t544;
-    let t551 = t306 * t544;
-    let t552 = t217 * theta_t;
-    let t553 = t245 * K1;
-    let t554 = t309 * t28 + t309 * b1_dot + t320 * A1s + t332 * t24 + t334 * A1s
-        + t219 * B1s + t365 * t24 + t366 * t24 + t414 * A1s + t231 * B1s + t239 * B1s
-        + t444 * t22;
-    let t555 = t301 * t28 * theta0 + t316 * b1_dot + t370 * t24 + t375 * t28
-        + t380 * a0_dot + t387 * A1s + t389 * t28 + t391 * a0 + t389 * b1_dot
-        - t48 * theta0 - t274 * theta0 - t79 * a1;
-    let t556 = t313 * A1s + t317 * t24 + t337 * t24 + t341 * t24 + t343 * t24 * t28
-        + t347 * t24 + t352 * t24 + t355 * t24 + t359 * t24 + t363 * t24 + t305 * B1s
-        + t412 * A1s;
-    let t557 = t556 + t419 * t22 + t428 * t22 + t430 * t22 + t358 * t22 * t28
-        + t435 * t22 + t437 * t22 - t310 * A1s - t321 * t24 - t333 * A1s - t335 * A1s
-        - t349 * t24 * t28 - t351 * t24;
-    let t558 = t314 * t24 + t176 * theta0 + t372 * t28 + t178 * theta0 + t384 * a0_dot
-        + t390 * t54 * A1s + t127 * a1 + t285 * theta0 + t344 * t22 * A1s + t446 * t22
-        + t448 * B1s + t48 * t544;
-    let t559 = t558 + t68 * t544 + t274 * t544 + t276 * t544 + t190 * t544 - t312 * t24
-        - t161 * theta0 - t388 * t54 * A1s - t406 * t24 - t284 * theta0 - t443 * t22
-        - t447 * B1s - t450 * t22;
-    let t560 = t275 * theta0 + t51 * a1 + t342 * t54 + t356 * t24 + t37 * t364 * t24
-        + t163 * theta0 + t135 * B1s + t197 * theta0 + t301 * a1 * a0_dot + t396 * b1
-        + t399 * a1_dot + t137 * a1;
-    let t561 = t560 + t303 * a1 + t409 * t24 + t418 * t22 * t24 + t425 * t22 + t439 * t22
-        + t49 * t544 + t552 * t24 * t544 + t553 * b1 * t544 + t280 * t544 - t345 * B1s
-        - t279 * theta0;
-    let t562 = t561 - t348 * t54 - t357 * t24 - t374 * t24 - t382 * a0_dot
-        - t394 * b1_dot - t404 * t24 - t407 * t24 - t410 * t24 - t417 * B1s
-        - t420 * t22 * t24 - t438 * t22 - t67 * t544;
-    let t563 = t372 * b1_dot + t386 * a0_dot + t397 * t54 + t401 * t54 + t451 * t22 * t24
-        + t453 * t22 * t24 + t279 * t544 - t378 * b1_dot - t395 * t54 - t402 * t54
-        - t452 * t22 * t24 - t454 * t22 * t24;
-    let t564 = T::lit(0.08333333333333333)
-        * (t555 - t125 * B1s - t46 * a0 - t392 * A1s - t393 * t28 - t387 * b1
-            - t398 * a1_dot)
-        + T::lit(0.09375)
-            * (t63 * B1s + t211 * B1s + t215 * B1s + t324 * t24 * t28 - t293 * B1s
-                - t319 * t24 * t28 - t325 * t24 - t329 * t24)
-        + T::lit(0.125) * (t562 - t245 * B1s * t544 - t128 * t544)
-        + T::lit(0.1875)
-            * (t328 * t24 + t182 * B1s + t235 * B1s + t434 * A1s - t213 * B1s
-                - t427 * t22 - t445 * t22);
-    let t565 = t564
-        + T::lit(0.16666666666666666)
-            * (t278 * theta0 + t368 * t28 + t368 * b1_dot - t375 * b1_dot)
-        + T::lit(0.625) * (t385 * a0_dot)
-        + T::lit(0.21875)
-            * (t336 * t22 * t28 + t422 * t22 + t424 * t22 - t340 * t22 * t28)
-        + T::lit(0.15625) * (t431 * t22 + t440 * t22 + t442 * t22 - t433 * t22)
-        + T::lit(0.375)
-            * (t449 * t22 * theta0 + t456 * t22 + t459 * t22 + t460 * t22 + t278 * t544
-                - t288 * theta0 - t461 * t22)
-        - T::lit(0.0625)
-            * (t554 - t315 * t28 - t322 * A1s - t331 * t24 - t339 * t24 - t354 * t24
-                - t361 * t24 - t426 * t22 - t429 * t22 - t432 * A1s - t436 * t22);
-    let t566 = t565
-        - T::lit(0.03125)
-            * (t557 - t222 * B1s - t411 * A1s - t413 * A1s - t415 * A1s - t421 * t22
-                - t237 * B1s - t241 * B1s - t362 * t22 * t28)
-        - T::lit(0.25) * (t559 - t40 * t544 - t147 * t28 * t544 - t171 * t544);
-    let t567 = t566
-        - T::lit(0.041666666666666664)
-            * (t301 * b1_dot * theta0 + t296 * a1 * theta0 + t298 * a1 + t302 * B1s
-                + t392 * b1 + t400 * a1_dot - t376 * t24 - t383 * b1 * a0_dot
-                - t393 * b1_dot);
-    let t568 = t567 - T::lit(0.020833333333333332) * (t315 * b1_dot)
-        - T::lit(0.5) * (t563 - t275 * t544) - T::lit(0.4375) * (t423 * t22)
-        - T::lit(0.3125) * (t441 * t22)
-        - T::lit(0.75) * (t458 * t22 + t288 * t544 - t289 * t544);
-    let t569 = t46 * theta_t + t213 * A1s + t320 * B1s + t309 * a1_dot + t334 * B1s
-        + t444 * t24 + t414 * B1s + t331 * t22 + t332 * t22 + t339 * t22 + t434 * B1s
-        + t354 * t22;
-    let t570 = t391 * theta0 + t79 * b1 + t316 * a1_dot + t462 * t101 * a0_dot
-        + t467 * a0_dot + t398 * t28 + t469 * a0 + t392 * B1s + t398 * b1_dot
-        + t389 * a1_dot + t370 * t22 - t46 * theta0;
-    let t571 = t310 * B1s + t63 * A1s + t211 * A1s + t215 * A1s + t421 * t24 + t333 * B1s
-        + t335 * B1s + t362 * t24 * t28 + t411 * B1s + t413 * B1s + t415 * B1s
-        + t317 * t22;
-    let t572 = t571 + t324 * t22 * t28 + t337 * t22 + t341 * t22 + t343 * t22 * t28
-        + t352 * t22 + t355 * t22 - t313 * B1s - t293 * A1s - t419 * t24 - t428 * t24
-        - t430 * t24;
-    let t573 = t51 * b1 + t418 * t69 + t438 * t24 + t443 * t24 + t301 * b1 * a0_dot
-        + t468 * a0_dot + t399 * b1_dot + t137 * b1 + t303 * b1 + t394 * a1_dot
-        + t342 * t22 * t24 + t356 * t22;
-    let t574 = t573 + t374 * t22 + t404 * t22 + t407 * t22 + t410 * t22
-        + t245 * A1s * t544 + t246 * t544 + t129 * t544 + t253 * t544 - t244 * theta0
-        - t420 * t69 - t249 * theta0 - t345 * A1s;
-    let t575 = t574 - t439 * t24 - t135 * A1s - t396 * a1 - t417 * A1s - t37 * t330 * t22
-        - t348 * t22 * t24 - t357 * t22 - t266 * theta0 - t270 * theta0 - t409 * t22
-        - t50 * t544 - t553 * a1 * t544;
-    let t576 = t166 * theta0 + t425 * t24 + t463 * a0_dot + t388 * t69 * B1s + t450 * t24
-        + t314 * t22 + t262 * theta0 + t268 * theta0 + t447 * A1s + t46 * t544
-        + t248 * t544 + t250 * t544;
-    let t577 = t576 + t254 * t544 + t269 * t544 - t416 * t24 * B1s - t183 * theta0
-        - t464 * a0_dot - t446 * t24 - t390 * t69 * B1s - t127 * b1 - t312 * t22
-        - t263 * theta0 - t448 * A1s - t406 * t22;
-    let t578 = t466 * a0_dot + t378 * a1_dot + t451 * t69 + t453 * t69 + t397 * t22 * t24
-        + t401 * t22 * t24 + t244 * t544 + t249 * t544 - t372 * a1_dot - t452 * t69
-        - t454 * t69 - t395 * t22 * t24;
-    let t579 = T::lit(0.0625)
-        * (t569 + t366 * t22 - t109 * theta_t - t426 * t24 - t429 * t24 - t182 * A1s
-            - t436 * t24 - t235 * A1s - t328 * t22 - t432 * B1s - t365 * t22)
-        + T::lit(0.125) * (t575 - t552 * t22 * t544);
-    let t580 = t579
-        + T::lit(0.16666666666666666)
-            * (t243 * theta0 + t375 * a1_dot - t462 * a0_dot - t368 * a1_dot)
-        + T::lit(0.15625)
-            * (t336 * t24 * t28 + t422 * t24 + t424 * t24 - t340 * t24 * t28)
-        + T::lit(0.25) * (t577 - t46 * t93 * t544 - t257 * t544 - t267 * t544)
-        + T::lit(0.1875)
-            * (t322 * B1s + t219 * A1s + t231 * A1s + t239 * A1s - t427 * t24
-                - t445 * t24 - t361 * t22)
-        + T::lit(0.020833333333333332) * (t315 * a1_dot)
-        + T::lit(0.21875) * (t431 * t24 + t440 * t24 + t442 * t24 - t433 * t24)
-        + T::lit(0.625) * (t465 * a0_dot);
-    let t581 = t580
-        + T::lit(0.375)
-            * (t449 * t24 * theta0 + t456 * t24 + t459 * t24 + t460 * t24 + t243 * t544
-                - t165 * theta0 - t461 * t24)
-        + T::lit(0.09375)
-            * (t305 * A1s + t347 * t22 + t359 * t22 + t363 * t22 - t222 * A1s
-                - t237 * A1s - t241 * A1s - t351 * t22)
-        - T::lit(0.08333333333333333)
-            * (t570 - t248 * theta0 - t125 * A1s - t387 * B1s - t400 * t28
-                - t391 * K1 * a0 - t387 * a1)
-        - T::lit(0.03125)
-            * (t572 - t358 * t24 * t28 - t435 * t24 - t437 * t24 - t412 * B1s
-                - t319 * t22 * t28 - t321 * t22 - t325 * t22 - t329 * t22
-                - t349 * t22 * t28);
-    let t582 = t581
-        - T::lit(0.041666666666666664)
-            * (t296 * b1 * theta0 + t298 * b1 + t383 * a1 * a0_dot + t400 * b1_dot
-                + t393 * a1_dot + t376 * t22 - t301 * a1_dot * theta0 - t302 * A1s
-                - t392 * a1);
-    let t583 = t582 - T::lit(0.3125) * (t423 * t24) - T::lit(0.4375) * (t441 * t24)
-        - T::lit(0.5) * (t578 - t402 * t22 * t24)
-        - T::lit(0.75) * (t458 * t24 + t165 * t544 - t180 * t544);
-    let t584 = t472 + t367 * t473 + t369 * t24 * t28 + t111 * B1s + t109 * A1s
-        + t369 * b1_dot * t24 + t367 * t480 + t380 * t28 + t380 * b1_dot + t33 * t330
-        + t367 * t485 + t278 * B1s + t469 * a1;
-    let t585 = t584 + t487 * t69 + t488 * t54 + t467 * a1_dot + t33 * t364
-        + t221 * theta_t * t22 + t284 * B1s + t148 * t330 * t22 * t24
-        + t369 * a1_dot * t22 + t264 * A1s + t130 * t364 * t22 * t24 - t48 * B1s
-        - t46 * A1s;
-    let t586 = t585 - t472 * t108 - t478 * t473 - t479 * t24 * t28 - t274 * B1s
-        - t243 * A1s - t482 * t28 - t248 * A1s - t109 * K1 * a1 - t487 * t54 - t488 * t69
-        - t221 * t108 * theta_t * t22 - t286 * B1s;
-    let t587 = t104 * theta0 + t373 * b1_dot * t24 + t382 * b1_dot + t279 * B1s
-        + t115 * a1 * t24 + t468 * a1_dot + t319 * a0_dot * t24
-        + t103 * a1 * a0_dot * t24 + t403 * t24 * t28 + t205 * A1s + t403 * b1_dot * t24;
-    let t588 = t587 + t204 * b1 * t24 + t494 * a1_dot * t24 + t170 * a1 * t24
-        + t226 * theta0 + t87 * b1 * t22 + t373 * a1_dot * t22 + t358 * a0_dot * t22
-        + t288 * B1s + t346 * a0 * t22 + t403 * a1_dot * t22;
-    let t589 = t588 + t204 * a1 * t22 - t63 * theta0 - t211 * theta0 - t275 * B1s
-        - t244 * A1s - t249 * A1s - t87 * a1 * t24 - t163 * B1s - t165 * A1s
-        - t493 * t24 * t28;
-    let t590 = t477 * t54 + t477 * t69 + t474 * t108 * delta + t367 * b1_dot * t28
-        + t377 * t480 + t46 * b1 + t245 * t330 + t462 * a1_dot + t464 * a1_dot
-        + t377 * t485 + t182 * theta0 + t245 * t364 + t316 * a0_dot;
-    let t591 = t590 + t327 * a0_dot * t24 + t367 * t492 + t405 * b1_dot * t24
-        + t389 * a0_dot + t495 * t54 + t495 * t69 + t233 * theta0 + t193 * b1 * t22 * t24
-        + t360 * a0_dot * t22 + t189 * b1 * t22;
-    let t592 = t591 + t405 * a1_dot * t22 + t51 * t544 + t295 * t544 + t172 * t544
-        + t307 * t544 + t229 * t544 - t474 * delta - t476 * t54 - t476 * t69
-        - t213 * theta0;
-    let t593 = t592 - t384 * t28 - t206 * theta0 - t384 * b1_dot - t125 * theta0
-        - t178 * B1s - t189 * a1 * t24 - t496 * t54 - t496 * t69 - t231 * theta0
-        - t239 * theta0 - t160 * b1 * t22 * t24 - t268 * A1s;
-    let t594 = t371 * b1_dot * t28 + t371 * t480 + t73 * b1 + t76 * t330 + t463 * a1_dot
-        + t371 * t485 + t76 * t364 + t343 * a0_dot * t24 + t221 * a0 * t24
-        + t164 * b1 * t24 + t455 * a1_dot * t24;
-    let t595 = t594 + t394 * a0_dot + t494 * t22 * t28 + t164 * a1 * t22 + t297 * t544
-        + t302 * t544 + t127 * t544 - t385 * t28 - t135 * theta0 - t225 * a0 * t24
-        - t336 * a0_dot * t22 - t455 * t22 * t28;
-    let t596 = t216 * theta0 + t478 * b1_dot * t28 + t109 * b1 + t462 * t108 * a1_dot
-        + t486 * b1_dot + t203 * B1s + t481 * a0 * a0_dot + t242 * theta0 + t272 * A1s
-        - t110 * b1 * a1_dot - t486 * t28;
-    let t597 = t277 * B1s + t478 * t480 + t247 * A1s + t112 * t330 + t251 * A1s
-        + t478 * t485 + t112 * t364 - t479 * b1_dot * t24 - t482 * b1_dot - t281 * B1s
-        - t481 * a1 * a1_dot - t479 * a1_dot * t22;
-    let t598 = t166 * A1s + t192 * A1s + t484 * t69 + t167 * B1s + t194 * B1s
-        + t490 * t54 - t159 * A1s - t198 * A1s - t483 * t69 - t161 * B1s - t199 * B1s
-        - t489 * t54;
-    let t599 = t466 * a1_dot + t353 * a0_dot * t24 + t377 * t492 + t179 * b1 * t24
-        + t457 * a1_dot * t24 + t179 * a1 * t22 + t33 * t545 + t345 * t544 + t235 * t544
-        - t386 * b1_dot - t338 * a0_dot * t22;
-    let t600 = T::lit(0.08333333333333333)
-        * (t589 - t222 * theta0 - t115 * b1 * t22 - t237 * theta0 - t266 * A1s
-            - t103 * b1 * a0_dot * t22 - t291 * B1s - t225 * K1 * a0 * t22
-            - t494 * b1_dot * t22 - t170 * b1 * t22)
-        + T::lit(0.16666666666666666)
-            * (t595 - t455 * b1_dot * t22 - t52 * t544 - t303 * t544);
-    let t601 = t600 + T::lit(0.020833333333333332) * t597 + T::lit(0.03125) * t598
-        + T::lit(0.09375) * (t484 * t54 + t490 * t69 - t483 * t54 - t489 * t69)
-        + T::lit(0.3333333333333333)
-            * (t465 * a1_dot + t371 * t492 + t125 * t544 - t385 * b1_dot)
-        + T::lit(0.1) * (t309 * a0_dot) + T::lit(0.025) * (t47 * t117 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t208 * b1 * t22 - t208 * a1 * t24)
-        - T::lit(0.0625)
-            * (t586 - t130 * t330 * t22 * t24 - t262 * A1s - t148 * t364 * t22 * t24)
-        - T::lit(0.125)
-            * (t593 - t65 * t544 - t298 * t544 - t300 * t544 - t224 * t544 - t308 * t544)
-        - T::lit(0.041666666666666664)
-            * (t596 - t154 * theta0 - t491 * b1 * a0_dot * t24 - t478 * t492
-                - t493 * b1_dot * t24 - t491 * a1 * a0_dot * t22 - t493 * a1_dot * t22);
-    let t602 = t601
-        - T::lit(0.25)
-            * (t599 - t457 * b1_dot * t22 - t245 * t545 - t219 * t544 - t417 * t544)
-        - T::lit(0.5) * (t135 * t544);
-    let t603 = Omega * Omega;
-    let t604 = Nb * t26 * t603 * I_beta;
-    let t605 = t604 * t583;
-    let t606 = Nb * t603 * I_beta;
-    let t607 = t604 * t13;
-    let t608 = t607 * t568;
-    let t609 = t604 * t12;
-    let t610 = t609 * t568;
-    let t611 = t606 * t13;
-    let t612 = t611 * t602;
-    let t613 = t606 * t12;
-    let t614 = t613 * t602;
-    let t615 = t604 * z_h * t583;
-    let t616 = t604 * x_h * t583;
-    let t617 = u_2 * u_2;
-    let t618 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t619 = (t617 + T::lit(0.01)).sqrt();
-    let t620 = rho * S_ht * a_ht;
-    let t621 = u_2 + q_2 * z_vf;
-    let t622 = v + r * x_vf - p * z_vf;
-    let t623 = (t621 * t621 + T::lit(0.01)).sqrt();
-    let t624 = rho * S_vf * a_vf;
-    let t625 = u_2 + q_2 * z_t;
-    let t626 = v + r * x_t - p * z_t;
-    let t627 = w - q_2 * x_t;
-    let t628 = T::lit(1.0) / R_t;
-    let t629 = T::lit(1.0) / Omega_t;
-    let t630 = t628 * t628 * (t629 * t629);
-    let t631 = t628 * t629;
-    let t632 = t630 * (t625 * t625) + t630 * (t627 * t627);
-    let t633 = sigma_t * a_t;
-    let t634 = T::lit(0.5)
-        * (t633 * (T::lit(0.5) * t632 + T::lit(0.3333333333333333)) * theta_tr);
-    let t635 = t634 - T::lit(0.25) * (t631 * sigma_t * a_t * t626);
-    let t636 = (T::lit(0.5) * (t635 * t635 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t637 = -(t631 * t626) - t636;
-    let t638 = t634 + T::lit(0.25) * (t633 * t637);
-    let t639 = (t632 + t637 * t637).sqrt();
-    let t640 = (T::lit(0.5) * (t638 / t639) - t636)
-        / (T::lit(0.125) * (t633 / t639)
-            - T::lit(0.5) * (t637 * t638 / (t639 * (t639 * t639))) + T::lit(1.0));
-    let t641 = t637 - t640;
-    let t642 = t634 + T::lit(0.25) * (t633 * t641);
-    let t643 = (t632 + t641 * t641).sqrt();
-    let t644 = (T::lit(0.5) * (t642 / t643) - t636 - t640)
-        / (T::lit(0.125) * (t633 / t643)
-            - T::lit(0.5) * (t641 * t642 / (t643 * (t643 * t643))) + T::lit(1.0));
-    let t645 = t641 - t644;
-    let t646 = t634 + T::lit(0.25) * (t633 * t645);
-    let t647 = (t632 + t645 * t645).sqrt();
-    let t648 = (T::lit(0.5) * (t646 / t647) - t636 - t640 - t644)
-        / (T::lit(0.125) * (t633 / t647)
-            - T::lit(0.5) * (t645 * t646 / (t647 * (t647 * t647))) + T::lit(1.0));
-    let t649 = t645 - t648;
-    let t650 = t634 + T::lit(0.25) * (t633 * t649);
-    let t651 = (t632 + t649 * t649).sqrt();
-    let t652 = (T::lit(0.5) * (t650 / t651) - t636 - t640 - t644 - t648)
-        / (T::lit(0.125) * (t633 / t651)
-            - T::lit(0.5) * (t649 * t650 / (t651 * (t651 * t651))) + T::lit(1.0));
-    let t653 = t649 - t652;
-    let t654 = t634 + T::lit(0.25) * (t633 * t653);
-    let t655 = (t632 + t653 * t653).sqrt();
-    let t656 = (T::lit(0.5) * (t654 / t655) - t636 - t640 - t644 - t648 - t652)
-        / (T::lit(0.125) * (t633 / t655)
-            - T::lit(0.5) * (t653 * t654 / (t655 * (t655 * t655))) + T::lit(1.0));
-    let t657 = t653 - t656;
-    let t658 = t634 + T::lit(0.25) * (t633 * t657);
-    let t659 = (t632 + t657 * t657).sqrt();
-    let t660 = (T::lit(0.5) * (t658 / t659) - t636 - t640 - t644 - t648 - t652 - t656)
-        / (T::lit(0.125) * (t633 / t659)
-            - T::lit(0.5) * (t657 * t658 / (t659 * (t659 * t659))) + T::lit(1.0));
-    let t661 = t657 - t660;
-    let t662 = t634 + T::lit(0.25) * (t633 * t661);
-    let t663 = (t632 + t661 * t661).sqrt();
-    let t664 = (T::lit(0.5) * (t662 / t663) - t636 - t640 - t644 - t648 - t652 - t656
-        - t660)
-        / (T::lit(0.125) * (t633 / t663)
-            - T::lit(0.5) * (t661 * t662 / (t663 * (t663 * t663))) + T::lit(1.0));
-    let t665 = t661 - t664;
-    let t666 = t634 + T::lit(0.25) * (t633 * t665);
-    let t667 = (t632 + t665 * t665).sqrt();
-    let t668 = t633
-        * (t665
-            - (T::lit(0.5) * (t666 / t667) - t636 - t640 - t644 - t648 - t652 - t656
-                - t660 - t664)
-                / (T::lit(0.125) * (t633 / t667)
-                    - T::lit(0.5) * (t665 * t666 / (t667 * (t667 * t667)))
-                    + T::lit(1.0)));
-    let t669 = t634 + T::lit(0.25) * t668;
-    let t670 = R_t * R_t;
-    let t671 = rho * (t670 * t670) * (Omega_t * Omega_t);
-    let t672 = (t617 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t673 = -teeter + T::lit(1.0);
-    let t674 = t499 + t245 * t544 - t61 - t72 - t135 - t142 - t172 - t182 - t185 - t229
-        - t235 - t295 - t307;
-    let t675 = t501 - T::lit(0.25) * (t674 - t547) - t500;
-    let t676 = t609 * t675;
-    let t677 = t607 * t675;
-    let t678 = R * t11 * t31;
-    let t679 = t678 * epsilon * M_beta;
-    let t680 = t40 + t197;
-    let t681 = T::lit(0.25) * (t680 + t209 + t548 - t107 - t190 - t549);
-    let t682 = t120 + t123;
-    let t683 = T::lit(0.125)
-        * (t178 + t203 + t276 + t282 + t285 + t290 + t291 - t280 - t283 - t286 - t287
-            - t289);
-    let t684 = T::lit(0.041666666666666664) * (t281 - t277);
-    let t685 = t41 + q_2 * t29 * t10 * t31 * t93 * m_blade + t42 * a1_dot
-        + T::lit(0.08333333333333333)
-            * (t77 + t111 + t156 + t279 - t75 - t113 - t138 - t275)
-        + T::lit(0.0625) * (t82 + t176 + t199 + t200 - t96 - t184 - t186 - t194)
-        + T::lit(0.16666666666666666) * (t116 - t88)
-        + T::lit(0.1875) * (t90 + t151 - t99 - t144);
-    let t686 = t685 + T::lit(0.5) * t682 + t683 + t684 - t681;
-    let t687 = -t610;
-    let t688 = t687 - t677;
-    let t689 = q_2 * r * Iyy + t611 * t686 + y_h * t688
-        + T::lit(0.5) * (t624 * z_vf * t622 * t623) - q_2 * t9 - t614 - t615
-        - t671 * z_t * T::PI() * t669;
-    let t690 = Nb * M_beta;
-    let t691 = t690 * z_h * t12 + t690 * x_h * t13;
-    let t692 = T::lit(0.08333333333333333)
-        * (t73 + t114 + t139 + t244 + t249 - t78 - t109 - t157);
-    let t693 = t121 + t124;
-    let t694 = t180 + t246 + t250 + t252 * B1s;
-    let t695 = T::lit(0.125)
-        * (t694 + t264 + t268 + t271 + t272 - t205 - t259 - t263 - t265);
-    let t696 = T::lit(0.041666666666666664) * (t247 + t251);
-    let t697 = T::lit(0.16666666666666666) * (t261 - t256);
-    let t698 = t257 + t270;
-    let t699 = T::lit(0.25) * (t698 + t273 + t550 - t260 - t269 - t551);
-    let t700 = T::lit(0.1875) * (t83 + t201 - t97 - t187)
-        + T::lit(0.0625) * (t91 + t153 + t174 + t198 - t100 - t146 - t183 - t192);
-    let t701 = t676 - t608;
-    let t702 = p * t9
-        + t606
-            * (t700 + T::lit(0.5) * t693 + t695 + t697 - t43 - t470 - t471 - t692 - t696
-                - t699);
-    let t703 = t702 + z_h * t701 + T::lit(0.5) * (t620 * x_ht * t619 * t618) - r * t8
-        - x_h * t688;
-    let t704 = -(x_h * t13) - z_h * t12;
-    let t705 = t79 + t84 * t54 + t86 * t24 * t28 + t84 * t69 + t125 + t127 + t132
-        + t149 * t69 + t168 + t149 * t54 + t221 * epsilon * t22 + t231 + t233;
-    let t706 = t60 + t63 + t71 + t207 * b1 * t24 + t211 + t222 + t207 * a1 * t22 + t237
-        + t296 * t544 - t106 * B1s - t216 - t227 * A1s - t242;
-    let t707 = t85 + t92 + t147 * a0_dot + t188 * b1 * t24 + t213 + t219 + t232 * t22
-        + t239 + t76 * t544 - t39 * B1s - t142 - t185 - t215;
-    let t708 = a0 + t119 * a0 + t122 * a0
-        + T::lit(0.125)
-            * (t705 - t52 - t61 - t72 - t95 * theta0 - t98 * theta0 - t182 - t206)
-        + T::lit(0.25) * (t707 - t220 * A1s - t235 - t241)
-        - t118 * M_beta
-            * (t13 * (t6 + p * t18 - t7 - q_2 * (t14 - t15) - g * t0 * t2)
-                - t12 * (t4 + q_2 * (t19 - t20) + g * t1 - t5 - r * t18))
-        - T::lit(0.1) * t51 - T::lit(0.08333333333333333) * t706;
-    let t709 = t11 + t679;
-    let t710 = t46 + t91 + t129 + t174 + t243 + t248 + t262 + t264 + t133 * t22 * t24
-        + t271 - t50 - t146 - t183 - t255 * B1s;
-    let t711 = T::lit(2.0) * (t10 * t28 + t10 * b1_dot + t43)
-        + T::lit(0.125) * (t710 - t259)
-        + T::lit(0.1875) * (t134 * t54 + t201 - t58 * A1s - t97)
-        + T::lit(0.0625)
-            * (t134 * t69 + t153 + t166 + t198 - t70 * A1s - t100 - t159 - t192)
-        + T::lit(0.375) * (t83 - t187) + t121 + t124;
-    let t712 = t603
-        * (t711 + T::lit(0.25) * (t694 + t253 + t223 * t544 + t551 - t263 - t265)
-            + T::lit(0.08333333333333333) * (t261 - t205)
-            - T::lit(0.16666666666666666)
-                * (t73 + t139 + t165 + t266 + t273 - t78 - t260 - t272)
-            - T::lit(0.041666666666666664) * (t114 + t247 + t251 - t109 - t157)
-            - T::lit(0.3333333333333333) * (t244 + t249 + t256 + t267 - t254)
-            - T::lit(0.5) * (t698 + t550 - t268 - t269));
-    let t713 = t11 * t13 + t679 * t13;
-    let t714 = t49 + t184 + t186 + t278 + t255 * A1s + t283 + t284 + t286 - t48 - t82
-        - t128 - t176 - t274 - t134 * t22 * t24;
-    let t715 = T::lit(0.0625)
-        * (t167 + t133 * t54 + t199 + t200 - t58 * B1s - t96 - t161 - t194)
-        + T::lit(0.25)
-            * (t67 + t276 + t282 + t285 + t64 * t544 + t549 - t280 - t287 - t289)
-        + T::lit(0.1875) * (t133 * t69 + t151 - t70 * B1s - t99)
-        + T::lit(0.16666666666666666)
-            * (t77 + t107 + t203 + t288 - t75 - t138 - t163 - t209)
-        + T::lit(0.375) * (t90 - t144);
-    let t716 = t715 + T::lit(0.041666666666666664) * (t111 + t156 + t281 - t113 - t277)
-        + T::lit(0.08333333333333333) * (t116 + t291) + t120 + t123
-        - T::lit(2.0) * (q_2 * t10 + t10 * a1_dot + t41)
-        - T::lit(0.5) * (t680 + t548 - t178 - t190) - T::lit(0.125) * (t714 - t290)
-        - T::lit(0.3333333333333333) * (t88 + t171 + t275 - t68 - t279);
-    let t717 = T::lit(1.0) / m;
-    let t718 = M_beta * M_beta;
-    let t719 = t717 * Nb * t31 * t718;
-    let t720 = t717 * t31 * M_beta;
-    let t721 = t13 * t13;
-    let t722 = T::lit(1.0) / Ixx;
-    let t723 = Izz - t722 * (Ixz * Ixz);
-    let t724 = t722 * Ixz;
-    let t725 = t724 * Nb;
-    let t726 = -(t31 * M_beta * y_h * t12 * t673)
-        - t724 * t31 * M_beta * y_h * t13 * t673;
-    let t727 = t722 * Nb;
-    let t728 = t727 * R;
-    let t729 = t603 * (t11 * t12 + t679 * t12) + t724 * t603 * t713;
-    let t730 = T::lit(1.0) / Iyy;
-    let t731 = t730 * t31 * M_beta * t673;
-    let t732 = t730 * Nb * R;
-    let t733 = t730 * t603;
-    let t734 = T::lit(1.0) / t723;
-    let t735 = t734 * (-(t690 * y_h * t12) - t725 * M_beta * y_h * t13);
-    let t736 = t731 * t691 * t704 - t719 * (t12 * t12) * t673 - t719 * t721 * t673
-        - t727 * t31 * t718 * (y_h * y_h) * t721 * t673 - t735 * t726 + T::lit(1.0);
-    let t737 = t734
-        * (T::lit(0.5)
-            * (Nb * R * epsilon * M_beta * t12 + t725 * R * epsilon * M_beta * t13));
-    let t738 = T::lit(0.5) * (t728 * t31 * epsilon * t718 * y_h * t721 * t673)
-        - t737 * t726;
-    let t739 = t734
-        * (q_2 * t8 + t612 + t616 + t671 * x_t * T::PI() * t669 + t613 * t686
-            + t724 * t689 - p * q_2 * Iyy - y_h * t701
-            - T::lit(0.5) * (t624 * x_vf * t622 * t623));
-    let t740 = t720 * t13 * t673
-        * (t3 * t0 * t2 - m * (t6 - t7) - t610 - t677
-            - T::lit(0.5) * (t620 * t619 * t618 + w * rho * S_z * t672))
-        + t722 * t31 * M_beta * y_h * t13 * t673 * t689 + t731 * t703 * t704
-        - t603 * t673
-            * (t708
-                - T::lit(0.16666666666666666)
-                    * (t137 + t172 + t229 + t547 - t65 - t76 * theta0 - t224)
-                - T::lit(0.041666666666666664)
-                    * (t102 * t54 + t104 + t102 * t69 + t112 * theta0 + t154 + t226
-                        - t155 * a0) - T::lit(0.025) * (t33 * t117 * theta_t)
-                - T::lit(0.3333333333333333) * t135);
-    let t741 = t740
-        - t720 * t12 * t673
-            * (t676 - t3 * t1 - m * (t4 - t5) - t608
-                - T::lit(0.5) * (u_2 * rho * S_x * t672)) - t739 * t726;
-    let t742 = t727 * t603 * M_beta * y_h * t13 * t713 - t735 * t729;
-    let t743 = T::lit(1.0) / t736;
-    let t744 = t730 * t730 * Nb * R * t603 * t31 * epsilon * t718 * t673 * t691 * t704
-        * t709;
-    let t745 = T::lit(0.5) * (t744 * t743 - t732 * t603 * epsilon * M_beta * t709)
-        + T::lit(1.0);
-    let t746 = t733 * t691 * t709 * t743;
-    let t747 = t746 * t741 - t712 - t733 * t703 * t709;
-    let t748 = T::lit(1.0) / t745;
-    let t749 = T::lit(0.5)
-        * (t744 * (t743 * t743) * t738 * t742 * t748
-            - t728 * t603 * epsilon * M_beta * t13 * t713) - t737 * t729
-        - t743 * t738 * t742 + T::lit(1.0);
-    let t750 = t732 * t31 * epsilon * t718 * t673 * t704;
-    let t751 = T::lit(0.5) * (t750 * t743 * t742 * t748 * t747) - t603 * t716
-        - t722 * t603 * t689 * t713 - t739 * t729 - t743 * t741 * t742;
-    let t752 = T::lit(1.0) / t749;
-    let t753 = t747 - t746 * t738 * t752 * t751;
-    let t754 = m.abs();
-    if !T::positive(t754) {
+    let t0 = m.abs();
+    if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t755 = Ixx.abs();
-    if !T::positive(t755) {
+    let t1 = Ixx.abs();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t756 = Iyy.abs();
-    if !T::positive(t756) {
+    let t2 = Iyy.abs();
+    if !T::positive(t2) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t757 = t723.abs();
-    if !T::positive(t757) {
+    let t3 = T::lit(1.0) / Ixx;
+    let t4 = Izz - t3 * (Ixz * Ixz);
+    let t5 = t4.abs();
+    if !T::positive(t5) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t758 = t736.abs();
-    if !T::positive(t758) {
+    let t6 = i_s.sin();
+    let t7 = i_s.cos();
+    let t8 = -teeter + T::lit(1.0);
+    let t9 = Nb * M_beta;
+    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
+    let t11 = -(x_h * t7) - z_h * t6;
+    let t12 = T::lit(1.0) / I_beta;
+    let t13 = T::lit(1.0) / m;
+    let t14 = M_beta * M_beta;
+    let t15 = t13 * Nb * t12 * t14;
+    let t16 = t7 * t7;
+    let t17 = t3 * Ixz;
+    let t18 = t17 * Nb;
+    let t19 = -(t12 * M_beta * y_h * t6 * t8) - t17 * t12 * M_beta * y_h * t7 * t8;
+    let t20 = t3 * Nb;
+    let t21 = T::lit(1.0) / Iyy;
+    let t22 = t21 * t12 * M_beta * t8;
+    let t23 = T::lit(1.0) / t4;
+    let t24 = t23 * (-(t9 * y_h * t6) - t18 * M_beta * y_h * t7);
+    let t25 = t22 * t10 * t11 - t15 * (t6 * t6) * t8 - t15 * t16 * t8
+        - t20 * t12 * t14 * (y_h * y_h) * t16 * t8 - t24 * t19 + T::lit(1.0);
+    let t26 = t25.abs();
+    if !T::positive(t26) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t759 = t745.abs();
-    if !T::positive(t759) {
+    let t27 = T::lit(1.0) / Omega;
+    let t28 = t27 * t27;
+    let t29 = R * t28 * t12;
+    let t30 = t29 * epsilon * M_beta;
+    let t31 = t28 + t30;
+    let t32 = Omega * Omega;
+    let t33 = t21 * Nb * R;
+    let t34 = T::lit(1.0) / t25;
+    let t35 = t21 * t21 * Nb * R * t32 * t12 * epsilon * t14 * t8 * t10 * t11 * t31;
+    let t36 = T::lit(0.5) * (t35 * t34 - t33 * t32 * epsilon * M_beta * t31)
+        + T::lit(1.0);
+    let t37 = t36.abs();
+    if !T::positive(t37) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t760 = t749.abs();
-    if !T::positive(t760) {
+    let t38 = t28 * t7 + t30 * t7;
+    let t39 = t20 * R;
+    let t40 = t32 * (t28 * t6 + t30 * t6) + t17 * t32 * t38;
+    let t41 = t23
+        * (T::lit(0.5)
+            * (Nb * R * epsilon * M_beta * t6 + t18 * R * epsilon * M_beta * t7));
+    let t42 = T::lit(0.5) * (t39 * t12 * epsilon * t14 * y_h * t16 * t8) - t41 * t19;
+    let t43 = t20 * t32 * M_beta * y_h * t7 * t38 - t24 * t40;
+    let t44 = T::lit(1.0) / t36;
+    let t45 = T::lit(0.5)
+        * (t35 * (t34 * t34) * t42 * t43 * t44 - t39 * t32 * epsilon * M_beta * t7 * t38)
+        - t41 * t40 - t34 * t42 * t43 + T::lit(1.0);
+    let t46 = t45.abs();
+    if !T::positive(t46) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
-    let t761 = t675
-        - t678 * M_beta * t743
-            * (t741 - t738 * t752 * t751 - T::lit(0.5) * (t750 * t748 * t753));
-    let t762 = t700 + T::lit(0.5) * (t693 - t679 * t748 * t753) + t695 + t697 - t43
-        - t470 - t471 - t692 - t696 - t699;
-    let t763 = t685 + T::lit(0.5) * (t682 - t679 * t752 * t751) + t683 + t684 - t681;
-    let t764 = t606 * t762;
-    let t765 = t609 * t761 - t608;
-    let t766 = t687 - t607 * t761;
+    let t47 = theta.cos();
+    let t48 = theta.sin();
+    let t49 = phi.cos();
+    let t50 = m * g;
+    let t51 = w * q_2;
+    let t52 = v * r;
+    let t53 = v * p;
+    let t54 = u_2 * q_2;
+    let t55 = p * Ixx - r * Ixz;
+    let t56 = r * Izz - p * Ixz;
+    let t57 = q_2 * z_h;
+    let t58 = r * y_h;
+    let t59 = r * x_h;
+    let t60 = p * z_h;
+    let t61 = t59 - t60;
+    let t62 = p * y_h;
+    let t63 = q_2 * x_h;
+    let t64 = u_2 + t57 - t58;
+    let t65 = v + t59 - t60;
+    let t66 = w + t62 - t63;
+    let t67 = t7 * t64 + t6 * t66;
+    let t68 = t7 * t66 - t6 * t64;
+    let t69 = T::lit(1.0) / R;
+    let t70 = t69 * t27;
+    let t71 = p * t7 + r * t6;
+    let t72 = R * R;
+    let t73 = t72 * t72;
+    let t74 = rho * t73;
+    let t75 = t74 * a * chord * t12;
+    let t76 = R * t72;
+    let t77 = rho * t76;
+    let t78 = t77 * t27;
+    let t79 = t78 * a * chord * t12;
+    let t80 = t79 * epsilon;
+    let t81 = t80 * t67;
+    let t82 = t81 * theta0;
+    let t83 = q_2 * R * t27 * t12 * epsilon * M_beta;
+    let t84 = R * t27 * t12 * epsilon * M_beta;
+    let t85 = t84 * t71;
+    let t86 = q_2 * rho;
+    let t87 = t86 * t73;
+    let t88 = t87 * t27 * a * chord * t12;
+    let t89 = t74 * t27 * a * chord * t12;
+    let t90 = t89 * t71;
+    let t91 = t75 * B1s;
+    let t92 = t75 * A1s;
+    let t93 = t75 * theta_t;
+    let t94 = t75 * theta0;
+    let t95 = t69 * t69;
+    let t96 = t65 * t65;
+    let t97 = t95 * t28;
+    let t98 = rho * t72 * t28;
+    let t99 = t98 * a * chord * t12;
+    let t100 = t99 * t96;
+    let t101 = t99 * theta_t;
+    let t102 = t101 * t96;
+    let t103 = t100 * theta0;
+    let t104 = t77 * t28 * a * chord * t12;
+    let t105 = t104 * t67 * t71;
+    let t106 = t79 * t67;
+    let t107 = t106 * B1s;
+    let t108 = t79 * theta_t;
+    let t109 = t108 * t67;
+    let t110 = t106 * theta0;
+    let t111 = t67 * t67;
+    let t112 = t99 * t111;
+    let t113 = t101 * t111;
+    let t114 = t112 * theta0;
+    let t115 = t88 * epsilon;
+    let t116 = t89 * epsilon;
+    let t117 = t116 * t71;
+    let t118 = t75 * epsilon;
+    let t119 = t118 * B1s;
+    let t120 = t118 * A1s;
+    let t121 = t118 * theta_t;
+    let t122 = t99 * epsilon;
+    let t123 = t122 * t96;
+    let t124 = t123 * B1s;
+    let t125 = t123 * A1s;
+    let t126 = t122 * theta_t;
+    let t127 = t123 * theta0;
+    let t128 = t104 * epsilon;
+    let t129 = t80 * theta_t;
+    let t130 = t129 * t67;
+    let t131 = t122 * t111;
+    let t132 = t131 * B1s;
+    let t133 = t131 * A1s;
+    let t134 = t131 * theta0;
+    let t135 = epsilon * epsilon;
+    let t136 = t99 * t135;
+    let t137 = t136 * t96;
+    let t138 = t137 * B1s;
+    let t139 = t137 * A1s;
+    let t140 = t136 * t111;
+    let t141 = t140 * B1s;
+    let t142 = t140 * A1s;
+    let t143 = epsilon * t135;
+    let t144 = t99 * t143 * theta_t;
+    let t145 = t104 * t143;
+    let t146 = t145 * t67 * t71;
+    let t147 = t79 * t143;
+    let t148 = t147 * t67;
+    let t149 = t148 * theta0;
+    let t150 = t135 * t135;
+    let t151 = t88 * t150;
+    let t152 = t89 * t150;
+    let t153 = t152 * t71;
+    let t154 = t75 * t150;
+    let t155 = t154 * B1s;
+    let t156 = t154 * A1s;
+    let t157 = t79 * t150 * theta_t;
+    let t158 = t157 * t67;
+    let t159 = epsilon * t150;
+    let t160 = t28 * t12;
+    let t161 = t160 * K_beta;
+    let t162 = t161 * b1;
+    let t163 = t161 * a1;
+    let t164 = R * t12 * epsilon * M_beta;
+    let t165 = t164 * b1;
+    let t166 = t164 * a1;
+    let t167 = t89 * a0_dot;
+    let t168 = t75 * K1;
+    let t169 = t168 * a0;
+    let t170 = t168 * b1;
+    let t171 = t168 * a1;
+    let t172 = t99 * K1;
+    let t173 = t172 * a0;
+    let t174 = t173 * t111;
+    let t175 = t172 * b1;
+    let t176 = t172 * a1;
+    let t177 = t116 * a0_dot;
+    let t178 = t118 * K1;
+    let t179 = t178 * a0;
+    let t180 = t178 * b1;
+    let t181 = t178 * a1;
+    let t182 = t122 * K1;
+    let t183 = t182 * a0;
+    let t184 = t183 * t111;
+    let t185 = t182 * b1;
+    let t186 = t185 * t111;
+    let t187 = t182 * a1;
+    let t188 = t187 * t111;
+    let t189 = t89 * t135;
+    let t190 = t136 * K1;
+    let t191 = t190 * a0;
+    let t192 = t190 * b1;
+    let t193 = t192 * t111;
+    let t194 = t190 * a1;
+    let t195 = t194 * t111;
+    let t196 = t152 * a0_dot;
+    let t197 = t154 * K1;
+    let t198 = t197 * b1;
+    let t199 = t197 * a1;
+    let t200 = t99 * b1;
+    let t201 = t200 * t96;
+    let t202 = t99 * a1;
+    let t203 = t202 * t96;
+    let t204 = t104 * a0_dot;
+    let t205 = t204 * t67;
+    let t206 = t79 * a0;
+    let t207 = t206 * t67;
+    let t208 = t200 * t111;
+    let t209 = t202 * t111;
+    let t210 = t173 * t96;
+    let t211 = t79 * K1;
+    let t212 = t211 * a0;
+    let t213 = t212 * t67;
+    let t214 = t211 * b1 * t67;
+    let t215 = t122 * b1;
+    let t216 = t215 * t96;
+    let t217 = t122 * a1;
+    let t218 = t217 * t96;
+    let t219 = t128 * a0_dot;
+    let t220 = t219 * t67;
+    let t221 = t80 * a0;
+    let t222 = t221 * t67;
+    let t223 = t80 * a1;
+    let t224 = t223 * t67;
+    let t225 = t215 * t111;
+    let t226 = t217 * t111;
+    let t227 = t183 * t96;
+    let t228 = t185 * t96;
+    let t229 = t187 * t96;
+    let t230 = t80 * K1;
+    let t231 = t230 * a0;
+    let t232 = t231 * t67;
+    let t233 = t136 * b1;
+    let t234 = t233 * t96;
+    let t235 = t136 * a1;
+    let t236 = t235 * t96;
+    let t237 = t104 * t135;
+    let t238 = t237 * a0_dot;
+    let t239 = t238 * t67;
+    let t240 = t233 * t111;
+    let t241 = t235 * t111;
+    let t242 = t192 * t96;
+    let t243 = t194 * t96;
+    let t244 = t145 * a0_dot;
+    let t245 = t244 * t67;
+    let t246 = t147 * a0;
+    let t247 = t246 * t67;
+    let t248 = t147 * a1 * t67;
+    let t249 = t147 * K1;
+    let t250 = t249 * a0;
+    let t251 = t250 * t67;
+    let t252 = t104 * b1_dot;
+    let t253 = t252 * t67;
+    let t254 = t128 * b1_dot;
+    let t255 = t254 * t67;
+    let t256 = t237 * b1_dot;
+    let t257 = t256 * t67;
+    let t258 = t145 * b1_dot * t67;
+    let t259 = t79 * t135;
+    let t260 = t259 * a1;
+    let t261 = t260 * t67;
+    let t262 = t80 * t65;
+    let t263 = t86 * t76 * t28 * a * chord * t12;
+    let t264 = t263 * t65;
+    let t265 = t79 * t65;
+    let t266 = t265 * A1s;
+    let t267 = t263 * t143;
+    let t268 = t267 * t65;
+    let t269 = t147 * t65;
+    let t270 = t211 * a1;
+    let t271 = t270 * t65;
+    let t272 = t80 * b1;
+    let t273 = t272 * t65;
+    let t274 = t230 * a1;
+    let t275 = t147 * b1 * t65;
+    let t276 = t259 * b1;
+    let t277 = t276 * t65;
+    let t278 = t104 * a1_dot;
+    let t279 = t278 * t65;
+    let t280 = t128 * a1_dot;
+    let t281 = t280 * t65;
+    let t282 = t237 * a1_dot;
+    let t283 = t282 * t65;
+    let t284 = t145 * a1_dot * t65;
+    let t285 = t75 * b1;
+    let t286 = t118 * b1;
+    let t287 = t75 * t135;
+    let t288 = t287 * b1;
+    let t289 = t154 * b1;
+    let t290 = t89 * a1_dot;
+    let t291 = t116 * a1_dot;
+    let t292 = t189 * a1_dot;
+    let t293 = t152 * a1_dot;
+    let t294 = t122 * t65 * t67;
+    let t295 = t108 * t65;
+    let t296 = t265 * theta0;
+    let t297 = t99 * t65 * t67;
+    let t298 = t129 * t65;
+    let t299 = t262 * theta0;
+    let t300 = t136 * t65 * t67;
+    let t301 = t300 * B1s;
+    let t302 = t269 * theta0;
+    let t303 = t157 * t65;
+    let t304 = t202 * t65 * t67;
+    let t305 = t217 * t65 * t67;
+    let t306 = t235 * t65 * t67;
+    let t307 = t185 * t65 * t67;
+    let t308 = t204 * t65;
+    let t309 = t212 * t65;
+    let t310 = t219 * t65;
+    let t311 = t231 * t65;
+    let t312 = t238 * t65;
+    let t313 = t192 * t65 * t67;
+    let t314 = t244 * t65;
+    let t315 = t250 * t65;
+    let t316 = t89 * b1_dot;
+    let t317 = t116 * b1_dot;
+    let t318 = t189 * b1_dot;
+    let t319 = t152 * b1_dot;
+    let t320 = t75 * a1;
+    let t321 = t118 * a1;
+    let t322 = t287 * a1;
+    let t323 = t154 * a1;
+    let t324 = t294 * A1s;
+    let t325 = t300 * A1s;
+    let t326 = t200 * t65 * t67;
+    let t327 = t215 * t65 * t67;
+    let t328 = t233 * t65 * t67;
+    let t329 = t187 * t65 * t67;
+    let t330 = t206 * t65;
+    let t331 = t221 * t65;
+    let t332 = t194 * t65 * t67;
+    let t333 = t246 * t65;
+    let t334 = t136 * theta_t;
+    let t335 = t237 * t67 * t71;
+    let t336 = t259 * t67;
+    let t337 = t336 * B1s;
+    let t338 = t75 * t143;
+    let t339 = t338 * theta0;
+    let t340 = t154 * theta_t;
+    let t341 = t259 * K1;
+    let t342 = t341 * b1 * t67;
+    let t343 = t89 * t143;
+    let t344 = t343 * a0_dot;
+    let t345 = t338 * K1 * a0;
+    let t346 = t263 * t135;
+    let t347 = t346 * t65;
+    let t348 = t259 * t65;
+    let t349 = t348 * A1s;
+    let t350 = t341 * a1 * t65;
+    let t351 = t89 * theta_t;
+    let t352 = t263 * t67;
+    let t353 = t78 * chord * t12;
+    let t354 = t353 * delta;
+    let t355 = t346 * t67;
+    let t356 = t353 * t135 * delta;
+    let t357 = t152 * theta_t;
+    let t358 = t116 * theta_t;
+    let t359 = t263 * b1;
+    let t360 = t104 * K1;
+    let t361 = t360 * b1;
+    let t362 = t272 * t67;
+    let t363 = t346 * b1;
+    let t364 = t276 * t67;
+    let t365 = t237 * K1;
+    let t366 = t365 * b1;
+    let t367 = t361 * b1_dot;
+    let t368 = t128 * K1;
+    let t369 = t368 * b1;
+    let t370 = t369 * b1_dot;
+    let t371 = t366 * b1_dot;
+    let t372 = b1 * b1;
+    let t373 = t80 * t372;
+    let t374 = t259 * t372;
+    let t375 = t278 * t67;
+    let t376 = t280 * t67;
+    let t377 = t282 * t67;
+    let t378 = t104 * b1;
+    let t379 = t378 * a1_dot;
+    let t380 = t128 * b1;
+    let t381 = t380 * a1_dot;
+    let t382 = t237 * b1;
+    let t383 = t382 * a1_dot;
+    let t384 = t101 * a1;
+    let t385 = t104 * a1;
+    let t386 = t79 * a1;
+    let t387 = t386 * t67;
+    let t388 = t263 * K1;
+    let t389 = t388 * a1;
+    let t390 = t334 * a1;
+    let t391 = t237 * a1;
+    let t392 = t346 * K1;
+    let t393 = t392 * a1;
+    let t394 = t385 * b1_dot;
+    let t395 = t128 * a1;
+    let t396 = t395 * b1_dot;
+    let t397 = t391 * b1_dot;
+    let t398 = t270 * b1;
+    let t399 = t274 * b1;
+    let t400 = t360 * a1;
+    let t401 = t400 * a1_dot;
+    let t402 = t368 * a1;
+    let t403 = t402 * a1_dot;
+    let t404 = t365 * a1;
+    let t405 = t404 * a1_dot;
+    let t406 = a1 * a1;
+    let t407 = t80 * t406;
+    let t408 = t259 * t406;
+    let t409 = t74 * t28 * a * chord * t12;
+    let t410 = t409 * a0_dot;
+    let t411 = t104 * theta_t;
+    let t412 = t411 * a0_dot;
+    let t413 = t409 * epsilon;
+    let t414 = t413 * a0_dot;
+    let t415 = t128 * theta_t;
+    let t416 = t415 * a0_dot;
+    let t417 = t409 * t143 * a0_dot;
+    let t418 = t145 * theta_t * a0_dot;
+    let t419 = t409 * t135;
+    let t420 = t419 * a0_dot;
+    let t421 = t89 * K1;
+    let t422 = t421 * b1;
+    let t423 = t116 * K1;
+    let t424 = t423 * b1;
+    let t425 = t343 * K1;
+    let t426 = t89 * a1;
+    let t427 = t116 * a1;
+    let t428 = t189 * a1;
+    let t429 = t75 * a0;
+    let t430 = t99 * a0;
+    let t431 = t421 * a0;
+    let t432 = t122 * a0;
+    let t433 = t88 * t143;
+    let t434 = t338 * a0;
+    let t435 = t425 * a0;
+    let t436 = t423 * a0;
+    let t437 = t430 * b1;
+    let t438 = t118 * a0;
+    let t439 = t432 * b1;
+    let t440 = t89 * a0;
+    let t441 = t116 * a0;
+    let t442 = t343 * a0;
+    let t443 = t173 * a1;
+    let t444 = t183 * a1;
+    let t445 = t360 * a0;
+    let t446 = t445 * a0_dot;
+    let t447 = t368 * a0;
+    let t448 = t447 * a0_dot;
+    let t449 = t365 * a0 * a0_dot;
+    let t450 = a0 * a0;
+    let t451 = t79 * t450;
+    let t452 = t259 * t450;
+    let t453 = t104 * t65 * t71;
+    let t454 = t237 * t65 * t71;
+    let t455 = t252 * t65;
+    let t456 = t254 * t65;
+    let t457 = t256 * t65;
+    let t458 = t79 * b1;
+    let t459 = t458 * t65;
+    let t460 = t101 * b1;
+    let t461 = t388 * b1;
+    let t462 = t334 * b1;
+    let t463 = t392 * b1;
+    let t464 = t378 * b1_dot;
+    let t465 = t380 * b1_dot;
+    let t466 = t382 * b1_dot;
+    let t467 = t211 * t372;
+    let t468 = t230 * t372;
+    let t469 = t341 * t372;
+    let t470 = t361 * a1_dot;
+    let t471 = t369 * a1_dot;
+    let t472 = t366 * a1_dot;
+    let t473 = t263 * a1;
+    let t474 = t223 * t65;
+    let t475 = t346 * a1;
+    let t476 = t260 * t65;
+    let t477 = t400 * b1_dot;
+    let t478 = t402 * b1_dot;
+    let t479 = t404 * b1_dot;
+    let t480 = t386 * b1;
+    let t481 = t223 * b1;
+    let t482 = t385 * a1_dot;
+    let t483 = t395 * a1_dot;
+    let t484 = t391 * a1_dot;
+    let t485 = t211 * t406;
+    let t486 = t230 * t406;
+    let t487 = t341 * t406;
+    let t488 = t108 * a0;
+    let t489 = t430 * t65 * t67;
+    let t490 = t432 * t65 * t67;
+    let t491 = t259 * a0;
+    let t492 = t147 * theta_t * a0;
+    let t493 = t173 * b1;
+    let t494 = t183 * b1;
+    let t495 = t430 * a1;
+    let t496 = t432 * a1;
+    let t497 = t104 * a0;
+    let t498 = t497 * a0_dot;
+    let t499 = t128 * a0;
+    let t500 = t499 * a0_dot;
+    let t501 = t237 * a0 * a0_dot;
+    let t502 = t211 * t450;
+    let t503 = t341 * t450;
+    let t504 = t87 * t28 * a * chord * t12;
+    let t505 = t504 * epsilon;
+    let t506 = t89 * b1;
+    let t507 = t116 * b1;
+    let t508 = t189 * b1;
+    let t509 = t421 * a1;
+    let t510 = t423 * a1;
+    let t511 = t88 * K1;
+    let t512 = t72 * t27 * t12 * t135 * m_blade * t71;
+    let t513 = t84 * b1_dot;
+    let t514 = q_2 * q_2 * rho * t73 * t28 * a * chord * t12;
+    let t515 = t71 * t71;
+    let t516 = t74 * chord * t12;
+    let t517 = t98 * chord * t12;
+    let t518 = t517 * delta;
+    let t519 = t517 * t135 * delta;
+    let t520 = t409 * t150;
+    let t521 = t104 * t150 * theta_t;
+    let t522 = b1_dot * b1_dot;
+    let t523 = t152 * K1;
+    let t524 = t523 * b1;
+    let t525 = t99 * t372;
+    let t526 = t136 * t372;
+    let t527 = a1_dot * a1_dot;
+    let t528 = t152 * a1;
+    let t529 = t176 * b1;
+    let t530 = t194 * b1;
+    let t531 = t99 * t406;
+    let t532 = t136 * t406;
+    let t533 = t145 * K1;
+    let t534 = a0_dot * a0_dot;
+    let t535 = t533 * a0;
+    let t536 = t145 * a0;
+    let t537 = t99 * t450;
+    let t538 = t136 * t450;
+    let t539 = T::lit(0.25) * (t75 - t287);
+    let t540 = t93 + t102 + t105 + t113 + t253 + t257 + t264 + t279 + t283 - t334 * t96
+        - t335 - t334 * t111 - t340 - t347;
+    let t541 = t107 + t127 + t134 + t174 + t210 + t255 + t261 + t266 + t273 + t281 + t342
+        + t350;
+    let t542 = T::lit(0.08333333333333333) * t344;
+    let t543 = T::lit(0.125) * t540
+        - T::lit(0.16666666666666666) * (t167 + t169 + t339 - t94 - t345);
+    let t544 = t543
+        - T::lit(0.25)
+            * (t541 - t103 - t114 - t177 - t184 - t214 - t224 - t227 - t271 - t277 - t337
+                - t349);
+    let t545 = t95 * t95;
+    let t546 = T::lit(1.0) / T::PI();
+    let t547 = T::lit(1.0) / rho * Nb;
+    let t548 = t547 * (t69 * t545) * I_beta * t546;
+    let t549 = t548 * (t544 - t542);
+    let t550 = t549 + t547 * (t95 * t545) * t27 * I_beta * t68 * t546 * t539;
+    let t551 = (T::lit(0.5) * (t550 * t550 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t552 = t70 * t68 - t551;
+    let t553 = t97 * t96 + t97 * t111;
+    let t554 = t548 * t539;
+    let t555 = t549 + t554 * t552;
+    let t556 = (t553 + t552 * t552).sqrt();
+    let t557 = (T::lit(0.5) * (t555 / t556) - t551)
+        / (T::lit(0.5) * (t554 / t556 - t552 * t555 / (t556 * (t556 * t556)))
+            + T::lit(1.0));
+    let t558 = t552 - t557;
+    let t559 = t549 + t554 * t558;
+    let t560 = (t553 + t558 * t558).sqrt();
+    let t561 = (T::lit(0.5) * (t559 / t560) - t551 - t557)
+        / (T::lit(0.5) * (t554 / t560 - t558 * t559 / (t560 * (t560 * t560)))
+            + T::lit(1.0));
+    let t562 = t558 - t561;
+    let t563 = t549 + t554 * t562;
+    let t564 = (t553 + t562 * t562).sqrt();
+    let t565 = (T::lit(0.5) * (t563 / t564) - t551 - t557 - t561)
+        / (T::lit(0.5) * (t554 / t564 - t562 * t563 / (t564 * (t564 * t564)))
+            + T::lit(1.0));
+    let t566 = t562 - t565;
+    let t567 = t549 + t554 * t566;
+    let t568 = (t553 + t566 * t566).sqrt();
+    let t569 = (T::lit(0.5) * (t567 / t568) - t551 - t557 - t561 - t565)
+        / (T::lit(0.5) * (t554 / t568 - t566 * t567 / (t568 * (t568 * t568)))
+            + T::lit(1.0));
+    let t570 = t566 - t569;
+    let t571 = t549 + t554 * t570;
+    let t572 = (t553 + t570 * t570).sqrt();
+    let t573 = (T::lit(0.5) * (t571 / t572) - t551 - t557 - t561 - t565 - t569)
+        / (T::lit(0.5) * (t554 / t572 - t570 * t571 / (t572 * (t572 * t572)))
+            + T::lit(1.0));
+    let t574 = t570 - t573;
+    let t575 = t549 + t554 * t574;
+    let t576 = (t553 + t574 * t574).sqrt();
+    let t577 = (T::lit(0.5) * (t575 / t576) - t551 - t557 - t561 - t565 - t569 - t573)
+        / (T::lit(0.5) * (t554 / t576 - t574 * t575 / (t576 * (t576 * t576)))
+            + T::lit(1.0));
+    let t578 = t574 - t577;
+    let t579 = t549 + t554 * t578;
+    let t580 = (t553 + t578 * t578).sqrt();
+    let t581 = (T::lit(0.5) * (t579 / t580) - t551 - t557 - t561 - t565 - t569 - t573
+        - t577)
+        / (T::lit(0.5) * (t554 / t580 - t578 * t579 / (t580 * (t580 * t580)))
+            + T::lit(1.0));
+    let t582 = t578 - t581;
+    let t583 = t549 + t554 * t582;
+    let t584 = (t553 + t582 * t582).sqrt();
+    let t585 = (T::lit(0.5) * (t583 / t584) - t551 - t557 - t561 - t565 - t569 - t573
+        - t577 - t581)
+        / (T::lit(0.5) * (t554 / t584 - t582 * t583 / (t584 * (t584 * t584)))
+            + T::lit(1.0));
+    let t586 = t582 - t585;
+    let t587 = t586 * t586;
+    let t588 = T::lit(0.5) * ((t549 + t554 * t586) / (t553 + t587).sqrt()) - t551 - t557
+        - t561 - t565 - t569 - t573 - t577 - t581 - t585;
+    let t589 = t75 * t586;
+    let t590 = t81 * t586;
+    let t591 = t336 * t586;
+    let t592 = t262 * t586;
+    let t593 = t348 * t586;
+    let t594 = t259 * theta_t;
+    let t595 = t287 * K1;
+    let t596 = t351 * t71 + t351 * b1_dot + t362 * A1s + t374 * t67 + t376 * A1s
+        + t261 * B1s + t407 * t67 + t408 * t67 + t456 * A1s + t273 * B1s + t281 * B1s
+        + t486 * t65;
+    let t597 = t343 * t71 * theta0 + t358 * b1_dot + t412 * t67 + t417 * t71
+        + t422 * a0_dot + t429 * A1s + t431 * t71 + t433 * a0 + t431 * b1_dot
+        - t90 * theta0 - t316 * theta0 - t121 * a1;
+    let t598 = t355 * A1s + t359 * t67 + t379 * t67 + t383 * t67 + t385 * t67 * t71
+        + t389 * t67 + t394 * t67 + t397 * t67 + t401 * t67 + t405 * t67 + t347 * B1s
+        + t454 * A1s;
+    let t599 = t598 + t461 * t65 + t470 * t65 + t472 * t65 + t400 * t65 * t71
+        + t477 * t65 + t479 * t65 - t352 * A1s - t363 * t67 - t375 * A1s - t377 * A1s
+        - t391 * t67 * t71 - t393 * t67;
+    let t600 = t356 * t67 + t218 * theta0 + t414 * t71 + t220 * theta0 + t426 * a0_dot
+        + t432 * t96 * A1s + t169 * a1 + t327 * theta0 + t386 * t65 * A1s + t488 * t65
+        + t490 * B1s + t90 * t586;
+    let t601 = t600 + t110 * t586 + t316 * t586 + t318 * t586 + t232 * t586 - t354 * t67
+        - t203 * theta0 - t430 * t96 * A1s - t448 * t67 - t326 * theta0 - t485 * t65
+        - t489 * B1s - t492 * t65;
+    let t602 = t317 * theta0 + t93 * a1 + t384 * t96 + t398 * t67 + t79 * t406 * t67
+        + t205 * theta0 + t177 * B1s + t239 * theta0 + t343 * a1 * a0_dot + t438 * b1
+        + t441 * a1_dot + t179 * a1;
+    let t603 = t602 + t345 * a1 + t451 * t67 + t460 * t65 * t67 + t467 * t65 + t481 * t65
+        + t91 * t586 + t594 * t67 * t586 + t595 * b1 * t586 + t322 * t586 - t387 * B1s
+        - t321 * theta0;
+    let t604 = t603 - t390 * t96 - t399 * t67 - t416 * t67 - t424 * a0_dot
+        - t436 * b1_dot - t446 * t67 - t449 * t67 - t452 * t67 - t459 * B1s
+        - t462 * t65 * t67 - t480 * t65 - t109 * t586;
+    let t605 = t414 * b1_dot + t428 * a0_dot + t439 * t96 + t443 * t96 + t493 * t65 * t67
+        + t495 * t65 * t67 + t321 * t586 - t420 * b1_dot - t437 * t96 - t444 * t96
+        - t494 * t65 * t67 - t496 * t65 * t67;
+    let t606 = T::lit(0.08333333333333333)
+        * (t597 - t167 * B1s - t88 * a0 - t434 * A1s - t435 * t71 - t429 * b1
+            - t440 * a1_dot)
+        + T::lit(0.09375)
+            * (t105 * B1s + t253 * B1s + t257 * B1s + t366 * t67 * t71 - t335 * B1s
+                - t361 * t67 * t71 - t367 * t67 - t371 * t67)
+        + T::lit(0.125) * (t604 - t287 * B1s * t586 - t170 * t586)
+        + T::lit(0.1875)
+            * (t370 * t67 + t224 * B1s + t277 * B1s + t476 * A1s - t255 * B1s
+                - t469 * t65 - t487 * t65);
+    let t607 = t606
+        + T::lit(0.16666666666666666)
+            * (t320 * theta0 + t410 * t71 + t410 * b1_dot - t417 * b1_dot)
+        + T::lit(0.625) * (t427 * a0_dot)
+        + T::lit(0.21875)
+            * (t378 * t65 * t71 + t464 * t65 + t466 * t65 - t382 * t65 * t71)
+        + T::lit(0.15625) * (t473 * t65 + t482 * t65 + t484 * t65 - t475 * t65)
+        + T::lit(0.375)
+            * (t491 * t65 * theta0 + t498 * t65 + t501 * t65 + t502 * t65 + t320 * t586
+                - t330 * theta0 - t503 * t65)
+        - T::lit(0.0625)
+            * (t596 - t357 * t71 - t364 * A1s - t373 * t67 - t381 * t67 - t396 * t67
+                - t403 * t67 - t468 * t65 - t471 * t65 - t474 * A1s - t478 * t65);
+    let t608 = t607
+        - T::lit(0.03125)
+            * (t599 - t264 * B1s - t453 * A1s - t455 * A1s - t457 * A1s - t463 * t65
+                - t279 * B1s - t283 * B1s - t404 * t65 * t71)
+        - T::lit(0.25) * (t601 - t82 * t586 - t189 * t71 * t586 - t213 * t586);
+    let t609 = t608
+        - T::lit(0.041666666666666664)
+            * (t343 * b1_dot * theta0 + t338 * a1 * theta0 + t340 * a1 + t344 * B1s
+                + t434 * b1 + t442 * a1_dot - t418 * t67 - t425 * b1 * a0_dot
+                - t435 * b1_dot);
+    let t610 = t609 - T::lit(0.020833333333333332) * (t357 * b1_dot)
+        - T::lit(0.5) * (t605 - t317 * t586) - T::lit(0.4375) * (t465 * t65)
+        - T::lit(0.3125) * (t483 * t65)
+        - T::lit(0.75) * (t500 * t65 + t330 * t586 - t331 * t586);
+    let t611 = t88 * theta_t + t255 * A1s + t362 * B1s + t351 * a1_dot + t376 * B1s
+        + t486 * t67 + t456 * B1s + t373 * t65 + t374 * t65 + t381 * t65 + t476 * B1s
+        + t396 * t65;
+    let t612 = t433 * theta0 + t121 * b1 + t358 * a1_dot + t504 * t143 * a0_dot
+        + t509 * a0_dot + t440 * t71 + t511 * a0 + t434 * B1s + t440 * b1_dot
+        + t431 * a1_dot + t412 * t65 - t88 * theta0;
+    let t613 = t352 * B1s + t105 * A1s + t253 * A1s + t257 * A1s + t463 * t67
+        + t375 * B1s + t377 * B1s + t404 * t67 * t71 + t453 * B1s + t455 * B1s
+        + t457 * B1s + t359 * t65;
+    let t614 = t613 + t366 * t65 * t71 + t379 * t65 + t383 * t65 + t385 * t65 * t71
+        + t394 * t65 + t397 * t65 - t355 * B1s - t335 * A1s - t461 * t67 - t470 * t67
+        - t472 * t67;
+    let t615 = t93 * b1 + t460 * t111 + t480 * t67 + t485 * t67 + t343 * b1 * a0_dot
+        + t510 * a0_dot + t441 * b1_dot + t179 * b1 + t345 * b1 + t436 * a1_dot
+        + t384 * t65 * t67 + t398 * t65;
+    let t616 = t615 + t416 * t65 + t446 * t65 + t449 * t65 + t452 * t65
+        + t287 * A1s * t586 + t288 * t586 + t171 * t586 + t295 * t586 - t286 * theta0
+        - t462 * t111 - t291 * theta0 - t387 * A1s;
+    let t617 = t616 - t481 * t67 - t177 * A1s - t438 * a1 - t459 * A1s - t79 * t372 * t65
+        - t390 * t65 * t67 - t399 * t65 - t308 * theta0 - t312 * theta0 - t451 * t65
+        - t92 * t586 - t595 * a1 * t586;
+    let t618 = t208 * theta0 + t467 * t67 + t505 * a0_dot + t430 * t111 * B1s
+        + t492 * t67 + t356 * t65 + t304 * theta0 + t310 * theta0 + t489 * A1s
+        + t88 * t586 + t290 * t586 + t292 * t586;
+    let t619 = t618 + t296 * t586 + t311 * t586 - t458 * t67 * B1s - t225 * theta0
+        - t506 * a0_dot - t488 * t67 - t432 * t111 * B1s - t169 * b1 - t354 * t65
+        - t305 * theta0 - t490 * A1s - t448 * t65;
+    let t620 = t508 * a0_dot + t420 * a1_dot + t493 * t111 + t495 * t111
+        + t439 * t65 * t67 + t443 * t65 * t67 + t286 * t586 + t291 * t586 - t414 * a1_dot
+        - t494 * t111 - t496 * t111 - t437 * t65 * t67;
+    let t621 = T::lit(0.0625)
+        * (t611 + t408 * t65 - t151 * theta_t - t468 * t67 - t471 * t67 - t224 * A1s
+            - t478 * t67 - t277 * A1s - t370 * t65 - t474 * B1s - t407 * t65)
+        + T::lit(0.125) * (t617 - t594 * t65 * t586);
+    let t622 = t621
+        + T::lit(0.16666666666666666)
+            * (t285 * theta0 + t417 * a1_dot - t504 * a0_dot - t410 * a1_dot)
+        + T::lit(0.15625)
+            * (t378 * t67 * t71 + t464 * t67 + t466 * t67 - t382 * t67 * t71)
+        + T::lit(0.25) * (t619 - t88 * t135 * t586 - t299 * t586 - t309 * t586)
+        + T::lit(0.1875)
+            * (t364 * B1s + t261 * A1s + t273 * A1s + t281 * A1s - t469 * t67
+                - t487 * t67 - t403 * t65)
+        + T::lit(0.020833333333333332) * (t357 * a1_dot)
+        + T::lit(0.21875) * (t473 * t67 + t482 * t67 + t484 * t67 - t475 * t67)
+        + T::lit(0.625) * (t507 * a0_dot);
+    let t623 = t622
+        + T::lit(0.375)
+            * (t491 * t67 * theta0 + t498 * t67 + t501 * t67 + t502 * t67 + t285 * t586
+                - t207 * theta0 - t503 * t67)
+        + T::lit(0.09375)
+            * (t347 * A1s + t389 * t65 + t401 * t65 + t405 * t65 - t264 * A1s
+                - t279 * A1s - t283 * A1s - t393 * t65)
+        - T::lit(0.08333333333333333)
+            * (t612 - t290 * theta0 - t167 * A1s - t429 * B1s - t442 * t71
+                - t433 * K1 * a0 - t429 * a1)
+        - T::lit(0.03125)
+            * (t614 - t400 * t67 * t71 - t477 * t67 - t479 * t67 - t454 * B1s
+                - t361 * t65 * t71 - t363 * t65 - t367 * t65 - t371 * t65
+                - t391 * t65 * t71);
+    let t624 = t623
+        - T::lit(0.041666666666666664)
+            * (t338 * b1 * theta0 + t340 * b1 + t425 * a1 * a0_dot + t442 * b1_dot
+                + t435 * a1_dot + t418 * t65 - t343 * a1_dot * theta0 - t344 * A1s
+                - t434 * a1);
+    let t625 = t624 - T::lit(0.3125) * (t465 * t67) - T::lit(0.4375) * (t483 * t67)
+        - T::lit(0.5) * (t620 - t444 * t65 * t67)
+        - T::lit(0.75) * (t500 * t67 + t207 * t586 - t222 * t586);
+    let t626 = t514 + t409 * t515 + t411 * t67 * t71 + t153 * B1s + t151 * A1s
+        + t411 * b1_dot * t67 + t409 * t522 + t422 * t71 + t422 * b1_dot + t75 * t372
+        + t409 * t527 + t320 * B1s + t511 * a1;
+    let t627 = t626 + t529 * t111 + t530 * t96 + t509 * a1_dot + t75 * t406
+        + t263 * theta_t * t65 + t326 * B1s + t190 * t372 * t65 * t67
+        + t411 * a1_dot * t65 + t306 * A1s + t172 * t406 * t65 * t67 - t90 * B1s
+        - t88 * A1s;
+    let t628 = t627 - t514 * t150 - t520 * t515 - t521 * t67 * t71 - t316 * B1s
+        - t285 * A1s - t524 * t71 - t290 * A1s - t151 * K1 * a1 - t529 * t96
+        - t530 * t111 - t263 * t150 * theta_t * t65 - t328 * B1s;
+    let t629 = t146 * theta0 + t415 * b1_dot * t67 + t424 * b1_dot + t321 * B1s
+        + t157 * a1 * t67 + t510 * a1_dot + t361 * a0_dot * t67
+        + t145 * a1 * a0_dot * t67 + t445 * t67 * t71 + t247 * A1s + t445 * b1_dot * t67;
+    let t630 = t629 + t246 * b1 * t67 + t536 * a1_dot * t67 + t212 * a1 * t67
+        + t268 * theta0 + t129 * b1 * t65 + t415 * a1_dot * t65 + t400 * a0_dot * t65
+        + t330 * B1s + t388 * a0 * t65 + t445 * a1_dot * t65;
+    let t631 = t630 + t246 * a1 * t65 - t105 * theta0 - t253 * theta0 - t317 * B1s
+        - t286 * A1s - t291 * A1s - t129 * a1 * t67 - t205 * B1s - t207 * A1s
+        - t535 * t67 * t71;
+    let t632 = t519 * t96 + t519 * t111 + t516 * t150 * delta + t409 * b1_dot * t71
+        + t419 * t522 + t88 * b1 + t287 * t372 + t504 * a1_dot + t506 * a1_dot
+        + t419 * t527 + t224 * theta0 + t287 * t406 + t358 * a0_dot;
+    let t633 = t632 + t369 * a0_dot * t67 + t409 * t534 + t447 * b1_dot * t67
+        + t431 * a0_dot + t537 * t96 + t537 * t111 + t275 * theta0
+        + t235 * b1 * t65 * t67 + t402 * a0_dot * t65 + t231 * b1 * t65;
+    let t634 = t633 + t447 * a1_dot * t65 + t93 * t586 + t337 * t586 + t214 * t586
+        + t349 * t586 + t271 * t586 - t516 * delta - t518 * t96 - t518 * t111
+        - t255 * theta0;
+    let t635 = t634 - t426 * t71 - t248 * theta0 - t426 * b1_dot - t167 * theta0
+        - t220 * B1s - t231 * a1 * t67 - t538 * t96 - t538 * t111 - t273 * theta0
+        - t281 * theta0 - t202 * b1 * t65 * t67 - t310 * A1s;
+    let t636 = t413 * b1_dot * t71 + t413 * t522 + t115 * b1 + t118 * t372
+        + t505 * a1_dot + t413 * t527 + t118 * t406 + t385 * a0_dot * t67
+        + t263 * a0 * t67 + t206 * b1 * t67 + t497 * a1_dot * t67;
+    let t637 = t636 + t436 * a0_dot + t536 * t65 * t71 + t206 * a1 * t65 + t339 * t586
+        + t344 * t586 + t169 * t586 - t427 * t71 - t177 * theta0 - t267 * a0 * t67
+        - t378 * a0_dot * t65 - t497 * t65 * t71;
+    let t638 = t258 * theta0 + t520 * b1_dot * t71 + t151 * b1 + t504 * t150 * a1_dot
+        + t528 * b1_dot + t245 * B1s + t523 * a0 * a0_dot + t284 * theta0 + t314 * A1s
+        - t152 * b1 * a1_dot - t528 * t71;
+    let t639 = t319 * B1s + t520 * t522 + t289 * A1s + t154 * t372 + t293 * A1s
+        + t520 * t527 + t154 * t406 - t521 * b1_dot * t67 - t524 * b1_dot - t323 * B1s
+        - t523 * a1 * a1_dot - t521 * a1_dot * t65;
+    let t640 = t208 * A1s + t234 * A1s + t526 * t111 + t209 * B1s + t236 * B1s
+        + t532 * t96 - t201 * A1s - t240 * A1s - t525 * t111 - t203 * B1s - t241 * B1s
+        - t531 * t96;
+    let t641 = t508 * a1_dot + t395 * a0_dot * t67 + t419 * t534 + t221 * b1 * t67
+        + t499 * a1_dot * t67 + t221 * a1 * t65 + t75 * t587 + t387 * t586 + t277 * t586
+        - t428 * b1_dot - t380 * a0_dot * t65;
+    let t642 = T::lit(0.08333333333333333)
+        * (t631 - t264 * theta0 - t157 * b1 * t65 - t279 * theta0 - t308 * A1s
+            - t145 * b1 * a0_dot * t65 - t333 * B1s - t267 * K1 * a0 * t65
+            - t536 * b1_dot * t65 - t212 * b1 * t65)
+        + T::lit(0.16666666666666666)
+            * (t637 - t497 * b1_dot * t65 - t94 * t586 - t345 * t586);
+    let t643 = t642 + T::lit(0.020833333333333332) * t639 + T::lit(0.03125) * t640
+        + T::lit(0.09375) * (t526 * t96 + t532 * t111 - t525 * t96 - t531 * t111)
+        + T::lit(0.3333333333333333)
+            * (t507 * a1_dot + t413 * t534 + t167 * t586 - t427 * b1_dot)
+        + T::lit(0.1) * (t351 * a0_dot) + T::lit(0.025) * (t89 * t159 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t250 * b1 * t65 - t250 * a1 * t67)
+        - T::lit(0.0625)
+            * (t628 - t172 * t372 * t65 * t67 - t304 * A1s - t190 * t406 * t65 * t67)
+        - T::lit(0.125)
+            * (t635 - t107 * t586 - t340 * t586 - t342 * t586 - t266 * t586
+                - t350 * t586)
+        - T::lit(0.041666666666666664)
+            * (t638 - t196 * theta0 - t533 * b1 * a0_dot * t67 - t520 * t534
+                - t535 * b1_dot * t67 - t533 * a1 * a0_dot * t65 - t535 * a1_dot * t65);
+    let t644 = t643
+        - T::lit(0.25)
+            * (t641 - t499 * b1_dot * t65 - t287 * t587 - t261 * t586 - t459 * t586)
+        - T::lit(0.5) * (t177 * t586);
+    let t645 = Nb * t69 * t32 * I_beta;
+    let t646 = t645 * t625;
+    let t647 = Nb * t32 * I_beta;
+    let t648 = t645 * t7;
+    let t649 = t648 * t610;
+    let t650 = t645 * t6;
+    let t651 = t650 * t610;
+    let t652 = t647 * t7;
+    let t653 = t652 * t644;
+    let t654 = t647 * t6;
+    let t655 = t654 * t644;
+    let t656 = t645 * z_h * t625;
+    let t657 = t645 * x_h * t625;
+    let t658 = u_2 * u_2;
+    let t659 = w + u_2 * alpha_ht - q_2 * x_ht;
+    let t660 = (t658 + T::lit(0.01)).sqrt();
+    let t661 = rho * S_ht * a_ht;
+    let t662 = u_2 + q_2 * z_vf;
+    let t663 = v + r * x_vf - p * z_vf;
+    let t664 = (t662 * t662 + T::lit(0.01)).sqrt();
+    let t665 = rho * S_vf * a_vf;
+    let t666 = u_2 + q_2 * z_t;
+    let t667 = v + r * x_t - p * z_t;
+    let t668 = w - q_2 * x_t;
+    let t669 = T::lit(1.0) / R_t;
+    let t670 = T::lit(1.0) / Omega_t;
+    let t671 = t669 * t669 * (t670 * t670);
+    let t672 = t669 * t670;
+    let t673 = t671 * (t666 * t666) + t671 * (t668 * t668);
+    let t674 = sigma_t * a_t;
+    let t675 = T::lit(0.5)
+        * (t674 * (T::lit(0.5) * t673 + T::lit(0.3333333333333333)) * theta_tr);
+    let t676 = t675 - T::lit(0.25) * (t672 * sigma_t * a_t * t667);
+    let t677 = (T::lit(0.5) * (t676 * t676 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t678 = -(t672 * t667) - t677;
+    let t679 = t675 + T::lit(0.25) * (t674 * t678);
+    let t680 = (t673 + t678 * t678).sqrt();
+    let t681 = (T::lit(0.5) * (t679 / t680) - t677)
+        / (T::lit(0.125) * (t674 / t680)
+            - T::lit(0.5) * (t678 * t679 / (t680 * (t680 * t680))) + T::lit(1.0));
+    let t682 = t678 - t681;
+    let t683 = t675 + T::lit(0.25) * (t674 * t682);
+    let t684 = (t673 + t682 * t682).sqrt();
+    let t685 = (T::lit(0.5) * (t683 / t684) - t677 - t681)
+        / (T::lit(0.125) * (t674 / t684)
+            - T::lit(0.5) * (t682 * t683 / (t684 * (t684 * t684))) + T::lit(1.0));
+    let t686 = t682 - t685;
+    let t687 = t675 + T::lit(0.25) * (t674 * t686);
+    let t688 = (t673 + t686 * t686).sqrt();
+    let t689 = (T::lit(0.5) * (t687 / t688) - t677 - t681 - t685)
+        / (T::lit(0.125) * (t674 / t688)
+            - T::lit(0.5) * (t686 * t687 / (t688 * (t688 * t688))) + T::lit(1.0));
+    let t690 = t686 - t689;
+    let t691 = t675 + T::lit(0.25) * (t674 * t690);
+    let t692 = (t673 + t690 * t690).sqrt();
+    let t693 = (T::lit(0.5) * (t691 / t692) - t677 - t681 - t685 - t689)
+        / (T::lit(0.125) * (t674 / t692)
+            - T::lit(0.5) * (t690 * t691 / (t692 * (t692 * t692))) + T::lit(1.0));
+    let t694 = t690 - t693;
+    let t695 = t675 + T::lit(0.25) * (t674 * t694);
+    let t696 = (t673 + t694 * t694).sqrt();
+    let t697 = (T::lit(0.5) * (t695 / t696) - t677 - t681 - t685 - t689 - t693)
+        / (T::lit(0.125) * (t674 / t696)
+            - T::lit(0.5) * (t694 * t695 / (t696 * (t696 * t696))) + T::lit(1.0));
+    let t698 = t694 - t697;
+    let t699 = t675 + T::lit(0.25) * (t674 * t698);
+    let t700 = (t673 + t698 * t698).sqrt();
+    let t701 = (T::lit(0.5) * (t699 / t700) - t677 - t681 - t685 - t689 - t693 - t697)
+        / (T::lit(0.125) * (t674 / t700)
+            - T::lit(0.5) * (t698 * t699 / (t700 * (t700 * t700))) + T::lit(1.0));
+    let t702 = t698 - t701;
+    let t703 = t675 + T::lit(0.25) * (t674 * t702);
+    let t704 = (t673 + t702 * t702).sqrt();
+    let t705 = (T::lit(0.5) * (t703 / t704) - t677 - t681 - t685 - t689 - t693 - t697
+        - t701)
+        / (T::lit(0.125) * (t674 / t704)
+            - T::lit(0.5) * (t702 * t703 / (t704 * (t704 * t704))) + T::lit(1.0));
+    let t706 = t702 - t705;
+    let t707 = t675 + T::lit(0.25) * (t674 * t706);
+    let t708 = (t673 + t706 * t706).sqrt();
+    let t709 = t674
+        * (t706
+            - (T::lit(0.5) * (t707 / t708) - t677 - t681 - t685 - t689 - t693 - t697
+                - t701 - t705)
+                / (T::lit(0.125) * (t674 / t708)
+                    - T::lit(0.5) * (t706 * t707 / (t708 * (t708 * t708)))
+                    + T::lit(1.0)));
+    let t710 = t675 + T::lit(0.25) * t709;
+    let t711 = R_t * R_t;
+    let t712 = rho * (t711 * t711) * (Omega_t * Omega_t);
+    let t713 = (t658 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t714 = t541 + t287 * t586 - t103 - t114 - t177 - t184 - t214 - t224 - t227 - t271
+        - t277 - t337 - t349;
+    let t715 = t543 - T::lit(0.25) * (t714 - t589) - t542;
+    let t716 = t650 * t715;
+    let t717 = t648 * t715;
+    let t718 = t82 + t239;
+    let t719 = T::lit(0.25) * (t718 + t251 + t590 - t149 - t232 - t591);
+    let t720 = t162 + t165;
+    let t721 = T::lit(0.125)
+        * (t220 + t245 + t318 + t324 + t327 + t332 + t333 - t322 - t325 - t328 - t329
+            - t331);
+    let t722 = T::lit(0.041666666666666664) * (t323 - t319);
+    let t723 = t83 + q_2 * t72 * t27 * t12 * t135 * m_blade + t84 * a1_dot
+        + T::lit(0.08333333333333333)
+            * (t119 + t153 + t198 + t321 - t117 - t155 - t180 - t317)
+        + T::lit(0.0625) * (t124 + t218 + t241 + t242 - t138 - t226 - t228 - t236)
+        + T::lit(0.16666666666666666) * (t158 - t130)
+        + T::lit(0.1875) * (t132 + t193 - t141 - t186);
+    let t724 = t723 + T::lit(0.5) * t720 + t721 + t722 - t719;
+    let t725 = -t651;
+    let t726 = t725 - t717;
+    let t727 = q_2 * r * Iyy + t652 * t724 + y_h * t726
+        + T::lit(0.5) * (t665 * z_vf * t663 * t664) - q_2 * t56 - t655 - t656
+        - t712 * z_t * T::PI() * t710;
+    let t728 = T::lit(0.08333333333333333)
+        * (t115 + t156 + t181 + t286 + t291 - t120 - t151 - t199);
+    let t729 = t163 + t166;
+    let t730 = t222 + t288 + t292 + t294 * B1s;
+    let t731 = T::lit(0.125)
+        * (t730 + t306 + t310 + t313 + t314 - t247 - t301 - t305 - t307);
+    let t732 = T::lit(0.041666666666666664) * (t289 + t293);
+    let t733 = T::lit(0.16666666666666666) * (t303 - t298);
+    let t734 = t299 + t312;
+    let t735 = T::lit(0.25) * (t734 + t315 + t592 - t302 - t311 - t593);
+    let t736 = T::lit(0.1875) * (t125 + t243 - t139 - t229)
+        + T::lit(0.0625) * (t133 + t195 + t216 + t240 - t142 - t188 - t225 - t234);
+    let t737 = t716 - t649;
+    let t738 = p * t56
+        + t647
+            * (t736 + T::lit(0.5) * t729 + t731 + t733 - t85 - t512 - t513 - t728 - t732
+                - t735);
+    let t739 = t738 + z_h * t737 + T::lit(0.5) * (t661 * x_ht * t660 * t659) - r * t55
+        - x_h * t726;
+    let t740 = t121 + t126 * t96 + t128 * t67 * t71 + t126 * t111 + t167 + t169 + t174
+        + t191 * t111 + t210 + t191 * t96 + t263 * epsilon * t65 + t273 + t275;
+    let t741 = t102 + t105 + t113 + t249 * b1 * t67 + t253 + t264 + t249 * a1 * t65
+        + t279 + t338 * t586 - t148 * B1s - t258 - t269 * A1s - t284;
+    let t742 = t127 + t134 + t189 * a0_dot + t230 * b1 * t67 + t255 + t261 + t274 * t65
+        + t281 + t118 * t586 - t81 * B1s - t184 - t227 - t257;
+    let t743 = a0 + t161 * a0 + t164 * a0
+        + T::lit(0.125)
+            * (t740 - t94 - t103 - t114 - t137 * theta0 - t140 * theta0 - t224 - t248)
+        + T::lit(0.25) * (t742 - t262 * A1s - t277 - t283)
+        - t160 * M_beta
+            * (t7 * (t53 + p * t61 - t54 - q_2 * (t57 - t58) - g * t47 * t49)
+                - t6 * (t51 + q_2 * (t62 - t63) + g * t48 - t52 - r * t61))
+        - T::lit(0.1) * t93 - T::lit(0.08333333333333333) * t741;
+    let t744 = t88 + t133 + t171 + t216 + t285 + t290 + t304 + t306 + t175 * t65 * t67
+        + t313 - t92 - t188 - t225 - t297 * B1s;
+    let t745 = T::lit(2.0) * (t27 * t71 + t27 * b1_dot + t85)
+        + T::lit(0.125) * (t744 - t301)
+        + T::lit(0.1875) * (t176 * t96 + t243 - t100 * A1s - t139)
+        + T::lit(0.0625)
+            * (t176 * t111 + t195 + t208 + t240 - t112 * A1s - t142 - t201 - t234)
+        + T::lit(0.375) * (t125 - t229) + t163 + t166;
+    let t746 = t32
+        * (t745 + T::lit(0.25) * (t730 + t295 + t265 * t586 + t593 - t305 - t307)
+            + T::lit(0.08333333333333333) * (t303 - t247)
+            - T::lit(0.16666666666666666)
+                * (t115 + t181 + t207 + t308 + t315 - t120 - t302 - t314)
+            - T::lit(0.041666666666666664) * (t156 + t289 + t293 - t151 - t199)
+            - T::lit(0.3333333333333333) * (t286 + t291 + t298 + t309 - t296)
+            - T::lit(0.5) * (t734 + t592 - t310 - t311));
+    let t747 = t91 + t226 + t228 + t320 + t297 * A1s + t325 + t326 + t328 - t90 - t124
+        - t170 - t218 - t316 - t176 * t65 * t67;
+    let t748 = T::lit(0.0625)
+        * (t209 + t175 * t96 + t241 + t242 - t100 * B1s - t138 - t203 - t236)
+        + T::lit(0.25)
+            * (t109 + t318 + t324 + t327 + t106 * t586 + t591 - t322 - t329 - t331)
+        + T::lit(0.1875) * (t175 * t111 + t193 - t112 * B1s - t141)
+        + T::lit(0.16666666666666666)
+            * (t119 + t149 + t245 + t330 - t117 - t180 - t205 - t251)
+        + T::lit(0.375) * (t132 - t186);
+    let t749 = t748 + T::lit(0.041666666666666664) * (t153 + t198 + t323 - t155 - t319)
+        + T::lit(0.08333333333333333) * (t158 + t333) + t162 + t165
+        - T::lit(2.0) * (q_2 * t27 + t27 * a1_dot + t83)
+        - T::lit(0.5) * (t718 + t590 - t220 - t232) - T::lit(0.125) * (t747 - t332)
+        - T::lit(0.3333333333333333) * (t130 + t213 + t317 - t110 - t321);
+    let t750 = t13 * t12 * M_beta;
+    let t751 = t21 * t32;
+    let t752 = t23
+        * (q_2 * t55 + t653 + t657 + t712 * x_t * T::PI() * t710 + t654 * t724
+            + t17 * t727 - p * q_2 * Iyy - y_h * t737
+            - T::lit(0.5) * (t665 * x_vf * t663 * t664));
+    let t753 = t750 * t7 * t8
+        * (t50 * t47 * t49 - m * (t53 - t54) - t651 - t717
+            - T::lit(0.5) * (t661 * t660 * t659 + w * rho * S_z * t713))
+        + t3 * t12 * M_beta * y_h * t7 * t8 * t727 + t22 * t739 * t11
+        - t32 * t8
+            * (t743
+                - T::lit(0.16666666666666666)
+                    * (t179 + t214 + t271 + t589 - t107 - t118 * theta0 - t266)
+                - T::lit(0.041666666666666664)
+                    * (t144 * t96 + t146 + t144 * t111 + t154 * theta0 + t196 + t268
+                        - t197 * a0) - T::lit(0.025) * (t75 * t159 * theta_t)
+                - T::lit(0.3333333333333333) * t177);
+    let t754 = t753
+        - t750 * t6 * t8
+            * (t716 - t50 * t48 - m * (t51 - t52) - t649
+                - T::lit(0.5) * (u_2 * rho * S_x * t713)) - t752 * t19;
+    let t755 = t751 * t10 * t31 * t34;
+    let t756 = t755 * t754 - t746 - t751 * t739 * t31;
+    let t757 = t33 * t12 * epsilon * t14 * t8 * t11;
+    let t758 = T::lit(0.5) * (t757 * t34 * t43 * t44 * t756) - t32 * t749
+        - t3 * t32 * t727 * t38 - t752 * t40 - t34 * t754 * t43;
+    let t759 = T::lit(1.0) / t45;
+    let t760 = t756 - t755 * t42 * t759 * t758;
+    let t761 = t715
+        - t29 * M_beta * t34
+            * (t754 - t42 * t759 * t758 - T::lit(0.5) * (t757 * t44 * t760));
+    let t762 = t736 + T::lit(0.5) * (t729 - t30 * t44 * t760) + t731 + t733 - t85 - t512
+        - t513 - t728 - t732 - t735;
+    let t763 = t723 + T::lit(0.5) * (t720 - t30 * t759 * t758) + t721 + t722 - t719;
+    let t764 = t647 * t762;
+    let t765 = t650 * t761 - t649;
+    let t766 = t725 - t648 * t761;
     Ok([
-        t604 * t761,
-        t604 * t568,
-        t605,
+        t645 * t761,
+        t645 * t610,
+        t646,
         t764,
-        t606 * t763,
-        t606 * t602,
-        t544,
-        t546,
-        t27 * t24,
-        -(t27 * t22),
-        t506 * t761,
-        t671 * T::PI() * t669,
-        Nb * (Omega * t603) * I_beta * t602,
+        t647 * t763,
+        t647 * t644,
+        t586,
+        t588,
+        t70 * t67,
+        -(t70 * t65),
+        t548 * t761,
+        t712 * T::PI() * t710,
+        Nb * (Omega * t32) * I_beta * t644,
         t765,
-        t605,
+        t646,
         t766,
-        t611 * t763 + y_h * t766 - t614 - t615,
+        t652 * t763 + y_h * t766 - t655 - t656,
         t764 + z_h * t765 - x_h * t766,
-        t612 + t616 + t613 * t763 - y_h * t765,
+        t653 + t657 + t654 * t763 - y_h * t765,
     ])
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), = [∂q̇/∂x; M⁻¹ ∂f/∂x] (M is constant). `Err` if a pivot of the elimination of M vanishes.
@@ -3615,5813 +3609,5787 @@ pub fn jacobian_state<T: Real>(
     sigma_t, a_t, x_t, z_t, S_x, S_y, S_z, S_ht, a_ht, x_ht, alpha_ht, S_vf, a_vf, x_vf,
     z_vf] = *params;
     let [theta0, A1s, B1s, theta_tr] = *inputs;
-    let t0 = psi.cos();
-    let t1 = psi.sin();
-    let t2 = theta.cos();
-    let t3 = theta.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t6 * t5;
-    let t8 = t1 * t4;
-    let t9 = t7 - t8;
-    let t10 = t1 * t5 + t6 * t4;
-    let t11 = t0 * t4;
-    let t12 = t1 * t3;
-    let t13 = t12 * t5;
-    let t14 = t12 * t4;
-    let t15 = t0 * t5;
-    let t16 = t14 - t15;
-    let t17 = u_2 * t0;
-    let t18 = u_2 * t1;
-    let t19 = theta.tan();
-    let t20 = q_2 * t5;
-    let t21 = r * t4;
-    let t22 = t20 + t21;
-    let t23 = q_2 * t4 - r * t5;
-    let t24 = p * Ixx;
-    let t25 = r * Ixz;
-    let t26 = q_2 * Iyy;
-    let t27 = r * Izz;
-    let t28 = p * Ixz;
-    let t29 = T::lit(1.0) / Omega;
-    let t30 = t29 * t29;
-    let t31 = i_s.sin();
-    let t32 = i_s.cos();
-    let t33 = q_2 * z_h;
-    let t34 = r * y_h;
-    let t35 = r * x_h;
-    let t36 = p * z_h;
-    let t37 = q_2 * x_h;
-    let t38 = u_2 + t33 - t34;
-    let t39 = v + t35;
-    let t40 = t39 - t36;
-    let t41 = w + p * y_h;
-    let t42 = t41 - t37;
-    let t43 = t32 * t38 + t31 * t42;
-    let t44 = t32 * t42 - t31 * t38;
-    let t45 = T::lit(1.0) / R;
-    let t46 = t45 * t29;
-    let t47 = p * t32 + r * t31;
-    let t48 = g * t2;
-    let t49 = R * R;
-    let t50 = t49 * t49;
-    let t51 = T::lit(1.0) / I_beta;
-    let t52 = rho * t50;
-    let t53 = t52 * a * chord * t51;
-    let t54 = t30 * t51;
-    let t55 = R * t49;
-    let t56 = rho * t55;
-    let t57 = t56 * t29;
-    let t58 = t57 * a * chord * t51;
-    let t59 = t58 * epsilon;
-    let t60 = t59 * t43;
-    let t61 = t60 * theta0;
-    let t62 = q_2 * rho;
-    let t63 = t62 * t50;
-    let t64 = t63 * t29 * a * chord * t51;
-    let t65 = t52 * t29 * a * chord * t51;
-    let t66 = t65 * t47;
-    let t67 = t53 * B1s;
-    let t68 = t53 * A1s;
-    let t69 = t53 * theta_t;
-    let t70 = t53 * theta0;
-    let t71 = t45 * t45;
-    let t72 = t40 * t40;
-    let t73 = t71 * t30;
-    let t74 = rho * t49 * t30;
-    let t75 = t74 * a * chord * t51;
-    let t76 = t75 * t72;
-    let t77 = t76 * A1s;
-    let t78 = t75 * theta_t;
-    let t79 = t76 * theta0;
-    let t80 = t56 * t30 * a * chord * t51;
-    let t81 = t80 * t43;
-    let t82 = t81 * t47;
-    let t83 = t58 * t43;
-    let t84 = t83 * B1s;
-    let t85 = t58 * theta_t;
-    let t86 = t85 * t43;
-    let t87 = t83 * theta0;
-    let t88 = t43 * t43;
-    let t89 = t75 * t88;
-    let t90 = t89 * B1s;
-    let t91 = t78 * t88;
-    let t92 = t89 * theta0;
-    let t93 = t65 * epsilon;
-    let t94 = t53 * epsilon;
-    let t95 = t94 * theta0;
-    let t96 = t75 * epsilon;
-    let t97 = t96 * t72;
-    let t98 = t97 * theta0;
-    let t99 = t60 * B1s;
-    let t100 = t59 * theta_t;
-    let t101 = t96 * t88;
-    let t102 = t101 * theta0;
-    let t103 = epsilon * epsilon;
-    let t104 = t75 * t103;
-    let t105 = t104 * t72;
-    let t106 = t104 * t88;
-    let t107 = epsilon * t103;
-    let t108 = t58 * t107;
-    let t109 = t108 * t43;
-    let t110 = t103 * t103;
-    let t111 = t64 * t110;
-    let t112 = t65 * t110;
-    let t113 = t53 * t110;
-    let t114 = t58 * t110 * theta_t;
-    let t115 = t65 * a0_dot;
-    let t116 = t53 * K1;
-    let t117 = t116 * a0;
-    let t118 = t116 * b1;
-    let t119 = t116 * a1;
-    let t120 = t75 * K1;
-    let t121 = t120 * a0;
-    let t122 = t121 * t88;
-    let t123 = t120 * b1;
-    let t124 = t123 * t88;
-    let t125 = t120 * a1;
-    let t126 = t93 * a0_dot;
-    let t127 = t94 * K1;
-    let t128 = t127 * a0;
-    let t129 = t96 * K1;
-    let t130 = t129 * a0;
-    let t131 = t130 * t88;
-    let t132 = t129 * b1;
-    let t133 = t65 * t103;
-    let t134 = t133 * a0_dot;
-    let t135 = t104 * K1;
-    let t136 = t135 * b1;
-    let t137 = t135 * a1;
-    let t138 = t75 * b1;
-    let t139 = t138 * t72;
-    let t140 = t75 * a1;
-    let t141 = t80 * a0_dot;
-    let t142 = t141 * t43;
-    let t143 = t58 * a0;
-    let t144 = t143 * t43;
-    let t145 = t140 * t88;
-    let t146 = t121 * t72;
-    let t147 = t125 * t72;
-    let t148 = t58 * K1;
-    let t149 = t148 * a0;
-    let t150 = t149 * t43;
-    let t151 = t148 * b1;
-    let t152 = t151 * t43;
-    let t153 = t96 * b1;
-    let t154 = t80 * epsilon;
-    let t155 = t154 * a0_dot;
-    let t156 = t155 * t43;
-    let t157 = t59 * a0;
-    let t158 = t157 * t43;
-    let t159 = t59 * a1;
-    let t160 = t159 * t43;
-    let t161 = t96 * a1;
-    let t162 = t130 * t72;
-    let t163 = t129 * a1;
-    let t164 = t59 * K1;
-    let t165 = t164 * a0;
-    let t166 = t165 * t43;
-    let t167 = t164 * b1;
-    let t168 = t167 * t43;
-    let t169 = t104 * b1;
-    let t170 = t104 * a1;
-    let t171 = t80 * t103;
-    let t172 = t171 * a0_dot;
-    let t173 = t80 * t107;
-    let t174 = t173 * a0_dot;
-    let t175 = t108 * a0;
-    let t176 = t108 * K1;
-    let t177 = t176 * a0;
-    let t178 = t80 * b1_dot;
-    let t179 = t178 * t43;
-    let t180 = t154 * b1_dot;
-    let t181 = t180 * t43;
-    let t182 = t171 * b1_dot;
-    let t183 = t182 * t43;
-    let t184 = t58 * t103;
-    let t185 = t184 * a1;
-    let t186 = t185 * t43;
-    let t187 = t59 * t40;
-    let t188 = t187 * A1s;
-    let t189 = t62 * t55 * t30 * a * chord * t51;
-    let t190 = t189 * t40;
-    let t191 = t58 * t40;
-    let t192 = t191 * A1s;
-    let t193 = t148 * a1;
-    let t194 = t193 * t40;
-    let t195 = t59 * b1;
-    let t196 = t195 * t40;
-    let t197 = t164 * a1;
-    let t198 = t197 * t40;
-    let t199 = t184 * b1;
-    let t200 = t199 * t40;
-    let t201 = t80 * a1_dot;
-    let t202 = t201 * t40;
-    let t203 = t154 * a1_dot;
-    let t204 = t203 * t40;
-    let t205 = t171 * a1_dot;
-    let t206 = t205 * t40;
-    let t207 = t53 * b1;
-    let t208 = t94 * b1;
-    let t209 = t53 * t103;
-    let t210 = t209 * b1;
-    let t211 = t65 * a1_dot;
-    let t212 = t93 * a1_dot;
-    let t213 = t133 * a1_dot;
-    let t214 = t96 * t40;
-    let t215 = t214 * t43;
-    let t216 = t85 * t40;
-    let t217 = t191 * theta0;
-    let t218 = t75 * t40;
-    let t219 = t218 * t43;
-    let t220 = t219 * B1s;
-    let t221 = t187 * theta0;
-    let t222 = t104 * t40;
-    let t223 = t222 * t43;
-    let t224 = t108 * t40;
-    let t225 = t140 * t40;
-    let t226 = t225 * t43;
-    let t227 = t161 * t40;
-    let t228 = t170 * t40;
-    let t229 = t132 * t40;
-    let t230 = t141 * t40;
-    let t231 = t149 * t40;
-    let t232 = t123 * t40;
-    let t233 = t232 * t43;
-    let t234 = t155 * t40;
-    let t235 = t165 * t40;
-    let t236 = t136 * t40;
-    let t237 = t65 * b1_dot;
-    let t238 = t93 * b1_dot;
-    let t239 = t133 * b1_dot;
-    let t240 = t53 * a1;
-    let t241 = t94 * a1;
-    let t242 = t209 * a1;
-    let t243 = t219 * A1s;
-    let t244 = t138 * t40;
-    let t245 = t244 * t43;
-    let t246 = t153 * t40;
-    let t247 = t169 * t40;
-    let t248 = t163 * t40;
-    let t249 = t143 * t40;
-    let t250 = t125 * t40;
-    let t251 = t250 * t43;
-    let t252 = t157 * t40;
-    let t253 = t137 * t40;
-    let t254 = t104 * theta_t;
-    let t255 = t254 * t72;
-    let t256 = t171 * t43;
-    let t257 = t256 * t47;
-    let t258 = t184 * t43;
-    let t259 = t258 * B1s;
-    let t260 = t254 * t88;
-    let t261 = t53 * t107;
-    let t262 = t261 * theta0;
-    let t263 = t113 * theta_t;
-    let t264 = t184 * K1;
-    let t265 = t264 * b1;
-    let t266 = t265 * t43;
-    let t267 = t65 * t107;
-    let t268 = t267 * a0_dot;
-    let t269 = t261 * K1;
-    let t270 = t269 * a0;
-    let t271 = t189 * t103;
-    let t272 = t271 * t40;
-    let t273 = t184 * t40;
-    let t274 = t273 * A1s;
-    let t275 = t264 * a1;
-    let t276 = t275 * t40;
-    let t277 = T::lit(0.25) * (t53 - t209);
-    let t278 = t69 + t78 * t72;
-    let t279 = T::lit(0.125)
-        * (t278 + t82 + t91 + t179 + t183 + t190 + t202 + t206 - t255 - t257 - t260
-            - t263 - t272);
-    let t280 = t84 + t98 + t102 + t122 + t146 + t181 + t186 + t192 + t196 + t204 + t266
-        + t276 - t79 - t92;
-    let t281 = T::lit(1.0) / rho;
-    let t282 = t71 * t71;
-    let t283 = T::lit(1.0) / T::PI();
-    let t284 = t281 * Nb;
-    let t285 = t284 * (t45 * t282) * I_beta * t283;
-    let t286 = t285
-        * (t279 - T::lit(0.16666666666666666) * (t115 + t117 + t262 - t70 - t270)
-            - T::lit(0.25)
-                * (t280 - t126 - t131 - t152 - t160 - t162 - t194 - t200 - t259 - t274)
-            - T::lit(0.08333333333333333) * t268);
-    let t287 = t284 * (t71 * t282) * t29 * I_beta;
-    let t288 = t286 + t287 * t44 * t283 * t277;
-    let t289 = t288 * t288 + T::lit(0.0000000001);
-    let t290 = (T::lit(0.5) * t289.sqrt()).sqrt();
-    let t291 = t46 * t44 - t290;
-    let t292 = t291 * t291;
-    let t293 = t73 * t72 + t73 * t88;
-    let t294 = t285 * t277;
-    let t295 = t286 + t294 * t291;
-    let t296 = (t293 + t292).sqrt();
-    let t297 = T::lit(0.5) * (t295 / t296) - t290;
-    let t298 = t296 * t296;
-    let t299 = t296 * t298;
-    let t300 = t291 * t295;
-    let t301 = T::lit(1.0) / (T::lit(0.5) * (t294 / t296 - t300 / t299) + T::lit(1.0));
-    let t302 = t297 * t301;
-    let t303 = t291 - t302;
-    let t304 = t303 * t303;
-    let t305 = t294 * t303;
-    let t306 = t286 + t305;
-    let t307 = (t293 + t304).sqrt();
-    let t308 = T::lit(0.5) * (t306 / t307) - t290 - t302;
-    let t309 = t307 * t307;
-    let t310 = t307 * t309;
-    let t311 = t303 * t306;
-    let t312 = T::lit(1.0) / (T::lit(0.5) * (t294 / t307 - t311 / t310) + T::lit(1.0));
-    let t313 = t308 * t312;
-    let t314 = t303 - t313;
-    let t315 = t314 * t314;
-    let t316 = t294 * t314;
-    let t317 = t286 + t316;
-    let t318 = (t293 + t315).sqrt();
-    let t319 = T::lit(0.5) * (t317 / t318) - t290 - t302 - t313;
-    let t320 = t318 * t318;
-    let t321 = t318 * t320;
-    let t322 = t314 * t317;
-    let t323 = T::lit(1.0) / (T::lit(0.5) * (t294 / t318 - t322 / t321) + T::lit(1.0));
-    let t324 = t319 * t323;
-    let t325 = t314 - t324;
-    let t326 = t325 * t325;
-    let t327 = t294 * t325;
-    let t328 = t286 + t327;
-    let t329 = (t293 + t326).sqrt();
-    let t330 = T::lit(0.5) * (t328 / t329) - t290 - t302 - t313 - t324;
-    let t331 = t329 * t329;
-    let t332 = t329 * t331;
-    let t333 = t325 * t328;
-    let t334 = T::lit(1.0) / (T::lit(0.5) * (t294 / t329 - t333 / t332) + T::lit(1.0));
-    let t335 = t330 * t334;
-    let t336 = t325 - t335;
-    let t337 = t336 * t336;
-    let t338 = t294 * t336;
-    let t339 = t286 + t338;
-    let t340 = (t293 + t337).sqrt();
-    let t341 = T::lit(0.5) * (t339 / t340) - t290 - t302 - t313 - t324 - t335;
-    let t342 = t340 * t340;
-    let t343 = t340 * t342;
-    let t344 = t336 * t339;
-    let t345 = T::lit(1.0) / (T::lit(0.5) * (t294 / t340 - t344 / t343) + T::lit(1.0));
-    let t346 = t341 * t345;
-    let t347 = t336 - t346;
-    let t348 = t347 * t347;
-    let t349 = t294 * t347;
-    let t350 = t286 + t349;
-    let t351 = (t293 + t348).sqrt();
-    let t352 = T::lit(0.5) * (t350 / t351) - t290 - t302 - t313 - t324 - t335 - t346;
-    let t353 = t351 * t351;
-    let t354 = t351 * t353;
-    let t355 = t347 * t350;
-    let t356 = T::lit(1.0) / (T::lit(0.5) * (t294 / t351 - t355 / t354) + T::lit(1.0));
-    let t357 = t352 * t356;
-    let t358 = t347 - t357;
-    let t359 = t358 * t358;
-    let t360 = t294 * t358;
-    let t361 = t286 + t360;
-    let t362 = (t293 + t359).sqrt();
-    let t363 = T::lit(0.5) * (t361 / t362) - t290 - t302 - t313 - t324 - t335 - t346
-        - t357;
-    let t364 = t362 * t362;
-    let t365 = t362 * t364;
-    let t366 = t358 * t361;
-    let t367 = T::lit(1.0) / (T::lit(0.5) * (t294 / t362 - t366 / t365) + T::lit(1.0));
-    let t368 = t363 * t367;
-    let t369 = t358 - t368;
-    let t370 = t369 * t369;
-    let t371 = t294 * t369;
-    let t372 = t286 + t371;
-    let t373 = (t293 + t370).sqrt();
-    let t374 = T::lit(0.5) * (t372 / t373) - t290 - t302 - t313 - t324 - t335 - t346
-        - t357 - t368;
-    let t375 = t373 * t373;
-    let t376 = t373 * t375;
-    let t377 = t369 * t372;
-    let t378 = T::lit(1.0) / (T::lit(0.5) * (t294 / t373 - t377 / t376) + T::lit(1.0));
-    let t379 = t369 - t374 * t378;
-    let t380 = t53 * t379;
-    let t381 = t83 * t379;
-    let t382 = t94 * t379;
-    let t383 = t191 * t379;
-    let t384 = t209 * t379;
-    let t385 = u_2 * u_2;
-    let t386 = v * v;
-    let t387 = w * w;
-    let t388 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t389 = u_2 + q_2 * z_vf;
-    let t390 = v + r * x_vf - p * z_vf;
-    let t391 = u_2 + q_2 * z_t;
-    let t392 = v + r * x_t - p * z_t;
-    let t393 = w - q_2 * x_t;
-    let t394 = T::lit(1.0) / R_t;
-    let t395 = T::lit(1.0) / Omega_t;
-    let t396 = t394 * t395;
-    let t397 = t394 * t394 * (t395 * t395);
-    let t398 = t397 * (t391 * t391) + t397 * (t393 * t393);
-    let t399 = sigma_t * a_t;
-    let t400 = t396 * sigma_t * a_t;
-    let t401 = T::lit(0.5)
-        * (t399 * (T::lit(0.5) * t398 + T::lit(0.3333333333333333)) * theta_tr);
-    let t402 = t401 - T::lit(0.25) * (t400 * t392);
-    let t403 = t402 * t402 + T::lit(0.0000000001);
-    let t404 = (T::lit(0.5) * t403.sqrt()).sqrt();
-    let t405 = -(t396 * t392) - t404;
-    let t406 = t405 * t405;
-    let t407 = t399 * t405;
-    let t408 = t401 + T::lit(0.25) * t407;
-    let t409 = (t398 + t406).sqrt();
-    let t410 = T::lit(0.5) * (t408 / t409) - t404;
-    let t411 = t409 * t409;
-    let t412 = t409 * t411;
-    let t413 = t405 * t408;
-    let t414 = T::lit(1.0)
-        / (T::lit(0.125) * (t399 / t409) - T::lit(0.5) * (t413 / t412) + T::lit(1.0));
-    let t415 = t410 * t414;
-    let t416 = t405 - t415;
-    let t417 = t416 * t416;
-    let t418 = t399 * t416;
-    let t419 = t401 + T::lit(0.25) * t418;
-    let t420 = (t398 + t417).sqrt();
-    let t421 = T::lit(0.5) * (t419 / t420) - t404 - t415;
-    let t422 = t420 * t420;
-    let t423 = t420 * t422;
-    let t424 = t416 * t419;
-    let t425 = T::lit(1.0)
-        / (T::lit(0.125) * (t399 / t420) - T::lit(0.5) * (t424 / t423) + T::lit(1.0));
-    let t426 = t421 * t425;
-    let t427 = t416 - t426;
-    let t428 = t427 * t427;
-    let t429 = t399 * t427;
-    let t430 = t401 + T::lit(0.25) * t429;
-    let t431 = (t398 + t428).sqrt();
-    let t432 = T::lit(0.5) * (t430 / t431) - t404 - t415 - t426;
-    let t433 = t431 * t431;
-    let t434 = t431 * t433;
-    let t435 = t427 * t430;
-    let t436 = T::lit(1.0)
-        / (T::lit(0.125) * (t399 / t431) - T::lit(0.5) * (t435 / t434) + T::lit(1.0));
-    let t437 = t432 * t436;
-    let t438 = t427 - t437;
-    let t439 = t438 * t438;
-    let t440 = t399 * t438;
-    let t441 = t401 + T::lit(0.25) * t440;
-    let t442 = (t398 + t439).sqrt();
-    let t443 = T::lit(0.5) * (t441 / t442) - t404 - t415 - t426 - t437;
-    let t444 = t442 * t442;
-    let t445 = t442 * t444;
-    let t446 = t438 * t441;
-    let t447 = T::lit(1.0)
-        / (T::lit(0.125) * (t399 / t442) - T::lit(0.5) * (t446 / t445) + T::lit(1.0));
-    let t448 = t443 * t447;
-    let t449 = t438 - t448;
-    let t450 = t449 * t449;
-    let t451 = t399 * t449;
-    let t452 = t401 + T::lit(0.25) * t451;
-    let t453 = (t398 + t450).sqrt();
-    let t454 = T::lit(0.5) * (t452 / t453) - t404 - t415 - t426 - t437 - t448;
-    let t455 = t453 * t453;
-    let t456 = t453 * t455;
-    let t457 = t449 * t452;
-    let t458 = T::lit(1.0)
-        / (T::lit(0.125) * (t399 / t453) - T::lit(0.5) * (t457 / t456) + T::lit(1.0));
-    let t459 = t454 * t458;
-    let t460 = t449 - t459;
-    let t461 = t460 * t460;
-    let t462 = t399 * t460;
-    let t463 = t401 + T::lit(0.25) * t462;
-    let t464 = (t398 + t461).sqrt();
-    let t465 = T::lit(0.5) * (t463 / t464) - t404 - t415 - t426 - t437 - t448 - t459;
-    let t466 = t464 * t464;
-    let t467 = t464 * t466;
-    let t468 = t460 * t463;
-    let t469 = T::lit(1.0)
-        / (T::lit(0.125) * (t399 / t464) - T::lit(0.5) * (t468 / t467) + T::lit(1.0));
-    let t470 = t465 * t469;
-    let t471 = t460 - t470;
-    let t472 = t471 * t471;
-    let t473 = t399 * t471;
-    let t474 = t401 + T::lit(0.25) * t473;
-    let t475 = (t398 + t472).sqrt();
-    let t476 = T::lit(0.5) * (t474 / t475) - t404 - t415 - t426 - t437 - t448 - t459
-        - t470;
-    let t477 = t475 * t475;
-    let t478 = t475 * t477;
-    let t479 = t471 * t474;
-    let t480 = T::lit(1.0)
-        / (T::lit(0.125) * (t399 / t475) - T::lit(0.5) * (t479 / t478) + T::lit(1.0));
-    let t481 = t476 * t480;
-    let t482 = t471 - t481;
-    let t483 = t482 * t482;
-    let t484 = t399 * t482;
-    let t485 = t401 + T::lit(0.25) * t484;
-    let t486 = (t398 + t483).sqrt();
-    let t487 = t486 * t486;
-    let t488 = t486 * t487;
-    let t489 = t482 * t485;
-    let t490 = -teeter + T::lit(1.0);
-    let t491 = R * t30 * t51 * epsilon * M_beta;
-    let t492 = Nb * M_beta;
-    let t493 = t492 * z_h * t31 + t492 * x_h * t32;
-    let t494 = t492 * y_h;
-    let t495 = Nb * R * epsilon * M_beta;
-    let t496 = -(x_h * t32) - z_h * t31;
-    let t497 = t51 * M_beta;
-    let t498 = t30 + t491;
-    let t499 = t30 * t32 + t491 * t32;
-    let t500 = Omega * Omega;
-    let t501 = m * g;
-    let t502 = g * t3;
-    let t503 = t120 * t88;
-    let t504 = t129 * t88;
-    let t505 = t120 * t72;
-    let t506 = t129 * t72;
-    let t507 = t65 * K1;
-    let t508 = t507 * t47;
-    let t509 = t64 * t107;
-    let t510 = t267 * K1;
-    let t511 = t507 * b1_dot;
-    let t512 = t93 * K1;
-    let t513 = t512 * b1_dot;
-    let t514 = t80 * K1;
-    let t515 = t514 * a0_dot;
-    let t516 = t515 * t43;
-    let t517 = t154 * K1;
-    let t518 = t517 * a0_dot;
-    let t519 = t518 * t43;
-    let t520 = t171 * K1;
-    let t521 = t520 * a0_dot;
-    let t522 = t184 * a0;
-    let t523 = t108 * theta_t;
-    let t524 = t264 * a0;
-    let t525 = T::lit(0.16666666666666666) * (t269 - t116);
-    let t526 = t504 + t506;
-    let t527 = t525 + T::lit(0.25) * (t526 - t503 - t505);
-    let t528 = t285 * t527;
-    let t529 = T::lit(1.0) / t289;
-    let t530 = t285 * t288 * t529 * t290;
-    let t531 = t530 * t527;
-    let t532 = t281 * t281 * (Nb * Nb) * (t71 * (t282 * t282)) * (I_beta * I_beta)
-        * (t283 * t283) * t277 * t288 * t529 * t290;
-    let t533 = t528 - T::lit(0.5) * (t532 * t527);
-    let t534 = t530 * t291;
-    let t535 = t534 * t295;
-    let t536 = t532 * t291;
-    let t537 = t530 * t295;
-    let t538 = t296 * (t298 * t298);
-    let t539 = t530 * t292 * t295;
-    let t540 = t301
-        * (T::lit(0.5) * (t533 / t296 - t531) + T::lit(0.25) * (t535 * t527 / t299));
-    let t541 = t297 * (t301 * t301);
-    let t542 = t541
-        * (T::lit(0.25) * (t536 * t527 / t299 + t537 * t527 / t299)
-            - T::lit(0.5) * (t291 * t533 / t299) - T::lit(0.75) * (t539 * t527 / t538));
-    let t543 = T::lit(0.5) * t531;
-    let t544 = t542 - t543 - t540;
-    let t545 = t528 + t294 * t544;
-    let t546 = t307 * (t309 * t309);
-    let t547 = t304 * t306;
-    let t548 = t312
-        * (t542 - T::lit(0.5) * (t531 + t311 * t544 / t310 - t545 / t307) - t540);
-    let t549 = t308 * (t312 * t312);
-    let t550 = t542
-        + t549
-            * (T::lit(1.5) * (t547 * t544 / t546)
-                - T::lit(0.5)
-                    * (t305 * t544 / t310 + t306 * t544 / t310 + t303 * t545 / t310));
-    let t551 = t550 - t543 - t540 - t548;
-    let t552 = t528 + t294 * t551;
-    let t553 = t318 * (t320 * t320);
-    let t554 = t315 * t317;
-    let t555 = t323
-        * (t550 - T::lit(0.5) * (t531 + t322 * t551 / t321 - t552 / t318) - t540 - t548);
-    let t556 = t319 * (t323 * t323);
-    let t557 = t550
-        + t556
-            * (T::lit(1.5) * (t554 * t551 / t553)
-                - T::lit(0.5)
-                    * (t316 * t551 / t321 + t317 * t551 / t321 + t314 * t552 / t321));
-    let t558 = t557 - t543 - t540 - t548 - t555;
-    let t559 = t528 + t294 * t558;
-    let t560 = t329 * (t331 * t331);
-    let t561 = t326 * t328;
-    let t562 = t334
-        * (t557 - T::lit(0.5) * (t531 + t333 * t558 / t332 - t559 / t329) - t540 - t548
-            - t555);
-    let t563 = t330 * (t334 * t334);
-    let t564 = t557
-        + t563
-            * (T::lit(1.5) * (t561 * t558 / t560)
-                - T::lit(0.5)
-                    * (t327 * t558 / t332 + t328 * t558 / t332 + t325 * t559 / t332));
-    let t565 = t564 - t543 - t540 - t548 - t555 - t562;
-    let t566 = t528 + t294 * t565;
-    let t567 = t340 * (t342 * t342);
-    let t568 = t337 * t339;
-    let t569 = t345
-        * (t564 - T::lit(0.5) * (t531 + t344 * t565 / t343 - t566 / t340) - t540 - t548
-            - t555 - t562);
-    let t570 = t341 * (t345 * t345);
-    let t571 = t564
-        + t570
-            * (T::lit(1.5) * (t568 * t565 / t567)
-                - T::lit(0.5)
-                    * (t338 * t565 / t343 + t339 * t565 / t343 + t336 * t566 / t343));
-    let t572 = t571 - t543 - t540 - t548 - t555 - t562 - t569;
-    let t573 = t528 + t294 * t572;
-    let t574 = t351 * (t353 * t353);
-    let t575 = t348 * t350;
-    let t576 = t356
-        * (t571 - T::lit(0.5) * (t531 + t355 * t572 / t354 - t573 / t351) - t540 - t548
-            - t555 - t562 - t569);
-    let t577 = t352 * (t356 * t356);
-    let t578 = t571
-        + t577
-            * (T::lit(1.5) * (t575 * t572 / t574)
-                - T::lit(0.5)
-                    * (t349 * t572 / t354 + t350 * t572 / t354 + t347 * t573 / t354));
-    let t579 = t578 - t543 - t540 - t548 - t555 - t562 - t569 - t576;
-    let t580 = t528 + t294 * t579;
-    let t581 = t362 * (t364 * t364);
-    let t582 = t359 * t361;
-    let t583 = t367
-        * (t578 - T::lit(0.5) * (t531 + t366 * t579 / t365 - t580 / t362) - t540 - t548
-            - t555 - t562 - t569 - t576);
-    let t584 = t363 * (t367 * t367);
-    let t585 = t578
-        + t584
-            * (T::lit(1.5) * (t582 * t579 / t581)
-                - T::lit(0.5)
-                    * (t360 * t579 / t365 + t361 * t579 / t365 + t358 * t580 / t365));
-    let t586 = t585 - t543 - t540 - t548 - t555 - t562 - t569 - t576 - t583;
-    let t587 = t528 + t294 * t586;
-    let t588 = t585 - T::lit(0.5) * (t531 + t377 * t586 / t376 - t587 / t373) - t540
-        - t548 - t555 - t562 - t569 - t576 - t583;
-    let t589 = t373 * (t375 * t375);
-    let t590 = t370 * t372;
-    let t591 = t374 * (t378 * t378);
-    let t592 = t585
-        + t591
-            * (T::lit(1.5) * (t590 * t586 / t589)
-                - T::lit(0.5)
-                    * (t371 * t586 / t376 + t372 * t586 / t376 + t369 * t587 / t376))
-        - t543 - t540 - t548 - t555 - t562;
-    let t593 = t592 - t569 - t576 - t583 - t378 * t588;
-    let t594 = t53 * t593;
-    let t595 = t133 * t47;
-    let t596 = t209 * B1s;
-    let t597 = t184 * theta_t;
-    let t598 = t597 * t43;
-    let t599 = t209 * K1;
-    let t600 = t599 * b1;
-    let t601 = t148 * t43;
-    let t602 = t601 * t379;
-    let t603 = t164 * t43;
-    let t604 = t64 + t207 + t211;
-    let t605 = t97 * A1s + t119 + t215 * B1s + t216 + t522 * t43 + t66 * t593
-        + t87 * t593 + t237 * t593 + t239 * t593 + t603 * t379 + t166 * t593 - t77;
-    let t606 = t127 * a1 + t208 + t212 + t269 * a1 + t67 * t593 + t598 * t593
-        + t600 * t593 + t242 * t593 - t513 - t516 - t521 * t43 - t86 * t593;
-    let t607 = T::lit(0.125) * (t606 - t596 * t593 - t118 * t593)
-        + T::lit(0.5)
-            * (t139 + t163 * t72 + t227 * t43 + t229 * t43 + t238 * t593 - t147
-                - t153 * t72 - t226 - t233 - t241 * t593)
-        + T::lit(0.375) * (t230 + t172 * t40 + t273 * theta0 + t240 * t593 - t217);
-    let t608 = t607
-        - T::lit(0.08333333333333333)
-            * (t604 + t261 * A1s + t510 * t47 - t68 - t508 - t509 - t511)
-        - T::lit(0.25)
-            * (t605 - t144 - t220 - t519 - t523 * t40 - t61 * t593 - t595 * t593 - t602
-                - t150 * t593)
-        - T::lit(0.75)
-            * (t234 + t383 + t524 * t40 + t249 * t593 - t231 - t187 * t379 - t252 * t593)
-        - T::lit(0.041666666666666664) * (t261 * b1 + t267 * a1_dot - t510 * b1_dot);
-    let t609 = Nb * t45 * t500 * I_beta;
-    let t610 = t609 * t32;
-    let t611 = t525 + T::lit(0.25) * (t526 + t594 - t503 - t505 - t209 * t593);
-    let t612 = t609 * t31;
-    let t613 = t612 * t611 - t610 * t608;
-    let t614 = t64 * K1;
-    let t615 = t507 * a1_dot;
-    let t616 = t512 * a1_dot;
-    let t617 = t515 * t40;
-    let t618 = t518 * t40;
-    let t619 = t64 * t103;
-    let t620 = t209 * A1s;
-    let t621 = t599 * a1;
-    let t622 = t597 * t40;
-    let t623 = t148 * t40;
-    let t624 = t623 * t379;
-    let t625 = t164 * t40;
-    let t626 = t90 + t243 + t523 * t43 + t522 * t40 + t64 * t593 + t211 * t593
-        + t213 * t593 + t217 * t593 + t625 * t379 + t235 * t593 - t86 - t101 * B1s - t118
-        - t215 * A1s;
-    let t627 = t127 * b1 + t238 + t269 * b1 + t616 + t617 + t521 * t40 + t620 * t593
-        + t210 * t593 + t119 * t593 + t216 * t593 - t241 - t68 * t593;
-    let t628 = T::lit(0.25)
-        * (t626 - t249 - t618 - t619 * t593 - t221 * t593 - t624 - t231 * t593)
-        + T::lit(0.375) * (t142 + t172 * t43 + t258 * theta0 + t207 * t593 - t87)
-        + T::lit(0.125) * (t627 - t621 * t593 - t622 * t593)
-        - T::lit(0.08333333333333333)
-            * (t66 + t237 + t614 + t261 * B1s + t615 - t67 - t240 - t267 * t47
-                - t509 * K1)
-        - T::lit(0.5)
-            * (t124 + t145 + t246 * t43 + t251 + t208 * t593 + t212 * t593 - t132 * t88
-                - t161 * t88 - t245 - t248 * t43)
-        - T::lit(0.75)
-            * (t156 + t381 + t524 * t43 + t144 * t593 - t150 - t60 * t379 - t158 * t593)
-        - T::lit(0.041666666666666664) * (t267 * b1_dot + t510 * a1_dot - t261 * a1);
-    let t629 = t612 * t608;
-    let t630 = t610 * t611;
-    let t631 = -t629 - t630;
-    let t632 = t176 * t43;
-    let t633 = t189 * t43;
-    let t634 = t83 * A1s;
-    let t635 = t514 * t43 * t47;
-    let t636 = t189 * t107;
-    let t637 = t173 * K1;
-    let t638 = t514 * b1_dot;
-    let t639 = t638 * t43;
-    let t640 = t517 * b1_dot;
-    let t641 = t640 * t43;
-    let t642 = t58 * b1;
-    let t643 = t642 * t43;
-    let t644 = t195 * t43;
-    let t645 = t108 * b1;
-    let t646 = t201 * t43;
-    let t647 = t203 * t43;
-    let t648 = t173 * a1_dot;
-    let t649 = t193 * t43;
-    let t650 = t197 * t43;
-    let t651 = t176 * a1;
-    let t652 = t507 * a0_dot;
-    let t653 = t512 * a0_dot;
-    let t654 = t112 * K1;
-    let t655 = t75 * a0;
-    let t656 = t655 * t72;
-    let t657 = t655 * t88;
-    let t658 = t104 * a0;
-    let t659 = t80 * t40;
-    let t660 = t659 * t47;
-    let t661 = t191 * B1s;
-    let t662 = t189 * K1;
-    let t663 = t662 * t40;
-    let t664 = t173 * t40;
-    let t665 = t636 * K1;
-    let t666 = t178 * t40;
-    let t667 = t180 * t40;
-    let t668 = t173 * b1_dot;
-    let t669 = t151 * t40;
-    let t670 = t167 * t40;
-    let t671 = t176 * b1;
-    let t672 = t514 * a1_dot;
-    let t673 = t672 * t40;
-    let t674 = t517 * a1_dot;
-    let t675 = t674 * t40;
-    let t676 = t58 * a1;
-    let t677 = t676 * t40;
-    let t678 = t159 * t40;
-    let t679 = t108 * a1;
-    let t680 = t60 * t593;
-    let t681 = t258 * t593;
-    let t682 = t676 * t43;
-    let t683 = t116 * t379;
-    let t684 = t642 * t40;
-    let t685 = t633 + t643 + t646 + t653 + t664 * t47 + t677 + t262 * t593 + t268 * t593
-        + t683 + t117 * t593 - t636 * t43 - t660 - t666 - t70 * t593;
-    let t686 = t635 + t109 * A1s + t639 + t645 * t43 + t648 * t43 + t649 + t661 + t663
-        + t673 + t679 * t40 - t634 - t637 * t43 * t47;
-    let t687 = t641 + t652 + t670 + t675 + t69 * t593 + t259 * t593 + t152 * t593
-        + t274 * t593 + t194 * t593 - t650 - t84 * t593 - t263 * t593 - t266 * t593
-        - t192 * t593;
-    let t688 = T::lit(0.16666666666666666) * (t685 - t269 * t379 - t270 * t593)
-        + T::lit(0.08333333333333333)
-            * (t686 - t224 * B1s - t665 * t40 - t668 * t40 - t669)
-        + T::lit(0.041666666666666664)
-            * (t637 * b1_dot * t43 + t637 * a1_dot * t40 - t654 * a0_dot)
-        + T::lit(0.20833333333333334) * (t671 * t40 - t651 * t43)
-        + T::lit(0.3333333333333333) * (t115 * t593)
-        - T::lit(0.125) * (t687 - t276 * t593)
-        - T::lit(0.25)
-            * (t644 + t647 + t656 + t657 + t678 + t682 * t593 + t200 * t593 - t658 * t72
-                - t658 * t88 - t667 - t186 * t593 - t684 * t593);
-    let t689 = t688 - T::lit(0.5) * (t380 * t593 + t126 * t593 - t384 * t593);
-    let t690 = Nb * t500 * I_beta;
-    let t691 = t690 * t31;
-    let t692 = t691 * t689;
-    let t693 = t609 * z_h;
-    let t694 = t693 * t628;
-    let t695 = T::lit(0.25) * (t603 + t681 - t632 - t680)
-        + T::lit(0.125) * (t224 - t187);
-    let t696 = t690 * t32;
-    let t697 = t696 * t695 + y_h * t631;
-    let t698 = t697 - t692 - t694;
-    let t699 = t176 * t40;
-    let t700 = t187 * t593;
-    let t701 = t273 * t593;
-    let t702 = t690
-        * (T::lit(0.125) * (t60 - t109) + T::lit(0.25) * (t625 + t701 - t699 - t700))
-        + z_h * t613 - x_h * t631;
-    let t703 = t609 * x_h;
-    let t704 = t135 * t88;
-    let t705 = t113 * K1;
-    let t706 = t135 * t72;
-    let t707 = T::lit(0.041666666666666664) * t705;
-    let t708 = t54 * K_beta + R * t51 * epsilon * M_beta;
-    let t709 = t500 * t490;
-    let t710 = t264 * t40;
-    let t711 = t662 * t43;
-    let t712 = t271 * K1;
-    let t713 = t712 * t43;
-    let t714 = t672 * t43;
-    let t715 = t674 * t43;
-    let t716 = t520 * a1_dot;
-    let t717 = t716 * t43;
-    let t718 = t514 * t40 * t47;
-    let t719 = t520 * t40 * t47;
-    let t720 = t638 * t40;
-    let t721 = t640 * t40;
-    let t722 = t520 * b1_dot;
-    let t723 = t722 * t40;
-    let t724 = t655 * t40;
-    let t725 = t724 * t43;
-    let t726 = t96 * a0;
-    let t727 = t726 * t40;
-    let t728 = t727 * t43;
-    let t729 = t60 + t623;
-    let t730 = T::lit(0.25) * (t729 - t258 - t710);
-    let t731 = t285 * t730;
-    let t732 = t530 * t730;
-    let t733 = t731 - T::lit(0.5) * (t532 * t730);
-    let t734 = t301
-        * (T::lit(0.5) * (t733 / t296 - t732) + T::lit(0.25) * (t535 * t730 / t299));
-    let t735 = t541
-        * (T::lit(0.25) * (t536 * t730 / t299 + t537 * t730 / t299)
-            - T::lit(0.5) * (t291 * t733 / t299) - T::lit(0.75) * (t539 * t730 / t538));
-    let t736 = T::lit(0.5) * t732;
-    let t737 = t735 - t736 - t734;
-    let t738 = t731 + t294 * t737;
-    let t739 = t312
-        * (t735 - T::lit(0.5) * (t732 + t311 * t737 / t310 - t738 / t307) - t734);
-    let t740 = t735
-        + t549
-            * (T::lit(1.5) * (t547 * t737 / t546)
-                - T::lit(0.5)
-                    * (t305 * t737 / t310 + t306 * t737 / t310 + t303 * t738 / t310));
-    let t741 = t740 - t736 - t734 - t739;
-    let t742 = t731 + t294 * t741;
-    let t743 = t323
-        * (t740 - T::lit(0.5) * (t732 + t322 * t741 / t321 - t742 / t318) - t734 - t739);
-    let t744 = t740
-        + t556
-            * (T::lit(1.5) * (t554 * t741 / t553)
-                - T::lit(0.5)
-                    * (t316 * t741 / t321 + t317 * t741 / t321 + t314 * t742 / t321));
-    let t745 = t744 - t736 - t734 - t739 - t743;
-    let t746 = t731 + t294 * t745;
-    let t747 = t334
-        * (t744 - T::lit(0.5) * (t732 + t333 * t745 / t332 - t746 / t329) - t734 - t739
-            - t743);
-    let t748 = t744
-        + t563
-            * (T::lit(1.5) * (t561 * t745 / t560)
-                - T::lit(0.5)
-                    * (t327 * t745 / t332 + t328 * t745 / t332 + t325 * t746 / t332));
-    let t749 = t748 - t736 - t734 - t739 - t743 - t747;
-    let t750 = t731 + t294 * t749;
-    let t751 = t345
-        * (t748 - T::lit(0.5) * (t732 + t344 * t749 / t343 - t750 / t340) - t734 - t739
-            - t743 - t747);
-    let t752 = t748
-        + t570
-            * (T::lit(1.5) * (t568 * t749 / t567)
-                - T::lit(0.5)
-                    * (t338 * t749 / t343 + t339 * t749 / t343 + t336 * t750 / t343));
-    let t753 = t752 - t736 - t734 - t739 - t743 - t747 - t751;
-    let t754 = t731 + t294 * t753;
-    let t755 = t356
-        * (t752 - T::lit(0.5) * (t732 + t355 * t753 / t354 - t754 / t351) - t734 - t739
-            - t743 - t747 - t751);
-    let t756 = t752
-        + t577
-            * (T::lit(1.5) * (t575 * t753 / t574)
-                - T::lit(0.5)
-                    * (t349 * t753 / t354 + t350 * t753 / t354 + t347 * t754 / t354));
-    let t757 = t756 - t736 - t734 - t739 - t743 - t747 - t751 - t755;
-    let t758 = t731 + t294 * t757;
-    let t759 = t367
-        * (t756 - T::lit(0.5) * (t732 + t366 * t757 / t365 - t758 / t362) - t734 - t739
-            - t743 - t747 - t751 - t755);
-    let t760 = t756
-        + t584
-            * (T::lit(1.5) * (t582 * t757 / t581)
-                - T::lit(0.5)
-                    * (t360 * t757 / t365 + t361 * t757 / t365 + t358 * t758 / t365));
-    let t761 = t760 - t736 - t734 - t739 - t743 - t747 - t751 - t755 - t759;
-    let t762 = t731 + t294 * t761;
-    let t763 = t760 - T::lit(0.5) * (t732 + t377 * t761 / t376 - t762 / t373) - t734
-        - t739 - t743 - t747 - t751 - t755 - t759;
-    let t764 = t760
-        + t591
-            * (T::lit(1.5) * (t590 * t761 / t589)
-                - T::lit(0.5)
-                    * (t371 * t761 / t376 + t372 * t761 / t376 + t369 * t762 / t376))
-        - t736 - t734 - t739 - t743 - t747;
-    let t765 = t764 - t751 - t755 - t759 - t378 * t763;
-    let t766 = t53 * t765;
-    let t767 = t278 + t128 + t152 + t196 + t268 + t270 + t384 + t67 * t765 + t598 * t765
-        + t600 * t765 + t242 * t765 - t84 - t95 - t160;
-    let t768 = T::lit(0.16666666666666666) * t70;
-    let t769 = t98 + t115 + t117 + t192 + t66 * t765 + t87 * t765 + t237 * t765
-        + t239 * t765 + t166 * t765 - t79 - t682 - t61 * t765 - t595 * t765
-        - t150 * t765;
-    let t770 = t82 + t179 + t183;
-    let t771 = T::lit(0.08333333333333333) * (t94 * theta_t);
-    let t772 = T::lit(0.625) * t126;
-    let t773 = T::lit(0.041666666666666664) * (t262 + t263);
-    let t774 = T::lit(0.125)
-        * (t767 - t168 - t186 - t198 - t255 - t684 - t86 * t765 - t596 * t765
-            - t118 * t765) + t768 + T::lit(0.1875) * (t99 + t274) + t772
-        + T::lit(0.0625) * (t181 + t188 + t715 + t721 - t259);
-    let t775 = t774 + T::lit(0.15625) * (t190 + t202 + t206 - t272)
-        + T::lit(0.375) * (t380 + t240 * t765 - t276)
-        + T::lit(0.75) * (t252 * t765 - t249 * t765) - T::lit(0.25) * t769
-        - T::lit(0.03125)
-            * (t770 + t711 + t714 + t717 + t718 + t720 + t723 - t257 - t713 - t719)
-        - t771
-        - T::lit(0.5)
-            * (t134 + t146 + t382 + t725 + t241 * t765 - t162 - t194 - t728
-                - t238 * t765);
-    let t776 = t775 - T::lit(0.3125) * t204 - t773;
-    let t777 = T::lit(0.25) * (t729 + t766 - t258 - t710 - t209 * t765);
-    let t778 = t612 * t777 - t610 * t776;
-    let t779 = t60 * A1s;
-    let t780 = t271 * t43;
-    let t781 = t258 * A1s;
-    let t782 = t520 * t43 * t47;
-    let t783 = t205 * t43;
-    let t784 = t510 * a0_dot;
-    let t785 = t53 * a0;
-    let t786 = t94 * a0;
-    let t787 = t261 * a0;
-    let t788 = t78 * t40;
-    let t789 = t788 * t43;
-    let t790 = t219 * theta0;
-    let t791 = t187 * B1s;
-    let t792 = t215 * theta0;
-    let t793 = t171 * t40;
-    let t794 = t793 * t47;
-    let t795 = t273 * B1s;
-    let t796 = t254 * t40;
-    let t797 = t796 * t43;
-    let t798 = t712 * t40;
-    let t799 = t182 * t40;
-    let t800 = t716 * t40;
-    let t801 = t121 * t40;
-    let t802 = t801 * t43;
-    let t803 = t130 * t40;
-    let t804 = t803 * t43;
-    let t805 = t599 * t379;
-    let t806 = t633 + t646;
-    let t807 = t643 + t650 + t653 + t669 + t683 + t789 + t185 * t40 + t620 * t765
-        + t210 * t765 + t119 * t765 + t216 * t765 - t634 - t644 - t670;
-    let t808 = t635 + t639 + t722 * t43;
-    let t809 = T::lit(0.21875) * (t806 + t783 - t780)
-        + T::lit(0.125)
-            * (t807 - t678 - t786 - t797 - t68 * t765 - t805 - t621 * t765 - t622 * t765)
-        + T::lit(0.03125) * (t808 + t794 - t660 - t666 - t782 - t799)
-        + T::lit(0.25)
-            * (t649 + t790 + t64 * t765 + t211 * t765 + t213 * t765 + t217 * t765
-                + t235 * t765 - t792 - t619 * t765 - t221 * t765 - t231 * t765)
-        + T::lit(0.08333333333333333) * (t785 - t652);
-    let t810 = t809 + T::lit(0.09375) * (t663 + t673 + t800 - t798)
-        + T::lit(0.1875) * (t781 - t675) + T::lit(0.375) * (t207 * t765 - t275 * t43)
-        + T::lit(0.041666666666666664) * (t787 - t784)
-        + T::lit(0.75) * (t158 * t765 - t144 * t765)
-        - T::lit(0.0625) * (t641 + t779 + t791 - t667 - t795) - T::lit(0.4375) * t647
-        - T::lit(0.5) * (t657 + t802 + t208 * t765 + t212 * t765 - t726 * t88 - t804);
-    let t811 = t612 * t776;
-    let t812 = t610 * t777;
-    let t813 = -t811 - t812;
-    let t814 = t129 * t40 * t43;
-    let t815 = t135 * t40 * t43;
-    let t816 = t637 * a0_dot;
-    let t817 = t60 * t765;
-    let t818 = t258 * t765;
-    let t819 = t66 + t109 * theta0 + t166 + t237 + t245 + t253 * t43 + t84 * t765
-        + t263 * t765 + t266 * t765 + t192 * t765 + t710 * t379 + t276 * t765;
-    let t820 = T::lit(0.125)
-        * (t819 - t61 - t240 - t247 * t43 - t251 - t618 - t624 - t69 * t765 - t259 * t765
-            - t152 * t765 - t274 * t765 - t194 * t765)
-        + T::lit(0.03125) * (t90 + t105 * B1s - t76 * B1s - t106 * B1s);
-    let t821 = t820
-        + T::lit(0.16666666666666666)
-            * (t142 + t249 + t262 * t765 + t268 * t765 + t117 * t765 - t93 * t47
-                - t70 * t765 - t270 * t765)
-        + T::lit(0.08333333333333333)
-            * (t94 * B1s + t114 * t43 + t150 + t174 * t43 + t175 * t40 + t616 + t617
-                - t100 * t43)
-        + T::lit(0.041666666666666664)
-            * (t112 * t47 + t113 * a1 + t816 * t40 - t112 * b1_dot)
-        + T::lit(0.1875) * (t170 * t88 - t145);
-    let t822 = t821 + T::lit(0.3333333333333333) * (t241 + t115 * t765 - t238)
-        - T::lit(0.0625)
-            * (t67 + t124 + t140 * t72 + t136 * t72 + t223 * A1s + t614 + t615
-                - t136 * t88 - t123 * t72 - t170 * t72 - t243 - t111 * K1);
-    let t823 = t822 - T::lit(0.020833333333333332) * (t113 * B1s + t654 * a1_dot)
-        - T::lit(0.25)
-            * (t156 + t242 + t252 + t381 + t682 * t765 + t200 * t765 - t239 - t258 * t379
-                - t186 * t765 - t684 * t765) - T::lit(0.20833333333333334) * (t177 * t43)
-        - T::lit(0.5) * (t380 * t765 + t126 * t765 - t384 * t765);
-    let t824 = t691 * t823;
-    let t825 = t693 * t810;
-    let t826 = T::lit(0.0625) * (t97 + t106 - t101 - t105);
-    let t827 = T::lit(0.08333333333333333) * t94;
-    let t828 = T::lit(0.041666666666666664) * t113;
-    let t829 = t826 + t827 + t828 + T::lit(0.25) * (t818 - t817)
-        - T::lit(0.125) * (t209 + t814 - t815);
-    let t830 = t696 * t829 + y_h * t813;
-    let t831 = t830 - t824 - t825;
-    let t832 = t187 * t765;
-    let t833 = t273 * t765;
-    let t834 = T::lit(0.5) * t708;
-    let t835 = t704 - t504;
-    let t836 = t706 - t506;
-    let t837 = T::lit(0.08333333333333333) * (t705 - t127);
-    let t838 = t690
-        * (t834 + T::lit(0.0625) * t835 + T::lit(0.1875) * t836 + t837
-            + T::lit(0.125) * (t223 - t215) + T::lit(0.25) * (t833 - t832)) + z_h * t778
-        - x_h * t813;
-    let t839 = t503 + t704;
-    let t840 = t505 + t706;
-    let t841 = T::lit(0.16666666666666666) * t127;
-    let t842 = t500
-        * (t708 + T::lit(0.125) * (t116 + t223 + t219 - t504) + T::lit(0.0625) * t839
-            + T::lit(0.1875) * t840 + t707 + T::lit(0.25) * (t833 + t191 * t765 - t215)
-            - T::lit(0.375) * t506 - t841 - T::lit(0.5) * t832);
-    let t843 = t120 * t40 * t43;
-    let t844 = T::lit(0.0625) * (t106 + t89 - t105 - t76);
-    let t845 = T::lit(0.3333333333333333) * t94;
-    let t846 = t264 * t43;
-    let t847 = t601 + t273;
-    let t848 = T::lit(0.25) * (t847 - t187 - t846);
-    let t849 = t285 * t848;
-    let t850 = t530 * t848;
-    let t851 = t849 - T::lit(0.5) * (t532 * t848);
-    let t852 = t301
-        * (T::lit(0.5) * (t851 / t296 - t850) + T::lit(0.25) * (t535 * t848 / t299));
-    let t853 = t541
-        * (T::lit(0.25) * (t536 * t848 / t299 + t537 * t848 / t299)
-            - T::lit(0.5) * (t291 * t851 / t299) - T::lit(0.75) * (t539 * t848 / t538));
-    let t854 = T::lit(0.5) * t850;
-    let t855 = t853 - t854 - t852;
-    let t856 = t849 + t294 * t855;
-    let t857 = t312
-        * (t853 - T::lit(0.5) * (t850 + t311 * t855 / t310 - t856 / t307) - t852);
-    let t858 = t853
-        + t549
-            * (T::lit(1.5) * (t547 * t855 / t546)
-                - T::lit(0.5)
-                    * (t305 * t855 / t310 + t306 * t855 / t310 + t303 * t856 / t310));
-    let t859 = t858 - t854 - t852 - t857;
-    let t860 = t849 + t294 * t859;
-    let t861 = t323
-        * (t858 - T::lit(0.5) * (t850 + t322 * t859 / t321 - t860 / t318) - t852 - t857);
-    let t862 = t858
-        + t556
-            * (T::lit(1.5) * (t554 * t859 / t553)
-                - T::lit(0.5)
-                    * (t316 * t859 / t321 + t317 * t859 / t321 + t314 * t860 / t321));
-    let t863 = t862 - t854 - t852 - t857 - t861;
-    let t864 = t849 + t294 * t863;
-    let t865 = t334
-        * (t862 - T::lit(0.5) * (t850 + t333 * t863 / t332 - t864 / t329) - t852 - t857
-            - t861);
-    let t866 = t862
-        + t563
-            * (T::lit(1.5) * (t561 * t863 / t560)
-                - T::lit(0.5)
-                    * (t327 * t863 / t332 + t328 * t863 / t332 + t325 * t864 / t332));
-    let t867 = t866 - t854 - t852 - t857 - t861 - t865;
-    let t868 = t849 + t294 * t867;
-    let t869 = t345
-        * (t866 - T::lit(0.5) * (t850 + t344 * t867 / t343 - t868 / t340) - t852 - t857
-            - t861 - t865);
-    let t870 = t866
-        + t570
-            * (T::lit(1.5) * (t568 * t867 / t567)
-                - T::lit(0.5)
-                    * (t338 * t867 / t343 + t339 * t867 / t343 + t336 * t868 / t343));
-    let t871 = t870 - t854 - t852 - t857 - t861 - t865 - t869;
-    let t872 = t849 + t294 * t871;
-    let t873 = t356
-        * (t870 - T::lit(0.5) * (t850 + t355 * t871 / t354 - t872 / t351) - t852 - t857
-            - t861 - t865 - t869);
-    let t874 = t870
-        + t577
-            * (T::lit(1.5) * (t575 * t871 / t574)
-                - T::lit(0.5)
-                    * (t349 * t871 / t354 + t350 * t871 / t354 + t347 * t872 / t354));
-    let t875 = t874 - t854 - t852 - t857 - t861 - t865 - t869 - t873;
-    let t876 = t849 + t294 * t875;
-    let t877 = t367
-        * (t874 - T::lit(0.5) * (t850 + t366 * t875 / t365 - t876 / t362) - t852 - t857
-            - t861 - t865 - t869 - t873);
-    let t878 = t874
-        + t584
-            * (T::lit(1.5) * (t582 * t875 / t581)
-                - T::lit(0.5)
-                    * (t360 * t875 / t365 + t361 * t875 / t365 + t358 * t876 / t365));
-    let t879 = t878 - t854 - t852 - t857 - t861 - t865 - t869 - t873 - t877;
-    let t880 = t849 + t294 * t879;
-    let t881 = t878 - T::lit(0.5) * (t850 + t377 * t879 / t376 - t880 / t373) - t852
-        - t857 - t861 - t865 - t869 - t873 - t877;
-    let t882 = t878
-        + t591
-            * (T::lit(1.5) * (t590 * t879 / t589)
-                - T::lit(0.5)
-                    * (t371 * t879 / t376 + t372 * t879 / t376 + t369 * t880 / t376))
-        - t854 - t852 - t857 - t861 - t865;
-    let t883 = t882 - t869 - t873 - t877 - t378 * t881;
-    let t884 = t53 * t883;
-    let t885 = t644 + t649 + t670 + t678 + t786 + t789 + t805 + t67 * t883 + t598 * t883
-        + t600 * t883 + t242 * t883 - t650 - t653 - t661;
-    let t886 = T::lit(0.1875) * (t641 + t795)
-        + T::lit(0.125)
-            * (t885 - t677 - t683 - t797 - t199 * t43 - t86 * t883 - t596 * t883
-                - t118 * t883) + T::lit(0.0625) * (t647 + t675 + t781 - t779 - t791)
-        + T::lit(0.08333333333333333) * (t652 - t785)
-        + T::lit(0.5) * (t656 + t804 + t238 * t883 - t802 - t726 * t72 - t241 * t883)
-        + T::lit(0.21875) * (t660 + t666 + t799 - t794);
-    let t887 = t886 + T::lit(0.041666666666666664) * (t784 - t787)
-        + T::lit(0.375) * (t240 * t883 - t265 * t40)
-        + T::lit(0.75) * (t252 * t883 - t249 * t883)
-        - T::lit(0.03125) * (t806 + t663 + t673 + t783 + t800 - t780 - t798)
-        - T::lit(0.09375) * (t808 - t782) - T::lit(0.4375) * t667
-        - T::lit(0.25)
-            * (t792 + t66 * t883 + t87 * t883 + t237 * t883 + t239 * t883 + t166 * t883
-                - t669 - t790 - t61 * t883 - t595 * t883 - t150 * t883);
-    let t888 = T::lit(0.25) * (t847 + t884 - t187 - t846 - t209 * t883);
-    let t889 = t612 * t888 - t610 * t887;
-    let t890 = t69 + t91 + t128 + t194 + t196 + t200 + t268 + t270 + t384 + t682
-        + t620 * t883 + t210 * t883 + t119 * t883 + t216 * t883;
-    let t891 = t84 + t102 + t115 + t117 + t684 + t619 * t883 + t221 * t883 + t231 * t883
-        - t92 - t64 * t883 - t211 * t883 - t213 * t883 - t217 * t883 - t235 * t883;
-    let t892 = T::lit(0.125)
-        * (t890 - t95 - t160 - t168 - t192 - t198 - t260 - t68 * t883 - t621 * t883
-            - t622 * t883) + t768 + T::lit(0.15625) * (t770 - t257) + t772;
-    let t893 = t892 + T::lit(0.1875) * (t188 + t259)
-        + T::lit(0.03125)
-            * (t272 + t711 + t714 + t717 + t718 + t720 + t723 - t190 - t202 - t206 - t713
-                - t719);
-    let t894 = t893 + T::lit(0.375) * (t380 + t207 * t883 - t266)
-        + T::lit(0.75) * (t158 * t883 - t144 * t883) - T::lit(0.25) * t891 - t771
-        - T::lit(0.0625) * (t274 + t715 + t721 - t99 - t204)
-        - T::lit(0.5)
-            * (t122 + t134 + t382 + t728 + t208 * t883 + t212 * t883 - t131 - t152
-                - t725) - T::lit(0.3125) * t181 - t773;
-    let t895 = t612 * t887;
-    let t896 = t610 * t888;
-    let t897 = -t895 - t896;
-    let t898 = t60 * t883;
-    let t899 = t258 * t883;
-    let t900 = t604 + t224 * theta0 + t228 * t43 + t235 + t236 * t43 + t519 + t602
-        + t69 * t883 + t259 * t883 + t152 * t883 + t274 * t883 + t194 * t883;
-    let t901 = T::lit(0.0625)
-        * (t68 + t137 * t88 + t147 + t169 * t88 + t223 * B1s + t654 * t47 - t125 * t88
-            - t138 * t88 - t137 * t72 - t220 - t508 - t511);
-    let t902 = t901 + T::lit(0.03125) * (t89 * A1s + t105 * A1s - t77 - t106 * A1s)
-        + T::lit(0.16666666666666666)
-            * (t64 * epsilon + t144 + t262 * t883 + t268 * t883 + t117 * t883 - t230
-                - t70 * t883 - t270 * t883)
-        + T::lit(0.08333333333333333)
-            * (t175 * t43 + t100 * t40 + t513 + t516 - t94 * A1s - t114 * t40 - t231
-                - t174 * t40)
-        + T::lit(0.041666666666666664) * (t113 * b1 + t112 * a1_dot + t816 * t43 - t111);
-    let t903 = t902 + T::lit(0.020833333333333332) * (t113 * A1s - t654 * b1_dot)
-        + T::lit(0.1875) * (t169 * t72 - t139)
-        + T::lit(0.3333333333333333) * (t208 + t212 + t115 * t883)
-        + T::lit(0.20833333333333334) * (t177 * t40)
-        - T::lit(0.125)
-            * (t900 - t221 - t226 - t233 - t84 * t883 - t263 * t883 - t846 * t379
-                - t266 * t883 - t192 * t883 - t276 * t883)
-        - T::lit(0.25)
-            * (t158 + t210 + t213 + t273 * t379 + t682 * t883 + t200 * t883 - t234 - t383
-                - t186 * t883 - t684 * t883)
-        - T::lit(0.5) * (t380 * t883 + t126 * t883 - t384 * t883);
-    let t904 = t691 * t903;
-    let t905 = t693 * t894;
-    let t906 = t834 + T::lit(0.1875) * t835 + T::lit(0.0625) * t836 + t837
-        + T::lit(0.125) * (t215 - t223) + T::lit(0.25) * (t899 - t898);
-    let t907 = t696 * t906 + y_h * t897;
-    let t908 = t907 - t904 - t905;
-    let t909 = t187 * t883;
-    let t910 = t273 * t883;
-    let t911 = t690
-        * (T::lit(0.125) * (t209 + t815 - t814) + t826 + T::lit(0.25) * (t910 - t909)
-            - t827 - t828) + z_h * t889 - x_h * t897;
-    let t912 = t46 * t31;
-    let t913 = t80 * t32;
-    let t914 = t913 * t47;
-    let t915 = t58 * t32;
-    let t916 = t915 * B1s;
-    let t917 = t73 * t32 * t43;
-    let t918 = t78 * t32 * t43;
-    let t919 = t75 * t32;
-    let t920 = t919 * t43;
-    let t921 = t920 * theta0;
-    let t922 = t96 * t32;
-    let t923 = t922 * t43;
-    let t924 = t923 * theta0;
-    let t925 = t121 * t32 * t43;
-    let t926 = t130 * t32 * t43;
-    let t927 = t151 * t32;
-    let t928 = t159 * t32;
-    let t929 = t178 * t32;
-    let t930 = t180 * t32;
-    let t931 = t182 * t32;
-    let t932 = t185 * t32;
-    let t933 = t171 * t32;
-    let t934 = t933 * t47;
-    let t935 = t184 * t32;
-    let t936 = t935 * B1s;
-    let t937 = t265 * t32;
-    let t938 = t189 * t32;
-    let t939 = t57 * chord * t51;
-    let t940 = t939 * delta;
-    let t941 = t271 * t32;
-    let t942 = t939 * t103 * delta;
-    let t943 = t189 * b1;
-    let t944 = t514 * b1;
-    let t945 = t944 * t32;
-    let t946 = t195 * t32;
-    let t947 = t271 * b1;
-    let t948 = t199 * t32;
-    let t949 = t520 * b1;
-    let t950 = t949 * t32;
-    let t951 = t944 * b1_dot;
-    let t952 = t517 * b1;
-    let t953 = t952 * b1_dot;
-    let t954 = t949 * b1_dot;
-    let t955 = b1 * b1;
-    let t956 = t59 * t955;
-    let t957 = t184 * t955;
-    let t958 = t201 * t32;
-    let t959 = t203 * t32;
-    let t960 = t205 * t32;
-    let t961 = t80 * b1;
-    let t962 = t961 * a1_dot;
-    let t963 = t154 * b1;
-    let t964 = t963 * a1_dot;
-    let t965 = t171 * b1;
-    let t966 = t965 * a1_dot;
-    let t967 = t80 * a1;
-    let t968 = t967 * t32;
-    let t969 = t676 * t32;
-    let t970 = t662 * a1;
-    let t971 = t171 * a1;
-    let t972 = t971 * t32;
-    let t973 = t712 * a1;
-    let t974 = t967 * b1_dot;
-    let t975 = t154 * a1;
-    let t976 = t975 * b1_dot;
-    let t977 = t971 * b1_dot;
-    let t978 = t193 * b1;
-    let t979 = t197 * b1;
-    let t980 = t514 * a1;
-    let t981 = t980 * a1_dot;
-    let t982 = t517 * a1;
-    let t983 = t982 * a1_dot;
-    let t984 = t520 * a1;
-    let t985 = t984 * a1_dot;
-    let t986 = a1 * a1;
-    let t987 = t58 * t986;
-    let t988 = t59 * t986;
-    let t989 = t184 * t986;
-    let t990 = t80 * theta_t;
-    let t991 = t990 * a0_dot;
-    let t992 = t141 * t32;
-    let t993 = t154 * theta_t;
-    let t994 = t993 * a0_dot;
-    let t995 = t155 * t32;
-    let t996 = t172 * t32;
-    let t997 = t173 * theta_t;
-    let t998 = t997 * a0_dot;
-    let t999 = t514 * a0;
-    let t1000 = t999 * a0_dot;
-    let t1001 = t517 * a0;
-    let t1002 = t1001 * a0_dot;
-    let t1003 = t520 * a0;
-    let t1004 = t1003 * a0_dot;
-    let t1005 = a0 * a0;
-    let t1006 = t58 * t1005;
-    let t1007 = t184 * t1005;
-    let t1008 = t78 * b1;
-    let t1009 = t1008 * t32;
-    let t1010 = t138 * t32;
-    let t1011 = t1010 * t40;
-    let t1012 = t153 * t32;
-    let t1013 = t1012 * t40;
-    let t1014 = t254 * b1;
-    let t1015 = t1014 * t32;
-    let t1016 = t655 * t32;
-    let t1017 = t1016 * t40;
-    let t1018 = t726 * t32;
-    let t1019 = t1018 * t40;
-    let t1020 = t121 * b1;
-    let t1021 = t1020 * t32;
-    let t1022 = t130 * b1;
-    let t1023 = t1022 * t32;
-    let t1024 = t655 * a1;
-    let t1025 = t1024 * t32;
-    let t1026 = t726 * a1;
-    let t1027 = t1026 * t32;
-    let t1028 = t914 + t929;
-    let t1029 = t916 + t930 + t932 + t254 * t32 * t43 + t937;
-    let t1030 = T::lit(0.125) * (t1028 + t931 - t934)
-        + T::lit(0.5) * (t921 + t926 - t924 - t925);
-    let t1031 = t285 * (t1030 - T::lit(0.25) * (t1029 - t918 - t927 - t928 - t936));
-    let t1032 = t288 * t529 * t290;
-    let t1033 = t1032 * (t1031 - t287 * t31 * t283 * t277);
-    let t1034 = T::lit(0.5) * t1033;
-    let t1035 = -t912 - t1034;
-    let t1036 = T::lit(2.0) * (t917 + t291 * t1035);
-    let t1037 = t1031 + t294 * t1035;
-    let t1038 = t301
-        * (T::lit(0.5) * (t1037 / t296 - t1033) - T::lit(0.25) * (t295 * t1036 / t299));
-    let t1039 = t541
-        * (T::lit(0.75) * (t300 * t1036 / t538) - T::lit(0.25) * (t294 * t1036 / t299)
-            - T::lit(0.5) * (t295 * t1035 / t299 + t291 * t1037 / t299));
-    let t1040 = t1039 - t912 - t1038 - t1034;
-    let t1041 = T::lit(2.0) * (t917 + t303 * t1040);
-    let t1042 = t1031 + t294 * t1040;
-    let t1043 = t312
-        * (T::lit(0.5) * (t1042 / t307 - t1033) + t1039 - t1038
-            - T::lit(0.25) * (t306 * t1041 / t310));
-    let t1044 = t549
-        * (T::lit(0.75) * (t311 * t1041 / t546) - T::lit(0.25) * (t294 * t1041 / t310)
-            - T::lit(0.5) * (t306 * t1040 / t310 + t303 * t1042 / t310));
-    let t1045 = t1039 + t1044;
-    let t1046 = t1045 - t912 - t1038 - t1043 - t1034;
-    let t1047 = T::lit(2.0) * (t917 + t314 * t1046);
-    let t1048 = t1031 + t294 * t1046;
-    let t1049 = t323
-        * (T::lit(0.5) * (t1048 / t318 - t1033) + t1039 + t1044 - t1038 - t1043
-            - T::lit(0.25) * (t317 * t1047 / t321));
-    let t1050 = t556
-        * (T::lit(0.75) * (t322 * t1047 / t553) - T::lit(0.25) * (t294 * t1047 / t321)
-            - T::lit(0.5) * (t317 * t1046 / t321 + t314 * t1048 / t321));
-    let t1051 = t1045 + t1050;
-    let t1052 = t1051 - t912 - t1038 - t1043 - t1049 - t1034;
-    let t1053 = T::lit(2.0) * (t917 + t325 * t1052);
-    let t1054 = t1031 + t294 * t1052;
-    let t1055 = t334
-        * (T::lit(0.5) * (t1054 / t329 - t1033) + t1039 + t1044 + t1050 - t1038 - t1043
-            - t1049 - T::lit(0.25) * (t328 * t1053 / t332));
-    let t1056 = t563
-        * (T::lit(0.75) * (t333 * t1053 / t560) - T::lit(0.25) * (t294 * t1053 / t332)
-            - T::lit(0.5) * (t328 * t1052 / t332 + t325 * t1054 / t332));
-    let t1057 = t1051 + t1056;
-    let t1058 = t1057 - t912 - t1038 - t1043 - t1049 - t1055 - t1034;
-    let t1059 = T::lit(2.0) * (t917 + t336 * t1058);
-    let t1060 = t1031 + t294 * t1058;
-    let t1061 = t345
-        * (T::lit(0.5) * (t1060 / t340 - t1033) + t1039 + t1044 + t1050 + t1056 - t1038
-            - t1043 - t1049 - t1055 - T::lit(0.25) * (t339 * t1059 / t343));
-    let t1062 = t570
-        * (T::lit(0.75) * (t344 * t1059 / t567) - T::lit(0.25) * (t294 * t1059 / t343)
-            - T::lit(0.5) * (t339 * t1058 / t343 + t336 * t1060 / t343));
-    let t1063 = t1057 + t1062;
-    let t1064 = t1063 - t912 - t1038 - t1043 - t1049 - t1055 - t1061 - t1034;
-    let t1065 = T::lit(2.0) * (t917 + t347 * t1064);
-    let t1066 = t1031 + t294 * t1064;
-    let t1067 = T::lit(0.5) * (t1066 / t351 - t1033) + t1039 + t1044 + t1050 + t1056
-        + t1062 - t1038 - t1043 - t1049 - t1055 - t1061;
-    let t1068 = t356 * (t1067 - T::lit(0.25) * (t350 * t1065 / t354));
-    let t1069 = t577
-        * (T::lit(0.75) * (t355 * t1065 / t574) - T::lit(0.25) * (t294 * t1065 / t354)
-            - T::lit(0.5) * (t350 * t1064 / t354 + t347 * t1066 / t354));
-    let t1070 = t1063 + t1069;
-    let t1071 = t1070 - t912 - t1038 - t1043 - t1049 - t1055 - t1061 - t1068 - t1034;
-    let t1072 = T::lit(2.0) * (t917 + t358 * t1071);
-    let t1073 = t1031 + t294 * t1071;
-    let t1074 = T::lit(0.5) * (t1073 / t362 - t1033) + t1039 + t1044 + t1050 + t1056
-        + t1062 + t1069 - t1038 - t1043 - t1049 - t1055;
-    let t1075 = t367 * (t1074 - t1061 - t1068 - T::lit(0.25) * (t361 * t1072 / t365));
-    let t1076 = t584
-        * (T::lit(0.75) * (t366 * t1072 / t581) - T::lit(0.25) * (t294 * t1072 / t365)
-            - T::lit(0.5) * (t361 * t1071 / t365 + t358 * t1073 / t365));
-    let t1077 = t1070 + t1076;
-    let t1078 = t1077 - t912 - t1038 - t1043 - t1049 - t1055 - t1061 - t1068 - t1075
-        - t1034;
-    let t1079 = T::lit(2.0) * (t917 + t369 * t1078);
-    let t1080 = t1031 + t294 * t1078;
-    let t1081 = T::lit(0.5) * (t1080 / t373 - t1033) + t1039 + t1044 + t1050 + t1056
-        + t1062 + t1069 + t1076 - t1038 - t1043 - t1049;
-    let t1082 = t1077
-        + t591
-            * (T::lit(0.75) * (t377 * t1079 / t589)
-                - T::lit(0.25) * (t294 * t1079 / t376)
-                - T::lit(0.5) * (t372 * t1078 / t376 + t369 * t1080 / t376)) - t912
-        - t1038 - t1043 - t1049 - t1055 - t1061;
-    let t1083 = t1082 - t1068 - t1075
-        - t378
-            * (t1081 - t1055 - t1061 - t1068 - t1075
-                - T::lit(0.25) * (t372 * t1079 / t376)) - t1034;
-    let t1084 = t53 * t1083;
-    let t1085 = t85 * t32;
-    let t1086 = t915 * theta0;
-    let t1087 = t59 * t32;
-    let t1088 = t1087 * theta0;
-    let t1089 = t149 * t32;
-    let t1090 = t165 * t32;
-    let t1091 = t941 * A1s + t943 * t32 + t962 * t32 + t966 * t32 + t968 * t47
-        + t970 * t32 + t974 * t32 + t977 * t32 + t981 * t32 + t985 * t32 - t938 * A1s
-        - t947 * t32;
-    let t1092 = t942 * t32 + t995 * theta0 + t1013 * theta0 + t1019 * B1s + t66 * t1083
-        + t1086 * t379 + t87 * t1083 + t237 * t1083 + t239 * t1083 + t1090 * t379
-        + t166 * t1083 - t940 * t32;
-    let t1093 = T::lit(0.0625)
-        * (t946 * A1s + t957 * t32 + t959 * A1s + t932 * B1s + t988 * t32 + t989 * t32
-            - t948 * A1s - t956 * t32 - t964 * t32 - t976 * t32 - t983 * t32);
-    let t1094 = t978 * t32 + t987 * t32 + t992 * theta0 + t996 * theta0 + t1006 * t32
-        + t1009 * t40 + t67 * t1083 + t597 * t32 * t379 + t598 * t1083 + t600 * t1083
-        + t242 * t1083 - t969 * B1s - t979 * t32;
-    let t1095 = T::lit(0.09375)
-        * (t914 * B1s + t929 * B1s + t931 * B1s + t950 * t47 - t934 * B1s - t945 * t47
-            - t951 * t32 - t954 * t32)
-        + T::lit(0.1875) * (t953 * t32 + t928 * B1s - t930 * B1s)
-        + T::lit(0.125)
-            * (t1094 - t994 * t32 - t1000 * t32 - t1004 * t32 - t1007 * t32 - t1015 * t40
-                - t1085 * t379 - t86 * t1083 - t596 * t1083 - t118 * t1083)
-        + T::lit(0.08333333333333333) * (t991 * t32);
-    let t1096 = t1095 + T::lit(0.041666666666666664) * (t998 * t32)
-        + T::lit(0.5)
-            * (t1023 * t40 + t1027 * t40 + t238 * t1083 - t1021 * t40 - t1025 * t40
-                - t241 * t1083) + T::lit(0.375) * (t240 * t1083)
-        + T::lit(0.75) * (t252 * t1083 - t249 * t1083)
-        - T::lit(0.03125) * (t1091 - t958 * A1s - t960 * A1s - t972 * t47 - t973 * t32)
-        - T::lit(0.25)
-            * (t1092 - t1002 * t32 - t1011 * theta0 - t1017 * B1s - t1088 * t379
-                - t61 * t1083 - t595 * t1083 - t1089 * t379 - t150 * t1083) - t1093;
-    let t1097 = (t385 + t386 + t387 + T::lit(0.01)).sqrt();
-    let t1098 = t1030
-        - T::lit(0.25) * (t1029 + t209 * t1083 - t918 - t927 - t928 - t936 - t1084);
-    let t1099 = T::lit(0.5) * (rho * S_x * t1097 + t385 * rho * S_x / t1097);
-    let t1100 = t612 * t1098 - t610 * t1096;
-    let t1101 = r * m;
-    let t1102 = t961 * t32;
-    let t1103 = t1010 * t43;
-    let t1104 = t662 * b1;
-    let t1105 = t1012 * t43;
-    let t1106 = t965 * t32;
-    let t1107 = t712 * b1;
-    let t1108 = t961 * b1_dot;
-    let t1109 = t963 * b1_dot;
-    let t1110 = t965 * b1_dot;
-    let t1111 = t148 * t955;
-    let t1112 = t164 * t955;
-    let t1113 = t264 * t955;
-    let t1114 = t944 * a1_dot;
-    let t1115 = t952 * a1_dot;
-    let t1116 = t949 * a1_dot;
-    let t1117 = t189 * a1;
-    let t1118 = t980 * t32;
-    let t1119 = t271 * a1;
-    let t1120 = t984 * t32;
-    let t1121 = t980 * b1_dot;
-    let t1122 = t982 * b1_dot;
-    let t1123 = t984 * b1_dot;
-    let t1124 = t676 * b1;
-    let t1125 = t159 * b1;
-    let t1126 = t967 * a1_dot;
-    let t1127 = t975 * a1_dot;
-    let t1128 = t971 * a1_dot;
-    let t1129 = t148 * t986;
-    let t1130 = t164 * t986;
-    let t1131 = t264 * t986;
-    let t1132 = t85 * a0;
-    let t1133 = t143 * t32;
-    let t1134 = t523 * a0;
-    let t1135 = t80 * a0;
-    let t1136 = t1135 * a0_dot;
-    let t1137 = t154 * a0;
-    let t1138 = t1137 * a0_dot;
-    let t1139 = t171 * a0;
-    let t1140 = t1139 * a0_dot;
-    let t1141 = t148 * t1005;
-    let t1142 = t264 * t1005;
-    let t1143 = t78 * a1;
-    let t1144 = t140 * t32;
-    let t1145 = t1144 * t40;
-    let t1146 = t161 * t32;
-    let t1147 = t1146 * t40;
-    let t1148 = t254 * a1;
-    let t1149 = t655 * b1;
-    let t1150 = t726 * b1;
-    let t1151 = t121 * a1;
-    let t1152 = t130 * a1;
-    let t1153 = t157 * t32;
-    let t1154 = t941 * B1s + t934 * A1s + t1104 * t32 + t1114 * t32 + t1116 * t32
-        + t1118 * t47 + t1121 * t32 + t1123 * t32 - t938 * B1s - t914 * A1s - t929 * A1s
-        - t931 * A1s;
-    let t1155 = t1009 * t43 + t1111 * t32 + t1134 * t32 + t1145 * theta0 + t1017 * A1s
-        + t64 * t1083 + t211 * t1083 + t213 * t1083 + t217 * t1083 + t235 * t1083
-        - t642 * t32 * B1s - t1015 * t43 - t1132 * t32;
-    let t1156 = t1124 * t32 + t1129 * t32 + t1143 * t32 * t40 + t620 * t1083
-        + t210 * t1083 + t119 * t1083 + t216 * t1083 - t969 * A1s - t1125 * t32
-        - t1148 * t32 * t40 - t68 * t1083 - t621 * t1083 - t622 * t1083;
-    let t1157 = T::lit(0.03125)
-        * (t1154 - t1107 * t32 - t958 * B1s - t960 * B1s - t1120 * t47)
-        + T::lit(0.0625)
-            * (t930 * A1s + t946 * B1s + t959 * B1s + t1130 * t32 - t1112 * t32
-                - t1115 * t32 - t928 * A1s - t1122 * t32)
-        + T::lit(0.15625) * (t1102 * t47 + t1108 * t32 + t1110 * t32 - t1106 * t47)
-        + T::lit(0.25)
-            * (t1155 - t1147 * theta0 - t1019 * A1s - t619 * t1083 - t221 * t1083
-                - t231 * t1083);
-    let t1158 = t1157
-        + T::lit(0.1875) * (t948 * B1s + t932 * A1s - t1113 * t32 - t1131 * t32)
-        + T::lit(0.21875) * (t1117 * t32 + t1126 * t32 + t1128 * t32 - t1119 * t32)
-        + T::lit(0.125) * t1156
-        + T::lit(0.375)
-            * (t522 * t32 * theta0 + t1136 * t32 + t1140 * t32 + t1141 * t32
-                + t207 * t1083 - t1133 * theta0 - t1142 * t32) + t1023 * t43
-        + t1027 * t43
-        - T::lit(0.5)
-            * (t1105 * theta0 + t1018 * t43 * B1s + t1150 * t32 * t40 + t1151 * t32 * t40
-                + t208 * t1083 + t212 * t1083 - t1103 * theta0 - t1016 * t43 * B1s
-                - t1149 * t32 * t40 - t1152 * t32 * t40);
-    let t1159 = t1158 - T::lit(0.3125) * (t1109 * t32) - T::lit(0.4375) * (t1127 * t32)
-        - t1021 * t43 - t1025 * t43
-        - T::lit(0.75)
-            * (t1138 * t32 + t1133 * t379 + t144 * t1083 - t1153 * t379 - t158 * t1083);
-    let t1160 = T::lit(2.0) * t389;
-    let t1161 = t397 * t391;
-    let t1162 = t397 * sigma_t * a_t;
-    let t1163 = t1162 * t391 * theta_tr;
-    let t1164 = T::lit(1.0) / t403;
-    let t1165 = t1163 * t402 * t1164 * t404;
-    let t1166 = T::lit(2.0) * t1161 - T::lit(0.5) * (t1165 * t405);
-    let t1167 = sigma_t * sigma_t;
-    let t1168 = a_t * a_t;
-    let t1169 = t397 * t1167 * t1168;
-    let t1170 = T::lit(0.5) * t1163;
-    let t1171 = t1170 - T::lit(0.0625) * (t1169 * t391 * theta_tr * t402 * t1164 * t404);
-    let t1172 = t409 * (t411 * t411);
-    let t1173 = t414
-        * (T::lit(0.5) * (t1171 / t409) - T::lit(0.25) * (t1165 + t408 * t1166 / t412));
-    let t1174 = t410 * (t414 * t414);
-    let t1175 = t1174
-        * (T::lit(0.125) * (t1165 * t408 / t412) + T::lit(0.75) * (t413 * t1166 / t1172)
-            - T::lit(0.0625) * (t399 * t1166 / t412)
-            - T::lit(0.5) * (t405 * t1171 / t412));
-    let t1176 = T::lit(0.25) * t1165;
-    let t1177 = t1175 - t1176 - t1173;
-    let t1178 = T::lit(2.0) * (t1161 + t416 * t1177);
-    let t1179 = t1170 + T::lit(0.25) * (t399 * t1177);
-    let t1180 = t420 * (t422 * t422);
-    let t1181 = t425
-        * (t1175 + T::lit(0.5) * (t1179 / t420)
-            - T::lit(0.25) * (t1165 + t419 * t1178 / t423) - t1173);
-    let t1182 = t421 * (t425 * t425);
-    let t1183 = t1175
-        + t1182
-            * (T::lit(0.75) * (t424 * t1178 / t1180)
-                - T::lit(0.0625) * (t399 * t1178 / t423)
-                - T::lit(0.5) * (t419 * t1177 / t423 + t416 * t1179 / t423));
-    let t1184 = t1183 - t1176 - t1173 - t1181;
-    let t1185 = T::lit(2.0) * (t1161 + t427 * t1184);
-    let t1186 = t1170 + T::lit(0.25) * (t399 * t1184);
-    let t1187 = t431 * (t433 * t433);
-    let t1188 = t436
-        * (t1183 + T::lit(0.5) * (t1186 / t431)
-            - T::lit(0.25) * (t1165 + t430 * t1185 / t434) - t1173 - t1181);
-    let t1189 = t432 * (t436 * t436);
-    let t1190 = t1183
-        + t1189
-            * (T::lit(0.75) * (t435 * t1185 / t1187)
-                - T::lit(0.0625) * (t399 * t1185 / t434)
-                - T::lit(0.5) * (t430 * t1184 / t434 + t427 * t1186 / t434));
-    let t1191 = t1190 - t1176 - t1173 - t1181 - t1188;
-    let t1192 = T::lit(2.0) * (t1161 + t438 * t1191);
-    let t1193 = t1170 + T::lit(0.25) * (t399 * t1191);
-    let t1194 = t442 * (t444 * t444);
-    let t1195 = t447
-        * (t1190 + T::lit(0.5) * (t1193 / t442)
-            - T::lit(0.25) * (t1165 + t441 * t1192 / t445) - t1173 - t1181 - t1188);
-    let t1196 = t443 * (t447 * t447);
-    let t1197 = t1190
-        + t1196
-            * (T::lit(0.75) * (t446 * t1192 / t1194)
-                - T::lit(0.0625) * (t399 * t1192 / t445)
-                - T::lit(0.5) * (t441 * t1191 / t445 + t438 * t1193 / t445));
-    let t1198 = t1197 - t1176 - t1173 - t1181 - t1188 - t1195;
-    let t1199 = T::lit(2.0) * (t1161 + t449 * t1198);
-    let t1200 = t1170 + T::lit(0.25) * (t399 * t1198);
-    let t1201 = t453 * (t455 * t455);
-    let t1202 = t458
-        * (t1197 + T::lit(0.5) * (t1200 / t453)
-            - T::lit(0.25) * (t1165 + t452 * t1199 / t456) - t1173 - t1181 - t1188
-            - t1195);
-    let t1203 = t454 * (t458 * t458);
-    let t1204 = t1197
-        + t1203
-            * (T::lit(0.75) * (t457 * t1199 / t1201)
-                - T::lit(0.0625) * (t399 * t1199 / t456)
-                - T::lit(0.5) * (t452 * t1198 / t456 + t449 * t1200 / t456));
-    let t1205 = t1204 - t1176 - t1173 - t1181 - t1188 - t1195 - t1202;
-    let t1206 = T::lit(2.0) * (t1161 + t460 * t1205);
-    let t1207 = t1170 + T::lit(0.25) * (t399 * t1205);
-    let t1208 = t464 * (t466 * t466);
-    let t1209 = t469
-        * (t1204 + T::lit(0.5) * (t1207 / t464)
-            - T::lit(0.25) * (t1165 + t463 * t1206 / t467) - t1173 - t1181 - t1188
-            - t1195 - t1202);
-    let t1210 = t465 * (t469 * t469);
-    let t1211 = t1204
-        + t1210
-            * (T::lit(0.75) * (t468 * t1206 / t1208)
-                - T::lit(0.0625) * (t399 * t1206 / t467)
-                - T::lit(0.5) * (t463 * t1205 / t467 + t460 * t1207 / t467));
-    let t1212 = t1211 - t1176 - t1173 - t1181 - t1188 - t1195 - t1202 - t1209;
-    let t1213 = T::lit(2.0) * (t1161 + t471 * t1212);
-    let t1214 = t1170 + T::lit(0.25) * (t399 * t1212);
-    let t1215 = t475 * (t477 * t477);
-    let t1216 = t480
-        * (t1211 + T::lit(0.5) * (t1214 / t475)
-            - T::lit(0.25) * (t1165 + t474 * t1213 / t478) - t1173 - t1181 - t1188
-            - t1195 - t1202 - t1209);
-    let t1217 = t476 * (t480 * t480);
-    let t1218 = t1211
-        + t1217
-            * (T::lit(0.75) * (t479 * t1213 / t1215)
-                - T::lit(0.0625) * (t399 * t1213 / t478)
-                - T::lit(0.5) * (t474 * t1212 / t478 + t471 * t1214 / t478));
-    let t1219 = t1218 - t1176 - t1173 - t1181 - t1188 - t1195 - t1202 - t1209 - t1216;
-    let t1220 = T::lit(2.0) * (t1161 + t482 * t1219);
-    let t1221 = t1170 + T::lit(0.25) * (t399 * t1219);
-    let t1222 = t486 * (t487 * t487);
-    let t1223 = T::lit(1.0)
-        / (T::lit(0.125) * (t399 / t486) - T::lit(0.5) * (t489 / t488) + T::lit(1.0));
-    let t1224 = t1223
-        * (t1218 + T::lit(0.5) * (t1221 / t486)
-            - T::lit(0.25) * (t1165 + t485 * t1220 / t488) - t1173 - t1181 - t1188
-            - t1195 - t1202 - t1209 - t1216);
-    let t1225 = (T::lit(0.5) * (t485 / t486) - t404 - t415 - t426 - t437 - t448 - t459
-        - t470 - t481) * (t1223 * t1223);
-    let t1226 = t1218
-        + t1225
-            * (T::lit(0.75) * (t489 * t1220 / t1222)
-                - T::lit(0.0625) * (t399 * t1220 / t488)
-                - T::lit(0.5) * (t485 * t1219 / t488 + t482 * t1221 / t488)) - t1176
-        - t1173 - t1181 - t1188 - t1195 - t1202;
-    let t1227 = t1170 + T::lit(0.25) * (t399 * (t1226 - t1209 - t1216 - t1224));
-    let t1228 = R_t * R_t;
-    let t1229 = rho * (t1228 * t1228) * (Omega_t * Omega_t);
-    let t1230 = t1229 * T::PI();
-    let t1231 = (t389 * t389 + T::lit(0.01)).sqrt();
-    let t1232 = rho * S_vf * a_vf;
-    let t1233 = u_2 * v * rho;
-    let t1234 = q_2 * m;
-    let t1235 = t612 * t1096;
-    let t1236 = (t385 + T::lit(0.01)).sqrt();
-    let t1237 = u_2 * rho * S_ht * a_ht;
-    let t1238 = rho * S_ht * a_ht;
-    let t1239 = u_2 * w * rho;
-    let t1240 = t610 * t1098;
-    let t1241 = T::lit(0.5)
-        * (t1237 * t388 / t1236 + t1238 * alpha_ht * t1236 + t1239 * S_z / t1097);
-    let t1242 = t100 * t32;
-    let t1243 = t923 * B1s;
-    let t1244 = t104 * t32;
-    let t1245 = t1244 * t43;
-    let t1246 = t1245 * B1s;
-    let t1247 = t108 * t32;
-    let t1248 = t1247 * theta0;
-    let t1249 = t114 * t32;
-    let t1250 = t132 * t32;
-    let t1251 = t1250 * t43;
-    let t1252 = t136 * t32;
-    let t1253 = t1252 * t43;
-    let t1254 = t1146 * t43;
-    let t1255 = t170 * t32;
-    let t1256 = t1255 * t43;
-    let t1257 = t174 * t32;
-    let t1258 = t177 * t32;
-    let t1259 = t922 * t40;
-    let t1260 = t1259 * A1s;
-    let t1261 = t1244 * t40;
-    let t1262 = t1261 * A1s;
-    let t1263 = t169 * t32;
-    let t1264 = t1263 * t40;
-    let t1265 = t163 * t32;
-    let t1266 = t1265 * t40;
-    let t1267 = t137 * t32;
-    let t1268 = t1267 * t40;
-    let t1269 = t990 * t32;
-    let t1270 = t74 * chord * t51;
-    let t1271 = t1270 * delta;
-    let t1272 = t1270 * t103 * delta;
-    let t1273 = t173 * t32;
-    let t1274 = t1273 * t47;
-    let t1275 = t80 * t110 * theta_t;
-    let t1276 = t1275 * t32;
-    let t1277 = t990 * b1_dot;
-    let t1278 = t993 * b1_dot;
-    let t1279 = t668 * t32;
-    let t1280 = t1275 * b1_dot;
-    let t1281 = t1263 * t43;
-    let t1282 = t75 * t955;
-    let t1283 = t104 * t955;
-    let t1284 = t1144 * t43;
-    let t1285 = t100 * a1;
-    let t1286 = t679 * t32;
-    let t1287 = t114 * a1;
-    let t1288 = t125 * b1;
-    let t1289 = t137 * b1;
-    let t1290 = t75 * t986;
-    let t1291 = t104 * t986;
-    let t1292 = t944 * a0_dot;
-    let t1293 = t952 * a0_dot;
-    let t1294 = t637 * b1;
-    let t1295 = t1294 * a0_dot;
-    let t1296 = t967 * a0_dot;
-    let t1297 = t975 * a0_dot;
-    let t1298 = t173 * a1;
-    let t1299 = t1298 * a0_dot;
-    let t1300 = t189 * a0;
-    let t1301 = t999 * t32;
-    let t1302 = t636 * a0;
-    let t1303 = t175 * t32;
-    let t1304 = t637 * a0;
-    let t1305 = t1304 * t32;
-    let t1306 = t999 * b1_dot;
-    let t1307 = t1001 * b1_dot;
-    let t1308 = t1304 * b1_dot;
-    let t1309 = t143 * b1;
-    let t1310 = t157 * b1;
-    let t1311 = t175 * b1;
-    let t1312 = t1135 * a1_dot;
-    let t1313 = t1137 * a1_dot;
-    let t1314 = t173 * a0;
-    let t1315 = t1314 * a1_dot;
-    let t1316 = t149 * a1;
-    let t1317 = t165 * a1;
-    let t1318 = t177 * a1;
-    let t1319 = t75 * t1005;
-    let t1320 = t104 * t1005;
-    let t1321 = t120 * t955;
-    let t1322 = t135 * t955;
-    let t1323 = t1255 * t40;
-    let t1324 = t140 * b1;
-    let t1325 = t170 * b1;
-    let t1326 = t120 * t986;
-    let t1327 = t135 * t986;
-    let t1328 = t1087 * t379;
-    let t1329 = t60 * t1083;
-    let t1330 = t935 * t379;
-    let t1331 = t258 * t1083;
-    let t1332 = t1269 * t47 + t1277 * t32 + t1281 * A1s + t1282 * t32 * t43 + t1256 * B1s
-        + t1011 * B1s + t1322 * t32 * t40 + t1323 * A1s + t1326 * t32 * t40 - t1276 * t47
-        - t1103 * A1s - t1283 * t32 * t43 - t1284 * B1s;
-    let t1333 = t1274 * theta0 + t1278 * t32 + t1287 * t32 + t1292 * t32 + t1299 * t32
-        + t1301 * t47 + t1303 * A1s + t1306 * t32 + t1311 * t32 + t1315 * t32
-        + t1316 * t32 - t914 * theta0;
-    let t1334 = t1272 * t32 * t43 + t1297 * t32 + t1310 * t32 + t1313 * t32
-        + t1319 * t32 * t43 + t969 * t379 + t682 * t1083 + t200 * t1083
-        - t1271 * t32 * t43 - t1320 * t32 * t43 - t932 * t379 - t186 * t1083;
-    let t1335 = t930 * theta0 + t1286 * theta0 + t1289 * t32 * t43 + t995 * B1s
-        + t1317 * t32 + t1324 * t32 * t40 + t916 * t379 + t84 * t1083 + t263 * t1083
-        + t937 * t379 + t266 * t1083 + t192 * t1083;
-    let t1336 = t1335 + t276 * t1083 - t928 * theta0 - t1288 * t32 * t43 - t1293 * t32
-        - t1307 * t32 - t1325 * t32 * t40 - t69 * t1083 - t936 * t379 - t259 * t1083
-        - t927 * t379 - t152 * t1083 - t274 * t1083;
-    let t1337 = T::lit(0.08333333333333333)
-        * (t1333 - t929 * theta0 - t1285 * t32 - t992 * B1s - t1133 * A1s - t1305 * t47)
-        + T::lit(0.125) * (t1336 - t194 * t1083)
-        + T::lit(0.041666666666666664)
-            * (t1295 * t32 + t1308 * t32 - t1279 * theta0 - t1257 * B1s)
-        + T::lit(0.1875) * (t1291 * t32 * t43 - t1290 * t32 * t43)
-        + T::lit(0.16666666666666666)
-            * (t1296 * t32 + t1300 * t32 + t1309 * t32 + t1312 * t32 + t262 * t1083
-                + t268 * t1083 + t117 * t1083 - t1302 * t32 - t70 * t1083 - t270 * t1083)
-        + T::lit(0.3333333333333333) * (t115 * t1083);
-    let t1338 = t1337
-        - T::lit(0.0625)
-            * (t1332 - t1264 * B1s - t1321 * t32 * t40 - t1145 * A1s - t1327 * t32 * t40)
-        - T::lit(0.25) * (t1334 - t684 * t1083)
-        - T::lit(0.020833333333333332) * (t1280 * t32)
-        - T::lit(0.20833333333333334) * (t1318 * t32)
-        - T::lit(0.5) * (t380 * t1083 + t126 * t1083 - t384 * t1083);
-    let t1339 = t691 * t1338;
-    let t1340 = t693 * t1159;
-    let t1341 = t1232 * z_vf;
-    let t1342 = t1229 * z_t * T::PI();
-    let t1343 = t1342 * t1227;
-    let t1344 = t1088 + t996;
-    let t1345 = T::lit(0.16666666666666666) * (t1249 - t1242)
-        + T::lit(0.375) * (t1243 + t1253 - t1246 - t1251)
-        + T::lit(0.125)
-            * (t995 + t1256 + t1257 + t1260 + t1013 + t1268 - t1254 - t1262 - t1264
-                - t1266)
-        - T::lit(0.25) * (t1344 + t1258 + t1328 + t1329 - t1248 - t1090 - t1330 - t1331);
-    let t1346 = -t1235 - t1240;
-    let t1347 = T::lit(0.25) * (t1341 * t390 * t1160 / t1231);
-    let t1348 = t696 * t1345 + y_h * t1346;
-    let t1349 = t1348 + t1347 - t1339 - t1340 - t1343;
-    let t1350 = t923 * A1s;
-    let t1351 = t1245 * A1s;
-    let t1352 = t1265 * t43;
-    let t1353 = t1267 * t43;
-    let t1354 = t1259 * B1s;
-    let t1355 = t1261 * B1s;
-    let t1356 = t1250 * t40;
-    let t1357 = t1252 * t40;
-    let t1358 = t187 * t1083;
-    let t1359 = t273 * t1083;
-    let t1360 = t1238 * x_ht;
-    let t1361 = t1350 + t1353 + t1153 + t1281 + t1354 + t1323 + t1357 - t1351 - t1352
-        - t1105 - t1303 - t1355 - t1147 - t1356;
-    let t1362 = t690 * (T::lit(0.125) * t1361 + T::lit(0.25) * (t1359 - t1358));
-    let t1363 = z_h * t1100;
-    let t1364 = x_h * t1346;
-    let t1365 = t1237 * x_ht * t388 / t1236 + t1360 * alpha_ht * t1236;
-    let t1366 = T::lit(0.5) * t1365 + t1362 + t1363 - t1364;
-    let t1367 = t1232 * x_vf;
-    let t1368 = t1229 * x_t * T::PI();
-    let t1369 = t154 * t32;
-    let t1370 = t96 * theta_t;
-    let t1371 = t75 * t107 * theta_t;
-    let t1372 = t135 * a0;
-    let t1373 = q_2 * t30 * t51 * M_beta;
-    let t1374 = T::lit(0.25)
-        * (t925 + t930 + t932 + t1370 * t32 * t43 + t1372 * t32 * t43 + t167 * t32
-            + t94 * t1083 - t921 - t931 - t1087 * B1s - t1245 * theta0)
-        + T::lit(0.5) * (t924 - t926) + t1373 * t32;
-    let t1375 = t709
-        * (t1374
-            - T::lit(0.08333333333333333)
-                * (t1028 + t1371 * t32 * t43 + t671 * t32 + t261 * t1083 - t1247 * B1s
-                    - t1279) - T::lit(0.16666666666666666) * (t918 + t927 + t1084 - t916)
-            - T::lit(0.125) * (t928 + t1286 - t1369 * t47)
-            - T::lit(0.041666666666666664) * t1274);
-    let t1376 = t125 * t32;
-    let t1377 = t919 * t40;
-    let t1378 = t123 * t32;
-    let t1379 = T::lit(0.25)
-        * (t1350 + t1153 + t1354 + t1359 + t191 * t1083 - t1352 - t1105 - t1147 - t1356)
-        + T::lit(0.125)
-            * (t1353 + t1281 + t1323 + t1357 + t1376 * t43 + t1103 + t1145 + t1378 * t40
-                - t1351 - t1355 - t920 * A1s - t1377 * B1s);
-    let t1380 = T::lit(0.75) * (t1243 - t1251)
-        + T::lit(0.375) * (t1253 + t1378 * t43 - t1246 - t920 * B1s)
-        + T::lit(0.16666666666666666) * (t1248 + t1257 - t1258 - t992)
-        + T::lit(0.08333333333333333) * t1249
-        + T::lit(0.25)
-            * (t1260 + t1013 + t1330 + t1331 + t1085 + t915 * t379 + t83 * t1083 - t1254
-                - t1266)
-        + T::lit(0.125)
-            * (t1256 + t1268 + t1284 + t1376 * t40 - t1262 - t1264 - t1377 * A1s - t1011)
-        - T::lit(0.5) * (t1344 + t1328 + t1329 - t995 - t1090)
-        - T::lit(0.3333333333333333) * (t1242 + t1089 - t1086);
-    let t1381 = t73 * t40;
-    let t1382 = t218 * theta0;
-    let t1383 = t214 * theta0;
-    let t1384 = t58 * A1s;
-    let t1385 = t184 * A1s;
-    let t1386 = t1143 * t40;
-    let t1387 = t225 * theta0;
-    let t1388 = t227 * theta0;
-    let t1389 = t1148 * t40;
-    let t1390 = t724 * A1s;
-    let t1391 = t727 * A1s;
-    let t1392 = t1149 * t40;
-    let t1393 = t1150 * t40;
-    let t1394 = t1151 * t40;
-    let t1395 = t1152 * t40;
-    let t1396 = t189 * B1s;
-    let t1397 = t80 * t47;
-    let t1398 = t1397 * A1s;
-    let t1399 = t271 * B1s;
-    let t1400 = t171 * t47;
-    let t1401 = t1400 * A1s;
-    let t1402 = t178 * A1s;
-    let t1403 = t180 * A1s;
-    let t1404 = t182 * A1s;
-    let t1405 = t961 * t47;
-    let t1406 = t642 * B1s;
-    let t1407 = t1008 * t43;
-    let t1408 = t138 * t43;
-    let t1409 = t1408 * theta0;
-    let t1410 = t195 * B1s;
-    let t1411 = t153 * t43;
-    let t1412 = t1411 * theta0;
-    let t1413 = t965 * t47;
-    let t1414 = t199 * B1s;
-    let t1415 = t1014 * t43;
-    let t1416 = t201 * B1s;
-    let t1417 = t203 * B1s;
-    let t1418 = t205 * B1s;
-    let t1419 = t676 * A1s;
-    let t1420 = t980 * t47;
-    let t1421 = t159 * A1s;
-    let t1422 = t185 * A1s;
-    let t1423 = t984 * t47;
-    let t1424 = t143 * theta0;
-    let t1425 = t655 * t43;
-    let t1426 = t1425 * B1s;
-    let t1427 = t726 * t43;
-    let t1428 = t1427 * B1s;
-    let t1429 = t522 * theta0;
-    let t1430 = t1020 * t43;
-    let t1431 = t1022 * t43;
-    let t1432 = t1024 * t43;
-    let t1433 = t1026 * t43;
-    let t1434 = t1384 + t195 + t203 + t796 + t275;
-    let t1435 = t189 + t201;
-    let t1436 = T::lit(0.5) * (t1382 + t803 - t1383 - t801)
-        + T::lit(0.125) * (t1435 + t205 - t271);
-    let t1437 = t1436 - T::lit(0.25) * (t1434 - t788 - t193 - t199 - t1385);
-    let t1438 = t285 * t1437;
-    let t1439 = t530 * t1437;
-    let t1440 = T::lit(2.0) * t1381 - t534 * t1437;
-    let t1441 = t1438 - T::lit(0.5) * (t532 * t1437);
-    let t1442 = t301
-        * (T::lit(0.5) * (t1441 / t296 - t1439) - T::lit(0.25) * (t295 * t1440 / t299));
-    let t1443 = t541
-        * (T::lit(0.25) * (t537 * t1437 / t299 - t294 * t1440 / t299)
-            + T::lit(0.75) * (t300 * t1440 / t538)
-            - T::lit(0.5) * (t291 * t1441 / t299));
-    let t1444 = T::lit(0.5) * t1439;
-    let t1445 = t1443 - t1444 - t1442;
-    let t1446 = T::lit(2.0) * (t1381 + t303 * t1445);
-    let t1447 = t1438 + t294 * t1445;
-    let t1448 = t312
-        * (T::lit(0.5) * (t1447 / t307 - t1439) + t1443 - t1442
-            - T::lit(0.25) * (t306 * t1446 / t310));
-    let t1449 = t549
-        * (T::lit(0.75) * (t311 * t1446 / t546) - T::lit(0.25) * (t294 * t1446 / t310)
-            - T::lit(0.5) * (t306 * t1445 / t310 + t303 * t1447 / t310));
-    let t1450 = t1443 + t1449;
-    let t1451 = t1450 - t1444 - t1442 - t1448;
-    let t1452 = T::lit(2.0) * (t1381 + t314 * t1451);
-    let t1453 = t1438 + t294 * t1451;
-    let t1454 = t323
-        * (T::lit(0.5) * (t1453 / t318 - t1439) + t1443 + t1449 - t1442 - t1448
-            - T::lit(0.25) * (t317 * t1452 / t321));
-    let t1455 = t556
-        * (T::lit(0.75) * (t322 * t1452 / t553) - T::lit(0.25) * (t294 * t1452 / t321)
-            - T::lit(0.5) * (t317 * t1451 / t321 + t314 * t1453 / t321));
-    let t1456 = t1450 + t1455;
-    let t1457 = t1456 - t1444 - t1442 - t1448 - t1454;
-    let t1458 = T::lit(2.0) * (t1381 + t325 * t1457);
-    let t1459 = t1438 + t294 * t1457;
-    let t1460 = t334
-        * (T::lit(0.5) * (t1459 / t329 - t1439) + t1443 + t1449 + t1455 - t1442 - t1448
-            - t1454 - T::lit(0.25) * (t328 * t1458 / t332));
-    let t1461 = t563
-        * (T::lit(0.75) * (t333 * t1458 / t560) - T::lit(0.25) * (t294 * t1458 / t332)
-            - T::lit(0.5) * (t328 * t1457 / t332 + t325 * t1459 / t332));
-    let t1462 = t1456 + t1461;
-    let t1463 = t1462 - t1444 - t1442 - t1448 - t1454 - t1460;
-    let t1464 = T::lit(2.0) * (t1381 + t336 * t1463);
-    let t1465 = t1438 + t294 * t1463;
-    let t1466 = t345
-        * (T::lit(0.5) * (t1465 / t340 - t1439) + t1443 + t1449 + t1455 + t1461 - t1442
-            - t1448 - t1454 - t1460 - T::lit(0.25) * (t339 * t1464 / t343));
-    let t1467 = t570
-        * (T::lit(0.75) * (t344 * t1464 / t567) - T::lit(0.25) * (t294 * t1464 / t343)
-            - T::lit(0.5) * (t339 * t1463 / t343 + t336 * t1465 / t343));
-    let t1468 = t1462 + t1467;
-    let t1469 = t1468 - t1444 - t1442 - t1448 - t1454 - t1460 - t1466;
-    let t1470 = T::lit(2.0) * (t1381 + t347 * t1469);
-    let t1471 = t1438 + t294 * t1469;
-    let t1472 = T::lit(0.5) * (t1471 / t351 - t1439) + t1443 + t1449 + t1455 + t1461
-        + t1467 - t1442 - t1448 - t1454 - t1460 - t1466;
-    let t1473 = t356 * (t1472 - T::lit(0.25) * (t350 * t1470 / t354));
-    let t1474 = t577
-        * (T::lit(0.75) * (t355 * t1470 / t574) - T::lit(0.25) * (t294 * t1470 / t354)
-            - T::lit(0.5) * (t350 * t1469 / t354 + t347 * t1471 / t354));
-    let t1475 = t1468 + t1474;
-    let t1476 = t1475 - t1444 - t1442 - t1448 - t1454 - t1460 - t1466 - t1473;
-    let t1477 = T::lit(2.0) * (t1381 + t358 * t1476);
-    let t1478 = t1438 + t294 * t1476;
-    let t1479 = T::lit(0.5) * (t1478 / t362 - t1439) + t1443 + t1449 + t1455 + t1461
-        + t1467 + t1474 - t1442 - t1448 - t1454 - t1460;
-    let t1480 = t367 * (t1479 - t1466 - t1473 - T::lit(0.25) * (t361 * t1477 / t365));
-    let t1481 = t584
-        * (T::lit(0.75) * (t366 * t1477 / t581) - T::lit(0.25) * (t294 * t1477 / t365)
-            - T::lit(0.5) * (t361 * t1476 / t365 + t358 * t1478 / t365));
-    let t1482 = t1475 + t1481;
-    let t1483 = t1482 - t1444 - t1442 - t1448 - t1454 - t1460 - t1466 - t1473 - t1480;
-    let t1484 = T::lit(2.0) * (t1381 + t369 * t1483);
-    let t1485 = t1438 + t294 * t1483;
-    let t1486 = T::lit(0.5) * (t1485 / t373 - t1439) + t1443 + t1449 + t1455 + t1461
-        + t1467 + t1474 + t1481 - t1442 - t1448 - t1454;
-    let t1487 = t1482
-        + t591
-            * (T::lit(0.75) * (t377 * t1484 / t589)
-                - T::lit(0.25) * (t294 * t1484 / t376)
-                - T::lit(0.5) * (t372 * t1483 / t376 + t369 * t1485 / t376)) - t1444
-        - t1442 - t1448 - t1454 - t1460 - t1466;
-    let t1488 = t1487 - t1473 - t1480
-        - t378
-            * (t1486 - t1460 - t1466 - t1473 - t1480
-                - T::lit(0.25) * (t372 * t1484 / t376));
-    let t1489 = t53 * t1488;
-    let t1490 = t143 * t379;
-    let t1491 = t157 * t379;
-    let t1492 = t1389 + t1412 + t1419 + t1132 + t1428 + t66 * t1488 + t87 * t1488
-        + t237 * t1488 + t239 * t1488 + t166 * t1488 - t1386 - t1409 - t1129 - t1426;
-    let t1493 = t1396 + t1398 + t1402 + t1404 + t1107 + t1416 + t1418 + t1423 - t1399
-        - t1401 - t1104 - t1114 - t1116 - t1420;
-    let t1494 = T::lit(0.125)
-        * (t1407 + t1111 + t1125 + t67 * t1488 + t598 * t1488 + t600 * t1488
-            + t242 * t1488 - t1406 - t1415 - t1124 - t86 * t1488 - t596 * t1488
-            - t118 * t1488);
-    let t1495 = T::lit(0.5)
-        * (t1387 + t1390 + t1431 + t1433 + t238 * t1488 - t1388 - t1391 - t1430 - t1432
-            - t241 * t1488) + t1392 + t1395 + T::lit(0.03125) * (t1493 - t1121 - t1123);
-    let t1496 = t1495
-        + T::lit(0.0625)
-            * (t1112 + t1115 + t1421 + t1122 - t1403 - t1410 - t1417 - t1130)
-        + T::lit(0.21875) * (t1405 + t1108 + t1110 - t1413) + t1494
-        + T::lit(0.1875) * (t1414 + t1422 - t1113 - t1131)
-        + T::lit(0.15625) * (t1117 + t1126 + t1128 - t1119);
-    let t1497 = t1496
-        + T::lit(0.375) * (t1429 + t1136 + t1140 + t1141 + t240 * t1488 - t1424 - t1142)
-        - T::lit(0.25) * (t1492 - t1134 - t61 * t1488 - t595 * t1488 - t150 * t1488)
-        - t1393 - t1394 - T::lit(0.4375) * t1109 - T::lit(0.3125) * t1127;
-    let t1498 = t1497
-        - T::lit(0.75) * (t1138 + t1490 + t249 * t1488 - t1491 - t252 * t1488);
-    let t1499 = t610 * t1498;
-    let t1500 = t1436
-        - T::lit(0.25) * (t1434 + t209 * t1488 - t788 - t193 - t199 - t1385 - t1489);
-    let t1501 = t612 * t1500;
-    let t1502 = T::lit(0.5) * (t1233 * S_x / t1097);
-    let t1503 = t1101 + t1501 - t1499;
-    let t1504 = t1397 * B1s;
-    let t1505 = t189 * A1s;
-    let t1506 = t1400 * B1s;
-    let t1507 = t271 * A1s;
-    let t1508 = t178 * B1s;
-    let t1509 = t180 * B1s;
-    let t1510 = t182 * B1s;
-    let t1511 = t944 * t47;
-    let t1512 = t195 * A1s;
-    let t1513 = t199 * A1s;
-    let t1514 = t949 * t47;
-    let t1515 = t201 * A1s;
-    let t1516 = t203 * A1s;
-    let t1517 = t205 * A1s;
-    let t1518 = t967 * t47;
-    let t1519 = t140 * t43;
-    let t1520 = t159 * B1s;
-    let t1521 = t161 * t43;
-    let t1522 = t971 * t47;
-    let t1523 = t185 * B1s;
-    let t1524 = t141 * theta0;
-    let t1525 = t155 * theta0;
-    let t1526 = t172 * theta0;
-    let t1527 = t85 * t379;
-    let t1528 = t58 * theta0;
-    let t1529 = t1528 * t379;
-    let t1530 = t59 * theta0;
-    let t1531 = t1530 * t379;
-    let t1532 = t597 * t379;
-    let t1533 = t149 * t379;
-    let t1534 = t165 * t379;
-    let t1535 = t1504 + t1508 + t1510 + t943 + t1514 + t962 + t966 + t1518 + t974 + t977
-        - t1506 - t1511 - t947 - t951;
-    let t1536 = t942 + t1519 * theta0 + t1525 + t1425 * A1s + t64 * t1488 + t211 * t1488
-        + t213 * t1488 + t1529 + t217 * t1488 + t1534 + t235 * t1488 - t940;
-    let t1537 = t1143 * t43 + t978 + t994 + t1000 + t1004 + t1007 + t620 * t1488
-        + t210 * t1488 + t119 * t1488 + t1527 + t216 * t1488 - t642 * A1s - t58 * t955;
-    let t1538 = T::lit(0.09375)
-        * (t1507 + t970 + t981 + t985 - t1505 - t1515 - t1517 - t973)
-        + T::lit(0.25)
-            * (t1536 - t1521 * theta0 - t1427 * A1s - t1002 - t619 * t1488 - t1531
-                - t221 * t1488 - t1533 - t231 * t1488)
-        + T::lit(0.0625)
-            * (t1509 + t956 + t957 + t964 + t1523 + t976 + t989 - t1513 - t953 - t1520
-                - t988);
-    let t1539 = t1538
-        + T::lit(0.125)
-            * (t1537 - t1148 * t43 - t979 - t1524 - t1526 - t1006 - t68 * t1488
-                - t621 * t1488 - t1532 - t622 * t1488)
-        + T::lit(0.1875) * (t1512 + t1516 - t983);
-    let t1540 = t1539 + T::lit(0.375) * (t207 * t1488)
-        + T::lit(0.75) * (t158 * t1488 - t144 * t1488)
-        - T::lit(0.03125) * (t1535 - t954 - t1522) - T::lit(0.08333333333333333) * t991
-        - T::lit(0.041666666666666664) * t998
-        - T::lit(0.5)
-            * (t1150 * t43 + t1151 * t43 + t208 * t1488 + t212 * t1488 - t1149 * t43
-                - t1152 * t43);
-    let t1541 = t400 * t402 * t1164 * t404;
-    let t1542 = T::lit(0.125) * t1541;
-    let t1543 = t1542 - t396;
-    let t1544 = t406 * t408;
-    let t1545 = t414
-        * (T::lit(0.125) * (t1541 + t399 * t1543 / t409)
-            - T::lit(0.5) * (t413 * t1543 / t412));
-    let t1546 = t1174
-        * (T::lit(1.5) * (t1544 * t1543 / t1172) - T::lit(0.25) * (t407 * t1543 / t412)
-            - T::lit(0.5) * (t408 * t1543 / t412));
-    let t1547 = t1546 + t1542 - t396 - t1545;
-    let t1548 = t417 * t419;
-    let t1549 = t425
-        * (T::lit(0.125) * (t1541 + t399 * t1547 / t420) + t1546 - t1545
-            - T::lit(0.5) * (t424 * t1547 / t423));
-    let t1550 = t1182
-        * (T::lit(1.5) * (t1548 * t1547 / t1180) - T::lit(0.25) * (t418 * t1547 / t423)
-            - T::lit(0.5) * (t419 * t1547 / t423));
-    let t1551 = t1546 + t1550;
-    let t1552 = t1551 + t1542 - t396 - t1545 - t1549;
-    let t1553 = t428 * t430;
-    let t1554 = t436
-        * (T::lit(0.125) * (t1541 + t399 * t1552 / t431) + t1546 + t1550 - t1545 - t1549
-            - T::lit(0.5) * (t435 * t1552 / t434));
-    let t1555 = t1189
-        * (T::lit(1.5) * (t1553 * t1552 / t1187) - T::lit(0.25) * (t429 * t1552 / t434)
-            - T::lit(0.5) * (t430 * t1552 / t434));
-    let t1556 = t1551 + t1555;
-    let t1557 = t1556 + t1542 - t396 - t1545 - t1549 - t1554;
-    let t1558 = t439 * t441;
-    let t1559 = t447
-        * (T::lit(0.125) * (t1541 + t399 * t1557 / t442) + t1546 + t1550 + t1555 - t1545
-            - t1549 - t1554 - T::lit(0.5) * (t446 * t1557 / t445));
-    let t1560 = t1196
-        * (T::lit(1.5) * (t1558 * t1557 / t1194) - T::lit(0.25) * (t440 * t1557 / t445)
-            - T::lit(0.5) * (t441 * t1557 / t445));
-    let t1561 = t1556 + t1560;
-    let t1562 = t1561 + t1542 - t396 - t1545 - t1549 - t1554 - t1559;
-    let t1563 = T::lit(0.125) * (t1541 + t399 * t1562 / t453) + t1546 + t1550 + t1555
-        + t1560 - t1545 - t1549 - t1554 - t1559 - T::lit(0.5) * (t457 * t1562 / t456);
-    let t1564 = t450 * t452;
-    let t1565 = t458 * t1563;
-    let t1566 = t1203
-        * (T::lit(1.5) * (t1564 * t1562 / t1201) - T::lit(0.25) * (t451 * t1562 / t456)
-            - T::lit(0.5) * (t452 * t1562 / t456));
-    let t1567 = t1561 + t1566;
-    let t1568 = t1567 + t1542 - t396 - t1545 - t1549 - t1554 - t1559 - t1565;
-    let t1569 = T::lit(0.125) * (t1541 + t399 * t1568 / t464) + t1546 + t1550 + t1555
-        + t1560 + t1566 - t1545 - t1549 - t1554 - t1559;
-    let t1570 = t461 * t463;
-    let t1571 = t469 * (t1569 - t1565 - T::lit(0.5) * (t468 * t1568 / t467));
-    let t1572 = t1210
-        * (T::lit(1.5) * (t1570 * t1568 / t1208) - T::lit(0.25) * (t462 * t1568 / t467)
-            - T::lit(0.5) * (t463 * t1568 / t467));
-    let t1573 = t1567 + t1572;
-    let t1574 = t1573 + t1542 - t396 - t1545 - t1549 - t1554 - t1559 - t1565 - t1571;
-    let t1575 = T::lit(0.125) * (t1541 + t399 * t1574 / t475) + t1546 + t1550 + t1555
-        + t1560 + t1566 + t1572 - t1545 - t1549 - t1554;
-    let t1576 = t472 * t474;
-    let t1577 = t480
-        * (t1575 - t1559 - t1565 - t1571 - T::lit(0.5) * (t479 * t1574 / t478));
-    let t1578 = t1217
-        * (T::lit(1.5) * (t1576 * t1574 / t1215) - T::lit(0.25) * (t473 * t1574 / t478)
-            - T::lit(0.5) * (t474 * t1574 / t478));
-    let t1579 = t1573 + t1578;
-    let t1580 = t1579 + t1542 - t396 - t1545 - t1549 - t1554 - t1559 - t1565 - t1571
-        - t1577;
-    let t1581 = T::lit(0.125) * (t1541 + t399 * t1580 / t486) + t1546 + t1550 + t1555
-        + t1560 + t1566 + t1572 + t1578 - t1545 - t1549;
-    let t1582 = t483 * t485;
-    let t1583 = t1579
-        + t1225
-            * (T::lit(1.5) * (t1582 * t1580 / t1222)
-                - T::lit(0.25) * (t484 * t1580 / t488)
-                - T::lit(0.5) * (t485 * t1580 / t488)) + t1542 - t396 - t1545 - t1549
-        - t1554 - t1559;
-    let t1584 = t1583 - t1565 - t1571 - t1577
-        - t1223
-            * (t1581 - t1554 - t1559 - t1565 - t1571 - t1577
-                - T::lit(0.5) * (t489 * t1580 / t488));
-    let t1585 = t1229 * sigma_t * a_t;
-    let t1586 = t1585 * T::PI();
-    let t1587 = p * m;
-    let t1588 = t612 * t1498;
-    let t1589 = v * w * rho;
-    let t1590 = t610 * t1500;
-    let t1591 = T::lit(0.5) * (t1589 * S_z / t1097);
-    let t1592 = t214 * B1s;
-    let t1593 = t222 * B1s;
-    let t1594 = t96 * t43;
-    let t1595 = t1594 * A1s;
-    let t1596 = t104 * t43;
-    let t1597 = t1596 * A1s;
-    let t1598 = t169 * t43;
-    let t1599 = t163 * t43;
-    let t1600 = t137 * t43;
-    let t1601 = t189 * theta_t;
-    let t1602 = t189 * t110 * theta_t;
-    let t1603 = t170 * t43;
-    let t1604 = t173 * b1;
-    let t1605 = t637 * a1;
-    let t1606 = t60 * t1488;
-    let t1607 = t258 * t1488;
-    let t1608 = t1271 * t40 + t1320 * t40 + t963 * a0_dot + t1137 * b1_dot + t186 * t1488
-        + t642 * t379 + t684 * t1488 - t1272 * t40 - t1319 * t40 - t157 * a1
-        - t682 * t1488 - t199 * t379 - t200 * t1488;
-    let t1609 = t244 * A1s + t225 * B1s + t1290 * t40 + t1601 + t1408 * B1s + t1322 * t43
-        + t990 * a1_dot + t1603 * A1s + t1326 * t43 - t247 * A1s - t228 * B1s
-        - t1291 * t40;
-    let t1610 = t1289 * t40 + t645 * theta0 + t1325 * t43 + t982 * a0_dot + t165 * b1
-        + t1001 * a1_dot + t69 * t1488 + t259 * t1488 + t152 * t1488 + t1385 * t379
-        + t274 * t1488 + t193 * t379;
-    let t1611 = t1610 + t194 * t1488 - t1288 * t40 - t195 * theta0 - t203 * theta0
-        - t1324 * t43 - t155 * A1s - t84 * t1488 - t263 * t1488 - t266 * t1488
-        - t1384 * t379 - t192 * t1488 - t275 * t379;
-    let t1612 = t189 * theta0 + t114 * b1 + t201 * theta0 + t141 * A1s + t1604 * a0_dot
-        + t175 * B1s + t665 * a0 + t1314 * b1_dot + t149 * b1 - t636 * theta0 - t100 * b1
-        - t993 * a1_dot;
-    let t1613 = T::lit(0.25) * t1608 + T::lit(0.1875) * (t1283 * t40 - t1282 * t40)
-        + T::lit(0.041666666666666664)
-            * (t1605 * a0_dot + t1304 * a1_dot - t648 * theta0 - t174 * A1s)
-        + T::lit(0.16666666666666666)
-            * (t1314 * t47 + t143 * a1 + t262 * t1488 + t268 * t1488 + t117 * t1488
-                - t961 * a0_dot - t1135 * t47 - t1135 * b1_dot - t70 * t1488
-                - t270 * t1488);
-    let t1614 = t1613 + T::lit(0.20833333333333334) * (t177 * b1)
-        + T::lit(0.3333333333333333) * (t115 * t1488)
-        - T::lit(0.0625)
-            * (t1609 - t1602 - t1598 * B1s - t1321 * t43 - t1519 * A1s - t1327 * t43)
-        - T::lit(0.125) * (t1611 - t276 * t1488)
-        - T::lit(0.08333333333333333)
-            * (t1612 - t980 * a0_dot - t143 * B1s - t662 * a0 - t999 * a1_dot
-                - t175 * a1) - T::lit(0.020833333333333332) * (t1275 * a1_dot)
-        - T::lit(0.5) * (t380 * t1488 + t126 * t1488 - t384 * t1488);
-    let t1615 = t691 * t1614;
-    let t1616 = t693 * t1540;
-    let t1617 = t1341 * t1231;
-    let t1618 = t1585 * z_t * T::PI();
-    let t1619 = t1592 + t227;
-    let t1620 = T::lit(0.125)
-        * (t1619 + t236 + t1595 + t1411 + t1600 + t175 - t1593 - t229 - t228 - t1597
-            - t1598 - t1599 - t157);
-    let t1621 = t1620 + T::lit(0.25) * (t1607 - t1606);
-    let t1622 = -t1588 - t1590;
-    let t1623 = T::lit(0.5) * t1617;
-    let t1624 = T::lit(0.25) * (t1618 * t1584);
-    let t1625 = t696 * t1621 + y_h * t1622;
-    let t1626 = t1625 + t1623 - t1615 - t1616 - t1624;
-    let t1627 = t214 * A1s;
-    let t1628 = t222 * A1s;
-    let t1629 = t1594 * B1s;
-    let t1630 = t1596 * B1s;
-    let t1631 = t108 * theta0;
-    let t1632 = t132 * t43;
-    let t1633 = t136 * t43;
-    let t1634 = t59 * t379;
-    let t1635 = t187 * t1488;
-    let t1636 = t184 * t379;
-    let t1637 = t273 * t1488;
-    let t1638 = t246 + t1629;
-    let t1639 = t1530 + t172;
-    let t1640 = t690
-        * (T::lit(0.375) * (t1627 + t253 - t1628 - t248)
-            + T::lit(0.125)
-                * (t1638 + t1603 + t155 + t1633 + t174 - t247 - t1630 - t1521 - t1632)
-            + T::lit(0.16666666666666666) * (t114 - t100)
-            - T::lit(0.25)
-                * (t1639 + t177 + t1634 + t1635 - t1631 - t165 - t1636 - t1637));
-    let t1641 = t1501 - t1499;
-    let t1642 = t1640 + z_h * t1641 - x_h * t1622;
-    let t1643 = t1585 * x_t * T::PI();
-    let t1644 = t189 * epsilon;
-    let t1645 = t54 * M_beta;
-    let t1646 = T::lit(0.25)
-        * (t801 + t203 + t1370 * t40 + t1372 * t40 + t197 + t94 * t1488 - t1382 - t199
-            - t205 - t222 * theta0 - t59 * A1s) + T::lit(0.5) * (t1383 - t803)
-        + T::lit(0.125) * (t195 + t1644 + t645);
-    let t1647 = t218 * A1s;
-    let t1648 = t75 * t43;
-    let t1649 = t1648 * B1s;
-    let t1650 = t123 * t43;
-    let t1651 = t58 * t379;
-    let t1652 = T::lit(0.75) * (t1627 - t248)
-        + T::lit(0.375) * (t253 + t250 - t1628 - t1647)
-        + T::lit(0.25)
-            * (t1638 + t1636 + t1637 + t85 + t1651 + t191 * t1488 - t1521 - t1632)
-        + T::lit(0.125) * (t1603 + t1633 + t1519 + t1650 - t247 - t1630 - t244 - t1649)
-        + T::lit(0.16666666666666666) * (t1631 + t174 - t177 - t141)
-        + T::lit(0.08333333333333333) * t114
-        - T::lit(0.3333333333333333) * (t100 + t149 - t1528);
-    let t1653 = t218 * B1s;
-    let t1654 = t1648 * A1s;
-    let t1655 = t125 * t43;
-    let t1656 = T::lit(0.25)
-        * (t1619 + t1595 + t1411 + t1607 + t83 * t1488 - t229 - t1599 - t157)
-        + T::lit(0.08333333333333333) * t175 + T::lit(0.16666666666666666) * t143
-        - T::lit(0.125)
-            * (t1593 + t228 + t1597 + t1598 + t1653 + t225 + t1654 + t1408 - t236 - t1600
-                - t232 - t1655);
-    let t1657 = t46 * t32;
-    let t1658 = t80 * t31;
-    let t1659 = t1658 * t47;
-    let t1660 = t58 * t31;
-    let t1661 = t1660 * B1s;
-    let t1662 = t73 * t31 * t43;
-    let t1663 = t78 * t31 * t43;
-    let t1664 = t75 * t31;
-    let t1665 = t1664 * t43;
-    let t1666 = t1665 * theta0;
-    let t1667 = t96 * t31;
-    let t1668 = t1667 * t43;
-    let t1669 = t1668 * theta0;
-    let t1670 = t121 * t31 * t43;
-    let t1671 = t130 * t31 * t43;
-    let t1672 = t151 * t31;
-    let t1673 = t159 * t31;
-    let t1674 = t178 * t31;
-    let t1675 = t180 * t31;
-    let t1676 = t182 * t31;
-    let t1677 = t185 * t31;
-    let t1678 = t171 * t31;
-    let t1679 = t1678 * t47;
-    let t1680 = t184 * t31;
-    let t1681 = t1680 * B1s;
-    let t1682 = t265 * t31;
-    let t1683 = t189 * t31;
-    let t1684 = t271 * t31;
-    let t1685 = t944 * t31;
-    let t1686 = t195 * t31;
-    let t1687 = t199 * t31;
-    let t1688 = t949 * t31;
-    let t1689 = t201 * t31;
-    let t1690 = t203 * t31;
-    let t1691 = t205 * t31;
-    let t1692 = t967 * t31;
-    let t1693 = t676 * t31;
-    let t1694 = t971 * t31;
-    let t1695 = t141 * t31;
-    let t1696 = t155 * t31;
-    let t1697 = t172 * t31;
-    let t1698 = t1008 * t31;
-    let t1699 = t138 * t31;
-    let t1700 = t1699 * t40;
-    let t1701 = t153 * t31;
-    let t1702 = t1701 * t40;
-    let t1703 = t1014 * t31;
-    let t1704 = t655 * t31;
-    let t1705 = t1704 * t40;
-    let t1706 = t726 * t31;
-    let t1707 = t1706 * t40;
-    let t1708 = t1020 * t31;
-    let t1709 = t1022 * t31;
-    let t1710 = t1024 * t31;
-    let t1711 = t1026 * t31;
-    let t1712 = t1659 + t1674;
-    let t1713 = t1661 + t1675 + t1677 + t254 * t31 * t43 + t1682;
-    let t1714 = T::lit(0.125) * (t1712 + t1676 - t1679)
-        + T::lit(0.5) * (t1666 + t1671 - t1669 - t1670);
-    let t1715 = t285 * (t1714 - T::lit(0.25) * (t1713 - t1663 - t1672 - t1673 - t1681));
-    let t1716 = t1032 * (t1715 + t287 * t32 * t283 * t277);
-    let t1717 = T::lit(0.5) * t1716;
-    let t1718 = t1657 - t1717;
-    let t1719 = T::lit(2.0) * (t1662 + t291 * t1718);
-    let t1720 = t1715 + t294 * t1718;
-    let t1721 = t301
-        * (T::lit(0.5) * (t1720 / t296 - t1716) - T::lit(0.25) * (t295 * t1719 / t299));
-    let t1722 = t541
-        * (T::lit(0.75) * (t300 * t1719 / t538) - T::lit(0.25) * (t294 * t1719 / t299)
-            - T::lit(0.5) * (t295 * t1718 / t299 + t291 * t1720 / t299));
-    let t1723 = t1657 + t1722;
-    let t1724 = t1723 - t1721 - t1717;
-    let t1725 = T::lit(2.0) * (t1662 + t303 * t1724);
-    let t1726 = t1715 + t294 * t1724;
-    let t1727 = t312
-        * (T::lit(0.5) * (t1726 / t307 - t1716) + t1722 - t1721
-            - T::lit(0.25) * (t306 * t1725 / t310));
-    let t1728 = t549
-        * (T::lit(0.75) * (t311 * t1725 / t546) - T::lit(0.25) * (t294 * t1725 / t310)
-            - T::lit(0.5) * (t306 * t1724 / t310 + t303 * t1726 / t310));
-    let t1729 = t1723 + t1728;
-    let t1730 = t1729 - t1721 - t1727 - t1717;
-    let t1731 = T::lit(2.0) * (t1662 + t314 * t1730);
-    let t1732 = t1715 + t294 * t1730;
-    let t1733 = t323
-        * (T::lit(0.5) * (t1732 / t318 - t1716) + t1722 + t1728 - t1721 - t1727
-            - T::lit(0.25) * (t317 * t1731 / t321));
-    let t1734 = t556
-        * (T::lit(0.75) * (t322 * t1731 / t553) - T::lit(0.25) * (t294 * t1731 / t321)
-            - T::lit(0.5) * (t317 * t1730 / t321 + t314 * t1732 / t321));
-    let t1735 = t1729 + t1734;
-    let t1736 = t1735 - t1721 - t1727 - t1733 - t1717;
-    let t1737 = T::lit(2.0) * (t1662 + t325 * t1736);
-    let t1738 = t1715 + t294 * t1736;
-    let t1739 = t334
-        * (T::lit(0.5) * (t1738 / t329 - t1716) + t1722 + t1728 + t1734 - t1721 - t1727
-            - t1733 - T::lit(0.25) * (t328 * t1737 / t332));
-    let t1740 = t563
-        * (T::lit(0.75) * (t333 * t1737 / t560) - T::lit(0.25) * (t294 * t1737 / t332)
-            - T::lit(0.5) * (t328 * t1736 / t332 + t325 * t1738 / t332));
-    let t1741 = t1735 + t1740;
-    let t1742 = t1741 - t1721 - t1727 - t1733 - t1739 - t1717;
-    let t1743 = T::lit(2.0) * (t1662 + t336 * t1742);
-    let t1744 = t1715 + t294 * t1742;
-    let t1745 = t345
-        * (T::lit(0.5) * (t1744 / t340 - t1716) + t1722 + t1728 + t1734 + t1740 - t1721
-            - t1727 - t1733 - t1739 - T::lit(0.25) * (t339 * t1743 / t343));
-    let t1746 = t570
-        * (T::lit(0.75) * (t344 * t1743 / t567) - T::lit(0.25) * (t294 * t1743 / t343)
-            - T::lit(0.5) * (t339 * t1742 / t343 + t336 * t1744 / t343));
-    let t1747 = t1741 + t1746;
-    let t1748 = t1747 - t1721 - t1727 - t1733 - t1739 - t1745 - t1717;
-    let t1749 = T::lit(2.0) * (t1662 + t347 * t1748);
-    let t1750 = t1715 + t294 * t1748;
-    let t1751 = T::lit(0.5) * (t1750 / t351 - t1716) + t1722 + t1728 + t1734 + t1740
-        + t1746 - t1721 - t1727 - t1733 - t1739 - t1745;
-    let t1752 = t356 * (t1751 - T::lit(0.25) * (t350 * t1749 / t354));
-    let t1753 = t577
-        * (T::lit(0.75) * (t355 * t1749 / t574) - T::lit(0.25) * (t294 * t1749 / t354)
-            - T::lit(0.5) * (t350 * t1748 / t354 + t347 * t1750 / t354));
-    let t1754 = t1747 + t1753;
-    let t1755 = t1754 - t1721 - t1727 - t1733 - t1739 - t1745 - t1752 - t1717;
-    let t1756 = T::lit(2.0) * (t1662 + t358 * t1755);
-    let t1757 = t1715 + t294 * t1755;
-    let t1758 = T::lit(0.5) * (t1757 / t362 - t1716) + t1722 + t1728 + t1734 + t1740
-        + t1746 + t1753 - t1721 - t1727 - t1733 - t1739;
-    let t1759 = t367 * (t1758 - t1745 - t1752 - T::lit(0.25) * (t361 * t1756 / t365));
-    let t1760 = t584
-        * (T::lit(0.75) * (t366 * t1756 / t581) - T::lit(0.25) * (t294 * t1756 / t365)
-            - T::lit(0.5) * (t361 * t1755 / t365 + t358 * t1757 / t365));
-    let t1761 = t1754 + t1760;
-    let t1762 = t1761 - t1721 - t1727 - t1733 - t1739 - t1745 - t1752 - t1759 - t1717;
-    let t1763 = T::lit(2.0) * (t1662 + t369 * t1762);
-    let t1764 = t1715 + t294 * t1762;
-    let t1765 = T::lit(0.5) * (t1764 / t373 - t1716) + t1722 + t1728 + t1734 + t1740
-        + t1746 + t1753 + t1760 - t1721 - t1727 - t1733;
-    let t1766 = t1761
-        + t591
-            * (T::lit(0.75) * (t377 * t1763 / t589)
-                - T::lit(0.25) * (t294 * t1763 / t376)
-                - T::lit(0.5) * (t372 * t1762 / t376 + t369 * t1764 / t376)) - t1721
-        - t1727 - t1733 - t1739 - t1745 - t1752;
-    let t1767 = t1766 - t1759
-        - t378
-            * (t1765 - t1739 - t1745 - t1752 - t1759
-                - T::lit(0.25) * (t372 * t1763 / t376)) - t1717;
-    let t1768 = t53 * t1767;
-    let t1769 = t85 * t31;
-    let t1770 = t1660 * theta0;
-    let t1771 = t59 * t31;
-    let t1772 = t1771 * theta0;
-    let t1773 = t149 * t31;
-    let t1774 = t165 * t31;
-    let t1775 = t1684 * A1s + t943 * t31 + t962 * t31 + t966 * t31 + t1692 * t47
-        + t970 * t31 + t974 * t31 + t977 * t31 + t981 * t31 + t985 * t31 - t1683 * A1s
-        - t947 * t31;
-    let t1776 = t942 * t31 + t1696 * theta0 + t1702 * theta0 + t1707 * B1s + t66 * t1767
-        + t1770 * t379 + t87 * t1767 + t237 * t1767 + t239 * t1767 + t1774 * t379
-        + t166 * t1767 - t940 * t31;
-    let t1777 = T::lit(0.0625)
-        * (t1686 * A1s + t957 * t31 + t1690 * A1s + t1677 * B1s + t988 * t31 + t989 * t31
-            - t1687 * A1s - t956 * t31 - t964 * t31 - t976 * t31 - t983 * t31);
-    let t1778 = t978 * t31 + t987 * t31 + t1695 * theta0 + t1697 * theta0 + t1006 * t31
-        + t1698 * t40 + t67 * t1767 + t597 * t31 * t379 + t598 * t1767 + t600 * t1767
-        + t242 * t1767 - t1693 * B1s - t979 * t31;
-    let t1779 = T::lit(0.09375)
-        * (t1659 * B1s + t1674 * B1s + t1676 * B1s + t1688 * t47 - t1679 * B1s
-            - t1685 * t47 - t951 * t31 - t954 * t31)
-        + T::lit(0.1875) * (t953 * t31 + t1673 * B1s - t1675 * B1s)
-        + T::lit(0.125)
-            * (t1778 - t994 * t31 - t1000 * t31 - t1004 * t31 - t1007 * t31 - t1703 * t40
-                - t1769 * t379 - t86 * t1767 - t596 * t1767 - t118 * t1767)
-        + T::lit(0.08333333333333333) * (t991 * t31);
-    let t1780 = t1779 + T::lit(0.041666666666666664) * (t998 * t31)
-        + T::lit(0.5)
-            * (t1709 * t40 + t1711 * t40 + t238 * t1767 - t1708 * t40 - t1710 * t40
-                - t241 * t1767) + T::lit(0.375) * (t240 * t1767)
-        + T::lit(0.75) * (t252 * t1767 - t249 * t1767)
-        - T::lit(0.03125)
-            * (t1775 - t1689 * A1s - t1691 * A1s - t1694 * t47 - t973 * t31)
-        - T::lit(0.25)
-            * (t1776 - t1002 * t31 - t1700 * theta0 - t1705 * B1s - t1772 * t379
-                - t61 * t1767 - t595 * t1767 - t1773 * t379 - t150 * t1767) - t1777;
-    let t1781 = t610 * t1780;
-    let t1782 = t1714
-        - T::lit(0.25) * (t1713 + t209 * t1767 - t1663 - t1672 - t1673 - t1681 - t1768);
-    let t1783 = t612 * t1782;
-    let t1784 = T::lit(0.5) * (t1239 * S_x / t1097);
-    let t1785 = t1783 - t1234 - t1781;
-    let t1786 = t961 * t31;
-    let t1787 = t1699 * t43;
-    let t1788 = t1701 * t43;
-    let t1789 = t965 * t31;
-    let t1790 = t980 * t31;
-    let t1791 = t984 * t31;
-    let t1792 = t143 * t31;
-    let t1793 = t140 * t31;
-    let t1794 = t1793 * t40;
-    let t1795 = t161 * t31;
-    let t1796 = t1795 * t40;
-    let t1797 = t157 * t31;
-    let t1798 = t1684 * B1s + t1679 * A1s + t1104 * t31 + t1114 * t31 + t1116 * t31
-        + t1790 * t47 + t1121 * t31 + t1123 * t31 - t1683 * B1s - t1659 * A1s
-        - t1674 * A1s - t1676 * A1s;
-    let t1799 = t1698 * t43 + t1111 * t31 + t1134 * t31 + t1794 * theta0 + t1705 * A1s
-        + t64 * t1767 + t211 * t1767 + t213 * t1767 + t217 * t1767 + t235 * t1767
-        - t642 * t31 * B1s - t1703 * t43 - t1132 * t31;
-    let t1800 = t1124 * t31 + t1129 * t31 + t1143 * t31 * t40 + t620 * t1767
-        + t210 * t1767 + t119 * t1767 + t216 * t1767 - t1693 * A1s - t1125 * t31
-        - t1148 * t31 * t40 - t68 * t1767 - t621 * t1767 - t622 * t1767;
-    let t1801 = T::lit(0.03125)
-        * (t1798 - t1107 * t31 - t1689 * B1s - t1691 * B1s - t1791 * t47)
-        + T::lit(0.0625)
-            * (t1675 * A1s + t1686 * B1s + t1690 * B1s + t1130 * t31 - t1112 * t31
-                - t1115 * t31 - t1673 * A1s - t1122 * t31)
-        + T::lit(0.15625) * (t1786 * t47 + t1108 * t31 + t1110 * t31 - t1789 * t47)
-        + T::lit(0.25)
-            * (t1799 - t1796 * theta0 - t1707 * A1s - t619 * t1767 - t221 * t1767
-                - t231 * t1767);
-    let t1802 = t1801
-        + T::lit(0.1875) * (t1687 * B1s + t1677 * A1s - t1113 * t31 - t1131 * t31)
-        + T::lit(0.21875) * (t1117 * t31 + t1126 * t31 + t1128 * t31 - t1119 * t31)
-        + T::lit(0.125) * t1800
-        + T::lit(0.375)
-            * (t522 * t31 * theta0 + t1136 * t31 + t1140 * t31 + t1141 * t31
-                + t207 * t1767 - t1792 * theta0 - t1142 * t31) + t1709 * t43
-        + t1711 * t43
-        - T::lit(0.5)
-            * (t1788 * theta0 + t1706 * t43 * B1s + t1150 * t31 * t40 + t1151 * t31 * t40
-                + t208 * t1767 + t212 * t1767 - t1787 * theta0 - t1704 * t43 * B1s
-                - t1149 * t31 * t40 - t1152 * t31 * t40);
-    let t1803 = t1802 - T::lit(0.3125) * (t1109 * t31) - T::lit(0.4375) * (t1127 * t31)
-        - t1708 * t43 - t1710 * t43
-        - T::lit(0.75)
-            * (t1138 * t31 + t1792 * t379 + t144 * t1767 - t1797 * t379 - t158 * t1767);
-    let t1804 = t397 * t393;
-    let t1805 = t1162 * t393 * theta_tr;
-    let t1806 = t1805 * t402 * t1164 * t404;
-    let t1807 = T::lit(2.0) * t1804 - T::lit(0.5) * (t1806 * t405);
-    let t1808 = T::lit(0.5) * t1805;
-    let t1809 = t1808 - T::lit(0.0625) * (t1169 * t393 * theta_tr * t402 * t1164 * t404);
-    let t1810 = t414
-        * (T::lit(0.5) * (t1809 / t409) - T::lit(0.25) * (t1806 + t408 * t1807 / t412));
-    let t1811 = t1174
-        * (T::lit(0.125) * (t1806 * t408 / t412) + T::lit(0.75) * (t413 * t1807 / t1172)
-            - T::lit(0.0625) * (t399 * t1807 / t412)
-            - T::lit(0.5) * (t405 * t1809 / t412));
-    let t1812 = T::lit(0.25) * t1806;
-    let t1813 = t1811 - t1812 - t1810;
-    let t1814 = T::lit(2.0) * (t1804 + t416 * t1813);
-    let t1815 = t1808 + T::lit(0.25) * (t399 * t1813);
-    let t1816 = t425
-        * (t1811 + T::lit(0.5) * (t1815 / t420)
-            - T::lit(0.25) * (t1806 + t419 * t1814 / t423) - t1810);
-    let t1817 = t1811
-        + t1182
-            * (T::lit(0.75) * (t424 * t1814 / t1180)
-                - T::lit(0.0625) * (t399 * t1814 / t423)
-                - T::lit(0.5) * (t419 * t1813 / t423 + t416 * t1815 / t423));
-    let t1818 = t1817 - t1812 - t1810 - t1816;
-    let t1819 = T::lit(2.0) * (t1804 + t427 * t1818);
-    let t1820 = t1808 + T::lit(0.25) * (t399 * t1818);
-    let t1821 = t436
-        * (t1817 + T::lit(0.5) * (t1820 / t431)
-            - T::lit(0.25) * (t1806 + t430 * t1819 / t434) - t1810 - t1816);
-    let t1822 = t1817
-        + t1189
-            * (T::lit(0.75) * (t435 * t1819 / t1187)
-                - T::lit(0.0625) * (t399 * t1819 / t434)
-                - T::lit(0.5) * (t430 * t1818 / t434 + t427 * t1820 / t434));
-    let t1823 = t1822 - t1812 - t1810 - t1816 - t1821;
-    let t1824 = T::lit(2.0) * (t1804 + t438 * t1823);
-    let t1825 = t1808 + T::lit(0.25) * (t399 * t1823);
-    let t1826 = t447
-        * (t1822 + T::lit(0.5) * (t1825 / t442)
-            - T::lit(0.25) * (t1806 + t441 * t1824 / t445) - t1810 - t1816 - t1821);
-    let t1827 = t1822
-        + t1196
-            * (T::lit(0.75) * (t446 * t1824 / t1194)
-                - T::lit(0.0625) * (t399 * t1824 / t445)
-                - T::lit(0.5) * (t441 * t1823 / t445 + t438 * t1825 / t445));
-    let t1828 = t1827 - t1812 - t1810 - t1816 - t1821 - t1826;
-    let t1829 = T::lit(2.0) * (t1804 + t449 * t1828);
-    let t1830 = t1808 + T::lit(0.25) * (t399 * t1828);
-    let t1831 = t458
-        * (t1827 + T::lit(0.5) * (t1830 / t453)
-            - T::lit(0.25) * (t1806 + t452 * t1829 / t456) - t1810 - t1816 - t1821
-            - t1826);
-    let t1832 = t1827
-        + t1203
-            * (T::lit(0.75) * (t457 * t1829 / t1201)
-                - T::lit(0.0625) * (t399 * t1829 / t456)
-                - T::lit(0.5) * (t452 * t1828 / t456 + t449 * t1830 / t456));
-    let t1833 = t1832 - t1812 - t1810 - t1816 - t1821 - t1826 - t1831;
-    let t1834 = T::lit(2.0) * (t1804 + t460 * t1833);
-    let t1835 = t1808 + T::lit(0.25) * (t399 * t1833);
-    let t1836 = t469
-        * (t1832 + T::lit(0.5) * (t1835 / t464)
-            - T::lit(0.25) * (t1806 + t463 * t1834 / t467) - t1810 - t1816 - t1821
-            - t1826 - t1831);
-    let t1837 = t1832
-        + t1210
-            * (T::lit(0.75) * (t468 * t1834 / t1208)
-                - T::lit(0.0625) * (t399 * t1834 / t467)
-                - T::lit(0.5) * (t463 * t1833 / t467 + t460 * t1835 / t467));
-    let t1838 = t1837 - t1812 - t1810 - t1816 - t1821 - t1826 - t1831 - t1836;
-    let t1839 = T::lit(2.0) * (t1804 + t471 * t1838);
-    let t1840 = t1808 + T::lit(0.25) * (t399 * t1838);
-    let t1841 = t480
-        * (t1837 + T::lit(0.5) * (t1840 / t475)
-            - T::lit(0.25) * (t1806 + t474 * t1839 / t478) - t1810 - t1816 - t1821
-            - t1826 - t1831 - t1836);
-    let t1842 = t1837
-        + t1217
-            * (T::lit(0.75) * (t479 * t1839 / t1215)
-                - T::lit(0.0625) * (t399 * t1839 / t478)
-                - T::lit(0.5) * (t474 * t1838 / t478 + t471 * t1840 / t478));
-    let t1843 = t1842 - t1812 - t1810 - t1816 - t1821 - t1826 - t1831 - t1836 - t1841;
-    let t1844 = T::lit(2.0) * (t1804 + t482 * t1843);
-    let t1845 = t1808 + T::lit(0.25) * (t399 * t1843);
-    let t1846 = t1223
-        * (t1842 + T::lit(0.5) * (t1845 / t486)
-            - T::lit(0.25) * (t1806 + t485 * t1844 / t488) - t1810 - t1816 - t1821
-            - t1826 - t1831 - t1836 - t1841);
-    let t1847 = t1842
-        + t1225
-            * (T::lit(0.75) * (t489 * t1844 / t1222)
-                - T::lit(0.0625) * (t399 * t1844 / t488)
-                - T::lit(0.5) * (t485 * t1843 / t488 + t482 * t1845 / t488)) - t1812
-        - t1810 - t1816 - t1821 - t1826 - t1831;
-    let t1848 = t1808 + T::lit(0.25) * (t399 * (t1847 - t1836 - t1841 - t1846));
-    let t1849 = t612 * t1780;
-    let t1850 = t610 * t1782;
-    let t1851 = T::lit(0.5)
-        * (t1238 * t1236 + rho * S_z * t1097 + t387 * rho * S_z / t1097);
-    let t1852 = -t1849 - t1850;
-    let t1853 = t100 * t31;
-    let t1854 = t1668 * B1s;
-    let t1855 = t104 * t31;
-    let t1856 = t1855 * t43;
-    let t1857 = t1856 * B1s;
-    let t1858 = t108 * t31;
-    let t1859 = t1858 * theta0;
-    let t1860 = t114 * t31;
-    let t1861 = t132 * t31;
-    let t1862 = t1861 * t43;
-    let t1863 = t136 * t31;
-    let t1864 = t1863 * t43;
-    let t1865 = t1795 * t43;
-    let t1866 = t170 * t31;
-    let t1867 = t1866 * t43;
-    let t1868 = t174 * t31;
-    let t1869 = t177 * t31;
-    let t1870 = t1667 * t40;
-    let t1871 = t1870 * A1s;
-    let t1872 = t1855 * t40;
-    let t1873 = t1872 * A1s;
-    let t1874 = t169 * t31;
-    let t1875 = t1874 * t40;
-    let t1876 = t163 * t31;
-    let t1877 = t1876 * t40;
-    let t1878 = t137 * t31;
-    let t1879 = t1878 * t40;
-    let t1880 = t990 * t31;
-    let t1881 = t173 * t31;
-    let t1882 = t1881 * t47;
-    let t1883 = t1275 * t31;
-    let t1884 = t668 * t31;
-    let t1885 = t1874 * t43;
-    let t1886 = t1793 * t43;
-    let t1887 = t679 * t31;
-    let t1888 = t999 * t31;
-    let t1889 = t175 * t31;
-    let t1890 = t1304 * t31;
-    let t1891 = t1866 * t40;
-    let t1892 = t1771 * t379;
-    let t1893 = t60 * t1767;
-    let t1894 = t1680 * t379;
-    let t1895 = t258 * t1767;
-    let t1896 = t1880 * t47 + t1277 * t31 + t1885 * A1s + t1282 * t31 * t43 + t1867 * B1s
-        + t1700 * B1s + t1322 * t31 * t40 + t1891 * A1s + t1326 * t31 * t40 - t1883 * t47
-        - t1787 * A1s - t1283 * t31 * t43 - t1886 * B1s;
-    let t1897 = t1882 * theta0 + t1278 * t31 + t1287 * t31 + t1292 * t31 + t1299 * t31
-        + t1888 * t47 + t1889 * A1s + t1306 * t31 + t1311 * t31 + t1315 * t31
-        + t1316 * t31 - t1659 * theta0;
-    let t1898 = t1272 * t31 * t43 + t1297 * t31 + t1310 * t31 + t1313 * t31
-        + t1319 * t31 * t43 + t1693 * t379 + t682 * t1767 + t200 * t1767
-        - t1271 * t31 * t43 - t1320 * t31 * t43 - t1677 * t379 - t186 * t1767;
-    let t1899 = t1675 * theta0 + t1887 * theta0 + t1289 * t31 * t43 + t1696 * B1s
-        + t1317 * t31 + t1324 * t31 * t40 + t1661 * t379 + t84 * t1767 + t263 * t1767
-        + t1682 * t379 + t266 * t1767 + t192 * t1767;
-    let t1900 = t1899 + t276 * t1767 - t1673 * theta0 - t1288 * t31 * t43 - t1293 * t31
-        - t1307 * t31 - t1325 * t31 * t40 - t69 * t1767 - t1681 * t379 - t259 * t1767
-        - t1672 * t379 - t152 * t1767 - t274 * t1767;
-    let t1901 = T::lit(0.08333333333333333)
-        * (t1897 - t1674 * theta0 - t1285 * t31 - t1695 * B1s - t1792 * A1s
-            - t1890 * t47) + T::lit(0.125) * (t1900 - t194 * t1767)
-        + T::lit(0.041666666666666664)
-            * (t1295 * t31 + t1308 * t31 - t1884 * theta0 - t1868 * B1s)
-        + T::lit(0.1875) * (t1291 * t31 * t43 - t1290 * t31 * t43)
-        + T::lit(0.16666666666666666)
-            * (t1296 * t31 + t1300 * t31 + t1309 * t31 + t1312 * t31 + t262 * t1767
-                + t268 * t1767 + t117 * t1767 - t1302 * t31 - t70 * t1767 - t270 * t1767)
-        + T::lit(0.3333333333333333) * (t115 * t1767);
-    let t1902 = t1901
-        - T::lit(0.0625)
-            * (t1896 - t1875 * B1s - t1321 * t31 * t40 - t1794 * A1s - t1327 * t31 * t40)
-        - T::lit(0.25) * (t1898 - t684 * t1767)
-        - T::lit(0.020833333333333332) * (t1280 * t31)
-        - T::lit(0.20833333333333334) * (t1318 * t31)
-        - T::lit(0.5) * (t380 * t1767 + t126 * t1767 - t384 * t1767);
-    let t1903 = t691 * t1902;
-    let t1904 = t693 * t1803;
-    let t1905 = t1342 * t1848;
-    let t1906 = t1772 + t1697;
-    let t1907 = T::lit(0.16666666666666666) * (t1860 - t1853)
-        + T::lit(0.375) * (t1854 + t1864 - t1857 - t1862)
-        + T::lit(0.125)
-            * (t1696 + t1867 + t1868 + t1871 + t1702 + t1879 - t1865 - t1873 - t1875
-                - t1877)
-        - T::lit(0.25) * (t1906 + t1869 + t1892 + t1893 - t1859 - t1774 - t1894 - t1895);
-    let t1908 = t696 * t1907 + y_h * t1852;
-    let t1909 = t1908 - t1903 - t1904 - t1905;
-    let t1910 = t1668 * A1s;
-    let t1911 = t1856 * A1s;
-    let t1912 = t1876 * t43;
-    let t1913 = t1878 * t43;
-    let t1914 = t1870 * B1s;
-    let t1915 = t1872 * B1s;
-    let t1916 = t1861 * t40;
-    let t1917 = t1863 * t40;
-    let t1918 = t187 * t1767;
-    let t1919 = t273 * t1767;
-    let t1920 = t1360 * t1236;
-    let t1921 = t1910 + t1913 + t1797 + t1885 + t1914 + t1891 + t1917 - t1911 - t1912
-        - t1788 - t1889 - t1915 - t1796 - t1916;
-    let t1922 = t690 * (T::lit(0.125) * t1921 + T::lit(0.25) * (t1919 - t1918));
-    let t1923 = t1783 - t1781;
-    let t1924 = z_h * t1923;
-    let t1925 = x_h * t1852;
-    let t1926 = T::lit(0.5) * t1920;
-    let t1927 = t1926 + t1922 + t1924 - t1925;
-    let t1928 = t154 * t31;
-    let t1929 = T::lit(0.25)
-        * (t1670 + t1675 + t1677 + t1370 * t31 * t43 + t1372 * t31 * t43 + t167 * t31
-            + t94 * t1767 - t1666 - t1676 - t1771 * B1s - t1856 * theta0)
-        + T::lit(0.5) * (t1669 - t1671) + t1373 * t31;
-    let t1930 = t709
-        * (t1929
-            - T::lit(0.08333333333333333)
-                * (t1712 + t1371 * t31 * t43 + t671 * t31 + t261 * t1767 - t1858 * B1s
-                    - t1884)
-            - T::lit(0.16666666666666666) * (t1663 + t1672 + t1768 - t1661)
-            - T::lit(0.125) * (t1673 + t1887 - t1928 * t47)
-            - T::lit(0.041666666666666664) * t1882);
-    let t1931 = t125 * t31;
-    let t1932 = t1664 * t40;
-    let t1933 = t123 * t31;
-    let t1934 = T::lit(0.25)
-        * (t1910 + t1797 + t1914 + t1919 + t191 * t1767 - t1912 - t1788 - t1796 - t1916)
-        + T::lit(0.125)
-            * (t1913 + t1885 + t1891 + t1917 + t1931 * t43 + t1787 + t1794 + t1933 * t40
-                - t1911 - t1915 - t1665 * A1s - t1932 * B1s);
-    let t1935 = T::lit(0.75) * (t1854 - t1862)
-        + T::lit(0.375) * (t1864 + t1933 * t43 - t1857 - t1665 * B1s)
-        + T::lit(0.16666666666666666) * (t1859 + t1868 - t1869 - t1695)
-        + T::lit(0.08333333333333333) * t1860
-        + T::lit(0.25)
-            * (t1871 + t1702 + t1894 + t1895 + t1769 + t1660 * t379 + t83 * t1767 - t1865
-                - t1877)
-        + T::lit(0.125)
-            * (t1867 + t1879 + t1886 + t1931 * t40 - t1873 - t1875 - t1932 * A1s - t1700)
-        - T::lit(0.5) * (t1906 + t1892 + t1893 - t1696 - t1774)
-        - T::lit(0.3333333333333333) * (t1853 + t1773 - t1770);
-    let t1936 = t46 * y_h;
-    let t1937 = t1936 * t32;
-    let t1938 = t73 * z_h * t40;
-    let t1939 = t78 * z_h;
-    let t1940 = t1939 * t40;
-    let t1941 = t75 * z_h;
-    let t1942 = t1941 * t40;
-    let t1943 = t1942 * theta0;
-    let t1944 = t80 * y_h;
-    let t1945 = t1944 * t31 * t47;
-    let t1946 = t913 * t43;
-    let t1947 = t58 * y_h;
-    let t1948 = t1947 * t31;
-    let t1949 = t1948 * B1s;
-    let t1950 = t73 * y_h;
-    let t1951 = t1950 * t31 * t43;
-    let t1952 = t78 * y_h;
-    let t1953 = t75 * y_h;
-    let t1954 = t1953 * t31;
-    let t1955 = t1954 * t43;
-    let t1956 = t1955 * theta0;
-    let t1957 = t96 * z_h;
-    let t1958 = t1957 * t40;
-    let t1959 = t1958 * theta0;
-    let t1960 = t96 * y_h;
-    let t1961 = t1960 * t31;
-    let t1962 = t1961 * t43;
-    let t1963 = t1962 * theta0;
-    let t1964 = t120 * y_h;
-    let t1965 = t1964 * a0;
-    let t1966 = t1965 * t31 * t43;
-    let t1967 = t129 * y_h;
-    let t1968 = t1967 * a0;
-    let t1969 = t1968 * t31 * t43;
-    let t1970 = t120 * z_h;
-    let t1971 = t1970 * a0;
-    let t1972 = t1971 * t40;
-    let t1973 = t148 * y_h;
-    let t1974 = t1973 * b1;
-    let t1975 = t1974 * t31;
-    let t1976 = t59 * y_h;
-    let t1977 = t1976 * a1;
-    let t1978 = t1977 * t31;
-    let t1979 = t129 * z_h;
-    let t1980 = t1979 * a0;
-    let t1981 = t1980 * t40;
-    let t1982 = t1944 * b1_dot;
-    let t1983 = t1982 * t31;
-    let t1984 = t154 * y_h;
-    let t1985 = t1984 * b1_dot;
-    let t1986 = t1985 * t31;
-    let t1987 = t171 * y_h;
-    let t1988 = t1987 * b1_dot;
-    let t1989 = t1988 * t31;
-    let t1990 = t184 * y_h;
-    let t1991 = t1990 * a1;
-    let t1992 = t1991 * t31;
-    let t1993 = t189 * z_h;
-    let t1994 = t58 * z_h;
-    let t1995 = t1994 * A1s;
-    let t1996 = t148 * z_h;
-    let t1997 = t1996 * a1;
-    let t1998 = t59 * z_h;
-    let t1999 = t1998 * b1;
-    let t2000 = t184 * z_h;
-    let t2001 = t2000 * b1;
-    let t2002 = t80 * z_h;
-    let t2003 = t2002 * a1_dot;
-    let t2004 = t154 * z_h;
-    let t2005 = t2004 * a1_dot;
-    let t2006 = t171 * z_h;
-    let t2007 = t2006 * a1_dot;
-    let t2008 = t254 * z_h;
-    let t2009 = t1987 * t31 * t47;
-    let t2010 = t933 * t43;
-    let t2011 = t1990 * t31;
-    let t2012 = t2011 * B1s;
-    let t2013 = t254 * y_h;
-    let t2014 = t2013 * t31 * t43;
-    let t2015 = t264 * y_h;
-    let t2016 = t2015 * b1;
-    let t2017 = t2016 * t31;
-    let t2018 = t271 * z_h;
-    let t2019 = t2000 * A1s;
-    let t2020 = t264 * z_h;
-    let t2021 = t2020 * a1;
-    let t2022 = t65 * theta_t;
-    let t2023 = t65 * t32;
-    let t2024 = t189 * y_h;
-    let t2025 = t2024 * t31;
-    let t2026 = t940 * y_h;
-    let t2027 = t271 * y_h;
-    let t2028 = t2027 * t31;
-    let t2029 = t942 * y_h;
-    let t2030 = t112 * theta_t;
-    let t2031 = t2024 * b1;
-    let t2032 = t514 * y_h;
-    let t2033 = t2032 * b1;
-    let t2034 = t1976 * b1;
-    let t2035 = t2034 * t31;
-    let t2036 = t2027 * b1;
-    let t2037 = t1990 * b1;
-    let t2038 = t2037 * t31;
-    let t2039 = t520 * y_h;
-    let t2040 = t2039 * b1;
-    let t2041 = t2033 * b1_dot;
-    let t2042 = t517 * y_h;
-    let t2043 = t2042 * b1;
-    let t2044 = t2043 * b1_dot;
-    let t2045 = t2040 * b1_dot;
-    let t2046 = t1976 * t955;
-    let t2047 = t1990 * t955;
-    let t2048 = t1944 * a1_dot;
-    let t2049 = t2048 * t31;
-    let t2050 = t1984 * a1_dot;
-    let t2051 = t2050 * t31;
-    let t2052 = t1987 * a1_dot;
-    let t2053 = t2052 * t31;
-    let t2054 = t1944 * b1;
-    let t2055 = t2054 * a1_dot;
-    let t2056 = t1984 * b1;
-    let t2057 = t2056 * a1_dot;
-    let t2058 = t1987 * b1;
-    let t2059 = t2058 * a1_dot;
-    let t2060 = t1939 * a1;
-    let t2061 = t1941 * a1;
-    let t2062 = t2061 * t40;
-    let t2063 = t1944 * a1;
-    let t2064 = t1947 * a1;
-    let t2065 = t2064 * t31;
-    let t2066 = t662 * y_h;
-    let t2067 = t2066 * a1;
-    let t2068 = t1957 * a1;
-    let t2069 = t2068 * t40;
-    let t2070 = t2008 * a1;
-    let t2071 = t1987 * a1;
-    let t2072 = t712 * y_h;
-    let t2073 = t2072 * a1;
-    let t2074 = t2063 * b1_dot;
-    let t2075 = t1984 * a1;
-    let t2076 = t2075 * b1_dot;
-    let t2077 = t2071 * b1_dot;
-    let t2078 = t1973 * a1 * b1;
-    let t2079 = t164 * y_h;
-    let t2080 = t2079 * a1 * b1;
-    let t2081 = t2032 * a1;
-    let t2082 = t2081 * a1_dot;
-    let t2083 = t2042 * a1;
-    let t2084 = t2083 * a1_dot;
-    let t2085 = t2039 * a1;
-    let t2086 = t2085 * a1_dot;
-    let t2087 = t1947 * t986;
-    let t2088 = t1976 * t986;
-    let t2089 = t1990 * t986;
-    let t2090 = t52 * t30 * a * chord * t51;
-    let t2091 = t2090 * a0_dot;
-    let t2092 = t990 * y_h;
-    let t2093 = t2092 * a0_dot;
-    let t2094 = t1944 * a0_dot;
-    let t2095 = t2094 * t31;
-    let t2096 = t2090 * epsilon;
-    let t2097 = t2096 * a0_dot;
-    let t2098 = t993 * y_h;
-    let t2099 = t2098 * a0_dot;
-    let t2100 = t1984 * a0_dot;
-    let t2101 = t2100 * t31;
-    let t2102 = t1987 * a0_dot;
-    let t2103 = t2102 * t31;
-    let t2104 = t2090 * t107;
-    let t2105 = t2104 * a0_dot;
-    let t2106 = t997 * y_h * a0_dot;
-    let t2107 = t1941 * a0;
-    let t2108 = t507 * a0;
-    let t2109 = t1957 * a0;
-    let t2110 = t510 * a0;
-    let t2111 = t2107 * b1;
-    let t2112 = t2109 * b1;
-    let t2113 = t1971 * a1;
-    let t2114 = t1980 * a1;
-    let t2115 = t2032 * a0;
-    let t2116 = t2115 * a0_dot;
-    let t2117 = t2042 * a0;
-    let t2118 = t2117 * a0_dot;
-    let t2119 = t2039 * a0 * a0_dot;
-    let t2120 = t1947 * t1005;
-    let t2121 = t1990 * t1005;
-    let t2122 = t913 * t40;
-    let t2123 = t2002 * t47;
-    let t2124 = t933 * t40;
-    let t2125 = t2006 * t47;
-    let t2126 = t2002 * b1_dot;
-    let t2127 = t2004 * b1_dot;
-    let t2128 = t2006 * b1_dot;
-    let t2129 = t2002 * b1;
-    let t2130 = t1994 * b1;
-    let t2131 = t1952 * b1;
-    let t2132 = t2131 * t31;
-    let t2133 = t1953 * b1;
-    let t2134 = t2133 * t31;
-    let t2135 = t2134 * t40;
-    let t2136 = t1941 * b1;
-    let t2137 = t2136 * t43;
-    let t2138 = t662 * z_h;
-    let t2139 = t1960 * b1;
-    let t2140 = t2139 * t31;
-    let t2141 = t2140 * t40;
-    let t2142 = t1957 * b1;
-    let t2143 = t2142 * t43;
-    let t2144 = t2006 * b1;
-    let t2145 = t2013 * b1;
-    let t2146 = t2145 * t31;
-    let t2147 = t712 * z_h;
-    let t2148 = t2004 * b1;
-    let t2149 = t164 * z_h;
-    let t2150 = t514 * z_h;
-    let t2151 = t2150 * b1;
-    let t2152 = t517 * z_h;
-    let t2153 = t2152 * b1;
-    let t2154 = t520 * z_h;
-    let t2155 = t2154 * b1;
-    let t2156 = t1994 * a1;
-    let t2157 = t2150 * a1;
-    let t2158 = t1998 * a1;
-    let t2159 = t2000 * a1;
-    let t2160 = t2154 * a1;
-    let t2161 = t2152 * a1;
-    let t2162 = t2002 * a1;
-    let t2163 = t2004 * a1;
-    let t2164 = t2006 * a1;
-    let t2165 = t85 * z_h;
-    let t2166 = t1994 * a0;
-    let t2167 = t1953 * a0;
-    let t2168 = t2167 * t31;
-    let t2169 = t2168 * t40;
-    let t2170 = t2107 * t43;
-    let t2171 = t1960 * a0;
-    let t2172 = t2171 * t31;
-    let t2173 = t2172 * t40;
-    let t2174 = t2109 * t43;
-    let t2175 = t1965 * b1;
-    let t2176 = t2175 * t31;
-    let t2177 = t1968 * b1;
-    let t2178 = t2177 * t31;
-    let t2179 = t2167 * a1;
-    let t2180 = t2179 * t31;
-    let t2181 = t2171 * a1;
-    let t2182 = t2181 * t31;
-    let t2183 = t2002 * a0;
-    let t2184 = t2004 * a0;
-    let t2185 = t1952 * t31 * t43 + t1975;
-    let t2186 = t2185 + t1978 + t1995 + t1999 + t2005 + t2008 * t40 + t2012 + t2021;
-    let t2187 = T::lit(0.5)
-        * (t1956 + t1959 + t1969 + t1972 - t1943 - t1963 - t1966 - t1981);
-    let t2188 = t1945 + t1946 + t1983;
-    let t2189 = T::lit(0.125)
-        * (t2188 + t1989 + t2018 - t1993 - t2003 - t2007 - t2009 - t2010);
-    let t2190 = t285
-        * (T::lit(0.25)
-            * (t2186 - t1940 - t1949 - t1986 - t1992 - t1997 - t2001 - t2014 - t2017
-                - t2019) + t2187 + t2189);
-    let t2191 = t287 * y_h;
-    let t2192 = t1032 * (t2190 + t2191 * t32 * t283 * t277);
-    let t2193 = T::lit(0.5) * t2192;
-    let t2194 = t1937 - t2193;
-    let t2195 = T::lit(2.0) * (t1951 + t291 * t2194 - t1938);
-    let t2196 = t2190 + t294 * t2194;
-    let t2197 = t301
-        * (T::lit(0.5) * (t2196 / t296 - t2192) - T::lit(0.25) * (t295 * t2195 / t299));
-    let t2198 = t541
-        * (T::lit(0.75) * (t300 * t2195 / t538) - T::lit(0.25) * (t294 * t2195 / t299)
-            - T::lit(0.5) * (t295 * t2194 / t299 + t291 * t2196 / t299));
-    let t2199 = t1937 + t2198;
-    let t2200 = t2199 - t2197 - t2193;
-    let t2201 = T::lit(2.0) * (t1951 + t303 * t2200 - t1938);
-    let t2202 = t2190 + t294 * t2200;
-    let t2203 = t312
-        * (T::lit(0.5) * (t2202 / t307 - t2192) + t2198 - t2197
-            - T::lit(0.25) * (t306 * t2201 / t310));
-    let t2204 = t549
-        * (T::lit(0.75) * (t311 * t2201 / t546) - T::lit(0.25) * (t294 * t2201 / t310)
-            - T::lit(0.5) * (t306 * t2200 / t310 + t303 * t2202 / t310));
-    let t2205 = t2199 + t2204;
-    let t2206 = t2205 - t2197 - t2203 - t2193;
-    let t2207 = T::lit(2.0) * (t1951 + t314 * t2206 - t1938);
-    let t2208 = t2190 + t294 * t2206;
-    let t2209 = t323
-        * (T::lit(0.5) * (t2208 / t318 - t2192) + t2198 + t2204 - t2197 - t2203
-            - T::lit(0.25) * (t317 * t2207 / t321));
-    let t2210 = t556
-        * (T::lit(0.75) * (t322 * t2207 / t553) - T::lit(0.25) * (t294 * t2207 / t321)
-            - T::lit(0.5) * (t317 * t2206 / t321 + t314 * t2208 / t321));
-    let t2211 = t2205 + t2210;
-    let t2212 = t2211 - t2197 - t2203 - t2209 - t2193;
-    let t2213 = T::lit(2.0) * (t1951 + t325 * t2212 - t1938);
-    let t2214 = t2190 + t294 * t2212;
-    let t2215 = t334
-        * (T::lit(0.5) * (t2214 / t329 - t2192) + t2198 + t2204 + t2210 - t2197 - t2203
-            - t2209 - T::lit(0.25) * (t328 * t2213 / t332));
-    let t2216 = t563
-        * (T::lit(0.75) * (t333 * t2213 / t560) - T::lit(0.25) * (t294 * t2213 / t332)
-            - T::lit(0.5) * (t328 * t2212 / t332 + t325 * t2214 / t332));
-    let t2217 = t2211 + t2216;
-    let t2218 = t2217 - t2197 - t2203 - t2209 - t2215 - t2193;
-    let t2219 = T::lit(2.0) * (t1951 + t336 * t2218 - t1938);
-    let t2220 = t2190 + t294 * t2218;
-    let t2221 = t345
-        * (T::lit(0.5) * (t2220 / t340 - t2192) + t2198 + t2204 + t2210 + t2216 - t2197
-            - t2203 - t2209 - t2215 - T::lit(0.25) * (t339 * t2219 / t343));
-    let t2222 = t570
-        * (T::lit(0.75) * (t344 * t2219 / t567) - T::lit(0.25) * (t294 * t2219 / t343)
-            - T::lit(0.5) * (t339 * t2218 / t343 + t336 * t2220 / t343));
-    let t2223 = t2217 + t2222;
-    let t2224 = t2223 - t2197 - t2203 - t2209 - t2215 - t2221 - t2193;
-    let t2225 = T::lit(2.0) * (t1951 + t347 * t2224 - t1938);
-    let t2226 = t2190 + t294 * t2224;
-    let t2227 = T::lit(0.5) * (t2226 / t351 - t2192) + t2198 + t2204 + t2210 + t2216
-        + t2222 - t2197 - t2203 - t2209 - t2215 - t2221;
-    let t2228 = t356 * (t2227 - T::lit(0.25) * (t350 * t2225 / t354));
-    let t2229 = t577
-        * (T::lit(0.75) * (t355 * t2225 / t574) - T::lit(0.25) * (t294 * t2225 / t354)
-            - T::lit(0.5) * (t350 * t2224 / t354 + t347 * t2226 / t354));
-    let t2230 = t2223 + t2229;
-    let t2231 = t2230 - t2197 - t2203 - t2209 - t2215 - t2221 - t2228 - t2193;
-    let t2232 = T::lit(2.0) * (t1951 + t358 * t2231 - t1938);
-    let t2233 = t2190 + t294 * t2231;
-    let t2234 = T::lit(0.5) * (t2233 / t362 - t2192) + t2198 + t2204 + t2210 + t2216
-        + t2222 + t2229 - t2197 - t2203 - t2209 - t2215;
-    let t2235 = t367 * (t2234 - t2221 - t2228 - T::lit(0.25) * (t361 * t2232 / t365));
-    let t2236 = t584
-        * (T::lit(0.75) * (t366 * t2232 / t581) - T::lit(0.25) * (t294 * t2232 / t365)
-            - T::lit(0.5) * (t361 * t2231 / t365 + t358 * t2233 / t365));
-    let t2237 = t2230 + t2236;
-    let t2238 = t2237 - t2197 - t2203 - t2209 - t2215 - t2221 - t2228 - t2235 - t2193;
-    let t2239 = T::lit(2.0) * (t1951 + t369 * t2238 - t1938);
-    let t2240 = t2190 + t294 * t2238;
-    let t2241 = T::lit(0.5) * (t2240 / t373 - t2192) + t2198 + t2204 + t2210 + t2216
-        + t2222 + t2229 + t2236 - t2197 - t2203 - t2209;
-    let t2242 = t2237
-        + t591
-            * (T::lit(0.75) * (t377 * t2239 / t589)
-                - T::lit(0.25) * (t294 * t2239 / t376)
-                - T::lit(0.5) * (t372 * t2238 / t376 + t369 * t2240 / t376)) - t2197
-        - t2203 - t2209 - t2215 - t2221 - t2228;
-    let t2243 = t2242 - t2235
-        - t378
-            * (t2241 - t2215 - t2221 - t2228 - t2235
-                - T::lit(0.25) * (t372 * t2239 / t376)) - t2193;
-    let t2244 = t53 * t2243;
-    let t2245 = t85 * y_h;
-    let t2246 = t2245 * t31;
-    let t2247 = t1948 * theta0;
-    let t2248 = t1976 * t31;
-    let t2249 = t2248 * theta0;
-    let t2250 = t597 * y_h;
-    let t2251 = t1973 * a0;
-    let t2252 = t2251 * t31;
-    let t2253 = t2079 * a0;
-    let t2254 = t2253 * t31;
-    let t2255 = t1998 * a0;
-    let t2256 = t2022 * t32 + t2035 * A1s + t2047 * t31 + t2051 * A1s + t1992 * B1s
-        + t2088 * t31 + t2089 * t31 + t2149 * t955 + t2153 * a1_dot + t2158 * A1s
-        + t2161 * b1_dot - t2030 * t32;
-    let t2257 = t1945 * B1s + t1946 * B1s + t1983 * B1s + t1989 * B1s + t2040 * t31 * t47
-        + t950 * t43 - t2009 * B1s - t2010 * B1s - t2033 * t31 * t47 - t945 * t43
-        - t2041 * t31 - t2045 * t31;
-    let t2258 = t2028 * A1s + t2031 * t31 + t2055 * t31 + t2059 * t31 + t2063 * t31 * t47
-        + t968 * t43 + t2067 * t31 + t2074 * t31 + t2077 * t31 + t2082 * t31
-        + t2086 * t31 + t1993 * B1s;
-    let t2259 = t2258 + t2123 * A1s + t2124 * A1s + t2126 * A1s + t2128 * A1s
-        + t2147 * b1 + t2003 * B1s + t2007 * B1s + t1118 * t40 + t2160 * t47
-        - t2025 * A1s - t2036 * t31;
-    let t2260 = t2259 - t2049 * A1s - t2053 * A1s - t2071 * t31 * t47 - t972 * t43
-        - t2073 * t31 - t2122 * A1s - t2018 * B1s - t2125 * A1s - t2138 * b1
-        - t2151 * a1_dot - t2155 * a1_dot;
-    let t2261 = t2029 * t31 + t2060 * t40 + t2097 * t32 + t2101 * theta0 + t2137 * theta0
-        + t2141 * theta0 + t1996 * t986 + t2170 * B1s + t2173 * B1s + t523 * z_h * a0
-        + t2023 * t379 + t66 * t2243 + t2247 * t379;
-    let t2262 = t2261 + t87 * t2243 + t237 * t2243 + t239 * t2243 + t2254 * t379
-        + t166 * t2243 - t2026 * t31 - t2070 * t40 - t2118 * t31 - t2135 * theta0
-        - t2143 * theta0 - t2156 * A1s - t2165 * a0;
-    let t2263 = t2069 * theta0 + t2109 * t40 * A1s + t1971 * b1 * t43 + t2178 * t40
-        + t2107 * a1 * t43 + t2182 * t40 + t238 * t2243 - t2062 * theta0
-        - t2107 * t40 * A1s - t2176 * t40 - t1980 * b1 * t43 - t2180 * t40;
-    let t2264 = t2078 * t31 + t2087 * t31 + t2095 * theta0 + t2103 * theta0 + t2120 * t31
-        + t2130 * B1s + t2132 * t40 + t2008 * b1 * t43 + t2156 * b1 + t67 * t2243
-        + t2250 * t31 * t379 + t598 * t2243 + t600 * t2243;
-    let t2265 = t2264 + t242 * t2243 - t2065 * B1s - t2080 * t31 - t2099 * t31
-        - t2116 * t31 - t2119 * t31 - t2121 * t31 - t1939 * b1 * t43 - t2146 * t40
-        - t1996 * t955 - t2158 * b1 - t2246 * t379;
-    let t2266 = T::lit(0.08333333333333333)
-        * (t267 * t32 * theta0 + t2093 * t31 + t2105 * t32 + t2108 * t32 - t2023 * theta0
-            - t2110 * t32) + T::lit(0.09375) * t2257
-        + T::lit(0.1875)
-            * (t2044 * t31 + t1978 * B1s + t2020 * t955 + t2020 * t986 - t1986 * B1s
-                - t2001 * B1s - t2159 * A1s)
-        + T::lit(0.5) * (t2263 - t2109 * a1 * t43 - t241 * t2243)
-        + T::lit(0.125) * (t2265 - t86 * t2243 - t596 * t2243 - t118 * t2243)
-        + T::lit(0.16666666666666666) * (t2091 * t32);
-    let t2267 = t2266 + T::lit(0.041666666666666664) * (t2106 * t31) + t2112 * t40
-        + t2113 * t40 + T::lit(0.4375) * (t2148 * b1_dot)
-        + T::lit(0.3125) * (t2163 * a1_dot)
-        + T::lit(0.75)
-            * (t2184 * a0_dot + t2166 * t379 + t252 * t2243 - t249 * t2243
-                - t2255 * t379)
-        - T::lit(0.0625)
-            * (t2256 - t2038 * A1s - t2046 * t31 - t2057 * t31 - t2076 * t31
-                - t2084 * t31 - t2127 * A1s - t1999 * B1s - t2005 * B1s - t2149 * t986);
-    let t2268 = t2267
-        - T::lit(0.03125)
-            * (t2260 - t2157 * t47 - t1120 * t40 - t2157 * b1_dot - t2160 * b1_dot)
-        - T::lit(0.25)
-            * (t2262 - t2169 * B1s - t2174 * B1s - t2249 * t379 - t61 * t2243
-                - t133 * t32 * t379 - t595 * t2243 - t2252 * t379 - t150 * t2243)
-        - t2111 * t40;
-    let t2269 = t2268 - t2114 * t40
-        - T::lit(0.21875)
-            * (t2129 * t47 + t1106 * t40 + t2129 * b1_dot + t2144 * b1_dot - t1102 * t40
-                - t2144 * t47)
-        - T::lit(0.15625) * (t1993 * a1 + t2162 * a1_dot + t2164 * a1_dot - t2018 * a1)
-        - T::lit(0.375)
-            * (t2000 * a0 * theta0 + t2183 * a0_dot + t2006 * a0 * a0_dot + t1996 * t1005
-                - t2166 * theta0 - t2020 * t1005 - t240 * t2243);
-    let t2270 = T::lit(0.25)
-        * (t2186 + t2244 - t1940 - t1949 - t1986 - t1992 - t1997 - t2001 - t2014 - t2017
-            - t2019 - t209 * t2243) + t2187;
-    let t2271 = t2270 + t2189;
-    let t2272 = t612 * t2271 - t610 * t2269;
-    let t2273 = w * m;
-    let t2274 = t1947 * b1;
-    let t2275 = t2134 * t43;
-    let t2276 = t2066 * b1;
-    let t2277 = t2140 * t43;
-    let t2278 = t2072 * b1;
-    let t2279 = t2054 * b1_dot;
-    let t2280 = t2056 * b1_dot;
-    let t2281 = t2058 * b1_dot;
-    let t2282 = t1973 * t955;
-    let t2283 = t2079 * t955;
-    let t2284 = t2015 * t955;
-    let t2285 = t2033 * a1_dot;
-    let t2286 = t2043 * a1_dot;
-    let t2287 = t2040 * a1_dot;
-    let t2288 = t2024 * a1;
-    let t2289 = t2027 * a1;
-    let t2290 = t2081 * b1_dot;
-    let t2291 = t2083 * b1_dot;
-    let t2292 = t2085 * b1_dot;
-    let t2293 = t2064 * b1;
-    let t2294 = t1977 * b1;
-    let t2295 = t2063 * a1_dot;
-    let t2296 = t2075 * a1_dot;
-    let t2297 = t2071 * a1_dot;
-    let t2298 = t1973 * t986;
-    let t2299 = t2079 * t986;
-    let t2300 = t2015 * t986;
-    let t2301 = t65 * a0;
-    let t2302 = t2245 * a0;
-    let t2303 = t1947 * a0;
-    let t2304 = t2303 * t31;
-    let t2305 = t1990 * a0;
-    let t2306 = t267 * a0;
-    let t2307 = t523 * y_h * a0;
-    let t2308 = t1944 * a0;
-    let t2309 = t2308 * a0_dot;
-    let t2310 = t1984 * a0;
-    let t2311 = t2310 * a0_dot;
-    let t2312 = t1987 * a0 * a0_dot;
-    let t2313 = t1973 * t1005;
-    let t2314 = t2015 * t1005;
-    let t2315 = t1952 * a1;
-    let t2316 = t1953 * a1;
-    let t2317 = t2316 * t31;
-    let t2318 = t2317 * t40;
-    let t2319 = t2061 * t43;
-    let t2320 = t1960 * a1;
-    let t2321 = t2320 * t31;
-    let t2322 = t2321 * t40;
-    let t2323 = t2068 * t43;
-    let t2324 = t2013 * a1;
-    let t2325 = t2149 * a1;
-    let t2326 = t990 * z_h;
-    let t2327 = t2002 * a0_dot;
-    let t2328 = t993 * z_h;
-    let t2329 = t2004 * a0_dot;
-    let t2330 = t2006 * a0_dot;
-    let t2331 = t2167 * b1;
-    let t2332 = t2171 * b1;
-    let t2333 = t1965 * a1;
-    let t2334 = t1968 * a1;
-    let t2335 = t2150 * a0;
-    let t2336 = t2152 * a0;
-    let t2337 = t1976 * a0;
-    let t2338 = t2337 * t31;
-    let t2339 = t1994 * theta0;
-    let t2340 = t1998 * theta0;
-    let t2341 = t1996 * a0;
-    let t2342 = t2149 * a0;
-    let t2343 = t2028 * B1s + t2009 * A1s + t2010 * A1s + t2276 * t31 + t2285 * t31
-        + t2287 * t31 + t2081 * t31 * t47 + t1118 * t43 + t2290 * t31 + t2292 * t31
-        + t2123 * B1s + t2124 * B1s;
-    let t2344 = t2343 + t2126 * B1s + t2128 * B1s + t1993 * b1 + t945 * t40 + t2155 * t47
-        + t2129 * a1_dot + t2144 * a1_dot + t2162 * t47 + t972 * t40 + t2162 * b1_dot
-        + t2164 * b1_dot;
-    let t2345 = t2344 - t2025 * B1s - t1945 * A1s - t1946 * A1s - t1983 * A1s
-        - t1989 * A1s - t2278 * t31 - t2049 * B1s - t2053 * B1s - t2085 * t31 * t47
-        - t1120 * t43 - t2122 * B1s;
-    let t2346 = t2283 * t31 + t2286 * t31 + t1978 * A1s + t2291 * t31 + t2127 * B1s
-        + t1998 * t955 + t2000 * t955 + t2148 * a1_dot + t2159 * B1s + t2163 * b1_dot
-        + t2000 * t986 - t1986 * A1s - t2035 * B1s;
-    let t2347 = t2132 * t43 + t2282 * t31 + t2307 * t31 + t940 * z_h + t2318 * theta0
-        + t2323 * theta0 + t2169 * A1s + t2174 * A1s + t2336 * a0_dot + t64 * t2243
-        + t211 * t2243 + t213 * t2243 + t217 * t2243;
-    let t2348 = t2347 + t2340 * t379 + t2341 * t379 + t235 * t2243 - t2274 * t31 * B1s
-        - t2146 * t43 - t2302 * t31 - t942 * z_h - t2319 * theta0 - t2322 * theta0
-        - t2329 * theta0 - t2170 * A1s - t2173 * A1s;
-    let t2349 = t2277 * theta0 + t2172 * t43 * B1s + t2111 * t43 + t2332 * t31 * t40
-        + t2333 * t31 * t40 + t2114 * t43 + t208 * t2243 + t212 * t2243 - t2275 * theta0
-        - t2168 * t43 * B1s - t2331 * t31 * t40 - t2112 * t43;
-    let t2350 = t2293 * t31 + t2298 * t31 + t2130 * A1s + t1994 * t955
-        + t2315 * t31 * t40 + t2070 * t43 + t2325 * b1 + t2327 * theta0 + t2330 * theta0
-        + t1994 * t1005 + t620 * t2243 + t210 * t2243 + t119 * t2243;
-    let t2351 = t2350 + t216 * t2243 + t597 * z_h * t379 - t2065 * A1s - t2294 * t31
-        - t2060 * t43 - t2324 * t31 * t40 - t1997 * b1 - t2328 * a0_dot - t2335 * a0_dot
-        - t2154 * a0 * a0_dot - t2000 * t1005;
-    let t2352 = T::lit(0.03125)
-        * (t2345 - t2125 * B1s - t2151 * t47 - t2018 * b1 - t950 * t40 - t2151 * b1_dot
-            - t2155 * b1_dot - t968 * t40 - t2164 * t47)
-        + T::lit(0.15625)
-            * (t2054 * t31 * t47 + t1102 * t43 + t2279 * t31 + t2281 * t31
-                - t2058 * t31 * t47 - t1106 * t43)
-        + T::lit(0.25)
-            * (t2348 - t619 * t2243 - t2339 * t379 - t221 * t2243 - t231 * t2243
-                - t2342 * t379);
-    let t2353 = t2352
-        + T::lit(0.21875) * (t2288 * t31 + t2295 * t31 + t2297 * t31 - t2289 * t31)
-        + T::lit(0.125)
-            * (t2351 - t68 * t2243 - t621 * t2243 - t2165 * t379 - t622 * t2243)
-        + T::lit(0.08333333333333333) * (t2306 * t32 + t2326 * a0_dot - t2301 * t32)
-        + T::lit(0.375)
-            * (t2305 * t31 * theta0 + t2309 * t31 + t2312 * t31 + t2313 * t31
-                + t207 * t2243 - t2304 * theta0 - t2314 * t31) + t2178 * t43
-        + t2182 * t43
-        + T::lit(0.09375)
-            * (t1993 * A1s + t2003 * A1s + t2007 * A1s + t2147 * a1 - t2018 * A1s
-                - t2138 * a1 - t2157 * a1_dot - t2160 * a1_dot);
-    let t2354 = t2353 + T::lit(0.041666666666666664) * (t997 * z_h * a0_dot)
-        - T::lit(0.0625)
-            * (t2346 - t2051 * B1s - t2299 * t31 - t2001 * A1s - t2153 * b1_dot
-                - t2158 * B1s - t1998 * t986)
-        - T::lit(0.5) * (t2349 - t2113 * t43 - t2334 * t31 * t40)
-        - T::lit(0.1875)
-            * (t2284 * t31 + t2300 * t31 + t1999 * A1s + t2005 * A1s - t2038 * B1s
-                - t1992 * A1s - t2161 * a1_dot) - T::lit(0.3125) * (t2280 * t31);
-    let t2355 = t2354 - T::lit(0.4375) * (t2296 * t31) - t2176 * t43 - t2180 * t43
-        - T::lit(0.75)
-            * (t2311 * t31 + t2304 * t379 + t144 * t2243 - t2338 * t379 - t158 * t2243);
-    let t2356 = t396 * z_t;
-    let t2357 = t400 * z_t * t402 * t1164 * t404;
-    let t2358 = T::lit(0.125) * t2357;
-    let t2359 = t2356 - t2358;
-    let t2360 = t414
-        * (T::lit(0.125) * (t399 * t2359 / t409 - t2357)
-            - T::lit(0.5) * (t413 * t2359 / t412));
-    let t2361 = t1174
-        * (T::lit(1.5) * (t1544 * t2359 / t1172) - T::lit(0.25) * (t407 * t2359 / t412)
-            - T::lit(0.5) * (t408 * t2359 / t412));
-    let t2362 = t2356 + t2361;
-    let t2363 = t2362 - t2360 - t2358;
-    let t2364 = t425
-        * (T::lit(0.125) * (t399 * t2363 / t420 - t2357) + t2361 - t2360
-            - T::lit(0.5) * (t424 * t2363 / t423));
-    let t2365 = t1182
-        * (T::lit(1.5) * (t1548 * t2363 / t1180) - T::lit(0.25) * (t418 * t2363 / t423)
-            - T::lit(0.5) * (t419 * t2363 / t423));
-    let t2366 = t2362 + t2365;
-    let t2367 = t2366 - t2360 - t2364 - t2358;
-    let t2368 = t436
-        * (T::lit(0.125) * (t399 * t2367 / t431 - t2357) + t2361 + t2365 - t2360 - t2364
-            - T::lit(0.5) * (t435 * t2367 / t434));
-    let t2369 = t1189
-        * (T::lit(1.5) * (t1553 * t2367 / t1187) - T::lit(0.25) * (t429 * t2367 / t434)
-            - T::lit(0.5) * (t430 * t2367 / t434));
-    let t2370 = t2366 + t2369;
-    let t2371 = t2370 - t2360 - t2364 - t2368 - t2358;
-    let t2372 = t447
-        * (T::lit(0.125) * (t399 * t2371 / t442 - t2357) + t2361 + t2365 + t2369 - t2360
-            - t2364 - t2368 - T::lit(0.5) * (t446 * t2371 / t445));
-    let t2373 = t1196
-        * (T::lit(1.5) * (t1558 * t2371 / t1194) - T::lit(0.25) * (t440 * t2371 / t445)
-            - T::lit(0.5) * (t441 * t2371 / t445));
-    let t2374 = t2370 + t2373;
-    let t2375 = t2374 - t2360 - t2364 - t2368 - t2372 - t2358;
-    let t2376 = T::lit(0.125) * (t399 * t2375 / t453 - t2357) + t2361 + t2365 + t2369
-        + t2373 - t2360 - t2364 - t2368 - t2372 - T::lit(0.5) * (t457 * t2375 / t456);
-    let t2377 = t458 * t2376;
-    let t2378 = t1203
-        * (T::lit(1.5) * (t1564 * t2375 / t1201) - T::lit(0.25) * (t451 * t2375 / t456)
-            - T::lit(0.5) * (t452 * t2375 / t456));
-    let t2379 = t2374 + t2378;
-    let t2380 = t2379 - t2360 - t2364 - t2368 - t2372 - t2377 - t2358;
-    let t2381 = T::lit(0.125) * (t399 * t2380 / t464 - t2357) + t2361 + t2365 + t2369
-        + t2373 + t2378 - t2360 - t2364 - t2368 - t2372;
-    let t2382 = t469 * (t2381 - t2377 - T::lit(0.5) * (t468 * t2380 / t467));
-    let t2383 = t1210
-        * (T::lit(1.5) * (t1570 * t2380 / t1208) - T::lit(0.25) * (t462 * t2380 / t467)
-            - T::lit(0.5) * (t463 * t2380 / t467));
-    let t2384 = t2379 + t2383;
-    let t2385 = t2384 - t2360 - t2364 - t2368 - t2372 - t2377 - t2382 - t2358;
-    let t2386 = T::lit(0.125) * (t399 * t2385 / t475 - t2357) + t2361 + t2365 + t2369
-        + t2373 + t2378 + t2383 - t2360 - t2364 - t2368;
-    let t2387 = t480
-        * (t2386 - t2372 - t2377 - t2382 - T::lit(0.5) * (t479 * t2385 / t478));
-    let t2388 = t1217
-        * (T::lit(1.5) * (t1576 * t2385 / t1215) - T::lit(0.25) * (t473 * t2385 / t478)
-            - T::lit(0.5) * (t474 * t2385 / t478));
-    let t2389 = t2384 + t2388;
-    let t2390 = t2389 - t2360 - t2364 - t2368 - t2372 - t2377 - t2382 - t2387 - t2358;
-    let t2391 = T::lit(0.125) * (t399 * t2390 / t486 - t2357) + t2361 + t2365 + t2369
-        + t2373 + t2378 + t2383 + t2388 - t2360 - t2364;
-    let t2392 = t2389
-        + t1225
-            * (T::lit(1.5) * (t1582 * t2390 / t1222)
-                - T::lit(0.25) * (t484 * t2390 / t488)
-                - T::lit(0.5) * (t485 * t2390 / t488)) - t2360 - t2364 - t2368 - t2372
-        - t2377 - t2382;
-    let t2393 = t2392 - t2387
-        - t1223
-            * (t2391 - t2368 - t2372 - t2377 - t2382 - t2387
-                - T::lit(0.5) * (t489 * t2390 / t488)) - t2358;
-    let t2394 = v * m;
-    let t2395 = t612 * t2269;
-    let t2396 = t610 * t2271;
-    let t2397 = q_2 * Ixz;
-    let t2398 = t93 * t32;
-    let t2399 = t1958 * B1s;
-    let t2400 = t100 * y_h;
-    let t2401 = t2400 * t31;
-    let t2402 = t1962 * B1s;
-    let t2403 = t104 * z_h;
-    let t2404 = t2403 * t40;
-    let t2405 = t2404 * B1s;
-    let t2406 = t104 * y_h;
-    let t2407 = t2406 * t31;
-    let t2408 = t2407 * t43;
-    let t2409 = t2408 * B1s;
-    let t2410 = t108 * y_h;
-    let t2411 = t2410 * t31;
-    let t2412 = t2411 * theta0;
-    let t2413 = t112 * t32;
-    let t2414 = t114 * y_h;
-    let t2415 = t2414 * t31;
-    let t2416 = t1967 * b1;
-    let t2417 = t2416 * t31;
-    let t2418 = t2417 * t43;
-    let t2419 = t135 * y_h;
-    let t2420 = t2419 * b1;
-    let t2421 = t2420 * t31;
-    let t2422 = t2421 * t43;
-    let t2423 = t2321 * t43;
-    let t2424 = t1979 * b1;
-    let t2425 = t2424 * t40;
-    let t2426 = t2403 * a1;
-    let t2427 = t2426 * t40;
-    let t2428 = t2406 * a1;
-    let t2429 = t2428 * t31;
-    let t2430 = t2429 * t43;
-    let t2431 = t135 * z_h;
-    let t2432 = t2431 * b1;
-    let t2433 = t2432 * t40;
-    let t2434 = t173 * y_h;
-    let t2435 = t2434 * a0_dot;
-    let t2436 = t2435 * t31;
-    let t2437 = t176 * y_h;
-    let t2438 = t2437 * a0;
-    let t2439 = t2438 * t31;
-    let t2440 = t1961 * t40;
-    let t2441 = t2440 * A1s;
-    let t2442 = t1957 * t43;
-    let t2443 = t2442 * A1s;
-    let t2444 = t2407 * t40;
-    let t2445 = t2444 * A1s;
-    let t2446 = t2403 * t43;
-    let t2447 = t2446 * A1s;
-    let t2448 = t2406 * b1;
-    let t2449 = t2448 * t31;
-    let t2450 = t2449 * t40;
-    let t2451 = t2403 * b1;
-    let t2452 = t2451 * t43;
-    let t2453 = t1967 * a1;
-    let t2454 = t2453 * t31;
-    let t2455 = t2454 * t40;
-    let t2456 = t1979 * a1;
-    let t2457 = t2456 * t43;
-    let t2458 = t2419 * a1;
-    let t2459 = t2458 * t31;
-    let t2460 = t2459 * t40;
-    let t2461 = t2431 * a1;
-    let t2462 = t2461 * t43;
-    let t2463 = t108 * z_h;
-    let t2464 = t2463 * a0;
-    let t2465 = t1271 * y_h;
-    let t2466 = t1272 * y_h;
-    let t2467 = t2434 * t31 * t47;
-    let t2468 = t1273 * t43;
-    let t2469 = t2090 * t110;
-    let t2470 = t1275 * y_h;
-    let t2471 = t2090 * b1_dot;
-    let t2472 = t2092 * b1_dot;
-    let t2473 = t2096 * b1_dot;
-    let t2474 = t2098 * b1_dot;
-    let t2475 = t2434 * b1_dot;
-    let t2476 = t2475 * t31;
-    let t2477 = t2469 * b1_dot;
-    let t2478 = t2470 * b1_dot;
-    let t2479 = t2136 * t40;
-    let t2480 = t507 * b1;
-    let t2481 = t2451 * t40;
-    let t2482 = t2449 * t43;
-    let t2483 = t654 * b1;
-    let t2484 = t1953 * t955;
-    let t2485 = t2406 * t955;
-    let t2486 = t65 * a1;
-    let t2487 = t2317 * t43;
-    let t2488 = t93 * a1;
-    let t2489 = t2400 * a1;
-    let t2490 = t2410 * a1;
-    let t2491 = t2490 * t31;
-    let t2492 = t112 * a1;
-    let t2493 = t2414 * a1;
-    let t2494 = t1970 * a1;
-    let t2495 = t1964 * a1;
-    let t2496 = t2495 * b1;
-    let t2497 = t2458 * b1;
-    let t2498 = t1953 * t986;
-    let t2499 = t2406 * t986;
-    let t2500 = t2033 * a0_dot;
-    let t2501 = t2043 * a0_dot;
-    let t2502 = t637 * y_h;
-    let t2503 = t2502 * b1 * a0_dot;
-    let t2504 = t2063 * a0_dot;
-    let t2505 = t2075 * a0_dot;
-    let t2506 = t2434 * a1 * a0_dot;
-    let t2507 = t2024 * a0;
-    let t2508 = t636 * y_h * a0;
-    let t2509 = t2410 * a0;
-    let t2510 = t2509 * t31;
-    let t2511 = t2502 * a0;
-    let t2512 = t2115 * b1_dot;
-    let t2513 = t2117 * b1_dot;
-    let t2514 = t2511 * b1_dot;
-    let t2515 = t2303 * b1;
-    let t2516 = t2337 * b1;
-    let t2517 = t2509 * b1;
-    let t2518 = t2308 * a1_dot;
-    let t2519 = t2310 * a1_dot;
-    let t2520 = t2434 * a0 * a1_dot;
-    let t2521 = t2251 * a1;
-    let t2522 = t2253 * a1;
-    let t2523 = t2438 * a1;
-    let t2524 = t1953 * t1005;
-    let t2525 = t2406 * t1005;
-    let t2526 = t636 * z_h;
-    let t2527 = t100 * z_h;
-    let t2528 = t2463 * b1;
-    let t2529 = t114 * z_h;
-    let t2530 = t1964 * t955;
-    let t2531 = t2419 * t955;
-    let t2532 = t173 * z_h;
-    let t2533 = t2532 * a1_dot;
-    let t2534 = t2429 * t40;
-    let t2535 = t2426 * t43;
-    let t2536 = t2316 * b1;
-    let t2537 = t2428 * b1;
-    let t2538 = t1964 * t986;
-    let t2539 = t2419 * t986;
-    let t2540 = t2532 * a0_dot;
-    let t2541 = t637 * z_h;
-    let t2542 = t2532 * a0;
-    let t2543 = t176 * z_h;
-    let t2544 = t2543 * a0;
-    let t2545 = t2248 * t379;
-    let t2546 = t60 * t2243;
-    let t2547 = t2011 * t379;
-    let t2548 = t258 * t2243;
-    let t2549 = t2469 * t32 * t47 + t1986 * theta0 + t2486 * t32 + t2491 * theta0
-        + t2461 * b1 * t40 + t2497 * t31 * t43 + t2101 * B1s + t2522 * t31
-        + t2528 * theta0 + t2536 * t31 * t40 + t2426 * b1 * t43 + t2161 * a0_dot;
-    let t2550 = t2549 + t2342 * b1 + t2336 * a1_dot + t1949 * t379 + t84 * t2243
-        + t263 * t2243 + t2017 * t379 + t266 * t2243 + t192 * t2243 + t2019 * t379
-        + t1997 * t379 + t276 * t2243;
-    let t2551 = t2550 - t2090 * t32 * t47 - t2471 * t32 - t1978 * theta0
-        - t2494 * b1 * t40 - t2496 * t31 * t43 - t2501 * t31 - t2513 * t31
-        - t1999 * theta0 - t2005 * theta0 - t2061 * b1 * t43 - t2537 * t31 * t40;
-    let t2552 = T::lit(0.125)
-        * (t2551 - t2329 * A1s - t69 * t2243 - t2012 * t379 - t259 * t2243 - t1975 * t379
-            - t152 * t2243 - t1995 * t379 - t274 * t2243 - t194 * t2243 - t2021 * t379);
-    let t2553 = t2023 * B1s + t2470 * t31 * t47 + t1276 * t43 + t2479 * A1s + t2275 * A1s
-        + t2483 * t32 + t2485 * t31 * t43 + t2062 * B1s + t2487 * B1s
-        + t1941 * t986 * t40 + t1601 * z_h + t2137 * B1s;
-    let t2554 = t2553 + t2450 * B1s + t2530 * t31 * t40 + t2431 * t955 * t43
-        + t2326 * a1_dot + t2318 * A1s + t2535 * A1s + t1970 * t986 * t43
-        + t2539 * t31 * t40 - t2092 * t31 * t47 - t1269 * t43 - t2413 * B1s;
-    let t2555 = t2554 - t2472 * t31 - t2480 * t32 - t2481 * A1s - t2482 * A1s
-        - t2484 * t31 * t43 - t2427 * B1s - t2430 * B1s - t2403 * t986 * t40
-        - t1602 * z_h - t2135 * B1s - t2452 * B1s - t1970 * t955 * t43;
-    let t2556 = t2467 * theta0 + t2468 * theta0 + t2474 * t31 + t2493 * t31 + t2500 * t31
-        + t2506 * t31 + t2115 * t31 * t47 + t1301 * t43 + t2510 * A1s + t2512 * t31
-        + t2517 * t31 + t2520 * t31;
-    let t2557 = t2556 + t2521 * t31 + t1993 * theta0 + t2529 * b1 + t2003 * theta0
-        + t2327 * A1s + t2532 * b1 * a0_dot + t2464 * B1s + t665 * z_h * a0
-        + t2542 * b1_dot + t2341 * b1 - t1945 * theta0 - t1946 * theta0;
-    let t2558 = t2557 - t1983 * theta0 - t2489 * t31 - t2095 * B1s - t2304 * A1s
-        - t2511 * t31 * t47 - t1305 * t43 - t2526 * theta0 - t2527 * b1 - t2328 * a1_dot
-        - t2157 * a0_dot - t2166 * B1s;
-    let t2559 = t1271 * z_h * t40 + t2466 * t31 * t43 + t2505 * t31 + t2516 * t31
-        + t2519 * t31 + t2524 * t31 * t43 + t2403 * t1005 * t40 + t2148 * a0_dot
-        + t2184 * b1_dot + t2065 * t379 + t682 * t2243;
-    let t2560 = T::lit(0.25)
-        * (t2559 + t2130 * t379 + t200 * t2243 - t2465 * t31 * t43 - t1272 * z_h * t40
-            - t1941 * t1005 * t40 - t2525 * t31 * t43 - t2255 * a1 - t1992 * t379
-            - t186 * t2243 - t684 * t2243 - t2001 * t379);
-    let t2561 = t2473 * t32 + t2504 * t31 + t2507 * t31 + t2515 * t31 + t2518 * t31
-        + t2129 * a0_dot + t2183 * t47 + t1314 * t32 * t40 + t2183 * b1_dot
-        + t262 * t2243 + t268 * t2243 + t117 * t2243 - t2488 * t32;
-    let t2562 = t2552
-        + T::lit(0.0625)
-            * (t2555 - t2531 * t31 * t40 - t2319 * A1s - t2534 * A1s - t2538 * t31 * t40
-                - t2431 * t986 * t43)
-        + T::lit(0.08333333333333333)
-            * (t2558 - t2138 * a0 - t2335 * a1_dot - t2464 * a1)
-        + T::lit(0.16666666666666666)
-            * (t2561 - t2508 * t31 - t1135 * t32 * t40 - t2542 * t47 - t2166 * a1
-                - t70 * t2243 - t270 * t2243)
-        + T::lit(0.041666666666666664)
-            * (t2492 * t32 + t2503 * t31 + t2514 * t31 + t2533 * theta0 + t2540 * A1s
-                - t2476 * theta0 - t2477 * t32 - t2436 * B1s - t2541 * a1 * a0_dot
-                - t2541 * a0 * a1_dot)
-        + T::lit(0.020833333333333332) * (t1275 * z_h * a1_dot - t2478 * t31);
-    let t2563 = t2562
-        + T::lit(0.1875)
-            * (t1941 * t955 * t40 + t2499 * t31 * t43 - t2403 * t955 * t40
-                - t2498 * t31 * t43) + T::lit(0.3333333333333333) * (t115 * t2243)
-        - t2560 - T::lit(0.20833333333333334) * (t2523 * t31 + t2544 * b1)
-        - T::lit(0.5) * (t380 * t2243 + t126 * t2243 - t384 * t2243);
-    let t2564 = t691 * t2563;
-    let t2565 = t693 * t2355;
-    let t2566 = t1232 * (z_vf * z_vf);
-    let t2567 = t2566 * t1231;
-    let t2568 = t2249 + t2103;
-    let t2569 = t2405 + t2101 + t2425 + t2427 + t2430 + t2436 + t2441 + t2447 + t2141
-        + t2452 + t2457 + t2255 + t2460 - t2399;
-    let t2570 = T::lit(0.08333333333333333) * (t2413 - t2398)
-        + T::lit(0.125)
-            * (t2569 - t2069 - t2423 - t2433 - t2443 - t2445 - t2143 - t2450 - t2455
-                - t2462 - t2464) + T::lit(0.16666666666666666) * (t2415 - t2401);
-    let t2571 = t2570 + T::lit(0.375) * (t2402 + t2422 - t2409 - t2418)
-        - T::lit(0.25) * (t2568 + t2439 + t2545 + t2546 - t2412 - t2254 - t2547 - t2548);
-    let t2572 = -t2395 - t2396;
-    let t2573 = T::lit(0.25) * (t1618 * t2393);
-    let t2574 = t2397 + t696 * t2571 + y_h * t2572;
-    let t2575 = t2574 - t2564 - t2565 - T::lit(0.5) * t2567 - t2573;
-    let t2576 = R * t29 * t51 * epsilon * M_beta;
-    let t2577 = t2576 * t32;
-    let t2578 = t1958 * A1s;
-    let t2579 = t1962 * A1s;
-    let t2580 = t2404 * A1s;
-    let t2581 = t2408 * A1s;
-    let t2582 = t2454 * t43;
-    let t2583 = t2459 * t43;
-    let t2584 = t2142 * t40;
-    let t2585 = t2456 * t40;
-    let t2586 = t2461 * t40;
-    let t2587 = t2440 * B1s;
-    let t2588 = t2442 * B1s;
-    let t2589 = t2444 * B1s;
-    let t2590 = t2446 * B1s;
-    let t2591 = t2463 * theta0;
-    let t2592 = t2417 * t40;
-    let t2593 = t2424 * t43;
-    let t2594 = t2421 * t40;
-    let t2595 = t2432 * t43;
-    let t2596 = t49 * t29 * t51 * t103 * m_blade;
-    let t2597 = t187 * t2243;
-    let t2598 = t1998 * t379;
-    let t2599 = t273 * t2243;
-    let t2600 = t2000 * t379;
-    let t2601 = t2581 + t2582 + t2584 + t2277 + t2510 + t2588 + t2589 + t2322 + t2535
-        + t2592 + t2329 + t2595 + t2540 - t2579;
-    let t2602 = t2340 + t2330;
-    let t2603 = t690
-        * (T::lit(0.375) * (t2580 + t2585 - t2578 - t2586)
-            + T::lit(0.16666666666666666) * (t2527 - t2529)
-            + T::lit(0.25)
-                * (t2602 + t2544 + t2598 + t2599 - t2591 - t2342 - t2597 - t2600) - t2577
-            - t2596 * t32
-            - T::lit(0.125)
-                * (t2601 - t2583 - t2338 - t2481 - t2482 - t2587 - t2590 - t2323 - t2534
-                    - t2593 - t2594));
-    let t2604 = T::lit(2.0) * t28;
-    let t2605 = t27 + t2603 + z_h * t2272 - r * Ixx - x_h * t2572;
-    let t2606 = t2605 - t2604;
-    let t2607 = t1367 * z_vf;
-    let t2608 = t2607 * t1231;
-    let t2609 = q_2 * y_h;
-    let t2610 = t1370 * y_h;
-    let t2611 = t1371 * y_h;
-    let t2612 = t2419 * a0;
-    let t2613 = t2079 * b1;
-    let t2614 = t2437 * b1;
-    let t2615 = t1943 + t1966 + t1986 + t1992 + t2001 + t2007 + t2610 * t31 * t43
-        + t2404 * theta0 + t2612 * t31 * t43 + t2613 * t31 + t1998 * A1s + t94 * t2243
-        - t1956 - t1972;
-    let t2616 = t2188 + t2611 * t31 * t43 + t2614 * t31 + t2463 * A1s + t2533
-        + t261 * t2243 - t1993 - t2003 - t1371 * z_h * t40 - t2411 * B1s - t2476
-        - t2543 * a1;
-    let t2617 = T::lit(0.25)
-        * (t2615 - t1989 - t2005 - t1370 * z_h * t40 - t2248 * B1s - t2408 * theta0
-            - t2431 * a0 * t40 - t2325) + T::lit(0.5) * (t1963 + t1981 - t1959 - t1969)
-        - T::lit(0.16666666666666666) * (t2185 + t1995 + t2244 - t1940 - t1949 - t1997)
-        - T::lit(0.08333333333333333) * t2616
-        - T::lit(0.125)
-            * (t1978 + t1999 + t2491 + t1644 * z_h + t2528 - t1984 * t31 * t47
-                - t1369 * t43);
-    let t2618 = t2495 * t31;
-    let t2619 = t1954 * t40;
-    let t2620 = t1941 * t43;
-    let t2621 = t1964 * b1;
-    let t2622 = t2621 * t31;
-    let t2623 = t1970 * b1;
-    let t2624 = t2582 + t2584 + t2277 + t2588 + t2322 + t2592 + t2600 + t2165
-        + t1994 * t379 - t2579 - t2338 - t2587 - t2323 - t2593;
-    let t2625 = t2583 + t2481 + t2482 + t2590 + t2534 + t2594 + t2618 * t43 + t2479
-        + t2275 + t2620 * B1s + t2318 + t2622 * t40 - t2581 - t2589;
-    let t2626 = T::lit(2.0) * (t2577 + t29 * t32) + T::lit(0.75) * (t2585 - t2578)
-        + T::lit(0.375) * (t2580 + t1942 * A1s - t2586 - t2494 * t40)
-        + T::lit(0.125)
-            * (t2625 - t2535 - t2595 - t1955 * A1s - t2619 * B1s - t2319 - t2623 * t43)
-        + T::lit(0.3333333333333333) * (t2527 + t2341 - t2339)
-        + T::lit(0.5) * (t2602 + t2598 - t2329 - t2342 - t2597)
-        - T::lit(0.25) * (t2624 - t2599 - t191 * t2243)
-        - T::lit(0.08333333333333333) * (t2510 + t2529)
-        - T::lit(0.16666666666666666) * (t2591 + t2540 + t2304 - t2544 - t2327);
-    let t2627 = t2425 + t2441 + t2141 + t2457 + t2255 + t2547 + t2548 + t2246
-        + t1948 * t379 + t83 * t2243 - t2399 - t2069 - t2423 - t2443;
-    let t2628 = t2405 + t2427 + t2430 + t2447 + t2452 + t2460 + t2023 + t1942 * B1s
-        + t2062 + t2487 + t2620 * A1s + t2137 + t2618 * t40 - t2433;
-    let t2629 = T::lit(0.25) * (t2627 - t2143 - t2455) + T::lit(0.75) * (t2402 - t2418)
-        + T::lit(0.125)
-            * (t2628 - t2445 - t2450 - t2462 - t2623 * t40 - t2619 * A1s - t2135
-                - t2494 * t43)
-        + T::lit(0.375) * (t2422 + t2622 * t43 - t2409 - t1955 * B1s)
-        + T::lit(0.041666666666666664) * t2413
-        + T::lit(0.08333333333333333) * (t2415 - t2464)
-        - T::lit(0.5) * (t2568 + t2545 + t2546 - t2101 - t2254);
-    let t2630 = z_h * t32 - x_h * t31;
-    let t2631 = t46 * t496;
-    let t2632 = t58 * B1s;
-    let t2633 = t2632 * t2630;
-    let t2634 = t73 * t43 * t2630;
-    let t2635 = t78 * t43 * t2630;
-    let t2636 = t1648 * theta0 * t2630;
-    let t2637 = t1594 * theta0 * t2630;
-    let t2638 = t121 * t43 * t2630;
-    let t2639 = t130 * t43 * t2630;
-    let t2640 = t151 * t2630;
-    let t2641 = t159 * t2630;
-    let t2642 = t180 * t2630;
-    let t2643 = t182 * t2630;
-    let t2644 = t185 * t2630;
-    let t2645 = t184 * B1s;
-    let t2646 = t2645 * t2630;
-    let t2647 = t81 * A1s;
-    let t2648 = t256 * A1s;
-    let t2649 = t961 * t43;
-    let t2650 = t965 * t43;
-    let t2651 = t980 * t43;
-    let t2652 = t984 * t43;
-    let t2653 = t659 * B1s;
-    let t2654 = t793 * B1s;
-    let t2655 = t944 * t40;
-    let t2656 = t949 * t40;
-    let t2657 = t967 * t40;
-    let t2658 = t971 * t40;
-    let t2659 = t1397 * t2630 + t178 * t2630;
-    let t2660 = t2633 + t2642 + t2644 + t254 * t43 * t2630 + t265 * t2630;
-    let t2661 = T::lit(0.125) * (t2659 + t2643 + t659 - t1400 * t2630 - t793)
-        + T::lit(0.5) * (t2636 + t2639 - t2637 - t2638);
-    let t2662 = t285 * (t2661 - T::lit(0.25) * (t2660 - t2635 - t2640 - t2641 - t2646));
-    let t2663 = t1032 * (t2662 + t287 * t283 * t277 * t496);
-    let t2664 = T::lit(0.5) * t2663;
-    let t2665 = t2631 - t2664;
-    let t2666 = T::lit(2.0) * (t2634 + t291 * t2665);
-    let t2667 = t2662 + t294 * t2665;
-    let t2668 = t301
-        * (T::lit(0.5) * (t2667 / t296 - t2663) - T::lit(0.25) * (t295 * t2666 / t299));
-    let t2669 = t541
-        * (T::lit(0.75) * (t300 * t2666 / t538) - T::lit(0.25) * (t294 * t2666 / t299)
-            - T::lit(0.5) * (t295 * t2665 / t299 + t291 * t2667 / t299));
-    let t2670 = t2631 + t2669;
-    let t2671 = t2670 - t2668 - t2664;
-    let t2672 = T::lit(2.0) * (t2634 + t303 * t2671);
-    let t2673 = t2662 + t294 * t2671;
-    let t2674 = t312
-        * (T::lit(0.5) * (t2673 / t307 - t2663) + t2669 - t2668
-            - T::lit(0.25) * (t306 * t2672 / t310));
-    let t2675 = t549
-        * (T::lit(0.75) * (t311 * t2672 / t546) - T::lit(0.25) * (t294 * t2672 / t310)
-            - T::lit(0.5) * (t306 * t2671 / t310 + t303 * t2673 / t310));
-    let t2676 = t2670 + t2675;
-    let t2677 = t2676 - t2668 - t2674 - t2664;
-    let t2678 = T::lit(2.0) * (t2634 + t314 * t2677);
-    let t2679 = t2662 + t294 * t2677;
-    let t2680 = t323
-        * (T::lit(0.5) * (t2679 / t318 - t2663) + t2669 + t2675 - t2668 - t2674
-            - T::lit(0.25) * (t317 * t2678 / t321));
-    let t2681 = t556
-        * (T::lit(0.75) * (t322 * t2678 / t553) - T::lit(0.25) * (t294 * t2678 / t321)
-            - T::lit(0.5) * (t317 * t2677 / t321 + t314 * t2679 / t321));
-    let t2682 = t2676 + t2681;
-    let t2683 = t2682 - t2668 - t2674 - t2680 - t2664;
-    let t2684 = T::lit(2.0) * (t2634 + t325 * t2683);
-    let t2685 = t2662 + t294 * t2683;
-    let t2686 = t334
-        * (T::lit(0.5) * (t2685 / t329 - t2663) + t2669 + t2675 + t2681 - t2668 - t2674
-            - t2680 - T::lit(0.25) * (t328 * t2684 / t332));
-    let t2687 = t563
-        * (T::lit(0.75) * (t333 * t2684 / t560) - T::lit(0.25) * (t294 * t2684 / t332)
-            - T::lit(0.5) * (t328 * t2683 / t332 + t325 * t2685 / t332));
-    let t2688 = t2682 + t2687;
-    let t2689 = t2688 - t2668 - t2674 - t2680 - t2686 - t2664;
-    let t2690 = T::lit(2.0) * (t2634 + t336 * t2689);
-    let t2691 = t2662 + t294 * t2689;
-    let t2692 = t345
-        * (T::lit(0.5) * (t2691 / t340 - t2663) + t2669 + t2675 + t2681 + t2687 - t2668
-            - t2674 - t2680 - t2686 - T::lit(0.25) * (t339 * t2690 / t343));
-    let t2693 = t570
-        * (T::lit(0.75) * (t344 * t2690 / t567) - T::lit(0.25) * (t294 * t2690 / t343)
-            - T::lit(0.5) * (t339 * t2689 / t343 + t336 * t2691 / t343));
-    let t2694 = t2688 + t2693;
-    let t2695 = t2694 - t2668 - t2674 - t2680 - t2686 - t2692 - t2664;
-    let t2696 = T::lit(2.0) * (t2634 + t347 * t2695);
-    let t2697 = t2662 + t294 * t2695;
-    let t2698 = T::lit(0.5) * (t2697 / t351 - t2663) + t2669 + t2675 + t2681 + t2687
-        + t2693 - t2668 - t2674 - t2680 - t2686 - t2692;
-    let t2699 = t356 * (t2698 - T::lit(0.25) * (t350 * t2696 / t354));
-    let t2700 = t577
-        * (T::lit(0.75) * (t355 * t2696 / t574) - T::lit(0.25) * (t294 * t2696 / t354)
-            - T::lit(0.5) * (t350 * t2695 / t354 + t347 * t2697 / t354));
-    let t2701 = t2694 + t2700;
-    let t2702 = t2701 - t2668 - t2674 - t2680 - t2686 - t2692 - t2699 - t2664;
-    let t2703 = T::lit(2.0) * (t2634 + t358 * t2702);
-    let t2704 = t2662 + t294 * t2702;
-    let t2705 = T::lit(0.5) * (t2704 / t362 - t2663) + t2669 + t2675 + t2681 + t2687
-        + t2693 + t2700 - t2668 - t2674 - t2680 - t2686;
-    let t2706 = t367 * (t2705 - t2692 - t2699 - T::lit(0.25) * (t361 * t2703 / t365));
-    let t2707 = t584
-        * (T::lit(0.75) * (t366 * t2703 / t581) - T::lit(0.25) * (t294 * t2703 / t365)
-            - T::lit(0.5) * (t361 * t2702 / t365 + t358 * t2704 / t365));
-    let t2708 = t2701 + t2707;
-    let t2709 = t2708 - t2668 - t2674 - t2680 - t2686 - t2692 - t2699 - t2706 - t2664;
-    let t2710 = T::lit(2.0) * (t2634 + t369 * t2709);
-    let t2711 = t2662 + t294 * t2709;
-    let t2712 = T::lit(0.5) * (t2711 / t373 - t2663) + t2669 + t2675 + t2681 + t2687
-        + t2693 + t2700 + t2707 - t2668 - t2674 - t2680;
-    let t2713 = t2708
-        + t591
-            * (T::lit(0.75) * (t377 * t2710 / t589)
-                - T::lit(0.25) * (t294 * t2710 / t376)
-                - T::lit(0.5) * (t372 * t2709 / t376 + t369 * t2711 / t376)) - t2668
-        - t2674 - t2680 - t2686 - t2692 - t2699;
-    let t2714 = t2713 - t2706
-        - t378
-            * (t2712 - t2686 - t2692 - t2699 - t2706
-                - T::lit(0.25) * (t372 * t2710 / t376)) - t2664;
-    let t2715 = t53 * t2714;
-    let t2716 = t2648 + t1507 * t2630 + t2649 + t943 * t2630 + t962 * t2630
-        + t966 * t2630 + t1518 * t2630 + t2651 + t970 * t2630 + t974 * t2630
-        + t977 * t2630 + t981 * t2630 + t985 * t2630;
-    let t2717 = t2716 + t2654 + t2655 - t2647 - t1505 * t2630 - t2650 - t947 * t2630
-        - t1515 * t2630 - t1517 * t2630 - t1522 * t2630 - t2652 - t973 * t2630 - t2653
-        - t2656;
-    let t2718 = t942 * t2630 + t1525 * t2630 + t246 * theta0 * t2630 + t727 * B1s * t2630
-        + t66 * t2714 + t1529 * t2630 + t87 * t2714 + t237 * t2714 + t239 * t2714
-        + t1534 * t2630 + t166 * t2714 - t940 * t2630;
-    let t2719 = t978 * t2630 + t987 * t2630 + t1524 * t2630 + t1526 * t2630
-        + t1006 * t2630 + t1008 * t40 * t2630 + t67 * t2714 + t1532 * t2630
-        + t598 * t2714 + t600 * t2714 + t242 * t2714 - t676 * B1s * t2630 - t979 * t2630;
-    let t2720 = T::lit(0.09375)
-        * (t1504 * t2630 + t1508 * t2630 + t1510 * t2630 + t1514 * t2630 - t1506 * t2630
-            - t1511 * t2630 - t951 * t2630 - t954 * t2630)
-        + T::lit(0.1875) * (t953 * t2630 + t1520 * t2630 - t1509 * t2630)
-        + T::lit(0.125)
-            * (t2719 - t994 * t2630 - t1000 * t2630 - t1004 * t2630 - t1007 * t2630
-                - t1014 * t40 * t2630 - t1527 * t2630 - t86 * t2714 - t596 * t2714
-                - t118 * t2714)
-        + T::lit(0.08333333333333333) * (t991 * t2630 + t2306 - t2301);
-    let t2721 = t2720 + T::lit(0.041666666666666664) * (t998 * t2630)
-        + T::lit(0.15625) * (t2657 - t2658)
-        + T::lit(0.5)
-            * (t1022 * t40 * t2630 + t1026 * t40 * t2630 + t238 * t2714
-                - t1020 * t40 * t2630 - t1024 * t40 * t2630 - t241 * t2714)
-        + T::lit(0.375) * (t240 * t2714) + T::lit(0.75) * (t252 * t2714 - t249 * t2714)
-        - T::lit(0.03125) * t2717
-        - T::lit(0.25)
-            * (t2718 - t1002 * t2630 - t244 * theta0 * t2630 - t724 * B1s * t2630
-                - t1531 * t2630 - t61 * t2714 - t595 * t2714 - t1533 * t2630
-                - t150 * t2714);
-    let t2722 = t2721
-        - T::lit(0.0625)
-            * (t1512 * t2630 + t957 * t2630 + t1516 * t2630 + t1523 * t2630
-                + t988 * t2630 + t989 * t2630 - t1513 * t2630 - t956 * t2630
-                - t964 * t2630 - t976 * t2630 - t983 * t2630);
-    let t2723 = t610 * t2722;
-    let t2724 = t2661
-        - T::lit(0.25) * (t2660 + t209 * t2714 - t2635 - t2640 - t2641 - t2646 - t2715);
-    let t2725 = t612 * t2724;
-    let t2726 = t2725 - t2273 - t2723;
-    let t2727 = t65 * theta0;
-    let t2728 = t81 * B1s;
-    let t2729 = t256 * B1s;
-    let t2730 = t267 * theta0;
-    let t2731 = t944 * t43;
-    let t2732 = t949 * t43;
-    let t2733 = t967 * t43;
-    let t2734 = t971 * t43;
-    let t2735 = t659 * A1s;
-    let t2736 = t793 * A1s;
-    let t2737 = t961 * t40;
-    let t2738 = t965 * t40;
-    let t2739 = t980 * t40;
-    let t2740 = t984 * t40;
-    let t2741 = t65 * t379;
-    let t2742 = t133 * t379;
-    let t2743 = t2729 + t1399 * t2630 + t1401 * t2630 + t2731 + t1104 * t2630
-        + t1114 * t2630 + t1116 * t2630 + t1420 * t2630 + t1121 * t2630 + t1123 * t2630
-        + t2738 - t2728 - t1396 * t2630;
-    let t2744 = t1407 * t2630 + t1111 * t2630 + t2097 + t1134 * t2630 + t1387 * t2630
-        + t1390 * t2630 + t2741 + t64 * t2714 + t211 * t2714 + t213 * t2714
-        + t217 * t2714 + t235 * t2714 - t1406 * t2630;
-    let t2745 = t1124 * t2630 + t1129 * t2630 + t1386 * t2630 + t620 * t2714
-        + t210 * t2714 + t119 * t2714 + t216 * t2714 - t1419 * t2630 - t1125 * t2630
-        - t1389 * t2630 - t68 * t2714 - t621 * t2714 - t622 * t2714;
-    let t2746 = T::lit(0.0625)
-        * (t2022 + t1403 * t2630 + t1410 * t2630 + t1417 * t2630 + t1130 * t2630 - t2030
-            - t1112 * t2630 - t1115 * t2630 - t1421 * t2630 - t1122 * t2630)
-        + T::lit(0.03125)
-            * (t2743 - t1398 * t2630 - t1402 * t2630 - t1404 * t2630 - t2732
-                - t1107 * t2630 - t1416 * t2630 - t1418 * t2630 - t1423 * t2630 - t2737)
-        + T::lit(0.15625)
-            * (t1405 * t2630 + t1108 * t2630 + t1110 * t2630 - t1413 * t2630);
-    let t2747 = t2746
-        + T::lit(0.25)
-            * (t2744 - t1415 * t2630 - t1132 * t2630 - t1388 * t2630 - t1391 * t2630
-                - t2742 - t619 * t2714 - t221 * t2714 - t231 * t2714)
-        + T::lit(0.1875)
-            * (t1414 * t2630 + t1422 * t2630 - t1113 * t2630 - t1131 * t2630)
-        + T::lit(0.21875)
-            * (t2733 + t1117 * t2630 + t1126 * t2630 + t1128 * t2630 - t2734
-                - t1119 * t2630);
-    let t2748 = t2747 + T::lit(0.125) * t2745
-        + T::lit(0.375)
-            * (t1429 * t2630 + t1136 * t2630 + t1140 * t2630 + t1141 * t2630
-                + t207 * t2714 - t1424 * t2630 - t1142 * t2630) + t1431 * t2630
-        + t1433 * t2630 + T::lit(0.09375) * (t2736 + t2739 - t2735 - t2740)
-        - T::lit(0.08333333333333333) * (t2730 + t2105 + t2108 - t2727 - t2110);
-    let t2749 = t2748
-        - T::lit(0.5)
-            * (t1412 * t2630 + t1428 * t2630 + t1393 * t2630 + t1394 * t2630
-                + t208 * t2714 + t212 * t2714 - t1409 * t2630 - t1426 * t2630
-                - t1392 * t2630 - t1395 * t2630) - T::lit(0.3125) * (t1109 * t2630);
-    let t2750 = t2749 - T::lit(0.4375) * (t1127 * t2630)
-        - T::lit(0.16666666666666666) * t2091 - t1430 * t2630 - t1432 * t2630
-        - T::lit(0.75)
-            * (t1138 * t2630 + t1490 * t2630 + t144 * t2714 - t1491 * t2630
-                - t158 * t2714);
-    let t2751 = t397 * z_t * t391;
-    let t2752 = t397 * x_t * t393;
-    let t2753 = t2751 - t2752;
-    let t2754 = t399 * theta_tr;
-    let t2755 = t2754 * t402 * t1164 * t404;
-    let t2756 = t2755 * t2753;
-    let t2757 = T::lit(2.0) * t2753 - T::lit(0.5) * (t2755 * t405 * t2753);
-    let t2758 = T::lit(0.5) * (t2754 * t2753);
-    let t2759 = t2758
-        - T::lit(0.0625) * (t1167 * t1168 * theta_tr * t402 * t1164 * t404 * t2753);
-    let t2760 = t414
-        * (T::lit(0.5) * (t2759 / t409) - T::lit(0.25) * (t2756 + t408 * t2757 / t412));
-    let t2761 = t1174
-        * (T::lit(0.125) * (t2755 * t408 * t2753 / t412)
-            + T::lit(0.75) * (t413 * t2757 / t1172)
-            - T::lit(0.0625) * (t399 * t2757 / t412)
-            - T::lit(0.5) * (t405 * t2759 / t412));
-    let t2762 = T::lit(0.25) * t2756;
-    let t2763 = t2761 - t2762 - t2760;
-    let t2764 = T::lit(2.0) * (t2751 + t416 * t2763 - t2752);
-    let t2765 = t2758 + T::lit(0.25) * (t399 * t2763);
-    let t2766 = t425
-        * (t2761 + T::lit(0.5) * (t2765 / t420)
-            - T::lit(0.25) * (t2756 + t419 * t2764 / t423) - t2760);
-    let t2767 = t2761
-        + t1182
-            * (T::lit(0.75) * (t424 * t2764 / t1180)
-                - T::lit(0.0625) * (t399 * t2764 / t423)
-                - T::lit(0.5) * (t419 * t2763 / t423 + t416 * t2765 / t423));
-    let t2768 = t2767 - t2762 - t2760 - t2766;
-    let t2769 = T::lit(2.0) * (t2751 + t427 * t2768 - t2752);
-    let t2770 = t2758 + T::lit(0.25) * (t399 * t2768);
-    let t2771 = t436
-        * (t2767 + T::lit(0.5) * (t2770 / t431)
-            - T::lit(0.25) * (t2756 + t430 * t2769 / t434) - t2760 - t2766);
-    let t2772 = t2767
-        + t1189
-            * (T::lit(0.75) * (t435 * t2769 / t1187)
-                - T::lit(0.0625) * (t399 * t2769 / t434)
-                - T::lit(0.5) * (t430 * t2768 / t434 + t427 * t2770 / t434));
-    let t2773 = t2772 - t2762 - t2760 - t2766 - t2771;
-    let t2774 = T::lit(2.0) * (t2751 + t438 * t2773 - t2752);
-    let t2775 = t2758 + T::lit(0.25) * (t399 * t2773);
-    let t2776 = t447
-        * (t2772 + T::lit(0.5) * (t2775 / t442)
-            - T::lit(0.25) * (t2756 + t441 * t2774 / t445) - t2760 - t2766 - t2771);
-    let t2777 = t2772
-        + t1196
-            * (T::lit(0.75) * (t446 * t2774 / t1194)
-                - T::lit(0.0625) * (t399 * t2774 / t445)
-                - T::lit(0.5) * (t441 * t2773 / t445 + t438 * t2775 / t445));
-    let t2778 = t2777 - t2762 - t2760 - t2766 - t2771 - t2776;
-    let t2779 = T::lit(2.0) * (t2751 + t449 * t2778 - t2752);
-    let t2780 = t2758 + T::lit(0.25) * (t399 * t2778);
-    let t2781 = t458
-        * (t2777 + T::lit(0.5) * (t2780 / t453)
-            - T::lit(0.25) * (t2756 + t452 * t2779 / t456) - t2760 - t2766 - t2771
-            - t2776);
-    let t2782 = t2777
-        + t1203
-            * (T::lit(0.75) * (t457 * t2779 / t1201)
-                - T::lit(0.0625) * (t399 * t2779 / t456)
-                - T::lit(0.5) * (t452 * t2778 / t456 + t449 * t2780 / t456));
-    let t2783 = t2782 - t2762 - t2760 - t2766 - t2771 - t2776 - t2781;
-    let t2784 = T::lit(2.0) * (t2751 + t460 * t2783 - t2752);
-    let t2785 = t2758 + T::lit(0.25) * (t399 * t2783);
-    let t2786 = t469
-        * (t2782 + T::lit(0.5) * (t2785 / t464)
-            - T::lit(0.25) * (t2756 + t463 * t2784 / t467) - t2760 - t2766 - t2771
-            - t2776 - t2781);
-    let t2787 = t2782
-        + t1210
-            * (T::lit(0.75) * (t468 * t2784 / t1208)
-                - T::lit(0.0625) * (t399 * t2784 / t467)
-                - T::lit(0.5) * (t463 * t2783 / t467 + t460 * t2785 / t467));
-    let t2788 = t2787 - t2762 - t2760 - t2766 - t2771 - t2776 - t2781 - t2786;
-    let t2789 = T::lit(2.0) * (t2751 + t471 * t2788 - t2752);
-    let t2790 = t2758 + T::lit(0.25) * (t399 * t2788);
-    let t2791 = t480
-        * (t2787 + T::lit(0.5) * (t2790 / t475)
-            - T::lit(0.25) * (t2756 + t474 * t2789 / t478) - t2760 - t2766 - t2771
-            - t2776 - t2781 - t2786);
-    let t2792 = t2787
-        + t1217
-            * (T::lit(0.75) * (t479 * t2789 / t1215)
-                - T::lit(0.0625) * (t399 * t2789 / t478)
-                - T::lit(0.5) * (t474 * t2788 / t478 + t471 * t2790 / t478));
-    let t2793 = t2792 - t2762 - t2760 - t2766 - t2771 - t2776 - t2781 - t2786 - t2791;
-    let t2794 = T::lit(2.0) * (t2751 + t482 * t2793 - t2752);
-    let t2795 = t2758 + T::lit(0.25) * (t399 * t2793);
-    let t2796 = t1223
-        * (t2792 + T::lit(0.5) * (t2795 / t486)
-            - T::lit(0.25) * (t2756 + t485 * t2794 / t488) - t2760 - t2766 - t2771
-            - t2776 - t2781 - t2786 - t2791);
-    let t2797 = t2792
-        + t1225
-            * (T::lit(0.75) * (t489 * t2794 / t1222)
-                - T::lit(0.0625) * (t399 * t2794 / t488)
-                - T::lit(0.5) * (t485 * t2793 / t488 + t482 * t2795 / t488)) - t2762
-        - t2760 - t2766 - t2771 - t2776 - t2781;
-    let t2798 = t2758 + T::lit(0.25) * (t399 * (t2797 - t2786 - t2791 - t2796));
-    let t2799 = u_2 * m;
-    let t2800 = t612 * t2722;
-    let t2801 = t610 * t2724;
-    let t2802 = t1926 + t2799;
-    let t2803 = t100 * t2630;
-    let t2804 = t1629 * t2630;
-    let t2805 = t1630 * t2630;
-    let t2806 = t1631 * t2630;
-    let t2807 = t114 * t2630;
-    let t2808 = t1632 * t2630;
-    let t2809 = t1633 * t2630;
-    let t2810 = t155 * t2630;
-    let t2811 = t1521 * t2630;
-    let t2812 = t165 * t2630;
-    let t2813 = t1603 * t2630;
-    let t2814 = t174 * t2630;
-    let t2815 = t177 * t2630;
-    let t2816 = t1627 * t2630;
-    let t2817 = t1628 * t2630;
-    let t2818 = t246 * t2630;
-    let t2819 = t247 * t2630;
-    let t2820 = t248 * t2630;
-    let t2821 = t253 * t2630;
-    let t2822 = t63 * t30 * a * chord * t51;
-    let t2823 = t65 * A1s;
-    let t2824 = t173 * t47;
-    let t2825 = t2822 * t110;
-    let t2826 = t112 * A1s;
-    let t2827 = t65 * b1;
-    let t2828 = t93 * b1;
-    let t2829 = t112 * b1;
-    let t2830 = t2090 * a1_dot;
-    let t2831 = t2096 * a1_dot;
-    let t2832 = t2469 * a1_dot;
-    let t2833 = t507 * a1;
-    let t2834 = t654 * a1;
-    let t2835 = t1135 * t43;
-    let t2836 = t1314 * t43;
-    let t2837 = t990 * t40;
-    let t2838 = t659 * theta0;
-    let t2839 = t664 * theta0;
-    let t2840 = t1275 * t40;
-    let t2841 = t999 * t40;
-    let t2842 = t1304 * t40;
-    let t2843 = t1634 * t2630;
-    let t2844 = t60 * t2714;
-    let t2845 = t1636 * t2630;
-    let t2846 = t258 * t2714;
-    let t2847 = t2822 + t2827 + t2830;
-    let t2848 = t2847 + t159 * theta0 * t2630 + t1288 * t43 * t2630 + t1293 * t2630
-        + t1307 * t2630 + t1325 * t40 * t2630 + t69 * t2714 + t2645 * t379 * t2630
-        + t259 * t2714 + t151 * t379 * t2630 + t152 * t2714;
-    let t2849 = t2848 + t274 * t2714 + t194 * t2714 - t2825 - t180 * theta0 * t2630
-        - t679 * theta0 * t2630 - t1289 * t43 * t2630 - t155 * B1s * t2630
-        - t1317 * t2630 - t1324 * t40 * t2630 - t2632 * t379 * t2630 - t84 * t2714
-        - t263 * t2714;
-    let t2850 = t990 * t47 * t2630 + t2826 + t1277 * t2630 + t1598 * A1s * t2630
-        + t1282 * t43 * t2630 + t2833 + t1603 * B1s * t2630 + t2837 + t244 * B1s * t2630
-        + t1322 * t40 * t2630 + t228 * A1s * t2630 + t1326 * t40 * t2630;
-    let t2851 = T::lit(0.0625)
-        * (t2850 - t2823 - t1275 * t47 * t2630 - t1408 * A1s * t2630
-            - t1283 * t43 * t2630 - t1519 * B1s * t2630 - t2834 - t2840
-            - t247 * B1s * t2630 - t1321 * t40 * t2630 - t225 * A1s * t2630
-            - t1327 * t40 * t2630);
-    let t2852 = t2824 * theta0 * t2630 + t1278 * t2630 + t1287 * t2630 + t1292 * t2630
-        + t1299 * t2630 + t999 * t47 * t2630 + t175 * A1s * t2630 + t1306 * t2630
-        + t1311 * t2630 + t1315 * t2630 + t1316 * t2630;
-    let t2853 = t1272 * t43 * t2630 + t1297 * t2630 + t1310 * t2630 + t1313 * t2630
-        + t1319 * t43 * t2630 + t676 * t379 * t2630 + t682 * t2714 + t200 * t2714
-        - t1271 * t43 * t2630 - t1320 * t43 * t2630 - t185 * t379 * t2630 - t186 * t2714;
-    let t2854 = t2828 + t2831;
-    let t2855 = t2854 + t1296 * t2630 + t2835 + t1300 * t2630 + t1309 * t2630
-        + t1312 * t2630 + t262 * t2714 + t268 * t2714 + t117 * t2714 - t2836
-        - t1302 * t2630 - t70 * t2714 - t270 * t2714;
-    let t2856 = T::lit(0.08333333333333333)
-        * (t2852 + t2839 + t2841 - t1397 * theta0 * t2630 - t178 * theta0 * t2630
-            - t1285 * t2630 - t141 * B1s * t2630 - t143 * A1s * t2630
-            - t1304 * t47 * t2630 - t2838 - t2842) + T::lit(0.16666666666666666) * t2855;
-    let t2857 = t2856 + T::lit(0.1875) * (t1291 * t43 * t2630 - t1290 * t43 * t2630)
-        + T::lit(0.3333333333333333) * (t115 * t2714)
-        - T::lit(0.125)
-            * (t2849 - t265 * t379 * t2630 - t266 * t2714 - t192 * t2714 - t276 * t2714)
-        - t2851 - T::lit(0.25) * (t2853 - t684 * t2714)
-        - T::lit(0.041666666666666664)
-            * (t668 * theta0 * t2630 + t2829 + t2832 + t174 * B1s * t2630 - t1295 * t2630
-                - t1308 * t2630) - T::lit(0.020833333333333332) * (t1280 * t2630)
-        - T::lit(0.20833333333333334) * (t1318 * t2630);
-    let t2858 = t2857 - T::lit(0.5) * (t380 * t2714 + t126 * t2714 - t384 * t2714);
-    let t2859 = t691 * t2858;
-    let t2860 = t693 * t2750;
-    let t2861 = t2566 * t389 * t390 / t1231;
-    let t2862 = t1342 * t2798;
-    let t2863 = t1530 * t2630 + t172 * t2630;
-    let t2864 = t2576 + t2596 + T::lit(0.16666666666666666) * (t2807 - t2803)
-        + T::lit(0.375) * (t2804 + t2809 - t2805 - t2808)
-        + T::lit(0.125)
-            * (t2810 + t2813 + t2814 + t2816 + t2818 + t2821 - t2811 - t2817 - t2819
-                - t2820)
-        - T::lit(0.25) * (t2863 + t2815 + t2843 + t2844 - t2806 - t2812 - t2845 - t2846);
-    let t2865 = -t2800 - t2801;
-    let t2866 = t28 + r * Iyy + t696 * t2864 + y_h * t2865;
-    let t2867 = t2866 + T::lit(0.5) * t2861 - t27 - t2859 - t2860 - t2862;
-    let t2868 = t1595 * t2630;
-    let t2869 = t1597 * t2630;
-    let t2870 = t1599 * t2630;
-    let t2871 = t1600 * t2630;
-    let t2872 = t157 * t2630;
-    let t2873 = t1411 * t2630;
-    let t2874 = t1598 * t2630;
-    let t2875 = t175 * t2630;
-    let t2876 = t1592 * t2630;
-    let t2877 = t1593 * t2630;
-    let t2878 = t227 * t2630;
-    let t2879 = t228 * t2630;
-    let t2880 = t229 * t2630;
-    let t2881 = t236 * t2630;
-    let t2882 = t187 * t2714;
-    let t2883 = t273 * t2714;
-    let t2884 = t1238 * (x_ht * x_ht) * t1236;
-    let t2885 = t2868 + t2871 + t2872 + t2874 + t2876 + t2879 + t2881 - t2869 - t2870
-        - t2873 - t2875 - t2877 - t2878 - t2880;
-    let t2886 = t2725 - t2723;
-    let t2887 = x_h * t2865;
-    let t2888 = t690
-        * (T::lit(0.08333333333333333) * (t112 - t93) + T::lit(0.125) * t2885
-            + T::lit(0.25) * (t2883 - t2882)) + z_h * t2886;
-    let t2889 = t2888 - T::lit(0.5) * t2884 - t2887;
-    let t2890 = t154 * t40;
-    let t2891 = T::lit(0.25)
-        * (t2638 + t2642 + t2644 + t1370 * t43 * t2630 + t1372 * t43 * t2630
-            + t167 * t2630 + t94 * t2714 - t2636 - t2643 - t59 * B1s * t2630
-            - t1596 * theta0 * t2630) + T::lit(0.5) * (t2637 - t2639)
-        + T::lit(0.125) * (t154 * t47 * t2630 + t2890 - t2641 - t679 * t2630);
-    let t2892 = t709
-        * (t2891
-            - T::lit(0.08333333333333333)
-                * (t2659 + t659 + t1371 * t43 * t2630 + t671 * t2630 + t261 * t2714
-                    - t108 * B1s * t2630 - t668 * t2630)
-            - T::lit(0.16666666666666666) * (t2635 + t2640 + t2715 - t2633)
-            - T::lit(0.041666666666666664) * (t2824 * t2630 + t664)
-            - t1645
-                * (t32 * (t34 - u_2 - T::lit(2.0) * t33)
-                    - t31 * (t41 - T::lit(2.0) * t37)));
-    let t2893 = T::lit(0.125)
-        * (t2871 + t2874 + t2879 + t2881 + t65 + t1655 * t2630 + t1408 * t2630
-            + t225 * t2630 + t232 * t2630 - t2869 - t2877 - t1654 * t2630
-            - t1653 * t2630);
-    let t2894 = T::lit(0.041666666666666664) * t112;
-    let t2895 = T::lit(0.25)
-        * (t2868 + t2872 + t2876 + t2883 + t191 * t2714 - t2870 - t2873 - t2878 - t2880)
-        + t2893 + t2894 - T::lit(0.16666666666666666) * (t93 + t143 * t2630)
-        - T::lit(0.08333333333333333) * t2875;
-    let t2896 = T::lit(0.75) * (t2804 - t2808)
-        + T::lit(0.375) * (t2809 + t1650 * t2630 - t2805 - t1649 * t2630)
-        + T::lit(0.16666666666666666) * (t2806 + t2814 - t2815 - t141 * t2630)
-        + T::lit(0.08333333333333333) * t2807
-        + T::lit(0.25)
-            * (t2816 + t2818 + t2845 + t2846 + t85 * t2630 + t1651 * t2630 + t83 * t2714
-                - t2811 - t2820)
-        + T::lit(0.125)
-            * (t2813 + t2821 + t1519 * t2630 + t250 * t2630 - t2817 - t2819
-                - t1647 * t2630 - t244 * t2630) - T::lit(2.0) * (t29 + t2576)
-        - T::lit(0.5) * (t2863 + t2843 + t2844 - t2810 - t2812);
-    let t2897 = t1936 * t31;
-    let t2898 = t73 * x_h * t40;
-    let t2899 = t78 * x_h;
-    let t2900 = t75 * x_h;
-    let t2901 = t2900 * t40;
-    let t2902 = t2901 * theta0;
-    let t2903 = t1658 * t43;
-    let t2904 = t1944 * t32 * t47;
-    let t2905 = t1947 * t32;
-    let t2906 = t2905 * B1s;
-    let t2907 = t1950 * t32 * t43;
-    let t2908 = t1952 * t32 * t43;
-    let t2909 = t1953 * t32;
-    let t2910 = t2909 * t43;
-    let t2911 = t2910 * theta0;
-    let t2912 = t96 * x_h;
-    let t2913 = t2912 * t40;
-    let t2914 = t2913 * theta0;
-    let t2915 = t1960 * t32;
-    let t2916 = t2915 * t43;
-    let t2917 = t2916 * theta0;
-    let t2918 = t1965 * t32 * t43;
-    let t2919 = t1968 * t32 * t43;
-    let t2920 = t120 * x_h;
-    let t2921 = t2920 * a0;
-    let t2922 = t2921 * t40;
-    let t2923 = t1974 * t32;
-    let t2924 = t1977 * t32;
-    let t2925 = t129 * x_h;
-    let t2926 = t2925 * a0;
-    let t2927 = t2926 * t40;
-    let t2928 = t1982 * t32;
-    let t2929 = t1985 * t32;
-    let t2930 = t1988 * t32;
-    let t2931 = t1991 * t32;
-    let t2932 = t189 * x_h;
-    let t2933 = t58 * x_h;
-    let t2934 = t2933 * A1s;
-    let t2935 = t148 * x_h;
-    let t2936 = t2935 * a1;
-    let t2937 = t59 * x_h;
-    let t2938 = t2937 * b1;
-    let t2939 = t184 * x_h;
-    let t2940 = t2939 * b1;
-    let t2941 = t80 * x_h;
-    let t2942 = t2941 * a1_dot;
-    let t2943 = t154 * x_h;
-    let t2944 = t2943 * a1_dot;
-    let t2945 = t171 * x_h;
-    let t2946 = t2945 * a1_dot;
-    let t2947 = t254 * x_h;
-    let t2948 = t2947 * t40;
-    let t2949 = t1678 * t43;
-    let t2950 = t1987 * t32 * t47;
-    let t2951 = t1990 * t32;
-    let t2952 = t2951 * B1s;
-    let t2953 = t2016 * t32;
-    let t2954 = t271 * x_h;
-    let t2955 = t2939 * A1s;
-    let t2956 = t264 * x_h;
-    let t2957 = t2956 * a1;
-    let t2958 = t65 * t31;
-    let t2959 = t2024 * t32;
-    let t2960 = t2027 * t32;
-    let t2961 = t2034 * t32;
-    let t2962 = t2037 * t32;
-    let t2963 = t2048 * t32;
-    let t2964 = t2050 * t32;
-    let t2965 = t2052 * t32;
-    let t2966 = t2899 * a1;
-    let t2967 = t2900 * a1;
-    let t2968 = t2967 * t40;
-    let t2969 = t2064 * t32;
-    let t2970 = t2912 * a1;
-    let t2971 = t2970 * t40;
-    let t2972 = t2947 * a1;
-    let t2973 = t2094 * t32;
-    let t2974 = t2100 * t32;
-    let t2975 = t2102 * t32;
-    let t2976 = t2900 * a0;
-    let t2977 = t2912 * a0;
-    let t2978 = t2976 * b1;
-    let t2979 = t2977 * b1;
-    let t2980 = t2921 * a1;
-    let t2981 = t2926 * a1;
-    let t2982 = t2941 * t47;
-    let t2983 = t1658 * t40;
-    let t2984 = t2945 * t47;
-    let t2985 = t1678 * t40;
-    let t2986 = t2941 * b1_dot;
-    let t2987 = t2943 * b1_dot;
-    let t2988 = t2945 * b1_dot;
-    let t2989 = t2941 * b1;
-    let t2990 = t2933 * b1;
-    let t2991 = t2131 * t32;
-    let t2992 = t2900 * b1;
-    let t2993 = t2992 * t43;
-    let t2994 = t2133 * t32;
-    let t2995 = t2994 * t40;
-    let t2996 = t662 * x_h;
-    let t2997 = t2912 * b1;
-    let t2998 = t2997 * t43;
-    let t2999 = t2139 * t32;
-    let t3000 = t2999 * t40;
-    let t3001 = t2945 * b1;
-    let t3002 = t2145 * t32;
-    let t3003 = t712 * x_h;
-    let t3004 = t2943 * b1;
-    let t3005 = t164 * x_h;
-    let t3006 = t514 * x_h;
-    let t3007 = t3006 * b1;
-    let t3008 = t517 * x_h;
-    let t3009 = t3008 * b1;
-    let t3010 = t520 * x_h;
-    let t3011 = t3010 * b1;
-    let t3012 = t2933 * a1;
-    let t3013 = t3006 * a1;
-    let t3014 = t2937 * a1;
-    let t3015 = t2939 * a1;
-    let t3016 = t3010 * a1;
-    let t3017 = t3008 * a1;
-    let t3018 = t2941 * a1;
-    let t3019 = t2943 * a1;
-    let t3020 = t2945 * a1;
-    let t3021 = t85 * x_h;
-    let t3022 = t2933 * a0;
-    let t3023 = t2976 * t43;
-    let t3024 = t2167 * t32;
-    let t3025 = t3024 * t40;
-    let t3026 = t2977 * t43;
-    let t3027 = t2171 * t32;
-    let t3028 = t3027 * t40;
-    let t3029 = t2175 * t32;
-    let t3030 = t2177 * t32;
-    let t3031 = t2179 * t32;
-    let t3032 = t2181 * t32;
-    let t3033 = t2941 * a0;
-    let t3034 = t2943 * a0;
-    let t3035 = t2899 * t40 + t2906;
-    let t3036 = t3035 + t2929 + t2931 + t2936 + t2940 + t2013 * t32 * t43 + t2953
-        + t2955;
-    let t3037 = T::lit(0.5)
-        * (t2902 + t2917 + t2918 + t2927 - t2911 - t2914 - t2919 - t2922);
-    let t3038 = t2903 + t2932 + t2942;
-    let t3039 = T::lit(0.125)
-        * (t3038 + t2946 + t2950 - t2904 - t2928 - t2930 - t2949 - t2954);
-    let t3040 = t285
-        * (T::lit(0.25)
-            * (t3036 - t2908 - t2923 - t2924 - t2934 - t2938 - t2944 - t2948 - t2952
-                - t2957) + t3037 + t3039);
-    let t3041 = t1032 * (t3040 + t2191 * t31 * t283 * t277);
-    let t3042 = T::lit(0.5) * t3041;
-    let t3043 = t2897 - t3042;
-    let t3044 = T::lit(2.0) * (t2898 + t291 * t3043 - t2907);
-    let t3045 = t3040 + t294 * t3043;
-    let t3046 = t301
-        * (T::lit(0.5) * (t3045 / t296 - t3041) - T::lit(0.25) * (t295 * t3044 / t299));
-    let t3047 = t541
-        * (T::lit(0.75) * (t300 * t3044 / t538) - T::lit(0.25) * (t294 * t3044 / t299)
-            - T::lit(0.5) * (t295 * t3043 / t299 + t291 * t3045 / t299));
-    let t3048 = t2897 + t3047;
-    let t3049 = t3048 - t3046 - t3042;
-    let t3050 = T::lit(2.0) * (t2898 + t303 * t3049 - t2907);
-    let t3051 = t3040 + t294 * t3049;
-    let t3052 = t312
-        * (T::lit(0.5) * (t3051 / t307 - t3041) + t3047 - t3046
-            - T::lit(0.25) * (t306 * t3050 / t310));
-    let t3053 = t549
-        * (T::lit(0.75) * (t311 * t3050 / t546) - T::lit(0.25) * (t294 * t3050 / t310)
-            - T::lit(0.5) * (t306 * t3049 / t310 + t303 * t3051 / t310));
-    let t3054 = t3048 + t3053;
-    let t3055 = t3054 - t3046 - t3052 - t3042;
-    let t3056 = T::lit(2.0) * (t2898 + t314 * t3055 - t2907);
-    let t3057 = t3040 + t294 * t3055;
-    let t3058 = t323
-        * (T::lit(0.5) * (t3057 / t318 - t3041) + t3047 + t3053 - t3046 - t3052
-            - T::lit(0.25) * (t317 * t3056 / t321));
-    let t3059 = t556
-        * (T::lit(0.75) * (t322 * t3056 / t553) - T::lit(0.25) * (t294 * t3056 / t321)
-            - T::lit(0.5) * (t317 * t3055 / t321 + t314 * t3057 / t321));
-    let t3060 = t3054 + t3059;
-    let t3061 = t3060 - t3046 - t3052 - t3058 - t3042;
-    let t3062 = T::lit(2.0) * (t2898 + t325 * t3061 - t2907);
-    let t3063 = t3040 + t294 * t3061;
-    let t3064 = t334
-        * (T::lit(0.5) * (t3063 / t329 - t3041) + t3047 + t3053 + t3059 - t3046 - t3052
-            - t3058 - T::lit(0.25) * (t328 * t3062 / t332));
-    let t3065 = t563
-        * (T::lit(0.75) * (t333 * t3062 / t560) - T::lit(0.25) * (t294 * t3062 / t332)
-            - T::lit(0.5) * (t328 * t3061 / t332 + t325 * t3063 / t332));
-    let t3066 = t3060 + t3065;
-    let t3067 = t3066 - t3046 - t3052 - t3058 - t3064 - t3042;
-    let t3068 = T::lit(2.0) * (t2898 + t336 * t3067 - t2907);
-    let t3069 = t3040 + t294 * t3067;
-    let t3070 = t345
-        * (T::lit(0.5) * (t3069 / t340 - t3041) + t3047 + t3053 + t3059 + t3065 - t3046
-            - t3052 - t3058 - t3064 - T::lit(0.25) * (t339 * t3068 / t343));
-    let t3071 = t570
-        * (T::lit(0.75) * (t344 * t3068 / t567) - T::lit(0.25) * (t294 * t3068 / t343)
-            - T::lit(0.5) * (t339 * t3067 / t343 + t336 * t3069 / t343));
-    let t3072 = t3066 + t3071;
-    let t3073 = t3072 - t3046 - t3052 - t3058 - t3064 - t3070 - t3042;
-    let t3074 = T::lit(2.0) * (t2898 + t347 * t3073 - t2907);
-    let t3075 = t3040 + t294 * t3073;
-    let t3076 = T::lit(0.5) * (t3075 / t351 - t3041) + t3047 + t3053 + t3059 + t3065
-        + t3071 - t3046 - t3052 - t3058 - t3064 - t3070;
-    let t3077 = t356 * (t3076 - T::lit(0.25) * (t350 * t3074 / t354));
-    let t3078 = t577
-        * (T::lit(0.75) * (t355 * t3074 / t574) - T::lit(0.25) * (t294 * t3074 / t354)
-            - T::lit(0.5) * (t350 * t3073 / t354 + t347 * t3075 / t354));
-    let t3079 = t3072 + t3078;
-    let t3080 = t3079 - t3046 - t3052 - t3058 - t3064 - t3070 - t3077 - t3042;
-    let t3081 = T::lit(2.0) * (t2898 + t358 * t3080 - t2907);
-    let t3082 = t3040 + t294 * t3080;
-    let t3083 = T::lit(0.5) * (t3082 / t362 - t3041) + t3047 + t3053 + t3059 + t3065
-        + t3071 + t3078 - t3046 - t3052 - t3058 - t3064;
-    let t3084 = t367 * (t3083 - t3070 - t3077 - T::lit(0.25) * (t361 * t3081 / t365));
-    let t3085 = t584
-        * (T::lit(0.75) * (t366 * t3081 / t581) - T::lit(0.25) * (t294 * t3081 / t365)
-            - T::lit(0.5) * (t361 * t3080 / t365 + t358 * t3082 / t365));
-    let t3086 = t3079 + t3085;
-    let t3087 = t3086 - t3046 - t3052 - t3058 - t3064 - t3070 - t3077 - t3084 - t3042;
-    let t3088 = T::lit(2.0) * (t2898 + t369 * t3087 - t2907);
-    let t3089 = t3040 + t294 * t3087;
-    let t3090 = T::lit(0.5) * (t3089 / t373 - t3041) + t3047 + t3053 + t3059 + t3065
-        + t3071 + t3078 + t3085 - t3046 - t3052 - t3058;
-    let t3091 = t3086
-        + t591
-            * (T::lit(0.75) * (t377 * t3088 / t589)
-                - T::lit(0.25) * (t294 * t3088 / t376)
-                - T::lit(0.5) * (t372 * t3087 / t376 + t369 * t3089 / t376)) - t3046
-        - t3052 - t3058 - t3064 - t3070 - t3077;
-    let t3092 = t3091 - t3084
-        - t378
-            * (t3090 - t3064 - t3070 - t3077 - t3084
-                - T::lit(0.25) * (t372 * t3088 / t376)) - t3042;
-    let t3093 = t53 * t3092;
-    let t3094 = t2245 * t32;
-    let t3095 = t2905 * theta0;
-    let t3096 = t1976 * t32;
-    let t3097 = t3096 * theta0;
-    let t3098 = t2251 * t32;
-    let t3099 = t2253 * t32;
-    let t3100 = t2937 * a0;
-    let t3101 = t2030 * t31 + t2961 * A1s + t2047 * t32 + t2964 * A1s + t2931 * B1s
-        + t2088 * t32 + t2089 * t32 + t3005 * t955 + t3009 * a1_dot + t3014 * A1s
-        + t3017 * b1_dot - t2022 * t31;
-    let t3102 = t2903 * B1s + t2950 * B1s + t2033 * t32 * t47 + t1688 * t43 + t2041 * t32
-        + t2045 * t32 - t2904 * B1s - t2949 * B1s - t2928 * B1s - t2930 * B1s
-        - t1685 * t43 - t2040 * t32 * t47;
-    let t3103 = t2960 * A1s + t2031 * t32 + t2055 * t32 + t2059 * t32 + t2063 * t32 * t47
-        + t2067 * t32 + t1694 * t43 + t2074 * t32 + t2077 * t32 + t2082 * t32
-        + t2086 * t32 + t2932 * B1s;
-    let t3104 = t3103 + t2982 * A1s + t2983 * A1s + t2986 * A1s + t2988 * A1s
-        + t3003 * b1 + t2942 * B1s + t2946 * B1s + t3016 * t47 + t1791 * t40
-        - t2959 * A1s - t2036 * t32;
-    let t3105 = t3104 - t2963 * A1s - t2965 * A1s - t1692 * t43 - t2071 * t32 * t47
-        - t2073 * t32 - t2954 * B1s - t2984 * A1s - t2985 * A1s - t2996 * b1
-        - t3007 * a1_dot - t3011 * a1_dot;
-    let t3106 = t2026 * t32 + t2972 * t40 + t2097 * t31 + t2118 * t32 + t2995 * theta0
-        + t2998 * theta0 + t3012 * A1s + t3021 * a0 + t3025 * B1s + t3026 * B1s
-        + t2958 * t379 + t66 * t3092 + t87 * t3092;
-    let t3107 = t3106 + t3097 * t379 + t237 * t3092 + t239 * t3092 + t3098 * t379
-        + t166 * t3092 - t2029 * t32 - t2966 * t40 - t2974 * theta0 - t2993 * theta0
-        - t3000 * theta0 - t2935 * t986 - t3023 * B1s;
-    let t3108 = t2968 * theta0 + t2976 * t40 * A1s + t3029 * t40 + t2926 * b1 * t43
-        + t3031 * t40 + t2977 * a1 * t43 + t238 * t3092 - t2971 * theta0
-        - t2977 * t40 * A1s - t2921 * b1 * t43 - t3030 * t40 - t2976 * a1 * t43;
-    let t3109 = t2969 * B1s + t2080 * t32 + t2099 * t32 + t2116 * t32 + t2119 * t32
-        + t2121 * t32 + t2899 * b1 * t43 + t3002 * t40 + t2935 * t955 + t3014 * b1
-        + t67 * t3092 + t3094 * t379;
-    let t3110 = t3109 + t598 * t3092 + t600 * t3092 + t242 * t3092 - t2078 * t32
-        - t2087 * t32 - t2973 * theta0 - t2975 * theta0 - t2120 * t32 - t2990 * B1s
-        - t2991 * t40 - t2947 * b1 * t43 - t3012 * b1;
-    let t3111 = T::lit(0.0625)
-        * (t3101 - t2962 * A1s - t2046 * t32 - t2057 * t32 - t2076 * t32 - t2084 * t32
-            - t2987 * A1s - t2938 * B1s - t2944 * B1s - t3005 * t986)
-        + T::lit(0.08333333333333333)
-            * (t267 * t31 * theta0 + t2105 * t31 + t2108 * t31 - t2958 * theta0
-                - t2093 * t32 - t2110 * t31);
-    let t3112 = t3111 + T::lit(0.09375) * t3102
-        + T::lit(0.03125)
-            * (t3105 - t3013 * t47 - t1790 * t40 - t3013 * b1_dot - t3016 * b1_dot)
-        + T::lit(0.5) * (t3108 - t3032 * t40 - t241 * t3092)
-        + T::lit(0.125)
-            * (t3110 - t86 * t3092 - t596 * t3092 - t2250 * t32 * t379 - t118 * t3092)
-        + T::lit(0.16666666666666666) * (t2091 * t31) + t2978 * t40 + t2981 * t40
-        + T::lit(0.21875)
-            * (t2989 * t47 + t1786 * t40 + t2989 * b1_dot + t3001 * b1_dot - t3001 * t47
-                - t1789 * t40);
-    let t3113 = t3112
-        + T::lit(0.15625) * (t2932 * a1 + t3018 * a1_dot + t3020 * a1_dot - t2954 * a1)
-        + T::lit(0.375)
-            * (t2939 * a0 * theta0 + t3033 * a0_dot + t2945 * a0 * a0_dot + t2935 * t1005
-                + t240 * t3092 - t3022 * theta0 - t2956 * t1005)
-        - T::lit(0.25)
-            * (t3107 - t3028 * B1s - t523 * x_h * a0 - t3095 * t379 - t61 * t3092
-                - t133 * t31 * t379 - t595 * t3092 - t150 * t3092 - t3099 * t379)
-        - T::lit(0.1875)
-            * (t2044 * t32 + t2924 * B1s + t2956 * t955 + t2956 * t986 - t2929 * B1s
-                - t2940 * B1s - t3015 * A1s);
-    let t3114 = t3113 - T::lit(0.041666666666666664) * (t2106 * t32) - t2979 * t40
-        - t2980 * t40 - T::lit(0.4375) * (t3004 * b1_dot)
-        - T::lit(0.3125) * (t3019 * a1_dot)
-        - T::lit(0.75)
-            * (t3034 * a0_dot + t3022 * t379 + t249 * t3092 - t3100 * t379
-                - t252 * t3092);
-    let t3115 = t610 * t3114;
-    let t3116 = T::lit(0.25)
-        * (t3036 + t3093 - t2908 - t2923 - t2924 - t2934 - t2938 - t2944 - t2948 - t2952
-            - t2957 - t209 * t3092) + t3037;
-    let t3117 = t3116 + t3039;
-    let t3118 = t612 * t3117;
-    let t3119 = t2394 + t3118 - t3115;
-    let t3120 = t2994 * t43;
-    let t3121 = t2999 * t43;
-    let t3122 = t2303 * t32;
-    let t3123 = t2967 * t43;
-    let t3124 = t2316 * t32;
-    let t3125 = t3124 * t40;
-    let t3126 = t2970 * t43;
-    let t3127 = t2320 * t32;
-    let t3128 = t3127 * t40;
-    let t3129 = t3005 * a1;
-    let t3130 = t990 * x_h;
-    let t3131 = t2941 * a0_dot;
-    let t3132 = t993 * x_h;
-    let t3133 = t2943 * a0_dot;
-    let t3134 = t2945 * a0_dot;
-    let t3135 = t3006 * a0;
-    let t3136 = t3008 * a0;
-    let t3137 = t2337 * t32;
-    let t3138 = t2933 * theta0;
-    let t3139 = t2937 * theta0;
-    let t3140 = t2935 * a0;
-    let t3141 = t3005 * a0;
-    let t3142 = t2903 * A1s + t2960 * B1s + t2950 * A1s + t2276 * t32 + t2285 * t32
-        + t2287 * t32 + t2081 * t32 * t47 + t1791 * t43 + t2290 * t32 + t2292 * t32
-        + t2982 * B1s + t2983 * B1s;
-    let t3143 = t3142 + t2986 * B1s + t2988 * B1s + t2932 * b1 + t3011 * t47
-        + t1688 * t40 + t2989 * a1_dot + t3001 * a1_dot + t3018 * t47 + t1692 * t40
-        + t3018 * b1_dot + t3020 * b1_dot;
-    let t3144 = t3143 - t2959 * B1s - t2904 * A1s - t2949 * A1s - t2928 * A1s
-        - t2930 * A1s - t2278 * t32 - t2963 * B1s - t2965 * B1s - t1790 * t43
-        - t2085 * t32 * t47 - t2984 * B1s;
-    let t3145 = t2283 * t32 + t2286 * t32 + t2924 * A1s + t2291 * t32 + t2987 * B1s
-        + t2937 * t955 + t2939 * t955 + t3004 * a1_dot + t3015 * B1s + t3019 * b1_dot
-        + t2939 * t986 - t2929 * A1s - t2961 * B1s;
-    let t3146 = t2274 * t32 * B1s + t3002 * t43 + t2302 * t32 + t942 * x_h
-        + t3123 * theta0 + t3128 * theta0 + t3133 * theta0 + t3023 * A1s + t3028 * A1s
-        + t64 * t3092 + t211 * t3092 + t213 * t3092;
-    let t3147 = t3146 + t3138 * t379 + t217 * t3092 + t3141 * t379 + t235 * t3092
-        - t2991 * t43 - t2282 * t32 - t2307 * t32 - t940 * x_h - t3125 * theta0
-        - t3126 * theta0 - t3025 * A1s - t3026 * A1s;
-    let t3148 = t3120 * theta0 + t3024 * t43 * B1s + t2331 * t32 * t40 + t2979 * t43
-        + t2980 * t43 + t2334 * t32 * t40 + t208 * t3092 + t212 * t3092 - t3121 * theta0
-        - t3027 * t43 * B1s - t2978 * t43 - t2332 * t32 * t40;
-    let t3149 = t2969 * A1s + t2294 * t32 + t2966 * t43 + t2324 * t32 * t40 + t2936 * b1
-        + t3132 * a0_dot + t3135 * a0_dot + t3010 * a0 * a0_dot + t2939 * t1005
-        + t620 * t3092 + t210 * t3092 + t119 * t3092;
-    let t3150 = t3149 + t3021 * t379 + t216 * t3092 - t2293 * t32 - t2298 * t32
-        - t2990 * A1s - t2933 * t955 - t2315 * t32 * t40 - t2972 * t43 - t3129 * b1
-        - t3131 * theta0 - t3134 * theta0 - t2933 * t1005;
-    let t3151 = T::lit(0.0625)
-        * (t3145 - t2964 * B1s - t2299 * t32 - t2940 * A1s - t3009 * b1_dot - t3014 * B1s
-            - t2937 * t986)
-        + T::lit(0.25)
-            * (t3147 - t3136 * a0_dot - t619 * t3092 - t3139 * t379 - t221 * t3092
-                - t3140 * t379 - t231 * t3092)
-        + T::lit(0.1875)
-            * (t2284 * t32 + t2300 * t32 + t2938 * A1s + t2944 * A1s - t2962 * B1s
-                - t2931 * A1s - t3017 * a1_dot) + T::lit(0.3125) * (t2280 * t32)
-        + T::lit(0.125)
-            * (t3150 - t68 * t3092 - t621 * t3092 - t597 * x_h * t379 - t622 * t3092);
-    let t3152 = t3151 + T::lit(0.4375) * (t2296 * t32) + t3029 * t43 + t3031 * t43
-        + T::lit(0.75)
-            * (t2311 * t32 + t3122 * t379 + t158 * t3092 - t144 * t3092 - t3137 * t379)
-        + T::lit(0.09375)
-            * (t2954 * A1s + t2996 * a1 + t3013 * a1_dot + t3016 * a1_dot - t2932 * A1s
-                - t2942 * A1s - t2946 * A1s - t3003 * a1)
-        - T::lit(0.03125)
-            * (t3144 - t2985 * B1s - t3007 * t47 - t1685 * t40 - t2954 * b1
-                - t3007 * b1_dot - t3011 * b1_dot - t3020 * t47 - t1694 * t40)
-        - T::lit(0.15625)
-            * (t2054 * t32 * t47 + t1789 * t43 + t2279 * t32 + t2281 * t32 - t1786 * t43
-                - t2058 * t32 * t47);
-    let t3153 = t3152 - T::lit(0.5) * (t3148 - t2333 * t32 * t40 - t2981 * t43)
-        - T::lit(0.21875) * (t2288 * t32 + t2295 * t32 + t2297 * t32 - t2289 * t32)
-        - T::lit(0.08333333333333333) * (t2301 * t31 + t3130 * a0_dot - t2306 * t31)
-        - T::lit(0.375)
-            * (t2305 * t32 * theta0 + t2309 * t32 + t2312 * t32 + t2313 * t32
-                - t3122 * theta0 - t2314 * t32 - t207 * t3092) - t3030 * t43
-        - t3032 * t43 - T::lit(0.041666666666666664) * (t997 * x_h * a0_dot);
-    let t3154 = t396 * x_t;
-    let t3155 = t400 * x_t * t402 * t1164 * t404;
-    let t3156 = T::lit(0.125) * t3155;
-    let t3157 = t3156 - t3154;
-    let t3158 = t414
-        * (T::lit(0.125) * (t3155 + t399 * t3157 / t409)
-            - T::lit(0.5) * (t413 * t3157 / t412));
-    let t3159 = t1174
-        * (T::lit(1.5) * (t1544 * t3157 / t1172) - T::lit(0.25) * (t407 * t3157 / t412)
-            - T::lit(0.5) * (t408 * t3157 / t412));
-    let t3160 = t3159 + t3156 - t3154 - t3158;
-    let t3161 = t425
-        * (T::lit(0.125) * (t3155 + t399 * t3160 / t420) + t3159 - t3158
-            - T::lit(0.5) * (t424 * t3160 / t423));
-    let t3162 = t1182
-        * (T::lit(1.5) * (t1548 * t3160 / t1180) - T::lit(0.25) * (t418 * t3160 / t423)
-            - T::lit(0.5) * (t419 * t3160 / t423));
-    let t3163 = t3159 + t3162;
-    let t3164 = t3163 + t3156 - t3154 - t3158 - t3161;
-    let t3165 = t436
-        * (T::lit(0.125) * (t3155 + t399 * t3164 / t431) + t3159 + t3162 - t3158 - t3161
-            - T::lit(0.5) * (t435 * t3164 / t434));
-    let t3166 = t1189
-        * (T::lit(1.5) * (t1553 * t3164 / t1187) - T::lit(0.25) * (t429 * t3164 / t434)
-            - T::lit(0.5) * (t430 * t3164 / t434));
-    let t3167 = t3163 + t3166;
-    let t3168 = t3167 + t3156 - t3154 - t3158 - t3161 - t3165;
-    let t3169 = t447
-        * (T::lit(0.125) * (t3155 + t399 * t3168 / t442) + t3159 + t3162 + t3166 - t3158
-            - t3161 - t3165 - T::lit(0.5) * (t446 * t3168 / t445));
-    let t3170 = t1196
-        * (T::lit(1.5) * (t1558 * t3168 / t1194) - T::lit(0.25) * (t440 * t3168 / t445)
-            - T::lit(0.5) * (t441 * t3168 / t445));
-    let t3171 = t3167 + t3170;
-    let t3172 = t3171 + t3156 - t3154 - t3158 - t3161 - t3165 - t3169;
-    let t3173 = T::lit(0.125) * (t3155 + t399 * t3172 / t453) + t3159 + t3162 + t3166
-        + t3170 - t3158 - t3161 - t3165 - t3169 - T::lit(0.5) * (t457 * t3172 / t456);
-    let t3174 = t458 * t3173;
-    let t3175 = t1203
-        * (T::lit(1.5) * (t1564 * t3172 / t1201) - T::lit(0.25) * (t451 * t3172 / t456)
-            - T::lit(0.5) * (t452 * t3172 / t456));
-    let t3176 = t3171 + t3175;
-    let t3177 = t3176 + t3156 - t3154 - t3158 - t3161 - t3165 - t3169 - t3174;
-    let t3178 = T::lit(0.125) * (t3155 + t399 * t3177 / t464) + t3159 + t3162 + t3166
-        + t3170 + t3175 - t3158 - t3161 - t3165 - t3169;
-    let t3179 = t469 * (t3178 - t3174 - T::lit(0.5) * (t468 * t3177 / t467));
-    let t3180 = t1210
-        * (T::lit(1.5) * (t1570 * t3177 / t1208) - T::lit(0.25) * (t462 * t3177 / t467)
-            - T::lit(0.5) * (t463 * t3177 / t467));
-    let t3181 = t3176 + t3180;
-    let t3182 = t3181 + t3156 - t3154 - t3158 - t3161 - t3165 - t3169 - t3174 - t3179;
-    let t3183 = T::lit(0.125) * (t3155 + t399 * t3182 / t475) + t3159 + t3162 + t3166
-        + t3170 + t3175 + t3180 - t3158 - t3161 - t3165;
-    let t3184 = t480
-        * (t3183 - t3169 - t3174 - t3179 - T::lit(0.5) * (t479 * t3182 / t478));
-    let t3185 = t1217
-        * (T::lit(1.5) * (t1576 * t3182 / t1215) - T::lit(0.25) * (t473 * t3182 / t478)
-            - T::lit(0.5) * (t474 * t3182 / t478));
-    let t3186 = t3181 + t3185;
-    let t3187 = t3186 + t3156 - t3154 - t3158 - t3161 - t3165 - t3169 - t3174 - t3179
-        - t3184;
-    let t3188 = T::lit(0.125) * (t3155 + t399 * t3187 / t486) + t3159 + t3162 + t3166
-        + t3170 + t3175 + t3180 + t3185 - t3158 - t3161;
-    let t3189 = t3186
-        + t1225
-            * (T::lit(1.5) * (t1582 * t3187 / t1222)
-                - T::lit(0.25) * (t484 * t3187 / t488)
-                - T::lit(0.5) * (t485 * t3187 / t488)) + t3156 - t3154 - t3158 - t3161
-        - t3165 - t3169;
-    let t3190 = t3189 - t3174 - t3179 - t3184
-        - t1223
-            * (t3188 - t3165 - t3169 - t3174 - t3179 - t3184
-                - T::lit(0.5) * (t489 * t3187 / t488));
-    let t3191 = T::lit(0.5) * (t1367 * t1231);
-    let t3192 = t612 * t3114;
-    let t3193 = t610 * t3117;
-    let t3194 = -t3192 - t3193;
-    let t3195 = q_2 * Izz;
-    let t3196 = t93 * t31;
-    let t3197 = t2913 * B1s;
-    let t3198 = t2400 * t32;
-    let t3199 = t2916 * B1s;
-    let t3200 = t104 * x_h;
-    let t3201 = t3200 * t40;
-    let t3202 = t3201 * B1s;
-    let t3203 = t2406 * t32;
-    let t3204 = t3203 * t43;
-    let t3205 = t3204 * B1s;
-    let t3206 = t2410 * t32;
-    let t3207 = t3206 * theta0;
-    let t3208 = t112 * t31;
-    let t3209 = t2414 * t32;
-    let t3210 = t2416 * t32;
-    let t3211 = t3210 * t43;
-    let t3212 = t2420 * t32;
-    let t3213 = t3212 * t43;
-    let t3214 = t3127 * t43;
-    let t3215 = t2925 * b1;
-    let t3216 = t3215 * t40;
-    let t3217 = t3200 * a1;
-    let t3218 = t3217 * t40;
-    let t3219 = t2428 * t32;
-    let t3220 = t3219 * t43;
-    let t3221 = t135 * x_h;
-    let t3222 = t3221 * b1;
-    let t3223 = t3222 * t40;
-    let t3224 = t2435 * t32;
-    let t3225 = t2438 * t32;
-    let t3226 = t2912 * t43;
-    let t3227 = t3226 * A1s;
-    let t3228 = t2915 * t40;
-    let t3229 = t3228 * A1s;
-    let t3230 = t3200 * t43;
-    let t3231 = t3230 * A1s;
-    let t3232 = t3203 * t40;
-    let t3233 = t3232 * A1s;
-    let t3234 = t3200 * b1;
-    let t3235 = t3234 * t43;
-    let t3236 = t2448 * t32;
-    let t3237 = t3236 * t40;
-    let t3238 = t2925 * a1;
-    let t3239 = t3238 * t43;
-    let t3240 = t2453 * t32;
-    let t3241 = t3240 * t40;
-    let t3242 = t3221 * a1;
-    let t3243 = t3242 * t43;
-    let t3244 = t2458 * t32;
-    let t3245 = t3244 * t40;
-    let t3246 = t108 * x_h;
-    let t3247 = t3246 * a0;
-    let t3248 = t1881 * t43;
-    let t3249 = t2434 * t32 * t47;
-    let t3250 = t2475 * t32;
-    let t3251 = t2992 * t40;
-    let t3252 = t3234 * t40;
-    let t3253 = t3236 * t43;
-    let t3254 = t3124 * t43;
-    let t3255 = t2490 * t32;
-    let t3256 = t2920 * a1;
-    let t3257 = t2509 * t32;
-    let t3258 = t636 * x_h;
-    let t3259 = t100 * x_h;
-    let t3260 = t3246 * b1;
-    let t3261 = t114 * x_h;
-    let t3262 = t173 * x_h;
-    let t3263 = t3262 * a1_dot;
-    let t3264 = t3217 * t43;
-    let t3265 = t3219 * t40;
-    let t3266 = t3262 * a0_dot;
-    let t3267 = t637 * x_h;
-    let t3268 = t3262 * a0;
-    let t3269 = t176 * x_h;
-    let t3270 = t3269 * a0;
-    let t3271 = t60 * t3092;
-    let t3272 = t3096 * t379;
-    let t3273 = t258 * t3092;
-    let t3274 = t2951 * t379;
-    let t3275 = t2090 * t31 * t47 + t2471 * t31 + t2929 * theta0 + t3255 * theta0
-        + t3242 * b1 * t40 + t2497 * t32 * t43 + t2974 * B1s + t2522 * t32
-        + t3260 * theta0 + t2536 * t32 * t40 + t3217 * b1 * t43 + t3017 * a0_dot;
-    let t3276 = t3275 + t3141 * b1 + t3136 * a1_dot + t69 * t3092 + t2906 * t379
-        + t259 * t3092 + t152 * t3092 + t2953 * t379 + t2955 * t379 + t274 * t3092
-        + t2936 * t379 + t194 * t3092;
-    let t3277 = t3276 - t2469 * t31 * t47 - t2486 * t31 - t2924 * theta0
-        - t3256 * b1 * t40 - t2496 * t32 * t43 - t2501 * t32 - t2513 * t32
-        - t2938 * theta0 - t2944 * theta0 - t2967 * b1 * t43 - t2537 * t32 * t40;
-    let t3278 = T::lit(0.125)
-        * (t3277 - t3133 * A1s - t84 * t3092 - t2952 * t379 - t263 * t3092 - t2923 * t379
-            - t266 * t3092 - t2934 * t379 - t192 * t3092 - t2957 * t379 - t276 * t3092);
-    let t3279 = t2958 * B1s + t2092 * t32 * t47 + t1883 * t43 + t2472 * t32 + t3252 * A1s
-        + t3253 * A1s + t2483 * t31 + t2484 * t32 * t43 + t3218 * B1s + t3220 * B1s
-        + t3200 * t986 * t40 + t1602 * x_h;
-    let t3280 = t3279 + t2995 * B1s + t3235 * B1s + t2920 * t955 * t43
-        + t2531 * t32 * t40 + t3123 * A1s + t3265 * A1s + t2538 * t32 * t40
-        + t3221 * t986 * t43 - t1880 * t43 - t3208 * B1s - t2470 * t32 * t47;
-    let t3281 = t3280 - t3251 * A1s - t3120 * A1s - t2480 * t31 - t2485 * t32 * t43
-        - t2968 * B1s - t3254 * B1s - t2900 * t986 * t40 - t1601 * x_h - t2993 * B1s
-        - t3237 * B1s - t2530 * t32 * t40;
-    let t3282 = t2903 * theta0 + t3249 * theta0 + t2474 * t32 + t2493 * t32 + t2500 * t32
-        + t2506 * t32 + t2115 * t32 * t47 + t3257 * A1s + t1890 * t43 + t2512 * t32
-        + t2517 * t32 + t2520 * t32;
-    let t3283 = t3282 + t2521 * t32 + t2932 * theta0 + t3261 * b1 + t2942 * theta0
-        + t3131 * A1s + t3262 * b1 * a0_dot + t3247 * B1s + t665 * x_h * a0
-        + t3268 * b1_dot + t3140 * b1 - t2904 * theta0 - t3248 * theta0;
-    let t3284 = t3283 - t2928 * theta0 - t2489 * t32 - t2973 * B1s - t3122 * A1s
-        - t1888 * t43 - t2511 * t32 * t47 - t3258 * theta0 - t3259 * b1 - t3132 * a1_dot
-        - t3013 * a0_dot - t3022 * B1s;
-    let t3285 = t1271 * x_h * t40 + t2466 * t32 * t43 + t2505 * t32 + t2516 * t32
-        + t2519 * t32 + t2524 * t32 * t43 + t3200 * t1005 * t40 + t3004 * a0_dot
-        + t3034 * b1_dot + t2969 * t379 + t186 * t3092;
-    let t3286 = T::lit(0.25)
-        * (t3285 + t2990 * t379 + t684 * t3092 - t2465 * t32 * t43 - t1272 * x_h * t40
-            - t2900 * t1005 * t40 - t2525 * t32 * t43 - t3100 * a1 - t682 * t3092
-            - t2931 * t379 - t2940 * t379 - t200 * t3092);
-    let t3287 = t2488 * t31 + t2504 * t32 + t2507 * t32 + t2515 * t32 + t2518 * t32
-        + t2989 * a0_dot + t3033 * t47 + t1135 * t31 * t40 + t3033 * b1_dot + t70 * t3092
-        + t270 * t3092 - t2473 * t31 - t2508 * t32;
-    let t3288 = T::lit(0.0625)
-        * (t3281 - t3221 * t955 * t43 - t3130 * a1_dot - t3125 * A1s - t3264 * A1s
-            - t2920 * t986 * t43 - t2539 * t32 * t40) + t3286
-        + T::lit(0.041666666666666664)
-            * (t3250 * theta0 + t2492 * t31 + t3224 * B1s + t3267 * a1 * a0_dot
-                + t3267 * a0 * a1_dot - t2477 * t31 - t2503 * t32 - t2514 * t32
-                - t3263 * theta0 - t3266 * A1s);
-    let t3289 = t3288
-        + T::lit(0.020833333333333332) * (t2478 * t32 - t1275 * x_h * a1_dot)
-        + T::lit(0.1875)
-            * (t3200 * t955 * t40 + t2498 * t32 * t43 - t2900 * t955 * t40
-                - t2499 * t32 * t43)
-        + T::lit(0.20833333333333334) * (t2523 * t32 + t3270 * b1)
-        + T::lit(0.3333333333333333) * (t115 * t3092) - t3278
-        - T::lit(0.08333333333333333)
-            * (t3284 - t2996 * a0 - t3135 * a1_dot - t3247 * a1)
-        - T::lit(0.16666666666666666)
-            * (t3287 - t3268 * t47 - t1314 * t31 * t40 - t3022 * a1 - t262 * t3092
-                - t268 * t3092 - t117 * t3092)
-        - T::lit(0.5) * (t380 * t3092 + t126 * t3092 - t384 * t3092);
-    let t3290 = t691 * t3289;
-    let t3291 = t693 * t3153;
-    let t3292 = t3097 + t2975;
-    let t3293 = t3202 + t2974 + t3216 + t3218 + t3220 + t3224 + t3229 + t3231 + t3000
-        + t3235 + t3239 + t3100 + t3245 - t3197;
-    let t3294 = T::lit(0.25)
-        * (t3292 + t3225 + t3272 + t3273 - t3207 - t3099 - t3271 - t3274)
-        + T::lit(0.08333333333333333) * (t3208 - t3196)
-        + T::lit(0.16666666666666666) * (t3198 - t3209)
-        + T::lit(0.375) * (t3205 + t3211 - t3199 - t3213)
-        - T::lit(0.125)
-            * (t3293 - t2971 - t3214 - t3223 - t3227 - t3233 - t2998 - t3237 - t3241
-                - t3243 - t3247);
-    let t3295 = T::lit(0.5) * t2608;
-    let t3296 = T::lit(0.25) * (t1618 * t3190);
-    let t3297 = t26 + t696 * t3294 + y_h * t3194;
-    let t3298 = t3297 + t3295 - t3195 - t3290 - t3291 - t3296;
-    let t3299 = t2576 * t31;
-    let t3300 = t2913 * A1s;
-    let t3301 = t2916 * A1s;
-    let t3302 = t3201 * A1s;
-    let t3303 = t3204 * A1s;
-    let t3304 = t3240 * t43;
-    let t3305 = t3244 * t43;
-    let t3306 = t2997 * t40;
-    let t3307 = t3238 * t40;
-    let t3308 = t3242 * t40;
-    let t3309 = t3226 * B1s;
-    let t3310 = t3228 * B1s;
-    let t3311 = t3230 * B1s;
-    let t3312 = t3232 * B1s;
-    let t3313 = t3246 * theta0;
-    let t3314 = t3215 * t43;
-    let t3315 = t3210 * t40;
-    let t3316 = t3222 * t43;
-    let t3317 = t3212 * t40;
-    let t3318 = t2937 * t379;
-    let t3319 = t187 * t3092;
-    let t3320 = t2939 * t379;
-    let t3321 = t273 * t3092;
-    let t3322 = t3303 + t3304 + t3306 + t3121 + t3257 + t3309 + t3312 + t3128 + t3264
-        + t3315 + t3133 + t3316 + t3266 - t3301;
-    let t3323 = t3139 + t3134;
-    let t3324 = T::lit(0.375) * (t3300 + t3308 - t3302 - t3307)
-        + T::lit(0.125)
-            * (t3322 - t3305 - t3137 - t3252 - t3253 - t3310 - t3311 - t3126 - t3265
-                - t3314 - t3317) + T::lit(0.16666666666666666) * (t3261 - t3259);
-    let t3325 = t3118 - t3115;
-    let t3326 = p * Izz
-        + t690
-            * (t3324 - t3299 - t2596 * t31
-                - T::lit(0.25)
-                    * (t3323 + t3270 + t3318 + t3319 - t3313 - t3141 - t3320 - t3321))
-        + z_h * t3325 + T::lit(2.0) * t25;
-    let t3327 = t3326 - t24 - x_h * t3194;
-    let t3328 = t2902 + t2918 + t2929 + t2931 + t2940 + t2946 + t2610 * t32 * t43
-        + t3201 * theta0 + t2612 * t32 * t43 + t2613 * t32 + t2937 * A1s - t2911 - t2922
-        - t2930;
-    let t3329 = t3038 + t1371 * x_h * t40 + t3206 * B1s + t3250 + t3269 * a1
-        + t261 * t3092 - t2904 - t2928 - t2611 * t32 * t43 - t2614 * t32 - t3246 * A1s;
-    let t3330 = T::lit(0.5) * (t2914 + t2919 - t2917 - t2927)
-        + T::lit(0.125)
-            * (t2924 + t2938 + t1928 * t43 + t3255 + t1644 * x_h + t3260
-                - t1984 * t32 * t47)
-        - T::lit(0.16666666666666666) * (t3035 + t2936 + t3093 - t2908 - t2923 - t2934)
-        - T::lit(0.25)
-            * (t3328 - t2944 - t1370 * x_h * t40 - t3096 * B1s - t3204 * theta0
-                - t3221 * a0 * t40 - t3129 - t94 * t3092)
-        - T::lit(0.08333333333333333) * (t3329 - t3263)
-        - T::lit(0.041666666666666664) * (t3248 + t3258 - t3249);
-    let t3331 = t2495 * t32;
-    let t3332 = t2900 * t43;
-    let t3333 = t2909 * t40;
-    let t3334 = t2920 * b1;
-    let t3335 = t2621 * t32;
-    let t3336 = t3304 + t3306 + t3121 + t3309 + t3128 + t3315 + t3320 + t3321 + t3021
-        + t2933 * t379 + t191 * t3092 - t3301 - t3137 - t3310;
-    let t3337 = t3305 + t3252 + t3253 + t3311 + t3265 + t3317 + t3331 * t43 + t3251
-        + t3120 + t3332 * B1s + t3125 + t3335 * t40 - t3303 - t3312;
-    let t3338 = t3197 + t2971 + t3214 + t3227 + t2998 + t3241 + t3273 + t83 * t3092
-        - t3216 - t3229 - t3000 - t3239 - t3100 - t3274;
-    let t3339 = t3202 + t3218 + t3220 + t3231 + t3235 + t3245 + t2901 * B1s + t2968
-        + t3254 + t3332 * A1s + t2993 + t3331 * t40 - t3223 - t3233;
-    let t3340 = T::lit(0.5) * (t3292 + t3272 - t2974 - t3099 - t3271)
-        + T::lit(0.16666666666666666) * (t3225 + t2973 + t3022 - t3196 - t3207 - t3224)
-        + T::lit(0.25) * (t3338 - t3094 - t2905 * t379)
-        + T::lit(0.3333333333333333) * (t3198 + t3098 - t3095)
-        + T::lit(0.75) * (t3211 - t3199)
-        + T::lit(0.375) * (t3205 + t2910 * B1s - t3213 - t3335 * t43)
-        + T::lit(0.041666666666666664) * t3208
-        + T::lit(0.08333333333333333) * (t3247 - t3209);
-    let t3341 = t65 * B1s;
-    let t3342 = t990 * t43;
-    let t3343 = t81 * theta0;
-    let t3344 = t2096 * t47;
-    let t3345 = t93 * B1s;
-    let t3346 = t993 * t43;
-    let t3347 = t154 * t43;
-    let t3348 = t3347 * theta0;
-    let t3349 = t2090 * t103;
-    let t3350 = t3349 * b1_dot;
-    let t3351 = t512 * b1;
-    let t3352 = t133 * a1;
-    let t3353 = t999 * t43;
-    let t3354 = t1001 * t43;
-    let t3355 = t1135 * t40;
-    let t3356 = t1137 * t40;
-    let t3357 = T::lit(0.16666666666666666) * t65;
-    let t3358 = T::lit(0.08333333333333333) * t267;
-    let t3359 = T::lit(0.25) * t93 - t3357 - t3358;
-    let t3360 = t285 * t3359;
-    let t3361 = t530 * t3359;
-    let t3362 = t3360 - T::lit(0.5) * (t532 * t3359);
-    let t3363 = t301
-        * (T::lit(0.5) * (t3362 / t296 - t3361) + T::lit(0.25) * (t535 * t3359 / t299));
-    let t3364 = t541
-        * (T::lit(0.25) * (t536 * t3359 / t299 + t537 * t3359 / t299)
-            - T::lit(0.5) * (t291 * t3362 / t299)
-            - T::lit(0.75) * (t539 * t3359 / t538));
-    let t3365 = T::lit(0.5) * t3361;
-    let t3366 = t3364 - t3365 - t3363;
-    let t3367 = t3360 + t294 * t3366;
-    let t3368 = t312
-        * (t3364 - T::lit(0.5) * (t3361 + t311 * t3366 / t310 - t3367 / t307) - t3363);
-    let t3369 = t3364
-        + t549
-            * (T::lit(1.5) * (t547 * t3366 / t546)
-                - T::lit(0.5)
-                    * (t305 * t3366 / t310 + t306 * t3366 / t310 + t303 * t3367 / t310));
-    let t3370 = t3369 - t3365 - t3363 - t3368;
-    let t3371 = t3360 + t294 * t3370;
-    let t3372 = t323
-        * (t3369 - T::lit(0.5) * (t3361 + t322 * t3370 / t321 - t3371 / t318) - t3363
-            - t3368);
-    let t3373 = t3369
-        + t556
-            * (T::lit(1.5) * (t554 * t3370 / t553)
-                - T::lit(0.5)
-                    * (t316 * t3370 / t321 + t317 * t3370 / t321 + t314 * t3371 / t321));
-    let t3374 = t3373 - t3365 - t3363 - t3368 - t3372;
-    let t3375 = t3360 + t294 * t3374;
-    let t3376 = t334
-        * (t3373 - T::lit(0.5) * (t3361 + t333 * t3374 / t332 - t3375 / t329) - t3363
-            - t3368 - t3372);
-    let t3377 = t3373
-        + t563
-            * (T::lit(1.5) * (t561 * t3374 / t560)
-                - T::lit(0.5)
-                    * (t327 * t3374 / t332 + t328 * t3374 / t332 + t325 * t3375 / t332));
-    let t3378 = t3377 - t3365 - t3363 - t3368 - t3372 - t3376;
-    let t3379 = t3360 + t294 * t3378;
-    let t3380 = t345
-        * (t3377 - T::lit(0.5) * (t3361 + t344 * t3378 / t343 - t3379 / t340) - t3363
-            - t3368 - t3372 - t3376);
-    let t3381 = t3377
-        + t570
-            * (T::lit(1.5) * (t568 * t3378 / t567)
-                - T::lit(0.5)
-                    * (t338 * t3378 / t343 + t339 * t3378 / t343 + t336 * t3379 / t343));
-    let t3382 = t3381 - t3365 - t3363 - t3368 - t3372 - t3376 - t3380;
-    let t3383 = t3360 + t294 * t3382;
-    let t3384 = t356
-        * (t3381 - T::lit(0.5) * (t3361 + t355 * t3382 / t354 - t3383 / t351) - t3363
-            - t3368 - t3372 - t3376 - t3380);
-    let t3385 = t3381
-        + t577
-            * (T::lit(1.5) * (t575 * t3382 / t574)
-                - T::lit(0.5)
-                    * (t349 * t3382 / t354 + t350 * t3382 / t354 + t347 * t3383 / t354));
-    let t3386 = t3385 - t3365 - t3363 - t3368 - t3372 - t3376 - t3380 - t3384;
-    let t3387 = t3360 + t294 * t3386;
-    let t3388 = t367
-        * (t3385 - T::lit(0.5) * (t3361 + t366 * t3386 / t365 - t3387 / t362) - t3363
-            - t3368 - t3372 - t3376 - t3380 - t3384);
-    let t3389 = t3385
-        + t584
-            * (T::lit(1.5) * (t582 * t3386 / t581)
-                - T::lit(0.5)
-                    * (t360 * t3386 / t365 + t361 * t3386 / t365 + t358 * t3387 / t365));
-    let t3390 = t3389 - t3365 - t3363 - t3368 - t3372 - t3376 - t3380 - t3384 - t3388;
-    let t3391 = t3360 + t294 * t3390;
-    let t3392 = t3389 - T::lit(0.5) * (t3361 + t377 * t3390 / t376 - t3391 / t373)
-        - t3363 - t3368 - t3372 - t3376 - t3380 - t3384 - t3388;
-    let t3393 = t3389
-        + t591
-            * (T::lit(1.5) * (t590 * t3390 / t589)
-                - T::lit(0.5)
-                    * (t371 * t3390 / t376 + t372 * t3390 / t376 + t369 * t3391 / t376))
-        - t3365 - t3363 - t3368 - t3372 - t3376;
-    let t3394 = t3393 - t3380 - t3384 - t3388 - t378 * t3392;
-    let t3395 = t53 * t3394;
-    let t3396 = t2090 * t47 + t2471;
-    let t3397 = t3343 + t3345 + t256 * theta0 + t267 * a1 + t67 * t3394 + t598 * t3394
-        + t600 * t3394 + t242 * t3394 - t3346 - t3351 - t3353 - t1003 * t43
-        - t86 * t3394;
-    let t3398 = T::lit(0.16666666666666666) * (t3396 - t2104 * b1_dot)
-        + T::lit(0.08333333333333333) * (t3342 + t2104 * t47 + t2480 - t3341)
-        + T::lit(0.125) * (t3397 - t596 * t3394 - t118 * t3394)
-        + T::lit(0.041666666666666664) * (t997 * t43 + t510 * b1 - t267 * B1s)
-        + T::lit(0.625) * t2488 + T::lit(0.375) * (t3355 + t1139 * t40 + t240 * t3394)
-        - T::lit(0.25)
-            * (t3344 + t3348 + t2486 + t66 * t3394 + t87 * t3394 + t237 * t3394
-                + t239 * t3394 + t166 * t3394 - t3354 - t61 * t3394 - t595 * t3394
-                - t150 * t3394);
-    let t3399 = t3398
-        - T::lit(0.5) * (t2473 + t3352 + t241 * t3394 - t3350 - t238 * t3394)
-        - T::lit(0.75) * (t3356 + t249 * t3394 - t252 * t3394);
-    let t3400 = T::lit(0.25) * (t93 + t3395 - t209 * t3394) - t3357 - t3358;
-    let t3401 = t612 * t3400 - t610 * t3399;
-    let t3402 = t2822 * epsilon;
-    let t3403 = t93 * A1s;
-    let t3404 = t512 * a1;
-    let t3405 = t1137 * t43;
-    let t3406 = t993 * t40;
-    let t3407 = t2890 * theta0;
-    let t3408 = t1001 * t40;
-    let t3409 = t2833 + t2837;
-    let t3410 = t133 * b1 + t3349 * a1_dot;
-    let t3411 = t2841 + t267 * b1 + t3404 + t3406 + t1003 * t40 + t620 * t3394
-        + t210 * t3394 + t119 * t3394 + t216 * t3394 - t2838 - t3403 - t793 * theta0;
-    let t3412 = T::lit(0.25)
-        * (t3402 + t3407 + t64 * t3394 + t211 * t3394 + t213 * t3394 + t217 * t3394
-            + t235 * t3394 - t2827 - t3408 - t619 * t3394 - t221 * t3394 - t231 * t3394)
-        + T::lit(0.625) * t2828;
-    let t3413 = t3412 + T::lit(0.375) * (t2835 + t1139 * t43 + t207 * t3394)
-        + T::lit(0.125) * (t3411 - t68 * t3394 - t621 * t3394 - t622 * t3394)
-        - T::lit(0.16666666666666666) * (t2822 + t2830 - t2104 * a1_dot)
-        - T::lit(0.08333333333333333) * (t3409 + t2822 * t107 - t2823)
-        - T::lit(0.5) * (t3410 + t208 * t3394 + t212 * t3394 - t2831)
-        - T::lit(0.041666666666666664) * (t510 * a1 + t997 * t40 - t267 * A1s)
-        - T::lit(0.75) * (t3405 + t144 * t3394 - t158 * t3394);
-    let t3414 = t612 * t3399;
-    let t3415 = t610 * t3400;
-    let t3416 = -t3414 - t3415;
-    let t3417 = t173 * t43;
-    let t3418 = t93 * theta0;
-    let t3419 = t3347 * B1s;
-    let t3420 = t952 * t43;
-    let t3421 = t975 * t43;
-    let t3422 = t3349 * a0_dot;
-    let t3423 = t512 * a0;
-    let t3424 = t2890 * A1s;
-    let t3425 = t963 * t40;
-    let t3426 = t982 * t40;
-    let t3427 = t258 * t3394;
-    let t3428 = t93 * t379;
-    let t3429 = t2108 + t93 * theta_t;
-    let t3430 = t3429 + t3420 + t3426 + t69 * t3394 + t259 * t3394 + t152 * t3394
-        + t274 * t3394 + t194 * t3394 - t2727 - t3419 - t3424 - t84 * t3394
-        - t263 * t3394 - t266 * t3394;
-    let t3431 = T::lit(0.1) * t2022
-        + T::lit(0.08333333333333333)
-            * (t2731 + t2739 + t1298 * t43 + t2469 * a0_dot - t2728 - t2735
-                - t1604 * t40)
-        + T::lit(0.16666666666666666)
-            * (t2733 + t3423 + t262 * t3394 + t267 * t379 + t268 * t3394 + t117 * t3394
-                - t2737 - t3418 - t70 * t3394 - t270 * t3394)
-        + T::lit(0.6666666666666666) * t2097
-        + T::lit(0.3333333333333333) * (t2741 + t115 * t3394);
-    let t3432 = t3431
-        + T::lit(0.041666666666666664)
-            * (t112 * theta0 + t1294 * t43 + t1605 * t40 - t3417 * B1s - t654 * a0
-                - t664 * A1s) + T::lit(0.025) * (t65 * (epsilon * t110) * theta_t)
-        - T::lit(0.125) * (t3430 - t192 * t3394 - t276 * t3394)
-        - T::lit(0.25)
-            * (t2091 + t3421 + t682 * t3394 + t200 * t3394 - t3425 - t186 * t3394
-                - t684 * t3394)
-        - T::lit(0.5) * (t3422 + t380 * t3394 + t3428 + t126 * t3394 - t384 * t3394);
-    let t3433 = t691 * t3432;
-    let t3434 = t693 * t3413;
-    let t3435 = t256 + t60 * t3394;
-    let t3436 = T::lit(0.125) * (t3347 + t3417) - T::lit(0.25) * (t3435 - t3427);
-    let t3437 = t696 * t3436 + y_h * t3416;
-    let t3438 = t3437 - t3433 - t3434;
-    let t3439 = t273 * t3394;
-    let t3440 = t793 + t187 * t3394;
-    let t3441 = t690 * (T::lit(0.125) * (t2890 + t664) - T::lit(0.25) * (t3440 - t3439))
-        + z_h * t3401 - x_h * t3416;
-    let t3442 = T::lit(0.3333333333333333) * t93;
-    let t3443 = T::lit(0.125) * t65;
-    let t3444 = t3347 * A1s;
-    let t3445 = t963 * t43;
-    let t3446 = t982 * t43;
-    let t3447 = t93 * a0;
-    let t3448 = t2890 * B1s;
-    let t3449 = t952 * t40;
-    let t3450 = t975 * t40;
-    let t3451 = T::lit(0.125) * (t659 + t793);
-    let t3452 = t3451 - T::lit(0.25) * t2890;
-    let t3453 = t285 * t3452;
-    let t3454 = t530 * t3452;
-    let t3455 = t3453 - T::lit(0.5) * (t532 * t3452);
-    let t3456 = t301
-        * (T::lit(0.5) * (t3455 / t296 - t3454) + T::lit(0.25) * (t535 * t3452 / t299));
-    let t3457 = t541
-        * (T::lit(0.25) * (t536 * t3452 / t299 + t537 * t3452 / t299)
-            - T::lit(0.5) * (t291 * t3455 / t299)
-            - T::lit(0.75) * (t539 * t3452 / t538));
-    let t3458 = T::lit(0.5) * t3454;
-    let t3459 = t3457 - t3458 - t3456;
-    let t3460 = t3453 + t294 * t3459;
-    let t3461 = t312
-        * (t3457 - T::lit(0.5) * (t3454 + t311 * t3459 / t310 - t3460 / t307) - t3456);
-    let t3462 = t3457
-        + t549
-            * (T::lit(1.5) * (t547 * t3459 / t546)
-                - T::lit(0.5)
-                    * (t305 * t3459 / t310 + t306 * t3459 / t310 + t303 * t3460 / t310));
-    let t3463 = t3462 - t3458 - t3456 - t3461;
-    let t3464 = t3453 + t294 * t3463;
-    let t3465 = t323
-        * (t3462 - T::lit(0.5) * (t3454 + t322 * t3463 / t321 - t3464 / t318) - t3456
-            - t3461);
-    let t3466 = t3462
-        + t556
-            * (T::lit(1.5) * (t554 * t3463 / t553)
-                - T::lit(0.5)
-                    * (t316 * t3463 / t321 + t317 * t3463 / t321 + t314 * t3464 / t321));
-    let t3467 = t3466 - t3458 - t3456 - t3461 - t3465;
-    let t3468 = t3453 + t294 * t3467;
-    let t3469 = t334
-        * (t3466 - T::lit(0.5) * (t3454 + t333 * t3467 / t332 - t3468 / t329) - t3456
-            - t3461 - t3465);
-    let t3470 = t3466
-        + t563
-            * (T::lit(1.5) * (t561 * t3467 / t560)
-                - T::lit(0.5)
-                    * (t327 * t3467 / t332 + t328 * t3467 / t332 + t325 * t3468 / t332));
-    let t3471 = t3470 - t3458 - t3456 - t3461 - t3465 - t3469;
-    let t3472 = t3453 + t294 * t3471;
-    let t3473 = t345
-        * (t3470 - T::lit(0.5) * (t3454 + t344 * t3471 / t343 - t3472 / t340) - t3456
-            - t3461 - t3465 - t3469);
-    let t3474 = t3470
-        + t570
-            * (T::lit(1.5) * (t568 * t3471 / t567)
-                - T::lit(0.5)
-                    * (t338 * t3471 / t343 + t339 * t3471 / t343 + t336 * t3472 / t343));
-    let t3475 = t3474 - t3458 - t3456 - t3461 - t3465 - t3469 - t3473;
-    let t3476 = t3453 + t294 * t3475;
-    let t3477 = t356
-        * (t3474 - T::lit(0.5) * (t3454 + t355 * t3475 / t354 - t3476 / t351) - t3456
-            - t3461 - t3465 - t3469 - t3473);
-    let t3478 = t3474
-        + t577
-            * (T::lit(1.5) * (t575 * t3475 / t574)
-                - T::lit(0.5)
-                    * (t349 * t3475 / t354 + t350 * t3475 / t354 + t347 * t3476 / t354));
-    let t3479 = t3478 - t3458 - t3456 - t3461 - t3465 - t3469 - t3473 - t3477;
-    let t3480 = t3453 + t294 * t3479;
-    let t3481 = t367
-        * (t3478 - T::lit(0.5) * (t3454 + t366 * t3479 / t365 - t3480 / t362) - t3456
-            - t3461 - t3465 - t3469 - t3473 - t3477);
-    let t3482 = t3478
-        + t584
-            * (T::lit(1.5) * (t582 * t3479 / t581)
-                - T::lit(0.5)
-                    * (t360 * t3479 / t365 + t361 * t3479 / t365 + t358 * t3480 / t365));
-    let t3483 = t3482 - t3458 - t3456 - t3461 - t3465 - t3469 - t3473 - t3477 - t3481;
-    let t3484 = t3453 + t294 * t3483;
-    let t3485 = t3482 - T::lit(0.5) * (t3454 + t377 * t3483 / t376 - t3484 / t373)
-        - t3456 - t3461 - t3465 - t3469 - t3473 - t3477 - t3481;
-    let t3486 = t3482
-        + t591
-            * (T::lit(1.5) * (t590 * t3483 / t589)
-                - T::lit(0.5)
-                    * (t371 * t3483 / t376 + t372 * t3483 / t376 + t369 * t3484 / t376))
-        - t3458 - t3456 - t3461 - t3465 - t3469;
-    let t3487 = t3486 - t3473 - t3477 - t3481 - t378 * t3485;
-    let t3488 = t53 * t3487;
-    let t3489 = t2649 + t2650;
-    let t3490 = T::lit(0.08333333333333333) * t2301;
-    let t3491 = T::lit(0.041666666666666664) * t2306;
-    let t3492 = T::lit(0.15625) * (t2657 + t2658)
-        + T::lit(0.0625) * (t3445 + t3446 + t3449 - t3444 - t3448)
-        + T::lit(0.125)
-            * (t3447 + t67 * t3487 + t598 * t3487 + t600 * t3487 + t242 * t3487
-                - t86 * t3487 - t596 * t3487 - t118 * t3487)
-        + T::lit(0.5) * (t238 * t3487 - t241 * t3487) + T::lit(0.375) * (t240 * t3487)
-        + T::lit(0.75) * (t252 * t3487 - t249 * t3487);
-    let t3493 = t3492
-        - T::lit(0.03125)
-            * (t3489 + t2651 + t2652 + t2655 + t2656 - t2647 - t2648 - t2653 - t2654)
-        - t3490 - t3491 - T::lit(0.3125) * t3450;
-    let t3494 = t3493
-        - T::lit(0.25)
-            * (t66 * t3487 + t87 * t3487 + t237 * t3487 + t239 * t3487 + t166 * t3487
-                - t61 * t3487 - t595 * t3487 - t150 * t3487);
-    let t3495 = t3451 - T::lit(0.25) * (t2890 + t209 * t3487 - t3488);
-    let t3496 = t612 * t3495 - t610 * t3494;
-    let t3497 = T::lit(0.08333333333333333) * (t3429 - t2727);
-    let t3498 = t2728 + t2729;
-    let t3499 = T::lit(0.020833333333333332) * t2030;
-    let t3500 = t2733 + t2734;
-    let t3501 = t3422 + t3428;
-    let t3502 = t2741 + t2742;
-    let t3503 = T::lit(0.0625) * (t2022 + t3419 + t3425 - t3420)
-        + T::lit(0.041666666666666664) * (t2730 - t2110) + t3499
-        + T::lit(0.21875) * t3500 + T::lit(0.16666666666666666) * (t2105 - t2091)
-        + T::lit(0.09375) * (t2739 + t2740 - t2735 - t2736)
-        + T::lit(0.25)
-            * (t3502 + t64 * t3487 + t211 * t3487 + t213 * t3487 + t217 * t3487
-                + t235 * t3487 - t619 * t3487 - t221 * t3487 - t231 * t3487)
-        + T::lit(0.125)
-            * (t3423 + t620 * t3487 + t210 * t3487 + t119 * t3487 + t216 * t3487 - t3418
-                - t68 * t3487 - t621 * t3487 - t622 * t3487)
-        + T::lit(0.1875) * (t3424 - t3426);
-    let t3504 = t3503 + T::lit(0.375) * (t207 * t3487)
-        + T::lit(0.75) * (t158 * t3487 - t144 * t3487) - t3497
-        - T::lit(0.03125) * (t3498 + t2737 + t2738 - t2731 - t2732)
-        - T::lit(0.5) * (t3501 + t208 * t3487 + t212 * t3487 - t2097)
-        - T::lit(0.4375) * t3421;
-    let t3505 = t612 * t3494;
-    let t3506 = t610 * t3495;
-    let t3507 = -t3505 - t3506;
-    let t3508 = t60 * t3487;
-    let t3509 = t258 * t3487;
-    let t3510 = T::lit(0.125)
-        * (t2847 + t3408 + t69 * t3487 + t259 * t3487 + t152 * t3487 + t274 * t3487
-            + t194 * t3487 - t3407 - t84 * t3487 - t263 * t3487 - t266 * t3487
-            - t192 * t3487 - t276 * t3487);
-    let t3511 = T::lit(0.041666666666666664) * (t2829 + t2832 + t2842 - t2825 - t2839)
-        + T::lit(0.3333333333333333) * (t2854 + t115 * t3487)
-        + T::lit(0.16666666666666666)
-            * (t2835 + t3402 + t262 * t3487 + t268 * t3487 + t117 * t3487 - t70 * t3487
-                - t270 * t3487)
-        + T::lit(0.08333333333333333) * (t2836 + t2841 + t3404 + t3406 - t2838 - t3403)
-        - t3510 - T::lit(0.0625) * (t3409 - t2823)
-        - T::lit(0.020833333333333332) * (t2834 + t2840 - t2826)
-        - T::lit(0.25)
-            * (t3410 + t3405 + t682 * t3487 + t200 * t3487 - t186 * t3487
-                - t684 * t3487);
-    let t3512 = t3511 - T::lit(0.5) * (t380 * t3487 + t126 * t3487 - t384 * t3487);
-    let t3513 = t691 * t3512;
-    let t3514 = t693 * t3504;
-    let t3515 = t2576 + T::lit(0.25) * (t3509 - t3508);
-    let t3516 = t696 * t3515 + y_h * t3507;
-    let t3517 = t3516 - t3513 - t3514;
-    let t3518 = t187 * t3487;
-    let t3519 = t273 * t3487;
-    let t3520 = T::lit(0.08333333333333333) * t93;
-    let t3521 = T::lit(0.125) * t133;
-    let t3522 = t690 * (t3521 + T::lit(0.25) * (t3519 - t3518) - t3520 - t2894)
-        + z_h * t3496 - x_h * t3507;
-    let t3523 = T::lit(2.0) * t29;
-    let t3524 = T::lit(0.125) * (t256 + t81);
-    let t3525 = t3524 - T::lit(0.25) * t3347;
-    let t3526 = t285 * t3525;
-    let t3527 = t530 * t3525;
-    let t3528 = t3526 - T::lit(0.5) * (t532 * t3525);
-    let t3529 = t301
-        * (T::lit(0.5) * (t3528 / t296 - t3527) + T::lit(0.25) * (t535 * t3525 / t299));
-    let t3530 = t541
-        * (T::lit(0.25) * (t536 * t3525 / t299 + t537 * t3525 / t299)
-            - T::lit(0.5) * (t291 * t3528 / t299)
-            - T::lit(0.75) * (t539 * t3525 / t538));
-    let t3531 = T::lit(0.5) * t3527;
-    let t3532 = t3530 - t3531 - t3529;
-    let t3533 = t3526 + t294 * t3532;
-    let t3534 = t312
-        * (t3530 - T::lit(0.5) * (t3527 + t311 * t3532 / t310 - t3533 / t307) - t3529);
-    let t3535 = t3530
-        + t549
-            * (T::lit(1.5) * (t547 * t3532 / t546)
-                - T::lit(0.5)
-                    * (t305 * t3532 / t310 + t306 * t3532 / t310 + t303 * t3533 / t310));
-    let t3536 = t3535 - t3531 - t3529 - t3534;
-    let t3537 = t3526 + t294 * t3536;
-    let t3538 = t323
-        * (t3535 - T::lit(0.5) * (t3527 + t322 * t3536 / t321 - t3537 / t318) - t3529
-            - t3534);
-    let t3539 = t3535
-        + t556
-            * (T::lit(1.5) * (t554 * t3536 / t553)
-                - T::lit(0.5)
-                    * (t316 * t3536 / t321 + t317 * t3536 / t321 + t314 * t3537 / t321));
-    let t3540 = t3539 - t3531 - t3529 - t3534 - t3538;
-    let t3541 = t3526 + t294 * t3540;
-    let t3542 = t334
-        * (t3539 - T::lit(0.5) * (t3527 + t333 * t3540 / t332 - t3541 / t329) - t3529
-            - t3534 - t3538);
-    let t3543 = t3539
-        + t563
-            * (T::lit(1.5) * (t561 * t3540 / t560)
-                - T::lit(0.5)
-                    * (t327 * t3540 / t332 + t328 * t3540 / t332 + t325 * t3541 / t332));
-    let t3544 = t3543 - t3531 - t3529 - t3534 - t3538 - t3542;
-    let t3545 = t3526 + t294 * t3544;
-    let t3546 = t345
-        * (t3543 - T::lit(0.5) * (t3527 + t344 * t3544 / t343 - t3545 / t340) - t3529
-            - t3534 - t3538 - t3542);
-    let t3547 = t3543
-        + t570
-            * (T::lit(1.5) * (t568 * t3544 / t567)
-                - T::lit(0.5)
-                    * (t338 * t3544 / t343 + t339 * t3544 / t343 + t336 * t3545 / t343));
-    let t3548 = t3547 - t3531 - t3529 - t3534 - t3538 - t3542 - t3546;
-    let t3549 = t3526 + t294 * t3548;
-    let t3550 = t356
-        * (t3547 - T::lit(0.5) * (t3527 + t355 * t3548 / t354 - t3549 / t351) - t3529
-            - t3534 - t3538 - t3542 - t3546);
-    let t3551 = t3547
-        + t577
-            * (T::lit(1.5) * (t575 * t3548 / t574)
-                - T::lit(0.5)
-                    * (t349 * t3548 / t354 + t350 * t3548 / t354 + t347 * t3549 / t354));
-    let t3552 = t3551 - t3531 - t3529 - t3534 - t3538 - t3542 - t3546 - t3550;
-    let t3553 = t3526 + t294 * t3552;
-    let t3554 = t367
-        * (t3551 - T::lit(0.5) * (t3527 + t366 * t3552 / t365 - t3553 / t362) - t3529
-            - t3534 - t3538 - t3542 - t3546 - t3550);
-    let t3555 = t3551
-        + t584
-            * (T::lit(1.5) * (t582 * t3552 / t581)
-                - T::lit(0.5)
-                    * (t360 * t3552 / t365 + t361 * t3552 / t365 + t358 * t3553 / t365));
-    let t3556 = t3555 - t3531 - t3529 - t3534 - t3538 - t3542 - t3546 - t3550 - t3554;
-    let t3557 = t3526 + t294 * t3556;
-    let t3558 = t3555 - T::lit(0.5) * (t3527 + t377 * t3556 / t376 - t3557 / t373)
-        - t3529 - t3534 - t3538 - t3542 - t3546 - t3550 - t3554;
-    let t3559 = t3555
-        + t591
-            * (T::lit(1.5) * (t590 * t3556 / t589)
-                - T::lit(0.5)
-                    * (t371 * t3556 / t376 + t372 * t3556 / t376 + t369 * t3557 / t376))
-        - t3531 - t3529 - t3534 - t3538 - t3542;
-    let t3560 = t3559 - t3546 - t3550 - t3554 - t378 * t3558;
-    let t3561 = t53 * t3560;
-    let t3562 = T::lit(0.0625) * (t3421 + t3426 - t2022 - t3424) + t3497
-        + T::lit(0.09375) * (t3498 - t2731 - t2732)
-        + T::lit(0.041666666666666664) * (t2110 - t2730)
-        + T::lit(0.16666666666666666) * (t2091 - t2105)
-        + T::lit(0.5) * (t3501 + t238 * t3560 - t2097 - t241 * t3560)
-        + T::lit(0.21875) * (t2737 + t2738)
-        + T::lit(0.125)
-            * (t3418 + t67 * t3560 + t598 * t3560 + t600 * t3560 + t242 * t3560 - t3423
-                - t86 * t3560 - t596 * t3560 - t118 * t3560)
-        + T::lit(0.1875) * (t3420 - t3419) + T::lit(0.375) * (t240 * t3560);
-    let t3563 = t3562 + T::lit(0.75) * (t252 * t3560 - t249 * t3560) - t3499
-        - T::lit(0.03125) * (t3500 + t2739 + t2740 - t2735 - t2736)
-        - T::lit(0.25)
-            * (t3502 + t66 * t3560 + t87 * t3560 + t237 * t3560 + t239 * t3560
-                + t166 * t3560 - t61 * t3560 - t595 * t3560 - t150 * t3560)
-        - T::lit(0.4375) * t3425;
-    let t3564 = t3524 - T::lit(0.25) * (t3347 + t209 * t3560 - t3561);
-    let t3565 = t612 * t3564 - t610 * t3563;
-    let t3566 = T::lit(0.15625) * t3489
-        + T::lit(0.0625) * (t3444 + t3448 + t3450 - t3446 - t3449)
-        + T::lit(0.125)
-            * (t3447 + t620 * t3560 + t210 * t3560 + t119 * t3560 + t216 * t3560
-                - t68 * t3560 - t621 * t3560 - t622 * t3560)
-        + T::lit(0.25)
-            * (t64 * t3560 + t211 * t3560 + t213 * t3560 + t217 * t3560 + t235 * t3560
-                - t619 * t3560 - t221 * t3560 - t231 * t3560)
-        + T::lit(0.375) * (t207 * t3560) + T::lit(0.75) * (t158 * t3560 - t144 * t3560);
-    let t3567 = t3566
-        - T::lit(0.03125)
-            * (t2647 + t2648 + t2653 + t2654 + t2657 + t2658 - t2651 - t2652 - t2655
-                - t2656) - t3490 - t3491;
-    let t3568 = t3567 - T::lit(0.3125) * t3445
-        - T::lit(0.5) * (t208 * t3560 + t212 * t3560);
-    let t3569 = t612 * t3563;
-    let t3570 = t610 * t3564;
-    let t3571 = -t3569 - t3570;
-    let t3572 = t60 * t3560;
-    let t3573 = t258 * t3560;
-    let t3574 = t3396 + t3354 + t69 * t3560 + t259 * t3560 + t152 * t3560 + t274 * t3560
-        + t194 * t3560 - t3348 - t2486 - t84 * t3560 - t263 * t3560 - t266 * t3560
-        - t192 * t3560 - t276 * t3560;
-    let t3575 = T::lit(0.08333333333333333)
-        * (t3346 + t3351 + t3353 - t3343 - t3345 - t1314 * t40)
-        + T::lit(0.16666666666666666)
-            * (t3344 + t262 * t3560 + t268 * t3560 + t117 * t3560 - t3355 - t70 * t3560
-                - t270 * t3560)
-        + T::lit(0.3333333333333333) * (t2473 + t115 * t3560 - t2488)
-        + T::lit(0.25)
-            * (t3352 + t3356 + t186 * t3560 + t684 * t3560 - t3350 - t682 * t3560
-                - t200 * t3560) - T::lit(0.125) * t3574
-        - T::lit(0.0625) * (t3342 + t2480 - t3341);
-    let t3576 = t3575
-        - T::lit(0.041666666666666664)
-            * (t3417 * theta0 + t2469 * t47 + t2492 - t2477 - t1304 * t43)
-        - T::lit(0.020833333333333332) * (t1275 * t43 + t2483 - t112 * B1s)
-        - T::lit(0.5) * (t380 * t3560 + t126 * t3560 - t384 * t3560);
-    let t3577 = t691 * t3576;
-    let t3578 = t693 * t3568;
-    let t3579 = t3521 + T::lit(0.25) * (t3573 - t3572) - t3520 - t2894;
-    let t3580 = t696 * t3579 + y_h * t3571;
-    let t3581 = t3580 - t3577 - t3578;
-    let t3582 = t187 * t3560;
-    let t3583 = t273 * t3560;
-    let t3584 = t690 * (T::lit(0.25) * (t3583 - t3582) - t2576) + z_h * t3565
-        - x_h * t3571;
-    let t3585 = T::lit(1.0) / m;
-    let t3586 = M_beta * M_beta;
-    let t3587 = t3585 * Nb;
-    let t3588 = t3587 * t51 * t3586;
-    let t3589 = g * t51 * M_beta;
-    let t3590 = t3585 * t51 * M_beta;
-    let t3591 = t3590 * t31 * t490;
-    let t3592 = t32 * t32;
-    let t3593 = t497 * t490 * (t502 * t4 * t32 - t48 * t31) + t3589 * t2 * t31 * t490
-        - t3589 * t3 * t4 * t32 * t490;
-    let t3594 = t3590 * t32 * t490;
-    let t3595 = T::lit(1.0) / Ixx;
-    let t3596 = Izz - t3595 * (Ixz * Ixz);
-    let t3597 = t3595 * Ixz;
-    let t3598 = t3597 * Nb;
-    let t3599 = -(t494 * t31) - t3598 * M_beta * y_h * t32;
-    let t3600 = T::lit(0.5) * (t495 * t31 + t3598 * R * epsilon * M_beta * t32);
-    let t3601 = t696 * t689 + t703 * t628 + t691 * t695 + t3597 * t698 - y_h * t613;
-    let t3602 = t696 * t823 + t703 * t810 + t691 * t829 + t3597 * t831 - y_h * t778;
-    let t3603 = t696 * t903 + t703 * t894 + t691 * t906 + t3597 * t908 - y_h * t889;
-    let t3604 = T::lit(0.25) * (t1367 * t390 * t1160 / t1231);
-    let t3605 = t696 * t1338 + t703 * t1159 + t1368 * t1227 + t691 * t1345
-        + t3597 * t1349 - y_h * t1100;
-    let t3606 = t696 * t1614 + t703 * t1540 + t691 * t1621 + t3597 * t1626
-        + T::lit(0.25) * (t1643 * t1584) - y_h * t1641;
-    let t3607 = t696 * t1902 + t703 * t1803 + t1368 * t1848 + t691 * t1907
-        + t3597 * t1909 - y_h * t1923;
-    let t3608 = q_2 * Ixx + t696 * t2563 + t703 * t2355 + t691 * t2571 + t3597 * t2575
-        + t3295 + T::lit(0.25) * (t1643 * t2393) - t26 - y_h * t2272;
-    let t3609 = T::lit(0.5) * (t2607 * t389 * t390 / t1231);
-    let t3610 = t24 + t696 * t2858 + t703 * t2750 + t1368 * t2798 + t691 * t2864
-        + t3597 * t2867 - t25 - p * Iyy - y_h * t2886;
-    let t3611 = T::lit(0.5) * (t1232 * (x_vf * x_vf) * t1231);
-    let t3612 = t696 * t3289 + t703 * t3153 + t691 * t3294 + t3597 * t3298
-        + T::lit(0.25) * (t1643 * t3190) - t2397 - y_h * t3325;
-    let t3613 = t696 * t3432 + t703 * t3413 + t691 * t3436 + t3597 * t3438 - y_h * t3401;
-    let t3614 = t696 * t3512 + t703 * t3504 + t691 * t3515 + t3597 * t3517 - y_h * t3496;
-    let t3615 = t696 * t3576 + t703 * t3568 + t691 * t3579 + t3597 * t3581 - y_h * t3565;
-    let t3616 = -(t497 * y_h * t31 * t490) - t3597 * t51 * M_beta * y_h * t32 * t490;
-    let t3617 = t3595 * Nb;
-    let t3618 = t3617 * R;
-    let t3619 = t3595 * t51 * M_beta * y_h * t32 * t490;
-    let t3620 = t500 * (t30 * t31 + t491 * t31) + t3597 * t500 * t499;
-    let t3621 = t3595 * t500 * t499;
-    let t3622 = T::lit(1.0) / Iyy;
-    let t3623 = t3622 * t51 * M_beta * t490;
-    let t3624 = t3623 * t496;
-    let t3625 = t3622 * Nb * R;
-    let t3626 = t3622 * t500;
-    let t3627 = t3626 * t498;
-    let t3628 = T::lit(1.0) / t3596;
-    let t3629 = t3628 * t3599;
-    let t3630 = t3623 * t493 * t496 - t3588 * (t31 * t31) * t490 - t3588 * t3592 * t490
-        - t3617 * t51 * t3586 * (y_h * y_h) * t3592 * t490 - t3629 * t3616 + T::lit(1.0);
-    let t3631 = t3628 * t3600;
-    let t3632 = T::lit(0.5) * (t3618 * t51 * epsilon * t3586 * y_h * t3592 * t490)
-        - t3631 * t3616;
-    let t3633 = t3628 * t3601;
-    let t3634 = t3594 * t631 + t3619 * t698 + t3624 * t702
-        - t709
-            * (t708 + T::lit(0.125) * (t116 + t503 + t505 + t704 + t706) + t707
-                - T::lit(0.25) * (t526 - t94 * t593)
-                - T::lit(0.16666666666666666) * (t594 + t127)
-                - T::lit(0.08333333333333333) * (t261 * t593) + T::lit(1.0));
-    let t3635 = t3634 - t3591 * t613 - t3633 * t3616;
-    let t3636 = t3628 * t3602;
-    let t3637 = t3594 * t813 + t3619 * t831 + t3624 * t838
-        - t709
-            * (T::lit(0.25) * (t625 + t258 + t94 * t765) - T::lit(0.125) * (t60 + t109)
-                - T::lit(0.08333333333333333) * (t699 + t261 * t765)
-                - T::lit(0.16666666666666666) * (t623 + t766)) - t3591 * t778
-        - t3636 * t3616;
-    let t3638 = t3628 * t3603;
-    let t3639 = t3594 * t897 + t3619 * t908 + t3624 * t911
-        - t709
-            * (T::lit(0.25) * (t603 + t94 * t883 - t273) + T::lit(0.125) * (t187 + t224)
-                - T::lit(0.08333333333333333) * (t632 + t261 * t883)
-                - T::lit(0.16666666666666666) * (t601 + t884)) - t3591 * t889
-        - t3638 * t3616;
-    let t3640 = t3628 * (t3605 - t3604);
-    let t3641 = t3594 * (t1234 - t1235 - t1240 - t1241) + t3619 * t1349 + t3624 * t1366
-        - t1375 - t3591 * (t1100 - t1099) - t3640 * t3616;
-    let t3642 = t3628 * (t3606 - t3191);
-    let t3643 = t3594 * (-t1587 - t1588 - t1590 - t1591) + t3619 * t1626 + t3624 * t1642
-        - t709
-            * (t1646 - T::lit(0.16666666666666666) * (t788 + t193 + t1489 - t1384)
-                - T::lit(0.08333333333333333)
-                    * (t1435 + t1371 * t40 + t651 + t261 * t1488 - t108 * A1s - t648)
-                - T::lit(0.041666666666666664) * t636 - t1645 * t47)
-        - t3591 * (t1503 - t1502);
-    let t3644 = t3643 - t3642 * t3616;
-    let t3645 = t3628 * t3607;
-    let t3646 = t3594 * (t1852 - t1851) + t3619 * t1909 + t3624 * t1927 - t1930
-        - t3591 * (t1785 - t1784) - t3645 * t3616;
-    let t3647 = t3628 * t3608;
-    let t3648 = t3594 * (-t2394 - t2395 - t2396) + t3619 * t2575 + t3624 * t2606
-        - t709
-            * (t2617 - T::lit(0.041666666666666664) * (t2467 + t2468 - t2526)
-                - t1645 * (t32 * (t39 - T::lit(2.0) * t36) - t31 * (t2609 + r * z_h)))
-        - t3591 * t2272 - t3647 * t3616;
-    let t3649 = t3628 * (t3610 - t3609);
-    let t3650 = t3594 * (t2802 - t2800 - t2801) + t3619 * t2867 + t3624 * t2889 - t2892
-        - t3591 * t2726 - t3649 * t3616;
-    let t3651 = t3628 * (t3612 - t3611);
-    let t3652 = t3594 * t3194 + t3619 * t3298 + t3624 * t3327
-        - t709
-            * (t3330
-                - t1645
-                    * (t32 * (t2609 + p * x_h) - t31 * (t36 - v - T::lit(2.0) * t35)))
-        - t3591 * t3119 - t3651 * t3616;
-    let t3653 = t3628 * t3613;
-    let t3654 = t3594 * t3416 + t3619 * t3438 + t3624 * t3441
-        - t709
-            * (t3443 + T::lit(0.25) * (t133 + t94 * t3394) - t3442 - t2894
-                - T::lit(0.16666666666666666) * t3395
-                - T::lit(0.08333333333333333) * (t261 * t3394)) - t3591 * t3401
-        - t3653 * t3616;
-    let t3655 = t3628 * t3614;
-    let t3656 = t3594 * t3507 + t3619 * t3517 + t3624 * t3522
-        - t709
-            * (T::lit(0.25) * (t2890 + t94 * t3487 - t793)
-                - T::lit(0.08333333333333333) * (t659 + t261 * t3487 - t664)
-                - T::lit(0.16666666666666666) * t3488) - t3591 * t3496 - t3655 * t3616;
-    let t3657 = t3628 * t3615;
-    let t3658 = t3594 * t3571 + t3619 * t3581 + t3624 * t3584
-        - t709
-            * (T::lit(0.25) * (t3347 + t94 * t3560 - t256)
-                - T::lit(0.08333333333333333) * (t81 + t261 * t3560 - t3417)
-                - T::lit(0.16666666666666666) * t3561) - t3591 * t3565 - t3657 * t3616;
-    let t3659 = t3617 * t500 * M_beta * y_h * t32 * t499 - t3629 * t3620;
-    let t3660 = T::lit(1.0) / t3630;
-    let t3661 = t3622 * t3622 * Nb * R * t500 * t51 * epsilon * t3586 * t490 * t493
-        * t496 * t498;
-    let t3662 = T::lit(0.5) * (t3661 * t3660 - t3625 * t500 * epsilon * M_beta * t498)
-        + T::lit(1.0);
-    let t3663 = t3626 * t493 * t498;
-    let t3664 = t3663 * t3660;
-    let t3665 = t3664 * t3635
-        - t500
-            * (T::lit(0.25) * (t60 + t701 + t191 * t593) + T::lit(0.5) * (t625 - t700)
-                - T::lit(0.08333333333333333) * t109
-                - T::lit(0.16666666666666666) * (t699 + t83)
-                - T::lit(0.3333333333333333) * t623) - t3627 * t702;
-    let t3666 = t3664 * t3637 - t842 - t3627 * t838;
-    let t3667 = t3664 * t3639
-        - t500
-            * (T::lit(0.125) * (t53 + t97 + t815 + t843 - t101)
-                + T::lit(0.25) * (t209 + t910 + t191 * t883 - t814) + t844 - t845 - t828
-                - T::lit(0.5) * t909) - t3627 * t911;
-    let t3668 = t3664 * t3641
-        - t500
-            * (t1379 - T::lit(0.08333333333333333) * t1303 - T::lit(0.5) * t1358
-                - T::lit(0.16666666666666666) * t1133) - t3627 * t1366;
-    let t3669 = t3664 * t3644
-        - t500 * (t1652 - T::lit(0.5) * (t1639 + t1634 + t1635 - t155 - t165))
-        - t3627 * t1642;
-    let t3670 = t3664 * t3646
-        - t500
-            * (t1934 - T::lit(0.08333333333333333) * t1889 - T::lit(0.5) * t1918
-                - T::lit(0.16666666666666666) * t1792) - t3627 * t1927;
-    let t3671 = t3664 * t3648 - t500 * t2626 - t3627 * t2606;
-    let t3672 = t3664 * t3650 - t500 * (t2895 - T::lit(0.5) * t2882) - t3627 * t2889;
-    let t3673 = t3664 * t3652
-        - t500
-            * (T::lit(2.0) * (t3299 + t29 * t31) + T::lit(0.75) * (t3300 - t3307)
-                + T::lit(0.25) * (t3336 - t3126 - t3314)
-                + T::lit(0.375) * (t3308 + t3256 * t40 - t3302 - t2901 * A1s)
-                + T::lit(0.08333333333333333) * (t3257 + t3261)
-                + T::lit(0.16666666666666666) * (t3313 + t3266 + t3122 - t3270 - t3131)
-                - T::lit(0.125)
-                    * (t3337 - t3264 - t3316 - t2910 * A1s - t3333 * B1s - t3123
-                        - t3334 * t43)
-                - T::lit(0.3333333333333333) * (t3259 + t3140 - t3138)
-                - T::lit(0.5) * (t3323 + t3318 + t3319 - t3133 - t3141));
-    let t3674 = t3673 - t3627 * t3327;
-    let t3675 = t3664 * t3654
-        - t500
-            * (T::lit(0.16666666666666666) * (t664 - t659)
-                + T::lit(0.25) * (t3439 + t191 * t3394) - T::lit(0.5) * (t3440 - t2890))
-        - t3627 * t3441;
-    let t3676 = t3664 * t3656
-        - t500
-            * (t3443 + T::lit(0.25) * (t133 + t3519 + t191 * t3487) - t3442 - t2894
-                - T::lit(0.5) * t3518) - t3627 * t3522;
-    let t3677 = t3664 * t3658
-        - t500 * (t3523 + T::lit(0.25) * (t3583 + t191 * t3560) - T::lit(0.5) * t3582)
-        - t3627 * t3584;
-    let t3678 = t3660 * t3660;
-    let t3679 = T::lit(1.0) / t3662;
-    let t3680 = T::lit(0.5)
-        * (t3661 * t3678 * t3632 * t3659 * t3679
-            - t3618 * t500 * epsilon * M_beta * t32 * t499) - t3631 * t3620
-        - t3660 * t3632 * t3659 + T::lit(1.0);
-    let t3681 = T::lit(0.5) * (t3661 * t3593 * t3678 * t3659 * t3679)
-        - t3593 * t3660 * t3659;
-    let t3682 = t3625 * t51 * epsilon * t3586 * t490 * t496;
-    let t3683 = t3682 * t3660 * t3659 * t3679;
-    let t3684 = T::lit(0.5) * (t3683 * t3665)
-        - t500
-            * (T::lit(0.5) * (t603 - t680) + T::lit(0.16666666666666666) * (t191 - t632)
-                + T::lit(0.25) * (t681 + t83 * t593 - t187)
-                + T::lit(0.08333333333333333) * t224 - T::lit(0.3333333333333333) * t601)
-        - t3621 * t698 - t3633 * t3620 - t3660 * t3635 * t3659;
-    let t3685 = T::lit(0.5) * (t3683 * t3666)
-        - t500
-            * (T::lit(0.125) * (t97 + t815 + t843 - t53 - t101)
-                + T::lit(0.25) * (t818 + t83 * t765 - t209 - t814) + t844 + t845 + t828
-                - T::lit(0.5) * t817) - t3621 * t831;
-    let t3686 = t3685 - t3636 * t3620 - t3660 * t3637 * t3659;
-    let t3687 = T::lit(0.5) * (t3683 * t3667)
-        - t500
-            * (t708 + T::lit(0.1875) * t839 + T::lit(0.0625) * t840 + t707
-                + T::lit(0.25) * (t215 + t899 + t83 * t883)
-                - T::lit(0.125) * (t506 + t223 + t219 - t116) - T::lit(0.375) * t504
-                - t841 - T::lit(0.5) * t898) - t3621 * t908;
-    let t3688 = t3687 - t3638 * t3620 - t3660 * t3639 * t3659;
-    let t3689 = T::lit(0.5) * (t3683 * t3668) - t500 * t1380 - t3621 * t1349
-        - t3640 * t3620 - t3660 * t3641 * t3659;
-    let t3690 = T::lit(0.5) * (t3683 * t3669) - t500 * (t1656 - T::lit(0.5) * t1606)
-        - t3621 * t1626 - t3642 * t3620 - t3660 * t3644 * t3659;
-    let t3691 = T::lit(0.5) * (t3683 * t3670) - t500 * t1935 - t3621 * t1909
-        - t3645 * t3620 - t3660 * t3646 * t3659;
-    let t3692 = T::lit(0.5) * (t3683 * t3671)
-        - t500
-            * (t2629
-                - T::lit(0.16666666666666666)
-                    * (t2398 + t2439 + t2095 + t2166 - t2412 - t2436)
-                - T::lit(0.3333333333333333) * (t2401 + t2252 - t2247)) - t3621 * t2575
-        - t3647 * t3620 - t3660 * t3648 * t3659;
-    let t3693 = T::lit(0.5) * (t3683 * t3672)
-        - t500
-            * (t2896
-                - T::lit(0.3333333333333333) * (t2803 + t149 * t2630 - t1528 * t2630))
-        - t3621 * t2867 - t3649 * t3620 - t3660 * t3650 * t3659;
-    let t3694 = T::lit(0.5) * (t3683 * t3674)
-        - t500
-            * (t3340
-                - T::lit(0.125)
-                    * (t3339 - t3237 - t3243 - t2958 - t3334 * t40 - t3333 * A1s - t2995
-                        - t3256 * t43)) - t3621 * t3298 - t3651 * t3620;
-    let t3695 = t3694 - t3660 * t3652 * t3659;
-    let t3696 = T::lit(0.5) * (t3683 * t3675)
-        - t500
-            * (T::lit(0.16666666666666666) * (t3417 - t81)
-                + T::lit(0.25) * (t3427 + t83 * t3394) - T::lit(0.5) * (t3435 - t3347))
-        - t3621 * t3438 - t3653 * t3620 - t3660 * t3654 * t3659;
-    let t3697 = T::lit(0.5) * (t3683 * t3676)
-        - t500 * (T::lit(0.25) * (t3509 + t83 * t3487) - t3523 - T::lit(0.5) * t3508)
-        - t3621 * t3517 - t3655 * t3620 - t3660 * t3656 * t3659;
-    let t3698 = T::lit(0.5) * (t3683 * t3677)
-        - t500
-            * (t3443 + T::lit(0.25) * (t133 + t3573 + t83 * t3560) - t3442 - t2894
-                - T::lit(0.5) * t3572) - t3621 * t3581 - t3657 * t3620
-        - t3660 * t3658 * t3659;
-    let t3699 = T::lit(1.0) / t3680;
-    let t3700 = t3664 * t3632 * t3699;
-    let t3701 = t3663 * t3593 * t3660 - t3700 * t3681;
-    let t3702 = t3665 - t3700 * t3684;
-    let t3703 = t3666 - t3700 * t3686;
-    let t3704 = t3667 - t3700 * t3688;
-    let t3705 = t3668 - t3700 * t3689;
-    let t3706 = t3669 - t3700 * t3690;
-    let t3707 = t3670 - t3700 * t3691;
-    let t3708 = t3671 - t3700 * t3692;
-    let t3709 = t3672 - t3700 * t3693;
-    let t3710 = t3674 - t3700 * t3695;
-    let t3711 = t3675 - t3700 * t3696;
-    let t3712 = t3676 - t3700 * t3697;
-    let t3713 = t3677 - t3700 * t3698;
-    let t3714 = t3632 * t3699;
-    let t3715 = t3682 * t3679;
-    let t3716 = t3593 - t3714 * t3681 - T::lit(0.5) * (t3715 * t3701);
-    let t3717 = t3635 - t3714 * t3684 - T::lit(0.5) * (t3715 * t3702);
-    let t3718 = t3637 - t3714 * t3686 - T::lit(0.5) * (t3715 * t3703);
-    let t3719 = t3639 - t3714 * t3688 - T::lit(0.5) * (t3715 * t3704);
-    let t3720 = t3641 - t3714 * t3689 - T::lit(0.5) * (t3715 * t3705);
-    let t3721 = t3644 - t3714 * t3690 - T::lit(0.5) * (t3715 * t3706);
-    let t3722 = t3646 - t3714 * t3691 - T::lit(0.5) * (t3715 * t3707);
-    let t3723 = t3648 - t3714 * t3692 - T::lit(0.5) * (t3715 * t3708);
-    let t3724 = t3650 - t3714 * t3693 - T::lit(0.5) * (t3715 * t3709);
-    let t3725 = t3652 - t3714 * t3695 - T::lit(0.5) * (t3715 * t3710);
-    let t3726 = t3654 - t3714 * t3696 - T::lit(0.5) * (t3715 * t3711);
-    let t3727 = t3656 - t3714 * t3697 - T::lit(0.5) * (t3715 * t3712);
-    let t3728 = t3658 - t3714 * t3698 - T::lit(0.5) * (t3715 * t3713);
-    let t3729 = t3599 * t3660;
-    let t3730 = t3600 * t3699;
-    let t3731 = -(t3729 * t3716) - t3730 * t3681;
-    let t3732 = t3601 - t3729 * t3717 - t3730 * t3684;
-    let t3733 = t3602 - t3729 * t3718 - t3730 * t3686;
-    let t3734 = t3603 - t3729 * t3719 - t3730 * t3688;
-    let t3735 = t3605 - t3729 * t3720 - t3730 * t3689 - t3604;
-    let t3736 = t3606 - t3729 * t3721 - t3730 * t3690 - t3191;
-    let t3737 = t3607 - t3729 * t3722 - t3730 * t3691;
-    let t3738 = t3608 - t3729 * t3723 - t3730 * t3692;
-    let t3739 = t3610 - t3729 * t3724 - t3730 * t3693 - t3609;
-    let t3740 = t3612 - t3729 * t3725 - t3730 * t3695 - t3611;
-    let t3741 = t3613 - t3729 * t3726 - t3730 * t3696;
-    let t3742 = t3614 - t3729 * t3727 - t3730 * t3697;
-    let t3743 = t3615 - t3729 * t3728 - t3730 * t3698;
-    let t3744 = t493 * t3660;
-    let t3745 = t495 * t3679;
-    let t3746 = Ixz * t3628;
-    let t3747 = t494 * t32 * t3660;
-    let t3748 = t495 * t32 * t3699;
-    let t3749 = t492 * t32 * t3660;
-    let t3750 = t3587 * t45 * t500 * I_beta;
-    let t3751 = t492 * t31 * t3660;
-    let t3752 = m.abs();
-    if !T::positive(t3752) {
+    let t0 = m.abs();
+    if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t3753 = Ixx.abs();
-    if !T::positive(t3753) {
+    let t1 = Ixx.abs();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t3754 = Iyy.abs();
-    if !T::positive(t3754) {
+    let t2 = Iyy.abs();
+    if !T::positive(t2) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t3755 = t3596.abs();
-    if !T::positive(t3755) {
+    let t3 = T::lit(1.0) / Ixx;
+    let t4 = Izz - t3 * (Ixz * Ixz);
+    let t5 = t4.abs();
+    if !T::positive(t5) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t3756 = t3630.abs();
-    if !T::positive(t3756) {
+    let t6 = i_s.sin();
+    let t7 = i_s.cos();
+    let t8 = -teeter + T::lit(1.0);
+    let t9 = Nb * M_beta;
+    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
+    let t11 = t9 * y_h;
+    let t12 = -(x_h * t7) - z_h * t6;
+    let t13 = T::lit(1.0) / I_beta;
+    let t14 = t13 * M_beta;
+    let t15 = T::lit(1.0) / m;
+    let t16 = M_beta * M_beta;
+    let t17 = t15 * Nb;
+    let t18 = t17 * t13 * t16;
+    let t19 = t7 * t7;
+    let t20 = t3 * Ixz;
+    let t21 = t20 * Nb;
+    let t22 = -(t11 * t6) - t21 * M_beta * y_h * t7;
+    let t23 = -(t14 * y_h * t6 * t8) - t20 * t13 * M_beta * y_h * t7 * t8;
+    let t24 = t3 * Nb;
+    let t25 = T::lit(1.0) / Iyy;
+    let t26 = t25 * t13 * M_beta * t8;
+    let t27 = T::lit(1.0) / t4;
+    let t28 = t27 * t22;
+    let t29 = t26 * t10 * t12 - t18 * (t6 * t6) * t8 - t18 * t19 * t8
+        - t24 * t13 * t16 * (y_h * y_h) * t19 * t8 - t28 * t23 + T::lit(1.0);
+    let t30 = t29.abs();
+    if !T::positive(t30) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t3757 = t3662.abs();
-    if !T::positive(t3757) {
+    let t31 = T::lit(1.0) / Omega;
+    let t32 = t31 * t31;
+    let t33 = R * t32 * t13 * epsilon * M_beta;
+    let t34 = t32 + t33;
+    let t35 = Omega * Omega;
+    let t36 = t25 * Nb * R;
+    let t37 = T::lit(1.0) / t29;
+    let t38 = t25 * t25 * Nb * R * t35 * t13 * epsilon * t16 * t8 * t10 * t12 * t34;
+    let t39 = T::lit(0.5) * (t38 * t37 - t36 * t35 * epsilon * M_beta * t34)
+        + T::lit(1.0);
+    let t40 = t39.abs();
+    if !T::positive(t40) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t3758 = t3680.abs();
-    if !T::positive(t3758) {
+    let t41 = Nb * R * epsilon * M_beta;
+    let t42 = t32 * t7 + t33 * t7;
+    let t43 = T::lit(0.5) * (t41 * t6 + t21 * R * epsilon * M_beta * t7);
+    let t44 = t24 * R;
+    let t45 = t35 * (t32 * t6 + t33 * t6) + t20 * t35 * t42;
+    let t46 = t27 * t43;
+    let t47 = T::lit(0.5) * (t44 * t13 * epsilon * t16 * y_h * t19 * t8) - t46 * t23;
+    let t48 = t24 * t35 * M_beta * y_h * t7 * t42 - t28 * t45;
+    let t49 = t37 * t37;
+    let t50 = T::lit(1.0) / t39;
+    let t51 = T::lit(0.5)
+        * (t38 * t49 * t47 * t48 * t50 - t44 * t35 * epsilon * M_beta * t7 * t42)
+        - t46 * t45 - t37 * t47 * t48 + T::lit(1.0);
+    let t52 = t51.abs();
+    if !T::positive(t52) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
-    let t3759 = -t11 - t13;
-    let t3760 = T::lit(1.0) / t2;
+    let t53 = psi.cos();
+    let t54 = psi.sin();
+    let t55 = theta.cos();
+    let t56 = theta.sin();
+    let t57 = phi.cos();
+    let t58 = phi.sin();
+    let t59 = t53 * t56;
+    let t60 = t59 * t58;
+    let t61 = t54 * t57;
+    let t62 = t60 - t61;
+    let t63 = t54 * t58 + t59 * t57;
+    let t64 = t53 * t57;
+    let t65 = t54 * t56;
+    let t66 = t65 * t58;
+    let t67 = t65 * t57;
+    let t68 = t53 * t58;
+    let t69 = t67 - t68;
+    let t70 = u_2 * t53;
+    let t71 = u_2 * t54;
+    let t72 = theta.tan();
+    let t73 = q_2 * t58;
+    let t74 = r * t57;
+    let t75 = t73 + t74;
+    let t76 = q_2 * t57 - r * t58;
+    let t77 = p * Ixx;
+    let t78 = r * Ixz;
+    let t79 = q_2 * Iyy;
+    let t80 = r * Izz;
+    let t81 = p * Ixz;
+    let t82 = q_2 * z_h;
+    let t83 = r * y_h;
+    let t84 = r * x_h;
+    let t85 = p * z_h;
+    let t86 = q_2 * x_h;
+    let t87 = u_2 + t82 - t83;
+    let t88 = v + t84;
+    let t89 = t88 - t85;
+    let t90 = w + p * y_h;
+    let t91 = t90 - t86;
+    let t92 = t7 * t87 + t6 * t91;
+    let t93 = t7 * t91 - t6 * t87;
+    let t94 = T::lit(1.0) / R;
+    let t95 = t94 * t31;
+    let t96 = p * t7 + r * t6;
+    let t97 = g * t55;
+    let t98 = R * R;
+    let t99 = t98 * t98;
+    let t100 = rho * t99;
+    let t101 = t100 * a * chord * t13;
+    let t102 = t32 * t13;
+    let t103 = R * t98;
+    let t104 = rho * t103;
+    let t105 = t104 * t31;
+    let t106 = t105 * a * chord * t13;
+    let t107 = t106 * epsilon;
+    let t108 = t107 * t92;
+    let t109 = t108 * theta0;
+    let t110 = q_2 * rho;
+    let t111 = t110 * t99;
+    let t112 = t111 * t31 * a * chord * t13;
+    let t113 = t100 * t31 * a * chord * t13;
+    let t114 = t113 * t96;
+    let t115 = t101 * B1s;
+    let t116 = t101 * A1s;
+    let t117 = t101 * theta_t;
+    let t118 = t101 * theta0;
+    let t119 = t94 * t94;
+    let t120 = t89 * t89;
+    let t121 = t119 * t32;
+    let t122 = rho * t98 * t32;
+    let t123 = t122 * a * chord * t13;
+    let t124 = t123 * t120;
+    let t125 = t124 * A1s;
+    let t126 = t123 * theta_t;
+    let t127 = t124 * theta0;
+    let t128 = t104 * t32 * a * chord * t13;
+    let t129 = t128 * t92;
+    let t130 = t129 * t96;
+    let t131 = t106 * t92;
+    let t132 = t131 * B1s;
+    let t133 = t106 * theta_t;
+    let t134 = t133 * t92;
+    let t135 = t131 * theta0;
+    let t136 = t92 * t92;
+    let t137 = t123 * t136;
+    let t138 = t137 * B1s;
+    let t139 = t126 * t136;
+    let t140 = t137 * theta0;
+    let t141 = t113 * epsilon;
+    let t142 = t101 * epsilon;
+    let t143 = t142 * theta0;
+    let t144 = t123 * epsilon;
+    let t145 = t144 * t120;
+    let t146 = t145 * theta0;
+    let t147 = t108 * B1s;
+    let t148 = t107 * theta_t;
+    let t149 = t144 * t136;
+    let t150 = t149 * theta0;
+    let t151 = epsilon * epsilon;
+    let t152 = t123 * t151;
+    let t153 = t152 * t120;
+    let t154 = t152 * t136;
+    let t155 = epsilon * t151;
+    let t156 = t106 * t155;
+    let t157 = t156 * t92;
+    let t158 = t151 * t151;
+    let t159 = t112 * t158;
+    let t160 = t113 * t158;
+    let t161 = t101 * t158;
+    let t162 = t106 * t158 * theta_t;
+    let t163 = t113 * a0_dot;
+    let t164 = t101 * K1;
+    let t165 = t164 * a0;
+    let t166 = t164 * b1;
+    let t167 = t164 * a1;
+    let t168 = t123 * K1;
+    let t169 = t168 * a0;
+    let t170 = t169 * t136;
+    let t171 = t168 * b1;
+    let t172 = t171 * t136;
+    let t173 = t168 * a1;
+    let t174 = t141 * a0_dot;
+    let t175 = t142 * K1;
+    let t176 = t175 * a0;
+    let t177 = t144 * K1;
+    let t178 = t177 * a0;
+    let t179 = t178 * t136;
+    let t180 = t177 * b1;
+    let t181 = t113 * t151;
+    let t182 = t181 * a0_dot;
+    let t183 = t152 * K1;
+    let t184 = t183 * b1;
+    let t185 = t183 * a1;
+    let t186 = t123 * b1;
+    let t187 = t186 * t120;
+    let t188 = t123 * a1;
+    let t189 = t128 * a0_dot;
+    let t190 = t189 * t92;
+    let t191 = t106 * a0;
+    let t192 = t191 * t92;
+    let t193 = t188 * t136;
+    let t194 = t169 * t120;
+    let t195 = t173 * t120;
+    let t196 = t106 * K1;
+    let t197 = t196 * a0;
+    let t198 = t197 * t92;
+    let t199 = t196 * b1;
+    let t200 = t199 * t92;
+    let t201 = t144 * b1;
+    let t202 = t128 * epsilon;
+    let t203 = t202 * a0_dot;
+    let t204 = t203 * t92;
+    let t205 = t107 * a0;
+    let t206 = t205 * t92;
+    let t207 = t107 * a1;
+    let t208 = t207 * t92;
+    let t209 = t144 * a1;
+    let t210 = t178 * t120;
+    let t211 = t177 * a1;
+    let t212 = t107 * K1;
+    let t213 = t212 * a0;
+    let t214 = t213 * t92;
+    let t215 = t212 * b1;
+    let t216 = t215 * t92;
+    let t217 = t152 * b1;
+    let t218 = t152 * a1;
+    let t219 = t128 * t151;
+    let t220 = t219 * a0_dot;
+    let t221 = t128 * t155;
+    let t222 = t221 * a0_dot;
+    let t223 = t156 * a0;
+    let t224 = t156 * K1;
+    let t225 = t224 * a0;
+    let t226 = t128 * b1_dot;
+    let t227 = t226 * t92;
+    let t228 = t202 * b1_dot;
+    let t229 = t228 * t92;
+    let t230 = t219 * b1_dot;
+    let t231 = t230 * t92;
+    let t232 = t106 * t151;
+    let t233 = t232 * a1;
+    let t234 = t233 * t92;
+    let t235 = t107 * t89;
+    let t236 = t235 * A1s;
+    let t237 = t110 * t103 * t32 * a * chord * t13;
+    let t238 = t237 * t89;
+    let t239 = t106 * t89;
+    let t240 = t239 * A1s;
+    let t241 = t196 * a1;
+    let t242 = t241 * t89;
+    let t243 = t107 * b1;
+    let t244 = t243 * t89;
+    let t245 = t212 * a1;
+    let t246 = t245 * t89;
+    let t247 = t232 * b1;
+    let t248 = t247 * t89;
+    let t249 = t128 * a1_dot;
+    let t250 = t249 * t89;
+    let t251 = t202 * a1_dot;
+    let t252 = t251 * t89;
+    let t253 = t219 * a1_dot;
+    let t254 = t253 * t89;
+    let t255 = t101 * b1;
+    let t256 = t142 * b1;
+    let t257 = t101 * t151;
+    let t258 = t257 * b1;
+    let t259 = t113 * a1_dot;
+    let t260 = t141 * a1_dot;
+    let t261 = t181 * a1_dot;
+    let t262 = t144 * t89;
+    let t263 = t262 * t92;
+    let t264 = t133 * t89;
+    let t265 = t239 * theta0;
+    let t266 = t123 * t89;
+    let t267 = t266 * t92;
+    let t268 = t267 * B1s;
+    let t269 = t235 * theta0;
+    let t270 = t152 * t89;
+    let t271 = t270 * t92;
+    let t272 = t156 * t89;
+    let t273 = t188 * t89;
+    let t274 = t273 * t92;
+    let t275 = t209 * t89;
+    let t276 = t218 * t89;
+    let t277 = t180 * t89;
+    let t278 = t189 * t89;
+    let t279 = t197 * t89;
+    let t280 = t171 * t89;
+    let t281 = t280 * t92;
+    let t282 = t203 * t89;
+    let t283 = t213 * t89;
+    let t284 = t184 * t89;
+    let t285 = t113 * b1_dot;
+    let t286 = t141 * b1_dot;
+    let t287 = t181 * b1_dot;
+    let t288 = t101 * a1;
+    let t289 = t142 * a1;
+    let t290 = t257 * a1;
+    let t291 = t267 * A1s;
+    let t292 = t186 * t89;
+    let t293 = t292 * t92;
+    let t294 = t201 * t89;
+    let t295 = t217 * t89;
+    let t296 = t211 * t89;
+    let t297 = t191 * t89;
+    let t298 = t173 * t89;
+    let t299 = t298 * t92;
+    let t300 = t205 * t89;
+    let t301 = t185 * t89;
+    let t302 = t152 * theta_t;
+    let t303 = t302 * t120;
+    let t304 = t219 * t92;
+    let t305 = t304 * t96;
+    let t306 = t232 * t92;
+    let t307 = t306 * B1s;
+    let t308 = t302 * t136;
+    let t309 = t101 * t155;
+    let t310 = t309 * theta0;
+    let t311 = t161 * theta_t;
+    let t312 = t232 * K1;
+    let t313 = t312 * b1;
+    let t314 = t313 * t92;
+    let t315 = t113 * t155;
+    let t316 = t315 * a0_dot;
+    let t317 = t309 * K1;
+    let t318 = t317 * a0;
+    let t319 = t237 * t151;
+    let t320 = t319 * t89;
+    let t321 = t232 * t89;
+    let t322 = t321 * A1s;
+    let t323 = t312 * a1;
+    let t324 = t323 * t89;
+    let t325 = T::lit(0.25) * (t101 - t257);
+    let t326 = t117 + t126 * t120;
+    let t327 = T::lit(0.125)
+        * (t326 + t130 + t139 + t227 + t231 + t238 + t250 + t254 - t303 - t305 - t308
+            - t311 - t320);
+    let t328 = t132 + t146 + t150 + t170 + t194 + t229 + t234 + t240 + t244 + t252 + t314
+        + t324 - t127 - t140;
+    let t329 = T::lit(1.0) / rho;
+    let t330 = t119 * t119;
+    let t331 = T::lit(1.0) / T::PI();
+    let t332 = t329 * Nb;
+    let t333 = t332 * (t94 * t330) * I_beta * t331;
+    let t334 = t333
+        * (t327 - T::lit(0.16666666666666666) * (t163 + t165 + t310 - t118 - t318)
+            - T::lit(0.25)
+                * (t328 - t174 - t179 - t200 - t208 - t210 - t242 - t248 - t307 - t322)
+            - T::lit(0.08333333333333333) * t316);
+    let t335 = t332 * (t119 * t330) * t31 * I_beta;
+    let t336 = t334 + t335 * t93 * t331 * t325;
+    let t337 = t336 * t336 + T::lit(0.0000000001);
+    let t338 = (T::lit(0.5) * t337.sqrt()).sqrt();
+    let t339 = t95 * t93 - t338;
+    let t340 = t339 * t339;
+    let t341 = t121 * t120 + t121 * t136;
+    let t342 = t333 * t325;
+    let t343 = t334 + t342 * t339;
+    let t344 = (t341 + t340).sqrt();
+    let t345 = T::lit(0.5) * (t343 / t344) - t338;
+    let t346 = t344 * t344;
+    let t347 = t344 * t346;
+    let t348 = t339 * t343;
+    let t349 = T::lit(1.0) / (T::lit(0.5) * (t342 / t344 - t348 / t347) + T::lit(1.0));
+    let t350 = t345 * t349;
+    let t351 = t339 - t350;
+    let t352 = t351 * t351;
+    let t353 = t342 * t351;
+    let t354 = t334 + t353;
+    let t355 = (t341 + t352).sqrt();
+    let t356 = T::lit(0.5) * (t354 / t355) - t338 - t350;
+    let t357 = t355 * t355;
+    let t358 = t355 * t357;
+    let t359 = t351 * t354;
+    let t360 = T::lit(1.0) / (T::lit(0.5) * (t342 / t355 - t359 / t358) + T::lit(1.0));
+    let t361 = t356 * t360;
+    let t362 = t351 - t361;
+    let t363 = t362 * t362;
+    let t364 = t342 * t362;
+    let t365 = t334 + t364;
+    let t366 = (t341 + t363).sqrt();
+    let t367 = T::lit(0.5) * (t365 / t366) - t338 - t350 - t361;
+    let t368 = t366 * t366;
+    let t369 = t366 * t368;
+    let t370 = t362 * t365;
+    let t371 = T::lit(1.0) / (T::lit(0.5) * (t342 / t366 - t370 / t369) + T::lit(1.0));
+    let t372 = t367 * t371;
+    let t373 = t362 - t372;
+    let t374 = t373 * t373;
+    let t375 = t342 * t373;
+    let t376 = t334 + t375;
+    let t377 = (t341 + t374).sqrt();
+    let t378 = T::lit(0.5) * (t376 / t377) - t338 - t350 - t361 - t372;
+    let t379 = t377 * t377;
+    let t380 = t377 * t379;
+    let t381 = t373 * t376;
+    let t382 = T::lit(1.0) / (T::lit(0.5) * (t342 / t377 - t381 / t380) + T::lit(1.0));
+    let t383 = t378 * t382;
+    let t384 = t373 - t383;
+    let t385 = t384 * t384;
+    let t386 = t342 * t384;
+    let t387 = t334 + t386;
+    let t388 = (t341 + t385).sqrt();
+    let t389 = T::lit(0.5) * (t387 / t388) - t338 - t350 - t361 - t372 - t383;
+    let t390 = t388 * t388;
+    let t391 = t388 * t390;
+    let t392 = t384 * t387;
+    let t393 = T::lit(1.0) / (T::lit(0.5) * (t342 / t388 - t392 / t391) + T::lit(1.0));
+    let t394 = t389 * t393;
+    let t395 = t384 - t394;
+    let t396 = t395 * t395;
+    let t397 = t342 * t395;
+    let t398 = t334 + t397;
+    let t399 = (t341 + t396).sqrt();
+    let t400 = T::lit(0.5) * (t398 / t399) - t338 - t350 - t361 - t372 - t383 - t394;
+    let t401 = t399 * t399;
+    let t402 = t399 * t401;
+    let t403 = t395 * t398;
+    let t404 = T::lit(1.0) / (T::lit(0.5) * (t342 / t399 - t403 / t402) + T::lit(1.0));
+    let t405 = t400 * t404;
+    let t406 = t395 - t405;
+    let t407 = t406 * t406;
+    let t408 = t342 * t406;
+    let t409 = t334 + t408;
+    let t410 = (t341 + t407).sqrt();
+    let t411 = T::lit(0.5) * (t409 / t410) - t338 - t350 - t361 - t372 - t383 - t394
+        - t405;
+    let t412 = t410 * t410;
+    let t413 = t410 * t412;
+    let t414 = t406 * t409;
+    let t415 = T::lit(1.0) / (T::lit(0.5) * (t342 / t410 - t414 / t413) + T::lit(1.0));
+    let t416 = t411 * t415;
+    let t417 = t406 - t416;
+    let t418 = t417 * t417;
+    let t419 = t342 * t417;
+    let t420 = t334 + t419;
+    let t421 = (t341 + t418).sqrt();
+    let t422 = T::lit(0.5) * (t420 / t421) - t338 - t350 - t361 - t372 - t383 - t394
+        - t405 - t416;
+    let t423 = t421 * t421;
+    let t424 = t421 * t423;
+    let t425 = t417 * t420;
+    let t426 = T::lit(1.0) / (T::lit(0.5) * (t342 / t421 - t425 / t424) + T::lit(1.0));
+    let t427 = t417 - t422 * t426;
+    let t428 = t101 * t427;
+    let t429 = t131 * t427;
+    let t430 = t142 * t427;
+    let t431 = t239 * t427;
+    let t432 = t257 * t427;
+    let t433 = u_2 * u_2;
+    let t434 = v * v;
+    let t435 = w * w;
+    let t436 = w + u_2 * alpha_ht - q_2 * x_ht;
+    let t437 = u_2 + q_2 * z_vf;
+    let t438 = v + r * x_vf - p * z_vf;
+    let t439 = u_2 + q_2 * z_t;
+    let t440 = v + r * x_t - p * z_t;
+    let t441 = w - q_2 * x_t;
+    let t442 = T::lit(1.0) / R_t;
+    let t443 = T::lit(1.0) / Omega_t;
+    let t444 = t442 * t443;
+    let t445 = t442 * t442 * (t443 * t443);
+    let t446 = t445 * (t439 * t439) + t445 * (t441 * t441);
+    let t447 = sigma_t * a_t;
+    let t448 = t444 * sigma_t * a_t;
+    let t449 = T::lit(0.5)
+        * (t447 * (T::lit(0.5) * t446 + T::lit(0.3333333333333333)) * theta_tr);
+    let t450 = t449 - T::lit(0.25) * (t448 * t440);
+    let t451 = t450 * t450 + T::lit(0.0000000001);
+    let t452 = (T::lit(0.5) * t451.sqrt()).sqrt();
+    let t453 = -(t444 * t440) - t452;
+    let t454 = t453 * t453;
+    let t455 = t447 * t453;
+    let t456 = t449 + T::lit(0.25) * t455;
+    let t457 = (t446 + t454).sqrt();
+    let t458 = T::lit(0.5) * (t456 / t457) - t452;
+    let t459 = t457 * t457;
+    let t460 = t457 * t459;
+    let t461 = t453 * t456;
+    let t462 = T::lit(1.0)
+        / (T::lit(0.125) * (t447 / t457) - T::lit(0.5) * (t461 / t460) + T::lit(1.0));
+    let t463 = t458 * t462;
+    let t464 = t453 - t463;
+    let t465 = t464 * t464;
+    let t466 = t447 * t464;
+    let t467 = t449 + T::lit(0.25) * t466;
+    let t468 = (t446 + t465).sqrt();
+    let t469 = T::lit(0.5) * (t467 / t468) - t452 - t463;
+    let t470 = t468 * t468;
+    let t471 = t468 * t470;
+    let t472 = t464 * t467;
+    let t473 = T::lit(1.0)
+        / (T::lit(0.125) * (t447 / t468) - T::lit(0.5) * (t472 / t471) + T::lit(1.0));
+    let t474 = t469 * t473;
+    let t475 = t464 - t474;
+    let t476 = t475 * t475;
+    let t477 = t447 * t475;
+    let t478 = t449 + T::lit(0.25) * t477;
+    let t479 = (t446 + t476).sqrt();
+    let t480 = T::lit(0.5) * (t478 / t479) - t452 - t463 - t474;
+    let t481 = t479 * t479;
+    let t482 = t479 * t481;
+    let t483 = t475 * t478;
+    let t484 = T::lit(1.0)
+        / (T::lit(0.125) * (t447 / t479) - T::lit(0.5) * (t483 / t482) + T::lit(1.0));
+    let t485 = t480 * t484;
+    let t486 = t475 - t485;
+    let t487 = t486 * t486;
+    let t488 = t447 * t486;
+    let t489 = t449 + T::lit(0.25) * t488;
+    let t490 = (t446 + t487).sqrt();
+    let t491 = T::lit(0.5) * (t489 / t490) - t452 - t463 - t474 - t485;
+    let t492 = t490 * t490;
+    let t493 = t490 * t492;
+    let t494 = t486 * t489;
+    let t495 = T::lit(1.0)
+        / (T::lit(0.125) * (t447 / t490) - T::lit(0.5) * (t494 / t493) + T::lit(1.0));
+    let t496 = t491 * t495;
+    let t497 = t486 - t496;
+    let t498 = t497 * t497;
+    let t499 = t447 * t497;
+    let t500 = t449 + T::lit(0.25) * t499;
+    let t501 = (t446 + t498).sqrt();
+    let t502 = T::lit(0.5) * (t500 / t501) - t452 - t463 - t474 - t485 - t496;
+    let t503 = t501 * t501;
+    let t504 = t501 * t503;
+    let t505 = t497 * t500;
+    let t506 = T::lit(1.0)
+        / (T::lit(0.125) * (t447 / t501) - T::lit(0.5) * (t505 / t504) + T::lit(1.0));
+    let t507 = t502 * t506;
+    let t508 = t497 - t507;
+    let t509 = t508 * t508;
+    let t510 = t447 * t508;
+    let t511 = t449 + T::lit(0.25) * t510;
+    let t512 = (t446 + t509).sqrt();
+    let t513 = T::lit(0.5) * (t511 / t512) - t452 - t463 - t474 - t485 - t496 - t507;
+    let t514 = t512 * t512;
+    let t515 = t512 * t514;
+    let t516 = t508 * t511;
+    let t517 = T::lit(1.0)
+        / (T::lit(0.125) * (t447 / t512) - T::lit(0.5) * (t516 / t515) + T::lit(1.0));
+    let t518 = t513 * t517;
+    let t519 = t508 - t518;
+    let t520 = t519 * t519;
+    let t521 = t447 * t519;
+    let t522 = t449 + T::lit(0.25) * t521;
+    let t523 = (t446 + t520).sqrt();
+    let t524 = T::lit(0.5) * (t522 / t523) - t452 - t463 - t474 - t485 - t496 - t507
+        - t518;
+    let t525 = t523 * t523;
+    let t526 = t523 * t525;
+    let t527 = t519 * t522;
+    let t528 = T::lit(1.0)
+        / (T::lit(0.125) * (t447 / t523) - T::lit(0.5) * (t527 / t526) + T::lit(1.0));
+    let t529 = t524 * t528;
+    let t530 = t519 - t529;
+    let t531 = t530 * t530;
+    let t532 = t447 * t530;
+    let t533 = t449 + T::lit(0.25) * t532;
+    let t534 = (t446 + t531).sqrt();
+    let t535 = t534 * t534;
+    let t536 = t534 * t535;
+    let t537 = t530 * t533;
+    let t538 = m * g;
+    let t539 = g * t56;
+    let t540 = t168 * t136;
+    let t541 = t177 * t136;
+    let t542 = t168 * t120;
+    let t543 = t177 * t120;
+    let t544 = t113 * K1;
+    let t545 = t544 * t96;
+    let t546 = t112 * t155;
+    let t547 = t315 * K1;
+    let t548 = t544 * b1_dot;
+    let t549 = t141 * K1;
+    let t550 = t549 * b1_dot;
+    let t551 = t128 * K1;
+    let t552 = t551 * a0_dot;
+    let t553 = t552 * t92;
+    let t554 = t202 * K1;
+    let t555 = t554 * a0_dot;
+    let t556 = t555 * t92;
+    let t557 = t219 * K1;
+    let t558 = t557 * a0_dot;
+    let t559 = t232 * a0;
+    let t560 = t156 * theta_t;
+    let t561 = t312 * a0;
+    let t562 = T::lit(0.16666666666666666) * (t317 - t164);
+    let t563 = t541 + t543;
+    let t564 = t562 + T::lit(0.25) * (t563 - t540 - t542);
+    let t565 = t333 * t564;
+    let t566 = T::lit(1.0) / t337;
+    let t567 = t333 * t336 * t566 * t338;
+    let t568 = t567 * t564;
+    let t569 = t329 * t329 * (Nb * Nb) * (t119 * (t330 * t330)) * (I_beta * I_beta)
+        * (t331 * t331) * t325 * t336 * t566 * t338;
+    let t570 = t565 - T::lit(0.5) * (t569 * t564);
+    let t571 = t567 * t339;
+    let t572 = t571 * t343;
+    let t573 = t569 * t339;
+    let t574 = t567 * t343;
+    let t575 = t344 * (t346 * t346);
+    let t576 = t567 * t340 * t343;
+    let t577 = t349
+        * (T::lit(0.5) * (t570 / t344 - t568) + T::lit(0.25) * (t572 * t564 / t347));
+    let t578 = t345 * (t349 * t349);
+    let t579 = t578
+        * (T::lit(0.25) * (t573 * t564 / t347 + t574 * t564 / t347)
+            - T::lit(0.5) * (t339 * t570 / t347) - T::lit(0.75) * (t576 * t564 / t575));
+    let t580 = T::lit(0.5) * t568;
+    let t581 = t579 - t580 - t577;
+    let t582 = t565 + t342 * t581;
+    let t583 = t355 * (t357 * t357);
+    let t584 = t352 * t354;
+    let t585 = t360
+        * (t579 - T::lit(0.5) * (t568 + t359 * t581 / t358 - t582 / t355) - t577);
+    let t586 = t356 * (t360 * t360);
+    let t587 = t579
+        + t586
+            * (T::lit(1.5) * (t584 * t581 / t583)
+                - T::lit(0.5)
+                    * (t353 * t581 / t358 + t354 * t581 / t358 + t351 * t582 / t358));
+    let t588 = t587 - t580 - t577 - t585;
+    let t589 = t565 + t342 * t588;
+    let t590 = t366 * (t368 * t368);
+    let t591 = t363 * t365;
+    let t592 = t371
+        * (t587 - T::lit(0.5) * (t568 + t370 * t588 / t369 - t589 / t366) - t577 - t585);
+    let t593 = t367 * (t371 * t371);
+    let t594 = t587
+        + t593
+            * (T::lit(1.5) * (t591 * t588 / t590)
+                - T::lit(0.5)
+                    * (t364 * t588 / t369 + t365 * t588 / t369 + t362 * t589 / t369));
+    let t595 = t594 - t580 - t577 - t585 - t592;
+    let t596 = t565 + t342 * t595;
+    let t597 = t377 * (t379 * t379);
+    let t598 = t374 * t376;
+    let t599 = t382
+        * (t594 - T::lit(0.5) * (t568 + t381 * t595 / t380 - t596 / t377) - t577 - t585
+            - t592);
+    let t600 = t378 * (t382 * t382);
+    let t601 = t594
+        + t600
+            * (T::lit(1.5) * (t598 * t595 / t597)
+                - T::lit(0.5)
+                    * (t375 * t595 / t380 + t376 * t595 / t380 + t373 * t596 / t380));
+    let t602 = t601 - t580 - t577 - t585 - t592 - t599;
+    let t603 = t565 + t342 * t602;
+    let t604 = t388 * (t390 * t390);
+    let t605 = t385 * t387;
+    let t606 = t393
+        * (t601 - T::lit(0.5) * (t568 + t392 * t602 / t391 - t603 / t388) - t577 - t585
+            - t592 - t599);
+    let t607 = t389 * (t393 * t393);
+    let t608 = t601
+        + t607
+            * (T::lit(1.5) * (t605 * t602 / t604)
+                - T::lit(0.5)
+                    * (t386 * t602 / t391 + t387 * t602 / t391 + t384 * t603 / t391));
+    let t609 = t608 - t580 - t577 - t585 - t592 - t599 - t606;
+    let t610 = t565 + t342 * t609;
+    let t611 = t399 * (t401 * t401);
+    let t612 = t396 * t398;
+    let t613 = t404
+        * (t608 - T::lit(0.5) * (t568 + t403 * t609 / t402 - t610 / t399) - t577 - t585
+            - t592 - t599 - t606);
+    let t614 = t400 * (t404 * t404);
+    let t615 = t608
+        + t614
+            * (T::lit(1.5) * (t612 * t609 / t611)
+                - T::lit(0.5)
+                    * (t397 * t609 / t402 + t398 * t609 / t402 + t395 * t610 / t402));
+    let t616 = t615 - t580 - t577 - t585 - t592 - t599 - t606 - t613;
+    let t617 = t565 + t342 * t616;
+    let t618 = t410 * (t412 * t412);
+    let t619 = t407 * t409;
+    let t620 = t415
+        * (t615 - T::lit(0.5) * (t568 + t414 * t616 / t413 - t617 / t410) - t577 - t585
+            - t592 - t599 - t606 - t613);
+    let t621 = t411 * (t415 * t415);
+    let t622 = t615
+        + t621
+            * (T::lit(1.5) * (t619 * t616 / t618)
+                - T::lit(0.5)
+                    * (t408 * t616 / t413 + t409 * t616 / t413 + t406 * t617 / t413));
+    let t623 = t622 - t580 - t577 - t585 - t592 - t599 - t606 - t613 - t620;
+    let t624 = t565 + t342 * t623;
+    let t625 = t622 - T::lit(0.5) * (t568 + t425 * t623 / t424 - t624 / t421) - t577
+        - t585 - t592 - t599 - t606 - t613 - t620;
+    let t626 = t421 * (t423 * t423);
+    let t627 = t418 * t420;
+    let t628 = t422 * (t426 * t426);
+    let t629 = t622
+        + t628
+            * (T::lit(1.5) * (t627 * t623 / t626)
+                - T::lit(0.5)
+                    * (t419 * t623 / t424 + t420 * t623 / t424 + t417 * t624 / t424))
+        - t580 - t577 - t585 - t592 - t599;
+    let t630 = t629 - t606 - t613 - t620 - t426 * t625;
+    let t631 = t101 * t630;
+    let t632 = t181 * t96;
+    let t633 = t257 * B1s;
+    let t634 = t232 * theta_t;
+    let t635 = t634 * t92;
+    let t636 = t257 * K1;
+    let t637 = t636 * b1;
+    let t638 = t196 * t92;
+    let t639 = t638 * t427;
+    let t640 = t212 * t92;
+    let t641 = t112 + t255 + t259;
+    let t642 = t145 * A1s + t167 + t263 * B1s + t264 + t559 * t92 + t114 * t630
+        + t135 * t630 + t285 * t630 + t287 * t630 + t640 * t427 + t214 * t630 - t125;
+    let t643 = t175 * a1 + t256 + t260 + t317 * a1 + t115 * t630 + t635 * t630
+        + t637 * t630 + t290 * t630 - t550 - t553 - t558 * t92 - t134 * t630;
+    let t644 = T::lit(0.125) * (t643 - t633 * t630 - t166 * t630)
+        + T::lit(0.5)
+            * (t187 + t211 * t120 + t275 * t92 + t277 * t92 + t286 * t630 - t195
+                - t201 * t120 - t274 - t281 - t289 * t630)
+        + T::lit(0.375) * (t278 + t220 * t89 + t321 * theta0 + t288 * t630 - t265);
+    let t645 = t644
+        - T::lit(0.08333333333333333)
+            * (t641 + t309 * A1s + t547 * t96 - t116 - t545 - t546 - t548)
+        - T::lit(0.25)
+            * (t642 - t192 - t268 - t556 - t560 * t89 - t109 * t630 - t632 * t630 - t639
+                - t198 * t630)
+        - T::lit(0.75)
+            * (t282 + t431 + t561 * t89 + t297 * t630 - t279 - t235 * t427 - t300 * t630)
+        - T::lit(0.041666666666666664) * (t309 * b1 + t315 * a1_dot - t547 * b1_dot);
+    let t646 = Nb * t94 * t35 * I_beta;
+    let t647 = t646 * t7;
+    let t648 = t562 + T::lit(0.25) * (t563 + t631 - t540 - t542 - t257 * t630);
+    let t649 = t646 * t6;
+    let t650 = t649 * t648 - t647 * t645;
+    let t651 = t112 * K1;
+    let t652 = t544 * a1_dot;
+    let t653 = t549 * a1_dot;
+    let t654 = t552 * t89;
+    let t655 = t555 * t89;
+    let t656 = t112 * t151;
+    let t657 = t257 * A1s;
+    let t658 = t636 * a1;
+    let t659 = t634 * t89;
+    let t660 = t196 * t89;
+    let t661 = t660 * t427;
+    let t662 = t212 * t89;
+    let t663 = t138 + t291 + t560 * t92 + t559 * t89 + t112 * t630 + t259 * t630
+        + t261 * t630 + t265 * t630 + t662 * t427 + t283 * t630 - t134 - t149 * B1s
+        - t166 - t263 * A1s;
+    let t664 = t175 * b1 + t286 + t317 * b1 + t653 + t654 + t558 * t89 + t657 * t630
+        + t258 * t630 + t167 * t630 + t264 * t630 - t289 - t116 * t630;
+    let t665 = T::lit(0.25)
+        * (t663 - t297 - t655 - t656 * t630 - t269 * t630 - t661 - t279 * t630)
+        + T::lit(0.375) * (t190 + t220 * t92 + t306 * theta0 + t255 * t630 - t135)
+        + T::lit(0.125) * (t664 - t658 * t630 - t659 * t630)
+        - T::lit(0.08333333333333333)
+            * (t114 + t285 + t651 + t309 * B1s + t652 - t115 - t288 - t315 * t96
+                - t546 * K1)
+        - T::lit(0.5)
+            * (t172 + t193 + t294 * t92 + t299 + t256 * t630 + t260 * t630 - t180 * t136
+                - t209 * t136 - t293 - t296 * t92)
+        - T::lit(0.75)
+            * (t204 + t429 + t561 * t92 + t192 * t630 - t198 - t108 * t427 - t206 * t630)
+        - T::lit(0.041666666666666664) * (t315 * b1_dot + t547 * a1_dot - t309 * a1);
+    let t666 = t649 * t645;
+    let t667 = t647 * t648;
+    let t668 = -t666 - t667;
+    let t669 = t224 * t92;
+    let t670 = t237 * t92;
+    let t671 = t131 * A1s;
+    let t672 = t551 * t92 * t96;
+    let t673 = t237 * t155;
+    let t674 = t221 * K1;
+    let t675 = t551 * b1_dot;
+    let t676 = t675 * t92;
+    let t677 = t554 * b1_dot;
+    let t678 = t677 * t92;
+    let t679 = t106 * b1;
+    let t680 = t679 * t92;
+    let t681 = t243 * t92;
+    let t682 = t156 * b1;
+    let t683 = t249 * t92;
+    let t684 = t251 * t92;
+    let t685 = t221 * a1_dot;
+    let t686 = t241 * t92;
+    let t687 = t245 * t92;
+    let t688 = t224 * a1;
+    let t689 = t544 * a0_dot;
+    let t690 = t549 * a0_dot;
+    let t691 = t160 * K1;
+    let t692 = t123 * a0;
+    let t693 = t692 * t120;
+    let t694 = t692 * t136;
+    let t695 = t152 * a0;
+    let t696 = t128 * t89;
+    let t697 = t696 * t96;
+    let t698 = t239 * B1s;
+    let t699 = t237 * K1;
+    let t700 = t699 * t89;
+    let t701 = t221 * t89;
+    let t702 = t673 * K1;
+    let t703 = t226 * t89;
+    let t704 = t228 * t89;
+    let t705 = t221 * b1_dot;
+    let t706 = t199 * t89;
+    let t707 = t215 * t89;
+    let t708 = t224 * b1;
+    let t709 = t551 * a1_dot;
+    let t710 = t709 * t89;
+    let t711 = t554 * a1_dot;
+    let t712 = t711 * t89;
+    let t713 = t106 * a1;
+    let t714 = t713 * t89;
+    let t715 = t207 * t89;
+    let t716 = t156 * a1;
+    let t717 = t108 * t630;
+    let t718 = t306 * t630;
+    let t719 = t713 * t92;
+    let t720 = t164 * t427;
+    let t721 = t679 * t89;
+    let t722 = t670 + t680 + t683 + t690 + t701 * t96 + t714 + t310 * t630 + t316 * t630
+        + t720 + t165 * t630 - t673 * t92 - t697 - t703 - t118 * t630;
+    let t723 = t672 + t157 * A1s + t676 + t682 * t92 + t685 * t92 + t686 + t698 + t700
+        + t710 + t716 * t89 - t671 - t674 * t92 * t96;
+    let t724 = t678 + t689 + t707 + t712 + t117 * t630 + t307 * t630 + t200 * t630
+        + t322 * t630 + t242 * t630 - t687 - t132 * t630 - t311 * t630 - t314 * t630
+        - t240 * t630;
+    let t725 = T::lit(0.16666666666666666) * (t722 - t317 * t427 - t318 * t630)
+        + T::lit(0.08333333333333333)
+            * (t723 - t272 * B1s - t702 * t89 - t705 * t89 - t706)
+        + T::lit(0.041666666666666664)
+            * (t674 * b1_dot * t92 + t674 * a1_dot * t89 - t691 * a0_dot)
+        + T::lit(0.20833333333333334) * (t708 * t89 - t688 * t92)
+        + T::lit(0.3333333333333333) * (t163 * t630)
+        - T::lit(0.125) * (t724 - t324 * t630)
+        - T::lit(0.25)
+            * (t681 + t684 + t693 + t694 + t715 + t719 * t630 + t248 * t630 - t695 * t120
+                - t695 * t136 - t704 - t234 * t630 - t721 * t630);
+    let t726 = t725 - T::lit(0.5) * (t428 * t630 + t174 * t630 - t432 * t630);
+    let t727 = Nb * t35 * I_beta;
+    let t728 = t727 * t6;
+    let t729 = t728 * t726;
+    let t730 = t646 * z_h;
+    let t731 = t730 * t665;
+    let t732 = T::lit(0.25) * (t640 + t718 - t669 - t717)
+        + T::lit(0.125) * (t272 - t235);
+    let t733 = t727 * t7;
+    let t734 = t733 * t732 + y_h * t668;
+    let t735 = t734 - t729 - t731;
+    let t736 = t224 * t89;
+    let t737 = t235 * t630;
+    let t738 = t321 * t630;
+    let t739 = t727
+        * (T::lit(0.125) * (t108 - t157) + T::lit(0.25) * (t662 + t738 - t736 - t737))
+        + z_h * t650 - x_h * t668;
+    let t740 = t646 * x_h;
+    let t741 = t183 * t136;
+    let t742 = t161 * K1;
+    let t743 = t183 * t120;
+    let t744 = T::lit(0.041666666666666664) * t742;
+    let t745 = t102 * K_beta + R * t13 * epsilon * M_beta;
+    let t746 = t35 * t8;
+    let t747 = t312 * t89;
+    let t748 = t699 * t92;
+    let t749 = t319 * K1;
+    let t750 = t749 * t92;
+    let t751 = t709 * t92;
+    let t752 = t711 * t92;
+    let t753 = t557 * a1_dot;
+    let t754 = t753 * t92;
+    let t755 = t551 * t89 * t96;
+    let t756 = t557 * t89 * t96;
+    let t757 = t675 * t89;
+    let t758 = t677 * t89;
+    let t759 = t557 * b1_dot;
+    let t760 = t759 * t89;
+    let t761 = t692 * t89;
+    let t762 = t761 * t92;
+    let t763 = t144 * a0;
+    let t764 = t763 * t89;
+    let t765 = t764 * t92;
+    let t766 = t108 + t660;
+    let t767 = T::lit(0.25) * (t766 - t306 - t747);
+    let t768 = t333 * t767;
+    let t769 = t567 * t767;
+    let t770 = t768 - T::lit(0.5) * (t569 * t767);
+    let t771 = t349
+        * (T::lit(0.5) * (t770 / t344 - t769) + T::lit(0.25) * (t572 * t767 / t347));
+    let t772 = t578
+        * (T::lit(0.25) * (t573 * t767 / t347 + t574 * t767 / t347)
+            - T::lit(0.5) * (t339 * t770 / t347) - T::lit(0.75) * (t576 * t767 / t575));
+    let t773 = T::lit(0.5) * t769;
+    let t774 = t772 - t773 - t771;
+    let t775 = t768 + t342 * t774;
+    let t776 = t360
+        * (t772 - T::lit(0.5) * (t769 + t359 * t774 / t358 - t775 / t355) - t771);
+    let t777 = t772
+        + t586
+            * (T::lit(1.5) * (t584 * t774 / t583)
+                - T::lit(0.5)
+                    * (t353 * t774 / t358 + t354 * t774 / t358 + t351 * t775 / t358));
+    let t778 = t777 - t773 - t771 - t776;
+    let t779 = t768 + t342 * t778;
+    let t780 = t371
+        * (t777 - T::lit(0.5) * (t769 + t370 * t778 / t369 - t779 / t366) - t771 - t776);
+    let t781 = t777
+        + t593
+            * (T::lit(1.5) * (t591 * t778 / t590)
+                - T::lit(0.5)
+                    * (t364 * t778 / t369 + t365 * t778 / t369 + t362 * t779 / t369));
+    let t782 = t781 - t773 - t771 - t776 - t780;
+    let t783 = t768 + t342 * t782;
+    let t784 = t382
+        * (t781 - T::lit(0.5) * (t769 + t381 * t782 / t380 - t783 / t377) - t771 - t776
+            - t780);
+    let t785 = t781
+        + t600
+            * (T::lit(1.5) * (t598 * t782 / t597)
+                - T::lit(0.5)
+                    * (t375 * t782 / t380 + t376 * t782 / t380 + t373 * t783 / t380));
+    let t786 = t785 - t773 - t771 - t776 - t780 - t784;
+    let t787 = t768 + t342 * t786;
+    let t788 = t393
+        * (t785 - T::lit(0.5) * (t769 + t392 * t786 / t391 - t787 / t388) - t771 - t776
+            - t780 - t784);
+    let t789 = t785
+        + t607
+            * (T::lit(1.5) * (t605 * t786 / t604)
+                - T::lit(0.5)
+                    * (t386 * t786 / t391 + t387 * t786 / t391 + t384 * t787 / t391));
+    let t790 = t789 - t773 - t771 - t776 - t780 - t784 - t788;
+    let t791 = t768 + t342 * t790;
+    let t792 = t404
+        * (t789 - T::lit(0.5) * (t769 + t403 * t790 / t402 - t791 / t399) - t771 - t776
+            - t780 - t784 - t788);
+    let t793 = t789
+        + t614
+            * (T::lit(1.5) * (t612 * t790 / t611)
+                - T::lit(0.5)
+                    * (t397 * t790 / t402 + t398 * t790 / t402 + t395 * t791 / t402));
+    let t794 = t793 - t773 - t771 - t776 - t780 - t784 - t788 - t792;
+    let t795 = t768 + t342 * t794;
+    let t796 = t415
+        * (t793 - T::lit(0.5) * (t769 + t414 * t794 / t413 - t795 / t410) - t771 - t776
+            - t780 - t784 - t788 - t792);
+    let t797 = t793
+        + t621
+            * (T::lit(1.5) * (t619 * t794 / t618)
+                - T::lit(0.5)
+                    * (t408 * t794 / t413 + t409 * t794 / t413 + t406 * t795 / t413));
+    let t798 = t797 - t773 - t771 - t776 - t780 - t784 - t788 - t792 - t796;
+    let t799 = t768 + t342 * t798;
+    let t800 = t797 - T::lit(0.5) * (t769 + t425 * t798 / t424 - t799 / t421) - t771
+        - t776 - t780 - t784 - t788 - t792 - t796;
+    let t801 = t797
+        + t628
+            * (T::lit(1.5) * (t627 * t798 / t626)
+                - T::lit(0.5)
+                    * (t419 * t798 / t424 + t420 * t798 / t424 + t417 * t799 / t424))
+        - t773 - t771 - t776 - t780 - t784;
+    let t802 = t801 - t788 - t792 - t796 - t426 * t800;
+    let t803 = t101 * t802;
+    let t804 = t326 + t176 + t200 + t244 + t316 + t318 + t432 + t115 * t802 + t635 * t802
+        + t637 * t802 + t290 * t802 - t132 - t143 - t208;
+    let t805 = T::lit(0.16666666666666666) * t118;
+    let t806 = t146 + t163 + t165 + t240 + t114 * t802 + t135 * t802 + t285 * t802
+        + t287 * t802 + t214 * t802 - t127 - t719 - t109 * t802 - t632 * t802
+        - t198 * t802;
+    let t807 = t130 + t227 + t231;
+    let t808 = T::lit(0.08333333333333333) * (t142 * theta_t);
+    let t809 = T::lit(0.625) * t174;
+    let t810 = T::lit(0.041666666666666664) * (t310 + t311);
+    let t811 = T::lit(0.125)
+        * (t804 - t216 - t234 - t246 - t303 - t721 - t134 * t802 - t633 * t802
+            - t166 * t802) + t805 + T::lit(0.1875) * (t147 + t322) + t809
+        + T::lit(0.0625) * (t229 + t236 + t752 + t758 - t307);
+    let t812 = t811 + T::lit(0.15625) * (t238 + t250 + t254 - t320)
+        + T::lit(0.375) * (t428 + t288 * t802 - t324)
+        + T::lit(0.75) * (t300 * t802 - t297 * t802) - T::lit(0.25) * t806
+        - T::lit(0.03125)
+            * (t807 + t748 + t751 + t754 + t755 + t757 + t760 - t305 - t750 - t756)
+        - t808
+        - T::lit(0.5)
+            * (t182 + t194 + t430 + t762 + t289 * t802 - t210 - t242 - t765
+                - t286 * t802);
+    let t813 = t812 - T::lit(0.3125) * t252 - t810;
+    let t814 = T::lit(0.25) * (t766 + t803 - t306 - t747 - t257 * t802);
+    let t815 = t649 * t814 - t647 * t813;
+    let t816 = t108 * A1s;
+    let t817 = t319 * t92;
+    let t818 = t306 * A1s;
+    let t819 = t557 * t92 * t96;
+    let t820 = t253 * t92;
+    let t821 = t547 * a0_dot;
+    let t822 = t101 * a0;
+    let t823 = t142 * a0;
+    let t824 = t309 * a0;
+    let t825 = t126 * t89;
+    let t826 = t825 * t92;
+    let t827 = t267 * theta0;
+    let t828 = t235 * B1s;
+    let t829 = t263 * theta0;
+    let t830 = t219 * t89;
+    let t831 = t830 * t96;
+    let t832 = t321 * B1s;
+    let t833 = t302 * t89;
+    let t834 = t833 * t92;
+    let t835 = t749 * t89;
+    let t836 = t230 * t89;
+    let t837 = t753 * t89;
+    let t838 = t169 * t89;
+    let t839 = t838 * t92;
+    let t840 = t178 * t89;
+    let t841 = t840 * t92;
+    let t842 = t636 * t427;
+    let t843 = t670 + t683;
+    let t844 = t680 + t687 + t690 + t706 + t720 + t826 + t233 * t89 + t657 * t802
+        + t258 * t802 + t167 * t802 + t264 * t802 - t671 - t681 - t707;
+    let t845 = t672 + t676 + t759 * t92;
+    let t846 = T::lit(0.21875) * (t843 + t820 - t817)
+        + T::lit(0.125)
+            * (t844 - t715 - t823 - t834 - t116 * t802 - t842 - t658 * t802
+                - t659 * t802)
+        + T::lit(0.03125) * (t845 + t831 - t697 - t703 - t819 - t836)
+        + T::lit(0.25)
+            * (t686 + t827 + t112 * t802 + t259 * t802 + t261 * t802 + t265 * t802
+                + t283 * t802 - t829 - t656 * t802 - t269 * t802 - t279 * t802)
+        + T::lit(0.08333333333333333) * (t822 - t689);
+    let t847 = t846 + T::lit(0.09375) * (t700 + t710 + t837 - t835)
+        + T::lit(0.1875) * (t818 - t712) + T::lit(0.375) * (t255 * t802 - t323 * t92)
+        + T::lit(0.041666666666666664) * (t824 - t821)
+        + T::lit(0.75) * (t206 * t802 - t192 * t802)
+        - T::lit(0.0625) * (t678 + t816 + t828 - t704 - t832) - T::lit(0.4375) * t684
+        - T::lit(0.5) * (t694 + t839 + t256 * t802 + t260 * t802 - t763 * t136 - t841);
+    let t848 = t649 * t813;
+    let t849 = t647 * t814;
+    let t850 = -t848 - t849;
+    let t851 = t177 * t89 * t92;
+    let t852 = t183 * t89 * t92;
+    let t853 = t674 * a0_dot;
+    let t854 = t108 * t802;
+    let t855 = t306 * t802;
+    let t856 = t114 + t157 * theta0 + t214 + t285 + t293 + t301 * t92 + t132 * t802
+        + t311 * t802 + t314 * t802 + t240 * t802 + t747 * t427 + t324 * t802;
+    let t857 = T::lit(0.125)
+        * (t856 - t109 - t288 - t295 * t92 - t299 - t655 - t661 - t117 * t802
+            - t307 * t802 - t200 * t802 - t322 * t802 - t242 * t802)
+        + T::lit(0.03125) * (t138 + t153 * B1s - t124 * B1s - t154 * B1s);
+    let t858 = t857
+        + T::lit(0.16666666666666666)
+            * (t190 + t297 + t310 * t802 + t316 * t802 + t165 * t802 - t141 * t96
+                - t118 * t802 - t318 * t802)
+        + T::lit(0.08333333333333333)
+            * (t142 * B1s + t162 * t92 + t198 + t222 * t92 + t223 * t89 + t653 + t654
+                - t148 * t92)
+        + T::lit(0.041666666666666664)
+            * (t160 * t96 + t161 * a1 + t853 * t89 - t160 * b1_dot)
+        + T::lit(0.1875) * (t218 * t136 - t193);
+    let t859 = t858 + T::lit(0.3333333333333333) * (t289 + t163 * t802 - t286)
+        - T::lit(0.0625)
+            * (t115 + t172 + t188 * t120 + t184 * t120 + t271 * A1s + t651 + t652
+                - t184 * t136 - t171 * t120 - t218 * t120 - t291 - t159 * K1);
+    let t860 = t859 - T::lit(0.020833333333333332) * (t161 * B1s + t691 * a1_dot)
+        - T::lit(0.25)
+            * (t204 + t290 + t300 + t429 + t719 * t802 + t248 * t802 - t287 - t306 * t427
+                - t234 * t802 - t721 * t802) - T::lit(0.20833333333333334) * (t225 * t92)
+        - T::lit(0.5) * (t428 * t802 + t174 * t802 - t432 * t802);
+    let t861 = t728 * t860;
+    let t862 = t730 * t847;
+    let t863 = T::lit(0.0625) * (t145 + t154 - t149 - t153);
+    let t864 = T::lit(0.08333333333333333) * t142;
+    let t865 = T::lit(0.041666666666666664) * t161;
+    let t866 = t863 + t864 + t865 + T::lit(0.25) * (t855 - t854)
+        - T::lit(0.125) * (t257 + t851 - t852);
+    let t867 = t733 * t866 + y_h * t850;
+    let t868 = t867 - t861 - t862;
+    let t869 = t235 * t802;
+    let t870 = t321 * t802;
+    let t871 = T::lit(0.5) * t745;
+    let t872 = t741 - t541;
+    let t873 = t743 - t543;
+    let t874 = T::lit(0.08333333333333333) * (t742 - t175);
+    let t875 = t727
+        * (t871 + T::lit(0.0625) * t872 + T::lit(0.1875) * t873 + t874
+            + T::lit(0.125) * (t271 - t263) + T::lit(0.25) * (t870 - t869)) + z_h * t815
+        - x_h * t850;
+    let t876 = t540 + t741;
+    let t877 = t542 + t743;
+    let t878 = T::lit(0.16666666666666666) * t175;
+    let t879 = t35
+        * (t745 + T::lit(0.125) * (t164 + t271 + t267 - t541) + T::lit(0.0625) * t876
+            + T::lit(0.1875) * t877 + t744 + T::lit(0.25) * (t870 + t239 * t802 - t263)
+            - T::lit(0.375) * t543 - t878 - T::lit(0.5) * t869);
+    let t880 = t168 * t89 * t92;
+    let t881 = T::lit(0.0625) * (t154 + t137 - t153 - t124);
+    let t882 = T::lit(0.3333333333333333) * t142;
+    let t883 = t312 * t92;
+    let t884 = t638 + t321;
+    let t885 = T::lit(0.25) * (t884 - t235 - t883);
+    let t886 = t333 * t885;
+    let t887 = t567 * t885;
+    let t888 = t886 - T::lit(0.5) * (t569 * t885);
+    let t889 = t349
+        * (T::lit(0.5) * (t888 / t344 - t887) + T::lit(0.25) * (t572 * t885 / t347));
+    let t890 = t578
+        * (T::lit(0.25) * (t573 * t885 / t347 + t574 * t885 / t347)
+            - T::lit(0.5) * (t339 * t888 / t347) - T::lit(0.75) * (t576 * t885 / t575));
+    let t891 = T::lit(0.5) * t887;
+    let t892 = t890 - t891 - t889;
+    let t893 = t886 + t342 * t892;
+    let t894 = t360
+        * (t890 - T::lit(0.5) * (t887 + t359 * t892 / t358 - t893 / t355) - t889);
+    let t895 = t890
+        + t586
+            * (T::lit(1.5) * (t584 * t892 / t583)
+                - T::lit(0.5)
+                    * (t353 * t892 / t358 + t354 * t892 / t358 + t351 * t893 / t358));
+    let t896 = t895 - t891 - t889 - t894;
+    let t897 = t886 + t342 * t896;
+    let t898 = t371
+        * (t895 - T::lit(0.5) * (t887 + t370 * t896 / t369 - t897 / t366) - t889 - t894);
+    let t899 = t895
+        + t593
+            * (T::lit(1.5) * (t591 * t896 / t590)
+                - T::lit(0.5)
+                    * (t364 * t896 / t369 + t365 * t896 / t369 + t362 * t897 / t369));
+    let t900 = t899 - t891 - t889 - t894 - t898;
+    let t901 = t886 + t342 * t900;
+    let t902 = t382
+        * (t899 - T::lit(0.5) * (t887 + t381 * t900 / t380 - t901 / t377) - t889 - t894
+            - t898);
+    let t903 = t899
+        + t600
+            * (T::lit(1.5) * (t598 * t900 / t597)
+                - T::lit(0.5)
+                    * (t375 * t900 / t380 + t376 * t900 / t380 + t373 * t901 / t380));
+    let t904 = t903 - t891 - t889 - t894 - t898 - t902;
+    let t905 = t886 + t342 * t904;
+    let t906 = t393
+        * (t903 - T::lit(0.5) * (t887 + t392 * t904 / t391 - t905 / t388) - t889 - t894
+            - t898 - t902);
+    let t907 = t903
+        + t607
+            * (T::lit(1.5) * (t605 * t904 / t604)
+                - T::lit(0.5)
+                    * (t386 * t904 / t391 + t387 * t904 / t391 + t384 * t905 / t391));
+    let t908 = t907 - t891 - t889 - t894 - t898 - t902 - t906;
+    let t909 = t886 + t342 * t908;
+    let t910 = t404
+        * (t907 - T::lit(0.5) * (t887 + t403 * t908 / t402 - t909 / t399) - t889 - t894
+            - t898 - t902 - t906);
+    let t911 = t907
+        + t614
+            * (T::lit(1.5) * (t612 * t908 / t611)
+                - T::lit(0.5)
+                    * (t397 * t908 / t402 + t398 * t908 / t402 + t395 * t909 / t402));
+    let t912 = t911 - t891 - t889 - t894 - t898 - t902 - t906 - t910;
+    let t913 = t886 + t342 * t912;
+    let t914 = t415
+        * (t911 - T::lit(0.5) * (t887 + t414 * t912 / t413 - t913 / t410) - t889 - t894
+            - t898 - t902 - t906 - t910);
+    let t915 = t911
+        + t621
+            * (T::lit(1.5) * (t619 * t912 / t618)
+                - T::lit(0.5)
+                    * (t408 * t912 / t413 + t409 * t912 / t413 + t406 * t913 / t413));
+    let t916 = t915 - t891 - t889 - t894 - t898 - t902 - t906 - t910 - t914;
+    let t917 = t886 + t342 * t916;
+    let t918 = t915 - T::lit(0.5) * (t887 + t425 * t916 / t424 - t917 / t421) - t889
+        - t894 - t898 - t902 - t906 - t910 - t914;
+    let t919 = t915
+        + t628
+            * (T::lit(1.5) * (t627 * t916 / t626)
+                - T::lit(0.5)
+                    * (t419 * t916 / t424 + t420 * t916 / t424 + t417 * t917 / t424))
+        - t891 - t889 - t894 - t898 - t902;
+    let t920 = t919 - t906 - t910 - t914 - t426 * t918;
+    let t921 = t101 * t920;
+    let t922 = t681 + t686 + t707 + t715 + t823 + t826 + t842 + t115 * t920 + t635 * t920
+        + t637 * t920 + t290 * t920 - t687 - t690 - t698;
+    let t923 = T::lit(0.1875) * (t678 + t832)
+        + T::lit(0.125)
+            * (t922 - t714 - t720 - t834 - t247 * t92 - t134 * t920 - t633 * t920
+                - t166 * t920) + T::lit(0.0625) * (t684 + t712 + t818 - t816 - t828)
+        + T::lit(0.08333333333333333) * (t689 - t822)
+        + T::lit(0.5) * (t693 + t841 + t286 * t920 - t839 - t763 * t120 - t289 * t920)
+        + T::lit(0.21875) * (t697 + t703 + t836 - t831);
+    let t924 = t923 + T::lit(0.041666666666666664) * (t821 - t824)
+        + T::lit(0.375) * (t288 * t920 - t313 * t89)
+        + T::lit(0.75) * (t300 * t920 - t297 * t920)
+        - T::lit(0.03125) * (t843 + t700 + t710 + t820 + t837 - t817 - t835)
+        - T::lit(0.09375) * (t845 - t819) - T::lit(0.4375) * t704
+        - T::lit(0.25)
+            * (t829 + t114 * t920 + t135 * t920 + t285 * t920 + t287 * t920 + t214 * t920
+                - t706 - t827 - t109 * t920 - t632 * t920 - t198 * t920);
+    let t925 = T::lit(0.25) * (t884 + t921 - t235 - t883 - t257 * t920);
+    let t926 = t649 * t925 - t647 * t924;
+    let t927 = t117 + t139 + t176 + t242 + t244 + t248 + t316 + t318 + t432 + t719
+        + t657 * t920 + t258 * t920 + t167 * t920 + t264 * t920;
+    let t928 = t132 + t150 + t163 + t165 + t721 + t656 * t920 + t269 * t920 + t279 * t920
+        - t140 - t112 * t920 - t259 * t920 - t261 * t920 - t265 * t920 - t283 * t920;
+    let t929 = T::lit(0.125)
+        * (t927 - t143 - t208 - t216 - t240 - t246 - t308 - t116 * t920 - t658 * t920
+            - t659 * t920) + t805 + T::lit(0.15625) * (t807 - t305) + t809;
+    let t930 = t929 + T::lit(0.1875) * (t236 + t307)
+        + T::lit(0.03125)
+            * (t320 + t748 + t751 + t754 + t755 + t757 + t760 - t238 - t250 - t254 - t750
+                - t756);
+    let t931 = t930 + T::lit(0.375) * (t428 + t255 * t920 - t314)
+        + T::lit(0.75) * (t206 * t920 - t192 * t920) - T::lit(0.25) * t928 - t808
+        - T::lit(0.0625) * (t322 + t752 + t758 - t147 - t252)
+        - T::lit(0.5)
+            * (t170 + t182 + t430 + t765 + t256 * t920 + t260 * t920 - t179 - t200
+                - t762) - T::lit(0.3125) * t229 - t810;
+    let t932 = t649 * t924;
+    let t933 = t647 * t925;
+    let t934 = -t932 - t933;
+    let t935 = t108 * t920;
+    let t936 = t306 * t920;
+    let t937 = t641 + t272 * theta0 + t276 * t92 + t283 + t284 * t92 + t556 + t639
+        + t117 * t920 + t307 * t920 + t200 * t920 + t322 * t920 + t242 * t920;
+    let t938 = T::lit(0.0625)
+        * (t116 + t185 * t136 + t195 + t217 * t136 + t271 * B1s + t691 * t96
+            - t173 * t136 - t186 * t136 - t185 * t120 - t268 - t545 - t548);
+    let t939 = t938 + T::lit(0.03125) * (t137 * A1s + t153 * A1s - t125 - t154 * A1s)
+        + T::lit(0.16666666666666666)
+            * (t112 * epsilon + t192 + t310 * t920 + t316 * t920 + t165 * t920 - t278
+                - t118 * t920 - t318 * t920)
+        + T::lit(0.08333333333333333)
+            * (t223 * t92 + t148 * t89 + t550 + t553 - t142 * A1s - t162 * t89 - t279
+                - t222 * t89)
+        + T::lit(0.041666666666666664) * (t161 * b1 + t160 * a1_dot + t853 * t92 - t159);
+    let t940 = t939 + T::lit(0.020833333333333332) * (t161 * A1s - t691 * b1_dot)
+        + T::lit(0.1875) * (t217 * t120 - t187)
+        + T::lit(0.3333333333333333) * (t256 + t260 + t163 * t920)
+        + T::lit(0.20833333333333334) * (t225 * t89)
+        - T::lit(0.125)
+            * (t937 - t269 - t274 - t281 - t132 * t920 - t311 * t920 - t883 * t427
+                - t314 * t920 - t240 * t920 - t324 * t920)
+        - T::lit(0.25)
+            * (t206 + t258 + t261 + t321 * t427 + t719 * t920 + t248 * t920 - t282 - t431
+                - t234 * t920 - t721 * t920)
+        - T::lit(0.5) * (t428 * t920 + t174 * t920 - t432 * t920);
+    let t941 = t728 * t940;
+    let t942 = t730 * t931;
+    let t943 = t871 + T::lit(0.1875) * t872 + T::lit(0.0625) * t873 + t874
+        + T::lit(0.125) * (t263 - t271) + T::lit(0.25) * (t936 - t935);
+    let t944 = t733 * t943 + y_h * t934;
+    let t945 = t944 - t941 - t942;
+    let t946 = t235 * t920;
+    let t947 = t321 * t920;
+    let t948 = t727
+        * (T::lit(0.125) * (t257 + t852 - t851) + t863 + T::lit(0.25) * (t947 - t946)
+            - t864 - t865) + z_h * t926 - x_h * t934;
+    let t949 = t95 * t6;
+    let t950 = t128 * t7;
+    let t951 = t950 * t96;
+    let t952 = t106 * t7;
+    let t953 = t952 * B1s;
+    let t954 = t121 * t7 * t92;
+    let t955 = t126 * t7 * t92;
+    let t956 = t123 * t7;
+    let t957 = t956 * t92;
+    let t958 = t957 * theta0;
+    let t959 = t144 * t7;
+    let t960 = t959 * t92;
+    let t961 = t960 * theta0;
+    let t962 = t169 * t7 * t92;
+    let t963 = t178 * t7 * t92;
+    let t964 = t199 * t7;
+    let t965 = t207 * t7;
+    let t966 = t226 * t7;
+    let t967 = t228 * t7;
+    let t968 = t230 * t7;
+    let t969 = t233 * t7;
+    let t970 = t219 * t7;
+    let t971 = t970 * t96;
+    let t972 = t232 * t7;
+    let t973 = t972 * B1s;
+    let t974 = t313 * t7;
+    let t975 = t237 * t7;
+    let t976 = t105 * chord * t13;
+    let t977 = t976 * delta;
+    let t978 = t319 * t7;
+    let t979 = t976 * t151 * delta;
+    let t980 = t237 * b1;
+    let t981 = t551 * b1;
+    let t982 = t981 * t7;
+    let t983 = t243 * t7;
+    let t984 = t319 * b1;
+    let t985 = t247 * t7;
+    let t986 = t557 * b1;
+    let t987 = t986 * t7;
+    let t988 = t981 * b1_dot;
+    let t989 = t554 * b1;
+    let t990 = t989 * b1_dot;
+    let t991 = t986 * b1_dot;
+    let t992 = b1 * b1;
+    let t993 = t107 * t992;
+    let t994 = t232 * t992;
+    let t995 = t249 * t7;
+    let t996 = t251 * t7;
+    let t997 = t253 * t7;
+    let t998 = t128 * b1;
+    let t999 = t998 * a1_dot;
+    let t1000 = t202 * b1;
+    let t1001 = t1000 * a1_dot;
+    let t1002 = t219 * b1;
+    let t1003 = t1002 * a1_dot;
+    let t1004 = t128 * a1;
+    let t1005 = t1004 * t7;
+    let t1006 = t713 * t7;
+    let t1007 = t699 * a1;
+    let t1008 = t219 * a1;
+    let t1009 = t1008 * t7;
+    let t1010 = t749 * a1;
+    let t1011 = t1004 * b1_dot;
+    let t1012 = t202 * a1;
+    let t1013 = t1012 * b1_dot;
+    let t1014 = t1008 * b1_dot;
+    let t1015 = t241 * b1;
+    let t1016 = t245 * b1;
+    let t1017 = t551 * a1;
+    let t1018 = t1017 * a1_dot;
+    let t1019 = t554 * a1;
+    let t1020 = t1019 * a1_dot;
+    let t1021 = t557 * a1;
+    let t1022 = t1021 * a1_dot;
+    let t1023 = a1 * a1;
+    let t1024 = t106 * t1023;
+    let t1025 = t107 * t1023;
+    let t1026 = t232 * t1023;
+    let t1027 = t128 * theta_t;
+    let t1028 = t1027 * a0_dot;
+    let t1029 = t189 * t7;
+    let t1030 = t202 * theta_t;
+    let t1031 = t1030 * a0_dot;
+    let t1032 = t203 * t7;
+    let t1033 = t220 * t7;
+    let t1034 = t221 * theta_t;
+    let t1035 = t1034 * a0_dot;
+    let t1036 = t551 * a0;
+    let t1037 = t1036 * a0_dot;
+    let t1038 = t554 * a0;
+    let t1039 = t1038 * a0_dot;
+    let t1040 = t557 * a0;
+    let t1041 = t1040 * a0_dot;
+    let t1042 = a0 * a0;
+    let t1043 = t106 * t1042;
+    let t1044 = t232 * t1042;
+    let t1045 = t126 * b1;
+    let t1046 = t1045 * t7;
+    let t1047 = t186 * t7;
+    let t1048 = t1047 * t89;
+    let t1049 = t201 * t7;
+    let t1050 = t1049 * t89;
+    let t1051 = t302 * b1;
+    let t1052 = t1051 * t7;
+    let t1053 = t692 * t7;
+    let t1054 = t1053 * t89;
+    let t1055 = t763 * t7;
+    let t1056 = t1055 * t89;
+    let t1057 = t169 * b1;
+    let t1058 = t1057 * t7;
+    let t1059 = t178 * b1;
+    let t1060 = t1059 * t7;
+    let t1061 = t692 * a1;
+    let t1062 = t1061 * t7;
+    let t1063 = t763 * a1;
+    let t1064 = t1063 * t7;
+    let t1065 = t951 + t966;
+    let t1066 = t953 + t967 + t969 + t302 * t7 * t92 + t974;
+    let t1067 = T::lit(0.125) * (t1065 + t968 - t971)
+        + T::lit(0.5) * (t958 + t963 - t961 - t962);
+    let t1068 = t333 * (t1067 - T::lit(0.25) * (t1066 - t955 - t964 - t965 - t973));
+    let t1069 = t336 * t566 * t338;
+    let t1070 = t1069 * (t1068 - t335 * t6 * t331 * t325);
+    let t1071 = T::lit(0.5) * t1070;
+    let t1072 = -t949 - t1071;
+    let t1073 = T::lit(2.0) * (t954 + t339 * t1072);
+    let t1074 = t1068 + t342 * t1072;
+    let t1075 = t349
+        * (T::lit(0.5) * (t1074 / t344 - t1070) - T::lit(0.25) * (t343 * t1073 / t347));
+    let t1076 = t578
+        * (T::lit(0.75) * (t348 * t1073 / t575) - T::lit(0.25) * (t342 * t1073 / t347)
+            - T::lit(0.5) * (t343 * t1072 / t347 + t339 * t1074 / t347));
+    let t1077 = t1076 - t949 - t1075 - t1071;
+    let t1078 = T::lit(2.0) * (t954 + t351 * t1077);
+    let t1079 = t1068 + t342 * t1077;
+    let t1080 = t360
+        * (T::lit(0.5) * (t1079 / t355 - t1070) + t1076 - t1075
+            - T::lit(0.25) * (t354 * t1078 / t358));
+    let t1081 = t586
+        * (T::lit(0.75) * (t359 * t1078 / t583) - T::lit(0.25) * (t342 * t1078 / t358)
+            - T::lit(0.5) * (t354 * t1077 / t358 + t351 * t1079 / t358));
+    let t1082 = t1076 + t1081;
+    let t1083 = t1082 - t949 - t1075 - t1080 - t1071;
+    let t1084 = T::lit(2.0) * (t954 + t362 * t1083);
+    let t1085 = t1068 + t342 * t1083;
+    let t1086 = t371
+        * (T::lit(0.5) * (t1085 / t366 - t1070) + t1076 + t1081 - t1075 - t1080
+            - T::lit(0.25) * (t365 * t1084 / t369));
+    let t1087 = t593
+        * (T::lit(0.75) * (t370 * t1084 / t590) - T::lit(0.25) * (t342 * t1084 / t369)
+            - T::lit(0.5) * (t365 * t1083 / t369 + t362 * t1085 / t369));
+    let t1088 = t1082 + t1087;
+    let t1089 = t1088 - t949 - t1075 - t1080 - t1086 - t1071;
+    let t1090 = T::lit(2.0) * (t954 + t373 * t1089);
+    let t1091 = t1068 + t342 * t1089;
+    let t1092 = t382
+        * (T::lit(0.5) * (t1091 / t377 - t1070) + t1076 + t1081 + t1087 - t1075 - t1080
+            - t1086 - T::lit(0.25) * (t376 * t1090 / t380));
+    let t1093 = t600
+        * (T::lit(0.75) * (t381 * t1090 / t597) - T::lit(0.25) * (t342 * t1090 / t380)
+            - T::lit(0.5) * (t376 * t1089 / t380 + t373 * t1091 / t380));
+    let t1094 = t1088 + t1093;
+    let t1095 = t1094 - t949 - t1075 - t1080 - t1086 - t1092 - t1071;
+    let t1096 = T::lit(2.0) * (t954 + t384 * t1095);
+    let t1097 = t1068 + t342 * t1095;
+    let t1098 = t393
+        * (T::lit(0.5) * (t1097 / t388 - t1070) + t1076 + t1081 + t1087 + t1093 - t1075
+            - t1080 - t1086 - t1092 - T::lit(0.25) * (t387 * t1096 / t391));
+    let t1099 = t607
+        * (T::lit(0.75) * (t392 * t1096 / t604) - T::lit(0.25) * (t342 * t1096 / t391)
+            - T::lit(0.5) * (t387 * t1095 / t391 + t384 * t1097 / t391));
+    let t1100 = t1094 + t1099;
+    let t1101 = t1100 - t949 - t1075 - t1080 - t1086 - t1092 - t1098 - t1071;
+    let t1102 = T::lit(2.0) * (t954 + t395 * t1101);
+    let t1103 = t1068 + t342 * t1101;
+    let t1104 = T::lit(0.5) * (t1103 / t399 - t1070) + t1076 + t1081 + t1087 + t1093
+        + t1099 - t1075 - t1080 - t1086 - t1092 - t1098;
+    let t1105 = t404 * (t1104 - T::lit(0.25) * (t398 * t1102 / t402));
+    let t1106 = t614
+        * (T::lit(0.75) * (t403 * t1102 / t611) - T::lit(0.25) * (t342 * t1102 / t402)
+            - T::lit(0.5) * (t398 * t1101 / t402 + t395 * t1103 / t402));
+    let t1107 = t1100 + t1106;
+    let t1108 = t1107 - t949 - t1075 - t1080 - t1086 - t1092 - t1098 - t1105 - t1071;
+    let t1109 = T::lit(2.0) * (t954 + t406 * t1108);
+    let t1110 = t1068 + t342 * t1108;
+    let t1111 = T::lit(0.5) * (t1110 / t410 - t1070) + t1076 + t1081 + t1087 + t1093
+        + t1099 + t1106 - t1075 - t1080 - t1086 - t1092;
+    let t1112 = t415 * (t1111 - t1098 - t1105 - T::lit(0.25) * (t409 * t1109 / t413));
+    let t1113 = t621
+        * (T::lit(0.75) * (t414 * t1109 / t618) - T::lit(0.25) * (t342 * t1109 / t413)
+            - T::lit(0.5) * (t409 * t1108 / t413 + t406 * t1110 / t413));
+    let t1114 = t1107 + t1113;
+    let t1115 = t1114 - t949 - t1075 - t1080 - t1086 - t1092 - t1098 - t1105 - t1112
+        - t1071;
+    let t1116 = T::lit(2.0) * (t954 + t417 * t1115);
+    let t1117 = t1068 + t342 * t1115;
+    let t1118 = T::lit(0.5) * (t1117 / t421 - t1070) + t1076 + t1081 + t1087 + t1093
+        + t1099 + t1106 + t1113 - t1075 - t1080 - t1086;
+    let t1119 = t1114
+        + t628
+            * (T::lit(0.75) * (t425 * t1116 / t626)
+                - T::lit(0.25) * (t342 * t1116 / t424)
+                - T::lit(0.5) * (t420 * t1115 / t424 + t417 * t1117 / t424)) - t949
+        - t1075 - t1080 - t1086 - t1092 - t1098;
+    let t1120 = t1119 - t1105 - t1112
+        - t426
+            * (t1118 - t1092 - t1098 - t1105 - t1112
+                - T::lit(0.25) * (t420 * t1116 / t424)) - t1071;
+    let t1121 = t101 * t1120;
+    let t1122 = t133 * t7;
+    let t1123 = t952 * theta0;
+    let t1124 = t107 * t7;
+    let t1125 = t1124 * theta0;
+    let t1126 = t197 * t7;
+    let t1127 = t213 * t7;
+    let t1128 = t978 * A1s + t980 * t7 + t999 * t7 + t1003 * t7 + t1005 * t96
+        + t1007 * t7 + t1011 * t7 + t1014 * t7 + t1018 * t7 + t1022 * t7 - t975 * A1s
+        - t984 * t7;
+    let t1129 = t979 * t7 + t1032 * theta0 + t1050 * theta0 + t1056 * B1s + t114 * t1120
+        + t1123 * t427 + t135 * t1120 + t285 * t1120 + t287 * t1120 + t1127 * t427
+        + t214 * t1120 - t977 * t7;
+    let t1130 = T::lit(0.0625)
+        * (t983 * A1s + t994 * t7 + t996 * A1s + t969 * B1s + t1025 * t7 + t1026 * t7
+            - t985 * A1s - t993 * t7 - t1001 * t7 - t1013 * t7 - t1020 * t7);
+    let t1131 = t1015 * t7 + t1024 * t7 + t1029 * theta0 + t1033 * theta0 + t1043 * t7
+        + t1046 * t89 + t115 * t1120 + t634 * t7 * t427 + t635 * t1120 + t637 * t1120
+        + t290 * t1120 - t1006 * B1s - t1016 * t7;
+    let t1132 = T::lit(0.09375)
+        * (t951 * B1s + t966 * B1s + t968 * B1s + t987 * t96 - t971 * B1s - t982 * t96
+            - t988 * t7 - t991 * t7)
+        + T::lit(0.1875) * (t990 * t7 + t965 * B1s - t967 * B1s)
+        + T::lit(0.125)
+            * (t1131 - t1031 * t7 - t1037 * t7 - t1041 * t7 - t1044 * t7 - t1052 * t89
+                - t1122 * t427 - t134 * t1120 - t633 * t1120 - t166 * t1120)
+        + T::lit(0.08333333333333333) * (t1028 * t7);
+    let t1133 = t1132 + T::lit(0.041666666666666664) * (t1035 * t7)
+        + T::lit(0.5)
+            * (t1060 * t89 + t1064 * t89 + t286 * t1120 - t1058 * t89 - t1062 * t89
+                - t289 * t1120) + T::lit(0.375) * (t288 * t1120)
+        + T::lit(0.75) * (t300 * t1120 - t297 * t1120)
+        - T::lit(0.03125) * (t1128 - t995 * A1s - t997 * A1s - t1009 * t96 - t1010 * t7)
+        - T::lit(0.25)
+            * (t1129 - t1039 * t7 - t1048 * theta0 - t1054 * B1s - t1125 * t427
+                - t109 * t1120 - t632 * t1120 - t1126 * t427 - t198 * t1120) - t1130;
+    let t1134 = (t433 + t434 + t435 + T::lit(0.01)).sqrt();
+    let t1135 = t1067
+        - T::lit(0.25) * (t1066 + t257 * t1120 - t955 - t964 - t965 - t973 - t1121);
+    let t1136 = T::lit(0.5) * (rho * S_x * t1134 + t433 * rho * S_x / t1134);
+    let t1137 = t649 * t1135 - t647 * t1133;
+    let t1138 = r * m;
+    let t1139 = t998 * t7;
+    let t1140 = t1047 * t92;
+    let t1141 = t699 * b1;
+    let t1142 = t1049 * t92;
+    let t1143 = t1002 * t7;
+    let t1144 = t749 * b1;
+    let t1145 = t998 * b1_dot;
+    let t1146 = t1000 * b1_dot;
+    let t1147 = t1002 * b1_dot;
+    let t1148 = t196 * t992;
+    let t1149 = t212 * t992;
+    let t1150 = t312 * t992;
+    let t1151 = t981 * a1_dot;
+    let t1152 = t989 * a1_dot;
+    let t1153 = t986 * a1_dot;
+    let t1154 = t237 * a1;
+    let t1155 = t1017 * t7;
+    let t1156 = t319 * a1;
+    let t1157 = t1021 * t7;
+    let t1158 = t1017 * b1_dot;
+    let t1159 = t1019 * b1_dot;
+    let t1160 = t1021 * b1_dot;
+    let t1161 = t713 * b1;
+    let t1162 = t207 * b1;
+    let t1163 = t1004 * a1_dot;
+    let t1164 = t1012 * a1_dot;
+    let t1165 = t1008 * a1_dot;
+    let t1166 = t196 * t1023;
+    let t1167 = t212 * t1023;
+    let t1168 = t312 * t1023;
+    let t1169 = t133 * a0;
+    let t1170 = t191 * t7;
+    let t1171 = t560 * a0;
+    let t1172 = t128 * a0;
+    let t1173 = t1172 * a0_dot;
+    let t1174 = t202 * a0;
+    let t1175 = t1174 * a0_dot;
+    let t1176 = t219 * a0;
+    let t1177 = t1176 * a0_dot;
+    let t1178 = t196 * t1042;
+    let t1179 = t312 * t1042;
+    let t1180 = t126 * a1;
+    let t1181 = t188 * t7;
+    let t1182 = t1181 * t89;
+    let t1183 = t209 * t7;
+    let t1184 = t1183 * t89;
+    let t1185 = t302 * a1;
+    let t1186 = t692 * b1;
+    let t1187 = t763 * b1;
+    let t1188 = t169 * a1;
+    let t1189 = t178 * a1;
+    let t1190 = t205 * t7;
+    let t1191 = t978 * B1s + t971 * A1s + t1141 * t7 + t1151 * t7 + t1153 * t7
+        + t1155 * t96 + t1158 * t7 + t1160 * t7 - t975 * B1s - t951 * A1s - t966 * A1s
+        - t968 * A1s;
+    let t1192 = t1046 * t92 + t1148 * t7 + t1171 * t7 + t1182 * theta0 + t1054 * A1s
+        + t112 * t1120 + t259 * t1120 + t261 * t1120 + t265 * t1120 + t283 * t1120
+        - t679 * t7 * B1s - t1052 * t92 - t1169 * t7;
+    let t1193 = t1161 * t7 + t1166 * t7 + t1180 * t7 * t89 + t657 * t1120 + t258 * t1120
+        + t167 * t1120 + t264 * t1120 - t1006 * A1s - t1162 * t7 - t1185 * t7 * t89
+        - t116 * t1120 - t658 * t1120 - t659 * t1120;
+    let t1194 = T::lit(0.03125)
+        * (t1191 - t1144 * t7 - t995 * B1s - t997 * B1s - t1157 * t96)
+        + T::lit(0.0625)
+            * (t967 * A1s + t983 * B1s + t996 * B1s + t1167 * t7 - t1149 * t7
+                - t1152 * t7 - t965 * A1s - t1159 * t7)
+        + T::lit(0.15625) * (t1139 * t96 + t1145 * t7 + t1147 * t7 - t1143 * t96)
+        + T::lit(0.25)
+            * (t1192 - t1184 * theta0 - t1056 * A1s - t656 * t1120 - t269 * t1120
+                - t279 * t1120);
+    let t1195 = t1194
+        + T::lit(0.1875) * (t985 * B1s + t969 * A1s - t1150 * t7 - t1168 * t7)
+        + T::lit(0.21875) * (t1154 * t7 + t1163 * t7 + t1165 * t7 - t1156 * t7)
+        + T::lit(0.125) * t1193
+        + T::lit(0.375)
+            * (t559 * t7 * theta0 + t1173 * t7 + t1177 * t7 + t1178 * t7 + t255 * t1120
+                - t1170 * theta0 - t1179 * t7) + t1060 * t92 + t1064 * t92
+        - T::lit(0.5)
+            * (t1142 * theta0 + t1055 * t92 * B1s + t1187 * t7 * t89 + t1188 * t7 * t89
+                + t256 * t1120 + t260 * t1120 - t1140 * theta0 - t1053 * t92 * B1s
+                - t1186 * t7 * t89 - t1189 * t7 * t89);
+    let t1196 = t1195 - T::lit(0.3125) * (t1146 * t7) - T::lit(0.4375) * (t1164 * t7)
+        - t1058 * t92 - t1062 * t92
+        - T::lit(0.75)
+            * (t1175 * t7 + t1170 * t427 + t192 * t1120 - t1190 * t427 - t206 * t1120);
+    let t1197 = T::lit(2.0) * t437;
+    let t1198 = t445 * t439;
+    let t1199 = t445 * sigma_t * a_t;
+    let t1200 = t1199 * t439 * theta_tr;
+    let t1201 = T::lit(1.0) / t451;
+    let t1202 = t1200 * t450 * t1201 * t452;
+    let t1203 = T::lit(2.0) * t1198 - T::lit(0.5) * (t1202 * t453);
+    let t1204 = sigma_t * sigma_t;
+    let t1205 = a_t * a_t;
+    let t1206 = t445 * t1204 * t1205;
+    let t1207 = T::lit(0.5) * t1200;
+    let t1208 = t1207 - T::lit(0.0625) * (t1206 * t439 * theta_tr * t450 * t1201 * t452);
+    let t1209 = t457 * (t459 * t459);
+    let t1210 = t462
+        * (T::lit(0.5) * (t1208 / t457) - T::lit(0.25) * (t1202 + t456 * t1203 / t460));
+    let t1211 = t458 * (t462 * t462);
+    let t1212 = t1211
+        * (T::lit(0.125) * (t1202 * t456 / t460) + T::lit(0.75) * (t461 * t1203 / t1209)
+            - T::lit(0.0625) * (t447 * t1203 / t460)
+            - T::lit(0.5) * (t453 * t1208 / t460));
+    let t1213 = T::lit(0.25) * t1202;
+    let t1214 = t1212 - t1213 - t1210;
+    let t1215 = T::lit(2.0) * (t1198 + t464 * t1214);
+    let t1216 = t1207 + T::lit(0.25) * (t447 * t1214);
+    let t1217 = t468 * (t470 * t470);
+    let t1218 = t473
+        * (t1212 + T::lit(0.5) * (t1216 / t468)
+            - T::lit(0.25) * (t1202 + t467 * t1215 / t471) - t1210);
+    let t1219 = t469 * (t473 * t473);
+    let t1220 = t1212
+        + t1219
+            * (T::lit(0.75) * (t472 * t1215 / t1217)
+                - T::lit(0.0625) * (t447 * t1215 / t471)
+                - T::lit(0.5) * (t467 * t1214 / t471 + t464 * t1216 / t471));
+    let t1221 = t1220 - t1213 - t1210 - t1218;
+    let t1222 = T::lit(2.0) * (t1198 + t475 * t1221);
+    let t1223 = t1207 + T::lit(0.25) * (t447 * t1221);
+    let t1224 = t479 * (t481 * t481);
+    let t1225 = t484
+        * (t1220 + T::lit(0.5) * (t1223 / t479)
+            - T::lit(0.25) * (t1202 + t478 * t1222 / t482) - t1210 - t1218);
+    let t1226 = t480 * (t484 * t484);
+    let t1227 = t1220
+        + t1226
+            * (T::lit(0.75) * (t483 * t1222 / t1224)
+                - T::lit(0.0625) * (t447 * t1222 / t482)
+                - T::lit(0.5) * (t478 * t1221 / t482 + t475 * t1223 / t482));
+    let t1228 = t1227 - t1213 - t1210 - t1218 - t1225;
+    let t1229 = T::lit(2.0) * (t1198 + t486 * t1228);
+    let t1230 = t1207 + T::lit(0.25) * (t447 * t1228);
+    let t1231 = t490 * (t492 * t492);
+    let t1232 = t495
+        * (t1227 + T::lit(0.5) * (t1230 / t490)
+            - T::lit(0.25) * (t1202 + t489 * t1229 / t493) - t1210 - t1218 - t1225);
+    let t1233 = t491 * (t495 * t495);
+    let t1234 = t1227
+        + t1233
+            * (T::lit(0.75) * (t494 * t1229 / t1231)
+                - T::lit(0.0625) * (t447 * t1229 / t493)
+                - T::lit(0.5) * (t489 * t1228 / t493 + t486 * t1230 / t493));
+    let t1235 = t1234 - t1213 - t1210 - t1218 - t1225 - t1232;
+    let t1236 = T::lit(2.0) * (t1198 + t497 * t1235);
+    let t1237 = t1207 + T::lit(0.25) * (t447 * t1235);
+    let t1238 = t501 * (t503 * t503);
+    let t1239 = t506
+        * (t1234 + T::lit(0.5) * (t1237 / t501)
+            - T::lit(0.25) * (t1202 + t500 * t1236 / t504) - t1210 - t1218 - t1225
+            - t1232);
+    let t1240 = t502 * (t506 * t506);
+    let t1241 = t1234
+        + t1240
+            * (T::lit(0.75) * (t505 * t1236 / t1238)
+                - T::lit(0.0625) * (t447 * t1236 / t504)
+                - T::lit(0.5) * (t500 * t1235 / t504 + t497 * t1237 / t504));
+    let t1242 = t1241 - t1213 - t1210 - t1218 - t1225 - t1232 - t1239;
+    let t1243 = T::lit(2.0) * (t1198 + t508 * t1242);
+    let t1244 = t1207 + T::lit(0.25) * (t447 * t1242);
+    let t1245 = t512 * (t514 * t514);
+    let t1246 = t517
+        * (t1241 + T::lit(0.5) * (t1244 / t512)
+            - T::lit(0.25) * (t1202 + t511 * t1243 / t515) - t1210 - t1218 - t1225
+            - t1232 - t1239);
+    let t1247 = t513 * (t517 * t517);
+    let t1248 = t1241
+        + t1247
+            * (T::lit(0.75) * (t516 * t1243 / t1245)
+                - T::lit(0.0625) * (t447 * t1243 / t515)
+                - T::lit(0.5) * (t511 * t1242 / t515 + t508 * t1244 / t515));
+    let t1249 = t1248 - t1213 - t1210 - t1218 - t1225 - t1232 - t1239 - t1246;
+    let t1250 = T::lit(2.0) * (t1198 + t519 * t1249);
+    let t1251 = t1207 + T::lit(0.25) * (t447 * t1249);
+    let t1252 = t523 * (t525 * t525);
+    let t1253 = t528
+        * (t1248 + T::lit(0.5) * (t1251 / t523)
+            - T::lit(0.25) * (t1202 + t522 * t1250 / t526) - t1210 - t1218 - t1225
+            - t1232 - t1239 - t1246);
+    let t1254 = t524 * (t528 * t528);
+    let t1255 = t1248
+        + t1254
+            * (T::lit(0.75) * (t527 * t1250 / t1252)
+                - T::lit(0.0625) * (t447 * t1250 / t526)
+                - T::lit(0.5) * (t522 * t1249 / t526 + t519 * t1251 / t526));
+    let t1256 = t1255 - t1213 - t1210 - t1218 - t1225 - t1232 - t1239 - t1246 - t1253;
+    let t1257 = T::lit(2.0) * (t1198 + t530 * t1256);
+    let t1258 = t1207 + T::lit(0.25) * (t447 * t1256);
+    let t1259 = t534 * (t535 * t535);
+    let t1260 = T::lit(1.0)
+        / (T::lit(0.125) * (t447 / t534) - T::lit(0.5) * (t537 / t536) + T::lit(1.0));
+    let t1261 = t1260
+        * (t1255 + T::lit(0.5) * (t1258 / t534)
+            - T::lit(0.25) * (t1202 + t533 * t1257 / t536) - t1210 - t1218 - t1225
+            - t1232 - t1239 - t1246 - t1253);
+    let t1262 = (T::lit(0.5) * (t533 / t534) - t452 - t463 - t474 - t485 - t496 - t507
+        - t518 - t529) * (t1260 * t1260);
+    let t1263 = t1255
+        + t1262
+            * (T::lit(0.75) * (t537 * t1257 / t1259)
+                - T::lit(0.0625) * (t447 * t1257 / t536)
+                - T::lit(0.5) * (t533 * t1256 / t536 + t530 * t1258 / t536)) - t1213
+        - t1210 - t1218 - t1225 - t1232 - t1239;
+    let t1264 = t1207 + T::lit(0.25) * (t447 * (t1263 - t1246 - t1253 - t1261));
+    let t1265 = R_t * R_t;
+    let t1266 = rho * (t1265 * t1265) * (Omega_t * Omega_t);
+    let t1267 = t1266 * T::PI();
+    let t1268 = (t437 * t437 + T::lit(0.01)).sqrt();
+    let t1269 = rho * S_vf * a_vf;
+    let t1270 = u_2 * v * rho;
+    let t1271 = q_2 * m;
+    let t1272 = t649 * t1133;
+    let t1273 = (t433 + T::lit(0.01)).sqrt();
+    let t1274 = u_2 * rho * S_ht * a_ht;
+    let t1275 = rho * S_ht * a_ht;
+    let t1276 = u_2 * w * rho;
+    let t1277 = t647 * t1135;
+    let t1278 = T::lit(0.5)
+        * (t1274 * t436 / t1273 + t1275 * alpha_ht * t1273 + t1276 * S_z / t1134);
+    let t1279 = t148 * t7;
+    let t1280 = t960 * B1s;
+    let t1281 = t152 * t7;
+    let t1282 = t1281 * t92;
+    let t1283 = t1282 * B1s;
+    let t1284 = t156 * t7;
+    let t1285 = t1284 * theta0;
+    let t1286 = t162 * t7;
+    let t1287 = t180 * t7;
+    let t1288 = t1287 * t92;
+    let t1289 = t184 * t7;
+    let t1290 = t1289 * t92;
+    let t1291 = t1183 * t92;
+    let t1292 = t218 * t7;
+    let t1293 = t1292 * t92;
+    let t1294 = t222 * t7;
+    let t1295 = t225 * t7;
+    let t1296 = t959 * t89;
+    let t1297 = t1296 * A1s;
+    let t1298 = t1281 * t89;
+    let t1299 = t1298 * A1s;
+    let t1300 = t217 * t7;
+    let t1301 = t1300 * t89;
+    let t1302 = t211 * t7;
+    let t1303 = t1302 * t89;
+    let t1304 = t185 * t7;
+    let t1305 = t1304 * t89;
+    let t1306 = t1027 * t7;
+    let t1307 = t122 * chord * t13;
+    let t1308 = t1307 * delta;
+    let t1309 = t1307 * t151 * delta;
+    let t1310 = t221 * t7;
+    let t1311 = t1310 * t96;
+    let t1312 = t128 * t158 * theta_t;
+    let t1313 = t1312 * t7;
+    let t1314 = t1027 * b1_dot;
+    let t1315 = t1030 * b1_dot;
+    let t1316 = t705 * t7;
+    let t1317 = t1312 * b1_dot;
+    let t1318 = t1300 * t92;
+    let t1319 = t123 * t992;
+    let t1320 = t152 * t992;
+    let t1321 = t1181 * t92;
+    let t1322 = t148 * a1;
+    let t1323 = t716 * t7;
+    let t1324 = t162 * a1;
+    let t1325 = t173 * b1;
+    let t1326 = t185 * b1;
+    let t1327 = t123 * t1023;
+    let t1328 = t152 * t1023;
+    let t1329 = t981 * a0_dot;
+    let t1330 = t989 * a0_dot;
+    let t1331 = t674 * b1;
+    let t1332 = t1331 * a0_dot;
+    let t1333 = t1004 * a0_dot;
+    let t1334 = t1012 * a0_dot;
+    let t1335 = t221 * a1;
+    let t1336 = t1335 * a0_dot;
+    let t1337 = t237 * a0;
+    let t1338 = t1036 * t7;
+    let t1339 = t673 * a0;
+    let t1340 = t223 * t7;
+    let t1341 = t674 * a0;
+    let t1342 = t1341 * t7;
+    let t1343 = t1036 * b1_dot;
+    let t1344 = t1038 * b1_dot;
+    let t1345 = t1341 * b1_dot;
+    let t1346 = t191 * b1;
+    let t1347 = t205 * b1;
+    let t1348 = t223 * b1;
+    let t1349 = t1172 * a1_dot;
+    let t1350 = t1174 * a1_dot;
+    let t1351 = t221 * a0;
+    let t1352 = t1351 * a1_dot;
+    let t1353 = t197 * a1;
+    let t1354 = t213 * a1;
+    let t1355 = t225 * a1;
+    let t1356 = t123 * t1042;
+    let t1357 = t152 * t1042;
+    let t1358 = t168 * t992;
+    let t1359 = t183 * t992;
+    let t1360 = t1292 * t89;
+    let t1361 = t188 * b1;
+    let t1362 = t218 * b1;
+    let t1363 = t168 * t1023;
+    let t1364 = t183 * t1023;
+    let t1365 = t1124 * t427;
+    let t1366 = t108 * t1120;
+    let t1367 = t972 * t427;
+    let t1368 = t306 * t1120;
+    let t1369 = t1306 * t96 + t1314 * t7 + t1318 * A1s + t1319 * t7 * t92 + t1293 * B1s
+        + t1048 * B1s + t1359 * t7 * t89 + t1360 * A1s + t1363 * t7 * t89 - t1313 * t96
+        - t1140 * A1s - t1320 * t7 * t92 - t1321 * B1s;
+    let t1370 = t1311 * theta0 + t1315 * t7 + t1324 * t7 + t1329 * t7 + t1336 * t7
+        + t1338 * t96 + t1340 * A1s + t1343 * t7 + t1348 * t7 + t1352 * t7 + t1353 * t7
+        - t951 * theta0;
+    let t1371 = t1309 * t7 * t92 + t1334 * t7 + t1347 * t7 + t1350 * t7
+        + t1356 * t7 * t92 + t1006 * t427 + t719 * t1120 + t248 * t1120
+        - t1308 * t7 * t92 - t1357 * t7 * t92 - t969 * t427 - t234 * t1120;
+    let t1372 = t967 * theta0 + t1323 * theta0 + t1326 * t7 * t92 + t1032 * B1s
+        + t1354 * t7 + t1361 * t7 * t89 + t953 * t427 + t132 * t1120 + t311 * t1120
+        + t974 * t427 + t314 * t1120 + t240 * t1120;
+    let t1373 = t1372 + t324 * t1120 - t965 * theta0 - t1325 * t7 * t92 - t1330 * t7
+        - t1344 * t7 - t1362 * t7 * t89 - t117 * t1120 - t973 * t427 - t307 * t1120
+        - t964 * t427 - t200 * t1120 - t322 * t1120;
+    let t1374 = T::lit(0.08333333333333333)
+        * (t1370 - t966 * theta0 - t1322 * t7 - t1029 * B1s - t1170 * A1s - t1342 * t96)
+        + T::lit(0.125) * (t1373 - t242 * t1120)
+        + T::lit(0.041666666666666664)
+            * (t1332 * t7 + t1345 * t7 - t1316 * theta0 - t1294 * B1s)
+        + T::lit(0.1875) * (t1328 * t7 * t92 - t1327 * t7 * t92)
+        + T::lit(0.16666666666666666)
+            * (t1333 * t7 + t1337 * t7 + t1346 * t7 + t1349 * t7 + t310 * t1120
+                + t316 * t1120 + t165 * t1120 - t1339 * t7 - t118 * t1120 - t318 * t1120)
+        + T::lit(0.3333333333333333) * (t163 * t1120);
+    let t1375 = t1374
+        - T::lit(0.0625)
+            * (t1369 - t1301 * B1s - t1358 * t7 * t89 - t1182 * A1s - t1364 * t7 * t89)
+        - T::lit(0.25) * (t1371 - t721 * t1120)
+        - T::lit(0.020833333333333332) * (t1317 * t7)
+        - T::lit(0.20833333333333334) * (t1355 * t7)
+        - T::lit(0.5) * (t428 * t1120 + t174 * t1120 - t432 * t1120);
+    let t1376 = t728 * t1375;
+    let t1377 = t730 * t1196;
+    let t1378 = t1269 * z_vf;
+    let t1379 = t1266 * z_t * T::PI();
+    let t1380 = t1379 * t1264;
+    let t1381 = t1125 + t1033;
+    let t1382 = T::lit(0.16666666666666666) * (t1286 - t1279)
+        + T::lit(0.375) * (t1280 + t1290 - t1283 - t1288)
+        + T::lit(0.125)
+            * (t1032 + t1293 + t1294 + t1297 + t1050 + t1305 - t1291 - t1299 - t1301
+                - t1303)
+        - T::lit(0.25) * (t1381 + t1295 + t1365 + t1366 - t1285 - t1127 - t1367 - t1368);
+    let t1383 = -t1272 - t1277;
+    let t1384 = T::lit(0.25) * (t1378 * t438 * t1197 / t1268);
+    let t1385 = t733 * t1382 + y_h * t1383;
+    let t1386 = t1385 + t1384 - t1376 - t1377 - t1380;
+    let t1387 = t960 * A1s;
+    let t1388 = t1282 * A1s;
+    let t1389 = t1302 * t92;
+    let t1390 = t1304 * t92;
+    let t1391 = t1296 * B1s;
+    let t1392 = t1298 * B1s;
+    let t1393 = t1287 * t89;
+    let t1394 = t1289 * t89;
+    let t1395 = t235 * t1120;
+    let t1396 = t321 * t1120;
+    let t1397 = t1275 * x_ht;
+    let t1398 = t1387 + t1390 + t1190 + t1318 + t1391 + t1360 + t1394 - t1388 - t1389
+        - t1142 - t1340 - t1392 - t1184 - t1393;
+    let t1399 = t727 * (T::lit(0.125) * t1398 + T::lit(0.25) * (t1396 - t1395));
+    let t1400 = z_h * t1137;
+    let t1401 = x_h * t1383;
+    let t1402 = t1274 * x_ht * t436 / t1273 + t1397 * alpha_ht * t1273;
+    let t1403 = T::lit(0.5) * t1402 + t1399 + t1400 - t1401;
+    let t1404 = t1269 * x_vf;
+    let t1405 = t1266 * x_t * T::PI();
+    let t1406 = t202 * t7;
+    let t1407 = t144 * theta_t;
+    let t1408 = t123 * t155 * theta_t;
+    let t1409 = t183 * a0;
+    let t1410 = q_2 * t32 * t13 * M_beta;
+    let t1411 = T::lit(0.25)
+        * (t962 + t967 + t969 + t1407 * t7 * t92 + t1409 * t7 * t92 + t215 * t7
+            + t142 * t1120 - t958 - t968 - t1124 * B1s - t1282 * theta0)
+        + T::lit(0.5) * (t961 - t963) + t1410 * t7;
+    let t1412 = t746
+        * (t1411
+            - T::lit(0.08333333333333333)
+                * (t1065 + t1408 * t7 * t92 + t708 * t7 + t309 * t1120 - t1284 * B1s
+                    - t1316) - T::lit(0.16666666666666666) * (t955 + t964 + t1121 - t953)
+            - T::lit(0.125) * (t965 + t1323 - t1406 * t96)
+            - T::lit(0.041666666666666664) * t1311);
+    let t1413 = t173 * t7;
+    let t1414 = t956 * t89;
+    let t1415 = t171 * t7;
+    let t1416 = T::lit(0.25)
+        * (t1387 + t1190 + t1391 + t1396 + t239 * t1120 - t1389 - t1142 - t1184 - t1393)
+        + T::lit(0.125)
+            * (t1390 + t1318 + t1360 + t1394 + t1413 * t92 + t1140 + t1182 + t1415 * t89
+                - t1388 - t1392 - t957 * A1s - t1414 * B1s);
+    let t1417 = T::lit(0.75) * (t1280 - t1288)
+        + T::lit(0.375) * (t1290 + t1415 * t92 - t1283 - t957 * B1s)
+        + T::lit(0.16666666666666666) * (t1285 + t1294 - t1295 - t1029)
+        + T::lit(0.08333333333333333) * t1286
+        + T::lit(0.25)
+            * (t1297 + t1050 + t1367 + t1368 + t1122 + t952 * t427 + t131 * t1120 - t1291
+                - t1303)
+        + T::lit(0.125)
+            * (t1293 + t1305 + t1321 + t1413 * t89 - t1299 - t1301 - t1414 * A1s - t1048)
+        - T::lit(0.5) * (t1381 + t1365 + t1366 - t1032 - t1127)
+        - T::lit(0.3333333333333333) * (t1279 + t1126 - t1123);
+    let t1418 = t121 * t89;
+    let t1419 = t266 * theta0;
+    let t1420 = t262 * theta0;
+    let t1421 = t106 * A1s;
+    let t1422 = t232 * A1s;
+    let t1423 = t1180 * t89;
+    let t1424 = t273 * theta0;
+    let t1425 = t275 * theta0;
+    let t1426 = t1185 * t89;
+    let t1427 = t761 * A1s;
+    let t1428 = t764 * A1s;
+    let t1429 = t1186 * t89;
+    let t1430 = t1187 * t89;
+    let t1431 = t1188 * t89;
+    let t1432 = t1189 * t89;
+    let t1433 = t237 * B1s;
+    let t1434 = t128 * t96;
+    let t1435 = t1434 * A1s;
+    let t1436 = t319 * B1s;
+    let t1437 = t219 * t96;
+    let t1438 = t1437 * A1s;
+    let t1439 = t226 * A1s;
+    let t1440 = t228 * A1s;
+    let t1441 = t230 * A1s;
+    let t1442 = t998 * t96;
+    let t1443 = t679 * B1s;
+    let t1444 = t1045 * t92;
+    let t1445 = t186 * t92;
+    let t1446 = t1445 * theta0;
+    let t1447 = t243 * B1s;
+    let t1448 = t201 * t92;
+    let t1449 = t1448 * theta0;
+    let t1450 = t1002 * t96;
+    let t1451 = t247 * B1s;
+    let t1452 = t1051 * t92;
+    let t1453 = t249 * B1s;
+    let t1454 = t251 * B1s;
+    let t1455 = t253 * B1s;
+    let t1456 = t713 * A1s;
+    let t1457 = t1017 * t96;
+    let t1458 = t207 * A1s;
+    let t1459 = t233 * A1s;
+    let t1460 = t1021 * t96;
+    let t1461 = t191 * theta0;
+    let t1462 = t692 * t92;
+    let t1463 = t1462 * B1s;
+    let t1464 = t763 * t92;
+    let t1465 = t1464 * B1s;
+    let t1466 = t559 * theta0;
+    let t1467 = t1057 * t92;
+    let t1468 = t1059 * t92;
+    let t1469 = t1061 * t92;
+    let t1470 = t1063 * t92;
+    let t1471 = t1421 + t243 + t251 + t833 + t323;
+    let t1472 = t237 + t249;
+    let t1473 = T::lit(0.5) * (t1419 + t840 - t1420 - t838)
+        + T::lit(0.125) * (t1472 + t253 - t319);
+    let t1474 = t1473 - T::lit(0.25) * (t1471 - t825 - t241 - t247 - t1422);
+    let t1475 = t333 * t1474;
+    let t1476 = t567 * t1474;
+    let t1477 = T::lit(2.0) * t1418 - t571 * t1474;
+    let t1478 = t1475 - T::lit(0.5) * (t569 * t1474);
+    let t1479 = t349
+        * (T::lit(0.5) * (t1478 / t344 - t1476) - T::lit(0.25) * (t343 * t1477 / t347));
+    let t1480 = t578
+        * (T::lit(0.25) * (t574 * t1474 / t347 - t342 * t1477 / t347)
+            + T::lit(0.75) * (t348 * t1477 / t575)
+            - T::lit(0.5) * (t339 * t1478 / t347));
+    let t1481 = T::lit(0.5) * t1476;
+    let t1482 = t1480 - t1481 - t1479;
+    let t1483 = T::lit(2.0) * (t1418 + t351 * t1482);
+    let t1484 = t1475 + t342 * t1482;
+    let t1485 = t360
+        * (T::lit(0.5) * (t1484 / t355 - t1476) + t1480 - t1479
+            - T::lit(0.25) * (t354 * t1483 / t358));
+    let t1486 = t586
+        * (T::lit(0.75) * (t359 * t1483 / t583) - T::lit(0.25) * (t342 * t1483 / t358)
+            - T::lit(0.5) * (t354 * t1482 / t358 + t351 * t1484 / t358));
+    let t1487 = t1480 + t1486;
+    let t1488 = t1487 - t1481 - t1479 - t1485;
+    let t1489 = T::lit(2.0) * (t1418 + t362 * t1488);
+    let t1490 = t1475 + t342 * t1488;
+    let t1491 = t371
+        * (T::lit(0.5) * (t1490 / t366 - t1476) + t1480 + t1486 - t1479 - t1485
+            - T::lit(0.25) * (t365 * t1489 / t369));
+    let t1492 = t593
+        * (T::lit(0.75) * (t370 * t1489 / t590) - T::lit(0.25) * (t342 * t1489 / t369)
+            - T::lit(0.5) * (t365 * t1488 / t369 + t362 * t1490 / t369));
+    let t1493 = t1487 + t1492;
+    let t1494 = t1493 - t1481 - t1479 - t1485 - t1491;
+    let t1495 = T::lit(2.0) * (t1418 + t373 * t1494);
+    let t1496 = t1475 + t342 * t1494;
+    let t1497 = t382
+        * (T::lit(0.5) * (t1496 / t377 - t1476) + t1480 + t1486 + t1492 - t1479 - t1485
+            - t1491 - T::lit(0.25) * (t376 * t1495 / t380));
+    let t1498 = t600
+        * (T::lit(0.75) * (t381 * t1495 / t597) - T::lit(0.25) * (t342 * t1495 / t380)
+            - T::lit(0.5) * (t376 * t1494 / t380 + t373 * t1496 / t380));
+    let t1499 = t1493 + t1498;
+    let t1500 = t1499 - t1481 - t1479 - t1485 - t1491 - t1497;
+    let t1501 = T::lit(2.0) * (t1418 + t384 * t1500);
+    let t1502 = t1475 + t342 * t1500;
+    let t1503 = t393
+        * (T::lit(0.5) * (t1502 / t388 - t1476) + t1480 + t1486 + t1492 + t1498 - t1479
+            - t1485 - t1491 - t1497 - T::lit(0.25) * (t387 * t1501 / t391));
+    let t1504 = t607
+        * (T::lit(0.75) * (t392 * t1501 / t604) - T::lit(0.25) * (t342 * t1501 / t391)
+            - T::lit(0.5) * (t387 * t1500 / t391 + t384 * t1502 / t391));
+    let t1505 = t1499 + t1504;
+    let t1506 = t1505 - t1481 - t1479 - t1485 - t1491 - t1497 - t1503;
+    let t1507 = T::lit(2.0) * (t1418 + t395 * t1506);
+    let t1508 = t1475 + t342 * t1506;
+    let t1509 = T::lit(0.5) * (t1508 / t399 - t1476) + t1480 + t1486 + t1492 + t1498
+        + t1504 - t1479 - t1485 - t1491 - t1497 - t1503;
+    let t1510 = t404 * (t1509 - T::lit(0.25) * (t398 * t1507 / t402));
+    let t1511 = t614
+        * (T::lit(0.75) * (t403 * t1507 / t611) - T::lit(0.25) * (t342 * t1507 / t402)
+            - T::lit(0.5) * (t398 * t1506 / t402 + t395 * t1508 / t402));
+    let t1512 = t1505 + t1511;
+    let t1513 = t1512 - t1481 - t1479 - t1485 - t1491 - t1497 - t1503 - t1510;
+    let t1514 = T::lit(2.0) * (t1418 + t406 * t1513);
+    let t1515 = t1475 + t342 * t1513;
+    let t1516 = T::lit(0.5) * (t1515 / t410 - t1476) + t1480 + t1486 + t1492 + t1498
+        + t1504 + t1511 - t1479 - t1485 - t1491 - t1497;
+    let t1517 = t415 * (t1516 - t1503 - t1510 - T::lit(0.25) * (t409 * t1514 / t413));
+    let t1518 = t621
+        * (T::lit(0.75) * (t414 * t1514 / t618) - T::lit(0.25) * (t342 * t1514 / t413)
+            - T::lit(0.5) * (t409 * t1513 / t413 + t406 * t1515 / t413));
+    let t1519 = t1512 + t1518;
+    let t1520 = t1519 - t1481 - t1479 - t1485 - t1491 - t1497 - t1503 - t1510 - t1517;
+    let t1521 = T::lit(2.0) * (t1418 + t417 * t1520);
+    let t1522 = t1475 + t342 * t1520;
+    let t1523 = T::lit(0.5) * (t1522 / t421 - t1476) + t1480 + t1486 + t1492 + t1498
+        + t1504 + t1511 + t1518 - t1479 - t1485 - t1491;
+    let t1524 = t1519
+        + t628
+            * (T::lit(0.75) * (t425 * t1521 / t626)
+                - T::lit(0.25) * (t342 * t1521 / t424)
+                - T::lit(0.5) * (t420 * t1520 / t424 + t417 * t1522 / t424)) - t1481
+        - t1479 - t1485 - t1491 - t1497 - t1503;
+    let t1525 = t1524 - t1510 - t1517
+        - t426
+            * (t1523 - t1497 - t1503 - t1510 - t1517
+                - T::lit(0.25) * (t420 * t1521 / t424));
+    let t1526 = t101 * t1525;
+    let t1527 = t191 * t427;
+    let t1528 = t205 * t427;
+    let t1529 = t1426 + t1449 + t1456 + t1169 + t1465 + t114 * t1525 + t135 * t1525
+        + t285 * t1525 + t287 * t1525 + t214 * t1525 - t1423 - t1446 - t1166 - t1463;
+    let t1530 = t1433 + t1435 + t1439 + t1441 + t1144 + t1453 + t1455 + t1460 - t1436
+        - t1438 - t1141 - t1151 - t1153 - t1457;
+    let t1531 = T::lit(0.125)
+        * (t1444 + t1148 + t1162 + t115 * t1525 + t635 * t1525 + t637 * t1525
+            + t290 * t1525 - t1443 - t1452 - t1161 - t134 * t1525 - t633 * t1525
+            - t166 * t1525);
+    let t1532 = T::lit(0.5)
+        * (t1424 + t1427 + t1468 + t1470 + t286 * t1525 - t1425 - t1428 - t1467 - t1469
+            - t289 * t1525) + t1429 + t1432 + T::lit(0.03125) * (t1530 - t1158 - t1160);
+    let t1533 = t1532
+        + T::lit(0.0625)
+            * (t1149 + t1152 + t1458 + t1159 - t1440 - t1447 - t1454 - t1167)
+        + T::lit(0.21875) * (t1442 + t1145 + t1147 - t1450) + t1531
+        + T::lit(0.1875) * (t1451 + t1459 - t1150 - t1168)
+        + T::lit(0.15625) * (t1154 + t1163 + t1165 - t1156);
+    let t1534 = t1533
+        + T::lit(0.375) * (t1466 + t1173 + t1177 + t1178 + t288 * t1525 - t1461 - t1179)
+        - T::lit(0.25) * (t1529 - t1171 - t109 * t1525 - t632 * t1525 - t198 * t1525)
+        - t1430 - t1431 - T::lit(0.4375) * t1146 - T::lit(0.3125) * t1164;
+    let t1535 = t1534
+        - T::lit(0.75) * (t1175 + t1527 + t297 * t1525 - t1528 - t300 * t1525);
+    let t1536 = t647 * t1535;
+    let t1537 = t1473
+        - T::lit(0.25) * (t1471 + t257 * t1525 - t825 - t241 - t247 - t1422 - t1526);
+    let t1538 = t649 * t1537;
+    let t1539 = T::lit(0.5) * (t1270 * S_x / t1134);
+    let t1540 = t1138 + t1538 - t1536;
+    let t1541 = t1434 * B1s;
+    let t1542 = t237 * A1s;
+    let t1543 = t1437 * B1s;
+    let t1544 = t319 * A1s;
+    let t1545 = t226 * B1s;
+    let t1546 = t228 * B1s;
+    let t1547 = t230 * B1s;
+    let t1548 = t981 * t96;
+    let t1549 = t243 * A1s;
+    let t1550 = t247 * A1s;
+    let t1551 = t986 * t96;
+    let t1552 = t249 * A1s;
+    let t1553 = t251 * A1s;
+    let t1554 = t253 * A1s;
+    let t1555 = t1004 * t96;
+    let t1556 = t188 * t92;
+    let t1557 = t207 * B1s;
+    let t1558 = t209 * t92;
+    let t1559 = t1008 * t96;
+    let t1560 = t233 * B1s;
+    let t1561 = t189 * theta0;
+    let t1562 = t203 * theta0;
+    let t1563 = t220 * theta0;
+    let t1564 = t133 * t427;
+    let t1565 = t106 * theta0;
+    let t1566 = t1565 * t427;
+    let t1567 = t107 * theta0;
+    let t1568 = t1567 * t427;
+    let t1569 = t634 * t427;
+    let t1570 = t197 * t427;
+    let t1571 = t213 * t427;
+    let t1572 = t1541 + t1545 + t1547 + t980 + t1551 + t999 + t1003 + t1555 + t1011
+        + t1014 - t1543 - t1548 - t984 - t988;
+    let t1573 = t979 + t1556 * theta0 + t1562 + t1462 * A1s + t112 * t1525 + t259 * t1525
+        + t261 * t1525 + t1566 + t265 * t1525 + t1571 + t283 * t1525 - t977;
+    let t1574 = t1180 * t92 + t1015 + t1031 + t1037 + t1041 + t1044 + t657 * t1525
+        + t258 * t1525 + t167 * t1525 + t1564 + t264 * t1525 - t679 * A1s - t106 * t992;
+    let t1575 = T::lit(0.09375)
+        * (t1544 + t1007 + t1018 + t1022 - t1542 - t1552 - t1554 - t1010)
+        + T::lit(0.25)
+            * (t1573 - t1558 * theta0 - t1464 * A1s - t1039 - t656 * t1525 - t1568
+                - t269 * t1525 - t1570 - t279 * t1525)
+        + T::lit(0.0625)
+            * (t1546 + t993 + t994 + t1001 + t1560 + t1013 + t1026 - t1550 - t990 - t1557
+                - t1025);
+    let t1576 = t1575
+        + T::lit(0.125)
+            * (t1574 - t1185 * t92 - t1016 - t1561 - t1563 - t1043 - t116 * t1525
+                - t658 * t1525 - t1569 - t659 * t1525)
+        + T::lit(0.1875) * (t1549 + t1553 - t1020);
+    let t1577 = t1576 + T::lit(0.375) * (t255 * t1525)
+        + T::lit(0.75) * (t206 * t1525 - t192 * t1525)
+        - T::lit(0.03125) * (t1572 - t991 - t1559) - T::lit(0.08333333333333333) * t1028
+        - T::lit(0.041666666666666664) * t1035
+        - T::lit(0.5)
+            * (t1187 * t92 + t1188 * t92 + t256 * t1525 + t260 * t1525 - t1186 * t92
+                - t1189 * t92);
+    let t1578 = t448 * t450 * t1201 * t452;
+    let t1579 = T::lit(0.125) * t1578;
+    let t1580 = t1579 - t444;
+    let t1581 = t454 * t456;
+    let t1582 = t462
+        * (T::lit(0.125) * (t1578 + t447 * t1580 / t457)
+            - T::lit(0.5) * (t461 * t1580 / t460));
+    let t1583 = t1211
+        * (T::lit(1.5) * (t1581 * t1580 / t1209) - T::lit(0.25) * (t455 * t1580 / t460)
+            - T::lit(0.5) * (t456 * t1580 / t460));
+    let t1584 = t1583 + t1579 - t444 - t1582;
+    let t1585 = t465 * t467;
+    let t1586 = t473
+        * (T::lit(0.125) * (t1578 + t447 * t1584 / t468) + t1583 - t1582
+            - T::lit(0.5) * (t472 * t1584 / t471));
+    let t1587 = t1219
+        * (T::lit(1.5) * (t1585 * t1584 / t1217) - T::lit(0.25) * (t466 * t1584 / t471)
+            - T::lit(0.5) * (t467 * t1584 / t471));
+    let t1588 = t1583 + t1587;
+    let t1589 = t1588 + t1579 - t444 - t1582 - t1586;
+    let t1590 = t476 * t478;
+    let t1591 = t484
+        * (T::lit(0.125) * (t1578 + t447 * t1589 / t479) + t1583 + t1587 - t1582 - t1586
+            - T::lit(0.5) * (t483 * t1589 / t482));
+    let t1592 = t1226
+        * (T::lit(1.5) * (t1590 * t1589 / t1224) - T::lit(0.25) * (t477 * t1589 / t482)
+            - T::lit(0.5) * (t478 * t1589 / t482));
+    let t1593 = t1588 + t1592;
+    let t1594 = t1593 + t1579 - t444 - t1582 - t1586 - t1591;
+    let t1595 = t487 * t489;
+    let t1596 = t495
+        * (T::lit(0.125) * (t1578 + t447 * t1594 / t490) + t1583 + t1587 + t1592 - t1582
+            - t1586 - t1591 - T::lit(0.5) * (t494 * t1594 / t493));
+    let t1597 = t1233
+        * (T::lit(1.5) * (t1595 * t1594 / t1231) - T::lit(0.25) * (t488 * t1594 / t493)
+            - T::lit(0.5) * (t489 * t1594 / t493));
+    let t1598 = t1593 + t1597;
+    let t1599 = t1598 + t1579 - t444 - t1582 - t1586 - t1591 - t1596;
+    let t1600 = T::lit(0.125) * (t1578 + t447 * t1599 / t501) + t1583 + t1587 + t1592
+        + t1597 - t1582 - t1586 - t1591 - t1596 - T::lit(0.5) * (t505 * t1599 / t504);
+    let t1601 = t498 * t500;
+    let t1602 = t506 * t1600;
+    let t1603 = t1240
+        * (T::lit(1.5) * (t1601 * t1599 / t1238) - T::lit(0.25) * (t499 * t1599 / t504)
+            - T::lit(0.5) * (t500 * t1599 / t504));
+    let t1604 = t1598 + t1603;
+    let t1605 = t1604 + t1579 - t444 - t1582 - t1586 - t1591 - t1596 - t1602;
+    let t1606 = T::lit(0.125) * (t1578 + t447 * t1605 / t512) + t1583 + t1587 + t1592
+        + t1597 + t1603 - t1582 - t1586 - t1591 - t1596;
+    let t1607 = t509 * t511;
+    let t1608 = t517 * (t1606 - t1602 - T::lit(0.5) * (t516 * t1605 / t515));
+    let t1609 = t1247
+        * (T::lit(1.5) * (t1607 * t1605 / t1245) - T::lit(0.25) * (t510 * t1605 / t515)
+            - T::lit(0.5) * (t511 * t1605 / t515));
+    let t1610 = t1604 + t1609;
+    let t1611 = t1610 + t1579 - t444 - t1582 - t1586 - t1591 - t1596 - t1602 - t1608;
+    let t1612 = T::lit(0.125) * (t1578 + t447 * t1611 / t523) + t1583 + t1587 + t1592
+        + t1597 + t1603 + t1609 - t1582 - t1586 - t1591;
+    let t1613 = t520 * t522;
+    let t1614 = t528
+        * (t1612 - t1596 - t1602 - t1608 - T::lit(0.5) * (t527 * t1611 / t526));
+    let t1615 = t1254
+        * (T::lit(1.5) * (t1613 * t1611 / t1252) - T::lit(0.25) * (t521 * t1611 / t526)
+            - T::lit(0.5) * (t522 * t1611 / t526));
+    let t1616 = t1610 + t1615;
+    let t1617 = t1616 + t1579 - t444 - t1582 - t1586 - t1591 - t1596 - t1602 - t1608
+        - t1614;
+    let t1618 = T::lit(0.125) * (t1578 + t447 * t1617 / t534) + t1583 + t1587 + t1592
+        + t1597 + t1603 + t1609 + t1615 - t1582 - t1586;
+    let t1619 = t531 * t533;
+    let t1620 = t1616
+        + t1262
+            * (T::lit(1.5) * (t1619 * t1617 / t1259)
+                - T::lit(0.25) * (t532 * t1617 / t536)
+                - T::lit(0.5) * (t533 * t1617 / t536)) + t1579 - t444 - t1582 - t1586
+        - t1591 - t1596;
+    let t1621 = t1620 - t1602 - t1608 - t1614
+        - t1260
+            * (t1618 - t1591 - t1596 - t1602 - t1608 - t1614
+                - T::lit(0.5) * (t537 * t1617 / t536));
+    let t1622 = t1266 * sigma_t * a_t;
+    let t1623 = t1622 * T::PI();
+    let t1624 = p * m;
+    let t1625 = t649 * t1535;
+    let t1626 = v * w * rho;
+    let t1627 = t647 * t1537;
+    let t1628 = T::lit(0.5) * (t1626 * S_z / t1134);
+    let t1629 = t262 * B1s;
+    let t1630 = t270 * B1s;
+    let t1631 = t144 * t92;
+    let t1632 = t1631 * A1s;
+    let t1633 = t152 * t92;
+    let t1634 = t1633 * A1s;
+    let t1635 = t217 * t92;
+    let t1636 = t211 * t92;
+    let t1637 = t185 * t92;
+    let t1638 = t237 * theta_t;
+    let t1639 = t237 * t158 * theta_t;
+    let t1640 = t218 * t92;
+    let t1641 = t221 * b1;
+    let t1642 = t674 * a1;
+    let t1643 = t108 * t1525;
+    let t1644 = t306 * t1525;
+    let t1645 = t1308 * t89 + t1357 * t89 + t1000 * a0_dot + t1174 * b1_dot
+        + t234 * t1525 + t679 * t427 + t721 * t1525 - t1309 * t89 - t1356 * t89
+        - t205 * a1 - t719 * t1525 - t247 * t427 - t248 * t1525;
+    let t1646 = t292 * A1s + t273 * B1s + t1327 * t89 + t1638 + t1445 * B1s + t1359 * t92
+        + t1027 * a1_dot + t1640 * A1s + t1363 * t92 - t295 * A1s - t276 * B1s
+        - t1328 * t89;
+    let t1647 = t1326 * t89 + t682 * theta0 + t1362 * t92 + t1019 * a0_dot + t213 * b1
+        + t1038 * a1_dot + t117 * t1525 + t307 * t1525 + t200 * t1525 + t1422 * t427
+        + t322 * t1525 + t241 * t427;
+    let t1648 = t1647 + t242 * t1525 - t1325 * t89 - t243 * theta0 - t251 * theta0
+        - t1361 * t92 - t203 * A1s - t132 * t1525 - t311 * t1525 - t314 * t1525
+        - t1421 * t427 - t240 * t1525 - t323 * t427;
+    let t1649 = t237 * theta0 + t162 * b1 + t249 * theta0 + t189 * A1s + t1641 * a0_dot
+        + t223 * B1s + t702 * a0 + t1351 * b1_dot + t197 * b1 - t673 * theta0 - t148 * b1
+        - t1030 * a1_dot;
+    let t1650 = T::lit(0.25) * t1645 + T::lit(0.1875) * (t1320 * t89 - t1319 * t89)
+        + T::lit(0.041666666666666664)
+            * (t1642 * a0_dot + t1341 * a1_dot - t685 * theta0 - t222 * A1s)
+        + T::lit(0.16666666666666666)
+            * (t1351 * t96 + t191 * a1 + t310 * t1525 + t316 * t1525 + t165 * t1525
+                - t998 * a0_dot - t1172 * t96 - t1172 * b1_dot - t118 * t1525
+                - t318 * t1525);
+    let t1651 = t1650 + T::lit(0.20833333333333334) * (t225 * b1)
+        + T::lit(0.3333333333333333) * (t163 * t1525)
+        - T::lit(0.0625)
+            * (t1646 - t1639 - t1635 * B1s - t1358 * t92 - t1556 * A1s - t1364 * t92)
+        - T::lit(0.125) * (t1648 - t324 * t1525)
+        - T::lit(0.08333333333333333)
+            * (t1649 - t1017 * a0_dot - t191 * B1s - t699 * a0 - t1036 * a1_dot
+                - t223 * a1) - T::lit(0.020833333333333332) * (t1312 * a1_dot)
+        - T::lit(0.5) * (t428 * t1525 + t174 * t1525 - t432 * t1525);
+    let t1652 = t728 * t1651;
+    let t1653 = t730 * t1577;
+    let t1654 = t1378 * t1268;
+    let t1655 = t1622 * z_t * T::PI();
+    let t1656 = t1629 + t275;
+    let t1657 = T::lit(0.125)
+        * (t1656 + t284 + t1632 + t1448 + t1637 + t223 - t1630 - t277 - t276 - t1634
+            - t1635 - t1636 - t205);
+    let t1658 = t1657 + T::lit(0.25) * (t1644 - t1643);
+    let t1659 = -t1625 - t1627;
+    let t1660 = T::lit(0.5) * t1654;
+    let t1661 = T::lit(0.25) * (t1655 * t1621);
+    let t1662 = t733 * t1658 + y_h * t1659;
+    let t1663 = t1662 + t1660 - t1652 - t1653 - t1661;
+    let t1664 = t262 * A1s;
+    let t1665 = t270 * A1s;
+    let t1666 = t1631 * B1s;
+    let t1667 = t1633 * B1s;
+    let t1668 = t156 * theta0;
+    let t1669 = t180 * t92;
+    let t1670 = t184 * t92;
+    let t1671 = t107 * t427;
+    let t1672 = t235 * t1525;
+    let t1673 = t232 * t427;
+    let t1674 = t321 * t1525;
+    let t1675 = t294 + t1666;
+    let t1676 = t1567 + t220;
+    let t1677 = t727
+        * (T::lit(0.375) * (t1664 + t301 - t1665 - t296)
+            + T::lit(0.125)
+                * (t1675 + t1640 + t203 + t1670 + t222 - t295 - t1667 - t1558 - t1669)
+            + T::lit(0.16666666666666666) * (t162 - t148)
+            - T::lit(0.25)
+                * (t1676 + t225 + t1671 + t1672 - t1668 - t213 - t1673 - t1674));
+    let t1678 = t1538 - t1536;
+    let t1679 = t1677 + z_h * t1678 - x_h * t1659;
+    let t1680 = t1622 * x_t * T::PI();
+    let t1681 = t237 * epsilon;
+    let t1682 = t102 * M_beta;
+    let t1683 = T::lit(0.25)
+        * (t838 + t251 + t1407 * t89 + t1409 * t89 + t245 + t142 * t1525 - t1419 - t247
+            - t253 - t270 * theta0 - t107 * A1s) + T::lit(0.5) * (t1420 - t840)
+        + T::lit(0.125) * (t243 + t1681 + t682);
+    let t1684 = t266 * A1s;
+    let t1685 = t123 * t92;
+    let t1686 = t1685 * B1s;
+    let t1687 = t171 * t92;
+    let t1688 = t106 * t427;
+    let t1689 = T::lit(0.75) * (t1664 - t296)
+        + T::lit(0.375) * (t301 + t298 - t1665 - t1684)
+        + T::lit(0.25)
+            * (t1675 + t1673 + t1674 + t133 + t1688 + t239 * t1525 - t1558 - t1669)
+        + T::lit(0.125) * (t1640 + t1670 + t1556 + t1687 - t295 - t1667 - t292 - t1686)
+        + T::lit(0.16666666666666666) * (t1668 + t222 - t225 - t189)
+        + T::lit(0.08333333333333333) * t162
+        - T::lit(0.3333333333333333) * (t148 + t197 - t1565);
+    let t1690 = t266 * B1s;
+    let t1691 = t1685 * A1s;
+    let t1692 = t173 * t92;
+    let t1693 = T::lit(0.25)
+        * (t1656 + t1632 + t1448 + t1644 + t131 * t1525 - t277 - t1636 - t205)
+        + T::lit(0.08333333333333333) * t223 + T::lit(0.16666666666666666) * t191
+        - T::lit(0.125)
+            * (t1630 + t276 + t1634 + t1635 + t1690 + t273 + t1691 + t1445 - t284 - t1637
+                - t280 - t1692);
+    let t1694 = t95 * t7;
+    let t1695 = t128 * t6;
+    let t1696 = t1695 * t96;
+    let t1697 = t106 * t6;
+    let t1698 = t1697 * B1s;
+    let t1699 = t121 * t6 * t92;
+    let t1700 = t126 * t6 * t92;
+    let t1701 = t123 * t6;
+    let t1702 = t1701 * t92;
+    let t1703 = t1702 * theta0;
+    let t1704 = t144 * t6;
+    let t1705 = t1704 * t92;
+    let t1706 = t1705 * theta0;
+    let t1707 = t169 * t6 * t92;
+    let t1708 = t178 * t6 * t92;
+    let t1709 = t199 * t6;
+    let t1710 = t207 * t6;
+    let t1711 = t226 * t6;
+    let t1712 = t228 * t6;
+    let t1713 = t230 * t6;
+    let t1714 = t233 * t6;
+    let t1715 = t219 * t6;
+    let t1716 = t1715 * t96;
+    let t1717 = t232 * t6;
+    let t1718 = t1717 * B1s;
+    let t1719 = t313 * t6;
+    let t1720 = t237 * t6;
+    let t1721 = t319 * t6;
+    let t1722 = t981 * t6;
+    let t1723 = t243 * t6;
+    let t1724 = t247 * t6;
+    let t1725 = t986 * t6;
+    let t1726 = t249 * t6;
+    let t1727 = t251 * t6;
+    let t1728 = t253 * t6;
+    let t1729 = t1004 * t6;
+    let t1730 = t713 * t6;
+    let t1731 = t1008 * t6;
+    let t1732 = t189 * t6;
+    let t1733 = t203 * t6;
+    let t1734 = t220 * t6;
+    let t1735 = t1045 * t6;
+    let t1736 = t186 * t6;
+    let t1737 = t1736 * t89;
+    let t1738 = t201 * t6;
+    let t1739 = t1738 * t89;
+    let t1740 = t1051 * t6;
+    let t1741 = t692 * t6;
+    let t1742 = t1741 * t89;
+    let t1743 = t763 * t6;
+    let t1744 = t1743 * t89;
+    let t1745 = t1057 * t6;
+    let t1746 = t1059 * t6;
+    let t1747 = t1061 * t6;
+    let t1748 = t1063 * t6;
+    let t1749 = t1696 + t1711;
+    let t1750 = t1698 + t1712 + t1714 + t302 * t6 * t92 + t1719;
+    let t1751 = T::lit(0.125) * (t1749 + t1713 - t1716)
+        + T::lit(0.5) * (t1703 + t1708 - t1706 - t1707);
+    let t1752 = t333 * (t1751 - T::lit(0.25) * (t1750 - t1700 - t1709 - t1710 - t1718));
+    let t1753 = t1069 * (t1752 + t335 * t7 * t331 * t325);
+    let t1754 = T::lit(0.5) * t1753;
+    let t1755 = t1694 - t1754;
+    let t1756 = T::lit(2.0) * (t1699 + t339 * t1755);
+    let t1757 = t1752 + t342 * t1755;
+    let t1758 = t349
+        * (T::lit(0.5) * (t1757 / t344 - t1753) - T::lit(0.25) * (t343 * t1756 / t347));
+    let t1759 = t578
+        * (T::lit(0.75) * (t348 * t1756 / t575) - T::lit(0.25) * (t342 * t1756 / t347)
+            - T::lit(0.5) * (t343 * t1755 / t347 + t339 * t1757 / t347));
+    let t1760 = t1694 + t1759;
+    let t1761 = t1760 - t1758 - t1754;
+    let t1762 = T::lit(2.0) * (t1699 + t351 * t1761);
+    let t1763 = t1752 + t342 * t1761;
+    let t1764 = t360
+        * (T::lit(0.5) * (t1763 / t355 - t1753) + t1759 - t1758
+            - T::lit(0.25) * (t354 * t1762 / t358));
+    let t1765 = t586
+        * (T::lit(0.75) * (t359 * t1762 / t583) - T::lit(0.25) * (t342 * t1762 / t358)
+            - T::lit(0.5) * (t354 * t1761 / t358 + t351 * t1763 / t358));
+    let t1766 = t1760 + t1765;
+    let t1767 = t1766 - t1758 - t1764 - t1754;
+    let t1768 = T::lit(2.0) * (t1699 + t362 * t1767);
+    let t1769 = t1752 + t342 * t1767;
+    let t1770 = t371
+        * (T::lit(0.5) * (t1769 / t366 - t1753) + t1759 + t1765 - t1758 - t1764
+            - T::lit(0.25) * (t365 * t1768 / t369));
+    let t1771 = t593
+        * (T::lit(0.75) * (t370 * t1768 / t590) - T::lit(0.25) * (t342 * t1768 / t369)
+            - T::lit(0.5) * (t365 * t1767 / t369 + t362 * t1769 / t369));
+    let t1772 = t1766 + t1771;
+    let t1773 = t1772 - t1758 - t1764 - t1770 - t1754;
+    let t1774 = T::lit(2.0) * (t1699 + t373 * t1773);
+    let t1775 = t1752 + t342 * t1773;
+    let t1776 = t382
+        * (T::lit(0.5) * (t1775 / t377 - t1753) + t1759 + t1765 + t1771 - t1758 - t1764
+            - t1770 - T::lit(0.25) * (t376 * t1774 / t380));
+    let t1777 = t600
+        * (T::lit(0.75) * (t381 * t1774 / t597) - T::lit(0.25) * (t342 * t1774 / t380)
+            - T::lit(0.5) * (t376 * t1773 / t380 + t373 * t1775 / t380));
+    let t1778 = t1772 + t1777;
+    let t1779 = t1778 - t1758 - t1764 - t1770 - t1776 - t1754;
+    let t1780 = T::lit(2.0) * (t1699 + t384 * t1779);
+    let t1781 = t1752 + t342 * t1779;
+    let t1782 = t393
+        * (T::lit(0.5) * (t1781 / t388 - t1753) + t1759 + t1765 + t1771 + t1777 - t1758
+            - t1764 - t1770 - t1776 - T::lit(0.25) * (t387 * t1780 / t391));
+    let t1783 = t607
+        * (T::lit(0.75) * (t392 * t1780 / t604) - T::lit(0.25) * (t342 * t1780 / t391)
+            - T::lit(0.5) * (t387 * t1779 / t391 + t384 * t1781 / t391));
+    let t1784 = t1778 + t1783;
+    let t1785 = t1784 - t1758 - t1764 - t1770 - t1776 - t1782 - t1754;
+    let t1786 = T::lit(2.0) * (t1699 + t395 * t1785);
+    let t1787 = t1752 + t342 * t1785;
+    let t1788 = T::lit(0.5) * (t1787 / t399 - t1753) + t1759 + t1765 + t1771 + t1777
+        + t1783 - t1758 - t1764 - t1770 - t1776 - t1782;
+    let t1789 = t404 * (t1788 - T::lit(0.25) * (t398 * t1786 / t402));
+    let t1790 = t614
+        * (T::lit(0.75) * (t403 * t1786 / t611) - T::lit(0.25) * (t342 * t1786 / t402)
+            - T::lit(0.5) * (t398 * t1785 / t402 + t395 * t1787 / t402));
+    let t1791 = t1784 + t1790;
+    let t1792 = t1791 - t1758 - t1764 - t1770 - t1776 - t1782 - t1789 - t1754;
+    let t1793 = T::lit(2.0) * (t1699 + t406 * t1792);
+    let t1794 = t1752 + t342 * t1792;
+    let t1795 = T::lit(0.5) * (t1794 / t410 - t1753) + t1759 + t1765 + t1771 + t1777
+        + t1783 + t1790 - t1758 - t1764 - t1770 - t1776;
+    let t1796 = t415 * (t1795 - t1782 - t1789 - T::lit(0.25) * (t409 * t1793 / t413));
+    let t1797 = t621
+        * (T::lit(0.75) * (t414 * t1793 / t618) - T::lit(0.25) * (t342 * t1793 / t413)
+            - T::lit(0.5) * (t409 * t1792 / t413 + t406 * t1794 / t413));
+    let t1798 = t1791 + t1797;
+    let t1799 = t1798 - t1758 - t1764 - t1770 - t1776 - t1782 - t1789 - t1796 - t1754;
+    let t1800 = T::lit(2.0) * (t1699 + t417 * t1799);
+    let t1801 = t1752 + t342 * t1799;
+    let t1802 = T::lit(0.5) * (t1801 / t421 - t1753) + t1759 + t1765 + t1771 + t1777
+        + t1783 + t1790 + t1797 - t1758 - t1764 - t1770;
+    let t1803 = t1798
+        + t628
+            * (T::lit(0.75) * (t425 * t1800 / t626)
+                - T::lit(0.25) * (t342 * t1800 / t424)
+                - T::lit(0.5) * (t420 * t1799 / t424 + t417 * t1801 / t424)) - t1758
+        - t1764 - t1770 - t1776 - t1782 - t1789;
+    let t1804 = t1803 - t1796
+        - t426
+            * (t1802 - t1776 - t1782 - t1789 - t1796
+                - T::lit(0.25) * (t420 * t1800 / t424)) - t1754;
+    let t1805 = t101 * t1804;
+    let t1806 = t133 * t6;
+    let t1807 = t1697 * theta0;
+    let t1808 = t107 * t6;
+    let t1809 = t1808 * theta0;
+    let t1810 = t197 * t6;
+    let t1811 = t213 * t6;
+    let t1812 = t1721 * A1s + t980 * t6 + t999 * t6 + t1003 * t6 + t1729 * t96
+        + t1007 * t6 + t1011 * t6 + t1014 * t6 + t1018 * t6 + t1022 * t6 - t1720 * A1s
+        - t984 * t6;
+    let t1813 = t979 * t6 + t1733 * theta0 + t1739 * theta0 + t1744 * B1s + t114 * t1804
+        + t1807 * t427 + t135 * t1804 + t285 * t1804 + t287 * t1804 + t1811 * t427
+        + t214 * t1804 - t977 * t6;
+    let t1814 = T::lit(0.0625)
+        * (t1723 * A1s + t994 * t6 + t1727 * A1s + t1714 * B1s + t1025 * t6 + t1026 * t6
+            - t1724 * A1s - t993 * t6 - t1001 * t6 - t1013 * t6 - t1020 * t6);
+    let t1815 = t1015 * t6 + t1024 * t6 + t1732 * theta0 + t1734 * theta0 + t1043 * t6
+        + t1735 * t89 + t115 * t1804 + t634 * t6 * t427 + t635 * t1804 + t637 * t1804
+        + t290 * t1804 - t1730 * B1s - t1016 * t6;
+    let t1816 = T::lit(0.09375)
+        * (t1696 * B1s + t1711 * B1s + t1713 * B1s + t1725 * t96 - t1716 * B1s
+            - t1722 * t96 - t988 * t6 - t991 * t6)
+        + T::lit(0.1875) * (t990 * t6 + t1710 * B1s - t1712 * B1s)
+        + T::lit(0.125)
+            * (t1815 - t1031 * t6 - t1037 * t6 - t1041 * t6 - t1044 * t6 - t1740 * t89
+                - t1806 * t427 - t134 * t1804 - t633 * t1804 - t166 * t1804)
+        + T::lit(0.08333333333333333) * (t1028 * t6);
+    let t1817 = t1816 + T::lit(0.041666666666666664) * (t1035 * t6)
+        + T::lit(0.5)
+            * (t1746 * t89 + t1748 * t89 + t286 * t1804 - t1745 * t89 - t1747 * t89
+                - t289 * t1804) + T::lit(0.375) * (t288 * t1804)
+        + T::lit(0.75) * (t300 * t1804 - t297 * t1804)
+        - T::lit(0.03125)
+            * (t1812 - t1726 * A1s - t1728 * A1s - t1731 * t96 - t1010 * t6)
+        - T::lit(0.25)
+            * (t1813 - t1039 * t6 - t1737 * theta0 - t1742 * B1s - t1809 * t427
+                - t109 * t1804 - t632 * t1804 - t1810 * t427 - t198 * t1804) - t1814;
+    let t1818 = t647 * t1817;
+    let t1819 = t1751
+        - T::lit(0.25) * (t1750 + t257 * t1804 - t1700 - t1709 - t1710 - t1718 - t1805);
+    let t1820 = t649 * t1819;
+    let t1821 = T::lit(0.5) * (t1276 * S_x / t1134);
+    let t1822 = t1820 - t1271 - t1818;
+    let t1823 = t998 * t6;
+    let t1824 = t1736 * t92;
+    let t1825 = t1738 * t92;
+    let t1826 = t1002 * t6;
+    let t1827 = t1017 * t6;
+    let t1828 = t1021 * t6;
+    let t1829 = t191 * t6;
+    let t1830 = t188 * t6;
+    let t1831 = t1830 * t89;
+    let t1832 = t209 * t6;
+    let t1833 = t1832 * t89;
+    let t1834 = t205 * t6;
+    let t1835 = t1721 * B1s + t1716 * A1s + t1141 * t6 + t1151 * t6 + t1153 * t6
+        + t1827 * t96 + t1158 * t6 + t1160 * t6 - t1720 * B1s - t1696 * A1s - t1711 * A1s
+        - t1713 * A1s;
+    let t1836 = t1735 * t92 + t1148 * t6 + t1171 * t6 + t1831 * theta0 + t1742 * A1s
+        + t112 * t1804 + t259 * t1804 + t261 * t1804 + t265 * t1804 + t283 * t1804
+        - t679 * t6 * B1s - t1740 * t92 - t1169 * t6;
+    let t1837 = t1161 * t6 + t1166 * t6 + t1180 * t6 * t89 + t657 * t1804 + t258 * t1804
+        + t167 * t1804 + t264 * t1804 - t1730 * A1s - t1162 * t6 - t1185 * t6 * t89
+        - t116 * t1804 - t658 * t1804 - t659 * t1804;
+    let t1838 = T::lit(0.03125)
+        * (t1835 - t1144 * t6 - t1726 * B1s - t1728 * B1s - t1828 * t96)
+        + T::lit(0.0625)
+            * (t1712 * A1s + t1723 * B1s + t1727 * B1s + t1167 * t6 - t1149 * t6
+                - t1152 * t6 - t1710 * A1s - t1159 * t6)
+        + T::lit(0.15625) * (t1823 * t96 + t1145 * t6 + t1147 * t6 - t1826 * t96)
+        + T::lit(0.25)
+            * (t1836 - t1833 * theta0 - t1744 * A1s - t656 * t1804 - t269 * t1804
+                - t279 * t1804);
+    let t1839 = t1838
+        + T::lit(0.1875) * (t1724 * B1s + t1714 * A1s - t1150 * t6 - t1168 * t6)
+        + T::lit(0.21875) * (t1154 * t6 + t1163 * t6 + t1165 * t6 - t1156 * t6)
+        + T::lit(0.125) * t1837
+        + T::lit(0.375)
+            * (t559 * t6 * theta0 + t1173 * t6 + t1177 * t6 + t1178 * t6 + t255 * t1804
+                - t1829 * theta0 - t1179 * t6) + t1746 * t92 + t1748 * t92
+        - T::lit(0.5)
+            * (t1825 * theta0 + t1743 * t92 * B1s + t1187 * t6 * t89 + t1188 * t6 * t89
+                + t256 * t1804 + t260 * t1804 - t1824 * theta0 - t1741 * t92 * B1s
+                - t1186 * t6 * t89 - t1189 * t6 * t89);
+    let t1840 = t1839 - T::lit(0.3125) * (t1146 * t6) - T::lit(0.4375) * (t1164 * t6)
+        - t1745 * t92 - t1747 * t92
+        - T::lit(0.75)
+            * (t1175 * t6 + t1829 * t427 + t192 * t1804 - t1834 * t427 - t206 * t1804);
+    let t1841 = t445 * t441;
+    let t1842 = t1199 * t441 * theta_tr;
+    let t1843 = t1842 * t450 * t1201 * t452;
+    let t1844 = T::lit(2.0) * t1841 - T::lit(0.5) * (t1843 * t453);
+    let t1845 = T::lit(0.5) * t1842;
+    let t1846 = t1845 - T::lit(0.0625) * (t1206 * t441 * theta_tr * t450 * t1201 * t452);
+    let t1847 = t462
+        * (T::lit(0.5) * (t1846 / t457) - T::lit(0.25) * (t1843 + t456 * t1844 / t460));
+    let t1848 = t1211
+        * (T::lit(0.125) * (t1843 * t456 / t460) + T::lit(0.75) * (t461 * t1844 / t1209)
+            - T::lit(0.0625) * (t447 * t1844 / t460)
+            - T::lit(0.5) * (t453 * t1846 / t460));
+    let t1849 = T::lit(0.25) * t1843;
+    let t1850 = t1848 - t1849 - t1847;
+    let t1851 = T::lit(2.0) * (t1841 + t464 * t1850);
+    let t1852 = t1845 + T::lit(0.25) * (t447 * t1850);
+    let t1853 = t473
+        * (t1848 + T::lit(0.5) * (t1852 / t468)
+            - T::lit(0.25) * (t1843 + t467 * t1851 / t471) - t1847);
+    let t1854 = t1848
+        + t1219
+            * (T::lit(0.75) * (t472 * t1851 / t1217)
+                - T::lit(0.0625) * (t447 * t1851 / t471)
+                - T::lit(0.5) * (t467 * t1850 / t471 + t464 * t1852 / t471));
+    let t1855 = t1854 - t1849 - t1847 - t1853;
+    let t1856 = T::lit(2.0) * (t1841 + t475 * t1855);
+    let t1857 = t1845 + T::lit(0.25) * (t447 * t1855);
+    let t1858 = t484
+        * (t1854 + T::lit(0.5) * (t1857 / t479)
+            - T::lit(0.25) * (t1843 + t478 * t1856 / t482) - t1847 - t1853);
+    let t1859 = t1854
+        + t1226
+            * (T::lit(0.75) * (t483 * t1856 / t1224)
+                - T::lit(0.0625) * (t447 * t1856 / t482)
+                - T::lit(0.5) * (t478 * t1855 / t482 + t475 * t1857 / t482));
+    let t1860 = t1859 - t1849 - t1847 - t1853 - t1858;
+    let t1861 = T::lit(2.0) * (t1841 + t486 * t1860);
+    let t1862 = t1845 + T::lit(0.25) * (t447 * t1860);
+    let t1863 = t495
+        * (t1859 + T::lit(0.5) * (t1862 / t490)
+            - T::lit(0.25) * (t1843 + t489 * t1861 / t493) - t1847 - t1853 - t1858);
+    let t1864 = t1859
+        + t1233
+            * (T::lit(0.75) * (t494 * t1861 / t1231)
+                - T::lit(0.0625) * (t447 * t1861 / t493)
+                - T::lit(0.5) * (t489 * t1860 / t493 + t486 * t1862 / t493));
+    let t1865 = t1864 - t1849 - t1847 - t1853 - t1858 - t1863;
+    let t1866 = T::lit(2.0) * (t1841 + t497 * t1865);
+    let t1867 = t1845 + T::lit(0.25) * (t447 * t1865);
+    let t1868 = t506
+        * (t1864 + T::lit(0.5) * (t1867 / t501)
+            - T::lit(0.25) * (t1843 + t500 * t1866 / t504) - t1847 - t1853 - t1858
+            - t1863);
+    let t1869 = t1864
+        + t1240
+            * (T::lit(0.75) * (t505 * t1866 / t1238)
+                - T::lit(0.0625) * (t447 * t1866 / t504)
+                - T::lit(0.5) * (t500 * t1865 / t504 + t497 * t1867 / t504));
+    let t1870 = t1869 - t1849 - t1847 - t1853 - t1858 - t1863 - t1868;
+    let t1871 = T::lit(2.0) * (t1841 + t508 * t1870);
+    let t1872 = t1845 + T::lit(0.25) * (t447 * t1870);
+    let t1873 = t517
+        * (t1869 + T::lit(0.5) * (t1872 / t512)
+            - T::lit(0.25) * (t1843 + t511 * t1871 / t515) - t1847 - t1853 - t1858
+            - t1863 - t1868);
+    let t1874 = t1869
+        + t1247
+            * (T::lit(0.75) * (t516 * t1871 / t1245)
+                - T::lit(0.0625) * (t447 * t1871 / t515)
+                - T::lit(0.5) * (t511 * t1870 / t515 + t508 * t1872 / t515));
+    let t1875 = t1874 - t1849 - t1847 - t1853 - t1858 - t1863 - t1868 - t1873;
+    let t1876 = T::lit(2.0) * (t1841 + t519 * t1875);
+    let t1877 = t1845 + T::lit(0.25) * (t447 * t1875);
+    let t1878 = t528
+        * (t1874 + T::lit(0.5) * (t1877 / t523)
+            - T::lit(0.25) * (t1843 + t522 * t1876 / t526) - t1847 - t1853 - t1858
+            - t1863 - t1868 - t1873);
+    let t1879 = t1874
+        + t1254
+            * (T::lit(0.75) * (t527 * t1876 / t1252)
+                - T::lit(0.0625) * (t447 * t1876 / t526)
+                - T::lit(0.5) * (t522 * t1875 / t526 + t519 * t1877 / t526));
+    let t1880 = t1879 - t1849 - t1847 - t1853 - t1858 - t1863 - t1868 - t1873 - t1878;
+    let t1881 = T::lit(2.0) * (t1841 + t530 * t1880);
+    let t1882 = t1845 + T::lit(0.25) * (t447 * t1880);
+    let t1883 = t1260
+        * (t1879 + T::lit(0.5) * (t1882 / t534)
+            - T::lit(0.25) * (t1843 + t533 * t1881 / t536) - t1847 - t1853 - t1858
+            - t1863 - t1868 - t1873 - t1878);
+    let t1884 = t1879
+        + t1262
+            * (T::lit(0.75) * (t537 * t1881 / t1259)
+                - T::lit(0.0625) * (t447 * t1881 / t536)
+                - T::lit(0.5) * (t533 * t1880 / t536 + t530 * t1882 / t536)) - t1849
+        - t1847 - t1853 - t1858 - t1863 - t1868;
+    let t1885 = t1845 + T::lit(0.25) * (t447 * (t1884 - t1873 - t1878 - t1883));
+    let t1886 = t649 * t1817;
+    let t1887 = t647 * t1819;
+    let t1888 = T::lit(0.5)
+        * (t1275 * t1273 + rho * S_z * t1134 + t435 * rho * S_z / t1134);
+    let t1889 = -t1886 - t1887;
+    let t1890 = t148 * t6;
+    let t1891 = t1705 * B1s;
+    let t1892 = t152 * t6;
+    let t1893 = t1892 * t92;
+    let t1894 = t1893 * B1s;
+    let t1895 = t156 * t6;
+    let t1896 = t1895 * theta0;
+    let t1897 = t162 * t6;
+    let t1898 = t180 * t6;
+    let t1899 = t1898 * t92;
+    let t1900 = t184 * t6;
+    let t1901 = t1900 * t92;
+    let t1902 = t1832 * t92;
+    let t1903 = t218 * t6;
+    let t1904 = t1903 * t92;
+    let t1905 = t222 * t6;
+    let t1906 = t225 * t6;
+    let t1907 = t1704 * t89;
+    let t1908 = t1907 * A1s;
+    let t1909 = t1892 * t89;
+    let t1910 = t1909 * A1s;
+    let t1911 = t217 * t6;
+    let t1912 = t1911 * t89;
+    let t1913 = t211 * t6;
+    let t1914 = t1913 * t89;
+    let t1915 = t185 * t6;
+    let t1916 = t1915 * t89;
+    let t1917 = t1027 * t6;
+    let t1918 = t221 * t6;
+    let t1919 = t1918 * t96;
+    let t1920 = t1312 * t6;
+    let t1921 = t705 * t6;
+    let t1922 = t1911 * t92;
+    let t1923 = t1830 * t92;
+    let t1924 = t716 * t6;
+    let t1925 = t1036 * t6;
+    let t1926 = t223 * t6;
+    let t1927 = t1341 * t6;
+    let t1928 = t1903 * t89;
+    let t1929 = t1808 * t427;
+    let t1930 = t108 * t1804;
+    let t1931 = t1717 * t427;
+    let t1932 = t306 * t1804;
+    let t1933 = t1917 * t96 + t1314 * t6 + t1922 * A1s + t1319 * t6 * t92 + t1904 * B1s
+        + t1737 * B1s + t1359 * t6 * t89 + t1928 * A1s + t1363 * t6 * t89 - t1920 * t96
+        - t1824 * A1s - t1320 * t6 * t92 - t1923 * B1s;
+    let t1934 = t1919 * theta0 + t1315 * t6 + t1324 * t6 + t1329 * t6 + t1336 * t6
+        + t1925 * t96 + t1926 * A1s + t1343 * t6 + t1348 * t6 + t1352 * t6 + t1353 * t6
+        - t1696 * theta0;
+    let t1935 = t1309 * t6 * t92 + t1334 * t6 + t1347 * t6 + t1350 * t6
+        + t1356 * t6 * t92 + t1730 * t427 + t719 * t1804 + t248 * t1804
+        - t1308 * t6 * t92 - t1357 * t6 * t92 - t1714 * t427 - t234 * t1804;
+    let t1936 = t1712 * theta0 + t1924 * theta0 + t1326 * t6 * t92 + t1733 * B1s
+        + t1354 * t6 + t1361 * t6 * t89 + t1698 * t427 + t132 * t1804 + t311 * t1804
+        + t1719 * t427 + t314 * t1804 + t240 * t1804;
+    let t1937 = t1936 + t324 * t1804 - t1710 * theta0 - t1325 * t6 * t92 - t1330 * t6
+        - t1344 * t6 - t1362 * t6 * t89 - t117 * t1804 - t1718 * t427 - t307 * t1804
+        - t1709 * t427 - t200 * t1804 - t322 * t1804;
+    let t1938 = T::lit(0.08333333333333333)
+        * (t1934 - t1711 * theta0 - t1322 * t6 - t1732 * B1s - t1829 * A1s - t1927 * t96)
+        + T::lit(0.125) * (t1937 - t242 * t1804)
+        + T::lit(0.041666666666666664)
+            * (t1332 * t6 + t1345 * t6 - t1921 * theta0 - t1905 * B1s)
+        + T::lit(0.1875) * (t1328 * t6 * t92 - t1327 * t6 * t92)
+        + T::lit(0.16666666666666666)
+            * (t1333 * t6 + t1337 * t6 + t1346 * t6 + t1349 * t6 + t310 * t1804
+                + t316 * t1804 + t165 * t1804 - t1339 * t6 - t118 * t1804 - t318 * t1804)
+        + T::lit(0.3333333333333333) * (t163 * t1804);
+    let t1939 = t1938
+        - T::lit(0.0625)
+            * (t1933 - t1912 * B1s - t1358 * t6 * t89 - t1831 * A1s - t1364 * t6 * t89)
+        - T::lit(0.25) * (t1935 - t721 * t1804)
+        - T::lit(0.020833333333333332) * (t1317 * t6)
+        - T::lit(0.20833333333333334) * (t1355 * t6)
+        - T::lit(0.5) * (t428 * t1804 + t174 * t1804 - t432 * t1804);
+    let t1940 = t728 * t1939;
+    let t1941 = t730 * t1840;
+    let t1942 = t1379 * t1885;
+    let t1943 = t1809 + t1734;
+    let t1944 = T::lit(0.16666666666666666) * (t1897 - t1890)
+        + T::lit(0.375) * (t1891 + t1901 - t1894 - t1899)
+        + T::lit(0.125)
+            * (t1733 + t1904 + t1905 + t1908 + t1739 + t1916 - t1902 - t1910 - t1912
+                - t1914)
+        - T::lit(0.25) * (t1943 + t1906 + t1929 + t1930 - t1896 - t1811 - t1931 - t1932);
+    let t1945 = t733 * t1944 + y_h * t1889;
+    let t1946 = t1945 - t1940 - t1941 - t1942;
+    let t1947 = t1705 * A1s;
+    let t1948 = t1893 * A1s;
+    let t1949 = t1913 * t92;
+    let t1950 = t1915 * t92;
+    let t1951 = t1907 * B1s;
+    let t1952 = t1909 * B1s;
+    let t1953 = t1898 * t89;
+    let t1954 = t1900 * t89;
+    let t1955 = t235 * t1804;
+    let t1956 = t321 * t1804;
+    let t1957 = t1397 * t1273;
+    let t1958 = t1947 + t1950 + t1834 + t1922 + t1951 + t1928 + t1954 - t1948 - t1949
+        - t1825 - t1926 - t1952 - t1833 - t1953;
+    let t1959 = t727 * (T::lit(0.125) * t1958 + T::lit(0.25) * (t1956 - t1955));
+    let t1960 = t1820 - t1818;
+    let t1961 = z_h * t1960;
+    let t1962 = x_h * t1889;
+    let t1963 = T::lit(0.5) * t1957;
+    let t1964 = t1963 + t1959 + t1961 - t1962;
+    let t1965 = t202 * t6;
+    let t1966 = T::lit(0.25)
+        * (t1707 + t1712 + t1714 + t1407 * t6 * t92 + t1409 * t6 * t92 + t215 * t6
+            + t142 * t1804 - t1703 - t1713 - t1808 * B1s - t1893 * theta0)
+        + T::lit(0.5) * (t1706 - t1708) + t1410 * t6;
+    let t1967 = t746
+        * (t1966
+            - T::lit(0.08333333333333333)
+                * (t1749 + t1408 * t6 * t92 + t708 * t6 + t309 * t1804 - t1895 * B1s
+                    - t1921)
+            - T::lit(0.16666666666666666) * (t1700 + t1709 + t1805 - t1698)
+            - T::lit(0.125) * (t1710 + t1924 - t1965 * t96)
+            - T::lit(0.041666666666666664) * t1919);
+    let t1968 = t173 * t6;
+    let t1969 = t1701 * t89;
+    let t1970 = t171 * t6;
+    let t1971 = T::lit(0.25)
+        * (t1947 + t1834 + t1951 + t1956 + t239 * t1804 - t1949 - t1825 - t1833 - t1953)
+        + T::lit(0.125)
+            * (t1950 + t1922 + t1928 + t1954 + t1968 * t92 + t1824 + t1831 + t1970 * t89
+                - t1948 - t1952 - t1702 * A1s - t1969 * B1s);
+    let t1972 = T::lit(0.75) * (t1891 - t1899)
+        + T::lit(0.375) * (t1901 + t1970 * t92 - t1894 - t1702 * B1s)
+        + T::lit(0.16666666666666666) * (t1896 + t1905 - t1906 - t1732)
+        + T::lit(0.08333333333333333) * t1897
+        + T::lit(0.25)
+            * (t1908 + t1739 + t1931 + t1932 + t1806 + t1697 * t427 + t131 * t1804
+                - t1902 - t1914)
+        + T::lit(0.125)
+            * (t1904 + t1916 + t1923 + t1968 * t89 - t1910 - t1912 - t1969 * A1s - t1737)
+        - T::lit(0.5) * (t1943 + t1929 + t1930 - t1733 - t1811)
+        - T::lit(0.3333333333333333) * (t1890 + t1810 - t1807);
+    let t1973 = t95 * y_h;
+    let t1974 = t1973 * t7;
+    let t1975 = t121 * z_h * t89;
+    let t1976 = t126 * z_h;
+    let t1977 = t1976 * t89;
+    let t1978 = t123 * z_h;
+    let t1979 = t1978 * t89;
+    let t1980 = t1979 * theta0;
+    let t1981 = t128 * y_h;
+    let t1982 = t1981 * t6 * t96;
+    let t1983 = t950 * t92;
+    let t1984 = t106 * y_h;
+    let t1985 = t1984 * t6;
+    let t1986 = t1985 * B1s;
+    let t1987 = t121 * y_h;
+    let t1988 = t1987 * t6 * t92;
+    let t1989 = t126 * y_h;
+    let t1990 = t123 * y_h;
+    let t1991 = t1990 * t6;
+    let t1992 = t1991 * t92;
+    let t1993 = t1992 * theta0;
+    let t1994 = t144 * z_h;
+    let t1995 = t1994 * t89;
+    let t1996 = t1995 * theta0;
+    let t1997 = t144 * y_h;
+    let t1998 = t1997 * t6;
+    let t1999 = t1998 * t92;
+    let t2000 = t1999 * theta0;
+    let t2001 = t168 * y_h;
+    let t2002 = t2001 * a0;
+    let t2003 = t2002 * t6 * t92;
+    let t2004 = t177 * y_h;
+    let t2005 = t2004 * a0;
+    let t2006 = t2005 * t6 * t92;
+    let t2007 = t168 * z_h;
+    let t2008 = t2007 * a0;
+    let t2009 = t2008 * t89;
+    let t2010 = t196 * y_h;
+    let t2011 = t2010 * b1;
+    let t2012 = t2011 * t6;
+    let t2013 = t107 * y_h;
+    let t2014 = t2013 * a1;
+    let t2015 = t2014 * t6;
+    let t2016 = t177 * z_h;
+    let t2017 = t2016 * a0;
+    let t2018 = t2017 * t89;
+    let t2019 = t1981 * b1_dot;
+    let t2020 = t2019 * t6;
+    let t2021 = t202 * y_h;
+    let t2022 = t2021 * b1_dot;
+    let t2023 = t2022 * t6;
+    let t2024 = t219 * y_h;
+    let t2025 = t2024 * b1_dot;
+    let t2026 = t2025 * t6;
+    let t2027 = t232 * y_h;
+    let t2028 = t2027 * a1;
+    let t2029 = t2028 * t6;
+    let t2030 = t237 * z_h;
+    let t2031 = t106 * z_h;
+    let t2032 = t2031 * A1s;
+    let t2033 = t196 * z_h;
+    let t2034 = t2033 * a1;
+    let t2035 = t107 * z_h;
+    let t2036 = t2035 * b1;
+    let t2037 = t232 * z_h;
+    let t2038 = t2037 * b1;
+    let t2039 = t128 * z_h;
+    let t2040 = t2039 * a1_dot;
+    let t2041 = t202 * z_h;
+    let t2042 = t2041 * a1_dot;
+    let t2043 = t219 * z_h;
+    let t2044 = t2043 * a1_dot;
+    let t2045 = t302 * z_h;
+    let t2046 = t2024 * t6 * t96;
+    let t2047 = t970 * t92;
+    let t2048 = t2027 * t6;
+    let t2049 = t2048 * B1s;
+    let t2050 = t302 * y_h;
+    let t2051 = t2050 * t6 * t92;
+    let t2052 = t312 * y_h;
+    let t2053 = t2052 * b1;
+    let t2054 = t2053 * t6;
+    let t2055 = t319 * z_h;
+    let t2056 = t2037 * A1s;
+    let t2057 = t312 * z_h;
+    let t2058 = t2057 * a1;
+    let t2059 = t113 * theta_t;
+    let t2060 = t113 * t7;
+    let t2061 = t237 * y_h;
+    let t2062 = t2061 * t6;
+    let t2063 = t977 * y_h;
+    let t2064 = t319 * y_h;
+    let t2065 = t2064 * t6;
+    let t2066 = t979 * y_h;
+    let t2067 = t160 * theta_t;
+    let t2068 = t2061 * b1;
+    let t2069 = t551 * y_h;
+    let t2070 = t2069 * b1;
+    let t2071 = t2013 * b1;
+    let t2072 = t2071 * t6;
+    let t2073 = t2064 * b1;
+    let t2074 = t2027 * b1;
+    let t2075 = t2074 * t6;
+    let t2076 = t557 * y_h;
+    let t2077 = t2076 * b1;
+    let t2078 = t2070 * b1_dot;
+    let t2079 = t554 * y_h;
+    let t2080 = t2079 * b1;
+    let t2081 = t2080 * b1_dot;
+    let t2082 = t2077 * b1_dot;
+    let t2083 = t2013 * t992;
+    let t2084 = t2027 * t992;
+    let t2085 = t1981 * a1_dot;
+    let t2086 = t2085 * t6;
+    let t2087 = t2021 * a1_dot;
+    let t2088 = t2087 * t6;
+    let t2089 = t2024 * a1_dot;
+    let t2090 = t2089 * t6;
+    let t2091 = t1981 * b1;
+    let t2092 = t2091 * a1_dot;
+    let t2093 = t2021 * b1;
+    let t2094 = t2093 * a1_dot;
+    let t2095 = t2024 * b1;
+    let t2096 = t2095 * a1_dot;
+    let t2097 = t1976 * a1;
+    let t2098 = t1978 * a1;
+    let t2099 = t2098 * t89;
+    let t2100 = t1981 * a1;
+    let t2101 = t1984 * a1;
+    let t2102 = t2101 * t6;
+    let t2103 = t699 * y_h;
+    let t2104 = t2103 * a1;
+    let t2105 = t1994 * a1;
+    let t2106 = t2105 * t89;
+    let t2107 = t2045 * a1;
+    let t2108 = t2024 * a1;
+    let t2109 = t749 * y_h;
+    let t2110 = t2109 * a1;
+    let t2111 = t2100 * b1_dot;
+    let t2112 = t2021 * a1;
+    let t2113 = t2112 * b1_dot;
+    let t2114 = t2108 * b1_dot;
+    let t2115 = t2010 * a1 * b1;
+    let t2116 = t212 * y_h;
+    let t2117 = t2116 * a1 * b1;
+    let t2118 = t2069 * a1;
+    let t2119 = t2118 * a1_dot;
+    let t2120 = t2079 * a1;
+    let t2121 = t2120 * a1_dot;
+    let t2122 = t2076 * a1;
+    let t2123 = t2122 * a1_dot;
+    let t2124 = t1984 * t1023;
+    let t2125 = t2013 * t1023;
+    let t2126 = t2027 * t1023;
+    let t2127 = t100 * t32 * a * chord * t13;
+    let t2128 = t2127 * a0_dot;
+    let t2129 = t1027 * y_h;
+    let t2130 = t2129 * a0_dot;
+    let t2131 = t1981 * a0_dot;
+    let t2132 = t2131 * t6;
+    let t2133 = t2127 * epsilon;
+    let t2134 = t2133 * a0_dot;
+    let t2135 = t1030 * y_h;
+    let t2136 = t2135 * a0_dot;
+    let t2137 = t2021 * a0_dot;
+    let t2138 = t2137 * t6;
+    let t2139 = t2024 * a0_dot;
+    let t2140 = t2139 * t6;
+    let t2141 = t2127 * t155;
+    let t2142 = t2141 * a0_dot;
+    let t2143 = t1034 * y_h * a0_dot;
+    let t2144 = t1978 * a0;
+    let t2145 = t544 * a0;
+    let t2146 = t1994 * a0;
+    let t2147 = t547 * a0;
+    let t2148 = t2144 * b1;
+    let t2149 = t2146 * b1;
+    let t2150 = t2008 * a1;
+    let t2151 = t2017 * a1;
+    let t2152 = t2069 * a0;
+    let t2153 = t2152 * a0_dot;
+    let t2154 = t2079 * a0;
+    let t2155 = t2154 * a0_dot;
+    let t2156 = t2076 * a0 * a0_dot;
+    let t2157 = t1984 * t1042;
+    let t2158 = t2027 * t1042;
+    let t2159 = t950 * t89;
+    let t2160 = t2039 * t96;
+    let t2161 = t970 * t89;
+    let t2162 = t2043 * t96;
+    let t2163 = t2039 * b1_dot;
+    let t2164 = t2041 * b1_dot;
+    let t2165 = t2043 * b1_dot;
+    let t2166 = t2039 * b1;
+    let t2167 = t2031 * b1;
+    let t2168 = t1989 * b1;
+    let t2169 = t2168 * t6;
+    let t2170 = t1990 * b1;
+    let t2171 = t2170 * t6;
+    let t2172 = t2171 * t89;
+    let t2173 = t1978 * b1;
+    let t2174 = t2173 * t92;
+    let t2175 = t699 * z_h;
+    let t2176 = t1997 * b1;
+    let t2177 = t2176 * t6;
+    let t2178 = t2177 * t89;
+    let t2179 = t1994 * b1;
+    let t2180 = t2179 * t92;
+    let t2181 = t2043 * b1;
+    let t2182 = t2050 * b1;
+    let t2183 = t2182 * t6;
+    let t2184 = t749 * z_h;
+    let t2185 = t2041 * b1;
+    let t2186 = t212 * z_h;
+    let t2187 = t551 * z_h;
+    let t2188 = t2187 * b1;
+    let t2189 = t554 * z_h;
+    let t2190 = t2189 * b1;
+    let t2191 = t557 * z_h;
+    let t2192 = t2191 * b1;
+    let t2193 = t2031 * a1;
+    let t2194 = t2187 * a1;
+    let t2195 = t2035 * a1;
+    let t2196 = t2037 * a1;
+    let t2197 = t2191 * a1;
+    let t2198 = t2189 * a1;
+    let t2199 = t2039 * a1;
+    let t2200 = t2041 * a1;
+    let t2201 = t2043 * a1;
+    let t2202 = t133 * z_h;
+    let t2203 = t2031 * a0;
+    let t2204 = t1990 * a0;
+    let t2205 = t2204 * t6;
+    let t2206 = t2205 * t89;
+    let t2207 = t2144 * t92;
+    let t2208 = t1997 * a0;
+    let t2209 = t2208 * t6;
+    let t2210 = t2209 * t89;
+    let t2211 = t2146 * t92;
+    let t2212 = t2002 * b1;
+    let t2213 = t2212 * t6;
+    let t2214 = t2005 * b1;
+    let t2215 = t2214 * t6;
+    let t2216 = t2204 * a1;
+    let t2217 = t2216 * t6;
+    let t2218 = t2208 * a1;
+    let t2219 = t2218 * t6;
+    let t2220 = t2039 * a0;
+    let t2221 = t2041 * a0;
+    let t2222 = t1989 * t6 * t92 + t2012;
+    let t2223 = t2222 + t2015 + t2032 + t2036 + t2042 + t2045 * t89 + t2049 + t2058;
+    let t2224 = T::lit(0.5)
+        * (t1993 + t1996 + t2006 + t2009 - t1980 - t2000 - t2003 - t2018);
+    let t2225 = t1982 + t1983 + t2020;
+    let t2226 = T::lit(0.125)
+        * (t2225 + t2026 + t2055 - t2030 - t2040 - t2044 - t2046 - t2047);
+    let t2227 = t333
+        * (T::lit(0.25)
+            * (t2223 - t1977 - t1986 - t2023 - t2029 - t2034 - t2038 - t2051 - t2054
+                - t2056) + t2224 + t2226);
+    let t2228 = t335 * y_h;
+    let t2229 = t1069 * (t2227 + t2228 * t7 * t331 * t325);
+    let t2230 = T::lit(0.5) * t2229;
+    let t2231 = t1974 - t2230;
+    let t2232 = T::lit(2.0) * (t1988 + t339 * t2231 - t1975);
+    let t2233 = t2227 + t342 * t2231;
+    let t2234 = t349
+        * (T::lit(0.5) * (t2233 / t344 - t2229) - T::lit(0.25) * (t343 * t2232 / t347));
+    let t2235 = t578
+        * (T::lit(0.75) * (t348 * t2232 / t575) - T::lit(0.25) * (t342 * t2232 / t347)
+            - T::lit(0.5) * (t343 * t2231 / t347 + t339 * t2233 / t347));
+    let t2236 = t1974 + t2235;
+    let t2237 = t2236 - t2234 - t2230;
+    let t2238 = T::lit(2.0) * (t1988 + t351 * t2237 - t1975);
+    let t2239 = t2227 + t342 * t2237;
+    let t2240 = t360
+        * (T::lit(0.5) * (t2239 / t355 - t2229) + t2235 - t2234
+            - T::lit(0.25) * (t354 * t2238 / t358));
+    let t2241 = t586
+        * (T::lit(0.75) * (t359 * t2238 / t583) - T::lit(0.25) * (t342 * t2238 / t358)
+            - T::lit(0.5) * (t354 * t2237 / t358 + t351 * t2239 / t358));
+    let t2242 = t2236 + t2241;
+    let t2243 = t2242 - t2234 - t2240 - t2230;
+    let t2244 = T::lit(2.0) * (t1988 + t362 * t2243 - t1975);
+    let t2245 = t2227 + t342 * t2243;
+    let t2246 = t371
+        * (T::lit(0.5) * (t2245 / t366 - t2229) + t2235 + t2241 - t2234 - t2240
+            - T::lit(0.25) * (t365 * t2244 / t369));
+    let t2247 = t593
+        * (T::lit(0.75) * (t370 * t2244 / t590) - T::lit(0.25) * (t342 * t2244 / t369)
+            - T::lit(0.5) * (t365 * t2243 / t369 + t362 * t2245 / t369));
+    let t2248 = t2242 + t2247;
+    let t2249 = t2248 - t2234 - t2240 - t2246 - t2230;
+    let t2250 = T::lit(2.0) * (t1988 + t373 * t2249 - t1975);
+    let t2251 = t2227 + t342 * t2249;
+    let t2252 = t382
+        * (T::lit(0.5) * (t2251 / t377 - t2229) + t2235 + t2241 + t2247 - t2234 - t2240
+            - t2246 - T::lit(0.25) * (t376 * t2250 / t380));
+    let t2253 = t600
+        * (T::lit(0.75) * (t381 * t2250 / t597) - T::lit(0.25) * (t342 * t2250 / t380)
+            - T::lit(0.5) * (t376 * t2249 / t380 + t373 * t2251 / t380));
+    let t2254 = t2248 + t2253;
+    let t2255 = t2254 - t2234 - t2240 - t2246 - t2252 - t2230;
+    let t2256 = T::lit(2.0) * (t1988 + t384 * t2255 - t1975);
+    let t2257 = t2227 + t342 * t2255;
+    let t2258 = t393
+        * (T::lit(0.5) * (t2257 / t388 - t2229) + t2235 + t2241 + t2247 + t2253 - t2234
+            - t2240 - t2246 - t2252 - T::lit(0.25) * (t387 * t2256 / t391));
+    let t2259 = t607
+        * (T::lit(0.75) * (t392 * t2256 / t604) - T::lit(0.25) * (t342 * t2256 / t391)
+            - T::lit(0.5) * (t387 * t2255 / t391 + t384 * t2257 / t391));
+    let t2260 = t2254 + t2259;
+    let t2261 = t2260 - t2234 - t2240 - t2246 - t2252 - t2258 - t2230;
+    let t2262 = T::lit(2.0) * (t1988 + t395 * t2261 - t1975);
+    let t2263 = t2227 + t342 * t2261;
+    let t2264 = T::lit(0.5) * (t2263 / t399 - t2229) + t2235 + t2241 + t2247 + t2253
+        + t2259 - t2234 - t2240 - t2246 - t2252 - t2258;
+    let t2265 = t404 * (t2264 - T::lit(0.25) * (t398 * t2262 / t402));
+    let t2266 = t614
+        * (T::lit(0.75) * (t403 * t2262 / t611) - T::lit(0.25) * (t342 * t2262 / t402)
+            - T::lit(0.5) * (t398 * t2261 / t402 + t395 * t2263 / t402));
+    let t2267 = t2260 + t2266;
+    let t2268 = t2267 - t2234 - t2240 - t2246 - t2252 - t2258 - t2265 - t2230;
+    let t2269 = T::lit(2.0) * (t1988 + t406 * t2268 - t1975);
+    let t2270 = t2227 + t342 * t2268;
+    let t2271 = T::lit(0.5) * (t2270 / t410 - t2229) + t2235 + t2241 + t2247 + t2253
+        + t2259 + t2266 - t2234 - t2240 - t2246 - t2252;
+    let t2272 = t415 * (t2271 - t2258 - t2265 - T::lit(0.25) * (t409 * t2269 / t413));
+    let t2273 = t621
+        * (T::lit(0.75) * (t414 * t2269 / t618) - T::lit(0.25) * (t342 * t2269 / t413)
+            - T::lit(0.5) * (t409 * t2268 / t413 + t406 * t2270 / t413));
+    let t2274 = t2267 + t2273;
+    let t2275 = t2274 - t2234 - t2240 - t2246 - t2252 - t2258 - t2265 - t2272 - t2230;
+    let t2276 = T::lit(2.0) * (t1988 + t417 * t2275 - t1975);
+    let t2277 = t2227 + t342 * t2275;
+    let t2278 = T::lit(0.5) * (t2277 / t421 - t2229) + t2235 + t2241 + t2247 + t2253
+        + t2259 + t2266 + t2273 - t2234 - t2240 - t2246;
+    let t2279 = t2274
+        + t628
+            * (T::lit(0.75) * (t425 * t2276 / t626)
+                - T::lit(0.25) * (t342 * t2276 / t424)
+                - T::lit(0.5) * (t420 * t2275 / t424 + t417 * t2277 / t424)) - t2234
+        - t2240 - t2246 - t2252 - t2258 - t2265;
+    let t2280 = t2279 - t2272
+        - t426
+            * (t2278 - t2252 - t2258 - t2265 - t2272
+                - T::lit(0.25) * (t420 * t2276 / t424)) - t2230;
+    let t2281 = t101 * t2280;
+    let t2282 = t133 * y_h;
+    let t2283 = t2282 * t6;
+    let t2284 = t1985 * theta0;
+    let t2285 = t2013 * t6;
+    let t2286 = t2285 * theta0;
+    let t2287 = t634 * y_h;
+    let t2288 = t2010 * a0;
+    let t2289 = t2288 * t6;
+    let t2290 = t2116 * a0;
+    let t2291 = t2290 * t6;
+    let t2292 = t2035 * a0;
+    let t2293 = t2059 * t7 + t2072 * A1s + t2084 * t6 + t2088 * A1s + t2029 * B1s
+        + t2125 * t6 + t2126 * t6 + t2186 * t992 + t2190 * a1_dot + t2195 * A1s
+        + t2198 * b1_dot - t2067 * t7;
+    let t2294 = t1982 * B1s + t1983 * B1s + t2020 * B1s + t2026 * B1s + t2077 * t6 * t96
+        + t987 * t92 - t2046 * B1s - t2047 * B1s - t2070 * t6 * t96 - t982 * t92
+        - t2078 * t6 - t2082 * t6;
+    let t2295 = t2065 * A1s + t2068 * t6 + t2092 * t6 + t2096 * t6 + t2100 * t6 * t96
+        + t1005 * t92 + t2104 * t6 + t2111 * t6 + t2114 * t6 + t2119 * t6 + t2123 * t6
+        + t2030 * B1s;
+    let t2296 = t2295 + t2160 * A1s + t2161 * A1s + t2163 * A1s + t2165 * A1s
+        + t2184 * b1 + t2040 * B1s + t2044 * B1s + t1155 * t89 + t2197 * t96
+        - t2062 * A1s - t2073 * t6;
+    let t2297 = t2296 - t2086 * A1s - t2090 * A1s - t2108 * t6 * t96 - t1009 * t92
+        - t2110 * t6 - t2159 * A1s - t2055 * B1s - t2162 * A1s - t2175 * b1
+        - t2188 * a1_dot - t2192 * a1_dot;
+    let t2298 = t2066 * t6 + t2097 * t89 + t2134 * t7 + t2138 * theta0 + t2174 * theta0
+        + t2178 * theta0 + t2033 * t1023 + t2207 * B1s + t2210 * B1s + t560 * z_h * a0
+        + t2060 * t427 + t114 * t2280 + t2284 * t427;
+    let t2299 = t2298 + t135 * t2280 + t285 * t2280 + t287 * t2280 + t2291 * t427
+        + t214 * t2280 - t2063 * t6 - t2107 * t89 - t2155 * t6 - t2172 * theta0
+        - t2180 * theta0 - t2193 * A1s - t2202 * a0;
+    let t2300 = t2106 * theta0 + t2146 * t89 * A1s + t2008 * b1 * t92 + t2215 * t89
+        + t2144 * a1 * t92 + t2219 * t89 + t286 * t2280 - t2099 * theta0
+        - t2144 * t89 * A1s - t2213 * t89 - t2017 * b1 * t92 - t2217 * t89;
+    let t2301 = t2115 * t6 + t2124 * t6 + t2132 * theta0 + t2140 * theta0 + t2157 * t6
+        + t2167 * B1s + t2169 * t89 + t2045 * b1 * t92 + t2193 * b1 + t115 * t2280
+        + t2287 * t6 * t427 + t635 * t2280 + t637 * t2280;
+    let t2302 = t2301 + t290 * t2280 - t2102 * B1s - t2117 * t6 - t2136 * t6 - t2153 * t6
+        - t2156 * t6 - t2158 * t6 - t1976 * b1 * t92 - t2183 * t89 - t2033 * t992
+        - t2195 * b1 - t2283 * t427;
+    let t2303 = T::lit(0.08333333333333333)
+        * (t315 * t7 * theta0 + t2130 * t6 + t2142 * t7 + t2145 * t7 - t2060 * theta0
+            - t2147 * t7) + T::lit(0.09375) * t2294
+        + T::lit(0.1875)
+            * (t2081 * t6 + t2015 * B1s + t2057 * t992 + t2057 * t1023 - t2023 * B1s
+                - t2038 * B1s - t2196 * A1s)
+        + T::lit(0.5) * (t2300 - t2146 * a1 * t92 - t289 * t2280)
+        + T::lit(0.125) * (t2302 - t134 * t2280 - t633 * t2280 - t166 * t2280)
+        + T::lit(0.16666666666666666) * (t2128 * t7);
+    let t2304 = t2303 + T::lit(0.041666666666666664) * (t2143 * t6) + t2149 * t89
+        + t2150 * t89 + T::lit(0.4375) * (t2185 * b1_dot)
+        + T::lit(0.3125) * (t2200 * a1_dot)
+        + T::lit(0.75)
+            * (t2221 * a0_dot + t2203 * t427 + t300 * t2280 - t297 * t2280
+                - t2292 * t427)
+        - T::lit(0.0625)
+            * (t2293 - t2075 * A1s - t2083 * t6 - t2094 * t6 - t2113 * t6 - t2121 * t6
+                - t2164 * A1s - t2036 * B1s - t2042 * B1s - t2186 * t1023);
+    let t2305 = t2304
+        - T::lit(0.03125)
+            * (t2297 - t2194 * t96 - t1157 * t89 - t2194 * b1_dot - t2197 * b1_dot)
+        - T::lit(0.25)
+            * (t2299 - t2206 * B1s - t2211 * B1s - t2286 * t427 - t109 * t2280
+                - t181 * t7 * t427 - t632 * t2280 - t2289 * t427 - t198 * t2280)
+        - t2148 * t89;
+    let t2306 = t2305 - t2151 * t89
+        - T::lit(0.21875)
+            * (t2166 * t96 + t1143 * t89 + t2166 * b1_dot + t2181 * b1_dot - t1139 * t89
+                - t2181 * t96)
+        - T::lit(0.15625) * (t2030 * a1 + t2199 * a1_dot + t2201 * a1_dot - t2055 * a1)
+        - T::lit(0.375)
+            * (t2037 * a0 * theta0 + t2220 * a0_dot + t2043 * a0 * a0_dot + t2033 * t1042
+                - t2203 * theta0 - t2057 * t1042 - t288 * t2280);
+    let t2307 = T::lit(0.25)
+        * (t2223 + t2281 - t1977 - t1986 - t2023 - t2029 - t2034 - t2038 - t2051 - t2054
+            - t2056 - t257 * t2280) + t2224;
+    let t2308 = t2307 + t2226;
+    let t2309 = t649 * t2308 - t647 * t2306;
+    let t2310 = w * m;
+    let t2311 = t1984 * b1;
+    let t2312 = t2171 * t92;
+    let t2313 = t2103 * b1;
+    let t2314 = t2177 * t92;
+    let t2315 = t2109 * b1;
+    let t2316 = t2091 * b1_dot;
+    let t2317 = t2093 * b1_dot;
+    let t2318 = t2095 * b1_dot;
+    let t2319 = t2010 * t992;
+    let t2320 = t2116 * t992;
+    let t2321 = t2052 * t992;
+    let t2322 = t2070 * a1_dot;
+    let t2323 = t2080 * a1_dot;
+    let t2324 = t2077 * a1_dot;
+    let t2325 = t2061 * a1;
+    let t2326 = t2064 * a1;
+    let t2327 = t2118 * b1_dot;
+    let t2328 = t2120 * b1_dot;
+    let t2329 = t2122 * b1_dot;
+    let t2330 = t2101 * b1;
+    let t2331 = t2014 * b1;
+    let t2332 = t2100 * a1_dot;
+    let t2333 = t2112 * a1_dot;
+    let t2334 = t2108 * a1_dot;
+    let t2335 = t2010 * t1023;
+    let t2336 = t2116 * t1023;
+    let t2337 = t2052 * t1023;
+    let t2338 = t113 * a0;
+    let t2339 = t2282 * a0;
+    let t2340 = t1984 * a0;
+    let t2341 = t2340 * t6;
+    let t2342 = t2027 * a0;
+    let t2343 = t315 * a0;
+    let t2344 = t560 * y_h * a0;
+    let t2345 = t1981 * a0;
+    let t2346 = t2345 * a0_dot;
+    let t2347 = t2021 * a0;
+    let t2348 = t2347 * a0_dot;
+    let t2349 = t2024 * a0 * a0_dot;
+    let t2350 = t2010 * t1042;
+    let t2351 = t2052 * t1042;
+    let t2352 = t1989 * a1;
+    let t2353 = t1990 * a1;
+    let t2354 = t2353 * t6;
+    let t2355 = t2354 * t89;
+    let t2356 = t2098 * t92;
+    let t2357 = t1997 * a1;
+    let t2358 = t2357 * t6;
+    let t2359 = t2358 * t89;
+    let t2360 = t2105 * t92;
+    let t2361 = t2050 * a1;
+    let t2362 = t2186 * a1;
+    let t2363 = t1027 * z_h;
+    let t2364 = t2039 * a0_dot;
+    let t2365 = t1030 * z_h;
+    let t2366 = t2041 * a0_dot;
+    let t2367 = t2043 * a0_dot;
+    let t2368 = t2204 * b1;
+    let t2369 = t2208 * b1;
+    let t2370 = t2002 * a1;
+    let t2371 = t2005 * a1;
+    let t2372 = t2187 * a0;
+    let t2373 = t2189 * a0;
+    let t2374 = t2013 * a0;
+    let t2375 = t2374 * t6;
+    let t2376 = t2031 * theta0;
+    let t2377 = t2035 * theta0;
+    let t2378 = t2033 * a0;
+    let t2379 = t2186 * a0;
+    let t2380 = t2065 * B1s + t2046 * A1s + t2047 * A1s + t2313 * t6 + t2322 * t6
+        + t2324 * t6 + t2118 * t6 * t96 + t1155 * t92 + t2327 * t6 + t2329 * t6
+        + t2160 * B1s + t2161 * B1s;
+    let t2381 = t2380 + t2163 * B1s + t2165 * B1s + t2030 * b1 + t982 * t89 + t2192 * t96
+        + t2166 * a1_dot + t2181 * a1_dot + t2199 * t96 + t1009 * t89 + t2199 * b1_dot
+        + t2201 * b1_dot;
+    let t2382 = t2381 - t2062 * B1s - t1982 * A1s - t1983 * A1s - t2020 * A1s
+        - t2026 * A1s - t2315 * t6 - t2086 * B1s - t2090 * B1s - t2122 * t6 * t96
+        - t1157 * t92 - t2159 * B1s;
+    let t2383 = t2320 * t6 + t2323 * t6 + t2015 * A1s + t2328 * t6 + t2164 * B1s
+        + t2035 * t992 + t2037 * t992 + t2185 * a1_dot + t2196 * B1s + t2200 * b1_dot
+        + t2037 * t1023 - t2023 * A1s - t2072 * B1s;
+    let t2384 = t2169 * t92 + t2319 * t6 + t2344 * t6 + t977 * z_h + t2355 * theta0
+        + t2360 * theta0 + t2206 * A1s + t2211 * A1s + t2373 * a0_dot + t112 * t2280
+        + t259 * t2280 + t261 * t2280 + t265 * t2280;
+    let t2385 = t2384 + t2377 * t427 + t2378 * t427 + t283 * t2280 - t2311 * t6 * B1s
+        - t2183 * t92 - t2339 * t6 - t979 * z_h - t2356 * theta0 - t2359 * theta0
+        - t2366 * theta0 - t2207 * A1s - t2210 * A1s;
+    let t2386 = t2314 * theta0 + t2209 * t92 * B1s + t2148 * t92 + t2369 * t6 * t89
+        + t2370 * t6 * t89 + t2151 * t92 + t256 * t2280 + t260 * t2280 - t2312 * theta0
+        - t2205 * t92 * B1s - t2368 * t6 * t89 - t2149 * t92;
+    let t2387 = t2330 * t6 + t2335 * t6 + t2167 * A1s + t2031 * t992 + t2352 * t6 * t89
+        + t2107 * t92 + t2362 * b1 + t2364 * theta0 + t2367 * theta0 + t2031 * t1042
+        + t657 * t2280 + t258 * t2280 + t167 * t2280;
+    let t2388 = t2387 + t264 * t2280 + t634 * z_h * t427 - t2102 * A1s - t2331 * t6
+        - t2097 * t92 - t2361 * t6 * t89 - t2034 * b1 - t2365 * a0_dot - t2372 * a0_dot
+        - t2191 * a0 * a0_dot - t2037 * t1042;
+    let t2389 = T::lit(0.03125)
+        * (t2382 - t2162 * B1s - t2188 * t96 - t2055 * b1 - t987 * t89 - t2188 * b1_dot
+            - t2192 * b1_dot - t1005 * t89 - t2201 * t96)
+        + T::lit(0.15625)
+            * (t2091 * t6 * t96 + t1139 * t92 + t2316 * t6 + t2318 * t6
+                - t2095 * t6 * t96 - t1143 * t92)
+        + T::lit(0.25)
+            * (t2385 - t656 * t2280 - t2376 * t427 - t269 * t2280 - t279 * t2280
+                - t2379 * t427);
+    let t2390 = t2389
+        + T::lit(0.21875) * (t2325 * t6 + t2332 * t6 + t2334 * t6 - t2326 * t6)
+        + T::lit(0.125)
+            * (t2388 - t116 * t2280 - t658 * t2280 - t2202 * t427 - t659 * t2280)
+        + T::lit(0.08333333333333333) * (t2343 * t7 + t2363 * a0_dot - t2338 * t7)
+        + T::lit(0.375)
+            * (t2342 * t6 * theta0 + t2346 * t6 + t2349 * t6 + t2350 * t6 + t255 * t2280
+                - t2341 * theta0 - t2351 * t6) + t2215 * t92 + t2219 * t92
+        + T::lit(0.09375)
+            * (t2030 * A1s + t2040 * A1s + t2044 * A1s + t2184 * a1 - t2055 * A1s
+                - t2175 * a1 - t2194 * a1_dot - t2197 * a1_dot);
+    let t2391 = t2390 + T::lit(0.041666666666666664) * (t1034 * z_h * a0_dot)
+        - T::lit(0.0625)
+            * (t2383 - t2088 * B1s - t2336 * t6 - t2038 * A1s - t2190 * b1_dot
+                - t2195 * B1s - t2035 * t1023)
+        - T::lit(0.5) * (t2386 - t2150 * t92 - t2371 * t6 * t89)
+        - T::lit(0.1875)
+            * (t2321 * t6 + t2337 * t6 + t2036 * A1s + t2042 * A1s - t2075 * B1s
+                - t2029 * A1s - t2198 * a1_dot) - T::lit(0.3125) * (t2317 * t6);
+    let t2392 = t2391 - T::lit(0.4375) * (t2333 * t6) - t2213 * t92 - t2217 * t92
+        - T::lit(0.75)
+            * (t2348 * t6 + t2341 * t427 + t192 * t2280 - t2375 * t427 - t206 * t2280);
+    let t2393 = t444 * z_t;
+    let t2394 = t448 * z_t * t450 * t1201 * t452;
+    let t2395 = T::lit(0.125) * t2394;
+    let t2396 = t2393 - t2395;
+    let t2397 = t462
+        * (T::lit(0.125) * (t447 * t2396 / t457 - t2394)
+            - T::lit(0.5) * (t461 * t2396 / t460));
+    let t2398 = t1211
+        * (T::lit(1.5) * (t1581 * t2396 / t1209) - T::lit(0.25) * (t455 * t2396 / t460)
+            - T::lit(0.5) * (t456 * t2396 / t460));
+    let t2399 = t2393 + t2398;
+    let t2400 = t2399 - t2397 - t2395;
+    let t2401 = t473
+        * (T::lit(0.125) * (t447 * t2400 / t468 - t2394) + t2398 - t2397
+            - T::lit(0.5) * (t472 * t2400 / t471));
+    let t2402 = t1219
+        * (T::lit(1.5) * (t1585 * t2400 / t1217) - T::lit(0.25) * (t466 * t2400 / t471)
+            - T::lit(0.5) * (t467 * t2400 / t471));
+    let t2403 = t2399 + t2402;
+    let t2404 = t2403 - t2397 - t2401 - t2395;
+    let t2405 = t484
+        * (T::lit(0.125) * (t447 * t2404 / t479 - t2394) + t2398 + t2402 - t2397 - t2401
+            - T::lit(0.5) * (t483 * t2404 / t482));
+    let t2406 = t1226
+        * (T::lit(1.5) * (t1590 * t2404 / t1224) - T::lit(0.25) * (t477 * t2404 / t482)
+            - T::lit(0.5) * (t478 * t2404 / t482));
+    let t2407 = t2403 + t2406;
+    let t2408 = t2407 - t2397 - t2401 - t2405 - t2395;
+    let t2409 = t495
+        * (T::lit(0.125) * (t447 * t2408 / t490 - t2394) + t2398 + t2402 + t2406 - t2397
+            - t2401 - t2405 - T::lit(0.5) * (t494 * t2408 / t493));
+    let t2410 = t1233
+        * (T::lit(1.5) * (t1595 * t2408 / t1231) - T::lit(0.25) * (t488 * t2408 / t493)
+            - T::lit(0.5) * (t489 * t2408 / t493));
+    let t2411 = t2407 + t2410;
+    let t2412 = t2411 - t2397 - t2401 - t2405 - t2409 - t2395;
+    let t2413 = T::lit(0.125) * (t447 * t2412 / t501 - t2394) + t2398 + t2402 + t2406
+        + t2410 - t2397 - t2401 - t2405 - t2409 - T::lit(0.5) * (t505 * t2412 / t504);
+    let t2414 = t506 * t2413;
+    let t2415 = t1240
+        * (T::lit(1.5) * (t1601 * t2412 / t1238) - T::lit(0.25) * (t499 * t2412 / t504)
+            - T::lit(0.5) * (t500 * t2412 / t504));
+    let t2416 = t2411 + t2415;
+    let t2417 = t2416 - t2397 - t2401 - t2405 - t2409 - t2414 - t2395;
+    let t2418 = T::lit(0.125) * (t447 * t2417 / t512 - t2394) + t2398 + t2402 + t2406
+        + t2410 + t2415 - t2397 - t2401 - t2405 - t2409;
+    let t2419 = t517 * (t2418 - t2414 - T::lit(0.5) * (t516 * t2417 / t515));
+    let t2420 = t1247
+        * (T::lit(1.5) * (t1607 * t2417 / t1245) - T::lit(0.25) * (t510 * t2417 / t515)
+            - T::lit(0.5) * (t511 * t2417 / t515));
+    let t2421 = t2416 + t2420;
+    let t2422 = t2421 - t2397 - t2401 - t2405 - t2409 - t2414 - t2419 - t2395;
+    let t2423 = T::lit(0.125) * (t447 * t2422 / t523 - t2394) + t2398 + t2402 + t2406
+        + t2410 + t2415 + t2420 - t2397 - t2401 - t2405;
+    let t2424 = t528
+        * (t2423 - t2409 - t2414 - t2419 - T::lit(0.5) * (t527 * t2422 / t526));
+    let t2425 = t1254
+        * (T::lit(1.5) * (t1613 * t2422 / t1252) - T::lit(0.25) * (t521 * t2422 / t526)
+            - T::lit(0.5) * (t522 * t2422 / t526));
+    let t2426 = t2421 + t2425;
+    let t2427 = t2426 - t2397 - t2401 - t2405 - t2409 - t2414 - t2419 - t2424 - t2395;
+    let t2428 = T::lit(0.125) * (t447 * t2427 / t534 - t2394) + t2398 + t2402 + t2406
+        + t2410 + t2415 + t2420 + t2425 - t2397 - t2401;
+    let t2429 = t2426
+        + t1262
+            * (T::lit(1.5) * (t1619 * t2427 / t1259)
+                - T::lit(0.25) * (t532 * t2427 / t536)
+                - T::lit(0.5) * (t533 * t2427 / t536)) - t2397 - t2401 - t2405 - t2409
+        - t2414 - t2419;
+    let t2430 = t2429 - t2424
+        - t1260
+            * (t2428 - t2405 - t2409 - t2414 - t2419 - t2424
+                - T::lit(0.5) * (t537 * t2427 / t536)) - t2395;
+    let t2431 = v * m;
+    let t2432 = t649 * t2306;
+    let t2433 = t647 * t2308;
+    let t2434 = q_2 * Ixz;
+    let t2435 = t141 * t7;
+    let t2436 = t1995 * B1s;
+    let t2437 = t148 * y_h;
+    let t2438 = t2437 * t6;
+    let t2439 = t1999 * B1s;
+    let t2440 = t152 * z_h;
+    let t2441 = t2440 * t89;
+    let t2442 = t2441 * B1s;
+    let t2443 = t152 * y_h;
+    let t2444 = t2443 * t6;
+    let t2445 = t2444 * t92;
+    let t2446 = t2445 * B1s;
+    let t2447 = t156 * y_h;
+    let t2448 = t2447 * t6;
+    let t2449 = t2448 * theta0;
+    let t2450 = t160 * t7;
+    let t2451 = t162 * y_h;
+    let t2452 = t2451 * t6;
+    let t2453 = t2004 * b1;
+    let t2454 = t2453 * t6;
+    let t2455 = t2454 * t92;
+    let t2456 = t183 * y_h;
+    let t2457 = t2456 * b1;
+    let t2458 = t2457 * t6;
+    let t2459 = t2458 * t92;
+    let t2460 = t2358 * t92;
+    let t2461 = t2016 * b1;
+    let t2462 = t2461 * t89;
+    let t2463 = t2440 * a1;
+    let t2464 = t2463 * t89;
+    let t2465 = t2443 * a1;
+    let t2466 = t2465 * t6;
+    let t2467 = t2466 * t92;
+    let t2468 = t183 * z_h;
+    let t2469 = t2468 * b1;
+    let t2470 = t2469 * t89;
+    let t2471 = t221 * y_h;
+    let t2472 = t2471 * a0_dot;
+    let t2473 = t2472 * t6;
+    let t2474 = t224 * y_h;
+    let t2475 = t2474 * a0;
+    let t2476 = t2475 * t6;
+    let t2477 = t1998 * t89;
+    let t2478 = t2477 * A1s;
+    let t2479 = t1994 * t92;
+    let t2480 = t2479 * A1s;
+    let t2481 = t2444 * t89;
+    let t2482 = t2481 * A1s;
+    let t2483 = t2440 * t92;
+    let t2484 = t2483 * A1s;
+    let t2485 = t2443 * b1;
+    let t2486 = t2485 * t6;
+    let t2487 = t2486 * t89;
+    let t2488 = t2440 * b1;
+    let t2489 = t2488 * t92;
+    let t2490 = t2004 * a1;
+    let t2491 = t2490 * t6;
+    let t2492 = t2491 * t89;
+    let t2493 = t2016 * a1;
+    let t2494 = t2493 * t92;
+    let t2495 = t2456 * a1;
+    let t2496 = t2495 * t6;
+    let t2497 = t2496 * t89;
+    let t2498 = t2468 * a1;
+    let t2499 = t2498 * t92;
+    let t2500 = t156 * z_h;
+    let t2501 = t2500 * a0;
+    let t2502 = t1308 * y_h;
+    let t2503 = t1309 * y_h;
+    let t2504 = t2471 * t6 * t96;
+    let t2505 = t1310 * t92;
+    let t2506 = t2127 * t158;
+    let t2507 = t1312 * y_h;
+    let t2508 = t2127 * b1_dot;
+    let t2509 = t2129 * b1_dot;
+    let t2510 = t2133 * b1_dot;
+    let t2511 = t2135 * b1_dot;
+    let t2512 = t2471 * b1_dot;
+    let t2513 = t2512 * t6;
+    let t2514 = t2506 * b1_dot;
+    let t2515 = t2507 * b1_dot;
+    let t2516 = t2173 * t89;
+    let t2517 = t544 * b1;
+    let t2518 = t2488 * t89;
+    let t2519 = t2486 * t92;
+    let t2520 = t691 * b1;
+    let t2521 = t1990 * t992;
+    let t2522 = t2443 * t992;
+    let t2523 = t113 * a1;
+    let t2524 = t2354 * t92;
+    let t2525 = t141 * a1;
+    let t2526 = t2437 * a1;
+    let t2527 = t2447 * a1;
+    let t2528 = t2527 * t6;
+    let t2529 = t160 * a1;
+    let t2530 = t2451 * a1;
+    let t2531 = t2007 * a1;
+    let t2532 = t2001 * a1;
+    let t2533 = t2532 * b1;
+    let t2534 = t2495 * b1;
+    let t2535 = t1990 * t1023;
+    let t2536 = t2443 * t1023;
+    let t2537 = t2070 * a0_dot;
+    let t2538 = t2080 * a0_dot;
+    let t2539 = t674 * y_h;
+    let t2540 = t2539 * b1 * a0_dot;
+    let t2541 = t2100 * a0_dot;
+    let t2542 = t2112 * a0_dot;
+    let t2543 = t2471 * a1 * a0_dot;
+    let t2544 = t2061 * a0;
+    let t2545 = t673 * y_h * a0;
+    let t2546 = t2447 * a0;
+    let t2547 = t2546 * t6;
+    let t2548 = t2539 * a0;
+    let t2549 = t2152 * b1_dot;
+    let t2550 = t2154 * b1_dot;
+    let t2551 = t2548 * b1_dot;
+    let t2552 = t2340 * b1;
+    let t2553 = t2374 * b1;
+    let t2554 = t2546 * b1;
+    let t2555 = t2345 * a1_dot;
+    let t2556 = t2347 * a1_dot;
+    let t2557 = t2471 * a0 * a1_dot;
+    let t2558 = t2288 * a1;
+    let t2559 = t2290 * a1;
+    let t2560 = t2475 * a1;
+    let t2561 = t1990 * t1042;
+    let t2562 = t2443 * t1042;
+    let t2563 = t673 * z_h;
+    let t2564 = t148 * z_h;
+    let t2565 = t2500 * b1;
+    let t2566 = t162 * z_h;
+    let t2567 = t2001 * t992;
+    let t2568 = t2456 * t992;
+    let t2569 = t221 * z_h;
+    let t2570 = t2569 * a1_dot;
+    let t2571 = t2466 * t89;
+    let t2572 = t2463 * t92;
+    let t2573 = t2353 * b1;
+    let t2574 = t2465 * b1;
+    let t2575 = t2001 * t1023;
+    let t2576 = t2456 * t1023;
+    let t2577 = t2569 * a0_dot;
+    let t2578 = t674 * z_h;
+    let t2579 = t2569 * a0;
+    let t2580 = t224 * z_h;
+    let t2581 = t2580 * a0;
+    let t2582 = t2285 * t427;
+    let t2583 = t108 * t2280;
+    let t2584 = t2048 * t427;
+    let t2585 = t306 * t2280;
+    let t2586 = t2506 * t7 * t96 + t2023 * theta0 + t2523 * t7 + t2528 * theta0
+        + t2498 * b1 * t89 + t2534 * t6 * t92 + t2138 * B1s + t2559 * t6 + t2565 * theta0
+        + t2573 * t6 * t89 + t2463 * b1 * t92 + t2198 * a0_dot;
+    let t2587 = t2586 + t2379 * b1 + t2373 * a1_dot + t1986 * t427 + t132 * t2280
+        + t311 * t2280 + t2054 * t427 + t314 * t2280 + t240 * t2280 + t2056 * t427
+        + t2034 * t427 + t324 * t2280;
+    let t2588 = t2587 - t2127 * t7 * t96 - t2508 * t7 - t2015 * theta0 - t2531 * b1 * t89
+        - t2533 * t6 * t92 - t2538 * t6 - t2550 * t6 - t2036 * theta0 - t2042 * theta0
+        - t2098 * b1 * t92 - t2574 * t6 * t89;
+    let t2589 = T::lit(0.125)
+        * (t2588 - t2366 * A1s - t117 * t2280 - t2049 * t427 - t307 * t2280
+            - t2012 * t427 - t200 * t2280 - t2032 * t427 - t322 * t2280 - t242 * t2280
+            - t2058 * t427);
+    let t2590 = t2060 * B1s + t2507 * t6 * t96 + t1313 * t92 + t2516 * A1s + t2312 * A1s
+        + t2520 * t7 + t2522 * t6 * t92 + t2099 * B1s + t2524 * B1s + t1978 * t1023 * t89
+        + t1638 * z_h + t2174 * B1s;
+    let t2591 = t2590 + t2487 * B1s + t2567 * t6 * t89 + t2468 * t992 * t92
+        + t2363 * a1_dot + t2355 * A1s + t2572 * A1s + t2007 * t1023 * t92
+        + t2576 * t6 * t89 - t2129 * t6 * t96 - t1306 * t92 - t2450 * B1s;
+    let t2592 = t2591 - t2509 * t6 - t2517 * t7 - t2518 * A1s - t2519 * A1s
+        - t2521 * t6 * t92 - t2464 * B1s - t2467 * B1s - t2440 * t1023 * t89
+        - t1639 * z_h - t2172 * B1s - t2489 * B1s - t2007 * t992 * t92;
+    let t2593 = t2504 * theta0 + t2505 * theta0 + t2511 * t6 + t2530 * t6 + t2537 * t6
+        + t2543 * t6 + t2152 * t6 * t96 + t1338 * t92 + t2547 * A1s + t2549 * t6
+        + t2554 * t6 + t2557 * t6;
+    let t2594 = t2593 + t2558 * t6 + t2030 * theta0 + t2566 * b1 + t2040 * theta0
+        + t2364 * A1s + t2569 * b1 * a0_dot + t2501 * B1s + t702 * z_h * a0
+        + t2579 * b1_dot + t2378 * b1 - t1982 * theta0 - t1983 * theta0;
+    let t2595 = t2594 - t2020 * theta0 - t2526 * t6 - t2132 * B1s - t2341 * A1s
+        - t2548 * t6 * t96 - t1342 * t92 - t2563 * theta0 - t2564 * b1 - t2365 * a1_dot
+        - t2194 * a0_dot - t2203 * B1s;
+    let t2596 = t1308 * z_h * t89 + t2503 * t6 * t92 + t2542 * t6 + t2553 * t6
+        + t2556 * t6 + t2561 * t6 * t92 + t2440 * t1042 * t89 + t2185 * a0_dot
+        + t2221 * b1_dot + t2102 * t427 + t719 * t2280;
+    let t2597 = T::lit(0.25)
+        * (t2596 + t2167 * t427 + t248 * t2280 - t2502 * t6 * t92 - t1309 * z_h * t89
+            - t1978 * t1042 * t89 - t2562 * t6 * t92 - t2292 * a1 - t2029 * t427
+            - t234 * t2280 - t721 * t2280 - t2038 * t427);
+    let t2598 = t2510 * t7 + t2541 * t6 + t2544 * t6 + t2552 * t6 + t2555 * t6
+        + t2166 * a0_dot + t2220 * t96 + t1351 * t7 * t89 + t2220 * b1_dot + t310 * t2280
+        + t316 * t2280 + t165 * t2280 - t2525 * t7;
+    let t2599 = t2589
+        + T::lit(0.0625)
+            * (t2592 - t2568 * t6 * t89 - t2356 * A1s - t2571 * A1s - t2575 * t6 * t89
+                - t2468 * t1023 * t92)
+        + T::lit(0.08333333333333333)
+            * (t2595 - t2175 * a0 - t2372 * a1_dot - t2501 * a1)
+        + T::lit(0.16666666666666666)
+            * (t2598 - t2545 * t6 - t1172 * t7 * t89 - t2579 * t96 - t2203 * a1
+                - t118 * t2280 - t318 * t2280)
+        + T::lit(0.041666666666666664)
+            * (t2529 * t7 + t2540 * t6 + t2551 * t6 + t2570 * theta0 + t2577 * A1s
+                - t2513 * theta0 - t2514 * t7 - t2473 * B1s - t2578 * a1 * a0_dot
+                - t2578 * a0 * a1_dot)
+        + T::lit(0.020833333333333332) * (t1312 * z_h * a1_dot - t2515 * t6);
+    let t2600 = t2599
+        + T::lit(0.1875)
+            * (t1978 * t992 * t89 + t2536 * t6 * t92 - t2440 * t992 * t89
+                - t2535 * t6 * t92) + T::lit(0.3333333333333333) * (t163 * t2280) - t2597
+        - T::lit(0.20833333333333334) * (t2560 * t6 + t2581 * b1)
+        - T::lit(0.5) * (t428 * t2280 + t174 * t2280 - t432 * t2280);
+    let t2601 = t728 * t2600;
+    let t2602 = t730 * t2392;
+    let t2603 = t1269 * (z_vf * z_vf);
+    let t2604 = t2603 * t1268;
+    let t2605 = t2286 + t2140;
+    let t2606 = t2442 + t2138 + t2462 + t2464 + t2467 + t2473 + t2478 + t2484 + t2178
+        + t2489 + t2494 + t2292 + t2497 - t2436;
+    let t2607 = T::lit(0.08333333333333333) * (t2450 - t2435)
+        + T::lit(0.125)
+            * (t2606 - t2106 - t2460 - t2470 - t2480 - t2482 - t2180 - t2487 - t2492
+                - t2499 - t2501) + T::lit(0.16666666666666666) * (t2452 - t2438);
+    let t2608 = t2607 + T::lit(0.375) * (t2439 + t2459 - t2446 - t2455)
+        - T::lit(0.25) * (t2605 + t2476 + t2582 + t2583 - t2449 - t2291 - t2584 - t2585);
+    let t2609 = -t2432 - t2433;
+    let t2610 = T::lit(0.25) * (t1655 * t2430);
+    let t2611 = t2434 + t733 * t2608 + y_h * t2609;
+    let t2612 = t2611 - t2601 - t2602 - T::lit(0.5) * t2604 - t2610;
+    let t2613 = R * t31 * t13 * epsilon * M_beta;
+    let t2614 = t2613 * t7;
+    let t2615 = t1995 * A1s;
+    let t2616 = t1999 * A1s;
+    let t2617 = t2441 * A1s;
+    let t2618 = t2445 * A1s;
+    let t2619 = t2491 * t92;
+    let t2620 = t2496 * t92;
+    let t2621 = t2179 * t89;
+    let t2622 = t2493 * t89;
+    let t2623 = t2498 * t89;
+    let t2624 = t2477 * B1s;
+    let t2625 = t2479 * B1s;
+    let t2626 = t2481 * B1s;
+    let t2627 = t2483 * B1s;
+    let t2628 = t2500 * theta0;
+    let t2629 = t2454 * t89;
+    let t2630 = t2461 * t92;
+    let t2631 = t2458 * t89;
+    let t2632 = t2469 * t92;
+    let t2633 = t98 * t31 * t13 * t151 * m_blade;
+    let t2634 = t235 * t2280;
+    let t2635 = t2035 * t427;
+    let t2636 = t321 * t2280;
+    let t2637 = t2037 * t427;
+    let t2638 = t2618 + t2619 + t2621 + t2314 + t2547 + t2625 + t2626 + t2359 + t2572
+        + t2629 + t2366 + t2632 + t2577 - t2616;
+    let t2639 = t2377 + t2367;
+    let t2640 = t727
+        * (T::lit(0.375) * (t2617 + t2622 - t2615 - t2623)
+            + T::lit(0.16666666666666666) * (t2564 - t2566)
+            + T::lit(0.25)
+                * (t2639 + t2581 + t2635 + t2636 - t2628 - t2379 - t2634 - t2637) - t2614
+            - t2633 * t7
+            - T::lit(0.125)
+                * (t2638 - t2620 - t2375 - t2518 - t2519 - t2624 - t2627 - t2360 - t2571
+                    - t2630 - t2631));
+    let t2641 = T::lit(2.0) * t81;
+    let t2642 = t80 + t2640 + z_h * t2309 - r * Ixx - x_h * t2609;
+    let t2643 = t2642 - t2641;
+    let t2644 = t1404 * z_vf;
+    let t2645 = t2644 * t1268;
+    let t2646 = q_2 * y_h;
+    let t2647 = t1407 * y_h;
+    let t2648 = t1408 * y_h;
+    let t2649 = t2456 * a0;
+    let t2650 = t2116 * b1;
+    let t2651 = t2474 * b1;
+    let t2652 = t1980 + t2003 + t2023 + t2029 + t2038 + t2044 + t2647 * t6 * t92
+        + t2441 * theta0 + t2649 * t6 * t92 + t2650 * t6 + t2035 * A1s + t142 * t2280
+        - t1993 - t2009;
+    let t2653 = t2225 + t2648 * t6 * t92 + t2651 * t6 + t2500 * A1s + t2570
+        + t309 * t2280 - t2030 - t2040 - t1408 * z_h * t89 - t2448 * B1s - t2513
+        - t2580 * a1;
+    let t2654 = T::lit(0.25)
+        * (t2652 - t2026 - t2042 - t1407 * z_h * t89 - t2285 * B1s - t2445 * theta0
+            - t2468 * a0 * t89 - t2362) + T::lit(0.5) * (t2000 + t2018 - t1996 - t2006)
+        - T::lit(0.16666666666666666) * (t2222 + t2032 + t2281 - t1977 - t1986 - t2034)
+        - T::lit(0.08333333333333333) * t2653
+        - T::lit(0.125)
+            * (t2015 + t2036 + t2528 + t1681 * z_h + t2565 - t2021 * t6 * t96
+                - t1406 * t92);
+    let t2655 = t2532 * t6;
+    let t2656 = t1991 * t89;
+    let t2657 = t1978 * t92;
+    let t2658 = t2001 * b1;
+    let t2659 = t2658 * t6;
+    let t2660 = t2007 * b1;
+    let t2661 = t2619 + t2621 + t2314 + t2625 + t2359 + t2629 + t2637 + t2202
+        + t2031 * t427 - t2616 - t2375 - t2624 - t2360 - t2630;
+    let t2662 = t2620 + t2518 + t2519 + t2627 + t2571 + t2631 + t2655 * t92 + t2516
+        + t2312 + t2657 * B1s + t2355 + t2659 * t89 - t2618 - t2626;
+    let t2663 = T::lit(2.0) * (t2614 + t31 * t7) + T::lit(0.75) * (t2622 - t2615)
+        + T::lit(0.375) * (t2617 + t1979 * A1s - t2623 - t2531 * t89)
+        + T::lit(0.125)
+            * (t2662 - t2572 - t2632 - t1992 * A1s - t2656 * B1s - t2356 - t2660 * t92)
+        + T::lit(0.3333333333333333) * (t2564 + t2378 - t2376)
+        + T::lit(0.5) * (t2639 + t2635 - t2366 - t2379 - t2634)
+        - T::lit(0.25) * (t2661 - t2636 - t239 * t2280)
+        - T::lit(0.08333333333333333) * (t2547 + t2566)
+        - T::lit(0.16666666666666666) * (t2628 + t2577 + t2341 - t2581 - t2364);
+    let t2664 = t2462 + t2478 + t2178 + t2494 + t2292 + t2584 + t2585 + t2283
+        + t1985 * t427 + t131 * t2280 - t2436 - t2106 - t2460 - t2480;
+    let t2665 = t2442 + t2464 + t2467 + t2484 + t2489 + t2497 + t2060 + t1979 * B1s
+        + t2099 + t2524 + t2657 * A1s + t2174 + t2655 * t89 - t2470;
+    let t2666 = T::lit(0.25) * (t2664 - t2180 - t2492) + T::lit(0.75) * (t2439 - t2455)
+        + T::lit(0.125)
+            * (t2665 - t2482 - t2487 - t2499 - t2660 * t89 - t2656 * A1s - t2172
+                - t2531 * t92)
+        + T::lit(0.375) * (t2459 + t2659 * t92 - t2446 - t1992 * B1s)
+        + T::lit(0.041666666666666664) * t2450
+        + T::lit(0.08333333333333333) * (t2452 - t2501)
+        - T::lit(0.5) * (t2605 + t2582 + t2583 - t2138 - t2291);
+    let t2667 = z_h * t7 - x_h * t6;
+    let t2668 = t95 * t12;
+    let t2669 = t106 * B1s;
+    let t2670 = t2669 * t2667;
+    let t2671 = t121 * t92 * t2667;
+    let t2672 = t126 * t92 * t2667;
+    let t2673 = t1685 * theta0 * t2667;
+    let t2674 = t1631 * theta0 * t2667;
+    let t2675 = t169 * t92 * t2667;
+    let t2676 = t178 * t92 * t2667;
+    let t2677 = t199 * t2667;
+    let t2678 = t207 * t2667;
+    let t2679 = t228 * t2667;
+    let t2680 = t230 * t2667;
+    let t2681 = t233 * t2667;
+    let t2682 = t232 * B1s;
+    let t2683 = t2682 * t2667;
+    let t2684 = t129 * A1s;
+    let t2685 = t304 * A1s;
+    let t2686 = t998 * t92;
+    let t2687 = t1002 * t92;
+    let t2688 = t1017 * t92;
+    let t2689 = t1021 * t92;
+    let t2690 = t696 * B1s;
+    let t2691 = t830 * B1s;
+    let t2692 = t981 * t89;
+    let t2693 = t986 * t89;
+    let t2694 = t1004 * t89;
+    let t2695 = t1008 * t89;
+    let t2696 = t1434 * t2667 + t226 * t2667;
+    let t2697 = t2670 + t2679 + t2681 + t302 * t92 * t2667 + t313 * t2667;
+    let t2698 = T::lit(0.125) * (t2696 + t2680 + t696 - t1437 * t2667 - t830)
+        + T::lit(0.5) * (t2673 + t2676 - t2674 - t2675);
+    let t2699 = t333 * (t2698 - T::lit(0.25) * (t2697 - t2672 - t2677 - t2678 - t2683));
+    let t2700 = t1069 * (t2699 + t335 * t331 * t325 * t12);
+    let t2701 = T::lit(0.5) * t2700;
+    let t2702 = t2668 - t2701;
+    let t2703 = T::lit(2.0) * (t2671 + t339 * t2702);
+    let t2704 = t2699 + t342 * t2702;
+    let t2705 = t349
+        * (T::lit(0.5) * (t2704 / t344 - t2700) - T::lit(0.25) * (t343 * t2703 / t347));
+    let t2706 = t578
+        * (T::lit(0.75) * (t348 * t2703 / t575) - T::lit(0.25) * (t342 * t2703 / t347)
+            - T::lit(0.5) * (t343 * t2702 / t347 + t339 * t2704 / t347));
+    let t2707 = t2668 + t2706;
+    let t2708 = t2707 - t2705 - t2701;
+    let t2709 = T::lit(2.0) * (t2671 + t351 * t2708);
+    let t2710 = t2699 + t342 * t2708;
+    let t2711 = t360
+        * (T::lit(0.5) * (t2710 / t355 - t2700) + t2706 - t2705
+            - T::lit(0.25) * (t354 * t2709 / t358));
+    let t2712 = t586
+        * (T::lit(0.75) * (t359 * t2709 / t583) - T::lit(0.25) * (t342 * t2709 / t358)
+            - T::lit(0.5) * (t354 * t2708 / t358 + t351 * t2710 / t358));
+    let t2713 = t2707 + t2712;
+    let t2714 = t2713 - t2705 - t2711 - t2701;
+    let t2715 = T::lit(2.0) * (t2671 + t362 * t2714);
+    let t2716 = t2699 + t342 * t2714;
+    let t2717 = t371
+        * (T::lit(0.5) * (t2716 / t366 - t2700) + t2706 + t2712 - t2705 - t2711
+            - T::lit(0.25) * (t365 * t2715 / t369));
+    let t2718 = t593
+        * (T::lit(0.75) * (t370 * t2715 / t590) - T::lit(0.25) * (t342 * t2715 / t369)
+            - T::lit(0.5) * (t365 * t2714 / t369 + t362 * t2716 / t369));
+    let t2719 = t2713 + t2718;
+    let t2720 = t2719 - t2705 - t2711 - t2717 - t2701;
+    let t2721 = T::lit(2.0) * (t2671 + t373 * t2720);
+    let t2722 = t2699 + t342 * t2720;
+    let t2723 = t382
+        * (T::lit(0.5) * (t2722 / t377 - t2700) + t2706 + t2712 + t2718 - t2705 - t2711
+            - t2717 - T::lit(0.25) * (t376 * t2721 / t380));
+    let t2724 = t600
+        * (T::lit(0.75) * (t381 * t2721 / t597) - T::lit(0.25) * (t342 * t2721 / t380)
+            - T::lit(0.5) * (t376 * t2720 / t380 + t373 * t2722 / t380));
+    let t2725 = t2719 + t2724;
+    let t2726 = t2725 - t2705 - t2711 - t2717 - t2723 - t2701;
+    let t2727 = T::lit(2.0) * (t2671 + t384 * t2726);
+    let t2728 = t2699 + t342 * t2726;
+    let t2729 = t393
+        * (T::lit(0.5) * (t2728 / t388 - t2700) + t2706 + t2712 + t2718 + t2724 - t2705
+            - t2711 - t2717 - t2723 - T::lit(0.25) * (t387 * t2727 / t391));
+    let t2730 = t607
+        * (T::lit(0.75) * (t392 * t2727 / t604) - T::lit(0.25) * (t342 * t2727 / t391)
+            - T::lit(0.5) * (t387 * t2726 / t391 + t384 * t2728 / t391));
+    let t2731 = t2725 + t2730;
+    let t2732 = t2731 - t2705 - t2711 - t2717 - t2723 - t2729 - t2701;
+    let t2733 = T::lit(2.0) * (t2671 + t395 * t2732);
+    let t2734 = t2699 + t342 * t2732;
+    let t2735 = T::lit(0.5) * (t2734 / t399 - t2700) + t2706 + t2712 + t2718 + t2724
+        + t2730 - t2705 - t2711 - t2717 - t2723 - t2729;
+    let t2736 = t404 * (t2735 - T::lit(0.25) * (t398 * t2733 / t402));
+    let t2737 = t614
+        * (T::lit(0.75) * (t403 * t2733 / t611) - T::lit(0.25) * (t342 * t2733 / t402)
+            - T::lit(0.5) * (t398 * t2732 / t402 + t395 * t2734 / t402));
+    let t2738 = t2731 + t2737;
+    let t2739 = t2738 - t2705 - t2711 - t2717 - t2723 - t2729 - t2736 - t2701;
+    let t2740 = T::lit(2.0) * (t2671 + t406 * t2739);
+    let t2741 = t2699 + t342 * t2739;
+    let t2742 = T::lit(0.5) * (t2741 / t410 - t2700) + t2706 + t2712 + t2718 + t2724
+        + t2730 + t2737 - t2705 - t2711 - t2717 - t2723;
+    let t2743 = t415 * (t2742 - t2729 - t2736 - T::lit(0.25) * (t409 * t2740 / t413));
+    let t2744 = t621
+        * (T::lit(0.75) * (t414 * t2740 / t618) - T::lit(0.25) * (t342 * t2740 / t413)
+            - T::lit(0.5) * (t409 * t2739 / t413 + t406 * t2741 / t413));
+    let t2745 = t2738 + t2744;
+    let t2746 = t2745 - t2705 - t2711 - t2717 - t2723 - t2729 - t2736 - t2743 - t2701;
+    let t2747 = T::lit(2.0) * (t2671 + t417 * t2746);
+    let t2748 = t2699 + t342 * t2746;
+    let t2749 = T::lit(0.5) * (t2748 / t421 - t2700) + t2706 + t2712 + t2718 + t2724
+        + t2730 + t2737 + t2744 - t2705 - t2711 - t2717;
+    let t2750 = t2745
+        + t628
+            * (T::lit(0.75) * (t425 * t2747 / t626)
+                - T::lit(0.25) * (t342 * t2747 / t424)
+                - T::lit(0.5) * (t420 * t2746 / t424 + t417 * t2748 / t424)) - t2705
+        - t2711 - t2717 - t2723 - t2729 - t2736;
+    let t2751 = t2750 - t2743
+        - t426
+            * (t2749 - t2723 - t2729 - t2736 - t2743
+                - T::lit(0.25) * (t420 * t2747 / t424)) - t2701;
+    let t2752 = t101 * t2751;
+    let t2753 = t2685 + t1544 * t2667 + t2686 + t980 * t2667 + t999 * t2667
+        + t1003 * t2667 + t1555 * t2667 + t2688 + t1007 * t2667 + t1011 * t2667
+        + t1014 * t2667 + t1018 * t2667 + t1022 * t2667;
+    let t2754 = t2753 + t2691 + t2692 - t2684 - t1542 * t2667 - t2687 - t984 * t2667
+        - t1552 * t2667 - t1554 * t2667 - t1559 * t2667 - t2689 - t1010 * t2667 - t2690
+        - t2693;
+    let t2755 = t979 * t2667 + t1562 * t2667 + t294 * theta0 * t2667 + t764 * B1s * t2667
+        + t114 * t2751 + t1566 * t2667 + t135 * t2751 + t285 * t2751 + t287 * t2751
+        + t1571 * t2667 + t214 * t2751 - t977 * t2667;
+    let t2756 = t1015 * t2667 + t1024 * t2667 + t1561 * t2667 + t1563 * t2667
+        + t1043 * t2667 + t1045 * t89 * t2667 + t115 * t2751 + t1569 * t2667
+        + t635 * t2751 + t637 * t2751 + t290 * t2751 - t713 * B1s * t2667
+        - t1016 * t2667;
+    let t2757 = T::lit(0.09375)
+        * (t1541 * t2667 + t1545 * t2667 + t1547 * t2667 + t1551 * t2667 - t1543 * t2667
+            - t1548 * t2667 - t988 * t2667 - t991 * t2667)
+        + T::lit(0.1875) * (t990 * t2667 + t1557 * t2667 - t1546 * t2667)
+        + T::lit(0.125)
+            * (t2756 - t1031 * t2667 - t1037 * t2667 - t1041 * t2667 - t1044 * t2667
+                - t1051 * t89 * t2667 - t1564 * t2667 - t134 * t2751 - t633 * t2751
+                - t166 * t2751)
+        + T::lit(0.08333333333333333) * (t1028 * t2667 + t2343 - t2338);
+    let t2758 = t2757 + T::lit(0.041666666666666664) * (t1035 * t2667)
+        + T::lit(0.15625) * (t2694 - t2695)
+        + T::lit(0.5)
+            * (t1059 * t89 * t2667 + t1063 * t89 * t2667 + t286 * t2751
+                - t1057 * t89 * t2667 - t1061 * t89 * t2667 - t289 * t2751)
+        + T::lit(0.375) * (t288 * t2751) + T::lit(0.75) * (t300 * t2751 - t297 * t2751)
+        - T::lit(0.03125) * t2754
+        - T::lit(0.25)
+            * (t2755 - t1039 * t2667 - t292 * theta0 * t2667 - t761 * B1s * t2667
+                - t1568 * t2667 - t109 * t2751 - t632 * t2751 - t1570 * t2667
+                - t198 * t2751);
+    let t2759 = t2758
+        - T::lit(0.0625)
+            * (t1549 * t2667 + t994 * t2667 + t1553 * t2667 + t1560 * t2667
+                + t1025 * t2667 + t1026 * t2667 - t1550 * t2667 - t993 * t2667
+                - t1001 * t2667 - t1013 * t2667 - t1020 * t2667);
+    let t2760 = t647 * t2759;
+    let t2761 = t2698
+        - T::lit(0.25) * (t2697 + t257 * t2751 - t2672 - t2677 - t2678 - t2683 - t2752);
+    let t2762 = t649 * t2761;
+    let t2763 = t2762 - t2310 - t2760;
+    let t2764 = t113 * theta0;
+    let t2765 = t129 * B1s;
+    let t2766 = t304 * B1s;
+    let t2767 = t315 * theta0;
+    let t2768 = t981 * t92;
+    let t2769 = t986 * t92;
+    let t2770 = t1004 * t92;
+    let t2771 = t1008 * t92;
+    let t2772 = t696 * A1s;
+    let t2773 = t830 * A1s;
+    let t2774 = t998 * t89;
+    let t2775 = t1002 * t89;
+    let t2776 = t1017 * t89;
+    let t2777 = t1021 * t89;
+    let t2778 = t113 * t427;
+    let t2779 = t181 * t427;
+    let t2780 = t2766 + t1436 * t2667 + t1438 * t2667 + t2768 + t1141 * t2667
+        + t1151 * t2667 + t1153 * t2667 + t1457 * t2667 + t1158 * t2667 + t1160 * t2667
+        + t2775 - t2765 - t1433 * t2667;
+    let t2781 = t1444 * t2667 + t1148 * t2667 + t2134 + t1171 * t2667 + t1424 * t2667
+        + t1427 * t2667 + t2778 + t112 * t2751 + t259 * t2751 + t261 * t2751
+        + t265 * t2751 + t283 * t2751 - t1443 * t2667;
+    let t2782 = t1161 * t2667 + t1166 * t2667 + t1423 * t2667 + t657 * t2751
+        + t258 * t2751 + t167 * t2751 + t264 * t2751 - t1456 * t2667 - t1162 * t2667
+        - t1426 * t2667 - t116 * t2751 - t658 * t2751 - t659 * t2751;
+    let t2783 = T::lit(0.0625)
+        * (t2059 + t1440 * t2667 + t1447 * t2667 + t1454 * t2667 + t1167 * t2667 - t2067
+            - t1149 * t2667 - t1152 * t2667 - t1458 * t2667 - t1159 * t2667)
+        + T::lit(0.03125)
+            * (t2780 - t1435 * t2667 - t1439 * t2667 - t1441 * t2667 - t2769
+                - t1144 * t2667 - t1453 * t2667 - t1455 * t2667 - t1460 * t2667 - t2774)
+        + T::lit(0.15625)
+            * (t1442 * t2667 + t1145 * t2667 + t1147 * t2667 - t1450 * t2667);
+    let t2784 = t2783
+        + T::lit(0.25)
+            * (t2781 - t1452 * t2667 - t1169 * t2667 - t1425 * t2667 - t1428 * t2667
+                - t2779 - t656 * t2751 - t269 * t2751 - t279 * t2751)
+        + T::lit(0.1875)
+            * (t1451 * t2667 + t1459 * t2667 - t1150 * t2667 - t1168 * t2667)
+        + T::lit(0.21875)
+            * (t2770 + t1154 * t2667 + t1163 * t2667 + t1165 * t2667 - t2771
+                - t1156 * t2667);
+    let t2785 = t2784 + T::lit(0.125) * t2782
+        + T::lit(0.375)
+            * (t1466 * t2667 + t1173 * t2667 + t1177 * t2667 + t1178 * t2667
+                + t255 * t2751 - t1461 * t2667 - t1179 * t2667) + t1468 * t2667
+        + t1470 * t2667 + T::lit(0.09375) * (t2773 + t2776 - t2772 - t2777)
+        - T::lit(0.08333333333333333) * (t2767 + t2142 + t2145 - t2764 - t2147);
+    let t2786 = t2785
+        - T::lit(0.5)
+            * (t1449 * t2667 + t1465 * t2667 + t1430 * t2667 + t1431 * t2667
+                + t256 * t2751 + t260 * t2751 - t1446 * t2667 - t1463 * t2667
+                - t1429 * t2667 - t1432 * t2667) - T::lit(0.3125) * (t1146 * t2667);
+    let t2787 = t2786 - T::lit(0.4375) * (t1164 * t2667)
+        - T::lit(0.16666666666666666) * t2128 - t1467 * t2667 - t1469 * t2667
+        - T::lit(0.75)
+            * (t1175 * t2667 + t1527 * t2667 + t192 * t2751 - t1528 * t2667
+                - t206 * t2751);
+    let t2788 = t445 * z_t * t439;
+    let t2789 = t445 * x_t * t441;
+    let t2790 = t2788 - t2789;
+    let t2791 = t447 * theta_tr;
+    let t2792 = t2791 * t450 * t1201 * t452;
+    let t2793 = t2792 * t2790;
+    let t2794 = T::lit(2.0) * t2790 - T::lit(0.5) * (t2792 * t453 * t2790);
+    let t2795 = T::lit(0.5) * (t2791 * t2790);
+    let t2796 = t2795
+        - T::lit(0.0625) * (t1204 * t1205 * theta_tr * t450 * t1201 * t452 * t2790);
+    let t2797 = t462
+        * (T::lit(0.5) * (t2796 / t457) - T::lit(0.25) * (t2793 + t456 * t2794 / t460));
+    let t2798 = t1211
+        * (T::lit(0.125) * (t2792 * t456 * t2790 / t460)
+            + T::lit(0.75) * (t461 * t2794 / t1209)
+            - T::lit(0.0625) * (t447 * t2794 / t460)
+            - T::lit(0.5) * (t453 * t2796 / t460));
+    let t2799 = T::lit(0.25) * t2793;
+    let t2800 = t2798 - t2799 - t2797;
+    let t2801 = T::lit(2.0) * (t2788 + t464 * t2800 - t2789);
+    let t2802 = t2795 + T::lit(0.25) * (t447 * t2800);
+    let t2803 = t473
+        * (t2798 + T::lit(0.5) * (t2802 / t468)
+            - T::lit(0.25) * (t2793 + t467 * t2801 / t471) - t2797);
+    let t2804 = t2798
+        + t1219
+            * (T::lit(0.75) * (t472 * t2801 / t1217)
+                - T::lit(0.0625) * (t447 * t2801 / t471)
+                - T::lit(0.5) * (t467 * t2800 / t471 + t464 * t2802 / t471));
+    let t2805 = t2804 - t2799 - t2797 - t2803;
+    let t2806 = T::lit(2.0) * (t2788 + t475 * t2805 - t2789);
+    let t2807 = t2795 + T::lit(0.25) * (t447 * t2805);
+    let t2808 = t484
+        * (t2804 + T::lit(0.5) * (t2807 / t479)
+            - T::lit(0.25) * (t2793 + t478 * t2806 / t482) - t2797 - t2803);
+    let t2809 = t2804
+        + t1226
+            * (T::lit(0.75) * (t483 * t2806 / t1224)
+                - T::lit(0.0625) * (t447 * t2806 / t482)
+                - T::lit(0.5) * (t478 * t2805 / t482 + t475 * t2807 / t482));
+    let t2810 = t2809 - t2799 - t2797 - t2803 - t2808;
+    let t2811 = T::lit(2.0) * (t2788 + t486 * t2810 - t2789);
+    let t2812 = t2795 + T::lit(0.25) * (t447 * t2810);
+    let t2813 = t495
+        * (t2809 + T::lit(0.5) * (t2812 / t490)
+            - T::lit(0.25) * (t2793 + t489 * t2811 / t493) - t2797 - t2803 - t2808);
+    let t2814 = t2809
+        + t1233
+            * (T::lit(0.75) * (t494 * t2811 / t1231)
+                - T::lit(0.0625) * (t447 * t2811 / t493)
+                - T::lit(0.5) * (t489 * t2810 / t493 + t486 * t2812 / t493));
+    let t2815 = t2814 - t2799 - t2797 - t2803 - t2808 - t2813;
+    let t2816 = T::lit(2.0) * (t2788 + t497 * t2815 - t2789);
+    let t2817 = t2795 + T::lit(0.25) * (t447 * t2815);
+    let t2818 = t506
+        * (t2814 + T::lit(0.5) * (t2817 / t501)
+            - T::lit(0.25) * (t2793 + t500 * t2816 / t504) - t2797 - t2803 - t2808
+            - t2813);
+    let t2819 = t2814
+        + t1240
+            * (T::lit(0.75) * (t505 * t2816 / t1238)
+                - T::lit(0.0625) * (t447 * t2816 / t504)
+                - T::lit(0.5) * (t500 * t2815 / t504 + t497 * t2817 / t504));
+    let t2820 = t2819 - t2799 - t2797 - t2803 - t2808 - t2813 - t2818;
+    let t2821 = T::lit(2.0) * (t2788 + t508 * t2820 - t2789);
+    let t2822 = t2795 + T::lit(0.25) * (t447 * t2820);
+    let t2823 = t517
+        * (t2819 + T::lit(0.5) * (t2822 / t512)
+            - T::lit(0.25) * (t2793 + t511 * t2821 / t515) - t2797 - t2803 - t2808
+            - t2813 - t2818);
+    let t2824 = t2819
+        + t1247
+            * (T::lit(0.75) * (t516 * t2821 / t1245)
+                - T::lit(0.0625) * (t447 * t2821 / t515)
+                - T::lit(0.5) * (t511 * t2820 / t515 + t508 * t2822 / t515));
+    let t2825 = t2824 - t2799 - t2797 - t2803 - t2808 - t2813 - t2818 - t2823;
+    let t2826 = T::lit(2.0) * (t2788 + t519 * t2825 - t2789);
+    let t2827 = t2795 + T::lit(0.25) * (t447 * t2825);
+    let t2828 = t528
+        * (t2824 + T::lit(0.5) * (t2827 / t523)
+            - T::lit(0.25) * (t2793 + t522 * t2826 / t526) - t2797 - t2803 - t2808
+            - t2813 - t2818 - t2823);
+    let t2829 = t2824
+        + t1254
+            * (T::lit(0.75) * (t527 * t2826 / t1252)
+                - T::lit(0.0625) * (t447 * t2826 / t526)
+                - T::lit(0.5) * (t522 * t2825 / t526 + t519 * t2827 / t526));
+    let t2830 = t2829 - t2799 - t2797 - t2803 - t2808 - t2813 - t2818 - t2823 - t2828;
+    let t2831 = T::lit(2.0) * (t2788 + t530 * t2830 - t2789);
+    let t2832 = t2795 + T::lit(0.25) * (t447 * t2830);
+    let t2833 = t1260
+        * (t2829 + T::lit(0.5) * (t2832 / t534)
+            - T::lit(0.25) * (t2793 + t533 * t2831 / t536) - t2797 - t2803 - t2808
+            - t2813 - t2818 - t2823 - t2828);
+    let t2834 = t2829
+        + t1262
+            * (T::lit(0.75) * (t537 * t2831 / t1259)
+                - T::lit(0.0625) * (t447 * t2831 / t536)
+                - T::lit(0.5) * (t533 * t2830 / t536 + t530 * t2832 / t536)) - t2799
+        - t2797 - t2803 - t2808 - t2813 - t2818;
+    let t2835 = t2795 + T::lit(0.25) * (t447 * (t2834 - t2823 - t2828 - t2833));
+    let t2836 = u_2 * m;
+    let t2837 = t649 * t2759;
+    let t2838 = t647 * t2761;
+    let t2839 = t1963 + t2836;
+    let t2840 = t148 * t2667;
+    let t2841 = t1666 * t2667;
+    let t2842 = t1667 * t2667;
+    let t2843 = t1668 * t2667;
+    let t2844 = t162 * t2667;
+    let t2845 = t1669 * t2667;
+    let t2846 = t1670 * t2667;
+    let t2847 = t203 * t2667;
+    let t2848 = t1558 * t2667;
+    let t2849 = t213 * t2667;
+    let t2850 = t1640 * t2667;
+    let t2851 = t222 * t2667;
+    let t2852 = t225 * t2667;
+    let t2853 = t1664 * t2667;
+    let t2854 = t1665 * t2667;
+    let t2855 = t294 * t2667;
+    let t2856 = t295 * t2667;
+    let t2857 = t296 * t2667;
+    let t2858 = t301 * t2667;
+    let t2859 = t111 * t32 * a * chord * t13;
+    let t2860 = t113 * A1s;
+    let t2861 = t221 * t96;
+    let t2862 = t2859 * t158;
+    let t2863 = t160 * A1s;
+    let t2864 = t113 * b1;
+    let t2865 = t141 * b1;
+    let t2866 = t160 * b1;
+    let t2867 = t2127 * a1_dot;
+    let t2868 = t2133 * a1_dot;
+    let t2869 = t2506 * a1_dot;
+    let t2870 = t544 * a1;
+    let t2871 = t691 * a1;
+    let t2872 = t1172 * t92;
+    let t2873 = t1351 * t92;
+    let t2874 = t1027 * t89;
+    let t2875 = t696 * theta0;
+    let t2876 = t701 * theta0;
+    let t2877 = t1312 * t89;
+    let t2878 = t1036 * t89;
+    let t2879 = t1341 * t89;
+    let t2880 = t1671 * t2667;
+    let t2881 = t108 * t2751;
+    let t2882 = t1673 * t2667;
+    let t2883 = t306 * t2751;
+    let t2884 = t2859 + t2864 + t2867;
+    let t2885 = t2884 + t207 * theta0 * t2667 + t1325 * t92 * t2667 + t1330 * t2667
+        + t1344 * t2667 + t1362 * t89 * t2667 + t117 * t2751 + t2682 * t427 * t2667
+        + t307 * t2751 + t199 * t427 * t2667 + t200 * t2751;
+    let t2886 = t2885 + t322 * t2751 + t242 * t2751 - t2862 - t228 * theta0 * t2667
+        - t716 * theta0 * t2667 - t1326 * t92 * t2667 - t203 * B1s * t2667
+        - t1354 * t2667 - t1361 * t89 * t2667 - t2669 * t427 * t2667 - t132 * t2751
+        - t311 * t2751;
+    let t2887 = t1027 * t96 * t2667 + t2863 + t1314 * t2667 + t1635 * A1s * t2667
+        + t1319 * t92 * t2667 + t2870 + t1640 * B1s * t2667 + t2874 + t292 * B1s * t2667
+        + t1359 * t89 * t2667 + t276 * A1s * t2667 + t1363 * t89 * t2667;
+    let t2888 = T::lit(0.0625)
+        * (t2887 - t2860 - t1312 * t96 * t2667 - t1445 * A1s * t2667
+            - t1320 * t92 * t2667 - t1556 * B1s * t2667 - t2871 - t2877
+            - t295 * B1s * t2667 - t1358 * t89 * t2667 - t273 * A1s * t2667
+            - t1364 * t89 * t2667);
+    let t2889 = t2861 * theta0 * t2667 + t1315 * t2667 + t1324 * t2667 + t1329 * t2667
+        + t1336 * t2667 + t1036 * t96 * t2667 + t223 * A1s * t2667 + t1343 * t2667
+        + t1348 * t2667 + t1352 * t2667 + t1353 * t2667;
+    let t2890 = t1309 * t92 * t2667 + t1334 * t2667 + t1347 * t2667 + t1350 * t2667
+        + t1356 * t92 * t2667 + t713 * t427 * t2667 + t719 * t2751 + t248 * t2751
+        - t1308 * t92 * t2667 - t1357 * t92 * t2667 - t233 * t427 * t2667 - t234 * t2751;
+    let t2891 = t2865 + t2868;
+    let t2892 = t2891 + t1333 * t2667 + t2872 + t1337 * t2667 + t1346 * t2667
+        + t1349 * t2667 + t310 * t2751 + t316 * t2751 + t165 * t2751 - t2873
+        - t1339 * t2667 - t118 * t2751 - t318 * t2751;
+    let t2893 = T::lit(0.08333333333333333)
+        * (t2889 + t2876 + t2878 - t1434 * theta0 * t2667 - t226 * theta0 * t2667
+            - t1322 * t2667 - t189 * B1s * t2667 - t191 * A1s * t2667
+            - t1341 * t96 * t2667 - t2875 - t2879) + T::lit(0.16666666666666666) * t2892;
+    let t2894 = t2893 + T::lit(0.1875) * (t1328 * t92 * t2667 - t1327 * t92 * t2667)
+        + T::lit(0.3333333333333333) * (t163 * t2751)
+        - T::lit(0.125)
+            * (t2886 - t313 * t427 * t2667 - t314 * t2751 - t240 * t2751 - t324 * t2751)
+        - t2888 - T::lit(0.25) * (t2890 - t721 * t2751)
+        - T::lit(0.041666666666666664)
+            * (t705 * theta0 * t2667 + t2866 + t2869 + t222 * B1s * t2667 - t1332 * t2667
+                - t1345 * t2667) - T::lit(0.020833333333333332) * (t1317 * t2667)
+        - T::lit(0.20833333333333334) * (t1355 * t2667);
+    let t2895 = t2894 - T::lit(0.5) * (t428 * t2751 + t174 * t2751 - t432 * t2751);
+    let t2896 = t728 * t2895;
+    let t2897 = t730 * t2787;
+    let t2898 = t2603 * t437 * t438 / t1268;
+    let t2899 = t1379 * t2835;
+    let t2900 = t1567 * t2667 + t220 * t2667;
+    let t2901 = t2613 + t2633 + T::lit(0.16666666666666666) * (t2844 - t2840)
+        + T::lit(0.375) * (t2841 + t2846 - t2842 - t2845)
+        + T::lit(0.125)
+            * (t2847 + t2850 + t2851 + t2853 + t2855 + t2858 - t2848 - t2854 - t2856
+                - t2857)
+        - T::lit(0.25) * (t2900 + t2852 + t2880 + t2881 - t2843 - t2849 - t2882 - t2883);
+    let t2902 = -t2837 - t2838;
+    let t2903 = t81 + r * Iyy + t733 * t2901 + y_h * t2902;
+    let t2904 = t2903 + T::lit(0.5) * t2898 - t80 - t2896 - t2897 - t2899;
+    let t2905 = t1632 * t2667;
+    let t2906 = t1634 * t2667;
+    let t2907 = t1636 * t2667;
+    let t2908 = t1637 * t2667;
+    let t2909 = t205 * t2667;
+    let t2910 = t1448 * t2667;
+    let t2911 = t1635 * t2667;
+    let t2912 = t223 * t2667;
+    let t2913 = t1629 * t2667;
+    let t2914 = t1630 * t2667;
+    let t2915 = t275 * t2667;
+    let t2916 = t276 * t2667;
+    let t2917 = t277 * t2667;
+    let t2918 = t284 * t2667;
+    let t2919 = t235 * t2751;
+    let t2920 = t321 * t2751;
+    let t2921 = t1275 * (x_ht * x_ht) * t1273;
+    let t2922 = t2905 + t2908 + t2909 + t2911 + t2913 + t2916 + t2918 - t2906 - t2907
+        - t2910 - t2912 - t2914 - t2915 - t2917;
+    let t2923 = t2762 - t2760;
+    let t2924 = x_h * t2902;
+    let t2925 = t727
+        * (T::lit(0.08333333333333333) * (t160 - t141) + T::lit(0.125) * t2922
+            + T::lit(0.25) * (t2920 - t2919)) + z_h * t2923;
+    let t2926 = t2925 - T::lit(0.5) * t2921 - t2924;
+    let t2927 = t202 * t89;
+    let t2928 = T::lit(0.25)
+        * (t2675 + t2679 + t2681 + t1407 * t92 * t2667 + t1409 * t92 * t2667
+            + t215 * t2667 + t142 * t2751 - t2673 - t2680 - t107 * B1s * t2667
+            - t1633 * theta0 * t2667) + T::lit(0.5) * (t2674 - t2676)
+        + T::lit(0.125) * (t202 * t96 * t2667 + t2927 - t2678 - t716 * t2667);
+    let t2929 = t746
+        * (t2928
+            - T::lit(0.08333333333333333)
+                * (t2696 + t696 + t1408 * t92 * t2667 + t708 * t2667 + t309 * t2751
+                    - t156 * B1s * t2667 - t705 * t2667)
+            - T::lit(0.16666666666666666) * (t2672 + t2677 + t2752 - t2670)
+            - T::lit(0.041666666666666664) * (t2861 * t2667 + t701)
+            - t1682
+                * (t7 * (t83 - u_2 - T::lit(2.0) * t82)
+                    - t6 * (t90 - T::lit(2.0) * t86)));
+    let t2930 = T::lit(0.125)
+        * (t2908 + t2911 + t2916 + t2918 + t113 + t1692 * t2667 + t1445 * t2667
+            + t273 * t2667 + t280 * t2667 - t2906 - t2914 - t1691 * t2667
+            - t1690 * t2667);
+    let t2931 = T::lit(0.041666666666666664) * t160;
+    let t2932 = T::lit(0.25)
+        * (t2905 + t2909 + t2913 + t2920 + t239 * t2751 - t2907 - t2910 - t2915 - t2917)
+        + t2930 + t2931 - T::lit(0.16666666666666666) * (t141 + t191 * t2667)
+        - T::lit(0.08333333333333333) * t2912;
+    let t2933 = T::lit(0.75) * (t2841 - t2845)
+        + T::lit(0.375) * (t2846 + t1687 * t2667 - t2842 - t1686 * t2667)
+        + T::lit(0.16666666666666666) * (t2843 + t2851 - t2852 - t189 * t2667)
+        + T::lit(0.08333333333333333) * t2844
+        + T::lit(0.25)
+            * (t2853 + t2855 + t2882 + t2883 + t133 * t2667 + t1688 * t2667
+                + t131 * t2751 - t2848 - t2857)
+        + T::lit(0.125)
+            * (t2850 + t2858 + t1556 * t2667 + t298 * t2667 - t2854 - t2856
+                - t1684 * t2667 - t292 * t2667) - T::lit(2.0) * (t31 + t2613)
+        - T::lit(0.5) * (t2900 + t2880 + t2881 - t2847 - t2849);
+    let t2934 = t1973 * t6;
+    let t2935 = t121 * x_h * t89;
+    let t2936 = t126 * x_h;
+    let t2937 = t123 * x_h;
+    let t2938 = t2937 * t89;
+    let t2939 = t2938 * theta0;
+    let t2940 = t1695 * t92;
+    let t2941 = t1981 * t7 * t96;
+    let t2942 = t1984 * t7;
+    let t2943 = t2942 * B1s;
+    let t2944 = t1987 * t7 * t92;
+    let t2945 = t1989 * t7 * t92;
+    let t2946 = t1990 * t7;
+    let t2947 = t2946 * t92;
+    let t2948 = t2947 * theta0;
+    let t2949 = t144 * x_h;
+    let t2950 = t2949 * t89;
+    let t2951 = t2950 * theta0;
+    let t2952 = t1997 * t7;
+    let t2953 = t2952 * t92;
+    let t2954 = t2953 * theta0;
+    let t2955 = t2002 * t7 * t92;
+    let t2956 = t2005 * t7 * t92;
+    let t2957 = t168 * x_h;
+    let t2958 = t2957 * a0;
+    let t2959 = t2958 * t89;
+    let t2960 = t2011 * t7;
+    let t2961 = t2014 * t7;
+    let t2962 = t177 * x_h;
+    let t2963 = t2962 * a0;
+    let t2964 = t2963 * t89;
+    let t2965 = t2019 * t7;
+    let t2966 = t2022 * t7;
+    let t2967 = t2025 * t7;
+    let t2968 = t2028 * t7;
+    let t2969 = t237 * x_h;
+    let t2970 = t106 * x_h;
+    let t2971 = t2970 * A1s;
+    let t2972 = t196 * x_h;
+    let t2973 = t2972 * a1;
+    let t2974 = t107 * x_h;
+    let t2975 = t2974 * b1;
+    let t2976 = t232 * x_h;
+    let t2977 = t2976 * b1;
+    let t2978 = t128 * x_h;
+    let t2979 = t2978 * a1_dot;
+    let t2980 = t202 * x_h;
+    let t2981 = t2980 * a1_dot;
+    let t2982 = t219 * x_h;
+    let t2983 = t2982 * a1_dot;
+    let t2984 = t302 * x_h;
+    let t2985 = t2984 * t89;
+    let t2986 = t1715 * t92;
+    let t2987 = t2024 * t7 * t96;
+    let t2988 = t2027 * t7;
+    let t2989 = t2988 * B1s;
+    let t2990 = t2053 * t7;
+    let t2991 = t319 * x_h;
+    let t2992 = t2976 * A1s;
+    let t2993 = t312 * x_h;
+    let t2994 = t2993 * a1;
+    let t2995 = t113 * t6;
+    let t2996 = t2061 * t7;
+    let t2997 = t2064 * t7;
+    let t2998 = t2071 * t7;
+    let t2999 = t2074 * t7;
+    let t3000 = t2085 * t7;
+    let t3001 = t2087 * t7;
+    let t3002 = t2089 * t7;
+    let t3003 = t2936 * a1;
+    let t3004 = t2937 * a1;
+    let t3005 = t3004 * t89;
+    let t3006 = t2101 * t7;
+    let t3007 = t2949 * a1;
+    let t3008 = t3007 * t89;
+    let t3009 = t2984 * a1;
+    let t3010 = t2131 * t7;
+    let t3011 = t2137 * t7;
+    let t3012 = t2139 * t7;
+    let t3013 = t2937 * a0;
+    let t3014 = t2949 * a0;
+    let t3015 = t3013 * b1;
+    let t3016 = t3014 * b1;
+    let t3017 = t2958 * a1;
+    let t3018 = t2963 * a1;
+    let t3019 = t2978 * t96;
+    let t3020 = t1695 * t89;
+    let t3021 = t2982 * t96;
+    let t3022 = t1715 * t89;
+    let t3023 = t2978 * b1_dot;
+    let t3024 = t2980 * b1_dot;
+    let t3025 = t2982 * b1_dot;
+    let t3026 = t2978 * b1;
+    let t3027 = t2970 * b1;
+    let t3028 = t2168 * t7;
+    let t3029 = t2937 * b1;
+    let t3030 = t3029 * t92;
+    let t3031 = t2170 * t7;
+    let t3032 = t3031 * t89;
+    let t3033 = t699 * x_h;
+    let t3034 = t2949 * b1;
+    let t3035 = t3034 * t92;
+    let t3036 = t2176 * t7;
+    let t3037 = t3036 * t89;
+    let t3038 = t2982 * b1;
+    let t3039 = t2182 * t7;
+    let t3040 = t749 * x_h;
+    let t3041 = t2980 * b1;
+    let t3042 = t212 * x_h;
+    let t3043 = t551 * x_h;
+    let t3044 = t3043 * b1;
+    let t3045 = t554 * x_h;
+    let t3046 = t3045 * b1;
+    let t3047 = t557 * x_h;
+    let t3048 = t3047 * b1;
+    let t3049 = t2970 * a1;
+    let t3050 = t3043 * a1;
+    let t3051 = t2974 * a1;
+    let t3052 = t2976 * a1;
+    let t3053 = t3047 * a1;
+    let t3054 = t3045 * a1;
+    let t3055 = t2978 * a1;
+    let t3056 = t2980 * a1;
+    let t3057 = t2982 * a1;
+    let t3058 = t133 * x_h;
+    let t3059 = t2970 * a0;
+    let t3060 = t3013 * t92;
+    let t3061 = t2204 * t7;
+    let t3062 = t3061 * t89;
+    let t3063 = t3014 * t92;
+    let t3064 = t2208 * t7;
+    let t3065 = t3064 * t89;
+    let t3066 = t2212 * t7;
+    let t3067 = t2214 * t7;
+    let t3068 = t2216 * t7;
+    let t3069 = t2218 * t7;
+    let t3070 = t2978 * a0;
+    let t3071 = t2980 * a0;
+    let t3072 = t2936 * t89 + t2943;
+    let t3073 = t3072 + t2966 + t2968 + t2973 + t2977 + t2050 * t7 * t92 + t2990 + t2992;
+    let t3074 = T::lit(0.5)
+        * (t2939 + t2954 + t2955 + t2964 - t2948 - t2951 - t2956 - t2959);
+    let t3075 = t2940 + t2969 + t2979;
+    let t3076 = T::lit(0.125)
+        * (t3075 + t2983 + t2987 - t2941 - t2965 - t2967 - t2986 - t2991);
+    let t3077 = t333
+        * (T::lit(0.25)
+            * (t3073 - t2945 - t2960 - t2961 - t2971 - t2975 - t2981 - t2985 - t2989
+                - t2994) + t3074 + t3076);
+    let t3078 = t1069 * (t3077 + t2228 * t6 * t331 * t325);
+    let t3079 = T::lit(0.5) * t3078;
+    let t3080 = t2934 - t3079;
+    let t3081 = T::lit(2.0) * (t2935 + t339 * t3080 - t2944);
+    let t3082 = t3077 + t342 * t3080;
+    let t3083 = t349
+        * (T::lit(0.5) * (t3082 / t344 - t3078) - T::lit(0.25) * (t343 * t3081 / t347));
+    let t3084 = t578
+        * (T::lit(0.75) * (t348 * t3081 / t575) - T::lit(0.25) * (t342 * t3081 / t347)
+            - T::lit(0.5) * (t343 * t3080 / t347 + t339 * t3082 / t347));
+    let t3085 = t2934 + t3084;
+    let t3086 = t3085 - t3083 - t3079;
+    let t3087 = T::lit(2.0) * (t2935 + t351 * t3086 - t2944);
+    let t3088 = t3077 + t342 * t3086;
+    let t3089 = t360
+        * (T::lit(0.5) * (t3088 / t355 - t3078) + t3084 - t3083
+            - T::lit(0.25) * (t354 * t3087 / t358));
+    let t3090 = t586
+        * (T::lit(0.75) * (t359 * t3087 / t583) - T::lit(0.25) * (t342 * t3087 / t358)
+            - T::lit(0.5) * (t354 * t3086 / t358 + t351 * t3088 / t358));
+    let t3091 = t3085 + t3090;
+    let t3092 = t3091 - t3083 - t3089 - t3079;
+    let t3093 = T::lit(2.0) * (t2935 + t362 * t3092 - t2944);
+    let t3094 = t3077 + t342 * t3092;
+    let t3095 = t371
+        * (T::lit(0.5) * (t3094 / t366 - t3078) + t3084 + t3090 - t3083 - t3089
+            - T::lit(0.25) * (t365 * t3093 / t369));
+    let t3096 = t593
+        * (T::lit(0.75) * (t370 * t3093 / t590) - T::lit(0.25) * (t342 * t3093 / t369)
+            - T::lit(0.5) * (t365 * t3092 / t369 + t362 * t3094 / t369));
+    let t3097 = t3091 + t3096;
+    let t3098 = t3097 - t3083 - t3089 - t3095 - t3079;
+    let t3099 = T::lit(2.0) * (t2935 + t373 * t3098 - t2944);
+    let t3100 = t3077 + t342 * t3098;
+    let t3101 = t382
+        * (T::lit(0.5) * (t3100 / t377 - t3078) + t3084 + t3090 + t3096 - t3083 - t3089
+            - t3095 - T::lit(0.25) * (t376 * t3099 / t380));
+    let t3102 = t600
+        * (T::lit(0.75) * (t381 * t3099 / t597) - T::lit(0.25) * (t342 * t3099 / t380)
+            - T::lit(0.5) * (t376 * t3098 / t380 + t373 * t3100 / t380));
+    let t3103 = t3097 + t3102;
+    let t3104 = t3103 - t3083 - t3089 - t3095 - t3101 - t3079;
+    let t3105 = T::lit(2.0) * (t2935 + t384 * t3104 - t2944);
+    let t3106 = t3077 + t342 * t3104;
+    let t3107 = t393
+        * (T::lit(0.5) * (t3106 / t388 - t3078) + t3084 + t3090 + t3096 + t3102 - t3083
+            - t3089 - t3095 - t3101 - T::lit(0.25) * (t387 * t3105 / t391));
+    let t3108 = t607
+        * (T::lit(0.75) * (t392 * t3105 / t604) - T::lit(0.25) * (t342 * t3105 / t391)
+            - T::lit(0.5) * (t387 * t3104 / t391 + t384 * t3106 / t391));
+    let t3109 = t3103 + t3108;
+    let t3110 = t3109 - t3083 - t3089 - t3095 - t3101 - t3107 - t3079;
+    let t3111 = T::lit(2.0) * (t2935 + t395 * t3110 - t2944);
+    let t3112 = t3077 + t342 * t3110;
+    let t3113 = T::lit(0.5) * (t3112 / t399 - t3078) + t3084 + t3090 + t3096 + t3102
+        + t3108 - t3083 - t3089 - t3095 - t3101 - t3107;
+    let t3114 = t404 * (t3113 - T::lit(0.25) * (t398 * t3111 / t402));
+    let t3115 = t614
+        * (T::lit(0.75) * (t403 * t3111 / t611) - T::lit(0.25) * (t342 * t3111 / t402)
+            - T::lit(0.5) * (t398 * t3110 / t402 + t395 * t3112 / t402));
+    let t3116 = t3109 + t3115;
+    let t3117 = t3116 - t3083 - t3089 - t3095 - t3101 - t3107 - t3114 - t3079;
+    let t3118 = T::lit(2.0) * (t2935 + t406 * t3117 - t2944);
+    let t3119 = t3077 + t342 * t3117;
+    let t3120 = T::lit(0.5) * (t3119 / t410 - t3078) + t3084 + t3090 + t3096 + t3102
+        + t3108 + t3115 - t3083 - t3089 - t3095 - t3101;
+    let t3121 = t415 * (t3120 - t3107 - t3114 - T::lit(0.25) * (t409 * t3118 / t413));
+    let t3122 = t621
+        * (T::lit(0.75) * (t414 * t3118 / t618) - T::lit(0.25) * (t342 * t3118 / t413)
+            - T::lit(0.5) * (t409 * t3117 / t413 + t406 * t3119 / t413));
+    let t3123 = t3116 + t3122;
+    let t3124 = t3123 - t3083 - t3089 - t3095 - t3101 - t3107 - t3114 - t3121 - t3079;
+    let t3125 = T::lit(2.0) * (t2935 + t417 * t3124 - t2944);
+    let t3126 = t3077 + t342 * t3124;
+    let t3127 = T::lit(0.5) * (t3126 / t421 - t3078) + t3084 + t3090 + t3096 + t3102
+        + t3108 + t3115 + t3122 - t3083 - t3089 - t3095;
+    let t3128 = t3123
+        + t628
+            * (T::lit(0.75) * (t425 * t3125 / t626)
+                - T::lit(0.25) * (t342 * t3125 / t424)
+                - T::lit(0.5) * (t420 * t3124 / t424 + t417 * t3126 / t424)) - t3083
+        - t3089 - t3095 - t3101 - t3107 - t3114;
+    let t3129 = t3128 - t3121
+        - t426
+            * (t3127 - t3101 - t3107 - t3114 - t3121
+                - T::lit(0.25) * (t420 * t3125 / t424)) - t3079;
+    let t3130 = t101 * t3129;
+    let t3131 = t2282 * t7;
+    let t3132 = t2942 * theta0;
+    let t3133 = t2013 * t7;
+    let t3134 = t3133 * theta0;
+    let t3135 = t2288 * t7;
+    let t3136 = t2290 * t7;
+    let t3137 = t2974 * a0;
+    let t3138 = t2067 * t6 + t2998 * A1s + t2084 * t7 + t3001 * A1s + t2968 * B1s
+        + t2125 * t7 + t2126 * t7 + t3042 * t992 + t3046 * a1_dot + t3051 * A1s
+        + t3054 * b1_dot - t2059 * t6;
+    let t3139 = t2940 * B1s + t2987 * B1s + t2070 * t7 * t96 + t1725 * t92 + t2078 * t7
+        + t2082 * t7 - t2941 * B1s - t2986 * B1s - t2965 * B1s - t2967 * B1s
+        - t1722 * t92 - t2077 * t7 * t96;
+    let t3140 = t2997 * A1s + t2068 * t7 + t2092 * t7 + t2096 * t7 + t2100 * t7 * t96
+        + t2104 * t7 + t1731 * t92 + t2111 * t7 + t2114 * t7 + t2119 * t7 + t2123 * t7
+        + t2969 * B1s;
+    let t3141 = t3140 + t3019 * A1s + t3020 * A1s + t3023 * A1s + t3025 * A1s
+        + t3040 * b1 + t2979 * B1s + t2983 * B1s + t3053 * t96 + t1828 * t89
+        - t2996 * A1s - t2073 * t7;
+    let t3142 = t3141 - t3000 * A1s - t3002 * A1s - t1729 * t92 - t2108 * t7 * t96
+        - t2110 * t7 - t2991 * B1s - t3021 * A1s - t3022 * A1s - t3033 * b1
+        - t3044 * a1_dot - t3048 * a1_dot;
+    let t3143 = t2063 * t7 + t3009 * t89 + t2134 * t6 + t2155 * t7 + t3032 * theta0
+        + t3035 * theta0 + t3049 * A1s + t3058 * a0 + t3062 * B1s + t3063 * B1s
+        + t2995 * t427 + t114 * t3129 + t135 * t3129;
+    let t3144 = t3143 + t3134 * t427 + t285 * t3129 + t287 * t3129 + t3135 * t427
+        + t214 * t3129 - t2066 * t7 - t3003 * t89 - t3011 * theta0 - t3030 * theta0
+        - t3037 * theta0 - t2972 * t1023 - t3060 * B1s;
+    let t3145 = t3005 * theta0 + t3013 * t89 * A1s + t3066 * t89 + t2963 * b1 * t92
+        + t3068 * t89 + t3014 * a1 * t92 + t286 * t3129 - t3008 * theta0
+        - t3014 * t89 * A1s - t2958 * b1 * t92 - t3067 * t89 - t3013 * a1 * t92;
+    let t3146 = t3006 * B1s + t2117 * t7 + t2136 * t7 + t2153 * t7 + t2156 * t7
+        + t2158 * t7 + t2936 * b1 * t92 + t3039 * t89 + t2972 * t992 + t3051 * b1
+        + t115 * t3129 + t3131 * t427;
+    let t3147 = t3146 + t635 * t3129 + t637 * t3129 + t290 * t3129 - t2115 * t7
+        - t2124 * t7 - t3010 * theta0 - t3012 * theta0 - t2157 * t7 - t3027 * B1s
+        - t3028 * t89 - t2984 * b1 * t92 - t3049 * b1;
+    let t3148 = T::lit(0.0625)
+        * (t3138 - t2999 * A1s - t2083 * t7 - t2094 * t7 - t2113 * t7 - t2121 * t7
+            - t3024 * A1s - t2975 * B1s - t2981 * B1s - t3042 * t1023)
+        + T::lit(0.08333333333333333)
+            * (t315 * t6 * theta0 + t2142 * t6 + t2145 * t6 - t2995 * theta0 - t2130 * t7
+                - t2147 * t6);
+    let t3149 = t3148 + T::lit(0.09375) * t3139
+        + T::lit(0.03125)
+            * (t3142 - t3050 * t96 - t1827 * t89 - t3050 * b1_dot - t3053 * b1_dot)
+        + T::lit(0.5) * (t3145 - t3069 * t89 - t289 * t3129)
+        + T::lit(0.125)
+            * (t3147 - t134 * t3129 - t633 * t3129 - t2287 * t7 * t427 - t166 * t3129)
+        + T::lit(0.16666666666666666) * (t2128 * t6) + t3015 * t89 + t3018 * t89
+        + T::lit(0.21875)
+            * (t3026 * t96 + t1823 * t89 + t3026 * b1_dot + t3038 * b1_dot - t3038 * t96
+                - t1826 * t89);
+    let t3150 = t3149
+        + T::lit(0.15625) * (t2969 * a1 + t3055 * a1_dot + t3057 * a1_dot - t2991 * a1)
+        + T::lit(0.375)
+            * (t2976 * a0 * theta0 + t3070 * a0_dot + t2982 * a0 * a0_dot + t2972 * t1042
+                + t288 * t3129 - t3059 * theta0 - t2993 * t1042)
+        - T::lit(0.25)
+            * (t3144 - t3065 * B1s - t560 * x_h * a0 - t3132 * t427 - t109 * t3129
+                - t181 * t6 * t427 - t632 * t3129 - t198 * t3129 - t3136 * t427)
+        - T::lit(0.1875)
+            * (t2081 * t7 + t2961 * B1s + t2993 * t992 + t2993 * t1023 - t2966 * B1s
+                - t2977 * B1s - t3052 * A1s);
+    let t3151 = t3150 - T::lit(0.041666666666666664) * (t2143 * t7) - t3016 * t89
+        - t3017 * t89 - T::lit(0.4375) * (t3041 * b1_dot)
+        - T::lit(0.3125) * (t3056 * a1_dot)
+        - T::lit(0.75)
+            * (t3071 * a0_dot + t3059 * t427 + t297 * t3129 - t3137 * t427
+                - t300 * t3129);
+    let t3152 = t647 * t3151;
+    let t3153 = T::lit(0.25)
+        * (t3073 + t3130 - t2945 - t2960 - t2961 - t2971 - t2975 - t2981 - t2985 - t2989
+            - t2994 - t257 * t3129) + t3074;
+    let t3154 = t3153 + t3076;
+    let t3155 = t649 * t3154;
+    let t3156 = t2431 + t3155 - t3152;
+    let t3157 = t3031 * t92;
+    let t3158 = t3036 * t92;
+    let t3159 = t2340 * t7;
+    let t3160 = t3004 * t92;
+    let t3161 = t2353 * t7;
+    let t3162 = t3161 * t89;
+    let t3163 = t3007 * t92;
+    let t3164 = t2357 * t7;
+    let t3165 = t3164 * t89;
+    let t3166 = t3042 * a1;
+    let t3167 = t1027 * x_h;
+    let t3168 = t2978 * a0_dot;
+    let t3169 = t1030 * x_h;
+    let t3170 = t2980 * a0_dot;
+    let t3171 = t2982 * a0_dot;
+    let t3172 = t3043 * a0;
+    let t3173 = t3045 * a0;
+    let t3174 = t2374 * t7;
+    let t3175 = t2970 * theta0;
+    let t3176 = t2974 * theta0;
+    let t3177 = t2972 * a0;
+    let t3178 = t3042 * a0;
+    let t3179 = t2940 * A1s + t2997 * B1s + t2987 * A1s + t2313 * t7 + t2322 * t7
+        + t2324 * t7 + t2118 * t7 * t96 + t1828 * t92 + t2327 * t7 + t2329 * t7
+        + t3019 * B1s + t3020 * B1s;
+    let t3180 = t3179 + t3023 * B1s + t3025 * B1s + t2969 * b1 + t3048 * t96
+        + t1725 * t89 + t3026 * a1_dot + t3038 * a1_dot + t3055 * t96 + t1729 * t89
+        + t3055 * b1_dot + t3057 * b1_dot;
+    let t3181 = t3180 - t2996 * B1s - t2941 * A1s - t2986 * A1s - t2965 * A1s
+        - t2967 * A1s - t2315 * t7 - t3000 * B1s - t3002 * B1s - t1827 * t92
+        - t2122 * t7 * t96 - t3021 * B1s;
+    let t3182 = t2320 * t7 + t2323 * t7 + t2961 * A1s + t2328 * t7 + t3024 * B1s
+        + t2974 * t992 + t2976 * t992 + t3041 * a1_dot + t3052 * B1s + t3056 * b1_dot
+        + t2976 * t1023 - t2966 * A1s - t2998 * B1s;
+    let t3183 = t2311 * t7 * B1s + t3039 * t92 + t2339 * t7 + t979 * x_h + t3160 * theta0
+        + t3165 * theta0 + t3170 * theta0 + t3060 * A1s + t3065 * A1s + t112 * t3129
+        + t259 * t3129 + t261 * t3129;
+    let t3184 = t3183 + t3175 * t427 + t265 * t3129 + t3178 * t427 + t283 * t3129
+        - t3028 * t92 - t2319 * t7 - t2344 * t7 - t977 * x_h - t3162 * theta0
+        - t3163 * theta0 - t3062 * A1s - t3063 * A1s;
+    let t3185 = t3157 * theta0 + t3061 * t92 * B1s + t2368 * t7 * t89 + t3016 * t92
+        + t3017 * t92 + t2371 * t7 * t89 + t256 * t3129 + t260 * t3129 - t3158 * theta0
+        - t3064 * t92 * B1s - t3015 * t92 - t2369 * t7 * t89;
+    let t3186 = t3006 * A1s + t2331 * t7 + t3003 * t92 + t2361 * t7 * t89 + t2973 * b1
+        + t3169 * a0_dot + t3172 * a0_dot + t3047 * a0 * a0_dot + t2976 * t1042
+        + t657 * t3129 + t258 * t3129 + t167 * t3129;
+    let t3187 = t3186 + t3058 * t427 + t264 * t3129 - t2330 * t7 - t2335 * t7
+        - t3027 * A1s - t2970 * t992 - t2352 * t7 * t89 - t3009 * t92 - t3166 * b1
+        - t3168 * theta0 - t3171 * theta0 - t2970 * t1042;
+    let t3188 = T::lit(0.0625)
+        * (t3182 - t3001 * B1s - t2336 * t7 - t2977 * A1s - t3046 * b1_dot - t3051 * B1s
+            - t2974 * t1023)
+        + T::lit(0.25)
+            * (t3184 - t3173 * a0_dot - t656 * t3129 - t3176 * t427 - t269 * t3129
+                - t3177 * t427 - t279 * t3129)
+        + T::lit(0.1875)
+            * (t2321 * t7 + t2337 * t7 + t2975 * A1s + t2981 * A1s - t2999 * B1s
+                - t2968 * A1s - t3054 * a1_dot) + T::lit(0.3125) * (t2317 * t7)
+        + T::lit(0.125)
+            * (t3187 - t116 * t3129 - t658 * t3129 - t634 * x_h * t427 - t659 * t3129);
+    let t3189 = t3188 + T::lit(0.4375) * (t2333 * t7) + t3066 * t92 + t3068 * t92
+        + T::lit(0.75)
+            * (t2348 * t7 + t3159 * t427 + t206 * t3129 - t192 * t3129 - t3174 * t427)
+        + T::lit(0.09375)
+            * (t2991 * A1s + t3033 * a1 + t3050 * a1_dot + t3053 * a1_dot - t2969 * A1s
+                - t2979 * A1s - t2983 * A1s - t3040 * a1)
+        - T::lit(0.03125)
+            * (t3181 - t3022 * B1s - t3044 * t96 - t1722 * t89 - t2991 * b1
+                - t3044 * b1_dot - t3048 * b1_dot - t3057 * t96 - t1731 * t89)
+        - T::lit(0.15625)
+            * (t2091 * t7 * t96 + t1826 * t92 + t2316 * t7 + t2318 * t7 - t1823 * t92
+                - t2095 * t7 * t96);
+    let t3190 = t3189 - T::lit(0.5) * (t3185 - t2370 * t7 * t89 - t3018 * t92)
+        - T::lit(0.21875) * (t2325 * t7 + t2332 * t7 + t2334 * t7 - t2326 * t7)
+        - T::lit(0.08333333333333333) * (t2338 * t6 + t3167 * a0_dot - t2343 * t6)
+        - T::lit(0.375)
+            * (t2342 * t7 * theta0 + t2346 * t7 + t2349 * t7 + t2350 * t7
+                - t3159 * theta0 - t2351 * t7 - t255 * t3129) - t3067 * t92 - t3069 * t92
+        - T::lit(0.041666666666666664) * (t1034 * x_h * a0_dot);
+    let t3191 = t444 * x_t;
+    let t3192 = t448 * x_t * t450 * t1201 * t452;
+    let t3193 = T::lit(0.125) * t3192;
+    let t3194 = t3193 - t3191;
+    let t3195 = t462
+        * (T::lit(0.125) * (t3192 + t447 * t3194 / t457)
+            - T::lit(0.5) * (t461 * t3194 / t460));
+    let t3196 = t1211
+        * (T::lit(1.5) * (t1581 * t3194 / t1209) - T::lit(0.25) * (t455 * t3194 / t460)
+            - T::lit(0.5) * (t456 * t3194 / t460));
+    let t3197 = t3196 + t3193 - t3191 - t3195;
+    let t3198 = t473
+        * (T::lit(0.125) * (t3192 + t447 * t3197 / t468) + t3196 - t3195
+            - T::lit(0.5) * (t472 * t3197 / t471));
+    let t3199 = t1219
+        * (T::lit(1.5) * (t1585 * t3197 / t1217) - T::lit(0.25) * (t466 * t3197 / t471)
+            - T::lit(0.5) * (t467 * t3197 / t471));
+    let t3200 = t3196 + t3199;
+    let t3201 = t3200 + t3193 - t3191 - t3195 - t3198;
+    let t3202 = t484
+        * (T::lit(0.125) * (t3192 + t447 * t3201 / t479) + t3196 + t3199 - t3195 - t3198
+            - T::lit(0.5) * (t483 * t3201 / t482));
+    let t3203 = t1226
+        * (T::lit(1.5) * (t1590 * t3201 / t1224) - T::lit(0.25) * (t477 * t3201 / t482)
+            - T::lit(0.5) * (t478 * t3201 / t482));
+    let t3204 = t3200 + t3203;
+    let t3205 = t3204 + t3193 - t3191 - t3195 - t3198 - t3202;
+    let t3206 = t495
+        * (T::lit(0.125) * (t3192 + t447 * t3205 / t490) + t3196 + t3199 + t3203 - t3195
+            - t3198 - t3202 - T::lit(0.5) * (t494 * t3205 / t493));
+    let t3207 = t1233
+        * (T::lit(1.5) * (t1595 * t3205 / t1231) - T::lit(0.25) * (t488 * t3205 / t493)
+            - T::lit(0.5) * (t489 * t3205 / t493));
+    let t3208 = t3204 + t3207;
+    let t3209 = t3208 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206;
+    let t3210 = T::lit(0.125) * (t3192 + t447 * t3209 / t501) + t3196 + t3199 + t3203
+        + t3207 - t3195 - t3198 - t3202 - t3206 - T::lit(0.5) * (t505 * t3209 / t504);
+    let t3211 = t506 * t3210;
+    let t3212 = t1240
+        * (T::lit(1.5) * (t1601 * t3209 / t1238) - T::lit(0.25) * (t499 * t3209 / t504)
+            - T::lit(0.5) * (t500 * t3209 / t504));
+    let t3213 = t3208 + t3212;
+    let t3214 = t3213 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206 - t3211;
+    let t3215 = T::lit(0.125) * (t3192 + t447 * t3214 / t512) + t3196 + t3199 + t3203
+        + t3207 + t3212 - t3195 - t3198 - t3202 - t3206;
+    let t3216 = t517 * (t3215 - t3211 - T::lit(0.5) * (t516 * t3214 / t515));
+    let t3217 = t1247
+        * (T::lit(1.5) * (t1607 * t3214 / t1245) - T::lit(0.25) * (t510 * t3214 / t515)
+            - T::lit(0.5) * (t511 * t3214 / t515));
+    let t3218 = t3213 + t3217;
+    let t3219 = t3218 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206 - t3211 - t3216;
+    let t3220 = T::lit(0.125) * (t3192 + t447 * t3219 / t523) + t3196 + t3199 + t3203
+        + t3207 + t3212 + t3217 - t3195 - t3198 - t3202;
+    let t3221 = t528
+        * (t3220 - t3206 - t3211 - t3216 - T::lit(0.5) * (t527 * t3219 / t526));
+    let t3222 = t1254
+        * (T::lit(1.5) * (t1613 * t3219 / t1252) - T::lit(0.25) * (t521 * t3219 / t526)
+            - T::lit(0.5) * (t522 * t3219 / t526));
+    let t3223 = t3218 + t3222;
+    let t3224 = t3223 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206 - t3211 - t3216
+        - t3221;
+    let t3225 = T::lit(0.125) * (t3192 + t447 * t3224 / t534) + t3196 + t3199 + t3203
+        + t3207 + t3212 + t3217 + t3222 - t3195 - t3198;
+    let t3226 = t3223
+        + t1262
+            * (T::lit(1.5) * (t1619 * t3224 / t1259)
+                - T::lit(0.25) * (t532 * t3224 / t536)
+                - T::lit(0.5) * (t533 * t3224 / t536)) + t3193 - t3191 - t3195 - t3198
+        - t3202 - t3206;
+    let t3227 = t3226 - t3211 - t3216 - t3221
+        - t1260
+            * (t3225 - t3202 - t3206 - t3211 - t3216 - t3221
+                - T::lit(0.5) * (t537 * t3224 / t536));
+    let t3228 = T::lit(0.5) * (t1404 * t1268);
+    let t3229 = t649 * t3151;
+    let t3230 = t647 * t3154;
+    let t3231 = -t3229 - t3230;
+    let t3232 = q_2 * Izz;
+    let t3233 = t141 * t6;
+    let t3234 = t2950 * B1s;
+    let t3235 = t2437 * t7;
+    let t3236 = t2953 * B1s;
+    let t3237 = t152 * x_h;
+    let t3238 = t3237 * t89;
+    let t3239 = t3238 * B1s;
+    let t3240 = t2443 * t7;
+    let t3241 = t3240 * t92;
+    let t3242 = t3241 * B1s;
+    let t3243 = t2447 * t7;
+    let t3244 = t3243 * theta0;
+    let t3245 = t160 * t6;
+    let t3246 = t2451 * t7;
+    let t3247 = t2453 * t7;
+    let t3248 = t3247 * t92;
+    let t3249 = t2457 * t7;
+    let t3250 = t3249 * t92;
+    let t3251 = t3164 * t92;
+    let t3252 = t2962 * b1;
+    let t3253 = t3252 * t89;
+    let t3254 = t3237 * a1;
+    let t3255 = t3254 * t89;
+    let t3256 = t2465 * t7;
+    let t3257 = t3256 * t92;
+    let t3258 = t183 * x_h;
+    let t3259 = t3258 * b1;
+    let t3260 = t3259 * t89;
+    let t3261 = t2472 * t7;
+    let t3262 = t2475 * t7;
+    let t3263 = t2949 * t92;
+    let t3264 = t3263 * A1s;
+    let t3265 = t2952 * t89;
+    let t3266 = t3265 * A1s;
+    let t3267 = t3237 * t92;
+    let t3268 = t3267 * A1s;
+    let t3269 = t3240 * t89;
+    let t3270 = t3269 * A1s;
+    let t3271 = t3237 * b1;
+    let t3272 = t3271 * t92;
+    let t3273 = t2485 * t7;
+    let t3274 = t3273 * t89;
+    let t3275 = t2962 * a1;
+    let t3276 = t3275 * t92;
+    let t3277 = t2490 * t7;
+    let t3278 = t3277 * t89;
+    let t3279 = t3258 * a1;
+    let t3280 = t3279 * t92;
+    let t3281 = t2495 * t7;
+    let t3282 = t3281 * t89;
+    let t3283 = t156 * x_h;
+    let t3284 = t3283 * a0;
+    let t3285 = t1918 * t92;
+    let t3286 = t2471 * t7 * t96;
+    let t3287 = t2512 * t7;
+    let t3288 = t3029 * t89;
+    let t3289 = t3271 * t89;
+    let t3290 = t3273 * t92;
+    let t3291 = t3161 * t92;
+    let t3292 = t2527 * t7;
+    let t3293 = t2957 * a1;
+    let t3294 = t2546 * t7;
+    let t3295 = t673 * x_h;
+    let t3296 = t148 * x_h;
+    let t3297 = t3283 * b1;
+    let t3298 = t162 * x_h;
+    let t3299 = t221 * x_h;
+    let t3300 = t3299 * a1_dot;
+    let t3301 = t3254 * t92;
+    let t3302 = t3256 * t89;
+    let t3303 = t3299 * a0_dot;
+    let t3304 = t674 * x_h;
+    let t3305 = t3299 * a0;
+    let t3306 = t224 * x_h;
+    let t3307 = t3306 * a0;
+    let t3308 = t108 * t3129;
+    let t3309 = t3133 * t427;
+    let t3310 = t306 * t3129;
+    let t3311 = t2988 * t427;
+    let t3312 = t2127 * t6 * t96 + t2508 * t6 + t2966 * theta0 + t3292 * theta0
+        + t3279 * b1 * t89 + t2534 * t7 * t92 + t3011 * B1s + t2559 * t7 + t3297 * theta0
+        + t2573 * t7 * t89 + t3254 * b1 * t92 + t3054 * a0_dot;
+    let t3313 = t3312 + t3178 * b1 + t3173 * a1_dot + t117 * t3129 + t2943 * t427
+        + t307 * t3129 + t200 * t3129 + t2990 * t427 + t2992 * t427 + t322 * t3129
+        + t2973 * t427 + t242 * t3129;
+    let t3314 = t3313 - t2506 * t6 * t96 - t2523 * t6 - t2961 * theta0 - t3293 * b1 * t89
+        - t2533 * t7 * t92 - t2538 * t7 - t2550 * t7 - t2975 * theta0 - t2981 * theta0
+        - t3004 * b1 * t92 - t2574 * t7 * t89;
+    let t3315 = T::lit(0.125)
+        * (t3314 - t3170 * A1s - t132 * t3129 - t2989 * t427 - t311 * t3129
+            - t2960 * t427 - t314 * t3129 - t2971 * t427 - t240 * t3129 - t2994 * t427
+            - t324 * t3129);
+    let t3316 = t2995 * B1s + t2129 * t7 * t96 + t1920 * t92 + t2509 * t7 + t3289 * A1s
+        + t3290 * A1s + t2520 * t6 + t2521 * t7 * t92 + t3255 * B1s + t3257 * B1s
+        + t3237 * t1023 * t89 + t1639 * x_h;
+    let t3317 = t3316 + t3032 * B1s + t3272 * B1s + t2957 * t992 * t92 + t2568 * t7 * t89
+        + t3160 * A1s + t3302 * A1s + t2575 * t7 * t89 + t3258 * t1023 * t92
+        - t1917 * t92 - t3245 * B1s - t2507 * t7 * t96;
+    let t3318 = t3317 - t3288 * A1s - t3157 * A1s - t2517 * t6 - t2522 * t7 * t92
+        - t3005 * B1s - t3291 * B1s - t2937 * t1023 * t89 - t1638 * x_h - t3030 * B1s
+        - t3274 * B1s - t2567 * t7 * t89;
+    let t3319 = t2940 * theta0 + t3286 * theta0 + t2511 * t7 + t2530 * t7 + t2537 * t7
+        + t2543 * t7 + t2152 * t7 * t96 + t3294 * A1s + t1927 * t92 + t2549 * t7
+        + t2554 * t7 + t2557 * t7;
+    let t3320 = t3319 + t2558 * t7 + t2969 * theta0 + t3298 * b1 + t2979 * theta0
+        + t3168 * A1s + t3299 * b1 * a0_dot + t3284 * B1s + t702 * x_h * a0
+        + t3305 * b1_dot + t3177 * b1 - t2941 * theta0 - t3285 * theta0;
+    let t3321 = t3320 - t2965 * theta0 - t2526 * t7 - t3010 * B1s - t3159 * A1s
+        - t1925 * t92 - t2548 * t7 * t96 - t3295 * theta0 - t3296 * b1 - t3169 * a1_dot
+        - t3050 * a0_dot - t3059 * B1s;
+    let t3322 = t1308 * x_h * t89 + t2503 * t7 * t92 + t2542 * t7 + t2553 * t7
+        + t2556 * t7 + t2561 * t7 * t92 + t3237 * t1042 * t89 + t3041 * a0_dot
+        + t3071 * b1_dot + t3006 * t427 + t234 * t3129;
+    let t3323 = T::lit(0.25)
+        * (t3322 + t3027 * t427 + t721 * t3129 - t2502 * t7 * t92 - t1309 * x_h * t89
+            - t2937 * t1042 * t89 - t2562 * t7 * t92 - t3137 * a1 - t719 * t3129
+            - t2968 * t427 - t2977 * t427 - t248 * t3129);
+    let t3324 = t2525 * t6 + t2541 * t7 + t2544 * t7 + t2552 * t7 + t2555 * t7
+        + t3026 * a0_dot + t3070 * t96 + t1172 * t6 * t89 + t3070 * b1_dot + t118 * t3129
+        + t318 * t3129 - t2510 * t6 - t2545 * t7;
+    let t3325 = T::lit(0.0625)
+        * (t3318 - t3258 * t992 * t92 - t3167 * a1_dot - t3162 * A1s - t3301 * A1s
+            - t2957 * t1023 * t92 - t2576 * t7 * t89) + t3323
+        + T::lit(0.041666666666666664)
+            * (t3287 * theta0 + t2529 * t6 + t3261 * B1s + t3304 * a1 * a0_dot
+                + t3304 * a0 * a1_dot - t2514 * t6 - t2540 * t7 - t2551 * t7
+                - t3300 * theta0 - t3303 * A1s);
+    let t3326 = t3325
+        + T::lit(0.020833333333333332) * (t2515 * t7 - t1312 * x_h * a1_dot)
+        + T::lit(0.1875)
+            * (t3237 * t992 * t89 + t2535 * t7 * t92 - t2937 * t992 * t89
+                - t2536 * t7 * t92)
+        + T::lit(0.20833333333333334) * (t2560 * t7 + t3307 * b1)
+        + T::lit(0.3333333333333333) * (t163 * t3129) - t3315
+        - T::lit(0.08333333333333333)
+            * (t3321 - t3033 * a0 - t3172 * a1_dot - t3284 * a1)
+        - T::lit(0.16666666666666666)
+            * (t3324 - t3305 * t96 - t1351 * t6 * t89 - t3059 * a1 - t310 * t3129
+                - t316 * t3129 - t165 * t3129)
+        - T::lit(0.5) * (t428 * t3129 + t174 * t3129 - t432 * t3129);
+    let t3327 = t728 * t3326;
+    let t3328 = t730 * t3190;
+    let t3329 = t3134 + t3012;
+    let t3330 = t3239 + t3011 + t3253 + t3255 + t3257 + t3261 + t3266 + t3268 + t3037
+        + t3272 + t3276 + t3137 + t3282 - t3234;
+    let t3331 = T::lit(0.25)
+        * (t3329 + t3262 + t3309 + t3310 - t3244 - t3136 - t3308 - t3311)
+        + T::lit(0.08333333333333333) * (t3245 - t3233)
+        + T::lit(0.16666666666666666) * (t3235 - t3246)
+        + T::lit(0.375) * (t3242 + t3248 - t3236 - t3250)
+        - T::lit(0.125)
+            * (t3330 - t3008 - t3251 - t3260 - t3264 - t3270 - t3035 - t3274 - t3278
+                - t3280 - t3284);
+    let t3332 = T::lit(0.5) * t2645;
+    let t3333 = T::lit(0.25) * (t1655 * t3227);
+    let t3334 = t79 + t733 * t3331 + y_h * t3231;
+    let t3335 = t3334 + t3332 - t3232 - t3327 - t3328 - t3333;
+    let t3336 = t2613 * t6;
+    let t3337 = t2950 * A1s;
+    let t3338 = t2953 * A1s;
+    let t3339 = t3238 * A1s;
+    let t3340 = t3241 * A1s;
+    let t3341 = t3277 * t92;
+    let t3342 = t3281 * t92;
+    let t3343 = t3034 * t89;
+    let t3344 = t3275 * t89;
+    let t3345 = t3279 * t89;
+    let t3346 = t3263 * B1s;
+    let t3347 = t3265 * B1s;
+    let t3348 = t3267 * B1s;
+    let t3349 = t3269 * B1s;
+    let t3350 = t3283 * theta0;
+    let t3351 = t3252 * t92;
+    let t3352 = t3247 * t89;
+    let t3353 = t3259 * t92;
+    let t3354 = t3249 * t89;
+    let t3355 = t2974 * t427;
+    let t3356 = t235 * t3129;
+    let t3357 = t2976 * t427;
+    let t3358 = t321 * t3129;
+    let t3359 = t3340 + t3341 + t3343 + t3158 + t3294 + t3346 + t3349 + t3165 + t3301
+        + t3352 + t3170 + t3353 + t3303 - t3338;
+    let t3360 = t3176 + t3171;
+    let t3361 = T::lit(0.375) * (t3337 + t3345 - t3339 - t3344)
+        + T::lit(0.125)
+            * (t3359 - t3342 - t3174 - t3289 - t3290 - t3347 - t3348 - t3163 - t3302
+                - t3351 - t3354) + T::lit(0.16666666666666666) * (t3298 - t3296);
+    let t3362 = t3155 - t3152;
+    let t3363 = p * Izz
+        + t727
+            * (t3361 - t3336 - t2633 * t6
+                - T::lit(0.25)
+                    * (t3360 + t3307 + t3355 + t3356 - t3350 - t3178 - t3357 - t3358))
+        + z_h * t3362 + T::lit(2.0) * t78;
+    let t3364 = t3363 - t77 - x_h * t3231;
+    let t3365 = t2939 + t2955 + t2966 + t2968 + t2977 + t2983 + t2647 * t7 * t92
+        + t3238 * theta0 + t2649 * t7 * t92 + t2650 * t7 + t2974 * A1s - t2948 - t2959
+        - t2967;
+    let t3366 = t3075 + t1408 * x_h * t89 + t3243 * B1s + t3287 + t3306 * a1
+        + t309 * t3129 - t2941 - t2965 - t2648 * t7 * t92 - t2651 * t7 - t3283 * A1s;
+    let t3367 = T::lit(0.5) * (t2951 + t2956 - t2954 - t2964)
+        + T::lit(0.125)
+            * (t2961 + t2975 + t1965 * t92 + t3292 + t1681 * x_h + t3297
+                - t2021 * t7 * t96)
+        - T::lit(0.16666666666666666) * (t3072 + t2973 + t3130 - t2945 - t2960 - t2971)
+        - T::lit(0.25)
+            * (t3365 - t2981 - t1407 * x_h * t89 - t3133 * B1s - t3241 * theta0
+                - t3258 * a0 * t89 - t3166 - t142 * t3129)
+        - T::lit(0.08333333333333333) * (t3366 - t3300)
+        - T::lit(0.041666666666666664) * (t3285 + t3295 - t3286);
+    let t3368 = t2532 * t7;
+    let t3369 = t2937 * t92;
+    let t3370 = t2946 * t89;
+    let t3371 = t2957 * b1;
+    let t3372 = t2658 * t7;
+    let t3373 = t3341 + t3343 + t3158 + t3346 + t3165 + t3352 + t3357 + t3358 + t3058
+        + t2970 * t427 + t239 * t3129 - t3338 - t3174 - t3347;
+    let t3374 = t3342 + t3289 + t3290 + t3348 + t3302 + t3354 + t3368 * t92 + t3288
+        + t3157 + t3369 * B1s + t3162 + t3372 * t89 - t3340 - t3349;
+    let t3375 = t3234 + t3008 + t3251 + t3264 + t3035 + t3278 + t3310 + t131 * t3129
+        - t3253 - t3266 - t3037 - t3276 - t3137 - t3311;
+    let t3376 = t3239 + t3255 + t3257 + t3268 + t3272 + t3282 + t2938 * B1s + t3005
+        + t3291 + t3369 * A1s + t3030 + t3368 * t89 - t3260 - t3270;
+    let t3377 = T::lit(0.5) * (t3329 + t3309 - t3011 - t3136 - t3308)
+        + T::lit(0.16666666666666666) * (t3262 + t3010 + t3059 - t3233 - t3244 - t3261)
+        + T::lit(0.25) * (t3375 - t3131 - t2942 * t427)
+        + T::lit(0.3333333333333333) * (t3235 + t3135 - t3132)
+        + T::lit(0.75) * (t3248 - t3236)
+        + T::lit(0.375) * (t3242 + t2947 * B1s - t3250 - t3372 * t92)
+        + T::lit(0.041666666666666664) * t3245
+        + T::lit(0.08333333333333333) * (t3284 - t3246);
+    let t3378 = t113 * B1s;
+    let t3379 = t1027 * t92;
+    let t3380 = t129 * theta0;
+    let t3381 = t2133 * t96;
+    let t3382 = t141 * B1s;
+    let t3383 = t1030 * t92;
+    let t3384 = t202 * t92;
+    let t3385 = t3384 * theta0;
+    let t3386 = t2127 * t151;
+    let t3387 = t3386 * b1_dot;
+    let t3388 = t549 * b1;
+    let t3389 = t181 * a1;
+    let t3390 = t1036 * t92;
+    let t3391 = t1038 * t92;
+    let t3392 = t1172 * t89;
+    let t3393 = t1174 * t89;
+    let t3394 = T::lit(0.16666666666666666) * t113;
+    let t3395 = T::lit(0.08333333333333333) * t315;
+    let t3396 = T::lit(0.25) * t141 - t3394 - t3395;
+    let t3397 = t333 * t3396;
+    let t3398 = t567 * t3396;
+    let t3399 = t3397 - T::lit(0.5) * (t569 * t3396);
+    let t3400 = t349
+        * (T::lit(0.5) * (t3399 / t344 - t3398) + T::lit(0.25) * (t572 * t3396 / t347));
+    let t3401 = t578
+        * (T::lit(0.25) * (t573 * t3396 / t347 + t574 * t3396 / t347)
+            - T::lit(0.5) * (t339 * t3399 / t347)
+            - T::lit(0.75) * (t576 * t3396 / t575));
+    let t3402 = T::lit(0.5) * t3398;
+    let t3403 = t3401 - t3402 - t3400;
+    let t3404 = t3397 + t342 * t3403;
+    let t3405 = t360
+        * (t3401 - T::lit(0.5) * (t3398 + t359 * t3403 / t358 - t3404 / t355) - t3400);
+    let t3406 = t3401
+        + t586
+            * (T::lit(1.5) * (t584 * t3403 / t583)
+                - T::lit(0.5)
+                    * (t353 * t3403 / t358 + t354 * t3403 / t358 + t351 * t3404 / t358));
+    let t3407 = t3406 - t3402 - t3400 - t3405;
+    let t3408 = t3397 + t342 * t3407;
+    let t3409 = t371
+        * (t3406 - T::lit(0.5) * (t3398 + t370 * t3407 / t369 - t3408 / t366) - t3400
+            - t3405);
+    let t3410 = t3406
+        + t593
+            * (T::lit(1.5) * (t591 * t3407 / t590)
+                - T::lit(0.5)
+                    * (t364 * t3407 / t369 + t365 * t3407 / t369 + t362 * t3408 / t369));
+    let t3411 = t3410 - t3402 - t3400 - t3405 - t3409;
+    let t3412 = t3397 + t342 * t3411;
+    let t3413 = t382
+        * (t3410 - T::lit(0.5) * (t3398 + t381 * t3411 / t380 - t3412 / t377) - t3400
+            - t3405 - t3409);
+    let t3414 = t3410
+        + t600
+            * (T::lit(1.5) * (t598 * t3411 / t597)
+                - T::lit(0.5)
+                    * (t375 * t3411 / t380 + t376 * t3411 / t380 + t373 * t3412 / t380));
+    let t3415 = t3414 - t3402 - t3400 - t3405 - t3409 - t3413;
+    let t3416 = t3397 + t342 * t3415;
+    let t3417 = t393
+        * (t3414 - T::lit(0.5) * (t3398 + t392 * t3415 / t391 - t3416 / t388) - t3400
+            - t3405 - t3409 - t3413);
+    let t3418 = t3414
+        + t607
+            * (T::lit(1.5) * (t605 * t3415 / t604)
+                - T::lit(0.5)
+                    * (t386 * t3415 / t391 + t387 * t3415 / t391 + t384 * t3416 / t391));
+    let t3419 = t3418 - t3402 - t3400 - t3405 - t3409 - t3413 - t3417;
+    let t3420 = t3397 + t342 * t3419;
+    let t3421 = t404
+        * (t3418 - T::lit(0.5) * (t3398 + t403 * t3419 / t402 - t3420 / t399) - t3400
+            - t3405 - t3409 - t3413 - t3417);
+    let t3422 = t3418
+        + t614
+            * (T::lit(1.5) * (t612 * t3419 / t611)
+                - T::lit(0.5)
+                    * (t397 * t3419 / t402 + t398 * t3419 / t402 + t395 * t3420 / t402));
+    let t3423 = t3422 - t3402 - t3400 - t3405 - t3409 - t3413 - t3417 - t3421;
+    let t3424 = t3397 + t342 * t3423;
+    let t3425 = t415
+        * (t3422 - T::lit(0.5) * (t3398 + t414 * t3423 / t413 - t3424 / t410) - t3400
+            - t3405 - t3409 - t3413 - t3417 - t3421);
+    let t3426 = t3422
+        + t621
+            * (T::lit(1.5) * (t619 * t3423 / t618)
+                - T::lit(0.5)
+                    * (t408 * t3423 / t413 + t409 * t3423 / t413 + t406 * t3424 / t413));
+    let t3427 = t3426 - t3402 - t3400 - t3405 - t3409 - t3413 - t3417 - t3421 - t3425;
+    let t3428 = t3397 + t342 * t3427;
+    let t3429 = t3426 - T::lit(0.5) * (t3398 + t425 * t3427 / t424 - t3428 / t421)
+        - t3400 - t3405 - t3409 - t3413 - t3417 - t3421 - t3425;
+    let t3430 = t3426
+        + t628
+            * (T::lit(1.5) * (t627 * t3427 / t626)
+                - T::lit(0.5)
+                    * (t419 * t3427 / t424 + t420 * t3427 / t424 + t417 * t3428 / t424))
+        - t3402 - t3400 - t3405 - t3409 - t3413;
+    let t3431 = t3430 - t3417 - t3421 - t3425 - t426 * t3429;
+    let t3432 = t101 * t3431;
+    let t3433 = t2127 * t96 + t2508;
+    let t3434 = t3380 + t3382 + t304 * theta0 + t315 * a1 + t115 * t3431 + t635 * t3431
+        + t637 * t3431 + t290 * t3431 - t3383 - t3388 - t3390 - t1040 * t92
+        - t134 * t3431;
+    let t3435 = T::lit(0.16666666666666666) * (t3433 - t2141 * b1_dot)
+        + T::lit(0.08333333333333333) * (t3379 + t2141 * t96 + t2517 - t3378)
+        + T::lit(0.125) * (t3434 - t633 * t3431 - t166 * t3431)
+        + T::lit(0.041666666666666664) * (t1034 * t92 + t547 * b1 - t315 * B1s)
+        + T::lit(0.625) * t2525 + T::lit(0.375) * (t3392 + t1176 * t89 + t288 * t3431)
+        - T::lit(0.25)
+            * (t3381 + t3385 + t2523 + t114 * t3431 + t135 * t3431 + t285 * t3431
+                + t287 * t3431 + t214 * t3431 - t3391 - t109 * t3431 - t632 * t3431
+                - t198 * t3431);
+    let t3436 = t3435
+        - T::lit(0.5) * (t2510 + t3389 + t289 * t3431 - t3387 - t286 * t3431)
+        - T::lit(0.75) * (t3393 + t297 * t3431 - t300 * t3431);
+    let t3437 = T::lit(0.25) * (t141 + t3432 - t257 * t3431) - t3394 - t3395;
+    let t3438 = t649 * t3437 - t647 * t3436;
+    let t3439 = t2859 * epsilon;
+    let t3440 = t141 * A1s;
+    let t3441 = t549 * a1;
+    let t3442 = t1174 * t92;
+    let t3443 = t1030 * t89;
+    let t3444 = t2927 * theta0;
+    let t3445 = t1038 * t89;
+    let t3446 = t2870 + t2874;
+    let t3447 = t181 * b1 + t3386 * a1_dot;
+    let t3448 = t2878 + t315 * b1 + t3441 + t3443 + t1040 * t89 + t657 * t3431
+        + t258 * t3431 + t167 * t3431 + t264 * t3431 - t2875 - t3440 - t830 * theta0;
+    let t3449 = T::lit(0.25)
+        * (t3439 + t3444 + t112 * t3431 + t259 * t3431 + t261 * t3431 + t265 * t3431
+            + t283 * t3431 - t2864 - t3445 - t656 * t3431 - t269 * t3431 - t279 * t3431)
+        + T::lit(0.625) * t2865;
+    let t3450 = t3449 + T::lit(0.375) * (t2872 + t1176 * t92 + t255 * t3431)
+        + T::lit(0.125) * (t3448 - t116 * t3431 - t658 * t3431 - t659 * t3431)
+        - T::lit(0.16666666666666666) * (t2859 + t2867 - t2141 * a1_dot)
+        - T::lit(0.08333333333333333) * (t3446 + t2859 * t155 - t2860)
+        - T::lit(0.5) * (t3447 + t256 * t3431 + t260 * t3431 - t2868)
+        - T::lit(0.041666666666666664) * (t547 * a1 + t1034 * t89 - t315 * A1s)
+        - T::lit(0.75) * (t3442 + t192 * t3431 - t206 * t3431);
+    let t3451 = t649 * t3436;
+    let t3452 = t647 * t3437;
+    let t3453 = -t3451 - t3452;
+    let t3454 = t221 * t92;
+    let t3455 = t141 * theta0;
+    let t3456 = t3384 * B1s;
+    let t3457 = t989 * t92;
+    let t3458 = t1012 * t92;
+    let t3459 = t3386 * a0_dot;
+    let t3460 = t549 * a0;
+    let t3461 = t2927 * A1s;
+    let t3462 = t1000 * t89;
+    let t3463 = t1019 * t89;
+    let t3464 = t306 * t3431;
+    let t3465 = t141 * t427;
+    let t3466 = t2145 + t141 * theta_t;
+    let t3467 = t3466 + t3457 + t3463 + t117 * t3431 + t307 * t3431 + t200 * t3431
+        + t322 * t3431 + t242 * t3431 - t2764 - t3456 - t3461 - t132 * t3431
+        - t311 * t3431 - t314 * t3431;
+    let t3468 = T::lit(0.1) * t2059
+        + T::lit(0.08333333333333333)
+            * (t2768 + t2776 + t1335 * t92 + t2506 * a0_dot - t2765 - t2772
+                - t1641 * t89)
+        + T::lit(0.16666666666666666)
+            * (t2770 + t3460 + t310 * t3431 + t315 * t427 + t316 * t3431 + t165 * t3431
+                - t2774 - t3455 - t118 * t3431 - t318 * t3431)
+        + T::lit(0.6666666666666666) * t2134
+        + T::lit(0.3333333333333333) * (t2778 + t163 * t3431);
+    let t3469 = t3468
+        + T::lit(0.041666666666666664)
+            * (t160 * theta0 + t1331 * t92 + t1642 * t89 - t3454 * B1s - t691 * a0
+                - t701 * A1s) + T::lit(0.025) * (t113 * (epsilon * t158) * theta_t)
+        - T::lit(0.125) * (t3467 - t240 * t3431 - t324 * t3431)
+        - T::lit(0.25)
+            * (t2128 + t3458 + t719 * t3431 + t248 * t3431 - t3462 - t234 * t3431
+                - t721 * t3431)
+        - T::lit(0.5) * (t3459 + t428 * t3431 + t3465 + t174 * t3431 - t432 * t3431);
+    let t3470 = t728 * t3469;
+    let t3471 = t730 * t3450;
+    let t3472 = t304 + t108 * t3431;
+    let t3473 = T::lit(0.125) * (t3384 + t3454) - T::lit(0.25) * (t3472 - t3464);
+    let t3474 = t733 * t3473 + y_h * t3453;
+    let t3475 = t3474 - t3470 - t3471;
+    let t3476 = t321 * t3431;
+    let t3477 = t830 + t235 * t3431;
+    let t3478 = t727 * (T::lit(0.125) * (t2927 + t701) - T::lit(0.25) * (t3477 - t3476))
+        + z_h * t3438 - x_h * t3453;
+    let t3479 = T::lit(0.3333333333333333) * t141;
+    let t3480 = T::lit(0.125) * t113;
+    let t3481 = t3384 * A1s;
+    let t3482 = t1000 * t92;
+    let t3483 = t1019 * t92;
+    let t3484 = t141 * a0;
+    let t3485 = t2927 * B1s;
+    let t3486 = t989 * t89;
+    let t3487 = t1012 * t89;
+    let t3488 = T::lit(0.125) * (t696 + t830);
+    let t3489 = t3488 - T::lit(0.25) * t2927;
+    let t3490 = t333 * t3489;
+    let t3491 = t567 * t3489;
+    let t3492 = t3490 - T::lit(0.5) * (t569 * t3489);
+    let t3493 = t349
+        * (T::lit(0.5) * (t3492 / t344 - t3491) + T::lit(0.25) * (t572 * t3489 / t347));
+    let t3494 = t578
+        * (T::lit(0.25) * (t573 * t3489 / t347 + t574 * t3489 / t347)
+            - T::lit(0.5) * (t339 * t3492 / t347)
+            - T::lit(0.75) * (t576 * t3489 / t575));
+    let t3495 = T::lit(0.5) * t3491;
+    let t3496 = t3494 - t3495 - t3493;
+    let t3497 = t3490 + t342 * t3496;
+    let t3498 = t360
+        * (t3494 - T::lit(0.5) * (t3491 + t359 * t3496 / t358 - t3497 / t355) - t3493);
+    let t3499 = t3494
+        + t586
+            * (T::lit(1.5) * (t584 * t3496 / t583)
+                - T::lit(0.5)
+                    * (t353 * t3496 / t358 + t354 * t3496 / t358 + t351 * t3497 / t358));
+    let t3500 = t3499 - t3495 - t3493 - t3498;
+    let t3501 = t3490 + t342 * t3500;
+    let t3502 = t371
+        * (t3499 - T::lit(0.5) * (t3491 + t370 * t3500 / t369 - t3501 / t366) - t3493
+            - t3498);
+    let t3503 = t3499
+        + t593
+            * (T::lit(1.5) * (t591 * t3500 / t590)
+                - T::lit(0.5)
+                    * (t364 * t3500 / t369 + t365 * t3500 / t369 + t362 * t3501 / t369));
+    let t3504 = t3503 - t3495 - t3493 - t3498 - t3502;
+    let t3505 = t3490 + t342 * t3504;
+    let t3506 = t382
+        * (t3503 - T::lit(0.5) * (t3491 + t381 * t3504 / t380 - t3505 / t377) - t3493
+            - t3498 - t3502);
+    let t3507 = t3503
+        + t600
+            * (T::lit(1.5) * (t598 * t3504 / t597)
+                - T::lit(0.5)
+                    * (t375 * t3504 / t380 + t376 * t3504 / t380 + t373 * t3505 / t380));
+    let t3508 = t3507 - t3495 - t3493 - t3498 - t3502 - t3506;
+    let t3509 = t3490 + t342 * t3508;
+    let t3510 = t393
+        * (t3507 - T::lit(0.5) * (t3491 + t392 * t3508 / t391 - t3509 / t388) - t3493
+            - t3498 - t3502 - t3506);
+    let t3511 = t3507
+        + t607
+            * (T::lit(1.5) * (t605 * t3508 / t604)
+                - T::lit(0.5)
+                    * (t386 * t3508 / t391 + t387 * t3508 / t391 + t384 * t3509 / t391));
+    let t3512 = t3511 - t3495 - t3493 - t3498 - t3502 - t3506 - t3510;
+    let t3513 = t3490 + t342 * t3512;
+    let t3514 = t404
+        * (t3511 - T::lit(0.5) * (t3491 + t403 * t3512 / t402 - t3513 / t399) - t3493
+            - t3498 - t3502 - t3506 - t3510);
+    let t3515 = t3511
+        + t614
+            * (T::lit(1.5) * (t612 * t3512 / t611)
+                - T::lit(0.5)
+                    * (t397 * t3512 / t402 + t398 * t3512 / t402 + t395 * t3513 / t402));
+    let t3516 = t3515 - t3495 - t3493 - t3498 - t3502 - t3506 - t3510 - t3514;
+    let t3517 = t3490 + t342 * t3516;
+    let t3518 = t415
+        * (t3515 - T::lit(0.5) * (t3491 + t414 * t3516 / t413 - t3517 / t410) - t3493
+            - t3498 - t3502 - t3506 - t3510 - t3514);
+    let t3519 = t3515
+        + t621
+            * (T::lit(1.5) * (t619 * t3516 / t618)
+                - T::lit(0.5)
+                    * (t408 * t3516 / t413 + t409 * t3516 / t413 + t406 * t3517 / t413));
+    let t3520 = t3519 - t3495 - t3493 - t3498 - t3502 - t3506 - t3510 - t3514 - t3518;
+    let t3521 = t3490 + t342 * t3520;
+    let t3522 = t3519 - T::lit(0.5) * (t3491 + t425 * t3520 / t424 - t3521 / t421)
+        - t3493 - t3498 - t3502 - t3506 - t3510 - t3514 - t3518;
+    let t3523 = t3519
+        + t628
+            * (T::lit(1.5) * (t627 * t3520 / t626)
+                - T::lit(0.5)
+                    * (t419 * t3520 / t424 + t420 * t3520 / t424 + t417 * t3521 / t424))
+        - t3495 - t3493 - t3498 - t3502 - t3506;
+    let t3524 = t3523 - t3510 - t3514 - t3518 - t426 * t3522;
+    let t3525 = t101 * t3524;
+    let t3526 = t2686 + t2687;
+    let t3527 = T::lit(0.08333333333333333) * t2338;
+    let t3528 = T::lit(0.041666666666666664) * t2343;
+    let t3529 = T::lit(0.15625) * (t2694 + t2695)
+        + T::lit(0.0625) * (t3482 + t3483 + t3486 - t3481 - t3485)
+        + T::lit(0.125)
+            * (t3484 + t115 * t3524 + t635 * t3524 + t637 * t3524 + t290 * t3524
+                - t134 * t3524 - t633 * t3524 - t166 * t3524)
+        + T::lit(0.5) * (t286 * t3524 - t289 * t3524) + T::lit(0.375) * (t288 * t3524)
+        + T::lit(0.75) * (t300 * t3524 - t297 * t3524);
+    let t3530 = t3529
+        - T::lit(0.03125)
+            * (t3526 + t2688 + t2689 + t2692 + t2693 - t2684 - t2685 - t2690 - t2691)
+        - t3527 - t3528 - T::lit(0.3125) * t3487;
+    let t3531 = t3530
+        - T::lit(0.25)
+            * (t114 * t3524 + t135 * t3524 + t285 * t3524 + t287 * t3524 + t214 * t3524
+                - t109 * t3524 - t632 * t3524 - t198 * t3524);
+    let t3532 = t3488 - T::lit(0.25) * (t2927 + t257 * t3524 - t3525);
+    let t3533 = t649 * t3532 - t647 * t3531;
+    let t3534 = T::lit(0.08333333333333333) * (t3466 - t2764);
+    let t3535 = t2765 + t2766;
+    let t3536 = T::lit(0.020833333333333332) * t2067;
+    let t3537 = t2770 + t2771;
+    let t3538 = t3459 + t3465;
+    let t3539 = t2778 + t2779;
+    let t3540 = T::lit(0.0625) * (t2059 + t3456 + t3462 - t3457)
+        + T::lit(0.041666666666666664) * (t2767 - t2147) + t3536
+        + T::lit(0.21875) * t3537 + T::lit(0.16666666666666666) * (t2142 - t2128)
+        + T::lit(0.09375) * (t2776 + t2777 - t2772 - t2773)
+        + T::lit(0.25)
+            * (t3539 + t112 * t3524 + t259 * t3524 + t261 * t3524 + t265 * t3524
+                + t283 * t3524 - t656 * t3524 - t269 * t3524 - t279 * t3524)
+        + T::lit(0.125)
+            * (t3460 + t657 * t3524 + t258 * t3524 + t167 * t3524 + t264 * t3524 - t3455
+                - t116 * t3524 - t658 * t3524 - t659 * t3524)
+        + T::lit(0.1875) * (t3461 - t3463);
+    let t3541 = t3540 + T::lit(0.375) * (t255 * t3524)
+        + T::lit(0.75) * (t206 * t3524 - t192 * t3524) - t3534
+        - T::lit(0.03125) * (t3535 + t2774 + t2775 - t2768 - t2769)
+        - T::lit(0.5) * (t3538 + t256 * t3524 + t260 * t3524 - t2134)
+        - T::lit(0.4375) * t3458;
+    let t3542 = t649 * t3531;
+    let t3543 = t647 * t3532;
+    let t3544 = -t3542 - t3543;
+    let t3545 = t108 * t3524;
+    let t3546 = t306 * t3524;
+    let t3547 = T::lit(0.125)
+        * (t2884 + t3445 + t117 * t3524 + t307 * t3524 + t200 * t3524 + t322 * t3524
+            + t242 * t3524 - t3444 - t132 * t3524 - t311 * t3524 - t314 * t3524
+            - t240 * t3524 - t324 * t3524);
+    let t3548 = T::lit(0.041666666666666664) * (t2866 + t2869 + t2879 - t2862 - t2876)
+        + T::lit(0.3333333333333333) * (t2891 + t163 * t3524)
+        + T::lit(0.16666666666666666)
+            * (t2872 + t3439 + t310 * t3524 + t316 * t3524 + t165 * t3524 - t118 * t3524
+                - t318 * t3524)
+        + T::lit(0.08333333333333333) * (t2873 + t2878 + t3441 + t3443 - t2875 - t3440)
+        - t3547 - T::lit(0.0625) * (t3446 - t2860)
+        - T::lit(0.020833333333333332) * (t2871 + t2877 - t2863)
+        - T::lit(0.25)
+            * (t3447 + t3442 + t719 * t3524 + t248 * t3524 - t234 * t3524
+                - t721 * t3524);
+    let t3549 = t3548 - T::lit(0.5) * (t428 * t3524 + t174 * t3524 - t432 * t3524);
+    let t3550 = t728 * t3549;
+    let t3551 = t730 * t3541;
+    let t3552 = t2613 + T::lit(0.25) * (t3546 - t3545);
+    let t3553 = t733 * t3552 + y_h * t3544;
+    let t3554 = t3553 - t3550 - t3551;
+    let t3555 = t235 * t3524;
+    let t3556 = t321 * t3524;
+    let t3557 = T::lit(0.08333333333333333) * t141;
+    let t3558 = T::lit(0.125) * t181;
+    let t3559 = t727 * (t3558 + T::lit(0.25) * (t3556 - t3555) - t3557 - t2931)
+        + z_h * t3533 - x_h * t3544;
+    let t3560 = T::lit(2.0) * t31;
+    let t3561 = T::lit(0.125) * (t304 + t129);
+    let t3562 = t3561 - T::lit(0.25) * t3384;
+    let t3563 = t333 * t3562;
+    let t3564 = t567 * t3562;
+    let t3565 = t3563 - T::lit(0.5) * (t569 * t3562);
+    let t3566 = t349
+        * (T::lit(0.5) * (t3565 / t344 - t3564) + T::lit(0.25) * (t572 * t3562 / t347));
+    let t3567 = t578
+        * (T::lit(0.25) * (t573 * t3562 / t347 + t574 * t3562 / t347)
+            - T::lit(0.5) * (t339 * t3565 / t347)
+            - T::lit(0.75) * (t576 * t3562 / t575));
+    let t3568 = T::lit(0.5) * t3564;
+    let t3569 = t3567 - t3568 - t3566;
+    let t3570 = t3563 + t342 * t3569;
+    let t3571 = t360
+        * (t3567 - T::lit(0.5) * (t3564 + t359 * t3569 / t358 - t3570 / t355) - t3566);
+    let t3572 = t3567
+        + t586
+            * (T::lit(1.5) * (t584 * t3569 / t583)
+                - T::lit(0.5)
+                    * (t353 * t3569 / t358 + t354 * t3569 / t358 + t351 * t3570 / t358));
+    let t3573 = t3572 - t3568 - t3566 - t3571;
+    let t3574 = t3563 + t342 * t3573;
+    let t3575 = t371
+        * (t3572 - T::lit(0.5) * (t3564 + t370 * t3573 / t369 - t3574 / t366) - t3566
+            - t3571);
+    let t3576 = t3572
+        + t593
+            * (T::lit(1.5) * (t591 * t3573 / t590)
+                - T::lit(0.5)
+                    * (t364 * t3573 / t369 + t365 * t3573 / t369 + t362 * t3574 / t369));
+    let t3577 = t3576 - t3568 - t3566 - t3571 - t3575;
+    let t3578 = t3563 + t342 * t3577;
+    let t3579 = t382
+        * (t3576 - T::lit(0.5) * (t3564 + t381 * t3577 / t380 - t3578 / t377) - t3566
+            - t3571 - t3575);
+    let t3580 = t3576
+        + t600
+            * (T::lit(1.5) * (t598 * t3577 / t597)
+                - T::lit(0.5)
+                    * (t375 * t3577 / t380 + t376 * t3577 / t380 + t373 * t3578 / t380));
+    let t3581 = t3580 - t3568 - t3566 - t3571 - t3575 - t3579;
+    let t3582 = t3563 + t342 * t3581;
+    let t3583 = t393
+        * (t3580 - T::lit(0.5) * (t3564 + t392 * t3581 / t391 - t3582 / t388) - t3566
+            - t3571 - t3575 - t3579);
+    let t3584 = t3580
+        + t607
+            * (T::lit(1.5) * (t605 * t3581 / t604)
+                - T::lit(0.5)
+                    * (t386 * t3581 / t391 + t387 * t3581 / t391 + t384 * t3582 / t391));
+    let t3585 = t3584 - t3568 - t3566 - t3571 - t3575 - t3579 - t3583;
+    let t3586 = t3563 + t342 * t3585;
+    let t3587 = t404
+        * (t3584 - T::lit(0.5) * (t3564 + t403 * t3585 / t402 - t3586 / t399) - t3566
+            - t3571 - t3575 - t3579 - t3583);
+    let t3588 = t3584
+        + t614
+            * (T::lit(1.5) * (t612 * t3585 / t611)
+                - T::lit(0.5)
+                    * (t397 * t3585 / t402 + t398 * t3585 / t402 + t395 * t3586 / t402));
+    let t3589 = t3588 - t3568 - t3566 - t3571 - t3575 - t3579 - t3583 - t3587;
+    let t3590 = t3563 + t342 * t3589;
+    let t3591 = t415
+        * (t3588 - T::lit(0.5) * (t3564 + t414 * t3589 / t413 - t3590 / t410) - t3566
+            - t3571 - t3575 - t3579 - t3583 - t3587);
+    let t3592 = t3588
+        + t621
+            * (T::lit(1.5) * (t619 * t3589 / t618)
+                - T::lit(0.5)
+                    * (t408 * t3589 / t413 + t409 * t3589 / t413 + t406 * t3590 / t413));
+    let t3593 = t3592 - t3568 - t3566 - t3571 - t3575 - t3579 - t3583 - t3587 - t3591;
+    let t3594 = t3563 + t342 * t3593;
+    let t3595 = t3592 - T::lit(0.5) * (t3564 + t425 * t3593 / t424 - t3594 / t421)
+        - t3566 - t3571 - t3575 - t3579 - t3583 - t3587 - t3591;
+    let t3596 = t3592
+        + t628
+            * (T::lit(1.5) * (t627 * t3593 / t626)
+                - T::lit(0.5)
+                    * (t419 * t3593 / t424 + t420 * t3593 / t424 + t417 * t3594 / t424))
+        - t3568 - t3566 - t3571 - t3575 - t3579;
+    let t3597 = t3596 - t3583 - t3587 - t3591 - t426 * t3595;
+    let t3598 = t101 * t3597;
+    let t3599 = T::lit(0.0625) * (t3458 + t3463 - t2059 - t3461) + t3534
+        + T::lit(0.09375) * (t3535 - t2768 - t2769)
+        + T::lit(0.041666666666666664) * (t2147 - t2767)
+        + T::lit(0.16666666666666666) * (t2128 - t2142)
+        + T::lit(0.5) * (t3538 + t286 * t3597 - t2134 - t289 * t3597)
+        + T::lit(0.21875) * (t2774 + t2775)
+        + T::lit(0.125)
+            * (t3455 + t115 * t3597 + t635 * t3597 + t637 * t3597 + t290 * t3597 - t3460
+                - t134 * t3597 - t633 * t3597 - t166 * t3597)
+        + T::lit(0.1875) * (t3457 - t3456) + T::lit(0.375) * (t288 * t3597);
+    let t3600 = t3599 + T::lit(0.75) * (t300 * t3597 - t297 * t3597) - t3536
+        - T::lit(0.03125) * (t3537 + t2776 + t2777 - t2772 - t2773)
+        - T::lit(0.25)
+            * (t3539 + t114 * t3597 + t135 * t3597 + t285 * t3597 + t287 * t3597
+                + t214 * t3597 - t109 * t3597 - t632 * t3597 - t198 * t3597)
+        - T::lit(0.4375) * t3462;
+    let t3601 = t3561 - T::lit(0.25) * (t3384 + t257 * t3597 - t3598);
+    let t3602 = t649 * t3601 - t647 * t3600;
+    let t3603 = T::lit(0.15625) * t3526
+        + T::lit(0.0625) * (t3481 + t3485 + t3487 - t3483 - t3486)
+        + T::lit(0.125)
+            * (t3484 + t657 * t3597 + t258 * t3597 + t167 * t3597 + t264 * t3597
+                - t116 * t3597 - t658 * t3597 - t659 * t3597)
+        + T::lit(0.25)
+            * (t112 * t3597 + t259 * t3597 + t261 * t3597 + t265 * t3597 + t283 * t3597
+                - t656 * t3597 - t269 * t3597 - t279 * t3597)
+        + T::lit(0.375) * (t255 * t3597) + T::lit(0.75) * (t206 * t3597 - t192 * t3597);
+    let t3604 = t3603
+        - T::lit(0.03125)
+            * (t2684 + t2685 + t2690 + t2691 + t2694 + t2695 - t2688 - t2689 - t2692
+                - t2693) - t3527 - t3528;
+    let t3605 = t3604 - T::lit(0.3125) * t3482
+        - T::lit(0.5) * (t256 * t3597 + t260 * t3597);
+    let t3606 = t649 * t3600;
+    let t3607 = t647 * t3601;
+    let t3608 = -t3606 - t3607;
+    let t3609 = t108 * t3597;
+    let t3610 = t306 * t3597;
+    let t3611 = t3433 + t3391 + t117 * t3597 + t307 * t3597 + t200 * t3597 + t322 * t3597
+        + t242 * t3597 - t3385 - t2523 - t132 * t3597 - t311 * t3597 - t314 * t3597
+        - t240 * t3597 - t324 * t3597;
+    let t3612 = T::lit(0.08333333333333333)
+        * (t3383 + t3388 + t3390 - t3380 - t3382 - t1351 * t89)
+        + T::lit(0.16666666666666666)
+            * (t3381 + t310 * t3597 + t316 * t3597 + t165 * t3597 - t3392 - t118 * t3597
+                - t318 * t3597)
+        + T::lit(0.3333333333333333) * (t2510 + t163 * t3597 - t2525)
+        + T::lit(0.25)
+            * (t3389 + t3393 + t234 * t3597 + t721 * t3597 - t3387 - t719 * t3597
+                - t248 * t3597) - T::lit(0.125) * t3611
+        - T::lit(0.0625) * (t3379 + t2517 - t3378);
+    let t3613 = t3612
+        - T::lit(0.041666666666666664)
+            * (t3454 * theta0 + t2506 * t96 + t2529 - t2514 - t1341 * t92)
+        - T::lit(0.020833333333333332) * (t1312 * t92 + t2520 - t160 * B1s)
+        - T::lit(0.5) * (t428 * t3597 + t174 * t3597 - t432 * t3597);
+    let t3614 = t728 * t3613;
+    let t3615 = t730 * t3605;
+    let t3616 = t3558 + T::lit(0.25) * (t3610 - t3609) - t3557 - t2931;
+    let t3617 = t733 * t3616 + y_h * t3608;
+    let t3618 = t3617 - t3614 - t3615;
+    let t3619 = t235 * t3597;
+    let t3620 = t321 * t3597;
+    let t3621 = t727 * (T::lit(0.25) * (t3620 - t3619) - t2613) + z_h * t3602
+        - x_h * t3608;
+    let t3622 = g * t13 * M_beta;
+    let t3623 = t15 * t13 * M_beta;
+    let t3624 = t3623 * t6 * t8;
+    let t3625 = t14 * t8 * (t539 * t57 * t7 - t97 * t6) + t3622 * t55 * t6 * t8
+        - t3622 * t56 * t57 * t7 * t8;
+    let t3626 = t3623 * t7 * t8;
+    let t3627 = t733 * t726 + t740 * t665 + t728 * t732 + t20 * t735 - y_h * t650;
+    let t3628 = t733 * t860 + t740 * t847 + t728 * t866 + t20 * t868 - y_h * t815;
+    let t3629 = t733 * t940 + t740 * t931 + t728 * t943 + t20 * t945 - y_h * t926;
+    let t3630 = T::lit(0.25) * (t1404 * t438 * t1197 / t1268);
+    let t3631 = t733 * t1375 + t740 * t1196 + t1405 * t1264 + t728 * t1382 + t20 * t1386
+        - y_h * t1137;
+    let t3632 = t733 * t1651 + t740 * t1577 + t728 * t1658 + t20 * t1663
+        + T::lit(0.25) * (t1680 * t1621) - y_h * t1678;
+    let t3633 = t733 * t1939 + t740 * t1840 + t1405 * t1885 + t728 * t1944 + t20 * t1946
+        - y_h * t1960;
+    let t3634 = q_2 * Ixx + t733 * t2600 + t740 * t2392 + t728 * t2608 + t20 * t2612
+        + t3332 + T::lit(0.25) * (t1680 * t2430) - t79 - y_h * t2309;
+    let t3635 = T::lit(0.5) * (t2644 * t437 * t438 / t1268);
+    let t3636 = t77 + t733 * t2895 + t740 * t2787 + t1405 * t2835 + t728 * t2901
+        + t20 * t2904 - t78 - p * Iyy - y_h * t2923;
+    let t3637 = T::lit(0.5) * (t1269 * (x_vf * x_vf) * t1268);
+    let t3638 = t733 * t3326 + t740 * t3190 + t728 * t3331 + t20 * t3335
+        + T::lit(0.25) * (t1680 * t3227) - t2434 - y_h * t3362;
+    let t3639 = t733 * t3469 + t740 * t3450 + t728 * t3473 + t20 * t3475 - y_h * t3438;
+    let t3640 = t733 * t3549 + t740 * t3541 + t728 * t3552 + t20 * t3554 - y_h * t3533;
+    let t3641 = t733 * t3613 + t740 * t3605 + t728 * t3616 + t20 * t3618 - y_h * t3602;
+    let t3642 = t3 * t13 * M_beta * y_h * t7 * t8;
+    let t3643 = t3 * t35 * t42;
+    let t3644 = t26 * t12;
+    let t3645 = t25 * t35;
+    let t3646 = t3645 * t34;
+    let t3647 = t27 * t3627;
+    let t3648 = t3626 * t668 + t3642 * t735 + t3644 * t739
+        - t746
+            * (t745 + T::lit(0.125) * (t164 + t540 + t542 + t741 + t743) + t744
+                - T::lit(0.25) * (t563 - t142 * t630)
+                - T::lit(0.16666666666666666) * (t631 + t175)
+                - T::lit(0.08333333333333333) * (t309 * t630) + T::lit(1.0));
+    let t3649 = t3648 - t3624 * t650 - t3647 * t23;
+    let t3650 = t27 * t3628;
+    let t3651 = t3626 * t850 + t3642 * t868 + t3644 * t875
+        - t746
+            * (T::lit(0.25) * (t662 + t306 + t142 * t802) - T::lit(0.125) * (t108 + t157)
+                - T::lit(0.08333333333333333) * (t736 + t309 * t802)
+                - T::lit(0.16666666666666666) * (t660 + t803)) - t3624 * t815
+        - t3650 * t23;
+    let t3652 = t27 * t3629;
+    let t3653 = t3626 * t934 + t3642 * t945 + t3644 * t948
+        - t746
+            * (T::lit(0.25) * (t640 + t142 * t920 - t321) + T::lit(0.125) * (t235 + t272)
+                - T::lit(0.08333333333333333) * (t669 + t309 * t920)
+                - T::lit(0.16666666666666666) * (t638 + t921)) - t3624 * t926
+        - t3652 * t23;
+    let t3654 = t27 * (t3631 - t3630);
+    let t3655 = t3626 * (t1271 - t1272 - t1277 - t1278) + t3642 * t1386 + t3644 * t1403
+        - t1412 - t3624 * (t1137 - t1136) - t3654 * t23;
+    let t3656 = t27 * (t3632 - t3228);
+    let t3657 = t3626 * (-t1624 - t1625 - t1627 - t1628) + t3642 * t1663 + t3644 * t1679
+        - t746
+            * (t1683 - T::lit(0.16666666666666666) * (t825 + t241 + t1526 - t1421)
+                - T::lit(0.08333333333333333)
+                    * (t1472 + t1408 * t89 + t688 + t309 * t1525 - t156 * A1s - t685)
+                - T::lit(0.041666666666666664) * t673 - t1682 * t96)
+        - t3624 * (t1540 - t1539);
+    let t3658 = t3657 - t3656 * t23;
+    let t3659 = t27 * t3633;
+    let t3660 = t3626 * (t1889 - t1888) + t3642 * t1946 + t3644 * t1964 - t1967
+        - t3624 * (t1822 - t1821) - t3659 * t23;
+    let t3661 = t27 * t3634;
+    let t3662 = t3626 * (-t2431 - t2432 - t2433) + t3642 * t2612 + t3644 * t2643
+        - t746
+            * (t2654 - T::lit(0.041666666666666664) * (t2504 + t2505 - t2563)
+                - t1682 * (t7 * (t88 - T::lit(2.0) * t85) - t6 * (t2646 + r * z_h)))
+        - t3624 * t2309 - t3661 * t23;
+    let t3663 = t27 * (t3636 - t3635);
+    let t3664 = t3626 * (t2839 - t2837 - t2838) + t3642 * t2904 + t3644 * t2926 - t2929
+        - t3624 * t2763 - t3663 * t23;
+    let t3665 = t27 * (t3638 - t3637);
+    let t3666 = t3626 * t3231 + t3642 * t3335 + t3644 * t3364
+        - t746
+            * (t3367
+                - t1682 * (t7 * (t2646 + p * x_h) - t6 * (t85 - v - T::lit(2.0) * t84)))
+        - t3624 * t3156 - t3665 * t23;
+    let t3667 = t27 * t3639;
+    let t3668 = t3626 * t3453 + t3642 * t3475 + t3644 * t3478
+        - t746
+            * (t3480 + T::lit(0.25) * (t181 + t142 * t3431) - t3479 - t2931
+                - T::lit(0.16666666666666666) * t3432
+                - T::lit(0.08333333333333333) * (t309 * t3431)) - t3624 * t3438
+        - t3667 * t23;
+    let t3669 = t27 * t3640;
+    let t3670 = t3626 * t3544 + t3642 * t3554 + t3644 * t3559
+        - t746
+            * (T::lit(0.25) * (t2927 + t142 * t3524 - t830)
+                - T::lit(0.08333333333333333) * (t696 + t309 * t3524 - t701)
+                - T::lit(0.16666666666666666) * t3525) - t3624 * t3533 - t3669 * t23;
+    let t3671 = t27 * t3641;
+    let t3672 = t3626 * t3608 + t3642 * t3618 + t3644 * t3621
+        - t746
+            * (T::lit(0.25) * (t3384 + t142 * t3597 - t304)
+                - T::lit(0.08333333333333333) * (t129 + t309 * t3597 - t3454)
+                - T::lit(0.16666666666666666) * t3598) - t3624 * t3602 - t3671 * t23;
+    let t3673 = t3645 * t10 * t34;
+    let t3674 = t3673 * t37;
+    let t3675 = t3674 * t3649
+        - t35
+            * (T::lit(0.25) * (t108 + t738 + t239 * t630) + T::lit(0.5) * (t662 - t737)
+                - T::lit(0.08333333333333333) * t157
+                - T::lit(0.16666666666666666) * (t736 + t131)
+                - T::lit(0.3333333333333333) * t660) - t3646 * t739;
+    let t3676 = t3674 * t3651 - t879 - t3646 * t875;
+    let t3677 = t3674 * t3653
+        - t35
+            * (T::lit(0.125) * (t101 + t145 + t852 + t880 - t149)
+                + T::lit(0.25) * (t257 + t947 + t239 * t920 - t851) + t881 - t882 - t865
+                - T::lit(0.5) * t946) - t3646 * t948;
+    let t3678 = t3674 * t3655
+        - t35
+            * (t1416 - T::lit(0.08333333333333333) * t1340 - T::lit(0.5) * t1395
+                - T::lit(0.16666666666666666) * t1170) - t3646 * t1403;
+    let t3679 = t3674 * t3658
+        - t35 * (t1689 - T::lit(0.5) * (t1676 + t1671 + t1672 - t203 - t213))
+        - t3646 * t1679;
+    let t3680 = t3674 * t3660
+        - t35
+            * (t1971 - T::lit(0.08333333333333333) * t1926 - T::lit(0.5) * t1955
+                - T::lit(0.16666666666666666) * t1829) - t3646 * t1964;
+    let t3681 = t3674 * t3662 - t35 * t2663 - t3646 * t2643;
+    let t3682 = t3674 * t3664 - t35 * (t2932 - T::lit(0.5) * t2919) - t3646 * t2926;
+    let t3683 = t3674 * t3666
+        - t35
+            * (T::lit(2.0) * (t3336 + t31 * t6) + T::lit(0.75) * (t3337 - t3344)
+                + T::lit(0.25) * (t3373 - t3163 - t3351)
+                + T::lit(0.375) * (t3345 + t3293 * t89 - t3339 - t2938 * A1s)
+                + T::lit(0.08333333333333333) * (t3294 + t3298)
+                + T::lit(0.16666666666666666) * (t3350 + t3303 + t3159 - t3307 - t3168)
+                - T::lit(0.125)
+                    * (t3374 - t3301 - t3353 - t2947 * A1s - t3370 * B1s - t3160
+                        - t3371 * t92)
+                - T::lit(0.3333333333333333) * (t3296 + t3177 - t3175)
+                - T::lit(0.5) * (t3360 + t3355 + t3356 - t3170 - t3178));
+    let t3684 = t3683 - t3646 * t3364;
+    let t3685 = t3674 * t3668
+        - t35
+            * (T::lit(0.16666666666666666) * (t701 - t696)
+                + T::lit(0.25) * (t3476 + t239 * t3431) - T::lit(0.5) * (t3477 - t2927))
+        - t3646 * t3478;
+    let t3686 = t3674 * t3670
+        - t35
+            * (t3480 + T::lit(0.25) * (t181 + t3556 + t239 * t3524) - t3479 - t2931
+                - T::lit(0.5) * t3555) - t3646 * t3559;
+    let t3687 = t3674 * t3672
+        - t35 * (t3560 + T::lit(0.25) * (t3620 + t239 * t3597) - T::lit(0.5) * t3619)
+        - t3646 * t3621;
+    let t3688 = T::lit(0.5) * (t38 * t3625 * t49 * t48 * t50) - t3625 * t37 * t48;
+    let t3689 = t36 * t13 * epsilon * t16 * t8 * t12;
+    let t3690 = t3689 * t37 * t48 * t50;
+    let t3691 = T::lit(0.5) * (t3690 * t3675)
+        - t35
+            * (T::lit(0.5) * (t640 - t717) + T::lit(0.16666666666666666) * (t239 - t669)
+                + T::lit(0.25) * (t718 + t131 * t630 - t235)
+                + T::lit(0.08333333333333333) * t272 - T::lit(0.3333333333333333) * t638)
+        - t3643 * t735 - t3647 * t45 - t37 * t3649 * t48;
+    let t3692 = T::lit(0.5) * (t3690 * t3676)
+        - t35
+            * (T::lit(0.125) * (t145 + t852 + t880 - t101 - t149)
+                + T::lit(0.25) * (t855 + t131 * t802 - t257 - t851) + t881 + t882 + t865
+                - T::lit(0.5) * t854) - t3643 * t868;
+    let t3693 = t3692 - t3650 * t45 - t37 * t3651 * t48;
+    let t3694 = T::lit(0.5) * (t3690 * t3677)
+        - t35
+            * (t745 + T::lit(0.1875) * t876 + T::lit(0.0625) * t877 + t744
+                + T::lit(0.25) * (t263 + t936 + t131 * t920)
+                - T::lit(0.125) * (t543 + t271 + t267 - t164) - T::lit(0.375) * t541
+                - t878 - T::lit(0.5) * t935) - t3643 * t945;
+    let t3695 = t3694 - t3652 * t45 - t37 * t3653 * t48;
+    let t3696 = T::lit(0.5) * (t3690 * t3678) - t35 * t1417 - t3643 * t1386 - t3654 * t45
+        - t37 * t3655 * t48;
+    let t3697 = T::lit(0.5) * (t3690 * t3679) - t35 * (t1693 - T::lit(0.5) * t1643)
+        - t3643 * t1663 - t3656 * t45 - t37 * t3658 * t48;
+    let t3698 = T::lit(0.5) * (t3690 * t3680) - t35 * t1972 - t3643 * t1946 - t3659 * t45
+        - t37 * t3660 * t48;
+    let t3699 = T::lit(0.5) * (t3690 * t3681)
+        - t35
+            * (t2666
+                - T::lit(0.16666666666666666)
+                    * (t2435 + t2476 + t2132 + t2203 - t2449 - t2473)
+                - T::lit(0.3333333333333333) * (t2438 + t2289 - t2284)) - t3643 * t2612
+        - t3661 * t45 - t37 * t3662 * t48;
+    let t3700 = T::lit(0.5) * (t3690 * t3682)
+        - t35
+            * (t2933
+                - T::lit(0.3333333333333333) * (t2840 + t197 * t2667 - t1565 * t2667))
+        - t3643 * t2904 - t3663 * t45 - t37 * t3664 * t48;
+    let t3701 = T::lit(0.5) * (t3690 * t3684)
+        - t35
+            * (t3377
+                - T::lit(0.125)
+                    * (t3376 - t3274 - t3280 - t2995 - t3371 * t89 - t3370 * A1s - t3032
+                        - t3293 * t92)) - t3643 * t3335 - t3665 * t45;
+    let t3702 = t3701 - t37 * t3666 * t48;
+    let t3703 = T::lit(0.5) * (t3690 * t3685)
+        - t35
+            * (T::lit(0.16666666666666666) * (t3454 - t129)
+                + T::lit(0.25) * (t3464 + t131 * t3431) - T::lit(0.5) * (t3472 - t3384))
+        - t3643 * t3475 - t3667 * t45 - t37 * t3668 * t48;
+    let t3704 = T::lit(0.5) * (t3690 * t3686)
+        - t35 * (T::lit(0.25) * (t3546 + t131 * t3524) - t3560 - T::lit(0.5) * t3545)
+        - t3643 * t3554 - t3669 * t45 - t37 * t3670 * t48;
+    let t3705 = T::lit(0.5) * (t3690 * t3687)
+        - t35
+            * (t3480 + T::lit(0.25) * (t181 + t3610 + t131 * t3597) - t3479 - t2931
+                - T::lit(0.5) * t3609) - t3643 * t3618 - t3671 * t45 - t37 * t3672 * t48;
+    let t3706 = T::lit(1.0) / t51;
+    let t3707 = t3674 * t47 * t3706;
+    let t3708 = t3673 * t3625 * t37 - t3707 * t3688;
+    let t3709 = t3675 - t3707 * t3691;
+    let t3710 = t3676 - t3707 * t3693;
+    let t3711 = t3677 - t3707 * t3695;
+    let t3712 = t3678 - t3707 * t3696;
+    let t3713 = t3679 - t3707 * t3697;
+    let t3714 = t3680 - t3707 * t3698;
+    let t3715 = t3681 - t3707 * t3699;
+    let t3716 = t3682 - t3707 * t3700;
+    let t3717 = t3684 - t3707 * t3702;
+    let t3718 = t3685 - t3707 * t3703;
+    let t3719 = t3686 - t3707 * t3704;
+    let t3720 = t3687 - t3707 * t3705;
+    let t3721 = t47 * t3706;
+    let t3722 = t3689 * t50;
+    let t3723 = t3625 - t3721 * t3688 - T::lit(0.5) * (t3722 * t3708);
+    let t3724 = t3649 - t3721 * t3691 - T::lit(0.5) * (t3722 * t3709);
+    let t3725 = t3651 - t3721 * t3693 - T::lit(0.5) * (t3722 * t3710);
+    let t3726 = t3653 - t3721 * t3695 - T::lit(0.5) * (t3722 * t3711);
+    let t3727 = t3655 - t3721 * t3696 - T::lit(0.5) * (t3722 * t3712);
+    let t3728 = t3658 - t3721 * t3697 - T::lit(0.5) * (t3722 * t3713);
+    let t3729 = t3660 - t3721 * t3698 - T::lit(0.5) * (t3722 * t3714);
+    let t3730 = t3662 - t3721 * t3699 - T::lit(0.5) * (t3722 * t3715);
+    let t3731 = t3664 - t3721 * t3700 - T::lit(0.5) * (t3722 * t3716);
+    let t3732 = t3666 - t3721 * t3702 - T::lit(0.5) * (t3722 * t3717);
+    let t3733 = t3668 - t3721 * t3703 - T::lit(0.5) * (t3722 * t3718);
+    let t3734 = t3670 - t3721 * t3704 - T::lit(0.5) * (t3722 * t3719);
+    let t3735 = t3672 - t3721 * t3705 - T::lit(0.5) * (t3722 * t3720);
+    let t3736 = t22 * t37;
+    let t3737 = t43 * t3706;
+    let t3738 = -(t3736 * t3723) - t3737 * t3688;
+    let t3739 = t3627 - t3736 * t3724 - t3737 * t3691;
+    let t3740 = t3628 - t3736 * t3725 - t3737 * t3693;
+    let t3741 = t3629 - t3736 * t3726 - t3737 * t3695;
+    let t3742 = t3631 - t3736 * t3727 - t3737 * t3696 - t3630;
+    let t3743 = t3632 - t3736 * t3728 - t3737 * t3697 - t3228;
+    let t3744 = t3633 - t3736 * t3729 - t3737 * t3698;
+    let t3745 = t3634 - t3736 * t3730 - t3737 * t3699;
+    let t3746 = t3636 - t3736 * t3731 - t3737 * t3700 - t3635;
+    let t3747 = t3638 - t3736 * t3732 - t3737 * t3702 - t3637;
+    let t3748 = t3639 - t3736 * t3733 - t3737 * t3703;
+    let t3749 = t3640 - t3736 * t3734 - t3737 * t3704;
+    let t3750 = t3641 - t3736 * t3735 - t3737 * t3705;
+    let t3751 = t10 * t37;
+    let t3752 = t41 * t50;
+    let t3753 = Ixz * t27;
+    let t3754 = t11 * t7 * t37;
+    let t3755 = t41 * t7 * t3706;
+    let t3756 = t9 * t7 * t37;
+    let t3757 = t17 * t94 * t35 * I_beta;
+    let t3758 = t9 * t6 * t37;
+    let t3759 = -t64 - t66;
+    let t3760 = T::lit(1.0) / t55;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t10 + w * (t8 - t7),
-            v * t0 * t2 * t5 + w * t0 * t2 * t4 - t17 * t3,
-            v * t3759 + w * (t15 - t14) - t18 * t2,
+            v * t63 + w * (t61 - t60),
+            v * t53 * t55 * t58 + w * t53 * t55 * t57 - t70 * t56,
+            v * t3759 + w * (t68 - t67) - t71 * t55,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t0 * t2,
-            t9,
-            t10,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            v * t16 + w * t3759,
-            v * t1 * t2 * t5 + w * t1 * t2 * t4 - t18 * t3,
-            t17 * t2 + v * t9 + w * t10,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t1 * t2,
-            t11 + t13,
-            t16,
+            t53 * t55,
+            t62,
+            t63,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9433,15 +9401,15 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t2 * t4 - w * t2 * t5,
-            -(v * t3 * t5) - w * t3 * t4 - u_2 * t2,
+            v * t69 + w * t3759,
+            v * t54 * t55 * t58 + w * t54 * t55 * t57 - t71 * t56,
+            t70 * t55 + v * t62 + w * t63,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            T::lit(0.0),
-            -t3,
-            t2 * t5,
-            t2 * t4,
+            t54 * t55,
+            t64 + t66,
+            t69,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9453,8 +9421,28 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t19 * t23,
-            t22 * (t19 * t19 + T::lit(1.0)),
+            v * t55 * t57 - w * t55 * t58,
+            -(v * t56 * t58) - w * t56 * t57 - u_2 * t55,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            -t56,
+            t55 * t58,
+            t55 * t57,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t72 * t76,
+            t75 * (t72 * t72 + T::lit(1.0)),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9463,8 +9451,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            t5 * t19,
-            t4 * t19,
+            t58 * t72,
+            t57 * t72,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9473,7 +9461,7 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t20 - t21,
+            -t73 - t74,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9483,28 +9471,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t4,
-            -t5,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t3760 * t23,
-            t3760 * t3760 * t3 * t22,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t3760 * t5,
-            t3760 * t4,
+            t57,
+            -t58,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9513,6 +9481,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
+            t3760 * t76,
+            t3760 * t3760 * t56 * t75,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9521,16 +9491,13 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
+            t3760 * t58,
+            t3760 * t57,
             T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(1.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
         [
-            T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9548,6 +9515,27 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(1.0),
             T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(1.0),
+            T::lit(0.0),
         ],
         [
             T::lit(0.0),
@@ -9574,223 +9562,223 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3585 * (-(t501 * t2) - t3751 * t3716),
+            t15 * (-(t538 * t55) - t3758 * t3723),
             T::lit(0.0),
-            t3585 * (t613 - t3751 * t3717),
-            t3585 * (t778 - t3751 * t3718),
-            t3585 * (t889 - t3751 * t3719),
-            t3585 * (t1100 - t3751 * t3720 - t1099),
-            t3585 * (t1503 - t3751 * t3721 - t1502),
-            t3585 * (t1785 - t3751 * t3722 - t1784),
-            t3585 * (t2272 - t3751 * t3723),
-            t3585 * (t2726 - t3751 * t3724),
-            t3585 * (t3119 - t3751 * t3725),
-            t3585 * (t3401 - t3751 * t3726),
-            t3585 * (t3496 - t3751 * t3727),
-            t3585 * (t3565 - t3751 * t3728),
+            t15 * (t650 - t3758 * t3724),
+            t15 * (t815 - t3758 * t3725),
+            t15 * (t926 - t3758 * t3726),
+            t15 * (t1137 - t3758 * t3727 - t1136),
+            t15 * (t1540 - t3758 * t3728 - t1539),
+            t15 * (t1822 - t3758 * t3729 - t1821),
+            t15 * (t2309 - t3758 * t3730),
+            t15 * (t2763 - t3758 * t3731),
+            t15 * (t3156 - t3758 * t3732),
+            t15 * (t3438 - t3758 * t3733),
+            t15 * (t3533 - t3758 * t3734),
+            t15 * (t3602 - t3758 * t3735),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t48 * t4,
-            -(t502 * t5),
+            t97 * t57,
+            -(t539 * t58),
             T::lit(0.0),
-            t3750 * t628,
-            t3750 * t810,
-            t3750 * t894,
-            t3585
-                * (t609 * t1159 + t1230 * t1227 - t1101
-                    - T::lit(0.25) * (t1232 * t390 * t1160 / t1231)
-                    - T::lit(0.5) * (t1233 * S_y / t1097)),
-            t3585
-                * (t609 * t1540 + T::lit(0.25) * (t1586 * t1584)
+            t3757 * t665,
+            t3757 * t847,
+            t3757 * t931,
+            t15
+                * (t646 * t1196 + t1267 * t1264 - t1138
+                    - T::lit(0.25) * (t1269 * t438 * t1197 / t1268)
+                    - T::lit(0.5) * (t1270 * S_y / t1134)),
+            t15
+                * (t646 * t1577 + T::lit(0.25) * (t1623 * t1621)
                     - T::lit(0.5)
-                        * (t1232 * t1231 + rho * S_y * t1097
-                            + t386 * rho * S_y / t1097)),
-            t3585
-                * (t1587 + t609 * t1803 + t1230 * t1848
-                    - T::lit(0.5) * (t1589 * S_y / t1097)),
-            t3585 * (t1623 + t2273 + t609 * t2355 + T::lit(0.25) * (t1586 * t2393)),
-            t3585
-                * (t609 * t2750 + t1230 * t2798
-                    - T::lit(0.5) * (t1341 * t389 * t390 / t1231)),
-            t3585 * (t609 * t3153 + T::lit(0.25) * (t1586 * t3190) - t3191 - t2799),
-            t3750 * t3413,
-            t3750 * t3504,
-            t3750 * t3568,
+                        * (t1269 * t1268 + rho * S_y * t1134
+                            + t434 * rho * S_y / t1134)),
+            t15
+                * (t1624 + t646 * t1840 + t1267 * t1885
+                    - T::lit(0.5) * (t1626 * S_y / t1134)),
+            t15 * (t1660 + t2310 + t646 * t2392 + T::lit(0.25) * (t1623 * t2430)),
+            t15
+                * (t646 * t2787 + t1267 * t2835
+                    - T::lit(0.5) * (t1378 * t437 * t438 / t1268)),
+            t15 * (t646 * t3190 + T::lit(0.25) * (t1623 * t3227) - t3228 - t2836),
+            t3757 * t3450,
+            t3757 * t3541,
+            t3757 * t3605,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t48 * t5),
-            t3585 * (t3749 * t3716 - t501 * t3 * t4),
+            -(t97 * t58),
+            t15 * (t3756 * t3723 - t538 * t56 * t57),
             T::lit(0.0),
-            t3585 * (t3749 * t3717 - t629 - t630),
-            t3585 * (t3749 * t3718 - t811 - t812),
-            t3585 * (t3749 * t3719 - t895 - t896),
-            t3585 * (t1234 + t3749 * t3720 - t1235 - t1240 - t1241),
-            t3585 * (t3749 * t3721 - t1587 - t1588 - t1590 - t1591),
-            t3585 * (t3749 * t3722 - t1849 - t1850 - t1851),
-            t3585 * (t3749 * t3723 - t2394 - t2395 - t2396),
-            t3585 * (t2802 + t3749 * t3724 - t2800 - t2801),
-            t3585 * (t3749 * t3725 - t3192 - t3193),
-            t3585 * (t3749 * t3726 - t3414 - t3415),
-            t3585 * (t3749 * t3727 - t3505 - t3506),
-            t3585 * (t3749 * t3728 - t3569 - t3570),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t3595 * (t3746 * t3731 + t3747 * t3716 - T::lit(0.5) * (t3748 * t3681)),
-            T::lit(0.0),
-            t3595
-                * (t697 + t3746 * t3732 + t3747 * t3717 - t692 - t694
-                    - T::lit(0.5) * (t3748 * t3684)),
-            t3595
-                * (t830 + t3746 * t3733 + t3747 * t3718 - t824 - t825
-                    - T::lit(0.5) * (t3748 * t3686)),
-            t3595
-                * (t907 + t3746 * t3734 + t3747 * t3719 - t904 - t905
-                    - T::lit(0.5) * (t3748 * t3688)),
-            t3595
-                * (t1348 + t3746 * t3735 + t3747 * t3720 + t1347 - t1339 - t1340 - t1343
-                    - T::lit(0.5) * (t3748 * t3689)),
-            t3595
-                * (t1625 + t3746 * t3736 + t3747 * t3721
-                    + T::lit(0.5) * (t1617 - t3748 * t3690) - t1615 - t1616 - t1624),
-            t3595
-                * (t1908 + t3746 * t3737 + t3747 * t3722 - t1903 - t1904 - t1905
-                    - T::lit(0.5) * (t3748 * t3691)),
-            t3595
-                * (t2574 + t3746 * t3738 + t3747 * t3723 - t2564 - t2565
-                    - T::lit(0.5) * (t2567 + t3748 * t3692) - t2573),
-            t3595
-                * (t2866 + t3746 * t3739 + t3747 * t3724
-                    + T::lit(0.5) * (t2861 - t3748 * t3693) - t27 - t2859 - t2860
-                    - t2862),
-            t3595
-                * (t3297 + t3746 * t3740 + t3747 * t3725
-                    + T::lit(0.5) * (t2608 - t3748 * t3695) - t3195 - t3290 - t3291
-                    - t3296),
-            t3595
-                * (t3437 + t3746 * t3741 + t3747 * t3726 - t3433 - t3434
-                    - T::lit(0.5) * (t3748 * t3696)),
-            t3595
-                * (t3516 + t3746 * t3742 + t3747 * t3727 - t3513 - t3514
-                    - T::lit(0.5) * (t3748 * t3697)),
-            t3595
-                * (t3580 + t3746 * t3743 + t3747 * t3728 - t3577 - t3578
-                    - T::lit(0.5) * (t3748 * t3698)),
+            t15 * (t3756 * t3724 - t666 - t667),
+            t15 * (t3756 * t3725 - t848 - t849),
+            t15 * (t3756 * t3726 - t932 - t933),
+            t15 * (t1271 + t3756 * t3727 - t1272 - t1277 - t1278),
+            t15 * (t3756 * t3728 - t1624 - t1625 - t1627 - t1628),
+            t15 * (t3756 * t3729 - t1886 - t1887 - t1888),
+            t15 * (t3756 * t3730 - t2431 - t2432 - t2433),
+            t15 * (t2839 + t3756 * t3731 - t2837 - t2838),
+            t15 * (t3756 * t3732 - t3229 - t3230),
+            t15 * (t3756 * t3733 - t3451 - t3452),
+            t15 * (t3756 * t3734 - t3542 - t3543),
+            t15 * (t3756 * t3735 - t3606 - t3607),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3622 * (-(t3744 * t3716) - T::lit(0.5) * (t3745 * t3701)),
+            t3 * (t3753 * t3738 + t3754 * t3723 - T::lit(0.5) * (t3755 * t3688)),
             T::lit(0.0),
-            t3622 * (t702 - t3744 * t3717 - T::lit(0.5) * (t3745 * t3702)),
-            t3622 * (t838 - t3744 * t3718 - T::lit(0.5) * (t3745 * t3703)),
-            t3622 * (t911 - t3744 * t3719 - T::lit(0.5) * (t3745 * t3704)),
-            t3622
-                * (T::lit(0.5) * (t1365 - t3745 * t3705) + t1362 + t1363 - t1364
-                    - t3744 * t3720),
-            t3622 * (t1642 - t3744 * t3721 - T::lit(0.5) * (t3745 * t3706)),
-            t3622
-                * (T::lit(0.5) * (t1920 - t3745 * t3707) + t1922 + t1924 - t1925
-                    - t3744 * t3722),
-            t3622 * (t2605 - t3744 * t3723 - t2604 - T::lit(0.5) * (t3745 * t3708)),
-            t3622
-                * (t2888 - T::lit(0.5) * (t2884 + t3745 * t3709) - t2887
-                    - t3744 * t3724),
-            t3622 * (t3327 - t3744 * t3725 - T::lit(0.5) * (t3745 * t3710)),
-            t3622 * (t3441 - t3744 * t3726 - T::lit(0.5) * (t3745 * t3711)),
-            t3622 * (t3522 - t3744 * t3727 - T::lit(0.5) * (t3745 * t3712)),
-            t3622 * (t3584 - t3744 * t3728 - T::lit(0.5) * (t3745 * t3713)),
+            t3
+                * (t734 + t3753 * t3739 + t3754 * t3724 - t729 - t731
+                    - T::lit(0.5) * (t3755 * t3691)),
+            t3
+                * (t867 + t3753 * t3740 + t3754 * t3725 - t861 - t862
+                    - T::lit(0.5) * (t3755 * t3693)),
+            t3
+                * (t944 + t3753 * t3741 + t3754 * t3726 - t941 - t942
+                    - T::lit(0.5) * (t3755 * t3695)),
+            t3
+                * (t1385 + t3753 * t3742 + t3754 * t3727 + t1384 - t1376 - t1377 - t1380
+                    - T::lit(0.5) * (t3755 * t3696)),
+            t3
+                * (t1662 + t3753 * t3743 + t3754 * t3728
+                    + T::lit(0.5) * (t1654 - t3755 * t3697) - t1652 - t1653 - t1661),
+            t3
+                * (t1945 + t3753 * t3744 + t3754 * t3729 - t1940 - t1941 - t1942
+                    - T::lit(0.5) * (t3755 * t3698)),
+            t3
+                * (t2611 + t3753 * t3745 + t3754 * t3730 - t2601 - t2602
+                    - T::lit(0.5) * (t2604 + t3755 * t3699) - t2610),
+            t3
+                * (t2903 + t3753 * t3746 + t3754 * t3731
+                    + T::lit(0.5) * (t2898 - t3755 * t3700) - t80 - t2896 - t2897
+                    - t2899),
+            t3
+                * (t3334 + t3753 * t3747 + t3754 * t3732
+                    + T::lit(0.5) * (t2645 - t3755 * t3702) - t3232 - t3327 - t3328
+                    - t3333),
+            t3
+                * (t3474 + t3753 * t3748 + t3754 * t3733 - t3470 - t3471
+                    - T::lit(0.5) * (t3755 * t3703)),
+            t3
+                * (t3553 + t3753 * t3749 + t3754 * t3734 - t3550 - t3551
+                    - T::lit(0.5) * (t3755 * t3704)),
+            t3
+                * (t3617 + t3753 * t3750 + t3754 * t3735 - t3614 - t3615
+                    - T::lit(0.5) * (t3755 * t3705)),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3628 * t3731,
+            t25 * (-(t3751 * t3723) - T::lit(0.5) * (t3752 * t3708)),
             T::lit(0.0),
-            t3628 * t3732,
-            t3628 * t3733,
-            t3628 * t3734,
-            t3628 * t3735,
-            t3628 * t3736,
-            t3628 * t3737,
-            t3628 * t3738,
-            t3628 * t3739,
-            t3628 * t3740,
-            t3628 * t3741,
-            t3628 * t3742,
-            t3628 * t3743,
+            t25 * (t739 - t3751 * t3724 - T::lit(0.5) * (t3752 * t3709)),
+            t25 * (t875 - t3751 * t3725 - T::lit(0.5) * (t3752 * t3710)),
+            t25 * (t948 - t3751 * t3726 - T::lit(0.5) * (t3752 * t3711)),
+            t25
+                * (T::lit(0.5) * (t1402 - t3752 * t3712) + t1399 + t1400 - t1401
+                    - t3751 * t3727),
+            t25 * (t1679 - t3751 * t3728 - T::lit(0.5) * (t3752 * t3713)),
+            t25
+                * (T::lit(0.5) * (t1957 - t3752 * t3714) + t1959 + t1961 - t1962
+                    - t3751 * t3729),
+            t25 * (t2642 - t3751 * t3730 - t2641 - T::lit(0.5) * (t3752 * t3715)),
+            t25
+                * (t2925 - T::lit(0.5) * (t2921 + t3752 * t3716) - t2924
+                    - t3751 * t3731),
+            t25 * (t3364 - t3751 * t3732 - T::lit(0.5) * (t3752 * t3717)),
+            t25 * (t3478 - t3751 * t3733 - T::lit(0.5) * (t3752 * t3718)),
+            t25 * (t3559 - t3751 * t3734 - T::lit(0.5) * (t3752 * t3719)),
+            t25 * (t3621 - t3751 * t3735 - T::lit(0.5) * (t3752 * t3720)),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3660 * t3716,
+            t27 * t3738,
             T::lit(0.0),
-            t3660 * t3717,
-            t3660 * t3718,
-            t3660 * t3719,
-            t3660 * t3720,
-            t3660 * t3721,
-            t3660 * t3722,
-            t3660 * t3723,
-            t3660 * t3724,
-            t3660 * t3725,
-            t3660 * t3726,
-            t3660 * t3727,
-            t3660 * t3728,
+            t27 * t3739,
+            t27 * t3740,
+            t27 * t3741,
+            t27 * t3742,
+            t27 * t3743,
+            t27 * t3744,
+            t27 * t3745,
+            t27 * t3746,
+            t27 * t3747,
+            t27 * t3748,
+            t27 * t3749,
+            t27 * t3750,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3679 * t3701,
+            t37 * t3723,
             T::lit(0.0),
-            t3679 * t3702,
-            t3679 * t3703,
-            t3679 * t3704,
-            t3679 * t3705,
-            t3679 * t3706,
-            t3679 * t3707,
-            t3679 * t3708,
-            t3679 * t3709,
-            t3679 * t3710,
-            t3679 * t3711,
-            t3679 * t3712,
-            t3679 * t3713,
+            t37 * t3724,
+            t37 * t3725,
+            t37 * t3726,
+            t37 * t3727,
+            t37 * t3728,
+            t37 * t3729,
+            t37 * t3730,
+            t37 * t3731,
+            t37 * t3732,
+            t37 * t3733,
+            t37 * t3734,
+            t37 * t3735,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3699 * t3681,
+            t50 * t3708,
             T::lit(0.0),
-            t3699 * t3684,
-            t3699 * t3686,
-            t3699 * t3688,
-            t3699 * t3689,
-            t3699 * t3690,
-            t3699 * t3691,
-            t3699 * t3692,
-            t3699 * t3693,
-            t3699 * t3695,
-            t3699 * t3696,
-            t3699 * t3697,
-            t3699 * t3698,
+            t50 * t3709,
+            t50 * t3710,
+            t50 * t3711,
+            t50 * t3712,
+            t50 * t3713,
+            t50 * t3714,
+            t50 * t3715,
+            t50 * t3716,
+            t50 * t3717,
+            t50 * t3718,
+            t50 * t3719,
+            t50 * t3720,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t3706 * t3688,
+            T::lit(0.0),
+            t3706 * t3691,
+            t3706 * t3693,
+            t3706 * t3695,
+            t3706 * t3696,
+            t3706 * t3697,
+            t3706 * t3698,
+            t3706 * t3699,
+            t3706 * t3700,
+            t3706 * t3702,
+            t3706 * t3703,
+            t3706 * t3704,
+            t3706 * t3705,
         ],
     ])
 }
@@ -9808,1162 +9796,1160 @@ pub fn jacobian_inputs<T: Real>(
     M_beta, _, theta_t, _, i_s, x_h, y_h, z_h, teeter, R_t, Omega_t, sigma_t, a_t, x_t,
     z_t, _, _, _, _, _, _, _, _, _, _, _] = *params;
     let [theta0, A1s, B1s, theta_tr] = *inputs;
-    let t0 = T::lit(1.0) / Omega;
-    let t1 = t0 * t0;
-    let t2 = i_s.sin();
-    let t3 = i_s.cos();
-    let t4 = u_2 + q_2 * z_h - r * y_h;
-    let t5 = v + r * x_h - p * z_h;
-    let t6 = w + p * y_h - q_2 * x_h;
-    let t7 = t3 * t4 + t2 * t6;
-    let t8 = t3 * t6 - t2 * t4;
-    let t9 = T::lit(1.0) / R;
-    let t10 = p * t3 + r * t2;
-    let t11 = R * R;
-    let t12 = t11 * t11;
-    let t13 = T::lit(1.0) / I_beta;
-    let t14 = rho * t12;
-    let t15 = t14 * a * chord * t13;
-    let t16 = q_2 * rho;
-    let t17 = t16 * t12 * t0 * a * chord * t13;
-    let t18 = t14 * t0 * a * chord * t13;
-    let t19 = t18 * t10;
-    let t20 = t15 * theta_t;
-    let t21 = t15 * theta0;
-    let t22 = t9 * t9;
-    let t23 = t5 * t5;
-    let t24 = t22 * t1;
-    let t25 = rho * t11 * t1 * a * chord * t13;
-    let t26 = t25 * theta_t;
-    let t27 = t25 * t23;
-    let t28 = R * t11;
-    let t29 = rho * t28;
-    let t30 = t29 * t1 * a * chord * t13;
-    let t31 = t30 * t7 * t10;
-    let t32 = t29 * t0 * a * chord * t13;
-    let t33 = t32 * t7;
-    let t34 = t33 * B1s;
-    let t35 = t7 * t7;
-    let t36 = t25 * t35;
-    let t37 = t25 * epsilon;
-    let t38 = t37 * t23;
-    let t39 = t37 * t35;
-    let t40 = epsilon * epsilon;
-    let t41 = epsilon * t40;
-    let t42 = t30 * t41;
-    let t43 = t40 * t40;
-    let t44 = t18 * t43;
-    let t45 = t18 * a0_dot;
-    let t46 = t15 * K1;
-    let t47 = t46 * a0;
-    let t48 = t25 * K1 * a0;
-    let t49 = t18 * epsilon;
-    let t50 = t49 * a0_dot;
-    let t51 = t37 * K1 * a0;
-    let t52 = t25 * b1;
-    let t53 = t25 * a1;
-    let t54 = t53 * t23;
-    let t55 = t30 * a0_dot;
-    let t56 = t55 * t7;
-    let t57 = t32 * a0;
-    let t58 = t57 * t7;
-    let t59 = t52 * t35;
-    let t60 = t32 * K1;
-    let t61 = t60 * b1 * t7;
-    let t62 = t37 * a1;
-    let t63 = t30 * epsilon;
-    let t64 = t63 * a0_dot;
-    let t65 = t64 * t7;
-    let t66 = t32 * epsilon;
-    let t67 = t66 * a1;
-    let t68 = t67 * t7;
-    let t69 = t37 * b1;
-    let t70 = t25 * t40;
-    let t71 = t70 * b1;
-    let t72 = t70 * a1;
-    let t73 = t30 * t40;
-    let t74 = t73 * a0_dot;
-    let t75 = t42 * a0_dot;
-    let t76 = t32 * t41;
-    let t77 = t76 * a0;
-    let t78 = t30 * b1_dot;
-    let t79 = t78 * t7;
-    let t80 = t63 * b1_dot;
-    let t81 = t80 * t7;
-    let t82 = t73 * b1_dot;
-    let t83 = t82 * t7;
-    let t84 = t32 * t40;
-    let t85 = t84 * a1;
-    let t86 = t85 * t7;
-    let t87 = t16 * t28 * t1 * a * chord * t13;
-    let t88 = t87 * t5;
-    let t89 = t32 * t5;
-    let t90 = t89 * A1s;
-    let t91 = t60 * a1 * t5;
-    let t92 = t66 * b1;
-    let t93 = t92 * t5;
-    let t94 = t84 * b1;
-    let t95 = t94 * t5;
-    let t96 = t30 * a1_dot;
-    let t97 = t96 * t5;
-    let t98 = t63 * a1_dot;
-    let t99 = t98 * t5;
-    let t100 = t73 * a1_dot;
-    let t101 = t100 * t5;
-    let t102 = t15 * b1;
-    let t103 = t15 * epsilon;
-    let t104 = t103 * b1;
-    let t105 = t15 * t43;
-    let t106 = t18 * a1_dot;
-    let t107 = t49 * a1_dot;
-    let t108 = t53 * t5 * t7;
-    let t109 = t55 * t5;
-    let t110 = t64 * t5;
-    let t111 = t18 * b1_dot;
-    let t112 = t49 * b1_dot;
-    let t113 = t15 * a1;
-    let t114 = t103 * a1;
-    let t115 = t52 * t5 * t7;
-    let t116 = t57 * t5;
-    let t117 = t70 * theta_t;
-    let t118 = t73 * t7 * t10;
-    let t119 = t84 * t7;
-    let t120 = t119 * B1s;
-    let t121 = t15 * t41;
-    let t122 = t121 * theta0;
-    let t123 = t105 * theta_t;
-    let t124 = t84 * K1;
-    let t125 = t124 * b1 * t7;
-    let t126 = t18 * t41;
-    let t127 = t126 * a0_dot;
-    let t128 = t121 * K1 * a0;
-    let t129 = t87 * t40;
-    let t130 = t129 * t5;
-    let t131 = t84 * t5;
-    let t132 = t131 * A1s;
-    let t133 = t124 * a1 * t5;
-    let t134 = t15 * t40;
-    let t135 = T::lit(0.25) * (t15 - t134);
-    let t136 = t20 + t26 * t23 + t31 + t26 * t35 + t79 + t83 + t88 + t97 + t101
-        - t117 * t23 - t118 - t117 * t35 - t123;
-    let t137 = t34 + t38 * theta0 + t39 * theta0 + t48 * t35 + t48 * t23 + t81 + t86
-        + t90 + t93 + t99 + t125 + t133;
-    let t138 = t137 - t27 * theta0 - t36 * theta0 - t50 - t51 * t35 - t61 - t68
-        - t51 * t23 - t91 - t95 - t120 - t132;
-    let t139 = T::lit(1.0) / rho;
-    let t140 = t22 * t22;
-    let t141 = T::lit(1.0) / T::PI();
-    let t142 = t139 * Nb;
-    let t143 = t142 * (t9 * t140) * I_beta * t141;
-    let t144 = t143
-        * (T::lit(0.125) * (t136 - t130)
-            - T::lit(0.16666666666666666) * (t45 + t47 + t122 - t21 - t128)
-            - T::lit(0.25) * t138 - T::lit(0.08333333333333333) * t127);
-    let t145 = t144 + t142 * (t22 * t140) * t0 * I_beta * t8 * t141 * t135;
-    let t146 = t145 * t145 + T::lit(0.0000000001);
-    let t147 = (T::lit(0.5) * t146.sqrt()).sqrt();
-    let t148 = t9 * t0 * t8 - t147;
-    let t149 = t148 * t148;
-    let t150 = t24 * t23 + t24 * t35;
-    let t151 = t143 * t135;
-    let t152 = t144 + t151 * t148;
-    let t153 = (t150 + t149).sqrt();
-    let t154 = T::lit(0.5) * (t152 / t153) - t147;
-    let t155 = t153 * t153;
-    let t156 = t153 * t155;
-    let t157 = T::lit(1.0)
-        / (T::lit(0.5) * (t151 / t153 - t148 * t152 / t156) + T::lit(1.0));
-    let t158 = t154 * t157;
-    let t159 = t148 - t158;
-    let t160 = t159 * t159;
-    let t161 = t151 * t159;
-    let t162 = t144 + t161;
-    let t163 = (t150 + t160).sqrt();
-    let t164 = T::lit(0.5) * (t162 / t163) - t147 - t158;
-    let t165 = t163 * t163;
-    let t166 = t163 * t165;
-    let t167 = t159 * t162;
-    let t168 = T::lit(1.0) / (T::lit(0.5) * (t151 / t163 - t167 / t166) + T::lit(1.0));
-    let t169 = t164 * t168;
-    let t170 = t159 - t169;
-    let t171 = t170 * t170;
-    let t172 = t151 * t170;
-    let t173 = t144 + t172;
-    let t174 = (t150 + t171).sqrt();
-    let t175 = T::lit(0.5) * (t173 / t174) - t147 - t158 - t169;
-    let t176 = t174 * t174;
-    let t177 = t174 * t176;
-    let t178 = t170 * t173;
-    let t179 = T::lit(1.0) / (T::lit(0.5) * (t151 / t174 - t178 / t177) + T::lit(1.0));
-    let t180 = t175 * t179;
-    let t181 = t170 - t180;
-    let t182 = t181 * t181;
-    let t183 = t151 * t181;
-    let t184 = t144 + t183;
-    let t185 = (t150 + t182).sqrt();
-    let t186 = T::lit(0.5) * (t184 / t185) - t147 - t158 - t169 - t180;
-    let t187 = t185 * t185;
-    let t188 = t185 * t187;
-    let t189 = t181 * t184;
-    let t190 = T::lit(1.0) / (T::lit(0.5) * (t151 / t185 - t189 / t188) + T::lit(1.0));
-    let t191 = t186 * t190;
-    let t192 = t181 - t191;
-    let t193 = t192 * t192;
-    let t194 = t151 * t192;
-    let t195 = t144 + t194;
-    let t196 = (t150 + t193).sqrt();
-    let t197 = T::lit(0.5) * (t195 / t196) - t147 - t158 - t169 - t180 - t191;
-    let t198 = t196 * t196;
-    let t199 = t196 * t198;
-    let t200 = t192 * t195;
-    let t201 = T::lit(1.0) / (T::lit(0.5) * (t151 / t196 - t200 / t199) + T::lit(1.0));
-    let t202 = t197 * t201;
-    let t203 = t192 - t202;
-    let t204 = t203 * t203;
-    let t205 = t151 * t203;
-    let t206 = t144 + t205;
-    let t207 = (t150 + t204).sqrt();
-    let t208 = T::lit(0.5) * (t206 / t207) - t147 - t158 - t169 - t180 - t191 - t202;
-    let t209 = t207 * t207;
-    let t210 = t207 * t209;
-    let t211 = t203 * t206;
-    let t212 = T::lit(1.0) / (T::lit(0.5) * (t151 / t207 - t211 / t210) + T::lit(1.0));
-    let t213 = t208 * t212;
-    let t214 = t203 - t213;
-    let t215 = t214 * t214;
-    let t216 = t151 * t214;
-    let t217 = t144 + t216;
-    let t218 = (t150 + t215).sqrt();
-    let t219 = T::lit(0.5) * (t217 / t218) - t147 - t158 - t169 - t180 - t191 - t202
-        - t213;
-    let t220 = t218 * t218;
-    let t221 = t218 * t220;
-    let t222 = t214 * t217;
-    let t223 = T::lit(1.0) / (T::lit(0.5) * (t151 / t218 - t222 / t221) + T::lit(1.0));
-    let t224 = t219 * t223;
-    let t225 = t214 - t224;
-    let t226 = t225 * t225;
-    let t227 = t151 * t225;
-    let t228 = t144 + t227;
-    let t229 = (t150 + t226).sqrt();
-    let t230 = T::lit(0.5) * (t228 / t229) - t147 - t158 - t169 - t180 - t191 - t202
-        - t213 - t224;
-    let t231 = t229 * t229;
-    let t232 = t229 * t231;
-    let t233 = t225 * t228;
-    let t234 = T::lit(1.0) / (T::lit(0.5) * (t151 / t229 - t233 / t232) + T::lit(1.0));
-    let t235 = t225 - t230 * t234;
-    let t236 = t15 * t235;
-    let t237 = t33 * t235;
-    let t238 = t66 * t7;
-    let t239 = t89 * t235;
-    let t240 = t66 * t5;
-    let t241 = t134 * t235;
-    let t242 = u_2 + q_2 * z_t;
-    let t243 = v + r * x_t - p * z_t;
-    let t244 = w - q_2 * x_t;
-    let t245 = T::lit(1.0) / R_t;
-    let t246 = T::lit(1.0) / Omega_t;
-    let t247 = t245 * t245 * (t246 * t246);
-    let t248 = t245 * t246;
-    let t249 = t247 * (t242 * t242) + t247 * (t244 * t244);
-    let t250 = T::lit(0.5) * t249 + T::lit(0.3333333333333333);
-    let t251 = sigma_t * a_t;
-    let t252 = t251 * t250;
-    let t253 = T::lit(0.5) * (t252 * theta_tr);
-    let t254 = t253 - T::lit(0.25) * (t248 * sigma_t * a_t * t243);
-    let t255 = t254 * t254 + T::lit(0.0000000001);
-    let t256 = (T::lit(0.5) * t255.sqrt()).sqrt();
-    let t257 = -(t248 * t243) - t256;
-    let t258 = t257 * t257;
-    let t259 = t253 + T::lit(0.25) * (t251 * t257);
-    let t260 = (t249 + t258).sqrt();
-    let t261 = T::lit(0.5) * (t259 / t260) - t256;
-    let t262 = t260 * t260;
-    let t263 = t260 * t262;
-    let t264 = T::lit(1.0)
-        / (T::lit(0.125) * (t251 / t260) - T::lit(0.5) * (t257 * t259 / t263)
-            + T::lit(1.0));
-    let t265 = t261 * t264;
-    let t266 = t257 - t265;
-    let t267 = t266 * t266;
-    let t268 = t251 * t266;
-    let t269 = t253 + T::lit(0.25) * t268;
-    let t270 = (t249 + t267).sqrt();
-    let t271 = T::lit(0.5) * (t269 / t270) - t256 - t265;
-    let t272 = t270 * t270;
-    let t273 = t270 * t272;
-    let t274 = t266 * t269;
-    let t275 = T::lit(1.0)
-        / (T::lit(0.125) * (t251 / t270) - T::lit(0.5) * (t274 / t273) + T::lit(1.0));
-    let t276 = t271 * t275;
-    let t277 = t266 - t276;
-    let t278 = t277 * t277;
-    let t279 = t251 * t277;
-    let t280 = t253 + T::lit(0.25) * t279;
-    let t281 = (t249 + t278).sqrt();
-    let t282 = T::lit(0.5) * (t280 / t281) - t256 - t265 - t276;
-    let t283 = t281 * t281;
-    let t284 = t281 * t283;
-    let t285 = t277 * t280;
-    let t286 = T::lit(1.0)
-        / (T::lit(0.125) * (t251 / t281) - T::lit(0.5) * (t285 / t284) + T::lit(1.0));
-    let t287 = t282 * t286;
-    let t288 = t277 - t287;
-    let t289 = t288 * t288;
-    let t290 = t251 * t288;
-    let t291 = t253 + T::lit(0.25) * t290;
-    let t292 = (t249 + t289).sqrt();
-    let t293 = T::lit(0.5) * (t291 / t292) - t256 - t265 - t276 - t287;
-    let t294 = t292 * t292;
-    let t295 = t292 * t294;
-    let t296 = t288 * t291;
-    let t297 = T::lit(1.0)
-        / (T::lit(0.125) * (t251 / t292) - T::lit(0.5) * (t296 / t295) + T::lit(1.0));
-    let t298 = t293 * t297;
-    let t299 = t288 - t298;
-    let t300 = t299 * t299;
-    let t301 = t251 * t299;
-    let t302 = t253 + T::lit(0.25) * t301;
-    let t303 = (t249 + t300).sqrt();
-    let t304 = T::lit(0.5) * (t302 / t303) - t256 - t265 - t276 - t287 - t298;
-    let t305 = t303 * t303;
-    let t306 = t303 * t305;
-    let t307 = t299 * t302;
-    let t308 = T::lit(1.0)
-        / (T::lit(0.125) * (t251 / t303) - T::lit(0.5) * (t307 / t306) + T::lit(1.0));
-    let t309 = t304 * t308;
-    let t310 = t299 - t309;
-    let t311 = t310 * t310;
-    let t312 = t251 * t310;
-    let t313 = t253 + T::lit(0.25) * t312;
-    let t314 = (t249 + t311).sqrt();
-    let t315 = T::lit(0.5) * (t313 / t314) - t256 - t265 - t276 - t287 - t298 - t309;
-    let t316 = t314 * t314;
-    let t317 = t314 * t316;
-    let t318 = t310 * t313;
-    let t319 = T::lit(1.0)
-        / (T::lit(0.125) * (t251 / t314) - T::lit(0.5) * (t318 / t317) + T::lit(1.0));
-    let t320 = t315 * t319;
-    let t321 = t310 - t320;
-    let t322 = t321 * t321;
-    let t323 = t251 * t321;
-    let t324 = t253 + T::lit(0.25) * t323;
-    let t325 = (t249 + t322).sqrt();
-    let t326 = T::lit(0.5) * (t324 / t325) - t256 - t265 - t276 - t287 - t298 - t309
-        - t320;
-    let t327 = t325 * t325;
-    let t328 = t325 * t327;
-    let t329 = t321 * t324;
-    let t330 = T::lit(1.0)
-        / (T::lit(0.125) * (t251 / t325) - T::lit(0.5) * (t329 / t328) + T::lit(1.0));
-    let t331 = t326 * t330;
-    let t332 = t321 - t331;
-    let t333 = t332 * t332;
-    let t334 = t251 * t332;
-    let t335 = t253 + T::lit(0.25) * t334;
-    let t336 = (t249 + t333).sqrt();
-    let t337 = t336 * t336;
-    let t338 = t336 * t337;
-    let t339 = t332 * t335;
-    let t340 = -teeter + T::lit(1.0);
-    let t341 = R * t1 * t13 * epsilon * M_beta;
-    let t342 = Nb * M_beta;
-    let t343 = t342 * z_h * t2 + t342 * x_h * t3;
-    let t344 = t342 * y_h;
-    let t345 = Nb * R * epsilon * M_beta;
-    let t346 = -(x_h * t3) - z_h * t2;
-    let t347 = t1 + t341;
-    let t348 = t1 * t3 + t341 * t3;
-    let t349 = Omega * Omega;
-    let t350 = t84 * a0;
-    let t351 = t76 * t5;
-    let t352 = t32 * b1;
-    let t353 = t25 * a0;
-    let t354 = t32 * a1;
-    let t355 = t67 * t5;
-    let t356 = t76 * t7;
-    let t357 = t354 * t7;
-    let t358 = t352 * t5;
-    let t359 = t353 * t5 * t7;
-    let t360 = t37 * a0;
-    let t361 = t360 * t5 * t7;
-    let t362 = t85 * t5;
-    let t363 = t70 * t23;
-    let t364 = t70 * t35;
-    let t365 = t37 * t5 * t7;
-    let t366 = t70 * t5 * t7;
-    let t367 = t94 * t7;
-    let t368 = T::lit(0.16666666666666666) * (t15 - t121);
-    let t369 = t27 + t36;
-    let t370 = t368 + T::lit(0.25) * (t369 - t38 - t39);
-    let t371 = t143 * t370;
-    let t372 = T::lit(1.0) / t146;
-    let t373 = t143 * t145 * t372 * t147;
-    let t374 = t373 * t370;
-    let t375 = t139 * t139 * (Nb * Nb) * (t22 * (t140 * t140)) * (I_beta * I_beta)
-        * (t141 * t141) * t135 * t145 * t372 * t147;
-    let t376 = t371 - T::lit(0.5) * (t375 * t370);
-    let t377 = t373 * t148 * t152;
-    let t378 = t375 * t148;
-    let t379 = t373 * t152;
-    let t380 = t153 * (t155 * t155);
-    let t381 = t373 * t149 * t152;
-    let t382 = t157
-        * (T::lit(0.5) * (t376 / t153 - t374) + T::lit(0.25) * (t377 * t370 / t156));
-    let t383 = t154 * (t157 * t157);
-    let t384 = t383
-        * (T::lit(0.25) * (t378 * t370 / t156 + t379 * t370 / t156)
-            - T::lit(0.5) * (t148 * t376 / t156) - T::lit(0.75) * (t381 * t370 / t380));
-    let t385 = T::lit(0.5) * t374;
-    let t386 = t384 - t385 - t382;
-    let t387 = t371 + t151 * t386;
-    let t388 = t163 * (t165 * t165);
-    let t389 = t160 * t162;
-    let t390 = t168
-        * (t384 - T::lit(0.5) * (t374 + t167 * t386 / t166 - t387 / t163) - t382);
-    let t391 = t164 * (t168 * t168);
-    let t392 = t384
-        + t391
-            * (T::lit(1.5) * (t389 * t386 / t388)
-                - T::lit(0.5)
-                    * (t161 * t386 / t166 + t162 * t386 / t166 + t159 * t387 / t166));
-    let t393 = t392 - t385 - t382 - t390;
-    let t394 = t371 + t151 * t393;
-    let t395 = t174 * (t176 * t176);
-    let t396 = t171 * t173;
-    let t397 = t179
-        * (t392 - T::lit(0.5) * (t374 + t178 * t393 / t177 - t394 / t174) - t382 - t390);
-    let t398 = t175 * (t179 * t179);
-    let t399 = t392
-        + t398
-            * (T::lit(1.5) * (t396 * t393 / t395)
-                - T::lit(0.5)
-                    * (t172 * t393 / t177 + t173 * t393 / t177 + t170 * t394 / t177));
-    let t400 = t399 - t385 - t382 - t390 - t397;
-    let t401 = t371 + t151 * t400;
-    let t402 = t185 * (t187 * t187);
-    let t403 = t182 * t184;
-    let t404 = t190
-        * (t399 - T::lit(0.5) * (t374 + t189 * t400 / t188 - t401 / t185) - t382 - t390
-            - t397);
-    let t405 = t186 * (t190 * t190);
-    let t406 = t399
-        + t405
-            * (T::lit(1.5) * (t403 * t400 / t402)
-                - T::lit(0.5)
-                    * (t183 * t400 / t188 + t184 * t400 / t188 + t181 * t401 / t188));
-    let t407 = t406 - t385 - t382 - t390 - t397 - t404;
-    let t408 = t371 + t151 * t407;
-    let t409 = t196 * (t198 * t198);
-    let t410 = t193 * t195;
-    let t411 = t201
-        * (t406 - T::lit(0.5) * (t374 + t200 * t407 / t199 - t408 / t196) - t382 - t390
-            - t397 - t404);
-    let t412 = t197 * (t201 * t201);
-    let t413 = t406
-        + t412
-            * (T::lit(1.5) * (t410 * t407 / t409)
-                - T::lit(0.5)
-                    * (t194 * t407 / t199 + t195 * t407 / t199 + t192 * t408 / t199));
-    let t414 = t413 - t385 - t382 - t390 - t397 - t404 - t411;
-    let t415 = t371 + t151 * t414;
-    let t416 = t207 * (t209 * t209);
-    let t417 = t204 * t206;
-    let t418 = t212
-        * (t413 - T::lit(0.5) * (t374 + t211 * t414 / t210 - t415 / t207) - t382 - t390
-            - t397 - t404 - t411);
-    let t419 = t208 * (t212 * t212);
-    let t420 = t413
-        + t419
-            * (T::lit(1.5) * (t417 * t414 / t416)
-                - T::lit(0.5)
-                    * (t205 * t414 / t210 + t206 * t414 / t210 + t203 * t415 / t210));
-    let t421 = t420 - t385 - t382 - t390 - t397 - t404 - t411 - t418;
-    let t422 = t371 + t151 * t421;
-    let t423 = t218 * (t220 * t220);
-    let t424 = t215 * t217;
-    let t425 = t223
-        * (t420 - T::lit(0.5) * (t374 + t222 * t421 / t221 - t422 / t218) - t382 - t390
-            - t397 - t404 - t411 - t418);
-    let t426 = t219 * (t223 * t223);
-    let t427 = t420
-        + t426
-            * (T::lit(1.5) * (t424 * t421 / t423)
-                - T::lit(0.5)
-                    * (t216 * t421 / t221 + t217 * t421 / t221 + t214 * t422 / t221));
-    let t428 = t427 - t385 - t382 - t390 - t397 - t404 - t411 - t418 - t425;
-    let t429 = t371 + t151 * t428;
-    let t430 = t427 - T::lit(0.5) * (t374 + t233 * t428 / t232 - t429 / t229) - t382
-        - t390 - t397 - t404 - t411 - t418 - t425;
-    let t431 = t229 * (t231 * t231);
-    let t432 = t226 * t228;
-    let t433 = t230 * (t234 * t234);
-    let t434 = t427
-        + t433
-            * (T::lit(1.5) * (t432 * t428 / t431)
-                - T::lit(0.5)
-                    * (t227 * t428 / t232 + t228 * t428 / t232 + t225 * t429 / t232))
-        - t385 - t382 - t390 - t397 - t404;
-    let t435 = t434 - t411 - t418 - t425 - t234 * t430;
-    let t436 = t15 * t435;
-    let t437 = t15 * B1s;
-    let t438 = t32 * theta_t;
-    let t439 = t438 * t7;
-    let t440 = t33 * theta0;
-    let t441 = t238 * theta0;
-    let t442 = t18 * t40;
-    let t443 = t442 * t10;
-    let t444 = t134 * B1s;
-    let t445 = t84 * theta_t;
-    let t446 = t445 * t7;
-    let t447 = t442 * b1_dot;
-    let t448 = t46 * b1;
-    let t449 = t134 * K1;
-    let t450 = t449 * b1;
-    let t451 = t134 * a1;
-    let t452 = t60 * a0;
-    let t453 = t452 * t7;
-    let t454 = t66 * K1 * a0;
-    let t455 = t454 * t7;
-    let t456 = t66 * a0;
-    let t457 = t456 * t5;
-    let t458 = t19 + t111;
-    let t459 = t62 * t23 + t65 + t69 * t5 * t7 + t237 + t19 * t435 + t440 * t435
-        + t111 * t435 + t447 * t435 + t455 * t435 - t54 - t115 - t238 * t235
-        - t441 * t435;
-    let t460 = T::lit(0.125)
-        * (t56 + t74 * t7 + t112 + t437 * t435 + t446 * t435 + t450 * t435 + t451 * t435
-            - t114 - t439 * t435 - t444 * t435 - t448 * t435)
-        + T::lit(0.16666666666666666) * t113;
-    let t461 = t460 + T::lit(0.375) * (t350 * t5 + t113 * t435 - t116)
-        + T::lit(0.5) * (t112 * t435 - t114 * t435)
-        + T::lit(0.75) * (t457 * t435 - t116 * t435)
-        - T::lit(0.08333333333333333) * (t458 - t126 * t10)
-        - T::lit(0.25) * (t459 - t443 * t435 - t453 * t435)
-        - T::lit(0.041666666666666664) * (t126 * b1_dot + t121 * a1);
-    let t462 = Nb * t9 * t349 * I_beta;
-    let t463 = t462 * t3;
-    let t464 = t368 + T::lit(0.25) * (t369 + t436 - t38 - t39 - t134 * t435);
-    let t465 = t462 * t2;
-    let t466 = t465 * t464 - t463 * t461;
-    let t467 = t15 * A1s;
-    let t468 = t17 * t40;
-    let t469 = t134 * A1s;
-    let t470 = t134 * b1;
-    let t471 = t442 * a1_dot;
-    let t472 = t46 * a1;
-    let t473 = t449 * a1;
-    let t474 = t456 * t7;
-    let t475 = t438 * t5;
-    let t476 = t89 * theta0;
-    let t477 = t240 * theta0;
-    let t478 = t445 * t5;
-    let t479 = t452 * t5;
-    let t480 = t454 * t5;
-    let t481 = t59 + t108 + t110 + t239 + t17 * t435 + t106 * t435 + t471 * t435
-        + t476 * t435 + t480 * t435 - t69 * t35 - t62 * t5 * t7 - t240 * t235
-        - t468 * t435 - t477 * t435;
-    let t482 = T::lit(0.08333333333333333) * (t17 + t106 - t17 * t41)
-        + T::lit(0.375) * (t350 * t7 + t102 * t435 - t58)
-        + T::lit(0.25) * (t481 - t479 * t435) + T::lit(0.16666666666666666) * t102
-        + T::lit(0.041666666666666664) * (t126 * a1_dot - t121 * b1)
-        + T::lit(0.75) * (t474 * t435 - t58 * t435)
-        - T::lit(0.125)
-            * (t104 + t107 + t109 + t74 * t5 + t467 * t435 + t473 * t435 + t478 * t435
-                - t469 * t435 - t470 * t435 - t472 * t435 - t475 * t435)
-        - T::lit(0.5) * (t104 * t435 + t107 * t435);
-    let t483 = t465 * t461;
-    let t484 = t463 * t464;
-    let t485 = -t483 - t484;
-    let t486 = t238 * t435;
-    let t487 = t119 * t435;
-    let t488 = t31 + t79;
-    let t489 = t45 + t76 * a1 * t7 + t81 + t93 + t99 + t34 * t435 + t123 * t435
-        + t125 * t435 + t90 * t435 + t133 * t435 - t68;
-    let t490 = T::lit(0.125)
-        * (t489 - t76 * b1 * t5 - t20 * t435 - t120 * t435 - t61 * t435 - t132 * t435
-            - t91 * t435)
-        + T::lit(0.16666666666666666)
-            * (t121 * t235 + t122 * t435 + t127 * t435 + t47 * t435 - t50 - t236
-                - t21 * t435 - t128 * t435)
-        + T::lit(0.25) * (t86 * t435 + t358 * t435 - t357 * t435 - t95 * t435)
-        + T::lit(0.3333333333333333) * (t45 * t435);
-    let t491 = t490
-        - T::lit(0.08333333333333333)
-            * (t488 + t88 + t97 - t42 * t7 * t10 - t87 * t41 * t5)
-        - T::lit(0.041666666666666664)
-            * (t42 * b1_dot * t7 + t42 * a1_dot * t5 - t44 * a0_dot)
-        - T::lit(0.5) * (t236 * t435 + t50 * t435 - t241 * t435);
-    let t492 = Nb * t349 * I_beta;
-    let t493 = t492 * t2;
-    let t494 = t493 * t491;
-    let t495 = t462 * z_h;
-    let t496 = t495 * t482;
-    let t497 = T::lit(0.25) * (t356 + t487 - t238 - t486);
-    let t498 = t492 * t3;
-    let t499 = t498 * t497 + y_h * t485;
-    let t500 = t499 - t494 - t496;
-    let t501 = t240 * t435;
-    let t502 = t131 * t435;
-    let t503 = t492 * (T::lit(0.25) * (t351 + t502 - t240 - t501)) + z_h * t466
-        - x_h * t485;
-    let t504 = t462 * x_h;
-    let t505 = T::lit(0.041666666666666664) * t105;
-    let t506 = t349 * t340;
-    let t507 = T::lit(0.25) * (t131 - t89);
-    let t508 = t143 * t507;
-    let t509 = t373 * t507;
-    let t510 = t508 - T::lit(0.5) * (t375 * t507);
-    let t511 = t157
-        * (T::lit(0.5) * (t510 / t153 - t509) + T::lit(0.25) * (t377 * t507 / t156));
-    let t512 = t383
-        * (T::lit(0.25) * (t378 * t507 / t156 + t379 * t507 / t156)
-            - T::lit(0.5) * (t148 * t510 / t156) - T::lit(0.75) * (t381 * t507 / t380));
-    let t513 = T::lit(0.5) * t509;
-    let t514 = t512 - t513 - t511;
-    let t515 = t508 + t151 * t514;
-    let t516 = t168
-        * (t512 - T::lit(0.5) * (t509 + t167 * t514 / t166 - t515 / t163) - t511);
-    let t517 = t512
-        + t391
-            * (T::lit(1.5) * (t389 * t514 / t388)
-                - T::lit(0.5)
-                    * (t161 * t514 / t166 + t162 * t514 / t166 + t159 * t515 / t166));
-    let t518 = t517 - t513 - t511 - t516;
-    let t519 = t508 + t151 * t518;
-    let t520 = t179
-        * (t517 - T::lit(0.5) * (t509 + t178 * t518 / t177 - t519 / t174) - t511 - t516);
-    let t521 = t517
-        + t398
-            * (T::lit(1.5) * (t396 * t518 / t395)
-                - T::lit(0.5)
-                    * (t172 * t518 / t177 + t173 * t518 / t177 + t170 * t519 / t177));
-    let t522 = t521 - t513 - t511 - t516 - t520;
-    let t523 = t508 + t151 * t522;
-    let t524 = t190
-        * (t521 - T::lit(0.5) * (t509 + t189 * t522 / t188 - t523 / t185) - t511 - t516
-            - t520);
-    let t525 = t521
-        + t405
-            * (T::lit(1.5) * (t403 * t522 / t402)
-                - T::lit(0.5)
-                    * (t183 * t522 / t188 + t184 * t522 / t188 + t181 * t523 / t188));
-    let t526 = t525 - t513 - t511 - t516 - t520 - t524;
-    let t527 = t508 + t151 * t526;
-    let t528 = t201
-        * (t525 - T::lit(0.5) * (t509 + t200 * t526 / t199 - t527 / t196) - t511 - t516
-            - t520 - t524);
-    let t529 = t525
-        + t412
-            * (T::lit(1.5) * (t410 * t526 / t409)
-                - T::lit(0.5)
-                    * (t194 * t526 / t199 + t195 * t526 / t199 + t192 * t527 / t199));
-    let t530 = t529 - t513 - t511 - t516 - t520 - t524 - t528;
-    let t531 = t508 + t151 * t530;
-    let t532 = t212
-        * (t529 - T::lit(0.5) * (t509 + t211 * t530 / t210 - t531 / t207) - t511 - t516
-            - t520 - t524 - t528);
-    let t533 = t529
-        + t419
-            * (T::lit(1.5) * (t417 * t530 / t416)
-                - T::lit(0.5)
-                    * (t205 * t530 / t210 + t206 * t530 / t210 + t203 * t531 / t210));
-    let t534 = t533 - t513 - t511 - t516 - t520 - t524 - t528 - t532;
-    let t535 = t508 + t151 * t534;
-    let t536 = t223
-        * (t533 - T::lit(0.5) * (t509 + t222 * t534 / t221 - t535 / t218) - t511 - t516
-            - t520 - t524 - t528 - t532);
-    let t537 = t533
-        + t426
-            * (T::lit(1.5) * (t424 * t534 / t423)
-                - T::lit(0.5)
-                    * (t216 * t534 / t221 + t217 * t534 / t221 + t214 * t535 / t221));
-    let t538 = t537 - t513 - t511 - t516 - t520 - t524 - t528 - t532 - t536;
-    let t539 = t508 + t151 * t538;
-    let t540 = t537 - T::lit(0.5) * (t509 + t233 * t538 / t232 - t539 / t229) - t511
-        - t516 - t520 - t524 - t528 - t532 - t536;
-    let t541 = t537
-        + t433
-            * (T::lit(1.5) * (t432 * t538 / t431)
-                - T::lit(0.5)
-                    * (t227 * t538 / t232 + t228 * t538 / t232 + t225 * t539 / t232))
-        - t513 - t511 - t516 - t520 - t524;
-    let t542 = t541 - t528 - t532 - t536 - t234 * t540;
-    let t543 = t15 * t542;
-    let t544 = T::lit(0.03125)
-        * (t87 * t7 + t96 * t7 + t30 * t5 * t10 + t78 * t5 + t100 * t7 + t82 * t5
-            - t129 * t7 - t73 * t5 * t10);
-    let t545 = t92 * t7 + t98 * t7 + t80 * t5;
-    let t546 = T::lit(0.08333333333333333) * (t15 * a0 - t121 * a0);
-    let t547 = t544 + t546 + T::lit(0.1875) * t362
-        + T::lit(0.125)
-            * (t437 * t542 + t446 * t542 + t450 * t542 + t451 * t542 - t439 * t542
-                - t444 * t542 - t448 * t542) + T::lit(0.5) * (t112 * t542 - t114 * t542)
-        + T::lit(0.375) * (t113 * t542) + T::lit(0.75) * (t457 * t542 - t116 * t542)
-        - T::lit(0.0625) * (t545 - t355 - t367);
-    let t548 = t547
-        - T::lit(0.25)
-            * (t354 * t5 + t360 * t23 + t19 * t542 + t440 * t542 + t111 * t542
-                + t447 * t542 + t455 * t542 - t353 * t23 - t441 * t542 - t443 * t542
-                - t453 * t542);
-    let t549 = T::lit(0.25) * (t131 + t543 - t89 - t134 * t542);
-    let t550 = t465 * t549 - t463 * t548;
-    let t551 = t488 + t83 - t118;
-    let t552 = T::lit(0.08333333333333333) * t45;
-    let t553 = t50 + t236;
-    let t554 = t68 + t95 - t81;
-    let t555 = t86 + t93 + t99;
-    let t556 = t88 + t97 + t101 - t130;
-    let t557 = T::lit(0.041666666666666664) * t127;
-    let t558 = t552 + T::lit(0.1875) * t555 + t557
-        + T::lit(0.25)
-            * (t359 + t17 * t542 + t106 * t542 + t471 * t542 + t476 * t542 + t480 * t542
-                - t361 - t468 * t542 - t477 * t542 - t479 * t542)
-        + T::lit(0.375) * (t102 * t542);
-    let t559 = t558 + T::lit(0.75) * (t474 * t542 - t58 * t542) - T::lit(0.03125) * t551
-        - T::lit(0.125)
-            * (t553 + t357 + t358 + t467 * t542 + t473 * t542 + t478 * t542 - t241
-                - t469 * t542 - t470 * t542 - t472 * t542 - t475 * t542)
-        - T::lit(0.0625) * t554;
-    let t560 = t559 - T::lit(0.09375) * t556 - T::lit(0.5) * (t104 * t542 + t107 * t542);
-    let t561 = t465 * t548;
-    let t562 = t463 * t549;
-    let t563 = -t561 - t562;
-    let t564 = t238 * t542;
-    let t565 = t119 * t542;
-    let t566 = T::lit(0.125)
-        * (t110 + t239 + t34 * t542 + t123 * t542 + t125 * t542 + t90 * t542
-            + t133 * t542 - t131 * t235 - t20 * t542 - t120 * t542 - t61 * t542
-            - t132 * t542 - t91 * t542);
-    let t567 = T::lit(0.0625) * (t17 + t102 + t106 + t108 - t17 * t43 - t72 * t5 * t7)
-        + T::lit(0.03125) * (t59 + t71 * t23 - t52 * t23 - t71 * t35)
-        + T::lit(0.020833333333333332) * (t105 * b1 + t44 * a1_dot) + t566
-        + T::lit(0.16666666666666666)
-            * (t122 * t542 + t127 * t542 + t47 * t542 - t21 * t542 - t128 * t542)
-        + T::lit(0.25) * (t86 * t542 + t358 * t542 - t357 * t542 - t95 * t542)
-        + T::lit(0.3333333333333333) * (t45 * t542)
-        - T::lit(0.08333333333333333) * (t58 + t104 + t107 + t109 - t77 * t7);
-    let t568 = t567 - T::lit(0.041666666666666664) * (t75 * t5)
-        - T::lit(0.5) * (t236 * t542 + t50 * t542 - t241 * t542);
-    let t569 = t493 * t568;
-    let t570 = t495 * t560;
-    let t571 = T::lit(0.125) * (t365 - t366);
-    let t572 = t571 + T::lit(0.25) * (t565 - t564);
-    let t573 = t498 * t572 + y_h * t563;
-    let t574 = t573 - t569 - t570;
-    let t575 = t240 * t542;
-    let t576 = t131 * t542;
-    let t577 = t38 - t363;
-    let t578 = t39 - t364;
-    let t579 = T::lit(0.08333333333333333) * (t103 - t105);
-    let t580 = t492
-        * (T::lit(0.1875) * t577 + T::lit(0.0625) * t578 + t579
-            + T::lit(0.25) * (t576 - t575)) + z_h * t550 - x_h * t563;
-    let t581 = t363 + t27;
-    let t582 = t364 + t36;
-    let t583 = T::lit(0.16666666666666666) * t103;
-    let t584 = T::lit(0.125) * (t366 + t25 * t5 * t7);
-    let t585 = T::lit(0.25) * (t119 - t33);
-    let t586 = t143 * t585;
-    let t587 = t373 * t585;
-    let t588 = t586 - T::lit(0.5) * (t375 * t585);
-    let t589 = t157
-        * (T::lit(0.5) * (t588 / t153 - t587) + T::lit(0.25) * (t377 * t585 / t156));
-    let t590 = t383
-        * (T::lit(0.25) * (t378 * t585 / t156 + t379 * t585 / t156)
-            - T::lit(0.5) * (t148 * t588 / t156) - T::lit(0.75) * (t381 * t585 / t380));
-    let t591 = T::lit(0.5) * t587;
-    let t592 = t590 - t591 - t589;
-    let t593 = t586 + t151 * t592;
-    let t594 = t168
-        * (t590 - T::lit(0.5) * (t587 + t167 * t592 / t166 - t593 / t163) - t589);
-    let t595 = t590
-        + t391
-            * (T::lit(1.5) * (t389 * t592 / t388)
-                - T::lit(0.5)
-                    * (t161 * t592 / t166 + t162 * t592 / t166 + t159 * t593 / t166));
-    let t596 = t595 - t591 - t589 - t594;
-    let t597 = t586 + t151 * t596;
-    let t598 = t179
-        * (t595 - T::lit(0.5) * (t587 + t178 * t596 / t177 - t597 / t174) - t589 - t594);
-    let t599 = t595
-        + t398
-            * (T::lit(1.5) * (t396 * t596 / t395)
-                - T::lit(0.5)
-                    * (t172 * t596 / t177 + t173 * t596 / t177 + t170 * t597 / t177));
-    let t600 = t599 - t591 - t589 - t594 - t598;
-    let t601 = t586 + t151 * t600;
-    let t602 = t190
-        * (t599 - T::lit(0.5) * (t587 + t189 * t600 / t188 - t601 / t185) - t589 - t594
-            - t598);
-    let t603 = t599
-        + t405
-            * (T::lit(1.5) * (t403 * t600 / t402)
-                - T::lit(0.5)
-                    * (t183 * t600 / t188 + t184 * t600 / t188 + t181 * t601 / t188));
-    let t604 = t603 - t591 - t589 - t594 - t598 - t602;
-    let t605 = t586 + t151 * t604;
-    let t606 = t201
-        * (t603 - T::lit(0.5) * (t587 + t200 * t604 / t199 - t605 / t196) - t589 - t594
-            - t598 - t602);
-    let t607 = t603
-        + t412
-            * (T::lit(1.5) * (t410 * t604 / t409)
-                - T::lit(0.5)
-                    * (t194 * t604 / t199 + t195 * t604 / t199 + t192 * t605 / t199));
-    let t608 = t607 - t591 - t589 - t594 - t598 - t602 - t606;
-    let t609 = t586 + t151 * t608;
-    let t610 = t212
-        * (t607 - T::lit(0.5) * (t587 + t211 * t608 / t210 - t609 / t207) - t589 - t594
-            - t598 - t602 - t606);
-    let t611 = t607
-        + t419
-            * (T::lit(1.5) * (t417 * t608 / t416)
-                - T::lit(0.5)
-                    * (t205 * t608 / t210 + t206 * t608 / t210 + t203 * t609 / t210));
-    let t612 = t611 - t591 - t589 - t594 - t598 - t602 - t606 - t610;
-    let t613 = t586 + t151 * t612;
-    let t614 = t223
-        * (t611 - T::lit(0.5) * (t587 + t222 * t612 / t221 - t613 / t218) - t589 - t594
-            - t598 - t602 - t606 - t610);
-    let t615 = t611
-        + t426
-            * (T::lit(1.5) * (t424 * t612 / t423)
-                - T::lit(0.5)
-                    * (t216 * t612 / t221 + t217 * t612 / t221 + t214 * t613 / t221));
-    let t616 = t615 - t591 - t589 - t594 - t598 - t602 - t606 - t610 - t614;
-    let t617 = t586 + t151 * t616;
-    let t618 = t615 - T::lit(0.5) * (t587 + t233 * t616 / t232 - t617 / t229) - t589
-        - t594 - t598 - t602 - t606 - t610 - t614;
-    let t619 = t615
-        + t433
-            * (T::lit(1.5) * (t432 * t616 / t431)
-                - T::lit(0.5)
-                    * (t227 * t616 / t232 + t228 * t616 / t232 + t225 * t617 / t232))
-        - t591 - t589 - t594 - t598 - t602;
-    let t620 = t619 - t606 - t610 - t614 - t234 * t618;
-    let t621 = t15 * t620;
-    let t622 = T::lit(0.09375) * t551
-        + T::lit(0.125)
-            * (t553 + t437 * t620 + t446 * t620 + t450 * t620 + t451 * t620 - t241 - t357
-                - t358 - t439 * t620 - t444 * t620 - t448 * t620);
-    let t623 = t622 + T::lit(0.1875) * t554 + T::lit(0.03125) * t556
-        + T::lit(0.5) * (t112 * t620 - t114 * t620) + T::lit(0.375) * (t113 * t620)
-        + T::lit(0.75) * (t457 * t620 - t116 * t620) - t552 - T::lit(0.0625) * t555
-        - t557
-        - T::lit(0.25)
-            * (t361 + t19 * t620 + t440 * t620 + t111 * t620 + t447 * t620 + t455 * t620
-                - t359 - t441 * t620 - t443 * t620 - t453 * t620);
-    let t624 = T::lit(0.25) * (t119 + t621 - t33 - t134 * t620);
-    let t625 = t465 * t624 - t463 * t623;
-    let t626 = T::lit(0.25)
-        * (t353 * t35 + t17 * t620 + t106 * t620 + t471 * t620 + t476 * t620
-            + t480 * t620 - t352 * t7 - t360 * t35 - t468 * t620 - t477 * t620
-            - t479 * t620) + T::lit(0.0625) * (t545 + t362 - t355);
-    let t627 = t626 + t546 + T::lit(0.1875) * t367
-        + T::lit(0.125)
-            * (t469 * t620 + t470 * t620 + t472 * t620 + t475 * t620 - t467 * t620
-                - t473 * t620 - t478 * t620) + T::lit(0.375) * (t102 * t620)
-        + T::lit(0.75) * (t474 * t620 - t58 * t620) - t544
-        - T::lit(0.5) * (t104 * t620 + t107 * t620);
-    let t628 = t465 * t623;
-    let t629 = t463 * t624;
-    let t630 = -t628 - t629;
-    let t631 = t238 * t620;
-    let t632 = t119 * t620;
-    let t633 = T::lit(0.125)
-        * (t65 + t237 + t34 * t620 + t123 * t620 + t125 * t620 + t90 * t620 + t133 * t620
-            - t119 * t235 - t20 * t620 - t120 * t620 - t61 * t620 - t132 * t620
-            - t91 * t620);
-    let t634 = T::lit(0.0625) * (t458 + t71 * t5 * t7 - t44 * t10 - t113 - t115)
-        + T::lit(0.03125) * (t53 * t35 + t72 * t23 - t54 - t72 * t35) + t633
-        + T::lit(0.020833333333333332) * (t44 * b1_dot - t105 * a1)
-        + T::lit(0.16666666666666666)
-            * (t122 * t620 + t127 * t620 + t47 * t620 - t21 * t620 - t128 * t620)
-        + T::lit(0.25) * (t86 * t620 + t358 * t620 - t357 * t620 - t95 * t620)
-        + T::lit(0.3333333333333333) * (t45 * t620);
-    let t635 = t634 - T::lit(0.08333333333333333) * (t56 + t112 + t77 * t5 - t114 - t116)
-        - T::lit(0.041666666666666664) * (t75 * t7)
-        - T::lit(0.5) * (t236 * t620 + t50 * t620 - t241 * t620);
-    let t636 = t493 * t635;
-    let t637 = t495 * t627;
-    let t638 = T::lit(0.0625) * t577 + T::lit(0.1875) * t578 + t579
-        + T::lit(0.25) * (t632 - t631);
-    let t639 = t498 * t638 + y_h * t630;
-    let t640 = t639 - t636 - t637;
-    let t641 = t240 * t620;
-    let t642 = t131 * t620;
-    let t643 = t492 * (t571 + T::lit(0.25) * (t642 - t641)) + z_h * t625 - x_h * t630;
-    let t644 = T::lit(1.0) / t255;
-    let t645 = t252 * t254 * t644 * t256;
-    let t646 = sigma_t * sigma_t * (a_t * a_t) * t250 * t254 * t644 * t256;
-    let t647 = T::lit(0.5) * t252;
-    let t648 = t647 - T::lit(0.0625) * t646;
-    let t649 = T::lit(0.25) * t645;
-    let t650 = t264
-        * (T::lit(0.5) * (t648 / t260) + T::lit(0.125) * (t645 * t257 * t259 / t263)
-            - t649);
-    let t651 = t261 * (t264 * t264)
-        * (T::lit(0.03125) * (t646 * t257 / t263) + T::lit(0.125) * (t645 * t259 / t263)
-            - T::lit(0.5) * (t257 * t648 / t263)
-            - T::lit(0.375) * (t645 * t258 * t259 / (t260 * (t262 * t262))));
-    let t652 = t651 - t649 - t650;
-    let t653 = t647 + T::lit(0.25) * (t251 * t652);
-    let t654 = t275
-        * (t651 + T::lit(0.5) * (t653 / t270 - t274 * t652 / t273) - t649 - t650);
-    let t655 = t651
-        + t271 * (t275 * t275)
-            * (T::lit(1.5) * (t267 * t269 * t652 / (t270 * (t272 * t272)))
-                - T::lit(0.125) * (t268 * t652 / t273)
-                - T::lit(0.5) * (t269 * t652 / t273 + t266 * t653 / t273));
-    let t656 = t655 - t649 - t650 - t654;
-    let t657 = t647 + T::lit(0.25) * (t251 * t656);
-    let t658 = t286
-        * (t655 + T::lit(0.5) * (t657 / t281 - t285 * t656 / t284) - t649 - t650 - t654);
-    let t659 = t655
-        + t282 * (t286 * t286)
-            * (T::lit(1.5) * (t278 * t280 * t656 / (t281 * (t283 * t283)))
-                - T::lit(0.125) * (t279 * t656 / t284)
-                - T::lit(0.5) * (t280 * t656 / t284 + t277 * t657 / t284));
-    let t660 = t659 - t649 - t650 - t654 - t658;
-    let t661 = t647 + T::lit(0.25) * (t251 * t660);
-    let t662 = t297
-        * (t659 + T::lit(0.5) * (t661 / t292 - t296 * t660 / t295) - t649 - t650 - t654
-            - t658);
-    let t663 = t659
-        + t293 * (t297 * t297)
-            * (T::lit(1.5) * (t289 * t291 * t660 / (t292 * (t294 * t294)))
-                - T::lit(0.125) * (t290 * t660 / t295)
-                - T::lit(0.5) * (t291 * t660 / t295 + t288 * t661 / t295));
-    let t664 = t663 - t649 - t650 - t654 - t658 - t662;
-    let t665 = t647 + T::lit(0.25) * (t251 * t664);
-    let t666 = t308
-        * (t663 + T::lit(0.5) * (t665 / t303 - t307 * t664 / t306) - t649 - t650 - t654
-            - t658 - t662);
-    let t667 = t663
-        + t304 * (t308 * t308)
-            * (T::lit(1.5) * (t300 * t302 * t664 / (t303 * (t305 * t305)))
-                - T::lit(0.125) * (t301 * t664 / t306)
-                - T::lit(0.5) * (t302 * t664 / t306 + t299 * t665 / t306));
-    let t668 = t667 - t649 - t650 - t654 - t658 - t662 - t666;
-    let t669 = t647 + T::lit(0.25) * (t251 * t668);
-    let t670 = t319
-        * (t667 + T::lit(0.5) * (t669 / t314 - t318 * t668 / t317) - t649 - t650 - t654
-            - t658 - t662 - t666);
-    let t671 = t667
-        + t315 * (t319 * t319)
-            * (T::lit(1.5) * (t311 * t313 * t668 / (t314 * (t316 * t316)))
-                - T::lit(0.125) * (t312 * t668 / t317)
-                - T::lit(0.5) * (t313 * t668 / t317 + t310 * t669 / t317));
-    let t672 = t671 - t649 - t650 - t654 - t658 - t662 - t666 - t670;
-    let t673 = t647 + T::lit(0.25) * (t251 * t672);
-    let t674 = t330
-        * (t671 + T::lit(0.5) * (t673 / t325 - t329 * t672 / t328) - t649 - t650 - t654
-            - t658 - t662 - t666 - t670);
-    let t675 = t671
-        + t326 * (t330 * t330)
-            * (T::lit(1.5) * (t322 * t324 * t672 / (t325 * (t327 * t327)))
-                - T::lit(0.125) * (t323 * t672 / t328)
-                - T::lit(0.5) * (t324 * t672 / t328 + t321 * t673 / t328));
-    let t676 = t675 - t649 - t650 - t654 - t658 - t662 - t666 - t670 - t674;
-    let t677 = t647 + T::lit(0.25) * (t251 * t676);
-    let t678 = t675 + T::lit(0.5) * (t677 / t336 - t339 * t676 / t338) - t649 - t650
-        - t654 - t658 - t662 - t666 - t670 - t674;
-    let t679 = T::lit(1.0)
-        / (T::lit(0.125) * (t251 / t336) - T::lit(0.5) * (t339 / t338) + T::lit(1.0));
-    let t680 = t675
-        + (T::lit(0.5) * (t335 / t336) - t256 - t265 - t276 - t287 - t298 - t309 - t320
-            - t331) * (t679 * t679)
-            * (T::lit(1.5) * (t333 * t335 * t676 / (t336 * (t337 * t337)))
-                - T::lit(0.125) * (t334 * t676 / t338)
-                - T::lit(0.5) * (t335 * t676 / t338 + t332 * t677 / t338));
-    let t681 = t647
-        + T::lit(0.25)
-            * (t251
-                * (t680 - t649 - t650 - t654 - t658 - t662 - t666 - t670 - t674
-                    - t679 * t678));
-    let t682 = R_t * R_t;
-    let t683 = t682 * t682;
-    let t684 = Omega_t * Omega_t;
-    let t685 = rho * t683 * t684;
-    let t686 = T::lit(1.0) / m;
-    let t687 = M_beta * M_beta;
-    let t688 = t686 * Nb;
-    let t689 = t688 * t13 * t687;
-    let t690 = t686 * t13 * M_beta;
-    let t691 = t690 * t2 * t340;
-    let t692 = t3 * t3;
-    let t693 = t690 * t3 * t340;
-    let t694 = T::lit(1.0) / Ixx;
-    let t695 = Izz - t694 * (Ixz * Ixz);
-    let t696 = t694 * Ixz;
-    let t697 = t696 * Nb;
-    let t698 = -(t344 * t2) - t697 * M_beta * y_h * t3;
-    let t699 = T::lit(0.5) * (t345 * t2 + t697 * R * epsilon * M_beta * t3);
-    let t700 = t498 * t491 + t504 * t482 + t493 * t497 + t696 * t500 - y_h * t466;
-    let t701 = t498 * t568 + t504 * t560 + t493 * t572 + t696 * t574 - y_h * t550;
-    let t702 = t498 * t635 + t504 * t627 + t493 * t638 + t696 * t640 - y_h * t625;
-    let t703 = t685 * x_t * T::PI() * t681
-        - t696 * rho * t683 * t684 * z_t * T::PI() * t681;
-    let t704 = -(t13 * M_beta * y_h * t2 * t340) - t696 * t13 * M_beta * y_h * t3 * t340;
-    let t705 = t694 * Nb;
-    let t706 = t705 * R;
-    let t707 = t694 * t13 * M_beta * y_h * t3 * t340;
-    let t708 = t694 * rho;
-    let t709 = t349 * (t1 * t2 + t341 * t2) + t696 * t349 * t348;
-    let t710 = t694 * t349 * t348;
-    let t711 = T::lit(1.0) / Iyy;
-    let t712 = t711 * t13 * M_beta * t340;
-    let t713 = t712 * t346;
-    let t714 = t711 * Nb * R;
-    let t715 = t711 * t349;
-    let t716 = t715 * t347;
-    let t717 = T::lit(1.0) / t695;
-    let t718 = t717 * t698;
-    let t719 = t712 * t343 * t346 - t689 * (t2 * t2) * t340 - t689 * t692 * t340
-        - t705 * t13 * t687 * (y_h * y_h) * t692 * t340 - t718 * t704 + T::lit(1.0);
-    let t720 = t717 * t699;
-    let t721 = T::lit(0.5) * (t706 * t13 * epsilon * t687 * y_h * t692 * t340)
-        - t720 * t704;
-    let t722 = t717 * t700;
-    let t723 = t693 * t485 + t707 * t500 + t713 * t503
-        - t506
-            * (T::lit(0.25) * (t38 + t39 + t103 * t435)
-                + T::lit(0.16666666666666666) * (t103 - t436)
-                - T::lit(0.125) * (t15 + t363 + t364 + t27 + t36) - t505
-                - T::lit(0.08333333333333333) * (t121 * t435)) - t691 * t466
-        - t722 * t704;
-    let t724 = t717 * t701;
-    let t725 = t693 * t563 + t707 * t574 + t713 * t580
-        - t506
-            * (T::lit(0.25) * (t103 * t542 - t240)
-                + T::lit(0.08333333333333333) * (t351 - t121 * t542)
-                + T::lit(0.16666666666666666) * (t89 - t543)) - t691 * t550
-        - t724 * t704;
-    let t726 = t717 * t702;
-    let t727 = t693 * t630 + t707 * t640 + t713 * t643
-        - t506
-            * (T::lit(0.25) * (t103 * t620 - t238)
-                + T::lit(0.08333333333333333) * (t356 - t121 * t620)
-                + T::lit(0.16666666666666666) * (t33 - t621)) - t691 * t625
-        - t726 * t704;
-    let t728 = t717 * t703;
-    let t729 = -(t708 * t13 * M_beta * y_h * t683 * t684 * z_t * t3 * T::PI() * t340
-        * t681) - t728 * t704;
-    let t730 = t705 * t349 * M_beta * y_h * t3 * t348 - t718 * t709;
-    let t731 = T::lit(1.0) / t719;
-    let t732 = t711 * t711 * Nb * R * t349 * t13 * epsilon * t687 * t340 * t343 * t346
-        * t347;
-    let t733 = T::lit(0.5) * (t732 * t731 - t714 * t349 * epsilon * M_beta * t347)
-        + T::lit(1.0);
-    let t734 = t715 * t343 * t347 * t731;
-    let t735 = t734 * t723
-        - t349
-            * (T::lit(0.16666666666666666) * t351 + T::lit(0.3333333333333333) * t89
-                + T::lit(0.25) * (t502 + t89 * t435) - T::lit(0.5) * (t240 + t501))
-        - t716 * t503;
-    let t736 = t734 * t725
-        - t349
-            * (T::lit(0.125) * (t39 - t15) + T::lit(0.375) * t38 + t583
-                + T::lit(0.25) * (t576 + t89 * t542) - T::lit(0.1875) * t581
-                - T::lit(0.0625) * t582 - t505 - T::lit(0.5) * t575) - t716 * t580;
-    let t737 = t734 * t727
-        - t349 * (T::lit(0.25) * (t365 + t642 + t89 * t620) - t584 - T::lit(0.5) * t641)
-        - t716 * t643;
-    let t738 = T::lit(1.0) / t733;
-    let t739 = t732 * (t731 * t731);
-    let t740 = T::lit(0.5)
-        * (t739 * t721 * t730 * t738 - t706 * t349 * epsilon * M_beta * t3 * t348)
-        - t720 * t709 - t731 * t721 * t730 + T::lit(1.0);
-    let t741 = t714 * t13 * epsilon * t687 * t340 * t346;
-    let t742 = t741 * t731 * t730 * t738;
-    let t743 = T::lit(0.5) * (t742 * t735)
-        - t349
-            * (T::lit(0.16666666666666666) * t356 + T::lit(0.3333333333333333) * t33
-                + T::lit(0.25) * (t487 + t33 * t435) - T::lit(0.5) * (t238 + t486))
-        - t710 * t500 - t722 * t709 - t731 * t723 * t730;
-    let t744 = T::lit(0.5) * (t742 * t736)
-        - t349 * (T::lit(0.25) * (t365 + t565 + t33 * t542) - t584 - T::lit(0.5) * t564)
-        - t710 * t574 - t724 * t709 - t731 * t725 * t730;
-    let t745 = T::lit(0.5) * (t742 * t737)
-        - t349
-            * (T::lit(0.125) * (t38 - t15) + T::lit(0.375) * t39 + t583
-                + T::lit(0.25) * (t632 + t33 * t620) - T::lit(0.0625) * t581
-                - T::lit(0.1875) * t582 - t505 - T::lit(0.5) * t631) - t710 * t640
-        - t726 * t709;
-    let t746 = t745 - t731 * t727 * t730;
-    let t747 = t708 * t349 * t683 * t684 * z_t * T::PI() * t348 * t681
-        + T::lit(0.5) * (t739 * t729 * t730 * t738) - t728 * t709 - t731 * t729 * t730;
-    let t748 = T::lit(1.0) / t740;
-    let t749 = t734 * t721 * t748;
-    let t750 = t735 - t749 * t743;
-    let t751 = t736 - t749 * t744;
-    let t752 = t737 - t749 * t746;
-    let t753 = t734 * t729 - t749 * t747;
-    let t754 = t721 * t748;
-    let t755 = t741 * t738;
-    let t756 = t723 - t754 * t743 - T::lit(0.5) * (t755 * t750);
-    let t757 = t725 - t754 * t744 - T::lit(0.5) * (t755 * t751);
-    let t758 = t727 - t754 * t746 - T::lit(0.5) * (t755 * t752);
-    let t759 = t729 - t754 * t747 - T::lit(0.5) * (t755 * t753);
-    let t760 = t698 * t731;
-    let t761 = t699 * t748;
-    let t762 = t700 - t760 * t756 - t761 * t743;
-    let t763 = t701 - t760 * t757 - t761 * t744;
-    let t764 = t702 - t760 * t758 - t761 * t746;
-    let t765 = t703 - t760 * t759 - t761 * t747;
-    let t766 = t343 * t731;
-    let t767 = t345 * t738;
-    let t768 = Ixz * t717;
-    let t769 = t344 * t3 * t731;
-    let t770 = t345 * t3 * t748;
-    let t771 = t342 * t3 * t731;
-    let t772 = t688 * M_beta;
-    let t773 = t688 * t9 * t349 * I_beta;
-    let t774 = t342 * t2 * t731;
-    let t775 = m.abs();
-    if !T::positive(t775) {
+    let t0 = m.abs();
+    if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t776 = Ixx.abs();
-    if !T::positive(t776) {
+    let t1 = Ixx.abs();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t777 = Iyy.abs();
-    if !T::positive(t777) {
+    let t2 = Iyy.abs();
+    if !T::positive(t2) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t778 = t695.abs();
-    if !T::positive(t778) {
+    let t3 = T::lit(1.0) / Ixx;
+    let t4 = Izz - t3 * (Ixz * Ixz);
+    let t5 = t4.abs();
+    if !T::positive(t5) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t779 = t719.abs();
-    if !T::positive(t779) {
+    let t6 = i_s.sin();
+    let t7 = i_s.cos();
+    let t8 = -teeter + T::lit(1.0);
+    let t9 = Nb * M_beta;
+    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
+    let t11 = t9 * y_h;
+    let t12 = -(x_h * t7) - z_h * t6;
+    let t13 = T::lit(1.0) / I_beta;
+    let t14 = T::lit(1.0) / m;
+    let t15 = M_beta * M_beta;
+    let t16 = t14 * Nb;
+    let t17 = t16 * t13 * t15;
+    let t18 = t7 * t7;
+    let t19 = t3 * Ixz;
+    let t20 = t19 * Nb;
+    let t21 = -(t11 * t6) - t20 * M_beta * y_h * t7;
+    let t22 = -(t13 * M_beta * y_h * t6 * t8) - t19 * t13 * M_beta * y_h * t7 * t8;
+    let t23 = t3 * Nb;
+    let t24 = T::lit(1.0) / Iyy;
+    let t25 = t24 * t13 * M_beta * t8;
+    let t26 = T::lit(1.0) / t4;
+    let t27 = t26 * t21;
+    let t28 = t25 * t10 * t12 - t17 * (t6 * t6) * t8 - t17 * t18 * t8
+        - t23 * t13 * t15 * (y_h * y_h) * t18 * t8 - t27 * t22 + T::lit(1.0);
+    let t29 = t28.abs();
+    if !T::positive(t29) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t780 = t733.abs();
-    if !T::positive(t780) {
+    let t30 = T::lit(1.0) / Omega;
+    let t31 = t30 * t30;
+    let t32 = R * t31 * t13 * epsilon * M_beta;
+    let t33 = t31 + t32;
+    let t34 = Omega * Omega;
+    let t35 = t24 * Nb * R;
+    let t36 = T::lit(1.0) / t28;
+    let t37 = t24 * t24 * Nb * R * t34 * t13 * epsilon * t15 * t8 * t10 * t12 * t33;
+    let t38 = T::lit(0.5) * (t37 * t36 - t35 * t34 * epsilon * M_beta * t33)
+        + T::lit(1.0);
+    let t39 = t38.abs();
+    if !T::positive(t39) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t781 = t740.abs();
-    if !T::positive(t781) {
+    let t40 = Nb * R * epsilon * M_beta;
+    let t41 = t31 * t7 + t32 * t7;
+    let t42 = T::lit(0.5) * (t40 * t6 + t20 * R * epsilon * M_beta * t7);
+    let t43 = t23 * R;
+    let t44 = t34 * (t31 * t6 + t32 * t6) + t19 * t34 * t41;
+    let t45 = t26 * t42;
+    let t46 = T::lit(0.5) * (t43 * t13 * epsilon * t15 * y_h * t18 * t8) - t45 * t22;
+    let t47 = t23 * t34 * M_beta * y_h * t7 * t41 - t27 * t44;
+    let t48 = T::lit(1.0) / t38;
+    let t49 = t37 * (t36 * t36);
+    let t50 = T::lit(0.5)
+        * (t49 * t46 * t47 * t48 - t43 * t34 * epsilon * M_beta * t7 * t41) - t45 * t44
+        - t36 * t46 * t47 + T::lit(1.0);
+    let t51 = t50.abs();
+    if !T::positive(t51) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
+    let t52 = u_2 + q_2 * z_h - r * y_h;
+    let t53 = v + r * x_h - p * z_h;
+    let t54 = w + p * y_h - q_2 * x_h;
+    let t55 = t7 * t52 + t6 * t54;
+    let t56 = t7 * t54 - t6 * t52;
+    let t57 = T::lit(1.0) / R;
+    let t58 = p * t7 + r * t6;
+    let t59 = R * R;
+    let t60 = t59 * t59;
+    let t61 = rho * t60;
+    let t62 = t61 * a * chord * t13;
+    let t63 = q_2 * rho;
+    let t64 = t63 * t60 * t30 * a * chord * t13;
+    let t65 = t61 * t30 * a * chord * t13;
+    let t66 = t65 * t58;
+    let t67 = t62 * theta_t;
+    let t68 = t62 * theta0;
+    let t69 = t57 * t57;
+    let t70 = t53 * t53;
+    let t71 = t69 * t31;
+    let t72 = rho * t59 * t31 * a * chord * t13;
+    let t73 = t72 * theta_t;
+    let t74 = t72 * t70;
+    let t75 = R * t59;
+    let t76 = rho * t75;
+    let t77 = t76 * t31 * a * chord * t13;
+    let t78 = t77 * t55 * t58;
+    let t79 = t76 * t30 * a * chord * t13;
+    let t80 = t79 * t55;
+    let t81 = t80 * B1s;
+    let t82 = t55 * t55;
+    let t83 = t72 * t82;
+    let t84 = t72 * epsilon;
+    let t85 = t84 * t70;
+    let t86 = t84 * t82;
+    let t87 = epsilon * epsilon;
+    let t88 = epsilon * t87;
+    let t89 = t77 * t88;
+    let t90 = t87 * t87;
+    let t91 = t65 * t90;
+    let t92 = t65 * a0_dot;
+    let t93 = t62 * K1;
+    let t94 = t93 * a0;
+    let t95 = t72 * K1 * a0;
+    let t96 = t65 * epsilon;
+    let t97 = t96 * a0_dot;
+    let t98 = t84 * K1 * a0;
+    let t99 = t72 * b1;
+    let t100 = t72 * a1;
+    let t101 = t100 * t70;
+    let t102 = t77 * a0_dot;
+    let t103 = t102 * t55;
+    let t104 = t79 * a0;
+    let t105 = t104 * t55;
+    let t106 = t99 * t82;
+    let t107 = t79 * K1;
+    let t108 = t107 * b1 * t55;
+    let t109 = t84 * a1;
+    let t110 = t77 * epsilon;
+    let t111 = t110 * a0_dot;
+    let t112 = t111 * t55;
+    let t113 = t79 * epsilon;
+    let t114 = t113 * a1;
+    let t115 = t114 * t55;
+    let t116 = t84 * b1;
+    let t117 = t72 * t87;
+    let t118 = t117 * b1;
+    let t119 = t117 * a1;
+    let t120 = t77 * t87;
+    let t121 = t120 * a0_dot;
+    let t122 = t89 * a0_dot;
+    let t123 = t79 * t88;
+    let t124 = t123 * a0;
+    let t125 = t77 * b1_dot;
+    let t126 = t125 * t55;
+    let t127 = t110 * b1_dot;
+    let t128 = t127 * t55;
+    let t129 = t120 * b1_dot;
+    let t130 = t129 * t55;
+    let t131 = t79 * t87;
+    let t132 = t131 * a1;
+    let t133 = t132 * t55;
+    let t134 = t63 * t75 * t31 * a * chord * t13;
+    let t135 = t134 * t53;
+    let t136 = t79 * t53;
+    let t137 = t136 * A1s;
+    let t138 = t107 * a1 * t53;
+    let t139 = t113 * b1;
+    let t140 = t139 * t53;
+    let t141 = t131 * b1;
+    let t142 = t141 * t53;
+    let t143 = t77 * a1_dot;
+    let t144 = t143 * t53;
+    let t145 = t110 * a1_dot;
+    let t146 = t145 * t53;
+    let t147 = t120 * a1_dot;
+    let t148 = t147 * t53;
+    let t149 = t62 * b1;
+    let t150 = t62 * epsilon;
+    let t151 = t150 * b1;
+    let t152 = t62 * t90;
+    let t153 = t65 * a1_dot;
+    let t154 = t96 * a1_dot;
+    let t155 = t100 * t53 * t55;
+    let t156 = t102 * t53;
+    let t157 = t111 * t53;
+    let t158 = t65 * b1_dot;
+    let t159 = t96 * b1_dot;
+    let t160 = t62 * a1;
+    let t161 = t150 * a1;
+    let t162 = t99 * t53 * t55;
+    let t163 = t104 * t53;
+    let t164 = t117 * theta_t;
+    let t165 = t120 * t55 * t58;
+    let t166 = t131 * t55;
+    let t167 = t166 * B1s;
+    let t168 = t62 * t88;
+    let t169 = t168 * theta0;
+    let t170 = t152 * theta_t;
+    let t171 = t131 * K1;
+    let t172 = t171 * b1 * t55;
+    let t173 = t65 * t88;
+    let t174 = t173 * a0_dot;
+    let t175 = t168 * K1 * a0;
+    let t176 = t134 * t87;
+    let t177 = t176 * t53;
+    let t178 = t131 * t53;
+    let t179 = t178 * A1s;
+    let t180 = t171 * a1 * t53;
+    let t181 = t62 * t87;
+    let t182 = T::lit(0.25) * (t62 - t181);
+    let t183 = t67 + t73 * t70 + t78 + t73 * t82 + t126 + t130 + t135 + t144 + t148
+        - t164 * t70 - t165 - t164 * t82 - t170;
+    let t184 = t81 + t85 * theta0 + t86 * theta0 + t95 * t82 + t95 * t70 + t128 + t133
+        + t137 + t140 + t146 + t172 + t180;
+    let t185 = t184 - t74 * theta0 - t83 * theta0 - t97 - t98 * t82 - t108 - t115
+        - t98 * t70 - t138 - t142 - t167 - t179;
+    let t186 = T::lit(1.0) / rho;
+    let t187 = t69 * t69;
+    let t188 = T::lit(1.0) / T::PI();
+    let t189 = t186 * Nb;
+    let t190 = t189 * (t57 * t187) * I_beta * t188;
+    let t191 = t190
+        * (T::lit(0.125) * (t183 - t177)
+            - T::lit(0.16666666666666666) * (t92 + t94 + t169 - t68 - t175)
+            - T::lit(0.25) * t185 - T::lit(0.08333333333333333) * t174);
+    let t192 = t191 + t189 * (t69 * t187) * t30 * I_beta * t56 * t188 * t182;
+    let t193 = t192 * t192 + T::lit(0.0000000001);
+    let t194 = (T::lit(0.5) * t193.sqrt()).sqrt();
+    let t195 = t57 * t30 * t56 - t194;
+    let t196 = t195 * t195;
+    let t197 = t71 * t70 + t71 * t82;
+    let t198 = t190 * t182;
+    let t199 = t191 + t198 * t195;
+    let t200 = (t197 + t196).sqrt();
+    let t201 = T::lit(0.5) * (t199 / t200) - t194;
+    let t202 = t200 * t200;
+    let t203 = t200 * t202;
+    let t204 = T::lit(1.0)
+        / (T::lit(0.5) * (t198 / t200 - t195 * t199 / t203) + T::lit(1.0));
+    let t205 = t201 * t204;
+    let t206 = t195 - t205;
+    let t207 = t206 * t206;
+    let t208 = t198 * t206;
+    let t209 = t191 + t208;
+    let t210 = (t197 + t207).sqrt();
+    let t211 = T::lit(0.5) * (t209 / t210) - t194 - t205;
+    let t212 = t210 * t210;
+    let t213 = t210 * t212;
+    let t214 = t206 * t209;
+    let t215 = T::lit(1.0) / (T::lit(0.5) * (t198 / t210 - t214 / t213) + T::lit(1.0));
+    let t216 = t211 * t215;
+    let t217 = t206 - t216;
+    let t218 = t217 * t217;
+    let t219 = t198 * t217;
+    let t220 = t191 + t219;
+    let t221 = (t197 + t218).sqrt();
+    let t222 = T::lit(0.5) * (t220 / t221) - t194 - t205 - t216;
+    let t223 = t221 * t221;
+    let t224 = t221 * t223;
+    let t225 = t217 * t220;
+    let t226 = T::lit(1.0) / (T::lit(0.5) * (t198 / t221 - t225 / t224) + T::lit(1.0));
+    let t227 = t222 * t226;
+    let t228 = t217 - t227;
+    let t229 = t228 * t228;
+    let t230 = t198 * t228;
+    let t231 = t191 + t230;
+    let t232 = (t197 + t229).sqrt();
+    let t233 = T::lit(0.5) * (t231 / t232) - t194 - t205 - t216 - t227;
+    let t234 = t232 * t232;
+    let t235 = t232 * t234;
+    let t236 = t228 * t231;
+    let t237 = T::lit(1.0) / (T::lit(0.5) * (t198 / t232 - t236 / t235) + T::lit(1.0));
+    let t238 = t233 * t237;
+    let t239 = t228 - t238;
+    let t240 = t239 * t239;
+    let t241 = t198 * t239;
+    let t242 = t191 + t241;
+    let t243 = (t197 + t240).sqrt();
+    let t244 = T::lit(0.5) * (t242 / t243) - t194 - t205 - t216 - t227 - t238;
+    let t245 = t243 * t243;
+    let t246 = t243 * t245;
+    let t247 = t239 * t242;
+    let t248 = T::lit(1.0) / (T::lit(0.5) * (t198 / t243 - t247 / t246) + T::lit(1.0));
+    let t249 = t244 * t248;
+    let t250 = t239 - t249;
+    let t251 = t250 * t250;
+    let t252 = t198 * t250;
+    let t253 = t191 + t252;
+    let t254 = (t197 + t251).sqrt();
+    let t255 = T::lit(0.5) * (t253 / t254) - t194 - t205 - t216 - t227 - t238 - t249;
+    let t256 = t254 * t254;
+    let t257 = t254 * t256;
+    let t258 = t250 * t253;
+    let t259 = T::lit(1.0) / (T::lit(0.5) * (t198 / t254 - t258 / t257) + T::lit(1.0));
+    let t260 = t255 * t259;
+    let t261 = t250 - t260;
+    let t262 = t261 * t261;
+    let t263 = t198 * t261;
+    let t264 = t191 + t263;
+    let t265 = (t197 + t262).sqrt();
+    let t266 = T::lit(0.5) * (t264 / t265) - t194 - t205 - t216 - t227 - t238 - t249
+        - t260;
+    let t267 = t265 * t265;
+    let t268 = t265 * t267;
+    let t269 = t261 * t264;
+    let t270 = T::lit(1.0) / (T::lit(0.5) * (t198 / t265 - t269 / t268) + T::lit(1.0));
+    let t271 = t266 * t270;
+    let t272 = t261 - t271;
+    let t273 = t272 * t272;
+    let t274 = t198 * t272;
+    let t275 = t191 + t274;
+    let t276 = (t197 + t273).sqrt();
+    let t277 = T::lit(0.5) * (t275 / t276) - t194 - t205 - t216 - t227 - t238 - t249
+        - t260 - t271;
+    let t278 = t276 * t276;
+    let t279 = t276 * t278;
+    let t280 = t272 * t275;
+    let t281 = T::lit(1.0) / (T::lit(0.5) * (t198 / t276 - t280 / t279) + T::lit(1.0));
+    let t282 = t272 - t277 * t281;
+    let t283 = t62 * t282;
+    let t284 = t80 * t282;
+    let t285 = t113 * t55;
+    let t286 = t136 * t282;
+    let t287 = t113 * t53;
+    let t288 = t181 * t282;
+    let t289 = u_2 + q_2 * z_t;
+    let t290 = v + r * x_t - p * z_t;
+    let t291 = w - q_2 * x_t;
+    let t292 = T::lit(1.0) / R_t;
+    let t293 = T::lit(1.0) / Omega_t;
+    let t294 = t292 * t292 * (t293 * t293);
+    let t295 = t292 * t293;
+    let t296 = t294 * (t289 * t289) + t294 * (t291 * t291);
+    let t297 = T::lit(0.5) * t296 + T::lit(0.3333333333333333);
+    let t298 = sigma_t * a_t;
+    let t299 = t298 * t297;
+    let t300 = T::lit(0.5) * (t299 * theta_tr);
+    let t301 = t300 - T::lit(0.25) * (t295 * sigma_t * a_t * t290);
+    let t302 = t301 * t301 + T::lit(0.0000000001);
+    let t303 = (T::lit(0.5) * t302.sqrt()).sqrt();
+    let t304 = -(t295 * t290) - t303;
+    let t305 = t304 * t304;
+    let t306 = t300 + T::lit(0.25) * (t298 * t304);
+    let t307 = (t296 + t305).sqrt();
+    let t308 = T::lit(0.5) * (t306 / t307) - t303;
+    let t309 = t307 * t307;
+    let t310 = t307 * t309;
+    let t311 = T::lit(1.0)
+        / (T::lit(0.125) * (t298 / t307) - T::lit(0.5) * (t304 * t306 / t310)
+            + T::lit(1.0));
+    let t312 = t308 * t311;
+    let t313 = t304 - t312;
+    let t314 = t313 * t313;
+    let t315 = t298 * t313;
+    let t316 = t300 + T::lit(0.25) * t315;
+    let t317 = (t296 + t314).sqrt();
+    let t318 = T::lit(0.5) * (t316 / t317) - t303 - t312;
+    let t319 = t317 * t317;
+    let t320 = t317 * t319;
+    let t321 = t313 * t316;
+    let t322 = T::lit(1.0)
+        / (T::lit(0.125) * (t298 / t317) - T::lit(0.5) * (t321 / t320) + T::lit(1.0));
+    let t323 = t318 * t322;
+    let t324 = t313 - t323;
+    let t325 = t324 * t324;
+    let t326 = t298 * t324;
+    let t327 = t300 + T::lit(0.25) * t326;
+    let t328 = (t296 + t325).sqrt();
+    let t329 = T::lit(0.5) * (t327 / t328) - t303 - t312 - t323;
+    let t330 = t328 * t328;
+    let t331 = t328 * t330;
+    let t332 = t324 * t327;
+    let t333 = T::lit(1.0)
+        / (T::lit(0.125) * (t298 / t328) - T::lit(0.5) * (t332 / t331) + T::lit(1.0));
+    let t334 = t329 * t333;
+    let t335 = t324 - t334;
+    let t336 = t335 * t335;
+    let t337 = t298 * t335;
+    let t338 = t300 + T::lit(0.25) * t337;
+    let t339 = (t296 + t336).sqrt();
+    let t340 = T::lit(0.5) * (t338 / t339) - t303 - t312 - t323 - t334;
+    let t341 = t339 * t339;
+    let t342 = t339 * t341;
+    let t343 = t335 * t338;
+    let t344 = T::lit(1.0)
+        / (T::lit(0.125) * (t298 / t339) - T::lit(0.5) * (t343 / t342) + T::lit(1.0));
+    let t345 = t340 * t344;
+    let t346 = t335 - t345;
+    let t347 = t346 * t346;
+    let t348 = t298 * t346;
+    let t349 = t300 + T::lit(0.25) * t348;
+    let t350 = (t296 + t347).sqrt();
+    let t351 = T::lit(0.5) * (t349 / t350) - t303 - t312 - t323 - t334 - t345;
+    let t352 = t350 * t350;
+    let t353 = t350 * t352;
+    let t354 = t346 * t349;
+    let t355 = T::lit(1.0)
+        / (T::lit(0.125) * (t298 / t350) - T::lit(0.5) * (t354 / t353) + T::lit(1.0));
+    let t356 = t351 * t355;
+    let t357 = t346 - t356;
+    let t358 = t357 * t357;
+    let t359 = t298 * t357;
+    let t360 = t300 + T::lit(0.25) * t359;
+    let t361 = (t296 + t358).sqrt();
+    let t362 = T::lit(0.5) * (t360 / t361) - t303 - t312 - t323 - t334 - t345 - t356;
+    let t363 = t361 * t361;
+    let t364 = t361 * t363;
+    let t365 = t357 * t360;
+    let t366 = T::lit(1.0)
+        / (T::lit(0.125) * (t298 / t361) - T::lit(0.5) * (t365 / t364) + T::lit(1.0));
+    let t367 = t362 * t366;
+    let t368 = t357 - t367;
+    let t369 = t368 * t368;
+    let t370 = t298 * t368;
+    let t371 = t300 + T::lit(0.25) * t370;
+    let t372 = (t296 + t369).sqrt();
+    let t373 = T::lit(0.5) * (t371 / t372) - t303 - t312 - t323 - t334 - t345 - t356
+        - t367;
+    let t374 = t372 * t372;
+    let t375 = t372 * t374;
+    let t376 = t368 * t371;
+    let t377 = T::lit(1.0)
+        / (T::lit(0.125) * (t298 / t372) - T::lit(0.5) * (t376 / t375) + T::lit(1.0));
+    let t378 = t373 * t377;
+    let t379 = t368 - t378;
+    let t380 = t379 * t379;
+    let t381 = t298 * t379;
+    let t382 = t300 + T::lit(0.25) * t381;
+    let t383 = (t296 + t380).sqrt();
+    let t384 = t383 * t383;
+    let t385 = t383 * t384;
+    let t386 = t379 * t382;
+    let t387 = t131 * a0;
+    let t388 = t123 * t53;
+    let t389 = t79 * b1;
+    let t390 = t72 * a0;
+    let t391 = t79 * a1;
+    let t392 = t114 * t53;
+    let t393 = t123 * t55;
+    let t394 = t391 * t55;
+    let t395 = t389 * t53;
+    let t396 = t390 * t53 * t55;
+    let t397 = t84 * a0;
+    let t398 = t397 * t53 * t55;
+    let t399 = t132 * t53;
+    let t400 = t117 * t70;
+    let t401 = t117 * t82;
+    let t402 = t84 * t53 * t55;
+    let t403 = t117 * t53 * t55;
+    let t404 = t141 * t55;
+    let t405 = T::lit(0.16666666666666666) * (t62 - t168);
+    let t406 = t74 + t83;
+    let t407 = t405 + T::lit(0.25) * (t406 - t85 - t86);
+    let t408 = t190 * t407;
+    let t409 = T::lit(1.0) / t193;
+    let t410 = t190 * t192 * t409 * t194;
+    let t411 = t410 * t407;
+    let t412 = t186 * t186 * (Nb * Nb) * (t69 * (t187 * t187)) * (I_beta * I_beta)
+        * (t188 * t188) * t182 * t192 * t409 * t194;
+    let t413 = t408 - T::lit(0.5) * (t412 * t407);
+    let t414 = t410 * t195 * t199;
+    let t415 = t412 * t195;
+    let t416 = t410 * t199;
+    let t417 = t200 * (t202 * t202);
+    let t418 = t410 * t196 * t199;
+    let t419 = t204
+        * (T::lit(0.5) * (t413 / t200 - t411) + T::lit(0.25) * (t414 * t407 / t203));
+    let t420 = t201 * (t204 * t204);
+    let t421 = t420
+        * (T::lit(0.25) * (t415 * t407 / t203 + t416 * t407 / t203)
+            - T::lit(0.5) * (t195 * t413 / t203) - T::lit(0.75) * (t418 * t407 / t417));
+    let t422 = T::lit(0.5) * t411;
+    let t423 = t421 - t422 - t419;
+    let t424 = t408 + t198 * t423;
+    let t425 = t210 * (t212 * t212);
+    let t426 = t207 * t209;
+    let t427 = t215
+        * (t421 - T::lit(0.5) * (t411 + t214 * t423 / t213 - t424 / t210) - t419);
+    let t428 = t211 * (t215 * t215);
+    let t429 = t421
+        + t428
+            * (T::lit(1.5) * (t426 * t423 / t425)
+                - T::lit(0.5)
+                    * (t208 * t423 / t213 + t209 * t423 / t213 + t206 * t424 / t213));
+    let t430 = t429 - t422 - t419 - t427;
+    let t431 = t408 + t198 * t430;
+    let t432 = t221 * (t223 * t223);
+    let t433 = t218 * t220;
+    let t434 = t226
+        * (t429 - T::lit(0.5) * (t411 + t225 * t430 / t224 - t431 / t221) - t419 - t427);
+    let t435 = t222 * (t226 * t226);
+    let t436 = t429
+        + t435
+            * (T::lit(1.5) * (t433 * t430 / t432)
+                - T::lit(0.5)
+                    * (t219 * t430 / t224 + t220 * t430 / t224 + t217 * t431 / t224));
+    let t437 = t436 - t422 - t419 - t427 - t434;
+    let t438 = t408 + t198 * t437;
+    let t439 = t232 * (t234 * t234);
+    let t440 = t229 * t231;
+    let t441 = t237
+        * (t436 - T::lit(0.5) * (t411 + t236 * t437 / t235 - t438 / t232) - t419 - t427
+            - t434);
+    let t442 = t233 * (t237 * t237);
+    let t443 = t436
+        + t442
+            * (T::lit(1.5) * (t440 * t437 / t439)
+                - T::lit(0.5)
+                    * (t230 * t437 / t235 + t231 * t437 / t235 + t228 * t438 / t235));
+    let t444 = t443 - t422 - t419 - t427 - t434 - t441;
+    let t445 = t408 + t198 * t444;
+    let t446 = t243 * (t245 * t245);
+    let t447 = t240 * t242;
+    let t448 = t248
+        * (t443 - T::lit(0.5) * (t411 + t247 * t444 / t246 - t445 / t243) - t419 - t427
+            - t434 - t441);
+    let t449 = t244 * (t248 * t248);
+    let t450 = t443
+        + t449
+            * (T::lit(1.5) * (t447 * t444 / t446)
+                - T::lit(0.5)
+                    * (t241 * t444 / t246 + t242 * t444 / t246 + t239 * t445 / t246));
+    let t451 = t450 - t422 - t419 - t427 - t434 - t441 - t448;
+    let t452 = t408 + t198 * t451;
+    let t453 = t254 * (t256 * t256);
+    let t454 = t251 * t253;
+    let t455 = t259
+        * (t450 - T::lit(0.5) * (t411 + t258 * t451 / t257 - t452 / t254) - t419 - t427
+            - t434 - t441 - t448);
+    let t456 = t255 * (t259 * t259);
+    let t457 = t450
+        + t456
+            * (T::lit(1.5) * (t454 * t451 / t453)
+                - T::lit(0.5)
+                    * (t252 * t451 / t257 + t253 * t451 / t257 + t250 * t452 / t257));
+    let t458 = t457 - t422 - t419 - t427 - t434 - t441 - t448 - t455;
+    let t459 = t408 + t198 * t458;
+    let t460 = t265 * (t267 * t267);
+    let t461 = t262 * t264;
+    let t462 = t270
+        * (t457 - T::lit(0.5) * (t411 + t269 * t458 / t268 - t459 / t265) - t419 - t427
+            - t434 - t441 - t448 - t455);
+    let t463 = t266 * (t270 * t270);
+    let t464 = t457
+        + t463
+            * (T::lit(1.5) * (t461 * t458 / t460)
+                - T::lit(0.5)
+                    * (t263 * t458 / t268 + t264 * t458 / t268 + t261 * t459 / t268));
+    let t465 = t464 - t422 - t419 - t427 - t434 - t441 - t448 - t455 - t462;
+    let t466 = t408 + t198 * t465;
+    let t467 = t464 - T::lit(0.5) * (t411 + t280 * t465 / t279 - t466 / t276) - t419
+        - t427 - t434 - t441 - t448 - t455 - t462;
+    let t468 = t276 * (t278 * t278);
+    let t469 = t273 * t275;
+    let t470 = t277 * (t281 * t281);
+    let t471 = t464
+        + t470
+            * (T::lit(1.5) * (t469 * t465 / t468)
+                - T::lit(0.5)
+                    * (t274 * t465 / t279 + t275 * t465 / t279 + t272 * t466 / t279))
+        - t422 - t419 - t427 - t434 - t441;
+    let t472 = t471 - t448 - t455 - t462 - t281 * t467;
+    let t473 = t62 * t472;
+    let t474 = t62 * B1s;
+    let t475 = t79 * theta_t;
+    let t476 = t475 * t55;
+    let t477 = t80 * theta0;
+    let t478 = t285 * theta0;
+    let t479 = t65 * t87;
+    let t480 = t479 * t58;
+    let t481 = t181 * B1s;
+    let t482 = t131 * theta_t;
+    let t483 = t482 * t55;
+    let t484 = t479 * b1_dot;
+    let t485 = t93 * b1;
+    let t486 = t181 * K1;
+    let t487 = t486 * b1;
+    let t488 = t181 * a1;
+    let t489 = t107 * a0;
+    let t490 = t489 * t55;
+    let t491 = t113 * K1 * a0;
+    let t492 = t491 * t55;
+    let t493 = t113 * a0;
+    let t494 = t493 * t53;
+    let t495 = t66 + t158;
+    let t496 = t109 * t70 + t112 + t116 * t53 * t55 + t284 + t66 * t472 + t477 * t472
+        + t158 * t472 + t484 * t472 + t492 * t472 - t101 - t162 - t285 * t282
+        - t478 * t472;
+    let t497 = T::lit(0.125)
+        * (t103 + t121 * t55 + t159 + t474 * t472 + t483 * t472 + t487 * t472
+            + t488 * t472 - t161 - t476 * t472 - t481 * t472 - t485 * t472)
+        + T::lit(0.16666666666666666) * t160;
+    let t498 = t497 + T::lit(0.375) * (t387 * t53 + t160 * t472 - t163)
+        + T::lit(0.5) * (t159 * t472 - t161 * t472)
+        + T::lit(0.75) * (t494 * t472 - t163 * t472)
+        - T::lit(0.08333333333333333) * (t495 - t173 * t58)
+        - T::lit(0.25) * (t496 - t480 * t472 - t490 * t472)
+        - T::lit(0.041666666666666664) * (t173 * b1_dot + t168 * a1);
+    let t499 = Nb * t57 * t34 * I_beta;
+    let t500 = t499 * t7;
+    let t501 = t405 + T::lit(0.25) * (t406 + t473 - t85 - t86 - t181 * t472);
+    let t502 = t499 * t6;
+    let t503 = t502 * t501 - t500 * t498;
+    let t504 = t62 * A1s;
+    let t505 = t64 * t87;
+    let t506 = t181 * A1s;
+    let t507 = t181 * b1;
+    let t508 = t479 * a1_dot;
+    let t509 = t93 * a1;
+    let t510 = t486 * a1;
+    let t511 = t493 * t55;
+    let t512 = t475 * t53;
+    let t513 = t136 * theta0;
+    let t514 = t287 * theta0;
+    let t515 = t482 * t53;
+    let t516 = t489 * t53;
+    let t517 = t491 * t53;
+    let t518 = t106 + t155 + t157 + t286 + t64 * t472 + t153 * t472 + t508 * t472
+        + t513 * t472 + t517 * t472 - t116 * t82 - t109 * t53 * t55 - t287 * t282
+        - t505 * t472 - t514 * t472;
+    let t519 = T::lit(0.08333333333333333) * (t64 + t153 - t64 * t88)
+        + T::lit(0.375) * (t387 * t55 + t149 * t472 - t105)
+        + T::lit(0.25) * (t518 - t516 * t472) + T::lit(0.16666666666666666) * t149
+        + T::lit(0.041666666666666664) * (t173 * a1_dot - t168 * b1)
+        + T::lit(0.75) * (t511 * t472 - t105 * t472)
+        - T::lit(0.125)
+            * (t151 + t154 + t156 + t121 * t53 + t504 * t472 + t510 * t472 + t515 * t472
+                - t506 * t472 - t507 * t472 - t509 * t472 - t512 * t472)
+        - T::lit(0.5) * (t151 * t472 + t154 * t472);
+    let t520 = t502 * t498;
+    let t521 = t500 * t501;
+    let t522 = -t520 - t521;
+    let t523 = t285 * t472;
+    let t524 = t166 * t472;
+    let t525 = t78 + t126;
+    let t526 = t92 + t123 * a1 * t55 + t128 + t140 + t146 + t81 * t472 + t170 * t472
+        + t172 * t472 + t137 * t472 + t180 * t472 - t115;
+    let t527 = T::lit(0.125)
+        * (t526 - t123 * b1 * t53 - t67 * t472 - t167 * t472 - t108 * t472 - t179 * t472
+            - t138 * t472)
+        + T::lit(0.16666666666666666)
+            * (t168 * t282 + t169 * t472 + t174 * t472 + t94 * t472 - t97 - t283
+                - t68 * t472 - t175 * t472)
+        + T::lit(0.25) * (t133 * t472 + t395 * t472 - t394 * t472 - t142 * t472)
+        + T::lit(0.3333333333333333) * (t92 * t472);
+    let t528 = t527
+        - T::lit(0.08333333333333333)
+            * (t525 + t135 + t144 - t89 * t55 * t58 - t134 * t88 * t53)
+        - T::lit(0.041666666666666664)
+            * (t89 * b1_dot * t55 + t89 * a1_dot * t53 - t91 * a0_dot)
+        - T::lit(0.5) * (t283 * t472 + t97 * t472 - t288 * t472);
+    let t529 = Nb * t34 * I_beta;
+    let t530 = t529 * t6;
+    let t531 = t530 * t528;
+    let t532 = t499 * z_h;
+    let t533 = t532 * t519;
+    let t534 = T::lit(0.25) * (t393 + t524 - t285 - t523);
+    let t535 = t529 * t7;
+    let t536 = t535 * t534 + y_h * t522;
+    let t537 = t536 - t531 - t533;
+    let t538 = t287 * t472;
+    let t539 = t178 * t472;
+    let t540 = t529 * (T::lit(0.25) * (t388 + t539 - t287 - t538)) + z_h * t503
+        - x_h * t522;
+    let t541 = t499 * x_h;
+    let t542 = T::lit(0.041666666666666664) * t152;
+    let t543 = t34 * t8;
+    let t544 = T::lit(0.25) * (t178 - t136);
+    let t545 = t190 * t544;
+    let t546 = t410 * t544;
+    let t547 = t545 - T::lit(0.5) * (t412 * t544);
+    let t548 = t204
+        * (T::lit(0.5) * (t547 / t200 - t546) + T::lit(0.25) * (t414 * t544 / t203));
+    let t549 = t420
+        * (T::lit(0.25) * (t415 * t544 / t203 + t416 * t544 / t203)
+            - T::lit(0.5) * (t195 * t547 / t203) - T::lit(0.75) * (t418 * t544 / t417));
+    let t550 = T::lit(0.5) * t546;
+    let t551 = t549 - t550 - t548;
+    let t552 = t545 + t198 * t551;
+    let t553 = t215
+        * (t549 - T::lit(0.5) * (t546 + t214 * t551 / t213 - t552 / t210) - t548);
+    let t554 = t549
+        + t428
+            * (T::lit(1.5) * (t426 * t551 / t425)
+                - T::lit(0.5)
+                    * (t208 * t551 / t213 + t209 * t551 / t213 + t206 * t552 / t213));
+    let t555 = t554 - t550 - t548 - t553;
+    let t556 = t545 + t198 * t555;
+    let t557 = t226
+        * (t554 - T::lit(0.5) * (t546 + t225 * t555 / t224 - t556 / t221) - t548 - t553);
+    let t558 = t554
+        + t435
+            * (T::lit(1.5) * (t433 * t555 / t432)
+                - T::lit(0.5)
+                    * (t219 * t555 / t224 + t220 * t555 / t224 + t217 * t556 / t224));
+    let t559 = t558 - t550 - t548 - t553 - t557;
+    let t560 = t545 + t198 * t559;
+    let t561 = t237
+        * (t558 - T::lit(0.5) * (t546 + t236 * t559 / t235 - t560 / t232) - t548 - t553
+            - t557);
+    let t562 = t558
+        + t442
+            * (T::lit(1.5) * (t440 * t559 / t439)
+                - T::lit(0.5)
+                    * (t230 * t559 / t235 + t231 * t559 / t235 + t228 * t560 / t235));
+    let t563 = t562 - t550 - t548 - t553 - t557 - t561;
+    let t564 = t545 + t198 * t563;
+    let t565 = t248
+        * (t562 - T::lit(0.5) * (t546 + t247 * t563 / t246 - t564 / t243) - t548 - t553
+            - t557 - t561);
+    let t566 = t562
+        + t449
+            * (T::lit(1.5) * (t447 * t563 / t446)
+                - T::lit(0.5)
+                    * (t241 * t563 / t246 + t242 * t563 / t246 + t239 * t564 / t246));
+    let t567 = t566 - t550 - t548 - t553 - t557 - t561 - t565;
+    let t568 = t545 + t198 * t567;
+    let t569 = t259
+        * (t566 - T::lit(0.5) * (t546 + t258 * t567 / t257 - t568 / t254) - t548 - t553
+            - t557 - t561 - t565);
+    let t570 = t566
+        + t456
+            * (T::lit(1.5) * (t454 * t567 / t453)
+                - T::lit(0.5)
+                    * (t252 * t567 / t257 + t253 * t567 / t257 + t250 * t568 / t257));
+    let t571 = t570 - t550 - t548 - t553 - t557 - t561 - t565 - t569;
+    let t572 = t545 + t198 * t571;
+    let t573 = t270
+        * (t570 - T::lit(0.5) * (t546 + t269 * t571 / t268 - t572 / t265) - t548 - t553
+            - t557 - t561 - t565 - t569);
+    let t574 = t570
+        + t463
+            * (T::lit(1.5) * (t461 * t571 / t460)
+                - T::lit(0.5)
+                    * (t263 * t571 / t268 + t264 * t571 / t268 + t261 * t572 / t268));
+    let t575 = t574 - t550 - t548 - t553 - t557 - t561 - t565 - t569 - t573;
+    let t576 = t545 + t198 * t575;
+    let t577 = t574 - T::lit(0.5) * (t546 + t280 * t575 / t279 - t576 / t276) - t548
+        - t553 - t557 - t561 - t565 - t569 - t573;
+    let t578 = t574
+        + t470
+            * (T::lit(1.5) * (t469 * t575 / t468)
+                - T::lit(0.5)
+                    * (t274 * t575 / t279 + t275 * t575 / t279 + t272 * t576 / t279))
+        - t550 - t548 - t553 - t557 - t561;
+    let t579 = t578 - t565 - t569 - t573 - t281 * t577;
+    let t580 = t62 * t579;
+    let t581 = T::lit(0.03125)
+        * (t134 * t55 + t143 * t55 + t77 * t53 * t58 + t125 * t53 + t147 * t55
+            + t129 * t53 - t176 * t55 - t120 * t53 * t58);
+    let t582 = t139 * t55 + t145 * t55 + t127 * t53;
+    let t583 = T::lit(0.08333333333333333) * (t62 * a0 - t168 * a0);
+    let t584 = t581 + t583 + T::lit(0.1875) * t399
+        + T::lit(0.125)
+            * (t474 * t579 + t483 * t579 + t487 * t579 + t488 * t579 - t476 * t579
+                - t481 * t579 - t485 * t579) + T::lit(0.5) * (t159 * t579 - t161 * t579)
+        + T::lit(0.375) * (t160 * t579) + T::lit(0.75) * (t494 * t579 - t163 * t579)
+        - T::lit(0.0625) * (t582 - t392 - t404);
+    let t585 = t584
+        - T::lit(0.25)
+            * (t391 * t53 + t397 * t70 + t66 * t579 + t477 * t579 + t158 * t579
+                + t484 * t579 + t492 * t579 - t390 * t70 - t478 * t579 - t480 * t579
+                - t490 * t579);
+    let t586 = T::lit(0.25) * (t178 + t580 - t136 - t181 * t579);
+    let t587 = t502 * t586 - t500 * t585;
+    let t588 = t525 + t130 - t165;
+    let t589 = T::lit(0.08333333333333333) * t92;
+    let t590 = t97 + t283;
+    let t591 = t115 + t142 - t128;
+    let t592 = t133 + t140 + t146;
+    let t593 = t135 + t144 + t148 - t177;
+    let t594 = T::lit(0.041666666666666664) * t174;
+    let t595 = t589 + T::lit(0.1875) * t592 + t594
+        + T::lit(0.25)
+            * (t396 + t64 * t579 + t153 * t579 + t508 * t579 + t513 * t579 + t517 * t579
+                - t398 - t505 * t579 - t514 * t579 - t516 * t579)
+        + T::lit(0.375) * (t149 * t579);
+    let t596 = t595 + T::lit(0.75) * (t511 * t579 - t105 * t579) - T::lit(0.03125) * t588
+        - T::lit(0.125)
+            * (t590 + t394 + t395 + t504 * t579 + t510 * t579 + t515 * t579 - t288
+                - t506 * t579 - t507 * t579 - t509 * t579 - t512 * t579)
+        - T::lit(0.0625) * t591;
+    let t597 = t596 - T::lit(0.09375) * t593 - T::lit(0.5) * (t151 * t579 + t154 * t579);
+    let t598 = t502 * t585;
+    let t599 = t500 * t586;
+    let t600 = -t598 - t599;
+    let t601 = t285 * t579;
+    let t602 = t166 * t579;
+    let t603 = T::lit(0.125)
+        * (t157 + t286 + t81 * t579 + t170 * t579 + t172 * t579 + t137 * t579
+            + t180 * t579 - t178 * t282 - t67 * t579 - t167 * t579 - t108 * t579
+            - t179 * t579 - t138 * t579);
+    let t604 = T::lit(0.0625) * (t64 + t149 + t153 + t155 - t64 * t90 - t119 * t53 * t55)
+        + T::lit(0.03125) * (t106 + t118 * t70 - t99 * t70 - t118 * t82)
+        + T::lit(0.020833333333333332) * (t152 * b1 + t91 * a1_dot) + t603
+        + T::lit(0.16666666666666666)
+            * (t169 * t579 + t174 * t579 + t94 * t579 - t68 * t579 - t175 * t579)
+        + T::lit(0.25) * (t133 * t579 + t395 * t579 - t394 * t579 - t142 * t579)
+        + T::lit(0.3333333333333333) * (t92 * t579)
+        - T::lit(0.08333333333333333) * (t105 + t151 + t154 + t156 - t124 * t55);
+    let t605 = t604 - T::lit(0.041666666666666664) * (t122 * t53)
+        - T::lit(0.5) * (t283 * t579 + t97 * t579 - t288 * t579);
+    let t606 = t530 * t605;
+    let t607 = t532 * t597;
+    let t608 = T::lit(0.125) * (t402 - t403);
+    let t609 = t608 + T::lit(0.25) * (t602 - t601);
+    let t610 = t535 * t609 + y_h * t600;
+    let t611 = t610 - t606 - t607;
+    let t612 = t287 * t579;
+    let t613 = t178 * t579;
+    let t614 = t85 - t400;
+    let t615 = t86 - t401;
+    let t616 = T::lit(0.08333333333333333) * (t150 - t152);
+    let t617 = t529
+        * (T::lit(0.1875) * t614 + T::lit(0.0625) * t615 + t616
+            + T::lit(0.25) * (t613 - t612)) + z_h * t587 - x_h * t600;
+    let t618 = t400 + t74;
+    let t619 = t401 + t83;
+    let t620 = T::lit(0.16666666666666666) * t150;
+    let t621 = T::lit(0.125) * (t403 + t72 * t53 * t55);
+    let t622 = T::lit(0.25) * (t166 - t80);
+    let t623 = t190 * t622;
+    let t624 = t410 * t622;
+    let t625 = t623 - T::lit(0.5) * (t412 * t622);
+    let t626 = t204
+        * (T::lit(0.5) * (t625 / t200 - t624) + T::lit(0.25) * (t414 * t622 / t203));
+    let t627 = t420
+        * (T::lit(0.25) * (t415 * t622 / t203 + t416 * t622 / t203)
+            - T::lit(0.5) * (t195 * t625 / t203) - T::lit(0.75) * (t418 * t622 / t417));
+    let t628 = T::lit(0.5) * t624;
+    let t629 = t627 - t628 - t626;
+    let t630 = t623 + t198 * t629;
+    let t631 = t215
+        * (t627 - T::lit(0.5) * (t624 + t214 * t629 / t213 - t630 / t210) - t626);
+    let t632 = t627
+        + t428
+            * (T::lit(1.5) * (t426 * t629 / t425)
+                - T::lit(0.5)
+                    * (t208 * t629 / t213 + t209 * t629 / t213 + t206 * t630 / t213));
+    let t633 = t632 - t628 - t626 - t631;
+    let t634 = t623 + t198 * t633;
+    let t635 = t226
+        * (t632 - T::lit(0.5) * (t624 + t225 * t633 / t224 - t634 / t221) - t626 - t631);
+    let t636 = t632
+        + t435
+            * (T::lit(1.5) * (t433 * t633 / t432)
+                - T::lit(0.5)
+                    * (t219 * t633 / t224 + t220 * t633 / t224 + t217 * t634 / t224));
+    let t637 = t636 - t628 - t626 - t631 - t635;
+    let t638 = t623 + t198 * t637;
+    let t639 = t237
+        * (t636 - T::lit(0.5) * (t624 + t236 * t637 / t235 - t638 / t232) - t626 - t631
+            - t635);
+    let t640 = t636
+        + t442
+            * (T::lit(1.5) * (t440 * t637 / t439)
+                - T::lit(0.5)
+                    * (t230 * t637 / t235 + t231 * t637 / t235 + t228 * t638 / t235));
+    let t641 = t640 - t628 - t626 - t631 - t635 - t639;
+    let t642 = t623 + t198 * t641;
+    let t643 = t248
+        * (t640 - T::lit(0.5) * (t624 + t247 * t641 / t246 - t642 / t243) - t626 - t631
+            - t635 - t639);
+    let t644 = t640
+        + t449
+            * (T::lit(1.5) * (t447 * t641 / t446)
+                - T::lit(0.5)
+                    * (t241 * t641 / t246 + t242 * t641 / t246 + t239 * t642 / t246));
+    let t645 = t644 - t628 - t626 - t631 - t635 - t639 - t643;
+    let t646 = t623 + t198 * t645;
+    let t647 = t259
+        * (t644 - T::lit(0.5) * (t624 + t258 * t645 / t257 - t646 / t254) - t626 - t631
+            - t635 - t639 - t643);
+    let t648 = t644
+        + t456
+            * (T::lit(1.5) * (t454 * t645 / t453)
+                - T::lit(0.5)
+                    * (t252 * t645 / t257 + t253 * t645 / t257 + t250 * t646 / t257));
+    let t649 = t648 - t628 - t626 - t631 - t635 - t639 - t643 - t647;
+    let t650 = t623 + t198 * t649;
+    let t651 = t270
+        * (t648 - T::lit(0.5) * (t624 + t269 * t649 / t268 - t650 / t265) - t626 - t631
+            - t635 - t639 - t643 - t647);
+    let t652 = t648
+        + t463
+            * (T::lit(1.5) * (t461 * t649 / t460)
+                - T::lit(0.5)
+                    * (t263 * t649 / t268 + t264 * t649 / t268 + t261 * t650 / t268));
+    let t653 = t652 - t628 - t626 - t631 - t635 - t639 - t643 - t647 - t651;
+    let t654 = t623 + t198 * t653;
+    let t655 = t652 - T::lit(0.5) * (t624 + t280 * t653 / t279 - t654 / t276) - t626
+        - t631 - t635 - t639 - t643 - t647 - t651;
+    let t656 = t652
+        + t470
+            * (T::lit(1.5) * (t469 * t653 / t468)
+                - T::lit(0.5)
+                    * (t274 * t653 / t279 + t275 * t653 / t279 + t272 * t654 / t279))
+        - t628 - t626 - t631 - t635 - t639;
+    let t657 = t656 - t643 - t647 - t651 - t281 * t655;
+    let t658 = t62 * t657;
+    let t659 = T::lit(0.09375) * t588
+        + T::lit(0.125)
+            * (t590 + t474 * t657 + t483 * t657 + t487 * t657 + t488 * t657 - t288 - t394
+                - t395 - t476 * t657 - t481 * t657 - t485 * t657);
+    let t660 = t659 + T::lit(0.1875) * t591 + T::lit(0.03125) * t593
+        + T::lit(0.5) * (t159 * t657 - t161 * t657) + T::lit(0.375) * (t160 * t657)
+        + T::lit(0.75) * (t494 * t657 - t163 * t657) - t589 - T::lit(0.0625) * t592
+        - t594
+        - T::lit(0.25)
+            * (t398 + t66 * t657 + t477 * t657 + t158 * t657 + t484 * t657 + t492 * t657
+                - t396 - t478 * t657 - t480 * t657 - t490 * t657);
+    let t661 = T::lit(0.25) * (t166 + t658 - t80 - t181 * t657);
+    let t662 = t502 * t661 - t500 * t660;
+    let t663 = T::lit(0.25)
+        * (t390 * t82 + t64 * t657 + t153 * t657 + t508 * t657 + t513 * t657
+            + t517 * t657 - t389 * t55 - t397 * t82 - t505 * t657 - t514 * t657
+            - t516 * t657) + T::lit(0.0625) * (t582 + t399 - t392);
+    let t664 = t663 + t583 + T::lit(0.1875) * t404
+        + T::lit(0.125)
+            * (t506 * t657 + t507 * t657 + t509 * t657 + t512 * t657 - t504 * t657
+                - t510 * t657 - t515 * t657) + T::lit(0.375) * (t149 * t657)
+        + T::lit(0.75) * (t511 * t657 - t105 * t657) - t581
+        - T::lit(0.5) * (t151 * t657 + t154 * t657);
+    let t665 = t502 * t660;
+    let t666 = t500 * t661;
+    let t667 = -t665 - t666;
+    let t668 = t285 * t657;
+    let t669 = t166 * t657;
+    let t670 = T::lit(0.125)
+        * (t112 + t284 + t81 * t657 + t170 * t657 + t172 * t657 + t137 * t657
+            + t180 * t657 - t166 * t282 - t67 * t657 - t167 * t657 - t108 * t657
+            - t179 * t657 - t138 * t657);
+    let t671 = T::lit(0.0625) * (t495 + t118 * t53 * t55 - t91 * t58 - t160 - t162)
+        + T::lit(0.03125) * (t100 * t82 + t119 * t70 - t101 - t119 * t82) + t670
+        + T::lit(0.020833333333333332) * (t91 * b1_dot - t152 * a1)
+        + T::lit(0.16666666666666666)
+            * (t169 * t657 + t174 * t657 + t94 * t657 - t68 * t657 - t175 * t657)
+        + T::lit(0.25) * (t133 * t657 + t395 * t657 - t394 * t657 - t142 * t657)
+        + T::lit(0.3333333333333333) * (t92 * t657);
+    let t672 = t671
+        - T::lit(0.08333333333333333) * (t103 + t159 + t124 * t53 - t161 - t163)
+        - T::lit(0.041666666666666664) * (t122 * t55)
+        - T::lit(0.5) * (t283 * t657 + t97 * t657 - t288 * t657);
+    let t673 = t530 * t672;
+    let t674 = t532 * t664;
+    let t675 = T::lit(0.0625) * t614 + T::lit(0.1875) * t615 + t616
+        + T::lit(0.25) * (t669 - t668);
+    let t676 = t535 * t675 + y_h * t667;
+    let t677 = t676 - t673 - t674;
+    let t678 = t287 * t657;
+    let t679 = t178 * t657;
+    let t680 = t529 * (t608 + T::lit(0.25) * (t679 - t678)) + z_h * t662 - x_h * t667;
+    let t681 = T::lit(1.0) / t302;
+    let t682 = t299 * t301 * t681 * t303;
+    let t683 = sigma_t * sigma_t * (a_t * a_t) * t297 * t301 * t681 * t303;
+    let t684 = T::lit(0.5) * t299;
+    let t685 = t684 - T::lit(0.0625) * t683;
+    let t686 = T::lit(0.25) * t682;
+    let t687 = t311
+        * (T::lit(0.5) * (t685 / t307) + T::lit(0.125) * (t682 * t304 * t306 / t310)
+            - t686);
+    let t688 = t308 * (t311 * t311)
+        * (T::lit(0.03125) * (t683 * t304 / t310) + T::lit(0.125) * (t682 * t306 / t310)
+            - T::lit(0.5) * (t304 * t685 / t310)
+            - T::lit(0.375) * (t682 * t305 * t306 / (t307 * (t309 * t309))));
+    let t689 = t688 - t686 - t687;
+    let t690 = t684 + T::lit(0.25) * (t298 * t689);
+    let t691 = t322
+        * (t688 + T::lit(0.5) * (t690 / t317 - t321 * t689 / t320) - t686 - t687);
+    let t692 = t688
+        + t318 * (t322 * t322)
+            * (T::lit(1.5) * (t314 * t316 * t689 / (t317 * (t319 * t319)))
+                - T::lit(0.125) * (t315 * t689 / t320)
+                - T::lit(0.5) * (t316 * t689 / t320 + t313 * t690 / t320));
+    let t693 = t692 - t686 - t687 - t691;
+    let t694 = t684 + T::lit(0.25) * (t298 * t693);
+    let t695 = t333
+        * (t692 + T::lit(0.5) * (t694 / t328 - t332 * t693 / t331) - t686 - t687 - t691);
+    let t696 = t692
+        + t329 * (t333 * t333)
+            * (T::lit(1.5) * (t325 * t327 * t693 / (t328 * (t330 * t330)))
+                - T::lit(0.125) * (t326 * t693 / t331)
+                - T::lit(0.5) * (t327 * t693 / t331 + t324 * t694 / t331));
+    let t697 = t696 - t686 - t687 - t691 - t695;
+    let t698 = t684 + T::lit(0.25) * (t298 * t697);
+    let t699 = t344
+        * (t696 + T::lit(0.5) * (t698 / t339 - t343 * t697 / t342) - t686 - t687 - t691
+            - t695);
+    let t700 = t696
+        + t340 * (t344 * t344)
+            * (T::lit(1.5) * (t336 * t338 * t697 / (t339 * (t341 * t341)))
+                - T::lit(0.125) * (t337 * t697 / t342)
+                - T::lit(0.5) * (t338 * t697 / t342 + t335 * t698 / t342));
+    let t701 = t700 - t686 - t687 - t691 - t695 - t699;
+    let t702 = t684 + T::lit(0.25) * (t298 * t701);
+    let t703 = t355
+        * (t700 + T::lit(0.5) * (t702 / t350 - t354 * t701 / t353) - t686 - t687 - t691
+            - t695 - t699);
+    let t704 = t700
+        + t351 * (t355 * t355)
+            * (T::lit(1.5) * (t347 * t349 * t701 / (t350 * (t352 * t352)))
+                - T::lit(0.125) * (t348 * t701 / t353)
+                - T::lit(0.5) * (t349 * t701 / t353 + t346 * t702 / t353));
+    let t705 = t704 - t686 - t687 - t691 - t695 - t699 - t703;
+    let t706 = t684 + T::lit(0.25) * (t298 * t705);
+    let t707 = t366
+        * (t704 + T::lit(0.5) * (t706 / t361 - t365 * t705 / t364) - t686 - t687 - t691
+            - t695 - t699 - t703);
+    let t708 = t704
+        + t362 * (t366 * t366)
+            * (T::lit(1.5) * (t358 * t360 * t705 / (t361 * (t363 * t363)))
+                - T::lit(0.125) * (t359 * t705 / t364)
+                - T::lit(0.5) * (t360 * t705 / t364 + t357 * t706 / t364));
+    let t709 = t708 - t686 - t687 - t691 - t695 - t699 - t703 - t707;
+    let t710 = t684 + T::lit(0.25) * (t298 * t709);
+    let t711 = t377
+        * (t708 + T::lit(0.5) * (t710 / t372 - t376 * t709 / t375) - t686 - t687 - t691
+            - t695 - t699 - t703 - t707);
+    let t712 = t708
+        + t373 * (t377 * t377)
+            * (T::lit(1.5) * (t369 * t371 * t709 / (t372 * (t374 * t374)))
+                - T::lit(0.125) * (t370 * t709 / t375)
+                - T::lit(0.5) * (t371 * t709 / t375 + t368 * t710 / t375));
+    let t713 = t712 - t686 - t687 - t691 - t695 - t699 - t703 - t707 - t711;
+    let t714 = t684 + T::lit(0.25) * (t298 * t713);
+    let t715 = t712 + T::lit(0.5) * (t714 / t383 - t386 * t713 / t385) - t686 - t687
+        - t691 - t695 - t699 - t703 - t707 - t711;
+    let t716 = T::lit(1.0)
+        / (T::lit(0.125) * (t298 / t383) - T::lit(0.5) * (t386 / t385) + T::lit(1.0));
+    let t717 = t712
+        + (T::lit(0.5) * (t382 / t383) - t303 - t312 - t323 - t334 - t345 - t356 - t367
+            - t378) * (t716 * t716)
+            * (T::lit(1.5) * (t380 * t382 * t713 / (t383 * (t384 * t384)))
+                - T::lit(0.125) * (t381 * t713 / t385)
+                - T::lit(0.5) * (t382 * t713 / t385 + t379 * t714 / t385));
+    let t718 = t684
+        + T::lit(0.25)
+            * (t298
+                * (t717 - t686 - t687 - t691 - t695 - t699 - t703 - t707 - t711
+                    - t716 * t715));
+    let t719 = R_t * R_t;
+    let t720 = t719 * t719;
+    let t721 = Omega_t * Omega_t;
+    let t722 = rho * t720 * t721;
+    let t723 = t14 * t13 * M_beta;
+    let t724 = t723 * t6 * t8;
+    let t725 = t723 * t7 * t8;
+    let t726 = t535 * t528 + t541 * t519 + t530 * t534 + t19 * t537 - y_h * t503;
+    let t727 = t535 * t605 + t541 * t597 + t530 * t609 + t19 * t611 - y_h * t587;
+    let t728 = t535 * t672 + t541 * t664 + t530 * t675 + t19 * t677 - y_h * t662;
+    let t729 = t722 * x_t * T::PI() * t718
+        - t19 * rho * t720 * t721 * z_t * T::PI() * t718;
+    let t730 = t3 * t13 * M_beta * y_h * t7 * t8;
+    let t731 = t3 * rho;
+    let t732 = t3 * t34 * t41;
+    let t733 = t25 * t12;
+    let t734 = t24 * t34;
+    let t735 = t734 * t33;
+    let t736 = t26 * t726;
+    let t737 = t725 * t522 + t730 * t537 + t733 * t540
+        - t543
+            * (T::lit(0.25) * (t85 + t86 + t150 * t472)
+                + T::lit(0.16666666666666666) * (t150 - t473)
+                - T::lit(0.125) * (t62 + t400 + t401 + t74 + t83) - t542
+                - T::lit(0.08333333333333333) * (t168 * t472)) - t724 * t503
+        - t736 * t22;
+    let t738 = t26 * t727;
+    let t739 = t725 * t600 + t730 * t611 + t733 * t617
+        - t543
+            * (T::lit(0.25) * (t150 * t579 - t287)
+                + T::lit(0.08333333333333333) * (t388 - t168 * t579)
+                + T::lit(0.16666666666666666) * (t136 - t580)) - t724 * t587
+        - t738 * t22;
+    let t740 = t26 * t728;
+    let t741 = t725 * t667 + t730 * t677 + t733 * t680
+        - t543
+            * (T::lit(0.25) * (t150 * t657 - t285)
+                + T::lit(0.08333333333333333) * (t393 - t168 * t657)
+                + T::lit(0.16666666666666666) * (t80 - t658)) - t724 * t662 - t740 * t22;
+    let t742 = t26 * t729;
+    let t743 = -(t731 * t13 * M_beta * y_h * t720 * t721 * z_t * t7 * T::PI() * t8
+        * t718) - t742 * t22;
+    let t744 = t734 * t10 * t33 * t36;
+    let t745 = t744 * t737
+        - t34
+            * (T::lit(0.16666666666666666) * t388 + T::lit(0.3333333333333333) * t136
+                + T::lit(0.25) * (t539 + t136 * t472) - T::lit(0.5) * (t287 + t538))
+        - t735 * t540;
+    let t746 = t744 * t739
+        - t34
+            * (T::lit(0.125) * (t86 - t62) + T::lit(0.375) * t85 + t620
+                + T::lit(0.25) * (t613 + t136 * t579) - T::lit(0.1875) * t618
+                - T::lit(0.0625) * t619 - t542 - T::lit(0.5) * t612) - t735 * t617;
+    let t747 = t744 * t741
+        - t34 * (T::lit(0.25) * (t402 + t679 + t136 * t657) - t621 - T::lit(0.5) * t678)
+        - t735 * t680;
+    let t748 = t35 * t13 * epsilon * t15 * t8 * t12;
+    let t749 = t748 * t36 * t47 * t48;
+    let t750 = T::lit(0.5) * (t749 * t745)
+        - t34
+            * (T::lit(0.16666666666666666) * t393 + T::lit(0.3333333333333333) * t80
+                + T::lit(0.25) * (t524 + t80 * t472) - T::lit(0.5) * (t285 + t523))
+        - t732 * t537 - t736 * t44 - t36 * t737 * t47;
+    let t751 = T::lit(0.5) * (t749 * t746)
+        - t34 * (T::lit(0.25) * (t402 + t602 + t80 * t579) - t621 - T::lit(0.5) * t601)
+        - t732 * t611 - t738 * t44 - t36 * t739 * t47;
+    let t752 = T::lit(0.5) * (t749 * t747)
+        - t34
+            * (T::lit(0.125) * (t85 - t62) + T::lit(0.375) * t86 + t620
+                + T::lit(0.25) * (t669 + t80 * t657) - T::lit(0.0625) * t618
+                - T::lit(0.1875) * t619 - t542 - T::lit(0.5) * t668) - t732 * t677
+        - t740 * t44;
+    let t753 = t752 - t36 * t741 * t47;
+    let t754 = t731 * t34 * t720 * t721 * z_t * T::PI() * t41 * t718
+        + T::lit(0.5) * (t49 * t743 * t47 * t48) - t742 * t44 - t36 * t743 * t47;
+    let t755 = T::lit(1.0) / t50;
+    let t756 = t744 * t46 * t755;
+    let t757 = t745 - t756 * t750;
+    let t758 = t746 - t756 * t751;
+    let t759 = t747 - t756 * t753;
+    let t760 = t744 * t743 - t756 * t754;
+    let t761 = t46 * t755;
+    let t762 = t748 * t48;
+    let t763 = t737 - t761 * t750 - T::lit(0.5) * (t762 * t757);
+    let t764 = t739 - t761 * t751 - T::lit(0.5) * (t762 * t758);
+    let t765 = t741 - t761 * t753 - T::lit(0.5) * (t762 * t759);
+    let t766 = t743 - t761 * t754 - T::lit(0.5) * (t762 * t760);
+    let t767 = t21 * t36;
+    let t768 = t42 * t755;
+    let t769 = t726 - t767 * t763 - t768 * t750;
+    let t770 = t727 - t767 * t764 - t768 * t751;
+    let t771 = t728 - t767 * t765 - t768 * t753;
+    let t772 = t729 - t767 * t766 - t768 * t754;
+    let t773 = t10 * t36;
+    let t774 = t40 * t48;
+    let t775 = Ixz * t26;
+    let t776 = t11 * t7 * t36;
+    let t777 = t40 * t7 * t755;
+    let t778 = t9 * t7 * t36;
+    let t779 = t16 * M_beta;
+    let t780 = t16 * t57 * t34 * I_beta;
+    let t781 = t9 * t6 * t36;
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -10975,47 +10961,47 @@ pub fn jacobian_inputs<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
-            t686 * (t466 - t774 * t756),
-            t686 * (t550 - t774 * t757),
-            t686 * (t625 - t774 * t758),
-            -(t772 * t2 * t731 * t759),
+            t14 * (t503 - t781 * t763),
+            t14 * (t587 - t781 * t764),
+            t14 * (t662 - t781 * t765),
+            -(t779 * t6 * t36 * t766),
         ],
         [
-            t773 * t482,
-            t773 * t560,
-            t773 * t627,
-            t686 * rho * t683 * t684 * T::PI() * t681,
+            t780 * t519,
+            t780 * t597,
+            t780 * t664,
+            t14 * rho * t720 * t721 * T::PI() * t718,
         ],
         [
-            t686 * (t771 * t756 - t483 - t484),
-            t686 * (t771 * t757 - t561 - t562),
-            t686 * (t771 * t758 - t628 - t629),
-            t772 * t3 * t731 * t759,
+            t14 * (t778 * t763 - t520 - t521),
+            t14 * (t778 * t764 - t598 - t599),
+            t14 * (t778 * t765 - t665 - t666),
+            t779 * t7 * t36 * t766,
         ],
         [
-            t694
-                * (t499 + t768 * t762 + t769 * t756 - t494 - t496
-                    - T::lit(0.5) * (t770 * t743)),
-            t694
-                * (t573 + t768 * t763 + t769 * t757 - t569 - t570
-                    - T::lit(0.5) * (t770 * t744)),
-            t694
-                * (t639 + t768 * t764 + t769 * t758 - t636 - t637
-                    - T::lit(0.5) * (t770 * t746)),
-            t694
-                * (t768 * t765 + t769 * t759 - t685 * z_t * T::PI() * t681
-                    - T::lit(0.5) * (t770 * t747)),
+            t3
+                * (t536 + t775 * t769 + t776 * t763 - t531 - t533
+                    - T::lit(0.5) * (t777 * t750)),
+            t3
+                * (t610 + t775 * t770 + t776 * t764 - t606 - t607
+                    - T::lit(0.5) * (t777 * t751)),
+            t3
+                * (t676 + t775 * t771 + t776 * t765 - t673 - t674
+                    - T::lit(0.5) * (t777 * t753)),
+            t3
+                * (t775 * t772 + t776 * t766 - t722 * z_t * T::PI() * t718
+                    - T::lit(0.5) * (t777 * t754)),
         ],
         [
-            t711 * (t503 - t766 * t756 - T::lit(0.5) * (t767 * t750)),
-            t711 * (t580 - t766 * t757 - T::lit(0.5) * (t767 * t751)),
-            t711 * (t643 - t766 * t758 - T::lit(0.5) * (t767 * t752)),
-            t711 * (-(t766 * t759) - T::lit(0.5) * (t767 * t753)),
+            t24 * (t540 - t773 * t763 - T::lit(0.5) * (t774 * t757)),
+            t24 * (t617 - t773 * t764 - T::lit(0.5) * (t774 * t758)),
+            t24 * (t680 - t773 * t765 - T::lit(0.5) * (t774 * t759)),
+            t24 * (-(t773 * t766) - T::lit(0.5) * (t774 * t760)),
         ],
-        [t717 * t762, t717 * t763, t717 * t764, t717 * t765],
-        [t731 * t756, t731 * t757, t731 * t758, t731 * t759],
-        [t738 * t750, t738 * t751, t738 * t752, t738 * t753],
-        [t748 * t743, t748 * t744, t748 * t746, t748 * t747],
+        [t26 * t769, t26 * t770, t26 * t771, t26 * t772],
+        [t36 * t763, t36 * t764, t36 * t765, t36 * t766],
+        [t48 * t757, t48 * t758, t48 * t759, t48 * t760],
+        [t755 * t750, t755 * t751, t755 * t753, t755 * t754],
     ])
 }
 /// State derivative [q̇; u̇] (calls `qdot` and `udot`); `Err` as `udot`.

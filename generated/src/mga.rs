@@ -392,7 +392,7 @@ pub fn forcing<T: Real>(
         t100 - M_W * t58 * t89 - M_W * t65 * t90,
     ]
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn qdot<T: Real>(
     _t: T,
@@ -401,28 +401,34 @@ pub fn qdot<T: Real>(
     _params: &[T; 9],
     _specified: &[T; 12],
     _inputs: &[T; 6],
-) -> [T; 6] {
+) -> Result<[T; 6], crate::real::KernelError> {
     let [_, _, _, theta, psi, phi] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = psi.cos();
-    let t3 = psi.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t1 * t3;
-    let t8 = q_2 * t5 + r * t4;
-    [
-        u_2 * t0 * t2 + v * (t6 * t5 - t1 * t4) + w * (t1 * t5 + t6 * t4),
-        u_2 * t1 * t2 + v * (t0 * t4 + t7 * t5) + w * (t7 * t4 - t0 * t5),
-        v * t2 * t5 + w * t2 * t4 - u_2 * t3,
-        t8 / t2,
-        q_2 * t4 - r * t5,
-        p + t8 * psi.tan(),
-    ]
+    let t0 = psi.cos();
+    let t1 = t0.abs() - T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t2 = theta.cos();
+    let t3 = theta.sin();
+    let t4 = psi.sin();
+    let t5 = phi.cos();
+    let t6 = phi.sin();
+    let t7 = t2 * t4;
+    let t8 = t3 * t4;
+    let t9 = q_2 * t6 + r * t5;
+    Ok([
+        u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
+        u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
+        v * t0 * t6 + w * t0 * t5 - u_2 * t4,
+        t9 / t0,
+        q_2 * t5 - r * t6,
+        p + t9 * psi.tan(),
+    ])
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn udot<T: Real>(
     _t: T,
@@ -438,210 +444,215 @@ pub fn udot<T: Real>(
     let [Delta1, Delta1_dot, Delta1_ddot, Delta2, Delta2_dot, Delta2_ddot, Delta3,
     Delta3_dot, Delta3_ddot, Delta4, Delta4_dot, Delta4_ddot] = *specified;
     let [D, L, Y, Mx, My, Mz] = *inputs;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = psi.cos();
-    let t3 = phi.cos();
-    let t4 = phi.sin();
-    let t5 = t1 * psi.sin();
-    let t6 = t0 * t3 + t5 * t4;
-    let t7 = t5 * t3 - t0 * t4;
-    let t8 = u_2 * u_2 + v * v;
-    let t9 = t8.sqrt();
-    let t10 = (t8 + w * w).sqrt();
-    let t11 = M_F * g;
-    let t12 = M_W * g;
-    let t13 = t12 * t1 * t2;
-    let t14 = t12 * t6;
-    let t15 = t12 * t7;
-    let t16 = -Delta1_dot - Delta2_dot;
-    let t17 = Delta3_dot + Delta4_dot;
-    let t18 = t9 * t10;
-    let t19 = Ix * p;
-    let t20 = M_F + T::lit(4.0) * M_W;
-    if !T::positive(t20) {
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t21 = -Delta1;
-    let t22 = t21 - T::lit(0.9);
-    let t23 = t21 - Delta2 - T::lit(1.5968);
-    let t24 = Delta3 + T::lit(0.9);
-    let t25 = Delta3 + Delta4;
-    let t26 = t25 + T::lit(1.5968);
-    let t27 = T::lit(0.7648421872844885) * p;
-    let t28 = T::lit(0.644217687237691) * r;
-    let t29 = t27 - t28;
-    let t30 = T::lit(0.644217687237691) * p;
-    let t31 = T::lit(0.7648421872844885) * r;
-    let t32 = t30 + t31;
-    let t33 = q_2 * t22;
-    let t34 = u_2 + T::lit(0.7648421872844885) * t33
-        - T::lit(0.644217687237691) * Delta1_dot;
-    let t35 = v + T::lit(0.3) * r;
-    let t36 = t35 - t22 * t29;
-    let t37 = T::lit(0.3) * q_2;
-    let t38 = w - t37;
-    let t39 = t38 - T::lit(0.7648421872844885) * Delta1_dot
-        - T::lit(0.644217687237691) * t33;
-    let t40 = T::lit(0.644217687237691) * Delta1;
-    let t41 = t40 + T::lit(0.279795918513922);
-    let t42 = -t40 - T::lit(0.279795918513922);
-    let t43 = q_2 * t23;
-    let t44 = Delta1_dot + Delta2_dot;
-    let t45 = u_2 + T::lit(0.7648421872844885) * t43 - T::lit(0.644217687237691) * t44;
-    let t46 = t35 - t23 * t29;
-    let t47 = t38 - T::lit(0.7648421872844885) * t44 - T::lit(0.644217687237691) * t43;
-    let t48 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t49 = t48 + T::lit(0.7286868029811451);
-    let t50 = -t48 - T::lit(0.7286868029811451);
-    let t51 = t27 + t28;
-    let t52 = t31 - t30;
-    let t53 = q_2 * t24;
-    let t54 = u_2 + T::lit(0.7648421872844885) * t53
-        - T::lit(0.644217687237691) * Delta3_dot;
-    let t55 = t35 - t24 * t51;
-    let t56 = w + T::lit(0.7648421872844885) * Delta3_dot
-        + T::lit(0.644217687237691) * t53 - t37;
-    let t57 = T::lit(0.644217687237691) * Delta3;
-    let t58 = t57 + T::lit(0.279795918513922);
-    let t59 = -t57 - T::lit(0.279795918513922);
-    let t60 = q_2 * t26;
-    let t61 = u_2 + T::lit(0.7648421872844885) * t60 - T::lit(0.644217687237691) * t17;
-    let t62 = t35 - t26 * t51;
-    let t63 = w + T::lit(0.7648421872844885) * t17 + T::lit(0.644217687237691) * t60
-        - t37;
-    let t64 = T::lit(0.644217687237691) * t25;
-    let t65 = t64 + T::lit(0.7286868029811451);
-    let t66 = -t64 - T::lit(0.7286868029811451);
-    let t67 = I3 * q_2;
-    let t68 = t67 * t32;
-    let t69 = I2 * q_2;
-    let t70 = t69 * t32;
-    let t71 = t69 * t29;
-    let t72 = I1 * q_2;
-    let t73 = t72 * t29;
-    let t74 = t67 * t52;
-    let t75 = t69 * t52;
-    let t76 = t69 * t51;
-    let t77 = t72 * t51;
-    let t78 = q_2 * Delta1_dot;
-    let t79 = q_2 * t16;
-    let t80 = q_2 * Delta3_dot;
-    let t81 = q_2 * t17;
-    let t82 = M_W * t22;
-    let t83 = M_W * t23;
-    let t84 = M_W * t24;
-    let t85 = M_W * t26;
-    let t86 = T::lit(0.7648421872844885) * (t82 + t83 + t84 + t85);
-    let t87 = -t86;
-    let t88 = q_2 * t39 - T::lit(0.644217687237691) * Delta1_ddot - r * t36
-        - T::lit(0.7648421872844885) * t78;
-    let t89 = Delta1_ddot + Delta2_ddot;
-    let t90 = q_2 * t47 + T::lit(0.7648421872844885) * t79
-        - T::lit(0.644217687237691) * t89 - r * t46;
-    let t91 = q_2 * t56 + T::lit(0.7648421872844885) * t80
-        - T::lit(0.644217687237691) * Delta3_ddot - r * t55;
-    let t92 = Delta3_ddot + Delta4_ddot;
-    let t93 = q_2 * t63 + T::lit(0.7648421872844885) * t81
-        - T::lit(0.644217687237691) * t92 - r * t62;
-    let t94 = -(t11 * t1 * t2) - D * u_2 / t10 - L * v / t9 - Y * u_2 * w / t18
-        - M_F * (w * q_2 - v * r) - M_W * t88 - M_W * t90 - M_W * t91 - M_W * t93
-        - T::lit(4.0) * t13;
-    let t95 = M_W * t42;
-    let t96 = M_W * t50;
-    let t97 = M_W * t59;
-    let t98 = M_W * t66;
-    let t99 = t95 + t96 + t97 + t98;
-    let t100 = Delta1_dot * t29 + r * t34 - p * t39;
-    let t101 = r * t45 - t16 * t29 - p * t47;
-    let t102 = r * t54 - Delta3_dot * t51 - p * t56;
-    let t103 = r * t61 - t17 * t51 - p * t63;
-    let t104 = L * u_2 / t9 - t11 * t6 - D * v / t10 - Y * v * w / t18
-        - M_F * (u_2 * r - w * p) - M_W * t100 - M_W * t101 - M_W * t102 - M_W * t103
-        - T::lit(4.0) * t14;
-    let t105 = M_W * t41;
-    let t106 = M_W * t49;
-    let t107 = M_W * t58;
-    let t108 = M_W * t65;
-    let t109 = t105 + t106 + t107 + t108;
-    let t110 = p * t36 + T::lit(0.644217687237691) * t78
-        - T::lit(0.7648421872844885) * Delta1_ddot - q_2 * t34;
-    let t111 = p * t46 - T::lit(0.7648421872844885) * t89 - q_2 * t45
-        - T::lit(0.644217687237691) * t79;
-    let t112 = T::lit(0.7648421872844885) * Delta3_ddot + p * t55
-        + T::lit(0.644217687237691) * t80 - q_2 * t54;
-    let t113 = T::lit(0.7648421872844885) * t92 + p * t62
-        + T::lit(0.644217687237691) * t81 - q_2 * t61;
-    let t114 = Y * t9 / t10 - t11 * t7 - D * w / t10 - M_F * (v * p - u_2 * q_2)
-        - M_W * t110 - M_W * t111 - M_W * t112 - M_W * t113 - T::lit(4.0) * t15;
-    let t115 = T::lit(1.0) / t20;
-    let t116 = T::lit(0.5849835714501206)
-        * (M_W * (t22 * t22) + M_W * (t23 * t23) + M_W * (t24 * t24)
-            + M_W * (t26 * t26));
-    let t117 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
-        + t116 - t115 * (t87 * t87);
-    if !T::positive(t117) {
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
+    let t16 = T::lit(1.0) / t0;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t118 = t115 * t87;
-    let t119 = -(T::lit(0.7648421872844885)
-        * (t82 * t42 + t83 * t50 + t84 * t59 + t85 * t66)) - t118 * t99;
-    let t120 = Iy + M_W * (t41 * t41) + M_W * (t49 * t49) + M_W * (t58 * t58)
-        + M_W * (t65 * t65) + T::lit(4.0) * I2 + t116 - t115 * (t86 * t86)
-        - t115 * (t109 * t109);
-    if !T::positive(t120) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = T::lit(0.644217687237691) * Delta3;
+    let t24 = t23 + T::lit(0.279795918513922);
+    let t25 = T::lit(0.644217687237691) * t6;
+    let t26 = t25 + T::lit(0.7286868029811451);
+    let t27 = M_W * t20;
+    let t28 = M_W * t22;
+    let t29 = M_W * t24;
+    let t30 = M_W * t26;
+    let t31 = t27 + t28 + t29 + t30;
+    let t32 = Iy + M_W * (t20 * t20) + M_W * (t22 * t22) + M_W * (t24 * t24)
+        + M_W * (t26 * t26) + T::lit(4.0) * I2 + t14;
+    let t33 = t32 - t16 * (t12 * t12) - t16 * (t31 * t31);
+    let t34 = t33 - t32 * T::pivot_tolerance();
+    if !T::positive(t34) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t121 = T::lit(1.0) / t117;
-    let t122 = Iz + M_W * (t42 * t42) + M_W * (t50 * t50) + M_W * (t59 * t59)
-        + M_W * (t66 * t66) + T::lit(1.6600657141995179) * I1
-        + T::lit(2.3399342858004823) * I3 - t115 * (t99 * t99) - t121 * (t119 * t119);
-    if !T::positive(t122) {
+    let t35 = -t19 - T::lit(0.279795918513922);
+    let t36 = -t21 - T::lit(0.7286868029811451);
+    let t37 = -t23 - T::lit(0.279795918513922);
+    let t38 = -t25 - T::lit(0.7286868029811451);
+    let t39 = M_W * t35;
+    let t40 = M_W * t36;
+    let t41 = M_W * t37;
+    let t42 = M_W * t38;
+    let t43 = t39 + t40 + t41 + t42;
+    let t44 = Iz + M_W * (t35 * t35) + M_W * (t36 * t36) + M_W * (t37 * t37)
+        + M_W * (t38 * t38) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t45 = t16 * t13;
+    let t46 = -(T::lit(0.7648421872844885)
+        * (t8 * t35 + t9 * t36 + t10 * t37 + t11 * t38)) - t45 * t43;
+    let t47 = T::lit(1.0) / t17;
+    let t48 = t44 - t16 * (t43 * t43) - t47 * (t46 * t46);
+    let t49 = t48 - t44 * T::pivot_tolerance();
+    if !T::positive(t49) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t123 = Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t70 + t75 - t68 - t74)
-        + T::lit(1.288435374475382) * (t73 + t76 - t71 - t77)
+    let t50 = theta.cos();
+    let t51 = theta.sin();
+    let t52 = psi.cos();
+    let t53 = phi.cos();
+    let t54 = phi.sin();
+    let t55 = t51 * psi.sin();
+    let t56 = t50 * t53 + t55 * t54;
+    let t57 = t55 * t53 - t50 * t54;
+    let t58 = u_2 * u_2 + v * v;
+    let t59 = t58.sqrt();
+    let t60 = (t58 + w * w).sqrt();
+    let t61 = M_F * g;
+    let t62 = M_W * g;
+    let t63 = t62 * t51 * t52;
+    let t64 = t62 * t56;
+    let t65 = t62 * t57;
+    let t66 = -Delta1_dot - Delta2_dot;
+    let t67 = Delta3_dot + Delta4_dot;
+    let t68 = t59 * t60;
+    let t69 = Ix * p;
+    let t70 = T::lit(0.7648421872844885) * p;
+    let t71 = T::lit(0.644217687237691) * r;
+    let t72 = t70 - t71;
+    let t73 = T::lit(0.644217687237691) * p;
+    let t74 = T::lit(0.7648421872844885) * r;
+    let t75 = t73 + t74;
+    let t76 = q_2 * t3;
+    let t77 = u_2 + T::lit(0.7648421872844885) * t76
+        - T::lit(0.644217687237691) * Delta1_dot;
+    let t78 = v + T::lit(0.3) * r;
+    let t79 = t78 - t3 * t72;
+    let t80 = T::lit(0.3) * q_2;
+    let t81 = w - t80;
+    let t82 = t81 - T::lit(0.7648421872844885) * Delta1_dot
+        - T::lit(0.644217687237691) * t76;
+    let t83 = q_2 * t4;
+    let t84 = Delta1_dot + Delta2_dot;
+    let t85 = u_2 + T::lit(0.7648421872844885) * t83 - T::lit(0.644217687237691) * t84;
+    let t86 = t78 - t4 * t72;
+    let t87 = t81 - T::lit(0.7648421872844885) * t84 - T::lit(0.644217687237691) * t83;
+    let t88 = t70 + t71;
+    let t89 = t74 - t73;
+    let t90 = q_2 * t5;
+    let t91 = u_2 + T::lit(0.7648421872844885) * t90
+        - T::lit(0.644217687237691) * Delta3_dot;
+    let t92 = t78 - t5 * t88;
+    let t93 = w + T::lit(0.7648421872844885) * Delta3_dot
+        + T::lit(0.644217687237691) * t90 - t80;
+    let t94 = q_2 * t7;
+    let t95 = u_2 + T::lit(0.7648421872844885) * t94 - T::lit(0.644217687237691) * t67;
+    let t96 = t78 - t7 * t88;
+    let t97 = w + T::lit(0.7648421872844885) * t67 + T::lit(0.644217687237691) * t94
+        - t80;
+    let t98 = I3 * q_2;
+    let t99 = t98 * t75;
+    let t100 = I2 * q_2;
+    let t101 = t100 * t75;
+    let t102 = t100 * t72;
+    let t103 = I1 * q_2;
+    let t104 = t103 * t72;
+    let t105 = t98 * t89;
+    let t106 = t100 * t89;
+    let t107 = t100 * t88;
+    let t108 = t103 * t88;
+    let t109 = q_2 * Delta1_dot;
+    let t110 = q_2 * t66;
+    let t111 = q_2 * Delta3_dot;
+    let t112 = q_2 * t67;
+    let t113 = q_2 * t82 - T::lit(0.644217687237691) * Delta1_ddot - r * t79
+        - T::lit(0.7648421872844885) * t109;
+    let t114 = Delta1_ddot + Delta2_ddot;
+    let t115 = q_2 * t87 + T::lit(0.7648421872844885) * t110
+        - T::lit(0.644217687237691) * t114 - r * t86;
+    let t116 = q_2 * t93 + T::lit(0.7648421872844885) * t111
+        - T::lit(0.644217687237691) * Delta3_ddot - r * t92;
+    let t117 = Delta3_ddot + Delta4_ddot;
+    let t118 = q_2 * t97 + T::lit(0.7648421872844885) * t112
+        - T::lit(0.644217687237691) * t117 - r * t96;
+    let t119 = -(t61 * t51 * t52) - D * u_2 / t60 - L * v / t59 - Y * u_2 * w / t68
+        - M_F * (w * q_2 - v * r) - M_W * t113 - M_W * t115 - M_W * t116 - M_W * t118
+        - T::lit(4.0) * t63;
+    let t120 = Delta1_dot * t72 + r * t77 - p * t82;
+    let t121 = r * t85 - t66 * t72 - p * t87;
+    let t122 = r * t91 - Delta3_dot * t88 - p * t93;
+    let t123 = r * t95 - t67 * t88 - p * t97;
+    let t124 = L * u_2 / t59 - t61 * t56 - D * v / t60 - Y * v * w / t68
+        - M_F * (u_2 * r - w * p) - M_W * t120 - M_W * t121 - M_W * t122 - M_W * t123
+        - T::lit(4.0) * t64;
+    let t125 = p * t79 + T::lit(0.644217687237691) * t109
+        - T::lit(0.7648421872844885) * Delta1_ddot - q_2 * t77;
+    let t126 = p * t86 - T::lit(0.7648421872844885) * t114 - q_2 * t85
+        - T::lit(0.644217687237691) * t110;
+    let t127 = T::lit(0.7648421872844885) * Delta3_ddot + p * t92
+        + T::lit(0.644217687237691) * t111 - q_2 * t91;
+    let t128 = T::lit(0.7648421872844885) * t117 + p * t96
+        + T::lit(0.644217687237691) * t112 - q_2 * t95;
+    let t129 = Y * t59 / t60 - t61 * t57 - D * w / t60 - M_F * (v * p - u_2 * q_2)
+        - M_W * t125 - M_W * t126 - M_W * t127 - M_W * t128 - T::lit(4.0) * t65;
+    let t130 = Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t101 + t106 - t99 - t105)
+        + T::lit(1.288435374475382) * (t104 + t107 - t102 - t108)
         + T::lit(0.7648421872844885)
-            * (t14 * t22 + t14 * t23 + t14 * t24 + t14 * t26 + t82 * t100 + t83 * t101
-                + t84 * t102 + t85 * t103) - Iz * q_2 * r - t118 * t104;
-    let t124 = t115 * t86;
-    let t125 = t115 * t109;
-    let t126 = My + Iz * p * r
+            * (t64 * t3 + t64 * t4 + t64 * t5 + t64 * t7 + t8 * t120 + t9 * t121
+                + t10 * t122 + t11 * t123) - Iz * q_2 * r - t45 * t124;
+    let t131 = t16 * t12;
+    let t132 = t16 * t31;
+    let t133 = My + Iz * p * r
         + T::lit(2.0)
-            * (I3 * t29 * t32 + I3 * t51 * t52 - I1 * t29 * t32 - I1 * t51 * t52)
-        - t19 * r - t15 * t41 - t15 * t49 - t15 * t58 - t15 * t65;
-    let t127 = t126 - t105 * t110 - t106 * t111 - t107 * t112 - t108 * t113 - t124 * t94
-        - t125 * t114
+            * (I3 * t72 * t75 + I3 * t88 * t89 - I1 * t72 * t75 - I1 * t88 * t89)
+        - t69 * r - t65 * t20 - t65 * t22 - t65 * t24 - t65 * t26;
+    let t134 = t133 - t27 * t125 - t28 * t126 - t29 * t127 - t30 * t128 - t131 * t119
+        - t132 * t129
         - T::lit(0.7648421872844885)
-            * (t13 * t22 + t13 * t23 + t13 * t24 + t13 * t26 + t82 * t88 + t83 * t90
-                + t84 * t91 + t85 * t93);
-    let t128 = t115 * t99;
-    let t129 = t121 * t119;
-    let t130 = Mz + t19 * q_2 + T::lit(1.288435374475382) * (t68 + t75 - t70 - t74)
-        + T::lit(1.529684374568977) * (t73 + t77 - t71 - t76) - Iy * p * q_2 - t14 * t42
-        - t14 * t50 - t14 * t59 - t14 * t66 - t95 * t100 - t96 * t101;
-    let t131 = t130 - t97 * t102 - t98 * t103 - t128 * t104 - t129 * t123;
-    let t132 = T::lit(1.0) / t122;
-    let t133 = T::lit(1.0) / t120;
-    let t134 = t121 * t123 - t129 * t132 * t131;
+            * (t63 * t3 + t63 * t4 + t63 * t5 + t63 * t7 + t8 * t113 + t9 * t115
+                + t10 * t116 + t11 * t118);
+    let t135 = t16 * t43;
+    let t136 = t47 * t46;
+    let t137 = Mz + t69 * q_2 + T::lit(1.288435374475382) * (t99 + t106 - t101 - t105)
+        + T::lit(1.529684374568977) * (t104 + t108 - t102 - t107) - Iy * p * q_2
+        - t64 * t35 - t64 * t36 - t64 * t37 - t64 * t38 - t39 * t120 - t40 * t121;
+    let t138 = t137 - t41 * t122 - t42 * t123 - t135 * t124 - t136 * t130;
+    let t139 = T::lit(1.0) / t48;
+    let t140 = T::lit(1.0) / t33;
+    let t141 = t47 * t130 - t136 * t139 * t138;
     Ok([
-        t115 * t94 - t124 * t133 * t127,
-        t115 * t104 - t118 * t134 - t128 * t132 * t131,
-        t115 * t114 - t125 * t133 * t127,
-        t134,
-        t133 * t127,
-        t132 * t131,
+        t16 * t119 - t131 * t140 * t134,
+        t16 * t124 - t45 * t141 - t135 * t139 * t138,
+        t16 * t129 - t132 * t140 * t134,
+        t141,
+        t140 * t134,
+        t139 * t138,
     ])
 }
-/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn constraint_forces<T: Real>(
     _t: T,
@@ -657,206 +668,212 @@ pub fn constraint_forces<T: Real>(
     let [Delta1, Delta1_dot, Delta1_ddot, Delta2, Delta2_dot, Delta2_ddot, Delta3,
     Delta3_dot, Delta3_ddot, Delta4, Delta4_dot, Delta4_ddot] = *specified;
     let [D, L, Y, _, My, _] = *inputs;
-    let t0 = theta.sin();
-    let t1 = psi.cos();
-    let t2 = t0 * psi.sin() * phi.cos() - theta.cos() * phi.sin();
-    let t3 = u_2 * u_2 + v * v;
-    let t4 = t3.sqrt();
-    let t5 = (t3 + w * w).sqrt();
-    let t6 = M_F * g;
-    let t7 = M_W * g;
-    let t8 = t7 * t0 * t1;
-    let t9 = t7 * t2;
-    let t10 = Delta3_dot + Delta4_dot;
-    let t11 = M_F + T::lit(4.0) * M_W;
-    if !T::positive(t11) {
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t12 = -Delta1;
-    let t13 = t12 - T::lit(0.9);
-    let t14 = t12 - Delta2 - T::lit(1.5968);
-    let t15 = Delta3 + T::lit(0.9);
-    let t16 = Delta3 + Delta4;
-    let t17 = t16 + T::lit(1.5968);
-    let t18 = T::lit(0.7648421872844885) * p;
-    let t19 = T::lit(0.644217687237691) * r;
-    let t20 = t18 - t19;
-    let t21 = T::lit(0.644217687237691) * p;
-    let t22 = T::lit(0.7648421872844885) * r;
-    let t23 = t21 + t22;
-    let t24 = q_2 * t13;
-    let t25 = v + T::lit(0.3) * r;
-    let t26 = t25 - t13 * t20;
-    let t27 = T::lit(0.3) * q_2;
-    let t28 = w - t27;
-    let t29 = T::lit(0.644217687237691) * Delta1;
-    let t30 = t29 + T::lit(0.279795918513922);
-    let t31 = -t29 - T::lit(0.279795918513922);
-    let t32 = q_2 * t14;
-    let t33 = Delta1_dot + Delta2_dot;
-    let t34 = t25 - t14 * t20;
-    let t35 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t36 = t35 + T::lit(0.7286868029811451);
-    let t37 = -t35 - T::lit(0.7286868029811451);
-    let t38 = t18 + t19;
-    let t39 = t22 - t21;
-    let t40 = q_2 * t15;
-    let t41 = t25 - t15 * t38;
-    let t42 = T::lit(0.644217687237691) * Delta3;
-    let t43 = t42 + T::lit(0.279795918513922);
-    let t44 = -t42 - T::lit(0.279795918513922);
-    let t45 = q_2 * t17;
-    let t46 = t25 - t17 * t38;
-    let t47 = T::lit(0.644217687237691) * t16;
-    let t48 = t47 + T::lit(0.7286868029811451);
-    let t49 = -t47 - T::lit(0.7286868029811451);
-    let t50 = r * t26;
-    let t51 = p * t26;
-    let t52 = r * t34;
-    let t53 = p * t34;
-    let t54 = r * t41;
-    let t55 = r * t46;
-    let t56 = q_2
-        * (t28 - T::lit(0.7648421872844885) * Delta1_dot
-            - T::lit(0.644217687237691) * t24);
-    let t57 = q_2
-        * (u_2 + T::lit(0.7648421872844885) * t24
-            - T::lit(0.644217687237691) * Delta1_dot);
-    let t58 = q_2 * Delta1_dot;
-    let t59 = q_2
-        * (t28 - T::lit(0.7648421872844885) * t33 - T::lit(0.644217687237691) * t32);
-    let t60 = q_2
-        * (u_2 + T::lit(0.7648421872844885) * t32 - T::lit(0.644217687237691) * t33);
-    let t61 = q_2 * (-Delta1_dot - Delta2_dot);
-    let t62 = q_2
-        * (w + T::lit(0.7648421872844885) * Delta3_dot + T::lit(0.644217687237691) * t40
-            - t27);
-    let t63 = q_2
-        * (u_2 + T::lit(0.7648421872844885) * t40
-            - T::lit(0.644217687237691) * Delta3_dot);
-    let t64 = q_2 * Delta3_dot;
-    let t65 = q_2
-        * (w + T::lit(0.7648421872844885) * t10 + T::lit(0.644217687237691) * t45 - t27);
-    let t66 = q_2
-        * (u_2 + T::lit(0.7648421872844885) * t45 - T::lit(0.644217687237691) * t10);
-    let t67 = q_2 * t10;
-    let t68 = M_W * t13;
-    let t69 = M_W * t14;
-    let t70 = M_W * t15;
-    let t71 = M_W * t17;
-    let t72 = T::lit(0.7648421872844885) * (t68 + t69 + t70 + t71);
-    let t73 = -t72;
-    let t74 = T::lit(0.644217687237691) * Delta1_ddot;
-    let t75 = t56 - t74 - t50 - T::lit(0.7648421872844885) * t58;
-    let t76 = Delta1_ddot + Delta2_ddot;
-    let t77 = T::lit(0.644217687237691) * t76;
-    let t78 = t59 + T::lit(0.7648421872844885) * t61 - t77 - t52;
-    let t79 = T::lit(0.644217687237691) * Delta3_ddot;
-    let t80 = t62 + T::lit(0.7648421872844885) * t64 - t79 - t54;
-    let t81 = Delta3_ddot + Delta4_ddot;
-    let t82 = T::lit(0.644217687237691) * t81;
-    let t83 = t65 + T::lit(0.7648421872844885) * t67 - t82 - t55;
-    let t84 = -(t6 * t0 * t1) - D * u_2 / t5 - L * v / t4 - Y * u_2 * w / (t4 * t5)
-        - M_F * (w * q_2 - v * r) - M_W * t75 - M_W * t78 - M_W * t80 - M_W * t83
-        - T::lit(4.0) * t8;
-    let t85 = M_W * t31 + M_W * t37 + M_W * t44 + M_W * t49;
-    let t86 = M_W * t30;
-    let t87 = M_W * t36;
-    let t88 = M_W * t43;
-    let t89 = M_W * t48;
-    let t90 = t86 + t87 + t88 + t89;
-    let t91 = T::lit(0.7648421872844885) * Delta1_ddot;
-    let t92 = t51 + T::lit(0.644217687237691) * t58 - t91 - t57;
-    let t93 = T::lit(0.7648421872844885) * t76;
-    let t94 = t53 - t93 - t60 - T::lit(0.644217687237691) * t61;
-    let t95 = T::lit(0.7648421872844885) * Delta3_ddot + p * t41;
-    let t96 = t95 + T::lit(0.644217687237691) * t64 - t63;
-    let t97 = T::lit(0.7648421872844885) * t81 + p * t46;
-    let t98 = t97 + T::lit(0.644217687237691) * t67 - t66;
-    let t99 = Y * t4 / t5 - t6 * t2 - D * w / t5 - M_F * (v * p - u_2 * q_2) - M_W * t92
-        - M_W * t94 - M_W * t96 - M_W * t98 - T::lit(4.0) * t9;
-    let t100 = T::lit(1.0) / t11;
-    let t101 = T::lit(0.5849835714501206)
-        * (M_W * (t13 * t13) + M_W * (t14 * t14) + M_W * (t15 * t15)
-            + M_W * (t17 * t17));
-    let t102 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
-        + t101 - t100 * (t73 * t73);
-    if !T::positive(t102) {
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
+    let t16 = T::lit(1.0) / t0;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t103 = -(T::lit(0.7648421872844885)
-        * (t68 * t31 + t69 * t37 + t70 * t44 + t71 * t49)) - t100 * t73 * t85;
-    let t104 = Iy + M_W * (t30 * t30) + M_W * (t36 * t36) + M_W * (t43 * t43)
-        + M_W * (t48 * t48) + T::lit(4.0) * I2 + t101 - t100 * (t72 * t72)
-        - t100 * (t90 * t90);
-    if !T::positive(t104) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = T::lit(0.644217687237691) * Delta3;
+    let t24 = t23 + T::lit(0.279795918513922);
+    let t25 = T::lit(0.644217687237691) * t6;
+    let t26 = t25 + T::lit(0.7286868029811451);
+    let t27 = M_W * t20;
+    let t28 = M_W * t22;
+    let t29 = M_W * t24;
+    let t30 = M_W * t26;
+    let t31 = t27 + t28 + t29 + t30;
+    let t32 = Iy + M_W * (t20 * t20) + M_W * (t22 * t22) + M_W * (t24 * t24)
+        + M_W * (t26 * t26) + T::lit(4.0) * I2 + t14;
+    let t33 = t32 - t16 * (t12 * t12) - t16 * (t31 * t31);
+    let t34 = t33 - t32 * T::pivot_tolerance();
+    if !T::positive(t34) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t105 = Iz + M_W * (t31 * t31) + M_W * (t37 * t37) + M_W * (t44 * t44)
-        + M_W * (t49 * t49) + T::lit(1.6600657141995179) * I1
-        + T::lit(2.3399342858004823) * I3 - t100 * (t85 * t85) - t103 * t103 / t102;
-    if !T::positive(t105) {
+    let t35 = -t19 - T::lit(0.279795918513922);
+    let t36 = -t21 - T::lit(0.7286868029811451);
+    let t37 = -t23 - T::lit(0.279795918513922);
+    let t38 = -t25 - T::lit(0.7286868029811451);
+    let t39 = M_W * t35 + M_W * t36 + M_W * t37 + M_W * t38;
+    let t40 = Iz + M_W * (t35 * t35) + M_W * (t36 * t36) + M_W * (t37 * t37)
+        + M_W * (t38 * t38) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t41 = -(T::lit(0.7648421872844885)
+        * (t8 * t35 + t9 * t36 + t10 * t37 + t11 * t38)) - t16 * t13 * t39;
+    let t42 = t40 - t16 * (t39 * t39) - t41 * t41 / t17 - t40 * T::pivot_tolerance();
+    if !T::positive(t42) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t106 = t100 * t72;
-    let t107 = t100 * t90;
-    let t108 = My + Iz * p * r
+    let t43 = theta.sin();
+    let t44 = psi.cos();
+    let t45 = t43 * psi.sin() * phi.cos() - theta.cos() * phi.sin();
+    let t46 = u_2 * u_2 + v * v;
+    let t47 = t46.sqrt();
+    let t48 = (t46 + w * w).sqrt();
+    let t49 = M_F * g;
+    let t50 = M_W * g;
+    let t51 = t50 * t43 * t44;
+    let t52 = t50 * t45;
+    let t53 = Delta3_dot + Delta4_dot;
+    let t54 = T::lit(0.7648421872844885) * p;
+    let t55 = T::lit(0.644217687237691) * r;
+    let t56 = t54 - t55;
+    let t57 = T::lit(0.644217687237691) * p;
+    let t58 = T::lit(0.7648421872844885) * r;
+    let t59 = t57 + t58;
+    let t60 = q_2 * t3;
+    let t61 = v + T::lit(0.3) * r;
+    let t62 = t61 - t3 * t56;
+    let t63 = T::lit(0.3) * q_2;
+    let t64 = w - t63;
+    let t65 = q_2 * t4;
+    let t66 = Delta1_dot + Delta2_dot;
+    let t67 = t61 - t4 * t56;
+    let t68 = t54 + t55;
+    let t69 = t58 - t57;
+    let t70 = q_2 * t5;
+    let t71 = t61 - t5 * t68;
+    let t72 = q_2 * t7;
+    let t73 = t61 - t7 * t68;
+    let t74 = r * t62;
+    let t75 = p * t62;
+    let t76 = r * t67;
+    let t77 = p * t67;
+    let t78 = r * t71;
+    let t79 = r * t73;
+    let t80 = q_2
+        * (t64 - T::lit(0.7648421872844885) * Delta1_dot
+            - T::lit(0.644217687237691) * t60);
+    let t81 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t60
+            - T::lit(0.644217687237691) * Delta1_dot);
+    let t82 = q_2 * Delta1_dot;
+    let t83 = q_2
+        * (t64 - T::lit(0.7648421872844885) * t66 - T::lit(0.644217687237691) * t65);
+    let t84 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t65 - T::lit(0.644217687237691) * t66);
+    let t85 = q_2 * (-Delta1_dot - Delta2_dot);
+    let t86 = q_2
+        * (w + T::lit(0.7648421872844885) * Delta3_dot + T::lit(0.644217687237691) * t70
+            - t63);
+    let t87 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t70
+            - T::lit(0.644217687237691) * Delta3_dot);
+    let t88 = q_2 * Delta3_dot;
+    let t89 = q_2
+        * (w + T::lit(0.7648421872844885) * t53 + T::lit(0.644217687237691) * t72 - t63);
+    let t90 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t72 - T::lit(0.644217687237691) * t53);
+    let t91 = q_2 * t53;
+    let t92 = T::lit(0.644217687237691) * Delta1_ddot;
+    let t93 = t80 - t92 - t74 - T::lit(0.7648421872844885) * t82;
+    let t94 = Delta1_ddot + Delta2_ddot;
+    let t95 = T::lit(0.644217687237691) * t94;
+    let t96 = t83 + T::lit(0.7648421872844885) * t85 - t95 - t76;
+    let t97 = T::lit(0.644217687237691) * Delta3_ddot;
+    let t98 = t86 + T::lit(0.7648421872844885) * t88 - t97 - t78;
+    let t99 = Delta3_ddot + Delta4_ddot;
+    let t100 = T::lit(0.644217687237691) * t99;
+    let t101 = t89 + T::lit(0.7648421872844885) * t91 - t100 - t79;
+    let t102 = -(t49 * t43 * t44) - D * u_2 / t48 - L * v / t47
+        - Y * u_2 * w / (t47 * t48) - M_F * (w * q_2 - v * r) - M_W * t93 - M_W * t96
+        - M_W * t98 - M_W * t101 - T::lit(4.0) * t51;
+    let t103 = T::lit(0.7648421872844885) * Delta1_ddot;
+    let t104 = t75 + T::lit(0.644217687237691) * t82 - t103 - t81;
+    let t105 = T::lit(0.7648421872844885) * t94;
+    let t106 = t77 - t105 - t84 - T::lit(0.644217687237691) * t85;
+    let t107 = T::lit(0.7648421872844885) * Delta3_ddot + p * t71;
+    let t108 = t107 + T::lit(0.644217687237691) * t88 - t87;
+    let t109 = T::lit(0.7648421872844885) * t99 + p * t73;
+    let t110 = t109 + T::lit(0.644217687237691) * t91 - t90;
+    let t111 = Y * t47 / t48 - t49 * t45 - D * w / t48 - M_F * (v * p - u_2 * q_2)
+        - M_W * t104 - M_W * t106 - M_W * t108 - M_W * t110 - T::lit(4.0) * t52;
+    let t112 = t16 * t12;
+    let t113 = t16 * t31;
+    let t114 = My + Iz * p * r
         + T::lit(2.0)
-            * (I3 * t20 * t23 + I3 * t38 * t39 - I1 * t20 * t23 - I1 * t38 * t39)
-        - Ix * p * r - t9 * t30 - t9 * t36 - t9 * t43 - t9 * t48;
-    let t109 = t108 - t86 * t92 - t87 * t94 - t88 * t96 - t89 * t98 - t106 * t84
-        - t107 * t99
+            * (I3 * t56 * t59 + I3 * t68 * t69 - I1 * t56 * t59 - I1 * t68 * t69)
+        - Ix * p * r - t52 * t20 - t52 * t22 - t52 * t24 - t52 * t26;
+    let t115 = t114 - t27 * t104 - t28 * t106 - t29 * t108 - t30 * t110 - t112 * t102
+        - t113 * t111
         - T::lit(0.7648421872844885)
-            * (t8 * t13 + t8 * t14 + t8 * t15 + t8 * t17 + t68 * t75 + t69 * t78
-                + t70 * t80 + t71 * t83);
-    let t110 = T::lit(1.0) / t104;
-    let t111 = t100 * t99;
-    let t112 = t107 * t110 * t109;
-    let t113 = t100 * t84;
-    let t114 = t106 * t110 * t109;
-    let t115 = t13 * t110 * t109;
-    let t116 = T::lit(0.3) * (t110 * t109);
-    let t117 = t61 + t14 * t110 * t109;
-    let t118 = t64 + t15 * t110 * t109;
-    let t119 = t67 + t17 * t110 * t109;
-    let t120 = M_W * (t59 + t113 + T::lit(0.7648421872844885) * t117 - t77 - t52 - t114);
-    let t121 = M_W
-        * (t53 + t111 - t93 - t60 - t112 - T::lit(0.644217687237691) * t117 - t116);
-    let t122 = T::lit(1.288435374475382) * t8;
-    let t123 = T::lit(1.529684374568977) * t9;
-    let t124 = M_W * (t65 + t113 + T::lit(0.7648421872844885) * t119 - t82 - t55 - t114);
-    let t125 = M_W * (t97 + t111 + T::lit(0.644217687237691) * t119 - t66 - t112 - t116);
+            * (t51 * t3 + t51 * t4 + t51 * t5 + t51 * t7 + t8 * t93 + t9 * t96
+                + t10 * t98 + t11 * t101);
+    let t116 = T::lit(1.0) / t33;
+    let t117 = t16 * t111;
+    let t118 = t113 * t116 * t115;
+    let t119 = t16 * t102;
+    let t120 = t112 * t116 * t115;
+    let t121 = t3 * t116 * t115;
+    let t122 = T::lit(0.3) * (t116 * t115);
+    let t123 = t85 + t4 * t116 * t115;
+    let t124 = t88 + t5 * t116 * t115;
+    let t125 = t91 + t7 * t116 * t115;
+    let t126 = M_W * (t83 + t119 + T::lit(0.7648421872844885) * t123 - t95 - t76 - t120);
+    let t127 = M_W
+        * (t77 + t117 - t105 - t84 - t118 - T::lit(0.644217687237691) * t123 - t122);
+    let t128 = T::lit(1.288435374475382) * t51;
+    let t129 = T::lit(1.529684374568977) * t52;
+    let t130 = M_W
+        * (t89 + t119 + T::lit(0.7648421872844885) * t125 - t100 - t79 - t120);
+    let t131 = M_W
+        * (t109 + t117 + T::lit(0.644217687237691) * t125 - t90 - t118 - t122);
     Ok([
-        -t122 - t123
+        -t128 - t129
             - T::lit(0.644217687237691)
                 * (M_W
-                    * (t56 + t113 + T::lit(0.7648421872844885) * (t115 - t58) - t74 - t50
-                        - t114) + t120)
+                    * (t80 + t119 + T::lit(0.7648421872844885) * (t121 - t82) - t92 - t74
+                        - t120) + t126)
             - T::lit(0.7648421872844885)
                 * (M_W
-                    * (t51 + t111 + T::lit(0.644217687237691) * (t58 - t115) - t91 - t57
-                        - t112 - t116) + t121),
-        -(T::lit(0.644217687237691) * (t8 + t120))
-            - T::lit(0.7648421872844885) * (t9 + t121),
-        t123
+                    * (t75 + t117 + T::lit(0.644217687237691) * (t82 - t121) - t103 - t81
+                        - t118 - t122) + t127),
+        -(T::lit(0.644217687237691) * (t51 + t126))
+            - T::lit(0.7648421872844885) * (t52 + t127),
+        t129
             + T::lit(0.7648421872844885)
                 * (M_W
-                    * (t95 + t111 + T::lit(0.644217687237691) * t118 - t63 - t112 - t116)
-                    + t125) - t122
+                    * (t107 + t117 + T::lit(0.644217687237691) * t124 - t87 - t118
+                        - t122) + t131) - t128
             - T::lit(0.644217687237691)
                 * (M_W
-                    * (t62 + t113 + T::lit(0.7648421872844885) * t118 - t79 - t54 - t114)
-                    + t124),
-        T::lit(0.7648421872844885) * (t9 + t125)
-            - T::lit(0.644217687237691) * (t8 + t124),
+                    * (t86 + t119 + T::lit(0.7648421872844885) * t124 - t97 - t78 - t120)
+                    + t130),
+        T::lit(0.7648421872844885) * (t52 + t131)
+            - T::lit(0.644217687237691) * (t51 + t130),
     ])
 }
 /// The declared outputs.
@@ -873,7 +890,7 @@ pub fn outputs<T: Real>(
     let t0 = u_2 * u_2 + v * v;
     [(-v).atan2(u_2), w.atan2(t0.sqrt()), (t0 + w * w).sqrt()]
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_state<T: Real>(
     _t: T,
@@ -889,390 +906,399 @@ pub fn jacobian_state<T: Real>(
     let [Delta1, Delta1_dot, _, Delta2, Delta2_dot, _, Delta3, Delta3_dot, _, Delta4,
     Delta4_dot, _] = *specified;
     let [D, L, Y, _, _, _] = *inputs;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = psi.cos();
-    let t3 = psi.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t6 * t5;
-    let t8 = t1 * t4;
-    let t9 = t7 - t8;
-    let t10 = t1 * t5 + t6 * t4;
-    let t11 = t0 * t4;
-    let t12 = t1 * t3;
-    let t13 = t12 * t5;
-    let t14 = t12 * t4;
-    let t15 = t0 * t5;
-    let t16 = t14 - t15;
-    let t17 = u_2 * t0;
-    let t18 = u_2 * t1;
-    let t19 = q_2 * t5;
-    let t20 = r * t4;
-    let t21 = t19 + t20;
-    let t22 = q_2 * t4 - r * t5;
-    let t23 = psi.tan();
-    let t24 = u_2 * u_2;
-    let t25 = v * v;
-    let t26 = t24 + t25;
-    let t27 = w * w;
-    let t28 = M_F * g;
-    let t29 = M_W * g;
-    let t30 = t29 * t16;
-    let t31 = Ix * p;
-    let t32 = Iy * q_2;
-    let t33 = Iz * r;
-    let t34 = M_F + T::lit(4.0) * M_W;
-    if !T::positive(t34) {
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t35 = -Delta1;
-    let t36 = t35 - T::lit(0.9);
-    let t37 = t35 - Delta2 - T::lit(1.5968);
-    let t38 = Delta3 + T::lit(0.9);
-    let t39 = Delta3 + Delta4;
-    let t40 = t39 + T::lit(1.5968);
-    let t41 = T::lit(0.7648421872844885) * p;
-    let t42 = T::lit(0.644217687237691) * r;
-    let t43 = t41 - t42;
-    let t44 = T::lit(0.644217687237691) * p;
-    let t45 = T::lit(0.7648421872844885) * r;
-    let t46 = t44 + t45;
-    let t47 = t36 * t43;
-    let t48 = q_2 * t36;
-    let t49 = T::lit(0.644217687237691) * Delta1;
-    let t50 = t49 + T::lit(0.279795918513922);
-    let t51 = -t49 - T::lit(0.279795918513922);
-    let t52 = t37 * t43;
-    let t53 = q_2 * t37;
-    let t54 = Delta1 + Delta2;
-    let t55 = T::lit(0.644217687237691) * t54;
-    let t56 = t55 + T::lit(0.7286868029811451);
-    let t57 = -t55 - T::lit(0.7286868029811451);
-    let t58 = t41 + t42;
-    let t59 = t45 - t44;
-    let t60 = t38 * t58;
-    let t61 = q_2 * t38;
-    let t62 = T::lit(0.644217687237691) * Delta3;
-    let t63 = t62 + T::lit(0.279795918513922);
-    let t64 = -t62 - T::lit(0.279795918513922);
-    let t65 = t40 * t58;
-    let t66 = q_2 * t40;
-    let t67 = T::lit(0.644217687237691) * t39;
-    let t68 = t67 + T::lit(0.7286868029811451);
-    let t69 = -t67 - T::lit(0.7286868029811451);
-    let t70 = M_W * t36;
-    let t71 = M_W * t37;
-    let t72 = M_W * t38;
-    let t73 = M_W * t40;
-    let t74 = T::lit(0.7648421872844885) * (t70 + t71 + t72 + t73);
-    let t75 = -t74;
-    let t76 = M_W * t51;
-    let t77 = M_W * t57;
-    let t78 = M_W * t64;
-    let t79 = M_W * t69;
-    let t80 = t76 + t77 + t78 + t79;
-    let t81 = M_W * t50;
-    let t82 = M_W * t56;
-    let t83 = M_W * t63;
-    let t84 = M_W * t68;
-    let t85 = t81 + t82 + t83 + t84;
-    let t86 = T::lit(1.0) / t34;
-    let t87 = T::lit(0.5849835714501206)
-        * (M_W * (t36 * t36) + M_W * (t37 * t37) + M_W * (t38 * t38)
-            + M_W * (t40 * t40));
-    let t88 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
-        + t87 - t86 * (t75 * t75);
-    if !T::positive(t88) {
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
+    let t16 = T::lit(1.0) / t0;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t89 = t86 * t75;
-    let t90 = -(T::lit(0.7648421872844885)
-        * (t70 * t51 + t71 * t57 + t72 * t64 + t73 * t69)) - t89 * t80;
-    let t91 = Iy + M_W * (t50 * t50) + M_W * (t56 * t56) + M_W * (t63 * t63)
-        + M_W * (t68 * t68) + T::lit(4.0) * I2 + t87 - t86 * (t74 * t74)
-        - t86 * (t85 * t85);
-    if !T::positive(t91) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = Delta1 + Delta2;
+    let t22 = T::lit(0.644217687237691) * t21;
+    let t23 = t22 + T::lit(0.7286868029811451);
+    let t24 = T::lit(0.644217687237691) * Delta3;
+    let t25 = t24 + T::lit(0.279795918513922);
+    let t26 = T::lit(0.644217687237691) * t6;
+    let t27 = t26 + T::lit(0.7286868029811451);
+    let t28 = M_W * t20;
+    let t29 = M_W * t23;
+    let t30 = M_W * t25;
+    let t31 = M_W * t27;
+    let t32 = t28 + t29 + t30 + t31;
+    let t33 = Iy + M_W * (t20 * t20) + M_W * (t23 * t23) + M_W * (t25 * t25)
+        + M_W * (t27 * t27) + T::lit(4.0) * I2 + t14;
+    let t34 = t33 - t16 * (t12 * t12) - t16 * (t32 * t32);
+    let t35 = t34 - t33 * T::pivot_tolerance();
+    if !T::positive(t35) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t92 = T::lit(1.0) / t88;
-    let t93 = Iz + M_W * (t51 * t51) + M_W * (t57 * t57) + M_W * (t64 * t64)
-        + M_W * (t69 * t69) + T::lit(1.6600657141995179) * I1
-        + T::lit(2.3399342858004823) * I3 - t86 * (t80 * t80) - t92 * (t90 * t90);
-    if !T::positive(t93) {
+    let t36 = -t19 - T::lit(0.279795918513922);
+    let t37 = -t22 - T::lit(0.7286868029811451);
+    let t38 = -t24 - T::lit(0.279795918513922);
+    let t39 = -t26 - T::lit(0.7286868029811451);
+    let t40 = M_W * t36;
+    let t41 = M_W * t37;
+    let t42 = M_W * t38;
+    let t43 = M_W * t39;
+    let t44 = t40 + t41 + t42 + t43;
+    let t45 = Iz + M_W * (t36 * t36) + M_W * (t37 * t37) + M_W * (t38 * t38)
+        + M_W * (t39 * t39) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t46 = t16 * t13;
+    let t47 = -(T::lit(0.7648421872844885)
+        * (t8 * t36 + t9 * t37 + t10 * t38 + t11 * t39)) - t46 * t44;
+    let t48 = T::lit(1.0) / t17;
+    let t49 = t45 - t16 * (t44 * t44) - t48 * (t47 * t47);
+    let t50 = t49 - t45 * T::pivot_tolerance();
+    if !T::positive(t50) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t94 = t29 * t0 * t2;
-    let t95 = -(t28 * t0 * t2) - T::lit(4.0) * t94;
-    let t96 = t29 * t9;
-    let t97 = -(t28 * t9) - T::lit(4.0) * t96;
-    let t98 = t29 * t10;
-    let t99 = -(t28 * t10) - T::lit(4.0) * t98;
-    let t100 = T::lit(0.7648421872844885)
-        * (t96 * t36 + t96 * t37 + t96 * t38 + t96 * t40) - t89 * t97;
-    let t101 = t86 * t74;
-    let t102 = t86 * t85;
-    let t103 = -(t98 * t50) - t98 * t56 - t98 * t63 - t98 * t68 - t101 * t95 - t102 * t99
-        - T::lit(0.7648421872844885) * (t94 * t36 + t94 * t37 + t94 * t38 + t94 * t40);
-    let t104 = t86 * t80;
-    let t105 = t92 * t90;
-    let t106 = -(t96 * t51) - t96 * t57 - t96 * t64 - t96 * t69 - t104 * t97
-        - t105 * t100;
-    let t107 = T::lit(1.0) / t93;
-    let t108 = T::lit(1.0) / t91;
-    let t109 = t105 * t107;
-    let t110 = t92 * t100 - t109 * t106;
-    let t111 = t102 * t108;
-    let t112 = t104 * t107;
-    let t113 = t101 * t108;
-    let t114 = t28 * t1;
-    let t115 = t29 * t1;
-    let t116 = t115 * t3;
-    let t117 = t114 * t3 + T::lit(4.0) * t116;
-    let t118 = t114 * t2;
-    let t119 = t115 * t2;
-    let t120 = t119 * t5;
-    let t121 = -(t118 * t5) - T::lit(4.0) * t120;
-    let t122 = t119 * t4;
-    let t123 = -(t118 * t4) - T::lit(4.0) * t122;
-    let t124 = T::lit(0.7648421872844885)
-        * (t120 * t36 + t120 * t37 + t120 * t38 + t120 * t40) - t89 * t121;
-    let t125 = T::lit(0.7648421872844885)
-        * (t116 * t36 + t116 * t37 + t116 * t38 + t116 * t40) - t122 * t50 - t122 * t56
-        - t122 * t63 - t122 * t68 - t101 * t117 - t102 * t123;
-    let t126 = -(t120 * t51) - t120 * t57 - t120 * t64 - t120 * t69 - t104 * t121
-        - t105 * t124;
-    let t127 = t92 * t124 - t109 * t126;
-    let t128 = -t11 - t13;
-    let t129 = -(t28 * t128) - T::lit(4.0) * (t29 * t128);
-    let t130 = (-(t28 * t16) - T::lit(4.0) * t30) * t86;
-    let t131 = T::lit(0.7648421872844885)
-        * (t30 * t36 + t30 * t37 + t30 * t38 + t30 * t40) - t130 * t75;
-    let t132 = -(t29 * t50 * t128) - t29 * t56 * t128 - t29 * t63 * t128
-        - t29 * t68 * t128 - t102 * t129;
-    let t133 = -(t30 * t51) - t30 * t57 - t30 * t64 - t30 * t69 - t130 * t80
-        - t105 * t131;
-    let t134 = t92 * t131 - t109 * t133;
-    let t135 = (t26 + t27).sqrt();
-    let t136 = D / t135;
-    let t137 = t135 * (t135 * t135);
-    let t138 = t26.sqrt();
-    let t139 = t138 * (t138 * t138);
-    let t140 = L * u_2 * v / t139;
-    let t141 = Y * w;
-    let t142 = t138 * t135;
-    let t143 = t141 / t142;
-    let t144 = Y * t24 * w;
-    let t145 = t139 * t135;
-    let t146 = t138 * t137;
-    let t147 = D * t24 / t137 + t140 + t144 / t145 + t144 / t146 - t136 - t143;
-    let t148 = L / t138;
-    let t149 = D * u_2;
-    let t150 = t149 * v / t137;
-    let t151 = Y * u_2;
-    let t152 = t151 * v * w;
-    let t153 = t152 / t145;
-    let t154 = t152 / t146;
-    let t155 = M_F * r;
-    let t156 = M_W * r;
-    let t157 = T::lit(4.0) * t156;
-    let t158 = t148 + t150 + t153 + t154 - L * t24 / t139 - t155 - t157;
-    let t159 = t151 / t142;
-    let t160 = t149 * w / t137;
-    let t161 = M_F * q_2;
-    let t162 = M_W * q_2;
-    let t163 = T::lit(4.0) * t162;
-    let t164 = t159 + t160 + t161 + t163 - t151 * t138 / t137;
-    let t165 = t156 * t36;
-    let t166 = t156 * t37;
-    let t167 = t156 * t38;
-    let t168 = t156 * t40;
-    let t169 = T::lit(0.7648421872844885) * (t165 + t166 + t167 + t168);
-    let t170 = t169 - t89 * t158;
-    let t171 = T::lit(1.0) * (t162 * t50 + t162 * t56 + t162 * t63 + t162 * t68)
-        - t101 * t147 - t102 * t164;
-    let t172 = -(T::lit(1.0) * (t156 * t51 + t156 * t57 + t156 * t64 + t156 * t69))
-        - t104 * t158 - t105 * t170;
-    let t173 = t92 * t170 - t109 * t172;
-    let t174 = t150 + t153 + t154 + t155 + L * t25 / t139 + t157 - t148;
-    let t175 = Y * t25 * w;
-    let t176 = D * t25 / t137 + t175 / t145 + t175 / t146 - t136 - t140 - t143;
-    let t177 = Y * v;
-    let t178 = t177 / t142;
-    let t179 = D * v * w / t137;
-    let t180 = M_F * p;
-    let t181 = M_W * p;
-    let t182 = T::lit(4.0) * t181;
-    let t183 = t178 + t179 - t177 * t138 / t137 - t180 - t182;
-    let t184 = t181 * t50;
-    let t185 = t181 * t56;
-    let t186 = t181 * t63;
-    let t187 = t181 * t68;
-    let t188 = t169 - T::lit(1.0) * (t184 + t185 + t186 + t187) - t101 * t174
-        - t102 * t183;
-    let t189 = t89 * t92;
-    let t190 = t189 * t90 * t176 - t104 * t176;
-    let t191 = -(t109 * t190) - t189 * t176;
-    let t192 = t160 + t151 * t27 / t146 - t159 - t161 - t163;
-    let t193 = t179 + t180 + t177 * t27 / t146 + t182 - t178;
-    let t194 = D * t27 / t137 - t136 - t141 * t138 / t137;
-    let t195 = t181 * t51;
-    let t196 = t181 * t57;
-    let t197 = t181 * t64;
-    let t198 = t181 * t69;
-    let t199 = -(T::lit(0.7648421872844885)
-        * (t181 * t36 + t181 * t37 + t181 * t38 + t181 * t40)) - t89 * t193;
-    let t200 = -(T::lit(0.7648421872844885)
-        * (t162 * t36 + t162 * t37 + t162 * t38 + t162 * t40)) - t101 * t192
-        - t102 * t194;
-    let t201 = T::lit(1.0) * (t195 + t196 + t197 + t198) - t104 * t193 - t105 * t199;
-    let t202 = t92 * t199 - t109 * t201;
-    let t203 = T::lit(0.7648421872844885) * Delta1;
-    let t204 = -t203 - T::lit(0.6883579685560397);
-    let t205 = t203 + T::lit(0.6883579685560397);
-    let t206 = T::lit(0.7648421872844885) * t54;
-    let t207 = -t206 - T::lit(1.2213000046558713);
-    let t208 = t206 + T::lit(1.2213000046558713);
-    let t209 = T::lit(0.7648421872844885) * Delta3;
-    let t210 = t209 + T::lit(0.6883579685560397);
-    let t211 = -t209 - T::lit(0.6883579685560397);
-    let t212 = T::lit(0.7648421872844885) * t39;
-    let t213 = t212 + T::lit(1.2213000046558713);
-    let t214 = -t212 - T::lit(1.2213000046558713);
-    let t215 = t156 * t205 + t156 * t208 + t156 * t211 + t156 * t214;
-    let t216 = M_F * w;
-    let t217 = T::lit(0.3) * q_2;
-    let t218 = T::lit(1.529684374568977) * Delta1_dot;
-    let t219 = T::lit(0.644217687237691) * t48;
-    let t220 = t217 + t218 + t219 - w;
-    let t221 = Delta1_dot + Delta2_dot;
-    let t222 = T::lit(1.529684374568977) * t221;
-    let t223 = T::lit(0.644217687237691) * t53;
-    let t224 = t217 + t222 + t223 - w;
-    let t225 = T::lit(1.529684374568977) * Delta3_dot;
-    let t226 = T::lit(0.644217687237691) * t61;
-    let t227 = t217 - w;
-    let t228 = t227 - t225 - t226;
-    let t229 = Delta3_dot + Delta4_dot;
+    let t51 = psi.cos();
+    let t52 = t51.abs() - T::singular_tolerance();
+    if !T::positive(t52) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t53 = theta.cos();
+    let t54 = theta.sin();
+    let t55 = psi.sin();
+    let t56 = phi.cos();
+    let t57 = phi.sin();
+    let t58 = t53 * t55;
+    let t59 = t58 * t57;
+    let t60 = t54 * t56;
+    let t61 = t59 - t60;
+    let t62 = t54 * t57 + t58 * t56;
+    let t63 = t53 * t56;
+    let t64 = t54 * t55;
+    let t65 = t64 * t57;
+    let t66 = t64 * t56;
+    let t67 = t53 * t57;
+    let t68 = t66 - t67;
+    let t69 = u_2 * t53;
+    let t70 = u_2 * t54;
+    let t71 = q_2 * t57;
+    let t72 = r * t56;
+    let t73 = t71 + t72;
+    let t74 = q_2 * t56 - r * t57;
+    let t75 = psi.tan();
+    let t76 = u_2 * u_2;
+    let t77 = v * v;
+    let t78 = t76 + t77;
+    let t79 = w * w;
+    let t80 = M_F * g;
+    let t81 = M_W * g;
+    let t82 = t81 * t68;
+    let t83 = Ix * p;
+    let t84 = Iy * q_2;
+    let t85 = Iz * r;
+    let t86 = T::lit(0.7648421872844885) * p;
+    let t87 = T::lit(0.644217687237691) * r;
+    let t88 = t86 - t87;
+    let t89 = T::lit(0.644217687237691) * p;
+    let t90 = T::lit(0.7648421872844885) * r;
+    let t91 = t89 + t90;
+    let t92 = t3 * t88;
+    let t93 = q_2 * t3;
+    let t94 = t4 * t88;
+    let t95 = q_2 * t4;
+    let t96 = t86 + t87;
+    let t97 = t90 - t89;
+    let t98 = t5 * t96;
+    let t99 = q_2 * t5;
+    let t100 = t7 * t96;
+    let t101 = q_2 * t7;
+    let t102 = t81 * t53 * t51;
+    let t103 = -(t80 * t53 * t51) - T::lit(4.0) * t102;
+    let t104 = t81 * t61;
+    let t105 = -(t80 * t61) - T::lit(4.0) * t104;
+    let t106 = t81 * t62;
+    let t107 = -(t80 * t62) - T::lit(4.0) * t106;
+    let t108 = T::lit(0.7648421872844885)
+        * (t104 * t3 + t104 * t4 + t104 * t5 + t104 * t7) - t46 * t105;
+    let t109 = t16 * t12;
+    let t110 = t16 * t32;
+    let t111 = -(t106 * t20) - t106 * t23 - t106 * t25 - t106 * t27 - t109 * t103
+        - t110 * t107
+        - T::lit(0.7648421872844885) * (t102 * t3 + t102 * t4 + t102 * t5 + t102 * t7);
+    let t112 = t16 * t44;
+    let t113 = t48 * t47;
+    let t114 = -(t104 * t36) - t104 * t37 - t104 * t38 - t104 * t39 - t112 * t105
+        - t113 * t108;
+    let t115 = T::lit(1.0) / t49;
+    let t116 = T::lit(1.0) / t34;
+    let t117 = t113 * t115;
+    let t118 = t48 * t108 - t117 * t114;
+    let t119 = t110 * t116;
+    let t120 = t112 * t115;
+    let t121 = t109 * t116;
+    let t122 = t80 * t54;
+    let t123 = t81 * t54;
+    let t124 = t123 * t55;
+    let t125 = t122 * t55 + T::lit(4.0) * t124;
+    let t126 = t122 * t51;
+    let t127 = t123 * t51;
+    let t128 = t127 * t57;
+    let t129 = -(t126 * t57) - T::lit(4.0) * t128;
+    let t130 = t127 * t56;
+    let t131 = -(t126 * t56) - T::lit(4.0) * t130;
+    let t132 = T::lit(0.7648421872844885)
+        * (t128 * t3 + t128 * t4 + t128 * t5 + t128 * t7) - t46 * t129;
+    let t133 = T::lit(0.7648421872844885)
+        * (t124 * t3 + t124 * t4 + t124 * t5 + t124 * t7) - t130 * t20 - t130 * t23
+        - t130 * t25 - t130 * t27 - t109 * t125 - t110 * t131;
+    let t134 = -(t128 * t36) - t128 * t37 - t128 * t38 - t128 * t39 - t112 * t129
+        - t113 * t132;
+    let t135 = t48 * t132 - t117 * t134;
+    let t136 = -t63 - t65;
+    let t137 = -(t80 * t136) - T::lit(4.0) * (t81 * t136);
+    let t138 = (-(t80 * t68) - T::lit(4.0) * t82) * t16;
+    let t139 = T::lit(0.7648421872844885) * (t82 * t3 + t82 * t4 + t82 * t5 + t82 * t7)
+        - t138 * t13;
+    let t140 = -(t81 * t20 * t136) - t81 * t23 * t136 - t81 * t25 * t136
+        - t81 * t27 * t136 - t110 * t137;
+    let t141 = -(t82 * t36) - t82 * t37 - t82 * t38 - t82 * t39 - t138 * t44
+        - t113 * t139;
+    let t142 = t48 * t139 - t117 * t141;
+    let t143 = (t78 + t79).sqrt();
+    let t144 = D / t143;
+    let t145 = t143 * (t143 * t143);
+    let t146 = t78.sqrt();
+    let t147 = t146 * (t146 * t146);
+    let t148 = L * u_2 * v / t147;
+    let t149 = Y * w;
+    let t150 = t146 * t143;
+    let t151 = t149 / t150;
+    let t152 = Y * t76 * w;
+    let t153 = t147 * t143;
+    let t154 = t146 * t145;
+    let t155 = D * t76 / t145 + t148 + t152 / t153 + t152 / t154 - t144 - t151;
+    let t156 = L / t146;
+    let t157 = D * u_2;
+    let t158 = t157 * v / t145;
+    let t159 = Y * u_2;
+    let t160 = t159 * v * w;
+    let t161 = t160 / t153;
+    let t162 = t160 / t154;
+    let t163 = M_F * r;
+    let t164 = M_W * r;
+    let t165 = T::lit(4.0) * t164;
+    let t166 = t156 + t158 + t161 + t162 - L * t76 / t147 - t163 - t165;
+    let t167 = t159 / t150;
+    let t168 = t157 * w / t145;
+    let t169 = M_F * q_2;
+    let t170 = M_W * q_2;
+    let t171 = T::lit(4.0) * t170;
+    let t172 = t167 + t168 + t169 + t171 - t159 * t146 / t145;
+    let t173 = t164 * t3;
+    let t174 = t164 * t4;
+    let t175 = t164 * t5;
+    let t176 = t164 * t7;
+    let t177 = T::lit(0.7648421872844885) * (t173 + t174 + t175 + t176);
+    let t178 = t177 - t46 * t166;
+    let t179 = T::lit(1.0) * (t170 * t20 + t170 * t23 + t170 * t25 + t170 * t27)
+        - t109 * t155 - t110 * t172;
+    let t180 = -(T::lit(1.0) * (t164 * t36 + t164 * t37 + t164 * t38 + t164 * t39))
+        - t112 * t166 - t113 * t178;
+    let t181 = t48 * t178 - t117 * t180;
+    let t182 = t158 + t161 + t162 + t163 + L * t77 / t147 + t165 - t156;
+    let t183 = Y * t77 * w;
+    let t184 = D * t77 / t145 + t183 / t153 + t183 / t154 - t144 - t148 - t151;
+    let t185 = Y * v;
+    let t186 = t185 / t150;
+    let t187 = D * v * w / t145;
+    let t188 = M_F * p;
+    let t189 = M_W * p;
+    let t190 = T::lit(4.0) * t189;
+    let t191 = t186 + t187 - t185 * t146 / t145 - t188 - t190;
+    let t192 = t189 * t20;
+    let t193 = t189 * t23;
+    let t194 = t189 * t25;
+    let t195 = t189 * t27;
+    let t196 = t177 - T::lit(1.0) * (t192 + t193 + t194 + t195) - t109 * t182
+        - t110 * t191;
+    let t197 = t46 * t48;
+    let t198 = t197 * t47 * t184 - t112 * t184;
+    let t199 = -(t117 * t198) - t197 * t184;
+    let t200 = t168 + t159 * t79 / t154 - t167 - t169 - t171;
+    let t201 = t187 + t188 + t185 * t79 / t154 + t190 - t186;
+    let t202 = D * t79 / t145 - t144 - t149 * t146 / t145;
+    let t203 = t189 * t36;
+    let t204 = t189 * t37;
+    let t205 = t189 * t38;
+    let t206 = t189 * t39;
+    let t207 = -(T::lit(0.7648421872844885)
+        * (t189 * t3 + t189 * t4 + t189 * t5 + t189 * t7)) - t46 * t201;
+    let t208 = -(T::lit(0.7648421872844885)
+        * (t170 * t3 + t170 * t4 + t170 * t5 + t170 * t7)) - t109 * t200 - t110 * t202;
+    let t209 = T::lit(1.0) * (t203 + t204 + t205 + t206) - t112 * t201 - t113 * t207;
+    let t210 = t48 * t207 - t117 * t209;
+    let t211 = T::lit(0.7648421872844885) * Delta1;
+    let t212 = -t211 - T::lit(0.6883579685560397);
+    let t213 = t211 + T::lit(0.6883579685560397);
+    let t214 = T::lit(0.7648421872844885) * t21;
+    let t215 = -t214 - T::lit(1.2213000046558713);
+    let t216 = t214 + T::lit(1.2213000046558713);
+    let t217 = T::lit(0.7648421872844885) * Delta3;
+    let t218 = t217 + T::lit(0.6883579685560397);
+    let t219 = -t217 - T::lit(0.6883579685560397);
+    let t220 = T::lit(0.7648421872844885) * t6;
+    let t221 = t220 + T::lit(1.2213000046558713);
+    let t222 = -t220 - T::lit(1.2213000046558713);
+    let t223 = t164 * t213 + t164 * t216 + t164 * t219 + t164 * t222;
+    let t224 = M_F * w;
+    let t225 = T::lit(0.3) * q_2;
+    let t226 = T::lit(1.529684374568977) * Delta1_dot;
+    let t227 = T::lit(0.644217687237691) * t93;
+    let t228 = t225 + t226 + t227 - w;
+    let t229 = Delta1_dot + Delta2_dot;
     let t230 = T::lit(1.529684374568977) * t229;
-    let t231 = T::lit(0.644217687237691) * t66;
-    let t232 = t227 - t230 - t231;
-    let t233 = t216 - M_W * t220 - M_W * t224 - M_W * t228 - M_W * t232;
-    let t234 = M_F * v;
-    let t235 = T::lit(0.3) * r;
-    let t236 = v + p * t205 + t235 - t47;
-    let t237 = v + p * t208 + t235 - t52;
-    let t238 = v + p * t211 + t235 - t60;
-    let t239 = v + p * t214 + t235 - t65;
-    let t240 = -t234 - M_W * t236 - M_W * t237 - M_W * t238 - M_W * t239;
-    let t241 = I3 * q_2;
-    let t242 = I1 * q_2;
-    let t243 = I1 * t46;
-    let t244 = I1 * t43;
-    let t245 = I3 * t46;
-    let t246 = I3 * t43;
-    let t247 = I1 * t59;
-    let t248 = I1 * t58;
-    let t249 = I3 * t59;
-    let t250 = I3 * t58;
-    let t251 = T::lit(0.7648421872844885)
-        * (t70 * t220 + t71 * t224 + t72 * t228 + t73 * t232) - t89 * t233;
-    let t252 = t33 + T::lit(1.529684374568977) * (t245 + t249 - t243 - t247)
-        + T::lit(1.288435374475382) * (t246 + t248 - t244 - t250)
+    let t231 = T::lit(0.644217687237691) * t95;
+    let t232 = t225 + t230 + t231 - w;
+    let t233 = T::lit(1.529684374568977) * Delta3_dot;
+    let t234 = T::lit(0.644217687237691) * t99;
+    let t235 = t225 - w;
+    let t236 = t235 - t233 - t234;
+    let t237 = Delta3_dot + Delta4_dot;
+    let t238 = T::lit(1.529684374568977) * t237;
+    let t239 = T::lit(0.644217687237691) * t101;
+    let t240 = t235 - t238 - t239;
+    let t241 = t224 - M_W * t228 - M_W * t232 - M_W * t236 - M_W * t240;
+    let t242 = M_F * v;
+    let t243 = T::lit(0.3) * r;
+    let t244 = v + p * t213 + t243 - t92;
+    let t245 = v + p * t216 + t243 - t94;
+    let t246 = v + p * t219 + t243 - t98;
+    let t247 = v + p * t222 + t243 - t100;
+    let t248 = -t242 - M_W * t244 - M_W * t245 - M_W * t246 - M_W * t247;
+    let t249 = I3 * q_2;
+    let t250 = I1 * q_2;
+    let t251 = I1 * t91;
+    let t252 = I1 * t88;
+    let t253 = I3 * t91;
+    let t254 = I3 * t88;
+    let t255 = I1 * t97;
+    let t256 = I1 * t96;
+    let t257 = I3 * t97;
+    let t258 = I3 * t96;
+    let t259 = T::lit(0.7648421872844885)
+        * (t8 * t228 + t9 * t232 + t10 * t236 + t11 * t240) - t46 * t241;
+    let t260 = t85 + T::lit(1.529684374568977) * (t253 + t257 - t251 - t255)
+        + T::lit(1.288435374475382) * (t254 + t256 - t252 - t258)
         + T::lit(0.7648421872844885)
-            * (t165 * t205 + t166 * t208 + t167 * t211 + t168 * t214) - Ix * r
-        - t81 * t236 - t82 * t237 - t83 * t238 - t84 * t239 - t101 * t215;
-    let t253 = t252 - t102 * t240;
-    let t254 = T::lit(4.0) * (I2 * q_2);
-    let t255 = Ix * q_2 + T::lit(1.6600657141995179) * t241
-        + T::lit(2.3399342858004823) * t242 - t32 - t76 * t220 - t77 * t224 - t78 * t228
-        - t79 * t232 - t104 * t233 - t105 * t251 - t254;
-    let t256 = t92 * t251 - t109 * t255;
-    let t257 = w + q_2 * t50 - t217 - t218 - t219;
-    let t258 = w + q_2 * t56 - t217 - t222 - t223;
-    let t259 = w + q_2 * t63 + t225 + t226 - t217;
-    let t260 = w + q_2 * t68 + t230 + t231 - t217;
-    let t261 = -t216 - M_W * t257 - M_W * t258 - M_W * t259 - M_W * t260;
-    let t262 = r * t204 - p * t50;
-    let t263 = r * t207 - p * t56;
-    let t264 = r * t210 - p * t63;
-    let t265 = r * t213 - p * t68;
-    let t266 = -(M_W * t262) - M_W * t263 - M_W * t264 - M_W * t265;
-    let t267 = M_F * u_2;
-    let t268 = T::lit(1.288435374475382) * Delta1_dot;
-    let t269 = T::lit(0.7648421872844885) * t48;
-    let t270 = t268 - u_2 - q_2 * t204 - t269;
-    let t271 = T::lit(1.288435374475382) * t221;
-    let t272 = T::lit(0.7648421872844885) * t53;
-    let t273 = t271 - u_2 - q_2 * t207 - t272;
-    let t274 = T::lit(1.288435374475382) * Delta3_dot;
-    let t275 = T::lit(0.7648421872844885) * t61;
-    let t276 = t274 - u_2 - q_2 * t210 - t275;
-    let t277 = T::lit(1.288435374475382) * t229;
-    let t278 = T::lit(0.7648421872844885) * t66;
-    let t279 = t277 - u_2 - q_2 * t213 - t278;
-    let t280 = t267 - M_W * t270 - M_W * t273 - M_W * t276 - M_W * t279;
-    let t281 = I2 * t46;
-    let t282 = I2 * t43;
-    let t283 = I2 * t59;
-    let t284 = I2 * t58;
-    let t285 = Iy * r + T::lit(1.288435374475382) * (t244 + t284 - t248 - t282)
-        + T::lit(1.529684374568977) * (t281 + t283 - t245 - t249)
-        + T::lit(0.7648421872844885)
-            * (t70 * t262 + t71 * t263 + t72 * t264 + t73 * t265) - t33 - t89 * t266;
-    let t286 = -(t81 * t270) - t82 * t273 - t83 * t276 - t84 * t279 - t101 * t261
-        - t102 * t280
-        - T::lit(0.7648421872844885)
-            * (t70 * t257 + t71 * t258 + t72 * t259 + t73 * t260);
-    let t287 = t31 + T::lit(1.529684374568977) * (t244 + t248 - t282 - t284)
-        + T::lit(1.288435374475382) * (t245 + t283 - t249 - t281) - Iy * p - t76 * t262
-        - t77 * t263 - t78 * t264 - t79 * t265 - t104 * t266 - t105 * t285;
-    let t288 = t92 * t285 - t109 * t287;
-    let t289 = t47 - v - r * t51 - t235;
-    let t290 = t52 - v - r * t57 - t235;
-    let t291 = t60 - v - r * t64 - t235;
-    let t292 = t65 - v - r * t69 - t235;
-    let t293 = t234 - M_W * t289 - M_W * t290 - M_W * t291 - M_W * t292;
-    let t294 = u_2 + t269 - t268;
-    let t295 = u_2 + t272 - t271;
-    let t296 = u_2 + t275 - t274;
-    let t297 = u_2 + t278 - t277;
-    let t298 = -t267 - M_W * t294 - M_W * t295 - M_W * t296 - M_W * t297;
-    let t299 = -t195 - t196 - t197 - t198;
-    let t300 = t32 + t254
-        + T::lit(0.7648421872844885)
-            * (t70 * t294 + t71 * t295 + t72 * t296 + t73 * t297) - Iz * q_2 - t89 * t298
-        - T::lit(2.3399342858004823) * t241 - T::lit(1.6600657141995179) * t242;
-    let t301 = Iz * p + T::lit(1.288435374475382) * (t243 + t249 - t245 - t247)
-        + T::lit(1.529684374568977) * (t246 + t250 - t244 - t248) - t31 - t184 * t51
-        - t185 * t57 - t186 * t64 - t187 * t69 - t101 * t293 - t102 * t299;
-    let t302 = t301
-        - T::lit(0.7648421872844885)
-            * (t70 * t289 + t71 * t290 + t72 * t291 + t73 * t292);
-    let t303 = -(t76 * t294) - t77 * t295 - t78 * t296 - t79 * t297 - t104 * t298
-        - t105 * t300;
-    let t304 = t92 * t300 - t109 * t303;
-    let t305 = T::lit(1.0) / t2;
+            * (t173 * t213 + t174 * t216 + t175 * t219 + t176 * t222) - Ix * r
+        - t28 * t244 - t29 * t245 - t30 * t246 - t31 * t247 - t109 * t223;
+    let t261 = t260 - t110 * t248;
+    let t262 = T::lit(4.0) * (I2 * q_2);
+    let t263 = Ix * q_2 + T::lit(1.6600657141995179) * t249
+        + T::lit(2.3399342858004823) * t250 - t84 - t40 * t228 - t41 * t232 - t42 * t236
+        - t43 * t240 - t112 * t241 - t113 * t259 - t262;
+    let t264 = t48 * t259 - t117 * t263;
+    let t265 = w + q_2 * t20 - t225 - t226 - t227;
+    let t266 = w + q_2 * t23 - t225 - t230 - t231;
+    let t267 = w + q_2 * t25 + t233 + t234 - t225;
+    let t268 = w + q_2 * t27 + t238 + t239 - t225;
+    let t269 = -t224 - M_W * t265 - M_W * t266 - M_W * t267 - M_W * t268;
+    let t270 = r * t212 - p * t20;
+    let t271 = r * t215 - p * t23;
+    let t272 = r * t218 - p * t25;
+    let t273 = r * t221 - p * t27;
+    let t274 = -(M_W * t270) - M_W * t271 - M_W * t272 - M_W * t273;
+    let t275 = M_F * u_2;
+    let t276 = T::lit(1.288435374475382) * Delta1_dot;
+    let t277 = T::lit(0.7648421872844885) * t93;
+    let t278 = t276 - u_2 - q_2 * t212 - t277;
+    let t279 = T::lit(1.288435374475382) * t229;
+    let t280 = T::lit(0.7648421872844885) * t95;
+    let t281 = t279 - u_2 - q_2 * t215 - t280;
+    let t282 = T::lit(1.288435374475382) * Delta3_dot;
+    let t283 = T::lit(0.7648421872844885) * t99;
+    let t284 = t282 - u_2 - q_2 * t218 - t283;
+    let t285 = T::lit(1.288435374475382) * t237;
+    let t286 = T::lit(0.7648421872844885) * t101;
+    let t287 = t285 - u_2 - q_2 * t221 - t286;
+    let t288 = t275 - M_W * t278 - M_W * t281 - M_W * t284 - M_W * t287;
+    let t289 = I2 * t91;
+    let t290 = I2 * t88;
+    let t291 = I2 * t97;
+    let t292 = I2 * t96;
+    let t293 = Iy * r + T::lit(1.288435374475382) * (t252 + t292 - t256 - t290)
+        + T::lit(1.529684374568977) * (t289 + t291 - t253 - t257)
+        + T::lit(0.7648421872844885) * (t8 * t270 + t9 * t271 + t10 * t272 + t11 * t273)
+        - t85 - t46 * t274;
+    let t294 = -(t28 * t278) - t29 * t281 - t30 * t284 - t31 * t287 - t109 * t269
+        - t110 * t288
+        - T::lit(0.7648421872844885) * (t8 * t265 + t9 * t266 + t10 * t267 + t11 * t268);
+    let t295 = t83 + T::lit(1.529684374568977) * (t252 + t256 - t290 - t292)
+        + T::lit(1.288435374475382) * (t253 + t291 - t257 - t289) - Iy * p - t40 * t270
+        - t41 * t271 - t42 * t272 - t43 * t273 - t112 * t274 - t113 * t293;
+    let t296 = t48 * t293 - t117 * t295;
+    let t297 = t92 - v - r * t36 - t243;
+    let t298 = t94 - v - r * t37 - t243;
+    let t299 = t98 - v - r * t38 - t243;
+    let t300 = t100 - v - r * t39 - t243;
+    let t301 = t242 - M_W * t297 - M_W * t298 - M_W * t299 - M_W * t300;
+    let t302 = u_2 + t277 - t276;
+    let t303 = u_2 + t280 - t279;
+    let t304 = u_2 + t283 - t282;
+    let t305 = u_2 + t286 - t285;
+    let t306 = -t275 - M_W * t302 - M_W * t303 - M_W * t304 - M_W * t305;
+    let t307 = -t203 - t204 - t205 - t206;
+    let t308 = t84 + t262
+        + T::lit(0.7648421872844885) * (t8 * t302 + t9 * t303 + t10 * t304 + t11 * t305)
+        - Iz * q_2 - t46 * t306 - T::lit(2.3399342858004823) * t249
+        - T::lit(1.6600657141995179) * t250;
+    let t309 = Iz * p + T::lit(1.288435374475382) * (t251 + t257 - t253 - t255)
+        + T::lit(1.529684374568977) * (t254 + t258 - t252 - t256) - t83 - t192 * t36
+        - t193 * t37 - t194 * t38 - t195 * t39 - t109 * t301 - t110 * t307;
+    let t310 = t309
+        - T::lit(0.7648421872844885) * (t8 * t297 + t9 * t298 + t10 * t299 + t11 * t300);
+    let t311 = -(t40 * t302) - t41 * t303 - t42 * t304 - t43 * t305 - t112 * t306
+        - t113 * t308;
+    let t312 = t48 * t308 - t117 * t311;
+    let t313 = T::lit(1.0) / t51;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t128 + w * (t15 - t14) - t18 * t2,
-            v * t0 * t2 * t5 + w * t0 * t2 * t4 - t17 * t3,
-            v * t10 + w * (t8 - t7),
-            t0 * t2,
-            t9,
-            t10,
+            v * t136 + w * (t67 - t66) - t70 * t51,
+            v * t53 * t51 * t57 + w * t53 * t51 * t56 - t69 * t55,
+            v * t62 + w * (t60 - t59),
+            t53 * t51,
+            t61,
+            t62,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -1281,26 +1307,12 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t17 * t2 + v * t9 + w * t10,
-            v * t1 * t2 * t5 + w * t1 * t2 * t4 - t18 * t3,
-            v * t16 + w * t128,
-            t1 * t2,
-            t11 + t13,
-            t16,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            -(v * t3 * t5) - w * t3 * t4 - u_2 * t2,
-            v * t2 * t4 - w * t2 * t5,
-            -t3,
-            t2 * t5,
-            t2 * t4,
+            t69 * t51 + v * t61 + w * t62,
+            v * t54 * t51 * t57 + w * t54 * t51 * t56 - t70 * t55,
+            v * t68 + w * t136,
+            t54 * t51,
+            t63 + t65,
+            t68,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -1310,14 +1322,28 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t305 * t305 * t3 * t21,
-            t305 * t22,
+            -(v * t55 * t57) - w * t55 * t56 - u_2 * t51,
+            v * t51 * t56 - w * t51 * t57,
+            -t55,
+            t51 * t57,
+            t51 * t56,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t305 * t5,
-            t305 * t4,
+            t313 * t313 * t55 * t73,
+            t313 * t74,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t313 * t57,
+            t313 * t56,
         ],
         [
             T::lit(0.0),
@@ -1325,115 +1351,115 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t19 - t20,
+            -t71 - t72,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t4,
-            -t5,
+            t56,
+            -t57,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t21 * (t23 * t23 + T::lit(1.0)),
-            t22 * t23,
+            t73 * (t75 * t75 + T::lit(1.0)),
+            t74 * t75,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            t5 * t23,
-            t4 * t23,
+            t57 * t75,
+            t56 * t75,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t86 * t95 - t113 * t103,
-            t86 * t117 - t113 * t125,
-            -(t113 * t132),
-            t86 * t147 - t113 * t171,
-            t86 * t174 - t113 * t188,
-            t86 * t192 - t113 * t200,
-            t86 * t215 - t113 * t253,
-            t86 * t261 - t113 * t286,
-            t86 * t293 - t113 * t302,
+            t16 * t103 - t121 * t111,
+            t16 * t125 - t121 * t133,
+            -(t121 * t140),
+            t16 * t155 - t121 * t179,
+            t16 * t182 - t121 * t196,
+            t16 * t200 - t121 * t208,
+            t16 * t223 - t121 * t261,
+            t16 * t269 - t121 * t294,
+            t16 * t301 - t121 * t310,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t86 * t97 - t89 * t110 - t112 * t106,
-            t86 * t121 - t89 * t127 - t112 * t126,
-            t130 - t89 * t134 - t112 * t133,
-            t86 * t158 - t89 * t173 - t112 * t172,
-            t86 * t176 - t89 * t191 - t112 * t190,
-            t86 * t193 - t89 * t202 - t112 * t201,
-            t86 * t233 - t89 * t256 - t112 * t255,
-            t86 * t266 - t89 * t288 - t112 * t287,
-            t86 * t298 - t89 * t304 - t112 * t303,
+            t16 * t105 - t46 * t118 - t120 * t114,
+            t16 * t129 - t46 * t135 - t120 * t134,
+            t138 - t46 * t142 - t120 * t141,
+            t16 * t166 - t46 * t181 - t120 * t180,
+            t16 * t184 - t46 * t199 - t120 * t198,
+            t16 * t201 - t46 * t210 - t120 * t209,
+            t16 * t241 - t46 * t264 - t120 * t263,
+            t16 * t274 - t46 * t296 - t120 * t295,
+            t16 * t306 - t46 * t312 - t120 * t311,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t86 * t99 - t111 * t103,
-            t86 * t123 - t111 * t125,
-            t86 * t129 - t111 * t132,
-            t86 * t164 - t111 * t171,
-            t86 * t183 - t111 * t188,
-            t86 * t194 - t111 * t200,
-            t86 * t240 - t111 * t253,
-            t86 * t280 - t111 * t286,
-            t86 * t299 - t111 * t302,
+            t16 * t107 - t119 * t111,
+            t16 * t131 - t119 * t133,
+            t16 * t137 - t119 * t140,
+            t16 * t172 - t119 * t179,
+            t16 * t191 - t119 * t196,
+            t16 * t202 - t119 * t208,
+            t16 * t248 - t119 * t261,
+            t16 * t288 - t119 * t294,
+            t16 * t307 - t119 * t310,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t110,
-            t127,
-            t134,
-            t173,
-            t191,
-            t202,
-            t256,
-            t288,
-            t304,
+            t118,
+            t135,
+            t142,
+            t181,
+            t199,
+            t210,
+            t264,
+            t296,
+            t312,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t108 * t103,
-            t108 * t125,
-            t108 * t132,
-            t108 * t171,
-            t108 * t188,
-            t108 * t200,
-            t108 * t253,
-            t108 * t286,
-            t108 * t302,
+            t116 * t111,
+            t116 * t133,
+            t116 * t140,
+            t116 * t179,
+            t116 * t196,
+            t116 * t208,
+            t116 * t261,
+            t116 * t294,
+            t116 * t310,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t107 * t106,
-            t107 * t126,
-            t107 * t133,
-            t107 * t172,
-            t107 * t190,
-            t107 * t201,
-            t107 * t255,
-            t107 * t287,
-            t107 * t303,
+            t115 * t114,
+            t115 * t134,
+            t115 * t141,
+            t115 * t180,
+            t115 * t198,
+            t115 * t209,
+            t115 * t263,
+            t115 * t295,
+            t115 * t311,
         ],
     ])
 }
-/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_inputs<T: Real>(
     _t: T,
@@ -1446,8 +1472,8 @@ pub fn jacobian_inputs<T: Real>(
     let [u_2, v, w, _, _, _] = *u;
     let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, _] = *params;
     let [Delta1, _, _, Delta2, _, _, Delta3, _, _, Delta4, _, _] = *specified;
-    let t0 = u_2 * u_2 + v * v;
-    let t1 = M_F + T::lit(4.0) * M_W;
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
@@ -1459,87 +1485,94 @@ pub fn jacobian_inputs<T: Real>(
     let t5 = Delta3 + T::lit(0.9);
     let t6 = Delta3 + Delta4;
     let t7 = t6 + T::lit(1.5968);
-    let t8 = T::lit(0.644217687237691) * Delta1;
-    let t9 = t8 + T::lit(0.279795918513922);
-    let t10 = -t8 - T::lit(0.279795918513922);
-    let t11 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t12 = t11 + T::lit(0.7286868029811451);
-    let t13 = -t11 - T::lit(0.7286868029811451);
-    let t14 = T::lit(0.644217687237691) * Delta3;
-    let t15 = t14 + T::lit(0.279795918513922);
-    let t16 = -t14 - T::lit(0.279795918513922);
-    let t17 = T::lit(0.644217687237691) * t6;
-    let t18 = t17 + T::lit(0.7286868029811451);
-    let t19 = -t17 - T::lit(0.7286868029811451);
-    let t20 = M_W * t3;
-    let t21 = M_W * t4;
-    let t22 = M_W * t5;
-    let t23 = M_W * t7;
-    let t24 = T::lit(0.7648421872844885) * (t20 + t21 + t22 + t23);
-    let t25 = -t24;
-    let t26 = M_W * t10 + M_W * t13 + M_W * t16 + M_W * t19;
-    let t27 = M_W * t9 + M_W * t12 + M_W * t15 + M_W * t18;
-    let t28 = T::lit(1.0) / t1;
-    let t29 = T::lit(0.5849835714501206)
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
         * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
-    let t30 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
-        + t29 - t28 * (t25 * t25);
-    if !T::positive(t30) {
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
+    let t16 = T::lit(1.0) / t0;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t31 = T::lit(1.0) / t30;
-    let t32 = t28 * t25;
-    let t33 = -(T::lit(0.7648421872844885)
-        * (t20 * t10 + t21 * t13 + t22 * t16 + t23 * t19)) - t32 * t26;
-    let t34 = t24 * t24;
-    let t35 = Iy + M_W * (t9 * t9) + M_W * (t12 * t12) + M_W * (t15 * t15)
-        + M_W * (t18 * t18) + T::lit(4.0) * I2 + t29 - t28 * t34 - t28 * (t27 * t27);
-    if !T::positive(t35) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = T::lit(0.644217687237691) * Delta3;
+    let t24 = t23 + T::lit(0.279795918513922);
+    let t25 = T::lit(0.644217687237691) * t6;
+    let t26 = t25 + T::lit(0.7286868029811451);
+    let t27 = M_W * t20 + M_W * t22 + M_W * t24 + M_W * t26;
+    let t28 = Iy + M_W * (t20 * t20) + M_W * (t22 * t22) + M_W * (t24 * t24)
+        + M_W * (t26 * t26) + T::lit(4.0) * I2 + t14;
+    let t29 = t12 * t12;
+    let t30 = t28 - t16 * t29 - t16 * (t27 * t27);
+    let t31 = t30 - t28 * T::pivot_tolerance();
+    if !T::positive(t31) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t36 = t33 * t33;
-    let t37 = Iz + M_W * (t10 * t10) + M_W * (t13 * t13) + M_W * (t16 * t16)
-        + M_W * (t19 * t19) + T::lit(1.6600657141995179) * I1
-        + T::lit(2.3399342858004823) * I3 - t28 * (t26 * t26) - t31 * t36;
-    if !T::positive(t37) {
+    let t32 = -t19 - T::lit(0.279795918513922);
+    let t33 = -t21 - T::lit(0.7286868029811451);
+    let t34 = -t23 - T::lit(0.279795918513922);
+    let t35 = -t25 - T::lit(0.7286868029811451);
+    let t36 = M_W * t32 + M_W * t33 + M_W * t34 + M_W * t35;
+    let t37 = Iz + M_W * (t32 * t32) + M_W * (t33 * t33) + M_W * (t34 * t34)
+        + M_W * (t35 * t35) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t38 = t16 * t13;
+    let t39 = -(T::lit(0.7648421872844885)
+        * (t8 * t32 + t9 * t33 + t10 * t34 + t11 * t35)) - t38 * t36;
+    let t40 = T::lit(1.0) / t17;
+    let t41 = t39 * t39;
+    let t42 = t37 - t16 * (t36 * t36) - t40 * t41;
+    let t43 = t42 - t37 * T::pivot_tolerance();
+    if !T::positive(t43) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t38 = (t0 + w * w).sqrt();
-    let t39 = u_2 * t28;
-    let t40 = w * t28;
-    let t41 = t39 * t24 / t38 + t40 * t27 / t38;
-    let t42 = v * t28;
-    let t43 = t42 * t25 * t31;
-    let t44 = t42 * t26 / t38 - t43 * t33 / t38;
-    let t45 = T::lit(1.0) / t37;
-    let t46 = T::lit(1.0) / t35;
-    let t47 = t31 * t33 * t45;
-    let t48 = t43 / t38 - t47 * t44;
-    let t49 = t28 * t27 * t46;
-    let t50 = t28 * t26;
-    let t51 = t50 * t45;
-    let t52 = t28 * t24 * t46;
-    let t53 = t0.sqrt();
-    let t54 = t39 * t25 * t31;
-    let t55 = t54 * t33 / t53 - t39 * t26 / t53;
-    let t56 = -(t47 * t55) - t54 / t53;
-    let t57 = v * (t28 * t28);
-    let t58 = u_2 * w * t28;
-    let t59 = t53 * t38;
-    let t60 = t53 * t28;
-    let t61 = t58 * t24 / t59 - t60 * t27 / t38;
-    let t62 = v * w * t28;
-    let t63 = t62 * t25 * t31;
-    let t64 = t62 * t26 / t59 - t63 * t33 / t59;
-    let t65 = t63 / t59 - t47 * t64;
-    let t66 = -(T::lit(1.0) * t47);
-    let t67 = T::lit(1.0) * (t31 + t31 * t31 * t36 * t45);
+    let t44 = u_2 * u_2 + v * v;
+    let t45 = (t44 + w * w).sqrt();
+    let t46 = u_2 * t16;
+    let t47 = w * t16;
+    let t48 = t46 * t12 / t45 + t47 * t27 / t45;
+    let t49 = v * t16;
+    let t50 = t49 * t13 * t40;
+    let t51 = t49 * t36 / t45 - t50 * t39 / t45;
+    let t52 = T::lit(1.0) / t42;
+    let t53 = T::lit(1.0) / t30;
+    let t54 = t40 * t39 * t52;
+    let t55 = t50 / t45 - t54 * t51;
+    let t56 = t16 * t27 * t53;
+    let t57 = t16 * t36;
+    let t58 = t57 * t52;
+    let t59 = t16 * t12 * t53;
+    let t60 = t44.sqrt();
+    let t61 = t46 * t13 * t40;
+    let t62 = t61 * t39 / t60 - t46 * t36 / t60;
+    let t63 = -(t54 * t62) - t61 / t60;
+    let t64 = v * (t16 * t16);
+    let t65 = u_2 * w * t16;
+    let t66 = t60 * t45;
+    let t67 = t60 * t16;
+    let t68 = t65 * t12 / t66 - t67 * t27 / t45;
+    let t69 = v * w * t16;
+    let t70 = t69 * t13 * t40;
+    let t71 = t69 * t36 / t66 - t70 * t39 / t66;
+    let t72 = t70 / t66 - t54 * t71;
+    let t73 = -(T::lit(1.0) * t54);
+    let t74 = T::lit(1.0) * (t40 + t40 * t40 * t41 * t52);
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -1548,39 +1581,39 @@ pub fn jacobian_inputs<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
-            -(t52 * t41) - t39 / t38,
-            -(t57 * t34 * t46 / t53) - t42 / t53,
-            -(t52 * t61) - t58 / t59,
+            -(t59 * t48) - t46 / t45,
+            -(t64 * t29 * t53 / t60) - t49 / t60,
+            -(t59 * t68) - t65 / t66,
             T::lit(0.0),
-            -(T::lit(1.0) * t52),
+            -(T::lit(1.0) * t59),
             T::lit(0.0),
         ],
         [
-            -(t32 * t48) - t51 * t44 - t42 / t38,
-            t39 / t53 - t32 * t56 - t51 * t55,
-            -(t32 * t65) - t51 * t64 - t62 / t59,
-            T::lit(1.0) * (t50 * t31 * t33 * t45) - t32 * t67,
+            -(t38 * t55) - t58 * t51 - t49 / t45,
+            t46 / t60 - t38 * t63 - t58 * t62,
+            -(t38 * t72) - t58 * t71 - t69 / t66,
+            T::lit(1.0) * (t57 * t40 * t39 * t52) - t38 * t74,
             T::lit(0.0),
-            T::lit(1.0) * (t32 * t31 * t33 * t45 - t51),
+            T::lit(1.0) * (t38 * t40 * t39 * t52 - t58),
         ],
         [
-            -(t49 * t41) - t40 / t38,
-            -(t57 * t24 * t27 * t46 / t53),
-            t60 / t38 - t49 * t61,
+            -(t56 * t48) - t47 / t45,
+            -(t64 * t12 * t27 * t53 / t60),
+            t67 / t45 - t56 * t68,
             T::lit(0.0),
-            -(T::lit(1.0) * t49),
+            -(T::lit(1.0) * t56),
             T::lit(0.0),
         ],
-        [t48, t56, t65, t67, T::lit(0.0), t66],
+        [t55, t63, t72, t74, T::lit(0.0), t73],
         [
-            t46 * t41,
-            t42 * t24 * t46 / t53,
-            t46 * t61,
+            t53 * t48,
+            t49 * t12 * t53 / t60,
+            t53 * t68,
             T::lit(0.0),
-            T::lit(1.0) * t46,
+            T::lit(1.0) * t53,
             T::lit(0.0),
         ],
-        [t45 * t44, t45 * t55, t45 * t64, t66, T::lit(0.0), T::lit(1.0) * t45],
+        [t52 * t51, t52 * t62, t52 * t71, t73, T::lit(0.0), T::lit(1.0) * t52],
     ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
@@ -1592,7 +1625,7 @@ pub fn rhs<T: Real>(
     specified: &[T; 12],
     inputs: &[T; 6],
 ) -> Result<[T; 12], crate::real::KernelError> {
-    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5] = qdot(t, q, u, params, specified, inputs);
+    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5] = qdot(t, q, u, params, specified, inputs)?;
     let [p1_0, p1_1, p1_2, p1_3, p1_4, p1_5] = udot(t, q, u, params, specified, inputs)?;
     Ok([p0_0, p0_1, p0_2, p0_3, p0_4, p0_5, p1_0, p1_1, p1_2, p1_3, p1_4, p1_5])
 }
@@ -1616,7 +1649,7 @@ pub fn evaluate(
     let udot_out: &mut [f64; 6] = fixed_mut("udot", out.udot)?;
     let mass_matrix_value = mass_matrix(args.t, q, u, params, specified, inputs);
     let forcing_value = forcing(args.t, q, u, params, specified, inputs);
-    let qdot_value = qdot(args.t, q, u, params, specified, inputs);
+    let qdot_value = qdot(args.t, q, u, params, specified, inputs)?;
     let udot_value = udot(args.t, q, u, params, specified, inputs)?;
     for (o, v) in mass_matrix_out.iter_mut().zip(mass_matrix_value.iter().flatten()) {
         *o = *v;
@@ -1646,7 +1679,7 @@ pub fn rhs_slices<T: Real>(
     let specified: &[T; 12] = fixed("specified", specified)?;
     let inputs: &[T; 6] = fixed("inputs", inputs)?;
     let xdot: &mut [T; 12] = fixed_mut("xdot", xdot)?;
-    let qdot_value = qdot(t, &q, &u, params, specified, inputs);
+    let qdot_value = qdot(t, &q, &u, params, specified, inputs)?;
     let udot_value = udot(t, &q, &u, params, specified, inputs)?;
     for (o, v) in xdot.iter_mut().zip(qdot_value.iter().chain(udot_value.iter())) {
         *o = *v;

@@ -363,7 +363,7 @@ pub fn forcing<T: Real>(
             - T::lit(2.0) * (t14 * t39 + t14 * t50),
     ]
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn qdot<T: Real>(
     _t: T,
@@ -372,28 +372,34 @@ pub fn qdot<T: Real>(
     _params: &[T; 9],
     _specified: &[T; 6],
     _inputs: &[T; 6],
-) -> [T; 6] {
+) -> Result<[T; 6], crate::real::KernelError> {
     let [_, _, _, theta, psi, phi] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = psi.cos();
-    let t3 = psi.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t1 * t3;
-    let t8 = q_2 * t5 + r * t4;
-    [
-        u_2 * t0 * t2 + v * (t6 * t5 - t1 * t4) + w * (t1 * t5 + t6 * t4),
-        u_2 * t1 * t2 + v * (t0 * t4 + t7 * t5) + w * (t7 * t4 - t0 * t5),
-        v * t2 * t5 + w * t2 * t4 - u_2 * t3,
-        t8 / t2,
-        q_2 * t4 - r * t5,
-        p + t8 * psi.tan(),
-    ]
+    let t0 = psi.cos();
+    let t1 = t0.abs() - T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t2 = theta.cos();
+    let t3 = theta.sin();
+    let t4 = psi.sin();
+    let t5 = phi.cos();
+    let t6 = phi.sin();
+    let t7 = t2 * t4;
+    let t8 = t3 * t4;
+    let t9 = q_2 * t6 + r * t5;
+    Ok([
+        u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
+        u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
+        v * t0 * t6 + w * t0 * t5 - u_2 * t4,
+        t9 / t0,
+        q_2 * t5 - r * t6,
+        p + t9 * psi.tan(),
+    ])
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn udot<T: Real>(
     _t: T,
@@ -408,193 +414,197 @@ pub fn udot<T: Real>(
     let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, g] = *params;
     let [Delta1, Delta1_dot, Delta1_ddot, Delta2, Delta2_dot, Delta2_ddot] = *specified;
     let [D, L, Y, Mx, My, Mz] = *inputs;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = psi.cos();
-    let t3 = phi.cos();
-    let t4 = phi.sin();
-    let t5 = t1 * psi.sin();
-    let t6 = t0 * t3 + t5 * t4;
-    let t7 = t5 * t3 - t0 * t4;
-    let t8 = u_2 * u_2 + v * v;
-    let t9 = t8.sqrt();
-    let t10 = (t8 + w * w).sqrt();
-    let t11 = M_F * g;
-    let t12 = M_W * g;
-    let t13 = t12 * t1 * t2;
-    let t14 = t12 * t6;
-    let t15 = t12 * t7;
-    let t16 = -Delta1_dot - Delta2_dot;
-    let t17 = t9 * t10;
-    let t18 = Ix * p;
-    let t19 = M_F + T::lit(4.0) * M_W;
-    if !T::positive(t19) {
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t20 = -Delta1;
-    let t21 = t20 - T::lit(0.9);
-    let t22 = t20 - Delta2 - T::lit(1.5968);
-    let t23 = T::lit(0.7648421872844885) * p;
-    let t24 = T::lit(0.644217687237691) * r;
-    let t25 = t23 - t24;
-    let t26 = T::lit(0.644217687237691) * p;
-    let t27 = T::lit(0.7648421872844885) * r;
-    let t28 = t26 + t27;
-    let t29 = q_2 * t21;
-    let t30 = T::lit(0.644217687237691) * Delta1_dot;
-    let t31 = u_2 + T::lit(0.7648421872844885) * t29 - t30;
-    let t32 = v + T::lit(0.3) * r;
-    let t33 = t32 - t21 * t25;
-    let t34 = T::lit(0.3) * q_2;
-    let t35 = T::lit(0.7648421872844885) * Delta1_dot;
-    let t36 = w - t34;
-    let t37 = t36 - t35 - T::lit(0.644217687237691) * t29;
-    let t38 = T::lit(0.644217687237691) * Delta1;
-    let t39 = t38 + T::lit(0.279795918513922);
-    let t40 = -t38 - T::lit(0.279795918513922);
-    let t41 = q_2 * t22;
-    let t42 = Delta1_dot + Delta2_dot;
-    let t43 = T::lit(0.644217687237691) * t42;
-    let t44 = u_2 + T::lit(0.7648421872844885) * t41 - t43;
-    let t45 = t32 - t22 * t25;
-    let t46 = T::lit(0.7648421872844885) * t42;
-    let t47 = t36 - t46 - T::lit(0.644217687237691) * t41;
-    let t48 = Delta1 + Delta2;
-    let t49 = T::lit(0.644217687237691) * t48;
-    let t50 = t49 + T::lit(0.7286868029811451);
-    let t51 = -t49 - T::lit(0.7286868029811451);
-    let t52 = t23 + t24;
-    let t53 = t27 - t26;
-    let t54 = I3 * q_2;
-    let t55 = t54 * t28;
-    let t56 = I2 * q_2;
-    let t57 = t56 * t28;
-    let t58 = t56 * t25;
-    let t59 = I1 * q_2;
-    let t60 = t59 * t25;
-    let t61 = t54 * t53;
-    let t62 = t56 * t53;
-    let t63 = t56 * t52;
-    let t64 = t59 * t52;
-    let t65 = q_2 * Delta1_dot;
-    let t66 = q_2 * t16;
-    let t67 = M_W * t21;
-    let t68 = M_W * t22;
-    let t69 = T::lit(0.644217687237691) * Delta1_ddot;
-    let t70 = T::lit(0.7648421872844885) * t65;
-    let t71 = q_2 * t37 - t69 - r * t33 - t70;
-    let t72 = Delta1_ddot + Delta2_ddot;
-    let t73 = T::lit(0.644217687237691) * t72;
-    let t74 = q_2 * t47 + T::lit(0.7648421872844885) * t66 - t73 - r * t45;
-    let t75 = M_W * t40;
-    let t76 = M_W * t51;
-    let t77 = Delta1_dot * t25 + r * t31 - p * t37;
-    let t78 = r * t44 - t16 * t25 - p * t47;
-    let t79 = M_W * t39;
-    let t80 = M_W * t50;
-    let t81 = T::lit(0.7648421872844885) * Delta1_ddot;
-    let t82 = T::lit(0.644217687237691) * t65;
-    let t83 = p * t33 + t82 - t81 - q_2 * t31;
-    let t84 = T::lit(0.7648421872844885) * t72;
-    let t85 = p * t45 - t84 - q_2 * t44 - T::lit(0.644217687237691) * t66;
-    let t86 = Delta1 + T::lit(0.9);
-    let t87 = t48 + T::lit(1.5968);
-    let t88 = M_W * t86;
-    let t89 = M_W * t87;
-    let t90 = T::lit(0.7648421872844885) * (t67 + t68 + t88 + t89);
-    let t91 = -t90;
-    let t92 = T::lit(2.0) * (t75 + t76);
-    let t93 = T::lit(2.0) * (t79 + t80);
-    let t94 = q_2 * t86;
-    let t95 = u_2 + T::lit(0.7648421872844885) * t94 - t30;
-    let t96 = t32 - t52 * t86;
-    let t97 = w + t35 + T::lit(0.644217687237691) * t94 - t34;
-    let t98 = q_2 * t87;
-    let t99 = u_2 + T::lit(0.7648421872844885) * t98 - t43;
-    let t100 = t32 - t52 * t87;
-    let t101 = w + t46 + T::lit(0.644217687237691) * t98 - t34;
-    let t102 = q_2 * t42;
-    let t103 = t70 + q_2 * t97 - t69 - r * t96;
-    let t104 = q_2 * t101 + T::lit(0.7648421872844885) * t102 - t73 - r * t100;
-    let t105 = -(t11 * t1 * t2) - D * u_2 / t10 - L * v / t9 - Y * u_2 * w / t17
-        - M_F * (w * q_2 - v * r) - M_W * t71 - M_W * t74 - M_W * t103 - M_W * t104
-        - T::lit(4.0) * t13;
-    let t106 = r * t95 - Delta1_dot * t52 - p * t97;
-    let t107 = r * t99 - t52 * t42 - p * t101;
-    let t108 = L * u_2 / t9 - t11 * t6 - D * v / t10 - Y * v * w / t17
-        - M_F * (u_2 * r - w * p) - M_W * t77 - M_W * t78 - M_W * t106 - M_W * t107
-        - T::lit(4.0) * t14;
-    let t109 = t81 + t82 + p * t96 - q_2 * t95;
-    let t110 = t84 + p * t100 + T::lit(0.644217687237691) * t102 - q_2 * t99;
-    let t111 = Y * t9 / t10 - t11 * t7 - D * w / t10 - M_F * (v * p - u_2 * q_2)
-        - M_W * t83 - M_W * t85 - M_W * t109 - M_W * t110 - T::lit(4.0) * t15;
-    let t112 = T::lit(1.0) / t19;
-    let t113 = T::lit(0.5849835714501206)
-        * (M_W * (t21 * t21) + M_W * (t22 * t22) + M_W * (t86 * t86)
-            + M_W * (t87 * t87));
-    let t114 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
-        + t113 - t112 * (t91 * t91);
-    if !T::positive(t114) {
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
+    let t8 = Delta1 + Delta2;
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = M_W * t7;
+    let t11 = M_W * t9;
+    let t12 = T::lit(0.7648421872844885) * (t5 + t6 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
+    let t16 = T::lit(1.0) / t0;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - T::pivot_tolerance() * t15;
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t115 = t112 * t91;
-    let t116 = -(T::lit(0.7648421872844885)
-        * (t67 * t40 + t68 * t51 + t75 * t86 + t76 * t87)) - t115 * t92;
-    let t117 = Iy + T::lit(4.0) * I2 + t113
-        + T::lit(2.0) * (M_W * (t39 * t39) + M_W * (t50 * t50)) - t112 * (t90 * t90)
-        - t112 * (t93 * t93);
-    if !T::positive(t117) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * t8;
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = M_W * t20;
+    let t24 = M_W * t22;
+    let t25 = T::lit(2.0) * (t23 + t24);
+    let t26 = Iy + T::lit(4.0) * I2 + t14
+        + T::lit(2.0) * (M_W * (t20 * t20) + M_W * (t22 * t22));
+    let t27 = t26 - t16 * (t12 * t12) - t16 * (t25 * t25);
+    let t28 = t27 - T::pivot_tolerance() * t26;
+    if !T::positive(t28) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t118 = T::lit(1.0) / t114;
-    let t119 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
-        + T::lit(2.0) * (M_W * (t40 * t40) + M_W * (t51 * t51)) - t112 * (t92 * t92)
-        - t118 * (t116 * t116);
-    if !T::positive(t119) {
+    let t29 = -t19 - T::lit(0.279795918513922);
+    let t30 = -t21 - T::lit(0.7286868029811451);
+    let t31 = M_W * t29;
+    let t32 = M_W * t30;
+    let t33 = T::lit(2.0) * (t31 + t32);
+    let t34 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t29 * t29) + M_W * (t30 * t30));
+    let t35 = t16 * t13;
+    let t36 = -(T::lit(0.7648421872844885) * (t5 * t29 + t6 * t30 + t31 * t7 + t32 * t9))
+        - t35 * t33;
+    let t37 = T::lit(1.0) / t17;
+    let t38 = t34 - t16 * (t33 * t33) - t37 * (t36 * t36);
+    let t39 = t38 - T::pivot_tolerance() * t34;
+    if !T::positive(t39) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t120 = Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t57 + t62 - t55 - t61)
-        + T::lit(1.288435374475382) * (t60 + t63 - t58 - t64)
+    let t40 = theta.cos();
+    let t41 = theta.sin();
+    let t42 = psi.cos();
+    let t43 = phi.cos();
+    let t44 = phi.sin();
+    let t45 = t41 * psi.sin();
+    let t46 = t40 * t43 + t45 * t44;
+    let t47 = t45 * t43 - t40 * t44;
+    let t48 = u_2 * u_2 + v * v;
+    let t49 = t48.sqrt();
+    let t50 = (t48 + w * w).sqrt();
+    let t51 = M_F * g;
+    let t52 = M_W * g;
+    let t53 = t52 * t41 * t42;
+    let t54 = t52 * t46;
+    let t55 = t52 * t47;
+    let t56 = -Delta1_dot - Delta2_dot;
+    let t57 = t49 * t50;
+    let t58 = Ix * p;
+    let t59 = T::lit(0.7648421872844885) * p;
+    let t60 = T::lit(0.644217687237691) * r;
+    let t61 = t59 - t60;
+    let t62 = T::lit(0.644217687237691) * p;
+    let t63 = T::lit(0.7648421872844885) * r;
+    let t64 = t62 + t63;
+    let t65 = q_2 * t3;
+    let t66 = T::lit(0.644217687237691) * Delta1_dot;
+    let t67 = u_2 + T::lit(0.7648421872844885) * t65 - t66;
+    let t68 = v + T::lit(0.3) * r;
+    let t69 = t68 - t3 * t61;
+    let t70 = T::lit(0.3) * q_2;
+    let t71 = T::lit(0.7648421872844885) * Delta1_dot;
+    let t72 = w - t70;
+    let t73 = t72 - t71 - T::lit(0.644217687237691) * t65;
+    let t74 = q_2 * t4;
+    let t75 = Delta1_dot + Delta2_dot;
+    let t76 = T::lit(0.644217687237691) * t75;
+    let t77 = u_2 + T::lit(0.7648421872844885) * t74 - t76;
+    let t78 = t68 - t4 * t61;
+    let t79 = T::lit(0.7648421872844885) * t75;
+    let t80 = t72 - t79 - T::lit(0.644217687237691) * t74;
+    let t81 = t59 + t60;
+    let t82 = t63 - t62;
+    let t83 = I3 * q_2;
+    let t84 = t83 * t64;
+    let t85 = I2 * q_2;
+    let t86 = t85 * t64;
+    let t87 = t85 * t61;
+    let t88 = I1 * q_2;
+    let t89 = t88 * t61;
+    let t90 = t83 * t82;
+    let t91 = t85 * t82;
+    let t92 = t85 * t81;
+    let t93 = t88 * t81;
+    let t94 = q_2 * Delta1_dot;
+    let t95 = q_2 * t56;
+    let t96 = T::lit(0.644217687237691) * Delta1_ddot;
+    let t97 = T::lit(0.7648421872844885) * t94;
+    let t98 = q_2 * t73 - t96 - r * t69 - t97;
+    let t99 = Delta1_ddot + Delta2_ddot;
+    let t100 = T::lit(0.644217687237691) * t99;
+    let t101 = q_2 * t80 + T::lit(0.7648421872844885) * t95 - t100 - r * t78;
+    let t102 = Delta1_dot * t61 + r * t67 - p * t73;
+    let t103 = r * t77 - t56 * t61 - p * t80;
+    let t104 = T::lit(0.7648421872844885) * Delta1_ddot;
+    let t105 = T::lit(0.644217687237691) * t94;
+    let t106 = p * t69 + t105 - t104 - q_2 * t67;
+    let t107 = T::lit(0.7648421872844885) * t99;
+    let t108 = p * t78 - t107 - q_2 * t77 - T::lit(0.644217687237691) * t95;
+    let t109 = q_2 * t7;
+    let t110 = u_2 + T::lit(0.7648421872844885) * t109 - t66;
+    let t111 = t68 - t81 * t7;
+    let t112 = w + t71 + T::lit(0.644217687237691) * t109 - t70;
+    let t113 = q_2 * t9;
+    let t114 = u_2 + T::lit(0.7648421872844885) * t113 - t76;
+    let t115 = t68 - t81 * t9;
+    let t116 = w + t79 + T::lit(0.644217687237691) * t113 - t70;
+    let t117 = q_2 * t75;
+    let t118 = t97 + q_2 * t112 - t96 - r * t111;
+    let t119 = q_2 * t116 + T::lit(0.7648421872844885) * t117 - t100 - r * t115;
+    let t120 = -(t51 * t41 * t42) - D * u_2 / t50 - L * v / t49 - Y * u_2 * w / t57
+        - M_F * (w * q_2 - v * r) - M_W * t98 - M_W * t101 - M_W * t118 - M_W * t119
+        - T::lit(4.0) * t53;
+    let t121 = r * t110 - Delta1_dot * t81 - p * t112;
+    let t122 = r * t114 - t81 * t75 - p * t116;
+    let t123 = L * u_2 / t49 - t51 * t46 - D * v / t50 - Y * v * w / t57
+        - M_F * (u_2 * r - w * p) - M_W * t102 - M_W * t103 - M_W * t121 - M_W * t122
+        - T::lit(4.0) * t54;
+    let t124 = t104 + t105 + p * t111 - q_2 * t110;
+    let t125 = t107 + p * t115 + T::lit(0.644217687237691) * t117 - q_2 * t114;
+    let t126 = Y * t49 / t50 - t51 * t47 - D * w / t50 - M_F * (v * p - u_2 * q_2)
+        - M_W * t106 - M_W * t108 - M_W * t124 - M_W * t125 - T::lit(4.0) * t55;
+    let t127 = Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t86 + t91 - t84 - t90)
+        + T::lit(1.288435374475382) * (t89 + t92 - t87 - t93)
         + T::lit(0.7648421872844885)
-            * (t14 * t21 + t14 * t22 + t67 * t77 + t68 * t78 + t14 * t86 + t14 * t87
-                + t88 * t106 + t89 * t107) - Iz * q_2 * r - t115 * t108;
-    let t121 = t112 * t90;
-    let t122 = t112 * t93;
-    let t123 = My + Iz * p * r - t18 * r - t79 * t83 - t80 * t85 - t79 * t109
-        - t80 * t110 - t121 * t105 - t122 * t111
+            * (t54 * t3 + t54 * t4 + t5 * t102 + t6 * t103 + t54 * t7 + t54 * t9
+                + t10 * t121 + t11 * t122) - Iz * q_2 * r - t35 * t123;
+    let t128 = t16 * t12;
+    let t129 = t16 * t25;
+    let t130 = My + Iz * p * r - t58 * r - t23 * t106 - t24 * t108 - t23 * t124
+        - t24 * t125 - t128 * t120 - t129 * t126
         - T::lit(2.0)
-            * (t15 * t39 + t15 * t50 + I1 * t25 * t28 + I1 * t52 * t53 - I3 * t25 * t28
-                - I3 * t52 * t53)
+            * (t55 * t20 + t55 * t22 + I1 * t61 * t64 + I1 * t81 * t82 - I3 * t61 * t64
+                - I3 * t81 * t82)
         - T::lit(0.7648421872844885)
-            * (t13 * t21 + t13 * t22 + t67 * t71 + t68 * t74 + t13 * t86 + t13 * t87
-                + t88 * t103 + t89 * t104);
-    let t124 = t112 * t92;
-    let t125 = t118 * t116;
-    let t126 = Mz + t18 * q_2 + T::lit(1.288435374475382) * (t55 + t62 - t57 - t61)
-        + T::lit(1.529684374568977) * (t60 + t64 - t58 - t63) - Iy * p * q_2 - t75 * t77
-        - t76 * t78 - t75 * t106 - t76 * t107 - t124 * t108 - t125 * t120;
-    let t127 = t126 - T::lit(2.0) * (t14 * t40 + t14 * t51);
-    let t128 = T::lit(1.0) / t119;
-    let t129 = T::lit(1.0) / t117;
-    let t130 = t118 * t120 - t125 * t128 * t127;
+            * (t53 * t3 + t53 * t4 + t5 * t98 + t6 * t101 + t53 * t7 + t53 * t9
+                + t10 * t118 + t11 * t119);
+    let t131 = t16 * t33;
+    let t132 = t37 * t36;
+    let t133 = Mz + t58 * q_2 + T::lit(1.288435374475382) * (t84 + t91 - t86 - t90)
+        + T::lit(1.529684374568977) * (t89 + t93 - t87 - t92) - Iy * p * q_2 - t31 * t102
+        - t32 * t103 - t31 * t121 - t32 * t122 - t131 * t123 - t132 * t127;
+    let t134 = t133 - T::lit(2.0) * (t54 * t29 + t54 * t30);
+    let t135 = T::lit(1.0) / t38;
+    let t136 = T::lit(1.0) / t27;
+    let t137 = t37 * t127 - t132 * t135 * t134;
     Ok([
-        t112 * t105 - t121 * t129 * t123,
-        t112 * t108 - t115 * t130 - t124 * t128 * t127,
-        t112 * t111 - t122 * t129 * t123,
-        t130,
-        t129 * t123,
-        t128 * t127,
+        t16 * t120 - t128 * t136 * t130,
+        t16 * t123 - t35 * t137 - t131 * t135 * t134,
+        t16 * t126 - t129 * t136 * t130,
+        t137,
+        t136 * t130,
+        t135 * t134,
     ])
 }
-/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn constraint_forces<T: Real>(
     _t: T,
@@ -609,189 +619,193 @@ pub fn constraint_forces<T: Real>(
     let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, g] = *params;
     let [Delta1, Delta1_dot, Delta1_ddot, Delta2, Delta2_dot, Delta2_ddot] = *specified;
     let [D, L, Y, _, My, _] = *inputs;
-    let t0 = theta.sin();
-    let t1 = psi.cos();
-    let t2 = t0 * psi.sin() * phi.cos() - theta.cos() * phi.sin();
-    let t3 = u_2 * u_2 + v * v;
-    let t4 = t3.sqrt();
-    let t5 = (t3 + w * w).sqrt();
-    let t6 = M_F * g;
-    let t7 = M_W * g;
-    let t8 = t7 * t0 * t1;
-    let t9 = t7 * t2;
-    let t10 = M_F + T::lit(4.0) * M_W;
-    if !T::positive(t10) {
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t11 = -Delta1;
-    let t12 = t11 - T::lit(0.9);
-    let t13 = t11 - Delta2 - T::lit(1.5968);
-    let t14 = T::lit(0.7648421872844885) * p;
-    let t15 = T::lit(0.644217687237691) * r;
-    let t16 = t14 - t15;
-    let t17 = T::lit(0.644217687237691) * p;
-    let t18 = T::lit(0.7648421872844885) * r;
-    let t19 = t17 + t18;
-    let t20 = q_2 * t12;
-    let t21 = T::lit(0.644217687237691) * Delta1_dot;
-    let t22 = v + T::lit(0.3) * r;
-    let t23 = t22 - t12 * t16;
-    let t24 = T::lit(0.3) * q_2;
-    let t25 = T::lit(0.7648421872844885) * Delta1_dot;
-    let t26 = w - t24;
-    let t27 = T::lit(0.644217687237691) * Delta1;
-    let t28 = t27 + T::lit(0.279795918513922);
-    let t29 = -t27 - T::lit(0.279795918513922);
-    let t30 = q_2 * t13;
-    let t31 = Delta1_dot + Delta2_dot;
-    let t32 = T::lit(0.644217687237691) * t31;
-    let t33 = t22 - t13 * t16;
-    let t34 = T::lit(0.7648421872844885) * t31;
-    let t35 = Delta1 + Delta2;
-    let t36 = T::lit(0.644217687237691) * t35;
-    let t37 = t36 + T::lit(0.7286868029811451);
-    let t38 = -t36 - T::lit(0.7286868029811451);
-    let t39 = t14 + t15;
-    let t40 = t18 - t17;
-    let t41 = r * t23;
-    let t42 = p * t23;
-    let t43 = r * t33;
-    let t44 = p * t33;
-    let t45 = q_2 * (t26 - t25 - T::lit(0.644217687237691) * t20);
-    let t46 = q_2 * (u_2 + T::lit(0.7648421872844885) * t20 - t21);
-    let t47 = q_2 * Delta1_dot;
-    let t48 = q_2 * (t26 - t34 - T::lit(0.644217687237691) * t30);
-    let t49 = q_2 * (u_2 + T::lit(0.7648421872844885) * t30 - t32);
-    let t50 = q_2 * (-Delta1_dot - Delta2_dot);
-    let t51 = M_W * t12;
-    let t52 = M_W * t13;
-    let t53 = T::lit(0.644217687237691) * Delta1_ddot;
-    let t54 = T::lit(0.7648421872844885) * t47;
-    let t55 = t45 - t53 - t41 - t54;
-    let t56 = Delta1_ddot + Delta2_ddot;
-    let t57 = T::lit(0.644217687237691) * t56;
-    let t58 = t48 + T::lit(0.7648421872844885) * t50 - t57 - t43;
-    let t59 = M_W * t29;
-    let t60 = M_W * t38;
-    let t61 = M_W * t28;
-    let t62 = M_W * t37;
-    let t63 = T::lit(0.7648421872844885) * Delta1_ddot;
-    let t64 = T::lit(0.644217687237691) * t47;
-    let t65 = t42 + t64 - t63 - t46;
-    let t66 = T::lit(0.7648421872844885) * t56;
-    let t67 = t44 - t66 - t49 - T::lit(0.644217687237691) * t50;
-    let t68 = Delta1 + T::lit(0.9);
-    let t69 = t35 + T::lit(1.5968);
-    let t70 = M_W * t68;
-    let t71 = M_W * t69;
-    let t72 = T::lit(0.7648421872844885) * (t51 + t52 + t70 + t71);
-    let t73 = -t72;
-    let t74 = T::lit(2.0) * (t59 + t60);
-    let t75 = T::lit(2.0) * (t61 + t62);
-    let t76 = q_2 * t68;
-    let t77 = t22 - t39 * t68;
-    let t78 = q_2 * t69;
-    let t79 = t22 - t39 * t69;
-    let t80 = r * t77;
-    let t81 = p * t77;
-    let t82 = r * t79;
-    let t83 = q_2 * (w + t25 + T::lit(0.644217687237691) * t76 - t24);
-    let t84 = q_2 * (u_2 + T::lit(0.7648421872844885) * t76 - t21);
-    let t85 = q_2 * (w + t34 + T::lit(0.644217687237691) * t78 - t24);
-    let t86 = q_2 * (u_2 + T::lit(0.7648421872844885) * t78 - t32);
-    let t87 = q_2 * t31;
-    let t88 = t54 + t83 - t53 - t80;
-    let t89 = t85 + T::lit(0.7648421872844885) * t87 - t57 - t82;
-    let t90 = -(t6 * t0 * t1) - D * u_2 / t5 - L * v / t4 - Y * u_2 * w / (t4 * t5)
-        - M_F * (w * q_2 - v * r) - M_W * t55 - M_W * t58 - M_W * t88 - M_W * t89
-        - T::lit(4.0) * t8;
-    let t91 = t63 + t64 + t81 - t84;
-    let t92 = t66 + p * t79;
-    let t93 = t92 + T::lit(0.644217687237691) * t87 - t86;
-    let t94 = Y * t4 / t5 - t6 * t2 - D * w / t5 - M_F * (v * p - u_2 * q_2) - M_W * t65
-        - M_W * t67 - M_W * t91 - M_W * t93 - T::lit(4.0) * t9;
-    let t95 = T::lit(1.0) / t10;
-    let t96 = T::lit(0.5849835714501206)
-        * (M_W * (t12 * t12) + M_W * (t13 * t13) + M_W * (t68 * t68)
-            + M_W * (t69 * t69));
-    let t97 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
-        + t96 - t95 * (t73 * t73);
-    if !T::positive(t97) {
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
+    let t8 = Delta1 + Delta2;
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = M_W * t7;
+    let t11 = M_W * t9;
+    let t12 = T::lit(0.7648421872844885) * (t5 + t6 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
+    let t16 = T::lit(1.0) / t0;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - T::pivot_tolerance() * t15;
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t98 = -(T::lit(0.7648421872844885)
-        * (t51 * t29 + t52 * t38 + t59 * t68 + t60 * t69)) - t95 * t73 * t74;
-    let t99 = Iy + T::lit(4.0) * I2 + t96
-        + T::lit(2.0) * (M_W * (t28 * t28) + M_W * (t37 * t37)) - t95 * (t72 * t72)
-        - t95 * (t75 * t75);
-    if !T::positive(t99) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * t8;
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = M_W * t20;
+    let t24 = M_W * t22;
+    let t25 = T::lit(2.0) * (t23 + t24);
+    let t26 = Iy + T::lit(4.0) * I2 + t14
+        + T::lit(2.0) * (M_W * (t20 * t20) + M_W * (t22 * t22));
+    let t27 = t26 - t16 * (t12 * t12) - t16 * (t25 * t25);
+    let t28 = t27 - T::pivot_tolerance() * t26;
+    if !T::positive(t28) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t100 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
-        + T::lit(2.0) * (M_W * (t29 * t29) + M_W * (t38 * t38)) - t95 * (t74 * t74)
-        - t98 * t98 / t97;
-    if !T::positive(t100) {
+    let t29 = -t19 - T::lit(0.279795918513922);
+    let t30 = -t21 - T::lit(0.7286868029811451);
+    let t31 = M_W * t29;
+    let t32 = M_W * t30;
+    let t33 = T::lit(2.0) * (t31 + t32);
+    let t34 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t29 * t29) + M_W * (t30 * t30));
+    let t35 = -(T::lit(0.7648421872844885) * (t5 * t29 + t6 * t30 + t31 * t7 + t32 * t9))
+        - t16 * t13 * t33;
+    let t36 = t34 - t16 * (t33 * t33) - t35 * t35 / t17 - T::pivot_tolerance() * t34;
+    if !T::positive(t36) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t101 = t95 * t72;
-    let t102 = t95 * t75;
-    let t103 = My + Iz * p * r - Ix * p * r - t61 * t65 - t62 * t67 - t61 * t91
-        - t62 * t93 - t101 * t90 - t102 * t94
+    let t37 = theta.sin();
+    let t38 = psi.cos();
+    let t39 = t37 * psi.sin() * phi.cos() - theta.cos() * phi.sin();
+    let t40 = u_2 * u_2 + v * v;
+    let t41 = t40.sqrt();
+    let t42 = (t40 + w * w).sqrt();
+    let t43 = M_F * g;
+    let t44 = M_W * g;
+    let t45 = t44 * t37 * t38;
+    let t46 = t44 * t39;
+    let t47 = T::lit(0.7648421872844885) * p;
+    let t48 = T::lit(0.644217687237691) * r;
+    let t49 = t47 - t48;
+    let t50 = T::lit(0.644217687237691) * p;
+    let t51 = T::lit(0.7648421872844885) * r;
+    let t52 = t50 + t51;
+    let t53 = q_2 * t3;
+    let t54 = T::lit(0.644217687237691) * Delta1_dot;
+    let t55 = v + T::lit(0.3) * r;
+    let t56 = t55 - t3 * t49;
+    let t57 = T::lit(0.3) * q_2;
+    let t58 = T::lit(0.7648421872844885) * Delta1_dot;
+    let t59 = w - t57;
+    let t60 = q_2 * t4;
+    let t61 = Delta1_dot + Delta2_dot;
+    let t62 = T::lit(0.644217687237691) * t61;
+    let t63 = t55 - t4 * t49;
+    let t64 = T::lit(0.7648421872844885) * t61;
+    let t65 = t47 + t48;
+    let t66 = t51 - t50;
+    let t67 = r * t56;
+    let t68 = p * t56;
+    let t69 = r * t63;
+    let t70 = p * t63;
+    let t71 = q_2 * (t59 - t58 - T::lit(0.644217687237691) * t53);
+    let t72 = q_2 * (u_2 + T::lit(0.7648421872844885) * t53 - t54);
+    let t73 = q_2 * Delta1_dot;
+    let t74 = q_2 * (t59 - t64 - T::lit(0.644217687237691) * t60);
+    let t75 = q_2 * (u_2 + T::lit(0.7648421872844885) * t60 - t62);
+    let t76 = q_2 * (-Delta1_dot - Delta2_dot);
+    let t77 = T::lit(0.644217687237691) * Delta1_ddot;
+    let t78 = T::lit(0.7648421872844885) * t73;
+    let t79 = t71 - t77 - t67 - t78;
+    let t80 = Delta1_ddot + Delta2_ddot;
+    let t81 = T::lit(0.644217687237691) * t80;
+    let t82 = t74 + T::lit(0.7648421872844885) * t76 - t81 - t69;
+    let t83 = T::lit(0.7648421872844885) * Delta1_ddot;
+    let t84 = T::lit(0.644217687237691) * t73;
+    let t85 = t68 + t84 - t83 - t72;
+    let t86 = T::lit(0.7648421872844885) * t80;
+    let t87 = t70 - t86 - t75 - T::lit(0.644217687237691) * t76;
+    let t88 = q_2 * t7;
+    let t89 = t55 - t65 * t7;
+    let t90 = q_2 * t9;
+    let t91 = t55 - t65 * t9;
+    let t92 = r * t89;
+    let t93 = p * t89;
+    let t94 = r * t91;
+    let t95 = q_2 * (w + t58 + T::lit(0.644217687237691) * t88 - t57);
+    let t96 = q_2 * (u_2 + T::lit(0.7648421872844885) * t88 - t54);
+    let t97 = q_2 * (w + t64 + T::lit(0.644217687237691) * t90 - t57);
+    let t98 = q_2 * (u_2 + T::lit(0.7648421872844885) * t90 - t62);
+    let t99 = q_2 * t61;
+    let t100 = t78 + t95 - t77 - t92;
+    let t101 = t97 + T::lit(0.7648421872844885) * t99 - t81 - t94;
+    let t102 = -(t43 * t37 * t38) - D * u_2 / t42 - L * v / t41
+        - Y * u_2 * w / (t41 * t42) - M_F * (w * q_2 - v * r) - M_W * t79 - M_W * t82
+        - M_W * t100 - M_W * t101 - T::lit(4.0) * t45;
+    let t103 = t83 + t84 + t93 - t96;
+    let t104 = t86 + p * t91;
+    let t105 = t104 + T::lit(0.644217687237691) * t99 - t98;
+    let t106 = Y * t41 / t42 - t43 * t39 - D * w / t42 - M_F * (v * p - u_2 * q_2)
+        - M_W * t85 - M_W * t87 - M_W * t103 - M_W * t105 - T::lit(4.0) * t46;
+    let t107 = t16 * t12;
+    let t108 = t16 * t25;
+    let t109 = My + Iz * p * r - Ix * p * r - t23 * t85 - t24 * t87 - t23 * t103
+        - t24 * t105 - t107 * t102 - t108 * t106
         - T::lit(2.0)
-            * (t9 * t28 + t9 * t37 + I1 * t16 * t19 + I1 * t39 * t40 - I3 * t16 * t19
-                - I3 * t39 * t40)
+            * (t46 * t20 + t46 * t22 + I1 * t49 * t52 + I1 * t65 * t66 - I3 * t49 * t52
+                - I3 * t65 * t66)
         - T::lit(0.7648421872844885)
-            * (t8 * t12 + t8 * t13 + t51 * t55 + t52 * t58 + t8 * t68 + t8 * t69
-                + t70 * t88 + t71 * t89);
-    let t104 = T::lit(1.0) / t99;
-    let t105 = t95 * t94;
-    let t106 = t102 * t104 * t103;
-    let t107 = t95 * t90;
-    let t108 = t101 * t104 * t103;
-    let t109 = t12 * t104 * t103;
-    let t110 = T::lit(0.3) * (t104 * t103);
-    let t111 = t50 + t13 * t104 * t103;
-    let t112 = t47 + t68 * t104 * t103;
-    let t113 = t87 + t69 * t104 * t103;
-    let t114 = M_W * (t48 + t107 + T::lit(0.7648421872844885) * t111 - t57 - t43 - t108);
-    let t115 = M_W
-        * (t44 + t105 - t66 - t49 - t106 - T::lit(0.644217687237691) * t111 - t110);
-    let t116 = T::lit(1.288435374475382) * t8;
-    let t117 = T::lit(1.529684374568977) * t9;
-    let t118 = M_W * (t85 + t107 + T::lit(0.7648421872844885) * t113 - t57 - t82 - t108);
-    let t119 = M_W * (t92 + t105 + T::lit(0.644217687237691) * t113 - t86 - t106 - t110);
-    let t120 = t117
+            * (t45 * t3 + t45 * t4 + t5 * t79 + t6 * t82 + t45 * t7 + t45 * t9
+                + t10 * t100 + t11 * t101);
+    let t110 = T::lit(1.0) / t27;
+    let t111 = t16 * t106;
+    let t112 = t108 * t110 * t109;
+    let t113 = t16 * t102;
+    let t114 = t107 * t110 * t109;
+    let t115 = t3 * t110 * t109;
+    let t116 = T::lit(0.3) * (t110 * t109);
+    let t117 = t76 + t4 * t110 * t109;
+    let t118 = t73 + t7 * t110 * t109;
+    let t119 = t99 + t9 * t110 * t109;
+    let t120 = M_W * (t74 + t113 + T::lit(0.7648421872844885) * t117 - t81 - t69 - t114);
+    let t121 = M_W
+        * (t70 + t111 - t86 - t75 - t112 - T::lit(0.644217687237691) * t117 - t116);
+    let t122 = T::lit(1.288435374475382) * t45;
+    let t123 = T::lit(1.529684374568977) * t46;
+    let t124 = M_W * (t97 + t113 + T::lit(0.7648421872844885) * t119 - t81 - t94 - t114);
+    let t125 = M_W
+        * (t104 + t111 + T::lit(0.644217687237691) * t119 - t98 - t112 - t116);
+    let t126 = t123
         + T::lit(0.7648421872844885)
             * (M_W
-                * (t63 + T::lit(0.644217687237691) * t112 + t81 + t105 - t84 - t106
-                    - t110) + t119) - t116;
+                * (t83 + T::lit(0.644217687237691) * t118 + t93 + t111 - t96 - t112
+                    - t116) + t125) - t122;
     Ok([
-        -t116 - t117
+        -t122 - t123
             - T::lit(0.644217687237691)
                 * (M_W
-                    * (t45 + t107 + T::lit(0.7648421872844885) * (t109 - t47) - t53 - t41
-                        - t108) + t114)
+                    * (t71 + t113 + T::lit(0.7648421872844885) * (t115 - t73) - t77 - t67
+                        - t114) + t120)
             - T::lit(0.7648421872844885)
                 * (M_W
-                    * (t42 + t105 + T::lit(0.644217687237691) * (t47 - t109) - t63 - t46
-                        - t106 - t110) + t115),
-        -(T::lit(0.644217687237691) * (t8 + t114))
-            - T::lit(0.7648421872844885) * (t9 + t115),
-        t120
+                    * (t68 + t111 + T::lit(0.644217687237691) * (t73 - t115) - t83 - t72
+                        - t112 - t116) + t121),
+        -(T::lit(0.644217687237691) * (t45 + t120))
+            - T::lit(0.7648421872844885) * (t46 + t121),
+        t126
             - T::lit(0.644217687237691)
                 * (M_W
-                    * (T::lit(0.7648421872844885) * t112 + t83 + t107 - t53 - t80 - t108)
-                    + t118),
-        T::lit(0.7648421872844885) * (t9 + t119)
-            - T::lit(0.644217687237691) * (t8 + t118),
+                    * (T::lit(0.7648421872844885) * t118 + t95 + t113 - t77 - t92 - t114)
+                    + t124),
+        T::lit(0.7648421872844885) * (t46 + t125)
+            - T::lit(0.644217687237691) * (t45 + t124),
     ])
 }
 /// The declared outputs.
@@ -808,7 +822,7 @@ pub fn outputs<T: Real>(
     let t0 = u_2 * u_2 + v * v;
     [(-v).atan2(u_2), w.atan2(t0.sqrt()), (t0 + w * w).sqrt()]
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_state<T: Real>(
     _t: T,
@@ -823,365 +837,370 @@ pub fn jacobian_state<T: Real>(
     let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, g] = *params;
     let [Delta1, Delta1_dot, _, Delta2, Delta2_dot, _] = *specified;
     let [D, L, Y, _, _, _] = *inputs;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = psi.cos();
-    let t3 = psi.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t6 * t5;
-    let t8 = t1 * t4;
-    let t9 = t7 - t8;
-    let t10 = t1 * t5 + t6 * t4;
-    let t11 = t0 * t4;
-    let t12 = t1 * t3;
-    let t13 = t12 * t5;
-    let t14 = t12 * t4;
-    let t15 = t0 * t5;
-    let t16 = t14 - t15;
-    let t17 = u_2 * t0;
-    let t18 = u_2 * t1;
-    let t19 = q_2 * t5;
-    let t20 = r * t4;
-    let t21 = t19 + t20;
-    let t22 = q_2 * t4 - r * t5;
-    let t23 = psi.tan();
-    let t24 = u_2 * u_2;
-    let t25 = v * v;
-    let t26 = t24 + t25;
-    let t27 = w * w;
-    let t28 = M_F * g;
-    let t29 = M_W * g;
-    let t30 = t29 * t16;
-    let t31 = Ix * p;
-    let t32 = Iy * q_2;
-    let t33 = Iz * r;
-    let t34 = M_F + T::lit(4.0) * M_W;
-    if !T::positive(t34) {
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t35 = -Delta1;
-    let t36 = t35 - T::lit(0.9);
-    let t37 = t35 - Delta2 - T::lit(1.5968);
-    let t38 = T::lit(0.7648421872844885) * p;
-    let t39 = T::lit(0.644217687237691) * r;
-    let t40 = t38 - t39;
-    let t41 = T::lit(0.644217687237691) * p;
-    let t42 = T::lit(0.7648421872844885) * r;
-    let t43 = t41 + t42;
-    let t44 = t36 * t40;
-    let t45 = q_2 * t36;
-    let t46 = T::lit(0.644217687237691) * Delta1;
-    let t47 = t46 + T::lit(0.279795918513922);
-    let t48 = -t46 - T::lit(0.279795918513922);
-    let t49 = t37 * t40;
-    let t50 = q_2 * t37;
-    let t51 = Delta1 + Delta2;
-    let t52 = T::lit(0.644217687237691) * t51;
-    let t53 = t52 + T::lit(0.7286868029811451);
-    let t54 = -t52 - T::lit(0.7286868029811451);
-    let t55 = t38 + t39;
-    let t56 = t42 - t41;
-    let t57 = M_W * t36;
-    let t58 = M_W * t37;
-    let t59 = M_W * t48;
-    let t60 = M_W * t54;
-    let t61 = M_W * t47;
-    let t62 = M_W * t53;
-    let t63 = t29 * t0 * t2;
-    let t64 = t29 * t9;
-    let t65 = t29 * t10;
-    let t66 = T::lit(1.0) / t34;
-    let t67 = t66 * (-(t28 * t10) - T::lit(4.0) * t65);
-    let t68 = t66 * (-(t28 * t9) - T::lit(4.0) * t64);
-    let t69 = t66 * (-(t28 * t0 * t2) - T::lit(4.0) * t63);
-    let t70 = t28 * t1;
-    let t71 = t29 * t1;
-    let t72 = t71 * t3;
-    let t73 = t70 * t2;
-    let t74 = t71 * t2;
-    let t75 = t74 * t5;
-    let t76 = t74 * t4;
-    let t77 = t66 * (-(t73 * t4) - T::lit(4.0) * t76);
-    let t78 = t66 * (-(t73 * t5) - T::lit(4.0) * t75);
-    let t79 = t66 * (t70 * t3 + T::lit(4.0) * t72);
-    let t80 = -t11 - t13;
-    let t81 = t66 * (-(t28 * t80) - T::lit(4.0) * (t29 * t80));
-    let t82 = (-(t28 * t16) - T::lit(4.0) * t30) * t66;
-    let t83 = (t26 + t27).sqrt();
-    let t84 = D / t83;
-    let t85 = t83 * (t83 * t83);
-    let t86 = t26.sqrt();
-    let t87 = t86 * (t86 * t86);
-    let t88 = L * u_2 * v / t87;
-    let t89 = Y * w;
-    let t90 = t86 * t83;
-    let t91 = t89 / t90;
-    let t92 = Y * t24 * w;
-    let t93 = t87 * t83;
-    let t94 = t86 * t85;
-    let t95 = L / t86;
-    let t96 = D * u_2;
-    let t97 = t96 * v / t85;
-    let t98 = Y * u_2;
-    let t99 = t98 * v * w;
-    let t100 = t99 / t93;
-    let t101 = t99 / t94;
-    let t102 = M_F * r;
-    let t103 = M_W * r;
-    let t104 = T::lit(4.0) * t103;
-    let t105 = t98 / t90;
-    let t106 = t96 * w / t85;
-    let t107 = M_F * q_2;
-    let t108 = M_W * q_2;
-    let t109 = T::lit(4.0) * t108;
-    let t110 = t103 * t36;
-    let t111 = t103 * t37;
-    let t112 = t66 * (t105 + t106 + t107 + t109 - t98 * t86 / t85);
-    let t113 = t66 * (t95 + t97 + t100 + t101 - L * t24 / t87 - t102 - t104);
-    let t114 = t66 * (D * t24 / t85 + t88 + t92 / t93 + t92 / t94 - t84 - t91);
-    let t115 = Y * t25 * w;
-    let t116 = Y * v;
-    let t117 = t116 / t90;
-    let t118 = D * v * w / t85;
-    let t119 = M_F * p;
-    let t120 = M_W * p;
-    let t121 = T::lit(4.0) * t120;
-    let t122 = t120 * t47;
-    let t123 = t120 * t53;
-    let t124 = t66 * (t117 + t118 - t116 * t86 / t85 - t119 - t121);
-    let t125 = t66 * (D * t25 / t85 + t115 / t93 + t115 / t94 - t84 - t88 - t91);
-    let t126 = t66 * (t97 + t100 + t101 + t102 + L * t25 / t87 + t104 - t95);
-    let t127 = t66 * (D * t27 / t85 - t84 - t89 * t86 / t85);
-    let t128 = t66 * (t118 + t119 + t116 * t27 / t94 + t121 - t117);
-    let t129 = t66 * (t106 + t98 * t27 / t94 - t105 - t107 - t109);
-    let t130 = T::lit(0.7648421872844885) * Delta1;
-    let t131 = -t130 - T::lit(0.6883579685560397);
-    let t132 = t130 + T::lit(0.6883579685560397);
-    let t133 = T::lit(0.7648421872844885) * t51;
-    let t134 = -t133 - T::lit(1.2213000046558713);
-    let t135 = t133 + T::lit(1.2213000046558713);
-    let t136 = M_F * w;
-    let t137 = T::lit(0.3) * q_2;
-    let t138 = T::lit(1.529684374568977) * Delta1_dot;
-    let t139 = T::lit(0.644217687237691) * t45;
-    let t140 = t137 + t138 + t139 - w;
-    let t141 = Delta1_dot + Delta2_dot;
-    let t142 = T::lit(1.529684374568977) * t141;
-    let t143 = T::lit(0.644217687237691) * t50;
-    let t144 = t137 + t142 + t143 - w;
-    let t145 = M_F * v;
-    let t146 = T::lit(0.3) * r;
-    let t147 = v + p * t132 + t146 - t44;
-    let t148 = v + p * t135 + t146 - t49;
-    let t149 = I3 * q_2;
-    let t150 = I1 * q_2;
-    let t151 = I1 * t43;
-    let t152 = I1 * t40;
-    let t153 = I3 * t43;
-    let t154 = I3 * t40;
-    let t155 = I1 * t56;
-    let t156 = I1 * t55;
-    let t157 = I3 * t56;
-    let t158 = I3 * t55;
-    let t159 = w + q_2 * t47;
-    let t160 = t159 - t137 - t138 - t139;
-    let t161 = w + q_2 * t53;
-    let t162 = t161 - t137 - t142 - t143;
-    let t163 = p * t47;
-    let t164 = p * t53;
-    let t165 = r * t131 - t163;
-    let t166 = r * t134 - t164;
-    let t167 = M_F * u_2;
-    let t168 = T::lit(1.288435374475382) * Delta1_dot;
-    let t169 = T::lit(0.7648421872844885) * t45;
-    let t170 = t168 - u_2;
-    let t171 = t170 - q_2 * t131 - t169;
-    let t172 = T::lit(1.288435374475382) * t141;
-    let t173 = T::lit(0.7648421872844885) * t50;
-    let t174 = t172 - u_2;
-    let t175 = t174 - q_2 * t134 - t173;
-    let t176 = I2 * t43;
-    let t177 = I2 * t40;
-    let t178 = I2 * t56;
-    let t179 = I2 * t55;
-    let t180 = r * t48;
-    let t181 = r * t54;
-    let t182 = t44 - v - t180 - t146;
-    let t183 = t49 - v - t181 - t146;
-    let t184 = u_2 + t169 - t168;
-    let t185 = u_2 + t173 - t172;
-    let t186 = T::lit(1.0) / t2;
-    let t187 = Delta1 + T::lit(0.9);
-    let t188 = t51 + T::lit(1.5968);
-    let t189 = M_W * t187;
-    let t190 = M_W * t188;
-    let t191 = T::lit(0.7648421872844885) * (t57 + t58 + t189 + t190);
-    let t192 = -t191;
-    let t193 = T::lit(2.0) * (t59 + t60);
-    let t194 = T::lit(2.0) * (t61 + t62);
-    let t195 = t55 * t187;
-    let t196 = q_2 * t187;
-    let t197 = t55 * t188;
-    let t198 = q_2 * t188;
-    let t199 = T::lit(0.5849835714501206)
-        * (M_W * (t36 * t36) + M_W * (t37 * t37) + M_W * (t187 * t187)
-            + M_W * (t188 * t188));
-    let t200 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
-        + t199 - t66 * (t192 * t192);
-    if !T::positive(t200) {
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
+    let t8 = Delta1 + Delta2;
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = M_W * t7;
+    let t11 = M_W * t9;
+    let t12 = T::lit(0.7648421872844885) * (t5 + t6 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
+    let t16 = T::lit(1.0) / t0;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - T::pivot_tolerance() * t15;
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t201 = t66 * t192;
-    let t202 = -(T::lit(0.7648421872844885)
-        * (t57 * t48 + t58 * t54 + t59 * t187 + t60 * t188)) - t201 * t193;
-    let t203 = Iy + T::lit(4.0) * I2 + t199
-        + T::lit(2.0) * (M_W * (t47 * t47) + M_W * (t53 * t53)) - t66 * (t191 * t191)
-        - t66 * (t194 * t194);
-    if !T::positive(t203) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * t8;
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = M_W * t20;
+    let t24 = M_W * t22;
+    let t25 = T::lit(2.0) * (t23 + t24);
+    let t26 = Iy + T::lit(4.0) * I2 + t14
+        + T::lit(2.0) * (M_W * (t20 * t20) + M_W * (t22 * t22));
+    let t27 = t26 - t16 * (t12 * t12) - t16 * (t25 * t25);
+    let t28 = t27 - T::pivot_tolerance() * t26;
+    if !T::positive(t28) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t204 = T::lit(1.0) / t200;
-    let t205 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
-        + T::lit(2.0) * (M_W * (t48 * t48) + M_W * (t54 * t54)) - t66 * (t193 * t193)
-        - t204 * (t202 * t202);
-    if !T::positive(t205) {
+    let t29 = -t19 - T::lit(0.279795918513922);
+    let t30 = -t21 - T::lit(0.7286868029811451);
+    let t31 = M_W * t29;
+    let t32 = M_W * t30;
+    let t33 = T::lit(2.0) * (t31 + t32);
+    let t34 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t29 * t29) + M_W * (t30 * t30));
+    let t35 = t16 * t13;
+    let t36 = -(T::lit(0.7648421872844885) * (t5 * t29 + t6 * t30 + t31 * t7 + t32 * t9))
+        - t35 * t33;
+    let t37 = T::lit(1.0) / t17;
+    let t38 = t34 - t16 * (t33 * t33) - t37 * (t36 * t36);
+    let t39 = t38 - T::pivot_tolerance() * t34;
+    if !T::positive(t39) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t206 = T::lit(0.7648421872844885)
-        * (t64 * t36 + t64 * t37 + t64 * t187 + t64 * t188) - t68 * t192;
-    let t207 = -(T::lit(2.0) * (t65 * t47 + t65 * t53))
-        - T::lit(0.7648421872844885) * (t63 * t36 + t63 * t37 + t63 * t187 + t63 * t188)
-        - t69 * t191 - t67 * t194;
-    let t208 = t204 * t202;
-    let t209 = -(T::lit(2.0) * (t64 * t48 + t64 * t54)) - t68 * t193 - t208 * t206;
-    let t210 = T::lit(1.0) / t205;
-    let t211 = T::lit(1.0) / t203;
-    let t212 = t208 * t210;
-    let t213 = t204 * t206 - t212 * t209;
-    let t214 = t66 * t194;
-    let t215 = t214 * t211;
-    let t216 = t66 * t193;
-    let t217 = t216 * t210;
-    let t218 = t66 * t191;
-    let t219 = t218 * t211;
-    let t220 = T::lit(0.7648421872844885)
-        * (t75 * t36 + t75 * t37 + t75 * t187 + t75 * t188) - t78 * t192;
-    let t221 = T::lit(0.7648421872844885)
-        * (t72 * t36 + t72 * t37 + t72 * t187 + t72 * t188)
-        - T::lit(2.0) * (t76 * t47 + t76 * t53) - t79 * t191 - t77 * t194;
-    let t222 = -(T::lit(2.0) * (t75 * t48 + t75 * t54)) - t78 * t193 - t208 * t220;
-    let t223 = t204 * t220 - t212 * t222;
-    let t224 = T::lit(0.7648421872844885)
-        * (t30 * t36 + t30 * t37 + t30 * t187 + t30 * t188) - t82 * t192;
-    let t225 = -(T::lit(2.0) * (t29 * t47 * t80 + t29 * t53 * t80)) - t81 * t194;
-    let t226 = -(T::lit(2.0) * (t30 * t48 + t30 * t54)) - t82 * t193 - t208 * t224;
-    let t227 = t204 * t224 - t212 * t226;
-    let t228 = T::lit(0.7648421872844885) * (t110 + t111 + t103 * t187 + t103 * t188);
-    let t229 = t228 - t113 * t192;
-    let t230 = T::lit(2.0) * (t108 * t47 + t108 * t53) - t114 * t191 - t112 * t194;
-    let t231 = -(T::lit(2.0) * (t103 * t48 + t103 * t54)) - t113 * t193 - t208 * t229;
-    let t232 = t204 * t229 - t212 * t231;
-    let t233 = t228 - T::lit(2.0) * (t122 + t123) - t126 * t191 - t124 * t194;
-    let t234 = t125 * t192 * t204;
-    let t235 = t234 * t202 - t125 * t193;
-    let t236 = -(t212 * t235) - t234;
-    let t237 = -(T::lit(0.7648421872844885)
-        * (t120 * t36 + t120 * t37 + t120 * t187 + t120 * t188)) - t128 * t192;
-    let t238 = -(T::lit(0.7648421872844885)
-        * (t108 * t36 + t108 * t37 + t108 * t187 + t108 * t188)) - t129 * t191
-        - t127 * t194;
-    let t239 = T::lit(2.0) * (t120 * t48 + t120 * t54);
-    let t240 = t239 - t128 * t193 - t208 * t237;
-    let t241 = t204 * t237 - t212 * t240;
-    let t242 = t103 * t131;
-    let t243 = t103 * t134;
-    let t244 = t103 * t132 + t103 * t135 + t242 + t243;
-    let t245 = T::lit(0.644217687237691) * t196;
-    let t246 = t137 - w;
-    let t247 = t246 - t138 - t245;
-    let t248 = T::lit(0.644217687237691) * t198;
-    let t249 = t246 - t142 - t248;
-    let t250 = t136 - M_W * t140 - M_W * t144 - M_W * t247 - M_W * t249;
-    let t251 = v + p * t131 + t146 - t195;
-    let t252 = v + p * t134 + t146 - t197;
-    let t253 = -t145 - M_W * t147 - M_W * t148 - M_W * t251 - M_W * t252;
-    let t254 = T::lit(0.7648421872844885)
-        * (t57 * t140 + t58 * t144 + t189 * t247 + t190 * t249) - t201 * t250;
-    let t255 = t33 + T::lit(1.529684374568977) * (t153 + t157 - t151 - t155)
-        + T::lit(1.288435374475382) * (t154 + t156 - t152 - t158)
+    let t40 = psi.cos();
+    let t41 = t40.abs() - T::singular_tolerance();
+    if !T::positive(t41) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t42 = theta.cos();
+    let t43 = theta.sin();
+    let t44 = psi.sin();
+    let t45 = phi.cos();
+    let t46 = phi.sin();
+    let t47 = t42 * t44;
+    let t48 = t47 * t46;
+    let t49 = t43 * t45;
+    let t50 = t48 - t49;
+    let t51 = t43 * t46 + t47 * t45;
+    let t52 = t42 * t45;
+    let t53 = t43 * t44;
+    let t54 = t53 * t46;
+    let t55 = t53 * t45;
+    let t56 = t42 * t46;
+    let t57 = t55 - t56;
+    let t58 = u_2 * t42;
+    let t59 = u_2 * t43;
+    let t60 = q_2 * t46;
+    let t61 = r * t45;
+    let t62 = t60 + t61;
+    let t63 = q_2 * t45 - r * t46;
+    let t64 = psi.tan();
+    let t65 = u_2 * u_2;
+    let t66 = v * v;
+    let t67 = t65 + t66;
+    let t68 = w * w;
+    let t69 = M_F * g;
+    let t70 = M_W * g;
+    let t71 = t70 * t57;
+    let t72 = Ix * p;
+    let t73 = Iy * q_2;
+    let t74 = Iz * r;
+    let t75 = T::lit(0.7648421872844885) * p;
+    let t76 = T::lit(0.644217687237691) * r;
+    let t77 = t75 - t76;
+    let t78 = T::lit(0.644217687237691) * p;
+    let t79 = T::lit(0.7648421872844885) * r;
+    let t80 = t78 + t79;
+    let t81 = t3 * t77;
+    let t82 = q_2 * t3;
+    let t83 = t4 * t77;
+    let t84 = q_2 * t4;
+    let t85 = t75 + t76;
+    let t86 = t79 - t78;
+    let t87 = t70 * t42 * t40;
+    let t88 = t70 * t50;
+    let t89 = t70 * t51;
+    let t90 = t16 * (-(t69 * t51) - T::lit(4.0) * t89);
+    let t91 = t16 * (-(t69 * t50) - T::lit(4.0) * t88);
+    let t92 = t16 * (-(t69 * t42 * t40) - T::lit(4.0) * t87);
+    let t93 = t69 * t43;
+    let t94 = t70 * t43;
+    let t95 = t94 * t44;
+    let t96 = t93 * t40;
+    let t97 = t94 * t40;
+    let t98 = t97 * t46;
+    let t99 = t97 * t45;
+    let t100 = t16 * (-(t96 * t45) - T::lit(4.0) * t99);
+    let t101 = t16 * (-(t96 * t46) - T::lit(4.0) * t98);
+    let t102 = t16 * (t93 * t44 + T::lit(4.0) * t95);
+    let t103 = -t52 - t54;
+    let t104 = t16 * (-(t69 * t103) - T::lit(4.0) * (t70 * t103));
+    let t105 = (-(t69 * t57) - T::lit(4.0) * t71) * t16;
+    let t106 = (t67 + t68).sqrt();
+    let t107 = D / t106;
+    let t108 = t106 * (t106 * t106);
+    let t109 = t67.sqrt();
+    let t110 = t109 * (t109 * t109);
+    let t111 = L * u_2 * v / t110;
+    let t112 = Y * w;
+    let t113 = t109 * t106;
+    let t114 = t112 / t113;
+    let t115 = Y * t65 * w;
+    let t116 = t110 * t106;
+    let t117 = t109 * t108;
+    let t118 = L / t109;
+    let t119 = D * u_2;
+    let t120 = t119 * v / t108;
+    let t121 = Y * u_2;
+    let t122 = t121 * v * w;
+    let t123 = t122 / t116;
+    let t124 = t122 / t117;
+    let t125 = M_F * r;
+    let t126 = M_W * r;
+    let t127 = T::lit(4.0) * t126;
+    let t128 = t121 / t113;
+    let t129 = t119 * w / t108;
+    let t130 = M_F * q_2;
+    let t131 = M_W * q_2;
+    let t132 = T::lit(4.0) * t131;
+    let t133 = t126 * t3;
+    let t134 = t126 * t4;
+    let t135 = t16 * (t128 + t129 + t130 + t132 - t121 * t109 / t108);
+    let t136 = t16 * (t118 + t120 + t123 + t124 - L * t65 / t110 - t125 - t127);
+    let t137 = t16 * (D * t65 / t108 + t111 + t115 / t116 + t115 / t117 - t107 - t114);
+    let t138 = Y * t66 * w;
+    let t139 = Y * v;
+    let t140 = t139 / t113;
+    let t141 = D * v * w / t108;
+    let t142 = M_F * p;
+    let t143 = M_W * p;
+    let t144 = T::lit(4.0) * t143;
+    let t145 = t143 * t20;
+    let t146 = t143 * t22;
+    let t147 = t16 * (t140 + t141 - t139 * t109 / t108 - t142 - t144);
+    let t148 = t16 * (D * t66 / t108 + t138 / t116 + t138 / t117 - t107 - t111 - t114);
+    let t149 = t16 * (t120 + t123 + t124 + t125 + L * t66 / t110 + t127 - t118);
+    let t150 = t16 * (D * t68 / t108 - t107 - t112 * t109 / t108);
+    let t151 = t16 * (t141 + t142 + t139 * t68 / t117 + t144 - t140);
+    let t152 = t16 * (t129 + t121 * t68 / t117 - t128 - t130 - t132);
+    let t153 = T::lit(0.7648421872844885) * Delta1;
+    let t154 = -t153 - T::lit(0.6883579685560397);
+    let t155 = t153 + T::lit(0.6883579685560397);
+    let t156 = T::lit(0.7648421872844885) * t8;
+    let t157 = -t156 - T::lit(1.2213000046558713);
+    let t158 = t156 + T::lit(1.2213000046558713);
+    let t159 = M_F * w;
+    let t160 = T::lit(0.3) * q_2;
+    let t161 = T::lit(1.529684374568977) * Delta1_dot;
+    let t162 = T::lit(0.644217687237691) * t82;
+    let t163 = t160 + t161 + t162 - w;
+    let t164 = Delta1_dot + Delta2_dot;
+    let t165 = T::lit(1.529684374568977) * t164;
+    let t166 = T::lit(0.644217687237691) * t84;
+    let t167 = t160 + t165 + t166 - w;
+    let t168 = M_F * v;
+    let t169 = T::lit(0.3) * r;
+    let t170 = v + p * t155 + t169 - t81;
+    let t171 = v + p * t158 + t169 - t83;
+    let t172 = I3 * q_2;
+    let t173 = I1 * q_2;
+    let t174 = I1 * t80;
+    let t175 = I1 * t77;
+    let t176 = I3 * t80;
+    let t177 = I3 * t77;
+    let t178 = I1 * t86;
+    let t179 = I1 * t85;
+    let t180 = I3 * t86;
+    let t181 = I3 * t85;
+    let t182 = w + q_2 * t20;
+    let t183 = t182 - t160 - t161 - t162;
+    let t184 = w + q_2 * t22;
+    let t185 = t184 - t160 - t165 - t166;
+    let t186 = p * t20;
+    let t187 = p * t22;
+    let t188 = r * t154 - t186;
+    let t189 = r * t157 - t187;
+    let t190 = M_F * u_2;
+    let t191 = T::lit(1.288435374475382) * Delta1_dot;
+    let t192 = T::lit(0.7648421872844885) * t82;
+    let t193 = t191 - u_2;
+    let t194 = t193 - q_2 * t154 - t192;
+    let t195 = T::lit(1.288435374475382) * t164;
+    let t196 = T::lit(0.7648421872844885) * t84;
+    let t197 = t195 - u_2;
+    let t198 = t197 - q_2 * t157 - t196;
+    let t199 = I2 * t80;
+    let t200 = I2 * t77;
+    let t201 = I2 * t86;
+    let t202 = I2 * t85;
+    let t203 = r * t29;
+    let t204 = r * t30;
+    let t205 = t81 - v - t203 - t169;
+    let t206 = t83 - v - t204 - t169;
+    let t207 = u_2 + t192 - t191;
+    let t208 = u_2 + t196 - t195;
+    let t209 = T::lit(1.0) / t40;
+    let t210 = t85 * t7;
+    let t211 = q_2 * t7;
+    let t212 = t85 * t9;
+    let t213 = q_2 * t9;
+    let t214 = T::lit(0.7648421872844885) * (t88 * t3 + t88 * t4 + t88 * t7 + t88 * t9)
+        - t91 * t13;
+    let t215 = -(T::lit(2.0) * (t89 * t20 + t89 * t22))
+        - T::lit(0.7648421872844885) * (t87 * t3 + t87 * t4 + t87 * t7 + t87 * t9)
+        - t92 * t12 - t90 * t25;
+    let t216 = t37 * t36;
+    let t217 = -(T::lit(2.0) * (t88 * t29 + t88 * t30)) - t91 * t33 - t216 * t214;
+    let t218 = T::lit(1.0) / t38;
+    let t219 = T::lit(1.0) / t27;
+    let t220 = t216 * t218;
+    let t221 = t37 * t214 - t220 * t217;
+    let t222 = t16 * t25;
+    let t223 = t222 * t219;
+    let t224 = t16 * t33;
+    let t225 = t224 * t218;
+    let t226 = t16 * t12;
+    let t227 = t226 * t219;
+    let t228 = T::lit(0.7648421872844885) * (t98 * t3 + t98 * t4 + t98 * t7 + t98 * t9)
+        - t101 * t13;
+    let t229 = T::lit(0.7648421872844885) * (t95 * t3 + t95 * t4 + t95 * t7 + t95 * t9)
+        - T::lit(2.0) * (t99 * t20 + t99 * t22) - t102 * t12 - t100 * t25;
+    let t230 = -(T::lit(2.0) * (t98 * t29 + t98 * t30)) - t101 * t33 - t216 * t228;
+    let t231 = t37 * t228 - t220 * t230;
+    let t232 = T::lit(0.7648421872844885) * (t71 * t3 + t71 * t4 + t71 * t7 + t71 * t9)
+        - t105 * t13;
+    let t233 = -(T::lit(2.0) * (t70 * t20 * t103 + t70 * t22 * t103)) - t104 * t25;
+    let t234 = -(T::lit(2.0) * (t71 * t29 + t71 * t30)) - t105 * t33 - t216 * t232;
+    let t235 = t37 * t232 - t220 * t234;
+    let t236 = T::lit(0.7648421872844885) * (t133 + t134 + t126 * t7 + t126 * t9);
+    let t237 = t236 - t136 * t13;
+    let t238 = T::lit(2.0) * (t131 * t20 + t131 * t22) - t137 * t12 - t135 * t25;
+    let t239 = -(T::lit(2.0) * (t126 * t29 + t126 * t30)) - t136 * t33 - t216 * t237;
+    let t240 = t37 * t237 - t220 * t239;
+    let t241 = t236 - T::lit(2.0) * (t145 + t146) - t149 * t12 - t147 * t25;
+    let t242 = t148 * t13 * t37;
+    let t243 = t242 * t36 - t148 * t33;
+    let t244 = -(t220 * t243) - t242;
+    let t245 = -(T::lit(0.7648421872844885)
+        * (t143 * t3 + t143 * t4 + t143 * t7 + t143 * t9)) - t151 * t13;
+    let t246 = -(T::lit(0.7648421872844885)
+        * (t131 * t3 + t131 * t4 + t131 * t7 + t131 * t9)) - t152 * t12 - t150 * t25;
+    let t247 = T::lit(2.0) * (t143 * t29 + t143 * t30);
+    let t248 = t247 - t151 * t33 - t216 * t245;
+    let t249 = t37 * t245 - t220 * t248;
+    let t250 = t126 * t154;
+    let t251 = t126 * t157;
+    let t252 = t126 * t155 + t126 * t158 + t250 + t251;
+    let t253 = T::lit(0.644217687237691) * t211;
+    let t254 = t160 - w;
+    let t255 = t254 - t161 - t253;
+    let t256 = T::lit(0.644217687237691) * t213;
+    let t257 = t254 - t165 - t256;
+    let t258 = t159 - M_W * t163 - M_W * t167 - M_W * t255 - M_W * t257;
+    let t259 = v + p * t154 + t169 - t210;
+    let t260 = v + p * t157 + t169 - t212;
+    let t261 = -t168 - M_W * t170 - M_W * t171 - M_W * t259 - M_W * t260;
+    let t262 = T::lit(0.7648421872844885)
+        * (t5 * t163 + t6 * t167 + t10 * t255 + t11 * t257) - t35 * t258;
+    let t263 = t74 + T::lit(1.529684374568977) * (t176 + t180 - t174 - t178)
+        + T::lit(1.288435374475382) * (t177 + t179 - t175 - t181)
         + T::lit(0.7648421872844885)
-            * (t110 * t132 + t111 * t135 + t242 * t187 + t243 * t188) - Ix * r
-        - t61 * t147 - t62 * t148 - t61 * t251 - t62 * t252 - t218 * t244;
-    let t256 = t255 - t214 * t253;
-    let t257 = T::lit(4.0) * (I2 * q_2);
-    let t258 = Ix * q_2 + T::lit(1.6600657141995179) * t149
-        + T::lit(2.3399342858004823) * t150 - t32 - t59 * t140 - t60 * t144 - t59 * t247
-        - t60 * t249 - t216 * t250 - t208 * t254 - t257;
-    let t259 = t204 * t254 - t212 * t258;
-    let t260 = t159 + t138 + t245 - t137;
-    let t261 = t161 + t142 + t248 - t137;
-    let t262 = -t136 - M_W * t160 - M_W * t162 - M_W * t260 - M_W * t261;
-    let t263 = r * t132 - t163;
-    let t264 = r * t135 - t164;
-    let t265 = -(M_W * t165) - M_W * t166 - M_W * t263 - M_W * t264;
-    let t266 = T::lit(0.7648421872844885) * t196;
-    let t267 = t170 - q_2 * t132 - t266;
-    let t268 = T::lit(0.7648421872844885) * t198;
-    let t269 = t174 - q_2 * t135 - t268;
-    let t270 = t167 - M_W * t171 - M_W * t175 - M_W * t267 - M_W * t269;
-    let t271 = Iy * r + T::lit(1.288435374475382) * (t152 + t179 - t156 - t177)
-        + T::lit(1.529684374568977) * (t176 + t178 - t153 - t157)
-        + T::lit(0.7648421872844885)
-            * (t57 * t165 + t58 * t166 + t189 * t263 + t190 * t264) - t33 - t201 * t265;
-    let t272 = -(t61 * t171) - t62 * t175 - t61 * t267 - t62 * t269 - t218 * t262
-        - t214 * t270
-        - T::lit(0.7648421872844885)
-            * (t57 * t160 + t58 * t162 + t189 * t260 + t190 * t261);
-    let t273 = t31 + T::lit(1.529684374568977) * (t152 + t156 - t177 - t179)
-        + T::lit(1.288435374475382) * (t153 + t178 - t157 - t176) - Iy * p - t59 * t165
-        - t60 * t166 - t59 * t263 - t60 * t264 - t216 * t265 - t208 * t271;
-    let t274 = t204 * t271 - t212 * t273;
-    let t275 = t195 - v - t180 - t146;
-    let t276 = t197 - v - t181 - t146;
-    let t277 = t145 - M_W * t182 - M_W * t183 - M_W * t275 - M_W * t276;
-    let t278 = u_2 + t266 - t168;
-    let t279 = u_2 + t268 - t172;
-    let t280 = -t167 - M_W * t184 - M_W * t185 - M_W * t278 - M_W * t279;
-    let t281 = -t239;
-    let t282 = t32 + t257
-        + T::lit(0.7648421872844885)
-            * (t57 * t184 + t58 * t185 + t189 * t278 + t190 * t279) - Iz * q_2
-        - t201 * t280 - T::lit(2.3399342858004823) * t149
-        - T::lit(1.6600657141995179) * t150;
-    let t283 = Iz * p + T::lit(1.288435374475382) * (t151 + t157 - t153 - t155)
-        + T::lit(1.529684374568977) * (t154 + t158 - t152 - t156) - t31 - t218 * t277
-        - t214 * t281 - T::lit(2.0) * (t122 * t48 + t123 * t54)
-        - T::lit(0.7648421872844885)
-            * (t57 * t182 + t58 * t183 + t189 * t275 + t190 * t276);
-    let t284 = -(t59 * t184) - t60 * t185 - t59 * t278 - t60 * t279 - t216 * t280
-        - t208 * t282;
-    let t285 = t204 * t282 - t212 * t284;
+            * (t133 * t155 + t134 * t158 + t250 * t7 + t251 * t9) - Ix * r - t23 * t170
+        - t24 * t171 - t23 * t259 - t24 * t260 - t226 * t252;
+    let t264 = t263 - t222 * t261;
+    let t265 = T::lit(4.0) * (I2 * q_2);
+    let t266 = Ix * q_2 + T::lit(1.6600657141995179) * t172
+        + T::lit(2.3399342858004823) * t173 - t73 - t31 * t163 - t32 * t167 - t31 * t255
+        - t32 * t257 - t224 * t258 - t216 * t262 - t265;
+    let t267 = t37 * t262 - t220 * t266;
+    let t268 = t182 + t161 + t253 - t160;
+    let t269 = t184 + t165 + t256 - t160;
+    let t270 = -t159 - M_W * t183 - M_W * t185 - M_W * t268 - M_W * t269;
+    let t271 = r * t155 - t186;
+    let t272 = r * t158 - t187;
+    let t273 = -(M_W * t188) - M_W * t189 - M_W * t271 - M_W * t272;
+    let t274 = T::lit(0.7648421872844885) * t211;
+    let t275 = t193 - q_2 * t155 - t274;
+    let t276 = T::lit(0.7648421872844885) * t213;
+    let t277 = t197 - q_2 * t158 - t276;
+    let t278 = t190 - M_W * t194 - M_W * t198 - M_W * t275 - M_W * t277;
+    let t279 = Iy * r + T::lit(1.288435374475382) * (t175 + t202 - t179 - t200)
+        + T::lit(1.529684374568977) * (t199 + t201 - t176 - t180)
+        + T::lit(0.7648421872844885) * (t5 * t188 + t6 * t189 + t10 * t271 + t11 * t272)
+        - t74 - t35 * t273;
+    let t280 = -(t23 * t194) - t24 * t198 - t23 * t275 - t24 * t277 - t226 * t270
+        - t222 * t278
+        - T::lit(0.7648421872844885) * (t5 * t183 + t6 * t185 + t10 * t268 + t11 * t269);
+    let t281 = t72 + T::lit(1.529684374568977) * (t175 + t179 - t200 - t202)
+        + T::lit(1.288435374475382) * (t176 + t201 - t180 - t199) - Iy * p - t31 * t188
+        - t32 * t189 - t31 * t271 - t32 * t272 - t224 * t273 - t216 * t279;
+    let t282 = t37 * t279 - t220 * t281;
+    let t283 = t210 - v - t203 - t169;
+    let t284 = t212 - v - t204 - t169;
+    let t285 = t168 - M_W * t205 - M_W * t206 - M_W * t283 - M_W * t284;
+    let t286 = u_2 + t274 - t191;
+    let t287 = u_2 + t276 - t195;
+    let t288 = -t190 - M_W * t207 - M_W * t208 - M_W * t286 - M_W * t287;
+    let t289 = -t247;
+    let t290 = t73 + t265
+        + T::lit(0.7648421872844885) * (t5 * t207 + t6 * t208 + t10 * t286 + t11 * t287)
+        - Iz * q_2 - t35 * t288 - T::lit(2.3399342858004823) * t172
+        - T::lit(1.6600657141995179) * t173;
+    let t291 = Iz * p + T::lit(1.288435374475382) * (t174 + t180 - t176 - t178)
+        + T::lit(1.529684374568977) * (t177 + t181 - t175 - t179) - t72 - t226 * t285
+        - t222 * t289 - T::lit(2.0) * (t145 * t29 + t146 * t30)
+        - T::lit(0.7648421872844885) * (t5 * t205 + t6 * t206 + t10 * t283 + t11 * t284);
+    let t292 = -(t31 * t207) - t32 * t208 - t31 * t286 - t32 * t287 - t224 * t288
+        - t216 * t290;
+    let t293 = t37 * t290 - t220 * t292;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t80 + w * (t15 - t14) - t18 * t2,
-            v * t0 * t2 * t5 + w * t0 * t2 * t4 - t17 * t3,
-            v * t10 + w * (t8 - t7),
-            t0 * t2,
-            t9,
-            t10,
+            v * t103 + w * (t56 - t55) - t59 * t40,
+            v * t42 * t40 * t46 + w * t42 * t40 * t45 - t58 * t44,
+            v * t51 + w * (t49 - t48),
+            t42 * t40,
+            t50,
+            t51,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -1190,26 +1209,12 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t17 * t2 + v * t9 + w * t10,
-            v * t1 * t2 * t5 + w * t1 * t2 * t4 - t18 * t3,
-            v * t16 + w * t80,
-            t1 * t2,
-            t11 + t13,
-            t16,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            -(v * t3 * t5) - w * t3 * t4 - u_2 * t2,
-            v * t2 * t4 - w * t2 * t5,
-            -t3,
-            t2 * t5,
-            t2 * t4,
+            t58 * t40 + v * t50 + w * t51,
+            v * t43 * t40 * t46 + w * t43 * t40 * t45 - t59 * t44,
+            v * t57 + w * t103,
+            t43 * t40,
+            t52 + t54,
+            t57,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -1219,14 +1224,28 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t186 * t186 * t3 * t21,
-            t186 * t22,
+            -(v * t44 * t46) - w * t44 * t45 - u_2 * t40,
+            v * t40 * t45 - w * t40 * t46,
+            -t44,
+            t40 * t46,
+            t40 * t45,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t186 * t5,
-            t186 * t4,
+            t209 * t209 * t44 * t62,
+            t209 * t63,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t209 * t46,
+            t209 * t45,
         ],
         [
             T::lit(0.0),
@@ -1234,115 +1253,115 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t19 - t20,
+            -t60 - t61,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t4,
-            -t5,
+            t45,
+            -t46,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t21 * (t23 * t23 + T::lit(1.0)),
-            t22 * t23,
+            t62 * (t64 * t64 + T::lit(1.0)),
+            t63 * t64,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            t5 * t23,
-            t4 * t23,
+            t46 * t64,
+            t45 * t64,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t69 - t219 * t207,
-            t79 - t219 * t221,
-            -(t219 * t225),
-            t114 - t219 * t230,
-            t126 - t219 * t233,
-            t129 - t219 * t238,
-            t66 * t244 - t219 * t256,
-            t66 * t262 - t219 * t272,
-            t66 * t277 - t219 * t283,
+            t92 - t227 * t215,
+            t102 - t227 * t229,
+            -(t227 * t233),
+            t137 - t227 * t238,
+            t149 - t227 * t241,
+            t152 - t227 * t246,
+            t16 * t252 - t227 * t264,
+            t16 * t270 - t227 * t280,
+            t16 * t285 - t227 * t291,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t68 - t201 * t213 - t217 * t209,
-            t78 - t201 * t223 - t217 * t222,
-            t82 - t201 * t227 - t217 * t226,
-            t113 - t201 * t232 - t217 * t231,
-            t125 - t201 * t236 - t217 * t235,
-            t128 - t201 * t241 - t217 * t240,
-            t66 * t250 - t201 * t259 - t217 * t258,
-            t66 * t265 - t201 * t274 - t217 * t273,
-            t66 * t280 - t201 * t285 - t217 * t284,
+            t91 - t35 * t221 - t225 * t217,
+            t101 - t35 * t231 - t225 * t230,
+            t105 - t35 * t235 - t225 * t234,
+            t136 - t35 * t240 - t225 * t239,
+            t148 - t35 * t244 - t225 * t243,
+            t151 - t35 * t249 - t225 * t248,
+            t16 * t258 - t35 * t267 - t225 * t266,
+            t16 * t273 - t35 * t282 - t225 * t281,
+            t16 * t288 - t35 * t293 - t225 * t292,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t67 - t215 * t207,
-            t77 - t215 * t221,
-            t81 - t215 * t225,
-            t112 - t215 * t230,
-            t124 - t215 * t233,
-            t127 - t215 * t238,
-            t66 * t253 - t215 * t256,
-            t66 * t270 - t215 * t272,
-            t66 * t281 - t215 * t283,
+            t90 - t223 * t215,
+            t100 - t223 * t229,
+            t104 - t223 * t233,
+            t135 - t223 * t238,
+            t147 - t223 * t241,
+            t150 - t223 * t246,
+            t16 * t261 - t223 * t264,
+            t16 * t278 - t223 * t280,
+            t16 * t289 - t223 * t291,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t213,
-            t223,
-            t227,
-            t232,
-            t236,
-            t241,
-            t259,
-            t274,
-            t285,
+            t221,
+            t231,
+            t235,
+            t240,
+            t244,
+            t249,
+            t267,
+            t282,
+            t293,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t211 * t207,
-            t211 * t221,
-            t211 * t225,
-            t211 * t230,
-            t211 * t233,
-            t211 * t238,
-            t211 * t256,
-            t211 * t272,
-            t211 * t283,
+            t219 * t215,
+            t219 * t229,
+            t219 * t233,
+            t219 * t238,
+            t219 * t241,
+            t219 * t246,
+            t219 * t264,
+            t219 * t280,
+            t219 * t291,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t210 * t209,
-            t210 * t222,
-            t210 * t226,
-            t210 * t231,
-            t210 * t235,
-            t210 * t240,
-            t210 * t258,
-            t210 * t273,
-            t210 * t284,
+            t218 * t217,
+            t218 * t230,
+            t218 * t234,
+            t218 * t239,
+            t218 * t243,
+            t218 * t248,
+            t218 * t266,
+            t218 * t281,
+            t218 * t292,
         ],
     ])
 }
-/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_inputs<T: Real>(
     _t: T,
@@ -1355,8 +1374,8 @@ pub fn jacobian_inputs<T: Real>(
     let [u_2, v, w, _, _, _] = *u;
     let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, _] = *params;
     let [Delta1, _, _, Delta2, _, _] = *specified;
-    let t0 = u_2 * u_2 + v * v;
-    let t1 = M_F + T::lit(4.0) * M_W;
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
@@ -1365,85 +1384,90 @@ pub fn jacobian_inputs<T: Real>(
     let t2 = -Delta1;
     let t3 = t2 - T::lit(0.9);
     let t4 = t2 - Delta2 - T::lit(1.5968);
-    let t5 = T::lit(0.644217687237691) * Delta1;
-    let t6 = t5 + T::lit(0.279795918513922);
-    let t7 = -t5 - T::lit(0.279795918513922);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
     let t8 = Delta1 + Delta2;
-    let t9 = T::lit(0.644217687237691) * t8;
-    let t10 = t9 + T::lit(0.7286868029811451);
-    let t11 = -t9 - T::lit(0.7286868029811451);
-    let t12 = M_W * t3;
-    let t13 = M_W * t4;
-    let t14 = M_W * t7;
-    let t15 = M_W * t11;
-    let t16 = (t0 + w * w).sqrt();
-    let t17 = T::lit(1.0) / t1;
-    let t18 = w * t17;
-    let t19 = v * t17;
-    let t20 = u_2 * t17;
-    let t21 = t0.sqrt();
-    let t22 = t21 * t17;
-    let t23 = v * w * t17;
-    let t24 = t21 * t16;
-    let t25 = u_2 * w * t17;
-    let t26 = Delta1 + T::lit(0.9);
-    let t27 = t8 + T::lit(1.5968);
-    let t28 = T::lit(0.7648421872844885) * (t12 + t13 + M_W * t26 + M_W * t27);
-    let t29 = -t28;
-    let t30 = T::lit(2.0) * (t14 + t15);
-    let t31 = T::lit(2.0) * (M_W * t6 + M_W * t10);
-    let t32 = T::lit(0.5849835714501206)
-        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t26 * t26) + M_W * (t27 * t27));
-    let t33 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
-        + t32 - t17 * (t29 * t29);
-    if !T::positive(t33) {
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = T::lit(0.7648421872844885) * (t5 + t6 + M_W * t7 + M_W * t9);
+    let t11 = -t10;
+    let t12 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t13 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t12;
+    let t14 = T::lit(1.0) / t0;
+    let t15 = t13 - t14 * (t11 * t11);
+    let t16 = t15 - T::pivot_tolerance() * t13;
+    if !T::positive(t16) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t34 = t17 * t29;
-    let t35 = -(T::lit(0.7648421872844885)
-        * (t12 * t7 + t13 * t11 + t14 * t26 + t15 * t27)) - t34 * t30;
-    let t36 = t28 * t28;
-    let t37 = Iy + T::lit(4.0) * I2 + t32
-        + T::lit(2.0) * (M_W * (t6 * t6) + M_W * (t10 * t10)) - t17 * t36
-        - t17 * (t31 * t31);
-    if !T::positive(t37) {
+    let t17 = T::lit(0.644217687237691) * Delta1;
+    let t18 = t17 + T::lit(0.279795918513922);
+    let t19 = T::lit(0.644217687237691) * t8;
+    let t20 = t19 + T::lit(0.7286868029811451);
+    let t21 = T::lit(2.0) * (M_W * t18 + M_W * t20);
+    let t22 = Iy + T::lit(4.0) * I2 + t12
+        + T::lit(2.0) * (M_W * (t18 * t18) + M_W * (t20 * t20));
+    let t23 = t10 * t10;
+    let t24 = t22 - t14 * t23 - t14 * (t21 * t21);
+    let t25 = t24 - T::pivot_tolerance() * t22;
+    if !T::positive(t25) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t38 = T::lit(1.0) / t33;
-    let t39 = t35 * t35;
-    let t40 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
-        + T::lit(2.0) * (M_W * (t7 * t7) + M_W * (t11 * t11)) - t17 * (t30 * t30)
-        - t38 * t39;
-    if !T::positive(t40) {
+    let t26 = -t17 - T::lit(0.279795918513922);
+    let t27 = -t19 - T::lit(0.7286868029811451);
+    let t28 = M_W * t26;
+    let t29 = M_W * t27;
+    let t30 = T::lit(2.0) * (t28 + t29);
+    let t31 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t26 * t26) + M_W * (t27 * t27));
+    let t32 = t14 * t11;
+    let t33 = -(T::lit(0.7648421872844885) * (t5 * t26 + t6 * t27 + t28 * t7 + t29 * t9))
+        - t32 * t30;
+    let t34 = T::lit(1.0) / t15;
+    let t35 = t33 * t33;
+    let t36 = t31 - t14 * (t30 * t30) - t34 * t35;
+    let t37 = t36 - T::pivot_tolerance() * t31;
+    if !T::positive(t37) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t41 = t20 * t28 / t16 + t18 * t31 / t16;
-    let t42 = t19 * t29 * t38;
-    let t43 = t19 * t30 / t16 - t42 * t35 / t16;
-    let t44 = T::lit(1.0) / t40;
-    let t45 = T::lit(1.0) / t37;
-    let t46 = t38 * t35 * t44;
-    let t47 = t42 / t16 - t46 * t43;
-    let t48 = t17 * t31 * t45;
-    let t49 = t17 * t30;
-    let t50 = t49 * t44;
-    let t51 = t17 * t28 * t45;
-    let t52 = t20 * t29 * t38;
-    let t53 = t52 * t35 / t21 - t20 * t30 / t21;
-    let t54 = -(t46 * t53) - t52 / t21;
-    let t55 = v * (t17 * t17);
-    let t56 = t25 * t28 / t24 - t22 * t31 / t16;
-    let t57 = t23 * t29 * t38;
-    let t58 = t23 * t30 / t24 - t57 * t35 / t24;
-    let t59 = t57 / t24 - t46 * t58;
-    let t60 = -(T::lit(1.0) * t46);
-    let t61 = T::lit(1.0) * (t38 + t38 * t38 * t39 * t44);
+    let t38 = u_2 * u_2 + v * v;
+    let t39 = (t38 + w * w).sqrt();
+    let t40 = w * t14;
+    let t41 = v * t14;
+    let t42 = u_2 * t14;
+    let t43 = t38.sqrt();
+    let t44 = t43 * t14;
+    let t45 = v * w * t14;
+    let t46 = t43 * t39;
+    let t47 = u_2 * w * t14;
+    let t48 = t42 * t10 / t39 + t40 * t21 / t39;
+    let t49 = t41 * t11 * t34;
+    let t50 = t41 * t30 / t39 - t49 * t33 / t39;
+    let t51 = T::lit(1.0) / t36;
+    let t52 = T::lit(1.0) / t24;
+    let t53 = t34 * t33 * t51;
+    let t54 = t49 / t39 - t53 * t50;
+    let t55 = t14 * t21 * t52;
+    let t56 = t14 * t30;
+    let t57 = t56 * t51;
+    let t58 = t14 * t10 * t52;
+    let t59 = t42 * t11 * t34;
+    let t60 = t59 * t33 / t43 - t42 * t30 / t43;
+    let t61 = -(t53 * t60) - t59 / t43;
+    let t62 = v * (t14 * t14);
+    let t63 = t47 * t10 / t46 - t44 * t21 / t39;
+    let t64 = t45 * t11 * t34;
+    let t65 = t45 * t30 / t46 - t64 * t33 / t46;
+    let t66 = t64 / t46 - t53 * t65;
+    let t67 = -(T::lit(1.0) * t53);
+    let t68 = T::lit(1.0) * (t34 + t34 * t34 * t35 * t51);
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -1452,39 +1476,39 @@ pub fn jacobian_inputs<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
-            -(t20 / t16) - t51 * t41,
-            -(t19 / t21) - t55 * t36 * t45 / t21,
-            -(t25 / t24) - t51 * t56,
+            -(t42 / t39) - t58 * t48,
+            -(t41 / t43) - t62 * t23 * t52 / t43,
+            -(t47 / t46) - t58 * t63,
             T::lit(0.0),
-            -(T::lit(1.0) * t51),
+            -(T::lit(1.0) * t58),
             T::lit(0.0),
         ],
         [
-            -(t19 / t16) - t34 * t47 - t50 * t43,
-            t20 / t21 - t34 * t54 - t50 * t53,
-            -(t23 / t24) - t34 * t59 - t50 * t58,
-            T::lit(1.0) * (t49 * t38 * t35 * t44) - t34 * t61,
+            -(t41 / t39) - t32 * t54 - t57 * t50,
+            t42 / t43 - t32 * t61 - t57 * t60,
+            -(t45 / t46) - t32 * t66 - t57 * t65,
+            T::lit(1.0) * (t56 * t34 * t33 * t51) - t32 * t68,
             T::lit(0.0),
-            T::lit(1.0) * (t34 * t38 * t35 * t44 - t50),
+            T::lit(1.0) * (t32 * t34 * t33 * t51 - t57),
         ],
         [
-            -(t18 / t16) - t48 * t41,
-            -(t55 * t28 * t31 * t45 / t21),
-            t22 / t16 - t48 * t56,
+            -(t40 / t39) - t55 * t48,
+            -(t62 * t10 * t21 * t52 / t43),
+            t44 / t39 - t55 * t63,
             T::lit(0.0),
-            -(T::lit(1.0) * t48),
+            -(T::lit(1.0) * t55),
             T::lit(0.0),
         ],
-        [t47, t54, t59, t61, T::lit(0.0), t60],
+        [t54, t61, t66, t68, T::lit(0.0), t67],
         [
-            t45 * t41,
-            t19 * t28 * t45 / t21,
-            t45 * t56,
+            t52 * t48,
+            t41 * t10 * t52 / t43,
+            t52 * t63,
             T::lit(0.0),
-            T::lit(1.0) * t45,
+            T::lit(1.0) * t52,
             T::lit(0.0),
         ],
-        [t44 * t43, t44 * t53, t44 * t58, t60, T::lit(0.0), T::lit(1.0) * t44],
+        [t51 * t50, t51 * t60, t51 * t65, t67, T::lit(0.0), T::lit(1.0) * t51],
     ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
@@ -1496,7 +1520,7 @@ pub fn rhs<T: Real>(
     specified: &[T; 6],
     inputs: &[T; 6],
 ) -> Result<[T; 12], crate::real::KernelError> {
-    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5] = qdot(t, q, u, params, specified, inputs);
+    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5] = qdot(t, q, u, params, specified, inputs)?;
     let [p1_0, p1_1, p1_2, p1_3, p1_4, p1_5] = udot(t, q, u, params, specified, inputs)?;
     Ok([p0_0, p0_1, p0_2, p0_3, p0_4, p0_5, p1_0, p1_1, p1_2, p1_3, p1_4, p1_5])
 }
@@ -1520,7 +1544,7 @@ pub fn evaluate(
     let udot_out: &mut [f64; 6] = fixed_mut("udot", out.udot)?;
     let mass_matrix_value = mass_matrix(args.t, q, u, params, specified, inputs);
     let forcing_value = forcing(args.t, q, u, params, specified, inputs);
-    let qdot_value = qdot(args.t, q, u, params, specified, inputs);
+    let qdot_value = qdot(args.t, q, u, params, specified, inputs)?;
     let udot_value = udot(args.t, q, u, params, specified, inputs)?;
     for (o, v) in mass_matrix_out.iter_mut().zip(mass_matrix_value.iter().flatten()) {
         *o = *v;
@@ -1550,7 +1574,7 @@ pub fn rhs_slices<T: Real>(
     let specified: &[T; 6] = fixed("specified", specified)?;
     let inputs: &[T; 6] = fixed("inputs", inputs)?;
     let xdot: &mut [T; 12] = fixed_mut("xdot", xdot)?;
-    let qdot_value = qdot(t, &q, &u, params, specified, inputs);
+    let qdot_value = qdot(t, &q, &u, params, specified, inputs)?;
     let udot_value = udot(t, &q, &u, params, specified, inputs)?;
     for (o, v) in xdot.iter_mut().zip(qdot_value.iter().chain(udot_value.iter())) {
         *o = *v;

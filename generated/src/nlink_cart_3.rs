@@ -160,7 +160,7 @@ pub fn qdot<T: Real>(
     let [ux, u1, u2, u3] = *u;
     [ux, u1, u2, u3]
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn udot<T: Real>(
     _t: T,
@@ -174,89 +174,96 @@ pub fn udot<T: Real>(
     let [_, u1, u2, u3] = *u;
     let [m0, m, l, g] = *params;
     let [F] = *inputs;
-    let t0 = q1.cos();
-    let t1 = q1.sin();
-    let t2 = q2.cos();
-    let t3 = q2.sin();
-    let t4 = q3.cos();
-    let t5 = q3.sin();
-    let t6 = m * l;
-    let t7 = t6 * g;
-    let t8 = u1 * u1;
-    let t9 = l * t8;
-    let t10 = l * (u2 * u2);
-    let t11 = l * (u3 * u3);
-    let t12 = m0 + T::lit(3.0) * m;
-    if !T::positive(t12) {
+    let t0 = m0 + T::lit(3.0) * m;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t13 = -(t9 * t1) - t10 * t3;
-    let t14 = t13 - t11 * t5;
-    let t15 = F + t6 * t8 * t1 - m * t13 - m * t14;
-    let t16 = l * l;
-    let t17 = m * t16;
-    let t18 = t17 * t0;
-    let t19 = t17 * t1;
-    let t20 = t9 * t0 + t10 * t2;
-    let t21 = t6 * t0;
-    let t22 = t6 * t1;
-    let t23 = t20 + t11 * t4;
-    let t24 = t6 * t2;
-    let t25 = t6 * t3;
-    let t26 = t6 * t4;
-    let t27 = T::lit(1.0) / t12;
-    let t28 = m * m * t16;
-    let t29 = T::lit(3.0) * t17 - T::lit(9.0) * (t28 * (t0 * t0) * t27);
-    if !T::positive(t29) {
+    let t2 = q1.cos();
+    let t3 = l * l;
+    let t4 = m * t3;
+    let t5 = T::lit(1.0) / t0;
+    let t6 = m * m * t3;
+    let t7 = t4 * T::pivot_tolerance();
+    let t8 = t4 - t7;
+    let t9 = T::lit(9.0) * (t6 * (t2 * t2) * t5);
+    let t10 = T::lit(3.0) * t8 - t9;
+    if !T::positive(t10) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t30 = t28 * t0;
-    let t31 = T::lit(2.0) * (t18 * t2 + t19 * t3) - T::lit(6.0) * (t30 * t2 * t27);
-    let t32 = t18 * t4 + t19 * t5 - T::lit(3.0) * (t30 * t4 * t27);
-    let t33 = T::lit(1.0) / t29;
-    let t34 = T::lit(2.0) * t17 - t33 * (t31 * t31)
-        - T::lit(4.0) * (t28 * (t2 * t2) * t27);
-    if !T::positive(t34) {
+    let t11 = q1.sin();
+    let t12 = q2.cos();
+    let t13 = q2.sin();
+    let t14 = t4 * t2;
+    let t15 = t4 * t11;
+    let t16 = t6 * t2;
+    let t17 = T::lit(2.0) * (t14 * t12 + t15 * t13) - T::lit(6.0) * (t16 * t12 * t5);
+    let t18 = T::lit(1.0) / (T::lit(3.0) * t4 - t9);
+    let t19 = t18 * (t17 * t17);
+    let t20 = T::lit(4.0) * (t6 * (t12 * t12) * t5);
+    let t21 = T::lit(2.0) * t8 - t19 - t20;
+    if !T::positive(t21) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t35 = t33 * t31;
-    let t36 = t17 * t2 * t4 + t17 * t3 * t5 - t35 * t32
-        - T::lit(2.0) * (t28 * t2 * t4 * t27);
-    let t37 = T::lit(1.0) / t34;
-    let t38 = t17 - t28 * (t4 * t4) * t27 - t33 * (t32 * t32) - t37 * (t36 * t36);
-    if !T::positive(t38) {
+    let t22 = q3.cos();
+    let t23 = q3.sin();
+    let t24 = t14 * t22 + t15 * t23 - T::lit(3.0) * (t16 * t22 * t5);
+    let t25 = t18 * t17;
+    let t26 = t4 * t12 * t22 + t4 * t13 * t23 - t25 * t24
+        - T::lit(2.0) * (t6 * t12 * t22 * t5);
+    let t27 = T::lit(1.0) / (T::lit(2.0) * t4 - t19 - t20);
+    let t28 = t4 - t6 * (t22 * t22) * t5 - t18 * (t24 * t24) - t27 * (t26 * t26);
+    let t29 = t28 - t7;
+    if !T::positive(t29) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t39 = t21 * t27;
-    let t40 = -(T::lit(3.0) * (t7 * t1 + t39 * t15)) - t21 * t13 - t22 * t20 - t21 * t14
-        - t22 * t23;
-    let t41 = t24 * t27;
-    let t42 = -(T::lit(2.0) * (t7 * t3 + t41 * t15)) - t24 * t13 - t25 * t20 - t24 * t14
-        - t25 * t23 - t35 * t40;
-    let t43 = t26 * t27;
-    let t44 = t33 * t32;
-    let t45 = t37 * t36;
-    let t46 = -(t7 * t5) - t26 * t14 - t6 * t5 * t23 - t43 * t15 - t44 * t40 - t45 * t42;
-    let t47 = T::lit(1.0) / t38;
-    let t48 = t37 * t42 - t45 * t47 * t46;
-    let t49 = t33 * t40 - t35 * t48 - t44 * t47 * t46;
+    let t30 = m * l;
+    let t31 = t30 * g;
+    let t32 = u1 * u1;
+    let t33 = l * t32;
+    let t34 = l * (u2 * u2);
+    let t35 = l * (u3 * u3);
+    let t36 = -(t33 * t11) - t34 * t13;
+    let t37 = t36 - t35 * t23;
+    let t38 = F + t30 * t32 * t11 - m * t36 - m * t37;
+    let t39 = t33 * t2 + t34 * t12;
+    let t40 = t30 * t2;
+    let t41 = t30 * t11;
+    let t42 = t39 + t35 * t22;
+    let t43 = t30 * t12;
+    let t44 = t30 * t13;
+    let t45 = t30 * t22;
+    let t46 = t40 * t5;
+    let t47 = -(T::lit(3.0) * (t31 * t11 + t46 * t38)) - t40 * t36 - t41 * t39
+        - t40 * t37 - t41 * t42;
+    let t48 = t43 * t5;
+    let t49 = -(T::lit(2.0) * (t31 * t13 + t48 * t38)) - t43 * t36 - t44 * t39
+        - t43 * t37 - t44 * t42 - t25 * t47;
+    let t50 = t45 * t5;
+    let t51 = t18 * t24;
+    let t52 = t27 * t26;
+    let t53 = -(t31 * t23) - t45 * t37 - t30 * t23 * t42 - t50 * t38 - t51 * t47
+        - t52 * t49;
+    let t54 = T::lit(1.0) / t28;
+    let t55 = t27 * t49 - t52 * t54 * t53;
+    let t56 = t18 * t47 - t25 * t55 - t51 * t54 * t53;
     Ok([
-        t27 * t15 - t43 * t47 * t46 - T::lit(3.0) * (t39 * t49)
-            - T::lit(2.0) * (t41 * t48),
-        t49,
-        t48,
-        t47 * t46,
+        t5 * t38 - t50 * t54 * t53 - T::lit(3.0) * (t46 * t56)
+            - T::lit(2.0) * (t48 * t55),
+        t56,
+        t55,
+        t54 * t53,
     ])
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_state<T: Real>(
     _t: T,
@@ -270,167 +277,174 @@ pub fn jacobian_state<T: Real>(
     let [_, u1, u2, u3] = *u;
     let [m0, m, l, g] = *params;
     let [F] = *inputs;
-    let t0 = q1.cos();
-    let t1 = q1.sin();
-    let t2 = q2.cos();
-    let t3 = q2.sin();
-    let t4 = q3.cos();
-    let t5 = q3.sin();
-    let t6 = m * l;
-    let t7 = t6 * g;
-    let t8 = u1 * u1;
-    let t9 = l * t8;
-    let t10 = u2 * u2;
-    let t11 = l * t10;
-    let t12 = u3 * u3;
-    let t13 = l * t12;
-    let t14 = m0 + T::lit(3.0) * m;
-    if !T::positive(t14) {
+    let t0 = m0 + T::lit(3.0) * m;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t15 = -(t9 * t1) - t11 * t3;
-    let t16 = t15 - t13 * t5;
-    let t17 = t6 * t8;
-    let t18 = F + t17 * t1 - m * t15 - m * t16;
-    let t19 = l * l;
-    let t20 = m * t19;
-    let t21 = t20 * t0;
-    let t22 = t20 * t1;
-    let t23 = t9 * t0 + t11 * t2;
-    let t24 = t6 * t0;
-    let t25 = t6 * t1;
-    let t26 = t23 + t13 * t4;
-    let t27 = t20 * t2;
-    let t28 = t20 * t3;
-    let t29 = t6 * t2;
-    let t30 = t6 * t3;
-    let t31 = t6 * t4;
-    let t32 = t6 * t5;
-    let t33 = t0 * t0;
-    let t34 = T::lit(1.0) / t14;
-    let t35 = m * m * t19;
-    let t36 = T::lit(3.0) * t20 - T::lit(9.0) * (t35 * t33 * t34);
-    if !T::positive(t36) {
+    let t2 = q1.cos();
+    let t3 = l * l;
+    let t4 = m * t3;
+    let t5 = t2 * t2;
+    let t6 = T::lit(1.0) / t0;
+    let t7 = m * m * t3;
+    let t8 = t4 * T::pivot_tolerance();
+    let t9 = t4 - t8;
+    let t10 = T::lit(9.0) * (t7 * t5 * t6);
+    let t11 = T::lit(3.0) * t9 - t10;
+    if !T::positive(t11) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t37 = t35 * t0;
-    let t38 = T::lit(2.0) * (t21 * t2 + t22 * t3) - T::lit(6.0) * (t37 * t2 * t34);
-    let t39 = t21 * t4 + t22 * t5 - T::lit(3.0) * (t37 * t4 * t34);
-    let t40 = T::lit(1.0) / t36;
-    let t41 = t2 * t2;
-    let t42 = T::lit(2.0) * t20 - t40 * (t38 * t38) - T::lit(4.0) * (t35 * t41 * t34);
-    if !T::positive(t42) {
+    let t12 = q1.sin();
+    let t13 = q2.cos();
+    let t14 = q2.sin();
+    let t15 = t4 * t2;
+    let t16 = t4 * t12;
+    let t17 = t7 * t2;
+    let t18 = T::lit(2.0) * (t15 * t13 + t16 * t14) - T::lit(6.0) * (t17 * t13 * t6);
+    let t19 = T::lit(1.0) / (T::lit(3.0) * t4 - t10);
+    let t20 = t19 * (t18 * t18);
+    let t21 = t13 * t13;
+    let t22 = T::lit(4.0) * (t7 * t21 * t6);
+    let t23 = T::lit(2.0) * t9 - t20 - t22;
+    if !T::positive(t23) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t43 = t40 * t38;
-    let t44 = t27 * t4 + t28 * t5 - t43 * t39 - T::lit(2.0) * (t35 * t2 * t4 * t34);
-    let t45 = t4 * t4;
-    let t46 = T::lit(1.0) / t42;
-    let t47 = t20 - t35 * t45 * t34 - t40 * (t39 * t39) - t46 * (t44 * t44);
-    if !T::positive(t47) {
+    let t24 = q3.cos();
+    let t25 = q3.sin();
+    let t26 = t4 * t13;
+    let t27 = t4 * t14;
+    let t28 = t15 * t24 + t16 * t25 - T::lit(3.0) * (t17 * t24 * t6);
+    let t29 = t19 * t18;
+    let t30 = t26 * t24 + t27 * t25 - t29 * t28 - T::lit(2.0) * (t7 * t13 * t24 * t6);
+    let t31 = t24 * t24;
+    let t32 = T::lit(1.0) / (T::lit(2.0) * t4 - t20 - t22);
+    let t33 = t4 - t7 * t31 * t6 - t19 * (t28 * t28) - t32 * (t30 * t30);
+    let t34 = t33 - t8;
+    if !T::positive(t34) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t48 = t24 * t34;
-    let t49 = -(T::lit(3.0) * (t7 * t1 + t48 * t18)) - t24 * t15 - t25 * t23 - t24 * t16
-        - t25 * t26;
-    let t50 = t29 * t34;
-    let t51 = -(T::lit(2.0) * (t7 * t3 + t50 * t18)) - t29 * t15 - t30 * t23 - t29 * t16
-        - t30 * t26 - t43 * t49;
-    let t52 = t31 * t34;
-    let t53 = t40 * t39;
-    let t54 = t46 * t44;
-    let t55 = -(t7 * t5) - t31 * t16 - t32 * t26 - t52 * t18 - t53 * t49 - t54 * t51;
-    let t56 = T::lit(1.0) / t47;
-    let t57 = t54 * t56;
-    let t58 = t46 * t51 - t57 * t55;
-    let t59 = t53 * t56;
-    let t60 = t40 * t49 - t43 * t58 - t59 * t55;
-    let t61 = t52 * t56;
-    let t62 = t34 * t18 - t61 * t55 - T::lit(3.0) * (t48 * t60)
-        - T::lit(2.0) * (t50 * t58);
-    let t63 = t20 * t8;
-    let t64 = t22 * t2;
-    let t65 = t21 * t3;
-    let t66 = T::lit(2.0) * (t65 - t64);
-    let t67 = t22 * t4;
-    let t68 = t21 * t5;
-    let t69 = t68 - t67;
-    let t70 = t63 * t0;
-    let t71 = t63 * t1;
-    let t72 = T::lit(3.0) * (t17 * t0 + t25 * t60);
-    let t73 = t56 * t55;
-    let t74 = t25 * t15 + t25 * t16 + T::lit(2.0) * (t63 * t33 + t63 * (t1 * t1))
-        - T::lit(3.0) * (t7 * t0 + t48 * t72 - t25 * t62) - t24 * t23 - t24 * t26
-        - t58 * t66 - t73 * t69;
-    let t75 = T::lit(2.0) * (t70 * t2 + t71 * t3 - t50 * t72) - t60 * t66 - t43 * t74;
-    let t76 = t70 * t4 + t71 * t5 - t60 * t69 - t52 * t72 - t53 * t74 - t54 * t75;
-    let t77 = t46 * t75 - t57 * t76;
-    let t78 = t40 * t74 - t43 * t77 - t59 * t76;
-    let t79 = t20 * t10;
-    let t80 = T::lit(2.0) * (t64 - t65);
-    let t81 = t28 * t4;
-    let t82 = t27 * t5;
-    let t83 = t82 - t81;
-    let t84 = T::lit(2.0) * (t6 * t10 * t2 + t30 * t58);
-    let t85 = T::lit(2.0) * (t79 * t0 * t2 + t79 * t1 * t3) - t58 * t80
-        - T::lit(3.0) * (t48 * t84);
-    let t86 = T::lit(2.0)
-        * (t79 * t41 + t79 * (t3 * t3) + t30 * t62 - t7 * t2 - t50 * t84) + t30 * t15
-        + t30 * t16 - t29 * t23 - t29 * t26 - t60 * t80 - t73 * t83;
-    let t87 = t86 - t43 * t85;
-    let t88 = t79 * t2 * t4 + t79 * t3 * t5 - t58 * t83 - t52 * t84 - t53 * t85
-        - t54 * t87;
-    let t89 = t46 * t87 - t57 * t88;
-    let t90 = t40 * t85 - t43 * t89 - t59 * t88;
-    let t91 = t20 * t12;
-    let t92 = t67 - t68;
-    let t93 = t81 - t82;
-    let t94 = t6 * t12 * t4 + t32 * t56 * t55;
-    let t95 = t91 * t0 * t4 + t91 * t1 * t5 - t73 * t92 - T::lit(3.0) * (t48 * t94);
-    let t96 = t91 * t2 * t4 + t91 * t3 * t5 - t73 * t93 - t43 * t95
-        - T::lit(2.0) * (t50 * t94);
-    let t97 = t32 * t16 + t91 * t45 + t91 * (t5 * t5) + t32 * t62 - t7 * t4 - t31 * t26
-        - t60 * t92 - t58 * t93 - t52 * t94 - t53 * t95 - t54 * t96;
-    let t98 = t46 * t96 - t57 * t97;
-    let t99 = t40 * t95 - t43 * t98 - t59 * t97;
-    let t100 = t20 * u1;
-    let t101 = t100 * t1;
-    let t102 = t100 * t0;
-    let t103 = t35 * u1;
-    let t104 = t103 * t1;
-    let t105 = t103 * t0 * t1 * t34 * t40;
-    let t106 = T::lit(4.0) * (t101 * t2 - t102 * t3) + T::lit(18.0) * (t105 * t38)
-        - T::lit(12.0) * (t104 * t2 * t34);
-    let t107 = T::lit(2.0) * (t101 * t4 - t102 * t5) + T::lit(18.0) * (t105 * t39)
-        - t54 * t106 - T::lit(6.0) * (t104 * t4 * t34);
-    let t108 = t46 * t106 - t57 * t107;
-    let t109 = -(t43 * t108) - t59 * t107 - T::lit(18.0) * t105;
-    let t110 = t20 * u2;
-    let t111 = t35 * u2;
-    let t112 = T::lit(4.0) * (t110 * t0 * t3 - t110 * t1 * t2)
-        - T::lit(12.0) * (t111 * t0 * t3 * t34);
-    let t113 = -(t43 * t112) - T::lit(8.0) * (t111 * t2 * t3 * t34);
-    let t114 = T::lit(2.0) * (t110 * t3 * t4 - t110 * t2 * t5) - t53 * t112 - t54 * t113
-        - T::lit(4.0) * (t111 * t3 * t4 * t34);
-    let t115 = t46 * t113 - t57 * t114;
-    let t116 = t40 * t112 - t43 * t115 - t59 * t114;
-    let t117 = t20 * u3;
-    let t118 = t35 * u3;
-    let t119 = T::lit(2.0) * (t117 * t0 * t5 - t117 * t1 * t4)
-        - T::lit(6.0) * (t118 * t0 * t5 * t34);
-    let t120 = T::lit(2.0) * (t117 * t2 * t5 - t117 * t3 * t4) - t43 * t119
-        - T::lit(4.0) * (t118 * t2 * t5 * t34);
-    let t121 = -(t53 * t119) - t54 * t120 - T::lit(2.0) * (t118 * t4 * t5 * t34);
-    let t122 = t46 * t120 - t57 * t121;
-    let t123 = t40 * t119 - t43 * t122 - t59 * t121;
+    let t35 = m * l;
+    let t36 = t35 * g;
+    let t37 = u1 * u1;
+    let t38 = l * t37;
+    let t39 = u2 * u2;
+    let t40 = l * t39;
+    let t41 = u3 * u3;
+    let t42 = l * t41;
+    let t43 = -(t38 * t12) - t40 * t14;
+    let t44 = t43 - t42 * t25;
+    let t45 = t35 * t37;
+    let t46 = F + t45 * t12 - m * t43 - m * t44;
+    let t47 = t38 * t2 + t40 * t13;
+    let t48 = t35 * t2;
+    let t49 = t35 * t12;
+    let t50 = t47 + t42 * t24;
+    let t51 = t35 * t13;
+    let t52 = t35 * t14;
+    let t53 = t35 * t24;
+    let t54 = t35 * t25;
+    let t55 = t48 * t6;
+    let t56 = -(T::lit(3.0) * (t36 * t12 + t55 * t46)) - t48 * t43 - t49 * t47
+        - t48 * t44 - t49 * t50;
+    let t57 = t51 * t6;
+    let t58 = -(T::lit(2.0) * (t36 * t14 + t57 * t46)) - t51 * t43 - t52 * t47
+        - t51 * t44 - t52 * t50 - t29 * t56;
+    let t59 = t53 * t6;
+    let t60 = t19 * t28;
+    let t61 = t32 * t30;
+    let t62 = -(t36 * t25) - t53 * t44 - t54 * t50 - t59 * t46 - t60 * t56 - t61 * t58;
+    let t63 = T::lit(1.0) / t33;
+    let t64 = t61 * t63;
+    let t65 = t32 * t58 - t64 * t62;
+    let t66 = t60 * t63;
+    let t67 = t19 * t56 - t29 * t65 - t66 * t62;
+    let t68 = t59 * t63;
+    let t69 = t6 * t46 - t68 * t62 - T::lit(3.0) * (t55 * t67)
+        - T::lit(2.0) * (t57 * t65);
+    let t70 = t4 * t37;
+    let t71 = t16 * t13;
+    let t72 = t15 * t14;
+    let t73 = T::lit(2.0) * (t72 - t71);
+    let t74 = t16 * t24;
+    let t75 = t15 * t25;
+    let t76 = t75 - t74;
+    let t77 = t70 * t2;
+    let t78 = t70 * t12;
+    let t79 = T::lit(3.0) * (t45 * t2 + t49 * t67);
+    let t80 = t63 * t62;
+    let t81 = t49 * t43 + t49 * t44 + T::lit(2.0) * (t70 * t5 + t70 * (t12 * t12))
+        - T::lit(3.0) * (t36 * t2 + t55 * t79 - t49 * t69) - t48 * t47 - t48 * t50
+        - t65 * t73 - t80 * t76;
+    let t82 = T::lit(2.0) * (t77 * t13 + t78 * t14 - t57 * t79) - t67 * t73 - t29 * t81;
+    let t83 = t77 * t24 + t78 * t25 - t67 * t76 - t59 * t79 - t60 * t81 - t61 * t82;
+    let t84 = t32 * t82 - t64 * t83;
+    let t85 = t19 * t81 - t29 * t84 - t66 * t83;
+    let t86 = t4 * t39;
+    let t87 = T::lit(2.0) * (t71 - t72);
+    let t88 = t27 * t24;
+    let t89 = t26 * t25;
+    let t90 = t89 - t88;
+    let t91 = T::lit(2.0) * (t35 * t39 * t13 + t52 * t65);
+    let t92 = T::lit(2.0) * (t86 * t2 * t13 + t86 * t12 * t14) - t65 * t87
+        - T::lit(3.0) * (t55 * t91);
+    let t93 = T::lit(2.0)
+        * (t86 * t21 + t86 * (t14 * t14) + t52 * t69 - t36 * t13 - t57 * t91) + t52 * t43
+        + t52 * t44 - t51 * t47 - t51 * t50 - t67 * t87 - t80 * t90;
+    let t94 = t93 - t29 * t92;
+    let t95 = t86 * t13 * t24 + t86 * t14 * t25 - t65 * t90 - t59 * t91 - t60 * t92
+        - t61 * t94;
+    let t96 = t32 * t94 - t64 * t95;
+    let t97 = t19 * t92 - t29 * t96 - t66 * t95;
+    let t98 = t4 * t41;
+    let t99 = t74 - t75;
+    let t100 = t88 - t89;
+    let t101 = t35 * t41 * t24 + t54 * t63 * t62;
+    let t102 = t98 * t2 * t24 + t98 * t12 * t25 - t80 * t99 - T::lit(3.0) * (t55 * t101);
+    let t103 = t98 * t13 * t24 + t98 * t14 * t25 - t80 * t100 - t29 * t102
+        - T::lit(2.0) * (t57 * t101);
+    let t104 = t54 * t44 + t98 * t31 + t98 * (t25 * t25) + t54 * t69 - t36 * t24
+        - t53 * t50 - t67 * t99 - t65 * t100 - t59 * t101 - t60 * t102 - t61 * t103;
+    let t105 = t32 * t103 - t64 * t104;
+    let t106 = t19 * t102 - t29 * t105 - t66 * t104;
+    let t107 = t4 * u1;
+    let t108 = t107 * t12;
+    let t109 = t107 * t2;
+    let t110 = t7 * u1;
+    let t111 = t110 * t12;
+    let t112 = t110 * t2 * t12 * t6 * t19;
+    let t113 = T::lit(4.0) * (t108 * t13 - t109 * t14) + T::lit(18.0) * (t112 * t18)
+        - T::lit(12.0) * (t111 * t13 * t6);
+    let t114 = T::lit(2.0) * (t108 * t24 - t109 * t25) + T::lit(18.0) * (t112 * t28)
+        - t61 * t113 - T::lit(6.0) * (t111 * t24 * t6);
+    let t115 = t32 * t113 - t64 * t114;
+    let t116 = -(t29 * t115) - t66 * t114 - T::lit(18.0) * t112;
+    let t117 = t4 * u2;
+    let t118 = t7 * u2;
+    let t119 = T::lit(4.0) * (t117 * t2 * t14 - t117 * t12 * t13)
+        - T::lit(12.0) * (t118 * t2 * t14 * t6);
+    let t120 = -(t29 * t119) - T::lit(8.0) * (t118 * t13 * t14 * t6);
+    let t121 = T::lit(2.0) * (t117 * t14 * t24 - t117 * t13 * t25) - t60 * t119
+        - t61 * t120 - T::lit(4.0) * (t118 * t14 * t24 * t6);
+    let t122 = t32 * t120 - t64 * t121;
+    let t123 = t19 * t119 - t29 * t122 - t66 * t121;
+    let t124 = t4 * u3;
+    let t125 = t7 * u3;
+    let t126 = T::lit(2.0) * (t124 * t2 * t25 - t124 * t12 * t24)
+        - T::lit(6.0) * (t125 * t2 * t25 * t6);
+    let t127 = T::lit(2.0) * (t124 * t13 * t25 - t124 * t14 * t24) - t29 * t126
+        - T::lit(4.0) * (t125 * t13 * t25 * t6);
+    let t128 = -(t60 * t126) - t61 * t127 - T::lit(2.0) * (t125 * t24 * t25 * t6);
+    let t129 = t32 * t127 - t64 * t128;
+    let t130 = t19 * t126 - t29 * t129 - t66 * t128;
     Ok([
         [
             T::lit(0.0),
@@ -474,35 +488,33 @@ pub fn jacobian_state<T: Real>(
         ],
         [
             T::lit(0.0),
-            t34 * t72 - t61 * t76 - T::lit(3.0) * (t48 * t78)
-                - T::lit(2.0) * (t50 * t77),
-            t34 * t84 - t61 * t88 - T::lit(3.0) * (t48 * t90)
-                - T::lit(2.0) * (t50 * t89),
-            t34 * t94 - t61 * t97 - T::lit(3.0) * (t48 * t99)
-                - T::lit(2.0) * (t50 * t98),
+            t6 * t79 - t68 * t83 - T::lit(3.0) * (t55 * t85) - T::lit(2.0) * (t57 * t84),
+            t6 * t91 - t68 * t95 - T::lit(3.0) * (t55 * t97) - T::lit(2.0) * (t57 * t96),
+            t6 * t101 - t68 * t104 - T::lit(3.0) * (t55 * t106)
+                - T::lit(2.0) * (t57 * t105),
             T::lit(0.0),
-            T::lit(6.0) * (t6 * u1 * t1 * t34) - t61 * t107 - T::lit(3.0) * (t48 * t109)
-                - T::lit(2.0) * (t50 * t108),
-            T::lit(4.0) * (t6 * u2 * t3 * t34) - t61 * t114 - T::lit(3.0) * (t48 * t116)
-                - T::lit(2.0) * (t50 * t115),
-            T::lit(2.0) * (t6 * u3 * t5 * t34 - t50 * t122) - t61 * t121
-                - T::lit(3.0) * (t48 * t123),
+            T::lit(6.0) * (t35 * u1 * t12 * t6) - t68 * t114 - T::lit(3.0) * (t55 * t116)
+                - T::lit(2.0) * (t57 * t115),
+            T::lit(4.0) * (t35 * u2 * t14 * t6) - t68 * t121 - T::lit(3.0) * (t55 * t123)
+                - T::lit(2.0) * (t57 * t122),
+            T::lit(2.0) * (t35 * u3 * t25 * t6 - t57 * t129) - t68 * t128
+                - T::lit(3.0) * (t55 * t130),
         ],
-        [T::lit(0.0), t78, t90, t99, T::lit(0.0), t109, t116, t123],
-        [T::lit(0.0), t77, t89, t98, T::lit(0.0), t108, t115, t122],
+        [T::lit(0.0), t85, t97, t106, T::lit(0.0), t116, t123, t130],
+        [T::lit(0.0), t84, t96, t105, T::lit(0.0), t115, t122, t129],
         [
             T::lit(0.0),
-            t56 * t76,
-            t56 * t88,
-            t56 * t97,
+            t63 * t83,
+            t63 * t95,
+            t63 * t104,
             T::lit(0.0),
-            t56 * t107,
-            t56 * t114,
-            t56 * t121,
+            t63 * t114,
+            t63 * t121,
+            t63 * t128,
         ],
     ])
 }
-/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_inputs<T: Real>(
     _t: T,
@@ -514,70 +526,76 @@ pub fn jacobian_inputs<T: Real>(
 ) -> Result<[[T; 1]; 8], crate::real::KernelError> {
     let [_, q1, q2, q3] = *q;
     let [m0, m, l, _] = *params;
-    let t0 = q1.cos();
-    let t1 = q2.cos();
-    let t2 = q2.sin();
-    let t3 = q3.cos();
-    let t4 = q3.sin();
-    let t5 = m0 + T::lit(3.0) * m;
-    if !T::positive(t5) {
+    let t0 = m0 + T::lit(3.0) * m;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t6 = l * l;
-    let t7 = m * t6;
-    let t8 = t7 * t0;
-    let t9 = t7 * q1.sin();
-    let t10 = T::lit(1.0) / t5;
-    let t11 = m * l;
-    let t12 = t11 * t3 * t10;
-    let t13 = m * m * t6;
-    let t14 = T::lit(3.0) * t7 - T::lit(9.0) * (t13 * (t0 * t0) * t10);
-    if !T::positive(t14) {
+    let t2 = q1.cos();
+    let t3 = l * l;
+    let t4 = m * t3;
+    let t5 = T::lit(1.0) / t0;
+    let t6 = m * m * t3;
+    let t7 = t4 * T::pivot_tolerance();
+    let t8 = t4 - t7;
+    let t9 = T::lit(9.0) * (t6 * (t2 * t2) * t5);
+    let t10 = T::lit(3.0) * t8 - t9;
+    if !T::positive(t10) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t15 = t13 * t0;
-    let t16 = T::lit(2.0) * (t8 * t1 + t9 * t2) - T::lit(6.0) * (t15 * t1 * t10);
-    let t17 = t8 * t3 + t9 * t4 - T::lit(3.0) * (t15 * t3 * t10);
-    let t18 = T::lit(1.0) / t14;
-    let t19 = T::lit(2.0) * t7 - t18 * (t16 * t16)
-        - T::lit(4.0) * (t13 * (t1 * t1) * t10);
-    if !T::positive(t19) {
+    let t11 = q2.cos();
+    let t12 = q2.sin();
+    let t13 = t4 * t2;
+    let t14 = t4 * q1.sin();
+    let t15 = t6 * t2;
+    let t16 = T::lit(2.0) * (t13 * t11 + t14 * t12) - T::lit(6.0) * (t15 * t11 * t5);
+    let t17 = T::lit(1.0) / (T::lit(3.0) * t4 - t9);
+    let t18 = t17 * (t16 * t16);
+    let t19 = T::lit(4.0) * (t6 * (t11 * t11) * t5);
+    let t20 = T::lit(2.0) * t8 - t18 - t19;
+    if !T::positive(t20) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t20 = t18 * t16;
-    let t21 = t7 * t1 * t3 + t7 * t2 * t4 - t20 * t17
-        - T::lit(2.0) * (t13 * t1 * t3 * t10);
-    let t22 = T::lit(1.0) / t19;
-    let t23 = t7 - t13 * (t3 * t3) * t10 - t18 * (t17 * t17) - t22 * (t21 * t21);
-    if !T::positive(t23) {
+    let t21 = q3.cos();
+    let t22 = q3.sin();
+    let t23 = t13 * t21 + t14 * t22 - T::lit(3.0) * (t15 * t21 * t5);
+    let t24 = t17 * t16;
+    let t25 = t4 * t11 * t21 + t4 * t12 * t22 - t24 * t23
+        - T::lit(2.0) * (t6 * t11 * t21 * t5);
+    let t26 = T::lit(1.0) / (T::lit(2.0) * t4 - t18 - t19);
+    let t27 = t4 - t6 * (t21 * t21) * t5 - t17 * (t23 * t23) - t26 * (t25 * t25);
+    let t28 = t27 - t7;
+    if !T::positive(t28) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t24 = t11 * t1 * t10;
-    let t25 = t11 * t0 * t10;
-    let t26 = t25 * t18;
-    let t27 = T::lit(3.0) * (t26 * t16) - T::lit(2.0) * t24;
-    let t28 = t22 * t21;
-    let t29 = T::lit(3.0) * (t26 * t17) - t12 - t28 * t27;
-    let t30 = T::lit(1.0) / t23;
-    let t31 = t22 * t27 - t28 * t30 * t29;
-    let t32 = -(t20 * t31) - t18 * t17 * t30 * t29 - T::lit(3.0) * t26;
+    let t29 = m * l;
+    let t30 = t29 * t21 * t5;
+    let t31 = t29 * t11 * t5;
+    let t32 = t29 * t2 * t5;
+    let t33 = t32 * t17;
+    let t34 = T::lit(3.0) * (t33 * t16) - T::lit(2.0) * t31;
+    let t35 = t26 * t25;
+    let t36 = T::lit(3.0) * (t33 * t23) - t30 - t35 * t34;
+    let t37 = T::lit(1.0) / t27;
+    let t38 = t26 * t34 - t35 * t37 * t36;
+    let t39 = -(t24 * t38) - t17 * t23 * t37 * t36 - T::lit(3.0) * t33;
     Ok([
         [T::lit(0.0)],
         [T::lit(0.0)],
         [T::lit(0.0)],
         [T::lit(0.0)],
-        [t10 - t12 * t30 * t29 - T::lit(3.0) * (t25 * t32) - T::lit(2.0) * (t24 * t31)],
-        [t32],
-        [t31],
-        [t30 * t29],
+        [t5 - t30 * t37 * t36 - T::lit(3.0) * (t32 * t39) - T::lit(2.0) * (t31 * t38)],
+        [t39],
+        [t38],
+        [t37 * t36],
     ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.

@@ -34,9 +34,27 @@ pub trait Real: Float + FloatConst + 'static {
         }
     }
 
-    /// True if strictly positive (false for NaN): the pivot test.
+    /// True if strictly positive (false for NaN): the guard test.
     fn positive(x: Self) -> bool {
         x > Self::zero()
+    }
+
+    /// The relative threshold of the mass matrix's LDLᵀ pivot guards,
+    /// 64 ε (f64: 1.42e-14, f32: 7.63e-6): a pivot dₖ ≤ 64 ε · Mₖₖ is
+    /// rounding noise of the factorisation (M is numerically singular in
+    /// the direction of speed k), reported as `NonPositivePivot`.
+    fn pivot_tolerance() -> Self {
+        Self::epsilon() * Self::lit(64.0)
+    }
+
+    /// The threshold of the singular-configuration guards, √ε (f64:
+    /// 1.49e-8, f32: 3.45e-4): a denominator d of the kinematic equations
+    /// (scale 1, e.g. cos θ of an Euler sequence) or a pivot of the
+    /// constraint solve (scale: the sum of the magnitudes of its row's
+    /// speed coefficients) with |d| ≤ √ε · scale is reported as
+    /// `SingularConfiguration`: the division would amplify by more than 1/√ε.
+    fn singular_tolerance() -> Self {
+        Self::epsilon().sqrt()
     }
 }
 
@@ -55,10 +73,22 @@ impl Real for f32 {
 /// Why a kernel could not produce a result.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum KernelError {
-    /// The mass matrix is not positive definite: pivot `index` of its
-    /// factorisation is zero, negative or NaN.
+    /// The mass matrix is not (numerically) positive definite: pivot
+    /// `index` dₖ of its LDLᵀ factorisation is NaN or dₖ ≤ 64 ε · Mₖₖ
+    /// ([`Real::pivot_tolerance`]).
     NonPositivePivot {
         /// which pivot (0-based, in speed order)
+        index: usize,
+    },
+    /// The configuration is singular for the model's equations: a
+    /// configuration-dependent denominator d (of the kinematic equations,
+    /// e.g. cos θ of an Euler sequence, or a pivot of the dependent-speed
+    /// solve) is NaN or |d| ≤ √ε · scale ([`Real::singular_tolerance`]).
+    /// Checked before the division; the kernel's documentation lists which
+    /// denominator each index is.
+    SingularConfiguration {
+        /// which guard (0-based: the constraint solve's pivots, then the
+        /// kinematic equations' denominators)
         index: usize,
     },
     /// A slice handed to a slice-based entry point (`registry`) does not
@@ -77,7 +107,16 @@ impl core::fmt::Display for KernelError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
             KernelError::NonPositivePivot { index } => {
-                write!(f, "mass matrix is not positive definite (pivot {index} is not > 0)")
+                write!(
+                    f,
+                    "mass matrix is not positive definite (pivot {index} is not > 64 eps times its diagonal entry)"
+                )
+            }
+            KernelError::SingularConfiguration { index } => {
+                write!(
+                    f,
+                    "singular configuration (denominator {index} is not > sqrt(eps) times its scale)"
+                )
             }
             KernelError::Length {
                 argument,

@@ -149,7 +149,7 @@ pub fn forcing<T: Real>(
         N + q_2 * t2 - p * t3,
     ]
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn qdot<T: Real>(
     _t: T,
@@ -158,28 +158,34 @@ pub fn qdot<T: Real>(
     _params: &[T; 8],
     _specified: &[T; 0],
     _inputs: &[T; 6],
-) -> [T; 6] {
+) -> Result<[T; 6], crate::real::KernelError> {
     let [_, _, _, phi, theta, psi] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
-    let t0 = psi.cos();
-    let t1 = psi.sin();
-    let t2 = theta.cos();
-    let t3 = theta.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t1 * t3;
-    let t8 = q_2 * t5 + r * t4;
-    [
-        u_2 * t0 * t2 + v * (t6 * t5 - t1 * t4) + w * (t1 * t5 + t6 * t4),
-        u_2 * t1 * t2 + v * (t0 * t4 + t7 * t5) + w * (t7 * t4 - t0 * t5),
-        v * t2 * t5 + w * t2 * t4 - u_2 * t3,
-        p + t8 * theta.tan(),
-        q_2 * t4 - r * t5,
-        t8 / t2,
-    ]
+    let t0 = theta.cos();
+    let t1 = t0.abs() - T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t2 = psi.cos();
+    let t3 = psi.sin();
+    let t4 = theta.sin();
+    let t5 = phi.cos();
+    let t6 = phi.sin();
+    let t7 = t2 * t4;
+    let t8 = t3 * t4;
+    let t9 = q_2 * t6 + r * t5;
+    Ok([
+        u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
+        u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
+        v * t0 * t6 + w * t0 * t5 - u_2 * t4,
+        p + t9 * theta.tan(),
+        q_2 * t5 - r * t6,
+        t9 / t0,
+    ])
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn udot<T: Real>(
     _t: T,
@@ -193,55 +199,59 @@ pub fn udot<T: Real>(
     let [u_2, v, w, p, q_2, r] = *u;
     let [m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g] = *params;
     let [X, Y, Z, L, M, N] = *inputs;
-    if !T::positive(m) {
+    let t0 = m - m * T::pivot_tolerance();
+    if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    if !T::positive(Ixx) {
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t0 = m * g;
-    let t1 = t0 * theta.cos();
-    let t2 = Ixx * p - Ixy * q_2 - Ixz * r;
-    let t3 = Iyy * q_2 - Ixy * p - Iyz * r;
-    let t4 = Izz * r - Ixz * p - Iyz * q_2;
-    let t5 = L + r * t3 - q_2 * t4;
-    let t6 = T::lit(1.0) / Ixx;
-    let t7 = Iyy - t6 * (Ixy * Ixy);
-    if !T::positive(t7) {
+    let t2 = T::lit(1.0) / Ixx;
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t8 = t6 * Ixy;
-    let t9 = -Iyz - t8 * Ixz;
-    let t10 = T::lit(1.0) / t7;
-    let t11 = Izz - t6 * (Ixz * Ixz) - t10 * (t9 * t9);
-    if !T::positive(t11) {
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = Izz - t2 * (Ixz * Ixz) - t7 * (t6 * t6);
+    let t9 = t8 - Izz * T::pivot_tolerance();
+    if !T::positive(t9) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t12 = M + p * t4 + t8 * t5 - r * t2;
-    let t13 = t6 * Ixz;
-    let t14 = t10 * t9;
-    let t15 = N + q_2 * t2 + t13 * t5 - p * t3 - t14 * t12;
-    let t16 = T::lit(1.0) / t11;
-    let t17 = t10 * t12 - t14 * t16 * t15;
-    let t18 = T::lit(1.0) / m;
+    let t10 = m * g;
+    let t11 = t10 * theta.cos();
+    let t12 = Ixx * p - Ixy * q_2 - Ixz * r;
+    let t13 = Iyy * q_2 - Ixy * p - Iyz * r;
+    let t14 = Izz * r - Ixz * p - Iyz * q_2;
+    let t15 = L + r * t13 - q_2 * t14;
+    let t16 = M + p * t14 + t5 * t15 - r * t12;
+    let t17 = t2 * Ixz;
+    let t18 = t7 * t6;
+    let t19 = N + q_2 * t12 + t17 * t15 - p * t13 - t18 * t16;
+    let t20 = T::lit(1.0) / t8;
+    let t21 = t7 * t16 - t18 * t20 * t19;
+    let t22 = T::lit(1.0) / m;
     Ok([
-        t18 * (X - t0 * theta.sin() - m * (w * q_2 - v * r)),
-        t18 * (Y + t1 * phi.sin() - m * (u_2 * r - w * p)),
-        t18 * (Z + t1 * phi.cos() - m * (v * p - u_2 * q_2)),
-        t6 * t5 + t8 * t17 + t13 * t16 * t15,
-        t17,
-        t16 * t15,
+        t22 * (X - t10 * theta.sin() - m * (w * q_2 - v * r)),
+        t22 * (Y + t11 * phi.sin() - m * (u_2 * r - w * p)),
+        t22 * (Z + t11 * phi.cos() - m * (v * p - u_2 * q_2)),
+        t2 * t15 + t5 * t21 + t17 * t20 * t19,
+        t21,
+        t20 * t19,
     ])
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_state<T: Real>(
     _t: T,
@@ -254,100 +264,110 @@ pub fn jacobian_state<T: Real>(
     let [_, _, _, phi, theta, psi] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
     let [m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g] = *params;
-    if !T::positive(m) {
+    let t0 = m - m * T::pivot_tolerance();
+    if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    if !T::positive(Ixx) {
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t0 = psi.cos();
-    let t1 = psi.sin();
-    let t2 = theta.cos();
-    let t3 = theta.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t6 * t5;
-    let t8 = t1 * t4;
-    let t9 = t7 - t8;
-    let t10 = t1 * t5 + t6 * t4;
-    let t11 = t0 * t4;
-    let t12 = t1 * t3;
-    let t13 = t12 * t5;
-    let t14 = t12 * t4;
-    let t15 = t0 * t5;
-    let t16 = t14 - t15;
-    let t17 = u_2 * t0;
-    let t18 = u_2 * t1;
-    let t19 = q_2 * t5;
-    let t20 = r * t4;
-    let t21 = t19 + t20;
-    let t22 = theta.tan();
-    let t23 = q_2 * t4 - r * t5;
-    let t24 = Ixx * p;
-    let t25 = Ixy * q_2;
-    let t26 = Ixz * r;
-    let t27 = Iyy * q_2;
-    let t28 = Ixy * p;
-    let t29 = Iyz * r;
-    let t30 = Izz * r;
-    let t31 = Ixz * p;
-    let t32 = Iyz * q_2;
-    let t33 = T::lit(1.0) / Ixx;
-    let t34 = Iyy - t33 * (Ixy * Ixy);
-    if !T::positive(t34) {
+    let t2 = T::lit(1.0) / Ixx;
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t35 = t33 * Ixy;
-    let t36 = -Iyz - t35 * Ixz;
-    let t37 = T::lit(1.0) / t34;
-    let t38 = Izz - t33 * (Ixz * Ixz) - t37 * (t36 * t36);
-    if !T::positive(t38) {
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = Izz - t2 * (Ixz * Ixz) - t7 * (t6 * t6);
+    let t9 = t8 - Izz * T::pivot_tolerance();
+    if !T::positive(t9) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t39 = g * t2;
-    let t40 = g * t3;
-    let t41 = Ixz * q_2;
-    let t42 = Ixy * r;
-    let t43 = t41 - t42;
-    let t44 = t30 + t35 * t43 - t32 - Ixx * r - T::lit(2.0) * t31;
-    let t45 = t33 * Ixz;
-    let t46 = t37 * t36;
-    let t47 = t29 + Ixx * q_2 + t45 * t43 + T::lit(2.0) * t28 - t27 - t46 * t44;
-    let t48 = T::lit(1.0) / t38;
-    let t49 = t46 * t48;
-    let t50 = t37 * t44 - t49 * t47;
-    let t51 = t45 * t48;
-    let t52 = t31 + Iyy * r + T::lit(2.0) * t32 - t30;
-    let t53 = Iyz * p;
-    let t54 = t42 + t35 * t52 - t53;
-    let t55 = t24 + t45 * t52 - t26 - Iyy * p - t46 * t54 - T::lit(2.0) * t25;
-    let t56 = t37 * t54 - t49 * t55;
-    let t57 = t27 - t28 - Izz * q_2 - T::lit(2.0) * t29;
-    let t58 = t25 + Izz * p + t35 * t57 + T::lit(2.0) * t26 - t24;
-    let t59 = t53 + t45 * t57 - t41 - t46 * t58;
-    let t60 = t37 * t58 - t49 * t59;
-    let t61 = -t11 - t13;
-    let t62 = T::lit(1.0) / t2;
+    let t10 = theta.cos();
+    let t11 = t10.abs() - T::singular_tolerance();
+    if !T::positive(t11) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t12 = psi.cos();
+    let t13 = psi.sin();
+    let t14 = theta.sin();
+    let t15 = phi.cos();
+    let t16 = phi.sin();
+    let t17 = t12 * t14;
+    let t18 = t17 * t16;
+    let t19 = t13 * t15;
+    let t20 = t18 - t19;
+    let t21 = t13 * t16 + t17 * t15;
+    let t22 = t12 * t15;
+    let t23 = t13 * t14;
+    let t24 = t23 * t16;
+    let t25 = t23 * t15;
+    let t26 = t12 * t16;
+    let t27 = t25 - t26;
+    let t28 = u_2 * t12;
+    let t29 = u_2 * t13;
+    let t30 = q_2 * t16;
+    let t31 = r * t15;
+    let t32 = t30 + t31;
+    let t33 = theta.tan();
+    let t34 = q_2 * t15 - r * t16;
+    let t35 = Ixx * p;
+    let t36 = Ixy * q_2;
+    let t37 = Ixz * r;
+    let t38 = Iyy * q_2;
+    let t39 = Ixy * p;
+    let t40 = Iyz * r;
+    let t41 = Izz * r;
+    let t42 = Ixz * p;
+    let t43 = Iyz * q_2;
+    let t44 = g * t10;
+    let t45 = g * t14;
+    let t46 = Ixz * q_2;
+    let t47 = Ixy * r;
+    let t48 = t46 - t47;
+    let t49 = t41 + t5 * t48 - t43 - Ixx * r - T::lit(2.0) * t42;
+    let t50 = t2 * Ixz;
+    let t51 = t7 * t6;
+    let t52 = t40 + Ixx * q_2 + t50 * t48 + T::lit(2.0) * t39 - t38 - t51 * t49;
+    let t53 = T::lit(1.0) / t8;
+    let t54 = t51 * t53;
+    let t55 = t7 * t49 - t54 * t52;
+    let t56 = t50 * t53;
+    let t57 = t42 + Iyy * r + T::lit(2.0) * t43 - t41;
+    let t58 = Iyz * p;
+    let t59 = t47 + t5 * t57 - t58;
+    let t60 = t35 + t50 * t57 - t37 - Iyy * p - t51 * t59 - T::lit(2.0) * t36;
+    let t61 = t7 * t59 - t54 * t60;
+    let t62 = t38 - t39 - Izz * q_2 - T::lit(2.0) * t40;
+    let t63 = t36 + Izz * p + t5 * t62 + T::lit(2.0) * t37 - t35;
+    let t64 = t58 + t50 * t62 - t46 - t51 * t63;
+    let t65 = t7 * t63 - t54 * t64;
+    let t66 = -t22 - t24;
+    let t67 = T::lit(1.0) / t10;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t10 + w * (t8 - t7),
-            v * t0 * t2 * t5 + w * t0 * t2 * t4 - t17 * t3,
-            v * t61 + w * (t15 - t14) - t18 * t2,
-            t0 * t2,
-            t9,
-            t10,
+            v * t21 + w * (t19 - t18),
+            v * t12 * t10 * t16 + w * t12 * t10 * t15 - t28 * t14,
+            v * t66 + w * (t26 - t25) - t29 * t10,
+            t12 * t10,
+            t20,
+            t21,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -356,12 +376,12 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t16 + w * t61,
-            v * t1 * t2 * t5 + w * t1 * t2 * t4 - t18 * t3,
-            t17 * t2 + v * t9 + w * t10,
-            t1 * t2,
-            t11 + t13,
-            t16,
+            v * t27 + w * t66,
+            v * t13 * t10 * t16 + w * t13 * t10 * t15 - t29 * t14,
+            t28 * t10 + v * t20 + w * t21,
+            t13 * t10,
+            t22 + t24,
+            t27,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -370,12 +390,12 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t2 * t4 - w * t2 * t5,
-            -(v * t3 * t5) - w * t3 * t4 - u_2 * t2,
+            v * t10 * t15 - w * t10 * t16,
+            -(v * t14 * t16) - w * t14 * t15 - u_2 * t10,
             T::lit(0.0),
-            -t3,
-            t2 * t5,
-            t2 * t4,
+            -t14,
+            t10 * t16,
+            t10 * t15,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -384,50 +404,50 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t22 * t23,
-            t21 * (t22 * t22 + T::lit(1.0)),
+            t33 * t34,
+            t32 * (t33 * t33 + T::lit(1.0)),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            t5 * t22,
-            t4 * t22,
+            t16 * t33,
+            t15 * t33,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t19 - t20,
+            -t30 - t31,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t4,
-            -t5,
+            t15,
+            -t16,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t62 * t23,
-            t62 * t62 * t3 * t21,
+            t67 * t34,
+            t67 * t67 * t14 * t32,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t62 * t5,
-            t62 * t4,
+            t67 * t16,
+            t67 * t15,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t39,
+            -t44,
             T::lit(0.0),
             T::lit(0.0),
             r,
@@ -440,8 +460,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t39 * t4,
-            -(t40 * t5),
+            t44 * t15,
+            -(t45 * t16),
             T::lit(0.0),
             -r,
             T::lit(0.0),
@@ -454,8 +474,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t39 * t5),
-            -(t40 * t4),
+            -(t44 * t16),
+            -(t45 * t15),
             T::lit(0.0),
             q_2,
             -p,
@@ -474,9 +494,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t33 * t43 + t35 * t50 + t51 * t47,
-            t33 * t52 + t35 * t56 + t51 * t55,
-            t33 * t57 + t35 * t60 + t51 * t59,
+            t2 * t48 + t5 * t55 + t56 * t52,
+            t2 * t57 + t5 * t61 + t56 * t60,
+            t2 * t62 + t5 * t65 + t56 * t64,
         ],
         [
             T::lit(0.0),
@@ -488,9 +508,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t50,
-            t56,
-            t60,
+            t55,
+            t61,
+            t65,
         ],
         [
             T::lit(0.0),
@@ -502,13 +522,13 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t48 * t47,
-            t48 * t55,
-            t48 * t59,
+            t53 * t52,
+            t53 * t60,
+            t53 * t64,
         ],
     ])
 }
-/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_inputs<T: Real>(
     _t: T,
@@ -519,44 +539,48 @@ pub fn jacobian_inputs<T: Real>(
     _inputs: &[T; 6],
 ) -> Result<[[T; 6]; 12], crate::real::KernelError> {
     let [m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, _] = *params;
-    if !T::positive(m) {
+    let t0 = m - m * T::pivot_tolerance();
+    if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    if !T::positive(Ixx) {
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t0 = T::lit(1.0) / m;
-    let t1 = T::lit(1.0) / Ixx;
-    let t2 = Iyy - t1 * (Ixy * Ixy);
-    if !T::positive(t2) {
+    let t2 = T::lit(1.0) / Ixx;
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t3 = T::lit(1.0) / t2;
-    let t4 = t1 * Ixy;
-    let t5 = -Iyz - t4 * Ixz;
-    let t6 = t5 * t5;
-    let t7 = Izz - t1 * (Ixz * Ixz) - t3 * t6;
-    if !T::positive(t7) {
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = t6 * t6;
+    let t9 = Izz - t2 * (Ixz * Ixz) - t7 * t8;
+    let t10 = t9 - Izz * T::pivot_tolerance();
+    if !T::positive(t10) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t8 = T::lit(1.0) / t7;
-    let t9 = t1 * Ixz;
-    let t10 = t4 * t3;
-    let t11 = t10 * t5;
-    let t12 = t9 - t11;
-    let t13 = t3 * t5 * t8;
-    let t14 = t10 - t13 * t12;
-    let t15 = t9 * t8;
-    let t16 = -t13;
-    let t17 = t3 + t3 * t3 * t6 * t8;
+    let t11 = T::lit(1.0) / m;
+    let t12 = T::lit(1.0) / t9;
+    let t13 = t2 * Ixz;
+    let t14 = t5 * t7;
+    let t15 = t14 * t6;
+    let t16 = t13 - t15;
+    let t17 = t7 * t6 * t12;
+    let t18 = t14 - t17 * t16;
+    let t19 = t13 * t12;
+    let t20 = -t17;
+    let t21 = t7 + t7 * t7 * t8 * t12;
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -564,19 +588,19 @@ pub fn jacobian_inputs<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [t0, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [T::lit(0.0), t0, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [T::lit(0.0), T::lit(0.0), t0, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [t11, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), t11, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), t11, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t1 + t4 * t14 + t15 * t12,
-            t4 * t17 - t9 * t3 * t5 * t8,
-            t15 - t11 * t8,
+            t2 + t5 * t18 + t19 * t16,
+            t5 * t21 - t13 * t7 * t6 * t12,
+            t19 - t15 * t12,
         ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t14, t17, t16],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t8 * t12, t16, t8],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t18, t21, t20],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t12 * t16, t20, t12],
     ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
@@ -588,7 +612,7 @@ pub fn rhs<T: Real>(
     specified: &[T; 0],
     inputs: &[T; 6],
 ) -> Result<[T; 12], crate::real::KernelError> {
-    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5] = qdot(t, q, u, params, specified, inputs);
+    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5] = qdot(t, q, u, params, specified, inputs)?;
     let [p1_0, p1_1, p1_2, p1_3, p1_4, p1_5] = udot(t, q, u, params, specified, inputs)?;
     Ok([p0_0, p0_1, p0_2, p0_3, p0_4, p0_5, p1_0, p1_1, p1_2, p1_3, p1_4, p1_5])
 }
@@ -612,7 +636,7 @@ pub fn evaluate(
     let udot_out: &mut [f64; 6] = fixed_mut("udot", out.udot)?;
     let mass_matrix_value = mass_matrix(args.t, q, u, params, specified, inputs);
     let forcing_value = forcing(args.t, q, u, params, specified, inputs);
-    let qdot_value = qdot(args.t, q, u, params, specified, inputs);
+    let qdot_value = qdot(args.t, q, u, params, specified, inputs)?;
     let udot_value = udot(args.t, q, u, params, specified, inputs)?;
     for (o, v) in mass_matrix_out.iter_mut().zip(mass_matrix_value.iter().flatten()) {
         *o = *v;
@@ -642,7 +666,7 @@ pub fn rhs_slices<T: Real>(
     let specified: &[T; 0] = fixed("specified", specified)?;
     let inputs: &[T; 6] = fixed("inputs", inputs)?;
     let xdot: &mut [T; 12] = fixed_mut("xdot", xdot)?;
-    let qdot_value = qdot(t, &q, &u, params, specified, inputs);
+    let qdot_value = qdot(t, &q, &u, params, specified, inputs)?;
     let udot_value = udot(t, &q, &u, params, specified, inputs)?;
     for (o, v) in xdot.iter_mut().zip(qdot_value.iter().chain(udot_value.iter())) {
         *o = *v;

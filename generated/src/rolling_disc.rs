@@ -207,7 +207,7 @@ pub fn forcing<T: Real>(
             - m * (t28 * t25 - t8 * t4 * t3 - t27 * t5) * t43,
     ]
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn qdot<T: Real>(
     _t: T,
@@ -216,30 +216,36 @@ pub fn qdot<T: Real>(
     params: &[T; 3],
     _specified: &[T; 0],
     _inputs: &[T; 0],
-) -> [T; 5] {
+) -> Result<[T; 5], crate::real::KernelError> {
     let [q1, q2, _, _, _] = *q;
     let [u1, u2, u3] = *u;
     let [_, R, _] = *params;
     let t0 = q2.cos();
-    let t1 = q2.sin();
-    let t2 = T::lit(1.0) / t0;
-    let t3 = q2.tan();
-    let t4 = R * q1.cos();
-    let t5 = R * q1.sin();
-    let t6 = t1 * t1;
-    let t7 = t0 * t0;
-    let t8 = t4 * t7;
-    let t9 = t2 - t1 * t3;
-    let t10 = t5 * t7;
-    [
-        u3 * t2,
+    let t1 = t0.abs() - T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t2 = q2.sin();
+    let t3 = T::lit(1.0) / t0;
+    let t4 = q2.tan();
+    let t5 = R * q1.cos();
+    let t6 = R * q1.sin();
+    let t7 = t2 * t2;
+    let t8 = t0 * t0;
+    let t9 = t5 * t8;
+    let t10 = t3 - t2 * t4;
+    let t11 = t6 * t8;
+    Ok([
+        u3 * t3,
         u1,
-        u2 - u3 * t3,
-        u2 * (t4 * t6 + t8) + u3 * (t4 * t1 * t9 - t4 * t2 * t1 - t8 * t3),
-        u2 * (t10 + t5 * t6) + u3 * (t5 * t1 * t9 - t5 * t2 * t1 - t10 * t3),
-    ]
+        u2 - u3 * t4,
+        u2 * (t5 * t7 + t9) + u3 * (t5 * t2 * t10 - t5 * t3 * t2 - t9 * t4),
+        u2 * (t11 + t6 * t7) + u3 * (t6 * t2 * t10 - t6 * t3 * t2 - t11 * t4),
+    ])
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn udot<T: Real>(
     _t: T,
@@ -252,118 +258,127 @@ pub fn udot<T: Real>(
     let [q1, q2, _, _, _] = *q;
     let [u1, u2, u3] = *u;
     let [m, R, g] = *params;
-    let t0 = q1.cos();
-    let t1 = q1.sin();
-    let t2 = q2.cos();
-    let t3 = q2.sin();
-    let t4 = m * (R * R);
-    let t5 = T::lit(1.0) / t2;
-    let t6 = q2.tan();
-    let t7 = m * R;
-    let t8 = R * t0;
-    let t9 = R * t1;
-    let t10 = t5 * t5;
-    let t11 = t3 * t3;
-    let t12 = R * u1;
-    let t13 = t12 * u3;
-    let t14 = t13 * t0;
-    let t15 = u3 * u3;
-    let t16 = R * t15;
-    let t17 = u1 * u1;
-    let t18 = R * t17;
-    let t19 = t13 * t1;
-    let t20 = u2 + u3 * t5 * t3 - u3 * t6;
-    let t21 = t6 * t6 + T::lit(1.0);
-    let t22 = u1 * u3;
-    let t23 = t5 * t3 - t6;
-    let t24 = t2 * t2;
-    let t25 = t8 * t24;
-    let t26 = t5 - t3 * t6;
-    let t27 = t8 * t3;
-    let t28 = t27 * t26;
-    let t29 = t25 * t6;
-    let t30 = t28 - t8 * t5 * t3 - t29;
-    let t31 = t9 * t24;
-    let t32 = t31 * t6;
-    let t33 = t9 * t3;
-    let t34 = t33 * t26;
-    let t35 = t34 - t9 * t5 * t3 - t32;
-    let t36 = t12 * t0;
-    let t37 = R * u3;
-    let t38 = t37 * t1;
-    let t39 = t37 * t0;
-    let t40 = t12 * t1;
-    let t41 = t38 * t5;
-    let t42 = t38 * t2;
-    let t43 = u1 * t10 * t3 - u1 * t2 * t6 - u1 * t3 * t21;
-    let t44 = t36 * t2;
-    let t45 = t39 * t2;
-    let t46 = t39 * t5;
-    let t47 = t40 * t2;
-    let t48 = T::lit(1.25) * t4;
-    if !T::positive(t48) {
+    let t0 = m * (R * R);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    let t2 = T::lit(1.25) * t1;
+    if !T::positive(t2) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t49 = t28 - t29;
-    let t50 = t34 - t32;
-    let t51 = t14 * t10 * t11 + u2 * (-(t41 * t11) - t42)
-        + u3
-            * (t38 * t10 * t3 + t44 * t26 + t27 * t43 + t42 * t6
-                + T::lit(2.0) * (t44 * t3 * t6) - t36 * t10 * t11 - t36 - t41 * t3 * t26
-                - t36 * t24 * t21) + T::lit(2.0) * t14;
-    let t52 = t51 - t16 * t1 * t10 * t3 - t18 * t1 * t3;
-    let t53 = t16 * t0 * t10 * t3 + t19 * t10 * t11 + t18 * t0 * t3
-        + u2 * (t45 + t46 * t11)
-        + u3
-            * (t46 * t3 * t26 + t47 * t26 + t33 * t43 + T::lit(2.0) * (t47 * t3 * t6)
-                - t39 * t10 * t3 - t40 * t10 * t11 - t40 - t45 * t6 - t40 * t24 * t21)
-        + T::lit(2.0) * t19;
-    let t54 = t7 * t0;
-    let t55 = t54 * t2;
-    let t56 = t7 * t1;
-    let t57 = t56 * t2;
-    let t58 = T::lit(1.5) * t4;
-    if !T::positive(t58) {
+    let t3 = T::lit(1.5) * t1;
+    if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t59 = t4 * t23;
-    let t60 = t22 * t10 * t11 + t22 - t22 * t21;
-    let t61 = t57 * t30 - t55 * t35;
-    let t62 = T::lit(0.5) * t59 + t54 * t30 + t56 * t35 + t4 * t5 * t3;
-    let t63 = t54 * t5 * t3;
-    let t64 = t56 * t5 * t3;
-    let t65 = m * t30;
-    let t66 = m * t35;
-    let t67 = T::lit(1.0) / R;
-    let t68 = T::lit(1.0) / m * (t67 * t67);
-    let t69 = T::lit(0.25) * t4 + T::lit(0.5) * (t4 * (t23 * t23)) + t63 * t49
-        + t64 * t50 + t65 * t49 + t66 * t50 - T::lit(0.8) * (t68 * (t61 * t61))
-        - T::lit(0.6666666666666666) * (t68 * (t62 * t62));
-    if !T::positive(t69) {
+    let t4 = q1.cos();
+    let t5 = q1.sin();
+    let t6 = q2.cos();
+    let t7 = q2.sin();
+    let t8 = T::lit(1.0) / t6;
+    let t9 = q2.tan();
+    let t10 = R * t4;
+    let t11 = R * t5;
+    let t12 = t8 * t7 - t9;
+    let t13 = t8 - t7 * t9;
+    let t14 = t10 * t7;
+    let t15 = t14 * t13;
+    let t16 = t6 * t6;
+    let t17 = t10 * t16;
+    let t18 = t17 * t9;
+    let t19 = t15 - t10 * t8 * t7 - t18;
+    let t20 = t11 * t16;
+    let t21 = t20 * t9;
+    let t22 = t11 * t7;
+    let t23 = t22 * t13;
+    let t24 = t23 - t11 * t8 * t7 - t21;
+    let t25 = t15 - t18;
+    let t26 = t23 - t21;
+    let t27 = t0 * t12;
+    let t28 = m * R;
+    let t29 = t28 * t5;
+    let t30 = t29 * t6;
+    let t31 = t28 * t4;
+    let t32 = t31 * t6;
+    let t33 = t30 * t19 - t32 * t24;
+    let t34 = T::lit(0.5) * t27 + t31 * t19 + t29 * t24 + t0 * t8 * t7;
+    let t35 = t31 * t8 * t7;
+    let t36 = t29 * t8 * t7;
+    let t37 = m * t19;
+    let t38 = m * t24;
+    let t39 = T::lit(0.25) * t0 + T::lit(0.5) * (t0 * (t12 * t12)) + t35 * t25
+        + t36 * t26 + t37 * t25 + t38 * t26;
+    let t40 = T::lit(1.0) / R;
+    let t41 = T::lit(1.0) / m * (t40 * t40);
+    let t42 = T::lit(0.8) * (t41 * (t33 * t33));
+    let t43 = T::lit(0.6666666666666666) * (t41 * (t34 * t34));
+    let t44 = t39 - t39 * T::pivot_tolerance() - t42 - t43;
+    if !T::positive(t44) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t70 = t68
-        * (t7 * g * t3 + t55 * t53
-            + T::lit(0.25) * (t4 * u3 * t20 - t4 * (t15 * t5 * t3 - u3 * t20))
-            - t57 * t52 - t4 * t17 * t2 * t3);
-    let t71 = t68
-        * (-(T::lit(0.5) * (t4 * t60)) - m * (t8 * t11 + t25) * t52
-            - m * (t31 + t9 * t11) * t53);
-    let t72 = -(T::lit(0.25) * (t4 * u1 * t20 + t4 * (u1 * t20 - t22 * t5 * t3)))
-        - T::lit(0.5) * (t59 * t60) - t63 * t52 - t64 * t53 - t65 * t52 - t66 * t53
-        - T::lit(0.8) * (t70 * t61);
-    let t73 = t72 - T::lit(0.6666666666666666) * (t71 * t62);
-    let t74 = T::lit(1.0) / t69;
+    let t45 = t6.abs() - T::singular_tolerance();
+    if !T::positive(t45) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t46 = t8 * t8;
+    let t47 = t7 * t7;
+    let t48 = R * u1;
+    let t49 = t48 * u3;
+    let t50 = t49 * t4;
+    let t51 = u3 * u3;
+    let t52 = R * t51;
+    let t53 = u1 * u1;
+    let t54 = R * t53;
+    let t55 = t49 * t5;
+    let t56 = u2 + u3 * t8 * t7 - u3 * t9;
+    let t57 = t9 * t9 + T::lit(1.0);
+    let t58 = u1 * u3;
+    let t59 = t48 * t4;
+    let t60 = R * u3;
+    let t61 = t60 * t5;
+    let t62 = t60 * t4;
+    let t63 = t48 * t5;
+    let t64 = t61 * t8;
+    let t65 = t61 * t6;
+    let t66 = u1 * t46 * t7 - u1 * t6 * t9 - u1 * t7 * t57;
+    let t67 = t59 * t6;
+    let t68 = t62 * t6;
+    let t69 = t62 * t8;
+    let t70 = t63 * t6;
+    let t71 = t50 * t46 * t47 + u2 * (-(t64 * t47) - t65)
+        + u3
+            * (t61 * t46 * t7 + t67 * t13 + t14 * t66 + t65 * t9
+                + T::lit(2.0) * (t67 * t7 * t9) - t59 * t46 * t47 - t59 - t64 * t7 * t13
+                - t59 * t16 * t57) + T::lit(2.0) * t50;
+    let t72 = t71 - t52 * t5 * t46 * t7 - t54 * t5 * t7;
+    let t73 = t52 * t4 * t46 * t7 + t55 * t46 * t47 + t54 * t4 * t7
+        + u2 * (t68 + t69 * t47)
+        + u3
+            * (t69 * t7 * t13 + t70 * t13 + t22 * t66 + T::lit(2.0) * (t70 * t7 * t9)
+                - t62 * t46 * t7 - t63 * t46 * t47 - t63 - t68 * t9 - t63 * t16 * t57)
+        + T::lit(2.0) * t55;
+    let t74 = t58 * t46 * t47 + t58 - t58 * t57;
+    let t75 = t41
+        * (t28 * g * t7 + t32 * t73
+            + T::lit(0.25) * (t0 * u3 * t56 - t0 * (t51 * t8 * t7 - u3 * t56))
+            - t30 * t72 - t0 * t53 * t6 * t7);
+    let t76 = t41
+        * (-(T::lit(0.5) * (t0 * t74)) - m * (t10 * t47 + t17) * t72
+            - m * (t20 + t11 * t47) * t73);
+    let t77 = -(T::lit(0.25) * (t0 * u1 * t56 + t0 * (u1 * t56 - t58 * t8 * t7)))
+        - T::lit(0.5) * (t27 * t74) - t35 * t72 - t36 * t73 - t37 * t72 - t38 * t73
+        - T::lit(0.8) * (t75 * t33);
+    let t78 = t77 - T::lit(0.6666666666666666) * (t76 * t34);
+    let t79 = T::lit(1.0) / (t39 - t42 - t43);
     Ok([
-        T::lit(0.8) * (t70 - t68 * t61 * t74 * t73),
-        T::lit(0.6666666666666666) * (t71 - t68 * t62 * t74 * t73),
-        t74 * t73,
+        T::lit(0.8) * (t75 - t41 * t33 * t79 * t78),
+        T::lit(0.6666666666666666) * (t76 - t41 * t34 * t79 * t78),
+        t79 * t78,
     ])
 }
 /// The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.
@@ -375,27 +390,33 @@ pub fn dependent_speeds<T: Real>(
     params: &[T; 3],
     _specified: &[T; 0],
     _inputs: &[T; 0],
-) -> [T; 2] {
+) -> Result<[T; 2], crate::real::KernelError> {
     let [q1, q2, _, _, _] = *q;
     let [_, u2, u3] = *u;
     let [_, R, _] = *params;
     let t0 = q2.cos();
-    let t1 = q2.sin();
-    let t2 = T::lit(1.0) / t0;
-    let t3 = q2.tan();
-    let t4 = R * q1.cos();
-    let t5 = R * q1.sin();
-    let t6 = t1 * t1;
-    let t7 = t0 * t0;
-    let t8 = t4 * t7;
-    let t9 = t2 - t1 * t3;
-    let t10 = t5 * t7;
-    [
-        u2 * (t4 * t6 + t8) + u3 * (t4 * t1 * t9 - t4 * t2 * t1 - t8 * t3),
-        u2 * (t10 + t5 * t6) + u3 * (t5 * t1 * t9 - t5 * t2 * t1 - t10 * t3),
-    ]
+    let t1 = t0.abs() - T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t2 = q2.sin();
+    let t3 = T::lit(1.0) / t0;
+    let t4 = q2.tan();
+    let t5 = R * q1.cos();
+    let t6 = R * q1.sin();
+    let t7 = t2 * t2;
+    let t8 = t0 * t0;
+    let t9 = t5 * t8;
+    let t10 = t3 - t2 * t4;
+    let t11 = t6 * t8;
+    Ok([
+        u2 * (t5 * t7 + t9) + u3 * (t5 * t2 * t10 - t5 * t3 * t2 - t9 * t4),
+        u2 * (t11 + t6 * t7) + u3 * (t6 * t2 * t10 - t6 * t3 * t2 - t11 * t4),
+    ])
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn jacobian_state<T: Real>(
     _t: T,
@@ -408,293 +429,300 @@ pub fn jacobian_state<T: Real>(
     let [q1, q2, _, _, _] = *q;
     let [u1, u2, u3] = *u;
     let [m, R, g] = *params;
-    let t0 = q1.cos();
-    let t1 = q1.sin();
-    let t2 = q2.cos();
-    let t3 = q2.sin();
-    let t4 = m * (R * R);
-    let t5 = T::lit(1.0) / t2;
-    let t6 = q2.tan();
-    let t7 = u3 * t6;
-    let t8 = u3 * t5 * t3;
-    let t9 = R * t1;
-    let t10 = t9 * t2;
-    let t11 = R * t0;
-    let t12 = t11 * t2;
-    let t13 = m * R;
-    let t14 = t13 * g;
-    let t15 = t11 * t5;
-    let t16 = t15 * t3;
-    let t17 = t9 * t5;
-    let t18 = t17 * t3;
-    let t19 = t5 * t5;
-    let t20 = t3 * t3;
-    let t21 = R * u1;
-    let t22 = t21 * u3;
-    let t23 = t22 * t0;
-    let t24 = u3 * u3;
-    let t25 = R * t24;
-    let t26 = t25 * t1;
-    let t27 = u1 * u1;
-    let t28 = R * t27;
-    let t29 = t28 * t1;
-    let t30 = t25 * t0;
-    let t31 = t30 * t19 * t3;
-    let t32 = t22 * t1;
-    let t33 = t32 * t19 * t20;
-    let t34 = t28 * t0;
-    let t35 = t34 * t3;
-    let t36 = u2 + t8 - t7;
-    let t37 = t6 * t6;
-    let t38 = t37 + T::lit(1.0);
-    let t39 = u1 * u3;
-    let t40 = t39 * t19 * t20;
-    let t41 = t39 * t5 * t3;
-    let t42 = t4 * u1;
-    let t43 = t4 * t36;
-    let t44 = t4 * u3;
-    let t45 = t5 * t3 - t6;
-    let t46 = t2 * t2;
-    let t47 = t11 * t46;
-    let t48 = t11 * t20 + t47;
-    let t49 = t5 - t3 * t6;
-    let t50 = t11 * t3;
-    let t51 = t50 * t49;
-    let t52 = t47 * t6;
-    let t53 = t51 - t16 - t52;
-    let t54 = t9 * t46;
-    let t55 = t9 * t20;
-    let t56 = -t54 - t55;
-    let t57 = t54 + t55;
-    let t58 = t54 * t6;
-    let t59 = t9 * t3;
-    let t60 = t59 * t49;
-    let t61 = t18 + t58 - t60;
-    let t62 = t60 - t18 - t58;
-    let t63 = u1 * t19;
-    let t64 = t21 * t0;
-    let t65 = R * u3;
-    let t66 = t65 * t1;
-    let t67 = t66 * t19;
-    let t68 = t67 * t3;
-    let t69 = t65 * t0;
-    let t70 = t69 * t19;
-    let t71 = t70 * t3;
-    let t72 = t21 * t1;
-    let t73 = t72 * t19 * t20;
-    let t74 = t66 * t5;
-    let t75 = t66 * t2;
-    let t76 = -(t74 * t20) - t75;
-    let t77 = u1 * t2;
-    let t78 = u1 * t3;
-    let t79 = t63 * t3 - t77 * t6 - t78 * t38;
-    let t80 = t64 * t2;
-    let t81 = t80 * t49;
-    let t82 = t50 * t79;
-    let t83 = t74 * t3;
-    let t84 = t83 * t49;
-    let t85 = t64 * t46;
-    let t86 = t85 * t38;
-    let t87 = t75 * t6;
-    let t88 = t80 * t3;
-    let t89 = T::lit(2.0) * (t88 * t6);
-    let t90 = t69 * t2;
-    let t91 = t69 * t5;
-    let t92 = t91 * t20;
-    let t93 = t90 + t92;
-    let t94 = t90 * t6;
-    let t95 = t72 * t46;
-    let t96 = t95 * t38;
-    let t97 = t72 * t2;
-    let t98 = t97 * t3;
-    let t99 = t91 * t3;
-    let t100 = t99 * t49;
-    let t101 = t97 * t49;
-    let t102 = t59 * t79;
-    let t103 = T::lit(2.0) * (t98 * t6);
-    let t104 = T::lit(1.25) * t4;
-    if !T::positive(t104) {
+    let t0 = m * (R * R);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    let t2 = T::lit(1.25) * t1;
+    if !T::positive(t2) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t105 = t51 - t52;
-    let t106 = t60 - t58;
-    let t107 = t23 * t19 * t20 + u2 * t76
-        + u3 * (t68 + t81 + t82 + t87 + t89 - t64 * t19 * t20 - t64 - t84 - t86)
-        + T::lit(2.0) * t23 - t26 * t19 * t3 - t29 * t3;
-    let t108 = T::lit(2.0) * t32;
-    let t109 = t31 + t33 + t35 + u2 * t93
-        + u3 * (t100 + t101 + t102 + t103 - t71 - t73 - t72 - t94 - t96) + t108;
-    let t110 = t13 * t0;
-    let t111 = t110 * t2;
-    let t112 = t13 * t1;
-    let t113 = t112 * t2;
-    let t114 = t4 * t27;
-    let t115 = T::lit(1.5) * t4;
-    if !T::positive(t115) {
+    let t3 = T::lit(1.5) * t1;
+    if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t116 = t4 * t45;
-    let t117 = t40 + t39 - t39 * t38;
-    let t118 = t4 * t117;
-    let t119 = m * t48;
-    let t120 = m * t57;
-    let t121 = t113 * t53 - t111 * t62;
-    let t122 = T::lit(0.5) * t116 + t110 * t53 + t112 * t62 + t4 * t5 * t3;
-    let t123 = t110 * t5 * t3;
-    let t124 = t112 * t5 * t3;
-    let t125 = m * t53;
-    let t126 = m * t62;
-    let t127 = T::lit(1.0) / R;
-    let t128 = T::lit(1.0) / m * (t127 * t127);
-    let t129 = T::lit(0.25) * t4 + T::lit(0.5) * (t4 * (t45 * t45)) + t123 * t105
-        + t124 * t106 + t125 * t105 + t126 * t106 - T::lit(0.8) * (t128 * (t121 * t121))
-        - T::lit(0.6666666666666666) * (t128 * (t122 * t122));
-    if !T::positive(t129) {
+    let t4 = q1.cos();
+    let t5 = q1.sin();
+    let t6 = q2.cos();
+    let t7 = q2.sin();
+    let t8 = T::lit(1.0) / t6;
+    let t9 = q2.tan();
+    let t10 = R * t4;
+    let t11 = t10 * t8;
+    let t12 = t11 * t7;
+    let t13 = R * t5;
+    let t14 = t13 * t8;
+    let t15 = t14 * t7;
+    let t16 = t8 * t7 - t9;
+    let t17 = t8 - t7 * t9;
+    let t18 = t10 * t7;
+    let t19 = t18 * t17;
+    let t20 = t6 * t6;
+    let t21 = t10 * t20;
+    let t22 = t21 * t9;
+    let t23 = t19 - t12 - t22;
+    let t24 = t13 * t20;
+    let t25 = t24 * t9;
+    let t26 = t13 * t7;
+    let t27 = t26 * t17;
+    let t28 = t27 - t15 - t25;
+    let t29 = t19 - t22;
+    let t30 = t27 - t25;
+    let t31 = t0 * t16;
+    let t32 = m * R;
+    let t33 = t32 * t5;
+    let t34 = t33 * t6;
+    let t35 = t32 * t4;
+    let t36 = t35 * t6;
+    let t37 = t34 * t23 - t36 * t28;
+    let t38 = T::lit(0.5) * t31 + t35 * t23 + t33 * t28 + t0 * t8 * t7;
+    let t39 = t35 * t8 * t7;
+    let t40 = t33 * t8 * t7;
+    let t41 = m * t23;
+    let t42 = m * t28;
+    let t43 = T::lit(0.25) * t0 + T::lit(0.5) * (t0 * (t16 * t16)) + t39 * t29
+        + t40 * t30 + t41 * t29 + t42 * t30;
+    let t44 = T::lit(1.0) / R;
+    let t45 = T::lit(1.0) / m * (t44 * t44);
+    let t46 = T::lit(0.8) * (t45 * (t37 * t37));
+    let t47 = T::lit(0.6666666666666666) * (t45 * (t38 * t38));
+    let t48 = t43 - t43 * T::pivot_tolerance() - t46 - t47;
+    if !T::positive(t48) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t130 = t128
-        * (t14 * t3 + t111 * t109
-            + T::lit(0.25) * (t44 * t36 - t4 * (t24 * t5 * t3 - u3 * t36)) - t113 * t107
-            - t114 * t2 * t3);
-    let t131 = t128 * (-(T::lit(0.5) * t118) - t119 * t107 - t120 * t109);
-    let t132 = -(T::lit(0.25) * (t42 * t36 + t4 * (u1 * t36 - t41)))
-        - T::lit(0.5) * (t116 * t117) - t123 * t107 - t124 * t109 - t125 * t107
-        - t126 * t109 - T::lit(0.8) * (t130 * t121);
-    let t133 = t132 - T::lit(0.6666666666666666) * (t131 * t122);
-    let t134 = T::lit(1.0) / t129;
-    let t135 = t128 * t122;
-    let t136 = t135 * t134;
-    let t137 = T::lit(0.6666666666666666) * (t131 - t136 * t133);
-    let t138 = t128 * t121;
-    let t139 = t138 * t134;
-    let t140 = T::lit(0.8) * (t130 - t139 * t133);
-    let t141 = u2 * (-t90 - t92)
-        + u3 * (t71 + t73 + t72 + t94 + t96 - t100 - t101 - t102 - t103) - t31 - t33
-        - t35;
-    let t142 = t141 - t108;
-    let t143 = t58 - t60;
-    let t144 = m * t61;
-    let t145 = t134 * t133;
-    let t146 = -(t113 * t109) - t113 * t142 - t145 * (t113 * t106 + t113 * t143);
-    let t147 = -(m * t56 * t107) - t119 * t142 - t119 * t109 - t120 * t107
-        - t145 * (t110 * t143 + t110 * t106);
-    let t148 = -(t123 * t142) - t123 * t109 - t144 * t107 - t125 * t142 - t125 * t109
-        - t126 * t107 - t140 * (t113 * t61 + t113 * t62)
-        - t137 * (t110 * t61 + t110 * t62)
-        - t145
-            * (t123 * t143 + t123 * t106 + t144 * t105 + t125 * t143 + t125 * t106
-                + t126 * t105) - T::lit(0.8) * (t138 * t146)
-        - T::lit(0.6666666666666666) * (t135 * t147);
-    let t149 = u3 * t38;
-    let t150 = u3 * t19;
-    let t151 = t5 * t19;
-    let t152 = t3 * t20;
-    let t153 = u3 + t150 * t20 - t149;
-    let t154 = t19 * t3 - t2 * t6 - t3 * t38;
-    let t155 = u1 * t5;
-    let t156 = t66 * t3;
-    let t157 = t78 * t6;
-    let t158 = t155 + t157 - T::lit(2.0) * (t77 * t38 + t157 * t38 - u1 * t151 * t20);
-    let t159 = t64 * t3;
-    let t160 = t67 * t20;
-    let t161 = t85 * t6;
-    let t162 = t74 + t80 * t154 + t12 * t79 + t50 * t158 + t75 * t38
-        + T::lit(4.0) * (t88 * t38)
+    let t49 = t6.abs() - T::singular_tolerance();
+    if !T::positive(t49) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t50 = u3 * t9;
+    let t51 = u3 * t8 * t7;
+    let t52 = t13 * t6;
+    let t53 = t10 * t6;
+    let t54 = t32 * g;
+    let t55 = t8 * t8;
+    let t56 = t7 * t7;
+    let t57 = R * u1;
+    let t58 = t57 * u3;
+    let t59 = t58 * t4;
+    let t60 = u3 * u3;
+    let t61 = R * t60;
+    let t62 = t61 * t5;
+    let t63 = u1 * u1;
+    let t64 = R * t63;
+    let t65 = t64 * t5;
+    let t66 = t61 * t4;
+    let t67 = t66 * t55 * t7;
+    let t68 = t58 * t5;
+    let t69 = t68 * t55 * t56;
+    let t70 = t64 * t4;
+    let t71 = t70 * t7;
+    let t72 = u2 + t51 - t50;
+    let t73 = t9 * t9;
+    let t74 = t73 + T::lit(1.0);
+    let t75 = u1 * u3;
+    let t76 = t75 * t55 * t56;
+    let t77 = t75 * t8 * t7;
+    let t78 = t0 * u1;
+    let t79 = t0 * t72;
+    let t80 = t0 * u3;
+    let t81 = t10 * t56 + t21;
+    let t82 = t13 * t56;
+    let t83 = -t24 - t82;
+    let t84 = t24 + t82;
+    let t85 = t15 + t25 - t27;
+    let t86 = u1 * t55;
+    let t87 = t57 * t4;
+    let t88 = R * u3;
+    let t89 = t88 * t5;
+    let t90 = t89 * t55;
+    let t91 = t90 * t7;
+    let t92 = t88 * t4;
+    let t93 = t92 * t55;
+    let t94 = t93 * t7;
+    let t95 = t57 * t5;
+    let t96 = t95 * t55 * t56;
+    let t97 = t89 * t8;
+    let t98 = t89 * t6;
+    let t99 = -(t97 * t56) - t98;
+    let t100 = u1 * t6;
+    let t101 = u1 * t7;
+    let t102 = t86 * t7 - t100 * t9 - t101 * t74;
+    let t103 = t87 * t6;
+    let t104 = t103 * t17;
+    let t105 = t18 * t102;
+    let t106 = t97 * t7;
+    let t107 = t106 * t17;
+    let t108 = t87 * t20;
+    let t109 = t108 * t74;
+    let t110 = t98 * t9;
+    let t111 = t103 * t7;
+    let t112 = T::lit(2.0) * (t111 * t9);
+    let t113 = t92 * t6;
+    let t114 = t92 * t8;
+    let t115 = t114 * t56;
+    let t116 = t113 + t115;
+    let t117 = t113 * t9;
+    let t118 = t95 * t20;
+    let t119 = t118 * t74;
+    let t120 = t95 * t6;
+    let t121 = t120 * t7;
+    let t122 = t114 * t7;
+    let t123 = t122 * t17;
+    let t124 = t120 * t17;
+    let t125 = t26 * t102;
+    let t126 = T::lit(2.0) * (t121 * t9);
+    let t127 = t59 * t55 * t56 + u2 * t99
+        + u3 * (t91 + t104 + t105 + t110 + t112 - t87 * t55 * t56 - t87 - t107 - t109)
+        + T::lit(2.0) * t59 - t62 * t55 * t7 - t65 * t7;
+    let t128 = T::lit(2.0) * t68;
+    let t129 = t67 + t69 + t71 + u2 * t116
+        + u3 * (t123 + t124 + t125 + t126 - t94 - t96 - t95 - t117 - t119) + t128;
+    let t130 = t0 * t63;
+    let t131 = t76 + t75 - t75 * t74;
+    let t132 = t0 * t131;
+    let t133 = m * t81;
+    let t134 = m * t84;
+    let t135 = t45
+        * (t54 * t7 + t36 * t129
+            + T::lit(0.25) * (t80 * t72 - t0 * (t60 * t8 * t7 - u3 * t72)) - t34 * t127
+            - t130 * t6 * t7);
+    let t136 = t45 * (-(T::lit(0.5) * t132) - t133 * t127 - t134 * t129);
+    let t137 = -(T::lit(0.25) * (t78 * t72 + t0 * (u1 * t72 - t77)))
+        - T::lit(0.5) * (t31 * t131) - t39 * t127 - t40 * t129 - t41 * t127 - t42 * t129
+        - T::lit(0.8) * (t135 * t37);
+    let t138 = t137 - T::lit(0.6666666666666666) * (t136 * t38);
+    let t139 = T::lit(1.0) / (t43 - t46 - t47);
+    let t140 = t45 * t38;
+    let t141 = t140 * t139;
+    let t142 = T::lit(0.6666666666666666) * (t136 - t141 * t138);
+    let t143 = t45 * t37;
+    let t144 = t143 * t139;
+    let t145 = T::lit(0.8) * (t135 - t144 * t138);
+    let t146 = u2 * (-t113 - t115)
+        + u3 * (t94 + t96 + t95 + t117 + t119 - t123 - t124 - t125 - t126) - t67 - t69
+        - t71;
+    let t147 = t146 - t128;
+    let t148 = t25 - t27;
+    let t149 = m * t85;
+    let t150 = t139 * t138;
+    let t151 = -(t34 * t129) - t34 * t147 - t150 * (t34 * t30 + t34 * t148);
+    let t152 = -(m * t83 * t127) - t133 * t147 - t133 * t129 - t134 * t127
+        - t150 * (t35 * t148 + t35 * t30);
+    let t153 = -(t39 * t147) - t39 * t129 - t149 * t127 - t41 * t147 - t41 * t129
+        - t42 * t127 - t145 * (t34 * t85 + t34 * t28) - t142 * (t35 * t85 + t35 * t28)
+        - t150
+            * (t39 * t148 + t39 * t30 + t149 * t29 + t41 * t148 + t41 * t30 + t42 * t29)
+        - T::lit(0.8) * (t143 * t151) - T::lit(0.6666666666666666) * (t140 * t152);
+    let t154 = u3 * t74;
+    let t155 = u3 * t55;
+    let t156 = t8 * t55;
+    let t157 = t7 * t56;
+    let t158 = u3 + t155 * t56 - t154;
+    let t159 = t55 * t7 - t6 * t9 - t7 * t74;
+    let t160 = u1 * t8;
+    let t161 = t89 * t7;
+    let t162 = t101 * t9;
+    let t163 = t160 + t162 - T::lit(2.0) * (t100 * t74 + t162 * t74 - u1 * t156 * t56);
+    let t164 = t87 * t7;
+    let t165 = t90 * t56;
+    let t166 = t108 * t9;
+    let t167 = t97 + t103 * t159 + t53 * t102 + t18 * t163 + t98 * t74
+        + T::lit(4.0) * (t111 * t74)
         - T::lit(2.0)
-            * (t64 * t151 * t152 + t64 * t5 * t3 + t161 * t38 + t64 * t20 * t6
-                - t66 * t151 * t20 - t161) - t159 * t49 - t160 * t49 - t66 * t49
-        - t83 * t154;
-    let t163 = t69 * t3;
-    let t164 = t95 * t6;
-    let t165 = t70 * t20;
-    let t166 = t72 * t3;
-    let t167 = u3
-        * (t163 * t6 + t165 * t49 + t69 * t49 + t99 * t154 + t97 * t154 + t10 * t79
-            + t59 * t158 + T::lit(4.0) * (t98 * t38) - t91 - t90 * t38 - t166 * t49
+            * (t87 * t156 * t157 + t87 * t8 * t7 + t166 * t74 + t87 * t56 * t9
+                - t89 * t156 * t56 - t166) - t164 * t17 - t165 * t17 - t89 * t17
+        - t106 * t159;
+    let t168 = t92 * t7;
+    let t169 = t118 * t9;
+    let t170 = t93 * t56;
+    let t171 = t95 * t7;
+    let t172 = u3
+        * (t168 * t9 + t170 * t17 + t92 * t17 + t122 * t159 + t120 * t159 + t52 * t102
+            + t26 * t163 + T::lit(4.0) * (t121 * t74) - t114 - t113 * t74 - t171 * t17
             - T::lit(2.0)
-                * (t69 * t151 * t20 + t72 * t151 * t152 + t72 * t5 * t3 + t164 * t38
-                    + t72 * t20 * t6 - t164));
-    let t168 = T::lit(2.0) * (t23 * t151 * t152 + t23 * t5 * t3 - t26 * t151 * t20)
-        + u2 * (-(t67 * t152) - t156) + u3 * (t162 - t156 * t6) - t26 * t5 - t29 * t2;
-    let t169 = t30 * t5 + t34 * t2 + u2 * (t163 + t70 * t152) + t167
-        + T::lit(2.0) * (t30 * t151 * t20 + t32 * t151 * t152 + t32 * t5 * t3);
-    let t170 = t110 * t3;
-    let t171 = t112 * t3;
-    let t172 = t47 * t38;
-    let t173 = t54 * t38;
-    let t174 = t12 * t49 + t50 * t154 + T::lit(2.0) * (t12 * t3 * t6);
-    let t175 = t174 - t172;
-    let t176 = t10 * t49 + t59 * t154 + T::lit(2.0) * (t10 * t3 * t6);
-    let t177 = t176 - t173;
-    let t178 = T::lit(2.0) * (t41 + t39 * t151 * t152 - t39 * t6 * t38);
-    let t179 = t19 * t20 - t37;
-    let t180 = T::lit(0.5) * (t4 * t179);
-    let t181 = t11 * t19;
-    let t182 = t9 * t19;
-    let t183 = t174 - t11 - t172 - t181 * t20;
-    let t184 = t176 - t9 - t173 - t182 * t20;
-    let t185 = t110 * t19 * t20;
-    let t186 = t112 * t19 * t20;
-    let t187 = t14 * t2 + t111 * t169 + t171 * t107 + t114 * t20
-        + T::lit(0.25) * (t44 * t153 - t4 * (t24 * t19 * t20 + t24 - u3 * t153))
-        - t170 * t109 - t113 * t168 - t114 * t46
-        - t145 * (t170 * t106 + t113 * t175 - t111 * t177 - t171 * t105);
-    let t188 = -(T::lit(0.5) * (t4 * t178)) - t119 * t168 - t120 * t169
-        - t145 * (t180 + t110 * t175 + t112 * t177);
-    let t189 = -(T::lit(0.25) * (t42 * t153 + t4 * (u1 * t153 - t40 - t39)))
-        - T::lit(0.5) * (t118 * t179 + t116 * t178) - t185 * t107 - t110 * t107
-        - t123 * t168 - t186 * t109;
-    let t190 = t189 - t112 * t109 - t124 * t169 - m * t107 * t183 - t125 * t168
-        - m * t109 * t184 - t126 * t169
-        - t140 * (t113 * t183 + t170 * t62 - t171 * t53 - t111 * t184)
-        - t137 * (t4 + t110 * t183 + t112 * t184 + t4 * t19 * t20 + t180)
-        - t145
-            * (t110 * t105 + t112 * t106 + t116 * t179 + t185 * t105 + t123 * t175
-                + t186 * t106 + t124 * t177 + m * t105 * t183 + t125 * t175
-                + m * t106 * t184 + t126 * t177);
-    let t191 = t190 - T::lit(0.8) * (t138 * t187)
-        - T::lit(0.6666666666666666) * (t135 * t188);
-    let t192 = u3 * t183;
-    let t193 = u3 * t184;
-    let t194 = t165 + t192 + T::lit(2.0) * (t69 - t166);
-    let t195 = t160 + t193 + T::lit(2.0) * (t66 + t159);
-    let t196 = t111 * t195 - t113 * t194 - T::lit(2.0) * (t42 * t2 * t3);
-    let t197 = -(T::lit(0.5) * (t4 * t153)) - t119 * t194 - t120 * t195;
-    let t198 = -(T::lit(0.25) * (t43 + t4 * (u2 - t7))) - T::lit(0.5) * (t116 * t153)
-        - t123 * t194 - t124 * t195 - t125 * t194 - t126 * t195
-        - T::lit(0.8) * (t138 * t196) - T::lit(0.6666666666666666) * (t135 * t197);
-    let t199 = T::lit(0.5) * t44 + t111 * t93 - t113 * t76;
-    let t200 = -(t119 * t76) - t120 * t93;
-    let t201 = -(T::lit(0.5) * t42) - t123 * t76 - t124 * t93 - t125 * t76 - t126 * t93
-        - T::lit(0.8) * (t138 * t199) - T::lit(0.6666666666666666) * (t135 * t200);
-    let t202 = t64 + t81 + t82 + t87 + u2 * (-t10 - t17 * t20)
-        + u3 * (t182 * t3 + t10 * t6 - t18 * t49) + t89 - t68 - t84 - t86;
-    let t203 = t71 + t72 + t100 + t101 + t102 + u2 * (t12 + t15 * t20)
-        + u3 * (t16 * t49 - t181 * t3 - t12 * t6) + t103 - t94 - t96;
-    let t204 = T::lit(0.25) * (t43 + t44 * t45 - t4 * (t7 + t8 - u2 - u3 * t45))
-        + t111 * t203 - t113 * t202;
-    let t205 = u1 + t63 * t20 - u1 * t38;
-    let t206 = -(T::lit(0.5) * (t4 * t205)) - t119 * t202 - t120 * t203;
-    let t207 = -(T::lit(0.25) * (t42 * t45 + t4 * (u1 * t45 - t155 * t3)))
-        - T::lit(0.5) * (t116 * t205) - t123 * t202 - t124 * t203 - t125 * t202
-        - t126 * t203 - T::lit(0.8) * (t138 * t204);
-    let t208 = t207 - T::lit(0.6666666666666666) * (t135 * t206);
+                * (t92 * t156 * t56 + t95 * t156 * t157 + t95 * t8 * t7 + t169 * t74
+                    + t95 * t56 * t9 - t169));
+    let t173 = T::lit(2.0) * (t59 * t156 * t157 + t59 * t8 * t7 - t62 * t156 * t56)
+        + u2 * (-(t90 * t157) - t161) + u3 * (t167 - t161 * t9) - t62 * t8 - t65 * t6;
+    let t174 = t66 * t8 + t70 * t6 + u2 * (t168 + t93 * t157) + t172
+        + T::lit(2.0) * (t66 * t156 * t56 + t68 * t156 * t157 + t68 * t8 * t7);
+    let t175 = t35 * t7;
+    let t176 = t33 * t7;
+    let t177 = t21 * t74;
+    let t178 = t24 * t74;
+    let t179 = t53 * t17 + t18 * t159 + T::lit(2.0) * (t53 * t7 * t9);
+    let t180 = t179 - t177;
+    let t181 = t52 * t17 + t26 * t159 + T::lit(2.0) * (t52 * t7 * t9);
+    let t182 = t181 - t178;
+    let t183 = T::lit(2.0) * (t77 + t75 * t156 * t157 - t75 * t9 * t74);
+    let t184 = t55 * t56 - t73;
+    let t185 = T::lit(0.5) * (t0 * t184);
+    let t186 = t10 * t55;
+    let t187 = t13 * t55;
+    let t188 = t179 - t10 - t177 - t186 * t56;
+    let t189 = t181 - t13 - t178 - t187 * t56;
+    let t190 = t35 * t55 * t56;
+    let t191 = t33 * t55 * t56;
+    let t192 = t54 * t6 + t36 * t174 + t176 * t127 + t130 * t56
+        + T::lit(0.25) * (t80 * t158 - t0 * (t60 * t55 * t56 + t60 - u3 * t158))
+        - t175 * t129 - t34 * t173 - t130 * t20
+        - t150 * (t175 * t30 + t34 * t180 - t36 * t182 - t176 * t29);
+    let t193 = -(T::lit(0.5) * (t0 * t183)) - t133 * t173 - t134 * t174
+        - t150 * (t185 + t35 * t180 + t33 * t182);
+    let t194 = -(T::lit(0.25) * (t78 * t158 + t0 * (u1 * t158 - t76 - t75)))
+        - T::lit(0.5) * (t132 * t184 + t31 * t183) - t190 * t127 - t35 * t127
+        - t39 * t173 - t191 * t129;
+    let t195 = t194 - t33 * t129 - t40 * t174 - m * t127 * t188 - t41 * t173
+        - m * t129 * t189 - t42 * t174
+        - t145 * (t34 * t188 + t175 * t28 - t176 * t23 - t36 * t189)
+        - t142 * (t0 + t35 * t188 + t33 * t189 + t0 * t55 * t56 + t185)
+        - t150
+            * (t35 * t29 + t33 * t30 + t31 * t184 + t190 * t29 + t39 * t180 + t191 * t30
+                + t40 * t182 + m * t29 * t188 + t41 * t180 + m * t30 * t189
+                + t42 * t182);
+    let t196 = t195 - T::lit(0.8) * (t143 * t192)
+        - T::lit(0.6666666666666666) * (t140 * t193);
+    let t197 = u3 * t188;
+    let t198 = u3 * t189;
+    let t199 = t170 + t197 + T::lit(2.0) * (t92 - t171);
+    let t200 = t165 + t198 + T::lit(2.0) * (t89 + t164);
+    let t201 = t36 * t200 - t34 * t199 - T::lit(2.0) * (t78 * t6 * t7);
+    let t202 = -(T::lit(0.5) * (t0 * t158)) - t133 * t199 - t134 * t200;
+    let t203 = -(T::lit(0.25) * (t79 + t0 * (u2 - t50))) - T::lit(0.5) * (t31 * t158)
+        - t39 * t199 - t40 * t200 - t41 * t199 - t42 * t200 - T::lit(0.8) * (t143 * t201)
+        - T::lit(0.6666666666666666) * (t140 * t202);
+    let t204 = T::lit(0.5) * t80 + t36 * t116 - t34 * t99;
+    let t205 = -(t133 * t99) - t134 * t116;
+    let t206 = -(T::lit(0.5) * t78) - t39 * t99 - t40 * t116 - t41 * t99 - t42 * t116
+        - T::lit(0.8) * (t143 * t204) - T::lit(0.6666666666666666) * (t140 * t205);
+    let t207 = t87 + t104 + t105 + t110 + u2 * (-t52 - t14 * t56)
+        + u3 * (t187 * t7 + t52 * t9 - t15 * t17) + t112 - t91 - t107 - t109;
+    let t208 = t94 + t95 + t123 + t124 + t125 + u2 * (t53 + t11 * t56)
+        + u3 * (t12 * t17 - t186 * t7 - t53 * t9) + t126 - t117 - t119;
+    let t209 = T::lit(0.25) * (t79 + t80 * t16 - t0 * (t50 + t51 - u2 - u3 * t16))
+        + t36 * t208 - t34 * t207;
+    let t210 = u1 + t86 * t56 - u1 * t74;
+    let t211 = -(T::lit(0.5) * (t0 * t210)) - t133 * t207 - t134 * t208;
+    let t212 = -(T::lit(0.25) * (t78 * t16 + t0 * (u1 * t16 - t160 * t7)))
+        - T::lit(0.5) * (t31 * t210) - t39 * t207 - t40 * t208 - t41 * t207 - t42 * t208
+        - T::lit(0.8) * (t143 * t209);
+    let t213 = t212 - T::lit(0.6666666666666666) * (t140 * t211);
     Ok([
         [
             T::lit(0.0),
-            t150 * t3,
+            t155 * t7,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t5,
+            t8,
         ],
         [
             T::lit(0.0),
@@ -708,63 +736,63 @@ pub fn jacobian_state<T: Real>(
         ],
         [
             T::lit(0.0),
-            -t149,
+            -t154,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            -t6,
+            -t9,
         ],
         [
-            u2 * t56 + u3 * t61,
-            t192,
+            u2 * t83 + u3 * t85,
+            t197,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t48,
-            t53,
+            t81,
+            t23,
         ],
         [
-            u2 * t48 + u3 * t53,
-            t193,
+            u2 * t81 + u3 * t23,
+            t198,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t57,
-            t62,
+            t84,
+            t28,
         ],
         [
-            T::lit(0.8) * (t128 * t146 - t139 * t148),
-            T::lit(0.8) * (t128 * t187 - t139 * t191),
+            T::lit(0.8) * (t45 * t151 - t144 * t153),
+            T::lit(0.8) * (t45 * t192 - t144 * t196),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            T::lit(0.8) * (t128 * t196 - t139 * t198),
-            T::lit(0.8) * (t128 * t199 - t139 * t201),
-            T::lit(0.8) * (t128 * t204 - t139 * t208),
+            T::lit(0.8) * (t45 * t201 - t144 * t203),
+            T::lit(0.8) * (t45 * t204 - t144 * t206),
+            T::lit(0.8) * (t45 * t209 - t144 * t213),
         ],
         [
-            T::lit(0.6666666666666666) * (t128 * t147 - t136 * t148),
-            T::lit(0.6666666666666666) * (t128 * t188 - t136 * t191),
+            T::lit(0.6666666666666666) * (t45 * t152 - t141 * t153),
+            T::lit(0.6666666666666666) * (t45 * t193 - t141 * t196),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            T::lit(0.6666666666666666) * (t128 * t197 - t136 * t198),
-            T::lit(0.6666666666666666) * (t128 * t200 - t136 * t201),
-            T::lit(0.6666666666666666) * (t128 * t206 - t136 * t208),
+            T::lit(0.6666666666666666) * (t45 * t202 - t141 * t203),
+            T::lit(0.6666666666666666) * (t45 * t205 - t141 * t206),
+            T::lit(0.6666666666666666) * (t45 * t211 - t141 * t213),
         ],
         [
-            t134 * t148,
-            t134 * t191,
+            t139 * t153,
+            t139 * t196,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t134 * t198,
-            t134 * t201,
-            t134 * t208,
+            t139 * t203,
+            t139 * t206,
+            t139 * t213,
         ],
     ])
 }
@@ -777,7 +805,7 @@ pub fn rhs<T: Real>(
     specified: &[T; 0],
     inputs: &[T; 0],
 ) -> Result<[T; 8], crate::real::KernelError> {
-    let [p0_0, p0_1, p0_2, p0_3, p0_4] = qdot(t, q, u, params, specified, inputs);
+    let [p0_0, p0_1, p0_2, p0_3, p0_4] = qdot(t, q, u, params, specified, inputs)?;
     let [p1_0, p1_1, p1_2] = udot(t, q, u, params, specified, inputs)?;
     Ok([p0_0, p0_1, p0_2, p0_3, p0_4, p1_0, p1_1, p1_2])
 }
@@ -801,7 +829,7 @@ pub fn evaluate(
     let udot_out: &mut [f64; 3] = fixed_mut("udot", out.udot)?;
     let mass_matrix_value = mass_matrix(args.t, q, u, params, specified, inputs);
     let forcing_value = forcing(args.t, q, u, params, specified, inputs);
-    let qdot_value = qdot(args.t, q, u, params, specified, inputs);
+    let qdot_value = qdot(args.t, q, u, params, specified, inputs)?;
     let udot_value = udot(args.t, q, u, params, specified, inputs)?;
     for (o, v) in mass_matrix_out.iter_mut().zip(mass_matrix_value.iter().flatten()) {
         *o = *v;
@@ -831,7 +859,7 @@ pub fn rhs_slices<T: Real>(
     let specified: &[T; 0] = fixed("specified", specified)?;
     let inputs: &[T; 0] = fixed("inputs", inputs)?;
     let xdot: &mut [T; 8] = fixed_mut("xdot", xdot)?;
-    let qdot_value = qdot(t, &q, &u, params, specified, inputs);
+    let qdot_value = qdot(t, &q, &u, params, specified, inputs)?;
     let udot_value = udot(t, &q, &u, params, specified, inputs)?;
     for (o, v) in xdot.iter_mut().zip(qdot_value.iter().chain(udot_value.iter())) {
         *o = *v;

@@ -16,8 +16,9 @@
 //! An entry point takes the kernel's arguments in order (a scalar as a
 //! value, an array as a pointer to its first element) and a pointer to the
 //! output (row-major for matrices); it returns 0 on success, −1 if a
-//! pointer to a non-empty array is null or misaligned, and 1 + i if pivot i
-//! of the mass matrix is not positive. The output is written only on
+//! pointer to a non-empty array is null or misaligned, 1 + i if pivot i
+//! of the mass matrix is not positive (relative to its diagonal entry), and
+//! −100 − i if singular-configuration guard i fails. The output is written only on
 //! success, after every input has been read, so it may alias an input.
 //! Raw pointers need `unsafe`: it is confined to the generated `c_abi`
 //! module (`#![allow(unsafe_code)]` there, `deny` elsewhere; the crate
@@ -133,8 +134,9 @@ pub fn model_rs(layout: &Layout, lowered: &LoweredModel<'_>) -> GeneratedFile {
                 "{first}\n\nC entry point of [`crate::{model}::{}`] in {prec}: the arguments in its order,\n\
                  arrays as pointers to their first value; `{}`: {}.\n\
                  Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty\n\
-                 array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass\n\
-                 matrix is not positive); the output is written only on success, after every\n\
+                 array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass\n\
+                 matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration\n\
+                 guard `i` failed); the output is written only on success, after every\n\
                  input has been read (it may alias an input).\n\n\
                  # Safety\n\n\
                  Every non-null pointer must point to as many values as its array has (see\n\
@@ -269,12 +271,18 @@ pub fn root_rs(layout: &Layout, models: &[String]) -> GeneratedFile {
         /// `KANEGEN_ERR_PIVOT + i`: pivot `i` of the mass matrix's LDLᵀ is not
         /// positive (the mass matrix is not positive definite); nothing was written.
         pub const KANEGEN_ERR_PIVOT: i32 = 1;
+        /// `KANEGEN_ERR_SINGULAR - i`: singular-configuration guard `i` failed (a
+        /// denominator of the kinematic equations or of the constraint solve is
+        /// within √ε of zero, `KernelError::SingularConfiguration`); nothing was written.
+        pub const KANEGEN_ERR_SINGULAR: i32 = -100;
 
         /// The status code of a kernel error.
         pub fn status(e: KernelError) -> i32 {
             match e {
                 KernelError::NonPositivePivot { index } => i32::try_from(index)
                     .map_or(i32::MAX, |i| i.saturating_add(KANEGEN_ERR_PIVOT)),
+                KernelError::SingularConfiguration { index } => i32::try_from(index)
+                    .map_or(i32::MIN, |i| KANEGEN_ERR_SINGULAR.saturating_sub(i)),
                 KernelError::Length { .. } => KANEGEN_ERR_LENGTH,
             }
         }
@@ -383,7 +391,8 @@ pub fn common_h(layout: &Layout) -> GeneratedFile {
 /* Success: the output has been written. */\n#define KANEGEN_OK 0\n\
 /* A pointer to a non-empty array is null or misaligned; nothing was written. */\n#define KANEGEN_ERR_POINTER (-1)\n\
 /* Not returned by the C entry points (Rust's uniform adapters only). */\n#define KANEGEN_ERR_LENGTH (-2)\n\
-/* KANEGEN_ERR_PIVOT + i: pivot i of the mass matrix's LDL^T factorisation is\n   not positive (the mass matrix is not positive definite); nothing was written. */\n#define KANEGEN_ERR_PIVOT 1\n\n\
+/* KANEGEN_ERR_PIVOT + i: pivot i of the mass matrix's LDL^T factorisation is\n   not positive (the mass matrix is not positive definite); nothing was written. */\n#define KANEGEN_ERR_PIVOT 1\n\
+/* KANEGEN_ERR_SINGULAR - i: singular-configuration guard i failed (a denominator\n   of the kinematic equations or of the constraint solve is within sqrt(eps) of\n   zero); nothing was written. */\n#define KANEGEN_ERR_SINGULAR (-100)\n\n\
 #endif /* KANEGEN_COMMON_H */\n");
     GeneratedFile {
         path: layout.path("include/kanegen/common.h"),
@@ -495,7 +504,7 @@ pub fn model_h(layout: &Layout, lowered: &LoweredModel<'_>) -> GeneratedFile {
             out_name(k),
             shape_text(k.shape),
             if k.fallible {
-                " or KANEGEN_ERR_PIVOT + i"
+                ", KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i"
             } else {
                 ""
             }

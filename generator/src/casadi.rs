@@ -95,6 +95,7 @@ fn kernel_body(spec: &KernelSpec, program: &Program, out: &mut String) {
                 .unwrap_or_else(|| "ca.nan".into()),
             Op::Const(b) => float(f64::from_bits(b)),
             Op::Pi => "ca.pi".into(),
+            Op::Tolerance(t) => float(t.f64_value()),
             Op::Add(a, b) => format!("({} + {})", g(a), g(b)),
             Op::Sub(a, b) => format!("({} - {})", g(a), g(b)),
             Op::Mul(a, b) => format!("({} * {})", g(a), g(b)),

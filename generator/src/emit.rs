@@ -12,7 +12,7 @@
 //! library).
 
 use crate::expr::{Context, Expr, Func, Symbol};
-use crate::lower::{lower, LowerError, Op, Program};
+use crate::lower::{lower, GuardError, LowerError, Op, Program};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use std::collections::HashSet;
@@ -68,8 +68,11 @@ pub struct KernelSpec {
     pub shape: Shape,
     /// Outputs, row-major, `shape.len()` of them.
     pub outputs: Vec<Expr>,
-    /// Expressions that must be strictly positive (e.g. LDLᵀ pivots); the
-    /// kernel returns `Err(KernelError::NonPositivePivot { index })` otherwise.
+    /// Expressions that must be strictly positive, checked before anything
+    /// that uses them: `dₖ − τ_p·Mₖₖ` for LDLᵀ pivots (the kernel returns
+    /// `Err(KernelError::NonPositivePivot { index })` otherwise), `|d| − τ_s·s`
+    /// for configuration-dependent denominators (`SingularConfiguration`),
+    /// with τ the [`crate::lower::Tolerance`] symbols.
     pub guards: Vec<Expr>,
 }
 
@@ -362,6 +365,7 @@ fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::Ite
                 (lit(x), if x < 0.0 { PREC_UNARY } else { PREC_ATOM })
             }
             Op::Pi => (t_call("PI", vec![]), PREC_ATOM),
+            Op::Tolerance(t) => (t_call(t.method(), vec![]), PREC_ATOM),
             Op::Add(a, b) => (
                 binary(
                     get(a, PREC_ADD),
@@ -430,11 +434,24 @@ fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::Ite
             e
         };
         if let Some(k) = guard {
-            let kl = Literal::usize_unsuffixed(k);
             let v = value.clone();
+            let error: syn::Expr = match program.guard_errors.get(k) {
+                Some(GuardError::Singular(j)) => {
+                    let jl = Literal::usize_unsuffixed(*j);
+                    syn::parse_quote!(crate::real::KernelError::SingularConfiguration { index: #jl })
+                }
+                Some(GuardError::Pivot(j)) => {
+                    let jl = Literal::usize_unsuffixed(*j);
+                    syn::parse_quote!(crate::real::KernelError::NonPositivePivot { index: #jl })
+                }
+                None => {
+                    let kl = Literal::usize_unsuffixed(k);
+                    syn::parse_quote!(crate::real::KernelError::NonPositivePivot { index: #kl })
+                }
+            };
             body.push(syn::parse_quote! {
                 if !T::positive(#v) {
-                    return Err(crate::real::KernelError::NonPositivePivot { index: #kl });
+                    return Err(#error);
                 }
             });
         }

@@ -53,13 +53,79 @@ pub enum Op {
     Atan2(Slot, Slot),
     /// clamp(x, lo, hi)
     Clamp(Slot, Slot, Slot),
+    /// A run-time guard's tolerance, a constant of the scalar type.
+    Tolerance(Tolerance),
+}
+
+/// The relative tolerances of the kernels' run-time guards. Each is a
+/// constant of the scalar type the kernel computes in (`Real::epsilon()`
+/// based, so that `f32` kernels get an `f32` threshold), written in a guard
+/// expression as a reserved symbol ([`Tolerance::expr`]) and lowered to
+/// [`Op::Tolerance`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Tolerance {
+    /// `Real::pivot_tolerance()` = 64 ε (f64: 1.42e-14, f32: 7.63e-6): an
+    /// LDLᵀ pivot dₖ ≤ 64 ε · Mₖₖ is rounding noise of the factorisation,
+    /// M is numerically singular in that direction.
+    Pivot,
+    /// `Real::singular_tolerance()` = √ε (f64: 1.49e-8, f32: 3.45e-4): a
+    /// configuration-dependent denominator |d| ≤ √ε · scale is a singular
+    /// configuration (the divided value amplified beyond 1/√ε).
+    Singular,
+}
+
+impl Tolerance {
+    /// The reserved symbol name standing for the tolerance in guards.
+    pub fn symbol_name(self) -> &'static str {
+        match self {
+            Tolerance::Pivot => "__kanegen_pivot_tolerance",
+            Tolerance::Singular => "__kanegen_singular_tolerance",
+        }
+    }
+
+    /// The tolerance as an expression (the reserved symbol).
+    pub fn expr(self, ctx: &mut Context) -> Expr {
+        ctx.var(self.symbol_name())
+    }
+
+    /// Its value in f64 (what [`Program::eval`] uses).
+    pub fn f64_value(self) -> f64 {
+        match self {
+            Tolerance::Pivot => 64.0 * f64::EPSILON,
+            Tolerance::Singular => libm::sqrt(f64::EPSILON),
+        }
+    }
+
+    /// The `Real` method that yields it in a generated kernel.
+    pub fn method(self) -> &'static str {
+        match self {
+            Tolerance::Pivot => "pivot_tolerance",
+            Tolerance::Singular => "singular_tolerance",
+        }
+    }
+
+    fn of_symbol(name: &str) -> Option<Tolerance> {
+        [Tolerance::Pivot, Tolerance::Singular]
+            .into_iter()
+            .find(|t| t.symbol_name() == name)
+    }
+}
+
+/// What a failed guard reports: the kernel error it becomes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GuardError {
+    /// `KernelError::NonPositivePivot { index }` (an LDLᵀ pivot of M).
+    Pivot(usize),
+    /// `KernelError::SingularConfiguration { index }` (a denominator of
+    /// the kinematic equations or a pivot of the constraint solve).
+    Singular(usize),
 }
 
 impl Op {
     /// The operand slots.
     pub fn operands(&self) -> Vec<Slot> {
         match *self {
-            Op::Input(_) | Op::Const(_) | Op::Pi => vec![],
+            Op::Input(_) | Op::Const(_) | Op::Pi | Op::Tolerance(_) => vec![],
             Op::Neg(a) | Op::Sqrt(a) | Op::Call1(_, a) => vec![a],
             Op::Add(a, b)
             | Op::Sub(a, b)
@@ -75,7 +141,10 @@ impl Op {
 
     /// True for leaves (inputs and constants), which cost nothing.
     pub fn is_leaf(&self) -> bool {
-        matches!(self, Op::Input(_) | Op::Const(_) | Op::Pi)
+        matches!(
+            self,
+            Op::Input(_) | Op::Const(_) | Op::Pi | Op::Tolerance(_)
+        )
     }
 }
 
@@ -96,8 +165,12 @@ pub struct Program {
     pub ops: Vec<Op>,
     /// The output slots.
     pub outputs: Vec<Slot>,
-    /// Slots that must be strictly positive (pivots), checked where computed.
+    /// Slots that must be strictly positive, checked where computed (each
+    /// guard's operations are lowered before anything else that uses them,
+    /// so the check precedes the divisions it protects).
     pub guards: Vec<Slot>,
+    /// The error each guard reports, in guard order.
+    pub guard_errors: Vec<GuardError>,
 }
 
 impl Program {
@@ -155,6 +228,7 @@ fn apply(op: &Op, g: &dyn Fn(Slot) -> f64, inputs: &[f64]) -> f64 {
         Op::Input(i) => inputs.get(i as usize).copied().unwrap_or(f64::NAN),
         Op::Const(b) => f64::from_bits(b),
         Op::Pi => std::f64::consts::PI,
+        Op::Tolerance(t) => t.f64_value(),
         Op::Add(a, b) => g(a) + g(b),
         Op::Sub(a, b) => g(a) - g(b),
         Op::Mul(a, b) => g(a) * g(b),
@@ -266,11 +340,14 @@ impl Lowerer<'_> {
             Node::Pi => self.push(Op::Pi),
             Node::Sym(sym) => match self.input_index.get(sym) {
                 Some(&i) => self.push(Op::Input(i)),
-                None => {
-                    return Err(LowerError::UnboundSymbol(
-                        self.ctx.symbol_name(*sym).to_string(),
-                    ))
-                }
+                None => match Tolerance::of_symbol(self.ctx.symbol_name(*sym)) {
+                    Some(t) => self.push(Op::Tolerance(t)),
+                    None => {
+                        return Err(LowerError::UnboundSymbol(
+                            self.ctx.symbol_name(*sym).to_string(),
+                        ))
+                    }
+                },
             },
             Node::Add(c, ts) => {
                 // terms grouped by the magnitude of their coefficient (in
@@ -451,16 +528,62 @@ pub fn lower(
         .filter(|&(_, n)| n >= 2)
         .map(|(b, _)| b)
         .collect();
+    // each guard, in order, with what it needs and nothing more; then the
+    // outputs: a guard's check precedes every division it protects
+    for &g in guards {
+        for e in ctx.reachable(&[g]) {
+            if !l.slot_of.contains_key(&e) {
+                let s = l.lower_node(e)?;
+                l.slot_of.insert(e, s);
+            }
+        }
+    }
     for e in reachable {
-        let s = l.lower_node(e)?;
-        l.slot_of.insert(e, s);
+        if !l.slot_of.contains_key(&e) {
+            let s = l.lower_node(e)?;
+            l.slot_of.insert(e, s);
+        }
     }
     let outputs = outputs.iter().map(|e| l.slot_of[e]).collect();
+    // a guard written with the singular tolerance reports a singular
+    // configuration; any other (an LDLᵀ pivot, a guard without tolerance)
+    // a non-positive pivot
+    let singular = Tolerance::Singular.symbol_name();
+    let mut pivots = 0;
+    let guard_errors = guards
+        .iter()
+        .map(|&g| {
+            let is_singular = ctx
+                .free_symbols(&[g])
+                .iter()
+                .any(|&s| ctx.symbol_name(s) == singular);
+            if is_singular {
+                GuardError::Singular(0)
+            } else {
+                pivots += 1;
+                GuardError::Pivot(pivots - 1)
+            }
+        })
+        .collect::<Vec<_>>();
+    // singular guards are numbered after the pivots' count (the model-wide
+    // list: pivots first, then singular configurations)
+    let mut k = 0;
+    let guard_errors = guard_errors
+        .into_iter()
+        .map(|e| match e {
+            GuardError::Singular(_) => {
+                k += 1;
+                GuardError::Singular(k - 1)
+            }
+            p => p,
+        })
+        .collect();
     let guards = guards.iter().map(|e| l.slot_of[e]).collect();
     Ok(Program {
         inputs: inputs.to_vec(),
         ops: l.ops,
         outputs,
         guards,
+        guard_errors,
     })
 }

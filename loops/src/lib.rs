@@ -97,12 +97,16 @@ pub enum RunError {
 }
 
 impl RunError {
-    /// A number for reports: 100 + i for pivot i, 2 for a length, 3 the
-    /// atmosphere, 4 the aerodynamics, 5 the controller.
+    /// A number for reports: 100 + i for pivot i, 200 + i for singular
+    /// configuration i, 2 for a length, 3 the atmosphere, 4 the
+    /// aerodynamics, 5 the controller.
     pub fn code(&self) -> u32 {
         match self {
             RunError::Kernel(KernelError::NonPositivePivot { index }) => {
                 u32::try_from(*index).map_or(u32::MAX, |i| i.saturating_add(100))
+            }
+            RunError::Kernel(KernelError::SingularConfiguration { index }) => {
+                u32::try_from(*index).map_or(u32::MAX, |i| i.saturating_add(200))
             }
             RunError::Kernel(KernelError::Length { .. }) => 2,
             RunError::Atmosphere => 3,

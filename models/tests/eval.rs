@@ -2,7 +2,7 @@
 //! matrix and accelerations against hand-written formulas, and the errors
 //! (missing and unexpected names, non-numbers, bad JSON, unknown models,
 //! models without the uniform kernels, a mass matrix that is not positive
-//! definite) exit non-zero with a message and without a panic.
+//! definite, a singular configuration) exit non-zero with a message and without a panic.
 
 use serde_json::{json, Map, Value};
 use std::path::PathBuf;
@@ -278,6 +278,21 @@ fn a_mass_matrix_that_is_not_positive_definite_is_an_error() {
         &serde_json::to_string(&values).expect("json"),
     );
     assert!(err.contains("not positive definite (pivot 3"), "{err}");
+}
+
+#[test]
+fn gimbal_lock_is_a_singular_configuration_error() {
+    let mut values = rigid_body_values();
+    values.insert("theta".into(), json!(std::f64::consts::FRAC_PI_2));
+    let err = eval_err(
+        "rigid_body",
+        "gimbal",
+        &serde_json::to_string(&values).expect("json"),
+    );
+    assert!(
+        err.contains("singular configuration (denominator 0"),
+        "{err}"
+    );
 }
 
 /// The generated slice interface itself: lengths are checked before any

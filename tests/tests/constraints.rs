@@ -58,7 +58,8 @@ fn rolling_disc_matches_hand_equations_at_random_states() {
             worst.record(rel_err(got[i], want[i], 1.0));
         }
         // the eliminated speeds are the contact point's velocity (constant
-        // constraint pivots: the kernel cannot fail)
+        // constraint pivots; the kernel fails only at the kinematic
+        // equations' singular lean cos q2 = 0, which no sample reaches)
         let dep = rolling_disc::dependent_speeds(
             0.0,
             &[s[0], s[1], s[2], s[3], s[4]],
@@ -66,7 +67,8 @@ fn rolling_disc_matches_hand_equations_at_random_states() {
             &disc_params(),
             &[],
             &[],
-        );
+        )
+        .expect("a regular configuration");
         worst.record(rel_err(dep[0], want[3], 1.0));
         worst.record(rel_err(dep[1], want[4], 1.0));
     }

@@ -149,7 +149,7 @@ fn general_model_matches_newton_euler_at_1000_random_states() {
         for (k, i) in [cf::F1, cf::F2, cf::F3, cf::F4].into_iter().enumerate() {
             worst_force.record(rel_err(forces[i], want_f[k], scale_f));
         }
-        let qd = mga::qdot(0.0, &q, &u, &kp, &ks, &ki);
+        let qd = mga::qdot(0.0, &q, &u, &kp, &ks, &ki).expect("away from cos ψ = 0");
         let want_qd = ne::kinematics(&s);
         for i in 0..6 {
             worst_acc.record(rel_err(qd[i], want_qd[i], 1.0));

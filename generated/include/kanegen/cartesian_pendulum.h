@@ -49,18 +49,18 @@ int32_t kanegen_cartesian_pendulum_mass_matrix_f32(float t, const float q[2], co
 int32_t kanegen_cartesian_pendulum_forcing_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[1]);
 int32_t kanegen_cartesian_pendulum_forcing_f32(float t, const float q[2], const float u[1], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[1]);
 
-/* Kinematic differential equations q̇ = W(q, t) u + w(q, t).
- * out: 2 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
+/* Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
+ * out: 2 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_cartesian_pendulum_qdot_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[2]);
 int32_t kanegen_cartesian_pendulum_qdot_f32(float t, const float q[2], const float u[1], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[2]);
 
-/* u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 1 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
+ * out: 1 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_cartesian_pendulum_udot_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[1]);
 int32_t kanegen_cartesian_pendulum_udot_f32(float t, const float q[2], const float u[1], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[1]);
 
 /* The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.
- * out: 1 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+ * out: 1 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_cartesian_pendulum_dependent_speeds_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[1]);
 int32_t kanegen_cartesian_pendulum_dependent_speeds_f32(float t, const float q[2], const float u[1], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[1]);
 
@@ -69,13 +69,13 @@ int32_t kanegen_cartesian_pendulum_dependent_speeds_f32(float t, const float q[2
 int32_t kanegen_cartesian_pendulum_configuration_residuals_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[1]);
 int32_t kanegen_cartesian_pendulum_configuration_residuals_f32(float t, const float q[2], const float u[1], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[1]);
 
-/* ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 9 values, 3×3 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
+ * out: 9 values, 3×3 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_cartesian_pendulum_jacobian_state_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[9]);
 int32_t kanegen_cartesian_pendulum_jacobian_state_f32(float t, const float q[2], const float u[1], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[9]);
 
 /* State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
- * out: 3 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+ * out: 3 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_cartesian_pendulum_rhs_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[3]);
 int32_t kanegen_cartesian_pendulum_rhs_f32(float t, const float q[2], const float u[1], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[3]);
 

@@ -54,23 +54,23 @@ int32_t kanegen_collar_pendulum_forcing_f32(float t, const float q[1], const flo
 int32_t kanegen_collar_pendulum_qdot_f64(double t, const double q[1], const double u[1], const double params[4], const double specified[3], const double *inputs /* no values: may be NULL */, double out[1]);
 int32_t kanegen_collar_pendulum_qdot_f32(float t, const float q[1], const float u[1], const float params[4], const float specified[3], const float *inputs /* no values: may be NULL */, float out[1]);
 
-/* u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 1 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 1 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_collar_pendulum_udot_f64(double t, const double q[1], const double u[1], const double params[4], const double specified[3], const double *inputs /* no values: may be NULL */, double out[1]);
 int32_t kanegen_collar_pendulum_udot_f32(float t, const float q[1], const float u[1], const float params[4], const float specified[3], const float *inputs /* no values: may be NULL */, float out[1]);
 
-/* Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 2 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 2 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_collar_pendulum_constraint_forces_f64(double t, const double q[1], const double u[1], const double params[4], const double specified[3], const double *inputs /* no values: may be NULL */, double out[2]);
 int32_t kanegen_collar_pendulum_constraint_forces_f32(float t, const float q[1], const float u[1], const float params[4], const float specified[3], const float *inputs /* no values: may be NULL */, float out[2]);
 
-/* ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 4 values, 2×2 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 4 values, 2×2 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_collar_pendulum_jacobian_state_f64(double t, const double q[1], const double u[1], const double params[4], const double specified[3], const double *inputs /* no values: may be NULL */, double out[4]);
 int32_t kanegen_collar_pendulum_jacobian_state_f32(float t, const float q[1], const float u[1], const float params[4], const float specified[3], const float *inputs /* no values: may be NULL */, float out[4]);
 
 /* State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
- * out: 2 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+ * out: 2 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_collar_pendulum_rhs_f64(double t, const double q[1], const double u[1], const double params[4], const double specified[3], const double *inputs /* no values: may be NULL */, double out[2]);
 int32_t kanegen_collar_pendulum_rhs_f32(float t, const float q[1], const float u[1], const float params[4], const float specified[3], const float *inputs /* no values: may be NULL */, float out[2]);
 

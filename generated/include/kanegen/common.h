@@ -15,5 +15,9 @@
 /* KANEGEN_ERR_PIVOT + i: pivot i of the mass matrix's LDL^T factorisation is
    not positive (the mass matrix is not positive definite); nothing was written. */
 #define KANEGEN_ERR_PIVOT 1
+/* KANEGEN_ERR_SINGULAR - i: singular-configuration guard i failed (a denominator
+   of the kinematic equations or of the constraint solve is within sqrt(eps) of
+   zero); nothing was written. */
+#define KANEGEN_ERR_SINGULAR (-100)
 
 #endif /* KANEGEN_COMMON_H */

@@ -124,27 +124,27 @@ int32_t kanegen_helicopter_qdot_f64(const double q[9], const double u[9], const 
 int32_t kanegen_helicopter_qdot_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[9]);
 
 /* u̇ = M⁻¹ f by Gaussian elimination. `Err` if a pivot of the elimination of M vanishes.
- * out: 9 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+ * out: 9 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_helicopter_udot_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[9]);
 int32_t kanegen_helicopter_udot_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[9]);
 
 /* Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
- * out: 19 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+ * out: 19 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_helicopter_outputs_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[19]);
 int32_t kanegen_helicopter_outputs_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[19]);
 
 /* ∂[q̇; u̇]/∂[q; u] (row-major), = [∂q̇/∂x; M⁻¹ ∂f/∂x] (M is constant). `Err` if a pivot of the elimination of M vanishes.
- * out: 324 values, 18×18 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+ * out: 324 values, 18×18 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_helicopter_jacobian_state_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[324]);
 int32_t kanegen_helicopter_jacobian_state_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[324]);
 
 /* ∂[q̇; u̇]/∂inputs (row-major). `Err` if a pivot of the elimination of M vanishes.
- * out: 72 values, 18×4 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+ * out: 72 values, 18×4 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_helicopter_jacobian_inputs_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[72]);
 int32_t kanegen_helicopter_jacobian_inputs_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[72]);
 
 /* State derivative [q̇; u̇] (calls `qdot` and `udot`); `Err` as `udot`.
- * out: 18 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+ * out: 18 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_helicopter_rhs_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[18]);
 int32_t kanegen_helicopter_rhs_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[18]);
 

@@ -88,18 +88,18 @@ int32_t kanegen_mga_symmetric_mass_matrix_f32(float t, const float q[6], const f
 int32_t kanegen_mga_symmetric_forcing_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[6], const double inputs[6], double out[6]);
 int32_t kanegen_mga_symmetric_forcing_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[6], const float inputs[6], float out[6]);
 
-/* Kinematic differential equations q̇ = W(q, t) u + w(q, t).
- * out: 6 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
+/* Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 6 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_mga_symmetric_qdot_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[6], const double inputs[6], double out[6]);
 int32_t kanegen_mga_symmetric_qdot_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[6], const float inputs[6], float out[6]);
 
-/* u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 6 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 6 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_mga_symmetric_udot_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[6], const double inputs[6], double out[6]);
 int32_t kanegen_mga_symmetric_udot_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[6], const float inputs[6], float out[6]);
 
-/* Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 4 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 4 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_mga_symmetric_constraint_forces_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[6], const double inputs[6], double out[4]);
 int32_t kanegen_mga_symmetric_constraint_forces_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[6], const float inputs[6], float out[4]);
 
@@ -108,18 +108,18 @@ int32_t kanegen_mga_symmetric_constraint_forces_f32(float t, const float q[6], c
 int32_t kanegen_mga_symmetric_outputs_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[6], const double inputs[6], double out[3]);
 int32_t kanegen_mga_symmetric_outputs_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[6], const float inputs[6], float out[3]);
 
-/* ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 144 values, 12×12 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 144 values, 12×12 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_mga_symmetric_jacobian_state_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[6], const double inputs[6], double out[144]);
 int32_t kanegen_mga_symmetric_jacobian_state_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[6], const float inputs[6], float out[144]);
 
-/* ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 72 values, 12×6 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 72 values, 12×6 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_mga_symmetric_jacobian_inputs_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[6], const double inputs[6], double out[72]);
 int32_t kanegen_mga_symmetric_jacobian_inputs_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[6], const float inputs[6], float out[72]);
 
 /* State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
- * out: 12 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+ * out: 12 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_mga_symmetric_rhs_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[6], const double inputs[6], double out[12]);
 int32_t kanegen_mga_symmetric_rhs_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[6], const float inputs[6], float out[12]);
 

@@ -53,23 +53,23 @@ int32_t kanegen_nlink_cart_3_forcing_f32(float t, const float q[4], const float 
 int32_t kanegen_nlink_cart_3_qdot_f64(double t, const double q[4], const double u[4], const double params[4], const double *specified /* no values: may be NULL */, const double inputs[1], double out[4]);
 int32_t kanegen_nlink_cart_3_qdot_f32(float t, const float q[4], const float u[4], const float params[4], const float *specified /* no values: may be NULL */, const float inputs[1], float out[4]);
 
-/* u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 4 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 4 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_nlink_cart_3_udot_f64(double t, const double q[4], const double u[4], const double params[4], const double *specified /* no values: may be NULL */, const double inputs[1], double out[4]);
 int32_t kanegen_nlink_cart_3_udot_f32(float t, const float q[4], const float u[4], const float params[4], const float *specified /* no values: may be NULL */, const float inputs[1], float out[4]);
 
-/* ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 64 values, 8×8 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 64 values, 8×8 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_nlink_cart_3_jacobian_state_f64(double t, const double q[4], const double u[4], const double params[4], const double *specified /* no values: may be NULL */, const double inputs[1], double out[64]);
 int32_t kanegen_nlink_cart_3_jacobian_state_f32(float t, const float q[4], const float u[4], const float params[4], const float *specified /* no values: may be NULL */, const float inputs[1], float out[64]);
 
-/* ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 8 values, 8×1 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 8 values, 8×1 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_nlink_cart_3_jacobian_inputs_f64(double t, const double q[4], const double u[4], const double params[4], const double *specified /* no values: may be NULL */, const double inputs[1], double out[8]);
 int32_t kanegen_nlink_cart_3_jacobian_inputs_f32(float t, const float q[4], const float u[4], const float params[4], const float *specified /* no values: may be NULL */, const float inputs[1], float out[8]);
 
 /* State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
- * out: 8 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+ * out: 8 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_nlink_cart_3_rhs_f64(double t, const double q[4], const double u[4], const double params[4], const double *specified /* no values: may be NULL */, const double inputs[1], double out[8]);
 int32_t kanegen_nlink_cart_3_rhs_f32(float t, const float q[4], const float u[4], const float params[4], const float *specified /* no values: may be NULL */, const float inputs[1], float out[8]);
 

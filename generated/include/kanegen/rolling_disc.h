@@ -51,28 +51,28 @@ int32_t kanegen_rolling_disc_mass_matrix_f32(float t, const float q[5], const fl
 int32_t kanegen_rolling_disc_forcing_f64(double t, const double q[5], const double u[3], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[3]);
 int32_t kanegen_rolling_disc_forcing_f32(float t, const float q[5], const float u[3], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[3]);
 
-/* Kinematic differential equations q̇ = W(q, t) u + w(q, t).
- * out: 5 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
+/* Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 5 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_rolling_disc_qdot_f64(double t, const double q[5], const double u[3], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[5]);
 int32_t kanegen_rolling_disc_qdot_f32(float t, const float q[5], const float u[3], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[5]);
 
-/* u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 3 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 3 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_rolling_disc_udot_f64(double t, const double q[5], const double u[3], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[3]);
 int32_t kanegen_rolling_disc_udot_f32(float t, const float q[5], const float u[3], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[3]);
 
 /* The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.
- * out: 2 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
+ * out: 2 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_rolling_disc_dependent_speeds_f64(double t, const double q[5], const double u[3], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[2]);
 int32_t kanegen_rolling_disc_dependent_speeds_f32(float t, const float q[5], const float u[3], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[2]);
 
-/* ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
- * out: 64 values, 8×8 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+/* ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 64 values, 8×8 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_rolling_disc_jacobian_state_f64(double t, const double q[5], const double u[3], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[64]);
 int32_t kanegen_rolling_disc_jacobian_state_f32(float t, const float q[5], const float u[3], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[64]);
 
 /* State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
- * out: 8 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER or KANEGEN_ERR_PIVOT + i. */
+ * out: 8 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_rolling_disc_rhs_f64(double t, const double q[5], const double u[3], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[8]);
 int32_t kanegen_rolling_disc_rhs_f32(float t, const float q[5], const float u[3], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[8]);
 

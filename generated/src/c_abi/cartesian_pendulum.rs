@@ -129,7 +129,7 @@ pub const ENTRIES: &[super::Entry] = &[
             },
         ],
         out_len: 2,
-        fallible: false,
+        fallible: true,
         f64: call_qdot_f64,
         f32: call_qdot_f32,
     },
@@ -349,8 +349,9 @@ pub const ENTRIES: &[super::Entry] = &[
 /// C entry point of [`crate::cartesian_pendulum::mass_matrix`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values, 1×1 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -417,8 +418,9 @@ unsafe fn call_mass_matrix_f64(
 /// C entry point of [`crate::cartesian_pendulum::mass_matrix`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values, 1×1 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -485,8 +487,9 @@ unsafe fn call_mass_matrix_f32(
 /// C entry point of [`crate::cartesian_pendulum::forcing`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -545,8 +548,9 @@ unsafe fn call_forcing_f64(
 /// C entry point of [`crate::cartesian_pendulum::forcing`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -600,13 +604,14 @@ unsafe fn call_forcing_f32(
         kanegen_cartesian_pendulum_forcing_f32(t, q, u, params, specified, inputs, out)
     }
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 ///
 /// C entry point of [`crate::cartesian_pendulum::qdot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 2 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -636,14 +641,17 @@ pub unsafe extern "C" fn kanegen_cartesian_pendulum_qdot_f64(
     if !super::writable(out, 2) {
         return super::KANEGEN_ERR_POINTER;
     }
-    let value: [f64; 2] = crate::cartesian_pendulum::qdot(
+    let value: [f64; 2] = match crate::cartesian_pendulum::qdot(
         t,
         q,
         u,
         params,
         specified,
         inputs,
-    );
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
     unsafe { super::store(out, value) };
     super::KANEGEN_OK
 }
@@ -656,13 +664,14 @@ unsafe fn call_qdot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
         kanegen_cartesian_pendulum_qdot_f64(t, q, u, params, specified, inputs, out)
     }
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 ///
 /// C entry point of [`crate::cartesian_pendulum::qdot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 2 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -692,14 +701,17 @@ pub unsafe extern "C" fn kanegen_cartesian_pendulum_qdot_f32(
     if !super::writable(out, 2) {
         return super::KANEGEN_ERR_POINTER;
     }
-    let value: [f32; 2] = crate::cartesian_pendulum::qdot(
+    let value: [f32; 2] = match crate::cartesian_pendulum::qdot(
         t,
         q,
         u,
         params,
         specified,
         inputs,
-    );
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
     unsafe { super::store(out, value) };
     super::KANEGEN_OK
 }
@@ -712,13 +724,14 @@ unsafe fn call_qdot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
         kanegen_cartesian_pendulum_qdot_f32(t, q, u, params, specified, inputs, out)
     }
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 ///
 /// C entry point of [`crate::cartesian_pendulum::udot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -771,13 +784,14 @@ unsafe fn call_udot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
         kanegen_cartesian_pendulum_udot_f64(t, q, u, params, specified, inputs, out)
     }
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 ///
 /// C entry point of [`crate::cartesian_pendulum::udot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -835,8 +849,9 @@ unsafe fn call_udot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
 /// C entry point of [`crate::cartesian_pendulum::dependent_speeds`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -906,8 +921,9 @@ unsafe fn call_dependent_speeds_f64(
 /// C entry point of [`crate::cartesian_pendulum::dependent_speeds`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -977,8 +993,9 @@ unsafe fn call_dependent_speeds_f32(
 /// C entry point of [`crate::cartesian_pendulum::configuration_residuals`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1045,8 +1062,9 @@ unsafe fn call_configuration_residuals_f64(
 /// C entry point of [`crate::cartesian_pendulum::configuration_residuals`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1108,13 +1126,14 @@ unsafe fn call_configuration_residuals_f32(
         )
     }
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 ///
 /// C entry point of [`crate::cartesian_pendulum::jacobian_state`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values, 3×3 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1179,13 +1198,14 @@ unsafe fn call_jacobian_state_f64(
         )
     }
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 ///
 /// C entry point of [`crate::cartesian_pendulum::jacobian_state`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values, 3×3 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1255,8 +1275,9 @@ unsafe fn call_jacobian_state_f32(
 /// C entry point of [`crate::cartesian_pendulum::rhs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1314,8 +1335,9 @@ unsafe fn call_rhs_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) ->
 /// C entry point of [`crate::cartesian_pendulum::rhs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety

@@ -307,8 +307,9 @@ pub const ENTRIES: &[super::Entry] = &[
 /// C entry point of [`crate::collar_pendulum::mass_matrix`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values, 1×1 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -367,8 +368,9 @@ unsafe fn call_mass_matrix_f64(
 /// C entry point of [`crate::collar_pendulum::mass_matrix`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values, 1×1 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -427,8 +429,9 @@ unsafe fn call_mass_matrix_f32(
 /// C entry point of [`crate::collar_pendulum::forcing`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -487,8 +490,9 @@ unsafe fn call_forcing_f64(
 /// C entry point of [`crate::collar_pendulum::forcing`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -547,8 +551,9 @@ unsafe fn call_forcing_f32(
 /// C entry point of [`crate::collar_pendulum::qdot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -601,8 +606,9 @@ unsafe fn call_qdot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
 /// C entry point of [`crate::collar_pendulum::qdot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -650,13 +656,14 @@ unsafe fn call_qdot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
     };
     unsafe { kanegen_collar_pendulum_qdot_f32(t, q, u, params, specified, inputs, out) }
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 ///
 /// C entry point of [`crate::collar_pendulum::udot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -707,13 +714,14 @@ unsafe fn call_udot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
     };
     unsafe { kanegen_collar_pendulum_udot_f64(t, q, u, params, specified, inputs, out) }
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 ///
 /// C entry point of [`crate::collar_pendulum::udot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 1 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -764,13 +772,14 @@ unsafe fn call_udot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
     };
     unsafe { kanegen_collar_pendulum_udot_f32(t, q, u, params, specified, inputs, out) }
 }
-/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 ///
 /// C entry point of [`crate::collar_pendulum::constraint_forces`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 2 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -835,13 +844,14 @@ unsafe fn call_constraint_forces_f64(
         )
     }
 }
-/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 ///
 /// C entry point of [`crate::collar_pendulum::constraint_forces`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 2 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -906,13 +916,14 @@ unsafe fn call_constraint_forces_f32(
         )
     }
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 ///
 /// C entry point of [`crate::collar_pendulum::jacobian_state`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 4 values, 2×2 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -977,13 +988,14 @@ unsafe fn call_jacobian_state_f64(
         )
     }
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 ///
 /// C entry point of [`crate::collar_pendulum::jacobian_state`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 4 values, 2×2 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1053,8 +1065,9 @@ unsafe fn call_jacobian_state_f32(
 /// C entry point of [`crate::collar_pendulum::rhs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 2 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1110,8 +1123,9 @@ unsafe fn call_rhs_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) ->
 /// C entry point of [`crate::collar_pendulum::rhs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 2 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety

@@ -269,8 +269,9 @@ pub const ENTRIES: &[super::Entry] = &[
 /// C entry point of [`crate::helicopter::mass_matrix`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 81 values, 9×9 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -317,8 +318,9 @@ unsafe fn call_mass_matrix_f64(
 /// C entry point of [`crate::helicopter::mass_matrix`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 81 values, 9×9 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -365,8 +367,9 @@ unsafe fn call_mass_matrix_f32(
 /// C entry point of [`crate::helicopter::forcing`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -413,8 +416,9 @@ unsafe fn call_forcing_f64(
 /// C entry point of [`crate::helicopter::forcing`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -461,8 +465,9 @@ unsafe fn call_forcing_f32(
 /// C entry point of [`crate::helicopter::qdot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -505,8 +510,9 @@ unsafe fn call_qdot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
 /// C entry point of [`crate::helicopter::qdot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -549,8 +555,9 @@ unsafe fn call_qdot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
 /// C entry point of [`crate::helicopter::udot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -596,8 +603,9 @@ unsafe fn call_udot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
 /// C entry point of [`crate::helicopter::udot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -643,8 +651,9 @@ unsafe fn call_udot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
 /// C entry point of [`crate::helicopter::outputs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 19 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -694,8 +703,9 @@ unsafe fn call_outputs_f64(
 /// C entry point of [`crate::helicopter::outputs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 19 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -745,8 +755,9 @@ unsafe fn call_outputs_f32(
 /// C entry point of [`crate::helicopter::jacobian_state`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 324 values, 18×18 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -801,8 +812,9 @@ unsafe fn call_jacobian_state_f64(
 /// C entry point of [`crate::helicopter::jacobian_state`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 324 values, 18×18 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -857,8 +869,9 @@ unsafe fn call_jacobian_state_f32(
 /// C entry point of [`crate::helicopter::jacobian_inputs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 72 values, 18×4 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -913,8 +926,9 @@ unsafe fn call_jacobian_inputs_f64(
 /// C entry point of [`crate::helicopter::jacobian_inputs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 72 values, 18×4 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -969,8 +983,9 @@ unsafe fn call_jacobian_inputs_f32(
 /// C entry point of [`crate::helicopter::rhs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 18 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1016,8 +1031,9 @@ unsafe fn call_rhs_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) ->
 /// C entry point of [`crate::helicopter::rhs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 18 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety

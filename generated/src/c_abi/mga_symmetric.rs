@@ -129,7 +129,7 @@ pub const ENTRIES: &[super::Entry] = &[
             },
         ],
         out_len: 6,
-        fallible: false,
+        fallible: true,
         f64: call_qdot_f64,
         f32: call_qdot_f32,
     },
@@ -391,8 +391,9 @@ pub const ENTRIES: &[super::Entry] = &[
 /// C entry point of [`crate::mga_symmetric::mass_matrix`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 36 values, 6×6 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -451,8 +452,9 @@ unsafe fn call_mass_matrix_f64(
 /// C entry point of [`crate::mga_symmetric::mass_matrix`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 36 values, 6×6 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -511,8 +513,9 @@ unsafe fn call_mass_matrix_f32(
 /// C entry point of [`crate::mga_symmetric::forcing`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -569,8 +572,9 @@ unsafe fn call_forcing_f64(
 /// C entry point of [`crate::mga_symmetric::forcing`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -622,13 +626,14 @@ unsafe fn call_forcing_f32(
     };
     unsafe { kanegen_mga_symmetric_forcing_f32(t, q, u, params, specified, inputs, out) }
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::mga_symmetric::qdot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -658,7 +663,17 @@ pub unsafe extern "C" fn kanegen_mga_symmetric_qdot_f64(
     if !super::writable(out, 6) {
         return super::KANEGEN_ERR_POINTER;
     }
-    let value: [f64; 6] = crate::mga_symmetric::qdot(t, q, u, params, specified, inputs);
+    let value: [f64; 6] = match crate::mga_symmetric::qdot(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
     unsafe { super::store(out, value) };
     super::KANEGEN_OK
 }
@@ -669,13 +684,14 @@ unsafe fn call_qdot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
     };
     unsafe { kanegen_mga_symmetric_qdot_f64(t, q, u, params, specified, inputs, out) }
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::mga_symmetric::qdot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -705,7 +721,17 @@ pub unsafe extern "C" fn kanegen_mga_symmetric_qdot_f32(
     if !super::writable(out, 6) {
         return super::KANEGEN_ERR_POINTER;
     }
-    let value: [f32; 6] = crate::mga_symmetric::qdot(t, q, u, params, specified, inputs);
+    let value: [f32; 6] = match crate::mga_symmetric::qdot(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
     unsafe { super::store(out, value) };
     super::KANEGEN_OK
 }
@@ -716,13 +742,14 @@ unsafe fn call_qdot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
     };
     unsafe { kanegen_mga_symmetric_qdot_f32(t, q, u, params, specified, inputs, out) }
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::mga_symmetric::udot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -773,13 +800,14 @@ unsafe fn call_udot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
     };
     unsafe { kanegen_mga_symmetric_udot_f64(t, q, u, params, specified, inputs, out) }
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::mga_symmetric::udot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -830,13 +858,14 @@ unsafe fn call_udot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
     };
     unsafe { kanegen_mga_symmetric_udot_f32(t, q, u, params, specified, inputs, out) }
 }
-/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::mga_symmetric::constraint_forces`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 4 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -901,13 +930,14 @@ unsafe fn call_constraint_forces_f64(
         )
     }
 }
-/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::mga_symmetric::constraint_forces`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 4 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -977,8 +1007,9 @@ unsafe fn call_constraint_forces_f32(
 /// C entry point of [`crate::mga_symmetric::outputs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1035,8 +1066,9 @@ unsafe fn call_outputs_f64(
 /// C entry point of [`crate::mga_symmetric::outputs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1088,13 +1120,14 @@ unsafe fn call_outputs_f32(
     };
     unsafe { kanegen_mga_symmetric_outputs_f32(t, q, u, params, specified, inputs, out) }
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::mga_symmetric::jacobian_state`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 144 values, 12×12 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1151,13 +1184,14 @@ unsafe fn call_jacobian_state_f64(
         kanegen_mga_symmetric_jacobian_state_f64(t, q, u, params, specified, inputs, out)
     }
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::mga_symmetric::jacobian_state`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 144 values, 12×12 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1214,13 +1248,14 @@ unsafe fn call_jacobian_state_f32(
         kanegen_mga_symmetric_jacobian_state_f32(t, q, u, params, specified, inputs, out)
     }
 }
-/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::mga_symmetric::jacobian_inputs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 72 values, 12×6 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1285,13 +1320,14 @@ unsafe fn call_jacobian_inputs_f64(
         )
     }
 }
-/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::mga_symmetric::jacobian_inputs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 72 values, 12×6 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1361,8 +1397,9 @@ unsafe fn call_jacobian_inputs_f32(
 /// C entry point of [`crate::mga_symmetric::rhs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 12 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1418,8 +1455,9 @@ unsafe fn call_rhs_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) ->
 /// C entry point of [`crate::mga_symmetric::rhs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 12 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety

@@ -129,7 +129,7 @@ pub const ENTRIES: &[super::Entry] = &[
             },
         ],
         out_len: 6,
-        fallible: false,
+        fallible: true,
         f64: call_qdot_f64,
         f32: call_qdot_f32,
     },
@@ -307,8 +307,9 @@ pub const ENTRIES: &[super::Entry] = &[
 /// C entry point of [`crate::rigid_body::mass_matrix`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 36 values, 6×6 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -367,8 +368,9 @@ unsafe fn call_mass_matrix_f64(
 /// C entry point of [`crate::rigid_body::mass_matrix`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 36 values, 6×6 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -427,8 +429,9 @@ unsafe fn call_mass_matrix_f32(
 /// C entry point of [`crate::rigid_body::forcing`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -478,8 +481,9 @@ unsafe fn call_forcing_f64(
 /// C entry point of [`crate::rigid_body::forcing`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -524,13 +528,14 @@ unsafe fn call_forcing_f32(
     };
     unsafe { kanegen_rigid_body_forcing_f32(t, q, u, params, specified, inputs, out) }
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rigid_body::qdot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -560,7 +565,17 @@ pub unsafe extern "C" fn kanegen_rigid_body_qdot_f64(
     if !super::writable(out, 6) {
         return super::KANEGEN_ERR_POINTER;
     }
-    let value: [f64; 6] = crate::rigid_body::qdot(t, q, u, params, specified, inputs);
+    let value: [f64; 6] = match crate::rigid_body::qdot(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
     unsafe { super::store(out, value) };
     super::KANEGEN_OK
 }
@@ -571,13 +586,14 @@ unsafe fn call_qdot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
     };
     unsafe { kanegen_rigid_body_qdot_f64(t, q, u, params, specified, inputs, out) }
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rigid_body::qdot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -607,7 +623,17 @@ pub unsafe extern "C" fn kanegen_rigid_body_qdot_f32(
     if !super::writable(out, 6) {
         return super::KANEGEN_ERR_POINTER;
     }
-    let value: [f32; 6] = crate::rigid_body::qdot(t, q, u, params, specified, inputs);
+    let value: [f32; 6] = match crate::rigid_body::qdot(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
     unsafe { super::store(out, value) };
     super::KANEGEN_OK
 }
@@ -618,13 +644,14 @@ unsafe fn call_qdot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
     };
     unsafe { kanegen_rigid_body_qdot_f32(t, q, u, params, specified, inputs, out) }
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rigid_body::udot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -675,13 +702,14 @@ unsafe fn call_udot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
     };
     unsafe { kanegen_rigid_body_udot_f64(t, q, u, params, specified, inputs, out) }
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rigid_body::udot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -732,13 +760,14 @@ unsafe fn call_udot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
     };
     unsafe { kanegen_rigid_body_udot_f32(t, q, u, params, specified, inputs, out) }
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rigid_body::jacobian_state`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 144 values, 12×12 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -795,13 +824,14 @@ unsafe fn call_jacobian_state_f64(
         kanegen_rigid_body_jacobian_state_f64(t, q, u, params, specified, inputs, out)
     }
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rigid_body::jacobian_state`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 144 values, 12×12 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -858,13 +888,14 @@ unsafe fn call_jacobian_state_f32(
         kanegen_rigid_body_jacobian_state_f32(t, q, u, params, specified, inputs, out)
     }
 }
-/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rigid_body::jacobian_inputs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 72 values, 12×6 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -921,13 +952,14 @@ unsafe fn call_jacobian_inputs_f64(
         kanegen_rigid_body_jacobian_inputs_f64(t, q, u, params, specified, inputs, out)
     }
 }
-/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rigid_body::jacobian_inputs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 72 values, 12×6 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -989,8 +1021,9 @@ unsafe fn call_jacobian_inputs_f32(
 /// C entry point of [`crate::rigid_body::rhs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 12 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1046,8 +1079,9 @@ unsafe fn call_rhs_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) ->
 /// C entry point of [`crate::rigid_body::rhs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 12 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety

@@ -129,7 +129,7 @@ pub const ENTRIES: &[super::Entry] = &[
             },
         ],
         out_len: 5,
-        fallible: false,
+        fallible: true,
         f64: call_qdot_f64,
         f32: call_qdot_f32,
     },
@@ -213,7 +213,7 @@ pub const ENTRIES: &[super::Entry] = &[
             },
         ],
         out_len: 2,
-        fallible: false,
+        fallible: true,
         f64: call_dependent_speeds_f64,
         f32: call_dependent_speeds_f32,
     },
@@ -307,8 +307,9 @@ pub const ENTRIES: &[super::Entry] = &[
 /// C entry point of [`crate::rolling_disc::mass_matrix`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values, 3×3 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -367,8 +368,9 @@ unsafe fn call_mass_matrix_f64(
 /// C entry point of [`crate::rolling_disc::mass_matrix`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values, 3×3 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -427,8 +429,9 @@ unsafe fn call_mass_matrix_f32(
 /// C entry point of [`crate::rolling_disc::forcing`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -485,8 +488,9 @@ unsafe fn call_forcing_f64(
 /// C entry point of [`crate::rolling_disc::forcing`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -538,13 +542,14 @@ unsafe fn call_forcing_f32(
     };
     unsafe { kanegen_rolling_disc_forcing_f32(t, q, u, params, specified, inputs, out) }
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rolling_disc::qdot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 5 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -574,7 +579,17 @@ pub unsafe extern "C" fn kanegen_rolling_disc_qdot_f64(
     if !super::writable(out, 5) {
         return super::KANEGEN_ERR_POINTER;
     }
-    let value: [f64; 5] = crate::rolling_disc::qdot(t, q, u, params, specified, inputs);
+    let value: [f64; 5] = match crate::rolling_disc::qdot(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
     unsafe { super::store(out, value) };
     super::KANEGEN_OK
 }
@@ -585,13 +600,14 @@ unsafe fn call_qdot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
     };
     unsafe { kanegen_rolling_disc_qdot_f64(t, q, u, params, specified, inputs, out) }
 }
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rolling_disc::qdot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 5 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -621,7 +637,17 @@ pub unsafe extern "C" fn kanegen_rolling_disc_qdot_f32(
     if !super::writable(out, 5) {
         return super::KANEGEN_ERR_POINTER;
     }
-    let value: [f32; 5] = crate::rolling_disc::qdot(t, q, u, params, specified, inputs);
+    let value: [f32; 5] = match crate::rolling_disc::qdot(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
     unsafe { super::store(out, value) };
     super::KANEGEN_OK
 }
@@ -632,13 +658,14 @@ unsafe fn call_qdot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
     };
     unsafe { kanegen_rolling_disc_qdot_f32(t, q, u, params, specified, inputs, out) }
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rolling_disc::udot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -689,13 +716,14 @@ unsafe fn call_udot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
     };
     unsafe { kanegen_rolling_disc_udot_f64(t, q, u, params, specified, inputs, out) }
 }
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rolling_disc::udot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -751,8 +779,9 @@ unsafe fn call_udot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
 /// C entry point of [`crate::rolling_disc::dependent_speeds`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 2 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -782,14 +811,17 @@ pub unsafe extern "C" fn kanegen_rolling_disc_dependent_speeds_f64(
     if !super::writable(out, 2) {
         return super::KANEGEN_ERR_POINTER;
     }
-    let value: [f64; 2] = crate::rolling_disc::dependent_speeds(
+    let value: [f64; 2] = match crate::rolling_disc::dependent_speeds(
         t,
         q,
         u,
         params,
         specified,
         inputs,
-    );
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
     unsafe { super::store(out, value) };
     super::KANEGEN_OK
 }
@@ -819,8 +851,9 @@ unsafe fn call_dependent_speeds_f64(
 /// C entry point of [`crate::rolling_disc::dependent_speeds`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 2 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -850,14 +883,17 @@ pub unsafe extern "C" fn kanegen_rolling_disc_dependent_speeds_f32(
     if !super::writable(out, 2) {
         return super::KANEGEN_ERR_POINTER;
     }
-    let value: [f32; 2] = crate::rolling_disc::dependent_speeds(
+    let value: [f32; 2] = match crate::rolling_disc::dependent_speeds(
         t,
         q,
         u,
         params,
         specified,
         inputs,
-    );
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
     unsafe { super::store(out, value) };
     super::KANEGEN_OK
 }
@@ -882,13 +918,14 @@ unsafe fn call_dependent_speeds_f32(
         )
     }
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rolling_disc::jacobian_state`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 64 values, 8×8 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -945,13 +982,14 @@ unsafe fn call_jacobian_state_f64(
         kanegen_rolling_disc_jacobian_state_f64(t, q, u, params, specified, inputs, out)
     }
 }
-/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 ///
 /// C entry point of [`crate::rolling_disc::jacobian_state`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 64 values, 8×8 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1013,8 +1051,9 @@ unsafe fn call_jacobian_state_f32(
 /// C entry point of [`crate::rolling_disc::rhs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 8 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1070,8 +1109,9 @@ unsafe fn call_rhs_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) ->
 /// C entry point of [`crate::rolling_disc::rhs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 8 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety

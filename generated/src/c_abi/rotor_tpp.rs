@@ -303,8 +303,9 @@ pub const ENTRIES: &[super::Entry] = &[
 /// C entry point of [`crate::rotor_tpp::mass_matrix`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values, 3×3 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -351,8 +352,9 @@ unsafe fn call_mass_matrix_f64(
 /// C entry point of [`crate::rotor_tpp::mass_matrix`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values, 3×3 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -399,8 +401,9 @@ unsafe fn call_mass_matrix_f32(
 /// C entry point of [`crate::rotor_tpp::forcing`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -447,8 +450,9 @@ unsafe fn call_forcing_f64(
 /// C entry point of [`crate::rotor_tpp::forcing`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -495,8 +499,9 @@ unsafe fn call_forcing_f32(
 /// C entry point of [`crate::rotor_tpp::qdot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -539,8 +544,9 @@ unsafe fn call_qdot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
 /// C entry point of [`crate::rotor_tpp::qdot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -583,8 +589,9 @@ unsafe fn call_qdot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
 /// C entry point of [`crate::rotor_tpp::udot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -627,8 +634,9 @@ unsafe fn call_udot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
 /// C entry point of [`crate::rotor_tpp::udot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -671,8 +679,9 @@ unsafe fn call_udot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
 /// C entry point of [`crate::rotor_tpp::loads`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -715,8 +724,9 @@ unsafe fn call_loads_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) 
 /// C entry point of [`crate::rotor_tpp::loads`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -759,8 +769,9 @@ unsafe fn call_loads_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) 
 /// C entry point of [`crate::rotor_tpp::jacobian_state`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 36 values, 6×6 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -807,8 +818,9 @@ unsafe fn call_jacobian_state_f64(
 /// C entry point of [`crate::rotor_tpp::jacobian_state`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 36 values, 6×6 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -855,8 +867,9 @@ unsafe fn call_jacobian_state_f32(
 /// C entry point of [`crate::rotor_tpp::tpp_damping`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values, 3×3 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -899,8 +912,9 @@ unsafe fn call_tpp_damping_f64(
 /// C entry point of [`crate::rotor_tpp::tpp_damping`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values, 3×3 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -943,8 +957,9 @@ unsafe fn call_tpp_damping_f32(
 /// C entry point of [`crate::rotor_tpp::tpp_stiffness`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values, 3×3 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -987,8 +1002,9 @@ unsafe fn call_tpp_stiffness_f64(
 /// C entry point of [`crate::rotor_tpp::tpp_stiffness`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values, 3×3 row-major.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1031,8 +1047,9 @@ unsafe fn call_tpp_stiffness_f32(
 /// C entry point of [`crate::rotor_tpp::tpp_forcing`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1075,8 +1092,9 @@ unsafe fn call_tpp_forcing_f64(
 /// C entry point of [`crate::rotor_tpp::tpp_forcing`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 3 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1119,8 +1137,9 @@ unsafe fn call_tpp_forcing_f32(
 /// C entry point of [`crate::rotor_tpp::rhs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety
@@ -1163,8 +1182,9 @@ unsafe fn call_rhs_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) ->
 /// C entry point of [`crate::rotor_tpp::rhs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 6 values.
 /// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
-/// array is null or misaligned) or `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
-/// matrix is not positive); the output is written only on success, after every
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
 /// input has been read (it may alias an input).
 ///
 /// # Safety

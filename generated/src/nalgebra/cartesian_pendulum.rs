@@ -47,7 +47,7 @@ pub fn forcing<T: Real + Scalar>(
     let [v0] = crate::cartesian_pendulum::forcing(t, q, u, params, specified, inputs);
     SVector::from_array_storage(ArrayStorage([[v0]]))
 }
-/// [`crate::cartesian_pendulum::qdot`] in nalgebra types: Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// [`crate::cartesian_pendulum::qdot`] in nalgebra types: Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 pub fn qdot<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 2>,
@@ -55,16 +55,16 @@ pub fn qdot<T: Real + Scalar>(
     params: &SVector<T, 3>,
     specified: &SVector<T, 0>,
     inputs: &SVector<T, 0>,
-) -> SVector<T, 2> {
+) -> Result<SVector<T, 2>, crate::real::KernelError> {
     let [q] = &q.data.0;
     let [u] = &u.data.0;
     let [params] = &params.data.0;
     let [specified] = &specified.data.0;
     let [inputs] = &inputs.data.0;
-    let [v0, v1] = crate::cartesian_pendulum::qdot(t, q, u, params, specified, inputs);
-    SVector::from_array_storage(ArrayStorage([[v0, v1]]))
+    let [v0, v1] = crate::cartesian_pendulum::qdot(t, q, u, params, specified, inputs)?;
+    Ok(SVector::from_array_storage(ArrayStorage([[v0, v1]])))
 }
-/// [`crate::cartesian_pendulum::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::cartesian_pendulum::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 pub fn udot<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 2>,
@@ -129,7 +129,7 @@ pub fn configuration_residuals<T: Real + Scalar>(
     );
     SVector::from_array_storage(ArrayStorage([[v0]]))
 }
-/// [`crate::cartesian_pendulum::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::cartesian_pendulum::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 pub fn jacobian_state<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 2>,

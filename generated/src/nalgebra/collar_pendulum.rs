@@ -64,7 +64,7 @@ pub fn qdot<T: Real + Scalar>(
     let [v0] = crate::collar_pendulum::qdot(t, q, u, params, specified, inputs);
     SVector::from_array_storage(ArrayStorage([[v0]]))
 }
-/// [`crate::collar_pendulum::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::collar_pendulum::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 pub fn udot<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 1>,
@@ -81,7 +81,7 @@ pub fn udot<T: Real + Scalar>(
     let [v0] = crate::collar_pendulum::udot(t, q, u, params, specified, inputs)?;
     Ok(SVector::from_array_storage(ArrayStorage([[v0]])))
 }
-/// [`crate::collar_pendulum::constraint_forces`] in nalgebra types: Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::collar_pendulum::constraint_forces`] in nalgebra types: Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 pub fn constraint_forces<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 1>,
@@ -105,7 +105,7 @@ pub fn constraint_forces<T: Real + Scalar>(
     )?;
     Ok(SVector::from_array_storage(ArrayStorage([[v0, v1]])))
 }
-/// [`crate::collar_pendulum::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::collar_pendulum::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 pub fn jacobian_state<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 1>,

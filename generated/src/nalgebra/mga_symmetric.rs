@@ -65,7 +65,7 @@ pub fn forcing<T: Real + Scalar>(
     );
     SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5]]))
 }
-/// [`crate::mga_symmetric::qdot`] in nalgebra types: Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// [`crate::mga_symmetric::qdot`] in nalgebra types: Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 pub fn qdot<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 6>,
@@ -73,7 +73,7 @@ pub fn qdot<T: Real + Scalar>(
     params: &SVector<T, 9>,
     specified: &SVector<T, 6>,
     inputs: &SVector<T, 6>,
-) -> SVector<T, 6> {
+) -> Result<SVector<T, 6>, crate::real::KernelError> {
     let [q] = &q.data.0;
     let [u] = &u.data.0;
     let [params] = &params.data.0;
@@ -86,10 +86,10 @@ pub fn qdot<T: Real + Scalar>(
         params,
         specified,
         inputs,
-    );
-    SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5]]))
+    )?;
+    Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5]])))
 }
-/// [`crate::mga_symmetric::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::mga_symmetric::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 pub fn udot<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 6>,
@@ -113,7 +113,7 @@ pub fn udot<T: Real + Scalar>(
     )?;
     Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5]])))
 }
-/// [`crate::mga_symmetric::constraint_forces`] in nalgebra types: Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::mga_symmetric::constraint_forces`] in nalgebra types: Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 pub fn constraint_forces<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 6>,
@@ -154,7 +154,7 @@ pub fn outputs<T: Real + Scalar>(
     let [v0, v1, v2] = crate::mga_symmetric::outputs(t, q, u, params, specified, inputs);
     SVector::from_array_storage(ArrayStorage([[v0, v1, v2]]))
 }
-/// [`crate::mga_symmetric::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::mga_symmetric::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 pub fn jacobian_state<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 6>,
@@ -362,7 +362,7 @@ pub fn jacobian_state<T: Real + Scalar>(
         ),
     )
 }
-/// [`crate::mga_symmetric::jacobian_inputs`] in nalgebra types: ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::mga_symmetric::jacobian_inputs`] in nalgebra types: ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 pub fn jacobian_inputs<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 6>,

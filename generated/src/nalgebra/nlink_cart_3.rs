@@ -79,7 +79,7 @@ pub fn qdot<T: Real + Scalar>(
     let [v0, v1, v2, v3] = crate::nlink_cart_3::qdot(t, q, u, params, specified, inputs);
     SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3]]))
 }
-/// [`crate::nlink_cart_3::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::nlink_cart_3::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 pub fn udot<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 4>,
@@ -103,7 +103,7 @@ pub fn udot<T: Real + Scalar>(
     )?;
     Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3]])))
 }
-/// [`crate::nlink_cart_3::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::nlink_cart_3::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 pub fn jacobian_state<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 4>,
@@ -144,7 +144,7 @@ pub fn jacobian_state<T: Real + Scalar>(
         ),
     )
 }
-/// [`crate::nlink_cart_3::jacobian_inputs`] in nalgebra types: ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::nlink_cart_3::jacobian_inputs`] in nalgebra types: ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 pub fn jacobian_inputs<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 4>,

@@ -49,7 +49,7 @@ pub fn forcing<T: Real + Scalar>(
     let [v0, v1, v2] = crate::rolling_disc::forcing(t, q, u, params, specified, inputs);
     SVector::from_array_storage(ArrayStorage([[v0, v1, v2]]))
 }
-/// [`crate::rolling_disc::qdot`] in nalgebra types: Kinematic differential equations q̇ = W(q, t) u + w(q, t).
+/// [`crate::rolling_disc::qdot`] in nalgebra types: Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 pub fn qdot<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 5>,
@@ -57,7 +57,7 @@ pub fn qdot<T: Real + Scalar>(
     params: &SVector<T, 3>,
     specified: &SVector<T, 0>,
     inputs: &SVector<T, 0>,
-) -> SVector<T, 5> {
+) -> Result<SVector<T, 5>, crate::real::KernelError> {
     let [q] = &q.data.0;
     let [u] = &u.data.0;
     let [params] = &params.data.0;
@@ -70,10 +70,10 @@ pub fn qdot<T: Real + Scalar>(
         params,
         specified,
         inputs,
-    );
-    SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4]]))
+    )?;
+    Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4]])))
 }
-/// [`crate::rolling_disc::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::rolling_disc::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 pub fn udot<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 5>,
@@ -98,7 +98,7 @@ pub fn dependent_speeds<T: Real + Scalar>(
     params: &SVector<T, 3>,
     specified: &SVector<T, 0>,
     inputs: &SVector<T, 0>,
-) -> SVector<T, 2> {
+) -> Result<SVector<T, 2>, crate::real::KernelError> {
     let [q] = &q.data.0;
     let [u] = &u.data.0;
     let [params] = &params.data.0;
@@ -111,10 +111,10 @@ pub fn dependent_speeds<T: Real + Scalar>(
         params,
         specified,
         inputs,
-    );
-    SVector::from_array_storage(ArrayStorage([[v0, v1]]))
+    )?;
+    Ok(SVector::from_array_storage(ArrayStorage([[v0, v1]])))
 }
-/// [`crate::rolling_disc::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).
+/// [`crate::rolling_disc::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
 pub fn jacobian_state<T: Real + Scalar>(
     t: T,
     q: &SVector<T, 5>,

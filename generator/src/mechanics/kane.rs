@@ -21,7 +21,7 @@
 //! (which enter only these equations) and is solved for them.
 
 use super::{PointId, System, Vector};
-use crate::expr::{Expr, Symbol};
+use crate::expr::{Context, Expr, Func, Node, Symbol};
 use std::collections::HashMap;
 
 /// Kane's equations of a system, with constraints eliminated.
@@ -39,9 +39,14 @@ pub struct Equations {
     /// The dependent speeds as functions of (q, u, t), in the order of
     /// [`System::dependent`].
     pub dependent: Vec<Expr>,
-    /// Pivots of the dependent-speed solve that are not constants (they
-    /// must not vanish).
+    /// Run-time guards of the dependent-speed solve's non-constant pivots,
+    /// |pivot| − τ·(its row's scale) > 0 ([`super::linalg::ScaledPivot::guard`]).
     pub constraint_pivots: Vec<Expr>,
+    /// The configuration-dependent denominators of the kinematic equations
+    /// as declared (before the dependent speeds are eliminated): bases of
+    /// negative powers that depend on q, and cos x for each tan x: where
+    /// they vanish, q̇ = W(q) u is singular (e.g. cos θ of an Euler sequence).
+    pub kinematic_denominators: Vec<Expr>,
     /// The constraint-force magnitudes, in order of first application.
     pub constraint_force_symbols: Vec<Symbol>,
     /// Their values as functions of (q, u, u̇, t).
@@ -125,6 +130,7 @@ impl System {
         out_map.extend(aux_zero.iter().map(|(&k, &v)| (k, v)));
         let output_exprs: Vec<Expr> = self.outputs.iter().map(|(_, e)| *e).collect();
         let outputs = self.ctx.subst_many(&output_exprs, &out_map);
+        let kinematic_denominators = self.kinematic_denominators();
         Ok(Equations {
             speeds,
             udot: udot_ind,
@@ -133,6 +139,7 @@ impl System {
             qdot: elim.qdot,
             dependent: elim.dependent,
             constraint_pivots: elim.pivots,
+            kinematic_denominators,
             constraint_force_symbols,
             constraint_forces,
             configuration_residuals: self.configuration_constraints.clone(),
@@ -145,6 +152,13 @@ impl System {
     /// Generalized quantities of the constrained system: for each
     /// independent speed r, X̃_r = X_r + Σ_s A_sr X_s over the dependent
     /// speeds s, with the dependent speeds (and their rates) substituted.
+    /// [`Equations::kinematic_denominators`] of the declared q̇.
+    fn kinematic_denominators(&mut self) -> Vec<Expr> {
+        let qdot = self.qdot.clone();
+        let q = self.q.clone();
+        denominators(&mut self.ctx, &qdot, &q)
+    }
+
     fn constrain(&mut self, rows: &[Expr], independent: &[usize], elim: &Elimination) -> Vec<Expr> {
         let mut out = Vec::with_capacity(independent.len());
         for (r, &i) in independent.iter().enumerate() {
@@ -455,12 +469,18 @@ impl System {
             .map(|&d| self.ctx.symbol_name(d).to_string())
             .collect::<Vec<_>>()
             .join(", ");
-        let Some((x, pivots)) = super::gauss_solve(&mut self.ctx, &coeff_dep, &rhs) else {
+        let scaled =
+            super::linalg::gauss_solve_scaled(&mut self.ctx, &coeff_dep, &rhs, independent.len());
+        let Some((x, scaled_pivots)) = scaled else {
             return Err(format!(
                 "the constraints do not determine the dependent speeds {} (their coefficient matrix is singular); choose other dependent speeds",
                 names
             ));
         };
+        let pivots = scaled_pivots
+            .iter()
+            .map(|p| p.guard(&mut self.ctx))
+            .collect();
         let mut dependent = Vec::with_capacity(k);
         let mut a = Vec::with_capacity(k);
         for row in &x {
@@ -562,10 +582,43 @@ struct Elimination {
     a: Vec<Vec<Expr>>,
     /// u_dep = A u_ind + b.
     dependent: Vec<Expr>,
-    /// non-constant pivots of the solve
+    /// guards of the non-constant pivots of the solve
     pivots: Vec<Expr>,
     /// u_dep → A u_ind + b, u̇_dep → its time derivative
     substitution: HashMap<Symbol, Expr>,
     /// q̇ with the dependent speeds eliminated
     qdot: Vec<Expr>,
+}
+
+/// The denominators of `roots` that depend on the symbols `q`: bases of
+/// negative powers, and cos x for each tan x (in the order of the
+/// expression graph, each once).
+pub(crate) fn denominators(ctx: &mut Context, roots: &[Expr], q: &[Symbol]) -> Vec<Expr> {
+    let mut found = Vec::new();
+    for e in ctx.reachable(roots) {
+        match ctx.node(e).clone() {
+            Node::Mul(_, fs) => {
+                for (b, k) in fs.iter() {
+                    if matches!(k.as_rational(), Some((p, _)) if p < 0) {
+                        found.push(*b);
+                    }
+                }
+            }
+            Node::Call(Func::Tan, a) => {
+                if let Some(&x) = a.first() {
+                    let c = ctx.cos(x);
+                    found.push(c);
+                }
+            }
+            _ => {}
+        }
+    }
+    let mut out: Vec<Expr> = Vec::new();
+    for d in found {
+        let depends = ctx.free_symbols(&[d]).iter().any(|s| q.contains(s));
+        if depends && !out.contains(&d) {
+            out.push(d);
+        }
+    }
+    out
 }

@@ -1,10 +1,12 @@
 //! Symbolic linear solves unrolled over the structure of the matrix:
 //! LDLᵀ for symmetric positive-definite mass matrices (no pivot search, the
-//! pivots become run-time guards) and Gaussian elimination with structural
-//! pivoting for the small general systems of constraint elimination
-//! (dependent speeds, constraint forces).
+//! pivots become run-time guards relative to M's diagonal) and Gaussian
+//! elimination with structural pivoting for the small general systems of
+//! constraint elimination (dependent speeds, constraint forces), whose
+//! symbolic pivots come with their row's scale for run-time guards.
 
 use crate::expr::{Context, Expr};
+use crate::lower::Tolerance;
 
 /// An LDLᵀ factorisation of a symmetric matrix, unrolled over its
 /// structure (symbolic zeros drop out); reused for many right-hand sides
@@ -52,6 +54,25 @@ impl Ldlt {
     /// The pivots dᵢ: strictly positive for M symmetric positive definite.
     pub fn pivots(&self) -> &[Expr] {
         &self.d
+    }
+
+    /// The run-time guards of the pivots, relative to M's scale: dₖ − τ·Mₖₖ
+    /// must be > 0, τ = [`Tolerance::Pivot`] (64 ε of the kernel's scalar).
+    /// dₖ/Mₖₖ is the fraction of Mₖₖ left once the speeds before k are
+    /// eliminated; at dₖ ≤ 64 ε·Mₖₖ it is rounding noise (M is numerically
+    /// singular in that direction). Mₖₖ ≥ dₖ for M positive definite, and a
+    /// NaN anywhere fails the guard.
+    pub fn pivot_guards(&self, ctx: &mut Context, m: &[Vec<Expr>]) -> Vec<Expr> {
+        let tol = Tolerance::Pivot.expr(ctx);
+        self.d
+            .iter()
+            .zip(m)
+            .enumerate()
+            .map(|(k, (&d, row))| {
+                let t = ctx.mul(tol, row[k]);
+                ctx.sub(d, t)
+            })
+            .collect()
     }
 
     /// x = M⁻¹ f: L y = f, D z = y, Lᵀ x = z.
@@ -104,6 +125,42 @@ pub fn gauss_solve(
     a: &[Vec<Expr>],
     b: &[Vec<Expr>],
 ) -> Option<(Vec<Vec<Expr>>, Vec<Expr>)> {
+    let (x, pivots) = gauss_solve_scaled(ctx, a, b, 0)?;
+    Some((x, pivots.into_iter().map(|p| p.pivot).collect()))
+}
+
+/// A symbolic pivot of [`gauss_solve_scaled`] and the scale of its row.
+#[derive(Clone, Copy, Debug)]
+pub struct ScaledPivot {
+    /// The pivot (the eliminated diagonal entry).
+    pub pivot: Expr,
+    /// Σ |entries| of its row at elimination: A's from the pivot's column
+    /// on, and B's first `scale_cols` columns.
+    pub scale: Expr,
+}
+
+impl ScaledPivot {
+    /// The run-time guard |pivot| − τ·scale (> 0 required), τ =
+    /// [`Tolerance::Singular`] (√ε of the kernel's scalar): a pivot within
+    /// √ε of its row's scale is a singular configuration.
+    pub fn guard(&self, ctx: &mut Context) -> Expr {
+        let tol = Tolerance::Singular.expr(ctx);
+        let a = ctx.abs(self.pivot);
+        let t = ctx.mul(tol, self.scale);
+        ctx.sub(a, t)
+    }
+}
+
+/// [`gauss_solve`], returning with each non-constant pivot its row's scale:
+/// the magnitudes of the row's entries in A and in B's first `scale_cols`
+/// columns (e.g. the coefficients of the independent speeds, but not a
+/// constant term of different units).
+pub fn gauss_solve_scaled(
+    ctx: &mut Context,
+    a: &[Vec<Expr>],
+    b: &[Vec<Expr>],
+    scale_cols: usize,
+) -> Option<(Vec<Vec<Expr>>, Vec<ScaledPivot>)> {
     let n = a.len();
     let cols = b.first().map_or(0, |r| r.len());
     let mut a: Vec<Vec<Expr>> = a.to_vec();
@@ -120,7 +177,15 @@ pub fn gauss_solve(
         b.swap(j, p);
         let piv = a[j][j];
         if ctx.as_number(piv).is_none() {
-            symbolic_pivots.push(piv);
+            let row: Vec<Expr> = a[j][j..]
+                .iter()
+                .chain(b[j].iter().take(scale_cols))
+                .filter(|&&e| !ctx.is_zero(e))
+                .copied()
+                .collect();
+            let magnitudes: Vec<Expr> = row.into_iter().map(|e| ctx.abs(e)).collect();
+            let scale = ctx.add_all(magnitudes);
+            symbolic_pivots.push(ScaledPivot { pivot: piv, scale });
         }
         let inv = ctx.powi(piv, -1);
         for i in j + 1..n {
@@ -182,5 +247,53 @@ mod tests {
         assert!((c.eval(x[0][0], &env) - 0.625).abs() < 1e-15);
         let singular = vec![vec![zero, a], vec![zero, two]];
         assert!(gauss_solve(&mut c, &singular, &rhs).is_none());
+    }
+
+    /// Evaluates a guard through lowering (the reserved tolerance symbols
+    /// become their f64 values); `true` if it passes.
+    fn passes(c: &Context, guard: Expr, names: &[&str], values: &[f64]) -> bool {
+        let inputs: Vec<_> = names
+            .iter()
+            .map(|n| c.find_symbol(n).expect("symbol"))
+            .collect();
+        let p = crate::lower::lower(c, &inputs, &[], &[guard]).expect("lowers");
+        p.eval(values).is_ok()
+    }
+
+    #[test]
+    fn ldlt_pivot_guards_are_relative_to_the_diagonal() {
+        let mut c = Context::new();
+        let (a, b, d) = (c.var("a"), c.var("b"), c.var("d"));
+        // M = [[a, b], [b, d]]: d₁ = d − b²/a
+        let m = vec![vec![a, b], vec![b, d]];
+        let fac = Ldlt::factor(&mut c, &m);
+        let g = fac.pivot_guards(&mut c, &m);
+        let names = ["a", "b", "d"];
+        // well conditioned, a large scale: passes
+        assert!(passes(&c, g[1], &names, &[1e6, 0.0, 1e6]));
+        // d₁/M₁₁ = 1e-6: passes; = 1e-15 (below 64 ε): fails, though > 0
+        assert!(passes(&c, g[1], &names, &[1.0, 1.0, 1.0 + 1e-6]));
+        let tiny = 1.0 + 1e-15;
+        assert!(tiny - 1.0 > 0.0);
+        assert!(!passes(&c, g[1], &names, &[1.0, 1.0, tiny]));
+        // a small scale alone does not fail a guard: M = 1e-20·I passes
+        assert!(passes(&c, g[1], &names, &[1e-20, 0.0, 1e-20]));
+        assert!(!passes(&c, g[0], &names, &[f64::NAN, 0.0, 1.0]));
+    }
+
+    #[test]
+    fn constraint_pivot_guards_are_relative_to_the_row() {
+        let mut c = Context::new();
+        let (x, y) = (c.var("x"), c.var("y"));
+        // x·ẋ + y·ẏ = 0 for the dependent ẏ: A = [y], B = [[−x]]
+        let nx = c.neg(x);
+        let (_, piv) = gauss_solve_scaled(&mut c, &[vec![y]], &[vec![nx]], 1).expect("solves");
+        assert_eq!(piv.len(), 1);
+        let g = piv[0].guard(&mut c);
+        let names = ["x", "y"];
+        assert!(passes(&c, g, &names, &[0.0, 1e-9]));
+        assert!(passes(&c, g, &names, &[1.0, 1e-6]));
+        assert!(!passes(&c, g, &names, &[1.0, 1e-9]));
+        assert!(!passes(&c, g, &names, &[1.0, 0.0]));
     }
 }

@@ -68,6 +68,8 @@ pub struct Derived {
     factors: Ldlt,
     udot: Vec<Expr>,
     constraint_guards: Vec<Expr>,
+    kinematic_denominators: Vec<Expr>,
+    kinematic_guards: Vec<Expr>,
     udot_guards: Vec<Expr>,
     udot_map: HashMap<Symbol, Expr>,
     constraint_forces: Vec<Expr>,
@@ -179,6 +181,7 @@ impl System {
             eqs.qdot.clone(),
             eqs.dependent.clone(),
             eqs.constraint_pivots.clone(),
+            eqs.kinematic_denominators.clone(),
             eqs.constraint_forces.clone(),
             eqs.configuration_residuals.clone(),
             eqs.outputs.clone(),
@@ -198,6 +201,7 @@ impl System {
         let qd = take(nq);
         let dependent = take(eqs.dependent.len());
         let constraint_pivots = take(eqs.constraint_pivots.len());
+        let kinematic_denominators = take(eqs.kinematic_denominators.len());
         let forces_in_udot = take(eqs.constraint_forces.len());
         let residuals = take(eqs.configuration_residuals.len());
         let outputs = take(eqs.outputs.len());
@@ -222,11 +226,22 @@ impl System {
         } else {
             vec![]
         };
-        // guards: the LDLᵀ pivots (index = speed), then the constraint
-        // solve's non-constant pivots, which must not vanish
-        let constraint_guards: Vec<Expr> = constraint_pivots.iter().map(|&p| c.abs(p)).collect();
-        let mut udot_guards = pivots.clone();
-        udot_guards.extend(&constraint_guards);
+        // guards: the LDLᵀ pivots relative to M's diagonal (index = speed),
+        // then the singular configurations: the constraint solve's
+        // non-constant pivots relative to their rows' scale, and the
+        // kinematic equations' denominators (scale 1: cos θ and the like)
+        let constraint_guards = constraint_pivots;
+        let singular_tol = crate::lower::Tolerance::Singular.expr(c);
+        let kinematic_guards: Vec<Expr> = kinematic_denominators
+            .iter()
+            .map(|&d| {
+                let a = c.abs(d);
+                c.sub(a, singular_tol)
+            })
+            .collect();
+        // the constraint guards first: M and f divide by their pivots
+        let mut udot_guards = constraint_guards.clone();
+        udot_guards.extend(factors.pivot_guards(c, &m));
 
         let udot_map: HashMap<Symbol, Expr> =
             eqs.udot.iter().copied().zip(udot.iter().copied()).collect();
@@ -246,6 +261,8 @@ impl System {
             factors,
             udot,
             constraint_guards,
+            kinematic_denominators,
+            kinematic_guards,
             udot_guards,
             udot_map,
             constraint_forces,
@@ -283,6 +300,8 @@ impl System {
             mass_rates,
             udot,
             constraint_guards,
+            kinematic_denominators,
+            kinematic_guards,
             udot_guards,
             constraint_forces,
             bake,
@@ -315,18 +334,46 @@ impl System {
                 }
             };
         let ns = states.len();
-        let guard_doc = "`Err` if an LDLᵀ pivot of M is not > 0 (index = speed), or if a pivot of the dependent-speed solve vanishes (index ≥ number of speeds).";
+        // the kinematic guards join a kernel whose outputs divide by one of
+        // their denominators (all of them, so that indices are model-wide)
+        let kin = (
+            &kinematic_denominators[..],
+            &kinematic_guards[..],
+            &self.q[..],
+        );
+        let qdot_guards = guarded(c, &qd, &constraint_guards, kin);
+        let udot_guards_k = guarded(c, &udot, &udot_guards, kin);
+        let dependent_guards = guarded(c, &dependent, &constraint_guards, kin);
+        let force_guards = guarded(c, &constraint_forces, &udot_guards, kin);
+        let impulse_guards = guarded(c, &impulse_response, &udot_guards, kin);
+        let output_guards = guarded(c, &outputs, &constraint_guards, kin);
+        let jac_state_guards = guarded(c, &jac_state, &udot_guards, kin);
+        let jac_input_guards = guarded(c, &jac_inputs, &udot_guards, kin);
+        let mut singular_doc = String::new();
+        for k in 0..constraint_guards.len() {
+            singular_doc.push_str(&format!(
+                " `SingularConfiguration {{ index: {k} }}`: pivot {k} of the dependent-speed solve is within √ε of its row's scale."
+            ));
+        }
+        for (k, &d) in kinematic_denominators.iter().enumerate() {
+            singular_doc.push_str(&format!(
+                " `SingularConfiguration {{ index: {} }}`: |{}| ≤ √ε (a denominator of the kinematic equations).",
+                constraint_guards.len() + k,
+                c.display(d)
+            ));
+        }
+        let guard_doc = format!("`Err(NonPositivePivot {{ index }})` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).{singular_doc}");
         let mut kernels = vec![
             kernel("mass_matrix", "Mass matrix M(q, t) of Kane's equations M u̇ = f (row-major, symmetric).", Shape::Matrix(n, n), m_flat, vec![]),
             kernel("forcing", "Forcing f(q, u, t) of Kane's equations M u̇ = f.", Shape::Vector(n), f, vec![]),
-            kernel("qdot", "Kinematic differential equations q̇ = W(q, t) u + w(q, t).", Shape::Vector(nq), qd, vec![]),
-            kernel("udot", &format!("u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. {guard_doc}"), Shape::Vector(n), udot, udot_guards.clone()),
+            kernel("qdot", &if qdot_guards.is_empty() { "Kinematic differential equations q̇ = W(q, t) u + w(q, t).".to_string() } else { format!("Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator:{singular_doc}") }, Shape::Vector(nq), qd, qdot_guards),
+            kernel("udot", &format!("u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. {guard_doc}"), Shape::Vector(n), udot, udot_guards_k),
         ];
         if !dependent.is_empty() {
-            kernels.push(kernel("dependent_speeds", "The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.", Shape::Vector(dependent.len()), dependent, constraint_guards.clone()));
+            kernels.push(kernel("dependent_speeds", "The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.", Shape::Vector(dependent.len()), dependent, dependent_guards));
         }
         if !constraint_forces.is_empty() {
-            kernels.push(kernel("constraint_forces", &format!("Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. {guard_doc}"), Shape::Vector(constraint_forces.len()), constraint_forces, udot_guards.clone()));
+            kernels.push(kernel("constraint_forces", &format!("Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. {guard_doc}"), Shape::Vector(constraint_forces.len()), constraint_forces, force_guards));
         }
         if !impulse_response.is_empty() {
             kernels.push(kernel(
@@ -334,7 +381,7 @@ impl System {
                 &format!("The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). {guard_doc}"),
                 Shape::Vector(n),
                 impulse_response,
-                udot_guards.clone(),
+                impulse_guards,
             ));
         }
         let has_mass_rates = !mass_rates.is_empty();
@@ -356,7 +403,7 @@ impl System {
                 "The declared outputs.",
                 Shape::Vector(outputs.len()),
                 outputs,
-                constraint_guards.clone(),
+                output_guards,
             ));
         }
         if self.jacobians {
@@ -365,7 +412,7 @@ impl System {
                 &format!("∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. {guard_doc}"),
                 Shape::Matrix(ns, ns),
                 jac_state,
-                udot_guards.clone(),
+                jac_state_guards,
             ));
             if !input_syms.is_empty() {
                 kernels.push(kernel(
@@ -373,7 +420,7 @@ impl System {
                     &format!("∂[q̇; u̇]/∂inputs (row-major), for linearisation. {guard_doc}"),
                     Shape::Matrix(ns, input_syms.len()),
                     jac_inputs,
-                    udot_guards,
+                    jac_input_guards,
                 ));
             }
         }
@@ -657,4 +704,24 @@ impl Mechanics {
         }
         self
     }
+}
+
+/// `guards`, and the kinematic guards `kin.1` too if `outputs` divide by
+/// one of the kinematic denominators `kin.0` (all of them, in order, so
+/// that a `SingularConfiguration` index means the same in every kernel).
+fn guarded(
+    c: &mut Context,
+    outputs: &[Expr],
+    guards: &[Expr],
+    kin: (&[Expr], &[Expr], &[Symbol]),
+) -> Vec<Expr> {
+    let (dens, kinematic_guards, q) = kin;
+    let mut g = guards.to_vec();
+    if !dens.is_empty() {
+        let found = super::kane::denominators(c, outputs, q);
+        if found.iter().any(|d| dens.contains(d)) {
+            g.extend(kinematic_guards);
+        }
+    }
+    g
 }
