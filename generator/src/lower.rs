@@ -14,6 +14,11 @@
 //!   by it (`k·a + k·b → k·(a + b)`); products keep their numeric
 //!   coefficient as one multiplication.
 //!
+//! - Guards (values that must be > 0, e.g. an LDLᵀ pivot less its
+//!   tolerance) are lowered first, one after the other, so each check
+//!   precedes every division it protects; their thresholds are
+//!   [`Tolerance`]s of the scalar type.
+//!
 //! The program is what gets emitted as Rust, and [`Program::eval`] runs it
 //! directly, so tests can check that lowering never changes a value.
 
@@ -548,8 +553,10 @@ pub fn lower(
     // a guard written with the singular tolerance reports a singular
     // configuration; any other (an LDLᵀ pivot, a guard without tolerance)
     // a non-positive pivot
+    // (each kind numbered on its own: pivots k = speed, singular
+    // configurations in the model-wide order the guards list them)
     let singular = Tolerance::Singular.symbol_name();
-    let mut pivots = 0;
+    let (mut pivots, mut singulars) = (0, 0);
     let guard_errors = guards
         .iter()
         .map(|&g| {
@@ -557,25 +564,13 @@ pub fn lower(
                 .free_symbols(&[g])
                 .iter()
                 .any(|&s| ctx.symbol_name(s) == singular);
-            if is_singular {
-                GuardError::Singular(0)
+            let (count, error): (&mut usize, fn(usize) -> GuardError) = if is_singular {
+                (&mut singulars, GuardError::Singular)
             } else {
-                pivots += 1;
-                GuardError::Pivot(pivots - 1)
-            }
-        })
-        .collect::<Vec<_>>();
-    // singular guards are numbered after the pivots' count (the model-wide
-    // list: pivots first, then singular configurations)
-    let mut k = 0;
-    let guard_errors = guard_errors
-        .into_iter()
-        .map(|e| match e {
-            GuardError::Singular(_) => {
-                k += 1;
-                GuardError::Singular(k - 1)
-            }
-            p => p,
+                (&mut pivots, GuardError::Pivot)
+            };
+            *count += 1;
+            error(*count - 1)
         })
         .collect();
     let guards = guards.iter().map(|e| l.slot_of[e]).collect();
