@@ -3,44 +3,52 @@
 //! that produced it, and a readable [`Report`].
 
 use crate::{rel_err, Error, Space, Worst};
+use core::convert::Infallible;
 use core::fmt;
 
 /// What one side of a comparison returns at a state: its outputs, in the
 /// order of the comparison's channels, or a failure to evaluate.
 ///
 /// Implemented for `[f64; N]`, `Vec<f64>` and `&[f64]` (a side that cannot
-/// fail) and for `Result<T, E>` of those with any `E: Debug` (a generated
-/// kernel's `Result<[f64; N], KernelError>`): an `Err` is a failure of the
-/// comparison, never skipped.
+/// fail: its error is [`Infallible`]) and for `Result<T, E>` of those with
+/// any `E: Display` (a generated kernel's `Result<[f64; N], KernelError>`,
+/// whose error passes through as it is): an `Err` is a failure of the
+/// comparison, never skipped, and the report prints it.
 pub trait Outputs {
-    /// The outputs, or the failure's description.
-    fn outputs(self) -> Result<Vec<f64>, String>;
+    /// Why the side failed to evaluate.
+    type Error: fmt::Display;
+    /// The outputs, or why there are none.
+    fn outputs(self) -> Result<Vec<f64>, Self::Error>;
 }
 
 impl<const N: usize> Outputs for [f64; N] {
-    fn outputs(self) -> Result<Vec<f64>, String> {
+    type Error = Infallible;
+    fn outputs(self) -> Result<Vec<f64>, Infallible> {
         Ok(self.to_vec())
     }
 }
 
 impl Outputs for Vec<f64> {
-    fn outputs(self) -> Result<Vec<f64>, String> {
+    type Error = Infallible;
+    fn outputs(self) -> Result<Vec<f64>, Infallible> {
         Ok(self)
     }
 }
 
 impl Outputs for &[f64] {
-    fn outputs(self) -> Result<Vec<f64>, String> {
+    type Error = Infallible;
+    fn outputs(self) -> Result<Vec<f64>, Infallible> {
         Ok(self.to_vec())
     }
 }
 
-impl<T: Outputs, E: fmt::Debug> Outputs for Result<T, E> {
-    fn outputs(self) -> Result<Vec<f64>, String> {
-        match self {
-            Ok(v) => v.outputs(),
-            Err(e) => Err(format!("{e:?}")),
-        }
+impl<T: Outputs<Error = Infallible>, E: fmt::Display> Outputs for Result<T, E> {
+    type Error = E;
+    fn outputs(self) -> Result<Vec<f64>, E> {
+        self.map(|v| match v.outputs() {
+            Ok(v) => v,
+            Err(never) => match never {},
+        })
     }
 }
 

@@ -29,6 +29,12 @@
 //!   `docs/equations/MODEL.md`);
 //! - `simulate NAME [--out DIR]` flies a closed-loop scenario (also injected,
 //!   [`Scenario`]) and writes its CSV, figures and summary;
+//! - `montecarlo SCENARIO --runs N [--seed S] [--shard K/M] [--store
+//!   none|nominal|adhoc|accurate] [--out DIR]` flies a dispersion campaign
+//!   (or one shard of it) and `montecarlo merge DIR... --out DIR` merges
+//!   shards; `tune mga-adrc [--particles N] [--iterations N] [--seed S]
+//!   [--out DIR]` tunes the MGA's inner observer (both with the `simulate`
+//!   feature, through `kanegen_scenarios::{montecarlo, tune}`);
 //! - `rotor-modes` prints the linearised tip-path-plane flapping modes (per
 //!   rev) of the derived rotor equations ([`kanegen::rotor::modes`]) for
 //!   given γ, P², ε, K1 and μ, or for the documented helicopters
@@ -95,6 +101,14 @@ enum Command {
         /// Workspace root (default: the one this binary was built in).
         #[arg(long)]
         root: Option<PathBuf>,
+    },
+    /// Fly a dispersion campaign of seed 001's manoeuvres under ±10 %
+    /// aerodynamic uncertainty (or one shard of it), or merge shards.
+    Montecarlo(Montecarlo),
+    /// Tune a controller by particle swarm.
+    Tune {
+        #[command(subcommand)]
+        target: TuneTarget,
     },
     /// Print the tip-path-plane flapping modes (eigenvalues per rev) of the
     /// derived rotor equations, for the given rotor or a documented
@@ -176,10 +190,76 @@ enum Command {
     },
 }
 
+/// `kanegen montecarlo`: a campaign, or `merge`.
+#[derive(clap::Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+struct Montecarlo {
+    #[command(subcommand)]
+    merge: Option<MontecarloMerge>,
+    /// The manoeuvre: cobra or herbst.
+    #[arg(required = true)]
+    scenario: Option<String>,
+    /// Runs in the whole campaign.
+    #[arg(long, required = true)]
+    runs: Option<usize>,
+    /// Campaign seed.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Fly only shard K of M (1-based).
+    #[arg(long, value_name = "K/M", default_value = "1/1")]
+    shard: String,
+    /// Fire the port store at t = 4.9 s under this SMC variant: none,
+    /// nominal, adhoc or accurate.
+    #[arg(long, default_value = "none")]
+    store: String,
+    /// Output directory (default: docs/results/montecarlo-SCENARIO under
+    /// the root).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+}
+
+#[derive(Subcommand)]
+enum MontecarloMerge {
+    /// Merge the shards of one campaign into the whole campaign's files.
+    Merge {
+        /// The shards' output directories.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        /// Output directory.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+}
+
+#[derive(Subcommand)]
+enum TuneTarget {
+    /// Seed 000's morphing glide aircraft: the inner observer's (β1, β2,
+    /// α1, δ1), against the paper's optimum.
+    MgaAdrc {
+        /// Particles in the swarm.
+        #[arg(long, default_value_t = 30)]
+        particles: usize,
+        /// Iterations.
+        #[arg(long, default_value_t = 40)]
+        iterations: u64,
+        /// Seed of the swarm's generator.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Output directory (default: docs/results/tune-mga-adrc under the
+        /// root).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+}
+
+/// The declaration errors of [`load_files`]: every file's rendered
+/// diagnostics, in one text.
+struct Declarations(String);
+
 /// Derives the models declared in `paths`; on any declaration error, every
 /// file's rendered diagnostics (`path:line:col`, the line, the span
 /// underlined), all of them in one text.
-fn load_files(paths: &[PathBuf]) -> Result<Vec<Model>, String> {
+fn load_files(paths: &[PathBuf]) -> Result<Vec<Model>, Declarations> {
     let mut models = Vec::new();
     let mut errors = String::new();
     for path in paths {
@@ -191,13 +271,13 @@ fn load_files(paths: &[PathBuf]) -> Result<Vec<Model>, String> {
     if errors.is_empty() {
         Ok(models)
     } else {
-        Err(errors)
+        Err(Declarations(errors))
     }
 }
 
 /// Prints declaration diagnostics and the summary line; the exit code.
-fn declaration_errors(diagnostics: &str, what: &str) -> i32 {
-    eprint!("{diagnostics}");
+fn declaration_errors(diagnostics: &Declarations, what: &str) -> i32 {
+    eprint!("{}", diagnostics.0);
     eprintln!("error: the declaration has errors; {what}");
     1
 }
@@ -220,8 +300,13 @@ pub fn main(
     evaluator: Option<Evaluator>,
     scenarios: &[Scenario],
 ) -> i32 {
-    let cli = Cli::parse();
-    match run(cli, registry, default_root, evaluator, scenarios) {
+    match run(
+        Cli::parse().command,
+        registry,
+        default_root,
+        evaluator,
+        scenarios,
+    ) {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e}");
@@ -230,45 +315,147 @@ pub fn main(
     }
 }
 
+/// Runs `montecarlo` (a campaign of `kanegen_scenarios::montecarlo`, or
+/// the merge of its shards); the text to print. Results go under
+/// `root/docs/results/` unless `--out` says otherwise.
+#[cfg(feature = "simulate")]
+fn montecarlo(m: Montecarlo, root: &Path) -> Result<String, Box<dyn std::error::Error>> {
+    use kanegen_scenarios::montecarlo::{self as mc, Campaign, Scenario, Shard};
+    if let Some(MontecarloMerge::Merge { shards, out }) = m.merge {
+        return Ok(mc::run_merge(&shards, &out)?);
+    }
+    let scenario = Scenario::parse(m.scenario.as_deref().unwrap_or_default())?;
+    let c = Campaign {
+        scenario,
+        runs: m.runs.unwrap_or_default(),
+        seed: m.seed,
+        shard: Shard::parse(&m.shard)?,
+        store: mc::parse_store(&m.store)?,
+    };
+    let out = m.out.unwrap_or_else(|| {
+        root.join("docs")
+            .join("results")
+            .join(format!("montecarlo-{}", scenario.name()))
+    });
+    Ok(mc::run_campaign(&c, &out)?)
+}
+
+/// Runs `tune` (`kanegen_scenarios::tune`); the text to print.
+#[cfg(feature = "simulate")]
+fn tune(target: TuneTarget, root: &Path) -> Result<String, Box<dyn std::error::Error>> {
+    use kanegen_scenarios::tune::{self, TuneSpec};
+    let TuneTarget::MgaAdrc {
+        particles,
+        iterations,
+        seed,
+        out,
+    } = target;
+    let spec = TuneSpec {
+        particles,
+        iterations,
+        seed,
+        ..TuneSpec::DEFAULT
+    };
+    let out = out.unwrap_or_else(|| root.join("docs").join("results").join("tune-mga-adrc"));
+    Ok(tune::run(&spec, &out)?)
+}
+
+/// Without the `simulate` feature there are no campaigns to fly.
+#[cfg(not(feature = "simulate"))]
+fn montecarlo(_: Montecarlo, _: &Path) -> Result<String, Box<dyn std::error::Error>> {
+    Err(WITHOUT_SIMULATE.into())
+}
+
+/// Without the `simulate` feature there is nothing to tune.
+#[cfg(not(feature = "simulate"))]
+fn tune(_: TuneTarget, _: &Path) -> Result<String, Box<dyn std::error::Error>> {
+    Err(WITHOUT_SIMULATE.into())
+}
+
+/// Why a campaign cannot run in a binary built without its scenarios.
+#[cfg(not(feature = "simulate"))]
+const WITHOUT_SIMULATE: &str = "this kanegen was built without the `simulate` feature";
+
+/// A numeric argument clap rejects: not a number, or outside its range.
+#[derive(Debug)]
+enum NumberError {
+    /// Not a number.
+    NotANumber(String),
+    /// Not finite, or outside `lo..hi` (`[`/`]` closed, `(`/`)` open).
+    OutOfRange {
+        text: String,
+        lo: f64,
+        lo_closed: bool,
+        hi: f64,
+        hi_closed: bool,
+    },
+}
+
+impl std::fmt::Display for NumberError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::NotANumber(s) => write!(f, "`{s}` is not a number"),
+            Self::OutOfRange {
+                text,
+                lo,
+                lo_closed,
+                hi,
+                hi_closed,
+            } => {
+                let l = if *lo_closed { '[' } else { '(' };
+                let h = if *hi_closed { ']' } else { ')' };
+                write!(f, "{text} is outside the accepted range {l}{lo}, {hi}{h}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for NumberError {}
+
 /// A finite number in the range `lo..hi` (each end open or closed as
 /// `lo_closed`/`hi_closed` say): the checks of the numeric arguments, whose
 /// message clap prints with a non-zero exit (`1e308` or `nan` would print
 /// infinities and NaN as results otherwise).
-fn finite_in(s: &str, lo: f64, lo_closed: bool, hi: f64, hi_closed: bool) -> Result<f64, String> {
+fn finite_in(
+    s: &str,
+    lo: f64,
+    lo_closed: bool,
+    hi: f64,
+    hi_closed: bool,
+) -> Result<f64, NumberError> {
     let x: f64 = s
         .trim()
         .parse()
-        .map_err(|_| format!("`{s}` is not a number"))?;
+        .map_err(|_| NumberError::NotANumber(s.to_string()))?;
     let above = if lo_closed { x >= lo } else { x > lo };
     let below = if hi_closed { x <= hi } else { x < hi };
     if !x.is_finite() || !above || !below {
-        let (l, h) = (
-            if lo_closed { '[' } else { '(' },
-            if hi_closed { ']' } else { ')' },
-        );
-        return Err(format!(
-            "{} is outside the accepted range {l}{lo}, {hi}{h}",
-            s.trim()
-        ));
+        return Err(NumberError::OutOfRange {
+            text: s.trim().to_string(),
+            lo,
+            lo_closed,
+            hi,
+            hi_closed,
+        });
     }
     Ok(x)
 }
-fn arg_gamma(s: &str) -> Result<f64, String> {
+fn arg_gamma(s: &str) -> Result<f64, NumberError> {
     finite_in(s, 0.0, false, 1e3, true)
 }
-fn arg_p2(s: &str) -> Result<f64, String> {
+fn arg_p2(s: &str) -> Result<f64, NumberError> {
     finite_in(s, 0.0, false, 1e2, true)
 }
-fn arg_epsilon(s: &str) -> Result<f64, String> {
+fn arg_epsilon(s: &str) -> Result<f64, NumberError> {
     finite_in(s, 0.0, true, 1.0, false)
 }
-fn arg_k1(s: &str) -> Result<f64, String> {
+fn arg_k1(s: &str) -> Result<f64, NumberError> {
     finite_in(s, -1e2, true, 1e2, true)
 }
-fn arg_mbeta(s: &str) -> Result<f64, String> {
+fn arg_mbeta(s: &str) -> Result<f64, NumberError> {
     finite_in(s, 0.0, false, 1e2, true)
 }
-fn arg_mu(s: &str) -> Result<f64, String> {
+fn arg_mu(s: &str) -> Result<f64, NumberError> {
     finite_in(s, 0.0, true, 1.0, true)
 }
 
@@ -358,13 +545,21 @@ fn unknown_model(registry: &[ModelEntry], name: &str) -> Error {
 }
 
 fn run(
-    cli: Cli,
+    command: Command,
     registry: &[ModelEntry],
     default_root: &Path,
     evaluator: Option<Evaluator>,
     scenarios: &[Scenario],
-) -> Result<i32, Error> {
-    match cli.command {
+) -> Result<i32, Box<dyn std::error::Error>> {
+    match command {
+        Command::Montecarlo(m) => {
+            println!("{}", montecarlo(m, default_root)?);
+            Ok(0)
+        }
+        Command::Tune { target } => {
+            println!("{}", tune(target, default_root)?);
+            Ok(0)
+        }
         Command::RotorModes {
             helicopter,
             gamma,
@@ -390,15 +585,16 @@ fn run(
                     } else {
                         known.join(", ")
                     },
-                });
+                }
+                .into());
             };
             let root = root.unwrap_or_else(|| default_root.to_path_buf());
             let out = out.unwrap_or_else(|| root.join("docs").join("results").join(scenario.name));
             std::fs::create_dir_all(&out)
                 .map_err(|e| files::Error::new("create directory", &out, e))?;
-            let summary = (scenario.run)(&out).map_err(|message| Error::Scenario {
+            let summary = (scenario.run)(&out).map_err(|e| Error::Scenario {
                 name: scenario.name.to_string(),
-                message,
+                message: e.to_string(),
             })?;
             println!("{summary}");
             let shown = out.canonicalize().unwrap_or(out);
@@ -425,7 +621,7 @@ fn run(
                     Err(d) => return Ok(declaration_errors(&d, "nothing described")),
                 },
                 (None, Some(name)) => (registered(registry, &name)?.build)()?,
-                (None, None) => return Err(unknown_model(registry, "")),
+                (None, None) => return Err(unknown_model(registry, "").into()),
             };
             let lowered = LoweredModel::new(&built)?;
             print!("{}", evaluate::describe(&evaluate::manifest_of(&lowered)?)?);
@@ -438,7 +634,7 @@ fn run(
                     Err(d) => return Ok(declaration_errors(&d, "nothing explained")),
                 },
                 (None, Some(name)) => (registered(registry, &name)?.build)()?,
-                (None, None) => return Err(unknown_model(registry, "")),
+                (None, None) => return Err(unknown_model(registry, "").into()),
             };
             let layout = if registry.iter().any(|e| e.name == built.name) {
                 kanegen::files::Layout::workspace()
@@ -452,7 +648,7 @@ fn run(
             model: None,
             file: None,
             ..
-        } => Err(unknown_model(registry, "")),
+        } => Err(unknown_model(registry, "").into()),
         Command::Eval {
             model: Some(model),
             json,
@@ -460,7 +656,7 @@ fn run(
             ..
         } => {
             if !registry.iter().any(|e| e.name == model) {
-                return Err(unknown_model(registry, &model));
+                return Err(unknown_model(registry, &model).into());
             }
             let evaluator = evaluator.ok_or_else(|| Error::NotEvaluable {
                 model: model.clone(),
@@ -535,7 +731,7 @@ fn run(
                         args.join(" "),
                         dir.display()
                     );
-                    finish(&dir, &set, check, &what, &fix)
+                    Ok(finish(&dir, &set, check, &what, &fix)?)
                 }
                 None => {
                     let root = root.unwrap_or_else(|| default_root.to_path_buf());
@@ -543,7 +739,13 @@ fn run(
                     bar.finish_and_clear();
                     print_reports(&generation.reports);
                     let fix = "run `cargo run --release -- generate`";
-                    finish(&root, &generation.files, check, "generated code", fix)
+                    Ok(finish(
+                        &root,
+                        &generation.files,
+                        check,
+                        "generated code",
+                        fix,
+                    )?)
                 }
             }
         }

@@ -18,8 +18,8 @@
 //! - [`tune`]: seed 000's particle-swarm tuning of the MGA's inner observer
 //!   (`kanegen tune mga-adrc`).
 //!
-//! [`dispatch`] runs the subcommands that live here (`montecarlo`, `tune`)
-//! for the binary.
+//! The binary's `montecarlo` and `tune` subcommands call
+//! [`montecarlo::run_campaign`], [`montecarlo::run_merge`] and [`tune::run`].
 
 pub mod fighter;
 pub mod figures;
@@ -35,48 +35,24 @@ pub const SCENARIOS: &[Scenario] = &[
     Scenario {
         name: "mga-adrc",
         about: "Morphing glide aircraft (seed 000) under the paper's ADRC, wings retracting in flight",
-        run: mga_adrc::run_cli,
+        run: |out| mga_adrc::run_cli(out).map_err(Into::into),
     },
     Scenario {
         name: "cobra",
         about: "Combat aircraft (seed 001): cobra with and without the store fired, nominal/ad-hoc/accurate SMC",
-        run: fighter::run_cobra,
+        run: |out| fighter::run_cobra(out).map_err(Into::into),
     },
     Scenario {
         name: "herbst",
         about: "Combat aircraft (seed 001): Herbst manoeuvre with and without the store fired, and the SMC's margins",
-        run: fighter::run_herbst,
+        run: |out| fighter::run_herbst(out).map_err(Into::into),
     },
     Scenario {
         name: "rotor",
         about: "Chen's 9-DOF helicopter (seed 002): trim to μ = 0.3, cyclic steps, control phasing, modes",
-        run: rotor::run_cli,
+        run: |out| rotor::run_cli(out).map_err(Into::into),
     },
 ];
-
-/// Runs `kanegen montecarlo ...` or `kanegen tune ...` when the command line names it: `Some`
-/// exit code, or `None` for every other command (the generator's CLI).
-/// Results go under `root/docs/results/` unless `--out` says otherwise.
-pub fn dispatch(args: &[String], root: &std::path::Path) -> Option<i32> {
-    let (command, rest) = args.split_first()?;
-    let result = match command.as_str() {
-        "montecarlo" => {
-            montecarlo::cli(rest, &root.join("docs").join("results")).map_err(|e| e.to_string())
-        }
-        "tune" => tune::cli(rest, &root.join("docs").join("results")).map_err(|e| e.to_string()),
-        _ => return None,
-    };
-    Some(match result {
-        Ok(text) => {
-            println!("{text}");
-            0
-        }
-        Err(e) => {
-            eprintln!("error: {e}");
-            1
-        }
-    })
-}
 
 /// Writes a CSV file: a header row and one row per sample.
 pub fn write_csv(path: &std::path::Path, header: &[&str], rows: &[Vec<f64>]) -> Result<(), String> {

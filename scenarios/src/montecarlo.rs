@@ -43,9 +43,12 @@ pub enum CampaignError {
     /// A malformed `--shard K/M`.
     #[error("bad shard `{0}`: expected K/M with 1 <= K <= M")]
     BadShard(String),
-    /// A malformed command line.
-    #[error("{0}")]
-    Usage(String),
+    /// A `--store` that names no SMC variant.
+    #[error("--store {0}: expected none, nominal, adhoc or accurate")]
+    BadStore(String),
+    /// `merge` given no shard directories.
+    #[error("merge: no shard directories")]
+    NoShards,
     /// A file could not be read or written.
     #[error("{path}: {source}")]
     Io {
@@ -166,15 +169,14 @@ fn variant_name(v: Option<SmcVariant>) -> &'static str {
     }
 }
 
-fn parse_variant(name: &str) -> Result<Option<SmcVariant>, CampaignError> {
+/// Parses `--store none|nominal|adhoc|accurate` ([`Campaign::store`]).
+pub fn parse_store(name: &str) -> Result<Option<SmcVariant>, CampaignError> {
     match name {
         "none" => Ok(None),
         "nominal" => Ok(Some(SmcVariant::Nominal)),
         "adhoc" => Ok(Some(SmcVariant::AdHoc)),
         "accurate" => Ok(Some(SmcVariant::Accurate)),
-        _ => Err(CampaignError::Usage(format!(
-            "--store {name}: expected none, nominal, adhoc or accurate"
-        ))),
+        _ => Err(CampaignError::BadStore(name.into())),
     }
 }
 
@@ -526,7 +528,7 @@ pub fn read_campaign(dir: &Path) -> Result<(Campaign, Vec<RunRecord>), CampaignE
             index: field(&path, *line, cells, 3)?,
             count: field(&path, *line, cells, 4)?,
         },
-        store: parse_variant(&field::<String>(&path, *line, cells, 5)?)?,
+        store: parse_store(&field::<String>(&path, *line, cells, 5)?)?,
     };
     let path = dir.join("runs.csv");
     let mut records = Vec::new();
@@ -597,7 +599,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<String, CampaignError> {
         campaign = Some(c);
         records.extend(r);
     }
-    let c = campaign.ok_or_else(|| CampaignError::Usage("merge: no shard directories".into()))?;
+    let c = campaign.ok_or(CampaignError::NoShards)?;
     records.sort_by_key(|r| r.run);
     let indices: Vec<usize> = records.iter().map(|r| r.run).collect();
     if indices != (0..c.runs).collect::<Vec<_>>() {
@@ -614,52 +616,18 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<String, CampaignError> {
     write_campaign(out, &whole, &records)
 }
 
-/// `kanegen montecarlo ...` with the arguments after `montecarlo`; returns
-/// the text to print.
-pub fn cli(args: &[String], default_out: &Path) -> Result<String, CampaignError> {
-    let usage = || {
-        CampaignError::Usage(
-            "usage: kanegen montecarlo SCENARIO --runs N [--seed S] [--shard K/M] \
-             [--store none|nominal|adhoc|accurate] [--out DIR] \
-             | kanegen montecarlo merge DIR... --out DIR"
-                .into(),
-        )
-    };
-    let (first, rest) = args.split_first().ok_or_else(usage)?;
-    let mut out: Option<PathBuf> = None;
-    let (mut runs, mut seed, mut shard, mut positional) = (None, 0u64, Shard::ALL, Vec::new());
-    let mut store = None;
-    let mut it = rest.iter();
-    while let Some(a) = it.next() {
-        let mut value = || it.next().cloned().ok_or_else(usage);
-        match a.as_str() {
-            "--out" => out = Some(PathBuf::from(value()?)),
-            "--runs" => runs = Some(value()?.parse().map_err(|_| usage())?),
-            "--seed" => seed = value()?.parse().map_err(|_| usage())?,
-            "--shard" => shard = Shard::parse(&value()?)?,
-            "--store" => store = parse_variant(&value()?)?,
-            _ if a.starts_with("--") => return Err(usage()),
-            _ => positional.push(PathBuf::from(a)),
-        }
-    }
-    if first == "merge" {
-        let out = out.ok_or_else(usage)?;
-        let summary = merge(&positional, &out)?;
-        return Ok(format!("{summary}\nfiles written under {}", out.display()));
-    }
-    if !positional.is_empty() {
-        return Err(usage());
-    }
-    let scenario = Scenario::parse(first)?;
-    let c = Campaign {
-        scenario,
-        runs: runs.ok_or_else(usage)?,
-        seed,
-        shard,
-        store,
-    };
-    let out = out.unwrap_or_else(|| default_out.join(format!("montecarlo-{}", scenario.name())));
-    let records = fly_campaign(&c, true)?;
-    let summary = write_campaign(&out, &c, &records)?;
+/// `kanegen montecarlo SCENARIO ...`: flies the campaign (or its shard)
+/// with a progress bar and writes its files under `out`; returns the text to
+/// print.
+pub fn run_campaign(c: &Campaign, out: &Path) -> Result<String, CampaignError> {
+    let records = fly_campaign(c, true)?;
+    let summary = write_campaign(out, c, &records)?;
+    Ok(format!("{summary}\nfiles written under {}", out.display()))
+}
+
+/// `kanegen montecarlo merge DIR... --out DIR`: [`merge`]; returns the text
+/// to print.
+pub fn run_merge(shards: &[PathBuf], out: &Path) -> Result<String, CampaignError> {
+    let summary = merge(shards, out)?;
     Ok(format!("{summary}\nfiles written under {}", out.display()))
 }

@@ -35,9 +35,6 @@ pub const BOUNDS: ([f64; 4], [f64; 4]) = ([100.0, 100.0, 0.05, 0.001], [3000.0, 
 /// What can go wrong.
 #[derive(Debug, thiserror::Error)]
 pub enum TuneError {
-    /// A malformed command line.
-    #[error("{0}")]
-    Usage(String),
     /// The optimiser failed.
     #[error("particle swarm: {0}")]
     Optimiser(String),
@@ -190,34 +187,12 @@ pub fn tune(spec: &TuneSpec, progress: bool) -> Result<Tuned, TuneError> {
 pub const PAPER_GAINS: [f64; 4] = [1063.78, 1983.13, 0.2296, 0.004296];
 
 /// `kanegen tune mga-adrc [--particles N] [--iterations N] [--seed S]
-/// [--out DIR]`: the optimum beside the paper's, the convergence figure, and
-/// both flown for 12.5 s.
-pub fn cli(args: &[String], default_out: &Path) -> Result<String, TuneError> {
-    let usage = || {
-        TuneError::Usage(
-            "usage: kanegen tune mga-adrc [--particles N] [--iterations N] [--seed S] [--out DIR]"
-                .into(),
-        )
-    };
-    let (first, rest) = args.split_first().ok_or_else(usage)?;
-    if first != "mga-adrc" {
-        return Err(usage());
-    }
-    let mut spec = TuneSpec::DEFAULT;
-    let mut out = default_out.join("tune-mga-adrc");
-    let mut it = rest.iter();
-    while let Some(a) = it.next() {
-        let v = it.next().ok_or_else(usage)?;
-        match a.as_str() {
-            "--particles" => spec.particles = v.parse().map_err(|_| usage())?,
-            "--iterations" => spec.iterations = v.parse().map_err(|_| usage())?,
-            "--seed" => spec.seed = v.parse().map_err(|_| usage())?,
-            "--out" => out = v.into(),
-            _ => return Err(usage()),
-        }
-    }
-    let tuned = tune(&spec, true)?;
-    report(&spec, &tuned, &out)
+/// [--out DIR]`: tunes with a progress bar and writes the optimum beside the
+/// paper's, the convergence figure, and both flown for 12.5 s under `out`;
+/// returns the text to print.
+pub fn run(spec: &TuneSpec, out: &Path) -> Result<String, TuneError> {
+    let tuned = tune(spec, true)?;
+    report(spec, &tuned, out)
 }
 
 fn report(spec: &TuneSpec, tuned: &Tuned, out: &Path) -> Result<String, TuneError> {
