@@ -19,6 +19,7 @@
 //! observers estimate are computed from the plant: f_α = ṙ − g₁ δz (inner
 //! loop) and f_r = α̇ − r (outer loop).
 
+use crate::fighter::nan_max;
 use crate::figures::{write_svg, Curve, Figure};
 use kanegen_flight::adrc::{MgaAdrc, MgaAdrcConfig};
 use kanegen_flight::atmosphere::us1976;
@@ -211,7 +212,7 @@ pub fn summarise(run: &[Sample]) -> Summary {
                 (Some(a), Some(b)) => b - a,
                 _ => f64::NAN,
             };
-            let overshoot = seg.iter().map(|s| frac(s) - 1.0).fold(0.0f64, f64::max) * 100.0;
+            let overshoot = seg.iter().map(|s| frac(s) - 1.0).fold(0.0f64, nan_max) * 100.0;
             steps.push((t0, from / DEG, to / DEG, rise, overshoot));
         }
     }
