@@ -274,25 +274,17 @@ pub fn emit_kernel(ctx: &Context, spec: &KernelSpec) -> Result<EmittedKernel, Em
     Ok(EmittedKernel { item, program })
 }
 
-fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::ItemFn {
-    let names = binding_names(ctx, &spec.args);
-    let input_names: Vec<&String> = names.iter().flatten().collect();
-    let uses = program.use_counts();
-    let guard_index = program.guard_of_slot();
-
-    // which input bindings are used at all
-    let mut input_used = vec![false; input_names.len()];
-    for op in &program.ops {
-        if let Op::Input(i) = op {
-            input_used[*i as usize] = true;
-        }
-    }
-
-    // argument list and destructuring
+/// A kernel's parameter list and the destructuring of its array
+/// arguments: unused inputs as `_name` (scalars) or `_` patterns.
+fn parameters(
+    spec: &KernelSpec,
+    names: &[Vec<String>],
+    input_used: &[bool],
+) -> (Vec<TokenStream>, Vec<TokenStream>) {
     let mut params = Vec::new();
     let mut destructure = Vec::new();
     let mut flat = 0usize;
-    for (a, ns) in spec.args.iter().zip(&names) {
+    for (a, ns) in spec.args.iter().zip(names) {
         let an = format_ident!("{}", a.name);
         if a.scalar {
             let used = input_used.get(flat).copied().unwrap_or(false);
@@ -330,6 +322,48 @@ fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::Ite
         }
         flat += n;
     }
+    (params, destructure)
+}
+
+/// The early return of guard `k` on the value `v`: the kernel error its
+/// kind names (an LDLᵀ pivot, or a singular configuration).
+fn guard_stmt(program: &Program, k: usize, v: syn::Expr) -> syn::Stmt {
+    let error: syn::Expr = match program.guard_errors.get(k) {
+        Some(GuardError::Singular(j)) => {
+            let jl = Literal::usize_unsuffixed(*j);
+            syn::parse_quote!(crate::real::KernelError::SingularConfiguration { index: #jl })
+        }
+        Some(GuardError::Pivot(j)) => {
+            let jl = Literal::usize_unsuffixed(*j);
+            syn::parse_quote!(crate::real::KernelError::NonPositivePivot { index: #jl })
+        }
+        None => {
+            let kl = Literal::usize_unsuffixed(k);
+            syn::parse_quote!(crate::real::KernelError::NonPositivePivot { index: #kl })
+        }
+    };
+    syn::parse_quote! {
+        if !T::positive(#v) {
+            return Err(#error);
+        }
+    }
+}
+
+fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::ItemFn {
+    let names = binding_names(ctx, &spec.args);
+    let input_names: Vec<&String> = names.iter().flatten().collect();
+    let uses = program.use_counts();
+    let guard_index = program.guard_of_slot();
+
+    // which input bindings are used at all
+    let mut input_used = vec![false; input_names.len()];
+    for op in &program.ops {
+        if let Op::Input(i) = op {
+            input_used[*i as usize] = true;
+        }
+    }
+
+    let (params, destructure) = parameters(spec, &names, &input_used);
 
     // slots: expressions and precedence; `let` for shared ones
     let mut body: Vec<syn::Stmt> = Vec::new();
@@ -435,25 +469,7 @@ fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::Ite
         };
         if let Some(k) = guard {
             let v = value.clone();
-            let error: syn::Expr = match program.guard_errors.get(k) {
-                Some(GuardError::Singular(j)) => {
-                    let jl = Literal::usize_unsuffixed(*j);
-                    syn::parse_quote!(crate::real::KernelError::SingularConfiguration { index: #jl })
-                }
-                Some(GuardError::Pivot(j)) => {
-                    let jl = Literal::usize_unsuffixed(*j);
-                    syn::parse_quote!(crate::real::KernelError::NonPositivePivot { index: #jl })
-                }
-                None => {
-                    let kl = Literal::usize_unsuffixed(k);
-                    syn::parse_quote!(crate::real::KernelError::NonPositivePivot { index: #kl })
-                }
-            };
-            body.push(syn::parse_quote! {
-                if !T::positive(#v) {
-                    return Err(#error);
-                }
-            });
+            body.push(guard_stmt(program, k, v));
         }
         expr.push(Some((value, if shared { PREC_ATOM } else { prec })));
     }

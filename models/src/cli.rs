@@ -544,6 +544,40 @@ fn unknown_model(registry: &[ModelEntry], name: &str) -> Error {
     }
 }
 
+/// `simulate NAME [--out DIR] [--root DIR]`: flies the scenario and writes
+/// its CSV, figures and summary.
+fn simulate(
+    name: String,
+    out: Option<PathBuf>,
+    root: Option<PathBuf>,
+    default_root: &Path,
+    scenarios: &[Scenario],
+) -> Result<i32, Box<dyn std::error::Error>> {
+    let Some(scenario) = scenarios.iter().find(|s| s.name == name) else {
+        let known: Vec<&str> = scenarios.iter().map(|s| s.name).collect();
+        return Err(Error::UnknownScenario {
+            name,
+            known: if known.is_empty() {
+                "none: this kanegen was built without the `simulate` feature".into()
+            } else {
+                known.join(", ")
+            },
+        }
+        .into());
+    };
+    let root = root.unwrap_or_else(|| default_root.to_path_buf());
+    let out = out.unwrap_or_else(|| root.join("docs").join("results").join(scenario.name));
+    std::fs::create_dir_all(&out).map_err(|e| files::Error::new("create directory", &out, e))?;
+    let summary = (scenario.run)(&out).map_err(|e| Error::Scenario {
+        name: scenario.name.to_string(),
+        message: e.to_string(),
+    })?;
+    println!("{summary}");
+    let shown = out.canonicalize().unwrap_or(out);
+    println!("files written under {}", shown.display());
+    Ok(0)
+}
+
 fn run(
     command: Command,
     registry: &[ModelEntry],
@@ -575,32 +609,7 @@ fn run(
             );
             Ok(0)
         }
-        Command::Simulate { name, out, root } => {
-            let Some(scenario) = scenarios.iter().find(|s| s.name == name) else {
-                let known: Vec<&str> = scenarios.iter().map(|s| s.name).collect();
-                return Err(Error::UnknownScenario {
-                    name,
-                    known: if known.is_empty() {
-                        "none: this kanegen was built without the `simulate` feature".into()
-                    } else {
-                        known.join(", ")
-                    },
-                }
-                .into());
-            };
-            let root = root.unwrap_or_else(|| default_root.to_path_buf());
-            let out = out.unwrap_or_else(|| root.join("docs").join("results").join(scenario.name));
-            std::fs::create_dir_all(&out)
-                .map_err(|e| files::Error::new("create directory", &out, e))?;
-            let summary = (scenario.run)(&out).map_err(|e| Error::Scenario {
-                name: scenario.name.to_string(),
-                message: e.to_string(),
-            })?;
-            println!("{summary}");
-            let shown = out.canonicalize().unwrap_or(out);
-            println!("files written under {}", shown.display());
-            Ok(0)
-        }
+        Command::Simulate { name, out, root } => simulate(name, out, root, default_root, scenarios),
         Command::Eval {
             file: Some(file),
             json,

@@ -224,9 +224,6 @@ fn library_sources() -> Vec<String> {
 const STRING_ERROR_DEBT: &[&str] = &[
     "generator/src/mechanics/kane.rs",
     "generator/src/rotor/modes.rs",
-    "generator/src/scenario.rs",
-    "compare/src/comparison.rs",
-    "models/src/cli.rs",
     "scenarios/src/fighter/flight.rs",
     "scenarios/src/fighter/margins.rs",
     "scenarios/src/fighter/report.rs",

@@ -177,7 +177,7 @@ fn mga_peers_runtime_geometry_and_hand_written_agree() {
         let pr = runtime(&p);
         let m = kg::mga::mass_matrix::<f64>(0.0, &q, &u, &p, &s, &i);
         let f = kg::mga::forcing::<f64>(0.0, &q, &u, &p, &s, &i);
-        let qd = kg::mga::qdot::<f64>(0.0, &q, &u, &p, &s, &i);
+        let qd = kg::mga::qdot::<f64>(0.0, &q, &u, &p, &s, &i).expect("a regular attitude");
         let ud = kg::mga::udot::<f64>(0.0, &q, &u, &p, &s, &i).expect("positive definite");
         // runtime geometry at the documented values = baked
         close(
