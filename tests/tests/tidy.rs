@@ -568,24 +568,31 @@ fn codemap_names_every_source_file() {
             unnamed.push(format!("{f} (no codemap section for its directory)"));
             continue;
         };
-        let rel = &f[dir.len() + 1..];
-        let in_src = rel.strip_prefix("src/").unwrap_or(rel);
-        let name = rel.rsplit('/').next().unwrap_or(rel);
+        let rel_full = &f[dir.len() + 1..];
+        let name = rel_full.rsplit('/').next().unwrap_or(rel_full);
         let words: Vec<String> = backticked(text)
             .iter()
             .flat_map(|w| expand_braces(w))
             .collect();
-        let named = words.iter().any(|w| {
+        // in a workspace of its own (`firmware/`), also relative to the
+        // member crate (`app/src/main.rs` as `src/main.rs`)
+        let member_rel = rel_full.split_once('/').map(|(_, r)| r);
+        let named_as = |rel: &str| {
+            let in_src = rel.strip_prefix("src/").unwrap_or(rel);
+            words.iter().any(|w| {
             let w = w.trim_end_matches('/');
             w == rel
                 || w == in_src
                 || w == name && name != "mod.rs" && name != "lib.rs"
-                // a directory named as a whole (`src/reference/`)
-                || (!w.is_empty()
+                // a directory named as a whole (`src/reference/`), not just a
+                // crate's own `src/` or `tests/`
+                || (w.contains('/')
                     && (rel.starts_with(&format!("{w}/")) || in_src.starts_with(&format!("{w}/"))))
-        }) || ((name == "mod.rs" || name == "main.rs") && text.contains(name))
-            // a crate's root is what its section describes
-            || in_src == "lib.rs";
+            }) || ((name == "mod.rs" || name == "main.rs") && text.contains(name))
+                // a crate's root is what its section describes
+                || in_src == "lib.rs"
+        };
+        let named = named_as(rel_full) || member_rel.is_some_and(named_as);
         if !named {
             unnamed.push(f.clone());
         }
