@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "rotor_tpp"
-DECLARATION_HASH = "314a63a756d19627"
+DECLARATION_HASH = "30298824debce2f6"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 3)),
@@ -25,6 +25,8 @@ KERNELS = {
     "tpp_damping": ([("params", 7, False), ("inputs", 12, False)], (3, 3)),
     "tpp_stiffness": ([("params", 7, False), ("inputs", 12, False)], (3, 3)),
     "tpp_forcing": ([("params", 7, False), ("inputs", 12, False)], (3, 1)),
+    "control_phasing": ([("params", 7, False)], (2, 2)),
+    "control_advance": ([("params", 7, False)], (1, 1)),
     "rhs": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (6, 1)),
 }
 
@@ -673,11 +675,11 @@ def jacobian_state(q, u, params, inputs):
     v36 = (v35 * inputs[1])
     v37 = (v35 * inputs[0])
     v38 = (params[0] * (v23 * v23))
-    v39 = (0.16666666666666666 * v4)
-    v40 = (0.041666666666666664 * (v38 * params[3]))
-    v41 = (0.3333333333333333 * v1)
-    v42 = (0.041666666666666664 * v38)
-    v43 = (((v41 + v42) - (0.125 * params[0])) - (0.25 * v24))
+    v39 = (0.3333333333333333 * v1)
+    v40 = (0.041666666666666664 * v38)
+    v41 = (((v39 + v40) - (0.125 * params[0])) - (0.25 * v24))
+    v42 = (0.16666666666666666 * v4)
+    v43 = (0.041666666666666664 * (v38 * params[3]))
     v44 = (v2 - v25)
     v45 = (v33 - v8)
     v46 = (v26 - v3)
@@ -705,24 +707,24 @@ def jacobian_state(q, u, params, inputs):
         0.0,
         0.0,
         1.0,
-        ((((((v39 + (0.25 * (v21 + v22))) - params[2]) - v0) - (0.125 * ((((v13 + v15) + v18) + v29) + v31))) - v40) - 1.0),
+        ((((((v42 + (0.25 * (v21 + v22))) - params[2]) - v0) - (0.125 * ((((v13 + v15) + v18) + v29) + v31))) - v43) - 1.0),
         ((((0.125 * (v3 + v34)) + (0.25 * (v5 - v26))) - (0.16666666666666666 * v14)) - (0.08333333333333333 * v36)),
         ((((0.125 * (v2 + v33)) + (0.16666666666666666 * v16)) + (0.08333333333333333 * v37)) - (0.25 * (v6 + v25))),
-        v43,
+        v41,
         ((0.25 * v44) + (0.08333333333333333 * v45)),
         ((0.25 * v46) + (0.08333333333333333 * v47)),
         (((((0.5 * v5) + (0.16666666666666666 * (v10 - v36))) + (0.08333333333333333 * v34)) - (0.25 * v3)) - (0.3333333333333333 * v14)),
-        ((((((((v39 + (0.125 * (((v11 + v22) + v27) - v13))) + (0.375 * v21)) - params[2]) - v0) - v48) - (0.1875 * v49)) - (0.0625 * v50)) - v40),
-        (((((0.125 * ((((v17 + v20) + v30) - params[0]) - v19)) + v41) + v51) + v42) - (0.25 * (v7 + v24))),
+        ((((((((v42 + (0.125 * (((v11 + v22) + v27) - v13))) + (0.375 * v21)) - params[2]) - v0) - v48) - (0.1875 * v49)) - (0.0625 * v50)) - v43),
+        (((((0.125 * ((((v17 + v20) + v30) - params[0]) - v19)) + v39) + v51) + v40) - (0.25 * (v7 + v24))),
         ((0.5 * v44) + (0.16666666666666666 * v45)),
-        v43,
+        v41,
         (-2.0),
         (((((0.16666666666666666 * (v8 + v37)) + (0.3333333333333333 * v16)) + (0.08333333333333333 * v33)) - (0.25 * v2)) - (0.5 * v6)),
-        (((((0.125 * ((((params[0] + v17) + v20) + v30) - v19)) + (0.25 * (v24 - v7))) + v51) - v41) - v42),
-        ((((((((v48 + v39) + (0.375 * v22)) - params[2]) - v0) - (0.125 * (((v11 + v13) + v27) - v21))) - (0.0625 * v49)) - (0.1875 * v50)) - v40),
+        (((((0.125 * ((((params[0] + v17) + v20) + v30) - v19)) + (0.25 * (v24 - v7))) + v51) - v39) - v40),
+        ((((((((v48 + v42) + (0.375 * v22)) - params[2]) - v0) - (0.125 * (((v11 + v13) + v27) - v21))) - (0.0625 * v49)) - (0.1875 * v50)) - v43),
         ((0.5 * v46) + (0.16666666666666666 * v47)),
         2.0,
-        v43,
+        v41,
     ]
     return _matrix(out, 6, 6)
 
@@ -847,6 +849,37 @@ def tpp_forcing(params, inputs):
         ((((v25 + (0.08333333333333333 * (((((((v7 * inputs[4]) + (v8 * inputs[7])) + (v11 * inputs[4])) + (v20 * inputs[2])) + (v21 * inputs[5])) - (v5 * inputs[8])) - (v22 * inputs[6])))) + (0.041666666666666664 * ((((((v20 * v6) * inputs[4]) + (v22 * inputs[7])) + ((v20 * v10) * inputs[4])) + (v24 * inputs[3])) - (v21 * inputs[8])))) + (0.025 * ((params[0] * (params[1] * v23)) * inputs[4]))) - (0.25 * (((((v1 * inputs[5]) + (v0 * inputs[2])) + (v12 * inputs[3])) + (v13 * inputs[3])) - (v2 * inputs[6])))),
         ((((v26 - (v4 * inputs[10])) - (0.125 * (((((params[0] * inputs[8]) + (v9 * inputs[6])) + (v13 * inputs[5])) + (v18 * inputs[6])) - (params[0] * inputs[5])))) - (0.5 * ((v1 * inputs[3]) + (v1 * inputs[2])))) - (0.375 * (v12 * inputs[5]))),
         ((v27 - (0.375 * (v13 * inputs[6]))) - (0.08333333333333333 * ((v24 * inputs[0]) * inputs[4]))),
+    ]
+    return _vector(out)
+
+
+def control_phasing(params):
+    "The hover control phasing G of the paper's (16)–(17) (row-major): the cyclic (A1s, B1s) = G (δ_A, δ_L) that gives the decoupled steady flapping a1 = δ_L, b1 = δ_A (k1 = k2 = 1; for other sensitivities scale column 0 by k2 and column 1 by k1)."
+    v0 = (params[0] * params[1])
+    v1 = (params[1] * params[1])
+    v2 = (params[0] * (v1 * v1))
+    v3 = (0.125 * params[0])
+    v4 = (0.3333333333333333 * v0)
+    v5 = (0.25 * (params[0] * v1))
+    v6 = (0.041666666666666664 * v2)
+    v7 = (1.0 / ((v3 + v6) - (0.16666666666666666 * v0)))
+    v8 = (((((params[2] + (params[1] * params[4])) + (0.125 * (params[0] * params[3]))) + (0.041666666666666664 * (v2 * params[3]))) - (0.16666666666666666 * (v0 * params[3]))) * v7)
+    out = [
+        ((((v3 + v5) - v4) - v6) * v7),
+        v8,
+        v8,
+        (v7 * (((v4 + v6) - v3) - v5)),
+    ]
+    return _matrix(out, 2, 2)
+
+
+def control_advance(params):
+    "tan φ = G₁₀/G₀₀, the control advance angle's tangent (the paper's (18)); independent of k1, k2."
+    v0 = (params[0] * params[1])
+    v1 = (params[1] * params[1])
+    v2 = (params[0] * (v1 * v1))
+    out = [
+        (((((params[2] + (params[1] * params[4])) + (0.125 * (params[0] * params[3]))) + (0.041666666666666664 * (v2 * params[3]))) - (0.16666666666666666 * (v0 * params[3]))) / ((((0.125 * params[0]) + (0.25 * (params[0] * v1))) - (0.3333333333333333 * v0)) - (0.041666666666666664 * v2))),
     ]
     return _vector(out)
 

@@ -80,7 +80,7 @@ pub mod inputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "rotor_tpp",
-    declaration_hash: "314a63a756d19627",
+    declaration_hash: "30298824debce2f6",
     n_q: 3,
     n_u: 3,
     n_params: 7,
@@ -1121,11 +1121,11 @@ pub fn jacobian_state<T: Real>(
     let t36 = t35 * mu_y;
     let t37 = t35 * mu;
     let t38 = gamma * (t23 * t23);
-    let t39 = T::lit(0.16666666666666666) * t4;
-    let t40 = T::lit(0.041666666666666664) * (t38 * K1);
-    let t41 = T::lit(0.3333333333333333) * t1;
-    let t42 = T::lit(0.041666666666666664) * t38;
-    let t43 = t41 + t42 - T::lit(0.125) * gamma - T::lit(0.25) * t24;
+    let t39 = T::lit(0.3333333333333333) * t1;
+    let t40 = T::lit(0.041666666666666664) * t38;
+    let t41 = t39 + t40 - T::lit(0.125) * gamma - T::lit(0.25) * t24;
+    let t42 = T::lit(0.16666666666666666) * t4;
+    let t43 = T::lit(0.041666666666666664) * (t38 * K1);
     let t44 = t2 - t25;
     let t45 = t33 - t8;
     let t46 = t26 - t3;
@@ -1139,13 +1139,13 @@ pub fn jacobian_state<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0)],
         [
-            t39 + T::lit(0.25) * (t21 + t22) - kbeta - t0
-                - T::lit(0.125) * (t13 + t15 + t18 + t29 + t31) - t40 - T::lit(1.0),
+            t42 + T::lit(0.25) * (t21 + t22) - kbeta - t0
+                - T::lit(0.125) * (t13 + t15 + t18 + t29 + t31) - t43 - T::lit(1.0),
             T::lit(0.125) * (t3 + t34) + T::lit(0.25) * (t5 - t26)
                 - T::lit(0.16666666666666666) * t14 - T::lit(0.08333333333333333) * t36,
             T::lit(0.125) * (t2 + t33) + T::lit(0.16666666666666666) * t16
                 + T::lit(0.08333333333333333) * t37 - T::lit(0.25) * (t6 + t25),
-            t43,
+            t41,
             T::lit(0.25) * t44 + T::lit(0.08333333333333333) * t45,
             T::lit(0.25) * t46 + T::lit(0.08333333333333333) * t47,
         ],
@@ -1153,12 +1153,12 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.5) * t5 + T::lit(0.16666666666666666) * (t10 - t36)
                 + T::lit(0.08333333333333333) * t34 - T::lit(0.25) * t3
                 - T::lit(0.3333333333333333) * t14,
-            t39 + T::lit(0.125) * (t11 + t22 + t27 - t13) + T::lit(0.375) * t21 - kbeta
-                - t0 - t48 - T::lit(0.1875) * t49 - T::lit(0.0625) * t50 - t40,
-            T::lit(0.125) * (t17 + t20 + t30 - gamma - t19) + t41 + t51 + t42
+            t42 + T::lit(0.125) * (t11 + t22 + t27 - t13) + T::lit(0.375) * t21 - kbeta
+                - t0 - t48 - T::lit(0.1875) * t49 - T::lit(0.0625) * t50 - t43,
+            T::lit(0.125) * (t17 + t20 + t30 - gamma - t19) + t39 + t51 + t40
                 - T::lit(0.25) * (t7 + t24),
             T::lit(0.5) * t44 + T::lit(0.16666666666666666) * t45,
-            t43,
+            t41,
             T::lit(-2.0),
         ],
         [
@@ -1166,13 +1166,13 @@ pub fn jacobian_state<T: Real>(
                 + T::lit(0.08333333333333333) * t33 - T::lit(0.25) * t2
                 - T::lit(0.5) * t6,
             T::lit(0.125) * (gamma + t17 + t20 + t30 - t19) + T::lit(0.25) * (t24 - t7)
-                + t51 - t41 - t42,
-            t48 + t39 + T::lit(0.375) * t22 - kbeta - t0
+                + t51 - t39 - t40,
+            t48 + t42 + T::lit(0.375) * t22 - kbeta - t0
                 - T::lit(0.125) * (t11 + t13 + t27 - t21) - T::lit(0.0625) * t49
-                - T::lit(0.1875) * t50 - t40,
+                - T::lit(0.1875) * t50 - t43,
             T::lit(0.5) * t46 + T::lit(0.16666666666666666) * t47,
             T::lit(2.0),
-            t43,
+            t41,
         ],
     ]
 }
@@ -1355,6 +1355,38 @@ pub fn tpp_forcing<T: Real>(params: &[T; 7], inputs: &[T; 12]) -> [T; 3] {
         t28 - T::lit(0.16666666666666666) * (t0 * B1s + t22 * theta0 - t0 * p_bar)
             - T::lit(0.375) * (t13 * B1s)
             - T::lit(0.08333333333333333) * (t24 * mu * theta_t),
+    ]
+}
+/// The hover control phasing G of the paper's (16)–(17) (row-major): the cyclic (A1s, B1s) = G (δ_A, δ_L) that gives the decoupled steady flapping a1 = δ_L, b1 = δ_A (k1 = k2 = 1; for other sensitivities scale column 0 by k2 and column 1 by k1).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn control_phasing<T: Real>(params: &[T; 7]) -> [[T; 2]; 2] {
+    let [gamma, epsilon, kbeta, K1, mbeta, _, _] = *params;
+    let t0 = gamma * epsilon;
+    let t1 = epsilon * epsilon;
+    let t2 = gamma * (t1 * t1);
+    let t3 = T::lit(0.125) * gamma;
+    let t4 = T::lit(0.3333333333333333) * t0;
+    let t5 = T::lit(0.25) * (gamma * t1);
+    let t6 = T::lit(0.041666666666666664) * t2;
+    let t7 = T::lit(1.0) / (t3 + t6 - T::lit(0.16666666666666666) * t0);
+    let t8 = (kbeta + epsilon * mbeta + T::lit(0.125) * (gamma * K1)
+        + T::lit(0.041666666666666664) * (t2 * K1)
+        - T::lit(0.16666666666666666) * (t0 * K1)) * t7;
+    [[(t3 + t5 - t4 - t6) * t7, t8], [t8, t7 * (t4 + t6 - t3 - t5)]]
+}
+/// tan φ = G₁₀/G₀₀, the control advance angle's tangent (the paper's (18)); independent of k1, k2.
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn control_advance<T: Real>(params: &[T; 7]) -> [T; 1] {
+    let [gamma, epsilon, kbeta, K1, mbeta, _, _] = *params;
+    let t0 = gamma * epsilon;
+    let t1 = epsilon * epsilon;
+    let t2 = gamma * (t1 * t1);
+    [
+        (kbeta + epsilon * mbeta + T::lit(0.125) * (gamma * K1)
+            + T::lit(0.041666666666666664) * (t2 * K1)
+            - T::lit(0.16666666666666666) * (t0 * K1))
+            / (T::lit(0.125) * gamma + T::lit(0.25) * (gamma * t1)
+                - T::lit(0.3333333333333333) * t0 - T::lit(0.041666666666666664) * t2),
     ]
 }
 /// [a′; a″] for ODE integration in ψ (calls `qdot` and `udot`).

@@ -23,8 +23,9 @@
 //! - [`codegen`]: the orchestration (models → lowered → every backend → the
 //!   file set), for this repository's kernels crate and for self-contained
 //!   crates;
-//! - [`evaluate`], [`scenario`]: what the `kanegen` binary's `eval` and
-//!   `simulate` run (the command line itself is the binary's, in `models/`).
+//! - [`evaluate`]: what the `kanegen` binary's `eval` runs (the command
+//!   line itself is the binary's, in `models/`, which also injects the
+//!   scenarios `simulate` flies).
 #![warn(missing_docs)]
 
 pub mod c_abi;
@@ -49,7 +50,6 @@ pub mod registry;
 pub mod report;
 pub mod rotor;
 pub mod rust;
-pub mod scenario;
 pub mod support;
 pub mod sympy;
 

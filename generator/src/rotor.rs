@@ -75,7 +75,6 @@ use crate::poly::trig_moment;
 use std::collections::HashMap;
 use std::ops::Mul;
 
-pub mod data;
 pub mod docs;
 pub mod modes;
 

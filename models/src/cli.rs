@@ -34,11 +34,11 @@
 //!   (or one shard of it) and `montecarlo merge DIR... --out DIR` merges
 //!   shards; `tune mga-adrc [--particles N] [--iterations N] [--seed S]
 //!   [--out DIR]` tunes the MGA's inner observer (both with the `simulate`
-//!   feature, through `kanegen_scenarios::{montecarlo, tune}`);
+//!   feature, through `kanegen_scenarios::montecarlo` and `kanegen_tune`);
 //! - `rotor-modes` prints the linearised tip-path-plane flapping modes (per
 //!   rev) of the derived rotor equations ([`kanegen::rotor::modes`]) for
 //!   given γ, P², ε, K1 and μ, or for the documented helicopters
-//!   ([`kanegen::rotor::data`]).
+//!   ([`kanegen_rotor_data`]).
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -47,7 +47,6 @@ use kanegen::evaluate::{self, Evaluator};
 use kanegen::files::{self, FileSet, Problem};
 use kanegen::lowered::LoweredModel;
 use kanegen::model::Model;
-use kanegen::scenario::Scenario;
 use kanegen::Error;
 use std::path::{Path, PathBuf};
 
@@ -340,10 +339,10 @@ fn montecarlo(m: Montecarlo, root: &Path) -> Result<String, Box<dyn std::error::
     Ok(mc::run_campaign(&c, &out)?)
 }
 
-/// Runs `tune` (`kanegen_scenarios::tune`); the text to print.
+/// Runs `tune` (`kanegen_tune`); the text to print.
 #[cfg(feature = "simulate")]
 fn tune(target: TuneTarget, root: &Path) -> Result<String, Box<dyn std::error::Error>> {
-    use kanegen_scenarios::tune::{self, TuneSpec};
+    use kanegen_tune::{self as tune, TuneSpec};
     let TuneTarget::MgaAdrc {
         particles,
         iterations,
@@ -469,7 +468,8 @@ pub fn rotor_modes(
     mbeta: Option<f64>,
     mu: &[f64],
 ) -> Result<String, Error> {
-    use kanegen::rotor::{data, modes};
+    use kanegen::rotor::modes;
+    use kanegen_rotor_data as data;
     let model = modes::FlapModel::new();
     let mut rotors: Vec<(String, modes::FlapParameters)> = Vec::new();
     match helicopter {
@@ -526,14 +526,34 @@ pub fn rotor_modes(
     for (title, p) in rotors {
         for &m in mu {
             let q = modes::FlapParameters { mu: m, ..p };
-            let ev = model.modes(&q).map_err(|message| Error::Model {
+            let ev = model.modes(&q).map_err(|e| Error::Model {
                 model: "rotor".into(),
-                message,
+                message: e.to_string(),
             })?;
             out.push_str(&format!("{title}, μ = {m}\n\n{}\n", modes::describe(&ev)));
         }
     }
     Ok(out)
+}
+
+/// Why a scenario failed: any error of the scenario's own crate (its
+/// files, trims and flights have their own typed errors, which this crate
+/// does not know), boxed so the binary can print it; `Send + Sync` so a
+/// scenario may fail on a worker thread.
+pub type ScenarioError = Box<dyn std::error::Error + Send + Sync>;
+
+/// A closed-loop scenario the binary can fly (`simulate NAME`). The
+/// scenarios run on the compiled kernels and live downstream of this
+/// crate's models, so the binary injects them ([`crate::SCENARIOS`]).
+#[derive(Clone, Copy)]
+pub struct Scenario {
+    /// Its name on the command line.
+    pub name: &'static str,
+    /// One line about it.
+    pub about: &'static str,
+    /// Runs it, writing its files (CSV, figures, summary) under the given
+    /// directory; returns the summary to print.
+    pub run: fn(&Path) -> Result<String, ScenarioError>,
 }
 
 fn unknown_model(registry: &[ModelEntry], name: &str) -> Error {

@@ -26,8 +26,9 @@
 use kanegen::emit::{ArgSpec, CompositeSpec, KernelSpec, Shape};
 use kanegen::mechanics::{gauss_solve, Axis, Load, System};
 use kanegen::model::{fingerprint, Group, Model, Signal};
-use kanegen::rotor::{self, data::PARAMETERS, names, Options};
+use kanegen::rotor::{self, names, Options};
 use kanegen::{Context, Expr, Symbol};
+use kanegen_rotor_data::PARAMETERS;
 use std::collections::HashMap;
 
 /// The controls: name, unit, description.
@@ -734,7 +735,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
         "{}{}{}",
         include_str!("helicopter.rs"),
         include_str!("../../generator/src/rotor.rs"),
-        include_str!("../../generator/src/rotor/data.rs")
+        include_str!("../../rotor-data/src/lib.rs")
     );
     Ok(Model {
         name: "helicopter".into(),
@@ -756,7 +757,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
             },
             Group {
                 name: "params".into(),
-                description: "Helicopter parameters (kanegen::rotor::data)".into(),
+                description: "Helicopter parameters (kanegen_rotor_data)".into(),
                 members: PARAMETERS.iter().map(|p| sig(p.0, p.1)).collect(),
             },
             Group {

@@ -7,7 +7,10 @@
 //! State q = (a0, a1, b1), u = (a0′, a1′, b1′); a″ = f − D a′ − K a
 //! (`docs/rotor-equations.md`). `loads` gives the rotor loads per blade
 //! (forces per I_βΩ²/R, moments per I_βΩ²; multiply by N), with a″ from
-//! the dynamics; `tpp_damping`, `tpp_stiffness`, `tpp_forcing` the matrices.
+//! the dynamics; `tpp_damping`, `tpp_stiffness`, `tpp_forcing` the matrices;
+//! `control_phasing` and `control_advance` the hover control phasing of the
+//! paper's (16)–(18) (`kanegen::rotor::control_phasing`, k1 = k2 = 1), so
+//! that the scenarios evaluate compiled kernels instead of deriving.
 
 use kanegen::emit::{ArgSpec, CompositeSpec, KernelSpec, Shape};
 use kanegen::model::{fingerprint, Group, Model, Signal};
@@ -53,9 +56,23 @@ pub const INPUTS: [(&str, &str, &str); 12] = [
 const STATES: [&str; 3] = ["a0", "a1", "b1"];
 const SPEEDS: [&str; 3] = ["a0_d", "a1_d", "b1_d"];
 
+/// The control phasing of the derivation with unit sensitivities
+/// k1 = k2 = 1: G row-major, then tan φ.
+fn unit_phasing(d: &mut rotor::Derivation) -> [Expr; 5] {
+    let cp = rotor::control_phasing(&mut d.ctx, &d.sym, &d.tpp);
+    let one = d.ctx.one();
+    let unit: HashMap<Symbol, Expr> = names::K_SENS
+        .iter()
+        .map(|n| (d.ctx.symbol(n), one))
+        .collect();
+    let [[g00, g01], [g10, g11]] = cp.g;
+    [g00, g01, g10, g11, cp.tan_phi].map(|e| d.ctx.subst(e, &unit))
+}
+
 /// Derives the model.
 pub fn build() -> Result<Model, kanegen::Error> {
-    let d = rotor::derive(Options::EXACT);
+    let mut d = rotor::derive(Options::EXACT);
+    let phasing = unit_phasing(&mut d);
     let mut c = Context::new();
     // derivation symbol name → model symbol
     let mut rename: HashMap<&str, &str> = HashMap::new();
@@ -76,10 +93,12 @@ pub fn build() -> Result<Model, kanegen::Error> {
     roots.extend(t.k.iter().flatten().copied());
     roots.extend(t.f);
     roots.extend(d.loads.values);
+    roots.extend(phasing);
     let moved = rotor::transplant(&d.ctx, &roots, &mut c, &mut map);
     let (dm, rest) = moved.split_at(9);
     let (km, rest) = rest.split_at(9);
-    let (fv, loads) = rest.split_at(3);
+    let (fv, rest) = rest.split_at(3);
+    let (loads, phasing) = rest.split_at(rest.len() - 5);
     let q: Vec<Expr> = STATES.iter().map(|n| c.var(n)).collect();
     let u: Vec<Expr> = SPEEDS.iter().map(|n| c.var(n)).collect();
     // a″ = f − D a′ − K a
@@ -135,6 +154,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
         arg("params", syms(&mut c, &pnames)),
         arg("inputs", syms(&mut c, &inames)),
     ];
+    let p_args = vec![arg("params", syms(&mut c, &pnames))];
     let kernel =
         |name: &str, doc: &str, args: &[ArgSpec], shape: Shape, outputs: Vec<Expr>| KernelSpec {
             name: name.into(),
@@ -160,6 +180,20 @@ pub fn build() -> Result<Model, kanegen::Error> {
         kernel("tpp_damping", "D (row-major; rows the equations of a0, a1, b1).", &pi_args, Shape::Matrix(3, 3), dm.to_vec()),
         kernel("tpp_stiffness", "K (row-major).", &pi_args, Shape::Matrix(3, 3), km.to_vec()),
         kernel("tpp_forcing", "f.", &pi_args, Shape::Vector(3), fv.to_vec()),
+        kernel(
+            "control_phasing",
+            "The hover control phasing G of the paper's (16)–(17) (row-major): the cyclic (A1s, B1s) = G (δ_A, δ_L) that gives the decoupled steady flapping a1 = δ_L, b1 = δ_A (k1 = k2 = 1; for other sensitivities scale column 0 by k2 and column 1 by k1).",
+            &p_args,
+            Shape::Matrix(2, 2),
+            phasing[..4].to_vec(),
+        ),
+        kernel(
+            "control_advance",
+            "tan φ = G₁₀/G₀₀, the control advance angle's tangent (the paper's (18)); independent of k1, k2.",
+            &p_args,
+            Shape::Vector(1),
+            phasing[4..].to_vec(),
+        ),
     ];
     let sig = |name: &str, unit: &str| Signal {
         name: name.into(),

@@ -14,45 +14,20 @@
 //!   method on the generated Jacobians, cyclic steps, control phasing, modes;
 //! - [`montecarlo`]: dispersion campaigns of seed 001's manoeuvres under
 //!   ±10 % aerodynamic uncertainty, sharded and merged (`kanegen
-//!   montecarlo`);
-//! - [`tune`]: seed 000's particle-swarm tuning of the MGA's inner observer
-//!   (`kanegen tune mga-adrc`).
+//!   montecarlo`).
 //!
-//! The binary's `montecarlo` and `tune` subcommands call
-//! [`montecarlo::run_campaign`], [`montecarlo::run_merge`] and [`tune::run`].
+//! The binary (`models/src/lib.rs`, `SCENARIOS`) registers each scenario's
+//! `run_cli`/`run_*` under its name; its `montecarlo` subcommand calls
+//! [`montecarlo::run_campaign`] and [`montecarlo::run_merge`]. Seed 000's
+//! particle-swarm tuning (`kanegen tune mga-adrc`) is the crate
+//! `kanegen-tune` (`scenarios/tune/`), so that argmin stays out of this
+//! crate's dependencies; nothing here derives (no generator).
 
 pub mod fighter;
 pub mod figures;
 pub mod mga_adrc;
 pub mod montecarlo;
 pub mod rotor;
-pub mod tune;
-
-use kanegen::scenario::Scenario;
-
-/// Every scenario, for the `kanegen` binary.
-pub const SCENARIOS: &[Scenario] = &[
-    Scenario {
-        name: "mga-adrc",
-        about: "Morphing glide aircraft (seed 000) under the paper's ADRC, wings retracting in flight",
-        run: |out| mga_adrc::run_cli(out).map_err(Into::into),
-    },
-    Scenario {
-        name: "cobra",
-        about: "Combat aircraft (seed 001): cobra with and without the store fired, nominal/ad-hoc/accurate SMC",
-        run: |out| fighter::run_cobra(out).map_err(Into::into),
-    },
-    Scenario {
-        name: "herbst",
-        about: "Combat aircraft (seed 001): Herbst manoeuvre with and without the store fired, and the SMC's margins",
-        run: |out| fighter::run_herbst(out).map_err(Into::into),
-    },
-    Scenario {
-        name: "rotor",
-        about: "Chen's 9-DOF helicopter (seed 002): trim to μ = 0.3, cyclic steps, control phasing, modes",
-        run: |out| rotor::run_cli(out).map_err(Into::into),
-    },
-];
 
 /// Writes a CSV file: a header row and one row per sample.
 pub fn write_csv(path: &std::path::Path, header: &[&str], rows: &[Vec<f64>]) -> Result<(), String> {

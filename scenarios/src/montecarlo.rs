@@ -35,22 +35,17 @@ const DEG: f64 = std::f64::consts::PI / 180.0;
 const TRACE_EVERY: usize = 50;
 
 /// What can go wrong in a campaign.
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug)]
 pub enum CampaignError {
     /// A scenario name no campaign knows.
-    #[error("unknown campaign scenario `{0}` (known: cobra, herbst)")]
     UnknownScenario(String),
     /// A malformed `--shard K/M`.
-    #[error("bad shard `{0}`: expected K/M with 1 <= K <= M")]
     BadShard(String),
     /// A `--store` that names no SMC variant.
-    #[error("--store {0}: expected none, nominal, adhoc or accurate")]
     BadStore(String),
     /// `merge` given no shard directories.
-    #[error("merge: no shard directories")]
     NoShards,
     /// A file could not be read or written.
-    #[error("{path}: {source}")]
     Io {
         /// The file.
         path: PathBuf,
@@ -58,7 +53,6 @@ pub enum CampaignError {
         source: std::io::Error,
     },
     /// A shard file is not what `write_campaign` writes.
-    #[error("{path}, line {line}: {message}")]
     Parse {
         /// The file.
         path: PathBuf,
@@ -68,10 +62,8 @@ pub enum CampaignError {
         message: String,
     },
     /// Shards that do not make one campaign.
-    #[error("the shards do not make one campaign: {0}")]
     Mismatch(String),
     /// A run failed to start (trim, controller).
-    #[error("run {run}: {message}")]
     Run {
         /// Run index.
         run: usize,
@@ -79,8 +71,40 @@ pub enum CampaignError {
         message: String,
     },
     /// A figure could not be written.
-    #[error("figure: {0}")]
     Figure(String),
+}
+
+impl std::fmt::Display for CampaignError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::UnknownScenario(s) => {
+                write!(f, "unknown campaign scenario `{s}` (known: cobra, herbst)")
+            }
+            Self::BadShard(s) => write!(f, "bad shard `{s}`: expected K/M with 1 <= K <= M"),
+            Self::BadStore(s) => {
+                write!(f, "--store {s}: expected none, nominal, adhoc or accurate")
+            }
+            Self::NoShards => write!(f, "merge: no shard directories"),
+            Self::Io { path, source } => write!(f, "{}: {source}", path.display()),
+            Self::Parse {
+                path,
+                line,
+                message,
+            } => write!(f, "{}, line {line}: {message}", path.display()),
+            Self::Mismatch(s) => write!(f, "the shards do not make one campaign: {s}"),
+            Self::Run { run, message } => write!(f, "run {run}: {message}"),
+            Self::Figure(s) => write!(f, "figure: {s}"),
+        }
+    }
+}
+
+impl std::error::Error for CampaignError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Self::Io { source, .. } => Some(source),
+            _ => None,
+        }
+    }
 }
 
 /// The scenarios a campaign can fly.

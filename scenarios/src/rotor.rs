@@ -1,7 +1,7 @@
 //! Seed 002's scenario: Chen's nine-degree-of-freedom helicopter
 //! (`kanegen_kernels::helicopter`, generated from `models/src/helicopter.rs`)
 //! and its tip-path-plane rotor (`kanegen_kernels::rotor_tpp`) for the data
-//! sets of `kanegen::rotor::data` (Lynx, Bo105, UH-60A, a teetering rotor):
+//! sets of `kanegen_rotor_data` (Lynx, Bo105, UH-60A, a teetering rotor):
 //!
 //! - **trim** in level flight at hover and μ = 0.1, 0.2, 0.3 (V = μΩR, no
 //!   sideslip): Newton's method on the nine accelerations, the Jacobian
@@ -9,19 +9,118 @@
 //! - **cyclic steps**: 1° of longitudinal and of lateral cyclic from trim
 //!   at μ = 0.1, RK4 at 2 ms on the generated `rhs`;
 //! - **control phasing** (the paper's (16)–(18)): the advance angle against
-//!   K_β, ε, γ and K1 from the derived equations, and its effect: the
-//!   steady off-axis flapping of the compiled `rotor_tpp` at hover with and
-//!   without the phasing;
-//! - **modes**: the flapping eigenvalues (per rev) from the derived D, K and
-//!   from the compiled `rotor_tpp` Jacobian, and the helicopter's at trim.
+//!   K_β, ε, γ and K1 from the generated `control_phasing` and
+//!   `control_advance` kernels, and its effect: the steady off-axis flapping
+//!   of the compiled `rotor_tpp` at hover with and without the phasing;
+//! - **modes**: the flapping eigenvalues (per rev) from the compiled D, K
+//!   (`tpp_damping`, `tpp_stiffness`) and from the compiled `rotor_tpp`
+//!   Jacobian, and the helicopter's at trim.
+//!
+//! Nothing is derived here: every rotor quantity is a generated kernel
+//! (the kernels against the derivation: `tests/tests/rotor.rs`); the dense
+//! numerics (LU solves, eigenvalues by the real Schur form) are nalgebra's.
 
+use crate::fighter::nan_max;
 use crate::figures::{write_svg, write_svg_xy, Curve, Figure};
 use crate::write_csv;
-use kanegen::rotor::data::{self, Helicopter, HELICOPTERS};
-use kanegen::rotor::modes::{eigenvalues, solve_dyn, FlapModel, FlapParameters};
-use kanegen_kernels::{helicopter as heli, rotor_tpp as tpp};
+use kanegen_kernels::{helicopter as heli, rotor_tpp as tpp, KernelError};
 use kanegen_loops::integrate::rk4;
+use kanegen_rotor_data::{self as data, Helicopter, HELICOPTERS};
 use std::path::Path;
+
+/// What can go wrong in the rotor scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RotorError {
+    /// A helicopter kernel failed.
+    Kernel {
+        /// The data set.
+        helicopter: &'static str,
+        /// The kernel's error.
+        error: KernelError,
+    },
+    /// The trim Jacobian is singular (or its solve is not finite).
+    SingularJacobian {
+        /// The data set.
+        helicopter: &'static str,
+        /// The advance ratio.
+        mu: f64,
+    },
+    /// Newton's method left a residual above 1e-8 (or NaN).
+    NoConvergence {
+        /// The data set.
+        helicopter: &'static str,
+        /// The advance ratio.
+        mu: f64,
+        /// The largest |acceleration| left.
+        residual: f64,
+    },
+    /// The trim table has no entry at that advance ratio.
+    NoTrim {
+        /// The data set.
+        helicopter: &'static str,
+        /// The advance ratio.
+        mu: f64,
+    },
+    /// The QR iteration of the real Schur form did not converge.
+    Eigenvalues,
+    /// A file (summary, CSV, figure) could not be written.
+    File(String),
+}
+
+impl std::fmt::Display for RotorError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Kernel { helicopter, error } => write!(f, "{helicopter}: kernel error {error}"),
+            Self::SingularJacobian { helicopter, mu } => {
+                write!(f, "{helicopter} at μ = {mu}: singular trim Jacobian")
+            }
+            Self::NoConvergence {
+                helicopter,
+                mu,
+                residual,
+            } => write!(
+                f,
+                "{helicopter} at μ = {mu}: trim did not converge (residual {residual:e})"
+            ),
+            Self::NoTrim { helicopter, mu } => write!(f, "{helicopter}: no trim at μ = {mu}"),
+            Self::Eigenvalues => write!(f, "eigenvalues: the QR iteration did not converge"),
+            Self::File(message) => write!(f, "{message}"),
+        }
+    }
+}
+
+impl std::error::Error for RotorError {}
+
+/// x = A⁻¹ b for a square A given by rows (LU with partial pivoting,
+/// nalgebra); `None` if A is singular or the solution not finite.
+fn lu_solve(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
+    let n = b.len();
+    let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[i][j]);
+    let x = m.lu().solve(&nalgebra::DVector::from_column_slice(b))?;
+    x.iter()
+        .all(|v| v.is_finite())
+        .then(|| x.iter().copied().collect())
+}
+
+/// The eigenvalues (re, im) of a real square matrix given by rows (nalgebra's
+/// real Schur form: Hessenberg reduction, Francis double-shift QR), sorted
+/// by decreasing real part rounded to 1e-9, then decreasing imaginary part:
+/// modes whose real parts agree to round-off (the flapping modes at hover)
+/// come in the order of their frequencies, not of their last bits.
+pub fn eigenvalues(a: &[Vec<f64>]) -> Result<Vec<(f64, f64)>, RotorError> {
+    let n = a.len();
+    let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[i][j]);
+    let schur =
+        nalgebra::Schur::try_new(m, f64::EPSILON, 100 * n.max(1)).ok_or(RotorError::Eigenvalues)?;
+    let mut ev: Vec<(f64, f64)> = schur
+        .complex_eigenvalues()
+        .iter()
+        .map(|z| (z.re, z.im))
+        .collect();
+    let re = |z: &(f64, f64)| (z.0 * 1e9).round();
+    ev.sort_by(|x, y| re(y).total_cmp(&re(x)).then(y.1.total_cmp(&x.1)));
+    Ok(ev)
+}
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -71,17 +170,8 @@ fn is_teetering(h: &Helicopter) -> bool {
 fn state(z: &[f64; 9], speed: f64) -> ([f64; 9], [f64; 9]) {
     let (phi, theta) = (z[4], z[5]);
     let q = [0.0, 0.0, 0.0, phi, theta, 0.0, z[6], z[7], z[8]];
-    let u = [
-        speed * theta.cos(),
-        0.0,
-        speed * theta.sin(),
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-    ];
+    let mut u = [0.0; 9];
+    (u[0], u[2]) = (speed * theta.cos(), speed * theta.sin());
     (q, u)
 }
 
@@ -93,7 +183,7 @@ fn controls(z: &[f64; 9]) -> [f64; 4] {
 /// the teetering rotor, whose coning is held at its precone). Newton's
 /// method continued from hover in steps of Δμ ≤ 0.025, each started from
 /// the previous solution.
-pub fn trim(h: &'static Helicopter, mu: f64) -> Result<Trim, String> {
+pub fn trim(h: &'static Helicopter, mu: f64) -> Result<Trim, RotorError> {
     let mut z = [0.12, 0.0, 0.0, 0.1, 0.0, 0.0, 0.06, 0.0, 0.0];
     if is_teetering(h) {
         z[6] = data::TEETER_PRECONE;
@@ -120,26 +210,34 @@ pub fn trim(h: &'static Helicopter, mu: f64) -> Result<Trim, String> {
         ];
         last = Some(t);
     }
-    last.ok_or_else(|| "no trim".into())
+    last.ok_or(RotorError::NoTrim {
+        helicopter: h.name,
+        mu,
+    })
 }
 
 /// Trims at V = μΩR by Newton's method from the unknowns `z0` =
 /// [θ0, A1s, B1s, θ_tr, φ, θ, a0, a1, b1].
-pub fn trim_from(h: &'static Helicopter, mu: f64, z0: [f64; 9]) -> Result<Trim, String> {
+pub fn trim_from(h: &'static Helicopter, mu: f64, z0: [f64; 9]) -> Result<Trim, RotorError> {
     let p = params(h);
     let speed = mu * h.get("Omega") * h.get("R");
     let teeter = is_teetering(h);
     let mut z = z0;
     let active: Vec<usize> = (0..9).filter(|&i| !(teeter && i == 6)).collect();
-    let err = |e: kanegen_kernels::KernelError| format!("{}: kernel error {e}", h.name);
-    let residual = |z: &[f64; 9]| -> Result<[f64; 9], String> {
+    let err = |error: KernelError| RotorError::Kernel {
+        helicopter: h.name,
+        error,
+    };
+    let residual = |z: &[f64; 9]| -> Result<[f64; 9], RotorError> {
         let (q, u) = state(z, speed);
         heli::udot(&q, &u, &p, &controls(z)).map_err(err)
     };
-    let norm = |r: &[f64; 9]| active.iter().map(|&i| r[i].abs()).fold(0.0, f64::max);
+    // NaN-propagating, and every comparison below is written so that a NaN
+    // residual neither passes for converged nor for a descent
+    let norm = |r: &[f64; 9]| active.iter().map(|&i| r[i].abs()).fold(0.0, nan_max);
     let mut r = residual(&z)?;
     let mut iterations = 0;
-    while norm(&r) > 1e-10 && iterations < 60 {
+    while !(norm(&r) <= 1e-10) && iterations < 60 {
         iterations += 1;
         let (q, u) = state(&z, speed);
         let js = heli::jacobian_state(&q, &u, &p, &controls(&z)).map_err(err)?;
@@ -161,7 +259,10 @@ pub fn trim_from(h: &'static Helicopter, mu: f64, z0: [f64; 9]) -> Result<Trim, 
             .map(|&i| active.iter().map(|&k| column(9 + i, k)).collect())
             .collect();
         let b: Vec<f64> = active.iter().map(|&i| -r[i]).collect();
-        let dz = solve_dyn(&a, &b).ok_or_else(|| format!("{}: singular trim Jacobian", h.name))?;
+        let dz = lu_solve(&a, &b).ok_or(RotorError::SingularJacobian {
+            helicopter: h.name,
+            mu,
+        })?;
         // damped step: halve until the residual falls
         let mut step = 1.0;
         loop {
@@ -179,11 +280,12 @@ pub fn trim_from(h: &'static Helicopter, mu: f64, z0: [f64; 9]) -> Result<Trim, 
         }
     }
     let res = norm(&r);
-    if res > 1e-8 {
-        return Err(format!(
-            "{} at μ = {mu}: trim did not converge (residual {res:e})",
-            h.name
-        ));
+    if !(res <= 1e-8) {
+        return Err(RotorError::NoConvergence {
+            helicopter: h.name,
+            mu,
+            residual: res,
+        });
     }
     let (q, u) = state(&z, speed);
     let outputs = heli::outputs(&q, &u, &p, &controls(&z)).map_err(err)?;
@@ -222,7 +324,7 @@ pub fn step_response(
     t_step: f64,
     duration: f64,
     dt: f64,
-) -> Result<Vec<Sample>, String> {
+) -> Result<Vec<Sample>, RotorError> {
     let p = params(h);
     let mut x = [0.0; 18];
     x[..9].copy_from_slice(&trim.q);
@@ -236,12 +338,15 @@ pub fn step_response(
         }
         c
     };
-    let f = |x: &[f64; 18], c: &[f64; 4]| -> Result<[f64; 18], String> {
+    let f = |x: &[f64; 18], c: &[f64; 4]| -> Result<[f64; 18], RotorError> {
         let mut q = [0.0; 9];
         let mut u = [0.0; 9];
         q.copy_from_slice(&x[..9]);
         u.copy_from_slice(&x[9..]);
-        heli::rhs(&q, &u, &p, c).map_err(|e| format!("{}: {e}", h.name))
+        heli::rhs(&q, &u, &p, c).map_err(|error| RotorError::Kernel {
+            helicopter: h.name,
+            error,
+        })
     };
     let n = (duration / dt).round() as usize;
     let mut out = Vec::with_capacity(n + 1);
@@ -265,29 +370,6 @@ pub fn step_response(
     Ok(out)
 }
 
-/// The derived rotor's flapping parameters of a data set at advance ratio μ.
-pub fn flap_parameters(h: &Helicopter, model: &FlapModel, mu: f64) -> FlapParameters {
-    let gamma = h.lock_number();
-    let eps = h.get("epsilon");
-    let k1 = h.get("K1");
-    let mbeta = h.mbeta();
-    // P² from the data set's spring through the derived K00 (linear in k̄β)
-    let base = FlapParameters {
-        gamma,
-        p2: 1.0,
-        epsilon: eps,
-        k1,
-        mbeta,
-        mu: 0.0,
-    };
-    let kb0 = model.matrices(&base).kbeta; // the spring that makes P² = 1
-    FlapParameters {
-        p2: 1.0 + h.kbeta() - kb0,
-        mu,
-        ..base
-    }
-}
-
 /// The rotor_tpp kernels' parameter array of a data set.
 pub fn tpp_params(h: &Helicopter) -> [f64; tpp::params::LEN] {
     let mut p = [0.0; tpp::params::LEN];
@@ -301,17 +383,51 @@ pub fn tpp_params(h: &Helicopter) -> [f64; tpp::params::LEN] {
     p
 }
 
-/// The flapping eigenvalues (per rev) of the compiled rotor_tpp at μ.
-pub fn compiled_flap_modes(h: &Helicopter, mu: f64) -> Result<Vec<(f64, f64)>, String> {
-    let p = tpp_params(h);
+/// The inputs of the rotor_tpp kernels: all zero but μ.
+fn tpp_inputs(mu: f64) -> [f64; tpp::inputs::LEN] {
     let mut inputs = [0.0; tpp::inputs::LEN];
     inputs[tpp::inputs::MU] = mu;
-    let j = tpp::jacobian_state(&[0.0; 3], &[0.0; 3], &p, &inputs);
+    inputs
+}
+
+/// The hover flapping frequency squared P² (per rev²) of a data set: the
+/// compiled K₀₀ at μ = 0 (spring, offset and δ3 included).
+pub fn hover_p2(h: &Helicopter) -> f64 {
+    tpp::tpp_stiffness(&tpp_params(h), &tpp_inputs(0.0))[0][0]
+}
+
+/// The first-order state matrix [[0, I], [−K, −D]] of a″ + D a′ + K a = f.
+fn state_matrix(d: &[[f64; 3]; 3], k: &[[f64; 3]; 3]) -> Vec<Vec<f64>> {
+    let mut a = vec![vec![0.0; 6]; 6];
+    for i in 0..3 {
+        a[i][i + 3] = 1.0;
+        for j in 0..3 {
+            a[i + 3][j] = -k[i][j];
+            a[i + 3][j + 3] = -d[i][j];
+        }
+    }
+    a
+}
+
+/// The flapping eigenvalues (per rev) at μ from the compiled D and K
+/// (`tpp_damping`, `tpp_stiffness`): those of [[0, I], [−K, −D]].
+pub fn flap_modes(h: &Helicopter, mu: f64) -> Result<Vec<(f64, f64)>, RotorError> {
+    let (p, inputs) = (tpp_params(h), tpp_inputs(mu));
+    let d = tpp::tpp_damping(&p, &inputs);
+    let k = tpp::tpp_stiffness(&p, &inputs);
+    eigenvalues(&state_matrix(&d, &k))
+}
+
+/// The flapping eigenvalues (per rev) of the compiled rotor_tpp's
+/// `jacobian_state` at μ.
+pub fn compiled_flap_modes(h: &Helicopter, mu: f64) -> Result<Vec<(f64, f64)>, RotorError> {
+    let j = tpp::jacobian_state(&[0.0; 3], &[0.0; 3], &tpp_params(h), &tpp_inputs(mu));
     let rows: Vec<Vec<f64>> = j.iter().map(|r| r.to_vec()).collect();
     eigenvalues(&rows)
 }
 
-/// Steady flapping of the compiled rotor_tpp at hover for cyclic (A1s, B1s).
+/// Steady flapping of the compiled rotor_tpp at hover for cyclic (A1s, B1s)
+/// (NaN if K is singular).
 pub fn hover_flapping(p: &[f64; tpp::params::LEN], a1s: f64, b1s: f64) -> [f64; 3] {
     let mut inputs = [0.0; tpp::inputs::LEN];
     inputs[tpp::inputs::A1S] = a1s;
@@ -320,73 +436,80 @@ pub fn hover_flapping(p: &[f64; tpp::params::LEN], a1s: f64, b1s: f64) -> [f64; 
     inputs[tpp::inputs::LAMBDA] = -0.05;
     let k = tpp::tpp_stiffness(p, &inputs);
     let f = tpp::tpp_forcing(p, &inputs);
-    kanegen::rotor::modes::solve(&k, &f)
+    let rows: Vec<Vec<f64>> = k.iter().map(|r| r.to_vec()).collect();
+    let mut out = [f64::NAN; 3];
+    if let Some(x) = lu_solve(&rows, &f) {
+        out.copy_from_slice(&x);
+    }
+    out
 }
 
-/// The control-phasing matrix G of (16)–(17) from the derived equations
-/// (hover; k1 = k2 = 1): (A1s, B1s) = G (δ_A, δ_L), and tan φ.
-pub struct Phasing {
-    derivation: kanegen::rotor::Derivation,
-    g: [[kanegen::Expr; 2]; 2],
-    tan_phi: kanegen::Expr,
+/// The rotor parameters the control phasing depends on (the rest of
+/// rotor_tpp's parameters do not enter it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PhasingParameters {
+    /// Lock number γ.
+    pub gamma: f64,
+    /// Hinge offset ε.
+    pub epsilon: f64,
+    /// Hinge spring K_β/(I_βΩ²).
+    pub kbeta: f64,
+    /// Pitch–flap coupling K1.
+    pub k1: f64,
+    /// R M_β/I_β.
+    pub mbeta: f64,
 }
 
-impl Phasing {
-    /// Derives it (the paper's truncation is not used: exact in ε).
-    pub fn new() -> Phasing {
-        let mut d = kanegen::rotor::derive(kanegen::rotor::Options::EXACT);
-        let cp = kanegen::rotor::control_phasing(&mut d.ctx, &d.sym, &d.tpp);
-        Phasing {
-            g: cp.g,
-            tan_phi: cp.tan_phi,
-            derivation: d,
+impl PhasingParameters {
+    /// A data set's.
+    pub fn of(h: &Helicopter) -> PhasingParameters {
+        PhasingParameters {
+            gamma: h.lock_number(),
+            epsilon: h.get("epsilon"),
+            kbeta: h.kbeta(),
+            k1: h.get("K1"),
+            mbeta: h.mbeta(),
         }
     }
 
-    fn eval(&self, e: kanegen::Expr, gamma: f64, eps: f64, kbeta: f64, k1: f64, mbeta: f64) -> f64 {
-        let c = &self.derivation.ctx;
-        c.eval(e, &|s| match c.symbol_name(s) {
-            "gamma" => gamma,
-            "epsilon" => eps,
-            "kbeta" => kbeta,
-            "K1" => k1,
-            "mbeta" => mbeta,
-            "k1" | "k2" => 1.0,
-            _ => 0.0,
-        })
+    fn params(&self) -> [f64; tpp::params::LEN] {
+        let mut p = [0.0; tpp::params::LEN];
+        p[tpp::params::GAMMA] = self.gamma;
+        p[tpp::params::EPSILON] = self.epsilon;
+        p[tpp::params::KBETA] = self.kbeta;
+        p[tpp::params::K1] = self.k1;
+        p[tpp::params::MBETA] = self.mbeta;
+        p
     }
 
-    /// G at the parameters.
-    pub fn matrix(&self, gamma: f64, eps: f64, kbeta: f64, k1: f64, mbeta: f64) -> [[f64; 2]; 2] {
-        self.g
-            .map(|r| r.map(|e| self.eval(e, gamma, eps, kbeta, k1, mbeta)))
+    /// The control-phasing matrix G of (16)–(17) at hover, k1 = k2 = 1:
+    /// (A1s, B1s) = G (δ_A, δ_L) (the generated `control_phasing`).
+    pub fn matrix(&self) -> [[f64; 2]; 2] {
+        tpp::control_phasing(&self.params())
     }
 
-    /// The control advance angle φ, rad.
-    pub fn advance(&self, gamma: f64, eps: f64, kbeta: f64, k1: f64, mbeta: f64) -> f64 {
-        self.eval(self.tan_phi, gamma, eps, kbeta, k1, mbeta).atan()
-    }
-}
-
-impl Default for Phasing {
-    fn default() -> Self {
-        Phasing::new()
+    /// The control advance angle φ = atan(G₁₀/G₀₀), rad (the generated
+    /// `control_advance`).
+    pub fn advance(&self) -> f64 {
+        let [tan_phi] = tpp::control_advance(&self.params());
+        tan_phi.atan()
     }
 }
 
 /// The largest distance from an eigenvalue of `a` to the nearest of `b`
 /// (and back): zero when the two sets are the same.
 pub fn eigenvalue_distance(a: &[(f64, f64)], b: &[(f64, f64)]) -> f64 {
+    // the nearest as −max(−d), so that a NaN distance propagates too
     let one_way = |x: &[(f64, f64)], y: &[(f64, f64)]| {
         x.iter()
             .map(|p| {
-                y.iter()
-                    .map(|q| (p.0 - q.0).hypot(p.1 - q.1))
-                    .fold(f64::INFINITY, f64::min)
+                -y.iter()
+                    .map(|q| -(p.0 - q.0).hypot(p.1 - q.1))
+                    .fold(f64::NEG_INFINITY, nan_max)
             })
-            .fold(0.0, f64::max)
+            .fold(0.0, nan_max)
     };
-    one_way(a, b).max(one_way(b, a))
+    nan_max(one_way(a, b), one_way(b, a))
 }
 
 fn deg(x: f64) -> f64 {
@@ -398,11 +521,11 @@ fn uniform_mbeta(eps: f64) -> f64 {
 }
 
 /// The data sets as a Markdown table (every parameter, from
-/// `kanegen::rotor::data`), with the derived nondimensional rotor numbers.
+/// `kanegen_rotor_data`), with the derived nondimensional rotor numbers.
 pub fn data_table() -> String {
     let mut s = String::from(
         "# The helicopter data sets\n\nWritten by `cargo run --release -- simulate rotor` from \
-         `kanegen::rotor::data` (sources and estimates: `docs/rotor-helicopters.md`).\n\n| parameter | unit |",
+         `kanegen_rotor_data` (sources and estimates: `docs/rotor-helicopters.md`).\n\n| parameter | unit |",
     );
     for h in HELICOPTERS.iter() {
         s.push_str(&format!(" {} |", h.name));
@@ -438,24 +561,42 @@ pub fn data_table() -> String {
 }
 
 /// Runs the scenario, writing its files under `out`; returns the summary.
-pub fn run(out: &Path) -> Result<String, String> {
-    std::fs::write(out.join("data-sets.md"), data_table())
-        .map_err(|e| format!("{}: {e}", out.display()))?;
+pub fn run(out: &Path) -> Result<String, RotorError> {
+    let write = |name: &str, text: &str| {
+        let path = out.join(name);
+        std::fs::write(&path, text)
+            .map_err(|e| RotorError::File(format!("{}: {e}", path.display())))
+    };
+    write("data-sets.md", &data_table())?;
     let mut md = String::from(SUMMARY_HEAD);
-    let phasing = Phasing::new();
-    let flap = FlapModel::new();
     let trims = trim_section(out, &mut md)?;
-    steps_section(out, &mut md, &trims, &phasing, &flap)?;
-    phasing_section(out, &mut md, &phasing, &flap)?;
-    modes_section(&mut md, &trims, &flap)?;
+    steps_section(out, &mut md, &trims)?;
+    phasing_section(out, &mut md)?;
+    modes_section(&mut md, &trims)?;
     md.push_str(SUMMARY_TAIL);
-    std::fs::write(out.join("summary.md"), &md).map_err(|e| format!("{}: {e}", out.display()))?;
+    write("summary.md", &md)?;
     Ok(md)
+}
+
+/// A file error of the figures or CSV writers, as this scenario's.
+fn file_error(e: impl std::fmt::Display) -> RotorError {
+    RotorError::File(e.to_string())
+}
+
+/// The trim at μ = 0.1 of a data set from the trim table.
+fn trim_at_0_1<'a>(trims: &'a [Trim], h: &Helicopter) -> Result<&'a Trim, RotorError> {
+    trims
+        .iter()
+        .find(|t| t.helicopter == h.name && (t.mu - 0.1).abs() < 1e-12)
+        .ok_or(RotorError::NoTrim {
+            helicopter: h.name,
+            mu: 0.1,
+        })
 }
 
 /// The trim tables, `trim.csv` and the trim curves: every data set at
 /// every advance ratio.
-fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, String> {
+fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, RotorError> {
     // ----- trim ------------------------------------------------------------
     let mut trims = Vec::new();
     let mut rows = Vec::new();
@@ -526,7 +667,8 @@ fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, String> {
             "inflow_residual",
         ],
         &rows,
-    )?;
+    )
+    .map_err(file_error)?;
     // trim curves against μ
     for h in HELICOPTERS.iter() {
         let mut pts: [Vec<(f64, f64)>; 4] = Default::default();
@@ -570,32 +712,22 @@ fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, String> {
                 ],
             },
             "μ (V/ΩR)",
-        )?;
+        )
+        .map_err(file_error)?;
     }
     Ok(trims)
 }
 
 /// The responses to 1° cyclic steps from trim at μ = 0.1, `steps.csv` and
 /// their figures.
-fn steps_section(
-    out: &Path,
-    md: &mut String,
-    trims: &[Trim],
-    phasing: &Phasing,
-    flap: &FlapModel,
-) -> Result<(), String> {
+fn steps_section(out: &Path, md: &mut String, trims: &[Trim]) -> Result<(), RotorError> {
     // ----- cyclic steps ------------------------------------------------------
     md.push_str("## Responses to 1° cyclic steps from trim at μ = 0.1\n\n");
     md.push_str("Peak rate changes in the first second after the step (on-axis, off-axis) and the off-axis ratio; the last column flies the same stick step through the control phasing of (16)–(17) (hover G, k1 = k2 = 1).\n\n| helicopter | step | on-axis peak (°/s) | off-axis peak (°/s) | off/on | off/on with phasing |\n|---|---|---|---|---|---|\n");
     let mut step_rows = Vec::new();
     for h in HELICOPTERS.iter() {
-        let fp = flap_parameters(h, flap, 0.0);
-        let g = phasing.matrix(fp.gamma, fp.epsilon, h.kbeta(), fp.k1, fp.mbeta);
-        let t0 = trims
-            .iter()
-            .find(|t| t.helicopter == h.name && (t.mu - 0.1).abs() < 1e-12)
-            .ok_or("no trim at μ = 0.1")?
-            .clone();
+        let g = PhasingParameters::of(h).matrix();
+        let t0 = trim_at_0_1(trims, h)?.clone();
         for (name, delta, on, off) in [
             ("longitudinal", [0.0, 0.0, DEG, 0.0], 4usize, 3usize),
             ("lateral", [0.0, DEG, 0.0, 0.0], 3, 4),
@@ -607,7 +739,7 @@ fn steps_section(
                     window
                         .iter()
                         .map(|s| deg(s.u[i] - t0.u[i]).abs())
-                        .fold(0.0, f64::max)
+                        .fold(0.0, nan_max)
                 };
                 (peak(on), peak(off))
             };
@@ -683,7 +815,8 @@ fn steps_section(
                         },
                     ],
                 },
-            )?;
+            )
+            .map_err(file_error)?;
         }
     }
     md.push('\n');
@@ -704,37 +837,55 @@ fn steps_section(
             "b1_deg",
         ],
         &step_rows,
-    )?;
+    )
+    .map_err(file_error)?;
     Ok(())
+}
+
+/// One curve of the advance angle: φ (deg) at each abscissa x of `xs`,
+/// the parameters from `at(x)`; each point also a row of `phasing.csv`
+/// (γ, ε, K̄β, K1, φ).
+fn advance_curve(
+    label: &'static str,
+    xs: impl Iterator<Item = f64>,
+    at: impl Fn(f64) -> PhasingParameters,
+    rows: &mut Vec<Vec<f64>>,
+    reference: bool,
+) -> Curve<'static> {
+    let points = xs
+        .map(|x| {
+            let p = at(x);
+            let phi = deg(p.advance());
+            rows.push(vec![p.gamma, p.epsilon, p.kbeta, p.k1, phi]);
+            (x, phi)
+        })
+        .collect();
+    Curve {
+        label,
+        points,
+        reference,
+    }
 }
 
 /// The control phasing: its advance against K̄β, γ and ε, `phasing.csv`,
 /// and each data set's phasing.
-fn phasing_section(
-    out: &Path,
-    md: &mut String,
-    phasing: &Phasing,
-    flap: &FlapModel,
-) -> Result<(), String> {
+fn phasing_section(out: &Path, md: &mut String) -> Result<(), RotorError> {
     // ----- control phasing ---------------------------------------------------
     md.push_str(PHASING_TEXT);
     let mut ph_rows = Vec::new();
-    let mut curves_k: Vec<Curve> = Vec::new();
+    let uniform = |gamma: f64, epsilon: f64, kbeta: f64, k1: f64| PhasingParameters {
+        gamma,
+        epsilon,
+        kbeta,
+        k1,
+        mbeta: uniform_mbeta(epsilon),
+    };
     let labels_k = ["ε = 0", "ε = 0.05", "ε = 0.10", "ε = 0.15"];
-    for (i, eps) in [0.0, 0.05, 0.1, 0.15].iter().enumerate() {
-        let pts: Vec<(f64, f64)> = (0..=40)
-            .map(|k| {
-                let kb = 0.01 * k as f64;
-                let phi = deg(phasing.advance(8.0, *eps, kb, 0.0, uniform_mbeta(*eps)));
-                ph_rows.push(vec![8.0, *eps, kb, 0.0, phi]);
-                (kb, phi)
-            })
-            .collect();
-        curves_k.push(Curve {
-            label: labels_k[i],
-            points: pts,
-            reference: false,
-        });
+    let mut curves_k = Vec::new();
+    for (label, eps) in labels_k.into_iter().zip([0.0, 0.05, 0.1, 0.15]) {
+        let kb = (0..=40).map(|k| 0.01 * k as f64);
+        let at = |kb: f64| uniform(8.0, eps, kb, 0.0);
+        curves_k.push(advance_curve(label, kb, at, &mut ph_rows, false));
     }
     write_svg_xy(
         &out.join("phasing-spring.svg"),
@@ -744,26 +895,18 @@ fn phasing_section(
             curves: curves_k,
         },
         "K_β/(I_βΩ²)",
-    )?;
-    let mut curves_g: Vec<Curve> = Vec::new();
+    )
+    .map_err(file_error)?;
     let labels_g = ["K̄β = 0.05", "K̄β = 0.1", "K̄β = 0.2", "K̄β = 0.1, K1 = 0.5"];
-    for (i, (kb, k1)) in [(0.05, 0.0), (0.1, 0.0), (0.2, 0.0), (0.1, 0.5)]
-        .iter()
+    let mut curves_g = Vec::new();
+    for (i, (label, (kb, k1))) in labels_g
+        .into_iter()
+        .zip([(0.05, 0.0), (0.1, 0.0), (0.2, 0.0), (0.1, 0.5)])
         .enumerate()
     {
-        let pts: Vec<(f64, f64)> = (0..=36)
-            .map(|k| {
-                let g = 3.0 + 0.25 * k as f64;
-                let phi = deg(phasing.advance(g, 0.05, *kb, *k1, uniform_mbeta(0.05)));
-                ph_rows.push(vec![g, 0.05, *kb, *k1, phi]);
-                (g, phi)
-            })
-            .collect();
-        curves_g.push(Curve {
-            label: labels_g[i],
-            points: pts,
-            reference: i == 3,
-        });
+        let gamma = (0..=36).map(|k| 3.0 + 0.25 * k as f64);
+        let at = |g: f64| uniform(g, 0.05, kb, k1);
+        curves_g.push(advance_curve(label, gamma, at, &mut ph_rows, i == 3));
     }
     write_svg_xy(
         &out.join("phasing-lock.svg"),
@@ -773,18 +916,19 @@ fn phasing_section(
             curves: curves_g,
         },
         "γ",
-    )?;
+    )
+    .map_err(file_error)?;
     write_csv(
         &out.join("phasing.csv"),
         &["gamma", "epsilon", "kbeta", "K1", "advance_deg"],
         &ph_rows,
-    )?;
+    )
+    .map_err(file_error)?;
     md.push_str("| helicopter | γ | P² | φ (°) | off-axis flapping without phasing | with phasing |\n|---|---|---|---|---|---|\n");
     for h in HELICOPTERS.iter() {
-        let fp = flap_parameters(h, flap, 0.0);
+        let pp = PhasingParameters::of(h);
         let p = tpp_params(h);
-        let g = phasing.matrix(fp.gamma, fp.epsilon, h.kbeta(), fp.k1, fp.mbeta);
-        let adv = phasing.advance(fp.gamma, fp.epsilon, h.kbeta(), fp.k1, fp.mbeta);
+        let g = pp.matrix();
         // pure lateral stick δ_A = 1° (wanted: b1 only); without phasing the
         // stick drives A1s alone, with phasing (A1s, B1s) = G (δ_A, 0)
         let plain = hover_flapping(&p, DEG, 0.0);
@@ -792,9 +936,9 @@ fn phasing_section(
         md.push_str(&format!(
             "| {} | {:.2} | {:.3} | {:.1} | a1/b1 = {:.3} | a1/b1 = {:.1e} |\n",
             h.name,
-            fp.gamma,
-            fp.p2,
-            deg(adv),
+            pp.gamma,
+            hover_p2(h),
+            deg(pp.advance()),
             plain[1] / plain[2],
             mixed[1] / mixed[2]
         ));
@@ -803,43 +947,50 @@ fn phasing_section(
     Ok(())
 }
 
-/// The flapping modes (derived and compiled) and the helicopter's
-/// rigid-body modes at trim.
-fn modes_section(md: &mut String, trims: &[Trim], flap: &FlapModel) -> Result<(), String> {
+/// Eigenvalues as text: each complex pair once (`re ± imi`), real roots
+/// alone, those with `keep(λ)` only.
+fn eigenvalue_text(ev: &[(f64, f64)], keep: impl Fn(&(f64, f64)) -> bool) -> String {
+    let txt: Vec<String> = ev
+        .iter()
+        .filter(|e| e.1 >= 0.0 && keep(e))
+        .map(|e| {
+            if e.1 == 0.0 {
+                format!("{:.3}", e.0)
+            } else {
+                format!("{:.3} ± {:.3}i", e.0, e.1)
+            }
+        })
+        .collect();
+    txt.join(", ")
+}
+
+/// The flapping modes (from the compiled D, K and from the compiled
+/// Jacobian) and the helicopter's rigid-body modes at trim.
+fn modes_section(md: &mut String, trims: &[Trim]) -> Result<(), RotorError> {
     // ----- modes -------------------------------------------------------------
-    md.push_str("## Flapping modes (per rev), derived D, K and compiled `rotor_tpp`\n\n| helicopter | μ | eigenvalues (per rev) | compiled − derived |\n|---|---|---|---|\n");
+    md.push_str("## Flapping modes (per rev), compiled D, K and compiled `jacobian_state` of `rotor_tpp`\n\n| helicopter | μ | eigenvalues (per rev) | Jacobian − D, K |\n|---|---|---|---|\n");
     for h in HELICOPTERS.iter() {
         for mu in [0.0, 0.3] {
-            let fp = flap_parameters(h, flap, mu);
-            let derived = flap.modes(&fp)?;
+            let from_dk = flap_modes(h, mu)?;
             let compiled = compiled_flap_modes(h, mu)?;
-            let diff = eigenvalue_distance(&derived, &compiled);
-            let txt: Vec<String> = derived
-                .iter()
-                .filter(|e| e.1 >= 0.0)
-                .map(|e| {
-                    if e.1 == 0.0 {
-                        format!("{:.3}", e.0)
-                    } else {
-                        format!("{:.3} ± {:.3}i", e.0, e.1)
-                    }
-                })
-                .collect();
+            let diff = eigenvalue_distance(&from_dk, &compiled);
             md.push_str(&format!(
                 "| {} | {mu:.1} | {} | {diff:.1e} |\n",
                 h.name,
-                txt.join(", ")
+                eigenvalue_text(&from_dk, |_| true)
             ));
         }
     }
     md.push_str("\n## Helicopter modes at trim (μ = 0.1), rigid-body part\n\nEigenvalues of the generated `jacobian_state` without x, y, z, ψ (neutral); |λ| < 6 rad/s (the flapping modes are near Ω).\n\n| helicopter | eigenvalues (rad/s) |\n|---|---|\n");
     for h in HELICOPTERS.iter() {
-        let t0 = trims
-            .iter()
-            .find(|t| t.helicopter == h.name && (t.mu - 0.1).abs() < 1e-12)
-            .ok_or("no trim")?;
+        let t0 = trim_at_0_1(trims, h)?;
         let p = params(h);
-        let j = heli::jacobian_state(&t0.q, &t0.u, &p, &t0.controls).map_err(|e| e.to_string())?;
+        let j = heli::jacobian_state(&t0.q, &t0.u, &p, &t0.controls).map_err(|error| {
+            RotorError::Kernel {
+                helicopter: h.name,
+                error,
+            }
+        })?;
         let keep: Vec<usize> = (0..18)
             .filter(|i| ![0, 1, 2, 5].contains(i))
             .filter(|&i| !(is_teetering(h) && (i == 6 || i == 15)))
@@ -849,24 +1000,14 @@ fn modes_section(md: &mut String, trims: &[Trim], flap: &FlapModel) -> Result<()
             .map(|&i| keep.iter().map(|&k| j[i][k]).collect())
             .collect();
         let ev = eigenvalues(&a)?;
-        let txt: Vec<String> = ev
-            .iter()
-            .filter(|e| e.1 >= 0.0 && e.0.hypot(e.1) < 6.0)
-            .map(|e| {
-                if e.1 == 0.0 {
-                    format!("{:.3}", e.0)
-                } else {
-                    format!("{:.3} ± {:.3}i", e.0, e.1)
-                }
-            })
-            .collect();
-        md.push_str(&format!("| {} | {} |\n", h.name, txt.join(", ")));
+        let text = eigenvalue_text(&ev, |e| e.0.hypot(e.1) < 6.0);
+        md.push_str(&format!("| {} | {text} |\n", h.name));
     }
     Ok(())
 }
 
 /// `kanegen simulate rotor`.
-pub fn run_cli(out: &Path) -> Result<String, String> {
+pub fn run_cli(out: &Path) -> Result<String, RotorError> {
     run(out)
 }
 
@@ -875,7 +1016,7 @@ const SUMMARY_HEAD: &str = "# Seed 002: Chen's nine-degree-of-freedom helicopter
 Written by `cargo run --release -- simulate rotor` (`scenarios/src/rotor.rs`)
 from the generated kernels `kanegen_kernels::helicopter` and
 `kanegen_kernels::rotor_tpp`; data sets and their sources in
-`kanegen::rotor::data` and `docs/rotor-helicopters.md`. Angles in degrees;
+`kanegen_rotor_data` and `docs/rotor-helicopters.md`. Angles in degrees;
 B1s > 0 is forward cyclic, A1s > 0 lateral cyclic to the right (hub-body
 system, rotor anticlockwise seen from above), a1 > 0 the disc tilted back,
 b1 > 0 to the right.

@@ -2,15 +2,15 @@
 //! trim converges everywhere and is physical, the teetering rotor shows the
 //! feathering–flapping equivalence, the control phasing decouples, the
 //! generated Jacobians are the derivatives of the generated right-hand side,
-//! and the compiled rotor's modes are the derived ones.
+//! and the compiled rotor's Jacobian has the modes of its compiled D, K (the
+//! kernels against the derivation itself: `tests/tests/rotor.rs`).
 
-use kanegen::rotor::data::{self, HELICOPTERS};
-use kanegen::rotor::modes::FlapModel;
 use kanegen_compare::nan_max;
 use kanegen_kernels::helicopter as heli;
+use kanegen_rotor_data::{self as data, HELICOPTERS};
 use kanegen_scenarios::rotor::{
-    compiled_flap_modes, eigenvalue_distance, flap_parameters, hover_flapping, params,
-    step_response, tpp_params, trim, Phasing, ADVANCE_RATIOS,
+    compiled_flap_modes, eigenvalue_distance, flap_modes, hover_flapping, hover_p2, params,
+    step_response, tpp_params, trim, PhasingParameters, RotorError, ADVANCE_RATIOS,
 };
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -87,12 +87,11 @@ fn teetering_rotor_shows_feathering_flapping_equivalence_at_hover() {
 
 #[test]
 fn control_phasing_decouples_the_steady_flapping() {
-    let phasing = Phasing::new();
-    let flap = FlapModel::new();
     for h in HELICOPTERS.iter() {
-        let fp = flap_parameters(h, &flap, 0.0);
-        let g = phasing.matrix(fp.gamma, fp.epsilon, h.kbeta(), fp.k1, fp.mbeta);
+        let pp = PhasingParameters::of(h);
+        let g = pp.matrix();
         let p = tpp_params(h);
+        let p2 = hover_p2(h);
         // lateral stick: b1 only; longitudinal stick: a1 only
         let lat = hover_flapping(&p, g[0][0] * DEG, g[1][0] * DEG);
         let lon = hover_flapping(&p, g[0][1] * DEG, g[1][1] * DEG);
@@ -102,19 +101,26 @@ fn control_phasing_decouples_the_steady_flapping() {
         assert!((lat[2] - DEG).abs() < 1e-12 && (lon[1] - DEG).abs() < 1e-12);
         // without phasing the rotors above 1/rev couple
         let plain = hover_flapping(&p, DEG, 0.0);
-        if fp.p2 > 1.05 {
+        if p2 > 1.05 {
             assert!((plain[1] / plain[2]).abs() > 0.05, "{}", h.name);
         }
         // φ = 0 exactly for P² = 1 (the teetering data set)
-        if (fp.p2 - 1.0).abs() < 1e-12 {
-            let adv = phasing.advance(fp.gamma, fp.epsilon, h.kbeta(), fp.k1, fp.mbeta);
-            assert!(adv.abs() < 1e-12);
+        if (p2 - 1.0).abs() < 1e-12 {
+            assert!(pp.advance().abs() < 1e-12);
         }
     }
     // φ grows with the spring and falls with the Lock number
-    let a = phasing.advance(8.0, 0.05, 0.1, 0.0, 1.5 / 0.95);
-    let b = phasing.advance(8.0, 0.05, 0.2, 0.0, 1.5 / 0.95);
-    let c = phasing.advance(4.0, 0.05, 0.1, 0.0, 1.5 / 0.95);
+    let at = |gamma: f64, kbeta: f64| {
+        PhasingParameters {
+            gamma,
+            epsilon: 0.05,
+            kbeta,
+            k1: 0.0,
+            mbeta: 1.5 / 0.95,
+        }
+        .advance()
+    };
+    let (a, b, c) = (at(8.0, 0.1), at(8.0, 0.2), at(4.0, 0.1));
     assert!(b > a && c > a);
 }
 
@@ -170,15 +176,40 @@ fn generated_jacobians_are_derivatives_of_the_right_hand_side() {
 }
 
 #[test]
-fn compiled_flapping_modes_are_the_derived_ones() {
-    let flap = FlapModel::new();
+fn compiled_jacobian_has_the_modes_of_the_compiled_damping_and_stiffness() {
     for h in HELICOPTERS.iter() {
         for mu in [0.0, 0.15, 0.3] {
-            let derived = flap.modes(&flap_parameters(h, &flap, mu)).expect("modes");
+            let from_dk = flap_modes(h, mu).expect("modes");
             let compiled = compiled_flap_modes(h, mu).expect("modes");
-            let d = eigenvalue_distance(&derived, &compiled);
+            assert_eq!(from_dk.len(), 6);
+            let d = eigenvalue_distance(&from_dk, &compiled);
             assert!(d < 1e-10, "{} μ={mu}: {d}", h.name);
         }
+    }
+}
+
+#[test]
+fn eigenvalue_distance_propagates_nan() {
+    let a = [(-0.5, 1.0), (-0.5, -1.0)];
+    assert_eq!(eigenvalue_distance(&a, &a), 0.0);
+    assert!(eigenvalue_distance(&a, &[(f64::NAN, 1.0), (-0.5, -1.0)]).is_nan());
+    assert!(eigenvalue_distance(&[(f64::NAN, 0.0)], &a).is_nan());
+}
+
+#[test]
+fn trim_errors_are_typed() {
+    // a data set with no rotor speed cannot trim: NaN accelerations are
+    // reported as a failure, never as convergence
+    let mut broken = *data::find("lynx").expect("lynx");
+    let i = data::index("Omega").expect("Omega");
+    broken.values[i] = 0.0;
+    let broken: &'static data::Helicopter = Box::leak(Box::new(broken));
+    match trim(broken, 0.1) {
+        Err(RotorError::NoConvergence { residual, .. }) => {
+            assert!(!(residual <= 1e-8), "{residual}")
+        }
+        Err(RotorError::SingularJacobian { .. } | RotorError::Kernel { .. }) => {}
+        other => panic!("{other:?}"),
     }
 }
 

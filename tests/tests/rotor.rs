@@ -9,7 +9,9 @@
 //!   (`kanegen_tests::reference::blade_sim`): exact at hover, within 1 % for
 //!   μ ≤ 0.3 for articulated, hingeless and teetering rotors, and the
 //!   arbiter of the paper's disputed terms;
-//! - the wind-hub/hub-body transformations (5), (6), (9), (10).
+//! - the wind-hub/hub-body transformations (5), (6), (9), (10);
+//! - the compiled `rotor_tpp` kernels the scenarios use in place of the
+//!   derivation (control phasing, D and K and their flapping modes).
 
 #![allow(clippy::needless_range_loop)] // index loops over small matrices read best
 
@@ -426,6 +428,98 @@ fn control_phasing_is_the_papers_17_and_18() {
 }
 
 #[test]
+fn compiled_phasing_and_flap_matrices_are_the_derived_ones() {
+    use kanegen::rotor::modes::{FlapModel, FlapParameters};
+    use kanegen_kernels::rotor_tpp as tpp;
+    // the scenarios evaluate these kernels instead of deriving: each against
+    // the exact derivation, interpreted, at random rotors
+    let flap = FlapModel::new();
+    let mut d = rotor::derive(Options::EXACT);
+    let cp = rotor::control_phasing(&mut d.ctx, &d.sym, &d.tpp);
+    let mut rng = TestRng::new(0x7a5e);
+    let mut worst = [0.0f64; 3];
+    for _ in 0..100 {
+        let a = random_args(&mut rng);
+        let mut v = values(&a);
+        v.insert(names::K_SENS[0], 1.0);
+        v.insert(names::K_SENS[1], 1.0);
+        let p = [
+            names::GAMMA,
+            names::EPSILON,
+            names::KBETA,
+            names::K1,
+            names::MBETA,
+            names::MBLADE,
+            names::DELTA,
+        ]
+        .map(|n| v[n]);
+        let g = tpp::control_phasing(&p);
+        let [tan_phi] = tpp::control_advance(&p);
+        for i in 0..2 {
+            for j in 0..2 {
+                let want = eval(&d.ctx, cp.g[i][j], &v);
+                worst[0] = nan_max(worst[0], (g[i][j] - want).abs() / (1.0 + want.abs()));
+            }
+        }
+        let want = eval(&d.ctx, cp.tan_phi, &v);
+        worst[0] = nan_max(worst[0], (tan_phi - want).abs() / (1.0 + want.abs()));
+        // D, K and the modes at μ against FlapModel's (hinge spring from P²)
+        let fp = FlapParameters {
+            gamma: a.gamma,
+            p2: 1.0 + a.kbeta,
+            epsilon: a.eps,
+            k1: a.k1,
+            mbeta: v[names::MBETA],
+            mu: a.mu,
+        };
+        let m = flap.matrices(&fp);
+        // FlapModel's blade mass and drag are zero (they enter neither D nor K)
+        let mut pk = p;
+        pk[tpp::params::KBETA] = m.kbeta;
+        pk[tpp::params::MBLADE] = 0.0;
+        pk[tpp::params::DELTA_A] = 0.0;
+        let mut inputs = [0.0; tpp::inputs::LEN];
+        inputs[tpp::inputs::MU] = a.mu;
+        let (dc, kc) = (
+            tpp::tpp_damping(&pk, &inputs),
+            tpp::tpp_stiffness(&pk, &inputs),
+        );
+        for i in 0..3 {
+            for j in 0..3 {
+                worst[1] = nan_max(
+                    worst[1],
+                    (dc[i][j] - m.d[i][j]).abs() / (1.0 + m.d[i][j].abs()),
+                );
+                worst[1] = nan_max(
+                    worst[1],
+                    (kc[i][j] - m.k[i][j]).abs() / (1.0 + m.k[i][j].abs()),
+                );
+            }
+        }
+        let derived = flap.modes(&fp).expect("modes");
+        let j = tpp::jacobian_state(&[0.0; 3], &[0.0; 3], &pk, &inputs);
+        let rows: Vec<Vec<f64>> = j.iter().map(|r| r.to_vec()).collect();
+        let compiled = kanegen::rotor::modes::eigenvalues(&rows).expect("modes");
+        assert_eq!(derived.len(), compiled.len());
+        for e in &derived {
+            let nearest = compiled
+                .iter()
+                .map(|c| (e.0 - c.0).hypot(e.1 - c.1))
+                .fold(f64::INFINITY, nan_min);
+            worst[2] = nan_max(worst[2], nearest);
+        }
+    }
+    println!(
+        "phasing {:.1e}, D and K {:.1e}, modes {:.1e}",
+        worst[0], worst[1], worst[2]
+    );
+    assert!(
+        worst[0] < 1e-12 && worst[1] < 1e-12 && worst[2] < 1e-9,
+        "{worst:?}"
+    );
+}
+
+#[test]
 fn hub_body_loads_are_the_wind_hub_ones_rotated_by_the_papers_5_6_9_10() {
     // the derivation in the hub-body system (wind (μ cos β_w, −μ sin β_w),
     // azimuth from the tail, hub-body rates, cyclic and flapping) equals the
@@ -824,7 +918,7 @@ fn strip_theory_quadrature_decides_the_disputed_load_terms() {
 }
 
 /// A data set as the reference's parameter source.
-struct Data(&'static kanegen::rotor::data::Helicopter);
+struct Data(&'static kanegen_rotor_data::Helicopter);
 
 impl kanegen_tests::reference::helicopter::Params for Data {
     fn get(&self, name: &str) -> f64 {
@@ -871,7 +965,7 @@ fn helicopter_model_is_newton_euler_with_the_papers_corrected_rotor() {
     use kanegen_kernels::helicopter as heli;
     // ε = 0 rotors: the paper's ε²-truncated equations are exact there
     for name in ["lynx", "teeter"] {
-        let h = kanegen::rotor::data::find(name).expect("data set");
+        let h = kanegen_rotor_data::find(name).expect("data set");
         let mut p = [0.0; heli::params::LEN];
         p.copy_from_slice(&h.values);
         let mut rng = TestRng::new(0x9d0f);
@@ -879,7 +973,7 @@ fn helicopter_model_is_newton_euler_with_the_papers_corrected_rotor() {
         for _ in 0..200 {
             let (mut q, u, c) = random_flight(&mut rng);
             if name == "teeter" {
-                q[6] = kanegen::rotor::data::TEETER_PRECONE;
+                q[6] = kanegen_rotor_data::TEETER_PRECONE;
             }
             let acc = heli::udot(&q, &u, &p, &c).expect("udot");
             let r = kanegen_tests::reference::helicopter::residuals(&Data(h), &q, &u, &c, &acc);
@@ -903,7 +997,7 @@ fn helicopter_model_is_newton_euler_with_the_papers_corrected_rotor() {
 fn rotor_body_loads_are_the_papers_15() {
     use kanegen_kernels::helicopter as heli;
     let mut rng = TestRng::new(0x15);
-    for h in kanegen::rotor::data::HELICOPTERS.iter() {
+    for h in kanegen_rotor_data::HELICOPTERS.iter() {
         let mut p = [0.0; heli::params::LEN];
         p.copy_from_slice(&h.values);
         for _ in 0..50 {
@@ -954,7 +1048,7 @@ fn rotor_modes_command_prints_the_classical_hover_roots() {
     assert!(text.contains("-0.5000 ± 0.1340 i"));
     let all = kanegen_models::cli::rotor_modes(Some("all"), 0.0, 0.0, 0.0, 0.0, None, &[0.0, 0.3])
         .expect("modes");
-    for h in kanegen::rotor::data::HELICOPTERS.iter() {
+    for h in kanegen_rotor_data::HELICOPTERS.iter() {
         assert!(all.contains(h.title));
     }
     assert!(

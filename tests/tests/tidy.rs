@@ -223,14 +223,12 @@ fn library_sources() -> Vec<String> {
 /// list is kept exact).
 const STRING_ERROR_DEBT: &[&str] = &[
     "generator/src/mechanics/kane.rs",
-    "generator/src/rotor/modes.rs",
     "scenarios/src/fighter/flight.rs",
     "scenarios/src/fighter/margins.rs",
     "scenarios/src/fighter/report.rs",
     "scenarios/src/figures.rs",
     "scenarios/src/lib.rs",
     "scenarios/src/mga_adrc.rs",
-    "scenarios/src/rotor.rs",
 ];
 
 #[test]

@@ -34,7 +34,7 @@ extern "C" {
 #define KANEGEN_HELICOPTER_U_A1_DOT 7 /* a1_dot [rad/s] */
 #define KANEGEN_HELICOPTER_U_B1_DOT 8 /* b1_dot [rad/s] */
 
-/* params: Helicopter parameters (kanegen::rotor::data) (indices) */
+/* params: Helicopter parameters (kanegen_rotor_data) (indices) */
 #define KANEGEN_HELICOPTER_PARAMS_LEN 42
 #define KANEGEN_HELICOPTER_PARAMS_M 0 /* m [kg] */
 #define KANEGEN_HELICOPTER_PARAMS_IXX 1 /* Ixx [kg m^2] */

@@ -92,6 +92,16 @@ int32_t kanegen_rotor_tpp_tpp_stiffness_f32(const float params[7], const float i
 int32_t kanegen_rotor_tpp_tpp_forcing_f64(const double params[7], const double inputs[12], double out[3]);
 int32_t kanegen_rotor_tpp_tpp_forcing_f32(const float params[7], const float inputs[12], float out[3]);
 
+/* The hover control phasing G of the paper's (16)–(17) (row-major): the cyclic (A1s, B1s) = G (δ_A, δ_L) that gives the decoupled steady flapping a1 = δ_L, b1 = δ_A (k1 = k2 = 1; for other sensitivities scale column 0 by k2 and column 1 by k1).
+ * out: 4 values, 2×2 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
+int32_t kanegen_rotor_tpp_control_phasing_f64(const double params[7], double out[4]);
+int32_t kanegen_rotor_tpp_control_phasing_f32(const float params[7], float out[4]);
+
+/* tan φ = G₁₀/G₀₀, the control advance angle's tangent (the paper's (18)); independent of k1, k2.
+ * out: 1 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
+int32_t kanegen_rotor_tpp_control_advance_f64(const double params[7], double out[1]);
+int32_t kanegen_rotor_tpp_control_advance_f32(const float params[7], float out[1]);
+
 /* [a′; a″] for ODE integration in ψ (calls `qdot` and `udot`).
  * out: 6 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
 int32_t kanegen_rotor_tpp_rhs_f64(const double q[3], const double u[3], const double params[7], const double inputs[12], double out[6]);

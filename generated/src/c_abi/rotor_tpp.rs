@@ -267,6 +267,40 @@ pub const ENTRIES: &[super::Entry] = &[
     },
     super::Entry {
         model: "rotor_tpp",
+        kernel: "control_phasing",
+        symbol_f64: "kanegen_rotor_tpp_control_phasing_f64",
+        symbol_f32: "kanegen_rotor_tpp_control_phasing_f32",
+        args: &[
+            super::Arg {
+                name: "params",
+                len: 7,
+                scalar: false,
+            },
+        ],
+        out_len: 4,
+        fallible: false,
+        f64: call_control_phasing_f64,
+        f32: call_control_phasing_f32,
+    },
+    super::Entry {
+        model: "rotor_tpp",
+        kernel: "control_advance",
+        symbol_f64: "kanegen_rotor_tpp_control_advance_f64",
+        symbol_f32: "kanegen_rotor_tpp_control_advance_f32",
+        args: &[
+            super::Arg {
+                name: "params",
+                len: 7,
+                scalar: false,
+            },
+        ],
+        out_len: 1,
+        fallible: false,
+        f64: call_control_advance_f64,
+        f32: call_control_advance_f32,
+    },
+    super::Entry {
+        model: "rotor_tpp",
         kernel: "rhs",
         symbol_f64: "kanegen_rotor_tpp_rhs_f64",
         symbol_f32: "kanegen_rotor_tpp_rhs_f32",
@@ -1131,6 +1165,170 @@ unsafe fn call_tpp_forcing_f32(
         return super::KANEGEN_ERR_LENGTH;
     };
     unsafe { kanegen_rotor_tpp_tpp_forcing_f32(params, inputs, out) }
+}
+/// The hover control phasing G of the paper's (16)–(17) (row-major): the cyclic (A1s, B1s) = G (δ_A, δ_L) that gives the decoupled steady flapping a1 = δ_L, b1 = δ_A (k1 = k2 = 1; for other sensitivities scale column 0 by k2 and column 1 by k1).
+///
+/// C entry point of [`crate::rotor_tpp::control_phasing`] in f64: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 4 values, 2×2 row-major.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rotor_tpp.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rotor_tpp_control_phasing_f64(
+    params: *const f64,
+    out: *mut f64,
+) -> i32 {
+    let (Some(params),) = (unsafe { super::input::<f64, 7>(params) },) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 4) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [[f64; 2]; 2] = crate::rotor_tpp::control_phasing(params);
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_control_phasing_f64(
+    scalars: &[f64],
+    arrays: &[*const f64],
+    out: *mut f64,
+) -> i32 {
+    let (&[], &[params]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe { kanegen_rotor_tpp_control_phasing_f64(params, out) }
+}
+/// The hover control phasing G of the paper's (16)–(17) (row-major): the cyclic (A1s, B1s) = G (δ_A, δ_L) that gives the decoupled steady flapping a1 = δ_L, b1 = δ_A (k1 = k2 = 1; for other sensitivities scale column 0 by k2 and column 1 by k1).
+///
+/// C entry point of [`crate::rotor_tpp::control_phasing`] in f32: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 4 values, 2×2 row-major.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rotor_tpp.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rotor_tpp_control_phasing_f32(
+    params: *const f32,
+    out: *mut f32,
+) -> i32 {
+    let (Some(params),) = (unsafe { super::input::<f32, 7>(params) },) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 4) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [[f32; 2]; 2] = crate::rotor_tpp::control_phasing(params);
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_control_phasing_f32(
+    scalars: &[f32],
+    arrays: &[*const f32],
+    out: *mut f32,
+) -> i32 {
+    let (&[], &[params]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe { kanegen_rotor_tpp_control_phasing_f32(params, out) }
+}
+/// tan φ = G₁₀/G₀₀, the control advance angle's tangent (the paper's (18)); independent of k1, k2.
+///
+/// C entry point of [`crate::rotor_tpp::control_advance`] in f64: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 1 values.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rotor_tpp.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rotor_tpp_control_advance_f64(
+    params: *const f64,
+    out: *mut f64,
+) -> i32 {
+    let (Some(params),) = (unsafe { super::input::<f64, 7>(params) },) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 1) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [f64; 1] = crate::rotor_tpp::control_advance(params);
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_control_advance_f64(
+    scalars: &[f64],
+    arrays: &[*const f64],
+    out: *mut f64,
+) -> i32 {
+    let (&[], &[params]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe { kanegen_rotor_tpp_control_advance_f64(params, out) }
+}
+/// tan φ = G₁₀/G₀₀, the control advance angle's tangent (the paper's (18)); independent of k1, k2.
+///
+/// C entry point of [`crate::rotor_tpp::control_advance`] in f32: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 1 values.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rotor_tpp.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rotor_tpp_control_advance_f32(
+    params: *const f32,
+    out: *mut f32,
+) -> i32 {
+    let (Some(params),) = (unsafe { super::input::<f32, 7>(params) },) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 1) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [f32; 1] = crate::rotor_tpp::control_advance(params);
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_control_advance_f32(
+    scalars: &[f32],
+    arrays: &[*const f32],
+    out: *mut f32,
+) -> i32 {
+    let (&[], &[params]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe { kanegen_rotor_tpp_control_advance_f32(params, out) }
 }
 /// [a′; a″] for ODE integration in ψ (calls `qdot` and `udot`).
 ///

@@ -153,6 +153,18 @@ pub fn tpp_forcing<T: Real + Scalar>(
     let [v0, v1, v2] = crate::rotor_tpp::tpp_forcing(params, inputs);
     SVector::from_array_storage(ArrayStorage([[v0, v1, v2]]))
 }
+/// [`crate::rotor_tpp::control_phasing`] in nalgebra types: The hover control phasing G of the paper's (16)–(17) (row-major): the cyclic (A1s, B1s) = G (δ_A, δ_L) that gives the decoupled steady flapping a1 = δ_L, b1 = δ_A (k1 = k2 = 1; for other sensitivities scale column 0 by k2 and column 1 by k1).
+pub fn control_phasing<T: Real + Scalar>(params: &SVector<T, 7>) -> SMatrix<T, 2, 2> {
+    let [params] = &params.data.0;
+    let [[m0_0, m0_1], [m1_0, m1_1]] = crate::rotor_tpp::control_phasing(params);
+    SMatrix::from_array_storage(ArrayStorage([[m0_0, m1_0], [m0_1, m1_1]]))
+}
+/// [`crate::rotor_tpp::control_advance`] in nalgebra types: tan φ = G₁₀/G₀₀, the control advance angle's tangent (the paper's (18)); independent of k1, k2.
+pub fn control_advance<T: Real + Scalar>(params: &SVector<T, 7>) -> SVector<T, 1> {
+    let [params] = &params.data.0;
+    let [v0] = crate::rotor_tpp::control_advance(params);
+    SVector::from_array_storage(ArrayStorage([[v0]]))
+}
 /// [`crate::rotor_tpp::rhs`] in nalgebra types: [a′; a″] for ODE integration in ψ (calls `qdot` and `udot`).
 pub fn rhs<T: Real + Scalar>(
     q: &SVector<T, 3>,

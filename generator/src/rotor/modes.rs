@@ -36,18 +36,37 @@ pub fn solve_dyn(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
         .then(|| x.iter().copied().collect())
 }
 
+/// Why the eigenvalues could not be computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum ModesError {
+    /// A row's length is not the number of rows.
+    #[error("the matrix is not square ({rows} rows, one of {len} entries)")]
+    NotSquare {
+        /// Rows.
+        rows: usize,
+        /// The length of the first row that differs.
+        len: usize,
+    },
+    /// The QR iteration of the real Schur decomposition did not converge.
+    #[error("the QR iteration did not converge")]
+    NoConvergence,
+}
+
 /// The eigenvalues (re, im) of a real square matrix given by rows, sorted
 /// by decreasing real part, then imaginary part: nalgebra's real Schur
-/// decomposition (Hessenberg reduction, Francis double-shift QR); `Err` if
-/// it does not converge.
-pub fn eigenvalues(a: &[Vec<f64>]) -> Result<Vec<(f64, f64)>, String> {
+/// decomposition (Hessenberg reduction, Francis double-shift QR); an error
+/// if it does not converge.
+pub fn eigenvalues(a: &[Vec<f64>]) -> Result<Vec<(f64, f64)>, ModesError> {
     let n = a.len();
-    if a.iter().any(|r| r.len() != n) {
-        return Err("the matrix is not square".into());
+    if let Some(r) = a.iter().find(|r| r.len() != n) {
+        return Err(ModesError::NotSquare {
+            rows: n,
+            len: r.len(),
+        });
     }
     let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[i][j]);
     let schur = nalgebra::Schur::try_new(m, f64::EPSILON, 100 * n.max(1))
-        .ok_or("the QR iteration did not converge")?;
+        .ok_or(ModesError::NoConvergence)?;
     let mut ev: Vec<(f64, f64)> = schur
         .complex_eigenvalues()
         .iter()
@@ -139,7 +158,7 @@ impl FlapModel {
     }
 
     /// The six eigenvalues (per rev) of [[0, I], [−K, −D]].
-    pub fn modes(&self, p: &FlapParameters) -> Result<Vec<(f64, f64)>, String> {
+    pub fn modes(&self, p: &FlapParameters) -> Result<Vec<(f64, f64)>, ModesError> {
         let m = self.matrices(p);
         eigenvalues(&state_matrix(&m.d, &m.k))
     }

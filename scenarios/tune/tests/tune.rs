@@ -3,7 +3,7 @@
 //! same swarm and optimum whatever the thread count, the best cost never
 //! rises, and the reported cost is the objective of the reported gains.
 
-use kanegen_scenarios::tune::{objective, tune, TuneSpec, BOUNDS, PENALTY};
+use kanegen_tune::{objective, tune, TuneSpec, BOUNDS, PENALTY};
 
 #[test]
 fn seeded_swarm_is_reproducible_and_monotone() {

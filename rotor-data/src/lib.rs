@@ -1,5 +1,9 @@
-//! Helicopter data sets for the 9-DOF model (`models/src/helicopter.rs`)
-//! and the rotor-mode command, in SI units, with their sources.
+//! Helicopter data sets for the 9-DOF model (`models/src/helicopter.rs`),
+//! the rotor-mode command and the rotor scenario, in SI units, with their
+//! sources. Pure data in a crate of its own (no dependencies, `no_std`), so
+//! that the model declarations and tests (on the generator's side) and the
+//! scenarios and loops (on the generated kernels' side, without the
+//! generator) read the same numbers.
 //!
 //! - **Lynx** (hingeless, Westland): Padfield, *Helicopter Flight
 //!   Dynamics*, 2nd ed. (Blackwell/AIAA, 2007), Appendix 4B, Table 4B.1
@@ -31,6 +35,9 @@
 //! `docs/rotor-helicopters.md`. All are flown with the paper's rotation
 //! sense (anticlockwise seen from above); for an aircraft whose rotor turns
 //! the other way the lateral–directional results are mirror images.
+#![no_std]
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
 
 /// One helicopter: every parameter of the `helicopter` model.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -124,13 +131,13 @@ impl Helicopter {
 
     /// γ = ρacR⁴/I_β.
     pub fn lock_number(&self) -> f64 {
-        self.get("rho") * self.get("a") * self.get("chord") * self.get("R").powi(4)
-            / self.get("I_beta")
+        let r2 = self.get("R") * self.get("R");
+        self.get("rho") * self.get("a") * self.get("chord") * r2 * r2 / self.get("I_beta")
     }
 
     /// K_β/(I_βΩ²).
     pub fn kbeta(&self) -> f64 {
-        self.get("K_beta") / (self.get("I_beta") * self.get("Omega").powi(2))
+        self.get("K_beta") / (self.get("I_beta") * self.get("Omega") * self.get("Omega"))
     }
 
     /// R M_β/I_β.
@@ -140,12 +147,12 @@ impl Helicopter {
 
     /// R² m_b/I_β.
     pub fn mblade(&self) -> f64 {
-        self.get("R").powi(2) * self.get("m_blade") / self.get("I_beta")
+        self.get("R") * self.get("R") * self.get("m_blade") / self.get("I_beta")
     }
 
     /// Rotor solidity Nc/(πR).
     pub fn solidity(&self) -> f64 {
-        self.get("Nb") * self.get("chord") / (std::f64::consts::PI * self.get("R"))
+        self.get("Nb") * self.get("chord") / (core::f64::consts::PI * self.get("R"))
     }
 }
 
@@ -162,204 +169,211 @@ const UH60_BLADE: (f64, f64) = uniform(2050.0, 8.178, 0.381);
 const UH1_BLADE: (f64, f64) = uniform(1900.0, 7.315, 0.0);
 
 /// The data sets.
-pub const HELICOPTERS: [Helicopter; 4] = [
-    Helicopter {
-        name: "lynx",
-        title: "Westland Lynx (Padfield 2007, Table 4B.1), centre-spring rotor",
-        rotor: "hingeless",
-        values: [
-            4313.7,
-            2767.1,
-            13904.5,
-            12208.8,
-            2034.8,
-            9.81,
-            1.225, // airframe
-            4.0,
-            6.4,
-            35.63,
-            6.0,
-            0.391,
-            678.14,
-            0.0,
-            166352.0,
-            0.0, // rotor
-            LYNX_BLADE.0,
-            LYNX_BLADE.1,
-            -0.14,
-            0.0112,
-            0.0698, // blade, shaft
-            0.0198,
-            0.0,
-            -1.274,
-            0.0, // hub, teeter
-            1.106,
-            206.6,
-            0.208,
-            6.0,
-            -7.66,
-            -1.146, // tail rotor
-            1.6,
-            8.0,
-            10.0, // fuselage (estimates)
-            1.197,
-            3.5,
-            -7.66,
-            0.0, // tailplane
-            1.107,
-            3.5,
-            -7.48,
-            -0.9, // fin
-        ],
-    },
-    Helicopter {
-        name: "bo105",
-        title: "MBB Bo105 (Padfield 2007, Table 4B.1), centre-spring rotor",
-        rotor: "hingeless",
-        values: [
-            2200.0,
-            1433.0,
-            4973.0,
-            4099.0,
-            660.0,
-            9.81,
-            1.225, // airframe
-            4.0,
-            4.91,
-            44.4,
-            6.113,
-            0.27,
-            231.7,
-            0.0,
-            113330.0,
-            0.0, // rotor
-            BO105_BLADE.0,
-            BO105_BLADE.1,
-            -0.14,
-            0.0089,
-            0.0524, // blade, shaft
-            -0.0163,
-            0.0,
-            -1.48,
-            0.0, // hub, teeter
-            0.95,
-            233.1,
-            0.12,
-            5.7,
-            -6.0,
-            -1.72, // tail rotor
-            1.2,
-            6.0,
-            7.0, // fuselage (estimates)
-            0.803,
-            4.55,
-            -4.56,
-            0.0, // tailplane
-            0.805,
-            4.2,
-            -5.42,
-            -0.8, // fin
-        ],
-    },
-    Helicopter {
-        name: "uh60",
-        title: "Sikorsky UH-60A (Howlett 1981, NASA CR-166309), articulated rotor",
-        rotor: "articulated",
-        values: [
-            7257.0,
-            6317.0,
-            52213.0,
-            49889.0,
-            2551.0,
-            9.81,
-            1.225, // airframe
-            4.0,
-            8.178,
-            27.0,
-            5.73,
-            0.527,
-            2050.0,
-            0.0466,
-            0.0,
-            0.0, // rotor
-            UH60_BLADE.0,
-            UH60_BLADE.1,
-            -0.31,
-            0.0100,
-            0.0524, // blade, shaft
-            0.1,
-            0.0,
-            -1.7,
-            0.0, // hub (estimate), teeter
-            1.676,
-            124.6,
-            0.1875,
-            5.73,
-            -9.45,
-            -1.95, // tail rotor
-            3.25,
-            20.0,
-            25.0, // fuselage (estimates)
-            4.18,
-            3.5,
-            -8.6,
-            0.0, // stabilator (fixed)
-            3.0,
-            3.0,
-            -9.0,
-            -1.5, // fin
-        ],
-    },
-    Helicopter {
-        name: "teeter",
-        title: "UH-1H-class two-bladed teetering rotor (Bell 205 geometry; representative data)",
-        rotor: "teetering",
-        values: [
-            4300.0,
-            3660.0,
-            18575.0,
-            16540.0,
-            1000.0,
-            9.81,
-            1.225, // airframe
-            2.0,
-            7.315,
-            33.93,
-            5.73,
-            0.533,
-            1900.0,
-            0.0,
-            0.0,
-            0.0, // rotor
-            UH1_BLADE.0,
-            UH1_BLADE.1,
-            -0.175,
-            0.0100,
-            0.0873, // blade, shaft (5°)
-            0.0,
-            0.0,
-            -2.0,
-            1.0, // hub, teeter
-            1.295,
-            173.0,
-            0.105,
-            5.73,
-            -8.8,
-            -1.5, // tail rotor
-            2.0,
-            12.0,
-            15.0, // fuselage (estimates)
-            1.7,
-            3.5,
-            -4.6,
-            0.0, // synchronised elevator (fixed)
-            1.5,
-            3.0,
-            -8.2,
-            -1.0, // fin
-        ],
-    },
-];
+pub const HELICOPTERS: [Helicopter; 4] = [LYNX, BO105, UH60, TEETER];
+
+/// The Westland Lynx.
+pub const LYNX: Helicopter = Helicopter {
+    name: "lynx",
+    title: "Westland Lynx (Padfield 2007, Table 4B.1), centre-spring rotor",
+    rotor: "hingeless",
+    values: [
+        4313.7,
+        2767.1,
+        13904.5,
+        12208.8,
+        2034.8,
+        9.81,
+        1.225, // airframe
+        4.0,
+        6.4,
+        35.63,
+        6.0,
+        0.391,
+        678.14,
+        0.0,
+        166352.0,
+        0.0, // rotor
+        LYNX_BLADE.0,
+        LYNX_BLADE.1,
+        -0.14,
+        0.0112,
+        0.0698, // blade, shaft
+        0.0198,
+        0.0,
+        -1.274,
+        0.0, // hub, teeter
+        1.106,
+        206.6,
+        0.208,
+        6.0,
+        -7.66,
+        -1.146, // tail rotor
+        1.6,
+        8.0,
+        10.0, // fuselage (estimates)
+        1.197,
+        3.5,
+        -7.66,
+        0.0, // tailplane
+        1.107,
+        3.5,
+        -7.48,
+        -0.9, // fin
+    ],
+};
+
+/// The MBB Bo105.
+pub const BO105: Helicopter = Helicopter {
+    name: "bo105",
+    title: "MBB Bo105 (Padfield 2007, Table 4B.1), centre-spring rotor",
+    rotor: "hingeless",
+    values: [
+        2200.0,
+        1433.0,
+        4973.0,
+        4099.0,
+        660.0,
+        9.81,
+        1.225, // airframe
+        4.0,
+        4.91,
+        44.4,
+        6.113,
+        0.27,
+        231.7,
+        0.0,
+        113330.0,
+        0.0, // rotor
+        BO105_BLADE.0,
+        BO105_BLADE.1,
+        -0.14,
+        0.0089,
+        0.0524, // blade, shaft
+        -0.0163,
+        0.0,
+        -1.48,
+        0.0, // hub, teeter
+        0.95,
+        233.1,
+        0.12,
+        5.7,
+        -6.0,
+        -1.72, // tail rotor
+        1.2,
+        6.0,
+        7.0, // fuselage (estimates)
+        0.803,
+        4.55,
+        -4.56,
+        0.0, // tailplane
+        0.805,
+        4.2,
+        -5.42,
+        -0.8, // fin
+    ],
+};
+
+/// The Sikorsky UH-60A.
+pub const UH60: Helicopter = Helicopter {
+    name: "uh60",
+    title: "Sikorsky UH-60A (Howlett 1981, NASA CR-166309), articulated rotor",
+    rotor: "articulated",
+    values: [
+        7257.0,
+        6317.0,
+        52213.0,
+        49889.0,
+        2551.0,
+        9.81,
+        1.225, // airframe
+        4.0,
+        8.178,
+        27.0,
+        5.73,
+        0.527,
+        2050.0,
+        0.0466,
+        0.0,
+        0.0, // rotor
+        UH60_BLADE.0,
+        UH60_BLADE.1,
+        -0.31,
+        0.0100,
+        0.0524, // blade, shaft
+        0.1,
+        0.0,
+        -1.7,
+        0.0, // hub (estimate), teeter
+        1.676,
+        124.6,
+        0.1875,
+        5.73,
+        -9.45,
+        -1.95, // tail rotor
+        3.25,
+        20.0,
+        25.0, // fuselage (estimates)
+        4.18,
+        3.5,
+        -8.6,
+        0.0, // stabilator (fixed)
+        3.0,
+        3.0,
+        -9.0,
+        -1.5, // fin
+    ],
+};
+
+/// The UH-1H-class teetering rotor.
+pub const TEETER: Helicopter = Helicopter {
+    name: "teeter",
+    title: "UH-1H-class two-bladed teetering rotor (Bell 205 geometry; representative data)",
+    rotor: "teetering",
+    values: [
+        4300.0,
+        3660.0,
+        18575.0,
+        16540.0,
+        1000.0,
+        9.81,
+        1.225, // airframe
+        2.0,
+        7.315,
+        33.93,
+        5.73,
+        0.533,
+        1900.0,
+        0.0,
+        0.0,
+        0.0, // rotor
+        UH1_BLADE.0,
+        UH1_BLADE.1,
+        -0.175,
+        0.0100,
+        0.0873, // blade, shaft (5°)
+        0.0,
+        0.0,
+        -2.0,
+        1.0, // hub, teeter
+        1.295,
+        173.0,
+        0.105,
+        5.73,
+        -8.8,
+        -1.5, // tail rotor
+        2.0,
+        12.0,
+        15.0, // fuselage (estimates)
+        1.7,
+        3.5,
+        -4.6,
+        0.0, // synchronised elevator (fixed)
+        1.5,
+        3.0,
+        -8.2,
+        -1.0, // fin
+    ],
+};
 
 /// The data set of that name.
 pub fn find(name: &str) -> Option<&'static Helicopter> {

@@ -5,7 +5,7 @@
 //! error of the extended state observer"; its result 1063.78, 1983.13,
 //! 0.2296, 0.004296).
 //!
-//! The objective flies the paper's scenario ([`crate::mga_adrc`]: the
+//! The objective flies the paper's scenario ([`kanegen_scenarios::mga_adrc`]: the
 //! generated `mga` plant, wings retracting, α* = 3 sign(sin t) + 7 deg) with
 //! the candidate gains and integrates the inner observer's output error,
 //! J = ∫ |z21 − r| dt (rad); gains the observer cannot run at 1 kHz, or runs
@@ -16,12 +16,12 @@
 //! Then the scenario is flown for 12.5 s (past the last α* step at
 //! t = 3π ≈ 9.42 s) with the paper's gains and with the optimum.
 
-use crate::figures::{write_svg_xy, Curve, Figure};
-use crate::mga_adrc::{simulate, summarise, Options, Sample};
 use argmin::core::observers::{Observe, ObserverMode};
 use argmin::core::{CostFunction, Error as ArgminError, Executor, State, KV};
 use argmin::solver::particleswarm::{Particle, ParticleSwarm};
 use kanegen_flight::adrc::{EsoGains, MgaAdrcConfig};
+use kanegen_scenarios::figures::{write_svg_xy, Curve, Figure};
+use kanegen_scenarios::mga_adrc::{simulate, summarise, Options, Sample};
 use rand_xoshiro::rand_core::SeedableRng;
 use std::path::Path;
 use std::sync::{Arc, Mutex};
@@ -253,7 +253,8 @@ fn report(spec: &TuneSpec, tuned: &Tuned, out: &Path) -> Result<String, TuneErro
             reference: false,
         }],
     };
-    write_svg_xy(&out.join("convergence.svg"), &fig, "iteration").map_err(TuneError::Io)?;
+    write_svg_xy(&out.join("convergence.svg"), &fig, "iteration")
+        .map_err(|e| TuneError::Io(e.to_string()))?;
     let mut runs: Vec<(&str, Vec<Sample>)> = Vec::new();
     for (name, gains) in [("paper's gains", PAPER_GAINS), ("PSO optimum", g)] {
         let opts = Options {
@@ -261,7 +262,7 @@ fn report(spec: &TuneSpec, tuned: &Tuned, out: &Path) -> Result<String, TuneErro
             duration: 12.5,
             ..Options::PAPER
         };
-        let run = simulate(&opts).map_err(TuneError::Flight)?;
+        let run = simulate(&opts).map_err(|e| TuneError::Flight(e.to_string()))?;
         s.push_str(&format!(
             "\n{}",
             summarise(&run).to_markdown(&format!("12.5 s, {name}"))
@@ -284,7 +285,8 @@ fn report(spec: &TuneSpec, tuned: &Tuned, out: &Path) -> Result<String, TuneErro
             })
             .collect(),
     };
-    write_svg_xy(&out.join("alpha.svg"), &fig, "t [s]").map_err(TuneError::Io)?;
+    write_svg_xy(&out.join("alpha.svg"), &fig, "t [s]")
+        .map_err(|e| TuneError::Io(e.to_string()))?;
     std::fs::write(out.join("summary.md"), &s)
         .map_err(|e| TuneError::Io(format!("{}: {e}", out.display())))?;
     Ok(format!("{s}\nfiles written under {}", out.display()))
