@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "rotor_tpp"
-DECLARATION_HASH = "30298824debce2f6"
+DECLARATION_HASH = "b679c9bebb17a997"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "q": ["a0", "a1", "b1"],

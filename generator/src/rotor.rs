@@ -287,20 +287,25 @@ impl Options {
 /// A 3-vector of expressions.
 pub type V3 = [Expr; 3];
 
-fn vadd(c: &mut Context, a: V3, b: V3) -> V3 {
+/// a + b.
+pub fn vadd(c: &mut Context, a: V3, b: V3) -> V3 {
     [c.add(a[0], b[0]), c.add(a[1], b[1]), c.add(a[2], b[2])]
 }
-fn vsub(c: &mut Context, a: V3, b: V3) -> V3 {
+/// a − b.
+pub fn vsub(c: &mut Context, a: V3, b: V3) -> V3 {
     [c.sub(a[0], b[0]), c.sub(a[1], b[1]), c.sub(a[2], b[2])]
 }
-fn vscale(c: &mut Context, a: V3, k: Expr) -> V3 {
+/// k a.
+pub fn vscale(c: &mut Context, a: V3, k: Expr) -> V3 {
     [c.mul(a[0], k), c.mul(a[1], k), c.mul(a[2], k)]
 }
-fn dot(c: &mut Context, a: V3, b: V3) -> Expr {
+/// a · b.
+pub fn dot(c: &mut Context, a: V3, b: V3) -> Expr {
     let t: Vec<Expr> = (0..3).map(|i| c.mul(a[i], b[i])).collect();
     c.add_all(t)
 }
-fn cross(c: &mut Context, a: V3, b: V3) -> V3 {
+/// a × b.
+pub fn cross(c: &mut Context, a: V3, b: V3) -> V3 {
     let comp = |c: &mut Context, i: usize, j: usize| {
         let x = c.mul(a[i], b[j]);
         let y = c.mul(a[j], b[i]);
@@ -796,6 +801,20 @@ pub fn derive(opts: Options) -> Derivation {
     }
 }
 
+/// `e` expanded as a polynomial in its symbols and cos ψ, sin ψ (ψ itself
+/// excluded), in the canonical trigonometric form: a flapping residual
+/// ready for its coefficients.
+fn expanded_in_azimuth(c: &mut Context, s: &RotorSymbols, e: Expr) -> Expr {
+    let vars = {
+        let mut v = symbols_of(c, &[e]);
+        v.extend([s.cos_psi, s.sin_psi]);
+        v.retain(|&x| x != s.psi.e);
+        v
+    };
+    let e = expand(c, e, &vars);
+    trig_canonical(c, s, e)
+}
+
 /// The flapping equation of one blade: moments about the flap hinge
 /// (axis −e_t, flap up positive) of the aerodynamic forces, the blade's
 /// inertia (d'Alembert, full acceleration) and the spring, per I_βΩ².
@@ -834,14 +853,7 @@ pub fn blade_equation(
         c.add_all([m_aero, m_inertia, ns])
     };
     let residual = c.neg(total);
-    let vars = {
-        let mut v = symbols_of(c, &[residual]);
-        v.extend([s.cos_psi, s.sin_psi]);
-        v.retain(|&e| e != s.psi.e);
-        v
-    };
-    let residual = expand(c, residual, &vars);
-    let residual = trig_canonical(c, s, residual);
+    let residual = expanded_in_azimuth(c, s, residual);
     let inertia = c.diff(residual, s.beta[2].sym);
     assert!(
         c.as_number(inertia).is_some_and(|n| n.is_one()),
@@ -894,19 +906,19 @@ pub fn substitute_tpp(c: &mut Context, s: &RotorSymbols, e: Expr) -> Expr {
 /// D, K, f of R = a″ + D a′ + K a − f.
 pub fn harmonic_balance(c: &mut Context, s: &RotorSymbols, blade: &BladeEquation) -> Tpp {
     let e = substitute_tpp(c, s, blade.residual);
-    let m2 = c.int(-2);
     let r0 = mean_over_psi(c, s, e);
-    let ec = c.mul(e, s.cos_psi);
-    let es = c.mul(e, s.sin_psi);
-    let r1 = {
-        let m = mean_over_psi(c, s, ec);
-        c.mul(m2, m)
-    };
-    let r2 = {
-        let m = mean_over_psi(c, s, es);
-        c.mul(m2, m)
-    };
+    let [r1, r2] = cyclic_projections(c, s, e);
     tpp_from_residual(c, s, [r0, r1, r2])
+}
+
+/// −2⟨e cos ψ⟩ and −2⟨e sin ψ⟩: the a1 and b1 rows of a harmonic balance.
+fn cyclic_projections(c: &mut Context, s: &RotorSymbols, e: Expr) -> [Expr; 2] {
+    let m2 = c.int(-2);
+    [s.cos_psi, s.sin_psi].map(|h| {
+        let eh = c.mul(e, h);
+        let m = mean_over_psi(c, s, eh);
+        c.mul(m2, m)
+    })
 }
 
 /// D, K, f from projected residuals.
@@ -1034,14 +1046,7 @@ pub fn teetering_equation(
     let half = c.rat(1, 2);
     let diff = c.sub(plus, minus);
     let residual = c.mul(half, diff);
-    let vars = {
-        let mut v = symbols_of(c, &[residual]);
-        v.extend([s.cos_psi, s.sin_psi]);
-        v.retain(|&x| x != s.psi.e);
-        v
-    };
-    let residual = expand(c, residual, &vars);
-    let residual = trig_canonical(c, s, residual);
+    let residual = expanded_in_azimuth(c, s, residual);
     let damping = c.diff(residual, s.beta[1].sym);
     let stiffness = c.diff(residual, s.beta[0].sym);
     let at0: HashMap<Symbol, Expr> = s.beta.iter().map(|v| (v.sym, zero)).collect();
@@ -1071,17 +1076,7 @@ pub fn teetering_tpp(c: &mut Context, s: &RotorSymbols, teeter: &BladeEquation) 
     let map: HashMap<Symbol, Expr> = s.beta.iter().zip(delta).map(|(v, x)| (v.sym, x)).collect();
     let e = c.subst(teeter.residual, &map);
     let e = c.subst(e, &hold_rates(s, zero));
-    let m2 = c.int(-2);
-    let ec = c.mul(e, s.cos_psi);
-    let es = c.mul(e, s.sin_psi);
-    let r1 = {
-        let m = mean_over_psi(c, s, ec);
-        c.mul(m2, m)
-    };
-    let r2 = {
-        let m = mean_over_psi(c, s, es);
-        c.mul(m2, m)
-    };
+    let [r1, r2] = cyclic_projections(c, s, e);
     let r0 = s.tpp[0][2].e;
     tpp_from_residual(c, s, [r0, r1, r2])
 }

@@ -26,7 +26,7 @@
 use kanegen::emit::{ArgSpec, CompositeSpec, KernelSpec, Shape};
 use kanegen::mechanics::{gauss_solve, Axis, Load, System};
 use kanegen::model::{fingerprint, Group, Model, Signal};
-use kanegen::rotor::{self, names, Options};
+use kanegen::rotor::{self, cross, dot, names, vadd as add, vscale as scale, Options};
 use kanegen::{Context, Expr, Symbol};
 use kanegen_rotor_data::PARAMETERS;
 use std::collections::HashMap;
@@ -40,40 +40,25 @@ pub const INPUTS: [(&str, &str, &str); 4] = [
 ];
 
 /// The outputs: name, unit, description.
+#[rustfmt::skip]
 pub const OUTPUTS: [(&str, &str, &str); 19] = [
     ("thrust", "N", "main-rotor thrust T (up the shaft)"),
     ("h_force", "N", "main-rotor H force (aft in the hub plane)"),
-    (
-        "y_force",
-        "N",
-        "main-rotor Y force (right in the hub plane)",
-    ),
+    ("y_force", "N", "main-rotor Y force (right in the hub plane)"),
     ("pitch_moment", "N m", "main-rotor hub pitching moment M_H"),
     ("roll_moment", "N m", "main-rotor hub rolling moment L_H"),
     ("torque", "N m", "main-rotor torque Q"),
     ("lambda", "1", "inflow ratio (w_hub − v_i)/(ΩR)"),
-    (
-        "inflow_residual",
-        "1",
-        "momentum-theory residual of λ after the Newton steps",
-    ),
+    ("inflow_residual", "1", "momentum-theory residual of λ after the Newton steps"),
     ("mu", "1", "advance ratio toward the tail, u_hub/(ΩR)"),
     ("mu_y", "1", "advance ratio toward ψ′ = 90°, −v_hub/(ΩR)"),
     ("ct", "1", "thrust coefficient T/(ρπR²(ΩR)²)"),
     ("tail_thrust", "N", "tail-rotor thrust (to the right)"),
     ("power", "W", "main-rotor shaft power QΩ"),
-    (
-        "rotor_X",
-        "N",
-        "main-rotor force on the airframe, body x (the paper's X_F)",
-    ),
+    ("rotor_X", "N", "main-rotor force on the airframe, body x (the paper's X_F)"),
     ("rotor_Y", "N", "main-rotor force, body y (Y_F)"),
     ("rotor_Z", "N", "main-rotor force, body z (Z_F)"),
-    (
-        "rotor_L",
-        "N m",
-        "main-rotor moment about the centre of gravity, body x (L_F)",
-    ),
+    ("rotor_L", "N m", "main-rotor moment about the centre of gravity, body x (L_F)"),
     ("rotor_M", "N m", "main-rotor moment, body y (M_F)"),
     ("rotor_N", "N m", "main-rotor moment, body z (N_F)"),
 ];
@@ -81,27 +66,6 @@ pub const OUTPUTS: [(&str, &str, &str); 19] = [
 const Q: [&str; 9] = ["x", "y", "z", "phi", "theta", "psi", "a0", "a1", "b1"];
 const U: [&str; 9] = ["u", "v", "w", "p", "q", "r", "a0_dot", "a1_dot", "b1_dot"];
 const NEWTON_STEPS: usize = 8;
-
-type V3 = [Expr; 3];
-
-fn cross(c: &mut Context, a: V3, b: V3) -> V3 {
-    let comp = |c: &mut Context, i: usize, j: usize| {
-        let x = c.mul(a[i], b[j]);
-        let y = c.mul(a[j], b[i]);
-        c.sub(x, y)
-    };
-    [comp(c, 1, 2), comp(c, 2, 0), comp(c, 0, 1)]
-}
-fn dot(c: &mut Context, a: V3, b: V3) -> Expr {
-    let t: Vec<Expr> = (0..3).map(|i| c.mul(a[i], b[i])).collect();
-    c.add_all(t)
-}
-fn add(c: &mut Context, a: V3, b: V3) -> V3 {
-    [c.add(a[0], b[0]), c.add(a[1], b[1]), c.add(a[2], b[2])]
-}
-fn scale(c: &mut Context, a: V3, k: Expr) -> V3 {
-    [c.mul(a[0], k), c.mul(a[1], k), c.mul(a[2], k)]
-}
 
 /// Uniform momentum inflow: λ solving λ = μ_z − C_T(λ)/(2√(μ² + λ²)) for
 /// C_T(λ) = c0 + c1 λ, by `NEWTON_STEPS` Newton steps from the hover

@@ -27,34 +27,25 @@ pub const EVALUATOR: Option<kanegen::evaluate::Evaluator> = Some(eval::evaluate)
 #[cfg(not(feature = "eval"))]
 pub const EVALUATOR: Option<kanegen::evaluate::Evaluator> = None;
 
-/// The closed-loop scenarios `kanegen simulate` flies (feature `simulate`,
-/// on by default): `kanegen-scenarios`' runs, each error boxed.
+/// A [`cli::Scenario`] for each `name, about => run` (a scenario's run
+/// function, its error boxed).
 #[cfg(feature = "simulate")]
-pub const SCENARIOS: &[cli::Scenario] = {
-    use kanegen_scenarios::{fighter, mga_adrc, rotor};
-    &[
-        cli::Scenario {
-            name: "mga-adrc",
-            about: "Morphing glide aircraft (seed 000) under the paper's ADRC, wings retracting in flight",
-            run: |out| mga_adrc::run_cli(out).map_err(Into::into),
-        },
-        cli::Scenario {
-            name: "cobra",
-            about: "Combat aircraft (seed 001): cobra with and without the store fired, nominal/ad-hoc/accurate SMC",
-            run: |out| fighter::run_cobra(out).map_err(Into::into),
-        },
-        cli::Scenario {
-            name: "herbst",
-            about: "Combat aircraft (seed 001): Herbst manoeuvre with and without the store fired, and the SMC's margins",
-            run: |out| fighter::run_herbst(out).map_err(Into::into),
-        },
-        cli::Scenario {
-            name: "rotor",
-            about: "Chen's 9-DOF helicopter (seed 002): trim to μ = 0.3, cyclic steps, control phasing, modes",
-            run: |out| rotor::run_cli(out).map_err(Into::into),
-        },
-    ]
+macro_rules! scenarios {
+    ($($name:literal, $about:literal => $run:path;)*) => {
+        &[$(cli::Scenario { name: $name, about: $about, run: |out| $run(out).map_err(Into::into) }),*]
+    };
+}
+
+/// The closed-loop scenarios `kanegen simulate` flies (feature `simulate`,
+/// on by default): `kanegen-scenarios`' runs.
+#[cfg(feature = "simulate")]
+pub const SCENARIOS: &[cli::Scenario] = scenarios! {
+    "mga-adrc", "Morphing glide aircraft (seed 000) under the paper's ADRC, wings retracting in flight" => kanegen_scenarios::mga_adrc::run_cli;
+    "cobra", "Combat aircraft (seed 001): cobra with and without the store fired, nominal/ad-hoc/accurate SMC" => kanegen_scenarios::fighter::run_cobra;
+    "herbst", "Combat aircraft (seed 001): Herbst manoeuvre with and without the store fired, and the SMC's margins" => kanegen_scenarios::fighter::run_herbst;
+    "rotor", "Chen's 9-DOF helicopter (seed 002): trim to μ = 0.3, cyclic steps, control phasing, modes" => kanegen_scenarios::rotor::run_cli;
 };
+
 /// The closed-loop scenarios `kanegen simulate` flies (none without the
 /// `simulate` feature).
 #[cfg(not(feature = "simulate"))]

@@ -53,6 +53,7 @@ pub struct Helicopter {
 }
 
 /// The `helicopter` model's parameters: name, unit, description.
+#[rustfmt::skip]
 pub const PARAMETERS: [(&str, &str, &str); 42] = [
     ("m", "kg", "mass (whole helicopter, rotor included)"),
     ("Ixx", "kg m^2", "roll inertia about the centre of gravity"),
@@ -68,42 +69,22 @@ pub const PARAMETERS: [(&str, &str, &str); 42] = [
     ("chord", "m", "blade chord"),
     ("I_beta", "kg m^2", "blade flap inertia about the hinge"),
     ("epsilon", "1", "hinge offset e/R"),
-    (
-        "K_beta",
-        "N m/rad",
-        "hinge spring per blade (teetering: half the teeter spring)",
-    ),
+    ("K_beta", "N m/rad", "hinge spring per blade (teetering: half the teeter spring)"),
     ("K1", "1", "pitch–flap coupling tan δ3"),
     ("M_beta", "kg m", "blade first mass moment about the hinge"),
     ("m_blade", "kg", "blade mass"),
-    (
-        "theta_t",
-        "rad",
-        "blade twist (tip with respect to the shaft axis)",
-    ),
+    ("theta_t", "rad", "blade twist (tip with respect to the shaft axis)"),
     ("delta", "1", "blade profile drag coefficient"),
     ("i_s", "rad", "shaft tilt, forward positive"),
     ("x_h", "m", "hub position ahead of the centre of gravity"),
     ("y_h", "m", "hub position to the right"),
-    (
-        "z_h",
-        "m",
-        "hub position below the centre of gravity (negative: above)",
-    ),
-    (
-        "teeter",
-        "1",
-        "1: teetering rotor, coning held at its precone; 0: otherwise",
-    ),
+    ("z_h", "m", "hub position below the centre of gravity (negative: above)"),
+    ("teeter", "1", "1: teetering rotor, coning held at its precone; 0: otherwise"),
     ("R_t", "m", "tail-rotor radius"),
     ("Omega_t", "rad/s", "tail-rotor speed"),
     ("sigma_t", "1", "tail-rotor solidity"),
     ("a_t", "1/rad", "tail-rotor lift-curve slope"),
-    (
-        "x_t",
-        "m",
-        "tail-rotor hub ahead of the centre of gravity (negative: behind)",
-    ),
+    ("x_t", "m", "tail-rotor hub ahead of the centre of gravity (negative: behind)"),
     ("z_t", "m", "tail-rotor hub below the centre of gravity"),
     ("S_x", "m^2", "fuselage flat-plate area, longitudinal"),
     ("S_y", "m^2", "fuselage flat-plate area, lateral"),

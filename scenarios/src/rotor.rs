@@ -91,25 +91,22 @@ impl std::fmt::Display for RotorError {
 
 impl std::error::Error for RotorError {}
 
-/// x = A⁻¹ b for a square A given by rows (LU with partial pivoting,
-/// nalgebra); `None` if A is singular or the solution not finite.
-fn lu_solve(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
-    let n = b.len();
-    let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[i][j]);
-    let x = m.lu().solve(&nalgebra::DVector::from_column_slice(b))?;
-    x.iter()
-        .all(|v| v.is_finite())
-        .then(|| x.iter().copied().collect())
+/// x = A⁻¹ b (LU with partial pivoting, nalgebra); `None` if A is
+/// singular or the solution not finite.
+fn lu_solve(
+    a: nalgebra::DMatrix<f64>,
+    b: &nalgebra::DVector<f64>,
+) -> Option<nalgebra::DVector<f64>> {
+    a.lu().solve(b).filter(|x| x.iter().all(|v| v.is_finite()))
 }
 
-/// The eigenvalues (re, im) of a real square matrix given by rows (nalgebra's
+/// The eigenvalues (re, im) of a real square matrix (nalgebra's
 /// real Schur form: Hessenberg reduction, Francis double-shift QR), sorted
 /// by decreasing real part rounded to 1e-9, then decreasing imaginary part:
 /// modes whose real parts agree to round-off (the flapping modes at hover)
 /// come in the order of their frequencies, not of their last bits.
-pub fn eigenvalues(a: &[Vec<f64>]) -> Result<Vec<(f64, f64)>, RotorError> {
-    let n = a.len();
-    let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[i][j]);
+pub fn eigenvalues(m: nalgebra::DMatrix<f64>) -> Result<Vec<(f64, f64)>, RotorError> {
+    let n = m.nrows();
     let schur =
         nalgebra::Schur::try_new(m, f64::EPSILON, 100 * n.max(1)).ok_or(RotorError::Eigenvalues)?;
     let mut ev: Vec<(f64, f64)> = schur
@@ -235,9 +232,10 @@ pub fn trim_from(h: &'static Helicopter, mu: f64, z0: [f64; 9]) -> Result<Trim, 
     // NaN-propagating, and every comparison below is written so that a NaN
     // residual neither passes for converged nor for a descent
     let norm = |r: &[f64; 9]| active.iter().map(|&i| r[i].abs()).fold(0.0, nan_max);
+    let within = |x: f64, tolerance: f64| x <= tolerance; // false for NaN
     let mut r = residual(&z)?;
     let mut iterations = 0;
-    while !(norm(&r) <= 1e-10) && iterations < 60 {
+    while !within(norm(&r), 1e-10) && iterations < 60 {
         iterations += 1;
         let (q, u) = state(&z, speed);
         let js = heli::jacobian_state(&q, &u, &p, &controls(&z)).map_err(err)?;
@@ -254,16 +252,15 @@ pub fn trim_from(h: &'static Helicopter, mu: f64, z0: [f64; 9]) -> Result<Trim, 
                 _ => js[row][k],
             }
         };
-        let a: Vec<Vec<f64>> = active
-            .iter()
-            .map(|&i| active.iter().map(|&k| column(9 + i, k)).collect())
-            .collect();
-        let b: Vec<f64> = active.iter().map(|&i| -r[i]).collect();
-        let dz = lu_solve(&a, &b).ok_or(RotorError::SingularJacobian {
+        let n = active.len();
+        let a = nalgebra::DMatrix::from_fn(n, n, |i, k| column(9 + active[i], active[k]));
+        let b = nalgebra::DVector::from_iterator(n, active.iter().map(|&i| -r[i]));
+        let dz = lu_solve(a, &b).ok_or(RotorError::SingularJacobian {
             helicopter: h.name,
             mu,
         })?;
-        // damped step: halve until the residual falls
+        // damped step: halve until the residual falls (the smallest step is
+        // taken as it is unless its residual is NaN)
         let mut step = 1.0;
         loop {
             let mut trial = z;
@@ -271,16 +268,24 @@ pub fn trim_from(h: &'static Helicopter, mu: f64, z0: [f64; 9]) -> Result<Trim, 
                 trial[i] += step * dz[k];
             }
             let rt = residual(&trial)?;
-            if norm(&rt) < norm(&r) || step < 1e-3 {
+            let nt = norm(&rt);
+            if nt < norm(&r) || (step < 1e-3 && !nt.is_nan()) {
                 z = trial;
                 r = rt;
                 break;
+            }
+            if step < 1e-3 {
+                return Err(RotorError::NoConvergence {
+                    helicopter: h.name,
+                    mu,
+                    residual: nt,
+                });
             }
             step *= 0.5;
         }
     }
     let res = norm(&r);
-    if !(res <= 1e-8) {
+    if !within(res, 1e-8) {
         return Err(RotorError::NoConvergence {
             helicopter: h.name,
             mu,
@@ -397,15 +402,12 @@ pub fn hover_p2(h: &Helicopter) -> f64 {
 }
 
 /// The first-order state matrix [[0, I], [−K, −D]] of a″ + D a′ + K a = f.
-fn state_matrix(d: &[[f64; 3]; 3], k: &[[f64; 3]; 3]) -> Vec<Vec<f64>> {
-    let mut a = vec![vec![0.0; 6]; 6];
-    for i in 0..3 {
-        a[i][i + 3] = 1.0;
-        for j in 0..3 {
-            a[i + 3][j] = -k[i][j];
-            a[i + 3][j + 3] = -d[i][j];
-        }
-    }
+fn state_matrix(d: &[[f64; 3]; 3], k: &[[f64; 3]; 3]) -> nalgebra::DMatrix<f64> {
+    let block = |m: &[[f64; 3]; 3]| nalgebra::Matrix3::from_fn(|i, j| -m[i][j]);
+    let mut a = nalgebra::DMatrix::zeros(6, 6);
+    a.view_mut((0, 3), (3, 3)).fill_with_identity();
+    a.view_mut((3, 0), (3, 3)).copy_from(&block(k));
+    a.view_mut((3, 3), (3, 3)).copy_from(&block(d));
     a
 }
 
@@ -415,15 +417,14 @@ pub fn flap_modes(h: &Helicopter, mu: f64) -> Result<Vec<(f64, f64)>, RotorError
     let (p, inputs) = (tpp_params(h), tpp_inputs(mu));
     let d = tpp::tpp_damping(&p, &inputs);
     let k = tpp::tpp_stiffness(&p, &inputs);
-    eigenvalues(&state_matrix(&d, &k))
+    eigenvalues(state_matrix(&d, &k))
 }
 
 /// The flapping eigenvalues (per rev) of the compiled rotor_tpp's
 /// `jacobian_state` at μ.
 pub fn compiled_flap_modes(h: &Helicopter, mu: f64) -> Result<Vec<(f64, f64)>, RotorError> {
     let j = tpp::jacobian_state(&[0.0; 3], &[0.0; 3], &tpp_params(h), &tpp_inputs(mu));
-    let rows: Vec<Vec<f64>> = j.iter().map(|r| r.to_vec()).collect();
-    eigenvalues(&rows)
+    eigenvalues(nalgebra::DMatrix::from_fn(6, 6, |r, c| j[r][c]))
 }
 
 /// Steady flapping of the compiled rotor_tpp at hover for cyclic (A1s, B1s)
@@ -436,12 +437,11 @@ pub fn hover_flapping(p: &[f64; tpp::params::LEN], a1s: f64, b1s: f64) -> [f64; 
     inputs[tpp::inputs::LAMBDA] = -0.05;
     let k = tpp::tpp_stiffness(p, &inputs);
     let f = tpp::tpp_forcing(p, &inputs);
-    let rows: Vec<Vec<f64>> = k.iter().map(|r| r.to_vec()).collect();
-    let mut out = [f64::NAN; 3];
-    if let Some(x) = lu_solve(&rows, &f) {
-        out.copy_from_slice(&x);
+    let k = nalgebra::DMatrix::from_fn(3, 3, |i, j| k[i][j]);
+    match lu_solve(k, &nalgebra::DVector::from_column_slice(&f)) {
+        Some(x) => [x[0], x[1], x[2]],
+        None => [f64::NAN; 3],
     }
-    out
 }
 
 /// The rotor parameters the control phasing depends on (the rest of
@@ -995,11 +995,8 @@ fn modes_section(md: &mut String, trims: &[Trim]) -> Result<(), RotorError> {
             .filter(|i| ![0, 1, 2, 5].contains(i))
             .filter(|&i| !(is_teetering(h) && (i == 6 || i == 15)))
             .collect();
-        let a: Vec<Vec<f64>> = keep
-            .iter()
-            .map(|&i| keep.iter().map(|&k| j[i][k]).collect())
-            .collect();
-        let ev = eigenvalues(&a)?;
+        let n = keep.len();
+        let ev = eigenvalues(nalgebra::DMatrix::from_fn(n, n, |r, c| j[keep[r]][keep[c]]))?;
         let text = eigenvalue_text(&ev, |e| e.0.hypot(e.1) < 6.0);
         md.push_str(&format!("| {} | {text} |\n", h.name));
     }

@@ -206,7 +206,7 @@ fn trim_errors_are_typed() {
     let broken: &'static data::Helicopter = Box::leak(Box::new(broken));
     match trim(broken, 0.1) {
         Err(RotorError::NoConvergence { residual, .. }) => {
-            assert!(!(residual <= 1e-8), "{residual}")
+            assert!(residual.is_nan() || residual > 1e-8, "{residual}")
         }
         Err(RotorError::SingularJacobian { .. } | RotorError::Kernel { .. }) => {}
         other => panic!("{other:?}"),

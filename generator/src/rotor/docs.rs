@@ -100,6 +100,23 @@ struct Printer<'a> {
 
 use crate::latex::{join, number as frac};
 
+/// One bullet of the equations: `- $name = …$` with the LaTeX of `e`
+/// (nested in `levels`, atoms named by `atoms`) and a newline.
+fn bullet(
+    c: &mut Context,
+    name: &str,
+    e: Expr,
+    levels: &[Vec<Expr>],
+    atoms: &HashMap<Expr, String>,
+) -> String {
+    let mut pr = Printer {
+        c,
+        atoms: atoms.clone(),
+    };
+    let txt = pr.latex(e, levels);
+    format!("- ${name} = {txt}$\n")
+}
+
 impl Printer<'_> {
     fn atom(&self, e: Expr) -> String {
         if let Some(s) = self.atoms.get(&e) {
@@ -317,14 +334,12 @@ fn tpp_section(opts: Options, wind: bool) -> String {
         for i in 0..3 {
             for j in 0..3 {
                 let e = if wind { wind_hub(c, m[i][j]) } else { m[i][j] };
-                let mut pr = Printer {
+                out.push_str(&bullet(
                     c,
-                    atoms: HashMap::new(),
-                };
-                let txt = pr.latex(e, &levels);
-                out.push_str(&format!(
-                    "- ${mname}_{{{}{}}} = {txt}$\n",
-                    labels[i], labels[j]
+                    &format!("{mname}_{{{}{}}}", labels[i], labels[j]),
+                    e,
+                    &levels,
+                    &HashMap::new(),
                 ));
             }
         }
@@ -337,12 +352,13 @@ fn tpp_section(opts: Options, wind: bool) -> String {
         } else {
             d.tpp.f[i]
         };
-        let mut pr = Printer {
+        out.push_str(&bullet(
             c,
-            atoms: HashMap::new(),
-        };
-        let txt = pr.latex(e, &flevels);
-        out.push_str(&format!("- $f_{{{label}}} = {txt}$\n"));
+            &format!("f_{{{label}}}"),
+            e,
+            &flevels,
+            &HashMap::new(),
+        ));
     }
     out.push('\n');
     if wind {
@@ -364,12 +380,7 @@ fn tpp_section(opts: Options, wind: bool) -> String {
             ("F", d.blade.forcing, &ftrig),
         ] {
             let e = wind_hub(c, e);
-            let mut pr = Printer {
-                c,
-                atoms: atoms.clone(),
-            };
-            let txt = pr.latex(e, lv);
-            out.push_str(&format!("- ${name}(\\psi) = {txt}$\n"));
+            out.push_str(&bullet(c, &format!("{name}(\\psi)"), e, lv, &atoms));
         }
         out.push('\n');
     }
@@ -379,7 +390,7 @@ fn tpp_section(opts: Options, wind: bool) -> String {
 fn loads_section() -> String {
     let mut d = derive(Options::PAPER);
     let c = &mut d.ctx;
-    let mut out = String::from(
+    let out = String::from(
         "## Rotor loads (wind-hub system, the paper's truncation)\n\n\
          Per blade and summed over the N blades with the harmonics dropped (multiply by N \
          for the rotor): forces per $I_\\beta\\Omega^2/R$, moments per $I_\\beta\\Omega^2$. \
@@ -396,20 +407,14 @@ fn loads_section() -> String {
     let mut first: Vec<Expr> = inputs(c);
     first.extend(tpp);
     let levels = vec![first, params(c)];
-    for (name, e) in ["T", "H", "Y", "M_H", "L_H", "Q"]
-        .iter()
-        .zip(d.loads.values)
-    {
-        let e = wind_hub(c, e);
-        let mut pr = Printer {
-            c,
-            atoms: HashMap::new(),
-        };
-        let txt = pr.latex(e, &levels);
-        out.push_str(&format!("- ${name} = {txt}$\n"));
-    }
-    out.push('\n');
-    out
+    let names = ["T", "H", "Y", "M_H", "L_H", "Q"];
+    let loads: String = (names.iter().zip(d.loads.values))
+        .map(|(name, e)| {
+            let e = wind_hub(c, e);
+            bullet(c, name, e, &levels, &HashMap::new())
+        })
+        .collect();
+    out + &loads + "\n"
 }
 
 fn teetering_section() -> String {
@@ -439,12 +444,7 @@ fn teetering_section() -> String {
         ("F", teeter.forcing, &ftrig),
     ] {
         let e = wind_hub(c, e);
-        let mut pr = Printer {
-            c,
-            atoms: atoms.clone(),
-        };
-        let txt = pr.latex(e, lv);
-        out.push_str(&format!("- ${name}(\\psi) = {txt}$\n"));
+        out.push_str(&bullet(c, &format!("{name}(\\psi)"), e, lv, &atoms));
     }
     out.push_str(
         "\nIts harmonic balance with δ = −a₁ cos ψ − b₁ sin ψ is the $a_1$, $b_1$ rows of \
@@ -454,12 +454,7 @@ fn teetering_section() -> String {
     let k11 = wind_hub(c, tt.k[1][1]);
     let k12 = wind_hub(c, tt.k[1][2]);
     for (name, e) in [("K_{a_1a_1}", k11), ("K_{a_1b_1}", k12)] {
-        let mut pr = Printer {
-            c,
-            atoms: HashMap::new(),
-        };
-        let txt = pr.latex(e, &levels);
-        out.push_str(&format!("- ${name} = {txt}$\n"));
+        out.push_str(&bullet(c, name, e, &levels, &HashMap::new()));
     }
     out.push('\n');
     out
@@ -478,12 +473,13 @@ fn phasing_section() -> String {
     for (name, m) in [("K_c", cp.k_cyclic), ("B", cp.b_cyclic)] {
         for i in 0..2 {
             for j in 0..2 {
-                let mut pr = Printer {
+                out.push_str(&bullet(
                     c,
-                    atoms: HashMap::new(),
-                };
-                let txt = pr.latex(m[i][j], &levels);
-                out.push_str(&format!("- ${name}_{{{}{}}} = {txt}$\n", i + 1, j + 1));
+                    &format!("{name}_{{{}{}}}", i + 1, j + 1),
+                    m[i][j],
+                    &levels,
+                    &HashMap::new(),
+                ));
             }
         }
     }
