@@ -10,17 +10,23 @@
 //! declaration comes through.
 
 use crate::ir::{self, Axis, Closing, Func, Load, ScalarKind, Step, S, V};
-use kanegen::mechanics::{self, FrameId, PointId, System, Vector};
+use kanegen::mechanics::{self, BodyId, FrameId, PointId, System, Vector};
 use kanegen::Expr;
 
 /// The locals of a build: the system and what each index of the checked
-/// model names (scalar slots, frames, points).
+/// model names (scalar slots, frames, points, coordinates, bodies).
 struct Interp {
     s: System,
     model: String,
     vars: Vec<Option<Expr>>,
     frames: Vec<Option<FrameId>>,
     points: Vec<Option<PointId>>,
+    /// The coordinates, in declaration order (the checked model's
+    /// coordinate index).
+    coordinates: Vec<Expr>,
+    /// The bodies and particles, in declaration order (the checked model's
+    /// body index).
+    bodies: Vec<BodyId>,
 }
 
 type R<T> = Result<T, kanegen::Error>;
@@ -74,6 +80,20 @@ impl Interp {
             .copied()
             .flatten()
             .ok_or_else(|| self.internal("a point"))
+    }
+
+    fn coordinate(&self, i: usize) -> R<Expr> {
+        self.coordinates
+            .get(i)
+            .copied()
+            .ok_or_else(|| self.internal("a coordinate"))
+    }
+
+    fn body(&self, i: usize) -> R<BodyId> {
+        self.bodies
+            .get(i)
+            .copied()
+            .ok_or_else(|| self.internal("a body"))
     }
 
     fn bin(&mut self, a: &S, b: &S, f: fn(&mut kanegen::Context, Expr, Expr) -> Expr) -> R<Expr> {
@@ -210,6 +230,7 @@ impl Interp {
                 }
                 ScalarKind::Coordinate => {
                     let v = self.s.coordinate(name);
+                    self.coordinates.push(v);
                     set(&mut self.vars, sc.slot, v);
                 }
                 ScalarKind::Speed => {
@@ -326,19 +347,17 @@ impl Interp {
                 };
                 let m = self.scalar(mass)?;
                 let i = self.matrix(inertia)?;
-                match about {
-                    Some(a) => {
-                        self.s.body_about(name, m, c, f, i, fi, a);
-                    }
-                    None => {
-                        self.s.body(name, m, c, f, i, fi);
-                    }
-                }
+                let b = match about {
+                    Some(a) => self.s.body_about(name, m, c, f, i, fi, a),
+                    None => self.s.body(name, m, c, f, i, fi),
+                };
+                self.bodies.push(b);
             }
             Step::Particle { name, mass, at } => {
                 let p = self.point(*at)?;
                 let m = self.scalar(mass)?;
-                self.s.particle(name, m, p);
+                let b = self.s.particle(name, m, p);
+                self.bodies.push(b);
             }
         }
         Ok(())
@@ -372,10 +391,11 @@ impl Interp {
                 self.s.auxiliary_velocity(p, v);
             }
             Load::Ejection(b, p, rate, vel) => {
+                let b = self.body(*b)?;
                 let p = self.point(*p)?;
                 let r = self.scalar(rate)?;
                 let v = self.vector(vel)?;
-                self.s.ejection(*b, p, r, v);
+                self.s.ejection(b, p, r, v);
             }
             Load::Impulse(p, j) => {
                 let p = self.point(*p)?;
@@ -439,6 +459,8 @@ pub fn build(
         vars: Vec::new(),
         frames: vec![Some(n)],
         points: vec![Some(o)],
+        coordinates: Vec::new(),
+        bodies: Vec::new(),
     };
     it.declarations(m);
     for st in &m.steps {
@@ -446,8 +468,9 @@ pub fn build(
     }
     // phase 3: kinematic equations
     for (i, rate) in &m.kinematics {
+        let q = it.coordinate(*i)?;
         let r = it.scalar(rate)?;
-        it.s.set_qdot(*i, r);
+        it.s.set_qdot(q, r);
     }
     for l in &m.loads {
         it.load(l)?;

@@ -214,8 +214,8 @@ pub fn build() -> Result<Model, kanegen::Error> {
     let tvec = s.vector(b, [loads_b[3], loads_b[4], loads_b[5]]);
     s.load(Load::Torque(b, tvec));
     let vn = s.express(&vg, nf);
-    for (i, &e) in vn.iter().enumerate() {
-        s.set_qdot(i, e);
+    for (&qi, &e) in q6.iter().zip(&vn) {
+        s.set_qdot(qi, e);
     }
     {
         let c = &mut s.ctx;
@@ -230,9 +230,9 @@ pub fn build() -> Result<Model, kanegen::Error> {
         let rs = c.mul(r, sp);
         let thetad = c.sub(qc, rs);
         let psid = c.div(qr, ct);
-        s.set_qdot(3, phid);
-        s.set_qdot(4, thetad);
-        s.set_qdot(5, psid);
+        s.set_qdot(phi, phid);
+        s.set_qdot(theta, thetad);
+        s.set_qdot(psi, psid);
     }
     let eqs = s.kane().map_err(err)?;
     let c = &mut s.ctx;

@@ -20,7 +20,7 @@ fn engine_build(n: usize, jacobians: bool) -> Model {
     let nf = s.inertial();
     let x = s.coordinate("x");
     let ux = s.speed("ux");
-    s.set_qdot(0, ux);
+    s.set_qdot(x, ux);
     let m0 = s.ctx.var("m0");
     let m = s.ctx.var("m");
     let l = s.ctx.var("l");
@@ -34,7 +34,7 @@ fn engine_build(n: usize, jacobians: bool) -> Model {
     for i in 1..=n {
         let qi = s.coordinate(&format!("q{i}"));
         let ui = s.speed(&format!("u{i}"));
-        s.set_qdot(i, ui);
+        s.set_qdot(qi, ui);
         let frame = s.frame_simple(&format!("A{i}"), nf, Axis::Z, qi, ui);
         let nl = s.ctx.neg(l);
         let link = s.vector(frame, [zero, nl, zero]);

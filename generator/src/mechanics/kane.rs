@@ -20,7 +20,7 @@
 //! at zero auxiliary speeds, is linear in the constraint-force magnitudes
 //! (which enter only these equations) and is solved for them.
 
-use super::{PointId, System, Vector};
+use super::{BodyId, PointId, System, Vector};
 use crate::expr::{Context, Expr, Func, Node, Symbol};
 use std::collections::HashMap;
 
@@ -201,12 +201,12 @@ impl System {
     /// positions from the body's reference point in its inertia's basis.
     fn mass_property_rates(&mut self) -> Result<Vec<(String, Expr)>, String> {
         let mut out = Vec::new();
-        let mut bodies: Vec<usize> = self.ejections.iter().map(|e| e.body).collect();
+        let mut bodies: Vec<BodyId> = self.ejections.iter().map(|e| e.body).collect();
         bodies.sort_unstable();
         bodies.dedup();
         for b in bodies {
             let (name, mass, centre, frame, about) = {
-                let body = &self.bodies[b];
+                let body = &self.bodies[b.0];
                 (
                     body.name.clone(),
                     body.mass,

@@ -39,6 +39,11 @@ pub struct FrameId(usize);
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct PointId(usize);
 
+/// A rigid body or particle of a [`System`] (returned by [`System::body`],
+/// [`System::body_about`] and [`System::particle`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct BodyId(usize);
+
 /// A vector: a sum of blocks of components, each in the basis of one frame.
 #[derive(Clone, Debug, Default)]
 pub struct Vector(pub Vec<(FrameId, [Expr; 3])>);
@@ -110,8 +115,8 @@ pub struct Body {
 /// properties are those of the instant (frozen in the derivatives) and
 /// their rates are the kernel `mass_property_rates`.
 pub struct Ejection {
-    /// The body (index into [`System::bodies`]).
-    pub body: usize,
+    /// The body.
+    pub body: BodyId,
     /// The port.
     pub at: PointId,
     /// Mass rate ṁ.
@@ -271,8 +276,8 @@ impl System {
         &self.points[p.0].name
     }
 
-    /// Declares a generalized coordinate with its kinematic equation
-    /// q̇ = `rate` (set later with [`System::set_qdot`] if it needs speeds).
+    /// Declares a generalized coordinate (its kinematic equation q̇ = 0
+    /// until [`System::set_qdot`] sets it); returns it as an expression.
     pub fn coordinate(&mut self, name: &str) -> Expr {
         let s = self.ctx.symbol(name);
         self.q.push(s);
@@ -281,9 +286,26 @@ impl System {
         self.ctx.sym(s)
     }
 
-    /// Sets the kinematic differential equation of coordinate `i`.
-    pub fn set_qdot(&mut self, i: usize, rate: Expr) {
-        self.qdot[i] = rate;
+    /// Sets the kinematic differential equation q̇ = `rate` of the
+    /// coordinate `q` (the expression [`System::coordinate`] returned); any
+    /// other expression is an inconsistency reported by [`System::kane`].
+    pub fn set_qdot(&mut self, q: Expr, rate: Expr) {
+        let sym = match *self.ctx.node(q) {
+            crate::Node::Sym(s) => Some(s),
+            _ => None,
+        };
+        match sym.and_then(|s| self.q.iter().position(|&c| c == s)) {
+            Some(i) => self.qdot[i] = rate,
+            None => {
+                let what = match sym {
+                    Some(s) => format!("`{}`", self.ctx.symbol_name(s)),
+                    None => "an expression".to_string(),
+                };
+                self.errors.push(format!(
+                    "a kinematic equation is set for {what}, which is not a generalized coordinate"
+                ));
+            }
+        }
     }
 
     /// Declares a generalized speed.
@@ -480,7 +502,6 @@ impl System {
     /// velocity is the body's) and central inertia, its components given in
     /// the basis of `inertia_frame` (any frame: the lean frame of an
     /// axisymmetric wheel, or the body frame itself).
-    /// Returns the body's index.
     pub fn body(
         &mut self,
         name: &str,
@@ -489,7 +510,7 @@ impl System {
         frame: FrameId,
         inertia: [[Expr; 3]; 3],
         inertia_frame: FrameId,
-    ) -> usize {
+    ) -> BodyId {
         self.bodies.push(Body {
             name: name.into(),
             mass,
@@ -501,7 +522,7 @@ impl System {
             },
             about: None,
         });
-        self.bodies.len() - 1
+        BodyId(self.bodies.len() - 1)
     }
 
     /// Adds a rigid body whose inertia is given about the point `about`
@@ -519,7 +540,7 @@ impl System {
         inertia: [[Expr; 3]; 3],
         inertia_frame: FrameId,
         about: PointId,
-    ) -> usize {
+    ) -> BodyId {
         let r = match self.offset(about, centre) {
             Some(r) => self.express(&r, inertia_frame),
             None => {
@@ -540,7 +561,7 @@ impl System {
             }
         }
         let b = self.body(name, mass, centre, frame, central, inertia_frame);
-        self.bodies[b].about = Some(about);
+        self.bodies[b.0].about = Some(about);
         b
     }
 
@@ -583,7 +604,7 @@ impl System {
     /// (force ṁ·C at the port) and records the ejection for the kernel
     /// `mass_property_rates` (the body's inertia must be declared about a
     /// reference point, [`System::body_about`]).
-    pub fn ejection(&mut self, body: usize, at: PointId, rate: Expr, relative_velocity: Vector) {
+    pub fn ejection(&mut self, body: BodyId, at: PointId, rate: Expr, relative_velocity: Vector) {
         let thrust = self.scale(&relative_velocity, rate);
         self.loads.push(Load::Force(at, thrust));
         self.ejections.push(Ejection {
@@ -601,10 +622,10 @@ impl System {
     }
 
     /// Adds a particle (a body without rotational inertia) at a point.
-    pub fn particle(&mut self, name: &str, mass: Expr, at: PointId) {
+    pub fn particle(&mut self, name: &str, mass: Expr, at: PointId) -> BodyId {
         let zero = self.ctx.zero();
         let frame = self.inertial();
-        self.body(name, mass, at, frame, [[zero; 3]; 3], frame);
+        self.body(name, mass, at, frame, [[zero; 3]; 3], frame)
     }
 
     /// Records the unit of a declared name (coordinate, speed, specified
@@ -971,7 +992,7 @@ mod tests {
         let n = s.inertial();
         let th = s.coordinate("theta");
         let w = s.speed("w");
-        s.set_qdot(0, w);
+        s.set_qdot(th, w);
         let a = s.frame_rotate("A", n, Axis::Z, th);
         let ax = s.unit(a, Axis::X);
         let in_a = s.dt_in(&ax, a);
@@ -986,6 +1007,27 @@ mod tests {
         assert_eq!(comps, [zero, w, zero]);
     }
 
+    /// A kinematic equation set for a speed (not a coordinate) is an error
+    /// of the declaration, reported by `kane`, not a panic or a silent
+    /// write to another coordinate's equation.
+    #[test]
+    fn set_qdot_of_a_non_coordinate_is_an_error() {
+        let mut s = System::new("N", "O");
+        let th = s.coordinate("theta");
+        let w = s.speed("w");
+        s.set_qdot(w, th);
+        let zero = s.ctx.zero();
+        assert_eq!(s.qdot, vec![zero], "theta's equation untouched");
+        let err = match s.kane() {
+            Ok(_) => String::new(),
+            Err(e) => e.to_string(),
+        };
+        assert!(
+            err.contains("`w`") && err.contains("not a generalized coordinate"),
+            "{err}"
+        );
+    }
+
     /// A point fixed in a frame spinning at θ̇ = w, offset `l` along the
     /// frame's x from a point moving with declared velocity V along N.x:
     /// v = V n_x + l w n_y-rotated, i.e. (V − l w sin θ, l w cos θ, 0).
@@ -995,7 +1037,7 @@ mod tests {
         let n = s.inertial();
         let th = s.coordinate("theta");
         let w = s.speed("w");
-        s.set_qdot(0, w);
+        s.set_qdot(th, w);
         let big_v = s.ctx.var("V");
         let l = s.ctx.var("l");
         let zero = s.ctx.zero();
