@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "ea2a7a1b7a3d618b",
+    declaration_hash: "060efdf7fb6f465c",
     n_q: 9,
     n_u: 9,
     n_params: 42,

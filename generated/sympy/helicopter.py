@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "helicopter"
-DECLARATION_HASH = "ea2a7a1b7a3d618b"
+DECLARATION_HASH = "060efdf7fb6f465c"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "q": ["x", "y", "z", "phi", "theta", "psi", "a0", "a1", "b1"],

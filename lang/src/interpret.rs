@@ -10,7 +10,7 @@
 //! declaration comes through.
 
 use crate::ir::{self, Axis, Closing, Func, Load, ScalarKind, Step, S, V};
-use kanegen::mechanics::{self, BodyId, FrameId, PointId, System, Vector};
+use kanegen::mechanics::{self, BodyId, FrameId, PointId, System, Vector, Vectors};
 use kanegen::Expr;
 
 /// The locals of a build: the system and what each index of the checked
@@ -109,10 +109,7 @@ impl Interp {
             S::Float(v) => self.s.ctx.float(if v.is_finite() { *v } else { f64::NAN }),
             S::Var(slot) => self.var(*slot)?,
             S::Pi => self.s.ctx.pi(),
-            S::Time => {
-                let t = self.s.t;
-                self.s.ctx.sym(t)
-            }
+            S::Time => self.s.time(),
             S::Neg(a) => {
                 let a = self.scalar(a)?;
                 self.s.ctx.neg(a)
@@ -145,7 +142,7 @@ impl Interp {
             S::Dot(a, b) => {
                 let a = self.vector(a)?;
                 let b = self.vector(b)?;
-                self.s.dot(&a, &b)
+                self.s.vectors().dot(&a, &b)
             }
         })
     }
@@ -166,10 +163,15 @@ impl Interp {
         Ok([r0, r1, r2])
     }
 
-    fn vbin(&mut self, a: &V, b: &V, f: fn(&mut System, &Vector, &Vector) -> Vector) -> R<Vector> {
+    fn vbin(
+        &mut self,
+        a: &V,
+        b: &V,
+        f: fn(&mut Vectors<'_>, &Vector, &Vector) -> Vector,
+    ) -> R<Vector> {
         let a = self.vector(a)?;
         let b = self.vector(b)?;
-        Ok(f(&mut self.s, &a, &b))
+        Ok(f(&mut self.s.vectors(), &a, &b))
     }
 
     fn vector(&mut self, e: &V) -> R<Vector> {
@@ -177,11 +179,11 @@ impl Interp {
             V::Components(f, c) => {
                 let f = self.frame(*f)?;
                 let c = self.triple(c)?;
-                self.s.vector(f, c)
+                Vector::new(f, c)
             }
             V::Unit(f, a) => {
                 let f = self.frame(*f)?;
-                self.s.unit(f, axis(*a))
+                self.s.vectors().unit(f, axis(*a))
             }
             V::Velocity(p) => {
                 let p = self.point(*p)?;
@@ -198,19 +200,19 @@ impl Interp {
             V::Zero => {
                 let z = self.s.ctx.zero();
                 let n = self.s.inertial();
-                self.s.vector(n, [z, z, z])
+                Vector::new(n, [z, z, z])
             }
-            V::Cross(a, b) => self.vbin(a, b, System::cross)?,
-            V::Add(a, b) => self.vbin(a, b, System::vadd)?,
-            V::Sub(a, b) => self.vbin(a, b, System::vsub)?,
+            V::Cross(a, b) => self.vbin(a, b, |v, a, b| v.cross(a, b))?,
+            V::Add(a, b) => self.vbin(a, b, |v, a, b| v.add(a, b))?,
+            V::Sub(a, b) => self.vbin(a, b, |v, a, b| v.sub(a, b))?,
             V::Neg(a) => {
                 let a = self.vector(a)?;
-                self.s.vneg(&a)
+                self.s.vectors().neg(&a)
             }
             V::Scale(k, a) => {
                 let k = self.scalar(k)?;
                 let a = self.vector(a)?;
-                self.s.scale(&a, k)
+                self.s.vectors().scale(&a, k)
             }
         })
     }
@@ -451,7 +453,7 @@ pub fn build(
     jacobians: bool,
 ) -> R<kanegen::model::Model> {
     let mut s = System::new(&m.inertial, &m.origin);
-    s.jacobians = jacobians;
+    s.set_jacobians(jacobians);
     let (n, o) = (s.inertial(), s.origin());
     let mut it = Interp {
         s,

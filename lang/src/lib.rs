@@ -87,7 +87,7 @@ pub struct Instance<'a> {
     /// `(name, value)` of each overridden `const`.
     pub constants: &'a [(&'a str, i64)],
     /// Derive `jacobian_state` / `jacobian_inputs` (the default, as
-    /// `kanegen::mechanics::System::jacobians`).
+    /// `kanegen::mechanics::System::set_jacobians`).
     pub jacobians: bool,
 }
 

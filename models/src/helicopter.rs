@@ -24,7 +24,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use kanegen::emit::{ArgSpec, CompositeSpec, KernelSpec, Shape};
-use kanegen::mechanics::{gauss_solve, Axis, Load, System};
+use kanegen::mechanics::{gauss_solve, Axis, Load, System, Vector};
 use kanegen::model::{fingerprint, Group, Model, Signal};
 use kanegen::rotor::{self, data::PARAMETERS, names, Options};
 use kanegen::{Context, Expr, Symbol};
@@ -172,7 +172,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
     };
     // ----- the airframe by Kane's method ----------------------------------
     let mut s = System::new("N", "O");
-    s.jacobians = false;
+    s.set_jacobians(false);
     let q6: Vec<Expr> = Q[..6].iter().map(|n| s.coordinate(n)).collect();
     let u6: Vec<Expr> = U[..6].iter().map(|n| s.speed(n)).collect();
     let p_names: Vec<&str> = PARAMETERS.iter().map(|p| p.0).collect();
@@ -187,7 +187,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
         &[psi, theta, phi],
         Some([p, q, r]),
     );
-    let vg = s.vector(b, [u, v, w]);
+    let vg = Vector::new(b, [u, v, w]);
     let g_pt = s.point_with_velocity("G", vg.clone());
     let zero = s.ctx.zero();
     let nixz = s.ctx.neg(pv["Ixz"]);
@@ -203,17 +203,17 @@ pub fn build() -> Result<Model, kanegen::Error> {
         ],
         b,
     );
-    let grav = s.vector(nf, [zero, zero, pv["g"]]);
+    let grav = Vector::new(nf, [zero, zero, pv["g"]]);
     s.gravity(grav);
     let loads_b: Vec<Expr> = ["X", "Y", "Z", "L", "M", "N"]
         .iter()
         .map(|n| s.ctx.var(n))
         .collect();
-    let fvec = s.vector(b, [loads_b[0], loads_b[1], loads_b[2]]);
+    let fvec = Vector::new(b, [loads_b[0], loads_b[1], loads_b[2]]);
     s.load(Load::Force(g_pt, fvec));
-    let tvec = s.vector(b, [loads_b[3], loads_b[4], loads_b[5]]);
+    let tvec = Vector::new(b, [loads_b[3], loads_b[4], loads_b[5]]);
     s.load(Load::Torque(b, tvec));
-    let vn = s.express(&vg, nf);
+    let vn = s.vectors().express(&vg, nf);
     for (&qi, &e) in q6.iter().zip(&vn) {
         s.set_qdot(qi, e);
     }

@@ -7,7 +7,7 @@
 //! overriding a `const` the declaration does not have is an error.
 
 use kanegen::lower::lower;
-use kanegen::mechanics::{Axis, Load, ModelInfo, Param, System};
+use kanegen::mechanics::{Axis, Load, ModelInfo, Param, System, Vector};
 use kanegen::model::Model;
 use kanegen_compare::Worst;
 use kanegen_tests::reference::TestRng;
@@ -16,7 +16,7 @@ use kanegen_tests::reference::TestRng;
 /// declaration (the reference the declaration must reproduce).
 fn engine_build(n: usize, jacobians: bool) -> Model {
     let mut s = System::new("N", "O");
-    s.jacobians = jacobians;
+    s.set_jacobians(jacobians);
     let nf = s.inertial();
     let x = s.coordinate("x");
     let ux = s.speed("ux");
@@ -26,7 +26,7 @@ fn engine_build(n: usize, jacobians: bool) -> Model {
     let l = s.ctx.var("l");
     let g = s.ctx.var("g");
     let zero = s.ctx.zero();
-    let cart_offset = s.vector(nf, [x, zero, zero]);
+    let cart_offset = Vector::new(nf, [x, zero, zero]);
     let origin = s.origin();
     let cart = s.point("C", origin, cart_offset);
     s.particle("cart", m0, cart);
@@ -37,16 +37,16 @@ fn engine_build(n: usize, jacobians: bool) -> Model {
         s.set_qdot(qi, ui);
         let frame = s.frame_simple(&format!("A{i}"), nf, Axis::Z, qi, ui);
         let nl = s.ctx.neg(l);
-        let link = s.vector(frame, [zero, nl, zero]);
+        let link = Vector::new(frame, [zero, nl, zero]);
         let p = s.point(&format!("P{i}"), prev, link);
         s.particle(&format!("bob{i}"), m, p);
         prev = p;
     }
     let ng = s.ctx.neg(g);
-    let gv = s.vector(nf, [zero, ng, zero]);
+    let gv = Vector::new(nf, [zero, ng, zero]);
     s.gravity(gv);
     let f = s.ctx.var("F");
-    let push = s.vector(nf, [f, zero, zero]);
+    let push = Vector::new(nf, [f, zero, zero]);
     s.load(Load::Force(cart, push));
     let param = |name: &str, unit: &str| Param {
         name: name.into(),

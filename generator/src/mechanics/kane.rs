@@ -178,9 +178,9 @@ impl System {
         let mut out = vec![zero; self.u.len()];
         for (at, j) in self.impulses.clone() {
             let vel = self.velocity(at);
-            let basis = self.common_basis(&vel);
-            let jc = self.express(&j, basis);
-            let vc = self.express(&vel, basis);
+            let basis = self.vectors().common_basis(&vel);
+            let jc = self.vectors().express(&j, basis);
+            let vc = self.vectors().express(&vel, basis);
             for (r, acc) in out.iter_mut().enumerate() {
                 let ur = self.u[r];
                 let terms: Vec<Expr> = (0..3)
@@ -225,7 +225,7 @@ impl System {
                     "body `{name}`: its mass centre is not declared from its reference point"
                 ));
             };
-            let r_cg = self.express(&r_cg, frame);
+            let r_cg = self.vectors().express(&r_cg, frame);
             let zero = self.ctx.zero();
             let (mut m_dot, mut cg_dot, mut inertia_dot) = (zero, [zero; 3], [[zero; 3]; 3]);
             let ports: Vec<(PointId, Expr)> = self
@@ -241,7 +241,7 @@ impl System {
                         self.point_name(at)
                     ));
                 };
-                let r_e = self.express(&r_e, frame);
+                let r_e = self.vectors().express(&r_e, frame);
                 m_dot = self.ctx.add(m_dot, rate);
                 let per_mass = self.ctx.div(rate, mass);
                 for i in 0..3 {
@@ -337,9 +337,9 @@ impl System {
                 Ok(p) => self.velocity(p),
                 Err(f) => self.angular_velocity(f),
             };
-            let basis = self.common_basis(&vel);
-            let lc = self.express(&load, basis);
-            let vc = self.express(&vel, basis);
+            let basis = self.vectors().common_basis(&vel);
+            let lc = self.vectors().express(&load, basis);
+            let vc = self.vectors().express(&vel, basis);
             // applied loads enter every row; constraint forces only the
             // auxiliary speeds' rows
             let first = if constraint { n_real } else { 0 };
@@ -363,11 +363,11 @@ impl System {
                 (b.mass, b.centre, b.frame, b.inertia.m, b.inertia.frame)
             };
             let v = self.velocity(centre);
-            let basis = self.common_basis(&v);
-            let vc = self.express(&v, basis);
+            let basis = self.vectors().common_basis(&v);
+            let vc = self.vectors().express(&v, basis);
             let vb = Vector(vec![(basis, vc)]);
             let a = self.dt_inertial(&vb, &amap);
-            let ac = self.express(&a, basis);
+            let ac = self.vectors().express(&a, basis);
             let rstar: [Expr; 3] = std::array::from_fn(|i| {
                 let s = self.ctx.mul(mass, ac[i]);
                 self.ctx.neg(s)
@@ -375,15 +375,15 @@ impl System {
             let rotational = inertia.iter().flatten().any(|&x| !self.ctx.is_zero(x));
             let (wc, tstar) = if rotational {
                 let w = self.angular_velocity(frame);
-                let wc = self.express(&w, inertia_frame);
+                let wc = self.vectors().express(&w, inertia_frame);
                 // α = ᴺdω/dt, from the components in the inertia's basis
                 // (transport term zero when that basis is the body's)
                 let wv = Vector(vec![(inertia_frame, wc)]);
                 let alpha_v = self.dt_inertial(&wv, &amap);
-                let alpha = self.express(&alpha_v, inertia_frame);
-                let iw = self.mat_vec(&inertia, &wc, false);
-                let ia = self.mat_vec(&inertia, &alpha, false);
-                let gyro = self.cross3(&wc, &iw);
+                let alpha = self.vectors().express(&alpha_v, inertia_frame);
+                let iw = self.vectors().mat_vec(&inertia, &wc, false);
+                let ia = self.vectors().mat_vec(&inertia, &alpha, false);
+                let gyro = self.vectors().cross3(&wc, &iw);
                 let tstar: [Expr; 3] = std::array::from_fn(|i| {
                     let s = self.ctx.add(ia[i], gyro[i]);
                     self.ctx.neg(s)

@@ -1,6 +1,7 @@
 //! Multibody mechanics and Kane's method.
 //!
-//! Submodules: [`kane`] forms the equations (with constraint elimination
+//! Submodules: [`vector`] holds vectors over the frame tree and their
+//! algebra, [`kane`] forms the equations (with constraint elimination
 //! and auxiliary speeds), [`linalg`] holds the unrolled symbolic solves,
 //! [`package`] turns a system into a [`crate::model::Model`] with its
 //! kernels.
@@ -23,10 +24,12 @@
 pub mod kane;
 pub mod linalg;
 pub mod package;
+pub mod vector;
 
 pub use kane::Equations;
 pub use linalg::{gauss_solve, ldlt_solve, Ldlt};
 pub use package::{ModelInfo, Param};
+pub use vector::{Vector, Vectors};
 
 use crate::expr::{Context, Expr, Symbol};
 use std::collections::HashMap;
@@ -44,17 +47,13 @@ pub struct PointId(usize);
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct BodyId(usize);
 
-/// A vector: a sum of blocks of components, each in the basis of one frame.
-#[derive(Clone, Debug, Default)]
-pub struct Vector(pub Vec<(FrameId, [Expr; 3])>);
-
 /// A 3×3 dyadic given by its components in one frame's basis.
 #[derive(Clone, Debug)]
-pub struct Dyadic {
+struct Dyadic {
     /// The basis.
-    pub frame: FrameId,
+    frame: FrameId,
     /// Components.
-    pub m: [[Expr; 3]; 3],
+    m: [[Expr; 3]; 3],
 }
 
 /// A frame's angular velocity relative to its parent.
@@ -92,48 +91,44 @@ struct Point {
 }
 
 /// A rigid body (or, with zero inertia, a particle).
-pub struct Body {
-    /// Name.
-    pub name: String,
-    /// Mass.
-    pub mass: Expr,
+struct Body {
+    name: String,
+    mass: Expr,
     /// Mass centre.
-    pub centre: PointId,
+    centre: PointId,
     /// Body frame.
-    pub frame: FrameId,
+    frame: FrameId,
     /// Central inertia dyadic (components in any frame's basis).
-    pub inertia: Dyadic,
+    inertia: Dyadic,
     /// The point the inertia was declared about, if not the mass centre
     /// (the reference point of a variable-mass body, e.g. seed 001's o).
-    pub about: Option<PointId>,
+    about: Option<PointId>,
 }
 
 /// Mass leaving a body: at a port point, at rate `rate` (kg/s, negative
-/// for mass lost), with velocity `relative_velocity` relative to the body.
-/// Its generalized thrust Σ ṁ C·v_r enters Kane's equations as the force
+/// for mass lost). Its thrust (ṁ times the ejected mass's velocity relative
+/// to the body) is applied as a load when the ejection is declared
+/// ([`System::ejection`]); its generalized thrust Σ ṁ C·v_r enters Kane's equations as the force
 /// ṁ·C at the port (Ge & Cheng's extended Kane equations); the body's mass
 /// properties are those of the instant (frozen in the derivatives) and
 /// their rates are the kernel `mass_property_rates`.
-pub struct Ejection {
-    /// The body.
-    pub body: BodyId,
+struct Ejection {
+    body: BodyId,
     /// The port.
-    pub at: PointId,
+    at: PointId,
     /// Mass rate ṁ.
-    pub rate: Expr,
-    /// Velocity of the ejected mass relative to the body.
-    pub relative_velocity: Vector,
+    rate: Expr,
 }
 
 /// A constraint force: an unknown magnitude acting at a point along a
 /// direction; it enters only the equations of the auxiliary speeds.
-pub struct ConstraintForce {
+struct ConstraintForce {
     /// The magnitude's symbol.
-    pub magnitude: Symbol,
+    magnitude: Symbol,
     /// Point of application.
-    pub at: PointId,
+    at: PointId,
     /// Direction (the force is magnitude · direction).
-    pub direction: Vector,
+    direction: Vector,
 }
 
 /// An applied load.
@@ -144,51 +139,57 @@ pub enum Load {
     Torque(FrameId, Vector),
 }
 
-/// A multibody system under construction.
+/// A multibody system under construction: the declaration API (frames,
+/// points, bodies, loads, constraints, outputs), its kinematics and the
+/// derivation ([`System::kane`], [`System::into_model`]). What is declared
+/// is read back only through the derivation; the vector algebra is
+/// [`System::vectors`].
 pub struct System {
-    /// The expression arena.
+    /// The expression arena. Public because a declaration builds its
+    /// scalars (parameters, sums, products, functions) in it directly, and
+    /// a field, unlike an accessor, lets those borrows stay disjoint from
+    /// the rest of the system; the arena only grows, so no write through it
+    /// can make the declaration inconsistent.
     pub ctx: Context,
     frames: Vec<Frame>,
     points: Vec<Point>,
     /// Generalized coordinates.
-    pub q: Vec<Symbol>,
+    q: Vec<Symbol>,
     /// Their kinematic differential equations q̇ᵢ = …
-    pub qdot: Vec<Expr>,
+    qdot: Vec<Expr>,
     /// Generalized speeds.
-    pub u: Vec<Symbol>,
+    u: Vec<Symbol>,
     /// Time.
-    pub t: Symbol,
+    t: Symbol,
     /// Specified functions: (value, rate, acceleration) symbols.
-    pub specified: Vec<[Symbol; 3]>,
-    /// Bodies.
-    pub bodies: Vec<Body>,
-    /// Loads.
-    pub loads: Vec<Load>,
+    specified: Vec<[Symbol; 3]>,
+    bodies: Vec<Body>,
+    loads: Vec<Load>,
     /// Auxiliary generalized speeds (zero in the motion; they expose
     /// constraint forces).
-    pub auxiliary: Vec<Symbol>,
+    auxiliary: Vec<Symbol>,
     /// Constraint forces, the unknowns of the auxiliary speeds' equations.
-    pub constraint_forces: Vec<ConstraintForce>,
+    constraint_forces: Vec<ConstraintForce>,
     /// Motion constraints: residuals linear in the speeds, = 0.
-    pub motion_constraints: Vec<Expr>,
+    motion_constraints: Vec<Expr>,
     /// Configuration (holonomic) constraints: residuals f(q, t) = 0.
-    pub configuration_constraints: Vec<Expr>,
+    configuration_constraints: Vec<Expr>,
     /// The speeds eliminated by the constraints, one per constraint.
-    pub dependent: Vec<Symbol>,
+    dependent: Vec<Symbol>,
     /// Extra scalar outputs.
-    pub outputs: Vec<(String, Expr)>,
+    outputs: Vec<(String, Expr)>,
     /// Declared units, by name.
-    pub units: HashMap<String, String>,
+    units: HashMap<String, String>,
     /// Whether [`System::into_model`] emits the linearisation kernels
-    /// `jacobian_state` and `jacobian_inputs` (default: yes).
-    pub jacobians: bool,
+    /// (set with [`System::set_jacobians`]).
+    jacobians: bool,
     /// Mass ejections (variable-mass bodies).
-    pub ejections: Vec<Ejection>,
+    ejections: Vec<Ejection>,
     /// Impulses (point, impulse vector): the kernel `impulse_response` gives
     /// the jump of the speeds they cause.
-    pub impulses: Vec<(PointId, Vector)>,
+    impulses: Vec<(PointId, Vector)>,
     /// Inconsistencies found while declaring, reported by [`System::kane`].
-    pub errors: Vec<String>,
+    errors: Vec<String>,
 }
 
 /// A coordinate axis.
@@ -264,6 +265,17 @@ impl System {
     /// The inertial origin.
     pub fn origin(&self) -> PointId {
         PointId(0)
+    }
+
+    /// Time, as an expression.
+    pub fn time(&mut self) -> Expr {
+        self.ctx.sym(self.t)
+    }
+
+    /// Whether [`System::into_model`] emits the linearisation kernels
+    /// `jacobian_state` and `jacobian_inputs` (default: yes).
+    pub fn set_jacobians(&mut self, on: bool) {
+        self.jacobians = on;
     }
 
     /// A frame's name.
@@ -493,11 +505,6 @@ impl System {
         PointId(self.points.len() - 1)
     }
 
-    /// A vector with components in one frame.
-    pub fn vector(&self, frame: FrameId, c: [Expr; 3]) -> Vector {
-        Vector(vec![(frame, c)])
-    }
-
     /// Adds a rigid body: mass, mass centre, body frame (whose angular
     /// velocity is the body's) and central inertia, its components given in
     /// the basis of `inertia_frame` (any frame: the lean frame of an
@@ -542,7 +549,7 @@ impl System {
         about: PointId,
     ) -> BodyId {
         let r = match self.offset(about, centre) {
-            Some(r) => self.express(&r, inertia_frame),
+            Some(r) => self.vectors().express(&r, inertia_frame),
             None => {
                 self.errors.push(format!(
                     "body `{name}`: its mass centre `{}` and the point `{}` its inertia is about are not declared from the same point",
@@ -580,7 +587,7 @@ impl System {
             return None;
         }
         let (pa, pb) = (a.position.clone(), b.position.clone());
-        Some(self.vsub(&pb, &pa))
+        Some(self.vectors().sub(&pb, &pa))
     }
 
     /// The inertia of a point mass m at r: m (|r|² 1 − r rᵀ).
@@ -605,14 +612,9 @@ impl System {
     /// `mass_property_rates` (the body's inertia must be declared about a
     /// reference point, [`System::body_about`]).
     pub fn ejection(&mut self, body: BodyId, at: PointId, rate: Expr, relative_velocity: Vector) {
-        let thrust = self.scale(&relative_velocity, rate);
+        let thrust = self.vectors().scale(&relative_velocity, rate);
         self.loads.push(Load::Force(at, thrust));
-        self.ejections.push(Ejection {
-            body,
-            at,
-            rate,
-            relative_velocity,
-        });
+        self.ejections.push(Ejection { body, at, rate });
     }
 
     /// An impulse at a point: the kernel `impulse_response` gives the jump
@@ -709,168 +711,18 @@ impl System {
     pub fn gravity(&mut self, g: Vector) {
         for i in 0..self.bodies.len() {
             let m = self.bodies[i].mass;
-            let w = self.scale(&g, m);
+            let w = self.vectors().scale(&g, m);
             self.loads.push(Load::Force(self.bodies[i].centre, w));
         }
     }
 
-    // ----- vector algebra ---------------------------------------------------------
-
-    fn ancestors(&self, f: FrameId) -> Vec<FrameId> {
-        let mut v = vec![f];
-        let mut cur = f;
-        while let Some(p) = self.frames[cur.0].parent {
-            v.push(p);
-            cur = p;
-        }
-        v
-    }
-
-    /// The deepest frame that is an ancestor of (or is) the frame of every
-    /// block of `v`: the basis in which `v` is expressed with the fewest
-    /// frame transforms (the inertial frame for an empty vector).
-    pub(crate) fn common_basis(&self, v: &Vector) -> FrameId {
-        let mut blocks = v.0.iter().map(|(f, _)| *f);
-        let Some(first) = blocks.next() else {
-            return FrameId(0);
-        };
-        // root-first chain of the first block's frame, cut to the common prefix
-        let mut chain: Vec<FrameId> = self.ancestors(first).into_iter().rev().collect();
-        for f in blocks {
-            let other: Vec<FrameId> = self.ancestors(f).into_iter().rev().collect();
-            let k = chain.iter().zip(&other).take_while(|(a, b)| a == b).count();
-            chain.truncate(k);
-        }
-        chain.last().copied().unwrap_or(FrameId(0))
-    }
-
-    fn mat_vec(&mut self, m: &[[Expr; 3]; 3], v: &[Expr; 3], transpose: bool) -> [Expr; 3] {
-        let c = &mut self.ctx;
-        let mut out = [v[0]; 3];
-        for (i, o) in out.iter_mut().enumerate() {
-            let terms: Vec<Expr> = (0..3)
-                .map(|j| c.mul(if transpose { m[j][i] } else { m[i][j] }, v[j]))
-                .collect();
-            *o = c.add_all(terms);
-        }
-        out
-    }
-
-    /// Components of `c` (in frame `from`) in the basis of frame `to`, through
-    /// their lowest common ancestor.
-    pub fn transform(&mut self, c: [Expr; 3], from: FrameId, to: FrameId) -> [Expr; 3] {
-        if from == to {
-            return c;
-        }
-        let up = self.ancestors(from);
-        let down = self.ancestors(to);
-        let common = *up.iter().find(|f| down.contains(f)).unwrap_or(&FrameId(0));
-        let mut v = c;
-        for f in up.iter().take_while(|&&f| f != common) {
-            let dcm = self.frames[f.0].dcm;
-            v = self.mat_vec(&dcm, &v, false);
-        }
-        let path: Vec<FrameId> = down.iter().take_while(|&&f| f != common).copied().collect();
-        for f in path.iter().rev() {
-            let dcm = self.frames[f.0].dcm;
-            v = self.mat_vec(&dcm, &v, true);
-        }
-        v
-    }
-
-    /// The vector's components in frame `f`.
-    pub fn express(&mut self, v: &Vector, f: FrameId) -> [Expr; 3] {
-        let zero = self.ctx.zero();
-        let mut acc = [zero; 3];
-        for &(g, c) in &v.0 {
-            let t = self.transform(c, g, f);
-            for i in 0..3 {
-                acc[i] = self.ctx.add(acc[i], t[i]);
-            }
-        }
-        acc
-    }
-
-    /// k·v.
-    pub fn scale(&mut self, v: &Vector, k: Expr) -> Vector {
-        Vector(
-            v.0.iter()
-                .map(|&(f, c)| (f, c.map(|x| self.ctx.mul(k, x))))
-                .collect(),
-        )
-    }
-
-    /// a·b.
-    pub fn dot(&mut self, a: &Vector, b: &Vector) -> Expr {
-        let mut terms = Vec::new();
-        for &(f, c) in &a.0 {
-            let bc = self.express(b, f);
-            for i in 0..3 {
-                terms.push(self.ctx.mul(c[i], bc[i]));
-            }
-        }
-        self.ctx.add_all(terms)
-    }
-
-    fn cross3(&mut self, a: &[Expr; 3], b: &[Expr; 3]) -> [Expr; 3] {
-        let c = &mut self.ctx;
-        let mut out = [a[0]; 3];
-        for (i, o) in out.iter_mut().enumerate() {
-            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-            let p = c.mul(a[j], b[k]);
-            let q = c.mul(a[k], b[j]);
-            *o = c.sub(p, q);
-        }
-        out
-    }
-
-    /// The unit vector along `axis` of frame `f`.
-    pub fn unit(&mut self, f: FrameId, axis: Axis) -> Vector {
-        let (zero, one) = (self.ctx.zero(), self.ctx.one());
-        let mut c = [zero; 3];
-        c[axis.index()] = one;
-        Vector(vec![(f, c)])
-    }
-
-    /// a + b.
-    pub fn vadd(&mut self, a: &Vector, b: &Vector) -> Vector {
-        let mut v = a.clone();
-        v.0.extend(b.0.iter().copied());
-        v
-    }
-
-    /// −a.
-    pub fn vneg(&mut self, a: &Vector) -> Vector {
-        let m = self.ctx.int(-1);
-        self.scale(a, m)
-    }
-
-    /// a − b.
-    pub fn vsub(&mut self, a: &Vector, b: &Vector) -> Vector {
-        let nb = self.vneg(b);
-        self.vadd(a, &nb)
-    }
-
-    /// a×b, in the basis of `a`'s natural frame (its frame if it has one
-    /// block, else the inertial frame).
-    pub fn cross(&mut self, a: &Vector, b: &Vector) -> Vector {
-        let f = natural_basis(a);
-        self.cross_in(a, b, f)
-    }
+    // ----- kinematics -------------------------------------------------------------
 
     /// Position of a point relative to the inertial origin — or, for a point
     /// declared from a point whose velocity is declared (whose position the
     /// dynamics do not need), relative to that point.
     pub fn position(&mut self, p: PointId) -> Vector {
         self.points[p.0].position.clone()
-    }
-
-    /// a×b, in the basis of `f`.
-    pub fn cross_in(&mut self, a: &Vector, b: &Vector, f: FrameId) -> Vector {
-        let ac = self.express(a, f);
-        let bc = self.express(b, f);
-        let c = self.cross3(&ac, &bc);
-        Vector(vec![(f, c)])
     }
 
     /// Angular velocity of frame `f` in the inertial frame.
@@ -932,8 +784,8 @@ impl System {
             let dc = self.ctx.derivative_along(&c, map);
             out.0.push((f, [dc[0], dc[1], dc[2]]));
             let w = self.angular_velocity(f);
-            let wc = self.express(&w, f);
-            let t = self.cross3(&wc, &c);
+            let wc = self.vectors().express(&w, f);
+            let t = self.vectors().cross3(&wc, &c);
             out.0.push((f, t));
         }
         out
@@ -945,8 +797,8 @@ impl System {
         let map = self.first_derivative_map();
         let dn = self.dt_inertial(v, &map);
         let w = self.angular_velocity(a);
-        let wxv = self.cross(&w, v);
-        self.vsub(&dn, &wxv)
+        let wxv = self.vectors().cross(&w, v);
+        self.vectors().sub(&dn, &wxv)
     }
 
     /// Inertial velocity of a point (with its auxiliary terms, if any).
@@ -970,16 +822,6 @@ impl System {
     }
 }
 
-/// The basis a vector is simplest in: its frame if it has one block, else
-/// the inertial frame (where a sum over a chain of frames has plain
-/// components, and differentiating them needs no transport term).
-fn natural_basis(v: &Vector) -> FrameId {
-    match v.0.as_slice() {
-        [(f, _)] => *f,
-        _ => FrameId(0),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -994,15 +836,15 @@ mod tests {
         let w = s.speed("w");
         s.set_qdot(th, w);
         let a = s.frame_rotate("A", n, Axis::Z, th);
-        let ax = s.unit(a, Axis::X);
+        let ax = s.vectors().unit(a, Axis::X);
         let in_a = s.dt_in(&ax, a);
-        let comps = s.express(&in_a, a);
+        let comps = s.vectors().express(&in_a, a);
         assert!(
             comps.iter().all(|&c| s.ctx.is_zero(c)),
             "ᴬd/dt of a fixed vector"
         );
         let in_n = s.dt_in(&ax, n);
-        let comps = s.express(&in_n, a);
+        let comps = s.vectors().express(&in_n, a);
         let zero = s.ctx.zero();
         assert_eq!(comps, [zero, w, zero]);
     }
@@ -1041,13 +883,13 @@ mod tests {
         let big_v = s.ctx.var("V");
         let l = s.ctx.var("l");
         let zero = s.ctx.zero();
-        let vv = s.vector(n, [big_v, zero, zero]);
+        let vv = Vector::new(n, [big_v, zero, zero]);
         let carrier = s.point_with_velocity("C", vv);
         let a = s.frame_rotate("A", n, Axis::Z, th);
-        let off = s.vector(a, [l, zero, zero]);
+        let off = Vector::new(a, [l, zero, zero]);
         let p = s.point("P", carrier, off);
         let v = s.velocity(p);
-        let vn = s.express(&v, n);
+        let vn = s.vectors().express(&v, n);
         let env = |sym: Symbol| match s.ctx.symbol_name(sym) {
             "theta" => 0.7,
             "w" => 1.3,

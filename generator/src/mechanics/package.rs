@@ -668,8 +668,8 @@ impl System {
                 ));
             }
             for (label, v) in rows {
-                let basis = self.common_basis(&v);
-                let vc = self.express(&v, basis);
+                let basis = self.vectors().common_basis(&v);
+                let vc = self.vectors().express(&v, basis);
                 let columns = speeds
                     .iter()
                     .map(|&u| vc.map(|x| self.ctx.diff(x, u)))

@@ -1,0 +1,212 @@
+//! Vectors over a system's frame tree and their algebra.
+//!
+//! A [`Vector`] is a sum of blocks of components, each in the basis of one
+//! frame of a [`System`]; it is not resolved into one basis until a
+//! component is needed. The algebra — components in a basis
+//! ([`Vectors::express`]), frame transforms, sums, scaling, dot and cross
+//! products — needs the expression arena and the frames' direction-cosine
+//! matrices, and nothing else of the system: [`System::vectors`] lends
+//! exactly those two as a [`Vectors`] view. Kinematics (positions,
+//! velocities, angular velocities, time derivatives) depend on the
+//! declaration and stay on [`System`].
+
+use super::{Axis, Frame, FrameId, System};
+use crate::expr::{Context, Expr};
+
+/// A vector: a sum of blocks of components, each in the basis of one frame.
+#[derive(Clone, Debug, Default)]
+pub struct Vector(pub(super) Vec<(FrameId, [Expr; 3])>);
+
+impl Vector {
+    /// The vector with components `c` in the basis of `frame`.
+    pub fn new(frame: FrameId, c: [Expr; 3]) -> Vector {
+        Vector(vec![(frame, c)])
+    }
+
+    /// The basis the vector is simplest in: its frame if it has one block,
+    /// else the inertial frame (where a sum over a chain of frames has plain
+    /// components, and differentiating them needs no transport term).
+    pub(super) fn natural_basis(&self) -> FrameId {
+        match self.0.as_slice() {
+            [(f, _)] => *f,
+            _ => FrameId(0),
+        }
+    }
+}
+
+/// The vector algebra of one system: its expression arena and its frames
+/// (from [`System::vectors`]).
+pub struct Vectors<'a> {
+    pub(super) ctx: &'a mut Context,
+    pub(super) frames: &'a [Frame],
+}
+
+impl System {
+    /// The vector algebra over this system's frames.
+    pub fn vectors(&mut self) -> Vectors<'_> {
+        Vectors {
+            ctx: &mut self.ctx,
+            frames: &self.frames,
+        }
+    }
+}
+
+impl Vectors<'_> {
+    /// The frame and its ancestors, up to the inertial frame.
+    fn ancestors(&self, f: FrameId) -> Vec<FrameId> {
+        let mut v = vec![f];
+        let mut cur = f;
+        while let Some(p) = self.frames[cur.0].parent {
+            v.push(p);
+            cur = p;
+        }
+        v
+    }
+
+    /// The deepest frame that is an ancestor of (or is) the frame of every
+    /// block of `v`: the basis in which `v` is expressed with the fewest
+    /// frame transforms (the inertial frame for an empty vector).
+    pub(crate) fn common_basis(&self, v: &Vector) -> FrameId {
+        let mut blocks = v.0.iter().map(|(f, _)| *f);
+        let Some(first) = blocks.next() else {
+            return FrameId(0);
+        };
+        // root-first chain of the first block's frame, cut to the common prefix
+        let mut chain: Vec<FrameId> = self.ancestors(first).into_iter().rev().collect();
+        for f in blocks {
+            let other: Vec<FrameId> = self.ancestors(f).into_iter().rev().collect();
+            let k = chain.iter().zip(&other).take_while(|(a, b)| a == b).count();
+            chain.truncate(k);
+        }
+        chain.last().copied().unwrap_or(FrameId(0))
+    }
+
+    /// m·v (or mᵀ·v).
+    pub(super) fn mat_vec(
+        &mut self,
+        m: &[[Expr; 3]; 3],
+        v: &[Expr; 3],
+        transpose: bool,
+    ) -> [Expr; 3] {
+        let c = &mut *self.ctx;
+        let mut out = [v[0]; 3];
+        for (i, o) in out.iter_mut().enumerate() {
+            let terms: Vec<Expr> = (0..3)
+                .map(|j| c.mul(if transpose { m[j][i] } else { m[i][j] }, v[j]))
+                .collect();
+            *o = c.add_all(terms);
+        }
+        out
+    }
+
+    /// Components of `c` (in frame `from`) in the basis of frame `to`, through
+    /// their lowest common ancestor.
+    pub fn transform(&mut self, c: [Expr; 3], from: FrameId, to: FrameId) -> [Expr; 3] {
+        if from == to {
+            return c;
+        }
+        let up = self.ancestors(from);
+        let down = self.ancestors(to);
+        let common = *up.iter().find(|f| down.contains(f)).unwrap_or(&FrameId(0));
+        let mut v = c;
+        for f in up.iter().take_while(|&&f| f != common) {
+            let dcm = self.frames[f.0].dcm;
+            v = self.mat_vec(&dcm, &v, false);
+        }
+        let path: Vec<FrameId> = down.iter().take_while(|&&f| f != common).copied().collect();
+        for f in path.iter().rev() {
+            let dcm = self.frames[f.0].dcm;
+            v = self.mat_vec(&dcm, &v, true);
+        }
+        v
+    }
+
+    /// The vector's components in frame `f`.
+    pub fn express(&mut self, v: &Vector, f: FrameId) -> [Expr; 3] {
+        let zero = self.ctx.zero();
+        let mut acc = [zero; 3];
+        for &(g, c) in &v.0 {
+            let t = self.transform(c, g, f);
+            for i in 0..3 {
+                acc[i] = self.ctx.add(acc[i], t[i]);
+            }
+        }
+        acc
+    }
+
+    /// k·v.
+    pub fn scale(&mut self, v: &Vector, k: Expr) -> Vector {
+        Vector(
+            v.0.iter()
+                .map(|&(f, c)| (f, c.map(|x| self.ctx.mul(k, x))))
+                .collect(),
+        )
+    }
+
+    /// a·b.
+    pub fn dot(&mut self, a: &Vector, b: &Vector) -> Expr {
+        let mut terms = Vec::new();
+        for &(f, c) in &a.0 {
+            let bc = self.express(b, f);
+            for i in 0..3 {
+                terms.push(self.ctx.mul(c[i], bc[i]));
+            }
+        }
+        self.ctx.add_all(terms)
+    }
+
+    /// a×b of components in one basis.
+    pub(super) fn cross3(&mut self, a: &[Expr; 3], b: &[Expr; 3]) -> [Expr; 3] {
+        let c = &mut *self.ctx;
+        let mut out = [a[0]; 3];
+        for (i, o) in out.iter_mut().enumerate() {
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            let p = c.mul(a[j], b[k]);
+            let q = c.mul(a[k], b[j]);
+            *o = c.sub(p, q);
+        }
+        out
+    }
+
+    /// The unit vector along `axis` of frame `f`.
+    pub fn unit(&mut self, f: FrameId, axis: Axis) -> Vector {
+        let (zero, one) = (self.ctx.zero(), self.ctx.one());
+        let mut c = [zero; 3];
+        c[axis.index()] = one;
+        Vector(vec![(f, c)])
+    }
+
+    /// a + b.
+    pub fn add(&mut self, a: &Vector, b: &Vector) -> Vector {
+        let mut v = a.clone();
+        v.0.extend(b.0.iter().copied());
+        v
+    }
+
+    /// −a.
+    pub fn neg(&mut self, a: &Vector) -> Vector {
+        let m = self.ctx.int(-1);
+        self.scale(a, m)
+    }
+
+    /// a − b.
+    pub fn sub(&mut self, a: &Vector, b: &Vector) -> Vector {
+        let nb = self.neg(b);
+        self.add(a, &nb)
+    }
+
+    /// a×b, in the basis of `a`'s natural frame (its frame if it has one
+    /// block, else the inertial frame).
+    pub fn cross(&mut self, a: &Vector, b: &Vector) -> Vector {
+        let f = a.natural_basis();
+        self.cross_in(a, b, f)
+    }
+
+    /// a×b, in the basis of `f`.
+    pub fn cross_in(&mut self, a: &Vector, b: &Vector, f: FrameId) -> Vector {
+        let ac = self.express(a, f);
+        let bc = self.express(b, f);
+        let c = self.cross3(&ac, &bc);
+        Vector(vec![(f, c)])
+    }
+}
