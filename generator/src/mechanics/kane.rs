@@ -37,7 +37,7 @@ pub struct Equations {
     /// q̇ as functions of (q, u, t), dependent speeds eliminated.
     pub qdot: Vec<Expr>,
     /// The dependent speeds as functions of (q, u, t), in the order of
-    /// [`System::dependent`].
+    /// [`System::dependent_speeds`].
     pub dependent: Vec<Expr>,
     /// Run-time guards of the dependent-speed solve's non-constant pivots,
     /// |pivot| − τ·(its row's scale) > 0 ([`super::linalg::ScaledPivot::guard`]).

@@ -279,12 +279,12 @@ impl System {
     }
 
     /// A frame's name.
-    pub fn frame_name(&self, f: FrameId) -> &str {
+    fn frame_name(&self, f: FrameId) -> &str {
         &self.frames[f.0].name
     }
 
     /// A point's name.
-    pub fn point_name(&self, p: PointId) -> &str {
+    fn point_name(&self, p: PointId) -> &str {
         &self.points[p.0].name
     }
 
@@ -402,7 +402,7 @@ impl System {
     /// The direction-cosine matrix of a body-fixed rotation sequence (e.g.
     /// 3-2-1: ψ about z, θ about y′, φ about x″): the product of the simple
     /// rotations, columns the final basis in the parent's basis.
-    pub fn sequence_dcm(&mut self, axes: &[Axis], angles: &[Expr]) -> [[Expr; 3]; 3] {
+    fn sequence_dcm(&mut self, axes: &[Axis], angles: &[Expr]) -> [[Expr; 3]; 3] {
         let (zero, one) = (self.ctx.zero(), self.ctx.one());
         let mut acc = [[one, zero, zero], [zero, one, zero], [zero, zero, one]];
         for (&axis, &angle) in axes.iter().zip(angles) {
@@ -466,7 +466,7 @@ impl System {
 
     /// The time derivative of a coordinate expression through the kinematic
     /// equations (e.g. θ̇ for a coordinate θ).
-    pub fn rate_of(&mut self, e: Expr) -> Expr {
+    fn rate_of(&mut self, e: Expr) -> Expr {
         let map = self.first_derivative_map();
         self.ctx.time_derivative(e, &map)
     }
@@ -574,7 +574,7 @@ impl System {
 
     /// The position of `to` relative to `from`, when both are declared from
     /// the same point (so that their positions share an anchor).
-    pub fn offset(&mut self, from: PointId, to: PointId) -> Option<Vector> {
+    fn offset(&mut self, from: PointId, to: PointId) -> Option<Vector> {
         let (a, b) = (&self.points[from.0], &self.points[to.0]);
         let anchor_of = |p: PointId, pt: &Point| {
             if pt.velocity.is_some() && p.0 != 0 {

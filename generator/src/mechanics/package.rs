@@ -15,8 +15,8 @@
 //!   auxiliary speeds), `configuration_residuals` (with holonomic
 //!   constraints), `outputs` (with declared outputs);
 //! - `jacobian_state` = ∂[q̇; u̇]/∂[q; u] and `jacobian_inputs` =
-//!   ∂[q̇; u̇]/∂inputs, for linearisation (unless [`System::jacobians`] is
-//!   off);
+//!   ∂[q̇; u̇]/∂inputs, for linearisation (unless
+//!   [`System::set_jacobians`] turned them off);
 //! - `rhs` = [q̇; u̇] (calls `qdot` and `udot`).
 
 use super::{Ldlt, System};
