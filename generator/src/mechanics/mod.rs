@@ -106,12 +106,12 @@ struct Body {
 }
 
 /// Mass leaving a body: at a port point, at rate `rate` (kg/s, negative
-/// for mass lost). Its thrust (ṁ times the ejected mass's velocity relative
-/// to the body) is applied as a load when the ejection is declared
-/// ([`System::ejection`]); its generalized thrust Σ ṁ C·v_r enters Kane's equations as the force
-/// ṁ·C at the port (Ge & Cheng's extended Kane equations); the body's mass
-/// properties are those of the instant (frozen in the derivatives) and
-/// their rates are the kernel `mass_property_rates`.
+/// for mass lost). Its thrust ṁ·C (C the ejected mass's velocity relative
+/// to the body) is applied as a load at the port when the ejection is
+/// declared ([`System::ejection`]): the generalized thrust Σ ṁ C·v_r of Ge
+/// & Cheng's extended Kane equations. The body's mass properties are those
+/// of the instant (frozen in the derivatives) and their rates are the
+/// kernel `mass_property_rates`, from this record.
 struct Ejection {
     body: BodyId,
     /// The port.
