@@ -210,3 +210,55 @@ impl Vectors<'_> {
         Vector(vec![(f, c)])
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{Axis, System};
+    use crate::expr::Symbol;
+
+    /// Frame A turned by θ about N's z: the products of the unit vectors
+    /// across the two frames are those of the rotation (a_x·n_x = cos θ,
+    /// a_x·n_y = sin θ, a_x × a_y = a_z = n_z, n_x × a_x = sin θ n_z), and
+    /// v − v vanishes in every basis.
+    #[test]
+    fn dot_and_cross_across_frames_are_the_rotations() {
+        let mut s = System::new("N", "O");
+        let n = s.inertial();
+        let th = s.coordinate("theta");
+        let a = s.frame_rotate("A", n, Axis::Z, th);
+        let theta = 0.3f64;
+        let env = |_: Symbol| theta;
+        let mut v = s.vectors();
+        let (ax, ay, az) = (v.unit(a, Axis::X), v.unit(a, Axis::Y), v.unit(a, Axis::Z));
+        let (nx, ny, nz) = (v.unit(n, Axis::X), v.unit(n, Axis::Y), v.unit(n, Axis::Z));
+        let dots = [v.dot(&ax, &nx), v.dot(&ax, &ny), v.dot(&az, &nz)];
+        let axy = v.cross(&ax, &ay);
+        let axy_n = v.express(&axy, n);
+        let nxa = v.cross(&nx, &ax);
+        let nxa_n = v.express(&nxa, n);
+        let diff = v.sub(&ax, &ax);
+        let diff_n = v.express(&diff, n);
+        let sum = v.add(&ax, &ax);
+        let two = v.ctx.int(2);
+        let twice = v.scale(&ax, two);
+        let (sum_n, twice_n) = (v.express(&sum, n), v.express(&twice, n));
+        let ev = |e| s.ctx.eval(e, &env);
+        let want_dots = [theta.cos(), theta.sin(), 1.0];
+        for (d, w) in dots.iter().zip(want_dots) {
+            assert!((ev(*d) - w).abs() < 1e-15, "{} vs {w}", ev(*d));
+        }
+        let close = |got: [crate::Expr; 3], want: [f64; 3]| {
+            got.iter()
+                .zip(want)
+                .all(|(&g, w)| (s.ctx.eval(g, &env) - w).abs() < 1e-15)
+        };
+        assert!(close(axy_n, [0.0, 0.0, 1.0]), "a_x × a_y = n_z");
+        assert!(close(nxa_n, [0.0, 0.0, theta.sin()]), "n_x × a_x");
+        assert!(close(diff_n, [0.0; 3]), "v − v = 0");
+        let twice_want = [2.0 * theta.cos(), 2.0 * theta.sin(), 0.0];
+        assert!(
+            close(sum_n, twice_want) && close(twice_n, twice_want),
+            "v + v = 2v"
+        );
+    }
+}
