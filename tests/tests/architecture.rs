@@ -185,7 +185,8 @@ fn kernels_need_no_std_and_nothing_of_ours() {
 }
 
 /// The flight software depends on `libm` only; the closed loops on the
-/// kernels, the flight software and `libm`, both `#![no_std]` and naming
+/// kernels, the flight software, the rotor data and `libm`, both
+/// `#![no_std]` and naming
 /// neither `std` nor `alloc`; the comparison kit depends on nothing of ours
 /// (a user's tests need no generator to use it).
 #[test]
@@ -203,7 +204,12 @@ fn the_no_std_crates_and_the_comparison_kit_stand_alone() {
     assert_eq!(dependencies("flight"), set(&["libm"]));
     assert_eq!(
         dependencies("loops"),
-        set(&["kanegen-flight", "kanegen-kernels", "libm"])
+        set(&[
+            "kanegen-flight",
+            "kanegen-kernels",
+            "kanegen-rotor-data",
+            "libm"
+        ])
     );
     let compare = dependencies("compare");
     let ours: Vec<&String> = compare
@@ -286,10 +292,9 @@ fn reference_dynamics_are_independent_of_the_engine() {
     }
 }
 
-/// Scenarios fly the generated kernels; of the generator they name only the
-/// rotor's derivation (the flapping-modes study), the `Scenario`
-/// descriptor and `Expr`: never the mechanics, a model or code generation.
+/// Scenarios fly the generated kernels alone: their sources name nothing
+/// of the generator (their dependency tree is `scenarios/tests/dependencies.rs`'s).
 #[test]
-fn scenarios_never_derive_models_or_emit_code() {
-    assert_names_only_of_the_generator("scenarios/src", &["rotor", "scenario", "Expr"]);
+fn scenarios_name_nothing_of_the_generator() {
+    assert_names_only_of_the_generator("scenarios", &[]);
 }
