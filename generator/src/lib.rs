@@ -70,6 +70,14 @@ pub enum Error {
         /// what is wrong
         message: String,
     },
+    /// Kane's equations of a model could not be derived.
+    #[error("model `{model}`: {source}")]
+    Kane {
+        /// the model
+        model: String,
+        /// what is inconsistent
+        source: mechanics::kane::KaneError,
+    },
     /// No model of that name.
     #[error("unknown model `{name}` (known: {known})")]
     UnknownModel {

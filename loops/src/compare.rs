@@ -1,4 +1,19 @@
-//! The deviation of one trajectory from another, channel by channel.
+//! The deviation of one trajectory from another, channel by channel, and
+//! [`nan_max`], the NaN-propagating reduction of the no_std crates (which
+//! cannot use `kanegen_compare`'s, a std crate).
+
+/// The larger of two values, NaN if either is (`f64::max` drops a NaN, so
+/// a reduction with it would let a NaN error pass): the same as
+/// `kanegen_compare::nan_max`, for the loops, the scenarios and the firmware.
+pub fn nan_max(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else if b > a {
+        b
+    } else {
+        a
+    }
+}
 
 /// The largest number of channels [`Deviation`] tracks.
 pub const MAX_CHANNELS: usize = 64;

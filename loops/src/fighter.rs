@@ -11,12 +11,16 @@
 //! (`kanegen simulate cobra|herbst`) and the flight tests fly it, and
 //! summarise their runs with [`summarise`].
 
-use crate::RunError;
+use crate::{nan_max as max, RunError};
 use kanegen_flight::actuators::{ActuatorSetLimits, EffectorPositions};
 use kanegen_flight::atmosphere::us1976;
-use kanegen_flight::attitude::{wrap, State};
-use kanegen_flight::fighter_aero::{AeroState, FighterAero, MassProperties, Propulsion, Surfaces};
+use kanegen_flight::attitude::{quat_from_euler, wrap, State};
+use kanegen_flight::fighter_aero::{
+    trim_level_flight, AeroState, AeroUncertainty, FighterAero, MassProperties, Propulsion,
+    Surfaces, Trim, TrimError,
+};
 use kanegen_flight::manoeuvres::Reference;
+use kanegen_flight::smc::{Deflections, Measurements};
 use kanegen_kernels::aircraft_ejection as plant_kernels;
 
 /// The port store: position of its port from o, m.
@@ -36,6 +40,71 @@ pub struct Aircraft {
     pub propulsion: Propulsion,
     /// Current mass properties.
     pub mass: MassProperties,
+}
+
+impl Aircraft {
+    /// The paper's aircraft with its ±10 % random aerodynamic uncertainty
+    /// (`seed`) and the given mass properties: the "true" aircraft a run flies.
+    pub fn uncertain(seed: u64, mass: MassProperties) -> Self {
+        Aircraft {
+            aero: FighterAero::PAPER.with_uncertainty(AeroUncertainty::random(seed, 0.10)),
+            propulsion: Propulsion::PAPER,
+            mass,
+        }
+    }
+}
+
+/// Altitude of the runs' trimmed start, m.
+pub const TRIM_ALTITUDE: f64 = 3000.0;
+
+/// The paper's aircraft trimmed in level flight at Mach 0.6 and
+/// [`TRIM_ALTITUDE`] (α searched up to 25°): where every run starts.
+pub fn trim() -> Result<Trim, TrimError> {
+    const DEG: f64 = core::f64::consts::PI / 180.0;
+    trim_level_flight(
+        &FighterAero::PAPER,
+        &Propulsion::PAPER,
+        &MassProperties::PAPER,
+        TRIM_ALTITUDE,
+        0.6,
+        25.0 * DEG,
+    )
+}
+
+/// The state (heading north, wings level, at [`TRIM_ALTITUDE`]) and the
+/// effector positions of the trimmed level flight `t`.
+pub fn trimmed_start(t: &Trim) -> (State, EffectorPositions) {
+    let s = State {
+        pos: [0.0, 0.0, -TRIM_ALTITUDE],
+        quat: quat_from_euler(0.0, t.alpha, 0.0),
+        v: [t.airspeed * t.alpha.cos(), 0.0, t.airspeed * t.alpha.sin()],
+        w: [0.0; 3],
+    };
+    let e = EffectorPositions {
+        elevator: t.elevator,
+        throttle: t.throttle,
+        ..EffectorPositions::default()
+    };
+    (s, e)
+}
+
+/// What the sliding-mode controller measures: the state itself and the
+/// effectors' positions.
+pub fn measurements(s: &State, eff: &EffectorPositions) -> Measurements {
+    Measurements {
+        velocity: s.v,
+        rates: s.w,
+        down: s.down(),
+        altitude: s.altitude(),
+        deflections: Deflections {
+            elevator: eff.elevator,
+            aileron: eff.aileron,
+            rudder: eff.rudder,
+            pitch_vector: eff.pitch_vector,
+            yaw_vector: eff.yaw_vector,
+        },
+        throttle: eff.throttle,
+    }
 }
 
 /// The kernel's `params`: mass properties, the store's port, gravity.
@@ -256,17 +325,6 @@ impl Summary {
         max_rate_fraction: f64::NAN,
         max_position_fraction: f64::NAN,
     };
-}
-
-/// The larger of two values, NaN if either is (a NaN is never dropped).
-fn max(a: f64, b: f64) -> f64 {
-    if a.is_nan() || b.is_nan() {
-        f64::NAN
-    } else if b > a {
-        b
-    } else {
-        a
-    }
 }
 
 /// Summarises a run (NaN figures for an empty one).

@@ -45,6 +45,7 @@ pub mod open_loop;
 pub mod precision;
 pub mod setup;
 
+pub use compare::nan_max;
 pub use precision::Precision;
 
 use kanegen_kernels::KernelError;

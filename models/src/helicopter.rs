@@ -234,7 +234,10 @@ pub fn build() -> Result<Model, kanegen::Error> {
         s.set_qdot(4, thetad);
         s.set_qdot(5, psid);
     }
-    let eqs = s.kane().map_err(err)?;
+    let eqs = s.kane().map_err(|source| kanegen::Error::Kane {
+        model: "helicopter".into(),
+        source,
+    })?;
     let c = &mut s.ctx;
     let udot6: Vec<Expr> = eqs.udot.iter().map(|&x| c.sym(x)).collect();
 

@@ -7,7 +7,7 @@
 //! `apt-get install fonts-dejavu-core` provides the first).
 
 use plotters::prelude::*;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 const FONT_PATHS: &[&str] = &[
@@ -20,10 +20,56 @@ const FONT_PATHS: &[&str] = &[
     "C:\\Windows\\Fonts\\arial.ttf",
 ];
 
-static FONT: OnceLock<Result<(), String>> = OnceLock::new();
+/// Why a figure could not be written.
+#[derive(Clone, Debug)]
+pub enum FigureError {
+    /// No TrueType font was found for the text metrics.
+    NoFont,
+    /// The font file found is not usable (its path).
+    BadFont(String),
+    /// No curve has a finite point (the figure's path).
+    NoPoints(PathBuf),
+    /// `plotters` failed to draw or write the file.
+    Draw {
+        /// The figure's path.
+        path: PathBuf,
+        /// `plotters`' message (its error type is generic over the backend).
+        message: String,
+    },
+}
+
+impl std::fmt::Display for FigureError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FigureError::NoFont => write!(
+                f,
+                "no TrueType font for the figures' text metrics: set KANEGEN_FONT to a .ttf file \
+                 or install one of {} (e.g. apt-get install fonts-dejavu-core)",
+                FONT_PATHS.join(", ")
+            ),
+            FigureError::BadFont(path) => write!(f, "{path} is not a usable TrueType font"),
+            FigureError::NoPoints(path) => {
+                write!(f, "{}: no finite points to plot", path.display())
+            }
+            FigureError::Draw { path, message } => write!(f, "{}: {message}", path.display()),
+        }
+    }
+}
+
+impl std::error::Error for FigureError {}
+
+/// For `rotor.rs`, whose functions still return `Result<_, String>` (its
+/// conversion to typed errors is under way): remove with the last such use.
+impl From<FigureError> for String {
+    fn from(e: FigureError) -> String {
+        e.to_string()
+    }
+}
+
+static FONT: OnceLock<Result<(), FigureError>> = OnceLock::new();
 
 /// Registers the font `plotters` measures text with (once).
-fn ensure_font() -> Result<(), String> {
+fn ensure_font() -> Result<(), FigureError> {
     FONT.get_or_init(|| {
         let candidates: Vec<String> = std::env::var("KANEGEN_FONT")
             .into_iter()
@@ -33,14 +79,10 @@ fn ensure_font() -> Result<(), String> {
             if let Ok(bytes) = std::fs::read(path) {
                 let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
                 return plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
-                    .map_err(|_| format!("{path} is not a usable TrueType font"));
+                    .map_err(|_| FigureError::BadFont(path.clone()));
             }
         }
-        Err(format!(
-            "no TrueType font for the figures' text metrics: set KANEGEN_FONT to a .ttf file \
-             or install one of {} (e.g. apt-get install fonts-dejavu-core)",
-            FONT_PATHS.join(", ")
-        ))
+        Err(FigureError::NoFont)
     })
     .clone()
 }
@@ -74,14 +116,17 @@ const COLOURS: [RGBColor; 5] = [
 ];
 
 /// Writes the figure as an SVG file (800×420), x axis time.
-pub fn write_svg(path: &Path, fig: &Figure<'_>) -> Result<(), String> {
+pub fn write_svg(path: &Path, fig: &Figure<'_>) -> Result<(), FigureError> {
     write_svg_xy(path, fig, "t [s]")
 }
 
 /// Writes the figure as an SVG file (800×420) with the given x-axis label.
-pub fn write_svg_xy(path: &Path, fig: &Figure<'_>, x_label: &str) -> Result<(), String> {
+pub fn write_svg_xy(path: &Path, fig: &Figure<'_>, x_label: &str) -> Result<(), FigureError> {
     ensure_font()?;
-    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let err = |e: &dyn std::fmt::Display| FigureError::Draw {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    };
     let (mut x0, mut x1, mut y0, mut y1) = (
         f64::INFINITY,
         f64::NEG_INFINITY,
@@ -99,7 +144,7 @@ pub fn write_svg_xy(path: &Path, fig: &Figure<'_>, x_label: &str) -> Result<(), 
         }
     }
     if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less) {
-        return Err(format!("{}: no finite points to plot", path.display()));
+        return Err(FigureError::NoPoints(path.to_path_buf()));
     }
     let pad = if y1 > y0 {
         0.06 * (y1 - y0)

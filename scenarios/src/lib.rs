@@ -54,8 +54,49 @@ pub const SCENARIOS: &[Scenario] = &[
     },
 ];
 
+/// A file of a scenario could not be written (the path is named).
+#[derive(Debug)]
+pub struct WriteError {
+    /// The file.
+    pub path: std::path::PathBuf,
+    /// Why.
+    pub source: std::io::Error,
+}
+
+impl std::fmt::Display for WriteError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.path.display(), self.source)
+    }
+}
+
+impl std::error::Error for WriteError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        Some(&self.source)
+    }
+}
+
+/// For `rotor.rs`, whose functions still return `Result<_, String>` (its
+/// conversion to typed errors is under way): remove with the last such use.
+impl From<WriteError> for String {
+    fn from(e: WriteError) -> String {
+        e.to_string()
+    }
+}
+
+/// Writes a file of a scenario; the error names the path.
+pub fn write_file(path: &std::path::Path, contents: &str) -> Result<(), WriteError> {
+    std::fs::write(path, contents).map_err(|source| WriteError {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
 /// Writes a CSV file: a header row and one row per sample.
-pub fn write_csv(path: &std::path::Path, header: &[&str], rows: &[Vec<f64>]) -> Result<(), String> {
+pub fn write_csv(
+    path: &std::path::Path,
+    header: &[&str],
+    rows: &[Vec<f64>],
+) -> Result<(), WriteError> {
     let mut text = header.join(",");
     text.push('\n');
     for row in rows {
@@ -63,5 +104,5 @@ pub fn write_csv(path: &std::path::Path, header: &[&str], rows: &[Vec<f64>]) -> 
         text.push_str(&cells.join(","));
         text.push('\n');
     }
-    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+    write_file(path, &text)
 }

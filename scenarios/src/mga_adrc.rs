@@ -19,18 +19,71 @@
 //! observers estimate are computed from the plant: f_α = ṙ − g₁ δz (inner
 //! loop) and f_r = α̇ − r (outer loop).
 
-use crate::fighter::nan_max;
-use crate::figures::{write_svg, Curve, Figure};
-use kanegen_flight::adrc::{MgaAdrc, MgaAdrcConfig};
-use kanegen_flight::atmosphere::us1976;
-use kanegen_flight::mga_aero::{trim_elevator, AeroParams};
+use crate::figures::{write_svg, Curve, Figure, FigureError};
+use crate::WriteError;
+use kanegen_flight::adrc::{AdrcError, MgaAdrc, MgaAdrcConfig};
+use kanegen_flight::atmosphere::{us1976, AtmosphereError};
+use kanegen_flight::mga_aero::{trim_elevator, AeroError, AeroParams};
 use kanegen_kernels::mga;
 use kanegen_loops::mga_adrc::{self as plant, air_angles, args, plant_inputs, rk4};
 pub use kanegen_loops::mga_adrc::{alpha_command, extension, EXTENSION_MAX};
-use kanegen_loops::RunError;
+use kanegen_loops::{nan_max, RunError};
 use std::path::Path;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// Why the scenario failed.
+#[derive(Debug)]
+pub enum MgaError {
+    /// The start is outside the atmosphere model.
+    Atmosphere(AtmosphereError),
+    /// No trim elevator at the start.
+    Trim(AeroError),
+    /// The controller refused its configuration or its initial state.
+    Controller(AdrcError),
+    /// The controller refused a step at time `t` (s).
+    Step {
+        /// When.
+        t: f64,
+        /// Why.
+        error: AdrcError,
+    },
+    /// The plant failed at time `t` (s).
+    Plant {
+        /// When.
+        t: f64,
+        /// Why.
+        error: RunError,
+    },
+    /// A CSV or summary file could not be written.
+    Write(WriteError),
+    /// A figure could not be written.
+    Figure(FigureError),
+}
+
+impl std::fmt::Display for MgaError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            MgaError::Atmosphere(e) => write!(f, "{e}"),
+            MgaError::Trim(e) => write!(f, "{e}"),
+            MgaError::Controller(e) => write!(f, "{e}"),
+            MgaError::Step { t, error } => write!(f, "t = {t:.3} s: {error}"),
+            MgaError::Plant { t, error } => write!(f, "t = {t:.3} s: {error}"),
+            MgaError::Write(e) => write!(f, "{e}"),
+            MgaError::Figure(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for MgaError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            MgaError::Write(e) => Some(e),
+            MgaError::Figure(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
 /// What to fly.
 #[derive(Clone, Copy, Debug)]
@@ -96,23 +149,23 @@ pub struct Sample {
 }
 
 /// Flies the scenario; one sample per step.
-pub fn simulate(opts: &Options) -> Result<Vec<Sample>, String> {
+pub fn simulate(opts: &Options) -> Result<Vec<Sample>, MgaError> {
     let aero = AeroParams::MGA;
-    let atm0 = us1976(30_000.0).map_err(|e| e.to_string())?;
+    let atm0 = us1976(30_000.0).map_err(MgaError::Atmosphere)?;
     let speed = 6.0 * atm0.speed_of_sound_m_s;
     let alpha0 = 7.0 * DEG;
-    let trim = trim_elevator(alpha0, 6.0, EXTENSION_MAX, &aero).map_err(|e| e.to_string())?;
+    let trim = trim_elevator(alpha0, 6.0, EXTENSION_MAX, &aero).map_err(MgaError::Trim)?;
     // level flight (γ = 0): θ = α
     let mut x = [0.0; 12];
     x[1] = 30_000.0;
     x[3] = alpha0;
     x[6] = speed * alpha0.cos();
     x[7] = -speed * alpha0.sin();
-    let at = |t: f64| move |e: RunError| format!("t = {t:.3} s: {e}");
+    let at = |t: f64| move |e: RunError| MgaError::Plant { t, error: e };
     let p0 = plant_inputs(0.0, &x, trim, &aero).map_err(at(0.0))?;
     let mut ctl =
-        MgaAdrc::new(&opts.config, plant::g1(0.0, &x, &p0, &aero)).map_err(|e| e.to_string())?;
-    ctl.reset(alpha0, 0.0, trim).map_err(|e| e.to_string())?;
+        MgaAdrc::new(&opts.config, plant::g1(0.0, &x, &p0, &aero)).map_err(MgaError::Controller)?;
+    ctl.reset(alpha0, 0.0, trim).map_err(MgaError::Controller)?;
     let steps = (opts.duration / opts.dt).round() as usize;
     let mut elevator = trim;
     let mut out = Vec::with_capacity(steps + 1);
@@ -125,17 +178,17 @@ pub fn simulate(opts: &Options) -> Result<Vec<Sample>, String> {
         let cmd = alpha_command(t);
         let command = ctl
             .step(alpha, r, cmd, g1, opts.dt)
-            .map_err(|e| format!("t = {t:.3} s: {e}"))?;
+            .map_err(|error| MgaError::Step { t, error })?;
         elevator = command.delta_z;
         // the plant at this instant with the new elevator: true disturbances
         let p = plant_inputs(t, &x, elevator, &aero).map_err(at(t))?;
         let a = args(&x, &p);
         let (q, u) = (a.q, a.u);
-        let xd = mga::rhs(t, &q, &u, &p.params, &p.specified, &p.inputs)
-            .map_err(|e| format!("t = {t:.3} s: {e}"))?;
+        let xd =
+            mga::rhs(t, &q, &u, &p.params, &p.specified, &p.inputs).map_err(|e| at(t)(e.into()))?;
         let alpha_dot = (x[7] * xd[6] - x[6] * xd[7]) / (x[6] * x[6] + x[7] * x[7]);
         let forces = mga::constraint_forces(t, &q, &u, &p.params, &p.specified, &p.inputs)
-            .map_err(|e| format!("t = {t:.3} s: {e}"))?;
+            .map_err(|e| at(t)(e.into()))?;
         use mga::constraint_forces as cf;
         out.push(Sample {
             t,
@@ -235,9 +288,9 @@ pub fn summarise(run: &[Sample]) -> Summary {
         let since = switches
             .iter()
             .filter(|&&x| x <= s.t)
-            .fold(0.0f64, |a, &b| a.max(b));
+            .fold(0.0f64, |a, &b| nan_max(a, b));
         if s.t - since > 1.5 {
-            settled[w] = settled[w].max(e.abs());
+            settled[w] = nan_max(settled[w], e.abs());
         }
     }
     let rms = std::array::from_fn(|i| {
@@ -255,9 +308,9 @@ pub fn summarise(run: &[Sample]) -> Summary {
     let max_actuator_force = run
         .iter()
         .flat_map(|s| s.actuators)
-        .fold(0.0f64, |m, f| m.max(f.abs()));
+        .fold(0.0f64, |m, f| nan_max(m, f.abs()));
     let lateral = run.iter().fold((0.0f64, 0.0f64), |(b, p), s| {
-        (b.max(s.beta.abs() / DEG), p.max(s.p.abs() / DEG))
+        (nan_max(b, s.beta.abs() / DEG), nan_max(p, s.p.abs() / DEG))
     });
     let last = run.last();
     let end = last.map_or((f64::NAN, f64::NAN), |s| (s.mach, s.altitude - 30_000.0));
@@ -337,7 +390,7 @@ const CSV_HEADER: [&str; 21] = [
 /// `kanegen simulate mga-adrc`: flies the paper's gains (the figures) and
 /// the rate-limited variant (summary only), writes `mga-adrc.csv` (every
 /// 10th sample of the paper run), the SVG figures and `summary.md`.
-pub fn run_cli(out: &Path) -> Result<String, String> {
+pub fn run_cli(out: &Path) -> Result<String, MgaError> {
     let paper = simulate(&Options::PAPER)?;
     let limited = simulate(&Options {
         config: MgaAdrcConfig::RATE_LIMITED,
@@ -372,7 +425,7 @@ pub fn run_cli(out: &Path) -> Result<String, String> {
             ]
         })
         .collect();
-    crate::write_csv(&out.join("mga-adrc.csv"), &CSV_HEADER, &rows)?;
+    crate::write_csv(&out.join("mga-adrc.csv"), &CSV_HEADER, &rows).map_err(MgaError::Write)?;
     let series = |f: &dyn Fn(&Sample) -> f64| -> Vec<(f64, f64)> {
         paper.iter().step_by(5).map(|s| (s.t, f(s))).collect()
     };
@@ -449,7 +502,7 @@ pub fn run_cli(out: &Path) -> Result<String, String> {
         ),
     ];
     for (file, fig) in &figures {
-        write_svg(&out.join(file), fig)?;
+        write_svg(&out.join(file), fig).map_err(MgaError::Figure)?;
     }
     let mut report = String::from(
         "# Seed 000 scenario: `kanegen simulate mga-adrc`\n\nMach 6 at 30 km, α* = 3·sign(sin t) + 7 deg, wings retracting 1.376 m → 0 between t = 2 s and 4.5 s; plant: the generated five-body model `mga`, RK4 at 1 kHz. Generated by `cargo run --release -- simulate mga-adrc`.\n\n",
@@ -463,7 +516,6 @@ pub fn run_cli(out: &Path) -> Result<String, String> {
         &summarise(&limited)
             .to_markdown("Rate-limited elevator (MgaAdrcConfig::RATE_LIMITED: 300°/s, β3 = 100)"),
     );
-    std::fs::write(out.join("summary.md"), &report)
-        .map_err(|e| format!("{}: {e}", out.display()))?;
+    crate::write_file(&out.join("summary.md"), &report).map_err(MgaError::Write)?;
     Ok(report)
 }

@@ -247,8 +247,10 @@ pub fn fly_run(c: &Campaign, run: usize) -> Result<RunRecord, CampaignError> {
         variant: c.store.unwrap_or(SmcVariant::Nominal),
         ..RunSpec::nominal(c.scenario.manoeuvre())
     };
-    let (samples, departure) =
-        fly_until_departure(&spec).map_err(|message| CampaignError::Run { run, message })?;
+    let (samples, departure) = fly_until_departure(&spec).map_err(|e| CampaignError::Run {
+        run,
+        message: e.to_string(),
+    })?;
     let s = summarise(&samples);
     let mut trace = Vec::with_capacity(samples.len() / TRACE_EVERY + 1);
     let (mut heading, mut last) = (0.0, samples.first().map_or(0.0, |x| x.state.heading()));
@@ -477,7 +479,7 @@ fn write_envelopes(dir: &Path, c: &Campaign, records: &[RunRecord]) -> Result<()
             ],
         };
         let path = dir.join(format!("{}-envelope-{file}.svg", c.scenario.name()));
-        write_svg(&path, &fig).map_err(CampaignError::Figure)?;
+        write_svg(&path, &fig).map_err(|e| CampaignError::Figure(e.to_string()))?;
     }
     Ok(())
 }

@@ -253,7 +253,8 @@ fn report(spec: &TuneSpec, tuned: &Tuned, out: &Path) -> Result<String, TuneErro
             reference: false,
         }],
     };
-    write_svg_xy(&out.join("convergence.svg"), &fig, "iteration").map_err(TuneError::Io)?;
+    write_svg_xy(&out.join("convergence.svg"), &fig, "iteration")
+        .map_err(|e| TuneError::Io(e.to_string()))?;
     let mut runs: Vec<(&str, Vec<Sample>)> = Vec::new();
     for (name, gains) in [("paper's gains", PAPER_GAINS), ("PSO optimum", g)] {
         let opts = Options {
@@ -261,7 +262,7 @@ fn report(spec: &TuneSpec, tuned: &Tuned, out: &Path) -> Result<String, TuneErro
             duration: 12.5,
             ..Options::PAPER
         };
-        let run = simulate(&opts).map_err(TuneError::Flight)?;
+        let run = simulate(&opts).map_err(|e| TuneError::Flight(e.to_string()))?;
         s.push_str(&format!(
             "\n{}",
             summarise(&run).to_markdown(&format!("12.5 s, {name}"))
@@ -284,7 +285,8 @@ fn report(spec: &TuneSpec, tuned: &Tuned, out: &Path) -> Result<String, TuneErro
             })
             .collect(),
     };
-    write_svg_xy(&out.join("alpha.svg"), &fig, "t [s]").map_err(TuneError::Io)?;
+    write_svg_xy(&out.join("alpha.svg"), &fig, "t [s]")
+        .map_err(|e| TuneError::Io(e.to_string()))?;
     std::fs::write(out.join("summary.md"), &s)
         .map_err(|e| TuneError::Io(format!("{}: {e}", out.display())))?;
     Ok(format!("{s}\nfiles written under {}", out.display()))

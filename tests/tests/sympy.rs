@@ -22,6 +22,7 @@
 //! `.ci/run`, which installs the venv).
 
 use kanegen::emit::emit_kernel;
+use kanegen_compare::nan_max;
 use kanegen_kernels::registry::{self, Arguments, Evaluation};
 use kanegen_models::{workspace_root, REGISTRY};
 use kanegen_tests::reference::TestRng;
@@ -58,17 +59,6 @@ fn draw(rng: &mut TestRng, arg: &str, n: usize) -> Vec<f64> {
             _ => rng.uniform(-1.0, 1.0),
         })
         .collect()
-}
-
-/// The larger of two, NaN if either is (`f64::max` would drop a NaN).
-fn nan_max(a: f64, b: f64) -> f64 {
-    if a.is_nan() || b.is_nan() {
-        f64::NAN
-    } else if b > a {
-        b
-    } else {
-        a
-    }
 }
 
 /// Worst relative difference of `got` against `want` (NaN if any is NaN or

@@ -221,17 +221,7 @@ fn library_sources() -> Vec<String> {
 /// typed errors (issue 15); the list may only shrink: a file not on it that
 /// gains one fails, and a file on it that no longer has one fails too (so the
 /// list is kept exact).
-const STRING_ERROR_DEBT: &[&str] = &[
-    "generator/src/mechanics/kane.rs",
-    "generator/src/rotor/modes.rs",
-    "scenarios/src/fighter/flight.rs",
-    "scenarios/src/fighter/margins.rs",
-    "scenarios/src/fighter/report.rs",
-    "scenarios/src/figures.rs",
-    "scenarios/src/lib.rs",
-    "scenarios/src/mga_adrc.rs",
-    "scenarios/src/rotor.rs",
-];
+const STRING_ERROR_DEBT: &[&str] = &["generator/src/rotor/modes.rs", "scenarios/src/rotor.rs"];
 
 #[test]
 fn no_string_errors_in_libraries() {

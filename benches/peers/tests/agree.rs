@@ -9,18 +9,10 @@ use kanegen_peers::{kanegen as kg, symforce, sympy, wrenfold};
 
 #[path = "../lu.rs"]
 mod lu;
+use kanegen_compare::nan_max;
 use kanegen_tests::reference::mga::{self as hw, Aero, MgaParams, Morphing};
 use kanegen_tests::reference::TestRng;
 use lu::lu_solve;
-
-/// The larger of `a` and `b`, NaN if either is (`f64::max` drops NaN).
-fn nan_max(a: f64, b: f64) -> f64 {
-    if a.is_nan() || b.is_nan() {
-        f64::NAN
-    } else {
-        a.max(b)
-    }
-}
 
 /// max |x|, at least 1; NaN if any element is.
 fn scale_of(want: &[f64]) -> f64 {

@@ -24,6 +24,82 @@ use super::{PointId, System, Vector};
 use crate::expr::{Context, Expr, Func, Node, Symbol};
 use std::collections::HashMap;
 
+/// Why Kane's equations of a system could not be derived: each names what
+/// is inconsistent in the declarations.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum KaneError {
+    /// An error recorded while the system was declared.
+    #[error("{0}")]
+    Declaration(String),
+    /// Mass leaves a body whose inertia is central.
+    #[error(
+        "mass leaves body `{body}`, whose inertia is central: declare its inertia about a reference point (the point its mass properties are measured from)"
+    )]
+    CentralInertia {
+        /// the body
+        body: String,
+    },
+    /// A variable-mass body's mass centre has no offset from its reference point.
+    #[error("body `{body}`: its mass centre is not declared from its reference point")]
+    CentreNotFromReference {
+        /// the body
+        body: String,
+    },
+    /// An ejection port has no offset from its body's reference point.
+    #[error("body `{body}`: the ejection port `{port}` is not declared from its reference point")]
+    PortNotFromReference {
+        /// the body
+        body: String,
+        /// the port
+        port: String,
+    },
+    /// The dependent speeds are not one per constraint.
+    #[error(
+        "{dependent} dependent speed(s) declared for {} constraint(s) ({motion} motion, {configuration} configuration); declare one dependent speed per constraint",
+        motion + configuration
+    )]
+    DependentCount {
+        /// dependent speeds declared
+        dependent: usize,
+        /// motion constraints
+        motion: usize,
+        /// configuration constraints
+        configuration: usize,
+    },
+    /// A dependent speed that is not a generalized speed.
+    #[error("dependent speed `{0}` is not a generalized speed")]
+    NotASpeed(String),
+    /// A dependent speed listed twice.
+    #[error("dependent speed `{0}` is listed twice")]
+    ListedTwice(String),
+    /// A constraint (numbered from 1) is not linear in the speeds.
+    #[error("constraint {0} is not linear in the generalized speeds")]
+    NonlinearConstraint(usize),
+    /// The constraints' coefficient matrix in the dependent speeds (named) is singular.
+    #[error(
+        "the constraints do not determine the dependent speeds {0} (their coefficient matrix is singular); choose other dependent speeds"
+    )]
+    SingularConstraints(String),
+    /// The auxiliary speeds are not one per constraint force.
+    #[error(
+        "{auxiliary} auxiliary speed(s) for {forces} constraint force(s); declare one auxiliary speed per constraint force"
+    )]
+    AuxiliaryCount {
+        /// auxiliary speeds
+        auxiliary: usize,
+        /// constraint forces
+        forces: usize,
+    },
+    /// A constraint force enters an auxiliary speed's equation nonlinearly.
+    #[error("a constraint force enters nonlinearly")]
+    NonlinearConstraintForce,
+    /// The auxiliary speeds' equations are singular in the constraint forces.
+    #[error(
+        "the auxiliary speeds do not determine the constraint forces (apply each constraint force along a direction its auxiliary velocity has)"
+    )]
+    UndeterminedConstraintForces,
+}
+
 /// Kane's equations of a system, with constraints eliminated.
 pub struct Equations {
     /// The independent speeds (the state's speeds), in declaration order.
@@ -69,9 +145,9 @@ impl System {
     /// solving the auxiliary speeds' equations for the constraint forces.
     /// Errors name what is inconsistent (counts, nonlinear constraints, a
     /// singular constraint matrix).
-    pub fn kane(&mut self) -> Result<Equations, String> {
+    pub fn kane(&mut self) -> Result<Equations, KaneError> {
         if let Some(e) = self.errors.first() {
-            return Err(e.clone());
+            return Err(KaneError::Declaration(e.clone()));
         }
         self.check_constraint_declarations()?;
         let udot: Vec<Symbol> = self
@@ -199,7 +275,7 @@ impl System {
     /// Seed 001's eqs. (45)–(47) for every body mass leaves: ṁ = Σ ṁₖ,
     /// ṙ_cg = Σ ṁₖ (r_eₖ − r_cg)/m, İ_o = Σ ṁₖ (|r_eₖ|² 1 − r_eₖ r_eₖᵀ), with
     /// positions from the body's reference point in its inertia's basis.
-    fn mass_property_rates(&mut self) -> Result<Vec<(String, Expr)>, String> {
+    fn mass_property_rates(&mut self) -> Result<Vec<(String, Expr)>, KaneError> {
         let mut out = Vec::new();
         let mut bodies: Vec<usize> = self.ejections.iter().map(|e| e.body).collect();
         bodies.sort_unstable();
@@ -216,14 +292,10 @@ impl System {
                 )
             };
             let Some(about) = about else {
-                return Err(format!(
-                    "mass leaves body `{name}`, whose inertia is central: declare its inertia about a reference point (the point its mass properties are measured from)"
-                ));
+                return Err(KaneError::CentralInertia { body: name });
             };
             let Some(r_cg) = self.offset(about, centre) else {
-                return Err(format!(
-                    "body `{name}`: its mass centre is not declared from its reference point"
-                ));
+                return Err(KaneError::CentreNotFromReference { body: name });
             };
             let r_cg = self.express(&r_cg, frame);
             let zero = self.ctx.zero();
@@ -236,10 +308,10 @@ impl System {
                 .collect();
             for (at, rate) in ports {
                 let Some(r_e) = self.offset(about, at) else {
-                    return Err(format!(
-                        "body `{name}`: the ejection port `{}` is not declared from its reference point",
-                        self.point_name(at)
-                    ));
+                    return Err(KaneError::PortNotFromReference {
+                        body: name,
+                        port: self.point_name(at).to_string(),
+                    });
                 };
                 let r_e = self.express(&r_e, frame);
                 m_dot = self.ctx.add(m_dot, rate);
@@ -272,29 +344,21 @@ impl System {
         Ok(out)
     }
 
-    fn check_constraint_declarations(&self) -> Result<(), String> {
+    fn check_constraint_declarations(&self) -> Result<(), KaneError> {
         let n_constraints = self.motion_constraints.len() + self.configuration_constraints.len();
         if self.dependent.len() != n_constraints {
-            return Err(format!(
-                "{} dependent speed(s) declared for {} constraint(s) ({} motion, {} configuration); declare one dependent speed per constraint",
-                self.dependent.len(),
-                n_constraints,
-                self.motion_constraints.len(),
-                self.configuration_constraints.len()
-            ));
+            return Err(KaneError::DependentCount {
+                dependent: self.dependent.len(),
+                motion: self.motion_constraints.len(),
+                configuration: self.configuration_constraints.len(),
+            });
         }
         for (i, d) in self.dependent.iter().enumerate() {
             if !self.u.contains(d) {
-                return Err(format!(
-                    "dependent speed `{}` is not a generalized speed",
-                    self.ctx.symbol_name(*d)
-                ));
+                return Err(KaneError::NotASpeed(self.ctx.symbol_name(*d).to_string()));
             }
             if self.dependent[..i].contains(d) {
-                return Err(format!(
-                    "dependent speed `{}` is listed twice",
-                    self.ctx.symbol_name(*d)
-                ));
+                return Err(KaneError::ListedTwice(self.ctx.symbol_name(*d).to_string()));
             }
         }
         Ok(())
@@ -413,7 +477,7 @@ impl System {
         &mut self,
         udot: &[Symbol],
         aux_zero: &HashMap<Symbol, Expr>,
-    ) -> Result<Elimination, String> {
+    ) -> Result<Elimination, KaneError> {
         let zero = self.ctx.zero();
         let mut residuals = self.motion_constraints.clone();
         let first = self.first_derivative_map();
@@ -457,10 +521,7 @@ impl System {
                 .collect();
             let free = self.ctx.free_symbols(&coeffs);
             if free.iter().any(|s| self.u.contains(s)) {
-                return Err(format!(
-                    "constraint {} is not linear in the generalized speeds",
-                    row + 1
-                ));
+                return Err(KaneError::NonlinearConstraint(row + 1));
             }
         }
         let names = self
@@ -472,10 +533,7 @@ impl System {
         let scaled =
             super::linalg::gauss_solve_scaled(&mut self.ctx, &coeff_dep, &rhs, independent.len());
         let Some((x, scaled_pivots)) = scaled else {
-            return Err(format!(
-                "the constraints do not determine the dependent speeds {} (their coefficient matrix is singular); choose other dependent speeds",
-                names
-            ));
+            return Err(KaneError::SingularConstraints(names));
         };
         let pivots = scaled_pivots
             .iter()
@@ -533,7 +591,7 @@ impl System {
     fn solve_constraint_forces(
         &mut self,
         aux_rows: &[Expr],
-    ) -> Result<(Vec<Symbol>, Vec<Expr>), String> {
+    ) -> Result<(Vec<Symbol>, Vec<Expr>), KaneError> {
         let mut lambdas: Vec<Symbol> = Vec::new();
         for cf in &self.constraint_forces {
             if !lambdas.contains(&cf.magnitude) {
@@ -541,11 +599,10 @@ impl System {
             }
         }
         if lambdas.len() != aux_rows.len() {
-            return Err(format!(
-                "{} auxiliary speed(s) for {} constraint force(s); declare one auxiliary speed per constraint force",
-                aux_rows.len(),
-                lambdas.len()
-            ));
+            return Err(KaneError::AuxiliaryCount {
+                auxiliary: aux_rows.len(),
+                forces: lambdas.len(),
+            });
         }
         if lambdas.is_empty() {
             return Ok((vec![], vec![]));
@@ -564,14 +621,14 @@ impl System {
                 .collect();
             let free = self.ctx.free_symbols(&coeffs);
             if free.iter().any(|s| lambdas.contains(s)) {
-                return Err("a constraint force enters nonlinearly".into());
+                return Err(KaneError::NonlinearConstraintForce);
             }
             k.push(coeffs);
             let h = self.ctx.subst(row, &lambda_zero);
             rhs.push(vec![self.ctx.neg(h)]);
         }
         let Some((x, _)) = super::gauss_solve(&mut self.ctx, &k, &rhs) else {
-            return Err("the auxiliary speeds do not determine the constraint forces (apply each constraint force along a direction its auxiliary velocity has)".into());
+            return Err(KaneError::UndeterminedConstraintForces);
         };
         Ok((lambdas, x.into_iter().map(|r| r[0]).collect()))
     }

@@ -157,7 +157,10 @@ impl System {
             model: name.to_string(),
             message,
         };
-        let eqs = self.kane().map_err(&model_error)?;
+        let eqs = self.kane().map_err(|source| crate::Error::Kane {
+            model: name.to_string(),
+            source,
+        })?;
         let n = eqs.speeds.len();
         let nq = self.q.len();
         let c = &mut self.ctx;

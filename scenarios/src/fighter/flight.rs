@@ -2,59 +2,68 @@
 //! loop gain or delay (for the margins), the actuators, the store's firing
 //! (eq. 52) and the plant's step, until the end or a departure.
 
-use super::{Channel, Manoeuvre, RunSpec, Sample, DEG, DT, FIRE_TIME};
+use super::{Channel, FighterError, Manoeuvre, RunSpec, Sample, DT, FIRE_TIME};
 use kanegen_flight::actuators::{ActuatorSet, ActuatorSetLimits, EffectorPositions};
-use kanegen_flight::attitude::{quat_from_euler, State};
-use kanegen_flight::fighter_aero::{
-    trim_level_flight, AeroUncertainty, FighterAero, MassProperties, Propulsion, Trim,
-};
+use kanegen_flight::attitude::State;
+use kanegen_flight::fighter_aero::{FighterAero, MassProperties, Propulsion};
 use kanegen_flight::manoeuvres::{Cobra, Herbst, Reference};
 use kanegen_flight::smc::{
-    ControlModel, Deflections, Measurements, Smc, SmcConfig, SmcGains, SmcVariant,
+    ControlModel, Deflections, Smc, SmcConfig, SmcError, SmcGains, SmcVariant,
 };
-use kanegen_loops::fighter::{fire_store, rk4, Aircraft, STORE_MASS, STORE_POSITION};
+use kanegen_loops::fighter::{
+    fire_store, measurements, rk4, trim, trimmed_start, Aircraft, STORE_MASS, STORE_POSITION,
+};
+use kanegen_loops::RunError;
 use std::collections::VecDeque;
 
-pub(super) fn trim() -> Result<Trim, String> {
-    trim_level_flight(
-        &FighterAero::PAPER,
-        &Propulsion::PAPER,
-        &MassProperties::PAPER,
-        3000.0,
-        0.6,
-        25.0 * DEG,
-    )
-    .map_err(|e| format!("trim: {e}"))
+/// A departure from controlled flight at time `t` (s).
+#[derive(Clone, Copy, Debug)]
+pub enum Departure {
+    /// The controller refused the state.
+    Controller {
+        /// When.
+        t: f64,
+        /// Why.
+        error: SmcError,
+    },
+    /// The plant could not be stepped.
+    Plant {
+        /// When.
+        t: f64,
+        /// Why.
+        error: RunError,
+    },
+    /// The state left the flight envelope (not finite, airspeed below
+    /// 5 m/s or below the ground).
+    Departed {
+        /// When.
+        t: f64,
+    },
 }
 
-pub(super) fn measurements(s: &State, eff: &EffectorPositions) -> Measurements {
-    Measurements {
-        velocity: s.v,
-        rates: s.w,
-        down: s.down(),
-        altitude: -s.pos[2],
-        deflections: Deflections {
-            elevator: eff.elevator,
-            aileron: eff.aileron,
-            rudder: eff.rudder,
-            pitch_vector: eff.pitch_vector,
-            yaw_vector: eff.yaw_vector,
-        },
-        throttle: eff.throttle,
+impl std::fmt::Display for Departure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Departure::Controller { t, error } => write!(f, "t = {t:.3} s: {error}"),
+            Departure::Plant { t, error } => write!(f, "t = {t:.3} s: {error}"),
+            Departure::Departed { t } => write!(f, "the aircraft departed at t = {t:.2} s"),
+        }
     }
 }
 
 /// Flies one run.
-pub fn fly(spec: &RunSpec) -> Result<Vec<Sample>, String> {
+pub fn fly(spec: &RunSpec) -> Result<Vec<Sample>, FighterError> {
     match fly_until_departure(spec)? {
         (run, None) => Ok(run),
-        (_, Some(e)) => Err(e),
+        (_, Some(e)) => Err(FighterError::Departure(e)),
     }
 }
 
 /// Flies one run; on a departure from controlled flight returns the
 /// samples so far with the reason.
-pub fn fly_until_departure(spec: &RunSpec) -> Result<(Vec<Sample>, Option<String>), String> {
+pub fn fly_until_departure(
+    spec: &RunSpec,
+) -> Result<(Vec<Sample>, Option<Departure>), FighterError> {
     let mut flight = Flight::new(spec)?;
     let duration = match spec.manoeuvre {
         Manoeuvre::Cobra => 16.0,
@@ -108,8 +117,8 @@ struct Flight {
 
 impl Flight {
     /// Trimmed level flight at the start of the run.
-    fn new(spec: &RunSpec) -> Result<Flight, String> {
-        let tr = trim()?;
+    fn new(spec: &RunSpec) -> Result<Flight, FighterError> {
+        let tr = trim().map_err(FighterError::Trim)?;
         let (gains, profile) = match spec.manoeuvre {
             Manoeuvre::Cobra => (
                 SmcGains::COBRA,
@@ -122,29 +131,11 @@ impl Flight {
         };
         let before = MassProperties::PAPER;
         let after = before.with_point_mass(-STORE_MASS, STORE_POSITION);
-        let ac = Aircraft {
-            aero: FighterAero::PAPER.with_uncertainty(AeroUncertainty::random(spec.seed, 0.10)),
-            propulsion: Propulsion::PAPER,
-            mass: before,
-        };
-        let smc = Smc::new(SmcConfig::paper(gains, spec.variant)).map_err(|e| e.to_string())?;
-        let trim_eff = EffectorPositions {
-            elevator: tr.elevator,
-            throttle: tr.throttle,
-            ..EffectorPositions::default()
-        };
-        let actuators =
-            ActuatorSet::new(&ActuatorSetLimits::PAPER, &trim_eff).map_err(|e| e.to_string())?;
-        let s = State {
-            pos: [0.0, 0.0, -3000.0],
-            quat: quat_from_euler(0.0, tr.alpha, 0.0),
-            v: [
-                tr.airspeed * tr.alpha.cos(),
-                0.0,
-                tr.airspeed * tr.alpha.sin(),
-            ],
-            w: [0.0; 3],
-        };
+        let ac = Aircraft::uncertain(spec.seed, before);
+        let smc = Smc::new(SmcConfig::paper(gains, spec.variant)).map_err(FighterError::Smc)?;
+        let (s, trim_eff) = trimmed_start(&tr);
+        let actuators = ActuatorSet::new(&ActuatorSetLimits::PAPER, &trim_eff)
+            .map_err(FighterError::Actuators)?;
         Ok(Flight {
             spec: *spec,
             profile,
@@ -171,8 +162,8 @@ impl Flight {
 
     /// Eq. (52): the jump of the speeds with the mass properties before the
     /// store leaves; then the store's point mass is gone.
-    fn fire_store(&mut self, t: f64) -> Result<(), String> {
-        self.s = fire_store(&self.ac, &self.s, t).map_err(|e| e.to_string())?;
+    fn fire_store(&mut self, t: f64) -> Result<(), FighterError> {
+        self.s = fire_store(&self.ac, &self.s, t).map_err(FighterError::Plant)?;
         self.ac.mass = self.after;
         self.fired = true;
         Ok(())
@@ -224,7 +215,7 @@ impl Flight {
     /// One step at time `t`: fire the store when due, control, record the
     /// sample, drive the actuators, integrate. `Some(reason)` on a departure
     /// from controlled flight.
-    fn step(&mut self, t: f64, out: &mut Vec<Sample>) -> Result<Option<String>, String> {
+    fn step(&mut self, t: f64, out: &mut Vec<Sample>) -> Result<Option<Departure>, FighterError> {
         if self.spec.ejection && !self.fired && t >= FIRE_TIME {
             self.fire_store(t)?;
         }
@@ -240,7 +231,7 @@ impl Flight {
             .step(&measurements(&self.s, &eff), &r.commands, &model, DT)
         {
             Ok(c) => c,
-            Err(e) => return Ok(Some(format!("t = {t:.3} s: {e}"))),
+            Err(error) => return Ok(Some(Departure::Controller { t, error })),
         };
         out.push(Sample {
             t,
@@ -254,15 +245,15 @@ impl Flight {
         let eff = self
             .actuators
             .step(&command, DT)
-            .map_err(|e| e.to_string())?;
+            .map_err(FighterError::Actuators)?;
         let s = match rk4(&self.ac, &self.s, &eff, DT) {
             Ok(next) => next,
-            Err(e) => return Ok(Some(format!("t = {t:.3} s: {e}"))),
+            Err(error) => return Ok(Some(Departure::Plant { t, error })),
         };
         self.s = s;
         if !(s.v.iter().chain(&s.w).all(|x| x.is_finite()) && s.airspeed() > 5.0 && -s.pos[2] > 0.0)
         {
-            return Ok(Some(format!("the aircraft departed at t = {t:.2} s")));
+            return Ok(Some(Departure::Departed { t }));
         }
         Ok(None)
     }

@@ -9,7 +9,7 @@
 
 use super::flight::{fly, fly_until_departure};
 use super::summary::{oscillation_period, tail_error};
-use super::{Channel, Manoeuvre, RunSpec, Sample};
+use super::{Channel, FighterError, Manoeuvre, RunSpec, Sample};
 
 /// Whether a run settles: its α error and rates over the last 3 s (after
 /// the manoeuvre) stay below 3× those of the reference run.
@@ -51,9 +51,12 @@ fn critical(
     (mut lo, mut hi): (f64, f64),
     geometric: bool,
     set: fn(&RunSpec, f64) -> RunSpec,
-) -> Result<(f64, f64), String> {
+) -> Result<(f64, f64), FighterError> {
     if settles(&set(base, hi), baseline) {
-        return Err(format!("{:?} channel: still settles at {hi}", base.channel));
+        return Err(FighterError::StillSettles {
+            channel: base.channel,
+            at: hi,
+        });
     }
     for _ in 0..9 {
         let mid = if geometric {
@@ -71,7 +74,7 @@ fn critical(
 }
 
 /// The §3.2 estimate for one channel of the nominal Herbst.
-pub fn channel_margins(channel: Channel) -> Result<ChannelMargins, String> {
+pub fn channel_margins(channel: Channel) -> Result<ChannelMargins, FighterError> {
     let base = RunSpec {
         channel,
         ..RunSpec::nominal(Manoeuvre::Herbst)
@@ -107,7 +110,7 @@ pub fn channel_margins(channel: Channel) -> Result<ChannelMargins, String> {
 }
 
 /// Both channels' margins (α, then bank), computed in parallel.
-pub fn margins() -> Result<[ChannelMargins; 2], String> {
+pub fn margins() -> Result<[ChannelMargins; 2], FighterError> {
     let (alpha, bank) = rayon::join(
         || channel_margins(Channel::Alpha),
         || channel_margins(Channel::Bank),

@@ -6,15 +6,7 @@
 
 use super::{Sample, DEG};
 pub use kanegen_loops::fighter::{summarise, Summary};
-
-/// The larger of two values, NaN if either is (`f64::max` drops NaN).
-pub fn nan_max(a: f64, b: f64) -> f64 {
-    if a.is_nan() || b.is_nan() {
-        f64::NAN
-    } else {
-        a.max(b)
-    }
-}
+use kanegen_loops::nan_max;
 
 /// Largest deviation of the ground track from the initial line to the side
 /// opposite the turn (the sign of `heading_change_deg`), m: the paper's

@@ -28,6 +28,65 @@
 use crate::reference::rigid_body::RigidBody;
 use std::path::{Path, PathBuf};
 
+/// Why a check-case file could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum NescError {
+    /// The text has no header line.
+    #[error("empty file: no header line")]
+    Empty,
+    /// A field of a data row is not a number (lines numbered from 1).
+    #[error("line {line}: field {field:?} is not a number: {source}")]
+    NotANumber {
+        /// the line
+        line: usize,
+        /// the field as written
+        field: String,
+        /// why it does not parse
+        source: std::num::ParseFloatError,
+    },
+    /// A data row has another number of fields than the header.
+    #[error("line {line}: {fields} fields, header has {header}")]
+    FieldCount {
+        /// the line
+        line: usize,
+        /// fields in the row
+        fields: usize,
+        /// fields in the header
+        header: usize,
+    },
+    /// A file could not be read.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// the file
+        path: PathBuf,
+        /// why
+        source: std::io::Error,
+    },
+    /// A file's contents are malformed.
+    #[error("{}: {source}", path.display())]
+    InFile {
+        /// the file
+        path: PathBuf,
+        /// what is wrong
+        source: Box<NescError>,
+    },
+    /// A DAVE-ML file has no numeric `initialValue` for a `varID`.
+    #[error("{}: no numeric initialValue for varID {var_id}", path.display())]
+    NoValue {
+        /// the file
+        path: PathBuf,
+        /// the variable
+        var_id: String,
+    },
+}
+
+fn read_text(path: &Path) -> Result<String, NescError> {
+    std::fs::read_to_string(path).map_err(|source| NescError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
 /// A numeric CSV table: column names from the header line and one `Vec` of
 /// values per data row (every row has `columns.len()` values).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -51,12 +110,12 @@ impl Table {
 /// numbers (as in the NESC check-case files). Blank lines are ignored; a row
 /// with the wrong number of fields or a field that is not a number is an
 /// error naming the line.
-pub fn parse(text: &str) -> Result<Table, String> {
+pub fn parse(text: &str) -> Result<Table, NescError> {
     let mut lines = text
         .lines()
         .enumerate()
         .filter(|(_, l)| !l.trim().is_empty());
-    let (_, header) = lines.next().ok_or("empty file: no header line")?;
+    let (_, header) = lines.next().ok_or(NescError::Empty)?;
     let columns: Vec<String> = header.split(',').map(|c| c.trim().to_string()).collect();
     let mut rows = Vec::new();
     for (n, line) in lines {
@@ -65,16 +124,19 @@ pub fn parse(text: &str) -> Result<Table, String> {
             .map(|f| {
                 f.trim()
                     .parse::<f64>()
-                    .map_err(|e| format!("line {}: field {f:?} is not a number: {e}", n + 1))
+                    .map_err(|source| NescError::NotANumber {
+                        line: n + 1,
+                        field: f.to_string(),
+                        source,
+                    })
             })
-            .collect::<Result<Vec<f64>, String>>()?;
+            .collect::<Result<Vec<f64>, NescError>>()?;
         if row.len() != columns.len() {
-            return Err(format!(
-                "line {}: {} fields, header has {}",
-                n + 1,
-                row.len(),
-                columns.len()
-            ));
+            return Err(NescError::FieldCount {
+                line: n + 1,
+                fields: row.len(),
+                header: columns.len(),
+            });
         }
         rows.push(row);
     }
@@ -82,9 +144,11 @@ pub fn parse(text: &str) -> Result<Table, String> {
 }
 
 /// Loads a check-case CSV file (see [`parse`]); errors name the file.
-pub fn load(path: &Path) -> Result<Table, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+pub fn load(path: &Path) -> Result<Table, NescError> {
+    parse(&read_text(path)?).map_err(|e| NescError::InFile {
+        path: path.to_path_buf(),
+        source: Box::new(e),
+    })
 }
 
 /// The directory holding the NESC check-case files, `tests/data/nesc/` of
@@ -117,12 +181,14 @@ pub fn dml_initial_value(dml: &str, var_id: &str) -> Option<f64> {
 /// The products are taken as the positive integrals `∫x y dm` etc. of the
 /// [`RigidBody`] convention (AIAA S-119 lists them that way); for the brick
 /// they are all zero, so the sign convention has no effect here.
-pub fn brick_inertia() -> Result<RigidBody, String> {
+pub fn brick_inertia() -> Result<RigidBody, NescError> {
     let path = data_dir().join("brick_inertia.dml");
-    let dml = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let dml = read_text(&path)?;
     let get = |id: &str| {
-        dml_initial_value(&dml, id)
-            .ok_or_else(|| format!("{}: no numeric initialValue for varID {id}", path.display()))
+        dml_initial_value(&dml, id).ok_or_else(|| NescError::NoValue {
+            path: path.clone(),
+            var_id: id.to_string(),
+        })
     };
     Ok(RigidBody {
         m: get("XMASS")?,
@@ -154,8 +220,9 @@ mod tests {
 
     #[test]
     fn parse_rejects_malformed_rows() {
-        assert!(parse("a,b\n1,2\n3\n").unwrap_err().contains("line 3"));
-        assert!(parse("a,b\n1,x\n").unwrap_err().contains("line 2"));
+        let message = |text: &str| parse(text).unwrap_err().to_string();
+        assert!(message("a,b\n1,2\n3\n").contains("line 3"));
+        assert!(message("a,b\n1,x\n").contains("line 2"));
         assert!(parse("").is_err());
         let t = parse("a, b\n1,-0.0\n\n2.5E1,3e-2\n").unwrap();
         assert_eq!(t.columns, ["a", "b"]);
