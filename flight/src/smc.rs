@@ -355,6 +355,18 @@ pub struct ControlModel {
     pub mass: MassProperties,
 }
 
+impl ControlModel {
+    /// The paper's nominal aerodynamics and propulsion with the mass
+    /// properties the controller assumes.
+    pub fn paper(mass: MassProperties) -> Self {
+        ControlModel {
+            aero: FighterAero::PAPER,
+            propulsion: Propulsion::PAPER,
+            mass,
+        }
+    }
+}
+
 /// Airspeed and wind-axis angles of a velocity with an attitude.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WindState {

@@ -17,6 +17,8 @@ use kanegen_flight::adrc::{MgaAdrc, MgaAdrcConfig};
 use kanegen_flight::atmosphere::us1976;
 use kanegen_flight::mga_aero::{forces, pitch_control_gain, trim_elevator, AeroParams, AeroState};
 use kanegen_loops::integrate::rk4_infallible;
+/// The command α* = 3 sign(sin t) + 7 deg (the scenario's).
+use kanegen_loops::mga_adrc::alpha_command as alpha_cmd;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 const MASS: f64 = 1550.0 + 4.0 * 30.0;
@@ -45,18 +47,6 @@ fn extension(t: f64) -> f64 {
     } else {
         0.0
     }
-}
-
-fn alpha_cmd(t: f64) -> f64 {
-    let s = t.sin();
-    let sign = if s > 0.0 {
-        1.0
-    } else if s < 0.0 {
-        -1.0
-    } else {
-        0.0
-    };
-    (3.0 * sign + 7.0) * DEG
 }
 
 /// State: V, γ, θ, r, h.

@@ -11,10 +11,9 @@
 mod common;
 
 use common::*;
+use kanegen_compare::{nan_max, nan_min};
 use kanegen_flight::actuators::{ActuatorSetLimits, EffectorPositions};
-use kanegen_flight::fighter_aero::{
-    trim_level_flight, AeroUncertainty, FighterAero, MassProperties, Propulsion, Trim,
-};
+use kanegen_flight::fighter_aero::{FighterAero, MassProperties, Propulsion, Trim};
 use kanegen_flight::manoeuvres::{Cobra, Herbst, Reference};
 use kanegen_flight::smc::{
     outer_model, wind_state, Allocation, Commands, ControlModel, Deflections, Smc, SmcConfig,
@@ -23,48 +22,9 @@ use kanegen_flight::smc::{
 
 const DT: f64 = 0.002;
 
+/// Trimmed level flight at Mach 0.6, 3000 m (`kanegen_loops::fighter::trim`).
 fn trim() -> Trim {
-    trim_level_flight(
-        &FighterAero::PAPER,
-        &Propulsion::PAPER,
-        &MassProperties::PAPER,
-        3000.0,
-        0.6,
-        25.0 * DEG,
-    )
-    .expect("trim")
-}
-
-fn initial(t: &Trim) -> (State, EffectorPositions) {
-    let s = State {
-        v: [t.airspeed * t.alpha.cos(), 0.0, t.airspeed * t.alpha.sin()],
-        w: [0.0; 3],
-        quat: quat_from_euler(0.0, t.alpha, 0.0),
-        pos: [0.0, 0.0, -3000.0],
-    };
-    let e = EffectorPositions {
-        elevator: t.elevator,
-        throttle: t.throttle,
-        ..EffectorPositions::default()
-    };
-    (s, e)
-}
-
-fn model(mass: MassProperties) -> ControlModel {
-    ControlModel {
-        aero: FighterAero::PAPER,
-        propulsion: Propulsion::PAPER,
-        mass,
-    }
-}
-
-/// The "true" aircraft: the paper's ±10 % random uncertainty on the data.
-fn plant(seed: u64, mass: MassProperties) -> Aircraft {
-    Aircraft {
-        aero: FighterAero::PAPER.with_uncertainty(AeroUncertainty::random(seed, 0.10)),
-        propulsion: Propulsion::PAPER,
-        mass,
-    }
+    fighter::trim().expect("trim")
 }
 
 fn run(
@@ -77,7 +37,7 @@ fn run(
     duration: f64,
 ) -> Summary {
     let t = trim();
-    let (s0, e0) = initial(&t);
+    let (s0, e0) = fighter::trimmed_start(&t);
     let mut cfg = SmcConfig::paper(gains, variant);
     cfg.allocation = allocation;
     let mut smc = Smc::new(cfg).expect("config");
@@ -137,13 +97,13 @@ fn time_scale_separation_from_the_gains() {
              outer poles {:?}, inner poles {:?}",
             tc.outer, tc.inner, tc.outer_poles, tc.inner_poles
         );
-        let slowest_inner = tc.inner.iter().cloned().fold(0.0, f64::max);
-        let fastest_outer = tc.outer.iter().cloned().fold(f64::MAX, f64::min);
+        let slowest_inner = tc.inner.iter().cloned().fold(0.0, nan_max);
+        let fastest_outer = tc.outer.iter().cloned().fold(f64::MAX, nan_min);
         assert!(
             fastest_outer / slowest_inner > 9.5,
             "outer/inner separation"
         );
-        let fastest_inner = tc.inner.iter().cloned().fold(f64::MAX, f64::min);
+        let fastest_inner = tc.inner.iter().cloned().fold(f64::MAX, nan_min);
         assert!(fastest_inner / actuator > 3.0, "inner/actuator separation");
     }
     let h = SmcGains::HERBST.time_constants();
@@ -201,7 +161,7 @@ fn outer_loop_kinematics_match_the_plant() {
             propulsion: Propulsion::PAPER,
             mass,
         };
-        let m = model(mass);
+        let m = ControlModel::paper(mass);
         for k in 0..5 {
             let (s, e) = sample_state(k);
             let meas = measurements(&s, &e);
@@ -243,7 +203,9 @@ fn step_once(variant: SmcVariant, mass: MassProperties) -> (Deflections, Smc) {
         ..Commands::default()
     };
     let mut smc = Smc::new(SmcConfig::paper(SmcGains::HERBST, variant)).expect("config");
-    let d = smc.step(&meas, &cmd, &model(mass), DT).expect("step");
+    let d = smc
+        .step(&meas, &cmd, &ControlModel::paper(mass), DT)
+        .expect("step");
     (d, smc)
 }
 
@@ -309,7 +271,7 @@ fn allocation_meets_the_moment_demand_when_unconstrained() {
 fn bad_inputs_are_errors_and_leave_the_state_alone() {
     let (s, e) = sample_state(1);
     let good = measurements(&s, &e);
-    let m = model(MassProperties::PAPER);
+    let m = ControlModel::paper(MassProperties::PAPER);
     let mut smc = Smc::new(SmcConfig::paper(SmcGains::COBRA, SmcVariant::Nominal)).unwrap();
     smc.step(&good, &Commands::default(), &m, DT).unwrap();
     let before = smc;
@@ -345,8 +307,8 @@ fn bad_inputs_are_errors_and_leave_the_state_alone() {
 fn nominal_cobra() {
     let t = trim();
     let cobra = Cobra::paper(t.alpha, t.throttle);
-    let ac = plant(1, MassProperties::PAPER);
-    let m = model(MassProperties::PAPER);
+    let ac = Aircraft::uncertain(1, MassProperties::PAPER);
+    let m = ControlModel::paper(MassProperties::PAPER);
     let end = cobra.end() + 5.0;
     let pinv = run(
         SmcGains::COBRA,
@@ -383,8 +345,8 @@ fn nominal_cobra() {
 fn nominal_herbst() {
     let t = trim();
     let herbst = Herbst::paper(t.alpha, t.throttle);
-    let ac = plant(1, MassProperties::PAPER);
-    let m = model(MassProperties::PAPER);
+    let ac = Aircraft::uncertain(1, MassProperties::PAPER);
+    let m = ControlModel::paper(MassProperties::PAPER);
     let end = herbst.end() + 5.0;
     let pinv = run(
         SmcGains::HERBST,
@@ -437,13 +399,16 @@ fn cobra_after_store_release() {
     let cobra = Cobra::paper(t.alpha, t.throttle);
     let mass = MassProperties::PAPER.with_point_mass(-900.0, [0.0, -1.76, 0.45]);
     println!("CG after release: {:?} m", mass.cg);
-    let ac = plant(1, mass);
+    let ac = Aircraft::uncertain(1, mass);
     let end = cobra.end() + 5.0;
     let mut out = Vec::new();
     for (variant, m) in [
-        (SmcVariant::Nominal, model(MassProperties::PAPER)),
-        (SmcVariant::AdHoc, model(mass)),
-        (SmcVariant::Accurate, model(mass)),
+        (
+            SmcVariant::Nominal,
+            ControlModel::paper(MassProperties::PAPER),
+        ),
+        (SmcVariant::AdHoc, ControlModel::paper(mass)),
+        (SmcVariant::Accurate, ControlModel::paper(mass)),
     ] {
         let s = run(
             SmcGains::COBRA,

@@ -8,9 +8,9 @@
 use kanegen_flight::actuators::{ActuatorSet, ActuatorSetLimits, EffectorPositions};
 pub use kanegen_flight::attitude::{quat_from_euler, State};
 use kanegen_flight::manoeuvres::Reference;
-use kanegen_flight::smc::{ControlModel, Deflections, Measurements, Smc};
+use kanegen_flight::smc::{ControlModel, Smc};
 pub use kanegen_flight::vec3::cross;
-pub use kanegen_loops::fighter::{self, summarise, Aircraft, Sample, Summary};
+pub use kanegen_loops::fighter::{self, measurements, summarise, Aircraft, Sample, Summary};
 
 pub const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -18,23 +18,6 @@ pub const DEG: f64 = std::f64::consts::PI / 180.0;
 /// renormalised).
 pub fn rk4(ac: &Aircraft, s: &State, eff: &EffectorPositions, dt: f64) -> State {
     fighter::rk4(ac, s, eff, dt).expect("the plant flies")
-}
-
-pub fn measurements(s: &State, eff: &EffectorPositions) -> Measurements {
-    Measurements {
-        velocity: s.v,
-        rates: s.w,
-        down: s.down(),
-        altitude: s.altitude(),
-        deflections: Deflections {
-            elevator: eff.elevator,
-            aileron: eff.aileron,
-            rudder: eff.rudder,
-            pitch_vector: eff.pitch_vector,
-            yaw_vector: eff.yaw_vector,
-        },
-        throttle: eff.throttle,
-    }
 }
 
 /// Fly `reference` with `smc` on `plant` from `initial`, actuators at

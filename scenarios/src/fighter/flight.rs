@@ -5,7 +5,7 @@
 use super::{Channel, FighterError, Manoeuvre, RunSpec, Sample, DT, FIRE_TIME};
 use kanegen_flight::actuators::{ActuatorSet, ActuatorSetLimits, EffectorPositions};
 use kanegen_flight::attitude::State;
-use kanegen_flight::fighter_aero::{FighterAero, MassProperties, Propulsion};
+use kanegen_flight::fighter_aero::MassProperties;
 use kanegen_flight::manoeuvres::{Cobra, Herbst, Reference};
 use kanegen_flight::smc::{
     ControlModel, Deflections, Smc, SmcConfig, SmcError, SmcGains, SmcVariant,
@@ -221,11 +221,7 @@ impl Flight {
         }
         let eff = self.actuators.positions();
         let r = self.profile.reference(t);
-        let model = ControlModel {
-            aero: FighterAero::PAPER,
-            propulsion: Propulsion::PAPER,
-            mass: self.model_mass(),
-        };
+        let model = ControlModel::paper(self.model_mass());
         let cmd = match self
             .smc
             .step(&measurements(&self.s, &eff), &r.commands, &model, DT)
