@@ -41,78 +41,7 @@ pub use margins::{margins, ChannelMargins};
 pub use report::{run_cobra, run_herbst};
 pub use summary::{opposite_deviation, summarise, Summary};
 
-use crate::figures::FigureError;
-use crate::WriteError;
-use kanegen_flight::actuators::ActuatorError;
-use kanegen_flight::fighter_aero::TrimError;
-use kanegen_flight::smc::{SmcError, SmcVariant};
-use kanegen_loops::RunError;
-
-/// Why a run, the margins or the report of seed 001 failed.
-#[derive(Debug)]
-pub enum FighterError {
-    /// No level-flight trim.
-    Trim(TrimError),
-    /// The controller could not be made.
-    Smc(SmcError),
-    /// The actuators refused a position or a command.
-    Actuators(ActuatorError),
-    /// The store could not be fired.
-    Plant(RunError),
-    /// A run that had to finish departed from controlled flight.
-    Departure(Departure),
-    /// The margins' bisection found no upper bound: the channel still
-    /// settles at the largest gain or delay tried.
-    StillSettles {
-        /// The channel.
-        channel: Channel,
-        /// The largest value tried.
-        at: f64,
-    },
-    /// A CSV or summary file could not be written.
-    Write(WriteError),
-    /// A figure could not be written.
-    Figure(FigureError),
-}
-
-impl std::fmt::Display for FighterError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            FighterError::Trim(e) => write!(f, "trim: {e}"),
-            FighterError::Smc(e) => write!(f, "{e}"),
-            FighterError::Actuators(e) => write!(f, "{e}"),
-            FighterError::Plant(e) => write!(f, "{e}"),
-            FighterError::Departure(e) => write!(f, "{e}"),
-            FighterError::StillSettles { channel, at } => {
-                write!(f, "{channel:?} channel: still settles at {at}")
-            }
-            FighterError::Write(e) => write!(f, "{e}"),
-            FighterError::Figure(e) => write!(f, "{e}"),
-        }
-    }
-}
-
-impl std::error::Error for FighterError {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match self {
-            FighterError::Write(e) => Some(e),
-            FighterError::Figure(e) => Some(e),
-            _ => None,
-        }
-    }
-}
-
-impl From<WriteError> for FighterError {
-    fn from(e: WriteError) -> Self {
-        FighterError::Write(e)
-    }
-}
-
-impl From<FigureError> for FighterError {
-    fn from(e: FigureError) -> Self {
-        FighterError::Figure(e)
-    }
-}
+use kanegen_flight::smc::SmcVariant;
 
 pub(super) const DEG: f64 = std::f64::consts::PI / 180.0;
 pub(super) const DT: f64 = 0.002;

@@ -21,6 +21,7 @@
 //! The binary's `montecarlo` and `tune` subcommands call
 //! [`montecarlo::run_campaign`], [`montecarlo::run_merge`] and [`tune::run`].
 
+mod error;
 pub mod fighter;
 pub mod figures;
 pub mod mga_adrc;
@@ -28,6 +29,7 @@ pub mod montecarlo;
 pub mod rotor;
 pub mod tune;
 
+pub use error::{Error, WriteError};
 use kanegen::scenario::Scenario;
 
 /// Every scenario, for the `kanegen` binary.
@@ -53,35 +55,6 @@ pub const SCENARIOS: &[Scenario] = &[
         run: |out| rotor::run_cli(out).map_err(Into::into),
     },
 ];
-
-/// A file of a scenario could not be written (the path is named).
-#[derive(Debug)]
-pub struct WriteError {
-    /// The file.
-    pub path: std::path::PathBuf,
-    /// Why.
-    pub source: std::io::Error,
-}
-
-impl std::fmt::Display for WriteError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.path.display(), self.source)
-    }
-}
-
-impl std::error::Error for WriteError {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        Some(&self.source)
-    }
-}
-
-/// For `rotor.rs`, whose functions still return `Result<_, String>` (its
-/// conversion to typed errors is under way): remove with the last such use.
-impl From<WriteError> for String {
-    fn from(e: WriteError) -> String {
-        e.to_string()
-    }
-}
 
 /// Writes a file of a scenario; the error names the path.
 pub fn write_file(path: &std::path::Path, contents: &str) -> Result<(), WriteError> {

@@ -19,11 +19,11 @@
 //! observers estimate are computed from the plant: f_α = ṙ − g₁ δz (inner
 //! loop) and f_r = α̇ − r (outer loop).
 
-use crate::figures::{write_svg, Curve, Figure, FigureError};
-use crate::WriteError;
-use kanegen_flight::adrc::{AdrcError, MgaAdrc, MgaAdrcConfig};
-use kanegen_flight::atmosphere::{us1976, AtmosphereError};
-use kanegen_flight::mga_aero::{trim_elevator, AeroError, AeroParams};
+use crate::figures::{write_svg, Curve, Figure};
+use crate::Error;
+use kanegen_flight::adrc::{MgaAdrc, MgaAdrcConfig};
+use kanegen_flight::atmosphere::us1976;
+use kanegen_flight::mga_aero::{trim_elevator, AeroParams};
 use kanegen_kernels::mga;
 use kanegen_loops::mga_adrc::{self as plant, air_angles, args, plant_inputs, rk4};
 pub use kanegen_loops::mga_adrc::{alpha_command, extension, EXTENSION_MAX};
@@ -31,59 +31,6 @@ use kanegen_loops::{nan_max, RunError};
 use std::path::Path;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
-
-/// Why the scenario failed.
-#[derive(Debug)]
-pub enum MgaError {
-    /// The start is outside the atmosphere model.
-    Atmosphere(AtmosphereError),
-    /// No trim elevator at the start.
-    Trim(AeroError),
-    /// The controller refused its configuration or its initial state.
-    Controller(AdrcError),
-    /// The controller refused a step at time `t` (s).
-    Step {
-        /// When.
-        t: f64,
-        /// Why.
-        error: AdrcError,
-    },
-    /// The plant failed at time `t` (s).
-    Plant {
-        /// When.
-        t: f64,
-        /// Why.
-        error: RunError,
-    },
-    /// A CSV or summary file could not be written.
-    Write(WriteError),
-    /// A figure could not be written.
-    Figure(FigureError),
-}
-
-impl std::fmt::Display for MgaError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            MgaError::Atmosphere(e) => write!(f, "{e}"),
-            MgaError::Trim(e) => write!(f, "{e}"),
-            MgaError::Controller(e) => write!(f, "{e}"),
-            MgaError::Step { t, error } => write!(f, "t = {t:.3} s: {error}"),
-            MgaError::Plant { t, error } => write!(f, "t = {t:.3} s: {error}"),
-            MgaError::Write(e) => write!(f, "{e}"),
-            MgaError::Figure(e) => write!(f, "{e}"),
-        }
-    }
-}
-
-impl std::error::Error for MgaError {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match self {
-            MgaError::Write(e) => Some(e),
-            MgaError::Figure(e) => Some(e),
-            _ => None,
-        }
-    }
-}
 
 /// What to fly.
 #[derive(Clone, Copy, Debug)]
@@ -149,23 +96,23 @@ pub struct Sample {
 }
 
 /// Flies the scenario; one sample per step.
-pub fn simulate(opts: &Options) -> Result<Vec<Sample>, MgaError> {
+pub fn simulate(opts: &Options) -> Result<Vec<Sample>, Error> {
     let aero = AeroParams::MGA;
-    let atm0 = us1976(30_000.0).map_err(MgaError::Atmosphere)?;
+    let atm0 = us1976(30_000.0).map_err(Error::Atmosphere)?;
     let speed = 6.0 * atm0.speed_of_sound_m_s;
     let alpha0 = 7.0 * DEG;
-    let trim = trim_elevator(alpha0, 6.0, EXTENSION_MAX, &aero).map_err(MgaError::Trim)?;
+    let trim = trim_elevator(alpha0, 6.0, EXTENSION_MAX, &aero).map_err(Error::ElevatorTrim)?;
     // level flight (γ = 0): θ = α
     let mut x = [0.0; 12];
     x[1] = 30_000.0;
     x[3] = alpha0;
     x[6] = speed * alpha0.cos();
     x[7] = -speed * alpha0.sin();
-    let at = |t: f64| move |e: RunError| MgaError::Plant { t, error: e };
+    let at = |t: f64| move |e: RunError| Error::Plant { t, error: e };
     let p0 = plant_inputs(0.0, &x, trim, &aero).map_err(at(0.0))?;
     let mut ctl =
-        MgaAdrc::new(&opts.config, plant::g1(0.0, &x, &p0, &aero)).map_err(MgaError::Controller)?;
-    ctl.reset(alpha0, 0.0, trim).map_err(MgaError::Controller)?;
+        MgaAdrc::new(&opts.config, plant::g1(0.0, &x, &p0, &aero)).map_err(Error::Adrc)?;
+    ctl.reset(alpha0, 0.0, trim).map_err(Error::Adrc)?;
     let steps = (opts.duration / opts.dt).round() as usize;
     let mut elevator = trim;
     let mut out = Vec::with_capacity(steps + 1);
@@ -178,7 +125,7 @@ pub fn simulate(opts: &Options) -> Result<Vec<Sample>, MgaError> {
         let cmd = alpha_command(t);
         let command = ctl
             .step(alpha, r, cmd, g1, opts.dt)
-            .map_err(|error| MgaError::Step { t, error })?;
+            .map_err(|error| Error::AdrcStep { t, error })?;
         elevator = command.delta_z;
         // the plant at this instant with the new elevator: true disturbances
         let p = plant_inputs(t, &x, elevator, &aero).map_err(at(t))?;
@@ -390,7 +337,7 @@ const CSV_HEADER: [&str; 21] = [
 /// `kanegen simulate mga-adrc`: flies the paper's gains (the figures) and
 /// the rate-limited variant (summary only), writes `mga-adrc.csv` (every
 /// 10th sample of the paper run), the SVG figures and `summary.md`.
-pub fn run_cli(out: &Path) -> Result<String, MgaError> {
+pub fn run_cli(out: &Path) -> Result<String, Error> {
     let paper = simulate(&Options::PAPER)?;
     let limited = simulate(&Options {
         config: MgaAdrcConfig::RATE_LIMITED,
@@ -425,7 +372,7 @@ pub fn run_cli(out: &Path) -> Result<String, MgaError> {
             ]
         })
         .collect();
-    crate::write_csv(&out.join("mga-adrc.csv"), &CSV_HEADER, &rows).map_err(MgaError::Write)?;
+    crate::write_csv(&out.join("mga-adrc.csv"), &CSV_HEADER, &rows).map_err(Error::Write)?;
     let series = |f: &dyn Fn(&Sample) -> f64| -> Vec<(f64, f64)> {
         paper.iter().step_by(5).map(|s| (s.t, f(s))).collect()
     };
@@ -502,7 +449,7 @@ pub fn run_cli(out: &Path) -> Result<String, MgaError> {
         ),
     ];
     for (file, fig) in &figures {
-        write_svg(&out.join(file), fig).map_err(MgaError::Figure)?;
+        write_svg(&out.join(file), fig).map_err(Error::Figure)?;
     }
     let mut report = String::from(
         "# Seed 000 scenario: `kanegen simulate mga-adrc`\n\nMach 6 at 30 km, α* = 3·sign(sin t) + 7 deg, wings retracting 1.376 m → 0 between t = 2 s and 4.5 s; plant: the generated five-body model `mga`, RK4 at 1 kHz. Generated by `cargo run --release -- simulate mga-adrc`.\n\n",
@@ -516,6 +463,6 @@ pub fn run_cli(out: &Path) -> Result<String, MgaError> {
         &summarise(&limited)
             .to_markdown("Rate-limited elevator (MgaAdrcConfig::RATE_LIMITED: 300°/s, β3 = 100)"),
     );
-    crate::write_file(&out.join("summary.md"), &report).map_err(MgaError::Write)?;
+    crate::write_file(&out.join("summary.md"), &report).map_err(Error::Write)?;
     Ok(report)
 }

@@ -2,7 +2,8 @@
 //! loop gain or delay (for the margins), the actuators, the store's firing
 //! (eq. 52) and the plant's step, until the end or a departure.
 
-use super::{Channel, FighterError, Manoeuvre, RunSpec, Sample, DT, FIRE_TIME};
+use super::{Channel, Manoeuvre, RunSpec, Sample, DT, FIRE_TIME};
+use crate::Error;
 use kanegen_flight::actuators::{ActuatorSet, ActuatorSetLimits, EffectorPositions};
 use kanegen_flight::attitude::State;
 use kanegen_flight::fighter_aero::MassProperties;
@@ -52,18 +53,16 @@ impl std::fmt::Display for Departure {
 }
 
 /// Flies one run.
-pub fn fly(spec: &RunSpec) -> Result<Vec<Sample>, FighterError> {
+pub fn fly(spec: &RunSpec) -> Result<Vec<Sample>, Error> {
     match fly_until_departure(spec)? {
         (run, None) => Ok(run),
-        (_, Some(e)) => Err(FighterError::Departure(e)),
+        (_, Some(e)) => Err(Error::Departure(e)),
     }
 }
 
 /// Flies one run; on a departure from controlled flight returns the
 /// samples so far with the reason.
-pub fn fly_until_departure(
-    spec: &RunSpec,
-) -> Result<(Vec<Sample>, Option<Departure>), FighterError> {
+pub fn fly_until_departure(spec: &RunSpec) -> Result<(Vec<Sample>, Option<Departure>), Error> {
     let mut flight = Flight::new(spec)?;
     let duration = match spec.manoeuvre {
         Manoeuvre::Cobra => 16.0,
@@ -117,8 +116,8 @@ struct Flight {
 
 impl Flight {
     /// Trimmed level flight at the start of the run.
-    fn new(spec: &RunSpec) -> Result<Flight, FighterError> {
-        let tr = trim().map_err(FighterError::Trim)?;
+    fn new(spec: &RunSpec) -> Result<Flight, Error> {
+        let tr = trim().map_err(Error::Trim)?;
         let (gains, profile) = match spec.manoeuvre {
             Manoeuvre::Cobra => (
                 SmcGains::COBRA,
@@ -132,10 +131,10 @@ impl Flight {
         let before = MassProperties::PAPER;
         let after = before.with_point_mass(-STORE_MASS, STORE_POSITION);
         let ac = Aircraft::uncertain(spec.seed, before);
-        let smc = Smc::new(SmcConfig::paper(gains, spec.variant)).map_err(FighterError::Smc)?;
+        let smc = Smc::new(SmcConfig::paper(gains, spec.variant)).map_err(Error::Smc)?;
         let (s, trim_eff) = trimmed_start(&tr);
-        let actuators = ActuatorSet::new(&ActuatorSetLimits::PAPER, &trim_eff)
-            .map_err(FighterError::Actuators)?;
+        let actuators =
+            ActuatorSet::new(&ActuatorSetLimits::PAPER, &trim_eff).map_err(Error::Actuators)?;
         Ok(Flight {
             spec: *spec,
             profile,
@@ -162,8 +161,8 @@ impl Flight {
 
     /// Eq. (52): the jump of the speeds with the mass properties before the
     /// store leaves; then the store's point mass is gone.
-    fn fire_store(&mut self, t: f64) -> Result<(), FighterError> {
-        self.s = fire_store(&self.ac, &self.s, t).map_err(FighterError::Plant)?;
+    fn fire_store(&mut self, t: f64) -> Result<(), Error> {
+        self.s = fire_store(&self.ac, &self.s, t).map_err(Error::FireStore)?;
         self.ac.mass = self.after;
         self.fired = true;
         Ok(())
@@ -215,7 +214,7 @@ impl Flight {
     /// One step at time `t`: fire the store when due, control, record the
     /// sample, drive the actuators, integrate. `Some(reason)` on a departure
     /// from controlled flight.
-    fn step(&mut self, t: f64, out: &mut Vec<Sample>) -> Result<Option<Departure>, FighterError> {
+    fn step(&mut self, t: f64, out: &mut Vec<Sample>) -> Result<Option<Departure>, Error> {
         if self.spec.ejection && !self.fired && t >= FIRE_TIME {
             self.fire_store(t)?;
         }
@@ -241,7 +240,7 @@ impl Flight {
         let eff = self
             .actuators
             .step(&command, DT)
-            .map_err(FighterError::Actuators)?;
+            .map_err(Error::Actuators)?;
         let s = match rk4(&self.ac, &self.s, &eff, DT) {
             Ok(next) => next,
             Err(error) => return Ok(Some(Departure::Plant { t, error })),

@@ -9,7 +9,8 @@
 
 use super::flight::{fly, fly_until_departure};
 use super::summary::{oscillation_period, tail_error};
-use super::{Channel, FighterError, Manoeuvre, RunSpec, Sample};
+use super::{Channel, Manoeuvre, RunSpec, Sample};
+use crate::Error;
 
 /// Whether a run settles: its α error and rates over the last 3 s (after
 /// the manoeuvre) stay below 3× those of the reference run.
@@ -51,9 +52,9 @@ fn critical(
     (mut lo, mut hi): (f64, f64),
     geometric: bool,
     set: fn(&RunSpec, f64) -> RunSpec,
-) -> Result<(f64, f64), FighterError> {
+) -> Result<(f64, f64), Error> {
     if settles(&set(base, hi), baseline) {
-        return Err(FighterError::StillSettles {
+        return Err(Error::StillSettles {
             channel: base.channel,
             at: hi,
         });
@@ -74,7 +75,7 @@ fn critical(
 }
 
 /// The §3.2 estimate for one channel of the nominal Herbst.
-pub fn channel_margins(channel: Channel) -> Result<ChannelMargins, FighterError> {
+pub fn channel_margins(channel: Channel) -> Result<ChannelMargins, Error> {
     let base = RunSpec {
         channel,
         ..RunSpec::nominal(Manoeuvre::Herbst)
@@ -110,7 +111,7 @@ pub fn channel_margins(channel: Channel) -> Result<ChannelMargins, FighterError>
 }
 
 /// Both channels' margins (α, then bank), computed in parallel.
-pub fn margins() -> Result<[ChannelMargins; 2], FighterError> {
+pub fn margins() -> Result<[ChannelMargins; 2], Error> {
     let (alpha, bank) = rayon::join(
         || channel_margins(Channel::Alpha),
         || channel_margins(Channel::Bank),

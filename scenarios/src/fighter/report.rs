@@ -4,8 +4,9 @@
 use super::flight::fly;
 use super::margins::{margins, ChannelMargins};
 use super::summary::{opposite_deviation, summarise, Summary};
-use super::{runs, Channel, FighterError, Manoeuvre, RunSpec, Sample, DEG};
+use super::{runs, Channel, Manoeuvre, RunSpec, Sample, DEG};
 use crate::figures::{write_svg, write_svg_xy, Curve, Figure};
+use crate::Error;
 use std::path::Path;
 pub(super) fn table(title: &str, rows: &[(String, Summary, f64)]) -> String {
     let mut s = format!(
@@ -31,7 +32,7 @@ pub(super) fn table(title: &str, rows: &[(String, Summary, f64)]) -> String {
 }
 
 /// The four runs of a manoeuvre: CSV, figures, and the summary's section.
-pub(super) fn run_manoeuvre(manoeuvre: Manoeuvre, out: &Path) -> Result<String, FighterError> {
+pub(super) fn run_manoeuvre(manoeuvre: Manoeuvre, out: &Path) -> Result<String, Error> {
     let name = match manoeuvre {
         Manoeuvre::Cobra => "cobra",
         Manoeuvre::Herbst => "herbst",
@@ -83,7 +84,7 @@ fn herbst_beside_paper(rows: &[(String, Summary, f64)]) -> String {
 }
 
 /// `NAME.csv`: every 10th sample of every run.
-fn write_csv(name: &str, out: &Path, flown: &[(RunSpec, Vec<Sample>)]) -> Result<(), FighterError> {
+fn write_csv(name: &str, out: &Path, flown: &[(RunSpec, Vec<Sample>)]) -> Result<(), Error> {
     let mut csv_rows = Vec::new();
     for (i, (_, run)) in flown.iter().enumerate() {
         for x in run.iter().step_by(10) {
@@ -146,11 +147,7 @@ fn write_csv(name: &str, out: &Path, flown: &[(RunSpec, Vec<Sample>)]) -> Result
 
 /// `NAME-*.svg`: α, β, μ, nose elevation, heading, ground track, stabilator
 /// and aileron of every run against time.
-fn write_figures(
-    name: &str,
-    out: &Path,
-    flown: &[(RunSpec, Vec<Sample>)],
-) -> Result<(), FighterError> {
+fn write_figures(name: &str, out: &Path, flown: &[(RunSpec, Vec<Sample>)]) -> Result<(), Error> {
     let labels: Vec<String> = flown.iter().map(|(s, _)| s.label()).collect();
     let series = |f: &dyn Fn(&Sample) -> f64| -> Vec<Vec<(f64, f64)>> {
         flown
@@ -300,14 +297,14 @@ fn write_figures(
 }
 
 /// `kanegen simulate cobra`.
-pub fn run_cobra(out: &Path) -> Result<String, FighterError> {
+pub fn run_cobra(out: &Path) -> Result<String, Error> {
     let report = header("cobra") + &run_manoeuvre(Manoeuvre::Cobra, out)?;
     crate::write_file(&out.join("summary.md"), &report)?;
     Ok(report)
 }
 
 /// `kanegen simulate herbst` (with the per-channel margins).
-pub fn run_herbst(out: &Path) -> Result<String, FighterError> {
+pub fn run_herbst(out: &Path) -> Result<String, Error> {
     let mut report = header("herbst") + &run_manoeuvre(Manoeuvre::Herbst, out)?;
     let margins = margins()?;
     report.push_str(&margins_table(&margins));
@@ -354,7 +351,7 @@ fn margins_table(margins: &[ChannelMargins; 2]) -> String {
 /// `herbst-margin-CHANNEL-{gain,delay}.svg`: the channel's angle (α or μ)
 /// below and just beyond the critical gain and delay (Figs. 6–7 of the
 /// paper show the onsets so).
-fn write_onsets(out: &Path, m: &ChannelMargins) -> Result<(), FighterError> {
+fn write_onsets(out: &Path, m: &ChannelMargins) -> Result<(), Error> {
     let (file, angle, y): (&str, fn(&Sample) -> f64, &str) = match m.channel {
         Channel::Bank => ("bank", |x| x.mu / DEG, "μ [deg]"),
         Channel::Alpha | Channel::All => ("alpha", |x| x.state.alpha() / DEG, "α [deg]"),
