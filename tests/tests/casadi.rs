@@ -14,41 +14,14 @@
 
 use kanegen::emit::emit_kernel;
 use kanegen_compare::Worst;
-use kanegen_kernels::registry::{self, Arguments, Evaluation};
+use kanegen_kernels::registry;
 use kanegen_models::{workspace_root, REGISTRY};
+use kanegen_tests::kernel_points::{draw_values, evaluate_compiled, python_with, Point};
 use kanegen_tests::reference::TestRng;
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 use std::process::Command;
 
 const POINTS: usize = 12;
-
-fn python() -> Option<PathBuf> {
-    let candidates: Vec<PathBuf> = match std::env::var_os("KANEGEN_PYTHON") {
-        Some(p) => vec![PathBuf::from(p)],
-        None => vec![workspace_root().join("benches/peers/.venv/bin/python")],
-    };
-    candidates.into_iter().find(|p| {
-        Command::new(p)
-            .args(["-c", "import casadi"])
-            .output()
-            .map(|o| o.status.success())
-            .unwrap_or(false)
-    })
-}
-
-/// Values of one argument for one point.
-fn draw(rng: &mut TestRng, arg: &str, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|_| match arg {
-            // positive parameters over two decades, as in interpreter.rs
-            "params" => 10f64.powf(rng.uniform(-1.0, 1.0)),
-            "specified" => rng.uniform(-0.5, 0.5),
-            "t" => rng.uniform(0.0, 10.0),
-            _ => rng.uniform(-1.0, 1.0),
-        })
-        .collect()
-}
 
 struct Case {
     kernel: String,
@@ -58,7 +31,7 @@ struct Case {
 
 #[test]
 fn casadi_models_evaluate_equal_to_the_rust_kernels() {
-    let Some(py) = python() else {
+    let Some(py) = python_with("casadi") else {
         if std::env::var_os("KANEGEN_REQUIRE_CASADI").is_some() {
             panic!("KANEGEN_REQUIRE_CASADI is set but no Python with casadi was found (run benches/peers/setup.sh)");
         }
@@ -85,16 +58,7 @@ fn casadi_models_evaluate_equal_to_the_rust_kernels() {
             tries += 1;
             assert!(tries < 5000, "{}: no valid points", entry.name);
             // one value per argument name, shared by the kernels
-            let mut values: BTreeMap<String, Vec<f64>> = BTreeMap::new();
-            for (k, _) in &programs {
-                for a in &k.args {
-                    let n = if a.scalar { 1 } else { a.symbols.len() };
-                    if !values.contains_key(&a.name) {
-                        let v = draw(&mut rng, &a.name, n);
-                        values.insert(a.name.clone(), v);
-                    }
-                }
-            }
+            let values = draw_values(&mut rng, programs.iter().map(|(k, _)| *k));
             let mut point = Vec::new();
             let mut ok = true;
             let mut by_name: BTreeMap<String, Vec<f64>> = BTreeMap::new();
@@ -118,32 +82,8 @@ fn casadi_models_evaluate_equal_to_the_rust_kernels() {
             }
             // the compiled Rust kernels where the registry reaches them
             if let Some((c, evaluate)) = compiled {
-                let v = |n: &str| values.get(n).cloned().unwrap_or_default();
-                let (q, u, params, specified, inputs) =
-                    (v("q"), v("u"), v("params"), v("specified"), v("inputs"));
-                let t = v("t").first().copied().unwrap_or(0.0);
-                let n = c.n_u;
-                let (mut m, mut f, mut qd, mut ud) = (
-                    vec![0.0; n * n],
-                    vec![0.0; n],
-                    vec![0.0; c.n_q],
-                    vec![0.0; n],
-                );
-                let args = Arguments {
-                    t,
-                    q: &q,
-                    u: &u,
-                    params: &params,
-                    specified: &specified,
-                    inputs: &inputs,
-                };
-                let mut out = Evaluation {
-                    mass_matrix: &mut m,
-                    forcing: &mut f,
-                    qdot: &mut qd,
-                    udot: &mut ud,
-                };
-                evaluate(&args, &mut out).expect("the interpreter's pivots were positive");
+                let [m, f, qd, ud] = evaluate_compiled(c, evaluate, &Point::from_values(&values))
+                    .expect("the interpreter's pivots were positive");
                 for case in &mut point {
                     match case.kernel.as_str() {
                         "mass_matrix" => case.want = m.clone(),

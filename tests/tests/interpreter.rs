@@ -11,7 +11,8 @@
 
 use kanegen::Symbol;
 use kanegen_compare::Worst;
-use kanegen_kernels::registry::{self, Arguments, Evaluation};
+use kanegen_kernels::registry;
+use kanegen_tests::kernel_points::{draw, evaluate_compiled, Point};
 use kanegen_tests::reference::TestRng;
 use std::collections::HashMap;
 
@@ -44,44 +45,27 @@ fn compiled_kernels_agree_with_the_interpreter() {
         // samples evaluate
         while ok < 30 && samples < 3000 {
             samples += 1;
-            let t = rng.uniform(0.0, 10.0);
-            let mut draw = |n: usize, lo: f64, hi: f64| -> Vec<f64> {
-                (0..n).map(|_| rng.uniform(lo, hi)).collect()
-            };
-            let q = draw(compiled.n_q, -1.0, 1.0);
-            let u = draw(compiled.n_u, -1.0, 1.0);
             // positive parameters over two decades (masses, lengths,
             // inertias, g; products of inertia then vary in sign-free size)
-            let params: Vec<f64> = draw(compiled.n_params, -1.0, 1.0)
-                .iter()
-                .map(|x| 10f64.powf(*x))
-                .collect();
-            let specified = draw(compiled.n_specified, -0.5, 0.5);
-            let inputs = draw(compiled.n_inputs, -1.0, 1.0);
-            let n = compiled.n_u;
-            let (mut m, mut f, mut qd, mut ud) = (
-                vec![0.0; n * n],
-                vec![0.0; n],
-                vec![0.0; compiled.n_q],
-                vec![0.0; n],
-            );
-            let args = Arguments {
-                t,
-                q: &q,
-                u: &u,
-                params: &params,
-                specified: &specified,
-                inputs: &inputs,
+            let point = Point {
+                t: rng.uniform(0.0, 10.0),
+                q: draw(&mut rng, "q", compiled.n_q),
+                u: draw(&mut rng, "u", compiled.n_u),
+                params: draw(&mut rng, "params", compiled.n_params),
+                specified: draw(&mut rng, "specified", compiled.n_specified),
+                inputs: draw(&mut rng, "inputs", compiled.n_inputs),
             };
-            let mut out = Evaluation {
-                mass_matrix: &mut m,
-                forcing: &mut f,
-                qdot: &mut qd,
-                udot: &mut ud,
-            };
-            if evaluate(&args, &mut out).is_err() {
+            let Ok([m, f, qd, ud]) = evaluate_compiled(compiled, evaluate, &point) else {
                 continue;
-            }
+            };
+            let Point {
+                t,
+                q,
+                u,
+                params,
+                specified,
+                inputs,
+            } = &point;
             ok += 1;
             let compiled_values = [&m, &f, &qd, &ud];
             for (name, got) in KERNELS.iter().zip(compiled_values) {
@@ -89,7 +73,7 @@ fn compiled_kernels_agree_with_the_interpreter() {
                 // arguments by name: a uniform kernel takes any of these
                 let by_name = |name: &str| -> &[f64] {
                     match name {
-                        "t" => std::slice::from_ref(&t),
+                        "t" => std::slice::from_ref(t),
                         "q" => &q,
                         "u" => &u,
                         "params" => &params,

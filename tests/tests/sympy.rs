@@ -23,43 +23,17 @@
 
 use kanegen::emit::emit_kernel;
 use kanegen_compare::nan_max;
-use kanegen_kernels::registry::{self, Arguments, Evaluation};
+use kanegen_kernels::registry;
 use kanegen_models::{workspace_root, REGISTRY};
+use kanegen_tests::kernel_points::{draw_values, evaluate_compiled, python_with, Point};
 use kanegen_tests::reference::TestRng;
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 use std::process::Command;
 
 const POINTS: usize = 6;
 const TOLERANCE: f64 = 1e-12;
 /// Models whose symbolic build is too slow for a test (see the module doc).
 const NUMERIC_ONLY: [&str; 1] = ["helicopter"];
-
-fn python() -> Option<PathBuf> {
-    let candidates: Vec<PathBuf> = match std::env::var_os("KANEGEN_PYTHON") {
-        Some(p) => vec![PathBuf::from(p)],
-        None => vec![workspace_root().join("benches/peers/.venv/bin/python")],
-    };
-    candidates.into_iter().find(|p| {
-        Command::new(p)
-            .args(["-c", "import sympy, mpmath"])
-            .output()
-            .map(|o| o.status.success())
-            .unwrap_or(false)
-    })
-}
-
-/// Values of one argument group for one point (as tests/casadi.rs draws them).
-fn draw(rng: &mut TestRng, arg: &str, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|_| match arg {
-            "params" => 10f64.powf(rng.uniform(-1.0, 1.0)),
-            "specified" => rng.uniform(-0.5, 0.5),
-            "t" => rng.uniform(0.0, 10.0),
-            _ => rng.uniform(-1.0, 1.0),
-        })
-        .collect()
-}
 
 /// Worst relative difference of `got` against `want` (NaN if any is NaN or
 /// missing, or the lengths differ).
@@ -84,7 +58,7 @@ fn relative(got: &serde_json::Value, want: &[f64]) -> f64 {
 
 #[test]
 fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
-    let Some(py) = python() else {
+    let Some(py) = python_with("sympy, mpmath") else {
         if std::env::var_os("KANEGEN_REQUIRE_CASADI").is_some() {
             panic!("KANEGEN_REQUIRE_CASADI is set but no Python with sympy was found (run benches/peers/setup.sh)");
         }
@@ -112,16 +86,7 @@ fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
         while points.len() < POINTS {
             tries += 1;
             assert!(tries < 5000, "{}: no valid points", entry.name);
-            let mut values: BTreeMap<String, Vec<f64>> = BTreeMap::new();
-            for (k, _) in &programs {
-                for a in &k.args {
-                    let n = if a.scalar { 1 } else { a.symbols.len() };
-                    if !values.contains_key(&a.name) {
-                        let v = draw(&mut rng, &a.name, n);
-                        values.insert(a.name.clone(), v);
-                    }
-                }
-            }
+            let values = draw_values(&mut rng, programs.iter().map(|(k, _)| *k));
             let mut want: BTreeMap<String, Vec<f64>> = BTreeMap::new();
             let mut ok = true;
             for (k, p) in &programs {
@@ -141,32 +106,8 @@ fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
                 continue;
             }
             if let Some((c, evaluate)) = compiled {
-                let v = |n: &str| values.get(n).cloned().unwrap_or_default();
-                let (q, u, params, specified, inputs) =
-                    (v("q"), v("u"), v("params"), v("specified"), v("inputs"));
-                let t = v("t").first().copied().unwrap_or(0.0);
-                let n = c.n_u;
-                let (mut m, mut f, mut qd, mut ud) = (
-                    vec![0.0; n * n],
-                    vec![0.0; n],
-                    vec![0.0; c.n_q],
-                    vec![0.0; n],
-                );
-                let args = Arguments {
-                    t,
-                    q: &q,
-                    u: &u,
-                    params: &params,
-                    specified: &specified,
-                    inputs: &inputs,
-                };
-                let mut out = Evaluation {
-                    mass_matrix: &mut m,
-                    forcing: &mut f,
-                    qdot: &mut qd,
-                    udot: &mut ud,
-                };
-                evaluate(&args, &mut out).expect("the interpreter's pivots were positive");
+                let [m, f, qd, ud] = evaluate_compiled(c, evaluate, &Point::from_values(&values))
+                    .expect("the interpreter's pivots were positive");
                 want.insert("mass_matrix".into(), m);
                 want.insert("forcing".into(), f);
                 want.insert("qdot".into(), qd);

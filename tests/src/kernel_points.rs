@@ -1,0 +1,137 @@
+//! Random points for a registered model's kernels, and the compiled
+//! kernels' values there: what the CasADi, SymPy and interpreter tests
+//! (`tests/tests/{casadi,sympy,interpreter}.rs`) each compare against.
+//!
+//! - [`draw`] and [`draw_values`]: one value per argument group (positive
+//!   parameters over two decades, small specified functions, t in [0, 10]);
+//! - [`Point`] and [`evaluate_compiled`]: M (row-major), f, q̇ and u̇ of the
+//!   compiled kernels through the generated registry's `evaluate`;
+//! - [`python_with`]: the Python the peers' tests run (`$KANEGEN_PYTHON`,
+//!   else the peers' venv `benches/peers/.venv`), if it imports a module.
+
+use crate::reference::TestRng;
+use kanegen::emit::KernelSpec;
+use kanegen_kernels::registry::{Arguments, Evaluate, Evaluation, ModelKernels};
+use kanegen_kernels::KernelError;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::process::Command;
+
+/// Values of one argument group for one point: positive parameters over two
+/// decades (masses, lengths, inertias, g), specified functions in
+/// [−0.5, 0.5], t in [0, 10], anything else in [−1, 1].
+pub fn draw(rng: &mut TestRng, arg: &str, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|_| match arg {
+            "params" => 10f64.powf(rng.uniform(-1.0, 1.0)),
+            "specified" => rng.uniform(-0.5, 0.5),
+            "t" => rng.uniform(0.0, 10.0),
+            _ => rng.uniform(-1.0, 1.0),
+        })
+        .collect()
+}
+
+/// One point for a model's kernels: a value per argument name, shared by
+/// the kernels that take it, drawn in the kernels' order by [`draw`].
+pub fn draw_values<'a>(
+    rng: &mut TestRng,
+    kernels: impl IntoIterator<Item = &'a KernelSpec>,
+) -> BTreeMap<String, Vec<f64>> {
+    let mut values = BTreeMap::new();
+    for k in kernels {
+        for a in &k.args {
+            let n = if a.scalar { 1 } else { a.symbols.len() };
+            if !values.contains_key(&a.name) {
+                let v = draw(rng, &a.name, n);
+                values.insert(a.name.clone(), v);
+            }
+        }
+    }
+    values
+}
+
+/// The arguments of the compiled Kane kernels at one point.
+#[derive(Clone, Debug, Default)]
+pub struct Point {
+    /// Time.
+    pub t: f64,
+    /// Coordinates.
+    pub q: Vec<f64>,
+    /// Speeds.
+    pub u: Vec<f64>,
+    /// Parameters.
+    pub params: Vec<f64>,
+    /// Specified functions (value, rate, acceleration each).
+    pub specified: Vec<f64>,
+    /// Inputs.
+    pub inputs: Vec<f64>,
+}
+
+impl Point {
+    /// The point of [`draw_values`]' values (a group no kernel takes is
+    /// empty; t is 0 if none takes it).
+    pub fn from_values(values: &BTreeMap<String, Vec<f64>>) -> Point {
+        let v = |n: &str| values.get(n).cloned().unwrap_or_default();
+        Point {
+            t: v("t").first().copied().unwrap_or(0.0),
+            q: v("q"),
+            u: v("u"),
+            params: v("params"),
+            specified: v("specified"),
+            inputs: v("inputs"),
+        }
+    }
+
+    /// The registry's arguments, borrowing this point.
+    pub fn arguments(&self) -> Arguments<'_> {
+        Arguments {
+            t: self.t,
+            q: &self.q,
+            u: &self.u,
+            params: &self.params,
+            specified: &self.specified,
+            inputs: &self.inputs,
+        }
+    }
+}
+
+/// The compiled kernels' M (row-major), f, q̇ and u̇ at a point, in that
+/// order (the order of their names in the registry's `Evaluation`).
+pub fn evaluate_compiled(
+    compiled: &ModelKernels,
+    evaluate: Evaluate,
+    point: &Point,
+) -> Result<[Vec<f64>; 4], KernelError> {
+    let n = compiled.n_u;
+    let (mut m, mut f, mut qd, mut ud) = (
+        vec![0.0; n * n],
+        vec![0.0; n],
+        vec![0.0; compiled.n_q],
+        vec![0.0; n],
+    );
+    let mut out = Evaluation {
+        mass_matrix: &mut m,
+        forcing: &mut f,
+        qdot: &mut qd,
+        udot: &mut ud,
+    };
+    evaluate(&point.arguments(), &mut out)?;
+    Ok([m, f, qd, ud])
+}
+
+/// `$KANEGEN_PYTHON`, else the peers' venv (`benches/peers/.venv`, made by
+/// `benches/peers/setup.sh`), if it can `import` the given modules
+/// (`"casadi"`, `"sympy, mpmath"`).
+pub fn python_with(modules: &str) -> Option<PathBuf> {
+    let candidates: Vec<PathBuf> = match std::env::var_os("KANEGEN_PYTHON") {
+        Some(p) => vec![PathBuf::from(p)],
+        None => vec![kanegen_models::workspace_root().join("benches/peers/.venv/bin/python")],
+    };
+    candidates.into_iter().find(|p| {
+        Command::new(p)
+            .args(["-c", &format!("import {modules}")])
+            .output()
+            .map(|o| o.status.success())
+            .unwrap_or(false)
+    })
+}
