@@ -7,14 +7,15 @@
 //! - [`Point`] and [`evaluate_compiled`]: M (row-major), f, q̇ and u̇ of the
 //!   compiled kernels through the generated registry's `evaluate`;
 //! - [`python_with`]: the Python the peers' tests run (`$KANEGEN_PYTHON`,
-//!   else the peers' venv `benches/peers/.venv`), if it imports a module.
+//!   else the peers' venv `benches/peers/.venv`), if it imports a module,
+//!   and [`run_python`], one of `tests/python/`'s scripts on a request.
 
 use crate::reference::TestRng;
 use kanegen::emit::KernelSpec;
 use kanegen_kernels::registry::{Arguments, Evaluate, Evaluation, ModelKernels};
 use kanegen_kernels::KernelError;
 use std::collections::BTreeMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Values of one argument group for one point: positive parameters over two
@@ -134,4 +135,31 @@ pub fn python_with(modules: &str) -> Option<PathBuf> {
             .map(|o| o.status.success())
             .unwrap_or(false)
     })
+}
+
+/// Runs `tests/python/<script>` with `python` on a JSON request (written to
+/// a temporary file, removed after): `python script <root> <request>`, the
+/// script's output (its stdout a JSON result) returned as is.
+pub fn run_python(
+    python: &Path,
+    script: &str,
+    request_json: &str,
+) -> std::io::Result<std::process::Output> {
+    let dir = std::env::temp_dir().join(format!(
+        "kanegen-{}-{}",
+        script.trim_end_matches(".py"),
+        std::process::id()
+    ));
+    std::fs::create_dir_all(&dir)?;
+    let request = dir.join("request.json");
+    std::fs::write(&request, request_json)?;
+    let root = kanegen_models::workspace_root();
+    let output = Command::new(python)
+        .arg(root.join("tests/python").join(script))
+        .arg(&root)
+        .arg(&request)
+        .env("PYTHONDONTWRITEBYTECODE", "1")
+        .output();
+    let _ = std::fs::remove_dir_all(&dir);
+    output
 }

@@ -15,11 +15,12 @@
 use kanegen::emit::emit_kernel;
 use kanegen_compare::Worst;
 use kanegen_kernels::registry;
-use kanegen_models::{workspace_root, REGISTRY};
-use kanegen_tests::kernel_points::{draw_values, evaluate_compiled, python_with, Point};
+use kanegen_models::REGISTRY;
+use kanegen_tests::kernel_points::{
+    draw_values, evaluate_compiled, python_with, run_python, Point,
+};
 use kanegen_tests::reference::TestRng;
 use std::collections::BTreeMap;
-use std::process::Command;
 
 const POINTS: usize = 12;
 
@@ -129,23 +130,8 @@ fn casadi_models_evaluate_equal_to_the_rust_kernels() {
         cases.insert(entry.name.to_string(), model_cases);
     }
 
-    let dir = std::env::temp_dir().join(format!("kanegen-casadi-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let req_path = dir.join("request.json");
-    std::fs::write(
-        &req_path,
-        serde_json::to_string(&serde_json::json!({ "models": request })).expect("json"),
-    )
-    .expect("write request");
-    let root = workspace_root();
-    let output = Command::new(&py)
-        .arg(root.join("tests/python/casadi_eval.py"))
-        .arg(&root)
-        .arg(&req_path)
-        .env("PYTHONDONTWRITEBYTECODE", "1")
-        .output()
-        .expect("runs python");
-    let _ = std::fs::remove_dir_all(&dir);
+    let request = serde_json::json!({ "models": request }).to_string();
+    let output = run_python(&py, "casadi_eval.py", &request).expect("runs python");
     assert!(
         output.status.success(),
         "casadi_eval.py failed: {}",

@@ -227,12 +227,11 @@
 //! "loaded mass" and inertias include both stores, `o` is the loaded CG, the
 //! stores are point masses with no inertia of their own, at `x = 0`).
 
+use super::algebra::{
+    add, cross, dot, inverse3, mat_add, mat_mul, mat_scale, mat_sub, mat_vec, scale, sub, transpose,
+};
+pub use super::algebra::{Mat3, Vec3};
 use super::rigid_body::{dcm_body_from_inertial, euler_rates};
-
-/// A 3-vector.
-pub type Vec3 = [f64; 3];
-/// A 3×3 matrix, row-major.
-pub type Mat3 = [[f64; 3]; 3];
 
 /// Mass properties of everything on board, about the body-axis origin `o`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -823,108 +822,13 @@ fn dcm(state: &[f64; 12]) -> Mat3 {
     dcm_body_from_inertial(state[3], state[4], state[5])
 }
 
-fn dot(a: Vec3, b: Vec3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: Vec3, b: Vec3) -> Vec3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn add(a: Vec3, b: Vec3) -> Vec3 {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-fn sub(a: Vec3, b: Vec3) -> Vec3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn scale(a: Vec3, s: f64) -> Vec3 {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-
-fn mat_vec(a: &Mat3, x: Vec3) -> Vec3 {
-    [dot(a[0], x), dot(a[1], x), dot(a[2], x)]
-}
-
-fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
-    let mut c = [[0.0; 3]; 3];
-    for (i, row) in c.iter_mut().enumerate() {
-        for (j, cij) in row.iter_mut().enumerate() {
-            *cij = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    c
-}
-
-fn transpose(a: &Mat3) -> Mat3 {
-    let mut t = [[0.0; 3]; 3];
-    for (i, row) in t.iter_mut().enumerate() {
-        for (j, tij) in row.iter_mut().enumerate() {
-            *tij = a[j][i];
-        }
-    }
-    t
-}
-
-fn mat_add(a: &Mat3, b: &Mat3) -> Mat3 {
-    let mut c = *a;
-    for (rc, rb) in c.iter_mut().zip(b) {
-        for (x, y) in rc.iter_mut().zip(rb) {
-            *x += y;
-        }
-    }
-    c
-}
-
-fn mat_sub(a: &Mat3, b: &Mat3) -> Mat3 {
-    mat_add(a, &mat_scale(b, -1.0))
-}
-
-fn mat_scale(a: &Mat3, s: f64) -> Mat3 {
-    let mut c = *a;
-    for row in c.iter_mut() {
-        for x in row.iter_mut() {
-            *x *= s;
-        }
-    }
-    c
-}
-
-/// Inverse of a 3×3 matrix by the adjugate over the determinant.
-fn inverse3(a: &Mat3) -> Mat3 {
-    let c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
-    let c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
-    let c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
-    let det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
-    let c10 = a[0][2] * a[2][1] - a[0][1] * a[2][2];
-    let c11 = a[0][0] * a[2][2] - a[0][2] * a[2][0];
-    let c12 = a[0][1] * a[2][0] - a[0][0] * a[2][1];
-    let c20 = a[0][1] * a[1][2] - a[0][2] * a[1][1];
-    let c21 = a[0][2] * a[1][0] - a[0][0] * a[1][2];
-    let c22 = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-    let s = 1.0 / det;
-    [
-        [c00 * s, c10 * s, c20 * s],
-        [c01 * s, c11 * s, c21 * s],
-        [c02 * s, c12 * s, c22 * s],
-    ]
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::reference::algebra::norm;
     use crate::reference::rigid_body::{self, RigidBody};
     use crate::reference::{rk4_step, TestRng};
     use kanegen_compare::{nan_max, Worst};
-
-    fn norm(a: Vec3) -> f64 {
-        dot(a, a).sqrt()
-    }
 
     /// A physical (positive-definite, triangle-inequality) set of mass
     /// properties about `o`: a cloud of seven point masses, CG off `o`.

@@ -13,29 +13,13 @@
 //! the accelerations as arguments: a state's accelerations from the model
 //! must make them vanish.
 
+use super::algebra::{add, cross, dot, scale};
 use super::chen_rotor::{self as paper, Args, Reading};
 
 /// Parameter values by name (the `helicopter` model's parameters).
 pub trait Params {
     /// The value of a parameter.
     fn get(&self, name: &str) -> f64;
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn scale(a: [f64; 3], k: f64) -> [f64; 3] {
-    [a[0] * k, a[1] * k, a[2] * k]
 }
 
 /// Uniform momentum inflow λ = μ_z − C_T(λ)/(2√(μ² + λ²)), C_T(λ) =

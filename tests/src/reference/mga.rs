@@ -133,10 +133,9 @@
 //!
 //! which is the aerodynamic part of the paper's eq. (5).
 
-/// A 3-vector in body (or ground) components.
-pub type Vec3 = [f64; 3];
-/// A 3×3 matrix, row-major.
-pub type Mat3 = [[f64; 3]; 3];
+use super::algebra::{add, cross, dot, mat_mul, mat_vec, scale, skew, sub, transpose};
+/// 3-vectors in body (or ground) components, 3×3 matrices row-major.
+pub use super::algebra::{Mat3, Vec3};
 
 /// Mass, inertia and geometry of the MGA (see `docs/mga-model.md`).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -616,62 +615,10 @@ pub fn solve_linear<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> [f
     x
 }
 
-fn dot(a: Vec3, b: Vec3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: Vec3, b: Vec3) -> Vec3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn add(a: Vec3, b: Vec3) -> Vec3 {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-fn sub(a: Vec3, b: Vec3) -> Vec3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn scale(a: Vec3, s: f64) -> Vec3 {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-
-/// `[r×]`, the matrix with `[r×] x = r × x`.
-fn skew(r: Vec3) -> Mat3 {
-    [[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]]
-}
-
-fn mat_vec(a: &Mat3, x: Vec3) -> Vec3 {
-    [dot(a[0], x), dot(a[1], x), dot(a[2], x)]
-}
-
-fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
-    let mut c = [[0.0; 3]; 3];
-    for (i, row) in c.iter_mut().enumerate() {
-        for (j, cij) in row.iter_mut().enumerate() {
-            *cij = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    c
-}
-
-fn transpose(a: &Mat3) -> Mat3 {
-    let mut t = [[0.0; 3]; 3];
-    for (i, row) in t.iter_mut().enumerate() {
-        for (j, tij) in row.iter_mut().enumerate() {
-            *tij = a[j][i];
-        }
-    }
-    t
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::reference::algebra::norm;
     use crate::reference::rigid_body::{self, RigidBody};
     use crate::reference::{rk4_step, TestRng};
     use kanegen_compare::nan_max;
@@ -736,10 +683,6 @@ mod tests {
             my: rng.uniform(-2.0e3, 2.0e3),
             mz: rng.uniform(-5.0e3, 5.0e3),
         }
-    }
-
-    fn norm(a: Vec3) -> f64 {
-        dot(a, a).sqrt()
     }
 
     #[test]

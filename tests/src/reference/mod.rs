@@ -7,6 +7,7 @@
 //! equilibria, agreement with published check-case data) rather than
 //! comparing against generated output.
 //!
+//! - [`algebra`]: the 3-vector and 3×3-matrix algebra they share.
 //! - [`rigid_body`]: standard 6-DOF rigid-body equations in body axes.
 //! - [`rolling_disc`]: thin disc rolling without slipping (nonholonomic).
 //! - [`collar_pendulum`]: rod with a driven collar (prescribed motion,
@@ -30,6 +31,7 @@
 //!   recursive Newton–Euler (Featherstone 2008), for the random-system oracle.
 //! - [`nesc`]: loader for the NASA NESC 6-DOF check-case CSV and DAVE-ML files.
 
+pub mod algebra;
 pub mod blade_sim;
 pub mod chen_rotor;
 pub mod collar_pendulum;

@@ -49,6 +49,8 @@
 //!   `φ̇ = p + (q sin φ + r cos φ) tan θ`, `θ̇ = q cos φ − r sin φ`,
 //!   `ψ̇ = (q sin φ + r cos φ) / cos θ`.
 
+use super::algebra::{cross, dot, inverse3, mat_mul, mat_vec};
+
 /// Mass and inertia of a rigid body about its centre of mass, in body axes.
 ///
 /// Products of inertia are the integrals `ixy = ∫x y dm`, `iyz = ∫y z dm`,
@@ -166,72 +168,12 @@ pub fn dcm_body_from_inertial(phi: f64, theta: f64, psi: f64) -> [[f64; 3]; 3] {
     mat_mul(&r1, &mat_mul(&r2, &r3))
 }
 
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn mat_vec(a: &[[f64; 3]; 3], x: [f64; 3]) -> [f64; 3] {
-    [dot(a[0], x), dot(a[1], x), dot(a[2], x)]
-}
-
-fn mat_mul(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    let mut c = [[0.0; 3]; 3];
-    for (i, row) in c.iter_mut().enumerate() {
-        for (j, cij) in row.iter_mut().enumerate() {
-            *cij = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    c
-}
-
-/// Explicit inverse of a 3×3 matrix by the adjugate (cofactor transpose)
-/// divided by the determinant.
-fn inverse3(a: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    let c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
-    let c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
-    let c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
-    let det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
-    let c10 = a[0][2] * a[2][1] - a[0][1] * a[2][2];
-    let c11 = a[0][0] * a[2][2] - a[0][2] * a[2][0];
-    let c12 = a[0][1] * a[2][0] - a[0][0] * a[2][1];
-    let c20 = a[0][1] * a[1][2] - a[0][2] * a[1][1];
-    let c21 = a[0][2] * a[1][0] - a[0][0] * a[1][2];
-    let c22 = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-    let s = 1.0 / det;
-    [
-        [c00 * s, c10 * s, c20 * s],
-        [c01 * s, c11 * s, c21 * s],
-        [c02 * s, c12 * s, c22 * s],
-    ]
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::reference::algebra::{norm, transpose};
     use crate::reference::{rk4_step, TestRng};
     use kanegen_compare::nan_max;
-
-    fn norm(a: [f64; 3]) -> f64 {
-        dot(a, a).sqrt()
-    }
-
-    fn transpose(a: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-        let mut t = [[0.0; 3]; 3];
-        for i in 0..3 {
-            for j in 0..3 {
-                t[i][j] = a[j][i];
-            }
-        }
-        t
-    }
 
     /// A body with all three products of inertia non-zero (positive
     /// definite, satisfies the triangle inequalities of principal moments).

@@ -125,6 +125,7 @@ mod tests {
     //! matrices (`N ← disc = Rz(q1) Rx(q2) Ry(q3)`), independently of the
     //! `B`-frame formulas used by [`rhs`].
     use super::*;
+    use crate::reference::algebra::{cross, dot, norm};
     use crate::reference::{rk4_step, TestRng};
     use kanegen_compare::nan_max;
 
@@ -160,22 +161,6 @@ mod tests {
             }
         }
         t
-    }
-
-    fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-        [
-            a[1] * b[2] - a[2] * b[1],
-            a[2] * b[0] - a[0] * b[2],
-            a[0] * b[1] - a[1] * b[0],
-        ]
-    }
-
-    fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-        a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-    }
-
-    fn norm(a: [f64; 3]) -> f64 {
-        dot(a, a).sqrt()
     }
 
     /// Orientation of the disc in `N`: columns are the disc-fixed axes.
