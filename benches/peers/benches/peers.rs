@@ -150,6 +150,344 @@ fn arr<const N: usize>(v: &[f64]) -> [f64; N] {
     v.try_into().expect("length")
 }
 
+/// The benchmarks of one model's kernels against every peer, in the
+/// model's module (which defines `N`, the number of speeds, and `args()`):
+/// `mass_matrix`, `forcing`, `udot` (with the model's Pinocchio benchmark,
+/// given as an item) and `rhs`.
+macro_rules! kernel_benches {
+    ($m:ident, $($pinocchio:item)*) => {
+        mod mass_matrix {
+            use super::*;
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn kanegen(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    kg::$m::mass_matrix::<f64>(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn sympy(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    sympy::$m::mass_matrix(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn wrenfold(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    wrenfold::$m::mass_matrix(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn symforce(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    symforce::$m::mass_matrix(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[cfg(casadi)]
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn casadi(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                let [mut m, _, _] = kanegen_peers::casadi::$m::functions();
+                let mut out = [0.0; N * N];
+                b.bench_local(|| {
+                    m.call(
+                        black_box(t),
+                        [
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        ],
+                        &mut out,
+                    );
+                    black_box(&out);
+                });
+            }
+        }
+
+        mod forcing {
+            use super::*;
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn kanegen(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    kg::$m::forcing::<f64>(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn sympy(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    sympy::$m::forcing(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn wrenfold(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    wrenfold::$m::forcing(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn symforce(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    symforce::$m::forcing(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[cfg(casadi)]
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn casadi(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                let [_, mut f, _] = kanegen_peers::casadi::$m::functions();
+                let mut out = [0.0; N];
+                b.bench_local(|| {
+                    f.call(
+                        black_box(t),
+                        [
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        ],
+                        &mut out,
+                    );
+                    black_box(&out);
+                });
+            }
+        }
+
+        mod udot {
+            use super::*;
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn kanegen(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    kg::$m::udot::<f64>(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn kanegen_mf_lu(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    let (t, q, u, p, s, i) = (
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    );
+                    lu_solve(
+                        &kg::$m::mass_matrix::<f64>(t, q, u, p, s, i),
+                        &kg::$m::forcing::<f64>(t, q, u, p, s, i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn sympy_lu(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    let (t, q, u, p, s, i) = (
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    );
+                    lu_solve(
+                        &sympy::$m::mass_matrix(t, q, u, p, s, i),
+                        &sympy::$m::forcing(t, q, u, p, s, i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn wrenfold_lu(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    let (t, q, u, p, s, i) = (
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    );
+                    lu_solve(
+                        &wrenfold::$m::mass_matrix(t, q, u, p, s, i),
+                        &wrenfold::$m::forcing(t, q, u, p, s, i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn symforce_lu(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    let (t, q, u, p, s, i) = (
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    );
+                    lu_solve(
+                        &symforce::$m::mass_matrix(t, q, u, p, s, i),
+                        &symforce::$m::forcing(t, q, u, p, s, i),
+                    )
+                });
+            }
+            $($pinocchio)*
+            #[cfg(casadi)]
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn casadi_lu(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                let [mut m, mut f, _] = kanegen_peers::casadi::$m::functions();
+                let (mut mo, mut fo) = ([[0.0; N]; N], [0.0; N]);
+                b.bench_local(|| {
+                    let a = [
+                        black_box(&q[..]),
+                        black_box(&u[..]),
+                        black_box(&p[..]),
+                        black_box(&s[..]),
+                        black_box(&i[..]),
+                    ];
+                    m.call(black_box(t), a, mo.as_flattened_mut());
+                    f.call(black_box(t), a, &mut fo);
+                    lu_solve(&mo, &fo)
+                });
+            }
+        }
+
+        mod rhs {
+            use super::*;
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn kanegen(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    kg::$m::rhs::<f64>(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn sympy_lu(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    let (t, q, u, p, s, i) = (
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    );
+                    let qd = sympy::$m::qdot(t, q, u, p, s, i);
+                    let ud = lu_solve(
+                        &sympy::$m::mass_matrix(t, q, u, p, s, i),
+                        &sympy::$m::forcing(t, q, u, p, s, i),
+                    );
+                    (qd, ud)
+                });
+            }
+            #[cfg(casadi)]
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn casadi_lu(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                let [mut m, mut f, mut k] = kanegen_peers::casadi::$m::functions();
+                let (mut mo, mut fo, mut ko) = ([[0.0; N]; N], [0.0; N], [0.0; N]);
+                b.bench_local(|| {
+                    let a = [
+                        black_box(&q[..]),
+                        black_box(&u[..]),
+                        black_box(&p[..]),
+                        black_box(&s[..]),
+                        black_box(&i[..]),
+                    ];
+                    k.call(black_box(t), a, &mut ko);
+                    m.call(black_box(t), a, mo.as_flattened_mut());
+                    f.call(black_box(t), a, &mut fo);
+                    (ko, lu_solve(&mo, &fo))
+                });
+            }
+        }
+    };
+}
+
 macro_rules! nlink {
     ($m:ident, $n:literal) => {
         mod $m {
@@ -167,256 +505,8 @@ macro_rules! nlink {
                 )
             }
 
-            mod mass_matrix {
-                use super::*;
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn kanegen(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        kg::$m::mass_matrix::<f64>(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn sympy(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        sympy::$m::mass_matrix(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn wrenfold(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        wrenfold::$m::mass_matrix(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn symforce(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        symforce::$m::mass_matrix(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[cfg(casadi)]
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn casadi(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    let [mut m, _, _] = kanegen_peers::casadi::$m::functions();
-                    let mut out = [0.0; N * N];
-                    b.bench_local(|| {
-                        m.call(
-                            black_box(t),
-                            [
-                                black_box(&q),
-                                black_box(&u),
-                                black_box(&p),
-                                black_box(&s),
-                                black_box(&i),
-                            ],
-                            &mut out,
-                        );
-                        black_box(&out);
-                    });
-                }
-            }
-
-            mod forcing {
-                use super::*;
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn kanegen(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        kg::$m::forcing::<f64>(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn sympy(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        sympy::$m::forcing(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn wrenfold(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        wrenfold::$m::forcing(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn symforce(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        symforce::$m::forcing(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[cfg(casadi)]
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn casadi(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    let [_, mut f, _] = kanegen_peers::casadi::$m::functions();
-                    let mut out = [0.0; N];
-                    b.bench_local(|| {
-                        f.call(
-                            black_box(t),
-                            [
-                                black_box(&q),
-                                black_box(&u),
-                                black_box(&p),
-                                black_box(&s),
-                                black_box(&i),
-                            ],
-                            &mut out,
-                        );
-                        black_box(&out);
-                    });
-                }
-            }
-
-            mod udot {
-                use super::*;
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn kanegen(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        kg::$m::udot::<f64>(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn kanegen_mf_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        let (t, q, u, p, s, i) = (
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        );
-                        lu_solve(
-                            &kg::$m::mass_matrix::<f64>(t, q, u, p, s, i),
-                            &kg::$m::forcing::<f64>(t, q, u, p, s, i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn sympy_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        let (t, q, u, p, s, i) = (
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        );
-                        lu_solve(
-                            &sympy::$m::mass_matrix(t, q, u, p, s, i),
-                            &sympy::$m::forcing(t, q, u, p, s, i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn wrenfold_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        let (t, q, u, p, s, i) = (
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        );
-                        lu_solve(
-                            &wrenfold::$m::mass_matrix(t, q, u, p, s, i),
-                            &wrenfold::$m::forcing(t, q, u, p, s, i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn symforce_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        let (t, q, u, p, s, i) = (
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        );
-                        lu_solve(
-                            &symforce::$m::mass_matrix(t, q, u, p, s, i),
-                            &symforce::$m::forcing(t, q, u, p, s, i),
-                        )
-                    });
-                }
+            kernel_benches!(
+                $m,
                 #[cfg(pinocchio)]
                 #[divan::bench(sample_count = 200, sample_size = 1000)]
                 fn pinocchio_aba(b: Bencher) {
@@ -424,84 +514,7 @@ macro_rules! nlink {
                     let mut aba = kanegen_peers::pinocchio::nlink::<N>(&p).expect("builds");
                     b.bench_local(|| aba.udot(black_box(&q), black_box(&u), black_box(&i)));
                 }
-                #[cfg(casadi)]
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn casadi_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    let [mut m, mut f, _] = kanegen_peers::casadi::$m::functions();
-                    let (mut mo, mut fo) = ([[0.0; N]; N], [0.0; N]);
-                    b.bench_local(|| {
-                        let a = [
-                            black_box(&q[..]),
-                            black_box(&u[..]),
-                            black_box(&p[..]),
-                            black_box(&s[..]),
-                            black_box(&i[..]),
-                        ];
-                        m.call(black_box(t), a, mo.as_flattened_mut());
-                        f.call(black_box(t), a, &mut fo);
-                        lu_solve(&mo, &fo)
-                    });
-                }
-            }
-
-            mod rhs {
-                use super::*;
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn kanegen(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        kg::$m::rhs::<f64>(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn sympy_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        let (t, q, u, p, s, i) = (
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        );
-                        let qd = sympy::$m::qdot(t, q, u, p, s, i);
-                        let ud = lu_solve(
-                            &sympy::$m::mass_matrix(t, q, u, p, s, i),
-                            &sympy::$m::forcing(t, q, u, p, s, i),
-                        );
-                        (qd, ud)
-                    });
-                }
-                #[cfg(casadi)]
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn casadi_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    let [mut m, mut f, mut k] = kanegen_peers::casadi::$m::functions();
-                    let (mut mo, mut fo, mut ko) = ([[0.0; N]; N], [0.0; N], [0.0; N]);
-                    b.bench_local(|| {
-                        let a = [
-                            black_box(&q[..]),
-                            black_box(&u[..]),
-                            black_box(&p[..]),
-                            black_box(&s[..]),
-                            black_box(&i[..]),
-                        ];
-                        k.call(black_box(t), a, &mut ko);
-                        m.call(black_box(t), a, mo.as_flattened_mut());
-                        f.call(black_box(t), a, &mut fo);
-                        (ko, lu_solve(&mo, &fo))
-                    });
-                }
-            }
+            );
         }
     };
 }
@@ -545,264 +558,15 @@ macro_rules! mga {
     ($m:ident, $np:literal, $params:expr) => {
         mod $m {
             use super::*;
+            const N: usize = 6;
             type Args = (f64, [f64; 6], [f64; 6], [f64; $np], [f64; 12], [f64; 6]);
             fn args() -> Args {
                 let (t, q, u, p, s, i) = args_mga();
                 (t, q, u, $params(&p), s, i)
             }
 
-            mod mass_matrix {
-                use super::*;
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn kanegen(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        kg::$m::mass_matrix::<f64>(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn sympy(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        sympy::$m::mass_matrix(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn wrenfold(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        wrenfold::$m::mass_matrix(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn symforce(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        symforce::$m::mass_matrix(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[cfg(casadi)]
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn casadi(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    let [mut m, _, _] = kanegen_peers::casadi::$m::functions();
-                    let mut out = [0.0; 36];
-                    b.bench_local(|| {
-                        m.call(
-                            black_box(t),
-                            [
-                                black_box(&q),
-                                black_box(&u),
-                                black_box(&p),
-                                black_box(&s),
-                                black_box(&i),
-                            ],
-                            &mut out,
-                        );
-                        black_box(&out);
-                    });
-                }
-            }
-
-            mod forcing {
-                use super::*;
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn kanegen(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        kg::$m::forcing::<f64>(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn sympy(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        sympy::$m::forcing(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn wrenfold(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        wrenfold::$m::forcing(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn symforce(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        symforce::$m::forcing(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[cfg(casadi)]
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn casadi(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    let [_, mut f, _] = kanegen_peers::casadi::$m::functions();
-                    let mut out = [0.0; 6];
-                    b.bench_local(|| {
-                        f.call(
-                            black_box(t),
-                            [
-                                black_box(&q),
-                                black_box(&u),
-                                black_box(&p),
-                                black_box(&s),
-                                black_box(&i),
-                            ],
-                            &mut out,
-                        );
-                        black_box(&out);
-                    });
-                }
-            }
-
-            mod udot {
-                use super::*;
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn kanegen(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        kg::$m::udot::<f64>(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn kanegen_mf_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        let (t, q, u, p, s, i) = (
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        );
-                        lu_solve(
-                            &kg::$m::mass_matrix::<f64>(t, q, u, p, s, i),
-                            &kg::$m::forcing::<f64>(t, q, u, p, s, i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn sympy_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        let (t, q, u, p, s, i) = (
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        );
-                        lu_solve(
-                            &sympy::$m::mass_matrix(t, q, u, p, s, i),
-                            &sympy::$m::forcing(t, q, u, p, s, i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn wrenfold_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        let (t, q, u, p, s, i) = (
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        );
-                        lu_solve(
-                            &wrenfold::$m::mass_matrix(t, q, u, p, s, i),
-                            &wrenfold::$m::forcing(t, q, u, p, s, i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn symforce_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        let (t, q, u, p, s, i) = (
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        );
-                        lu_solve(
-                            &symforce::$m::mass_matrix(t, q, u, p, s, i),
-                            &symforce::$m::forcing(t, q, u, p, s, i),
-                        )
-                    });
-                }
-                /// The MGA with its segments locked at the state's Δ
-                /// (Pinocchio's joint model has no prescribed motion).
+            kernel_benches!(
+                $m,
                 #[cfg(pinocchio)]
                 #[divan::bench(sample_count = 200, sample_size = 1000)]
                 fn pinocchio_aba_locked(b: Bencher) {
@@ -812,84 +576,7 @@ macro_rules! mga {
                         .expect("builds");
                     b.bench_local(|| aba.udot(black_box(&q), black_box(&u), black_box(&i)));
                 }
-                #[cfg(casadi)]
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn casadi_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    let [mut m, mut f, _] = kanegen_peers::casadi::$m::functions();
-                    let (mut mo, mut fo) = ([[0.0; 6]; 6], [0.0; 6]);
-                    b.bench_local(|| {
-                        let a = [
-                            black_box(&q[..]),
-                            black_box(&u[..]),
-                            black_box(&p[..]),
-                            black_box(&s[..]),
-                            black_box(&i[..]),
-                        ];
-                        m.call(black_box(t), a, mo.as_flattened_mut());
-                        f.call(black_box(t), a, &mut fo);
-                        lu_solve(&mo, &fo)
-                    });
-                }
-            }
-
-            mod rhs {
-                use super::*;
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn kanegen(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        kg::$m::rhs::<f64>(
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        )
-                    });
-                }
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn sympy_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    b.bench_local(|| {
-                        let (t, q, u, p, s, i) = (
-                            black_box(t),
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        );
-                        let qd = sympy::$m::qdot(t, q, u, p, s, i);
-                        let ud = lu_solve(
-                            &sympy::$m::mass_matrix(t, q, u, p, s, i),
-                            &sympy::$m::forcing(t, q, u, p, s, i),
-                        );
-                        (qd, ud)
-                    });
-                }
-                #[cfg(casadi)]
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn casadi_lu(b: Bencher) {
-                    let (t, q, u, p, s, i) = args();
-                    let [mut m, mut f, mut k] = kanegen_peers::casadi::$m::functions();
-                    let (mut mo, mut fo, mut ko) = ([[0.0; 6]; 6], [0.0; 6], [0.0; 6]);
-                    b.bench_local(|| {
-                        let a = [
-                            black_box(&q[..]),
-                            black_box(&u[..]),
-                            black_box(&p[..]),
-                            black_box(&s[..]),
-                            black_box(&i[..]),
-                        ];
-                        k.call(black_box(t), a, &mut ko);
-                        m.call(black_box(t), a, mo.as_flattened_mut());
-                        f.call(black_box(t), a, &mut fo);
-                        (ko, lu_solve(&mo, &fo))
-                    });
-                }
-            }
+            );
         }
     };
 }
