@@ -29,8 +29,11 @@
 use divan::{black_box, Bencher};
 use kanegen_peers::{kanegen as kg, symforce, sympy, wrenfold, NS};
 
+#[path = "../hand_written.rs"]
+mod hand_written;
 #[path = "../lu.rs"]
 mod lu;
+use hand_written::hand_written_mga;
 use lu::lu_solve;
 
 #[path = "../src/mga_runtime_geometry.rs"]
@@ -635,27 +638,7 @@ mod mga_hand_written {
 
     fn inputs() -> (MgaParams, [f64; 12], Morphing, Aero) {
         let (_, q, u, p, s, i) = args_mga();
-        let params = MgaParams {
-            g: p[8],
-            ..MgaParams::documented()
-        };
-        let mut state = [0.0; 12];
-        state[..6].copy_from_slice(&q);
-        state[6..].copy_from_slice(&u);
-        let morph = Morphing {
-            delta: [s[0], s[3], s[6], s[9]],
-            delta_dot: [s[1], s[4], s[7], s[10]],
-            delta_ddot: [s[2], s[5], s[8], s[11]],
-        };
-        let aero = Aero {
-            d: i[0],
-            l: i[1],
-            y: i[2],
-            mx: i[3],
-            my: i[4],
-            mz: i[5],
-        };
-        (params, state, morph, aero)
+        hand_written_mga(&p, &q, &u, &s, &i)
     }
 
     #[divan::bench(sample_count = 200, sample_size = 1000)]

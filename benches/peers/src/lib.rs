@@ -37,6 +37,39 @@ pub use kanegen_kernels::{real, registry};
 /// The n of the n-link family that have kernels (as `build.rs`, `derive.py`).
 pub const NS: [usize; 7] = [1, 2, 4, 8, 12, 16, 24];
 
+/// Calls `$mac!($pre, …, MODEL, …)` with every model the peers generate
+/// (`gen/<peer>/<model>.*`): the one list of them.
+macro_rules! with_peer_models {
+    ($mac:ident $(, $pre:tt)*) => {
+        $mac!(
+            $($pre,)*
+            nlink_cart_1,
+            nlink_cart_2,
+            nlink_cart_3,
+            nlink_cart_4,
+            nlink_cart_8,
+            nlink_cart_12,
+            nlink_cart_16,
+            nlink_cart_24,
+            mga,
+            mga_runtime
+        );
+    };
+}
+
+/// One module per model, including the peer's generated Rust
+/// `gen/<dir>/<model>.rs`.
+macro_rules! rust_peer {
+    ($dir:literal, $($m:ident),*) => {
+        $(
+            #[allow(clippy::all, clippy::pedantic, unused_parens, non_snake_case)]
+            pub mod $m {
+                include!(concat!(env!("CARGO_MANIFEST_DIR"), "/gen/", $dir, "/", stringify!($m), ".rs"));
+            }
+        )*
+    };
+}
+
 /// kanegen's kernels.
 pub mod kanegen {
     pub use kanegen_kernels::mga;
@@ -54,28 +87,7 @@ pub mod kanegen {
 /// SymPy-printed Rust (`gen/sympy/<model>.rs`): `mass_matrix`, `forcing`,
 /// `qdot` of each model.
 pub mod sympy {
-    macro_rules! peer {
-        ($($m:ident),*) => {
-            $(
-                #[allow(clippy::all, clippy::pedantic, unused_parens, non_snake_case)]
-                pub mod $m {
-                    include!(concat!(env!("CARGO_MANIFEST_DIR"), "/gen/sympy/", stringify!($m), ".rs"));
-                }
-            )*
-        };
-    }
-    peer!(
-        nlink_cart_1,
-        nlink_cart_2,
-        nlink_cart_3,
-        nlink_cart_4,
-        nlink_cart_8,
-        nlink_cart_12,
-        nlink_cart_16,
-        nlink_cart_24,
-        mga,
-        mga_runtime
-    );
+    with_peer_models!(rust_peer, "sympy");
 }
 
 /// The harness's arrays as the `wrenfold-traits` spans wrenfold's Rust
@@ -114,50 +126,15 @@ pub mod wrenfold_support {
     }
 }
 
-macro_rules! rust_peer {
-    ($dir:literal, $($m:ident),*) => {
-        $(
-            #[allow(clippy::all, clippy::pedantic, unused_parens, non_snake_case)]
-            pub mod $m {
-                include!(concat!(env!("CARGO_MANIFEST_DIR"), "/gen/", $dir, "/", stringify!($m), ".rs"));
-            }
-        )*
-    };
-}
-
 /// wrenfold-generated Rust (`gen/wrenfold/<model>.rs`): `mass_matrix`,
 /// `forcing`, `qdot` of each model with the harness layout.
 pub mod wrenfold {
-    rust_peer!(
-        "wrenfold",
-        nlink_cart_1,
-        nlink_cart_2,
-        nlink_cart_3,
-        nlink_cart_4,
-        nlink_cart_8,
-        nlink_cart_12,
-        nlink_cart_16,
-        nlink_cart_24,
-        mga,
-        mga_runtime
-    );
+    with_peer_models!(rust_peer, "wrenfold");
 }
 
 /// SymForce-generated Rust, patched printer (`gen/symforce/<model>.rs`).
 pub mod symforce {
-    rust_peer!(
-        "symforce",
-        nlink_cart_1,
-        nlink_cart_2,
-        nlink_cart_3,
-        nlink_cart_4,
-        nlink_cart_8,
-        nlink_cart_12,
-        nlink_cart_16,
-        nlink_cart_24,
-        mga,
-        mga_runtime
-    );
+    with_peer_models!(rust_peer, "symforce");
 }
 
 /// SymForce-generated Rust of the MGA through SymForce 0.12's printer as
@@ -310,18 +287,7 @@ pub mod casadi {
             }
         };
     }
-    peer!(
-        nlink_cart_1,
-        nlink_cart_2,
-        nlink_cart_3,
-        nlink_cart_4,
-        nlink_cart_8,
-        nlink_cart_12,
-        nlink_cart_16,
-        nlink_cart_24,
-        mga,
-        mga_runtime
-    );
+    with_peer_models!(peer);
 }
 
 /// Pinocchio's `aba()` (C++, `cpp/pinocchio_aba.cpp`), behind a safe

@@ -7,10 +7,13 @@
 
 use kanegen_peers::{kanegen as kg, symforce, sympy, wrenfold};
 
+#[path = "../hand_written.rs"]
+mod hand_written;
 #[path = "../lu.rs"]
 mod lu;
+use hand_written::hand_written_mga;
 use kanegen_compare::nan_max;
-use kanegen_tests::reference::mga::{self as hw, Aero, MgaParams, Morphing};
+use kanegen_tests::reference::mga::{self as hw, MgaParams};
 use kanegen_tests::reference::TestRng;
 use lu::lu_solve;
 
@@ -254,26 +257,7 @@ fn mga_peers_runtime_geometry_and_hand_written_agree() {
             close(&format!("{what} qdot"), &qo, &qd);
         }
         // hand-written Newton–Euler
-        let params = MgaParams {
-            g: p[8],
-            ..MgaParams::documented()
-        };
-        let mut state = [0.0; 12];
-        state[..6].copy_from_slice(&q);
-        state[6..].copy_from_slice(&u);
-        let morph = Morphing {
-            delta: [s[0], s[3], s[6], s[9]],
-            delta_dot: [s[1], s[4], s[7], s[10]],
-            delta_ddot: [s[2], s[5], s[8], s[11]],
-        };
-        let aero = Aero {
-            d: i[0],
-            l: i[1],
-            y: i[2],
-            mx: i[3],
-            my: i[4],
-            mz: i[5],
-        };
+        let (params, state, morph, aero) = hand_written_mga(&p, &q, &u, &s, &i);
         let rhs = hw::rhs(&params, &state, &morph, &aero);
         close("hand-written qdot", &rhs[..6], &qd);
         // u̇ to 1e-9 (the hand-written solve pivots differently)
