@@ -20,7 +20,7 @@ use kanegen_loops::integrate::rk4_infallible;
 use kanegen_tests::reference::ejection::{
     self as ej, accelerations_eq49, accelerations_newton_euler, MassProperties, Port,
 };
-use kanegen_tests::reference::rigid_body::{body_accelerations, gravity_body, RigidBody};
+use kanegen_tests::reference::rigid_body::{body_accelerations, gravity_body};
 use kanegen_tests::reference::TestRng;
 
 const G: f64 = 9.80665;
@@ -119,6 +119,22 @@ fn random_state(rng: &mut TestRng) -> [f64; 12] {
     })
 }
 
+/// A port within the airframe, ejecting forward (±150 m/s) and sideways.
+fn random_port(rng: &mut TestRng) -> Port {
+    Port {
+        r_e: [
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(-1.0, 1.0),
+        ],
+        v_rel: [
+            rng.uniform(-150.0, 150.0),
+            rng.uniform(-20.0, 20.0),
+            rng.uniform(-20.0, 20.0),
+        ],
+    }
+}
+
 #[test]
 fn matches_eq49_and_newton_euler_at_1000_random_states() {
     let mut rng = TestRng::new(0x5eed_0001);
@@ -126,18 +142,7 @@ fn matches_eq49_and_newton_euler_at_1000_random_states() {
     for _ in 0..1000 {
         let mp = random_mass(&mut rng);
         let s = random_state(&mut rng);
-        let port = Port {
-            r_e: [
-                rng.uniform(-3.0, 3.0),
-                rng.uniform(-3.0, 3.0),
-                rng.uniform(-1.0, 1.0),
-            ],
-            v_rel: [
-                rng.uniform(-150.0, 150.0),
-                rng.uniform(-20.0, 20.0),
-                rng.uniform(-20.0, 20.0),
-            ],
-        };
+        let port = random_port(&mut rng);
         let mdot = rng.uniform(-500.0, 0.0);
         let force = [
             rng.uniform(-1e5, 1e5),
@@ -205,16 +210,7 @@ fn reduces_to_appendix_a_without_offset_or_ejection() {
             &kernel_inputs(force, moment, &port, 0.0, 0.0),
         )
         .expect("positive definite");
-        let i = &mp.inertia_o;
-        let body = RigidBody {
-            m: mp.m,
-            ixx: i[0][0],
-            iyy: i[1][1],
-            izz: i[2][2],
-            ixy: -i[0][1],
-            iyz: -i[1][2],
-            ixz: -i[0][2],
-        };
+        let body = mp.rigid_body_about_o();
         let grav = gravity_body(s[3], s[4], mp.m * G);
         let total = [force[0] + grav[0], force[1] + grav[1], force[2] + grav[2]];
         let (vdot, wdot) = body_accelerations(
@@ -242,18 +238,7 @@ fn mass_property_rates_and_the_discrete_jump() {
     for _ in 0..200 {
         let mp = random_mass(&mut rng);
         let s = random_state(&mut rng);
-        let port = Port {
-            r_e: [
-                rng.uniform(-3.0, 3.0),
-                rng.uniform(-3.0, 3.0),
-                rng.uniform(-1.0, 1.0),
-            ],
-            v_rel: [
-                rng.uniform(-150.0, 150.0),
-                rng.uniform(-20.0, 20.0),
-                rng.uniform(-20.0, 20.0),
-            ],
-        };
+        let port = random_port(&mut rng);
         let (mdot, dm) = (rng.uniform(-500.0, 0.0), rng.uniform(-2000.0, -10.0));
         let (q, u) = split(&s);
         let kp = kernel_params(&mp, &port, G);

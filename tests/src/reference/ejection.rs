@@ -231,7 +231,7 @@ use super::algebra::{
     add, cross, dot, inverse3, mat_add, mat_mul, mat_scale, mat_sub, mat_vec, scale, sub, transpose,
 };
 pub use super::algebra::{Mat3, Vec3};
-use super::rigid_body::{dcm_body_from_inertial, euler_rates};
+use super::rigid_body::{dcm_body_from_inertial, euler_rates, RigidBody};
 
 /// Mass properties of everything on board, about the body-axis origin `o`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -246,6 +246,22 @@ pub struct MassProperties {
 }
 
 impl MassProperties {
+    /// The Appendix A rigid body of this mass with the inertia about `o`
+    /// (moments as they are; products `∫xy dm`, the tensor's off-diagonal
+    /// negated): the body when `o` is its mass centre.
+    pub fn rigid_body_about_o(&self) -> RigidBody {
+        let i = &self.inertia_o;
+        RigidBody {
+            m: self.m,
+            ixx: i[0][0],
+            iyy: i[1][1],
+            izz: i[2][2],
+            ixy: -i[0][1],
+            iyz: -i[1][2],
+            ixz: -i[0][2],
+        }
+    }
+
     /// The mass properties about `o` of a set of point masses `(mᵢ, rᵢ)`:
     /// `m = Σ mᵢ`, `m r_cg = Σ mᵢ rᵢ`, `I_o = Σ mᵢ S(rᵢ)S(rᵢ)ᵀ`.
     pub fn from_point_masses(points: &[(f64, Vec3)]) -> Self {
@@ -826,7 +842,7 @@ fn dcm(state: &[f64; 12]) -> Mat3 {
 mod tests {
     use super::*;
     use crate::reference::algebra::norm;
-    use crate::reference::rigid_body::{self, RigidBody};
+    use crate::reference::rigid_body;
     use crate::reference::{rk4_step, TestRng};
     use kanegen_compare::{nan_max, Worst};
 
@@ -1060,16 +1076,7 @@ mod tests {
             let f = rng.vec3(-50.0, 50.0);
             let mo = rng.vec3(-50.0, 50.0);
             let g = 9.81;
-            let i = &mp.inertia_o;
-            let body = RigidBody {
-                m: mp.m,
-                ixx: i[0][0],
-                iyy: i[1][1],
-                izz: i[2][2],
-                ixy: -i[0][1],
-                iyz: -i[1][2],
-                ixz: -i[0][2],
-            };
+            let body = mp.rigid_body_about_o();
             let weight = rigid_body::gravity_body(s[3], s[4], mp.m * g);
             let (vd, wd) = rigid_body::body_accelerations(
                 &body,
