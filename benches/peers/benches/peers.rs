@@ -153,173 +153,105 @@ fn arr<const N: usize>(v: &[f64]) -> [f64; N] {
     v.try_into().expect("length")
 }
 
+/// The benchmarks of one kernel (`mass_matrix`, `forcing`) of a model
+/// (`$m`) against every peer; `$index` is its place among CasADi's
+/// functions, `$len` its output's length.
+macro_rules! output_benches {
+    ($m:ident, $kernel:ident, $index:literal, $len:expr) => {
+        mod $kernel {
+            use super::*;
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn kanegen(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    kg::$m::$kernel::<f64>(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn sympy(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    sympy::$m::$kernel(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn wrenfold(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    wrenfold::$m::$kernel(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn symforce(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                b.bench_local(|| {
+                    symforce::$m::$kernel(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+            #[cfg(casadi)]
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn casadi(b: Bencher) {
+                let (t, q, u, p, s, i) = args();
+                let mut function = kanegen_peers::casadi::$m::functions()
+                    .into_iter()
+                    .nth($index)
+                    .expect("M, f and qdot");
+                let mut out = [0.0; $len];
+                b.bench_local(|| {
+                    function.call(
+                        black_box(t),
+                        [
+                            black_box(&q),
+                            black_box(&u),
+                            black_box(&p),
+                            black_box(&s),
+                            black_box(&i),
+                        ],
+                        &mut out,
+                    );
+                    black_box(&out);
+                });
+            }
+        }
+    };
+}
+
 /// The benchmarks of one model's kernels against every peer, in the
 /// model's module (which defines `N`, the number of speeds, and `args()`):
 /// `mass_matrix`, `forcing`, `udot` (with the model's Pinocchio benchmark,
 /// given as an item) and `rhs`.
 macro_rules! kernel_benches {
     ($m:ident, $($pinocchio:item)*) => {
-        mod mass_matrix {
-            use super::*;
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn kanegen(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    kg::$m::mass_matrix::<f64>(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn sympy(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    sympy::$m::mass_matrix(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn wrenfold(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    wrenfold::$m::mass_matrix(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn symforce(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    symforce::$m::mass_matrix(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[cfg(casadi)]
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn casadi(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                let [mut m, _, _] = kanegen_peers::casadi::$m::functions();
-                let mut out = [0.0; N * N];
-                b.bench_local(|| {
-                    m.call(
-                        black_box(t),
-                        [
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        ],
-                        &mut out,
-                    );
-                    black_box(&out);
-                });
-            }
-        }
-
-        mod forcing {
-            use super::*;
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn kanegen(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    kg::$m::forcing::<f64>(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn sympy(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    sympy::$m::forcing(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn wrenfold(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    wrenfold::$m::forcing(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn symforce(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    symforce::$m::forcing(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[cfg(casadi)]
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn casadi(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                let [_, mut f, _] = kanegen_peers::casadi::$m::functions();
-                let mut out = [0.0; N];
-                b.bench_local(|| {
-                    f.call(
-                        black_box(t),
-                        [
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        ],
-                        &mut out,
-                    );
-                    black_box(&out);
-                });
-            }
-        }
+        output_benches!($m, mass_matrix, 0, N * N);
+        output_benches!($m, forcing, 1, N);
 
         mod udot {
             use super::*;
