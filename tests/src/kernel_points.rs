@@ -137,10 +137,46 @@ pub fn python_with(modules: &str) -> Option<PathBuf> {
     })
 }
 
+/// Why a peer script gave no result.
+#[derive(Debug, thiserror::Error)]
+pub enum PythonError {
+    /// The request could not be written or Python not started.
+    #[error("{script}: {source}")]
+    Io {
+        /// The script.
+        script: String,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The script failed (its stderr).
+    #[error("{script} failed: {stderr}")]
+    Failed {
+        /// The script.
+        script: String,
+        /// What it printed on stderr.
+        stderr: String,
+    },
+}
+
 /// Runs `tests/python/<script>` with `python` on a JSON request (written to
-/// a temporary file, removed after): `python script <root> <request>`, the
-/// script's output (its stdout a JSON result) returned as is.
-pub fn run_python(
+/// a temporary file, removed after): `python script <root> <request>`;
+/// its stdout (a JSON result) when it succeeds.
+pub fn run_python(python: &Path, script: &str, request_json: &str) -> Result<Vec<u8>, PythonError> {
+    let io = |source| PythonError::Io {
+        script: script.to_string(),
+        source,
+    };
+    let output = run_script(python, script, request_json).map_err(io)?;
+    if !output.status.success() {
+        return Err(PythonError::Failed {
+            script: script.to_string(),
+            stderr: String::from_utf8_lossy(&output.stderr).into_owned(),
+        });
+    }
+    Ok(output.stdout)
+}
+
+fn run_script(
     python: &Path,
     script: &str,
     request_json: &str,

@@ -131,13 +131,8 @@ fn casadi_models_evaluate_equal_to_the_rust_kernels() {
     }
 
     let request = serde_json::json!({ "models": request }).to_string();
-    let output = run_python(&py, "casadi_eval.py", &request).expect("runs python");
-    assert!(
-        output.status.success(),
-        "casadi_eval.py failed: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let result: serde_json::Value = serde_json::from_slice(&output.stdout).expect("json result");
+    let output = run_python(&py, "casadi_eval.py", &request).unwrap_or_else(|e| panic!("{e}"));
+    let result: serde_json::Value = serde_json::from_slice(&output).expect("json result");
 
     let mut compared = 0;
     for (model, model_cases) in &cases {

@@ -135,13 +135,8 @@ fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
     }
 
     let request = serde_json::json!({ "models": request }).to_string();
-    let output = run_python(&py, "sympy_eval.py", &request).expect("runs python");
-    assert!(
-        output.status.success(),
-        "sympy_eval.py failed: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let result: serde_json::Value = serde_json::from_slice(&output.stdout).expect("json result");
+    let output = run_python(&py, "sympy_eval.py", &request).unwrap_or_else(|e| panic!("{e}"));
+    let result: serde_json::Value = serde_json::from_slice(&output).expect("json result");
 
     let mut compared = 0;
     for (model, wants) in &expected {

@@ -1,6 +1,7 @@
 //! The 3-vector and 3×3-matrix algebra the reference modules share, by
 //! value on plain arrays (`[f64; 3]`, rows first), written out so every
-//! product sums in the order x, y, z. Algebra only: no dynamics here, so
+//! product sums in the order x, y, z, and [`solve_linear`], their one
+//! dense linear solve. Algebra only: no dynamics here, so
 //! the references stay independent derivations.
 
 /// A 3-vector.
@@ -120,4 +121,68 @@ pub fn inverse3(a: &Mat3) -> Mat3 {
         [c01 * s, c11 * s, c21 * s],
         [c02 * s, c12 * s, c22 * s],
     ]
+}
+
+/// Solves `A x = b` by Gaussian elimination with partial pivoting (row
+/// swaps to the largest remaining pivot in each column), then back
+/// substitution. Panics on an exactly singular matrix.
+pub fn solve_linear<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> [f64; N] {
+    for col in 0..N {
+        let piv = (col..N)
+            .max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))
+            .expect("non-empty pivot range");
+        a.swap(col, piv);
+        b.swap(col, piv);
+        let d = a[col][col];
+        assert!(d != 0.0, "singular matrix");
+        for row in col + 1..N {
+            let f = a[row][col] / d;
+            if f != 0.0 {
+                let pivot_row = a[col];
+                for (x, y) in a[row][col..].iter_mut().zip(&pivot_row[col..]) {
+                    *x -= f * y;
+                }
+                b[row] -= f * b[col];
+            }
+        }
+    }
+    let mut x = [0.0; N];
+    for row in (0..N).rev() {
+        let s: f64 = (row + 1..N).map(|k| a[row][k] * x[k]).sum();
+        x[row] = (b[row] - s) / a[row][row];
+    }
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference::TestRng;
+
+    #[test]
+    fn gaussian_elimination_solves_and_pivots() {
+        let mut rng = TestRng::new(17);
+        for _ in 0..50 {
+            let mut a = [[0.0; 6]; 6];
+            for row in a.iter_mut() {
+                for x in row.iter_mut() {
+                    *x = rng.uniform(-1.0, 1.0);
+                }
+            }
+            let x: [f64; 6] = std::array::from_fn(|_| rng.uniform(-5.0, 5.0));
+            let b: [f64; 6] = std::array::from_fn(|i| (0..6).map(|k| a[i][k] * x[k]).sum());
+            let y = solve_linear(a, b);
+            for k in 0..6 {
+                assert!((x[k] - y[k]).abs() < 1e-9, "{x:?} vs {y:?}");
+            }
+        }
+        // A zero leading pivot needs the row swap.
+        let a = [[0.0, 1.0], [2.0, 3.0]];
+        assert_eq!(solve_linear(a, [4.0, 14.0]), [1.0, 4.0]);
+        let mut a = [[0.0; 6]; 6];
+        for (i, row) in a.iter_mut().enumerate() {
+            row[(i + 1) % 6] = (i + 1) as f64;
+        }
+        assert_eq!(solve_linear(a, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]), [1.0; 6]);
+    }
 }

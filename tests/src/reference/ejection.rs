@@ -228,7 +228,8 @@
 //! stores are point masses with no inertia of their own, at `x = 0`).
 
 use super::algebra::{
-    add, cross, dot, inverse3, mat_add, mat_mul, mat_scale, mat_sub, mat_vec, scale, sub, transpose,
+    add, cross, dot, inverse3, mat_add, mat_mul, mat_scale, mat_sub, mat_vec, scale, solve_linear,
+    sub, transpose,
 };
 pub use super::algebra::{Mat3, Vec3};
 use super::rigid_body::{dcm_body_from_inertial, euler_rates, RigidBody};
@@ -430,7 +431,7 @@ pub fn accelerations_eq49(
             + mo[2]
             + mdot * (xe * vry - ye * vrx),
     ];
-    solve6(a, b)
+    solve_linear(a, b)
 }
 
 /// The independent derivation: linear and angular momentum balance of the
@@ -580,7 +581,7 @@ pub fn impulse_eq52(
         delta_m * rv[1],
         delta_m * rv[2],
     ];
-    solve6(matrix_eq52(mp_before), b)
+    solve_linear(matrix_eq52(mp_before), b)
 }
 
 /// The jump when `V_R` is relative to the airframe's motion **before**
@@ -803,37 +804,6 @@ pub fn paper_store_case() -> StoreCase {
     }
 }
 
-/// Solves the 6×6 system `A x = b` by Gaussian elimination with partial
-/// pivoting and back substitution. Panics on an exactly singular matrix.
-pub fn solve6(mut a: [[f64; 6]; 6], mut b: [f64; 6]) -> [f64; 6] {
-    for col in 0..6 {
-        let mut piv = col;
-        for row in col + 1..6 {
-            if a[row][col].abs() > a[piv][col].abs() {
-                piv = row;
-            }
-        }
-        a.swap(col, piv);
-        b.swap(col, piv);
-        let d = a[col][col];
-        assert!(d != 0.0, "singular matrix");
-        for row in col + 1..6 {
-            let f = a[row][col] / d;
-            let pivot_row = a[col];
-            for (x, y) in a[row][col..].iter_mut().zip(&pivot_row[col..]) {
-                *x -= f * y;
-            }
-            b[row] -= f * b[col];
-        }
-    }
-    let mut x = [0.0; 6];
-    for row in (0..6).rev() {
-        let s: f64 = (row + 1..6).map(|k| a[row][k] * x[k]).sum();
-        x[row] = (b[row] - s) / a[row][row];
-    }
-    x
-}
-
 fn dcm(state: &[f64; 12]) -> Mat3 {
     dcm_body_from_inertial(state[3], state[4], state[5])
 }
@@ -889,30 +859,6 @@ mod tests {
             worst.record(f64::NAN);
         }
         worst.value()
-    }
-
-    #[test]
-    fn solve6_solves_and_pivots() {
-        let mut rng = TestRng::new(17);
-        for _ in 0..50 {
-            let mut a = [[0.0; 6]; 6];
-            for row in a.iter_mut() {
-                for x in row.iter_mut() {
-                    *x = rng.uniform(-1.0, 1.0);
-                }
-            }
-            let x: [f64; 6] = std::array::from_fn(|_| rng.uniform(-5.0, 5.0));
-            let b: [f64; 6] = std::array::from_fn(|i| (0..6).map(|k| a[i][k] * x[k]).sum());
-            let y = solve6(a, b);
-            assert!(max_rel_diff(&y, &x) < 1e-9, "{x:?} vs {y:?}");
-        }
-        // a zero leading pivot needs the row swap
-        let mut a = [[0.0; 6]; 6];
-        for (i, row) in a.iter_mut().enumerate() {
-            row[(i + 1) % 6] = (i + 1) as f64;
-        }
-        let y = solve6(a, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
-        assert_eq!(y, [1.0; 6]);
     }
 
     /// `S(r) a = a × r` (eq. 48), and the inertia of a point cloud from

@@ -133,7 +133,9 @@
 //!
 //! which is the aerodynamic part of the paper's eq. (5).
 
-use super::algebra::{add, cross, dot, mat_mul, mat_vec, scale, skew, sub, transpose};
+use super::algebra::{
+    add, cross, dot, mat_mul, mat_vec, scale, skew, solve_linear, sub, transpose,
+};
 /// 3-vectors in body (or ground) components, 3×3 matrices row-major.
 pub use super::algebra::{Mat3, Vec3};
 
@@ -584,37 +586,6 @@ pub fn energy(p: &MgaParams, state: &[f64; 12], morph: &Morphing) -> f64 {
     e
 }
 
-/// Solves `A x = b` by Gaussian elimination with partial pivoting (row
-/// swaps to the largest remaining pivot in each column), then back
-/// substitution. Panics on an exactly singular matrix.
-pub fn solve_linear<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> [f64; N] {
-    for col in 0..N {
-        let piv = (col..N)
-            .max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))
-            .expect("non-empty pivot range");
-        a.swap(col, piv);
-        b.swap(col, piv);
-        let d = a[col][col];
-        assert!(d != 0.0, "singular matrix");
-        for row in col + 1..N {
-            let f = a[row][col] / d;
-            if f != 0.0 {
-                let pivot_row = a[col];
-                for (x, y) in a[row][col..].iter_mut().zip(&pivot_row[col..]) {
-                    *x -= f * y;
-                }
-                b[row] -= f * b[col];
-            }
-        }
-    }
-    let mut x = [0.0; N];
-    for row in (0..N).rev() {
-        let s: f64 = (row + 1..N).map(|k| a[row][k] * x[k]).sum();
-        x[row] = (b[row] - s) / a[row][row];
-    }
-    x
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -683,28 +654,6 @@ mod tests {
             my: rng.uniform(-2.0e3, 2.0e3),
             mz: rng.uniform(-5.0e3, 5.0e3),
         }
-    }
-
-    #[test]
-    fn gaussian_elimination_solves_and_pivots() {
-        let mut rng = TestRng::new(17);
-        for _ in 0..50 {
-            let mut a = [[0.0; 6]; 6];
-            for row in a.iter_mut() {
-                for x in row.iter_mut() {
-                    *x = rng.uniform(-1.0, 1.0);
-                }
-            }
-            let x: [f64; 6] = std::array::from_fn(|_| rng.uniform(-5.0, 5.0));
-            let b: [f64; 6] = std::array::from_fn(|i| (0..6).map(|k| a[i][k] * x[k]).sum());
-            let y = solve_linear(a, b);
-            for k in 0..6 {
-                assert!((x[k] - y[k]).abs() < 1e-9, "{x:?} vs {y:?}");
-            }
-        }
-        // A zero leading pivot needs the row swap.
-        let a = [[0.0, 1.0], [2.0, 3.0]];
-        assert_eq!(solve_linear(a, [4.0, 14.0]), [1.0, 4.0]);
     }
 
     /// The segment frames put axis 3 along the span and give the paper's

@@ -37,7 +37,8 @@
 //! and `ṙ`. [`q_dot`] and [`r_dot`] therefore take `ẇ` and `v̇` as inputs,
 //! and [`solve`] solves the printed symmetric equations simultaneously.
 
-use crate::reference::mga::{aero_force_body, solve_linear, Aero, MgaParams, Morphing};
+use crate::reference::algebra::solve_linear;
+use crate::reference::mga::{aero_force_body, Aero, MgaParams, Morphing};
 
 /// The symmetric morphing state in the paper's variables.
 #[derive(Clone, Copy, Debug, PartialEq)]
