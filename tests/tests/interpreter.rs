@@ -74,11 +74,11 @@ fn compiled_kernels_agree_with_the_interpreter() {
                 let by_name = |name: &str| -> &[f64] {
                     match name {
                         "t" => std::slice::from_ref(t),
-                        "q" => &q,
-                        "u" => &u,
-                        "params" => &params,
-                        "specified" => &specified,
-                        "inputs" => &inputs,
+                        "q" => q,
+                        "u" => u,
+                        "params" => params,
+                        "specified" => specified,
+                        "inputs" => inputs,
                         other => panic!("{}: unexpected argument {other}", entry.name),
                     }
                 };
