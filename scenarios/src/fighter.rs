@@ -35,11 +35,11 @@ mod margins;
 mod report;
 mod summary;
 
-pub use flight::{fly, fly_until_departure};
+pub use flight::{fly, fly_until_departure, Departure};
 pub use kanegen_flight::attitude::{wrap, State};
 pub use margins::{margins, ChannelMargins};
 pub use report::{run_cobra, run_herbst};
-pub use summary::{nan_max, opposite_deviation, summarise, Summary};
+pub use summary::{opposite_deviation, summarise, Summary};
 
 use kanegen_flight::smc::SmcVariant;
 

@@ -23,14 +23,29 @@
 //! `kanegen-tune` (`scenarios/tune/`), so that argmin stays out of this
 //! crate's dependencies; nothing here derives (no generator).
 
+mod error;
 pub mod fighter;
 pub mod figures;
 pub mod mga_adrc;
 pub mod montecarlo;
 pub mod rotor;
 
+pub use error::{Error, WriteError};
+
+/// Writes a file of a scenario; the error names the path.
+pub fn write_file(path: &std::path::Path, contents: &str) -> Result<(), WriteError> {
+    std::fs::write(path, contents).map_err(|source| WriteError {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
 /// Writes a CSV file: a header row and one row per sample.
-pub fn write_csv(path: &std::path::Path, header: &[&str], rows: &[Vec<f64>]) -> Result<(), String> {
+pub fn write_csv(
+    path: &std::path::Path,
+    header: &[&str],
+    rows: &[Vec<f64>],
+) -> Result<(), WriteError> {
     let mut text = header.join(",");
     text.push('\n');
     for row in rows {
@@ -38,5 +53,5 @@ pub fn write_csv(path: &std::path::Path, header: &[&str], rows: &[Vec<f64>]) -> 
         text.push_str(&cells.join(","));
         text.push('\n');
     }
-    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+    write_file(path, &text)
 }

@@ -20,7 +20,7 @@
 //! (the kernels against the derivation: `tests/tests/rotor.rs`); the dense
 //! numerics (LU solves, eigenvalues by the real Schur form) are nalgebra's.
 
-use crate::fighter::nan_max;
+use kanegen_loops::nan_max;
 use crate::figures::{write_svg, write_svg_xy, Curve, Figure};
 use crate::write_csv;
 use kanegen_kernels::{helicopter as heli, rotor_tpp as tpp, KernelError};
@@ -29,7 +29,7 @@ use kanegen_rotor_data::{self as data, Helicopter, HELICOPTERS};
 use std::path::Path;
 
 /// What can go wrong in the rotor scenario.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug)]
 pub enum RotorError {
     /// A helicopter kernel failed.
     Kernel {
@@ -63,8 +63,22 @@ pub enum RotorError {
     },
     /// The QR iteration of the real Schur form did not converge.
     Eigenvalues,
-    /// A file (summary, CSV, figure) could not be written.
-    File(String),
+    /// A summary or CSV file could not be written.
+    Write(crate::WriteError),
+    /// A figure could not be drawn or written.
+    Figure(crate::figures::FigureError),
+}
+
+impl From<crate::WriteError> for RotorError {
+    fn from(e: crate::WriteError) -> Self {
+        Self::Write(e)
+    }
+}
+
+impl From<crate::figures::FigureError> for RotorError {
+    fn from(e: crate::figures::FigureError) -> Self {
+        Self::Figure(e)
+    }
 }
 
 impl std::fmt::Display for RotorError {
@@ -84,12 +98,21 @@ impl std::fmt::Display for RotorError {
             ),
             Self::NoTrim { helicopter, mu } => write!(f, "{helicopter}: no trim at μ = {mu}"),
             Self::Eigenvalues => write!(f, "eigenvalues: the QR iteration did not converge"),
-            Self::File(message) => write!(f, "{message}"),
+            Self::Write(e) => write!(f, "{e}"),
+            Self::Figure(e) => write!(f, "{e}"),
         }
     }
 }
 
-impl std::error::Error for RotorError {}
+impl std::error::Error for RotorError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Self::Write(e) => Some(e),
+            Self::Figure(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
 /// x = A⁻¹ b (LU with partial pivoting, nalgebra); `None` if A is
 /// singular or the solution not finite.
@@ -562,11 +585,7 @@ pub fn data_table() -> String {
 
 /// Runs the scenario, writing its files under `out`; returns the summary.
 pub fn run(out: &Path) -> Result<String, RotorError> {
-    let write = |name: &str, text: &str| {
-        let path = out.join(name);
-        std::fs::write(&path, text)
-            .map_err(|e| RotorError::File(format!("{}: {e}", path.display())))
-    };
+    let write = |name: &str, text: &str| crate::write_file(&out.join(name), text);
     write("data-sets.md", &data_table())?;
     let mut md = String::from(SUMMARY_HEAD);
     let trims = trim_section(out, &mut md)?;
@@ -576,11 +595,6 @@ pub fn run(out: &Path) -> Result<String, RotorError> {
     md.push_str(SUMMARY_TAIL);
     write("summary.md", &md)?;
     Ok(md)
-}
-
-/// A file error of the figures or CSV writers, as this scenario's.
-fn file_error(e: impl std::fmt::Display) -> RotorError {
-    RotorError::File(e.to_string())
 }
 
 /// The trim at μ = 0.1 of a data set from the trim table.
@@ -668,7 +682,7 @@ fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, RotorError> {
         ],
         &rows,
     )
-    .map_err(file_error)?;
+    ?;
     // trim curves against μ
     for h in HELICOPTERS.iter() {
         let mut pts: [Vec<(f64, f64)>; 4] = Default::default();
@@ -713,7 +727,7 @@ fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, RotorError> {
             },
             "μ (V/ΩR)",
         )
-        .map_err(file_error)?;
+        ?;
     }
     Ok(trims)
 }
@@ -816,7 +830,7 @@ fn steps_section(out: &Path, md: &mut String, trims: &[Trim]) -> Result<(), Roto
                     ],
                 },
             )
-            .map_err(file_error)?;
+            ?;
         }
     }
     md.push('\n');
@@ -838,7 +852,7 @@ fn steps_section(out: &Path, md: &mut String, trims: &[Trim]) -> Result<(), Roto
         ],
         &step_rows,
     )
-    .map_err(file_error)?;
+    ?;
     Ok(())
 }
 
@@ -896,7 +910,7 @@ fn phasing_section(out: &Path, md: &mut String) -> Result<(), RotorError> {
         },
         "K_β/(I_βΩ²)",
     )
-    .map_err(file_error)?;
+    ?;
     let labels_g = ["K̄β = 0.05", "K̄β = 0.1", "K̄β = 0.2", "K̄β = 0.1, K1 = 0.5"];
     let mut curves_g = Vec::new();
     for (i, (label, (kb, k1))) in labels_g
@@ -917,13 +931,13 @@ fn phasing_section(out: &Path, md: &mut String) -> Result<(), RotorError> {
         },
         "γ",
     )
-    .map_err(file_error)?;
+    ?;
     write_csv(
         &out.join("phasing.csv"),
         &["gamma", "epsilon", "kbeta", "K1", "advance_deg"],
         &ph_rows,
     )
-    .map_err(file_error)?;
+    ?;
     md.push_str("| helicopter | γ | P² | φ (°) | off-axis flapping without phasing | with phasing |\n|---|---|---|---|---|---|\n");
     for h in HELICOPTERS.iter() {
         let pp = PhasingParameters::of(h);
