@@ -76,6 +76,16 @@ pub enum FrameDef {
         /// The direction-cosine matrix (a component list of component lists).
         matrix: Expr,
     },
+    /// `quaternion(P, e0, e1, e2, e3)`: Euler parameters (scalar first),
+    /// four coordinates whose rates the front end derives (½ e ⊗ ω).
+    Quaternion {
+        /// The parent frame.
+        parent: Ident,
+        /// The Euler parameters as written (four coordinates when right).
+        parts: Vec<Expr>,
+        /// The closing parenthesis.
+        close: Span,
+    },
 }
 
 /// A frame's orientation, with an optional declared angular velocity.
@@ -142,6 +152,10 @@ pub enum Item {
     AuxiliarySpeeds(Ident, Vec<Decl>),
     /// `constraint forces lam, mu;`
     ConstraintForces(Ident, Vec<Decl>),
+    /// `constraint torques Mz;`
+    ConstraintTorques(Ident, Vec<Decl>),
+    /// `state z "unit";` (a first-order state, its rate `dot(z) = …`)
+    States(Ident, Vec<Decl>),
     /// `frame A = …;` (or `frame A;`, an error)
     Frame {
         /// The `frame` keyword.
@@ -201,6 +215,19 @@ pub enum Item {
         /// The direction.
         direction: Expr,
     },
+    /// `constraint torque Mz on B: direction;`
+    ConstraintTorque {
+        /// The `constraint` keyword.
+        kw: Ident,
+        /// The constraint-torque magnitude.
+        magnitude: Ident,
+        /// The frame whose body it acts on.
+        on: Ident,
+        /// The direction.
+        direction: Expr,
+    },
+    /// `auxiliary angular velocity B += v;`
+    AuxiliaryAngularVelocity(Ident, Ident, Expr),
     /// `motion constraint lhs = rhs;`
     MotionConstraint(Ident, Expr, Expr),
     /// `configuration constraint lhs = rhs;`

@@ -224,6 +224,14 @@ impl Interp {
                     let v = self.s.constraint_force(name);
                     set(&mut self.vars, sc.slot, v);
                 }
+                ScalarKind::ConstraintTorque => {
+                    let v = self.s.constraint_torque(name);
+                    set(&mut self.vars, sc.slot, v);
+                }
+                ScalarKind::State => {
+                    let v = self.s.state(name);
+                    set(&mut self.vars, sc.slot, v);
+                }
                 ScalarKind::Specified => {
                     let [v, r, a] = self.s.specified(name);
                     set(&mut self.vars, sc.slot, v);
@@ -284,6 +292,18 @@ impl Interp {
                 let d = self.matrix(dcm)?;
                 let w = self.triple(omega)?;
                 let f = self.s.frame_dcm(name, p, d, w);
+                set(&mut self.frames, *frame, f);
+            }
+            Step::Quaternion {
+                frame,
+                name,
+                parent,
+                parts,
+                omega,
+            } => {
+                let p = self.frame(*parent)?;
+                let w = self.triple(omega)?;
+                let f = self.s.frame_quaternion(name, p, *parts, w);
                 set(&mut self.frames, *frame, f);
             }
             Step::Point {
@@ -370,6 +390,16 @@ impl Interp {
                 let p = self.point(*p)?;
                 let v = self.vector(vel)?;
                 self.s.auxiliary_velocity(p, v);
+            }
+            Load::ConstraintTorque(slot, f, d) => {
+                let (m, f) = (self.var(*slot)?, self.frame(*f)?);
+                let d = self.vector(d)?;
+                self.s.apply_constraint_torque(m, f, d);
+            }
+            Load::AuxiliaryAngularVelocity(f, w) => {
+                let f = self.frame(*f)?;
+                let w = self.vector(w)?;
+                self.s.auxiliary_angular_velocity(f, w);
             }
             Load::Ejection(b, p, rate, vel) => {
                 let p = self.point(*p)?;

@@ -120,6 +120,11 @@ pub enum ScalarKind {
     AuxiliarySpeed,
     /// A constraint-force magnitude.
     ConstraintForce,
+    /// A constraint-torque magnitude.
+    ConstraintTorque,
+    /// A first-order state (a coordinate of the engine after all the
+    /// others, its rate declared with `dot(x) = …`).
+    State,
 }
 
 /// A scalar declared in phase 1.
@@ -185,6 +190,20 @@ pub enum Step {
         /// Angular velocity (components in the new frame).
         omega: Box<[S; 3]>,
     },
+    /// `frame_quaternion`: the DCM and the kinematic equations of the
+    /// Euler parameters come from the engine.
+    Quaternion {
+        /// Frame index.
+        frame: usize,
+        /// Name.
+        name: String,
+        /// Parent frame index.
+        parent: usize,
+        /// The Euler parameters' indices among the coordinates (scalar first).
+        parts: [usize; 4],
+        /// Angular velocity (components in the new frame).
+        omega: Box<[S; 3]>,
+    },
     /// `point`.
     Point {
         /// Point index.
@@ -245,6 +264,10 @@ pub enum Load {
     ConstraintForce(usize, usize, V),
     /// An auxiliary velocity at a point.
     AuxiliaryVelocity(usize, V),
+    /// A constraint torque: magnitude slot, frame, direction.
+    ConstraintTorque(usize, usize, V),
+    /// An auxiliary angular velocity of a frame.
+    AuxiliaryAngularVelocity(usize, V),
     /// Mass leaving a body: body index (in declaration order of bodies and
     /// particles), port point, rate, relative velocity.
     Ejection(usize, usize, S, V),
@@ -284,7 +307,9 @@ pub struct Model {
     pub inputs: Vec<Param>,
     /// Phase 2.
     pub steps: Vec<Step>,
-    /// Phase 3: (coordinate index, rate).
+    /// Phase 3: (coordinate index, rate); the first-order states' indices
+    /// follow the coordinates'. The Euler parameters of quaternion frames
+    /// are not here (the engine sets their rates).
     pub kinematics: Vec<(usize, S)>,
     /// Phase 4.
     pub loads: Vec<Load>,

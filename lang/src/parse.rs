@@ -18,10 +18,11 @@ pub const MAX_DEPTH: usize = 64;
 
 /// The statement keywords (for the error on an unknown statement).
 const STATEMENTS: &str = "`name`, `title`, `inertial`, `parameter`, `input`, `coordinates`, \
-     `speeds`, `specified`, `auxiliary speeds`, `constraint forces`, `frame`, `point`, `body`, \
+     `speeds`, `state`, `specified`, `auxiliary speeds`, `constraint forces`, \
+     `constraint torques`, `frame`, `point`, `body`, \
      `particle`, `kinematics`, `gravity`, `force`, `torque`, `constraint force`, \
-     `motion constraint`, `configuration constraint`, `dependent speeds`, \
-     `auxiliary velocity`, `ejection`, `impulse`, `output` or `let`";
+     `constraint torque`, `motion constraint`, `configuration constraint`, `dependent speeds`, \
+     `auxiliary velocity`, `auxiliary angular velocity`, `ejection`, `impulse`, `output` or `let`";
 
 impl Parse for Model {
     fn parse(input: ParseStream) -> Result<Model> {
@@ -158,8 +159,22 @@ fn item(input: ParseStream) -> Result<Item> {
         "coordinates" => Item::Coordinates(kw, decls(input, "a coordinate name")?),
         "speeds" => Item::Speeds(kw, decls(input, "a speed name")?),
         "specified" => Item::Specified(kw, decls(input, "a specified function's name")?),
+        "state" => Item::States(kw, decls(input, "a first-order state's name")?),
         "auxiliary" => {
-            if peek_word(input, "velocity") {
+            if peek_word(input, "angular") {
+                word(input, "angular", "")?;
+                word(input, "velocity", "after `auxiliary angular`")?;
+                let f = name(input, "a frame (`auxiliary angular velocity B += …;`)")?;
+                if !input.peek(Token![+=]) {
+                    return Err(input.error(
+                        "expected `+=` (`auxiliary angular velocity B += ua * N.x;`)",
+                    ));
+                }
+                input.parse::<Token![+=]>()?;
+                let e = expr(input)?;
+                semi(input)?;
+                Item::AuxiliaryAngularVelocity(kw, f, e)
+            } else if peek_word(input, "velocity") {
                 word(input, "velocity", "")?;
                 let p = name(input, "a point (`auxiliary velocity S += …;`)")?;
                 if !input.peek(Token![+=]) {
@@ -170,7 +185,11 @@ fn item(input: ParseStream) -> Result<Item> {
                 semi(input)?;
                 Item::AuxiliaryVelocity(kw, p, e)
             } else {
-                word(input, "speeds", "or `velocity` after `auxiliary`")?;
+                word(
+                    input,
+                    "speeds",
+                    "or `velocity` or `angular velocity` after `auxiliary`",
+                )?;
                 Item::AuxiliarySpeeds(kw, decls(input, "an auxiliary speed's name")?)
             }
         }
@@ -178,8 +197,29 @@ fn item(input: ParseStream) -> Result<Item> {
             if peek_word(input, "forces") {
                 word(input, "forces", "")?;
                 Item::ConstraintForces(kw, decls(input, "a constraint force's name")?)
+            } else if peek_word(input, "torques") {
+                word(input, "torques", "")?;
+                Item::ConstraintTorques(kw, decls(input, "a constraint torque's name")?)
+            } else if peek_word(input, "torque") {
+                word(input, "torque", "")?;
+                let magnitude = name(input, "the constraint torque's name")?;
+                word(input, "on", "(`constraint torque Mz on B: N.z;`)")?;
+                let on = name(input, "a frame")?;
+                colon(input, "`constraint torque Mz on B: direction;`")?;
+                let direction = expr(input)?;
+                semi(input)?;
+                Item::ConstraintTorque {
+                    kw,
+                    magnitude,
+                    on,
+                    direction,
+                }
             } else {
-                word(input, "force", "or `forces` after `constraint`")?;
+                word(
+                    input,
+                    "force",
+                    "or `forces`, `torque`, `torques` after `constraint`",
+                )?;
                 let lambda = name(input, "the constraint force's name")?;
                 word(input, "on", "(`constraint force lam on S: B.x;`)")?;
                 let at = name(input, "a point")?;
@@ -460,21 +500,39 @@ fn comma(input: ParseStream, example: &str) -> Result<()> {
 }
 
 fn frame_spec(input: ParseStream) -> Result<FrameSpec> {
-    let kind = name(input, "`rotate(…)`, `sequence(…)` or `dcm(…)`")?;
+    let kind = name(
+        input,
+        "`rotate(…)`, `sequence(…)`, `dcm(…)` or `quaternion(…)`",
+    )?;
     let k = kind.to_string();
-    if !matches!(k.as_str(), "rotate" | "sequence" | "dcm") {
+    if !matches!(k.as_str(), "rotate" | "sequence" | "dcm" | "quaternion") {
         return Err(syn::Error::new(
             kind.span(),
-            format!("unknown orientation `{kind}`: use `rotate(P, z, q)`, `sequence(P, z a, y b, x c)` or `dcm(P, [[…], […], […]])`"),
+            format!("unknown orientation `{kind}`: use `rotate(P, z, q)`, `sequence(P, z a, y b, x c)`, `dcm(P, [[…], […], […]])` or `quaternion(P, e0, e1, e2, e3)`"),
         ));
     }
     if !input.peek(syn::token::Paren) {
         return Err(input.error(format!("expected `(` after `{kind}`")));
     }
     let content;
-    parenthesized!(content in input);
+    let paren = parenthesized!(content in input);
     let parent = name(&content, "the parent frame")?;
     let def = match k.as_str() {
+        "quaternion" => {
+            let mut parts = Vec::new();
+            while content.peek(Token![,]) {
+                content.parse::<Token![,]>()?;
+                if content.is_empty() {
+                    break;
+                }
+                parts.push(expr(&content)?);
+            }
+            FrameDef::Quaternion {
+                parent,
+                parts,
+                close: paren.span.close(),
+            }
+        }
         "rotate" => {
             comma(&content, "`rotate(P, z, q)`")?;
             let axis = name(&content, "an axis `x`, `y` or `z`")?;

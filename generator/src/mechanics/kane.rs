@@ -47,7 +47,8 @@ pub struct Equations {
     /// negative powers that depend on q, and cos x for each tan x: where
     /// they vanish, q̇ = W(q) u is singular (e.g. cos θ of an Euler sequence).
     pub kinematic_denominators: Vec<Expr>,
-    /// The constraint-force magnitudes, in order of first application.
+    /// The constraint-force magnitudes, in order of first application, then
+    /// the constraint torques'.
     pub constraint_force_symbols: Vec<Symbol>,
     /// Their values as functions of (q, u, u̇, t).
     pub constraint_forces: Vec<Expr>,
@@ -332,6 +333,17 @@ impl System {
             );
             applied.push((Ok(cf.at), v, true));
         }
+        for ct in &self.constraint_torques {
+            let mag = self.ctx.sym(ct.magnitude);
+            let v = Vector(
+                ct.direction
+                    .0
+                    .iter()
+                    .map(|&(f, c)| (f, c.map(|x| self.ctx.mul(mag, x))))
+                    .collect(),
+            );
+            applied.push((Err(ct.on), v, true));
+        }
         for (at, load, constraint) in applied {
             let vel = match at {
                 Ok(p) => self.velocity(p),
@@ -535,14 +547,19 @@ impl System {
         aux_rows: &[Expr],
     ) -> Result<(Vec<Symbol>, Vec<Expr>), String> {
         let mut lambdas: Vec<Symbol> = Vec::new();
-        for cf in &self.constraint_forces {
-            if !lambdas.contains(&cf.magnitude) {
-                lambdas.push(cf.magnitude);
+        let magnitudes = self
+            .constraint_forces
+            .iter()
+            .map(|cf| cf.magnitude)
+            .chain(self.constraint_torques.iter().map(|ct| ct.magnitude));
+        for m in magnitudes {
+            if !lambdas.contains(&m) {
+                lambdas.push(m);
             }
         }
         if lambdas.len() != aux_rows.len() {
             return Err(format!(
-                "{} auxiliary speed(s) for {} constraint force(s); declare one auxiliary speed per constraint force",
+                "{} auxiliary speed(s) for {} constraint force(s) and torque(s); declare one auxiliary speed per constraint force or torque",
                 aux_rows.len(),
                 lambdas.len()
             ));

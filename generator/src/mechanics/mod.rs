@@ -23,10 +23,14 @@
 pub mod kane;
 pub mod linalg;
 pub mod package;
+pub mod quaternion;
+pub mod states;
+pub mod torques;
 
 pub use kane::Equations;
 pub use linalg::{gauss_solve, ldlt_solve, Ldlt};
 pub use package::{ModelInfo, Param};
+pub use torques::ConstraintTorque;
 
 use crate::expr::{Context, Expr, Symbol};
 use std::collections::HashMap;
@@ -69,6 +73,9 @@ struct Frame {
     /// (v_parent = dcm · v_self)
     dcm: [[Expr; 3]; 3],
     rate: Rate,
+    /// auxiliary angular velocity (terms in auxiliary speeds) relative to
+    /// the parent, inherited by every frame declared from this one
+    auxiliary: Vector,
 }
 
 struct Point {
@@ -83,7 +90,11 @@ struct Point {
     /// velocity plus ᴺd/dt of position)
     velocity: Option<Vector>,
     /// auxiliary velocity (terms in auxiliary speeds), added to the above
+    /// and inherited by the points declared from this one
     auxiliary: Vector,
+    /// the point this one is declared from (`None` for the origin and
+    /// velocity-declared points)
+    from: Option<PointId>,
 }
 
 /// A rigid body (or, with zero inertia, a particle).
@@ -184,6 +195,15 @@ pub struct System {
     pub impulses: Vec<(PointId, Vector)>,
     /// Inconsistencies found while declaring, reported by [`System::kane`].
     pub errors: Vec<String>,
+    /// The first-order states ([`System::state`]): coordinates whose rate
+    /// is a declared equation, the last entries of [`System::q`].
+    pub states: Vec<Symbol>,
+    /// Quaternion-oriented frames ([`System::frame_quaternion`]): the
+    /// indices in [`System::q`] of their Euler parameters (scalar first).
+    pub quaternions: Vec<[usize; 4]>,
+    /// Constraint torques, unknowns of the auxiliary speeds' equations like
+    /// the constraint forces.
+    pub constraint_torques: Vec<ConstraintTorque>,
 }
 
 /// A coordinate axis.
@@ -222,6 +242,7 @@ impl System {
                 parent: None,
                 dcm: id,
                 rate: Rate::Given([zero; 3]),
+                auxiliary: Vector::default(),
             }],
             points: vec![Point {
                 name: origin.into(),
@@ -229,6 +250,7 @@ impl System {
                 position: Vector::default(),
                 velocity: Some(Vector::default()),
                 auxiliary: Vector::default(),
+                from: None,
             }],
             q: vec![],
             qdot: vec![],
@@ -248,6 +270,9 @@ impl System {
             ejections: vec![],
             impulses: vec![],
             errors: vec![],
+            states: vec![],
+            quaternions: vec![],
+            constraint_torques: vec![],
         }
     }
 
@@ -328,6 +353,7 @@ impl System {
             parent: Some(parent),
             dcm,
             rate,
+            auxiliary: Vector::default(),
         });
         FrameId(self.frames.len() - 1)
     }
@@ -454,6 +480,7 @@ impl System {
             position,
             velocity: None,
             auxiliary: Vector::default(),
+            from: Some(from),
         });
         PointId(self.points.len() - 1)
     }
@@ -467,6 +494,7 @@ impl System {
             position: Vector::default(),
             velocity: Some(velocity),
             auxiliary: Vector::default(),
+            from: None,
         });
         PointId(self.points.len() - 1)
     }
@@ -622,9 +650,9 @@ impl System {
         self.ctx.sym(s)
     }
 
-    /// Adds auxiliary-speed terms to a point's inertial velocity. Only this
-    /// point's velocity changes (points declared relative to it do not
-    /// inherit the terms).
+    /// Adds auxiliary-speed terms to a point's inertial velocity. Points
+    /// declared from it (by position, [`System::point`], directly or through
+    /// other points) inherit the terms.
     pub fn auxiliary_velocity(&mut self, p: PointId, v: Vector) {
         self.points[p.0].auxiliary.0.extend(v.0);
     }
@@ -867,6 +895,7 @@ impl System {
                 }
             };
             v.0.push((cur, omega));
+            v.0.extend(self.frames[cur.0].auxiliary.0.iter().copied());
             cur = p;
         }
         v
@@ -944,7 +973,12 @@ impl System {
                 v
             }
         };
-        v.0.extend(self.points[p.0].auxiliary.0.iter().copied());
+        // its own auxiliary terms and those of the points it is declared from
+        let mut cur = Some(p);
+        while let Some(c) = cur {
+            v.0.extend(self.points[c.0].auxiliary.0.iter().copied());
+            cur = self.points[c.0].from;
+        }
         v
     }
 }

@@ -280,6 +280,7 @@ impl System {
         inputs: &[Param],
     ) -> Result<Model, crate::Error> {
         let states: Vec<Symbol> = self.q.iter().chain(&d.eqs.speeds).copied().collect();
+        let normalized_q = self.normalized_q();
         let c = &mut self.ctx;
         let input_syms: Vec<Symbol> = runtime(inputs).iter().map(|p| c.symbol(&p.name)).collect();
         let param_syms: Vec<Symbol> = runtime(params).iter().map(|p| c.symbol(&p.name)).collect();
@@ -406,6 +407,15 @@ impl System {
                 output_guards,
             ));
         }
+        if !normalized_q.is_empty() {
+            kernels.push(kernel(
+                "normalized_q",
+                "q with every quaternion (Euler parameters) divided by its norm, the other coordinates unchanged: renormalise the state with it after an integration step if the drift of the norm matters (the equations integrate ė = ½ e ⊗ ω without enforcing |e| = 1).",
+                Shape::Vector(nq),
+                normalized_q,
+                vec![],
+            ));
+        }
         if self.jacobians {
             kernels.push(kernel(
                 "jacobian_state",
@@ -496,8 +506,13 @@ impl System {
             description: description.into(),
             members,
         };
+        let q_about = if self.states.is_empty() {
+            "Generalized coordinates"
+        } else {
+            "Generalized coordinates, then the first-order states"
+        };
         let mut groups = vec![
-            group("q", "Generalized coordinates", names(c, &self.q)),
+            group("q", q_about, names(c, &self.q)),
             group(
                 "u",
                 "Generalized speeds (independent)",
@@ -531,6 +546,13 @@ impl System {
                 "baked",
                 "Parameters baked into the kernels at generation time (values)",
                 baked,
+            ));
+        }
+        if !self.states.is_empty() {
+            groups.push(group(
+                "first_order_states",
+                "First-order states (the last entries of `q`, their rates in `qdot`)",
+                names(c, &self.states),
             ));
         }
         if !self.dependent.is_empty() {

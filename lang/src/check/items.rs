@@ -18,9 +18,21 @@ use syn::Ident;
 /// What pass 2 builds, and what the later checks count.
 pub(super) struct Statements<'a> {
     pub(super) steps: Vec<Step>,
-    /// The kinematic equation of each coordinate, and where it is.
+    /// The kinematic equation of each coordinate (then of each first-order
+    /// state), and where it is.
     pub(super) kin: Vec<Option<S>>,
     pub(super) kin_first: Vec<Option<Span>>,
+    /// The quaternion frame (its name) whose Euler parameter a coordinate
+    /// is: its rate comes from the engine (`kin` holds a stand-in with the
+    /// same speeds, for the structural checks).
+    pub(super) kin_given: Vec<Option<String>>,
+    /// Constraint torques applied (slots), with the frame they act on and
+    /// its name's token.
+    pub(super) applied_ct: Vec<(usize, usize, Span)>,
+    /// Frames with an auxiliary angular velocity.
+    pub(super) aux_angular: Vec<usize>,
+    /// Each frame's parent (frame index → parent index), as declared.
+    pub(super) parents: HashMap<usize, usize>,
     pub(super) loads: Vec<Load>,
     /// Bodies and particles in declaration order (the mechanics' body
     /// indices): name → (index, declared about a reference point?).
@@ -41,6 +53,10 @@ impl<'a> Statements<'a> {
             steps: Vec::new(),
             kin: (0..coordinates).map(|_| None).collect(),
             kin_first: vec![None; coordinates],
+            kin_given: vec![None; coordinates],
+            applied_ct: Vec::new(),
+            aux_angular: Vec::new(),
+            parents: HashMap::new(),
             loads: Vec::new(),
             body_index: HashMap::new(),
             closing: Vec::new(),
@@ -59,7 +75,7 @@ impl<'a> Statements<'a> {
         let early = Phase::Declarations(i);
         let late = Phase::Late;
         match item {
-            Item::Frame { kw, name, spec } => self.frame(c, early, kw, name, spec.as_ref()),
+            Item::Frame { kw, name, spec } => self.frame(c, d, early, kw, name, spec.as_ref()),
             Item::Point { kw, name, def } => self.point(c, d, early, kw, name, def.as_ref()),
             Item::Body { name, fields, .. } => self.body(c, early, name, fields),
             Item::Particle { name, fields, .. } => self.particle(c, early, name, fields),
@@ -117,6 +133,24 @@ impl<'a> Statements<'a> {
                     self.loads.push(Load::AuxiliaryVelocity(p, v));
                 }
             }
+            Item::ConstraintTorque {
+                magnitude,
+                on,
+                direction,
+                ..
+            } => self.constraint_torque(c, magnitude, on, direction),
+            Item::AuxiliaryAngularVelocity(_, on, e) => {
+                let f = c.frame(on, late);
+                c.in_aux_velocity = true;
+                let v = c.vector(e, late);
+                c.in_aux_velocity = false;
+                if let Some(f) = f {
+                    self.aux_angular.push(f);
+                }
+                if let (Some(f), Some(v)) = (f, v) {
+                    self.loads.push(Load::AuxiliaryAngularVelocity(f, v));
+                }
+            }
             Item::MotionConstraint(kw, l, r) | Item::ConfigurationConstraint(kw, l, r) => {
                 self.constraints.push(kw);
                 let l = c.scalar(l, late);
@@ -147,6 +181,7 @@ impl<'a> Statements<'a> {
     fn frame(
         &mut self,
         c: &mut Checker,
+        d: &Declared<'_>,
         early: Phase,
         kw: &Ident,
         name: &Ident,
@@ -169,9 +204,13 @@ impl<'a> Statements<'a> {
         let parent_id = match &spec.def {
             FrameDef::Rotate { parent, .. }
             | FrameDef::Sequence { parent, .. }
-            | FrameDef::Dcm { parent, .. } => parent,
+            | FrameDef::Dcm { parent, .. }
+            | FrameDef::Quaternion { parent, .. } => parent,
         };
         let parent = c.frame(parent_id, early);
+        if let Some(p) = parent {
+            self.parents.insert(frame, p);
+        }
         let omega = match &spec.omega {
             Some((w, e)) => {
                 if matches!(spec.def, FrameDef::Rotate { .. }) {
@@ -265,7 +304,124 @@ impl<'a> Statements<'a> {
                     });
                 }
             }
+            FrameDef::Quaternion { parts, close, .. } => {
+                let parts = self.quaternion_parts(c, d, name, &spec.kind, parts, *close);
+                if spec.omega.is_none() {
+                    c.push(error(
+                        Sp::one(spec.kind.span()).to(Sp::one(*close)),
+                        format!(
+                            "a `quaternion` frame needs its body rates: add `with angular velocity \
+                             [p, q, r]` (speeds or expressions of them, components in `{name}`); \
+                             its Euler parameters' rates ½ e ⊗ ω are derived from them"
+                        ),
+                    ));
+                }
+                let (Some(parent), Some(parts), Some(omega)) = (parent, parts, omega) else {
+                    return;
+                };
+                // a stand-in rate with the same speeds (for the structural
+                // checks): every row of ½ e ⊗ ω holds all three components
+                let [w0, w1, w2] = (*omega).clone();
+                let stand_in = S::Add(
+                    Box::new(S::Add(Box::new(w0), Box::new(w1))),
+                    Box::new(w2),
+                );
+                for &k in &parts {
+                    if let Some(slot) = self.kin.get_mut(k) {
+                        *slot = Some(stand_in.clone());
+                    }
+                    if let Some(slot) = self.kin_first.get_mut(k) {
+                        *slot = Some(name.span());
+                    }
+                    if let Some(slot) = self.kin_given.get_mut(k) {
+                        *slot = Some(n.clone());
+                    }
+                }
+                self.steps.push(Step::Quaternion {
+                    frame,
+                    name: n,
+                    parent,
+                    parts,
+                    omega,
+                });
+            }
         }
+    }
+
+    /// The four Euler parameters of a `quaternion` frame: distinct
+    /// coordinates without a kinematic equation of their own (their
+    /// indices among the coordinates).
+    fn quaternion_parts(
+        &mut self,
+        c: &mut Checker,
+        d: &Declared<'_>,
+        name: &Ident,
+        kind: &Ident,
+        parts: &[Expr],
+        close: Span,
+    ) -> Option<[usize; 4]> {
+        if parts.len() != 4 {
+            c.push(error(
+                Sp::one(kind.span()).to(Sp::one(close)),
+                format!(
+                    "a quaternion frame is oriented by four Euler parameters, found {}: write \
+                     `quaternion(P, e0, e1, e2, e3)` with four coordinates (scalar part first)",
+                    parts.len()
+                ),
+            ));
+            return None;
+        }
+        let mut out = Vec::with_capacity(4);
+        for e in parts {
+            let Expr::Name(id) = e else {
+                c.push(error(
+                    e.sp(),
+                    "an Euler parameter of a quaternion frame is a coordinate's name (declare it \
+                     in `coordinates`), not an expression",
+                ));
+                continue;
+            };
+            let Some((kind, _)) = c.lookup(id, "a coordinate", false) else {
+                continue;
+            };
+            let Kind::Scalar(ScalarKind::Coordinate, _) = kind else {
+                c.push(err_at(
+                    id.span(),
+                    format!(
+                        "`{id}` is {}, not a coordinate: the Euler parameters of a quaternion frame \
+                         are coordinates (declare it in `coordinates`)",
+                        kind_name(kind)
+                    ),
+                ));
+                continue;
+            };
+            let Some(index) = d.coordinates.iter().position(|x| x.name == *id) else {
+                continue;
+            };
+            if out.contains(&index) {
+                c.push(err_at(
+                    id.span(),
+                    format!("`{id}` is named twice: the four Euler parameters are distinct coordinates"),
+                ));
+                continue;
+            }
+            if let Some(Some(_)) = self.kin_first.get(index) {
+                let by = match self.kin_given.get(index).cloned().flatten() {
+                    Some(f) => format!("it is already an Euler parameter of frame `{f}`"),
+                    None => String::from("it already has a kinematic equation"),
+                };
+                c.push(err_at(
+                    id.span(),
+                    format!(
+                        "`{id}` cannot orient frame `{name}`: {by} (a coordinate has one rate: \
+                         remove the other)"
+                    ),
+                ));
+                continue;
+            }
+            out.push(index);
+        }
+        out.try_into().ok()
     }
 
     fn point(
@@ -469,30 +625,48 @@ impl<'a> Statements<'a> {
                 ));
                 continue;
             };
-            let Some((kind, _)) = c.lookup(id, "a coordinate", false) else {
+            let Some((kind, _)) = c.lookup(id, "a coordinate or state", false) else {
                 continue;
             };
-            let Kind::Scalar(ScalarKind::Coordinate, _) = kind else {
-                c.push(err_at(
-                    id.span(),
-                    format!(
-                        "`{id}` is {}, not a coordinate: kinematic equations give `dot(q)` of the \
-                         coordinates (declare it in `coordinates`)",
-                        kind_name(kind)
-                    ),
-                ));
-                continue;
+            let index = match kind {
+                Kind::Scalar(ScalarKind::Coordinate, _) => {
+                    d.coordinates.iter().position(|x| x.name == *id)
+                }
+                Kind::Scalar(ScalarKind::State, _) => d
+                    .states
+                    .iter()
+                    .position(|x| x.name == *id)
+                    .map(|k| d.coordinates.len() + k),
+                _ => {
+                    c.push(err_at(
+                        id.span(),
+                        format!(
+                            "`{id}` is {}, not a coordinate: kinematic equations give `dot(q)` of the \
+                             coordinates (declare it in `coordinates`)",
+                            kind_name(kind)
+                        ),
+                    ));
+                    continue;
+                }
             };
-            let Some(index) = d.coordinates.iter().position(|x| x.name == *id) else {
+            let Some(index) = index else {
                 continue;
             };
             if let Some(Some(_)) = self.kin_first.get(index) {
-                c.push(err_at(
-                    id.span(),
-                    format!(
+                let msg = match self.kin_given.get(index).cloned().flatten() {
+                    Some(f) => format!(
+                        "`{id}` is an Euler parameter of the quaternion frame `{f}`, whose rates \
+                         (½ e ⊗ ω) are derived: remove this equation"
+                    ),
+                    None if index >= d.coordinates.len() => format!(
+                        "a second equation for the state `{id}`: each first-order state has exactly \
+                         one `dot({id}) = …;` (remove one)"
+                    ),
+                    None => format!(
                         "a second kinematic equation for `{id}`: each coordinate has exactly one"
                     ),
-                ));
+                };
+                c.push(err_at(id.span(), msg));
                 continue;
             }
             if let Some(slot) = self.kin_first.get_mut(index) {
@@ -528,6 +702,50 @@ impl<'a> Statements<'a> {
         if let (Some(s), Some(p), Some(v)) = (slot, p, v) {
             self.loads.push(Load::ConstraintForce(s, p, v));
         }
+    }
+
+    fn constraint_torque(&mut self, c: &mut Checker, magnitude: &Ident, on: &Ident, direction: &Expr) {
+        let slot = match c.lookup(magnitude, "a constraint torque", false) {
+            Some((Kind::Scalar(ScalarKind::ConstraintTorque, s), _)) => Some(s),
+            Some((k, _)) => {
+                c.push(err_at(
+                    magnitude.span(),
+                    format!(
+                        "`{magnitude}` is {}, not a constraint torque: declare it with `constraint \
+                         torques {magnitude};`",
+                        kind_name(k)
+                    ),
+                ));
+                None
+            }
+            None => None,
+        };
+        let f = c.frame(on, Phase::Late);
+        let v = c.vector(direction, Phase::Late);
+        if let (Some(s), Some(f)) = (slot, f) {
+            self.applied_ct.push((s, f, on.span()));
+        }
+        if let (Some(s), Some(f), Some(v)) = (slot, f, v) {
+            self.loads.push(Load::ConstraintTorque(s, f, v));
+        }
+    }
+
+    /// Whether frame `f` or one it is declared from has an auxiliary
+    /// angular velocity.
+    pub(super) fn has_aux_angular(&self, f: usize) -> bool {
+        let mut cur = Some(f);
+        let mut steps = 0;
+        while let Some(g) = cur {
+            if self.aux_angular.contains(&g) {
+                return true;
+            }
+            steps += 1;
+            if steps > self.parents.len() + 1 {
+                return false;
+            }
+            cur = self.parents.get(&g).copied();
+        }
+        false
     }
 
     fn ejection(

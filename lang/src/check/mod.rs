@@ -70,6 +70,8 @@ fn kind_name(k: Kind) -> &'static str {
         Kind::Scalar(ScalarKind::Specified, _) => "a specified function",
         Kind::Scalar(ScalarKind::AuxiliarySpeed, _) => "an auxiliary speed",
         Kind::Scalar(ScalarKind::ConstraintForce, _) => "a constraint force",
+        Kind::Scalar(ScalarKind::ConstraintTorque, _) => "a constraint torque",
+        Kind::Scalar(ScalarKind::State, _) => "a first-order state",
         Kind::SpecifiedRate(_, 1) => "the rate of a specified function",
         Kind::SpecifiedRate(..) => "the acceleration of a specified function",
         Kind::SpeedRate => "the derivative of a speed",
@@ -145,6 +147,10 @@ pub(super) fn keyword(item: &Item) -> Span {
         | Item::Specified(k, _)
         | Item::AuxiliarySpeeds(k, _)
         | Item::ConstraintForces(k, _)
+        | Item::ConstraintTorques(k, _)
+        | Item::States(k, _)
+        | Item::ConstraintTorque { kw: k, .. }
+        | Item::AuxiliaryAngularVelocity(k, _, _)
         | Item::Frame { kw: k, .. }
         | Item::Point { kw: k, .. }
         | Item::Body { kw: k, .. }
@@ -202,7 +208,7 @@ pub fn check(model: &ast::Model) -> Result<ir::Model, syn::Error> {
     let mut c = Checker::new();
     let decl = names::declare_all(&mut c, model);
     uses::speed_count(&mut c, &decl);
-    let mut st = items::Statements::new(decl.coordinates.len());
+    let mut st = items::Statements::new(decl.coordinates.len() + decl.states.len());
     for (i, item) in model.items.iter().enumerate() {
         st.item(&mut c, &decl, i, item);
     }
@@ -223,8 +229,10 @@ pub fn check(model: &ast::Model) -> Result<ir::Model, syn::Error> {
         return Err(err_at(Span::call_site(), required));
     };
     let mut kinematics = Vec::new();
-    for (i, k) in st.kin.into_iter().enumerate() {
+    for (i, (k, given)) in st.kin.into_iter().zip(st.kin_given).enumerate() {
         match k {
+            // a quaternion's Euler parameter: the engine sets its rate
+            Some(_) if given.is_some() => {}
             Some(s) => kinematics.push((i, s)),
             None => {
                 return Err(err_at(

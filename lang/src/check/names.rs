@@ -139,6 +139,11 @@ impl Checker {
             "a frame" => format!("declare the frame with `frame {n} = rotate(…);` (or `sequence`, `dcm`)"),
             "a point" => format!("declare the point with `point {n} = O + …;` (or `with velocity …`)"),
             "a coordinate" => String::from("declare it in `coordinates …;`"),
+            "a coordinate or state" => String::from(
+                "declare it in `coordinates …;` (or `state …;` for a first-order state with \
+                 `dot(x) = …`)",
+            ),
+            "a constraint torque" => String::from("declare it in `constraint torques …;`"),
             "a speed" => String::from("declare it in `speeds …;`"),
             "a constraint force" => String::from("declare it in `constraint forces …;`"),
             _ => format!(
@@ -268,9 +273,12 @@ pub(super) struct Declared<'a> {
     pub(super) coordinates: Vec<&'a Decl>,
     pub(super) speeds: Vec<&'a Decl>,
     pub(super) coordinates_kw: Option<&'a Ident>,
-    /// Auxiliary speeds and constraint forces with their slots.
+    /// Auxiliary speeds, constraint forces and torques with their slots.
     pub(super) aux: Vec<(&'a Decl, usize)>,
     pub(super) cforces: Vec<(&'a Decl, usize)>,
+    pub(super) ctorques: Vec<(&'a Decl, usize)>,
+    /// First-order states, in order (after the coordinates in `q`).
+    pub(super) states: Vec<&'a Decl>,
 }
 
 /// Pass 1: every declaration, in the slot order of the kernels (parameters
@@ -289,6 +297,8 @@ pub(super) fn declare_all<'a>(c: &mut Checker, model: &'a ast::Model) -> Declare
         coordinates_kw: None,
         aux: Vec::new(),
         cforces: Vec::new(),
+        ctorques: Vec::new(),
+        states: Vec::new(),
     };
     for (i, item) in model.items.iter().enumerate() {
         singleton_or_kernel_scalar(c, &mut d, i, item);
@@ -330,7 +340,22 @@ pub(super) fn declare_all<'a>(c: &mut Checker, model: &'a ast::Model) -> Declare
                     d.cforces.push((x, s));
                 }
             }
+            Item::ConstraintTorques(_, ds) => {
+                for x in ds {
+                    let s = c.new_scalar(ScalarKind::ConstraintTorque, x, i);
+                    d.ctorques.push((x, s));
+                }
+            }
             _ => {}
+        }
+    }
+    // the first-order states after every coordinate (the engine's `q`)
+    for (i, item) in model.items.iter().enumerate() {
+        if let Item::States(_, ds) = item {
+            for x in ds {
+                c.new_scalar(ScalarKind::State, x, i);
+                d.states.push(x);
+            }
         }
     }
     for (i, item) in model.items.iter().enumerate() {

@@ -18,14 +18,20 @@ fn plural(n: usize) -> &'static str {
     }
 }
 
-/// Speeds against coordinates.
+/// Speeds against coordinates: the kinematic equations give every
+/// coordinate's rate from the speeds, so there are at most as many speeds
+/// as coordinates (more coordinates than speeds: a quaternion's four
+/// Euler parameters and three body rates; a coordinate's rate that uses
+/// no speed).
 pub(super) fn speed_count(c: &mut Checker, d: &Declared<'_>) {
     let (coordinates, speeds) = (&d.coordinates, &d.speeds);
-    if speeds.len() == coordinates.len() {
+    if speeds.len() <= coordinates.len() {
         return;
     }
     let msg = format!(
-        "{} coordinate{} but {} speed{}: declare one generalized speed per coordinate",
+        "{} coordinate{} but {} speed{}: the kinematic equations cannot give the coordinates' \
+         rates from more speeds than there are coordinates (the map from the speeds to q̇ would be \
+         singular): declare a coordinate per speed, or fewer speeds",
         coordinates.len(),
         plural(coordinates.len()),
         speeds.len(),
@@ -56,6 +62,43 @@ pub(super) fn every_statement(
                     "coordinate `{}` has no kinematic equation: add `dot({}) = …;` to `kinematics {{ … }}`",
                     x.name, x.name
                 ),
+            ));
+        }
+    }
+    for (k, x) in d.states.iter().enumerate() {
+        let missing = st
+            .kin_first
+            .get(d.coordinates.len() + k)
+            .is_some_and(Option::is_none);
+        if missing {
+            c.push(err_at(
+                x.name.span(),
+                format!(
+                    "state `{}` has no equation: add `dot({}) = …;` (its rate) to `kinematics {{ … }}`",
+                    x.name, x.name
+                ),
+            ));
+        }
+    }
+    for (x, s) in &d.ctorques {
+        if !st.applied_ct.iter().any(|(slot, _, _)| slot == s) {
+            c.push(err_at(
+                x.name.span(),
+                format!(
+                    "constraint torque `{}` is declared but never applied: add `constraint torque {} \
+                     on B: direction;`",
+                    x.name, x.name
+                ),
+            ));
+        }
+    }
+    for &(_, f, span) in &st.applied_ct {
+        if !st.has_aux_angular(f) {
+            c.push(err_at(
+                span,
+                "a constraint torque does no work on the real motion, so it shows only through an \
+                 auxiliary angular velocity of its frame: add `auxiliary speeds w;` and `auxiliary \
+                 angular velocity F += w * direction;` for this frame (or one it is declared from)",
             ));
         }
     }

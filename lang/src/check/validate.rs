@@ -269,12 +269,44 @@ fn augment(e: usize, adj: &[Vec<usize>], owner: &mut [Option<usize>], seen: &mut
     false
 }
 
+/// With more coordinates than speeds: every speed can be matched to an
+/// equation of its own (the map u → q̇ has full column rank structurally).
+fn speeds_matched(c: &mut Checker, d: &Declared<'_>, adj: &[Vec<usize>]) {
+    // speed → the equations that contain it
+    let by_speed: Vec<Vec<usize>> = (0..d.speeds.len())
+        .map(|k| {
+            adj.iter()
+                .enumerate()
+                .filter(|(_, row)| row.contains(&k))
+                .map(|(e, _)| e)
+                .collect()
+        })
+        .collect();
+    let mut owner: Vec<Option<usize>> = vec![None; adj.len()];
+    for (k, x) in d.speeds.iter().enumerate() {
+        let mut seen = vec![false; adj.len()];
+        if !augment(k, &by_speed, &mut owner, &mut seen) {
+            c.push(err_at(
+                x.name.span(),
+                format!(
+                    "the kinematic equations are structurally singular: speed `{}` appears only in \
+                     equations that other speeds already need, so the speeds cannot be recovered from \
+                     the coordinates' rates: give `{}` a kinematic equation of its own",
+                    x.name, x.name
+                ),
+            ));
+            return;
+        }
+    }
+}
+
 /// The kinematic map u → q̇ is structurally invertible: each speed appears
 /// in some kinematic equation, and the equations and speeds can be matched
 /// one to one (a structurally singular map gives an identically zero pivot
 /// in the derivation, and kernels that can never succeed).
 pub(super) fn kinematic_map(c: &mut Checker, d: &Declared<'_>, st: &Statements<'_>) {
-    if d.speeds.len() != d.coordinates.len() || st.kin.iter().any(Option::is_none) {
+    let nq = d.coordinates.len();
+    if d.speeds.len() > nq || st.kin.iter().take(nq).any(Option::is_none) {
         return; // reported by the counts
     }
     let speed_slots: Vec<usize> = d
@@ -292,7 +324,7 @@ pub(super) fn kinematic_map(c: &mut Checker, d: &Declared<'_>, st: &Statements<'
         return; // a name error, reported
     }
     let mut adj: Vec<Vec<usize>> = Vec::new();
-    for rate in st.kin.iter().flatten() {
+    for rate in st.kin.iter().take(nq).flatten() {
         let mut found = Vec::new();
         let row = match speeds_in(c, rate, &mut found) {
             Some(()) => found
@@ -319,6 +351,10 @@ pub(super) fn kinematic_map(c: &mut Checker, d: &Declared<'_>, st: &Statements<'
         }
     }
     if absent {
+        return;
+    }
+    if d.speeds.len() < nq {
+        speeds_matched(c, d, &adj);
         return;
     }
     let mut owner: Vec<Option<usize>> = vec![None; d.speeds.len()];
