@@ -19,5 +19,6 @@
 #include "kanegen/aircraft_ejection.h"
 #include "kanegen/rotor_tpp.h"
 #include "kanegen/helicopter.h"
+#include "kanegen/rigid_body_quaternion.h"
 
 #endif /* KANEGEN_H */

@@ -121,6 +121,7 @@ pub const MODELS: &[(&str, &[Entry])] = &[
     ("aircraft_ejection", aircraft_ejection::ENTRIES),
     ("rotor_tpp", rotor_tpp::ENTRIES),
     ("helicopter", helicopter::ENTRIES),
+    ("rigid_body_quaternion", rigid_body_quaternion::ENTRIES),
 ];
 #[rustfmt::skip]
 pub mod euler_body;
@@ -144,3 +145,5 @@ pub mod aircraft_ejection;
 pub mod rotor_tpp;
 #[rustfmt::skip]
 pub mod helicopter;
+#[rustfmt::skip]
+pub mod rigid_body_quaternion;

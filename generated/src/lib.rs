@@ -56,3 +56,6 @@ pub mod rotor_tpp;
 /// Chen's nine-degree-of-freedom helicopter (seed 002): Kane rigid body and tip-path-plane rotor
 #[rustfmt::skip]
 pub mod helicopter;
+/// Free rigid body in body axes with quaternion attitude (Euler parameters)
+#[rustfmt::skip]
+pub mod rigid_body_quaternion;

@@ -26,3 +26,5 @@ pub mod aircraft_ejection;
 pub mod rotor_tpp;
 #[rustfmt::skip]
 pub mod helicopter;
+#[rustfmt::skip]
+pub mod rigid_body_quaternion;

@@ -81,6 +81,7 @@ pub const MODELS: &[ModelKernels] = &[
     crate::aircraft_ejection::KERNELS,
     crate::rotor_tpp::KERNELS,
     crate::helicopter::KERNELS,
+    crate::rigid_body_quaternion::KERNELS,
 ];
 /// The model of that name.
 pub fn find(name: &str) -> Option<&'static ModelKernels> {

@@ -13,6 +13,7 @@ pub mod helicopter;
 pub mod mga;
 pub mod nlink;
 pub mod rigid_body;
+pub mod rigid_body_quaternion;
 pub mod rolling_disc;
 pub mod rotor_tpp;
 
@@ -92,6 +93,11 @@ pub const REGISTRY: &[ModelEntry] = &[
         name: "helicopter",
         about: "Chen's nine-degree-of-freedom helicopter (seed 002): Kane rigid body and tip-path-plane rotor",
         build: helicopter::build,
+    },
+    ModelEntry {
+        name: "rigid_body_quaternion",
+        about: "Free rigid body in body axes with quaternion attitude (Euler parameters)",
+        build: rigid_body_quaternion::build,
     },
 ];
 
