@@ -20,5 +20,7 @@
 #include "kanegen/rotor_tpp.h"
 #include "kanegen/helicopter.h"
 #include "kanegen/rigid_body_quaternion.h"
+#include "kanegen/lagged_pendulum.h"
+#include "kanegen/skewed_disc.h"
 
 #endif /* KANEGEN_H */

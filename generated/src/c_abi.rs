@@ -122,6 +122,8 @@ pub const MODELS: &[(&str, &[Entry])] = &[
     ("rotor_tpp", rotor_tpp::ENTRIES),
     ("helicopter", helicopter::ENTRIES),
     ("rigid_body_quaternion", rigid_body_quaternion::ENTRIES),
+    ("lagged_pendulum", lagged_pendulum::ENTRIES),
+    ("skewed_disc", skewed_disc::ENTRIES),
 ];
 #[rustfmt::skip]
 pub mod euler_body;
@@ -147,3 +149,7 @@ pub mod rotor_tpp;
 pub mod helicopter;
 #[rustfmt::skip]
 pub mod rigid_body_quaternion;
+#[rustfmt::skip]
+pub mod lagged_pendulum;
+#[rustfmt::skip]
+pub mod skewed_disc;

@@ -59,3 +59,9 @@ pub mod helicopter;
 /// Free rigid body in body axes with quaternion attitude (Euler parameters)
 #[rustfmt::skip]
 pub mod rigid_body_quaternion;
+/// Pendulum driven through a first-order actuator lag (a first-order state)
+#[rustfmt::skip]
+pub mod lagged_pendulum;
+/// Disc skewed on a driven shaft: bearing reaction force and moment (constraint torques)
+#[rustfmt::skip]
+pub mod skewed_disc;

@@ -28,3 +28,7 @@ pub mod rotor_tpp;
 pub mod helicopter;
 #[rustfmt::skip]
 pub mod rigid_body_quaternion;
+#[rustfmt::skip]
+pub mod lagged_pendulum;
+#[rustfmt::skip]
+pub mod skewed_disc;

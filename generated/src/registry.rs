@@ -82,6 +82,8 @@ pub const MODELS: &[ModelKernels] = &[
     crate::rotor_tpp::KERNELS,
     crate::helicopter::KERNELS,
     crate::rigid_body_quaternion::KERNELS,
+    crate::lagged_pendulum::KERNELS,
+    crate::skewed_disc::KERNELS,
 ];
 /// The model of that name.
 pub fn find(name: &str) -> Option<&'static ModelKernels> {

@@ -10,12 +10,14 @@ pub mod euler_body;
 #[cfg(feature = "eval")]
 pub mod eval;
 pub mod helicopter;
+pub mod lagged_pendulum;
 pub mod mga;
 pub mod nlink;
 pub mod rigid_body;
 pub mod rigid_body_quaternion;
 pub mod rolling_disc;
 pub mod rotor_tpp;
+pub mod skewed_disc;
 
 use kanegen::codegen::ModelEntry;
 
@@ -98,6 +100,16 @@ pub const REGISTRY: &[ModelEntry] = &[
         name: "rigid_body_quaternion",
         about: "Free rigid body in body axes with quaternion attitude (Euler parameters)",
         build: rigid_body_quaternion::build,
+    },
+    ModelEntry {
+        name: "lagged_pendulum",
+        about: "Pendulum driven through a first-order actuator lag (a first-order state)",
+        build: lagged_pendulum::build,
+    },
+    ModelEntry {
+        name: "skewed_disc",
+        about: "Disc skewed on a driven shaft: bearing reaction force and moment (constraint torques)",
+        build: skewed_disc::build,
     },
 ];
 
