@@ -316,19 +316,17 @@ impl<'a> Statements<'a> {
                         ),
                     ));
                 }
-                let (Some(parent), Some(parts), Some(omega)) = (parent, parts, omega) else {
-                    return;
-                };
                 // a stand-in rate with the same speeds (for the structural
                 // checks): every row of ½ e ⊗ ω holds all three components
-                let [w0, w1, w2] = (*omega).clone();
-                let stand_in = S::Add(
-                    Box::new(S::Add(Box::new(w0), Box::new(w1))),
-                    Box::new(w2),
-                );
-                for &k in &parts {
-                    if let Some(slot) = self.kin.get_mut(k) {
-                        *slot = Some(stand_in.clone());
+                let stand_in = omega.as_ref().map(|w| {
+                    let [w0, w1, w2] = (**w).clone();
+                    S::Add(Box::new(S::Add(Box::new(w0), Box::new(w1))), Box::new(w2))
+                });
+                // the named coordinates have their rate from this frame even
+                // if it has a mistake (no cascade of "no kinematic equation")
+                for &k in &parts.0 {
+                    if let (Some(slot), Some(r)) = (self.kin.get_mut(k), &stand_in) {
+                        *slot = Some(r.clone());
                     }
                     if let Some(slot) = self.kin_first.get_mut(k) {
                         *slot = Some(name.span());
@@ -337,6 +335,13 @@ impl<'a> Statements<'a> {
                         *slot = Some(n.clone());
                     }
                 }
+                let parts: Option<[usize; 4]> = match parts {
+                    (found, true) => found.try_into().ok(),
+                    _ => None,
+                };
+                let (Some(parent), Some(parts), Some(omega)) = (parent, parts, omega) else {
+                    return;
+                };
                 self.steps.push(Step::Quaternion {
                     frame,
                     name: n,
@@ -349,8 +354,9 @@ impl<'a> Statements<'a> {
     }
 
     /// The four Euler parameters of a `quaternion` frame: distinct
-    /// coordinates without a kinematic equation of their own (their
-    /// indices among the coordinates).
+    /// coordinates without a kinematic equation of their own. Their
+    /// indices among the coordinates, those that are right, and whether
+    /// all four are.
     fn quaternion_parts(
         &mut self,
         c: &mut Checker,
@@ -359,8 +365,9 @@ impl<'a> Statements<'a> {
         kind: &Ident,
         parts: &[Expr],
         close: Span,
-    ) -> Option<[usize; 4]> {
-        if parts.len() != 4 {
+    ) -> (Vec<usize>, bool) {
+        let mut ok = parts.len() == 4;
+        if !ok {
             c.push(error(
                 Sp::one(kind.span()).to(Sp::one(close)),
                 format!(
@@ -369,7 +376,6 @@ impl<'a> Statements<'a> {
                     parts.len()
                 ),
             ));
-            return None;
         }
         let mut out = Vec::with_capacity(4);
         for e in parts {
@@ -421,7 +427,8 @@ impl<'a> Statements<'a> {
             }
             out.push(index);
         }
-        out.try_into().ok()
+        ok &= out.len() == parts.len();
+        (out, ok)
     }
 
     fn point(
@@ -708,6 +715,9 @@ impl<'a> Statements<'a> {
         let slot = match c.lookup(magnitude, "a constraint torque", false) {
             Some((Kind::Scalar(ScalarKind::ConstraintTorque, s), _)) => Some(s),
             Some((k, _)) => {
+                if let Kind::Scalar(ScalarKind::ConstraintForce, s) = k {
+                    self.applied_cf.push(s); // reported here, not as unapplied
+                }
                 c.push(err_at(
                     magnitude.span(),
                     format!(
