@@ -13,7 +13,7 @@ fn ui() {
         .filter(|p| p.extension().is_some_and(|x| x == "rs") && !p.ends_with("pass.rs"))
         .collect();
     cases.sort();
-    assert!(cases.len() >= 14, "{} compile-fail cases", cases.len());
+    assert!(cases.len() >= 50, "{} compile-fail cases", cases.len());
     for case in cases {
         t.compile_fail(case);
     }

@@ -166,9 +166,9 @@ fn item(input: ParseStream) -> Result<Item> {
                 word(input, "velocity", "after `auxiliary angular`")?;
                 let f = name(input, "a frame (`auxiliary angular velocity B += …;`)")?;
                 if !input.peek(Token![+=]) {
-                    return Err(input.error(
-                        "expected `+=` (`auxiliary angular velocity B += ua * N.x;`)",
-                    ));
+                    return Err(
+                        input.error("expected `+=` (`auxiliary angular velocity B += ua * N.x;`)")
+                    );
                 }
                 input.parse::<Token![+=]>()?;
                 let e = expr(input)?;

@@ -93,7 +93,7 @@ fn every_ui_case_gives_the_same_diagnostics_through_the_file_door() {
         .filter(|p| p.extension().is_some_and(|x| x == "rs") && !p.ends_with("pass.rs"))
         .collect();
     cases.sort();
-    assert!(cases.len() >= 25, "{} cases", cases.len());
+    assert!(cases.len() >= 50, "{} cases", cases.len());
     let mut compared = 0;
     for case in &cases {
         let rs = std::fs::read_to_string(case).expect("readable");

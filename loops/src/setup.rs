@@ -50,6 +50,22 @@ const VALUES: &[Values] = &[
         values: &[1.2, -0.7, 0.4, 0.5, -0.8, 0.3],
     },
     Values {
+        model: "rigid_body_quaternion",
+        group: "params",
+        values: &[2.0, 1.5, 2.5, 4.0, 0.0, 0.0, 0.0, 9.81],
+    },
+    Values {
+        // a unit quaternion (the Euler parameters of a 120° turn about [1, 1, 1])
+        model: "rigid_body_quaternion",
+        group: "q",
+        values: &[0.0, 0.0, 0.0, 0.5, 0.5, 0.5, 0.5],
+    },
+    Values {
+        model: "rigid_body_quaternion",
+        group: "u",
+        values: &[1.2, -0.7, 0.4, 0.5, -0.8, 0.3],
+    },
+    Values {
         model: "nlink_cart_3",
         group: "params",
         values: &[1.0, 0.5, 0.5, 9.81],

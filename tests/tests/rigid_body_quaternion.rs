@@ -136,7 +136,11 @@ fn fly_case_2(dt: f64, renormalise: bool) -> (f64, f64, f64) {
     // initial attitude: level (Euler angles zero) in the NED frame at
     // (lat, lon) of t = 0, i.e. C_ECI←B = C_ECEF←NED; its quaternion for a
     // rotation of −90° about the Earth's y axis at lat = lon = 0
-    assert_eq!((lat[0], lon[0]), (0.0, 0.0), "case 2 starts at lat = lon = 0");
+    assert_eq!(
+        (lat[0], lon[0]),
+        (0.0, 0.0),
+        "case 2 starts at lat = lon = 0"
+    );
     let h = std::f64::consts::FRAC_1_SQRT_2;
     let e_start = [h, 0.0, -h, 0.0];
     let start = quaternion_matrix(e_start);
@@ -215,7 +219,10 @@ fn normalized_q_holds_the_norm_at_a_coarse_step() {
     let (_, _, drift) = fly_case_2(5e-2, false);
     let (_, _, held) = fly_case_2(5e-2, true);
     println!("RK4 50 ms: max |‖e‖ − 1| = {drift:.3e} free, {held:.3e} renormalised");
-    assert!(drift > 1e-10, "the free drift at 50 ms is measurable: {drift}");
+    assert!(
+        drift > 1e-10,
+        "the free drift at 50 ms is measurable: {drift}"
+    );
     assert!(held < 1e-14, "renormalised: {held}");
 }
 
@@ -254,5 +261,8 @@ fn outputs_are_the_attitude_of_the_quaternion() {
             }
         }
     }
-    assert!(worst < 1e-12, "outputs against the quaternion's attitude: {worst}");
+    assert!(
+        worst < 1e-12,
+        "outputs against the quaternion's attitude: {worst}"
+    );
 }

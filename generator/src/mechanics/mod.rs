@@ -3,7 +3,9 @@
 //! Submodules: [`kane`] forms the equations (with constraint elimination
 //! and auxiliary speeds), [`linalg`] holds the unrolled symbolic solves,
 //! [`package`] turns a system into a [`crate::model::Model`] with its
-//! kernels.
+//! kernels, [`quaternion`] orients frames by Euler parameters, [`states`]
+//! adds first-order states and [`torques`] constraint torques with
+//! auxiliary angular velocities.
 //!
 //! A [`System`] holds reference frames (each oriented relative to a parent by
 //! a direction-cosine matrix, with its angular velocity relative to the

@@ -14,6 +14,8 @@
 //! - `dependent_speeds` (with constraints), `constraint_forces` (with
 //!   auxiliary speeds), `configuration_residuals` (with holonomic
 //!   constraints), `outputs` (with declared outputs);
+//! - `normalized_q` (with quaternion frames): q with every quaternion
+//!   divided by its norm;
 //! - `jacobian_state` = ∂[q̇; u̇]/∂[q; u] and `jacobian_inputs` =
 //!   ∂[q̇; u̇]/∂inputs, for linearisation (unless [`System::jacobians`] is
 //!   off);

@@ -407,7 +407,9 @@ impl<'a> Statements<'a> {
             if out.contains(&index) {
                 c.push(err_at(
                     id.span(),
-                    format!("`{id}` is named twice: the four Euler parameters are distinct coordinates"),
+                    format!(
+                        "`{id}` is named twice: the four Euler parameters are distinct coordinates"
+                    ),
                 ));
                 continue;
             }
@@ -711,7 +713,13 @@ impl<'a> Statements<'a> {
         }
     }
 
-    fn constraint_torque(&mut self, c: &mut Checker, magnitude: &Ident, on: &Ident, direction: &Expr) {
+    fn constraint_torque(
+        &mut self,
+        c: &mut Checker,
+        magnitude: &Ident,
+        on: &Ident,
+        direction: &Expr,
+    ) {
         let slot = match c.lookup(magnitude, "a constraint torque", false) {
             Some((Kind::Scalar(ScalarKind::ConstraintTorque, s), _)) => Some(s),
             Some((k, _)) => {
