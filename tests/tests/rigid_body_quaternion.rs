@@ -103,18 +103,26 @@ fn angle_diff(a: f64, b: f64) -> f64 {
     }
 }
 
+/// The brick's mass properties and gravity (ft/s²), in the kernel's
+/// parameter order.
 fn brick_params() -> [f64; params::LEN] {
     let b = nesc::brick_inertia().expect("brick inertia model");
-    let mut p = [0.0; params::LEN];
-    p[params::M] = b.m;
-    p[params::IXX] = b.ixx;
-    p[params::IYY] = b.iyy;
-    p[params::IZZ] = b.izz;
-    p[params::IXY] = b.ixy;
-    p[params::IYZ] = b.iyz;
-    p[params::IXZ] = b.ixz;
-    p[params::G] = 32.174;
-    p
+    let order = [
+        params::M,
+        params::IXX,
+        params::IYY,
+        params::IZZ,
+        params::IXY,
+        params::IYZ,
+        params::IXZ,
+        params::G,
+    ];
+    assert_eq!(
+        order,
+        [0, 1, 2, 3, 4, 5, 6, 7],
+        "the manifest's parameter order"
+    );
+    [b.m, b.ixx, b.iyy, b.izz, b.ixy, b.iyz, b.ixz, 32.174]
 }
 
 /// The worst errors over the case: body rate (deg/s), Euler angle (deg),

@@ -322,27 +322,22 @@ impl System {
                 super::Load::Torque(fr, t) => (Err(*fr), t.clone(), false),
             })
             .collect();
-        for cf in &self.constraint_forces {
-            let mag = self.ctx.sym(cf.magnitude);
-            let v = Vector(
-                cf.direction
-                    .0
+        // constraint forces at their points, constraint torques on their
+        // frames' bodies: magnitude · direction
+        let reactions: Vec<_> = self
+            .constraint_forces
+            .iter()
+            .map(|cf| (Ok(cf.at), cf.magnitude, cf.direction.clone()))
+            .chain(
+                self.constraint_torques
                     .iter()
-                    .map(|&(f, c)| (f, c.map(|x| self.ctx.mul(mag, x))))
-                    .collect(),
-            );
-            applied.push((Ok(cf.at), v, true));
-        }
-        for ct in &self.constraint_torques {
-            let mag = self.ctx.sym(ct.magnitude);
-            let v = Vector(
-                ct.direction
-                    .0
-                    .iter()
-                    .map(|&(f, c)| (f, c.map(|x| self.ctx.mul(mag, x))))
-                    .collect(),
-            );
-            applied.push((Err(ct.on), v, true));
+                    .map(|ct| (Err(ct.on), ct.magnitude, ct.direction.clone())),
+            )
+            .collect();
+        for (at, magnitude, direction) in reactions {
+            let mag = self.ctx.sym(magnitude);
+            let v = self.scale(&direction, mag);
+            applied.push((at, v, true));
         }
         for (at, load, constraint) in applied {
             let vel = match at {
