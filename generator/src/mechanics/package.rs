@@ -17,8 +17,8 @@
 //! - `normalized_q` (with quaternion frames): q with every quaternion
 //!   divided by its norm;
 //! - `jacobian_state` = ∂[q̇; u̇]/∂[q; u] and `jacobian_inputs` =
-//!   ∂[q̇; u̇]/∂inputs, for linearisation (unless [`System::jacobians`] is
-//!   off);
+//!   ∂[q̇; u̇]/∂inputs, for linearisation (unless
+//!   [`System::set_jacobians`] turned them off);
 //! - `rhs` = [q̇; u̇] (calls `qdot` and `udot`).
 
 use super::{Ldlt, System};
@@ -692,8 +692,8 @@ impl System {
                 ));
             }
             for (label, v) in rows {
-                let basis = self.common_basis(&v);
-                let vc = self.express(&v, basis);
+                let basis = self.vectors().common_basis(&v);
+                let vc = self.vectors().express(&v, basis);
                 let columns = speeds
                     .iter()
                     .map(|&u| vc.map(|x| self.ctx.diff(x, u)))

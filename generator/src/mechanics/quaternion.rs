@@ -75,35 +75,34 @@ pub fn quaternion_rates(c: &mut Context, e: [Expr; 4], w: [Expr; 3]) -> [Expr; 4
 }
 
 impl System {
-    /// A frame oriented relative to `parent` by the Euler parameters held
-    /// by the coordinates `e` (indices into [`System::q`], scalar first),
-    /// with angular velocity relative to the parent `omega` (components in
-    /// the new frame, e.g. body-rate speeds p, q, r). Sets the coordinates'
-    /// kinematic equations ė = ½ e ⊗ (0, ω) and records the quaternion for
-    /// the `normalized_q` kernel.
+    /// A frame oriented relative to `parent` by the Euler parameters `e`
+    /// (four coordinates, as [`System::coordinate`] returned them, scalar
+    /// first), with angular velocity relative to the parent `omega`
+    /// (components in the new frame, e.g. body-rate speeds p, q, r). Sets
+    /// the coordinates' kinematic equations ė = ½ e ⊗ (0, ω) and records
+    /// the quaternion for the `normalized_q` kernel; an `e` that is not a
+    /// coordinate is a declaration error reported by [`System::kane`].
     pub fn frame_quaternion(
         &mut self,
         name: &str,
         parent: FrameId,
-        e: [usize; 4],
+        e: [Expr; 4],
         omega: [Expr; 3],
     ) -> FrameId {
-        let syms = e.map(|i| self.q.get(i).copied());
-        let zero = self.ctx.zero();
-        let parts = syms.map(|s| s.map_or(zero, |s| self.ctx.sym(s)));
-        if syms.iter().any(Option::is_none) {
-            self.errors.push(format!(
-                "quaternion frame `{name}`: its Euler parameters must be declared coordinates"
-            ));
-        }
-        let dcm = quaternion_dcm(&mut self.ctx, parts);
-        let rates = quaternion_rates(&mut self.ctx, parts, omega);
-        for (&i, r) in e.iter().zip(rates) {
-            if i < self.qdot.len() {
-                self.set_qdot(i, r);
+        let dcm = quaternion_dcm(&mut self.ctx, e);
+        let rates = quaternion_rates(&mut self.ctx, e, omega);
+        let mut indices = Vec::with_capacity(4);
+        for (&x, r) in e.iter().zip(rates) {
+            self.set_qdot(x, r);
+            if let crate::Node::Sym(s) = *self.ctx.node(x) {
+                if let Some(i) = self.q.iter().position(|&c| c == s) {
+                    indices.push(i);
+                }
             }
         }
-        self.quaternions.push(e);
+        if let Ok(indices) = <[usize; 4]>::try_from(indices) {
+            self.quaternions.push(indices);
+        }
         self.frame_dcm(name, parent, dcm, omega)
     }
 

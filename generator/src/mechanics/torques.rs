@@ -12,13 +12,13 @@ use crate::expr::{Expr, Symbol};
 
 /// A constraint torque: an unknown magnitude about a direction, on a
 /// frame's body.
-pub struct ConstraintTorque {
+pub(crate) struct ConstraintTorque {
     /// The magnitude's symbol.
-    pub magnitude: Symbol,
+    pub(crate) magnitude: Symbol,
     /// The frame whose body it acts on.
-    pub on: FrameId,
+    pub(crate) on: FrameId,
     /// Direction (the torque is magnitude · direction).
-    pub direction: Vector,
+    pub(crate) direction: Vector,
 }
 
 impl System {
