@@ -393,7 +393,8 @@ impl Interp {
         Ok(())
     }
 
-    /// Phase 4: gravity, one load, constraint force or auxiliary velocity.
+    /// Phase 4: gravity, one load, constraint force or torque, or auxiliary
+    /// (angular) velocity.
     fn load(&mut self, l: &Load) -> R<()> {
         match l {
             Load::Gravity(g) => {

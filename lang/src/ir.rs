@@ -252,7 +252,8 @@ pub enum Step {
     },
 }
 
-/// Phase 4: gravity, loads, constraint forces, auxiliary velocities.
+/// Phase 4: gravity, loads, constraint forces and torques, auxiliary
+/// velocities and angular velocities.
 pub enum Load {
     /// Uniform gravity.
     Gravity(V),

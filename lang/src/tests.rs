@@ -22,6 +22,18 @@ const MODELS: &[(&str, &str)] = &[
         include_str!("../../models/src/cartesian_pendulum.rs"),
     ),
     ("nlink_cart_3", include_str!("../../models/src/nlink.rs")),
+    (
+        "rigid_body_quaternion",
+        include_str!("../../models/src/rigid_body_quaternion.rs"),
+    ),
+    (
+        "lagged_pendulum",
+        include_str!("../../models/src/lagged_pendulum.rs"),
+    ),
+    (
+        "skewed_disc",
+        include_str!("../../models/src/skewed_disc.rs"),
+    ),
 ];
 
 /// The body of a file's `model! { … }` (the macro input), searched into
@@ -514,6 +526,9 @@ const VOCABULARY: &[&str] = &[
     "rotate",
     "sequence",
     "dcm",
+    "quaternion",
+    "state",
+    "torques",
     "mass",
     "centre",
     "inertia",
@@ -830,4 +845,51 @@ fn a_family_member_builds_with_and_without_jacobians() {
     .err()
     .unwrap();
     assert!(err.to_string().contains("no `const count`"), "{err}");
+}
+
+/// The new constructs reach the kernels: a quaternion frame gives 7
+/// coordinates for 6 speeds and the `normalized_q` kernel, a state is the
+/// last entry of `q` and named in `first_order_states`, constraint torques
+/// follow the constraint forces in `constraint_forces`.
+#[test]
+fn quaternion_frames_states_and_constraint_torques_reach_the_kernels() {
+    let build = |name: &str| {
+        let (_, text) = MODELS
+            .iter()
+            .find(|(n, _)| *n == name)
+            .unwrap_or_else(|| panic!("{name} is among MODELS"));
+        crate::build_declaration("models.rs", &declaration(text).to_string())
+            .unwrap_or_else(|e| panic!("{name}: {e}"))
+    };
+    let kernel_len = |m: &kanegen::model::Model, k: &str| {
+        m.kernels
+            .iter()
+            .find(|s| s.name == k)
+            .map(|s| s.outputs.len())
+    };
+    let members = |m: &kanegen::model::Model, g: &str| -> Option<Vec<String>> {
+        m.groups
+            .iter()
+            .find(|x| x.name == g)
+            .map(|x| x.members.iter().map(|s| s.name.clone()).collect())
+    };
+    let quat = build("rigid_body_quaternion");
+    assert_eq!(kernel_len(&quat, "qdot"), Some(7));
+    assert_eq!(kernel_len(&quat, "udot"), Some(6));
+    assert_eq!(kernel_len(&quat, "normalized_q"), Some(7));
+    let lag = build("lagged_pendulum");
+    assert_eq!(
+        members(&lag, "q"),
+        Some(vec!["theta".to_string(), "T".to_string()])
+    );
+    assert_eq!(
+        members(&lag, "first_order_states"),
+        Some(vec!["T".to_string()])
+    );
+    assert_eq!(kernel_len(&lag, "normalized_q"), None);
+    let disc = build("skewed_disc");
+    assert_eq!(
+        members(&disc, "constraint_forces"),
+        Some(["Rx", "Ry", "Rz", "Mx", "My"].map(String::from).to_vec())
+    );
 }

@@ -1,9 +1,11 @@
 //! Pass 2: one function per statement kind, in declaration order — frames,
 //! points, bodies and particles (phase 2), kinematic equations (phase 3),
-//! gravity, loads, constraint forces, ejections, impulses and auxiliary
-//! velocities (phase 4), constraints, dependent speeds and outputs
-//! (phase 5) — each typing its expressions and producing its part of the
-//! checked model.
+//! gravity, loads, constraint forces and torques, ejections, impulses and
+//! auxiliary (angular) velocities (phase 4), constraints, dependent speeds
+//! and outputs (phase 5) — each typing its expressions and producing its
+//! part of the checked model. A `quaternion` frame gives its Euler
+//! parameters' rates (the engine derives them; a stand-in with the same
+//! speeds serves the structural checks).
 
 use super::names::distance;
 use super::names::Declared;

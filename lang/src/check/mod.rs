@@ -1,9 +1,10 @@
 //! The checks: resolves every name of a parsed declaration, types every
 //! expression (scalar or vector), checks connectivity (frames and points
-//! reach the inertial frame, in declaration order), counts (speeds against
-//! coordinates, dependent speeds against constraints, one kinematic equation
-//! per coordinate), use (every constraint force and auxiliary speed
-//! applied) and the literal values (masses, inertias, the kinematic map),
+//! reach the inertial frame, in declaration order), counts (no more speeds
+//! than coordinates, dependent speeds against constraints, one kinematic
+//! equation per coordinate and per first-order state), use (every
+//! constraint force, constraint torque and auxiliary speed applied, every
+//! constraint torque seen by an auxiliary angular velocity) and the literal values (masses, inertias, the kinematic map),
 //! and produces the [`ir::Model`] the interpreter builds.
 //!
 //! Split by what each part does (the layout of serde_derive's internals):

@@ -1,7 +1,9 @@
-//! The counts and uses that need every statement: one speed per
-//! coordinate, one kinematic equation per coordinate, one dependent speed
-//! per constraint, every constraint force applied, every auxiliary speed
-//! and `let` used, and the required singletons.
+//! The counts and uses that need every statement: no more speeds than
+//! coordinates, one kinematic equation per coordinate and per first-order
+//! state, one dependent speed per constraint, every constraint force and
+//! torque applied (each torque on a frame with an auxiliary angular
+//! velocity), every auxiliary speed and `let` used, and the required
+//! singletons.
 
 use super::items::Statements;
 use super::names::Declared;

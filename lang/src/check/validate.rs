@@ -5,7 +5,8 @@
 //! non-negative (zero: a slender rod's axis) and satisfies the triangle inequality; and the kinematic map
 //! from the speeds to q̇ is structurally invertible (every speed appears in
 //! some kinematic equation, and the equations can be matched one to one
-//! with the speeds they contain).
+//! with the speeds they contain; with more coordinates than speeds, each
+//! speed to an equation of its own).
 
 use super::items::Statements;
 use super::names::Declared;
