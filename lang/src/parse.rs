@@ -160,80 +160,8 @@ fn item(input: ParseStream) -> Result<Item> {
         "speeds" => Item::Speeds(kw, decls(input, "a speed name")?),
         "specified" => Item::Specified(kw, decls(input, "a specified function's name")?),
         "state" => Item::States(kw, decls(input, "a first-order state's name")?),
-        "auxiliary" => {
-            if peek_word(input, "angular") {
-                word(input, "angular", "")?;
-                word(input, "velocity", "after `auxiliary angular`")?;
-                let f = name(input, "a frame (`auxiliary angular velocity B += …;`)")?;
-                if !input.peek(Token![+=]) {
-                    return Err(
-                        input.error("expected `+=` (`auxiliary angular velocity B += ua * N.x;`)")
-                    );
-                }
-                input.parse::<Token![+=]>()?;
-                let e = expr(input)?;
-                semi(input)?;
-                Item::AuxiliaryAngularVelocity(kw, f, e)
-            } else if peek_word(input, "velocity") {
-                word(input, "velocity", "")?;
-                let p = name(input, "a point (`auxiliary velocity S += …;`)")?;
-                if !input.peek(Token![+=]) {
-                    return Err(input.error("expected `+=` (`auxiliary velocity S += ua * B.x;`)"));
-                }
-                input.parse::<Token![+=]>()?;
-                let e = expr(input)?;
-                semi(input)?;
-                Item::AuxiliaryVelocity(kw, p, e)
-            } else {
-                word(
-                    input,
-                    "speeds",
-                    "or `velocity` or `angular velocity` after `auxiliary`",
-                )?;
-                Item::AuxiliarySpeeds(kw, decls(input, "an auxiliary speed's name")?)
-            }
-        }
-        "constraint" => {
-            if peek_word(input, "forces") {
-                word(input, "forces", "")?;
-                Item::ConstraintForces(kw, decls(input, "a constraint force's name")?)
-            } else if peek_word(input, "torques") {
-                word(input, "torques", "")?;
-                Item::ConstraintTorques(kw, decls(input, "a constraint torque's name")?)
-            } else if peek_word(input, "torque") {
-                word(input, "torque", "")?;
-                let magnitude = name(input, "the constraint torque's name")?;
-                word(input, "on", "(`constraint torque Mz on B: N.z;`)")?;
-                let on = name(input, "a frame")?;
-                colon(input, "`constraint torque Mz on B: direction;`")?;
-                let direction = expr(input)?;
-                semi(input)?;
-                Item::ConstraintTorque {
-                    kw,
-                    magnitude,
-                    on,
-                    direction,
-                }
-            } else {
-                word(
-                    input,
-                    "force",
-                    "or `forces`, `torque`, `torques` after `constraint`",
-                )?;
-                let lambda = name(input, "the constraint force's name")?;
-                word(input, "on", "(`constraint force lam on S: B.x;`)")?;
-                let at = name(input, "a point")?;
-                colon(input, "`constraint force lam on S: direction;`")?;
-                let direction = expr(input)?;
-                semi(input)?;
-                Item::ConstraintForce {
-                    kw,
-                    lambda,
-                    at,
-                    direction,
-                }
-            }
-        }
+        "auxiliary" => auxiliary(input, kw)?,
+        "constraint" => constraint(input, kw)?,
         "frame" => {
             let n = name(input, "the frame's name")?;
             let spec = if input.peek(Token![=]) {
@@ -344,6 +272,84 @@ fn item(input: ParseStream) -> Result<Item> {
         }
     };
     Ok(item)
+}
+
+/// `auxiliary speeds …;`, `auxiliary velocity S += …;` or `auxiliary
+/// angular velocity F += …;` (after `auxiliary`).
+fn auxiliary(input: ParseStream, kw: Ident) -> Result<Item> {
+    Ok(if peek_word(input, "angular") {
+        word(input, "angular", "")?;
+        word(input, "velocity", "after `auxiliary angular`")?;
+        let f = name(input, "a frame (`auxiliary angular velocity B += …;`)")?;
+        if !input.peek(Token![+=]) {
+            return Err(input.error("expected `+=` (`auxiliary angular velocity B += ua * N.x;`)"));
+        }
+        input.parse::<Token![+=]>()?;
+        let e = expr(input)?;
+        semi(input)?;
+        Item::AuxiliaryAngularVelocity(kw, f, e)
+    } else if peek_word(input, "velocity") {
+        word(input, "velocity", "")?;
+        let p = name(input, "a point (`auxiliary velocity S += …;`)")?;
+        if !input.peek(Token![+=]) {
+            return Err(input.error("expected `+=` (`auxiliary velocity S += ua * B.x;`)"));
+        }
+        input.parse::<Token![+=]>()?;
+        let e = expr(input)?;
+        semi(input)?;
+        Item::AuxiliaryVelocity(kw, p, e)
+    } else {
+        word(
+            input,
+            "speeds",
+            "or `velocity` or `angular velocity` after `auxiliary`",
+        )?;
+        Item::AuxiliarySpeeds(kw, decls(input, "an auxiliary speed's name")?)
+    })
+}
+
+/// `constraint forces …;`, `constraint torques …;`, `constraint force lam
+/// on S: d;` or `constraint torque M on F: d;` (after `constraint`).
+fn constraint(input: ParseStream, kw: Ident) -> Result<Item> {
+    Ok(if peek_word(input, "forces") {
+        word(input, "forces", "")?;
+        Item::ConstraintForces(kw, decls(input, "a constraint force's name")?)
+    } else if peek_word(input, "torques") {
+        word(input, "torques", "")?;
+        Item::ConstraintTorques(kw, decls(input, "a constraint torque's name")?)
+    } else if peek_word(input, "torque") {
+        word(input, "torque", "")?;
+        let magnitude = name(input, "the constraint torque's name")?;
+        word(input, "on", "(`constraint torque Mz on B: N.z;`)")?;
+        let on = name(input, "a frame")?;
+        colon(input, "`constraint torque Mz on B: direction;`")?;
+        let direction = expr(input)?;
+        semi(input)?;
+        Item::ConstraintTorque {
+            kw,
+            magnitude,
+            on,
+            direction,
+        }
+    } else {
+        word(
+            input,
+            "force",
+            "or `forces`, `torque`, `torques` after `constraint`",
+        )?;
+        let lambda = name(input, "the constraint force's name")?;
+        word(input, "on", "(`constraint force lam on S: B.x;`)")?;
+        let at = name(input, "a point")?;
+        colon(input, "`constraint force lam on S: direction;`")?;
+        let direction = expr(input)?;
+        semi(input)?;
+        Item::ConstraintForce {
+            kw,
+            lambda,
+            at,
+            direction,
+        }
+    })
 }
 
 /// `parameter a "unit" = 1.5, b, …;`
