@@ -30,14 +30,29 @@ pub const EVALUATOR: Option<kanegen::evaluate::Evaluator> = Some(eval::evaluate)
 #[cfg(not(feature = "eval"))]
 pub const EVALUATOR: Option<kanegen::evaluate::Evaluator> = None;
 
-/// The closed-loop scenarios `kanegen simulate` flies (feature `simulate`,
-/// on by default).
+/// A [`cli::Scenario`] for each `name, about => run` (a scenario's run
+/// function, its error boxed).
 #[cfg(feature = "simulate")]
-pub const SCENARIOS: &[kanegen::scenario::Scenario] = kanegen_scenarios::SCENARIOS;
+macro_rules! scenarios {
+    ($($name:literal, $about:literal => $run:path;)*) => {
+        &[$(cli::Scenario { name: $name, about: $about, run: |out| $run(out).map_err(Into::into) }),*]
+    };
+}
+
+/// The closed-loop scenarios `kanegen simulate` flies (feature `simulate`,
+/// on by default): `kanegen-scenarios`' runs.
+#[cfg(feature = "simulate")]
+pub const SCENARIOS: &[cli::Scenario] = scenarios! {
+    "mga-adrc", "Morphing glide aircraft (seed 000) under the paper's ADRC, wings retracting in flight" => kanegen_scenarios::mga_adrc::run_cli;
+    "cobra", "Combat aircraft (seed 001): cobra with and without the store fired, nominal/ad-hoc/accurate SMC" => kanegen_scenarios::fighter::run_cobra;
+    "herbst", "Combat aircraft (seed 001): Herbst manoeuvre with and without the store fired, and the SMC's margins" => kanegen_scenarios::fighter::run_herbst;
+    "rotor", "Chen's 9-DOF helicopter (seed 002): trim to μ = 0.3, cyclic steps, control phasing, modes" => kanegen_scenarios::rotor::run_cli;
+};
+
 /// The closed-loop scenarios `kanegen simulate` flies (none without the
 /// `simulate` feature).
 #[cfg(not(feature = "simulate"))]
-pub const SCENARIOS: &[kanegen::scenario::Scenario] = &[];
+pub const SCENARIOS: &[cli::Scenario] = &[];
 
 /// Every model, in generation order.
 pub const REGISTRY: &[ModelEntry] = &[
