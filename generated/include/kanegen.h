@@ -19,5 +19,8 @@
 #include "kanegen/aircraft_ejection.h"
 #include "kanegen/rotor_tpp.h"
 #include "kanegen/helicopter.h"
+#include "kanegen/rigid_body_quaternion.h"
+#include "kanegen/lagged_pendulum.h"
+#include "kanegen/skewed_disc.h"
 
 #endif /* KANEGEN_H */

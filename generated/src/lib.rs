@@ -56,3 +56,12 @@ pub mod rotor_tpp;
 /// Chen's nine-degree-of-freedom helicopter (seed 002): Kane rigid body and tip-path-plane rotor
 #[rustfmt::skip]
 pub mod helicopter;
+/// Free rigid body in body axes with quaternion attitude (Euler parameters)
+#[rustfmt::skip]
+pub mod rigid_body_quaternion;
+/// Pendulum driven through a first-order actuator lag (a first-order state)
+#[rustfmt::skip]
+pub mod lagged_pendulum;
+/// Disc skewed on a driven shaft: bearing reaction force and moment (constraint torques)
+#[rustfmt::skip]
+pub mod skewed_disc;

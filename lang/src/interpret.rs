@@ -247,6 +247,16 @@ impl Interp {
                     let v = self.s.constraint_force(name);
                     set(&mut self.vars, sc.slot, v);
                 }
+                ScalarKind::ConstraintTorque => {
+                    let v = self.s.constraint_torque(name);
+                    set(&mut self.vars, sc.slot, v);
+                }
+                ScalarKind::State => {
+                    // after every coordinate: its index follows theirs
+                    let v = self.s.state(name);
+                    self.coordinates.push(v);
+                    set(&mut self.vars, sc.slot, v);
+                }
                 ScalarKind::Specified => {
                     let [v, r, a] = self.s.specified(name);
                     set(&mut self.vars, sc.slot, v);
@@ -309,6 +319,24 @@ impl Interp {
                 let f = self.s.frame_dcm(name, p, d, w);
                 set(&mut self.frames, *frame, f);
             }
+            Step::Quaternion {
+                frame,
+                name,
+                parent,
+                parts,
+                omega,
+            } => {
+                let p = self.frame(*parent)?;
+                let e = [
+                    self.coordinate(parts[0])?,
+                    self.coordinate(parts[1])?,
+                    self.coordinate(parts[2])?,
+                    self.coordinate(parts[3])?,
+                ];
+                let w = self.triple(omega)?;
+                let f = self.s.frame_quaternion(name, p, e, w);
+                set(&mut self.frames, *frame, f);
+            }
             Step::Point {
                 point,
                 name,
@@ -365,7 +393,8 @@ impl Interp {
         Ok(())
     }
 
-    /// Phase 4: gravity, one load, constraint force or auxiliary velocity.
+    /// Phase 4: gravity, one load, constraint force or torque, or auxiliary
+    /// (angular) velocity.
     fn load(&mut self, l: &Load) -> R<()> {
         match l {
             Load::Gravity(g) => {
@@ -391,6 +420,16 @@ impl Interp {
                 let p = self.point(*p)?;
                 let v = self.vector(vel)?;
                 self.s.auxiliary_velocity(p, v);
+            }
+            Load::ConstraintTorque(slot, f, d) => {
+                let (m, f) = (self.var(*slot)?, self.frame(*f)?);
+                let d = self.vector(d)?;
+                self.s.apply_constraint_torque(m, f, d);
+            }
+            Load::AuxiliaryAngularVelocity(f, w) => {
+                let f = self.frame(*f)?;
+                let w = self.vector(w)?;
+                self.s.auxiliary_angular_velocity(f, w);
             }
             Load::Ejection(b, p, rate, vel) => {
                 let b = self.body(*b)?;

@@ -82,12 +82,12 @@ pub enum KaneError {
     SingularConstraints(String),
     /// The auxiliary speeds are not one per constraint force.
     #[error(
-        "{auxiliary} auxiliary speed(s) for {forces} constraint force(s); declare one auxiliary speed per constraint force"
+        "{auxiliary} auxiliary speed(s) for {forces} constraint force(s) and torque(s); declare one auxiliary speed per constraint force or torque"
     )]
     AuxiliaryCount {
         /// auxiliary speeds
         auxiliary: usize,
-        /// constraint forces
+        /// constraint forces and torques
         forces: usize,
     },
     /// A constraint force enters an auxiliary speed's equation nonlinearly.
@@ -123,7 +123,8 @@ pub struct Equations {
     /// negative powers that depend on q, and cos x for each tan x: where
     /// they vanish, q̇ = W(q) u is singular (e.g. cos θ of an Euler sequence).
     pub kinematic_denominators: Vec<Expr>,
-    /// The constraint-force magnitudes, in order of first application.
+    /// The constraint-force magnitudes, in order of first application, then
+    /// the constraint torques'.
     pub constraint_force_symbols: Vec<Symbol>,
     /// Their values as functions of (q, u, u̇, t).
     pub constraint_forces: Vec<Expr>,
@@ -385,16 +386,22 @@ impl System {
                 super::Load::Torque(fr, t) => (Err(*fr), t.clone(), false),
             })
             .collect();
-        for cf in &self.constraint_forces {
-            let mag = self.ctx.sym(cf.magnitude);
-            let v = Vector(
-                cf.direction
-                    .0
+        // constraint forces at their points, constraint torques on their
+        // frames' bodies: magnitude · direction
+        let reactions: Vec<_> = self
+            .constraint_forces
+            .iter()
+            .map(|cf| (Ok(cf.at), cf.magnitude, cf.direction.clone()))
+            .chain(
+                self.constraint_torques
                     .iter()
-                    .map(|&(f, c)| (f, c.map(|x| self.ctx.mul(mag, x))))
-                    .collect(),
-            );
-            applied.push((Ok(cf.at), v, true));
+                    .map(|ct| (Err(ct.on), ct.magnitude, ct.direction.clone())),
+            )
+            .collect();
+        for (at, magnitude, direction) in reactions {
+            let mag = self.ctx.sym(magnitude);
+            let v = self.vectors().scale(&direction, mag);
+            applied.push((at, v, true));
         }
         for (at, load, constraint) in applied {
             let vel = match at {
@@ -593,9 +600,14 @@ impl System {
         aux_rows: &[Expr],
     ) -> Result<(Vec<Symbol>, Vec<Expr>), KaneError> {
         let mut lambdas: Vec<Symbol> = Vec::new();
-        for cf in &self.constraint_forces {
-            if !lambdas.contains(&cf.magnitude) {
-                lambdas.push(cf.magnitude);
+        let magnitudes = self
+            .constraint_forces
+            .iter()
+            .map(|cf| cf.magnitude)
+            .chain(self.constraint_torques.iter().map(|ct| ct.magnitude));
+        for m in magnitudes {
+            if !lambdas.contains(&m) {
+                lambdas.push(m);
             }
         }
         if lambdas.len() != aux_rows.len() {

@@ -4,7 +4,9 @@
 //! algebra, [`kane`] forms the equations (with constraint elimination
 //! and auxiliary speeds), [`linalg`] holds the unrolled symbolic solves,
 //! [`package`] turns a system into a [`crate::model::Model`] with its
-//! kernels.
+//! kernels, [`quaternion`] orients frames by Euler parameters, [`states`]
+//! adds first-order states and [`torques`] constraint torques with
+//! auxiliary angular velocities.
 //!
 //! A [`System`] holds reference frames (each oriented relative to a parent by
 //! a direction-cosine matrix, with its angular velocity relative to the
@@ -24,6 +26,9 @@
 pub mod kane;
 pub mod linalg;
 pub mod package;
+pub mod quaternion;
+pub mod states;
+pub mod torques;
 pub mod vector;
 
 pub use kane::Equations;
@@ -73,6 +78,9 @@ struct Frame {
     /// (v_parent = dcm · v_self)
     dcm: [[Expr; 3]; 3],
     rate: Rate,
+    /// auxiliary angular velocity (terms in auxiliary speeds) relative to
+    /// the parent, inherited by every frame declared from this one
+    auxiliary: Vector,
 }
 
 struct Point {
@@ -87,7 +95,11 @@ struct Point {
     /// velocity plus ᴺd/dt of position)
     velocity: Option<Vector>,
     /// auxiliary velocity (terms in auxiliary speeds), added to the above
+    /// and inherited by the points declared from this one
     auxiliary: Vector,
+    /// the point this one is declared from (`None` for the origin and
+    /// velocity-declared points)
+    from: Option<PointId>,
 }
 
 /// A rigid body (or, with zero inertia, a particle).
@@ -190,6 +202,15 @@ pub struct System {
     impulses: Vec<(PointId, Vector)>,
     /// Inconsistencies found while declaring, reported by [`System::kane`].
     errors: Vec<String>,
+    /// The first-order states ([`System::state`]): coordinates whose rate
+    /// is a declared equation, the last entries of `q`.
+    states: Vec<Symbol>,
+    /// Quaternion-oriented frames ([`System::frame_quaternion`]): the
+    /// indices in `q` of their Euler parameters (scalar first).
+    quaternions: Vec<[usize; 4]>,
+    /// Constraint torques, unknowns of the auxiliary speeds' equations like
+    /// the constraint forces.
+    constraint_torques: Vec<torques::ConstraintTorque>,
 }
 
 /// A coordinate axis.
@@ -228,6 +249,7 @@ impl System {
                 parent: None,
                 dcm: id,
                 rate: Rate::Given([zero; 3]),
+                auxiliary: Vector::default(),
             }],
             points: vec![Point {
                 name: origin.into(),
@@ -235,6 +257,7 @@ impl System {
                 position: Vector::default(),
                 velocity: Some(Vector::default()),
                 auxiliary: Vector::default(),
+                from: None,
             }],
             q: vec![],
             qdot: vec![],
@@ -254,6 +277,9 @@ impl System {
             ejections: vec![],
             impulses: vec![],
             errors: vec![],
+            states: vec![],
+            quaternions: vec![],
+            constraint_torques: vec![],
         }
     }
 
@@ -362,6 +388,7 @@ impl System {
             parent: Some(parent),
             dcm,
             rate,
+            auxiliary: Vector::default(),
         });
         FrameId(self.frames.len() - 1)
     }
@@ -488,6 +515,7 @@ impl System {
             position,
             velocity: None,
             auxiliary: Vector::default(),
+            from: Some(from),
         });
         PointId(self.points.len() - 1)
     }
@@ -501,6 +529,7 @@ impl System {
             position: Vector::default(),
             velocity: Some(velocity),
             auxiliary: Vector::default(),
+            from: None,
         });
         PointId(self.points.len() - 1)
     }
@@ -645,9 +674,9 @@ impl System {
         self.ctx.sym(s)
     }
 
-    /// Adds auxiliary-speed terms to a point's inertial velocity. Only this
-    /// point's velocity changes (points declared relative to it do not
-    /// inherit the terms).
+    /// Adds auxiliary-speed terms to a point's inertial velocity. Points
+    /// declared from it (by position, [`System::point`], directly or through
+    /// other points) inherit the terms.
     pub fn auxiliary_velocity(&mut self, p: PointId, v: Vector) {
         self.points[p.0].auxiliary.0.extend(v.0);
     }
@@ -740,6 +769,7 @@ impl System {
                 }
             };
             v.0.push((cur, omega));
+            v.0.extend(self.frames[cur.0].auxiliary.0.iter().copied());
             cur = p;
         }
         v
@@ -817,7 +847,12 @@ impl System {
                 v
             }
         };
-        v.0.extend(self.points[p.0].auxiliary.0.iter().copied());
+        // its own auxiliary terms and those of the points it is declared from
+        let mut cur = Some(p);
+        while let Some(c) = cur {
+            v.0.extend(self.points[c.0].auxiliary.0.iter().copied());
+            cur = self.points[c.0].from;
+        }
         v
     }
 }
