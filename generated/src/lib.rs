@@ -22,6 +22,10 @@ pub mod c_abi;
 #[cfg(feature = "nalgebra")]
 #[rustfmt::skip]
 pub mod nalgebra;
+/// Batched kernels, several states per call (feature `batch`).
+#[cfg(feature = "batch")]
+#[rustfmt::skip]
+pub mod batch;
 pub use real::{KernelError, Real};
 /// Torque-free rigid body (Euler's equations) with inertial-frame gravity, built directly on the engine
 #[rustfmt::skip]

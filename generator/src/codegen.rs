@@ -69,6 +69,7 @@ pub fn model_files(layout: &Layout, lowered: &LoweredModel<'_>) -> Vec<Generated
         crate::c_abi::model_h(layout, lowered),
         crate::sympy::module(layout, lowered.model),
         crate::nalgebra_views::model_rs(layout, lowered.model),
+        crate::batch::model_rs(layout, lowered),
     ]
 }
 
@@ -89,6 +90,7 @@ pub fn crate_files(layout: &Layout, models: &[(String, String)]) -> Vec<Generate
         crate::rust::real_rs(layout),
         crate::c_abi::root_rs(layout, &names),
         crate::nalgebra_views::root_rs(layout, &names),
+        crate::batch::root_rs(layout, &names),
         crate::c_abi::umbrella_h(layout, &names),
         crate::c_abi::common_h(layout),
     ]
@@ -203,10 +205,13 @@ fn cargo_toml(layout: &Layout, models: &[Model]) -> GeneratedFile {
          publish = false\n\n\
          [dependencies]\n\
          num-traits = {{ version = \"0.2\", default-features = false, features = [\"libm\"] }}\n\
-         nalgebra = {{ version = \"0.35\", default-features = false, optional = true }}\n\n\
+         nalgebra = {{ version = \"0.35\", default-features = false, optional = true }}\n\
+         wide = {{ version = \"1.7\", default-features = false, optional = true }}\n\n\
          [features]\n\
          # nalgebra views of every kernel (module `nalgebra`), still no_std.\n\
          nalgebra = [\"dep:nalgebra\"]\n\
+         # batched kernels, several states per call (module `batch`), still no_std.\n\
+         batch = [\"dep:wide\"]\n\
          # `extern \"C\"` entry points of every kernel (module `c_abi`, header\n\
          # `include/kanegen.h`); the only `unsafe` code of the crate.\n\
          c-abi = []\n",

@@ -52,10 +52,11 @@ pub struct Layout {
 
 /// The directories of a kernels crate whose files are all generated,
 /// relative to [`Layout::root`].
-const DIRS: [&str; 8] = [
+const DIRS: [&str; 9] = [
     "src",
     "src/c_abi",
     "src/nalgebra",
+    "src/batch",
     "manifests",
     "include",
     "include/kanegen",
@@ -135,6 +136,11 @@ impl Layout {
         self.path(&format!("src/nalgebra/{model}.rs"))
     }
 
+    /// A model's batched kernels (Rust, feature `batch`).
+    pub fn batch_rs(&self, model: &str) -> String {
+        self.path(&format!("src/batch/{model}.rs"))
+    }
+
     /// A model's equations report.
     pub fn equations_md(&self, model: &str) -> String {
         format!("{}{model}.md", self.equations)
@@ -142,7 +148,7 @@ impl Layout {
 
     /// Every file one model produces, whatever the backends: the paths no
     /// run may treat as orphans while the model is registered.
-    pub fn model_paths(&self, model: &str) -> [String; 8] {
+    pub fn model_paths(&self, model: &str) -> [String; 9] {
         [
             self.module_rs(model),
             self.manifest(model),
@@ -151,6 +157,7 @@ impl Layout {
             self.header_h(model),
             self.sympy(model),
             self.nalgebra_rs(model),
+            self.batch_rs(model),
             self.equations_md(model),
         ]
     }

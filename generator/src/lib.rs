@@ -18,7 +18,8 @@
 //!   [`rust`] (model modules, crate root, [`support`]'s `real.rs`),
 //!   [`manifest`], [`registry`], [`c_abi`] (entry points and headers),
 //!   [`casadi`], [`sympy`] (the SymPy module), [`nalgebra_views`] (the
-//!   kernels over nalgebra types), [`report`] (the equations report, printed
+//!   kernels over nalgebra types), [`batch`] (the kernels on several states
+//!   at once), [`report`] (the equations report, printed
 //!   by [`latex`]);
 //! - [`codegen`]: the orchestration (models → lowered → every backend → the
 //!   file set), for this repository's kernels crate and for self-contained
@@ -27,6 +28,7 @@
 //!   `simulate` run (the command line itself is the binary's, in `models/`).
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod c_abi;
 pub mod calculus;
 pub mod casadi;

@@ -129,6 +129,10 @@ pub fn lib_rs(layout: &Layout, models: &[(String, String)]) -> GeneratedFile {
         #[cfg(feature = "nalgebra")]
         #[rustfmt::skip]
         pub mod nalgebra;
+        #[doc = " Batched kernels, several states per call (feature `batch`)."]
+        #[cfg(feature = "batch")]
+        #[rustfmt::skip]
+        pub mod batch;
         pub use real::{KernelError, Real};
         #(#mods)*
     };
