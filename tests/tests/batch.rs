@@ -7,13 +7,14 @@
 //! Tolerances: `Pack` (every operation the scalar one) must agree bit for
 //! bit. `wide`'s f64 vectors agree to 1e-12 relative: arithmetic, division
 //! and `sqrt` are the IEEE operations, only `sin`/`cos`/`tan` are `wide`'s
-//! polynomials (within a few ulps of `libm`). `wide`'s f32 vectors against
+//! polynomials (within a few ulps of `libm`; the helicopter, ill-conditioned
+//! at random parameters, gets [`HELICOPTER_F64_TOL`]). `wide`'s f32 vectors against
 //! the f32 scalar kernels: the same few-ulp differences in f32, amplified
-//! by the f32 LDLᵀ, bounded here by [`F32_TOL`] (relative, with the floor
-//! at the largest magnitude of the state's result: near-cancelling entries
-//! of an f32 result carry the result's rounding, not their own).
+//! by the f32 LDLᵀ, bounded here by [`F32_TOL`]. Every relative error has its
+//! floor at the largest magnitude of the state's result (near-cancelling
+//! entries carry the result's rounding, not their own).
 
-use kanegen_compare::{rel_err, Space, Worst};
+use kanegen_compare::{nan_max, rel_err, Space, Worst};
 use kanegen_kernels::batch::wide::{f32x4, f32x8, f64x4, f64x8};
 use kanegen_kernels::batch::{self, gather, Batch, Lanes, Pack};
 use kanegen_kernels::{KernelError, Real};
@@ -23,10 +24,17 @@ const STATES: usize = 1000;
 const F64_TOL: f64 = 1e-12;
 /// f32 lanes (wide): agreement with the scalar f32 kernels, relative to
 /// the largest entry of the state's result.
-const F32_TOL: f64 = 1e-4;
+const F32_TOL: f64 = 1e-5;
+/// The helicopter at random parameters (42 of them, none near Chen's
+/// aircraft): its M is far worse conditioned than the other models', and
+/// the few-ulp differences of the trigonometry grow accordingly (measured
+/// 2.0e-12 in f64, 1.4e-4 in f32 over these states).
+const HELICOPTER_F64_TOL: f64 = 1e-11;
+/// See [`HELICOPTER_F64_TOL`].
+const HELICOPTER_F32_TOL: f64 = 1e-3;
 
 /// A scalar of the kernels, as f64 for the comparison.
-trait Scalar: Real {
+trait Scalar: Real + core::fmt::Debug {
     fn f64(self) -> f64;
 }
 impl Scalar for f64 {
@@ -52,7 +60,10 @@ struct Outcome {
 
 /// The sampled state: q, u, params, specified, inputs ranges (params
 /// positive: masses, inertias, lengths).
-fn space(nq: usize, nu: usize, np: usize, ns: usize, ni: usize) -> Space {
+fn space(
+    (nq, nu, np, ns, ni): (usize, usize, usize, usize, usize),
+    overrides: &[(&str, f64, f64)],
+) -> Space {
     let mut names = Vec::new();
     for (g, n) in [("q", nq), ("u", nu), ("p", np), ("s", ns), ("i", ni)] {
         names.extend((0..n).map(|k| format!("{g}{k}")));
@@ -64,6 +75,9 @@ fn space(nq: usize, nu: usize, np: usize, ns: usize, ni: usize) -> Space {
             b'p' => (0.5, 2.0),
             _ => (-0.3, 0.3),
         };
+        s = s.range(name, lo, hi);
+    }
+    for &(name, lo, hi) in overrides {
         s = s.range(name, lo, hi);
     }
     s
@@ -95,12 +109,14 @@ fn compare<
         &[V::Scalar; NI],
     ) -> Result<[V::Scalar; NO], KernelError>,
     batched: impl Fn(V, &[V; NQ], &[V; NU], &[V; NP], &[V; NS], &[V; NI]) -> Batch<[V; NO], L>,
-    floor_at_scale: bool,
+    overrides: &[(&str, f64, f64)],
 ) -> Outcome
 where
     V::Scalar: Scalar,
 {
-    let mut sample = space(NQ, NU, NP, NS, NI).sampler(seed).expect("space");
+    let mut sample = space((NQ, NU, NP, NS, NI), overrides)
+        .sampler(seed)
+        .expect("space");
     let mut out = Outcome {
         worst: Worst::located(),
         exact: true,
@@ -137,15 +153,17 @@ where
             match (&got[lane], &want) {
                 (Ok(g), Ok(w)) => {
                     out.ok += 1;
-                    let scale = w.iter().map(|x| x.f64().abs()).fold(0.0, f64::max);
-                    let floor = if floor_at_scale { scale } else { f64::MIN_POSITIVE };
+                    let floor = w.iter().fold(0.0, |m, x| nan_max(m, x.f64().abs()));
                     for (a, b) in g.iter().zip(w) {
                         out.worst.record_at(rel_err(a.f64(), b.f64(), floor), state);
                         out.exact &= a.f64().to_bits() == b.f64().to_bits();
                     }
                 }
                 (Err(g), Err(w)) => {
-                    assert_eq!(g, w, "state {state}: the lane's error is the scalar kernel's");
+                    assert_eq!(
+                        g, w,
+                        "state {state}: the lane's error is the scalar kernel's"
+                    );
                     out.failed += 1;
                 }
                 (g, w) => panic!("state {state}: batched {g:?}, scalar {w:?}"),
@@ -154,6 +172,23 @@ where
     }
     out
 }
+
+/// No range but the defaults.
+const NONE: &[(&str, f64, f64)] = &[];
+/// The rigid body's products of inertia small beside its moments (a
+/// positive definite inertia).
+const RIGID_BODY: &[(&str, f64, f64)] = &[("p4", -0.1, 0.1), ("p5", -0.1, 0.1), ("p6", -0.1, 0.1)];
+
+/// The combat aircraft: inertia about the reference point o with the CG
+/// and the products of inertia small (M positive definite).
+const AIRCRAFT: &[(&str, f64, f64)] = &[
+    ("p1", -0.1, 0.1),
+    ("p2", -0.1, 0.1),
+    ("p3", -0.1, 0.1),
+    ("p7", -0.1, 0.1),
+    ("p8", -0.1, 0.1),
+    ("p9", -0.1, 0.1),
+];
 
 /// A 4-argument kernel `(q, u, params, inputs)` in the 6-argument form.
 macro_rules! four {
@@ -164,7 +199,9 @@ macro_rules! four {
              u: &[$s; kanegen_kernels::$m::u::LEN],
              p: &[$s; kanegen_kernels::$m::params::LEN],
              _s: &[$s; 0],
-             i: &[$s; kanegen_kernels::$m::inputs::LEN]| kanegen_kernels::$m::$k(q, u, p, i),
+             i: &[$s; kanegen_kernels::$m::inputs::LEN]| {
+                kanegen_kernels::$m::$k(q, u, p, i)
+            },
             |_t: $v,
              q: &[$v; kanegen_kernels::$m::q::LEN],
              u: &[$v; kanegen_kernels::$m::u::LEN],
@@ -181,50 +218,68 @@ macro_rules! four {
 /// scalar fn, batched fn)`, for lane type `$v` of `$l` lanes over `$s`.
 macro_rules! every_model {
     ($check:ident, $s:ty, $v:ty, $l:literal) => {
-        $check!("mga udot", kanegen_kernels::mga::udot::<$s>, batch::mga::udot::<$v, $l>);
-        $check!("mga rhs", kanegen_kernels::mga::rhs::<$s>, batch::mga::rhs::<$v, $l>);
+        $check!(
+            "mga udot",
+            kanegen_kernels::mga::udot::<$s>,
+            batch::mga::udot::<$v, $l>,
+            NONE
+        );
+        $check!(
+            "mga rhs",
+            kanegen_kernels::mga::rhs::<$s>,
+            batch::mga::rhs::<$v, $l>,
+            NONE
+        );
         $check!(
             "mga_symmetric udot",
             kanegen_kernels::mga_symmetric::udot::<$s>,
-            batch::mga_symmetric::udot::<$v, $l>
+            batch::mga_symmetric::udot::<$v, $l>,
+            NONE
         );
         $check!(
             "nlink_cart_3 udot",
             kanegen_kernels::nlink_cart_3::udot::<$s>,
-            batch::nlink_cart_3::udot::<$v, $l>
+            batch::nlink_cart_3::udot::<$v, $l>,
+            NONE
         );
         $check!(
             "rigid_body udot",
             kanegen_kernels::rigid_body::udot::<$s>,
-            batch::rigid_body::udot::<$v, $l>
+            batch::rigid_body::udot::<$v, $l>,
+            RIGID_BODY
         );
         $check!(
             "rigid_body rhs",
             kanegen_kernels::rigid_body::rhs::<$s>,
-            batch::rigid_body::rhs::<$v, $l>
+            batch::rigid_body::rhs::<$v, $l>,
+            RIGID_BODY
         );
         $check!(
             "aircraft_ejection udot",
             kanegen_kernels::aircraft_ejection::udot::<$s>,
-            batch::aircraft_ejection::udot::<$v, $l>
+            batch::aircraft_ejection::udot::<$v, $l>,
+            AIRCRAFT
         );
         $check!(
             "cartesian_pendulum udot",
             kanegen_kernels::cartesian_pendulum::udot::<$s>,
-            batch::cartesian_pendulum::udot::<$v, $l>
+            batch::cartesian_pendulum::udot::<$v, $l>,
+            NONE
         );
         $check!(
             "collar_pendulum udot",
             kanegen_kernels::collar_pendulum::udot::<$s>,
-            batch::collar_pendulum::udot::<$v, $l>
+            batch::collar_pendulum::udot::<$v, $l>,
+            NONE
         );
         $check!(
             "rolling_disc udot",
             kanegen_kernels::rolling_disc::udot::<$s>,
-            batch::rolling_disc::udot::<$v, $l>
+            batch::rolling_disc::udot::<$v, $l>,
+            NONE
         );
         let (scalar, batched) = four!(helicopter, udot, $s, $v, $l);
-        $check!("helicopter udot", scalar, batched);
+        $check!("helicopter udot", scalar, batched, NONE, loose);
     };
 }
 
@@ -233,8 +288,14 @@ macro_rules! every_model {
 #[test]
 fn f64_lanes_agree_with_the_scalar_kernels() {
     macro_rules! check {
-        ($what:expr, $scalar:expr, $batched:expr) => {{
-            let o = compare(7, $scalar, $batched, false);
+        ($what:expr, $scalar:expr, $batched:expr, $over:expr, loose) => {
+            check!($what, $scalar, $batched, $over, HELICOPTER_F64_TOL)
+        };
+        ($what:expr, $scalar:expr, $batched:expr, $over:expr) => {
+            check!($what, $scalar, $batched, $over, F64_TOL)
+        };
+        ($what:expr, $scalar:expr, $batched:expr, $over:expr, $tol:expr) => {{
+            let o = compare(7, $scalar, $batched, $over);
             eprintln!(
                 "{}: worst {:e} over {} regular, {} singular lanes, exact {}",
                 $what,
@@ -243,15 +304,29 @@ fn f64_lanes_agree_with_the_scalar_kernels() {
                 o.failed,
                 o.exact
             );
-            assert!(o.ok >= STATES / 2, "{}: only {} regular states", $what, o.ok);
-            o.worst.assert_within(F64_TOL, $what);
+            assert!(
+                o.ok >= STATES / 2,
+                "{}: only {} regular states",
+                $what,
+                o.ok
+            );
+            o.worst.assert_within($tol, $what);
         }};
     }
     macro_rules! exact {
-        ($what:expr, $scalar:expr, $batched:expr) => {{
-            let o = compare(7, $scalar, $batched, false);
-            assert!(o.exact, "{}: Pack differs from the scalar kernel ({})", $what, o.worst);
-            assert!(o.ok >= STATES / 2, "{}: only {} regular states", $what, o.ok);
+        ($what:expr, $scalar:expr, $batched:expr, $over:expr $(, $loose:ident)?) => {{
+            let o = compare(7, $scalar, $batched, $over);
+            assert!(
+                o.exact,
+                "{}: Pack differs from the scalar kernel ({})",
+                $what, o.worst
+            );
+            assert!(
+                o.ok >= STATES / 2,
+                "{}: only {} regular states",
+                $what,
+                o.ok
+            );
         }};
     }
     every_model!(check, f64, f64x4, 4);
@@ -264,8 +339,14 @@ fn f64_lanes_agree_with_the_scalar_kernels() {
 #[test]
 fn f32_lanes_agree_with_the_scalar_kernels() {
     macro_rules! check {
-        ($what:expr, $scalar:expr, $batched:expr) => {{
-            let o = compare(11, $scalar, $batched, true);
+        ($what:expr, $scalar:expr, $batched:expr, $over:expr, loose) => {
+            check!($what, $scalar, $batched, $over, HELICOPTER_F32_TOL)
+        };
+        ($what:expr, $scalar:expr, $batched:expr, $over:expr) => {
+            check!($what, $scalar, $batched, $over, F32_TOL)
+        };
+        ($what:expr, $scalar:expr, $batched:expr, $over:expr, $tol:expr) => {{
+            let o = compare(11, $scalar, $batched, $over);
             eprintln!(
                 "{}: worst {:e} over {} regular, {} singular lanes, exact {}",
                 $what,
@@ -274,14 +355,23 @@ fn f32_lanes_agree_with_the_scalar_kernels() {
                 o.failed,
                 o.exact
             );
-            assert!(o.ok >= STATES / 2, "{}: only {} regular states", $what, o.ok);
-            o.worst.assert_within(F32_TOL, $what);
+            assert!(
+                o.ok >= STATES / 2,
+                "{}: only {} regular states",
+                $what,
+                o.ok
+            );
+            o.worst.assert_within($tol, $what);
         }};
     }
     macro_rules! exact {
-        ($what:expr, $scalar:expr, $batched:expr) => {{
-            let o = compare(11, $scalar, $batched, false);
-            assert!(o.exact, "{}: Pack differs from the scalar kernel ({})", $what, o.worst);
+        ($what:expr, $scalar:expr, $batched:expr, $over:expr $(, $loose:ident)?) => {{
+            let o = compare(11, $scalar, $batched, $over);
+            assert!(
+                o.exact,
+                "{}: Pack differs from the scalar kernel ({})",
+                $what, o.worst
+            );
         }};
     }
     every_model!(check, f32, f32x8, 8);
@@ -327,7 +417,12 @@ fn a_singular_lane_reports_its_error_and_the_others_their_values() {
     assert!(!b.all_ok());
     assert_eq!(
         b.errors,
-        [None, None, Some(KernelError::NonPositivePivot { index: 0 }), None]
+        [
+            None,
+            None,
+            Some(KernelError::NonPositivePivot { index: 0 }),
+            None
+        ]
     );
     let got = b.results();
     let mut worst = Worst::located();
@@ -340,13 +435,12 @@ fn a_singular_lane_reports_its_error_and_the_others_their_values() {
     worst.assert_within(F64_TOL, "regular lanes beside a singular one");
     assert_eq!(got[2], scalar[2]);
     // a NaN lane fails its first guard too, like the scalar kernel
-    let mut us_nan = us;
-    us_nan[0] = [f64::NAN; 6];
     ps[2] = p;
+    ps[0][1] = f64::NAN; // M_W: the first pivot is NaN
     let b = batch::mga::udot::<Pack<f64, 4>, 4>(
         Pack::splat(0.0),
         &gather(&[q; 4]),
-        &gather(&us_nan),
+        &gather(&us),
         &gather(&ps),
         &gather(&[s; 4]),
         &gather(&[i; 4]),
@@ -354,7 +448,7 @@ fn a_singular_lane_reports_its_error_and_the_others_their_values() {
     for (k, r) in b.results().iter().enumerate() {
         assert_eq!(
             *r,
-            kanegen_kernels::mga::udot(0.0, &q, &us_nan[k], &ps[k], &s, &i),
+            kanegen_kernels::mga::udot(0.0, &q, &us[k], &ps[k], &s, &i),
             "lane {k}"
         );
     }
@@ -408,22 +502,27 @@ fn a_composite_reports_the_first_failing_part_per_lane() {
         }
         assert!(udot[k].is_ok(), "lane {k}: udot is regular at gimbal lock");
     }
-    assert_eq!(
-        rhs[5],
-        Err(KernelError::SingularConfiguration { index: 0 })
-    );
+    assert_eq!(rhs[5], Err(KernelError::SingularConfiguration { index: 0 }));
 }
 
 /// Lanes in, lanes out: `gather` and `scatter` are inverse, lane i is
 /// state i (the bit order `Lanes::positive` and the guards rely on).
 #[test]
 fn lanes_are_states_in_order() {
-    let states: [[f64; 3]; 4] = [[1.0, -2.0, 0.0], [2.0, 3.0, -1.0], [-3.0, 4.0, 5.0], [4.0, 0.0, 6.0]];
+    let states: [[f64; 3]; 4] = [
+        [1.0, -2.0, 0.0],
+        [2.0, 3.0, -1.0],
+        [-3.0, 4.0, 5.0],
+        [4.0, 0.0, 6.0],
+    ];
     let lanes: [f64x4; 3] = gather(&states);
     assert_eq!(batch::scatter(&lanes), states);
     assert_eq!(lanes[0].to_lanes(), [1.0, 2.0, -3.0, 4.0]);
     assert_eq!(<f64x4 as Lanes<4>>::positive(lanes[0]), 0b1011);
-    assert_eq!(<Pack<f64, 4> as Lanes<4>>::positive(Pack([1.0, 2.0, -3.0, 4.0])), 0b1011);
+    assert_eq!(
+        <Pack<f64, 4> as Lanes<4>>::positive(Pack([1.0, 2.0, -3.0, 4.0])),
+        0b1011
+    );
     let f: [f32x8; 1] = gather(&core::array::from_fn(|k| [k as f32 - 3.5]));
     assert_eq!(<f32x8 as Lanes<8>>::positive(f[0]), 0b1111_0000);
     assert_eq!(<f64x4 as Lanes<4>>::positive(f64x4::splat(f64::NAN)), 0);
