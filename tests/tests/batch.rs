@@ -379,8 +379,11 @@ fn f32_lanes_agree_with_the_scalar_kernels() {
     every_model!(exact, f32, Pack<f32, 8>, 8);
 }
 
-/// The MGA's nominal state (the ADRC scenario's trim neighbourhood).
-fn mga_args() -> ([f64; 6], [f64; 6], [f64; 9], [f64; 12], [f64; 6]) {
+/// `(q, u, params, specified, inputs)` of the MGA.
+type MgaArgs = ([f64; 6], [f64; 6], [f64; 9], [f64; 12], [f64; 6]);
+
+/// A regular MGA state (gliding fast, small angles, wings partly out).
+fn mga_args() -> MgaArgs {
     let q = [0.0, 0.0, -3.0e4, 0.05, 0.02, -0.01];
     let u = [1800.0, 5.0, 60.0, 0.01, 0.02, -0.01];
     let p = [800.0, 50.0, 120.0, 900.0, 950.0, 2.0, 3.0, 1.5, 9.81];
