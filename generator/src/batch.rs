@@ -356,7 +356,10 @@ pub fn model_rs(layout: &Layout, lowered: &LoweredModel<'_>) -> GeneratedFile {
 /// model names only.
 pub fn root_rs(layout: &Layout, models: &[String]) -> GeneratedFile {
     let mut text = String::new();
-    for line in layout.support_header("batched kernels' support module").lines() {
+    for line in layout
+        .support_header("batched kernels' support module")
+        .lines()
+    {
         let _ = writeln!(text, "// {line}");
     }
     text.push_str(BATCH_RS);
