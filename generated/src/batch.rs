@@ -451,3 +451,9 @@ pub mod aircraft_ejection;
 pub mod rotor_tpp;
 #[rustfmt::skip]
 pub mod helicopter;
+#[rustfmt::skip]
+pub mod rigid_body_quaternion;
+#[rustfmt::skip]
+pub mod lagged_pendulum;
+#[rustfmt::skip]
+pub mod skewed_disc;

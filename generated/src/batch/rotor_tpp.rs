@@ -1192,6 +1192,46 @@ pub fn tpp_forcing<T: crate::batch::Lanes<L>, const L: usize>(
             - T::lit(0.08333333333333333) * (t24 * mu * theta_t),
     ]
 }
+/// Batched [`crate::rotor_tpp::control_phasing`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
+///
+/// The hover control phasing G of the paper's (16)–(17) (row-major): the cyclic (A1s, B1s) = G (δ_A, δ_L) that gives the decoupled steady flapping a1 = δ_L, b1 = δ_A (k1 = k2 = 1; for other sensitivities scale column 0 by k2 and column 1 by k1).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn control_phasing<T: crate::batch::Lanes<L>, const L: usize>(
+    params: &[T; 7],
+) -> [[T; 2]; 2] {
+    let [gamma, epsilon, kbeta, K1, mbeta, _, _] = *params;
+    let t0 = gamma * epsilon;
+    let t1 = epsilon * epsilon;
+    let t2 = gamma * (t1 * t1);
+    let t3 = T::lit(0.125) * gamma;
+    let t4 = T::lit(0.3333333333333333) * t0;
+    let t5 = T::lit(0.25) * (gamma * t1);
+    let t6 = T::lit(0.041666666666666664) * t2;
+    let t7 = T::lit(1.0) / (t3 + t6 - T::lit(0.16666666666666666) * t0);
+    let t8 = (kbeta + epsilon * mbeta + T::lit(0.125) * (gamma * K1)
+        + T::lit(0.041666666666666664) * (t2 * K1)
+        - T::lit(0.16666666666666666) * (t0 * K1)) * t7;
+    [[(t3 + t5 - t4 - t6) * t7, t8], [t8, t7 * (t4 + t6 - t3 - t5)]]
+}
+/// Batched [`crate::rotor_tpp::control_advance`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
+///
+/// tan φ = G₁₀/G₀₀, the control advance angle's tangent (the paper's (18)); independent of k1, k2.
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn control_advance<T: crate::batch::Lanes<L>, const L: usize>(
+    params: &[T; 7],
+) -> [T; 1] {
+    let [gamma, epsilon, kbeta, K1, mbeta, _, _] = *params;
+    let t0 = gamma * epsilon;
+    let t1 = epsilon * epsilon;
+    let t2 = gamma * (t1 * t1);
+    [
+        (kbeta + epsilon * mbeta + T::lit(0.125) * (gamma * K1)
+            + T::lit(0.041666666666666664) * (t2 * K1)
+            - T::lit(0.16666666666666666) * (t0 * K1))
+            / (T::lit(0.125) * gamma + T::lit(0.25) * (gamma * t1)
+                - T::lit(0.3333333333333333) * t0 - T::lit(0.041666666666666664) * t2),
+    ]
+}
 /// Batched [`crate::rotor_tpp::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
 /// [a′; a″] for ODE integration in ψ (calls `qdot` and `udot`).
