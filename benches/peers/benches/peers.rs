@@ -153,6 +153,62 @@ fn arr<const N: usize>(v: &[f64]) -> [f64; N] {
     v.try_into().expect("length")
 }
 
+/// Every argument of a kernel through `black_box`, once per call.
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn opaque<Q, U, P, S, I>((t, q, u, p, s, i): &(f64, Q, U, P, S, I)) -> (f64, &Q, &U, &P, &S, &I) {
+    (
+        black_box(*t),
+        black_box(q),
+        black_box(u),
+        black_box(p),
+        black_box(s),
+        black_box(i),
+    )
+}
+
+/// One kernel benchmark `$name` in a model's module (which defines
+/// `args()`): `$body` evaluated per call on the black-boxed arguments
+/// `(t, q, u, p, s, i)`.
+macro_rules! bench {
+    ($name:ident, |$t:ident, $q:ident, $u:ident, $p:ident, $s:ident, $i:ident| $body:expr) => {
+        #[divan::bench(sample_count = 200, sample_size = 1000)]
+        fn $name(b: Bencher) {
+            let a = args();
+            b.bench_local(|| {
+                let ($t, $q, $u, $p, $s, $i) = opaque(&a);
+                $body
+            });
+        }
+    };
+}
+
+/// A CasADi benchmark `$name` in a model's module (which defines
+/// `args()`): `$setup` once (CasADi's functions, output buffers), then
+/// `$body` per call with `$t` the black-boxed time and `$a` the
+/// black-boxed slice arguments.
+macro_rules! casadi_bench {
+    ($name:ident, { $($setup:tt)* }, |$t:ident, $a:ident| $body:expr) => {
+        #[cfg(casadi)]
+        #[divan::bench(sample_count = 200, sample_size = 1000)]
+        fn $name(b: Bencher) {
+            let (t, q, u, p, s, i) = args();
+            $($setup)*
+            b.bench_local(|| {
+                let $t = black_box(t);
+                let $a = [
+                    black_box(&q[..]),
+                    black_box(&u[..]),
+                    black_box(&p[..]),
+                    black_box(&s[..]),
+                    black_box(&i[..]),
+                ];
+                $body
+            });
+        }
+    };
+}
+
 /// The benchmarks of one kernel (`mass_matrix`, `forcing`) of a model
 /// (`$m`) against every peer; `$index` is its place among CasADi's
 /// functions, `$len` its output's length.
@@ -160,90 +216,35 @@ macro_rules! output_benches {
     ($m:ident, $kernel:ident, $index:literal, $len:expr) => {
         mod $kernel {
             use super::*;
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn kanegen(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    kg::$m::$kernel::<f64>(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn sympy(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    sympy::$m::$kernel(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn wrenfold(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    wrenfold::$m::$kernel(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn symforce(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    symforce::$m::$kernel(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[cfg(casadi)]
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn casadi(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                let mut function = kanegen_peers::casadi::$m::functions()
-                    .into_iter()
-                    .nth($index)
-                    .expect("M, f and qdot");
-                let mut out = [0.0; $len];
-                b.bench_local(|| {
-                    function.call(
-                        black_box(t),
-                        [
-                            black_box(&q),
-                            black_box(&u),
-                            black_box(&p),
-                            black_box(&s),
-                            black_box(&i),
-                        ],
-                        &mut out,
-                    );
+            bench!(kanegen, |t, q, u, p, s, i| kg::$m::$kernel::<f64>(
+                t, q, u, p, s, i
+            ));
+            bench!(sympy, |t, q, u, p, s, i| sympy::$m::$kernel(
+                t, q, u, p, s, i
+            ));
+            bench!(wrenfold, |t, q, u, p, s, i| wrenfold::$m::$kernel(
+                t, q, u, p, s, i
+            ));
+            bench!(symforce, |t, q, u, p, s, i| symforce::$m::$kernel(
+                t, q, u, p, s, i
+            ));
+            casadi_bench!(
+                casadi,
+                {
+                    let mut function = kanegen_peers::casadi::$m::functions()
+                        .into_iter()
+                        .nth($index)
+                        .expect("M, f and qdot");
+                    let mut out = [0.0; $len];
+                },
+                |t, a| {
+                    function.call(t, a, &mut out);
                     black_box(&out);
-                });
-            }
+                }
+            );
         }
     };
 }
-
 /// The benchmarks of one model's kernels against every peer, in the
 /// model's module (which defines `N`, the number of speeds, and `args()`):
 /// `mass_matrix`, `forcing`, `udot` (with the model's Pinocchio benchmark,
@@ -255,170 +256,61 @@ macro_rules! kernel_benches {
 
         mod udot {
             use super::*;
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn kanegen(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    kg::$m::udot::<f64>(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn kanegen_mf_lu(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    let (t, q, u, p, s, i) = (
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    );
-                    lu_solve(
-                        &kg::$m::mass_matrix::<f64>(t, q, u, p, s, i),
-                        &kg::$m::forcing::<f64>(t, q, u, p, s, i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn sympy_lu(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    let (t, q, u, p, s, i) = (
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    );
-                    lu_solve(
-                        &sympy::$m::mass_matrix(t, q, u, p, s, i),
-                        &sympy::$m::forcing(t, q, u, p, s, i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn wrenfold_lu(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    let (t, q, u, p, s, i) = (
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    );
-                    lu_solve(
-                        &wrenfold::$m::mass_matrix(t, q, u, p, s, i),
-                        &wrenfold::$m::forcing(t, q, u, p, s, i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn symforce_lu(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    let (t, q, u, p, s, i) = (
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    );
-                    lu_solve(
-                        &symforce::$m::mass_matrix(t, q, u, p, s, i),
-                        &symforce::$m::forcing(t, q, u, p, s, i),
-                    )
-                });
-            }
+            bench!(kanegen, |t, q, u, p, s, i| kg::$m::udot::<f64>(t, q, u, p, s, i));
+            bench!(kanegen_mf_lu, |t, q, u, p, s, i| lu_solve(
+                &kg::$m::mass_matrix::<f64>(t, q, u, p, s, i),
+                &kg::$m::forcing::<f64>(t, q, u, p, s, i),
+            ));
+            bench!(sympy_lu, |t, q, u, p, s, i| lu_solve(
+                &sympy::$m::mass_matrix(t, q, u, p, s, i),
+                &sympy::$m::forcing(t, q, u, p, s, i),
+            ));
+            bench!(wrenfold_lu, |t, q, u, p, s, i| lu_solve(
+                &wrenfold::$m::mass_matrix(t, q, u, p, s, i),
+                &wrenfold::$m::forcing(t, q, u, p, s, i),
+            ));
+            bench!(symforce_lu, |t, q, u, p, s, i| lu_solve(
+                &symforce::$m::mass_matrix(t, q, u, p, s, i),
+                &symforce::$m::forcing(t, q, u, p, s, i),
+            ));
             $($pinocchio)*
-            #[cfg(casadi)]
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn casadi_lu(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                let [mut m, mut f, _] = kanegen_peers::casadi::$m::functions();
-                let (mut mo, mut fo) = ([[0.0; N]; N], [0.0; N]);
-                b.bench_local(|| {
-                    let a = [
-                        black_box(&q[..]),
-                        black_box(&u[..]),
-                        black_box(&p[..]),
-                        black_box(&s[..]),
-                        black_box(&i[..]),
-                    ];
-                    m.call(black_box(t), a, mo.as_flattened_mut());
-                    f.call(black_box(t), a, &mut fo);
+            casadi_bench!(
+                casadi_lu,
+                {
+                    let [mut m, mut f, _] = kanegen_peers::casadi::$m::functions();
+                    let (mut mo, mut fo) = ([[0.0; N]; N], [0.0; N]);
+                },
+                |t, a| {
+                    m.call(t, a, mo.as_flattened_mut());
+                    f.call(t, a, &mut fo);
                     lu_solve(&mo, &fo)
-                });
-            }
+                }
+            );
         }
 
         mod rhs {
             use super::*;
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn kanegen(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    kg::$m::rhs::<f64>(
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    )
-                });
-            }
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn sympy_lu(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                b.bench_local(|| {
-                    let (t, q, u, p, s, i) = (
-                        black_box(t),
-                        black_box(&q),
-                        black_box(&u),
-                        black_box(&p),
-                        black_box(&s),
-                        black_box(&i),
-                    );
-                    let qd = sympy::$m::qdot(t, q, u, p, s, i);
-                    let ud = lu_solve(
-                        &sympy::$m::mass_matrix(t, q, u, p, s, i),
-                        &sympy::$m::forcing(t, q, u, p, s, i),
-                    );
-                    (qd, ud)
-                });
-            }
-            #[cfg(casadi)]
-            #[divan::bench(sample_count = 200, sample_size = 1000)]
-            fn casadi_lu(b: Bencher) {
-                let (t, q, u, p, s, i) = args();
-                let [mut m, mut f, mut k] = kanegen_peers::casadi::$m::functions();
-                let (mut mo, mut fo, mut ko) = ([[0.0; N]; N], [0.0; N], [0.0; N]);
-                b.bench_local(|| {
-                    let a = [
-                        black_box(&q[..]),
-                        black_box(&u[..]),
-                        black_box(&p[..]),
-                        black_box(&s[..]),
-                        black_box(&i[..]),
-                    ];
-                    k.call(black_box(t), a, &mut ko);
-                    m.call(black_box(t), a, mo.as_flattened_mut());
-                    f.call(black_box(t), a, &mut fo);
+            bench!(kanegen, |t, q, u, p, s, i| kg::$m::rhs::<f64>(t, q, u, p, s, i));
+            bench!(sympy_lu, |t, q, u, p, s, i| (
+                sympy::$m::qdot(t, q, u, p, s, i),
+                lu_solve(
+                    &sympy::$m::mass_matrix(t, q, u, p, s, i),
+                    &sympy::$m::forcing(t, q, u, p, s, i),
+                ),
+            ));
+            casadi_bench!(
+                casadi_lu,
+                {
+                    let [mut m, mut f, mut k] = kanegen_peers::casadi::$m::functions();
+                    let (mut mo, mut fo, mut ko) = ([[0.0; N]; N], [0.0; N], [0.0; N]);
+                },
+                |t, a| {
+                    k.call(t, a, &mut ko);
+                    m.call(t, a, mo.as_flattened_mut());
+                    f.call(t, a, &mut fo);
                     (ko, lu_solve(&mo, &fo))
-                });
-            }
+                }
+            );
         }
     };
 }
