@@ -238,47 +238,26 @@ pub mod casadi {
     }
     macro_rules! paste_extern {
         ($m:ident) => {
+            casadi_extern!($m, mass_matrix, mass_matrix_work);
+            casadi_extern!($m, forcing, forcing_work);
+            casadi_extern!($m, qdot, qdot_work);
+        };
+    }
+    /// One CasADi function `$f` of model `$m` and its `_work` query, as
+    /// CasADi's C names them (`<model>_<function>`).
+    macro_rules! casadi_extern {
+        ($m:ident, $f:ident, $work:ident) => {
             extern "C" {
-                #[link_name = concat!(stringify!($m), "_mass_matrix")]
-                pub fn mass_matrix(
+                #[link_name = concat!(stringify!($m), "_", stringify!($f))]
+                pub fn $f(
                     arg: *const *const f64,
                     res: *const *mut f64,
                     iw: *mut CasadiInt,
                     w: *mut f64,
                     mem: c_int,
                 ) -> c_int;
-                #[link_name = concat!(stringify!($m), "_mass_matrix_work")]
-                pub fn mass_matrix_work(
-                    a: *mut CasadiInt,
-                    r: *mut CasadiInt,
-                    iw: *mut CasadiInt,
-                    w: *mut CasadiInt,
-                ) -> c_int;
-                #[link_name = concat!(stringify!($m), "_forcing")]
-                pub fn forcing(
-                    arg: *const *const f64,
-                    res: *const *mut f64,
-                    iw: *mut CasadiInt,
-                    w: *mut f64,
-                    mem: c_int,
-                ) -> c_int;
-                #[link_name = concat!(stringify!($m), "_forcing_work")]
-                pub fn forcing_work(
-                    a: *mut CasadiInt,
-                    r: *mut CasadiInt,
-                    iw: *mut CasadiInt,
-                    w: *mut CasadiInt,
-                ) -> c_int;
-                #[link_name = concat!(stringify!($m), "_qdot")]
-                pub fn qdot(
-                    arg: *const *const f64,
-                    res: *const *mut f64,
-                    iw: *mut CasadiInt,
-                    w: *mut f64,
-                    mem: c_int,
-                ) -> c_int;
-                #[link_name = concat!(stringify!($m), "_qdot_work")]
-                pub fn qdot_work(
+                #[link_name = concat!(stringify!($m), "_", stringify!($work))]
+                pub fn $work(
                     a: *mut CasadiInt,
                     r: *mut CasadiInt,
                     iw: *mut CasadiInt,
