@@ -148,6 +148,33 @@ pub struct Args<T> {
     pub inputs: [T; mga::inputs::LEN],
 }
 
+impl<T: Precision> Args<T> {
+    /// `kernel` (one of the generated `mga` kernels) at time `t` on these
+    /// arguments.
+    #[allow(clippy::type_complexity)]
+    pub fn call<R>(
+        &self,
+        t: f64,
+        kernel: impl FnOnce(
+            T,
+            &[T; 6],
+            &[T; 6],
+            &[T; mga::params::LEN],
+            &[T; mga::specified::LEN],
+            &[T; mga::inputs::LEN],
+        ) -> R,
+    ) -> R {
+        kernel(
+            T::from_f64(t),
+            &self.q,
+            &self.u,
+            &self.params,
+            &self.specified,
+            &self.inputs,
+        )
+    }
+}
+
 /// The kernels' arguments for state `x` and the plant's inputs, in `T`.
 pub fn args<T: Precision>(x: &[T; 12], p: &PlantInputs) -> Args<T> {
     let [q0, q1, q2, q3, q4, q5, u0, u1, u2, u3, u4, u5] = *x;
@@ -178,15 +205,7 @@ pub fn derivative<T: Precision>(
     aero: &AeroParams,
 ) -> Result<[T; 12], RunError> {
     let p = plant_inputs(t, &wide(x), elevator, aero)?;
-    let a = args(x, &p);
-    Ok(mga::rhs(
-        T::from_f64(t),
-        &a.q,
-        &a.u,
-        &a.params,
-        &a.specified,
-        &a.inputs,
-    )?)
+    Ok(args(x, &p).call(t, mga::rhs)?)
 }
 
 /// One RK4 step of the plant, elevator held.
@@ -202,15 +221,7 @@ pub fn rk4<T: Precision>(
 
 /// g₁ = C_mz,δz Q S l / I_zequ, I_zequ from the generated mass matrix.
 pub fn g1<T: Precision>(t: f64, x: &[T; 12], p: &PlantInputs, aero: &AeroParams) -> f64 {
-    let a = args(x, p);
-    let m = mga::mass_matrix(
-        T::from_f64(t),
-        &a.q,
-        &a.u,
-        &a.params,
-        &a.specified,
-        &a.inputs,
-    );
+    let m = args(x, p).call(t, mga::mass_matrix);
     let i_zequ = m
         .last()
         .and_then(|row| row.last())
