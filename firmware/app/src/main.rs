@@ -18,21 +18,13 @@
 #![no_std]
 #![no_main]
 
-use core::panic::PanicInfo;
+mod halt;
+
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hio};
 use kanegen_flight::adrc::MgaAdrcConfig;
 use kanegen_kernels::c_abi::{self, Entry};
 use kanegen_loops::{mga_adrc, open_loop, setup, Options, Outcome, Sink, Skip};
-
-/// Never formats, never returns. The release firmware must not reference
-/// it at all: nothing in it can panic.
-#[panic_handler]
-fn panic(_: &PanicInfo) -> ! {
-    debug::exit(debug::EXIT_FAILURE);
-    #[allow(clippy::empty_loop)]
-    loop {}
-}
 
 /// Buffered semihosting output to the host's stdout.
 struct Out {
@@ -314,7 +306,5 @@ fn main() -> ! {
     nalgebra_view(&mut out);
     out.str("done\n");
     out.flush();
-    debug::exit(debug::EXIT_SUCCESS);
-    #[allow(clippy::empty_loop)]
-    loop {}
+    halt::exit(debug::EXIT_SUCCESS)
 }

@@ -5,16 +5,10 @@
 #![no_std]
 #![no_main]
 
-use core::panic::PanicInfo;
+mod halt;
+
 use cortex_m_rt::entry;
 use cortex_m_semihosting::debug;
-
-#[panic_handler]
-fn panic(_: &PanicInfo) -> ! {
-    debug::exit(debug::EXIT_FAILURE);
-    #[allow(clippy::empty_loop)]
-    loop {}
-}
 
 #[entry]
 fn main() -> ! {
@@ -22,7 +16,5 @@ fn main() -> ! {
     let i = core::hint::black_box(2usize);
     let v = table[i];
     core::hint::black_box(v);
-    debug::exit(debug::EXIT_SUCCESS);
-    #[allow(clippy::empty_loop)]
-    loop {}
+    halt::exit(debug::EXIT_SUCCESS)
 }
