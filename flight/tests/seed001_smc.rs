@@ -45,6 +45,36 @@ fn run(
     summarise(&samples)
 }
 
+/// The nominal SMC on the symmetric aircraft, with the pseudo-inverse and
+/// with the redistributed allocation (in that order), each reported as
+/// `"{name}, nominal SMC, {allocation}"`.
+fn nominal_both_allocations(
+    name: &str,
+    gains: SmcGains,
+    reference: &dyn Fn(f64) -> Reference,
+    duration: f64,
+) -> [Summary; 2] {
+    let ac = Aircraft::uncertain(1, MassProperties::PAPER);
+    let m = ControlModel::paper(MassProperties::PAPER);
+    [
+        (Allocation::PseudoInverse, "pseudo-inverse"),
+        (Allocation::Redistributed, "redistributed"),
+    ]
+    .map(|(allocation, label)| {
+        let s = run(
+            gains,
+            SmcVariant::Nominal,
+            allocation,
+            &ac,
+            &m,
+            reference,
+            duration,
+        );
+        report(&format!("{name}, nominal SMC, {label}"), &s);
+        s
+    })
+}
+
 fn report(name: &str, s: &Summary) {
     println!(
         "{name}: max α {:.1}°, max θ (Euler) {:.1}°, max nose elevation {:.1}°, max |β| {:.2}°, \
@@ -307,29 +337,12 @@ fn bad_inputs_are_errors_and_leave_the_state_alone() {
 fn nominal_cobra() {
     let t = trim();
     let cobra = Cobra::paper(t.alpha, t.throttle);
-    let ac = Aircraft::uncertain(1, MassProperties::PAPER);
-    let m = ControlModel::paper(MassProperties::PAPER);
-    let end = cobra.end() + 5.0;
-    let pinv = run(
+    let [pinv, redis] = nominal_both_allocations(
+        "cobra",
         SmcGains::COBRA,
-        SmcVariant::Nominal,
-        Allocation::PseudoInverse,
-        &ac,
-        &m,
         &|x| cobra.reference(x),
-        end,
+        cobra.end() + 5.0,
     );
-    report("cobra, nominal SMC, pseudo-inverse", &pinv);
-    let redis = run(
-        SmcGains::COBRA,
-        SmcVariant::Nominal,
-        Allocation::Redistributed,
-        &ac,
-        &m,
-        &|x| cobra.reference(x),
-        end,
-    );
-    report("cobra, nominal SMC, redistributed", &redis);
     for s in [&pinv, &redis] {
         assert_limits(s);
         assert!(s.max_alpha_deg > 75.0, "α reached {}", s.max_alpha_deg);
@@ -345,29 +358,12 @@ fn nominal_cobra() {
 fn nominal_herbst() {
     let t = trim();
     let herbst = Herbst::paper(t.alpha, t.throttle);
-    let ac = Aircraft::uncertain(1, MassProperties::PAPER);
-    let m = ControlModel::paper(MassProperties::PAPER);
-    let end = herbst.end() + 5.0;
-    let pinv = run(
+    let [pinv, redis] = nominal_both_allocations(
+        "Herbst",
         SmcGains::HERBST,
-        SmcVariant::Nominal,
-        Allocation::PseudoInverse,
-        &ac,
-        &m,
         &|x| herbst.reference(x),
-        end,
+        herbst.end() + 5.0,
     );
-    report("Herbst, nominal SMC, pseudo-inverse", &pinv);
-    let redis = run(
-        SmcGains::HERBST,
-        SmcVariant::Nominal,
-        Allocation::Redistributed,
-        &ac,
-        &m,
-        &|x| herbst.reference(x),
-        end,
-    );
-    report("Herbst, nominal SMC, redistributed", &redis);
     for s in [&pinv, &redis] {
         assert_limits(s);
         assert!(
