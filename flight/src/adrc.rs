@@ -147,20 +147,23 @@ pub struct EsoGains {
     pub delta: f64,
 }
 
+/// `value` must be finite and positive, else `InvalidParameter(what)`.
+fn check_positive(value: f64, what: &'static str) -> Result<(), AdrcError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(AdrcError::InvalidParameter(what))
+    }
+}
+
 impl EsoGains {
     fn validate(&self) -> Result<(), AdrcError> {
-        if !(self.beta1.is_finite() && self.beta1 > 0.0) {
-            return Err(AdrcError::InvalidParameter("ESO beta1 must be positive"));
-        }
-        if !(self.beta2.is_finite() && self.beta2 > 0.0) {
-            return Err(AdrcError::InvalidParameter("ESO beta2 must be positive"));
-        }
+        check_positive(self.beta1, "ESO beta1 must be positive")?;
+        check_positive(self.beta2, "ESO beta2 must be positive")?;
         if !(self.alpha > 0.0 && self.alpha <= 1.0) {
             return Err(AdrcError::InvalidParameter("ESO alpha must be in (0, 1]"));
         }
-        if !(self.delta.is_finite() && self.delta > 0.0) {
-            return Err(AdrcError::InvalidParameter("ESO delta must be positive"));
-        }
+        check_positive(self.delta, "ESO delta must be positive")?;
         Ok(())
     }
 
@@ -289,15 +292,9 @@ pub struct Nlsef {
 
 impl Nlsef {
     fn validate(&self) -> Result<(), AdrcError> {
-        if !(self.beta.is_finite() && self.beta > 0.0) {
-            return Err(AdrcError::InvalidParameter("NLSEF beta must be positive"));
-        }
-        if !(self.alpha.is_finite() && self.alpha > 0.0) {
-            return Err(AdrcError::InvalidParameter("NLSEF alpha must be positive"));
-        }
-        if !(self.delta.is_finite() && self.delta > 0.0) {
-            return Err(AdrcError::InvalidParameter("NLSEF delta must be positive"));
-        }
+        check_positive(self.beta, "NLSEF beta must be positive")?;
+        check_positive(self.alpha, "NLSEF alpha must be positive")?;
+        check_positive(self.delta, "NLSEF delta must be positive")?;
         Ok(())
     }
 
@@ -609,15 +606,9 @@ impl MgaAdrc {
     /// inner observer's initial gain (every step passes its own).
     pub fn new(config: &MgaAdrcConfig, g1_initial: f64) -> Result<Self, AdrcError> {
         let r_max = config.max_pitch_rate_cmd;
-        if !(r_max.is_finite() && r_max > 0.0) {
-            return Err(AdrcError::InvalidParameter(
-                "max pitch-rate command must be positive",
-            ));
-        }
+        check_positive(r_max, "max pitch-rate command must be positive")?;
         let d_max = config.max_elevator;
-        if !(d_max.is_finite() && d_max > 0.0) {
-            return Err(AdrcError::InvalidParameter("max elevator must be positive"));
-        }
+        check_positive(d_max, "max elevator must be positive")?;
         let outer = AdrcLoop::new(
             config.outer_eso,
             config.outer_nlsef,
