@@ -516,6 +516,34 @@ impl fmt::Display for SmcError {
     }
 }
 
+/// The integral sliding-mode law of one loop (eqs. 53–59), per channel:
+/// the error `e`'s integral advances by `e dt`, the surface is
+/// `s = e + k ∫e`, the output `feedforward + k e + k_s sat(s, b) − drift`
+/// (`[k, k_s, drift]` per channel). Returns (surface, output).
+fn sliding_law(
+    integral: &mut [f64; 3],
+    error: &[f64; 3],
+    feedforward: &[f64; 3],
+    [k, k_switch, drift]: [&[f64; 3]; 3],
+    boundary: f64,
+    dt: f64,
+) -> ([f64; 3], [f64; 3]) {
+    let mut surface = [0.0; 3];
+    let mut output = [0.0; 3];
+    for ((o, si), (ii, (e, (ff, ((k, ks), d))))) in output.iter_mut().zip(surface.iter_mut()).zip(
+        integral.iter_mut().zip(
+            error
+                .iter()
+                .zip(feedforward.iter().zip(k.iter().zip(k_switch).zip(drift))),
+        ),
+    ) {
+        *ii += e * dt;
+        *si = e + k * *ii;
+        *o = ff + k * e + ks * sat(*si, boundary) - d;
+    }
+    (surface, output)
+}
+
 /// sat(S/b): linear in the band ±b, ±1 outside.
 pub fn sat(s: f64, boundary: f64) -> f64 {
     saturate(s / boundary, -1.0, 1.0)
@@ -1016,26 +1044,14 @@ impl Smc {
         ];
         let a_d_dot = [cmd.alpha_dot, cmd.beta_dot, cmd.mu_dot];
         let mut integral = self.outer_integral;
-        let mut surface = [0.0; 3];
-        let mut y = [0.0; 3];
-        for (((yi, si), ii), ((e, ad), ((k, ks), f))) in y
-            .iter_mut()
-            .zip(surface.iter_mut())
-            .zip(integral.iter_mut())
-            .zip(
-                error.iter().zip(a_d_dot.iter()).zip(
-                    gains
-                        .k_outer
-                        .iter()
-                        .zip(gains.k_outer_switch.iter())
-                        .zip(outer.drift.iter()),
-                ),
-            )
-        {
-            *ii += e * dt;
-            *si = e + k * *ii;
-            *yi = ad + k * e + ks * sat(*si, b) - f;
-        }
+        let (surface, y) = sliding_law(
+            &mut integral,
+            &error,
+            &a_d_dot,
+            [&gains.k_outer, &gains.k_outer_switch, &outer.drift],
+            b,
+            dt,
+        );
         OuterStep {
             error,
             integral,
@@ -1072,28 +1088,19 @@ impl Smc {
     ) -> InnerStep {
         let gains = &self.config.gains;
         let b = gains.boundary;
-        let mut integral = self.inner_integral;
-        let mut surface = [0.0; 3];
-        let mut nu = [0.0; 3];
-        for (((n, si), ii), ((wc, w), ((k, ks), wd))) in nu
-            .iter_mut()
-            .zip(surface.iter_mut())
-            .zip(integral.iter_mut())
-            .zip(
-                rate_command.iter().zip(omega.iter()).zip(
-                    gains
-                        .k_inner
-                        .iter()
-                        .zip(gains.k_inner_switch.iter())
-                        .zip(rate_command_dot.iter()),
-                ),
-            )
-        {
-            let e = wc - w;
-            *ii += e * dt;
-            *si = e + k * *ii;
-            *n = wd + k * e + ks * sat(*si, b);
+        let mut error = [0.0; 3];
+        for (e, (wc, w)) in error.iter_mut().zip(rate_command.iter().zip(omega)) {
+            *e = wc - w;
         }
+        let mut integral = self.inner_integral;
+        let (surface, nu) = sliding_law(
+            &mut integral,
+            &error,
+            rate_command_dot,
+            [&gains.k_inner, &gains.k_inner_switch, &[0.0; 3]],
+            b,
+            dt,
+        );
         InnerStep {
             integral,
             surface,
