@@ -4,6 +4,10 @@
 //! `include!` (module-level doc and attributes dropped; no generated code
 //! is edited by hand).
 
+#[path = "../peers/module_body.rs"]
+mod module_body;
+use module_body::module_body;
+
 use std::path::PathBuf;
 
 fn main() {
@@ -20,11 +24,7 @@ fn main() {
             .find(|f| f.path == path)
             .expect("the generator writes the module")
             .contents;
-        let body: String = text
-            .lines()
-            .filter(|l| !l.starts_with("//!") && !l.starts_with("#!["))
-            .map(|l| format!("{l}\n"))
-            .collect();
+        let body = module_body(text);
         std::fs::write(out.join(file), body).expect("writes");
     }
 }

@@ -17,6 +17,10 @@
 #[path = "src/mga_runtime_geometry.rs"]
 mod mga_runtime_geometry;
 
+#[path = "module_body.rs"]
+mod module_body;
+use module_body::module_body;
+
 use std::path::{Path, PathBuf};
 
 /// n of the n-link family with kernels (also `KERNEL_NS` in derive.py).
@@ -29,11 +33,7 @@ fn emit(model: &kanegen::model::Model, out: &Path) {
         .find(|f| f.path.ends_with(".rs"))
         .expect("a Rust module")
         .contents;
-    let body: String = rs
-        .lines()
-        .filter(|l| !l.starts_with("//!") && !l.starts_with("#!["))
-        .map(|l| format!("{l}\n"))
-        .collect();
+    let body = module_body(rs);
     let body = format!(
         "#[allow(non_snake_case, clippy::all)]\npub mod {} {{\n{body}}}\n",
         model.name
