@@ -140,35 +140,14 @@ impl SmcGains {
     /// band of `sat` (eqs. 61–62).
     pub fn time_constants(&self) -> TimeConstants {
         let b = self.boundary;
-        let mut out = TimeConstants {
-            outer: [0.0; 3],
-            inner: [0.0; 3],
-            outer_poles: [[0.0; 2]; 3],
-            inner_poles: [[0.0; 2]; 3],
-        };
-        for (i, (k, ks)) in self
-            .k_outer
-            .iter()
-            .zip(self.k_outer_switch.iter())
-            .enumerate()
-        {
-            if let (Some(t), Some(p)) = (out.outer.get_mut(i), out.outer_poles.get_mut(i)) {
-                *t = 2.0 / (k + ks / b);
-                *p = [-k, -ks / b];
-            }
+        let (outer, outer_poles) = channel_poles(&self.k_outer, &self.k_outer_switch, b);
+        let (inner, inner_poles) = channel_poles(&self.k_inner, &self.k_inner_switch, b);
+        TimeConstants {
+            outer,
+            inner,
+            outer_poles,
+            inner_poles,
         }
-        for (i, (k, ks)) in self
-            .k_inner
-            .iter()
-            .zip(self.k_inner_switch.iter())
-            .enumerate()
-        {
-            if let (Some(t), Some(p)) = (out.inner.get_mut(i), out.inner_poles.get_mut(i)) {
-                *t = 2.0 / (k + ks / b);
-                *p = [-k, -ks / b];
-            }
-        }
-        out
     }
 
     fn validate(&self) -> Result<(), SmcError> {
@@ -514,6 +493,21 @@ impl fmt::Display for SmcError {
             Self::Aero(e) => write!(f, "aerodynamics: {e}"),
         }
     }
+}
+
+/// Per channel of one loop in the linear band of `sat`: the time constant
+/// `2 / (k + k_s/b)` and the poles `[−k, −k_s/b]`.
+fn channel_poles(k: &[f64; 3], k_switch: &[f64; 3], b: f64) -> ([f64; 3], [[f64; 2]; 3]) {
+    let (mut time, mut poles) = ([0.0; 3], [[0.0; 2]; 3]);
+    for ((t, p), (k, ks)) in time
+        .iter_mut()
+        .zip(poles.iter_mut())
+        .zip(k.iter().zip(k_switch))
+    {
+        *t = 2.0 / (k + ks / b);
+        *p = [-k, -ks / b];
+    }
+    (time, poles)
 }
 
 /// The integral sliding-mode law of one loop (eqs. 53–59), per channel:
