@@ -32,6 +32,7 @@ fn main() {
             shape: Shape::Scalar,
             outputs: vec![e],
             guards: vec![],
+            form: Default::default(),
         };
         let k = emit_kernel(&ctx, &spec).expect("random expressions only use x0..x2");
         items.push(k.item);

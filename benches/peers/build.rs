@@ -10,7 +10,9 @@
 //!    benchmark needs beyond the generated crate: the n-link pendulum on a
 //!    cart for each n of [`NS`] (`kanegen_models::nlink::build`, the API
 //!    build the `nlink` benchmark times) and the MGA with runtime geometry
-//!    (`src/mga_runtime_geometry.rs`, a declaration). No generated code is
+//!    (`src/mga_runtime_geometry.rs`, a declaration); the large members
+//!    [`LARGE_NS`] (looped `udot`) and, for comparison, [`LOOPED_NS`] with
+//!    the looped `udot` switched on below its threshold. No generated code is
 //!    edited by hand: the emitted module is the generator's, with its
 //!    module-level doc and attributes dropped so that it can be `include!`d.
 
@@ -21,6 +23,18 @@ use std::path::{Path, PathBuf};
 
 /// n of the n-link family with kernels (also `KERNEL_NS` in derive.py).
 const NS: [usize; 7] = [1, 2, 4, 8, 12, 16, 24];
+
+/// The large members, at or above `kanegen::looped::LOOPED_FROM`: their
+/// `udot` is the looped solve (M and f straight-line, then
+/// `real::ldlt_solve`), O(n²) code, so they compile in seconds. Emitted
+/// here rather than committed: only this harness needs them (about 2 MB
+/// of Rust for the three), and regenerating them costs ≈ 1 s.
+const LARGE_NS: [usize; 3] = [32, 48, 64];
+
+/// Members also emitted with the looped `udot` below the threshold
+/// (`nlink_cart_<n>_looped`, `kanegen::looped::use_looped_udot`), to time
+/// the two forms at one size and to test them equal (`tests/looped.rs`).
+const LOOPED_NS: [usize; 4] = [8, 12, 16, 24];
 
 fn emit(model: &kanegen::model::Model, out: &Path) {
     let (files, _, _) = kanegen::codegen::emit_model(model).expect("emits");
@@ -134,6 +148,18 @@ fn main() {
             &kanegen_models::nlink::build(n, false).expect("derives"),
             &out,
         );
+    }
+    for n in LARGE_NS {
+        emit(
+            &kanegen_models::nlink::build(n, false).expect("derives"),
+            &out,
+        );
+    }
+    for n in LOOPED_NS {
+        let mut model = kanegen_models::nlink::build(n, false).expect("derives");
+        kanegen::looped::use_looped_udot(&mut model).expect("has udot");
+        model.name = format!("{}_looped", model.name);
+        emit(&model, &out);
     }
     emit(&mga_runtime_geometry::build().expect("derives"), &out);
 }

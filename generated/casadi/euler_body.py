@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "euler_body"
-DECLARATION_HASH = "fe029bc3f7f9fe4d"
+DECLARATION_HASH = "cc0c9b070a79fa2c"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "rhs": ([("x", 6, False), ("params", 7, False)], (6, 1)),

@@ -46,7 +46,7 @@ pub mod params {
 /// Registry descriptor: this model lacks the uniform kernels mass_matrix, forcing, qdot, udot (no `evaluate`).
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "euler_body",
-    declaration_hash: "fe029bc3f7f9fe4d",
+    declaration_hash: "cc0c9b070a79fa2c",
     n_q: 0,
     n_u: 0,
     n_params: 0,

@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "dd32f0d42c05d37e",
+    declaration_hash: "9fcd9419613519f9",
     n_q: 9,
     n_u: 9,
     n_params: 42,

@@ -128,3 +128,65 @@ impl core::fmt::Display for KernelError {
         }
     }
 }
+
+/// Solves M x = f in place by an LDLᵀ factorisation, looped (the large
+/// models' `udot`: M and f computed straight-line, then this): only M's
+/// lower triangle is read, and it is overwritten by L (unit diagonal
+/// implied) with D on the diagonal; `f` becomes x. About n³/6
+/// multiply-adds, no heap, no pivot search, no indexing the compiler cannot
+/// prove in bounds. `Err(NonPositivePivot { index: k })`, as the unrolled
+/// kernels, unless dₖ − 64 ε·Mₖₖ > 0 ([`Real::pivot_tolerance`]; NaN fails).
+pub fn ldlt_solve<T: Real, const N: usize>(
+    m: &mut [[T; N]; N],
+    f: &mut [T; N],
+) -> Result<(), KernelError> {
+    let tol = T::pivot_tolerance();
+    // the pivots dₖ, and vₖ = Lⱼₖ dₖ of the row being factored
+    let mut d = [T::zero(); N];
+    let mut v = [T::zero(); N];
+    for j in 0..N {
+        let (upper, lower) = m.split_at_mut(j + 1);
+        let row = &mut upper[j];
+        let mjj = row[j];
+        let mut dj = mjj;
+        for ((vk, &l), &dk) in v.iter_mut().zip(row.iter()).zip(d.iter()).take(j) {
+            *vk = l * dk;
+            dj = dj - l * *vk;
+        }
+        if !T::positive(dj - tol * mjj) {
+            return Err(KernelError::NonPositivePivot { index: j });
+        }
+        row[j] = dj;
+        d[j] = dj;
+        let dinv = T::one() / dj;
+        for r in lower.iter_mut() {
+            let mut s = r[j];
+            for (&l, &vk) in r.iter().zip(v.iter()).take(j) {
+                s = s - l * vk;
+            }
+            r[j] = s * dinv;
+        }
+    }
+    // L y = f, D z = y, Lᵀ x = z (by rows of L: each xᵢ, once known, is
+    // taken out of the entries before it)
+    for (i, row) in m.iter().enumerate() {
+        let (head, tail) = f.split_at_mut(i);
+        if let Some(fi) = tail.first_mut() {
+            for (&l, &y) in row.iter().zip(head.iter()) {
+                *fi = *fi - l * y;
+            }
+        }
+    }
+    for (x, &dk) in f.iter_mut().zip(d.iter()) {
+        *x = *x / dk;
+    }
+    for (i, row) in m.iter().enumerate().rev() {
+        let (head, tail) = f.split_at_mut(i);
+        if let Some(&x) = tail.first() {
+            for (y, &l) in head.iter_mut().zip(row.iter()) {
+                *y = *y - l * x;
+            }
+        }
+    }
+    Ok(())
+}

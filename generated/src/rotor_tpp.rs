@@ -80,7 +80,7 @@ pub mod inputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "rotor_tpp",
-    declaration_hash: "314a63a756d19627",
+    declaration_hash: "c99c6f03d917daa6",
     n_q: 3,
     n_u: 3,
     n_params: 7,

@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "euler_body"
-DECLARATION_HASH = "fe029bc3f7f9fe4d"
+DECLARATION_HASH = "cc0c9b070a79fa2c"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "x": ["vx", "vy", "vz", "p", "q", "r"],

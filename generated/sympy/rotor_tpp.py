@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "rotor_tpp"
-DECLARATION_HASH = "314a63a756d19627"
+DECLARATION_HASH = "c99c6f03d917daa6"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "q": ["a0", "a1", "b1"],

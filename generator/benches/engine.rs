@@ -50,6 +50,7 @@ fn pipeline() -> (usize, usize, usize) {
         shape: Shape::Vector(2),
         outputs: vec![root, d],
         guards: vec![],
+        form: Default::default(),
     };
     let k = emit_kernel(&c, &spec).expect("all symbols are inputs");
     let text = format_file("bench", proc_macro2::TokenStream::new(), vec![k.item]);

@@ -28,13 +28,35 @@ impl Context {
         if let Some(&d) = self.diff_cache.get(&(e, s)) {
             return d;
         }
-        let order = self.reachable(&[e]);
-        let mut table: HashMap<Expr, Expr> = HashMap::with_capacity(order.len());
-        for &n in &order {
-            if let Some(&d) = self.diff_cache.get(&(n, s)) {
-                table.insert(n, d);
+        // the nodes below e not yet differentiated by s; the walk stops at
+        // a differentiated node (all of whose descendants are, too), so a
+        // row sharing most of its DAG with earlier ones (Kane's rows and
+        // their accelerations) costs only its own nodes. The same nodes are
+        // differentiated, in the same (id) order, as by a walk over all of
+        // reachable(e): the result and the context are the same.
+        let mut table: HashMap<Expr, Expr> = HashMap::new();
+        let mut todo: Vec<Expr> = Vec::new();
+        let mut stack = vec![e];
+        while let Some(x) = stack.pop() {
+            if table.contains_key(&x) {
                 continue;
             }
+            if let Some(&d) = self.diff_cache.get(&(x, s)) {
+                table.insert(x, d);
+                continue;
+            }
+            // a placeholder marks x visited; replaced below, before use
+            table.insert(x, x);
+            todo.push(x);
+            match self.node(x) {
+                Node::Num(_) | Node::Sym(_) | Node::Pi => {}
+                Node::Add(_, t) | Node::Mul(_, t) => stack.extend(t.iter().map(|&(c, _)| c)),
+                Node::Pow(b, p) => stack.extend([*b, *p]),
+                Node::Call(_, a) => stack.extend(a.iter().copied()),
+            }
+        }
+        todo.sort_unstable();
+        for n in todo {
             let d = self.differentiate_node(n, &table, &|sym| (sym == s).then_some(Number::ONE));
             self.diff_cache.insert((n, s), d);
             table.insert(n, d);

@@ -13,7 +13,7 @@
 //! kernels are not checked here: a non-positive pivot gives NaN or a wrong
 //! value instead of `Err`.
 
-use crate::emit::{KernelSpec, Shape};
+use crate::emit::{KernelForm, KernelSpec, Shape};
 use crate::expr::Func;
 use crate::files::{GeneratedFile, Layout};
 use crate::lower::{Op, Program};
@@ -134,6 +134,16 @@ fn kernel_body(spec: &KernelSpec, program: &Program, out: &mut String) {
         let _ = writeln!(out, "        {v},");
     }
     let _ = writeln!(out, "    ]");
+    if spec.form == KernelForm::LoopedSolve {
+        // M (row-major) then f: u̇ = M⁻¹ f (the Rust kernel's looped LDLᵀ)
+        let n = spec.shape.len();
+        let _ = writeln!(
+            out,
+            "    return ca.solve(_matrix(out[:{nn}], {n}, {n}), _vector(out[{nn}:]))",
+            nn = n * n
+        );
+        return;
+    }
     match spec.shape {
         Shape::Matrix(r, c) => {
             let _ = writeln!(out, "    return _matrix(out, {r}, {c})");

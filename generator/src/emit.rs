@@ -12,6 +12,7 @@
 //! library).
 
 use crate::expr::{Context, Expr, Func, Symbol};
+pub use crate::looped::KernelForm;
 use crate::lower::{lower, GuardError, LowerError, Op, Program};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -74,6 +75,9 @@ pub struct KernelSpec {
     /// for configuration-dependent denominators (`SingularConfiguration`),
     /// with τ the [`crate::lower::Tolerance`] symbols.
     pub guards: Vec<Expr>,
+    /// How the result comes from the outputs: they are the result
+    /// (`Straight`), or M and f of a looped solve ([`crate::looped`]).
+    pub form: KernelForm,
 }
 
 /// A kernel that concatenates the vector results of other kernels of the
@@ -118,6 +122,14 @@ pub enum EmitError {
     Reserved {
         /// the kernel
         kernel: String,
+    },
+    /// A looped-solve kernel ([`crate::looped`]) could not be emitted.
+    #[error("kernel `{kernel}`: looped solve: {reason}")]
+    Looped {
+        /// the kernel
+        kernel: String,
+        /// what was wrong
+        reason: String,
     },
     /// The output count does not match the shape.
     #[error("kernel `{kernel}`: {got} outputs for a result of {want}")]
@@ -253,6 +265,9 @@ fn method(f: Func) -> &'static str {
 
 /// Lowers and emits one kernel.
 pub fn emit_kernel(ctx: &Context, spec: &KernelSpec) -> Result<EmittedKernel, EmitError> {
+    if spec.form == KernelForm::LoopedSolve {
+        return crate::looped::emit(ctx, spec);
+    }
     if spec.outputs.len() != spec.shape.len() {
         return Err(EmitError::Shape {
             kernel: spec.name.clone(),

@@ -506,7 +506,7 @@ pub fn interpret(lowered: &LoweredModel<'_>, req: &Request<'_>) -> Result<Output
             }
             inputs.extend_from_slice(values);
         }
-        let out = k.program.eval(&inputs).map_err(|index| {
+        let out = k.eval(&inputs).map_err(|index| {
             kernel_err(format!(
                 "mass matrix is not positive definite (pivot {index} is not > 0)"
             ))

@@ -36,6 +36,7 @@ pub mod evaluate;
 pub mod expr;
 pub mod files;
 pub mod latex;
+pub mod looped;
 pub mod lower;
 pub mod lowered;
 pub mod manifest;

@@ -5,7 +5,9 @@
 //! module all read. The backends (`rust`, `manifest`, `registry`, `c_abi`,
 //! `casadi`) turn a [`LoweredModel`] into files; none lowers again.
 
-use crate::emit::{emit_composite, emit_kernel, CompositeSpec, EmitError, KernelSpec, Shape};
+use crate::emit::{
+    emit_composite, emit_kernel, CompositeSpec, EmitError, KernelForm, KernelSpec, Shape,
+};
 use crate::lower::Program;
 use crate::model::Model;
 
@@ -65,6 +67,25 @@ pub struct LoweredComposite<'m> {
     pub signature: Signature,
 }
 
+impl LoweredKernel<'_> {
+    /// Runs the kernel on input values (in its arguments' order) as the
+    /// compiled kernel computes it: its program, then for a looped solve
+    /// [`crate::looped::solve_f64`]. `Err(k)`: guard k of the program, or
+    /// pivot k of the solve, failed.
+    pub fn eval(&self, inputs: &[f64]) -> Result<Vec<f64>, usize> {
+        let out = self.program.eval(inputs)?;
+        match self.spec.form {
+            KernelForm::Straight => Ok(out),
+            KernelForm::LoopedSolve => {
+                let n = self.spec.shape.len();
+                let (mut m, mut f) = (out[..n * n].to_vec(), out[n * n..].to_vec());
+                crate::looped::solve_f64(&mut m, &mut f)?;
+                Ok(f)
+            }
+        }
+    }
+}
+
 /// A model with every kernel lowered, built once per model.
 pub struct LoweredModel<'m> {
     /// The model.
@@ -98,7 +119,11 @@ impl<'m> LoweredModel<'m> {
                 args: args(spec),
                 shape: spec.shape,
                 fallible: !spec.guards.is_empty(),
-                operations: k.program.op_count(),
+                operations: k.program.op_count()
+                    + match spec.form {
+                        KernelForm::Straight => 0,
+                        KernelForm::LoopedSolve => crate::looped::solve_ops(spec.shape.len()),
+                    },
             };
             kernels.push(LoweredKernel {
                 spec,

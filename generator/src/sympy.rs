@@ -27,7 +27,7 @@
 //! (`rhs`) are their parts stacked. The LDLᵀ pivot guards of the Rust kernels
 //! are not checked.
 
-use crate::emit::{KernelSpec, Shape};
+use crate::emit::{KernelForm, KernelSpec, Shape};
 use crate::expr::{Context, Expr, Func, Node, Symbol};
 use crate::files::{GeneratedFile, Layout};
 use crate::model::Model;
@@ -351,6 +351,19 @@ pub fn module(layout: &Layout, model: &Model) -> GeneratedFile {
     for k in &kernels {
         let (r, c) = shape(k.shape);
         let n = k.outputs.len();
+        if k.form == KernelForm::LoopedSolve {
+            // M (row-major) then f: u̇ = M⁻¹ f (the Rust kernel's looped LDLᵀ)
+            let nn = n - r;
+            let m_items = texts[at..at + nn].join(",\n        ");
+            let f_items = texts[at + nn..at + n].join(",\n        ");
+            at += n;
+            let _ = writeln!(
+                s,
+                "    out[{}] = sp.Matrix({r}, {r}, [\n        {m_items},\n    ]).LUsolve(sp.Matrix({r}, 1, [\n        {f_items},\n    ]))",
+                py_str(&k.name)
+            );
+            continue;
+        }
         let items = texts[at..at + n].join(",\n        ");
         at += n;
         let _ = writeln!(

@@ -95,6 +95,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
         shape: Shape::Vector(6),
         outputs,
         guards: vec![],
+        form: Default::default(),
     };
     let sig = |n: &&str, u: &str| Signal {
         name: n.to_string(),

@@ -710,6 +710,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
             shape,
             outputs,
             guards,
+            form: Default::default(),
         };
     let guard_doc = "`Err` if a pivot of the elimination of M vanishes.";
     let kernels = vec![

@@ -143,6 +143,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
             shape,
             outputs,
             guards: vec![],
+            form: Default::default(),
         };
     let kernels = vec![
         kernel("mass_matrix", "The identity: the tip-path-plane equations are a″ = f − D a′ − K a.", &args, Shape::Matrix(3, 3), identity),

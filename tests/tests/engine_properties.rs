@@ -111,7 +111,7 @@ proptest! {
             let spec = KernelSpec {
                 name: "k".into(), doc: String::new(),
                 args: vec![ArgSpec { name: "x".into(), symbols: syms, scalar: false }],
-                shape: Shape::Vector(2), outputs: vec![e, d], guards: vec![],
+                shape: Shape::Vector(2), outputs: vec![e, d], guards: vec![], form: Default::default(),
             };
             let k = emit_kernel(&ctx, &spec).expect("emits");
             kanegen::emit::format_file("h", proc_macro2::TokenStream::new(), vec![k.item])

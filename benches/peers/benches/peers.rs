@@ -85,9 +85,9 @@ mod derive {
     fn mga_runtime() -> kanegen::model::Model {
         super::mga_runtime_geometry::build().expect("derives")
     }
-    /// Derivation plus lowering and emission (Rust, manifest, CasADi
-    /// Python) of the large family members (no kernels are compiled for
-    /// them: `LARGE_NS`).
+    /// Derivation plus lowering and emission (every file of `emit_model`)
+    /// of the large family members (`LARGE_NS`; their `udot` is the looped
+    /// solve, so no symbolic LDLᵀ is derived).
     #[divan::bench(args = super::LARGE_NS, sample_count = 3)]
     fn nlink_large_and_emit(n: usize) -> usize {
         let model = kanegen_models::nlink::build(n, false).expect("derives");
@@ -102,32 +102,78 @@ mod derive {
     }
 }
 
-/// n of the n-link family beyond the kernels: derivation and emission are
+/// The large n-link members, n = 32, 48, 64: derivation and emission are
 /// timed (`derive/nlink_large_and_emit`), their operation counts printed,
-/// and Pinocchio's ABA timed (`nlink_large`); SymPy's derivation is out of
-/// reach (12.7 s at n = 24, growing faster than n³).
-const LARGE_NS: [usize; 3] = [32, 48, 64];
+/// and their `udot` — the looped solve (`kanegen::looped`) — timed against
+/// Pinocchio's ABA (`nlink_large`); SymPy's derivation is out of reach
+/// (12.7 s at n = 24, growing faster than n³).
+const LARGE_NS: [usize; 3] = kanegen_peers::LARGE_NS;
 
-/// Pinocchio's ABA on the large n-link carts (kanegen's unrolled kernels
-/// are not compiled at these sizes).
-#[cfg(pinocchio)]
+/// kanegen's `udot` on the large n-link carts (looped solve, all three
+/// forms of it timed beside Pinocchio's ABA in one run) and on n = 8…24 in
+/// both forms (`udot_looped_<n>` beside `udot_unrolled_<n>`: the measurement
+/// behind `kanegen::looped::LOOPED_FROM`).
 mod nlink_large {
     use super::*;
+    type Args<const N: usize> = (f64, [f64; N], [f64; N], [f64; 4], [f64; 0], [f64; 1]);
+    fn args<const N: usize>() -> Args<N> {
+        (
+            0.0,
+            arr::<N>(&lcg(1, N)),
+            arr::<N>(&lcg(2, N)),
+            [2.0, 0.5, 0.4, 9.81],
+            [],
+            [1.5],
+        )
+    }
+    macro_rules! udot {
+        ($name:ident, $m:ident, $n:literal) => {
+            #[divan::bench(sample_count = 200, sample_size = 100)]
+            fn $name(b: Bencher) {
+                let (t, q, u, p, s, i) = args::<$n>();
+                b.bench_local(|| {
+                    kg::$m::udot::<f64>(
+                        black_box(t),
+                        black_box(&q),
+                        black_box(&u),
+                        black_box(&p),
+                        black_box(&s),
+                        black_box(&i),
+                    )
+                });
+            }
+        };
+    }
+    udot!(kanegen_udot_32, nlink_cart_32, 33);
+    udot!(kanegen_udot_48, nlink_cart_48, 49);
+    udot!(kanegen_udot_64, nlink_cart_64, 65);
+    udot!(udot_looped_8, nlink_cart_8_looped, 9);
+    udot!(udot_looped_12, nlink_cart_12_looped, 13);
+    udot!(udot_looped_16, nlink_cart_16_looped, 17);
+    udot!(udot_looped_24, nlink_cart_24_looped, 25);
+    udot!(udot_unrolled_8, nlink_cart_8, 9);
+    udot!(udot_unrolled_12, nlink_cart_12, 13);
+    udot!(udot_unrolled_16, nlink_cart_16, 17);
+    udot!(udot_unrolled_24, nlink_cart_24, 25);
+
+    #[cfg(pinocchio)]
     fn bench<const N: usize>(b: Bencher) {
-        let (q, u) = (arr::<N>(&lcg(1, N)), arr::<N>(&lcg(2, N)));
-        let (p, i) = ([2.0, 0.5, 0.4, 9.81], [1.5]);
+        let (_, q, u, p, _, i) = args::<N>();
         let mut aba = kanegen_peers::pinocchio::nlink::<N>(&p).expect("builds");
         b.bench_local(|| aba.udot(black_box(&q), black_box(&u), black_box(&i)));
     }
-    #[divan::bench(sample_count = 200, sample_size = 1000)]
+    #[cfg(pinocchio)]
+    #[divan::bench(sample_count = 200, sample_size = 100)]
     fn pinocchio_aba_32(b: Bencher) {
         bench::<33>(b)
     }
-    #[divan::bench(sample_count = 200, sample_size = 1000)]
+    #[cfg(pinocchio)]
+    #[divan::bench(sample_count = 200, sample_size = 100)]
     fn pinocchio_aba_48(b: Bencher) {
         bench::<49>(b)
     }
-    #[divan::bench(sample_count = 200, sample_size = 1000)]
+    #[cfg(pinocchio)]
+    #[divan::bench(sample_count = 200, sample_size = 100)]
     fn pinocchio_aba_64(b: Bencher) {
         bench::<65>(b)
     }

@@ -5,7 +5,9 @@
 //!
 //! - [`kanegen`]: kanegen's kernels. The registered `nlink_cart_3` and `mga`
 //!   come from the committed crate `kanegen-kernels`; the other n-link sizes
-//!   and the runtime-geometry MGA are derived and emitted by `build.rs`.
+//!   (up to n = 64, whose `udot` is the looped solve of `kanegen::looped`,
+//!   and n = 8…24 with that `udot` too, `nlink_cart_<n>_looped`) and the
+//!   runtime-geometry MGA are derived and emitted by `build.rs`.
 //! - [`sympy`]: SymPy's `KanesMethod` + `sympy.cse`, printed as Rust by
 //!   `derive.py` (committed in `gen/sympy/`).
 //! - [`casadi`]: the same expressions as CasADi SX functions, generated as C
@@ -49,7 +51,23 @@ pub mod kanegen {
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_16.rs"));
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_24.rs"));
     include!(concat!(env!("OUT_DIR"), "/kanegen_mga_runtime.rs"));
+    // the large members (looped `udot`: `kanegen::looped`), and members
+    // below its threshold switched to it, for comparison
+    include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_32.rs"));
+    include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_48.rs"));
+    include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_64.rs"));
+    include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_8_looped.rs"));
+    include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_12_looped.rs"));
+    include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_16_looped.rs"));
+    include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_24_looped.rs"));
 }
+
+/// The large n-link members (kernels in [`kanegen`], `udot` looped).
+pub const LARGE_NS: [usize; 3] = [32, 48, 64];
+
+/// The members that also have the looped `udot` below its threshold
+/// (`kanegen::nlink_cart_<n>_looped`).
+pub const LOOPED_NS: [usize; 4] = [8, 12, 16, 24];
 
 /// SymPy-printed Rust (`gen/sympy/<model>.rs`): `mass_matrix`, `forcing`,
 /// `qdot` of each model.

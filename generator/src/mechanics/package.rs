@@ -10,7 +10,10 @@
 //! - `mass_matrix`, `forcing`: M(q, t) and f(q, u, t) of M u̇ = f;
 //! - `qdot`: the kinematic differential equations;
 //! - `udot`: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the
-//!   structure of M, `Err` on a non-positive pivot;
+//!   structure of M, `Err` on a non-positive pivot; for a model of at
+//!   least [`crate::looped::LOOPED_FROM`] speeds that needs u̇ only
+//!   numerically (no Jacobians, constraint forces or impulses), M and f
+//!   then a looped LDLᵀ ([`crate::looped`]), with the same errors;
 //! - `dependent_speeds` (with constraints), `constraint_forces` (with
 //!   auxiliary speeds), `configuration_residuals` (with holonomic
 //!   constraints), `outputs` (with declared outputs);
@@ -65,7 +68,9 @@ pub struct Derived {
     outputs: Vec<Expr>,
     impulse_response: Vec<Expr>,
     mass_rates: Vec<Expr>,
-    factors: Ldlt,
+    /// The symbolic LDLᵀ of M; `None` for the looped solve
+    /// ([`crate::looped`]), whose `udot` is then empty.
+    factors: Option<Ldlt>,
     udot: Vec<Expr>,
     constraint_guards: Vec<Expr>,
     kinematic_denominators: Vec<Expr>,
@@ -91,6 +96,15 @@ impl Derived {
         );
         let (n, nq) = (eqs.speeds.len(), qd.len());
         let udot_syms: Vec<Expr> = eqs.udot.iter().map(|&s| c.sym(s)).collect();
+        // (a looped model has no symbolic factors: factored here, once)
+        let owned;
+        let factors = match factors {
+            Some(factors) => factors,
+            None => {
+                owned = Ldlt::factor(c, m);
+                &owned
+            }
+        };
         let mut columns = Vec::with_capacity(wrt.len());
         for &x in wrt {
             let r: Vec<Expr> = (0..n)
@@ -158,6 +172,7 @@ impl System {
             message,
         };
         let eqs = self.kane().map_err(&model_error)?;
+        let jacobians = self.jacobians;
         let n = eqs.speeds.len();
         let nq = self.q.len();
         let c = &mut self.ctx;
@@ -209,22 +224,41 @@ impl System {
         let mass_rates = take(eqs.mass_rates.len());
 
         let m: Vec<Vec<Expr>> = m_flat.chunks(n.max(1)).map(|r| r.to_vec()).collect();
-        let factors = Ldlt::factor(c, &m);
-        let udot = factors.solve(c, &f);
-        let pivots = factors.pivots().to_vec();
-        // an identically zero pivot: `udot` could never return `Ok`
-        if let Some(j) = pivots.iter().position(|&p| c.is_zero(p)) {
-            let speed = eqs.speeds.get(j).map_or("?", |&u| c.symbol_name(u));
-            return Err(model_error(format!(
-                "the mass matrix is singular: its LDLᵀ pivot for speed `{speed}` is identically \
-                 zero (the speed moves no mass, or only moves it as the speeds before it do): \
-                 give the bodies it moves mass and inertia, or choose other speeds"
-            )));
-        }
-        let impulse_response = if eqs.impulse.is_some() {
-            factors.solve(c, &impulse)
+        // a large model whose u̇ is needed only numerically gets the looped
+        // solve (`crate::looped`): no symbolic LDLᵀ at all
+        let looped = n >= crate::looped::LOOPED_FROM
+            && !jacobians
+            && eqs.impulse.is_none()
+            && forces_in_udot.is_empty();
+        let (factors, udot) = if looped {
+            // an identically zero diagonal entry: `udot` could never
+            // return `Ok` (the loop's pivot k ≤ Mₖₖ)
+            if let Some(j) = (0..n).position(|j| c.is_zero(m[j][j])) {
+                let speed = eqs.speeds.get(j).map_or("?", |&u| c.symbol_name(u));
+                return Err(model_error(format!(
+                    "the mass matrix is singular: its diagonal entry for speed `{speed}` is \
+                     identically zero (the speed moves no mass): give the bodies it moves mass \
+                     and inertia, or choose other speeds"
+                )));
+            }
+            (None, vec![])
         } else {
-            vec![]
+            let factors = Ldlt::factor(c, &m);
+            let udot = factors.solve(c, &f);
+            // an identically zero pivot: `udot` could never return `Ok`
+            if let Some(j) = factors.pivots().iter().position(|&p| c.is_zero(p)) {
+                let speed = eqs.speeds.get(j).map_or("?", |&u| c.symbol_name(u));
+                return Err(model_error(format!(
+                    "the mass matrix is singular: its LDLᵀ pivot for speed `{speed}` is identically \
+                     zero (the speed moves no mass, or only moves it as the speeds before it do): \
+                     give the bodies it moves mass and inertia, or choose other speeds"
+                )));
+            }
+            (Some(factors), udot)
+        };
+        let impulse_response = match &factors {
+            Some(factors) if eqs.impulse.is_some() => factors.solve(c, &impulse),
+            _ => vec![],
         };
         // guards: the LDLᵀ pivots relative to M's diagonal (index = speed),
         // then the singular configurations: the constraint solve's
@@ -241,7 +275,9 @@ impl System {
             .collect();
         // the constraint guards first: M and f divide by their pivots
         let mut udot_guards = constraint_guards.clone();
-        udot_guards.extend(factors.pivot_guards(c, &m));
+        if let Some(factors) = &factors {
+            udot_guards.extend(factors.pivot_guards(c, &m));
+        }
 
         let udot_map: HashMap<Symbol, Expr> =
             eqs.udot.iter().copied().zip(udot.iter().copied()).collect();
@@ -288,6 +324,7 @@ impl System {
         } else {
             (vec![], vec![])
         };
+        let looped = d.factors.is_none();
         let Derived {
             eqs,
             m_flat,
@@ -331,6 +368,7 @@ impl System {
                     shape,
                     outputs,
                     guards,
+                    form: Default::default(),
                 }
             };
         let ns = states.len();
@@ -342,7 +380,13 @@ impl System {
             &self.q[..],
         );
         let qdot_guards = guarded(c, &qd, &constraint_guards, kin);
-        let udot_guards_k = guarded(c, &udot, &udot_guards, kin);
+        // (the looped `udot` divides by what M and f divide by)
+        let udot_guards_k = if looped {
+            let mf: Vec<Expr> = m_flat.iter().chain(&f).copied().collect();
+            guarded(c, &mf, &udot_guards, kin)
+        } else {
+            guarded(c, &udot, &udot_guards, kin)
+        };
         let dependent_guards = guarded(c, &dependent, &constraint_guards, kin);
         let force_guards = guarded(c, &constraint_forces, &udot_guards, kin);
         let impulse_guards = guarded(c, &impulse_response, &udot_guards, kin);
@@ -369,6 +413,17 @@ impl System {
             kernel("qdot", &if qdot_guards.is_empty() { "Kinematic differential equations q̇ = W(q, t) u + w(q, t).".to_string() } else { format!("Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator:{singular_doc}") }, Shape::Vector(nq), qd, qdot_guards),
             kernel("udot", &format!("u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. {guard_doc}"), Shape::Vector(n), udot, udot_guards_k),
         ];
+        if looped {
+            let (m_out, f_out) = (kernels[0].outputs.clone(), kernels[1].outputs.clone());
+            let doc = crate::looped::udot_doc(&guard_doc);
+            kernels[3] = crate::looped::udot_kernel(
+                &kernels[3],
+                &m_out,
+                &f_out,
+                kernels[3].guards.clone(),
+                doc,
+            );
+        }
         if !dependent.is_empty() {
             kernels.push(kernel("dependent_speeds", "The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.", Shape::Vector(dependent.len()), dependent, dependent_guards));
         }

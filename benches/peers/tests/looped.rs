@@ -1,0 +1,182 @@
+//! The looped `udot` (`kanegen::looped`: M and f straight-line, then
+//! `real::ldlt_solve`) computes what the unrolled symbolic LDLᵀ computes —
+//! the n-link carts n = 8…24 switched to it (`nlink_cart_<n>_looped`)
+//! against the same members' unrolled `udot` — and, at n = 32, 48, 64
+//! where only the looped form exists, M⁻¹ f by `nalgebra`'s LU over
+//! kanegen's own M and f (`lu.rs`); 1000 seeded random states each, to
+//! 1e-10 relative through `kanegen-compare`. A singular M is the unrolled
+//! kernels' `NonPositivePivot` error, at the same index, and a NaN fails.
+
+use kanegen_compare::{Comparison, Space};
+use kanegen_peers::kanegen as kg;
+use kanegen_peers::real::KernelError;
+
+#[path = "../lu.rs"]
+mod lu;
+use lu::lu_solve;
+
+/// The sampled space of an n-link cart of `speeds` speeds: q, u, the
+/// parameters m0, m, l (g fixed at 9.81) and the input F.
+fn space(speeds: usize) -> Space {
+    let q = (0..speeds).map(|i| format!("q{i}"));
+    let u = (0..speeds).map(|i| format!("u{i}"));
+    let names: Vec<String> = q
+        .chain(u)
+        .chain(["m0", "m", "l", "F"].map(String::from))
+        .collect();
+    let mut s = Space::new(names);
+    for i in 0..speeds {
+        s = s
+            .range(&format!("q{i}"), -3.0, 3.0)
+            .range(&format!("u{i}"), -2.0, 2.0);
+    }
+    s.range("m0", 0.5, 3.0)
+        .range("m", 0.1, 2.0)
+        .range("l", 0.2, 1.5)
+        .range("F", -5.0, 5.0)
+}
+
+fn channels(speeds: usize) -> Vec<String> {
+    (0..speeds).map(|i| format!("udot{i}")).collect()
+}
+
+type Args<const N: usize> = ([f64; N], [f64; N], [f64; 4], [f64; 1]);
+
+/// A sampled state as the kernels' arguments.
+fn args<const N: usize>(x: &[f64]) -> Args<N> {
+    let mut q = [0.0; N];
+    let mut u = [0.0; N];
+    q.copy_from_slice(&x[..N]);
+    u.copy_from_slice(&x[N..2 * N]);
+    let p = [x[2 * N], x[2 * N + 1], x[2 * N + 2], 9.81];
+    (q, u, p, [x[2 * N + 3]])
+}
+
+macro_rules! looped_equals_unrolled {
+    ($test:ident, $looped:ident, $unrolled:ident, $n:literal) => {
+        #[test]
+        fn $test() {
+            const N: usize = $n;
+            let report = Comparison::new(space(N), channels(N))
+                .seed(17)
+                .samples(1000)
+                .run(
+                    |x| {
+                        let (q, u, p, i) = args::<N>(x);
+                        kg::$looped::udot::<f64>(0.0, &q, &u, &p, &[], &i)
+                    },
+                    |x| {
+                        let (q, u, p, i) = args::<N>(x);
+                        kg::$unrolled::udot::<f64>(0.0, &q, &u, &p, &[], &i)
+                    },
+                )
+                .expect("comparison runs");
+            report.assert_within(1e-10);
+        }
+    };
+}
+
+looped_equals_unrolled!(
+    looped_equals_unrolled_8,
+    nlink_cart_8_looped,
+    nlink_cart_8,
+    9
+);
+looped_equals_unrolled!(
+    looped_equals_unrolled_12,
+    nlink_cart_12_looped,
+    nlink_cart_12,
+    13
+);
+looped_equals_unrolled!(
+    looped_equals_unrolled_16,
+    nlink_cart_16_looped,
+    nlink_cart_16,
+    17
+);
+looped_equals_unrolled!(
+    looped_equals_unrolled_24,
+    nlink_cart_24_looped,
+    nlink_cart_24,
+    25
+);
+
+macro_rules! looped_equals_lu {
+    ($test:ident, $m:ident, $n:literal) => {
+        #[test]
+        fn $test() {
+            const N: usize = $n;
+            let report = Comparison::new(space(N), channels(N))
+                .seed(18)
+                .samples(1000)
+                .run(
+                    |x| {
+                        let (q, u, p, i) = args::<N>(x);
+                        kg::$m::udot::<f64>(0.0, &q, &u, &p, &[], &i)
+                    },
+                    |x| {
+                        let (q, u, p, i) = args::<N>(x);
+                        let m = kg::$m::mass_matrix::<f64>(0.0, &q, &u, &p, &[], &i);
+                        let f = kg::$m::forcing::<f64>(0.0, &q, &u, &p, &[], &i);
+                        lu_solve(&m, &f).ok_or("M is singular to nalgebra's LU")
+                    },
+                )
+                .expect("comparison runs");
+            report.assert_within(1e-10);
+        }
+    };
+}
+
+looped_equals_lu!(looped_equals_lu_32, nlink_cart_32, 33);
+looped_equals_lu!(looped_equals_lu_48, nlink_cart_48, 49);
+looped_equals_lu!(looped_equals_lu_64, nlink_cart_64, 65);
+
+#[test]
+fn a_singular_mass_matrix_is_the_unrolled_pivot_error() {
+    // bobs without mass: M is singular from the first link on (pivot 1)
+    let (q, u) = ([0.3; 9], [0.1; 9]);
+    let p = [2.0, 0.0, 0.4, 9.81];
+    let want = Err(KernelError::NonPositivePivot { index: 1 });
+    assert_eq!(
+        kg::nlink_cart_8::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]),
+        want
+    );
+    assert_eq!(
+        kg::nlink_cart_8_looped::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]),
+        want
+    );
+    let (q, u) = ([0.3; 65], [0.1; 65]);
+    assert_eq!(
+        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]),
+        want
+    );
+    // and in f32
+    let pf = [2.0f32, 0.0, 0.4, 9.81];
+    assert_eq!(
+        kg::nlink_cart_64::udot::<f32>(0.0, &[0.3; 65], &[0.1; 65], &pf, &[], &[1.0]),
+        want
+    );
+    // no cart mass either: pivot 0
+    let p = [0.0, 0.0, 0.4, 9.81];
+    assert_eq!(
+        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]),
+        Err(KernelError::NonPositivePivot { index: 0 })
+    );
+    // two links folded onto each other are not singular (point masses at
+    // distinct joints): the kernel returns Ok there
+    let mut q = [0.0; 65];
+    q[2] = q[1];
+    assert!(
+        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &[2.0, 0.5, 0.4, 9.81], &[], &[1.0]).is_ok()
+    );
+}
+
+#[test]
+fn a_nan_state_fails_the_pivot_guard() {
+    let mut q = [0.3; 33];
+    q[5] = f64::NAN;
+    let p = [2.0, 0.5, 0.4, 9.81];
+    let got = kg::nlink_cart_32::udot::<f64>(0.0, &q, &[0.1; 33], &p, &[], &[1.0]);
+    // row 5 of M (cos(q₅ − qⱼ)) is NaN: pivots 0…4 pass, pivot 5 fails
+    assert_eq!(got, Err(KernelError::NonPositivePivot { index: 5 }));
+}
