@@ -146,14 +146,27 @@ def main():
 
     strongest(medians, ops, fig, models)
 
-    print("\n### Large n-link carts: kanegen's derivation + emission, operations; Pinocchio's ABA\n")
-    print("| n | kanegen derive + lower + emit | target < 2 s | kanegen `udot` operations | Pinocchio `aba` |")
-    print("|---|---|---|---|---|")
+    print("\n### Large n-link carts: kanegen's derivation + emission, operations; looped `udot` against Pinocchio's ABA\n")
+    print("| n | kanegen derive + lower + emit | target < 2 s | kanegen `udot` operations | kanegen `udot` (looped) | Pinocchio `aba` | kanegen / Pinocchio | ahead |")
+    print("|---|---|---|---|---|---|---|---|")
     for m in large:
         n = m.rsplit("_", 1)[1]
         d = medians.get(f"derive/nlink_large_and_emit/{n}")
         ok = "met" if d is not None and d < 2.0 else "**missed**"
-        print(f"| {n} | {fmt_t(d)} | {ok} | {ops[m].get('udot', '—')} | {fmt_t(medians.get(f'nlink_large/pinocchio_aba_{n}'))} |")
+        k = medians.get(f"nlink_large/kanegen_udot_{n}")
+        p = medians.get(f"nlink_large/pinocchio_aba_{n}")
+        r = ratio(k, p)
+        ahead = "—" if k is None or p is None else ("yes" if k < p else "**no**")
+        print(f"| {n} | {fmt_t(d)} | {ok} | {ops[m].get('udot', '—')} | {fmt_t(k)} | {fmt_t(p)} | {r} | {ahead} |")
+
+    print("\n### `udot` unrolled against looped at one size (the threshold `LOOPED_FROM`)\n")
+    print("| n | unrolled | looped | looped / unrolled | Pinocchio `aba` | looped / Pinocchio |")
+    print("|---|---|---|---|---|---|")
+    for n in (8, 12, 16, 24):
+        un = medians.get(f"nlink_large/udot_unrolled_{n}")
+        lo = medians.get(f"nlink_large/udot_looped_{n}")
+        p = medians.get(f"nlink_cart_{n}/udot/pinocchio_aba")
+        print(f"| {n} | {fmt_t(un)} | {fmt_t(lo)} | {ratio(lo, un)} | {fmt_t(p)} | {ratio(lo, p)} |")
 
     print("\n### SymPy derivation, n = 1…24 (fresh interpreter each)\n")
     ns = sorted(fig["nlink_derive_s"], key=int)

@@ -33,7 +33,7 @@ impl Context {
         // row sharing most of its DAG with earlier ones (Kane's rows and
         // their accelerations) costs only its own nodes. The same nodes are
         // differentiated, in the same (id) order, as by a walk over all of
-        // reachable(e): the result and the context are the same.
+        // reachable(e), except those free of s (derivative 0).
         let mut table: HashMap<Expr, Expr> = HashMap::new();
         let mut todo: Vec<Expr> = Vec::new();
         let mut stack = vec![e];
@@ -43,6 +43,13 @@ impl Context {
             }
             if let Some(&d) = self.diff_cache.get(&(x, s)) {
                 table.insert(x, d);
+                continue;
+            }
+            // a node free of s: its derivative is 0, nothing below it need
+            // be visited (nor differentiated)
+            if !self.may_depend_on(x, s) {
+                let zero = self.zero();
+                table.insert(x, zero);
                 continue;
             }
             // a placeholder marks x visited; replaced below, before use

@@ -171,6 +171,10 @@ pub struct SymbolInfo {
 #[derive(Default)]
 pub struct Context {
     nodes: Vec<Node>,
+    /// Per node, a 64-bit summary of the symbols below it (bit `id % 64`
+    /// of each): a clear bit proves the node does not depend on a symbol
+    /// ([`Context::may_depend_on`]; a set bit proves nothing).
+    symbol_bits: Vec<u64>,
     intern: HashMap<Node, Expr>,
     symbols: Vec<SymbolInfo>,
     symbol_index: HashMap<String, Symbol>,
@@ -206,9 +210,25 @@ impl Context {
             return e;
         }
         let id = Expr(u32::try_from(self.nodes.len()).expect("expression arena exceeds u32 ids"));
+        let bits = match &n {
+            Node::Num(_) | Node::Pi => 0,
+            Node::Sym(s) => 1u64 << (s.0 % 64),
+            Node::Add(_, t) | Node::Mul(_, t) => t
+                .iter()
+                .fold(0, |a, &(c, _)| a | self.symbol_bits[c.index()]),
+            Node::Pow(b, x) => self.symbol_bits[b.index()] | self.symbol_bits[x.index()],
+            Node::Call(_, a) => a.iter().fold(0, |acc, c| acc | self.symbol_bits[c.index()]),
+        };
+        self.symbol_bits.push(bits);
         self.nodes.push(n.clone());
         self.intern.insert(n, id);
         id
+    }
+
+    /// False only if `e` certainly does not depend on `s` (its symbol
+    /// summary lacks `s`'s bit); true if it may.
+    pub fn may_depend_on(&self, e: Expr, s: Symbol) -> bool {
+        self.symbol_bits[e.index()] & (1u64 << (s.0 % 64)) != 0
     }
 
     // ----- symbols and constants -------------------------------------------------
