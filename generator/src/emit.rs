@@ -80,6 +80,14 @@ pub struct KernelSpec {
     pub form: KernelForm,
 }
 
+impl KernelSpec {
+    /// Whether the kernel returns a `Result`: it has guards, or it is a
+    /// looped solve (whose pivots are checked in the loop).
+    pub fn fallible(&self) -> bool {
+        !self.guards.is_empty() || self.form == KernelForm::LoopedSolve
+    }
+}
+
 /// A kernel that concatenates the vector results of other kernels of the
 /// same model, calling them instead of repeating their code (e.g. `rhs` =
 /// [`qdot`; `udot`]). It takes the same arguments as its parts.
@@ -673,7 +681,7 @@ pub fn emit_composite(
         }
     }
     let call_args: Vec<syn::Ident> = arg_names.iter().map(|n| format_ident!("{}", n)).collect();
-    let fallible = parts.iter().any(|p| !p.guards.is_empty());
+    let fallible = parts.iter().any(|p| p.fallible());
     let mut stmts = Vec::new();
     let mut values = Vec::new();
     for (k, part) in parts.iter().enumerate() {
@@ -690,7 +698,7 @@ pub fn emit_composite(
         }
         let names: Vec<syn::Ident> = (0..len).map(|i| format_ident!("p{}_{}", k, i)).collect();
         let f = format_ident!("{}", part.name);
-        let call = if part.guards.is_empty() {
+        let call = if !part.fallible() {
             quote!(#f(#(#call_args),*))
         } else {
             quote!(#f(#(#call_args),*)?)

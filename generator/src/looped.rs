@@ -264,8 +264,8 @@ mod tests {
 
     #[test]
     fn solve_ops_counts_the_loop() {
-        // n = 1: d, guard (2), 1/d, one division
-        assert_eq!(solve_ops(1), 5);
+        // n = 1: d₀ = M₀₀ (nothing), its guard (2), 1/d₀, one division
+        assert_eq!(solve_ops(1), 4);
         // n = 2: j = 0: 3 + 1 row × 1; j = 1: 6; forward, backward 2 each; 2 divisions
         assert_eq!(solve_ops(2), 3 + 1 + 6 + 4 + 2);
     }

@@ -118,7 +118,7 @@ impl<'m> LoweredModel<'m> {
                 doc: spec.doc.clone(),
                 args: args(spec),
                 shape: spec.shape,
-                fallible: !spec.guards.is_empty(),
+                fallible: spec.fallible(),
                 operations: k.program.op_count()
                     + match spec.form {
                         KernelForm::Straight => 0,
@@ -161,7 +161,7 @@ impl<'m> LoweredModel<'m> {
                 doc: comp.doc.clone(),
                 args: args(parts[0]),
                 shape: Shape::Vector(parts.iter().map(|p| p.shape.len()).sum()),
-                fallible: parts.iter().any(|p| !p.guards.is_empty()),
+                fallible: parts.iter().any(|p| p.fallible()),
                 operations,
             };
             composites.push(LoweredComposite {

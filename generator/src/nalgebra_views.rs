@@ -148,7 +148,7 @@ pub fn model_rs(layout: &Layout, model: &Model) -> GeneratedFile {
             &k.doc,
             &args_of(k),
             k.shape,
-            !k.guards.is_empty(),
+            k.fallible(),
         );
     }
     for comp in &model.composites {
@@ -166,7 +166,7 @@ pub fn model_rs(layout: &Layout, model: &Model) -> GeneratedFile {
             &comp.doc,
             &args_of(first),
             Shape::Vector(len),
-            parts.iter().any(|p| !p.guards.is_empty()),
+            parts.iter().any(|p| p.fallible()),
         );
     }
     GeneratedFile {

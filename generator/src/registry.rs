@@ -162,7 +162,7 @@ pub fn entry(lowered: &LoweredModel<'_>) -> (TokenStream, Vec<syn::ItemFn>) {
                 quote!(#id)
             }
         });
-        let fallible = if spec.guards.is_empty() {
+        let fallible = if !spec.fallible() {
             quote!()
         } else {
             quote!(?)
@@ -287,7 +287,7 @@ fn rhs_slices(u: &Uniform<'_>) -> syn::ItemFn {
                 _ => quote!(#id),
             }
         });
-        let fallible = if spec.guards.is_empty() {
+        let fallible = if !spec.fallible() {
             quote!()
         } else {
             quote!(?)

@@ -136,31 +136,31 @@ fn a_singular_mass_matrix_is_the_unrolled_pivot_error() {
     // bobs without mass: M is singular from the first link on (pivot 1)
     let (q, u) = ([0.3; 9], [0.1; 9]);
     let p = [2.0, 0.0, 0.4, 9.81];
-    let want = Err(KernelError::NonPositivePivot { index: 1 });
+    let want = KernelError::NonPositivePivot { index: 1 };
     assert_eq!(
-        kg::nlink_cart_8::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]),
-        want
+        kg::nlink_cart_8::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
+        Some(want)
     );
     assert_eq!(
-        kg::nlink_cart_8_looped::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]),
-        want
+        kg::nlink_cart_8_looped::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
+        Some(want)
     );
     let (q, u) = ([0.3; 65], [0.1; 65]);
     assert_eq!(
-        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]),
-        want
+        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
+        Some(want)
     );
     // and in f32
     let pf = [2.0f32, 0.0, 0.4, 9.81];
     assert_eq!(
-        kg::nlink_cart_64::udot::<f32>(0.0, &[0.3; 65], &[0.1; 65], &pf, &[], &[1.0]),
-        want
+        kg::nlink_cart_64::udot::<f32>(0.0, &[0.3; 65], &[0.1; 65], &pf, &[], &[1.0]).err(),
+        Some(want)
     );
     // no cart mass either: pivot 0
     let p = [0.0, 0.0, 0.4, 9.81];
     assert_eq!(
-        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]),
-        Err(KernelError::NonPositivePivot { index: 0 })
+        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
+        Some(KernelError::NonPositivePivot { index: 0 })
     );
     // two links folded onto each other are not singular (point masses at
     // distinct joints): the kernel returns Ok there
@@ -178,5 +178,5 @@ fn a_nan_state_fails_the_pivot_guard() {
     let p = [2.0, 0.5, 0.4, 9.81];
     let got = kg::nlink_cart_32::udot::<f64>(0.0, &q, &[0.1; 33], &p, &[], &[1.0]);
     // row 5 of M (cos(q₅ − qⱼ)) is NaN: pivots 0…4 pass, pivot 5 fails
-    assert_eq!(got, Err(KernelError::NonPositivePivot { index: 5 }));
+    assert_eq!(got.err(), Some(KernelError::NonPositivePivot { index: 5 }));
 }
