@@ -22,6 +22,10 @@ pub mod c_abi;
 #[cfg(feature = "nalgebra")]
 #[rustfmt::skip]
 pub mod nalgebra;
+/// Batched kernels, several states per call (feature `batch`).
+#[cfg(feature = "batch")]
+#[rustfmt::skip]
+pub mod batch;
 pub use real::{KernelError, Real};
 /// Torque-free rigid body (Euler's equations) with inertial-frame gravity, built directly on the engine
 #[rustfmt::skip]
@@ -56,3 +60,12 @@ pub mod rotor_tpp;
 /// Chen's nine-degree-of-freedom helicopter (seed 002): Kane rigid body and tip-path-plane rotor
 #[rustfmt::skip]
 pub mod helicopter;
+/// Free rigid body in body axes with quaternion attitude (Euler parameters)
+#[rustfmt::skip]
+pub mod rigid_body_quaternion;
+/// Pendulum driven through a first-order actuator lag (a first-order state)
+#[rustfmt::skip]
+pub mod lagged_pendulum;
+/// Disc skewed on a driven shaft: bearing reaction force and moment (constraint torques)
+#[rustfmt::skip]
+pub mod skewed_disc;

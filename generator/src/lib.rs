@@ -18,15 +18,18 @@
 //!   [`rust`] (model modules, crate root, [`support`]'s `real.rs`),
 //!   [`manifest`], [`registry`], [`c_abi`] (entry points and headers),
 //!   [`casadi`], [`sympy`] (the SymPy module), [`nalgebra_views`] (the
-//!   kernels over nalgebra types), [`report`] (the equations report, printed
+//!   kernels over nalgebra types), [`batch`] (the kernels on several states
+//!   at once), [`report`] (the equations report, printed
 //!   by [`latex`]);
 //! - [`codegen`]: the orchestration (models → lowered → every backend → the
 //!   file set), for this repository's kernels crate and for self-contained
 //!   crates;
-//! - [`evaluate`], [`scenario`]: what the `kanegen` binary's `eval` and
-//!   `simulate` run (the command line itself is the binary's, in `models/`).
+//! - [`evaluate`]: what the `kanegen` binary's `eval` runs (the command
+//!   line itself is the binary's, in `models/`, which also injects the
+//!   scenarios `simulate` flies).
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod c_abi;
 pub mod calculus;
 pub mod casadi;
@@ -50,7 +53,6 @@ pub mod registry;
 pub mod report;
 pub mod rotor;
 pub mod rust;
-pub mod scenario;
 pub mod support;
 pub mod sympy;
 
@@ -70,6 +72,14 @@ pub enum Error {
         model: String,
         /// what is wrong
         message: String,
+    },
+    /// Kane's equations of a model could not be derived.
+    #[error("model `{model}`: {source}")]
+    Kane {
+        /// the model
+        model: String,
+        /// what is inconsistent
+        source: mechanics::kane::KaneError,
     },
     /// No model of that name.
     #[error("unknown model `{name}` (known: {known})")]

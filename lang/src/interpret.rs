@@ -10,17 +10,23 @@
 //! declaration comes through.
 
 use crate::ir::{self, Axis, Closing, Func, Load, ScalarKind, Step, S, V};
-use kanegen::mechanics::{self, FrameId, PointId, System, Vector};
+use kanegen::mechanics::{self, BodyId, FrameId, PointId, System, Vector, Vectors};
 use kanegen::Expr;
 
 /// The locals of a build: the system and what each index of the checked
-/// model names (scalar slots, frames, points).
+/// model names (scalar slots, frames, points, coordinates, bodies).
 struct Interp {
     s: System,
     model: String,
     vars: Vec<Option<Expr>>,
     frames: Vec<Option<FrameId>>,
     points: Vec<Option<PointId>>,
+    /// The coordinates, in declaration order (the checked model's
+    /// coordinate index).
+    coordinates: Vec<Expr>,
+    /// The bodies and particles, in declaration order (the checked model's
+    /// body index).
+    bodies: Vec<BodyId>,
 }
 
 type R<T> = Result<T, kanegen::Error>;
@@ -76,6 +82,20 @@ impl Interp {
             .ok_or_else(|| self.internal("a point"))
     }
 
+    fn coordinate(&self, i: usize) -> R<Expr> {
+        self.coordinates
+            .get(i)
+            .copied()
+            .ok_or_else(|| self.internal("a coordinate"))
+    }
+
+    fn body(&self, i: usize) -> R<BodyId> {
+        self.bodies
+            .get(i)
+            .copied()
+            .ok_or_else(|| self.internal("a body"))
+    }
+
     fn bin(&mut self, a: &S, b: &S, f: fn(&mut kanegen::Context, Expr, Expr) -> Expr) -> R<Expr> {
         let a = self.scalar(a)?;
         let b = self.scalar(b)?;
@@ -89,10 +109,7 @@ impl Interp {
             S::Float(v) => self.s.ctx.float(if v.is_finite() { *v } else { f64::NAN }),
             S::Var(slot) => self.var(*slot)?,
             S::Pi => self.s.ctx.pi(),
-            S::Time => {
-                let t = self.s.t;
-                self.s.ctx.sym(t)
-            }
+            S::Time => self.s.time(),
             S::Neg(a) => {
                 let a = self.scalar(a)?;
                 self.s.ctx.neg(a)
@@ -125,7 +142,7 @@ impl Interp {
             S::Dot(a, b) => {
                 let a = self.vector(a)?;
                 let b = self.vector(b)?;
-                self.s.dot(&a, &b)
+                self.s.vectors().dot(&a, &b)
             }
         })
     }
@@ -146,10 +163,15 @@ impl Interp {
         Ok([r0, r1, r2])
     }
 
-    fn vbin(&mut self, a: &V, b: &V, f: fn(&mut System, &Vector, &Vector) -> Vector) -> R<Vector> {
+    fn vbin(
+        &mut self,
+        a: &V,
+        b: &V,
+        f: fn(&mut Vectors<'_>, &Vector, &Vector) -> Vector,
+    ) -> R<Vector> {
         let a = self.vector(a)?;
         let b = self.vector(b)?;
-        Ok(f(&mut self.s, &a, &b))
+        Ok(f(&mut self.s.vectors(), &a, &b))
     }
 
     fn vector(&mut self, e: &V) -> R<Vector> {
@@ -157,11 +179,11 @@ impl Interp {
             V::Components(f, c) => {
                 let f = self.frame(*f)?;
                 let c = self.triple(c)?;
-                self.s.vector(f, c)
+                Vector::new(f, c)
             }
             V::Unit(f, a) => {
                 let f = self.frame(*f)?;
-                self.s.unit(f, axis(*a))
+                self.s.vectors().unit(f, axis(*a))
             }
             V::Velocity(p) => {
                 let p = self.point(*p)?;
@@ -178,19 +200,19 @@ impl Interp {
             V::Zero => {
                 let z = self.s.ctx.zero();
                 let n = self.s.inertial();
-                self.s.vector(n, [z, z, z])
+                Vector::new(n, [z, z, z])
             }
-            V::Cross(a, b) => self.vbin(a, b, System::cross)?,
-            V::Add(a, b) => self.vbin(a, b, System::vadd)?,
-            V::Sub(a, b) => self.vbin(a, b, System::vsub)?,
+            V::Cross(a, b) => self.vbin(a, b, |v, a, b| v.cross(a, b))?,
+            V::Add(a, b) => self.vbin(a, b, |v, a, b| v.add(a, b))?,
+            V::Sub(a, b) => self.vbin(a, b, |v, a, b| v.sub(a, b))?,
             V::Neg(a) => {
                 let a = self.vector(a)?;
-                self.s.vneg(&a)
+                self.s.vectors().neg(&a)
             }
             V::Scale(k, a) => {
                 let k = self.scalar(k)?;
                 let a = self.vector(a)?;
-                self.s.scale(&a, k)
+                self.s.vectors().scale(&a, k)
             }
         })
     }
@@ -210,6 +232,7 @@ impl Interp {
                 }
                 ScalarKind::Coordinate => {
                     let v = self.s.coordinate(name);
+                    self.coordinates.push(v);
                     set(&mut self.vars, sc.slot, v);
                 }
                 ScalarKind::Speed => {
@@ -222,6 +245,16 @@ impl Interp {
                 }
                 ScalarKind::ConstraintForce => {
                     let v = self.s.constraint_force(name);
+                    set(&mut self.vars, sc.slot, v);
+                }
+                ScalarKind::ConstraintTorque => {
+                    let v = self.s.constraint_torque(name);
+                    set(&mut self.vars, sc.slot, v);
+                }
+                ScalarKind::State => {
+                    // after every coordinate: its index follows theirs
+                    let v = self.s.state(name);
+                    self.coordinates.push(v);
                     set(&mut self.vars, sc.slot, v);
                 }
                 ScalarKind::Specified => {
@@ -286,6 +319,24 @@ impl Interp {
                 let f = self.s.frame_dcm(name, p, d, w);
                 set(&mut self.frames, *frame, f);
             }
+            Step::Quaternion {
+                frame,
+                name,
+                parent,
+                parts,
+                omega,
+            } => {
+                let p = self.frame(*parent)?;
+                let e = [
+                    self.coordinate(parts[0])?,
+                    self.coordinate(parts[1])?,
+                    self.coordinate(parts[2])?,
+                    self.coordinate(parts[3])?,
+                ];
+                let w = self.triple(omega)?;
+                let f = self.s.frame_quaternion(name, p, e, w);
+                set(&mut self.frames, *frame, f);
+            }
             Step::Point {
                 point,
                 name,
@@ -326,25 +377,24 @@ impl Interp {
                 };
                 let m = self.scalar(mass)?;
                 let i = self.matrix(inertia)?;
-                match about {
-                    Some(a) => {
-                        self.s.body_about(name, m, c, f, i, fi, a);
-                    }
-                    None => {
-                        self.s.body(name, m, c, f, i, fi);
-                    }
-                }
+                let b = match about {
+                    Some(a) => self.s.body_about(name, m, c, f, i, fi, a),
+                    None => self.s.body(name, m, c, f, i, fi),
+                };
+                self.bodies.push(b);
             }
             Step::Particle { name, mass, at } => {
                 let p = self.point(*at)?;
                 let m = self.scalar(mass)?;
-                self.s.particle(name, m, p);
+                let b = self.s.particle(name, m, p);
+                self.bodies.push(b);
             }
         }
         Ok(())
     }
 
-    /// Phase 4: gravity, one load, constraint force or auxiliary velocity.
+    /// Phase 4: gravity, one load, constraint force or torque, or auxiliary
+    /// (angular) velocity.
     fn load(&mut self, l: &Load) -> R<()> {
         match l {
             Load::Gravity(g) => {
@@ -371,11 +421,22 @@ impl Interp {
                 let v = self.vector(vel)?;
                 self.s.auxiliary_velocity(p, v);
             }
+            Load::ConstraintTorque(slot, f, d) => {
+                let (m, f) = (self.var(*slot)?, self.frame(*f)?);
+                let d = self.vector(d)?;
+                self.s.apply_constraint_torque(m, f, d);
+            }
+            Load::AuxiliaryAngularVelocity(f, w) => {
+                let f = self.frame(*f)?;
+                let w = self.vector(w)?;
+                self.s.auxiliary_angular_velocity(f, w);
+            }
             Load::Ejection(b, p, rate, vel) => {
+                let b = self.body(*b)?;
                 let p = self.point(*p)?;
                 let r = self.scalar(rate)?;
                 let v = self.vector(vel)?;
-                self.s.ejection(*b, p, r, v);
+                self.s.ejection(b, p, r, v);
             }
             Load::Impulse(p, j) => {
                 let p = self.point(*p)?;
@@ -431,7 +492,7 @@ pub fn build(
     jacobians: bool,
 ) -> R<kanegen::model::Model> {
     let mut s = System::new(&m.inertial, &m.origin);
-    s.jacobians = jacobians;
+    s.set_jacobians(jacobians);
     let (n, o) = (s.inertial(), s.origin());
     let mut it = Interp {
         s,
@@ -439,6 +500,8 @@ pub fn build(
         vars: Vec::new(),
         frames: vec![Some(n)],
         points: vec![Some(o)],
+        coordinates: Vec::new(),
+        bodies: Vec::new(),
     };
     it.declarations(m);
     for st in &m.steps {
@@ -446,8 +509,9 @@ pub fn build(
     }
     // phase 3: kinematic equations
     for (i, rate) in &m.kinematics {
+        let q = it.coordinate(*i)?;
         let r = it.scalar(rate)?;
-        it.s.set_qdot(*i, r);
+        it.s.set_qdot(q, r);
     }
     for l in &m.loads {
         it.load(l)?;

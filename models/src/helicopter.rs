@@ -24,10 +24,11 @@
 #![allow(clippy::needless_range_loop)]
 
 use kanegen::emit::{ArgSpec, CompositeSpec, KernelSpec, Shape};
-use kanegen::mechanics::{gauss_solve, Axis, Load, System};
+use kanegen::mechanics::{gauss_solve, Axis, Load, System, Vector};
 use kanegen::model::{fingerprint, Group, Model, Signal};
-use kanegen::rotor::{self, data::PARAMETERS, names, Options};
+use kanegen::rotor::{self, cross, dot, names, vadd as add, vscale as scale, Options};
 use kanegen::{Context, Expr, Symbol};
+use kanegen_rotor_data::PARAMETERS;
 use std::collections::HashMap;
 
 /// The controls: name, unit, description.
@@ -39,40 +40,25 @@ pub const INPUTS: [(&str, &str, &str); 4] = [
 ];
 
 /// The outputs: name, unit, description.
+#[rustfmt::skip]
 pub const OUTPUTS: [(&str, &str, &str); 19] = [
     ("thrust", "N", "main-rotor thrust T (up the shaft)"),
     ("h_force", "N", "main-rotor H force (aft in the hub plane)"),
-    (
-        "y_force",
-        "N",
-        "main-rotor Y force (right in the hub plane)",
-    ),
+    ("y_force", "N", "main-rotor Y force (right in the hub plane)"),
     ("pitch_moment", "N m", "main-rotor hub pitching moment M_H"),
     ("roll_moment", "N m", "main-rotor hub rolling moment L_H"),
     ("torque", "N m", "main-rotor torque Q"),
     ("lambda", "1", "inflow ratio (w_hub − v_i)/(ΩR)"),
-    (
-        "inflow_residual",
-        "1",
-        "momentum-theory residual of λ after the Newton steps",
-    ),
+    ("inflow_residual", "1", "momentum-theory residual of λ after the Newton steps"),
     ("mu", "1", "advance ratio toward the tail, u_hub/(ΩR)"),
     ("mu_y", "1", "advance ratio toward ψ′ = 90°, −v_hub/(ΩR)"),
     ("ct", "1", "thrust coefficient T/(ρπR²(ΩR)²)"),
     ("tail_thrust", "N", "tail-rotor thrust (to the right)"),
     ("power", "W", "main-rotor shaft power QΩ"),
-    (
-        "rotor_X",
-        "N",
-        "main-rotor force on the airframe, body x (the paper's X_F)",
-    ),
+    ("rotor_X", "N", "main-rotor force on the airframe, body x (the paper's X_F)"),
     ("rotor_Y", "N", "main-rotor force, body y (Y_F)"),
     ("rotor_Z", "N", "main-rotor force, body z (Z_F)"),
-    (
-        "rotor_L",
-        "N m",
-        "main-rotor moment about the centre of gravity, body x (L_F)",
-    ),
+    ("rotor_L", "N m", "main-rotor moment about the centre of gravity, body x (L_F)"),
     ("rotor_M", "N m", "main-rotor moment, body y (M_F)"),
     ("rotor_N", "N m", "main-rotor moment, body z (N_F)"),
 ];
@@ -80,27 +66,6 @@ pub const OUTPUTS: [(&str, &str, &str); 19] = [
 const Q: [&str; 9] = ["x", "y", "z", "phi", "theta", "psi", "a0", "a1", "b1"];
 const U: [&str; 9] = ["u", "v", "w", "p", "q", "r", "a0_dot", "a1_dot", "b1_dot"];
 const NEWTON_STEPS: usize = 8;
-
-type V3 = [Expr; 3];
-
-fn cross(c: &mut Context, a: V3, b: V3) -> V3 {
-    let comp = |c: &mut Context, i: usize, j: usize| {
-        let x = c.mul(a[i], b[j]);
-        let y = c.mul(a[j], b[i]);
-        c.sub(x, y)
-    };
-    [comp(c, 1, 2), comp(c, 2, 0), comp(c, 0, 1)]
-}
-fn dot(c: &mut Context, a: V3, b: V3) -> Expr {
-    let t: Vec<Expr> = (0..3).map(|i| c.mul(a[i], b[i])).collect();
-    c.add_all(t)
-}
-fn add(c: &mut Context, a: V3, b: V3) -> V3 {
-    [c.add(a[0], b[0]), c.add(a[1], b[1]), c.add(a[2], b[2])]
-}
-fn scale(c: &mut Context, a: V3, k: Expr) -> V3 {
-    [c.mul(a[0], k), c.mul(a[1], k), c.mul(a[2], k)]
-}
 
 /// Uniform momentum inflow: λ solving λ = μ_z − C_T(λ)/(2√(μ² + λ²)) for
 /// C_T(λ) = c0 + c1 λ, by `NEWTON_STEPS` Newton steps from the hover
@@ -172,7 +137,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
     };
     // ----- the airframe by Kane's method ----------------------------------
     let mut s = System::new("N", "O");
-    s.jacobians = false;
+    s.set_jacobians(false);
     let q6: Vec<Expr> = Q[..6].iter().map(|n| s.coordinate(n)).collect();
     let u6: Vec<Expr> = U[..6].iter().map(|n| s.speed(n)).collect();
     let p_names: Vec<&str> = PARAMETERS.iter().map(|p| p.0).collect();
@@ -187,7 +152,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
         &[psi, theta, phi],
         Some([p, q, r]),
     );
-    let vg = s.vector(b, [u, v, w]);
+    let vg = Vector::new(b, [u, v, w]);
     let g_pt = s.point_with_velocity("G", vg.clone());
     let zero = s.ctx.zero();
     let nixz = s.ctx.neg(pv["Ixz"]);
@@ -203,19 +168,19 @@ pub fn build() -> Result<Model, kanegen::Error> {
         ],
         b,
     );
-    let grav = s.vector(nf, [zero, zero, pv["g"]]);
+    let grav = Vector::new(nf, [zero, zero, pv["g"]]);
     s.gravity(grav);
     let loads_b: Vec<Expr> = ["X", "Y", "Z", "L", "M", "N"]
         .iter()
         .map(|n| s.ctx.var(n))
         .collect();
-    let fvec = s.vector(b, [loads_b[0], loads_b[1], loads_b[2]]);
+    let fvec = Vector::new(b, [loads_b[0], loads_b[1], loads_b[2]]);
     s.load(Load::Force(g_pt, fvec));
-    let tvec = s.vector(b, [loads_b[3], loads_b[4], loads_b[5]]);
+    let tvec = Vector::new(b, [loads_b[3], loads_b[4], loads_b[5]]);
     s.load(Load::Torque(b, tvec));
-    let vn = s.express(&vg, nf);
-    for (i, &e) in vn.iter().enumerate() {
-        s.set_qdot(i, e);
+    let vn = s.vectors().express(&vg, nf);
+    for (&qi, &e) in q6.iter().zip(&vn) {
+        s.set_qdot(qi, e);
     }
     {
         let c = &mut s.ctx;
@@ -230,11 +195,14 @@ pub fn build() -> Result<Model, kanegen::Error> {
         let rs = c.mul(r, sp);
         let thetad = c.sub(qc, rs);
         let psid = c.div(qr, ct);
-        s.set_qdot(3, phid);
-        s.set_qdot(4, thetad);
-        s.set_qdot(5, psid);
+        s.set_qdot(phi, phid);
+        s.set_qdot(theta, thetad);
+        s.set_qdot(psi, psid);
     }
-    let eqs = s.kane().map_err(err)?;
+    let eqs = s.kane().map_err(|source| kanegen::Error::Kane {
+        model: "helicopter".into(),
+        source,
+    })?;
     let c = &mut s.ctx;
     let udot6: Vec<Expr> = eqs.udot.iter().map(|&x| c.sym(x)).collect();
 
@@ -735,7 +703,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
         "{}{}{}",
         include_str!("helicopter.rs"),
         include_str!("../../generator/src/rotor.rs"),
-        include_str!("../../generator/src/rotor/data.rs")
+        include_str!("../../rotor-data/src/lib.rs")
     );
     Ok(Model {
         name: "helicopter".into(),
@@ -757,7 +725,7 @@ pub fn build() -> Result<Model, kanegen::Error> {
             },
             Group {
                 name: "params".into(),
-                description: "Helicopter parameters (kanegen::rotor::data)".into(),
+                description: "Helicopter parameters (kanegen_rotor_data)".into(),
                 members: PARAMETERS.iter().map(|p| sig(p.0, p.1)).collect(),
             },
             Group {

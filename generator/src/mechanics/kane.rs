@@ -20,9 +20,85 @@
 //! at zero auxiliary speeds, is linear in the constraint-force magnitudes
 //! (which enter only these equations) and is solved for them.
 
-use super::{PointId, System, Vector};
+use super::{BodyId, PointId, System, Vector};
 use crate::expr::{Context, Expr, Func, Node, Symbol};
 use std::collections::HashMap;
+
+/// Why Kane's equations of a system could not be derived: each names what
+/// is inconsistent in the declarations.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum KaneError {
+    /// An error recorded while the system was declared.
+    #[error("{0}")]
+    Declaration(String),
+    /// Mass leaves a body whose inertia is central.
+    #[error(
+        "mass leaves body `{body}`, whose inertia is central: declare its inertia about a reference point (the point its mass properties are measured from)"
+    )]
+    CentralInertia {
+        /// the body
+        body: String,
+    },
+    /// A variable-mass body's mass centre has no offset from its reference point.
+    #[error("body `{body}`: its mass centre is not declared from its reference point")]
+    CentreNotFromReference {
+        /// the body
+        body: String,
+    },
+    /// An ejection port has no offset from its body's reference point.
+    #[error("body `{body}`: the ejection port `{port}` is not declared from its reference point")]
+    PortNotFromReference {
+        /// the body
+        body: String,
+        /// the port
+        port: String,
+    },
+    /// The dependent speeds are not one per constraint.
+    #[error(
+        "{dependent} dependent speed(s) declared for {} constraint(s) ({motion} motion, {configuration} configuration); declare one dependent speed per constraint",
+        motion + configuration
+    )]
+    DependentCount {
+        /// dependent speeds declared
+        dependent: usize,
+        /// motion constraints
+        motion: usize,
+        /// configuration constraints
+        configuration: usize,
+    },
+    /// A dependent speed that is not a generalized speed.
+    #[error("dependent speed `{0}` is not a generalized speed")]
+    NotASpeed(String),
+    /// A dependent speed listed twice.
+    #[error("dependent speed `{0}` is listed twice")]
+    ListedTwice(String),
+    /// A constraint (numbered from 1) is not linear in the speeds.
+    #[error("constraint {0} is not linear in the generalized speeds")]
+    NonlinearConstraint(usize),
+    /// The constraints' coefficient matrix in the dependent speeds (named) is singular.
+    #[error(
+        "the constraints do not determine the dependent speeds {0} (their coefficient matrix is singular); choose other dependent speeds"
+    )]
+    SingularConstraints(String),
+    /// The auxiliary speeds are not one per constraint force.
+    #[error(
+        "{auxiliary} auxiliary speed(s) for {forces} constraint force(s) and torque(s); declare one auxiliary speed per constraint force or torque"
+    )]
+    AuxiliaryCount {
+        /// auxiliary speeds
+        auxiliary: usize,
+        /// constraint forces and torques
+        forces: usize,
+    },
+    /// A constraint force enters an auxiliary speed's equation nonlinearly.
+    #[error("a constraint force enters nonlinearly")]
+    NonlinearConstraintForce,
+    /// The auxiliary speeds' equations are singular in the constraint forces.
+    #[error(
+        "the auxiliary speeds do not determine the constraint forces (apply each constraint force along a direction its auxiliary velocity has)"
+    )]
+    UndeterminedConstraintForces,
+}
 
 /// Kane's equations of a system, with constraints eliminated.
 pub struct Equations {
@@ -37,7 +113,7 @@ pub struct Equations {
     /// q̇ as functions of (q, u, t), dependent speeds eliminated.
     pub qdot: Vec<Expr>,
     /// The dependent speeds as functions of (q, u, t), in the order of
-    /// [`System::dependent`].
+    /// [`System::dependent_speeds`].
     pub dependent: Vec<Expr>,
     /// Run-time guards of the dependent-speed solve's non-constant pivots,
     /// |pivot| − τ·(its row's scale) > 0 ([`super::linalg::ScaledPivot::guard`]).
@@ -47,7 +123,8 @@ pub struct Equations {
     /// negative powers that depend on q, and cos x for each tan x: where
     /// they vanish, q̇ = W(q) u is singular (e.g. cos θ of an Euler sequence).
     pub kinematic_denominators: Vec<Expr>,
-    /// The constraint-force magnitudes, in order of first application.
+    /// The constraint-force magnitudes, in order of first application, then
+    /// the constraint torques'.
     pub constraint_force_symbols: Vec<Symbol>,
     /// Their values as functions of (q, u, u̇, t).
     pub constraint_forces: Vec<Expr>,
@@ -69,9 +146,9 @@ impl System {
     /// solving the auxiliary speeds' equations for the constraint forces.
     /// Errors name what is inconsistent (counts, nonlinear constraints, a
     /// singular constraint matrix).
-    pub fn kane(&mut self) -> Result<Equations, String> {
+    pub fn kane(&mut self) -> Result<Equations, KaneError> {
         if let Some(e) = self.errors.first() {
-            return Err(e.clone());
+            return Err(KaneError::Declaration(e.clone()));
         }
         self.check_constraint_declarations()?;
         let udot: Vec<Symbol> = self
@@ -178,9 +255,9 @@ impl System {
         let mut out = vec![zero; self.u.len()];
         for (at, j) in self.impulses.clone() {
             let vel = self.velocity(at);
-            let basis = self.common_basis(&vel);
-            let jc = self.express(&j, basis);
-            let vc = self.express(&vel, basis);
+            let basis = self.vectors().common_basis(&vel);
+            let jc = self.vectors().express(&j, basis);
+            let vc = self.vectors().express(&vel, basis);
             for (r, acc) in out.iter_mut().enumerate() {
                 let ur = self.u[r];
                 let terms: Vec<Expr> = (0..3)
@@ -199,14 +276,14 @@ impl System {
     /// Seed 001's eqs. (45)–(47) for every body mass leaves: ṁ = Σ ṁₖ,
     /// ṙ_cg = Σ ṁₖ (r_eₖ − r_cg)/m, İ_o = Σ ṁₖ (|r_eₖ|² 1 − r_eₖ r_eₖᵀ), with
     /// positions from the body's reference point in its inertia's basis.
-    fn mass_property_rates(&mut self) -> Result<Vec<(String, Expr)>, String> {
+    fn mass_property_rates(&mut self) -> Result<Vec<(String, Expr)>, KaneError> {
         let mut out = Vec::new();
-        let mut bodies: Vec<usize> = self.ejections.iter().map(|e| e.body).collect();
+        let mut bodies: Vec<BodyId> = self.ejections.iter().map(|e| e.body).collect();
         bodies.sort_unstable();
         bodies.dedup();
         for b in bodies {
             let (name, mass, centre, frame, about) = {
-                let body = &self.bodies[b];
+                let body = &self.bodies[b.0];
                 (
                     body.name.clone(),
                     body.mass,
@@ -216,16 +293,12 @@ impl System {
                 )
             };
             let Some(about) = about else {
-                return Err(format!(
-                    "mass leaves body `{name}`, whose inertia is central: declare its inertia about a reference point (the point its mass properties are measured from)"
-                ));
+                return Err(KaneError::CentralInertia { body: name });
             };
             let Some(r_cg) = self.offset(about, centre) else {
-                return Err(format!(
-                    "body `{name}`: its mass centre is not declared from its reference point"
-                ));
+                return Err(KaneError::CentreNotFromReference { body: name });
             };
-            let r_cg = self.express(&r_cg, frame);
+            let r_cg = self.vectors().express(&r_cg, frame);
             let zero = self.ctx.zero();
             let (mut m_dot, mut cg_dot, mut inertia_dot) = (zero, [zero; 3], [[zero; 3]; 3]);
             let ports: Vec<(PointId, Expr)> = self
@@ -236,12 +309,12 @@ impl System {
                 .collect();
             for (at, rate) in ports {
                 let Some(r_e) = self.offset(about, at) else {
-                    return Err(format!(
-                        "body `{name}`: the ejection port `{}` is not declared from its reference point",
-                        self.point_name(at)
-                    ));
+                    return Err(KaneError::PortNotFromReference {
+                        body: name,
+                        port: self.point_name(at).to_string(),
+                    });
                 };
-                let r_e = self.express(&r_e, frame);
+                let r_e = self.vectors().express(&r_e, frame);
                 m_dot = self.ctx.add(m_dot, rate);
                 let per_mass = self.ctx.div(rate, mass);
                 for i in 0..3 {
@@ -272,29 +345,21 @@ impl System {
         Ok(out)
     }
 
-    fn check_constraint_declarations(&self) -> Result<(), String> {
+    fn check_constraint_declarations(&self) -> Result<(), KaneError> {
         let n_constraints = self.motion_constraints.len() + self.configuration_constraints.len();
         if self.dependent.len() != n_constraints {
-            return Err(format!(
-                "{} dependent speed(s) declared for {} constraint(s) ({} motion, {} configuration); declare one dependent speed per constraint",
-                self.dependent.len(),
-                n_constraints,
-                self.motion_constraints.len(),
-                self.configuration_constraints.len()
-            ));
+            return Err(KaneError::DependentCount {
+                dependent: self.dependent.len(),
+                motion: self.motion_constraints.len(),
+                configuration: self.configuration_constraints.len(),
+            });
         }
         for (i, d) in self.dependent.iter().enumerate() {
             if !self.u.contains(d) {
-                return Err(format!(
-                    "dependent speed `{}` is not a generalized speed",
-                    self.ctx.symbol_name(*d)
-                ));
+                return Err(KaneError::NotASpeed(self.ctx.symbol_name(*d).to_string()));
             }
             if self.dependent[..i].contains(d) {
-                return Err(format!(
-                    "dependent speed `{}` is listed twice",
-                    self.ctx.symbol_name(*d)
-                ));
+                return Err(KaneError::ListedTwice(self.ctx.symbol_name(*d).to_string()));
             }
         }
         Ok(())
@@ -321,25 +386,31 @@ impl System {
                 super::Load::Torque(fr, t) => (Err(*fr), t.clone(), false),
             })
             .collect();
-        for cf in &self.constraint_forces {
-            let mag = self.ctx.sym(cf.magnitude);
-            let v = Vector(
-                cf.direction
-                    .0
+        // constraint forces at their points, constraint torques on their
+        // frames' bodies: magnitude · direction
+        let reactions: Vec<_> = self
+            .constraint_forces
+            .iter()
+            .map(|cf| (Ok(cf.at), cf.magnitude, cf.direction.clone()))
+            .chain(
+                self.constraint_torques
                     .iter()
-                    .map(|&(f, c)| (f, c.map(|x| self.ctx.mul(mag, x))))
-                    .collect(),
-            );
-            applied.push((Ok(cf.at), v, true));
+                    .map(|ct| (Err(ct.on), ct.magnitude, ct.direction.clone())),
+            )
+            .collect();
+        for (at, magnitude, direction) in reactions {
+            let mag = self.ctx.sym(magnitude);
+            let v = self.vectors().scale(&direction, mag);
+            applied.push((at, v, true));
         }
         for (at, load, constraint) in applied {
             let vel = match at {
                 Ok(p) => self.velocity(p),
                 Err(f) => self.angular_velocity(f),
             };
-            let basis = self.common_basis(&vel);
-            let lc = self.express(&load, basis);
-            let vc = self.express(&vel, basis);
+            let basis = self.vectors().common_basis(&vel);
+            let lc = self.vectors().express(&load, basis);
+            let vc = self.vectors().express(&vel, basis);
             // applied loads enter every row; constraint forces only the
             // auxiliary speeds' rows
             let first = if constraint { n_real } else { 0 };
@@ -363,11 +434,11 @@ impl System {
                 (b.mass, b.centre, b.frame, b.inertia.m, b.inertia.frame)
             };
             let v = self.velocity(centre);
-            let basis = self.common_basis(&v);
-            let vc = self.express(&v, basis);
+            let basis = self.vectors().common_basis(&v);
+            let vc = self.vectors().express(&v, basis);
             let vb = Vector(vec![(basis, vc)]);
             let a = self.dt_inertial(&vb, &amap);
-            let ac = self.express(&a, basis);
+            let ac = self.vectors().express(&a, basis);
             let rstar: [Expr; 3] = std::array::from_fn(|i| {
                 let s = self.ctx.mul(mass, ac[i]);
                 self.ctx.neg(s)
@@ -375,15 +446,15 @@ impl System {
             let rotational = inertia.iter().flatten().any(|&x| !self.ctx.is_zero(x));
             let (wc, tstar) = if rotational {
                 let w = self.angular_velocity(frame);
-                let wc = self.express(&w, inertia_frame);
+                let wc = self.vectors().express(&w, inertia_frame);
                 // α = ᴺdω/dt, from the components in the inertia's basis
                 // (transport term zero when that basis is the body's)
                 let wv = Vector(vec![(inertia_frame, wc)]);
                 let alpha_v = self.dt_inertial(&wv, &amap);
-                let alpha = self.express(&alpha_v, inertia_frame);
-                let iw = self.mat_vec(&inertia, &wc, false);
-                let ia = self.mat_vec(&inertia, &alpha, false);
-                let gyro = self.cross3(&wc, &iw);
+                let alpha = self.vectors().express(&alpha_v, inertia_frame);
+                let iw = self.vectors().mat_vec(&inertia, &wc, false);
+                let ia = self.vectors().mat_vec(&inertia, &alpha, false);
+                let gyro = self.vectors().cross3(&wc, &iw);
                 let tstar: [Expr; 3] = std::array::from_fn(|i| {
                     let s = self.ctx.add(ia[i], gyro[i]);
                     self.ctx.neg(s)
@@ -413,7 +484,7 @@ impl System {
         &mut self,
         udot: &[Symbol],
         aux_zero: &HashMap<Symbol, Expr>,
-    ) -> Result<Elimination, String> {
+    ) -> Result<Elimination, KaneError> {
         let zero = self.ctx.zero();
         let mut residuals = self.motion_constraints.clone();
         let first = self.first_derivative_map();
@@ -457,10 +528,7 @@ impl System {
                 .collect();
             let free = self.ctx.free_symbols(&coeffs);
             if free.iter().any(|s| self.u.contains(s)) {
-                return Err(format!(
-                    "constraint {} is not linear in the generalized speeds",
-                    row + 1
-                ));
+                return Err(KaneError::NonlinearConstraint(row + 1));
             }
         }
         let names = self
@@ -472,10 +540,7 @@ impl System {
         let scaled =
             super::linalg::gauss_solve_scaled(&mut self.ctx, &coeff_dep, &rhs, independent.len());
         let Some((x, scaled_pivots)) = scaled else {
-            return Err(format!(
-                "the constraints do not determine the dependent speeds {} (their coefficient matrix is singular); choose other dependent speeds",
-                names
-            ));
+            return Err(KaneError::SingularConstraints(names));
         };
         let pivots = scaled_pivots
             .iter()
@@ -533,19 +598,23 @@ impl System {
     fn solve_constraint_forces(
         &mut self,
         aux_rows: &[Expr],
-    ) -> Result<(Vec<Symbol>, Vec<Expr>), String> {
+    ) -> Result<(Vec<Symbol>, Vec<Expr>), KaneError> {
         let mut lambdas: Vec<Symbol> = Vec::new();
-        for cf in &self.constraint_forces {
-            if !lambdas.contains(&cf.magnitude) {
-                lambdas.push(cf.magnitude);
+        let magnitudes = self
+            .constraint_forces
+            .iter()
+            .map(|cf| cf.magnitude)
+            .chain(self.constraint_torques.iter().map(|ct| ct.magnitude));
+        for m in magnitudes {
+            if !lambdas.contains(&m) {
+                lambdas.push(m);
             }
         }
         if lambdas.len() != aux_rows.len() {
-            return Err(format!(
-                "{} auxiliary speed(s) for {} constraint force(s); declare one auxiliary speed per constraint force",
-                aux_rows.len(),
-                lambdas.len()
-            ));
+            return Err(KaneError::AuxiliaryCount {
+                auxiliary: aux_rows.len(),
+                forces: lambdas.len(),
+            });
         }
         if lambdas.is_empty() {
             return Ok((vec![], vec![]));
@@ -564,14 +633,14 @@ impl System {
                 .collect();
             let free = self.ctx.free_symbols(&coeffs);
             if free.iter().any(|s| lambdas.contains(s)) {
-                return Err("a constraint force enters nonlinearly".into());
+                return Err(KaneError::NonlinearConstraintForce);
             }
             k.push(coeffs);
             let h = self.ctx.subst(row, &lambda_zero);
             rhs.push(vec![self.ctx.neg(h)]);
         }
         let Some((x, _)) = super::gauss_solve(&mut self.ctx, &k, &rhs) else {
-            return Err("the auxiliary speeds do not determine the constraint forces (apply each constraint force along a direction its auxiliary velocity has)".into());
+            return Err(KaneError::UndeterminedConstraintForces);
         };
         Ok((lambdas, x.into_iter().map(|r| r[0]).collect()))
     }

@@ -227,12 +227,12 @@
 //! "loaded mass" and inertias include both stores, `o` is the loaded CG, the
 //! stores are point masses with no inertia of their own, at `x = 0`).
 
-use super::rigid_body::{dcm_body_from_inertial, euler_rates};
-
-/// A 3-vector.
-pub type Vec3 = [f64; 3];
-/// A 3×3 matrix, row-major.
-pub type Mat3 = [[f64; 3]; 3];
+use super::algebra::{
+    add, cross, dot, inverse3, mat_add, mat_mul, mat_scale, mat_sub, mat_vec, scale, solve_linear,
+    sub, transpose,
+};
+pub use super::algebra::{Mat3, Vec3};
+use super::rigid_body::{dcm_body_from_inertial, euler_rates, RigidBody};
 
 /// Mass properties of everything on board, about the body-axis origin `o`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -247,6 +247,22 @@ pub struct MassProperties {
 }
 
 impl MassProperties {
+    /// The Appendix A rigid body of this mass with the inertia about `o`
+    /// (moments as they are; products `∫xy dm`, the tensor's off-diagonal
+    /// negated): the body when `o` is its mass centre.
+    pub fn rigid_body_about_o(&self) -> RigidBody {
+        let i = &self.inertia_o;
+        RigidBody {
+            m: self.m,
+            ixx: i[0][0],
+            iyy: i[1][1],
+            izz: i[2][2],
+            ixy: -i[0][1],
+            iyz: -i[1][2],
+            ixz: -i[0][2],
+        }
+    }
+
     /// The mass properties about `o` of a set of point masses `(mᵢ, rᵢ)`:
     /// `m = Σ mᵢ`, `m r_cg = Σ mᵢ rᵢ`, `I_o = Σ mᵢ S(rᵢ)S(rᵢ)ᵀ`.
     pub fn from_point_masses(points: &[(f64, Vec3)]) -> Self {
@@ -415,7 +431,7 @@ pub fn accelerations_eq49(
             + mo[2]
             + mdot * (xe * vry - ye * vrx),
     ];
-    solve6(a, b)
+    solve_linear(a, b)
 }
 
 /// The independent derivation: linear and angular momentum balance of the
@@ -565,7 +581,7 @@ pub fn impulse_eq52(
         delta_m * rv[1],
         delta_m * rv[2],
     ];
-    solve6(matrix_eq52(mp_before), b)
+    solve_linear(matrix_eq52(mp_before), b)
 }
 
 /// The jump when `V_R` is relative to the airframe's motion **before**
@@ -788,143 +804,17 @@ pub fn paper_store_case() -> StoreCase {
     }
 }
 
-/// Solves the 6×6 system `A x = b` by Gaussian elimination with partial
-/// pivoting and back substitution. Panics on an exactly singular matrix.
-pub fn solve6(mut a: [[f64; 6]; 6], mut b: [f64; 6]) -> [f64; 6] {
-    for col in 0..6 {
-        let mut piv = col;
-        for row in col + 1..6 {
-            if a[row][col].abs() > a[piv][col].abs() {
-                piv = row;
-            }
-        }
-        a.swap(col, piv);
-        b.swap(col, piv);
-        let d = a[col][col];
-        assert!(d != 0.0, "singular matrix");
-        for row in col + 1..6 {
-            let f = a[row][col] / d;
-            let pivot_row = a[col];
-            for (x, y) in a[row][col..].iter_mut().zip(&pivot_row[col..]) {
-                *x -= f * y;
-            }
-            b[row] -= f * b[col];
-        }
-    }
-    let mut x = [0.0; 6];
-    for row in (0..6).rev() {
-        let s: f64 = (row + 1..6).map(|k| a[row][k] * x[k]).sum();
-        x[row] = (b[row] - s) / a[row][row];
-    }
-    x
-}
-
 fn dcm(state: &[f64; 12]) -> Mat3 {
     dcm_body_from_inertial(state[3], state[4], state[5])
-}
-
-fn dot(a: Vec3, b: Vec3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: Vec3, b: Vec3) -> Vec3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn add(a: Vec3, b: Vec3) -> Vec3 {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-fn sub(a: Vec3, b: Vec3) -> Vec3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn scale(a: Vec3, s: f64) -> Vec3 {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-
-fn mat_vec(a: &Mat3, x: Vec3) -> Vec3 {
-    [dot(a[0], x), dot(a[1], x), dot(a[2], x)]
-}
-
-fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
-    let mut c = [[0.0; 3]; 3];
-    for (i, row) in c.iter_mut().enumerate() {
-        for (j, cij) in row.iter_mut().enumerate() {
-            *cij = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    c
-}
-
-fn transpose(a: &Mat3) -> Mat3 {
-    let mut t = [[0.0; 3]; 3];
-    for (i, row) in t.iter_mut().enumerate() {
-        for (j, tij) in row.iter_mut().enumerate() {
-            *tij = a[j][i];
-        }
-    }
-    t
-}
-
-fn mat_add(a: &Mat3, b: &Mat3) -> Mat3 {
-    let mut c = *a;
-    for (rc, rb) in c.iter_mut().zip(b) {
-        for (x, y) in rc.iter_mut().zip(rb) {
-            *x += y;
-        }
-    }
-    c
-}
-
-fn mat_sub(a: &Mat3, b: &Mat3) -> Mat3 {
-    mat_add(a, &mat_scale(b, -1.0))
-}
-
-fn mat_scale(a: &Mat3, s: f64) -> Mat3 {
-    let mut c = *a;
-    for row in c.iter_mut() {
-        for x in row.iter_mut() {
-            *x *= s;
-        }
-    }
-    c
-}
-
-/// Inverse of a 3×3 matrix by the adjugate over the determinant.
-fn inverse3(a: &Mat3) -> Mat3 {
-    let c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
-    let c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
-    let c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
-    let det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
-    let c10 = a[0][2] * a[2][1] - a[0][1] * a[2][2];
-    let c11 = a[0][0] * a[2][2] - a[0][2] * a[2][0];
-    let c12 = a[0][1] * a[2][0] - a[0][0] * a[2][1];
-    let c20 = a[0][1] * a[1][2] - a[0][2] * a[1][1];
-    let c21 = a[0][2] * a[1][0] - a[0][0] * a[1][2];
-    let c22 = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-    let s = 1.0 / det;
-    [
-        [c00 * s, c10 * s, c20 * s],
-        [c01 * s, c11 * s, c21 * s],
-        [c02 * s, c12 * s, c22 * s],
-    ]
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::reference::rigid_body::{self, RigidBody};
+    use crate::reference::algebra::norm;
+    use crate::reference::rigid_body;
     use crate::reference::{rk4_step, TestRng};
     use kanegen_compare::{nan_max, Worst};
-
-    fn norm(a: Vec3) -> f64 {
-        dot(a, a).sqrt()
-    }
 
     /// A physical (positive-definite, triangle-inequality) set of mass
     /// properties about `o`: a cloud of seven point masses, CG off `o`.
@@ -969,30 +859,6 @@ mod tests {
             worst.record(f64::NAN);
         }
         worst.value()
-    }
-
-    #[test]
-    fn solve6_solves_and_pivots() {
-        let mut rng = TestRng::new(17);
-        for _ in 0..50 {
-            let mut a = [[0.0; 6]; 6];
-            for row in a.iter_mut() {
-                for x in row.iter_mut() {
-                    *x = rng.uniform(-1.0, 1.0);
-                }
-            }
-            let x: [f64; 6] = std::array::from_fn(|_| rng.uniform(-5.0, 5.0));
-            let b: [f64; 6] = std::array::from_fn(|i| (0..6).map(|k| a[i][k] * x[k]).sum());
-            let y = solve6(a, b);
-            assert!(max_rel_diff(&y, &x) < 1e-9, "{x:?} vs {y:?}");
-        }
-        // a zero leading pivot needs the row swap
-        let mut a = [[0.0; 6]; 6];
-        for (i, row) in a.iter_mut().enumerate() {
-            row[(i + 1) % 6] = (i + 1) as f64;
-        }
-        let y = solve6(a, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
-        assert_eq!(y, [1.0; 6]);
     }
 
     /// `S(r) a = a × r` (eq. 48), and the inertia of a point cloud from
@@ -1156,16 +1022,7 @@ mod tests {
             let f = rng.vec3(-50.0, 50.0);
             let mo = rng.vec3(-50.0, 50.0);
             let g = 9.81;
-            let i = &mp.inertia_o;
-            let body = RigidBody {
-                m: mp.m,
-                ixx: i[0][0],
-                iyy: i[1][1],
-                izz: i[2][2],
-                ixy: -i[0][1],
-                iyz: -i[1][2],
-                ixz: -i[0][2],
-            };
+            let body = mp.rigid_body_about_o();
             let weight = rigid_body::gravity_body(s[3], s[4], mp.m * g);
             let (vd, wd) = rigid_body::body_accelerations(
                 &body,
