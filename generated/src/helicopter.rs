@@ -53,7 +53,7 @@ pub mod u {
     /// Number of entries.
     pub const LEN: usize = 9;
 }
-/// Helicopter parameters (kanegen::rotor::data) (indices into the `params` array).
+/// Helicopter parameters (kanegen_rotor_data) (indices into the `params` array).
 pub mod params {
     /// `m` [kg]
     pub const M: usize = 0;
@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "060efdf7fb6f465c",
+    declaration_hash: "975013f3c346fb1c",
     n_q: 9,
     n_u: 9,
     n_params: 42,
