@@ -196,6 +196,17 @@ pub enum Item {
         /// The closing brace.
         close: Span,
     },
+    /// `rotor main { lock: gamma, …, flapping: [a0, a1, b1], … }`
+    Rotor {
+        /// The `rotor` keyword.
+        kw: Ident,
+        /// The rotor's name.
+        name: Ident,
+        /// Its fields.
+        fields: Vec<Field>,
+        /// The closing brace.
+        close: Span,
+    },
     /// `kinematics { dot(q) = …; … }`
     Kinematics(Ident, Vec<KinEq>),
     /// `gravity v;`

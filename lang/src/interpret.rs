@@ -491,6 +491,9 @@ pub fn build(
     declaration: &str,
     jacobians: bool,
 ) -> R<kanegen::model::Model> {
+    if let Some(r) = &m.rotor {
+        return rotor(m, r, source, declaration);
+    }
     let mut s = System::new(&m.inertial, &m.origin);
     s.set_jacobians(jacobians);
     let (n, o) = (s.inertial(), s.origin());
@@ -535,4 +538,32 @@ pub fn build(
         &params,
         &inputs,
     )
+}
+
+/// A rotor declared alone: the generator's rotor component under the
+/// declaration's names, its `params` and `inputs` in declaration order
+/// (unit "1" where the declaration gives none).
+fn rotor(
+    m: &ir::Model,
+    r: &ir::Rotor,
+    source: &str,
+    declaration: &str,
+) -> R<kanegen::model::Model> {
+    fn layout(ps: &[ir::Param]) -> Vec<(&str, &str)> {
+        ps.iter()
+            .map(|p| (p.name.as_str(), p.unit.as_deref().unwrap_or("1")))
+            .collect()
+    }
+    kanegen::rotor::component(&kanegen::rotor::ComponentNames {
+        name: &m.name,
+        title: &m.title,
+        source,
+        declaration,
+        params: r.params.each_ref().map(String::as_str),
+        inputs: r.inputs.each_ref().map(String::as_str),
+        flapping: r.flapping.each_ref().map(String::as_str),
+        rates: r.rates.each_ref().map(String::as_str),
+        param_layout: layout(&m.params),
+        input_layout: layout(&m.inputs),
+    })
 }

@@ -319,4 +319,23 @@ pub struct Model {
     /// The top-level `const`s of a family, with the values this model was
     /// expanded with (empty for a declaration without `const`).
     pub constants: Vec<(String, i64)>,
+    /// A rotor declared alone (then the model is the rotor's: no frames,
+    /// bodies or coordinates).
+    pub rotor: Option<Rotor>,
+}
+
+/// A `rotor`: the declaration's names for each of the rotor derivation's
+/// parameters and inputs (in `kanegen::rotor::ComponentNames` order), its
+/// flapping coordinates and their rates.
+pub struct Rotor {
+    /// The rotor's name.
+    pub name: String,
+    /// γ, ε, K̄β, K1, mβ, m_blade, δ/a.
+    pub params: [String; 7],
+    /// μ, μ_y, λ, θ0, θt, A1s, B1s, p̄, q̄, ṗ̄, q̇̄, n̄z.
+    pub inputs: [String; 12],
+    /// a0, a1, b1.
+    pub flapping: [String; 3],
+    /// Their rates.
+    pub rates: [String; 3],
 }

@@ -20,7 +20,7 @@ pub const MAX_DEPTH: usize = 64;
 const STATEMENTS: &str = "`name`, `title`, `inertial`, `parameter`, `input`, `coordinates`, \
      `speeds`, `state`, `specified`, `auxiliary speeds`, `constraint forces`, \
      `constraint torques`, `frame`, `point`, `body`, \
-     `particle`, `kinematics`, `gravity`, `force`, `torque`, `constraint force`, \
+     `particle`, `rotor`, `kinematics`, `gravity`, `force`, `torque`, `constraint force`, \
      `constraint torque`, `motion constraint`, `configuration constraint`, `dependent speeds`, \
      `auxiliary velocity`, `auxiliary angular velocity`, `ejection`, `impulse`, `output` or `let`";
 
@@ -264,7 +264,7 @@ fn item(input: ParseStream) -> Result<Item> {
             semi(input)?;
             Item::Point { kw, name: n, def }
         }
-        "body" | "particle" => mass_item(input, kw)?,
+        "body" | "particle" | "rotor" => mass_item(input, kw)?,
         "kinematics" => kinematics(input, kw)?,
         "gravity" => {
             let e = expr(input)?;
@@ -367,22 +367,22 @@ fn parameters(input: ParseStream, kw: Ident) -> Result<Item> {
     Ok(Item::Parameter(kw, v))
 }
 
-/// `body b { field: value, … }` or `particle p { … }`.
+/// `body b { field: value, … }`, `particle p { … }` or `rotor r { … }`.
 fn mass_item(input: ParseStream, kw: Ident) -> Result<Item> {
     let k = kw.to_string();
     let n = name(
         input,
-        if k == "body" {
-            "the body's name"
-        } else {
-            "the particle's name"
+        match k.as_str() {
+            "body" => "the body's name",
+            "rotor" => "the rotor's name",
+            _ => "the particle's name",
         },
     )?;
     if !input.peek(syn::token::Brace) {
-        return Err(input.error(if k == "body" {
-            "expected `{ mass: …, centre: …, frame: …, inertia: … }`"
-        } else {
-            "expected `{ mass: …, at: … }`"
+        return Err(input.error(match k.as_str() {
+            "body" => "expected `{ mass: …, centre: …, frame: …, inertia: … }`",
+            "rotor" => "expected `{ lock: …, hinge_offset: …, …, flapping: [a0, a1, b1], rates: [a0_d, a1_d, b1_d] }`",
+            _ => "expected `{ mass: …, at: … }`",
         }));
     }
     let content;
@@ -404,6 +404,13 @@ fn mass_item(input: ParseStream, kw: Ident) -> Result<Item> {
     let close = brace.span.close();
     Ok(if k == "body" {
         Item::Body {
+            kw,
+            name: n,
+            fields,
+            close,
+        }
+    } else if k == "rotor" {
+        Item::Rotor {
             kw,
             name: n,
             fields,

@@ -47,6 +47,8 @@ pub(super) struct Statements<'a> {
     gravity_seen: bool,
     frame_k: usize,
     point_k: usize,
+    /// The checked rotors (one at most is allowed, `check::rotor_alone`).
+    pub(super) rotors: Vec<crate::ir::Rotor>,
 }
 
 impl<'a> Statements<'a> {
@@ -69,6 +71,7 @@ impl<'a> Statements<'a> {
             gravity_seen: false,
             frame_k: 0,
             point_k: 0,
+            rotors: Vec::new(),
         }
     }
 
@@ -81,6 +84,16 @@ impl<'a> Statements<'a> {
             Item::Point { kw, name, def } => self.point(c, d, early, kw, name, def.as_ref()),
             Item::Body { name, fields, .. } => self.body(c, early, name, fields),
             Item::Particle { name, fields, .. } => self.particle(c, early, name, fields),
+            Item::Rotor {
+                name,
+                fields,
+                close,
+                ..
+            } => {
+                if let Some(r) = super::rotor::check(c, name, fields, *close) {
+                    self.rotors.push(r);
+                }
+            }
             Item::Kinematics(_, eqs) => self.kinematics(c, d, eqs),
             Item::Gravity(kw, e) => {
                 if self.gravity_seen {

@@ -20,6 +20,7 @@
 
 mod items;
 mod names;
+mod rotor;
 mod types;
 mod uses;
 mod validate;
@@ -58,6 +59,10 @@ enum Kind {
     Output,
     /// A `let` definition: (slot in `Checker::lets`).
     Let(usize),
+    /// A `rotor`.
+    Rotor,
+    /// A rotor's flapping coordinate or its rate.
+    Flapping,
 }
 
 fn kind_name(k: Kind) -> &'static str {
@@ -80,6 +85,8 @@ fn kind_name(k: Kind) -> &'static str {
         Kind::Particle => "a particle",
         Kind::Output => "an output",
         Kind::Let(_) => "a `let` definition",
+        Kind::Rotor => "a rotor",
+        Kind::Flapping => "a rotor's flapping coordinate or rate",
     }
 }
 
@@ -88,7 +95,7 @@ fn kind_name(k: Kind) -> &'static str {
 fn geometric(k: Kind) -> bool {
     matches!(
         k,
-        Kind::Frame(_) | Kind::Point(_) | Kind::Body | Kind::Particle
+        Kind::Frame(_) | Kind::Point(_) | Kind::Body | Kind::Particle | Kind::Rotor
     )
 }
 
@@ -156,6 +163,7 @@ pub(super) fn keyword(item: &Item) -> Span {
         | Item::Point { kw: k, .. }
         | Item::Body { kw: k, .. }
         | Item::Particle { kw: k, .. }
+        | Item::Rotor { kw: k, .. }
         | Item::Kinematics(k, _)
         | Item::Gravity(k, _)
         | Item::Force(k, _, _)
@@ -214,6 +222,7 @@ pub fn check(model: &ast::Model) -> Result<ir::Model, syn::Error> {
         st.item(&mut c, &decl, i, item);
     }
     uses::every_statement(&mut c, &decl, &st, model);
+    rotor_alone(&mut c, &st, model);
     validate::kinematic_map(&mut c, &decl, &st);
 
     let required =
@@ -225,8 +234,14 @@ pub fn check(model: &ast::Model) -> Result<ir::Model, syn::Error> {
         }
         return Err(first);
     }
-    let (Some(name), Some(title), Some((frame, origin))) = (decl.name, decl.title, decl.inertial)
-    else {
+    let rotor = st.rotors.pop();
+    let inertial = match (decl.inertial, &rotor) {
+        (Some((f, o)), _) => Some((f.to_string(), o.to_string())),
+        // a rotor alone has no frames of its own
+        (None, Some(_)) => Some(("N".to_string(), "O".to_string())),
+        (None, None) => None,
+    };
+    let (Some(name), Some(title), Some((frame, origin))) = (decl.name, decl.title, inertial) else {
         return Err(err_at(Span::call_site(), required));
     };
     let mut kinematics = Vec::new();
@@ -246,8 +261,8 @@ pub fn check(model: &ast::Model) -> Result<ir::Model, syn::Error> {
     Ok(ir::Model {
         name: name.to_string(),
         title: title.value(),
-        inertial: frame.to_string(),
-        origin: origin.to_string(),
+        inertial: frame,
+        origin: origin,
         scalars: c.scalars,
         output_units: decl.output_units,
         params: decl.params,
@@ -257,5 +272,47 @@ pub fn check(model: &ast::Model) -> Result<ir::Model, syn::Error> {
         loads: st.loads,
         closing: st.closing,
         constants: Vec::new(),
+        rotor,
     })
+}
+
+/// A rotor is declared alone so far (one per declaration, no frames,
+/// points, bodies, coordinates or loads beside it): its coupling into a
+/// vehicle's equations is not in the language yet.
+fn rotor_alone(c: &mut Checker, st: &items::Statements<'_>, model: &ast::Model) {
+    let mut rotors = model.items.iter().filter_map(|it| match it {
+        Item::Rotor { kw, .. } => Some(kw.span()),
+        _ => None,
+    });
+    if rotors.next().is_none() {
+        return;
+    }
+    for extra in rotors {
+        c.push(err_at(
+            extra,
+            "a declaration holds one rotor so far: declare each rotor in its own model",
+        ));
+    }
+    let coupled = model.items.iter().find(|it| {
+        matches!(
+            it,
+            Item::Frame { .. }
+                | Item::Point { .. }
+                | Item::Body { .. }
+                | Item::Particle { .. }
+                | Item::Coordinates(..)
+                | Item::Speeds(..)
+                | Item::States(..)
+                | Item::Gravity(..)
+                | Item::Force(..)
+                | Item::Torque(..)
+        )
+    });
+    if let Some(it) = coupled {
+        c.push(err_at(
+            keyword(it),
+            "a rotor is declared alone so far: its coupling to frames, bodies and loads is not in the language yet (declare the rotor in a model of its own)",
+        ));
+    }
+    let _ = st;
 }

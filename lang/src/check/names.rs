@@ -443,6 +443,10 @@ fn geometry_or_definition(c: &mut Checker, d: &mut Declared<'_>, i: usize, item:
         }
         Item::Body { name, .. } => c.declare(name, Kind::Body, i),
         Item::Particle { name, .. } => c.declare(name, Kind::Particle, i),
+        Item::Rotor { name, fields, .. } => {
+            c.declare(name, Kind::Rotor, i);
+            super::rotor::declare(c, i, fields);
+        }
         Item::Let(_, n, e) => {
             let slot = c.lets.len();
             c.lets.push((e.clone(), false));

@@ -157,7 +157,12 @@ pub(super) fn every_statement(
     if d.title.is_none() {
         c.push(err_at(anchor, format!("missing `title`: {required}")));
     }
-    if d.inertial.is_none() {
+    // a rotor declared alone has no frames (`check::rotor_alone`)
+    let rotor = model
+        .items
+        .iter()
+        .any(|it| matches!(it, ast::Item::Rotor { .. }));
+    if d.inertial.is_none() && !rotor {
         c.push(err_at(anchor, format!("missing `inertial`: {required}")));
     }
 }

@@ -1,0 +1,148 @@
+//! Issue 13: `rotor_tpp` declared with `model!` (a `rotor` item of the
+//! declaration language) derives the same kernels as the hand-assembled
+//! build it replaced. The kernels that build generated are kept as a frozen
+//! copy (`tests/fixtures/rotor_tpp_frozen.rs`); every kernel of the
+//! regenerated `kanegen_kernels::rotor_tpp` must equal its frozen twin at
+//! 1000 seeded random states to 1e-12 relative (floor 1), errors reduced
+//! through kanegen-compare (NaN fails).
+
+// the frozen copy names `crate::real` and `crate::registry`, as in the
+// kernels crate it was generated for
+mod real {
+    pub use kanegen_kernels::real::*;
+}
+mod registry {
+    pub use kanegen_kernels::registry::*;
+}
+#[allow(dead_code, clippy::all)]
+#[path = "../fixtures/rotor_tpp_frozen.rs"]
+mod frozen;
+
+use kanegen_compare::{worst_rel_err, Worst};
+use kanegen_kernels::rotor_tpp as now;
+use kanegen_tests::reference::TestRng;
+
+type Args = ([f64; 3], [f64; 3], [f64; 7], [f64; 12]);
+
+/// A random state, parameters and inputs: every term active, moderate sizes.
+fn sample(rng: &mut TestRng) -> Args {
+    let mut u = |lo: f64, hi: f64| rng.uniform(lo, hi);
+    let q = [u(-0.2, 0.2), u(-0.2, 0.2), u(-0.2, 0.2)];
+    let v = [u(-0.5, 0.5), u(-0.5, 0.5), u(-0.5, 0.5)];
+    // γ, ε, K̄β, K1, mβ, m_blade, δ/a
+    let p = [
+        u(3.0, 12.0),
+        u(0.0, 0.15),
+        u(0.0, 0.3),
+        u(-0.5, 0.5),
+        u(1.0, 2.0),
+        u(2.0, 4.0),
+        u(0.001, 0.01),
+    ];
+    let mut i = [0.0; 12];
+    for x in &mut i {
+        *x = u(-0.3, 0.3);
+    }
+    (q, v, p, i)
+}
+
+fn flat<const R: usize, const C: usize>(m: [[f64; C]; R]) -> Vec<f64> {
+    m.iter().flatten().copied().collect()
+}
+
+#[test]
+fn declared_rotor_kernels_equal_the_frozen_hand_built_ones() {
+    let mut rng = TestRng::new(13);
+    let mut worst: Vec<(&str, Worst)> = Vec::new();
+    let mut record = |name: &'static str, got: Vec<f64>, want: Vec<f64>| {
+        assert_eq!(got.len(), want.len(), "{name}: output count");
+        let w = worst_rel_err(&got, &want, 1.0);
+        match worst.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, acc)) => acc.record(w.value()),
+            None => {
+                let mut acc = Worst::new();
+                acc.record(w.value());
+                worst.push((name, acc));
+            }
+        }
+    };
+    for _ in 0..1000 {
+        let (q, u, p, i) = sample(&mut rng);
+        let a = (&q, &u, &p, &i);
+        record(
+            "mass_matrix",
+            flat(now::mass_matrix(a.0, a.1, a.2, a.3)),
+            flat(frozen::mass_matrix(a.0, a.1, a.2, a.3)),
+        );
+        record(
+            "forcing",
+            now::forcing(a.0, a.1, a.2, a.3).to_vec(),
+            frozen::forcing(a.0, a.1, a.2, a.3).to_vec(),
+        );
+        record(
+            "qdot",
+            now::qdot(a.0, a.1, a.2, a.3).to_vec(),
+            frozen::qdot(a.0, a.1, a.2, a.3).to_vec(),
+        );
+        record(
+            "udot",
+            now::udot(a.0, a.1, a.2, a.3).to_vec(),
+            frozen::udot(a.0, a.1, a.2, a.3).to_vec(),
+        );
+        record(
+            "loads",
+            now::loads(a.0, a.1, a.2, a.3).to_vec(),
+            frozen::loads(a.0, a.1, a.2, a.3).to_vec(),
+        );
+        record(
+            "jacobian_state",
+            flat(now::jacobian_state(a.0, a.1, a.2, a.3)),
+            flat(frozen::jacobian_state(a.0, a.1, a.2, a.3)),
+        );
+        record(
+            "rhs",
+            now::rhs(a.0, a.1, a.2, a.3).to_vec(),
+            frozen::rhs(a.0, a.1, a.2, a.3).to_vec(),
+        );
+        record(
+            "tpp_damping",
+            flat(now::tpp_damping(&p, &i)),
+            flat(frozen::tpp_damping(&p, &i)),
+        );
+        record(
+            "tpp_stiffness",
+            flat(now::tpp_stiffness(&p, &i)),
+            flat(frozen::tpp_stiffness(&p, &i)),
+        );
+        record(
+            "tpp_forcing",
+            now::tpp_forcing(&p, &i).to_vec(),
+            frozen::tpp_forcing(&p, &i).to_vec(),
+        );
+        record(
+            "control_phasing",
+            flat(now::control_phasing(&p)),
+            flat(frozen::control_phasing(&p)),
+        );
+        record(
+            "control_advance",
+            now::control_advance(&p).to_vec(),
+            frozen::control_advance(&p).to_vec(),
+        );
+    }
+    assert_eq!(worst.len(), 12);
+    for (name, w) in &worst {
+        assert_eq!(w.count(), 1000, "{name}");
+        w.assert_within(1e-12, name);
+    }
+}
+
+#[test]
+fn the_layouts_are_the_frozen_ones() {
+    assert_eq!(now::KERNELS.name, frozen::KERNELS.name);
+    assert_eq!(now::q::LEN, frozen::q::LEN);
+    assert_eq!(now::params::LEN, frozen::params::LEN);
+    assert_eq!(now::inputs::LEN, frozen::inputs::LEN);
+    assert_eq!(now::inputs::NZ_BAR, frozen::inputs::NZ_BAR);
+    assert_eq!(now::params::DELTA_A, frozen::params::DELTA_A);
+}
