@@ -84,13 +84,8 @@ impl<'a> Statements<'a> {
             Item::Point { kw, name, def } => self.point(c, d, early, kw, name, def.as_ref()),
             Item::Body { name, fields, .. } => self.body(c, early, name, fields),
             Item::Particle { name, fields, .. } => self.particle(c, early, name, fields),
-            Item::Rotor {
-                name,
-                fields,
-                close,
-                ..
-            } => {
-                if let Some(r) = super::rotor::check(c, name, fields, *close) {
+            Item::Rotor { name, fields, .. } => {
+                if let Some(r) = super::rotor::check(c, name, fields) {
                     self.rotors.push(r);
                 }
             }

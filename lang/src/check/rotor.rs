@@ -9,7 +9,7 @@
 use super::{err_at, error, kind_name, Checker, Kind};
 use crate::ast::{Expr, Field};
 use crate::ir::{self, ScalarKind};
-use proc_macro2::{Ident, Span};
+use proc_macro2::Ident;
 
 /// What a field names.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -90,12 +90,7 @@ pub(super) fn declare(c: &mut Checker, item: usize, fields: &[Field]) {
 }
 
 /// Pass 2: resolves a rotor's fields; `None` after reporting its errors.
-pub(super) fn check(
-    c: &mut Checker,
-    name: &Ident,
-    fields: &[Field],
-    close: Span,
-) -> Option<ir::Rotor> {
+pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<ir::Rotor> {
     let mut params: [Option<String>; 7] = Default::default();
     let mut inputs: [Option<String>; 12] = Default::default();
     let mut new: [Option<String>; 6] = Default::default();
@@ -181,7 +176,7 @@ pub(super) fn check(
         .collect();
     if !missing.is_empty() {
         c.push(err_at(
-            close,
+            name.span(),
             format!(
                 "rotor `{name}` lacks {}: a rotor gives every one of {}",
                 missing.join(", "),
