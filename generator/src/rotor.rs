@@ -1254,10 +1254,14 @@ pub fn component(n: &ComponentNames) -> Result<crate::model::Model, crate::Error
     {
         rename.insert(s, k);
     }
-    for i in 0..3 {
-        rename.insert(names::TPP[i][0], n.flapping[i]);
-        rename.insert(names::TPP[i][1], n.rates[i]);
-        rename.insert(names::TPP[i][2], &accelerations[i]);
+    for ((tpp, (q, u)), a) in names::TPP
+        .iter()
+        .zip(n.flapping.iter().zip(&n.rates))
+        .zip(&accelerations)
+    {
+        rename.insert(tpp[0], q);
+        rename.insert(tpp[1], u);
+        rename.insert(tpp[2], a);
     }
     let mut map = |c: &mut Context, name: &str| -> Expr {
         let m = rename.get(name).copied().unwrap_or(name);

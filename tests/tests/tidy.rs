@@ -39,8 +39,9 @@ const LONG_FN_EXCEPTIONS: &[(&str, &str, &str)] = &[
 ];
 
 /// Directories whose files are generator output or fetched peers' output,
-/// never written by hand (relative to the repository root).
-const GENERATED: &[&str] = &["generated/", "benches/peers/gen/"];
+/// never written by hand (relative to the repository root); `tests/fixtures/`
+/// holds frozen copies of earlier generator output (`rotor_tpp_frozen.rs`).
+const GENERATED: &[&str] = &["generated/", "benches/peers/gen/", "tests/fixtures/"];
 
 /// Directories that hold no project source.
 const SKIP: &[&str] = &["target/", ".git/", "firmware/target/"];
