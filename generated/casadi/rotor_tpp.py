@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "rotor_tpp"
-DECLARATION_HASH = "30c48fa50c9243c0"
+DECLARATION_HASH = "fa3b986c555e765b"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 3)),

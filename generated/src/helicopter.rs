@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "975013f3c346fb1c",
+    declaration_hash: "ef03154f88420418",
     n_q: 9,
     n_u: 9,
     n_params: 42,

@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "helicopter"
-DECLARATION_HASH = "975013f3c346fb1c"
+DECLARATION_HASH = "ef03154f88420418"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "q": ["x", "y", "z", "phi", "theta", "psi", "a0", "a1", "b1"],

@@ -262,7 +262,7 @@ pub fn check(model: &ast::Model) -> Result<ir::Model, syn::Error> {
         name: name.to_string(),
         title: title.value(),
         inertial: frame,
-        origin: origin,
+        origin,
         scalars: c.scalars,
         output_units: decl.output_units,
         params: decl.params,
