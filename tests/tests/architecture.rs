@@ -165,12 +165,19 @@ fn the_scanner_sees_what_it_is_asked_about() {
 /// nor `alloc`.
 #[test]
 fn kernels_need_no_std_and_nothing_of_ours() {
-    assert_eq!(dependencies("generated"), set(&["nalgebra", "num-traits"]));
-    let nalgebra = dependency_line("generated", "nalgebra");
-    assert!(
-        nalgebra.contains("default-features = false") && nalgebra.contains("optional = true"),
-        "nalgebra must stay optional and without default features: {nalgebra}"
+    assert_eq!(
+        dependencies("generated"),
+        set(&["nalgebra", "num-traits", "wide"])
     );
+    // the nalgebra views and the batched kernels are opt-in features that
+    // stay no_std
+    for optional in ["nalgebra", "wide"] {
+        let line = dependency_line("generated", optional);
+        assert!(
+            line.contains("default-features = false") && line.contains("optional = true"),
+            "{optional} must stay optional and without default features: {line}"
+        );
+    }
     let offenders = files_naming("generated/src", &["std", "alloc"]);
     assert!(
         offenders.is_empty(),
