@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "50ff3f2bbbafc3bc",
+    declaration_hash: "682babb303131b48",
     n_q: 9,
     n_u: 9,
     n_params: 42,

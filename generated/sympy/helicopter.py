@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "helicopter"
-DECLARATION_HASH = "50ff3f2bbbafc3bc"
+DECLARATION_HASH = "682babb303131b48"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "q": ["x", "y", "z", "phi", "theta", "psi", "a0", "a1", "b1"],
