@@ -18,10 +18,8 @@ use crate::expr::Func;
 use crate::files::{GeneratedFile, Layout};
 use crate::lower::{Op, Program};
 use crate::lowered::LoweredModel;
+use crate::sympy::{self, py_str, MAX_INLINE_DEPTH};
 use std::fmt::Write;
-
-/// Deepest expression inlined into another before it gets its own variable.
-const MAX_INLINE_DEPTH: u32 = 12;
 
 /// A Python float literal that reads back as the same f64.
 fn float(x: f64) -> String {
@@ -38,21 +36,6 @@ fn float(x: f64) -> String {
             s
         }
     }
-}
-
-/// A Python string literal (UTF-8 source; only `\\` and `"` escaped).
-fn py_str(s: &str) -> String {
-    let mut out = String::from("\"");
-    for ch in s.chars() {
-        match ch {
-            '\\' => out.push_str("\\\\"),
-            '"' => out.push_str("\\\""),
-            '\n' => out.push_str("\\n"),
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
 }
 
 fn func(f: Func) -> &'static str {
@@ -159,11 +142,8 @@ fn arguments(spec: &KernelSpec) -> String {
 }
 
 fn shape(s: Shape) -> String {
-    match s {
-        Shape::Scalar => "(1, 1)".into(),
-        Shape::Vector(n) => format!("({n}, 1)"),
-        Shape::Matrix(r, c) => format!("({r}, {c})"),
-    }
+    let (rows, cols) = sympy::shape(s);
+    format!("({rows}, {cols})")
 }
 
 /// `casadi/<model>.py`: the model's kernels from their lowered programs

@@ -687,6 +687,13 @@ mod tests {
         out.map(|s| serde_json::from_str(&s).unwrap())
     }
 
+    /// Runs the toy model on `values`, which must fail with an error that
+    /// `expected` accepts.
+    fn assert_rejected(test: &str, values: &str, expected: impl Fn(&Error) -> bool) {
+        let e = run_toy(test, values).unwrap_err();
+        assert!(expected(&e), "{e}");
+    }
+
     #[test]
     fn qualified_names_resolve_ambiguity() {
         let v = run_toy(
@@ -797,14 +804,10 @@ mod tests {
     #[test]
     fn non_finite_outputs_are_errors() {
         // the echo's forcing is q.x + params.x: 1e308 + 1e308 overflows
-        let e = run_toy(
+        assert_rejected(
             "overflow",
             r#"{"t": 1, "q.x": 1e308, "v": 3, "params.x": 1e308, "k": 5}"#,
-        )
-        .unwrap_err();
-        assert!(
-            matches!(e, Error::Kernel { ref message, .. } if message.contains("`forcing`") && message.contains("[0] (v)") && message.contains("inf")),
-            "{e}"
+            |e| matches!(e, Error::Kernel { message, .. } if message.contains("`forcing`") && message.contains("[0] (v)") && message.contains("inf")),
         );
         run_toy(
             "finite",
@@ -816,14 +819,10 @@ mod tests {
     #[test]
     fn duplicate_keys_are_errors() {
         // serde_json's map would keep the last `q.x` silently
-        let e = run_toy(
+        assert_rejected(
             "dupkey",
             r#"{"t": 1, "q.x": 2, "q.x": 7, "v": 3, "params.x": 4, "k": 5}"#,
-        )
-        .unwrap_err();
-        assert!(
-            matches!(e, Error::ValuesFile { ref message, .. } if message.contains("`q.x`") && message.contains("twice")),
-            "{e}"
+            |e| matches!(e, Error::ValuesFile { message, .. } if message.contains("`q.x`") && message.contains("twice")),
         );
         // the same file without the repetition is evaluated
         run_toy(
@@ -835,27 +834,19 @@ mod tests {
 
     #[test]
     fn values_given_twice_are_errors() {
-        let e = run_toy(
+        assert_rejected(
             "twice",
             r#"{"t": 1, "q.x": 2, "v": 3, "u.v": 3, "params.x": 4, "k": 5}"#,
-        )
-        .unwrap_err();
-        assert!(
-            matches!(e, Error::DuplicateNames { ref names, .. } if names == &["v"]),
-            "{e}"
+            |e| matches!(e, Error::DuplicateNames { names, .. } if names == &["v"]),
         );
     }
 
     #[test]
     fn output_groups_are_not_inputs() {
-        let e = run_toy(
+        assert_rejected(
             "outputs",
             r#"{"t": 1, "q.x": 2, "v": 3, "params.x": 4, "k": 5, "y": 0}"#,
-        )
-        .unwrap_err();
-        assert!(
-            matches!(e, Error::UnexpectedNames { ref names, .. } if names == &["y"]),
-            "{e}"
+            |e| matches!(e, Error::UnexpectedNames { names, .. } if names == &["y"]),
         );
     }
 

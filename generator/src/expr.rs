@@ -180,6 +180,18 @@ pub struct Context {
     marks: std::cell::RefCell<(Vec<u32>, u32)>,
 }
 
+/// The one-argument function constructors of [`Context`]: `name => Func`.
+macro_rules! unary {
+    ($($(#[$doc:meta])* $name:ident => $func:ident;)*) => {
+        $(
+            $(#[$doc])*
+            pub fn $name(&mut self, x: Expr) -> Expr {
+                self.call(Func::$func, &[x])
+            }
+        )*
+    };
+}
+
 impl Context {
     /// An empty context.
     pub fn new() -> Context {
@@ -602,37 +614,23 @@ impl Context {
         self.intern(Node::Call(f, args.to_vec().into_boxed_slice()))
     }
 
-    /// sin x
-    pub fn sin(&mut self, x: Expr) -> Expr {
-        self.call(Func::Sin, &[x])
-    }
-    /// cos x
-    pub fn cos(&mut self, x: Expr) -> Expr {
-        self.call(Func::Cos, &[x])
-    }
-    /// tan x
-    pub fn tan(&mut self, x: Expr) -> Expr {
-        self.call(Func::Tan, &[x])
-    }
-    /// atan x
-    pub fn atan(&mut self, x: Expr) -> Expr {
-        self.call(Func::Atan, &[x])
-    }
-    /// eˣ
-    pub fn exp(&mut self, x: Expr) -> Expr {
-        self.call(Func::Exp, &[x])
-    }
-    /// ln x
-    pub fn ln(&mut self, x: Expr) -> Expr {
-        self.call(Func::Ln, &[x])
-    }
-    /// |x|
-    pub fn abs(&mut self, x: Expr) -> Expr {
-        self.call(Func::Abs, &[x])
-    }
-    /// sign x
-    pub fn sign(&mut self, x: Expr) -> Expr {
-        self.call(Func::Sign, &[x])
+    unary! {
+        /// sin x
+        sin => Sin;
+        /// cos x
+        cos => Cos;
+        /// tan x
+        tan => Tan;
+        /// atan x
+        atan => Atan;
+        /// eˣ
+        exp => Exp;
+        /// ln x
+        ln => Ln;
+        /// |x|
+        abs => Abs;
+        /// sign x
+        sign => Sign;
     }
     /// atan2(y, x)
     pub fn atan2(&mut self, y: Expr, x: Expr) -> Expr {

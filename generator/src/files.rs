@@ -64,6 +64,19 @@ const DIRS: [&str; 9] = [
     "sympy",
 ];
 
+/// Accessors of one model's backend files, `name => "dir/", ".ext"` under
+/// the generated crate's root (see [`Layout`]).
+macro_rules! model_paths {
+    ($($(#[$doc:meta])* $name:ident => $dir:literal, $ext:literal;)*) => {
+        $(
+            $(#[$doc])*
+            pub fn $name(&self, model: &str) -> String {
+                self.path(&format!("{}{model}{}", $dir, $ext))
+            }
+        )*
+    };
+}
+
 impl Layout {
     /// The committed `kanegen-kernels` crate, `generated/` in this workspace.
     pub fn workspace() -> Layout {
@@ -101,44 +114,23 @@ impl Layout {
         dirs
     }
 
-    /// A model's Rust module.
-    pub fn module_rs(&self, model: &str) -> String {
-        self.path(&format!("src/{model}.rs"))
-    }
-
-    /// A model's JSON manifest.
-    pub fn manifest(&self, model: &str) -> String {
-        self.path(&format!("manifests/{model}.json"))
-    }
-
-    /// A model's CasADi module.
-    pub fn casadi(&self, model: &str) -> String {
-        self.path(&format!("casadi/{model}.py"))
-    }
-
-    /// A model's C entry points (Rust).
-    pub fn c_abi_rs(&self, model: &str) -> String {
-        self.path(&format!("src/c_abi/{model}.rs"))
-    }
-
-    /// A model's C header.
-    pub fn header_h(&self, model: &str) -> String {
-        self.path(&format!("include/kanegen/{model}.h"))
-    }
-
-    /// A model's SymPy module.
-    pub fn sympy(&self, model: &str) -> String {
-        self.path(&format!("sympy/{model}.py"))
-    }
-
-    /// A model's nalgebra views (Rust, feature `nalgebra`).
-    pub fn nalgebra_rs(&self, model: &str) -> String {
-        self.path(&format!("src/nalgebra/{model}.rs"))
-    }
-
-    /// A model's batched kernels (Rust, feature `batch`).
-    pub fn batch_rs(&self, model: &str) -> String {
-        self.path(&format!("src/batch/{model}.rs"))
+    model_paths! {
+        /// A model's Rust module.
+        module_rs => "src/", ".rs";
+        /// A model's JSON manifest.
+        manifest => "manifests/", ".json";
+        /// A model's CasADi module.
+        casadi => "casadi/", ".py";
+        /// A model's C entry points (Rust).
+        c_abi_rs => "src/c_abi/", ".rs";
+        /// A model's C header.
+        header_h => "include/kanegen/", ".h";
+        /// A model's SymPy module.
+        sympy => "sympy/", ".py";
+        /// A model's nalgebra views (Rust, feature `nalgebra`).
+        nalgebra_rs => "src/nalgebra/", ".rs";
+        /// A model's batched kernels (Rust, feature `batch`).
+        batch_rs => "src/batch/", ".rs";
     }
 
     /// A model's equations report.

@@ -20,6 +20,17 @@ pub struct Signal {
     pub value: Option<f64>,
 }
 
+impl Signal {
+    /// A signal with its name and unit (no baked value).
+    pub fn new(name: impl Into<String>, unit: Option<String>) -> Signal {
+        Signal {
+            name: name.into(),
+            unit,
+            value: None,
+        }
+    }
+}
+
 /// A manifest section: e.g. `"q"` with its coordinate names in order.
 #[derive(Clone, Debug, Serialize)]
 pub struct Group {

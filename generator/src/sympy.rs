@@ -37,7 +37,7 @@ use std::fmt::Write;
 
 /// Deepest expression inlined into another before it gets its own variable
 /// (keeps the nesting far below Python's parser limits).
-const MAX_INLINE_DEPTH: u32 = 12;
+pub(crate) const MAX_INLINE_DEPTH: u32 = 12;
 
 /// Python keywords and the names the module's function uses itself.
 const RESERVED: [&str; 40] = [
@@ -52,8 +52,9 @@ pub fn included(spec: &KernelSpec) -> bool {
     !spec.name.starts_with("jacobian_")
 }
 
-/// A Python string literal (only `\\`, `"` and newlines escaped).
-fn py_str(s: &str) -> String {
+/// A Python string literal (only `\\`, `"` and newlines escaped); the
+/// CasADi module writes its strings with it too.
+pub(crate) fn py_str(s: &str) -> String {
     let mut out = String::from("\"");
     for ch in s.chars() {
         match ch {
@@ -231,7 +232,8 @@ fn build(ctx: &Context, roots: &[Expr], names: &HashMap<Symbol, String>) -> (Str
     (body, roots)
 }
 
-fn shape(s: Shape) -> (usize, usize) {
+/// A kernel shape as (rows, columns).
+pub(crate) fn shape(s: Shape) -> (usize, usize) {
     match s {
         Shape::Scalar => (1, 1),
         Shape::Vector(n) => (n, 1),

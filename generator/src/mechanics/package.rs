@@ -475,35 +475,25 @@ impl System {
         let c = &self.ctx;
         let units = &self.units;
         let sig = |c: &Context, s: Symbol| {
-            let name = c.symbol_name(s).to_string();
-            let unit = units.get(&name).cloned();
-            Signal {
-                name,
-                unit,
-                value: None,
-            }
+            let name = c.symbol_name(s);
+            Signal::new(name, units.get(name).cloned())
         };
         let names =
             |c: &Context, ss: &[Symbol]| -> Vec<Signal> { ss.iter().map(|&s| sig(c, s)).collect() };
         let declared = |ps: &[Param]| -> Vec<Signal> {
             runtime(ps)
                 .iter()
-                .map(|p| Signal {
-                    name: p.name.clone(),
-                    unit: p.unit.clone(),
-                    value: None,
-                })
+                .map(|p| Signal::new(p.name.clone(), p.unit.clone()))
                 .collect()
         };
         let mut specified = Vec::new();
         for s in &self.specified {
             let base = units.get(c.symbol_name(s[0])).cloned();
             for (k, suffix) in [(0, ""), (1, "/s"), (2, "/s^2")] {
-                specified.push(Signal {
-                    name: c.symbol_name(s[k]).to_string(),
-                    unit: base.as_ref().map(|u| format!("{u}{suffix}")),
-                    value: None,
-                });
+                specified.push(Signal::new(
+                    c.symbol_name(s[k]),
+                    base.as_ref().map(|u| format!("{u}{suffix}")),
+                ));
             }
         }
         let group = |name: &str, description: &str, members: Vec<Signal>| Group {
@@ -540,85 +530,66 @@ impl System {
             .chain(inputs)
             .filter_map(|p| {
                 p.baked.map(|v| Signal {
-                    name: p.name.clone(),
-                    unit: p.unit.clone(),
                     value: Some(v),
+                    ..Signal::new(p.name.clone(), p.unit.clone())
                 })
             })
             .collect();
-        if !baked.is_empty() {
-            groups.push(group(
+        let constraints = (0..self.configuration_constraints.len())
+            .map(|i| Signal::new(format!("constraint_{i}"), None))
+            .collect();
+        let mass_rates = eqs
+            .mass_rates
+            .iter()
+            .map(|(name, _)| Signal::new(name.clone(), None))
+            .collect();
+        let outputs = self
+            .outputs
+            .iter()
+            .map(|(name, _)| Signal::new(name.clone(), units.get(name).cloned()))
+            .collect();
+        // the groups a model has only where it declares any of their members
+        let optional: [(&str, &str, Vec<Signal>); 7] = [
+            (
                 "baked",
                 "Parameters baked into the kernels at generation time (values)",
                 baked,
-            ));
-        }
-        if !self.states.is_empty() {
-            groups.push(group(
+            ),
+            (
                 "first_order_states",
                 "First-order states (the last entries of `q`, their rates in `qdot`)",
                 names(c, &self.states),
-            ));
-        }
-        if !self.dependent.is_empty() {
-            groups.push(group(
+            ),
+            (
                 "dependent_speeds",
                 "Dependent speeds (outputs of `dependent_speeds`)",
                 names(c, &self.dependent),
-            ));
-        }
-        if !eqs.constraint_force_symbols.is_empty() {
-            groups.push(group(
+            ),
+            (
                 "constraint_forces",
                 "Constraint-force magnitudes (outputs of `constraint_forces`)",
                 names(c, &eqs.constraint_force_symbols),
-            ));
-        }
-        if !self.configuration_constraints.is_empty() {
-            let members = (0..self.configuration_constraints.len())
-                .map(|i| Signal {
-                    name: format!("constraint_{i}"),
-                    unit: None,
-                    value: None,
-                })
-                .collect();
-            groups.push(group(
+            ),
+            (
                 "configuration_residuals",
                 "Configuration-constraint residuals (outputs of `configuration_residuals`)",
-                members,
-            ));
-        }
-        if !eqs.mass_rates.is_empty() {
-            let members = eqs
-                .mass_rates
-                .iter()
-                .map(|(name, _)| Signal {
-                    name: name.clone(),
-                    unit: None,
-                    value: None,
-                })
-                .collect();
-            groups.push(group(
+                constraints,
+            ),
+            (
                 "mass_property_rates",
                 "Mass-property rates (outputs of `mass_property_rates`)",
-                members,
-            ));
-        }
-        if !self.outputs.is_empty() {
-            let members = self
-                .outputs
-                .iter()
-                .map(|(name, _)| Signal {
-                    name: name.clone(),
-                    unit: units.get(name).cloned(),
-                    value: None,
-                })
-                .collect();
-            groups.push(group(
+                mass_rates,
+            ),
+            (
                 "outputs",
                 "Declared outputs (outputs of `outputs`)",
-                members,
-            ));
+                outputs,
+            ),
+        ];
+        for (name, description, members) in optional {
+            if !members.is_empty() {
+                groups.push(group(name, description, members));
+            }
         }
         groups
     }
