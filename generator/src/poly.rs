@@ -198,7 +198,13 @@ impl Context {
                 acc.entry(k).or_default().push(c);
             }
         }
-        let mut r = Poly::zero(&a.vars);
+        self.poly_collect(&a.vars, acc)
+    }
+
+    /// The polynomial in `vars` whose coefficient of each exponent vector is
+    /// the sum of the terms gathered for it (zero sums dropped).
+    fn poly_collect(&mut self, vars: &[Expr], acc: BTreeMap<Vec<u32>, Vec<Expr>>) -> Poly {
+        let mut r = Poly::zero(vars);
         for (k, cs) in acc {
             let v = self.add_all(cs);
             if !self.is_zero(v) {
@@ -229,7 +235,6 @@ impl Context {
     /// for even m, n, and 0 otherwise. The result no longer has those two
     /// variables (their exponents are zero).
     pub fn integrate_period(&mut self, p: &Poly, cos_var: usize, sin_var: usize) -> Poly {
-        let mut r = Poly::zero(&p.vars);
         let pi = self.pi();
         let mut acc: BTreeMap<Vec<u32>, Vec<Expr>> = BTreeMap::new();
         for (k, &c) in &p.terms {
@@ -242,13 +247,7 @@ impl Context {
             let t = self.mul_all([wn, pi, c]);
             acc.entry(key).or_default().push(t);
         }
-        for (k, cs) in acc {
-            let v = self.add_all(cs);
-            if !self.is_zero(v) {
-                r.terms.insert(k, v);
-            }
-        }
-        r
+        self.poly_collect(&p.vars, acc)
     }
 
     /// ∫ₐᵇ of the polynomial with respect to variable `var` (which must be a
@@ -266,14 +265,7 @@ impl Context {
             key[var] = 0;
             acc.entry(key).or_default().push(t);
         }
-        let mut r = Poly::zero(&p.vars);
-        for (k, cs) in acc {
-            let v = self.add_all(cs);
-            if !self.is_zero(v) {
-                r.terms.insert(k, v);
-            }
-        }
-        r
+        self.poly_collect(&p.vars, acc)
     }
 }
 

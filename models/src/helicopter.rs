@@ -604,22 +604,28 @@ pub fn build() -> Result<Model, kanegen::Error> {
     qdot.extend(&ua);
     let all_states: Vec<Expr> = Q.iter().chain(U.iter()).map(|n| c.var(n)).collect();
     let _ = &all_states;
-    // ∂[q̇; u̇]/∂xs (row-major): q̇ differentiated, u̇'s from the solution's
-    // columns `first..first + xs.len()`
-    let jacobian = |c: &mut Context, xs: &[Symbol], first: usize| {
-        let mut jac = Vec::with_capacity(18 * xs.len());
-        for &e in &qdot {
-            for &x in xs {
-                jac.push(c.diff(e, x));
-            }
+    let mut jac_state = Vec::with_capacity(18 * 18);
+    for &e in &qdot {
+        for &x in &state_syms {
+            jac_state.push(c.diff(e, x));
         }
-        for row in &sol {
-            jac.extend(&row[first..first + xs.len()]);
+    }
+    for row in &sol {
+        for k in 0..18 {
+            jac_state.push(row[1 + k]);
         }
-        jac
-    };
-    let jac_state = jacobian(c, &state_syms, 1);
-    let jac_inputs = jacobian(c, &input_syms, 19);
+    }
+    let mut jac_inputs = Vec::with_capacity(18 * 4);
+    for &e in &qdot {
+        for &x in &input_syms {
+            jac_inputs.push(c.diff(e, x));
+        }
+    }
+    for row in &sol {
+        for k in 0..4 {
+            jac_inputs.push(row[19 + k]);
+        }
+    }
     // outputs at the solved accelerations
     let at_acc: HashMap<Symbol, Expr> =
         acc_syms.iter().copied().zip(udot.iter().copied()).collect();
