@@ -104,6 +104,19 @@ fn close(a: &[f64], b: &[f64], what: &str) {
     }
 }
 
+/// `eval_err` on the rigid body's values with `changes` inserted.
+fn rigid_body_err<const N: usize>(test: &str, changes: [(&str, Value); N]) -> String {
+    let mut values = rigid_body_values();
+    for (name, value) in changes {
+        values.insert(name.into(), value);
+    }
+    eval_err(
+        "rigid_body",
+        test,
+        &serde_json::to_string(&values).expect("json"),
+    )
+}
+
 #[test]
 fn rigid_body_matches_hand_formulas() {
     let text = serde_json::to_string(&rigid_body_values()).expect("json");
@@ -207,27 +220,13 @@ fn missing_names_are_all_listed() {
 
 #[test]
 fn unexpected_names_are_errors() {
-    let mut values = rigid_body_values();
-    values.insert("mass".into(), json!(2.0));
-    values.insert("zeta".into(), json!(0.0));
-    let err = eval_err(
-        "rigid_body",
-        "unexpected",
-        &serde_json::to_string(&values).expect("json"),
-    );
+    let err = rigid_body_err("unexpected", [("mass", json!(2.0)), ("zeta", json!(0.0))]);
     assert!(err.contains("does not take mass, zeta"), "{err}");
 }
 
 #[test]
 fn values_must_be_numbers() {
-    let mut values = rigid_body_values();
-    values.insert("theta".into(), json!("0.1"));
-    values.insert("g".into(), Value::Null);
-    let err = eval_err(
-        "rigid_body",
-        "numbers",
-        &serde_json::to_string(&values).expect("json"),
-    );
+    let err = rigid_body_err("numbers", [("theta", json!("0.1")), ("g", Value::Null)]);
     assert!(err.contains("not numbers"), "{err}");
     assert!(err.contains("theta") && err.contains("g (null)"), "{err}");
 }
@@ -270,25 +269,13 @@ fn models_without_kane_kernels_say_what_they_lack() {
 
 #[test]
 fn a_mass_matrix_that_is_not_positive_definite_is_an_error() {
-    let mut values = rigid_body_values();
-    values.insert("Ixx".into(), json!(-1.0));
-    let err = eval_err(
-        "rigid_body",
-        "pivot",
-        &serde_json::to_string(&values).expect("json"),
-    );
+    let err = rigid_body_err("pivot", [("Ixx", json!(-1.0))]);
     assert!(err.contains("not positive definite (pivot 3"), "{err}");
 }
 
 #[test]
 fn gimbal_lock_is_a_singular_configuration_error() {
-    let mut values = rigid_body_values();
-    values.insert("theta".into(), json!(std::f64::consts::FRAC_PI_2));
-    let err = eval_err(
-        "rigid_body",
-        "gimbal",
-        &serde_json::to_string(&values).expect("json"),
-    );
+    let err = rigid_body_err("gimbal", [("theta", json!(std::f64::consts::FRAC_PI_2))]);
     assert!(
         err.contains("singular configuration (denominator 0"),
         "{err}"

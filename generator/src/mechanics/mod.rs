@@ -685,8 +685,7 @@ impl System {
     /// auxiliary speeds' equations, solved for by the `constraint_forces`
     /// kernel).
     pub fn constraint_force(&mut self, name: &str) -> Expr {
-        let s = self.ctx.symbol(name);
-        self.ctx.sym(s)
+        self.ctx.var(name)
     }
 
     /// Applies the constraint force `magnitude · direction` at a point.

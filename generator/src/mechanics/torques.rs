@@ -25,8 +25,7 @@ impl System {
     /// Declares the magnitude of a constraint torque (an unknown of the
     /// auxiliary speeds' equations).
     pub fn constraint_torque(&mut self, name: &str) -> Expr {
-        let s = self.ctx.symbol(name);
-        self.ctx.sym(s)
+        self.ctx.var(name)
     }
 
     /// Applies the constraint torque `magnitude · direction` to the body of
