@@ -177,9 +177,12 @@ pub fn module(layout: &Layout, lowered: &LoweredModel<'_>) -> GeneratedFile {
         module = layout.module_rs(&model.name),
         manifest = layout.manifest(&model.name),
     );
-    let _ = writeln!(s, "import casadi as ca\n");
-    let _ = writeln!(s, "MODEL = {}", py_str(&model.name));
-    let _ = writeln!(s, "DECLARATION_HASH = {}", py_str(&model.declaration_hash));
+    sympy::module_identity(
+        &mut s,
+        "import casadi as ca",
+        &model.name,
+        &model.declaration_hash,
+    );
     let _ = writeln!(
         s,
         "# kernel: (arguments as (name, length, scalar), result shape)"

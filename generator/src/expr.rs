@@ -180,6 +180,22 @@ pub struct Context {
     marks: std::cell::RefCell<(Vec<u32>, u32)>,
 }
 
+/// Terms (or factors) sorted by expression, the numbers of equal ones added
+/// (coefficients of a sum, exponents of a product), those summing to zero
+/// dropped.
+fn merge_like(mut terms: Vec<(Expr, Number)>) -> Vec<(Expr, Number)> {
+    terms.sort_by_key(|&(e, _)| e);
+    let mut merged: Vec<(Expr, Number)> = Vec::with_capacity(terms.len());
+    for (e, k) in terms {
+        match merged.last_mut() {
+            Some((last, acc)) if *last == e => *acc = acc.add(k),
+            _ => merged.push((e, k)),
+        }
+    }
+    merged.retain(|&(_, k)| !k.is_zero());
+    merged
+}
+
 /// The one-argument function constructors of [`Context`]: `name => Func`.
 macro_rules! unary {
     ($($(#[$doc:meta])* $name:ident => $func:ident;)*) => {
@@ -375,16 +391,8 @@ impl Context {
         }
     }
 
-    fn make_add(&mut self, constant: Number, mut terms: Vec<(Expr, Number)>) -> Expr {
-        terms.sort_by_key(|&(e, _)| e);
-        let mut merged: Vec<(Expr, Number)> = Vec::with_capacity(terms.len());
-        for (e, k) in terms {
-            match merged.last_mut() {
-                Some((last, acc)) if *last == e => *acc = acc.add(k),
-                _ => merged.push((e, k)),
-            }
-        }
-        merged.retain(|&(_, k)| !k.is_zero());
+    fn make_add(&mut self, constant: Number, terms: Vec<(Expr, Number)>) -> Expr {
+        let merged = merge_like(terms);
         match merged.len() {
             0 => self.num(constant),
             1 if constant.is_zero() => {
@@ -426,19 +434,11 @@ impl Context {
         self.make_mul(coef, factors)
     }
 
-    fn make_mul(&mut self, coef: Number, mut factors: Vec<(Expr, Number)>) -> Expr {
+    fn make_mul(&mut self, coef: Number, factors: Vec<(Expr, Number)>) -> Expr {
         if coef.is_zero() {
             return self.zero();
         }
-        factors.sort_by_key(|&(e, _)| e);
-        let mut merged: Vec<(Expr, Number)> = Vec::with_capacity(factors.len());
-        for (b, k) in factors {
-            match merged.last_mut() {
-                Some((last, acc)) if *last == b => *acc = acc.add(k),
-                _ => merged.push((b, k)),
-            }
-        }
-        merged.retain(|&(_, k)| !k.is_zero());
+        let merged = merge_like(factors);
         match merged.as_slice() {
             [] => self.num(coef),
             [(b, k)] if k.is_one() => {

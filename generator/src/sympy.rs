@@ -68,6 +68,14 @@ pub(crate) fn py_str(s: &str) -> String {
     out
 }
 
+/// A Python module's import line, then its `MODEL` and `DECLARATION_HASH`
+/// constants (the CasADi module starts the same way).
+pub(crate) fn module_identity(s: &mut String, import: &str, name: &str, hash: &str) {
+    let _ = writeln!(s, "{import}\n");
+    let _ = writeln!(s, "MODEL = {}", py_str(name));
+    let _ = writeln!(s, "DECLARATION_HASH = {}", py_str(hash));
+}
+
 /// A number as a SymPy-valued Python expression (exact where it is exact).
 fn number(n: Number) -> String {
     match n {
@@ -267,9 +275,12 @@ pub fn module(layout: &Layout, model: &Model) -> GeneratedFile {
         module_rs = layout.module_rs(&model.name),
         manifest = layout.manifest(&model.name),
     );
-    let _ = writeln!(s, "import sympy as sp\n");
-    let _ = writeln!(s, "MODEL = {}", py_str(&model.name));
-    let _ = writeln!(s, "DECLARATION_HASH = {}", py_str(&model.declaration_hash));
+    module_identity(
+        &mut s,
+        "import sympy as sp",
+        &model.name,
+        &model.declaration_hash,
+    );
     let _ = writeln!(s, "# argument group: manifest names, in order");
     let _ = writeln!(s, "ARGUMENTS = {{");
     for (g, _, syms) in &groups {
