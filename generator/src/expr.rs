@@ -184,6 +184,34 @@ pub struct Context {
     marks: std::cell::RefCell<(Vec<u32>, u32)>,
 }
 
+/// Terms (or factors) sorted by expression, the numbers of equal ones added
+/// (coefficients of a sum, exponents of a product), those summing to zero
+/// dropped.
+fn merge_like(mut terms: Vec<(Expr, Number)>) -> Vec<(Expr, Number)> {
+    terms.sort_by_key(|&(e, _)| e);
+    let mut merged: Vec<(Expr, Number)> = Vec::with_capacity(terms.len());
+    for (e, k) in terms {
+        match merged.last_mut() {
+            Some((last, acc)) if *last == e => *acc = acc.add(k),
+            _ => merged.push((e, k)),
+        }
+    }
+    merged.retain(|&(_, k)| !k.is_zero());
+    merged
+}
+
+/// The one-argument function constructors of [`Context`]: `name => Func`.
+macro_rules! unary {
+    ($($(#[$doc:meta])* $name:ident => $func:ident;)*) => {
+        $(
+            $(#[$doc])*
+            pub fn $name(&mut self, x: Expr) -> Expr {
+                self.call(Func::$func, &[x])
+            }
+        )*
+    };
+}
+
 impl Context {
     /// An empty context.
     pub fn new() -> Context {
@@ -383,16 +411,8 @@ impl Context {
         }
     }
 
-    fn make_add(&mut self, constant: Number, mut terms: Vec<(Expr, Number)>) -> Expr {
-        terms.sort_by_key(|&(e, _)| e);
-        let mut merged: Vec<(Expr, Number)> = Vec::with_capacity(terms.len());
-        for (e, k) in terms {
-            match merged.last_mut() {
-                Some((last, acc)) if *last == e => *acc = acc.add(k),
-                _ => merged.push((e, k)),
-            }
-        }
-        merged.retain(|&(_, k)| !k.is_zero());
+    fn make_add(&mut self, constant: Number, terms: Vec<(Expr, Number)>) -> Expr {
+        let merged = merge_like(terms);
         match merged.len() {
             0 => self.num(constant),
             1 if constant.is_zero() => {
@@ -434,19 +454,11 @@ impl Context {
         self.make_mul(coef, factors)
     }
 
-    fn make_mul(&mut self, coef: Number, mut factors: Vec<(Expr, Number)>) -> Expr {
+    fn make_mul(&mut self, coef: Number, factors: Vec<(Expr, Number)>) -> Expr {
         if coef.is_zero() {
             return self.zero();
         }
-        factors.sort_by_key(|&(e, _)| e);
-        let mut merged: Vec<(Expr, Number)> = Vec::with_capacity(factors.len());
-        for (b, k) in factors {
-            match merged.last_mut() {
-                Some((last, acc)) if *last == b => *acc = acc.add(k),
-                _ => merged.push((b, k)),
-            }
-        }
-        merged.retain(|&(_, k)| !k.is_zero());
+        let merged = merge_like(factors);
         match merged.as_slice() {
             [] => self.num(coef),
             [(b, k)] if k.is_one() => {
@@ -622,37 +634,23 @@ impl Context {
         self.intern(Node::Call(f, args.to_vec().into_boxed_slice()))
     }
 
-    /// sin x
-    pub fn sin(&mut self, x: Expr) -> Expr {
-        self.call(Func::Sin, &[x])
-    }
-    /// cos x
-    pub fn cos(&mut self, x: Expr) -> Expr {
-        self.call(Func::Cos, &[x])
-    }
-    /// tan x
-    pub fn tan(&mut self, x: Expr) -> Expr {
-        self.call(Func::Tan, &[x])
-    }
-    /// atan x
-    pub fn atan(&mut self, x: Expr) -> Expr {
-        self.call(Func::Atan, &[x])
-    }
-    /// eˣ
-    pub fn exp(&mut self, x: Expr) -> Expr {
-        self.call(Func::Exp, &[x])
-    }
-    /// ln x
-    pub fn ln(&mut self, x: Expr) -> Expr {
-        self.call(Func::Ln, &[x])
-    }
-    /// |x|
-    pub fn abs(&mut self, x: Expr) -> Expr {
-        self.call(Func::Abs, &[x])
-    }
-    /// sign x
-    pub fn sign(&mut self, x: Expr) -> Expr {
-        self.call(Func::Sign, &[x])
+    unary! {
+        /// sin x
+        sin => Sin;
+        /// cos x
+        cos => Cos;
+        /// tan x
+        tan => Tan;
+        /// atan x
+        atan => Atan;
+        /// eˣ
+        exp => Exp;
+        /// ln x
+        ln => Ln;
+        /// |x|
+        abs => Abs;
+        /// sign x
+        sign => Sign;
     }
     /// atan2(y, x)
     pub fn atan2(&mut self, y: Expr, x: Expr) -> Expr {

@@ -37,7 +37,7 @@ use std::fmt::Write;
 
 /// Deepest expression inlined into another before it gets its own variable
 /// (keeps the nesting far below Python's parser limits).
-const MAX_INLINE_DEPTH: u32 = 12;
+pub(crate) const MAX_INLINE_DEPTH: u32 = 12;
 
 /// Python keywords and the names the module's function uses itself.
 const RESERVED: [&str; 40] = [
@@ -52,8 +52,9 @@ pub fn included(spec: &KernelSpec) -> bool {
     !spec.name.starts_with("jacobian_")
 }
 
-/// A Python string literal (only `\\`, `"` and newlines escaped).
-fn py_str(s: &str) -> String {
+/// A Python string literal (only `\\`, `"` and newlines escaped); the
+/// CasADi module writes its strings with it too.
+pub(crate) fn py_str(s: &str) -> String {
     let mut out = String::from("\"");
     for ch in s.chars() {
         match ch {
@@ -65,6 +66,14 @@ fn py_str(s: &str) -> String {
     }
     out.push('"');
     out
+}
+
+/// A Python module's import line, then its `MODEL` and `DECLARATION_HASH`
+/// constants (the CasADi module starts the same way).
+pub(crate) fn module_identity(s: &mut String, import: &str, name: &str, hash: &str) {
+    let _ = writeln!(s, "{import}\n");
+    let _ = writeln!(s, "MODEL = {}", py_str(name));
+    let _ = writeln!(s, "DECLARATION_HASH = {}", py_str(hash));
 }
 
 /// A number as a SymPy-valued Python expression (exact where it is exact).
@@ -231,7 +240,8 @@ fn build(ctx: &Context, roots: &[Expr], names: &HashMap<Symbol, String>) -> (Str
     (body, roots)
 }
 
-fn shape(s: Shape) -> (usize, usize) {
+/// A kernel shape as (rows, columns).
+pub(crate) fn shape(s: Shape) -> (usize, usize) {
     match s {
         Shape::Scalar => (1, 1),
         Shape::Vector(n) => (n, 1),
@@ -265,9 +275,12 @@ pub fn module(layout: &Layout, model: &Model) -> GeneratedFile {
         module_rs = layout.module_rs(&model.name),
         manifest = layout.manifest(&model.name),
     );
-    let _ = writeln!(s, "import sympy as sp\n");
-    let _ = writeln!(s, "MODEL = {}", py_str(&model.name));
-    let _ = writeln!(s, "DECLARATION_HASH = {}", py_str(&model.declaration_hash));
+    module_identity(
+        &mut s,
+        "import sympy as sp",
+        &model.name,
+        &model.declaration_hash,
+    );
     let _ = writeln!(s, "# argument group: manifest names, in order");
     let _ = writeln!(s, "ARGUMENTS = {{");
     for (g, _, syms) in &groups {
