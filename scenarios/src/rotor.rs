@@ -20,11 +20,11 @@
 //! (the kernels against the derivation: `tests/tests/rotor.rs`); the dense
 //! numerics (LU solves, eigenvalues by the real Schur form) are nalgebra's.
 
-use kanegen_loops::nan_max;
 use crate::figures::{write_svg, write_svg_xy, Curve, Figure};
 use crate::write_csv;
 use kanegen_kernels::{helicopter as heli, rotor_tpp as tpp, KernelError};
 use kanegen_loops::integrate::rk4;
+use kanegen_loops::nan_max;
 use kanegen_rotor_data::{self as data, Helicopter, HELICOPTERS};
 use std::path::Path;
 
@@ -681,8 +681,7 @@ fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, RotorError> {
             "inflow_residual",
         ],
         &rows,
-    )
-    ?;
+    )?;
     // trim curves against μ
     for h in HELICOPTERS.iter() {
         let mut pts: [Vec<(f64, f64)>; 4] = Default::default();
@@ -726,8 +725,7 @@ fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, RotorError> {
                 ],
             },
             "μ (V/ΩR)",
-        )
-        ?;
+        )?;
     }
     Ok(trims)
 }
@@ -829,8 +827,7 @@ fn steps_section(out: &Path, md: &mut String, trims: &[Trim]) -> Result<(), Roto
                         },
                     ],
                 },
-            )
-            ?;
+            )?;
         }
     }
     md.push('\n');
@@ -851,8 +848,7 @@ fn steps_section(out: &Path, md: &mut String, trims: &[Trim]) -> Result<(), Roto
             "b1_deg",
         ],
         &step_rows,
-    )
-    ?;
+    )?;
     Ok(())
 }
 
@@ -909,8 +905,7 @@ fn phasing_section(out: &Path, md: &mut String) -> Result<(), RotorError> {
             curves: curves_k,
         },
         "K_β/(I_βΩ²)",
-    )
-    ?;
+    )?;
     let labels_g = ["K̄β = 0.05", "K̄β = 0.1", "K̄β = 0.2", "K̄β = 0.1, K1 = 0.5"];
     let mut curves_g = Vec::new();
     for (i, (label, (kb, k1))) in labels_g
@@ -930,14 +925,12 @@ fn phasing_section(out: &Path, md: &mut String) -> Result<(), RotorError> {
             curves: curves_g,
         },
         "γ",
-    )
-    ?;
+    )?;
     write_csv(
         &out.join("phasing.csv"),
         &["gamma", "epsilon", "kbeta", "K1", "advance_deg"],
         &ph_rows,
-    )
-    ?;
+    )?;
     md.push_str("| helicopter | γ | P² | φ (°) | off-axis flapping without phasing | with phasing |\n|---|---|---|---|---|---|\n");
     for h in HELICOPTERS.iter() {
         let pp = PhasingParameters::of(h);
