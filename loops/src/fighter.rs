@@ -77,7 +77,7 @@ pub fn trimmed_start(t: &Trim) -> (State, EffectorPositions) {
     let s = State {
         pos: [0.0, 0.0, -TRIM_ALTITUDE],
         quat: quat_from_euler(0.0, t.alpha, 0.0),
-        v: [t.airspeed * t.alpha.cos(), 0.0, t.airspeed * t.alpha.sin()],
+        v: [t.airspeed * libm::cos(t.alpha), 0.0, t.airspeed * libm::sin(t.alpha)],
         w: [0.0; 3],
     };
     let e = EffectorPositions {
