@@ -6,12 +6,16 @@
 //!   parameters over two decades, small specified functions, t in [0, 10]);
 //! - [`Point`] and [`evaluate_compiled`]: M (row-major), f, q̇ and u̇ of the
 //!   compiled kernels through the generated registry's `evaluate`;
+//! - [`expected_values`]: every kernel's values at a point, the compiled
+//!   ones where the registry reaches them;
 //! - [`python_with`]: the Python the peers' tests run (`$KANEGEN_PYTHON`,
-//!   else the peers' venv `benches/peers/.venv`), if it imports a module,
+//!   else the peers' venv `benches/peers/.venv`), if it imports a module
+//!   ([`python_or_skip`]: or the test says it is skipped),
 //!   and [`run_python`], one of `tests/python/`'s scripts on a request.
 
 use crate::reference::TestRng;
-use kanegen::emit::KernelSpec;
+use kanegen::emit::{CompositeSpec, KernelSpec};
+use kanegen::lower::Program;
 use kanegen_kernels::registry::{Arguments, Evaluate, Evaluation, ModelKernels};
 use kanegen_kernels::KernelError;
 use std::collections::BTreeMap;
@@ -120,6 +124,44 @@ pub fn evaluate_compiled(
     Ok([m, f, qd, ud])
 }
 
+/// What a model's kernels return at a point, by kernel name: each lowered
+/// program's values, M, f, q̇ and u̇ those of the compiled kernels where the
+/// registry reaches them, and each composite whose parts all have values,
+/// the parts' concatenation. `None` where a program fails (a non-positive
+/// pivot: draw another point).
+pub fn expected_values(
+    programs: &[(&KernelSpec, Program)],
+    composites: &[CompositeSpec],
+    compiled: Option<(&ModelKernels, Evaluate)>,
+    values: &BTreeMap<String, Vec<f64>>,
+) -> Option<BTreeMap<String, Vec<f64>>> {
+    let mut want = BTreeMap::new();
+    for (k, p) in programs {
+        let flat: Vec<f64> = k
+            .args
+            .iter()
+            .flat_map(|a| values[&a.name].clone())
+            .collect();
+        want.insert(k.name.clone(), p.eval(&flat).ok()?);
+    }
+    if let Some((c, evaluate)) = compiled {
+        let [m, f, qd, ud] = evaluate_compiled(c, evaluate, &Point::from_values(values))
+            .expect("the interpreter's pivots were positive");
+        want.insert("mass_matrix".into(), m);
+        want.insert("forcing".into(), f);
+        want.insert("qdot".into(), qd);
+        want.insert("udot".into(), ud);
+    }
+    for comp in composites {
+        let parts: Option<Vec<Vec<f64>>> =
+            comp.parts.iter().map(|p| want.get(p).cloned()).collect();
+        if let Some(parts) = parts {
+            want.insert(comp.name.clone(), parts.concat());
+        }
+    }
+    Some(want)
+}
+
 /// `$KANEGEN_PYTHON`, else the peers' venv (`benches/peers/.venv`, made by
 /// `benches/peers/setup.sh`), if it can `import` the given modules
 /// (`"casadi"`, `"sympy, mpmath"`).
@@ -135,6 +177,22 @@ pub fn python_with(modules: &str) -> Option<PathBuf> {
             .map(|o| o.status.success())
             .unwrap_or(false)
     })
+}
+
+/// [`python_with`] for a peer's test: `None` (after saying the test is
+/// skipped) where no Python imports `modules`, unless
+/// `$KANEGEN_REQUIRE_CASADI` is set, then a panic naming `peer`.
+pub fn python_or_skip(modules: &str, peer: &str) -> Option<PathBuf> {
+    let python = python_with(modules);
+    if python.is_none() {
+        if std::env::var_os("KANEGEN_REQUIRE_CASADI").is_some() {
+            panic!("KANEGEN_REQUIRE_CASADI is set but no Python with {peer} was found (run benches/peers/setup.sh)");
+        }
+        println!(
+            "skipped: no Python with {peer} (run benches/peers/setup.sh, or set KANEGEN_PYTHON)"
+        );
+    }
+    python
 }
 
 /// Why a peer script gave no result.

@@ -58,6 +58,44 @@ struct Outcome {
     failed: usize,
 }
 
+impl Outcome {
+    /// At least half the states regular (the comparison is not vacuous).
+    #[track_caller]
+    fn assert_mostly_regular(&self, what: &str) {
+        assert!(
+            self.ok >= STATES / 2,
+            "{}: only {} regular states",
+            what,
+            self.ok
+        );
+    }
+
+    /// Printed, mostly regular, and every Ok lane within `tol` relative.
+    #[track_caller]
+    fn assert_close(&self, what: &str, tol: f64) {
+        eprintln!(
+            "{}: worst {:e} over {} regular, {} singular lanes, exact {}",
+            what,
+            self.worst.value(),
+            self.ok,
+            self.failed,
+            self.exact
+        );
+        self.assert_mostly_regular(what);
+        self.worst.assert_within(tol, what);
+    }
+
+    /// Every Ok lane bit for bit the scalar kernel's.
+    #[track_caller]
+    fn assert_exact(&self, what: &str) {
+        assert!(
+            self.exact,
+            "{}: Pack differs from the scalar kernel ({})",
+            what, self.worst
+        );
+    }
+}
+
 /// The sampled state: q, u, params, specified, inputs ranges (params
 /// positive: masses, inertias, lengths).
 fn space(
@@ -214,169 +252,112 @@ macro_rules! four {
     };
 }
 
-/// Every model's fallible `udot` and `rhs` through `$check!(model, kernel,
-/// scalar fn, batched fn)`, for lane type `$v` of `$l` lanes over `$s`.
+/// Every model's fallible `udot` and `rhs` through `$check!($args name,
+/// scalar fn, batched fn, ranges)`, for lane type `$v` of `$l` lanes over `$s`.
 macro_rules! every_model {
-    ($check:ident, $s:ty, $v:ty, $l:literal) => {
+    ($check:ident $args:tt, $s:ty, $v:ty, $l:literal) => {
         $check!(
-            "mga udot",
+            $args "mga udot",
             kanegen_kernels::mga::udot::<$s>,
             batch::mga::udot::<$v, $l>,
             NONE
         );
         $check!(
-            "mga rhs",
+            $args "mga rhs",
             kanegen_kernels::mga::rhs::<$s>,
             batch::mga::rhs::<$v, $l>,
             NONE
         );
         $check!(
-            "mga_symmetric udot",
+            $args "mga_symmetric udot",
             kanegen_kernels::mga_symmetric::udot::<$s>,
             batch::mga_symmetric::udot::<$v, $l>,
             NONE
         );
         $check!(
-            "nlink_cart_3 udot",
+            $args "nlink_cart_3 udot",
             kanegen_kernels::nlink_cart_3::udot::<$s>,
             batch::nlink_cart_3::udot::<$v, $l>,
             NONE
         );
         $check!(
-            "rigid_body udot",
+            $args "rigid_body udot",
             kanegen_kernels::rigid_body::udot::<$s>,
             batch::rigid_body::udot::<$v, $l>,
             RIGID_BODY
         );
         $check!(
-            "rigid_body rhs",
+            $args "rigid_body rhs",
             kanegen_kernels::rigid_body::rhs::<$s>,
             batch::rigid_body::rhs::<$v, $l>,
             RIGID_BODY
         );
         $check!(
-            "aircraft_ejection udot",
+            $args "aircraft_ejection udot",
             kanegen_kernels::aircraft_ejection::udot::<$s>,
             batch::aircraft_ejection::udot::<$v, $l>,
             AIRCRAFT
         );
         $check!(
-            "cartesian_pendulum udot",
+            $args "cartesian_pendulum udot",
             kanegen_kernels::cartesian_pendulum::udot::<$s>,
             batch::cartesian_pendulum::udot::<$v, $l>,
             NONE
         );
         $check!(
-            "collar_pendulum udot",
+            $args "collar_pendulum udot",
             kanegen_kernels::collar_pendulum::udot::<$s>,
             batch::collar_pendulum::udot::<$v, $l>,
             NONE
         );
         $check!(
-            "rolling_disc udot",
+            $args "rolling_disc udot",
             kanegen_kernels::rolling_disc::udot::<$s>,
             batch::rolling_disc::udot::<$v, $l>,
             NONE
         );
         let (scalar, batched) = four!(helicopter, udot, $s, $v, $l);
-        $check!("helicopter udot", scalar, batched, NONE, loose);
+        $check!($args "helicopter udot", scalar, batched, NONE, loose);
     };
+}
+
+/// One model's lanes within a tolerance of the scalar kernel (most states
+/// regular): `(seed, tolerance, the helicopter's tolerance)`.
+macro_rules! close {
+    (($seed:expr, $tol:expr, $loose_tol:expr) $what:expr, $scalar:expr, $batched:expr, $over:expr, loose) => {
+        compare($seed, $scalar, $batched, $over).assert_close($what, $loose_tol)
+    };
+    (($seed:expr, $tol:expr, $loose_tol:expr) $what:expr, $scalar:expr, $batched:expr, $over:expr) => {
+        compare($seed, $scalar, $batched, $over).assert_close($what, $tol)
+    };
+}
+
+/// One model's lanes bit for bit the scalar kernel's (most states regular):
+/// `(seed)`.
+macro_rules! exact {
+    (($seed:expr) $what:expr, $scalar:expr, $batched:expr, $over:expr $(, $loose:ident)?) => {{
+        let o = compare($seed, $scalar, $batched, $over);
+        o.assert_exact($what);
+        o.assert_mostly_regular($what);
+    }};
 }
 
 /// The f64 lanes: `wide`'s within [`F64_TOL`] relative, `Pack` bit for bit;
 /// most states regular (the comparison is not vacuous).
 #[test]
 fn f64_lanes_agree_with_the_scalar_kernels() {
-    macro_rules! check {
-        ($what:expr, $scalar:expr, $batched:expr, $over:expr, loose) => {
-            check!($what, $scalar, $batched, $over, HELICOPTER_F64_TOL)
-        };
-        ($what:expr, $scalar:expr, $batched:expr, $over:expr) => {
-            check!($what, $scalar, $batched, $over, F64_TOL)
-        };
-        ($what:expr, $scalar:expr, $batched:expr, $over:expr, $tol:expr) => {{
-            let o = compare(7, $scalar, $batched, $over);
-            eprintln!(
-                "{}: worst {:e} over {} regular, {} singular lanes, exact {}",
-                $what,
-                o.worst.value(),
-                o.ok,
-                o.failed,
-                o.exact
-            );
-            assert!(
-                o.ok >= STATES / 2,
-                "{}: only {} regular states",
-                $what,
-                o.ok
-            );
-            o.worst.assert_within($tol, $what);
-        }};
-    }
-    macro_rules! exact {
-        ($what:expr, $scalar:expr, $batched:expr, $over:expr $(, $loose:ident)?) => {{
-            let o = compare(7, $scalar, $batched, $over);
-            assert!(
-                o.exact,
-                "{}: Pack differs from the scalar kernel ({})",
-                $what, o.worst
-            );
-            assert!(
-                o.ok >= STATES / 2,
-                "{}: only {} regular states",
-                $what,
-                o.ok
-            );
-        }};
-    }
-    every_model!(check, f64, f64x4, 4);
-    every_model!(check, f64, f64x8, 8);
-    every_model!(exact, f64, Pack<f64, 4>, 4);
+    every_model!(close(7, F64_TOL, HELICOPTER_F64_TOL), f64, f64x4, 4);
+    every_model!(close(7, F64_TOL, HELICOPTER_F64_TOL), f64, f64x8, 8);
+    every_model!(exact(7), f64, Pack<f64, 4>, 4);
 }
 
 /// The f32 lanes: `wide`'s within [`F32_TOL`] of the f32 scalar kernels,
 /// `Pack` bit for bit.
 #[test]
 fn f32_lanes_agree_with_the_scalar_kernels() {
-    macro_rules! check {
-        ($what:expr, $scalar:expr, $batched:expr, $over:expr, loose) => {
-            check!($what, $scalar, $batched, $over, HELICOPTER_F32_TOL)
-        };
-        ($what:expr, $scalar:expr, $batched:expr, $over:expr) => {
-            check!($what, $scalar, $batched, $over, F32_TOL)
-        };
-        ($what:expr, $scalar:expr, $batched:expr, $over:expr, $tol:expr) => {{
-            let o = compare(11, $scalar, $batched, $over);
-            eprintln!(
-                "{}: worst {:e} over {} regular, {} singular lanes, exact {}",
-                $what,
-                o.worst.value(),
-                o.ok,
-                o.failed,
-                o.exact
-            );
-            assert!(
-                o.ok >= STATES / 2,
-                "{}: only {} regular states",
-                $what,
-                o.ok
-            );
-            o.worst.assert_within($tol, $what);
-        }};
-    }
-    macro_rules! exact {
-        ($what:expr, $scalar:expr, $batched:expr, $over:expr $(, $loose:ident)?) => {{
-            let o = compare(11, $scalar, $batched, $over);
-            assert!(
-                o.exact,
-                "{}: Pack differs from the scalar kernel ({})",
-                $what, o.worst
-            );
-        }};
-    }
-    every_model!(check, f32, f32x8, 8);
-    every_model!(check, f32, f32x4, 4);
-    every_model!(exact, f32, Pack<f32, 8>, 8);
+    every_model!(close(11, F32_TOL, HELICOPTER_F32_TOL), f32, f32x8, 8);
+    every_model!(close(11, F32_TOL, HELICOPTER_F32_TOL), f32, f32x4, 4);
+    every_model!(exact(11), f32, Pack<f32, 8>, 8);
 }
 
 /// `(q, u, params, specified, inputs)` of the MGA.
@@ -472,22 +453,15 @@ fn a_composite_reports_the_first_failing_part_per_lane() {
         };
         [0.0, 0.0, 0.0, 0.3, theta, 0.2]
     });
-    let rhs = batch::rigid_body::rhs::<f64x8, 8>(
+    let (t, q, u8, p8, i8) = (
         f64x8::splat(0.0),
-        &gather(&qs),
-        &gather(&[u; 8]),
-        &gather(&[p; 8]),
-        &[],
-        &gather(&[[0.0; 6]; 8]),
+        gather(&qs),
+        gather(&[u; 8]),
+        gather(&[p; 8]),
+        gather(&[[0.0; 6]; 8]),
     );
-    let udot = batch::rigid_body::udot::<f64x8, 8>(
-        f64x8::splat(0.0),
-        &gather(&qs),
-        &gather(&[u; 8]),
-        &gather(&[p; 8]),
-        &[],
-        &gather(&[[0.0; 6]; 8]),
-    );
+    let rhs = batch::rigid_body::rhs::<f64x8, 8>(t, &q, &u8, &p8, &[], &i8);
+    let udot = batch::rigid_body::udot::<f64x8, 8>(t, &q, &u8, &p8, &[], &i8);
     let (rhs, udot) = (rhs.results(), udot.results());
     for k in 0..8 {
         let scalar = kanegen_kernels::rigid_body::rhs(0.0, &qs[k], &u, &p, &[], &[0.0; 6]);

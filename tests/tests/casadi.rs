@@ -12,13 +12,11 @@
 //! test says so and passes, unless `KANEGEN_REQUIRE_CASADI` is set (as in
 //! `.ci/run`, which installs the venv).
 
-use kanegen::emit::emit_kernel;
+use kanegen::emit::{emit_kernel, KernelSpec};
 use kanegen_compare::Worst;
 use kanegen_kernels::registry;
 use kanegen_models::REGISTRY;
-use kanegen_tests::kernel_points::{
-    draw_values, evaluate_compiled, python_with, run_python, Point,
-};
+use kanegen_tests::kernel_points::{draw_values, expected_values, python_or_skip, run_python};
 use kanegen_tests::reference::TestRng;
 use std::collections::BTreeMap;
 
@@ -32,13 +30,7 @@ struct Case {
 
 #[test]
 fn casadi_models_evaluate_equal_to_the_rust_kernels() {
-    let Some(py) = python_with("casadi") else {
-        if std::env::var_os("KANEGEN_REQUIRE_CASADI").is_some() {
-            panic!("KANEGEN_REQUIRE_CASADI is set but no Python with casadi was found (run benches/peers/setup.sh)");
-        }
-        println!(
-            "skipped: no Python with casadi (run benches/peers/setup.sh, or set KANEGEN_PYTHON)"
-        );
+    let Some(py) = python_or_skip("casadi", "casadi") else {
         return;
     };
     let mut rng = TestRng::new(0xca5a_d100);
@@ -60,60 +52,31 @@ fn casadi_models_evaluate_equal_to_the_rust_kernels() {
             assert!(tries < 5000, "{}: no valid points", entry.name);
             // one value per argument name, shared by the kernels
             let values = draw_values(&mut rng, programs.iter().map(|(k, _)| *k));
-            let mut point = Vec::new();
-            let mut ok = true;
-            let mut by_name: BTreeMap<String, Vec<f64>> = BTreeMap::new();
-            for (k, p) in &programs {
-                let args: Vec<Vec<f64>> = k.args.iter().map(|a| values[&a.name].clone()).collect();
-                let flat: Vec<f64> = args.iter().flatten().copied().collect();
-                match p.eval(&flat) {
-                    Ok(v) => {
-                        by_name.insert(k.name.clone(), v.clone());
-                        point.push(Case {
-                            kernel: k.name.clone(),
-                            args,
-                            want: v,
-                        });
-                    }
-                    Err(_) => ok = false, // a non-positive pivot: draw again
-                }
-            }
-            if !ok {
-                continue;
-            }
-            // the compiled Rust kernels where the registry reaches them
-            if let Some((c, evaluate)) = compiled {
-                let [m, f, qd, ud] = evaluate_compiled(c, evaluate, &Point::from_values(&values))
-                    .expect("the interpreter's pivots were positive");
-                for case in &mut point {
-                    match case.kernel.as_str() {
-                        "mass_matrix" => case.want = m.clone(),
-                        "forcing" => case.want = f.clone(),
-                        "qdot" => case.want = qd.clone(),
-                        "udot" => case.want = ud.clone(),
-                        _ => {}
-                    }
-                }
-                by_name.insert("qdot".into(), qd.clone());
-                by_name.insert("udot".into(), ud.clone());
-            }
+            let Some(mut want) = expected_values(&programs, &model.composites, compiled, &values)
+            else {
+                continue; // a non-positive pivot: draw again
+            };
+            let args_of = |k: &KernelSpec| -> Vec<Vec<f64>> {
+                k.args.iter().map(|a| values[&a.name].clone()).collect()
+            };
+            let mut point: Vec<Case> = programs
+                .iter()
+                .map(|(k, _)| Case {
+                    kernel: k.name.clone(),
+                    args: args_of(k),
+                    want: want.remove(&k.name).expect("evaluated"),
+                })
+                .collect();
             for comp in &model.composites {
-                let parts = comp.parts.iter().map(|p| by_name.get(p).cloned());
-                let want: Option<Vec<f64>> = parts.collect::<Option<Vec<_>>>().map(|v| v.concat());
-                let first = programs
+                // a composite takes its first part's arguments
+                let (first, _) = programs
                     .iter()
                     .find(|(k, _)| k.name == comp.parts[0])
                     .expect("part");
-                let args = first
-                    .0
-                    .args
-                    .iter()
-                    .map(|a| values[&a.name].clone())
-                    .collect();
                 point.push(Case {
                     kernel: comp.name.clone(),
-                    args,
-                    want: want.expect("parts evaluated"),
+                    args: args_of(first),
+                    want: want.remove(&comp.name).expect("parts evaluated"),
                 });
             }
             model_cases.extend(point);

@@ -78,7 +78,5 @@ fn bearing_force_and_moment_agree_with_newton_euler() {
         .samples(1000)
         .run(generated, hand)
         .expect("a well-formed comparison");
-    println!("{report}");
-    assert_eq!(report.failed_evaluations(), 0);
-    report.assert_within(1e-12);
+    kanegen_tests::assert_report_within(&report, 1e-12);
 }

@@ -18,10 +18,11 @@ use kanegen_kernels::aircraft_ejection::{
 };
 use kanegen_loops::integrate::rk4_infallible;
 use kanegen_tests::reference::ejection::{
-    self as ej, accelerations_eq49, accelerations_newton_euler, MassProperties, Port,
+    self as ej, accelerations_eq49, accelerations_newton_euler, Loads, MassProperties, Port,
 };
 use kanegen_tests::reference::rigid_body::{body_accelerations, gravity_body};
 use kanegen_tests::reference::TestRng;
+use kanegen_tests::{error_floor, split_state as split};
 
 const G: f64 = 9.80665;
 
@@ -67,11 +68,41 @@ fn kernel_inputs(
     k
 }
 
-fn split(s: &[f64; 12]) -> ([f64; 6], [f64; 6]) {
-    (
-        std::array::from_fn(|i| s[i]),
-        std::array::from_fn(|i| s[6 + i]),
+/// The generated u̇ at state `s` with body-axis loads and ejection rate
+/// `mdot` (no discrete jump).
+fn generated_udot(
+    mp: &MassProperties,
+    s: &[f64; 12],
+    port: &Port,
+    force: [f64; 3],
+    moment: [f64; 3],
+    mdot: f64,
+) -> [f64; 6] {
+    let (q, u) = split(s);
+    udot(
+        0.0,
+        &q,
+        &u,
+        &kernel_params(mp, port, G),
+        &[],
+        &kernel_inputs(force, moment, port, mdot, 0.0),
     )
+    .expect("positive definite")
+}
+
+/// Random body-axis force and moment at aircraft scale (N, N m).
+fn random_loads(rng: &mut TestRng) -> ([f64; 3], [f64; 3]) {
+    let force = [
+        rng.uniform(-1e5, 1e5),
+        rng.uniform(-3e4, 3e4),
+        rng.uniform(-3e5, 3e5),
+    ];
+    let moment = [
+        rng.uniform(-1e5, 1e5),
+        rng.uniform(-3e5, 3e5),
+        rng.uniform(-1e5, 1e5),
+    ];
+    (force, moment)
 }
 
 /// Random physically valid mass properties: a principal-axis body at a
@@ -144,29 +175,12 @@ fn matches_eq49_and_newton_euler_at_1000_random_states() {
         let s = random_state(&mut rng);
         let port = random_port(&mut rng);
         let mdot = rng.uniform(-500.0, 0.0);
-        let force = [
-            rng.uniform(-1e5, 1e5),
-            rng.uniform(-3e4, 3e4),
-            rng.uniform(-3e5, 3e5),
-        ];
-        let moment = [
-            rng.uniform(-1e5, 1e5),
-            rng.uniform(-3e5, 3e5),
-            rng.uniform(-1e5, 1e5),
-        ];
-        let (q, u) = split(&s);
-        let got = udot(
-            0.0,
-            &q,
-            &u,
-            &kernel_params(&mp, &port, G),
-            &[],
-            &kernel_inputs(force, moment, &port, mdot, 0.0),
-        )
-        .expect("positive definite");
-        let a49 = accelerations_eq49(&mp, &s, &port, mdot, force, moment, G);
-        let ane = accelerations_newton_euler(&mp, &s, &port, mdot, force, moment, G);
-        let scale = a49.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
+        let (force, moment) = random_loads(&mut rng);
+        let got = generated_udot(&mp, &s, &port, force, moment, mdot);
+        let loads = Loads::new(mdot, force, moment, G);
+        let a49 = accelerations_eq49(&mp, &s, &port, &loads);
+        let ane = accelerations_newton_euler(&mp, &s, &port, &loads);
+        let scale = error_floor(&a49, 0.0);
         for i in 0..6 {
             worst49.record(rel_err(got[i], a49[i], scale));
             worst_ne.record(rel_err(got[i], ane[i], scale));
@@ -190,26 +204,8 @@ fn reduces_to_appendix_a_without_offset_or_ejection() {
             r_e: [1.0, -2.0, 0.5],
             v_rel: [100.0, 0.0, 10.0],
         };
-        let force = [
-            rng.uniform(-1e5, 1e5),
-            rng.uniform(-3e4, 3e4),
-            rng.uniform(-3e5, 3e5),
-        ];
-        let moment = [
-            rng.uniform(-1e5, 1e5),
-            rng.uniform(-3e5, 3e5),
-            rng.uniform(-1e5, 1e5),
-        ];
-        let (q, u) = split(&s);
-        let got = udot(
-            0.0,
-            &q,
-            &u,
-            &kernel_params(&mp, &port, G),
-            &[],
-            &kernel_inputs(force, moment, &port, 0.0, 0.0),
-        )
-        .expect("positive definite");
+        let (force, moment) = random_loads(&mut rng);
+        let got = generated_udot(&mp, &s, &port, force, moment, 0.0);
         let body = mp.rigid_body_about_o();
         let grav = gravity_body(s[3], s[4], mp.m * G);
         let total = [force[0] + grav[0], force[1] + grav[1], force[2] + grav[2]];
@@ -221,7 +217,7 @@ fn reduces_to_appendix_a_without_offset_or_ejection() {
             moment,
         );
         let want = [vdot[0], vdot[1], vdot[2], wdot[0], wdot[1], wdot[2]];
-        let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
+        let scale = error_floor(&want, 0.0);
         for k in 0..6 {
             worst.record(rel_err(got[k], want[k], scale));
         }
@@ -263,7 +259,7 @@ fn mass_property_rates_and_the_discrete_jump() {
         }
         let jump = impulse_response(0.0, &q, &u, &kp, &[], &ki).expect("positive definite");
         let want = ej::impulse_eq52(&mp, &s, &port, dm);
-        let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
+        let scale = error_floor(&want, 0.0);
         for k in 0..6 {
             worst_jump.record(rel_err(jump[k], want[k], scale));
         }
@@ -306,6 +302,15 @@ fn norm(v: [f64; 3]) -> f64 {
     (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
 }
 
+/// `|after + ejected − before|`: what a momentum balance leaves over.
+fn imbalance(after: [f64; 3], ejected: [f64; 3], before: [f64; 3]) -> f64 {
+    norm([
+        after[0] + ejected[0] - before[0],
+        after[1] + ejected[1] - before[1],
+        after[2] + ejected[2] - before[2],
+    ])
+}
+
 #[test]
 fn momentum_is_conserved_through_discrete_and_continuous_ejection() {
     // the paper's store case, no gravity, no external loads
@@ -332,16 +337,8 @@ fn momentum_is_conserved_through_discrete_and_continuous_ejection() {
     let mp_after = ej::mass_after(&case.before, &case.port, case.delta_m);
     let (p1, h1) = ej::momenta(&mp_after, &after);
     let (ps, hs) = ej::ejected_momenta(&after, &case.port, -case.delta_m);
-    let dp = norm([
-        p1[0] + ps[0] - p0[0],
-        p1[1] + ps[1] - p0[1],
-        p1[2] + ps[2] - p0[2],
-    ]) / norm(p0);
-    let dh = norm([
-        h1[0] + hs[0] - h0[0],
-        h1[1] + hs[1] - h0[1],
-        h1[2] + hs[2] - h0[2],
-    ]) / norm(h0);
+    let dp = imbalance(p1, ps, p0) / norm(p0);
+    let dh = imbalance(h1, hs, h0) / norm(h0);
     println!(
         "discrete ejection (generated impulse_response): |ΔP|/|P| {dp:.3e}, |Δh|/|h| {dh:.3e}"
     );
@@ -392,16 +389,8 @@ fn momentum_is_conserved_through_discrete_and_continuous_ejection() {
         // relative to the size of the parts being balanced (the stream's
         // angular momentum about the origin grows with the distance flown,
         // far beyond the airframe's initial I ω)
-        let dp = norm([
-            p1[0] + ps[0] - p0[0],
-            p1[1] + ps[1] - p0[1],
-            p1[2] + ps[2] - p0[2],
-        ]) / (norm(p1) + norm(ps));
-        let dh = norm([
-            h1[0] + hs[0] - h0[0],
-            h1[1] + hs[1] - h0[1],
-            h1[2] + hs[2] - h0[2],
-        ]) / (norm(h1) + norm(hs));
+        let dp = imbalance(p1, ps, p0) / (norm(p1) + norm(ps));
+        let dh = imbalance(h1, hs, h0) / (norm(h1) + norm(hs));
         (dp, dh, mp_end.m)
     };
     let (dp1, dh1, m_end) = run(1e-3);
@@ -428,37 +417,16 @@ fn shifted_cg_formulation_agrees_on_the_same_motion() {
     let mut worst = Worst::new();
     for _ in 0..200 {
         let s = random_state(&mut rng);
-        let force = [
-            rng.uniform(-1e5, 1e5),
-            rng.uniform(-3e4, 3e4),
-            rng.uniform(-3e5, 3e5),
-        ];
-        let moment = [
-            rng.uniform(-1e5, 1e5),
-            rng.uniform(-3e5, 3e5),
-            rng.uniform(-1e5, 1e5),
-        ];
-        let (q, u) = split(&s);
+        let (force, moment) = random_loads(&mut rng);
         let mp = case.after;
-        let got = udot(
-            0.0,
-            &q,
-            &u,
-            &kernel_params(&mp, &case.port, G),
-            &[],
-            &kernel_inputs(force, moment, &case.port, 0.0, 0.0),
-        )
-        .expect("positive definite");
+        let got = generated_udot(&mp, &s, &case.port, force, moment, 0.0);
         // the same accelerations from the shifted-CG form: ω̇ equal, and the
         // CG point's acceleration a_cg = a_o + ω̇ × r_cg + ω × (ω × r_cg)
         let shifted = ej::accelerations_shifted_cg(
             &mp,
             &ej::shifted_cg_state(&s, mp.cg),
             &case.port,
-            0.0,
-            force,
-            moment,
-            G,
+            &Loads::new(0.0, force, moment, G),
         );
         // the CG's body-axis velocity is V + ω × r_cg (eq. 64), r_cg fixed
         // after the ejection: its derivative is V̇ + ω̇ × r_cg
@@ -469,7 +437,7 @@ fn shifted_cg_formulation_agrees_on_the_same_motion() {
             got[1] + w3 * r[0] - w1 * r[2],
             got[2] + w1 * r[1] - w2 * r[0],
         ];
-        let scale = shifted.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
+        let scale = error_floor(&shifted, 0.0);
         for k in 0..3 {
             worst.record(rel_err(want_cg[k], shifted[k], scale));
         }

@@ -101,7 +101,5 @@ fn rhs_jacobians_and_output_agree_with_the_hand_written_equations() {
         .samples(1000)
         .run(generated, hand)
         .expect("a well-formed comparison");
-    println!("{report}");
-    assert_eq!(report.failed_evaluations(), 0);
-    report.assert_within(1e-12);
+    kanegen_tests::assert_report_within(&report, 1e-12);
 }

@@ -19,20 +19,24 @@ use kanegen_kernels::{mga, mga_symmetric};
 use kanegen_tests::reference::mga::{self as ne, Aero, MgaParams, Morphing};
 use kanegen_tests::reference::mga_paper::{self as paper, SymmetricSpan};
 use kanegen_tests::reference::TestRng;
+use kanegen_tests::{error_floor, split_state as split};
 
 /// The documented parameters with I3 ≠ I1, so that the segments' products
 /// of inertia in body axes are not zero and get tested; the geometry is the
 /// one the kernels were generated with (baked in the declaration), so the
-/// comparison follows a change of geometry.
-fn params() -> MgaParams {
-    MgaParams {
+/// comparison follows a change of geometry. With them the kernels'
+/// parameter array.
+fn params() -> (MgaParams, [f64; mga::params::LEN]) {
+    let p = MgaParams {
         i3: 35.0,
         eta: mga::baked::ETA,
         h: mga::baked::H,
         l_in: mga::baked::L_IN,
         l_out: mga::baked::L_OUT,
         ..MgaParams::documented()
-    }
+    };
+    let kp = kernel_params(&p);
+    (p, kp)
 }
 
 fn kernel_params(p: &MgaParams) -> [f64; mga::params::LEN] {
@@ -71,13 +75,6 @@ fn kernel_inputs(a: &Aero) -> [f64; mga::inputs::LEN] {
     v[k::MY] = a.my;
     v[k::MZ] = a.mz;
     v
-}
-
-fn split(s: &[f64; 12]) -> ([f64; 6], [f64; 6]) {
-    (
-        std::array::from_fn(|i| s[i]),
-        std::array::from_fn(|i| s[6 + i]),
-    )
 }
 
 fn random_state(rng: &mut TestRng) -> [f64; 12] {
@@ -122,35 +119,67 @@ fn random_aero(rng: &mut TestRng) -> Aero {
     }
 }
 
+/// The symmetric model's specified values: Δ1, Δ2 with their rates (Δ3,
+/// Δ4 follow them).
+fn symmetric_specified(m: &Morphing) -> [f64; mga_symmetric::specified::LEN] {
+    let ks = kernel_specified(m);
+    std::array::from_fn(|i| ks[i])
+}
+
+/// One random state, morphing and aerodynamic load, with the kernels'
+/// arguments for them.
+struct Draw {
+    s: [f64; 12],
+    morph: Morphing,
+    aero: Aero,
+    q: [f64; 6],
+    u: [f64; 6],
+    ks: [f64; mga::specified::LEN],
+    ki: [f64; mga::inputs::LEN],
+}
+
+fn draw(rng: &mut TestRng, symmetric: bool) -> Draw {
+    let s = random_state(rng);
+    let morph = random_morphing(rng, symmetric);
+    let aero = random_aero(rng);
+    let (q, u) = split(&s);
+    let (ks, ki) = (kernel_specified(&morph), kernel_inputs(&aero));
+    Draw {
+        s,
+        morph,
+        aero,
+        q,
+        u,
+        ks,
+        ki,
+    }
+}
+
 #[test]
 fn general_model_matches_newton_euler_at_1000_random_states() {
-    let p = params();
-    let kp = kernel_params(&p);
+    let (p, kp) = params();
     let mut rng = TestRng::new(0x3a6a_0001);
     let (mut worst_acc, mut worst_force) = (Worst::new(), Worst::new());
     for _ in 0..1000 {
-        let s = random_state(&mut rng);
-        let morph = random_morphing(&mut rng, false);
-        let aero = random_aero(&mut rng);
-        let (q, u) = split(&s);
-        let (ks, ki) = (kernel_specified(&morph), kernel_inputs(&aero));
-        let got = mga::udot(0.0, &q, &u, &kp, &ks, &ki).expect("positive definite");
-        let want = ne::accelerations(&p, &s, &morph, &aero);
+        let d = draw(&mut rng, false);
+        let got = mga::udot(0.0, &d.q, &d.u, &kp, &d.ks, &d.ki).expect("positive definite");
+        let want = ne::accelerations(&p, &d.s, &d.morph, &d.aero);
         // accelerations are compared relative to their own size, floored
         // at 1e-3 of the largest (u̇ carries g and the aero force)
-        let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
+        let scale = error_floor(&want, 0.0);
         for i in 0..6 {
             worst_acc.record(rel_err(got[i], want[i], scale));
         }
-        let forces = mga::constraint_forces(0.0, &q, &u, &kp, &ks, &ki).expect("positive definite");
-        let want_f = ne::actuator_forces(&p, &s, &morph, &aero);
+        let forces =
+            mga::constraint_forces(0.0, &d.q, &d.u, &kp, &d.ks, &d.ki).expect("positive definite");
+        let want_f = ne::actuator_forces(&p, &d.s, &d.morph, &d.aero);
         use mga::constraint_forces as cf;
-        let scale_f = want_f.iter().fold(1.0f64, |m, x| m.max(x.abs())) * 1e-3;
+        let scale_f = error_floor(&want_f, 1.0);
         for (k, i) in [cf::F1, cf::F2, cf::F3, cf::F4].into_iter().enumerate() {
             worst_force.record(rel_err(forces[i], want_f[k], scale_f));
         }
-        let qd = mga::qdot(0.0, &q, &u, &kp, &ks, &ki).expect("away from cos ψ = 0");
-        let want_qd = ne::kinematics(&s);
+        let qd = mga::qdot(0.0, &d.q, &d.u, &kp, &d.ks, &d.ki).expect("away from cos ψ = 0");
+        let want_qd = ne::kinematics(&d.s);
         for i in 0..6 {
             worst_acc.record(rel_err(qd[i], want_qd[i], 1.0));
         }
@@ -165,21 +194,21 @@ fn general_model_matches_newton_euler_at_1000_random_states() {
 
 #[test]
 fn symmetric_specialisation_equals_the_general_model_and_the_paper() {
-    let p = params();
-    let kp = kernel_params(&p);
+    let (p, kp) = params();
     let mut rng = TestRng::new(0x3a6a_0002);
     let (mut worst_general, mut worst_paper) = (Worst::new(), Worst::new());
     for _ in 0..1000 {
-        let s = random_state(&mut rng);
-        let morph = random_morphing(&mut rng, true);
-        let aero = random_aero(&mut rng);
-        let (q, u) = split(&s);
-        let (ks, ki) = (kernel_specified(&morph), kernel_inputs(&aero));
-        let general = mga::udot(0.0, &q, &u, &kp, &ks, &ki).expect("positive definite");
-        let sym_spec: [f64; mga_symmetric::specified::LEN] = std::array::from_fn(|i| ks[i]);
-        let sym = mga_symmetric::udot(0.0, &q, &u, &kp, &sym_spec, &ki).expect("positive definite");
-        let printed = paper::solve(&p, &s, &SymmetricSpan::from_morphing(&p, &morph), &aero);
-        let scale = general.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-3;
+        let d = draw(&mut rng, true);
+        let general = mga::udot(0.0, &d.q, &d.u, &kp, &d.ks, &d.ki).expect("positive definite");
+        let sym = mga_symmetric::udot(0.0, &d.q, &d.u, &kp, &symmetric_specified(&d.morph), &d.ki)
+            .expect("positive definite");
+        let printed = paper::solve(
+            &p,
+            &d.s,
+            &SymmetricSpan::from_morphing(&p, &d.morph),
+            &d.aero,
+        );
+        let scale = error_floor(&general, 0.0);
         for i in 0..6 {
             worst_general.record(rel_err(sym[i], general[i], scale));
             worst_paper.record(rel_err(sym[i], printed[i], scale));
@@ -193,18 +222,21 @@ fn symmetric_specialisation_equals_the_general_model_and_the_paper() {
 
 #[test]
 fn equivalent_inertias_are_the_mass_matrix_diagonal() {
-    let p = params();
-    let kp = kernel_params(&p);
+    let (p, kp) = params();
     let mut rng = TestRng::new(0x3a6a_0003);
     let mut worst = Worst::new();
     for _ in 0..200 {
         let s = random_state(&mut rng);
         let morph = random_morphing(&mut rng, true);
         let (q, u) = split(&s);
-        let sym_spec: [f64; mga_symmetric::specified::LEN] =
-            std::array::from_fn(|i| kernel_specified(&morph)[i]);
-        let m =
-            mga_symmetric::mass_matrix(0.0, &q, &u, &kp, &sym_spec, &kernel_inputs(&Aero::NONE));
+        let m = mga_symmetric::mass_matrix(
+            0.0,
+            &q,
+            &u,
+            &kp,
+            &symmetric_specified(&morph),
+            &kernel_inputs(&Aero::NONE),
+        );
         let sp = SymmetricSpan::from_morphing(&p, &morph);
         for (i, want) in [
             (3, paper::i_xequ(&p, &sp)),
@@ -229,8 +261,7 @@ fn equivalent_inertias_are_the_mass_matrix_diagonal() {
 /// docs/paper-notes.md).
 #[test]
 fn longitudinal_control_effectiveness() {
-    let p = params();
-    let kp = kernel_params(&p);
+    let (p, kp) = params();
     let mut worst_ratio_gap = Worst::new();
     for (k, extension) in [0.0, 0.344, 0.688].into_iter().enumerate() {
         let morph = Morphing::fixed([extension; 4]);
@@ -279,8 +310,7 @@ fn longitudinal_control_effectiveness() {
 /// terms the paper drops.
 #[test]
 fn longitudinal_reduction() {
-    let p = params();
-    let kp = kernel_params(&p);
+    let (p, kp) = params();
     let mut rng = TestRng::new(0x3a6a_0004);
     let (mut worst_f_alpha, mut worst_f_r, mut printed_gap) =
         (Worst::new(), Worst::new(), f64::INFINITY);
@@ -304,11 +334,15 @@ fn longitudinal_reduction() {
             ..Aero::NONE
         };
         let (q, uu) = split(&s);
-        let sym_spec = |m: &Morphing| -> [f64; mga_symmetric::specified::LEN] {
-            std::array::from_fn(|i| kernel_specified(m)[i])
-        };
-        let acc = mga_symmetric::udot(0.0, &q, &uu, &kp, &sym_spec(&morph), &kernel_inputs(&aero))
-            .expect("positive definite");
+        let acc = mga_symmetric::udot(
+            0.0,
+            &q,
+            &uu,
+            &kp,
+            &symmetric_specified(&morph),
+            &kernel_inputs(&aero),
+        )
+        .expect("positive definite");
         let sp = SymmetricSpan::from_morphing(&p, &morph);
         let f_alpha = paper::f_alpha(&p, &sp, theta, u, r, acc[1], aero.mz);
         worst_f_alpha.record(rel_err(acc[5], f_alpha, 1e-6));
@@ -317,8 +351,15 @@ fn longitudinal_reduction() {
         // morphing ones vanish
         morph.delta_dot = [0.0; 4];
         morph.delta_ddot = [0.0; 4];
-        let acc = mga_symmetric::udot(0.0, &q, &uu, &kp, &sym_spec(&morph), &kernel_inputs(&aero))
-            .expect("positive definite");
+        let acc = mga_symmetric::udot(
+            0.0,
+            &q,
+            &uu,
+            &kp,
+            &symmetric_specified(&morph),
+            &kernel_inputs(&aero),
+        )
+        .expect("positive definite");
         let alpha_dot = (v * acc[0] - u * acc[1]) / (u * u + v * v);
         let f_r = alpha_dot - r;
         let m = p.total_mass();

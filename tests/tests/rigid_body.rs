@@ -41,34 +41,26 @@ fn manifest() -> Manifest {
 /// Every sampled input by name: the principal inertias dominate the
 /// products, so the inertia is positive definite everywhere in the space.
 fn space(m: &Manifest) -> Space {
-    Space::from_manifest(m, &GROUPS)
-        .expect("groups of the manifest")
-        .range("x", -1e3, 1e3)
-        .range("y", -1e3, 1e3)
-        .range("z", -1e3, 1e3)
-        .range("phi", -3.0, 3.0)
-        .range("theta", -1.4, 1.4)
-        .range("psi", -3.0, 3.0)
-        .range("u", -50.0, 50.0)
-        .range("v", -50.0, 50.0)
-        .range("w", -50.0, 50.0)
-        .range("p", -3.0, 3.0)
-        .range("q", -3.0, 3.0)
-        .range("r", -3.0, 3.0)
-        .range("m", 0.5, 50.0)
-        .range("Ixx", 2.0, 10.0)
-        .range("Iyy", 2.0, 10.0)
-        .range("Izz", 2.0, 10.0)
-        .range("Ixy", -0.3, 0.3)
-        .range("Iyz", -0.3, 0.3)
-        .range("Ixz", -0.3, 0.3)
-        .range("g", 9.80665, 9.80665)
-        .range("X", -100.0, 100.0)
-        .range("Y", -100.0, 100.0)
-        .range("Z", -100.0, 100.0)
-        .range("L", -10.0, 10.0)
-        .range("M", -10.0, 10.0)
-        .range("N", -10.0, 10.0)
+    let ranges: [(&[&str], f64, f64); 11] = [
+        (&["x", "y", "z"], -1e3, 1e3),
+        (&["phi", "psi"], -3.0, 3.0),
+        (&["theta"], -1.4, 1.4),
+        (&["u", "v", "w"], -50.0, 50.0),
+        (&["p", "q", "r"], -3.0, 3.0),
+        (&["m"], 0.5, 50.0),
+        (&["Ixx", "Iyy", "Izz"], 2.0, 10.0),
+        (&["Ixy", "Iyz", "Ixz"], -0.3, 0.3),
+        (&["g"], 9.80665, 9.80665),
+        (&["X", "Y", "Z"], -100.0, 100.0),
+        (&["L", "M", "N"], -10.0, 10.0),
+    ];
+    let mut s = Space::from_manifest(m, &GROUPS).expect("groups of the manifest");
+    for (names, lo, hi) in ranges {
+        for name in names {
+            s = s.range(name, lo, hi);
+        }
+    }
+    s
 }
 
 /// The output channels: q̇ then u̇, named after the manifest's states.
@@ -130,9 +122,7 @@ fn agrees_with_newton_euler_at_1000_random_states() {
         .samples(1000)
         .run(generated, hand_written)
         .expect("a well-formed comparison");
-    println!("{report}");
-    assert_eq!(report.failed_evaluations(), 0);
-    report.assert_within(1e-12);
+    kanegen_tests::assert_report_within(&report, 1e-12);
 }
 
 #[test]

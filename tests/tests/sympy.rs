@@ -25,9 +25,7 @@ use kanegen::emit::emit_kernel;
 use kanegen_compare::nan_max;
 use kanegen_kernels::registry;
 use kanegen_models::REGISTRY;
-use kanegen_tests::kernel_points::{
-    draw_values, evaluate_compiled, python_with, run_python, Point,
-};
+use kanegen_tests::kernel_points::{draw_values, expected_values, python_or_skip, run_python};
 use kanegen_tests::reference::TestRng;
 use std::collections::BTreeMap;
 
@@ -59,13 +57,7 @@ fn relative(got: &serde_json::Value, want: &[f64]) -> f64 {
 
 #[test]
 fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
-    let Some(py) = python_with("sympy, mpmath") else {
-        if std::env::var_os("KANEGEN_REQUIRE_CASADI").is_some() {
-            panic!("KANEGEN_REQUIRE_CASADI is set but no Python with sympy was found (run benches/peers/setup.sh)");
-        }
-        println!(
-            "skipped: no Python with sympy (run benches/peers/setup.sh, or set KANEGEN_PYTHON)"
-        );
+    let Some(py) = python_or_skip("sympy, mpmath", "sympy") else {
         return;
     };
     let mut rng = TestRng::new(0x051a_b1e5);
@@ -88,39 +80,10 @@ fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
             tries += 1;
             assert!(tries < 5000, "{}: no valid points", entry.name);
             let values = draw_values(&mut rng, programs.iter().map(|(k, _)| *k));
-            let mut want: BTreeMap<String, Vec<f64>> = BTreeMap::new();
-            let mut ok = true;
-            for (k, p) in &programs {
-                let flat: Vec<f64> = k
-                    .args
-                    .iter()
-                    .flat_map(|a| values[&a.name].clone())
-                    .collect();
-                match p.eval(&flat) {
-                    Ok(v) => {
-                        want.insert(k.name.clone(), v);
-                    }
-                    Err(_) => ok = false, // a non-positive pivot: draw again
-                }
-            }
-            if !ok {
-                continue;
-            }
-            if let Some((c, evaluate)) = compiled {
-                let [m, f, qd, ud] = evaluate_compiled(c, evaluate, &Point::from_values(&values))
-                    .expect("the interpreter's pivots were positive");
-                want.insert("mass_matrix".into(), m);
-                want.insert("forcing".into(), f);
-                want.insert("qdot".into(), qd);
-                want.insert("udot".into(), ud);
-            }
-            for comp in &model.composites {
-                let parts: Option<Vec<Vec<f64>>> =
-                    comp.parts.iter().map(|p| want.get(p).cloned()).collect();
-                if let Some(parts) = parts {
-                    want.insert(comp.name.clone(), parts.concat());
-                }
-            }
+            let Some(want) = expected_values(&programs, &model.composites, compiled, &values)
+            else {
+                continue; // a non-positive pivot: draw again
+            };
             points.push(values);
             wants.push(want);
         }

@@ -88,21 +88,29 @@ mod tests {
     use super::*;
     use kanegen_loops::integrate::rk4_infallible;
 
+    /// The system of the static checks.
+    const SYSTEM: CollarPendulum = CollarPendulum {
+        big_m: 2.0,
+        m: 0.5,
+        l: 1.5,
+        g: 9.81,
+    };
+
+    /// The collar held still at `r`.
+    fn held_at(r: f64) -> Prescribed {
+        Prescribed {
+            r,
+            r_dot: 0.0,
+            r_ddot: 0.0,
+        }
+    }
+
     /// With the collar held still at the pin the rod is a compound
     /// pendulum: θ̈ = −(3 g / 2 L) sin θ.
     #[test]
     fn collar_at_the_pin_leaves_a_compound_pendulum() {
-        let s = CollarPendulum {
-            big_m: 2.0,
-            m: 0.5,
-            l: 1.5,
-            g: 9.81,
-        };
-        let p = Prescribed {
-            r: 0.0,
-            r_dot: 0.0,
-            r_ddot: 0.0,
-        };
+        let s = SYSTEM;
+        let p = held_at(0.0);
         let want = -1.5 * 9.81 / 1.5 * 0.7f64.sin();
         assert!((s.theta_ddot(0.7, 0.3, p) - want).abs() < 1e-12);
     }
@@ -112,17 +120,8 @@ mod tests {
     /// along −e_r) and there is no normal force.
     #[test]
     fn hanging_at_rest_the_drive_carries_the_weight() {
-        let s = CollarPendulum {
-            big_m: 2.0,
-            m: 0.5,
-            l: 1.5,
-            g: 9.81,
-        };
-        let p = Prescribed {
-            r: 0.8,
-            r_dot: 0.0,
-            r_ddot: 0.0,
-        };
+        let s = SYSTEM;
+        let p = held_at(0.8);
         let (f, nt) = s.collar_forces(0.0, 0.0, p);
         assert!((f + 0.5 * 9.81).abs() < 1e-12);
         assert!(nt.abs() < 1e-12);

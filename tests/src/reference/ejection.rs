@@ -251,16 +251,7 @@ impl MassProperties {
     /// (moments as they are; products `∫xy dm`, the tensor's off-diagonal
     /// negated): the body when `o` is its mass centre.
     pub fn rigid_body_about_o(&self) -> RigidBody {
-        let i = &self.inertia_o;
-        RigidBody {
-            m: self.m,
-            ixx: i[0][0],
-            iyy: i[1][1],
-            izz: i[2][2],
-            ixy: -i[0][1],
-            iyz: -i[1][2],
-            ixz: -i[0][2],
-        }
+        RigidBody::from_inertia_matrix(self.m, &self.inertia_o)
     }
 
     /// The mass properties about `o` of a set of point masses `(mᵢ, rᵢ)`:
@@ -370,22 +361,51 @@ pub fn gravity_moment_eq51(mp: &MassProperties, state: &[f64; 12], g: f64) -> Ve
     ]
 }
 
+/// The loads on the body besides its inertia: the mass flow `mdot` (ṁ ≤ 0
+/// while mass leaves), the non-gravitational force and moment about `o` in
+/// body axes (`F_A + F_T`, `M_A + M_T`), and the magnitude `g` of gravity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Loads {
+    /// ṁ (kg/s).
+    pub mdot: f64,
+    /// Non-gravitational force, body axes.
+    pub force: Vec3,
+    /// Non-gravitational moment about `o`, body axes.
+    pub moment_o: Vec3,
+    /// Gravity's magnitude.
+    pub g: f64,
+}
+
+impl Loads {
+    /// Gravity alone: no mass flow, no other force or moment.
+    pub const fn gravity_only(g: f64) -> Self {
+        Self::new(0.0, [0.0; 3], [0.0; 3], g)
+    }
+
+    /// The loads from their parts.
+    pub const fn new(mdot: f64, force: Vec3, moment_o: Vec3, g: f64) -> Self {
+        Self {
+            mdot,
+            force,
+            moment_o,
+            g,
+        }
+    }
+}
+
 /// The paper's eq. (49) transcribed by hand (see the module docs for the
 /// matrix, the right-hand side and the OCR readings that were guessed).
 ///
-/// `force` and `moment_o` (about `o`) are the non-gravitational loads in
-/// body axes (`F_A + F_T`, `M_A + M_T`); gravity is added by (50) and (51)
-/// with `g` its magnitude. Returns `(u̇, v̇, ẇ, ṗ, q̇, ṙ)`.
+/// `loads.force` and `loads.moment_o` (about `o`) are the
+/// non-gravitational loads in body axes (`F_A + F_T`, `M_A + M_T`); gravity
+/// is added by (50) and (51) with `loads.g` its magnitude. Returns `(u̇, v̇, ẇ, ṗ, q̇, ṙ)`.
 pub fn accelerations_eq49(
     mp: &MassProperties,
     state: &[f64; 12],
     port: &Port,
-    mdot: f64,
-    force: Vec3,
-    moment_o: Vec3,
-    g: f64,
+    loads: &Loads,
 ) -> [f64; 6] {
-    let m = mp.m;
+    let (m, mdot) = (mp.m, loads.mdot);
     let [x, y, z] = mp.cg;
     let i = &mp.inertia_o;
     let (ixx, iyy, izz) = (i[0][0], i[1][1], i[2][2]);
@@ -395,10 +415,10 @@ pub fn accelerations_eq49(
     let [p, q, r] = [state[9], state[10], state[11]];
     let [xe, ye, ze] = port.r_e;
     let [vrx, vry, vrz] = port.v_rel;
-    let fg = gravity_force_eq50(mp, state, g);
-    let mg = gravity_moment_eq51(mp, state, g);
-    let f = add(force, fg);
-    let mo = add(moment_o, mg);
+    let fg = gravity_force_eq50(mp, state, loads.g);
+    let mg = gravity_moment_eq51(mp, state, loads.g);
+    let f = add(loads.force, fg);
+    let mo = add(loads.moment_o, mg);
 
     let a = [
         [1.0, 0.0, 0.0, 0.0, z, -y],
@@ -449,27 +469,24 @@ pub fn accelerations_newton_euler(
     mp: &MassProperties,
     state: &[f64; 12],
     port: &Port,
-    mdot: f64,
-    force: Vec3,
-    moment_o: Vec3,
-    g: f64,
+    loads: &Loads,
 ) -> [f64; 6] {
     let m = mp.m;
     let rc = mp.cg;
     let vel = [state[6], state[7], state[8]];
     let om = [state[9], state[10], state[11]];
-    let weight = scale(gravity_body(state, g), m);
+    let weight = scale(gravity_body(state, loads.g), m);
     let wxv = cross(om, vel);
     // m (V̇ + ω̇ × r_cg) = b1
     let b1 = sub(
-        add(add(force, weight), scale(port.v_rel, mdot)),
+        add(add(loads.force, weight), scale(port.v_rel, loads.mdot)),
         scale(add(wxv, cross(om, cross(om, rc))), m),
     );
     // m r_cg × V̇ + I_o ω̇ = b2
     let b2 = sub(
         add(
-            add(moment_o, cross(rc, weight)),
-            scale(cross(port.r_e, port.v_rel), mdot),
+            add(loads.moment_o, cross(rc, weight)),
+            scale(cross(port.r_e, port.v_rel), loads.mdot),
         ),
         add(
             cross(om, mat_vec(&mp.inertia_o, om)),
@@ -489,17 +506,14 @@ pub fn state_derivative(
     mp: &MassProperties,
     state: &[f64; 12],
     port: &Port,
-    mdot: f64,
-    force: Vec3,
-    moment_o: Vec3,
-    g: f64,
+    loads: &Loads,
 ) -> [f64; 12] {
     let c = dcm(state);
     let vel = [state[6], state[7], state[8]];
     let om = [state[9], state[10], state[11]];
     let xd = mat_vec(&transpose(&c), vel);
     let er = euler_rates(state[3], state[4], om);
-    let a = accelerations_newton_euler(mp, state, port, mdot, force, moment_o, g);
+    let a = accelerations_newton_euler(mp, state, port, loads);
     [
         xd[0], xd[1], xd[2], er[0], er[1], er[2], a[0], a[1], a[2], a[3], a[4], a[5],
     ]
@@ -660,23 +674,23 @@ pub fn accelerations_shifted_cg(
     mp: &MassProperties,
     state_cg: &[f64; 12],
     port: &Port,
-    mdot: f64,
-    force: Vec3,
-    moment_o: Vec3,
-    g: f64,
+    loads: &Loads,
 ) -> [f64; 6] {
     let m = mp.m;
     let rc = mp.cg;
     let vc = [state_cg[6], state_cg[7], state_cg[8]];
     let om = [state_cg[9], state_cg[10], state_cg[11]];
     let arm = sub(port.r_e, rc);
-    let thrust = scale(add(port.v_rel, cross(om, arm)), mdot);
-    let f_t = add(add(force, scale(gravity_body(state_cg, g), m)), thrust);
+    let thrust = scale(add(port.v_rel, cross(om, arm)), loads.mdot);
+    let f_t = add(
+        add(loads.force, scale(gravity_body(state_cg, loads.g), m)),
+        thrust,
+    );
     let vdot = sub(scale(f_t, 1.0 / m), cross(om, vc));
     let i_cg = mp.inertia_cg();
     let m_cg = add(
-        sub(moment_o, cross(rc, force)),
-        scale(cross(arm, port.v_rel), mdot),
+        sub(loads.moment_o, cross(rc, loads.force)),
+        scale(cross(arm, port.v_rel), loads.mdot),
     );
     let wdot = mat_vec(&inverse3(&i_cg), sub(m_cg, cross(om, mat_vec(&i_cg, om))));
     [vdot[0], vdot[1], vdot[2], wdot[0], wdot[1], wdot[2]]
@@ -847,6 +861,14 @@ mod tests {
         }
     }
 
+    /// A mass flow (ṁ in [−5, 0]) and a force and moment (±50 each).
+    fn random_flow_and_loads(rng: &mut TestRng) -> (f64, Vec3, Vec3) {
+        let mdot = rng.uniform(-5.0, 0.0);
+        let f = rng.vec3(-50.0, 50.0);
+        let mo = rng.vec3(-50.0, 50.0);
+        (mdot, f, mo)
+    }
+
     /// max |aᵢ − bᵢ| / (1 + max |bᵢ|), NaN-propagating (different lengths:
     /// NaN).
     fn max_rel_diff(a: &[f64], b: &[f64]) -> f64 {
@@ -981,12 +1003,11 @@ mod tests {
             let mp = random_mass_properties(&mut rng);
             let s = random_state(&mut rng);
             let port = random_port(&mut rng);
-            let mdot = rng.uniform(-5.0, 0.0);
-            let f = rng.vec3(-50.0, 50.0);
-            let mo = rng.vec3(-50.0, 50.0);
+            let (mdot, f, mo) = random_flow_and_loads(&mut rng);
             let g = rng.uniform(0.0, 10.0);
-            let a49 = accelerations_eq49(&mp, &s, &port, mdot, f, mo, g);
-            let ane = accelerations_newton_euler(&mp, &s, &port, mdot, f, mo, g);
+            let loads = Loads::new(mdot, f, mo, g);
+            let a49 = accelerations_eq49(&mp, &s, &port, &loads);
+            let ane = accelerations_newton_euler(&mp, &s, &port, &loads);
             worst = nan_max(worst, max_rel_diff(&a49, &ane));
         }
         // the aircraft-scale store case as well
@@ -997,8 +1018,9 @@ mod tests {
             let f = rng.vec3(-3e5, 3e5);
             let mo = rng.vec3(-3e5, 3e5);
             for mp in [case.before, case.after] {
-                let a49 = accelerations_eq49(&mp, &s, &case.port, -900.0, f, mo, 9.80665);
-                let ane = accelerations_newton_euler(&mp, &s, &case.port, -900.0, f, mo, 9.80665);
+                let loads = Loads::new(-900.0, f, mo, 9.80665);
+                let a49 = accelerations_eq49(&mp, &s, &case.port, &loads);
+                let ane = accelerations_newton_euler(&mp, &s, &case.port, &loads);
                 worst = nan_max(worst, max_rel_diff(&a49, &ane));
             }
         }
@@ -1033,8 +1055,8 @@ mod tests {
             );
             let expect = [vd[0], vd[1], vd[2], wd[0], wd[1], wd[2]];
             for a in [
-                accelerations_eq49(&mp, &s, &port, 0.0, f, mo, g),
-                accelerations_newton_euler(&mp, &s, &port, 0.0, f, mo, g),
+                accelerations_eq49(&mp, &s, &port, &Loads::new(0.0, f, mo, g)),
+                accelerations_newton_euler(&mp, &s, &port, &Loads::new(0.0, f, mo, g)),
             ] {
                 worst = nan_max(worst, max_rel_diff(&a, &expect));
             }
@@ -1056,10 +1078,10 @@ mod tests {
                 ..random_port(&mut rng)
             };
             let (f, mo) = (rng.vec3(-5.0, 5.0), rng.vec3(-5.0, 5.0));
-            let a0 = accelerations_newton_euler(&mp, &s, &port, 0.0, f, mo, 9.81);
+            let a0 = accelerations_newton_euler(&mp, &s, &port, &Loads::new(0.0, f, mo, 9.81));
             for a in [
-                accelerations_newton_euler(&mp, &s, &port, -7.0, f, mo, 9.81),
-                accelerations_eq49(&mp, &s, &port, -7.0, f, mo, 9.81),
+                accelerations_newton_euler(&mp, &s, &port, &Loads::new(-7.0, f, mo, 9.81)),
+                accelerations_eq49(&mp, &s, &port, &Loads::new(-7.0, f, mo, 9.81)),
             ] {
                 assert!(max_rel_diff(&a, &a0) < 1e-12);
             }
@@ -1077,7 +1099,7 @@ mod tests {
             let mp = random_mass_properties(&mut rng);
             let s = random_state(&mut rng);
             let port = random_port(&mut rng);
-            let a = accelerations_eq49(&mp, &s, &port, 0.0, [0.0; 3], [0.0; 3], g);
+            let a = accelerations_eq49(&mp, &s, &port, &Loads::gravity_only(g));
             let (vel, om) = ([s[6], s[7], s[8]], [s[9], s[10], s[11]]);
             let (vd, wd) = ([a[0], a[1], a[2]], [a[3], a[4], a[5]]);
             let a_o = add(vd, cross(om, vel));
@@ -1108,8 +1130,8 @@ mod tests {
                 + 0.5 * dot(om, mat_vec(&mp.inertia_o, om))
         };
         let f = |s: &[f64; 12]| -> [f64; 12] {
-            let mut d = state_derivative(&mp, s, &port, 0.0, [0.0; 3], [0.0; 3], 0.0);
-            let a = accelerations_eq49(&mp, s, &port, 0.0, [0.0; 3], [0.0; 3], 0.0);
+            let mut d = state_derivative(&mp, s, &port, &Loads::gravity_only(0.0));
+            let a = accelerations_eq49(&mp, s, &port, &Loads::gravity_only(0.0));
             d[6..].copy_from_slice(&a);
             d
         };
@@ -1160,9 +1182,9 @@ mod tests {
     /// accumulated fluxes `∫ −ṁ v_e` and `∫ −ṁ r_p × v_e`.
     fn ejecting_rhs(x: &[f64; NA], port: &Port, mdot: f64, use_eq49: bool) -> [f64; NA] {
         let (mp, s, _, _) = unpack(x);
-        let mut sd = state_derivative(&mp, &s, port, mdot, [0.0; 3], [0.0; 3], 0.0);
+        let mut sd = state_derivative(&mp, &s, port, &Loads::new(mdot, [0.0; 3], [0.0; 3], 0.0));
         if use_eq49 {
-            let a = accelerations_eq49(&mp, &s, port, mdot, [0.0; 3], [0.0; 3], 0.0);
+            let a = accelerations_eq49(&mp, &s, port, &Loads::new(mdot, [0.0; 3], [0.0; 3], 0.0));
             sd[6..].copy_from_slice(&a);
         }
         let (md, rd, id) = mass_property_rates(&mp, port, mdot);
@@ -1265,7 +1287,7 @@ mod tests {
             let mut max_theta: f64 = 0.0;
             for _ in 0..2000 {
                 x = rk4_step(
-                    |y| state_derivative(&mp1, y, &port, 0.0, [0.0; 3], [0.0; 3], 0.0),
+                    |y| state_derivative(&mp1, y, &port, &Loads::gravity_only(0.0)),
                     &x,
                     1e-3,
                 );
@@ -1444,7 +1466,7 @@ mod tests {
             ];
             assert!(norm(sub(v1, printed)) < 1e-13 * (1.0 + norm(v1)));
             assert!(norm(sub(v1, add([s[6], s[7], s[8]], cross(om, mp.cg)))) < 1e-12);
-            let f = |y: &[f64; 12]| state_derivative(&mp, y, &port, 0.0, [0.0; 3], [0.0; 3], 9.8);
+            let f = |y: &[f64; 12]| state_derivative(&mp, y, &port, &Loads::gravity_only(9.8));
             let h = 1e-4;
             let (sp, sm) = (rk4_step(f, &s, h), rk4_step(f, &s, -h));
             let (cp, cm) = (shifted_cg_state(&sp, mp.cg), shifted_cg_state(&sm, mp.cg));
@@ -1471,11 +1493,9 @@ mod tests {
             let mp = random_mass_properties(&mut rng);
             let s = random_state(&mut rng);
             let port = random_port(&mut rng);
-            let mdot = rng.uniform(-5.0, 0.0);
-            let f = rng.vec3(-50.0, 50.0);
-            let mo = rng.vec3(-50.0, 50.0);
+            let (mdot, f, mo) = random_flow_and_loads(&mut rng);
             let g = 9.81;
-            let a = accelerations_newton_euler(&mp, &s, &port, mdot, f, mo, g);
+            let a = accelerations_newton_euler(&mp, &s, &port, &Loads::new(mdot, f, mo, g));
             let om = [s[9], s[10], s[11]];
             let wd = [a[3], a[4], a[5]];
             let (_, rcg_dot, _) = mass_property_rates(&mp, &port, mdot);
@@ -1485,18 +1505,18 @@ mod tests {
             );
             let expect = [vd_cg[0], vd_cg[1], vd_cg[2], wd[0], wd[1], wd[2]];
             let sc = shifted_cg_state(&s, mp.cg);
-            let got = accelerations_shifted_cg(&mp, &sc, &port, mdot, f, mo, g);
+            let got = accelerations_shifted_cg(&mp, &sc, &port, &Loads::new(mdot, f, mo, g));
             worst = nan_max(worst, max_rel_diff(&got, &expect));
 
             // the printed reading: right with ṁ = 0 and no force
-            let a0 = accelerations_newton_euler(&mp, &s, &port, 0.0, [0.0; 3], mo, g);
+            let a0 = accelerations_newton_euler(&mp, &s, &port, &Loads::new(0.0, [0.0; 3], mo, g));
             let wd0 = [a0[3], a0[4], a0[5]];
             let vd0 = add([a0[0], a0[1], a0[2]], cross(wd0, mp.cg));
             let printed = accelerations_shifted_cg_as_printed(&mp, &sc, [0.0; 3], mo, g);
             let e0 = [vd0[0], vd0[1], vd0[2], wd0[0], wd0[1], wd0[2]];
             worst = nan_max(worst, max_rel_diff(&printed, &e0));
             // ...and with a force it misses I_cg⁻¹ (r_cg × F) in ω̇
-            let full = accelerations_shifted_cg(&mp, &sc, &port, 0.0, f, mo, g);
+            let full = accelerations_shifted_cg(&mp, &sc, &port, &Loads::new(0.0, f, mo, g));
             let printed = accelerations_shifted_cg_as_printed(&mp, &sc, f, mo, g);
             let miss = mat_vec(&inverse3(&mp.inertia_cg()), cross(mp.cg, f));
             for k in 0..3 {
@@ -1537,8 +1557,18 @@ mod tests {
             let mut sc = s;
             sc[6..12].copy_from_slice(&x[12..18]);
             let mut d = [0.0; N];
-            d[..12].copy_from_slice(&state_derivative(&mp, &s, &port, mdot, f, mo, g));
-            d[12..18].copy_from_slice(&accelerations_shifted_cg(&mp, &sc, &port, mdot, f, mo, g));
+            d[..12].copy_from_slice(&state_derivative(
+                &mp,
+                &s,
+                &port,
+                &Loads::new(mdot, f, mo, g),
+            ));
+            d[12..18].copy_from_slice(&accelerations_shifted_cg(
+                &mp,
+                &sc,
+                &port,
+                &Loads::new(mdot, f, mo, g),
+            ));
             let (md, rd, id) = mass_property_rates(&mp, &port, mdot);
             d[18] = md;
             d[19..22].copy_from_slice(&rd);

@@ -586,21 +586,92 @@ pub fn energy(p: &MgaParams, state: &[f64; 12], morph: &Morphing) -> f64 {
     e
 }
 
+/// What the tests of this module and of `mga_paper` draw.
+#[cfg(test)]
+pub(crate) mod draws {
+    //! Shared by the tests of [`super`] and of `reference::mga_paper`: the
+    //! parameters they use and random states, morphing and loads.
+    use super::{Aero, MgaParams, Morphing};
+    use crate::reference::TestRng;
+
+    /// The documented parameters but with `I1 ≠ I3`, so that the segments'
+    /// products of inertia in body axes are non-zero and exercised.
+    pub fn params() -> MgaParams {
+        MgaParams {
+            i3: 35.0,
+            ..MgaParams::documented()
+        }
+    }
+
+    /// A state in general flight; `x` and `z` random (±100 m) with
+    /// `horizontal`, else 0 (and not drawn).
+    pub fn random_state(rng: &mut TestRng, horizontal: bool) -> [f64; 12] {
+        let horizontal_position = |rng: &mut TestRng| {
+            if horizontal {
+                rng.uniform(-100.0, 100.0)
+            } else {
+                0.0
+            }
+        };
+        let x = horizontal_position(rng);
+        let altitude = rng.uniform(0.0, 3.0e4);
+        let z = horizontal_position(rng);
+        [
+            x,
+            altitude,
+            z,
+            rng.uniform(-1.4, 1.4),
+            rng.uniform(-1.3, 1.3),
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(100.0, 2000.0),
+            rng.uniform(-100.0, 100.0),
+            rng.uniform(-100.0, 100.0),
+            rng.uniform(-2.0, 2.0),
+            rng.uniform(-2.0, 2.0),
+            rng.uniform(-2.0, 2.0),
+        ]
+    }
+
+    /// Independent random extensions, rates and accelerations of the four
+    /// segments within the stroke.
+    pub fn random_morphing(rng: &mut TestRng) -> Morphing {
+        Morphing {
+            delta: std::array::from_fn(|_| rng.uniform(0.0, 0.688)),
+            delta_dot: std::array::from_fn(|_| rng.uniform(-0.6, 0.6)),
+            delta_ddot: std::array::from_fn(|_| rng.uniform(-2.0, 2.0)),
+        }
+    }
+
+    /// Random aerodynamic loads of every component.
+    pub fn random_aero(rng: &mut TestRng) -> Aero {
+        Aero {
+            d: rng.uniform(0.0, 2.0e4),
+            l: rng.uniform(-5.0e4, 5.0e4),
+            y: rng.uniform(-1.0e4, 1.0e4),
+            mx: rng.uniform(-2.0e3, 2.0e3),
+            my: rng.uniform(-2.0e3, 2.0e3),
+            mz: rng.uniform(-5.0e3, 5.0e3),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    use super::draws::*;
     use super::*;
     use crate::reference::algebra::norm;
     use crate::reference::rigid_body::{self, RigidBody};
     use crate::reference::{rk4_step, TestRng};
     use kanegen_compare::nan_max;
 
-    /// The documented parameters but with `I1 ≠ I3`, so that the segments'
-    /// products of inertia in body axes are non-zero and exercised.
-    fn params() -> MgaParams {
-        MgaParams {
-            i3: 35.0,
-            ..MgaParams::documented()
-        }
+    /// The state with time appended (`s[12] = t`) under [`manoeuvre`] and no
+    /// aerodynamic load: its derivative.
+    fn manoeuvre_rhs(p: &MgaParams, s: &[f64; 13]) -> [f64; 13] {
+        let st: [f64; 12] = s[..12].try_into().unwrap();
+        let d = rhs(p, &st, &manoeuvre(s[12]), &Aero::NONE);
+        let mut out = [1.0; 13];
+        out[..12].copy_from_slice(&d);
+        out
     }
 
     /// A smooth asymmetric morphing manoeuvre: `Δ_k(t) = a_k + b_k sin(w_k t
@@ -618,42 +689,6 @@ mod tests {
             m.delta_ddot[k] = -b[k] * w[k] * w[k] * s;
         }
         m
-    }
-
-    fn random_state(rng: &mut TestRng) -> [f64; 12] {
-        [
-            rng.uniform(-100.0, 100.0),
-            rng.uniform(0.0, 3.0e4),
-            rng.uniform(-100.0, 100.0),
-            rng.uniform(-1.4, 1.4),
-            rng.uniform(-1.3, 1.3),
-            rng.uniform(-3.0, 3.0),
-            rng.uniform(100.0, 2000.0),
-            rng.uniform(-100.0, 100.0),
-            rng.uniform(-100.0, 100.0),
-            rng.uniform(-2.0, 2.0),
-            rng.uniform(-2.0, 2.0),
-            rng.uniform(-2.0, 2.0),
-        ]
-    }
-
-    fn random_morphing(rng: &mut TestRng) -> Morphing {
-        Morphing {
-            delta: std::array::from_fn(|_| rng.uniform(0.0, 0.688)),
-            delta_dot: std::array::from_fn(|_| rng.uniform(-0.6, 0.6)),
-            delta_ddot: std::array::from_fn(|_| rng.uniform(-2.0, 2.0)),
-        }
-    }
-
-    fn random_aero(rng: &mut TestRng) -> Aero {
-        Aero {
-            d: rng.uniform(0.0, 2.0e4),
-            l: rng.uniform(-5.0e4, 5.0e4),
-            y: rng.uniform(-1.0e4, 1.0e4),
-            mx: rng.uniform(-2.0e3, 2.0e3),
-            my: rng.uniform(-2.0e3, 2.0e3),
-            mz: rng.uniform(-5.0e3, 5.0e3),
-        }
     }
 
     /// The segment frames put axis 3 along the span and give the paper's
@@ -694,7 +729,7 @@ mod tests {
         let g = 9.81;
         let h = 1e-6;
         for _ in 0..100 {
-            let s = random_state(&mut rng);
+            let s = random_state(&mut rng, true);
             let c = dcm_ground_from_body(s[3], s[4], s[5]);
             // g_b = Cᵀ (0, −g, 0)
             let gb = gravity_body(g, s[3], s[4], s[5]);
@@ -780,7 +815,7 @@ mod tests {
         let p = params();
         let mut rng = TestRng::new(23);
         for _ in 0..20 {
-            let s = random_state(&mut rng);
+            let s = random_state(&mut rng, true);
             let m = random_morphing(&mut rng);
             let (a, _) = equations(&p, &s, &m, &random_aero(&mut rng));
             let sm = skew(first_moment(&p, &m));
@@ -811,7 +846,7 @@ mod tests {
         let p = params();
         let mut rng = TestRng::new(29);
         for _ in 0..100 {
-            let mut s = random_state(&mut rng);
+            let mut s = random_state(&mut rng, true);
             s[9..12].copy_from_slice(&[0.0; 3]);
             let m = Morphing::fixed(std::array::from_fn(|_| rng.uniform(0.0, 0.688)));
             let acc = accelerations(&p, &s, &m, &Aero::NONE);
@@ -824,7 +859,7 @@ mod tests {
                 assert!(f.abs() < 1e-9, "actuator force {f}");
             }
 
-            let s = random_state(&mut rng);
+            let s = random_state(&mut rng, true);
             let m = random_morphing(&mut rng);
             let acc = accelerations(&p, &s, &m, &Aero::NONE);
             let seg = segment_accelerations(&p, &s, &m, &acc);
@@ -908,13 +943,7 @@ mod tests {
     #[test]
     fn momentum_conserved_while_morphing() {
         let p = MgaParams { g: 0.0, ..params() };
-        let f = |s: &[f64; 13]| -> [f64; 13] {
-            let st: [f64; 12] = s[..12].try_into().unwrap();
-            let d = rhs(&p, &st, &manoeuvre(s[12]), &Aero::NONE);
-            let mut out = [1.0; 13];
-            out[..12].copy_from_slice(&d);
-            out
-        };
+        let f = |s: &[f64; 13]| manoeuvre_rhs(&p, s);
         let mut s = [
             0.0, 0.0, 0.0, 0.2, -0.1, 0.4, 300.0, 15.0, -8.0, 1.0, 0.3, -0.6, 0.0,
         ];
@@ -948,7 +977,7 @@ mod tests {
         let p = params();
         let mut rng = TestRng::new(31);
         for _ in 0..100 {
-            let s = random_state(&mut rng);
+            let s = random_state(&mut rng, true);
             let m = random_morphing(&mut rng);
             let aero = random_aero(&mut rng);
             let acc = accelerations(&p, &s, &m, &aero);
@@ -981,13 +1010,7 @@ mod tests {
     #[test]
     fn actuator_work_along_a_trajectory() {
         let p = params();
-        let f = |s: &[f64; 13]| -> [f64; 13] {
-            let st: [f64; 12] = s[..12].try_into().unwrap();
-            let d = rhs(&p, &st, &manoeuvre(s[12]), &Aero::NONE);
-            let mut out = [1.0; 13];
-            out[..12].copy_from_slice(&d);
-            out
-        };
+        let f = |s: &[f64; 13]| manoeuvre_rhs(&p, s);
         let power = |s: &[f64; 13]| {
             let st: [f64; 12] = s[..12].try_into().unwrap();
             let m = manoeuvre(s[12]);
@@ -1039,7 +1062,7 @@ mod tests {
                 d[3] = d[1];
             }
             let m = Morphing::fixed(d);
-            let s = random_state(&mut rng);
+            let s = random_state(&mut rng, true);
             let aero = random_aero(&mut rng);
             let mt = p.total_mass();
             let rg = scale(first_moment(&p, &m), 1.0 / mt);
@@ -1052,15 +1075,7 @@ mod tests {
                 }
             }
             let jp = mat_mul(&t, &mat_mul(&j_g, &tt));
-            let body = RigidBody {
-                m: mt,
-                ixx: jp[0][0],
-                iyy: jp[1][1],
-                izz: jp[2][2],
-                ixy: -jp[0][1],
-                iyz: -jp[1][2],
-                ixz: -jp[0][2],
-            };
+            let body = RigidBody::from_inertia_matrix(mt, &jp);
             let vel = [s[6], s[7], s[8]];
             let om = [s[9], s[10], s[11]];
             let v_g = add(vel, cross(om, rg));
@@ -1103,7 +1118,7 @@ mod tests {
         let p = params();
         let mut rng = TestRng::new(41);
         for _ in 0..100 {
-            let mut s = random_state(&mut rng);
+            let mut s = random_state(&mut rng, true);
             for k in [2, 4, 5, 8, 9, 10] {
                 s[k] = 0.0; // z, ψ, φ, w, p, q
             }

@@ -376,58 +376,19 @@ pub const G2: f64 = 1.0;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::reference::mga::draws::{params, random_aero, random_morphing};
     use crate::reference::mga::{self, first_moment};
     use crate::reference::TestRng;
     use kanegen_compare::close;
 
-    /// `I1 ≠ I3` to exercise every inertia term (the paper's values have
-    /// `I1 = I3`).
-    fn params() -> MgaParams {
-        MgaParams {
-            i3: 35.0,
-            ..MgaParams::documented()
-        }
-    }
-
+    /// Random morphing with the right segments following the left ones.
     fn symmetric_morphing(rng: &mut TestRng) -> Morphing {
-        let mut m = Morphing {
-            delta: std::array::from_fn(|_| rng.uniform(0.0, 0.688)),
-            delta_dot: std::array::from_fn(|_| rng.uniform(-0.6, 0.6)),
-            delta_ddot: std::array::from_fn(|_| rng.uniform(-2.0, 2.0)),
-        };
+        let mut m = random_morphing(rng);
         for x in [&mut m.delta, &mut m.delta_dot, &mut m.delta_ddot] {
             x[2] = x[0];
             x[3] = x[1];
         }
         m
-    }
-
-    fn random_state(rng: &mut TestRng) -> [f64; 12] {
-        [
-            0.0,
-            rng.uniform(0.0, 3.0e4),
-            0.0,
-            rng.uniform(-1.4, 1.4),
-            rng.uniform(-1.3, 1.3),
-            rng.uniform(-3.0, 3.0),
-            rng.uniform(100.0, 2000.0),
-            rng.uniform(-100.0, 100.0),
-            rng.uniform(-100.0, 100.0),
-            rng.uniform(-2.0, 2.0),
-            rng.uniform(-2.0, 2.0),
-            rng.uniform(-2.0, 2.0),
-        ]
-    }
-
-    fn random_aero(rng: &mut TestRng) -> Aero {
-        Aero {
-            d: rng.uniform(0.0, 2.0e4),
-            l: rng.uniform(-5.0e4, 5.0e4),
-            y: rng.uniform(-1.0e4, 1.0e4),
-            mx: rng.uniform(-2.0e3, 2.0e3),
-            my: rng.uniform(-2.0e3, 2.0e3),
-            mz: rng.uniform(-5.0e3, 5.0e3),
-        }
     }
 
     /// Within `rel` of 1 + the larger magnitude (the kit's comparison: NaN
@@ -463,7 +424,7 @@ mod tests {
         let p = params();
         let mut rng = TestRng::new(103);
         for _ in 0..200 {
-            let s = random_state(&mut rng);
+            let s = mga::draws::random_state(&mut rng, false);
             let m = symmetric_morphing(&mut rng);
             let aero = random_aero(&mut rng);
             let sp = SymmetricSpan::from_morphing(&p, &m);
@@ -493,7 +454,7 @@ mod tests {
         let mut rng = TestRng::new(107);
         let (q_dyn, s_ref, l_ref) = (2.0e4, 0.4536, 4.69);
         for _ in 0..100 {
-            let mut s = random_state(&mut rng);
+            let mut s = mga::draws::random_state(&mut rng, false);
             for k in [2, 4, 5, 8, 9, 10] {
                 s[k] = 0.0;
             }

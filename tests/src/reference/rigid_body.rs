@@ -75,6 +75,20 @@ pub struct RigidBody {
 }
 
 impl RigidBody {
+    /// The body of mass `m` whose [`RigidBody::inertia_matrix`] is `j` (the
+    /// products read above the diagonal, negated).
+    pub fn from_inertia_matrix(m: f64, j: &[[f64; 3]; 3]) -> Self {
+        RigidBody {
+            m,
+            ixx: j[0][0],
+            iyy: j[1][1],
+            izz: j[2][2],
+            ixy: -j[0][1],
+            iyz: -j[1][2],
+            ixz: -j[0][2],
+        }
+    }
+
     /// The inertia tensor about the CG in body axes,
     /// `[[Ixx, −Ixy, −Ixz], [−Ixy, Iyy, −Iyz], [−Ixz, −Iyz, Izz]]`.
     pub fn inertia_matrix(&self) -> [[f64; 3]; 3] {
@@ -376,15 +390,7 @@ mod tests {
             let rot = dcm_body_from_inertial(a1, a2, a3);
             let j = b.inertia_matrix();
             let jr = mat_mul(&rot, &mat_mul(&j, &transpose(&rot)));
-            let br = RigidBody {
-                m: b.m,
-                ixx: jr[0][0],
-                iyy: jr[1][1],
-                izz: jr[2][2],
-                ixy: -jr[0][1],
-                iyz: -jr[1][2],
-                ixz: -jr[0][2],
-            };
+            let br = RigidBody::from_inertia_matrix(b.m, &jr);
             let w = rng.vec3(-2.0, 2.0);
             let mo = rng.vec3(-1.0, 1.0);
             let (_, wd) = body_accelerations(&b, [0.0; 3], w, [0.0; 3], mo);
