@@ -29,3 +29,13 @@ pub fn error_floor(want: &[f64], at_least: f64) -> f64 {
         .fold(at_least, |m, x| kanegen_compare::nan_max(m, x.abs()))
         * 1e-3
 }
+
+/// A kernel's argument array from `(slot, value)` pairs, the slots named by
+/// the kernel's index constants (`params::M`, …); unnamed slots 0.
+pub fn by_slot<const N: usize>(pairs: &[(usize, f64)]) -> [f64; N] {
+    let mut v = [0.0; N];
+    for &(slot, x) in pairs {
+        v[slot] = x;
+    }
+    v
+}

@@ -22,28 +22,28 @@ use kanegen_tests::reference::ejection::{
 };
 use kanegen_tests::reference::rigid_body::{body_accelerations, gravity_body};
 use kanegen_tests::reference::TestRng;
-use kanegen_tests::{error_floor, split_state as split};
+use kanegen_tests::{by_slot, error_floor, split_state as split};
 
 const G: f64 = 9.80665;
 
 fn kernel_params(mp: &MassProperties, port: &Port, g: f64) -> [f64; params::LEN] {
-    let mut k = [0.0; params::LEN];
-    k[params::M] = mp.m;
-    k[params::XCG] = mp.cg[0];
-    k[params::YCG] = mp.cg[1];
-    k[params::ZCG] = mp.cg[2];
     let i = &mp.inertia_o;
-    k[params::IXX] = i[0][0];
-    k[params::IYY] = i[1][1];
-    k[params::IZZ] = i[2][2];
-    k[params::IXY] = -i[0][1];
-    k[params::IYZ] = -i[1][2];
-    k[params::IXZ] = -i[0][2];
-    k[params::XE] = port.r_e[0];
-    k[params::YE] = port.r_e[1];
-    k[params::ZE] = port.r_e[2];
-    k[params::G] = g;
-    k
+    by_slot(&[
+        (params::M, mp.m),
+        (params::XCG, mp.cg[0]),
+        (params::YCG, mp.cg[1]),
+        (params::ZCG, mp.cg[2]),
+        (params::IXX, i[0][0]),
+        (params::IYY, i[1][1]),
+        (params::IZZ, i[2][2]),
+        (params::IXY, -i[0][1]),
+        (params::IYZ, -i[1][2]),
+        (params::IXZ, -i[0][2]),
+        (params::XE, port.r_e[0]),
+        (params::YE, port.r_e[1]),
+        (params::ZE, port.r_e[2]),
+        (params::G, g),
+    ])
 }
 
 fn kernel_inputs(
@@ -53,19 +53,19 @@ fn kernel_inputs(
     mdot: f64,
     dm: f64,
 ) -> [f64; inputs::LEN] {
-    let mut k = [0.0; inputs::LEN];
-    k[inputs::X] = force[0];
-    k[inputs::Y] = force[1];
-    k[inputs::Z] = force[2];
-    k[inputs::L] = moment[0];
-    k[inputs::M] = moment[1];
-    k[inputs::N] = moment[2];
-    k[inputs::MDOT] = mdot;
-    k[inputs::VRX] = port.v_rel[0];
-    k[inputs::VRY] = port.v_rel[1];
-    k[inputs::VRZ] = port.v_rel[2];
-    k[inputs::DM] = dm;
-    k
+    by_slot(&[
+        (inputs::X, force[0]),
+        (inputs::Y, force[1]),
+        (inputs::Z, force[2]),
+        (inputs::L, moment[0]),
+        (inputs::M, moment[1]),
+        (inputs::N, moment[2]),
+        (inputs::MDOT, mdot),
+        (inputs::VRX, port.v_rel[0]),
+        (inputs::VRY, port.v_rel[1]),
+        (inputs::VRZ, port.v_rel[2]),
+        (inputs::DM, dm),
+    ])
 }
 
 /// The generated u̇ at state `s` with body-axis loads and ejection rate

@@ -19,7 +19,7 @@ use kanegen_kernels::{mga, mga_symmetric};
 use kanegen_tests::reference::mga::{self as ne, Aero, MgaParams, Morphing};
 use kanegen_tests::reference::mga_paper::{self as paper, SymmetricSpan};
 use kanegen_tests::reference::TestRng;
-use kanegen_tests::{error_floor, split_state as split};
+use kanegen_tests::{by_slot, error_floor, split_state as split};
 
 /// The documented parameters with I3 ≠ I1, so that the segments' products
 /// of inertia in body axes are not zero and get tested; the geometry is the
@@ -40,18 +40,17 @@ fn params() -> (MgaParams, [f64; mga::params::LEN]) {
 }
 
 fn kernel_params(p: &MgaParams) -> [f64; mga::params::LEN] {
-    use mga::params as k;
-    let mut v = [0.0; k::LEN];
-    v[k::M_F] = p.m_f;
-    v[k::M_W] = p.m_w;
-    v[k::IX] = p.ix;
-    v[k::IY] = p.iy;
-    v[k::IZ] = p.iz;
-    v[k::I1] = p.i1;
-    v[k::I2] = p.i2;
-    v[k::I3] = p.i3;
-    v[k::G] = p.g;
-    v
+    by_slot(&[
+        (mga::params::M_F, p.m_f),
+        (mga::params::M_W, p.m_w),
+        (mga::params::IX, p.ix),
+        (mga::params::IY, p.iy),
+        (mga::params::IZ, p.iz),
+        (mga::params::I1, p.i1),
+        (mga::params::I2, p.i2),
+        (mga::params::I3, p.i3),
+        (mga::params::G, p.g),
+    ])
 }
 
 /// Value, rate and acceleration of Δ1…Δ4, in the kernels' order.
@@ -66,15 +65,14 @@ fn kernel_specified(m: &Morphing) -> [f64; mga::specified::LEN] {
 }
 
 fn kernel_inputs(a: &Aero) -> [f64; mga::inputs::LEN] {
-    use mga::inputs as k;
-    let mut v = [0.0; k::LEN];
-    v[k::D] = a.d;
-    v[k::L] = a.l;
-    v[k::Y] = a.y;
-    v[k::MX] = a.mx;
-    v[k::MY] = a.my;
-    v[k::MZ] = a.mz;
-    v
+    by_slot(&[
+        (mga::inputs::D, a.d),
+        (mga::inputs::L, a.l),
+        (mga::inputs::Y, a.y),
+        (mga::inputs::MX, a.mx),
+        (mga::inputs::MY, a.my),
+        (mga::inputs::MZ, a.mz),
+    ])
 }
 
 fn random_state(rng: &mut TestRng) -> [f64; 12] {

@@ -10,6 +10,7 @@ use kanegen_compare::{nan_max, Comparison, Manifest, Space};
 use kanegen_kernels::rigid_body::{params, rhs, udot};
 use kanegen_kernels::KernelError;
 use kanegen_models::workspace_root;
+use kanegen_tests::by_slot;
 use kanegen_tests::reference::nesc;
 use kanegen_tests::reference::rigid_body::{
     body_accelerations, dcm_body_from_inertial, euler_rates, gravity_body, RigidBody,
@@ -18,16 +19,16 @@ use kanegen_tests::reference::rk4_step;
 
 /// The kernel's parameter array for a body and gravity, by manifest name.
 fn kernel_params(b: &RigidBody, g: f64) -> [f64; params::LEN] {
-    let mut p = [0.0; params::LEN];
-    p[params::M] = b.m;
-    p[params::IXX] = b.ixx;
-    p[params::IYY] = b.iyy;
-    p[params::IZZ] = b.izz;
-    p[params::IXY] = b.ixy;
-    p[params::IYZ] = b.iyz;
-    p[params::IXZ] = b.ixz;
-    p[params::G] = g;
-    p
+    by_slot(&[
+        (params::M, b.m),
+        (params::IXX, b.ixx),
+        (params::IYY, b.iyy),
+        (params::IZZ, b.izz),
+        (params::IXY, b.ixy),
+        (params::IYZ, b.iyz),
+        (params::IXZ, b.ixz),
+        (params::G, g),
+    ])
 }
 
 /// The groups the comparison samples, in the manifest's order.
