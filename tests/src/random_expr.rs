@@ -67,32 +67,20 @@ pub fn ast(smooth: bool) -> BoxedStrategy<Ast> {
     ];
     leaf.prop_recursive(5, 48, 2, move |inner| {
         let b = |a: Ast| Box::new(a);
-        let mut options: Vec<(u32, BoxedStrategy<Ast>)> = vec![
-            (
-                4,
-                (inner.clone(), inner.clone())
-                    .prop_map(move |(x, y)| Ast::Add(b(x), b(y)))
-                    .boxed(),
-            ),
-            (
-                3,
-                (inner.clone(), inner.clone())
-                    .prop_map(move |(x, y)| Ast::Sub(b(x), b(y)))
-                    .boxed(),
-            ),
-            (
-                4,
-                (inner.clone(), inner.clone())
-                    .prop_map(move |(x, y)| Ast::Mul(b(x), b(y)))
-                    .boxed(),
-            ),
-            (
-                2,
-                (inner.clone(), inner.clone())
-                    .prop_map(move |(x, y)| Ast::Div(b(x), b(y)))
-                    .boxed(),
-            ),
-            (1, inner.clone().prop_map(move |x| Ast::Neg(b(x))).boxed()),
+        type Weighted = (u32, BoxedStrategy<Ast>);
+        let unary = |w: u32, op: fn(Box<Ast>) -> Ast| -> Weighted {
+            (w, inner.clone().prop_map(move |x| op(b(x))).boxed())
+        };
+        let binary = |w: u32, op: fn(Box<Ast>, Box<Ast>) -> Ast| -> Weighted {
+            let pair = (inner.clone(), inner.clone());
+            (w, pair.prop_map(move |(x, y)| op(b(x), b(y))).boxed())
+        };
+        let mut options: Vec<Weighted> = vec![
+            binary(4, Ast::Add),
+            binary(3, Ast::Sub),
+            binary(4, Ast::Mul),
+            binary(2, Ast::Div),
+            unary(1, Ast::Neg),
             (
                 2,
                 (inner.clone(), 0i32..=4)
@@ -105,21 +93,16 @@ pub fn ast(smooth: bool) -> BoxedStrategy<Ast> {
                     .prop_map(move |(x, p, q)| Ast::PowQ(b(x), p, q))
                     .boxed(),
             ),
-            (2, inner.clone().prop_map(move |x| Ast::Sin(b(x))).boxed()),
-            (2, inner.clone().prop_map(move |x| Ast::Cos(b(x))).boxed()),
-            (1, inner.clone().prop_map(move |x| Ast::Exp(b(x))).boxed()),
-            (1, inner.clone().prop_map(move |x| Ast::Ln(b(x))).boxed()),
-            (
-                1,
-                (inner.clone(), inner.clone())
-                    .prop_map(move |(x, y)| Ast::Atan2(b(x), b(y)))
-                    .boxed(),
-            ),
-            (1, inner.clone().prop_map(move |x| Ast::Sqrt(b(x))).boxed()),
+            unary(2, Ast::Sin),
+            unary(2, Ast::Cos),
+            unary(1, Ast::Exp),
+            unary(1, Ast::Ln),
+            binary(1, Ast::Atan2),
+            unary(1, Ast::Sqrt),
         ];
         if !smooth {
-            options.push((1, inner.clone().prop_map(move |x| Ast::Abs(b(x))).boxed()));
-            options.push((1, inner.clone().prop_map(move |x| Ast::Clamp(b(x))).boxed()));
+            options.push(unary(1, Ast::Abs));
+            options.push(unary(1, Ast::Clamp));
         }
         proptest::strategy::Union::new_weighted(options)
     })

@@ -1,31 +1,12 @@
 //! Seed 002, Chen's Table 1: the Earth-to-body direction-cosine matrix
 //! `L_B-E` as printed against the product of the three elementary rotations
-//! (ψ about z, then θ about y, then φ about x), derived here by matrix
-//! multiplication. Row 2 is printed with `sin ψ` in two places where the
-//! rotation has `cos ψ` (docs/paper-notes.md, seed 002).
+//! (ψ about z, then θ about y, then φ about x), the reference's
+//! `dcm_body_from_inertial`. Row 2 is printed with `sin ψ` in two places
+//! where the rotation has `cos ψ` (docs/paper-notes.md, seed 002).
+
+use kanegen_tests::reference::rigid_body::dcm_body_from_inertial;
 
 type M3 = [[f64; 3]; 3];
-
-fn mul(a: &M3, b: &M3) -> M3 {
-    let mut c = [[0.0; 3]; 3];
-    for (i, row) in c.iter_mut().enumerate() {
-        for (j, cij) in row.iter_mut().enumerate() {
-            *cij = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    c
-}
-
-/// Earth to body: `R_x(φ) R_y(θ) R_z(ψ)`, each a passive rotation.
-fn rotations(theta: f64, phi: f64, psi: f64) -> M3 {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = psi.sin_cos();
-    let rx = [[1.0, 0.0, 0.0], [0.0, cf, sf], [0.0, -sf, cf]];
-    let ry = [[ct, 0.0, -st], [0.0, 1.0, 0.0], [st, 0.0, ct]];
-    let rz = [[cp, sp, 0.0], [-sp, cp, 0.0], [0.0, 0.0, 1.0]];
-    mul(&rx, &mul(&ry, &rz))
-}
 
 /// Table 1's `L_B-E` transcribed as printed (`fixed = false`), or with the
 /// two `sin ψ` of row 2 read as `cos ψ` (`fixed = true`).
@@ -65,7 +46,10 @@ fn max_abs_diff(a: &M3, b: &M3) -> f64 {
 #[test]
 fn corrected_row_two_is_the_rotation_product() {
     for (theta, phi, psi) in angles() {
-        let d = max_abs_diff(&table1(theta, phi, psi, true), &rotations(theta, phi, psi));
+        let d = max_abs_diff(
+            &table1(theta, phi, psi, true),
+            &dcm_body_from_inertial(phi, theta, psi),
+        );
         assert!(
             d < 1e-15,
             "corrected Table 1 differs by {d} at ({theta}, {phi}, {psi})"

@@ -40,17 +40,6 @@ fn worst_difference<const N: usize, const M: usize>(
     worst
 }
 
-/// A random state, every entry in ±2 but entry `narrow` in ±`bound`.
-fn random_state<const N: usize>(rng: &mut TestRng, narrow: usize, bound: f64) -> [f64; N] {
-    std::array::from_fn(|i| {
-        if i == narrow {
-            rng.uniform(-bound, bound)
-        } else {
-            rng.uniform(-2.0, 2.0)
-        }
-    })
-}
-
 /// The rolling disc's state as its `q` (5) and `u` (3).
 fn disc_split(s: &[f64; 8]) -> ([f64; 5], [f64; 3]) {
     ([s[0], s[1], s[2], s[3], s[4]], [s[5], s[6], s[7]])
@@ -63,7 +52,7 @@ fn rigid_body_jacobians_match_central_differences() {
     let mut rng = TestRng::new(0x5eed_1ac0);
     let (mut worst_state, mut worst_input) = (Worst::new(), Worst::new());
     for _ in 0..50 {
-        let x: [f64; 12] = random_state(&mut rng, 4, 1.2); // θ off ±π/2
+        let x: [f64; 12] = rng.array_narrowed(2.0, 4, 1.2); // θ off ±π/2
         let inputs: [f64; 6] = std::array::from_fn(|_| rng.uniform(-5.0, 5.0));
         let (q, u) = split(&x);
         let f_state = |x: &[f64; 12]| {
@@ -95,7 +84,7 @@ fn rolling_disc_state_jacobian_matches_central_differences() {
     let mut rng = TestRng::new(0x1ac0_b1a5);
     let mut worst = Worst::new();
     for _ in 0..50 {
-        let s: [f64; 8] = random_state(&mut rng, 1, 1.0);
+        let s: [f64; 8] = rng.array_narrowed(2.0, 1, 1.0);
         let (q, u) = disc_split(&s);
         let got =
             rolling_disc::jacobian_state(0.0, &q, &u, &p, &[], &[]).expect("positive definite");

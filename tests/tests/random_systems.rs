@@ -224,11 +224,7 @@ fn random_system(seed: u64) -> System {
             let (ft, fv) = vec3(&mut rng, -5.0, 5.0);
             let body_axes = rng.uniform(0.0, 1.0) < 0.5;
             writeln!(geometry, "point A{b} = O{b} + {} in B{b};", list(&at)).unwrap();
-            let frame = if body_axes {
-                format!("B{b}")
-            } else {
-                "N".into()
-            };
+            let frame = load_frame(body_axes, b);
             writeln!(loads, "force on A{b}: {} in {frame};", list(&ft)).unwrap();
             link.loads.push(Load::Force {
                 at: av,
@@ -239,11 +235,7 @@ fn random_system(seed: u64) -> System {
         if rng.uniform(0.0, 1.0) < 0.5 {
             let (tt, tv) = vec3(&mut rng, -2.0, 2.0);
             let body_axes = rng.uniform(0.0, 1.0) < 0.5;
-            let frame = if body_axes {
-                format!("B{b}")
-            } else {
-                "N".into()
-            };
+            let frame = load_frame(body_axes, b);
             writeln!(loads, "torque on B{b}: {} in {frame};", list(&tt)).unwrap();
             link.loads.push(Load::Torque {
                 torque: tv,
@@ -352,6 +344,15 @@ fn check_systems(seeds: impl Iterator<Item = u64>) -> (Worst, Worst, usize, usiz
         }
     }
     (worst_m, worst_f, dofs, max_dof)
+}
+
+/// The frame a random load is given in: body `b`'s axes or `N`.
+fn load_frame(body_axes: bool, b: usize) -> String {
+    if body_axes {
+        format!("B{b}")
+    } else {
+        "N".into()
+    }
 }
 
 #[test]

@@ -86,4 +86,19 @@ impl TestRng {
             self.uniform(lo, hi),
         ]
     }
+
+    /// `N` independent uniforms in `[−bound, bound)`, entry `narrow` in
+    /// `[−narrow_bound, narrow_bound)` (a lean or pitch angle kept off a
+    /// singularity), drawn in order.
+    pub fn array_narrowed<const N: usize>(
+        &mut self,
+        bound: f64,
+        narrow: usize,
+        narrow_bound: f64,
+    ) -> [f64; N] {
+        std::array::from_fn(|i| {
+            let b = if i == narrow { narrow_bound } else { bound };
+            self.uniform(-b, b)
+        })
+    }
 }

@@ -283,14 +283,7 @@ mod tests {
         let d = disc();
         let mut rng = TestRng::new(21);
         for _ in 0..50 {
-            let mut s = [0.0; 8];
-            for (i, x) in s.iter_mut().enumerate() {
-                *x = if i == 1 {
-                    rng.uniform(-1.0, 1.0)
-                } else {
-                    rng.uniform(-3.0, 3.0)
-                };
-            }
+            let s: [f64; 8] = rng.array_narrowed(3.0, 1, 1.0);
             let v = centre_velocity(&d, &s);
             let w = omega_n(&d, &s);
             let o = orientation(&s);
@@ -348,14 +341,7 @@ mod tests {
         let d = disc();
         let mut rng = TestRng::new(33);
         for _ in 0..100 {
-            let mut s = [0.0; 8];
-            for (i, x) in s.iter_mut().enumerate() {
-                *x = if i == 1 {
-                    rng.uniform(-1.2, 1.2)
-                } else {
-                    rng.uniform(-5.0, 5.0)
-                };
-            }
+            let s: [f64; 8] = rng.array_narrowed(5.0, 1, 1.2);
             let low = lowest_point(&d, &s);
             assert!(
                 low[2].abs() < 1e-12
