@@ -11,7 +11,7 @@
 
 use kanegen_loops::{Outcome, Sink, Skip};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 /// The flight computer's target.
@@ -37,22 +37,32 @@ pub fn nested_target_dir() -> PathBuf {
 /// Runs cargo on the firmware workspace; panics with its output on failure.
 pub fn cargo(args: &[&str]) {
     let manifest = repo_root().join("firmware/Cargo.toml");
-    let out = Command::new(env!("CARGO"))
-        .args(args)
-        .arg("--manifest-path")
-        .arg(&manifest)
-        .env("CARGO_TARGET_DIR", nested_target_dir())
-        // v0 mangling names each monomorphisation (`udot::<f32>`), so that
-        // the symbol sizes can be told apart per precision
-        .env("CARGO_ENCODED_RUSTFLAGS", "-Csymbol-mangling-version=v0")
-        .env_remove("RUSTFLAGS")
+    run_checked(
+        Command::new(env!("CARGO"))
+            .args(args)
+            .arg("--manifest-path")
+            .arg(&manifest)
+            .env("CARGO_TARGET_DIR", nested_target_dir())
+            // v0 mangling names each monomorphisation (`udot::<f32>`), so that
+            // the symbol sizes can be told apart per precision
+            .env("CARGO_ENCODED_RUSTFLAGS", "-Csymbol-mangling-version=v0")
+            .env_remove("RUSTFLAGS"),
+        &format!("cargo {args:?}"),
+    );
+}
+
+/// Runs `cmd` to its end and returns its output, asserting that it started
+/// and succeeded (a failure names `what` and shows its stderr).
+pub fn run_checked(cmd: &mut Command, what: &str) -> Output {
+    let out = cmd
         .output()
-        .expect("cargo runs");
+        .unwrap_or_else(|e| panic!("{what} does not start: {e}"));
     assert!(
         out.status.success(),
-        "cargo {args:?} failed:\n{}",
+        "{what} failed:\n{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    out
 }
 
 /// Builds the release firmware (with `features`) and returns its ELF.

@@ -6,7 +6,9 @@
 //! kernels'. The error paths (null pointer, non-positive pivot, nothing
 //! written) are checked from C too, misaligned pointers from Rust.
 
-use kanegen_firmware_host::{call_entry, cargo, nested_target_dir, repo_root, vector_deviation};
+use kanegen_firmware_host::{
+    call_entry, cargo, nested_target_dir, repo_root, run_checked, vector_deviation,
+};
 use kanegen_kernels::c_abi::{self, Entry};
 use kanegen_loops::setup;
 use std::collections::HashMap;
@@ -149,31 +151,26 @@ fn c_program_calls_every_kernel_and_matches_rust() {
     std::fs::write(&c, &src).expect("the C program is written");
     let include = repo_root().join("generated/include");
     let exe = dir.join("main");
-    let out = Command::new("gcc")
-        .args([
-            "-std=c99",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-pedantic",
-            "-O1",
-        ])
-        .arg("-I")
-        .arg(&include)
-        .arg(&c)
-        .arg(&lib)
-        .args(native_libs())
-        .arg("-o")
-        .arg(&exe)
-        .output()
-        .expect("gcc runs");
-    assert!(
-        out.status.success(),
-        "gcc failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
+    run_checked(
+        Command::new("gcc")
+            .args([
+                "-std=c99",
+                "-Wall",
+                "-Wextra",
+                "-Werror",
+                "-pedantic",
+                "-O1",
+            ])
+            .arg("-I")
+            .arg(&include)
+            .arg(&c)
+            .arg(&lib)
+            .args(native_libs())
+            .arg("-o")
+            .arg(&exe),
+        "gcc",
     );
-    let run = Command::new(&exe).output().expect("the C program runs");
-    assert!(run.status.success(), "the C program failed");
+    let run = run_checked(&mut Command::new(&exe), "the C program");
     let text = String::from_utf8(run.stdout).expect("text");
 
     // the error paths
@@ -323,24 +320,20 @@ fn c_program_calls_every_kernel_and_matches_rust() {
             "#include \"kanegen.h\"\nint main() { return KANEGEN_OK; }\n",
         )
         .expect("written");
-        let out = Command::new("g++")
-            .args([
-                "-std=c++11",
-                "-Wall",
-                "-Wextra",
-                "-Werror",
-                "-pedantic",
-                "-fsyntax-only",
-            ])
-            .arg("-I")
-            .arg(&include)
-            .arg(&cpp)
-            .output()
-            .expect("g++ runs");
-        assert!(
-            out.status.success(),
-            "the header is not valid C++:\n{}",
-            String::from_utf8_lossy(&out.stderr)
+        run_checked(
+            Command::new("g++")
+                .args([
+                    "-std=c++11",
+                    "-Wall",
+                    "-Wextra",
+                    "-Werror",
+                    "-pedantic",
+                    "-fsyntax-only",
+                ])
+                .arg("-I")
+                .arg(&include)
+                .arg(&cpp),
+            "g++ on the header as C++",
         );
     }
 }
