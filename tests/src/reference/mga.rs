@@ -586,7 +586,6 @@ pub fn energy(p: &MgaParams, state: &[f64; 12], morph: &Morphing) -> f64 {
     e
 }
 
-/// What the tests of this module and of `mga_paper` draw.
 #[cfg(test)]
 pub(crate) mod draws {
     //! Shared by the tests of [`super`] and of `reference::mga_paper`: the
