@@ -332,15 +332,18 @@ fn longitudinal_reduction() {
             ..Aero::NONE
         };
         let (q, uu) = split(&s);
-        let acc = mga_symmetric::udot(
-            0.0,
-            &q,
-            &uu,
-            &kp,
-            &symmetric_specified(&morph),
-            &kernel_inputs(&aero),
-        )
-        .expect("positive definite");
+        let symmetric_udot = |m: &Morphing| {
+            mga_symmetric::udot(
+                0.0,
+                &q,
+                &uu,
+                &kp,
+                &symmetric_specified(m),
+                &kernel_inputs(&aero),
+            )
+            .expect("positive definite")
+        };
+        let acc = symmetric_udot(&morph);
         let sp = SymmetricSpan::from_morphing(&p, &morph);
         let f_alpha = paper::f_alpha(&p, &sp, theta, u, r, acc[1], aero.mz);
         worst_f_alpha.record(rel_err(acc[5], f_alpha, 1e-6));
@@ -349,15 +352,7 @@ fn longitudinal_reduction() {
         // morphing ones vanish
         morph.delta_dot = [0.0; 4];
         morph.delta_ddot = [0.0; 4];
-        let acc = mga_symmetric::udot(
-            0.0,
-            &q,
-            &uu,
-            &kp,
-            &symmetric_specified(&morph),
-            &kernel_inputs(&aero),
-        )
-        .expect("positive definite");
+        let acc = symmetric_udot(&morph);
         let alpha_dot = (v * acc[0] - u * acc[1]) / (u * u + v * v);
         let f_r = alpha_dot - r;
         let m = p.total_mass();
