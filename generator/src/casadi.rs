@@ -13,15 +13,13 @@
 //! kernels are not checked here: a non-positive pivot gives NaN or a wrong
 //! value instead of `Err`.
 
-use crate::emit::{KernelSpec, Shape};
+use crate::emit::{KernelForm, KernelSpec, Shape};
 use crate::expr::Func;
 use crate::files::{GeneratedFile, Layout};
 use crate::lower::{Op, Program};
 use crate::lowered::LoweredModel;
+use crate::sympy::{self, py_str, MAX_INLINE_DEPTH};
 use std::fmt::Write;
-
-/// Deepest expression inlined into another before it gets its own variable.
-const MAX_INLINE_DEPTH: u32 = 12;
 
 /// A Python float literal that reads back as the same f64.
 fn float(x: f64) -> String {
@@ -38,21 +36,6 @@ fn float(x: f64) -> String {
             s
         }
     }
-}
-
-/// A Python string literal (UTF-8 source; only `\\` and `"` escaped).
-fn py_str(s: &str) -> String {
-    let mut out = String::from("\"");
-    for ch in s.chars() {
-        match ch {
-            '\\' => out.push_str("\\\\"),
-            '"' => out.push_str("\\\""),
-            '\n' => out.push_str("\\n"),
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
 }
 
 fn func(f: Func) -> &'static str {
@@ -134,6 +117,16 @@ fn kernel_body(spec: &KernelSpec, program: &Program, out: &mut String) {
         let _ = writeln!(out, "        {v},");
     }
     let _ = writeln!(out, "    ]");
+    if spec.form == KernelForm::LoopedSolve {
+        // M (row-major) then f: u̇ = M⁻¹ f (the Rust kernel's looped LDLᵀ)
+        let n = spec.shape.len();
+        let _ = writeln!(
+            out,
+            "    return ca.solve(_matrix(out[:{nn}], {n}, {n}), _vector(out[{nn}:]))",
+            nn = n * n
+        );
+        return;
+    }
     match spec.shape {
         Shape::Matrix(r, c) => {
             let _ = writeln!(out, "    return _matrix(out, {r}, {c})");
@@ -159,11 +152,8 @@ fn arguments(spec: &KernelSpec) -> String {
 }
 
 fn shape(s: Shape) -> String {
-    match s {
-        Shape::Scalar => "(1, 1)".into(),
-        Shape::Vector(n) => format!("({n}, 1)"),
-        Shape::Matrix(r, c) => format!("({r}, {c})"),
-    }
+    let (rows, cols) = sympy::shape(s);
+    format!("({rows}, {cols})")
 }
 
 /// `casadi/<model>.py`: the model's kernels from their lowered programs
@@ -197,9 +187,12 @@ pub fn module(layout: &Layout, lowered: &LoweredModel<'_>) -> GeneratedFile {
         module = layout.module_rs(&model.name),
         manifest = layout.manifest(&model.name),
     );
-    let _ = writeln!(s, "import casadi as ca\n");
-    let _ = writeln!(s, "MODEL = {}", py_str(&model.name));
-    let _ = writeln!(s, "DECLARATION_HASH = {}", py_str(&model.declaration_hash));
+    sympy::module_identity(
+        &mut s,
+        "import casadi as ca",
+        &model.name,
+        &model.declaration_hash,
+    );
     let _ = writeln!(
         s,
         "# kernel: (arguments as (name, length, scalar), result shape)"

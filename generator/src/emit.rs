@@ -12,6 +12,7 @@
 //! library).
 
 use crate::expr::{Context, Expr, Func, Symbol};
+pub use crate::looped::KernelForm;
 use crate::lower::{lower, GuardError, LowerError, Op, Program};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -74,6 +75,17 @@ pub struct KernelSpec {
     /// for configuration-dependent denominators (`SingularConfiguration`),
     /// with τ the [`crate::lower::Tolerance`] symbols.
     pub guards: Vec<Expr>,
+    /// How the result comes from the outputs: they are the result
+    /// (`Straight`), or M and f of a looped solve ([`crate::looped`]).
+    pub form: KernelForm,
+}
+
+impl KernelSpec {
+    /// Whether the kernel returns a `Result`: it has guards, or it is a
+    /// looped solve (whose pivots are checked in the loop).
+    pub fn fallible(&self) -> bool {
+        !self.guards.is_empty() || self.form == KernelForm::LoopedSolve
+    }
 }
 
 /// A kernel that concatenates the vector results of other kernels of the
@@ -118,6 +130,14 @@ pub enum EmitError {
     Reserved {
         /// the kernel
         kernel: String,
+    },
+    /// A looped-solve kernel ([`crate::looped`]) could not be emitted.
+    #[error("kernel `{kernel}`: looped solve: {reason}")]
+    Looped {
+        /// the kernel
+        kernel: String,
+        /// what was wrong
+        reason: String,
     },
     /// The output count does not match the shape.
     #[error("kernel `{kernel}`: {got} outputs for a result of {want}")]
@@ -253,6 +273,9 @@ fn method(f: Func) -> &'static str {
 
 /// Lowers and emits one kernel.
 pub fn emit_kernel(ctx: &Context, spec: &KernelSpec) -> Result<EmittedKernel, EmitError> {
+    if spec.form == KernelForm::LoopedSolve {
+        return crate::looped::emit(ctx, spec);
+    }
     if spec.outputs.len() != spec.shape.len() {
         return Err(EmitError::Shape {
             kernel: spec.name.clone(),
@@ -658,7 +681,7 @@ pub fn emit_composite(
         }
     }
     let call_args: Vec<syn::Ident> = arg_names.iter().map(|n| format_ident!("{}", n)).collect();
-    let fallible = parts.iter().any(|p| !p.guards.is_empty());
+    let fallible = parts.iter().any(|p| p.fallible());
     let mut stmts = Vec::new();
     let mut values = Vec::new();
     for (k, part) in parts.iter().enumerate() {
@@ -675,7 +698,7 @@ pub fn emit_composite(
         }
         let names: Vec<syn::Ident> = (0..len).map(|i| format_ident!("p{}_{}", k, i)).collect();
         let f = format_ident!("{}", part.name);
-        let call = if part.guards.is_empty() {
+        let call = if !part.fallible() {
             quote!(#f(#(#call_args),*))
         } else {
             quote!(#f(#(#call_args),*)?)

@@ -27,7 +27,7 @@
 //! (`rhs`) are their parts stacked. The LDLᵀ pivot guards of the Rust kernels
 //! are not checked.
 
-use crate::emit::{KernelSpec, Shape};
+use crate::emit::{KernelForm, KernelSpec, Shape};
 use crate::expr::{Context, Expr, Func, Node, Symbol};
 use crate::files::{GeneratedFile, Layout};
 use crate::model::Model;
@@ -37,7 +37,7 @@ use std::fmt::Write;
 
 /// Deepest expression inlined into another before it gets its own variable
 /// (keeps the nesting far below Python's parser limits).
-const MAX_INLINE_DEPTH: u32 = 12;
+pub(crate) const MAX_INLINE_DEPTH: u32 = 12;
 
 /// Python keywords and the names the module's function uses itself.
 const RESERVED: [&str; 40] = [
@@ -52,8 +52,9 @@ pub fn included(spec: &KernelSpec) -> bool {
     !spec.name.starts_with("jacobian_")
 }
 
-/// A Python string literal (only `\\`, `"` and newlines escaped).
-fn py_str(s: &str) -> String {
+/// A Python string literal (only `\\`, `"` and newlines escaped); the
+/// CasADi module writes its strings with it too.
+pub(crate) fn py_str(s: &str) -> String {
     let mut out = String::from("\"");
     for ch in s.chars() {
         match ch {
@@ -65,6 +66,14 @@ fn py_str(s: &str) -> String {
     }
     out.push('"');
     out
+}
+
+/// A Python module's import line, then its `MODEL` and `DECLARATION_HASH`
+/// constants (the CasADi module starts the same way).
+pub(crate) fn module_identity(s: &mut String, import: &str, name: &str, hash: &str) {
+    let _ = writeln!(s, "{import}\n");
+    let _ = writeln!(s, "MODEL = {}", py_str(name));
+    let _ = writeln!(s, "DECLARATION_HASH = {}", py_str(hash));
 }
 
 /// A number as a SymPy-valued Python expression (exact where it is exact).
@@ -231,7 +240,8 @@ fn build(ctx: &Context, roots: &[Expr], names: &HashMap<Symbol, String>) -> (Str
     (body, roots)
 }
 
-fn shape(s: Shape) -> (usize, usize) {
+/// A kernel shape as (rows, columns).
+pub(crate) fn shape(s: Shape) -> (usize, usize) {
     match s {
         Shape::Scalar => (1, 1),
         Shape::Vector(n) => (n, 1),
@@ -265,9 +275,12 @@ pub fn module(layout: &Layout, model: &Model) -> GeneratedFile {
         module_rs = layout.module_rs(&model.name),
         manifest = layout.manifest(&model.name),
     );
-    let _ = writeln!(s, "import sympy as sp\n");
-    let _ = writeln!(s, "MODEL = {}", py_str(&model.name));
-    let _ = writeln!(s, "DECLARATION_HASH = {}", py_str(&model.declaration_hash));
+    module_identity(
+        &mut s,
+        "import sympy as sp",
+        &model.name,
+        &model.declaration_hash,
+    );
     let _ = writeln!(s, "# argument group: manifest names, in order");
     let _ = writeln!(s, "ARGUMENTS = {{");
     for (g, _, syms) in &groups {
@@ -351,6 +364,19 @@ pub fn module(layout: &Layout, model: &Model) -> GeneratedFile {
     for k in &kernels {
         let (r, c) = shape(k.shape);
         let n = k.outputs.len();
+        if k.form == KernelForm::LoopedSolve {
+            // M (row-major) then f: u̇ = M⁻¹ f (the Rust kernel's looped LDLᵀ)
+            let nn = n - r;
+            let m_items = texts[at..at + nn].join(",\n        ");
+            let f_items = texts[at + nn..at + n].join(",\n        ");
+            at += n;
+            let _ = writeln!(
+                s,
+                "    out[{}] = sp.Matrix({r}, {r}, [\n        {m_items},\n    ]).LUsolve(sp.Matrix({r}, 1, [\n        {f_items},\n    ]))",
+                py_str(&k.name)
+            );
+            continue;
+        }
         let items = texts[at..at + n].join(",\n        ");
         at += n;
         let _ = writeln!(
