@@ -12,7 +12,16 @@
 //! library).
 
 use crate::expr::{Context, Expr, Func, Symbol};
-pub use crate::looped::KernelForm;
+/// How a kernel's result is computed from its outputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum KernelForm {
+    /// The outputs are the result (every kernel but a large model's `udot`).
+    #[default]
+    Straight,
+    /// The outputs are M (row-major) then f; the result is M⁻¹ f by the
+    /// looped LDLᵀ (`real::ldlt_solve`; the `looped` module).
+    LoopedSolve,
+}
 use crate::lower::{lower, GuardError, LowerError, Op, Program};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -76,7 +85,7 @@ pub struct KernelSpec {
     /// with τ the [`crate::lower::Tolerance`] symbols.
     pub guards: Vec<Expr>,
     /// How the result comes from the outputs: they are the result
-    /// (`Straight`), or M and f of a looped solve ([`crate::looped`]).
+    /// (`Straight`), or M and f of a looped solve (the `looped` module).
     pub form: KernelForm,
 }
 
@@ -131,7 +140,7 @@ pub enum EmitError {
         /// the kernel
         kernel: String,
     },
-    /// A looped-solve kernel ([`crate::looped`]) could not be emitted.
+    /// A looped-solve kernel (the `looped` module) could not be emitted.
     #[error("kernel `{kernel}`: looped solve: {reason}")]
     Looped {
         /// the kernel
@@ -274,7 +283,7 @@ fn method(f: Func) -> &'static str {
 /// Lowers and emits one kernel.
 pub fn emit_kernel(ctx: &Context, spec: &KernelSpec) -> Result<EmittedKernel, EmitError> {
     if spec.form == KernelForm::LoopedSolve {
-        return crate::looped::emit(ctx, spec);
+        return emit_looped_solve(ctx, spec);
     }
     if spec.outputs.len() != spec.shape.len() {
         return Err(EmitError::Shape {
@@ -767,4 +776,64 @@ pub fn format_file(header: &str, prelude: TokenStream, kernels: Vec<syn::ItemFn>
     }
     out.push_str(&prettyplease::unparse(&file));
     out
+}
+
+/// Emits a [`KernelForm::LoopedSolve`] kernel: the straight-line program
+/// of M and f (as `emit_kernel` emits any kernel, here of shape
+/// `Matrix(n + 1, n)`: M's rows then f), bound to two local arrays, then
+/// `crate::real::ldlt_solve(&mut mass, &mut forcing)?` and `Ok(forcing)`.
+fn emit_looped_solve(ctx: &Context, spec: &KernelSpec) -> Result<EmittedKernel, EmitError> {
+    let looped_error = |reason: &str| EmitError::Looped {
+        kernel: spec.name.clone(),
+        reason: reason.into(),
+    };
+    let Shape::Vector(n) = spec.shape else {
+        return Err(looped_error("its result is not a vector"));
+    };
+    if spec.outputs.len() != n * n + n {
+        return Err(EmitError::Shape {
+            kernel: spec.name.clone(),
+            got: spec.outputs.len(),
+            want: n * n + n,
+        });
+    }
+    let system = KernelSpec {
+        shape: Shape::Matrix(n + 1, n),
+        form: KernelForm::Straight,
+        ..spec.clone()
+    };
+    let EmittedKernel { mut item, program } = emit_kernel(ctx, &system)?;
+    let value = match item.block.stmts.pop() {
+        Some(syn::Stmt::Expr(e, None)) => e,
+        _ => return Err(looped_error("no result expression")),
+    };
+    // `Ok([..])` when the straight-line part has guards
+    let value = match value {
+        syn::Expr::Call(call) if matches!(&*call.func, syn::Expr::Path(p) if p.path.is_ident("Ok")) => {
+            call.args
+                .into_iter()
+                .next()
+                .ok_or_else(|| looped_error("an empty `Ok`"))?
+        }
+        e => e,
+    };
+    let syn::Expr::Array(rows) = value else {
+        return Err(looped_error("the result is not an array"));
+    };
+    let mut rows: Vec<syn::Expr> = rows.elems.into_iter().collect();
+    let forcing = rows.pop().ok_or_else(|| looped_error("no forcing row"))?;
+    let nl = proc_macro2::Literal::usize_unsuffixed(n);
+    // the arrays are bound after every `let` of the program (shadowing an
+    // input of the same name is harmless: their initialisers see the input)
+    let tail: Vec<syn::Stmt> = syn::parse_quote! {
+        let mut mass: [[T; #nl]; #nl] = [#(#rows),*];
+        let mut forcing: [T; #nl] = #forcing;
+        crate::real::ldlt_solve(&mut mass, &mut forcing)?;
+    };
+    item.block.stmts.extend(tail);
+    item.block
+        .stmts
+        .push(syn::Stmt::Expr(syn::parse_quote!(Ok(forcing)), None));
+    item.sig.output = syn::parse_quote!(-> Result<[T; #nl], crate::real::KernelError>);
+    Ok(EmittedKernel { item, program })
 }

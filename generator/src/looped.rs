@@ -17,21 +17,12 @@
 //! dₖ − 64 ε·Mₖₖ > 0 (NaN fails), k the speed. Its other guards (singular
 //! configurations) stay in the straight-line part, before M and f.
 
-use crate::emit::{emit_kernel, EmitError, EmittedKernel, KernelSpec, Shape};
-use crate::expr::{Context, Expr};
+use crate::emit::{KernelSpec, Shape};
+use crate::expr::Expr;
 use crate::lower::Tolerance;
 use crate::model::Model;
 
-/// How a kernel's result is computed from its outputs.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum KernelForm {
-    /// The outputs are the result (every kernel but a large model's `udot`).
-    #[default]
-    Straight,
-    /// The outputs are M (row-major) then f; the result is M⁻¹ f by the
-    /// looped LDLᵀ (`real::ldlt_solve`).
-    LoopedSolve,
-}
+pub use crate::emit::KernelForm;
 
 /// Models with at least this many speeds get the looped `udot` (and are
 /// derived without the symbolic LDLᵀ), unless they need u̇ symbolically
@@ -196,66 +187,6 @@ pub fn solve_f64(m: &mut [f64], f: &mut [f64]) -> Result<(), usize> {
         }
     }
     Ok(())
-}
-
-/// Emits a [`KernelForm::LoopedSolve`] kernel: the straight-line program
-/// of M and f (as [`emit_kernel`] emits any kernel, here of shape
-/// `Matrix(n + 1, n)`: M's rows then f), bound to two local arrays, then
-/// `crate::real::ldlt_solve(&mut mass, &mut forcing)?` and `Ok(forcing)`.
-pub fn emit(ctx: &Context, spec: &KernelSpec) -> Result<EmittedKernel, EmitError> {
-    let looped_error = |reason: &str| EmitError::Looped {
-        kernel: spec.name.clone(),
-        reason: reason.into(),
-    };
-    let Shape::Vector(n) = spec.shape else {
-        return Err(looped_error("its result is not a vector"));
-    };
-    if spec.outputs.len() != n * n + n {
-        return Err(EmitError::Shape {
-            kernel: spec.name.clone(),
-            got: spec.outputs.len(),
-            want: n * n + n,
-        });
-    }
-    let system = KernelSpec {
-        shape: Shape::Matrix(n + 1, n),
-        form: KernelForm::Straight,
-        ..spec.clone()
-    };
-    let EmittedKernel { mut item, program } = emit_kernel(ctx, &system)?;
-    let value = match item.block.stmts.pop() {
-        Some(syn::Stmt::Expr(e, None)) => e,
-        _ => return Err(looped_error("no result expression")),
-    };
-    // `Ok([..])` when the straight-line part has guards
-    let value = match value {
-        syn::Expr::Call(call) if matches!(&*call.func, syn::Expr::Path(p) if p.path.is_ident("Ok")) => {
-            call.args
-                .into_iter()
-                .next()
-                .ok_or_else(|| looped_error("an empty `Ok`"))?
-        }
-        e => e,
-    };
-    let syn::Expr::Array(rows) = value else {
-        return Err(looped_error("the result is not an array"));
-    };
-    let mut rows: Vec<syn::Expr> = rows.elems.into_iter().collect();
-    let forcing = rows.pop().ok_or_else(|| looped_error("no forcing row"))?;
-    let nl = proc_macro2::Literal::usize_unsuffixed(n);
-    // the arrays are bound after every `let` of the program (shadowing an
-    // input of the same name is harmless: their initialisers see the input)
-    let tail: Vec<syn::Stmt> = syn::parse_quote! {
-        let mut mass: [[T; #nl]; #nl] = [#(#rows),*];
-        let mut forcing: [T; #nl] = #forcing;
-        crate::real::ldlt_solve(&mut mass, &mut forcing)?;
-    };
-    item.block.stmts.extend(tail);
-    item.block
-        .stmts
-        .push(syn::Stmt::Expr(syn::parse_quote!(Ok(forcing)), None));
-    item.sig.output = syn::parse_quote!(-> Result<[T; #nl], crate::real::KernelError>);
-    Ok(EmittedKernel { item, program })
 }
 
 #[cfg(test)]

@@ -399,19 +399,7 @@ impl System {
         let output_guards = guarded(c, &outputs, &constraint_guards, kin);
         let jac_state_guards = guarded(c, &jac_state, &udot_guards, kin);
         let jac_input_guards = guarded(c, &jac_inputs, &udot_guards, kin);
-        let mut singular_doc = String::new();
-        for k in 0..constraint_guards.len() {
-            singular_doc.push_str(&format!(
-                " `SingularConfiguration {{ index: {k} }}`: pivot {k} of the dependent-speed solve is within √ε of its row's scale."
-            ));
-        }
-        for (k, &d) in kinematic_denominators.iter().enumerate() {
-            singular_doc.push_str(&format!(
-                " `SingularConfiguration {{ index: {} }}`: |{}| ≤ √ε (a denominator of the kinematic equations).",
-                constraint_guards.len() + k,
-                c.display(d)
-            ));
-        }
+        let singular_doc = singular_doc(c, constraint_guards.len(), &kinematic_denominators);
         let guard_doc = format!("`Err(NonPositivePivot {{ index }})` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).{singular_doc}");
         let mut kernels = vec![
             kernel("mass_matrix", "Mass matrix M(q, t) of Kane's equations M u̇ = f (row-major, symmetric).", Shape::Matrix(n, n), m_flat, vec![]),
@@ -496,18 +484,7 @@ impl System {
         }
 
         let groups = self.groups(&eqs, params, inputs);
-        let mut composites = vec![CompositeSpec {
-            name: "rhs".into(),
-            doc: "State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.".into(),
-            parts: vec!["qdot".into(), "udot".into()],
-        }];
-        if has_mass_rates {
-            composites.push(CompositeSpec {
-                name: "rhs_with_mass".into(),
-                doc: "State derivative [q̇; u̇; mass-property rates] of the variable-mass model (calls `qdot`, `udot` and `mass_property_rates`); the caller integrates the mass properties, which the kernels take as parameters.".into(),
-                parts: vec!["qdot".into(), "udot".into(), "mass_property_rates".into()],
-            });
-        }
+        let composites = composites(has_mass_rates);
         // after every kernel, so that no node of theirs moves
         let summary = self.declaration_summary();
         let mechanics = Some(summary.baked(&mut self.ctx, &bake));
@@ -777,4 +754,40 @@ fn guarded(
         }
     }
     g
+}
+
+/// The documentation of the `SingularConfiguration` guards: the
+/// dependent-speed solve's pivots first, then the kinematic denominators.
+fn singular_doc(c: &Context, constraint_pivots: usize, kinematic_denominators: &[Expr]) -> String {
+    let mut doc = String::new();
+    for k in 0..constraint_pivots {
+        doc.push_str(&format!(
+            " `SingularConfiguration {{ index: {k} }}`: pivot {k} of the dependent-speed solve is within √ε of its row's scale."
+        ));
+    }
+    for (k, &d) in kinematic_denominators.iter().enumerate() {
+        doc.push_str(&format!(
+            " `SingularConfiguration {{ index: {} }}`: |{}| ≤ √ε (a denominator of the kinematic equations).",
+            constraint_pivots + k,
+            c.display(d)
+        ));
+    }
+    doc
+}
+
+/// The composite kernels: `rhs`, and `rhs_with_mass` for a variable-mass model.
+fn composites(has_mass_rates: bool) -> Vec<CompositeSpec> {
+    let mut composites = vec![CompositeSpec {
+        name: "rhs".into(),
+        doc: "State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.".into(),
+        parts: vec!["qdot".into(), "udot".into()],
+    }];
+    if has_mass_rates {
+        composites.push(CompositeSpec {
+            name: "rhs_with_mass".into(),
+            doc: "State derivative [q̇; u̇; mass-property rates] of the variable-mass model (calls `qdot`, `udot` and `mass_property_rates`); the caller integrates the mass properties, which the kernels take as parameters.".into(),
+            parts: vec!["qdot".into(), "udot".into(), "mass_property_rates".into()],
+        });
+    }
+    composites
 }
