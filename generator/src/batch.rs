@@ -20,7 +20,7 @@
 mod support;
 pub use support::BATCH_RS;
 
-use crate::emit::{doc_attrs, format_file, inner_doc};
+use crate::emit::{doc_attrs, inner_doc};
 use crate::files::{GeneratedFile, Layout};
 use crate::lowered::{LoweredComposite, LoweredModel};
 use proc_macro2::{TokenStream, TokenTree};
@@ -342,14 +342,7 @@ pub fn model_rs(layout: &Layout, lowered: &LoweredModel<'_>) -> GeneratedFile {
         #doc
         #![allow(non_snake_case, clippy::too_many_arguments)]
     };
-    GeneratedFile {
-        path: layout.batch_rs(&model.name),
-        contents: format_file(
-            &layout.model_header(&model.source, &model.name),
-            tokens,
-            items,
-        ),
-    }
+    crate::rust::model_file(layout, model, layout.batch_rs(&model.name), tokens, items)
 }
 
 /// `src/batch.rs`: the support module and the model modules, from the

@@ -13,7 +13,7 @@
 //! kernels are not checked here: a non-positive pivot gives NaN or a wrong
 //! value instead of `Err`.
 
-use crate::emit::{KernelForm, KernelSpec, Shape};
+use crate::emit::{inlined_depth, KernelForm, KernelSpec, Shape};
 use crate::expr::Func;
 use crate::files::{GeneratedFile, Layout};
 use crate::lower::{Op, Program};
@@ -90,12 +90,7 @@ fn kernel_body(spec: &KernelSpec, program: &Program, out: &mut String) {
             Op::Atan2(y, x) => format!("ca.atan2({}, {})", g(y), g(x)),
             Op::Clamp(x, lo, hi) => format!("_saturate({}, {}, {})", g(x), g(lo), g(hi)),
         };
-        let d = 1 + op
-            .operands()
-            .iter()
-            .map(|&a| depth[a as usize])
-            .max()
-            .unwrap_or(0);
+        let d = inlined_depth(op, &depth);
         if !op.is_leaf() && (uses[i] > 1 || d > MAX_INLINE_DEPTH) {
             let v = format!("v{next}");
             next += 1;

@@ -265,18 +265,24 @@ const PREC_ATOM: u8 = 4;
 /// Deepest expression inlined into another before it gets its own `let`.
 const MAX_INLINE_DEPTH: u32 = 12;
 
+/// How deep `op`'s expression nests once its operands are inlined: one
+/// more than its deepest operand (`depth` by slot, 0 for a slot bound to
+/// a variable).
+pub(crate) fn inlined_depth(op: &Op, depth: &[u32]) -> u32 {
+    1 + op
+        .operands()
+        .iter()
+        .map(|&a| depth[a as usize])
+        .max()
+        .unwrap_or(0)
+}
+
+/// The kernel's method for a function: its own name, but for `clamp`
+/// (the support trait's `saturate`).
 fn method(f: Func) -> &'static str {
     match f {
-        Func::Sin => "sin",
-        Func::Cos => "cos",
-        Func::Tan => "tan",
-        Func::Atan => "atan",
-        Func::Exp => "exp",
-        Func::Ln => "ln",
-        Func::Abs => "abs",
-        Func::Sign => "sign",
-        Func::Atan2 => "atan2",
         Func::Clamp => "saturate",
+        f => f.name(),
     }
 }
 
@@ -424,6 +430,19 @@ fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::Ite
                 e
             }
         };
+        // `a op b` at precedence `prec` (left-associative: `b` binds tighter)
+        macro_rules! infix {
+            ($a:expr, $op:ident, $b:expr, $prec:expr) => {
+                (
+                    binary(
+                        get($a, $prec),
+                        syn::BinOp::$op(Default::default()),
+                        get($b, $prec + 1),
+                    ),
+                    $prec,
+                )
+            };
+        }
         let (e, prec) = match *op {
             Op::Input(k) => (path_expr(input_idents[k as usize].clone()), PREC_ATOM),
             Op::Const(b) => {
@@ -432,38 +451,10 @@ fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::Ite
             }
             Op::Pi => (t_call("PI", vec![]), PREC_ATOM),
             Op::Tolerance(t) => (t_call(t.method(), vec![]), PREC_ATOM),
-            Op::Add(a, b) => (
-                binary(
-                    get(a, PREC_ADD),
-                    syn::BinOp::Add(Default::default()),
-                    get(b, PREC_ADD + 1),
-                ),
-                PREC_ADD,
-            ),
-            Op::Sub(a, b) => (
-                binary(
-                    get(a, PREC_ADD),
-                    syn::BinOp::Sub(Default::default()),
-                    get(b, PREC_ADD + 1),
-                ),
-                PREC_ADD,
-            ),
-            Op::Mul(a, b) => (
-                binary(
-                    get(a, PREC_MUL),
-                    syn::BinOp::Mul(Default::default()),
-                    get(b, PREC_MUL + 1),
-                ),
-                PREC_MUL,
-            ),
-            Op::Div(a, b) => (
-                binary(
-                    get(a, PREC_MUL),
-                    syn::BinOp::Div(Default::default()),
-                    get(b, PREC_MUL + 1),
-                ),
-                PREC_MUL,
-            ),
+            Op::Add(a, b) => infix!(a, Add, b, PREC_ADD),
+            Op::Sub(a, b) => infix!(a, Sub, b, PREC_ADD),
+            Op::Mul(a, b) => infix!(a, Mul, b, PREC_MUL),
+            Op::Div(a, b) => infix!(a, Div, b, PREC_MUL),
             Op::Neg(a) => (negate(get(a, PREC_UNARY + 1)), PREC_UNARY),
             Op::Sqrt(a) => (method_call(get(a, PREC_ATOM), "sqrt", vec![]), PREC_ATOM),
             Op::Powf(a, b) => {
@@ -481,12 +472,7 @@ fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::Ite
                 (method_call(x, "saturate", vec![lo, get(hi, 0)]), PREC_ATOM)
             }
         };
-        let d = 1 + op
-            .operands()
-            .iter()
-            .map(|&a| depth[a as usize])
-            .max()
-            .unwrap_or(0);
+        let d = inlined_depth(op, &depth);
         let guard = guard_index.get(&(i as u32)).copied();
         let shared = !op.is_leaf() && (uses[i] > 1 || guard.is_some() || d > MAX_INLINE_DEPTH);
         let value = if shared {

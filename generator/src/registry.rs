@@ -17,9 +17,43 @@ use quote::{format_ident, quote};
 /// `registry::Evaluation` (every Kane model has them).
 pub const REGISTRY_KERNELS: [&str; 4] = ["mass_matrix", "forcing", "qdot", "udot"];
 
+/// The documentation of each field of `registry::Evaluation`, in the
+/// order of [`REGISTRY_KERNELS`].
+const KERNEL_DOCS: [&str; 4] = [
+    "Mass matrix M, row-major: `n_u × n_u`.",
+    "Forcing f of M u̇ = f: `n_u`.",
+    "q̇: `n_q`.",
+    "u̇ = M⁻¹ f: `n_u`.",
+];
+
 /// The array arguments of `registry::Arguments`, in order; besides them the
 /// kernels may take the scalar `t`.
 pub const REGISTRY_ARRAYS: [&str; 5] = ["q", "u", "params", "specified", "inputs"];
+
+/// The documentation of each of [`REGISTRY_ARRAYS`] in `registry::Arguments`.
+const ARRAY_DOCS: [&str; 5] = [
+    "Generalized coordinates.",
+    "Generalized speeds.",
+    "Runtime parameters.",
+    "Specified functions of time (value, rate, acceleration).",
+    "Inputs.",
+];
+
+/// Documented slice fields `pub <name>: <ty>`, one per name.
+fn slice_fields<const N: usize>(
+    names: [&str; N],
+    docs: [&str; N],
+    ty: TokenStream,
+) -> Vec<TokenStream> {
+    names
+        .iter()
+        .zip(docs)
+        .map(|(name, doc)| {
+            let (name, doc) = (format_ident!("{name}"), doc_attrs(doc));
+            quote!(#(#doc)* pub #name: #ty)
+        })
+        .collect()
+}
 
 /// The registry's view of a model's kernels.
 struct Uniform<'a> {
@@ -334,6 +368,8 @@ pub fn file(layout: &Layout, models: &[String]) -> GeneratedFile {
          typed kernels of each model module instead.",
         layout.manifest("<model>")
     ));
+    let arguments = slice_fields(REGISTRY_ARRAYS, ARRAY_DOCS, quote!(&'a [f64]));
+    let results = slice_fields(REGISTRY_KERNELS, KERNEL_DOCS, quote!(&'a mut [f64]));
     let tokens = quote! {
         #doc
         use crate::real::KernelError;
@@ -343,29 +379,13 @@ pub fn file(layout: &Layout, models: &[String]) -> GeneratedFile {
         pub struct Arguments<'a> {
             /// Time.
             pub t: f64,
-            /// Generalized coordinates.
-            pub q: &'a [f64],
-            /// Generalized speeds.
-            pub u: &'a [f64],
-            /// Runtime parameters.
-            pub params: &'a [f64],
-            /// Specified functions of time (value, rate, acceleration).
-            pub specified: &'a [f64],
-            /// Inputs.
-            pub inputs: &'a [f64],
+            #(#arguments,)*
         }
 
         /// Where an evaluation writes its results.
         #[derive(Debug)]
         pub struct Evaluation<'a> {
-            /// Mass matrix M, row-major: `n_u × n_u`.
-            pub mass_matrix: &'a mut [f64],
-            /// Forcing f of M u̇ = f: `n_u`.
-            pub forcing: &'a mut [f64],
-            /// q̇: `n_q`.
-            pub qdot: &'a mut [f64],
-            /// u̇ = M⁻¹ f: `n_u`.
-            pub udot: &'a mut [f64],
+            #(#results,)*
         }
 
         /// A model's adapter: checks every slice's length, evaluates, writes.

@@ -10,7 +10,7 @@
 use crate::emit::{doc_attrs, format_file, inner_doc};
 use crate::files::{GeneratedFile, Layout};
 use crate::lowered::LoweredModel;
-use crate::model::Group;
+use crate::model::{Group, Model};
 use crate::support::REAL_RS;
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
@@ -44,11 +44,23 @@ pub fn model_module(
         #consts
         #descriptor
     };
+    model_file(layout, model, layout.module_rs(&model.name), tokens, items)
+}
+
+/// One of a model's Rust files, at `path`: the model's header, then the
+/// prelude tokens and the functions, formatted ([`format_file`]).
+pub fn model_file(
+    layout: &Layout,
+    model: &Model,
+    path: String,
+    prelude: TokenStream,
+    items: Vec<syn::ItemFn>,
+) -> GeneratedFile {
     GeneratedFile {
-        path: layout.module_rs(&model.name),
+        path,
         contents: format_file(
             &layout.model_header(&model.source, &model.name),
-            tokens,
+            prelude,
             items,
         ),
     }

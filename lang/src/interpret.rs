@@ -18,15 +18,18 @@ use kanegen::Expr;
 struct Interp {
     s: System,
     model: String,
+    /// Scalar slots, frames and points by the checked model's index
+    /// (`None` until built: they are built in phase order).
     vars: Vec<Option<Expr>>,
     frames: Vec<Option<FrameId>>,
     points: Vec<Option<PointId>>,
-    /// The coordinates, in declaration order (the checked model's
-    /// coordinate index).
-    coordinates: Vec<Expr>,
-    /// The bodies and particles, in declaration order (the checked model's
-    /// body index).
-    bodies: Vec<BodyId>,
+    /// The coordinates, pushed in declaration order (the checked model's
+    /// coordinate index), so every entry is `Some`: one lookup serves all
+    /// the tables (`lookups!`).
+    coordinates: Vec<Option<Expr>>,
+    /// The bodies and particles, pushed in declaration order (the checked
+    /// model's body index).
+    bodies: Vec<Option<BodyId>>,
 }
 
 type R<T> = Result<T, kanegen::Error>;
@@ -48,6 +51,20 @@ fn set<T: Copy>(v: &mut Vec<Option<T>>, i: usize, x: T) {
     }
 }
 
+/// The interpreter's lookups, one per table: `name(i)` is what the build
+/// made of the checked model's index `i`, or the internal error naming it.
+macro_rules! lookups {
+    ($($name:ident: $table:ident -> $t:ty, $what:literal;)*) => {$(
+        fn $name(&self, i: usize) -> R<$t> {
+            self.$table
+                .get(i)
+                .copied()
+                .flatten()
+                .ok_or_else(|| self.internal($what))
+        }
+    )*};
+}
+
 impl Interp {
     /// An inconsistency of the checked model (a bug of the checks, never a
     /// user's mistake): an error, not a panic.
@@ -58,42 +75,12 @@ impl Interp {
         }
     }
 
-    fn var(&self, slot: usize) -> R<Expr> {
-        self.vars
-            .get(slot)
-            .copied()
-            .flatten()
-            .ok_or_else(|| self.internal("a scalar"))
-    }
-
-    fn frame(&self, i: usize) -> R<FrameId> {
-        self.frames
-            .get(i)
-            .copied()
-            .flatten()
-            .ok_or_else(|| self.internal("a frame"))
-    }
-
-    fn point(&self, i: usize) -> R<PointId> {
-        self.points
-            .get(i)
-            .copied()
-            .flatten()
-            .ok_or_else(|| self.internal("a point"))
-    }
-
-    fn coordinate(&self, i: usize) -> R<Expr> {
-        self.coordinates
-            .get(i)
-            .copied()
-            .ok_or_else(|| self.internal("a coordinate"))
-    }
-
-    fn body(&self, i: usize) -> R<BodyId> {
-        self.bodies
-            .get(i)
-            .copied()
-            .ok_or_else(|| self.internal("a body"))
+    lookups! {
+        var: vars -> Expr, "a scalar";
+        frame: frames -> FrameId, "a frame";
+        point: points -> PointId, "a point";
+        coordinate: coordinates -> Expr, "a coordinate";
+        body: bodies -> BodyId, "a body";
     }
 
     fn bin(&mut self, a: &S, b: &S, f: fn(&mut kanegen::Context, Expr, Expr) -> Expr) -> R<Expr> {
@@ -232,7 +219,7 @@ impl Interp {
                 }
                 ScalarKind::Coordinate => {
                     let v = self.s.coordinate(name);
-                    self.coordinates.push(v);
+                    self.coordinates.push(Some(v));
                     set(&mut self.vars, sc.slot, v);
                 }
                 ScalarKind::Speed => {
@@ -254,7 +241,7 @@ impl Interp {
                 ScalarKind::State => {
                     // after every coordinate: its index follows theirs
                     let v = self.s.state(name);
-                    self.coordinates.push(v);
+                    self.coordinates.push(Some(v));
                     set(&mut self.vars, sc.slot, v);
                 }
                 ScalarKind::Specified => {
@@ -377,17 +364,17 @@ impl Interp {
                 };
                 let m = self.scalar(mass)?;
                 let i = self.matrix(inertia)?;
-                let b = match about {
-                    Some(a) => self.s.body_about(name, m, c, f, i, fi, a),
-                    None => self.s.body(name, m, c, f, i, fi),
-                };
-                self.bodies.push(b);
+                let b = self.s.body(name, m, c, f, i, fi);
+                if let Some(a) = about {
+                    self.s.inertia_about(b, a);
+                }
+                self.bodies.push(Some(b));
             }
             Step::Particle { name, mass, at } => {
                 let p = self.point(*at)?;
                 let m = self.scalar(mass)?;
                 let b = self.s.particle(name, m, p);
-                self.bodies.push(b);
+                self.bodies.push(Some(b));
             }
         }
         Ok(())

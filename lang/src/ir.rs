@@ -15,27 +15,39 @@ pub enum Axis {
     Z,
 }
 
-/// A one-argument scalar function.
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-pub enum Func {
-    /// sin
-    Sin,
-    /// cos
-    Cos,
-    /// tan
-    Tan,
-    /// atan
-    Atan,
-    /// exp
-    Exp,
-    /// ln
-    Ln,
-    /// sqrt
-    Sqrt,
-    /// abs
-    Abs,
-    /// sign
-    Sign,
+/// Declares [`Func`] and the name each function is called by in the
+/// language, from one table (so that the two cannot drift apart).
+macro_rules! functions {
+    ($($name:literal => $func:ident,)*) => {
+        /// A one-argument scalar function, called by its name in the
+        /// language ([`Func::named`]).
+        #[derive(Clone, Copy, PartialEq, Eq, Debug)]
+        pub enum Func {
+            $(#[doc = $name] $func,)*
+        }
+
+        impl Func {
+            /// The one-argument function called `name`, if there is one.
+            pub fn named(name: &str) -> Option<Func> {
+                match name {
+                    $($name => Some(Func::$func),)*
+                    _ => None,
+                }
+            }
+        }
+    };
+}
+
+functions! {
+    "sin" => Sin,
+    "cos" => Cos,
+    "tan" => Tan,
+    "atan" => Atan,
+    "exp" => Exp,
+    "ln" => Ln,
+    "sqrt" => Sqrt,
+    "abs" => Abs,
+    "sign" => Sign,
 }
 
 /// A scalar expression.

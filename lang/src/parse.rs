@@ -195,8 +195,7 @@ fn item(input: ParseStream) -> Result<Item> {
         "body" | "particle" | "rotor" => mass_item(input, kw)?,
         "kinematics" => kinematics(input, kw)?,
         "gravity" => {
-            let e = expr(input)?;
-            semi(input)?;
+            let e = last(input)?;
             Item::Gravity(kw, e)
         }
         "force" | "torque" => {
@@ -211,8 +210,7 @@ fn item(input: ParseStream) -> Result<Item> {
             )?;
             let at = name(input, if k == "force" { "a point" } else { "a frame" })?;
             colon(input, "`… on X: vector;`")?;
-            let e = expr(input)?;
-            semi(input)?;
+            let e = last(input)?;
             if k == "force" {
                 Item::Force(kw, at, e)
             } else {
@@ -223,8 +221,7 @@ fn item(input: ParseStream) -> Result<Item> {
             word(input, "constraint", &format!("after `{k}`"))?;
             let l = expr(input)?;
             equals(input, "`… constraint lhs = rhs;`")?;
-            let r = expr(input)?;
-            semi(input)?;
+            let r = last(input)?;
             if k == "motion" {
                 Item::MotionConstraint(kw, l, r)
             } else {
@@ -246,22 +243,19 @@ fn item(input: ParseStream) -> Result<Item> {
             word(input, "at", "(`impulse at E: J;`)")?;
             let at = name(input, "a point")?;
             colon(input, "`impulse at E: J;`")?;
-            let j = expr(input)?;
-            semi(input)?;
+            let j = last(input)?;
             Item::Impulse(kw, at, j)
         }
         "let" => {
             let n = name(input, "the definition's name (`let alpha = atan2(-v, u);`)")?;
             equals(input, "`let alpha = value;`")?;
-            let e = expr(input)?;
-            semi(input)?;
+            let e = last(input)?;
             Item::Let(kw, n, e)
         }
         "output" => {
             let d = decl(input, "the output's name")?;
             equals(input, "`output h \"m\" = value;`")?;
-            let e = expr(input)?;
-            semi(input)?;
+            let e = last(input)?;
             Item::Output(d, e)
         }
         _ => {
@@ -281,22 +275,14 @@ fn auxiliary(input: ParseStream, kw: Ident) -> Result<Item> {
         word(input, "angular", "")?;
         word(input, "velocity", "after `auxiliary angular`")?;
         let f = name(input, "a frame (`auxiliary angular velocity B += …;`)")?;
-        if !input.peek(Token![+=]) {
-            return Err(input.error("expected `+=` (`auxiliary angular velocity B += ua * N.x;`)"));
-        }
-        input.parse::<Token![+=]>()?;
-        let e = expr(input)?;
-        semi(input)?;
+        plus_equals(input, "`auxiliary angular velocity B += ua * N.x;`")?;
+        let e = last(input)?;
         Item::AuxiliaryAngularVelocity(kw, f, e)
     } else if peek_word(input, "velocity") {
         word(input, "velocity", "")?;
         let p = name(input, "a point (`auxiliary velocity S += …;`)")?;
-        if !input.peek(Token![+=]) {
-            return Err(input.error("expected `+=` (`auxiliary velocity S += ua * B.x;`)"));
-        }
-        input.parse::<Token![+=]>()?;
-        let e = expr(input)?;
-        semi(input)?;
+        plus_equals(input, "`auxiliary velocity S += ua * B.x;`")?;
+        let e = last(input)?;
         Item::AuxiliaryVelocity(kw, p, e)
     } else {
         word(
@@ -323,8 +309,7 @@ fn constraint(input: ParseStream, kw: Ident) -> Result<Item> {
         word(input, "on", "(`constraint torque Mz on B: N.z;`)")?;
         let on = name(input, "a frame")?;
         colon(input, "`constraint torque Mz on B: direction;`")?;
-        let direction = expr(input)?;
-        semi(input)?;
+        let direction = last(input)?;
         Item::ConstraintTorque {
             kw,
             magnitude,
@@ -341,8 +326,7 @@ fn constraint(input: ParseStream, kw: Ident) -> Result<Item> {
         word(input, "on", "(`constraint force lam on S: B.x;`)")?;
         let at = name(input, "a point")?;
         colon(input, "`constraint force lam on S: direction;`")?;
-        let direction = expr(input)?;
-        semi(input)?;
+        let direction = last(input)?;
         Item::ConstraintForce {
             kw,
             lambda,
@@ -447,8 +431,7 @@ fn kinematics(input: ParseStream, kw: Ident) -> Result<Item> {
         }
         let lhs = expr(&content)?;
         equals(&content, "`dot(q) = rate;`")?;
-        let rhs = expr(&content)?;
-        semi(&content)?;
+        let rhs = last(&content)?;
         eqs.push(KinEq { lhs, rhs });
     }
     Ok(Item::Kinematics(kw, eqs))
@@ -474,8 +457,7 @@ fn ejection(input: ParseStream, kw: Ident) -> Result<Item> {
     input.parse::<Token![,]>()?;
     word(input, "relative", example)?;
     word(input, "velocity", example)?;
-    let velocity = expr(input)?;
-    semi(input)?;
+    let velocity = last(input)?;
     Ok(Item::Ejection {
         kw,
         body,
@@ -483,6 +465,22 @@ fn ejection(input: ParseStream, kw: Ident) -> Result<Item> {
         rate,
         velocity,
     })
+}
+
+/// The statement's last expression, then its `;`.
+fn last(input: ParseStream) -> Result<Expr> {
+    let e = expr(input)?;
+    semi(input)?;
+    Ok(e)
+}
+
+fn plus_equals(input: ParseStream, example: &str) -> Result<()> {
+    if input.peek(Token![+=]) {
+        input.parse::<Token![+=]>()?;
+        Ok(())
+    } else {
+        Err(input.error(format!("expected `+=` ({example})")))
+    }
 }
 
 fn colon(input: ParseStream, example: &str) -> Result<()> {

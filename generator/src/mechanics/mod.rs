@@ -47,8 +47,8 @@ pub struct FrameId(usize);
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct PointId(usize);
 
-/// A rigid body or particle of a [`System`] (returned by [`System::body`],
-/// [`System::body_about`] and [`System::particle`]).
+/// A rigid body or particle of a [`System`] (returned by [`System::body`]
+/// and [`System::particle`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct BodyId(usize);
 
@@ -561,27 +561,22 @@ impl System {
         BodyId(self.bodies.len() - 1)
     }
 
-    /// Adds a rigid body whose inertia is given about the point `about`
-    /// (e.g. an aircraft's reference point in its plane of symmetry, off the
-    /// mass centre): the central inertia follows by the parallel-axis
-    /// theorem, I_G = I_about − m (|r|² 1 − r rᵀ) with r from `about` to the
-    /// mass centre. Both points must be declared from the same point.
-    #[allow(clippy::too_many_arguments)]
-    pub fn body_about(
-        &mut self,
-        name: &str,
-        mass: Expr,
-        centre: PointId,
-        frame: FrameId,
-        inertia: [[Expr; 3]; 3],
-        inertia_frame: FrameId,
-        about: PointId,
-    ) -> BodyId {
+    /// Declares that the inertia given to [`System::body`] for `body` is
+    /// about the point `about` (e.g. an aircraft's reference point in its
+    /// plane of symmetry, off the mass centre), not about its mass centre:
+    /// the central inertia follows by the parallel-axis theorem,
+    /// I_G = I_about − m (|r|² 1 − r rᵀ) with r from `about` to the mass
+    /// centre. Both points must be declared from the same point.
+    pub fn inertia_about(&mut self, body: BodyId, about: PointId) {
+        let b = &self.bodies[body.0];
+        let (mass, centre, inertia_frame) = (b.mass, b.centre, b.inertia.frame);
+        let inertia = b.inertia.m;
         let r = match self.offset(about, centre) {
             Some(r) => self.vectors().express(&r, inertia_frame),
             None => {
                 self.errors.push(format!(
-                    "body `{name}`: its mass centre `{}` and the point `{}` its inertia is about are not declared from the same point",
+                    "body `{}`: its mass centre `{}` and the point `{}` its inertia is about are not declared from the same point",
+                    self.bodies[body.0].name,
                     self.point_name(centre),
                     self.point_name(about)
                 ));
@@ -596,9 +591,9 @@ impl System {
                 central[i][j] = self.ctx.sub(inertia[i][j], shift[i][j]);
             }
         }
-        let b = self.body(name, mass, centre, frame, central, inertia_frame);
-        self.bodies[b.0].about = Some(about);
-        b
+        let b = &mut self.bodies[body.0];
+        b.inertia.m = central;
+        b.about = Some(about);
     }
 
     /// The position of `to` relative to `from`, when both are declared from
@@ -639,7 +634,7 @@ impl System {
     /// `relative_velocity` relative to it: applies the generalized thrust
     /// (force ṁ·C at the port) and records the ejection for the kernel
     /// `mass_property_rates` (the body's inertia must be declared about a
-    /// reference point, [`System::body_about`]).
+    /// reference point, [`System::inertia_about`]).
     pub fn ejection(&mut self, body: BodyId, at: PointId, rate: Expr, relative_velocity: Vector) {
         let thrust = self.vectors().scale(&relative_velocity, rate);
         self.loads.push(Load::Force(at, thrust));

@@ -331,26 +331,7 @@ impl System {
             (vec![], vec![])
         };
         let looped = d.factors.is_none();
-        let Derived {
-            eqs,
-            m_flat,
-            f,
-            qd,
-            dependent,
-            residuals,
-            outputs,
-            impulse_response,
-            mass_rates,
-            udot,
-            constraint_guards,
-            kinematic_denominators,
-            kinematic_guards,
-            udot_guards,
-            constraint_forces,
-            bake,
-            ..
-        } = d;
-        let (n, nq) = (eqs.speeds.len(), self.q.len());
+        let (n, nq) = (d.eqs.speeds.len(), self.q.len());
         let spec_syms: Vec<Symbol> = self.specified.iter().flatten().copied().collect();
         let arg = |name: &str, symbols: Vec<Symbol>, scalar: bool| ArgSpec {
             name: name.into(),
@@ -360,7 +341,7 @@ impl System {
         let args = vec![
             arg("t", vec![self.t], true),
             arg("q", self.q.clone(), false),
-            arg("u", eqs.speeds.clone(), false),
+            arg("u", d.eqs.speeds.clone(), false),
             arg("params", param_syms, false),
             arg("specified", spec_syms.clone(), false),
             arg("inputs", input_syms.clone(), false),
@@ -381,31 +362,31 @@ impl System {
         // the kinematic guards join a kernel whose outputs divide by one of
         // their denominators (all of them, so that indices are model-wide)
         let kin = (
-            &kinematic_denominators[..],
-            &kinematic_guards[..],
+            &d.kinematic_denominators[..],
+            &d.kinematic_guards[..],
             &self.q[..],
         );
-        let qdot_guards = guarded(c, &qd, &constraint_guards, kin);
+        let qdot_guards = guarded(c, &d.qd, &d.constraint_guards, kin);
         // (the looped `udot` divides by what M and f divide by)
         let udot_guards_k = if looped {
-            let mf: Vec<Expr> = m_flat.iter().chain(&f).copied().collect();
-            guarded(c, &mf, &udot_guards, kin)
+            let mf: Vec<Expr> = d.m_flat.iter().chain(&d.f).copied().collect();
+            guarded(c, &mf, &d.udot_guards, kin)
         } else {
-            guarded(c, &udot, &udot_guards, kin)
+            guarded(c, &d.udot, &d.udot_guards, kin)
         };
-        let dependent_guards = guarded(c, &dependent, &constraint_guards, kin);
-        let force_guards = guarded(c, &constraint_forces, &udot_guards, kin);
-        let impulse_guards = guarded(c, &impulse_response, &udot_guards, kin);
-        let output_guards = guarded(c, &outputs, &constraint_guards, kin);
-        let jac_state_guards = guarded(c, &jac_state, &udot_guards, kin);
-        let jac_input_guards = guarded(c, &jac_inputs, &udot_guards, kin);
-        let singular_doc = singular_doc(c, constraint_guards.len(), &kinematic_denominators);
+        let dependent_guards = guarded(c, &d.dependent, &d.constraint_guards, kin);
+        let force_guards = guarded(c, &d.constraint_forces, &d.udot_guards, kin);
+        let impulse_guards = guarded(c, &d.impulse_response, &d.udot_guards, kin);
+        let output_guards = guarded(c, &d.outputs, &d.constraint_guards, kin);
+        let jac_state_guards = guarded(c, &jac_state, &d.udot_guards, kin);
+        let jac_input_guards = guarded(c, &jac_inputs, &d.udot_guards, kin);
+        let singular_doc = singular_doc(c, d.constraint_guards.len(), &d.kinematic_denominators);
         let guard_doc = format!("`Err(NonPositivePivot {{ index }})` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).{singular_doc}");
         let mut kernels = vec![
-            kernel("mass_matrix", "Mass matrix M(q, t) of Kane's equations M u̇ = f (row-major, symmetric).", Shape::Matrix(n, n), m_flat, vec![]),
-            kernel("forcing", "Forcing f(q, u, t) of Kane's equations M u̇ = f.", Shape::Vector(n), f, vec![]),
-            kernel("qdot", &if qdot_guards.is_empty() { "Kinematic differential equations q̇ = W(q, t) u + w(q, t).".to_string() } else { format!("Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator:{singular_doc}") }, Shape::Vector(nq), qd, qdot_guards),
-            kernel("udot", &format!("u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. {guard_doc}"), Shape::Vector(n), udot, udot_guards_k),
+            kernel("mass_matrix", "Mass matrix M(q, t) of Kane's equations M u̇ = f (row-major, symmetric).", Shape::Matrix(n, n), d.m_flat, vec![]),
+            kernel("forcing", "Forcing f(q, u, t) of Kane's equations M u̇ = f.", Shape::Vector(n), d.f, vec![]),
+            kernel("qdot", &if qdot_guards.is_empty() { "Kinematic differential equations q̇ = W(q, t) u + w(q, t).".to_string() } else { format!("Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator:{singular_doc}") }, Shape::Vector(nq), d.qd, qdot_guards),
+            kernel("udot", &format!("u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. {guard_doc}"), Shape::Vector(n), d.udot, udot_guards_k),
         ];
         if looped {
             let (m_out, f_out) = (kernels[0].outputs.clone(), kernels[1].outputs.clone());
@@ -418,40 +399,40 @@ impl System {
                 doc,
             );
         }
-        if !dependent.is_empty() {
-            kernels.push(kernel("dependent_speeds", "The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.", Shape::Vector(dependent.len()), dependent, dependent_guards));
+        if !d.dependent.is_empty() {
+            kernels.push(kernel("dependent_speeds", "The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.", Shape::Vector(d.dependent.len()), d.dependent, dependent_guards));
         }
-        if !constraint_forces.is_empty() {
-            kernels.push(kernel("constraint_forces", &format!("Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. {guard_doc}"), Shape::Vector(constraint_forces.len()), constraint_forces, force_guards));
+        if !d.constraint_forces.is_empty() {
+            kernels.push(kernel("constraint_forces", &format!("Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. {guard_doc}"), Shape::Vector(d.constraint_forces.len()), d.constraint_forces, force_guards));
         }
-        if !impulse_response.is_empty() {
+        if !d.impulse_response.is_empty() {
             kernels.push(kernel(
                 "impulse_response",
                 &format!("The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). {guard_doc}"),
                 Shape::Vector(n),
-                impulse_response,
+                d.impulse_response,
                 impulse_guards,
             ));
         }
-        let has_mass_rates = !mass_rates.is_empty();
+        let has_mass_rates = !d.mass_rates.is_empty();
         if has_mass_rates {
             kernels.push(kernel(
                 "mass_property_rates",
                 "Rates of the variable-mass bodies' mass properties (seed 001 eqs. 45–47): ṁ, the mass centre's velocity relative to the body, and the rates of the moments and products (∫xy dm) of inertia about the reference point, in the inertia's basis (names in the manifest group `mass_property_rates`).",
-                Shape::Vector(mass_rates.len()),
-                mass_rates,
+                Shape::Vector(d.mass_rates.len()),
+                d.mass_rates,
                 vec![],
             ));
         }
-        if !residuals.is_empty() {
-            kernels.push(kernel("configuration_residuals", "Residuals f(q, t) of the configuration constraints (zero on the constraint; watch them for drift).", Shape::Vector(residuals.len()), residuals, vec![]));
+        if !d.residuals.is_empty() {
+            kernels.push(kernel("configuration_residuals", "Residuals f(q, t) of the configuration constraints (zero on the constraint; watch them for drift).", Shape::Vector(d.residuals.len()), d.residuals, vec![]));
         }
-        if !outputs.is_empty() {
+        if !d.outputs.is_empty() {
             kernels.push(kernel(
                 "outputs",
                 "The declared outputs.",
-                Shape::Vector(outputs.len()),
-                outputs,
+                Shape::Vector(d.outputs.len()),
+                d.outputs,
                 output_guards,
             ));
         }
@@ -483,11 +464,11 @@ impl System {
             }
         }
 
-        let groups = self.groups(&eqs, params, inputs);
+        let groups = self.groups(&d.eqs, params, inputs);
         let composites = composites(has_mass_rates);
         // after every kernel, so that no node of theirs moves
         let summary = self.declaration_summary();
-        let mechanics = Some(summary.baked(&mut self.ctx, &bake));
+        let mechanics = Some(summary.baked(&mut self.ctx, &d.bake));
         Ok(Model {
             name: info.name.into(),
             title: info.title.into(),

@@ -9,7 +9,7 @@
 
 use super::names::distance;
 use super::names::Declared;
-use super::types::{t_name, T};
+use super::types::{t_name, Geometry, T};
 use super::{err_at, error, kind_name, validate, Checker, Kind, Phase};
 use crate::ast::{self, BinOp, Expr, Field, FrameDef, FrameSpec, Item, KinEq, Sp};
 use crate::ir::{Closing, Load, ScalarKind, Step, S, V};
@@ -100,20 +100,8 @@ impl<'a> Statements<'a> {
                     self.loads.push(Load::Gravity(v));
                 }
             }
-            Item::Force(_, at, e) => {
-                let p = c.point(at, late);
-                let v = c.vector(e, late);
-                if let (Some(p), Some(v)) = (p, v) {
-                    self.loads.push(Load::Force(p, v));
-                }
-            }
-            Item::Torque(_, on, e) => {
-                let f = c.frame(on, late);
-                let v = c.vector(e, late);
-                if let (Some(f), Some(v)) = (f, v) {
-                    self.loads.push(Load::Torque(f, v));
-                }
-            }
+            Item::Force(_, at, e) => self.load(c, Geometry::Point, at, e, false, Load::Force),
+            Item::Torque(_, on, e) => self.load(c, Geometry::Frame, on, e, false, Load::Torque),
             Item::ConstraintForce {
                 lambda,
                 at,
@@ -127,21 +115,9 @@ impl<'a> Statements<'a> {
                 velocity,
                 ..
             } => self.ejection(c, body, at, rate, velocity),
-            Item::Impulse(_, at, e) => {
-                let p = c.point(at, late);
-                let v = c.vector(e, late);
-                if let (Some(p), Some(v)) = (p, v) {
-                    self.loads.push(Load::Impulse(p, v));
-                }
-            }
+            Item::Impulse(_, at, e) => self.load(c, Geometry::Point, at, e, false, Load::Impulse),
             Item::AuxiliaryVelocity(_, at, e) => {
-                let p = c.point(at, late);
-                c.in_aux_velocity = true;
-                let v = c.vector(e, late);
-                c.in_aux_velocity = false;
-                if let (Some(p), Some(v)) = (p, v) {
-                    self.loads.push(Load::AuxiliaryVelocity(p, v));
-                }
+                self.load(c, Geometry::Point, at, e, true, Load::AuxiliaryVelocity)
             }
             Item::ConstraintTorque {
                 magnitude,
@@ -149,18 +125,14 @@ impl<'a> Statements<'a> {
                 direction,
                 ..
             } => self.constraint_torque(c, magnitude, on, direction),
-            Item::AuxiliaryAngularVelocity(_, on, e) => {
-                let f = c.frame(on, late);
-                c.in_aux_velocity = true;
-                let v = c.vector(e, late);
-                c.in_aux_velocity = false;
-                if let Some(f) = f {
-                    self.aux_angular.push(f);
-                }
-                if let (Some(f), Some(v)) = (f, v) {
-                    self.loads.push(Load::AuxiliaryAngularVelocity(f, v));
-                }
-            }
+            Item::AuxiliaryAngularVelocity(_, on, e) => self.load(
+                c,
+                Geometry::Frame,
+                on,
+                e,
+                true,
+                Load::AuxiliaryAngularVelocity,
+            ),
             Item::MotionConstraint(kw, l, r) | Item::ConfigurationConstraint(kw, l, r) => {
                 self.constraints.push(kw);
                 let l = c.scalar(l, late);
@@ -185,6 +157,35 @@ impl<'a> Statements<'a> {
                 }
             }
             _ => {}
+        }
+    }
+
+    /// A load on the point or frame named `at`: types its vector `e` (an
+    /// auxiliary velocity's when `aux`, where auxiliary speeds may appear)
+    /// and records `load(at, vector)` when both are good. The frame of an
+    /// auxiliary angular velocity is noted as such (`has_aux_angular`)
+    /// whatever its vector.
+    fn load(
+        &mut self,
+        c: &mut Checker,
+        geometry: Geometry,
+        at: &Ident,
+        e: &Expr,
+        aux: bool,
+        load: fn(usize, V) -> Load,
+    ) {
+        let at = match geometry {
+            Geometry::Point => c.point(at, Phase::Late),
+            Geometry::Frame => c.frame(at, Phase::Late),
+        };
+        c.in_aux_velocity = aux;
+        let v = c.vector(e, Phase::Late);
+        c.in_aux_velocity = false;
+        if let (true, Geometry::Frame, Some(f)) = (aux, geometry, at) {
+            self.aux_angular.push(f);
+        }
+        if let (Some(at), Some(v)) = (at, v) {
+            self.loads.push(load(at, v));
         }
     }
 

@@ -374,6 +374,49 @@ impl Checker {
         }
     }
 
+    /// The index of the one argument of `position(P)`, `velocity(P)` or
+    /// `angular_velocity(F)`: a point's or frame's name. With `rate`, in
+    /// the declarations its velocity (angular velocity) must be declared:
+    /// a derived one is known only once every statement is in.
+    fn geometry_call(
+        &mut self,
+        func: &Ident,
+        args: &[Expr],
+        close: Span,
+        phase: Phase,
+        geometry: Geometry,
+        rate: bool,
+    ) -> Option<usize> {
+        let (usage, what, kind, how) = match geometry {
+            Geometry::Point => (format!("{func}(P)"), "a point", "point", "with velocity"),
+            Geometry::Frame => (
+                format!("{func}(F)"),
+                "a frame",
+                "frame",
+                "with angular velocity",
+            ),
+        };
+        let [a] = self.args_n(func, args, close, 1, &usage)? else {
+            return None;
+        };
+        let id = self.name_arg(func, a, what)?;
+        let (i, declared) = match geometry {
+            Geometry::Point => {
+                let i = self.point(id, phase)?;
+                (i, self.point_declared_velocity.get(i))
+            }
+            Geometry::Frame => {
+                let i = self.frame(id, phase)?;
+                (i, self.frame_declared_rate.get(i))
+            }
+        };
+        if rate && phase != Phase::Late && !declared.copied().unwrap_or(false) {
+            self.push(derived_rate_error(func, close, id, kind, how));
+            return None;
+        }
+        Some(i)
+    }
+
     pub(super) fn name_arg<'e>(
         &mut self,
         func: &Ident,
@@ -400,19 +443,7 @@ impl Checker {
         phase: Phase,
     ) -> Option<T> {
         let f = func.to_string();
-        let one = match f.as_str() {
-            "sin" => Some(Func::Sin),
-            "cos" => Some(Func::Cos),
-            "tan" => Some(Func::Tan),
-            "atan" => Some(Func::Atan),
-            "exp" => Some(Func::Exp),
-            "ln" => Some(Func::Ln),
-            "sqrt" => Some(Func::Sqrt),
-            "abs" => Some(Func::Abs),
-            "sign" => Some(Func::Sign),
-            _ => None,
-        };
-        if let Some(fun) = one {
+        if let Some(fun) = Func::named(&f) {
             let [a] = self.args_n(func, args, close, 1, &format!("{f}(x)"))? else {
                 return None;
             };
@@ -455,51 +486,16 @@ impl Checker {
                 let b = self.vector(b, phase);
                 Some(T::V(V::Cross(Box::new(a?), Box::new(b?))))
             }
-            "velocity" | "position" => {
-                let [p] = self.args_n(func, args, close, 1, &format!("{f}(P)"))? else {
-                    return None;
-                };
-                let id = self.name_arg(func, p, "a point")?;
-                let i = self.point(id, phase)?;
-                if f == "position" {
-                    return Some(T::V(V::Position(i)));
-                }
-                if phase != Phase::Late
-                    && !self
-                        .point_declared_velocity
-                        .get(i)
-                        .copied()
-                        .unwrap_or(false)
-                {
-                    self.push(derived_rate_error(
-                        func,
-                        close,
-                        id,
-                        "point",
-                        "with velocity",
-                    ));
-                    return None;
-                }
+            "position" => {
+                let i = self.geometry_call(func, args, close, phase, Geometry::Point, false)?;
+                Some(T::V(V::Position(i)))
+            }
+            "velocity" => {
+                let i = self.geometry_call(func, args, close, phase, Geometry::Point, true)?;
                 Some(T::V(V::Velocity(i)))
             }
             "angular_velocity" => {
-                let [fr] = self.args_n(func, args, close, 1, "angular_velocity(F)")? else {
-                    return None;
-                };
-                let id = self.name_arg(func, fr, "a frame")?;
-                let i = self.frame(id, phase)?;
-                if phase != Phase::Late
-                    && !self.frame_declared_rate.get(i).copied().unwrap_or(false)
-                {
-                    self.push(derived_rate_error(
-                        func,
-                        close,
-                        id,
-                        "frame",
-                        "with angular velocity",
-                    ));
-                    return None;
-                }
+                let i = self.geometry_call(func, args, close, phase, Geometry::Frame, true)?;
                 Some(T::V(V::AngularVelocity(i)))
             }
             "diag" => {
@@ -552,6 +548,13 @@ impl Checker {
             }
         }
     }
+}
+
+/// A point or a frame: what a kinematic call takes, or where a load applies.
+#[derive(Clone, Copy)]
+pub(super) enum Geometry {
+    Point,
+    Frame,
 }
 
 pub(super) fn derived_rate_error(
