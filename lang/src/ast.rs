@@ -122,6 +122,40 @@ pub struct KinEq {
     pub rhs: Expr,
 }
 
+/// `frame A = …;` (or `frame A;`, an error)
+pub struct FrameDecl {
+    /// The `frame` keyword.
+    pub kw: Ident,
+    /// The frame's name.
+    pub name: Ident,
+    /// Its orientation.
+    pub spec: Option<FrameSpec>,
+}
+
+/// `point P = O + …;`, `point G with velocity …;` (or `point P;`)
+pub struct PointDecl {
+    /// The `point` keyword.
+    pub kw: Ident,
+    /// The point's name.
+    pub name: Ident,
+    /// Where it is.
+    pub def: Option<PointDef>,
+}
+
+/// `constraint force lam on S: direction;` or `constraint torque Mz on
+/// B: direction;`
+pub struct ConstraintLoad {
+    /// The `constraint` keyword.
+    pub kw: Ident,
+    /// The constraint force's (torque's) magnitude.
+    pub magnitude: Ident,
+    /// The point of application of a force, the frame whose body a torque
+    /// acts on.
+    pub on: Ident,
+    /// The direction.
+    pub direction: Expr,
+}
+
 /// One statement.
 pub enum Item {
     /// `name rolling_disc;`
@@ -157,23 +191,9 @@ pub enum Item {
     /// `state z "unit";` (a first-order state, its rate `dot(z) = …`)
     States(Ident, Vec<Decl>),
     /// `frame A = …;` (or `frame A;`, an error)
-    Frame {
-        /// The `frame` keyword.
-        kw: Ident,
-        /// The frame's name.
-        name: Ident,
-        /// Its orientation.
-        spec: Option<FrameSpec>,
-    },
+    Frame(FrameDecl),
     /// `point P = O + …;`, `point G with velocity …;` (or `point P;`)
-    Point {
-        /// The `point` keyword.
-        kw: Ident,
-        /// The point's name.
-        name: Ident,
-        /// Where it is.
-        def: Option<PointDef>,
-    },
+    Point(PointDecl),
     /// `body b { … }`
     Body {
         /// The `body` keyword.
@@ -216,27 +236,9 @@ pub enum Item {
     /// `torque on F: v;`
     Torque(Ident, Ident, Expr),
     /// `constraint force lam on S: direction;`
-    ConstraintForce {
-        /// The `constraint` keyword.
-        kw: Ident,
-        /// The constraint-force magnitude.
-        lambda: Ident,
-        /// The point of application.
-        at: Ident,
-        /// The direction.
-        direction: Expr,
-    },
+    ConstraintForce(ConstraintLoad),
     /// `constraint torque Mz on B: direction;`
-    ConstraintTorque {
-        /// The `constraint` keyword.
-        kw: Ident,
-        /// The constraint-torque magnitude.
-        magnitude: Ident,
-        /// The frame whose body it acts on.
-        on: Ident,
-        /// The direction.
-        direction: Expr,
-    },
+    ConstraintTorque(ConstraintLoad),
     /// `auxiliary angular velocity B += v;`
     AuxiliaryAngularVelocity(Ident, Ident, Expr),
     /// `motion constraint lhs = rhs;`

@@ -212,45 +212,32 @@ impl Interp {
         let rest = m.scalars.iter().filter(|x| !order.contains(&x.kind));
         for sc in firsts.chain(rest) {
             let name = sc.name.as_str();
-            match sc.kind {
-                ScalarKind::Parameter | ScalarKind::Input => {
-                    let v = self.s.ctx.var(name);
-                    set(&mut self.vars, sc.slot, v);
-                }
+            let v = match sc.kind {
+                ScalarKind::Parameter | ScalarKind::Input => self.s.ctx.var(name),
                 ScalarKind::Coordinate => {
                     let v = self.s.coordinate(name);
                     self.coordinates.push(Some(v));
-                    set(&mut self.vars, sc.slot, v);
+                    v
                 }
-                ScalarKind::Speed => {
-                    let v = self.s.speed(name);
-                    set(&mut self.vars, sc.slot, v);
-                }
-                ScalarKind::AuxiliarySpeed => {
-                    let v = self.s.auxiliary_speed(name);
-                    set(&mut self.vars, sc.slot, v);
-                }
-                ScalarKind::ConstraintForce => {
-                    let v = self.s.constraint_force(name);
-                    set(&mut self.vars, sc.slot, v);
-                }
-                ScalarKind::ConstraintTorque => {
-                    let v = self.s.constraint_torque(name);
-                    set(&mut self.vars, sc.slot, v);
-                }
+                ScalarKind::Speed => self.s.speed(name),
+                ScalarKind::AuxiliarySpeed => self.s.auxiliary_speed(name),
+                ScalarKind::ConstraintForce => self.s.constraint_force(name),
+                ScalarKind::ConstraintTorque => self.s.constraint_torque(name),
                 ScalarKind::State => {
                     // after every coordinate: its index follows theirs
                     let v = self.s.state(name);
                     self.coordinates.push(Some(v));
-                    set(&mut self.vars, sc.slot, v);
+                    v
                 }
                 ScalarKind::Specified => {
+                    // the value, then its rate and acceleration
                     let [v, r, a] = self.s.specified(name);
-                    set(&mut self.vars, sc.slot, v);
                     set(&mut self.vars, sc.slot + 1, r);
                     set(&mut self.vars, sc.slot + 2, a);
+                    v
                 }
-            }
+            };
+            set(&mut self.vars, sc.slot, v);
             let unit_kind = !order.contains(&sc.kind);
             if let (true, Some(u)) = (unit_kind, &sc.unit) {
                 self.s.set_unit(name, u);
@@ -380,43 +367,36 @@ impl Interp {
         Ok(())
     }
 
-    /// Phase 4: gravity, one load, constraint force or torque, or auxiliary
-    /// (angular) velocity.
+    /// Phase 4: gravity, one load, impulse, auxiliary (angular) velocity,
+    /// constraint force or torque, or ejection.
     fn load(&mut self, l: &Load) -> R<()> {
+        use mechanics::Load::{Force, Torque};
         match l {
             Load::Gravity(g) => {
                 let g = self.vector(g)?;
                 self.s.gravity(g);
+                Ok(())
             }
-            Load::Force(p, f) => {
-                let p = self.point(*p)?;
-                let f = self.vector(f)?;
-                self.s.load(mechanics::Load::Force(p, f));
-            }
-            Load::Torque(fr, t) => {
-                let fr = self.frame(*fr)?;
-                let t = self.vector(t)?;
-                self.s.load(mechanics::Load::Torque(fr, t));
-            }
-            Load::ConstraintForce(slot, p, d) => {
-                let (lam, p) = (self.var(*slot)?, self.point(*p)?);
-                let d = self.vector(d)?;
-                self.s.apply_constraint_force(lam, p, d);
-            }
-            Load::AuxiliaryVelocity(p, vel) => {
-                let p = self.point(*p)?;
-                let v = self.vector(vel)?;
-                self.s.auxiliary_velocity(p, v);
-            }
-            Load::ConstraintTorque(slot, f, d) => {
-                let (m, f) = (self.var(*slot)?, self.frame(*f)?);
-                let d = self.vector(d)?;
-                self.s.apply_constraint_torque(m, f, d);
+            Load::Force(p, f) => self.apply(self.point(*p), f, |s, p, f| s.load(Force(p, f))),
+            Load::Torque(fr, t) => self.apply(self.frame(*fr), t, |s, f, t| s.load(Torque(f, t))),
+            Load::Impulse(p, j) => self.apply(self.point(*p), j, System::impulse),
+            Load::AuxiliaryVelocity(p, v) => {
+                self.apply(self.point(*p), v, System::auxiliary_velocity)
             }
             Load::AuxiliaryAngularVelocity(f, w) => {
-                let f = self.frame(*f)?;
-                let w = self.vector(w)?;
-                self.s.auxiliary_angular_velocity(f, w);
+                self.apply(self.frame(*f), w, System::auxiliary_angular_velocity)
+            }
+            Load::ConstraintForce(slot, p, d) => {
+                let lam = self.var(*slot)?;
+                self.apply(self.point(*p), d, |s, p, d| {
+                    s.apply_constraint_force(lam, p, d)
+                })
+            }
+            Load::ConstraintTorque(slot, f, d) => {
+                let m = self.var(*slot)?;
+                self.apply(self.frame(*f), d, |s, f, d| {
+                    s.apply_constraint_torque(m, f, d)
+                })
             }
             Load::Ejection(b, p, rate, vel) => {
                 let b = self.body(*b)?;
@@ -424,13 +404,17 @@ impl Interp {
                 let r = self.scalar(rate)?;
                 let v = self.vector(vel)?;
                 self.s.ejection(b, p, r, v);
-            }
-            Load::Impulse(p, j) => {
-                let p = self.point(*p)?;
-                let j = self.vector(j)?;
-                self.s.impulse(p, j);
+                Ok(())
             }
         }
+    }
+
+    /// Builds the vector `v` and hands it to `apply` with `at`, the point
+    /// or frame looked up before it (the operands in order, left to right).
+    fn apply<I>(&mut self, at: R<I>, v: &V, apply: impl FnOnce(&mut System, I, Vector)) -> R<()> {
+        let at = at?;
+        let v = self.vector(v)?;
+        apply(&mut self.s, at, v);
         Ok(())
     }
 

@@ -7,7 +7,8 @@
 //! overflow the stack, whatever the input.
 
 use crate::ast::{
-    BinOp, Decl, Expr, Field, FrameDef, FrameSpec, Item, KinEq, Model, Number, PointDef, Sp,
+    BinOp, ConstraintLoad, Decl, Expr, Field, FrameDecl, FrameDef, FrameSpec, Item, KinEq, Model,
+    Number, PointDecl, PointDef, Sp,
 };
 use syn::ext::IdentExt;
 use syn::parse::{Parse, ParseStream};
@@ -171,7 +172,7 @@ fn item(input: ParseStream) -> Result<Item> {
                 None
             };
             semi(input)?;
-            Item::Frame { kw, name: n, spec }
+            Item::Frame(FrameDecl { kw, name: n, spec })
         }
         "point" => {
             let n = name(input, "the point's name")?;
@@ -190,7 +191,7 @@ fn item(input: ParseStream) -> Result<Item> {
                 None
             };
             semi(input)?;
-            Item::Point { kw, name: n, def }
+            Item::Point(PointDecl { kw, name: n, def })
         }
         "body" | "particle" | "rotor" => mass_item(input, kw)?,
         "kinematics" => kinematics(input, kw)?,
@@ -305,34 +306,45 @@ fn constraint(input: ParseStream, kw: Ident) -> Result<Item> {
         Item::ConstraintTorques(kw, decls(input, "a constraint torque's name")?)
     } else if peek_word(input, "torque") {
         word(input, "torque", "")?;
-        let magnitude = name(input, "the constraint torque's name")?;
-        word(input, "on", "(`constraint torque Mz on B: N.z;`)")?;
-        let on = name(input, "a frame")?;
-        colon(input, "`constraint torque Mz on B: direction;`")?;
-        let direction = last(input)?;
-        Item::ConstraintTorque {
-            kw,
-            magnitude,
-            on,
-            direction,
-        }
+        Item::ConstraintTorque(constraint_load(
+            input, kw, "torque", "a frame", "Mz on B", "N.z",
+        )?)
     } else {
         word(
             input,
             "force",
             "or `forces`, `torque`, `torques` after `constraint`",
         )?;
-        let lambda = name(input, "the constraint force's name")?;
-        word(input, "on", "(`constraint force lam on S: B.x;`)")?;
-        let at = name(input, "a point")?;
-        colon(input, "`constraint force lam on S: direction;`")?;
-        let direction = last(input)?;
-        Item::ConstraintForce {
-            kw,
-            lambda,
-            at,
-            direction,
-        }
+        Item::ConstraintForce(constraint_load(
+            input, kw, "force", "a point", "lam on S", "B.x",
+        )?)
+    })
+}
+
+/// `<magnitude> on <point or frame>: <direction>;` (after `constraint
+/// force` or `constraint torque`, `what`; `example` and `direction` what
+/// the errors show).
+fn constraint_load(
+    input: ParseStream,
+    kw: Ident,
+    what: &str,
+    on_what: &str,
+    example: &str,
+    direction: &str,
+) -> Result<ConstraintLoad> {
+    let magnitude = name(input, &format!("the constraint {what}'s name"))?;
+    word(
+        input,
+        "on",
+        &format!("(`constraint {what} {example}: {direction};`)"),
+    )?;
+    let on = name(input, on_what)?;
+    colon(input, &format!("`constraint {what} {example}: direction;`"))?;
+    Ok(ConstraintLoad {
+        kw,
+        magnitude,
+        on,
+        direction: last(input)?,
     })
 }
 
@@ -671,36 +683,45 @@ fn pratt(input: ParseStream, min_bp: u8, depth: usize) -> Result<(Expr, usize)> 
 
 /// A number literal (no suffix), or `None` if the next token is not one.
 fn primary_number(input: ParseStream) -> Result<Option<Expr>> {
-    if input.peek(LitInt) {
+    let (digits, suffix, span, float) = if input.peek(LitInt) {
         let lit: LitInt = input.parse()?;
-        if !lit.suffix().is_empty() {
-            return Err(syn::Error::new(
-                lit.span(),
-                "remove the type suffix: numbers in a declaration are plain",
-            ));
+        (
+            lit.base10_digits().to_string(),
+            lit.suffix().to_string(),
+            lit.span(),
+            false,
+        )
+    } else if input.peek(LitFloat) {
+        let lit: LitFloat = input.parse()?;
+        (
+            lit.base10_digits().to_string(),
+            lit.suffix().to_string(),
+            lit.span(),
+            true,
+        )
+    } else {
+        return Ok(None);
+    };
+    if !suffix.is_empty() {
+        return Err(syn::Error::new(
+            span,
+            "remove the type suffix: numbers in a declaration are plain",
+        ));
+    }
+    if float {
+        match digits.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(Some(Expr::Float(v, span))),
+            _ => Err(syn::Error::new(span, "number out of range of f64")),
         }
-        return match lit.base10_parse::<i64>() {
-            Ok(v) => Ok(Some(Expr::Int(v, lit.span()))),
+    } else {
+        match digits.parse::<i64>() {
+            Ok(v) => Ok(Some(Expr::Int(v, span))),
             Err(_) => Err(syn::Error::new(
-                lit.span(),
+                span,
                 "integer too large: write it as a float (`1e20`)",
             )),
-        };
-    }
-    if input.peek(LitFloat) {
-        let lit: LitFloat = input.parse()?;
-        if !lit.suffix().is_empty() {
-            return Err(syn::Error::new(
-                lit.span(),
-                "remove the type suffix: numbers in a declaration are plain",
-            ));
         }
-        return match lit.base10_parse::<f64>() {
-            Ok(v) if v.is_finite() => Ok(Some(Expr::Float(v, lit.span()))),
-            _ => Err(syn::Error::new(lit.span(), "number out of range of f64")),
-        };
     }
-    Ok(None)
 }
 
 /// Comma-separated expressions (trailing comma allowed) filling `content`.

@@ -233,127 +233,108 @@ fn deep_nesting_is_an_error_not_a_crash() {
     assert!(parse_output(&neg).contains("nested too deeply"));
 }
 
+/// Mistakes appended to the pendulum, each with (a part of) the error it
+/// must give.
+const PENDULUM_MISTAKES: &[(&str, &str)] = &[
+    ("output o = zz;", "unknown name `zz`"),
+    ("output o = mm;", "did you mean `m`?"),
+    ("parameter l;", "`l` is already declared as a parameter"),
+    (
+        "frame Q = rotate(P, z, q);",
+        "`P` is a point, but a frame is expected",
+    ),
+    (
+        "frame Q;",
+        "frame `Q` is not connected to the inertial frame N",
+    ),
+    (
+        "frame Q = rotate(R, z, q); frame R = rotate(N, x, q);",
+        "used before it is declared",
+    ),
+    (
+        "point Q;",
+        "point `Q` is not connected to the inertial frame N",
+    ),
+    (
+        "body b { centre: P, frame: A, inertia: diag(1, 1, 1) }",
+        "body `b` has no `mass`",
+    ),
+    (
+        "body b { mass: m, centre: P, frame: A }",
+        "body `b` has no `inertia`",
+    ),
+    (
+        "body b { mass: m, center: P, frame: A, inertia: diag(1, 1, 1) }",
+        "did you mean `centre`?",
+    ),
+    ("speeds u2;", "1 coordinate but 2 speeds"),
+    ("dependent speeds u;", "1 dependent speed for 0 constraints"),
+    (
+        "configuration constraint q = 1;",
+        "0 dependent speeds for 1 constraint",
+    ),
+    (
+        "dependent speeds q; motion constraint u = 0;",
+        "`q` is a coordinate, not a speed",
+    ),
+    (
+        "kinematics { dot(u) = 1; }",
+        "`u` is a speed, not a coordinate",
+    ),
+    (
+        "kinematics { dot(q) = 1; }",
+        "a second kinematic equation for `q`",
+    ),
+    ("output o = r_dot;", "declare `specified r;`"),
+    ("output o = q_dot;", "`q` is a coordinate"),
+    ("output o = u_dot;", "derivative of a speed"),
+    ("output o = A.x;", "expected a scalar, found a vector"),
+    ("gravity m;", "`gravity` is given twice"),
+    ("force on P: m;", "expected a vector, found a scalar"),
+    ("force on P: [1, 2, 3];", "write `[a, b, c] in F`"),
+    ("output o = A.x + 1;", "between a scalar and a vector"),
+    (
+        "output o = dot(A.x * A.y, A.x);",
+        "cannot multiply two vectors",
+    ),
+    (
+        "output o = dot(q);",
+        "only the left-hand side of a kinematic equation",
+    ),
+    ("output o = foo(q);", "unknown function `foo`"),
+    ("output o = sin(q, q);", "`sin` takes 1 argument, found 2"),
+    (
+        "constraint forces lam;",
+        "constraint force `lam` is declared but never applied",
+    ),
+    (
+        "auxiliary speeds ua;",
+        "auxiliary speed `ua` is declared but never used",
+    ),
+    (
+        "frame D = dcm(N, [[1, 0, 0], [0, 1, 0], [0, 0, 1]]);",
+        "needs its angular velocity",
+    ),
+    (
+        "point G with velocity velocity(P);",
+        "`velocity(P)` would be derived",
+    ),
+    ("parameter t;", "`t` is reserved"),
+    ("output o = A;", "`A` is a frame"),
+    ("frame D = rotate(N, w, q);", "`w` is not an axis"),
+    ("output o = [1, 2];", "exactly three elements"),
+    ("output o = 99999999999999999999;", "integer too large"),
+    ("output o = 1e999;", "out of range"),
+    ("output o = 2u8;", "suffix"),
+    ("fram A;", "unknown statement `fram`"),
+    ("output o = q", "expected `;`"),
+];
+
 #[test]
 fn checks() {
-    assert_error(&pendulum("output o = zz;"), "unknown name `zz`");
-    assert_error(&pendulum("output o = mm;"), "did you mean `m`?");
-    assert_error(
-        &pendulum("parameter l;"),
-        "`l` is already declared as a parameter",
-    );
-    assert_error(
-        &pendulum("frame Q = rotate(P, z, q);"),
-        "`P` is a point, but a frame is expected",
-    );
-    assert_error(
-        &pendulum("frame Q;"),
-        "frame `Q` is not connected to the inertial frame N",
-    );
-    assert_error(
-        &pendulum("frame Q = rotate(R, z, q); frame R = rotate(N, x, q);"),
-        "used before it is declared",
-    );
-    assert_error(
-        &pendulum("point Q;"),
-        "point `Q` is not connected to the inertial frame N",
-    );
-    assert_error(
-        &pendulum("body b { centre: P, frame: A, inertia: diag(1, 1, 1) }"),
-        "body `b` has no `mass`",
-    );
-    assert_error(
-        &pendulum("body b { mass: m, centre: P, frame: A }"),
-        "body `b` has no `inertia`",
-    );
-    assert_error(
-        &pendulum("body b { mass: m, center: P, frame: A, inertia: diag(1, 1, 1) }"),
-        "did you mean `centre`?",
-    );
-    assert_error(&pendulum("speeds u2;"), "1 coordinate but 2 speeds");
-    assert_error(
-        &pendulum("dependent speeds u;"),
-        "1 dependent speed for 0 constraints",
-    );
-    assert_error(
-        &pendulum("configuration constraint q = 1;"),
-        "0 dependent speeds for 1 constraint",
-    );
-    assert_error(
-        &pendulum("dependent speeds q; motion constraint u = 0;"),
-        "`q` is a coordinate, not a speed",
-    );
-    assert_error(
-        &pendulum("kinematics { dot(u) = 1; }"),
-        "`u` is a speed, not a coordinate",
-    );
-    assert_error(
-        &pendulum("kinematics { dot(q) = 1; }"),
-        "a second kinematic equation for `q`",
-    );
-    assert_error(&pendulum("output o = r_dot;"), "declare `specified r;`");
-    assert_error(&pendulum("output o = q_dot;"), "`q` is a coordinate");
-    assert_error(&pendulum("output o = u_dot;"), "derivative of a speed");
-    assert_error(
-        &pendulum("output o = A.x;"),
-        "expected a scalar, found a vector",
-    );
-    assert_error(&pendulum("gravity m;"), "`gravity` is given twice");
-    assert_error(
-        &pendulum("force on P: m;"),
-        "expected a vector, found a scalar",
-    );
-    assert_error(
-        &pendulum("force on P: [1, 2, 3];"),
-        "write `[a, b, c] in F`",
-    );
-    assert_error(
-        &pendulum("output o = A.x + 1;"),
-        "between a scalar and a vector",
-    );
-    assert_error(
-        &pendulum("output o = dot(A.x * A.y, A.x);"),
-        "cannot multiply two vectors",
-    );
-    assert_error(
-        &pendulum("output o = dot(q);"),
-        "only the left-hand side of a kinematic equation",
-    );
-    assert_error(&pendulum("output o = foo(q);"), "unknown function `foo`");
-    assert_error(
-        &pendulum("output o = sin(q, q);"),
-        "`sin` takes 1 argument, found 2",
-    );
-    assert_error(
-        &pendulum("constraint forces lam;"),
-        "constraint force `lam` is declared but never applied",
-    );
-    assert_error(
-        &pendulum("auxiliary speeds ua;"),
-        "auxiliary speed `ua` is declared but never used",
-    );
-    assert_error(
-        &pendulum("frame D = dcm(N, [[1, 0, 0], [0, 1, 0], [0, 0, 1]]);"),
-        "needs its angular velocity",
-    );
-    assert_error(
-        &pendulum("point G with velocity velocity(P);"),
-        "`velocity(P)` would be derived",
-    );
-    assert_error(&pendulum("parameter t;"), "`t` is reserved");
-    assert_error(&pendulum("output o = A;"), "`A` is a frame");
-    assert_error(
-        &pendulum("frame D = rotate(N, w, q);"),
-        "`w` is not an axis",
-    );
-    assert_error(&pendulum("output o = [1, 2];"), "exactly three elements");
-    assert_error(
-        &pendulum("output o = 99999999999999999999;"),
-        "integer too large",
-    );
-    assert_error(&pendulum("output o = 1e999;"), "out of range");
-    assert_error(&pendulum("output o = 2u8;"), "suffix");
-    assert_error(&pendulum("fram A;"), "unknown statement `fram`");
-    assert_error(&pendulum("output o = q"), "expected `;`");
+    for (extra, needle) in PENDULUM_MISTAKES {
+        assert_error(&pendulum(extra), needle);
+    }
     assert_error(
         "coordinates q; speeds u; kinematics { dot(q) = u; }",
         "missing `name`",

@@ -11,7 +11,7 @@ use super::names::distance;
 use super::names::Declared;
 use super::types::{t_name, Geometry, T};
 use super::{err_at, error, kind_name, validate, Checker, Kind, Phase};
-use crate::ast::{self, BinOp, Expr, Field, FrameDef, FrameSpec, Item, KinEq, Sp};
+use crate::ast::{self, BinOp, ConstraintLoad, Expr, Field, FrameDef, Item, KinEq, Sp};
 use crate::ir::{Closing, Load, ScalarKind, Step, S, V};
 use proc_macro2::Span;
 use std::collections::HashMap;
@@ -80,8 +80,8 @@ impl<'a> Statements<'a> {
         let early = Phase::Declarations(i);
         let late = Phase::Late;
         match item {
-            Item::Frame { kw, name, spec } => self.frame(c, d, early, kw, name, spec.as_ref()),
-            Item::Point { kw, name, def } => self.point(c, d, early, kw, name, def.as_ref()),
+            Item::Frame(frame) => self.frame(c, d, early, frame),
+            Item::Point(point) => self.point(c, d, early, point),
             Item::Body { name, fields, .. } => self.body(c, early, name, fields),
             Item::Particle { name, fields, .. } => self.particle(c, early, name, fields),
             Item::Rotor { name, fields, .. } => {
@@ -102,12 +102,7 @@ impl<'a> Statements<'a> {
             }
             Item::Force(_, at, e) => self.load(c, Geometry::Point, at, e, false, Load::Force),
             Item::Torque(_, on, e) => self.load(c, Geometry::Frame, on, e, false, Load::Torque),
-            Item::ConstraintForce {
-                lambda,
-                at,
-                direction,
-                ..
-            } => self.constraint_force(c, lambda, at, direction),
+            Item::ConstraintForce(load) => self.constraint_force(c, load),
             Item::Ejection {
                 body,
                 at,
@@ -119,12 +114,7 @@ impl<'a> Statements<'a> {
             Item::AuxiliaryVelocity(_, at, e) => {
                 self.load(c, Geometry::Point, at, e, true, Load::AuxiliaryVelocity)
             }
-            Item::ConstraintTorque {
-                magnitude,
-                on,
-                direction,
-                ..
-            } => self.constraint_torque(c, magnitude, on, direction),
+            Item::ConstraintTorque(load) => self.constraint_torque(c, load),
             Item::AuxiliaryAngularVelocity(_, on, e) => self.load(
                 c,
                 Geometry::Frame,
@@ -189,18 +179,11 @@ impl<'a> Statements<'a> {
         }
     }
 
-    fn frame(
-        &mut self,
-        c: &mut Checker,
-        d: &Declared<'_>,
-        early: Phase,
-        kw: &Ident,
-        name: &Ident,
-        spec: Option<&FrameSpec>,
-    ) {
+    fn frame(&mut self, c: &mut Checker, d: &Declared<'_>, early: Phase, decl: &ast::FrameDecl) {
+        let (kw, name) = (&decl.kw, &decl.name);
         self.frame_k += 1;
         let frame = self.frame_k;
-        let Some(spec) = spec else {
+        let Some(spec) = &decl.spec else {
             c.push(error(
                 Sp::one(kw.span()).to(Sp::one(name.span())),
                 format!(
@@ -444,19 +427,12 @@ impl<'a> Statements<'a> {
         (out, ok)
     }
 
-    fn point(
-        &mut self,
-        c: &mut Checker,
-        d: &Declared<'_>,
-        early: Phase,
-        kw: &Ident,
-        name: &Ident,
-        def: Option<&ast::PointDef>,
-    ) {
+    fn point(&mut self, c: &mut Checker, d: &Declared<'_>, early: Phase, decl: &ast::PointDecl) {
+        let (kw, name) = (&decl.kw, &decl.name);
         self.point_k += 1;
         let point = self.point_k;
         let n = name.to_string();
-        match def {
+        match &decl.def {
             None => c.push(error(
                 Sp::one(kw.span()).to(Sp::one(name.span())),
                 format!(
@@ -494,9 +470,10 @@ impl<'a> Statements<'a> {
     }
 
     fn body(&mut self, c: &mut Checker, early: Phase, name: &Ident, fs: &[Field]) {
-        let (f, sugg) = fields(
+        let f = Fields::new(
             c,
             "body",
+            name,
             &["mass", "centre", "frame", "inertia", "about"],
             fs,
         );
@@ -511,39 +488,32 @@ impl<'a> Statements<'a> {
             .and_then(|id| c.point(id, early));
         let next = self.body_index.len();
         self.body_index
-            .insert(name.to_string(), (next, f.contains_key("about")));
+            .insert(name.to_string(), (next, f.get("about").is_some()));
         let frame_name = match f.get("frame").map(|fd| &fd.value) {
             Some(Expr::Name(id)) => id.to_string(),
             _ => String::from("B"),
         };
-        let mass = self.mass(c, early, name, &sugg, "body", f.get("mass"));
-        let centre = match f.get("centre") {
-            Some(fd) => c
-                .name_arg_of(&fd.value, "a point")
-                .and_then(|id| c.point(id, early)),
-            None => {
-                missing(
-                    c,
-                    name,
-                    &sugg,
-                    "body",
-                    "centre",
-                    "P` (the mass centre, a point)",
-                );
-                None
-            }
-        };
-        let frame = match f.get("frame") {
-            Some(fd) => c
-                .name_arg_of(&fd.value, "a frame")
-                .and_then(|id| c.frame(id, early)),
-            None => {
-                missing(c, name, &sugg, "body", "frame", "B` (the body-fixed frame)");
-                None
-            }
-        };
-        let inertia = match f.get("inertia") {
-            Some(fd) => match c.infer(&fd.value, early) {
+        let mass = f.mass(c, early);
+        let centre = f.geometry(
+            c,
+            early,
+            "centre",
+            Geometry::Point,
+            "P` (the mass centre, a point)",
+        );
+        let frame = f.geometry(
+            c,
+            early,
+            "frame",
+            Geometry::Frame,
+            "B` (the body-fixed frame)",
+        );
+        let example = format!(
+            "diag(Ixx, Iyy, Izz) in {frame_name}` or `[[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], \
+             [-Ixz, -Iyz, Izz]] in {frame_name}` (the central inertia, components in a frame's basis)"
+        );
+        let inertia = f.required(c, "inertia", &example).and_then(|fd| {
+            match c.infer(&fd.value, early) {
                 Some(T::Dyadic(fr, m)) => Some((Some(fr), m)),
                 Some(T::Matrix(m)) => Some((None, m)),
                 Some(t) => {
@@ -559,16 +529,8 @@ impl<'a> Statements<'a> {
                 }
                 None => None,
             }
-            .filter(|(_, m)| validate::inertia(c, &fd.value, m)),
-            None => {
-                let example = format!(
-                    "diag(Ixx, Iyy, Izz) in {frame_name}` or `[[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], \
-                     [-Ixz, -Iyz, Izz]] in {frame_name}` (the central inertia, components in a frame's basis)"
-                );
-                missing(c, name, &sugg, "body", "inertia", &example);
-                None
-            }
-        };
+            .filter(|(_, m)| validate::inertia(c, &fd.value, m))
+        });
         if let (Some(mass), Some(centre), Some(frame), Some((inf, inertia))) =
             (mass, centre, frame, inertia)
         {
@@ -584,39 +546,10 @@ impl<'a> Statements<'a> {
         }
     }
 
-    /// A body's or particle's `mass`: a scalar, positive if it is a literal.
-    fn mass(
-        &mut self,
-        c: &mut Checker,
-        early: Phase,
-        name: &Ident,
-        sugg: &[String],
-        what: &str,
-        field: Option<&&Field>,
-    ) -> Option<S> {
-        match field {
-            Some(fd) => c
-                .scalar(&fd.value, early)
-                .filter(|m| validate::mass(c, &fd.value, m)),
-            None => {
-                missing(c, name, sugg, what, "mass", "m`");
-                None
-            }
-        }
-    }
-
     fn particle(&mut self, c: &mut Checker, early: Phase, name: &Ident, fs: &[Field]) {
-        let (f, sugg) = fields(c, "particle", &["mass", "at"], fs);
-        let mass = self.mass(c, early, name, &sugg, "particle", f.get("mass"));
-        let at = match f.get("at") {
-            Some(fd) => c
-                .name_arg_of(&fd.value, "a point")
-                .and_then(|id| c.point(id, early)),
-            None => {
-                missing(c, name, &sugg, "particle", "at", "P` (a point)");
-                None
-            }
-        };
+        let f = Fields::new(c, "particle", name, &["mass", "at"], fs);
+        let mass = f.mass(c, early);
+        let at = f.geometry(c, early, "at", Geometry::Point, "P` (a point)");
         let next = self.body_index.len();
         self.body_index.insert(name.to_string(), (next, false));
         if let (Some(mass), Some(at)) = (mass, at) {
@@ -698,7 +631,8 @@ impl<'a> Statements<'a> {
         }
     }
 
-    fn constraint_force(&mut self, c: &mut Checker, lambda: &Ident, at: &Ident, direction: &Expr) {
+    fn constraint_force(&mut self, c: &mut Checker, load: &ConstraintLoad) {
+        let (lambda, at) = (&load.magnitude, &load.on);
         let slot = match c.lookup(lambda, "a constraint force", false) {
             Some((Kind::Scalar(ScalarKind::ConstraintForce, s), _)) => Some(s),
             Some((k, _)) => {
@@ -715,7 +649,7 @@ impl<'a> Statements<'a> {
             None => None,
         };
         let p = c.point(at, Phase::Late);
-        let v = c.vector(direction, Phase::Late);
+        let v = c.vector(&load.direction, Phase::Late);
         if let Some(s) = slot {
             self.applied_cf.push(s);
         }
@@ -724,13 +658,8 @@ impl<'a> Statements<'a> {
         }
     }
 
-    fn constraint_torque(
-        &mut self,
-        c: &mut Checker,
-        magnitude: &Ident,
-        on: &Ident,
-        direction: &Expr,
-    ) {
+    fn constraint_torque(&mut self, c: &mut Checker, load: &ConstraintLoad) {
+        let (magnitude, on) = (&load.magnitude, &load.on);
         let slot = match c.lookup(magnitude, "a constraint torque", false) {
             Some((Kind::Scalar(ScalarKind::ConstraintTorque, s), _)) => Some(s),
             Some((k, _)) => {
@@ -750,7 +679,7 @@ impl<'a> Statements<'a> {
             None => None,
         };
         let f = c.frame(on, Phase::Late);
-        let v = c.vector(direction, Phase::Late);
+        let v = c.vector(&load.direction, Phase::Late);
         if let (Some(s), Some(f)) = (slot, f) {
             self.applied_ct.push((s, f, on.span()));
         }
@@ -908,59 +837,107 @@ fn position(c: &mut Checker, early: Phase, name: &Ident, e: &Expr) -> Option<(us
     Some((base?, offset?))
 }
 
-/// A body's or particle's fields by name, with errors for unknown and
-/// repeated ones; also the known fields suggested for misspelt ones (not
+/// A body's or particle's fields by name (unknown and repeated ones
+/// reported), with the known fields suggested for misspelt ones (not
 /// reported missing again).
-fn fields<'a>(
-    c: &mut Checker,
-    what: &str,
-    known: &[&str],
-    fs: &'a [Field],
-) -> (HashMap<String, &'a Field>, Vec<String>) {
-    let mut out: HashMap<String, &Field> = HashMap::new();
-    let mut suggested = Vec::new();
-    let list = known
-        .iter()
-        .map(|k| format!("`{k}`"))
-        .collect::<Vec<_>>()
-        .join(", ");
-    for f in fs {
-        let n = f.name.to_string();
-        if !known.contains(&n.as_str()) {
-            let close = known.iter().find(|k| distance(&n, k) <= 2);
-            if let Some(k) = close {
-                suggested.push(k.to_string());
-            }
-            let hint = close.map_or(String::new(), |k| format!(" (did you mean `{k}`?)"));
-            c.push(err_at(
-                f.name.span(),
-                format!("unknown field `{n}` of a {what}{hint}: the fields are {list}"),
-            ));
-        } else if let std::collections::hash_map::Entry::Vacant(slot) = out.entry(n.clone()) {
-            slot.insert(f);
-        } else {
-            c.push(err_at(f.name.span(), format!("field `{n}` is given twice")));
-        }
-    }
-    (out, suggested)
+struct Fields<'a, 'n> {
+    /// What the item is (`body`, `particle`) and its name.
+    what: &'static str,
+    name: &'n Ident,
+    given: HashMap<String, &'a Field>,
+    suggested: Vec<String>,
 }
 
-/// `example` ends where its code ends; a note may follow in the text.
-fn missing(
-    c: &mut Checker,
-    name: &Ident,
-    suggested: &[String],
-    what: &str,
-    field: &str,
-    example: &str,
-) {
-    if suggested.iter().any(|s| s == field) {
-        return; // reported as a misspelling
+impl<'a, 'n> Fields<'a, 'n> {
+    fn new(
+        c: &mut Checker,
+        what: &'static str,
+        name: &'n Ident,
+        known: &[&str],
+        fs: &'a [Field],
+    ) -> Fields<'a, 'n> {
+        let mut given: HashMap<String, &Field> = HashMap::new();
+        let mut suggested = Vec::new();
+        let list = known
+            .iter()
+            .map(|k| format!("`{k}`"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        for f in fs {
+            let n = f.name.to_string();
+            if !known.contains(&n.as_str()) {
+                let close = known.iter().find(|k| distance(&n, k) <= 2);
+                if let Some(k) = close {
+                    suggested.push(k.to_string());
+                }
+                let hint = close.map_or(String::new(), |k| format!(" (did you mean `{k}`?)"));
+                c.push(err_at(
+                    f.name.span(),
+                    format!("unknown field `{n}` of a {what}{hint}: the fields are {list}"),
+                ));
+            } else if let std::collections::hash_map::Entry::Vacant(slot) = given.entry(n.clone()) {
+                slot.insert(f);
+            } else {
+                c.push(err_at(f.name.span(), format!("field `{n}` is given twice")));
+            }
+        }
+        Fields {
+            what,
+            name,
+            given,
+            suggested,
+        }
     }
-    c.push(err_at(
-        name.span(),
-        format!("{what} `{name}` has no `{field}`: add `{field}: {example}"),
-    ));
+
+    /// The field `field` if given.
+    fn get(&self, field: &str) -> Option<&'a Field> {
+        self.given.get(field).copied()
+    }
+
+    /// The field `field`, or the error that it is missing: `example`
+    /// completes "add `field: …" (it ends where its code ends; a note may
+    /// follow in the text).
+    fn required(&self, c: &mut Checker, field: &str, example: &str) -> Option<&'a Field> {
+        let f = self.get(field);
+        if f.is_none() && !self.suggested.iter().any(|s| s == field) {
+            // (a suggested field is reported as a misspelling)
+            let (what, name) = (self.what, self.name);
+            c.push(err_at(
+                name.span(),
+                format!("{what} `{name}` has no `{field}`: add `{field}: {example}"),
+            ));
+        }
+        f
+    }
+
+    /// The required field `field` naming a point or a frame: its index.
+    fn geometry(
+        &self,
+        c: &mut Checker,
+        early: Phase,
+        field: &str,
+        geometry: Geometry,
+        example: &str,
+    ) -> Option<usize> {
+        let fd = self.required(c, field, example)?;
+        match geometry {
+            Geometry::Point => {
+                let id = c.name_arg_of(&fd.value, "a point")?;
+                c.point(id, early)
+            }
+            Geometry::Frame => {
+                let id = c.name_arg_of(&fd.value, "a frame")?;
+                c.frame(id, early)
+            }
+        }
+    }
+
+    /// The required `mass`: a scalar, positive if it is a literal.
+    fn mass(&self, c: &mut Checker, early: Phase) -> Option<S> {
+        let fd = self.required(c, "mass", "m`")?;
+        c.scalar(&fd.value, early)
+            .filter(|m| validate::mass(c, &fd.value, m))
+    }
 }
 
 impl Checker {

@@ -25,7 +25,7 @@ mod types;
 mod uses;
 mod validate;
 
-use crate::ast::{self, Expr, Item, Sp};
+use crate::ast::{self, ConstraintLoad, Expr, Item, Sp};
 use crate::ir::{self, Scalar, ScalarKind};
 use proc_macro2::{Span, TokenStream, TokenTree};
 use std::collections::HashMap;
@@ -157,10 +157,10 @@ pub(super) fn keyword(item: &Item) -> Span {
         | Item::ConstraintForces(k, _)
         | Item::ConstraintTorques(k, _)
         | Item::States(k, _)
-        | Item::ConstraintTorque { kw: k, .. }
+        | Item::ConstraintTorque(ConstraintLoad { kw: k, .. })
         | Item::AuxiliaryAngularVelocity(k, _, _)
-        | Item::Frame { kw: k, .. }
-        | Item::Point { kw: k, .. }
+        | Item::Frame(ast::FrameDecl { kw: k, .. })
+        | Item::Point(ast::PointDecl { kw: k, .. })
         | Item::Body { kw: k, .. }
         | Item::Particle { kw: k, .. }
         | Item::Rotor { kw: k, .. }
@@ -168,7 +168,7 @@ pub(super) fn keyword(item: &Item) -> Span {
         | Item::Gravity(k, _)
         | Item::Force(k, _, _)
         | Item::Torque(k, _, _)
-        | Item::ConstraintForce { kw: k, .. }
+        | Item::ConstraintForce(ConstraintLoad { kw: k, .. })
         | Item::MotionConstraint(k, _, _)
         | Item::ConfigurationConstraint(k, _, _)
         | Item::DependentSpeeds(k, _)
@@ -296,8 +296,8 @@ fn rotor_alone(c: &mut Checker, st: &items::Statements<'_>, model: &ast::Model) 
     let coupled = model.items.iter().find(|it| {
         matches!(
             it,
-            Item::Frame { .. }
-                | Item::Point { .. }
+            Item::Frame(_)
+                | Item::Point(_)
                 | Item::Body { .. }
                 | Item::Particle { .. }
                 | Item::Coordinates(..)

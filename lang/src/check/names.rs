@@ -431,12 +431,12 @@ fn singleton_or_kernel_scalar<'a>(c: &mut Checker, d: &mut Declared<'a>, i: usiz
 /// Frames, points, bodies, particles, `let`s and outputs.
 fn geometry_or_definition(c: &mut Checker, d: &mut Declared<'_>, i: usize, item: &Item) {
     match item {
-        Item::Frame { name, .. } => {
+        Item::Frame(ast::FrameDecl { name, .. }) => {
             let k = c.frames;
             c.frames += 1;
             c.declare(name, Kind::Frame(k), i);
         }
-        Item::Point { name, .. } => {
+        Item::Point(ast::PointDecl { name, .. }) => {
             let k = c.points;
             c.points += 1;
             c.declare(name, Kind::Point(k), i);

@@ -374,6 +374,25 @@ impl Checker {
         }
     }
 
+    /// The two arguments of `usage` (`atan2(y, x)`, `dot(a, b)`, …), each
+    /// typed by `typed` (both, so that both report their errors).
+    fn two_args<X>(
+        &mut self,
+        func: &Ident,
+        args: &[Expr],
+        close: Span,
+        phase: Phase,
+        usage: &str,
+        typed: fn(&mut Checker, &Expr, Phase) -> Option<X>,
+    ) -> Option<(X, X)> {
+        let [a, b] = self.args_n(func, args, close, 2, usage)? else {
+            return None;
+        };
+        let a = typed(self, a, phase);
+        let b = typed(self, b, phase);
+        Some((a?, b?))
+    }
+
     /// The index of the one argument of `position(P)`, `velocity(P)` or
     /// `angular_velocity(F)`: a point's or frame's name. With `rate`, in
     /// the declarations its velocity (angular velocity) must be declared:
@@ -452,12 +471,9 @@ impl Checker {
         }
         match f.as_str() {
             "atan2" => {
-                let [y, x] = self.args_n(func, args, close, 2, "atan2(y, x)")? else {
-                    return None;
-                };
-                let y = self.scalar(y, phase);
-                let x = self.scalar(x, phase);
-                Some(T::S(S::Atan2(Box::new(y?), Box::new(x?))))
+                let usage = "atan2(y, x)";
+                let (y, x) = self.two_args(func, args, close, phase, usage, Checker::scalar)?;
+                Some(T::S(S::Atan2(Box::new(y), Box::new(x))))
             }
             "dot" => {
                 if args.len() == 1 {
@@ -471,20 +487,14 @@ impl Checker {
                     ));
                     return None;
                 }
-                let [a, b] = self.args_n(func, args, close, 2, "dot(a, b)")? else {
-                    return None;
-                };
-                let a = self.vector(a, phase);
-                let b = self.vector(b, phase);
-                Some(T::S(S::Dot(Box::new(a?), Box::new(b?))))
+                let usage = "dot(a, b)";
+                let (a, b) = self.two_args(func, args, close, phase, usage, Checker::vector)?;
+                Some(T::S(S::Dot(Box::new(a), Box::new(b))))
             }
             "cross" => {
-                let [a, b] = self.args_n(func, args, close, 2, "cross(a, b)")? else {
-                    return None;
-                };
-                let a = self.vector(a, phase);
-                let b = self.vector(b, phase);
-                Some(T::V(V::Cross(Box::new(a?), Box::new(b?))))
+                let usage = "cross(a, b)";
+                let (a, b) = self.two_args(func, args, close, phase, usage, Checker::vector)?;
+                Some(T::V(V::Cross(Box::new(a), Box::new(b))))
             }
             "position" => {
                 let i = self.geometry_call(func, args, close, phase, Geometry::Point, false)?;
