@@ -9,7 +9,7 @@
 //! expression and generated kernel — is the same whichever door a
 //! declaration comes through.
 
-use crate::ir::{self, Axis, Closing, Func, Load, ScalarKind, Step, S, V};
+use crate::ir::{self, Axis, Closing, Func, Load, Orientation, ScalarKind, Step, S, V};
 use kanegen::mechanics::{self, BodyId, FrameId, PointId, System, Vector, Vectors};
 use kanegen::Expr;
 
@@ -248,67 +248,46 @@ impl Interp {
     /// Phase 2: one frame, point, body or particle.
     fn step(&mut self, st: &Step) -> R<()> {
         match st {
-            Step::Rotate {
+            Step::Frame {
                 frame,
                 name,
                 parent,
-                axis: a,
-                angle,
+                orientation,
             } => {
                 let p = self.frame(*parent)?;
-                let angle = self.scalar(angle)?;
-                let f = self.s.frame_rotate(name, p, axis(*a), angle);
-                set(&mut self.frames, *frame, f);
-            }
-            Step::Sequence {
-                frame,
-                name,
-                parent,
-                steps,
-                omega,
-            } => {
-                let p = self.frame(*parent)?;
-                let mut angles = Vec::with_capacity(steps.len());
-                for (_, e) in steps {
-                    angles.push(self.scalar(e)?);
-                }
-                let w = match omega {
-                    Some(w) => Some(self.triple(w)?),
-                    None => None,
+                let f = match orientation {
+                    Orientation::Rotate { axis: a, angle } => {
+                        let angle = self.scalar(angle)?;
+                        self.s.frame_rotate(name, p, axis(*a), angle)
+                    }
+                    Orientation::Sequence { steps, omega } => {
+                        let mut angles = Vec::with_capacity(steps.len());
+                        for (_, e) in steps {
+                            angles.push(self.scalar(e)?);
+                        }
+                        let w = match omega {
+                            Some(w) => Some(self.triple(w)?),
+                            None => None,
+                        };
+                        let axes: Vec<_> = steps.iter().map(|(a, _)| axis(*a)).collect();
+                        self.s.frame_sequence(name, p, &axes, &angles, w)
+                    }
+                    Orientation::Dcm { dcm, omega } => {
+                        let d = self.matrix(dcm)?;
+                        let w = self.triple(omega)?;
+                        self.s.frame_dcm(name, p, d, w)
+                    }
+                    Orientation::Quaternion { parts, omega } => {
+                        let e = [
+                            self.coordinate(parts[0])?,
+                            self.coordinate(parts[1])?,
+                            self.coordinate(parts[2])?,
+                            self.coordinate(parts[3])?,
+                        ];
+                        let w = self.triple(omega)?;
+                        self.s.frame_quaternion(name, p, e, w)
+                    }
                 };
-                let axes: Vec<_> = steps.iter().map(|(a, _)| axis(*a)).collect();
-                let f = self.s.frame_sequence(name, p, &axes, &angles, w);
-                set(&mut self.frames, *frame, f);
-            }
-            Step::Dcm {
-                frame,
-                name,
-                parent,
-                dcm,
-                omega,
-            } => {
-                let p = self.frame(*parent)?;
-                let d = self.matrix(dcm)?;
-                let w = self.triple(omega)?;
-                let f = self.s.frame_dcm(name, p, d, w);
-                set(&mut self.frames, *frame, f);
-            }
-            Step::Quaternion {
-                frame,
-                name,
-                parent,
-                parts,
-                omega,
-            } => {
-                let p = self.frame(*parent)?;
-                let e = [
-                    self.coordinate(parts[0])?,
-                    self.coordinate(parts[1])?,
-                    self.coordinate(parts[2])?,
-                    self.coordinate(parts[3])?,
-                ];
-                let w = self.triple(omega)?;
-                let f = self.s.frame_quaternion(name, p, e, w);
                 set(&mut self.frames, *frame, f);
             }
             Step::Point {
@@ -372,11 +351,7 @@ impl Interp {
     fn load(&mut self, l: &Load) -> R<()> {
         use mechanics::Load::{Force, Torque};
         match l {
-            Load::Gravity(g) => {
-                let g = self.vector(g)?;
-                self.s.gravity(g);
-                Ok(())
-            }
+            Load::Gravity(g) => self.vector(g).map(|g| self.s.gravity(g)),
             Load::Force(p, f) => self.apply(self.point(*p), f, |s, p, f| s.load(Force(p, f))),
             Load::Torque(fr, t) => self.apply(self.frame(*fr), t, |s, f, t| s.load(Torque(f, t))),
             Load::Impulse(p, j) => self.apply(self.point(*p), j, System::impulse),

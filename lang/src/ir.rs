@@ -161,42 +161,24 @@ pub struct Param {
     pub baked: Option<f64>,
 }
 
-/// Phase 2: frames, points and bodies in declaration order.
-pub enum Step {
-    /// `frame_rotate`.
+/// How a frame is oriented in its parent.
+pub enum Orientation {
+    /// `frame_rotate`: about one axis.
     Rotate {
-        /// Frame index.
-        frame: usize,
-        /// Name.
-        name: String,
-        /// Parent frame index.
-        parent: usize,
         /// Axis.
         axis: Axis,
         /// Angle.
         angle: S,
     },
-    /// `frame_sequence`.
+    /// `frame_sequence`: about successive axes.
     Sequence {
-        /// Frame index.
-        frame: usize,
-        /// Name.
-        name: String,
-        /// Parent frame index.
-        parent: usize,
         /// Axes and angles.
         steps: Vec<(Axis, S)>,
         /// Declared angular velocity (components in the new frame).
         omega: Option<Box<[S; 3]>>,
     },
-    /// `frame_dcm`.
+    /// `frame_dcm`: by its direction cosines.
     Dcm {
-        /// Frame index.
-        frame: usize,
-        /// Name.
-        name: String,
-        /// Parent frame index.
-        parent: usize,
         /// Direction cosines.
         dcm: Matrix,
         /// Angular velocity (components in the new frame).
@@ -205,16 +187,26 @@ pub enum Step {
     /// `frame_quaternion`: the DCM and the kinematic equations of the
     /// Euler parameters come from the engine.
     Quaternion {
+        /// The Euler parameters' indices among the coordinates (scalar first).
+        parts: [usize; 4],
+        /// Angular velocity (components in the new frame).
+        omega: Box<[S; 3]>,
+    },
+}
+
+/// Phase 2: frames, points and bodies in declaration order.
+pub enum Step {
+    /// A frame (`frame_rotate`, `frame_sequence`, `frame_dcm` or
+    /// `frame_quaternion`).
+    Frame {
         /// Frame index.
         frame: usize,
         /// Name.
         name: String,
         /// Parent frame index.
         parent: usize,
-        /// The Euler parameters' indices among the coordinates (scalar first).
-        parts: [usize; 4],
-        /// Angular velocity (components in the new frame).
-        omega: Box<[S; 3]>,
+        /// How it is oriented in its parent.
+        orientation: Orientation,
     },
     /// `point`.
     Point {

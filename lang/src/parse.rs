@@ -165,20 +165,14 @@ fn item(input: ParseStream) -> Result<Item> {
         "constraint" => constraint(input, kw)?,
         "frame" => {
             let n = name(input, "the frame's name")?;
-            let spec = if input.peek(Token![=]) {
-                input.parse::<Token![=]>()?;
-                Some(frame_spec(input)?)
-            } else {
-                None
-            };
+            let spec = after_equals(input, frame_spec)?;
             semi(input)?;
             Item::Frame(FrameDecl { kw, name: n, spec })
         }
         "point" => {
             let n = name(input, "the point's name")?;
-            let def = if input.peek(Token![=]) {
-                input.parse::<Token![=]>()?;
-                Some(PointDef::Position(expr(input)?))
+            let def = if let Some(position) = after_equals(input, expr)? {
+                Some(PointDef::Position(position))
             } else if peek_word(input, "with") {
                 let w = word(input, "with", "")?;
                 word(
@@ -353,12 +347,7 @@ fn parameters(input: ParseStream, kw: Ident) -> Result<Item> {
     let mut v = Vec::new();
     loop {
         let d = decl(input, "a parameter name")?;
-        let baked = if input.peek(Token![=]) {
-            input.parse::<Token![=]>()?;
-            Some(number(input)?)
-        } else {
-            None
-        };
+        let baked = after_equals(input, number)?;
         v.push((d, baked));
         if !input.peek(Token![,]) {
             break;
@@ -477,6 +466,19 @@ fn ejection(input: ParseStream, kw: Ident) -> Result<Item> {
         rate,
         velocity,
     })
+}
+
+/// `= value` (parsed by `value`) if the next token is `=`.
+fn after_equals<T>(
+    input: ParseStream,
+    value: impl FnOnce(ParseStream) -> Result<T>,
+) -> Result<Option<T>> {
+    if input.peek(Token![=]) {
+        input.parse::<Token![=]>()?;
+        value(input).map(Some)
+    } else {
+        Ok(None)
+    }
 }
 
 /// The statement's last expression, then its `;`.

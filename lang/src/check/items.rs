@@ -12,7 +12,7 @@ use super::names::Declared;
 use super::types::{t_name, Geometry, T};
 use super::{err_at, error, kind_name, validate, Checker, Kind, Phase};
 use crate::ast::{self, BinOp, ConstraintLoad, Expr, Field, FrameDef, Item, KinEq, Sp};
-use crate::ir::{Closing, Load, ScalarKind, Step, S, V};
+use crate::ir::{Closing, Load, Orientation, ScalarKind, Step, S, V};
 use proc_macro2::Span;
 use std::collections::HashMap;
 use syn::Ident;
@@ -225,19 +225,12 @@ impl<'a> Statements<'a> {
         if let Some(slot) = c.frame_declared_rate.get_mut(frame) {
             *slot = declared;
         }
-        match &spec.def {
+        let orientation = match &spec.def {
             FrameDef::Rotate { axis, angle, .. } => {
                 let axis = c.axis(axis);
                 let angle = c.scalar(angle, early);
-                if let (Some(parent), Some(axis), Some(angle)) = (parent, axis, angle) {
-                    self.steps.push(Step::Rotate {
-                        frame,
-                        name: n,
-                        parent,
-                        axis,
-                        angle,
-                    });
-                }
+                axis.zip(angle)
+                    .map(|(axis, angle)| Orientation::Rotate { axis, angle })
             }
             FrameDef::Sequence { steps: st, .. } => {
                 let mut out = Vec::new();
@@ -250,18 +243,9 @@ impl<'a> Statements<'a> {
                         _ => ok = false,
                     }
                 }
-                if let (Some(parent), true) = (parent, ok) {
-                    if spec.omega.is_some() && omega.is_none() {
-                        return;
-                    }
-                    self.steps.push(Step::Sequence {
-                        frame,
-                        name: n,
-                        parent,
-                        steps: out,
-                        omega,
-                    });
-                }
+                // (a declared angular velocity with a mistake: no frame)
+                let omega_ok = spec.omega.is_none() || omega.is_some();
+                (ok && omega_ok).then(|| Orientation::Sequence { steps: out, omega })
             }
             FrameDef::Dcm { matrix, .. } => {
                 let m = match c.infer(matrix, early) {
@@ -288,15 +272,8 @@ impl<'a> Statements<'a> {
                         ),
                     ));
                 }
-                if let (Some(parent), Some(dcm), Some(omega)) = (parent, m, omega) {
-                    self.steps.push(Step::Dcm {
-                        frame,
-                        name: n,
-                        parent,
-                        dcm,
-                        omega,
-                    });
-                }
+                m.zip(omega)
+                    .map(|(dcm, omega)| Orientation::Dcm { dcm, omega })
             }
             FrameDef::Quaternion { parts, close, .. } => {
                 let parts = self.quaternion_parts(c, d, name, &spec.kind, parts, *close);
@@ -333,17 +310,18 @@ impl<'a> Statements<'a> {
                     (found, true) => found.try_into().ok(),
                     _ => None,
                 };
-                let (Some(parent), Some(parts), Some(omega)) = (parent, parts, omega) else {
-                    return;
-                };
-                self.steps.push(Step::Quaternion {
-                    frame,
-                    name: n,
-                    parent,
-                    parts,
-                    omega,
-                });
+                parts
+                    .zip(omega)
+                    .map(|(parts, omega)| Orientation::Quaternion { parts, omega })
             }
+        };
+        if let (Some(parent), Some(orientation)) = (parent, orientation) {
+            self.steps.push(Step::Frame {
+                frame,
+                name: n,
+                parent,
+                orientation,
+            });
         }
     }
 

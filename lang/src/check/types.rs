@@ -39,51 +39,28 @@ impl Checker {
     // ----- expressions -------------------------------------------------------------
 
     pub(super) fn scalar(&mut self, e: &Expr, phase: Phase) -> Option<S> {
-        match self.infer(e, phase)? {
-            T::S(s) => Some(s),
+        let message = match self.infer(e, phase)? {
+            T::S(s) => return Some(s),
             T::V(_) => {
-                self.push(error(
-                    e.sp(),
-                    "expected a scalar, found a vector: take a component with `dot(v, F.x)`",
-                ));
-                None
+                "expected a scalar, found a vector: take a component with `dot(v, F.x)`".into()
             }
-            t => {
-                self.push(error(
-                    e.sp(),
-                    format!("expected a scalar, found {}", t_name(&t)),
-                ));
-                None
-            }
-        }
+            t => format!("expected a scalar, found {}", t_name(&t)),
+        };
+        self.push(error(e.sp(), message));
+        None
     }
 
     pub(super) fn vector(&mut self, e: &Expr, phase: Phase) -> Option<V> {
-        match self.infer(e, phase)? {
-            T::V(v) => Some(v),
-            T::S(_) => {
-                self.push(error(
-                    e.sp(),
-                    "expected a vector, found a scalar: write a vector as `[a, b, c] in F`, `k * F.x`, \
-                     `velocity(P)`, …",
-                ));
-                None
-            }
-            T::Triple(_) => {
-                self.push(error(
-                    e.sp(),
-                    "a vector's components need their frame: write `[a, b, c] in F`",
-                ));
-                None
-            }
-            t => {
-                self.push(error(
-                    e.sp(),
-                    format!("expected a vector, found {}", t_name(&t)),
-                ));
-                None
-            }
-        }
+        let message: String = match self.infer(e, phase)? {
+            T::V(v) => return Some(v),
+            T::S(_) => "expected a vector, found a scalar: write a vector as `[a, b, c] in F`, \
+                        `k * F.x`, `velocity(P)`, …"
+                .into(),
+            T::Triple(_) => "a vector's components need their frame: write `[a, b, c] in F`".into(),
+            t => format!("expected a vector, found {}", t_name(&t)),
+        };
+        self.push(error(e.sp(), message));
+        None
     }
 
     /// `[a, b, c]` (components in a frame given by the context).
