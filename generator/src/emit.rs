@@ -265,6 +265,16 @@ const PREC_ATOM: u8 = 4;
 /// Deepest expression inlined into another before it gets its own `let`.
 const MAX_INLINE_DEPTH: u32 = 12;
 
+/// The pattern binding `name` where it is `used`, else `_`.
+pub(crate) fn binding(name: impl std::fmt::Display, used: bool) -> TokenStream {
+    if used {
+        let id = format_ident!("{}", name.to_string());
+        quote!(#id)
+    } else {
+        quote!(_)
+    }
+}
+
 /// How deep `op`'s expression nests once its operands are inlined: one
 /// more than its deepest operand (`depth` by slot, 0 for a slot bound to
 /// a variable).
@@ -341,14 +351,7 @@ fn parameters(
             let pats: Vec<TokenStream> = ns
                 .iter()
                 .enumerate()
-                .map(|(k, nm)| {
-                    if input_used[flat + k] {
-                        let id = format_ident!("{}", nm);
-                        quote!(#id)
-                    } else {
-                        quote!(_)
-                    }
-                })
+                .map(|(k, nm)| binding(nm, input_used[flat + k]))
                 .collect();
             let nl = Literal::usize_unsuffixed(n);
             params.push(quote!(#an: &[T; #nl]));

@@ -6,7 +6,7 @@
 //! whose `mass_matrix`, `forcing`, `qdot` and `udot` have the uniform Kane
 //! form, the f64 adapter `evaluate` and the generic `rhs_slices`.
 
-use crate::emit::{doc_attrs, format_file, inner_doc, KernelSpec, Shape};
+use crate::emit::{binding, doc_attrs, format_file, inner_doc, KernelSpec, Shape};
 use crate::files::{GeneratedFile, Layout};
 use crate::lowered::LoweredModel;
 use crate::model::Model;
@@ -274,15 +274,7 @@ fn rhs_slices(u: &Uniform<'_>) -> syn::ItemFn {
         .iter()
         .any(|k| k.args.iter().any(|a| a.name == "t"));
     let xs: Vec<TokenStream> = (0..n_x)
-        .map(|i| {
-            let used = if i < u.n_q { takes(0) } else { takes(1) };
-            if used {
-                let id = format_ident!("x{}", i);
-                quote!(#id)
-            } else {
-                quote!(_)
-            }
-        })
+        .map(|i| binding(format!("x{i}"), if i < u.n_q { takes(0) } else { takes(1) }))
         .collect();
     let n_x_lit = Literal::usize_unsuffixed(n_x);
     let mut stmts = vec![quote!(let [#(#xs),*] = *fixed::<T, #n_x_lit>("x", x)?;)];

@@ -174,35 +174,34 @@ fn build(ctx: &Context, roots: &[Expr], names: &HashMap<Symbol, String>) -> (Str
                 .unwrap_or_else(|| format!("sp.Symbol({})", py_str(ctx.symbol_name(*s)))),
             Node::Pi => "_pi".into(),
             Node::Add(c, ts) => {
-                let mut items = Vec::new();
-                if !c.is_zero() {
-                    items.push(small(*c));
-                }
-                for (t, k) in ts.iter() {
-                    let t = g(t);
-                    items.push(if k.is_one() {
-                        t
-                    } else if *k == Number::MINUS_ONE {
-                        format!("-{t}")
-                    } else {
-                        format!("{}*{t}", small(*k))
-                    });
-                }
+                // the constant (if not 0), then each term times its coefficient
+                let terms = ts.iter().map(|(t, k)| match g(t) {
+                    t if k.is_one() => t,
+                    t if *k == Number::MINUS_ONE => format!("-{t}"),
+                    t => format!("{}*{t}", small(*k)),
+                });
+                let items: Vec<String> = (!c.is_zero())
+                    .then(|| small(*c))
+                    .into_iter()
+                    .chain(terms)
+                    .collect();
                 format!("sp.Add({})", items.join(", "))
             }
             Node::Mul(c, fs) => {
-                let mut items = Vec::new();
-                if !c.is_one() {
-                    items.push(small(*c));
-                }
-                for (b, k) in fs.iter() {
+                // the constant (if not 1), then each factor to its power
+                let powers = fs.iter().map(|(b, k)| {
                     let b = g(b);
-                    items.push(if k.is_one() {
+                    if k.is_one() {
                         b
                     } else {
                         format!("{b}**{}", small(*k))
-                    });
-                }
+                    }
+                });
+                let items: Vec<String> = (!c.is_one())
+                    .then(|| small(*c))
+                    .into_iter()
+                    .chain(powers)
+                    .collect();
                 if items.len() == 1 {
                     // a lone power
                     format!("({})", items.join(""))

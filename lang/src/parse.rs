@@ -193,24 +193,13 @@ fn item(input: ParseStream) -> Result<Item> {
             let e = last(input)?;
             Item::Gravity(kw, e)
         }
-        "force" | "torque" => {
-            word(
-                input,
-                "on",
-                if k == "force" {
-                    "(`force on P: [X, Y, Z] in B;`)"
-                } else {
-                    "(`torque on B: [L, M, N] in B;`)"
-                },
-            )?;
-            let at = name(input, if k == "force" { "a point" } else { "a frame" })?;
-            colon(input, "`… on X: vector;`")?;
-            let e = last(input)?;
-            if k == "force" {
-                Item::Force(kw, at, e)
-            } else {
-                Item::Torque(kw, at, e)
-            }
+        "force" => {
+            let (at, e) = load_on(input, "a point", "(`force on P: [X, Y, Z] in B;`)")?;
+            Item::Force(kw, at, e)
+        }
+        "torque" => {
+            let (on, e) = load_on(input, "a frame", "(`torque on B: [L, M, N] in B;`)")?;
+            Item::Torque(kw, on, e)
         }
         "motion" | "configuration" => {
             word(input, "constraint", &format!("after `{k}`"))?;
@@ -313,6 +302,15 @@ fn constraint(input: ParseStream, kw: Ident) -> Result<Item> {
             input, kw, "force", "a point", "lam on S", "B.x",
         )?)
     })
+}
+
+/// `on <point or frame>: <vector>;` (after `force` or `torque`; `on_what`
+/// and `example` what the errors show).
+fn load_on(input: ParseStream, on_what: &str, example: &str) -> Result<(Ident, Expr)> {
+    word(input, "on", example)?;
+    let on = name(input, on_what)?;
+    colon(input, "`… on X: vector;`")?;
+    Ok((on, last(input)?))
 }
 
 /// `<magnitude> on <point or frame>: <direction>;` (after `constraint

@@ -395,7 +395,7 @@ impl System {
             .chain(
                 self.constraint_torques
                     .iter()
-                    .map(|ct| (Err(ct.on), ct.magnitude, ct.direction.clone())),
+                    .map(|ct| (Err(ct.at), ct.magnitude, ct.direction.clone())),
             )
             .collect();
         for (at, magnitude, direction) in reactions {

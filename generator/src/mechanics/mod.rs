@@ -132,15 +132,17 @@ struct Ejection {
     rate: Expr,
 }
 
-/// A constraint force: an unknown magnitude acting at a point along a
-/// direction; it enters only the equations of the auxiliary speeds.
-struct ConstraintForce {
+/// A constraint force or torque: an unknown magnitude along a direction,
+/// acting at a point (`At` = [`PointId`], a force) or on a frame's body
+/// (`At` = [`FrameId`], a torque, [`torques`]); it enters only the
+/// equations of the auxiliary speeds.
+pub(crate) struct ConstraintLoad<At> {
     /// The magnitude's symbol.
-    magnitude: Symbol,
-    /// Point of application.
-    at: PointId,
-    /// Direction (the force is magnitude · direction).
-    direction: Vector,
+    pub(crate) magnitude: Symbol,
+    /// Point of application (of a force), frame (of a torque).
+    pub(crate) at: At,
+    /// Direction (the load is magnitude · direction).
+    pub(crate) direction: Vector,
 }
 
 /// An applied load.
@@ -181,7 +183,7 @@ pub struct System {
     /// constraint forces).
     auxiliary: Vec<Symbol>,
     /// Constraint forces, the unknowns of the auxiliary speeds' equations.
-    constraint_forces: Vec<ConstraintForce>,
+    constraint_forces: Vec<ConstraintLoad<PointId>>,
     /// Motion constraints: residuals linear in the speeds, = 0.
     motion_constraints: Vec<Expr>,
     /// Configuration (holonomic) constraints: residuals f(q, t) = 0.
@@ -210,7 +212,7 @@ pub struct System {
     quaternions: Vec<[usize; 4]>,
     /// Constraint torques, unknowns of the auxiliary speeds' equations like
     /// the constraint forces.
-    constraint_torques: Vec<torques::ConstraintTorque>,
+    constraint_torques: Vec<ConstraintLoad<FrameId>>,
 }
 
 /// A coordinate axis.
@@ -688,12 +690,27 @@ impl System {
     /// the motion on the constraint), so they enter only the auxiliary
     /// speeds' equations.
     pub fn apply_constraint_force(&mut self, magnitude: Expr, at: PointId, direction: Vector) {
-        if let crate::Node::Sym(s) = *self.ctx.node(magnitude) {
-            self.constraint_forces.push(ConstraintForce {
-                magnitude: s,
+        let load = self.constraint_load(magnitude, at, direction);
+        self.constraint_forces.extend(load);
+    }
+
+    /// The record of a constraint force or torque, if `magnitude` is a
+    /// symbol (as [`System::constraint_force`] and
+    /// [`System::constraint_torque`] make them; anything else is no
+    /// unknown and is not recorded).
+    fn constraint_load<At>(
+        &self,
+        magnitude: Expr,
+        at: At,
+        direction: Vector,
+    ) -> Option<ConstraintLoad<At>> {
+        match *self.ctx.node(magnitude) {
+            crate::Node::Sym(magnitude) => Some(ConstraintLoad {
+                magnitude,
                 at,
                 direction,
-            });
+            }),
+            _ => None,
         }
     }
 
@@ -855,16 +872,23 @@ impl System {
 mod tests {
     use super::*;
 
-    /// A vector fixed in a spinning frame A has zero derivative in A and
-    /// ω × v in N.
-    #[test]
-    fn transport_theorem() {
+    /// A system with a frame A turned by θ (`theta`) about N's z, θ̇ = w
+    /// (`w`): the system, N, A and w.
+    pub(super) fn turned_frame() -> (System, FrameId, FrameId, Expr) {
         let mut s = System::new("N", "O");
         let n = s.inertial();
         let th = s.coordinate("theta");
         let w = s.speed("w");
         s.set_qdot(th, w);
         let a = s.frame_rotate("A", n, Axis::Z, th);
+        (s, n, a, w)
+    }
+
+    /// A vector fixed in a spinning frame A has zero derivative in A and
+    /// ω × v in N.
+    #[test]
+    fn transport_theorem() {
+        let (mut s, n, a, w) = turned_frame();
         let ax = s.vectors().unit(a, Axis::X);
         let in_a = s.dt_in(&ax, a);
         let comps = s.vectors().express(&in_a, a);
@@ -904,17 +928,12 @@ mod tests {
     /// v = V n_x + l w n_y-rotated, i.e. (V − l w sin θ, l w cos θ, 0).
     #[test]
     fn point_from_a_velocity_declared_point_adds_its_velocity() {
-        let mut s = System::new("N", "O");
-        let n = s.inertial();
-        let th = s.coordinate("theta");
-        let w = s.speed("w");
-        s.set_qdot(th, w);
+        let (mut s, n, a, _) = turned_frame();
         let big_v = s.ctx.var("V");
         let l = s.ctx.var("l");
         let zero = s.ctx.zero();
         let vv = Vector::new(n, [big_v, zero, zero]);
         let carrier = s.point_with_velocity("C", vv);
-        let a = s.frame_rotate("A", n, Axis::Z, th);
         let off = Vector::new(a, [l, zero, zero]);
         let p = s.point("P", carrier, off);
         let v = s.velocity(p);

@@ -8,18 +8,7 @@
 //! solves for every magnitude.
 
 use super::{FrameId, System, Vector};
-use crate::expr::{Expr, Symbol};
-
-/// A constraint torque: an unknown magnitude about a direction, on a
-/// frame's body.
-pub(crate) struct ConstraintTorque {
-    /// The magnitude's symbol.
-    pub(crate) magnitude: Symbol,
-    /// The frame whose body it acts on.
-    pub(crate) on: FrameId,
-    /// Direction (the torque is magnitude · direction).
-    pub(crate) direction: Vector,
-}
+use crate::expr::Expr;
 
 impl System {
     /// Declares the magnitude of a constraint torque (an unknown of the
@@ -31,13 +20,8 @@ impl System {
     /// Applies the constraint torque `magnitude · direction` to the body of
     /// frame `on`.
     pub fn apply_constraint_torque(&mut self, magnitude: Expr, on: FrameId, direction: Vector) {
-        if let crate::Node::Sym(s) = *self.ctx.node(magnitude) {
-            self.constraint_torques.push(ConstraintTorque {
-                magnitude: s,
-                on,
-                direction,
-            });
-        }
+        let load = self.constraint_load(magnitude, on, direction);
+        self.constraint_torques.extend(load);
     }
 
     /// Adds auxiliary-speed terms to a frame's angular velocity relative to

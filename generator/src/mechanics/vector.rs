@@ -213,7 +213,7 @@ impl Vectors<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{Axis, System};
+    use super::super::Axis;
     use crate::expr::Symbol;
 
     /// Frame A turned by θ about N's z: the products of the unit vectors
@@ -222,10 +222,7 @@ mod tests {
     /// v − v vanishes in every basis.
     #[test]
     fn dot_and_cross_across_frames_are_the_rotations() {
-        let mut s = System::new("N", "O");
-        let n = s.inertial();
-        let th = s.coordinate("theta");
-        let a = s.frame_rotate("A", n, Axis::Z, th);
+        let (mut s, n, a, _) = super::super::tests::turned_frame();
         let theta = 0.3f64;
         let env = |_: Symbol| theta;
         let mut v = s.vectors();
