@@ -731,10 +731,10 @@ mod tests {
     /// executions are printed.
     #[test]
     fn fuzz_values_files_never_panic() {
-        let cases: u64 = std::env::var("KANEGEN_FUZZ_CASES")
-            .ok()
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(512);
+        let cases: u64 = match std::env::var("KANEGEN_FUZZ_CASES") {
+            Ok(count) => count.parse().unwrap_or(512),
+            Err(_) => 512,
+        };
         const WORDS: &[&str] = &[
             "{",
             "}",

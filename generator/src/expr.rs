@@ -751,8 +751,7 @@ mod tests {
     /// and keep their values (all four quadrants, negated arguments).
     #[test]
     fn trigonometry_of_atan2_is_algebraic() {
-        let mut c = Context::new();
-        let (x, y) = (c.var("x"), c.var("y"));
+        let (mut c, x, y) = x_and_y();
         let ny = c.neg(y);
         for arg in [c.atan2(y, x), c.atan2(ny, x)] {
             let fs = [c.sin(arg), c.cos(arg), c.tan(arg)];
@@ -779,11 +778,16 @@ mod tests {
         }
     }
 
+    /// A context with the symbols `x` and `y`.
+    fn x_and_y() -> (Context, Expr, Expr) {
+        let mut c = Context::new();
+        let (x, y) = (c.var("x"), c.var("y"));
+        (c, x, y)
+    }
+
     #[test]
     fn hash_consing_shares_equal_structure() {
-        let mut c = Context::new();
-        let x = c.var("x");
-        let y = c.var("y");
+        let (mut c, x, y) = x_and_y();
         let a = c.add(x, y);
         let b = c.add(y, x);
         assert_eq!(a, b);
@@ -819,9 +823,7 @@ mod tests {
 
     #[test]
     fn numeric_factor_distributes_so_terms_cancel() {
-        let mut c = Context::new();
-        let x = c.var("x");
-        let y = c.var("y");
+        let (mut c, x, y) = x_and_y();
         let s = c.add(x, y);
         let two = c.int(2);
         let t = c.mul(two, s);

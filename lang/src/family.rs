@@ -423,14 +423,21 @@ impl IntParser<'_> {
         (sp, "integer overflow".into())
     }
 
+    /// The next token if it is one of the operators `ops` (then consumed),
+    /// and where it is.
+    fn operator(&mut self, ops: &[char]) -> Option<(char, Span)> {
+        match self.toks.get(self.pos) {
+            Some(TokenTree::Punct(p)) if ops.contains(&p.as_char()) => {
+                self.pos += 1;
+                Some((p.as_char(), p.span()))
+            }
+            _ => None,
+        }
+    }
+
     fn sum(&mut self, depth: usize) -> IntResult {
         let mut v = self.product(depth)?;
-        while let Some(TokenTree::Punct(p)) = self.toks.get(self.pos) {
-            let c = p.as_char();
-            if c != '+' && c != '-' {
-                break;
-            }
-            self.pos += 1;
+        while let Some((c, _)) = self.operator(&['+', '-']) {
             let r = self.product(depth)?;
             v = if c == '+' {
                 v.checked_add(r)
@@ -444,13 +451,7 @@ impl IntParser<'_> {
 
     fn product(&mut self, depth: usize) -> IntResult {
         let mut v = self.unary(depth)?;
-        while let Some(TokenTree::Punct(p)) = self.toks.get(self.pos) {
-            let c = p.as_char();
-            if c != '*' && c != '/' {
-                break;
-            }
-            let sp = p.span();
-            self.pos += 1;
+        while let Some((c, sp)) = self.operator(&['*', '/']) {
             let r = self.unary(depth)?;
             v = if c == '*' {
                 v.checked_mul(r).ok_or_else(|| self.overflow())?

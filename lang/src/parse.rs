@@ -522,6 +522,23 @@ fn comma(input: ParseStream, example: &str) -> Result<()> {
     }
 }
 
+/// Items each after a comma, to the end of `content` (a trailing comma
+/// allowed): `, a, b` of `quaternion(P, a, b)`.
+fn after_commas<T>(
+    content: ParseStream,
+    mut item: impl FnMut(ParseStream) -> Result<T>,
+) -> Result<Vec<T>> {
+    let mut items = Vec::new();
+    while content.peek(Token![,]) {
+        content.parse::<Token![,]>()?;
+        if content.is_empty() {
+            break;
+        }
+        items.push(item(content)?);
+    }
+    Ok(items)
+}
+
 fn frame_spec(input: ParseStream) -> Result<FrameSpec> {
     let kind = name(
         input,
@@ -542,14 +559,7 @@ fn frame_spec(input: ParseStream) -> Result<FrameSpec> {
     let parent = name(&content, "the parent frame")?;
     let def = match k.as_str() {
         "quaternion" => {
-            let mut parts = Vec::new();
-            while content.peek(Token![,]) {
-                content.parse::<Token![,]>()?;
-                if content.is_empty() {
-                    break;
-                }
-                parts.push(expr(&content)?);
-            }
+            let parts = after_commas(&content, expr)?;
             FrameDef::Quaternion {
                 parent,
                 parts,
@@ -568,16 +578,10 @@ fn frame_spec(input: ParseStream) -> Result<FrameSpec> {
             }
         }
         "sequence" => {
-            let mut steps = Vec::new();
-            while content.peek(Token![,]) {
-                content.parse::<Token![,]>()?;
-                if content.is_empty() {
-                    break;
-                }
-                let axis = name(&content, "an axis `x`, `y` or `z`")?;
-                let angle = expr(&content)?;
-                steps.push((axis, angle));
-            }
+            let steps = after_commas(&content, |c| {
+                let axis = name(c, "an axis `x`, `y` or `z`")?;
+                Ok((axis, expr(c)?))
+            })?;
             if steps.is_empty() {
                 return Err(
                     content.error("expected `, axis angle` (`sequence(N, z psi, y theta, x phi)`)")

@@ -11,6 +11,9 @@
 use proc_macro2::{Delimiter, TokenStream, TokenTree};
 use std::path::{Path, PathBuf};
 
+#[path = "../../derive/tests/cases/mod.rs"]
+mod cases;
+
 /// One error of a `.stderr`: message, line, column, caret count (if shown).
 #[derive(Debug, PartialEq)]
 struct Expected {
@@ -87,13 +90,7 @@ fn body_in_place(rs: &str) -> Option<String> {
 
 #[test]
 fn every_ui_case_gives_the_same_diagnostics_through_the_file_door() {
-    let mut cases: Vec<PathBuf> = std::fs::read_dir(ui_dir())
-        .expect("derive/tests/ui exists")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "rs") && !p.ends_with("pass.rs"))
-        .collect();
-    cases.sort();
-    assert!(cases.len() >= 50, "{} cases", cases.len());
+    let cases = cases::compile_fail(&ui_dir());
     let mut compared = 0;
     for case in &cases {
         let rs = std::fs::read_to_string(case).expect("readable");

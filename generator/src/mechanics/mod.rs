@@ -76,7 +76,7 @@ struct Frame {
     parent: Option<FrameId>,
     /// columns: this frame's basis vectors in the parent's basis
     /// (v_parent = dcm · v_self)
-    dcm: [[Expr; 3]; 3],
+    dcm: Dcm,
     rate: Rate,
     /// auxiliary angular velocity (terms in auxiliary speeds) relative to
     /// the parent, inherited by every frame declared from this one
@@ -144,6 +144,10 @@ pub(crate) struct ConstraintLoad<At> {
     /// Direction (the load is magnitude · direction).
     pub(crate) direction: Vector,
 }
+
+/// A direction-cosine matrix: the components of a frame's basis vectors
+/// in its parent's.
+type Dcm = [[Expr; 3]; 3];
 
 /// An applied load.
 pub enum Load {
@@ -378,13 +382,7 @@ impl System {
         self.push_frame(name, parent, dcm, Rate::Given(omega))
     }
 
-    fn push_frame(
-        &mut self,
-        name: &str,
-        parent: FrameId,
-        dcm: [[Expr; 3]; 3],
-        rate: Rate,
-    ) -> FrameId {
+    fn push_frame(&mut self, name: &str, parent: FrameId, dcm: Dcm, rate: Rate) -> FrameId {
         self.frames.push(Frame {
             name: name.into(),
             parent: Some(parent),
