@@ -31,6 +31,38 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 /// callers name the same version.
 pub use wide;
 
+/// [`Lanes`] methods that are one scalar constant in every lane:
+/// `name: Trait;` is `Self::splat(<Self::Scalar as Trait>::name())`.
+macro_rules! splat_constants {
+    ($($(#[$attr:meta])* $name:ident: $tr:path;)*) => {$(
+        $(#[$attr])*
+        fn $name() -> Self {
+            Self::splat(<Self::Scalar as $tr>::$name())
+        }
+    )*};
+}
+
+/// [`Lanes`] math functions that default to the scalar function on each
+/// lane: `name(self) = f;` maps `f` over the lanes, `name(self, x) = f;`
+/// zips the lanes of `self` and `x` through it.
+macro_rules! per_lane {
+    () => {};
+    ($(#[$attr:meta])* $name:ident(self) = $f:path; $($rest:tt)*) => {
+        $(#[$attr])*
+        fn $name(self) -> Self {
+            self.map($f)
+        }
+        per_lane!($($rest)*);
+    };
+    ($(#[$attr:meta])* $name:ident(self, $x:ident) = $f:path; $($rest:tt)*) => {
+        $(#[$attr])*
+        fn $name(self, $x: Self) -> Self {
+            self.zip_map($x, $f)
+        }
+        per_lane!($($rest)*);
+    };
+}
+
 /// A vector of `L` scalars that batched kernels compute in, lane by lane.
 ///
 /// Arithmetic is per lane; the math functions default to the scalar
@@ -87,90 +119,45 @@ pub trait Lanes<const L: usize>:
         Self::splat(<Self::Scalar as Real>::lit(x))
     }
 
-    /// [`Real::pivot_tolerance`] in every lane.
-    fn pivot_tolerance() -> Self {
-        Self::splat(<Self::Scalar as Real>::pivot_tolerance())
+    splat_constants! {
+        /// [`Real::pivot_tolerance`] in every lane.
+        pivot_tolerance: Real;
+        /// [`Real::singular_tolerance`] in every lane.
+        singular_tolerance: Real;
+        /// π in every lane.
+        #[allow(non_snake_case)]
+        PI: num_traits::FloatConst;
+        /// NaN in every lane.
+        nan: num_traits::Float;
+        /// +∞ in every lane.
+        infinity: num_traits::Float;
+        /// −∞ in every lane.
+        neg_infinity: num_traits::Float;
     }
 
-    /// [`Real::singular_tolerance`] in every lane.
-    fn singular_tolerance() -> Self {
-        Self::splat(<Self::Scalar as Real>::singular_tolerance())
-    }
-
-    /// π in every lane.
-    #[allow(non_snake_case)]
-    fn PI() -> Self {
-        Self::splat(<Self::Scalar as num_traits::FloatConst>::PI())
-    }
-
-    /// NaN in every lane.
-    fn nan() -> Self {
-        Self::splat(<Self::Scalar as num_traits::Float>::nan())
-    }
-
-    /// +∞ in every lane.
-    fn infinity() -> Self {
-        Self::splat(<Self::Scalar as num_traits::Float>::infinity())
-    }
-
-    /// −∞ in every lane.
-    fn neg_infinity() -> Self {
-        Self::splat(<Self::Scalar as num_traits::Float>::neg_infinity())
-    }
-
-    /// Square root per lane.
-    fn sqrt(self) -> Self {
-        self.map(num_traits::Float::sqrt)
-    }
-
-    /// Sine per lane.
-    fn sin(self) -> Self {
-        self.map(num_traits::Float::sin)
-    }
-
-    /// Cosine per lane.
-    fn cos(self) -> Self {
-        self.map(num_traits::Float::cos)
-    }
-
-    /// Tangent per lane.
-    fn tan(self) -> Self {
-        self.map(num_traits::Float::tan)
-    }
-
-    /// Arctangent per lane.
-    fn atan(self) -> Self {
-        self.map(num_traits::Float::atan)
-    }
-
-    /// atan2(self, x) per lane.
-    fn atan2(self, x: Self) -> Self {
-        self.zip_map(x, num_traits::Float::atan2)
-    }
-
-    /// Exponential per lane.
-    fn exp(self) -> Self {
-        self.map(num_traits::Float::exp)
-    }
-
-    /// Natural logarithm per lane.
-    fn ln(self) -> Self {
-        self.map(num_traits::Float::ln)
-    }
-
-    /// Absolute value per lane.
-    fn abs(self) -> Self {
-        self.map(num_traits::Float::abs)
-    }
-
-    /// self^n per lane.
-    fn powf(self, n: Self) -> Self {
-        self.zip_map(n, num_traits::Float::powf)
-    }
-
-    /// [`Real::sign`] per lane.
-    fn sign(self) -> Self {
-        self.map(Real::sign)
+    per_lane! {
+        /// Square root per lane.
+        sqrt(self) = num_traits::Float::sqrt;
+        /// Sine per lane.
+        sin(self) = num_traits::Float::sin;
+        /// Cosine per lane.
+        cos(self) = num_traits::Float::cos;
+        /// Tangent per lane.
+        tan(self) = num_traits::Float::tan;
+        /// Arctangent per lane.
+        atan(self) = num_traits::Float::atan;
+        /// atan2(self, x) per lane.
+        atan2(self, x) = num_traits::Float::atan2;
+        /// Exponential per lane.
+        exp(self) = num_traits::Float::exp;
+        /// Natural logarithm per lane.
+        ln(self) = num_traits::Float::ln;
+        /// Absolute value per lane.
+        abs(self) = num_traits::Float::abs;
+        /// self^n per lane.
+        powf(self, n) = num_traits::Float::powf;
+        /// [`Real::sign`] per lane.
+        sign(self) = Real::sign;
     }
 
     /// [`Real::saturate`] per lane.
@@ -234,6 +221,16 @@ impl<T: Real, const L: usize> Lanes<L> for Pack<T, L> {
     }
 }
 
+/// `wide`'s own vector functions as the [`Lanes`] math functions of `$v`.
+macro_rules! wide_math {
+    ($v:ty; $($f:ident),*) => {$(
+        #[inline(always)]
+        fn $f(self) -> Self {
+            <$v>::$f(self)
+        }
+    )*};
+}
+
 /// `wide`'s SIMD vectors as lanes: arithmetic, comparisons and `sqrt` are
 /// the SIMD instructions (IEEE, the scalar kernel's results per lane), the
 /// transcendental functions `wide`'s vector polynomials.
@@ -257,41 +254,10 @@ macro_rules! wide_lanes {
             fn positive(x: Self) -> u32 {
                 x.simd_gt(<$v>::splat(0.0)).to_bitmask()
             }
-            #[inline(always)]
-            fn sqrt(self) -> Self {
-                <$v>::sqrt(self)
-            }
-            #[inline(always)]
-            fn sin(self) -> Self {
-                <$v>::sin(self)
-            }
-            #[inline(always)]
-            fn cos(self) -> Self {
-                <$v>::cos(self)
-            }
-            #[inline(always)]
-            fn tan(self) -> Self {
-                <$v>::tan(self)
-            }
-            #[inline(always)]
-            fn atan(self) -> Self {
-                <$v>::atan(self)
-            }
+            wide_math!($v; sqrt, sin, cos, tan, atan, exp, ln, abs);
             #[inline(always)]
             fn atan2(self, x: Self) -> Self {
                 <$v>::atan2(self, x)
-            }
-            #[inline(always)]
-            fn exp(self) -> Self {
-                <$v>::exp(self)
-            }
-            #[inline(always)]
-            fn ln(self) -> Self {
-                <$v>::ln(self)
-            }
-            #[inline(always)]
-            fn abs(self) -> Self {
-                <$v>::abs(self)
             }
         }
     };
