@@ -500,6 +500,7 @@ fn rotor(
             .map(|p| (p.name.as_str(), p.unit.as_deref().unwrap_or("1")))
             .collect()
     }
+    let [a0, a1, b1, a0_rate, a1_rate, b1_rate] = r.flapping.each_ref().map(String::as_str);
     kanegen::rotor::component(&kanegen::rotor::ComponentNames {
         name: &m.name,
         title: &m.title,
@@ -507,8 +508,8 @@ fn rotor(
         declaration,
         params: r.params.each_ref().map(String::as_str),
         inputs: r.inputs.each_ref().map(String::as_str),
-        flapping: r.flapping.each_ref().map(String::as_str),
-        rates: r.rates.each_ref().map(String::as_str),
+        flapping: [a0, a1, b1],
+        rates: [a0_rate, a1_rate, b1_rate],
         param_layout: layout(&m.params),
         input_layout: layout(&m.inputs),
     })

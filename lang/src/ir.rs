@@ -338,8 +338,6 @@ pub struct Rotor {
     pub params: [String; 7],
     /// μ, μ_y, λ, θ0, θt, A1s, B1s, p̄, q̄, ṗ̄, q̇̄, n̄z.
     pub inputs: [String; 12],
-    /// a0, a1, b1.
-    pub flapping: [String; 3],
-    /// Their rates.
-    pub rates: [String; 3],
+    /// The flapping coordinates a0, a1, b1, then their rates.
+    pub flapping: [String; 6],
 }

@@ -198,7 +198,6 @@ pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<i
         name: name.to_string(),
         params: p.try_into().ok()?,
         inputs: i.try_into().ok()?,
-        flapping: fl[..3].to_vec().try_into().ok()?,
-        rates: fl[3..].to_vec().try_into().ok()?,
+        flapping: fl.try_into().ok()?,
     })
 }
