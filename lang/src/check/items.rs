@@ -245,7 +245,7 @@ impl<'a> Statements<'a> {
                 }
                 // (a declared angular velocity with a mistake: no frame)
                 let omega_ok = spec.omega.is_none() || omega.is_some();
-                (ok && omega_ok).then(|| Orientation::Sequence { steps: out, omega })
+                (ok && omega_ok).then_some(Orientation::Sequence { steps: out, omega })
             }
             FrameDef::Dcm { matrix, .. } => {
                 let m = match c.infer(matrix, early) {
