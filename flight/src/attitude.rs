@@ -2,7 +2,10 @@
 //! NED position of the reference point o, attitude quaternion (body → NED,
 //! w x y z: no singularity at θ = 90°, which the cobra passes), body-axis
 //! velocity of o and body rates; the direction-cosine matrix, 3-2-1 Euler
-//! angles, air angles and headings read from it, and the angle wrap. One
+//! angles, air angles and headings read from it, and the angle wrap. Its
+//! array ([`State::to_array`]) is the generated `aircraft_ejection`
+//! kernels' `[q; u]`: the quaternion's rate and its renormalisation are
+//! those kernels' (`kanegen_loops::fighter`), not this module's. One
 //! module for the scenarios (`scenarios/src/fighter/`) and the flight
 //! tests, `no_std` (libm) like the rest of the crate.
 
@@ -127,7 +130,7 @@ impl State {
         libm::atan2(e, n)
     }
     /// The state as one array: position, quaternion, velocity, rates (the
-    /// integrator's storage).
+    /// integrator's storage, and the `aircraft_ejection` kernels' `[q; u]`).
     pub fn to_array(&self) -> [f64; STATE_LEN] {
         let ([p0, p1, p2], [q0, q1, q2, q3], [v0, v1, v2], [w0, w1, w2]) =
             (self.pos, self.quat, self.v, self.w);
@@ -142,27 +145,6 @@ impl State {
             v: [v0, v1, v2],
             w: [w0, w1, w2],
         }
-    }
-    /// The quaternion's rate q̇ = ½ q ⊗ (0, ω).
-    pub fn quat_rate(&self) -> [f64; 4] {
-        let [qw, qx, qy, qz] = self.quat;
-        let [p, q, r] = self.w;
-        [
-            0.5 * (-qx * p - qy * q - qz * r),
-            0.5 * (qw * p + qy * r - qz * q),
-            0.5 * (qw * q + qz * p - qx * r),
-            0.5 * (qw * r + qx * q - qy * p),
-        ]
-    }
-    /// The state with its quaternion scaled back to unit length (after an
-    /// integration step).
-    pub fn renormalised(mut self) -> State {
-        let [a, b, c, d] = self.quat;
-        let n = libm::sqrt(a * a + b * b + c * c + d * d);
-        for x in self.quat.iter_mut() {
-            *x /= n;
-        }
-        self
     }
 }
 

@@ -1,20 +1,21 @@
 //! Seed 001's plant, the one fighter of the tree: the generated
 //! variable-mass model `kanegen_kernels::aircraft_ejection` (body axes at
-//! the reference point o in the plane of symmetry) with
-//! `kanegen_flight`'s aerodynamics and thrust, on the state of
-//! `kanegen_flight::attitude` (the attitude propagated as a quaternion: the
-//! cobra passes θ = 90°, where the kernel's Euler-angle `qdot` is singular;
-//! its accelerations depend on the attitude only through the local
-//! vertical, regular there). Its `udot` gives the accelerations with the
-//! current mass properties, its `impulse_response` the jump of the speeds
-//! when the port store leaves ([`fire_store`]). The scenarios
+//! the reference point o in the plane of symmetry, quaternion attitude)
+//! with `kanegen_flight`'s aerodynamics and thrust, on the state of
+//! `kanegen_flight::attitude`, whose array is the kernels' `[q; u]`. The
+//! kernels' `rhs` gives the whole state's rate — the position's and the
+//! Euler parameters' (ė = ½ e ⊗ ω, regular through θ = 90°, which the
+//! cobra passes) and the accelerations with the current mass properties;
+//! [`rk4`] steps it and renormalises the quaternion with the kernel
+//! `normalized_q`; `impulse_response` gives the jump of the speeds when
+//! the port store leaves ([`fire_store`]). The scenarios
 //! (`kanegen simulate cobra|herbst`) and the flight tests fly it, and
 //! summarise their runs with [`summarise`].
 
 use crate::{nan_max as max, RunError};
 use kanegen_flight::actuators::{ActuatorSetLimits, EffectorPositions};
 use kanegen_flight::atmosphere::us1976;
-use kanegen_flight::attitude::{quat_from_euler, wrap, State};
+use kanegen_flight::attitude::{quat_from_euler, wrap, State, STATE_LEN};
 use kanegen_flight::fighter_aero::{
     trim_level_flight, AeroState, AeroUncertainty, FighterAero, MassProperties, Propulsion,
     Surfaces, Trim, TrimError,
@@ -155,18 +156,22 @@ pub fn kernel_inputs(
     u
 }
 
-/// The kernel's coordinates and speeds for a state (position and Euler
-/// angles; only the attitude's vertical enters the accelerations).
-pub fn kernel_state(s: &State) -> ([f64; 6], [f64; 6]) {
-    let (phi, theta, psi) = s.euler();
-    (
-        [s.pos[0], s.pos[1], s.pos[2], phi, theta, psi],
-        [s.v[0], s.v[1], s.v[2], s.w[0], s.w[1], s.w[2]],
-    )
+/// The kernels' coordinates (NED position of o, Euler parameters) and
+/// speeds (body-axis velocity of o, body rates) of a state.
+pub fn kernel_state(s: &State) -> ([f64; plant_kernels::q::LEN], [f64; plant_kernels::u::LEN]) {
+    let [x, y, z] = s.pos;
+    let [e0, e1, e2, e3] = s.quat;
+    let ([u, v, w], [p, q, r]) = (s.v, s.w);
+    ([x, y, z, e0, e1, e2, e3], [u, v, w, p, q, r])
 }
 
-/// The state's time derivative, effectors held.
-pub fn derivative(ac: &Aircraft, s: &State, eff: &EffectorPositions) -> Result<State, RunError> {
+/// The state's time derivative [q̇; u̇] (the kernels' `rhs`, in
+/// [`State::to_array`]'s order), effectors held.
+pub fn derivative(
+    ac: &Aircraft,
+    s: &State,
+    eff: &EffectorPositions,
+) -> Result<[f64; STATE_LEN], RunError> {
     let atm = us1976(s.altitude()).map_err(|_| RunError::Atmosphere)?;
     let speed = s.airspeed();
     let aero_state = AeroState {
@@ -191,31 +196,41 @@ pub fn derivative(ac: &Aircraft, s: &State, eff: &EffectorPositions) -> Result<S
             .loads(thrust, eff.pitch_vector, eff.yaw_vector),
     );
     let (q, u) = kernel_state(s);
-    let acc = plant_kernels::udot(
+    Ok(plant_kernels::rhs(
         0.0,
         &q,
         &u,
         &kernel_params(&ac.mass, atm.gravity_m_s2),
         &[],
         &kernel_inputs(loads.force, loads.moment, 0.0),
-    )?;
-    Ok(State {
-        pos: s.velocity_ned(),
-        quat: s.quat_rate(),
-        v: [acc[0], acc[1], acc[2]],
-        w: [acc[3], acc[4], acc[5]],
-    })
+    )?)
 }
 
-/// One RK4 step (`crate::integrate`), quaternion renormalised.
+/// One RK4 step (`crate::integrate`) of the kernels' `rhs`, then the
+/// quaternion renormalised by the kernel `normalized_q` (which reads only
+/// `q`).
 pub fn rk4(ac: &Aircraft, s: &State, eff: &EffectorPositions, dt: f64) -> Result<State, RunError> {
     let x = crate::integrate::rk4(
-        |_, y| derivative(ac, &State::from_array(y), eff).map(|d| d.to_array()),
+        |_, y| derivative(ac, &State::from_array(y), eff),
         0.0,
         dt,
         &s.to_array(),
     )?;
-    Ok(State::from_array(&x).renormalised())
+    let next = State::from_array(&x);
+    let (q, u) = kernel_state(&next);
+    let [x, y, z, e0, e1, e2, e3] = plant_kernels::normalized_q(
+        0.0,
+        &q,
+        &u,
+        &[0.0; plant_kernels::params::LEN],
+        &[],
+        &[0.0; plant_kernels::inputs::LEN],
+    );
+    Ok(State {
+        pos: [x, y, z],
+        quat: [e0, e1, e2, e3],
+        ..next
+    })
 }
 
 /// Eq. (52): the state just after the store (mass [`STORE_MASS`]) leaves

@@ -22,6 +22,11 @@ const MGA_PARAMS: &[f64] = &[
 /// Level flight at 30 km, θ = α = 7°, Mach 6.
 const MGA_Q: &[f64] = &[0.0, 30_000.0, 0.0, 0.122_173_047_639_603_07, 0.0, 0.0];
 const MGA_U: &[f64] = &[1797.6, -220.7, 0.0, 0.0, 0.0, 0.0];
+/// The free rigid body's parameters (m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g)
+/// and speeds, for both attitude forms (`rigid_body`,
+/// `rigid_body_quaternion`).
+const RIGID_BODY_PARAMS: &[f64] = &[2.0, 1.5, 2.5, 4.0, 0.0, 0.0, 0.0, 9.81];
+const RIGID_BODY_U: &[f64] = &[1.2, -0.7, 0.4, 0.5, -0.8, 0.3];
 
 const VALUES: &[Values] = &[
     Values {
@@ -37,7 +42,7 @@ const VALUES: &[Values] = &[
     Values {
         model: "rigid_body",
         group: "params",
-        values: &[2.0, 1.5, 2.5, 4.0, 0.0, 0.0, 0.0, 9.81],
+        values: RIGID_BODY_PARAMS,
     },
     Values {
         model: "rigid_body",
@@ -47,12 +52,12 @@ const VALUES: &[Values] = &[
     Values {
         model: "rigid_body",
         group: "u",
-        values: &[1.2, -0.7, 0.4, 0.5, -0.8, 0.3],
+        values: RIGID_BODY_U,
     },
     Values {
         model: "rigid_body_quaternion",
         group: "params",
-        values: &[2.0, 1.5, 2.5, 4.0, 0.0, 0.0, 0.0, 9.81],
+        values: RIGID_BODY_PARAMS,
     },
     Values {
         // a unit quaternion (the Euler parameters of a 120° turn about [1, 1, 1])
@@ -63,7 +68,7 @@ const VALUES: &[Values] = &[
     Values {
         model: "rigid_body_quaternion",
         group: "u",
-        values: &[1.2, -0.7, 0.4, 0.5, -0.8, 0.3],
+        values: RIGID_BODY_U,
     },
     Values {
         model: "nlink_cart_3",
@@ -183,10 +188,20 @@ const VALUES: &[Values] = &[
             0.0, -1.76, 0.45, 9.80665,
         ],
     },
+    // level at 3000 m, θ = 0.0859 rad: the Euler parameters
+    // (cos θ/2, 0, sin θ/2, 0)
     Values {
         model: "aircraft_ejection",
         group: "q",
-        values: &[0.0, 0.0, -3000.0, 0.0, 0.0859, 0.0],
+        values: &[
+            0.0,
+            0.0,
+            -3000.0,
+            0.999_077_790_529_919_7,
+            0.0,
+            0.042_936_796_222_515_075,
+            0.0,
+        ],
     },
     Values {
         model: "aircraft_ejection",

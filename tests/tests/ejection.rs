@@ -9,20 +9,27 @@
 //!   (eq. 52);
 //! - conservation of the linear and angular momentum of airframe plus
 //!   ejected mass through a discrete and through a continuous ejection,
-//!   integrating the generated 15-equation model `rhs_with_mass`;
+//!   integrating the generated model with its mass properties,
+//!   `rhs_with_mass`;
 //! - the shifted-CG formulation (§3.4) on the same motion.
+//!
+//! The references take the state with 3-2-1 Euler angles
+//! `[x, y, z, φ, θ, ψ, u, v, w, p, q, r]`; the kernels' attitude is the
+//! Euler parameters, mapped from (and, after an integration, back to) the
+//! angles by `reference::attitude`.
 
-use kanegen_compare::{rel_err, Worst};
+use kanegen_compare::{rel_err, worst_rel_err, Worst};
 use kanegen_kernels::aircraft_ejection::{
     impulse_response, inputs, mass_property_rates as rates, params, rhs_with_mass, udot,
 };
 use kanegen_loops::integrate::rk4_infallible;
+use kanegen_tests::reference::attitude;
 use kanegen_tests::reference::ejection::{
     self as ej, accelerations_eq49, accelerations_newton_euler, Loads, MassProperties, Port,
 };
 use kanegen_tests::reference::rigid_body::{body_accelerations, gravity_body};
 use kanegen_tests::reference::TestRng;
-use kanegen_tests::{by_slot, error_floor, split_state as split};
+use kanegen_tests::{by_slot, error_floor};
 
 const G: f64 = 9.80665;
 
@@ -66,6 +73,14 @@ fn kernel_inputs(
         (inputs::VRZ, port.v_rel[2]),
         (inputs::DM, dm),
     ])
+}
+
+/// The kernels' coordinates (position, Euler parameters) and speeds of a
+/// reference state (position, 3-2-1 Euler angles, speeds).
+fn split(s: &[f64; 12]) -> ([f64; 7], [f64; 6]) {
+    let [x, y, z, phi, theta, psi, u, v, w, p, q, r] = *s;
+    let [e0, e1, e2, e3] = attitude::quaternion([phi, theta, psi]);
+    ([x, y, z, e0, e1, e2, e3], [u, v, w, p, q, r])
 }
 
 /// The generated u̇ at state `s` with body-axis loads and ejection rate
@@ -166,80 +181,93 @@ fn random_port(rng: &mut TestRng) -> Port {
     }
 }
 
+/// One random case: mass properties, state, port, ejection rate and loads.
+struct Case {
+    mp: MassProperties,
+    s: [f64; 12],
+    port: Port,
+    mdot: f64,
+    force: [f64; 3],
+    moment: [f64; 3],
+}
+
+fn random_case(rng: &mut TestRng) -> Case {
+    let mp = random_mass(rng);
+    let s = random_state(rng);
+    let port = random_port(rng);
+    let mdot = rng.uniform(-500.0, 0.0);
+    let (force, moment) = random_loads(rng);
+    Case {
+        mp,
+        s,
+        port,
+        mdot,
+        force,
+        moment,
+    }
+}
+
 #[test]
 fn matches_eq49_and_newton_euler_at_1000_random_states() {
     let mut rng = TestRng::new(0x5eed_0001);
-    let (mut worst49, mut worst_ne) = (Worst::new(), Worst::new());
+    let (mut worst49, mut worst_ne) = (Worst::located(), Worst::located());
     for _ in 0..1000 {
-        let mp = random_mass(&mut rng);
-        let s = random_state(&mut rng);
-        let port = random_port(&mut rng);
-        let mdot = rng.uniform(-500.0, 0.0);
-        let (force, moment) = random_loads(&mut rng);
-        let got = generated_udot(&mp, &s, &port, force, moment, mdot);
-        let loads = Loads::new(mdot, force, moment, G);
-        let a49 = accelerations_eq49(&mp, &s, &port, &loads);
-        let ane = accelerations_newton_euler(&mp, &s, &port, &loads);
+        let c = random_case(&mut rng);
+        let got = generated_udot(&c.mp, &c.s, &c.port, c.force, c.moment, c.mdot);
+        let loads = Loads::new(c.mdot, c.force, c.moment, G);
+        let a49 = accelerations_eq49(&c.mp, &c.s, &c.port, &loads);
+        let ane = accelerations_newton_euler(&c.mp, &c.s, &c.port, &loads);
         let scale = error_floor(&a49, 0.0);
-        for i in 0..6 {
-            worst49.record(rel_err(got[i], a49[i], scale));
-            worst_ne.record(rel_err(got[i], ane[i], scale));
-        }
+        worst49.merge(worst_rel_err(&got, &a49, scale));
+        worst_ne.merge(worst_rel_err(&got, &ane, scale));
     }
-    let (worst49, worst_ne) = (worst49.value(), worst_ne.value());
-    println!("aircraft_ejection u̇: vs eq. (49) {worst49:.3e}, vs Newton–Euler {worst_ne:.3e} (1000 states)");
-    assert!(worst49 < 1e-10 && worst_ne < 1e-10, "{worst49} {worst_ne}");
+    println!("aircraft_ejection u̇: vs eq. (49) {worst49}, vs Newton–Euler {worst_ne} (1000 states)");
+    worst49.assert_within(1e-10, "u̇ vs eq. (49)");
+    worst_ne.assert_within(1e-10, "u̇ vs Newton–Euler");
 }
 
 #[test]
 fn reduces_to_appendix_a_without_offset_or_ejection() {
     let mut rng = TestRng::new(0x5eed_0002);
-    let mut worst = Worst::new();
+    let mut worst = Worst::located();
     for _ in 0..500 {
-        let mut mp = random_mass(&mut rng);
+        let c = random_case(&mut rng);
+        let mut mp = c.mp;
         mp.inertia_o = mp.inertia_cg();
         mp.cg = [0.0; 3];
-        let s = random_state(&mut rng);
         let port = Port {
             r_e: [1.0, -2.0, 0.5],
             v_rel: [100.0, 0.0, 10.0],
         };
-        let (force, moment) = random_loads(&mut rng);
-        let got = generated_udot(&mp, &s, &port, force, moment, 0.0);
-        let body = mp.rigid_body_about_o();
-        let grav = gravity_body(s[3], s[4], mp.m * G);
-        let total = [force[0] + grav[0], force[1] + grav[1], force[2] + grav[2]];
+        let got = generated_udot(&mp, &c.s, &port, c.force, c.moment, 0.0);
+        let [_, _, _, phi, theta, _, u, v, w, p, q, r] = c.s;
+        let grav = gravity_body(phi, theta, mp.m * G);
+        let total: [f64; 3] = std::array::from_fn(|k| c.force[k] + grav[k]);
         let (vdot, wdot) = body_accelerations(
-            &body,
-            [s[6], s[7], s[8]],
-            [s[9], s[10], s[11]],
+            &mp.rigid_body_about_o(),
+            [u, v, w],
+            [p, q, r],
             total,
-            moment,
+            c.moment,
         );
         let want = [vdot[0], vdot[1], vdot[2], wdot[0], wdot[1], wdot[2]];
-        let scale = error_floor(&want, 0.0);
-        for k in 0..6 {
-            worst.record(rel_err(got[k], want[k], scale));
-        }
+        worst.merge(worst_rel_err(&got, &want, error_floor(&want, 0.0)));
     }
-    let worst = worst.value();
-    println!("aircraft_ejection with r_cg = 0, ṁ = 0 vs Appendix A: {worst:.3e}");
-    assert!(worst < 1e-12, "{worst}");
+    println!("aircraft_ejection with r_cg = 0, ṁ = 0 vs Appendix A: {worst}");
+    worst.assert_within(1e-12, "u̇ vs Appendix A");
 }
 
 #[test]
 fn mass_property_rates_and_the_discrete_jump() {
     let mut rng = TestRng::new(0x5eed_0003);
-    let (mut worst_rates, mut worst_jump) = (Worst::new(), Worst::new());
+    let (mut worst_rates, mut worst_jump) = (Worst::new(), Worst::located());
     for _ in 0..200 {
-        let mp = random_mass(&mut rng);
-        let s = random_state(&mut rng);
-        let port = random_port(&mut rng);
-        let (mdot, dm) = (rng.uniform(-500.0, 0.0), rng.uniform(-2000.0, -10.0));
-        let (q, u) = split(&s);
-        let kp = kernel_params(&mp, &port, G);
-        let ki = kernel_inputs([0.0; 3], [0.0; 3], &port, mdot, dm);
-        let got = ej::mass_property_rates(&mp, &port, mdot);
+        let c = random_case(&mut rng);
+        let dm = rng.uniform(-2000.0, -10.0);
+        let (q, u) = split(&c.s);
+        let kp = kernel_params(&c.mp, &c.port, G);
+        let ki = kernel_inputs([0.0; 3], [0.0; 3], &c.port, c.mdot, dm);
+        let got = ej::mass_property_rates(&c.mp, &c.port, c.mdot);
         let k = kanegen_kernels::aircraft_ejection::mass_property_rates(0.0, &q, &u, &kp, &[], &ki);
         let i = &got.2;
         let want = [
@@ -258,43 +286,43 @@ fn mass_property_rates_and_the_discrete_jump() {
             worst_rates.record(rel_err(k[slot], w, 1e-9));
         }
         let jump = impulse_response(0.0, &q, &u, &kp, &[], &ki).expect("positive definite");
-        let want = ej::impulse_eq52(&mp, &s, &port, dm);
-        let scale = error_floor(&want, 0.0);
-        for k in 0..6 {
-            worst_jump.record(rel_err(jump[k], want[k], scale));
-        }
+        let want = ej::impulse_eq52(&c.mp, &c.s, &c.port, dm);
+        worst_jump.merge(worst_rel_err(&jump, &want, error_floor(&want, 0.0)));
     }
-    let (worst_rates, worst_jump) = (worst_rates.value(), worst_jump.value());
-    println!("mass_property_rates vs eqs. (45)–(47): {worst_rates:.3e}; impulse_response vs eq. (52): {worst_jump:.3e}");
-    assert!(
-        worst_rates < 1e-12 && worst_jump < 1e-10,
-        "{worst_rates} {worst_jump}"
-    );
+    println!("mass_property_rates vs eqs. (45)–(47): {worst_rates}; impulse_response vs eq. (52): {worst_jump}");
+    worst_rates.assert_within(1e-12, "mass_property_rates vs eqs. (45)–(47)");
+    worst_jump.assert_within(1e-10, "impulse_response vs eq. (52)");
 }
 
-/// The 15-equation state: 12 rigid-body states then m, r_cg, and the
-/// moments and products of inertia about o (the `mass_property_rates`
-/// order).
-type Full = [f64; 22];
+/// The kernels' state with the mass properties: position, Euler
+/// parameters, speeds (13), then m, r_cg, and the moments and products of
+/// inertia about o (the `mass_property_rates` order).
+type Full = [f64; 23];
 
+/// The reference state (Euler angles from the Euler parameters) and the
+/// mass properties of a [`Full`].
 fn unpack(x: &Full) -> ([f64; 12], MassProperties) {
-    let s: [f64; 12] = std::array::from_fn(|i| x[i]);
-    let (ixx, iyy, izz, ixy, iyz, ixz) = (x[16], x[17], x[18], x[19], x[20], x[21]);
+    let [px, py, pz, e0, e1, e2, e3, u, v, w, p, q, r] = std::array::from_fn(|i| x[i]);
+    let [phi, theta, psi] = attitude::euler_321([e0, e1, e2, e3]);
+    let s = [px, py, pz, phi, theta, psi, u, v, w, p, q, r];
+    let (ixx, iyy, izz, ixy, iyz, ixz) = (x[17], x[18], x[19], x[20], x[21], x[22]);
     let mp = MassProperties {
-        m: x[12],
-        cg: [x[13], x[14], x[15]],
+        m: x[13],
+        cg: [x[14], x[15], x[16]],
         inertia_o: [[ixx, -ixy, -ixz], [-ixy, iyy, -iyz], [-ixz, -iyz, izz]],
     };
     (s, mp)
 }
 
 fn pack(s: &[f64; 12], mp: &MassProperties) -> Full {
-    let mut x = [0.0; 22];
-    x[..12].copy_from_slice(s);
-    x[12] = mp.m;
-    x[13..16].copy_from_slice(&mp.cg);
+    let (q, u) = split(s);
+    let mut x = [0.0; 23];
+    x[..7].copy_from_slice(&q);
+    x[7..13].copy_from_slice(&u);
+    x[13] = mp.m;
+    x[14..17].copy_from_slice(&mp.cg);
     let i = &mp.inertia_o;
-    x[16..22].copy_from_slice(&[i[0][0], i[1][1], i[2][2], -i[0][1], -i[1][2], -i[0][2]]);
+    x[17..23].copy_from_slice(&[i[0][0], i[1][1], i[2][2], -i[0][1], -i[1][2], -i[0][2]]);
     x
 }
 
@@ -345,16 +373,18 @@ fn momentum_is_conserved_through_discrete_and_continuous_ejection() {
     assert!(dp < 1e-12 && dh < 1e-12, "{dp} {dh}");
 
     // continuous: 30 % of the mass over 2 s through the port, integrating
-    // the generated 15-equation model; the ejected stream's linear and
-    // angular momentum (constant once it has left, without gravity) are
-    // integrated alongside, d/dt = −ṁ (v_e, r_e × v_e) at the port
+    // the generated model with its mass properties (the kernels' own
+    // quaternion state); the ejected stream's linear and angular momentum
+    // (constant once it has left, without gravity) are integrated
+    // alongside, d/dt = −ṁ (v_e, r_e × v_e) at the port
     let mdot = -0.3 * case.before.m / 2.0;
     let port = case.port;
-    type Aug = [f64; 28];
+    type Aug = [f64; 29];
     let f = |x: &Aug, mdot: f64| -> Aug {
         let full: Full = std::array::from_fn(|i| x[i]);
         let (s, mp) = unpack(&full);
-        let (q, u) = split(&s);
+        let q: [f64; 7] = std::array::from_fn(|i| full[i]);
+        let u: [f64; 6] = std::array::from_fn(|i| full[7 + i]);
         let d = rhs_with_mass(
             0.0,
             &q,
@@ -366,9 +396,9 @@ fn momentum_is_conserved_through_discrete_and_continuous_ejection() {
         .expect("positive definite");
         let (pe, he) = ej::ejected_momenta(&s, &port, -mdot);
         std::array::from_fn(|i| match i {
-            0..=21 => d[i],
-            22..=24 => pe[i - 22],
-            _ => he[i - 25],
+            0..=22 => d[i],
+            23..=25 => pe[i - 23],
+            _ => he[i - 26],
         })
     };
     let rk4 =
@@ -376,13 +406,13 @@ fn momentum_is_conserved_through_discrete_and_continuous_ejection() {
     let start = pack(&s, &case.before);
     let (p0, h0) = ej::momenta(&case.before, &s);
     let run = |dt: f64| -> (f64, f64, f64) {
-        let mut x: Aug = std::array::from_fn(|i| if i < 22 { start[i] } else { 0.0 });
+        let mut x: Aug = std::array::from_fn(|i| if i < 23 { start[i] } else { 0.0 });
         let steps = (3.0 / dt).round() as usize;
         let burn = (2.0 / dt).round() as usize;
         for step in 0..steps {
             x = rk4(&x, if step < burn { mdot } else { 0.0 }, dt);
         }
-        let (ps, hs) = ([x[22], x[23], x[24]], [x[25], x[26], x[27]]);
+        let (ps, hs) = ([x[23], x[24], x[25]], [x[26], x[27], x[28]]);
         let full: Full = std::array::from_fn(|i| x[i]);
         let (s_end, mp_end) = unpack(&full);
         let (p1, h1) = ej::momenta(&mp_end, &s_end);

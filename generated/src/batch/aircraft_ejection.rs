@@ -12,7 +12,7 @@
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
     _t: T,
-    _q: &[T; 6],
+    _q: &[T; 7],
     _u: &[T; 6],
     params: &[T; 14],
     _specified: &[T; 0],
@@ -49,114 +49,107 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn forcing<T: crate::batch::Lanes<L_>, const L_: usize>(
     _t: T,
-    q: &[T; 6],
+    q: &[T; 7],
     u: &[T; 6],
     params: &[T; 14],
     _specified: &[T; 0],
     inputs: &[T; 11],
 ) -> [T; 6] {
-    let [_, _, _, phi, theta, _] = *q;
+    let [_, _, _, e0, e1, e2, e3] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
     let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, xe, ye, ze, g] = *params;
     let [X, Y, Z, L, M, N, mdot, VRx, VRy, VRz, _] = *inputs;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = phi.cos();
-    let t3 = phi.sin();
-    let t4 = xcg * xcg;
-    let t5 = ycg * ycg;
-    let t6 = zcg * zcg;
-    let t7 = m * xcg;
-    let t8 = t7 * ycg - Ixy;
-    let t9 = t7 * zcg - Ixz;
-    let t10 = m * ycg;
-    let t11 = t10 * zcg - Iyz;
-    let t12 = m * g;
-    let t13 = t12 * t0;
-    let t14 = u_2 + zcg * q_2 - ycg * r;
-    let t15 = v + xcg * r - zcg * p;
-    let t16 = w + ycg * p - xcg * q_2;
-    let t17 = t10 * g;
-    let t18 = m * zcg;
-    let t19 = t18 * g;
-    let t20 = t7 * g * t0;
-    let t21 = ye * mdot;
-    let t22 = ze * mdot;
-    let t23 = xe * mdot;
-    let t24 = q_2 * t16 - r * t15;
-    let t25 = r * t14 - p * t16;
-    let t26 = p * t15 - q_2 * t14;
-    let t27 = p * (Ixx - m * (t5 + t6)) + q_2 * t8 + r * t9;
-    let t28 = p * t8 + q_2 * (Iyy - m * (t4 + t6)) + r * t11;
-    let t29 = p * t9 + q_2 * t11 + r * (Izz - m * (t4 + t5));
+    let t0 = e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2;
+    let t1 = T::lit(2.0) * (e1 * e3 - e0 * e2);
+    let t2 = T::lit(2.0) * (e2 * e3 + e0 * e1);
+    let t3 = xcg * xcg;
+    let t4 = ycg * ycg;
+    let t5 = zcg * zcg;
+    let t6 = m * xcg;
+    let t7 = t6 * ycg - Ixy;
+    let t8 = t6 * zcg - Ixz;
+    let t9 = m * ycg;
+    let t10 = t9 * zcg - Iyz;
+    let t11 = m * g;
+    let t12 = u_2 + zcg * q_2 - ycg * r;
+    let t13 = v + xcg * r - zcg * p;
+    let t14 = w + ycg * p - xcg * q_2;
+    let t15 = t9 * g;
+    let t16 = m * zcg;
+    let t17 = t16 * g;
+    let t18 = t6 * g;
+    let t19 = ye * mdot;
+    let t20 = ze * mdot;
+    let t21 = xe * mdot;
+    let t22 = q_2 * t14 - r * t13;
+    let t23 = r * t12 - p * t14;
+    let t24 = p * t13 - q_2 * t12;
+    let t25 = p * (Ixx - m * (t4 + t5)) + q_2 * t7 + r * t8;
+    let t26 = p * t7 + q_2 * (Iyy - m * (t3 + t5)) + r * t10;
+    let t27 = p * t8 + q_2 * t10 + r * (Izz - m * (t3 + t4));
     [
-        X + mdot * VRx - t12 * t1 - m * t24,
-        Y + mdot * VRy + t13 * t3 - m * t25,
-        Z + mdot * VRz + t13 * t2 - m * t26,
-        L + t17 * t0 * t2 + t21 * VRz + r * t28 + t18 * t25 - t19 * t0 * t3 - t22 * VRy
-            - q_2 * t29 - t10 * t26,
-        M + t22 * VRx + p * t29 + t7 * t26 - t19 * t1 - t20 * t2 - t23 * VRz - r * t27
-            - t18 * t24,
-        N + t17 * t1 + t20 * t3 + t23 * VRy + q_2 * t27 + t10 * t24 - t21 * VRx - p * t28
-            - t7 * t25,
+        X + mdot * VRx + t11 * t1 - m * t22,
+        Y + mdot * VRy + t11 * t2 - m * t23,
+        Z + mdot * VRz + t11 * t0 - m * t24,
+        L + t15 * t0 + t19 * VRz + r * t26 + t16 * t23 - t17 * t2 - t20 * VRy - q_2 * t27
+            - t9 * t24,
+        M + t17 * t1 + t20 * VRx + p * t27 + t6 * t24 - t18 * t0 - t21 * VRz - r * t25
+            - t16 * t22,
+        N + t18 * t2 + t21 * VRy + q_2 * t25 + t9 * t22 - t15 * t1 - t19 * VRx - p * t26
+            - t6 * t23,
     ]
 }
 /// Batched [`crate::aircraft_ejection::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
-/// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
+/// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
     _t: T,
-    q: &[T; 6],
+    q: &[T; 7],
     u: &[T; 6],
     _params: &[T; 14],
     _specified: &[T; 0],
     _inputs: &[T; 11],
-) -> crate::batch::Batch<[T; 6], L> {
-    let mut guards = crate::batch::Guards::<L>::new();
-    let [_, _, _, phi, theta, psi] = *q;
+) -> [T; 7] {
+    let [_, _, _, e0, e1, e2, e3] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
-    let t0 = theta.cos();
-    let t1 = t0.abs() - T::singular_tolerance();
-    guards
-        .check(
-            T::positive(t1),
-            crate::real::KernelError::SingularConfiguration {
-                index: 0,
-            },
-        );
-    let t2 = psi.cos();
-    let t3 = psi.sin();
-    let t4 = theta.sin();
-    let t5 = phi.cos();
-    let t6 = phi.sin();
-    let t7 = t2 * t4;
-    let t8 = t3 * t4;
-    let t9 = q_2 * t6 + r * t5;
-    guards
-        .finish([
-            u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
-            u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
-            v * t0 * t6 + w * t0 * t5 - u_2 * t4,
-            p + t9 * theta.tan(),
-            q_2 * t5 - r * t6,
-            t9 / t0,
-        ])
+    let t0 = e0 * e0;
+    let t1 = e1 * e1;
+    let t2 = e2 * e2;
+    let t3 = e3 * e3;
+    let t4 = e1 * e2;
+    let t5 = e0 * e3;
+    let t6 = e1 * e3;
+    let t7 = e0 * e2;
+    let t8 = e2 * e3;
+    let t9 = e0 * e1;
+    [
+        u_2 * (t0 + t1 - t2 - t3) + v * (T::lit(2.0) * (t4 - t5))
+            + w * (T::lit(2.0) * (t6 + t7)),
+        u_2 * (T::lit(2.0) * (t4 + t5)) + v * (t0 + t2 - t1 - t3)
+            + w * (T::lit(2.0) * (t8 - t9)),
+        u_2 * (T::lit(2.0) * (t6 - t7)) + v * (T::lit(2.0) * (t8 + t9))
+            + w * (t0 + t3 - t1 - t2),
+        -(T::lit(0.5) * (e1 * p + e2 * q_2 + e3 * r)),
+        T::lit(0.5) * (e0 * p + e2 * r - e3 * q_2),
+        T::lit(0.5) * (e3 * p + e0 * q_2 - e1 * r),
+        T::lit(0.5) * (e1 * q_2 + e0 * r - e2 * p),
+    ]
 }
 /// Batched [`crate::aircraft_ejection::udot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
-/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
+/// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
     _t: T,
-    q: &[T; 6],
+    q: &[T; 7],
     u: &[T; 6],
     params: &[T; 14],
     _specified: &[T; 0],
     inputs: &[T; 11],
 ) -> crate::batch::Batch<[T; 6], L_> {
     let mut guards = crate::batch::Guards::<L_>::new();
-    let [_, _, _, phi, theta, _] = *q;
+    let [_, _, _, e0, e1, e2, e3] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
     let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, xe, ye, ze, g] = *params;
     let [X, Y, Z, L, M, N, mdot, VRx, VRy, VRz, _] = *inputs;
@@ -215,60 +208,58 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
                 index: 5,
             },
         );
-    let t27 = theta.cos();
-    let t28 = theta.sin();
-    let t29 = phi.cos();
-    let t30 = phi.sin();
-    let t31 = m * g;
-    let t32 = t31 * t27;
-    let t33 = u_2 + zcg * q_2 - ycg * r;
-    let t34 = v + xcg * r - zcg * p;
-    let t35 = w + ycg * p - xcg * q_2;
-    let t36 = t19 * g;
-    let t37 = m * zcg;
-    let t38 = t37 * g;
-    let t39 = t10 * g * t27;
-    let t40 = ye * mdot;
-    let t41 = ze * mdot;
-    let t42 = xe * mdot;
-    let t43 = q_2 * t35 - r * t34;
-    let t44 = r * t33 - p * t35;
-    let t45 = p * t34 - q_2 * t33;
-    let t46 = p * t6 + q_2 * t11 + r * t18;
-    let t47 = p * t11 + q_2 * t14 + r * t21;
-    let t48 = p * t18 + q_2 * t21 + r * t24;
-    let t49 = X + mdot * VRx - t31 * t28 - m * t43;
-    let t50 = Y + mdot * VRy + t32 * t30 - m * t44;
-    let t51 = Z + mdot * VRz + t32 * t29 - m * t45;
-    let t52 = L + t36 * t27 * t29 + t40 * VRz + r * t47 + t37 * t44 + zcg * t50
-        - t38 * t27 * t30 - t41 * VRy - q_2 * t48 - t19 * t45 - ycg * t51;
-    let t53 = M + t41 * VRx + p * t48 + t10 * t45 + xcg * t51 - t38 * t28 - t39 * t29
-        - t42 * VRz - r * t46 - t37 * t43 - zcg * t49 - t20 * t52;
-    let t54 = t13 * t18;
-    let t55 = t23 * t22;
-    let t56 = N + t36 * t28 + t39 * t30 + t42 * VRy + q_2 * t46 + t19 * t43 + ycg * t49
-        - t40 * VRx - p * t47 - t10 * t44 - xcg * t50 - t54 * t52 - t55 * t53;
-    let t57 = T::lit(1.0) / t25;
-    let t58 = t23 * t53 - t55 * t57 * t56;
-    let t59 = t13 * t52 - t20 * t58 - t54 * t57 * t56;
-    let t60 = T::lit(1.0) / m;
+    let t27 = e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2;
+    let t28 = T::lit(2.0) * (e1 * e3 - e0 * e2);
+    let t29 = T::lit(2.0) * (e2 * e3 + e0 * e1);
+    let t30 = m * g;
+    let t31 = u_2 + zcg * q_2 - ycg * r;
+    let t32 = v + xcg * r - zcg * p;
+    let t33 = w + ycg * p - xcg * q_2;
+    let t34 = t19 * g;
+    let t35 = m * zcg;
+    let t36 = t35 * g;
+    let t37 = t10 * g;
+    let t38 = ye * mdot;
+    let t39 = ze * mdot;
+    let t40 = xe * mdot;
+    let t41 = q_2 * t33 - r * t32;
+    let t42 = r * t31 - p * t33;
+    let t43 = p * t32 - q_2 * t31;
+    let t44 = p * t6 + q_2 * t11 + r * t18;
+    let t45 = p * t11 + q_2 * t14 + r * t21;
+    let t46 = p * t18 + q_2 * t21 + r * t24;
+    let t47 = X + mdot * VRx + t30 * t28 - m * t41;
+    let t48 = Y + mdot * VRy + t30 * t29 - m * t42;
+    let t49 = Z + mdot * VRz + t30 * t27 - m * t43;
+    let t50 = L + t34 * t27 + t38 * VRz + r * t45 + t35 * t42 + zcg * t48 - t36 * t29
+        - t39 * VRy - q_2 * t46 - t19 * t43 - ycg * t49;
+    let t51 = M + t36 * t28 + t39 * VRx + p * t46 + t10 * t43 + xcg * t49 - t37 * t27
+        - t40 * VRz - r * t44 - t35 * t41 - zcg * t47 - t20 * t50;
+    let t52 = t13 * t18;
+    let t53 = t23 * t22;
+    let t54 = N + t37 * t29 + t40 * VRy + q_2 * t44 + t19 * t41 + ycg * t47 - t34 * t28
+        - t38 * VRx - p * t45 - t10 * t42 - xcg * t48 - t52 * t50 - t53 * t51;
+    let t55 = T::lit(1.0) / t25;
+    let t56 = t23 * t51 - t53 * t55 * t54;
+    let t57 = t13 * t50 - t20 * t56 - t52 * t55 * t54;
+    let t58 = T::lit(1.0) / m;
     guards
         .finish([
-            t60 * t49 + ycg * t57 * t56 - zcg * t58,
-            t60 * t50 + zcg * t59 - xcg * t57 * t56,
-            t60 * t51 + xcg * t58 - ycg * t59,
-            t59,
-            t58,
-            t57 * t56,
+            t58 * t47 + ycg * t55 * t54 - zcg * t56,
+            t58 * t48 + zcg * t57 - xcg * t55 * t54,
+            t58 * t49 + xcg * t56 - ycg * t57,
+            t57,
+            t56,
+            t55 * t54,
         ])
 }
 /// Batched [`crate::aircraft_ejection::impulse_response`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
-/// The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
+/// The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn impulse_response<T: crate::batch::Lanes<L>, const L: usize>(
     _t: T,
-    _q: &[T; 6],
+    _q: &[T; 7],
     _u: &[T; 6],
     params: &[T; 14],
     _specified: &[T; 0],
@@ -355,7 +346,7 @@ pub fn impulse_response<T: crate::batch::Lanes<L>, const L: usize>(
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn mass_property_rates<T: crate::batch::Lanes<L>, const L: usize>(
     _t: T,
-    _q: &[T; 6],
+    _q: &[T; 7],
     _u: &[T; 6],
     params: &[T; 14],
     _specified: &[T; 0],
@@ -380,27 +371,41 @@ pub fn mass_property_rates<T: crate::batch::Lanes<L>, const L: usize>(
         xe * ze * mdot,
     ]
 }
+/// Batched [`crate::aircraft_ejection::normalized_q`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
+///
+/// q with every quaternion (Euler parameters) divided by its norm, the other coordinates unchanged: renormalise the state with it after an integration step if the drift of the norm matters (the equations integrate ė = ½ e ⊗ ω without enforcing |e| = 1).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn normalized_q<T: crate::batch::Lanes<L>, const L: usize>(
+    _t: T,
+    q: &[T; 7],
+    _u: &[T; 6],
+    _params: &[T; 14],
+    _specified: &[T; 0],
+    _inputs: &[T; 11],
+) -> [T; 7] {
+    let [x, y, z, e0, e1, e2, e3] = *q;
+    let t0 = (e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3).sqrt();
+    [x, y, z, e0 / t0, e1 / t0, e2 / t0, e3 / t0]
+}
 /// Batched [`crate::aircraft_ejection::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
 pub fn rhs<T: crate::batch::Lanes<L>, const L: usize>(
     t: T,
-    q: &[T; 6],
+    q: &[T; 7],
     u: &[T; 6],
     params: &[T; 14],
     specified: &[T; 0],
     inputs: &[T; 11],
-) -> crate::batch::Batch<[T; 12], L> {
-    let crate::batch::Batch {
-        values: [p0_0,
-        p0_1,
-        p0_2,
-        p0_3,
-        p0_4,
-        p0_5,
-        ],
-        errors: e0,
-    } = qdot(t, q, u, params, specified, inputs);
+) -> crate::batch::Batch<[T; 13], L> {
+    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5, p0_6] = qdot(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    );
     let crate::batch::Batch {
         values: [p1_0,
         p1_1,
@@ -412,8 +417,22 @@ pub fn rhs<T: crate::batch::Lanes<L>, const L: usize>(
         errors: e1,
     } = udot(t, q, u, params, specified, inputs);
     crate::batch::Batch {
-        values: [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5, p1_0, p1_1, p1_2, p1_3, p1_4, p1_5],
-        errors: crate::batch::first_errors(e0, e1),
+        values: [
+            p0_0,
+            p0_1,
+            p0_2,
+            p0_3,
+            p0_4,
+            p0_5,
+            p0_6,
+            p1_0,
+            p1_1,
+            p1_2,
+            p1_3,
+            p1_4,
+            p1_5,
+        ],
+        errors: e1,
     }
 }
 /// Batched [`crate::aircraft_ejection::rhs_with_mass`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -421,22 +440,20 @@ pub fn rhs<T: crate::batch::Lanes<L>, const L: usize>(
 /// State derivative [q̇; u̇; mass-property rates] of the variable-mass model (calls `qdot`, `udot` and `mass_property_rates`); the caller integrates the mass properties, which the kernels take as parameters.
 pub fn rhs_with_mass<T: crate::batch::Lanes<L>, const L: usize>(
     t: T,
-    q: &[T; 6],
+    q: &[T; 7],
     u: &[T; 6],
     params: &[T; 14],
     specified: &[T; 0],
     inputs: &[T; 11],
-) -> crate::batch::Batch<[T; 22], L> {
-    let crate::batch::Batch {
-        values: [p0_0,
-        p0_1,
-        p0_2,
-        p0_3,
-        p0_4,
-        p0_5,
-        ],
-        errors: e0,
-    } = qdot(t, q, u, params, specified, inputs);
+) -> crate::batch::Batch<[T; 23], L> {
+    let [p0_0, p0_1, p0_2, p0_3, p0_4, p0_5, p0_6] = qdot(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    );
     let crate::batch::Batch {
         values: [p1_0,
         p1_1,
@@ -463,6 +480,7 @@ pub fn rhs_with_mass<T: crate::batch::Lanes<L>, const L: usize>(
             p0_3,
             p0_4,
             p0_5,
+            p0_6,
             p1_0,
             p1_1,
             p1_2,
@@ -480,6 +498,6 @@ pub fn rhs_with_mass<T: crate::batch::Lanes<L>, const L: usize>(
             p2_8,
             p2_9,
         ],
-        errors: crate::batch::first_errors(e0, e1),
+        errors: e1,
     }
 }

@@ -9,7 +9,7 @@ use ::nalgebra::{ArrayStorage, SMatrix, SVector, Scalar};
 /// [`crate::aircraft_ejection::mass_matrix`] in nalgebra types: Mass matrix M(q, t) of Kane's equations M u̇ = f (row-major, symmetric).
 pub fn mass_matrix<T: Real + Scalar>(
     t: T,
-    q: &SVector<T, 6>,
+    q: &SVector<T, 7>,
     u: &SVector<T, 6>,
     params: &SVector<T, 14>,
     specified: &SVector<T, 0>,
@@ -44,7 +44,7 @@ pub fn mass_matrix<T: Real + Scalar>(
 /// [`crate::aircraft_ejection::forcing`] in nalgebra types: Forcing f(q, u, t) of Kane's equations M u̇ = f.
 pub fn forcing<T: Real + Scalar>(
     t: T,
-    q: &SVector<T, 6>,
+    q: &SVector<T, 7>,
     u: &SVector<T, 6>,
     params: &SVector<T, 14>,
     specified: &SVector<T, 0>,
@@ -65,34 +65,34 @@ pub fn forcing<T: Real + Scalar>(
     );
     SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5]]))
 }
-/// [`crate::aircraft_ejection::qdot`] in nalgebra types: Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
+/// [`crate::aircraft_ejection::qdot`] in nalgebra types: Kinematic differential equations q̇ = W(q, t) u + w(q, t).
 pub fn qdot<T: Real + Scalar>(
     t: T,
-    q: &SVector<T, 6>,
+    q: &SVector<T, 7>,
     u: &SVector<T, 6>,
     params: &SVector<T, 14>,
     specified: &SVector<T, 0>,
     inputs: &SVector<T, 11>,
-) -> Result<SVector<T, 6>, crate::real::KernelError> {
+) -> SVector<T, 7> {
     let [q] = &q.data.0;
     let [u] = &u.data.0;
     let [params] = &params.data.0;
     let [specified] = &specified.data.0;
     let [inputs] = &inputs.data.0;
-    let [v0, v1, v2, v3, v4, v5] = crate::aircraft_ejection::qdot(
+    let [v0, v1, v2, v3, v4, v5, v6] = crate::aircraft_ejection::qdot(
         t,
         q,
         u,
         params,
         specified,
         inputs,
-    )?;
-    Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5]])))
+    );
+    SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5, v6]]))
 }
-/// [`crate::aircraft_ejection::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
+/// [`crate::aircraft_ejection::udot`] in nalgebra types: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 pub fn udot<T: Real + Scalar>(
     t: T,
-    q: &SVector<T, 6>,
+    q: &SVector<T, 7>,
     u: &SVector<T, 6>,
     params: &SVector<T, 14>,
     specified: &SVector<T, 0>,
@@ -113,10 +113,10 @@ pub fn udot<T: Real + Scalar>(
     )?;
     Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5]])))
 }
-/// [`crate::aircraft_ejection::impulse_response`] in nalgebra types: The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
+/// [`crate::aircraft_ejection::impulse_response`] in nalgebra types: The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 pub fn impulse_response<T: Real + Scalar>(
     t: T,
-    q: &SVector<T, 6>,
+    q: &SVector<T, 7>,
     u: &SVector<T, 6>,
     params: &SVector<T, 14>,
     specified: &SVector<T, 0>,
@@ -140,7 +140,7 @@ pub fn impulse_response<T: Real + Scalar>(
 /// [`crate::aircraft_ejection::mass_property_rates`] in nalgebra types: Rates of the variable-mass bodies' mass properties (seed 001 eqs. 45–47): ṁ, the mass centre's velocity relative to the body, and the rates of the moments and products (∫xy dm) of inertia about the reference point, in the inertia's basis (names in the manifest group `mass_property_rates`).
 pub fn mass_property_rates<T: Real + Scalar>(
     t: T,
-    q: &SVector<T, 6>,
+    q: &SVector<T, 7>,
     u: &SVector<T, 6>,
     params: &SVector<T, 14>,
     specified: &SVector<T, 0>,
@@ -161,32 +161,58 @@ pub fn mass_property_rates<T: Real + Scalar>(
     );
     SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5, v6, v7, v8, v9]]))
 }
-/// [`crate::aircraft_ejection::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
-pub fn jacobian_state<T: Real + Scalar>(
+/// [`crate::aircraft_ejection::normalized_q`] in nalgebra types: q with every quaternion (Euler parameters) divided by its norm, the other coordinates unchanged: renormalise the state with it after an integration step if the drift of the norm matters (the equations integrate ė = ½ e ⊗ ω without enforcing |e| = 1).
+pub fn normalized_q<T: Real + Scalar>(
     t: T,
-    q: &SVector<T, 6>,
+    q: &SVector<T, 7>,
     u: &SVector<T, 6>,
     params: &SVector<T, 14>,
     specified: &SVector<T, 0>,
     inputs: &SVector<T, 11>,
-) -> Result<SMatrix<T, 12, 12>, crate::real::KernelError> {
+) -> SVector<T, 7> {
     let [q] = &q.data.0;
     let [u] = &u.data.0;
     let [params] = &params.data.0;
     let [specified] = &specified.data.0;
     let [inputs] = &inputs.data.0;
-    let [[m0_0, m0_1, m0_2, m0_3, m0_4, m0_5, m0_6, m0_7, m0_8, m0_9, m0_10, m0_11],
-    [m1_0, m1_1, m1_2, m1_3, m1_4, m1_5, m1_6, m1_7, m1_8, m1_9, m1_10, m1_11], [m2_0,
-    m2_1, m2_2, m2_3, m2_4, m2_5, m2_6, m2_7, m2_8, m2_9, m2_10, m2_11], [m3_0, m3_1,
-    m3_2, m3_3, m3_4, m3_5, m3_6, m3_7, m3_8, m3_9, m3_10, m3_11], [m4_0, m4_1, m4_2,
-    m4_3, m4_4, m4_5, m4_6, m4_7, m4_8, m4_9, m4_10, m4_11], [m5_0, m5_1, m5_2, m5_3,
-    m5_4, m5_5, m5_6, m5_7, m5_8, m5_9, m5_10, m5_11], [m6_0, m6_1, m6_2, m6_3, m6_4,
-    m6_5, m6_6, m6_7, m6_8, m6_9, m6_10, m6_11], [m7_0, m7_1, m7_2, m7_3, m7_4, m7_5,
-    m7_6, m7_7, m7_8, m7_9, m7_10, m7_11], [m8_0, m8_1, m8_2, m8_3, m8_4, m8_5, m8_6,
-    m8_7, m8_8, m8_9, m8_10, m8_11], [m9_0, m9_1, m9_2, m9_3, m9_4, m9_5, m9_6, m9_7,
-    m9_8, m9_9, m9_10, m9_11], [m10_0, m10_1, m10_2, m10_3, m10_4, m10_5, m10_6, m10_7,
-    m10_8, m10_9, m10_10, m10_11], [m11_0, m11_1, m11_2, m11_3, m11_4, m11_5, m11_6,
-    m11_7, m11_8, m11_9, m11_10, m11_11]] = crate::aircraft_ejection::jacobian_state(
+    let [v0, v1, v2, v3, v4, v5, v6] = crate::aircraft_ejection::normalized_q(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    );
+    SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5, v6]]))
+}
+/// [`crate::aircraft_ejection::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+pub fn jacobian_state<T: Real + Scalar>(
+    t: T,
+    q: &SVector<T, 7>,
+    u: &SVector<T, 6>,
+    params: &SVector<T, 14>,
+    specified: &SVector<T, 0>,
+    inputs: &SVector<T, 11>,
+) -> Result<SMatrix<T, 13, 13>, crate::real::KernelError> {
+    let [q] = &q.data.0;
+    let [u] = &u.data.0;
+    let [params] = &params.data.0;
+    let [specified] = &specified.data.0;
+    let [inputs] = &inputs.data.0;
+    let [[m0_0, m0_1, m0_2, m0_3, m0_4, m0_5, m0_6, m0_7, m0_8, m0_9, m0_10, m0_11, m0_12,
+    ], [m1_0, m1_1, m1_2, m1_3, m1_4, m1_5, m1_6, m1_7, m1_8, m1_9, m1_10, m1_11, m1_12],
+    [m2_0, m2_1, m2_2, m2_3, m2_4, m2_5, m2_6, m2_7, m2_8, m2_9, m2_10, m2_11, m2_12],
+    [m3_0, m3_1, m3_2, m3_3, m3_4, m3_5, m3_6, m3_7, m3_8, m3_9, m3_10, m3_11, m3_12],
+    [m4_0, m4_1, m4_2, m4_3, m4_4, m4_5, m4_6, m4_7, m4_8, m4_9, m4_10, m4_11, m4_12],
+    [m5_0, m5_1, m5_2, m5_3, m5_4, m5_5, m5_6, m5_7, m5_8, m5_9, m5_10, m5_11, m5_12],
+    [m6_0, m6_1, m6_2, m6_3, m6_4, m6_5, m6_6, m6_7, m6_8, m6_9, m6_10, m6_11, m6_12],
+    [m7_0, m7_1, m7_2, m7_3, m7_4, m7_5, m7_6, m7_7, m7_8, m7_9, m7_10, m7_11, m7_12],
+    [m8_0, m8_1, m8_2, m8_3, m8_4, m8_5, m8_6, m8_7, m8_8, m8_9, m8_10, m8_11, m8_12],
+    [m9_0, m9_1, m9_2, m9_3, m9_4, m9_5, m9_6, m9_7, m9_8, m9_9, m9_10, m9_11, m9_12],
+    [m10_0, m10_1, m10_2, m10_3, m10_4, m10_5, m10_6, m10_7, m10_8, m10_9, m10_10,
+    m10_11, m10_12], [m11_0, m11_1, m11_2, m11_3, m11_4, m11_5, m11_6, m11_7, m11_8,
+    m11_9, m11_10, m11_11, m11_12], [m12_0, m12_1, m12_2, m12_3, m12_4, m12_5, m12_6,
+    m12_7, m12_8, m12_9, m12_10, m12_11, m12_12]] = crate::aircraft_ejection::jacobian_state(
         t,
         q,
         u,
@@ -210,6 +236,7 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_0,
                     m10_0,
                     m11_0,
+                    m12_0,
                 ],
                 [
                     m0_1,
@@ -224,6 +251,7 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_1,
                     m10_1,
                     m11_1,
+                    m12_1,
                 ],
                 [
                     m0_2,
@@ -238,6 +266,7 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_2,
                     m10_2,
                     m11_2,
+                    m12_2,
                 ],
                 [
                     m0_3,
@@ -252,6 +281,7 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_3,
                     m10_3,
                     m11_3,
+                    m12_3,
                 ],
                 [
                     m0_4,
@@ -266,6 +296,7 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_4,
                     m10_4,
                     m11_4,
+                    m12_4,
                 ],
                 [
                     m0_5,
@@ -280,6 +311,7 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_5,
                     m10_5,
                     m11_5,
+                    m12_5,
                 ],
                 [
                     m0_6,
@@ -294,6 +326,7 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_6,
                     m10_6,
                     m11_6,
+                    m12_6,
                 ],
                 [
                     m0_7,
@@ -308,6 +341,7 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_7,
                     m10_7,
                     m11_7,
+                    m12_7,
                 ],
                 [
                     m0_8,
@@ -322,6 +356,7 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_8,
                     m10_8,
                     m11_8,
+                    m12_8,
                 ],
                 [
                     m0_9,
@@ -336,6 +371,7 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_9,
                     m10_9,
                     m11_9,
+                    m12_9,
                 ],
                 [
                     m0_10,
@@ -350,6 +386,7 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_10,
                     m10_10,
                     m11_10,
+                    m12_10,
                 ],
                 [
                     m0_11,
@@ -364,20 +401,36 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_11,
                     m10_11,
                     m11_11,
+                    m12_11,
+                ],
+                [
+                    m0_12,
+                    m1_12,
+                    m2_12,
+                    m3_12,
+                    m4_12,
+                    m5_12,
+                    m6_12,
+                    m7_12,
+                    m8_12,
+                    m9_12,
+                    m10_12,
+                    m11_12,
+                    m12_12,
                 ],
             ]),
         ),
     )
 }
-/// [`crate::aircraft_ejection::jacobian_inputs`] in nalgebra types: ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
+/// [`crate::aircraft_ejection::jacobian_inputs`] in nalgebra types: ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 pub fn jacobian_inputs<T: Real + Scalar>(
     t: T,
-    q: &SVector<T, 6>,
+    q: &SVector<T, 7>,
     u: &SVector<T, 6>,
     params: &SVector<T, 14>,
     specified: &SVector<T, 0>,
     inputs: &SVector<T, 11>,
-) -> Result<SMatrix<T, 12, 11>, crate::real::KernelError> {
+) -> Result<SMatrix<T, 13, 11>, crate::real::KernelError> {
     let [q] = &q.data.0;
     let [u] = &u.data.0;
     let [params] = &params.data.0;
@@ -393,7 +446,8 @@ pub fn jacobian_inputs<T: Real + Scalar>(
     m8_2, m8_3, m8_4, m8_5, m8_6, m8_7, m8_8, m8_9, m8_10], [m9_0, m9_1, m9_2, m9_3,
     m9_4, m9_5, m9_6, m9_7, m9_8, m9_9, m9_10], [m10_0, m10_1, m10_2, m10_3, m10_4,
     m10_5, m10_6, m10_7, m10_8, m10_9, m10_10], [m11_0, m11_1, m11_2, m11_3, m11_4,
-    m11_5, m11_6, m11_7, m11_8, m11_9, m11_10]] = crate::aircraft_ejection::jacobian_inputs(
+    m11_5, m11_6, m11_7, m11_8, m11_9, m11_10], [m12_0, m12_1, m12_2, m12_3, m12_4,
+    m12_5, m12_6, m12_7, m12_8, m12_9, m12_10]] = crate::aircraft_ejection::jacobian_inputs(
         t,
         q,
         u,
@@ -417,6 +471,7 @@ pub fn jacobian_inputs<T: Real + Scalar>(
                     m9_0,
                     m10_0,
                     m11_0,
+                    m12_0,
                 ],
                 [
                     m0_1,
@@ -431,6 +486,7 @@ pub fn jacobian_inputs<T: Real + Scalar>(
                     m9_1,
                     m10_1,
                     m11_1,
+                    m12_1,
                 ],
                 [
                     m0_2,
@@ -445,6 +501,7 @@ pub fn jacobian_inputs<T: Real + Scalar>(
                     m9_2,
                     m10_2,
                     m11_2,
+                    m12_2,
                 ],
                 [
                     m0_3,
@@ -459,6 +516,7 @@ pub fn jacobian_inputs<T: Real + Scalar>(
                     m9_3,
                     m10_3,
                     m11_3,
+                    m12_3,
                 ],
                 [
                     m0_4,
@@ -473,6 +531,7 @@ pub fn jacobian_inputs<T: Real + Scalar>(
                     m9_4,
                     m10_4,
                     m11_4,
+                    m12_4,
                 ],
                 [
                     m0_5,
@@ -487,6 +546,7 @@ pub fn jacobian_inputs<T: Real + Scalar>(
                     m9_5,
                     m10_5,
                     m11_5,
+                    m12_5,
                 ],
                 [
                     m0_6,
@@ -501,6 +561,7 @@ pub fn jacobian_inputs<T: Real + Scalar>(
                     m9_6,
                     m10_6,
                     m11_6,
+                    m12_6,
                 ],
                 [
                     m0_7,
@@ -515,6 +576,7 @@ pub fn jacobian_inputs<T: Real + Scalar>(
                     m9_7,
                     m10_7,
                     m11_7,
+                    m12_7,
                 ],
                 [
                     m0_8,
@@ -529,6 +591,7 @@ pub fn jacobian_inputs<T: Real + Scalar>(
                     m9_8,
                     m10_8,
                     m11_8,
+                    m12_8,
                 ],
                 [
                     m0_9,
@@ -543,6 +606,7 @@ pub fn jacobian_inputs<T: Real + Scalar>(
                     m9_9,
                     m10_9,
                     m11_9,
+                    m12_9,
                 ],
                 [
                     m0_10,
@@ -557,6 +621,7 @@ pub fn jacobian_inputs<T: Real + Scalar>(
                     m9_10,
                     m10_10,
                     m11_10,
+                    m12_10,
                 ],
             ]),
         ),
@@ -565,18 +630,18 @@ pub fn jacobian_inputs<T: Real + Scalar>(
 /// [`crate::aircraft_ejection::rhs`] in nalgebra types: State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
 pub fn rhs<T: Real + Scalar>(
     t: T,
-    q: &SVector<T, 6>,
+    q: &SVector<T, 7>,
     u: &SVector<T, 6>,
     params: &SVector<T, 14>,
     specified: &SVector<T, 0>,
     inputs: &SVector<T, 11>,
-) -> Result<SVector<T, 12>, crate::real::KernelError> {
+) -> Result<SVector<T, 13>, crate::real::KernelError> {
     let [q] = &q.data.0;
     let [u] = &u.data.0;
     let [params] = &params.data.0;
     let [specified] = &specified.data.0;
     let [inputs] = &inputs.data.0;
-    let [v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11] = crate::aircraft_ejection::rhs(
+    let [v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12] = crate::aircraft_ejection::rhs(
         t,
         q,
         u,
@@ -586,26 +651,26 @@ pub fn rhs<T: Real + Scalar>(
     )?;
     Ok(
         SVector::from_array_storage(
-            ArrayStorage([[v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11]]),
+            ArrayStorage([[v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12]]),
         ),
     )
 }
 /// [`crate::aircraft_ejection::rhs_with_mass`] in nalgebra types: State derivative [q̇; u̇; mass-property rates] of the variable-mass model (calls `qdot`, `udot` and `mass_property_rates`); the caller integrates the mass properties, which the kernels take as parameters.
 pub fn rhs_with_mass<T: Real + Scalar>(
     t: T,
-    q: &SVector<T, 6>,
+    q: &SVector<T, 7>,
     u: &SVector<T, 6>,
     params: &SVector<T, 14>,
     specified: &SVector<T, 0>,
     inputs: &SVector<T, 11>,
-) -> Result<SVector<T, 22>, crate::real::KernelError> {
+) -> Result<SVector<T, 23>, crate::real::KernelError> {
     let [q] = &q.data.0;
     let [u] = &u.data.0;
     let [params] = &params.data.0;
     let [specified] = &specified.data.0;
     let [inputs] = &inputs.data.0;
     let [v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17,
-    v18, v19, v20, v21] = crate::aircraft_ejection::rhs_with_mass(
+    v18, v19, v20, v21, v22] = crate::aircraft_ejection::rhs_with_mass(
         t,
         q,
         u,
@@ -639,6 +704,7 @@ pub fn rhs_with_mass<T: Real + Scalar>(
                     v19,
                     v20,
                     v21,
+                    v22,
                 ],
             ]),
         ),

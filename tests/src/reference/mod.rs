@@ -8,6 +8,8 @@
 //! comparing against generated output.
 //!
 //! - [`algebra`]: the 3-vector and 3×3-matrix algebra they share.
+//! - [`attitude`]: 3-2-1 Euler angles ↔ Euler parameters (quaternion
+//!   products of the elementary rotations) and the mapping's derivatives.
 //! - [`rigid_body`]: standard 6-DOF rigid-body equations in body axes.
 //! - [`rolling_disc`]: thin disc rolling without slipping (nonholonomic).
 //! - [`collar_pendulum`]: rod with a driven collar (prescribed motion,
@@ -32,6 +34,7 @@
 //! - [`nesc`]: loader for the NASA NESC 6-DOF check-case CSV and DAVE-ML files.
 
 pub mod algebra;
+pub mod attitude;
 pub mod blade_sim;
 pub mod chen_rotor;
 pub mod collar_pendulum;
