@@ -5,15 +5,14 @@
 //!
 //! The plant is the generated variable-mass model
 //! `kanegen_kernels::aircraft_ejection` (body axes at the reference point o
-//! in the plane of symmetry): its `udot` gives the accelerations with the
-//! current mass properties, and its `impulse_response` the jump of the speeds
+//! in the plane of symmetry, quaternion attitude): its `rhs` gives the
+//! rates of the position, of the Euler parameters (ė = ½ e ⊗ ω, regular
+//! through θ = 90°, which the cobra passes) and of the speeds with the
+//! current mass properties, its `normalized_q` renormalises the quaternion
+//! after each step, and its `impulse_response` gives the jump of the speeds
 //! when the 900 kg store leaves with 100 m/s forward and 10 m/s down relative
 //! to the aircraft (eq. 52, mass properties before the ejection); the mass
-//! properties then change by the store's point mass. The attitude is
-//! propagated as a quaternion on the host (the cobra passes θ = 90°, where
-//! the Euler-angle rates of the kernel's `qdot` are singular; the kernel's
-//! accelerations depend on the attitude only through the local vertical,
-//! which is regular there). Aerodynamics, thrust vectoring, actuators
+//! properties then change by the store's point mass. Aerodynamics, thrust vectoring, actuators
 //! (first order, position and rate limits) and ±10 % random uncertainty on
 //! the aerodynamic data come from `kanegen_flight` (`docs/seed001-aero.md`).
 //! RK4 at 2 ms; trim at Mach 0.6, 3000 m.

@@ -1,7 +1,7 @@
 //! The seed 001 closed-loop runner of the flight tests: the one fighter
 //! plant (`kanegen_loops::fighter`: the generated `aircraft_ejection`
-//! kernel with `kanegen_flight`'s aerodynamics and thrust, quaternion
-//! attitude, RK4 through `kanegen_loops::integrate`), the SMC and the
+//! kernels with `kanegen_flight`'s aerodynamics and thrust, the quaternion
+//! attitude in the kernels, RK4 through `kanegen_loops::integrate`), the SMC and the
 //! actuators stepped together, and the run's summary figures.
 #![allow(dead_code, clippy::needless_range_loop)]
 
@@ -15,7 +15,7 @@ pub use kanegen_loops::fighter::{self, measurements, summarise, Aircraft, Sample
 pub const DEG: f64 = std::f64::consts::PI / 180.0;
 
 /// One RK4 step of the fighter (`kanegen_loops::fighter`, quaternion
-/// renormalised).
+/// renormalised by the kernel `normalized_q`).
 pub fn rk4(ac: &Aircraft, s: &State, eff: &EffectorPositions, dt: f64) -> State {
     fighter::rk4(ac, s, eff, dt).expect("the plant flies")
 }
