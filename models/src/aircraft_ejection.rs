@@ -61,16 +61,16 @@ kanegen_derive::model! {
         about: o,
     }
 
+    gravity [0, 0, g] in N;
+    force on o: [X, Y, Z] in B;
+    torque on B: [L, M, N] in B;
+    ejection from airframe at E: rate mdot, relative velocity [VRx, VRy, VRz] in B;
+    impulse at E: dm * [VRx, VRy, VRz] in B;
+
     // the position rates: o's velocity in N's basis
     kinematics {
         dot(x) = dot(velocity(o), N.x);
         dot(y) = dot(velocity(o), N.y);
         dot(z) = dot(velocity(o), N.z);
     }
-
-    gravity [0, 0, g] in N;
-    force on o: [X, Y, Z] in B;
-    torque on B: [L, M, N] in B;
-    ejection from airframe at E: rate mdot, relative velocity [VRx, VRy, VRz] in B;
-    impulse at E: dm * [VRx, VRy, VRz] in B;
 }

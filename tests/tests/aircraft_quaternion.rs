@@ -25,21 +25,18 @@
 
 // the frozen copy names `crate::real` and `crate::registry`, as in the
 // kernels crate it was generated for
-mod real {
-    pub use kanegen_kernels::real::*;
-}
-mod registry {
-    pub use kanegen_kernels::registry::*;
-}
+use kanegen_kernels::{real, registry};
+// kept byte for byte as the generator wrote it (prettyplease, not rustfmt)
 #[allow(dead_code, clippy::all)]
+#[rustfmt::skip]
 #[path = "../fixtures/aircraft_ejection_euler_frozen.rs"]
 mod frozen;
 
 use kanegen_compare::{nan_max, rel_err, Worst};
 use kanegen_kernels::aircraft_ejection::{self as now, inputs, params};
+use kanegen_tests::error_floor;
 use kanegen_tests::reference::attitude::{self, Quat};
 use kanegen_tests::reference::TestRng;
-use kanegen_tests::{by_slot, error_floor};
 
 /// Speeds (6), the Euler model's coordinates (6) and the quaternion
 /// model's (7).
@@ -58,10 +55,38 @@ struct Point {
     i: [f64; inputs::LEN],
 }
 
-/// A random state at aircraft scale, mass properties with the CG off o and
-/// products of inertia (M positive definite: the central inertia's
+/// Sampling ranges (low, high) in the kernels' order (the first and last
+/// names of each group are checked in [`sample`]): aircraft scale, the CG
+/// off o, products of inertia (M positive definite: the central inertia's
 /// diagonal dominates), a port, loads and an ejection.
+#[rustfmt::skip]
+const SPEEDS: [(f64, f64); NU] = [
+    // u, v, w (m/s), p, q, r (rad/s)
+    (50.0, 250.0), (-30.0, 30.0), (-30.0, 30.0), (-1.5, 1.5), (-1.5, 1.5), (-1.5, 1.5),
+];
+#[rustfmt::skip]
+const PARAMS: [(f64, f64); params::LEN] = [
+    // m, xcg, ycg, zcg
+    (5e3, 3e4), (-0.5, 0.5), (-0.5, 0.5), (-0.5, 0.5),
+    // Ixx, Iyy, Izz, Ixy, Iyz, Ixz
+    (3e4, 6e4), (1e5, 3e5), (1e5, 3e5), (-2e3, 2e3), (-2e3, 2e3), (-5e3, 5e3),
+    // xe, ye, ze, g
+    (-3.0, 3.0), (-3.0, 3.0), (-1.0, 1.0), (9.7, 9.9),
+];
+#[rustfmt::skip]
+const INPUTS: [(f64, f64); inputs::LEN] = [
+    // X, Y, Z (N), L, M, N (N m)
+    (-1e5, 1e5), (-3e4, 3e4), (-3e5, 3e5), (-1e5, 1e5), (-3e5, 3e5), (-1e5, 1e5),
+    // mdot, VRx, VRy, VRz, dm
+    (-500.0, 0.0), (-150.0, 150.0), (-20.0, 20.0), (-20.0, 20.0), (-2000.0, -10.0),
+];
+
+/// A random point: Euler angles (|θ| < 1.4), position, and the ranges above.
 fn sample(rng: &mut TestRng) -> Point {
+    assert_eq!(
+        (params::M, params::G, inputs::X, inputs::DM),
+        (0, 13, 0, 10)
+    );
     let angles = [
         rng.uniform(-3.1, 3.1),
         rng.uniform(-1.4, 1.4),
@@ -70,43 +95,12 @@ fn sample(rng: &mut TestRng) -> Point {
     let pos = rng.vec3(-1e3, 1e3);
     let [e0, e1, e2, e3] = attitude::quaternion(angles);
     let [phi, theta, psi] = angles;
-    let u = [
-        rng.uniform(50.0, 250.0),
-        rng.uniform(-30.0, 30.0),
-        rng.uniform(-30.0, 30.0),
-        rng.uniform(-1.5, 1.5),
-        rng.uniform(-1.5, 1.5),
-        rng.uniform(-1.5, 1.5),
-    ];
-    let p = by_slot(&[
-        (params::M, rng.uniform(5e3, 3e4)),
-        (params::XCG, rng.uniform(-0.5, 0.5)),
-        (params::YCG, rng.uniform(-0.5, 0.5)),
-        (params::ZCG, rng.uniform(-0.5, 0.5)),
-        (params::IXX, rng.uniform(3e4, 6e4)),
-        (params::IYY, rng.uniform(1e5, 3e5)),
-        (params::IZZ, rng.uniform(1e5, 3e5)),
-        (params::IXY, rng.uniform(-2e3, 2e3)),
-        (params::IYZ, rng.uniform(-2e3, 2e3)),
-        (params::IXZ, rng.uniform(-5e3, 5e3)),
-        (params::XE, rng.uniform(-3.0, 3.0)),
-        (params::YE, rng.uniform(-3.0, 3.0)),
-        (params::ZE, rng.uniform(-1.0, 1.0)),
-        (params::G, rng.uniform(9.7, 9.9)),
-    ]);
-    let i = by_slot(&[
-        (inputs::X, rng.uniform(-1e5, 1e5)),
-        (inputs::Y, rng.uniform(-3e4, 3e4)),
-        (inputs::Z, rng.uniform(-3e5, 3e5)),
-        (inputs::L, rng.uniform(-1e5, 1e5)),
-        (inputs::M, rng.uniform(-3e5, 3e5)),
-        (inputs::N, rng.uniform(-1e5, 1e5)),
-        (inputs::MDOT, rng.uniform(-500.0, 0.0)),
-        (inputs::VRX, rng.uniform(-150.0, 150.0)),
-        (inputs::VRY, rng.uniform(-20.0, 20.0)),
-        (inputs::VRZ, rng.uniform(-20.0, 20.0)),
-        (inputs::DM, rng.uniform(-2000.0, -10.0)),
-    ]);
+    let mut draw = |(lo, hi): (f64, f64)| rng.uniform(lo, hi);
+    let (u, p, i) = (
+        SPEEDS.map(&mut draw),
+        PARAMS.map(&mut draw),
+        INPUTS.map(&mut draw),
+    );
     Point {
         angles,
         euler_q: [pos[0], pos[1], pos[2], phi, theta, psi],
@@ -217,9 +211,9 @@ impl Tally {
 #[test]
 fn quaternion_kernels_equal_the_frozen_euler_ones_through_the_attitude_mapping() {
     let mut rng = TestRng::new(0x5eed_0013);
+    let points: Vec<Point> = (0..1000).map(|_| sample(&mut rng)).collect();
     let mut tally = Tally::default();
-    for _ in 0..1000 {
-        let x = sample(&mut rng);
+    for x in &points {
         let jac = attitude::jacobian(x.angles);
         let a = (&x.quat_q, &x.u, &x.p, &[], &x.i);
         let b = (&x.euler_q, &x.u, &x.p, &[], &x.i);
@@ -290,13 +284,18 @@ fn quaternion_kernels_equal_the_frozen_euler_ones_through_the_attitude_mapping()
             .collect();
         for (r, row) in new_ji.iter().enumerate() {
             let want: Vec<f64> = want_columns.iter().map(|col| col[r]).collect();
-            let scale = nan_max(largest(row), largest(old_ji[old_source_rows(r)].iter().flatten()));
+            let scale = nan_max(
+                largest(row),
+                largest(old_ji[old_source_rows(r)].iter().flatten()),
+            );
             tally.record("jacobian_inputs", row, &want, scale);
         }
     }
     assert_eq!(tally.0.len(), 10, "every kernel compared");
     for (name, worst) in &tally.0 {
-        println!("aircraft_ejection {name}: quaternion vs frozen Euler-angle kernels, worst {worst}");
+        println!(
+            "aircraft_ejection {name}: quaternion vs frozen Euler-angle kernels, worst {worst}"
+        );
     }
     for (name, worst) in &tally.0 {
         worst.assert_within(1e-12, name);
@@ -307,9 +306,7 @@ fn quaternion_kernels_equal_the_frozen_euler_ones_through_the_attitude_mapping()
 fn normalized_q_keeps_the_attitude_and_makes_the_quaternion_unit() {
     let mut rng = TestRng::new(0x5eed_0014);
     let mut worst = Worst::new();
-    for _ in 0..200 {
-        let x = sample(&mut rng);
-        let k = rng.uniform(0.5, 2.0);
+    for (x, k) in (0..200).map(|_| (sample(&mut rng), rng.uniform(0.5, 2.0))) {
         let mut q = x.quat_q;
         for e in &mut q[3..] {
             *e *= k;

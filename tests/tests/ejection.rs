@@ -221,7 +221,9 @@ fn matches_eq49_and_newton_euler_at_1000_random_states() {
         worst49.merge(worst_rel_err(&got, &a49, scale));
         worst_ne.merge(worst_rel_err(&got, &ane, scale));
     }
-    println!("aircraft_ejection u̇: vs eq. (49) {worst49}, vs Newton–Euler {worst_ne} (1000 states)");
+    println!(
+        "aircraft_ejection u̇: vs eq. (49) {worst49}, vs Newton–Euler {worst_ne} (1000 states)"
+    );
     worst49.assert_within(1e-10, "u̇ vs eq. (49)");
     worst_ne.assert_within(1e-10, "u̇ vs Newton–Euler");
 }

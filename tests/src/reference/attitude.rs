@@ -107,12 +107,10 @@ mod tests {
     fn quaternion_agrees_with_the_direction_cosines_and_round_trips() {
         let mut rng = TestRng::new(0xa771);
         let mut worst = Worst::new();
-        for _ in 0..500 {
-            let a = random_angles(&mut rng);
+        for (a, v) in (0..500).map(|_| (random_angles(&mut rng), rng.vec3(-2.0, 2.0))) {
             let e = quaternion(a);
             let n2: f64 = e.iter().map(|x| x * x).sum();
             worst.record(rel_err(n2, 1.0, 1.0));
-            let v = rng.vec3(-2.0, 2.0);
             let want = mat_vec(&transpose(&dcm_body_from_inertial(a[0], a[1], a[2])), v);
             let got = rotate(e, v);
             for k in 0..3 {
@@ -130,10 +128,10 @@ mod tests {
     #[test]
     fn derivatives_match_central_differences() {
         let mut rng = TestRng::new(0xa772);
+        let angles: Vec<[f64; 3]> = (0..200).map(|_| random_angles(&mut rng)).collect();
         let mut worst = Worst::new();
         let h = 1e-5;
-        for _ in 0..200 {
-            let a = random_angles(&mut rng);
+        for &a in &angles {
             for k in 0..3 {
                 let step = |s: f64| {
                     let mut b = a;
