@@ -45,15 +45,29 @@ fn run(
     summarise(&samples)
 }
 
-/// The nominal SMC on the symmetric aircraft, with the pseudo-inverse and
-/// with the redistributed allocation (in that order), each reported as
-/// `"{name}, nominal SMC, {allocation}"`.
-fn nominal_both_allocations(
-    name: &str,
-    gains: SmcGains,
-    reference: &dyn Fn(f64) -> Reference,
-    duration: f64,
-) -> [Summary; 2] {
+/// The paper's two manoeuvres.
+#[derive(Clone, Copy)]
+enum Manoeuvre {
+    Cobra,
+    Herbst,
+}
+
+/// The nominal SMC on the symmetric aircraft flying `manoeuvre` from the
+/// trimmed start to 5 s past its end, with the pseudo-inverse and with the
+/// redistributed allocation (in that order), each reported as
+/// `"{name}, nominal SMC, {allocation}"` and within the actuator limits.
+fn nominal_both_allocations(manoeuvre: Manoeuvre) -> [Summary; 2] {
+    let t = trim();
+    let (cobra, herbst) = (
+        Cobra::paper(t.alpha, t.throttle),
+        Herbst::paper(t.alpha, t.throttle),
+    );
+    let cobra_reference = |x| cobra.reference(x);
+    let herbst_reference = |x| herbst.reference(x);
+    let (name, gains, reference, duration): (_, _, &dyn Fn(f64) -> Reference, _) = match manoeuvre {
+        Manoeuvre::Cobra => ("cobra", SmcGains::COBRA, &cobra_reference, cobra.end()),
+        Manoeuvre::Herbst => ("Herbst", SmcGains::HERBST, &herbst_reference, herbst.end()),
+    };
     let ac = Aircraft::uncertain(1, MassProperties::PAPER);
     let m = ControlModel::paper(MassProperties::PAPER);
     [
@@ -68,9 +82,10 @@ fn nominal_both_allocations(
             &ac,
             &m,
             reference,
-            duration,
+            duration + 5.0,
         );
         report(&format!("{name}, nominal SMC, {label}"), &s);
+        assert_limits(&s);
         s
     })
 }
@@ -335,16 +350,8 @@ fn bad_inputs_are_errors_and_leave_the_state_alone() {
 
 #[test]
 fn nominal_cobra() {
-    let t = trim();
-    let cobra = Cobra::paper(t.alpha, t.throttle);
-    let [pinv, redis] = nominal_both_allocations(
-        "cobra",
-        SmcGains::COBRA,
-        &|x| cobra.reference(x),
-        cobra.end() + 5.0,
-    );
+    let [pinv, redis] = nominal_both_allocations(Manoeuvre::Cobra);
     for s in [&pinv, &redis] {
-        assert_limits(s);
         assert!(s.max_alpha_deg > 75.0, "α reached {}", s.max_alpha_deg);
         assert!(s.max_nose_elevation_deg > 90.0, "the nose passes vertical");
         assert!(s.max_abs_beta_deg < 1e-6, "symmetric aircraft: no sideslip");
@@ -356,16 +363,8 @@ fn nominal_cobra() {
 
 #[test]
 fn nominal_herbst() {
-    let t = trim();
-    let herbst = Herbst::paper(t.alpha, t.throttle);
-    let [pinv, redis] = nominal_both_allocations(
-        "Herbst",
-        SmcGains::HERBST,
-        &|x| herbst.reference(x),
-        herbst.end() + 5.0,
-    );
+    let [pinv, redis] = nominal_both_allocations(Manoeuvre::Herbst);
     for s in [&pinv, &redis] {
-        assert_limits(s);
         assert!(
             s.max_alpha_error_deg < 2.0,
             "α error {}",

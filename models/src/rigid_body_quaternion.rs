@@ -16,12 +16,12 @@ kanegen_derive::model! {
     title "Free rigid body in body axes with quaternion attitude (Euler parameters), by Kane's method";
     inertial N, origin O;
 
+    coordinates x "m", y "m", z "m", e0, e1, e2, e3;
+    speeds u "m/s", v "m/s", w "m/s", p "rad/s", q "rad/s", r "rad/s";
+    // as in `rigid_body`: mass, central inertia, gravity; force and moment
     parameter m "kg", Ixx "kg m^2", Iyy "kg m^2", Izz "kg m^2",
         Ixy "kg m^2", Iyz "kg m^2", Ixz "kg m^2", g "m/s^2";
     input X "N", Y "N", Z "N", L "N m", M "N m", N "N m";
-
-    coordinates x "m", y "m", z "m", e0, e1, e2, e3;
-    speeds u "m/s", v "m/s", w "m/s", p "rad/s", q "rad/s", r "rad/s";
 
     // the Euler parameters' rates ½ e ⊗ (0, [p, q, r]) are derived
     frame B = quaternion(N, e0, e1, e2, e3) with angular velocity [p, q, r];
@@ -30,18 +30,22 @@ kanegen_derive::model! {
         mass: m,
         centre: G,
         frame: B,
-        inertia: [[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], [-Ixz, -Iyz, Izz]] in B,
-    }
-
-    kinematics {
-        dot(x) = dot(velocity(G), N.x);
-        dot(y) = dot(velocity(G), N.y);
-        dot(z) = dot(velocity(G), N.z);
+        // about G, in B's basis
+        inertia: [[Ixx, -Ixy, -Ixz],
+                  [-Ixy, Iyy, -Iyz],
+                  [-Ixz, -Iyz, Izz]] in B,
     }
 
     gravity [0, 0, g] in N;
     force on G: [X, Y, Z] in B;
     torque on B: [L, M, N] in B;
+
+    // the position rates: G's velocity in N's basis
+    kinematics {
+        dot(x) = dot(velocity(G), N.x);
+        dot(y) = dot(velocity(G), N.y);
+        dot(z) = dot(velocity(G), N.z);
+    }
 
     // 3-2-1 Euler angles (ψ about z, θ about y′, φ about x″) from the DCM
     output phi "rad" = atan2(dot(N.z, B.y), dot(N.z, B.z));
