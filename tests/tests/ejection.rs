@@ -33,24 +33,27 @@ use kanegen_tests::{by_slot, error_floor};
 
 const G: f64 = 9.80665;
 
+/// Mass, mass centre and inertia about o (products ∫xy dm, entering the
+/// tensor with a minus sign) in the kernels' order: the first ten
+/// parameters, and the outputs of `mass_property_rates` for their rates.
+fn mass_slots(m: f64, cg: [f64; 3], i: &[[f64; 3]; 3]) -> [f64; 10] {
+    assert_eq!((params::M, params::IXZ), (0, 9));
+    assert_eq!((rates::AIRFRAME_M_DOT, rates::AIRFRAME_IXZ_DOT), (0, 9));
+    let [x, y, z] = cg;
+    [
+        m, x, y, z, i[0][0], i[1][1], i[2][2], -i[0][1], -i[1][2], -i[0][2],
+    ]
+}
+
 fn kernel_params(mp: &MassProperties, port: &Port, g: f64) -> [f64; params::LEN] {
-    let i = &mp.inertia_o;
-    by_slot(&[
-        (params::M, mp.m),
-        (params::XCG, mp.cg[0]),
-        (params::YCG, mp.cg[1]),
-        (params::ZCG, mp.cg[2]),
-        (params::IXX, i[0][0]),
-        (params::IYY, i[1][1]),
-        (params::IZZ, i[2][2]),
-        (params::IXY, -i[0][1]),
-        (params::IYZ, -i[1][2]),
-        (params::IXZ, -i[0][2]),
+    let mut p = by_slot(&[
         (params::XE, port.r_e[0]),
         (params::YE, port.r_e[1]),
         (params::ZE, port.r_e[2]),
         (params::G, g),
-    ])
+    ]);
+    p[..10].copy_from_slice(&mass_slots(mp.m, mp.cg, &mp.inertia_o));
+    p
 }
 
 fn kernel_inputs(
@@ -269,23 +272,10 @@ fn mass_property_rates_and_the_discrete_jump() {
         let (q, u) = split(&c.s);
         let kp = kernel_params(&c.mp, &c.port, G);
         let ki = kernel_inputs([0.0; 3], [0.0; 3], &c.port, c.mdot, dm);
-        let got = ej::mass_property_rates(&c.mp, &c.port, c.mdot);
+        let (m_dot, cg_dot, i_dot) = ej::mass_property_rates(&c.mp, &c.port, c.mdot);
         let k = kanegen_kernels::aircraft_ejection::mass_property_rates(0.0, &q, &u, &kp, &[], &ki);
-        let i = &got.2;
-        let want = [
-            (rates::AIRFRAME_M_DOT, got.0),
-            (rates::AIRFRAME_CG_X_DOT, got.1[0]),
-            (rates::AIRFRAME_CG_Y_DOT, got.1[1]),
-            (rates::AIRFRAME_CG_Z_DOT, got.1[2]),
-            (rates::AIRFRAME_IXX_DOT, i[0][0]),
-            (rates::AIRFRAME_IYY_DOT, i[1][1]),
-            (rates::AIRFRAME_IZZ_DOT, i[2][2]),
-            (rates::AIRFRAME_IXY_DOT, -i[0][1]),
-            (rates::AIRFRAME_IYZ_DOT, -i[1][2]),
-            (rates::AIRFRAME_IXZ_DOT, -i[0][2]),
-        ];
-        for (slot, w) in want {
-            worst_rates.record(rel_err(k[slot], w, 1e-9));
+        for (got, want) in k.iter().zip(mass_slots(m_dot, cg_dot, &i_dot)) {
+            worst_rates.record(rel_err(*got, want, 1e-9));
         }
         let jump = impulse_response(0.0, &q, &u, &kp, &[], &ki).expect("positive definite");
         let want = ej::impulse_eq52(&c.mp, &c.s, &c.port, dm);
@@ -321,10 +311,7 @@ fn pack(s: &[f64; 12], mp: &MassProperties) -> Full {
     let mut x = [0.0; 23];
     x[..7].copy_from_slice(&q);
     x[7..13].copy_from_slice(&u);
-    x[13] = mp.m;
-    x[14..17].copy_from_slice(&mp.cg);
-    let i = &mp.inertia_o;
-    x[17..23].copy_from_slice(&[i[0][0], i[1][1], i[2][2], -i[0][1], -i[1][2], -i[0][2]]);
+    x[13..].copy_from_slice(&mass_slots(mp.m, mp.cg, &mp.inertia_o));
     x
 }
 
