@@ -26,13 +26,6 @@ pub fn hand_written_mga(
         delta_dot: [s[1], s[4], s[7], s[10]],
         delta_ddot: [s[2], s[5], s[8], s[11]],
     };
-    let aero = Aero {
-        d: i[0],
-        l: i[1],
-        y: i[2],
-        mx: i[3],
-        my: i[4],
-        mz: i[5],
-    };
+    let aero = Aero::new([i[0], i[1], i[2]], [i[3], i[4], i[5]]);
     (params, state, morph, aero)
 }

@@ -14,8 +14,10 @@
 //!   and [`run_python`], one of `tests/python/`'s scripts on a request.
 
 use crate::reference::TestRng;
-use kanegen::emit::{CompositeSpec, KernelSpec};
+use kanegen::emit::{emit_kernel, CompositeSpec, KernelSpec};
 use kanegen::lower::Program;
+use kanegen::model::Model;
+use kanegen_kernels::registry;
 use kanegen_kernels::registry::{Arguments, Evaluate, Evaluation, ModelKernels};
 use kanegen_kernels::KernelError;
 use std::collections::BTreeMap;
@@ -162,6 +164,71 @@ pub fn expected_values(
     Some(want)
 }
 
+/// The argument values of one point ([`draw_values`]) and what the kernels
+/// return there ([`expected_values`]).
+pub struct ValidPoint {
+    /// A value per argument name.
+    pub values: BTreeMap<String, Vec<f64>>,
+    /// The expected values, by kernel name.
+    pub want: BTreeMap<String, Vec<f64>>,
+}
+
+/// `n` points of model `model` at which every program evaluates, drawn in
+/// turn by [`draw_values`] (a point where a program fails, a non-positive
+/// pivot, is drawn again); panics, naming the model, after 5000 draws.
+pub fn valid_points(
+    rng: &mut TestRng,
+    model: &str,
+    programs: &[(&KernelSpec, Program)],
+    composites: &[CompositeSpec],
+    compiled: Option<(&ModelKernels, Evaluate)>,
+    n: usize,
+) -> Vec<ValidPoint> {
+    let mut points = Vec::new();
+    let mut tries = 0;
+    while points.len() < n {
+        tries += 1;
+        assert!(tries < 5000, "{model}: no valid points");
+        let values = draw_values(rng, programs.iter().map(|(k, _)| *k));
+        if let Some(want) = expected_values(programs, composites, compiled, &values) {
+            points.push(ValidPoint { values, want });
+        }
+    }
+    points
+}
+
+/// For each registered model, derived: `each(name, model, programs,
+/// points)` with the lowered programs of the kernels `include` keeps and
+/// `n` of their [`valid_points`], drawn from one generator seeded `seed`
+/// (in registry order).
+pub fn for_each_model(
+    seed: u64,
+    include: impl Fn(&KernelSpec) -> bool,
+    n: usize,
+    mut each: impl FnMut(&str, &Model, &[(&KernelSpec, Program)], Vec<ValidPoint>),
+) {
+    let mut rng = TestRng::new(seed);
+    for entry in kanegen_models::REGISTRY {
+        let model = (entry.build)().expect("derives");
+        let programs: Vec<_> = model
+            .kernels
+            .iter()
+            .filter(|k| include(k))
+            .map(|k| (k, emit_kernel(&model.ctx, k).expect("emits").program))
+            .collect();
+        let compiled = registry::find(entry.name).and_then(|c| c.evaluate.map(|e| (c, e)));
+        let points = valid_points(
+            &mut rng,
+            entry.name,
+            &programs,
+            &model.composites,
+            compiled,
+            n,
+        );
+        each(entry.name, &model, &programs, points);
+    }
+}
+
 /// `$KANEGEN_PYTHON`, else the peers' venv (`benches/peers/.venv`, made by
 /// `benches/peers/setup.sh`), if it can `import` the given modules
 /// (`"casadi"`, `"sympy, mpmath"`).
@@ -214,6 +281,29 @@ pub enum PythonError {
         /// What it printed on stderr.
         stderr: String,
     },
+    /// The script's output is not JSON.
+    #[error("{script}: its result is not JSON: {source}")]
+    NotJson {
+        /// The script.
+        script: String,
+        /// Why.
+        source: serde_json::Error,
+    },
+}
+
+/// [`run_python`] on the request `{"models": models}`, its JSON result
+/// parsed.
+pub fn python_models(
+    python: &Path,
+    script: &str,
+    models: serde_json::Value,
+) -> Result<serde_json::Value, PythonError> {
+    let request = serde_json::json!({ "models": models }).to_string();
+    let output = run_python(python, script, &request)?;
+    serde_json::from_slice(&output).map_err(|source| PythonError::NotJson {
+        script: script.to_string(),
+        source,
+    })
 }
 
 /// Runs `tests/python/<script>` with `python` on a JSON request (written to

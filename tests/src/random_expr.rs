@@ -122,30 +122,25 @@ impl Ast {
             let s = c.powi(e, 2);
             c.add(one, s)
         };
+        // `c.op(args)` of the built arguments
+        macro_rules! apply {
+            ($op:ident($($arg:ident),+)) => {{
+                $(let $arg = $arg.build(c);)+
+                c.$op($($arg),+)
+            }};
+        }
         match self {
             Ast::Var(i) => c.var(&format!("x{i}")),
             Ast::Const(n, d) => c.rat(*n as i64, *d as i64),
-            Ast::Add(a, b) => {
-                let (a, b) = (a.build(c), b.build(c));
-                c.add(a, b)
-            }
-            Ast::Sub(a, b) => {
-                let (a, b) = (a.build(c), b.build(c));
-                c.sub(a, b)
-            }
-            Ast::Mul(a, b) => {
-                let (a, b) = (a.build(c), b.build(c));
-                c.mul(a, b)
-            }
+            Ast::Add(a, b) => apply!(add(a, b)),
+            Ast::Sub(a, b) => apply!(sub(a, b)),
+            Ast::Mul(a, b) => apply!(mul(a, b)),
             Ast::Div(a, b) => {
                 let (a, b) = (a.build(c), b.build(c));
                 let d = one_plus_sq(c, b);
                 c.div(a, d)
             }
-            Ast::Neg(a) => {
-                let a = a.build(c);
-                c.neg(a)
-            }
+            Ast::Neg(a) => apply!(neg(a)),
             Ast::PowI(a, n) => {
                 let a = a.build(c);
                 c.powi(a, *n as i64)
@@ -156,14 +151,8 @@ impl Ast {
                 let e = c.rat(*p as i64, *q as i64);
                 c.pow(base, e)
             }
-            Ast::Sin(a) => {
-                let a = a.build(c);
-                c.sin(a)
-            }
-            Ast::Cos(a) => {
-                let a = a.build(c);
-                c.cos(a)
-            }
+            Ast::Sin(a) => apply!(sin(a)),
+            Ast::Cos(a) => apply!(cos(a)),
             Ast::Exp(a) => {
                 let a = a.build(c);
                 let d = one_plus_sq(c, a);
@@ -185,10 +174,7 @@ impl Ast {
                 let d = one_plus_sq(c, a);
                 c.sqrt(d)
             }
-            Ast::Abs(a) => {
-                let a = a.build(c);
-                c.abs(a)
-            }
+            Ast::Abs(a) => apply!(abs(a)),
             Ast::Clamp(a) => {
                 let a = a.build(c);
                 let lo = c.rat(-1, 2);

@@ -232,23 +232,18 @@ const AIRCRAFT: &[(&str, f64, f64)] = &[
 macro_rules! four {
     ($m:ident, $k:ident, $s:ty, $v:ty, $l:literal) => {
         (
-            |_t: $s,
-             q: &[$s; kanegen_kernels::$m::q::LEN],
-             u: &[$s; kanegen_kernels::$m::u::LEN],
-             p: &[$s; kanegen_kernels::$m::params::LEN],
-             _s: &[$s; 0],
-             i: &[$s; kanegen_kernels::$m::inputs::LEN]| {
-                kanegen_kernels::$m::$k(q, u, p, i)
-            },
-            |_t: $v,
-             q: &[$v; kanegen_kernels::$m::q::LEN],
-             u: &[$v; kanegen_kernels::$m::u::LEN],
-             p: &[$v; kanegen_kernels::$m::params::LEN],
-             _s: &[$v; 0],
-             i: &[$v; kanegen_kernels::$m::inputs::LEN]| {
-                batch::$m::$k::<$v, $l>(q, u, p, i)
-            },
+            four!(@six $m, $s, kanegen_kernels::$m::$k),
+            four!(@six $m, $v, batch::$m::$k::<$v, $l>),
         )
+    };
+    // kernel `$f` of model `$m` over `$x` behind the 6-argument signature
+    (@six $m:ident, $x:ty, $($f:tt)+) => {
+        |_t: $x,
+         q: &[$x; kanegen_kernels::$m::q::LEN],
+         u: &[$x; kanegen_kernels::$m::u::LEN],
+         p: &[$x; kanegen_kernels::$m::params::LEN],
+         _s: &[$x; 0],
+         i: &[$x; kanegen_kernels::$m::inputs::LEN]| $($f)+(q, u, p, i)
     };
 }
 
@@ -375,6 +370,25 @@ fn mga_args() -> MgaArgs {
     (q, u, p, s, i)
 }
 
+/// The batched MGA `udot` over four `V` lanes at t = 0: lane k's speeds
+/// `us[k]`, parameters `ps[k]`, the other arguments shared.
+fn mga_udot_lanes<V: Lanes<4, Scalar = f64>>(
+    q: [f64; 6],
+    us: &[[f64; 6]; 4],
+    ps: &[[f64; 9]; 4],
+    s: [f64; 12],
+    i: [f64; 6],
+) -> Batch<[V; 6], 4> {
+    batch::mga::udot::<V, 4>(
+        V::splat(0.0),
+        &gather(&[q; 4]),
+        &gather(us),
+        &gather(ps),
+        &gather(&[s; 4]),
+        &gather(&[i; 4]),
+    )
+}
+
 /// One lane with a negative total mass fails its first pivot; the other
 /// three lanes are the scalar kernel's values, and the failed lane's error
 /// is the scalar kernel's.
@@ -390,14 +404,7 @@ fn a_singular_lane_reports_its_error_and_the_others_their_values() {
         .map(|k| kanegen_kernels::mga::udot(0.0, &q, &us[k], &ps[k], &s, &i))
         .collect();
     assert_eq!(scalar[2], Err(KernelError::NonPositivePivot { index: 0 }));
-    let b = batch::mga::udot::<f64x4, 4>(
-        f64x4::splat(0.0),
-        &gather(&[q; 4]),
-        &gather(&us),
-        &gather(&ps),
-        &gather(&[s; 4]),
-        &gather(&[i; 4]),
-    );
+    let b = mga_udot_lanes::<f64x4>(q, &us, &ps, s, i);
     assert!(!b.all_ok());
     assert_eq!(
         b.errors,
@@ -421,14 +428,7 @@ fn a_singular_lane_reports_its_error_and_the_others_their_values() {
     // a NaN lane fails its first guard too, like the scalar kernel
     ps[2] = p;
     ps[0][1] = f64::NAN; // M_W: the first pivot is NaN
-    let b = batch::mga::udot::<Pack<f64, 4>, 4>(
-        Pack::splat(0.0),
-        &gather(&[q; 4]),
-        &gather(&us),
-        &gather(&ps),
-        &gather(&[s; 4]),
-        &gather(&[i; 4]),
-    );
+    let b = mga_udot_lanes::<Pack<f64, 4>>(q, &us, &ps, s, i);
     for (k, r) in b.results().iter().enumerate() {
         assert_eq!(
             *r,

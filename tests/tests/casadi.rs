@@ -12,12 +12,9 @@
 //! test says so and passes, unless `KANEGEN_REQUIRE_CASADI` is set (as in
 //! `.ci/run`, which installs the venv).
 
-use kanegen::emit::{emit_kernel, KernelSpec};
+use kanegen::emit::KernelSpec;
 use kanegen_compare::Worst;
-use kanegen_kernels::registry;
-use kanegen_models::REGISTRY;
-use kanegen_tests::kernel_points::{draw_values, expected_values, python_or_skip, run_python};
-use kanegen_tests::reference::TestRng;
+use kanegen_tests::kernel_points::{for_each_model, python_models, python_or_skip, ValidPoint};
 use std::collections::BTreeMap;
 
 const POINTS: usize = 12;
@@ -33,69 +30,54 @@ fn casadi_models_evaluate_equal_to_the_rust_kernels() {
     let Some(py) = python_or_skip("casadi", "casadi") else {
         return;
     };
-    let mut rng = TestRng::new(0xca5a_d100);
     let mut request = BTreeMap::new();
     let mut cases: BTreeMap<String, Vec<Case>> = BTreeMap::new();
-    for entry in REGISTRY {
-        let model = (entry.build)().expect("derives");
-        let programs: Vec<_> = model
-            .kernels
-            .iter()
-            .map(|k| (k, emit_kernel(&model.ctx, k).expect("emits").program))
-            .collect();
-        let compiled = registry::find(entry.name).and_then(|c| c.evaluate.map(|e| (c, e)));
-        let mut model_cases = Vec::new();
-        let mut got = 0;
-        let mut tries = 0;
-        while got < POINTS {
-            tries += 1;
-            assert!(tries < 5000, "{}: no valid points", entry.name);
-            // one value per argument name, shared by the kernels
-            let values = draw_values(&mut rng, programs.iter().map(|(k, _)| *k));
-            let Some(mut want) = expected_values(&programs, &model.composites, compiled, &values)
-            else {
-                continue; // a non-positive pivot: draw again
-            };
-            let args_of = |k: &KernelSpec| -> Vec<Vec<f64>> {
-                k.args.iter().map(|a| values[&a.name].clone()).collect()
-            };
-            let mut point: Vec<Case> = programs
-                .iter()
-                .map(|(k, _)| Case {
-                    kernel: k.name.clone(),
-                    args: args_of(k),
-                    want: want.remove(&k.name).expect("evaluated"),
-                })
-                .collect();
-            for comp in &model.composites {
-                // a composite takes its first part's arguments
-                let (first, _) = programs
+    for_each_model(
+        0xca5a_d100,
+        |_| true,
+        POINTS,
+        |name, model, programs, points| {
+            let mut model_cases = Vec::new();
+            for ValidPoint { values, mut want } in points {
+                let args_of = |k: &KernelSpec| -> Vec<Vec<f64>> {
+                    k.args.iter().map(|a| values[&a.name].clone()).collect()
+                };
+                let mut point: Vec<Case> = programs
                     .iter()
-                    .find(|(k, _)| k.name == comp.parts[0])
-                    .expect("part");
-                point.push(Case {
-                    kernel: comp.name.clone(),
-                    args: args_of(first),
-                    want: want.remove(&comp.name).expect("parts evaluated"),
-                });
+                    .map(|(k, _)| Case {
+                        kernel: k.name.clone(),
+                        args: args_of(k),
+                        want: want.remove(&k.name).expect("evaluated"),
+                    })
+                    .collect();
+                for comp in &model.composites {
+                    // a composite takes its first part's arguments
+                    let (first, _) = programs
+                        .iter()
+                        .find(|(k, _)| k.name == comp.parts[0])
+                        .expect("part");
+                    point.push(Case {
+                        kernel: comp.name.clone(),
+                        args: args_of(first),
+                        want: want.remove(&comp.name).expect("parts evaluated"),
+                    });
+                }
+                model_cases.extend(point);
             }
-            model_cases.extend(point);
-            got += 1;
-        }
-        let mut kernels: BTreeMap<String, Vec<Vec<Vec<f64>>>> = BTreeMap::new();
-        for c in &model_cases {
-            kernels
-                .entry(c.kernel.clone())
-                .or_default()
-                .push(c.args.clone());
-        }
-        request.insert(entry.name.to_string(), kernels);
-        cases.insert(entry.name.to_string(), model_cases);
-    }
+            let mut kernels: BTreeMap<String, Vec<Vec<Vec<f64>>>> = BTreeMap::new();
+            for c in &model_cases {
+                kernels
+                    .entry(c.kernel.clone())
+                    .or_default()
+                    .push(c.args.clone());
+            }
+            request.insert(name.to_string(), kernels);
+            cases.insert(name.to_string(), model_cases);
+        },
+    );
 
-    let request = serde_json::json!({ "models": request }).to_string();
-    let output = run_python(&py, "casadi_eval.py", &request).unwrap_or_else(|e| panic!("{e}"));
-    let result: serde_json::Value = serde_json::from_slice(&output).expect("json result");
+    let result = python_models(&py, "casadi_eval.py", serde_json::json!(request))
+        .unwrap_or_else(|e| panic!("{e}"));
 
     let mut compared = 0;
     for (model, model_cases) in &cases {

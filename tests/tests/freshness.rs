@@ -53,13 +53,14 @@ fn orphans_are_generated_files_in_every_generated_directory_and_directories_are_
     };
     let stale = check(&root, &set);
     let _ = std::fs::remove_dir_all(&root);
+    let orphans = [
+        "generated/src/c_abi/gone.rs",
+        "generated/manifests/gone.json",
+        "generated/include/kanegen/gone.h",
+    ];
     assert_eq!(
         stale,
-        [
-            Problem::Orphan("generated/src/c_abi/gone.rs".into()),
-            Problem::Orphan("generated/manifests/gone.json".into()),
-            Problem::Orphan("generated/include/kanegen/gone.h".into()),
-        ],
+        orphans.map(|path| Problem::Orphan(path.into())),
         "the subdirectories themselves (generated/src/c_abi, generated/include/kanegen) are not orphans"
     );
 }

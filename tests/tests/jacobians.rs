@@ -6,7 +6,7 @@
 use kanegen_compare::{rel_err, Worst};
 use kanegen_kernels::{rigid_body, rolling_disc};
 use kanegen_tests::reference::TestRng;
-use kanegen_tests::split_state as split;
+use kanegen_tests::{assert_worst, split_state as split};
 
 /// Central differences of `f` at `x` (step scaled by each component).
 fn numeric_jacobian<const N: usize, const M: usize>(
@@ -68,10 +68,8 @@ fn rigid_body_jacobians_match_central_differences() {
         worst_state.merge(worst_difference(&js, &numeric_jacobian(f_state, &x)));
         worst_input.merge(worst_difference(&ji, &numeric_jacobian(f_input, &inputs)));
     }
-    let (worst_state, worst_input) = (worst_state.value(), worst_input.value());
-    println!("rigid body: jacobian_state worst {worst_state:.3e}, jacobian_inputs worst {worst_input:.3e} (vs central differences)");
-    assert!(worst_state < 1e-6, "jacobian_state {worst_state}");
-    assert!(worst_input < 1e-6, "jacobian_inputs {worst_input}");
+    // against central differences
+    assert_worst!("rigid body"; "jacobian_state" => worst_state < 1e-6, "jacobian_inputs" => worst_input < 1e-6);
 }
 
 #[test]

@@ -19,7 +19,7 @@ use kanegen_kernels::{mga, mga_symmetric};
 use kanegen_tests::reference::mga::{self as ne, Aero, MgaParams, Morphing};
 use kanegen_tests::reference::mga_paper::{self as paper, SymmetricSpan};
 use kanegen_tests::reference::TestRng;
-use kanegen_tests::{by_slot, error_floor, split_state as split};
+use kanegen_tests::{assert_worst, error_floor, slot_values, split_state as split};
 
 /// The documented parameters with I3 ≠ I1, so that the segments' products
 /// of inertia in body axes are not zero and get tested; the geometry is the
@@ -40,17 +40,9 @@ fn params() -> (MgaParams, [f64; mga::params::LEN]) {
 }
 
 fn kernel_params(p: &MgaParams) -> [f64; mga::params::LEN] {
-    by_slot(&[
-        (mga::params::M_F, p.m_f),
-        (mga::params::M_W, p.m_w),
-        (mga::params::IX, p.ix),
-        (mga::params::IY, p.iy),
-        (mga::params::IZ, p.iz),
-        (mga::params::I1, p.i1),
-        (mga::params::I2, p.i2),
-        (mga::params::I3, p.i3),
-        (mga::params::G, p.g),
-    ])
+    slot_values!(mga::params;
+        M_F = p.m_f, M_W = p.m_w, IX = p.ix, IY = p.iy, IZ = p.iz,
+        I1 = p.i1, I2 = p.i2, I3 = p.i3, G = p.g)
 }
 
 /// Value, rate and acceleration of Δ1…Δ4, in the kernels' order.
@@ -65,14 +57,8 @@ fn kernel_specified(m: &Morphing) -> [f64; mga::specified::LEN] {
 }
 
 fn kernel_inputs(a: &Aero) -> [f64; mga::inputs::LEN] {
-    by_slot(&[
-        (mga::inputs::D, a.d),
-        (mga::inputs::L, a.l),
-        (mga::inputs::Y, a.y),
-        (mga::inputs::MX, a.mx),
-        (mga::inputs::MY, a.my),
-        (mga::inputs::MZ, a.mz),
-    ])
+    slot_values!(mga::inputs;
+        D = a.drag, L = a.lift, Y = a.side, MX = a.roll, MY = a.yaw, MZ = a.pitch)
 }
 
 fn random_state(rng: &mut TestRng) -> [f64; 12] {
@@ -107,14 +93,7 @@ fn random_morphing(rng: &mut TestRng, symmetric: bool) -> Morphing {
 }
 
 fn random_aero(rng: &mut TestRng) -> Aero {
-    Aero {
-        d: rng.uniform(0.0, 5e3),
-        l: rng.uniform(-2e4, 2e4),
-        y: rng.uniform(-2e3, 2e3),
-        mx: rng.uniform(-500.0, 500.0),
-        my: rng.uniform(-500.0, 500.0),
-        mz: rng.uniform(-3e3, 3e3),
-    }
+    Aero::random(rng, [5e3, 2e4, 2e3, 500.0, 500.0, 3e3])
 }
 
 /// The symmetric model's specified values: Δ1, Δ2 with their rates (Δ3,
@@ -136,32 +115,35 @@ struct Draw {
     ki: [f64; mga::inputs::LEN],
 }
 
-fn draw(rng: &mut TestRng, symmetric: bool) -> Draw {
-    let s = random_state(rng);
-    let morph = random_morphing(rng, symmetric);
-    let aero = random_aero(rng);
-    let (q, u) = split(&s);
-    let (ks, ki) = (kernel_specified(&morph), kernel_inputs(&aero));
-    Draw {
-        s,
-        morph,
-        aero,
-        q,
-        u,
-        ks,
-        ki,
-    }
+/// `n` seeded draws, each a random state, morphing (`symmetric`: the right
+/// segments as the left) and load, in that order.
+fn draws(seed: u64, n: usize, symmetric: bool) -> impl Iterator<Item = Draw> {
+    let mut rng = TestRng::new(seed);
+    (0..n).map(move |_| {
+        let s = random_state(&mut rng);
+        let morph = random_morphing(&mut rng, symmetric);
+        let aero = random_aero(&mut rng);
+        let (q, u) = split(&s);
+        let (ks, ki) = (kernel_specified(&morph), kernel_inputs(&aero));
+        Draw {
+            s,
+            morph,
+            aero,
+            q,
+            u,
+            ks,
+            ki,
+        }
+    })
 }
 
 #[test]
 fn general_model_matches_newton_euler_at_1000_random_states() {
     let (p, kp) = params();
-    let mut rng = TestRng::new(0x3a6a_0001);
     let (mut worst_acc, mut worst_force) = (Worst::new(), Worst::new());
-    for _ in 0..1000 {
-        let d = draw(&mut rng, false);
-        let got = mga::udot(0.0, &d.q, &d.u, &kp, &d.ks, &d.ki).expect("positive definite");
+    for d in draws(0x3a6a_0001, 1000, false) {
         let want = ne::accelerations(&p, &d.s, &d.morph, &d.aero);
+        let got = mga::udot(0.0, &d.q, &d.u, &kp, &d.ks, &d.ki).expect("positive definite");
         // accelerations are compared relative to their own size, floored
         // at 1e-3 of the largest (u̇ carries g and the aero force)
         let scale = error_floor(&want, 0.0);
@@ -182,21 +164,16 @@ fn general_model_matches_newton_euler_at_1000_random_states() {
             worst_acc.record(rel_err(qd[i], want_qd[i], 1.0));
         }
     }
-    let (worst_acc, worst_force) = (worst_acc.value(), worst_force.value());
-    println!("mga: worst relative error u̇/q̇ {worst_acc:.3e}, actuator forces {worst_force:.3e} over 1000 states");
-    assert!(worst_acc < 1e-12, "u̇ {worst_acc}");
     // the forces are small differences of large inertial and weight terms
     // (m a − m g along each slide): one decade more rounding than u̇
-    assert!(worst_force < 1e-9, "actuator forces {worst_force}");
+    assert_worst!("mga, 1000 states"; "u̇/q̇" => worst_acc < 1e-12, "actuator forces" => worst_force < 1e-9);
 }
 
 #[test]
 fn symmetric_specialisation_equals_the_general_model_and_the_paper() {
     let (p, kp) = params();
-    let mut rng = TestRng::new(0x3a6a_0002);
     let (mut worst_general, mut worst_paper) = (Worst::new(), Worst::new());
-    for _ in 0..1000 {
-        let d = draw(&mut rng, true);
+    for d in draws(0x3a6a_0002, 1000, true) {
         let general = mga::udot(0.0, &d.q, &d.u, &kp, &d.ks, &d.ki).expect("positive definite");
         let sym = mga_symmetric::udot(0.0, &d.q, &d.u, &kp, &symmetric_specified(&d.morph), &d.ki)
             .expect("positive definite");
@@ -212,10 +189,8 @@ fn symmetric_specialisation_equals_the_general_model_and_the_paper() {
             worst_paper.record(rel_err(sym[i], printed[i], scale));
         }
     }
-    let (worst_general, worst_paper) = (worst_general.value(), worst_paper.value());
-    println!("mga_symmetric: vs general {worst_general:.3e}, vs the paper's eqs. (12)–(13) + force equations {worst_paper:.3e}");
-    assert!(worst_general < 1e-12, "vs general {worst_general}");
-    assert!(worst_paper < 2e-10, "vs paper {worst_paper}");
+    // the paper: its eqs. (12)–(13) and the force equations
+    assert_worst!("mga_symmetric"; "vs general" => worst_general < 1e-12, "vs paper" => worst_paper < 2e-10);
 }
 
 #[test]
@@ -272,7 +247,7 @@ fn longitudinal_control_effectiveness() {
             .expect("positive definite");
         let generated = jac[6 + 5][mga::inputs::MZ];
         let unit = Aero {
-            mz: 1.0,
+            pitch: 1.0,
             ..Aero::NONE
         };
         let reference = ne::accelerations(&p, &s, &morph, &unit)[5]
@@ -326,9 +301,9 @@ fn longitudinal_reduction() {
         let s = [0.0, 30e3, 0.0, theta, 0.0, 0.0, u, v, 0.0, 0.0, 0.0, r];
         let mut morph = random_morphing(&mut rng, true);
         let aero = Aero {
-            d: rng.uniform(0.0, 3e3),
-            l: rng.uniform(5e3, 3e4),
-            mz: rng.uniform(-2e3, 2e3),
+            drag: rng.uniform(0.0, 3e3),
+            lift: rng.uniform(5e3, 3e4),
+            pitch: rng.uniform(-2e3, 2e3),
             ..Aero::NONE
         };
         let (q, uu) = split(&s);
@@ -345,7 +320,7 @@ fn longitudinal_reduction() {
         };
         let acc = symmetric_udot(&morph);
         let sp = SymmetricSpan::from_morphing(&p, &morph);
-        let f_alpha = paper::f_alpha(&p, &sp, theta, u, r, acc[1], aero.mz);
+        let f_alpha = paper::f_alpha(&p, &sp, theta, u, r, acc[1], aero.pitch);
         worst_f_alpha.record(rel_err(acc[5], f_alpha, 1e-6));
 
         // f_r with the wings held still: the offset terms remain, the
@@ -356,10 +331,10 @@ fn longitudinal_reduction() {
         let alpha_dot = (v * acc[0] - u * acc[1]) / (u * u + v * v);
         let f_r = alpha_dot - r;
         let m = p.total_mass();
-        let corrected = -(aero.l - m * p.g * (theta - alpha).cos()) / (m * speed);
-        let printed = paper::f_r_as_printed(aero.l, m, speed, p.g, theta - alpha);
+        let corrected = -(aero.lift - m * p.g * (theta - alpha).cos()) / (m * speed);
+        let printed = paper::f_r_as_printed(aero.lift, m, speed, p.g, theta - alpha);
         // on the scale of the two terms, L/(M V) and g/V
-        let scale = aero.l / (m * speed) + p.g / speed;
+        let scale = aero.lift / (m * speed) + p.g / speed;
         worst_f_r.record((f_r - corrected).abs() / scale);
         printed_gap = nan_min(printed_gap, (f_r - printed).abs() / scale);
     }

@@ -148,28 +148,24 @@ fn random_system(seed: u64) -> System {
             loads: vec![],
         };
         match kind {
-            0 => {
-                let q = format!("q{b}");
-                writeln!(geometry, "frame B{b} = rotate(F{b}, x, {q});").unwrap();
+            0 | 1 => {
+                // a hinge about F.x (angle q), or a slide along it (s)
+                let (q, angle, slide, joint) = if kind == 0 {
+                    let q = format!("q{b}");
+                    (q.clone(), q, String::new(), Joint::Revolute)
+                } else {
+                    let q = format!("s{b}");
+                    let slide = format!(" + {q} * F{b}.x");
+                    (q, "0".to_string(), slide, Joint::Prismatic)
+                };
+                writeln!(geometry, "frame B{b} = rotate(F{b}, x, {angle});").unwrap();
                 writeln!(
                     geometry,
-                    "point O{b} = {ppoint} + {} in {pframe};",
+                    "point O{b} = {ppoint} + {} in {pframe}{slide};",
                     list(&ot)
                 )
                 .unwrap();
-                links.push(blank(plink, rotation, ov, 0, Joint::Revolute));
-                coords.push(q);
-            }
-            1 => {
-                let q = format!("s{b}");
-                writeln!(geometry, "frame B{b} = rotate(F{b}, x, 0);").unwrap();
-                writeln!(
-                    geometry,
-                    "point O{b} = {ppoint} + {} in {pframe} + {q} * F{b}.x;",
-                    list(&ot)
-                )
-                .unwrap();
-                links.push(blank(plink, rotation, ov, 0, Joint::Prismatic));
+                links.push(blank(plink, rotation, ov, 0, joint));
                 coords.push(q);
             }
             _ => {

@@ -10,25 +10,18 @@ use kanegen_compare::{nan_max, Comparison, Manifest, Space};
 use kanegen_kernels::rigid_body::{params, rhs, udot};
 use kanegen_kernels::KernelError;
 use kanegen_models::workspace_root;
-use kanegen_tests::by_slot;
 use kanegen_tests::reference::nesc;
 use kanegen_tests::reference::rigid_body::{
     body_accelerations, dcm_body_from_inertial, euler_rates, gravity_body, RigidBody,
 };
 use kanegen_tests::reference::rk4_step;
+use kanegen_tests::slot_values;
 
 /// The kernel's parameter array for a body and gravity, by manifest name.
 fn kernel_params(b: &RigidBody, g: f64) -> [f64; params::LEN] {
-    by_slot(&[
-        (params::M, b.m),
-        (params::IXX, b.ixx),
-        (params::IYY, b.iyy),
-        (params::IZZ, b.izz),
-        (params::IXY, b.ixy),
-        (params::IYZ, b.iyz),
-        (params::IXZ, b.ixz),
-        (params::G, g),
-    ])
+    slot_values!(params;
+        M = b.m, IXX = b.ixx, IYY = b.iyy, IZZ = b.izz,
+        IXY = b.ixy, IYZ = b.iyz, IXZ = b.ixz, G = g)
 }
 
 /// The groups the comparison samples, in the manifest's order.

@@ -18,7 +18,8 @@
 use kanegen::rotor::{self, names, Derivation, Options};
 use kanegen::{Context, Expr, Symbol};
 use kanegen_compare::{nan_max, nan_min};
-use kanegen_tests::reference::blade_sim::{self, Condition, Rotor};
+use kanegen_tests::assert_each_below;
+use kanegen_tests::reference::blade_sim::{self, Condition, Pitch, Rotor};
 use kanegen_tests::reference::chen_rotor::{self as paper, Args, Reading};
 use kanegen_tests::reference::TestRng;
 use std::collections::HashMap;
@@ -231,44 +232,63 @@ fn thrust_is_the_papers_2_and_its_third_harmonic_b8() {
     }
 }
 
-#[test]
-fn in_plane_forces_against_the_papers_7_and_8() {
-    let d = paper_derivation();
-    let half_gamma = |a: &Args| a.gamma / 2.0;
-    for (name, idx, f) in [
-        ("(7)", 1, paper::h_force as fn(&Args, Reading) -> f64),
-        ("(8)", 2, paper::y_force),
-    ] {
-        let (printed, corrected) = compare(
-            300,
-            0x78 + idx as u64,
-            |a| eval(&d.ctx, d.loads.values[idx], &values(a)),
-            |a| half_gamma(a) * f(a, Reading::Printed),
-            |a| half_gamma(a) * f(a, Reading::Corrected),
-        );
-        println!("{name}: printed {printed:.2e}, corrected {corrected:.2e}");
-        assert!(corrected < 1e-14, "{name} corrected differs by {corrected}");
-        assert!(printed > 5e-2, "{name} as printed should differ");
-    }
-}
+/// One of the paper's loads in both readings, as the derivation's load
+/// `idx` (times the scale to the derivation's normalisation).
+type PaperLoad = fn(&Args, Reading) -> f64;
 
 #[test]
-fn hub_moments_against_the_papers_11_and_12() {
+fn in_plane_forces_and_hub_moments_against_the_papers_7_8_11_12() {
     let d = paper_derivation();
-    for (name, idx, f) in [
-        ("(11)", 3, paper::pitch_moment as fn(&Args, Reading) -> f64),
-        ("(12)", 4, paper::roll_moment),
-    ] {
+    // (equation, load, the paper's, its scale, seed, corrected within,
+    // printed off by more than): as printed (7), (8) differ, (11), (12)
+    // lack the Coriolis shear
+    let cases: [(&str, usize, PaperLoad, fn(&Args) -> f64, u64, f64, f64); 4] = [
+        (
+            "(7)",
+            1,
+            paper::h_force,
+            |a| a.gamma / 2.0,
+            0x78 + 1,
+            1e-14,
+            5e-2,
+        ),
+        (
+            "(8)",
+            2,
+            paper::y_force,
+            |a| a.gamma / 2.0,
+            0x78 + 2,
+            1e-14,
+            5e-2,
+        ),
+        (
+            "(11)",
+            3,
+            paper::pitch_moment,
+            |_| 0.5,
+            0x11 + 3,
+            1e-13,
+            0.3,
+        ),
+        ("(12)", 4, paper::roll_moment, |_| 0.5, 0x11 + 4, 1e-13, 0.3),
+    ];
+    for (name, idx, f, scale, seed, within, off) in cases {
         let (printed, corrected) = compare(
             300,
-            0x11 + idx as u64,
+            seed,
             |a| eval(&d.ctx, d.loads.values[idx], &values(a)),
-            |a| 0.5 * f(a, Reading::Printed),
-            |a| 0.5 * f(a, Reading::Corrected),
+            |a| scale(a) * f(a, Reading::Printed),
+            |a| scale(a) * f(a, Reading::Corrected),
         );
         println!("{name}: printed {printed:.2e}, corrected {corrected:.2e}");
-        assert!(corrected < 1e-13, "{name} corrected differs by {corrected}");
-        assert!(printed > 0.3, "{name} as printed lacks the Coriolis shear");
+        assert!(
+            corrected < within,
+            "{name} corrected differs by {corrected}"
+        );
+        assert!(
+            printed > off,
+            "{name} as printed should differ, by {printed}"
+        );
     }
 }
 
@@ -548,18 +568,8 @@ fn hub_body_loads_are_the_wind_hub_ones_rotated_by_the_papers_5_6_9_10() {
             hub.insert(names::TPP[1][k], x);
             hub.insert(names::TPP[2][k], y);
         }
-        let w: Vec<f64> = d
-            .loads
-            .values
-            .iter()
-            .map(|&e| eval(&d.ctx, e, &wind))
-            .collect();
-        let h: Vec<f64> = d
-            .loads
-            .values
-            .iter()
-            .map(|&e| eval(&d.ctx, e, &hub))
-            .collect();
+        let w = d.loads.values.map(|e| eval(&d.ctx, e, &wind));
+        let h = d.loads.values.map(|e| eval(&d.ctx, e, &hub));
         let want = [
             w[0],
             w[1] * cb + w[2] * sb,  // (5)
@@ -568,27 +578,10 @@ fn hub_body_loads_are_the_wind_hub_ones_rotated_by_the_papers_5_6_9_10() {
             -w[3] * sb + w[4] * cb, // (10)
             w[5],
         ];
-        for i in 0..6 {
-            assert!(
-                (h[i] - want[i]).abs() < 1e-14 * (1.0 + want[i].abs()),
-                "load {i}: {} vs {}",
-                h[i],
-                want[i]
-            );
-        }
+        assert_each_below("load", &h, &want, |w| 1e-14 * (1.0 + w.abs()));
         // the flapping equations rotate the same way
-        let rw: Vec<f64> = d
-            .tpp
-            .residual
-            .iter()
-            .map(|&e| eval(&d.ctx, e, &wind))
-            .collect();
-        let rh: Vec<f64> = d
-            .tpp
-            .residual
-            .iter()
-            .map(|&e| eval(&d.ctx, e, &hub))
-            .collect();
+        let rw = d.tpp.residual.map(|e| eval(&d.ctx, e, &wind));
+        let rh = d.tpp.residual.map(|e| eval(&d.ctx, e, &hub));
         let (x, y) = rot(rw[1], rw[2]);
         assert!(
             (rh[0] - rw[0]).abs() < 1e-14 && (rh[1] - x).abs() < 1e-14 && (rh[2] - y).abs() < 1e-14
@@ -649,6 +642,7 @@ fn rotors() -> [(&'static str, Rotor); 3] {
 
 /// Symbol values of a rotor and condition (hub frame, a's zero).
 fn rotor_values(r: &Rotor, c: &Condition) -> HashMap<&'static str, f64> {
+    let pitch = &c.pitch;
     let mut v = HashMap::from([
         (names::GAMMA, r.gamma),
         (names::EPSILON, r.epsilon),
@@ -660,10 +654,10 @@ fn rotor_values(r: &Rotor, c: &Condition) -> HashMap<&'static str, f64> {
         (names::MU, c.mu),
         (names::MU_Y, c.mu_y),
         (names::LAMBDA, c.lambda),
-        (names::THETA0, c.theta0),
-        (names::THETA_T, c.theta_t),
-        (names::A1C, c.a1c),
-        (names::B1C, c.b1c),
+        (names::THETA0, pitch.theta0),
+        (names::THETA_T, pitch.theta_t),
+        (names::A1C, pitch.a1c),
+        (names::B1C, pitch.b1c),
         (names::P, c.p),
         (names::Q, c.q),
         (names::PDOT, c.pdot),
@@ -721,10 +715,12 @@ fn blade_by_blade_simulation_converges_to_the_tip_path_plane_model() {
             let c = Condition {
                 mu,
                 lambda: -0.05 + 0.05 * mu,
-                theta0: 0.14,
-                theta_t: -0.12,
-                a1c: 0.02,
-                b1c: 0.03 + 0.1 * mu,
+                pitch: Pitch {
+                    theta0: 0.14,
+                    theta_t: -0.12,
+                    a1c: 0.02,
+                    b1c: 0.03 + 0.1 * mu,
+                },
                 nz: -0.0015,
                 ..Condition::default()
             };
@@ -774,8 +770,11 @@ fn hub_motion_terms_are_exact_at_hover() {
     for (name, r) in rotors() {
         let c = Condition {
             lambda: -0.05,
-            theta0: 0.14,
-            theta_t: -0.12,
+            pitch: Pitch {
+                theta0: 0.14,
+                theta_t: -0.12,
+                ..Pitch::default()
+            },
             p: 0.012,
             q: -0.008,
             pdot: 0.004,
@@ -853,10 +852,12 @@ fn strip_theory_quadrature_decides_the_disputed_load_terms() {
             let c = Condition {
                 mu: a.mu,
                 lambda: a.lambda,
-                theta0: a.theta0,
-                theta_t: a.theta_t,
-                a1c: a.a1c,
-                b1c: a.b1c,
+                pitch: Pitch {
+                    theta0: a.theta0,
+                    theta_t: a.theta_t,
+                    a1c: a.a1c,
+                    b1c: a.b1c,
+                },
                 p: a.pw(),
                 q: a.qw(),
                 ..Condition::default()
@@ -995,6 +996,8 @@ fn helicopter_model_is_newton_euler_with_the_papers_corrected_rotor() {
 
 #[test]
 fn rotor_body_loads_are_the_papers_15() {
+    use heli::outputs::{H_FORCE, PITCH_MOMENT, ROLL_MOMENT, THRUST, TORQUE, Y_FORCE};
+    use heli::outputs::{ROTOR_L, ROTOR_M, ROTOR_N, ROTOR_X, ROTOR_Y, ROTOR_Z};
     use kanegen_kernels::helicopter as heli;
     let mut rng = TestRng::new(0x15);
     for h in kanegen_rotor_data::HELICOPTERS.iter() {
@@ -1004,26 +1007,19 @@ fn rotor_body_loads_are_the_papers_15() {
             let (q, u, c) = random_flight(&mut rng);
             let o = heli::outputs(&q, &u, &p, &c).expect("outputs");
             let want = paper::body_loads(
-                o[heli::outputs::THRUST],
-                o[heli::outputs::H_FORCE],
-                o[heli::outputs::Y_FORCE],
-                o[heli::outputs::ROLL_MOMENT],
-                o[heli::outputs::PITCH_MOMENT],
-                o[heli::outputs::TORQUE],
+                o[THRUST],
+                o[H_FORCE],
+                o[Y_FORCE],
+                o[ROLL_MOMENT],
+                o[PITCH_MOMENT],
+                o[TORQUE],
                 h.get("i_s"),
                 -h.get("z_h"),
                 h.get("x_h"),
                 -h.get("y_h"),
             );
-            let got = [
-                o[heli::outputs::ROTOR_X],
-                o[heli::outputs::ROTOR_Y],
-                o[heli::outputs::ROTOR_Z],
-                o[heli::outputs::ROTOR_L],
-                o[heli::outputs::ROTOR_M],
-                o[heli::outputs::ROTOR_N],
-            ];
-            let scale = o[heli::outputs::THRUST].abs() * (1.0 + h.get("z_h").abs());
+            let got = [ROTOR_X, ROTOR_Y, ROTOR_Z, ROTOR_L, ROTOR_M, ROTOR_N].map(|k| o[k]);
+            let scale = o[THRUST].abs() * (1.0 + h.get("z_h").abs());
             for i in 0..6 {
                 assert!(
                     (got[i] - want[i]).abs() < 1e-12 * scale,

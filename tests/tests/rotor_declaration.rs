@@ -50,6 +50,23 @@ fn flat<const R: usize, const C: usize>(m: [[f64; C]; R]) -> Vec<f64> {
     m.iter().flatten().copied().collect()
 }
 
+fn vec<const N: usize>(v: [f64; N]) -> Vec<f64> {
+    v.to_vec()
+}
+
+/// `$record(name, got, want)` for each kernel `$k` of both builds, called
+/// with `($arg, …)`, its output turned into a `Vec` by `$out` (`flat` for
+/// matrices, `vec` for vectors).
+macro_rules! record_kernels {
+    ($record:ident, $args:tt, $($out:ident $k:ident),+) => {
+        $($record(
+            stringify!($k),
+            $out(now::$k $args),
+            $out(frozen::$k $args),
+        );)+
+    };
+}
+
 #[test]
 fn declared_rotor_kernels_equal_the_frozen_hand_built_ones() {
     let mut rng = TestRng::new(13);
@@ -68,67 +85,11 @@ fn declared_rotor_kernels_equal_the_frozen_hand_built_ones() {
     };
     for _ in 0..1000 {
         let (q, u, p, i) = sample(&mut rng);
-        let a = (&q, &u, &p, &i);
-        record(
-            "mass_matrix",
-            flat(now::mass_matrix(a.0, a.1, a.2, a.3)),
-            flat(frozen::mass_matrix(a.0, a.1, a.2, a.3)),
-        );
-        record(
-            "forcing",
-            now::forcing(a.0, a.1, a.2, a.3).to_vec(),
-            frozen::forcing(a.0, a.1, a.2, a.3).to_vec(),
-        );
-        record(
-            "qdot",
-            now::qdot(a.0, a.1, a.2, a.3).to_vec(),
-            frozen::qdot(a.0, a.1, a.2, a.3).to_vec(),
-        );
-        record(
-            "udot",
-            now::udot(a.0, a.1, a.2, a.3).to_vec(),
-            frozen::udot(a.0, a.1, a.2, a.3).to_vec(),
-        );
-        record(
-            "loads",
-            now::loads(a.0, a.1, a.2, a.3).to_vec(),
-            frozen::loads(a.0, a.1, a.2, a.3).to_vec(),
-        );
-        record(
-            "jacobian_state",
-            flat(now::jacobian_state(a.0, a.1, a.2, a.3)),
-            flat(frozen::jacobian_state(a.0, a.1, a.2, a.3)),
-        );
-        record(
-            "rhs",
-            now::rhs(a.0, a.1, a.2, a.3).to_vec(),
-            frozen::rhs(a.0, a.1, a.2, a.3).to_vec(),
-        );
-        record(
-            "tpp_damping",
-            flat(now::tpp_damping(&p, &i)),
-            flat(frozen::tpp_damping(&p, &i)),
-        );
-        record(
-            "tpp_stiffness",
-            flat(now::tpp_stiffness(&p, &i)),
-            flat(frozen::tpp_stiffness(&p, &i)),
-        );
-        record(
-            "tpp_forcing",
-            now::tpp_forcing(&p, &i).to_vec(),
-            frozen::tpp_forcing(&p, &i).to_vec(),
-        );
-        record(
-            "control_phasing",
-            flat(now::control_phasing(&p)),
-            flat(frozen::control_phasing(&p)),
-        );
-        record(
-            "control_advance",
-            now::control_advance(&p).to_vec(),
-            frozen::control_advance(&p).to_vec(),
-        );
+        record_kernels!(record, (&q, &u, &p, &i),
+            flat mass_matrix, vec forcing, vec qdot, vec udot,
+            vec loads, flat jacobian_state, vec rhs);
+        record_kernels!(record, (&p, &i), flat tpp_damping, flat tpp_stiffness, vec tpp_forcing);
+        record_kernels!(record, (&p), flat control_phasing, vec control_advance);
     }
     assert_eq!(worst.len(), 12);
     for (name, w) in &worst {

@@ -21,12 +21,9 @@
 //! test says so and passes, unless `KANEGEN_REQUIRE_CASADI` is set (as in
 //! `.ci/run`, which installs the venv).
 
-use kanegen::emit::emit_kernel;
+use kanegen::emit::KernelSpec;
 use kanegen_compare::nan_max;
-use kanegen_kernels::registry;
-use kanegen_models::REGISTRY;
-use kanegen_tests::kernel_points::{draw_values, expected_values, python_or_skip, run_python};
-use kanegen_tests::reference::TestRng;
+use kanegen_tests::kernel_points::{for_each_model, python_models, python_or_skip};
 use std::collections::BTreeMap;
 
 const POINTS: usize = 6;
@@ -60,46 +57,25 @@ fn sympy_modules_evaluate_equal_to_the_rust_kernels() {
     let Some(py) = python_or_skip("sympy, mpmath", "sympy") else {
         return;
     };
-    let mut rng = TestRng::new(0x051a_b1e5);
     let mut request = BTreeMap::new();
     // model → per point: kernel → expected values
     let mut expected: BTreeMap<String, Vec<BTreeMap<String, Vec<f64>>>> = BTreeMap::new();
-    for entry in REGISTRY {
-        let model = (entry.build)().expect("derives");
-        let programs: Vec<_> = model
-            .kernels
-            .iter()
-            .filter(|k| kanegen::sympy::included(k))
-            .map(|k| (k, emit_kernel(&model.ctx, k).expect("emits").program))
-            .collect();
-        let compiled = registry::find(entry.name).and_then(|c| c.evaluate.map(|e| (c, e)));
-        let mut points = Vec::new();
-        let mut wants = Vec::new();
-        let mut tries = 0;
-        while points.len() < POINTS {
-            tries += 1;
-            assert!(tries < 5000, "{}: no valid points", entry.name);
-            let values = draw_values(&mut rng, programs.iter().map(|(k, _)| *k));
-            let Some(want) = expected_values(&programs, &model.composites, compiled, &values)
-            else {
-                continue; // a non-positive pivot: draw again
-            };
-            points.push(values);
-            wants.push(want);
-        }
+    let included = |k: &KernelSpec| kanegen::sympy::included(k);
+    for_each_model(0x051a_b1e5, included, POINTS, |name, _, _, points| {
+        let (points, wants): (Vec<_>, Vec<_>) =
+            points.into_iter().map(|p| (p.values, p.want)).unzip();
         request.insert(
-            entry.name.to_string(),
+            name.to_string(),
             serde_json::json!({
                 "points": points,
-                "symbolic": !NUMERIC_ONLY.contains(&entry.name),
+                "symbolic": !NUMERIC_ONLY.contains(&name),
             }),
         );
-        expected.insert(entry.name.to_string(), wants);
-    }
+        expected.insert(name.to_string(), wants);
+    });
 
-    let request = serde_json::json!({ "models": request }).to_string();
-    let output = run_python(&py, "sympy_eval.py", &request).unwrap_or_else(|e| panic!("{e}"));
-    let result: serde_json::Value = serde_json::from_slice(&output).expect("json result");
+    let result = python_models(&py, "sympy_eval.py", serde_json::json!(request))
+        .unwrap_or_else(|e| panic!("{e}"));
 
     let mut compared = 0;
     for (model, wants) in &expected {

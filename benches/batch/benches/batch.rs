@@ -54,6 +54,18 @@ fn chunks<V: Lanes<L>, const N: usize, const L: usize>(
         .collect()
 }
 
+/// One divan benchmark `$name` per variant, running `$run(bencher)`.
+macro_rules! benches {
+    ($($name:ident: $run:expr),+ $(,)?) => {
+        $(
+            #[divan::bench]
+            fn $name(b: Bencher) {
+                $run(b)
+            }
+        )+
+    };
+}
+
 macro_rules! model {
     ($name:ident, $scalar:path, $batched:path, $base:expr, $spread:expr) => {
         mod $name {
@@ -134,38 +146,16 @@ macro_rules! model {
                 });
             }
 
-            #[divan::bench]
-            fn scalar_f64(b: Bencher) {
-                scalar::<f64>(b)
-            }
-            #[divan::bench]
-            fn f64x4(b: Bencher) {
-                lanes::<super::f64x4, 4>(b)
-            }
-            #[divan::bench]
-            fn f64x8(b: Bencher) {
-                lanes::<super::f64x8, 8>(b)
-            }
-            #[divan::bench]
-            fn pack_f64x4(b: Bencher) {
-                lanes::<Pack<f64, 4>, 4>(b)
-            }
-            #[divan::bench]
-            fn scalar_f32(b: Bencher) {
-                scalar::<f32>(b)
-            }
-            #[divan::bench]
-            fn f32x4(b: Bencher) {
-                lanes::<super::f32x4, 4>(b)
-            }
-            #[divan::bench]
-            fn f32x8(b: Bencher) {
-                lanes::<super::f32x8, 8>(b)
-            }
-            #[divan::bench]
-            fn pack_f32x8(b: Bencher) {
-                lanes::<Pack<f32, 8>, 8>(b)
-            }
+            benches!(
+                scalar_f64: scalar::<f64>,
+                f64x4: lanes::<super::f64x4, 4>,
+                f64x8: lanes::<super::f64x8, 8>,
+                pack_f64x4: lanes::<Pack<f64, 4>, 4>,
+                scalar_f32: scalar::<f32>,
+                f32x4: lanes::<super::f32x4, 4>,
+                f32x8: lanes::<super::f32x8, 8>,
+                pack_f32x8: lanes::<Pack<f32, 8>, 8>,
+            );
         }
     };
 }

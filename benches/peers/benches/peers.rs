@@ -293,16 +293,19 @@ macro_rules! output_benches {
 }
 /// The benchmarks of one model's kernels against every peer, in the
 /// model's module (which defines `N`, the number of speeds, and `args()`):
-/// `mass_matrix`, `forcing`, `udot` (with the model's Pinocchio benchmark,
-/// given as an item) and `rhs`.
+/// `mass_matrix`, `forcing`, `udot` (with the model's Pinocchio benchmark
+/// `$aba`, timing `udot` of the `Aba` that `$build` makes, at `args()`) and
+/// `rhs`.
 macro_rules! kernel_benches {
-    ($m:ident, $($pinocchio:item)*) => {
+    ($m:ident, $aba:ident = $build:expr) => {
         output_benches!($m, mass_matrix, 0, N * N);
         output_benches!($m, forcing, 1, N);
 
         mod udot {
             use super::*;
-            bench!(kanegen, |t, q, u, p, s, i| kg::$m::udot::<f64>(t, q, u, p, s, i));
+            bench!(kanegen, |t, q, u, p, s, i| kg::$m::udot::<f64>(
+                t, q, u, p, s, i
+            ));
             bench!(kanegen_mf_lu, |t, q, u, p, s, i| lu_solve(
                 &kg::$m::mass_matrix::<f64>(t, q, u, p, s, i),
                 &kg::$m::forcing::<f64>(t, q, u, p, s, i),
@@ -319,7 +322,13 @@ macro_rules! kernel_benches {
                 &symforce::$m::mass_matrix(t, q, u, p, s, i),
                 &symforce::$m::forcing(t, q, u, p, s, i),
             ));
-            $($pinocchio)*
+            #[cfg(pinocchio)]
+            #[divan::bench(sample_count = 200, sample_size = 1000)]
+            fn $aba(b: Bencher) {
+                let (_, q, u, _, _, i) = args();
+                let mut aba = $build.expect("builds");
+                b.bench_local(|| aba.udot(black_box(&q), black_box(&u), black_box(&i)));
+            }
             casadi_bench!(
                 casadi_lu,
                 {
@@ -336,7 +345,9 @@ macro_rules! kernel_benches {
 
         mod rhs {
             use super::*;
-            bench!(kanegen, |t, q, u, p, s, i| kg::$m::rhs::<f64>(t, q, u, p, s, i));
+            bench!(kanegen, |t, q, u, p, s, i| kg::$m::rhs::<f64>(
+                t, q, u, p, s, i
+            ));
             bench!(sympy_lu, |t, q, u, p, s, i| (
                 sympy::$m::qdot(t, q, u, p, s, i),
                 lu_solve(
@@ -380,13 +391,7 @@ macro_rules! nlink {
 
             kernel_benches!(
                 $m,
-                #[cfg(pinocchio)]
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn pinocchio_aba(b: Bencher) {
-                    let (_, q, u, p, _, i) = args();
-                    let mut aba = kanegen_peers::pinocchio::nlink::<N>(&p).expect("builds");
-                    b.bench_local(|| aba.udot(black_box(&q), black_box(&u), black_box(&i)));
-                }
+                pinocchio_aba = kanegen_peers::pinocchio::nlink::<N>(&args().3)
             );
         }
     };
@@ -440,14 +445,11 @@ macro_rules! mga {
 
             kernel_benches!(
                 $m,
-                #[cfg(pinocchio)]
-                #[divan::bench(sample_count = 200, sample_size = 1000)]
-                fn pinocchio_aba_locked(b: Bencher) {
-                    let (_, q, u, p, s, i) = args_mga();
+                pinocchio_aba_locked = {
+                    // the baked parameters at the documented geometry, Δ frozen
+                    let (_, _, _, p, s, _) = args_mga();
                     let delta = [s[0], s[3], s[6], s[9]];
-                    let mut aba = kanegen_peers::pinocchio::mga_locked(&runtime_params(&p), &delta)
-                        .expect("builds");
-                    b.bench_local(|| aba.udot(black_box(&q), black_box(&u), black_box(&i)));
+                    kanegen_peers::pinocchio::mga_locked(&runtime_params(&p), &delta)
                 }
             );
         }

@@ -66,14 +66,45 @@ void set_free_flyer(Eigen::VectorXd &q, const Vec3 &p, const Mat3 &r) {
   q.segment<4>(3) = quat.coeffs();  // x, y, z, w
 }
 
+// a Handle of `kind` for the model `build(model)` makes, or null if it throws
+template <class Build> void *new_handle(Kind kind, Build build) {
+  try {
+    Model model;
+    build(model);
+    return new Handle(kind, std::move(model));
+  } catch (const std::exception &) {
+    return nullptr;
+  }
+}
+
+// runs `body`: 0, or 1 if it throws
+template <class Body> int guarded(Body body) {
+  try {
+    body();
+    return 0;
+  } catch (const std::exception &) {
+    return 1;
+  }
+}
+
+// u̇ of a single free-flyer at origin `p`, attitude `r` (world ← body), body
+// velocity `u` and external force `f` (body frame, at the joint)
+void free_flyer_udot(Handle &s, const Vec3 &p, const Mat3 &r, const double *u, const Force &f,
+                     double *udot) {
+  set_free_flyer(s.q, p, r);
+  for (int k = 0; k < 6; ++k) s.v[k] = u[k];
+  s.fext[1] = f;
+  const auto &a = pinocchio::aba(s.model, s.data, s.q, s.v, s.tau, s.fext);
+  for (int k = 0; k < 6; ++k) udot[k] = a[k];
+}
+
 }  // namespace
 
 extern "C" {
 
 // params: m0, m, l, g
 void *kpin_nlink_new(int n, const double *params) {
-  try {
-    Model model;
+  return new_handle(Kind::NLink, [&](Model &model) {
     const double m0 = params[0], m = params[1], l = params[2], g = params[3];
     model.gravity.linear(Vec3(0.0, -g, 0.0));
     auto parent = model.addJoint(0, pinocchio::JointModelPX(), SE3::Identity(), "cart");
@@ -84,16 +115,13 @@ void *kpin_nlink_new(int n, const double *params) {
       parent = model.addJoint(parent, pinocchio::JointModelRZ(), place, "link");
       model.appendBodyToJoint(parent, point_mass(m, Vec3(0.0, -l, 0.0)), SE3::Identity());
     }
-    return new Handle(Kind::NLink, std::move(model));
-  } catch (const std::exception &) {
-    return nullptr;
-  }
+  });
 }
 
 // q = [x, q_1..q_n] (absolute angles), u = [ẋ, u_1..u_n], inputs = [F]
 int kpin_nlink_udot(void *h, const double *q, const double *u, const double *inputs,
                     double *udot) {
-  try {
+  return guarded([&] {
     auto &s = *static_cast<Handle *>(h);
     const int nv = s.model.nv;
     s.q[0] = q[0];
@@ -110,48 +138,34 @@ int kpin_nlink_udot(void *h, const double *q, const double *u, const double *inp
       acc += a[i];
       udot[i] = acc;
     }
-    return 0;
-  } catch (const std::exception &) {
-    return 1;
-  }
+  });
 }
 
 // params: m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g (inertia [[Ixx, −Ixy, −Ixz], …])
 void *kpin_rigid_body_new(const double *p) {
-  try {
-    Model model;
+  return new_handle(Kind::RigidBody, [&](Model &model) {
     model.gravity.linear(Vec3(0.0, 0.0, p[7]));
     Mat3 inertia;
     inertia << p[1], -p[4], -p[6], -p[4], p[2], -p[5], -p[6], -p[5], p[3];
     auto j = model.addJoint(0, pinocchio::JointModelFreeFlyer(), SE3::Identity(), "body");
     model.appendBodyToJoint(j, Inertia(p[0], Vec3::Zero(), inertia), SE3::Identity());
-    return new Handle(Kind::RigidBody, std::move(model));
-  } catch (const std::exception &) {
-    return nullptr;
-  }
+  });
 }
 
 // q = [x, y, z, φ, θ, ψ] (3-2-1: R = Rz(ψ) Ry(θ) Rx(φ)), u = [u, v, w, p, q, r],
 // inputs = [X, Y, Z, L, M, N] in the body frame
 int kpin_rigid_body_udot(void *h, const double *q, const double *u, const double *inputs,
                          double *udot) {
-  try {
-    auto &s = *static_cast<Handle *>(h);
-    set_free_flyer(s.q, Vec3(q[0], q[1], q[2]), rot_z(q[5]) * rot_y(q[4]) * rot_x(q[3]));
-    for (int k = 0; k < 6; ++k) s.v[k] = u[k];
-    s.fext[1] = Force(Vec3(inputs[0], inputs[1], inputs[2]), Vec3(inputs[3], inputs[4], inputs[5]));
-    const auto &a = pinocchio::aba(s.model, s.data, s.q, s.v, s.tau, s.fext);
-    for (int k = 0; k < 6; ++k) udot[k] = a[k];
-    return 0;
-  } catch (const std::exception &) {
-    return 1;
-  }
+  return guarded([&] {
+    const Force f(Vec3(inputs[0], inputs[1], inputs[2]), Vec3(inputs[3], inputs[4], inputs[5]));
+    free_flyer_udot(*static_cast<Handle *>(h), Vec3(q[0], q[1], q[2]),
+                    rot_z(q[5]) * rot_y(q[4]) * rot_x(q[3]), u, f, udot);
+  });
 }
 
 // params: M_F, M_W, Ix, Iy, Iz, I1, I2, I3, g, η, H, L_in, L_out; delta: Δ1..Δ4
 void *kpin_mga_locked_new(const double *p, const double *delta) {
-  try {
-    Model model;
+  return new_handle(Kind::Mga, [&](Model &model) {
     const double mf = p[0], mw = p[1], g = p[8], eta = p[9], hh = p[10], lin = p[11],
                  lout = p[12];
     model.gravity.linear(Vec3(0.0, -g, 0.0));
@@ -173,20 +187,14 @@ void *kpin_mga_locked_new(const double *p, const double *delta) {
       model.appendBodyToJoint(j, Inertia(mw, Vec3::Zero(), r * seg * r.transpose()),
                               SE3(Mat3::Identity(), offsets[k]));
     }
-    return new Handle(Kind::Mga, std::move(model));
-  } catch (const std::exception &) {
-    return nullptr;
-  }
+  });
 }
 
 // q = [x, y, z, θ, ψ, φ] (ZYX: R = Rz(θ) Ry(ψ) Rx(φ)), u = [u, v, w, p, q, r],
 // inputs = [D, L, Y, Mx, My, Mz]
 int kpin_mga_udot(void *h, const double *q, const double *u, const double *inputs,
                   double *udot) {
-  try {
-    auto &s = *static_cast<Handle *>(h);
-    set_free_flyer(s.q, Vec3(q[0], q[1], q[2]), rot_z(q[3]) * rot_y(q[4]) * rot_x(q[5]));
-    for (int k = 0; k < 6; ++k) s.v[k] = u[k];
+  return guarded([&] {
     const double alpha = std::atan2(-u[1], u[0]);
     const double beta = std::atan2(u[2], std::sqrt(u[0] * u[0] + u[1] * u[1]));
     const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta),
@@ -194,13 +202,10 @@ int kpin_mga_udot(void *h, const double *q, const double *u, const double *input
     const double d = inputs[0], l = inputs[1], y = inputs[2];
     const Vec3 f = d * Vec3(-cb * ca, cb * sa, -sb) + l * Vec3(sa, ca, 0.0) +
                    y * Vec3(-sb * ca, sb * sa, cb);
-    s.fext[1] = Force(f, Vec3(inputs[3], inputs[4], inputs[5]));
-    const auto &a = pinocchio::aba(s.model, s.data, s.q, s.v, s.tau, s.fext);
-    for (int k = 0; k < 6; ++k) udot[k] = a[k];
-    return 0;
-  } catch (const std::exception &) {
-    return 1;
-  }
+    free_flyer_udot(*static_cast<Handle *>(h), Vec3(q[0], q[1], q[2]),
+                    rot_z(q[3]) * rot_y(q[4]) * rot_x(q[5]), u,
+                    Force(f, Vec3(inputs[3], inputs[4], inputs[5])), udot);
+  });
 }
 
 void kpin_free(void *h) { delete static_cast<Handle *>(h); }

@@ -170,19 +170,31 @@ pub mod casadi {
 
     /// `casadi_int` as generated (`long long int`).
     pub type CasadiInt = i64;
-    type Eval = unsafe extern "C" fn(
-        arg: *const *const f64,
-        res: *const *mut f64,
-        iw: *mut CasadiInt,
-        w: *mut f64,
-        mem: c_int,
-    ) -> c_int;
-    type Work = unsafe extern "C" fn(
-        sz_arg: *mut CasadiInt,
-        sz_res: *mut CasadiInt,
-        sz_iw: *mut CasadiInt,
-        sz_w: *mut CasadiInt,
-    ) -> c_int;
+    /// CasADi's two C signatures, written once: `eval` (inputs, outputs,
+    /// work vectors, memory slot) and `work` (the four work-vector sizes),
+    /// each after the tokens `[…]` that start the declaration and before
+    /// an optional `;` that ends it.
+    macro_rules! casadi_signature {
+        (eval, [$($start:tt)+] $($end:tt)?) => {
+            $($start)+(
+                arg: *const *const f64,
+                res: *const *mut f64,
+                iw: *mut CasadiInt,
+                w: *mut f64,
+                mem: c_int,
+            ) -> c_int $($end)?
+        };
+        (work, [$($start:tt)+] $($end:tt)?) => {
+            $($start)+(
+                sz_arg: *mut CasadiInt,
+                sz_res: *mut CasadiInt,
+                sz_iw: *mut CasadiInt,
+                sz_w: *mut CasadiInt,
+            ) -> c_int $($end)?
+        };
+    }
+    type Eval = casadi_signature!(eval, [unsafe extern "C" fn]);
+    type Work = casadi_signature!(work, [unsafe extern "C" fn]);
 
     /// One CasADi function with its work vectors, allocated once.
     pub struct Function {
@@ -266,21 +278,14 @@ pub mod casadi {
     macro_rules! casadi_extern {
         ($m:ident, $f:ident, $work:ident) => {
             extern "C" {
-                #[link_name = concat!(stringify!($m), "_", stringify!($f))]
-                pub fn $f(
-                    arg: *const *const f64,
-                    res: *const *mut f64,
-                    iw: *mut CasadiInt,
-                    w: *mut f64,
-                    mem: c_int,
-                ) -> c_int;
-                #[link_name = concat!(stringify!($m), "_", stringify!($work))]
-                pub fn $work(
-                    a: *mut CasadiInt,
-                    r: *mut CasadiInt,
-                    iw: *mut CasadiInt,
-                    w: *mut CasadiInt,
-                ) -> c_int;
+    casadi_signature!(eval, [
+                    #[link_name = concat!(stringify!($m), "_", stringify!($f))]
+                    pub fn $f
+                ];);
+    casadi_signature!(work, [
+                    #[link_name = concat!(stringify!($m), "_", stringify!($work))]
+                    pub fn $work
+                ];);
             }
         };
     }
@@ -296,31 +301,27 @@ pub mod pinocchio {
 
     extern "C" {
         fn kpin_nlink_new(n: c_int, params: *const f64) -> *mut c_void;
-        fn kpin_nlink_udot(
-            h: *mut c_void,
-            q: *const f64,
-            u: *const f64,
-            inputs: *const f64,
-            udot: *mut f64,
-        ) -> c_int;
         fn kpin_rigid_body_new(params: *const f64) -> *mut c_void;
-        fn kpin_rigid_body_udot(
-            h: *mut c_void,
-            q: *const f64,
-            u: *const f64,
-            inputs: *const f64,
-            udot: *mut f64,
-        ) -> c_int;
         fn kpin_mga_locked_new(params: *const f64, delta: *const f64) -> *mut c_void;
-        fn kpin_mga_udot(
-            h: *mut c_void,
-            q: *const f64,
-            u: *const f64,
-            inputs: *const f64,
-            udot: *mut f64,
-        ) -> c_int;
         fn kpin_free(h: *mut c_void);
     }
+
+    /// Declares each `kpin_<model>_udot(h, q, u, inputs, udot)`: u̇ of the
+    /// model behind `h` into `udot`, 0 on success.
+    macro_rules! udot_fns {
+        ($($f:ident),+) => {
+            extern "C" {
+                $(fn $f(
+                    h: *mut c_void,
+                    q: *const f64,
+                    u: *const f64,
+                    inputs: *const f64,
+                    udot: *mut f64,
+                ) -> c_int;)+
+            }
+        };
+    }
+    udot_fns!(kpin_nlink_udot, kpin_rigid_body_udot, kpin_mga_udot);
 
     type Udot =
         unsafe extern "C" fn(*mut c_void, *const f64, *const f64, *const f64, *mut f64) -> c_int;

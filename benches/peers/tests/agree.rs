@@ -49,6 +49,47 @@ fn draw<const N: usize>(rng: &mut TestRng, lo: f64, hi: f64) -> [f64; N] {
     std::array::from_fn(|_| rng.uniform(lo, hi))
 }
 
+/// `(label, M, f, q̇)` of the peer module `$m` at the kernel arguments
+/// `$a = (q, u, p, s, i)` (t = 0).
+macro_rules! peer_outputs {
+    ($label:expr, $($m:ident)::+, $a:expr) => {{
+        let (q, u, p, s, i) = $a;
+        (
+            $label,
+            $($m)::+::mass_matrix(0.0, q, u, p, s, i),
+            $($m)::+::forcing(0.0, q, u, p, s, i),
+            $($m)::+::qdot(0.0, q, u, p, s, i),
+        )
+    }};
+}
+
+/// A peer's `(label, M, f, q̇)` equals kanegen's `M`, `f`, `q̇` ([`close`]).
+fn close_peer<const N: usize>(
+    (what, pm, pf, pq): (&str, [[f64; N]; N], [f64; N], [f64; N]),
+    m: &[[f64; N]; N],
+    f: &[f64],
+    qd: &[f64],
+) {
+    close(&format!("{what} M"), pm.as_flattened(), m.as_flattened());
+    close(&format!("{what} f"), &pf, f);
+    close(&format!("{what} qdot"), &pq, qd);
+}
+
+/// CasADi's `M` (flattened), `f` and `q̇` of an `n`-coordinate model at the
+/// kernel arguments `a` (t = 0).
+#[cfg(casadi)]
+fn casadi_outputs(
+    [mut cm, mut cf, mut cq]: [kanegen_peers::casadi::Function; 3],
+    a: [&[f64]; 5],
+    n: usize,
+) -> [Vec<f64>; 3] {
+    let (mut mo, mut fo, mut qo) = (vec![0.0; n * n], vec![0.0; n], vec![0.0; n]);
+    cm.call(0.0, a, &mut mo);
+    cf.call(0.0, a, &mut fo);
+    cq.call(0.0, a, &mut qo);
+    [mo, fo, qo]
+}
+
 macro_rules! nlink_agrees {
     ($test:ident, $m:ident, $n:literal) => {
         #[test]
@@ -63,38 +104,20 @@ macro_rules! nlink_agrees {
                 let f = kg::$m::forcing::<f64>(0.0, &q, &u, &p, &s, &i);
                 let qd = kg::$m::qdot::<f64>(0.0, &q, &u, &p, &s, &i);
                 let ud = kg::$m::udot::<f64>(0.0, &q, &u, &p, &s, &i).expect("positive definite");
-                let sm = sympy::$m::mass_matrix(0.0, &q, &u, &p, &s, &i);
-                let sf = sympy::$m::forcing(0.0, &q, &u, &p, &s, &i);
-                close("sympy M", sm.as_flattened(), m.as_flattened());
-                close("sympy f", &sf, &f);
-                close("sympy qdot", &sympy::$m::qdot(0.0, &q, &u, &p, &s, &i), &qd);
+                let args = (&q, &u, &p, &s, &i);
+                let sympy = peer_outputs!("sympy", sympy::$m, args);
+                close_peer(sympy, &m, &f, &qd);
                 close(
                     "LU of sympy's M, f",
-                    &lu_solve(&sm, &sf).expect("regular"),
+                    &lu_solve(&sympy.1, &sympy.2).expect("regular"),
                     &ud,
                 );
-                let (wm, wf) = (
-                    wrenfold::$m::mass_matrix(0.0, &q, &u, &p, &s, &i),
-                    wrenfold::$m::forcing(0.0, &q, &u, &p, &s, &i),
-                );
-                close("wrenfold M", wm.as_flattened(), m.as_flattened());
-                close("wrenfold f", &wf, &f);
-                close(
-                    "wrenfold qdot",
-                    &wrenfold::$m::qdot(0.0, &q, &u, &p, &s, &i),
-                    &qd,
-                );
-                let (fm, ff) = (
-                    symforce::$m::mass_matrix(0.0, &q, &u, &p, &s, &i),
-                    symforce::$m::forcing(0.0, &q, &u, &p, &s, &i),
-                );
-                close("symforce M", fm.as_flattened(), m.as_flattened());
-                close("symforce f", &ff, &f);
-                close(
-                    "symforce qdot",
-                    &symforce::$m::qdot(0.0, &q, &u, &p, &s, &i),
-                    &qd,
-                );
+                for peer in [
+                    peer_outputs!("wrenfold", wrenfold::$m, args),
+                    peer_outputs!("symforce", symforce::$m, args),
+                ] {
+                    close_peer(peer, &m, &f, &qd);
+                }
                 #[cfg(pinocchio)]
                 {
                     let mut aba = kanegen_peers::pinocchio::nlink::<$n>(&p).expect("builds");
@@ -102,12 +125,8 @@ macro_rules! nlink_agrees {
                 }
                 #[cfg(casadi)]
                 {
-                    let [mut cm, mut cf, mut cq] = kanegen_peers::casadi::$m::functions();
-                    let a: [&[f64]; 5] = [&q, &u, &p, &s, &i];
-                    let (mut mo, mut fo, mut qo) = ([0.0; $n * $n], [0.0; $n], [0.0; $n]);
-                    cm.call(0.0, a, &mut mo);
-                    cf.call(0.0, a, &mut fo);
-                    cq.call(0.0, a, &mut qo);
+                    let fs = kanegen_peers::casadi::$m::functions();
+                    let [mo, fo, qo] = casadi_outputs(fs, [&q, &u, &p, &s, &i], $n);
                     close("casadi M", &mo, m.as_flattened());
                     close("casadi f", &fo, &f);
                     close("casadi qdot", &qo, &qd);
@@ -191,47 +210,20 @@ fn mga_peers_runtime_geometry_and_hand_written_agree() {
             &ud,
         );
         // SymPy, baked and runtime
-        for (what, sm, sf, sq) in [
-            (
-                "sympy mga",
-                sympy::mga::mass_matrix(0.0, &q, &u, &p, &s, &i),
-                sympy::mga::forcing(0.0, &q, &u, &p, &s, &i),
-                sympy::mga::qdot(0.0, &q, &u, &p, &s, &i),
-            ),
-            (
-                "sympy mga_runtime",
-                sympy::mga_runtime::mass_matrix(0.0, &q, &u, &pr, &s, &i),
-                sympy::mga_runtime::forcing(0.0, &q, &u, &pr, &s, &i),
-                sympy::mga_runtime::qdot(0.0, &q, &u, &pr, &s, &i),
-            ),
-            (
-                "wrenfold mga",
-                wrenfold::mga::mass_matrix(0.0, &q, &u, &p, &s, &i),
-                wrenfold::mga::forcing(0.0, &q, &u, &p, &s, &i),
-                wrenfold::mga::qdot(0.0, &q, &u, &p, &s, &i),
-            ),
-            (
-                "wrenfold mga_runtime",
-                wrenfold::mga_runtime::mass_matrix(0.0, &q, &u, &pr, &s, &i),
-                wrenfold::mga_runtime::forcing(0.0, &q, &u, &pr, &s, &i),
-                wrenfold::mga_runtime::qdot(0.0, &q, &u, &pr, &s, &i),
-            ),
-            (
-                "symforce mga (patched printer)",
-                symforce::mga::mass_matrix(0.0, &q, &u, &p, &s, &i),
-                symforce::mga::forcing(0.0, &q, &u, &p, &s, &i),
-                symforce::mga::qdot(0.0, &q, &u, &p, &s, &i),
-            ),
-            (
+        let (baked, runtime) = ((&q, &u, &p, &s, &i), (&q, &u, &pr, &s, &i));
+        for peer in [
+            peer_outputs!("sympy mga", sympy::mga, baked),
+            peer_outputs!("sympy mga_runtime", sympy::mga_runtime, runtime),
+            peer_outputs!("wrenfold mga", wrenfold::mga, baked),
+            peer_outputs!("wrenfold mga_runtime", wrenfold::mga_runtime, runtime),
+            peer_outputs!("symforce mga (patched printer)", symforce::mga, baked),
+            peer_outputs!(
                 "symforce mga_runtime (patched printer)",
-                symforce::mga_runtime::mass_matrix(0.0, &q, &u, &pr, &s, &i),
-                symforce::mga_runtime::forcing(0.0, &q, &u, &pr, &s, &i),
-                symforce::mga_runtime::qdot(0.0, &q, &u, &pr, &s, &i),
+                symforce::mga_runtime,
+                runtime
             ),
         ] {
-            close(&format!("{what} M"), sm.as_flattened(), m.as_flattened());
-            close(&format!("{what} f"), &sf, &f);
-            close(&format!("{what} qdot"), &sq, &qd);
+            close_peer(peer, &m, &f, &qd);
         }
         #[cfg(casadi)]
         for (what, fs, pp) in [
@@ -246,12 +238,7 @@ fn mga_peers_runtime_geometry_and_hand_written_agree() {
                 &pr[..],
             ),
         ] {
-            let [mut cm, mut cf, mut cq] = fs;
-            let a: [&[f64]; 5] = [&q, &u, pp, &s, &i];
-            let (mut mo, mut fo, mut qo) = ([0.0; 36], [0.0; 6], [0.0; 6]);
-            cm.call(0.0, a, &mut mo);
-            cf.call(0.0, a, &mut fo);
-            cq.call(0.0, a, &mut qo);
+            let [mo, fo, qo] = casadi_outputs(fs, [&q, &u, pp, &s, &i], 6);
             close(&format!("{what} M"), &mo, m.as_flattened());
             close(&format!("{what} f"), &fo, &f);
             close(&format!("{what} qdot"), &qo, &qd);

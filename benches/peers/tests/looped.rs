@@ -7,7 +7,7 @@
 //! 1e-10 relative through `kanegen-compare`. A singular M is the unrolled
 //! kernels' `NonPositivePivot` error, at the same index, and a NaN fails.
 
-use kanegen_compare::{Comparison, Space};
+use kanegen_compare::{Comparison, Outputs, Space};
 use kanegen_peers::kanegen as kg;
 use kanegen_peers::real::KernelError;
 
@@ -52,26 +52,31 @@ fn args<const N: usize>(x: &[f64]) -> Args<N> {
     (q, u, p, [x[2 * N + 3]])
 }
 
+/// `looped` against `reference`, both given the kernels' arguments, at
+/// 1000 seeded random states of an n-link cart of `N` speeds, to 1e-10
+/// relative.
+fn assert_agree<const N: usize, G: Outputs, H: Outputs>(
+    seed: u64,
+    mut looped: impl FnMut(Args<N>) -> G,
+    mut reference: impl FnMut(Args<N>) -> H,
+) {
+    Comparison::new(space(N), channels(N))
+        .seed(seed)
+        .samples(1000)
+        .run(|x| looped(args::<N>(x)), |x| reference(args::<N>(x)))
+        .expect("comparison runs")
+        .assert_within(1e-10);
+}
+
 macro_rules! looped_equals_unrolled {
     ($test:ident, $looped:ident, $unrolled:ident, $n:literal) => {
         #[test]
         fn $test() {
-            const N: usize = $n;
-            let report = Comparison::new(space(N), channels(N))
-                .seed(17)
-                .samples(1000)
-                .run(
-                    |x| {
-                        let (q, u, p, i) = args::<N>(x);
-                        kg::$looped::udot::<f64>(0.0, &q, &u, &p, &[], &i)
-                    },
-                    |x| {
-                        let (q, u, p, i) = args::<N>(x);
-                        kg::$unrolled::udot::<f64>(0.0, &q, &u, &p, &[], &i)
-                    },
-                )
-                .expect("comparison runs");
-            report.assert_within(1e-10);
+            assert_agree::<$n, _, _>(
+                17,
+                |(q, u, p, i)| kg::$looped::udot::<f64>(0.0, &q, &u, &p, &[], &i),
+                |(q, u, p, i)| kg::$unrolled::udot::<f64>(0.0, &q, &u, &p, &[], &i),
+            );
         }
     };
 }
@@ -105,24 +110,15 @@ macro_rules! looped_equals_lu {
     ($test:ident, $m:ident, $n:literal) => {
         #[test]
         fn $test() {
-            const N: usize = $n;
-            let report = Comparison::new(space(N), channels(N))
-                .seed(18)
-                .samples(1000)
-                .run(
-                    |x| {
-                        let (q, u, p, i) = args::<N>(x);
-                        kg::$m::udot::<f64>(0.0, &q, &u, &p, &[], &i)
-                    },
-                    |x| {
-                        let (q, u, p, i) = args::<N>(x);
-                        let m = kg::$m::mass_matrix::<f64>(0.0, &q, &u, &p, &[], &i);
-                        let f = kg::$m::forcing::<f64>(0.0, &q, &u, &p, &[], &i);
-                        lu_solve(&m, &f).ok_or("M is singular to nalgebra's LU")
-                    },
-                )
-                .expect("comparison runs");
-            report.assert_within(1e-10);
+            assert_agree::<$n, _, _>(
+                18,
+                |(q, u, p, i)| kg::$m::udot::<f64>(0.0, &q, &u, &p, &[], &i),
+                |(q, u, p, i)| {
+                    let m = kg::$m::mass_matrix::<f64>(0.0, &q, &u, &p, &[], &i);
+                    let f = kg::$m::forcing::<f64>(0.0, &q, &u, &p, &[], &i);
+                    lu_solve(&m, &f).ok_or("M is singular to nalgebra's LU")
+                },
+            );
         }
     };
 }

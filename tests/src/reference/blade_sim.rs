@@ -87,14 +87,8 @@ pub struct Condition {
     pub mu_y: f64,
     /// λ.
     pub lambda: f64,
-    /// θ0.
-    pub theta0: f64,
-    /// θ_t.
-    pub theta_t: f64,
-    /// A1c.
-    pub a1c: f64,
-    /// B1c.
-    pub b1c: f64,
+    /// The blade pitch.
+    pub pitch: Pitch,
     /// p/Ω.
     pub p: f64,
     /// q/Ω.
@@ -107,13 +101,28 @@ pub struct Condition {
     pub nz: f64,
 }
 
+/// The blade pitch θ = θ0 − A1c cos ψ − B1c sin ψ + x θ_t (before the
+/// pitch–flap coupling).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Pitch {
+    /// Collective θ0.
+    pub theta0: f64,
+    /// Twist θ_t.
+    pub theta_t: f64,
+    /// Lateral cyclic A1c.
+    pub a1c: f64,
+    /// Longitudinal cyclic B1c.
+    pub b1c: f64,
+}
+
 /// Section loads of one element at x: (f_n, f_t).
 pub fn section(r: &Rotor, c: &Condition, psi: f64, beta: f64, beta_d: f64, x: f64) -> (f64, f64) {
     let (s, co) = psi.sin_cos();
     let ut = x + c.mu * s - c.mu_y * co;
     let up = c.lambda - beta * (c.mu * co + c.mu_y * s) - beta_d * (x - r.epsilon)
         + x * (c.p * s + c.q * co);
-    let theta = c.theta0 - c.a1c * co - c.b1c * s + x * c.theta_t - r.k1 * beta;
+    let th = &c.pitch;
+    let theta = th.theta0 - th.a1c * co - th.b1c * s + x * th.theta_t - r.k1 * beta;
     let f_n = ut * ut * theta + ut * up;
     let f_t = ut * up * theta + up * up - r.delta_a * ut * ut;
     (f_n, f_t)
@@ -380,8 +389,11 @@ mod tests {
             precone: 0.0,
         };
         let c = Condition {
-            theta0: 0.15,
-            theta_t: -0.1,
+            pitch: Pitch {
+                theta0: 0.15,
+                theta_t: -0.1,
+                ..Pitch::default()
+            },
             lambda: -0.06,
             ..Condition::default()
         };

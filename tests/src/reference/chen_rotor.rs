@@ -96,6 +96,24 @@ impl Args {
     }
 }
 
+/// The symbols the in-plane forces, hub moments and torque share:
+/// `((ε, μ, λ), [a0, a1, b1], [ȧ0, ȧ1, ḃ1]/Ω, (p_w, q_w)/Ω,
+/// (ḃ1/Ω − a1, ȧ1/Ω + b1))`.
+type InPlane = ((f64, f64, f64), [f64; 3], [f64; 3], (f64, f64), (f64, f64));
+
+impl Args {
+    fn in_plane(&self) -> InPlane {
+        let ([_, a1, b1], [_, a1d, b1d]) = (self.a, self.ad);
+        (
+            (self.eps, self.mu, self.lambda),
+            self.a,
+            self.ad,
+            (self.pw(), self.qw()),
+            (b1d - a1, a1d + b1),
+        )
+    }
+}
+
 /// P² of (A2) and of the tip-path-plane section:
 /// 1 + eM_β/I_β + K_β/(I_βΩ²) + γK1/8 (1 − 4ε/3).
 pub fn p2(a: &Args) -> f64 {
@@ -225,12 +243,7 @@ pub fn thrust_3_per_rev(a: &Args) -> f64 {
 /// ε²)[same] in the corrected reading (the total −¼(1−ε)²[…], which the
 /// blade-by-blade simulation confirms).
 pub fn h_force(a: &Args, reading: Reading) -> f64 {
-    let (e, mu, lam) = (a.eps, a.mu, a.lambda);
-    let [a0, a1, b1] = a.a;
-    let [a0d, a1d, b1d] = a.ad;
-    let (pw, qw) = (a.pw(), a.qw());
-    let bm = b1d - a1; // ḃ1/Ω − a1
-    let ap = a1d + b1; // ȧ1/Ω + b1
+    let ((e, mu, lam), [a0, a1, b1], [a0d, a1d, _], (pw, qw), (bm, ap)) = a.in_plane();
     let a1c_rate = match reading {
         Reading::Printed => -a1d + b1,
         Reading::Corrected => ap,
@@ -290,12 +303,7 @@ pub fn h_force(a: &Args, reading: Reading) -> f64 {
 /// (derivation in `docs/paper-notes.md`; the blade-by-blade simulation
 /// confirms them).
 pub fn y_force(a: &Args, reading: Reading) -> f64 {
-    let (e, mu, lam) = (a.eps, a.mu, a.lambda);
-    let [a0, a1, b1] = a.a;
-    let [a0d, a1d, b1d] = a.ad;
-    let (pw, qw) = (a.pw(), a.qw());
-    let bm = b1d - a1;
-    let ap = a1d + b1;
+    let ((e, mu, lam), [a0, a1, b1], [a0d, _, _], (pw, qw), (bm, ap)) = a.in_plane();
     let (b1c_rate, rate_products) = match reading {
         Reading::Printed => (
             0.25 * qw,
@@ -341,6 +349,16 @@ pub fn y_force(a: &Args, reading: Reading) -> f64 {
         - mu * mu * (a0 * a1 * (1.0 - e))
 }
 
+/// The Coriolis shear at the hinges that the printed hub moments omit,
+/// 2(eM_β/I_β + e²m_b/I_β)·`rate` (`rate` −p_w/Ω in the pitch moment, q_w/Ω
+/// in the roll moment); 0 as printed.
+fn coriolis_shear(a: &Args, reading: Reading, rate: f64) -> f64 {
+    match reading {
+        Reading::Printed => 0.0,
+        Reading::Corrected => 2.0 * (a.em + a.e2m) * rate,
+    }
+}
+
 /// (11), (M_H)_w/((N/2) I_βΩ²).
 ///
 /// The printed `2ḃ1Ω²` is read 2ḃ1Ω (the only dimensionally consistent
@@ -348,14 +366,9 @@ pub fn y_force(a: &Args, reading: Reading) -> f64 {
 /// Coriolis shear at the hinges, −2(eM_β/I_β + e²m_b/I_β)p_w/Ω (the
 /// 2pΩ(M_β + e m) terms of (B1), which the hub moments omit).
 pub fn pitch_moment(a: &Args, reading: Reading) -> f64 {
-    let (e, mu) = (a.eps, a.mu);
-    let [a0, a1, b1] = a.a;
-    let [_, a1d, b1d] = a.ad;
+    let ((e, mu, _), [a0, a1, b1], [_, a1d, b1d], ..) = a.in_plane();
     let a1dd = a.add[1];
-    let coriolis = match reading {
-        Reading::Printed => 0.0,
-        Reading::Corrected => -2.0 * (a.em + a.e2m) * a.pw(),
-    };
+    let coriolis = coriolis_shear(a, reading, -a.pw());
     a.kbeta * a1
         - a.em * (a1dd + 2.0 * b1d - a1)
         - a.gamma
@@ -371,14 +384,9 @@ pub fn pitch_moment(a: &Args, reading: Reading) -> f64 {
 /// (12), (L_H)_w/((N/2) I_βΩ²). Correction: the Coriolis shear,
 /// +2(eM_β/I_β + e²m_b/I_β)q_w/Ω.
 pub fn roll_moment(a: &Args, reading: Reading) -> f64 {
-    let (e, mu) = (a.eps, a.mu);
-    let [a0, a1, b1] = a.a;
-    let [a0d, a1d, b1d] = a.ad;
+    let ((e, mu, _), [a0, a1, b1], [a0d, a1d, b1d], ..) = a.in_plane();
     let b1dd = a.add[2];
-    let coriolis = match reading {
-        Reading::Printed => 0.0,
-        Reading::Corrected => 2.0 * (a.em + a.e2m) * a.qw(),
-    };
+    let coriolis = coriolis_shear(a, reading, a.qw());
     a.kbeta * b1
         - a.em * (b1dd - 2.0 * a1d - b1)
         - a.gamma
@@ -403,12 +411,7 @@ pub fn roll_moment(a: &Args, reading: Reading) -> f64 {
 /// azimuthal average requires); the θ_t group has +μ/8·p_w like the θ0
 /// group's μ/6·p_w (printed without it).
 pub fn torque(a: &Args, reading: Reading) -> f64 {
-    let (e, mu, lam) = (a.eps, a.mu, a.lambda);
-    let [a0, a1, b1] = a.a;
-    let [a0d, a1d, b1d] = a.ad;
-    let (pw, qw) = (a.pw(), a.qw());
-    let bm = b1d - a1;
-    let ap = a1d + b1;
+    let ((e, mu, lam), [a0, a1, b1], [a0d, _, b1d], (pw, qw), (bm, ap)) = a.in_plane();
     let (cyclic_sign, b1c_a0d, tt_rate) = match reading {
         Reading::Printed => (-1.0, e / 4.0 - 1.0 / 6.0, 0.0),
         Reading::Corrected => (1.0, mu * (e / 4.0 - 1.0 / 6.0), mu / 8.0 * pw),

@@ -138,6 +138,7 @@ use super::algebra::{
 };
 /// 3-vectors in body (or ground) components, 3×3 matrices row-major.
 pub use super::algebra::{Mat3, Vec3};
+use super::TestRng;
 
 /// Mass, inertia and geometry of the MGA (see `docs/mga-model.md`).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -200,7 +201,7 @@ impl MgaParams {
 /// The prescribed extensions `Δ1..Δ4` and their first and second time
 /// derivatives (`Δ1`: `WL1` out of the fuselage, `Δ2`: `WL2` out of `WL1`,
 /// `Δ3`, `Δ4` likewise on the right).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Morphing {
     /// `Δ1..Δ4`.
     pub delta: [f64; 4],
@@ -215,41 +216,68 @@ impl Morphing {
     pub fn fixed(delta: [f64; 4]) -> Self {
         Self {
             delta,
-            delta_dot: [0.0; 4],
-            delta_ddot: [0.0; 4],
+            ..Self::default()
         }
     }
 }
 
-/// Aerodynamic loads on the fuselage: drag `d`, lift `l`, side force `y`
+/// Aerodynamic loads on the fuselage: drag `D`, lift `L`, side force `Y`
 /// (resolved with `α`, `β` as in the module documentation) and the moment
-/// `(mx, my, mz)` about `O1` in body axes (roll, yaw, pitch).
+/// `(Mx, My, Mz)` about `O1` in body axes (roll, yaw, pitch: the paper's
+/// axes, `y` up and `z` to the right).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Aero {
     /// Drag `D`.
-    pub d: f64,
+    pub drag: f64,
     /// Lift `L`.
-    pub l: f64,
+    pub lift: f64,
     /// Side force `Y`.
-    pub y: f64,
+    pub side: f64,
     /// Roll moment `Mx`.
-    pub mx: f64,
+    pub roll: f64,
     /// Yaw moment `My`.
-    pub my: f64,
+    pub yaw: f64,
     /// Pitch moment `Mz`.
-    pub mz: f64,
+    pub pitch: f64,
 }
 
 impl Aero {
     /// No aerodynamic load.
     pub const NONE: Aero = Aero {
-        d: 0.0,
-        l: 0.0,
-        y: 0.0,
-        mx: 0.0,
-        my: 0.0,
-        mz: 0.0,
+        drag: 0.0,
+        lift: 0.0,
+        side: 0.0,
+        roll: 0.0,
+        yaw: 0.0,
+        pitch: 0.0,
     };
+
+    /// The loads `(D, L, Y)` and `(Mx, My, Mz)`.
+    pub fn new(force: [f64; 3], moment: [f64; 3]) -> Aero {
+        let ([drag, lift, side], [roll, yaw, pitch]) = (force, moment);
+        Aero {
+            drag,
+            lift,
+            side,
+            roll,
+            yaw,
+            pitch,
+        }
+    }
+
+    /// Random loads, drawn in the order `D, L, Y, Mx, My, Mz`: the drag
+    /// uniform in `[0, bound[0]]`, every other component in `±bound[k]`.
+    pub fn random(rng: &mut TestRng, bound: [f64; 6]) -> Aero {
+        let [d, l, y, mx, my, mz] = bound;
+        Aero {
+            drag: rng.uniform(0.0, d),
+            lift: rng.uniform(-l, l),
+            side: rng.uniform(-y, y),
+            roll: rng.uniform(-mx, mx),
+            yaw: rng.uniform(-my, my),
+            pitch: rng.uniform(-mz, mz),
+        }
+    }
 }
 
 /// One wing segment's mass centre and inertia, in body axes at one instant.
@@ -351,15 +379,16 @@ pub fn alpha_beta(u: f64, v: f64, w: f64) -> (f64, f64) {
 }
 
 /// The aerodynamic force on the fuselage in body axes for drag, lift and
-/// side force `a.d`, `a.l`, `a.y` at the body velocity `(u, v, w)`.
+/// side force of `a` at the body velocity `(u, v, w)`.
 pub fn aero_force_body(a: &Aero, u: f64, v: f64, w: f64) -> Vec3 {
     let (al, be) = alpha_beta(u, v, w);
     let (sa, ca) = al.sin_cos();
     let (sb, cb) = be.sin_cos();
+    let (d, l, y) = (a.drag, a.lift, a.side);
     [
-        -a.d * cb * ca + a.l * sa - a.y * sb * ca,
-        a.d * cb * sa + a.l * ca + a.y * sb * sa,
-        -a.d * sb + a.y * cb,
+        -d * cb * ca + l * sa - y * sb * ca,
+        d * cb * sa + l * ca + y * sb * sa,
+        -d * sb + y * cb,
     ]
 }
 
@@ -411,7 +440,7 @@ pub fn equations(
         r_ddot: [0.0; 3],
         inertia: [[p.ix, 0.0, 0.0], [0.0, p.iy, 0.0], [0.0, 0.0, p.iz]],
         force: add(fa, scale(gb, p.m_f)),
-        moment: [aero.mx, aero.my, aero.mz],
+        moment: [aero.roll, aero.yaw, aero.pitch],
     };
     let segs = segments(p, morph).map(|s| Body {
         m: p.m_w,
@@ -643,14 +672,18 @@ pub(crate) mod draws {
 
     /// Random aerodynamic loads of every component.
     pub fn random_aero(rng: &mut TestRng) -> Aero {
-        Aero {
-            d: rng.uniform(0.0, 2.0e4),
-            l: rng.uniform(-5.0e4, 5.0e4),
-            y: rng.uniform(-1.0e4, 1.0e4),
-            mx: rng.uniform(-2.0e3, 2.0e3),
-            my: rng.uniform(-2.0e3, 2.0e3),
-            mz: rng.uniform(-5.0e3, 5.0e3),
-        }
+        Aero::random(rng, [2.0e4, 5.0e4, 1.0e4, 2.0e3, 2.0e3, 5.0e3])
+    }
+
+    /// `n` seeded random states (`x`, `z` drawn), morphings and loads, each
+    /// drawn in that order.
+    pub fn random_points(seed: u64, n: usize) -> impl Iterator<Item = ([f64; 12], Morphing, Aero)> {
+        let mut rng = TestRng::new(seed);
+        (0..n).map(move |_| {
+            let state = random_state(&mut rng, true);
+            let morphing = random_morphing(&mut rng);
+            (state, morphing, random_aero(&mut rng))
+        })
     }
 }
 
@@ -774,9 +807,9 @@ mod tests {
             let unit = |d, l, y| {
                 aero_force_body(
                     &Aero {
-                        d,
-                        l,
-                        y,
+                        drag: d,
+                        lift: l,
+                        side: y,
                         ..Aero::NONE
                     },
                     v[0],
@@ -812,11 +845,8 @@ mod tests {
     #[test]
     fn system_matrix_is_the_spatial_inertia() {
         let p = params();
-        let mut rng = TestRng::new(23);
-        for _ in 0..20 {
-            let s = random_state(&mut rng, true);
-            let m = random_morphing(&mut rng);
-            let (a, _) = equations(&p, &s, &m, &random_aero(&mut rng));
+        for (s, m, aero) in random_points(23, 20) {
+            let (a, _) = equations(&p, &s, &m, &aero);
             let sm = skew(first_moment(&p, &m));
             let j = inertia_about_o1(&p, &m);
             for (i, row) in a.iter().enumerate() {
@@ -885,14 +915,7 @@ mod tests {
     #[test]
     fn segment_accelerations_are_velocity_derivatives() {
         let p = params();
-        let aero = Aero {
-            d: 3.0e3,
-            l: 1.5e4,
-            y: -2.0e3,
-            mx: 300.0,
-            my: -200.0,
-            mz: 800.0,
-        };
+        let aero = Aero::new([3.0e3, 1.5e4, -2.0e3], [300.0, -200.0, 800.0]);
         let f = |s: &[f64; 13]| -> [f64; 13] {
             let st: [f64; 12] = s[..12].try_into().unwrap();
             let d = rhs(&p, &st, &manoeuvre(s[12]), &aero);
@@ -974,11 +997,7 @@ mod tests {
     #[test]
     fn actuator_power_balances_energy_rate() {
         let p = params();
-        let mut rng = TestRng::new(31);
-        for _ in 0..100 {
-            let s = random_state(&mut rng, true);
-            let m = random_morphing(&mut rng);
-            let aero = random_aero(&mut rng);
+        for (s, m, aero) in random_points(31, 100) {
             let acc = accelerations(&p, &s, &m, &aero);
             let seg_a = segment_accelerations(&p, &s, &m, &acc);
             let gb = gravity_body(p.g, s[3], s[4], s[5]);
@@ -996,11 +1015,10 @@ mod tests {
             let fa = aero_force_body(&aero, vel[0], vel[1], vel[2]);
             let power: f64 = (0..4).map(|k| f[k] * m.delta_dot[k]).sum::<f64>()
                 + dot(fa, vel)
-                + dot([aero.mx, aero.my, aero.mz], om);
-            assert!(
-                (de - power).abs() < 1e-8 * (1.0 + power.abs()),
-                "dE/dt {de} vs power {power}"
-            );
+                + dot([aero.roll, aero.yaw, aero.pitch], om);
+            crate::assert_each_below("dE/dt vs power", &[de], &[power], |w| {
+                1e-8 * (1.0 + w.abs())
+            });
         }
     }
 
@@ -1080,7 +1098,7 @@ mod tests {
             let v_g = add(vel, cross(om, rg));
             let fa = aero_force_body(&aero, vel[0], vel[1], vel[2]);
             let force = add(fa, scale(gravity_body(p.g, s[3], s[4], s[5]), mt));
-            let m_g = sub([aero.mx, aero.my, aero.mz], cross(rg, fa));
+            let m_g = sub([aero.roll, aero.yaw, aero.pitch], cross(rg, fa));
             let (vd, wd) = rigid_body::body_accelerations(
                 &body,
                 mat_vec(&t, v_g),
@@ -1092,14 +1110,8 @@ mod tests {
             let v_o1 = sub(mat_vec(&tt, vd), cross(al, rg));
             let want = [v_o1[0], v_o1[1], v_o1[2], al[0], al[1], al[2]];
             let got = accelerations(&p, &s, &m, &aero);
-            for k in 0..6 {
-                assert!(
-                    (got[k] - want[k]).abs() < 1e-9 * (1.0 + want[k].abs()),
-                    "case {case}, {k}: {} vs {}",
-                    got[k],
-                    want[k]
-                );
-            }
+            let what = format!("case {case}");
+            crate::assert_each_below(&what, &got, &want, |w| 1e-9 * (1.0 + w.abs()));
             if case % 2 == 0 {
                 // symmetric: the mass centre is on the body x axis and the
                 // composite inertia has no products
@@ -1107,6 +1119,29 @@ mod tests {
                 assert!(j_o1[0][2].abs() < 1e-11 && j_o1[0][1] == 0.0 && j_o1[1][2] == 0.0);
             }
         }
+    }
+
+    /// A random point of symmetric (longitudinal) flight, drawn in this
+    /// order: a state with `z, ψ, φ, w, p, q` zero, a morphing whose right
+    /// segments move as the left ones, and a load with no side force, roll
+    /// or yaw moment.
+    fn symmetric_point(rng: &mut TestRng) -> ([f64; 12], Morphing, Aero) {
+        let mut s = random_state(rng, true);
+        for k in [2, 4, 5, 8, 9, 10] {
+            s[k] = 0.0; // z, ψ, φ, w, p, q
+        }
+        let mut m = random_morphing(rng);
+        for x in [&mut m.delta, &mut m.delta_dot, &mut m.delta_ddot] {
+            x[2] = x[0];
+            x[3] = x[1];
+        }
+        let aero = Aero {
+            side: 0.0,
+            roll: 0.0,
+            yaw: 0.0,
+            ..random_aero(rng)
+        };
+        (s, m, aero)
     }
 
     /// Symmetric morphing in symmetric (longitudinal) flight keeps the
@@ -1117,21 +1152,7 @@ mod tests {
         let p = params();
         let mut rng = TestRng::new(41);
         for _ in 0..100 {
-            let mut s = random_state(&mut rng, true);
-            for k in [2, 4, 5, 8, 9, 10] {
-                s[k] = 0.0; // z, ψ, φ, w, p, q
-            }
-            let mut m = random_morphing(&mut rng);
-            for x in [&mut m.delta, &mut m.delta_dot, &mut m.delta_ddot] {
-                x[2] = x[0];
-                x[3] = x[1];
-            }
-            let aero = Aero {
-                y: 0.0,
-                mx: 0.0,
-                my: 0.0,
-                ..random_aero(&mut rng)
-            };
+            let (s, m, aero) = symmetric_point(&mut rng);
             let acc = accelerations(&p, &s, &m, &aero);
             for k in [2, 3, 4] {
                 assert!(acc[k].abs() < 1e-10, "{acc:?}");

@@ -121,8 +121,31 @@ pub fn p_dot(p: &MgaParams, state: &[f64; 12], sp: &SymmetricSpan, aero: &Aero) 
             + 4.0 * s * s * (p.i2 - p.i1)
             + 2.0 * p.m_w * c * c * ll)
         - 4.0 * pr * p.m_w * c * c * (sp.d1_dot * sp.l1 + sp.dl_dot * sp.l2)
-        + aero.mx;
+        + aero.roll;
     num / i_xequ(p, sp)
+}
+
+/// The wing quantities eqs. (12)–(13) share: `sin η`, `cos η`, `M_W`, `H`
+/// and `L1² + L2²`.
+struct Wing {
+    s: f64,
+    c: f64,
+    mw: f64,
+    h: f64,
+    ll: f64,
+}
+
+impl Wing {
+    fn of(p: &MgaParams, sp: &SymmetricSpan) -> Self {
+        let (s, c) = p.eta.sin_cos();
+        Wing {
+            s,
+            c,
+            mw: p.m_w,
+            h: p.h,
+            ll: sp.l1 * sp.l1 + sp.l2 * sp.l2,
+        }
+    }
 }
 
 /// Eq. (12), second line (OCR `&=`, read as `q̇`):
@@ -142,11 +165,9 @@ pub fn p_dot(p: &MgaParams, state: &[f64; 12], sp: &SymmetricSpan, aero: &Aero) 
 /// there would be 1/s², not m/s²), and `ẇ + p v − q u` is the `z` component
 /// of `O1`'s acceleration.
 pub fn q_dot(p: &MgaParams, state: &[f64; 12], sp: &SymmetricSpan, aero: &Aero, w_dot: f64) -> f64 {
-    let (s, c) = p.eta.sin_cos();
+    let Wing { s, c, mw, h, ll } = Wing::of(p, sp);
     let [_, _, _, th, ps, ph, u, v, _w, pr, q, r] = *state;
     let g = p.g;
-    let (mw, h) = (p.m_w, p.h);
-    let ll = sp.l1 * sp.l1 + sp.l2 * sp.l2;
     let cos2 = c * c - s * s;
     let num = r
         * pr
@@ -163,7 +184,7 @@ pub fn q_dot(p: &MgaParams, state: &[f64; 12], sp: &SymmetricSpan, aero: &Aero, 
             * (g * th.sin() * ps.sin() * ph.cos() - g * th.cos() * ph.sin() + w_dot + pr * v
                 - q * u)
             * ((sp.l1 + sp.l2) * s - 2.0 * h)
-        + aero.my;
+        + aero.yaw;
     num / i_yequ(p, sp)
 }
 
@@ -183,11 +204,9 @@ pub fn q_dot(p: &MgaParams, state: &[f64; 12], sp: &SymmetricSpan, aero: &Aero, 
 /// (an acceleration is needed; `v̇ + u r − p w` is the `y` component of
 /// `O1`'s acceleration).
 pub fn r_dot(p: &MgaParams, state: &[f64; 12], sp: &SymmetricSpan, aero: &Aero, v_dot: f64) -> f64 {
-    let (s, c) = p.eta.sin_cos();
+    let Wing { s, c, mw, h, ll } = Wing::of(p, sp);
     let [_, _, _, th, ps, ph, u, _v, w, pr, q, r] = *state;
     let g = p.g;
-    let (mw, h) = (p.m_w, p.h);
-    let ll = sp.l1 * sp.l1 + sp.l2 * sp.l2;
     let num = pr
         * q
         * (p.ix - p.iy - 4.0 * p.i2 + 4.0 * s * s * p.i3 + 4.0 * c * c * p.i1
@@ -201,7 +220,7 @@ pub fn r_dot(p: &MgaParams, state: &[f64; 12], sp: &SymmetricSpan, aero: &Aero, 
             * (g * th.sin() * ps.sin() * ph.sin() + g * th.cos() * ph.cos() + v_dot + u * r
                 - pr * w)
             * ((sp.l1 + sp.l2) * s - 2.0 * h)
-        + aero.mz;
+        + aero.pitch;
     num / i_zequ(p, sp)
 }
 
@@ -464,10 +483,10 @@ mod tests {
             let delta_z = rng.uniform(-0.3, 0.3);
             let m_other = rng.uniform(-5.0e3, 5.0e3);
             let aero = Aero {
-                y: 0.0,
-                mx: 0.0,
-                my: 0.0,
-                mz: m_other + c_dz * delta_z * q_dyn * s_ref * l_ref,
+                side: 0.0,
+                roll: 0.0,
+                yaw: 0.0,
+                pitch: m_other + c_dz * delta_z * q_dyn * s_ref * l_ref,
                 ..random_aero(&mut rng)
             };
             let acc = mga::accelerations(&p, &s, &m, &aero);
@@ -496,7 +515,7 @@ mod tests {
             ];
             let rdot = |dz: f64| {
                 let aero = Aero {
-                    mz: c_dz * dz * q_dyn * s_ref * l_ref,
+                    pitch: c_dz * dz * q_dyn * s_ref * l_ref,
                     ..Aero::NONE
                 };
                 mga::accelerations(&p, &s, &m, &aero)[5]
@@ -541,9 +560,9 @@ mod tests {
             let r = rng.uniform(-0.3, 0.3);
             let s = [0.0, 3.0e4, 0.0, theta, 0.0, 0.0, u, v, 0.0, 0.0, 0.0, r];
             let aero = Aero {
-                d: rng.uniform(0.0, 2.0e4),
-                l: rng.uniform(0.0, 5.0e4),
-                mz: rng.uniform(-5.0e3, 5.0e3),
+                drag: rng.uniform(0.0, 2.0e4),
+                lift: rng.uniform(0.0, 5.0e4),
+                pitch: rng.uniform(-5.0e3, 5.0e3),
                 ..Aero::NONE
             };
             let acc = mga::accelerations(&p, &s, &m, &aero);
@@ -552,12 +571,12 @@ mod tests {
             let (alpha, _) = mga::alpha_beta(u, v, 0.0);
             let gamma = theta - alpha;
             let mt = p.total_mass();
-            let textbook = r - (aero.l - mt * p.g * gamma.cos()) / (mt * speed);
+            let textbook = r - (aero.lift - mt * p.g * gamma.cos()) / (mt * speed);
             assert!(
                 agree(alpha_dot, textbook, 1e-12),
                 "{alpha_dot} vs {textbook}"
             );
-            let printed = f_r_as_printed(aero.l, mt, speed, p.g, gamma) + G2 * r;
+            let printed = f_r_as_printed(aero.lift, mt, speed, p.g, gamma) + G2 * r;
             let err = printed - alpha_dot;
             assert!(agree(err, -2.0 * p.g * gamma.cos() / speed, 1e-9), "{err}");
         }

@@ -272,14 +272,7 @@ mod tests {
                 t += 0.5 * m * dot(v, v);
             }
             let hj = b.angular_momentum(w);
-            for k in 0..3 {
-                assert!(
-                    (h[k] - hj[k]).abs() < 1e-12,
-                    "H[{k}]: {} vs {}",
-                    h[k],
-                    hj[k]
-                );
-            }
+            crate::assert_each_below("H", &h, &hj, |_| 1e-12);
             assert!((t - b.rotational_energy(w)).abs() < 1e-12);
         }
     }
@@ -397,14 +390,7 @@ mod tests {
             let (_, wdr) =
                 body_accelerations(&br, [0.0; 3], mat_vec(&rot, w), [0.0; 3], mat_vec(&rot, mo));
             let expect = mat_vec(&rot, wd);
-            for k in 0..3 {
-                assert!(
-                    (wdr[k] - expect[k]).abs() < 1e-12,
-                    "{k}: {} vs {}",
-                    wdr[k],
-                    expect[k]
-                );
-            }
+            crate::assert_each_below("R ω̇", &wdr, &expect, |_| 1e-12);
         }
     }
 

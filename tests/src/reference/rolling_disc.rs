@@ -276,14 +276,19 @@ mod tests {
         assert!(max_rel < 1e-8, "energy drift {max_rel:e}");
     }
 
+    /// `n` seeded random states: every entry within `±bound`, the lean
+    /// `q2` within `±lean`.
+    fn random_states(seed: u64, n: usize, bound: f64, lean: f64) -> impl Iterator<Item = [f64; 8]> {
+        let mut rng = TestRng::new(seed);
+        (0..n).map(move |_| rng.array_narrowed(bound, 1, lean))
+    }
+
     /// Energy computed independently in `N`: ½ m |v(C*)|² + ½ ωᵀ I ω +
     /// m g z(C*), with the inertia rotated by the disc orientation.
     #[test]
     fn energy_matches_independent_computation() {
         let d = disc();
-        let mut rng = TestRng::new(21);
-        for _ in 0..50 {
-            let s: [f64; 8] = rng.array_narrowed(3.0, 1, 1.0);
+        for s in random_states(21, 50, 3.0, 1.0) {
             let v = centre_velocity(&d, &s);
             let w = omega_n(&d, &s);
             let o = orientation(&s);
@@ -297,10 +302,7 @@ mod tests {
             let e =
                 0.5 * d.m * dot(v, v) + 0.5 * dot(w, mv(&i_n, w)) + d.m * d.g * centre(&d, &s)[2];
             let e_ref = energy(&d, s);
-            assert!(
-                (e - e_ref).abs() < 1e-7 * (1.0 + e_ref.abs()),
-                "{e} vs {e_ref}"
-            );
+            crate::assert_each_below("energy", &[e], &[e_ref], |w| 1e-7 * (1.0 + w.abs()));
         }
     }
 
@@ -339,9 +341,7 @@ mod tests {
     #[test]
     fn rolling_constraint_holds() {
         let d = disc();
-        let mut rng = TestRng::new(33);
-        for _ in 0..100 {
-            let s: [f64; 8] = rng.array_narrowed(5.0, 1, 1.2);
+        for s in random_states(33, 100, 5.0, 1.2) {
             let low = lowest_point(&d, &s);
             assert!(
                 low[2].abs() < 1e-12
