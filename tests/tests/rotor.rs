@@ -236,13 +236,23 @@ fn thrust_is_the_papers_2_and_its_third_harmonic_b8() {
 /// `idx` (times the scale to the derivation's normalisation).
 type PaperLoad = fn(&Args, Reading) -> f64;
 
+/// (equation, load, the paper's, its scale, seed, corrected within,
+/// printed off by more than).
+type PaperCase = (
+    &'static str,
+    usize,
+    PaperLoad,
+    fn(&Args) -> f64,
+    u64,
+    f64,
+    f64,
+);
+
 #[test]
 fn in_plane_forces_and_hub_moments_against_the_papers_7_8_11_12() {
     let d = paper_derivation();
-    // (equation, load, the paper's, its scale, seed, corrected within,
-    // printed off by more than): as printed (7), (8) differ, (11), (12)
-    // lack the Coriolis shear
-    let cases: [(&str, usize, PaperLoad, fn(&Args) -> f64, u64, f64, f64); 4] = [
+    // as printed (7), (8) differ, (11), (12) lack the Coriolis shear
+    let cases: [PaperCase; 4] = [
         (
             "(7)",
             1,
