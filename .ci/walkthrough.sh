@@ -25,22 +25,9 @@ cd "$WORK"
 cargo new -q --lib pendulum
 cd pendulum
 mkdir kane
-cat > kane/pendulum.kane <<'EOF'
-// A pendulum driven by a torque at its pivot.
-name pendulum;
-title "Torque-driven simple pendulum";
-inertial N, origin O;
-parameter m "kg", l "m", g "m/s^2";
-input tau "N m";
-coordinates theta "rad";
-speeds omega "rad/s";
-frame A = rotate(N, z, theta);
-point P = O - l * A.y;
-particle bob { mass: m, at: P }
-kinematics { dot(theta) = omega; }
-gravity [0, -g, 0] in N;
-torque on A: [0, 0, tau] in A;
-EOF
+# the declaration the README shows, taken from it (so the two cannot drift)
+sed -n "/^cat > kane\/pendulum.kane <<'EOF'\$/,/^EOF\$/p" "$KANEGEN_REPO/README.md" | sed '1d;$d' > kane/pendulum.kane
+grep -q '^torque on A' kane/pendulum.kane
 kanegen describe --model kane/pendulum.kane
 
 say "a deliberate mistake: an undeclared name fails with file:line:col and writes nothing"

@@ -25,8 +25,6 @@
 //! | yaw vectoring δy | ±20° | 80°/s | 50 rad/s |
 //! | throttle δT | 0…1 | 1 /s | 5 rad/s |
 
-use core::fmt;
-
 use crate::saturate;
 
 const DEG: f64 = core::f64::consts::PI / 180.0;
@@ -83,14 +81,11 @@ pub enum ActuatorError {
     NonPositiveStep,
 }
 
-impl fmt::Display for ActuatorError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NonFinite => write!(f, "non-finite actuator input"),
-            Self::InvalidLimits => write!(f, "actuator limits are inconsistent"),
-            Self::NonPositiveStep => write!(f, "actuator step must be positive"),
-        }
-    }
+impl_display! {
+    ActuatorError,
+    NonFinite => "non-finite actuator input",
+    InvalidLimits => "actuator limits are inconsistent",
+    NonPositiveStep => "actuator step must be positive",
 }
 
 /// A first-order actuator with position and rate limits.

@@ -40,8 +40,6 @@
 //! ([`AdrcError`]). A failed step leaves the controller's state unchanged,
 //! so the caller may hold the previous command and retry.
 
-use core::fmt;
-
 use crate::saturate;
 
 /// `fal(e, α, δ)` of the paper's eq. (17): `|e|^α sign(e)` for `|e| > δ`,
@@ -91,20 +89,14 @@ pub enum AdrcError {
     Diverged,
 }
 
-impl fmt::Display for AdrcError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::InvalidParameter(what) => write!(f, "invalid ADRC parameter: {what}"),
-            Self::NonFiniteInput => write!(f, "non-finite measurement, reference or input"),
-            Self::InvalidStep => write!(f, "time step must be positive and finite"),
-            Self::StepTooLarge { dt, max } => write!(
-                f,
-                "time step {dt} s exceeds the observer's Euler stability bound {max} s"
-            ),
-            Self::ControlGain { b0 } => write!(f, "unusable control gain b0 = {b0}"),
-            Self::Diverged => write!(f, "observer state would become non-finite"),
-        }
-    }
+impl_display! {
+    AdrcError,
+    InvalidParameter(what) => "invalid ADRC parameter: {what}",
+    NonFiniteInput => "non-finite measurement, reference or input",
+    InvalidStep => "time step must be positive and finite",
+    StepTooLarge { dt, max } => "time step {dt} s exceeds the observer's Euler stability bound {max} s",
+    ControlGain { b0 } => "unusable control gain b0 = {b0}",
+    Diverged => "observer state would become non-finite",
 }
 
 /// The smallest `|b0|` a loop will divide by.

@@ -20,8 +20,6 @@
 //! Constants are the Standard's: `R* = 8314.32 J/(kmol K)`,
 //! `M0 = 28.9644 kg/kmol`, `γ = 1.4`.
 
-use core::fmt;
-
 /// Universal gas constant R* of the 1976 Standard, J/(kmol K).
 pub const R_STAR: f64 = 8314.32;
 /// Sea-level mean molecular weight M0, kg/kmol.
@@ -156,16 +154,10 @@ pub enum AtmosphereError {
     },
 }
 
-impl fmt::Display for AtmosphereError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NotFinite => write!(f, "altitude is not a finite number"),
-            Self::OutOfRange { altitude_m } => write!(
-                f,
-                "altitude {altitude_m} m is outside the US 1976 model's 0..=86000 m"
-            ),
-        }
-    }
+impl_display! {
+    AtmosphereError,
+    NotFinite => "altitude is not a finite number",
+    OutOfRange { altitude_m } => "altitude {altitude_m} m is outside the US 1976 model's 0..=86000 m",
 }
 
 /// Geopotential altitude (m') of a geometric altitude `z` (m).
@@ -301,8 +293,7 @@ mod tests {
         // Recompute every base pressure from 101325 Pa with the layer
         // formulas; the Standard prints 7 significant figures.
         let mut p = 101_325.0;
-        for pair in LAYERS.windows(2) {
-            let [lower, upper] = pair else { unreachable!() };
+        for (lower, upper) in LAYERS.iter().zip(LAYERS.iter().skip(1)) {
             let (_, p_top) = layer_state(
                 &Layer {
                     p_base: p,

@@ -36,11 +36,9 @@
 //! Inputs are saturated into the tables (α to −10°…90°, |β| to 30°);
 //! everything is total and panic-free.
 
-use core::fmt;
-
 use crate::atmosphere::{us1976, Atmosphere, AtmosphereError};
 use crate::saturate;
-use crate::vec3::cross;
+use crate::vec3::{cross, Mat3, Vec3};
 
 const DEG: f64 = core::f64::consts::PI / 180.0;
 
@@ -86,9 +84,9 @@ pub struct MassProperties {
     pub mass: f64,
     /// Inertia matrix about o in body axes (`[[Ixx, −Ixy, −Ixz], …]`, i.e.
     /// the matrix itself, products of inertia with their sign), kg m².
-    pub inertia: [[f64; 3]; 3],
+    pub inertia: Mat3,
     /// Position of the centre of gravity from o, body axes, m.
-    pub cg: [f64; 3],
+    pub cg: Vec3,
 }
 
 impl MassProperties {
@@ -429,13 +427,10 @@ pub enum FighterAeroError {
     NonPositiveAirspeed,
 }
 
-impl fmt::Display for FighterAeroError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NonFinite => write!(f, "non-finite aerodynamic input"),
-            Self::NonPositiveAirspeed => write!(f, "airspeed must be positive"),
-        }
-    }
+impl_display! {
+    FighterAeroError,
+    NonFinite => "non-finite aerodynamic input",
+    NonPositiveAirspeed => "airspeed must be positive",
 }
 
 /// Where α falls in the table: the lower breakpoint's index and the
@@ -568,20 +563,20 @@ impl FighterAero {
         let c = self.control_derivatives(state.alpha, state.beta);
         let (de, da, dr) = (surfaces.elevator, surfaces.aileron, surfaces.rudder);
 
-        let c_x = sx * (interp(&CX_ALPHA, wa) + interp_beta(&CX_BETA, wa, wb))
-            + dx * interp(&CX_Q, wa) * qh
-            + c.cx_de * de;
-        let c_y = sy * sb * interp_beta(&CY_BETA, wa, wb)
-            + dy * (interp(&CY_P, wa) * ph + interp(&CY_R, wa) * rh)
-            + c.cy_da * da
-            + c.cy_dr * dr;
-        let c_z = sz * (interp(&CZ_ALPHA, wa) + interp_beta(&CZ_BETA, wa, wb))
-            + dz * interp(&CZ_Q, wa) * qh
-            + c.cz_de * de;
-        let c_l = sl * sb * interp_beta(&CL_BETA, wa, wb)
-            + dl * (interp(&CL_P, wa) * ph + interp(&CL_R, wa) * rh)
-            + c.cl_da * da
-            + c.cl_dr * dr;
+        // X and Z: static (α and β tables) and pitch damping, times their
+        // multipliers s and d
+        let longitudinal =
+            |alpha: &[f64; 18], beta: &[[f64; 18]; 4], q: &[f64; 18], s: f64, d: f64| {
+                s * (interp(alpha, wa) + interp_beta(beta, wa, wb)) + d * interp(q, wa) * qh
+            };
+        // Y, l and n: static (odd in β) and roll and yaw damping
+        let lateral = |beta: &[[f64; 18]; 4], p: &[f64; 18], r: &[f64; 18], s: f64, d: f64| {
+            s * sb * interp_beta(beta, wa, wb) + d * (interp(p, wa) * ph + interp(r, wa) * rh)
+        };
+        let c_x = longitudinal(&CX_ALPHA, &CX_BETA, &CX_Q, sx, dx) + c.cx_de * de;
+        let c_y = lateral(&CY_BETA, &CY_P, &CY_R, sy, dy) + c.cy_da * da + c.cy_dr * dr;
+        let c_z = longitudinal(&CZ_ALPHA, &CZ_BETA, &CZ_Q, sz, dz) + c.cz_de * de;
+        let c_l = lateral(&CL_BETA, &CL_P, &CL_R, sl, dl) + c.cl_da * da + c.cl_dr * dr;
         // The surface derivatives already carry the reference transfer;
         // transfer the rest here.
         let shift = self.reference_shift;
@@ -592,9 +587,7 @@ impl FighterAero {
             + dm * (interp(&CM_Q, wa) * qh + self.cm_alpha_dot * adh)
             + shift * c_z_free
             + c.cm_de * de;
-        let c_n = sn * sb * interp_beta(&CN_BETA, wa, wb)
-            + dn * (interp(&CN_P, wa) * ph + interp(&CN_R, wa) * rh)
-            - shift * cb * c_y_free
+        let c_n = lateral(&CN_BETA, &CN_P, &CN_R, sn, dn) - shift * cb * c_y_free
             + c.cn_da * da
             + c.cn_dr * dr;
         Ok(Coefficients {
@@ -674,21 +667,14 @@ pub enum TrimError {
     },
 }
 
-impl fmt::Display for TrimError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Atmosphere(e) => write!(f, "atmosphere: {e}"),
-            Self::InvalidInput => write!(f, "Mach number and mass must be finite and positive"),
-            Self::Aero(e) => write!(f, "aerodynamics: {e}"),
-            Self::NoSolution => write!(f, "no angle of attack in -10..30 deg trims the weight"),
-            Self::ThrottleOutOfRange { throttle } => {
-                write!(f, "trim needs throttle {throttle}, outside 0..=1")
-            }
-            Self::ElevatorOutOfRange { elevator } => {
-                write!(f, "trim needs stabilator {elevator} rad, beyond the limit")
-            }
-        }
-    }
+impl_display! {
+    TrimError,
+    Atmosphere(e) => "atmosphere: {e}",
+    InvalidInput => "Mach number and mass must be finite and positive",
+    Aero(e) => "aerodynamics: {e}",
+    NoSolution => "no angle of attack in -10..30 deg trims the weight",
+    ThrottleOutOfRange { throttle } => "trim needs throttle {throttle}, outside 0..=1",
+    ElevatorOutOfRange { elevator } => "trim needs stabilator {elevator} rad, beyond the limit",
 }
 
 /// Straight, wings-level, unaccelerated flight at `altitude_m` (US 1976)

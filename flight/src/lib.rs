@@ -25,22 +25,33 @@
 //!
 //! Everything is `f64`, `#![no_std]`, heap-free and panic-free: invalid
 //! inputs give typed errors (or saturate, where documented), never a panic.
-//! Math goes through `libm`. Units are SI and radians throughout.
+//! Math goes through `libm`. Units are SI and radians throughout. The lints
+//! that hold this (no unsafe code, no panic path outside tests) are the
+//! workspace's, `[workspace.lints]` in the root `Cargo.toml`.
 #![no_std]
-#![forbid(unsafe_code)]
-#![warn(missing_docs)]
-#![cfg_attr(
-    not(test),
-    deny(
-        clippy::unwrap_used,
-        clippy::expect_used,
-        clippy::panic,
-        clippy::indexing_slicing,
-        clippy::unreachable,
-        clippy::todo,
-        clippy::unimplemented
-    )
-)]
+
+/// `impl Display` for an error enum, one message per variant, each beside
+/// its variant's name as `thiserror`'s `#[error]` would put it (without the
+/// proc-macro stack this no_std crate's users keep out of their tree):
+/// `impl_display! { AnError, Unit => "…", Wraps(e) => "…: {e}", Named { x } => "… {x}", }`,
+/// a message naming the fields its variant binds.
+macro_rules! impl_display {
+    ($error:ident, $(
+        $variant:ident $(($($tuple:ident),*))? $({ $($field:ident),* })? => $message:literal,
+    )*) => {
+        impl core::fmt::Display for $error {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                match self {
+                    $(
+                        Self::$variant $(($($tuple),*))? $({ $($field),* })? => {
+                            write!(f, $message)
+                        }
+                    )*
+                }
+            }
+        }
+    };
+}
 
 pub mod actuators;
 pub mod adrc;

@@ -71,6 +71,11 @@ impl Pulse {
         self.rise + self.hold + self.fall
     }
 
+    /// End of the fall, s.
+    pub fn end(&self) -> f64 {
+        self.start + self.duration()
+    }
+
     /// Value, rate and acceleration at time `t`.
     pub fn at(&self, t: f64) -> (f64, f64, f64) {
         let amplitude = self.peak - self.base;
@@ -95,6 +100,25 @@ pub struct Reference {
     pub commands: Commands,
     /// Throttle command, 0…1.
     pub throttle: f64,
+}
+
+impl Reference {
+    /// The reference at time `t` of an α command, a velocity-axis bank
+    /// command (none: μ = 0) and the throttle; β = 0.
+    fn at(t: f64, alpha: &Pulse, mu: Option<&Pulse>, throttle: &Pulse) -> Self {
+        let (alpha, alpha_dot, _) = alpha.at(t);
+        let (mu, mu_dot, _) = mu.map_or((0.0, 0.0, 0.0), |mu| mu.at(t));
+        Self {
+            commands: Commands {
+                alpha,
+                alpha_dot,
+                mu,
+                mu_dot,
+                ..Commands::default()
+            },
+            throttle: throttle.at(t).0,
+        }
+    }
 }
 
 /// The cobra manoeuvre.
@@ -141,20 +165,12 @@ impl Cobra {
 
     /// The reference at time `t`.
     pub fn reference(&self, t: f64) -> Reference {
-        let (alpha, alpha_dot, _) = self.alpha.at(t);
-        Reference {
-            commands: Commands {
-                alpha,
-                alpha_dot,
-                ..Commands::default()
-            },
-            throttle: self.throttle.at(t).0,
-        }
+        Reference::at(t, &self.alpha, None, &self.throttle)
     }
 
     /// End of the manoeuvre, s.
     pub fn end(&self) -> f64 {
-        self.alpha.start + self.alpha.duration()
+        self.alpha.end()
     }
 }
 
@@ -268,22 +284,11 @@ impl Herbst {
 
     /// The reference at time `t`.
     pub fn reference(&self, t: f64) -> Reference {
-        let (alpha, alpha_dot, _) = self.alpha.at(t);
-        let (mu, mu_dot, _) = self.mu.at(t);
-        Reference {
-            commands: Commands {
-                alpha,
-                alpha_dot,
-                mu,
-                mu_dot,
-                ..Commands::default()
-            },
-            throttle: self.throttle.at(t).0,
-        }
+        Reference::at(t, &self.alpha, Some(&self.mu), &self.throttle)
     }
 
     /// End of the manoeuvre, s.
     pub fn end(&self) -> f64 {
-        self.alpha.start + self.alpha.duration()
+        self.alpha.end()
     }
 }

@@ -33,8 +33,6 @@
 //! incidences are saturated to ±30°); linear in the control deflection.
 //! It is a plausible model for control design, not vehicle data.
 
-use core::fmt;
-
 use crate::atmosphere::Atmosphere;
 use crate::saturate;
 
@@ -224,15 +222,12 @@ pub enum AeroError {
     NonPositiveInertia,
 }
 
-impl fmt::Display for AeroError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NonFinite => write!(f, "non-finite aerodynamic input"),
-            Self::NonPositiveAirspeed => write!(f, "airspeed must be positive"),
-            Self::InvalidAtmosphere => write!(f, "density and speed of sound must be positive"),
-            Self::NonPositiveInertia => write!(f, "pitch inertia must be positive"),
-        }
-    }
+impl_display! {
+    AeroError,
+    NonFinite => "non-finite aerodynamic input",
+    NonPositiveAirspeed => "airspeed must be positive",
+    InvalidAtmosphere => "density and speed of sound must be positive",
+    NonPositiveInertia => "pitch inertia must be positive",
 }
 
 /// Normal-force slope per unit area of a flat plate with leading-edge sweep

@@ -68,8 +68,6 @@
 //!
 //! Nothing panics; a failed step leaves the controller unchanged.
 
-use core::fmt;
-
 use crate::actuators::{ActuatorLimits, ActuatorSetLimits};
 use crate::atmosphere::{us1976, AtmosphereError};
 use crate::attitude::wrap;
@@ -77,7 +75,7 @@ use crate::fighter_aero::{
     AeroState, FighterAero, FighterAeroError, Loads, MassProperties, Propulsion, Surfaces,
 };
 use crate::saturate;
-use crate::vec3::{cross, dot, inverse3, mat_vec};
+use crate::vec3::{cross, dot, inverse3, mat_vec, Mat3, Vec3};
 
 /// Which model the controller is designed on (§3.2–3.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -127,13 +125,10 @@ impl SmcGains {
         boundary: 0.05,
     };
 
-    /// Table 2, Herbst manoeuvre.
+    /// Table 2, Herbst manoeuvre: the cobra's gains but k_α = 0.05.
     pub const HERBST: Self = Self {
         k_outer: [0.05, 0.01, 0.01],
-        k_outer_switch: [0.1, 0.1, 0.1],
-        k_inner: [0.05, 0.01, 0.05],
-        k_inner_switch: [1.5, 1.0, 1.5],
-        boundary: 0.05,
+        ..Self::COBRA
     };
 
     /// Closed-loop time constants and poles of every channel in the linear
@@ -412,14 +407,14 @@ pub struct OuterModel {
     /// The variant's wind state (at o, or at the CG for `Accurate`).
     pub wind: WindState,
     /// A(α, β).
-    pub a_matrix: [[f64; 3]; 3],
+    pub a_matrix: Mat3,
     /// F_a = (F_α, F_β, F_μ), rad/s.
-    pub drift: [f64; 3],
+    pub drift: Vec3,
 }
 
 impl OuterModel {
     /// `A ω + F_a`: the predicted (α̇, β̇, μ̇).
-    pub fn rates(&self, omega: &[f64; 3]) -> [f64; 3] {
+    pub fn rates(&self, omega: &Vec3) -> Vec3 {
         let aw = mat_vec(&self.a_matrix, omega);
         [
             aw[0] + self.drift[0],
@@ -479,20 +474,17 @@ pub enum SmcError {
     Aero(FighterAeroError),
 }
 
-impl fmt::Display for SmcError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::InvalidConfig => write!(f, "invalid sliding-mode configuration"),
-            Self::NonFinite => write!(f, "non-finite measurement or command"),
-            Self::NonPositiveStep => write!(f, "controller step must be positive"),
-            Self::LowAirspeed => write!(f, "airspeed too low for the wind-axis kinematics"),
-            Self::SingularKinematics => write!(f, "sideslip or flight-path angle near 90 deg"),
-            Self::NoControlPower => write!(f, "the effectors have no control power"),
-            Self::SingularInertia => write!(f, "singular inertia matrix"),
-            Self::Atmosphere(e) => write!(f, "atmosphere: {e}"),
-            Self::Aero(e) => write!(f, "aerodynamics: {e}"),
-        }
-    }
+impl_display! {
+    SmcError,
+    InvalidConfig => "invalid sliding-mode configuration",
+    NonFinite => "non-finite measurement or command",
+    NonPositiveStep => "controller step must be positive",
+    LowAirspeed => "airspeed too low for the wind-axis kinematics",
+    SingularKinematics => "sideslip or flight-path angle near 90 deg",
+    NoControlPower => "the effectors have no control power",
+    SingularInertia => "singular inertia matrix",
+    Atmosphere(e) => "atmosphere: {e}",
+    Aero(e) => "aerodynamics: {e}",
 }
 
 /// Per channel of one loop in the linear band of `sat`: the time constant

@@ -1,5 +1,8 @@
 //! ADRC behaviour tests: the observer against a known disturbance, and the
 //! pitch cascade on a hand-written short-period model.
+// the step run is this test's own: a failure unwraps into a test failure
+// (the workspace lints deny unwrap outside `#[test]` functions)
+#![allow(clippy::unwrap_used)]
 
 use kanegen_compare::nan_max;
 use kanegen_flight::adrc::{AdrcLoop, Eso, EsoGains, MgaAdrc, MgaAdrcConfig, Nlsef, OutputLimits};

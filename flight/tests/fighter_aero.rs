@@ -2,7 +2,9 @@
 //! they were reduced from, symmetry, linearity in the deflections, the
 //! reference transfer, the uncertainty multipliers, thrust vectoring, mass
 //! properties and the level-flight trim at Mach 0.6, 3000 m (US 1976).
-#![allow(clippy::needless_range_loop)]
+// test helpers expect: a failure is a test failure (the workspace lints
+// deny expect outside `#[test]` functions)
+#![allow(clippy::needless_range_loop, clippy::expect_used)]
 
 use kanegen_flight::atmosphere::us1976;
 use kanegen_flight::fighter_aero::{

@@ -12,6 +12,9 @@
 //! wings retracting at constant speed between t = 2 s and 4.5 s
 //! (eq. (18) read as `Δ = 1.376 − 0.5504 (t − 2)`, see
 //! `docs/paper-notes.md`), 10 s at 1 kHz.
+// the plant and the run are this test's own: a failure unwraps into a test
+// failure (the workspace lints deny unwrap outside `#[test]` functions)
+#![allow(clippy::unwrap_used)]
 
 use kanegen_flight::adrc::{MgaAdrc, MgaAdrcConfig};
 use kanegen_flight::atmosphere::us1976;

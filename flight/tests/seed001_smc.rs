@@ -6,7 +6,9 @@
 //!
 //! `cargo test -p kanegen-flight --release --test seed001_smc -- --nocapture`
 //! prints the figures.
-#![allow(clippy::needless_range_loop)]
+// test helpers expect: a failure is a test failure (the workspace lints
+// deny expect outside `#[test]` functions)
+#![allow(clippy::needless_range_loop, clippy::expect_used)]
 
 mod common;
 

@@ -21,21 +21,10 @@
 //!
 //! Results go to a [`Sink`] as f64 values (exact for f32 runs): one sample
 //! every [`Options::sample_every`] steps, then the run's [`Outcome`].
+//!
+//! No unsafe code and no panic path outside tests: the workspace's lints
+//! (`[workspace.lints]` in the root `Cargo.toml`).
 #![no_std]
-#![forbid(unsafe_code)]
-#![warn(missing_docs)]
-#![cfg_attr(
-    not(test),
-    deny(
-        clippy::unwrap_used,
-        clippy::expect_used,
-        clippy::panic,
-        clippy::indexing_slicing,
-        clippy::unreachable,
-        clippy::todo,
-        clippy::unimplemented
-    )
-)]
 
 pub mod compare;
 pub mod fighter;

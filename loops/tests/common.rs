@@ -1,10 +1,14 @@
-//! A sink that keeps one run.
+//! A sink that keeps one run, and the MGA's closed loop flown into one.
 
-use kanegen_loops::{Outcome, Sink};
+use kanegen_flight::adrc::MgaAdrcConfig;
+use kanegen_loops::{mga_adrc, Options, Outcome, Precision, Sink};
 
+/// Every sample of one run and its outcome.
 #[derive(Default)]
 pub struct Keep {
+    /// (step, values) of each sample.
     pub samples: Vec<(usize, Vec<f64>)>,
+    /// How the run ended, once it has.
     pub outcome: Option<Outcome>,
 }
 
@@ -16,4 +20,17 @@ impl Sink for Keep {
     fn end(&mut self, outcome: Outcome) {
         self.outcome = Some(outcome);
     }
+}
+
+/// The MGA under the paper's ADRC (`MgaAdrcConfig::PAPER`) in `T` at 1 kHz:
+/// `steps` steps, a sample every `sample_every`.
+pub fn mga_paper<T: Precision>(steps: usize, sample_every: usize) -> Keep {
+    let opts = Options {
+        dt: 1e-3,
+        steps,
+        sample_every,
+    };
+    let mut k = Keep::default();
+    mga_adrc::run::<T>(&opts, &MgaAdrcConfig::PAPER, &mut k);
+    k
 }

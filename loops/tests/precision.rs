@@ -4,9 +4,8 @@
 
 mod common;
 
-use common::Keep;
+use common::{mga_paper, Keep};
 use kanegen_compare::nan_max;
-use kanegen_flight::adrc::MgaAdrcConfig;
 use kanegen_kernels::registry;
 use kanegen_loops::compare::Deviation;
 use kanegen_loops::{mga_adrc, open_loop, Options, Outcome, Precision};
@@ -15,8 +14,7 @@ use kanegen_loops::{mga_adrc, open_loop, Options, Outcome, Precision};
 /// that is zero by symmetry, say) are compared absolutely against it.
 const FLOOR: f64 = 1e-3;
 
-fn open<T: Precision>(name: &str, opts: &Options) -> Keep {
-    let m = registry::find(name).expect("a registered model");
+fn open<T: Precision>(m: &registry::ModelKernels, opts: &Options) -> Keep {
     let mut k = Keep::default();
     open_loop::run::<T>(m, opts, &mut k);
     k
@@ -34,15 +32,8 @@ fn deviation(a: &Keep, b: &Keep) -> Deviation {
 /// The MGA closed loop, the whole scenario (10 s): α, δz, altitude.
 #[test]
 fn mga_closed_loop_in_f32() {
-    let opts = Options {
-        dt: 1e-3,
-        steps: 10_000,
-        sample_every: 10,
-    };
-    let mut k64 = Keep::default();
-    let mut k32 = Keep::default();
-    mga_adrc::run::<f64>(&opts, &MgaAdrcConfig::PAPER, &mut k64);
-    mga_adrc::run::<f32>(&opts, &MgaAdrcConfig::PAPER, &mut k32);
+    let k64 = mga_paper::<f64>(10_000, 10);
+    let k32 = mga_paper::<f32>(10_000, 10);
     assert_eq!(k64.outcome, Some(Outcome::Completed { steps: 10_000 }));
     assert_eq!(k32.outcome, k64.outcome);
     let deg = 180.0 / std::f64::consts::PI;
@@ -120,7 +111,8 @@ fn open_loops_in_f32() {
             steps,
             sample_every: 10,
         };
-        let (k64, k32) = (open::<f64>(name, &opts), open::<f32>(name, &opts));
+        let m = registry::find(name).expect("a registered model");
+        let (k64, k32) = (open::<f64>(m, &opts), open::<f32>(m, &opts));
         if !matches!(k64.outcome, Some(Outcome::Completed { .. })) {
             rows.push(format!("{name}: not flown ({:?})", k64.outcome));
             continue;

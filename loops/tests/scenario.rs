@@ -3,21 +3,15 @@
 
 mod common;
 
-use common::Keep;
+use common::mga_paper;
 use kanegen_compare::nan_max;
 use kanegen_flight::adrc::MgaAdrcConfig;
-use kanegen_loops::{mga_adrc, Options, Outcome};
+use kanegen_loops::{mga_adrc, Outcome};
 use kanegen_scenarios::mga_adrc as scenario;
 
 #[test]
 fn the_firmware_loop_is_the_scenario() {
-    let opts = Options {
-        dt: 1e-3,
-        steps: 1000,
-        sample_every: 1,
-    };
-    let mut k = Keep::default();
-    mga_adrc::run::<f64>(&opts, &MgaAdrcConfig::PAPER, &mut k);
+    let k = mga_paper::<f64>(1000, 1);
     assert_eq!(k.outcome, Some(Outcome::Completed { steps: 1000 }));
     let s = scenario::simulate(&scenario::Options {
         config: MgaAdrcConfig::PAPER,

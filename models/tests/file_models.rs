@@ -22,6 +22,17 @@ fn kanegen(args: &[&str]) -> Output {
     out
 }
 
+/// `kanegen args…`, which must succeed (its stderr shown if not).
+fn kanegen_ok(args: &[&str]) -> Output {
+    let out = kanegen(args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
 fn scratch(test: &str) -> PathBuf {
     let dir =
         std::env::temp_dir().join(format!("kanegen-file-models-{}-{test}", std::process::id()));
@@ -56,12 +67,7 @@ fn eval(args: &[&str], names: &[String], x: &[f64], file: &Path) -> Vec<f64> {
     std::fs::write(file, serde_json::to_string(&values).unwrap()).unwrap();
     let mut all: Vec<&str> = args.to_vec();
     all.extend(["--json", file.to_str().unwrap()]);
-    let out = kanegen(&all);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = kanegen_ok(&all);
     numbers(&serde_json::from_slice(&out.stdout).expect("JSON report"))
 }
 
@@ -102,12 +108,7 @@ fn eval_of_the_file_agrees_with_the_compiled_kernels() {
 
 #[test]
 fn describe_lists_the_manifest_names_in_order() {
-    let out = kanegen(&["describe", "--model", MGA_KANE]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = kanegen_ok(&["describe", "--model", MGA_KANE]);
     let text = String::from_utf8_lossy(&out.stdout);
     let listed: Vec<&str> = text
         .lines()
@@ -139,19 +140,9 @@ fn generate_from_a_file_then_check_then_edit() {
     let dir = scratch("generate");
     let out = dir.join("mga-kernels");
     let out_s = out.to_str().unwrap();
-    let run = kanegen(&["generate", "--model", MGA_KANE, "--out", out_s]);
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    kanegen_ok(&["generate", "--model", MGA_KANE, "--out", out_s]);
     assert!(out.join("src/mga.rs").is_file() && out.join("Cargo.toml").is_file());
-    let check = kanegen(&["generate", "--model", MGA_KANE, "--out", out_s, "--check"]);
-    assert!(
-        check.status.success(),
-        "{}",
-        String::from_utf8_lossy(&check.stderr)
-    );
+    kanegen_ok(&["generate", "--model", MGA_KANE, "--out", out_s, "--check"]);
     // a new geometry value: the module, manifest, C ABI and CasADi go stale
     let edited = dir.join("mga.kane");
     let text = std::fs::read_to_string(MGA_KANE).unwrap();

@@ -5,6 +5,7 @@
 
 use crate::fighter::{Channel, Departure};
 use crate::figures::FigureError;
+use crate::rotor::RotorError;
 use kanegen_flight::actuators::ActuatorError;
 use kanegen_flight::adrc::AdrcError;
 use kanegen_flight::atmosphere::AtmosphereError;
@@ -77,6 +78,8 @@ pub enum Error {
         /// Why.
         error: RunError,
     },
+    /// Seed 002's helicopter could not be trimmed or flown.
+    Rotor(RotorError),
     /// A CSV or summary file could not be written.
     Write(WriteError),
     /// A figure could not be written.
@@ -99,6 +102,7 @@ impl fmt::Display for Error {
             Error::Adrc(e) => write!(f, "{e}"),
             Error::AdrcStep { t, error } => write!(f, "t = {t:.3} s: {error}"),
             Error::Plant { t, error } => write!(f, "t = {t:.3} s: {error}"),
+            Error::Rotor(e) => write!(f, "{e}"),
             Error::Write(e) => write!(f, "{e}"),
             Error::Figure(e) => write!(f, "{e}"),
         }
@@ -118,6 +122,12 @@ impl std::error::Error for Error {
 impl From<WriteError> for Error {
     fn from(e: WriteError) -> Self {
         Error::Write(e)
+    }
+}
+
+impl From<RotorError> for Error {
+    fn from(e: RotorError) -> Self {
+        Error::Rotor(e)
     }
 }
 

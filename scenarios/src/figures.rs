@@ -89,6 +89,25 @@ pub struct Curve<'a> {
     pub reference: bool,
 }
 
+/// A curve of a figure's table: legend label, a sample's value, drawn as a
+/// reference.
+pub type CurveSpec<S> = (&'static str, fn(&S) -> f64, bool);
+
+impl Curve<'static> {
+    /// The curve of `spec` through `samples`: the points `(x, value(sample))`.
+    pub fn from_spec<'s, S: 's>(
+        spec: &CurveSpec<S>,
+        samples: impl Iterator<Item = (f64, &'s S)>,
+    ) -> Self {
+        let &(label, value, reference) = spec;
+        Self {
+            label,
+            points: samples.map(|(x, s)| (x, value(s))).collect(),
+            reference,
+        }
+    }
+}
+
 /// A figure with one panel of curves against time.
 pub struct Figure<'a> {
     /// Title.

@@ -19,7 +19,7 @@
 //! observers estimate are computed from the plant: f_α = ṙ − g₁ δz (inner
 //! loop) and f_r = α̇ − r (outer loop).
 
-use crate::figures::{write_svg, Curve, Figure};
+use crate::figures::{write_svg, Curve, CurveSpec, Figure};
 use crate::Error;
 use kanegen_flight::adrc::{MgaAdrc, MgaAdrcConfig};
 use kanegen_flight::atmosphere::us1976;
@@ -334,6 +334,68 @@ const CSV_HEADER: [&str; 21] = [
     "F4_N",
 ];
 
+/// A figure of `kanegen simulate mga-adrc`: file, title, y label and the
+/// curves (legend label, a sample's value, drawn as a reference), every
+/// fifth sample of the paper's run.
+type FigureSpec = (
+    &'static str,
+    &'static str,
+    &'static str,
+    &'static [CurveSpec<Sample>],
+);
+
+/// The scenario's figures.
+const FIGURES: [FigureSpec; 6] = [
+    (
+        "fig4-extension.svg",
+        "Wing extension per side (eq. 18, retracting)",
+        "Δ [m]",
+        &[("Δ", |s| s.extension, false)],
+    ),
+    (
+        "fig5-alpha.svg",
+        "Angle of attack: command and response (full 6-DOF multibody plant)",
+        "α [deg]",
+        &[
+            ("α*", |s| s.alpha_cmd / DEG, true),
+            ("α", |s| s.alpha / DEG, false),
+        ],
+    ),
+    (
+        "fig6-disturbance.svg",
+        "Inner-loop total disturbance: ESO estimate z22 and the plant's f_α = ṙ − g₁δz",
+        "[rad/s²]",
+        &[
+            ("f_α (true)", |s| s.f_alpha, true),
+            ("z22 (estimate)", |s| s.z22, false),
+        ],
+    ),
+    (
+        "fig6b-outer-disturbance.svg",
+        "Outer-loop total disturbance: ESO estimate z12 and the plant's f_r = α̇ − r",
+        "[rad/s]",
+        &[
+            ("f_r (true)", |s| s.f_r, true),
+            ("z12 (estimate)", |s| s.z12, false),
+        ],
+    ),
+    (
+        "fig7-elevator.svg",
+        "Elevator deflection",
+        "δz [deg]",
+        &[("δz", |s| s.elevator / DEG, false)],
+    ),
+    (
+        "actuator-forces.svg",
+        "Morphing actuator forces (constraint forces through auxiliary speeds)",
+        "[N]",
+        &[
+            ("F1 (inner, fuselage → WL1)", |s| s.actuators[0], false),
+            ("F2 (outer, WL1 → WL2)", |s| s.actuators[1], false),
+        ],
+    ),
+];
+
 /// `kanegen simulate mga-adrc`: flies the paper's gains (the figures) and
 /// the rate-limited variant (summary only), writes `mga-adrc.csv` (every
 /// 10th sample of the paper run), the SVG figures and `summary.md`.
@@ -373,83 +435,17 @@ pub fn run_cli(out: &Path) -> Result<String, Error> {
         })
         .collect();
     crate::write_csv(&out.join("mga-adrc.csv"), &CSV_HEADER, &rows).map_err(Error::Write)?;
-    let series = |f: &dyn Fn(&Sample) -> f64| -> Vec<(f64, f64)> {
-        paper.iter().step_by(5).map(|s| (s.t, f(s))).collect()
-    };
-    let curve = |label, points, reference| Curve {
-        label,
-        points,
-        reference,
-    };
-    let figures = [
-        (
-            "fig4-extension.svg",
-            Figure {
-                title: "Wing extension per side (eq. 18, retracting)",
-                y_label: "Δ [m]",
-                curves: vec![curve("Δ", series(&|s| s.extension), false)],
-            },
-        ),
-        (
-            "fig5-alpha.svg",
-            Figure {
-                title: "Angle of attack: command and response (full 6-DOF multibody plant)",
-                y_label: "α [deg]",
-                curves: vec![
-                    curve("α*", series(&|s| s.alpha_cmd / DEG), true),
-                    curve("α", series(&|s| s.alpha / DEG), false),
-                ],
-            },
-        ),
-        (
-            "fig6-disturbance.svg",
-            Figure {
-                title:
-                    "Inner-loop total disturbance: ESO estimate z22 and the plant's f_α = ṙ − g₁δz",
-                y_label: "[rad/s²]",
-                curves: vec![
-                    curve("f_α (true)", series(&|s| s.f_alpha), true),
-                    curve("z22 (estimate)", series(&|s| s.z22), false),
-                ],
-            },
-        ),
-        (
-            "fig6b-outer-disturbance.svg",
-            Figure {
-                title: "Outer-loop total disturbance: ESO estimate z12 and the plant's f_r = α̇ − r",
-                y_label: "[rad/s]",
-                curves: vec![
-                    curve("f_r (true)", series(&|s| s.f_r), true),
-                    curve("z12 (estimate)", series(&|s| s.z12), false),
-                ],
-            },
-        ),
-        (
-            "fig7-elevator.svg",
-            Figure {
-                title: "Elevator deflection",
-                y_label: "δz [deg]",
-                curves: vec![curve("δz", series(&|s| s.elevator / DEG), false)],
-            },
-        ),
-        (
-            "actuator-forces.svg",
-            Figure {
-                title: "Morphing actuator forces (constraint forces through auxiliary speeds)",
-                y_label: "[N]",
-                curves: vec![
-                    curve(
-                        "F1 (inner, fuselage → WL1)",
-                        series(&|s| s.actuators[0]),
-                        false,
-                    ),
-                    curve("F2 (outer, WL1 → WL2)", series(&|s| s.actuators[1]), false),
-                ],
-            },
-        ),
-    ];
-    for (file, fig) in &figures {
-        write_svg(&out.join(file), fig).map_err(Error::Figure)?;
+    for (file, title, y_label, curves) in FIGURES {
+        let curves = curves
+            .iter()
+            .map(|spec| Curve::from_spec(spec, paper.iter().step_by(5).map(|s| (s.t, s))))
+            .collect();
+        let figure = Figure {
+            title,
+            y_label,
+            curves,
+        };
+        write_svg(&out.join(file), &figure).map_err(Error::Figure)?;
     }
     let mut report = String::from(
         "# Seed 000 scenario: `kanegen simulate mga-adrc`\n\nMach 6 at 30 km, α* = 3·sign(sin t) + 7 deg, wings retracting 1.376 m → 0 between t = 2 s and 4.5 s; plant: the generated five-body model `mga`, RK4 at 1 kHz. Generated by `cargo run --release -- simulate mga-adrc`.\n\n",

@@ -20,8 +20,8 @@
 //! (the kernels against the derivation: `tests/tests/rotor.rs`); the dense
 //! numerics (LU solves, eigenvalues by the real Schur form) are nalgebra's.
 
-use crate::figures::{write_svg, write_svg_xy, Curve, Figure};
-use crate::write_csv;
+use crate::figures::{write_svg, write_svg_xy, Curve, CurveSpec, Figure};
+use crate::{write_csv, Error};
 use kanegen_kernels::{helicopter as heli, rotor_tpp as tpp, KernelError};
 use kanegen_loops::integrate::rk4;
 use kanegen_loops::nan_max;
@@ -63,22 +63,6 @@ pub enum RotorError {
     },
     /// The QR iteration of the real Schur form did not converge.
     Eigenvalues,
-    /// A summary or CSV file could not be written.
-    Write(crate::WriteError),
-    /// A figure could not be drawn or written.
-    Figure(crate::figures::FigureError),
-}
-
-impl From<crate::WriteError> for RotorError {
-    fn from(e: crate::WriteError) -> Self {
-        Self::Write(e)
-    }
-}
-
-impl From<crate::figures::FigureError> for RotorError {
-    fn from(e: crate::figures::FigureError) -> Self {
-        Self::Figure(e)
-    }
 }
 
 impl std::fmt::Display for RotorError {
@@ -98,21 +82,11 @@ impl std::fmt::Display for RotorError {
             ),
             Self::NoTrim { helicopter, mu } => write!(f, "{helicopter}: no trim at μ = {mu}"),
             Self::Eigenvalues => write!(f, "eigenvalues: the QR iteration did not converge"),
-            Self::Write(e) => write!(f, "{e}"),
-            Self::Figure(e) => write!(f, "{e}"),
         }
     }
 }
 
-impl std::error::Error for RotorError {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match self {
-            Self::Write(e) => Some(e),
-            Self::Figure(e) => Some(e),
-            _ => None,
-        }
-    }
-}
+impl std::error::Error for RotorError {}
 
 /// x = A⁻¹ b (LU with partial pivoting, nalgebra); `None` if A is
 /// singular or the solution not finite.
@@ -584,7 +558,7 @@ pub fn data_table() -> String {
 }
 
 /// Runs the scenario, writing its files under `out`; returns the summary.
-pub fn run(out: &Path) -> Result<String, RotorError> {
+pub fn run(out: &Path) -> Result<String, Error> {
     let write = |name: &str, text: &str| crate::write_file(&out.join(name), text);
     write("data-sets.md", &data_table())?;
     let mut md = String::from(SUMMARY_HEAD);
@@ -610,7 +584,7 @@ fn trim_at_0_1<'a>(trims: &'a [Trim], h: &Helicopter) -> Result<&'a Trim, RotorE
 
 /// The trim tables, `trim.csv` and the trim curves: every data set at
 /// every advance ratio.
-fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, RotorError> {
+fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, Error> {
     // ----- trim ------------------------------------------------------------
     let mut trims = Vec::new();
     let mut rows = Vec::new();
@@ -684,55 +658,42 @@ fn trim_section(out: &Path, md: &mut String) -> Result<Vec<Trim>, RotorError> {
     )?;
     // trim curves against μ
     for h in HELICOPTERS.iter() {
-        let mut pts: [Vec<(f64, f64)>; 4] = Default::default();
-        for k in 0..=12 {
-            let mu = 0.025 * k as f64;
-            let t = trim(h, mu)?;
-            for (i, v) in [t.controls[0], t.controls[2], t.controls[1], t.attitude[1]]
-                .iter()
-                .enumerate()
-            {
-                pts[i].push((mu, deg(*v)));
-            }
-        }
-        let [a, b, c, d] = pts;
+        let curve = (0..=12)
+            .map(|k| {
+                let mu = 0.025 * k as f64;
+                trim(h, mu).map(|t| (mu, t))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let curves = TRIM_CURVES
+            .iter()
+            .map(|spec| Curve::from_spec(spec, curve.iter().map(|(mu, t)| (*mu, t))))
+            .collect();
+        let title = format!("{}: trim against advance ratio", h.title);
+        let figure = Figure {
+            title: &title,
+            y_label: "deg",
+            curves,
+        };
         write_svg_xy(
             &out.join(format!("trim-{}.svg", h.name)),
-            &Figure {
-                title: &format!("{}: trim against advance ratio", h.title),
-                y_label: "deg",
-                curves: vec![
-                    Curve {
-                        label: "collective θ0",
-                        points: a,
-                        reference: false,
-                    },
-                    Curve {
-                        label: "longitudinal cyclic B1s",
-                        points: b,
-                        reference: false,
-                    },
-                    Curve {
-                        label: "lateral cyclic A1s",
-                        points: c,
-                        reference: false,
-                    },
-                    Curve {
-                        label: "pitch attitude θ",
-                        points: d,
-                        reference: true,
-                    },
-                ],
-            },
+            &figure,
             "μ (V/ΩR)",
         )?;
     }
     Ok(trims)
 }
 
+/// The curves of the trim figures against μ (the trim's values in degrees).
+const TRIM_CURVES: [CurveSpec<Trim>; 4] = [
+    ("collective θ0", |t| deg(t.controls[0]), false),
+    ("longitudinal cyclic B1s", |t| deg(t.controls[2]), false),
+    ("lateral cyclic A1s", |t| deg(t.controls[1]), false),
+    ("pitch attitude θ", |t| deg(t.attitude[1]), true),
+];
+
 /// The responses to 1° cyclic steps from trim at μ = 0.1, `steps.csv` and
 /// their figures.
-fn steps_section(out: &Path, md: &mut String, trims: &[Trim]) -> Result<(), RotorError> {
+fn steps_section(out: &Path, md: &mut String, trims: &[Trim]) -> Result<(), Error> {
     // ----- cyclic steps ------------------------------------------------------
     md.push_str("## Responses to 1° cyclic steps from trim at μ = 0.1\n\n");
     md.push_str("Peak rate changes in the first second after the step (on-axis, off-axis) and the off-axis ratio; the last column flies the same stick step through the control phasing of (16)–(17) (hover G, k1 = k2 = 1).\n\n| helicopter | step | on-axis peak (°/s) | off-axis peak (°/s) | off/on | off/on with phasing |\n|---|---|---|---|---|---|\n");
@@ -879,7 +840,7 @@ fn advance_curve(
 
 /// The control phasing: its advance against K̄β, γ and ε, `phasing.csv`,
 /// and each data set's phasing.
-fn phasing_section(out: &Path, md: &mut String) -> Result<(), RotorError> {
+fn phasing_section(out: &Path, md: &mut String) -> Result<(), Error> {
     // ----- control phasing ---------------------------------------------------
     md.push_str(PHASING_TEXT);
     let mut ph_rows = Vec::new();
@@ -973,7 +934,7 @@ fn eigenvalue_text(ev: &[(f64, f64)], keep: impl Fn(&(f64, f64)) -> bool) -> Str
 
 /// The flapping modes (from the compiled D, K and from the compiled
 /// Jacobian) and the helicopter's rigid-body modes at trim.
-fn modes_section(md: &mut String, trims: &[Trim]) -> Result<(), RotorError> {
+fn modes_section(md: &mut String, trims: &[Trim]) -> Result<(), Error> {
     // ----- modes -------------------------------------------------------------
     md.push_str("## Flapping modes (per rev), compiled D, K and compiled `jacobian_state` of `rotor_tpp`\n\n| helicopter | μ | eigenvalues (per rev) | Jacobian − D, K |\n|---|---|---|---|\n");
     for h in HELICOPTERS.iter() {
@@ -1011,7 +972,7 @@ fn modes_section(md: &mut String, trims: &[Trim]) -> Result<(), RotorError> {
 }
 
 /// `kanegen simulate rotor`.
-pub fn run_cli(out: &Path) -> Result<String, RotorError> {
+pub fn run_cli(out: &Path) -> Result<String, Error> {
     run(out)
 }
 
