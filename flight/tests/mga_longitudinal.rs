@@ -16,6 +16,7 @@
 // failure (the workspace lints deny unwrap outside `#[test]` functions)
 #![allow(clippy::unwrap_used)]
 
+use kanegen_compare::{nan_max, nan_min};
 use kanegen_flight::adrc::{MgaAdrc, MgaAdrcConfig};
 use kanegen_flight::atmosphere::us1976;
 use kanegen_flight::mga_aero::{forces, pitch_control_gain, trim_elevator, AeroParams, AeroState};
@@ -128,9 +129,9 @@ fn run(cfg: &MgaAdrcConfig, print: bool) -> Summary {
         let out = ctl.step(alpha, r, cmd, g1, dt).unwrap();
         let e = (alpha - cmd).abs();
         if t - last_switch > 1.5 {
-            s.settled_error = s.settled_error.max(e);
+            s.settled_error = nan_max(s.settled_error, e);
             if (2.0..=5.0).contains(&t) {
-                s.morph_error = s.morph_error.max(e);
+                s.morph_error = nan_max(s.morph_error, e);
             }
         }
         if t > 0.05 {
@@ -140,11 +141,14 @@ fn run(cfg: &MgaAdrcConfig, print: bool) -> Summary {
             } else {
                 cmd - alpha
             };
-            s.overshoot = s.overshoot.max(past / (6.0 * DEG));
-            s.z12 = (s.z12.0.min(out.z12), s.z12.1.max(out.z12));
-            s.z22 = (s.z22.0.min(out.z22), s.z22.1.max(out.z22));
+            s.overshoot = nan_max(s.overshoot, past / (6.0 * DEG));
+            s.z12 = (nan_min(s.z12.0, out.z12), nan_max(s.z12.1, out.z12));
+            s.z22 = (nan_min(s.z22.0, out.z22), nan_max(s.z22.1, out.z22));
         }
-        s.elevator = (s.elevator.0.min(out.delta_z), s.elevator.1.max(out.delta_z));
+        s.elevator = (
+            nan_min(s.elevator.0, out.delta_z),
+            nan_max(s.elevator.1, out.delta_z),
+        );
         if print && k % 250 == 0 {
             println!(
                 "t {t:5.2}  Δ {:.3}  α* {:5.2}  α {:6.3}  r {:7.4}  r* {:7.4}  δz {:6.2}  z12 {:8.4}  z22 {:8.4}  g1 {:.3}  M {:.3}  h {:.0}",

@@ -8,7 +8,7 @@
 //! - `cartesian_pendulum` (a configuration constraint x² + y² = l²) against
 //!   the simple pendulum written in its angle.
 
-use kanegen_compare::{nan_max, rel_err, Worst};
+use kanegen_compare::{nan_max, nan_min, rel_err, Worst};
 use kanegen_kernels::{cartesian_pendulum, collar_pendulum, rolling_disc};
 use kanegen_tests::reference::collar_pendulum::{CollarPendulum, Prescribed};
 use kanegen_tests::reference::rolling_disc::{self as disc_ref, Disc};
@@ -88,7 +88,7 @@ fn rolling_disc_conserves_energy() {
     for _ in 0..30_000 {
         s = rk4_step(disc_rhs, &s, dt);
         drift = nan_max(drift, (disc_ref::energy(&DISC, s) - e0).abs());
-        lean_range = (lean_range.0.min(s[1]), lean_range.1.max(s[1]));
+        lean_range = (nan_min(lean_range.0, s[1]), nan_max(lean_range.1, s[1]));
     }
     println!(
         "rolling disc: max |ΔE| {drift:.3e} J over 30 s (E0 = {e0:.6} J), lean in [{:.3}, {:.3}] rad",
