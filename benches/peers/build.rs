@@ -11,8 +11,8 @@
 //!    cart for each n of [`NS`] (`kanegen_models::nlink::build`, the API
 //!    build the `nlink` benchmark times) and the MGA with runtime geometry
 //!    (`src/mga_runtime_geometry.rs`, a declaration); the large members
-//!    [`LARGE_NS`] (looped `udot`) and, for comparison, [`LOOPED_NS`] with
-//!    the looped `udot` switched on below its threshold. No generated code is
+//!    [`LARGE_NS`] (`udot` by the articulated-body recursion) and, for
+//!    comparison, [`LOOPED_NS`] with the looped `udot` switched on. No generated code is
 //!    edited by hand: the emitted module is the generator's, with its
 //!    module-level doc and attributes dropped so that it can be `include!`d.
 
@@ -29,16 +29,20 @@ use std::path::{Path, PathBuf};
 const NS: [usize; 7] = [1, 2, 4, 8, 12, 16, 24];
 
 /// The large members, at or above `kanegen::looped::LOOPED_FROM`: their
-/// `udot` is the looped solve (M and f straight-line, then
-/// `real::ldlt_solve`), O(n²) code, so they compile in seconds. Emitted
+/// `udot` is the articulated-body recursion (`kanegen::mechanics::recursive`,
+/// O(n) code; the looped solve, O(n²) code, for a model that is not a tree
+/// of particles), so they compile in seconds. Emitted
 /// here rather than committed: only this harness needs them (about 2 MB
 /// of Rust for the three), and regenerating them costs ≈ 1 s.
 const LARGE_NS: [usize; 3] = [32, 48, 64];
 
-/// Members also emitted with the looped `udot` below the threshold
-/// (`nlink_cart_<n>_looped`, `kanegen::looped::use_looped_udot`), to time
-/// the two forms at one size and to test them equal (`tests/looped.rs`).
-const LOOPED_NS: [usize; 4] = [8, 12, 16, 24];
+/// Members also emitted with the looped `udot` (`nlink_cart_<n>_looped`,
+/// `kanegen::looped::use_looped_udot`): below its threshold, to time the
+/// looped against the unrolled form at one size; at and above it, against
+/// the articulated-body recursion the large members get
+/// (`kanegen::mechanics::recursive`); and to test them equal
+/// (`tests/looped.rs`).
+const LOOPED_NS: [usize; 7] = [8, 12, 16, 24, 32, 48, 64];
 
 fn emit(model: &kanegen::model::Model, out: &Path) {
     let (files, _, _) = kanegen::codegen::emit_model(model).expect("emits");

@@ -7,6 +7,7 @@
 
 use crate::expr::{Context, Expr, Func, Node, Symbol};
 use crate::number::Number;
+use rustc_hash::FxHashMap;
 use std::collections::HashMap;
 use std::ops::Add;
 
@@ -34,7 +35,7 @@ impl Context {
         // their accelerations) costs only its own nodes. The same nodes are
         // differentiated, in the same (id) order, as by a walk over all of
         // reachable(e), except those free of s (derivative 0).
-        let mut table: HashMap<Expr, Expr> = HashMap::new();
+        let mut table: FxHashMap<Expr, Expr> = FxHashMap::default();
         let mut todo: Vec<Expr> = Vec::new();
         let mut stack = vec![e];
         while let Some(x) = stack.pop() {
@@ -77,7 +78,8 @@ impl Context {
     /// derivative. Many roots at once share one table.
     pub fn derivative_along(&mut self, roots: &[Expr], ds: &HashMap<Symbol, Expr>) -> Vec<Expr> {
         let order = self.reachable(roots);
-        let mut table: HashMap<Expr, Expr> = HashMap::with_capacity(order.len());
+        let mut table: FxHashMap<Expr, Expr> =
+            FxHashMap::with_capacity_and_hasher(order.len(), Default::default());
         let zero = self.zero();
         for &n in &order {
             let d = match self.node(n) {
@@ -99,7 +101,7 @@ impl Context {
     fn differentiate_node(
         &mut self,
         n: Expr,
-        table: &HashMap<Expr, Expr>,
+        table: &FxHashMap<Expr, Expr>,
         sym_d: &dyn Fn(Symbol) -> Option<Number>,
     ) -> Expr {
         let d = |x: &Expr| table[x];
@@ -221,7 +223,7 @@ impl Context {
 
     /// [`Context::subst`] on many roots sharing one table.
     pub fn subst_many(&mut self, roots: &[Expr], map: &HashMap<Symbol, Expr>) -> Vec<Expr> {
-        let mut by_expr: HashMap<Expr, Expr> = HashMap::new();
+        let mut by_expr: HashMap<Expr, Expr> = HashMap::with_capacity(map.len());
         for (&s, &v) in map {
             let k = self.sym(s);
             by_expr.insert(k, v);
@@ -233,7 +235,8 @@ impl Context {
     /// simultaneously, re-canonicalising bottom-up.
     pub fn replace_many(&mut self, roots: &[Expr], map: &HashMap<Expr, Expr>) -> Vec<Expr> {
         let order = self.reachable(roots);
-        let mut table: HashMap<Expr, Expr> = HashMap::with_capacity(order.len());
+        let mut table: FxHashMap<Expr, Expr> =
+            FxHashMap::with_capacity_and_hasher(order.len(), Default::default());
         for &n in &order {
             let r = if let Some(&v) = map.get(&n) {
                 v
@@ -254,7 +257,8 @@ impl Context {
     /// Unknown symbols evaluate to NaN.
     pub fn eval_many(&self, roots: &[Expr], env: &dyn Fn(Symbol) -> f64) -> Vec<f64> {
         let order = self.reachable(roots);
-        let mut table: HashMap<Expr, f64> = HashMap::with_capacity(order.len());
+        let mut table: FxHashMap<Expr, f64> =
+            FxHashMap::with_capacity_and_hasher(order.len(), Default::default());
         for &n in &order {
             let v = match self.node(n) {
                 Node::Num(k) => k.to_f64(),
@@ -292,7 +296,8 @@ impl Context {
     /// [`Context::simplify`] on many roots sharing one table.
     pub fn simplify_many(&mut self, roots: &[Expr]) -> Vec<Expr> {
         let order = self.reachable(roots);
-        let mut table: HashMap<Expr, Expr> = HashMap::with_capacity(order.len());
+        let mut table: FxHashMap<Expr, Expr> =
+            FxHashMap::with_capacity_and_hasher(order.len(), Default::default());
         for &n in &order {
             let changed = self.node(n).children().iter().any(|c| table[c] != *c);
             let r = if changed {
@@ -409,45 +414,42 @@ pub fn powi_f64(x: f64, n: i32) -> f64 {
 mod tests {
     use super::*;
 
+    /// A context with the variables x and y.
+    fn xy() -> (Context, Expr, Expr) {
+        let mut c = Context::new();
+        let (x, y) = (c.var("x"), c.var("y"));
+        (c, x, y)
+    }
+
     #[test]
     fn diff_of_product_and_chain() {
-        let mut c = Context::new();
-        let x = c.var("x");
+        // d/dx (x sin x) = sin x + x cos x
+        let (mut c, x, _) = xy();
+        let (sin, cos) = (c.sin(x), c.cos(x));
+        let e = c.mul(x, sin);
+        let x_cos = c.mul(x, cos);
         let sx = c.symbol("x");
-        let s = c.sin(x);
-        let e = c.mul(x, s);
-        let d = c.diff(e, sx);
-        let cx = c.cos(x);
-        let xc = c.mul(x, cx);
-        let expected = c.add(s, xc);
-        assert_eq!(d, expected);
+        assert_eq!(c.diff(e, sx), c.add(sin, x_cos));
     }
 
     #[test]
     fn pythagorean_identity() {
-        let mut c = Context::new();
-        let x = c.var("x");
-        let y = c.var("y");
-        let s = c.sin(x);
-        let co = c.cos(x);
-        let s2 = c.powi(s, 2);
-        let c2 = c.powi(co, 2);
-        let a = c.mul(y, s2);
-        let b = c.mul(y, c2);
-        let e = c.add_all([a, b, x]);
+        // y sin²x + y cos²x + x = x + y
+        let (mut c, x, y) = xy();
+        let squares = [c.sin(x), c.cos(x)].map(|t| c.powi(t, 2));
+        let terms = squares.map(|t| c.mul(y, t));
+        let e = c.add_all(terms.into_iter().chain([x]));
         let r = c.simplify(e);
         assert_eq!(r, c.add(x, y));
     }
 
     #[test]
     fn substitution_recanonicalises() {
-        let mut c = Context::new();
-        let x = c.var("x");
-        let y = c.var("y");
-        let sx = c.symbol("x");
+        // (x − y) with x → y is 0
+        let (mut c, x, y) = xy();
         let e = c.sub(x, y);
-        let map = HashMap::from([(sx, y)]);
-        let r = c.subst(e, &map);
+        let sx = c.symbol("x");
+        let r = c.subst(e, &HashMap::from([(sx, y)]));
         assert!(c.is_zero(r));
     }
 }

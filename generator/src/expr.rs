@@ -15,7 +15,7 @@
 //! every pass uses instead of recursion (no stack overflow on deep graphs).
 
 use crate::number::Number;
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 use std::ops::{Add, Mul};
 
 /// An expression: an index into a [`Context`]. Equal ids ⇔ equal structure.
@@ -175,10 +175,12 @@ pub struct Context {
     /// of each): a clear bit proves the node does not depend on a symbol
     /// ([`Context::may_depend_on`]; a set bit proves nothing).
     symbol_bits: Vec<u64>,
-    intern: HashMap<Node, Expr>,
+    /// (the arena's maps hash with `rustc-hash`'s Fx hasher: keys are
+    /// small ids and nodes, and SipHash was a tenth of a large derivation)
+    intern: FxHashMap<Node, Expr>,
     symbols: Vec<SymbolInfo>,
-    symbol_index: HashMap<String, Symbol>,
-    pub(crate) diff_cache: HashMap<(Expr, Symbol), Expr>,
+    symbol_index: FxHashMap<String, Symbol>,
+    pub(crate) diff_cache: FxHashMap<(Expr, Symbol), Expr>,
     /// Visit marks for [`Context::reachable`]: mark[i] == epoch ⇔ visited,
     /// so a traversal costs O(visited), not O(arena).
     marks: std::cell::RefCell<(Vec<u32>, u32)>,

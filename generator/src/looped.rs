@@ -81,8 +81,9 @@ pub enum SwitchError {
 
 /// Replaces `udot` of a packaged model by the looped solve over its own
 /// `mass_matrix` and `forcing` (keeping `udot`'s singular-configuration
-/// guards, dropping its symbolic pivot guards, which the loop replaces):
-/// the same model with the other form of u̇, to compare the two.
+/// guards, dropping its pivot guards — the unrolled LDLᵀ's or the
+/// articulated-body recursion's — which the loop replaces): the same model
+/// with the other form of u̇, to compare the two.
 pub fn use_looped_udot(model: &mut Model) -> Result<(), SwitchError> {
     let find = |model: &Model, kernel: &'static str| {
         model
@@ -99,16 +100,16 @@ pub fn use_looped_udot(model: &mut Model) -> Result<(), SwitchError> {
         find(model, "forcing")?,
         find(model, "udot")?,
     );
-    let pivot = Tolerance::Pivot.symbol_name();
+    let singular = Tolerance::Singular.symbol_name();
     let c = &model.ctx;
     let guards: Vec<Expr> = model.kernels[ui]
         .guards
         .iter()
         .copied()
         .filter(|&g| {
-            !c.free_symbols(&[g])
+            c.free_symbols(&[g])
                 .iter()
-                .any(|&s| c.symbol_name(s) == pivot)
+                .any(|&s| c.symbol_name(s) == singular)
         })
         .collect();
     let doc = udot_doc("`Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).");

@@ -89,8 +89,8 @@ mod derive {
         super::mga_runtime_geometry::build().expect("derives")
     }
     /// Derivation plus lowering and emission (every file of `emit_model`)
-    /// of the large family members (`LARGE_NS`; their `udot` is the looped
-    /// solve, so no symbolic LDLᵀ is derived).
+    /// of the large family members (`LARGE_NS`; their `udot` is the
+    /// articulated-body recursion, so no symbolic LDLᵀ is derived).
     #[divan::bench(args = super::LARGE_NS, sample_count = 3)]
     fn nlink_large_and_emit(n: usize) -> usize {
         let model = kanegen_models::nlink::build(n, false).expect("derives");
@@ -107,15 +107,18 @@ mod derive {
 
 /// The large n-link members, n = 32, 48, 64: derivation and emission are
 /// timed (`derive/nlink_large_and_emit`), their operation counts printed,
-/// and their `udot` — the looped solve (`kanegen::looped`) — timed against
-/// Pinocchio's ABA (`nlink_large`); SymPy's derivation is out of reach
-/// (12.7 s at n = 24, growing faster than n³).
+/// and their `udot` — the articulated-body recursion
+/// (`kanegen::mechanics::recursive`), and the looped solve
+/// (`kanegen::looped`) beside it — timed against Pinocchio's ABA
+/// (`nlink_large`); SymPy's derivation is out of reach (12.7 s at n = 24,
+/// growing faster than n³).
 const LARGE_NS: [usize; 3] = kanegen_peers::LARGE_NS;
 
-/// kanegen's `udot` on the large n-link carts (looped solve, all three
-/// forms of it timed beside Pinocchio's ABA in one run) and on n = 8…24 in
-/// both forms (`udot_looped_<n>` beside `udot_unrolled_<n>`: the measurement
-/// behind `kanegen::looped::LOOPED_FROM`).
+/// kanegen's `udot` on the large n-link carts (`kanegen_udot_<n>`: the
+/// recursion; `udot_looped_<n>`: the looped solve; both beside Pinocchio's
+/// ABA in one run) and on n = 8…24 in two forms (`udot_looped_<n>` beside
+/// `udot_unrolled_<n>`: the measurement behind
+/// `kanegen::looped::LOOPED_FROM`).
 mod nlink_large {
     use super::*;
     type Args<const N: usize> = (f64, [f64; N], [f64; N], [f64; 4], [f64; 0], [f64; 1]);
@@ -150,6 +153,9 @@ mod nlink_large {
     udot!(kanegen_udot_32, nlink_cart_32, 33);
     udot!(kanegen_udot_48, nlink_cart_48, 49);
     udot!(kanegen_udot_64, nlink_cart_64, 65);
+    udot!(udot_looped_32, nlink_cart_32_looped, 33);
+    udot!(udot_looped_48, nlink_cart_48_looped, 49);
+    udot!(udot_looped_64, nlink_cart_64_looped, 65);
     udot!(udot_looped_8, nlink_cart_8_looped, 9);
     udot!(udot_looped_12, nlink_cart_12_looped, 13);
     udot!(udot_looped_16, nlink_cart_16_looped, 17);

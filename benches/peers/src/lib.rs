@@ -84,8 +84,9 @@ pub mod kanegen {
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_16.rs"));
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_24.rs"));
     include!(concat!(env!("OUT_DIR"), "/kanegen_mga_runtime.rs"));
-    // the large members (looped `udot`: `kanegen::looped`), and members
-    // below its threshold switched to it, for comparison
+    // the large members (`udot` by the articulated-body recursion:
+    // `kanegen::mechanics::recursive`), and members switched to the looped
+    // `udot` (`kanegen::looped`), for comparison
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_32.rs"));
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_48.rs"));
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_64.rs"));
@@ -93,14 +94,18 @@ pub mod kanegen {
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_12_looped.rs"));
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_16_looped.rs"));
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_24_looped.rs"));
+    include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_32_looped.rs"));
+    include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_48_looped.rs"));
+    include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_64_looped.rs"));
 }
 
-/// The large n-link members (kernels in [`kanegen`], `udot` looped).
+/// The large n-link members (kernels in [`kanegen`], `udot` by the
+/// articulated-body recursion).
 pub const LARGE_NS: [usize; 3] = [32, 48, 64];
 
-/// The members that also have the looped `udot` below its threshold
+/// The members that also have the looped `udot`
 /// (`kanegen::nlink_cart_<n>_looped`).
-pub const LOOPED_NS: [usize; 4] = [8, 12, 16, 24];
+pub const LOOPED_NS: [usize; 7] = [8, 12, 16, 24, 32, 48, 64];
 
 /// SymPy-printed Rust (`gen/sympy/<model>.rs`): `mass_matrix`, `forcing`,
 /// `qdot` of each model.

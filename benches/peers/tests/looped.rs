@@ -1,11 +1,14 @@
-//! The looped `udot` (`kanegen::looped`: M and f straight-line, then
-//! `real::ldlt_solve`) computes what the unrolled symbolic LDLᵀ computes —
-//! the n-link carts n = 8…24 switched to it (`nlink_cart_<n>_looped`)
-//! against the same members' unrolled `udot` — and, at n = 32, 48, 64
-//! where only the looped form exists, M⁻¹ f by `nalgebra`'s LU over
-//! kanegen's own M and f (`lu.rs`); 1000 seeded random states each, to
-//! 1e-10 relative through `kanegen-compare`. A singular M is the unrolled
-//! kernels' `NonPositivePivot` error, at the same index, and a NaN fails.
+//! The two large-system forms of `udot` compute what the unrolled symbolic
+//! LDLᵀ computes. The looped `udot` (`kanegen::looped`: M and f
+//! straight-line, then `real::ldlt_solve`): the n-link carts n = 8…24
+//! switched to it (`nlink_cart_<n>_looped`) against the same members'
+//! unrolled `udot`, and at n = 32, 48, 64 against M⁻¹ f by `nalgebra`'s LU
+//! over kanegen's own M and f (`lu.rs`). The articulated-body recursion
+//! (`kanegen::mechanics::recursive`, the large members' own `udot`): at
+//! n = 32, 48, 64 against the looped `udot` and against the LU. 1000 seeded
+//! random states each, to 1e-10 relative through `kanegen-compare`. A
+//! singular M is the `NonPositivePivot` error (the looped form at the
+//! unrolled kernels' index), and a NaN fails.
 
 use kanegen_compare::{Comparison, Space};
 use kanegen_peers::kanegen as kg;
@@ -127,9 +130,32 @@ macro_rules! looped_equals_lu {
     };
 }
 
-looped_equals_lu!(looped_equals_lu_32, nlink_cart_32, 33);
-looped_equals_lu!(looped_equals_lu_48, nlink_cart_48, 49);
-looped_equals_lu!(looped_equals_lu_64, nlink_cart_64, 65);
+looped_equals_lu!(looped_equals_lu_32, nlink_cart_32_looped, 33);
+looped_equals_lu!(looped_equals_lu_48, nlink_cart_48_looped, 49);
+looped_equals_lu!(looped_equals_lu_64, nlink_cart_64_looped, 65);
+// the recursion (the large members' own `udot`) against nalgebra's LU
+looped_equals_lu!(recursive_equals_lu_32, nlink_cart_32, 33);
+looped_equals_lu!(recursive_equals_lu_48, nlink_cart_48, 49);
+looped_equals_lu!(recursive_equals_lu_64, nlink_cart_64, 65);
+// and against the looped solve of the same member
+looped_equals_unrolled!(
+    recursive_equals_looped_32,
+    nlink_cart_32,
+    nlink_cart_32_looped,
+    33
+);
+looped_equals_unrolled!(
+    recursive_equals_looped_48,
+    nlink_cart_48,
+    nlink_cart_48_looped,
+    49
+);
+looped_equals_unrolled!(
+    recursive_equals_looped_64,
+    nlink_cart_64,
+    nlink_cart_64_looped,
+    65
+);
 
 #[test]
 fn a_singular_mass_matrix_is_the_unrolled_pivot_error() {
@@ -147,28 +173,46 @@ fn a_singular_mass_matrix_is_the_unrolled_pivot_error() {
     );
     let (q, u) = ([0.3; 65], [0.1; 65]);
     assert_eq!(
-        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
+        kg::nlink_cart_64_looped::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
         Some(want)
+    );
+    // the recursion: the tip's pivot D = 0 makes every pivot towards the
+    // root NaN, so the first speed's (the cart's) is reported
+    let first = KernelError::NonPositivePivot { index: 0 };
+    assert_eq!(
+        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
+        Some(first)
     );
     // and in f32
     let pf = [2.0f32, 0.0, 0.4, 9.81];
     assert_eq!(
-        kg::nlink_cart_64::udot::<f32>(0.0, &[0.3; 65], &[0.1; 65], &pf, &[], &[1.0]).err(),
+        kg::nlink_cart_64_looped::udot::<f32>(0.0, &[0.3; 65], &[0.1; 65], &pf, &[], &[1.0]).err(),
         Some(want)
+    );
+    assert_eq!(
+        kg::nlink_cart_64::udot::<f32>(0.0, &[0.3; 65], &[0.1; 65], &pf, &[], &[1.0]).err(),
+        Some(first)
     );
     // no cart mass either: pivot 0
     let p = [0.0, 0.0, 0.4, 9.81];
     assert_eq!(
+        kg::nlink_cart_64_looped::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
+        Some(first)
+    );
+    assert_eq!(
         kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
-        Some(KernelError::NonPositivePivot { index: 0 })
+        Some(first)
     );
     // two links folded onto each other are not singular (point masses at
     // distinct joints): the kernel returns Ok there
     let mut q = [0.0; 65];
     q[2] = q[1];
-    assert!(
-        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &[2.0, 0.5, 0.4, 9.81], &[], &[1.0]).is_ok()
-    );
+    for udot in [
+        kg::nlink_cart_64::udot::<f64>,
+        kg::nlink_cart_64_looped::udot::<f64>,
+    ] {
+        assert!(udot(0.0, &q, &u, &[2.0, 0.5, 0.4, 9.81], &[], &[1.0]).is_ok());
+    }
 }
 
 #[test]
@@ -176,7 +220,10 @@ fn a_nan_state_fails_the_pivot_guard() {
     let mut q = [0.3; 33];
     q[5] = f64::NAN;
     let p = [2.0, 0.5, 0.4, 9.81];
-    let got = kg::nlink_cart_32::udot::<f64>(0.0, &q, &[0.1; 33], &p, &[], &[1.0]);
+    let got = kg::nlink_cart_32_looped::udot::<f64>(0.0, &q, &[0.1; 33], &p, &[], &[1.0]);
     // row 5 of M (cos(q₅ − qⱼ)) is NaN: pivots 0…4 pass, pivot 5 fails
     assert_eq!(got.err(), Some(KernelError::NonPositivePivot { index: 5 }));
+    // the recursion: joint 5's D is NaN, and so every D towards the root
+    let got = kg::nlink_cart_32::udot::<f64>(0.0, &q, &[0.1; 33], &p, &[], &[1.0]);
+    assert_eq!(got.err(), Some(KernelError::NonPositivePivot { index: 0 }));
 }

@@ -12,8 +12,10 @@
 //! - `udot`: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the
 //!   structure of M, `Err` on a non-positive pivot; for a model of at
 //!   least [`crate::looped::LOOPED_FROM`] speeds that needs u̇ only
-//!   numerically (no Jacobians, constraint forces or impulses), M and f
-//!   then a looped LDLᵀ ([`crate::looped`]), with the same errors;
+//!   numerically (no Jacobians, constraint forces or impulses), the
+//!   articulated-body recursion if the model is a tree of particles on
+//!   one-speed joints ([`super::recursive`], O(n) code), else M and f then
+//!   a looped LDLᵀ ([`crate::looped`]), with the same errors;
 //! - `dependent_speeds` (with constraints), `constraint_forces` (with
 //!   auxiliary speeds), `configuration_residuals` (with holonomic
 //!   constraints), `outputs` (with declared outputs);
@@ -71,7 +73,8 @@ pub struct Derived {
     impulse_response: Vec<Expr>,
     mass_rates: Vec<Expr>,
     /// The symbolic LDLᵀ of M; `None` for the looped solve
-    /// ([`crate::looped`]), whose `udot` is then empty.
+    /// ([`crate::looped`]), whose `udot` is then empty, and for the
+    /// articulated-body recursion ([`super::recursive`]), whose `udot` is not.
     factors: Option<Ldlt>,
     udot: Vec<Expr>,
     constraint_guards: Vec<Expr>,
@@ -180,6 +183,18 @@ impl System {
         let jacobians = self.jacobians;
         let n = eqs.speeds.len();
         let nq = self.q.len();
+        // a large model whose u̇ is needed only numerically gets no symbolic
+        // LDLᵀ: the order-n recursion if it is a tree of particles on
+        // one-speed joints (`super::recursive`), else the looped solve
+        let large = n >= crate::looped::LOOPED_FROM
+            && !jacobians
+            && eqs.impulse.is_none()
+            && eqs.constraint_forces.is_empty();
+        let tree = if large {
+            self.recursive_udot().ok()
+        } else {
+            None
+        };
         let c = &mut self.ctx;
 
         // bake parameters into everything at once
@@ -229,13 +244,8 @@ impl System {
         let mass_rates = take(eqs.mass_rates.len());
 
         let m: Vec<Vec<Expr>> = m_flat.chunks(n.max(1)).map(|r| r.to_vec()).collect();
-        // a large model whose u̇ is needed only numerically gets the looped
-        // solve (`crate::looped`): no symbolic LDLᵀ at all
-        let looped = n >= crate::looped::LOOPED_FROM
-            && !jacobians
-            && eqs.impulse.is_none()
-            && forces_in_udot.is_empty();
-        let (factors, udot) = if looped {
+        let tree = tree.map(|t| (c.subst_many(&t.udot, &bake), c.subst_many(&t.pivots, &bake)));
+        let (factors, udot) = if large {
             // an identically zero diagonal entry: `udot` could never
             // return `Ok` (the loop's pivot k ≤ Mₖₖ)
             if let Some(j) = (0..n).position(|j| c.is_zero(m[j][j])) {
@@ -246,7 +256,7 @@ impl System {
                      and inertia, or choose other speeds"
                 )));
             }
-            (None, vec![])
+            (None, tree.as_ref().map_or(vec![], |t| t.0.clone()))
         } else {
             let factors = Ldlt::factor(c, &m);
             let udot = factors.solve(c, &f);
@@ -282,6 +292,10 @@ impl System {
         let mut udot_guards = constraint_guards.clone();
         if let Some(factors) = &factors {
             udot_guards.extend(factors.pivot_guards(c, &m));
+        }
+        // the recursion's pivots D, in the order of the speeds (D > 0)
+        if let Some((_, pivots)) = &tree {
+            udot_guards.extend(pivots);
         }
 
         let udot_map: HashMap<Symbol, Expr> =
@@ -330,7 +344,8 @@ impl System {
         } else {
             (vec![], vec![])
         };
-        let looped = d.factors.is_none();
+        let looped = d.factors.is_none() && d.udot.is_empty();
+        let recursive = d.factors.is_none() && !d.udot.is_empty();
         let Derived {
             eqs,
             m_flat,
@@ -401,11 +416,40 @@ impl System {
         let jac_input_guards = guarded(c, &jac_inputs, &udot_guards, kin);
         let singular_doc = singular_doc(c, constraint_guards.len(), &kinematic_denominators);
         let guard_doc = format!("`Err(NonPositivePivot {{ index }})` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).{singular_doc}");
+        let udot_doc = if recursive {
+            format!("u̇ = M⁻¹ f by the articulated-body recursion over the tree of particles, O(n) straight-line code (`kanegen::mechanics::recursive`). `Err(NonPositivePivot {{ index }})` if the recursion's pivot D of the joint speed `index` moves is not > 0 (the first such speed in speed order: a failed pivot makes the pivots of the joints nearer the root NaN).{singular_doc}")
+        } else {
+            format!(
+                "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. {guard_doc}"
+            )
+        };
         let mut kernels = vec![
-            kernel("mass_matrix", "Mass matrix M(q, t) of Kane's equations M u̇ = f (row-major, symmetric).", Shape::Matrix(n, n), m_flat, vec![]),
-            kernel("forcing", "Forcing f(q, u, t) of Kane's equations M u̇ = f.", Shape::Vector(n), f, vec![]),
-            kernel("qdot", &if qdot_guards.is_empty() { "Kinematic differential equations q̇ = W(q, t) u + w(q, t).".to_string() } else { format!("Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator:{singular_doc}") }, Shape::Vector(nq), qd, qdot_guards),
-            kernel("udot", &format!("u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. {guard_doc}"), Shape::Vector(n), udot, udot_guards_k),
+            kernel(
+                "mass_matrix",
+                "Mass matrix M(q, t) of Kane's equations M u̇ = f (row-major, symmetric).",
+                Shape::Matrix(n, n),
+                m_flat,
+                vec![],
+            ),
+            kernel(
+                "forcing",
+                "Forcing f(q, u, t) of Kane's equations M u̇ = f.",
+                Shape::Vector(n),
+                f,
+                vec![],
+            ),
+            kernel(
+                "qdot",
+                &if qdot_guards.is_empty() {
+                    "Kinematic differential equations q̇ = W(q, t) u + w(q, t).".to_string()
+                } else {
+                    format!("Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator:{singular_doc}")
+                },
+                Shape::Vector(nq),
+                qd,
+                qdot_guards,
+            ),
+            kernel("udot", &udot_doc, Shape::Vector(n), udot, udot_guards_k),
         ];
         if looped {
             let (m_out, f_out) = (kernels[0].outputs.clone(), kernels[1].outputs.clone());
