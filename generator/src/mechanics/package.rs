@@ -190,11 +190,6 @@ impl System {
             && !jacobians
             && eqs.impulse.is_none()
             && eqs.constraint_forces.is_empty();
-        let tree = if large {
-            self.recursive_udot().ok()
-        } else {
-            None
-        };
         let c = &mut self.ctx;
 
         // bake parameters into everything at once
@@ -244,6 +239,14 @@ impl System {
         let mass_rates = take(eqs.mass_rates.len());
 
         let m: Vec<Vec<Expr>> = m_flat.chunks(n.max(1)).map(|r| r.to_vec()).collect();
+        // (after M and f are built: the recursion's nodes come after theirs
+        // in the arena, so M's and f's kernels are those of the looped form)
+        let tree = if large {
+            self.recursive_udot().ok()
+        } else {
+            None
+        };
+        let c = &mut self.ctx;
         let tree = tree.map(|t| (c.subst_many(&t.udot, &bake), c.subst_many(&t.pivots, &bake)));
         let (factors, udot) = if large {
             // an identically zero diagonal entry: `udot` could never
