@@ -93,6 +93,15 @@ struct TreeNode {
 
 type Mat3 = [[Expr; 3]; 3];
 
+/// What the forward pass needs of a joint: U = Iᴬs, D = sᵀU, D⁻¹, 𝓊.
+#[derive(Clone, Copy)]
+struct Joint {
+    u: [Expr; 3],
+    d: Expr,
+    dinv: Expr,
+    script_u: Expr,
+}
+
 fn dot(c: &mut Context, a: &[Expr; 3], b: &[Expr; 3]) -> Expr {
     let t: Vec<Expr> = (0..3).map(|i| c.mul(a[i], b[i])).collect();
     c.add_all(t)
@@ -302,7 +311,7 @@ impl System {
             .collect();
         let mut bias: Vec<[Expr; 3]> = nodes.iter().map(|nd| nd.force.map(|f| c.neg(f))).collect();
         // per joint: U, D, D⁻¹, 𝓊
-        let mut joint: Vec<Option<([Expr; 3], Expr, Expr, Expr)>> = vec![None; n];
+        let mut joint: Vec<Option<Joint>> = vec![None; n];
         for i in (1..n).rev() {
             let nd = &nodes[i];
             let (ia, pa) = (inertia[i], bias[i]);
@@ -313,7 +322,12 @@ impl System {
                     let sp = dot(c, &s, &pa);
                     let script_u = c.neg(sp);
                     let dinv = c.powi(d, -1);
-                    joint[i] = Some((u, d, dinv, script_u));
+                    joint[i] = Some(Joint {
+                        u,
+                        d,
+                        dinv,
+                        script_u,
+                    });
                     let mut up = [[zero; 3]; 3];
                     for r in 0..3 {
                         for k in 0..3 {
@@ -357,7 +371,15 @@ impl System {
             let parent = nd.parent.map_or([zero; 3], |p| acc[p]);
             let a1: [Expr; 3] = std::array::from_fn(|r| c.add(parent[r], nd.c[r]));
             acc[i] = match (nd.speed, joint[i]) {
-                (Some((k, s)), Some((u, d, dinv, script_u))) => {
+                (
+                    Some((k, s)),
+                    Some(Joint {
+                        u,
+                        d,
+                        dinv,
+                        script_u,
+                    }),
+                ) => {
                     let ua = dot(c, &u, &a1);
                     let r = c.sub(script_u, ua);
                     udot[k] = c.mul(dinv, r);
