@@ -7,7 +7,7 @@
 //! Input and output orderings are the constants below and `generated/manifests/helicopter.json`.
 #![allow(non_snake_case)]
 use crate::real::Real;
-/// Position (N: north, east, down), 3-2-1 Euler angles, tip-path-plane flapping (hub-body) (indices into the `q` array).
+/// Coordinates, then the rotor `main`'s tip-path-plane flapping (hub-body) (indices into the `q` array).
 pub mod q {
     /// `x` [m]
     pub const X: usize = 0;
@@ -30,7 +30,7 @@ pub mod q {
     /// Number of entries.
     pub const LEN: usize = 9;
 }
-/// Body-axis velocity and rates, flapping rates (indices into the `u` array).
+/// Speeds, then the flapping rates (indices into the `u` array).
 pub mod u {
     /// `u` [m/s]
     pub const U: usize = 0;
@@ -53,7 +53,7 @@ pub mod u {
     /// Number of entries.
     pub const LEN: usize = 9;
 }
-/// Helicopter parameters (kanegen_rotor_data) (indices into the `params` array).
+/// Parameters (indices into the `params` array).
 pub mod params {
     /// `m` [kg]
     pub const M: usize = 0;
@@ -142,7 +142,7 @@ pub mod params {
     /// Number of entries.
     pub const LEN: usize = 42;
 }
-/// Controls (indices into the `inputs` array).
+/// Inputs (indices into the `inputs` array).
 pub mod inputs {
     /// `theta0` [rad]
     pub const THETA0: usize = 0;
@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "682babb303131b48",
+    declaration_hash: "1c92b03876704056",
     n_q: 9,
     n_u: 9,
     n_params: 42,
@@ -212,7 +212,7 @@ pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels
     rhs_f32: Some(rhs_slices::<f32>),
     lacks: &[],
 };
-/// M of M u̇ = f (row-major, constant, not symmetric: the airframe's Kane mass matrix and the rotor's inertial couplings).
+/// M of M u̇ = f (row-major, constant, not symmetric: the vehicle's Kane mass matrix and the rotor's inertial couplings).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn mass_matrix<T: Real>(
     _q: &[T; 9],
@@ -224,15 +224,15 @@ pub fn mass_matrix<T: Real>(
     _, _, _, i_s, x_h, y_h, z_h, teeter, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _,
     _] = *params;
     let t0 = -Ixz;
-    let t1 = T::lit(1.0) / Omega;
-    let t2 = t1 * t1;
-    let t3 = i_s.sin();
-    let t4 = i_s.cos();
+    let t1 = i_s.cos();
+    let t2 = i_s.sin();
+    let t3 = T::lit(1.0) / Omega;
+    let t4 = t3 * t3;
     let t5 = -teeter + T::lit(1.0);
     let t6 = Nb * M_beta;
     let t7 = t6 * y_h;
     let t8 = T::lit(1.0) / I_beta;
-    let t9 = R * t2 * t8 * epsilon * M_beta;
+    let t9 = R * t4 * t8 * epsilon * M_beta;
     let t10 = Nb * R * epsilon * M_beta;
     let t11 = t8 * M_beta;
     let t12 = t11 * y_h;
@@ -245,7 +245,7 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t6 * t3,
+            t6 * t2,
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -267,7 +267,7 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t6 * t4),
+            -(t6 * t1),
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -278,9 +278,9 @@ pub fn mass_matrix<T: Real>(
             Ixx,
             T::lit(0.0),
             t0,
-            -(t7 * t4),
+            -(t7 * t1),
             T::lit(0.0),
-            T::lit(0.5) * (t10 * t4),
+            T::lit(0.5) * (t10 * t1),
         ],
         [
             T::lit(0.0),
@@ -289,7 +289,7 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             Iyy,
             T::lit(0.0),
-            t6 * z_h * t3 + t6 * x_h * t4,
+            t6 * z_h * t2 + t6 * x_h * t1,
             T::lit(0.5) * t10,
             T::lit(0.0),
         ],
@@ -300,17 +300,17 @@ pub fn mass_matrix<T: Real>(
             t0,
             T::lit(0.0),
             Izz,
-            -(t7 * t3),
+            -(t7 * t2),
             T::lit(0.0),
-            T::lit(0.5) * (t10 * t3),
+            T::lit(0.5) * (t10 * t2),
         ],
         [
-            t11 * t3 * t5,
+            t11 * t2 * t5,
             T::lit(0.0),
-            -(t11 * t4 * t5),
-            -(t12 * t4 * t5),
-            -(t11 * t5 * (-(x_h * t4) - z_h * t3)),
-            -(t12 * t3 * t5),
+            -(t11 * t1 * t5),
+            -(t12 * t1 * t5),
+            -(t11 * t5 * (-(x_h * t1) - z_h * t2)),
+            -(t12 * t2 * t5),
             T::lit(1.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -320,7 +320,7 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t13 * (t2 + t9),
+            t13 * (t4 + t9),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -330,9 +330,9 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t13 * (t2 * t4 + t9 * t4),
+            t13 * (t4 * t1 + t9 * t1),
             T::lit(0.0),
-            t13 * (t2 * t3 + t9 * t3),
+            t13 * (t4 * t2 + t9 * t2),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -357,979 +357,1000 @@ pub fn forcing<T: Real>(
     let t0 = theta.cos();
     let t1 = theta.sin();
     let t2 = phi.cos();
-    let t3 = m * g;
-    let t4 = t3 * t0;
-    let t5 = w * q_2;
-    let t6 = v * r;
-    let t7 = v * p;
-    let t8 = u_2 * q_2;
-    let t9 = p * Ixx - r * Ixz;
-    let t10 = r * Izz - p * Ixz;
-    let t11 = i_s.sin();
-    let t12 = i_s.cos();
-    let t13 = q_2 * z_h;
-    let t14 = r * y_h;
-    let t15 = r * x_h;
-    let t16 = p * z_h;
-    let t17 = t15 - t16;
-    let t18 = p * y_h;
-    let t19 = q_2 * x_h;
-    let t20 = u_2 + t13 - t14;
-    let t21 = v + t15 - t16;
-    let t22 = w + t18 - t19;
-    let t23 = t12 * t20 + t11 * t22;
-    let t24 = t12 * t22 - t11 * t20;
-    let t25 = T::lit(1.0) / R;
-    let t26 = T::lit(1.0) / Omega;
-    let t27 = p * t12 + r * t11;
-    let t28 = R * R;
-    let t29 = t28 * t28;
-    let t30 = T::lit(1.0) / I_beta;
-    let t31 = rho * t29;
-    let t32 = t31 * a * chord * t30;
-    let t33 = R * t28;
-    let t34 = rho * t33;
-    let t35 = t34 * t26;
-    let t36 = t35 * a * chord * t30;
-    let t37 = t36 * epsilon;
-    let t38 = t37 * t23;
-    let t39 = t38 * theta0;
-    let t40 = q_2 * R * t26 * t30 * epsilon * M_beta;
-    let t41 = R * t26 * t30 * epsilon * M_beta;
-    let t42 = t41 * t27;
-    let t43 = q_2 * rho;
-    let t44 = t43 * t29;
-    let t45 = t44 * t26 * a * chord * t30;
-    let t46 = t31 * t26 * a * chord * t30;
-    let t47 = t46 * t27;
-    let t48 = t32 * B1s;
-    let t49 = t32 * A1s;
-    let t50 = t32 * theta_t;
-    let t51 = t32 * theta0;
-    let t52 = t25 * t25;
-    let t53 = t26 * t26;
-    let t54 = t21 * t21;
-    let t55 = t52 * t53;
-    let t56 = rho * t28 * t53;
-    let t57 = t56 * a * chord * t30;
-    let t58 = t57 * t54;
-    let t59 = t57 * theta_t;
-    let t60 = t59 * t54;
-    let t61 = t58 * theta0;
-    let t62 = t34 * t53 * a * chord * t30;
-    let t63 = t62 * t23 * t27;
-    let t64 = t36 * t23;
-    let t65 = t64 * B1s;
-    let t66 = t36 * theta_t;
-    let t67 = t66 * t23;
-    let t68 = t64 * theta0;
-    let t69 = t23 * t23;
-    let t70 = t57 * t69;
-    let t71 = t59 * t69;
-    let t72 = t70 * theta0;
-    let t73 = t45 * epsilon;
-    let t74 = t46 * epsilon;
-    let t75 = t74 * t27;
-    let t76 = t32 * epsilon;
-    let t77 = t76 * B1s;
-    let t78 = t76 * A1s;
-    let t79 = t76 * theta_t;
-    let t80 = t57 * epsilon;
-    let t81 = t80 * t54;
-    let t82 = t81 * B1s;
-    let t83 = t81 * A1s;
-    let t84 = t80 * theta_t;
-    let t85 = t81 * theta0;
-    let t86 = t62 * epsilon;
-    let t87 = t37 * theta_t;
-    let t88 = t87 * t23;
-    let t89 = t80 * t69;
-    let t90 = t89 * B1s;
-    let t91 = t89 * A1s;
-    let t92 = t89 * theta0;
-    let t93 = epsilon * epsilon;
-    let t94 = t57 * t93;
-    let t95 = t94 * t54;
-    let t96 = t95 * B1s;
-    let t97 = t95 * A1s;
-    let t98 = t94 * t69;
-    let t99 = t98 * B1s;
-    let t100 = t98 * A1s;
-    let t101 = epsilon * t93;
-    let t102 = t57 * t101 * theta_t;
-    let t103 = t62 * t101;
-    let t104 = t103 * t23 * t27;
-    let t105 = t36 * t101;
-    let t106 = t105 * t23;
-    let t107 = t106 * theta0;
-    let t108 = t93 * t93;
-    let t109 = t45 * t108;
-    let t110 = t46 * t108;
-    let t111 = t110 * t27;
-    let t112 = t32 * t108;
-    let t113 = t112 * B1s;
-    let t114 = t112 * A1s;
-    let t115 = t36 * t108 * theta_t;
-    let t116 = t115 * t23;
-    let t117 = epsilon * t108;
-    let t118 = t53 * t30;
-    let t119 = t118 * K_beta;
-    let t120 = t119 * b1;
-    let t121 = t119 * a1;
-    let t122 = R * t30 * epsilon * M_beta;
-    let t123 = t122 * b1;
-    let t124 = t122 * a1;
-    let t125 = t46 * a0_dot;
-    let t126 = t32 * K1;
-    let t127 = t126 * a0;
-    let t128 = t126 * b1;
-    let t129 = t126 * a1;
-    let t130 = t57 * K1;
-    let t131 = t130 * a0;
-    let t132 = t131 * t69;
-    let t133 = t130 * b1;
-    let t134 = t130 * a1;
-    let t135 = t74 * a0_dot;
-    let t136 = t76 * K1;
-    let t137 = t136 * a0;
-    let t138 = t136 * b1;
-    let t139 = t136 * a1;
-    let t140 = t80 * K1;
-    let t141 = t140 * a0;
-    let t142 = t141 * t69;
-    let t143 = t140 * b1;
-    let t144 = t143 * t69;
-    let t145 = t140 * a1;
-    let t146 = t145 * t69;
-    let t147 = t46 * t93;
-    let t148 = t94 * K1;
-    let t149 = t148 * a0;
-    let t150 = t148 * b1;
-    let t151 = t150 * t69;
-    let t152 = t148 * a1;
-    let t153 = t152 * t69;
-    let t154 = t110 * a0_dot;
-    let t155 = t112 * K1;
-    let t156 = t155 * b1;
-    let t157 = t155 * a1;
-    let t158 = t57 * b1;
-    let t159 = t158 * t54;
-    let t160 = t57 * a1;
-    let t161 = t160 * t54;
-    let t162 = t62 * a0_dot;
-    let t163 = t162 * t23;
-    let t164 = t36 * a0;
-    let t165 = t164 * t23;
-    let t166 = t158 * t69;
-    let t167 = t160 * t69;
-    let t168 = t131 * t54;
-    let t169 = t36 * K1;
-    let t170 = t169 * a0;
-    let t171 = t170 * t23;
-    let t172 = t169 * b1 * t23;
-    let t173 = t80 * b1;
-    let t174 = t173 * t54;
-    let t175 = t80 * a1;
-    let t176 = t175 * t54;
-    let t177 = t86 * a0_dot;
-    let t178 = t177 * t23;
-    let t179 = t37 * a0;
-    let t180 = t179 * t23;
-    let t181 = t37 * a1;
-    let t182 = t181 * t23;
-    let t183 = t173 * t69;
-    let t184 = t175 * t69;
-    let t185 = t141 * t54;
-    let t186 = t143 * t54;
-    let t187 = t145 * t54;
-    let t188 = t37 * K1;
-    let t189 = t188 * a0;
-    let t190 = t189 * t23;
-    let t191 = t94 * b1;
-    let t192 = t191 * t54;
-    let t193 = t94 * a1;
-    let t194 = t193 * t54;
-    let t195 = t62 * t93;
-    let t196 = t195 * a0_dot;
-    let t197 = t196 * t23;
-    let t198 = t191 * t69;
-    let t199 = t193 * t69;
-    let t200 = t150 * t54;
-    let t201 = t152 * t54;
-    let t202 = t103 * a0_dot;
-    let t203 = t202 * t23;
-    let t204 = t105 * a0;
-    let t205 = t204 * t23;
-    let t206 = t105 * a1 * t23;
-    let t207 = t105 * K1;
-    let t208 = t207 * a0;
-    let t209 = t208 * t23;
-    let t210 = t62 * b1_dot;
-    let t211 = t210 * t23;
-    let t212 = t86 * b1_dot;
-    let t213 = t212 * t23;
-    let t214 = t195 * b1_dot;
-    let t215 = t214 * t23;
-    let t216 = t103 * b1_dot * t23;
-    let t217 = t36 * t93;
-    let t218 = t217 * a1;
-    let t219 = t218 * t23;
-    let t220 = t37 * t21;
-    let t221 = t43 * t33 * t53 * a * chord * t30;
-    let t222 = t221 * t21;
-    let t223 = t36 * t21;
-    let t224 = t223 * A1s;
-    let t225 = t221 * t101;
-    let t226 = t225 * t21;
-    let t227 = t105 * t21;
-    let t228 = t169 * a1;
-    let t229 = t228 * t21;
-    let t230 = t37 * b1;
-    let t231 = t230 * t21;
-    let t232 = t188 * a1;
-    let t233 = t105 * b1 * t21;
-    let t234 = t217 * b1;
-    let t235 = t234 * t21;
-    let t236 = t62 * a1_dot;
-    let t237 = t236 * t21;
-    let t238 = t86 * a1_dot;
-    let t239 = t238 * t21;
-    let t240 = t195 * a1_dot;
-    let t241 = t240 * t21;
-    let t242 = t103 * a1_dot * t21;
-    let t243 = t32 * b1;
-    let t244 = t76 * b1;
-    let t245 = t32 * t93;
-    let t246 = t245 * b1;
-    let t247 = t112 * b1;
-    let t248 = t46 * a1_dot;
-    let t249 = t74 * a1_dot;
-    let t250 = t147 * a1_dot;
-    let t251 = t110 * a1_dot;
-    let t252 = t80 * t21 * t23;
-    let t253 = t66 * t21;
-    let t254 = t223 * theta0;
-    let t255 = t57 * t21 * t23;
-    let t256 = t87 * t21;
-    let t257 = t220 * theta0;
-    let t258 = t94 * t21 * t23;
-    let t259 = t258 * B1s;
-    let t260 = t227 * theta0;
-    let t261 = t115 * t21;
-    let t262 = t160 * t21 * t23;
-    let t263 = t175 * t21 * t23;
-    let t264 = t193 * t21 * t23;
-    let t265 = t143 * t21 * t23;
-    let t266 = t162 * t21;
-    let t267 = t170 * t21;
-    let t268 = t177 * t21;
-    let t269 = t189 * t21;
-    let t270 = t196 * t21;
-    let t271 = t150 * t21 * t23;
-    let t272 = t202 * t21;
-    let t273 = t208 * t21;
-    let t274 = t46 * b1_dot;
-    let t275 = t74 * b1_dot;
-    let t276 = t147 * b1_dot;
-    let t277 = t110 * b1_dot;
-    let t278 = t32 * a1;
-    let t279 = t76 * a1;
-    let t280 = t245 * a1;
-    let t281 = t112 * a1;
-    let t282 = t252 * A1s;
-    let t283 = t258 * A1s;
-    let t284 = t158 * t21 * t23;
-    let t285 = t173 * t21 * t23;
-    let t286 = t191 * t21 * t23;
-    let t287 = t145 * t21 * t23;
-    let t288 = t164 * t21;
-    let t289 = t179 * t21;
-    let t290 = t152 * t21 * t23;
-    let t291 = t204 * t21;
-    let t292 = t94 * theta_t;
-    let t293 = t195 * t23 * t27;
-    let t294 = t217 * t23;
-    let t295 = t294 * B1s;
-    let t296 = t32 * t101;
-    let t297 = t296 * theta0;
-    let t298 = t112 * theta_t;
-    let t299 = t217 * K1;
-    let t300 = t299 * b1 * t23;
-    let t301 = t46 * t101;
-    let t302 = t301 * a0_dot;
-    let t303 = t296 * K1 * a0;
-    let t304 = t221 * t93;
-    let t305 = t304 * t21;
-    let t306 = t217 * t21;
-    let t307 = t306 * A1s;
-    let t308 = t299 * a1 * t21;
-    let t309 = t46 * theta_t;
-    let t310 = t221 * t23;
-    let t311 = t35 * chord * t30;
-    let t312 = t311 * delta;
-    let t313 = t304 * t23;
-    let t314 = t311 * t93 * delta;
-    let t315 = t110 * theta_t;
-    let t316 = t74 * theta_t;
-    let t317 = t221 * b1;
-    let t318 = t62 * K1;
-    let t319 = t318 * b1;
-    let t320 = t230 * t23;
-    let t321 = t304 * b1;
-    let t322 = t234 * t23;
-    let t323 = t195 * K1;
-    let t324 = t323 * b1;
-    let t325 = t319 * b1_dot;
-    let t326 = t86 * K1;
-    let t327 = t326 * b1;
-    let t328 = t327 * b1_dot;
-    let t329 = t324 * b1_dot;
-    let t330 = b1 * b1;
-    let t331 = t37 * t330;
-    let t332 = t217 * t330;
-    let t333 = t236 * t23;
-    let t334 = t238 * t23;
-    let t335 = t240 * t23;
-    let t336 = t62 * b1;
-    let t337 = t336 * a1_dot;
-    let t338 = t86 * b1;
-    let t339 = t338 * a1_dot;
-    let t340 = t195 * b1;
-    let t341 = t340 * a1_dot;
-    let t342 = t59 * a1;
-    let t343 = t62 * a1;
-    let t344 = t36 * a1;
-    let t345 = t344 * t23;
-    let t346 = t221 * K1;
-    let t347 = t346 * a1;
-    let t348 = t292 * a1;
-    let t349 = t195 * a1;
-    let t350 = t304 * K1;
-    let t351 = t350 * a1;
-    let t352 = t343 * b1_dot;
-    let t353 = t86 * a1;
-    let t354 = t353 * b1_dot;
-    let t355 = t349 * b1_dot;
-    let t356 = t228 * b1;
-    let t357 = t232 * b1;
-    let t358 = t318 * a1;
-    let t359 = t358 * a1_dot;
-    let t360 = t326 * a1;
-    let t361 = t360 * a1_dot;
-    let t362 = t323 * a1;
-    let t363 = t362 * a1_dot;
-    let t364 = a1 * a1;
-    let t365 = t37 * t364;
-    let t366 = t217 * t364;
-    let t367 = t31 * t53 * a * chord * t30;
-    let t368 = t367 * a0_dot;
-    let t369 = t62 * theta_t;
-    let t370 = t369 * a0_dot;
-    let t371 = t367 * epsilon;
-    let t372 = t371 * a0_dot;
-    let t373 = t86 * theta_t;
-    let t374 = t373 * a0_dot;
-    let t375 = t367 * t101 * a0_dot;
-    let t376 = t103 * theta_t * a0_dot;
-    let t377 = t367 * t93;
-    let t378 = t377 * a0_dot;
-    let t379 = t46 * K1;
-    let t380 = t379 * b1;
-    let t381 = t74 * K1;
-    let t382 = t381 * b1;
-    let t383 = t301 * K1;
-    let t384 = t46 * a1;
-    let t385 = t74 * a1;
-    let t386 = t147 * a1;
-    let t387 = t32 * a0;
-    let t388 = t57 * a0;
-    let t389 = t379 * a0;
-    let t390 = t80 * a0;
-    let t391 = t45 * t101;
-    let t392 = t296 * a0;
-    let t393 = t383 * a0;
-    let t394 = t381 * a0;
-    let t395 = t388 * b1;
-    let t396 = t76 * a0;
-    let t397 = t390 * b1;
-    let t398 = t46 * a0;
-    let t399 = t74 * a0;
-    let t400 = t301 * a0;
-    let t401 = t131 * a1;
-    let t402 = t141 * a1;
-    let t403 = t318 * a0;
-    let t404 = t403 * a0_dot;
-    let t405 = t326 * a0;
-    let t406 = t405 * a0_dot;
-    let t407 = t323 * a0 * a0_dot;
-    let t408 = a0 * a0;
-    let t409 = t36 * t408;
-    let t410 = t217 * t408;
-    let t411 = t62 * t21 * t27;
-    let t412 = t195 * t21 * t27;
-    let t413 = t210 * t21;
-    let t414 = t212 * t21;
-    let t415 = t214 * t21;
-    let t416 = t36 * b1;
-    let t417 = t416 * t21;
-    let t418 = t59 * b1;
-    let t419 = t346 * b1;
-    let t420 = t292 * b1;
-    let t421 = t350 * b1;
-    let t422 = t336 * b1_dot;
-    let t423 = t338 * b1_dot;
-    let t424 = t340 * b1_dot;
-    let t425 = t169 * t330;
-    let t426 = t188 * t330;
-    let t427 = t299 * t330;
-    let t428 = t319 * a1_dot;
-    let t429 = t327 * a1_dot;
-    let t430 = t324 * a1_dot;
-    let t431 = t221 * a1;
-    let t432 = t181 * t21;
-    let t433 = t304 * a1;
-    let t434 = t218 * t21;
-    let t435 = t358 * b1_dot;
-    let t436 = t360 * b1_dot;
-    let t437 = t362 * b1_dot;
-    let t438 = t344 * b1;
-    let t439 = t181 * b1;
-    let t440 = t343 * a1_dot;
-    let t441 = t353 * a1_dot;
-    let t442 = t349 * a1_dot;
-    let t443 = t169 * t364;
-    let t444 = t188 * t364;
-    let t445 = t299 * t364;
-    let t446 = t66 * a0;
-    let t447 = t388 * t21 * t23;
-    let t448 = t390 * t21 * t23;
-    let t449 = t217 * a0;
-    let t450 = t105 * theta_t * a0;
-    let t451 = t131 * b1;
-    let t452 = t141 * b1;
-    let t453 = t388 * a1;
-    let t454 = t390 * a1;
-    let t455 = t62 * a0;
+    let t3 = i_s.cos();
+    let t4 = i_s.sin();
+    let t5 = T::lit(1.0) / R_t;
+    let t6 = T::lit(1.0) / Omega_t;
+    let t7 = t5 * t6 * (z_t * p - v - x_t * r);
+    let t8 = u_2 + z_t * q_2;
+    let t9 = w - x_t * q_2;
+    let t10 = t5 * t5 * (t6 * t6) * (t8 * t8 + t9 * t9);
+    let t11 = theta_tr * (T::lit(0.5) * t10 + T::lit(0.3333333333333333));
+    let t12 = T::lit(0.5) * t7 + t11;
+    let t13 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t12 * t12))
+            + T::lit(0.0000000001))
+            .sqrt())
+        .sqrt();
+    let t14 = t7 - t13;
+    let t15 = T::lit(0.5) * t14 + t11;
+    let t16 = (t10 + t14 * t14).sqrt();
+    let t17 = sigma_t * a_t;
+    let t18 = (T::lit(0.25) * (t17 * t15 / t16) - t13)
+        / (T::lit(0.125) * (t17 / t16)
+            - T::lit(0.25) * (t17 * t14 * t15 / (t16 * (t16 * t16))) + T::lit(1.0));
+    let t19 = t14 - t18;
+    let t20 = t13 + t18;
+    let t21 = t11 - T::lit(0.5) * (t20 - t7);
+    let t22 = (t10 + t19 * t19).sqrt();
+    let t23 = (T::lit(0.25) * (t17 * t21 / t22) - t13 - t18)
+        / (T::lit(0.125) * (t17 / t22)
+            - T::lit(0.25) * (t17 * t19 * t21 / (t22 * (t22 * t22))) + T::lit(1.0));
+    let t24 = t19 - t23;
+    let t25 = t20 + t23;
+    let t26 = t11 - T::lit(0.5) * (t25 - t7);
+    let t27 = (t10 + t24 * t24).sqrt();
+    let t28 = (T::lit(0.25) * (t17 * t26 / t27) - t13 - t18 - t23)
+        / (T::lit(0.125) * (t17 / t27)
+            - T::lit(0.25) * (t17 * t24 * t26 / (t27 * (t27 * t27))) + T::lit(1.0));
+    let t29 = t24 - t28;
+    let t30 = t25 + t28;
+    let t31 = t11 - T::lit(0.5) * (t30 - t7);
+    let t32 = (t10 + t29 * t29).sqrt();
+    let t33 = (T::lit(0.25) * (t17 * t31 / t32) - t13 - t18 - t23 - t28)
+        / (T::lit(0.125) * (t17 / t32)
+            - T::lit(0.25) * (t17 * t29 * t31 / (t32 * (t32 * t32))) + T::lit(1.0));
+    let t34 = t29 - t33;
+    let t35 = t30 + t33;
+    let t36 = t11 - T::lit(0.5) * (t35 - t7);
+    let t37 = (t10 + t34 * t34).sqrt();
+    let t38 = (T::lit(0.25) * (t17 * t36 / t37) - t13 - t18 - t23 - t28 - t33)
+        / (T::lit(0.125) * (t17 / t37)
+            - T::lit(0.25) * (t17 * t34 * t36 / (t37 * (t37 * t37))) + T::lit(1.0));
+    let t39 = t34 - t38;
+    let t40 = t35 + t38;
+    let t41 = t11 - T::lit(0.5) * (t40 - t7);
+    let t42 = (t10 + t39 * t39).sqrt();
+    let t43 = (T::lit(0.25) * (t17 * t41 / t42) - t13 - t18 - t23 - t28 - t33 - t38)
+        / (T::lit(0.125) * (t17 / t42)
+            - T::lit(0.25) * (t17 * t39 * t41 / (t42 * (t42 * t42))) + T::lit(1.0));
+    let t44 = t39 - t43;
+    let t45 = t40 + t43;
+    let t46 = t11 - T::lit(0.5) * (t45 - t7);
+    let t47 = (t10 + t44 * t44).sqrt();
+    let t48 = (T::lit(0.25) * (t17 * t46 / t47) - t13 - t18 - t23 - t28 - t33 - t38
+        - t43)
+        / (T::lit(0.125) * (t17 / t47)
+            - T::lit(0.25) * (t17 * t44 * t46 / (t47 * (t47 * t47))) + T::lit(1.0));
+    let t49 = t44 - t48;
+    let t50 = t45 + t48;
+    let t51 = t11 - T::lit(0.5) * (t50 - t7);
+    let t52 = (t10 + t49 * t49).sqrt();
+    let t53 = t50
+        + (T::lit(0.25) * (t17 * t51 / t52) - t13 - t18 - t23 - t28 - t33 - t38 - t43
+            - t48)
+            / (T::lit(0.125) * (t17 / t52)
+                - T::lit(0.25) * (t17 * t49 * t51 / (t52 * (t52 * t52))) + T::lit(1.0));
+    let t54 = t11 - T::lit(0.5) * (t53 - t7);
+    let t55 = u_2 * u_2;
+    let t56 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t57 = u_2 + z_vf * q_2;
+    let t58 = v + x_vf * r - z_vf * p;
+    let t59 = R * R;
+    let t60 = T::lit(1.0) / I_beta;
+    let t61 = rho * (t59 * t59);
+    let t62 = t61 * a * chord * t60;
+    let t63 = m * g;
+    let t64 = t63 * t0;
+    let t65 = (t55 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t66 = (t55 + T::lit(0.01)).sqrt();
+    let t67 = rho * S_ht * a_ht;
+    let t68 = (t57 * t57 + T::lit(0.01)).sqrt();
+    let t69 = rho * S_vf * a_vf;
+    let t70 = R_t * R_t;
+    let t71 = rho * (t70 * t70) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t72 = z_h * q_2 - y_h * r;
+    let t73 = x_h * r;
+    let t74 = z_h * p;
+    let t75 = t73 - t74;
+    let t76 = y_h * p - x_h * q_2;
+    let t77 = v + t73 - t74;
+    let t78 = w * q_2 - v * r;
+    let t79 = v * p - u_2 * q_2;
+    let t80 = Ixx * p - Ixz * r;
+    let t81 = Izz * r - Ixz * p;
+    let t82 = p * t3 + r * t4;
+    let t83 = t3 * t72 + t4 * t76 + u_2 * t3 + w * t4;
+    let t84 = t3 * t76 + w * t3 - t4 * t72 - u_2 * t4;
+    let t85 = T::lit(1.0) / R;
+    let t86 = T::lit(1.0) / Omega;
+    let t87 = rho * (R * t59);
+    let t88 = t87 * t86;
+    let t89 = t88 * a * chord * t60;
+    let t90 = t89 * epsilon;
+    let t91 = t90 * theta0;
+    let t92 = t91 * t83;
+    let t93 = R * t86 * t60 * epsilon * M_beta;
+    let t94 = t93 * q_2;
+    let t95 = t93 * t82;
+    let t96 = t61 * t86 * a * chord * t60;
+    let t97 = t96 * q_2;
+    let t98 = t96 * t82;
+    let t99 = t62 * B1s;
+    let t100 = t62 * A1s;
+    let t101 = t62 * theta_t;
+    let t102 = t62 * theta0;
+    let t103 = t85 * t85;
+    let t104 = t86 * t86;
+    let t105 = t77 * t77;
+    let t106 = t103 * t104;
+    let t107 = rho * t59 * t104;
+    let t108 = t107 * a * chord * t60;
+    let t109 = t108 * B1s;
+    let t110 = t108 * A1s;
+    let t111 = t108 * theta_t;
+    let t112 = t111 * t105;
+    let t113 = t108 * theta0;
+    let t114 = t113 * t105;
+    let t115 = t87 * t104 * a * chord * t60;
+    let t116 = t115 * t82 * t83;
+    let t117 = t89 * B1s;
+    let t118 = t117 * t83;
+    let t119 = t89 * theta_t;
+    let t120 = t119 * t83;
+    let t121 = t89 * theta0;
+    let t122 = t121 * t83;
+    let t123 = t83 * t83;
+    let t124 = t111 * t123;
+    let t125 = t113 * t123;
+    let t126 = t96 * epsilon;
+    let t127 = t126 * q_2;
+    let t128 = t126 * t82;
+    let t129 = t62 * epsilon;
+    let t130 = t129 * B1s;
+    let t131 = t129 * A1s;
+    let t132 = t129 * theta_t;
+    let t133 = t129 * theta0;
+    let t134 = t108 * epsilon;
+    let t135 = t134 * B1s;
+    let t136 = t135 * t105;
+    let t137 = t134 * A1s;
+    let t138 = t137 * t105;
+    let t139 = t134 * theta_t;
+    let t140 = t134 * theta0;
+    let t141 = t140 * t105;
+    let t142 = t115 * epsilon;
+    let t143 = t90 * B1s;
+    let t144 = t90 * theta_t;
+    let t145 = t144 * t83;
+    let t146 = t135 * t123;
+    let t147 = t137 * t123;
+    let t148 = t140 * t123;
+    let t149 = epsilon * epsilon;
+    let t150 = t108 * t149;
+    let t151 = t150 * B1s;
+    let t152 = t151 * t105;
+    let t153 = t150 * A1s;
+    let t154 = t153 * t105;
+    let t155 = t150 * theta0;
+    let t156 = t151 * t123;
+    let t157 = t153 * t123;
+    let t158 = epsilon * t149;
+    let t159 = t108 * t158 * theta_t;
+    let t160 = t115 * t158;
+    let t161 = t89 * t158;
+    let t162 = t161 * B1s;
+    let t163 = t161 * theta0;
+    let t164 = t163 * t83;
+    let t165 = t149 * t149;
+    let t166 = t96 * t165;
+    let t167 = t166 * q_2;
+    let t168 = t166 * t82;
+    let t169 = t62 * t165;
+    let t170 = t169 * B1s;
+    let t171 = t169 * A1s;
+    let t172 = t89 * t165 * theta_t;
+    let t173 = t172 * t83;
+    let t174 = epsilon * t165;
+    let t175 = t104 * t60;
+    let t176 = t175 * K_beta;
+    let t177 = t176 * b1;
+    let t178 = t176 * a1;
+    let t179 = R * t60 * epsilon * M_beta;
+    let t180 = t179 * b1;
+    let t181 = t179 * a1;
+    let t182 = t96 * a0_dot;
+    let t183 = t62 * K1;
+    let t184 = t183 * a0;
+    let t185 = t183 * b1;
+    let t186 = t183 * a1;
+    let t187 = t108 * K1;
+    let t188 = t187 * a0;
+    let t189 = t188 * t123;
+    let t190 = t187 * b1;
+    let t191 = t187 * a1;
+    let t192 = t126 * a0_dot;
+    let t193 = t129 * K1;
+    let t194 = t193 * a0;
+    let t195 = t193 * b1;
+    let t196 = t193 * a1;
+    let t197 = t134 * K1;
+    let t198 = t197 * a0;
+    let t199 = t198 * t123;
+    let t200 = t197 * b1;
+    let t201 = t200 * t123;
+    let t202 = t197 * a1;
+    let t203 = t202 * t123;
+    let t204 = t96 * t149;
+    let t205 = t150 * K1;
+    let t206 = t205 * a0;
+    let t207 = t205 * b1;
+    let t208 = t207 * t123;
+    let t209 = t205 * a1;
+    let t210 = t209 * t123;
+    let t211 = t169 * K1;
+    let t212 = t211 * b1;
+    let t213 = t211 * a1;
+    let t214 = t108 * b1;
+    let t215 = t108 * a1;
+    let t216 = t115 * a0_dot;
+    let t217 = t89 * a0;
+    let t218 = t217 * t83;
+    let t219 = t188 * t105;
+    let t220 = t89 * K1;
+    let t221 = t220 * a0;
+    let t222 = t221 * t83;
+    let t223 = t220 * b1 * t83;
+    let t224 = t134 * b1;
+    let t225 = t224 * t105;
+    let t226 = t134 * a1;
+    let t227 = t226 * t105;
+    let t228 = t142 * a0_dot;
+    let t229 = t228 * t83;
+    let t230 = t90 * a0;
+    let t231 = t230 * t83;
+    let t232 = t90 * a1;
+    let t233 = t232 * t83;
+    let t234 = t224 * t123;
+    let t235 = t226 * t123;
+    let t236 = t198 * t105;
+    let t237 = t200 * t105;
+    let t238 = t202 * t105;
+    let t239 = t90 * K1;
+    let t240 = t239 * a0;
+    let t241 = t240 * t83;
+    let t242 = t150 * b1;
+    let t243 = t242 * t105;
+    let t244 = t150 * a1;
+    let t245 = t244 * t105;
+    let t246 = t115 * t149;
+    let t247 = t246 * a0_dot;
+    let t248 = t242 * t123;
+    let t249 = t244 * t123;
+    let t250 = t207 * t105;
+    let t251 = t209 * t105;
+    let t252 = t160 * a0_dot;
+    let t253 = t252 * t83;
+    let t254 = t161 * a0;
+    let t255 = t254 * t83;
+    let t256 = t161 * K1;
+    let t257 = t256 * a0;
+    let t258 = t257 * t83;
+    let t259 = t115 * b1_dot * t83;
+    let t260 = t142 * b1_dot * t83;
+    let t261 = t246 * b1_dot * t83;
+    let t262 = t89 * t149;
+    let t263 = t262 * a1 * t83;
+    let t264 = t90 * A1s;
+    let t265 = t115 * q_2;
+    let t266 = t265 * t77;
+    let t267 = t89 * A1s;
+    let t268 = t267 * t77;
+    let t269 = t160 * q_2;
+    let t270 = t161 * A1s;
+    let t271 = t220 * a1;
+    let t272 = t271 * t77;
+    let t273 = t90 * b1 * t77;
+    let t274 = t239 * a1;
+    let t275 = t262 * b1 * t77;
+    let t276 = t115 * a1_dot * t77;
+    let t277 = t142 * a1_dot * t77;
+    let t278 = t246 * a1_dot * t77;
+    let t279 = t62 * b1;
+    let t280 = t129 * b1;
+    let t281 = t62 * t149;
+    let t282 = t281 * b1;
+    let t283 = t169 * b1;
+    let t284 = t96 * a1_dot;
+    let t285 = t126 * a1_dot;
+    let t286 = t204 * a1_dot;
+    let t287 = t166 * a1_dot;
+    let t288 = t119 * t77;
+    let t289 = t121 * t77;
+    let t290 = t144 * t77;
+    let t291 = t91 * t77;
+    let t292 = t151 * t77 * t83;
+    let t293 = t163 * t77;
+    let t294 = t172 * t77;
+    let t295 = t226 * t77 * t83;
+    let t296 = t244 * t77 * t83;
+    let t297 = t200 * t77 * t83;
+    let t298 = t221 * t77;
+    let t299 = t228 * t77;
+    let t300 = t240 * t77;
+    let t301 = t207 * t77 * t83;
+    let t302 = t252 * t77;
+    let t303 = t257 * t77;
+    let t304 = t96 * b1_dot;
+    let t305 = t126 * b1_dot;
+    let t306 = t204 * b1_dot;
+    let t307 = t166 * b1_dot;
+    let t308 = t62 * a1;
+    let t309 = t129 * a1;
+    let t310 = t281 * a1;
+    let t311 = t169 * a1;
+    let t312 = t137 * t77 * t83;
+    let t313 = t153 * t77 * t83;
+    let t314 = t224 * t77 * t83;
+    let t315 = t242 * t77 * t83;
+    let t316 = t202 * t77 * t83;
+    let t317 = t217 * t77;
+    let t318 = t230 * t77;
+    let t319 = t209 * t77 * t83;
+    let t320 = t254 * t77;
+    let t321 = t150 * theta_t;
+    let t322 = t262 * B1s;
+    let t323 = t322 * t83;
+    let t324 = t62 * t158;
+    let t325 = t324 * theta0;
+    let t326 = t169 * theta_t;
+    let t327 = t262 * K1;
+    let t328 = t327 * b1 * t83;
+    let t329 = t96 * t158;
+    let t330 = t329 * a0_dot;
+    let t331 = t324 * K1 * a0;
+    let t332 = t246 * q_2;
+    let t333 = t262 * A1s;
+    let t334 = t333 * t77;
+    let t335 = t327 * a1 * t77;
+    let t336 = t96 * theta_t;
+    let t337 = t96 * theta0;
+    let t338 = t115 * B1s;
+    let t339 = t115 * A1s;
+    let t340 = t339 * q_2;
+    let t341 = t88 * chord * t60;
+    let t342 = t341 * delta;
+    let t343 = t246 * B1s;
+    let t344 = t246 * A1s;
+    let t345 = t344 * q_2;
+    let t346 = t341 * t149 * delta;
+    let t347 = t329 * theta0;
+    let t348 = t166 * theta_t;
+    let t349 = t338 * b1_dot;
+    let t350 = t126 * theta_t;
+    let t351 = t126 * theta0;
+    let t352 = t142 * B1s;
+    let t353 = t352 * b1_dot;
+    let t354 = t343 * b1_dot;
+    let t355 = t265 * b1;
+    let t356 = t115 * K1;
+    let t357 = t356 * b1;
+    let t358 = t264 * b1;
+    let t359 = t332 * b1;
+    let t360 = t333 * b1;
+    let t361 = t246 * K1;
+    let t362 = t361 * b1;
+    let t363 = t357 * b1_dot;
+    let t364 = t142 * K1;
+    let t365 = t364 * b1;
+    let t366 = t365 * b1_dot;
+    let t367 = t362 * b1_dot;
+    let t368 = b1 * b1;
+    let t369 = t90 * t368;
+    let t370 = t262 * t368;
+    let t371 = t339 * a1_dot;
+    let t372 = t142 * A1s;
+    let t373 = t372 * a1_dot;
+    let t374 = t344 * a1_dot;
+    let t375 = t115 * b1;
+    let t376 = t375 * a1_dot;
+    let t377 = t142 * b1;
+    let t378 = t377 * a1_dot;
+    let t379 = t246 * b1;
+    let t380 = t379 * a1_dot;
+    let t381 = t111 * a1;
+    let t382 = t113 * a1;
+    let t383 = t115 * a1;
+    let t384 = t356 * q_2;
+    let t385 = t384 * a1;
+    let t386 = t140 * a1;
+    let t387 = t143 * a1;
+    let t388 = t321 * a1;
+    let t389 = t246 * a1;
+    let t390 = t322 * a1;
+    let t391 = t361 * q_2;
+    let t392 = t391 * a1;
+    let t393 = t383 * b1_dot;
+    let t394 = t142 * a1;
+    let t395 = t394 * b1_dot;
+    let t396 = t389 * b1_dot;
+    let t397 = t271 * b1;
+    let t398 = t274 * b1;
+    let t399 = t356 * a1;
+    let t400 = t399 * a1_dot;
+    let t401 = t364 * a1;
+    let t402 = t401 * a1_dot;
+    let t403 = t361 * a1;
+    let t404 = t403 * a1_dot;
+    let t405 = a1 * a1;
+    let t406 = t90 * t405;
+    let t407 = t262 * t405;
+    let t408 = t61 * t104 * a * chord * t60;
+    let t409 = t408 * a0_dot;
+    let t410 = t96 * B1s;
+    let t411 = t115 * theta_t;
+    let t412 = t411 * a0_dot;
+    let t413 = t115 * theta0;
+    let t414 = t413 * a0_dot;
+    let t415 = t408 * epsilon;
+    let t416 = t415 * a0_dot;
+    let t417 = t126 * B1s;
+    let t418 = t142 * theta_t;
+    let t419 = t418 * a0_dot;
+    let t420 = t142 * theta0;
+    let t421 = t420 * a0_dot;
+    let t422 = t246 * theta0 * a0_dot;
+    let t423 = t408 * t158;
+    let t424 = t423 * a0_dot;
+    let t425 = t160 * theta_t * a0_dot;
+    let t426 = t408 * t149;
+    let t427 = t426 * a0_dot;
+    let t428 = t96 * K1;
+    let t429 = t428 * b1;
+    let t430 = t126 * K1;
+    let t431 = t430 * b1;
+    let t432 = t329 * K1;
+    let t433 = t96 * a1;
+    let t434 = t126 * a1;
+    let t435 = t204 * a1;
+    let t436 = t110 * a0;
+    let t437 = t428 * a0;
+    let t438 = t137 * a0;
+    let t439 = t432 * a0;
+    let t440 = t430 * a0;
+    let t441 = t62 * a0;
+    let t442 = t108 * a0;
+    let t443 = t442 * b1;
+    let t444 = t129 * a0;
+    let t445 = t134 * a0;
+    let t446 = t445 * b1;
+    let t447 = t324 * a0;
+    let t448 = t96 * a0;
+    let t449 = t126 * a0;
+    let t450 = t329 * a0;
+    let t451 = t188 * a1;
+    let t452 = t198 * a1;
+    let t453 = t356 * a0;
+    let t454 = t453 * a0_dot;
+    let t455 = t364 * a0;
     let t456 = t455 * a0_dot;
-    let t457 = t86 * a0;
-    let t458 = t457 * a0_dot;
-    let t459 = t195 * a0 * a0_dot;
-    let t460 = t169 * t408;
-    let t461 = t299 * t408;
-    let t462 = t44 * t53 * a * chord * t30;
-    let t463 = t462 * epsilon;
-    let t464 = t46 * b1;
-    let t465 = t74 * b1;
-    let t466 = t147 * b1;
-    let t467 = t379 * a1;
-    let t468 = t381 * a1;
-    let t469 = t45 * K1;
-    let t470 = q_2 * q_2 * rho * t29 * t53 * a * chord * t30;
-    let t471 = t27 * t27;
-    let t472 = t31 * chord * t30;
-    let t473 = t56 * chord * t30;
-    let t474 = t473 * delta;
-    let t475 = t473 * t93 * delta;
-    let t476 = t367 * t108;
-    let t477 = t62 * t108 * theta_t;
-    let t478 = b1_dot * b1_dot;
-    let t479 = t110 * K1;
-    let t480 = t479 * b1;
-    let t481 = t57 * t330;
-    let t482 = t94 * t330;
-    let t483 = a1_dot * a1_dot;
-    let t484 = t110 * a1;
-    let t485 = t134 * b1;
-    let t486 = t152 * b1;
-    let t487 = t57 * t364;
-    let t488 = t94 * t364;
-    let t489 = t103 * K1;
-    let t490 = a0_dot * a0_dot;
-    let t491 = t489 * a0;
-    let t492 = t103 * a0;
-    let t493 = t57 * t408;
-    let t494 = t94 * t408;
-    let t495 = T::lit(0.25) * (t32 - t245);
-    let t496 = t50 + t60 + t63 + t71 + t211 + t215 + t222 + t237 + t241 - t292 * t54
-        - t293 - t292 * t69 - t298 - t305;
-    let t497 = t65 + t85 + t92 + t132 + t168 + t213 + t219 + t224 + t231 + t239 + t300
-        + t308;
-    let t498 = T::lit(0.08333333333333333) * t302;
-    let t499 = T::lit(0.125) * t496
-        - T::lit(0.16666666666666666) * (t125 + t127 + t297 - t51 - t303);
-    let t500 = t499
+    let t457 = t361 * a0 * a0_dot;
+    let t458 = a0 * a0;
+    let t459 = t89 * t458;
+    let t460 = t262 * t458;
+    let t461 = t338 * q_2;
+    let t462 = t343 * q_2;
+    let t463 = t339 * b1_dot;
+    let t464 = t372 * b1_dot;
+    let t465 = t344 * b1_dot;
+    let t466 = t117 * b1;
+    let t467 = t111 * b1;
+    let t468 = t113 * b1;
+    let t469 = t384 * b1;
+    let t470 = t143 * b1;
+    let t471 = t140 * b1;
+    let t472 = t322 * b1;
+    let t473 = t321 * b1;
+    let t474 = t391 * b1;
+    let t475 = t375 * b1_dot;
+    let t476 = t377 * b1_dot;
+    let t477 = t379 * b1_dot;
+    let t478 = t220 * t368;
+    let t479 = t239 * t368;
+    let t480 = t327 * t368;
+    let t481 = t338 * a1_dot;
+    let t482 = t352 * a1_dot;
+    let t483 = t343 * a1_dot;
+    let t484 = t357 * a1_dot;
+    let t485 = t365 * a1_dot;
+    let t486 = t362 * a1_dot;
+    let t487 = t265 * a1;
+    let t488 = t267 * a1;
+    let t489 = t264 * a1;
+    let t490 = t332 * a1;
+    let t491 = t333 * a1;
+    let t492 = t399 * b1_dot;
+    let t493 = t401 * b1_dot;
+    let t494 = t403 * b1_dot;
+    let t495 = t89 * a1;
+    let t496 = t495 * b1;
+    let t497 = t232 * b1;
+    let t498 = t383 * a1_dot;
+    let t499 = t394 * a1_dot;
+    let t500 = t389 * a1_dot;
+    let t501 = t220 * t405;
+    let t502 = t239 * t405;
+    let t503 = t327 * t405;
+    let t504 = t119 * a0;
+    let t505 = t121 * a0;
+    let t506 = t109 * a0;
+    let t507 = t135 * a0;
+    let t508 = t262 * theta0 * a0;
+    let t509 = t161 * theta_t * a0;
+    let t510 = t188 * b1;
+    let t511 = t198 * b1;
+    let t512 = t442 * a1;
+    let t513 = t445 * a1;
+    let t514 = t115 * a0;
+    let t515 = t514 * a0_dot;
+    let t516 = t142 * a0;
+    let t517 = t516 * a0_dot;
+    let t518 = t246 * a0 * a0_dot;
+    let t519 = t220 * t458;
+    let t520 = t327 * t458;
+    let t521 = t408 * q_2;
+    let t522 = t96 * A1s;
+    let t523 = t415 * q_2;
+    let t524 = t126 * A1s;
+    let t525 = t96 * b1;
+    let t526 = t126 * b1;
+    let t527 = t204 * b1;
+    let t528 = t428 * a1;
+    let t529 = t430 * a1;
+    let t530 = t428 * q_2;
+    let t531 = t59 * t86 * t60 * t149 * m_blade;
+    let t532 = q_2 * q_2;
+    let t533 = t82 * t82;
+    let t534 = t61 * chord * t60;
+    let t535 = t107 * chord * t60;
+    let t536 = t535 * delta;
+    let t537 = t535 * t149 * delta;
+    let t538 = t160 * theta0;
+    let t539 = t408 * t165;
+    let t540 = t166 * B1s;
+    let t541 = t166 * A1s;
+    let t542 = t115 * t165 * theta_t;
+    let t543 = b1_dot * b1_dot;
+    let t544 = t110 * b1;
+    let t545 = t153 * b1;
+    let t546 = t166 * K1;
+    let t547 = t546 * b1;
+    let t548 = t108 * t368;
+    let t549 = t150 * t368;
+    let t550 = a1_dot * a1_dot;
+    let t551 = t109 * a1;
+    let t552 = t151 * a1;
+    let t553 = t166 * a1;
+    let t554 = t191 * b1;
+    let t555 = t209 * b1;
+    let t556 = t108 * t405;
+    let t557 = t150 * t405;
+    let t558 = t160 * K1;
+    let t559 = a0_dot * a0_dot;
+    let t560 = t558 * a0;
+    let t561 = t160 * a0;
+    let t562 = t108 * t458;
+    let t563 = t150 * t458;
+    let t564 = T::lit(0.25) * (t62 - t281);
+    let t565 = t101 + t112 + t116 + t124 + t259 + t261 + t266 + t276 + t278 - t321 * t105
+        - t246 * t82 * t83 - t321 * t123 - t326 - t332 * t77;
+    let t566 = t118 + t141 + t148 + t189 + t219 + t260 + t263 + t268 + t273 + t277 + t328
+        + t335;
+    let t567 = T::lit(0.08333333333333333) * t330;
+    let t568 = T::lit(0.125) * t565
+        - T::lit(0.16666666666666666) * (t182 + t184 + t325 - t102 - t331);
+    let t569 = t568
         - T::lit(0.25)
-            * (t497 - t61 - t72 - t135 - t142 - t172 - t182 - t185 - t229 - t235 - t295
-                - t307);
-    let t501 = t52 * t52;
-    let t502 = T::lit(1.0) / T::PI();
-    let t503 = T::lit(1.0) / rho * Nb;
-    let t504 = t503 * (t25 * t501) * I_beta * t502;
-    let t505 = t504 * (t500 - t498);
-    let t506 = t505 + t503 * (t52 * t501) * t26 * I_beta * t24 * t502 * t495;
-    let t507 = (T::lit(0.5) * (t506 * t506 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t508 = t25 * t26 * t24 - t507;
-    let t509 = t55 * t54 + t55 * t69;
-    let t510 = t504 * t495;
-    let t511 = t505 + t510 * t508;
-    let t512 = (t509 + t508 * t508).sqrt();
-    let t513 = (T::lit(0.5) * (t511 / t512) - t507)
-        / (T::lit(0.5) * (t510 / t512 - t508 * t511 / (t512 * (t512 * t512)))
+            * (t566 - t114 - t125 - t192 - t199 - t223 - t233 - t236 - t272 - t275 - t323
+                - t334);
+    let t570 = t103 * t103;
+    let t571 = T::lit(1.0) / T::PI();
+    let t572 = T::lit(1.0) / rho * Nb;
+    let t573 = t572 * (t85 * t570) * I_beta * t571;
+    let t574 = t573 * (t569 - t567);
+    let t575 = t574 + t572 * (t103 * t570) * t86 * I_beta * t571 * t84 * t564;
+    let t576 = (T::lit(0.5) * (t575 * t575 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t577 = t85 * t86 * t84 - t576;
+    let t578 = t106 * t105 + t106 * t123;
+    let t579 = t573 * t564;
+    let t580 = t574 + t579 * t577;
+    let t581 = (t578 + t577 * t577).sqrt();
+    let t582 = (T::lit(0.5) * (t580 / t581) - t576)
+        / (T::lit(0.5) * (t579 / t581 - t577 * t580 / (t581 * (t581 * t581)))
             + T::lit(1.0));
-    let t514 = t508 - t513;
-    let t515 = t505 + t510 * t514;
-    let t516 = (t509 + t514 * t514).sqrt();
-    let t517 = (T::lit(0.5) * (t515 / t516) - t507 - t513)
-        / (T::lit(0.5) * (t510 / t516 - t514 * t515 / (t516 * (t516 * t516)))
+    let t583 = t577 - t582;
+    let t584 = t574 + t579 * t583;
+    let t585 = (t578 + t583 * t583).sqrt();
+    let t586 = (T::lit(0.5) * (t584 / t585) - t576 - t582)
+        / (T::lit(0.5) * (t579 / t585 - t583 * t584 / (t585 * (t585 * t585)))
             + T::lit(1.0));
-    let t518 = t514 - t517;
-    let t519 = t505 + t510 * t518;
-    let t520 = (t509 + t518 * t518).sqrt();
-    let t521 = (T::lit(0.5) * (t519 / t520) - t507 - t513 - t517)
-        / (T::lit(0.5) * (t510 / t520 - t518 * t519 / (t520 * (t520 * t520)))
+    let t587 = t583 - t586;
+    let t588 = t574 + t579 * t587;
+    let t589 = (t578 + t587 * t587).sqrt();
+    let t590 = (T::lit(0.5) * (t588 / t589) - t576 - t582 - t586)
+        / (T::lit(0.5) * (t579 / t589 - t587 * t588 / (t589 * (t589 * t589)))
             + T::lit(1.0));
-    let t522 = t518 - t521;
-    let t523 = t505 + t510 * t522;
-    let t524 = (t509 + t522 * t522).sqrt();
-    let t525 = (T::lit(0.5) * (t523 / t524) - t507 - t513 - t517 - t521)
-        / (T::lit(0.5) * (t510 / t524 - t522 * t523 / (t524 * (t524 * t524)))
+    let t591 = t587 - t590;
+    let t592 = t574 + t579 * t591;
+    let t593 = (t578 + t591 * t591).sqrt();
+    let t594 = (T::lit(0.5) * (t592 / t593) - t576 - t582 - t586 - t590)
+        / (T::lit(0.5) * (t579 / t593 - t591 * t592 / (t593 * (t593 * t593)))
             + T::lit(1.0));
-    let t526 = t522 - t525;
-    let t527 = t505 + t510 * t526;
-    let t528 = (t509 + t526 * t526).sqrt();
-    let t529 = (T::lit(0.5) * (t527 / t528) - t507 - t513 - t517 - t521 - t525)
-        / (T::lit(0.5) * (t510 / t528 - t526 * t527 / (t528 * (t528 * t528)))
+    let t595 = t591 - t594;
+    let t596 = t574 + t579 * t595;
+    let t597 = (t578 + t595 * t595).sqrt();
+    let t598 = (T::lit(0.5) * (t596 / t597) - t576 - t582 - t586 - t590 - t594)
+        / (T::lit(0.5) * (t579 / t597 - t595 * t596 / (t597 * (t597 * t597)))
             + T::lit(1.0));
-    let t530 = t526 - t529;
-    let t531 = t505 + t510 * t530;
-    let t532 = (t509 + t530 * t530).sqrt();
-    let t533 = (T::lit(0.5) * (t531 / t532) - t507 - t513 - t517 - t521 - t525 - t529)
-        / (T::lit(0.5) * (t510 / t532 - t530 * t531 / (t532 * (t532 * t532)))
+    let t599 = t595 - t598;
+    let t600 = t574 + t579 * t599;
+    let t601 = (t578 + t599 * t599).sqrt();
+    let t602 = (T::lit(0.5) * (t600 / t601) - t576 - t582 - t586 - t590 - t594 - t598)
+        / (T::lit(0.5) * (t579 / t601 - t599 * t600 / (t601 * (t601 * t601)))
             + T::lit(1.0));
-    let t534 = t530 - t533;
-    let t535 = t505 + t510 * t534;
-    let t536 = (t509 + t534 * t534).sqrt();
-    let t537 = (T::lit(0.5) * (t535 / t536) - t507 - t513 - t517 - t521 - t525 - t529
-        - t533)
-        / (T::lit(0.5) * (t510 / t536 - t534 * t535 / (t536 * (t536 * t536)))
+    let t603 = t599 - t602;
+    let t604 = t574 + t579 * t603;
+    let t605 = (t578 + t603 * t603).sqrt();
+    let t606 = (T::lit(0.5) * (t604 / t605) - t576 - t582 - t586 - t590 - t594 - t598
+        - t602)
+        / (T::lit(0.5) * (t579 / t605 - t603 * t604 / (t605 * (t605 * t605)))
             + T::lit(1.0));
-    let t538 = t534 - t537;
-    let t539 = t505 + t510 * t538;
-    let t540 = (t509 + t538 * t538).sqrt();
-    let t541 = t538
-        - (T::lit(0.5) * (t539 / t540) - t507 - t513 - t517 - t521 - t525 - t529 - t533
-            - t537)
-            / (T::lit(0.5) * (t510 / t540 - t538 * t539 / (t540 * (t540 * t540)))
+    let t607 = t603 - t606;
+    let t608 = t574 + t579 * t607;
+    let t609 = (t578 + t607 * t607).sqrt();
+    let t610 = t607
+        - (T::lit(0.5) * (t608 / t609) - t576 - t582 - t586 - t590 - t594 - t598 - t602
+            - t606)
+            / (T::lit(0.5) * (t579 / t609 - t607 * t608 / (t609 * (t609 * t609)))
                 + T::lit(1.0));
-    let t542 = t32 * t541;
-    let t543 = t38 * t541;
-    let t544 = t294 * t541;
-    let t545 = t220 * t541;
-    let t546 = t306 * t541;
-    let t547 = t217 * theta_t;
-    let t548 = t245 * K1;
-    let t549 = t309 * t27 + t309 * b1_dot + t320 * A1s + t332 * t23 + t334 * A1s
-        + t219 * B1s + t365 * t23 + t366 * t23 + t414 * A1s + t231 * B1s + t239 * B1s
-        + t444 * t21;
-    let t550 = t301 * t27 * theta0 + t316 * b1_dot + t370 * t23 + t375 * t27
-        + t380 * a0_dot + t387 * A1s + t389 * t27 + t391 * a0 + t389 * b1_dot
-        - t47 * theta0 - t274 * theta0 - t79 * a1;
-    let t551 = t313 * A1s + t317 * t23 + t337 * t23 + t341 * t23 + t343 * t23 * t27
-        + t347 * t23 + t352 * t23 + t355 * t23 + t359 * t23 + t363 * t23 + t305 * B1s
-        + t412 * A1s;
-    let t552 = t551 + t419 * t21 + t428 * t21 + t430 * t21 + t358 * t21 * t27
-        + t435 * t21 + t437 * t21 - t310 * A1s - t321 * t23 - t333 * A1s - t335 * A1s
-        - t349 * t23 * t27 - t351 * t23;
-    let t553 = t314 * t23 + t176 * theta0 + t372 * t27 + t178 * theta0 + t384 * a0_dot
-        + t390 * t54 * A1s + t127 * a1 + t285 * theta0 + t344 * t21 * A1s + t446 * t21
-        + t448 * B1s + t47 * t541;
-    let t554 = t553 + t68 * t541 + t274 * t541 + t276 * t541 + t190 * t541 - t312 * t23
-        - t161 * theta0 - t388 * t54 * A1s - t406 * t23 - t284 * theta0 - t443 * t21
-        - t447 * B1s - t450 * t21;
-    let t555 = t275 * theta0 + t50 * a1 + t342 * t54 + t356 * t23 + t36 * t364 * t23
-        + t163 * theta0 + t135 * B1s + t197 * theta0 + t301 * a1 * a0_dot + t396 * b1
-        + t399 * a1_dot + t137 * a1;
-    let t556 = t555 + t303 * a1 + t409 * t23 + t418 * t21 * t23 + t425 * t21 + t439 * t21
-        + t48 * t541 + t547 * t23 * t541 + t548 * b1 * t541 + t280 * t541 - t345 * B1s
-        - t279 * theta0;
-    let t557 = t556 - t348 * t54 - t357 * t23 - t374 * t23 - t382 * a0_dot
-        - t394 * b1_dot - t404 * t23 - t407 * t23 - t410 * t23 - t417 * B1s
-        - t420 * t21 * t23 - t438 * t21 - t67 * t541;
-    let t558 = t372 * b1_dot + t386 * a0_dot + t397 * t54 + t401 * t54 + t451 * t21 * t23
-        + t453 * t21 * t23 + t279 * t541 - t378 * b1_dot - t395 * t54 - t402 * t54
-        - t452 * t21 * t23 - t454 * t21 * t23;
-    let t559 = T::lit(0.08333333333333333)
-        * (t550 - t125 * B1s - t45 * a0 - t392 * A1s - t393 * t27 - t387 * b1
-            - t398 * a1_dot)
+    let t611 = t62 * t610;
+    let t612 = t90 * t83 * t610;
+    let t613 = t262 * t83 * t610;
+    let t614 = t90 * t77 * t610;
+    let t615 = t262 * t77 * t610;
+    let t616 = t262 * theta_t;
+    let t617 = t281 * K1;
+    let t618 = t336 * t82 + t336 * b1_dot + t358 * t83 + t370 * t83 + t373 * t83
+        + t390 * t83 + t406 * t83 + t407 * t83 + t464 * t77 + t470 * t77 + t482 * t77
+        + t502 * t77;
+    let t619 = t347 * t82 + t350 * b1_dot + t412 * t83 + t424 * t82 + t429 * a0_dot
+        + t100 * a0 + t437 * t82 + t329 * q_2 * a0 + t437 * b1_dot - t337 * t82
+        - t337 * b1_dot - t132 * a1;
+    let t620 = t345 * t83 + t355 * t83 + t376 * t83 + t380 * t83 + t383 * t82 * t83
+        + t385 * t83 + t393 * t83 + t396 * t83 + t400 * t83 + t404 * t83 + t462 * t77
+        + t344 * t77 * t82 + t469 * t77;
+    let t621 = t620 + t484 * t77 + t486 * t77 + t399 * t77 * t82 + t492 * t77
+        + t494 * t77 - t340 * t83 - t359 * t83 - t371 * t83 - t374 * t83
+        - t389 * t82 * t83 - t392 * t83 - t461 * t77;
+    let t622 = t346 * t83 + t386 * t105 + t416 * t82 + t421 * t83 + t433 * a0_dot
+        + t438 * t105 + t184 * a1 + t471 * t77 * t83 + t488 * t77 + t504 * t77
+        + t507 * t77 * t83 + t98 * t610 + t122 * t610;
+    let t623 = t622 + t304 * t610 + t306 * t610 + t241 * t610 - t342 * t83 - t382 * t105
+        - t436 * t105 - t456 * t83 - t468 * t77 * t83 - t501 * t77 - t506 * t77 * t83
+        - t509 * t77 - t92 * t610;
+    let t624 = t351 * b1_dot + t101 * a1 + t381 * t105 + t397 * t83 + t89 * t405 * t83
+        + t414 * t83 + t417 * a0_dot + t422 * t83 + t329 * a1 * a0_dot + t444 * b1
+        + t449 * a1_dot + t194 * a1;
+    let t625 = t624 + t331 * a1 + t459 * t83 + t467 * t77 * t83 + t478 * t77 + t497 * t77
+        + t99 * t610 + t616 * t83 * t610 + t617 * b1 * t610 + t310 * t610
+        - t117 * a1 * t83 - t133 * a1;
+    let t626 = t625 - t388 * t105 - t398 * t83 - t419 * t83 - t431 * a0_dot
+        - t440 * b1_dot - t454 * t83 - t457 * t83 - t460 * t83 - t466 * t77
+        - t473 * t77 * t83 - t496 * t77 - t120 * t610;
+    let t627 = t416 * b1_dot + t435 * a0_dot + t446 * t105 + t451 * t105
+        + t510 * t77 * t83 + t512 * t77 * t83 + t309 * t610 - t427 * b1_dot - t443 * t105
+        - t452 * t105 - t511 * t77 * t83 - t513 * t77 * t83;
+    let t628 = T::lit(0.08333333333333333)
+        * (t619 - t410 * a0_dot - t97 * a0 - t324 * A1s * a0 - t439 * t82 - t441 * b1
+            - t448 * a1_dot)
         + T::lit(0.09375)
-            * (t63 * B1s + t211 * B1s + t215 * B1s + t324 * t23 * t27 - t293 * B1s
-                - t319 * t23 * t27 - t325 * t23 - t329 * t23)
-        + T::lit(0.125) * (t557 - t245 * B1s * t541 - t128 * t541)
+            * (t338 * t82 * t83 + t349 * t83 + t354 * t83 + t362 * t82 * t83
+                - t343 * t82 * t83 - t357 * t82 * t83 - t363 * t83 - t367 * t83)
+        + T::lit(0.125) * (t626 - t281 * B1s * t610 - t185 * t610)
         + T::lit(0.1875)
-            * (t328 * t23 + t182 * B1s + t235 * B1s + t434 * A1s - t213 * B1s
-                - t427 * t21 - t445 * t21);
-    let t560 = t559
+            * (t366 * t83 + t387 * t83 + t472 * t77 + t491 * t77 - t353 * t83
+                - t480 * t77 - t503 * t77);
+    let t629 = t628
         + T::lit(0.16666666666666666)
-            * (t278 * theta0 + t368 * t27 + t368 * b1_dot - t375 * b1_dot)
-        + T::lit(0.625) * (t385 * a0_dot)
+            * (t102 * a1 + t409 * t82 + t409 * b1_dot - t424 * b1_dot)
+        + T::lit(0.625) * (t434 * a0_dot)
         + T::lit(0.21875)
-            * (t336 * t21 * t27 + t422 * t21 + t424 * t21 - t340 * t21 * t27)
-        + T::lit(0.15625) * (t431 * t21 + t440 * t21 + t442 * t21 - t433 * t21)
+            * (t375 * t77 * t82 + t475 * t77 + t477 * t77 - t379 * t77 * t82)
+        + T::lit(0.15625) * (t487 * t77 + t498 * t77 + t500 * t77 - t490 * t77)
         + T::lit(0.375)
-            * (t449 * t21 * theta0 + t456 * t21 + t459 * t21 + t460 * t21 + t278 * t541
-                - t288 * theta0 - t461 * t21)
+            * (t508 * t77 + t515 * t77 + t518 * t77 + t519 * t77 + t308 * t610
+                - t505 * t77 - t520 * t77)
         - T::lit(0.0625)
-            * (t549 - t315 * t27 - t322 * A1s - t331 * t23 - t339 * t23 - t354 * t23
-                - t361 * t23 - t426 * t21 - t429 * t21 - t432 * A1s - t436 * t21);
-    let t561 = t560
+            * (t618 - t348 * t82 - t360 * t83 - t369 * t83 - t378 * t83 - t395 * t83
+                - t402 * t83 - t479 * t77 - t485 * t77 - t489 * t77 - t493 * t77);
+    let t630 = t629
         - T::lit(0.03125)
-            * (t552 - t222 * B1s - t411 * A1s - t413 * A1s - t415 * A1s - t421 * t21
-                - t237 * B1s - t241 * B1s - t362 * t21 * t27)
-        - T::lit(0.25) * (t554 - t39 * t541 - t147 * t27 * t541 - t171 * t541);
-    let t562 = t561
+            * (t621 - t339 * t77 * t82 - t463 * t77 - t465 * t77 - t474 * t77
+                - t481 * t77 - t483 * t77 - t403 * t77 * t82)
+        - T::lit(0.25) * (t623 - t204 * t82 * t610 - t222 * t610)
         - T::lit(0.041666666666666664)
-            * (t301 * b1_dot * theta0 + t296 * a1 * theta0 + t298 * a1 + t302 * B1s
-                + t392 * b1 + t400 * a1_dot - t376 * t23 - t383 * b1 * a0_dot
-                - t393 * b1_dot);
-    let t563 = t562 - T::lit(0.020833333333333332) * (t315 * b1_dot)
-        - T::lit(0.5) * (t558 - t275 * t541) - T::lit(0.4375) * (t423 * t21)
-        - T::lit(0.3125) * (t441 * t21)
-        - T::lit(0.75) * (t458 * t21 + t288 * t541 - t289 * t541);
-    let t564 = t45 * theta_t + t213 * A1s + t320 * B1s + t309 * a1_dot + t334 * B1s
-        + t444 * t23 + t414 * B1s + t331 * t21 + t332 * t21 + t339 * t21 + t434 * B1s
-        + t354 * t21;
-    let t565 = t391 * theta0 + t79 * b1 + t316 * a1_dot + t462 * t101 * a0_dot
-        + t467 * a0_dot + t398 * t27 + t469 * a0 + t392 * B1s + t398 * b1_dot
-        + t389 * a1_dot + t370 * t21 - t45 * theta0;
-    let t566 = t310 * B1s + t63 * A1s + t211 * A1s + t215 * A1s + t421 * t23 + t333 * B1s
-        + t335 * B1s + t362 * t23 * t27 + t411 * B1s + t413 * B1s + t415 * B1s
-        + t317 * t21;
-    let t567 = t566 + t324 * t21 * t27 + t337 * t21 + t341 * t21 + t343 * t21 * t27
-        + t352 * t21 + t355 * t21 - t313 * B1s - t293 * A1s - t419 * t23 - t428 * t23
-        - t430 * t23;
-    let t568 = t50 * b1 + t418 * t69 + t438 * t23 + t443 * t23 + t301 * b1 * a0_dot
-        + t468 * a0_dot + t399 * b1_dot + t137 * b1 + t303 * b1 + t394 * a1_dot
-        + t342 * t21 * t23 + t356 * t21;
-    let t569 = t568 + t374 * t21 + t404 * t21 + t407 * t21 + t410 * t21
-        + t245 * A1s * t541 + t246 * t541 + t129 * t541 + t253 * t541 - t244 * theta0
-        - t420 * t69 - t249 * theta0 - t345 * A1s;
-    let t570 = t569 - t439 * t23 - t135 * A1s - t396 * a1 - t417 * A1s - t36 * t330 * t21
-        - t348 * t21 * t23 - t357 * t21 - t266 * theta0 - t270 * theta0 - t409 * t21
-        - t49 * t541 - t548 * a1 * t541;
-    let t571 = t166 * theta0 + t425 * t23 + t463 * a0_dot + t388 * t69 * B1s + t450 * t23
-        + t314 * t21 + t262 * theta0 + t268 * theta0 + t447 * A1s + t45 * t541
-        + t248 * t541 + t250 * t541;
-    let t572 = t571 + t254 * t541 + t269 * t541 - t416 * t23 * B1s - t183 * theta0
-        - t464 * a0_dot - t446 * t23 - t390 * t69 * B1s - t127 * b1 - t312 * t21
-        - t263 * theta0 - t448 * A1s - t406 * t21;
-    let t573 = t466 * a0_dot + t378 * a1_dot + t451 * t69 + t453 * t69 + t397 * t21 * t23
-        + t401 * t21 * t23 + t244 * t541 + t249 * t541 - t372 * a1_dot - t452 * t69
-        - t454 * t69 - t395 * t21 * t23;
-    let t574 = T::lit(0.0625)
-        * (t564 + t366 * t21 - t109 * theta_t - t426 * t23 - t429 * t23 - t182 * A1s
-            - t436 * t23 - t235 * A1s - t328 * t21 - t432 * B1s - t365 * t21)
-        + T::lit(0.125) * (t570 - t547 * t21 * t541);
-    let t575 = t574
+            * (t347 * b1_dot + t325 * a1 + t326 * a1 + t329 * B1s * a0_dot + t447 * b1
+                + t450 * a1_dot - t425 * t83 - t432 * b1 * a0_dot - t439 * b1_dot);
+    let t631 = t630 - T::lit(0.020833333333333332) * (t348 * b1_dot)
+        - T::lit(0.5) * (t627 - t305 * t610) - T::lit(0.4375) * (t476 * t77)
+        - T::lit(0.3125) * (t499 * t77)
+        - T::lit(0.75) * (t517 * t77 + t317 * t610 - t318 * t610);
+    let t632 = t336 * q_2 + t464 * t83 + t470 * t83 + t336 * a1_dot + t482 * t83
+        + t502 * t83 + t353 * t77 + t369 * t77 + t370 * t77 + t378 * t77 + t390 * t77
+        + t395 * t77;
+    let t633 = t347 * q_2 + t132 * b1 + t350 * a1_dot + t423 * q_2 * a0_dot
+        + t528 * a0_dot + t448 * t82 + t530 * a0 + t324 * B1s * a0 + t448 * b1_dot
+        + t437 * a1_dot + t412 * t77 - t337 * q_2;
+    let t634 = t461 * t83 + t339 * t82 * t83 + t463 * t83 + t465 * t83 + t474 * t83
+        + t481 * t83 + t483 * t83 + t403 * t82 * t83 + t338 * t77 * t82 + t349 * t77
+        + t354 * t77 + t355 * t77;
+    let t635 = t634 + t362 * t77 * t82 + t376 * t77 + t380 * t77 + t383 * t77 * t82
+        + t393 * t77 + t396 * t77 - t462 * t83 - t344 * t82 * t83 - t469 * t83
+        - t484 * t83 - t486 * t83;
+    let t636 = t101 * b1 + t467 * t123 + t496 * t83 + t501 * t83 + t329 * b1 * a0_dot
+        + t529 * a0_dot + t449 * b1_dot + t194 * b1 + t331 * b1 + t440 * a1_dot
+        + t381 * t77 * t83 + t397 * t77;
+    let t637 = t636 + t419 * t77 + t454 * t77 + t457 * t77 + t460 * t77
+        + t281 * A1s * t610 + t282 * t610 + t186 * t610 + t288 * t610 - t133 * b1
+        - t473 * t123 - t351 * a1_dot - t488 * t83;
+    let t638 = t637 - t497 * t83 - t524 * a0_dot - t444 * a1 - t267 * b1 * t77
+        - t89 * t368 * t77 - t388 * t77 * t83 - t398 * t77 - t414 * t77 - t422 * t77
+        - t459 * t77 - t100 * t610 - t617 * a1 * t610;
+    let t639 = t468 * t123 + t478 * t83 + t523 * a0_dot + t506 * t123 + t509 * t83
+        + t346 * t77 + t382 * t77 * t83 + t421 * t77 + t436 * t77 * t83 + t97 * t610
+        + t284 * t610 + t286 * t610 + t289 * t610;
+    let t640 = t639 + t300 * t610 - t466 * t83 - t471 * t123 - t525 * a0_dot - t504 * t83
+        - t507 * t123 - t184 * b1 - t342 * t77 - t386 * t77 * t83 - t438 * t77 * t83
+        - t456 * t77 - t204 * q_2 * t610;
+    let t641 = t527 * a0_dot + t427 * a1_dot + t510 * t123 + t512 * t123
+        + t446 * t77 * t83 + t451 * t77 * t83 + t280 * t610 + t285 * t610 - t416 * a1_dot
+        - t511 * t123 - t513 * t123 - t443 * t77 * t83;
+    let t642 = T::lit(0.0625)
+        * (t632 + t407 * t77 - t348 * q_2 - t479 * t83 - t485 * t83 - t489 * t83
+            - t493 * t83 - t360 * t77 - t366 * t77 - t387 * t77 - t406 * t77)
+        + T::lit(0.125) * (t638 - t616 * t77 * t610);
+    let t643 = t642
         + T::lit(0.16666666666666666)
-            * (t243 * theta0 + t375 * a1_dot - t462 * a0_dot - t368 * a1_dot)
+            * (t102 * b1 + t424 * a1_dot - t521 * a0_dot - t409 * a1_dot)
         + T::lit(0.15625)
-            * (t336 * t23 * t27 + t422 * t23 + t424 * t23 - t340 * t23 * t27)
-        + T::lit(0.25) * (t572 - t45 * t93 * t541 - t257 * t541 - t267 * t541)
+            * (t375 * t82 * t83 + t475 * t83 + t477 * t83 - t379 * t82 * t83)
+        + T::lit(0.25) * (t640 - t291 * t610 - t298 * t610)
         + T::lit(0.1875)
-            * (t322 * B1s + t219 * A1s + t231 * A1s + t239 * A1s - t427 * t23
-                - t445 * t23 - t361 * t21)
-        + T::lit(0.020833333333333332) * (t315 * a1_dot)
-        + T::lit(0.21875) * (t431 * t23 + t440 * t23 + t442 * t23 - t433 * t23)
-        + T::lit(0.625) * (t465 * a0_dot);
-    let t576 = t575
+            * (t472 * t83 + t491 * t83 + t358 * t77 + t373 * t77 - t480 * t83
+                - t503 * t83 - t402 * t77)
+        + T::lit(0.020833333333333332) * (t348 * a1_dot)
+        + T::lit(0.21875) * (t487 * t83 + t498 * t83 + t500 * t83 - t490 * t83)
+        + T::lit(0.625) * (t526 * a0_dot);
+    let t644 = t643
         + T::lit(0.375)
-            * (t449 * t23 * theta0 + t456 * t23 + t459 * t23 + t460 * t23 + t243 * t541
-                - t165 * theta0 - t461 * t23)
+            * (t508 * t83 + t515 * t83 + t518 * t83 + t519 * t83 + t279 * t610
+                - t505 * t83 - t520 * t83)
         + T::lit(0.09375)
-            * (t305 * A1s + t347 * t21 + t359 * t21 + t363 * t21 - t222 * A1s
-                - t237 * A1s - t241 * A1s - t351 * t21)
+            * (t345 * t77 + t385 * t77 + t400 * t77 + t404 * t77 - t340 * t77
+                - t371 * t77 - t374 * t77 - t392 * t77)
         - T::lit(0.08333333333333333)
-            * (t565 - t248 * theta0 - t125 * A1s - t387 * B1s - t400 * t27
-                - t391 * K1 * a0 - t387 * a1)
+            * (t633 - t337 * a1_dot - t522 * a0_dot - t99 * a0 - t450 * t82
+                - t432 * q_2 * a0 - t441 * a1)
         - T::lit(0.03125)
-            * (t567 - t358 * t23 * t27 - t435 * t23 - t437 * t23 - t412 * B1s
-                - t319 * t21 * t27 - t321 * t21 - t325 * t21 - t329 * t21
-                - t349 * t21 * t27);
-    let t577 = t576
+            * (t635 - t399 * t82 * t83 - t492 * t83 - t494 * t83 - t343 * t77 * t82
+                - t357 * t77 * t82 - t359 * t77 - t363 * t77 - t367 * t77
+                - t389 * t77 * t82);
+    let t645 = t644
         - T::lit(0.041666666666666664)
-            * (t296 * b1 * theta0 + t298 * b1 + t383 * a1 * a0_dot + t400 * b1_dot
-                + t393 * a1_dot + t376 * t21 - t301 * a1_dot * theta0 - t302 * A1s
-                - t392 * a1);
-    let t578 = t577 - T::lit(0.3125) * (t423 * t23) - T::lit(0.4375) * (t441 * t23)
-        - T::lit(0.5) * (t573 - t402 * t21 * t23)
-        - T::lit(0.75) * (t458 * t23 + t165 * t541 - t180 * t541);
-    let t579 = t541 * t541;
-    let t580 = t470 + t367 * t471 + t369 * t23 * t27 + t111 * B1s + t109 * A1s
-        + t369 * b1_dot * t23 + t367 * t478 + t380 * t27 + t380 * b1_dot + t32 * t330
-        + t367 * t483 + t278 * B1s + t469 * a1;
-    let t581 = t580 + t485 * t69 + t486 * t54 + t467 * a1_dot + t32 * t364
-        + t221 * theta_t * t21 + t284 * B1s + t148 * t330 * t21 * t23
-        + t369 * a1_dot * t21 + t264 * A1s + t130 * t364 * t21 * t23 - t47 * B1s
-        - t45 * A1s;
-    let t582 = t581 - t470 * t108 - t476 * t471 - t477 * t23 * t27 - t274 * B1s
-        - t243 * A1s - t480 * t27 - t248 * A1s - t109 * K1 * a1 - t485 * t54 - t486 * t69
-        - t221 * t108 * theta_t * t21 - t286 * B1s;
-    let t583 = t104 * theta0 + t373 * b1_dot * t23 + t382 * b1_dot + t279 * B1s
-        + t115 * a1 * t23 + t468 * a1_dot + t319 * a0_dot * t23
-        + t103 * a1 * a0_dot * t23 + t403 * t23 * t27 + t205 * A1s + t403 * b1_dot * t23;
-    let t584 = t583 + t204 * b1 * t23 + t492 * a1_dot * t23 + t170 * a1 * t23
-        + t226 * theta0 + t87 * b1 * t21 + t373 * a1_dot * t21 + t358 * a0_dot * t21
-        + t288 * B1s + t346 * a0 * t21 + t403 * a1_dot * t21;
-    let t585 = t584 + t204 * a1 * t21 - t63 * theta0 - t211 * theta0 - t275 * B1s
-        - t244 * A1s - t249 * A1s - t87 * a1 * t23 - t163 * B1s - t165 * A1s
-        - t491 * t23 * t27;
-    let t586 = t475 * t54 + t475 * t69 + t472 * t108 * delta + t367 * b1_dot * t27
-        + t377 * t478 + t45 * b1 + t245 * t330 + t462 * a1_dot + t464 * a1_dot
-        + t377 * t483 + t182 * theta0 + t245 * t364 + t316 * a0_dot;
-    let t587 = t586 + t327 * a0_dot * t23 + t367 * t490 + t405 * b1_dot * t23
-        + t389 * a0_dot + t493 * t54 + t493 * t69 + t233 * theta0 + t193 * b1 * t21 * t23
-        + t360 * a0_dot * t21 + t189 * b1 * t21;
-    let t588 = t587 + t405 * a1_dot * t21 + t50 * t541 + t295 * t541 + t172 * t541
-        + t307 * t541 + t229 * t541 - t472 * delta - t474 * t54 - t474 * t69
-        - t213 * theta0;
-    let t589 = t588 - t384 * t27 - t206 * theta0 - t384 * b1_dot - t125 * theta0
-        - t178 * B1s - t189 * a1 * t23 - t494 * t54 - t494 * t69 - t231 * theta0
-        - t239 * theta0 - t160 * b1 * t21 * t23 - t268 * A1s;
-    let t590 = t371 * b1_dot * t27 + t371 * t478 + t73 * b1 + t76 * t330 + t463 * a1_dot
-        + t371 * t483 + t76 * t364 + t343 * a0_dot * t23 + t221 * a0 * t23
-        + t164 * b1 * t23 + t455 * a1_dot * t23;
-    let t591 = t590 + t394 * a0_dot + t492 * t21 * t27 + t164 * a1 * t21 + t297 * t541
-        + t302 * t541 + t127 * t541 - t385 * t27 - t135 * theta0 - t225 * a0 * t23
-        - t336 * a0_dot * t21 - t455 * t21 * t27;
-    let t592 = t216 * theta0 + t476 * b1_dot * t27 + t109 * b1 + t462 * t108 * a1_dot
-        + t484 * b1_dot + t203 * B1s + t479 * a0 * a0_dot + t242 * theta0 + t272 * A1s
-        - t110 * b1 * a1_dot - t484 * t27;
-    let t593 = t277 * B1s + t476 * t478 + t247 * A1s + t112 * t330 + t251 * A1s
-        + t476 * t483 + t112 * t364 - t477 * b1_dot * t23 - t480 * b1_dot - t281 * B1s
-        - t479 * a1 * a1_dot - t477 * a1_dot * t21;
-    let t594 = t166 * A1s + t192 * A1s + t482 * t69 + t167 * B1s + t194 * B1s
-        + t488 * t54 - t159 * A1s - t198 * A1s - t481 * t69 - t161 * B1s - t199 * B1s
-        - t487 * t54;
-    let t595 = t466 * a1_dot + t353 * a0_dot * t23 + t377 * t490 + t179 * b1 * t23
-        + t457 * a1_dot * t23 + t179 * a1 * t21 + t32 * t579 + t345 * t541 + t235 * t541
-        - t386 * b1_dot - t338 * a0_dot * t21;
-    let t596 = T::lit(0.08333333333333333)
-        * (t585 - t222 * theta0 - t115 * b1 * t21 - t237 * theta0 - t266 * A1s
-            - t103 * b1 * a0_dot * t21 - t291 * B1s - t225 * K1 * a0 * t21
-            - t492 * b1_dot * t21 - t170 * b1 * t21)
+            * (t325 * b1 + t326 * b1 + t432 * a1 * a0_dot + t450 * b1_dot + t439 * a1_dot
+                + t425 * t77 - t347 * a1_dot - t329 * A1s * a0_dot - t447 * a1)
+        - T::lit(0.3125) * (t476 * t83);
+    let t646 = t645 - T::lit(0.4375) * (t499 * t83)
+        - T::lit(0.5) * (t641 - t452 * t77 * t83)
+        - T::lit(0.75) * (t517 * t83 + t218 * t610 - t231 * t610);
+    let t647 = t610 * t610;
+    let t648 = t408 * t532 + t408 * t533 + t411 * t82 * t83 + t540 * t82 + t541 * q_2
+        + t411 * b1_dot * t83 + t408 * t543 + t429 * t82 + t429 * b1_dot + t62 * t368
+        + t408 * t550 + t99 * a1 + t530 * a1;
+    let t649 = t648 + t554 * t123 + t555 * t105 + t528 * a1_dot + t62 * t405
+        + t411 * q_2 * t77 + t109 * b1 * t77 * t83 + t205 * t368 * t77 * t83
+        + t411 * a1_dot * t77 + t153 * a1 * t77 * t83 + t187 * t405 * t77 * t83
+        - t410 * t82 - t522 * q_2;
+    let t650 = t649 - t539 * t532 - t539 * t533 - t542 * t82 * t83 - t410 * b1_dot
+        - t100 * b1 - t547 * t82 - t522 * a1_dot - t546 * q_2 * a1 - t554 * t105
+        - t555 * t123 - t542 * q_2 * t77 - t151 * b1 * t77 * t83;
+    let t651 = t538 * t82 * t83 + t418 * b1_dot * t83 + t431 * b1_dot + t130 * a1
+        + t172 * a1 * t83 + t529 * a1_dot + t357 * a0_dot * t83
+        + t160 * a1 * a0_dot * t83 + t453 * t82 * t83 + t270 * a0 * t83
+        + t453 * b1_dot * t83;
+    let t652 = t651 + t254 * b1 * t83 + t561 * a1_dot * t83 + t221 * a1 * t83
+        + t538 * q_2 * t77 + t144 * b1 * t77 + t418 * a1_dot * t77 + t399 * a0_dot * t77
+        + t117 * a0 * t77 + t384 * a0 * t77 + t453 * a1_dot * t77;
+    let t653 = t652 + t254 * a1 * t77 - t413 * t82 * t83 - t413 * b1_dot * t83
+        - t417 * b1_dot - t131 * b1 - t524 * a1_dot - t144 * a1 * t83
+        - t338 * a0_dot * t83 - t267 * a0 * t83 - t560 * t82 * t83;
+    let t654 = T::lit(0.08333333333333333)
+        * (t653 - t413 * q_2 * t77 - t172 * b1 * t77 - t413 * a1_dot * t77
+            - t339 * a0_dot * t77 - t160 * b1 * a0_dot * t77 - t162 * a0 * t77
+            - t558 * q_2 * a0 * t77 - t561 * b1_dot * t77 - t221 * b1 * t77);
+    let t655 = t537 * t105 + t537 * t123 + t534 * t165 * delta + t408 * b1_dot * t82
+        + t426 * t543 + t97 * b1 + t281 * t368 + t521 * a1_dot + t525 * a1_dot
+        + t426 * t550 + t91 * a1 * t83 + t281 * t405 + t350 * a0_dot;
+    let t656 = t655 + t365 * a0_dot * t83 + t408 * t559 + t455 * b1_dot * t83
+        + t437 * a0_dot + t562 * t105 + t562 * t123 + t163 * b1 * t77
+        + t244 * b1 * t77 * t83 + t401 * a0_dot * t77 + t240 * b1 * t77;
+    let t657 = t656 + t455 * a1_dot * t77 + t101 * t610 + t323 * t610 + t223 * t610
+        + t334 * t610 + t272 * t610 - t534 * delta - t536 * t105 - t536 * t123
+        - t420 * b1_dot * t83;
+    let t658 = t657 - t433 * t82 - t163 * a1 * t83 - t433 * b1_dot - t337 * a0_dot
+        - t352 * a0_dot * t83 - t240 * a1 * t83 - t563 * t105 - t563 * t123
+        - t91 * b1 * t77 - t420 * a1_dot * t77 - t215 * b1 * t77 * t83;
+    let t659 = t415 * b1_dot * t82 + t415 * t543 + t127 * b1 + t129 * t368
+        + t523 * a1_dot + t415 * t550 + t129 * t405 + t383 * a0_dot * t83
+        + t265 * a0 * t83 + t217 * b1 * t83 + t514 * a1_dot * t83;
+    let t660 = t659 + t440 * a0_dot + t561 * t77 * t82 + t217 * a1 * t77 + t325 * t610
+        + t330 * t610 + t184 * t610 - t434 * t82 - t351 * a0_dot - t269 * a0 * t83
+        - t375 * a0_dot * t77 - t514 * t77 * t82;
+    let t661 = t538 * b1_dot * t83 + t539 * b1_dot * t82 + t167 * b1
+        + t539 * q_2 * a1_dot + t553 * b1_dot + t160 * B1s * a0_dot * t83
+        + t546 * a0 * a0_dot + t538 * a1_dot * t77 + t160 * A1s * a0_dot * t77
+        - t166 * b1 * a1_dot - t553 * t82;
+    let t662 = t540 * b1_dot + t539 * t543 + t171 * b1 + t169 * t368 + t541 * a1_dot
+        + t539 * t550 + t169 * t405 - t542 * b1_dot * t83 - t547 * b1_dot - t170 * a1
+        - t546 * a1 * a1_dot - t542 * a1_dot * t77;
+    let t663 = T::lit(0.03125)
+        * (t544 * t123 + t545 * t105 + t549 * t123 + t551 * t123 + t552 * t105
+            + t557 * t105 - t544 * t105 - t545 * t123 - t548 * t123 - t551 * t105
+            - t552 * t123 - t556 * t105);
+    let t664 = t527 * a1_dot + t394 * a0_dot * t83 + t426 * t559 + t230 * b1 * t83
+        + t516 * a1_dot * t83 + t230 * a1 * t77 + t62 * t647 + t495 * t83 * t610
+        + t275 * t610 - t435 * b1_dot - t377 * a0_dot * t77;
+    let t665 = t654
         + T::lit(0.16666666666666666)
-            * (t591 - t455 * b1_dot * t21 - t51 * t541 - t303 * t541);
-    let t597 = t596 + T::lit(0.020833333333333332) * t593 + T::lit(0.03125) * t594
-        + T::lit(0.09375) * (t482 * t54 + t488 * t69 - t481 * t54 - t487 * t69)
+            * (t660 - t514 * b1_dot * t77 - t102 * t610 - t331 * t610)
+        + T::lit(0.020833333333333332) * t662 + t663
+        + T::lit(0.09375) * (t549 * t105 + t557 * t123 - t548 * t105 - t556 * t123)
         + T::lit(0.3333333333333333)
-            * (t465 * a1_dot + t371 * t490 + t125 * t541 - t385 * b1_dot)
-        + T::lit(0.1) * (t309 * a0_dot) + T::lit(0.025) * (t46 * t117 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t208 * b1 * t21 - t208 * a1 * t23)
+            * (t526 * a1_dot + t415 * t559 + t182 * t610 - t434 * b1_dot)
+        + T::lit(0.1) * (t336 * a0_dot);
+    let t666 = t665 + T::lit(0.025) * (t96 * t174 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t257 * b1 * t77 - t257 * a1 * t83)
         - T::lit(0.0625)
-            * (t582 - t130 * t330 * t21 * t23 - t262 * A1s - t148 * t364 * t21 * t23)
+            * (t650 - t187 * t368 * t77 * t83 - t110 * a1 * t77 * t83
+                - t205 * t405 * t77 * t83)
         - T::lit(0.125)
-            * (t589 - t65 * t541 - t298 * t541 - t300 * t541 - t224 * t541 - t308 * t541)
+            * (t658 - t372 * a0_dot * t77 - t118 * t610 - t326 * t610 - t328 * t610
+                - t268 * t610 - t335 * t610)
         - T::lit(0.041666666666666664)
-            * (t592 - t154 * theta0 - t489 * b1 * a0_dot * t23 - t476 * t490
-                - t491 * b1_dot * t23 - t489 * a1 * a0_dot * t21 - t491 * a1_dot * t21);
-    let t598 = t597
+            * (t661 - t166 * theta0 * a0_dot - t558 * b1 * a0_dot * t83 - t539 * t559
+                - t560 * b1_dot * t83 - t558 * a1 * a0_dot * t77 - t560 * a1_dot * t77)
         - T::lit(0.25)
-            * (t595 - t457 * b1_dot * t21 - t245 * t579 - t219 * t541 - t417 * t541)
-        - T::lit(0.5) * (t135 * t541);
-    let t599 = Omega * Omega;
-    let t600 = Nb * t25 * t599 * I_beta;
-    let t601 = t600 * t12;
-    let t602 = t601 * t563;
-    let t603 = t600 * t11;
-    let t604 = t603 * t563;
-    let t605 = Nb * t599 * I_beta;
-    let t606 = t605 * t12;
-    let t607 = t605 * t11;
-    let t608 = u_2 * u_2;
-    let t609 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t610 = (t608 + T::lit(0.01)).sqrt();
-    let t611 = rho * S_ht * a_ht;
-    let t612 = u_2 + q_2 * z_vf;
-    let t613 = v + r * x_vf - p * z_vf;
-    let t614 = (t612 * t612 + T::lit(0.01)).sqrt();
-    let t615 = rho * S_vf * a_vf;
-    let t616 = u_2 + q_2 * z_t;
-    let t617 = v + r * x_t - p * z_t;
-    let t618 = w - q_2 * x_t;
-    let t619 = T::lit(1.0) / R_t;
-    let t620 = T::lit(1.0) / Omega_t;
-    let t621 = t619 * t619 * (t620 * t620);
-    let t622 = t619 * t620;
-    let t623 = t621 * (t616 * t616) + t621 * (t618 * t618);
-    let t624 = sigma_t * a_t;
-    let t625 = T::lit(0.5)
-        * (t624 * (T::lit(0.5) * t623 + T::lit(0.3333333333333333)) * theta_tr);
-    let t626 = t625 - T::lit(0.25) * (t622 * sigma_t * a_t * t617);
-    let t627 = (T::lit(0.5) * (t626 * t626 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t628 = -(t622 * t617) - t627;
-    let t629 = t625 + T::lit(0.25) * (t624 * t628);
-    let t630 = (t623 + t628 * t628).sqrt();
-    let t631 = (T::lit(0.5) * (t629 / t630) - t627)
-        / (T::lit(0.125) * (t624 / t630)
-            - T::lit(0.5) * (t628 * t629 / (t630 * (t630 * t630))) + T::lit(1.0));
-    let t632 = t628 - t631;
-    let t633 = t625 + T::lit(0.25) * (t624 * t632);
-    let t634 = (t623 + t632 * t632).sqrt();
-    let t635 = (T::lit(0.5) * (t633 / t634) - t627 - t631)
-        / (T::lit(0.125) * (t624 / t634)
-            - T::lit(0.5) * (t632 * t633 / (t634 * (t634 * t634))) + T::lit(1.0));
-    let t636 = t632 - t635;
-    let t637 = t625 + T::lit(0.25) * (t624 * t636);
-    let t638 = (t623 + t636 * t636).sqrt();
-    let t639 = (T::lit(0.5) * (t637 / t638) - t627 - t631 - t635)
-        / (T::lit(0.125) * (t624 / t638)
-            - T::lit(0.5) * (t636 * t637 / (t638 * (t638 * t638))) + T::lit(1.0));
-    let t640 = t636 - t639;
-    let t641 = t625 + T::lit(0.25) * (t624 * t640);
-    let t642 = (t623 + t640 * t640).sqrt();
-    let t643 = (T::lit(0.5) * (t641 / t642) - t627 - t631 - t635 - t639)
-        / (T::lit(0.125) * (t624 / t642)
-            - T::lit(0.5) * (t640 * t641 / (t642 * (t642 * t642))) + T::lit(1.0));
-    let t644 = t640 - t643;
-    let t645 = t625 + T::lit(0.25) * (t624 * t644);
-    let t646 = (t623 + t644 * t644).sqrt();
-    let t647 = (T::lit(0.5) * (t645 / t646) - t627 - t631 - t635 - t639 - t643)
-        / (T::lit(0.125) * (t624 / t646)
-            - T::lit(0.5) * (t644 * t645 / (t646 * (t646 * t646))) + T::lit(1.0));
-    let t648 = t644 - t647;
-    let t649 = t625 + T::lit(0.25) * (t624 * t648);
-    let t650 = (t623 + t648 * t648).sqrt();
-    let t651 = (T::lit(0.5) * (t649 / t650) - t627 - t631 - t635 - t639 - t643 - t647)
-        / (T::lit(0.125) * (t624 / t650)
-            - T::lit(0.5) * (t648 * t649 / (t650 * (t650 * t650))) + T::lit(1.0));
-    let t652 = t648 - t651;
-    let t653 = t625 + T::lit(0.25) * (t624 * t652);
-    let t654 = (t623 + t652 * t652).sqrt();
-    let t655 = (T::lit(0.5) * (t653 / t654) - t627 - t631 - t635 - t639 - t643 - t647
-        - t651)
-        / (T::lit(0.125) * (t624 / t654)
-            - T::lit(0.5) * (t652 * t653 / (t654 * (t654 * t654))) + T::lit(1.0));
-    let t656 = t652 - t655;
-    let t657 = t625 + T::lit(0.25) * (t624 * t656);
-    let t658 = (t623 + t656 * t656).sqrt();
-    let t659 = t624
-        * (t656
-            - (T::lit(0.5) * (t657 / t658) - t627 - t631 - t635 - t639 - t643 - t647
-                - t651 - t655)
-                / (T::lit(0.125) * (t624 / t658)
-                    - T::lit(0.5) * (t656 * t657 / (t658 * (t658 * t658)))
-                    + T::lit(1.0)));
-    let t660 = t625 + T::lit(0.25) * t659;
-    let t661 = R_t * R_t;
-    let t662 = rho * (t661 * t661) * (Omega_t * Omega_t);
-    let t663 = (t608 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t664 = t497 + t245 * t541 - t61 - t72 - t135 - t142 - t172 - t182 - t185 - t229
-        - t235 - t295 - t307;
-    let t665 = t499 - T::lit(0.25) * (t664 - t542) - t498;
-    let t666 = t603 * t665;
-    let t667 = t601 * t665;
-    let t668 = t39 + t197;
-    let t669 = t40 + q_2 * t28 * t26 * t30 * t93 * m_blade + t41 * a1_dot
+            * (t664 - t516 * b1_dot * t77 - t281 * t647 - t263 * t610
+                - t89 * b1 * t77 * t610);
+    let t667 = t666 - T::lit(0.5) * (t192 * t610);
+    let t668 = Omega * Omega;
+    let t669 = Nb * t85 * t668 * I_beta;
+    let t670 = t669 * t3;
+    let t671 = t670 * t631;
+    let t672 = t669 * t4;
+    let t673 = t672 * t631;
+    let t674 = Nb * t668 * I_beta;
+    let t675 = t674 * t4;
+    let t676 = t674 * t3;
+    let t677 = t566 + t281 * t610 - t114 - t125 - t192 - t199 - t223 - t233 - t236 - t272
+        - t275 - t323 - t334;
+    let t678 = t568 - T::lit(0.25) * (t677 - t611) - t567;
+    let t679 = t672 * t678;
+    let t680 = t670 * t678;
+    let t681 = t92 + t247 * t83;
+    let t682 = t94 + t531 * q_2 + t93 * a1_dot
         + T::lit(0.08333333333333333)
-            * (t77 + t111 + t156 + t279 - t75 - t113 - t138 - t275)
-        + T::lit(0.0625) * (t82 + t176 + t199 + t200 - t96 - t184 - t186 - t194)
-        + T::lit(0.16666666666666666) * (t116 - t88)
-        + T::lit(0.1875) * (t90 + t151 - t99 - t144) + T::lit(0.5) * (t120 + t123);
-    let t670 = t669
+            * (t130 + t168 + t212 + t309 - t128 - t170 - t195 - t305)
+        + T::lit(0.0625) * (t136 + t227 + t249 + t250 - t152 - t235 - t237 - t245)
+        + T::lit(0.16666666666666666) * (t173 - t145)
+        + T::lit(0.1875) * (t146 + t208 - t156 - t201) + T::lit(0.5) * (t177 + t180);
+    let t683 = t682
         + T::lit(0.125)
-            * (t178 + t203 + t276 + t282 + t285 + t290 + t291 - t280 - t283 - t286 - t287
-                - t289);
-    let t671 = t670 + T::lit(0.041666666666666664) * (t281 - t277)
-        - T::lit(0.25) * (t668 + t209 + t543 - t107 - t190 - t544);
-    let t672 = -t604 - t667;
-    let t673 = t180 + t246 + t250 + t252 * B1s;
-    let t674 = t257 + t270;
-    let t675 = T::lit(0.1875) * (t83 + t201 - t97 - t187)
-        + T::lit(0.0625) * (t91 + t153 + t174 + t198 - t100 - t146 - t183 - t192)
-        + T::lit(0.5) * (t121 + t124)
-        + T::lit(0.125) * (t673 + t264 + t268 + t271 + t272 - t205 - t259 - t263 - t265)
-        + T::lit(0.16666666666666666) * (t261 - t256) - t42;
-    let t676 = t666 - t602;
-    let t677 = p * t10
-        + t605
-            * (t675 - t28 * t26 * t30 * t93 * m_blade * t27 - t41 * b1_dot
+            * (t229 + t253 + t306 + t312 + t314 + t319 + t320 - t310 - t313 - t315 - t316
+                - t318);
+    let t684 = t683 + T::lit(0.041666666666666664) * (t311 - t307)
+        - T::lit(0.25) * (t681 + t258 + t612 - t164 - t241 - t613);
+    let t685 = -t673 - t680;
+    let t686 = t231 + t282 + t286 + t135 * t77 * t83;
+    let t687 = t291 + t247 * t77;
+    let t688 = T::lit(0.1875) * (t138 + t251 - t154 - t238)
+        + T::lit(0.0625) * (t147 + t210 + t225 + t248 - t157 - t203 - t234 - t243)
+        + T::lit(0.5) * (t178 + t181)
+        + T::lit(0.125) * (t686 + t296 + t299 + t301 + t302 - t255 - t292 - t295 - t297)
+        + T::lit(0.16666666666666666) * (t294 - t290) - t95;
+    let t689 = t679 - t671;
+    let t690 = T::lit(0.5) * (t67 * x_ht * t66 * t56) + p * t81
+        + t674
+            * (t688 - t531 * t82 - t93 * b1_dot
                 - T::lit(0.08333333333333333)
-                    * (t73 + t114 + t139 + t244 + t249 - t78 - t109 - t157)
-                - T::lit(0.041666666666666664) * (t247 + t251)
-                - T::lit(0.25) * (t674 + t273 + t545 - t260 - t269 - t546));
-    let t678 = t79 + t84 * t54 + t86 * t23 * t27 + t84 * t69 + t125 + t127 + t132
-        + t149 * t69 + t168 + t149 * t54 + t221 * epsilon * t21 + t231 + t233;
-    let t679 = t60 + t63 + t71 + t207 * b1 * t23 + t211 + t222 + t207 * a1 * t21 + t237
-        + t296 * t541 - t106 * B1s - t216 - t227 * A1s - t242;
-    let t680 = t85 + t92 + t147 * a0_dot + t188 * b1 * t23 + t213 + t219 + t232 * t21
-        + t239 + t76 * t541 - t38 * B1s - t142 - t185 - t215;
-    let t681 = a0 + t119 * a0 + t122 * a0
+                    * (t127 + t171 + t196 + t280 + t285 - t131 - t167 - t213)
+                - T::lit(0.041666666666666664) * (t283 + t287)
+                - T::lit(0.25) * (t687 + t303 + t614 - t293 - t300 - t615));
+    let t691 = t132 + t139 * t105 + t142 * t82 * t83 + t139 * t123 + t182 + t184 + t189
+        + t206 * t123 + t219 + t206 * t105 + t142 * q_2 * t77 + t273 + t161 * b1 * t77;
+    let t692 = t112 + t116 + t124 + t256 * b1 * t83 + t259 + t266 + t256 * a1 * t77
+        + t276 + t324 * t610 - t162 * t83 - t160 * b1_dot * t83 - t270 * t77
+        - t160 * a1_dot * t77;
+    let t693 = t141 + t148 + t204 * a0_dot + t239 * b1 * t83 + t260 + t263 + t274 * t77
+        + t277 + t129 * t610 - t143 * t83 - t199 - t236 - t261;
+    let t694 = a0 + t176 * a0 + t179 * a0
         + T::lit(0.125)
-            * (t678 - t51 - t61 - t72 - t95 * theta0 - t98 * theta0 - t182 - t206)
-        + T::lit(0.25) * (t680 - t220 * A1s - t235 - t241)
-        - t118 * M_beta
-            * (t12 * (t7 + p * t17 - t8 - q_2 * (t13 - t14) - g * t0 * t2)
-                - t11 * (t5 + q_2 * (t18 - t19) + g * t1 - t6 - r * t17))
-        - T::lit(0.1) * t50 - T::lit(0.08333333333333333) * t679;
-    let t682 = -(t599 * (-teeter + T::lit(1.0))
-        * (t681
+            * (t691 - t102 - t114 - t125 - t155 * t105 - t155 * t123 - t233
+                - t161 * a1 * t83) + T::lit(0.25) * (t693 - t264 * t77 - t275 - t278)
+        - t175 * M_beta
+            * (t3 * (p * t75 - q_2 * t72) + t3 * t79 - t4 * (q_2 * t76 - r * t75)
+                - t4 * t78 - g * t1 * t4 - g * t0 * t2 * t3) - T::lit(0.1) * t101
+        - T::lit(0.08333333333333333) * t692;
+    let t695 = t668 * (-teeter + T::lit(1.0))
+        * (t694
             - T::lit(0.16666666666666666)
-                * (t137 + t172 + t229 + t542 - t65 - t76 * theta0 - t224)
+                * (t194 + t223 + t272 + t611 - t118 - t133 - t268)
             - T::lit(0.041666666666666664)
-                * (t102 * t54 + t104 + t102 * t69 + t112 * theta0 + t154 + t226
-                    - t155 * a0) - T::lit(0.025) * (t32 * t117 * theta_t)
-            - T::lit(0.3333333333333333) * t135));
-    let t683 = t45 + t91 + t129 + t174 + t243 + t248 + t262 + t264 + t133 * t21 * t23
-        + t271 - t49 - t146 - t183 - t255 * B1s;
-    let t684 = T::lit(2.0) * (t26 * t27 + t26 * b1_dot + t42)
-        + T::lit(0.125) * (t683 - t259)
-        + T::lit(0.1875) * (t134 * t54 + t201 - t58 * A1s - t97)
+                * (t159 * t105 + t160 * t82 * t83 + t159 * t123 + t169 * theta0
+                    + t166 * a0_dot + t269 * t77 - t211 * a0)
+            - T::lit(0.025) * (t62 * t174 * theta_t)
+            - T::lit(0.3333333333333333) * t192);
+    let t696 = t97 + t147 + t186 + t225 + t279 + t284 + t215 * t77 * t83 + t296
+        + t190 * t77 * t83 + t301 - t100 - t203 - t234 - t109 * t77 * t83;
+    let t697 = T::lit(2.0) * (t86 * t82 + t86 * b1_dot + t95)
+        + T::lit(0.125) * (t696 - t292)
+        + T::lit(0.1875) * (t191 * t105 + t251 - t110 * t105 - t154)
         + T::lit(0.0625)
-            * (t134 * t69 + t153 + t166 + t198 - t70 * A1s - t100 - t159 - t192)
-        + T::lit(0.375) * (t83 - t187) + t121 + t124;
-    let t685 = t599
-        * (t684 + T::lit(0.25) * (t673 + t253 + t223 * t541 + t546 - t263 - t265)
-            + T::lit(0.08333333333333333) * (t261 - t205)
-            - T::lit(0.16666666666666666)
-                * (t73 + t139 + t165 + t266 + t273 - t78 - t260 - t272)
-            - T::lit(0.041666666666666664) * (t114 + t247 + t251 - t109 - t157)
-            - T::lit(0.3333333333333333) * (t244 + t249 + t256 + t267 - t254)
-            - T::lit(0.5) * (t674 + t545 - t268 - t269));
-    let t686 = t48 + t184 + t186 + t278 + t255 * A1s + t283 + t284 + t286 - t47 - t82
-        - t128 - t176 - t274 - t134 * t21 * t23;
-    let t687 = T::lit(0.0625)
-        * (t167 + t133 * t54 + t199 + t200 - t58 * B1s - t96 - t161 - t194)
+            * (t191 * t123 + t210 + t214 * t123 + t248 - t110 * t123 - t157 - t214 * t105
+                - t243) + T::lit(0.375) * (t138 - t238) + t178 + t181;
+    let t698 = t697
+        + T::lit(0.25) * (t686 + t288 + t89 * t77 * t610 + t615 - t295 - t297)
+        + T::lit(0.08333333333333333) * (t294 - t255)
+        - T::lit(0.16666666666666666)
+            * (t127 + t196 + t218 + t216 * t77 + t303 - t131 - t293 - t302)
+        - T::lit(0.041666666666666664) * (t171 + t283 + t287 - t167 - t213)
+        - T::lit(0.3333333333333333) * (t280 + t285 + t290 + t298 - t289)
+        - T::lit(0.5) * (t687 + t614 - t299 - t300);
+    let t699 = t99 + t235 + t237 + t308 + t110 * t77 * t83 + t313 + t214 * t77 * t83
+        + t315 - t98 - t136 - t185 - t227 - t304 - t191 * t77 * t83;
+    let t700 = T::lit(0.0625)
+        * (t215 * t123 + t190 * t105 + t249 + t250 - t109 * t105 - t152 - t215 * t105
+            - t245)
         + T::lit(0.25)
-            * (t67 + t276 + t282 + t285 + t64 * t541 + t544 - t280 - t287 - t289)
-        + T::lit(0.1875) * (t133 * t69 + t151 - t70 * B1s - t99)
+            * (t120 + t306 + t312 + t314 + t89 * t83 * t610 + t613 - t310 - t316 - t318)
+        + T::lit(0.1875) * (t190 * t123 + t208 - t109 * t123 - t156)
         + T::lit(0.16666666666666666)
-            * (t77 + t107 + t203 + t288 - t75 - t138 - t163 - t209)
-        + T::lit(0.375) * (t90 - t144);
-    let t688 = t687 + T::lit(0.041666666666666664) * (t111 + t156 + t281 - t113 - t277)
-        + T::lit(0.08333333333333333) * (t116 + t291) + t120 + t123
-        - T::lit(2.0) * (q_2 * t26 + t26 * a1_dot + t40)
-        - T::lit(0.5) * (t668 + t543 - t178 - t190) - T::lit(0.125) * (t686 - t290)
-        - T::lit(0.3333333333333333) * (t88 + t171 + t275 - t68 - t279);
+            * (t130 + t164 + t253 + t317 - t128 - t195 - t216 * t83 - t258)
+        + T::lit(0.375) * (t146 - t201);
+    let t701 = t700 + T::lit(0.041666666666666664) * (t168 + t212 + t311 - t170 - t307)
+        + T::lit(0.08333333333333333) * (t173 + t320) + t177 + t180
+        - T::lit(2.0) * (t86 * q_2 + t86 * a1_dot + t94)
+        - T::lit(0.5) * (t681 + t612 - t229 - t241) - T::lit(0.125) * (t699 - t319)
+        - T::lit(0.3333333333333333) * (t145 + t222 + t305 - t122 - t309);
     [
-        t666 - t3 * t1 - m * (t5 - t6) - t602 - T::lit(0.5) * (u_2 * rho * S_x * t663),
-        t4 * phi.sin() + t600 * t578 + t662 * T::PI() * t660 - m * (u_2 * r - w * p)
-            - T::lit(0.5) * (t615 * t613 * t614 + v * rho * S_y * t663),
-        t4 * t2 - m * (t7 - t8) - t604 - t667
-            - T::lit(0.5) * (t611 * t610 * t609 + w * rho * S_z * t663),
-        q_2 * r * Iyy + t606 * t671 + y_h * t672
-            + T::lit(0.5) * (t615 * z_vf * t613 * t614) - q_2 * t10 - t607 * t598
-            - t600 * z_h * t578 - t662 * z_t * T::PI() * t660,
-        t677 + z_h * t676 + T::lit(0.5) * (t611 * x_ht * t610 * t609) - r * t9
-            - x_h * t672,
-        q_2 * t9 + t606 * t598 + t600 * x_h * t578 + t662 * x_t * T::PI() * t660
-            + t607 * t671 - p * q_2 * Iyy - y_h * t676
-            - T::lit(0.5) * (t615 * x_vf * t613 * t614),
-        t682,
-        -t685,
-        -(t599 * t688),
+        t679 - t63 * t1 - m * t78 - t671 - T::lit(0.5) * (rho * S_x * u_2 * t65),
+        t64 * phi.sin() + t669 * t646 - m * (u_2 * r - w * p)
+            - T::lit(0.5)
+                * (rho * S_y * v * t65 + t69 * t68 * t58 - t71 * t54 * T::PI()),
+        t64 * t2 - m * t79 - t673 - t680
+            - T::lit(0.5) * (rho * S_z * w * t65 + t67 * t66 * t56),
+        T::lit(0.5) * (t69 * z_vf * t68 * t58 - t71 * z_t * t54 * T::PI())
+            + Iyy * q_2 * r + y_h * t685 + t676 * t684 - q_2 * t81 - t669 * z_h * t646
+            - t675 * t667,
+        t690 + z_h * t689 - r * t80 - x_h * t685,
+        T::lit(0.5) * (t71 * x_t * t54 * T::PI() - t69 * x_vf * t68 * t58) + q_2 * t80
+            + t669 * x_h * t646 + t676 * t667 + t675 * t684 - Iyy * p * q_2 - y_h * t689,
+        -t695,
+        -(t668 * t698),
+        -(t668 * t701),
     ]
 }
-/// Kinematics: position rates in N, 3-2-1 Euler-angle rates, flapping rates.
+/// Kinematics: the vehicle's coordinate rates, then the flapping rates.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn qdot<T: Real>(
     q: &[T; 9],
@@ -1352,7 +1373,7 @@ pub fn qdot<T: Real>(
         u_2 * t0 * t2 + v * (t6 * t5 - t1 * t4) + w * (t1 * t5 + t6 * t4),
         u_2 * t1 * t2 + v * (t0 * t4 + t7 * t5) + w * (t7 * t4 - t0 * t5),
         v * t2 * t5 + w * t2 * t4 - u_2 * t3,
-        p + theta.tan() * t8,
+        p + t8 * theta.tan(),
         q_2 * t4 - r * t5,
         t8 / t2,
         a0_dot,
@@ -1401,28 +1422,28 @@ pub fn udot<T: Real>(
             index: 5,
         });
     }
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
     let t8 = -teeter + T::lit(1.0);
     let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
     let t11 = t9 * y_h;
-    let t12 = -(x_h * t7) - z_h * t6;
+    let t12 = -(x_h * t6) - z_h * t7;
     let t13 = T::lit(1.0) / I_beta;
     let t14 = T::lit(1.0) / m;
     let t15 = M_beta * M_beta;
     let t16 = t14 * Nb * t13 * t15;
-    let t17 = t7 * t7;
+    let t17 = t6 * t6;
     let t18 = t3 * Ixz;
     let t19 = t18 * Nb;
-    let t20 = -(t11 * t6) - t19 * M_beta * y_h * t7;
-    let t21 = -(t13 * M_beta * y_h * t6 * t8) - t18 * t13 * M_beta * y_h * t7 * t8;
+    let t20 = -(t11 * t7) - t19 * M_beta * y_h * t6;
+    let t21 = -(t13 * M_beta * y_h * t7 * t8) - t18 * t13 * M_beta * y_h * t6 * t8;
     let t22 = t3 * Nb;
     let t23 = T::lit(1.0) / Iyy;
     let t24 = t23 * t13 * M_beta * t8;
     let t25 = T::lit(1.0) / t4;
     let t26 = t25 * t20;
-    let t27 = t24 * t10 * t12 - t16 * (t6 * t6) * t8 - t16 * t17 * t8
+    let t27 = t24 * t10 * t12 - t16 * (t7 * t7) * t8 - t16 * t17 * t8
         - t22 * t13 * t15 * (y_h * y_h) * t17 * t8 - t26 * t21 + T::lit(1.0);
     let t28 = t27.abs();
     if !T::positive(t28) {
@@ -1447,16 +1468,16 @@ pub fn udot<T: Real>(
         });
     }
     let t39 = Nb * R * epsilon * M_beta;
-    let t40 = t30 * t7 + t31 * t7;
-    let t41 = T::lit(0.5) * (t39 * t6 + t19 * R * epsilon * M_beta * t7);
+    let t40 = t30 * t6 + t31 * t6;
+    let t41 = T::lit(0.5) * (t39 * t7 + t19 * R * epsilon * M_beta * t6);
     let t42 = t22 * R;
-    let t43 = t33 * (t30 * t6 + t31 * t6) + t18 * t33 * t40;
+    let t43 = t33 * (t30 * t7 + t31 * t7) + t18 * t33 * t40;
     let t44 = t25 * t41;
     let t45 = T::lit(0.5) * (t42 * t13 * epsilon * t15 * y_h * t17 * t8) - t44 * t21;
-    let t46 = t22 * t33 * M_beta * y_h * t7 * t40 - t26 * t43;
+    let t46 = t22 * t33 * M_beta * y_h * t6 * t40 - t26 * t43;
     let t47 = T::lit(1.0) / t37;
     let t48 = T::lit(0.5)
-        * (t36 * (t35 * t35) * t45 * t46 * t47 - t42 * t33 * epsilon * M_beta * t7 * t40)
+        * (t36 * (t35 * t35) * t45 * t46 * t47 - t42 * t33 * epsilon * M_beta * t6 * t40)
         - t44 * t43 - t35 * t45 * t46 + T::lit(1.0);
     let t49 = t48.abs();
     if !T::positive(t49) {
@@ -1467,1010 +1488,1037 @@ pub fn udot<T: Real>(
     let t50 = theta.cos();
     let t51 = theta.sin();
     let t52 = phi.cos();
-    let t53 = m * g;
-    let t54 = t53 * t50;
-    let t55 = t54 * t52;
-    let t56 = w * q_2;
-    let t57 = v * r;
-    let t58 = v * p;
-    let t59 = u_2 * q_2;
-    let t60 = p * Ixx - r * Ixz;
-    let t61 = r * Izz - p * Ixz;
-    let t62 = q_2 * t61;
-    let t63 = r * t60;
-    let t64 = m * (t58 - t59);
-    let t65 = q_2 * z_h;
-    let t66 = r * y_h;
-    let t67 = r * x_h;
-    let t68 = p * z_h;
-    let t69 = t67 - t68;
-    let t70 = p * y_h;
-    let t71 = q_2 * x_h;
-    let t72 = u_2 + t65 - t66;
-    let t73 = v + t67 - t68;
-    let t74 = w + t70 - t71;
-    let t75 = t7 * t72 + t6 * t74;
-    let t76 = t7 * t74 - t6 * t72;
-    let t77 = T::lit(1.0) / R;
-    let t78 = p * t7 + r * t6;
-    let t79 = R * R;
-    let t80 = t79 * t79;
-    let t81 = rho * t80;
-    let t82 = t81 * a * chord * t13;
-    let t83 = R * t79;
-    let t84 = rho * t83;
-    let t85 = t84 * t29;
-    let t86 = t85 * a * chord * t13;
-    let t87 = t86 * epsilon;
-    let t88 = t87 * t75;
-    let t89 = t88 * theta0;
-    let t90 = q_2 * R * t29 * t13 * epsilon * M_beta;
-    let t91 = R * t29 * t13 * epsilon * M_beta;
-    let t92 = t91 * t78;
-    let t93 = q_2 * rho;
-    let t94 = t93 * t80;
-    let t95 = t94 * t29 * a * chord * t13;
-    let t96 = t81 * t29 * a * chord * t13;
-    let t97 = t96 * t78;
-    let t98 = t82 * B1s;
-    let t99 = t82 * A1s;
-    let t100 = t82 * theta_t;
-    let t101 = t82 * theta0;
-    let t102 = t77 * t77;
-    let t103 = t73 * t73;
-    let t104 = t102 * t30;
-    let t105 = rho * t79 * t30;
-    let t106 = t105 * a * chord * t13;
-    let t107 = t106 * t103;
-    let t108 = t106 * theta_t;
-    let t109 = t108 * t103;
-    let t110 = t107 * theta0;
-    let t111 = t84 * t30 * a * chord * t13;
-    let t112 = t111 * t75 * t78;
-    let t113 = t86 * t75;
-    let t114 = t113 * B1s;
-    let t115 = t86 * theta_t;
-    let t116 = t115 * t75;
-    let t117 = t113 * theta0;
-    let t118 = t75 * t75;
-    let t119 = t106 * t118;
-    let t120 = t108 * t118;
-    let t121 = t119 * theta0;
-    let t122 = t95 * epsilon;
-    let t123 = t96 * epsilon;
-    let t124 = t123 * t78;
-    let t125 = t82 * epsilon;
-    let t126 = t125 * B1s;
-    let t127 = t125 * A1s;
-    let t128 = t125 * theta_t;
-    let t129 = t106 * epsilon;
-    let t130 = t129 * t103;
-    let t131 = t130 * B1s;
-    let t132 = t130 * A1s;
-    let t133 = t129 * theta_t;
-    let t134 = t130 * theta0;
-    let t135 = t111 * epsilon;
-    let t136 = t87 * theta_t;
-    let t137 = t136 * t75;
-    let t138 = t129 * t118;
-    let t139 = t138 * B1s;
-    let t140 = t138 * A1s;
-    let t141 = t138 * theta0;
-    let t142 = epsilon * epsilon;
-    let t143 = t106 * t142;
-    let t144 = t143 * t103;
-    let t145 = t144 * B1s;
-    let t146 = t144 * A1s;
-    let t147 = t143 * t118;
-    let t148 = t147 * B1s;
-    let t149 = t147 * A1s;
-    let t150 = epsilon * t142;
-    let t151 = t106 * t150 * theta_t;
-    let t152 = t111 * t150;
-    let t153 = t152 * t75 * t78;
-    let t154 = t86 * t150;
-    let t155 = t154 * t75;
-    let t156 = t155 * theta0;
-    let t157 = t142 * t142;
-    let t158 = t95 * t157;
-    let t159 = t96 * t157;
-    let t160 = t159 * t78;
-    let t161 = t82 * t157;
-    let t162 = t161 * B1s;
-    let t163 = t161 * A1s;
-    let t164 = t86 * t157 * theta_t;
-    let t165 = t164 * t75;
-    let t166 = epsilon * t157;
-    let t167 = t30 * t13;
-    let t168 = t167 * K_beta;
-    let t169 = t168 * b1;
-    let t170 = t168 * a1;
-    let t171 = R * t13 * epsilon * M_beta;
-    let t172 = t171 * b1;
-    let t173 = t171 * a1;
-    let t174 = t96 * a0_dot;
-    let t175 = t82 * K1;
-    let t176 = t175 * a0;
-    let t177 = t175 * b1;
-    let t178 = t175 * a1;
-    let t179 = t106 * K1;
-    let t180 = t179 * a0;
-    let t181 = t180 * t118;
-    let t182 = t179 * b1;
-    let t183 = t179 * a1;
-    let t184 = t123 * a0_dot;
-    let t185 = t125 * K1;
-    let t186 = t185 * a0;
-    let t187 = t185 * b1;
-    let t188 = t185 * a1;
-    let t189 = t129 * K1;
-    let t190 = t189 * a0;
-    let t191 = t190 * t118;
-    let t192 = t189 * b1;
-    let t193 = t192 * t118;
-    let t194 = t189 * a1;
-    let t195 = t194 * t118;
-    let t196 = t96 * t142;
-    let t197 = t143 * K1;
-    let t198 = t197 * a0;
-    let t199 = t197 * b1;
-    let t200 = t199 * t118;
-    let t201 = t197 * a1;
-    let t202 = t201 * t118;
-    let t203 = t159 * a0_dot;
-    let t204 = t161 * K1;
-    let t205 = t204 * b1;
-    let t206 = t204 * a1;
-    let t207 = t106 * b1;
-    let t208 = t207 * t103;
-    let t209 = t106 * a1;
-    let t210 = t209 * t103;
-    let t211 = t111 * a0_dot;
-    let t212 = t211 * t75;
-    let t213 = t86 * a0;
-    let t214 = t213 * t75;
-    let t215 = t207 * t118;
-    let t216 = t209 * t118;
-    let t217 = t180 * t103;
-    let t218 = t86 * K1;
-    let t219 = t218 * a0;
-    let t220 = t219 * t75;
-    let t221 = t218 * b1 * t75;
-    let t222 = t129 * b1;
-    let t223 = t222 * t103;
-    let t224 = t129 * a1;
-    let t225 = t224 * t103;
-    let t226 = t135 * a0_dot;
-    let t227 = t226 * t75;
-    let t228 = t87 * a0;
-    let t229 = t228 * t75;
-    let t230 = t87 * a1;
-    let t231 = t230 * t75;
-    let t232 = t222 * t118;
-    let t233 = t224 * t118;
-    let t234 = t190 * t103;
-    let t235 = t192 * t103;
-    let t236 = t194 * t103;
-    let t237 = t87 * K1;
-    let t238 = t237 * a0;
-    let t239 = t238 * t75;
-    let t240 = t143 * b1;
-    let t241 = t240 * t103;
-    let t242 = t143 * a1;
-    let t243 = t242 * t103;
-    let t244 = t111 * t142;
-    let t245 = t244 * a0_dot;
-    let t246 = t245 * t75;
-    let t247 = t240 * t118;
-    let t248 = t242 * t118;
-    let t249 = t199 * t103;
-    let t250 = t201 * t103;
-    let t251 = t152 * a0_dot;
-    let t252 = t251 * t75;
-    let t253 = t154 * a0;
-    let t254 = t253 * t75;
-    let t255 = t154 * a1 * t75;
-    let t256 = t154 * K1;
-    let t257 = t256 * a0;
-    let t258 = t257 * t75;
-    let t259 = t111 * b1_dot;
-    let t260 = t259 * t75;
-    let t261 = t135 * b1_dot;
-    let t262 = t261 * t75;
-    let t263 = t244 * b1_dot;
-    let t264 = t263 * t75;
-    let t265 = t152 * b1_dot * t75;
-    let t266 = t86 * t142;
-    let t267 = t266 * a1;
-    let t268 = t267 * t75;
-    let t269 = t87 * t73;
-    let t270 = t93 * t83 * t30 * a * chord * t13;
-    let t271 = t270 * t73;
-    let t272 = t86 * t73;
-    let t273 = t272 * A1s;
-    let t274 = t270 * t150;
-    let t275 = t274 * t73;
-    let t276 = t154 * t73;
-    let t277 = t218 * a1;
-    let t278 = t277 * t73;
-    let t279 = t87 * b1;
-    let t280 = t279 * t73;
-    let t281 = t237 * a1;
-    let t282 = t154 * b1 * t73;
-    let t283 = t266 * b1;
-    let t284 = t283 * t73;
-    let t285 = t111 * a1_dot;
-    let t286 = t285 * t73;
-    let t287 = t135 * a1_dot;
-    let t288 = t287 * t73;
-    let t289 = t244 * a1_dot;
-    let t290 = t289 * t73;
-    let t291 = t152 * a1_dot * t73;
-    let t292 = t82 * b1;
-    let t293 = t125 * b1;
-    let t294 = t82 * t142;
-    let t295 = t294 * b1;
-    let t296 = t161 * b1;
-    let t297 = t96 * a1_dot;
-    let t298 = t123 * a1_dot;
-    let t299 = t196 * a1_dot;
-    let t300 = t159 * a1_dot;
-    let t301 = t129 * t73 * t75;
-    let t302 = t115 * t73;
-    let t303 = t272 * theta0;
-    let t304 = t106 * t73 * t75;
-    let t305 = t136 * t73;
-    let t306 = t269 * theta0;
-    let t307 = t143 * t73 * t75;
-    let t308 = t307 * B1s;
-    let t309 = t276 * theta0;
-    let t310 = t164 * t73;
-    let t311 = t209 * t73 * t75;
-    let t312 = t224 * t73 * t75;
-    let t313 = t242 * t73 * t75;
-    let t314 = t192 * t73 * t75;
-    let t315 = t211 * t73;
-    let t316 = t219 * t73;
-    let t317 = t226 * t73;
-    let t318 = t238 * t73;
-    let t319 = t245 * t73;
-    let t320 = t199 * t73 * t75;
-    let t321 = t251 * t73;
-    let t322 = t257 * t73;
-    let t323 = t96 * b1_dot;
-    let t324 = t123 * b1_dot;
-    let t325 = t196 * b1_dot;
-    let t326 = t159 * b1_dot;
-    let t327 = t82 * a1;
-    let t328 = t125 * a1;
-    let t329 = t294 * a1;
-    let t330 = t161 * a1;
-    let t331 = t301 * A1s;
-    let t332 = t307 * A1s;
-    let t333 = t207 * t73 * t75;
-    let t334 = t222 * t73 * t75;
-    let t335 = t240 * t73 * t75;
-    let t336 = t194 * t73 * t75;
-    let t337 = t213 * t73;
-    let t338 = t228 * t73;
-    let t339 = t201 * t73 * t75;
-    let t340 = t253 * t73;
-    let t341 = t143 * theta_t;
-    let t342 = t244 * t75 * t78;
-    let t343 = t266 * t75;
-    let t344 = t343 * B1s;
-    let t345 = t82 * t150;
-    let t346 = t345 * theta0;
-    let t347 = t161 * theta_t;
-    let t348 = t266 * K1;
-    let t349 = t348 * b1 * t75;
-    let t350 = t96 * t150;
-    let t351 = t350 * a0_dot;
-    let t352 = t345 * K1 * a0;
-    let t353 = t270 * t142;
-    let t354 = t353 * t73;
-    let t355 = t266 * t73;
-    let t356 = t355 * A1s;
-    let t357 = t348 * a1 * t73;
-    let t358 = t96 * theta_t;
-    let t359 = t270 * t75;
-    let t360 = t85 * chord * t13;
-    let t361 = t360 * delta;
-    let t362 = t353 * t75;
-    let t363 = t360 * t142 * delta;
-    let t364 = t159 * theta_t;
-    let t365 = t123 * theta_t;
-    let t366 = t270 * b1;
-    let t367 = t111 * K1;
-    let t368 = t367 * b1;
-    let t369 = t279 * t75;
-    let t370 = t353 * b1;
-    let t371 = t283 * t75;
-    let t372 = t244 * K1;
-    let t373 = t372 * b1;
-    let t374 = t368 * b1_dot;
-    let t375 = t135 * K1;
-    let t376 = t375 * b1;
-    let t377 = t376 * b1_dot;
-    let t378 = t373 * b1_dot;
-    let t379 = b1 * b1;
-    let t380 = t87 * t379;
-    let t381 = t266 * t379;
-    let t382 = t285 * t75;
-    let t383 = t287 * t75;
-    let t384 = t289 * t75;
-    let t385 = t111 * b1;
-    let t386 = t385 * a1_dot;
-    let t387 = t135 * b1;
-    let t388 = t387 * a1_dot;
-    let t389 = t244 * b1;
-    let t390 = t389 * a1_dot;
-    let t391 = t108 * a1;
-    let t392 = t111 * a1;
-    let t393 = t86 * a1;
-    let t394 = t393 * t75;
-    let t395 = t270 * K1;
-    let t396 = t395 * a1;
-    let t397 = t341 * a1;
-    let t398 = t244 * a1;
-    let t399 = t353 * K1;
-    let t400 = t399 * a1;
-    let t401 = t392 * b1_dot;
-    let t402 = t135 * a1;
-    let t403 = t402 * b1_dot;
-    let t404 = t398 * b1_dot;
-    let t405 = t277 * b1;
-    let t406 = t281 * b1;
-    let t407 = t367 * a1;
-    let t408 = t407 * a1_dot;
-    let t409 = t375 * a1;
-    let t410 = t409 * a1_dot;
-    let t411 = t372 * a1;
-    let t412 = t411 * a1_dot;
-    let t413 = a1 * a1;
-    let t414 = t87 * t413;
-    let t415 = t266 * t413;
-    let t416 = t81 * t30 * a * chord * t13;
-    let t417 = t416 * a0_dot;
-    let t418 = t111 * theta_t;
-    let t419 = t418 * a0_dot;
-    let t420 = t416 * epsilon;
-    let t421 = t420 * a0_dot;
-    let t422 = t135 * theta_t;
-    let t423 = t422 * a0_dot;
-    let t424 = t416 * t150 * a0_dot;
-    let t425 = t152 * theta_t * a0_dot;
-    let t426 = t416 * t142;
-    let t427 = t426 * a0_dot;
-    let t428 = t96 * K1;
-    let t429 = t428 * b1;
-    let t430 = t123 * K1;
-    let t431 = t430 * b1;
-    let t432 = t350 * K1;
-    let t433 = t96 * a1;
-    let t434 = t123 * a1;
-    let t435 = t196 * a1;
-    let t436 = t82 * a0;
-    let t437 = t106 * a0;
-    let t438 = t428 * a0;
-    let t439 = t129 * a0;
-    let t440 = t95 * t150;
-    let t441 = t345 * a0;
-    let t442 = t432 * a0;
-    let t443 = t430 * a0;
-    let t444 = t437 * b1;
-    let t445 = t125 * a0;
-    let t446 = t439 * b1;
-    let t447 = t96 * a0;
-    let t448 = t123 * a0;
-    let t449 = t350 * a0;
-    let t450 = t180 * a1;
-    let t451 = t190 * a1;
-    let t452 = t367 * a0;
-    let t453 = t452 * a0_dot;
-    let t454 = t375 * a0;
-    let t455 = t454 * a0_dot;
-    let t456 = t372 * a0 * a0_dot;
-    let t457 = a0 * a0;
-    let t458 = t86 * t457;
-    let t459 = t266 * t457;
-    let t460 = t111 * t73 * t78;
-    let t461 = t244 * t73 * t78;
-    let t462 = t259 * t73;
-    let t463 = t261 * t73;
-    let t464 = t263 * t73;
-    let t465 = t86 * b1;
-    let t466 = t465 * t73;
-    let t467 = t108 * b1;
-    let t468 = t395 * b1;
-    let t469 = t341 * b1;
-    let t470 = t399 * b1;
-    let t471 = t385 * b1_dot;
-    let t472 = t387 * b1_dot;
-    let t473 = t389 * b1_dot;
-    let t474 = t218 * t379;
-    let t475 = t237 * t379;
-    let t476 = t348 * t379;
-    let t477 = t368 * a1_dot;
-    let t478 = t376 * a1_dot;
-    let t479 = t373 * a1_dot;
-    let t480 = t270 * a1;
-    let t481 = t230 * t73;
-    let t482 = t353 * a1;
-    let t483 = t267 * t73;
-    let t484 = t407 * b1_dot;
-    let t485 = t409 * b1_dot;
-    let t486 = t411 * b1_dot;
-    let t487 = t393 * b1;
-    let t488 = t230 * b1;
-    let t489 = t392 * a1_dot;
-    let t490 = t402 * a1_dot;
-    let t491 = t398 * a1_dot;
-    let t492 = t218 * t413;
-    let t493 = t237 * t413;
-    let t494 = t348 * t413;
-    let t495 = t115 * a0;
-    let t496 = t437 * t73 * t75;
-    let t497 = t439 * t73 * t75;
-    let t498 = t266 * a0;
-    let t499 = t154 * theta_t * a0;
-    let t500 = t180 * b1;
-    let t501 = t190 * b1;
-    let t502 = t437 * a1;
-    let t503 = t439 * a1;
-    let t504 = t111 * a0;
-    let t505 = t504 * a0_dot;
-    let t506 = t135 * a0;
-    let t507 = t506 * a0_dot;
-    let t508 = t244 * a0 * a0_dot;
-    let t509 = t218 * t457;
-    let t510 = t348 * t457;
-    let t511 = t94 * t30 * a * chord * t13;
-    let t512 = t511 * epsilon;
-    let t513 = t96 * b1;
-    let t514 = t123 * b1;
-    let t515 = t196 * b1;
-    let t516 = t428 * a1;
-    let t517 = t430 * a1;
-    let t518 = t95 * K1;
-    let t519 = q_2 * q_2 * rho * t80 * t30 * a * chord * t13;
-    let t520 = t78 * t78;
-    let t521 = t81 * chord * t13;
-    let t522 = t105 * chord * t13;
-    let t523 = t522 * delta;
-    let t524 = t522 * t142 * delta;
-    let t525 = t416 * t157;
-    let t526 = t111 * t157 * theta_t;
-    let t527 = b1_dot * b1_dot;
-    let t528 = t159 * K1;
-    let t529 = t528 * b1;
-    let t530 = t106 * t379;
-    let t531 = t143 * t379;
-    let t532 = a1_dot * a1_dot;
-    let t533 = t159 * a1;
-    let t534 = t183 * b1;
-    let t535 = t201 * b1;
-    let t536 = t106 * t413;
-    let t537 = t143 * t413;
-    let t538 = t152 * K1;
-    let t539 = a0_dot * a0_dot;
-    let t540 = t538 * a0;
-    let t541 = t152 * a0;
-    let t542 = t106 * t457;
-    let t543 = t143 * t457;
-    let t544 = T::lit(0.25) * (t82 - t294);
-    let t545 = t100 + t109 + t112 + t120 + t260 + t264 + t271 + t286 + t290 - t341 * t103
-        - t342 - t341 * t118 - t347 - t354;
-    let t546 = t114 + t134 + t141 + t181 + t217 + t262 + t268 + t273 + t280 + t288 + t349
-        + t357;
-    let t547 = T::lit(0.08333333333333333) * t351;
-    let t548 = T::lit(0.125) * t545
-        - T::lit(0.16666666666666666) * (t174 + t176 + t346 - t101 - t352);
-    let t549 = t548
-        - T::lit(0.25)
-            * (t546 - t110 - t121 - t184 - t191 - t221 - t231 - t234 - t278 - t284 - t344
-                - t356);
-    let t550 = t102 * t102;
-    let t551 = T::lit(1.0) / T::PI();
-    let t552 = T::lit(1.0) / rho * Nb;
-    let t553 = t552 * (t77 * t550) * I_beta * t551;
-    let t554 = t553 * (t549 - t547);
-    let t555 = t554 + t552 * (t102 * t550) * t29 * I_beta * t76 * t551 * t544;
-    let t556 = (T::lit(0.5) * (t555 * t555 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t557 = t77 * t29 * t76 - t556;
-    let t558 = t104 * t103 + t104 * t118;
-    let t559 = t553 * t544;
-    let t560 = t554 + t559 * t557;
-    let t561 = (t558 + t557 * t557).sqrt();
-    let t562 = (T::lit(0.5) * (t560 / t561) - t556)
-        / (T::lit(0.5) * (t559 / t561 - t557 * t560 / (t561 * (t561 * t561)))
-            + T::lit(1.0));
-    let t563 = t557 - t562;
-    let t564 = t554 + t559 * t563;
-    let t565 = (t558 + t563 * t563).sqrt();
-    let t566 = (T::lit(0.5) * (t564 / t565) - t556 - t562)
-        / (T::lit(0.5) * (t559 / t565 - t563 * t564 / (t565 * (t565 * t565)))
-            + T::lit(1.0));
-    let t567 = t563 - t566;
-    let t568 = t554 + t559 * t567;
-    let t569 = (t558 + t567 * t567).sqrt();
-    let t570 = (T::lit(0.5) * (t568 / t569) - t556 - t562 - t566)
-        / (T::lit(0.5) * (t559 / t569 - t567 * t568 / (t569 * (t569 * t569)))
-            + T::lit(1.0));
-    let t571 = t567 - t570;
-    let t572 = t554 + t559 * t571;
-    let t573 = (t558 + t571 * t571).sqrt();
-    let t574 = (T::lit(0.5) * (t572 / t573) - t556 - t562 - t566 - t570)
-        / (T::lit(0.5) * (t559 / t573 - t571 * t572 / (t573 * (t573 * t573)))
-            + T::lit(1.0));
-    let t575 = t571 - t574;
-    let t576 = t554 + t559 * t575;
-    let t577 = (t558 + t575 * t575).sqrt();
-    let t578 = (T::lit(0.5) * (t576 / t577) - t556 - t562 - t566 - t570 - t574)
-        / (T::lit(0.5) * (t559 / t577 - t575 * t576 / (t577 * (t577 * t577)))
-            + T::lit(1.0));
-    let t579 = t575 - t578;
-    let t580 = t554 + t559 * t579;
-    let t581 = (t558 + t579 * t579).sqrt();
-    let t582 = (T::lit(0.5) * (t580 / t581) - t556 - t562 - t566 - t570 - t574 - t578)
-        / (T::lit(0.5) * (t559 / t581 - t579 * t580 / (t581 * (t581 * t581)))
-            + T::lit(1.0));
-    let t583 = t579 - t582;
-    let t584 = t554 + t559 * t583;
-    let t585 = (t558 + t583 * t583).sqrt();
-    let t586 = (T::lit(0.5) * (t584 / t585) - t556 - t562 - t566 - t570 - t574 - t578
-        - t582)
-        / (T::lit(0.5) * (t559 / t585 - t583 * t584 / (t585 * (t585 * t585)))
-            + T::lit(1.0));
-    let t587 = t583 - t586;
-    let t588 = t554 + t559 * t587;
-    let t589 = (t558 + t587 * t587).sqrt();
-    let t590 = t587
-        - (T::lit(0.5) * (t588 / t589) - t556 - t562 - t566 - t570 - t574 - t578 - t582
-            - t586)
-            / (T::lit(0.5) * (t559 / t589 - t587 * t588 / (t589 * (t589 * t589)))
+    let t53 = T::lit(1.0) / R_t;
+    let t54 = T::lit(1.0) / Omega_t;
+    let t55 = t53 * t54 * (z_t * p - v - x_t * r);
+    let t56 = u_2 + z_t * q_2;
+    let t57 = w - x_t * q_2;
+    let t58 = t53 * t53 * (t54 * t54) * (t56 * t56 + t57 * t57);
+    let t59 = theta_tr * (T::lit(0.5) * t58 + T::lit(0.3333333333333333));
+    let t60 = T::lit(0.5) * t55 + t59;
+    let t61 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t60 * t60))
+            + T::lit(0.0000000001))
+            .sqrt())
+        .sqrt();
+    let t62 = t55 - t61;
+    let t63 = T::lit(0.5) * t62 + t59;
+    let t64 = (t58 + t62 * t62).sqrt();
+    let t65 = sigma_t * a_t;
+    let t66 = (T::lit(0.25) * (t65 * t63 / t64) - t61)
+        / (T::lit(0.125) * (t65 / t64)
+            - T::lit(0.25) * (t65 * t62 * t63 / (t64 * (t64 * t64))) + T::lit(1.0));
+    let t67 = t62 - t66;
+    let t68 = t61 + t66;
+    let t69 = t59 - T::lit(0.5) * (t68 - t55);
+    let t70 = (t58 + t67 * t67).sqrt();
+    let t71 = (T::lit(0.25) * (t65 * t69 / t70) - t61 - t66)
+        / (T::lit(0.125) * (t65 / t70)
+            - T::lit(0.25) * (t65 * t67 * t69 / (t70 * (t70 * t70))) + T::lit(1.0));
+    let t72 = t67 - t71;
+    let t73 = t68 + t71;
+    let t74 = t59 - T::lit(0.5) * (t73 - t55);
+    let t75 = (t58 + t72 * t72).sqrt();
+    let t76 = (T::lit(0.25) * (t65 * t74 / t75) - t61 - t66 - t71)
+        / (T::lit(0.125) * (t65 / t75)
+            - T::lit(0.25) * (t65 * t72 * t74 / (t75 * (t75 * t75))) + T::lit(1.0));
+    let t77 = t72 - t76;
+    let t78 = t73 + t76;
+    let t79 = t59 - T::lit(0.5) * (t78 - t55);
+    let t80 = (t58 + t77 * t77).sqrt();
+    let t81 = (T::lit(0.25) * (t65 * t79 / t80) - t61 - t66 - t71 - t76)
+        / (T::lit(0.125) * (t65 / t80)
+            - T::lit(0.25) * (t65 * t77 * t79 / (t80 * (t80 * t80))) + T::lit(1.0));
+    let t82 = t77 - t81;
+    let t83 = t78 + t81;
+    let t84 = t59 - T::lit(0.5) * (t83 - t55);
+    let t85 = (t58 + t82 * t82).sqrt();
+    let t86 = (T::lit(0.25) * (t65 * t84 / t85) - t61 - t66 - t71 - t76 - t81)
+        / (T::lit(0.125) * (t65 / t85)
+            - T::lit(0.25) * (t65 * t82 * t84 / (t85 * (t85 * t85))) + T::lit(1.0));
+    let t87 = t82 - t86;
+    let t88 = t83 + t86;
+    let t89 = t59 - T::lit(0.5) * (t88 - t55);
+    let t90 = (t58 + t87 * t87).sqrt();
+    let t91 = (T::lit(0.25) * (t65 * t89 / t90) - t61 - t66 - t71 - t76 - t81 - t86)
+        / (T::lit(0.125) * (t65 / t90)
+            - T::lit(0.25) * (t65 * t87 * t89 / (t90 * (t90 * t90))) + T::lit(1.0));
+    let t92 = t87 - t91;
+    let t93 = t88 + t91;
+    let t94 = t59 - T::lit(0.5) * (t93 - t55);
+    let t95 = (t58 + t92 * t92).sqrt();
+    let t96 = (T::lit(0.25) * (t65 * t94 / t95) - t61 - t66 - t71 - t76 - t81 - t86
+        - t91)
+        / (T::lit(0.125) * (t65 / t95)
+            - T::lit(0.25) * (t65 * t92 * t94 / (t95 * (t95 * t95))) + T::lit(1.0));
+    let t97 = t92 - t96;
+    let t98 = t93 + t96;
+    let t99 = t59 - T::lit(0.5) * (t98 - t55);
+    let t100 = (t58 + t97 * t97).sqrt();
+    let t101 = t98
+        + (T::lit(0.25) * (t65 * t99 / t100) - t61 - t66 - t71 - t76 - t81 - t86 - t91
+            - t96)
+            / (T::lit(0.125) * (t65 / t100)
+                - T::lit(0.25) * (t65 * t97 * t99 / (t100 * (t100 * t100)))
                 + T::lit(1.0));
-    let t591 = t82 * t590;
-    let t592 = t88 * t590;
-    let t593 = t343 * t590;
-    let t594 = t269 * t590;
-    let t595 = t355 * t590;
-    let t596 = t266 * theta_t;
-    let t597 = t294 * K1;
-    let t598 = t358 * t78 + t358 * b1_dot + t369 * A1s + t381 * t75 + t383 * A1s
-        + t268 * B1s + t414 * t75 + t415 * t75 + t463 * A1s + t280 * B1s + t288 * B1s
-        + t493 * t73;
-    let t599 = t350 * t78 * theta0 + t365 * b1_dot + t419 * t75 + t424 * t78
-        + t429 * a0_dot + t436 * A1s + t438 * t78 + t440 * a0 + t438 * b1_dot
-        - t97 * theta0 - t323 * theta0 - t128 * a1;
-    let t600 = t362 * A1s + t366 * t75 + t386 * t75 + t390 * t75 + t392 * t75 * t78
-        + t396 * t75 + t401 * t75 + t404 * t75 + t408 * t75 + t412 * t75 + t354 * B1s
-        + t461 * A1s;
-    let t601 = t600 + t468 * t73 + t477 * t73 + t479 * t73 + t407 * t73 * t78
-        + t484 * t73 + t486 * t73 - t359 * A1s - t370 * t75 - t382 * A1s - t384 * A1s
-        - t398 * t75 * t78 - t400 * t75;
-    let t602 = t363 * t75 + t225 * theta0 + t421 * t78 + t227 * theta0 + t433 * a0_dot
-        + t439 * t103 * A1s + t176 * a1 + t334 * theta0 + t393 * t73 * A1s + t495 * t73
-        + t497 * B1s + t97 * t590;
-    let t603 = t602 + t117 * t590 + t323 * t590 + t325 * t590 + t239 * t590 - t361 * t75
-        - t210 * theta0 - t437 * t103 * A1s - t455 * t75 - t333 * theta0 - t492 * t73
-        - t496 * B1s - t499 * t73;
-    let t604 = t324 * theta0 + t100 * a1 + t391 * t103 + t405 * t75 + t86 * t413 * t75
-        + t212 * theta0 + t184 * B1s + t246 * theta0 + t350 * a1 * a0_dot + t445 * b1
-        + t448 * a1_dot + t186 * a1;
-    let t605 = t604 + t352 * a1 + t458 * t75 + t467 * t73 * t75 + t474 * t73 + t488 * t73
-        + t98 * t590 + t596 * t75 * t590 + t597 * b1 * t590 + t329 * t590 - t394 * B1s
-        - t328 * theta0;
-    let t606 = t605 - t397 * t103 - t406 * t75 - t423 * t75 - t431 * a0_dot
-        - t443 * b1_dot - t453 * t75 - t456 * t75 - t459 * t75 - t466 * B1s
-        - t469 * t73 * t75 - t487 * t73 - t116 * t590;
-    let t607 = t421 * b1_dot + t435 * a0_dot + t446 * t103 + t450 * t103
-        + t500 * t73 * t75 + t502 * t73 * t75 + t328 * t590 - t427 * b1_dot - t444 * t103
-        - t451 * t103 - t501 * t73 * t75 - t503 * t73 * t75;
-    let t608 = T::lit(0.08333333333333333)
-        * (t599 - t174 * B1s - t95 * a0 - t441 * A1s - t442 * t78 - t436 * b1
-            - t447 * a1_dot)
-        + T::lit(0.09375)
-            * (t112 * B1s + t260 * B1s + t264 * B1s + t373 * t75 * t78 - t342 * B1s
-                - t368 * t75 * t78 - t374 * t75 - t378 * t75)
-        + T::lit(0.125) * (t606 - t294 * B1s * t590 - t177 * t590)
-        + T::lit(0.1875)
-            * (t377 * t75 + t231 * B1s + t284 * B1s + t483 * A1s - t262 * B1s
-                - t476 * t73 - t494 * t73);
-    let t609 = t608
-        + T::lit(0.16666666666666666)
-            * (t327 * theta0 + t417 * t78 + t417 * b1_dot - t424 * b1_dot)
-        + T::lit(0.625) * (t434 * a0_dot)
-        + T::lit(0.21875)
-            * (t385 * t73 * t78 + t471 * t73 + t473 * t73 - t389 * t73 * t78)
-        + T::lit(0.15625) * (t480 * t73 + t489 * t73 + t491 * t73 - t482 * t73)
-        + T::lit(0.375)
-            * (t498 * t73 * theta0 + t505 * t73 + t508 * t73 + t509 * t73 + t327 * t590
-                - t337 * theta0 - t510 * t73)
-        - T::lit(0.0625)
-            * (t598 - t364 * t78 - t371 * A1s - t380 * t75 - t388 * t75 - t403 * t75
-                - t410 * t75 - t475 * t73 - t478 * t73 - t481 * A1s - t485 * t73);
-    let t610 = t609
-        - T::lit(0.03125)
-            * (t601 - t271 * B1s - t460 * A1s - t462 * A1s - t464 * A1s - t470 * t73
-                - t286 * B1s - t290 * B1s - t411 * t73 * t78)
-        - T::lit(0.25) * (t603 - t89 * t590 - t196 * t78 * t590 - t220 * t590);
-    let t611 = t610
-        - T::lit(0.041666666666666664)
-            * (t350 * b1_dot * theta0 + t345 * a1 * theta0 + t347 * a1 + t351 * B1s
-                + t441 * b1 + t449 * a1_dot - t425 * t75 - t432 * b1 * a0_dot
-                - t442 * b1_dot);
-    let t612 = t611 - T::lit(0.020833333333333332) * (t364 * b1_dot)
-        - T::lit(0.5) * (t607 - t324 * t590) - T::lit(0.4375) * (t472 * t73)
-        - T::lit(0.3125) * (t490 * t73)
-        - T::lit(0.75) * (t507 * t73 + t337 * t590 - t338 * t590);
-    let t613 = t95 * theta_t + t262 * A1s + t369 * B1s + t358 * a1_dot + t383 * B1s
-        + t493 * t75 + t463 * B1s + t380 * t73 + t381 * t73 + t388 * t73 + t483 * B1s
-        + t403 * t73;
-    let t614 = t440 * theta0 + t128 * b1 + t365 * a1_dot + t511 * t150 * a0_dot
-        + t516 * a0_dot + t447 * t78 + t518 * a0 + t441 * B1s + t447 * b1_dot
-        + t438 * a1_dot + t419 * t73 - t95 * theta0;
-    let t615 = t359 * B1s + t112 * A1s + t260 * A1s + t264 * A1s + t470 * t75
-        + t382 * B1s + t384 * B1s + t411 * t75 * t78 + t460 * B1s + t462 * B1s
-        + t464 * B1s + t366 * t73;
-    let t616 = t615 + t373 * t73 * t78 + t386 * t73 + t390 * t73 + t392 * t73 * t78
-        + t401 * t73 + t404 * t73 - t362 * B1s - t342 * A1s - t468 * t75 - t477 * t75
-        - t479 * t75;
-    let t617 = t100 * b1 + t467 * t118 + t487 * t75 + t492 * t75 + t350 * b1 * a0_dot
-        + t517 * a0_dot + t448 * b1_dot + t186 * b1 + t352 * b1 + t443 * a1_dot
-        + t391 * t73 * t75 + t405 * t73;
-    let t618 = t617 + t423 * t73 + t453 * t73 + t456 * t73 + t459 * t73
-        + t294 * A1s * t590 + t295 * t590 + t178 * t590 + t302 * t590 - t293 * theta0
-        - t469 * t118 - t298 * theta0 - t394 * A1s;
-    let t619 = t618 - t488 * t75 - t184 * A1s - t445 * a1 - t466 * A1s - t86 * t379 * t73
-        - t397 * t73 * t75 - t406 * t73 - t315 * theta0 - t319 * theta0 - t458 * t73
-        - t99 * t590 - t597 * a1 * t590;
-    let t620 = t215 * theta0 + t474 * t75 + t512 * a0_dot + t437 * t118 * B1s
-        + t499 * t75 + t363 * t73 + t311 * theta0 + t317 * theta0 + t496 * A1s
-        + t95 * t590 + t297 * t590 + t299 * t590;
-    let t621 = t620 + t303 * t590 + t318 * t590 - t465 * t75 * B1s - t232 * theta0
-        - t513 * a0_dot - t495 * t75 - t439 * t118 * B1s - t176 * b1 - t361 * t73
-        - t312 * theta0 - t497 * A1s - t455 * t73;
-    let t622 = t515 * a0_dot + t427 * a1_dot + t500 * t118 + t502 * t118
-        + t446 * t73 * t75 + t450 * t73 * t75 + t293 * t590 + t298 * t590 - t421 * a1_dot
-        - t501 * t118 - t503 * t118 - t444 * t73 * t75;
-    let t623 = T::lit(0.0625)
-        * (t613 + t415 * t73 - t158 * theta_t - t475 * t75 - t478 * t75 - t231 * A1s
-            - t485 * t75 - t284 * A1s - t377 * t73 - t481 * B1s - t414 * t73)
-        + T::lit(0.125) * (t619 - t596 * t73 * t590);
-    let t624 = t623
-        + T::lit(0.16666666666666666)
-            * (t292 * theta0 + t424 * a1_dot - t511 * a0_dot - t417 * a1_dot)
-        + T::lit(0.15625)
-            * (t385 * t75 * t78 + t471 * t75 + t473 * t75 - t389 * t75 * t78)
-        + T::lit(0.25) * (t621 - t95 * t142 * t590 - t306 * t590 - t316 * t590)
-        + T::lit(0.1875)
-            * (t371 * B1s + t268 * A1s + t280 * A1s + t288 * A1s - t476 * t75
-                - t494 * t75 - t410 * t73)
-        + T::lit(0.020833333333333332) * (t364 * a1_dot)
-        + T::lit(0.21875) * (t480 * t75 + t489 * t75 + t491 * t75 - t482 * t75)
-        + T::lit(0.625) * (t514 * a0_dot);
-    let t625 = t624
-        + T::lit(0.375)
-            * (t498 * t75 * theta0 + t505 * t75 + t508 * t75 + t509 * t75 + t292 * t590
-                - t214 * theta0 - t510 * t75)
-        + T::lit(0.09375)
-            * (t354 * A1s + t396 * t73 + t408 * t73 + t412 * t73 - t271 * A1s
-                - t286 * A1s - t290 * A1s - t400 * t73)
-        - T::lit(0.08333333333333333)
-            * (t614 - t297 * theta0 - t174 * A1s - t436 * B1s - t449 * t78
-                - t440 * K1 * a0 - t436 * a1)
-        - T::lit(0.03125)
-            * (t616 - t407 * t75 * t78 - t484 * t75 - t486 * t75 - t461 * B1s
-                - t368 * t73 * t78 - t370 * t73 - t374 * t73 - t378 * t73
-                - t398 * t73 * t78);
-    let t626 = t625
-        - T::lit(0.041666666666666664)
-            * (t345 * b1 * theta0 + t347 * b1 + t432 * a1 * a0_dot + t449 * b1_dot
-                + t442 * a1_dot + t425 * t73 - t350 * a1_dot * theta0 - t351 * A1s
-                - t441 * a1);
-    let t627 = t626 - T::lit(0.3125) * (t472 * t75) - T::lit(0.4375) * (t490 * t75)
-        - T::lit(0.5) * (t622 - t451 * t73 * t75)
-        - T::lit(0.75) * (t507 * t75 + t214 * t590 - t229 * t590);
-    let t628 = t590 * t590;
-    let t629 = t519 + t416 * t520 + t418 * t75 * t78 + t160 * B1s + t158 * A1s
-        + t418 * b1_dot * t75 + t416 * t527 + t429 * t78 + t429 * b1_dot + t82 * t379
-        + t416 * t532 + t327 * B1s + t518 * a1;
-    let t630 = t629 + t534 * t118 + t535 * t103 + t516 * a1_dot + t82 * t413
-        + t270 * theta_t * t73 + t333 * B1s + t197 * t379 * t73 * t75
-        + t418 * a1_dot * t73 + t313 * A1s + t179 * t413 * t73 * t75 - t97 * B1s
-        - t95 * A1s;
-    let t631 = t630 - t519 * t157 - t525 * t520 - t526 * t75 * t78 - t323 * B1s
-        - t292 * A1s - t529 * t78 - t297 * A1s - t158 * K1 * a1 - t534 * t103
-        - t535 * t118 - t270 * t157 * theta_t * t73 - t335 * B1s;
-    let t632 = t153 * theta0 + t422 * b1_dot * t75 + t431 * b1_dot + t328 * B1s
-        + t164 * a1 * t75 + t517 * a1_dot + t368 * a0_dot * t75
-        + t152 * a1 * a0_dot * t75 + t452 * t75 * t78 + t254 * A1s + t452 * b1_dot * t75;
-    let t633 = t632 + t253 * b1 * t75 + t541 * a1_dot * t75 + t219 * a1 * t75
-        + t275 * theta0 + t136 * b1 * t73 + t422 * a1_dot * t73 + t407 * a0_dot * t73
-        + t337 * B1s + t395 * a0 * t73 + t452 * a1_dot * t73;
-    let t634 = t633 + t253 * a1 * t73 - t112 * theta0 - t260 * theta0 - t324 * B1s
-        - t293 * A1s - t298 * A1s - t136 * a1 * t75 - t212 * B1s - t214 * A1s
-        - t540 * t75 * t78;
-    let t635 = t524 * t103 + t524 * t118 + t521 * t157 * delta + t416 * b1_dot * t78
-        + t426 * t527 + t95 * b1 + t294 * t379 + t511 * a1_dot + t513 * a1_dot
-        + t426 * t532 + t231 * theta0 + t294 * t413 + t365 * a0_dot;
-    let t636 = t635 + t376 * a0_dot * t75 + t416 * t539 + t454 * b1_dot * t75
-        + t438 * a0_dot + t542 * t103 + t542 * t118 + t282 * theta0
-        + t242 * b1 * t73 * t75 + t409 * a0_dot * t73 + t238 * b1 * t73;
-    let t637 = t636 + t454 * a1_dot * t73 + t100 * t590 + t344 * t590 + t221 * t590
-        + t356 * t590 + t278 * t590 - t521 * delta - t523 * t103 - t523 * t118
-        - t262 * theta0;
-    let t638 = t637 - t433 * t78 - t255 * theta0 - t433 * b1_dot - t174 * theta0
-        - t227 * B1s - t238 * a1 * t75 - t543 * t103 - t543 * t118 - t280 * theta0
-        - t288 * theta0 - t209 * b1 * t73 * t75 - t317 * A1s;
-    let t639 = t420 * b1_dot * t78 + t420 * t527 + t122 * b1 + t125 * t379
-        + t512 * a1_dot + t420 * t532 + t125 * t413 + t392 * a0_dot * t75
-        + t270 * a0 * t75 + t213 * b1 * t75 + t504 * a1_dot * t75;
-    let t640 = t639 + t443 * a0_dot + t541 * t73 * t78 + t213 * a1 * t73 + t346 * t590
-        + t351 * t590 + t176 * t590 - t434 * t78 - t184 * theta0 - t274 * a0 * t75
-        - t385 * a0_dot * t73 - t504 * t73 * t78;
-    let t641 = t265 * theta0 + t525 * b1_dot * t78 + t158 * b1 + t511 * t157 * a1_dot
-        + t533 * b1_dot + t252 * B1s + t528 * a0 * a0_dot + t291 * theta0 + t321 * A1s
-        - t159 * b1 * a1_dot - t533 * t78;
-    let t642 = t326 * B1s + t525 * t527 + t296 * A1s + t161 * t379 + t300 * A1s
-        + t525 * t532 + t161 * t413 - t526 * b1_dot * t75 - t529 * b1_dot - t330 * B1s
-        - t528 * a1 * a1_dot - t526 * a1_dot * t73;
-    let t643 = t215 * A1s + t241 * A1s + t531 * t118 + t216 * B1s + t243 * B1s
-        + t537 * t103 - t208 * A1s - t247 * A1s - t530 * t118 - t210 * B1s - t248 * B1s
-        - t536 * t103;
-    let t644 = t515 * a1_dot + t402 * a0_dot * t75 + t426 * t539 + t228 * b1 * t75
-        + t506 * a1_dot * t75 + t228 * a1 * t73 + t82 * t628 + t394 * t590 + t284 * t590
-        - t435 * b1_dot - t387 * a0_dot * t73;
-    let t645 = T::lit(0.08333333333333333)
-        * (t634 - t271 * theta0 - t164 * b1 * t73 - t286 * theta0 - t315 * A1s
-            - t152 * b1 * a0_dot * t73 - t340 * B1s - t274 * K1 * a0 * t73
-            - t541 * b1_dot * t73 - t219 * b1 * t73)
-        + T::lit(0.16666666666666666)
-            * (t640 - t504 * b1_dot * t73 - t101 * t590 - t352 * t590);
-    let t646 = t645 + T::lit(0.020833333333333332) * t642 + T::lit(0.03125) * t643
-        + T::lit(0.09375) * (t531 * t103 + t537 * t118 - t530 * t103 - t536 * t118)
-        + T::lit(0.3333333333333333)
-            * (t514 * a1_dot + t420 * t539 + t174 * t590 - t434 * b1_dot)
-        + T::lit(0.1) * (t358 * a0_dot) + T::lit(0.025) * (t96 * t166 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t257 * b1 * t73 - t257 * a1 * t75)
-        - T::lit(0.0625)
-            * (t631 - t179 * t379 * t73 * t75 - t311 * A1s - t197 * t413 * t73 * t75)
-        - T::lit(0.125)
-            * (t638 - t114 * t590 - t347 * t590 - t349 * t590 - t273 * t590
-                - t357 * t590)
-        - T::lit(0.041666666666666664)
-            * (t641 - t203 * theta0 - t538 * b1 * a0_dot * t75 - t525 * t539
-                - t540 * b1_dot * t75 - t538 * a1 * a0_dot * t73 - t540 * a1_dot * t73);
-    let t647 = t646
+    let t102 = t59 - T::lit(0.5) * (t101 - t55);
+    let t103 = u_2 * u_2;
+    let t104 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t105 = u_2 + z_vf * q_2;
+    let t106 = v + x_vf * r - z_vf * p;
+    let t107 = R * R;
+    let t108 = rho * (t107 * t107);
+    let t109 = t108 * a * chord * t13;
+    let t110 = m * g;
+    let t111 = t110 * t50;
+    let t112 = t111 * t52;
+    let t113 = (t103 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t114 = (t103 + T::lit(0.01)).sqrt();
+    let t115 = rho * S_ht * a_ht;
+    let t116 = t115 * x_ht * t114 * t104;
+    let t117 = (t105 * t105 + T::lit(0.01)).sqrt();
+    let t118 = rho * S_vf * a_vf;
+    let t119 = t118 * z_vf * t117 * t106;
+    let t120 = R_t * R_t;
+    let t121 = rho * (t120 * t120) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t122 = t121 * z_t * t102 * T::PI();
+    let t123 = z_h * q_2 - y_h * r;
+    let t124 = x_h * r;
+    let t125 = z_h * p;
+    let t126 = t124 - t125;
+    let t127 = y_h * p - x_h * q_2;
+    let t128 = v + t124 - t125;
+    let t129 = w * q_2 - v * r;
+    let t130 = v * p - u_2 * q_2;
+    let t131 = Ixx * p - Ixz * r;
+    let t132 = Izz * r - Ixz * p;
+    let t133 = q_2 * t132;
+    let t134 = Iyy * q_2 * r;
+    let t135 = r * t131;
+    let t136 = p * t132;
+    let t137 = m * t130;
+    let t138 = p * t6 + r * t7;
+    let t139 = t6 * t123 + t7 * t127 + u_2 * t6 + w * t7;
+    let t140 = t6 * t127 + w * t6 - t7 * t123 - u_2 * t7;
+    let t141 = T::lit(1.0) / R;
+    let t142 = rho * (R * t107);
+    let t143 = t142 * t29;
+    let t144 = t143 * a * chord * t13;
+    let t145 = t144 * epsilon;
+    let t146 = t145 * theta0;
+    let t147 = t146 * t139;
+    let t148 = R * t29 * t13 * epsilon * M_beta;
+    let t149 = t148 * q_2;
+    let t150 = t148 * t138;
+    let t151 = t108 * t29 * a * chord * t13;
+    let t152 = t151 * q_2;
+    let t153 = t151 * t138;
+    let t154 = t109 * B1s;
+    let t155 = t109 * A1s;
+    let t156 = t109 * theta_t;
+    let t157 = t109 * theta0;
+    let t158 = t141 * t141;
+    let t159 = t128 * t128;
+    let t160 = t158 * t30;
+    let t161 = rho * t107 * t30;
+    let t162 = t161 * a * chord * t13;
+    let t163 = t162 * B1s;
+    let t164 = t162 * A1s;
+    let t165 = t162 * theta_t;
+    let t166 = t165 * t159;
+    let t167 = t162 * theta0;
+    let t168 = t167 * t159;
+    let t169 = t142 * t30 * a * chord * t13;
+    let t170 = t169 * t138 * t139;
+    let t171 = t144 * B1s;
+    let t172 = t171 * t139;
+    let t173 = t144 * theta_t;
+    let t174 = t173 * t139;
+    let t175 = t144 * theta0;
+    let t176 = t175 * t139;
+    let t177 = t139 * t139;
+    let t178 = t165 * t177;
+    let t179 = t167 * t177;
+    let t180 = t151 * epsilon;
+    let t181 = t180 * q_2;
+    let t182 = t180 * t138;
+    let t183 = t109 * epsilon;
+    let t184 = t183 * B1s;
+    let t185 = t183 * A1s;
+    let t186 = t183 * theta_t;
+    let t187 = t183 * theta0;
+    let t188 = t162 * epsilon;
+    let t189 = t188 * B1s;
+    let t190 = t189 * t159;
+    let t191 = t188 * A1s;
+    let t192 = t191 * t159;
+    let t193 = t188 * theta_t;
+    let t194 = t188 * theta0;
+    let t195 = t194 * t159;
+    let t196 = t169 * epsilon;
+    let t197 = t145 * B1s;
+    let t198 = t145 * theta_t;
+    let t199 = t198 * t139;
+    let t200 = t189 * t177;
+    let t201 = t191 * t177;
+    let t202 = t194 * t177;
+    let t203 = epsilon * epsilon;
+    let t204 = t162 * t203;
+    let t205 = t204 * B1s;
+    let t206 = t205 * t159;
+    let t207 = t204 * A1s;
+    let t208 = t207 * t159;
+    let t209 = t204 * theta0;
+    let t210 = t205 * t177;
+    let t211 = t207 * t177;
+    let t212 = epsilon * t203;
+    let t213 = t162 * t212 * theta_t;
+    let t214 = t169 * t212;
+    let t215 = t144 * t212;
+    let t216 = t215 * B1s;
+    let t217 = t215 * theta0;
+    let t218 = t217 * t139;
+    let t219 = t203 * t203;
+    let t220 = t151 * t219;
+    let t221 = t220 * q_2;
+    let t222 = t220 * t138;
+    let t223 = t109 * t219;
+    let t224 = t223 * B1s;
+    let t225 = t223 * A1s;
+    let t226 = t144 * t219 * theta_t;
+    let t227 = t226 * t139;
+    let t228 = epsilon * t219;
+    let t229 = t30 * t13;
+    let t230 = t229 * K_beta;
+    let t231 = t230 * b1;
+    let t232 = t230 * a1;
+    let t233 = R * t13 * epsilon * M_beta;
+    let t234 = t233 * b1;
+    let t235 = t233 * a1;
+    let t236 = t151 * a0_dot;
+    let t237 = t109 * K1;
+    let t238 = t237 * a0;
+    let t239 = t237 * b1;
+    let t240 = t237 * a1;
+    let t241 = t162 * K1;
+    let t242 = t241 * a0;
+    let t243 = t242 * t177;
+    let t244 = t241 * b1;
+    let t245 = t241 * a1;
+    let t246 = t180 * a0_dot;
+    let t247 = t183 * K1;
+    let t248 = t247 * a0;
+    let t249 = t247 * b1;
+    let t250 = t247 * a1;
+    let t251 = t188 * K1;
+    let t252 = t251 * a0;
+    let t253 = t252 * t177;
+    let t254 = t251 * b1;
+    let t255 = t254 * t177;
+    let t256 = t251 * a1;
+    let t257 = t256 * t177;
+    let t258 = t151 * t203;
+    let t259 = t204 * K1;
+    let t260 = t259 * a0;
+    let t261 = t259 * b1;
+    let t262 = t261 * t177;
+    let t263 = t259 * a1;
+    let t264 = t263 * t177;
+    let t265 = t223 * K1;
+    let t266 = t265 * b1;
+    let t267 = t265 * a1;
+    let t268 = t162 * b1;
+    let t269 = t162 * a1;
+    let t270 = t169 * a0_dot;
+    let t271 = t144 * a0;
+    let t272 = t271 * t139;
+    let t273 = t242 * t159;
+    let t274 = t144 * K1;
+    let t275 = t274 * a0;
+    let t276 = t275 * t139;
+    let t277 = t274 * b1 * t139;
+    let t278 = t188 * b1;
+    let t279 = t278 * t159;
+    let t280 = t188 * a1;
+    let t281 = t280 * t159;
+    let t282 = t196 * a0_dot;
+    let t283 = t282 * t139;
+    let t284 = t145 * a0;
+    let t285 = t284 * t139;
+    let t286 = t145 * a1;
+    let t287 = t286 * t139;
+    let t288 = t278 * t177;
+    let t289 = t280 * t177;
+    let t290 = t252 * t159;
+    let t291 = t254 * t159;
+    let t292 = t256 * t159;
+    let t293 = t145 * K1;
+    let t294 = t293 * a0;
+    let t295 = t294 * t139;
+    let t296 = t204 * b1;
+    let t297 = t296 * t159;
+    let t298 = t204 * a1;
+    let t299 = t298 * t159;
+    let t300 = t169 * t203;
+    let t301 = t300 * a0_dot;
+    let t302 = t296 * t177;
+    let t303 = t298 * t177;
+    let t304 = t261 * t159;
+    let t305 = t263 * t159;
+    let t306 = t214 * a0_dot;
+    let t307 = t306 * t139;
+    let t308 = t215 * a0;
+    let t309 = t308 * t139;
+    let t310 = t215 * K1;
+    let t311 = t310 * a0;
+    let t312 = t311 * t139;
+    let t313 = t169 * b1_dot * t139;
+    let t314 = t196 * b1_dot * t139;
+    let t315 = t300 * b1_dot * t139;
+    let t316 = t144 * t203;
+    let t317 = t316 * a1 * t139;
+    let t318 = t145 * A1s;
+    let t319 = t169 * q_2;
+    let t320 = t319 * t128;
+    let t321 = t144 * A1s;
+    let t322 = t321 * t128;
+    let t323 = t214 * q_2;
+    let t324 = t215 * A1s;
+    let t325 = t274 * a1;
+    let t326 = t325 * t128;
+    let t327 = t145 * b1 * t128;
+    let t328 = t293 * a1;
+    let t329 = t316 * b1 * t128;
+    let t330 = t169 * a1_dot * t128;
+    let t331 = t196 * a1_dot * t128;
+    let t332 = t300 * a1_dot * t128;
+    let t333 = t109 * b1;
+    let t334 = t183 * b1;
+    let t335 = t109 * t203;
+    let t336 = t335 * b1;
+    let t337 = t223 * b1;
+    let t338 = t151 * a1_dot;
+    let t339 = t180 * a1_dot;
+    let t340 = t258 * a1_dot;
+    let t341 = t220 * a1_dot;
+    let t342 = t173 * t128;
+    let t343 = t175 * t128;
+    let t344 = t198 * t128;
+    let t345 = t146 * t128;
+    let t346 = t205 * t128 * t139;
+    let t347 = t217 * t128;
+    let t348 = t226 * t128;
+    let t349 = t280 * t128 * t139;
+    let t350 = t298 * t128 * t139;
+    let t351 = t254 * t128 * t139;
+    let t352 = t275 * t128;
+    let t353 = t282 * t128;
+    let t354 = t294 * t128;
+    let t355 = t261 * t128 * t139;
+    let t356 = t306 * t128;
+    let t357 = t311 * t128;
+    let t358 = t151 * b1_dot;
+    let t359 = t180 * b1_dot;
+    let t360 = t258 * b1_dot;
+    let t361 = t220 * b1_dot;
+    let t362 = t109 * a1;
+    let t363 = t183 * a1;
+    let t364 = t335 * a1;
+    let t365 = t223 * a1;
+    let t366 = t191 * t128 * t139;
+    let t367 = t207 * t128 * t139;
+    let t368 = t278 * t128 * t139;
+    let t369 = t296 * t128 * t139;
+    let t370 = t256 * t128 * t139;
+    let t371 = t271 * t128;
+    let t372 = t284 * t128;
+    let t373 = t263 * t128 * t139;
+    let t374 = t308 * t128;
+    let t375 = t204 * theta_t;
+    let t376 = t316 * B1s;
+    let t377 = t376 * t139;
+    let t378 = t109 * t212;
+    let t379 = t378 * theta0;
+    let t380 = t223 * theta_t;
+    let t381 = t316 * K1;
+    let t382 = t381 * b1 * t139;
+    let t383 = t151 * t212;
+    let t384 = t383 * a0_dot;
+    let t385 = t378 * K1 * a0;
+    let t386 = t300 * q_2;
+    let t387 = t316 * A1s;
+    let t388 = t387 * t128;
+    let t389 = t381 * a1 * t128;
+    let t390 = t151 * theta_t;
+    let t391 = t151 * theta0;
+    let t392 = t169 * B1s;
+    let t393 = t169 * A1s;
+    let t394 = t393 * q_2;
+    let t395 = t143 * chord * t13;
+    let t396 = t395 * delta;
+    let t397 = t300 * B1s;
+    let t398 = t300 * A1s;
+    let t399 = t398 * q_2;
+    let t400 = t395 * t203 * delta;
+    let t401 = t383 * theta0;
+    let t402 = t220 * theta_t;
+    let t403 = t392 * b1_dot;
+    let t404 = t180 * theta_t;
+    let t405 = t180 * theta0;
+    let t406 = t196 * B1s;
+    let t407 = t406 * b1_dot;
+    let t408 = t397 * b1_dot;
+    let t409 = t319 * b1;
+    let t410 = t169 * K1;
+    let t411 = t410 * b1;
+    let t412 = t318 * b1;
+    let t413 = t386 * b1;
+    let t414 = t387 * b1;
+    let t415 = t300 * K1;
+    let t416 = t415 * b1;
+    let t417 = t411 * b1_dot;
+    let t418 = t196 * K1;
+    let t419 = t418 * b1;
+    let t420 = t419 * b1_dot;
+    let t421 = t416 * b1_dot;
+    let t422 = b1 * b1;
+    let t423 = t145 * t422;
+    let t424 = t316 * t422;
+    let t425 = t393 * a1_dot;
+    let t426 = t196 * A1s;
+    let t427 = t426 * a1_dot;
+    let t428 = t398 * a1_dot;
+    let t429 = t169 * b1;
+    let t430 = t429 * a1_dot;
+    let t431 = t196 * b1;
+    let t432 = t431 * a1_dot;
+    let t433 = t300 * b1;
+    let t434 = t433 * a1_dot;
+    let t435 = t165 * a1;
+    let t436 = t167 * a1;
+    let t437 = t169 * a1;
+    let t438 = t410 * q_2;
+    let t439 = t438 * a1;
+    let t440 = t194 * a1;
+    let t441 = t197 * a1;
+    let t442 = t375 * a1;
+    let t443 = t300 * a1;
+    let t444 = t376 * a1;
+    let t445 = t415 * q_2;
+    let t446 = t445 * a1;
+    let t447 = t437 * b1_dot;
+    let t448 = t196 * a1;
+    let t449 = t448 * b1_dot;
+    let t450 = t443 * b1_dot;
+    let t451 = t325 * b1;
+    let t452 = t328 * b1;
+    let t453 = t410 * a1;
+    let t454 = t453 * a1_dot;
+    let t455 = t418 * a1;
+    let t456 = t455 * a1_dot;
+    let t457 = t415 * a1;
+    let t458 = t457 * a1_dot;
+    let t459 = a1 * a1;
+    let t460 = t145 * t459;
+    let t461 = t316 * t459;
+    let t462 = t108 * t30 * a * chord * t13;
+    let t463 = t462 * a0_dot;
+    let t464 = t151 * B1s;
+    let t465 = t169 * theta_t;
+    let t466 = t465 * a0_dot;
+    let t467 = t169 * theta0;
+    let t468 = t467 * a0_dot;
+    let t469 = t462 * epsilon;
+    let t470 = t469 * a0_dot;
+    let t471 = t180 * B1s;
+    let t472 = t196 * theta_t;
+    let t473 = t472 * a0_dot;
+    let t474 = t196 * theta0;
+    let t475 = t474 * a0_dot;
+    let t476 = t300 * theta0 * a0_dot;
+    let t477 = t462 * t212;
+    let t478 = t477 * a0_dot;
+    let t479 = t214 * theta_t * a0_dot;
+    let t480 = t462 * t203;
+    let t481 = t480 * a0_dot;
+    let t482 = t151 * K1;
+    let t483 = t482 * b1;
+    let t484 = t180 * K1;
+    let t485 = t484 * b1;
+    let t486 = t383 * K1;
+    let t487 = t151 * a1;
+    let t488 = t180 * a1;
+    let t489 = t258 * a1;
+    let t490 = t164 * a0;
+    let t491 = t482 * a0;
+    let t492 = t191 * a0;
+    let t493 = t486 * a0;
+    let t494 = t484 * a0;
+    let t495 = t109 * a0;
+    let t496 = t162 * a0;
+    let t497 = t496 * b1;
+    let t498 = t183 * a0;
+    let t499 = t188 * a0;
+    let t500 = t499 * b1;
+    let t501 = t378 * a0;
+    let t502 = t151 * a0;
+    let t503 = t180 * a0;
+    let t504 = t383 * a0;
+    let t505 = t242 * a1;
+    let t506 = t252 * a1;
+    let t507 = t410 * a0;
+    let t508 = t507 * a0_dot;
+    let t509 = t418 * a0;
+    let t510 = t509 * a0_dot;
+    let t511 = t415 * a0 * a0_dot;
+    let t512 = a0 * a0;
+    let t513 = t144 * t512;
+    let t514 = t316 * t512;
+    let t515 = t392 * q_2;
+    let t516 = t397 * q_2;
+    let t517 = t393 * b1_dot;
+    let t518 = t426 * b1_dot;
+    let t519 = t398 * b1_dot;
+    let t520 = t171 * b1;
+    let t521 = t165 * b1;
+    let t522 = t167 * b1;
+    let t523 = t438 * b1;
+    let t524 = t197 * b1;
+    let t525 = t194 * b1;
+    let t526 = t376 * b1;
+    let t527 = t375 * b1;
+    let t528 = t445 * b1;
+    let t529 = t429 * b1_dot;
+    let t530 = t431 * b1_dot;
+    let t531 = t433 * b1_dot;
+    let t532 = t274 * t422;
+    let t533 = t293 * t422;
+    let t534 = t381 * t422;
+    let t535 = t392 * a1_dot;
+    let t536 = t406 * a1_dot;
+    let t537 = t397 * a1_dot;
+    let t538 = t411 * a1_dot;
+    let t539 = t419 * a1_dot;
+    let t540 = t416 * a1_dot;
+    let t541 = t319 * a1;
+    let t542 = t321 * a1;
+    let t543 = t318 * a1;
+    let t544 = t386 * a1;
+    let t545 = t387 * a1;
+    let t546 = t453 * b1_dot;
+    let t547 = t455 * b1_dot;
+    let t548 = t457 * b1_dot;
+    let t549 = t144 * a1;
+    let t550 = t549 * b1;
+    let t551 = t286 * b1;
+    let t552 = t437 * a1_dot;
+    let t553 = t448 * a1_dot;
+    let t554 = t443 * a1_dot;
+    let t555 = t274 * t459;
+    let t556 = t293 * t459;
+    let t557 = t381 * t459;
+    let t558 = t173 * a0;
+    let t559 = t175 * a0;
+    let t560 = t163 * a0;
+    let t561 = t189 * a0;
+    let t562 = t316 * theta0 * a0;
+    let t563 = t215 * theta_t * a0;
+    let t564 = t242 * b1;
+    let t565 = t252 * b1;
+    let t566 = t496 * a1;
+    let t567 = t499 * a1;
+    let t568 = t169 * a0;
+    let t569 = t568 * a0_dot;
+    let t570 = t196 * a0;
+    let t571 = t570 * a0_dot;
+    let t572 = t300 * a0 * a0_dot;
+    let t573 = t274 * t512;
+    let t574 = t381 * t512;
+    let t575 = t462 * q_2;
+    let t576 = t151 * A1s;
+    let t577 = t469 * q_2;
+    let t578 = t180 * A1s;
+    let t579 = t151 * b1;
+    let t580 = t180 * b1;
+    let t581 = t258 * b1;
+    let t582 = t482 * a1;
+    let t583 = t484 * a1;
+    let t584 = t482 * q_2;
+    let t585 = t107 * t29 * t13 * t203 * m_blade;
+    let t586 = q_2 * q_2;
+    let t587 = t138 * t138;
+    let t588 = t108 * chord * t13;
+    let t589 = t161 * chord * t13;
+    let t590 = t589 * delta;
+    let t591 = t589 * t203 * delta;
+    let t592 = t214 * theta0;
+    let t593 = t462 * t219;
+    let t594 = t220 * B1s;
+    let t595 = t220 * A1s;
+    let t596 = t169 * t219 * theta_t;
+    let t597 = b1_dot * b1_dot;
+    let t598 = t164 * b1;
+    let t599 = t207 * b1;
+    let t600 = t220 * K1;
+    let t601 = t600 * b1;
+    let t602 = t162 * t422;
+    let t603 = t204 * t422;
+    let t604 = a1_dot * a1_dot;
+    let t605 = t163 * a1;
+    let t606 = t205 * a1;
+    let t607 = t220 * a1;
+    let t608 = t245 * b1;
+    let t609 = t263 * b1;
+    let t610 = t162 * t459;
+    let t611 = t204 * t459;
+    let t612 = t214 * K1;
+    let t613 = a0_dot * a0_dot;
+    let t614 = t612 * a0;
+    let t615 = t214 * a0;
+    let t616 = t162 * t512;
+    let t617 = t204 * t512;
+    let t618 = T::lit(0.25) * (t109 - t335);
+    let t619 = t156 + t166 + t170 + t178 + t313 + t315 + t320 + t330 + t332 - t375 * t159
+        - t300 * t138 * t139 - t375 * t177 - t380 - t386 * t128;
+    let t620 = t172 + t195 + t202 + t243 + t273 + t314 + t317 + t322 + t327 + t331 + t382
+        + t389;
+    let t621 = T::lit(0.08333333333333333) * t384;
+    let t622 = T::lit(0.125) * t619
+        - T::lit(0.16666666666666666) * (t236 + t238 + t379 - t157 - t385);
+    let t623 = t622
         - T::lit(0.25)
-            * (t644 - t506 * b1_dot * t73 - t294 * t628 - t268 * t590 - t466 * t590)
-        - T::lit(0.5) * (t184 * t590);
-    let t648 = Nb * t77 * t33 * I_beta;
-    let t649 = t648 * t7;
-    let t650 = t649 * t612;
-    let t651 = t648 * t6;
-    let t652 = t651 * t612;
-    let t653 = Nb * t33 * I_beta;
-    let t654 = t653 * t7;
-    let t655 = t653 * t6;
-    let t656 = t655 * t647;
-    let t657 = t648 * z_h * t627;
-    let t658 = u_2 * u_2;
-    let t659 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t660 = (t658 + T::lit(0.01)).sqrt();
-    let t661 = rho * S_ht * a_ht;
-    let t662 = t661 * x_ht * t660 * t659;
-    let t663 = u_2 + q_2 * z_vf;
-    let t664 = v + r * x_vf - p * z_vf;
-    let t665 = (t663 * t663 + T::lit(0.01)).sqrt();
-    let t666 = rho * S_vf * a_vf;
-    let t667 = t666 * z_vf * t664 * t665;
-    let t668 = u_2 + q_2 * z_t;
-    let t669 = v + r * x_t - p * z_t;
-    let t670 = w - q_2 * x_t;
-    let t671 = T::lit(1.0) / R_t;
-    let t672 = T::lit(1.0) / Omega_t;
-    let t673 = t671 * t671 * (t672 * t672);
-    let t674 = t671 * t672;
-    let t675 = t673 * (t668 * t668) + t673 * (t670 * t670);
-    let t676 = sigma_t * a_t;
-    let t677 = T::lit(0.5)
-        * (t676 * (T::lit(0.5) * t675 + T::lit(0.3333333333333333)) * theta_tr);
-    let t678 = t677 - T::lit(0.25) * (t674 * sigma_t * a_t * t669);
-    let t679 = (T::lit(0.5) * (t678 * t678 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t680 = -(t674 * t669) - t679;
-    let t681 = t677 + T::lit(0.25) * (t676 * t680);
-    let t682 = (t675 + t680 * t680).sqrt();
-    let t683 = (T::lit(0.5) * (t681 / t682) - t679)
-        / (T::lit(0.125) * (t676 / t682)
-            - T::lit(0.5) * (t680 * t681 / (t682 * (t682 * t682))) + T::lit(1.0));
-    let t684 = t680 - t683;
-    let t685 = t677 + T::lit(0.25) * (t676 * t684);
-    let t686 = (t675 + t684 * t684).sqrt();
-    let t687 = (T::lit(0.5) * (t685 / t686) - t679 - t683)
-        / (T::lit(0.125) * (t676 / t686)
-            - T::lit(0.5) * (t684 * t685 / (t686 * (t686 * t686))) + T::lit(1.0));
-    let t688 = t684 - t687;
-    let t689 = t677 + T::lit(0.25) * (t676 * t688);
-    let t690 = (t675 + t688 * t688).sqrt();
-    let t691 = (T::lit(0.5) * (t689 / t690) - t679 - t683 - t687)
-        / (T::lit(0.125) * (t676 / t690)
-            - T::lit(0.5) * (t688 * t689 / (t690 * (t690 * t690))) + T::lit(1.0));
-    let t692 = t688 - t691;
-    let t693 = t677 + T::lit(0.25) * (t676 * t692);
-    let t694 = (t675 + t692 * t692).sqrt();
-    let t695 = (T::lit(0.5) * (t693 / t694) - t679 - t683 - t687 - t691)
-        / (T::lit(0.125) * (t676 / t694)
-            - T::lit(0.5) * (t692 * t693 / (t694 * (t694 * t694))) + T::lit(1.0));
-    let t696 = t692 - t695;
-    let t697 = t677 + T::lit(0.25) * (t676 * t696);
-    let t698 = (t675 + t696 * t696).sqrt();
-    let t699 = (T::lit(0.5) * (t697 / t698) - t679 - t683 - t687 - t691 - t695)
-        / (T::lit(0.125) * (t676 / t698)
-            - T::lit(0.5) * (t696 * t697 / (t698 * (t698 * t698))) + T::lit(1.0));
-    let t700 = t696 - t699;
-    let t701 = t677 + T::lit(0.25) * (t676 * t700);
-    let t702 = (t675 + t700 * t700).sqrt();
-    let t703 = (T::lit(0.5) * (t701 / t702) - t679 - t683 - t687 - t691 - t695 - t699)
-        / (T::lit(0.125) * (t676 / t702)
-            - T::lit(0.5) * (t700 * t701 / (t702 * (t702 * t702))) + T::lit(1.0));
-    let t704 = t700 - t703;
-    let t705 = t677 + T::lit(0.25) * (t676 * t704);
-    let t706 = (t675 + t704 * t704).sqrt();
-    let t707 = (T::lit(0.5) * (t705 / t706) - t679 - t683 - t687 - t691 - t695 - t699
-        - t703)
-        / (T::lit(0.125) * (t676 / t706)
-            - T::lit(0.5) * (t704 * t705 / (t706 * (t706 * t706))) + T::lit(1.0));
-    let t708 = t704 - t707;
-    let t709 = t677 + T::lit(0.25) * (t676 * t708);
-    let t710 = (t675 + t708 * t708).sqrt();
-    let t711 = t676
-        * (t708
-            - (T::lit(0.5) * (t709 / t710) - t679 - t683 - t687 - t691 - t695 - t699
-                - t703 - t707)
-                / (T::lit(0.125) * (t676 / t710)
-                    - T::lit(0.5) * (t708 * t709 / (t710 * (t710 * t710)))
-                    + T::lit(1.0)));
-    let t712 = t677 + T::lit(0.25) * t711;
-    let t713 = R_t * R_t;
-    let t714 = rho * (t713 * t713) * (Omega_t * Omega_t);
-    let t715 = t714 * z_t * T::PI() * t712;
-    let t716 = (t658 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t717 = t546 + t294 * t590 - t110 - t121 - t184 - t191 - t221 - t231 - t234 - t278
-        - t284 - t344 - t356;
-    let t718 = t548 - T::lit(0.25) * (t717 - t591) - t547;
-    let t719 = t651 * t718;
-    let t720 = T::lit(0.5) * (u_2 * rho * S_x * t716);
-    let t721 = t719 - t53 * t51 - m * (t56 - t57) - t650;
-    let t722 = t649 * t718;
-    let t723 = T::lit(0.5) * (t661 * t660 * t659 + w * rho * S_z * t716);
-    let t724 = t89 + t246;
-    let t725 = t90 + q_2 * t79 * t29 * t13 * t142 * m_blade + t91 * a1_dot
-        + T::lit(0.08333333333333333)
-            * (t126 + t160 + t205 + t328 - t124 - t162 - t187 - t324)
-        + T::lit(0.0625) * (t131 + t225 + t248 + t249 - t145 - t233 - t235 - t243)
-        + T::lit(0.16666666666666666) * (t165 - t137)
-        + T::lit(0.1875) * (t139 + t200 - t148 - t193) + T::lit(0.5) * (t169 + t172);
-    let t726 = t725
-        + T::lit(0.125)
-            * (t227 + t252 + t325 + t331 + t334 + t339 + t340 - t329 - t332 - t335 - t336
-                - t338);
-    let t727 = t726 + T::lit(0.041666666666666664) * (t330 - t326)
-        - T::lit(0.25) * (t724 + t258 + t592 - t156 - t239 - t593);
-    let t728 = -t652 - t722;
-    let t729 = q_2 * r * Iyy + t654 * t727 + y_h * t728;
-    let t730 = t729 + T::lit(0.5) * t667 - t62 - t656 - t657 - t715;
-    let t731 = t229 + t295 + t299 + t301 * B1s;
-    let t732 = t306 + t319;
-    let t733 = T::lit(0.1875) * (t132 + t250 - t146 - t236)
-        + T::lit(0.0625) * (t140 + t202 + t223 + t247 - t149 - t195 - t232 - t241)
-        + T::lit(0.5) * (t170 + t173)
-        + T::lit(0.125) * (t731 + t313 + t317 + t320 + t321 - t254 - t308 - t312 - t314)
-        + T::lit(0.16666666666666666) * (t310 - t305) - t92;
-    let t734 = t719 - t650;
-    let t735 = x_h * t728;
-    let t736 = p * t61
-        + t653
-            * (t733 - t79 * t29 * t13 * t142 * m_blade * t78 - t91 * b1_dot
-                - T::lit(0.08333333333333333)
-                    * (t122 + t163 + t188 + t293 + t298 - t127 - t158 - t206)
-                - T::lit(0.041666666666666664) * (t296 + t300)
-                - T::lit(0.25) * (t732 + t322 + t594 - t309 - t318 - t595));
-    let t737 = t736 + z_h * t734;
-    let t738 = t737 + T::lit(0.5) * t662 - t63 - t735;
-    let t739 = t128 + t133 * t103 + t135 * t75 * t78 + t133 * t118 + t174 + t176 + t181
-        + t198 * t118 + t217 + t198 * t103 + t270 * epsilon * t73 + t280 + t282;
-    let t740 = t109 + t112 + t120 + t256 * b1 * t75 + t260 + t271 + t256 * a1 * t73
-        + t286 + t345 * t590 - t155 * B1s - t265 - t276 * A1s - t291;
-    let t741 = t134 + t141 + t196 * a0_dot + t237 * b1 * t75 + t262 + t268 + t281 * t73
-        + t288 + t125 * t590 - t88 * B1s - t191 - t234 - t264;
-    let t742 = a0 + t168 * a0 + t171 * a0
-        + T::lit(0.125)
-            * (t739 - t101 - t110 - t121 - t144 * theta0 - t147 * theta0 - t231 - t255)
-        + T::lit(0.25) * (t741 - t269 * A1s - t284 - t290)
-        - t167 * M_beta
-            * (t7 * (t58 + p * t69 - t59 - q_2 * (t65 - t66) - g * t50 * t52)
-                - t6 * (t56 + q_2 * (t70 - t71) + g * t51 - t57 - r * t69))
-        - T::lit(0.1) * t100 - T::lit(0.08333333333333333) * t740;
-    let t743 = t95 + t140 + t178 + t223 + t292 + t297 + t311 + t313 + t182 * t73 * t75
-        + t320 - t99 - t195 - t232 - t304 * B1s;
-    let t744 = T::lit(2.0) * (t29 * t78 + t29 * b1_dot + t92)
-        + T::lit(0.125) * (t743 - t308)
-        + T::lit(0.1875) * (t183 * t103 + t250 - t107 * A1s - t146)
-        + T::lit(0.0625)
-            * (t183 * t118 + t202 + t215 + t247 - t119 * A1s - t149 - t208 - t241)
-        + T::lit(0.375) * (t132 - t236) + t170 + t173;
-    let t745 = t33
-        * (t744 + T::lit(0.25) * (t731 + t302 + t272 * t590 + t595 - t312 - t314)
-            + T::lit(0.08333333333333333) * (t310 - t254)
-            - T::lit(0.16666666666666666)
-                * (t122 + t188 + t214 + t315 + t322 - t127 - t309 - t321)
-            - T::lit(0.041666666666666664) * (t163 + t296 + t300 - t158 - t206)
-            - T::lit(0.3333333333333333) * (t293 + t298 + t305 + t316 - t303)
-            - T::lit(0.5) * (t732 + t594 - t317 - t318));
-    let t746 = t98 + t233 + t235 + t327 + t304 * A1s + t332 + t333 + t335 - t97 - t131
-        - t177 - t225 - t323 - t183 * t73 * t75;
-    let t747 = T::lit(0.0625)
-        * (t216 + t182 * t103 + t248 + t249 - t107 * B1s - t145 - t210 - t243)
-        + T::lit(0.25)
-            * (t116 + t325 + t331 + t334 + t113 * t590 + t593 - t329 - t336 - t338)
-        + T::lit(0.1875) * (t182 * t118 + t200 - t119 * B1s - t148)
+            * (t620 - t168 - t179 - t246 - t253 - t277 - t287 - t290 - t326 - t329 - t377
+                - t388);
+    let t624 = t158 * t158;
+    let t625 = T::lit(1.0) / T::PI();
+    let t626 = T::lit(1.0) / rho * Nb;
+    let t627 = t626 * (t141 * t624) * I_beta * t625;
+    let t628 = t627 * (t623 - t621);
+    let t629 = t628 + t626 * (t158 * t624) * t29 * I_beta * t625 * t140 * t618;
+    let t630 = (T::lit(0.5) * (t629 * t629 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t631 = t141 * t29 * t140 - t630;
+    let t632 = t160 * t159 + t160 * t177;
+    let t633 = t627 * t618;
+    let t634 = t628 + t633 * t631;
+    let t635 = (t632 + t631 * t631).sqrt();
+    let t636 = (T::lit(0.5) * (t634 / t635) - t630)
+        / (T::lit(0.5) * (t633 / t635 - t631 * t634 / (t635 * (t635 * t635)))
+            + T::lit(1.0));
+    let t637 = t631 - t636;
+    let t638 = t628 + t633 * t637;
+    let t639 = (t632 + t637 * t637).sqrt();
+    let t640 = (T::lit(0.5) * (t638 / t639) - t630 - t636)
+        / (T::lit(0.5) * (t633 / t639 - t637 * t638 / (t639 * (t639 * t639)))
+            + T::lit(1.0));
+    let t641 = t637 - t640;
+    let t642 = t628 + t633 * t641;
+    let t643 = (t632 + t641 * t641).sqrt();
+    let t644 = (T::lit(0.5) * (t642 / t643) - t630 - t636 - t640)
+        / (T::lit(0.5) * (t633 / t643 - t641 * t642 / (t643 * (t643 * t643)))
+            + T::lit(1.0));
+    let t645 = t641 - t644;
+    let t646 = t628 + t633 * t645;
+    let t647 = (t632 + t645 * t645).sqrt();
+    let t648 = (T::lit(0.5) * (t646 / t647) - t630 - t636 - t640 - t644)
+        / (T::lit(0.5) * (t633 / t647 - t645 * t646 / (t647 * (t647 * t647)))
+            + T::lit(1.0));
+    let t649 = t645 - t648;
+    let t650 = t628 + t633 * t649;
+    let t651 = (t632 + t649 * t649).sqrt();
+    let t652 = (T::lit(0.5) * (t650 / t651) - t630 - t636 - t640 - t644 - t648)
+        / (T::lit(0.5) * (t633 / t651 - t649 * t650 / (t651 * (t651 * t651)))
+            + T::lit(1.0));
+    let t653 = t649 - t652;
+    let t654 = t628 + t633 * t653;
+    let t655 = (t632 + t653 * t653).sqrt();
+    let t656 = (T::lit(0.5) * (t654 / t655) - t630 - t636 - t640 - t644 - t648 - t652)
+        / (T::lit(0.5) * (t633 / t655 - t653 * t654 / (t655 * (t655 * t655)))
+            + T::lit(1.0));
+    let t657 = t653 - t656;
+    let t658 = t628 + t633 * t657;
+    let t659 = (t632 + t657 * t657).sqrt();
+    let t660 = (T::lit(0.5) * (t658 / t659) - t630 - t636 - t640 - t644 - t648 - t652
+        - t656)
+        / (T::lit(0.5) * (t633 / t659 - t657 * t658 / (t659 * (t659 * t659)))
+            + T::lit(1.0));
+    let t661 = t657 - t660;
+    let t662 = t628 + t633 * t661;
+    let t663 = (t632 + t661 * t661).sqrt();
+    let t664 = t661
+        - (T::lit(0.5) * (t662 / t663) - t630 - t636 - t640 - t644 - t648 - t652 - t656
+            - t660)
+            / (T::lit(0.5) * (t633 / t663 - t661 * t662 / (t663 * (t663 * t663)))
+                + T::lit(1.0));
+    let t665 = t109 * t664;
+    let t666 = t145 * t139 * t664;
+    let t667 = t316 * t139 * t664;
+    let t668 = t145 * t128 * t664;
+    let t669 = t316 * t128 * t664;
+    let t670 = t316 * theta_t;
+    let t671 = t335 * K1;
+    let t672 = t390 * t138 + t390 * b1_dot + t412 * t139 + t424 * t139 + t427 * t139
+        + t444 * t139 + t460 * t139 + t461 * t139 + t518 * t128 + t524 * t128
+        + t536 * t128 + t556 * t128;
+    let t673 = t401 * t138 + t404 * b1_dot + t466 * t139 + t478 * t138 + t483 * a0_dot
+        + t155 * a0 + t491 * t138 + t383 * q_2 * a0 + t491 * b1_dot - t391 * t138
+        - t391 * b1_dot - t186 * a1;
+    let t674 = t399 * t139 + t409 * t139 + t430 * t139 + t434 * t139 + t437 * t138 * t139
+        + t439 * t139 + t447 * t139 + t450 * t139 + t454 * t139 + t458 * t139
+        + t516 * t128 + t398 * t128 * t138 + t523 * t128;
+    let t675 = t674 + t538 * t128 + t540 * t128 + t453 * t128 * t138 + t546 * t128
+        + t548 * t128 - t394 * t139 - t413 * t139 - t425 * t139 - t428 * t139
+        - t443 * t138 * t139 - t446 * t139 - t515 * t128;
+    let t676 = t400 * t139 + t440 * t159 + t470 * t138 + t475 * t139 + t487 * a0_dot
+        + t492 * t159 + t238 * a1 + t525 * t128 * t139 + t542 * t128 + t558 * t128
+        + t561 * t128 * t139 + t153 * t664 + t176 * t664;
+    let t677 = t676 + t358 * t664 + t360 * t664 + t295 * t664 - t396 * t139 - t436 * t159
+        - t490 * t159 - t510 * t139 - t522 * t128 * t139 - t555 * t128
+        - t560 * t128 * t139 - t563 * t128 - t147 * t664;
+    let t678 = t405 * b1_dot + t156 * a1 + t435 * t159 + t451 * t139 + t144 * t459 * t139
+        + t468 * t139 + t471 * a0_dot + t476 * t139 + t383 * a1 * a0_dot + t498 * b1
+        + t503 * a1_dot + t248 * a1;
+    let t679 = t678 + t385 * a1 + t513 * t139 + t521 * t128 * t139 + t532 * t128
+        + t551 * t128 + t154 * t664 + t670 * t139 * t664 + t671 * b1 * t664 + t364 * t664
+        - t171 * a1 * t139 - t187 * a1;
+    let t680 = t679 - t442 * t159 - t452 * t139 - t473 * t139 - t485 * a0_dot
+        - t494 * b1_dot - t508 * t139 - t511 * t139 - t514 * t139 - t520 * t128
+        - t527 * t128 * t139 - t550 * t128 - t174 * t664;
+    let t681 = t470 * b1_dot + t489 * a0_dot + t500 * t159 + t505 * t159
+        + t564 * t128 * t139 + t566 * t128 * t139 + t363 * t664 - t481 * b1_dot
+        - t497 * t159 - t506 * t159 - t565 * t128 * t139 - t567 * t128 * t139;
+    let t682 = T::lit(0.08333333333333333)
+        * (t673 - t464 * a0_dot - t152 * a0 - t378 * A1s * a0 - t493 * t138 - t495 * b1
+            - t502 * a1_dot)
+        + T::lit(0.09375)
+            * (t392 * t138 * t139 + t403 * t139 + t408 * t139 + t416 * t138 * t139
+                - t397 * t138 * t139 - t411 * t138 * t139 - t417 * t139 - t421 * t139)
+        + T::lit(0.125) * (t680 - t335 * B1s * t664 - t239 * t664)
+        + T::lit(0.1875)
+            * (t420 * t139 + t441 * t139 + t526 * t128 + t545 * t128 - t407 * t139
+                - t534 * t128 - t557 * t128);
+    let t683 = t682
         + T::lit(0.16666666666666666)
-            * (t126 + t156 + t252 + t337 - t124 - t187 - t212 - t258)
-        + T::lit(0.375) * (t139 - t193);
-    let t748 = t747 + T::lit(0.041666666666666664) * (t160 + t205 + t330 - t162 - t326)
-        + T::lit(0.08333333333333333) * (t165 + t340) + t169 + t172
-        - T::lit(2.0) * (q_2 * t29 + t29 * a1_dot + t90)
-        - T::lit(0.5) * (t724 + t592 - t227 - t239) - T::lit(0.125) * (t746 - t339)
-        - T::lit(0.3333333333333333) * (t137 + t220 + t324 - t117 - t328);
-    let t749 = t14 * t13 * M_beta;
-    let t750 = T::lit(0.5) * (t666 * x_vf * t664 * t665);
-    let t751 = q_2 * t60 + t654 * t647 + t648 * x_h * t627 + t714 * x_t * T::PI() * t712
-        + t655 * t727 + t18 * t730 - p * q_2 * Iyy - y_h * t734;
-    let t752 = t23 * t33;
-    let t753 = t25 * (t751 - t750);
-    let t754 = t749 * t7 * t8 * (t55 - t64 - t652 - t722 - t723)
-        + t3 * t13 * M_beta * y_h * t7 * t8 * t730 + t24 * t738 * t12
-        - t33 * t8
-            * (t742
-                - T::lit(0.16666666666666666)
-                    * (t186 + t221 + t278 + t591 - t114 - t125 * theta0 - t273)
-                - T::lit(0.041666666666666664)
-                    * (t151 * t103 + t153 + t151 * t118 + t161 * theta0 + t203 + t275
-                        - t204 * a0) - T::lit(0.025) * (t82 * t166 * theta_t)
-                - T::lit(0.3333333333333333) * t184);
-    let t755 = t754 - t749 * t6 * t8 * (t721 - t720) - t753 * t21;
-    let t756 = t752 * t10 * t32 * t35;
-    let t757 = t756 * t755 - t745 - t752 * t738 * t32;
-    let t758 = t34 * t13 * epsilon * t15 * t8 * t12;
-    let t759 = T::lit(0.5) * (t758 * t35 * t46 * t47 * t757) - t33 * t748
-        - t3 * t33 * t730 * t40 - t753 * t43 - t35 * t755 * t46;
-    let t760 = T::lit(1.0) / t48;
-    let t761 = t757 - t756 * t45 * t760 * t759;
-    let t762 = t755 - t45 * t760 * t759 - T::lit(0.5) * (t758 * t47 * t761);
-    let t763 = t751 - t20 * t35 * t762 - t41 * t760 * t759 - t750;
+            * (t157 * a1 + t463 * t138 + t463 * b1_dot - t478 * b1_dot)
+        + T::lit(0.625) * (t488 * a0_dot)
+        + T::lit(0.21875)
+            * (t429 * t128 * t138 + t529 * t128 + t531 * t128 - t433 * t128 * t138)
+        + T::lit(0.15625) * (t541 * t128 + t552 * t128 + t554 * t128 - t544 * t128)
+        + T::lit(0.375)
+            * (t562 * t128 + t569 * t128 + t572 * t128 + t573 * t128 + t362 * t664
+                - t559 * t128 - t574 * t128)
+        - T::lit(0.0625)
+            * (t672 - t402 * t138 - t414 * t139 - t423 * t139 - t432 * t139 - t449 * t139
+                - t456 * t139 - t533 * t128 - t539 * t128 - t543 * t128 - t547 * t128);
+    let t684 = t683
+        - T::lit(0.03125)
+            * (t675 - t393 * t128 * t138 - t517 * t128 - t519 * t128 - t528 * t128
+                - t535 * t128 - t537 * t128 - t457 * t128 * t138)
+        - T::lit(0.25) * (t677 - t258 * t138 * t664 - t276 * t664)
+        - T::lit(0.041666666666666664)
+            * (t401 * b1_dot + t379 * a1 + t380 * a1 + t383 * B1s * a0_dot + t501 * b1
+                + t504 * a1_dot - t479 * t139 - t486 * b1 * a0_dot - t493 * b1_dot);
+    let t685 = t684 - T::lit(0.020833333333333332) * (t402 * b1_dot)
+        - T::lit(0.5) * (t681 - t359 * t664) - T::lit(0.4375) * (t530 * t128)
+        - T::lit(0.3125) * (t553 * t128)
+        - T::lit(0.75) * (t571 * t128 + t371 * t664 - t372 * t664);
+    let t686 = t390 * q_2 + t518 * t139 + t524 * t139 + t390 * a1_dot + t536 * t139
+        + t556 * t139 + t407 * t128 + t423 * t128 + t424 * t128 + t432 * t128
+        + t444 * t128 + t449 * t128;
+    let t687 = t401 * q_2 + t186 * b1 + t404 * a1_dot + t477 * q_2 * a0_dot
+        + t582 * a0_dot + t502 * t138 + t584 * a0 + t378 * B1s * a0 + t502 * b1_dot
+        + t491 * a1_dot + t466 * t128 - t391 * q_2;
+    let t688 = t515 * t139 + t393 * t138 * t139 + t517 * t139 + t519 * t139 + t528 * t139
+        + t535 * t139 + t537 * t139 + t457 * t138 * t139 + t392 * t128 * t138
+        + t403 * t128 + t408 * t128 + t409 * t128;
+    let t689 = t688 + t416 * t128 * t138 + t430 * t128 + t434 * t128 + t437 * t128 * t138
+        + t447 * t128 + t450 * t128 - t516 * t139 - t398 * t138 * t139 - t523 * t139
+        - t538 * t139 - t540 * t139;
+    let t690 = t156 * b1 + t521 * t177 + t550 * t139 + t555 * t139 + t383 * b1 * a0_dot
+        + t583 * a0_dot + t503 * b1_dot + t248 * b1 + t385 * b1 + t494 * a1_dot
+        + t435 * t128 * t139 + t451 * t128;
+    let t691 = t690 + t473 * t128 + t508 * t128 + t511 * t128 + t514 * t128
+        + t335 * A1s * t664 + t336 * t664 + t240 * t664 + t342 * t664 - t187 * b1
+        - t527 * t177 - t405 * a1_dot - t542 * t139;
+    let t692 = t691 - t551 * t139 - t578 * a0_dot - t498 * a1 - t321 * b1 * t128
+        - t144 * t422 * t128 - t442 * t128 * t139 - t452 * t128 - t468 * t128
+        - t476 * t128 - t513 * t128 - t155 * t664 - t671 * a1 * t664;
+    let t693 = t522 * t177 + t532 * t139 + t577 * a0_dot + t560 * t177 + t563 * t139
+        + t400 * t128 + t436 * t128 * t139 + t475 * t128 + t490 * t128 * t139
+        + t152 * t664 + t338 * t664 + t340 * t664 + t343 * t664;
+    let t694 = t693 + t354 * t664 - t520 * t139 - t525 * t177 - t579 * a0_dot
+        - t558 * t139 - t561 * t177 - t238 * b1 - t396 * t128 - t440 * t128 * t139
+        - t492 * t128 * t139 - t510 * t128 - t258 * q_2 * t664;
+    let t695 = t581 * a0_dot + t481 * a1_dot + t564 * t177 + t566 * t177
+        + t500 * t128 * t139 + t505 * t128 * t139 + t334 * t664 + t339 * t664
+        - t470 * a1_dot - t565 * t177 - t567 * t177 - t497 * t128 * t139;
+    let t696 = T::lit(0.0625)
+        * (t686 + t461 * t128 - t402 * q_2 - t533 * t139 - t539 * t139 - t543 * t139
+            - t547 * t139 - t414 * t128 - t420 * t128 - t441 * t128 - t460 * t128)
+        + T::lit(0.125) * (t692 - t670 * t128 * t664);
+    let t697 = t696
+        + T::lit(0.16666666666666666)
+            * (t157 * b1 + t478 * a1_dot - t575 * a0_dot - t463 * a1_dot)
+        + T::lit(0.15625)
+            * (t429 * t138 * t139 + t529 * t139 + t531 * t139 - t433 * t138 * t139)
+        + T::lit(0.25) * (t694 - t345 * t664 - t352 * t664)
+        + T::lit(0.1875)
+            * (t526 * t139 + t545 * t139 + t412 * t128 + t427 * t128 - t534 * t139
+                - t557 * t139 - t456 * t128)
+        + T::lit(0.020833333333333332) * (t402 * a1_dot)
+        + T::lit(0.21875) * (t541 * t139 + t552 * t139 + t554 * t139 - t544 * t139)
+        + T::lit(0.625) * (t580 * a0_dot);
+    let t698 = t697
+        + T::lit(0.375)
+            * (t562 * t139 + t569 * t139 + t572 * t139 + t573 * t139 + t333 * t664
+                - t559 * t139 - t574 * t139)
+        + T::lit(0.09375)
+            * (t399 * t128 + t439 * t128 + t454 * t128 + t458 * t128 - t394 * t128
+                - t425 * t128 - t428 * t128 - t446 * t128)
+        - T::lit(0.08333333333333333)
+            * (t687 - t391 * a1_dot - t576 * a0_dot - t154 * a0 - t504 * t138
+                - t486 * q_2 * a0 - t495 * a1)
+        - T::lit(0.03125)
+            * (t689 - t453 * t138 * t139 - t546 * t139 - t548 * t139 - t397 * t128 * t138
+                - t411 * t128 * t138 - t413 * t128 - t417 * t128 - t421 * t128
+                - t443 * t128 * t138);
+    let t699 = t698
+        - T::lit(0.041666666666666664)
+            * (t379 * b1 + t380 * b1 + t486 * a1 * a0_dot + t504 * b1_dot + t493 * a1_dot
+                + t479 * t128 - t401 * a1_dot - t383 * A1s * a0_dot - t501 * a1)
+        - T::lit(0.3125) * (t530 * t139);
+    let t700 = t699 - T::lit(0.4375) * (t553 * t139)
+        - T::lit(0.5) * (t695 - t506 * t128 * t139)
+        - T::lit(0.75) * (t571 * t139 + t272 * t664 - t285 * t664);
+    let t701 = t664 * t664;
+    let t702 = t462 * t586 + t462 * t587 + t465 * t138 * t139 + t594 * t138 + t595 * q_2
+        + t465 * b1_dot * t139 + t462 * t597 + t483 * t138 + t483 * b1_dot + t109 * t422
+        + t462 * t604 + t154 * a1 + t584 * a1;
+    let t703 = t702 + t608 * t177 + t609 * t159 + t582 * a1_dot + t109 * t459
+        + t465 * q_2 * t128 + t163 * b1 * t128 * t139 + t259 * t422 * t128 * t139
+        + t465 * a1_dot * t128 + t207 * a1 * t128 * t139 + t241 * t459 * t128 * t139
+        - t464 * t138 - t576 * q_2;
+    let t704 = t703 - t593 * t586 - t593 * t587 - t596 * t138 * t139 - t464 * b1_dot
+        - t155 * b1 - t601 * t138 - t576 * a1_dot - t600 * q_2 * a1 - t608 * t159
+        - t609 * t177 - t596 * q_2 * t128 - t205 * b1 * t128 * t139;
+    let t705 = t592 * t138 * t139 + t472 * b1_dot * t139 + t485 * b1_dot + t184 * a1
+        + t226 * a1 * t139 + t583 * a1_dot + t411 * a0_dot * t139
+        + t214 * a1 * a0_dot * t139 + t507 * t138 * t139 + t324 * a0 * t139
+        + t507 * b1_dot * t139;
+    let t706 = t705 + t308 * b1 * t139 + t615 * a1_dot * t139 + t275 * a1 * t139
+        + t592 * q_2 * t128 + t198 * b1 * t128 + t472 * a1_dot * t128
+        + t453 * a0_dot * t128 + t171 * a0 * t128 + t438 * a0 * t128
+        + t507 * a1_dot * t128;
+    let t707 = t706 + t308 * a1 * t128 - t467 * t138 * t139 - t467 * b1_dot * t139
+        - t471 * b1_dot - t185 * b1 - t578 * a1_dot - t198 * a1 * t139
+        - t392 * a0_dot * t139 - t321 * a0 * t139 - t614 * t138 * t139;
+    let t708 = T::lit(0.08333333333333333)
+        * (t707 - t467 * q_2 * t128 - t226 * b1 * t128 - t467 * a1_dot * t128
+            - t393 * a0_dot * t128 - t214 * b1 * a0_dot * t128 - t216 * a0 * t128
+            - t612 * q_2 * a0 * t128 - t615 * b1_dot * t128 - t275 * b1 * t128);
+    let t709 = t591 * t159 + t591 * t177 + t588 * t219 * delta + t462 * b1_dot * t138
+        + t480 * t597 + t152 * b1 + t335 * t422 + t575 * a1_dot + t579 * a1_dot
+        + t480 * t604 + t146 * a1 * t139 + t335 * t459 + t404 * a0_dot;
+    let t710 = t709 + t419 * a0_dot * t139 + t462 * t613 + t509 * b1_dot * t139
+        + t491 * a0_dot + t616 * t159 + t616 * t177 + t217 * b1 * t128
+        + t298 * b1 * t128 * t139 + t455 * a0_dot * t128 + t294 * b1 * t128;
+    let t711 = t710 + t509 * a1_dot * t128 + t156 * t664 + t377 * t664 + t277 * t664
+        + t388 * t664 + t326 * t664 - t588 * delta - t590 * t159 - t590 * t177
+        - t474 * b1_dot * t139;
+    let t712 = t711 - t487 * t138 - t217 * a1 * t139 - t487 * b1_dot - t391 * a0_dot
+        - t406 * a0_dot * t139 - t294 * a1 * t139 - t617 * t159 - t617 * t177
+        - t146 * b1 * t128 - t474 * a1_dot * t128 - t269 * b1 * t128 * t139;
+    let t713 = t469 * b1_dot * t138 + t469 * t597 + t181 * b1 + t183 * t422
+        + t577 * a1_dot + t469 * t604 + t183 * t459 + t437 * a0_dot * t139
+        + t319 * a0 * t139 + t271 * b1 * t139 + t568 * a1_dot * t139;
+    let t714 = t713 + t494 * a0_dot + t615 * t128 * t138 + t271 * a1 * t128 + t379 * t664
+        + t384 * t664 + t238 * t664 - t488 * t138 - t405 * a0_dot - t323 * a0 * t139
+        - t429 * a0_dot * t128 - t568 * t128 * t138;
+    let t715 = t592 * b1_dot * t139 + t593 * b1_dot * t138 + t221 * b1
+        + t593 * q_2 * a1_dot + t607 * b1_dot + t214 * B1s * a0_dot * t139
+        + t600 * a0 * a0_dot + t592 * a1_dot * t128 + t214 * A1s * a0_dot * t128
+        - t220 * b1 * a1_dot - t607 * t138;
+    let t716 = t594 * b1_dot + t593 * t597 + t225 * b1 + t223 * t422 + t595 * a1_dot
+        + t593 * t604 + t223 * t459 - t596 * b1_dot * t139 - t601 * b1_dot - t224 * a1
+        - t600 * a1 * a1_dot - t596 * a1_dot * t128;
+    let t717 = T::lit(0.03125)
+        * (t598 * t177 + t599 * t159 + t603 * t177 + t605 * t177 + t606 * t159
+            + t611 * t159 - t598 * t159 - t599 * t177 - t602 * t177 - t605 * t159
+            - t606 * t177 - t610 * t159);
+    let t718 = t581 * a1_dot + t448 * a0_dot * t139 + t480 * t613 + t284 * b1 * t139
+        + t570 * a1_dot * t139 + t284 * a1 * t128 + t109 * t701 + t549 * t139 * t664
+        + t329 * t664 - t489 * b1_dot - t431 * a0_dot * t128;
+    let t719 = t708
+        + T::lit(0.16666666666666666)
+            * (t714 - t568 * b1_dot * t128 - t157 * t664 - t385 * t664)
+        + T::lit(0.020833333333333332) * t716 + t717
+        + T::lit(0.09375) * (t603 * t159 + t611 * t177 - t602 * t159 - t610 * t177)
+        + T::lit(0.3333333333333333)
+            * (t580 * a1_dot + t469 * t613 + t236 * t664 - t488 * b1_dot)
+        + T::lit(0.1) * (t390 * a0_dot);
+    let t720 = t719 + T::lit(0.025) * (t151 * t228 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t311 * b1 * t128 - t311 * a1 * t139)
+        - T::lit(0.0625)
+            * (t704 - t241 * t422 * t128 * t139 - t164 * a1 * t128 * t139
+                - t259 * t459 * t128 * t139)
+        - T::lit(0.125)
+            * (t712 - t426 * a0_dot * t128 - t172 * t664 - t380 * t664 - t382 * t664
+                - t322 * t664 - t389 * t664)
+        - T::lit(0.041666666666666664)
+            * (t715 - t220 * theta0 * a0_dot - t612 * b1 * a0_dot * t139 - t593 * t613
+                - t614 * b1_dot * t139 - t612 * a1 * a0_dot * t128
+                - t614 * a1_dot * t128)
+        - T::lit(0.25)
+            * (t718 - t570 * b1_dot * t128 - t335 * t701 - t317 * t664
+                - t144 * b1 * t128 * t664);
+    let t721 = t720 - T::lit(0.5) * (t246 * t664);
+    let t722 = Nb * t141 * t33 * I_beta;
+    let t723 = t722 * t6;
+    let t724 = t723 * t685;
+    let t725 = t722 * t7;
+    let t726 = t725 * t685;
+    let t727 = t722 * z_h * t700;
+    let t728 = Nb * t33 * I_beta;
+    let t729 = t728 * t7;
+    let t730 = t729 * t721;
+    let t731 = t728 * t6;
+    let t732 = t620 + t335 * t664 - t168 - t179 - t246 - t253 - t277 - t287 - t290 - t326
+        - t329 - t377 - t388;
+    let t733 = t622 - T::lit(0.25) * (t732 - t665) - t621;
+    let t734 = t725 * t733;
+    let t735 = T::lit(0.5) * (rho * S_x * u_2 * t113);
+    let t736 = t734 - t110 * t51 - m * t129 - t724;
+    let t737 = t723 * t733;
+    let t738 = T::lit(0.5) * (rho * S_z * w * t113 + t115 * t114 * t104);
+    let t739 = t147 + t301 * t139;
+    let t740 = t149 + t585 * q_2 + t148 * a1_dot
+        + T::lit(0.08333333333333333)
+            * (t184 + t222 + t266 + t363 - t182 - t224 - t249 - t359)
+        + T::lit(0.0625) * (t190 + t281 + t303 + t304 - t206 - t289 - t291 - t299)
+        + T::lit(0.16666666666666666) * (t227 - t199)
+        + T::lit(0.1875) * (t200 + t262 - t210 - t255) + T::lit(0.5) * (t231 + t234);
+    let t741 = t740
+        + T::lit(0.125)
+            * (t283 + t307 + t360 + t366 + t368 + t373 + t374 - t364 - t367 - t369 - t370
+                - t372);
+    let t742 = t741 + T::lit(0.041666666666666664) * (t365 - t361)
+        - T::lit(0.25) * (t739 + t312 + t666 - t218 - t295 - t667);
+    let t743 = -t726 - t737;
+    let t744 = y_h * t743;
+    let t745 = t731 * t742;
+    let t746 = T::lit(0.5) * (t119 - t122) + t134 + t744 + t745 - t133 - t727 - t730;
+    let t747 = t285 + t336 + t340 + t189 * t128 * t139;
+    let t748 = t345 + t301 * t128;
+    let t749 = T::lit(0.1875) * (t192 + t305 - t208 - t292)
+        + T::lit(0.0625) * (t201 + t264 + t279 + t302 - t211 - t257 - t288 - t297)
+        + T::lit(0.5) * (t232 + t235)
+        + T::lit(0.125) * (t747 + t350 + t353 + t355 + t356 - t309 - t346 - t349 - t351)
+        + T::lit(0.16666666666666666) * (t348 - t344) - t150;
+    let t750 = t728
+        * (t749 - t585 * t138 - t148 * b1_dot
+            - T::lit(0.08333333333333333)
+                * (t181 + t225 + t250 + t334 + t339 - t185 - t221 - t267)
+            - T::lit(0.041666666666666664) * (t337 + t341)
+            - T::lit(0.25) * (t748 + t357 + t668 - t347 - t354 - t669));
+    let t751 = t734 - t724;
+    let t752 = z_h * t751;
+    let t753 = x_h * t743;
+    let t754 = T::lit(0.5) * t116 + t136 + t750 + t752 - t135 - t753;
+    let t755 = t186 + t193 * t159 + t196 * t138 * t139 + t193 * t177 + t236 + t238 + t243
+        + t260 * t177 + t273 + t260 * t159 + t196 * q_2 * t128 + t327 + t215 * b1 * t128;
+    let t756 = t166 + t170 + t178 + t310 * b1 * t139 + t313 + t320 + t310 * a1 * t128
+        + t330 + t378 * t664 - t216 * t139 - t214 * b1_dot * t139 - t324 * t128
+        - t214 * a1_dot * t128;
+    let t757 = t195 + t202 + t258 * a0_dot + t293 * b1 * t139 + t314 + t317 + t328 * t128
+        + t331 + t183 * t664 - t197 * t139 - t253 - t290 - t315;
+    let t758 = a0 + t230 * a0 + t233 * a0
+        + T::lit(0.125)
+            * (t755 - t157 - t168 - t179 - t209 * t159 - t209 * t177 - t287
+                - t215 * a1 * t139) + T::lit(0.25) * (t757 - t318 * t128 - t329 - t332)
+        - t229 * M_beta
+            * (t6 * (p * t126 - q_2 * t123) + t6 * t130 - t7 * (q_2 * t127 - r * t126)
+                - t7 * t129 - g * t51 * t7 - g * t50 * t52 * t6) - T::lit(0.1) * t156
+        - T::lit(0.08333333333333333) * t756;
+    let t759 = t33 * t8
+        * (t758
+            - T::lit(0.16666666666666666)
+                * (t248 + t277 + t326 + t665 - t172 - t187 - t322)
+            - T::lit(0.041666666666666664)
+                * (t213 * t159 + t214 * t138 * t139 + t213 * t177 + t223 * theta0
+                    + t220 * a0_dot + t323 * t128 - t265 * a0)
+            - T::lit(0.025) * (t109 * t228 * theta_t)
+            - T::lit(0.3333333333333333) * t246);
+    let t760 = t152 + t201 + t240 + t279 + t333 + t338 + t269 * t128 * t139 + t350
+        + t244 * t128 * t139 + t355 - t155 - t257 - t288 - t163 * t128 * t139;
+    let t761 = T::lit(2.0) * (t29 * t138 + t29 * b1_dot + t150)
+        + T::lit(0.125) * (t760 - t346)
+        + T::lit(0.1875) * (t245 * t159 + t305 - t164 * t159 - t208)
+        + T::lit(0.0625)
+            * (t245 * t177 + t264 + t268 * t177 + t302 - t164 * t177 - t211 - t268 * t159
+                - t297) + T::lit(0.375) * (t192 - t292) + t232 + t235;
+    let t762 = t761
+        + T::lit(0.25) * (t747 + t342 + t144 * t128 * t664 + t669 - t349 - t351)
+        + T::lit(0.08333333333333333) * (t348 - t309)
+        - T::lit(0.16666666666666666)
+            * (t181 + t250 + t272 + t270 * t128 + t357 - t185 - t347 - t356)
+        - T::lit(0.041666666666666664) * (t225 + t337 + t341 - t221 - t267)
+        - T::lit(0.3333333333333333) * (t334 + t339 + t344 + t352 - t343)
+        - T::lit(0.5) * (t748 + t668 - t353 - t354);
+    let t763 = t154 + t289 + t291 + t362 + t164 * t128 * t139 + t367 + t268 * t128 * t139
+        + t369 - t153 - t190 - t239 - t281 - t358 - t245 * t128 * t139;
+    let t764 = T::lit(0.0625)
+        * (t269 * t177 + t244 * t159 + t303 + t304 - t163 * t159 - t206 - t269 * t159
+            - t299)
+        + T::lit(0.25)
+            * (t174 + t360 + t366 + t368 + t144 * t139 * t664 + t667 - t364 - t370
+                - t372) + T::lit(0.1875) * (t244 * t177 + t262 - t163 * t177 - t210)
+        + T::lit(0.16666666666666666)
+            * (t184 + t218 + t307 + t371 - t182 - t249 - t270 * t139 - t312)
+        + T::lit(0.375) * (t200 - t255);
+    let t765 = t764 + T::lit(0.041666666666666664) * (t222 + t266 + t365 - t224 - t361)
+        + T::lit(0.08333333333333333) * (t227 + t374) + t231 + t234
+        - T::lit(2.0) * (t29 * q_2 + t29 * a1_dot + t149)
+        - T::lit(0.5) * (t739 + t666 - t283 - t295) - T::lit(0.125) * (t763 - t373)
+        - T::lit(0.3333333333333333) * (t199 + t276 + t359 - t176 - t363);
+    let t766 = t14 * t13 * M_beta;
+    let t767 = T::lit(0.5) * (t121 * x_t * t102 * T::PI() - t118 * x_vf * t117 * t106)
+        + q_2 * t131 + t722 * x_h * t700 + t731 * t721 + t729 * t742 + t18 * t746
+        - Iyy * p * q_2 - y_h * t751;
+    let t768 = t23 * t33;
+    let t769 = t25 * t767;
+    let t770 = t766 * t6 * t8 * (t112 - t137 - t726 - t737 - t738)
+        + t3 * t13 * M_beta * y_h * t6 * t8 * t746 + t24 * t754 * t12 - t759
+        - t766 * t7 * t8 * (t736 - t735) - t769 * t21;
+    let t771 = t768 * t10 * t32 * t35;
+    let t772 = t771 * t770 - t33 * t762 - t768 * t754 * t32;
+    let t773 = t34 * t13 * epsilon * t15 * t8 * t12;
+    let t774 = T::lit(0.5) * (t773 * t35 * t46 * t47 * t772) - t33 * t765
+        - t3 * t33 * t746 * t40 - t769 * t43 - t35 * t770 * t46;
+    let t775 = T::lit(1.0) / t48;
+    let t776 = t772 - t771 * t45 * t775 * t774;
+    let t777 = t770 - t45 * t775 * t774 - T::lit(0.5) * (t773 * t47 * t776);
+    let t778 = t767 - t20 * t35 * t777 - t41 * t775 * t774;
     Ok([
-        t14 * (t721 - t9 * t6 * t35 * t762 - t720),
+        t14 * (t736 - t9 * t7 * t35 * t777 - t735),
         t14
-            * (t54 * phi.sin() + t648 * t627 + t714 * T::PI() * t712
-                - m * (u_2 * r - w * p)
-                - T::lit(0.5) * (t666 * t664 * t665 + v * rho * S_y * t716)),
-        t14 * (t55 + t9 * t7 * t35 * t762 - t64 - t652 - t722 - t723),
+            * (t111 * phi.sin() + t722 * t700 - m * (u_2 * r - w * p)
+                - T::lit(0.5)
+                    * (rho * S_y * v * t113 + t118 * t117 * t106
+                        - t121 * t102 * T::PI())),
+        t14 * (t112 + t9 * t6 * t35 * t777 - t137 - t726 - t737 - t738),
         t3
-            * (t729 + Ixz * t25 * t763 + t11 * t7 * t35 * t762
-                + T::lit(0.5) * (t667 - t39 * t7 * t760 * t759) - t62 - t656 - t657
-                - t715),
+            * (t134 + t744 + t745 + Ixz * t25 * t778 + t11 * t6 * t35 * t777
+                - T::lit(0.5) * (t122 + t39 * t6 * t775 * t774 - t119) - t133 - t727
+                - t730),
         t23
-            * (t737 + T::lit(0.5) * (t662 - t39 * t47 * t761) - t63 - t735
-                - t10 * t35 * t762),
-        t25 * t763,
-        t35 * t762,
-        t47 * t761,
-        t760 * t759,
+            * (T::lit(0.5) * (t116 - t39 * t47 * t776) + t136 + t750 + t752 - t135 - t753
+                - t10 * t35 * t777),
+        t25 * t778,
+        t35 * t777,
+        t47 * t776,
+        t775 * t774,
     ])
 }
-/// Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
+/// The declared outputs at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn outputs<T: Real>(
     q: &[T; 9],
@@ -2511,26 +2559,26 @@ pub fn outputs<T: Real>(
             index: 5,
         });
     }
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
     let t8 = -teeter + T::lit(1.0);
     let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
-    let t11 = -(x_h * t7) - z_h * t6;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
+    let t11 = -(x_h * t6) - z_h * t7;
     let t12 = T::lit(1.0) / I_beta;
     let t13 = T::lit(1.0) / m;
     let t14 = M_beta * M_beta;
     let t15 = t13 * Nb * t12 * t14;
-    let t16 = t7 * t7;
+    let t16 = t6 * t6;
     let t17 = t3 * Ixz;
     let t18 = t17 * Nb;
-    let t19 = -(t12 * M_beta * y_h * t6 * t8) - t17 * t12 * M_beta * y_h * t7 * t8;
+    let t19 = -(t12 * M_beta * y_h * t7 * t8) - t17 * t12 * M_beta * y_h * t6 * t8;
     let t20 = t3 * Nb;
     let t21 = T::lit(1.0) / Iyy;
     let t22 = t21 * t12 * M_beta * t8;
     let t23 = T::lit(1.0) / t4;
-    let t24 = t23 * (-(t9 * y_h * t6) - t18 * M_beta * y_h * t7);
-    let t25 = t22 * t10 * t11 - t15 * (t6 * t6) * t8 - t15 * t16 * t8
+    let t24 = t23 * (-(t9 * y_h * t7) - t18 * M_beta * y_h * t6);
+    let t25 = t22 * t10 * t11 - t15 * (t7 * t7) * t8 - t15 * t16 * t8
         - t20 * t12 * t14 * (y_h * y_h) * t16 * t8 - t24 * t19 + T::lit(1.0);
     let t26 = t25.abs();
     if !T::positive(t26) {
@@ -2555,17 +2603,17 @@ pub fn outputs<T: Real>(
             index: 7,
         });
     }
-    let t38 = t28 * t7 + t30 * t7;
+    let t38 = t28 * t6 + t30 * t6;
     let t39 = t20 * R;
-    let t40 = t32 * (t28 * t6 + t30 * t6) + t17 * t32 * t38;
+    let t40 = t32 * (t28 * t7 + t30 * t7) + t17 * t32 * t38;
     let t41 = t23
         * (T::lit(0.5)
-            * (Nb * R * epsilon * M_beta * t6 + t18 * R * epsilon * M_beta * t7));
+            * (Nb * R * epsilon * M_beta * t7 + t18 * R * epsilon * M_beta * t6));
     let t42 = T::lit(0.5) * (t39 * t12 * epsilon * t14 * y_h * t16 * t8) - t41 * t19;
-    let t43 = t20 * t32 * M_beta * y_h * t7 * t38 - t24 * t40;
+    let t43 = t20 * t32 * M_beta * y_h * t6 * t38 - t24 * t40;
     let t44 = T::lit(1.0) / t36;
     let t45 = T::lit(0.5)
-        * (t35 * (t34 * t34) * t42 * t43 * t44 - t39 * t32 * epsilon * M_beta * t7 * t38)
+        * (t35 * (t34 * t34) * t42 * t43 * t44 - t39 * t32 * epsilon * M_beta * t6 * t38)
         - t41 * t40 - t34 * t42 * t43 + T::lit(1.0);
     let t46 = t45.abs();
     if !T::positive(t46) {
@@ -2576,1022 +2624,1042 @@ pub fn outputs<T: Real>(
     let t47 = theta.cos();
     let t48 = theta.sin();
     let t49 = phi.cos();
-    let t50 = m * g;
-    let t51 = w * q_2;
-    let t52 = v * r;
-    let t53 = v * p;
-    let t54 = u_2 * q_2;
-    let t55 = p * Ixx - r * Ixz;
-    let t56 = r * Izz - p * Ixz;
-    let t57 = q_2 * z_h;
-    let t58 = r * y_h;
-    let t59 = r * x_h;
-    let t60 = p * z_h;
-    let t61 = t59 - t60;
-    let t62 = p * y_h;
-    let t63 = q_2 * x_h;
-    let t64 = u_2 + t57 - t58;
-    let t65 = v + t59 - t60;
-    let t66 = w + t62 - t63;
-    let t67 = t7 * t64 + t6 * t66;
-    let t68 = t7 * t66 - t6 * t64;
-    let t69 = T::lit(1.0) / R;
-    let t70 = t69 * t27;
-    let t71 = p * t7 + r * t6;
-    let t72 = R * R;
-    let t73 = t72 * t72;
-    let t74 = rho * t73;
-    let t75 = t74 * a * chord * t12;
-    let t76 = R * t72;
-    let t77 = rho * t76;
-    let t78 = t77 * t27;
-    let t79 = t78 * a * chord * t12;
-    let t80 = t79 * epsilon;
-    let t81 = t80 * t67;
-    let t82 = t81 * theta0;
-    let t83 = q_2 * R * t27 * t12 * epsilon * M_beta;
-    let t84 = R * t27 * t12 * epsilon * M_beta;
-    let t85 = t84 * t71;
-    let t86 = q_2 * rho;
-    let t87 = t86 * t73;
-    let t88 = t87 * t27 * a * chord * t12;
-    let t89 = t74 * t27 * a * chord * t12;
-    let t90 = t89 * t71;
-    let t91 = t75 * B1s;
-    let t92 = t75 * A1s;
-    let t93 = t75 * theta_t;
-    let t94 = t75 * theta0;
-    let t95 = t69 * t69;
-    let t96 = t65 * t65;
-    let t97 = t95 * t28;
-    let t98 = rho * t72 * t28;
-    let t99 = t98 * a * chord * t12;
-    let t100 = t99 * t96;
-    let t101 = t99 * theta_t;
-    let t102 = t101 * t96;
-    let t103 = t100 * theta0;
-    let t104 = t77 * t28 * a * chord * t12;
-    let t105 = t104 * t67 * t71;
-    let t106 = t79 * t67;
-    let t107 = t106 * B1s;
-    let t108 = t79 * theta_t;
-    let t109 = t108 * t67;
-    let t110 = t106 * theta0;
-    let t111 = t67 * t67;
-    let t112 = t99 * t111;
-    let t113 = t101 * t111;
-    let t114 = t112 * theta0;
-    let t115 = t88 * epsilon;
-    let t116 = t89 * epsilon;
-    let t117 = t116 * t71;
-    let t118 = t75 * epsilon;
-    let t119 = t118 * B1s;
-    let t120 = t118 * A1s;
-    let t121 = t118 * theta_t;
-    let t122 = t99 * epsilon;
-    let t123 = t122 * t96;
-    let t124 = t123 * B1s;
-    let t125 = t123 * A1s;
-    let t126 = t122 * theta_t;
-    let t127 = t123 * theta0;
-    let t128 = t104 * epsilon;
-    let t129 = t80 * theta_t;
-    let t130 = t129 * t67;
-    let t131 = t122 * t111;
-    let t132 = t131 * B1s;
-    let t133 = t131 * A1s;
-    let t134 = t131 * theta0;
-    let t135 = epsilon * epsilon;
-    let t136 = t99 * t135;
-    let t137 = t136 * t96;
-    let t138 = t137 * B1s;
-    let t139 = t137 * A1s;
-    let t140 = t136 * t111;
-    let t141 = t140 * B1s;
-    let t142 = t140 * A1s;
-    let t143 = epsilon * t135;
-    let t144 = t99 * t143 * theta_t;
-    let t145 = t104 * t143;
-    let t146 = t145 * t67 * t71;
-    let t147 = t79 * t143;
-    let t148 = t147 * t67;
-    let t149 = t148 * theta0;
-    let t150 = t135 * t135;
-    let t151 = t88 * t150;
-    let t152 = t89 * t150;
-    let t153 = t152 * t71;
-    let t154 = t75 * t150;
-    let t155 = t154 * B1s;
-    let t156 = t154 * A1s;
-    let t157 = t79 * t150 * theta_t;
-    let t158 = t157 * t67;
-    let t159 = epsilon * t150;
-    let t160 = t28 * t12;
-    let t161 = t160 * K_beta;
-    let t162 = t161 * b1;
-    let t163 = t161 * a1;
-    let t164 = R * t12 * epsilon * M_beta;
-    let t165 = t164 * b1;
-    let t166 = t164 * a1;
-    let t167 = t89 * a0_dot;
-    let t168 = t75 * K1;
-    let t169 = t168 * a0;
-    let t170 = t168 * b1;
-    let t171 = t168 * a1;
-    let t172 = t99 * K1;
-    let t173 = t172 * a0;
-    let t174 = t173 * t111;
-    let t175 = t172 * b1;
-    let t176 = t172 * a1;
-    let t177 = t116 * a0_dot;
-    let t178 = t118 * K1;
-    let t179 = t178 * a0;
-    let t180 = t178 * b1;
-    let t181 = t178 * a1;
-    let t182 = t122 * K1;
-    let t183 = t182 * a0;
-    let t184 = t183 * t111;
-    let t185 = t182 * b1;
-    let t186 = t185 * t111;
-    let t187 = t182 * a1;
-    let t188 = t187 * t111;
-    let t189 = t89 * t135;
-    let t190 = t136 * K1;
-    let t191 = t190 * a0;
-    let t192 = t190 * b1;
-    let t193 = t192 * t111;
-    let t194 = t190 * a1;
-    let t195 = t194 * t111;
-    let t196 = t152 * a0_dot;
-    let t197 = t154 * K1;
-    let t198 = t197 * b1;
-    let t199 = t197 * a1;
-    let t200 = t99 * b1;
-    let t201 = t200 * t96;
-    let t202 = t99 * a1;
-    let t203 = t202 * t96;
-    let t204 = t104 * a0_dot;
-    let t205 = t204 * t67;
-    let t206 = t79 * a0;
-    let t207 = t206 * t67;
-    let t208 = t200 * t111;
-    let t209 = t202 * t111;
-    let t210 = t173 * t96;
-    let t211 = t79 * K1;
-    let t212 = t211 * a0;
-    let t213 = t212 * t67;
-    let t214 = t211 * b1 * t67;
-    let t215 = t122 * b1;
-    let t216 = t215 * t96;
-    let t217 = t122 * a1;
-    let t218 = t217 * t96;
-    let t219 = t128 * a0_dot;
-    let t220 = t219 * t67;
-    let t221 = t80 * a0;
-    let t222 = t221 * t67;
-    let t223 = t80 * a1;
-    let t224 = t223 * t67;
-    let t225 = t215 * t111;
-    let t226 = t217 * t111;
-    let t227 = t183 * t96;
-    let t228 = t185 * t96;
-    let t229 = t187 * t96;
-    let t230 = t80 * K1;
-    let t231 = t230 * a0;
-    let t232 = t231 * t67;
-    let t233 = t136 * b1;
-    let t234 = t233 * t96;
-    let t235 = t136 * a1;
-    let t236 = t235 * t96;
-    let t237 = t104 * t135;
-    let t238 = t237 * a0_dot;
-    let t239 = t238 * t67;
-    let t240 = t233 * t111;
-    let t241 = t235 * t111;
-    let t242 = t192 * t96;
-    let t243 = t194 * t96;
-    let t244 = t145 * a0_dot;
-    let t245 = t244 * t67;
-    let t246 = t147 * a0;
-    let t247 = t246 * t67;
-    let t248 = t147 * a1 * t67;
-    let t249 = t147 * K1;
-    let t250 = t249 * a0;
-    let t251 = t250 * t67;
-    let t252 = t104 * b1_dot;
-    let t253 = t252 * t67;
-    let t254 = t128 * b1_dot;
-    let t255 = t254 * t67;
-    let t256 = t237 * b1_dot;
-    let t257 = t256 * t67;
-    let t258 = t145 * b1_dot * t67;
-    let t259 = t79 * t135;
-    let t260 = t259 * a1;
-    let t261 = t260 * t67;
-    let t262 = t80 * t65;
-    let t263 = t86 * t76 * t28 * a * chord * t12;
-    let t264 = t263 * t65;
-    let t265 = t79 * t65;
-    let t266 = t265 * A1s;
-    let t267 = t263 * t143;
-    let t268 = t267 * t65;
-    let t269 = t147 * t65;
-    let t270 = t211 * a1;
-    let t271 = t270 * t65;
-    let t272 = t80 * b1;
-    let t273 = t272 * t65;
-    let t274 = t230 * a1;
-    let t275 = t147 * b1 * t65;
-    let t276 = t259 * b1;
-    let t277 = t276 * t65;
-    let t278 = t104 * a1_dot;
-    let t279 = t278 * t65;
-    let t280 = t128 * a1_dot;
-    let t281 = t280 * t65;
-    let t282 = t237 * a1_dot;
-    let t283 = t282 * t65;
-    let t284 = t145 * a1_dot * t65;
-    let t285 = t75 * b1;
-    let t286 = t118 * b1;
-    let t287 = t75 * t135;
-    let t288 = t287 * b1;
-    let t289 = t154 * b1;
-    let t290 = t89 * a1_dot;
-    let t291 = t116 * a1_dot;
-    let t292 = t189 * a1_dot;
-    let t293 = t152 * a1_dot;
-    let t294 = t122 * t65 * t67;
-    let t295 = t108 * t65;
-    let t296 = t265 * theta0;
-    let t297 = t99 * t65 * t67;
-    let t298 = t129 * t65;
-    let t299 = t262 * theta0;
-    let t300 = t136 * t65 * t67;
-    let t301 = t300 * B1s;
-    let t302 = t269 * theta0;
-    let t303 = t157 * t65;
-    let t304 = t202 * t65 * t67;
-    let t305 = t217 * t65 * t67;
-    let t306 = t235 * t65 * t67;
-    let t307 = t185 * t65 * t67;
-    let t308 = t204 * t65;
-    let t309 = t212 * t65;
-    let t310 = t219 * t65;
-    let t311 = t231 * t65;
-    let t312 = t238 * t65;
-    let t313 = t192 * t65 * t67;
-    let t314 = t244 * t65;
-    let t315 = t250 * t65;
-    let t316 = t89 * b1_dot;
-    let t317 = t116 * b1_dot;
-    let t318 = t189 * b1_dot;
-    let t319 = t152 * b1_dot;
-    let t320 = t75 * a1;
-    let t321 = t118 * a1;
-    let t322 = t287 * a1;
-    let t323 = t154 * a1;
-    let t324 = t294 * A1s;
-    let t325 = t300 * A1s;
-    let t326 = t200 * t65 * t67;
-    let t327 = t215 * t65 * t67;
-    let t328 = t233 * t65 * t67;
-    let t329 = t187 * t65 * t67;
-    let t330 = t206 * t65;
-    let t331 = t221 * t65;
-    let t332 = t194 * t65 * t67;
-    let t333 = t246 * t65;
-    let t334 = t136 * theta_t;
-    let t335 = t237 * t67 * t71;
-    let t336 = t259 * t67;
-    let t337 = t336 * B1s;
-    let t338 = t75 * t143;
-    let t339 = t338 * theta0;
-    let t340 = t154 * theta_t;
-    let t341 = t259 * K1;
-    let t342 = t341 * b1 * t67;
-    let t343 = t89 * t143;
-    let t344 = t343 * a0_dot;
-    let t345 = t338 * K1 * a0;
-    let t346 = t263 * t135;
-    let t347 = t346 * t65;
-    let t348 = t259 * t65;
-    let t349 = t348 * A1s;
-    let t350 = t341 * a1 * t65;
-    let t351 = t89 * theta_t;
-    let t352 = t263 * t67;
-    let t353 = t78 * chord * t12;
-    let t354 = t353 * delta;
-    let t355 = t346 * t67;
-    let t356 = t353 * t135 * delta;
-    let t357 = t152 * theta_t;
-    let t358 = t116 * theta_t;
-    let t359 = t263 * b1;
-    let t360 = t104 * K1;
-    let t361 = t360 * b1;
-    let t362 = t272 * t67;
-    let t363 = t346 * b1;
-    let t364 = t276 * t67;
-    let t365 = t237 * K1;
-    let t366 = t365 * b1;
-    let t367 = t361 * b1_dot;
-    let t368 = t128 * K1;
-    let t369 = t368 * b1;
-    let t370 = t369 * b1_dot;
-    let t371 = t366 * b1_dot;
-    let t372 = b1 * b1;
-    let t373 = t80 * t372;
-    let t374 = t259 * t372;
-    let t375 = t278 * t67;
-    let t376 = t280 * t67;
-    let t377 = t282 * t67;
-    let t378 = t104 * b1;
-    let t379 = t378 * a1_dot;
-    let t380 = t128 * b1;
-    let t381 = t380 * a1_dot;
-    let t382 = t237 * b1;
-    let t383 = t382 * a1_dot;
-    let t384 = t101 * a1;
-    let t385 = t104 * a1;
-    let t386 = t79 * a1;
-    let t387 = t386 * t67;
-    let t388 = t263 * K1;
-    let t389 = t388 * a1;
-    let t390 = t334 * a1;
-    let t391 = t237 * a1;
-    let t392 = t346 * K1;
-    let t393 = t392 * a1;
-    let t394 = t385 * b1_dot;
-    let t395 = t128 * a1;
-    let t396 = t395 * b1_dot;
-    let t397 = t391 * b1_dot;
-    let t398 = t270 * b1;
-    let t399 = t274 * b1;
-    let t400 = t360 * a1;
-    let t401 = t400 * a1_dot;
-    let t402 = t368 * a1;
-    let t403 = t402 * a1_dot;
-    let t404 = t365 * a1;
-    let t405 = t404 * a1_dot;
-    let t406 = a1 * a1;
-    let t407 = t80 * t406;
-    let t408 = t259 * t406;
-    let t409 = t74 * t28 * a * chord * t12;
-    let t410 = t409 * a0_dot;
-    let t411 = t104 * theta_t;
-    let t412 = t411 * a0_dot;
-    let t413 = t409 * epsilon;
-    let t414 = t413 * a0_dot;
-    let t415 = t128 * theta_t;
-    let t416 = t415 * a0_dot;
-    let t417 = t409 * t143 * a0_dot;
-    let t418 = t145 * theta_t * a0_dot;
-    let t419 = t409 * t135;
-    let t420 = t419 * a0_dot;
-    let t421 = t89 * K1;
-    let t422 = t421 * b1;
-    let t423 = t116 * K1;
-    let t424 = t423 * b1;
-    let t425 = t343 * K1;
-    let t426 = t89 * a1;
-    let t427 = t116 * a1;
-    let t428 = t189 * a1;
-    let t429 = t75 * a0;
-    let t430 = t99 * a0;
-    let t431 = t421 * a0;
-    let t432 = t122 * a0;
-    let t433 = t88 * t143;
-    let t434 = t338 * a0;
-    let t435 = t425 * a0;
-    let t436 = t423 * a0;
-    let t437 = t430 * b1;
-    let t438 = t118 * a0;
-    let t439 = t432 * b1;
-    let t440 = t89 * a0;
-    let t441 = t116 * a0;
-    let t442 = t343 * a0;
-    let t443 = t173 * a1;
-    let t444 = t183 * a1;
-    let t445 = t360 * a0;
-    let t446 = t445 * a0_dot;
-    let t447 = t368 * a0;
-    let t448 = t447 * a0_dot;
-    let t449 = t365 * a0 * a0_dot;
-    let t450 = a0 * a0;
-    let t451 = t79 * t450;
-    let t452 = t259 * t450;
-    let t453 = t104 * t65 * t71;
-    let t454 = t237 * t65 * t71;
-    let t455 = t252 * t65;
-    let t456 = t254 * t65;
-    let t457 = t256 * t65;
-    let t458 = t79 * b1;
-    let t459 = t458 * t65;
-    let t460 = t101 * b1;
-    let t461 = t388 * b1;
-    let t462 = t334 * b1;
-    let t463 = t392 * b1;
-    let t464 = t378 * b1_dot;
-    let t465 = t380 * b1_dot;
-    let t466 = t382 * b1_dot;
-    let t467 = t211 * t372;
-    let t468 = t230 * t372;
-    let t469 = t341 * t372;
-    let t470 = t361 * a1_dot;
-    let t471 = t369 * a1_dot;
-    let t472 = t366 * a1_dot;
-    let t473 = t263 * a1;
-    let t474 = t223 * t65;
-    let t475 = t346 * a1;
-    let t476 = t260 * t65;
-    let t477 = t400 * b1_dot;
-    let t478 = t402 * b1_dot;
-    let t479 = t404 * b1_dot;
-    let t480 = t386 * b1;
-    let t481 = t223 * b1;
-    let t482 = t385 * a1_dot;
-    let t483 = t395 * a1_dot;
-    let t484 = t391 * a1_dot;
-    let t485 = t211 * t406;
-    let t486 = t230 * t406;
-    let t487 = t341 * t406;
-    let t488 = t108 * a0;
-    let t489 = t430 * t65 * t67;
-    let t490 = t432 * t65 * t67;
-    let t491 = t259 * a0;
-    let t492 = t147 * theta_t * a0;
-    let t493 = t173 * b1;
-    let t494 = t183 * b1;
-    let t495 = t430 * a1;
-    let t496 = t432 * a1;
-    let t497 = t104 * a0;
+    let t50 = T::lit(1.0) / R_t;
+    let t51 = T::lit(1.0) / Omega_t;
+    let t52 = t50 * t51 * (z_t * p - v - x_t * r);
+    let t53 = u_2 + z_t * q_2;
+    let t54 = w - x_t * q_2;
+    let t55 = t50 * t50 * (t51 * t51) * (t53 * t53 + t54 * t54);
+    let t56 = theta_tr * (T::lit(0.5) * t55 + T::lit(0.3333333333333333));
+    let t57 = T::lit(0.5) * t52 + t56;
+    let t58 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t57 * t57))
+            + T::lit(0.0000000001))
+            .sqrt())
+        .sqrt();
+    let t59 = t52 - t58;
+    let t60 = T::lit(0.5) * t59 + t56;
+    let t61 = (t55 + t59 * t59).sqrt();
+    let t62 = sigma_t * a_t;
+    let t63 = (T::lit(0.25) * (t62 * t60 / t61) - t58)
+        / (T::lit(0.125) * (t62 / t61)
+            - T::lit(0.25) * (t62 * t59 * t60 / (t61 * (t61 * t61))) + T::lit(1.0));
+    let t64 = t59 - t63;
+    let t65 = t58 + t63;
+    let t66 = t56 - T::lit(0.5) * (t65 - t52);
+    let t67 = (t55 + t64 * t64).sqrt();
+    let t68 = (T::lit(0.25) * (t62 * t66 / t67) - t58 - t63)
+        / (T::lit(0.125) * (t62 / t67)
+            - T::lit(0.25) * (t62 * t64 * t66 / (t67 * (t67 * t67))) + T::lit(1.0));
+    let t69 = t64 - t68;
+    let t70 = t65 + t68;
+    let t71 = t56 - T::lit(0.5) * (t70 - t52);
+    let t72 = (t55 + t69 * t69).sqrt();
+    let t73 = (T::lit(0.25) * (t62 * t71 / t72) - t58 - t63 - t68)
+        / (T::lit(0.125) * (t62 / t72)
+            - T::lit(0.25) * (t62 * t69 * t71 / (t72 * (t72 * t72))) + T::lit(1.0));
+    let t74 = t69 - t73;
+    let t75 = t70 + t73;
+    let t76 = t56 - T::lit(0.5) * (t75 - t52);
+    let t77 = (t55 + t74 * t74).sqrt();
+    let t78 = (T::lit(0.25) * (t62 * t76 / t77) - t58 - t63 - t68 - t73)
+        / (T::lit(0.125) * (t62 / t77)
+            - T::lit(0.25) * (t62 * t74 * t76 / (t77 * (t77 * t77))) + T::lit(1.0));
+    let t79 = t74 - t78;
+    let t80 = t75 + t78;
+    let t81 = t56 - T::lit(0.5) * (t80 - t52);
+    let t82 = (t55 + t79 * t79).sqrt();
+    let t83 = (T::lit(0.25) * (t62 * t81 / t82) - t58 - t63 - t68 - t73 - t78)
+        / (T::lit(0.125) * (t62 / t82)
+            - T::lit(0.25) * (t62 * t79 * t81 / (t82 * (t82 * t82))) + T::lit(1.0));
+    let t84 = t79 - t83;
+    let t85 = t80 + t83;
+    let t86 = t56 - T::lit(0.5) * (t85 - t52);
+    let t87 = (t55 + t84 * t84).sqrt();
+    let t88 = (T::lit(0.25) * (t62 * t86 / t87) - t58 - t63 - t68 - t73 - t78 - t83)
+        / (T::lit(0.125) * (t62 / t87)
+            - T::lit(0.25) * (t62 * t84 * t86 / (t87 * (t87 * t87))) + T::lit(1.0));
+    let t89 = t84 - t88;
+    let t90 = t85 + t88;
+    let t91 = t56 - T::lit(0.5) * (t90 - t52);
+    let t92 = (t55 + t89 * t89).sqrt();
+    let t93 = (T::lit(0.25) * (t62 * t91 / t92) - t58 - t63 - t68 - t73 - t78 - t83
+        - t88)
+        / (T::lit(0.125) * (t62 / t92)
+            - T::lit(0.25) * (t62 * t89 * t91 / (t92 * (t92 * t92))) + T::lit(1.0));
+    let t94 = t89 - t93;
+    let t95 = t90 + t93;
+    let t96 = t56 - T::lit(0.5) * (t95 - t52);
+    let t97 = (t55 + t94 * t94).sqrt();
+    let t98 = t95
+        + (T::lit(0.25) * (t62 * t96 / t97) - t58 - t63 - t68 - t73 - t78 - t83 - t88
+            - t93)
+            / (T::lit(0.125) * (t62 / t97)
+                - T::lit(0.25) * (t62 * t94 * t96 / (t97 * (t97 * t97))) + T::lit(1.0));
+    let t99 = t56 - T::lit(0.5) * (t98 - t52);
+    let t100 = u_2 * u_2;
+    let t101 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t102 = u_2 + z_vf * q_2;
+    let t103 = v + x_vf * r - z_vf * p;
+    let t104 = R_t * R_t;
+    let t105 = rho * (t104 * t104) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t106 = R * R;
+    let t107 = rho * (t106 * t106);
+    let t108 = t107 * a * chord * t12;
+    let t109 = m * g;
+    let t110 = (t100 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t111 = (t100 + T::lit(0.01)).sqrt();
+    let t112 = rho * S_ht * a_ht;
+    let t113 = (t102 * t102 + T::lit(0.01)).sqrt();
+    let t114 = rho * S_vf * a_vf;
+    let t115 = z_h * q_2 - y_h * r;
+    let t116 = x_h * r;
+    let t117 = z_h * p;
+    let t118 = t116 - t117;
+    let t119 = y_h * p - x_h * q_2;
+    let t120 = v + t116 - t117;
+    let t121 = w * q_2 - v * r;
+    let t122 = v * p - u_2 * q_2;
+    let t123 = Ixx * p - Ixz * r;
+    let t124 = Izz * r - Ixz * p;
+    let t125 = p * t6 + r * t7;
+    let t126 = t6 * t115 + t7 * t119 + u_2 * t6 + w * t7;
+    let t127 = t6 * t119 + w * t6 - t7 * t115 - u_2 * t7;
+    let t128 = T::lit(1.0) / R;
+    let t129 = t128 * t27;
+    let t130 = rho * (R * t106);
+    let t131 = t130 * t27;
+    let t132 = t131 * a * chord * t12;
+    let t133 = t132 * epsilon;
+    let t134 = t133 * theta0;
+    let t135 = t134 * t126;
+    let t136 = R * t27 * t12 * epsilon * M_beta;
+    let t137 = t136 * q_2;
+    let t138 = t136 * t125;
+    let t139 = t107 * t27 * a * chord * t12;
+    let t140 = t139 * q_2;
+    let t141 = t139 * t125;
+    let t142 = t108 * B1s;
+    let t143 = t108 * A1s;
+    let t144 = t108 * theta_t;
+    let t145 = t108 * theta0;
+    let t146 = t128 * t128;
+    let t147 = t120 * t120;
+    let t148 = t146 * t28;
+    let t149 = rho * t106 * t28;
+    let t150 = t149 * a * chord * t12;
+    let t151 = t150 * B1s;
+    let t152 = t150 * A1s;
+    let t153 = t150 * theta_t;
+    let t154 = t153 * t147;
+    let t155 = t150 * theta0;
+    let t156 = t155 * t147;
+    let t157 = t130 * t28 * a * chord * t12;
+    let t158 = t157 * t125 * t126;
+    let t159 = t132 * B1s;
+    let t160 = t159 * t126;
+    let t161 = t132 * theta_t;
+    let t162 = t161 * t126;
+    let t163 = t132 * theta0;
+    let t164 = t163 * t126;
+    let t165 = t126 * t126;
+    let t166 = t153 * t165;
+    let t167 = t155 * t165;
+    let t168 = t139 * epsilon;
+    let t169 = t168 * q_2;
+    let t170 = t168 * t125;
+    let t171 = t108 * epsilon;
+    let t172 = t171 * B1s;
+    let t173 = t171 * A1s;
+    let t174 = t171 * theta_t;
+    let t175 = t171 * theta0;
+    let t176 = t150 * epsilon;
+    let t177 = t176 * B1s;
+    let t178 = t177 * t147;
+    let t179 = t176 * A1s;
+    let t180 = t179 * t147;
+    let t181 = t176 * theta_t;
+    let t182 = t176 * theta0;
+    let t183 = t182 * t147;
+    let t184 = t157 * epsilon;
+    let t185 = t133 * B1s;
+    let t186 = t133 * theta_t;
+    let t187 = t186 * t126;
+    let t188 = t177 * t165;
+    let t189 = t179 * t165;
+    let t190 = t182 * t165;
+    let t191 = epsilon * epsilon;
+    let t192 = t150 * t191;
+    let t193 = t192 * B1s;
+    let t194 = t193 * t147;
+    let t195 = t192 * A1s;
+    let t196 = t195 * t147;
+    let t197 = t192 * theta0;
+    let t198 = t193 * t165;
+    let t199 = t195 * t165;
+    let t200 = epsilon * t191;
+    let t201 = t150 * t200 * theta_t;
+    let t202 = t157 * t200;
+    let t203 = t132 * t200;
+    let t204 = t203 * B1s;
+    let t205 = t203 * theta0;
+    let t206 = t205 * t126;
+    let t207 = t191 * t191;
+    let t208 = t139 * t207;
+    let t209 = t208 * q_2;
+    let t210 = t208 * t125;
+    let t211 = t108 * t207;
+    let t212 = t211 * B1s;
+    let t213 = t211 * A1s;
+    let t214 = t132 * t207 * theta_t;
+    let t215 = t214 * t126;
+    let t216 = epsilon * t207;
+    let t217 = t28 * t12;
+    let t218 = t217 * K_beta;
+    let t219 = t218 * b1;
+    let t220 = t218 * a1;
+    let t221 = R * t12 * epsilon * M_beta;
+    let t222 = t221 * b1;
+    let t223 = t221 * a1;
+    let t224 = t139 * a0_dot;
+    let t225 = t108 * K1;
+    let t226 = t225 * a0;
+    let t227 = t225 * b1;
+    let t228 = t225 * a1;
+    let t229 = t150 * K1;
+    let t230 = t229 * a0;
+    let t231 = t230 * t165;
+    let t232 = t229 * b1;
+    let t233 = t229 * a1;
+    let t234 = t168 * a0_dot;
+    let t235 = t171 * K1;
+    let t236 = t235 * a0;
+    let t237 = t235 * b1;
+    let t238 = t235 * a1;
+    let t239 = t176 * K1;
+    let t240 = t239 * a0;
+    let t241 = t240 * t165;
+    let t242 = t239 * b1;
+    let t243 = t242 * t165;
+    let t244 = t239 * a1;
+    let t245 = t244 * t165;
+    let t246 = t139 * t191;
+    let t247 = t192 * K1;
+    let t248 = t247 * a0;
+    let t249 = t247 * b1;
+    let t250 = t249 * t165;
+    let t251 = t247 * a1;
+    let t252 = t251 * t165;
+    let t253 = t211 * K1;
+    let t254 = t253 * b1;
+    let t255 = t253 * a1;
+    let t256 = t150 * b1;
+    let t257 = t150 * a1;
+    let t258 = t157 * a0_dot;
+    let t259 = t132 * a0;
+    let t260 = t259 * t126;
+    let t261 = t230 * t147;
+    let t262 = t132 * K1;
+    let t263 = t262 * a0;
+    let t264 = t263 * t126;
+    let t265 = t262 * b1 * t126;
+    let t266 = t176 * b1;
+    let t267 = t266 * t147;
+    let t268 = t176 * a1;
+    let t269 = t268 * t147;
+    let t270 = t184 * a0_dot;
+    let t271 = t270 * t126;
+    let t272 = t133 * a0;
+    let t273 = t272 * t126;
+    let t274 = t133 * a1;
+    let t275 = t274 * t126;
+    let t276 = t266 * t165;
+    let t277 = t268 * t165;
+    let t278 = t240 * t147;
+    let t279 = t242 * t147;
+    let t280 = t244 * t147;
+    let t281 = t133 * K1;
+    let t282 = t281 * a0;
+    let t283 = t282 * t126;
+    let t284 = t192 * b1;
+    let t285 = t284 * t147;
+    let t286 = t192 * a1;
+    let t287 = t286 * t147;
+    let t288 = t157 * t191;
+    let t289 = t288 * a0_dot;
+    let t290 = t284 * t165;
+    let t291 = t286 * t165;
+    let t292 = t249 * t147;
+    let t293 = t251 * t147;
+    let t294 = t202 * a0_dot;
+    let t295 = t294 * t126;
+    let t296 = t203 * a0;
+    let t297 = t296 * t126;
+    let t298 = t203 * K1;
+    let t299 = t298 * a0;
+    let t300 = t299 * t126;
+    let t301 = t157 * b1_dot * t126;
+    let t302 = t184 * b1_dot * t126;
+    let t303 = t288 * b1_dot * t126;
+    let t304 = t132 * t191;
+    let t305 = t304 * a1 * t126;
+    let t306 = t133 * A1s;
+    let t307 = t157 * q_2;
+    let t308 = t307 * t120;
+    let t309 = t132 * A1s;
+    let t310 = t309 * t120;
+    let t311 = t202 * q_2;
+    let t312 = t203 * A1s;
+    let t313 = t262 * a1;
+    let t314 = t313 * t120;
+    let t315 = t133 * b1 * t120;
+    let t316 = t281 * a1;
+    let t317 = t304 * b1 * t120;
+    let t318 = t157 * a1_dot * t120;
+    let t319 = t184 * a1_dot * t120;
+    let t320 = t288 * a1_dot * t120;
+    let t321 = t108 * b1;
+    let t322 = t171 * b1;
+    let t323 = t108 * t191;
+    let t324 = t323 * b1;
+    let t325 = t211 * b1;
+    let t326 = t139 * a1_dot;
+    let t327 = t168 * a1_dot;
+    let t328 = t246 * a1_dot;
+    let t329 = t208 * a1_dot;
+    let t330 = t161 * t120;
+    let t331 = t163 * t120;
+    let t332 = t186 * t120;
+    let t333 = t134 * t120;
+    let t334 = t193 * t120 * t126;
+    let t335 = t205 * t120;
+    let t336 = t214 * t120;
+    let t337 = t268 * t120 * t126;
+    let t338 = t286 * t120 * t126;
+    let t339 = t242 * t120 * t126;
+    let t340 = t263 * t120;
+    let t341 = t270 * t120;
+    let t342 = t282 * t120;
+    let t343 = t249 * t120 * t126;
+    let t344 = t294 * t120;
+    let t345 = t299 * t120;
+    let t346 = t139 * b1_dot;
+    let t347 = t168 * b1_dot;
+    let t348 = t246 * b1_dot;
+    let t349 = t208 * b1_dot;
+    let t350 = t108 * a1;
+    let t351 = t171 * a1;
+    let t352 = t323 * a1;
+    let t353 = t211 * a1;
+    let t354 = t179 * t120 * t126;
+    let t355 = t195 * t120 * t126;
+    let t356 = t266 * t120 * t126;
+    let t357 = t284 * t120 * t126;
+    let t358 = t244 * t120 * t126;
+    let t359 = t259 * t120;
+    let t360 = t272 * t120;
+    let t361 = t251 * t120 * t126;
+    let t362 = t296 * t120;
+    let t363 = t192 * theta_t;
+    let t364 = t304 * B1s;
+    let t365 = t364 * t126;
+    let t366 = t108 * t200;
+    let t367 = t366 * theta0;
+    let t368 = t211 * theta_t;
+    let t369 = t304 * K1;
+    let t370 = t369 * b1 * t126;
+    let t371 = t139 * t200;
+    let t372 = t371 * a0_dot;
+    let t373 = t366 * K1 * a0;
+    let t374 = t288 * q_2;
+    let t375 = t304 * A1s;
+    let t376 = t375 * t120;
+    let t377 = t369 * a1 * t120;
+    let t378 = t139 * theta_t;
+    let t379 = t139 * theta0;
+    let t380 = t157 * B1s;
+    let t381 = t157 * A1s;
+    let t382 = t381 * q_2;
+    let t383 = t131 * chord * t12;
+    let t384 = t383 * delta;
+    let t385 = t288 * B1s;
+    let t386 = t288 * A1s;
+    let t387 = t386 * q_2;
+    let t388 = t383 * t191 * delta;
+    let t389 = t371 * theta0;
+    let t390 = t208 * theta_t;
+    let t391 = t380 * b1_dot;
+    let t392 = t168 * theta_t;
+    let t393 = t168 * theta0;
+    let t394 = t184 * B1s;
+    let t395 = t394 * b1_dot;
+    let t396 = t385 * b1_dot;
+    let t397 = t307 * b1;
+    let t398 = t157 * K1;
+    let t399 = t398 * b1;
+    let t400 = t306 * b1;
+    let t401 = t374 * b1;
+    let t402 = t375 * b1;
+    let t403 = t288 * K1;
+    let t404 = t403 * b1;
+    let t405 = t399 * b1_dot;
+    let t406 = t184 * K1;
+    let t407 = t406 * b1;
+    let t408 = t407 * b1_dot;
+    let t409 = t404 * b1_dot;
+    let t410 = b1 * b1;
+    let t411 = t133 * t410;
+    let t412 = t304 * t410;
+    let t413 = t381 * a1_dot;
+    let t414 = t184 * A1s;
+    let t415 = t414 * a1_dot;
+    let t416 = t386 * a1_dot;
+    let t417 = t157 * b1;
+    let t418 = t417 * a1_dot;
+    let t419 = t184 * b1;
+    let t420 = t419 * a1_dot;
+    let t421 = t288 * b1;
+    let t422 = t421 * a1_dot;
+    let t423 = t153 * a1;
+    let t424 = t155 * a1;
+    let t425 = t157 * a1;
+    let t426 = t398 * q_2;
+    let t427 = t426 * a1;
+    let t428 = t182 * a1;
+    let t429 = t185 * a1;
+    let t430 = t363 * a1;
+    let t431 = t288 * a1;
+    let t432 = t364 * a1;
+    let t433 = t403 * q_2;
+    let t434 = t433 * a1;
+    let t435 = t425 * b1_dot;
+    let t436 = t184 * a1;
+    let t437 = t436 * b1_dot;
+    let t438 = t431 * b1_dot;
+    let t439 = t313 * b1;
+    let t440 = t316 * b1;
+    let t441 = t398 * a1;
+    let t442 = t441 * a1_dot;
+    let t443 = t406 * a1;
+    let t444 = t443 * a1_dot;
+    let t445 = t403 * a1;
+    let t446 = t445 * a1_dot;
+    let t447 = a1 * a1;
+    let t448 = t133 * t447;
+    let t449 = t304 * t447;
+    let t450 = t107 * t28 * a * chord * t12;
+    let t451 = t450 * a0_dot;
+    let t452 = t139 * B1s;
+    let t453 = t157 * theta_t;
+    let t454 = t453 * a0_dot;
+    let t455 = t157 * theta0;
+    let t456 = t455 * a0_dot;
+    let t457 = t450 * epsilon;
+    let t458 = t457 * a0_dot;
+    let t459 = t168 * B1s;
+    let t460 = t184 * theta_t;
+    let t461 = t460 * a0_dot;
+    let t462 = t184 * theta0;
+    let t463 = t462 * a0_dot;
+    let t464 = t288 * theta0 * a0_dot;
+    let t465 = t450 * t200;
+    let t466 = t465 * a0_dot;
+    let t467 = t202 * theta_t * a0_dot;
+    let t468 = t450 * t191;
+    let t469 = t468 * a0_dot;
+    let t470 = t139 * K1;
+    let t471 = t470 * b1;
+    let t472 = t168 * K1;
+    let t473 = t472 * b1;
+    let t474 = t371 * K1;
+    let t475 = t139 * a1;
+    let t476 = t168 * a1;
+    let t477 = t246 * a1;
+    let t478 = t152 * a0;
+    let t479 = t470 * a0;
+    let t480 = t179 * a0;
+    let t481 = t474 * a0;
+    let t482 = t472 * a0;
+    let t483 = t108 * a0;
+    let t484 = t150 * a0;
+    let t485 = t484 * b1;
+    let t486 = t171 * a0;
+    let t487 = t176 * a0;
+    let t488 = t487 * b1;
+    let t489 = t366 * a0;
+    let t490 = t139 * a0;
+    let t491 = t168 * a0;
+    let t492 = t371 * a0;
+    let t493 = t230 * a1;
+    let t494 = t240 * a1;
+    let t495 = t398 * a0;
+    let t496 = t495 * a0_dot;
+    let t497 = t406 * a0;
     let t498 = t497 * a0_dot;
-    let t499 = t128 * a0;
-    let t500 = t499 * a0_dot;
-    let t501 = t237 * a0 * a0_dot;
-    let t502 = t211 * t450;
-    let t503 = t341 * t450;
-    let t504 = t87 * t28 * a * chord * t12;
-    let t505 = t504 * epsilon;
-    let t506 = t89 * b1;
-    let t507 = t116 * b1;
-    let t508 = t189 * b1;
-    let t509 = t421 * a1;
-    let t510 = t423 * a1;
-    let t511 = t88 * K1;
-    let t512 = t72 * t27 * t12 * t135 * m_blade * t71;
-    let t513 = t84 * b1_dot;
-    let t514 = q_2 * q_2 * rho * t73 * t28 * a * chord * t12;
-    let t515 = t71 * t71;
-    let t516 = t74 * chord * t12;
-    let t517 = t98 * chord * t12;
-    let t518 = t517 * delta;
-    let t519 = t517 * t135 * delta;
-    let t520 = t409 * t150;
-    let t521 = t104 * t150 * theta_t;
-    let t522 = b1_dot * b1_dot;
-    let t523 = t152 * K1;
-    let t524 = t523 * b1;
-    let t525 = t99 * t372;
-    let t526 = t136 * t372;
-    let t527 = a1_dot * a1_dot;
-    let t528 = t152 * a1;
-    let t529 = t176 * b1;
-    let t530 = t194 * b1;
-    let t531 = t99 * t406;
-    let t532 = t136 * t406;
-    let t533 = t145 * K1;
-    let t534 = a0_dot * a0_dot;
-    let t535 = t533 * a0;
-    let t536 = t145 * a0;
-    let t537 = t99 * t450;
-    let t538 = t136 * t450;
-    let t539 = T::lit(0.25) * (t75 - t287);
-    let t540 = t93 + t102 + t105 + t113 + t253 + t257 + t264 + t279 + t283 - t334 * t96
-        - t335 - t334 * t111 - t340 - t347;
-    let t541 = t107 + t127 + t134 + t174 + t210 + t255 + t261 + t266 + t273 + t281 + t342
-        + t350;
-    let t542 = T::lit(0.08333333333333333) * t344;
-    let t543 = T::lit(0.125) * t540
-        - T::lit(0.16666666666666666) * (t167 + t169 + t339 - t94 - t345);
-    let t544 = t543
+    let t499 = t403 * a0 * a0_dot;
+    let t500 = a0 * a0;
+    let t501 = t132 * t500;
+    let t502 = t304 * t500;
+    let t503 = t380 * q_2;
+    let t504 = t385 * q_2;
+    let t505 = t381 * b1_dot;
+    let t506 = t414 * b1_dot;
+    let t507 = t386 * b1_dot;
+    let t508 = t159 * b1;
+    let t509 = t153 * b1;
+    let t510 = t155 * b1;
+    let t511 = t426 * b1;
+    let t512 = t185 * b1;
+    let t513 = t182 * b1;
+    let t514 = t364 * b1;
+    let t515 = t363 * b1;
+    let t516 = t433 * b1;
+    let t517 = t417 * b1_dot;
+    let t518 = t419 * b1_dot;
+    let t519 = t421 * b1_dot;
+    let t520 = t262 * t410;
+    let t521 = t281 * t410;
+    let t522 = t369 * t410;
+    let t523 = t380 * a1_dot;
+    let t524 = t394 * a1_dot;
+    let t525 = t385 * a1_dot;
+    let t526 = t399 * a1_dot;
+    let t527 = t407 * a1_dot;
+    let t528 = t404 * a1_dot;
+    let t529 = t307 * a1;
+    let t530 = t309 * a1;
+    let t531 = t306 * a1;
+    let t532 = t374 * a1;
+    let t533 = t375 * a1;
+    let t534 = t441 * b1_dot;
+    let t535 = t443 * b1_dot;
+    let t536 = t445 * b1_dot;
+    let t537 = t132 * a1;
+    let t538 = t537 * b1;
+    let t539 = t274 * b1;
+    let t540 = t425 * a1_dot;
+    let t541 = t436 * a1_dot;
+    let t542 = t431 * a1_dot;
+    let t543 = t262 * t447;
+    let t544 = t281 * t447;
+    let t545 = t369 * t447;
+    let t546 = t161 * a0;
+    let t547 = t163 * a0;
+    let t548 = t151 * a0;
+    let t549 = t177 * a0;
+    let t550 = t304 * theta0 * a0;
+    let t551 = t203 * theta_t * a0;
+    let t552 = t230 * b1;
+    let t553 = t240 * b1;
+    let t554 = t484 * a1;
+    let t555 = t487 * a1;
+    let t556 = t157 * a0;
+    let t557 = t556 * a0_dot;
+    let t558 = t184 * a0;
+    let t559 = t558 * a0_dot;
+    let t560 = t288 * a0 * a0_dot;
+    let t561 = t262 * t500;
+    let t562 = t369 * t500;
+    let t563 = t450 * q_2;
+    let t564 = t139 * A1s;
+    let t565 = t457 * q_2;
+    let t566 = t168 * A1s;
+    let t567 = t139 * b1;
+    let t568 = t168 * b1;
+    let t569 = t246 * b1;
+    let t570 = t470 * a1;
+    let t571 = t472 * a1;
+    let t572 = t470 * q_2;
+    let t573 = t106 * t27 * t12 * t191 * m_blade;
+    let t574 = t573 * t125;
+    let t575 = t136 * b1_dot;
+    let t576 = q_2 * q_2;
+    let t577 = t125 * t125;
+    let t578 = t107 * chord * t12;
+    let t579 = t149 * chord * t12;
+    let t580 = t579 * delta;
+    let t581 = t579 * t191 * delta;
+    let t582 = t202 * theta0;
+    let t583 = t450 * t207;
+    let t584 = t208 * B1s;
+    let t585 = t208 * A1s;
+    let t586 = t157 * t207 * theta_t;
+    let t587 = b1_dot * b1_dot;
+    let t588 = t152 * b1;
+    let t589 = t195 * b1;
+    let t590 = t208 * K1;
+    let t591 = t590 * b1;
+    let t592 = t150 * t410;
+    let t593 = t192 * t410;
+    let t594 = a1_dot * a1_dot;
+    let t595 = t151 * a1;
+    let t596 = t193 * a1;
+    let t597 = t208 * a1;
+    let t598 = t233 * b1;
+    let t599 = t251 * b1;
+    let t600 = t150 * t447;
+    let t601 = t192 * t447;
+    let t602 = t202 * K1;
+    let t603 = a0_dot * a0_dot;
+    let t604 = t602 * a0;
+    let t605 = t202 * a0;
+    let t606 = t150 * t500;
+    let t607 = t192 * t500;
+    let t608 = T::lit(0.25) * (t108 - t323);
+    let t609 = t144 + t154 + t158 + t166 + t301 + t303 + t308 + t318 + t320 - t363 * t147
+        - t288 * t125 * t126 - t363 * t165 - t368 - t374 * t120;
+    let t610 = t160 + t183 + t190 + t231 + t261 + t302 + t305 + t310 + t315 + t319 + t370
+        + t377;
+    let t611 = T::lit(0.08333333333333333) * t372;
+    let t612 = T::lit(0.125) * t609
+        - T::lit(0.16666666666666666) * (t224 + t226 + t367 - t145 - t373);
+    let t613 = t612
         - T::lit(0.25)
-            * (t541 - t103 - t114 - t177 - t184 - t214 - t224 - t227 - t271 - t277 - t337
-                - t349);
-    let t545 = t95 * t95;
-    let t546 = T::lit(1.0) / T::PI();
-    let t547 = T::lit(1.0) / rho * Nb;
-    let t548 = t547 * (t69 * t545) * I_beta * t546;
-    let t549 = t548 * (t544 - t542);
-    let t550 = t549 + t547 * (t95 * t545) * t27 * I_beta * t68 * t546 * t539;
-    let t551 = (T::lit(0.5) * (t550 * t550 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t552 = t70 * t68 - t551;
-    let t553 = t97 * t96 + t97 * t111;
-    let t554 = t548 * t539;
-    let t555 = t549 + t554 * t552;
-    let t556 = (t553 + t552 * t552).sqrt();
-    let t557 = (T::lit(0.5) * (t555 / t556) - t551)
-        / (T::lit(0.5) * (t554 / t556 - t552 * t555 / (t556 * (t556 * t556)))
+            * (t610 - t156 - t167 - t234 - t241 - t265 - t275 - t278 - t314 - t317 - t365
+                - t376);
+    let t614 = t146 * t146;
+    let t615 = T::lit(1.0) / T::PI();
+    let t616 = T::lit(1.0) / rho * Nb;
+    let t617 = t616 * (t128 * t614) * I_beta * t615;
+    let t618 = t617 * (t613 - t611);
+    let t619 = t618 + t616 * (t146 * t614) * t27 * I_beta * t615 * t127 * t608;
+    let t620 = (T::lit(0.5) * (t619 * t619 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t621 = t129 * t127 - t620;
+    let t622 = t148 * t147 + t148 * t165;
+    let t623 = t617 * t608;
+    let t624 = t618 + t623 * t621;
+    let t625 = (t622 + t621 * t621).sqrt();
+    let t626 = (T::lit(0.5) * (t624 / t625) - t620)
+        / (T::lit(0.5) * (t623 / t625 - t621 * t624 / (t625 * (t625 * t625)))
             + T::lit(1.0));
-    let t558 = t552 - t557;
-    let t559 = t549 + t554 * t558;
-    let t560 = (t553 + t558 * t558).sqrt();
-    let t561 = (T::lit(0.5) * (t559 / t560) - t551 - t557)
-        / (T::lit(0.5) * (t554 / t560 - t558 * t559 / (t560 * (t560 * t560)))
+    let t627 = t621 - t626;
+    let t628 = t618 + t623 * t627;
+    let t629 = (t622 + t627 * t627).sqrt();
+    let t630 = (T::lit(0.5) * (t628 / t629) - t620 - t626)
+        / (T::lit(0.5) * (t623 / t629 - t627 * t628 / (t629 * (t629 * t629)))
             + T::lit(1.0));
-    let t562 = t558 - t561;
-    let t563 = t549 + t554 * t562;
-    let t564 = (t553 + t562 * t562).sqrt();
-    let t565 = (T::lit(0.5) * (t563 / t564) - t551 - t557 - t561)
-        / (T::lit(0.5) * (t554 / t564 - t562 * t563 / (t564 * (t564 * t564)))
+    let t631 = t627 - t630;
+    let t632 = t618 + t623 * t631;
+    let t633 = (t622 + t631 * t631).sqrt();
+    let t634 = (T::lit(0.5) * (t632 / t633) - t620 - t626 - t630)
+        / (T::lit(0.5) * (t623 / t633 - t631 * t632 / (t633 * (t633 * t633)))
             + T::lit(1.0));
-    let t566 = t562 - t565;
-    let t567 = t549 + t554 * t566;
-    let t568 = (t553 + t566 * t566).sqrt();
-    let t569 = (T::lit(0.5) * (t567 / t568) - t551 - t557 - t561 - t565)
-        / (T::lit(0.5) * (t554 / t568 - t566 * t567 / (t568 * (t568 * t568)))
+    let t635 = t631 - t634;
+    let t636 = t618 + t623 * t635;
+    let t637 = (t622 + t635 * t635).sqrt();
+    let t638 = (T::lit(0.5) * (t636 / t637) - t620 - t626 - t630 - t634)
+        / (T::lit(0.5) * (t623 / t637 - t635 * t636 / (t637 * (t637 * t637)))
             + T::lit(1.0));
-    let t570 = t566 - t569;
-    let t571 = t549 + t554 * t570;
-    let t572 = (t553 + t570 * t570).sqrt();
-    let t573 = (T::lit(0.5) * (t571 / t572) - t551 - t557 - t561 - t565 - t569)
-        / (T::lit(0.5) * (t554 / t572 - t570 * t571 / (t572 * (t572 * t572)))
+    let t639 = t635 - t638;
+    let t640 = t618 + t623 * t639;
+    let t641 = (t622 + t639 * t639).sqrt();
+    let t642 = (T::lit(0.5) * (t640 / t641) - t620 - t626 - t630 - t634 - t638)
+        / (T::lit(0.5) * (t623 / t641 - t639 * t640 / (t641 * (t641 * t641)))
             + T::lit(1.0));
-    let t574 = t570 - t573;
-    let t575 = t549 + t554 * t574;
-    let t576 = (t553 + t574 * t574).sqrt();
-    let t577 = (T::lit(0.5) * (t575 / t576) - t551 - t557 - t561 - t565 - t569 - t573)
-        / (T::lit(0.5) * (t554 / t576 - t574 * t575 / (t576 * (t576 * t576)))
+    let t643 = t639 - t642;
+    let t644 = t618 + t623 * t643;
+    let t645 = (t622 + t643 * t643).sqrt();
+    let t646 = (T::lit(0.5) * (t644 / t645) - t620 - t626 - t630 - t634 - t638 - t642)
+        / (T::lit(0.5) * (t623 / t645 - t643 * t644 / (t645 * (t645 * t645)))
             + T::lit(1.0));
-    let t578 = t574 - t577;
-    let t579 = t549 + t554 * t578;
-    let t580 = (t553 + t578 * t578).sqrt();
-    let t581 = (T::lit(0.5) * (t579 / t580) - t551 - t557 - t561 - t565 - t569 - t573
-        - t577)
-        / (T::lit(0.5) * (t554 / t580 - t578 * t579 / (t580 * (t580 * t580)))
+    let t647 = t643 - t646;
+    let t648 = t618 + t623 * t647;
+    let t649 = (t622 + t647 * t647).sqrt();
+    let t650 = (T::lit(0.5) * (t648 / t649) - t620 - t626 - t630 - t634 - t638 - t642
+        - t646)
+        / (T::lit(0.5) * (t623 / t649 - t647 * t648 / (t649 * (t649 * t649)))
             + T::lit(1.0));
-    let t582 = t578 - t581;
-    let t583 = t549 + t554 * t582;
-    let t584 = (t553 + t582 * t582).sqrt();
-    let t585 = (T::lit(0.5) * (t583 / t584) - t551 - t557 - t561 - t565 - t569 - t573
-        - t577 - t581)
-        / (T::lit(0.5) * (t554 / t584 - t582 * t583 / (t584 * (t584 * t584)))
+    let t651 = t647 - t650;
+    let t652 = t618 + t623 * t651;
+    let t653 = (t622 + t651 * t651).sqrt();
+    let t654 = (T::lit(0.5) * (t652 / t653) - t620 - t626 - t630 - t634 - t638 - t642
+        - t646 - t650)
+        / (T::lit(0.5) * (t623 / t653 - t651 * t652 / (t653 * (t653 * t653)))
             + T::lit(1.0));
-    let t586 = t582 - t585;
-    let t587 = t586 * t586;
-    let t588 = T::lit(0.5) * ((t549 + t554 * t586) / (t553 + t587).sqrt()) - t551 - t557
-        - t561 - t565 - t569 - t573 - t577 - t581 - t585;
-    let t589 = t75 * t586;
-    let t590 = t81 * t586;
-    let t591 = t336 * t586;
-    let t592 = t262 * t586;
-    let t593 = t348 * t586;
-    let t594 = t259 * theta_t;
-    let t595 = t287 * K1;
-    let t596 = t351 * t71 + t351 * b1_dot + t362 * A1s + t374 * t67 + t376 * A1s
-        + t261 * B1s + t407 * t67 + t408 * t67 + t456 * A1s + t273 * B1s + t281 * B1s
-        + t486 * t65;
-    let t597 = t343 * t71 * theta0 + t358 * b1_dot + t412 * t67 + t417 * t71
-        + t422 * a0_dot + t429 * A1s + t431 * t71 + t433 * a0 + t431 * b1_dot
-        - t90 * theta0 - t316 * theta0 - t121 * a1;
-    let t598 = t355 * A1s + t359 * t67 + t379 * t67 + t383 * t67 + t385 * t67 * t71
-        + t389 * t67 + t394 * t67 + t397 * t67 + t401 * t67 + t405 * t67 + t347 * B1s
-        + t454 * A1s;
-    let t599 = t598 + t461 * t65 + t470 * t65 + t472 * t65 + t400 * t65 * t71
-        + t477 * t65 + t479 * t65 - t352 * A1s - t363 * t67 - t375 * A1s - t377 * A1s
-        - t391 * t67 * t71 - t393 * t67;
-    let t600 = t356 * t67 + t218 * theta0 + t414 * t71 + t220 * theta0 + t426 * a0_dot
-        + t432 * t96 * A1s + t169 * a1 + t327 * theta0 + t386 * t65 * A1s + t488 * t65
-        + t490 * B1s + t90 * t586;
-    let t601 = t600 + t110 * t586 + t316 * t586 + t318 * t586 + t232 * t586 - t354 * t67
-        - t203 * theta0 - t430 * t96 * A1s - t448 * t67 - t326 * theta0 - t485 * t65
-        - t489 * B1s - t492 * t65;
-    let t602 = t317 * theta0 + t93 * a1 + t384 * t96 + t398 * t67 + t79 * t406 * t67
-        + t205 * theta0 + t177 * B1s + t239 * theta0 + t343 * a1 * a0_dot + t438 * b1
-        + t441 * a1_dot + t179 * a1;
-    let t603 = t602 + t345 * a1 + t451 * t67 + t460 * t65 * t67 + t467 * t65 + t481 * t65
-        + t91 * t586 + t594 * t67 * t586 + t595 * b1 * t586 + t322 * t586 - t387 * B1s
-        - t321 * theta0;
-    let t604 = t603 - t390 * t96 - t399 * t67 - t416 * t67 - t424 * a0_dot
-        - t436 * b1_dot - t446 * t67 - t449 * t67 - t452 * t67 - t459 * B1s
-        - t462 * t65 * t67 - t480 * t65 - t109 * t586;
-    let t605 = t414 * b1_dot + t428 * a0_dot + t439 * t96 + t443 * t96 + t493 * t65 * t67
-        + t495 * t65 * t67 + t321 * t586 - t420 * b1_dot - t437 * t96 - t444 * t96
-        - t494 * t65 * t67 - t496 * t65 * t67;
-    let t606 = T::lit(0.08333333333333333)
-        * (t597 - t167 * B1s - t88 * a0 - t434 * A1s - t435 * t71 - t429 * b1
-            - t440 * a1_dot)
+    let t655 = t651 - t654;
+    let t656 = t655 * t655;
+    let t657 = T::lit(0.5) * ((t618 + t623 * t655) / (t622 + t656).sqrt()) - t620 - t626
+        - t630 - t634 - t638 - t642 - t646 - t650 - t654;
+    let t658 = t108 * t655;
+    let t659 = t133 * t126 * t655;
+    let t660 = t304 * t126 * t655;
+    let t661 = t133 * t120 * t655;
+    let t662 = t304 * t120 * t655;
+    let t663 = t304 * theta_t;
+    let t664 = t323 * K1;
+    let t665 = t378 * t125 + t378 * b1_dot + t400 * t126 + t412 * t126 + t415 * t126
+        + t432 * t126 + t448 * t126 + t449 * t126 + t506 * t120 + t512 * t120
+        + t524 * t120 + t544 * t120;
+    let t666 = t389 * t125 + t392 * b1_dot + t454 * t126 + t466 * t125 + t471 * a0_dot
+        + t143 * a0 + t479 * t125 + t371 * q_2 * a0 + t479 * b1_dot - t379 * t125
+        - t379 * b1_dot - t174 * a1;
+    let t667 = t387 * t126 + t397 * t126 + t418 * t126 + t422 * t126 + t425 * t125 * t126
+        + t427 * t126 + t435 * t126 + t438 * t126 + t442 * t126 + t446 * t126
+        + t504 * t120 + t386 * t120 * t125 + t511 * t120;
+    let t668 = t667 + t526 * t120 + t528 * t120 + t441 * t120 * t125 + t534 * t120
+        + t536 * t120 - t382 * t126 - t401 * t126 - t413 * t126 - t416 * t126
+        - t431 * t125 * t126 - t434 * t126 - t503 * t120;
+    let t669 = t388 * t126 + t428 * t147 + t458 * t125 + t463 * t126 + t475 * a0_dot
+        + t480 * t147 + t226 * a1 + t513 * t120 * t126 + t530 * t120 + t546 * t120
+        + t549 * t120 * t126 + t141 * t655 + t164 * t655;
+    let t670 = t669 + t346 * t655 + t348 * t655 + t283 * t655 - t384 * t126 - t424 * t147
+        - t478 * t147 - t498 * t126 - t510 * t120 * t126 - t543 * t120
+        - t548 * t120 * t126 - t551 * t120 - t135 * t655;
+    let t671 = t393 * b1_dot + t144 * a1 + t423 * t147 + t439 * t126 + t132 * t447 * t126
+        + t456 * t126 + t459 * a0_dot + t464 * t126 + t371 * a1 * a0_dot + t486 * b1
+        + t491 * a1_dot + t236 * a1;
+    let t672 = t671 + t373 * a1 + t501 * t126 + t509 * t120 * t126 + t520 * t120
+        + t539 * t120 + t142 * t655 + t663 * t126 * t655 + t664 * b1 * t655 + t352 * t655
+        - t159 * a1 * t126 - t175 * a1;
+    let t673 = t672 - t430 * t147 - t440 * t126 - t461 * t126 - t473 * a0_dot
+        - t482 * b1_dot - t496 * t126 - t499 * t126 - t502 * t126 - t508 * t120
+        - t515 * t120 * t126 - t538 * t120 - t162 * t655;
+    let t674 = t458 * b1_dot + t477 * a0_dot + t488 * t147 + t493 * t147
+        + t552 * t120 * t126 + t554 * t120 * t126 + t351 * t655 - t469 * b1_dot
+        - t485 * t147 - t494 * t147 - t553 * t120 * t126 - t555 * t120 * t126;
+    let t675 = T::lit(0.08333333333333333)
+        * (t666 - t452 * a0_dot - t140 * a0 - t366 * A1s * a0 - t481 * t125 - t483 * b1
+            - t490 * a1_dot)
         + T::lit(0.09375)
-            * (t105 * B1s + t253 * B1s + t257 * B1s + t366 * t67 * t71 - t335 * B1s
-                - t361 * t67 * t71 - t367 * t67 - t371 * t67)
-        + T::lit(0.125) * (t604 - t287 * B1s * t586 - t170 * t586)
+            * (t380 * t125 * t126 + t391 * t126 + t396 * t126 + t404 * t125 * t126
+                - t385 * t125 * t126 - t399 * t125 * t126 - t405 * t126 - t409 * t126)
+        + T::lit(0.125) * (t673 - t323 * B1s * t655 - t227 * t655)
         + T::lit(0.1875)
-            * (t370 * t67 + t224 * B1s + t277 * B1s + t476 * A1s - t255 * B1s
-                - t469 * t65 - t487 * t65);
-    let t607 = t606
+            * (t408 * t126 + t429 * t126 + t514 * t120 + t533 * t120 - t395 * t126
+                - t522 * t120 - t545 * t120);
+    let t676 = t675
         + T::lit(0.16666666666666666)
-            * (t320 * theta0 + t410 * t71 + t410 * b1_dot - t417 * b1_dot)
-        + T::lit(0.625) * (t427 * a0_dot)
+            * (t145 * a1 + t451 * t125 + t451 * b1_dot - t466 * b1_dot)
+        + T::lit(0.625) * (t476 * a0_dot)
         + T::lit(0.21875)
-            * (t378 * t65 * t71 + t464 * t65 + t466 * t65 - t382 * t65 * t71)
-        + T::lit(0.15625) * (t473 * t65 + t482 * t65 + t484 * t65 - t475 * t65)
+            * (t417 * t120 * t125 + t517 * t120 + t519 * t120 - t421 * t120 * t125)
+        + T::lit(0.15625) * (t529 * t120 + t540 * t120 + t542 * t120 - t532 * t120)
         + T::lit(0.375)
-            * (t491 * t65 * theta0 + t498 * t65 + t501 * t65 + t502 * t65 + t320 * t586
-                - t330 * theta0 - t503 * t65)
+            * (t550 * t120 + t557 * t120 + t560 * t120 + t561 * t120 + t350 * t655
+                - t547 * t120 - t562 * t120)
         - T::lit(0.0625)
-            * (t596 - t357 * t71 - t364 * A1s - t373 * t67 - t381 * t67 - t396 * t67
-                - t403 * t67 - t468 * t65 - t471 * t65 - t474 * A1s - t478 * t65);
-    let t608 = t607
+            * (t665 - t390 * t125 - t402 * t126 - t411 * t126 - t420 * t126 - t437 * t126
+                - t444 * t126 - t521 * t120 - t527 * t120 - t531 * t120 - t535 * t120);
+    let t677 = t676
         - T::lit(0.03125)
-            * (t599 - t264 * B1s - t453 * A1s - t455 * A1s - t457 * A1s - t463 * t65
-                - t279 * B1s - t283 * B1s - t404 * t65 * t71)
-        - T::lit(0.25) * (t601 - t82 * t586 - t189 * t71 * t586 - t213 * t586);
-    let t609 = t608
+            * (t668 - t381 * t120 * t125 - t505 * t120 - t507 * t120 - t516 * t120
+                - t523 * t120 - t525 * t120 - t445 * t120 * t125)
+        - T::lit(0.25) * (t670 - t246 * t125 * t655 - t264 * t655)
         - T::lit(0.041666666666666664)
-            * (t343 * b1_dot * theta0 + t338 * a1 * theta0 + t340 * a1 + t344 * B1s
-                + t434 * b1 + t442 * a1_dot - t418 * t67 - t425 * b1 * a0_dot
-                - t435 * b1_dot);
-    let t610 = t609 - T::lit(0.020833333333333332) * (t357 * b1_dot)
-        - T::lit(0.5) * (t605 - t317 * t586) - T::lit(0.4375) * (t465 * t65)
-        - T::lit(0.3125) * (t483 * t65)
-        - T::lit(0.75) * (t500 * t65 + t330 * t586 - t331 * t586);
-    let t611 = t88 * theta_t + t255 * A1s + t362 * B1s + t351 * a1_dot + t376 * B1s
-        + t486 * t67 + t456 * B1s + t373 * t65 + t374 * t65 + t381 * t65 + t476 * B1s
-        + t396 * t65;
-    let t612 = t433 * theta0 + t121 * b1 + t358 * a1_dot + t504 * t143 * a0_dot
-        + t509 * a0_dot + t440 * t71 + t511 * a0 + t434 * B1s + t440 * b1_dot
-        + t431 * a1_dot + t412 * t65 - t88 * theta0;
-    let t613 = t352 * B1s + t105 * A1s + t253 * A1s + t257 * A1s + t463 * t67
-        + t375 * B1s + t377 * B1s + t404 * t67 * t71 + t453 * B1s + t455 * B1s
-        + t457 * B1s + t359 * t65;
-    let t614 = t613 + t366 * t65 * t71 + t379 * t65 + t383 * t65 + t385 * t65 * t71
-        + t394 * t65 + t397 * t65 - t355 * B1s - t335 * A1s - t461 * t67 - t470 * t67
-        - t472 * t67;
-    let t615 = t93 * b1 + t460 * t111 + t480 * t67 + t485 * t67 + t343 * b1 * a0_dot
-        + t510 * a0_dot + t441 * b1_dot + t179 * b1 + t345 * b1 + t436 * a1_dot
-        + t384 * t65 * t67 + t398 * t65;
-    let t616 = t615 + t416 * t65 + t446 * t65 + t449 * t65 + t452 * t65
-        + t287 * A1s * t586 + t288 * t586 + t171 * t586 + t295 * t586 - t286 * theta0
-        - t462 * t111 - t291 * theta0 - t387 * A1s;
-    let t617 = t616 - t481 * t67 - t177 * A1s - t438 * a1 - t459 * A1s - t79 * t372 * t65
-        - t390 * t65 * t67 - t399 * t65 - t308 * theta0 - t312 * theta0 - t451 * t65
-        - t92 * t586 - t595 * a1 * t586;
-    let t618 = t208 * theta0 + t467 * t67 + t505 * a0_dot + t430 * t111 * B1s
-        + t492 * t67 + t356 * t65 + t304 * theta0 + t310 * theta0 + t489 * A1s
-        + t88 * t586 + t290 * t586 + t292 * t586;
-    let t619 = t618 + t296 * t586 + t311 * t586 - t458 * t67 * B1s - t225 * theta0
-        - t506 * a0_dot - t488 * t67 - t432 * t111 * B1s - t169 * b1 - t354 * t65
-        - t305 * theta0 - t490 * A1s - t448 * t65;
-    let t620 = t508 * a0_dot + t420 * a1_dot + t493 * t111 + t495 * t111
-        + t439 * t65 * t67 + t443 * t65 * t67 + t286 * t586 + t291 * t586 - t414 * a1_dot
-        - t494 * t111 - t496 * t111 - t437 * t65 * t67;
-    let t621 = T::lit(0.0625)
-        * (t611 + t408 * t65 - t151 * theta_t - t468 * t67 - t471 * t67 - t224 * A1s
-            - t478 * t67 - t277 * A1s - t370 * t65 - t474 * B1s - t407 * t65)
-        + T::lit(0.125) * (t617 - t594 * t65 * t586);
-    let t622 = t621
+            * (t389 * b1_dot + t367 * a1 + t368 * a1 + t371 * B1s * a0_dot + t489 * b1
+                + t492 * a1_dot - t467 * t126 - t474 * b1 * a0_dot - t481 * b1_dot);
+    let t678 = t677 - T::lit(0.020833333333333332) * (t390 * b1_dot)
+        - T::lit(0.5) * (t674 - t347 * t655) - T::lit(0.4375) * (t518 * t120)
+        - T::lit(0.3125) * (t541 * t120)
+        - T::lit(0.75) * (t559 * t120 + t359 * t655 - t360 * t655);
+    let t679 = t378 * q_2 + t506 * t126 + t512 * t126 + t378 * a1_dot + t524 * t126
+        + t544 * t126 + t395 * t120 + t411 * t120 + t412 * t120 + t420 * t120
+        + t432 * t120 + t437 * t120;
+    let t680 = t389 * q_2 + t174 * b1 + t392 * a1_dot + t465 * q_2 * a0_dot
+        + t570 * a0_dot + t490 * t125 + t572 * a0 + t366 * B1s * a0 + t490 * b1_dot
+        + t479 * a1_dot + t454 * t120 - t379 * q_2;
+    let t681 = t503 * t126 + t381 * t125 * t126 + t505 * t126 + t507 * t126 + t516 * t126
+        + t523 * t126 + t525 * t126 + t445 * t125 * t126 + t380 * t120 * t125
+        + t391 * t120 + t396 * t120 + t397 * t120;
+    let t682 = t681 + t404 * t120 * t125 + t418 * t120 + t422 * t120 + t425 * t120 * t125
+        + t435 * t120 + t438 * t120 - t504 * t126 - t386 * t125 * t126 - t511 * t126
+        - t526 * t126 - t528 * t126;
+    let t683 = t144 * b1 + t509 * t165 + t538 * t126 + t543 * t126 + t371 * b1 * a0_dot
+        + t571 * a0_dot + t491 * b1_dot + t236 * b1 + t373 * b1 + t482 * a1_dot
+        + t423 * t120 * t126 + t439 * t120;
+    let t684 = t683 + t461 * t120 + t496 * t120 + t499 * t120 + t502 * t120
+        + t323 * A1s * t655 + t324 * t655 + t228 * t655 + t330 * t655 - t175 * b1
+        - t515 * t165 - t393 * a1_dot - t530 * t126;
+    let t685 = t684 - t539 * t126 - t566 * a0_dot - t486 * a1 - t309 * b1 * t120
+        - t132 * t410 * t120 - t430 * t120 * t126 - t440 * t120 - t456 * t120
+        - t464 * t120 - t501 * t120 - t143 * t655 - t664 * a1 * t655;
+    let t686 = t510 * t165 + t520 * t126 + t565 * a0_dot + t548 * t165 + t551 * t126
+        + t388 * t120 + t424 * t120 * t126 + t463 * t120 + t478 * t120 * t126
+        + t140 * t655 + t326 * t655 + t328 * t655 + t331 * t655;
+    let t687 = t686 + t342 * t655 - t508 * t126 - t513 * t165 - t567 * a0_dot
+        - t546 * t126 - t549 * t165 - t226 * b1 - t384 * t120 - t428 * t120 * t126
+        - t480 * t120 * t126 - t498 * t120 - t246 * q_2 * t655;
+    let t688 = t569 * a0_dot + t469 * a1_dot + t552 * t165 + t554 * t165
+        + t488 * t120 * t126 + t493 * t120 * t126 + t322 * t655 + t327 * t655
+        - t458 * a1_dot - t553 * t165 - t555 * t165 - t485 * t120 * t126;
+    let t689 = T::lit(0.0625)
+        * (t679 + t449 * t120 - t390 * q_2 - t521 * t126 - t527 * t126 - t531 * t126
+            - t535 * t126 - t402 * t120 - t408 * t120 - t429 * t120 - t448 * t120)
+        + T::lit(0.125) * (t685 - t663 * t120 * t655);
+    let t690 = t689
         + T::lit(0.16666666666666666)
-            * (t285 * theta0 + t417 * a1_dot - t504 * a0_dot - t410 * a1_dot)
+            * (t145 * b1 + t466 * a1_dot - t563 * a0_dot - t451 * a1_dot)
         + T::lit(0.15625)
-            * (t378 * t67 * t71 + t464 * t67 + t466 * t67 - t382 * t67 * t71)
-        + T::lit(0.25) * (t619 - t88 * t135 * t586 - t299 * t586 - t309 * t586)
+            * (t417 * t125 * t126 + t517 * t126 + t519 * t126 - t421 * t125 * t126)
+        + T::lit(0.25) * (t687 - t333 * t655 - t340 * t655)
         + T::lit(0.1875)
-            * (t364 * B1s + t261 * A1s + t273 * A1s + t281 * A1s - t469 * t67
-                - t487 * t67 - t403 * t65)
-        + T::lit(0.020833333333333332) * (t357 * a1_dot)
-        + T::lit(0.21875) * (t473 * t67 + t482 * t67 + t484 * t67 - t475 * t67)
-        + T::lit(0.625) * (t507 * a0_dot);
-    let t623 = t622
+            * (t514 * t126 + t533 * t126 + t400 * t120 + t415 * t120 - t522 * t126
+                - t545 * t126 - t444 * t120)
+        + T::lit(0.020833333333333332) * (t390 * a1_dot)
+        + T::lit(0.21875) * (t529 * t126 + t540 * t126 + t542 * t126 - t532 * t126)
+        + T::lit(0.625) * (t568 * a0_dot);
+    let t691 = t690
         + T::lit(0.375)
-            * (t491 * t67 * theta0 + t498 * t67 + t501 * t67 + t502 * t67 + t285 * t586
-                - t207 * theta0 - t503 * t67)
+            * (t550 * t126 + t557 * t126 + t560 * t126 + t561 * t126 + t321 * t655
+                - t547 * t126 - t562 * t126)
         + T::lit(0.09375)
-            * (t347 * A1s + t389 * t65 + t401 * t65 + t405 * t65 - t264 * A1s
-                - t279 * A1s - t283 * A1s - t393 * t65)
+            * (t387 * t120 + t427 * t120 + t442 * t120 + t446 * t120 - t382 * t120
+                - t413 * t120 - t416 * t120 - t434 * t120)
         - T::lit(0.08333333333333333)
-            * (t612 - t290 * theta0 - t167 * A1s - t429 * B1s - t442 * t71
-                - t433 * K1 * a0 - t429 * a1)
+            * (t680 - t379 * a1_dot - t564 * a0_dot - t142 * a0 - t492 * t125
+                - t474 * q_2 * a0 - t483 * a1)
         - T::lit(0.03125)
-            * (t614 - t400 * t67 * t71 - t477 * t67 - t479 * t67 - t454 * B1s
-                - t361 * t65 * t71 - t363 * t65 - t367 * t65 - t371 * t65
-                - t391 * t65 * t71);
-    let t624 = t623
+            * (t682 - t441 * t125 * t126 - t534 * t126 - t536 * t126 - t385 * t120 * t125
+                - t399 * t120 * t125 - t401 * t120 - t405 * t120 - t409 * t120
+                - t431 * t120 * t125);
+    let t692 = t691
         - T::lit(0.041666666666666664)
-            * (t338 * b1 * theta0 + t340 * b1 + t425 * a1 * a0_dot + t442 * b1_dot
-                + t435 * a1_dot + t418 * t65 - t343 * a1_dot * theta0 - t344 * A1s
-                - t434 * a1);
-    let t625 = t624 - T::lit(0.3125) * (t465 * t67) - T::lit(0.4375) * (t483 * t67)
-        - T::lit(0.5) * (t620 - t444 * t65 * t67)
-        - T::lit(0.75) * (t500 * t67 + t207 * t586 - t222 * t586);
-    let t626 = t514 + t409 * t515 + t411 * t67 * t71 + t153 * B1s + t151 * A1s
-        + t411 * b1_dot * t67 + t409 * t522 + t422 * t71 + t422 * b1_dot + t75 * t372
-        + t409 * t527 + t320 * B1s + t511 * a1;
-    let t627 = t626 + t529 * t111 + t530 * t96 + t509 * a1_dot + t75 * t406
-        + t263 * theta_t * t65 + t326 * B1s + t190 * t372 * t65 * t67
-        + t411 * a1_dot * t65 + t306 * A1s + t172 * t406 * t65 * t67 - t90 * B1s
-        - t88 * A1s;
-    let t628 = t627 - t514 * t150 - t520 * t515 - t521 * t67 * t71 - t316 * B1s
-        - t285 * A1s - t524 * t71 - t290 * A1s - t151 * K1 * a1 - t529 * t96
-        - t530 * t111 - t263 * t150 * theta_t * t65 - t328 * B1s;
-    let t629 = t146 * theta0 + t415 * b1_dot * t67 + t424 * b1_dot + t321 * B1s
-        + t157 * a1 * t67 + t510 * a1_dot + t361 * a0_dot * t67
-        + t145 * a1 * a0_dot * t67 + t445 * t67 * t71 + t247 * A1s + t445 * b1_dot * t67;
-    let t630 = t629 + t246 * b1 * t67 + t536 * a1_dot * t67 + t212 * a1 * t67
-        + t268 * theta0 + t129 * b1 * t65 + t415 * a1_dot * t65 + t400 * a0_dot * t65
-        + t330 * B1s + t388 * a0 * t65 + t445 * a1_dot * t65;
-    let t631 = t630 + t246 * a1 * t65 - t105 * theta0 - t253 * theta0 - t317 * B1s
-        - t286 * A1s - t291 * A1s - t129 * a1 * t67 - t205 * B1s - t207 * A1s
-        - t535 * t67 * t71;
-    let t632 = t519 * t96 + t519 * t111 + t516 * t150 * delta + t409 * b1_dot * t71
-        + t419 * t522 + t88 * b1 + t287 * t372 + t504 * a1_dot + t506 * a1_dot
-        + t419 * t527 + t224 * theta0 + t287 * t406 + t358 * a0_dot;
-    let t633 = t632 + t369 * a0_dot * t67 + t409 * t534 + t447 * b1_dot * t67
-        + t431 * a0_dot + t537 * t96 + t537 * t111 + t275 * theta0
-        + t235 * b1 * t65 * t67 + t402 * a0_dot * t65 + t231 * b1 * t65;
-    let t634 = t633 + t447 * a1_dot * t65 + t93 * t586 + t337 * t586 + t214 * t586
-        + t349 * t586 + t271 * t586 - t516 * delta - t518 * t96 - t518 * t111
-        - t255 * theta0;
-    let t635 = t634 - t426 * t71 - t248 * theta0 - t426 * b1_dot - t167 * theta0
-        - t220 * B1s - t231 * a1 * t67 - t538 * t96 - t538 * t111 - t273 * theta0
-        - t281 * theta0 - t202 * b1 * t65 * t67 - t310 * A1s;
-    let t636 = t413 * b1_dot * t71 + t413 * t522 + t115 * b1 + t118 * t372
-        + t505 * a1_dot + t413 * t527 + t118 * t406 + t385 * a0_dot * t67
-        + t263 * a0 * t67 + t206 * b1 * t67 + t497 * a1_dot * t67;
-    let t637 = t636 + t436 * a0_dot + t536 * t65 * t71 + t206 * a1 * t65 + t339 * t586
-        + t344 * t586 + t169 * t586 - t427 * t71 - t177 * theta0 - t267 * a0 * t67
-        - t378 * a0_dot * t65 - t497 * t65 * t71;
-    let t638 = t258 * theta0 + t520 * b1_dot * t71 + t151 * b1 + t504 * t150 * a1_dot
-        + t528 * b1_dot + t245 * B1s + t523 * a0 * a0_dot + t284 * theta0 + t314 * A1s
-        - t152 * b1 * a1_dot - t528 * t71;
-    let t639 = t319 * B1s + t520 * t522 + t289 * A1s + t154 * t372 + t293 * A1s
-        + t520 * t527 + t154 * t406 - t521 * b1_dot * t67 - t524 * b1_dot - t323 * B1s
-        - t523 * a1 * a1_dot - t521 * a1_dot * t65;
-    let t640 = t208 * A1s + t234 * A1s + t526 * t111 + t209 * B1s + t236 * B1s
-        + t532 * t96 - t201 * A1s - t240 * A1s - t525 * t111 - t203 * B1s - t241 * B1s
-        - t531 * t96;
-    let t641 = t508 * a1_dot + t395 * a0_dot * t67 + t419 * t534 + t221 * b1 * t67
-        + t499 * a1_dot * t67 + t221 * a1 * t65 + t75 * t587 + t387 * t586 + t277 * t586
-        - t428 * b1_dot - t380 * a0_dot * t65;
-    let t642 = T::lit(0.08333333333333333)
-        * (t631 - t264 * theta0 - t157 * b1 * t65 - t279 * theta0 - t308 * A1s
-            - t145 * b1 * a0_dot * t65 - t333 * B1s - t267 * K1 * a0 * t65
-            - t536 * b1_dot * t65 - t212 * b1 * t65)
+            * (t367 * b1 + t368 * b1 + t474 * a1 * a0_dot + t492 * b1_dot + t481 * a1_dot
+                + t467 * t120 - t389 * a1_dot - t371 * A1s * a0_dot - t489 * a1)
+        - T::lit(0.3125) * (t518 * t126);
+    let t693 = t692 - T::lit(0.4375) * (t541 * t126)
+        - T::lit(0.5) * (t688 - t494 * t120 * t126)
+        - T::lit(0.75) * (t559 * t126 + t260 * t655 - t273 * t655);
+    let t694 = t450 * t576 + t450 * t577 + t453 * t125 * t126 + t584 * t125 + t585 * q_2
+        + t453 * b1_dot * t126 + t450 * t587 + t471 * t125 + t471 * b1_dot + t108 * t410
+        + t450 * t594 + t142 * a1 + t572 * a1;
+    let t695 = t694 + t598 * t165 + t599 * t147 + t570 * a1_dot + t108 * t447
+        + t453 * q_2 * t120 + t151 * b1 * t120 * t126 + t247 * t410 * t120 * t126
+        + t453 * a1_dot * t120 + t195 * a1 * t120 * t126 + t229 * t447 * t120 * t126
+        - t452 * t125 - t564 * q_2;
+    let t696 = t695 - t583 * t576 - t583 * t577 - t586 * t125 * t126 - t452 * b1_dot
+        - t143 * b1 - t591 * t125 - t564 * a1_dot - t590 * q_2 * a1 - t598 * t147
+        - t599 * t165 - t586 * q_2 * t120 - t193 * b1 * t120 * t126;
+    let t697 = t582 * t125 * t126 + t460 * b1_dot * t126 + t473 * b1_dot + t172 * a1
+        + t214 * a1 * t126 + t571 * a1_dot + t399 * a0_dot * t126
+        + t202 * a1 * a0_dot * t126 + t495 * t125 * t126 + t312 * a0 * t126
+        + t495 * b1_dot * t126;
+    let t698 = t697 + t296 * b1 * t126 + t605 * a1_dot * t126 + t263 * a1 * t126
+        + t582 * q_2 * t120 + t186 * b1 * t120 + t460 * a1_dot * t120
+        + t441 * a0_dot * t120 + t159 * a0 * t120 + t426 * a0 * t120
+        + t495 * a1_dot * t120;
+    let t699 = t698 + t296 * a1 * t120 - t455 * t125 * t126 - t455 * b1_dot * t126
+        - t459 * b1_dot - t173 * b1 - t566 * a1_dot - t186 * a1 * t126
+        - t380 * a0_dot * t126 - t309 * a0 * t126 - t604 * t125 * t126;
+    let t700 = T::lit(0.08333333333333333)
+        * (t699 - t455 * q_2 * t120 - t214 * b1 * t120 - t455 * a1_dot * t120
+            - t381 * a0_dot * t120 - t202 * b1 * a0_dot * t120 - t204 * a0 * t120
+            - t602 * q_2 * a0 * t120 - t605 * b1_dot * t120 - t263 * b1 * t120);
+    let t701 = t581 * t147 + t581 * t165 + t578 * t207 * delta + t450 * b1_dot * t125
+        + t468 * t587 + t140 * b1 + t323 * t410 + t563 * a1_dot + t567 * a1_dot
+        + t468 * t594 + t134 * a1 * t126 + t323 * t447 + t392 * a0_dot;
+    let t702 = t701 + t407 * a0_dot * t126 + t450 * t603 + t497 * b1_dot * t126
+        + t479 * a0_dot + t606 * t147 + t606 * t165 + t205 * b1 * t120
+        + t286 * b1 * t120 * t126 + t443 * a0_dot * t120 + t282 * b1 * t120;
+    let t703 = t702 + t497 * a1_dot * t120 + t144 * t655 + t365 * t655 + t265 * t655
+        + t376 * t655 + t314 * t655 - t578 * delta - t580 * t147 - t580 * t165
+        - t462 * b1_dot * t126;
+    let t704 = t703 - t475 * t125 - t205 * a1 * t126 - t475 * b1_dot - t379 * a0_dot
+        - t394 * a0_dot * t126 - t282 * a1 * t126 - t607 * t147 - t607 * t165
+        - t134 * b1 * t120 - t462 * a1_dot * t120 - t257 * b1 * t120 * t126;
+    let t705 = t457 * b1_dot * t125 + t457 * t587 + t169 * b1 + t171 * t410
+        + t565 * a1_dot + t457 * t594 + t171 * t447 + t425 * a0_dot * t126
+        + t307 * a0 * t126 + t259 * b1 * t126 + t556 * a1_dot * t126;
+    let t706 = t705 + t482 * a0_dot + t605 * t120 * t125 + t259 * a1 * t120 + t367 * t655
+        + t372 * t655 + t226 * t655 - t476 * t125 - t393 * a0_dot - t311 * a0 * t126
+        - t417 * a0_dot * t120 - t556 * t120 * t125;
+    let t707 = t582 * b1_dot * t126 + t583 * b1_dot * t125 + t209 * b1
+        + t583 * q_2 * a1_dot + t597 * b1_dot + t202 * B1s * a0_dot * t126
+        + t590 * a0 * a0_dot + t582 * a1_dot * t120 + t202 * A1s * a0_dot * t120
+        - t208 * b1 * a1_dot - t597 * t125;
+    let t708 = t584 * b1_dot + t583 * t587 + t213 * b1 + t211 * t410 + t585 * a1_dot
+        + t583 * t594 + t211 * t447 - t586 * b1_dot * t126 - t591 * b1_dot - t212 * a1
+        - t590 * a1 * a1_dot - t586 * a1_dot * t120;
+    let t709 = T::lit(0.03125)
+        * (t588 * t165 + t589 * t147 + t593 * t165 + t595 * t165 + t596 * t147
+            + t601 * t147 - t588 * t147 - t589 * t165 - t592 * t165 - t595 * t147
+            - t596 * t165 - t600 * t147);
+    let t710 = t569 * a1_dot + t436 * a0_dot * t126 + t468 * t603 + t272 * b1 * t126
+        + t558 * a1_dot * t126 + t272 * a1 * t120 + t108 * t656 + t537 * t126 * t655
+        + t317 * t655 - t477 * b1_dot - t419 * a0_dot * t120;
+    let t711 = t700
         + T::lit(0.16666666666666666)
-            * (t637 - t497 * b1_dot * t65 - t94 * t586 - t345 * t586);
-    let t643 = t642 + T::lit(0.020833333333333332) * t639 + T::lit(0.03125) * t640
-        + T::lit(0.09375) * (t526 * t96 + t532 * t111 - t525 * t96 - t531 * t111)
+            * (t706 - t556 * b1_dot * t120 - t145 * t655 - t373 * t655)
+        + T::lit(0.020833333333333332) * t708 + t709
+        + T::lit(0.09375) * (t593 * t147 + t601 * t165 - t592 * t147 - t600 * t165)
         + T::lit(0.3333333333333333)
-            * (t507 * a1_dot + t413 * t534 + t167 * t586 - t427 * b1_dot)
-        + T::lit(0.1) * (t351 * a0_dot) + T::lit(0.025) * (t89 * t159 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t250 * b1 * t65 - t250 * a1 * t67)
+            * (t568 * a1_dot + t457 * t603 + t224 * t655 - t476 * b1_dot)
+        + T::lit(0.1) * (t378 * a0_dot);
+    let t712 = t711 + T::lit(0.025) * (t139 * t216 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t299 * b1 * t120 - t299 * a1 * t126)
         - T::lit(0.0625)
-            * (t628 - t172 * t372 * t65 * t67 - t304 * A1s - t190 * t406 * t65 * t67)
+            * (t696 - t229 * t410 * t120 * t126 - t152 * a1 * t120 * t126
+                - t247 * t447 * t120 * t126)
         - T::lit(0.125)
-            * (t635 - t107 * t586 - t340 * t586 - t342 * t586 - t266 * t586
-                - t350 * t586)
+            * (t704 - t414 * a0_dot * t120 - t160 * t655 - t368 * t655 - t370 * t655
+                - t310 * t655 - t377 * t655)
         - T::lit(0.041666666666666664)
-            * (t638 - t196 * theta0 - t533 * b1 * a0_dot * t67 - t520 * t534
-                - t535 * b1_dot * t67 - t533 * a1 * a0_dot * t65 - t535 * a1_dot * t65);
-    let t644 = t643
+            * (t707 - t208 * theta0 * a0_dot - t602 * b1 * a0_dot * t126 - t583 * t603
+                - t604 * b1_dot * t126 - t602 * a1 * a0_dot * t120
+                - t604 * a1_dot * t120)
         - T::lit(0.25)
-            * (t641 - t499 * b1_dot * t65 - t287 * t587 - t261 * t586 - t459 * t586)
-        - T::lit(0.5) * (t177 * t586);
-    let t645 = Nb * t69 * t32 * I_beta;
-    let t646 = t645 * t625;
-    let t647 = Nb * t32 * I_beta;
-    let t648 = t645 * t7;
-    let t649 = t648 * t610;
-    let t650 = t645 * t6;
-    let t651 = t650 * t610;
-    let t652 = t647 * t7;
-    let t653 = t652 * t644;
-    let t654 = t647 * t6;
-    let t655 = t654 * t644;
-    let t656 = t645 * z_h * t625;
-    let t657 = t645 * x_h * t625;
-    let t658 = u_2 * u_2;
-    let t659 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t660 = (t658 + T::lit(0.01)).sqrt();
-    let t661 = rho * S_ht * a_ht;
-    let t662 = u_2 + q_2 * z_vf;
-    let t663 = v + r * x_vf - p * z_vf;
-    let t664 = (t662 * t662 + T::lit(0.01)).sqrt();
-    let t665 = rho * S_vf * a_vf;
-    let t666 = u_2 + q_2 * z_t;
-    let t667 = v + r * x_t - p * z_t;
-    let t668 = w - q_2 * x_t;
-    let t669 = T::lit(1.0) / R_t;
-    let t670 = T::lit(1.0) / Omega_t;
-    let t671 = t669 * t669 * (t670 * t670);
-    let t672 = t669 * t670;
-    let t673 = t671 * (t666 * t666) + t671 * (t668 * t668);
-    let t674 = sigma_t * a_t;
-    let t675 = T::lit(0.5)
-        * (t674 * (T::lit(0.5) * t673 + T::lit(0.3333333333333333)) * theta_tr);
-    let t676 = t675 - T::lit(0.25) * (t672 * sigma_t * a_t * t667);
-    let t677 = (T::lit(0.5) * (t676 * t676 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t678 = -(t672 * t667) - t677;
-    let t679 = t675 + T::lit(0.25) * (t674 * t678);
-    let t680 = (t673 + t678 * t678).sqrt();
-    let t681 = (T::lit(0.5) * (t679 / t680) - t677)
-        / (T::lit(0.125) * (t674 / t680)
-            - T::lit(0.5) * (t678 * t679 / (t680 * (t680 * t680))) + T::lit(1.0));
-    let t682 = t678 - t681;
-    let t683 = t675 + T::lit(0.25) * (t674 * t682);
-    let t684 = (t673 + t682 * t682).sqrt();
-    let t685 = (T::lit(0.5) * (t683 / t684) - t677 - t681)
-        / (T::lit(0.125) * (t674 / t684)
-            - T::lit(0.5) * (t682 * t683 / (t684 * (t684 * t684))) + T::lit(1.0));
-    let t686 = t682 - t685;
-    let t687 = t675 + T::lit(0.25) * (t674 * t686);
-    let t688 = (t673 + t686 * t686).sqrt();
-    let t689 = (T::lit(0.5) * (t687 / t688) - t677 - t681 - t685)
-        / (T::lit(0.125) * (t674 / t688)
-            - T::lit(0.5) * (t686 * t687 / (t688 * (t688 * t688))) + T::lit(1.0));
-    let t690 = t686 - t689;
-    let t691 = t675 + T::lit(0.25) * (t674 * t690);
-    let t692 = (t673 + t690 * t690).sqrt();
-    let t693 = (T::lit(0.5) * (t691 / t692) - t677 - t681 - t685 - t689)
-        / (T::lit(0.125) * (t674 / t692)
-            - T::lit(0.5) * (t690 * t691 / (t692 * (t692 * t692))) + T::lit(1.0));
-    let t694 = t690 - t693;
-    let t695 = t675 + T::lit(0.25) * (t674 * t694);
-    let t696 = (t673 + t694 * t694).sqrt();
-    let t697 = (T::lit(0.5) * (t695 / t696) - t677 - t681 - t685 - t689 - t693)
-        / (T::lit(0.125) * (t674 / t696)
-            - T::lit(0.5) * (t694 * t695 / (t696 * (t696 * t696))) + T::lit(1.0));
-    let t698 = t694 - t697;
-    let t699 = t675 + T::lit(0.25) * (t674 * t698);
-    let t700 = (t673 + t698 * t698).sqrt();
-    let t701 = (T::lit(0.5) * (t699 / t700) - t677 - t681 - t685 - t689 - t693 - t697)
-        / (T::lit(0.125) * (t674 / t700)
-            - T::lit(0.5) * (t698 * t699 / (t700 * (t700 * t700))) + T::lit(1.0));
-    let t702 = t698 - t701;
-    let t703 = t675 + T::lit(0.25) * (t674 * t702);
-    let t704 = (t673 + t702 * t702).sqrt();
-    let t705 = (T::lit(0.5) * (t703 / t704) - t677 - t681 - t685 - t689 - t693 - t697
-        - t701)
-        / (T::lit(0.125) * (t674 / t704)
-            - T::lit(0.5) * (t702 * t703 / (t704 * (t704 * t704))) + T::lit(1.0));
-    let t706 = t702 - t705;
-    let t707 = t675 + T::lit(0.25) * (t674 * t706);
-    let t708 = (t673 + t706 * t706).sqrt();
-    let t709 = t674
-        * (t706
-            - (T::lit(0.5) * (t707 / t708) - t677 - t681 - t685 - t689 - t693 - t697
-                - t701 - t705)
-                / (T::lit(0.125) * (t674 / t708)
-                    - T::lit(0.5) * (t706 * t707 / (t708 * (t708 * t708)))
-                    + T::lit(1.0)));
-    let t710 = t675 + T::lit(0.25) * t709;
-    let t711 = R_t * R_t;
-    let t712 = rho * (t711 * t711) * (Omega_t * Omega_t);
-    let t713 = (t658 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t714 = t541 + t287 * t586 - t103 - t114 - t177 - t184 - t214 - t224 - t227 - t271
-        - t277 - t337 - t349;
-    let t715 = t543 - T::lit(0.25) * (t714 - t589) - t542;
-    let t716 = t650 * t715;
-    let t717 = t648 * t715;
-    let t718 = t82 + t239;
-    let t719 = T::lit(0.25) * (t718 + t251 + t590 - t149 - t232 - t591);
-    let t720 = t162 + t165;
-    let t721 = T::lit(0.125)
-        * (t220 + t245 + t318 + t324 + t327 + t332 + t333 - t322 - t325 - t328 - t329
-            - t331);
-    let t722 = T::lit(0.041666666666666664) * (t323 - t319);
-    let t723 = t83 + q_2 * t72 * t27 * t12 * t135 * m_blade + t84 * a1_dot
+            * (t710 - t558 * b1_dot * t120 - t323 * t656 - t305 * t655
+                - t132 * b1 * t120 * t655);
+    let t713 = t712 - T::lit(0.5) * (t234 * t655);
+    let t714 = Nb * t128 * t32 * I_beta;
+    let t715 = t714 * t693;
+    let t716 = Nb * t32 * I_beta;
+    let t717 = t714 * t6;
+    let t718 = t717 * t678;
+    let t719 = t714 * t7;
+    let t720 = t719 * t678;
+    let t721 = t714 * z_h * t693;
+    let t722 = t716 * t7;
+    let t723 = t722 * t713;
+    let t724 = t714 * x_h * t693;
+    let t725 = t716 * t6;
+    let t726 = t725 * t713;
+    let t727 = t610 + t323 * t655 - t156 - t167 - t234 - t241 - t265 - t275 - t278 - t314
+        - t317 - t365 - t376;
+    let t728 = t612 - T::lit(0.25) * (t727 - t658) - t611;
+    let t729 = t719 * t728;
+    let t730 = t717 * t728;
+    let t731 = t135 + t289 * t126;
+    let t732 = T::lit(0.25) * (t731 + t300 + t659 - t206 - t283 - t660);
+    let t733 = t219 + t222;
+    let t734 = T::lit(0.125)
+        * (t271 + t295 + t348 + t354 + t356 + t361 + t362 - t352 - t355 - t357 - t358
+            - t360);
+    let t735 = T::lit(0.041666666666666664) * (t353 - t349);
+    let t736 = t137 + t573 * q_2 + t136 * a1_dot
         + T::lit(0.08333333333333333)
-            * (t119 + t153 + t198 + t321 - t117 - t155 - t180 - t317)
-        + T::lit(0.0625) * (t124 + t218 + t241 + t242 - t138 - t226 - t228 - t236)
-        + T::lit(0.16666666666666666) * (t158 - t130)
-        + T::lit(0.1875) * (t132 + t193 - t141 - t186);
-    let t724 = t723 + T::lit(0.5) * t720 + t721 + t722 - t719;
-    let t725 = -t651;
-    let t726 = t725 - t717;
-    let t727 = q_2 * r * Iyy + t652 * t724 + y_h * t726
-        + T::lit(0.5) * (t665 * z_vf * t663 * t664) - q_2 * t56 - t655 - t656
-        - t712 * z_t * T::PI() * t710;
-    let t728 = T::lit(0.08333333333333333)
-        * (t115 + t156 + t181 + t286 + t291 - t120 - t151 - t199);
-    let t729 = t163 + t166;
-    let t730 = t222 + t288 + t292 + t294 * B1s;
-    let t731 = T::lit(0.125)
-        * (t730 + t306 + t310 + t313 + t314 - t247 - t301 - t305 - t307);
-    let t732 = T::lit(0.041666666666666664) * (t289 + t293);
-    let t733 = T::lit(0.16666666666666666) * (t303 - t298);
-    let t734 = t299 + t312;
-    let t735 = T::lit(0.25) * (t734 + t315 + t592 - t302 - t311 - t593);
-    let t736 = T::lit(0.1875) * (t125 + t243 - t139 - t229)
-        + T::lit(0.0625) * (t133 + t195 + t216 + t240 - t142 - t188 - t225 - t234);
-    let t737 = t716 - t649;
-    let t738 = p * t56
-        + t647
-            * (t736 + T::lit(0.5) * t729 + t731 + t733 - t85 - t512 - t513 - t728 - t732
-                - t735);
-    let t739 = t738 + z_h * t737 + T::lit(0.5) * (t661 * x_ht * t660 * t659) - r * t55
-        - x_h * t726;
-    let t740 = t121 + t126 * t96 + t128 * t67 * t71 + t126 * t111 + t167 + t169 + t174
-        + t191 * t111 + t210 + t191 * t96 + t263 * epsilon * t65 + t273 + t275;
-    let t741 = t102 + t105 + t113 + t249 * b1 * t67 + t253 + t264 + t249 * a1 * t65
-        + t279 + t338 * t586 - t148 * B1s - t258 - t269 * A1s - t284;
-    let t742 = t127 + t134 + t189 * a0_dot + t230 * b1 * t67 + t255 + t261 + t274 * t65
-        + t281 + t118 * t586 - t81 * B1s - t184 - t227 - t257;
-    let t743 = a0 + t161 * a0 + t164 * a0
+            * (t172 + t210 + t254 + t351 - t170 - t212 - t237 - t347)
+        + T::lit(0.0625) * (t178 + t269 + t291 + t292 - t194 - t277 - t279 - t287)
+        + T::lit(0.16666666666666666) * (t215 - t187)
+        + T::lit(0.1875) * (t188 + t250 - t198 - t243);
+    let t737 = t736 + T::lit(0.5) * t733 + t734 + t735 - t732;
+    let t738 = -t720;
+    let t739 = t738 - t730;
+    let t740 = T::lit(0.5) * (t114 * z_vf * t113 * t103 - t105 * z_t * t99 * T::PI())
+        + Iyy * q_2 * r + y_h * t739 + t725 * t737 - q_2 * t124 - t721 - t723;
+    let t741 = T::lit(0.08333333333333333)
+        * (t169 + t213 + t238 + t322 + t327 - t173 - t209 - t255);
+    let t742 = t220 + t223;
+    let t743 = t273 + t324 + t328 + t177 * t120 * t126;
+    let t744 = T::lit(0.125)
+        * (t743 + t338 + t341 + t343 + t344 - t297 - t334 - t337 - t339);
+    let t745 = T::lit(0.041666666666666664) * (t325 + t329);
+    let t746 = T::lit(0.16666666666666666) * (t336 - t332);
+    let t747 = t333 + t289 * t120;
+    let t748 = T::lit(0.25) * (t747 + t345 + t661 - t335 - t342 - t662);
+    let t749 = T::lit(0.1875) * (t180 + t293 - t196 - t280)
+        + T::lit(0.0625) * (t189 + t252 + t267 + t290 - t199 - t245 - t276 - t285);
+    let t750 = t729 - t718;
+    let t751 = T::lit(0.5) * (t112 * x_ht * t111 * t101) + p * t124
+        + t716
+            * (t749 + T::lit(0.5) * t742 + t744 + t746 - t138 - t574 - t575 - t741 - t745
+                - t748);
+    let t752 = t751 + z_h * t750 - r * t123 - x_h * t739;
+    let t753 = t174 + t181 * t147 + t184 * t125 * t126 + t181 * t165 + t224 + t226 + t231
+        + t248 * t165 + t261 + t248 * t147 + t184 * q_2 * t120 + t315 + t203 * b1 * t120;
+    let t754 = t154 + t158 + t166 + t298 * b1 * t126 + t301 + t308 + t298 * a1 * t120
+        + t318 + t366 * t655 - t204 * t126 - t202 * b1_dot * t126 - t312 * t120
+        - t202 * a1_dot * t120;
+    let t755 = t183 + t190 + t246 * a0_dot + t281 * b1 * t126 + t302 + t305 + t316 * t120
+        + t319 + t171 * t655 - t185 * t126 - t241 - t278 - t303;
+    let t756 = a0 + t218 * a0 + t221 * a0
         + T::lit(0.125)
-            * (t740 - t94 - t103 - t114 - t137 * theta0 - t140 * theta0 - t224 - t248)
-        + T::lit(0.25) * (t742 - t262 * A1s - t277 - t283)
-        - t160 * M_beta
-            * (t7 * (t53 + p * t61 - t54 - q_2 * (t57 - t58) - g * t47 * t49)
-                - t6 * (t51 + q_2 * (t62 - t63) + g * t48 - t52 - r * t61))
-        - T::lit(0.1) * t93 - T::lit(0.08333333333333333) * t741;
-    let t744 = t88 + t133 + t171 + t216 + t285 + t290 + t304 + t306 + t175 * t65 * t67
-        + t313 - t92 - t188 - t225 - t297 * B1s;
-    let t745 = T::lit(2.0) * (t27 * t71 + t27 * b1_dot + t85)
-        + T::lit(0.125) * (t744 - t301)
-        + T::lit(0.1875) * (t176 * t96 + t243 - t100 * A1s - t139)
-        + T::lit(0.0625)
-            * (t176 * t111 + t195 + t208 + t240 - t112 * A1s - t142 - t201 - t234)
-        + T::lit(0.375) * (t125 - t229) + t163 + t166;
-    let t746 = t32
-        * (t745 + T::lit(0.25) * (t730 + t295 + t265 * t586 + t593 - t305 - t307)
-            + T::lit(0.08333333333333333) * (t303 - t247)
+            * (t753 - t145 - t156 - t167 - t197 * t147 - t197 * t165 - t275
+                - t203 * a1 * t126) + T::lit(0.25) * (t755 - t306 * t120 - t317 - t320)
+        - t217 * M_beta
+            * (t6 * (p * t118 - q_2 * t115) + t6 * t122 - t7 * (q_2 * t119 - r * t118)
+                - t7 * t121 - g * t48 * t7 - g * t47 * t49 * t6) - T::lit(0.1) * t144
+        - T::lit(0.08333333333333333) * t754;
+    let t757 = t32 * t8
+        * (t756
             - T::lit(0.16666666666666666)
-                * (t115 + t181 + t207 + t308 + t315 - t120 - t302 - t314)
-            - T::lit(0.041666666666666664) * (t156 + t289 + t293 - t151 - t199)
-            - T::lit(0.3333333333333333) * (t286 + t291 + t298 + t309 - t296)
-            - T::lit(0.5) * (t734 + t592 - t310 - t311));
-    let t747 = t91 + t226 + t228 + t320 + t297 * A1s + t325 + t326 + t328 - t90 - t124
-        - t170 - t218 - t316 - t176 * t65 * t67;
-    let t748 = T::lit(0.0625)
-        * (t209 + t175 * t96 + t241 + t242 - t100 * B1s - t138 - t203 - t236)
+                * (t236 + t265 + t314 + t658 - t160 - t175 - t310)
+            - T::lit(0.041666666666666664)
+                * (t201 * t147 + t202 * t125 * t126 + t201 * t165 + t211 * theta0
+                    + t208 * a0_dot + t311 * t120 - t253 * a0)
+            - T::lit(0.025) * (t108 * t216 * theta_t)
+            - T::lit(0.3333333333333333) * t234);
+    let t758 = t140 + t189 + t228 + t267 + t321 + t326 + t257 * t120 * t126 + t338
+        + t232 * t120 * t126 + t343 - t143 - t245 - t276 - t151 * t120 * t126;
+    let t759 = T::lit(2.0) * (t27 * t125 + t27 * b1_dot + t138)
+        + T::lit(0.125) * (t758 - t334)
+        + T::lit(0.1875) * (t233 * t147 + t293 - t152 * t147 - t196)
+        + T::lit(0.0625)
+            * (t233 * t165 + t252 + t256 * t165 + t290 - t152 * t165 - t199 - t256 * t147
+                - t285) + T::lit(0.375) * (t180 - t280) + t220 + t223;
+    let t760 = t759
+        + T::lit(0.25) * (t743 + t330 + t132 * t120 * t655 + t662 - t337 - t339)
+        + T::lit(0.08333333333333333) * (t336 - t297)
+        - T::lit(0.16666666666666666)
+            * (t169 + t238 + t260 + t258 * t120 + t345 - t173 - t335 - t344)
+        - T::lit(0.041666666666666664) * (t213 + t325 + t329 - t209 - t255)
+        - T::lit(0.3333333333333333) * (t322 + t327 + t332 + t340 - t331)
+        - T::lit(0.5) * (t747 + t661 - t341 - t342);
+    let t761 = t142 + t277 + t279 + t350 + t152 * t120 * t126 + t355 + t256 * t120 * t126
+        + t357 - t141 - t178 - t227 - t269 - t346 - t233 * t120 * t126;
+    let t762 = T::lit(0.0625)
+        * (t257 * t165 + t232 * t147 + t291 + t292 - t151 * t147 - t194 - t257 * t147
+            - t287)
         + T::lit(0.25)
-            * (t109 + t318 + t324 + t327 + t106 * t586 + t591 - t322 - t329 - t331)
-        + T::lit(0.1875) * (t175 * t111 + t193 - t112 * B1s - t141)
+            * (t162 + t348 + t354 + t356 + t132 * t126 * t655 + t660 - t352 - t358
+                - t360) + T::lit(0.1875) * (t232 * t165 + t250 - t151 * t165 - t198)
         + T::lit(0.16666666666666666)
-            * (t119 + t149 + t245 + t330 - t117 - t180 - t205 - t251)
-        + T::lit(0.375) * (t132 - t186);
-    let t749 = t748 + T::lit(0.041666666666666664) * (t153 + t198 + t323 - t155 - t319)
-        + T::lit(0.08333333333333333) * (t158 + t333) + t162 + t165
-        - T::lit(2.0) * (q_2 * t27 + t27 * a1_dot + t83)
-        - T::lit(0.5) * (t718 + t590 - t220 - t232) - T::lit(0.125) * (t747 - t332)
-        - T::lit(0.3333333333333333) * (t130 + t213 + t317 - t110 - t321);
-    let t750 = t13 * t12 * M_beta;
-    let t751 = t21 * t32;
-    let t752 = t23
-        * (q_2 * t55 + t653 + t657 + t712 * x_t * T::PI() * t710 + t654 * t724
-            + t17 * t727 - p * q_2 * Iyy - y_h * t737
-            - T::lit(0.5) * (t665 * x_vf * t663 * t664));
-    let t753 = t750 * t7 * t8
-        * (t50 * t47 * t49 - m * (t53 - t54) - t651 - t717
-            - T::lit(0.5) * (t661 * t660 * t659 + w * rho * S_z * t713))
-        + t3 * t12 * M_beta * y_h * t7 * t8 * t727 + t22 * t739 * t11
-        - t32 * t8
-            * (t743
-                - T::lit(0.16666666666666666)
-                    * (t179 + t214 + t271 + t589 - t107 - t118 * theta0 - t266)
-                - T::lit(0.041666666666666664)
-                    * (t144 * t96 + t146 + t144 * t111 + t154 * theta0 + t196 + t268
-                        - t197 * a0) - T::lit(0.025) * (t75 * t159 * theta_t)
-                - T::lit(0.3333333333333333) * t177);
-    let t754 = t753
-        - t750 * t6 * t8
-            * (t716 - t50 * t48 - m * (t51 - t52) - t649
-                - T::lit(0.5) * (u_2 * rho * S_x * t713)) - t752 * t19;
-    let t755 = t751 * t10 * t31 * t34;
-    let t756 = t755 * t754 - t746 - t751 * t739 * t31;
-    let t757 = t33 * t12 * epsilon * t14 * t8 * t11;
-    let t758 = T::lit(0.5) * (t757 * t34 * t43 * t44 * t756) - t32 * t749
-        - t3 * t32 * t727 * t38 - t752 * t40 - t34 * t754 * t43;
-    let t759 = T::lit(1.0) / t45;
-    let t760 = t756 - t755 * t42 * t759 * t758;
-    let t761 = t715
+            * (t172 + t206 + t295 + t359 - t170 - t237 - t258 * t126 - t300)
+        + T::lit(0.375) * (t188 - t243);
+    let t763 = t762 + T::lit(0.041666666666666664) * (t210 + t254 + t353 - t212 - t349)
+        + T::lit(0.08333333333333333) * (t215 + t362) + t219 + t222
+        - T::lit(2.0) * (t27 * q_2 + t27 * a1_dot + t137)
+        - T::lit(0.5) * (t731 + t659 - t271 - t283) - T::lit(0.125) * (t761 - t361)
+        - T::lit(0.3333333333333333) * (t187 + t264 + t347 - t164 - t351);
+    let t764 = t13 * t12 * M_beta;
+    let t765 = T::lit(0.5) * (t105 * x_t * t99 * T::PI() - t114 * x_vf * t113 * t103)
+        + q_2 * t123 + t724 + t726 + t722 * t737 + t17 * t740 - Iyy * p * q_2
+        - y_h * t750;
+    let t766 = t21 * t32;
+    let t767 = t23 * t765;
+    let t768 = t764 * t6 * t8
+        * (t109 * t47 * t49 - m * t122 - t720 - t730
+            - T::lit(0.5) * (rho * S_z * w * t110 + t112 * t111 * t101))
+        + t3 * t12 * M_beta * y_h * t6 * t8 * t740 + t22 * t752 * t11 - t757
+        - t764 * t7 * t8
+            * (t729 - t109 * t48 - m * t121 - t718
+                - T::lit(0.5) * (rho * S_x * u_2 * t110)) - t767 * t19;
+    let t769 = t766 * t10 * t31 * t34;
+    let t770 = t769 * t768 - t32 * t760 - t766 * t752 * t31;
+    let t771 = t33 * t12 * epsilon * t14 * t8 * t11;
+    let t772 = T::lit(0.5) * (t771 * t34 * t43 * t44 * t770) - t32 * t763
+        - t3 * t32 * t740 * t38 - t767 * t40 - t34 * t768 * t43;
+    let t773 = T::lit(1.0) / t45;
+    let t774 = t770 - t769 * t42 * t773 * t772;
+    let t775 = t728
         - t29 * M_beta * t34
-            * (t754 - t42 * t759 * t758 - T::lit(0.5) * (t757 * t44 * t760));
-    let t762 = t736 + T::lit(0.5) * (t729 - t30 * t44 * t760) + t731 + t733 - t85 - t512
-        - t513 - t728 - t732 - t735;
-    let t763 = t723 + T::lit(0.5) * (t720 - t30 * t759 * t758) + t721 + t722 - t719;
-    let t764 = t647 * t762;
-    let t765 = t650 * t761 - t649;
-    let t766 = t725 - t648 * t761;
+            * (t768 - t42 * t773 * t772 - T::lit(0.5) * (t771 * t44 * t774));
+    let t776 = t749 + T::lit(0.5) * (t742 - t30 * t44 * t774) + t744 + t746 - t138 - t574
+        - t575 - t741 - t745 - t748;
+    let t777 = t736 + T::lit(0.5) * (t733 - t30 * t773 * t772) + t734 + t735 - t732;
+    let t778 = t716 * t776;
+    let t779 = t738 - t717 * t775;
+    let t780 = t719 * t775 - t718;
     Ok([
-        t645 * t761,
-        t645 * t610,
-        t646,
-        t764,
-        t647 * t763,
-        t647 * t644,
-        t586,
-        t588,
-        t70 * t67,
-        -(t70 * t65),
-        t548 * t761,
-        t712 * T::PI() * t710,
-        Nb * (Omega * t32) * I_beta * t644,
-        t765,
-        t646,
-        t766,
-        t652 * t763 + y_h * t766 - t655 - t656,
-        t764 + z_h * t765 - x_h * t766,
-        t653 + t657 + t654 * t763 - y_h * t765,
+        t714 * t775,
+        t714 * t678,
+        t715,
+        t778,
+        t716 * t777,
+        t716 * t713,
+        t655,
+        t657,
+        t129 * t126,
+        -(t129 * t120),
+        t617 * t775,
+        T::lit(0.5) * (t105 * t99 * T::PI()),
+        Nb * (Omega * t32) * I_beta * t713,
+        t780,
+        t715,
+        t779,
+        y_h * t779 + t725 * t777 - t721 - t723,
+        t778 + z_h * t780 - x_h * t779,
+        t724 + t726 + t722 * t777 - y_h * t780,
     ])
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), = [∂q̇/∂x; M⁻¹ ∂f/∂x] (M is constant). `Err` if a pivot of the elimination of M vanishes.
@@ -3635,30 +3703,30 @@ pub fn jacobian_state<T: Real>(
             index: 5,
         });
     }
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
     let t8 = -teeter + T::lit(1.0);
     let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
     let t11 = t9 * y_h;
-    let t12 = -(x_h * t7) - z_h * t6;
+    let t12 = -(x_h * t6) - z_h * t7;
     let t13 = T::lit(1.0) / I_beta;
     let t14 = t13 * M_beta;
     let t15 = T::lit(1.0) / m;
     let t16 = M_beta * M_beta;
     let t17 = t15 * Nb;
     let t18 = t17 * t13 * t16;
-    let t19 = t7 * t7;
+    let t19 = t6 * t6;
     let t20 = t3 * Ixz;
     let t21 = t20 * Nb;
-    let t22 = -(t11 * t6) - t21 * M_beta * y_h * t7;
-    let t23 = -(t14 * y_h * t6 * t8) - t20 * t13 * M_beta * y_h * t7 * t8;
+    let t22 = -(t11 * t7) - t21 * M_beta * y_h * t6;
+    let t23 = -(t14 * y_h * t7 * t8) - t20 * t13 * M_beta * y_h * t6 * t8;
     let t24 = t3 * Nb;
     let t25 = T::lit(1.0) / Iyy;
     let t26 = t25 * t13 * M_beta * t8;
     let t27 = T::lit(1.0) / t4;
     let t28 = t27 * t22;
-    let t29 = t26 * t10 * t12 - t18 * (t6 * t6) * t8 - t18 * t19 * t8
+    let t29 = t26 * t10 * t12 - t18 * (t7 * t7) * t8 - t18 * t19 * t8
         - t24 * t13 * t16 * (y_h * y_h) * t19 * t8 - t28 * t23 + T::lit(1.0);
     let t30 = t29.abs();
     if !T::positive(t30) {
@@ -3683,17 +3751,17 @@ pub fn jacobian_state<T: Real>(
         });
     }
     let t41 = Nb * R * epsilon * M_beta;
-    let t42 = t32 * t7 + t33 * t7;
-    let t43 = T::lit(0.5) * (t41 * t6 + t21 * R * epsilon * M_beta * t7);
+    let t42 = t32 * t6 + t33 * t6;
+    let t43 = T::lit(0.5) * (t41 * t7 + t21 * R * epsilon * M_beta * t6);
     let t44 = t24 * R;
-    let t45 = t35 * (t32 * t6 + t33 * t6) + t20 * t35 * t42;
+    let t45 = t35 * (t32 * t7 + t33 * t7) + t20 * t35 * t42;
     let t46 = t27 * t43;
     let t47 = T::lit(0.5) * (t44 * t13 * epsilon * t16 * y_h * t19 * t8) - t46 * t23;
-    let t48 = t24 * t35 * M_beta * y_h * t7 * t42 - t28 * t45;
+    let t48 = t24 * t35 * M_beta * y_h * t6 * t42 - t28 * t45;
     let t49 = t37 * t37;
     let t50 = T::lit(1.0) / t39;
     let t51 = T::lit(0.5)
-        * (t38 * t49 * t47 * t48 * t50 - t44 * t35 * epsilon * M_beta * t7 * t42)
+        * (t38 * t49 * t47 * t48 * t50 - t44 * t35 * epsilon * M_beta * t6 * t42)
         - t46 * t45 - t37 * t47 * t48 + T::lit(1.0);
     let t52 = t51.abs();
     if !T::positive(t52) {
@@ -3718,5672 +3786,5747 @@ pub fn jacobian_state<T: Real>(
     let t67 = t65 * t57;
     let t68 = t53 * t58;
     let t69 = t67 - t68;
-    let t70 = u_2 * t53;
-    let t71 = u_2 * t54;
-    let t72 = theta.tan();
-    let t73 = q_2 * t58;
-    let t74 = r * t57;
-    let t75 = t73 + t74;
-    let t76 = q_2 * t57 - r * t58;
-    let t77 = p * Ixx;
-    let t78 = r * Ixz;
-    let t79 = q_2 * Iyy;
-    let t80 = r * Izz;
-    let t81 = p * Ixz;
-    let t82 = q_2 * z_h;
-    let t83 = r * y_h;
-    let t84 = r * x_h;
-    let t85 = p * z_h;
-    let t86 = q_2 * x_h;
-    let t87 = u_2 + t82 - t83;
-    let t88 = v + t84;
-    let t89 = t88 - t85;
-    let t90 = w + p * y_h;
-    let t91 = t90 - t86;
-    let t92 = t7 * t87 + t6 * t91;
-    let t93 = t7 * t91 - t6 * t87;
-    let t94 = T::lit(1.0) / R;
-    let t95 = t94 * t31;
-    let t96 = p * t7 + r * t6;
-    let t97 = g * t55;
-    let t98 = R * R;
-    let t99 = t98 * t98;
-    let t100 = rho * t99;
-    let t101 = t100 * a * chord * t13;
-    let t102 = t32 * t13;
-    let t103 = R * t98;
-    let t104 = rho * t103;
-    let t105 = t104 * t31;
-    let t106 = t105 * a * chord * t13;
-    let t107 = t106 * epsilon;
-    let t108 = t107 * t92;
-    let t109 = t108 * theta0;
-    let t110 = q_2 * rho;
-    let t111 = t110 * t99;
-    let t112 = t111 * t31 * a * chord * t13;
-    let t113 = t100 * t31 * a * chord * t13;
-    let t114 = t113 * t96;
-    let t115 = t101 * B1s;
-    let t116 = t101 * A1s;
-    let t117 = t101 * theta_t;
-    let t118 = t101 * theta0;
-    let t119 = t94 * t94;
-    let t120 = t89 * t89;
-    let t121 = t119 * t32;
-    let t122 = rho * t98 * t32;
-    let t123 = t122 * a * chord * t13;
-    let t124 = t123 * t120;
-    let t125 = t124 * A1s;
-    let t126 = t123 * theta_t;
-    let t127 = t124 * theta0;
-    let t128 = t104 * t32 * a * chord * t13;
-    let t129 = t128 * t92;
-    let t130 = t129 * t96;
-    let t131 = t106 * t92;
-    let t132 = t131 * B1s;
-    let t133 = t106 * theta_t;
-    let t134 = t133 * t92;
-    let t135 = t131 * theta0;
-    let t136 = t92 * t92;
-    let t137 = t123 * t136;
-    let t138 = t137 * B1s;
-    let t139 = t126 * t136;
-    let t140 = t137 * theta0;
-    let t141 = t113 * epsilon;
-    let t142 = t101 * epsilon;
-    let t143 = t142 * theta0;
-    let t144 = t123 * epsilon;
-    let t145 = t144 * t120;
-    let t146 = t145 * theta0;
-    let t147 = t108 * B1s;
-    let t148 = t107 * theta_t;
-    let t149 = t144 * t136;
-    let t150 = t149 * theta0;
-    let t151 = epsilon * epsilon;
-    let t152 = t123 * t151;
-    let t153 = t152 * t120;
-    let t154 = t152 * t136;
-    let t155 = epsilon * t151;
-    let t156 = t106 * t155;
-    let t157 = t156 * t92;
-    let t158 = t151 * t151;
-    let t159 = t112 * t158;
-    let t160 = t113 * t158;
-    let t161 = t101 * t158;
-    let t162 = t106 * t158 * theta_t;
-    let t163 = t113 * a0_dot;
-    let t164 = t101 * K1;
-    let t165 = t164 * a0;
-    let t166 = t164 * b1;
-    let t167 = t164 * a1;
-    let t168 = t123 * K1;
-    let t169 = t168 * a0;
-    let t170 = t169 * t136;
-    let t171 = t168 * b1;
-    let t172 = t171 * t136;
-    let t173 = t168 * a1;
-    let t174 = t141 * a0_dot;
-    let t175 = t142 * K1;
-    let t176 = t175 * a0;
-    let t177 = t144 * K1;
-    let t178 = t177 * a0;
-    let t179 = t178 * t136;
-    let t180 = t177 * b1;
-    let t181 = t113 * t151;
-    let t182 = t181 * a0_dot;
-    let t183 = t152 * K1;
-    let t184 = t183 * b1;
-    let t185 = t183 * a1;
-    let t186 = t123 * b1;
-    let t187 = t186 * t120;
-    let t188 = t123 * a1;
-    let t189 = t128 * a0_dot;
-    let t190 = t189 * t92;
-    let t191 = t106 * a0;
-    let t192 = t191 * t92;
-    let t193 = t188 * t136;
-    let t194 = t169 * t120;
-    let t195 = t173 * t120;
-    let t196 = t106 * K1;
-    let t197 = t196 * a0;
-    let t198 = t197 * t92;
-    let t199 = t196 * b1;
-    let t200 = t199 * t92;
-    let t201 = t144 * b1;
-    let t202 = t128 * epsilon;
-    let t203 = t202 * a0_dot;
-    let t204 = t203 * t92;
-    let t205 = t107 * a0;
-    let t206 = t205 * t92;
-    let t207 = t107 * a1;
-    let t208 = t207 * t92;
-    let t209 = t144 * a1;
-    let t210 = t178 * t120;
-    let t211 = t177 * a1;
-    let t212 = t107 * K1;
-    let t213 = t212 * a0;
-    let t214 = t213 * t92;
-    let t215 = t212 * b1;
-    let t216 = t215 * t92;
-    let t217 = t152 * b1;
-    let t218 = t152 * a1;
-    let t219 = t128 * t151;
-    let t220 = t219 * a0_dot;
-    let t221 = t128 * t155;
-    let t222 = t221 * a0_dot;
-    let t223 = t156 * a0;
-    let t224 = t156 * K1;
-    let t225 = t224 * a0;
-    let t226 = t128 * b1_dot;
-    let t227 = t226 * t92;
-    let t228 = t202 * b1_dot;
-    let t229 = t228 * t92;
-    let t230 = t219 * b1_dot;
-    let t231 = t230 * t92;
-    let t232 = t106 * t151;
-    let t233 = t232 * a1;
-    let t234 = t233 * t92;
-    let t235 = t107 * t89;
-    let t236 = t235 * A1s;
-    let t237 = t110 * t103 * t32 * a * chord * t13;
-    let t238 = t237 * t89;
-    let t239 = t106 * t89;
-    let t240 = t239 * A1s;
-    let t241 = t196 * a1;
-    let t242 = t241 * t89;
-    let t243 = t107 * b1;
-    let t244 = t243 * t89;
-    let t245 = t212 * a1;
-    let t246 = t245 * t89;
-    let t247 = t232 * b1;
-    let t248 = t247 * t89;
-    let t249 = t128 * a1_dot;
-    let t250 = t249 * t89;
-    let t251 = t202 * a1_dot;
-    let t252 = t251 * t89;
-    let t253 = t219 * a1_dot;
-    let t254 = t253 * t89;
-    let t255 = t101 * b1;
-    let t256 = t142 * b1;
-    let t257 = t101 * t151;
-    let t258 = t257 * b1;
-    let t259 = t113 * a1_dot;
-    let t260 = t141 * a1_dot;
-    let t261 = t181 * a1_dot;
-    let t262 = t144 * t89;
-    let t263 = t262 * t92;
-    let t264 = t133 * t89;
-    let t265 = t239 * theta0;
-    let t266 = t123 * t89;
-    let t267 = t266 * t92;
-    let t268 = t267 * B1s;
-    let t269 = t235 * theta0;
-    let t270 = t152 * t89;
-    let t271 = t270 * t92;
-    let t272 = t156 * t89;
-    let t273 = t188 * t89;
-    let t274 = t273 * t92;
-    let t275 = t209 * t89;
-    let t276 = t218 * t89;
-    let t277 = t180 * t89;
-    let t278 = t189 * t89;
-    let t279 = t197 * t89;
-    let t280 = t171 * t89;
-    let t281 = t280 * t92;
-    let t282 = t203 * t89;
-    let t283 = t213 * t89;
-    let t284 = t184 * t89;
-    let t285 = t113 * b1_dot;
-    let t286 = t141 * b1_dot;
-    let t287 = t181 * b1_dot;
-    let t288 = t101 * a1;
-    let t289 = t142 * a1;
-    let t290 = t257 * a1;
-    let t291 = t267 * A1s;
-    let t292 = t186 * t89;
-    let t293 = t292 * t92;
-    let t294 = t201 * t89;
-    let t295 = t217 * t89;
-    let t296 = t211 * t89;
-    let t297 = t191 * t89;
-    let t298 = t173 * t89;
-    let t299 = t298 * t92;
-    let t300 = t205 * t89;
-    let t301 = t185 * t89;
-    let t302 = t152 * theta_t;
-    let t303 = t302 * t120;
-    let t304 = t219 * t92;
-    let t305 = t304 * t96;
-    let t306 = t232 * t92;
-    let t307 = t306 * B1s;
-    let t308 = t302 * t136;
-    let t309 = t101 * t155;
-    let t310 = t309 * theta0;
-    let t311 = t161 * theta_t;
-    let t312 = t232 * K1;
-    let t313 = t312 * b1;
-    let t314 = t313 * t92;
-    let t315 = t113 * t155;
-    let t316 = t315 * a0_dot;
-    let t317 = t309 * K1;
-    let t318 = t317 * a0;
-    let t319 = t237 * t151;
-    let t320 = t319 * t89;
-    let t321 = t232 * t89;
-    let t322 = t321 * A1s;
-    let t323 = t312 * a1;
-    let t324 = t323 * t89;
-    let t325 = T::lit(0.25) * (t101 - t257);
-    let t326 = t117 + t126 * t120;
-    let t327 = T::lit(0.125)
-        * (t326 + t130 + t139 + t227 + t231 + t238 + t250 + t254 - t303 - t305 - t308
-            - t311 - t320);
-    let t328 = t132 + t146 + t150 + t170 + t194 + t229 + t234 + t240 + t244 + t252 + t314
-        + t324 - t127 - t140;
-    let t329 = T::lit(1.0) / rho;
-    let t330 = t119 * t119;
-    let t331 = T::lit(1.0) / T::PI();
-    let t332 = t329 * Nb;
-    let t333 = t332 * (t94 * t330) * I_beta * t331;
-    let t334 = t333
-        * (t327 - T::lit(0.16666666666666666) * (t163 + t165 + t310 - t118 - t318)
+    let t70 = T::lit(1.0) / R_t;
+    let t71 = T::lit(1.0) / Omega_t;
+    let t72 = t70 * t71;
+    let t73 = t72 * (z_t * p - v - x_t * r);
+    let t74 = u_2 + z_t * q_2;
+    let t75 = w - x_t * q_2;
+    let t76 = t70 * t70 * (t71 * t71);
+    let t77 = t76 * (t74 * t74 + t75 * t75);
+    let t78 = theta_tr * (T::lit(0.5) * t77 + T::lit(0.3333333333333333));
+    let t79 = T::lit(0.5) * t73 + t78;
+    let t80 = sigma_t * sigma_t;
+    let t81 = a_t * a_t;
+    let t82 = T::lit(0.25) * (t80 * t81 * (t79 * t79)) + T::lit(0.0000000001);
+    let t83 = (T::lit(0.5) * t82.sqrt()).sqrt();
+    let t84 = t73 - t83;
+    let t85 = T::lit(0.5) * t84 + t78;
+    let t86 = t84 * t84;
+    let t87 = (t77 + t86).sqrt();
+    let t88 = sigma_t * a_t;
+    let t89 = t88 * t85;
+    let t90 = T::lit(0.25) * (t89 / t87) - t83;
+    let t91 = t87 * t87;
+    let t92 = t87 * t91;
+    let t93 = t88 * t84;
+    let t94 = t93 * t85;
+    let t95 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t87) - T::lit(0.25) * (t94 / t92) + T::lit(1.0));
+    let t96 = t90 * t95;
+    let t97 = t84 - t96;
+    let t98 = t83 + t96;
+    let t99 = t78 - T::lit(0.5) * (t98 - t73);
+    let t100 = t97 * t97;
+    let t101 = (t77 + t100).sqrt();
+    let t102 = t88 * t99;
+    let t103 = T::lit(0.25) * (t102 / t101) - t83 - t96;
+    let t104 = t101 * t101;
+    let t105 = t101 * t104;
+    let t106 = t88 * t97;
+    let t107 = t106 * t99;
+    let t108 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t101) - T::lit(0.25) * (t107 / t105) + T::lit(1.0));
+    let t109 = t103 * t108;
+    let t110 = t97 - t109;
+    let t111 = t98 + t109;
+    let t112 = t78 - T::lit(0.5) * (t111 - t73);
+    let t113 = t110 * t110;
+    let t114 = (t77 + t113).sqrt();
+    let t115 = t88 * t112;
+    let t116 = T::lit(0.25) * (t115 / t114) - t83 - t96 - t109;
+    let t117 = t114 * t114;
+    let t118 = t114 * t117;
+    let t119 = t88 * t110;
+    let t120 = t119 * t112;
+    let t121 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t114) - T::lit(0.25) * (t120 / t118) + T::lit(1.0));
+    let t122 = t116 * t121;
+    let t123 = t110 - t122;
+    let t124 = t111 + t122;
+    let t125 = t78 - T::lit(0.5) * (t124 - t73);
+    let t126 = t123 * t123;
+    let t127 = (t77 + t126).sqrt();
+    let t128 = t88 * t125;
+    let t129 = T::lit(0.25) * (t128 / t127) - t83 - t96 - t109 - t122;
+    let t130 = t127 * t127;
+    let t131 = t127 * t130;
+    let t132 = t88 * t123;
+    let t133 = t132 * t125;
+    let t134 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t127) - T::lit(0.25) * (t133 / t131) + T::lit(1.0));
+    let t135 = t129 * t134;
+    let t136 = t123 - t135;
+    let t137 = t124 + t135;
+    let t138 = t78 - T::lit(0.5) * (t137 - t73);
+    let t139 = t136 * t136;
+    let t140 = (t77 + t139).sqrt();
+    let t141 = t88 * t138;
+    let t142 = T::lit(0.25) * (t141 / t140) - t83 - t96 - t109 - t122 - t135;
+    let t143 = t140 * t140;
+    let t144 = t140 * t143;
+    let t145 = t88 * t136;
+    let t146 = t145 * t138;
+    let t147 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t140) - T::lit(0.25) * (t146 / t144) + T::lit(1.0));
+    let t148 = t142 * t147;
+    let t149 = t136 - t148;
+    let t150 = t137 + t148;
+    let t151 = t78 - T::lit(0.5) * (t150 - t73);
+    let t152 = t149 * t149;
+    let t153 = (t77 + t152).sqrt();
+    let t154 = t88 * t151;
+    let t155 = T::lit(0.25) * (t154 / t153) - t83 - t96 - t109 - t122 - t135 - t148;
+    let t156 = t153 * t153;
+    let t157 = t153 * t156;
+    let t158 = t88 * t149;
+    let t159 = t158 * t151;
+    let t160 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t153) - T::lit(0.25) * (t159 / t157) + T::lit(1.0));
+    let t161 = t155 * t160;
+    let t162 = t149 - t161;
+    let t163 = t150 + t161;
+    let t164 = t78 - T::lit(0.5) * (t163 - t73);
+    let t165 = t162 * t162;
+    let t166 = (t77 + t165).sqrt();
+    let t167 = t88 * t164;
+    let t168 = T::lit(0.25) * (t167 / t166) - t83 - t96 - t109 - t122 - t135 - t148
+        - t161;
+    let t169 = t166 * t166;
+    let t170 = t166 * t169;
+    let t171 = t88 * t162;
+    let t172 = t171 * t164;
+    let t173 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t166) - T::lit(0.25) * (t172 / t170) + T::lit(1.0));
+    let t174 = t168 * t173;
+    let t175 = t162 - t174;
+    let t176 = t78 - T::lit(0.5) * (t163 + t174 - t73);
+    let t177 = t175 * t175;
+    let t178 = (t77 + t177).sqrt();
+    let t179 = t88 * t176;
+    let t180 = t178 * t178;
+    let t181 = t178 * t180;
+    let t182 = t88 * t175;
+    let t183 = t182 * t176;
+    let t184 = u_2 * t53;
+    let t185 = u_2 * t54;
+    let t186 = q_2 * t58;
+    let t187 = r * t57;
+    let t188 = t186 + t187;
+    let t189 = theta.tan();
+    let t190 = q_2 * t57 - r * t58;
+    let t191 = u_2 * u_2;
+    let t192 = v * v;
+    let t193 = w * w;
+    let t194 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t195 = u_2 + z_vf * q_2;
+    let t196 = v + x_vf * r - z_vf * p;
+    let t197 = R * R;
+    let t198 = rho * (t197 * t197);
+    let t199 = t198 * a * chord * t13;
+    let t200 = t32 * t13;
+    let t201 = z_h * q_2;
+    let t202 = y_h * r;
+    let t203 = t201 - t202;
+    let t204 = x_h * r;
+    let t205 = z_h * p;
+    let t206 = y_h * p;
+    let t207 = x_h * q_2;
+    let t208 = t206 - t207;
+    let t209 = v + t204 - t205;
+    let t210 = Ixx * p;
+    let t211 = Ixz * r;
+    let t212 = Iyy * q_2;
+    let t213 = Izz * r;
+    let t214 = Ixz * p;
+    let t215 = p * t6 + r * t7;
+    let t216 = u_2 * t6;
+    let t217 = w * t7;
+    let t218 = t6 * t203 + t7 * t208 + t216 + t217;
+    let t219 = t6 * t208 + w * t6 - t7 * t203 - u_2 * t7;
+    let t220 = g * t55;
+    let t221 = T::lit(1.0) / R;
+    let t222 = t221 * t31;
+    let t223 = rho * (R * t197);
+    let t224 = t223 * t31;
+    let t225 = t224 * a * chord * t13;
+    let t226 = t225 * epsilon;
+    let t227 = t226 * theta0;
+    let t228 = t227 * t218;
+    let t229 = t198 * t31 * a * chord * t13;
+    let t230 = t229 * q_2;
+    let t231 = t229 * t215;
+    let t232 = t199 * B1s;
+    let t233 = t199 * A1s;
+    let t234 = t199 * theta_t;
+    let t235 = t199 * theta0;
+    let t236 = t221 * t221;
+    let t237 = t209 * t209;
+    let t238 = t236 * t32;
+    let t239 = rho * t197 * t32;
+    let t240 = t239 * a * chord * t13;
+    let t241 = t240 * B1s;
+    let t242 = t240 * A1s;
+    let t243 = t242 * t237;
+    let t244 = t240 * theta_t;
+    let t245 = t240 * theta0;
+    let t246 = t245 * t237;
+    let t247 = t223 * t32 * a * chord * t13;
+    let t248 = t247 * t215;
+    let t249 = t248 * t218;
+    let t250 = t225 * B1s;
+    let t251 = t250 * t218;
+    let t252 = t225 * theta_t;
+    let t253 = t252 * t218;
+    let t254 = t225 * theta0;
+    let t255 = t254 * t218;
+    let t256 = t218 * t218;
+    let t257 = t241 * t256;
+    let t258 = t244 * t256;
+    let t259 = t245 * t256;
+    let t260 = t229 * epsilon;
+    let t261 = t199 * epsilon;
+    let t262 = t261 * theta0;
+    let t263 = t240 * epsilon;
+    let t264 = t263 * A1s;
+    let t265 = t263 * theta0;
+    let t266 = t265 * t237;
+    let t267 = t226 * B1s;
+    let t268 = t267 * t218;
+    let t269 = t226 * theta_t;
+    let t270 = t263 * B1s;
+    let t271 = t265 * t256;
+    let t272 = epsilon * epsilon;
+    let t273 = t240 * t272;
+    let t274 = t273 * B1s;
+    let t275 = t273 * A1s;
+    let t276 = epsilon * t272;
+    let t277 = t225 * t276;
+    let t278 = t277 * theta0;
+    let t279 = t272 * t272;
+    let t280 = t229 * t279;
+    let t281 = t199 * t279;
+    let t282 = t225 * t279 * theta_t;
+    let t283 = t229 * a0_dot;
+    let t284 = t199 * K1;
+    let t285 = t284 * a0;
+    let t286 = t284 * b1;
+    let t287 = t284 * a1;
+    let t288 = t240 * K1;
+    let t289 = t288 * a0;
+    let t290 = t289 * t256;
+    let t291 = t288 * b1;
+    let t292 = t291 * t256;
+    let t293 = t288 * a1;
+    let t294 = t260 * a0_dot;
+    let t295 = t261 * K1;
+    let t296 = t295 * a0;
+    let t297 = t263 * K1;
+    let t298 = t297 * a0;
+    let t299 = t298 * t256;
+    let t300 = t297 * b1;
+    let t301 = t229 * t272;
+    let t302 = t301 * a0_dot;
+    let t303 = t273 * K1;
+    let t304 = t303 * b1;
+    let t305 = t303 * a1;
+    let t306 = t240 * b1;
+    let t307 = t306 * t237;
+    let t308 = t240 * a1;
+    let t309 = t247 * a0_dot;
+    let t310 = t309 * t218;
+    let t311 = t225 * a0;
+    let t312 = t311 * t218;
+    let t313 = t308 * t256;
+    let t314 = t289 * t237;
+    let t315 = t293 * t237;
+    let t316 = t225 * K1;
+    let t317 = t316 * a0;
+    let t318 = t317 * t218;
+    let t319 = t316 * b1;
+    let t320 = t319 * t218;
+    let t321 = t263 * b1;
+    let t322 = t247 * epsilon;
+    let t323 = t322 * a0_dot;
+    let t324 = t323 * t218;
+    let t325 = t226 * a0;
+    let t326 = t325 * t218;
+    let t327 = t226 * a1;
+    let t328 = t327 * t218;
+    let t329 = t263 * a1;
+    let t330 = t298 * t237;
+    let t331 = t297 * a1;
+    let t332 = t226 * K1;
+    let t333 = t332 * a0;
+    let t334 = t333 * t218;
+    let t335 = t332 * b1;
+    let t336 = t335 * t218;
+    let t337 = t273 * b1;
+    let t338 = t273 * a1;
+    let t339 = t247 * t272;
+    let t340 = t339 * a0_dot;
+    let t341 = t247 * t276;
+    let t342 = t341 * a0_dot;
+    let t343 = t277 * a0;
+    let t344 = t277 * K1;
+    let t345 = t344 * a0;
+    let t346 = t247 * b1_dot;
+    let t347 = t346 * t218;
+    let t348 = t322 * b1_dot;
+    let t349 = t348 * t218;
+    let t350 = t339 * b1_dot;
+    let t351 = t350 * t218;
+    let t352 = t225 * t272;
+    let t353 = t352 * a1;
+    let t354 = t353 * t218;
+    let t355 = t226 * A1s;
+    let t356 = t355 * t209;
+    let t357 = t247 * q_2;
+    let t358 = t357 * t209;
+    let t359 = t225 * A1s;
+    let t360 = t359 * t209;
+    let t361 = t316 * a1;
+    let t362 = t361 * t209;
+    let t363 = t226 * b1;
+    let t364 = t363 * t209;
+    let t365 = t332 * a1;
+    let t366 = t365 * t209;
+    let t367 = t352 * b1;
+    let t368 = t367 * t209;
+    let t369 = t247 * a1_dot;
+    let t370 = t369 * t209;
+    let t371 = t322 * a1_dot;
+    let t372 = t371 * t209;
+    let t373 = t339 * a1_dot;
+    let t374 = t373 * t209;
+    let t375 = t199 * b1;
+    let t376 = t261 * b1;
+    let t377 = t199 * t272;
+    let t378 = t377 * b1;
+    let t379 = t229 * a1_dot;
+    let t380 = t260 * a1_dot;
+    let t381 = t301 * a1_dot;
+    let t382 = t270 * t209;
+    let t383 = t252 * t209;
+    let t384 = t254 * t209;
+    let t385 = t241 * t209;
+    let t386 = t385 * t218;
+    let t387 = t227 * t209;
+    let t388 = t274 * t209;
+    let t389 = t308 * t209;
+    let t390 = t389 * t218;
+    let t391 = t329 * t209;
+    let t392 = t338 * t209;
+    let t393 = t300 * t209;
+    let t394 = t309 * t209;
+    let t395 = t317 * t209;
+    let t396 = t291 * t209;
+    let t397 = t396 * t218;
+    let t398 = t323 * t209;
+    let t399 = t333 * t209;
+    let t400 = t304 * t209;
+    let t401 = t229 * b1_dot;
+    let t402 = t260 * b1_dot;
+    let t403 = t301 * b1_dot;
+    let t404 = t199 * a1;
+    let t405 = t261 * a1;
+    let t406 = t377 * a1;
+    let t407 = t264 * t209;
+    let t408 = t242 * t209;
+    let t409 = t408 * t218;
+    let t410 = t275 * t209;
+    let t411 = t306 * t209;
+    let t412 = t411 * t218;
+    let t413 = t321 * t209;
+    let t414 = t337 * t209;
+    let t415 = t331 * t209;
+    let t416 = t311 * t209;
+    let t417 = t293 * t209;
+    let t418 = t417 * t218;
+    let t419 = t325 * t209;
+    let t420 = t305 * t209;
+    let t421 = t273 * theta_t;
+    let t422 = t421 * t237;
+    let t423 = t339 * t215;
+    let t424 = t423 * t218;
+    let t425 = t352 * B1s;
+    let t426 = t425 * t218;
+    let t427 = t421 * t256;
+    let t428 = t199 * t276;
+    let t429 = t428 * theta0;
+    let t430 = t281 * theta_t;
+    let t431 = t352 * K1;
+    let t432 = t431 * b1;
+    let t433 = t432 * t218;
+    let t434 = t229 * t276;
+    let t435 = t434 * a0_dot;
+    let t436 = t428 * K1;
+    let t437 = t436 * a0;
+    let t438 = t339 * q_2;
+    let t439 = t438 * t209;
+    let t440 = t352 * A1s;
+    let t441 = t440 * t209;
+    let t442 = t431 * a1;
+    let t443 = t442 * t209;
+    let t444 = T::lit(0.25) * (t199 - t377);
+    let t445 = t234 + t244 * t237;
+    let t446 = T::lit(0.125)
+        * (t445 + t249 + t258 + t347 + t351 + t358 + t370 + t374 - t422 - t424 - t427
+            - t430 - t439);
+    let t447 = t251 + t266 + t271 + t290 + t314 + t349 + t354 + t360 + t364 + t372 + t433
+        + t443 - t246 - t259;
+    let t448 = T::lit(1.0) / rho;
+    let t449 = t236 * t236;
+    let t450 = T::lit(1.0) / T::PI();
+    let t451 = t448 * Nb;
+    let t452 = t451 * (t221 * t449) * I_beta * t450;
+    let t453 = t452
+        * (t446 - T::lit(0.16666666666666666) * (t283 + t285 + t429 - t235 - t437)
             - T::lit(0.25)
-                * (t328 - t174 - t179 - t200 - t208 - t210 - t242 - t248 - t307 - t322)
-            - T::lit(0.08333333333333333) * t316);
-    let t335 = t332 * (t119 * t330) * t31 * I_beta;
-    let t336 = t334 + t335 * t93 * t331 * t325;
-    let t337 = t336 * t336 + T::lit(0.0000000001);
-    let t338 = (T::lit(0.5) * t337.sqrt()).sqrt();
-    let t339 = t95 * t93 - t338;
-    let t340 = t339 * t339;
-    let t341 = t121 * t120 + t121 * t136;
-    let t342 = t333 * t325;
-    let t343 = t334 + t342 * t339;
-    let t344 = (t341 + t340).sqrt();
-    let t345 = T::lit(0.5) * (t343 / t344) - t338;
-    let t346 = t344 * t344;
-    let t347 = t344 * t346;
-    let t348 = t339 * t343;
-    let t349 = T::lit(1.0) / (T::lit(0.5) * (t342 / t344 - t348 / t347) + T::lit(1.0));
-    let t350 = t345 * t349;
-    let t351 = t339 - t350;
-    let t352 = t351 * t351;
-    let t353 = t342 * t351;
-    let t354 = t334 + t353;
-    let t355 = (t341 + t352).sqrt();
-    let t356 = T::lit(0.5) * (t354 / t355) - t338 - t350;
-    let t357 = t355 * t355;
-    let t358 = t355 * t357;
-    let t359 = t351 * t354;
-    let t360 = T::lit(1.0) / (T::lit(0.5) * (t342 / t355 - t359 / t358) + T::lit(1.0));
-    let t361 = t356 * t360;
-    let t362 = t351 - t361;
-    let t363 = t362 * t362;
-    let t364 = t342 * t362;
-    let t365 = t334 + t364;
-    let t366 = (t341 + t363).sqrt();
-    let t367 = T::lit(0.5) * (t365 / t366) - t338 - t350 - t361;
-    let t368 = t366 * t366;
-    let t369 = t366 * t368;
-    let t370 = t362 * t365;
-    let t371 = T::lit(1.0) / (T::lit(0.5) * (t342 / t366 - t370 / t369) + T::lit(1.0));
-    let t372 = t367 * t371;
-    let t373 = t362 - t372;
-    let t374 = t373 * t373;
-    let t375 = t342 * t373;
-    let t376 = t334 + t375;
-    let t377 = (t341 + t374).sqrt();
-    let t378 = T::lit(0.5) * (t376 / t377) - t338 - t350 - t361 - t372;
-    let t379 = t377 * t377;
-    let t380 = t377 * t379;
-    let t381 = t373 * t376;
-    let t382 = T::lit(1.0) / (T::lit(0.5) * (t342 / t377 - t381 / t380) + T::lit(1.0));
-    let t383 = t378 * t382;
-    let t384 = t373 - t383;
-    let t385 = t384 * t384;
-    let t386 = t342 * t384;
-    let t387 = t334 + t386;
-    let t388 = (t341 + t385).sqrt();
-    let t389 = T::lit(0.5) * (t387 / t388) - t338 - t350 - t361 - t372 - t383;
-    let t390 = t388 * t388;
-    let t391 = t388 * t390;
-    let t392 = t384 * t387;
-    let t393 = T::lit(1.0) / (T::lit(0.5) * (t342 / t388 - t392 / t391) + T::lit(1.0));
-    let t394 = t389 * t393;
-    let t395 = t384 - t394;
-    let t396 = t395 * t395;
-    let t397 = t342 * t395;
-    let t398 = t334 + t397;
-    let t399 = (t341 + t396).sqrt();
-    let t400 = T::lit(0.5) * (t398 / t399) - t338 - t350 - t361 - t372 - t383 - t394;
-    let t401 = t399 * t399;
-    let t402 = t399 * t401;
-    let t403 = t395 * t398;
-    let t404 = T::lit(1.0) / (T::lit(0.5) * (t342 / t399 - t403 / t402) + T::lit(1.0));
-    let t405 = t400 * t404;
-    let t406 = t395 - t405;
-    let t407 = t406 * t406;
-    let t408 = t342 * t406;
-    let t409 = t334 + t408;
-    let t410 = (t341 + t407).sqrt();
-    let t411 = T::lit(0.5) * (t409 / t410) - t338 - t350 - t361 - t372 - t383 - t394
-        - t405;
-    let t412 = t410 * t410;
-    let t413 = t410 * t412;
-    let t414 = t406 * t409;
-    let t415 = T::lit(1.0) / (T::lit(0.5) * (t342 / t410 - t414 / t413) + T::lit(1.0));
-    let t416 = t411 * t415;
-    let t417 = t406 - t416;
-    let t418 = t417 * t417;
-    let t419 = t342 * t417;
-    let t420 = t334 + t419;
-    let t421 = (t341 + t418).sqrt();
-    let t422 = T::lit(0.5) * (t420 / t421) - t338 - t350 - t361 - t372 - t383 - t394
-        - t405 - t416;
-    let t423 = t421 * t421;
-    let t424 = t421 * t423;
-    let t425 = t417 * t420;
-    let t426 = T::lit(1.0) / (T::lit(0.5) * (t342 / t421 - t425 / t424) + T::lit(1.0));
-    let t427 = t417 - t422 * t426;
-    let t428 = t101 * t427;
-    let t429 = t131 * t427;
-    let t430 = t142 * t427;
-    let t431 = t239 * t427;
-    let t432 = t257 * t427;
-    let t433 = u_2 * u_2;
-    let t434 = v * v;
-    let t435 = w * w;
-    let t436 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t437 = u_2 + q_2 * z_vf;
-    let t438 = v + r * x_vf - p * z_vf;
-    let t439 = u_2 + q_2 * z_t;
-    let t440 = v + r * x_t - p * z_t;
-    let t441 = w - q_2 * x_t;
-    let t442 = T::lit(1.0) / R_t;
-    let t443 = T::lit(1.0) / Omega_t;
-    let t444 = t442 * t443;
-    let t445 = t442 * t442 * (t443 * t443);
-    let t446 = t445 * (t439 * t439) + t445 * (t441 * t441);
-    let t447 = sigma_t * a_t;
-    let t448 = t444 * sigma_t * a_t;
-    let t449 = T::lit(0.5)
-        * (t447 * (T::lit(0.5) * t446 + T::lit(0.3333333333333333)) * theta_tr);
-    let t450 = t449 - T::lit(0.25) * (t448 * t440);
-    let t451 = t450 * t450 + T::lit(0.0000000001);
-    let t452 = (T::lit(0.5) * t451.sqrt()).sqrt();
-    let t453 = -(t444 * t440) - t452;
-    let t454 = t453 * t453;
-    let t455 = t447 * t453;
-    let t456 = t449 + T::lit(0.25) * t455;
-    let t457 = (t446 + t454).sqrt();
-    let t458 = T::lit(0.5) * (t456 / t457) - t452;
-    let t459 = t457 * t457;
-    let t460 = t457 * t459;
-    let t461 = t453 * t456;
-    let t462 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t457) - T::lit(0.5) * (t461 / t460) + T::lit(1.0));
-    let t463 = t458 * t462;
-    let t464 = t453 - t463;
-    let t465 = t464 * t464;
-    let t466 = t447 * t464;
-    let t467 = t449 + T::lit(0.25) * t466;
-    let t468 = (t446 + t465).sqrt();
-    let t469 = T::lit(0.5) * (t467 / t468) - t452 - t463;
-    let t470 = t468 * t468;
-    let t471 = t468 * t470;
-    let t472 = t464 * t467;
-    let t473 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t468) - T::lit(0.5) * (t472 / t471) + T::lit(1.0));
-    let t474 = t469 * t473;
-    let t475 = t464 - t474;
-    let t476 = t475 * t475;
-    let t477 = t447 * t475;
-    let t478 = t449 + T::lit(0.25) * t477;
-    let t479 = (t446 + t476).sqrt();
-    let t480 = T::lit(0.5) * (t478 / t479) - t452 - t463 - t474;
-    let t481 = t479 * t479;
-    let t482 = t479 * t481;
-    let t483 = t475 * t478;
-    let t484 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t479) - T::lit(0.5) * (t483 / t482) + T::lit(1.0));
-    let t485 = t480 * t484;
-    let t486 = t475 - t485;
-    let t487 = t486 * t486;
-    let t488 = t447 * t486;
-    let t489 = t449 + T::lit(0.25) * t488;
-    let t490 = (t446 + t487).sqrt();
-    let t491 = T::lit(0.5) * (t489 / t490) - t452 - t463 - t474 - t485;
-    let t492 = t490 * t490;
-    let t493 = t490 * t492;
-    let t494 = t486 * t489;
-    let t495 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t490) - T::lit(0.5) * (t494 / t493) + T::lit(1.0));
-    let t496 = t491 * t495;
-    let t497 = t486 - t496;
-    let t498 = t497 * t497;
-    let t499 = t447 * t497;
-    let t500 = t449 + T::lit(0.25) * t499;
-    let t501 = (t446 + t498).sqrt();
-    let t502 = T::lit(0.5) * (t500 / t501) - t452 - t463 - t474 - t485 - t496;
-    let t503 = t501 * t501;
-    let t504 = t501 * t503;
-    let t505 = t497 * t500;
-    let t506 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t501) - T::lit(0.5) * (t505 / t504) + T::lit(1.0));
-    let t507 = t502 * t506;
-    let t508 = t497 - t507;
-    let t509 = t508 * t508;
-    let t510 = t447 * t508;
-    let t511 = t449 + T::lit(0.25) * t510;
-    let t512 = (t446 + t509).sqrt();
-    let t513 = T::lit(0.5) * (t511 / t512) - t452 - t463 - t474 - t485 - t496 - t507;
-    let t514 = t512 * t512;
-    let t515 = t512 * t514;
-    let t516 = t508 * t511;
-    let t517 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t512) - T::lit(0.5) * (t516 / t515) + T::lit(1.0));
-    let t518 = t513 * t517;
-    let t519 = t508 - t518;
-    let t520 = t519 * t519;
-    let t521 = t447 * t519;
-    let t522 = t449 + T::lit(0.25) * t521;
-    let t523 = (t446 + t520).sqrt();
-    let t524 = T::lit(0.5) * (t522 / t523) - t452 - t463 - t474 - t485 - t496 - t507
-        - t518;
-    let t525 = t523 * t523;
-    let t526 = t523 * t525;
-    let t527 = t519 * t522;
-    let t528 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t523) - T::lit(0.5) * (t527 / t526) + T::lit(1.0));
-    let t529 = t524 * t528;
-    let t530 = t519 - t529;
-    let t531 = t530 * t530;
-    let t532 = t447 * t530;
-    let t533 = t449 + T::lit(0.25) * t532;
-    let t534 = (t446 + t531).sqrt();
-    let t535 = t534 * t534;
-    let t536 = t534 * t535;
-    let t537 = t530 * t533;
-    let t538 = m * g;
-    let t539 = g * t56;
-    let t540 = t168 * t136;
-    let t541 = t177 * t136;
-    let t542 = t168 * t120;
-    let t543 = t177 * t120;
-    let t544 = t113 * K1;
-    let t545 = t544 * t96;
-    let t546 = t112 * t155;
-    let t547 = t315 * K1;
-    let t548 = t544 * b1_dot;
-    let t549 = t141 * K1;
-    let t550 = t549 * b1_dot;
-    let t551 = t128 * K1;
-    let t552 = t551 * a0_dot;
-    let t553 = t552 * t92;
-    let t554 = t202 * K1;
-    let t555 = t554 * a0_dot;
-    let t556 = t555 * t92;
-    let t557 = t219 * K1;
-    let t558 = t557 * a0_dot;
-    let t559 = t232 * a0;
-    let t560 = t156 * theta_t;
-    let t561 = t312 * a0;
-    let t562 = T::lit(0.16666666666666666) * (t317 - t164);
-    let t563 = t541 + t543;
-    let t564 = t562 + T::lit(0.25) * (t563 - t540 - t542);
-    let t565 = t333 * t564;
-    let t566 = T::lit(1.0) / t337;
-    let t567 = t333 * t336 * t566 * t338;
-    let t568 = t567 * t564;
-    let t569 = t329 * t329 * (Nb * Nb) * (t119 * (t330 * t330)) * (I_beta * I_beta)
-        * (t331 * t331) * t325 * t336 * t566 * t338;
-    let t570 = t565 - T::lit(0.5) * (t569 * t564);
-    let t571 = t567 * t339;
-    let t572 = t571 * t343;
-    let t573 = t569 * t339;
-    let t574 = t567 * t343;
-    let t575 = t344 * (t346 * t346);
-    let t576 = t567 * t340 * t343;
-    let t577 = t349
-        * (T::lit(0.5) * (t570 / t344 - t568) + T::lit(0.25) * (t572 * t564 / t347));
-    let t578 = t345 * (t349 * t349);
-    let t579 = t578
-        * (T::lit(0.25) * (t573 * t564 / t347 + t574 * t564 / t347)
-            - T::lit(0.5) * (t339 * t570 / t347) - T::lit(0.75) * (t576 * t564 / t575));
-    let t580 = T::lit(0.5) * t568;
-    let t581 = t579 - t580 - t577;
-    let t582 = t565 + t342 * t581;
-    let t583 = t355 * (t357 * t357);
-    let t584 = t352 * t354;
-    let t585 = t360
-        * (t579 - T::lit(0.5) * (t568 + t359 * t581 / t358 - t582 / t355) - t577);
-    let t586 = t356 * (t360 * t360);
-    let t587 = t579
-        + t586
-            * (T::lit(1.5) * (t584 * t581 / t583)
-                - T::lit(0.5)
-                    * (t353 * t581 / t358 + t354 * t581 / t358 + t351 * t582 / t358));
-    let t588 = t587 - t580 - t577 - t585;
-    let t589 = t565 + t342 * t588;
-    let t590 = t366 * (t368 * t368);
-    let t591 = t363 * t365;
-    let t592 = t371
-        * (t587 - T::lit(0.5) * (t568 + t370 * t588 / t369 - t589 / t366) - t577 - t585);
-    let t593 = t367 * (t371 * t371);
-    let t594 = t587
-        + t593
-            * (T::lit(1.5) * (t591 * t588 / t590)
-                - T::lit(0.5)
-                    * (t364 * t588 / t369 + t365 * t588 / t369 + t362 * t589 / t369));
-    let t595 = t594 - t580 - t577 - t585 - t592;
-    let t596 = t565 + t342 * t595;
-    let t597 = t377 * (t379 * t379);
-    let t598 = t374 * t376;
-    let t599 = t382
-        * (t594 - T::lit(0.5) * (t568 + t381 * t595 / t380 - t596 / t377) - t577 - t585
-            - t592);
-    let t600 = t378 * (t382 * t382);
-    let t601 = t594
-        + t600
-            * (T::lit(1.5) * (t598 * t595 / t597)
-                - T::lit(0.5)
-                    * (t375 * t595 / t380 + t376 * t595 / t380 + t373 * t596 / t380));
-    let t602 = t601 - t580 - t577 - t585 - t592 - t599;
-    let t603 = t565 + t342 * t602;
-    let t604 = t388 * (t390 * t390);
-    let t605 = t385 * t387;
-    let t606 = t393
-        * (t601 - T::lit(0.5) * (t568 + t392 * t602 / t391 - t603 / t388) - t577 - t585
-            - t592 - t599);
-    let t607 = t389 * (t393 * t393);
-    let t608 = t601
+                * (t447 - t294 - t299 - t320 - t328 - t330 - t362 - t368 - t426 - t441)
+            - T::lit(0.08333333333333333) * t435);
+    let t454 = t451 * (t236 * t449) * t31 * I_beta;
+    let t455 = t454 * t450;
+    let t456 = t453 + t455 * t219 * t444;
+    let t457 = t456 * t456 + T::lit(0.0000000001);
+    let t458 = (T::lit(0.5) * t457.sqrt()).sqrt();
+    let t459 = t222 * t219 - t458;
+    let t460 = t459 * t459;
+    let t461 = t238 * t237 + t238 * t256;
+    let t462 = t452 * t444;
+    let t463 = t453 + t462 * t459;
+    let t464 = (t461 + t460).sqrt();
+    let t465 = T::lit(0.5) * (t463 / t464) - t458;
+    let t466 = t464 * t464;
+    let t467 = t464 * t466;
+    let t468 = t459 * t463;
+    let t469 = T::lit(1.0) / (T::lit(0.5) * (t462 / t464 - t468 / t467) + T::lit(1.0));
+    let t470 = t465 * t469;
+    let t471 = t459 - t470;
+    let t472 = t471 * t471;
+    let t473 = t462 * t471;
+    let t474 = t453 + t473;
+    let t475 = (t461 + t472).sqrt();
+    let t476 = T::lit(0.5) * (t474 / t475) - t458 - t470;
+    let t477 = t475 * t475;
+    let t478 = t475 * t477;
+    let t479 = t471 * t474;
+    let t480 = T::lit(1.0) / (T::lit(0.5) * (t462 / t475 - t479 / t478) + T::lit(1.0));
+    let t481 = t476 * t480;
+    let t482 = t471 - t481;
+    let t483 = t482 * t482;
+    let t484 = t462 * t482;
+    let t485 = t453 + t484;
+    let t486 = (t461 + t483).sqrt();
+    let t487 = T::lit(0.5) * (t485 / t486) - t458 - t470 - t481;
+    let t488 = t486 * t486;
+    let t489 = t486 * t488;
+    let t490 = t482 * t485;
+    let t491 = T::lit(1.0) / (T::lit(0.5) * (t462 / t486 - t490 / t489) + T::lit(1.0));
+    let t492 = t487 * t491;
+    let t493 = t482 - t492;
+    let t494 = t493 * t493;
+    let t495 = t462 * t493;
+    let t496 = t453 + t495;
+    let t497 = (t461 + t494).sqrt();
+    let t498 = T::lit(0.5) * (t496 / t497) - t458 - t470 - t481 - t492;
+    let t499 = t497 * t497;
+    let t500 = t497 * t499;
+    let t501 = t493 * t496;
+    let t502 = T::lit(1.0) / (T::lit(0.5) * (t462 / t497 - t501 / t500) + T::lit(1.0));
+    let t503 = t498 * t502;
+    let t504 = t493 - t503;
+    let t505 = t504 * t504;
+    let t506 = t462 * t504;
+    let t507 = t453 + t506;
+    let t508 = (t461 + t505).sqrt();
+    let t509 = T::lit(0.5) * (t507 / t508) - t458 - t470 - t481 - t492 - t503;
+    let t510 = t508 * t508;
+    let t511 = t508 * t510;
+    let t512 = t504 * t507;
+    let t513 = T::lit(1.0) / (T::lit(0.5) * (t462 / t508 - t512 / t511) + T::lit(1.0));
+    let t514 = t509 * t513;
+    let t515 = t504 - t514;
+    let t516 = t515 * t515;
+    let t517 = t462 * t515;
+    let t518 = t453 + t517;
+    let t519 = (t461 + t516).sqrt();
+    let t520 = T::lit(0.5) * (t518 / t519) - t458 - t470 - t481 - t492 - t503 - t514;
+    let t521 = t519 * t519;
+    let t522 = t519 * t521;
+    let t523 = t515 * t518;
+    let t524 = T::lit(1.0) / (T::lit(0.5) * (t462 / t519 - t523 / t522) + T::lit(1.0));
+    let t525 = t520 * t524;
+    let t526 = t515 - t525;
+    let t527 = t526 * t526;
+    let t528 = t462 * t526;
+    let t529 = t453 + t528;
+    let t530 = (t461 + t527).sqrt();
+    let t531 = T::lit(0.5) * (t529 / t530) - t458 - t470 - t481 - t492 - t503 - t514
+        - t525;
+    let t532 = t530 * t530;
+    let t533 = t530 * t532;
+    let t534 = t526 * t529;
+    let t535 = T::lit(1.0) / (T::lit(0.5) * (t462 / t530 - t534 / t533) + T::lit(1.0));
+    let t536 = t531 * t535;
+    let t537 = t526 - t536;
+    let t538 = t537 * t537;
+    let t539 = t462 * t537;
+    let t540 = t453 + t539;
+    let t541 = (t461 + t538).sqrt();
+    let t542 = T::lit(0.5) * (t540 / t541) - t458 - t470 - t481 - t492 - t503 - t514
+        - t525 - t536;
+    let t543 = t541 * t541;
+    let t544 = t541 * t543;
+    let t545 = t537 * t540;
+    let t546 = T::lit(1.0) / (T::lit(0.5) * (t462 / t541 - t545 / t544) + T::lit(1.0));
+    let t547 = t537 - t542 * t546;
+    let t548 = t199 * t547;
+    let t549 = t225 * t218;
+    let t550 = t549 * t547;
+    let t551 = t261 * t547;
+    let t552 = t226 * t218;
+    let t553 = t352 * t218;
+    let t554 = t225 * t209;
+    let t555 = t554 * t547;
+    let t556 = t226 * t209;
+    let t557 = t352 * t209;
+    let t558 = t377 * t547;
+    let t559 = m * g;
+    let t560 = g * t56;
+    let t561 = t288 * t256;
+    let t562 = t297 * t256;
+    let t563 = t288 * t237;
+    let t564 = t297 * t237;
+    let t565 = t229 * K1;
+    let t566 = t565 * t215;
+    let t567 = t434 * K1;
+    let t568 = t565 * b1_dot;
+    let t569 = t260 * K1;
+    let t570 = t569 * b1_dot;
+    let t571 = t247 * K1;
+    let t572 = t571 * a0_dot;
+    let t573 = t572 * t218;
+    let t574 = t322 * K1;
+    let t575 = t574 * a0_dot;
+    let t576 = t575 * t218;
+    let t577 = t339 * K1;
+    let t578 = t577 * a0_dot;
+    let t579 = t352 * a0;
+    let t580 = t352 * theta0;
+    let t581 = t277 * theta_t;
+    let t582 = t431 * a0;
+    let t583 = T::lit(0.16666666666666666) * (t436 - t284);
+    let t584 = t562 + t564;
+    let t585 = t583 + T::lit(0.25) * (t584 - t561 - t563);
+    let t586 = t452 * t585;
+    let t587 = T::lit(1.0) / t457;
+    let t588 = t452 * t456 * t587 * t458;
+    let t589 = t588 * t585;
+    let t590 = t448 * t448 * (Nb * Nb) * (t236 * (t449 * t449)) * (I_beta * I_beta)
+        * (t450 * t450) * t444 * t456 * t587 * t458;
+    let t591 = t586 - T::lit(0.5) * (t590 * t585);
+    let t592 = t588 * t459;
+    let t593 = t592 * t463;
+    let t594 = t590 * t459;
+    let t595 = t588 * t463;
+    let t596 = t464 * (t466 * t466);
+    let t597 = t588 * t460 * t463;
+    let t598 = t469
+        * (T::lit(0.5) * (t591 / t464 - t589) + T::lit(0.25) * (t593 * t585 / t467));
+    let t599 = t465 * (t469 * t469);
+    let t600 = t599
+        * (T::lit(0.25) * (t594 * t585 / t467 + t595 * t585 / t467)
+            - T::lit(0.5) * (t459 * t591 / t467) - T::lit(0.75) * (t597 * t585 / t596));
+    let t601 = T::lit(0.5) * t589;
+    let t602 = t600 - t601 - t598;
+    let t603 = t586 + t462 * t602;
+    let t604 = t475 * (t477 * t477);
+    let t605 = t472 * t474;
+    let t606 = t480
+        * (t600 - T::lit(0.5) * (t589 + t479 * t602 / t478 - t603 / t475) - t598);
+    let t607 = t476 * (t480 * t480);
+    let t608 = t600
         + t607
             * (T::lit(1.5) * (t605 * t602 / t604)
                 - T::lit(0.5)
-                    * (t386 * t602 / t391 + t387 * t602 / t391 + t384 * t603 / t391));
-    let t609 = t608 - t580 - t577 - t585 - t592 - t599 - t606;
-    let t610 = t565 + t342 * t609;
-    let t611 = t399 * (t401 * t401);
-    let t612 = t396 * t398;
-    let t613 = t404
-        * (t608 - T::lit(0.5) * (t568 + t403 * t609 / t402 - t610 / t399) - t577 - t585
-            - t592 - t599 - t606);
-    let t614 = t400 * (t404 * t404);
+                    * (t473 * t602 / t478 + t474 * t602 / t478 + t471 * t603 / t478));
+    let t609 = t608 - t601 - t598 - t606;
+    let t610 = t586 + t462 * t609;
+    let t611 = t486 * (t488 * t488);
+    let t612 = t483 * t485;
+    let t613 = t491
+        * (t608 - T::lit(0.5) * (t589 + t490 * t609 / t489 - t610 / t486) - t598 - t606);
+    let t614 = t487 * (t491 * t491);
     let t615 = t608
         + t614
             * (T::lit(1.5) * (t612 * t609 / t611)
                 - T::lit(0.5)
-                    * (t397 * t609 / t402 + t398 * t609 / t402 + t395 * t610 / t402));
-    let t616 = t615 - t580 - t577 - t585 - t592 - t599 - t606 - t613;
-    let t617 = t565 + t342 * t616;
-    let t618 = t410 * (t412 * t412);
-    let t619 = t407 * t409;
-    let t620 = t415
-        * (t615 - T::lit(0.5) * (t568 + t414 * t616 / t413 - t617 / t410) - t577 - t585
-            - t592 - t599 - t606 - t613);
-    let t621 = t411 * (t415 * t415);
+                    * (t484 * t609 / t489 + t485 * t609 / t489 + t482 * t610 / t489));
+    let t616 = t615 - t601 - t598 - t606 - t613;
+    let t617 = t586 + t462 * t616;
+    let t618 = t497 * (t499 * t499);
+    let t619 = t494 * t496;
+    let t620 = t502
+        * (t615 - T::lit(0.5) * (t589 + t501 * t616 / t500 - t617 / t497) - t598 - t606
+            - t613);
+    let t621 = t498 * (t502 * t502);
     let t622 = t615
         + t621
             * (T::lit(1.5) * (t619 * t616 / t618)
                 - T::lit(0.5)
-                    * (t408 * t616 / t413 + t409 * t616 / t413 + t406 * t617 / t413));
-    let t623 = t622 - t580 - t577 - t585 - t592 - t599 - t606 - t613 - t620;
-    let t624 = t565 + t342 * t623;
-    let t625 = t622 - T::lit(0.5) * (t568 + t425 * t623 / t424 - t624 / t421) - t577
-        - t585 - t592 - t599 - t606 - t613 - t620;
-    let t626 = t421 * (t423 * t423);
-    let t627 = t418 * t420;
-    let t628 = t422 * (t426 * t426);
+                    * (t495 * t616 / t500 + t496 * t616 / t500 + t493 * t617 / t500));
+    let t623 = t622 - t601 - t598 - t606 - t613 - t620;
+    let t624 = t586 + t462 * t623;
+    let t625 = t508 * (t510 * t510);
+    let t626 = t505 * t507;
+    let t627 = t513
+        * (t622 - T::lit(0.5) * (t589 + t512 * t623 / t511 - t624 / t508) - t598 - t606
+            - t613 - t620);
+    let t628 = t509 * (t513 * t513);
     let t629 = t622
         + t628
-            * (T::lit(1.5) * (t627 * t623 / t626)
+            * (T::lit(1.5) * (t626 * t623 / t625)
                 - T::lit(0.5)
-                    * (t419 * t623 / t424 + t420 * t623 / t424 + t417 * t624 / t424))
-        - t580 - t577 - t585 - t592 - t599;
-    let t630 = t629 - t606 - t613 - t620 - t426 * t625;
-    let t631 = t101 * t630;
-    let t632 = t181 * t96;
-    let t633 = t257 * B1s;
-    let t634 = t232 * theta_t;
-    let t635 = t634 * t92;
-    let t636 = t257 * K1;
-    let t637 = t636 * b1;
-    let t638 = t196 * t92;
-    let t639 = t638 * t427;
-    let t640 = t212 * t92;
-    let t641 = t112 + t255 + t259;
-    let t642 = t145 * A1s + t167 + t263 * B1s + t264 + t559 * t92 + t114 * t630
-        + t135 * t630 + t285 * t630 + t287 * t630 + t640 * t427 + t214 * t630 - t125;
-    let t643 = t175 * a1 + t256 + t260 + t317 * a1 + t115 * t630 + t635 * t630
-        + t637 * t630 + t290 * t630 - t550 - t553 - t558 * t92 - t134 * t630;
-    let t644 = T::lit(0.125) * (t643 - t633 * t630 - t166 * t630)
+                    * (t506 * t623 / t511 + t507 * t623 / t511 + t504 * t624 / t511));
+    let t630 = t629 - t601 - t598 - t606 - t613 - t620 - t627;
+    let t631 = t586 + t462 * t630;
+    let t632 = t519 * (t521 * t521);
+    let t633 = t516 * t518;
+    let t634 = t524
+        * (t629 - T::lit(0.5) * (t589 + t523 * t630 / t522 - t631 / t519) - t598 - t606
+            - t613 - t620 - t627);
+    let t635 = t520 * (t524 * t524);
+    let t636 = t629
+        + t635
+            * (T::lit(1.5) * (t633 * t630 / t632)
+                - T::lit(0.5)
+                    * (t517 * t630 / t522 + t518 * t630 / t522 + t515 * t631 / t522));
+    let t637 = t636 - t601 - t598 - t606 - t613 - t620 - t627 - t634;
+    let t638 = t586 + t462 * t637;
+    let t639 = t530 * (t532 * t532);
+    let t640 = t527 * t529;
+    let t641 = t535
+        * (t636 - T::lit(0.5) * (t589 + t534 * t637 / t533 - t638 / t530) - t598 - t606
+            - t613 - t620 - t627 - t634);
+    let t642 = t531 * (t535 * t535);
+    let t643 = t636
+        + t642
+            * (T::lit(1.5) * (t640 * t637 / t639)
+                - T::lit(0.5)
+                    * (t528 * t637 / t533 + t529 * t637 / t533 + t526 * t638 / t533));
+    let t644 = t643 - t601 - t598 - t606 - t613 - t620 - t627 - t634 - t641;
+    let t645 = t586 + t462 * t644;
+    let t646 = t643 - T::lit(0.5) * (t589 + t545 * t644 / t544 - t645 / t541) - t598
+        - t606 - t613 - t620 - t627 - t634 - t641;
+    let t647 = t541 * (t543 * t543);
+    let t648 = t538 * t540;
+    let t649 = t542 * (t546 * t546);
+    let t650 = t643
+        + t649
+            * (T::lit(1.5) * (t648 * t644 / t647)
+                - T::lit(0.5)
+                    * (t539 * t644 / t544 + t540 * t644 / t544 + t537 * t645 / t544))
+        - t601 - t598 - t606 - t613 - t620;
+    let t651 = t650 - t627 - t634 - t641 - t546 * t646;
+    let t652 = t199 * t651;
+    let t653 = t301 * t215;
+    let t654 = t377 * B1s;
+    let t655 = t352 * theta_t;
+    let t656 = t655 * t218;
+    let t657 = t377 * K1;
+    let t658 = t657 * b1;
+    let t659 = t316 * t218;
+    let t660 = t659 * t547;
+    let t661 = t332 * t218;
+    let t662 = t230 + t375 + t379;
+    let t663 = t264 * t237 + t287 + t382 * t218 + t383 + t579 * t218 + t231 * t651
+        + t255 * t651 + t401 * t651 + t403 * t651 + t661 * t547 + t334 * t651 - t243
+        - t312;
+    let t664 = t295 * a1 + t376 + t380 + t436 * a1 + t232 * t651 + t656 * t651
+        + t658 * t651 + t406 * t651 - t570 - t573 - t578 * t218 - t253 * t651;
+    let t665 = T::lit(0.125) * (t664 - t654 * t651 - t286 * t651)
         + T::lit(0.5)
-            * (t187 + t211 * t120 + t275 * t92 + t277 * t92 + t286 * t630 - t195
-                - t201 * t120 - t274 - t281 - t289 * t630)
-        + T::lit(0.375) * (t278 + t220 * t89 + t321 * theta0 + t288 * t630 - t265);
-    let t645 = t644
+            * (t307 + t331 * t237 + t391 * t218 + t393 * t218 + t402 * t651 - t315
+                - t321 * t237 - t390 - t397 - t405 * t651)
+        + T::lit(0.375) * (t394 + t340 * t209 + t580 * t209 + t404 * t651 - t384);
+    let t666 = t665
         - T::lit(0.08333333333333333)
-            * (t641 + t309 * A1s + t547 * t96 - t116 - t545 - t546 - t548)
+            * (t662 + t428 * A1s + t567 * t215 - t233 - t566 - t434 * q_2 - t568)
         - T::lit(0.25)
-            * (t642 - t192 - t268 - t556 - t560 * t89 - t109 * t630 - t632 * t630 - t639
-                - t198 * t630)
+            * (t663 - t386 - t576 - t581 * t209 - t228 * t651 - t653 * t651 - t660
+                - t318 * t651)
         - T::lit(0.75)
-            * (t282 + t431 + t561 * t89 + t297 * t630 - t279 - t235 * t427 - t300 * t630)
-        - T::lit(0.041666666666666664) * (t309 * b1 + t315 * a1_dot - t547 * b1_dot);
-    let t646 = Nb * t94 * t35 * I_beta;
-    let t647 = t646 * t7;
-    let t648 = t562 + T::lit(0.25) * (t563 + t631 - t540 - t542 - t257 * t630);
-    let t649 = t646 * t6;
-    let t650 = t649 * t648 - t647 * t645;
-    let t651 = t112 * K1;
-    let t652 = t544 * a1_dot;
-    let t653 = t549 * a1_dot;
-    let t654 = t552 * t89;
-    let t655 = t555 * t89;
-    let t656 = t112 * t151;
-    let t657 = t257 * A1s;
-    let t658 = t636 * a1;
-    let t659 = t634 * t89;
-    let t660 = t196 * t89;
-    let t661 = t660 * t427;
-    let t662 = t212 * t89;
-    let t663 = t138 + t291 + t560 * t92 + t559 * t89 + t112 * t630 + t259 * t630
-        + t261 * t630 + t265 * t630 + t662 * t427 + t283 * t630 - t134 - t149 * B1s
-        - t166 - t263 * A1s;
-    let t664 = t175 * b1 + t286 + t317 * b1 + t653 + t654 + t558 * t89 + t657 * t630
-        + t258 * t630 + t167 * t630 + t264 * t630 - t289 - t116 * t630;
-    let t665 = T::lit(0.25)
-        * (t663 - t297 - t655 - t656 * t630 - t269 * t630 - t661 - t279 * t630)
-        + T::lit(0.375) * (t190 + t220 * t92 + t306 * theta0 + t255 * t630 - t135)
-        + T::lit(0.125) * (t664 - t658 * t630 - t659 * t630)
+            * (t398 + t555 + t582 * t209 + t416 * t651 - t395 - t556 * t547
+                - t419 * t651)
+        - T::lit(0.041666666666666664) * (t428 * b1 + t434 * a1_dot - t567 * b1_dot);
+    let t667 = Nb * t221 * t35 * I_beta;
+    let t668 = t667 * t6;
+    let t669 = t583 + T::lit(0.25) * (t584 + t652 - t561 - t563 - t377 * t651);
+    let t670 = t667 * t7;
+    let t671 = t670 * t669 - t668 * t666;
+    let t672 = t565 * q_2;
+    let t673 = t565 * a1_dot;
+    let t674 = t569 * a1_dot;
+    let t675 = t572 * t209;
+    let t676 = t575 * t209;
+    let t677 = t301 * q_2;
+    let t678 = t377 * A1s;
+    let t679 = t657 * a1;
+    let t680 = t655 * t209;
+    let t681 = t316 * t209;
+    let t682 = t681 * t547;
+    let t683 = t332 * t209;
+    let t684 = t257 + t409 + t581 * t218 + t579 * t209 + t230 * t651 + t379 * t651
+        + t381 * t651 + t384 * t651 + t683 * t547 + t399 * t651 - t253 - t270 * t256
+        - t286 - t407 * t218;
+    let t685 = t295 * b1 + t402 + t436 * b1 + t674 + t675 + t578 * t209 + t678 * t651
+        + t378 * t651 + t287 * t651 + t383 * t651 - t405 - t233 * t651;
+    let t686 = T::lit(0.25)
+        * (t684 - t416 - t676 - t677 * t651 - t387 * t651 - t682 - t395 * t651)
+        + T::lit(0.375) * (t310 + t340 * t218 + t580 * t218 + t375 * t651 - t255)
+        + T::lit(0.125) * (t685 - t679 * t651 - t680 * t651)
         - T::lit(0.08333333333333333)
-            * (t114 + t285 + t651 + t309 * B1s + t652 - t115 - t288 - t315 * t96
-                - t546 * K1)
+            * (t231 + t401 + t672 + t428 * B1s + t673 - t232 - t404 - t434 * t215
+                - t567 * q_2)
         - T::lit(0.5)
-            * (t172 + t193 + t294 * t92 + t299 + t256 * t630 + t260 * t630 - t180 * t136
-                - t209 * t136 - t293 - t296 * t92)
+            * (t292 + t313 + t413 * t218 + t418 + t376 * t651 + t380 * t651 - t300 * t256
+                - t329 * t256 - t412 - t415 * t218)
         - T::lit(0.75)
-            * (t204 + t429 + t561 * t92 + t192 * t630 - t198 - t108 * t427 - t206 * t630)
-        - T::lit(0.041666666666666664) * (t315 * b1_dot + t547 * a1_dot - t309 * a1);
-    let t666 = t649 * t645;
-    let t667 = t647 * t648;
-    let t668 = -t666 - t667;
-    let t669 = t224 * t92;
-    let t670 = t237 * t92;
-    let t671 = t131 * A1s;
-    let t672 = t551 * t92 * t96;
-    let t673 = t237 * t155;
-    let t674 = t221 * K1;
-    let t675 = t551 * b1_dot;
-    let t676 = t675 * t92;
-    let t677 = t554 * b1_dot;
-    let t678 = t677 * t92;
-    let t679 = t106 * b1;
-    let t680 = t679 * t92;
-    let t681 = t243 * t92;
-    let t682 = t156 * b1;
-    let t683 = t249 * t92;
-    let t684 = t251 * t92;
-    let t685 = t221 * a1_dot;
-    let t686 = t241 * t92;
-    let t687 = t245 * t92;
-    let t688 = t224 * a1;
-    let t689 = t544 * a0_dot;
-    let t690 = t549 * a0_dot;
-    let t691 = t160 * K1;
-    let t692 = t123 * a0;
-    let t693 = t692 * t120;
-    let t694 = t692 * t136;
-    let t695 = t152 * a0;
-    let t696 = t128 * t89;
-    let t697 = t696 * t96;
-    let t698 = t239 * B1s;
-    let t699 = t237 * K1;
-    let t700 = t699 * t89;
-    let t701 = t221 * t89;
-    let t702 = t673 * K1;
-    let t703 = t226 * t89;
-    let t704 = t228 * t89;
-    let t705 = t221 * b1_dot;
-    let t706 = t199 * t89;
-    let t707 = t215 * t89;
-    let t708 = t224 * b1;
-    let t709 = t551 * a1_dot;
-    let t710 = t709 * t89;
-    let t711 = t554 * a1_dot;
-    let t712 = t711 * t89;
-    let t713 = t106 * a1;
-    let t714 = t713 * t89;
-    let t715 = t207 * t89;
-    let t716 = t156 * a1;
-    let t717 = t108 * t630;
-    let t718 = t306 * t630;
-    let t719 = t713 * t92;
-    let t720 = t164 * t427;
-    let t721 = t679 * t89;
-    let t722 = t670 + t680 + t683 + t690 + t701 * t96 + t714 + t310 * t630 + t316 * t630
-        + t720 + t165 * t630 - t673 * t92 - t697 - t703 - t118 * t630;
-    let t723 = t672 + t157 * A1s + t676 + t682 * t92 + t685 * t92 + t686 + t698 + t700
-        + t710 + t716 * t89 - t671 - t674 * t92 * t96;
-    let t724 = t678 + t689 + t707 + t712 + t117 * t630 + t307 * t630 + t200 * t630
-        + t322 * t630 + t242 * t630 - t687 - t132 * t630 - t311 * t630 - t314 * t630
-        - t240 * t630;
-    let t725 = T::lit(0.16666666666666666) * (t722 - t317 * t427 - t318 * t630)
-        + T::lit(0.08333333333333333)
-            * (t723 - t272 * B1s - t702 * t89 - t705 * t89 - t706)
+            * (t324 + t550 + t582 * t218 + t312 * t651 - t318 - t552 * t547
+                - t326 * t651)
+        - T::lit(0.041666666666666664) * (t434 * b1_dot + t567 * a1_dot - t428 * a1);
+    let t687 = t670 * t666;
+    let t688 = t668 * t669;
+    let t689 = -t687 - t688;
+    let t690 = t344 * t218;
+    let t691 = t277 * t209;
+    let t692 = t357 * t218;
+    let t693 = t359 * t218;
+    let t694 = t571 * t215 * t218;
+    let t695 = t341 * q_2;
+    let t696 = t277 * A1s;
+    let t697 = t341 * K1;
+    let t698 = t571 * b1_dot;
+    let t699 = t698 * t218;
+    let t700 = t574 * b1_dot;
+    let t701 = t700 * t218;
+    let t702 = t225 * b1;
+    let t703 = t702 * t218;
+    let t704 = t363 * t218;
+    let t705 = t277 * b1;
+    let t706 = t369 * t218;
+    let t707 = t371 * t218;
+    let t708 = t341 * a1_dot;
+    let t709 = t361 * t218;
+    let t710 = t365 * t218;
+    let t711 = t344 * a1;
+    let t712 = t565 * a0_dot;
+    let t713 = t569 * a0_dot;
+    let t714 = t280 * K1;
+    let t715 = t240 * a0;
+    let t716 = t715 * t237;
+    let t717 = t715 * t256;
+    let t718 = t273 * a0;
+    let t719 = t247 * t209;
+    let t720 = t719 * t215;
+    let t721 = t250 * t209;
+    let t722 = t571 * q_2;
+    let t723 = t722 * t209;
+    let t724 = t341 * t209;
+    let t725 = t277 * B1s;
+    let t726 = t697 * q_2;
+    let t727 = t346 * t209;
+    let t728 = t348 * t209;
+    let t729 = t341 * b1_dot;
+    let t730 = t319 * t209;
+    let t731 = t335 * t209;
+    let t732 = t344 * b1;
+    let t733 = t571 * a1_dot;
+    let t734 = t733 * t209;
+    let t735 = t574 * a1_dot;
+    let t736 = t735 * t209;
+    let t737 = t225 * a1;
+    let t738 = t737 * t209;
+    let t739 = t327 * t209;
+    let t740 = t277 * a1;
+    let t741 = t552 * t651;
+    let t742 = t553 * t651;
+    let t743 = t737 * t218;
+    let t744 = t284 * t547;
+    let t745 = t702 * t209;
+    let t746 = t692 + t703 + t706 + t713 + t724 * t215 + t738 + t429 * t651 + t435 * t651
+        + t744 + t285 * t651 - t695 * t218 - t720 - t727 - t235 * t651;
+    let t747 = t694 + t696 * t218 + t699 + t705 * t218 + t708 * t218 + t709 + t721 + t723
+        + t734 + t740 * t209 - t693 - t697 * t215 * t218 - t725 * t209;
+    let t748 = t701 + t712 + t731 + t736 + t234 * t651 + t426 * t651 + t320 * t651
+        + t441 * t651 + t362 * t651 - t710 - t251 * t651 - t430 * t651 - t433 * t651
+        - t360 * t651;
+    let t749 = T::lit(0.16666666666666666) * (t746 - t436 * t547 - t437 * t651)
+        + T::lit(0.08333333333333333) * (t747 - t726 * t209 - t729 * t209 - t730)
         + T::lit(0.041666666666666664)
-            * (t674 * b1_dot * t92 + t674 * a1_dot * t89 - t691 * a0_dot)
-        + T::lit(0.20833333333333334) * (t708 * t89 - t688 * t92)
-        + T::lit(0.3333333333333333) * (t163 * t630)
-        - T::lit(0.125) * (t724 - t324 * t630)
+            * (t697 * b1_dot * t218 + t697 * a1_dot * t209 - t714 * a0_dot)
+        + T::lit(0.20833333333333334) * (t732 * t209 - t711 * t218)
+        + T::lit(0.3333333333333333) * (t283 * t651)
+        - T::lit(0.125) * (t748 - t443 * t651)
         - T::lit(0.25)
-            * (t681 + t684 + t693 + t694 + t715 + t719 * t630 + t248 * t630 - t695 * t120
-                - t695 * t136 - t704 - t234 * t630 - t721 * t630);
-    let t726 = t725 - T::lit(0.5) * (t428 * t630 + t174 * t630 - t432 * t630);
-    let t727 = Nb * t35 * I_beta;
-    let t728 = t727 * t6;
-    let t729 = t728 * t726;
-    let t730 = t646 * z_h;
-    let t731 = t730 * t665;
-    let t732 = T::lit(0.25) * (t640 + t718 - t669 - t717)
-        + T::lit(0.125) * (t272 - t235);
-    let t733 = t727 * t7;
-    let t734 = t733 * t732 + y_h * t668;
-    let t735 = t734 - t729 - t731;
-    let t736 = t224 * t89;
-    let t737 = t235 * t630;
-    let t738 = t321 * t630;
-    let t739 = t727
-        * (T::lit(0.125) * (t108 - t157) + T::lit(0.25) * (t662 + t738 - t736 - t737))
-        + z_h * t650 - x_h * t668;
-    let t740 = t646 * x_h;
-    let t741 = t183 * t136;
-    let t742 = t161 * K1;
-    let t743 = t183 * t120;
-    let t744 = T::lit(0.041666666666666664) * t742;
-    let t745 = t102 * K_beta + R * t13 * epsilon * M_beta;
-    let t746 = t35 * t8;
-    let t747 = t312 * t89;
-    let t748 = t699 * t92;
-    let t749 = t319 * K1;
-    let t750 = t749 * t92;
-    let t751 = t709 * t92;
-    let t752 = t711 * t92;
-    let t753 = t557 * a1_dot;
-    let t754 = t753 * t92;
-    let t755 = t551 * t89 * t96;
-    let t756 = t557 * t89 * t96;
-    let t757 = t675 * t89;
-    let t758 = t677 * t89;
-    let t759 = t557 * b1_dot;
-    let t760 = t759 * t89;
-    let t761 = t692 * t89;
-    let t762 = t761 * t92;
-    let t763 = t144 * a0;
-    let t764 = t763 * t89;
-    let t765 = t764 * t92;
-    let t766 = t108 + t660;
-    let t767 = T::lit(0.25) * (t766 - t306 - t747);
-    let t768 = t333 * t767;
-    let t769 = t567 * t767;
-    let t770 = t768 - T::lit(0.5) * (t569 * t767);
-    let t771 = t349
-        * (T::lit(0.5) * (t770 / t344 - t769) + T::lit(0.25) * (t572 * t767 / t347));
-    let t772 = t578
-        * (T::lit(0.25) * (t573 * t767 / t347 + t574 * t767 / t347)
-            - T::lit(0.5) * (t339 * t770 / t347) - T::lit(0.75) * (t576 * t767 / t575));
-    let t773 = T::lit(0.5) * t769;
-    let t774 = t772 - t773 - t771;
-    let t775 = t768 + t342 * t774;
-    let t776 = t360
-        * (t772 - T::lit(0.5) * (t769 + t359 * t774 / t358 - t775 / t355) - t771);
-    let t777 = t772
-        + t586
-            * (T::lit(1.5) * (t584 * t774 / t583)
-                - T::lit(0.5)
-                    * (t353 * t774 / t358 + t354 * t774 / t358 + t351 * t775 / t358));
-    let t778 = t777 - t773 - t771 - t776;
-    let t779 = t768 + t342 * t778;
-    let t780 = t371
-        * (t777 - T::lit(0.5) * (t769 + t370 * t778 / t369 - t779 / t366) - t771 - t776);
-    let t781 = t777
-        + t593
-            * (T::lit(1.5) * (t591 * t778 / t590)
-                - T::lit(0.5)
-                    * (t364 * t778 / t369 + t365 * t778 / t369 + t362 * t779 / t369));
-    let t782 = t781 - t773 - t771 - t776 - t780;
-    let t783 = t768 + t342 * t782;
-    let t784 = t382
-        * (t781 - T::lit(0.5) * (t769 + t381 * t782 / t380 - t783 / t377) - t771 - t776
-            - t780);
-    let t785 = t781
-        + t600
-            * (T::lit(1.5) * (t598 * t782 / t597)
-                - T::lit(0.5)
-                    * (t375 * t782 / t380 + t376 * t782 / t380 + t373 * t783 / t380));
-    let t786 = t785 - t773 - t771 - t776 - t780 - t784;
-    let t787 = t768 + t342 * t786;
-    let t788 = t393
-        * (t785 - T::lit(0.5) * (t769 + t392 * t786 / t391 - t787 / t388) - t771 - t776
-            - t780 - t784);
-    let t789 = t785
+            * (t704 + t707 + t716 + t717 + t739 + t743 * t651 + t368 * t651 - t718 * t237
+                - t718 * t256 - t728 - t354 * t651 - t745 * t651);
+    let t750 = t749 - T::lit(0.5) * (t548 * t651 + t294 * t651 - t558 * t651);
+    let t751 = t667 * z_h;
+    let t752 = t751 * t686;
+    let t753 = Nb * t35 * I_beta;
+    let t754 = t753 * t7;
+    let t755 = t754 * t750;
+    let t756 = T::lit(0.25) * (t661 + t742 - t690 - t741)
+        + T::lit(0.125) * (t691 - t556);
+    let t757 = t753 * t6;
+    let t758 = y_h * t689 + t757 * t756;
+    let t759 = t758 - t752 - t755;
+    let t760 = t277 * t218;
+    let t761 = t344 * t209;
+    let t762 = t556 * t651;
+    let t763 = t557 * t651;
+    let t764 = t753
+        * (T::lit(0.125) * (t552 - t760) + T::lit(0.25) * (t683 + t763 - t761 - t762))
+        + z_h * t671 - x_h * t689;
+    let t765 = t667 * x_h;
+    let t766 = t303 * t256;
+    let t767 = t281 * K1;
+    let t768 = t303 * t237;
+    let t769 = T::lit(0.041666666666666664) * t767;
+    let t770 = t200 * K_beta + R * t13 * epsilon * M_beta;
+    let t771 = t35 * t8;
+    let t772 = t431 * t209;
+    let t773 = t722 * t218;
+    let t774 = t577 * q_2;
+    let t775 = t774 * t218;
+    let t776 = t733 * t218;
+    let t777 = t735 * t218;
+    let t778 = t577 * a1_dot;
+    let t779 = t778 * t218;
+    let t780 = t571 * t209 * t215;
+    let t781 = t577 * t209 * t215;
+    let t782 = t698 * t209;
+    let t783 = t700 * t209;
+    let t784 = t577 * b1_dot;
+    let t785 = t784 * t209;
+    let t786 = t715 * t209 * t218;
+    let t787 = t263 * a0;
+    let t788 = t787 * t209 * t218;
+    let t789 = t552 + t681;
+    let t790 = T::lit(0.25) * (t789 - t553 - t772);
+    let t791 = t452 * t790;
+    let t792 = t588 * t790;
+    let t793 = t791 - T::lit(0.5) * (t590 * t790);
+    let t794 = t469
+        * (T::lit(0.5) * (t793 / t464 - t792) + T::lit(0.25) * (t593 * t790 / t467));
+    let t795 = t599
+        * (T::lit(0.25) * (t594 * t790 / t467 + t595 * t790 / t467)
+            - T::lit(0.5) * (t459 * t793 / t467) - T::lit(0.75) * (t597 * t790 / t596));
+    let t796 = T::lit(0.5) * t792;
+    let t797 = t795 - t796 - t794;
+    let t798 = t791 + t462 * t797;
+    let t799 = t480
+        * (t795 - T::lit(0.5) * (t792 + t479 * t797 / t478 - t798 / t475) - t794);
+    let t800 = t795
         + t607
-            * (T::lit(1.5) * (t605 * t786 / t604)
+            * (T::lit(1.5) * (t605 * t797 / t604)
                 - T::lit(0.5)
-                    * (t386 * t786 / t391 + t387 * t786 / t391 + t384 * t787 / t391));
-    let t790 = t789 - t773 - t771 - t776 - t780 - t784 - t788;
-    let t791 = t768 + t342 * t790;
-    let t792 = t404
-        * (t789 - T::lit(0.5) * (t769 + t403 * t790 / t402 - t791 / t399) - t771 - t776
-            - t780 - t784 - t788);
-    let t793 = t789
+                    * (t473 * t797 / t478 + t474 * t797 / t478 + t471 * t798 / t478));
+    let t801 = t800 - t796 - t794 - t799;
+    let t802 = t791 + t462 * t801;
+    let t803 = t491
+        * (t800 - T::lit(0.5) * (t792 + t490 * t801 / t489 - t802 / t486) - t794 - t799);
+    let t804 = t800
         + t614
-            * (T::lit(1.5) * (t612 * t790 / t611)
+            * (T::lit(1.5) * (t612 * t801 / t611)
                 - T::lit(0.5)
-                    * (t397 * t790 / t402 + t398 * t790 / t402 + t395 * t791 / t402));
-    let t794 = t793 - t773 - t771 - t776 - t780 - t784 - t788 - t792;
-    let t795 = t768 + t342 * t794;
-    let t796 = t415
-        * (t793 - T::lit(0.5) * (t769 + t414 * t794 / t413 - t795 / t410) - t771 - t776
-            - t780 - t784 - t788 - t792);
-    let t797 = t793
+                    * (t484 * t801 / t489 + t485 * t801 / t489 + t482 * t802 / t489));
+    let t805 = t804 - t796 - t794 - t799 - t803;
+    let t806 = t791 + t462 * t805;
+    let t807 = t502
+        * (t804 - T::lit(0.5) * (t792 + t501 * t805 / t500 - t806 / t497) - t794 - t799
+            - t803);
+    let t808 = t804
         + t621
-            * (T::lit(1.5) * (t619 * t794 / t618)
+            * (T::lit(1.5) * (t619 * t805 / t618)
                 - T::lit(0.5)
-                    * (t408 * t794 / t413 + t409 * t794 / t413 + t406 * t795 / t413));
-    let t798 = t797 - t773 - t771 - t776 - t780 - t784 - t788 - t792 - t796;
-    let t799 = t768 + t342 * t798;
-    let t800 = t797 - T::lit(0.5) * (t769 + t425 * t798 / t424 - t799 / t421) - t771
-        - t776 - t780 - t784 - t788 - t792 - t796;
-    let t801 = t797
+                    * (t495 * t805 / t500 + t496 * t805 / t500 + t493 * t806 / t500));
+    let t809 = t808 - t796 - t794 - t799 - t803 - t807;
+    let t810 = t791 + t462 * t809;
+    let t811 = t513
+        * (t808 - T::lit(0.5) * (t792 + t512 * t809 / t511 - t810 / t508) - t794 - t799
+            - t803 - t807);
+    let t812 = t808
         + t628
-            * (T::lit(1.5) * (t627 * t798 / t626)
+            * (T::lit(1.5) * (t626 * t809 / t625)
                 - T::lit(0.5)
-                    * (t419 * t798 / t424 + t420 * t798 / t424 + t417 * t799 / t424))
-        - t773 - t771 - t776 - t780 - t784;
-    let t802 = t801 - t788 - t792 - t796 - t426 * t800;
-    let t803 = t101 * t802;
-    let t804 = t326 + t176 + t200 + t244 + t316 + t318 + t432 + t115 * t802 + t635 * t802
-        + t637 * t802 + t290 * t802 - t132 - t143 - t208;
-    let t805 = T::lit(0.16666666666666666) * t118;
-    let t806 = t146 + t163 + t165 + t240 + t114 * t802 + t135 * t802 + t285 * t802
-        + t287 * t802 + t214 * t802 - t127 - t719 - t109 * t802 - t632 * t802
-        - t198 * t802;
-    let t807 = t130 + t227 + t231;
-    let t808 = T::lit(0.08333333333333333) * (t142 * theta_t);
-    let t809 = T::lit(0.625) * t174;
-    let t810 = T::lit(0.041666666666666664) * (t310 + t311);
-    let t811 = T::lit(0.125)
-        * (t804 - t216 - t234 - t246 - t303 - t721 - t134 * t802 - t633 * t802
-            - t166 * t802) + t805 + T::lit(0.1875) * (t147 + t322) + t809
-        + T::lit(0.0625) * (t229 + t236 + t752 + t758 - t307);
-    let t812 = t811 + T::lit(0.15625) * (t238 + t250 + t254 - t320)
-        + T::lit(0.375) * (t428 + t288 * t802 - t324)
-        + T::lit(0.75) * (t300 * t802 - t297 * t802) - T::lit(0.25) * t806
+                    * (t506 * t809 / t511 + t507 * t809 / t511 + t504 * t810 / t511));
+    let t813 = t812 - t796 - t794 - t799 - t803 - t807 - t811;
+    let t814 = t791 + t462 * t813;
+    let t815 = t524
+        * (t812 - T::lit(0.5) * (t792 + t523 * t813 / t522 - t814 / t519) - t794 - t799
+            - t803 - t807 - t811);
+    let t816 = t812
+        + t635
+            * (T::lit(1.5) * (t633 * t813 / t632)
+                - T::lit(0.5)
+                    * (t517 * t813 / t522 + t518 * t813 / t522 + t515 * t814 / t522));
+    let t817 = t816 - t796 - t794 - t799 - t803 - t807 - t811 - t815;
+    let t818 = t791 + t462 * t817;
+    let t819 = t535
+        * (t816 - T::lit(0.5) * (t792 + t534 * t817 / t533 - t818 / t530) - t794 - t799
+            - t803 - t807 - t811 - t815);
+    let t820 = t816
+        + t642
+            * (T::lit(1.5) * (t640 * t817 / t639)
+                - T::lit(0.5)
+                    * (t528 * t817 / t533 + t529 * t817 / t533 + t526 * t818 / t533));
+    let t821 = t820 - t796 - t794 - t799 - t803 - t807 - t811 - t815 - t819;
+    let t822 = t791 + t462 * t821;
+    let t823 = t820 - T::lit(0.5) * (t792 + t545 * t821 / t544 - t822 / t541) - t794
+        - t799 - t803 - t807 - t811 - t815 - t819;
+    let t824 = t820
+        + t649
+            * (T::lit(1.5) * (t648 * t821 / t647)
+                - T::lit(0.5)
+                    * (t539 * t821 / t544 + t540 * t821 / t544 + t537 * t822 / t544))
+        - t796 - t794 - t799 - t803 - t807;
+    let t825 = t824 - t811 - t815 - t819 - t546 * t823;
+    let t826 = t199 * t825;
+    let t827 = t445 + t296 + t320 + t364 + t435 + t437 + t558 + t232 * t825 + t656 * t825
+        + t658 * t825 + t406 * t825 - t251 - t262 - t328;
+    let t828 = T::lit(0.16666666666666666) * t235;
+    let t829 = t266 + t283 + t285 + t360 + t231 * t825 + t255 * t825 + t401 * t825
+        + t403 * t825 + t334 * t825 - t246 - t743 - t228 * t825 - t653 * t825
+        - t318 * t825;
+    let t830 = t249 + t347 + t351;
+    let t831 = T::lit(0.08333333333333333) * (t261 * theta_t);
+    let t832 = T::lit(0.625) * t294;
+    let t833 = T::lit(0.041666666666666664) * (t429 + t430);
+    let t834 = T::lit(0.125)
+        * (t827 - t336 - t354 - t366 - t422 - t745 - t253 * t825 - t654 * t825
+            - t286 * t825) + t828 + T::lit(0.1875) * (t268 + t441) + t832
+        + T::lit(0.0625) * (t349 + t356 + t777 + t783 - t426);
+    let t835 = t834 + T::lit(0.15625) * (t358 + t370 + t374 - t439)
+        + T::lit(0.375) * (t548 + t404 * t825 - t443)
+        + T::lit(0.75) * (t419 * t825 - t416 * t825) - T::lit(0.25) * t829
         - T::lit(0.03125)
-            * (t807 + t748 + t751 + t754 + t755 + t757 + t760 - t305 - t750 - t756)
-        - t808
+            * (t830 + t773 + t776 + t779 + t780 + t782 + t785 - t424 - t775 - t781)
+        - t831
         - T::lit(0.5)
-            * (t182 + t194 + t430 + t762 + t289 * t802 - t210 - t242 - t765
-                - t286 * t802);
-    let t813 = t812 - T::lit(0.3125) * t252 - t810;
-    let t814 = T::lit(0.25) * (t766 + t803 - t306 - t747 - t257 * t802);
-    let t815 = t649 * t814 - t647 * t813;
-    let t816 = t108 * A1s;
-    let t817 = t319 * t92;
-    let t818 = t306 * A1s;
-    let t819 = t557 * t92 * t96;
-    let t820 = t253 * t92;
-    let t821 = t547 * a0_dot;
-    let t822 = t101 * a0;
-    let t823 = t142 * a0;
-    let t824 = t309 * a0;
-    let t825 = t126 * t89;
-    let t826 = t825 * t92;
-    let t827 = t267 * theta0;
-    let t828 = t235 * B1s;
-    let t829 = t263 * theta0;
-    let t830 = t219 * t89;
-    let t831 = t830 * t96;
-    let t832 = t321 * B1s;
-    let t833 = t302 * t89;
-    let t834 = t833 * t92;
-    let t835 = t749 * t89;
-    let t836 = t230 * t89;
-    let t837 = t753 * t89;
-    let t838 = t169 * t89;
-    let t839 = t838 * t92;
-    let t840 = t178 * t89;
-    let t841 = t840 * t92;
-    let t842 = t636 * t427;
-    let t843 = t670 + t683;
-    let t844 = t680 + t687 + t690 + t706 + t720 + t826 + t233 * t89 + t657 * t802
-        + t258 * t802 + t167 * t802 + t264 * t802 - t671 - t681 - t707;
-    let t845 = t672 + t676 + t759 * t92;
-    let t846 = T::lit(0.21875) * (t843 + t820 - t817)
+            * (t302 + t314 + t551 + t786 + t405 * t825 - t330 - t362 - t788
+                - t402 * t825);
+    let t836 = t835 - T::lit(0.3125) * t372 - t833;
+    let t837 = T::lit(0.25) * (t789 + t826 - t553 - t772 - t377 * t825);
+    let t838 = t670 * t837 - t668 * t836;
+    let t839 = t355 * t218;
+    let t840 = t438 * t218;
+    let t841 = t440 * t218;
+    let t842 = t577 * t215 * t218;
+    let t843 = t373 * t218;
+    let t844 = t567 * a0_dot;
+    let t845 = t199 * a0;
+    let t846 = t261 * a0;
+    let t847 = t428 * a0;
+    let t848 = t244 * t209;
+    let t849 = t848 * t218;
+    let t850 = t245 * t209;
+    let t851 = t850 * t218;
+    let t852 = t267 * t209;
+    let t853 = t265 * t209;
+    let t854 = t853 * t218;
+    let t855 = t339 * t209;
+    let t856 = t855 * t215;
+    let t857 = t425 * t209;
+    let t858 = t421 * t209;
+    let t859 = t858 * t218;
+    let t860 = t774 * t209;
+    let t861 = t350 * t209;
+    let t862 = t778 * t209;
+    let t863 = t289 * t209;
+    let t864 = t863 * t218;
+    let t865 = t298 * t209;
+    let t866 = t865 * t218;
+    let t867 = t657 * t547;
+    let t868 = t692 + t706;
+    let t869 = t703 + t710 + t713 + t730 + t744 + t849 + t353 * t209 + t678 * t825
+        + t378 * t825 + t287 * t825 + t383 * t825 - t693 - t704 - t731;
+    let t870 = t694 + t699 + t784 * t218;
+    let t871 = T::lit(0.21875) * (t868 + t843 - t840)
         + T::lit(0.125)
-            * (t844 - t715 - t823 - t834 - t116 * t802 - t842 - t658 * t802
-                - t659 * t802)
-        + T::lit(0.03125) * (t845 + t831 - t697 - t703 - t819 - t836)
+            * (t869 - t739 - t846 - t859 - t233 * t825 - t867 - t679 * t825
+                - t680 * t825)
+        + T::lit(0.03125) * (t870 + t856 - t720 - t727 - t842 - t861)
         + T::lit(0.25)
-            * (t686 + t827 + t112 * t802 + t259 * t802 + t261 * t802 + t265 * t802
-                + t283 * t802 - t829 - t656 * t802 - t269 * t802 - t279 * t802)
-        + T::lit(0.08333333333333333) * (t822 - t689);
-    let t847 = t846 + T::lit(0.09375) * (t700 + t710 + t837 - t835)
-        + T::lit(0.1875) * (t818 - t712) + T::lit(0.375) * (t255 * t802 - t323 * t92)
-        + T::lit(0.041666666666666664) * (t824 - t821)
-        + T::lit(0.75) * (t206 * t802 - t192 * t802)
-        - T::lit(0.0625) * (t678 + t816 + t828 - t704 - t832) - T::lit(0.4375) * t684
-        - T::lit(0.5) * (t694 + t839 + t256 * t802 + t260 * t802 - t763 * t136 - t841);
-    let t848 = t649 * t813;
-    let t849 = t647 * t814;
-    let t850 = -t848 - t849;
-    let t851 = t177 * t89 * t92;
-    let t852 = t183 * t89 * t92;
-    let t853 = t674 * a0_dot;
-    let t854 = t108 * t802;
-    let t855 = t306 * t802;
-    let t856 = t114 + t157 * theta0 + t214 + t285 + t293 + t301 * t92 + t132 * t802
-        + t311 * t802 + t314 * t802 + t240 * t802 + t747 * t427 + t324 * t802;
-    let t857 = T::lit(0.125)
-        * (t856 - t109 - t288 - t295 * t92 - t299 - t655 - t661 - t117 * t802
-            - t307 * t802 - t200 * t802 - t322 * t802 - t242 * t802)
-        + T::lit(0.03125) * (t138 + t153 * B1s - t124 * B1s - t154 * B1s);
-    let t858 = t857
+            * (t709 + t851 + t230 * t825 + t379 * t825 + t381 * t825 + t384 * t825
+                + t399 * t825 - t854 - t677 * t825 - t387 * t825 - t395 * t825)
+        + T::lit(0.08333333333333333) * (t845 - t712);
+    let t872 = t871 + T::lit(0.09375) * (t723 + t734 + t862 - t860)
+        + T::lit(0.1875) * (t841 - t736) + T::lit(0.375) * (t375 * t825 - t442 * t218)
+        + T::lit(0.041666666666666664) * (t847 - t844)
+        + T::lit(0.75) * (t326 * t825 - t312 * t825)
+        - T::lit(0.0625) * (t701 + t839 + t852 - t728 - t857) - T::lit(0.4375) * t707
+        - T::lit(0.5) * (t717 + t864 + t376 * t825 + t380 * t825 - t787 * t256 - t866);
+    let t873 = t670 * t836;
+    let t874 = t668 * t837;
+    let t875 = -t873 - t874;
+    let t876 = t263 * t237;
+    let t877 = t263 * t256;
+    let t878 = t273 * t237;
+    let t879 = t273 * t256;
+    let t880 = t297 * t209 * t218;
+    let t881 = t303 * t209 * t218;
+    let t882 = t697 * a0_dot;
+    let t883 = t552 * t825;
+    let t884 = t553 * t825;
+    let t885 = t231 + t278 * t218 + t334 + t401 + t412 + t420 * t218 + t251 * t825
+        + t430 * t825 + t433 * t825 + t360 * t825 + t772 * t547 + t443 * t825 - t228;
+    let t886 = T::lit(0.125)
+        * (t885 - t404 - t414 * t218 - t418 - t676 - t682 - t234 * t825 - t426 * t825
+            - t320 * t825 - t441 * t825 - t362 * t825)
+        + T::lit(0.03125) * (t257 + t274 * t237 - t241 * t237 - t274 * t256)
         + T::lit(0.16666666666666666)
-            * (t190 + t297 + t310 * t802 + t316 * t802 + t165 * t802 - t141 * t96
-                - t118 * t802 - t318 * t802)
+            * (t310 + t416 + t429 * t825 + t435 * t825 + t285 * t825 - t260 * t215
+                - t235 * t825 - t437 * t825);
+    let t887 = t886
         + T::lit(0.08333333333333333)
-            * (t142 * B1s + t162 * t92 + t198 + t222 * t92 + t223 * t89 + t653 + t654
-                - t148 * t92)
+            * (t261 * B1s + t282 * t218 + t318 + t342 * t218 + t343 * t209 + t674 + t675
+                - t269 * t218)
         + T::lit(0.041666666666666664)
-            * (t160 * t96 + t161 * a1 + t853 * t89 - t160 * b1_dot)
-        + T::lit(0.1875) * (t218 * t136 - t193);
-    let t859 = t858 + T::lit(0.3333333333333333) * (t289 + t163 * t802 - t286)
+            * (t280 * t215 + t281 * a1 + t882 * t209 - t280 * b1_dot)
+        + T::lit(0.1875) * (t338 * t256 - t313);
+    let t888 = t887 + T::lit(0.3333333333333333) * (t405 + t283 * t825 - t402)
         - T::lit(0.0625)
-            * (t115 + t172 + t188 * t120 + t184 * t120 + t271 * A1s + t651 + t652
-                - t184 * t136 - t171 * t120 - t218 * t120 - t291 - t159 * K1);
-    let t860 = t859 - T::lit(0.020833333333333332) * (t161 * B1s + t691 * a1_dot)
+            * (t232 + t292 + t308 * t237 + t304 * t237 + t410 * t218 + t672 + t673
+                - t304 * t256 - t291 * t237 - t338 * t237 - t409 - t714 * q_2);
+    let t889 = t888 - T::lit(0.020833333333333332) * (t281 * B1s + t714 * a1_dot)
         - T::lit(0.25)
-            * (t204 + t290 + t300 + t429 + t719 * t802 + t248 * t802 - t287 - t306 * t427
-                - t234 * t802 - t721 * t802) - T::lit(0.20833333333333334) * (t225 * t92)
-        - T::lit(0.5) * (t428 * t802 + t174 * t802 - t432 * t802);
-    let t861 = t728 * t860;
-    let t862 = t730 * t847;
-    let t863 = T::lit(0.0625) * (t145 + t154 - t149 - t153);
-    let t864 = T::lit(0.08333333333333333) * t142;
-    let t865 = T::lit(0.041666666666666664) * t161;
-    let t866 = t863 + t864 + t865 + T::lit(0.25) * (t855 - t854)
-        - T::lit(0.125) * (t257 + t851 - t852);
-    let t867 = t733 * t866 + y_h * t850;
-    let t868 = t867 - t861 - t862;
-    let t869 = t235 * t802;
-    let t870 = t321 * t802;
-    let t871 = T::lit(0.5) * t745;
-    let t872 = t741 - t541;
-    let t873 = t743 - t543;
-    let t874 = T::lit(0.08333333333333333) * (t742 - t175);
-    let t875 = t727
-        * (t871 + T::lit(0.0625) * t872 + T::lit(0.1875) * t873 + t874
-            + T::lit(0.125) * (t271 - t263) + T::lit(0.25) * (t870 - t869)) + z_h * t815
-        - x_h * t850;
-    let t876 = t540 + t741;
-    let t877 = t542 + t743;
-    let t878 = T::lit(0.16666666666666666) * t175;
-    let t879 = t35
-        * (t745 + T::lit(0.125) * (t164 + t271 + t267 - t541) + T::lit(0.0625) * t876
-            + T::lit(0.1875) * t877 + t744 + T::lit(0.25) * (t870 + t239 * t802 - t263)
-            - T::lit(0.375) * t543 - t878 - T::lit(0.5) * t869);
-    let t880 = t168 * t89 * t92;
-    let t881 = T::lit(0.0625) * (t154 + t137 - t153 - t124);
-    let t882 = T::lit(0.3333333333333333) * t142;
-    let t883 = t312 * t92;
-    let t884 = t638 + t321;
-    let t885 = T::lit(0.25) * (t884 - t235 - t883);
-    let t886 = t333 * t885;
-    let t887 = t567 * t885;
-    let t888 = t886 - T::lit(0.5) * (t569 * t885);
-    let t889 = t349
-        * (T::lit(0.5) * (t888 / t344 - t887) + T::lit(0.25) * (t572 * t885 / t347));
-    let t890 = t578
-        * (T::lit(0.25) * (t573 * t885 / t347 + t574 * t885 / t347)
-            - T::lit(0.5) * (t339 * t888 / t347) - T::lit(0.75) * (t576 * t885 / t575));
-    let t891 = T::lit(0.5) * t887;
-    let t892 = t890 - t891 - t889;
-    let t893 = t886 + t342 * t892;
-    let t894 = t360
-        * (t890 - T::lit(0.5) * (t887 + t359 * t892 / t358 - t893 / t355) - t889);
-    let t895 = t890
-        + t586
-            * (T::lit(1.5) * (t584 * t892 / t583)
-                - T::lit(0.5)
-                    * (t353 * t892 / t358 + t354 * t892 / t358 + t351 * t893 / t358));
-    let t896 = t895 - t891 - t889 - t894;
-    let t897 = t886 + t342 * t896;
-    let t898 = t371
-        * (t895 - T::lit(0.5) * (t887 + t370 * t896 / t369 - t897 / t366) - t889 - t894);
-    let t899 = t895
-        + t593
-            * (T::lit(1.5) * (t591 * t896 / t590)
-                - T::lit(0.5)
-                    * (t364 * t896 / t369 + t365 * t896 / t369 + t362 * t897 / t369));
-    let t900 = t899 - t891 - t889 - t894 - t898;
-    let t901 = t886 + t342 * t900;
-    let t902 = t382
-        * (t899 - T::lit(0.5) * (t887 + t381 * t900 / t380 - t901 / t377) - t889 - t894
-            - t898);
-    let t903 = t899
-        + t600
-            * (T::lit(1.5) * (t598 * t900 / t597)
-                - T::lit(0.5)
-                    * (t375 * t900 / t380 + t376 * t900 / t380 + t373 * t901 / t380));
-    let t904 = t903 - t891 - t889 - t894 - t898 - t902;
-    let t905 = t886 + t342 * t904;
-    let t906 = t393
-        * (t903 - T::lit(0.5) * (t887 + t392 * t904 / t391 - t905 / t388) - t889 - t894
-            - t898 - t902);
-    let t907 = t903
+            * (t324 + t406 + t419 + t550 + t743 * t825 + t368 * t825 - t403 - t553 * t547
+                - t354 * t825 - t745 * t825)
+        - T::lit(0.20833333333333334) * (t345 * t218)
+        - T::lit(0.5) * (t548 * t825 + t294 * t825 - t558 * t825);
+    let t890 = t751 * t872;
+    let t891 = t754 * t889;
+    let t892 = T::lit(0.0625) * (t876 + t879 - t877 - t878);
+    let t893 = T::lit(0.08333333333333333) * t261;
+    let t894 = T::lit(0.041666666666666664) * t281;
+    let t895 = t892 + t893 + t894 + T::lit(0.25) * (t884 - t883)
+        - T::lit(0.125) * (t377 + t880 - t881);
+    let t896 = y_h * t875 + t757 * t895;
+    let t897 = t896 - t890 - t891;
+    let t898 = t263 * t209 * t218;
+    let t899 = t273 * t209 * t218;
+    let t900 = t556 * t825;
+    let t901 = t557 * t825;
+    let t902 = T::lit(0.5) * t770;
+    let t903 = t766 - t562;
+    let t904 = t768 - t564;
+    let t905 = T::lit(0.08333333333333333) * (t767 - t295);
+    let t906 = t753
+        * (t902 + T::lit(0.0625) * t903 + T::lit(0.1875) * t904 + t905
+            + T::lit(0.125) * (t899 - t898) + T::lit(0.25) * (t901 - t900)) + z_h * t838
+        - x_h * t875;
+    let t907 = t240 * t209 * t218;
+    let t908 = t561 + t766;
+    let t909 = t563 + t768;
+    let t910 = T::lit(0.16666666666666666) * t295;
+    let t911 = t35
+        * (t770 + T::lit(0.125) * (t284 + t899 + t907 - t562) + T::lit(0.0625) * t908
+            + T::lit(0.1875) * t909 + t769 + T::lit(0.25) * (t901 + t554 * t825 - t898)
+            - T::lit(0.375) * t564 - t910 - T::lit(0.5) * t900);
+    let t912 = t288 * t209 * t218;
+    let t913 = T::lit(0.0625) * (t879 + t240 * t256 - t878 - t240 * t237);
+    let t914 = T::lit(0.3333333333333333) * t261;
+    let t915 = t431 * t218;
+    let t916 = t659 + t557;
+    let t917 = T::lit(0.25) * (t916 - t556 - t915);
+    let t918 = t452 * t917;
+    let t919 = t588 * t917;
+    let t920 = t918 - T::lit(0.5) * (t590 * t917);
+    let t921 = t469
+        * (T::lit(0.5) * (t920 / t464 - t919) + T::lit(0.25) * (t593 * t917 / t467));
+    let t922 = t599
+        * (T::lit(0.25) * (t594 * t917 / t467 + t595 * t917 / t467)
+            - T::lit(0.5) * (t459 * t920 / t467) - T::lit(0.75) * (t597 * t917 / t596));
+    let t923 = T::lit(0.5) * t919;
+    let t924 = t922 - t923 - t921;
+    let t925 = t918 + t462 * t924;
+    let t926 = t480
+        * (t922 - T::lit(0.5) * (t919 + t479 * t924 / t478 - t925 / t475) - t921);
+    let t927 = t922
         + t607
-            * (T::lit(1.5) * (t605 * t904 / t604)
+            * (T::lit(1.5) * (t605 * t924 / t604)
                 - T::lit(0.5)
-                    * (t386 * t904 / t391 + t387 * t904 / t391 + t384 * t905 / t391));
-    let t908 = t907 - t891 - t889 - t894 - t898 - t902 - t906;
-    let t909 = t886 + t342 * t908;
-    let t910 = t404
-        * (t907 - T::lit(0.5) * (t887 + t403 * t908 / t402 - t909 / t399) - t889 - t894
-            - t898 - t902 - t906);
-    let t911 = t907
+                    * (t473 * t924 / t478 + t474 * t924 / t478 + t471 * t925 / t478));
+    let t928 = t927 - t923 - t921 - t926;
+    let t929 = t918 + t462 * t928;
+    let t930 = t491
+        * (t927 - T::lit(0.5) * (t919 + t490 * t928 / t489 - t929 / t486) - t921 - t926);
+    let t931 = t927
         + t614
-            * (T::lit(1.5) * (t612 * t908 / t611)
+            * (T::lit(1.5) * (t612 * t928 / t611)
                 - T::lit(0.5)
-                    * (t397 * t908 / t402 + t398 * t908 / t402 + t395 * t909 / t402));
-    let t912 = t911 - t891 - t889 - t894 - t898 - t902 - t906 - t910;
-    let t913 = t886 + t342 * t912;
-    let t914 = t415
-        * (t911 - T::lit(0.5) * (t887 + t414 * t912 / t413 - t913 / t410) - t889 - t894
-            - t898 - t902 - t906 - t910);
-    let t915 = t911
+                    * (t484 * t928 / t489 + t485 * t928 / t489 + t482 * t929 / t489));
+    let t932 = t931 - t923 - t921 - t926 - t930;
+    let t933 = t918 + t462 * t932;
+    let t934 = t502
+        * (t931 - T::lit(0.5) * (t919 + t501 * t932 / t500 - t933 / t497) - t921 - t926
+            - t930);
+    let t935 = t931
         + t621
-            * (T::lit(1.5) * (t619 * t912 / t618)
+            * (T::lit(1.5) * (t619 * t932 / t618)
                 - T::lit(0.5)
-                    * (t408 * t912 / t413 + t409 * t912 / t413 + t406 * t913 / t413));
-    let t916 = t915 - t891 - t889 - t894 - t898 - t902 - t906 - t910 - t914;
-    let t917 = t886 + t342 * t916;
-    let t918 = t915 - T::lit(0.5) * (t887 + t425 * t916 / t424 - t917 / t421) - t889
-        - t894 - t898 - t902 - t906 - t910 - t914;
-    let t919 = t915
+                    * (t495 * t932 / t500 + t496 * t932 / t500 + t493 * t933 / t500));
+    let t936 = t935 - t923 - t921 - t926 - t930 - t934;
+    let t937 = t918 + t462 * t936;
+    let t938 = t513
+        * (t935 - T::lit(0.5) * (t919 + t512 * t936 / t511 - t937 / t508) - t921 - t926
+            - t930 - t934);
+    let t939 = t935
         + t628
-            * (T::lit(1.5) * (t627 * t916 / t626)
+            * (T::lit(1.5) * (t626 * t936 / t625)
                 - T::lit(0.5)
-                    * (t419 * t916 / t424 + t420 * t916 / t424 + t417 * t917 / t424))
-        - t891 - t889 - t894 - t898 - t902;
-    let t920 = t919 - t906 - t910 - t914 - t426 * t918;
-    let t921 = t101 * t920;
-    let t922 = t681 + t686 + t707 + t715 + t823 + t826 + t842 + t115 * t920 + t635 * t920
-        + t637 * t920 + t290 * t920 - t687 - t690 - t698;
-    let t923 = T::lit(0.1875) * (t678 + t832)
+                    * (t506 * t936 / t511 + t507 * t936 / t511 + t504 * t937 / t511));
+    let t940 = t939 - t923 - t921 - t926 - t930 - t934 - t938;
+    let t941 = t918 + t462 * t940;
+    let t942 = t524
+        * (t939 - T::lit(0.5) * (t919 + t523 * t940 / t522 - t941 / t519) - t921 - t926
+            - t930 - t934 - t938);
+    let t943 = t939
+        + t635
+            * (T::lit(1.5) * (t633 * t940 / t632)
+                - T::lit(0.5)
+                    * (t517 * t940 / t522 + t518 * t940 / t522 + t515 * t941 / t522));
+    let t944 = t943 - t923 - t921 - t926 - t930 - t934 - t938 - t942;
+    let t945 = t918 + t462 * t944;
+    let t946 = t535
+        * (t943 - T::lit(0.5) * (t919 + t534 * t944 / t533 - t945 / t530) - t921 - t926
+            - t930 - t934 - t938 - t942);
+    let t947 = t943
+        + t642
+            * (T::lit(1.5) * (t640 * t944 / t639)
+                - T::lit(0.5)
+                    * (t528 * t944 / t533 + t529 * t944 / t533 + t526 * t945 / t533));
+    let t948 = t947 - t923 - t921 - t926 - t930 - t934 - t938 - t942 - t946;
+    let t949 = t918 + t462 * t948;
+    let t950 = t947 - T::lit(0.5) * (t919 + t545 * t948 / t544 - t949 / t541) - t921
+        - t926 - t930 - t934 - t938 - t942 - t946;
+    let t951 = t947
+        + t649
+            * (T::lit(1.5) * (t648 * t948 / t647)
+                - T::lit(0.5)
+                    * (t539 * t948 / t544 + t540 * t948 / t544 + t537 * t949 / t544))
+        - t923 - t921 - t926 - t930 - t934;
+    let t952 = t951 - t938 - t942 - t946 - t546 * t950;
+    let t953 = t199 * t952;
+    let t954 = t704 + t709 + t731 + t739 + t846 + t849 + t867 + t232 * t952 + t656 * t952
+        + t658 * t952 + t406 * t952 - t710 - t713 - t721;
+    let t955 = T::lit(0.1875) * (t701 + t857)
         + T::lit(0.125)
-            * (t922 - t714 - t720 - t834 - t247 * t92 - t134 * t920 - t633 * t920
-                - t166 * t920) + T::lit(0.0625) * (t684 + t712 + t818 - t816 - t828)
-        + T::lit(0.08333333333333333) * (t689 - t822)
-        + T::lit(0.5) * (t693 + t841 + t286 * t920 - t839 - t763 * t120 - t289 * t920)
-        + T::lit(0.21875) * (t697 + t703 + t836 - t831);
-    let t924 = t923 + T::lit(0.041666666666666664) * (t821 - t824)
-        + T::lit(0.375) * (t288 * t920 - t313 * t89)
-        + T::lit(0.75) * (t300 * t920 - t297 * t920)
-        - T::lit(0.03125) * (t843 + t700 + t710 + t820 + t837 - t817 - t835)
-        - T::lit(0.09375) * (t845 - t819) - T::lit(0.4375) * t704
+            * (t954 - t738 - t744 - t859 - t367 * t218 - t253 * t952 - t654 * t952
+                - t286 * t952) + T::lit(0.0625) * (t707 + t736 + t841 - t839 - t852)
+        + T::lit(0.08333333333333333) * (t712 - t845)
+        + T::lit(0.5) * (t716 + t866 + t402 * t952 - t864 - t787 * t237 - t405 * t952)
+        + T::lit(0.21875) * (t720 + t727 + t861 - t856);
+    let t956 = t955 + T::lit(0.041666666666666664) * (t844 - t847)
+        + T::lit(0.375) * (t404 * t952 - t432 * t209)
+        + T::lit(0.75) * (t419 * t952 - t416 * t952)
+        - T::lit(0.03125) * (t868 + t723 + t734 + t843 + t862 - t840 - t860)
+        - T::lit(0.09375) * (t870 - t842) - T::lit(0.4375) * t728
         - T::lit(0.25)
-            * (t829 + t114 * t920 + t135 * t920 + t285 * t920 + t287 * t920 + t214 * t920
-                - t706 - t827 - t109 * t920 - t632 * t920 - t198 * t920);
-    let t925 = T::lit(0.25) * (t884 + t921 - t235 - t883 - t257 * t920);
-    let t926 = t649 * t925 - t647 * t924;
-    let t927 = t117 + t139 + t176 + t242 + t244 + t248 + t316 + t318 + t432 + t719
-        + t657 * t920 + t258 * t920 + t167 * t920 + t264 * t920;
-    let t928 = t132 + t150 + t163 + t165 + t721 + t656 * t920 + t269 * t920 + t279 * t920
-        - t140 - t112 * t920 - t259 * t920 - t261 * t920 - t265 * t920 - t283 * t920;
-    let t929 = T::lit(0.125)
-        * (t927 - t143 - t208 - t216 - t240 - t246 - t308 - t116 * t920 - t658 * t920
-            - t659 * t920) + t805 + T::lit(0.15625) * (t807 - t305) + t809;
-    let t930 = t929 + T::lit(0.1875) * (t236 + t307)
+            * (t854 + t231 * t952 + t255 * t952 + t401 * t952 + t403 * t952 + t334 * t952
+                - t730 - t851 - t228 * t952 - t653 * t952 - t318 * t952);
+    let t957 = T::lit(0.25) * (t916 + t953 - t556 - t915 - t377 * t952);
+    let t958 = t670 * t957 - t668 * t956;
+    let t959 = t234 + t258 + t296 + t362 + t364 + t368 + t435 + t437 + t558 + t743
+        + t678 * t952 + t378 * t952 + t287 * t952 + t383 * t952;
+    let t960 = t251 + t271 + t283 + t285 + t745 + t677 * t952 + t387 * t952 + t395 * t952
+        - t259 - t230 * t952 - t379 * t952 - t381 * t952 - t384 * t952 - t399 * t952;
+    let t961 = T::lit(0.125)
+        * (t959 - t262 - t328 - t336 - t360 - t366 - t427 - t233 * t952 - t679 * t952
+            - t680 * t952) + t828 + T::lit(0.15625) * (t830 - t424) + t832;
+    let t962 = t961 + T::lit(0.1875) * (t356 + t426)
         + T::lit(0.03125)
-            * (t320 + t748 + t751 + t754 + t755 + t757 + t760 - t238 - t250 - t254 - t750
-                - t756);
-    let t931 = t930 + T::lit(0.375) * (t428 + t255 * t920 - t314)
-        + T::lit(0.75) * (t206 * t920 - t192 * t920) - T::lit(0.25) * t928 - t808
-        - T::lit(0.0625) * (t322 + t752 + t758 - t147 - t252)
+            * (t439 + t773 + t776 + t779 + t780 + t782 + t785 - t358 - t370 - t374 - t775
+                - t781);
+    let t963 = t962 + T::lit(0.375) * (t548 + t375 * t952 - t433)
+        + T::lit(0.75) * (t326 * t952 - t312 * t952) - T::lit(0.25) * t960 - t831
+        - T::lit(0.0625) * (t441 + t777 + t783 - t268 - t372)
         - T::lit(0.5)
-            * (t170 + t182 + t430 + t765 + t256 * t920 + t260 * t920 - t179 - t200
-                - t762) - T::lit(0.3125) * t229 - t810;
-    let t932 = t649 * t924;
-    let t933 = t647 * t925;
-    let t934 = -t932 - t933;
-    let t935 = t108 * t920;
-    let t936 = t306 * t920;
-    let t937 = t641 + t272 * theta0 + t276 * t92 + t283 + t284 * t92 + t556 + t639
-        + t117 * t920 + t307 * t920 + t200 * t920 + t322 * t920 + t242 * t920;
-    let t938 = T::lit(0.0625)
-        * (t116 + t185 * t136 + t195 + t217 * t136 + t271 * B1s + t691 * t96
-            - t173 * t136 - t186 * t136 - t185 * t120 - t268 - t545 - t548);
-    let t939 = t938 + T::lit(0.03125) * (t137 * A1s + t153 * A1s - t125 - t154 * A1s)
+            * (t290 + t302 + t551 + t788 + t376 * t952 + t380 * t952 - t299 - t320
+                - t786) - T::lit(0.3125) * t349 - t833;
+    let t964 = t670 * t956;
+    let t965 = t668 * t957;
+    let t966 = -t964 - t965;
+    let t967 = t552 * t952;
+    let t968 = t553 * t952;
+    let t969 = t662 + t278 * t209 + t392 * t218 + t399 + t400 * t218 + t576 + t660
+        + t234 * t952 + t426 * t952 + t320 * t952 + t441 * t952 + t362 * t952 - t387;
+    let t970 = T::lit(0.0625)
+        * (t233 + t305 * t256 + t315 + t337 * t256 + t388 * t218 + t714 * t215
+            - t293 * t256 - t306 * t256 - t305 * t237 - t386 - t566 - t568);
+    let t971 = t970 + T::lit(0.03125) * (t242 * t256 + t275 * t237 - t243 - t275 * t256)
         + T::lit(0.16666666666666666)
-            * (t112 * epsilon + t192 + t310 * t920 + t316 * t920 + t165 * t920 - t278
-                - t118 * t920 - t318 * t920)
+            * (t260 * q_2 + t312 + t429 * t952 + t435 * t952 + t285 * t952 - t394
+                - t235 * t952 - t437 * t952)
         + T::lit(0.08333333333333333)
-            * (t223 * t92 + t148 * t89 + t550 + t553 - t142 * A1s - t162 * t89 - t279
-                - t222 * t89)
-        + T::lit(0.041666666666666664) * (t161 * b1 + t160 * a1_dot + t853 * t92 - t159);
-    let t940 = t939 + T::lit(0.020833333333333332) * (t161 * A1s - t691 * b1_dot)
-        + T::lit(0.1875) * (t217 * t120 - t187)
-        + T::lit(0.3333333333333333) * (t256 + t260 + t163 * t920)
-        + T::lit(0.20833333333333334) * (t225 * t89)
+            * (t343 * t218 + t269 * t209 + t570 + t573 - t261 * A1s - t282 * t209 - t395
+                - t342 * t209)
+        + T::lit(0.041666666666666664)
+            * (t281 * b1 + t280 * a1_dot + t882 * t218 - t280 * q_2);
+    let t972 = t971 + T::lit(0.020833333333333332) * (t281 * A1s - t714 * b1_dot)
+        + T::lit(0.1875) * (t337 * t237 - t307)
+        + T::lit(0.3333333333333333) * (t376 + t380 + t283 * t952)
+        + T::lit(0.20833333333333334) * (t345 * t209)
         - T::lit(0.125)
-            * (t937 - t269 - t274 - t281 - t132 * t920 - t311 * t920 - t883 * t427
-                - t314 * t920 - t240 * t920 - t324 * t920)
+            * (t969 - t390 - t397 - t251 * t952 - t430 * t952 - t915 * t547 - t433 * t952
+                - t360 * t952 - t443 * t952)
         - T::lit(0.25)
-            * (t206 + t258 + t261 + t321 * t427 + t719 * t920 + t248 * t920 - t282 - t431
-                - t234 * t920 - t721 * t920)
-        - T::lit(0.5) * (t428 * t920 + t174 * t920 - t432 * t920);
-    let t941 = t728 * t940;
-    let t942 = t730 * t931;
-    let t943 = t871 + T::lit(0.1875) * t872 + T::lit(0.0625) * t873 + t874
-        + T::lit(0.125) * (t263 - t271) + T::lit(0.25) * (t936 - t935);
-    let t944 = t733 * t943 + y_h * t934;
-    let t945 = t944 - t941 - t942;
-    let t946 = t235 * t920;
-    let t947 = t321 * t920;
-    let t948 = t727
-        * (T::lit(0.125) * (t257 + t852 - t851) + t863 + T::lit(0.25) * (t947 - t946)
-            - t864 - t865) + z_h * t926 - x_h * t934;
-    let t949 = t95 * t6;
-    let t950 = t128 * t7;
-    let t951 = t950 * t96;
-    let t952 = t106 * t7;
-    let t953 = t952 * B1s;
-    let t954 = t121 * t7 * t92;
-    let t955 = t126 * t7 * t92;
-    let t956 = t123 * t7;
-    let t957 = t956 * t92;
-    let t958 = t957 * theta0;
-    let t959 = t144 * t7;
-    let t960 = t959 * t92;
-    let t961 = t960 * theta0;
-    let t962 = t169 * t7 * t92;
-    let t963 = t178 * t7 * t92;
-    let t964 = t199 * t7;
-    let t965 = t207 * t7;
-    let t966 = t226 * t7;
-    let t967 = t228 * t7;
-    let t968 = t230 * t7;
-    let t969 = t233 * t7;
-    let t970 = t219 * t7;
-    let t971 = t970 * t96;
-    let t972 = t232 * t7;
-    let t973 = t972 * B1s;
-    let t974 = t313 * t7;
-    let t975 = t237 * t7;
-    let t976 = t105 * chord * t13;
-    let t977 = t976 * delta;
-    let t978 = t319 * t7;
-    let t979 = t976 * t151 * delta;
-    let t980 = t237 * b1;
-    let t981 = t551 * b1;
-    let t982 = t981 * t7;
-    let t983 = t243 * t7;
-    let t984 = t319 * b1;
-    let t985 = t247 * t7;
-    let t986 = t557 * b1;
-    let t987 = t986 * t7;
-    let t988 = t981 * b1_dot;
-    let t989 = t554 * b1;
-    let t990 = t989 * b1_dot;
-    let t991 = t986 * b1_dot;
-    let t992 = b1 * b1;
-    let t993 = t107 * t992;
-    let t994 = t232 * t992;
-    let t995 = t249 * t7;
-    let t996 = t251 * t7;
-    let t997 = t253 * t7;
-    let t998 = t128 * b1;
-    let t999 = t998 * a1_dot;
-    let t1000 = t202 * b1;
-    let t1001 = t1000 * a1_dot;
-    let t1002 = t219 * b1;
-    let t1003 = t1002 * a1_dot;
-    let t1004 = t128 * a1;
-    let t1005 = t1004 * t7;
-    let t1006 = t713 * t7;
-    let t1007 = t699 * a1;
-    let t1008 = t219 * a1;
-    let t1009 = t1008 * t7;
-    let t1010 = t749 * a1;
-    let t1011 = t1004 * b1_dot;
-    let t1012 = t202 * a1;
+            * (t326 + t378 + t381 + t557 * t547 + t743 * t952 + t368 * t952 - t398 - t555
+                - t354 * t952 - t745 * t952)
+        - T::lit(0.5) * (t548 * t952 + t294 * t952 - t558 * t952);
+    let t973 = t751 * t963;
+    let t974 = t754 * t972;
+    let t975 = t902 + T::lit(0.1875) * t903 + T::lit(0.0625) * t904 + t905
+        + T::lit(0.125) * (t898 - t899) + T::lit(0.25) * (t968 - t967);
+    let t976 = y_h * t966 + t757 * t975;
+    let t977 = t976 - t973 - t974;
+    let t978 = t556 * t952;
+    let t979 = t557 * t952;
+    let t980 = t753
+        * (T::lit(0.125) * (t377 + t881 - t880) + t892 + T::lit(0.25) * (t979 - t978)
+            - t893 - t894) + z_h * t958 - x_h * t966;
+    let t981 = (t191 + t192 + t193 + T::lit(0.01)).sqrt();
+    let t982 = rho * S_x;
+    let t983 = t222 * t7;
+    let t984 = t247 * t6;
+    let t985 = t250 * t6;
+    let t986 = t238 * t6 * t218;
+    let t987 = t244 * t6 * t218;
+    let t988 = t245 * t6 * t218;
+    let t989 = t265 * t6 * t218;
+    let t990 = t289 * t6 * t218;
+    let t991 = t298 * t6 * t218;
+    let t992 = t319 * t6;
+    let t993 = t327 * t6;
+    let t994 = t348 * t6;
+    let t995 = t350 * t6;
+    let t996 = t353 * t6;
+    let t997 = t339 * t6;
+    let t998 = t425 * t6;
+    let t999 = t432 * t6;
+    let t1000 = t247 * B1s;
+    let t1001 = t1000 * t6;
+    let t1002 = t247 * A1s;
+    let t1003 = t1002 * q_2;
+    let t1004 = t224 * chord * t13;
+    let t1005 = t1004 * delta;
+    let t1006 = t339 * B1s;
+    let t1007 = t1006 * t6;
+    let t1008 = t339 * A1s;
+    let t1009 = t1008 * q_2;
+    let t1010 = t1004 * t272 * delta;
+    let t1011 = t1000 * b1_dot;
+    let t1012 = t322 * B1s;
     let t1013 = t1012 * b1_dot;
-    let t1014 = t1008 * b1_dot;
-    let t1015 = t241 * b1;
-    let t1016 = t245 * b1;
-    let t1017 = t551 * a1;
-    let t1018 = t1017 * a1_dot;
-    let t1019 = t554 * a1;
-    let t1020 = t1019 * a1_dot;
-    let t1021 = t557 * a1;
-    let t1022 = t1021 * a1_dot;
-    let t1023 = a1 * a1;
-    let t1024 = t106 * t1023;
-    let t1025 = t107 * t1023;
-    let t1026 = t232 * t1023;
-    let t1027 = t128 * theta_t;
-    let t1028 = t1027 * a0_dot;
-    let t1029 = t189 * t7;
-    let t1030 = t202 * theta_t;
-    let t1031 = t1030 * a0_dot;
-    let t1032 = t203 * t7;
-    let t1033 = t220 * t7;
-    let t1034 = t221 * theta_t;
-    let t1035 = t1034 * a0_dot;
-    let t1036 = t551 * a0;
-    let t1037 = t1036 * a0_dot;
-    let t1038 = t554 * a0;
-    let t1039 = t1038 * a0_dot;
-    let t1040 = t557 * a0;
-    let t1041 = t1040 * a0_dot;
-    let t1042 = a0 * a0;
-    let t1043 = t106 * t1042;
-    let t1044 = t232 * t1042;
-    let t1045 = t126 * b1;
-    let t1046 = t1045 * t7;
-    let t1047 = t186 * t7;
-    let t1048 = t1047 * t89;
-    let t1049 = t201 * t7;
-    let t1050 = t1049 * t89;
-    let t1051 = t302 * b1;
-    let t1052 = t1051 * t7;
-    let t1053 = t692 * t7;
-    let t1054 = t1053 * t89;
-    let t1055 = t763 * t7;
-    let t1056 = t1055 * t89;
-    let t1057 = t169 * b1;
-    let t1058 = t1057 * t7;
-    let t1059 = t178 * b1;
-    let t1060 = t1059 * t7;
-    let t1061 = t692 * a1;
-    let t1062 = t1061 * t7;
-    let t1063 = t763 * a1;
-    let t1064 = t1063 * t7;
-    let t1065 = t951 + t966;
-    let t1066 = t953 + t967 + t969 + t302 * t7 * t92 + t974;
-    let t1067 = T::lit(0.125) * (t1065 + t968 - t971)
-        + T::lit(0.5) * (t958 + t963 - t961 - t962);
-    let t1068 = t333 * (t1067 - T::lit(0.25) * (t1066 - t955 - t964 - t965 - t973));
-    let t1069 = t336 * t566 * t338;
-    let t1070 = t1069 * (t1068 - t335 * t6 * t331 * t325);
-    let t1071 = T::lit(0.5) * t1070;
-    let t1072 = -t949 - t1071;
-    let t1073 = T::lit(2.0) * (t954 + t339 * t1072);
-    let t1074 = t1068 + t342 * t1072;
-    let t1075 = t349
-        * (T::lit(0.5) * (t1074 / t344 - t1070) - T::lit(0.25) * (t343 * t1073 / t347));
-    let t1076 = t578
-        * (T::lit(0.75) * (t348 * t1073 / t575) - T::lit(0.25) * (t342 * t1073 / t347)
-            - T::lit(0.5) * (t343 * t1072 / t347 + t339 * t1074 / t347));
-    let t1077 = t1076 - t949 - t1075 - t1071;
-    let t1078 = T::lit(2.0) * (t954 + t351 * t1077);
-    let t1079 = t1068 + t342 * t1077;
-    let t1080 = t360
-        * (T::lit(0.5) * (t1079 / t355 - t1070) + t1076 - t1075
-            - T::lit(0.25) * (t354 * t1078 / t358));
-    let t1081 = t586
-        * (T::lit(0.75) * (t359 * t1078 / t583) - T::lit(0.25) * (t342 * t1078 / t358)
-            - T::lit(0.5) * (t354 * t1077 / t358 + t351 * t1079 / t358));
-    let t1082 = t1076 + t1081;
-    let t1083 = t1082 - t949 - t1075 - t1080 - t1071;
-    let t1084 = T::lit(2.0) * (t954 + t362 * t1083);
-    let t1085 = t1068 + t342 * t1083;
-    let t1086 = t371
-        * (T::lit(0.5) * (t1085 / t366 - t1070) + t1076 + t1081 - t1075 - t1080
-            - T::lit(0.25) * (t365 * t1084 / t369));
-    let t1087 = t593
-        * (T::lit(0.75) * (t370 * t1084 / t590) - T::lit(0.25) * (t342 * t1084 / t369)
-            - T::lit(0.5) * (t365 * t1083 / t369 + t362 * t1085 / t369));
-    let t1088 = t1082 + t1087;
-    let t1089 = t1088 - t949 - t1075 - t1080 - t1086 - t1071;
-    let t1090 = T::lit(2.0) * (t954 + t373 * t1089);
-    let t1091 = t1068 + t342 * t1089;
-    let t1092 = t382
-        * (T::lit(0.5) * (t1091 / t377 - t1070) + t1076 + t1081 + t1087 - t1075 - t1080
-            - t1086 - T::lit(0.25) * (t376 * t1090 / t380));
-    let t1093 = t600
-        * (T::lit(0.75) * (t381 * t1090 / t597) - T::lit(0.25) * (t342 * t1090 / t380)
-            - T::lit(0.5) * (t376 * t1089 / t380 + t373 * t1091 / t380));
-    let t1094 = t1088 + t1093;
-    let t1095 = t1094 - t949 - t1075 - t1080 - t1086 - t1092 - t1071;
-    let t1096 = T::lit(2.0) * (t954 + t384 * t1095);
-    let t1097 = t1068 + t342 * t1095;
-    let t1098 = t393
-        * (T::lit(0.5) * (t1097 / t388 - t1070) + t1076 + t1081 + t1087 + t1093 - t1075
-            - t1080 - t1086 - t1092 - T::lit(0.25) * (t387 * t1096 / t391));
-    let t1099 = t607
-        * (T::lit(0.75) * (t392 * t1096 / t604) - T::lit(0.25) * (t342 * t1096 / t391)
-            - T::lit(0.5) * (t387 * t1095 / t391 + t384 * t1097 / t391));
-    let t1100 = t1094 + t1099;
-    let t1101 = t1100 - t949 - t1075 - t1080 - t1086 - t1092 - t1098 - t1071;
-    let t1102 = T::lit(2.0) * (t954 + t395 * t1101);
-    let t1103 = t1068 + t342 * t1101;
-    let t1104 = T::lit(0.5) * (t1103 / t399 - t1070) + t1076 + t1081 + t1087 + t1093
-        + t1099 - t1075 - t1080 - t1086 - t1092 - t1098;
-    let t1105 = t404 * (t1104 - T::lit(0.25) * (t398 * t1102 / t402));
-    let t1106 = t614
-        * (T::lit(0.75) * (t403 * t1102 / t611) - T::lit(0.25) * (t342 * t1102 / t402)
-            - T::lit(0.5) * (t398 * t1101 / t402 + t395 * t1103 / t402));
-    let t1107 = t1100 + t1106;
-    let t1108 = t1107 - t949 - t1075 - t1080 - t1086 - t1092 - t1098 - t1105 - t1071;
-    let t1109 = T::lit(2.0) * (t954 + t406 * t1108);
-    let t1110 = t1068 + t342 * t1108;
-    let t1111 = T::lit(0.5) * (t1110 / t410 - t1070) + t1076 + t1081 + t1087 + t1093
-        + t1099 + t1106 - t1075 - t1080 - t1086 - t1092;
-    let t1112 = t415 * (t1111 - t1098 - t1105 - T::lit(0.25) * (t409 * t1109 / t413));
-    let t1113 = t621
-        * (T::lit(0.75) * (t414 * t1109 / t618) - T::lit(0.25) * (t342 * t1109 / t413)
-            - T::lit(0.5) * (t409 * t1108 / t413 + t406 * t1110 / t413));
-    let t1114 = t1107 + t1113;
-    let t1115 = t1114 - t949 - t1075 - t1080 - t1086 - t1092 - t1098 - t1105 - t1112
-        - t1071;
-    let t1116 = T::lit(2.0) * (t954 + t417 * t1115);
-    let t1117 = t1068 + t342 * t1115;
-    let t1118 = T::lit(0.5) * (t1117 / t421 - t1070) + t1076 + t1081 + t1087 + t1093
-        + t1099 + t1106 + t1113 - t1075 - t1080 - t1086;
-    let t1119 = t1114
-        + t628
-            * (T::lit(0.75) * (t425 * t1116 / t626)
-                - T::lit(0.25) * (t342 * t1116 / t424)
-                - T::lit(0.5) * (t420 * t1115 / t424 + t417 * t1117 / t424)) - t949
-        - t1075 - t1080 - t1086 - t1092 - t1098;
-    let t1120 = t1119 - t1105 - t1112
-        - t426
-            * (t1118 - t1092 - t1098 - t1105 - t1112
-                - T::lit(0.25) * (t420 * t1116 / t424)) - t1071;
-    let t1121 = t101 * t1120;
-    let t1122 = t133 * t7;
-    let t1123 = t952 * theta0;
-    let t1124 = t107 * t7;
-    let t1125 = t1124 * theta0;
-    let t1126 = t197 * t7;
-    let t1127 = t213 * t7;
-    let t1128 = t978 * A1s + t980 * t7 + t999 * t7 + t1003 * t7 + t1005 * t96
-        + t1007 * t7 + t1011 * t7 + t1014 * t7 + t1018 * t7 + t1022 * t7 - t975 * A1s
-        - t984 * t7;
-    let t1129 = t979 * t7 + t1032 * theta0 + t1050 * theta0 + t1056 * B1s + t114 * t1120
-        + t1123 * t427 + t135 * t1120 + t285 * t1120 + t287 * t1120 + t1127 * t427
-        + t214 * t1120 - t977 * t7;
-    let t1130 = T::lit(0.0625)
-        * (t983 * A1s + t994 * t7 + t996 * A1s + t969 * B1s + t1025 * t7 + t1026 * t7
-            - t985 * A1s - t993 * t7 - t1001 * t7 - t1013 * t7 - t1020 * t7);
-    let t1131 = t1015 * t7 + t1024 * t7 + t1029 * theta0 + t1033 * theta0 + t1043 * t7
-        + t1046 * t89 + t115 * t1120 + t634 * t7 * t427 + t635 * t1120 + t637 * t1120
-        + t290 * t1120 - t1006 * B1s - t1016 * t7;
-    let t1132 = T::lit(0.09375)
-        * (t951 * B1s + t966 * B1s + t968 * B1s + t987 * t96 - t971 * B1s - t982 * t96
-            - t988 * t7 - t991 * t7)
-        + T::lit(0.1875) * (t990 * t7 + t965 * B1s - t967 * B1s)
+    let t1014 = t1006 * b1_dot;
+    let t1015 = t357 * b1;
+    let t1016 = t571 * b1;
+    let t1017 = t1016 * t6;
+    let t1018 = t355 * b1;
+    let t1019 = t438 * b1;
+    let t1020 = t440 * b1;
+    let t1021 = t577 * b1;
+    let t1022 = t1021 * t6;
+    let t1023 = t1016 * b1_dot;
+    let t1024 = t574 * b1;
+    let t1025 = t1024 * b1_dot;
+    let t1026 = t1021 * b1_dot;
+    let t1027 = b1 * b1;
+    let t1028 = t226 * t1027;
+    let t1029 = t352 * t1027;
+    let t1030 = t1002 * a1_dot;
+    let t1031 = t322 * A1s;
+    let t1032 = t1031 * a1_dot;
+    let t1033 = t1008 * a1_dot;
+    let t1034 = t247 * b1;
+    let t1035 = t1034 * a1_dot;
+    let t1036 = t322 * b1;
+    let t1037 = t1036 * a1_dot;
+    let t1038 = t339 * b1;
+    let t1039 = t1038 * a1_dot;
+    let t1040 = t247 * a1;
+    let t1041 = t1040 * t6;
+    let t1042 = t250 * a1;
+    let t1043 = t722 * a1;
+    let t1044 = t267 * a1;
+    let t1045 = t339 * a1;
+    let t1046 = t1045 * t6;
+    let t1047 = t425 * a1;
+    let t1048 = t774 * a1;
+    let t1049 = t1040 * b1_dot;
+    let t1050 = t322 * a1;
+    let t1051 = t1050 * b1_dot;
+    let t1052 = t1045 * b1_dot;
+    let t1053 = t361 * b1;
+    let t1054 = t365 * b1;
+    let t1055 = t571 * a1;
+    let t1056 = t1055 * a1_dot;
+    let t1057 = t574 * a1;
+    let t1058 = t1057 * a1_dot;
+    let t1059 = t577 * a1;
+    let t1060 = t1059 * a1_dot;
+    let t1061 = a1 * a1;
+    let t1062 = t225 * t1061;
+    let t1063 = t226 * t1061;
+    let t1064 = t352 * t1061;
+    let t1065 = t247 * theta_t;
+    let t1066 = t1065 * a0_dot;
+    let t1067 = t247 * theta0;
+    let t1068 = t1067 * a0_dot;
+    let t1069 = t322 * theta_t;
+    let t1070 = t1069 * a0_dot;
+    let t1071 = t322 * theta0;
+    let t1072 = t1071 * a0_dot;
+    let t1073 = t339 * theta0;
+    let t1074 = t1073 * a0_dot;
+    let t1075 = t341 * theta_t;
+    let t1076 = t1075 * a0_dot;
+    let t1077 = t571 * a0;
+    let t1078 = t1077 * a0_dot;
+    let t1079 = t574 * a0;
+    let t1080 = t1079 * a0_dot;
+    let t1081 = t577 * a0;
+    let t1082 = t1081 * a0_dot;
+    let t1083 = a0 * a0;
+    let t1084 = t225 * t1083;
+    let t1085 = t352 * t1083;
+    let t1086 = t244 * b1;
+    let t1087 = t1086 * t6;
+    let t1088 = t245 * b1;
+    let t1089 = t1088 * t6;
+    let t1090 = t265 * b1;
+    let t1091 = t1090 * t6;
+    let t1092 = t421 * b1;
+    let t1093 = t1092 * t6;
+    let t1094 = t241 * a0;
+    let t1095 = t1094 * t6;
+    let t1096 = t270 * a0;
+    let t1097 = t1096 * t6;
+    let t1098 = t289 * b1;
+    let t1099 = t1098 * t6;
+    let t1100 = t298 * b1;
+    let t1101 = t1100 * t6;
+    let t1102 = t715 * a1;
+    let t1103 = t1102 * t6;
+    let t1104 = t787 * a1;
+    let t1105 = t1104 * t6;
+    let t1106 = t984 * t215 + t346 * t6;
+    let t1107 = t985 + t994 + t996 + t421 * t6 * t218 + t999;
+    let t1108 = T::lit(0.125) * (t1106 + t995 - t997 * t215)
+        + T::lit(0.5) * (t988 + t991 - t989 - t990);
+    let t1109 = t452 * (t1108 - T::lit(0.25) * (t1107 - t987 - t992 - t993 - t998));
+    let t1110 = t456 * t587 * t458;
+    let t1111 = t1110 * (t1109 - t454 * t7 * t450 * t444);
+    let t1112 = T::lit(0.5) * t1111;
+    let t1113 = -t983 - t1112;
+    let t1114 = T::lit(2.0) * (t986 + t459 * t1113);
+    let t1115 = t1109 + t462 * t1113;
+    let t1116 = t469
+        * (T::lit(0.5) * (t1115 / t464 - t1111) - T::lit(0.25) * (t463 * t1114 / t467));
+    let t1117 = t599
+        * (T::lit(0.75) * (t468 * t1114 / t596) - T::lit(0.25) * (t462 * t1114 / t467)
+            - T::lit(0.5) * (t463 * t1113 / t467 + t459 * t1115 / t467));
+    let t1118 = t1117 - t983 - t1116 - t1112;
+    let t1119 = T::lit(2.0) * (t986 + t471 * t1118);
+    let t1120 = t1109 + t462 * t1118;
+    let t1121 = t480
+        * (T::lit(0.5) * (t1120 / t475 - t1111) + t1117 - t1116
+            - T::lit(0.25) * (t474 * t1119 / t478));
+    let t1122 = t607
+        * (T::lit(0.75) * (t479 * t1119 / t604) - T::lit(0.25) * (t462 * t1119 / t478)
+            - T::lit(0.5) * (t474 * t1118 / t478 + t471 * t1120 / t478));
+    let t1123 = t1117 + t1122;
+    let t1124 = t1123 - t983 - t1116 - t1121 - t1112;
+    let t1125 = T::lit(2.0) * (t986 + t482 * t1124);
+    let t1126 = t1109 + t462 * t1124;
+    let t1127 = t491
+        * (T::lit(0.5) * (t1126 / t486 - t1111) + t1117 + t1122 - t1116 - t1121
+            - T::lit(0.25) * (t485 * t1125 / t489));
+    let t1128 = t614
+        * (T::lit(0.75) * (t490 * t1125 / t611) - T::lit(0.25) * (t462 * t1125 / t489)
+            - T::lit(0.5) * (t485 * t1124 / t489 + t482 * t1126 / t489));
+    let t1129 = t1123 + t1128;
+    let t1130 = t1129 - t983 - t1116 - t1121 - t1127 - t1112;
+    let t1131 = T::lit(2.0) * (t986 + t493 * t1130);
+    let t1132 = t1109 + t462 * t1130;
+    let t1133 = t502
+        * (T::lit(0.5) * (t1132 / t497 - t1111) + t1117 + t1122 + t1128 - t1116 - t1121
+            - t1127 - T::lit(0.25) * (t496 * t1131 / t500));
+    let t1134 = t621
+        * (T::lit(0.75) * (t501 * t1131 / t618) - T::lit(0.25) * (t462 * t1131 / t500)
+            - T::lit(0.5) * (t496 * t1130 / t500 + t493 * t1132 / t500));
+    let t1135 = t1129 + t1134;
+    let t1136 = t1135 - t983 - t1116 - t1121 - t1127 - t1133 - t1112;
+    let t1137 = T::lit(2.0) * (t986 + t504 * t1136);
+    let t1138 = t1109 + t462 * t1136;
+    let t1139 = t513
+        * (T::lit(0.5) * (t1138 / t508 - t1111) + t1117 + t1122 + t1128 + t1134 - t1116
+            - t1121 - t1127 - t1133 - T::lit(0.25) * (t507 * t1137 / t511));
+    let t1140 = t628
+        * (T::lit(0.75) * (t512 * t1137 / t625) - T::lit(0.25) * (t462 * t1137 / t511)
+            - T::lit(0.5) * (t507 * t1136 / t511 + t504 * t1138 / t511));
+    let t1141 = t1135 + t1140;
+    let t1142 = t1141 - t983 - t1116 - t1121 - t1127 - t1133 - t1139 - t1112;
+    let t1143 = T::lit(2.0) * (t986 + t515 * t1142);
+    let t1144 = t1109 + t462 * t1142;
+    let t1145 = T::lit(0.5) * (t1144 / t519 - t1111) + t1117 + t1122 + t1128 + t1134
+        + t1140 - t1116 - t1121 - t1127 - t1133 - t1139;
+    let t1146 = t524 * (t1145 - T::lit(0.25) * (t518 * t1143 / t522));
+    let t1147 = t635
+        * (T::lit(0.75) * (t523 * t1143 / t632) - T::lit(0.25) * (t462 * t1143 / t522)
+            - T::lit(0.5) * (t518 * t1142 / t522 + t515 * t1144 / t522));
+    let t1148 = t1141 + t1147;
+    let t1149 = t1148 - t983 - t1116 - t1121 - t1127 - t1133 - t1139 - t1146 - t1112;
+    let t1150 = T::lit(2.0) * (t986 + t526 * t1149);
+    let t1151 = t1109 + t462 * t1149;
+    let t1152 = T::lit(0.5) * (t1151 / t530 - t1111) + t1117 + t1122 + t1128 + t1134
+        + t1140 + t1147 - t1116 - t1121 - t1127 - t1133;
+    let t1153 = t535 * (t1152 - t1139 - t1146 - T::lit(0.25) * (t529 * t1150 / t533));
+    let t1154 = t642
+        * (T::lit(0.75) * (t534 * t1150 / t639) - T::lit(0.25) * (t462 * t1150 / t533)
+            - T::lit(0.5) * (t529 * t1149 / t533 + t526 * t1151 / t533));
+    let t1155 = t1148 + t1154;
+    let t1156 = t1155 - t983 - t1116 - t1121 - t1127 - t1133 - t1139 - t1146 - t1153
+        - t1112;
+    let t1157 = T::lit(2.0) * (t986 + t537 * t1156);
+    let t1158 = t1109 + t462 * t1156;
+    let t1159 = T::lit(0.5) * (t1158 / t541 - t1111) + t1117 + t1122 + t1128 + t1134
+        + t1140 + t1147 + t1154 - t1116 - t1121 - t1127;
+    let t1160 = t1155
+        + t649
+            * (T::lit(0.75) * (t545 * t1157 / t647)
+                - T::lit(0.25) * (t462 * t1157 / t544)
+                - T::lit(0.5) * (t540 * t1156 / t544 + t537 * t1158 / t544)) - t983
+        - t1116 - t1121 - t1127 - t1133 - t1139;
+    let t1161 = t1160 - t1146 - t1153
+        - t546
+            * (t1159 - t1133 - t1139 - t1146 - t1153
+                - T::lit(0.25) * (t540 * t1157 / t544)) - t1112;
+    let t1162 = t199 * t1161;
+    let t1163 = t252 * t6;
+    let t1164 = t254 * t6;
+    let t1165 = t227 * t6;
+    let t1166 = t317 * t6;
+    let t1167 = t333 * t6;
+    let t1168 = t1009 * t6 + t1015 * t6 + t1035 * t6 + t1039 * t6 + t1041 * t215
+        + t1043 * t6 + t1049 * t6 + t1052 * t6 + t1056 * t6 + t1060 * t6 - t1003 * t6
+        - t1019 * t6 - t1030 * t6;
+    let t1169 = t1010 * t6 + t1072 * t6 + t1091 * t209 + t1097 * t209 + t231 * t1161
+        + t1164 * t547 + t255 * t1161 + t401 * t1161 + t403 * t1161 + t1167 * t547
+        + t334 * t1161 - t1005 * t6 - t1080 * t6;
+    let t1170 = t1053 * t6 + t1062 * t6 + t1068 * t6 + t1074 * t6 + t1084 * t6
+        + t1087 * t209 + t232 * t1161 + t655 * t6 * t547 + t656 * t1161 + t658 * t1161
+        + t406 * t1161 - t1042 * t6 - t1054 * t6;
+    let t1171 = T::lit(0.09375)
+        * (t1001 * t215 + t1011 * t6 + t1014 * t6 + t1022 * t215 - t1007 * t215
+            - t1017 * t215 - t1023 * t6 - t1026 * t6)
+        + T::lit(0.1875) * (t1025 * t6 + t1044 * t6 - t1013 * t6)
         + T::lit(0.125)
-            * (t1131 - t1031 * t7 - t1037 * t7 - t1041 * t7 - t1044 * t7 - t1052 * t89
-                - t1122 * t427 - t134 * t1120 - t633 * t1120 - t166 * t1120)
-        + T::lit(0.08333333333333333) * (t1028 * t7);
-    let t1133 = t1132 + T::lit(0.041666666666666664) * (t1035 * t7)
+            * (t1170 - t1070 * t6 - t1078 * t6 - t1082 * t6 - t1085 * t6 - t1093 * t209
+                - t1163 * t547 - t253 * t1161 - t654 * t1161 - t286 * t1161)
+        + T::lit(0.08333333333333333) * (t1066 * t6);
+    let t1172 = t1171 + T::lit(0.041666666666666664) * (t1076 * t6)
         + T::lit(0.5)
-            * (t1060 * t89 + t1064 * t89 + t286 * t1120 - t1058 * t89 - t1062 * t89
-                - t289 * t1120) + T::lit(0.375) * (t288 * t1120)
-        + T::lit(0.75) * (t300 * t1120 - t297 * t1120)
-        - T::lit(0.03125) * (t1128 - t995 * A1s - t997 * A1s - t1009 * t96 - t1010 * t7)
+            * (t1101 * t209 + t1105 * t209 + t402 * t1161 - t1099 * t209 - t1103 * t209
+                - t405 * t1161) + T::lit(0.375) * (t404 * t1161)
+        + T::lit(0.75) * (t419 * t1161 - t416 * t1161)
+        - T::lit(0.03125) * (t1168 - t1033 * t6 - t1046 * t215 - t1048 * t6)
         - T::lit(0.25)
-            * (t1129 - t1039 * t7 - t1048 * theta0 - t1054 * B1s - t1125 * t427
-                - t109 * t1120 - t632 * t1120 - t1126 * t427 - t198 * t1120) - t1130;
-    let t1134 = (t433 + t434 + t435 + T::lit(0.01)).sqrt();
-    let t1135 = t1067
-        - T::lit(0.25) * (t1066 + t257 * t1120 - t955 - t964 - t965 - t973 - t1121);
-    let t1136 = T::lit(0.5) * (rho * S_x * t1134 + t433 * rho * S_x / t1134);
-    let t1137 = t649 * t1135 - t647 * t1133;
-    let t1138 = r * m;
-    let t1139 = t998 * t7;
-    let t1140 = t1047 * t92;
-    let t1141 = t699 * b1;
-    let t1142 = t1049 * t92;
-    let t1143 = t1002 * t7;
-    let t1144 = t749 * b1;
-    let t1145 = t998 * b1_dot;
-    let t1146 = t1000 * b1_dot;
-    let t1147 = t1002 * b1_dot;
-    let t1148 = t196 * t992;
-    let t1149 = t212 * t992;
-    let t1150 = t312 * t992;
-    let t1151 = t981 * a1_dot;
-    let t1152 = t989 * a1_dot;
-    let t1153 = t986 * a1_dot;
-    let t1154 = t237 * a1;
-    let t1155 = t1017 * t7;
-    let t1156 = t319 * a1;
-    let t1157 = t1021 * t7;
-    let t1158 = t1017 * b1_dot;
-    let t1159 = t1019 * b1_dot;
-    let t1160 = t1021 * b1_dot;
-    let t1161 = t713 * b1;
-    let t1162 = t207 * b1;
-    let t1163 = t1004 * a1_dot;
-    let t1164 = t1012 * a1_dot;
-    let t1165 = t1008 * a1_dot;
-    let t1166 = t196 * t1023;
-    let t1167 = t212 * t1023;
-    let t1168 = t312 * t1023;
-    let t1169 = t133 * a0;
-    let t1170 = t191 * t7;
-    let t1171 = t560 * a0;
-    let t1172 = t128 * a0;
-    let t1173 = t1172 * a0_dot;
-    let t1174 = t202 * a0;
-    let t1175 = t1174 * a0_dot;
-    let t1176 = t219 * a0;
-    let t1177 = t1176 * a0_dot;
-    let t1178 = t196 * t1042;
-    let t1179 = t312 * t1042;
-    let t1180 = t126 * a1;
-    let t1181 = t188 * t7;
-    let t1182 = t1181 * t89;
-    let t1183 = t209 * t7;
-    let t1184 = t1183 * t89;
-    let t1185 = t302 * a1;
-    let t1186 = t692 * b1;
-    let t1187 = t763 * b1;
-    let t1188 = t169 * a1;
-    let t1189 = t178 * a1;
-    let t1190 = t205 * t7;
-    let t1191 = t978 * B1s + t971 * A1s + t1141 * t7 + t1151 * t7 + t1153 * t7
-        + t1155 * t96 + t1158 * t7 + t1160 * t7 - t975 * B1s - t951 * A1s - t966 * A1s
-        - t968 * A1s;
-    let t1192 = t1046 * t92 + t1148 * t7 + t1171 * t7 + t1182 * theta0 + t1054 * A1s
-        + t112 * t1120 + t259 * t1120 + t261 * t1120 + t265 * t1120 + t283 * t1120
-        - t679 * t7 * B1s - t1052 * t92 - t1169 * t7;
-    let t1193 = t1161 * t7 + t1166 * t7 + t1180 * t7 * t89 + t657 * t1120 + t258 * t1120
-        + t167 * t1120 + t264 * t1120 - t1006 * A1s - t1162 * t7 - t1185 * t7 * t89
-        - t116 * t1120 - t658 * t1120 - t659 * t1120;
-    let t1194 = T::lit(0.03125)
-        * (t1191 - t1144 * t7 - t995 * B1s - t997 * B1s - t1157 * t96)
+            * (t1169 - t1089 * t209 - t1095 * t209 - t1165 * t547 - t228 * t1161
+                - t653 * t1161 - t1166 * t547 - t318 * t1161)
+        - T::lit(0.0625)
+            * (t1018 * t6 + t1029 * t6 + t1032 * t6 + t1047 * t6 + t1063 * t6
+                + t1064 * t6 - t1020 * t6 - t1028 * t6 - t1037 * t6 - t1051 * t6
+                - t1058 * t6);
+    let t1173 = t668 * t1172;
+    let t1174 = t1108
+        - T::lit(0.25) * (t1107 + t377 * t1161 - t987 - t992 - t993 - t998 - t1162);
+    let t1175 = t670 * t1174;
+    let t1176 = t1175 - T::lit(0.5) * (t982 * t981 + t982 * t191 / t981) - t1173;
+    let t1177 = T::lit(2.0) * t74;
+    let t1178 = t76 * t1177;
+    let t1179 = t76 * theta_tr;
+    let t1180 = t1179 * t1177;
+    let t1181 = T::lit(1.0) / t82;
+    let t1182 = t76 * t80 * t81 * theta_tr * t79 * t1181 * t83;
+    let t1183 = t1182 * t1177;
+    let t1184 = T::lit(0.03125) * t1183;
+    let t1185 = T::lit(0.5) * t1180 - t1184;
+    let t1186 = t1182 * t84;
+    let t1187 = t1178 - T::lit(0.125) * (t1186 * t1177);
+    let t1188 = T::lit(0.0625) * t1183;
+    let t1189 = t76 * (sigma_t * t80) * (a_t * t81) * theta_tr * t79 * t1181 * t83 * t85;
+    let t1190 = t87 * (t91 * t91);
+    let t1191 = t95
+        * (T::lit(0.25) * (t88 * t1185 / t87) - t1188
+            - T::lit(0.125) * (t89 * t1187 / t92));
+    let t1192 = t90 * (t95 * t95);
+    let t1193 = t1192
+        * (T::lit(0.015625) * (t1189 * t1177 / t92)
+            + T::lit(0.375) * (t94 * t1187 / t1190)
+            - T::lit(0.0625) * (t88 * t1187 / t92) - T::lit(0.25) * (t93 * t1185 / t92));
+    let t1194 = t1193 - t1188 - t1191;
+    let t1195 = t1180 + t1193;
+    let t1196 = T::lit(0.5) * (t1195 - t1191) - t1184;
+    let t1197 = t1178 + T::lit(2.0) * (t97 * t1194);
+    let t1198 = t101 * (t104 * t104);
+    let t1199 = t108
+        * (t1193 + T::lit(0.25) * (t88 * t1196 / t101) - t1188 - t1191
+            - T::lit(0.125) * (t102 * t1197 / t105));
+    let t1200 = t103 * (t108 * t108);
+    let t1201 = t1200
+        * (T::lit(0.375) * (t107 * t1197 / t1198) - T::lit(0.0625) * (t88 * t1197 / t105)
+            - T::lit(0.25) * (t102 * t1194 / t105 + t106 * t1196 / t105));
+    let t1202 = t1193 + t1201;
+    let t1203 = t1202 - t1188 - t1191 - t1199;
+    let t1204 = t1195 + t1201;
+    let t1205 = T::lit(0.5) * (t1204 - t1191 - t1199) - t1184;
+    let t1206 = t1178 + T::lit(2.0) * (t110 * t1203);
+    let t1207 = t114 * (t117 * t117);
+    let t1208 = t121
+        * (t1202 + T::lit(0.25) * (t88 * t1205 / t114) - t1188 - t1191 - t1199
+            - T::lit(0.125) * (t115 * t1206 / t118));
+    let t1209 = t116 * (t121 * t121);
+    let t1210 = t1209
+        * (T::lit(0.375) * (t120 * t1206 / t1207) - T::lit(0.0625) * (t88 * t1206 / t118)
+            - T::lit(0.25) * (t115 * t1203 / t118 + t119 * t1205 / t118));
+    let t1211 = t1202 + t1210;
+    let t1212 = t1211 - t1188 - t1191 - t1199 - t1208;
+    let t1213 = t1204 + t1210;
+    let t1214 = T::lit(0.5) * (t1213 - t1191 - t1199 - t1208) - t1184;
+    let t1215 = t1178 + T::lit(2.0) * (t123 * t1212);
+    let t1216 = t127 * (t130 * t130);
+    let t1217 = t134
+        * (t1211 + T::lit(0.25) * (t88 * t1214 / t127) - t1188 - t1191 - t1199 - t1208
+            - T::lit(0.125) * (t128 * t1215 / t131));
+    let t1218 = t129 * (t134 * t134);
+    let t1219 = t1218
+        * (T::lit(0.375) * (t133 * t1215 / t1216) - T::lit(0.0625) * (t88 * t1215 / t131)
+            - T::lit(0.25) * (t128 * t1212 / t131 + t132 * t1214 / t131));
+    let t1220 = t1211 + t1219;
+    let t1221 = t1220 - t1188 - t1191 - t1199 - t1208 - t1217;
+    let t1222 = t1213 + t1219;
+    let t1223 = T::lit(0.5) * (t1222 - t1191 - t1199 - t1208 - t1217) - t1184;
+    let t1224 = t1178 + T::lit(2.0) * (t136 * t1221);
+    let t1225 = t140 * (t143 * t143);
+    let t1226 = t147
+        * (t1220 + T::lit(0.25) * (t88 * t1223 / t140) - t1188 - t1191 - t1199 - t1208
+            - t1217 - T::lit(0.125) * (t141 * t1224 / t144));
+    let t1227 = t142 * (t147 * t147);
+    let t1228 = t1227
+        * (T::lit(0.375) * (t146 * t1224 / t1225) - T::lit(0.0625) * (t88 * t1224 / t144)
+            - T::lit(0.25) * (t141 * t1221 / t144 + t145 * t1223 / t144));
+    let t1229 = t1220 + t1228;
+    let t1230 = t1229 - t1188 - t1191 - t1199 - t1208 - t1217 - t1226;
+    let t1231 = t1222 + t1228;
+    let t1232 = T::lit(0.5) * (t1231 - t1191 - t1199 - t1208 - t1217 - t1226) - t1184;
+    let t1233 = t1178 + T::lit(2.0) * (t149 * t1230);
+    let t1234 = t153 * (t156 * t156);
+    let t1235 = t160
+        * (t1229 + T::lit(0.25) * (t88 * t1232 / t153) - t1188 - t1191 - t1199 - t1208
+            - t1217 - t1226 - T::lit(0.125) * (t154 * t1233 / t157));
+    let t1236 = t155 * (t160 * t160);
+    let t1237 = t1236
+        * (T::lit(0.375) * (t159 * t1233 / t1234) - T::lit(0.0625) * (t88 * t1233 / t157)
+            - T::lit(0.25) * (t154 * t1230 / t157 + t158 * t1232 / t157));
+    let t1238 = t1229 + t1237;
+    let t1239 = t1238 - t1188 - t1191 - t1199 - t1208 - t1217 - t1226 - t1235;
+    let t1240 = t1231 + t1237;
+    let t1241 = T::lit(0.5) * (t1240 - t1191 - t1199 - t1208 - t1217 - t1226 - t1235)
+        - t1184;
+    let t1242 = t1178 + T::lit(2.0) * (t162 * t1239);
+    let t1243 = t166 * (t169 * t169);
+    let t1244 = t173
+        * (t1238 + T::lit(0.25) * (t88 * t1241 / t166) - t1188 - t1191 - t1199 - t1208
+            - t1217 - t1226 - t1235 - T::lit(0.125) * (t167 * t1242 / t170));
+    let t1245 = t168 * (t173 * t173);
+    let t1246 = t1245
+        * (T::lit(0.375) * (t172 * t1242 / t1243) - T::lit(0.0625) * (t88 * t1242 / t170)
+            - T::lit(0.25) * (t167 * t1239 / t170 + t171 * t1241 / t170));
+    let t1247 = t1238 + t1246;
+    let t1248 = t1247 - t1188 - t1191 - t1199 - t1208 - t1217 - t1226 - t1235 - t1244;
+    let t1249 = t1240 + t1246;
+    let t1250 = T::lit(0.5)
+        * (t1249 - t1191 - t1199 - t1208 - t1217 - t1226 - t1235 - t1244) - t1184;
+    let t1251 = t1178 + T::lit(2.0) * (t175 * t1248);
+    let t1252 = t1247 + T::lit(0.25) * (t88 * t1250 / t178) - t1188 - t1191 - t1199
+        - t1208 - t1217 - t1226 - t1235 - t1244 - T::lit(0.125) * (t179 * t1251 / t181);
+    let t1253 = t178 * (t180 * t180);
+    let t1254 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t178) - T::lit(0.25) * (t183 / t181) + T::lit(1.0));
+    let t1255 = (T::lit(0.25) * (t179 / t178) - t83 - t96 - t109 - t122 - t135 - t148
+        - t161 - t174) * (t1254 * t1254);
+    let t1256 = t1249
+        + t1255
+            * (T::lit(0.375) * (t183 * t1251 / t1253)
+                - T::lit(0.0625) * (t88 * t1251 / t181)
+                - T::lit(0.25) * (t179 * t1248 / t181 + t182 * t1250 / t181)) - t1191
+        - t1199 - t1208 - t1217 - t1226 - t1235;
+    let t1257 = T::lit(0.5) * (t1256 - t1244 - t1254 * t1252) - t1184;
+    let t1258 = T::lit(2.0) * t195;
+    let t1259 = rho * S_y;
+    let t1260 = (t195 * t195 + T::lit(0.01)).sqrt();
+    let t1261 = rho * S_vf * a_vf;
+    let t1262 = R_t * R_t;
+    let t1263 = rho * (t1262 * t1262) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t1264 = t1263 * T::PI();
+    let t1265 = m * r;
+    let t1266 = t1000 * q_2;
+    let t1267 = t1002 * t6;
+    let t1268 = t1006 * q_2;
+    let t1269 = t1008 * t6;
+    let t1270 = t1002 * b1_dot;
+    let t1271 = t1031 * b1_dot;
+    let t1272 = t1008 * b1_dot;
+    let t1273 = t1034 * t6;
+    let t1274 = t250 * b1;
+    let t1275 = t722 * b1;
+    let t1276 = t267 * b1;
+    let t1277 = t1038 * t6;
+    let t1278 = t425 * b1;
+    let t1279 = t774 * b1;
+    let t1280 = t1034 * b1_dot;
+    let t1281 = t1036 * b1_dot;
+    let t1282 = t1038 * b1_dot;
+    let t1283 = t316 * t1027;
+    let t1284 = t332 * t1027;
+    let t1285 = t431 * t1027;
+    let t1286 = t1000 * a1_dot;
+    let t1287 = t1012 * a1_dot;
+    let t1288 = t1006 * a1_dot;
+    let t1289 = t1016 * a1_dot;
+    let t1290 = t1024 * a1_dot;
+    let t1291 = t1021 * a1_dot;
+    let t1292 = t357 * a1;
+    let t1293 = t359 * a1;
+    let t1294 = t1055 * t6;
+    let t1295 = t355 * a1;
+    let t1296 = t438 * a1;
+    let t1297 = t440 * a1;
+    let t1298 = t1059 * t6;
+    let t1299 = t1055 * b1_dot;
+    let t1300 = t1057 * b1_dot;
+    let t1301 = t1059 * b1_dot;
+    let t1302 = t737 * b1;
+    let t1303 = t327 * b1;
+    let t1304 = t1040 * a1_dot;
+    let t1305 = t1050 * a1_dot;
+    let t1306 = t1045 * a1_dot;
+    let t1307 = t316 * t1061;
+    let t1308 = t332 * t1061;
+    let t1309 = t431 * t1061;
+    let t1310 = t252 * a0;
+    let t1311 = t254 * a0;
+    let t1312 = t580 * a0;
+    let t1313 = t581 * a0;
+    let t1314 = t247 * a0;
+    let t1315 = t1314 * a0_dot;
+    let t1316 = t322 * a0;
+    let t1317 = t1316 * a0_dot;
+    let t1318 = t339 * a0;
+    let t1319 = t1318 * a0_dot;
+    let t1320 = t316 * t1083;
+    let t1321 = t431 * t1083;
+    let t1322 = t244 * a1;
+    let t1323 = t245 * a1;
+    let t1324 = t265 * a1;
+    let t1325 = t421 * a1;
+    let t1326 = t242 * a0;
+    let t1327 = t264 * a0;
+    let t1328 = t715 * b1;
+    let t1329 = t787 * b1;
+    let t1330 = t289 * a1;
+    let t1331 = t298 * a1;
+    let t1332 = t311 * t6;
+    let t1333 = t325 * t6;
+    let t1334 = t1268 * t6 + t1269 * t215 + t1275 * t6 + t1289 * t6 + t1291 * t6
+        + t1294 * t215 + t1299 * t6 + t1301 * t6 - t1266 * t6 - t1267 * t215 - t1270 * t6
+        - t1272 * t6 - t1279 * t6;
+    let t1335 = t1087 * t218 + t1283 * t6 + t1313 * t6 + t1323 * t6 * t209
+        + t1326 * t6 * t209 + t230 * t1161 + t379 * t1161 + t381 * t1161 + t384 * t1161
+        + t399 * t1161 - t1274 * t6 - t1093 * t218 - t1310 * t6;
+    let t1336 = t1302 * t6 + t1307 * t6 + t1322 * t6 * t209 + t678 * t1161 + t378 * t1161
+        + t287 * t1161 + t383 * t1161 - t1293 * t6 - t1303 * t6 - t1325 * t6 * t209
+        - t233 * t1161 - t679 * t1161 - t680 * t1161;
+    let t1337 = T::lit(0.03125) * (t1334 - t1286 * t6 - t1288 * t6 - t1298 * t215)
         + T::lit(0.0625)
-            * (t967 * A1s + t983 * B1s + t996 * B1s + t1167 * t7 - t1149 * t7
-                - t1152 * t7 - t965 * A1s - t1159 * t7)
-        + T::lit(0.15625) * (t1139 * t96 + t1145 * t7 + t1147 * t7 - t1143 * t96)
+            * (t1271 * t6 + t1276 * t6 + t1287 * t6 + t1308 * t6 - t1284 * t6
+                - t1290 * t6 - t1295 * t6 - t1300 * t6)
+        + T::lit(0.15625) * (t1273 * t215 + t1280 * t6 + t1282 * t6 - t1277 * t215)
         + T::lit(0.25)
-            * (t1192 - t1184 * theta0 - t1056 * A1s - t656 * t1120 - t269 * t1120
-                - t279 * t1120);
-    let t1195 = t1194
-        + T::lit(0.1875) * (t985 * B1s + t969 * A1s - t1150 * t7 - t1168 * t7)
-        + T::lit(0.21875) * (t1154 * t7 + t1163 * t7 + t1165 * t7 - t1156 * t7)
-        + T::lit(0.125) * t1193
+            * (t1335 - t1324 * t6 * t209 - t1327 * t6 * t209 - t677 * t1161
+                - t387 * t1161 - t395 * t1161)
+        + T::lit(0.1875) * (t1278 * t6 + t1297 * t6 - t1285 * t6 - t1309 * t6);
+    let t1338 = t1337
+        + T::lit(0.21875) * (t1292 * t6 + t1304 * t6 + t1306 * t6 - t1296 * t6)
+        + T::lit(0.125) * t1336
         + T::lit(0.375)
-            * (t559 * t7 * theta0 + t1173 * t7 + t1177 * t7 + t1178 * t7 + t255 * t1120
-                - t1170 * theta0 - t1179 * t7) + t1060 * t92 + t1064 * t92
+            * (t1312 * t6 + t1315 * t6 + t1319 * t6 + t1320 * t6 + t375 * t1161
+                - t1311 * t6 - t1321 * t6) + t1101 * t218 + t1105 * t218
         - T::lit(0.5)
-            * (t1142 * theta0 + t1055 * t92 * B1s + t1187 * t7 * t89 + t1188 * t7 * t89
-                + t256 * t1120 + t260 * t1120 - t1140 * theta0 - t1053 * t92 * B1s
-                - t1186 * t7 * t89 - t1189 * t7 * t89);
-    let t1196 = t1195 - T::lit(0.3125) * (t1146 * t7) - T::lit(0.4375) * (t1164 * t7)
-        - t1058 * t92 - t1062 * t92
+            * (t1091 * t218 + t1097 * t218 + t1329 * t6 * t209 + t1330 * t6 * t209
+                + t376 * t1161 + t380 * t1161 - t1089 * t218 - t1095 * t218
+                - t1328 * t6 * t209 - t1331 * t6 * t209) - T::lit(0.3125) * (t1281 * t6);
+    let t1339 = t1338 - T::lit(0.4375) * (t1305 * t6) - t1099 * t218 - t1103 * t218
         - T::lit(0.75)
-            * (t1175 * t7 + t1170 * t427 + t192 * t1120 - t1190 * t427 - t206 * t1120);
-    let t1197 = T::lit(2.0) * t437;
-    let t1198 = t445 * t439;
-    let t1199 = t445 * sigma_t * a_t;
-    let t1200 = t1199 * t439 * theta_tr;
-    let t1201 = T::lit(1.0) / t451;
-    let t1202 = t1200 * t450 * t1201 * t452;
-    let t1203 = T::lit(2.0) * t1198 - T::lit(0.5) * (t1202 * t453);
-    let t1204 = sigma_t * sigma_t;
-    let t1205 = a_t * a_t;
-    let t1206 = t445 * t1204 * t1205;
-    let t1207 = T::lit(0.5) * t1200;
-    let t1208 = t1207 - T::lit(0.0625) * (t1206 * t439 * theta_tr * t450 * t1201 * t452);
-    let t1209 = t457 * (t459 * t459);
-    let t1210 = t462
-        * (T::lit(0.5) * (t1208 / t457) - T::lit(0.25) * (t1202 + t456 * t1203 / t460));
-    let t1211 = t458 * (t462 * t462);
-    let t1212 = t1211
-        * (T::lit(0.125) * (t1202 * t456 / t460) + T::lit(0.75) * (t461 * t1203 / t1209)
-            - T::lit(0.0625) * (t447 * t1203 / t460)
-            - T::lit(0.5) * (t453 * t1208 / t460));
-    let t1213 = T::lit(0.25) * t1202;
-    let t1214 = t1212 - t1213 - t1210;
-    let t1215 = T::lit(2.0) * (t1198 + t464 * t1214);
-    let t1216 = t1207 + T::lit(0.25) * (t447 * t1214);
-    let t1217 = t468 * (t470 * t470);
-    let t1218 = t473
-        * (t1212 + T::lit(0.5) * (t1216 / t468)
-            - T::lit(0.25) * (t1202 + t467 * t1215 / t471) - t1210);
-    let t1219 = t469 * (t473 * t473);
-    let t1220 = t1212
-        + t1219
-            * (T::lit(0.75) * (t472 * t1215 / t1217)
-                - T::lit(0.0625) * (t447 * t1215 / t471)
-                - T::lit(0.5) * (t467 * t1214 / t471 + t464 * t1216 / t471));
-    let t1221 = t1220 - t1213 - t1210 - t1218;
-    let t1222 = T::lit(2.0) * (t1198 + t475 * t1221);
-    let t1223 = t1207 + T::lit(0.25) * (t447 * t1221);
-    let t1224 = t479 * (t481 * t481);
-    let t1225 = t484
-        * (t1220 + T::lit(0.5) * (t1223 / t479)
-            - T::lit(0.25) * (t1202 + t478 * t1222 / t482) - t1210 - t1218);
-    let t1226 = t480 * (t484 * t484);
-    let t1227 = t1220
-        + t1226
-            * (T::lit(0.75) * (t483 * t1222 / t1224)
-                - T::lit(0.0625) * (t447 * t1222 / t482)
-                - T::lit(0.5) * (t478 * t1221 / t482 + t475 * t1223 / t482));
-    let t1228 = t1227 - t1213 - t1210 - t1218 - t1225;
-    let t1229 = T::lit(2.0) * (t1198 + t486 * t1228);
-    let t1230 = t1207 + T::lit(0.25) * (t447 * t1228);
-    let t1231 = t490 * (t492 * t492);
-    let t1232 = t495
-        * (t1227 + T::lit(0.5) * (t1230 / t490)
-            - T::lit(0.25) * (t1202 + t489 * t1229 / t493) - t1210 - t1218 - t1225);
-    let t1233 = t491 * (t495 * t495);
-    let t1234 = t1227
-        + t1233
-            * (T::lit(0.75) * (t494 * t1229 / t1231)
-                - T::lit(0.0625) * (t447 * t1229 / t493)
-                - T::lit(0.5) * (t489 * t1228 / t493 + t486 * t1230 / t493));
-    let t1235 = t1234 - t1213 - t1210 - t1218 - t1225 - t1232;
-    let t1236 = T::lit(2.0) * (t1198 + t497 * t1235);
-    let t1237 = t1207 + T::lit(0.25) * (t447 * t1235);
-    let t1238 = t501 * (t503 * t503);
-    let t1239 = t506
-        * (t1234 + T::lit(0.5) * (t1237 / t501)
-            - T::lit(0.25) * (t1202 + t500 * t1236 / t504) - t1210 - t1218 - t1225
-            - t1232);
-    let t1240 = t502 * (t506 * t506);
-    let t1241 = t1234
-        + t1240
-            * (T::lit(0.75) * (t505 * t1236 / t1238)
-                - T::lit(0.0625) * (t447 * t1236 / t504)
-                - T::lit(0.5) * (t500 * t1235 / t504 + t497 * t1237 / t504));
-    let t1242 = t1241 - t1213 - t1210 - t1218 - t1225 - t1232 - t1239;
-    let t1243 = T::lit(2.0) * (t1198 + t508 * t1242);
-    let t1244 = t1207 + T::lit(0.25) * (t447 * t1242);
-    let t1245 = t512 * (t514 * t514);
-    let t1246 = t517
-        * (t1241 + T::lit(0.5) * (t1244 / t512)
-            - T::lit(0.25) * (t1202 + t511 * t1243 / t515) - t1210 - t1218 - t1225
-            - t1232 - t1239);
-    let t1247 = t513 * (t517 * t517);
-    let t1248 = t1241
-        + t1247
-            * (T::lit(0.75) * (t516 * t1243 / t1245)
-                - T::lit(0.0625) * (t447 * t1243 / t515)
-                - T::lit(0.5) * (t511 * t1242 / t515 + t508 * t1244 / t515));
-    let t1249 = t1248 - t1213 - t1210 - t1218 - t1225 - t1232 - t1239 - t1246;
-    let t1250 = T::lit(2.0) * (t1198 + t519 * t1249);
-    let t1251 = t1207 + T::lit(0.25) * (t447 * t1249);
-    let t1252 = t523 * (t525 * t525);
-    let t1253 = t528
-        * (t1248 + T::lit(0.5) * (t1251 / t523)
-            - T::lit(0.25) * (t1202 + t522 * t1250 / t526) - t1210 - t1218 - t1225
-            - t1232 - t1239 - t1246);
-    let t1254 = t524 * (t528 * t528);
-    let t1255 = t1248
-        + t1254
-            * (T::lit(0.75) * (t527 * t1250 / t1252)
-                - T::lit(0.0625) * (t447 * t1250 / t526)
-                - T::lit(0.5) * (t522 * t1249 / t526 + t519 * t1251 / t526));
-    let t1256 = t1255 - t1213 - t1210 - t1218 - t1225 - t1232 - t1239 - t1246 - t1253;
-    let t1257 = T::lit(2.0) * (t1198 + t530 * t1256);
-    let t1258 = t1207 + T::lit(0.25) * (t447 * t1256);
-    let t1259 = t534 * (t535 * t535);
-    let t1260 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t534) - T::lit(0.5) * (t537 / t536) + T::lit(1.0));
-    let t1261 = t1260
-        * (t1255 + T::lit(0.5) * (t1258 / t534)
-            - T::lit(0.25) * (t1202 + t533 * t1257 / t536) - t1210 - t1218 - t1225
-            - t1232 - t1239 - t1246 - t1253);
-    let t1262 = (T::lit(0.5) * (t533 / t534) - t452 - t463 - t474 - t485 - t496 - t507
-        - t518 - t529) * (t1260 * t1260);
-    let t1263 = t1255
-        + t1262
-            * (T::lit(0.75) * (t537 * t1257 / t1259)
-                - T::lit(0.0625) * (t447 * t1257 / t536)
-                - T::lit(0.5) * (t533 * t1256 / t536 + t530 * t1258 / t536)) - t1213
-        - t1210 - t1218 - t1225 - t1232 - t1239;
-    let t1264 = t1207 + T::lit(0.25) * (t447 * (t1263 - t1246 - t1253 - t1261));
-    let t1265 = R_t * R_t;
-    let t1266 = rho * (t1265 * t1265) * (Omega_t * Omega_t);
-    let t1267 = t1266 * T::PI();
-    let t1268 = (t437 * t437 + T::lit(0.01)).sqrt();
-    let t1269 = rho * S_vf * a_vf;
-    let t1270 = u_2 * v * rho;
-    let t1271 = q_2 * m;
-    let t1272 = t649 * t1133;
-    let t1273 = (t433 + T::lit(0.01)).sqrt();
-    let t1274 = u_2 * rho * S_ht * a_ht;
-    let t1275 = rho * S_ht * a_ht;
-    let t1276 = u_2 * w * rho;
-    let t1277 = t647 * t1135;
-    let t1278 = T::lit(0.5)
-        * (t1274 * t436 / t1273 + t1275 * alpha_ht * t1273 + t1276 * S_z / t1134);
-    let t1279 = t148 * t7;
-    let t1280 = t960 * B1s;
-    let t1281 = t152 * t7;
-    let t1282 = t1281 * t92;
-    let t1283 = t1282 * B1s;
-    let t1284 = t156 * t7;
-    let t1285 = t1284 * theta0;
-    let t1286 = t162 * t7;
-    let t1287 = t180 * t7;
-    let t1288 = t1287 * t92;
-    let t1289 = t184 * t7;
-    let t1290 = t1289 * t92;
-    let t1291 = t1183 * t92;
-    let t1292 = t218 * t7;
-    let t1293 = t1292 * t92;
-    let t1294 = t222 * t7;
-    let t1295 = t225 * t7;
-    let t1296 = t959 * t89;
-    let t1297 = t1296 * A1s;
-    let t1298 = t1281 * t89;
-    let t1299 = t1298 * A1s;
-    let t1300 = t217 * t7;
-    let t1301 = t1300 * t89;
-    let t1302 = t211 * t7;
-    let t1303 = t1302 * t89;
-    let t1304 = t185 * t7;
-    let t1305 = t1304 * t89;
-    let t1306 = t1027 * t7;
-    let t1307 = t122 * chord * t13;
-    let t1308 = t1307 * delta;
-    let t1309 = t1307 * t151 * delta;
-    let t1310 = t221 * t7;
-    let t1311 = t1310 * t96;
-    let t1312 = t128 * t158 * theta_t;
-    let t1313 = t1312 * t7;
-    let t1314 = t1027 * b1_dot;
-    let t1315 = t1030 * b1_dot;
-    let t1316 = t705 * t7;
-    let t1317 = t1312 * b1_dot;
-    let t1318 = t1300 * t92;
-    let t1319 = t123 * t992;
-    let t1320 = t152 * t992;
-    let t1321 = t1181 * t92;
-    let t1322 = t148 * a1;
-    let t1323 = t716 * t7;
-    let t1324 = t162 * a1;
-    let t1325 = t173 * b1;
-    let t1326 = t185 * b1;
-    let t1327 = t123 * t1023;
-    let t1328 = t152 * t1023;
-    let t1329 = t981 * a0_dot;
-    let t1330 = t989 * a0_dot;
-    let t1331 = t674 * b1;
-    let t1332 = t1331 * a0_dot;
-    let t1333 = t1004 * a0_dot;
-    let t1334 = t1012 * a0_dot;
-    let t1335 = t221 * a1;
-    let t1336 = t1335 * a0_dot;
-    let t1337 = t237 * a0;
-    let t1338 = t1036 * t7;
-    let t1339 = t673 * a0;
-    let t1340 = t223 * t7;
-    let t1341 = t674 * a0;
-    let t1342 = t1341 * t7;
-    let t1343 = t1036 * b1_dot;
-    let t1344 = t1038 * b1_dot;
-    let t1345 = t1341 * b1_dot;
-    let t1346 = t191 * b1;
-    let t1347 = t205 * b1;
-    let t1348 = t223 * b1;
-    let t1349 = t1172 * a1_dot;
-    let t1350 = t1174 * a1_dot;
-    let t1351 = t221 * a0;
-    let t1352 = t1351 * a1_dot;
-    let t1353 = t197 * a1;
-    let t1354 = t213 * a1;
-    let t1355 = t225 * a1;
-    let t1356 = t123 * t1042;
-    let t1357 = t152 * t1042;
-    let t1358 = t168 * t992;
-    let t1359 = t183 * t992;
-    let t1360 = t1292 * t89;
-    let t1361 = t188 * b1;
-    let t1362 = t218 * b1;
-    let t1363 = t168 * t1023;
-    let t1364 = t183 * t1023;
-    let t1365 = t1124 * t427;
-    let t1366 = t108 * t1120;
-    let t1367 = t972 * t427;
-    let t1368 = t306 * t1120;
-    let t1369 = t1306 * t96 + t1314 * t7 + t1318 * A1s + t1319 * t7 * t92 + t1293 * B1s
-        + t1048 * B1s + t1359 * t7 * t89 + t1360 * A1s + t1363 * t7 * t89 - t1313 * t96
-        - t1140 * A1s - t1320 * t7 * t92 - t1321 * B1s;
-    let t1370 = t1311 * theta0 + t1315 * t7 + t1324 * t7 + t1329 * t7 + t1336 * t7
-        + t1338 * t96 + t1340 * A1s + t1343 * t7 + t1348 * t7 + t1352 * t7 + t1353 * t7
-        - t951 * theta0;
-    let t1371 = t1309 * t7 * t92 + t1334 * t7 + t1347 * t7 + t1350 * t7
-        + t1356 * t7 * t92 + t1006 * t427 + t719 * t1120 + t248 * t1120
-        - t1308 * t7 * t92 - t1357 * t7 * t92 - t969 * t427 - t234 * t1120;
-    let t1372 = t967 * theta0 + t1323 * theta0 + t1326 * t7 * t92 + t1032 * B1s
-        + t1354 * t7 + t1361 * t7 * t89 + t953 * t427 + t132 * t1120 + t311 * t1120
-        + t974 * t427 + t314 * t1120 + t240 * t1120;
-    let t1373 = t1372 + t324 * t1120 - t965 * theta0 - t1325 * t7 * t92 - t1330 * t7
-        - t1344 * t7 - t1362 * t7 * t89 - t117 * t1120 - t973 * t427 - t307 * t1120
-        - t964 * t427 - t200 * t1120 - t322 * t1120;
-    let t1374 = T::lit(0.08333333333333333)
-        * (t1370 - t966 * theta0 - t1322 * t7 - t1029 * B1s - t1170 * A1s - t1342 * t96)
-        + T::lit(0.125) * (t1373 - t242 * t1120)
+            * (t1317 * t6 + t1332 * t547 + t312 * t1161 - t1333 * t547 - t326 * t1161);
+    let t1340 = rho * S_z;
+    let t1341 = (t191 + T::lit(0.01)).sqrt();
+    let t1342 = rho * S_ht * a_ht;
+    let t1343 = m * q_2;
+    let t1344 = t670 * t1172;
+    let t1345 = t668 * t1174;
+    let t1346 = T::lit(0.5)
+        * (t1340 * u_2 * w / t981 + t1342 * u_2 * t194 / t1341
+            + t1342 * alpha_ht * t1341);
+    let t1347 = t1261 * z_vf;
+    let t1348 = t1263 * z_t * T::PI();
+    let t1349 = t1348 * t1257;
+    let t1350 = t269 * t6;
+    let t1351 = t270 * t6;
+    let t1352 = t1351 * t218;
+    let t1353 = t274 * t6;
+    let t1354 = t1353 * t218;
+    let t1355 = t278 * t6;
+    let t1356 = t282 * t6;
+    let t1357 = t300 * t6;
+    let t1358 = t1357 * t218;
+    let t1359 = t304 * t6;
+    let t1360 = t1359 * t218;
+    let t1361 = t323 * t6;
+    let t1362 = t329 * t6;
+    let t1363 = t1362 * t218;
+    let t1364 = t338 * t6;
+    let t1365 = t1364 * t218;
+    let t1366 = t342 * t6;
+    let t1367 = t345 * t6;
+    let t1368 = t264 * t6;
+    let t1369 = t1368 * t209;
+    let t1370 = t275 * t6;
+    let t1371 = t1370 * t209;
+    let t1372 = t321 * t6;
+    let t1373 = t1372 * t209;
+    let t1374 = t337 * t6;
+    let t1375 = t1374 * t209;
+    let t1376 = t331 * t6;
+    let t1377 = t1376 * t209;
+    let t1378 = t305 * t6;
+    let t1379 = t1378 * t209;
+    let t1380 = t1065 * t6;
+    let t1381 = t1067 * t6;
+    let t1382 = t239 * chord * t13;
+    let t1383 = t1382 * delta;
+    let t1384 = t1382 * t272 * delta;
+    let t1385 = t341 * theta0;
+    let t1386 = t1385 * t6;
+    let t1387 = t247 * t279 * theta_t;
+    let t1388 = t1387 * t6;
+    let t1389 = t1065 * b1_dot;
+    let t1390 = t1067 * b1_dot;
+    let t1391 = t1069 * b1_dot;
+    let t1392 = t1071 * b1_dot;
+    let t1393 = t1385 * b1_dot;
+    let t1394 = t1387 * b1_dot;
+    let t1395 = t242 * b1;
+    let t1396 = t275 * b1;
+    let t1397 = t240 * t1027;
+    let t1398 = t273 * t1027;
+    let t1399 = t241 * a1;
+    let t1400 = t269 * a1;
+    let t1401 = t227 * a1;
+    let t1402 = t274 * a1;
+    let t1403 = t278 * a1;
+    let t1404 = t282 * a1;
+    let t1405 = t293 * b1;
+    let t1406 = t305 * b1;
+    let t1407 = t240 * t1061;
+    let t1408 = t273 * t1061;
+    let t1409 = t1000 * a0_dot;
+    let t1410 = t1012 * a0_dot;
+    let t1411 = t341 * B1s;
+    let t1412 = t1411 * a0_dot;
+    let t1413 = t1016 * a0_dot;
+    let t1414 = t1024 * a0_dot;
+    let t1415 = t697 * b1;
+    let t1416 = t1415 * a0_dot;
+    let t1417 = t1040 * a0_dot;
+    let t1418 = t1050 * a0_dot;
+    let t1419 = t341 * a1;
+    let t1420 = t1419 * a0_dot;
+    let t1421 = t357 * a0;
+    let t1422 = t359 * a0;
+    let t1423 = t1077 * t6;
+    let t1424 = t695 * a0;
+    let t1425 = t696 * a0;
+    let t1426 = t697 * a0;
+    let t1427 = t1426 * t6;
+    let t1428 = t1077 * b1_dot;
+    let t1429 = t1079 * b1_dot;
+    let t1430 = t1426 * b1_dot;
+    let t1431 = t311 * b1;
+    let t1432 = t325 * b1;
+    let t1433 = t343 * b1;
+    let t1434 = t1314 * a1_dot;
+    let t1435 = t1316 * a1_dot;
+    let t1436 = t341 * a0;
+    let t1437 = t1436 * a1_dot;
+    let t1438 = t317 * a1;
+    let t1439 = t333 * a1;
+    let t1440 = t345 * a1;
+    let t1441 = t240 * t1083;
+    let t1442 = t273 * t1083;
+    let t1443 = t241 * b1;
+    let t1444 = t274 * b1;
+    let t1445 = t288 * t1027;
+    let t1446 = t303 * t1027;
+    let t1447 = t242 * a1;
+    let t1448 = t275 * a1;
+    let t1449 = t308 * b1;
+    let t1450 = t338 * b1;
+    let t1451 = t288 * t1061;
+    let t1452 = t303 * t1061;
+    let t1453 = t226 * t6 * t547;
+    let t1454 = t552 * t1161;
+    let t1455 = t352 * t6 * t547;
+    let t1456 = t553 * t1161;
+    let t1457 = t1380 * t215 + t1389 * t6 + t1396 * t6 * t218 + t1397 * t6 * t218
+        + t1402 * t6 * t218 + t1443 * t6 * t209 + t1446 * t6 * t209 + t1448 * t6 * t209
+        + t1451 * t6 * t209 - t1388 * t215 - t1395 * t6 * t218 - t1398 * t6 * t218
+        - t1399 * t6 * t218;
+    let t1458 = t1386 * t215 + t1391 * t6 + t1404 * t6 + t1413 * t6 + t1420 * t6
+        + t1423 * t215 + t1425 * t6 + t1428 * t6 + t1433 * t6 + t1437 * t6 + t1438 * t6
+        - t1381 * t215 - t1390 * t6;
+    let t1459 = t1384 * t6 * t218 + t1418 * t6 + t1432 * t6 + t1435 * t6
+        + t1441 * t6 * t218 + t737 * t6 * t547 + t743 * t1161 + t368 * t1161
+        - t1383 * t6 * t218 - t1442 * t6 * t218 - t996 * t547 - t354 * t1161;
+    let t1460 = t1392 * t6 + t1403 * t6 + t1406 * t6 * t218 + t1410 * t6 + t1439 * t6
+        + t1449 * t6 * t209 + t985 * t547 + t251 * t1161 + t430 * t1161 + t999 * t547
+        + t433 * t1161 + t360 * t1161 + t443 * t1161;
+    let t1461 = t1460 - t1401 * t6 - t1405 * t6 * t218 - t1414 * t6 - t1429 * t6
+        - t1450 * t6 * t209 - t234 * t1161 - t998 * t547 - t426 * t1161 - t992 * t547
+        - t320 * t1161 - t441 * t1161 - t362 * t1161;
+    let t1462 = T::lit(0.08333333333333333)
+        * (t1458 - t1400 * t6 - t1409 * t6 - t1422 * t6 - t1427 * t215)
+        + T::lit(0.125) * t1461
         + T::lit(0.041666666666666664)
-            * (t1332 * t7 + t1345 * t7 - t1316 * theta0 - t1294 * B1s)
-        + T::lit(0.1875) * (t1328 * t7 * t92 - t1327 * t7 * t92)
+            * (t1416 * t6 + t1430 * t6 - t1393 * t6 - t1412 * t6)
+        + T::lit(0.1875) * (t1408 * t6 * t218 - t1407 * t6 * t218)
         + T::lit(0.16666666666666666)
-            * (t1333 * t7 + t1337 * t7 + t1346 * t7 + t1349 * t7 + t310 * t1120
-                + t316 * t1120 + t165 * t1120 - t1339 * t7 - t118 * t1120 - t318 * t1120)
-        + T::lit(0.3333333333333333) * (t163 * t1120);
-    let t1375 = t1374
+            * (t1417 * t6 + t1421 * t6 + t1431 * t6 + t1434 * t6 + t429 * t1161
+                + t435 * t1161 + t285 * t1161 - t1424 * t6 - t235 * t1161 - t437 * t1161)
+        + T::lit(0.3333333333333333) * (t283 * t1161);
+    let t1463 = t1462
         - T::lit(0.0625)
-            * (t1369 - t1301 * B1s - t1358 * t7 * t89 - t1182 * A1s - t1364 * t7 * t89)
-        - T::lit(0.25) * (t1371 - t721 * t1120)
-        - T::lit(0.020833333333333332) * (t1317 * t7)
-        - T::lit(0.20833333333333334) * (t1355 * t7)
-        - T::lit(0.5) * (t428 * t1120 + t174 * t1120 - t432 * t1120);
-    let t1376 = t728 * t1375;
-    let t1377 = t730 * t1196;
-    let t1378 = t1269 * z_vf;
-    let t1379 = t1266 * z_t * T::PI();
-    let t1380 = t1379 * t1264;
-    let t1381 = t1125 + t1033;
-    let t1382 = T::lit(0.16666666666666666) * (t1286 - t1279)
-        + T::lit(0.375) * (t1280 + t1290 - t1283 - t1288)
+            * (t1457 - t1444 * t6 * t209 - t1445 * t6 * t209 - t1447 * t6 * t209
+                - t1452 * t6 * t209) - T::lit(0.25) * (t1459 - t745 * t1161)
+        - T::lit(0.020833333333333332) * (t1394 * t6)
+        - T::lit(0.20833333333333334) * (t1440 * t6)
+        - T::lit(0.5) * (t548 * t1161 + t294 * t1161 - t558 * t1161);
+    let t1464 = t751 * t1339;
+    let t1465 = t754 * t1463;
+    let t1466 = t1165 + t340 * t6;
+    let t1467 = T::lit(0.16666666666666666) * (t1356 - t1350)
+        + T::lit(0.375) * (t1352 + t1360 - t1354 - t1358)
         + T::lit(0.125)
-            * (t1032 + t1293 + t1294 + t1297 + t1050 + t1305 - t1291 - t1299 - t1301
-                - t1303)
-        - T::lit(0.25) * (t1381 + t1295 + t1365 + t1366 - t1285 - t1127 - t1367 - t1368);
-    let t1383 = -t1272 - t1277;
-    let t1384 = T::lit(0.25) * (t1378 * t438 * t1197 / t1268);
-    let t1385 = t733 * t1382 + y_h * t1383;
-    let t1386 = t1385 + t1384 - t1376 - t1377 - t1380;
-    let t1387 = t960 * A1s;
-    let t1388 = t1282 * A1s;
-    let t1389 = t1302 * t92;
-    let t1390 = t1304 * t92;
-    let t1391 = t1296 * B1s;
-    let t1392 = t1298 * B1s;
-    let t1393 = t1287 * t89;
-    let t1394 = t1289 * t89;
-    let t1395 = t235 * t1120;
-    let t1396 = t321 * t1120;
-    let t1397 = t1275 * x_ht;
-    let t1398 = t1387 + t1390 + t1190 + t1318 + t1391 + t1360 + t1394 - t1388 - t1389
-        - t1142 - t1340 - t1392 - t1184 - t1393;
-    let t1399 = t727 * (T::lit(0.125) * t1398 + T::lit(0.25) * (t1396 - t1395));
-    let t1400 = z_h * t1137;
-    let t1401 = x_h * t1383;
-    let t1402 = t1274 * x_ht * t436 / t1273 + t1397 * alpha_ht * t1273;
-    let t1403 = T::lit(0.5) * t1402 + t1399 + t1400 - t1401;
-    let t1404 = t1269 * x_vf;
-    let t1405 = t1266 * x_t * T::PI();
-    let t1406 = t202 * t7;
-    let t1407 = t144 * theta_t;
-    let t1408 = t123 * t155 * theta_t;
-    let t1409 = t183 * a0;
-    let t1410 = q_2 * t32 * t13 * M_beta;
-    let t1411 = T::lit(0.25)
-        * (t962 + t967 + t969 + t1407 * t7 * t92 + t1409 * t7 * t92 + t215 * t7
-            + t142 * t1120 - t958 - t968 - t1124 * B1s - t1282 * theta0)
-        + T::lit(0.5) * (t961 - t963) + t1410 * t7;
-    let t1412 = t746
-        * (t1411
+            * (t1361 + t1365 + t1366 + t1369 + t1373 + t1379 - t1363 - t1371 - t1375
+                - t1377)
+        - T::lit(0.25) * (t1466 + t1367 + t1453 + t1454 - t1355 - t1167 - t1455 - t1456);
+    let t1468 = -t1344 - t1345;
+    let t1469 = T::lit(0.25) * (t1347 * t196 * t1258 / t1260) + y_h * t1468
+        + t757 * t1467;
+    let t1470 = t1469 - T::lit(0.5) * t1349 - t1464 - t1465;
+    let t1471 = t1342 * x_ht;
+    let t1472 = t1368 * t218;
+    let t1473 = t1370 * t218;
+    let t1474 = t1376 * t218;
+    let t1475 = t1378 * t218;
+    let t1476 = t1372 * t218;
+    let t1477 = t1374 * t218;
+    let t1478 = t343 * t6;
+    let t1479 = t1351 * t209;
+    let t1480 = t1353 * t209;
+    let t1481 = t1362 * t209;
+    let t1482 = t1364 * t209;
+    let t1483 = t1357 * t209;
+    let t1484 = t1359 * t209;
+    let t1485 = t556 * t1161;
+    let t1486 = t557 * t1161;
+    let t1487 = t1472 + t1475 + t1333 + t1477 + t1479 + t1482 + t1484 - t1473 - t1474
+        - t1476 - t1478 - t1480 - t1481 - t1483;
+    let t1488 = t753 * (T::lit(0.125) * t1487 + T::lit(0.25) * (t1486 - t1485));
+    let t1489 = t1175 - t1173;
+    let t1490 = z_h * t1489;
+    let t1491 = x_h * t1468;
+    let t1492 = t1471 * u_2 * t194 / t1341 + t1471 * alpha_ht * t1341;
+    let t1493 = T::lit(0.5) * t1492 + t1488 + t1490 - t1491;
+    let t1494 = t1261 * x_vf;
+    let t1495 = t1263 * x_t * T::PI();
+    let t1496 = t322 * t6;
+    let t1497 = t263 * theta_t;
+    let t1498 = t273 * theta0;
+    let t1499 = t341 * t6;
+    let t1500 = t240 * t276 * theta_t;
+    let t1501 = t303 * a0;
+    let t1502 = t200 * M_beta;
+    let t1503 = t1502 * q_2;
+    let t1504 = T::lit(0.25)
+        * (t990 + t994 + t996 + t1497 * t6 * t218 + t1501 * t6 * t218 + t335 * t6
+            + t261 * t1161 - t988 - t995 - t267 * t6 - t1498 * t6 * t218)
+        + T::lit(0.5) * (t989 - t991) + t1503 * t6;
+    let t1505 = t771
+        * (t1504
             - T::lit(0.08333333333333333)
-                * (t1065 + t1408 * t7 * t92 + t708 * t7 + t309 * t1120 - t1284 * B1s
-                    - t1316) - T::lit(0.16666666666666666) * (t955 + t964 + t1121 - t953)
-            - T::lit(0.125) * (t965 + t1323 - t1406 * t96)
-            - T::lit(0.041666666666666664) * t1311);
-    let t1413 = t173 * t7;
-    let t1414 = t956 * t89;
-    let t1415 = t171 * t7;
-    let t1416 = T::lit(0.25)
-        * (t1387 + t1190 + t1391 + t1396 + t239 * t1120 - t1389 - t1142 - t1184 - t1393)
+                * (t1106 + t1500 * t6 * t218 + t732 * t6 + t428 * t1161 - t725 * t6
+                    - t729 * t6)
+            - T::lit(0.16666666666666666) * (t987 + t992 + t1162 - t985)
+            - T::lit(0.125) * (t993 + t740 * t6 - t1496 * t215)
+            - T::lit(0.041666666666666664) * (t1499 * t215));
+    let t1506 = t242 * t6;
+    let t1507 = t293 * t6;
+    let t1508 = t306 * t6;
+    let t1509 = t241 * t6;
+    let t1510 = t308 * t6;
+    let t1511 = t291 * t6;
+    let t1512 = T::lit(0.25)
+        * (t1472 + t1333 + t1479 + t1486 + t554 * t1161 - t1474 - t1476 - t1481 - t1483)
         + T::lit(0.125)
-            * (t1390 + t1318 + t1360 + t1394 + t1413 * t92 + t1140 + t1182 + t1415 * t89
-                - t1388 - t1392 - t957 * A1s - t1414 * B1s);
-    let t1417 = T::lit(0.75) * (t1280 - t1288)
-        + T::lit(0.375) * (t1290 + t1415 * t92 - t1283 - t957 * B1s)
-        + T::lit(0.16666666666666666) * (t1285 + t1294 - t1295 - t1029)
-        + T::lit(0.08333333333333333) * t1286
+            * (t1475 + t1477 + t1482 + t1484 + t1507 * t218 + t1508 * t218 + t1510 * t209
+                + t1511 * t209 - t1473 - t1480 - t1506 * t218 - t1509 * t209);
+    let t1513 = T::lit(0.75) * (t1352 - t1358)
+        + T::lit(0.375) * (t1360 + t1511 * t218 - t1354 - t1509 * t218)
+        + T::lit(0.16666666666666666) * (t1355 + t1366 - t1367 - t309 * t6)
+        + T::lit(0.08333333333333333) * t1356
         + T::lit(0.25)
-            * (t1297 + t1050 + t1367 + t1368 + t1122 + t952 * t427 + t131 * t1120 - t1291
-                - t1303)
+            * (t1369 + t1373 + t1455 + t1456 + t1163 + t225 * t6 * t547 + t549 * t1161
+                - t1363 - t1377)
         + T::lit(0.125)
-            * (t1293 + t1305 + t1321 + t1413 * t89 - t1299 - t1301 - t1414 * A1s - t1048)
-        - T::lit(0.5) * (t1381 + t1365 + t1366 - t1032 - t1127)
-        - T::lit(0.3333333333333333) * (t1279 + t1126 - t1123);
-    let t1418 = t121 * t89;
-    let t1419 = t266 * theta0;
-    let t1420 = t262 * theta0;
-    let t1421 = t106 * A1s;
-    let t1422 = t232 * A1s;
-    let t1423 = t1180 * t89;
-    let t1424 = t273 * theta0;
-    let t1425 = t275 * theta0;
-    let t1426 = t1185 * t89;
-    let t1427 = t761 * A1s;
-    let t1428 = t764 * A1s;
-    let t1429 = t1186 * t89;
-    let t1430 = t1187 * t89;
-    let t1431 = t1188 * t89;
-    let t1432 = t1189 * t89;
-    let t1433 = t237 * B1s;
-    let t1434 = t128 * t96;
-    let t1435 = t1434 * A1s;
-    let t1436 = t319 * B1s;
-    let t1437 = t219 * t96;
-    let t1438 = t1437 * A1s;
-    let t1439 = t226 * A1s;
-    let t1440 = t228 * A1s;
-    let t1441 = t230 * A1s;
-    let t1442 = t998 * t96;
-    let t1443 = t679 * B1s;
-    let t1444 = t1045 * t92;
-    let t1445 = t186 * t92;
-    let t1446 = t1445 * theta0;
-    let t1447 = t243 * B1s;
-    let t1448 = t201 * t92;
-    let t1449 = t1448 * theta0;
-    let t1450 = t1002 * t96;
-    let t1451 = t247 * B1s;
-    let t1452 = t1051 * t92;
-    let t1453 = t249 * B1s;
-    let t1454 = t251 * B1s;
-    let t1455 = t253 * B1s;
-    let t1456 = t713 * A1s;
-    let t1457 = t1017 * t96;
-    let t1458 = t207 * A1s;
-    let t1459 = t233 * A1s;
-    let t1460 = t1021 * t96;
-    let t1461 = t191 * theta0;
-    let t1462 = t692 * t92;
-    let t1463 = t1462 * B1s;
-    let t1464 = t763 * t92;
-    let t1465 = t1464 * B1s;
-    let t1466 = t559 * theta0;
-    let t1467 = t1057 * t92;
-    let t1468 = t1059 * t92;
-    let t1469 = t1061 * t92;
-    let t1470 = t1063 * t92;
-    let t1471 = t1421 + t243 + t251 + t833 + t323;
-    let t1472 = t237 + t249;
-    let t1473 = T::lit(0.5) * (t1419 + t840 - t1420 - t838)
-        + T::lit(0.125) * (t1472 + t253 - t319);
-    let t1474 = t1473 - T::lit(0.25) * (t1471 - t825 - t241 - t247 - t1422);
-    let t1475 = t333 * t1474;
-    let t1476 = t567 * t1474;
-    let t1477 = T::lit(2.0) * t1418 - t571 * t1474;
-    let t1478 = t1475 - T::lit(0.5) * (t569 * t1474);
-    let t1479 = t349
-        * (T::lit(0.5) * (t1478 / t344 - t1476) - T::lit(0.25) * (t343 * t1477 / t347));
-    let t1480 = t578
-        * (T::lit(0.25) * (t574 * t1474 / t347 - t342 * t1477 / t347)
-            + T::lit(0.75) * (t348 * t1477 / t575)
-            - T::lit(0.5) * (t339 * t1478 / t347));
-    let t1481 = T::lit(0.5) * t1476;
-    let t1482 = t1480 - t1481 - t1479;
-    let t1483 = T::lit(2.0) * (t1418 + t351 * t1482);
-    let t1484 = t1475 + t342 * t1482;
-    let t1485 = t360
-        * (T::lit(0.5) * (t1484 / t355 - t1476) + t1480 - t1479
-            - T::lit(0.25) * (t354 * t1483 / t358));
-    let t1486 = t586
-        * (T::lit(0.75) * (t359 * t1483 / t583) - T::lit(0.25) * (t342 * t1483 / t358)
-            - T::lit(0.5) * (t354 * t1482 / t358 + t351 * t1484 / t358));
-    let t1487 = t1480 + t1486;
-    let t1488 = t1487 - t1481 - t1479 - t1485;
-    let t1489 = T::lit(2.0) * (t1418 + t362 * t1488);
-    let t1490 = t1475 + t342 * t1488;
-    let t1491 = t371
-        * (T::lit(0.5) * (t1490 / t366 - t1476) + t1480 + t1486 - t1479 - t1485
-            - T::lit(0.25) * (t365 * t1489 / t369));
-    let t1492 = t593
-        * (T::lit(0.75) * (t370 * t1489 / t590) - T::lit(0.25) * (t342 * t1489 / t369)
-            - T::lit(0.5) * (t365 * t1488 / t369 + t362 * t1490 / t369));
-    let t1493 = t1487 + t1492;
-    let t1494 = t1493 - t1481 - t1479 - t1485 - t1491;
-    let t1495 = T::lit(2.0) * (t1418 + t373 * t1494);
-    let t1496 = t1475 + t342 * t1494;
-    let t1497 = t382
-        * (T::lit(0.5) * (t1496 / t377 - t1476) + t1480 + t1486 + t1492 - t1479 - t1485
-            - t1491 - T::lit(0.25) * (t376 * t1495 / t380));
-    let t1498 = t600
-        * (T::lit(0.75) * (t381 * t1495 / t597) - T::lit(0.25) * (t342 * t1495 / t380)
-            - T::lit(0.5) * (t376 * t1494 / t380 + t373 * t1496 / t380));
-    let t1499 = t1493 + t1498;
-    let t1500 = t1499 - t1481 - t1479 - t1485 - t1491 - t1497;
-    let t1501 = T::lit(2.0) * (t1418 + t384 * t1500);
-    let t1502 = t1475 + t342 * t1500;
-    let t1503 = t393
-        * (T::lit(0.5) * (t1502 / t388 - t1476) + t1480 + t1486 + t1492 + t1498 - t1479
-            - t1485 - t1491 - t1497 - T::lit(0.25) * (t387 * t1501 / t391));
-    let t1504 = t607
-        * (T::lit(0.75) * (t392 * t1501 / t604) - T::lit(0.25) * (t342 * t1501 / t391)
-            - T::lit(0.5) * (t387 * t1500 / t391 + t384 * t1502 / t391));
-    let t1505 = t1499 + t1504;
-    let t1506 = t1505 - t1481 - t1479 - t1485 - t1491 - t1497 - t1503;
-    let t1507 = T::lit(2.0) * (t1418 + t395 * t1506);
-    let t1508 = t1475 + t342 * t1506;
-    let t1509 = T::lit(0.5) * (t1508 / t399 - t1476) + t1480 + t1486 + t1492 + t1498
-        + t1504 - t1479 - t1485 - t1491 - t1497 - t1503;
-    let t1510 = t404 * (t1509 - T::lit(0.25) * (t398 * t1507 / t402));
-    let t1511 = t614
-        * (T::lit(0.75) * (t403 * t1507 / t611) - T::lit(0.25) * (t342 * t1507 / t402)
-            - T::lit(0.5) * (t398 * t1506 / t402 + t395 * t1508 / t402));
-    let t1512 = t1505 + t1511;
-    let t1513 = t1512 - t1481 - t1479 - t1485 - t1491 - t1497 - t1503 - t1510;
-    let t1514 = T::lit(2.0) * (t1418 + t406 * t1513);
-    let t1515 = t1475 + t342 * t1513;
-    let t1516 = T::lit(0.5) * (t1515 / t410 - t1476) + t1480 + t1486 + t1492 + t1498
-        + t1504 + t1511 - t1479 - t1485 - t1491 - t1497;
-    let t1517 = t415 * (t1516 - t1503 - t1510 - T::lit(0.25) * (t409 * t1514 / t413));
-    let t1518 = t621
-        * (T::lit(0.75) * (t414 * t1514 / t618) - T::lit(0.25) * (t342 * t1514 / t413)
-            - T::lit(0.5) * (t409 * t1513 / t413 + t406 * t1515 / t413));
-    let t1519 = t1512 + t1518;
-    let t1520 = t1519 - t1481 - t1479 - t1485 - t1491 - t1497 - t1503 - t1510 - t1517;
-    let t1521 = T::lit(2.0) * (t1418 + t417 * t1520);
-    let t1522 = t1475 + t342 * t1520;
-    let t1523 = T::lit(0.5) * (t1522 / t421 - t1476) + t1480 + t1486 + t1492 + t1498
-        + t1504 + t1511 + t1518 - t1479 - t1485 - t1491;
-    let t1524 = t1519
-        + t628
-            * (T::lit(0.75) * (t425 * t1521 / t626)
-                - T::lit(0.25) * (t342 * t1521 / t424)
-                - T::lit(0.5) * (t420 * t1520 / t424 + t417 * t1522 / t424)) - t1481
-        - t1479 - t1485 - t1491 - t1497 - t1503;
-    let t1525 = t1524 - t1510 - t1517
-        - t426
-            * (t1523 - t1497 - t1503 - t1510 - t1517
-                - T::lit(0.25) * (t420 * t1521 / t424));
-    let t1526 = t101 * t1525;
-    let t1527 = t191 * t427;
-    let t1528 = t205 * t427;
-    let t1529 = t1426 + t1449 + t1456 + t1169 + t1465 + t114 * t1525 + t135 * t1525
-        + t285 * t1525 + t287 * t1525 + t214 * t1525 - t1423 - t1446 - t1166 - t1463;
-    let t1530 = t1433 + t1435 + t1439 + t1441 + t1144 + t1453 + t1455 + t1460 - t1436
-        - t1438 - t1141 - t1151 - t1153 - t1457;
-    let t1531 = T::lit(0.125)
-        * (t1444 + t1148 + t1162 + t115 * t1525 + t635 * t1525 + t637 * t1525
-            + t290 * t1525 - t1443 - t1452 - t1161 - t134 * t1525 - t633 * t1525
-            - t166 * t1525);
-    let t1532 = T::lit(0.5)
-        * (t1424 + t1427 + t1468 + t1470 + t286 * t1525 - t1425 - t1428 - t1467 - t1469
-            - t289 * t1525) + t1429 + t1432 + T::lit(0.03125) * (t1530 - t1158 - t1160);
-    let t1533 = t1532
+            * (t1365 + t1379 + t1510 * t218 + t1507 * t209 - t1371 - t1375 - t1506 * t209
+                - t1508 * t209) - T::lit(0.5) * (t1466 + t1453 + t1454 - t1361 - t1167)
+        - T::lit(0.3333333333333333) * (t1350 + t1166 - t1164);
+    let t1514 = t982 * u_2;
+    let t1515 = t238 * t209;
+    let t1516 = t1322 * t209;
+    let t1517 = t1323 * t209;
+    let t1518 = t1324 * t209;
+    let t1519 = t1325 * t209;
+    let t1520 = t1326 * t209;
+    let t1521 = t1327 * t209;
+    let t1522 = t1328 * t209;
+    let t1523 = t1329 * t209;
+    let t1524 = t1330 * t209;
+    let t1525 = t1331 * t209;
+    let t1526 = t1002 * t215;
+    let t1527 = t1008 * t215;
+    let t1528 = t1034 * t215;
+    let t1529 = t1086 * t218;
+    let t1530 = t1088 * t218;
+    let t1531 = t1090 * t218;
+    let t1532 = t1038 * t215;
+    let t1533 = t1092 * t218;
+    let t1534 = t1055 * t215;
+    let t1535 = t1059 * t215;
+    let t1536 = t1094 * t218;
+    let t1537 = t1096 * t218;
+    let t1538 = t1098 * t218;
+    let t1539 = t1100 * t218;
+    let t1540 = t1102 * t218;
+    let t1541 = t1104 * t218;
+    let t1542 = t359 + t363 + t371 + t858 + t442;
+    let t1543 = t357 + t369;
+    let t1544 = T::lit(0.5) * (t850 + t865 - t853 - t863)
+        + T::lit(0.125) * (t1543 + t373 - t438);
+    let t1545 = t1544 - T::lit(0.25) * (t1542 - t848 - t361 - t367 - t440);
+    let t1546 = t452 * t1545;
+    let t1547 = t588 * t1545;
+    let t1548 = T::lit(2.0) * t1515 - t592 * t1545;
+    let t1549 = t1546 - T::lit(0.5) * (t590 * t1545);
+    let t1550 = t469
+        * (T::lit(0.5) * (t1549 / t464 - t1547) - T::lit(0.25) * (t463 * t1548 / t467));
+    let t1551 = t599
+        * (T::lit(0.25) * (t595 * t1545 / t467 - t462 * t1548 / t467)
+            + T::lit(0.75) * (t468 * t1548 / t596)
+            - T::lit(0.5) * (t459 * t1549 / t467));
+    let t1552 = T::lit(0.5) * t1547;
+    let t1553 = t1551 - t1552 - t1550;
+    let t1554 = T::lit(2.0) * (t1515 + t471 * t1553);
+    let t1555 = t1546 + t462 * t1553;
+    let t1556 = t480
+        * (T::lit(0.5) * (t1555 / t475 - t1547) + t1551 - t1550
+            - T::lit(0.25) * (t474 * t1554 / t478));
+    let t1557 = t607
+        * (T::lit(0.75) * (t479 * t1554 / t604) - T::lit(0.25) * (t462 * t1554 / t478)
+            - T::lit(0.5) * (t474 * t1553 / t478 + t471 * t1555 / t478));
+    let t1558 = t1551 + t1557;
+    let t1559 = t1558 - t1552 - t1550 - t1556;
+    let t1560 = T::lit(2.0) * (t1515 + t482 * t1559);
+    let t1561 = t1546 + t462 * t1559;
+    let t1562 = t491
+        * (T::lit(0.5) * (t1561 / t486 - t1547) + t1551 + t1557 - t1550 - t1556
+            - T::lit(0.25) * (t485 * t1560 / t489));
+    let t1563 = t614
+        * (T::lit(0.75) * (t490 * t1560 / t611) - T::lit(0.25) * (t462 * t1560 / t489)
+            - T::lit(0.5) * (t485 * t1559 / t489 + t482 * t1561 / t489));
+    let t1564 = t1558 + t1563;
+    let t1565 = t1564 - t1552 - t1550 - t1556 - t1562;
+    let t1566 = T::lit(2.0) * (t1515 + t493 * t1565);
+    let t1567 = t1546 + t462 * t1565;
+    let t1568 = t502
+        * (T::lit(0.5) * (t1567 / t497 - t1547) + t1551 + t1557 + t1563 - t1550 - t1556
+            - t1562 - T::lit(0.25) * (t496 * t1566 / t500));
+    let t1569 = t621
+        * (T::lit(0.75) * (t501 * t1566 / t618) - T::lit(0.25) * (t462 * t1566 / t500)
+            - T::lit(0.5) * (t496 * t1565 / t500 + t493 * t1567 / t500));
+    let t1570 = t1564 + t1569;
+    let t1571 = t1570 - t1552 - t1550 - t1556 - t1562 - t1568;
+    let t1572 = T::lit(2.0) * (t1515 + t504 * t1571);
+    let t1573 = t1546 + t462 * t1571;
+    let t1574 = t513
+        * (T::lit(0.5) * (t1573 / t508 - t1547) + t1551 + t1557 + t1563 + t1569 - t1550
+            - t1556 - t1562 - t1568 - T::lit(0.25) * (t507 * t1572 / t511));
+    let t1575 = t628
+        * (T::lit(0.75) * (t512 * t1572 / t625) - T::lit(0.25) * (t462 * t1572 / t511)
+            - T::lit(0.5) * (t507 * t1571 / t511 + t504 * t1573 / t511));
+    let t1576 = t1570 + t1575;
+    let t1577 = t1576 - t1552 - t1550 - t1556 - t1562 - t1568 - t1574;
+    let t1578 = T::lit(2.0) * (t1515 + t515 * t1577);
+    let t1579 = t1546 + t462 * t1577;
+    let t1580 = T::lit(0.5) * (t1579 / t519 - t1547) + t1551 + t1557 + t1563 + t1569
+        + t1575 - t1550 - t1556 - t1562 - t1568 - t1574;
+    let t1581 = t524 * (t1580 - T::lit(0.25) * (t518 * t1578 / t522));
+    let t1582 = t635
+        * (T::lit(0.75) * (t523 * t1578 / t632) - T::lit(0.25) * (t462 * t1578 / t522)
+            - T::lit(0.5) * (t518 * t1577 / t522 + t515 * t1579 / t522));
+    let t1583 = t1576 + t1582;
+    let t1584 = t1583 - t1552 - t1550 - t1556 - t1562 - t1568 - t1574 - t1581;
+    let t1585 = T::lit(2.0) * (t1515 + t526 * t1584);
+    let t1586 = t1546 + t462 * t1584;
+    let t1587 = T::lit(0.5) * (t1586 / t530 - t1547) + t1551 + t1557 + t1563 + t1569
+        + t1575 + t1582 - t1550 - t1556 - t1562 - t1568;
+    let t1588 = t535 * (t1587 - t1574 - t1581 - T::lit(0.25) * (t529 * t1585 / t533));
+    let t1589 = t642
+        * (T::lit(0.75) * (t534 * t1585 / t639) - T::lit(0.25) * (t462 * t1585 / t533)
+            - T::lit(0.5) * (t529 * t1584 / t533 + t526 * t1586 / t533));
+    let t1590 = t1583 + t1589;
+    let t1591 = t1590 - t1552 - t1550 - t1556 - t1562 - t1568 - t1574 - t1581 - t1588;
+    let t1592 = T::lit(2.0) * (t1515 + t537 * t1591);
+    let t1593 = t1546 + t462 * t1591;
+    let t1594 = T::lit(0.5) * (t1593 / t541 - t1547) + t1551 + t1557 + t1563 + t1569
+        + t1575 + t1582 + t1589 - t1550 - t1556 - t1562;
+    let t1595 = t1590
+        + t649
+            * (T::lit(0.75) * (t545 * t1592 / t647)
+                - T::lit(0.25) * (t462 * t1592 / t544)
+                - T::lit(0.5) * (t540 * t1591 / t544 + t537 * t1593 / t544)) - t1552
+        - t1550 - t1556 - t1562 - t1568 - t1574;
+    let t1596 = t1595 - t1581 - t1588
+        - t546
+            * (t1594 - t1568 - t1574 - t1581 - t1588
+                - T::lit(0.25) * (t540 * t1592 / t544));
+    let t1597 = t199 * t1596;
+    let t1598 = t311 * t547;
+    let t1599 = t325 * t547;
+    let t1600 = t1519 + t1531 + t1293 + t1310 + t1537 + t231 * t1596 + t255 * t1596
+        + t401 * t1596 + t403 * t1596 + t334 * t1596 - t1516 - t1530 - t1307 - t1536;
+    let t1601 = t1266 + t1526 + t1270 + t1272 + t1279 + t1286 + t1288 + t1535 - t1268
+        - t1527 - t1275 - t1289 - t1291 - t1534;
+    let t1602 = T::lit(0.125)
+        * (t1529 + t1283 + t1303 + t232 * t1596 + t656 * t1596 + t658 * t1596
+            + t406 * t1596 - t1274 - t1533 - t1302 - t253 * t1596 - t654 * t1596
+            - t286 * t1596);
+    let t1603 = T::lit(0.5)
+        * (t1517 + t1520 + t1539 + t1541 + t402 * t1596 - t1518 - t1521 - t1538 - t1540
+            - t405 * t1596) + t1522 + t1525 + T::lit(0.03125) * (t1601 - t1299 - t1301);
+    let t1604 = t1603
         + T::lit(0.0625)
-            * (t1149 + t1152 + t1458 + t1159 - t1440 - t1447 - t1454 - t1167)
-        + T::lit(0.21875) * (t1442 + t1145 + t1147 - t1450) + t1531
-        + T::lit(0.1875) * (t1451 + t1459 - t1150 - t1168)
-        + T::lit(0.15625) * (t1154 + t1163 + t1165 - t1156);
-    let t1534 = t1533
-        + T::lit(0.375) * (t1466 + t1173 + t1177 + t1178 + t288 * t1525 - t1461 - t1179)
-        - T::lit(0.25) * (t1529 - t1171 - t109 * t1525 - t632 * t1525 - t198 * t1525)
-        - t1430 - t1431 - T::lit(0.4375) * t1146 - T::lit(0.3125) * t1164;
-    let t1535 = t1534
-        - T::lit(0.75) * (t1175 + t1527 + t297 * t1525 - t1528 - t300 * t1525);
-    let t1536 = t647 * t1535;
-    let t1537 = t1473
-        - T::lit(0.25) * (t1471 + t257 * t1525 - t825 - t241 - t247 - t1422 - t1526);
-    let t1538 = t649 * t1537;
-    let t1539 = T::lit(0.5) * (t1270 * S_x / t1134);
-    let t1540 = t1138 + t1538 - t1536;
-    let t1541 = t1434 * B1s;
-    let t1542 = t237 * A1s;
-    let t1543 = t1437 * B1s;
-    let t1544 = t319 * A1s;
-    let t1545 = t226 * B1s;
-    let t1546 = t228 * B1s;
-    let t1547 = t230 * B1s;
-    let t1548 = t981 * t96;
-    let t1549 = t243 * A1s;
-    let t1550 = t247 * A1s;
-    let t1551 = t986 * t96;
-    let t1552 = t249 * A1s;
-    let t1553 = t251 * A1s;
-    let t1554 = t253 * A1s;
-    let t1555 = t1004 * t96;
-    let t1556 = t188 * t92;
-    let t1557 = t207 * B1s;
-    let t1558 = t209 * t92;
-    let t1559 = t1008 * t96;
-    let t1560 = t233 * B1s;
-    let t1561 = t189 * theta0;
-    let t1562 = t203 * theta0;
-    let t1563 = t220 * theta0;
-    let t1564 = t133 * t427;
-    let t1565 = t106 * theta0;
-    let t1566 = t1565 * t427;
-    let t1567 = t107 * theta0;
-    let t1568 = t1567 * t427;
-    let t1569 = t634 * t427;
-    let t1570 = t197 * t427;
-    let t1571 = t213 * t427;
-    let t1572 = t1541 + t1545 + t1547 + t980 + t1551 + t999 + t1003 + t1555 + t1011
-        + t1014 - t1543 - t1548 - t984 - t988;
-    let t1573 = t979 + t1556 * theta0 + t1562 + t1462 * A1s + t112 * t1525 + t259 * t1525
-        + t261 * t1525 + t1566 + t265 * t1525 + t1571 + t283 * t1525 - t977;
-    let t1574 = t1180 * t92 + t1015 + t1031 + t1037 + t1041 + t1044 + t657 * t1525
-        + t258 * t1525 + t167 * t1525 + t1564 + t264 * t1525 - t679 * A1s - t106 * t992;
-    let t1575 = T::lit(0.09375)
-        * (t1544 + t1007 + t1018 + t1022 - t1542 - t1552 - t1554 - t1010)
-        + T::lit(0.25)
-            * (t1573 - t1558 * theta0 - t1464 * A1s - t1039 - t656 * t1525 - t1568
-                - t269 * t1525 - t1570 - t279 * t1525)
-        + T::lit(0.0625)
-            * (t1546 + t993 + t994 + t1001 + t1560 + t1013 + t1026 - t1550 - t990 - t1557
-                - t1025);
-    let t1576 = t1575
-        + T::lit(0.125)
-            * (t1574 - t1185 * t92 - t1016 - t1561 - t1563 - t1043 - t116 * t1525
-                - t658 * t1525 - t1569 - t659 * t1525)
-        + T::lit(0.1875) * (t1549 + t1553 - t1020);
-    let t1577 = t1576 + T::lit(0.375) * (t255 * t1525)
-        + T::lit(0.75) * (t206 * t1525 - t192 * t1525)
-        - T::lit(0.03125) * (t1572 - t991 - t1559) - T::lit(0.08333333333333333) * t1028
-        - T::lit(0.041666666666666664) * t1035
+            * (t1284 + t1290 + t1295 + t1300 - t1271 - t1276 - t1287 - t1308)
+        + T::lit(0.21875) * (t1528 + t1280 + t1282 - t1532) + t1602
+        + T::lit(0.1875) * (t1278 + t1297 - t1285 - t1309)
+        + T::lit(0.15625) * (t1292 + t1304 + t1306 - t1296);
+    let t1605 = t1604
+        + T::lit(0.375) * (t1312 + t1315 + t1319 + t1320 + t404 * t1596 - t1311 - t1321)
+        - T::lit(0.25) * (t1600 - t1313 - t228 * t1596 - t653 * t1596 - t318 * t1596)
+        - t1523 - t1524 - T::lit(0.4375) * t1281 - T::lit(0.3125) * t1305;
+    let t1606 = t1605
+        - T::lit(0.75) * (t1317 + t1598 + t416 * t1596 - t1599 - t419 * t1596);
+    let t1607 = t668 * t1606;
+    let t1608 = t1544
+        - T::lit(0.25) * (t1542 + t377 * t1596 - t848 - t361 - t367 - t440 - t1597);
+    let t1609 = t670 * t1608;
+    let t1610 = T::lit(0.5) * (t1514 * v / t981);
+    let t1611 = t1265 + t1609 - t1607;
+    let t1612 = t72 * t80 * t81;
+    let t1613 = t1612 * t79 * t1181 * t83;
+    let t1614 = T::lit(0.0625) * t1613;
+    let t1615 = t1614 - t72;
+    let t1616 = T::lit(0.03125) * t1613;
+    let t1617 = t1616 - T::lit(0.5) * t72;
+    let t1618 = t88 * t86 * t85;
+    let t1619 = t95 * (t1614 + T::lit(0.25) * (t88 * t1617 / t87 - t94 * t1615 / t92));
+    let t1620 = t1192
+        * (T::lit(0.75) * (t1618 * t1615 / t1190) - T::lit(0.125) * (t93 * t1615 / t92)
+            - T::lit(0.25) * (t89 * t1615 / t92 + t93 * t1617 / t92));
+    let t1621 = t1620 + t1614 - t72 - t1619;
+    let t1622 = t72 + t1619;
+    let t1623 = t1616 - T::lit(0.5) * (t1622 - t1620);
+    let t1624 = t1614 + t1620;
+    let t1625 = t88 * t100 * t99;
+    let t1626 = t108
+        * (t1624 + T::lit(0.25) * (t88 * t1623 / t101 - t107 * t1621 / t105) - t1619);
+    let t1627 = t1200
+        * (T::lit(0.75) * (t1625 * t1621 / t1198) - T::lit(0.125) * (t106 * t1621 / t105)
+            - T::lit(0.25) * (t102 * t1621 / t105 + t106 * t1623 / t105));
+    let t1628 = t1620 + t1627;
+    let t1629 = t1628 + t1614 - t72 - t1619 - t1626;
+    let t1630 = t1622 + t1626;
+    let t1631 = t1616 - T::lit(0.5) * (t1630 - t1620 - t1627);
+    let t1632 = t1624 + t1627;
+    let t1633 = t88 * t113 * t112;
+    let t1634 = t121
+        * (t1632 + T::lit(0.25) * (t88 * t1631 / t114 - t120 * t1629 / t118) - t1619
+            - t1626);
+    let t1635 = t1209
+        * (T::lit(0.75) * (t1633 * t1629 / t1207) - T::lit(0.125) * (t119 * t1629 / t118)
+            - T::lit(0.25) * (t115 * t1629 / t118 + t119 * t1631 / t118));
+    let t1636 = t1628 + t1635;
+    let t1637 = t1636 + t1614 - t72 - t1619 - t1626 - t1634;
+    let t1638 = t1630 + t1634;
+    let t1639 = t1616 - T::lit(0.5) * (t1638 - t1620 - t1627 - t1635);
+    let t1640 = t1632 + t1635;
+    let t1641 = t88 * t126 * t125;
+    let t1642 = t134
+        * (t1640 + T::lit(0.25) * (t88 * t1639 / t127 - t133 * t1637 / t131) - t1619
+            - t1626 - t1634);
+    let t1643 = t1218
+        * (T::lit(0.75) * (t1641 * t1637 / t1216) - T::lit(0.125) * (t132 * t1637 / t131)
+            - T::lit(0.25) * (t128 * t1637 / t131 + t132 * t1639 / t131));
+    let t1644 = t1636 + t1643;
+    let t1645 = t1644 + t1614 - t72 - t1619 - t1626 - t1634 - t1642;
+    let t1646 = t1638 + t1642;
+    let t1647 = t1616 - T::lit(0.5) * (t1646 - t1620 - t1627 - t1635 - t1643);
+    let t1648 = t1640 + t1643;
+    let t1649 = t88 * t139 * t138;
+    let t1650 = t147
+        * (t1648 + T::lit(0.25) * (t88 * t1647 / t140 - t146 * t1645 / t144) - t1619
+            - t1626 - t1634 - t1642);
+    let t1651 = t1227
+        * (T::lit(0.75) * (t1649 * t1645 / t1225) - T::lit(0.125) * (t145 * t1645 / t144)
+            - T::lit(0.25) * (t141 * t1645 / t144 + t145 * t1647 / t144));
+    let t1652 = t1644 + t1651;
+    let t1653 = t1652 + t1614 - t72 - t1619 - t1626 - t1634 - t1642 - t1650;
+    let t1654 = t1646 + t1650;
+    let t1655 = t1616 - T::lit(0.5) * (t1654 - t1620 - t1627 - t1635 - t1643 - t1651);
+    let t1656 = t1648 + t1651;
+    let t1657 = t88 * t152 * t151;
+    let t1658 = t160
+        * (t1656 + T::lit(0.25) * (t88 * t1655 / t153 - t159 * t1653 / t157) - t1619
+            - t1626 - t1634 - t1642 - t1650);
+    let t1659 = t1236
+        * (T::lit(0.75) * (t1657 * t1653 / t1234) - T::lit(0.125) * (t158 * t1653 / t157)
+            - T::lit(0.25) * (t154 * t1653 / t157 + t158 * t1655 / t157));
+    let t1660 = t1652 + t1659;
+    let t1661 = t1660 + t1614 - t72 - t1619 - t1626 - t1634 - t1642 - t1650 - t1658;
+    let t1662 = t1654 + t1658;
+    let t1663 = t1616
+        - T::lit(0.5) * (t1662 - t1620 - t1627 - t1635 - t1643 - t1651 - t1659);
+    let t1664 = t1656 + t1659;
+    let t1665 = t88 * t165 * t164;
+    let t1666 = t173
+        * (t1664 + T::lit(0.25) * (t88 * t1663 / t166 - t172 * t1661 / t170) - t1619
+            - t1626 - t1634 - t1642 - t1650 - t1658);
+    let t1667 = t1245
+        * (T::lit(0.75) * (t1665 * t1661 / t1243) - T::lit(0.125) * (t171 * t1661 / t170)
+            - T::lit(0.25) * (t167 * t1661 / t170 + t171 * t1663 / t170));
+    let t1668 = t1660 + t1667 + t1614 - t72 - t1619 - t1626 - t1634 - t1642 - t1650
+        - t1658 - t1666;
+    let t1669 = t1662 + t1666;
+    let t1670 = t1616
+        - T::lit(0.5) * (t1669 - t1620 - t1627 - t1635 - t1643 - t1651 - t1659 - t1667);
+    let t1671 = t88 * t177 * t176;
+    let t1672 = t1254
+        * (t1664 + t1667 + T::lit(0.25) * (t88 * t1670 / t178 - t183 * t1668 / t181)
+            - t1619 - t1626 - t1634 - t1642 - t1650 - t1658 - t1666);
+    let t1673 = t1616
         - T::lit(0.5)
-            * (t1187 * t92 + t1188 * t92 + t256 * t1525 + t260 * t1525 - t1186 * t92
-                - t1189 * t92);
-    let t1578 = t448 * t450 * t1201 * t452;
-    let t1579 = T::lit(0.125) * t1578;
-    let t1580 = t1579 - t444;
-    let t1581 = t454 * t456;
-    let t1582 = t462
-        * (T::lit(0.125) * (t1578 + t447 * t1580 / t457)
-            - T::lit(0.5) * (t461 * t1580 / t460));
-    let t1583 = t1211
-        * (T::lit(1.5) * (t1581 * t1580 / t1209) - T::lit(0.25) * (t455 * t1580 / t460)
-            - T::lit(0.5) * (t456 * t1580 / t460));
-    let t1584 = t1583 + t1579 - t444 - t1582;
-    let t1585 = t465 * t467;
-    let t1586 = t473
-        * (T::lit(0.125) * (t1578 + t447 * t1584 / t468) + t1583 - t1582
-            - T::lit(0.5) * (t472 * t1584 / t471));
-    let t1587 = t1219
-        * (T::lit(1.5) * (t1585 * t1584 / t1217) - T::lit(0.25) * (t466 * t1584 / t471)
-            - T::lit(0.5) * (t467 * t1584 / t471));
-    let t1588 = t1583 + t1587;
-    let t1589 = t1588 + t1579 - t444 - t1582 - t1586;
-    let t1590 = t476 * t478;
-    let t1591 = t484
-        * (T::lit(0.125) * (t1578 + t447 * t1589 / t479) + t1583 + t1587 - t1582 - t1586
-            - T::lit(0.5) * (t483 * t1589 / t482));
-    let t1592 = t1226
-        * (T::lit(1.5) * (t1590 * t1589 / t1224) - T::lit(0.25) * (t477 * t1589 / t482)
-            - T::lit(0.5) * (t478 * t1589 / t482));
-    let t1593 = t1588 + t1592;
-    let t1594 = t1593 + t1579 - t444 - t1582 - t1586 - t1591;
-    let t1595 = t487 * t489;
-    let t1596 = t495
-        * (T::lit(0.125) * (t1578 + t447 * t1594 / t490) + t1583 + t1587 + t1592 - t1582
-            - t1586 - t1591 - T::lit(0.5) * (t494 * t1594 / t493));
-    let t1597 = t1233
-        * (T::lit(1.5) * (t1595 * t1594 / t1231) - T::lit(0.25) * (t488 * t1594 / t493)
-            - T::lit(0.5) * (t489 * t1594 / t493));
-    let t1598 = t1593 + t1597;
-    let t1599 = t1598 + t1579 - t444 - t1582 - t1586 - t1591 - t1596;
-    let t1600 = T::lit(0.125) * (t1578 + t447 * t1599 / t501) + t1583 + t1587 + t1592
-        + t1597 - t1582 - t1586 - t1591 - t1596 - T::lit(0.5) * (t505 * t1599 / t504);
-    let t1601 = t498 * t500;
-    let t1602 = t506 * t1600;
-    let t1603 = t1240
-        * (T::lit(1.5) * (t1601 * t1599 / t1238) - T::lit(0.25) * (t499 * t1599 / t504)
-            - T::lit(0.5) * (t500 * t1599 / t504));
-    let t1604 = t1598 + t1603;
-    let t1605 = t1604 + t1579 - t444 - t1582 - t1586 - t1591 - t1596 - t1602;
-    let t1606 = T::lit(0.125) * (t1578 + t447 * t1605 / t512) + t1583 + t1587 + t1592
-        + t1597 + t1603 - t1582 - t1586 - t1591 - t1596;
-    let t1607 = t509 * t511;
-    let t1608 = t517 * (t1606 - t1602 - T::lit(0.5) * (t516 * t1605 / t515));
-    let t1609 = t1247
-        * (T::lit(1.5) * (t1607 * t1605 / t1245) - T::lit(0.25) * (t510 * t1605 / t515)
-            - T::lit(0.5) * (t511 * t1605 / t515));
-    let t1610 = t1604 + t1609;
-    let t1611 = t1610 + t1579 - t444 - t1582 - t1586 - t1591 - t1596 - t1602 - t1608;
-    let t1612 = T::lit(0.125) * (t1578 + t447 * t1611 / t523) + t1583 + t1587 + t1592
-        + t1597 + t1603 + t1609 - t1582 - t1586 - t1591;
-    let t1613 = t520 * t522;
-    let t1614 = t528
-        * (t1612 - t1596 - t1602 - t1608 - T::lit(0.5) * (t527 * t1611 / t526));
-    let t1615 = t1254
-        * (T::lit(1.5) * (t1613 * t1611 / t1252) - T::lit(0.25) * (t521 * t1611 / t526)
-            - T::lit(0.5) * (t522 * t1611 / t526));
-    let t1616 = t1610 + t1615;
-    let t1617 = t1616 + t1579 - t444 - t1582 - t1586 - t1591 - t1596 - t1602 - t1608
-        - t1614;
-    let t1618 = T::lit(0.125) * (t1578 + t447 * t1617 / t534) + t1583 + t1587 + t1592
-        + t1597 + t1603 + t1609 + t1615 - t1582 - t1586;
-    let t1619 = t531 * t533;
-    let t1620 = t1616
-        + t1262
-            * (T::lit(1.5) * (t1619 * t1617 / t1259)
-                - T::lit(0.25) * (t532 * t1617 / t536)
-                - T::lit(0.5) * (t533 * t1617 / t536)) + t1579 - t444 - t1582 - t1586
-        - t1591 - t1596;
-    let t1621 = t1620 - t1602 - t1608 - t1614
-        - t1260
-            * (t1618 - t1591 - t1596 - t1602 - t1608 - t1614
-                - T::lit(0.5) * (t537 * t1617 / t536));
-    let t1622 = t1266 * sigma_t * a_t;
-    let t1623 = t1622 * T::PI();
-    let t1624 = p * m;
-    let t1625 = t649 * t1535;
-    let t1626 = v * w * rho;
-    let t1627 = t647 * t1537;
-    let t1628 = T::lit(0.5) * (t1626 * S_z / t1134);
-    let t1629 = t262 * B1s;
-    let t1630 = t270 * B1s;
-    let t1631 = t144 * t92;
-    let t1632 = t1631 * A1s;
-    let t1633 = t152 * t92;
-    let t1634 = t1633 * A1s;
-    let t1635 = t217 * t92;
-    let t1636 = t211 * t92;
-    let t1637 = t185 * t92;
-    let t1638 = t237 * theta_t;
-    let t1639 = t237 * t158 * theta_t;
-    let t1640 = t218 * t92;
-    let t1641 = t221 * b1;
-    let t1642 = t674 * a1;
-    let t1643 = t108 * t1525;
-    let t1644 = t306 * t1525;
-    let t1645 = t1308 * t89 + t1357 * t89 + t1000 * a0_dot + t1174 * b1_dot
-        + t234 * t1525 + t679 * t427 + t721 * t1525 - t1309 * t89 - t1356 * t89
-        - t205 * a1 - t719 * t1525 - t247 * t427 - t248 * t1525;
-    let t1646 = t292 * A1s + t273 * B1s + t1327 * t89 + t1638 + t1445 * B1s + t1359 * t92
-        + t1027 * a1_dot + t1640 * A1s + t1363 * t92 - t295 * A1s - t276 * B1s
-        - t1328 * t89;
-    let t1647 = t1326 * t89 + t682 * theta0 + t1362 * t92 + t1019 * a0_dot + t213 * b1
-        + t1038 * a1_dot + t117 * t1525 + t307 * t1525 + t200 * t1525 + t1422 * t427
-        + t322 * t1525 + t241 * t427;
-    let t1648 = t1647 + t242 * t1525 - t1325 * t89 - t243 * theta0 - t251 * theta0
-        - t1361 * t92 - t203 * A1s - t132 * t1525 - t311 * t1525 - t314 * t1525
-        - t1421 * t427 - t240 * t1525 - t323 * t427;
-    let t1649 = t237 * theta0 + t162 * b1 + t249 * theta0 + t189 * A1s + t1641 * a0_dot
-        + t223 * B1s + t702 * a0 + t1351 * b1_dot + t197 * b1 - t673 * theta0 - t148 * b1
-        - t1030 * a1_dot;
-    let t1650 = T::lit(0.25) * t1645 + T::lit(0.1875) * (t1320 * t89 - t1319 * t89)
+            * (t1669 + t1672 - t1620 - t1627 - t1635 - t1643 - t1651 - t1659 - t1667
+                - t1255
+                    * (T::lit(0.75) * (t1671 * t1668 / t1253)
+                        - T::lit(0.125) * (t182 * t1668 / t181)
+                        - T::lit(0.25) * (t179 * t1668 / t181 + t182 * t1670 / t181)));
+    let t1674 = t1000 * t215;
+    let t1675 = t1006 * t215;
+    let t1676 = t1016 * t215;
+    let t1677 = t1021 * t215;
+    let t1678 = t1040 * t215;
+    let t1679 = t1045 * t215;
+    let t1680 = t252 * t547;
+    let t1681 = t254 * t547;
+    let t1682 = t227 * t547;
+    let t1683 = t655 * t547;
+    let t1684 = t317 * t547;
+    let t1685 = t333 * t547;
+    let t1686 = t1674 + t1011 + t1014 + t1015 + t1677 + t1035 + t1039 + t1678 + t1049
+        + t1052 - t1675 - t1676 - t1019 - t1023;
+    let t1687 = t1010 + t1323 * t218 + t1072 + t1326 * t218 + t230 * t1596 + t379 * t1596
+        + t381 * t1596 + t1681 + t384 * t1596 + t1685 + t399 * t1596 - t1005
+        - t1324 * t218;
+    let t1688 = t1322 * t218 + t1053 + t1070 + t1078 + t1082 + t1085 + t678 * t1596
+        + t378 * t1596 + t287 * t1596 + t1680 + t383 * t1596 - t359 * b1 - t225 * t1027;
+    let t1689 = T::lit(0.09375)
+        * (t1009 + t1043 + t1056 + t1060 - t1003 - t1030 - t1033 - t1048)
+        + T::lit(0.25)
+            * (t1687 - t1327 * t218 - t1080 - t677 * t1596 - t1682 - t387 * t1596 - t1684
+                - t395 * t1596)
+        + T::lit(0.0625)
+            * (t1013 + t1028 + t1029 + t1037 + t1047 + t1051 + t1064 - t1020 - t1025
+                - t1044 - t1063)
+        + T::lit(0.125)
+            * (t1688 - t1325 * t218 - t1054 - t1068 - t1074 - t1084 - t233 * t1596
+                - t679 * t1596 - t1683 - t680 * t1596);
+    let t1690 = t1689 + T::lit(0.1875) * (t1018 + t1032 - t1058)
+        + T::lit(0.375) * (t375 * t1596) + T::lit(0.75) * (t326 * t1596 - t312 * t1596)
+        - T::lit(0.03125) * (t1686 - t1026 - t1679) - T::lit(0.08333333333333333) * t1066
+        - T::lit(0.041666666666666664) * t1076
+        - T::lit(0.5)
+            * (t1329 * t218 + t1330 * t218 + t376 * t1596 + t380 * t1596 - t1328 * t218
+                - t1331 * t218);
+    let t1691 = m * p;
+    let t1692 = t670 * t1606;
+    let t1693 = t668 * t1608;
+    let t1694 = T::lit(0.5) * (t1340 * v * w / t981);
+    let t1695 = t1347 * t1260;
+    let t1696 = t1348 * t1673;
+    let t1697 = t264 * t218;
+    let t1698 = t275 * t218;
+    let t1699 = t321 * t218;
+    let t1700 = t337 * t218;
+    let t1701 = t331 * t218;
+    let t1702 = t305 * t218;
+    let t1703 = t341 * A1s;
+    let t1704 = t341 * b1;
+    let t1705 = t697 * a1;
+    let t1706 = t552 * t1596;
+    let t1707 = t553 * t1596;
+    let t1708 = t1383 * t209 + t1442 * t209 + t1036 * a0_dot + t1316 * b1_dot
+        + t354 * t1596 + t702 * t547 + t745 * t1596 - t1384 * t209 - t1441 * t209
+        - t325 * a1 - t743 * t1596 - t367 * t547 - t368 * t1596;
+    let t1709 = t1395 * t209 + t1399 * t209 + t1407 * t209 + t1065 * q_2 + t1443 * t218
+        + t1446 * t218 + t1065 * a1_dot + t1448 * t218 + t1451 * t218 - t1396 * t209
+        - t1402 * t209 - t1408 * t209 - t1387 * q_2;
+    let t1710 = t1406 * t209 + t278 * b1 + t1450 * t218 + t1057 * a0_dot + t333 * b1
+        + t1079 * a1_dot + t234 * t1596 + t426 * t1596 + t320 * t1596 + t440 * t547
+        + t441 * t1596 + t361 * t547;
+    let t1711 = t1710 + t362 * t1596 - t1405 * t209 - t227 * b1 - t1071 * a1_dot
+        - t1449 * t218 - t1031 * a0_dot - t251 * t1596 - t430 * t1596 - t433 * t1596
+        - t359 * t547 - t360 * t1596 - t442 * t547;
+    let t1712 = t1067 * q_2 + t282 * b1 + t1067 * a1_dot + t1002 * a0_dot
+        + t1704 * a0_dot + t725 * a0 + t726 * a0 + t1436 * b1_dot + t317 * b1
+        - t1385 * q_2 - t269 * b1 - t1069 * a1_dot;
+    let t1713 = T::lit(0.25) * t1708 + T::lit(0.1875) * (t1398 * t209 - t1397 * t209)
         + T::lit(0.041666666666666664)
-            * (t1642 * a0_dot + t1341 * a1_dot - t685 * theta0 - t222 * A1s)
+            * (t1705 * a0_dot + t1426 * a1_dot - t1385 * a1_dot - t1703 * a0_dot)
         + T::lit(0.16666666666666666)
-            * (t1351 * t96 + t191 * a1 + t310 * t1525 + t316 * t1525 + t165 * t1525
-                - t998 * a0_dot - t1172 * t96 - t1172 * b1_dot - t118 * t1525
-                - t318 * t1525);
-    let t1651 = t1650 + T::lit(0.20833333333333334) * (t225 * b1)
-        + T::lit(0.3333333333333333) * (t163 * t1525)
+            * (t1436 * t215 + t311 * a1 + t429 * t1596 + t435 * t1596 + t285 * t1596
+                - t1034 * a0_dot - t1314 * t215 - t1314 * b1_dot - t235 * t1596
+                - t437 * t1596);
+    let t1714 = t1713 + T::lit(0.20833333333333334) * (t345 * b1)
+        + T::lit(0.3333333333333333) * (t283 * t1596)
         - T::lit(0.0625)
-            * (t1646 - t1639 - t1635 * B1s - t1358 * t92 - t1556 * A1s - t1364 * t92)
-        - T::lit(0.125) * (t1648 - t324 * t1525)
+            * (t1709 - t1444 * t218 - t1445 * t218 - t1447 * t218 - t1452 * t218)
+        - T::lit(0.125) * (t1711 - t443 * t1596)
         - T::lit(0.08333333333333333)
-            * (t1649 - t1017 * a0_dot - t191 * B1s - t699 * a0 - t1036 * a1_dot
-                - t223 * a1) - T::lit(0.020833333333333332) * (t1312 * a1_dot)
-        - T::lit(0.5) * (t428 * t1525 + t174 * t1525 - t432 * t1525);
-    let t1652 = t728 * t1651;
-    let t1653 = t730 * t1577;
-    let t1654 = t1378 * t1268;
-    let t1655 = t1622 * z_t * T::PI();
-    let t1656 = t1629 + t275;
-    let t1657 = T::lit(0.125)
-        * (t1656 + t284 + t1632 + t1448 + t1637 + t223 - t1630 - t277 - t276 - t1634
-            - t1635 - t1636 - t205);
-    let t1658 = t1657 + T::lit(0.25) * (t1644 - t1643);
-    let t1659 = -t1625 - t1627;
-    let t1660 = T::lit(0.5) * t1654;
-    let t1661 = T::lit(0.25) * (t1655 * t1621);
-    let t1662 = t733 * t1658 + y_h * t1659;
-    let t1663 = t1662 + t1660 - t1652 - t1653 - t1661;
-    let t1664 = t262 * A1s;
-    let t1665 = t270 * A1s;
-    let t1666 = t1631 * B1s;
-    let t1667 = t1633 * B1s;
-    let t1668 = t156 * theta0;
-    let t1669 = t180 * t92;
-    let t1670 = t184 * t92;
-    let t1671 = t107 * t427;
-    let t1672 = t235 * t1525;
-    let t1673 = t232 * t427;
-    let t1674 = t321 * t1525;
-    let t1675 = t294 + t1666;
-    let t1676 = t1567 + t220;
-    let t1677 = t727
-        * (T::lit(0.375) * (t1664 + t301 - t1665 - t296)
+            * (t1712 - t1055 * a0_dot - t250 * a0 - t722 * a0 - t1077 * a1_dot
+                - t343 * a1) - T::lit(0.020833333333333332) * (t1387 * a1_dot)
+        - T::lit(0.5) * (t548 * t1596 + t294 * t1596 - t558 * t1596);
+    let t1715 = t751 * t1690;
+    let t1716 = t754 * t1714;
+    let t1717 = t382 + t391;
+    let t1718 = T::lit(0.125)
+        * (t1717 + t400 + t1697 + t1699 + t1702 + t343 - t388 - t393 - t392 - t1698
+            - t1700 - t1701 - t325);
+    let t1719 = t1718 + T::lit(0.25) * (t1707 - t1706);
+    let t1720 = -t1692 - t1693;
+    let t1721 = y_h * t1720;
+    let t1722 = t757 * t1719;
+    let t1723 = T::lit(0.5) * (t1695 - t1696) + t1721 + t1722 - t1715 - t1716;
+    let t1724 = t270 * t218;
+    let t1725 = t274 * t218;
+    let t1726 = t329 * t218;
+    let t1727 = t338 * t218;
+    let t1728 = t300 * t218;
+    let t1729 = t304 * t218;
+    let t1730 = t226 * t547;
+    let t1731 = t556 * t1596;
+    let t1732 = t352 * t547;
+    let t1733 = t557 * t1596;
+    let t1734 = t413 + t1724;
+    let t1735 = t227 + t340;
+    let t1736 = t753
+        * (T::lit(0.375) * (t407 + t420 - t410 - t415)
             + T::lit(0.125)
-                * (t1675 + t1640 + t203 + t1670 + t222 - t295 - t1667 - t1558 - t1669)
-            + T::lit(0.16666666666666666) * (t162 - t148)
+                * (t1734 + t1727 + t323 + t1729 + t342 - t414 - t1725 - t1726 - t1728)
+            + T::lit(0.16666666666666666) * (t282 - t269)
             - T::lit(0.25)
-                * (t1676 + t225 + t1671 + t1672 - t1668 - t213 - t1673 - t1674));
-    let t1678 = t1538 - t1536;
-    let t1679 = t1677 + z_h * t1678 - x_h * t1659;
-    let t1680 = t1622 * x_t * T::PI();
-    let t1681 = t237 * epsilon;
-    let t1682 = t102 * M_beta;
-    let t1683 = T::lit(0.25)
-        * (t838 + t251 + t1407 * t89 + t1409 * t89 + t245 + t142 * t1525 - t1419 - t247
-            - t253 - t270 * theta0 - t107 * A1s) + T::lit(0.5) * (t1420 - t840)
-        + T::lit(0.125) * (t243 + t1681 + t682);
-    let t1684 = t266 * A1s;
-    let t1685 = t123 * t92;
-    let t1686 = t1685 * B1s;
-    let t1687 = t171 * t92;
-    let t1688 = t106 * t427;
-    let t1689 = T::lit(0.75) * (t1664 - t296)
-        + T::lit(0.375) * (t301 + t298 - t1665 - t1684)
+                * (t1735 + t345 + t1730 + t1731 - t278 - t333 - t1732 - t1733));
+    let t1737 = t1609 - t1607;
+    let t1738 = t1736 + z_h * t1737 - x_h * t1720;
+    let t1739 = t1494 * t1260;
+    let t1740 = T::lit(0.25)
+        * (t863 + t371 + t1497 * t209 + t1501 * t209 + t365 + t261 * t1596 - t850 - t367
+            - t373 - t1498 * t209 - t355) + T::lit(0.5) * (t853 - t865)
+        + T::lit(0.125) * (t363 + t322 * q_2 + t705);
+    let t1741 = t241 * t218;
+    let t1742 = t308 * t218;
+    let t1743 = t291 * t218;
+    let t1744 = t225 * t547;
+    let t1745 = T::lit(0.75) * (t407 - t415)
+        + T::lit(0.375) * (t420 + t417 - t410 - t408)
         + T::lit(0.25)
-            * (t1675 + t1673 + t1674 + t133 + t1688 + t239 * t1525 - t1558 - t1669)
-        + T::lit(0.125) * (t1640 + t1670 + t1556 + t1687 - t295 - t1667 - t292 - t1686)
-        + T::lit(0.16666666666666666) * (t1668 + t222 - t225 - t189)
-        + T::lit(0.08333333333333333) * t162
-        - T::lit(0.3333333333333333) * (t148 + t197 - t1565);
-    let t1690 = t266 * B1s;
-    let t1691 = t1685 * A1s;
-    let t1692 = t173 * t92;
-    let t1693 = T::lit(0.25)
-        * (t1656 + t1632 + t1448 + t1644 + t131 * t1525 - t277 - t1636 - t205)
-        + T::lit(0.08333333333333333) * t223 + T::lit(0.16666666666666666) * t191
+            * (t1734 + t1732 + t1733 + t252 + t1744 + t554 * t1596 - t1726 - t1728)
+        + T::lit(0.125) * (t1727 + t1729 + t1742 + t1743 - t414 - t1725 - t411 - t1741)
+        + T::lit(0.16666666666666666) * (t278 + t342 - t345 - t309)
+        + T::lit(0.08333333333333333) * t282
+        - T::lit(0.3333333333333333) * (t269 + t317 - t254);
+    let t1746 = t242 * t218;
+    let t1747 = t306 * t218;
+    let t1748 = t293 * t218;
+    let t1749 = T::lit(0.25)
+        * (t1717 + t1697 + t1699 + t1707 + t549 * t1596 - t393 - t1701 - t325)
+        + T::lit(0.08333333333333333) * t343 + T::lit(0.16666666666666666) * t311
         - T::lit(0.125)
-            * (t1630 + t276 + t1634 + t1635 + t1690 + t273 + t1691 + t1445 - t284 - t1637
-                - t280 - t1692);
-    let t1694 = t95 * t7;
-    let t1695 = t128 * t6;
-    let t1696 = t1695 * t96;
-    let t1697 = t106 * t6;
-    let t1698 = t1697 * B1s;
-    let t1699 = t121 * t6 * t92;
-    let t1700 = t126 * t6 * t92;
-    let t1701 = t123 * t6;
-    let t1702 = t1701 * t92;
-    let t1703 = t1702 * theta0;
-    let t1704 = t144 * t6;
-    let t1705 = t1704 * t92;
-    let t1706 = t1705 * theta0;
-    let t1707 = t169 * t6 * t92;
-    let t1708 = t178 * t6 * t92;
-    let t1709 = t199 * t6;
-    let t1710 = t207 * t6;
-    let t1711 = t226 * t6;
-    let t1712 = t228 * t6;
-    let t1713 = t230 * t6;
-    let t1714 = t233 * t6;
-    let t1715 = t219 * t6;
-    let t1716 = t1715 * t96;
-    let t1717 = t232 * t6;
-    let t1718 = t1717 * B1s;
-    let t1719 = t313 * t6;
-    let t1720 = t237 * t6;
-    let t1721 = t319 * t6;
-    let t1722 = t981 * t6;
-    let t1723 = t243 * t6;
-    let t1724 = t247 * t6;
-    let t1725 = t986 * t6;
-    let t1726 = t249 * t6;
-    let t1727 = t251 * t6;
-    let t1728 = t253 * t6;
-    let t1729 = t1004 * t6;
-    let t1730 = t713 * t6;
-    let t1731 = t1008 * t6;
-    let t1732 = t189 * t6;
-    let t1733 = t203 * t6;
-    let t1734 = t220 * t6;
-    let t1735 = t1045 * t6;
-    let t1736 = t186 * t6;
-    let t1737 = t1736 * t89;
-    let t1738 = t201 * t6;
-    let t1739 = t1738 * t89;
-    let t1740 = t1051 * t6;
-    let t1741 = t692 * t6;
-    let t1742 = t1741 * t89;
-    let t1743 = t763 * t6;
-    let t1744 = t1743 * t89;
-    let t1745 = t1057 * t6;
-    let t1746 = t1059 * t6;
-    let t1747 = t1061 * t6;
-    let t1748 = t1063 * t6;
-    let t1749 = t1696 + t1711;
-    let t1750 = t1698 + t1712 + t1714 + t302 * t6 * t92 + t1719;
-    let t1751 = T::lit(0.125) * (t1749 + t1713 - t1716)
-        + T::lit(0.5) * (t1703 + t1708 - t1706 - t1707);
-    let t1752 = t333 * (t1751 - T::lit(0.25) * (t1750 - t1700 - t1709 - t1710 - t1718));
-    let t1753 = t1069 * (t1752 + t335 * t7 * t331 * t325);
-    let t1754 = T::lit(0.5) * t1753;
-    let t1755 = t1694 - t1754;
-    let t1756 = T::lit(2.0) * (t1699 + t339 * t1755);
-    let t1757 = t1752 + t342 * t1755;
-    let t1758 = t349
-        * (T::lit(0.5) * (t1757 / t344 - t1753) - T::lit(0.25) * (t343 * t1756 / t347));
-    let t1759 = t578
-        * (T::lit(0.75) * (t348 * t1756 / t575) - T::lit(0.25) * (t342 * t1756 / t347)
-            - T::lit(0.5) * (t343 * t1755 / t347 + t339 * t1757 / t347));
-    let t1760 = t1694 + t1759;
-    let t1761 = t1760 - t1758 - t1754;
-    let t1762 = T::lit(2.0) * (t1699 + t351 * t1761);
-    let t1763 = t1752 + t342 * t1761;
-    let t1764 = t360
-        * (T::lit(0.5) * (t1763 / t355 - t1753) + t1759 - t1758
-            - T::lit(0.25) * (t354 * t1762 / t358));
-    let t1765 = t586
-        * (T::lit(0.75) * (t359 * t1762 / t583) - T::lit(0.25) * (t342 * t1762 / t358)
-            - T::lit(0.5) * (t354 * t1761 / t358 + t351 * t1763 / t358));
-    let t1766 = t1760 + t1765;
-    let t1767 = t1766 - t1758 - t1764 - t1754;
-    let t1768 = T::lit(2.0) * (t1699 + t362 * t1767);
-    let t1769 = t1752 + t342 * t1767;
-    let t1770 = t371
-        * (T::lit(0.5) * (t1769 / t366 - t1753) + t1759 + t1765 - t1758 - t1764
-            - T::lit(0.25) * (t365 * t1768 / t369));
-    let t1771 = t593
-        * (T::lit(0.75) * (t370 * t1768 / t590) - T::lit(0.25) * (t342 * t1768 / t369)
-            - T::lit(0.5) * (t365 * t1767 / t369 + t362 * t1769 / t369));
-    let t1772 = t1766 + t1771;
-    let t1773 = t1772 - t1758 - t1764 - t1770 - t1754;
-    let t1774 = T::lit(2.0) * (t1699 + t373 * t1773);
-    let t1775 = t1752 + t342 * t1773;
-    let t1776 = t382
-        * (T::lit(0.5) * (t1775 / t377 - t1753) + t1759 + t1765 + t1771 - t1758 - t1764
-            - t1770 - T::lit(0.25) * (t376 * t1774 / t380));
-    let t1777 = t600
-        * (T::lit(0.75) * (t381 * t1774 / t597) - T::lit(0.25) * (t342 * t1774 / t380)
-            - T::lit(0.5) * (t376 * t1773 / t380 + t373 * t1775 / t380));
-    let t1778 = t1772 + t1777;
-    let t1779 = t1778 - t1758 - t1764 - t1770 - t1776 - t1754;
-    let t1780 = T::lit(2.0) * (t1699 + t384 * t1779);
-    let t1781 = t1752 + t342 * t1779;
-    let t1782 = t393
-        * (T::lit(0.5) * (t1781 / t388 - t1753) + t1759 + t1765 + t1771 + t1777 - t1758
-            - t1764 - t1770 - t1776 - T::lit(0.25) * (t387 * t1780 / t391));
-    let t1783 = t607
-        * (T::lit(0.75) * (t392 * t1780 / t604) - T::lit(0.25) * (t342 * t1780 / t391)
-            - T::lit(0.5) * (t387 * t1779 / t391 + t384 * t1781 / t391));
-    let t1784 = t1778 + t1783;
-    let t1785 = t1784 - t1758 - t1764 - t1770 - t1776 - t1782 - t1754;
-    let t1786 = T::lit(2.0) * (t1699 + t395 * t1785);
-    let t1787 = t1752 + t342 * t1785;
-    let t1788 = T::lit(0.5) * (t1787 / t399 - t1753) + t1759 + t1765 + t1771 + t1777
-        + t1783 - t1758 - t1764 - t1770 - t1776 - t1782;
-    let t1789 = t404 * (t1788 - T::lit(0.25) * (t398 * t1786 / t402));
-    let t1790 = t614
-        * (T::lit(0.75) * (t403 * t1786 / t611) - T::lit(0.25) * (t342 * t1786 / t402)
-            - T::lit(0.5) * (t398 * t1785 / t402 + t395 * t1787 / t402));
-    let t1791 = t1784 + t1790;
-    let t1792 = t1791 - t1758 - t1764 - t1770 - t1776 - t1782 - t1789 - t1754;
-    let t1793 = T::lit(2.0) * (t1699 + t406 * t1792);
-    let t1794 = t1752 + t342 * t1792;
-    let t1795 = T::lit(0.5) * (t1794 / t410 - t1753) + t1759 + t1765 + t1771 + t1777
-        + t1783 + t1790 - t1758 - t1764 - t1770 - t1776;
-    let t1796 = t415 * (t1795 - t1782 - t1789 - T::lit(0.25) * (t409 * t1793 / t413));
-    let t1797 = t621
-        * (T::lit(0.75) * (t414 * t1793 / t618) - T::lit(0.25) * (t342 * t1793 / t413)
-            - T::lit(0.5) * (t409 * t1792 / t413 + t406 * t1794 / t413));
-    let t1798 = t1791 + t1797;
-    let t1799 = t1798 - t1758 - t1764 - t1770 - t1776 - t1782 - t1789 - t1796 - t1754;
-    let t1800 = T::lit(2.0) * (t1699 + t417 * t1799);
-    let t1801 = t1752 + t342 * t1799;
-    let t1802 = T::lit(0.5) * (t1801 / t421 - t1753) + t1759 + t1765 + t1771 + t1777
-        + t1783 + t1790 + t1797 - t1758 - t1764 - t1770;
-    let t1803 = t1798
-        + t628
-            * (T::lit(0.75) * (t425 * t1800 / t626)
-                - T::lit(0.25) * (t342 * t1800 / t424)
-                - T::lit(0.5) * (t420 * t1799 / t424 + t417 * t1801 / t424)) - t1758
-        - t1764 - t1770 - t1776 - t1782 - t1789;
-    let t1804 = t1803 - t1796
-        - t426
-            * (t1802 - t1776 - t1782 - t1789 - t1796
-                - T::lit(0.25) * (t420 * t1800 / t424)) - t1754;
-    let t1805 = t101 * t1804;
-    let t1806 = t133 * t6;
-    let t1807 = t1697 * theta0;
-    let t1808 = t107 * t6;
-    let t1809 = t1808 * theta0;
-    let t1810 = t197 * t6;
-    let t1811 = t213 * t6;
-    let t1812 = t1721 * A1s + t980 * t6 + t999 * t6 + t1003 * t6 + t1729 * t96
-        + t1007 * t6 + t1011 * t6 + t1014 * t6 + t1018 * t6 + t1022 * t6 - t1720 * A1s
-        - t984 * t6;
-    let t1813 = t979 * t6 + t1733 * theta0 + t1739 * theta0 + t1744 * B1s + t114 * t1804
-        + t1807 * t427 + t135 * t1804 + t285 * t1804 + t287 * t1804 + t1811 * t427
-        + t214 * t1804 - t977 * t6;
-    let t1814 = T::lit(0.0625)
-        * (t1723 * A1s + t994 * t6 + t1727 * A1s + t1714 * B1s + t1025 * t6 + t1026 * t6
-            - t1724 * A1s - t993 * t6 - t1001 * t6 - t1013 * t6 - t1020 * t6);
-    let t1815 = t1015 * t6 + t1024 * t6 + t1732 * theta0 + t1734 * theta0 + t1043 * t6
-        + t1735 * t89 + t115 * t1804 + t634 * t6 * t427 + t635 * t1804 + t637 * t1804
-        + t290 * t1804 - t1730 * B1s - t1016 * t6;
-    let t1816 = T::lit(0.09375)
-        * (t1696 * B1s + t1711 * B1s + t1713 * B1s + t1725 * t96 - t1716 * B1s
-            - t1722 * t96 - t988 * t6 - t991 * t6)
-        + T::lit(0.1875) * (t990 * t6 + t1710 * B1s - t1712 * B1s)
+            * (t388 + t392 + t1698 + t1700 + t385 + t389 + t1746 + t1747 - t400 - t1702
+                - t396 - t1748);
+    let t1750 = t222 * t6;
+    let t1751 = t247 * t7;
+    let t1752 = t250 * t7;
+    let t1753 = t238 * t7 * t218;
+    let t1754 = t244 * t7 * t218;
+    let t1755 = t245 * t7 * t218;
+    let t1756 = t265 * t7 * t218;
+    let t1757 = t289 * t7 * t218;
+    let t1758 = t298 * t7 * t218;
+    let t1759 = t319 * t7;
+    let t1760 = t327 * t7;
+    let t1761 = t348 * t7;
+    let t1762 = t350 * t7;
+    let t1763 = t353 * t7;
+    let t1764 = t339 * t7;
+    let t1765 = t425 * t7;
+    let t1766 = t432 * t7;
+    let t1767 = t1000 * t7;
+    let t1768 = t1006 * t7;
+    let t1769 = t1016 * t7;
+    let t1770 = t1021 * t7;
+    let t1771 = t1040 * t7;
+    let t1772 = t1045 * t7;
+    let t1773 = t1086 * t7;
+    let t1774 = t1088 * t7;
+    let t1775 = t1090 * t7;
+    let t1776 = t1092 * t7;
+    let t1777 = t1094 * t7;
+    let t1778 = t1096 * t7;
+    let t1779 = t1098 * t7;
+    let t1780 = t1100 * t7;
+    let t1781 = t1102 * t7;
+    let t1782 = t1104 * t7;
+    let t1783 = t1751 * t215 + t346 * t7;
+    let t1784 = t1752 + t1761 + t1763 + t421 * t7 * t218 + t1766;
+    let t1785 = T::lit(0.125) * (t1783 + t1762 - t1764 * t215)
+        + T::lit(0.5) * (t1755 + t1758 - t1756 - t1757);
+    let t1786 = t452 * (t1785 - T::lit(0.25) * (t1784 - t1754 - t1759 - t1760 - t1765));
+    let t1787 = t1110 * (t1786 + t454 * t6 * t450 * t444);
+    let t1788 = T::lit(0.5) * t1787;
+    let t1789 = t1750 - t1788;
+    let t1790 = T::lit(2.0) * (t1753 + t459 * t1789);
+    let t1791 = t1786 + t462 * t1789;
+    let t1792 = t469
+        * (T::lit(0.5) * (t1791 / t464 - t1787) - T::lit(0.25) * (t463 * t1790 / t467));
+    let t1793 = t599
+        * (T::lit(0.75) * (t468 * t1790 / t596) - T::lit(0.25) * (t462 * t1790 / t467)
+            - T::lit(0.5) * (t463 * t1789 / t467 + t459 * t1791 / t467));
+    let t1794 = t1750 + t1793;
+    let t1795 = t1794 - t1792 - t1788;
+    let t1796 = T::lit(2.0) * (t1753 + t471 * t1795);
+    let t1797 = t1786 + t462 * t1795;
+    let t1798 = t480
+        * (T::lit(0.5) * (t1797 / t475 - t1787) + t1793 - t1792
+            - T::lit(0.25) * (t474 * t1796 / t478));
+    let t1799 = t607
+        * (T::lit(0.75) * (t479 * t1796 / t604) - T::lit(0.25) * (t462 * t1796 / t478)
+            - T::lit(0.5) * (t474 * t1795 / t478 + t471 * t1797 / t478));
+    let t1800 = t1794 + t1799;
+    let t1801 = t1800 - t1792 - t1798 - t1788;
+    let t1802 = T::lit(2.0) * (t1753 + t482 * t1801);
+    let t1803 = t1786 + t462 * t1801;
+    let t1804 = t491
+        * (T::lit(0.5) * (t1803 / t486 - t1787) + t1793 + t1799 - t1792 - t1798
+            - T::lit(0.25) * (t485 * t1802 / t489));
+    let t1805 = t614
+        * (T::lit(0.75) * (t490 * t1802 / t611) - T::lit(0.25) * (t462 * t1802 / t489)
+            - T::lit(0.5) * (t485 * t1801 / t489 + t482 * t1803 / t489));
+    let t1806 = t1800 + t1805;
+    let t1807 = t1806 - t1792 - t1798 - t1804 - t1788;
+    let t1808 = T::lit(2.0) * (t1753 + t493 * t1807);
+    let t1809 = t1786 + t462 * t1807;
+    let t1810 = t502
+        * (T::lit(0.5) * (t1809 / t497 - t1787) + t1793 + t1799 + t1805 - t1792 - t1798
+            - t1804 - T::lit(0.25) * (t496 * t1808 / t500));
+    let t1811 = t621
+        * (T::lit(0.75) * (t501 * t1808 / t618) - T::lit(0.25) * (t462 * t1808 / t500)
+            - T::lit(0.5) * (t496 * t1807 / t500 + t493 * t1809 / t500));
+    let t1812 = t1806 + t1811;
+    let t1813 = t1812 - t1792 - t1798 - t1804 - t1810 - t1788;
+    let t1814 = T::lit(2.0) * (t1753 + t504 * t1813);
+    let t1815 = t1786 + t462 * t1813;
+    let t1816 = t513
+        * (T::lit(0.5) * (t1815 / t508 - t1787) + t1793 + t1799 + t1805 + t1811 - t1792
+            - t1798 - t1804 - t1810 - T::lit(0.25) * (t507 * t1814 / t511));
+    let t1817 = t628
+        * (T::lit(0.75) * (t512 * t1814 / t625) - T::lit(0.25) * (t462 * t1814 / t511)
+            - T::lit(0.5) * (t507 * t1813 / t511 + t504 * t1815 / t511));
+    let t1818 = t1812 + t1817;
+    let t1819 = t1818 - t1792 - t1798 - t1804 - t1810 - t1816 - t1788;
+    let t1820 = T::lit(2.0) * (t1753 + t515 * t1819);
+    let t1821 = t1786 + t462 * t1819;
+    let t1822 = T::lit(0.5) * (t1821 / t519 - t1787) + t1793 + t1799 + t1805 + t1811
+        + t1817 - t1792 - t1798 - t1804 - t1810 - t1816;
+    let t1823 = t524 * (t1822 - T::lit(0.25) * (t518 * t1820 / t522));
+    let t1824 = t635
+        * (T::lit(0.75) * (t523 * t1820 / t632) - T::lit(0.25) * (t462 * t1820 / t522)
+            - T::lit(0.5) * (t518 * t1819 / t522 + t515 * t1821 / t522));
+    let t1825 = t1818 + t1824;
+    let t1826 = t1825 - t1792 - t1798 - t1804 - t1810 - t1816 - t1823 - t1788;
+    let t1827 = T::lit(2.0) * (t1753 + t526 * t1826);
+    let t1828 = t1786 + t462 * t1826;
+    let t1829 = T::lit(0.5) * (t1828 / t530 - t1787) + t1793 + t1799 + t1805 + t1811
+        + t1817 + t1824 - t1792 - t1798 - t1804 - t1810;
+    let t1830 = t535 * (t1829 - t1816 - t1823 - T::lit(0.25) * (t529 * t1827 / t533));
+    let t1831 = t642
+        * (T::lit(0.75) * (t534 * t1827 / t639) - T::lit(0.25) * (t462 * t1827 / t533)
+            - T::lit(0.5) * (t529 * t1826 / t533 + t526 * t1828 / t533));
+    let t1832 = t1825 + t1831;
+    let t1833 = t1832 - t1792 - t1798 - t1804 - t1810 - t1816 - t1823 - t1830 - t1788;
+    let t1834 = T::lit(2.0) * (t1753 + t537 * t1833);
+    let t1835 = t1786 + t462 * t1833;
+    let t1836 = T::lit(0.5) * (t1835 / t541 - t1787) + t1793 + t1799 + t1805 + t1811
+        + t1817 + t1824 + t1831 - t1792 - t1798 - t1804;
+    let t1837 = t1832
+        + t649
+            * (T::lit(0.75) * (t545 * t1834 / t647)
+                - T::lit(0.25) * (t462 * t1834 / t544)
+                - T::lit(0.5) * (t540 * t1833 / t544 + t537 * t1835 / t544)) - t1792
+        - t1798 - t1804 - t1810 - t1816 - t1823;
+    let t1838 = t1837 - t1830
+        - t546
+            * (t1836 - t1810 - t1816 - t1823 - t1830
+                - T::lit(0.25) * (t540 * t1834 / t544)) - t1788;
+    let t1839 = t199 * t1838;
+    let t1840 = t252 * t7;
+    let t1841 = t254 * t7;
+    let t1842 = t227 * t7;
+    let t1843 = t317 * t7;
+    let t1844 = t333 * t7;
+    let t1845 = t1009 * t7 + t1015 * t7 + t1035 * t7 + t1039 * t7 + t1771 * t215
+        + t1043 * t7 + t1049 * t7 + t1052 * t7 + t1056 * t7 + t1060 * t7 - t1003 * t7
+        - t1019 * t7 - t1030 * t7;
+    let t1846 = t1010 * t7 + t1072 * t7 + t1775 * t209 + t1778 * t209 + t231 * t1838
+        + t1841 * t547 + t255 * t1838 + t401 * t1838 + t403 * t1838 + t1844 * t547
+        + t334 * t1838 - t1005 * t7 - t1080 * t7;
+    let t1847 = t1053 * t7 + t1062 * t7 + t1068 * t7 + t1074 * t7 + t1084 * t7
+        + t1773 * t209 + t232 * t1838 + t655 * t7 * t547 + t656 * t1838 + t658 * t1838
+        + t406 * t1838 - t1042 * t7 - t1054 * t7;
+    let t1848 = T::lit(0.09375)
+        * (t1767 * t215 + t1011 * t7 + t1014 * t7 + t1770 * t215 - t1768 * t215
+            - t1769 * t215 - t1023 * t7 - t1026 * t7)
+        + T::lit(0.1875) * (t1025 * t7 + t1044 * t7 - t1013 * t7)
         + T::lit(0.125)
-            * (t1815 - t1031 * t6 - t1037 * t6 - t1041 * t6 - t1044 * t6 - t1740 * t89
-                - t1806 * t427 - t134 * t1804 - t633 * t1804 - t166 * t1804)
-        + T::lit(0.08333333333333333) * (t1028 * t6);
-    let t1817 = t1816 + T::lit(0.041666666666666664) * (t1035 * t6)
+            * (t1847 - t1070 * t7 - t1078 * t7 - t1082 * t7 - t1085 * t7 - t1776 * t209
+                - t1840 * t547 - t253 * t1838 - t654 * t1838 - t286 * t1838)
+        + T::lit(0.08333333333333333) * (t1066 * t7);
+    let t1849 = t1848 + T::lit(0.041666666666666664) * (t1076 * t7)
         + T::lit(0.5)
-            * (t1746 * t89 + t1748 * t89 + t286 * t1804 - t1745 * t89 - t1747 * t89
-                - t289 * t1804) + T::lit(0.375) * (t288 * t1804)
-        + T::lit(0.75) * (t300 * t1804 - t297 * t1804)
-        - T::lit(0.03125)
-            * (t1812 - t1726 * A1s - t1728 * A1s - t1731 * t96 - t1010 * t6)
+            * (t1780 * t209 + t1782 * t209 + t402 * t1838 - t1779 * t209 - t1781 * t209
+                - t405 * t1838) + T::lit(0.375) * (t404 * t1838)
+        + T::lit(0.75) * (t419 * t1838 - t416 * t1838)
+        - T::lit(0.03125) * (t1845 - t1033 * t7 - t1772 * t215 - t1048 * t7)
         - T::lit(0.25)
-            * (t1813 - t1039 * t6 - t1737 * theta0 - t1742 * B1s - t1809 * t427
-                - t109 * t1804 - t632 * t1804 - t1810 * t427 - t198 * t1804) - t1814;
-    let t1818 = t647 * t1817;
-    let t1819 = t1751
-        - T::lit(0.25) * (t1750 + t257 * t1804 - t1700 - t1709 - t1710 - t1718 - t1805);
-    let t1820 = t649 * t1819;
-    let t1821 = T::lit(0.5) * (t1276 * S_x / t1134);
-    let t1822 = t1820 - t1271 - t1818;
-    let t1823 = t998 * t6;
-    let t1824 = t1736 * t92;
-    let t1825 = t1738 * t92;
-    let t1826 = t1002 * t6;
-    let t1827 = t1017 * t6;
-    let t1828 = t1021 * t6;
-    let t1829 = t191 * t6;
-    let t1830 = t188 * t6;
-    let t1831 = t1830 * t89;
-    let t1832 = t209 * t6;
-    let t1833 = t1832 * t89;
-    let t1834 = t205 * t6;
-    let t1835 = t1721 * B1s + t1716 * A1s + t1141 * t6 + t1151 * t6 + t1153 * t6
-        + t1827 * t96 + t1158 * t6 + t1160 * t6 - t1720 * B1s - t1696 * A1s - t1711 * A1s
-        - t1713 * A1s;
-    let t1836 = t1735 * t92 + t1148 * t6 + t1171 * t6 + t1831 * theta0 + t1742 * A1s
-        + t112 * t1804 + t259 * t1804 + t261 * t1804 + t265 * t1804 + t283 * t1804
-        - t679 * t6 * B1s - t1740 * t92 - t1169 * t6;
-    let t1837 = t1161 * t6 + t1166 * t6 + t1180 * t6 * t89 + t657 * t1804 + t258 * t1804
-        + t167 * t1804 + t264 * t1804 - t1730 * A1s - t1162 * t6 - t1185 * t6 * t89
-        - t116 * t1804 - t658 * t1804 - t659 * t1804;
-    let t1838 = T::lit(0.03125)
-        * (t1835 - t1144 * t6 - t1726 * B1s - t1728 * B1s - t1828 * t96)
-        + T::lit(0.0625)
-            * (t1712 * A1s + t1723 * B1s + t1727 * B1s + t1167 * t6 - t1149 * t6
-                - t1152 * t6 - t1710 * A1s - t1159 * t6)
-        + T::lit(0.15625) * (t1823 * t96 + t1145 * t6 + t1147 * t6 - t1826 * t96)
-        + T::lit(0.25)
-            * (t1836 - t1833 * theta0 - t1744 * A1s - t656 * t1804 - t269 * t1804
-                - t279 * t1804);
-    let t1839 = t1838
-        + T::lit(0.1875) * (t1724 * B1s + t1714 * A1s - t1150 * t6 - t1168 * t6)
-        + T::lit(0.21875) * (t1154 * t6 + t1163 * t6 + t1165 * t6 - t1156 * t6)
-        + T::lit(0.125) * t1837
-        + T::lit(0.375)
-            * (t559 * t6 * theta0 + t1173 * t6 + t1177 * t6 + t1178 * t6 + t255 * t1804
-                - t1829 * theta0 - t1179 * t6) + t1746 * t92 + t1748 * t92
-        - T::lit(0.5)
-            * (t1825 * theta0 + t1743 * t92 * B1s + t1187 * t6 * t89 + t1188 * t6 * t89
-                + t256 * t1804 + t260 * t1804 - t1824 * theta0 - t1741 * t92 * B1s
-                - t1186 * t6 * t89 - t1189 * t6 * t89);
-    let t1840 = t1839 - T::lit(0.3125) * (t1146 * t6) - T::lit(0.4375) * (t1164 * t6)
-        - t1745 * t92 - t1747 * t92
-        - T::lit(0.75)
-            * (t1175 * t6 + t1829 * t427 + t192 * t1804 - t1834 * t427 - t206 * t1804);
-    let t1841 = t445 * t441;
-    let t1842 = t1199 * t441 * theta_tr;
-    let t1843 = t1842 * t450 * t1201 * t452;
-    let t1844 = T::lit(2.0) * t1841 - T::lit(0.5) * (t1843 * t453);
-    let t1845 = T::lit(0.5) * t1842;
-    let t1846 = t1845 - T::lit(0.0625) * (t1206 * t441 * theta_tr * t450 * t1201 * t452);
-    let t1847 = t462
-        * (T::lit(0.5) * (t1846 / t457) - T::lit(0.25) * (t1843 + t456 * t1844 / t460));
-    let t1848 = t1211
-        * (T::lit(0.125) * (t1843 * t456 / t460) + T::lit(0.75) * (t461 * t1844 / t1209)
-            - T::lit(0.0625) * (t447 * t1844 / t460)
-            - T::lit(0.5) * (t453 * t1846 / t460));
-    let t1849 = T::lit(0.25) * t1843;
-    let t1850 = t1848 - t1849 - t1847;
-    let t1851 = T::lit(2.0) * (t1841 + t464 * t1850);
-    let t1852 = t1845 + T::lit(0.25) * (t447 * t1850);
-    let t1853 = t473
-        * (t1848 + T::lit(0.5) * (t1852 / t468)
-            - T::lit(0.25) * (t1843 + t467 * t1851 / t471) - t1847);
-    let t1854 = t1848
-        + t1219
-            * (T::lit(0.75) * (t472 * t1851 / t1217)
-                - T::lit(0.0625) * (t447 * t1851 / t471)
-                - T::lit(0.5) * (t467 * t1850 / t471 + t464 * t1852 / t471));
-    let t1855 = t1854 - t1849 - t1847 - t1853;
-    let t1856 = T::lit(2.0) * (t1841 + t475 * t1855);
-    let t1857 = t1845 + T::lit(0.25) * (t447 * t1855);
-    let t1858 = t484
-        * (t1854 + T::lit(0.5) * (t1857 / t479)
-            - T::lit(0.25) * (t1843 + t478 * t1856 / t482) - t1847 - t1853);
-    let t1859 = t1854
-        + t1226
-            * (T::lit(0.75) * (t483 * t1856 / t1224)
-                - T::lit(0.0625) * (t447 * t1856 / t482)
-                - T::lit(0.5) * (t478 * t1855 / t482 + t475 * t1857 / t482));
-    let t1860 = t1859 - t1849 - t1847 - t1853 - t1858;
-    let t1861 = T::lit(2.0) * (t1841 + t486 * t1860);
-    let t1862 = t1845 + T::lit(0.25) * (t447 * t1860);
-    let t1863 = t495
-        * (t1859 + T::lit(0.5) * (t1862 / t490)
-            - T::lit(0.25) * (t1843 + t489 * t1861 / t493) - t1847 - t1853 - t1858);
-    let t1864 = t1859
-        + t1233
-            * (T::lit(0.75) * (t494 * t1861 / t1231)
-                - T::lit(0.0625) * (t447 * t1861 / t493)
-                - T::lit(0.5) * (t489 * t1860 / t493 + t486 * t1862 / t493));
-    let t1865 = t1864 - t1849 - t1847 - t1853 - t1858 - t1863;
-    let t1866 = T::lit(2.0) * (t1841 + t497 * t1865);
-    let t1867 = t1845 + T::lit(0.25) * (t447 * t1865);
-    let t1868 = t506
-        * (t1864 + T::lit(0.5) * (t1867 / t501)
-            - T::lit(0.25) * (t1843 + t500 * t1866 / t504) - t1847 - t1853 - t1858
-            - t1863);
-    let t1869 = t1864
-        + t1240
-            * (T::lit(0.75) * (t505 * t1866 / t1238)
-                - T::lit(0.0625) * (t447 * t1866 / t504)
-                - T::lit(0.5) * (t500 * t1865 / t504 + t497 * t1867 / t504));
-    let t1870 = t1869 - t1849 - t1847 - t1853 - t1858 - t1863 - t1868;
-    let t1871 = T::lit(2.0) * (t1841 + t508 * t1870);
-    let t1872 = t1845 + T::lit(0.25) * (t447 * t1870);
-    let t1873 = t517
-        * (t1869 + T::lit(0.5) * (t1872 / t512)
-            - T::lit(0.25) * (t1843 + t511 * t1871 / t515) - t1847 - t1853 - t1858
-            - t1863 - t1868);
-    let t1874 = t1869
-        + t1247
-            * (T::lit(0.75) * (t516 * t1871 / t1245)
-                - T::lit(0.0625) * (t447 * t1871 / t515)
-                - T::lit(0.5) * (t511 * t1870 / t515 + t508 * t1872 / t515));
-    let t1875 = t1874 - t1849 - t1847 - t1853 - t1858 - t1863 - t1868 - t1873;
-    let t1876 = T::lit(2.0) * (t1841 + t519 * t1875);
-    let t1877 = t1845 + T::lit(0.25) * (t447 * t1875);
-    let t1878 = t528
-        * (t1874 + T::lit(0.5) * (t1877 / t523)
-            - T::lit(0.25) * (t1843 + t522 * t1876 / t526) - t1847 - t1853 - t1858
-            - t1863 - t1868 - t1873);
-    let t1879 = t1874
-        + t1254
-            * (T::lit(0.75) * (t527 * t1876 / t1252)
-                - T::lit(0.0625) * (t447 * t1876 / t526)
-                - T::lit(0.5) * (t522 * t1875 / t526 + t519 * t1877 / t526));
-    let t1880 = t1879 - t1849 - t1847 - t1853 - t1858 - t1863 - t1868 - t1873 - t1878;
-    let t1881 = T::lit(2.0) * (t1841 + t530 * t1880);
-    let t1882 = t1845 + T::lit(0.25) * (t447 * t1880);
-    let t1883 = t1260
-        * (t1879 + T::lit(0.5) * (t1882 / t534)
-            - T::lit(0.25) * (t1843 + t533 * t1881 / t536) - t1847 - t1853 - t1858
-            - t1863 - t1868 - t1873 - t1878);
-    let t1884 = t1879
-        + t1262
-            * (T::lit(0.75) * (t537 * t1881 / t1259)
-                - T::lit(0.0625) * (t447 * t1881 / t536)
-                - T::lit(0.5) * (t533 * t1880 / t536 + t530 * t1882 / t536)) - t1849
-        - t1847 - t1853 - t1858 - t1863 - t1868;
-    let t1885 = t1845 + T::lit(0.25) * (t447 * (t1884 - t1873 - t1878 - t1883));
-    let t1886 = t649 * t1817;
-    let t1887 = t647 * t1819;
-    let t1888 = T::lit(0.5)
-        * (t1275 * t1273 + rho * S_z * t1134 + t435 * rho * S_z / t1134);
-    let t1889 = -t1886 - t1887;
-    let t1890 = t148 * t6;
-    let t1891 = t1705 * B1s;
-    let t1892 = t152 * t6;
-    let t1893 = t1892 * t92;
-    let t1894 = t1893 * B1s;
-    let t1895 = t156 * t6;
-    let t1896 = t1895 * theta0;
-    let t1897 = t162 * t6;
-    let t1898 = t180 * t6;
-    let t1899 = t1898 * t92;
-    let t1900 = t184 * t6;
-    let t1901 = t1900 * t92;
-    let t1902 = t1832 * t92;
-    let t1903 = t218 * t6;
-    let t1904 = t1903 * t92;
-    let t1905 = t222 * t6;
-    let t1906 = t225 * t6;
-    let t1907 = t1704 * t89;
-    let t1908 = t1907 * A1s;
-    let t1909 = t1892 * t89;
-    let t1910 = t1909 * A1s;
-    let t1911 = t217 * t6;
-    let t1912 = t1911 * t89;
-    let t1913 = t211 * t6;
-    let t1914 = t1913 * t89;
-    let t1915 = t185 * t6;
-    let t1916 = t1915 * t89;
-    let t1917 = t1027 * t6;
-    let t1918 = t221 * t6;
-    let t1919 = t1918 * t96;
-    let t1920 = t1312 * t6;
-    let t1921 = t705 * t6;
-    let t1922 = t1911 * t92;
-    let t1923 = t1830 * t92;
-    let t1924 = t716 * t6;
-    let t1925 = t1036 * t6;
-    let t1926 = t223 * t6;
-    let t1927 = t1341 * t6;
-    let t1928 = t1903 * t89;
-    let t1929 = t1808 * t427;
-    let t1930 = t108 * t1804;
-    let t1931 = t1717 * t427;
-    let t1932 = t306 * t1804;
-    let t1933 = t1917 * t96 + t1314 * t6 + t1922 * A1s + t1319 * t6 * t92 + t1904 * B1s
-        + t1737 * B1s + t1359 * t6 * t89 + t1928 * A1s + t1363 * t6 * t89 - t1920 * t96
-        - t1824 * A1s - t1320 * t6 * t92 - t1923 * B1s;
-    let t1934 = t1919 * theta0 + t1315 * t6 + t1324 * t6 + t1329 * t6 + t1336 * t6
-        + t1925 * t96 + t1926 * A1s + t1343 * t6 + t1348 * t6 + t1352 * t6 + t1353 * t6
-        - t1696 * theta0;
-    let t1935 = t1309 * t6 * t92 + t1334 * t6 + t1347 * t6 + t1350 * t6
-        + t1356 * t6 * t92 + t1730 * t427 + t719 * t1804 + t248 * t1804
-        - t1308 * t6 * t92 - t1357 * t6 * t92 - t1714 * t427 - t234 * t1804;
-    let t1936 = t1712 * theta0 + t1924 * theta0 + t1326 * t6 * t92 + t1733 * B1s
-        + t1354 * t6 + t1361 * t6 * t89 + t1698 * t427 + t132 * t1804 + t311 * t1804
-        + t1719 * t427 + t314 * t1804 + t240 * t1804;
-    let t1937 = t1936 + t324 * t1804 - t1710 * theta0 - t1325 * t6 * t92 - t1330 * t6
-        - t1344 * t6 - t1362 * t6 * t89 - t117 * t1804 - t1718 * t427 - t307 * t1804
-        - t1709 * t427 - t200 * t1804 - t322 * t1804;
-    let t1938 = T::lit(0.08333333333333333)
-        * (t1934 - t1711 * theta0 - t1322 * t6 - t1732 * B1s - t1829 * A1s - t1927 * t96)
-        + T::lit(0.125) * (t1937 - t242 * t1804)
-        + T::lit(0.041666666666666664)
-            * (t1332 * t6 + t1345 * t6 - t1921 * theta0 - t1905 * B1s)
-        + T::lit(0.1875) * (t1328 * t6 * t92 - t1327 * t6 * t92)
-        + T::lit(0.16666666666666666)
-            * (t1333 * t6 + t1337 * t6 + t1346 * t6 + t1349 * t6 + t310 * t1804
-                + t316 * t1804 + t165 * t1804 - t1339 * t6 - t118 * t1804 - t318 * t1804)
-        + T::lit(0.3333333333333333) * (t163 * t1804);
-    let t1939 = t1938
+            * (t1846 - t1774 * t209 - t1777 * t209 - t1842 * t547 - t228 * t1838
+                - t653 * t1838 - t1843 * t547 - t318 * t1838)
         - T::lit(0.0625)
-            * (t1933 - t1912 * B1s - t1358 * t6 * t89 - t1831 * A1s - t1364 * t6 * t89)
-        - T::lit(0.25) * (t1935 - t721 * t1804)
-        - T::lit(0.020833333333333332) * (t1317 * t6)
-        - T::lit(0.20833333333333334) * (t1355 * t6)
-        - T::lit(0.5) * (t428 * t1804 + t174 * t1804 - t432 * t1804);
-    let t1940 = t728 * t1939;
-    let t1941 = t730 * t1840;
-    let t1942 = t1379 * t1885;
-    let t1943 = t1809 + t1734;
-    let t1944 = T::lit(0.16666666666666666) * (t1897 - t1890)
-        + T::lit(0.375) * (t1891 + t1901 - t1894 - t1899)
-        + T::lit(0.125)
-            * (t1733 + t1904 + t1905 + t1908 + t1739 + t1916 - t1902 - t1910 - t1912
-                - t1914)
-        - T::lit(0.25) * (t1943 + t1906 + t1929 + t1930 - t1896 - t1811 - t1931 - t1932);
-    let t1945 = t733 * t1944 + y_h * t1889;
-    let t1946 = t1945 - t1940 - t1941 - t1942;
-    let t1947 = t1705 * A1s;
-    let t1948 = t1893 * A1s;
-    let t1949 = t1913 * t92;
-    let t1950 = t1915 * t92;
-    let t1951 = t1907 * B1s;
-    let t1952 = t1909 * B1s;
-    let t1953 = t1898 * t89;
-    let t1954 = t1900 * t89;
-    let t1955 = t235 * t1804;
-    let t1956 = t321 * t1804;
-    let t1957 = t1397 * t1273;
-    let t1958 = t1947 + t1950 + t1834 + t1922 + t1951 + t1928 + t1954 - t1948 - t1949
-        - t1825 - t1926 - t1952 - t1833 - t1953;
-    let t1959 = t727 * (T::lit(0.125) * t1958 + T::lit(0.25) * (t1956 - t1955));
-    let t1960 = t1820 - t1818;
-    let t1961 = z_h * t1960;
-    let t1962 = x_h * t1889;
-    let t1963 = T::lit(0.5) * t1957;
-    let t1964 = t1963 + t1959 + t1961 - t1962;
-    let t1965 = t202 * t6;
-    let t1966 = T::lit(0.25)
-        * (t1707 + t1712 + t1714 + t1407 * t6 * t92 + t1409 * t6 * t92 + t215 * t6
-            + t142 * t1804 - t1703 - t1713 - t1808 * B1s - t1893 * theta0)
-        + T::lit(0.5) * (t1706 - t1708) + t1410 * t6;
-    let t1967 = t746
-        * (t1966
-            - T::lit(0.08333333333333333)
-                * (t1749 + t1408 * t6 * t92 + t708 * t6 + t309 * t1804 - t1895 * B1s
-                    - t1921)
-            - T::lit(0.16666666666666666) * (t1700 + t1709 + t1805 - t1698)
-            - T::lit(0.125) * (t1710 + t1924 - t1965 * t96)
-            - T::lit(0.041666666666666664) * t1919);
-    let t1968 = t173 * t6;
-    let t1969 = t1701 * t89;
-    let t1970 = t171 * t6;
-    let t1971 = T::lit(0.25)
-        * (t1947 + t1834 + t1951 + t1956 + t239 * t1804 - t1949 - t1825 - t1833 - t1953)
-        + T::lit(0.125)
-            * (t1950 + t1922 + t1928 + t1954 + t1968 * t92 + t1824 + t1831 + t1970 * t89
-                - t1948 - t1952 - t1702 * A1s - t1969 * B1s);
-    let t1972 = T::lit(0.75) * (t1891 - t1899)
-        + T::lit(0.375) * (t1901 + t1970 * t92 - t1894 - t1702 * B1s)
-        + T::lit(0.16666666666666666) * (t1896 + t1905 - t1906 - t1732)
-        + T::lit(0.08333333333333333) * t1897
+            * (t1018 * t7 + t1029 * t7 + t1032 * t7 + t1047 * t7 + t1063 * t7
+                + t1064 * t7 - t1020 * t7 - t1028 * t7 - t1037 * t7 - t1051 * t7
+                - t1058 * t7);
+    let t1850 = t668 * t1849;
+    let t1851 = t1785
+        - T::lit(0.25) * (t1784 + t377 * t1838 - t1754 - t1759 - t1760 - t1765 - t1839);
+    let t1852 = t670 * t1851;
+    let t1853 = T::lit(0.5) * (t1514 * w / t981);
+    let t1854 = t1852 - t1343 - t1850;
+    let t1855 = T::lit(2.0) * t75;
+    let t1856 = t76 * t1855;
+    let t1857 = t1179 * t1855;
+    let t1858 = t1182 * t1855;
+    let t1859 = T::lit(0.03125) * t1858;
+    let t1860 = T::lit(0.5) * t1857 - t1859;
+    let t1861 = t1856 - T::lit(0.125) * (t1186 * t1855);
+    let t1862 = T::lit(0.0625) * t1858;
+    let t1863 = t95
+        * (T::lit(0.25) * (t88 * t1860 / t87) - t1862
+            - T::lit(0.125) * (t89 * t1861 / t92));
+    let t1864 = t1192
+        * (T::lit(0.015625) * (t1189 * t1855 / t92)
+            + T::lit(0.375) * (t94 * t1861 / t1190)
+            - T::lit(0.0625) * (t88 * t1861 / t92) - T::lit(0.25) * (t93 * t1860 / t92));
+    let t1865 = t1864 - t1862 - t1863;
+    let t1866 = t1857 + t1864;
+    let t1867 = T::lit(0.5) * (t1866 - t1863) - t1859;
+    let t1868 = t1856 + T::lit(2.0) * (t97 * t1865);
+    let t1869 = t108
+        * (t1864 + T::lit(0.25) * (t88 * t1867 / t101) - t1862 - t1863
+            - T::lit(0.125) * (t102 * t1868 / t105));
+    let t1870 = t1200
+        * (T::lit(0.375) * (t107 * t1868 / t1198) - T::lit(0.0625) * (t88 * t1868 / t105)
+            - T::lit(0.25) * (t102 * t1865 / t105 + t106 * t1867 / t105));
+    let t1871 = t1864 + t1870;
+    let t1872 = t1871 - t1862 - t1863 - t1869;
+    let t1873 = t1866 + t1870;
+    let t1874 = T::lit(0.5) * (t1873 - t1863 - t1869) - t1859;
+    let t1875 = t1856 + T::lit(2.0) * (t110 * t1872);
+    let t1876 = t121
+        * (t1871 + T::lit(0.25) * (t88 * t1874 / t114) - t1862 - t1863 - t1869
+            - T::lit(0.125) * (t115 * t1875 / t118));
+    let t1877 = t1209
+        * (T::lit(0.375) * (t120 * t1875 / t1207) - T::lit(0.0625) * (t88 * t1875 / t118)
+            - T::lit(0.25) * (t115 * t1872 / t118 + t119 * t1874 / t118));
+    let t1878 = t1871 + t1877;
+    let t1879 = t1878 - t1862 - t1863 - t1869 - t1876;
+    let t1880 = t1873 + t1877;
+    let t1881 = T::lit(0.5) * (t1880 - t1863 - t1869 - t1876) - t1859;
+    let t1882 = t1856 + T::lit(2.0) * (t123 * t1879);
+    let t1883 = t134
+        * (t1878 + T::lit(0.25) * (t88 * t1881 / t127) - t1862 - t1863 - t1869 - t1876
+            - T::lit(0.125) * (t128 * t1882 / t131));
+    let t1884 = t1218
+        * (T::lit(0.375) * (t133 * t1882 / t1216) - T::lit(0.0625) * (t88 * t1882 / t131)
+            - T::lit(0.25) * (t128 * t1879 / t131 + t132 * t1881 / t131));
+    let t1885 = t1878 + t1884;
+    let t1886 = t1885 - t1862 - t1863 - t1869 - t1876 - t1883;
+    let t1887 = t1880 + t1884;
+    let t1888 = T::lit(0.5) * (t1887 - t1863 - t1869 - t1876 - t1883) - t1859;
+    let t1889 = t1856 + T::lit(2.0) * (t136 * t1886);
+    let t1890 = t147
+        * (t1885 + T::lit(0.25) * (t88 * t1888 / t140) - t1862 - t1863 - t1869 - t1876
+            - t1883 - T::lit(0.125) * (t141 * t1889 / t144));
+    let t1891 = t1227
+        * (T::lit(0.375) * (t146 * t1889 / t1225) - T::lit(0.0625) * (t88 * t1889 / t144)
+            - T::lit(0.25) * (t141 * t1886 / t144 + t145 * t1888 / t144));
+    let t1892 = t1885 + t1891;
+    let t1893 = t1892 - t1862 - t1863 - t1869 - t1876 - t1883 - t1890;
+    let t1894 = t1887 + t1891;
+    let t1895 = T::lit(0.5) * (t1894 - t1863 - t1869 - t1876 - t1883 - t1890) - t1859;
+    let t1896 = t1856 + T::lit(2.0) * (t149 * t1893);
+    let t1897 = t160
+        * (t1892 + T::lit(0.25) * (t88 * t1895 / t153) - t1862 - t1863 - t1869 - t1876
+            - t1883 - t1890 - T::lit(0.125) * (t154 * t1896 / t157));
+    let t1898 = t1236
+        * (T::lit(0.375) * (t159 * t1896 / t1234) - T::lit(0.0625) * (t88 * t1896 / t157)
+            - T::lit(0.25) * (t154 * t1893 / t157 + t158 * t1895 / t157));
+    let t1899 = t1892 + t1898;
+    let t1900 = t1899 - t1862 - t1863 - t1869 - t1876 - t1883 - t1890 - t1897;
+    let t1901 = t1894 + t1898;
+    let t1902 = T::lit(0.5) * (t1901 - t1863 - t1869 - t1876 - t1883 - t1890 - t1897)
+        - t1859;
+    let t1903 = t1856 + T::lit(2.0) * (t162 * t1900);
+    let t1904 = t173
+        * (t1899 + T::lit(0.25) * (t88 * t1902 / t166) - t1862 - t1863 - t1869 - t1876
+            - t1883 - t1890 - t1897 - T::lit(0.125) * (t167 * t1903 / t170));
+    let t1905 = t1245
+        * (T::lit(0.375) * (t172 * t1903 / t1243) - T::lit(0.0625) * (t88 * t1903 / t170)
+            - T::lit(0.25) * (t167 * t1900 / t170 + t171 * t1902 / t170));
+    let t1906 = t1899 + t1905;
+    let t1907 = t1906 - t1862 - t1863 - t1869 - t1876 - t1883 - t1890 - t1897 - t1904;
+    let t1908 = t1901 + t1905;
+    let t1909 = T::lit(0.5)
+        * (t1908 - t1863 - t1869 - t1876 - t1883 - t1890 - t1897 - t1904) - t1859;
+    let t1910 = t1856 + T::lit(2.0) * (t175 * t1907);
+    let t1911 = t1906 + T::lit(0.25) * (t88 * t1909 / t178) - t1862 - t1863 - t1869
+        - t1876 - t1883 - t1890 - t1897 - t1904 - T::lit(0.125) * (t179 * t1910 / t181);
+    let t1912 = t1908
+        + t1255
+            * (T::lit(0.375) * (t183 * t1910 / t1253)
+                - T::lit(0.0625) * (t88 * t1910 / t181)
+                - T::lit(0.25) * (t179 * t1907 / t181 + t182 * t1909 / t181)) - t1863
+        - t1869 - t1876 - t1883 - t1890 - t1897;
+    let t1913 = T::lit(0.5) * (t1912 - t1904 - t1254 * t1911) - t1859;
+    let t1914 = t1002 * t7;
+    let t1915 = t1008 * t7;
+    let t1916 = t1034 * t7;
+    let t1917 = t1038 * t7;
+    let t1918 = t1055 * t7;
+    let t1919 = t1059 * t7;
+    let t1920 = t311 * t7;
+    let t1921 = t325 * t7;
+    let t1922 = t1268 * t7 + t1915 * t215 + t1275 * t7 + t1289 * t7 + t1291 * t7
+        + t1918 * t215 + t1299 * t7 + t1301 * t7 - t1266 * t7 - t1914 * t215 - t1270 * t7
+        - t1272 * t7 - t1279 * t7;
+    let t1923 = t1773 * t218 + t1283 * t7 + t1313 * t7 + t1323 * t7 * t209
+        + t1326 * t7 * t209 + t230 * t1838 + t379 * t1838 + t381 * t1838 + t384 * t1838
+        + t399 * t1838 - t1274 * t7 - t1776 * t218 - t1310 * t7;
+    let t1924 = t1302 * t7 + t1307 * t7 + t1322 * t7 * t209 + t678 * t1838 + t378 * t1838
+        + t287 * t1838 + t383 * t1838 - t1293 * t7 - t1303 * t7 - t1325 * t7 * t209
+        - t233 * t1838 - t679 * t1838 - t680 * t1838;
+    let t1925 = T::lit(0.03125) * (t1922 - t1286 * t7 - t1288 * t7 - t1919 * t215)
+        + T::lit(0.0625)
+            * (t1271 * t7 + t1276 * t7 + t1287 * t7 + t1308 * t7 - t1284 * t7
+                - t1290 * t7 - t1295 * t7 - t1300 * t7)
+        + T::lit(0.15625) * (t1916 * t215 + t1280 * t7 + t1282 * t7 - t1917 * t215)
         + T::lit(0.25)
-            * (t1908 + t1739 + t1931 + t1932 + t1806 + t1697 * t427 + t131 * t1804
-                - t1902 - t1914)
+            * (t1923 - t1324 * t7 * t209 - t1327 * t7 * t209 - t677 * t1838
+                - t387 * t1838 - t395 * t1838)
+        + T::lit(0.1875) * (t1278 * t7 + t1297 * t7 - t1285 * t7 - t1309 * t7);
+    let t1926 = t1925
+        + T::lit(0.21875) * (t1292 * t7 + t1304 * t7 + t1306 * t7 - t1296 * t7)
+        + T::lit(0.125) * t1924
+        + T::lit(0.375)
+            * (t1312 * t7 + t1315 * t7 + t1319 * t7 + t1320 * t7 + t375 * t1838
+                - t1311 * t7 - t1321 * t7) + t1780 * t218 + t1782 * t218
+        - T::lit(0.5)
+            * (t1775 * t218 + t1778 * t218 + t1329 * t7 * t209 + t1330 * t7 * t209
+                + t376 * t1838 + t380 * t1838 - t1774 * t218 - t1777 * t218
+                - t1328 * t7 * t209 - t1331 * t7 * t209) - T::lit(0.3125) * (t1281 * t7);
+    let t1927 = t1926 - T::lit(0.4375) * (t1305 * t7) - t1779 * t218 - t1781 * t218
+        - T::lit(0.75)
+            * (t1317 * t7 + t1920 * t547 + t312 * t1838 - t1921 * t547 - t326 * t1838);
+    let t1928 = t670 * t1849;
+    let t1929 = t668 * t1851;
+    let t1930 = T::lit(0.5) * (t1340 * t981 + t1340 * t193 / t981 + t1342 * t1341);
+    let t1931 = t1348 * t1913;
+    let t1932 = t269 * t7;
+    let t1933 = t270 * t7;
+    let t1934 = t1933 * t218;
+    let t1935 = t274 * t7;
+    let t1936 = t1935 * t218;
+    let t1937 = t278 * t7;
+    let t1938 = t282 * t7;
+    let t1939 = t300 * t7;
+    let t1940 = t1939 * t218;
+    let t1941 = t304 * t7;
+    let t1942 = t1941 * t218;
+    let t1943 = t323 * t7;
+    let t1944 = t329 * t7;
+    let t1945 = t1944 * t218;
+    let t1946 = t338 * t7;
+    let t1947 = t1946 * t218;
+    let t1948 = t342 * t7;
+    let t1949 = t345 * t7;
+    let t1950 = t264 * t7;
+    let t1951 = t1950 * t209;
+    let t1952 = t275 * t7;
+    let t1953 = t1952 * t209;
+    let t1954 = t321 * t7;
+    let t1955 = t1954 * t209;
+    let t1956 = t337 * t7;
+    let t1957 = t1956 * t209;
+    let t1958 = t331 * t7;
+    let t1959 = t1958 * t209;
+    let t1960 = t305 * t7;
+    let t1961 = t1960 * t209;
+    let t1962 = t1065 * t7;
+    let t1963 = t1067 * t7;
+    let t1964 = t1385 * t7;
+    let t1965 = t1387 * t7;
+    let t1966 = t1077 * t7;
+    let t1967 = t1426 * t7;
+    let t1968 = t226 * t7 * t547;
+    let t1969 = t552 * t1838;
+    let t1970 = t352 * t7 * t547;
+    let t1971 = t553 * t1838;
+    let t1972 = t1962 * t215 + t1389 * t7 + t1396 * t7 * t218 + t1397 * t7 * t218
+        + t1402 * t7 * t218 + t1443 * t7 * t209 + t1446 * t7 * t209 + t1448 * t7 * t209
+        + t1451 * t7 * t209 - t1965 * t215 - t1395 * t7 * t218 - t1398 * t7 * t218
+        - t1399 * t7 * t218;
+    let t1973 = t1964 * t215 + t1391 * t7 + t1404 * t7 + t1413 * t7 + t1420 * t7
+        + t1966 * t215 + t1425 * t7 + t1428 * t7 + t1433 * t7 + t1437 * t7 + t1438 * t7
+        - t1963 * t215 - t1390 * t7;
+    let t1974 = t1384 * t7 * t218 + t1418 * t7 + t1432 * t7 + t1435 * t7
+        + t1441 * t7 * t218 + t737 * t7 * t547 + t743 * t1838 + t368 * t1838
+        - t1383 * t7 * t218 - t1442 * t7 * t218 - t1763 * t547 - t354 * t1838;
+    let t1975 = t1392 * t7 + t1403 * t7 + t1406 * t7 * t218 + t1410 * t7 + t1439 * t7
+        + t1449 * t7 * t209 + t1752 * t547 + t251 * t1838 + t430 * t1838 + t1766 * t547
+        + t433 * t1838 + t360 * t1838 + t443 * t1838;
+    let t1976 = t1975 - t1401 * t7 - t1405 * t7 * t218 - t1414 * t7 - t1429 * t7
+        - t1450 * t7 * t209 - t234 * t1838 - t1765 * t547 - t426 * t1838 - t1759 * t547
+        - t320 * t1838 - t441 * t1838 - t362 * t1838;
+    let t1977 = T::lit(0.08333333333333333)
+        * (t1973 - t1400 * t7 - t1409 * t7 - t1422 * t7 - t1967 * t215)
+        + T::lit(0.125) * t1976
+        + T::lit(0.041666666666666664)
+            * (t1416 * t7 + t1430 * t7 - t1393 * t7 - t1412 * t7)
+        + T::lit(0.1875) * (t1408 * t7 * t218 - t1407 * t7 * t218)
+        + T::lit(0.16666666666666666)
+            * (t1417 * t7 + t1421 * t7 + t1431 * t7 + t1434 * t7 + t429 * t1838
+                + t435 * t1838 + t285 * t1838 - t1424 * t7 - t235 * t1838 - t437 * t1838)
+        + T::lit(0.3333333333333333) * (t283 * t1838);
+    let t1978 = t1977
+        - T::lit(0.0625)
+            * (t1972 - t1444 * t7 * t209 - t1445 * t7 * t209 - t1447 * t7 * t209
+                - t1452 * t7 * t209) - T::lit(0.25) * (t1974 - t745 * t1838)
+        - T::lit(0.020833333333333332) * (t1394 * t7)
+        - T::lit(0.20833333333333334) * (t1440 * t7)
+        - T::lit(0.5) * (t548 * t1838 + t294 * t1838 - t558 * t1838);
+    let t1979 = t751 * t1927;
+    let t1980 = t754 * t1978;
+    let t1981 = t1842 + t340 * t7;
+    let t1982 = T::lit(0.16666666666666666) * (t1938 - t1932)
+        + T::lit(0.375) * (t1934 + t1942 - t1936 - t1940)
         + T::lit(0.125)
-            * (t1904 + t1916 + t1923 + t1968 * t89 - t1910 - t1912 - t1969 * A1s - t1737)
-        - T::lit(0.5) * (t1943 + t1929 + t1930 - t1733 - t1811)
-        - T::lit(0.3333333333333333) * (t1890 + t1810 - t1807);
-    let t1973 = t95 * y_h;
-    let t1974 = t1973 * t7;
-    let t1975 = t121 * z_h * t89;
-    let t1976 = t126 * z_h;
-    let t1977 = t1976 * t89;
-    let t1978 = t123 * z_h;
-    let t1979 = t1978 * t89;
-    let t1980 = t1979 * theta0;
-    let t1981 = t128 * y_h;
-    let t1982 = t1981 * t6 * t96;
-    let t1983 = t950 * t92;
-    let t1984 = t106 * y_h;
-    let t1985 = t1984 * t6;
-    let t1986 = t1985 * B1s;
-    let t1987 = t121 * y_h;
-    let t1988 = t1987 * t6 * t92;
-    let t1989 = t126 * y_h;
-    let t1990 = t123 * y_h;
-    let t1991 = t1990 * t6;
-    let t1992 = t1991 * t92;
-    let t1993 = t1992 * theta0;
-    let t1994 = t144 * z_h;
-    let t1995 = t1994 * t89;
-    let t1996 = t1995 * theta0;
-    let t1997 = t144 * y_h;
-    let t1998 = t1997 * t6;
-    let t1999 = t1998 * t92;
-    let t2000 = t1999 * theta0;
-    let t2001 = t168 * y_h;
-    let t2002 = t2001 * a0;
-    let t2003 = t2002 * t6 * t92;
-    let t2004 = t177 * y_h;
-    let t2005 = t2004 * a0;
-    let t2006 = t2005 * t6 * t92;
-    let t2007 = t168 * z_h;
-    let t2008 = t2007 * a0;
-    let t2009 = t2008 * t89;
-    let t2010 = t196 * y_h;
-    let t2011 = t2010 * b1;
-    let t2012 = t2011 * t6;
-    let t2013 = t107 * y_h;
-    let t2014 = t2013 * a1;
-    let t2015 = t2014 * t6;
-    let t2016 = t177 * z_h;
-    let t2017 = t2016 * a0;
-    let t2018 = t2017 * t89;
-    let t2019 = t1981 * b1_dot;
-    let t2020 = t2019 * t6;
-    let t2021 = t202 * y_h;
-    let t2022 = t2021 * b1_dot;
-    let t2023 = t2022 * t6;
-    let t2024 = t219 * y_h;
-    let t2025 = t2024 * b1_dot;
-    let t2026 = t2025 * t6;
-    let t2027 = t232 * y_h;
-    let t2028 = t2027 * a1;
-    let t2029 = t2028 * t6;
-    let t2030 = t237 * z_h;
-    let t2031 = t106 * z_h;
-    let t2032 = t2031 * A1s;
-    let t2033 = t196 * z_h;
-    let t2034 = t2033 * a1;
-    let t2035 = t107 * z_h;
-    let t2036 = t2035 * b1;
-    let t2037 = t232 * z_h;
-    let t2038 = t2037 * b1;
-    let t2039 = t128 * z_h;
-    let t2040 = t2039 * a1_dot;
-    let t2041 = t202 * z_h;
-    let t2042 = t2041 * a1_dot;
-    let t2043 = t219 * z_h;
-    let t2044 = t2043 * a1_dot;
-    let t2045 = t302 * z_h;
-    let t2046 = t2024 * t6 * t96;
-    let t2047 = t970 * t92;
-    let t2048 = t2027 * t6;
-    let t2049 = t2048 * B1s;
-    let t2050 = t302 * y_h;
-    let t2051 = t2050 * t6 * t92;
-    let t2052 = t312 * y_h;
-    let t2053 = t2052 * b1;
-    let t2054 = t2053 * t6;
-    let t2055 = t319 * z_h;
-    let t2056 = t2037 * A1s;
-    let t2057 = t312 * z_h;
+            * (t1943 + t1947 + t1948 + t1951 + t1955 + t1961 - t1945 - t1953 - t1957
+                - t1959)
+        - T::lit(0.25) * (t1981 + t1949 + t1968 + t1969 - t1937 - t1844 - t1970 - t1971);
+    let t1983 = -t1928 - t1929;
+    let t1984 = y_h * t1983 + t757 * t1982;
+    let t1985 = t1984 - T::lit(0.5) * t1931 - t1979 - t1980;
+    let t1986 = t1471 * t1341;
+    let t1987 = t1950 * t218;
+    let t1988 = t1952 * t218;
+    let t1989 = t1958 * t218;
+    let t1990 = t1960 * t218;
+    let t1991 = t1954 * t218;
+    let t1992 = t1956 * t218;
+    let t1993 = t343 * t7;
+    let t1994 = t1933 * t209;
+    let t1995 = t1935 * t209;
+    let t1996 = t1944 * t209;
+    let t1997 = t1946 * t209;
+    let t1998 = t1939 * t209;
+    let t1999 = t1941 * t209;
+    let t2000 = t556 * t1838;
+    let t2001 = t557 * t1838;
+    let t2002 = t1987 + t1990 + t1921 + t1992 + t1994 + t1997 + t1999 - t1988 - t1989
+        - t1991 - t1993 - t1995 - t1996 - t1998;
+    let t2003 = t753 * (T::lit(0.125) * t2002 + T::lit(0.25) * (t2001 - t2000));
+    let t2004 = t1852 - t1850;
+    let t2005 = z_h * t2004;
+    let t2006 = x_h * t1983;
+    let t2007 = T::lit(0.5) * t1986;
+    let t2008 = t2007 + t2003 + t2005 - t2006;
+    let t2009 = t322 * t7;
+    let t2010 = t341 * t7;
+    let t2011 = T::lit(0.25)
+        * (t1757 + t1761 + t1763 + t1497 * t7 * t218 + t1501 * t7 * t218 + t335 * t7
+            + t261 * t1838 - t1755 - t1762 - t267 * t7 - t1498 * t7 * t218)
+        + T::lit(0.5) * (t1756 - t1758) + t1503 * t7;
+    let t2012 = t771
+        * (t2011
+            - T::lit(0.08333333333333333)
+                * (t1783 + t1500 * t7 * t218 + t732 * t7 + t428 * t1838 - t725 * t7
+                    - t729 * t7)
+            - T::lit(0.16666666666666666) * (t1754 + t1759 + t1839 - t1752)
+            - T::lit(0.125) * (t1760 + t740 * t7 - t2009 * t215)
+            - T::lit(0.041666666666666664) * (t2010 * t215));
+    let t2013 = t242 * t7;
+    let t2014 = t293 * t7;
+    let t2015 = t306 * t7;
+    let t2016 = t241 * t7;
+    let t2017 = t308 * t7;
+    let t2018 = t291 * t7;
+    let t2019 = T::lit(0.25)
+        * (t1987 + t1921 + t1994 + t2001 + t554 * t1838 - t1989 - t1991 - t1996 - t1998)
+        + T::lit(0.125)
+            * (t1990 + t1992 + t1997 + t1999 + t2014 * t218 + t2015 * t218 + t2017 * t209
+                + t2018 * t209 - t1988 - t1995 - t2013 * t218 - t2016 * t209);
+    let t2020 = T::lit(0.75) * (t1934 - t1940)
+        + T::lit(0.375) * (t1942 + t2018 * t218 - t1936 - t2016 * t218)
+        + T::lit(0.16666666666666666) * (t1937 + t1948 - t1949 - t309 * t7)
+        + T::lit(0.08333333333333333) * t1938
+        + T::lit(0.25)
+            * (t1951 + t1955 + t1970 + t1971 + t1840 + t225 * t7 * t547 + t549 * t1838
+                - t1945 - t1959)
+        + T::lit(0.125)
+            * (t1947 + t1961 + t2017 * t218 + t2014 * t209 - t1953 - t1957 - t2013 * t209
+                - t2015 * t209) - T::lit(0.5) * (t1981 + t1968 + t1969 - t1943 - t1844)
+        - T::lit(0.3333333333333333) * (t1932 + t1843 - t1841);
+    let t2021 = t222 * y_h;
+    let t2022 = t2021 * t6;
+    let t2023 = t238 * z_h * t209;
+    let t2024 = t244 * z_h;
+    let t2025 = t2024 * t209;
+    let t2026 = t240 * z_h;
+    let t2027 = t2026 * theta0;
+    let t2028 = t2027 * t209;
+    let t2029 = t247 * y_h;
+    let t2030 = t225 * y_h;
+    let t2031 = t2030 * B1s;
+    let t2032 = t2031 * t7;
+    let t2033 = t238 * y_h;
+    let t2034 = t2033 * t7 * t218;
+    let t2035 = t244 * y_h;
+    let t2036 = t240 * y_h;
+    let t2037 = t2036 * theta0;
+    let t2038 = t2037 * t7 * t218;
+    let t2039 = t263 * z_h;
+    let t2040 = t2039 * theta0;
+    let t2041 = t2040 * t209;
+    let t2042 = t263 * y_h;
+    let t2043 = t2042 * theta0;
+    let t2044 = t2043 * t7 * t218;
+    let t2045 = t288 * y_h;
+    let t2046 = t2045 * a0;
+    let t2047 = t2046 * t7 * t218;
+    let t2048 = t297 * y_h;
+    let t2049 = t2048 * a0;
+    let t2050 = t2049 * t7 * t218;
+    let t2051 = t288 * z_h;
+    let t2052 = t2051 * a0;
+    let t2053 = t2052 * t209;
+    let t2054 = t316 * y_h;
+    let t2055 = t2054 * b1;
+    let t2056 = t2055 * t7;
+    let t2057 = t226 * y_h;
     let t2058 = t2057 * a1;
-    let t2059 = t113 * theta_t;
-    let t2060 = t113 * t7;
-    let t2061 = t237 * y_h;
-    let t2062 = t2061 * t6;
-    let t2063 = t977 * y_h;
-    let t2064 = t319 * y_h;
-    let t2065 = t2064 * t6;
-    let t2066 = t979 * y_h;
-    let t2067 = t160 * theta_t;
-    let t2068 = t2061 * b1;
-    let t2069 = t551 * y_h;
-    let t2070 = t2069 * b1;
-    let t2071 = t2013 * b1;
-    let t2072 = t2071 * t6;
-    let t2073 = t2064 * b1;
-    let t2074 = t2027 * b1;
-    let t2075 = t2074 * t6;
-    let t2076 = t557 * y_h;
-    let t2077 = t2076 * b1;
-    let t2078 = t2070 * b1_dot;
-    let t2079 = t554 * y_h;
+    let t2059 = t2058 * t7;
+    let t2060 = t297 * z_h;
+    let t2061 = t2060 * a0;
+    let t2062 = t2061 * t209;
+    let t2063 = t2029 * b1_dot;
+    let t2064 = t322 * y_h;
+    let t2065 = t2064 * b1_dot;
+    let t2066 = t2065 * t7;
+    let t2067 = t339 * y_h;
+    let t2068 = t2067 * b1_dot;
+    let t2069 = t2068 * t7;
+    let t2070 = t352 * y_h;
+    let t2071 = t2070 * a1;
+    let t2072 = t2071 * t7;
+    let t2073 = t247 * z_h;
+    let t2074 = t2073 * q_2;
+    let t2075 = t225 * z_h;
+    let t2076 = t2075 * A1s;
+    let t2077 = t316 * z_h;
+    let t2078 = t2077 * a1;
+    let t2079 = t226 * z_h;
     let t2080 = t2079 * b1;
-    let t2081 = t2080 * b1_dot;
-    let t2082 = t2077 * b1_dot;
-    let t2083 = t2013 * t992;
-    let t2084 = t2027 * t992;
-    let t2085 = t1981 * a1_dot;
-    let t2086 = t2085 * t6;
-    let t2087 = t2021 * a1_dot;
-    let t2088 = t2087 * t6;
-    let t2089 = t2024 * a1_dot;
-    let t2090 = t2089 * t6;
-    let t2091 = t1981 * b1;
-    let t2092 = t2091 * a1_dot;
-    let t2093 = t2021 * b1;
-    let t2094 = t2093 * a1_dot;
-    let t2095 = t2024 * b1;
-    let t2096 = t2095 * a1_dot;
-    let t2097 = t1976 * a1;
-    let t2098 = t1978 * a1;
-    let t2099 = t2098 * t89;
-    let t2100 = t1981 * a1;
-    let t2101 = t1984 * a1;
-    let t2102 = t2101 * t6;
-    let t2103 = t699 * y_h;
-    let t2104 = t2103 * a1;
-    let t2105 = t1994 * a1;
-    let t2106 = t2105 * t89;
-    let t2107 = t2045 * a1;
-    let t2108 = t2024 * a1;
-    let t2109 = t749 * y_h;
-    let t2110 = t2109 * a1;
-    let t2111 = t2100 * b1_dot;
-    let t2112 = t2021 * a1;
-    let t2113 = t2112 * b1_dot;
-    let t2114 = t2108 * b1_dot;
-    let t2115 = t2010 * a1 * b1;
-    let t2116 = t212 * y_h;
-    let t2117 = t2116 * a1 * b1;
-    let t2118 = t2069 * a1;
-    let t2119 = t2118 * a1_dot;
-    let t2120 = t2079 * a1;
-    let t2121 = t2120 * a1_dot;
-    let t2122 = t2076 * a1;
-    let t2123 = t2122 * a1_dot;
-    let t2124 = t1984 * t1023;
-    let t2125 = t2013 * t1023;
-    let t2126 = t2027 * t1023;
-    let t2127 = t100 * t32 * a * chord * t13;
-    let t2128 = t2127 * a0_dot;
-    let t2129 = t1027 * y_h;
-    let t2130 = t2129 * a0_dot;
-    let t2131 = t1981 * a0_dot;
-    let t2132 = t2131 * t6;
-    let t2133 = t2127 * epsilon;
-    let t2134 = t2133 * a0_dot;
-    let t2135 = t1030 * y_h;
-    let t2136 = t2135 * a0_dot;
-    let t2137 = t2021 * a0_dot;
-    let t2138 = t2137 * t6;
-    let t2139 = t2024 * a0_dot;
-    let t2140 = t2139 * t6;
-    let t2141 = t2127 * t155;
-    let t2142 = t2141 * a0_dot;
-    let t2143 = t1034 * y_h * a0_dot;
-    let t2144 = t1978 * a0;
-    let t2145 = t544 * a0;
-    let t2146 = t1994 * a0;
-    let t2147 = t547 * a0;
-    let t2148 = t2144 * b1;
-    let t2149 = t2146 * b1;
-    let t2150 = t2008 * a1;
-    let t2151 = t2017 * a1;
-    let t2152 = t2069 * a0;
-    let t2153 = t2152 * a0_dot;
-    let t2154 = t2079 * a0;
-    let t2155 = t2154 * a0_dot;
-    let t2156 = t2076 * a0 * a0_dot;
-    let t2157 = t1984 * t1042;
-    let t2158 = t2027 * t1042;
-    let t2159 = t950 * t89;
-    let t2160 = t2039 * t96;
-    let t2161 = t970 * t89;
-    let t2162 = t2043 * t96;
-    let t2163 = t2039 * b1_dot;
-    let t2164 = t2041 * b1_dot;
-    let t2165 = t2043 * b1_dot;
-    let t2166 = t2039 * b1;
-    let t2167 = t2031 * b1;
-    let t2168 = t1989 * b1;
-    let t2169 = t2168 * t6;
-    let t2170 = t1990 * b1;
-    let t2171 = t2170 * t6;
-    let t2172 = t2171 * t89;
-    let t2173 = t1978 * b1;
-    let t2174 = t2173 * t92;
-    let t2175 = t699 * z_h;
-    let t2176 = t1997 * b1;
-    let t2177 = t2176 * t6;
-    let t2178 = t2177 * t89;
-    let t2179 = t1994 * b1;
-    let t2180 = t2179 * t92;
-    let t2181 = t2043 * b1;
-    let t2182 = t2050 * b1;
-    let t2183 = t2182 * t6;
-    let t2184 = t749 * z_h;
-    let t2185 = t2041 * b1;
-    let t2186 = t212 * z_h;
-    let t2187 = t551 * z_h;
-    let t2188 = t2187 * b1;
-    let t2189 = t554 * z_h;
-    let t2190 = t2189 * b1;
-    let t2191 = t557 * z_h;
-    let t2192 = t2191 * b1;
-    let t2193 = t2031 * a1;
-    let t2194 = t2187 * a1;
-    let t2195 = t2035 * a1;
-    let t2196 = t2037 * a1;
-    let t2197 = t2191 * a1;
-    let t2198 = t2189 * a1;
-    let t2199 = t2039 * a1;
-    let t2200 = t2041 * a1;
-    let t2201 = t2043 * a1;
-    let t2202 = t133 * z_h;
-    let t2203 = t2031 * a0;
-    let t2204 = t1990 * a0;
-    let t2205 = t2204 * t6;
-    let t2206 = t2205 * t89;
-    let t2207 = t2144 * t92;
-    let t2208 = t1997 * a0;
-    let t2209 = t2208 * t6;
-    let t2210 = t2209 * t89;
-    let t2211 = t2146 * t92;
-    let t2212 = t2002 * b1;
-    let t2213 = t2212 * t6;
-    let t2214 = t2005 * b1;
-    let t2215 = t2214 * t6;
-    let t2216 = t2204 * a1;
-    let t2217 = t2216 * t6;
-    let t2218 = t2208 * a1;
-    let t2219 = t2218 * t6;
-    let t2220 = t2039 * a0;
-    let t2221 = t2041 * a0;
-    let t2222 = t1989 * t6 * t92 + t2012;
-    let t2223 = t2222 + t2015 + t2032 + t2036 + t2042 + t2045 * t89 + t2049 + t2058;
-    let t2224 = T::lit(0.5)
-        * (t1993 + t1996 + t2006 + t2009 - t1980 - t2000 - t2003 - t2018);
-    let t2225 = t1982 + t1983 + t2020;
-    let t2226 = T::lit(0.125)
-        * (t2225 + t2026 + t2055 - t2030 - t2040 - t2044 - t2046 - t2047);
-    let t2227 = t333
+    let t2081 = t352 * z_h;
+    let t2082 = t2081 * b1;
+    let t2083 = t2073 * a1_dot;
+    let t2084 = t322 * z_h;
+    let t2085 = t2084 * a1_dot;
+    let t2086 = t339 * z_h;
+    let t2087 = t2086 * a1_dot;
+    let t2088 = t421 * z_h;
+    let t2089 = t2070 * B1s;
+    let t2090 = t2089 * t7;
+    let t2091 = t421 * y_h;
+    let t2092 = t2091 * t7 * t218;
+    let t2093 = t431 * y_h;
+    let t2094 = t2093 * b1;
+    let t2095 = t2094 * t7;
+    let t2096 = t2086 * q_2;
+    let t2097 = t2081 * A1s;
+    let t2098 = t431 * z_h;
+    let t2099 = t2098 * a1;
+    let t2100 = t229 * theta_t;
+    let t2101 = t229 * theta0;
+    let t2102 = t2029 * B1s;
+    let t2103 = t2029 * A1s;
+    let t2104 = t2103 * q_2;
+    let t2105 = t1005 * y_h;
+    let t2106 = t2067 * B1s;
+    let t2107 = t2067 * A1s;
+    let t2108 = t2107 * q_2;
+    let t2109 = t1010 * y_h;
+    let t2110 = t434 * theta0;
+    let t2111 = t280 * theta_t;
+    let t2112 = t2102 * b1_dot;
+    let t2113 = t2064 * B1s;
+    let t2114 = t2113 * b1_dot;
+    let t2115 = t2106 * b1_dot;
+    let t2116 = t2029 * q_2;
+    let t2117 = t2116 * b1;
+    let t2118 = t571 * y_h;
+    let t2119 = t2118 * b1;
+    let t2120 = t2057 * A1s;
+    let t2121 = t2120 * b1;
+    let t2122 = t2067 * q_2;
+    let t2123 = t2122 * b1;
+    let t2124 = t2070 * A1s;
+    let t2125 = t2124 * b1;
+    let t2126 = t577 * y_h;
+    let t2127 = t2126 * b1;
+    let t2128 = t2119 * b1_dot;
+    let t2129 = t574 * y_h;
+    let t2130 = t2129 * b1;
+    let t2131 = t2130 * b1_dot;
+    let t2132 = t2127 * b1_dot;
+    let t2133 = t2057 * t1027;
+    let t2134 = t2070 * t1027;
+    let t2135 = t2103 * a1_dot;
+    let t2136 = t2064 * A1s;
+    let t2137 = t2136 * a1_dot;
+    let t2138 = t2107 * a1_dot;
+    let t2139 = t2029 * b1;
+    let t2140 = t2139 * a1_dot;
+    let t2141 = t2064 * b1;
+    let t2142 = t2141 * a1_dot;
+    let t2143 = t2067 * b1;
+    let t2144 = t2143 * a1_dot;
+    let t2145 = t2024 * a1;
+    let t2146 = t2027 * a1;
+    let t2147 = t2029 * a1;
+    let t2148 = t2031 * a1;
+    let t2149 = t2118 * q_2;
+    let t2150 = t2149 * a1;
+    let t2151 = t2040 * a1;
+    let t2152 = t2057 * B1s;
+    let t2153 = t2152 * a1;
+    let t2154 = t2088 * a1;
+    let t2155 = t2067 * a1;
+    let t2156 = t2089 * a1;
+    let t2157 = t2126 * q_2;
+    let t2158 = t2157 * a1;
+    let t2159 = t2147 * b1_dot;
+    let t2160 = t2064 * a1;
+    let t2161 = t2160 * b1_dot;
+    let t2162 = t2155 * b1_dot;
+    let t2163 = t2054 * a1 * b1;
+    let t2164 = t332 * y_h;
+    let t2165 = t2164 * a1 * b1;
+    let t2166 = t2118 * a1;
+    let t2167 = t2166 * a1_dot;
+    let t2168 = t2129 * a1;
+    let t2169 = t2168 * a1_dot;
+    let t2170 = t2126 * a1;
+    let t2171 = t2170 * a1_dot;
+    let t2172 = t2030 * t1061;
+    let t2173 = t2057 * t1061;
+    let t2174 = t2070 * t1061;
+    let t2175 = t198 * t32 * a * chord * t13;
+    let t2176 = t2175 * a0_dot;
+    let t2177 = t1065 * y_h;
+    let t2178 = t2177 * a0_dot;
+    let t2179 = t2029 * theta0;
+    let t2180 = t2179 * a0_dot;
+    let t2181 = t2175 * epsilon;
+    let t2182 = t2181 * a0_dot;
+    let t2183 = t1069 * y_h;
+    let t2184 = t2183 * a0_dot;
+    let t2185 = t2064 * theta0;
+    let t2186 = t2185 * a0_dot;
+    let t2187 = t2067 * theta0 * a0_dot;
+    let t2188 = t2175 * t276;
+    let t2189 = t2188 * a0_dot;
+    let t2190 = t1075 * y_h * a0_dot;
+    let t2191 = t2026 * A1s;
+    let t2192 = t2191 * a0;
+    let t2193 = t565 * a0;
+    let t2194 = t2039 * A1s;
+    let t2195 = t2194 * a0;
+    let t2196 = t567 * a0;
+    let t2197 = t2026 * a0;
+    let t2198 = t2197 * b1;
+    let t2199 = t2039 * a0;
+    let t2200 = t2199 * b1;
+    let t2201 = t2052 * a1;
+    let t2202 = t2061 * a1;
+    let t2203 = t2118 * a0;
+    let t2204 = t2203 * a0_dot;
+    let t2205 = t2129 * a0;
+    let t2206 = t2205 * a0_dot;
+    let t2207 = t2126 * a0 * a0_dot;
+    let t2208 = t2030 * t1083;
+    let t2209 = t2070 * t1083;
+    let t2210 = t2073 * B1s;
+    let t2211 = t2073 * A1s;
+    let t2212 = t2086 * B1s;
+    let t2213 = t2086 * A1s;
+    let t2214 = t2084 * A1s;
+    let t2215 = t2073 * b1;
+    let t2216 = t2075 * B1s;
+    let t2217 = t2035 * b1;
+    let t2218 = t2217 * t7;
+    let t2219 = t2037 * b1;
+    let t2220 = t2219 * t7;
+    let t2221 = t571 * z_h;
+    let t2222 = t2221 * q_2;
+    let t2223 = t2079 * B1s;
+    let t2224 = t2043 * b1;
+    let t2225 = t2224 * t7;
+    let t2226 = t2086 * b1;
+    let t2227 = t2081 * B1s;
+    let t2228 = t2091 * b1;
+    let t2229 = t2228 * t7;
+    let t2230 = t577 * z_h;
+    let t2231 = t2230 * q_2;
+    let t2232 = t2084 * b1;
+    let t2233 = t332 * z_h;
+    let t2234 = t2084 * B1s;
+    let t2235 = t2221 * b1;
+    let t2236 = t574 * z_h;
+    let t2237 = t2236 * b1;
+    let t2238 = t2230 * b1;
+    let t2239 = t2221 * a1;
+    let t2240 = t2079 * A1s;
+    let t2241 = t2230 * a1;
+    let t2242 = t2236 * a1;
+    let t2243 = t2073 * a1;
+    let t2244 = t2084 * a1;
+    let t2245 = t2086 * a1;
+    let t2246 = t252 * z_h;
+    let t2247 = t2075 * theta0;
+    let t2248 = t2036 * B1s;
+    let t2249 = t2248 * a0;
+    let t2250 = t2249 * t7;
+    let t2251 = t2026 * B1s;
+    let t2252 = t2042 * B1s;
+    let t2253 = t2252 * a0;
+    let t2254 = t2253 * t7;
+    let t2255 = t2039 * B1s;
+    let t2256 = t2046 * b1;
+    let t2257 = t2256 * t7;
+    let t2258 = t2049 * b1;
+    let t2259 = t2258 * t7;
+    let t2260 = t2036 * a0;
+    let t2261 = t2260 * a1;
+    let t2262 = t2261 * t7;
+    let t2263 = t2042 * a0;
+    let t2264 = t2263 * a1;
+    let t2265 = t2264 * t7;
+    let t2266 = t2073 * a0;
+    let t2267 = t2084 * a0;
+    let t2268 = t2035 * t7 * t218 + t2056;
+    let t2269 = t2268 + t2059 + t2076 + t2080 + t2085 + t2088 * t209 + t2090 + t2099;
+    let t2270 = T::lit(0.5)
+        * (t2038 + t2041 + t2050 + t2053 - t2028 - t2044 - t2047 - t2062);
+    let t2271 = t984 * t218 + t2029 * t7 * t215 + t2063 * t7;
+    let t2272 = T::lit(0.125)
+        * (t2271 + t2069 + t2096 - t2074 - t2083 - t2087 - t997 * t218
+            - t2067 * t7 * t215);
+    let t2273 = t452
         * (T::lit(0.25)
-            * (t2223 - t1977 - t1986 - t2023 - t2029 - t2034 - t2038 - t2051 - t2054
-                - t2056) + t2224 + t2226);
-    let t2228 = t335 * y_h;
-    let t2229 = t1069 * (t2227 + t2228 * t7 * t331 * t325);
-    let t2230 = T::lit(0.5) * t2229;
-    let t2231 = t1974 - t2230;
-    let t2232 = T::lit(2.0) * (t1988 + t339 * t2231 - t1975);
-    let t2233 = t2227 + t342 * t2231;
-    let t2234 = t349
-        * (T::lit(0.5) * (t2233 / t344 - t2229) - T::lit(0.25) * (t343 * t2232 / t347));
-    let t2235 = t578
-        * (T::lit(0.75) * (t348 * t2232 / t575) - T::lit(0.25) * (t342 * t2232 / t347)
-            - T::lit(0.5) * (t343 * t2231 / t347 + t339 * t2233 / t347));
-    let t2236 = t1974 + t2235;
-    let t2237 = t2236 - t2234 - t2230;
-    let t2238 = T::lit(2.0) * (t1988 + t351 * t2237 - t1975);
-    let t2239 = t2227 + t342 * t2237;
-    let t2240 = t360
-        * (T::lit(0.5) * (t2239 / t355 - t2229) + t2235 - t2234
-            - T::lit(0.25) * (t354 * t2238 / t358));
-    let t2241 = t586
-        * (T::lit(0.75) * (t359 * t2238 / t583) - T::lit(0.25) * (t342 * t2238 / t358)
-            - T::lit(0.5) * (t354 * t2237 / t358 + t351 * t2239 / t358));
-    let t2242 = t2236 + t2241;
-    let t2243 = t2242 - t2234 - t2240 - t2230;
-    let t2244 = T::lit(2.0) * (t1988 + t362 * t2243 - t1975);
-    let t2245 = t2227 + t342 * t2243;
-    let t2246 = t371
-        * (T::lit(0.5) * (t2245 / t366 - t2229) + t2235 + t2241 - t2234 - t2240
-            - T::lit(0.25) * (t365 * t2244 / t369));
-    let t2247 = t593
-        * (T::lit(0.75) * (t370 * t2244 / t590) - T::lit(0.25) * (t342 * t2244 / t369)
-            - T::lit(0.5) * (t365 * t2243 / t369 + t362 * t2245 / t369));
-    let t2248 = t2242 + t2247;
-    let t2249 = t2248 - t2234 - t2240 - t2246 - t2230;
-    let t2250 = T::lit(2.0) * (t1988 + t373 * t2249 - t1975);
-    let t2251 = t2227 + t342 * t2249;
-    let t2252 = t382
-        * (T::lit(0.5) * (t2251 / t377 - t2229) + t2235 + t2241 + t2247 - t2234 - t2240
-            - t2246 - T::lit(0.25) * (t376 * t2250 / t380));
-    let t2253 = t600
-        * (T::lit(0.75) * (t381 * t2250 / t597) - T::lit(0.25) * (t342 * t2250 / t380)
-            - T::lit(0.5) * (t376 * t2249 / t380 + t373 * t2251 / t380));
-    let t2254 = t2248 + t2253;
-    let t2255 = t2254 - t2234 - t2240 - t2246 - t2252 - t2230;
-    let t2256 = T::lit(2.0) * (t1988 + t384 * t2255 - t1975);
-    let t2257 = t2227 + t342 * t2255;
-    let t2258 = t393
-        * (T::lit(0.5) * (t2257 / t388 - t2229) + t2235 + t2241 + t2247 + t2253 - t2234
-            - t2240 - t2246 - t2252 - T::lit(0.25) * (t387 * t2256 / t391));
-    let t2259 = t607
-        * (T::lit(0.75) * (t392 * t2256 / t604) - T::lit(0.25) * (t342 * t2256 / t391)
-            - T::lit(0.5) * (t387 * t2255 / t391 + t384 * t2257 / t391));
-    let t2260 = t2254 + t2259;
-    let t2261 = t2260 - t2234 - t2240 - t2246 - t2252 - t2258 - t2230;
-    let t2262 = T::lit(2.0) * (t1988 + t395 * t2261 - t1975);
-    let t2263 = t2227 + t342 * t2261;
-    let t2264 = T::lit(0.5) * (t2263 / t399 - t2229) + t2235 + t2241 + t2247 + t2253
-        + t2259 - t2234 - t2240 - t2246 - t2252 - t2258;
-    let t2265 = t404 * (t2264 - T::lit(0.25) * (t398 * t2262 / t402));
-    let t2266 = t614
-        * (T::lit(0.75) * (t403 * t2262 / t611) - T::lit(0.25) * (t342 * t2262 / t402)
-            - T::lit(0.5) * (t398 * t2261 / t402 + t395 * t2263 / t402));
-    let t2267 = t2260 + t2266;
-    let t2268 = t2267 - t2234 - t2240 - t2246 - t2252 - t2258 - t2265 - t2230;
-    let t2269 = T::lit(2.0) * (t1988 + t406 * t2268 - t1975);
-    let t2270 = t2227 + t342 * t2268;
-    let t2271 = T::lit(0.5) * (t2270 / t410 - t2229) + t2235 + t2241 + t2247 + t2253
-        + t2259 + t2266 - t2234 - t2240 - t2246 - t2252;
-    let t2272 = t415 * (t2271 - t2258 - t2265 - T::lit(0.25) * (t409 * t2269 / t413));
-    let t2273 = t621
-        * (T::lit(0.75) * (t414 * t2269 / t618) - T::lit(0.25) * (t342 * t2269 / t413)
-            - T::lit(0.5) * (t409 * t2268 / t413 + t406 * t2270 / t413));
-    let t2274 = t2267 + t2273;
-    let t2275 = t2274 - t2234 - t2240 - t2246 - t2252 - t2258 - t2265 - t2272 - t2230;
-    let t2276 = T::lit(2.0) * (t1988 + t417 * t2275 - t1975);
-    let t2277 = t2227 + t342 * t2275;
-    let t2278 = T::lit(0.5) * (t2277 / t421 - t2229) + t2235 + t2241 + t2247 + t2253
-        + t2259 + t2266 + t2273 - t2234 - t2240 - t2246;
-    let t2279 = t2274
-        + t628
-            * (T::lit(0.75) * (t425 * t2276 / t626)
-                - T::lit(0.25) * (t342 * t2276 / t424)
-                - T::lit(0.5) * (t420 * t2275 / t424 + t417 * t2277 / t424)) - t2234
-        - t2240 - t2246 - t2252 - t2258 - t2265;
-    let t2280 = t2279 - t2272
-        - t426
-            * (t2278 - t2252 - t2258 - t2265 - t2272
-                - T::lit(0.25) * (t420 * t2276 / t424)) - t2230;
-    let t2281 = t101 * t2280;
-    let t2282 = t133 * y_h;
-    let t2283 = t2282 * t6;
-    let t2284 = t1985 * theta0;
-    let t2285 = t2013 * t6;
-    let t2286 = t2285 * theta0;
-    let t2287 = t634 * y_h;
-    let t2288 = t2010 * a0;
-    let t2289 = t2288 * t6;
-    let t2290 = t2116 * a0;
-    let t2291 = t2290 * t6;
-    let t2292 = t2035 * a0;
-    let t2293 = t2059 * t7 + t2072 * A1s + t2084 * t6 + t2088 * A1s + t2029 * B1s
-        + t2125 * t6 + t2126 * t6 + t2186 * t992 + t2190 * a1_dot + t2195 * A1s
-        + t2198 * b1_dot - t2067 * t7;
-    let t2294 = t1982 * B1s + t1983 * B1s + t2020 * B1s + t2026 * B1s + t2077 * t6 * t96
-        + t987 * t92 - t2046 * B1s - t2047 * B1s - t2070 * t6 * t96 - t982 * t92
-        - t2078 * t6 - t2082 * t6;
-    let t2295 = t2065 * A1s + t2068 * t6 + t2092 * t6 + t2096 * t6 + t2100 * t6 * t96
-        + t1005 * t92 + t2104 * t6 + t2111 * t6 + t2114 * t6 + t2119 * t6 + t2123 * t6
-        + t2030 * B1s;
-    let t2296 = t2295 + t2160 * A1s + t2161 * A1s + t2163 * A1s + t2165 * A1s
-        + t2184 * b1 + t2040 * B1s + t2044 * B1s + t1155 * t89 + t2197 * t96
-        - t2062 * A1s - t2073 * t6;
-    let t2297 = t2296 - t2086 * A1s - t2090 * A1s - t2108 * t6 * t96 - t1009 * t92
-        - t2110 * t6 - t2159 * A1s - t2055 * B1s - t2162 * A1s - t2175 * b1
-        - t2188 * a1_dot - t2192 * a1_dot;
-    let t2298 = t2066 * t6 + t2097 * t89 + t2134 * t7 + t2138 * theta0 + t2174 * theta0
-        + t2178 * theta0 + t2033 * t1023 + t2207 * B1s + t2210 * B1s + t560 * z_h * a0
-        + t2060 * t427 + t114 * t2280 + t2284 * t427;
-    let t2299 = t2298 + t135 * t2280 + t285 * t2280 + t287 * t2280 + t2291 * t427
-        + t214 * t2280 - t2063 * t6 - t2107 * t89 - t2155 * t6 - t2172 * theta0
-        - t2180 * theta0 - t2193 * A1s - t2202 * a0;
-    let t2300 = t2106 * theta0 + t2146 * t89 * A1s + t2008 * b1 * t92 + t2215 * t89
-        + t2144 * a1 * t92 + t2219 * t89 + t286 * t2280 - t2099 * theta0
-        - t2144 * t89 * A1s - t2213 * t89 - t2017 * b1 * t92 - t2217 * t89;
-    let t2301 = t2115 * t6 + t2124 * t6 + t2132 * theta0 + t2140 * theta0 + t2157 * t6
-        + t2167 * B1s + t2169 * t89 + t2045 * b1 * t92 + t2193 * b1 + t115 * t2280
-        + t2287 * t6 * t427 + t635 * t2280 + t637 * t2280;
-    let t2302 = t2301 + t290 * t2280 - t2102 * B1s - t2117 * t6 - t2136 * t6 - t2153 * t6
-        - t2156 * t6 - t2158 * t6 - t1976 * b1 * t92 - t2183 * t89 - t2033 * t992
-        - t2195 * b1 - t2283 * t427;
-    let t2303 = T::lit(0.08333333333333333)
-        * (t315 * t7 * theta0 + t2130 * t6 + t2142 * t7 + t2145 * t7 - t2060 * theta0
-            - t2147 * t7) + T::lit(0.09375) * t2294
+            * (t2269 - t2025 - t2032 - t2066 - t2072 - t2078 - t2082 - t2092 - t2095
+                - t2097) + t2270 + t2272);
+    let t2274 = t454 * y_h;
+    let t2275 = t1110 * (t2273 + t2274 * t6 * t450 * t444);
+    let t2276 = T::lit(0.5) * t2275;
+    let t2277 = t2022 - t2276;
+    let t2278 = T::lit(2.0) * (t2034 + t459 * t2277 - t2023);
+    let t2279 = t2273 + t462 * t2277;
+    let t2280 = t469
+        * (T::lit(0.5) * (t2279 / t464 - t2275) - T::lit(0.25) * (t463 * t2278 / t467));
+    let t2281 = t599
+        * (T::lit(0.75) * (t468 * t2278 / t596) - T::lit(0.25) * (t462 * t2278 / t467)
+            - T::lit(0.5) * (t463 * t2277 / t467 + t459 * t2279 / t467));
+    let t2282 = t2022 + t2281;
+    let t2283 = t2282 - t2280 - t2276;
+    let t2284 = T::lit(2.0) * (t2034 + t471 * t2283 - t2023);
+    let t2285 = t2273 + t462 * t2283;
+    let t2286 = t480
+        * (T::lit(0.5) * (t2285 / t475 - t2275) + t2281 - t2280
+            - T::lit(0.25) * (t474 * t2284 / t478));
+    let t2287 = t607
+        * (T::lit(0.75) * (t479 * t2284 / t604) - T::lit(0.25) * (t462 * t2284 / t478)
+            - T::lit(0.5) * (t474 * t2283 / t478 + t471 * t2285 / t478));
+    let t2288 = t2282 + t2287;
+    let t2289 = t2288 - t2280 - t2286 - t2276;
+    let t2290 = T::lit(2.0) * (t2034 + t482 * t2289 - t2023);
+    let t2291 = t2273 + t462 * t2289;
+    let t2292 = t491
+        * (T::lit(0.5) * (t2291 / t486 - t2275) + t2281 + t2287 - t2280 - t2286
+            - T::lit(0.25) * (t485 * t2290 / t489));
+    let t2293 = t614
+        * (T::lit(0.75) * (t490 * t2290 / t611) - T::lit(0.25) * (t462 * t2290 / t489)
+            - T::lit(0.5) * (t485 * t2289 / t489 + t482 * t2291 / t489));
+    let t2294 = t2288 + t2293;
+    let t2295 = t2294 - t2280 - t2286 - t2292 - t2276;
+    let t2296 = T::lit(2.0) * (t2034 + t493 * t2295 - t2023);
+    let t2297 = t2273 + t462 * t2295;
+    let t2298 = t502
+        * (T::lit(0.5) * (t2297 / t497 - t2275) + t2281 + t2287 + t2293 - t2280 - t2286
+            - t2292 - T::lit(0.25) * (t496 * t2296 / t500));
+    let t2299 = t621
+        * (T::lit(0.75) * (t501 * t2296 / t618) - T::lit(0.25) * (t462 * t2296 / t500)
+            - T::lit(0.5) * (t496 * t2295 / t500 + t493 * t2297 / t500));
+    let t2300 = t2294 + t2299;
+    let t2301 = t2300 - t2280 - t2286 - t2292 - t2298 - t2276;
+    let t2302 = T::lit(2.0) * (t2034 + t504 * t2301 - t2023);
+    let t2303 = t2273 + t462 * t2301;
+    let t2304 = t513
+        * (T::lit(0.5) * (t2303 / t508 - t2275) + t2281 + t2287 + t2293 + t2299 - t2280
+            - t2286 - t2292 - t2298 - T::lit(0.25) * (t507 * t2302 / t511));
+    let t2305 = t628
+        * (T::lit(0.75) * (t512 * t2302 / t625) - T::lit(0.25) * (t462 * t2302 / t511)
+            - T::lit(0.5) * (t507 * t2301 / t511 + t504 * t2303 / t511));
+    let t2306 = t2300 + t2305;
+    let t2307 = t2306 - t2280 - t2286 - t2292 - t2298 - t2304 - t2276;
+    let t2308 = T::lit(2.0) * (t2034 + t515 * t2307 - t2023);
+    let t2309 = t2273 + t462 * t2307;
+    let t2310 = T::lit(0.5) * (t2309 / t519 - t2275) + t2281 + t2287 + t2293 + t2299
+        + t2305 - t2280 - t2286 - t2292 - t2298 - t2304;
+    let t2311 = t524 * (t2310 - T::lit(0.25) * (t518 * t2308 / t522));
+    let t2312 = t635
+        * (T::lit(0.75) * (t523 * t2308 / t632) - T::lit(0.25) * (t462 * t2308 / t522)
+            - T::lit(0.5) * (t518 * t2307 / t522 + t515 * t2309 / t522));
+    let t2313 = t2306 + t2312;
+    let t2314 = t2313 - t2280 - t2286 - t2292 - t2298 - t2304 - t2311 - t2276;
+    let t2315 = T::lit(2.0) * (t2034 + t526 * t2314 - t2023);
+    let t2316 = t2273 + t462 * t2314;
+    let t2317 = T::lit(0.5) * (t2316 / t530 - t2275) + t2281 + t2287 + t2293 + t2299
+        + t2305 + t2312 - t2280 - t2286 - t2292 - t2298;
+    let t2318 = t535 * (t2317 - t2304 - t2311 - T::lit(0.25) * (t529 * t2315 / t533));
+    let t2319 = t642
+        * (T::lit(0.75) * (t534 * t2315 / t639) - T::lit(0.25) * (t462 * t2315 / t533)
+            - T::lit(0.5) * (t529 * t2314 / t533 + t526 * t2316 / t533));
+    let t2320 = t2313 + t2319;
+    let t2321 = t2320 - t2280 - t2286 - t2292 - t2298 - t2304 - t2311 - t2318 - t2276;
+    let t2322 = T::lit(2.0) * (t2034 + t537 * t2321 - t2023);
+    let t2323 = t2273 + t462 * t2321;
+    let t2324 = T::lit(0.5) * (t2323 / t541 - t2275) + t2281 + t2287 + t2293 + t2299
+        + t2305 + t2312 + t2319 - t2280 - t2286 - t2292;
+    let t2325 = t2320
+        + t649
+            * (T::lit(0.75) * (t545 * t2322 / t647)
+                - T::lit(0.25) * (t462 * t2322 / t544)
+                - T::lit(0.5) * (t540 * t2321 / t544 + t537 * t2323 / t544)) - t2280
+        - t2286 - t2292 - t2298 - t2304 - t2311;
+    let t2326 = t2325 - t2318
+        - t546
+            * (t2324 - t2298 - t2304 - t2311 - t2318
+                - T::lit(0.25) * (t540 * t2322 / t544)) - t2276;
+    let t2327 = t199 * t2326;
+    let t2328 = t229 * t6;
+    let t2329 = t252 * y_h;
+    let t2330 = t2329 * t7;
+    let t2331 = t2030 * theta0;
+    let t2332 = t2331 * t7;
+    let t2333 = t2057 * theta0;
+    let t2334 = t2333 * t7;
+    let t2335 = t655 * y_h;
+    let t2336 = t2054 * a0;
+    let t2337 = t2336 * t7;
+    let t2338 = t2164 * a0;
+    let t2339 = t2338 * t7;
+    let t2340 = t2075 * a0;
+    let t2341 = t2079 * a0;
+    let t2342 = t2100 * t6 + t2121 * t7 + t2134 * t7 + t2137 * t7 + t2156 * t7
+        + t2173 * t7 + t2174 * t7 + t2233 * t1027 + t2237 * a1_dot + t2240 * a1
+        + t2242 * b1_dot - t2111 * t6 - t2125 * t7;
+    let t2343 = t1001 * t218 + t2102 * t7 * t215 + t2112 * t7 + t2115 * t7 + t1022 * t218
+        + t2127 * t7 * t215 - t1007 * t218 - t2106 * t7 * t215 - t1017 * t218
+        - t2119 * t7 * t215 - t2128 * t7 - t2132 * t7;
+    let t2344 = t2108 * t7 + t2117 * t7 + t2140 * t7 + t2144 * t7 + t1041 * t218
+        + t2147 * t7 * t215 + t2150 * t7 + t2159 * t7 + t2162 * t7 + t2167 * t7
+        + t2171 * t7 + t2210 * q_2 + t2211 * t215;
+    let t2345 = t2344 + t1269 * t209 + t2211 * b1_dot + t2213 * b1_dot + t2231 * b1
+        + t2210 * a1_dot + t2212 * a1_dot + t1294 * t209 + t2241 * t215 - t2104 * t7
+        - t2123 * t7 - t2135 * t7 - t2138 * t7;
+    let t2346 = t2345 - t1046 * t218 - t2155 * t7 * t215 - t2158 * t7 - t1267 * t209
+        - t2212 * q_2 - t2213 * t215 - t2222 * b1 - t2235 * a1_dot - t2238 * a1_dot
+        - t2239 * t215 - t1298 * t209 - t2239 * b1_dot;
+    let t2347 = t2109 * t7 + t2145 * t209 + t2182 * t6 + t2186 * t7 + t2027 * b1 * t218
+        + t2225 * t209 + t2077 * t1061 + t2251 * a0 * t218 + t2254 * t209
+        + t581 * z_h * a0 + t2328 * t547 + t231 * t2326 + t2332 * t547;
+    let t2348 = t2347 + t255 * t2326 + t401 * t2326 + t403 * t2326 + t2339 * t547
+        + t334 * t2326 - t2105 * t7 - t2154 * t209 - t2206 * t7 - t2220 * t209
+        - t2040 * b1 * t218 - t2076 * a1 - t2246 * a0;
+    let t2349 = t2151 * t209 + t2195 * t209 + t2052 * b1 * t218 + t2259 * t209
+        + t2197 * a1 * t218 + t2265 * t209 + t402 * t2326 - t2146 * t209 - t2192 * t209
+        - t2257 * t209 - t2061 * b1 * t218 - t2262 * t209;
+    let t2350 = t2163 * t7 + t2172 * t7 + t2180 * t7 + t2187 * t7 + t2208 * t7
+        + t2216 * b1 + t2218 * t209 + t2088 * b1 * t218 + t2075 * a1 * b1 + t232 * t2326
+        + t2335 * t7 * t547 + t656 * t2326 + t658 * t2326;
+    let t2351 = t2350 + t406 * t2326 - t2148 * t7 - t2165 * t7 - t2184 * t7 - t2204 * t7
+        - t2207 * t7 - t2209 * t7 - t2024 * b1 * t218 - t2229 * t209 - t2077 * t1027
+        - t2079 * a1 * b1 - t2330 * t547;
+    let t2352 = T::lit(0.08333333333333333)
+        * (t2110 * t6 + t2178 * t7 + t2189 * t6 + t2193 * t6 - t2101 * t6 - t2196 * t6)
+        + T::lit(0.09375) * t2343
         + T::lit(0.1875)
-            * (t2081 * t6 + t2015 * B1s + t2057 * t992 + t2057 * t1023 - t2023 * B1s
-                - t2038 * B1s - t2196 * A1s)
-        + T::lit(0.5) * (t2300 - t2146 * a1 * t92 - t289 * t2280)
-        + T::lit(0.125) * (t2302 - t134 * t2280 - t633 * t2280 - t166 * t2280)
-        + T::lit(0.16666666666666666) * (t2128 * t7);
-    let t2304 = t2303 + T::lit(0.041666666666666664) * (t2143 * t6) + t2149 * t89
-        + t2150 * t89 + T::lit(0.4375) * (t2185 * b1_dot)
-        + T::lit(0.3125) * (t2200 * a1_dot)
+            * (t2131 * t7 + t2153 * t7 + t2098 * t1027 + t2098 * t1061 - t2114 * t7
+                - t2227 * b1 - t2097 * a1)
+        + T::lit(0.5) * (t2349 - t2199 * a1 * t218 - t405 * t2326)
+        + T::lit(0.125) * (t2351 - t253 * t2326 - t654 * t2326 - t286 * t2326)
+        + T::lit(0.16666666666666666) * (t2176 * t6)
+        + T::lit(0.041666666666666664) * (t2190 * t7);
+    let t2353 = t2352 + t2200 * t209 + t2201 * t209 + T::lit(0.4375) * (t2232 * b1_dot)
+        + T::lit(0.3125) * (t2244 * a1_dot)
         + T::lit(0.75)
-            * (t2221 * a0_dot + t2203 * t427 + t300 * t2280 - t297 * t2280
-                - t2292 * t427)
+            * (t2267 * a0_dot + t2340 * t547 + t419 * t2326 - t416 * t2326
+                - t2341 * t547)
         - T::lit(0.0625)
-            * (t2293 - t2075 * A1s - t2083 * t6 - t2094 * t6 - t2113 * t6 - t2121 * t6
-                - t2164 * A1s - t2036 * B1s - t2042 * B1s - t2186 * t1023);
-    let t2305 = t2304
-        - T::lit(0.03125)
-            * (t2297 - t2194 * t96 - t1157 * t89 - t2194 * b1_dot - t2197 * b1_dot)
+            * (t2342 - t2133 * t7 - t2142 * t7 - t2161 * t7 - t2169 * t7 - t2214 * b1_dot
+                - t2223 * b1 - t2234 * a1_dot - t2233 * t1061)
+        - T::lit(0.03125) * (t2346 - t2241 * b1_dot)
         - T::lit(0.25)
-            * (t2299 - t2206 * B1s - t2211 * B1s - t2286 * t427 - t109 * t2280
-                - t181 * t7 * t427 - t632 * t2280 - t2289 * t427 - t198 * t2280)
-        - t2148 * t89;
-    let t2306 = t2305 - t2151 * t89
+            * (t2348 - t2250 * t209 - t2255 * a0 * t218 - t2334 * t547 - t228 * t2326
+                - t301 * t6 * t547 - t653 * t2326 - t2337 * t547 - t318 * t2326);
+    let t2354 = t2353 - t2198 * t209 - t2202 * t209
         - T::lit(0.21875)
-            * (t2166 * t96 + t1143 * t89 + t2166 * b1_dot + t2181 * b1_dot - t1139 * t89
-                - t2181 * t96)
-        - T::lit(0.15625) * (t2030 * a1 + t2199 * a1_dot + t2201 * a1_dot - t2055 * a1)
+            * (t2215 * t215 + t1277 * t209 + t2215 * b1_dot + t2226 * b1_dot
+                - t1273 * t209 - t2226 * t215)
+        - T::lit(0.15625) * (t2074 * a1 + t2243 * a1_dot + t2245 * a1_dot - t2096 * a1)
         - T::lit(0.375)
-            * (t2037 * a0 * theta0 + t2220 * a0_dot + t2043 * a0 * a0_dot + t2033 * t1042
-                - t2203 * theta0 - t2057 * t1042 - t288 * t2280);
-    let t2307 = T::lit(0.25)
-        * (t2223 + t2281 - t1977 - t1986 - t2023 - t2029 - t2034 - t2038 - t2051 - t2054
-            - t2056 - t257 * t2280) + t2224;
-    let t2308 = t2307 + t2226;
-    let t2309 = t649 * t2308 - t647 * t2306;
-    let t2310 = w * m;
-    let t2311 = t1984 * b1;
-    let t2312 = t2171 * t92;
-    let t2313 = t2103 * b1;
-    let t2314 = t2177 * t92;
-    let t2315 = t2109 * b1;
-    let t2316 = t2091 * b1_dot;
-    let t2317 = t2093 * b1_dot;
-    let t2318 = t2095 * b1_dot;
-    let t2319 = t2010 * t992;
-    let t2320 = t2116 * t992;
-    let t2321 = t2052 * t992;
-    let t2322 = t2070 * a1_dot;
-    let t2323 = t2080 * a1_dot;
-    let t2324 = t2077 * a1_dot;
-    let t2325 = t2061 * a1;
-    let t2326 = t2064 * a1;
-    let t2327 = t2118 * b1_dot;
-    let t2328 = t2120 * b1_dot;
-    let t2329 = t2122 * b1_dot;
-    let t2330 = t2101 * b1;
-    let t2331 = t2014 * b1;
-    let t2332 = t2100 * a1_dot;
-    let t2333 = t2112 * a1_dot;
-    let t2334 = t2108 * a1_dot;
-    let t2335 = t2010 * t1023;
-    let t2336 = t2116 * t1023;
-    let t2337 = t2052 * t1023;
-    let t2338 = t113 * a0;
-    let t2339 = t2282 * a0;
-    let t2340 = t1984 * a0;
-    let t2341 = t2340 * t6;
-    let t2342 = t2027 * a0;
-    let t2343 = t315 * a0;
-    let t2344 = t560 * y_h * a0;
-    let t2345 = t1981 * a0;
-    let t2346 = t2345 * a0_dot;
-    let t2347 = t2021 * a0;
-    let t2348 = t2347 * a0_dot;
-    let t2349 = t2024 * a0 * a0_dot;
-    let t2350 = t2010 * t1042;
-    let t2351 = t2052 * t1042;
-    let t2352 = t1989 * a1;
-    let t2353 = t1990 * a1;
-    let t2354 = t2353 * t6;
-    let t2355 = t2354 * t89;
-    let t2356 = t2098 * t92;
-    let t2357 = t1997 * a1;
-    let t2358 = t2357 * t6;
-    let t2359 = t2358 * t89;
-    let t2360 = t2105 * t92;
-    let t2361 = t2050 * a1;
-    let t2362 = t2186 * a1;
-    let t2363 = t1027 * z_h;
-    let t2364 = t2039 * a0_dot;
-    let t2365 = t1030 * z_h;
-    let t2366 = t2041 * a0_dot;
-    let t2367 = t2043 * a0_dot;
-    let t2368 = t2204 * b1;
-    let t2369 = t2208 * b1;
-    let t2370 = t2002 * a1;
-    let t2371 = t2005 * a1;
-    let t2372 = t2187 * a0;
-    let t2373 = t2189 * a0;
-    let t2374 = t2013 * a0;
-    let t2375 = t2374 * t6;
-    let t2376 = t2031 * theta0;
-    let t2377 = t2035 * theta0;
-    let t2378 = t2033 * a0;
-    let t2379 = t2186 * a0;
-    let t2380 = t2065 * B1s + t2046 * A1s + t2047 * A1s + t2313 * t6 + t2322 * t6
-        + t2324 * t6 + t2118 * t6 * t96 + t1155 * t92 + t2327 * t6 + t2329 * t6
-        + t2160 * B1s + t2161 * B1s;
-    let t2381 = t2380 + t2163 * B1s + t2165 * B1s + t2030 * b1 + t982 * t89 + t2192 * t96
-        + t2166 * a1_dot + t2181 * a1_dot + t2199 * t96 + t1009 * t89 + t2199 * b1_dot
-        + t2201 * b1_dot;
-    let t2382 = t2381 - t2062 * B1s - t1982 * A1s - t1983 * A1s - t2020 * A1s
-        - t2026 * A1s - t2315 * t6 - t2086 * B1s - t2090 * B1s - t2122 * t6 * t96
-        - t1157 * t92 - t2159 * B1s;
-    let t2383 = t2320 * t6 + t2323 * t6 + t2015 * A1s + t2328 * t6 + t2164 * B1s
-        + t2035 * t992 + t2037 * t992 + t2185 * a1_dot + t2196 * B1s + t2200 * b1_dot
-        + t2037 * t1023 - t2023 * A1s - t2072 * B1s;
-    let t2384 = t2169 * t92 + t2319 * t6 + t2344 * t6 + t977 * z_h + t2355 * theta0
-        + t2360 * theta0 + t2206 * A1s + t2211 * A1s + t2373 * a0_dot + t112 * t2280
-        + t259 * t2280 + t261 * t2280 + t265 * t2280;
-    let t2385 = t2384 + t2377 * t427 + t2378 * t427 + t283 * t2280 - t2311 * t6 * B1s
-        - t2183 * t92 - t2339 * t6 - t979 * z_h - t2356 * theta0 - t2359 * theta0
-        - t2366 * theta0 - t2207 * A1s - t2210 * A1s;
-    let t2386 = t2314 * theta0 + t2209 * t92 * B1s + t2148 * t92 + t2369 * t6 * t89
-        + t2370 * t6 * t89 + t2151 * t92 + t256 * t2280 + t260 * t2280 - t2312 * theta0
-        - t2205 * t92 * B1s - t2368 * t6 * t89 - t2149 * t92;
-    let t2387 = t2330 * t6 + t2335 * t6 + t2167 * A1s + t2031 * t992 + t2352 * t6 * t89
-        + t2107 * t92 + t2362 * b1 + t2364 * theta0 + t2367 * theta0 + t2031 * t1042
-        + t657 * t2280 + t258 * t2280 + t167 * t2280;
-    let t2388 = t2387 + t264 * t2280 + t634 * z_h * t427 - t2102 * A1s - t2331 * t6
-        - t2097 * t92 - t2361 * t6 * t89 - t2034 * b1 - t2365 * a0_dot - t2372 * a0_dot
-        - t2191 * a0 * a0_dot - t2037 * t1042;
-    let t2389 = T::lit(0.03125)
-        * (t2382 - t2162 * B1s - t2188 * t96 - t2055 * b1 - t987 * t89 - t2188 * b1_dot
-            - t2192 * b1_dot - t1005 * t89 - t2201 * t96)
+            * (t2081 * theta0 * a0 + t2266 * a0_dot + t2086 * a0 * a0_dot + t2077 * t1083
+                - t2247 * a0 - t2098 * t1083 - t404 * t2326);
+    let t2355 = T::lit(0.25)
+        * (t2269 + t2327 - t2025 - t2032 - t2066 - t2072 - t2078 - t2082 - t2092 - t2095
+            - t2097 - t377 * t2326) + t2270;
+    let t2356 = t2355 + t2272;
+    let t2357 = t670 * t2356 - t668 * t2354;
+    let t2358 = t72 * z_t;
+    let t2359 = t1612 * z_t * t79 * t1181 * t83;
+    let t2360 = T::lit(0.0625) * t2359;
+    let t2361 = t2358 - t2360;
+    let t2362 = T::lit(0.03125) * t2359;
+    let t2363 = T::lit(0.5) * t2358 - t2362;
+    let t2364 = t95 * (T::lit(0.25) * (t88 * t2363 / t87 - t94 * t2361 / t92) - t2360);
+    let t2365 = t1192
+        * (T::lit(0.75) * (t1618 * t2361 / t1190) - T::lit(0.125) * (t93 * t2361 / t92)
+            - T::lit(0.25) * (t89 * t2361 / t92 + t93 * t2363 / t92));
+    let t2366 = t2358 + t2365;
+    let t2367 = t2366 - t2364;
+    let t2368 = t2367 - t2360;
+    let t2369 = T::lit(0.5) * t2367 - t2362;
+    let t2370 = t108
+        * (t2365 + T::lit(0.25) * (t88 * t2369 / t101 - t107 * t2368 / t105) - t2360
+            - t2364);
+    let t2371 = t1200
+        * (T::lit(0.75) * (t1625 * t2368 / t1198) - T::lit(0.125) * (t106 * t2368 / t105)
+            - T::lit(0.25) * (t102 * t2368 / t105 + t106 * t2369 / t105));
+    let t2372 = t2366 + t2371;
+    let t2373 = t2372 - t2364 - t2370;
+    let t2374 = t2373 - t2360;
+    let t2375 = T::lit(0.5) * t2373 - t2362;
+    let t2376 = t2365 + t2371;
+    let t2377 = t121
+        * (t2376 + T::lit(0.25) * (t88 * t2375 / t114 - t120 * t2374 / t118) - t2360
+            - t2364 - t2370);
+    let t2378 = t1209
+        * (T::lit(0.75) * (t1633 * t2374 / t1207) - T::lit(0.125) * (t119 * t2374 / t118)
+            - T::lit(0.25) * (t115 * t2374 / t118 + t119 * t2375 / t118));
+    let t2379 = t2372 + t2378;
+    let t2380 = t2379 - t2364 - t2370 - t2377;
+    let t2381 = t2380 - t2360;
+    let t2382 = T::lit(0.5) * t2380 - t2362;
+    let t2383 = t2376 + t2378;
+    let t2384 = t134
+        * (t2383 + T::lit(0.25) * (t88 * t2382 / t127 - t133 * t2381 / t131) - t2360
+            - t2364 - t2370 - t2377);
+    let t2385 = t1218
+        * (T::lit(0.75) * (t1641 * t2381 / t1216) - T::lit(0.125) * (t132 * t2381 / t131)
+            - T::lit(0.25) * (t128 * t2381 / t131 + t132 * t2382 / t131));
+    let t2386 = t2379 + t2385;
+    let t2387 = t2386 - t2364 - t2370 - t2377 - t2384;
+    let t2388 = t2387 - t2360;
+    let t2389 = T::lit(0.5) * t2387 - t2362;
+    let t2390 = t2383 + t2385;
+    let t2391 = t147
+        * (t2390 + T::lit(0.25) * (t88 * t2389 / t140 - t146 * t2388 / t144) - t2360
+            - t2364 - t2370 - t2377 - t2384);
+    let t2392 = t1227
+        * (T::lit(0.75) * (t1649 * t2388 / t1225) - T::lit(0.125) * (t145 * t2388 / t144)
+            - T::lit(0.25) * (t141 * t2388 / t144 + t145 * t2389 / t144));
+    let t2393 = t2386 + t2392;
+    let t2394 = t2393 - t2364 - t2370 - t2377 - t2384 - t2391;
+    let t2395 = t2394 - t2360;
+    let t2396 = T::lit(0.5) * t2394 - t2362;
+    let t2397 = t2390 + t2392;
+    let t2398 = t160
+        * (t2397 + T::lit(0.25) * (t88 * t2396 / t153 - t159 * t2395 / t157) - t2360
+            - t2364 - t2370 - t2377 - t2384 - t2391);
+    let t2399 = t1236
+        * (T::lit(0.75) * (t1657 * t2395 / t1234) - T::lit(0.125) * (t158 * t2395 / t157)
+            - T::lit(0.25) * (t154 * t2395 / t157 + t158 * t2396 / t157));
+    let t2400 = t2393 + t2399;
+    let t2401 = t2400 - t2364 - t2370 - t2377 - t2384 - t2391 - t2398;
+    let t2402 = t2401 - t2360;
+    let t2403 = T::lit(0.5) * t2401 - t2362;
+    let t2404 = t2397 + t2399;
+    let t2405 = t173
+        * (t2404 + T::lit(0.25) * (t88 * t2403 / t166 - t172 * t2402 / t170) - t2360
+            - t2364 - t2370 - t2377 - t2384 - t2391 - t2398);
+    let t2406 = t1245
+        * (T::lit(0.75) * (t1665 * t2402 / t1243) - T::lit(0.125) * (t171 * t2402 / t170)
+            - T::lit(0.25) * (t167 * t2402 / t170 + t171 * t2403 / t170));
+    let t2407 = t2400 + t2406;
+    let t2408 = t2407 - t2364 - t2370 - t2377 - t2384 - t2391 - t2398 - t2405;
+    let t2409 = t2408 - t2360;
+    let t2410 = T::lit(0.5) * t2408 - t2362;
+    let t2411 = t2404 + t2406 + T::lit(0.25) * (t88 * t2410 / t178 - t183 * t2409 / t181)
+        - t2360 - t2364 - t2370 - t2377 - t2384 - t2391 - t2398 - t2405;
+    let t2412 = t2407
+        + t1255
+            * (T::lit(0.75) * (t1671 * t2409 / t1253)
+                - T::lit(0.125) * (t182 * t2409 / t181)
+                - T::lit(0.25) * (t179 * t2409 / t181 + t182 * t2410 / t181)) - t2364
+        - t2370 - t2377 - t2384 - t2391 - t2398;
+    let t2413 = T::lit(0.5) * (t2412 - t2405 - t1254 * t2411) - t2362;
+    let t2414 = m * w;
+    let t2415 = t2102 * q_2;
+    let t2416 = t2106 * q_2;
+    let t2417 = t2103 * b1_dot;
+    let t2418 = t2136 * b1_dot;
+    let t2419 = t2107 * b1_dot;
+    let t2420 = t2031 * b1;
+    let t2421 = t2149 * b1;
+    let t2422 = t2152 * b1;
+    let t2423 = t2089 * b1;
+    let t2424 = t2157 * b1;
+    let t2425 = t2139 * b1_dot;
+    let t2426 = t2141 * b1_dot;
+    let t2427 = t2143 * b1_dot;
+    let t2428 = t2054 * t1027;
+    let t2429 = t2164 * t1027;
+    let t2430 = t2093 * t1027;
+    let t2431 = t2102 * a1_dot;
+    let t2432 = t2113 * a1_dot;
+    let t2433 = t2106 * a1_dot;
+    let t2434 = t2119 * a1_dot;
+    let t2435 = t2130 * a1_dot;
+    let t2436 = t2127 * a1_dot;
+    let t2437 = t2116 * a1;
+    let t2438 = t2030 * A1s;
+    let t2439 = t2438 * a1;
+    let t2440 = t2120 * a1;
+    let t2441 = t2122 * a1;
+    let t2442 = t2124 * a1;
+    let t2443 = t2166 * b1_dot;
+    let t2444 = t2168 * b1_dot;
+    let t2445 = t2170 * b1_dot;
+    let t2446 = t2030 * a1;
+    let t2447 = t2446 * b1;
+    let t2448 = t2058 * b1;
+    let t2449 = t2147 * a1_dot;
+    let t2450 = t2160 * a1_dot;
+    let t2451 = t2155 * a1_dot;
+    let t2452 = t2054 * t1061;
+    let t2453 = t2164 * t1061;
+    let t2454 = t2093 * t1061;
+    let t2455 = t229 * a0;
+    let t2456 = t2329 * a0;
+    let t2457 = t2331 * a0;
+    let t2458 = t2070 * theta0 * a0;
+    let t2459 = t434 * a0;
+    let t2460 = t581 * y_h * a0;
+    let t2461 = t2029 * a0;
+    let t2462 = t2461 * a0_dot;
+    let t2463 = t2064 * a0;
+    let t2464 = t2463 * a0_dot;
+    let t2465 = t2067 * a0 * a0_dot;
+    let t2466 = t2054 * t1083;
+    let t2467 = t2093 * t1083;
+    let t2468 = t2035 * a1;
+    let t2469 = t2037 * a1;
+    let t2470 = t2043 * a1;
+    let t2471 = t2091 * a1;
+    let t2472 = t2233 * a1;
+    let t2473 = t1065 * z_h;
+    let t2474 = t2073 * theta0;
+    let t2475 = t1069 * z_h;
+    let t2476 = t2084 * theta0;
+    let t2477 = t2036 * A1s;
+    let t2478 = t2477 * a0;
+    let t2479 = t2042 * A1s;
+    let t2480 = t2479 * a0;
+    let t2481 = t2260 * b1;
+    let t2482 = t2263 * b1;
+    let t2483 = t2046 * a1;
+    let t2484 = t2049 * a1;
+    let t2485 = t2221 * a0;
+    let t2486 = t2236 * a0;
+    let t2487 = t2030 * a0;
+    let t2488 = t2487 * t7;
+    let t2489 = t2057 * a0;
+    let t2490 = t2489 * t7;
+    let t2491 = t2079 * theta0;
+    let t2492 = t2077 * a0;
+    let t2493 = t2233 * a0;
+    let t2494 = t2416 * t7 + t1269 * t218 + t2107 * t7 * t215 + t2421 * t7 + t2434 * t7
+        + t2436 * t7 + t1294 * t218 + t2166 * t7 * t215 + t2443 * t7 + t2445 * t7
+        + t2210 * t215 + t1007 * t209 + t2210 * b1_dot;
+    let t2495 = t2494 + t2212 * b1_dot + t2074 * b1 + t1017 * t209 + t2238 * t215
+        + t2215 * a1_dot + t2226 * a1_dot + t2243 * t215 + t1046 * t209 + t2243 * b1_dot
+        + t2245 * b1_dot - t2415 * t7;
+    let t2496 = t2495 - t1267 * t218 - t2103 * t7 * t215 - t2417 * t7 - t2419 * t7
+        - t2424 * t7 - t2431 * t7 - t2433 * t7 - t1298 * t218 - t2170 * t7 * t215
+        - t1001 * t209 - t2212 * t215 - t2235 * t215;
+    let t2497 = t2429 * t7 + t2435 * t7 + t2440 * t7 + t2444 * t7 + t2234 * b1_dot
+        + t2079 * t1027 + t2081 * t1027 + t2232 * a1_dot + t2227 * a1 + t2244 * b1_dot
+        + t2081 * t1061 - t2418 * t7 - t2422 * t7;
+    let t2498 = t2218 * t218 + t2428 * t7 + t2460 * t7 + t1005 * z_h + t2469 * t7 * t209
+        + t2151 * t218 + t2478 * t7 * t209 + t2195 * t218 + t2486 * a0_dot + t230 * t2326
+        + t379 * t2326 + t381 * t2326 + t384 * t2326;
+    let t2499 = t2498 + t2491 * t547 + t2492 * t547 + t399 * t2326 - t2420 * t7
+        - t2229 * t218 - t2456 * t7 - t1010 * z_h - t2146 * t218 - t2470 * t7 * t209
+        - t2476 * a0_dot - t2192 * t218 - t2480 * t7 * t209;
+    let t2500 = t2225 * t218 + t2254 * t218 + t2198 * t218 + t2482 * t7 * t209
+        + t2483 * t7 * t209 + t2202 * t218 + t376 * t2326 + t380 * t2326 - t2220 * t218
+        - t2250 * t218 - t2481 * t7 * t209 - t2200 * t218 - t2201 * t218;
+    let t2501 = t2447 * t7 + t2452 * t7 + t2076 * b1 + t2075 * t1027 + t2468 * t7 * t209
+        + t2154 * t218 + t2472 * b1 + t2474 * a0_dot + t2086 * theta0 * a0_dot
+        + t2075 * t1083 + t678 * t2326 + t378 * t2326 + t287 * t2326;
+    let t2502 = t2501 + t383 * t2326 + t655 * z_h * t547 - t2439 * t7 - t2448 * t7
+        - t2145 * t218 - t2471 * t7 * t209 - t2078 * b1 - t2475 * a0_dot - t2485 * a0_dot
+        - t2230 * a0 * a0_dot - t2081 * t1083;
+    let t2503 = T::lit(0.03125)
+        * (t2496 - t2096 * b1 - t1022 * t209 - t2235 * b1_dot - t2238 * b1_dot
+            - t1041 * t209 - t2245 * t215)
         + T::lit(0.15625)
-            * (t2091 * t6 * t96 + t1139 * t92 + t2316 * t6 + t2318 * t6
-                - t2095 * t6 * t96 - t1143 * t92)
+            * (t1273 * t218 + t2139 * t7 * t215 + t2425 * t7 + t2427 * t7 - t1277 * t218
+                - t2143 * t7 * t215)
         + T::lit(0.25)
-            * (t2385 - t656 * t2280 - t2376 * t427 - t269 * t2280 - t279 * t2280
-                - t2379 * t427);
-    let t2390 = t2389
-        + T::lit(0.21875) * (t2325 * t6 + t2332 * t6 + t2334 * t6 - t2326 * t6)
+            * (t2499 - t677 * t2326 - t2247 * t547 - t387 * t2326 - t395 * t2326
+                - t2493 * t547)
+        + T::lit(0.21875) * (t2437 * t7 + t2449 * t7 + t2451 * t7 - t2441 * t7)
         + T::lit(0.125)
-            * (t2388 - t116 * t2280 - t658 * t2280 - t2202 * t427 - t659 * t2280)
-        + T::lit(0.08333333333333333) * (t2343 * t7 + t2363 * a0_dot - t2338 * t7)
+            * (t2502 - t233 * t2326 - t679 * t2326 - t2246 * t547 - t680 * t2326);
+    let t2504 = t2503
+        + T::lit(0.08333333333333333) * (t2459 * t6 + t2473 * a0_dot - t2455 * t6)
         + T::lit(0.375)
-            * (t2342 * t6 * theta0 + t2346 * t6 + t2349 * t6 + t2350 * t6 + t255 * t2280
-                - t2341 * theta0 - t2351 * t6) + t2215 * t92 + t2219 * t92
+            * (t2458 * t7 + t2462 * t7 + t2465 * t7 + t2466 * t7 + t375 * t2326
+                - t2457 * t7 - t2467 * t7) + t2259 * t218 + t2265 * t218
         + T::lit(0.09375)
-            * (t2030 * A1s + t2040 * A1s + t2044 * A1s + t2184 * a1 - t2055 * A1s
-                - t2175 * a1 - t2194 * a1_dot - t2197 * a1_dot);
-    let t2391 = t2390 + T::lit(0.041666666666666664) * (t1034 * z_h * a0_dot)
+            * (t2211 * q_2 + t2211 * a1_dot + t2213 * a1_dot + t2231 * a1 - t2213 * q_2
+                - t2222 * a1 - t2239 * a1_dot - t2241 * a1_dot)
+        + T::lit(0.041666666666666664) * (t1075 * z_h * a0_dot);
+    let t2505 = t2504
         - T::lit(0.0625)
-            * (t2383 - t2088 * B1s - t2336 * t6 - t2038 * A1s - t2190 * b1_dot
-                - t2195 * B1s - t2035 * t1023)
-        - T::lit(0.5) * (t2386 - t2150 * t92 - t2371 * t6 * t89)
+            * (t2497 - t2432 * t7 - t2453 * t7 - t2097 * b1 - t2237 * b1_dot - t2223 * a1
+                - t2079 * t1061) - T::lit(0.5) * (t2500 - t2484 * t7 * t209)
         - T::lit(0.1875)
-            * (t2321 * t6 + t2337 * t6 + t2036 * A1s + t2042 * A1s - t2075 * B1s
-                - t2029 * A1s - t2198 * a1_dot) - T::lit(0.3125) * (t2317 * t6);
-    let t2392 = t2391 - T::lit(0.4375) * (t2333 * t6) - t2213 * t92 - t2217 * t92
+            * (t2430 * t7 + t2454 * t7 + t2240 * b1 + t2214 * a1_dot - t2423 * t7
+                - t2442 * t7 - t2242 * a1_dot) - T::lit(0.3125) * (t2426 * t7)
+        - T::lit(0.4375) * (t2450 * t7);
+    let t2506 = t2505 - t2257 * t218 - t2262 * t218
         - T::lit(0.75)
-            * (t2348 * t6 + t2341 * t427 + t192 * t2280 - t2375 * t427 - t206 * t2280);
-    let t2393 = t444 * z_t;
-    let t2394 = t448 * z_t * t450 * t1201 * t452;
-    let t2395 = T::lit(0.125) * t2394;
-    let t2396 = t2393 - t2395;
-    let t2397 = t462
-        * (T::lit(0.125) * (t447 * t2396 / t457 - t2394)
-            - T::lit(0.5) * (t461 * t2396 / t460));
-    let t2398 = t1211
-        * (T::lit(1.5) * (t1581 * t2396 / t1209) - T::lit(0.25) * (t455 * t2396 / t460)
-            - T::lit(0.5) * (t456 * t2396 / t460));
-    let t2399 = t2393 + t2398;
-    let t2400 = t2399 - t2397 - t2395;
-    let t2401 = t473
-        * (T::lit(0.125) * (t447 * t2400 / t468 - t2394) + t2398 - t2397
-            - T::lit(0.5) * (t472 * t2400 / t471));
-    let t2402 = t1219
-        * (T::lit(1.5) * (t1585 * t2400 / t1217) - T::lit(0.25) * (t466 * t2400 / t471)
-            - T::lit(0.5) * (t467 * t2400 / t471));
-    let t2403 = t2399 + t2402;
-    let t2404 = t2403 - t2397 - t2401 - t2395;
-    let t2405 = t484
-        * (T::lit(0.125) * (t447 * t2404 / t479 - t2394) + t2398 + t2402 - t2397 - t2401
-            - T::lit(0.5) * (t483 * t2404 / t482));
-    let t2406 = t1226
-        * (T::lit(1.5) * (t1590 * t2404 / t1224) - T::lit(0.25) * (t477 * t2404 / t482)
-            - T::lit(0.5) * (t478 * t2404 / t482));
-    let t2407 = t2403 + t2406;
-    let t2408 = t2407 - t2397 - t2401 - t2405 - t2395;
-    let t2409 = t495
-        * (T::lit(0.125) * (t447 * t2408 / t490 - t2394) + t2398 + t2402 + t2406 - t2397
-            - t2401 - t2405 - T::lit(0.5) * (t494 * t2408 / t493));
-    let t2410 = t1233
-        * (T::lit(1.5) * (t1595 * t2408 / t1231) - T::lit(0.25) * (t488 * t2408 / t493)
-            - T::lit(0.5) * (t489 * t2408 / t493));
-    let t2411 = t2407 + t2410;
-    let t2412 = t2411 - t2397 - t2401 - t2405 - t2409 - t2395;
-    let t2413 = T::lit(0.125) * (t447 * t2412 / t501 - t2394) + t2398 + t2402 + t2406
-        + t2410 - t2397 - t2401 - t2405 - t2409 - T::lit(0.5) * (t505 * t2412 / t504);
-    let t2414 = t506 * t2413;
-    let t2415 = t1240
-        * (T::lit(1.5) * (t1601 * t2412 / t1238) - T::lit(0.25) * (t499 * t2412 / t504)
-            - T::lit(0.5) * (t500 * t2412 / t504));
-    let t2416 = t2411 + t2415;
-    let t2417 = t2416 - t2397 - t2401 - t2405 - t2409 - t2414 - t2395;
-    let t2418 = T::lit(0.125) * (t447 * t2417 / t512 - t2394) + t2398 + t2402 + t2406
-        + t2410 + t2415 - t2397 - t2401 - t2405 - t2409;
-    let t2419 = t517 * (t2418 - t2414 - T::lit(0.5) * (t516 * t2417 / t515));
-    let t2420 = t1247
-        * (T::lit(1.5) * (t1607 * t2417 / t1245) - T::lit(0.25) * (t510 * t2417 / t515)
-            - T::lit(0.5) * (t511 * t2417 / t515));
-    let t2421 = t2416 + t2420;
-    let t2422 = t2421 - t2397 - t2401 - t2405 - t2409 - t2414 - t2419 - t2395;
-    let t2423 = T::lit(0.125) * (t447 * t2422 / t523 - t2394) + t2398 + t2402 + t2406
-        + t2410 + t2415 + t2420 - t2397 - t2401 - t2405;
-    let t2424 = t528
-        * (t2423 - t2409 - t2414 - t2419 - T::lit(0.5) * (t527 * t2422 / t526));
-    let t2425 = t1254
-        * (T::lit(1.5) * (t1613 * t2422 / t1252) - T::lit(0.25) * (t521 * t2422 / t526)
-            - T::lit(0.5) * (t522 * t2422 / t526));
-    let t2426 = t2421 + t2425;
-    let t2427 = t2426 - t2397 - t2401 - t2405 - t2409 - t2414 - t2419 - t2424 - t2395;
-    let t2428 = T::lit(0.125) * (t447 * t2427 / t534 - t2394) + t2398 + t2402 + t2406
-        + t2410 + t2415 + t2420 + t2425 - t2397 - t2401;
-    let t2429 = t2426
-        + t1262
-            * (T::lit(1.5) * (t1619 * t2427 / t1259)
-                - T::lit(0.25) * (t532 * t2427 / t536)
-                - T::lit(0.5) * (t533 * t2427 / t536)) - t2397 - t2401 - t2405 - t2409
-        - t2414 - t2419;
-    let t2430 = t2429 - t2424
-        - t1260
-            * (t2428 - t2405 - t2409 - t2414 - t2419 - t2424
-                - T::lit(0.5) * (t537 * t2427 / t536)) - t2395;
-    let t2431 = v * m;
-    let t2432 = t649 * t2306;
-    let t2433 = t647 * t2308;
-    let t2434 = q_2 * Ixz;
-    let t2435 = t141 * t7;
-    let t2436 = t1995 * B1s;
-    let t2437 = t148 * y_h;
-    let t2438 = t2437 * t6;
-    let t2439 = t1999 * B1s;
-    let t2440 = t152 * z_h;
-    let t2441 = t2440 * t89;
-    let t2442 = t2441 * B1s;
-    let t2443 = t152 * y_h;
-    let t2444 = t2443 * t6;
-    let t2445 = t2444 * t92;
-    let t2446 = t2445 * B1s;
-    let t2447 = t156 * y_h;
-    let t2448 = t2447 * t6;
-    let t2449 = t2448 * theta0;
-    let t2450 = t160 * t7;
-    let t2451 = t162 * y_h;
-    let t2452 = t2451 * t6;
-    let t2453 = t2004 * b1;
-    let t2454 = t2453 * t6;
-    let t2455 = t2454 * t92;
-    let t2456 = t183 * y_h;
-    let t2457 = t2456 * b1;
-    let t2458 = t2457 * t6;
-    let t2459 = t2458 * t92;
-    let t2460 = t2358 * t92;
-    let t2461 = t2016 * b1;
-    let t2462 = t2461 * t89;
-    let t2463 = t2440 * a1;
-    let t2464 = t2463 * t89;
-    let t2465 = t2443 * a1;
-    let t2466 = t2465 * t6;
-    let t2467 = t2466 * t92;
-    let t2468 = t183 * z_h;
-    let t2469 = t2468 * b1;
-    let t2470 = t2469 * t89;
-    let t2471 = t221 * y_h;
-    let t2472 = t2471 * a0_dot;
-    let t2473 = t2472 * t6;
-    let t2474 = t224 * y_h;
-    let t2475 = t2474 * a0;
-    let t2476 = t2475 * t6;
-    let t2477 = t1998 * t89;
-    let t2478 = t2477 * A1s;
-    let t2479 = t1994 * t92;
-    let t2480 = t2479 * A1s;
-    let t2481 = t2444 * t89;
-    let t2482 = t2481 * A1s;
-    let t2483 = t2440 * t92;
-    let t2484 = t2483 * A1s;
-    let t2485 = t2443 * b1;
-    let t2486 = t2485 * t6;
-    let t2487 = t2486 * t89;
-    let t2488 = t2440 * b1;
-    let t2489 = t2488 * t92;
-    let t2490 = t2004 * a1;
-    let t2491 = t2490 * t6;
-    let t2492 = t2491 * t89;
-    let t2493 = t2016 * a1;
-    let t2494 = t2493 * t92;
-    let t2495 = t2456 * a1;
-    let t2496 = t2495 * t6;
-    let t2497 = t2496 * t89;
-    let t2498 = t2468 * a1;
-    let t2499 = t2498 * t92;
-    let t2500 = t156 * z_h;
-    let t2501 = t2500 * a0;
-    let t2502 = t1308 * y_h;
-    let t2503 = t1309 * y_h;
-    let t2504 = t2471 * t6 * t96;
-    let t2505 = t1310 * t92;
-    let t2506 = t2127 * t158;
-    let t2507 = t1312 * y_h;
-    let t2508 = t2127 * b1_dot;
-    let t2509 = t2129 * b1_dot;
-    let t2510 = t2133 * b1_dot;
-    let t2511 = t2135 * b1_dot;
-    let t2512 = t2471 * b1_dot;
-    let t2513 = t2512 * t6;
-    let t2514 = t2506 * b1_dot;
-    let t2515 = t2507 * b1_dot;
-    let t2516 = t2173 * t89;
-    let t2517 = t544 * b1;
-    let t2518 = t2488 * t89;
-    let t2519 = t2486 * t92;
-    let t2520 = t691 * b1;
-    let t2521 = t1990 * t992;
-    let t2522 = t2443 * t992;
-    let t2523 = t113 * a1;
-    let t2524 = t2354 * t92;
-    let t2525 = t141 * a1;
-    let t2526 = t2437 * a1;
-    let t2527 = t2447 * a1;
-    let t2528 = t2527 * t6;
-    let t2529 = t160 * a1;
-    let t2530 = t2451 * a1;
-    let t2531 = t2007 * a1;
-    let t2532 = t2001 * a1;
-    let t2533 = t2532 * b1;
-    let t2534 = t2495 * b1;
-    let t2535 = t1990 * t1023;
-    let t2536 = t2443 * t1023;
-    let t2537 = t2070 * a0_dot;
-    let t2538 = t2080 * a0_dot;
-    let t2539 = t674 * y_h;
-    let t2540 = t2539 * b1 * a0_dot;
-    let t2541 = t2100 * a0_dot;
-    let t2542 = t2112 * a0_dot;
-    let t2543 = t2471 * a1 * a0_dot;
-    let t2544 = t2061 * a0;
-    let t2545 = t673 * y_h * a0;
-    let t2546 = t2447 * a0;
-    let t2547 = t2546 * t6;
-    let t2548 = t2539 * a0;
-    let t2549 = t2152 * b1_dot;
-    let t2550 = t2154 * b1_dot;
-    let t2551 = t2548 * b1_dot;
-    let t2552 = t2340 * b1;
-    let t2553 = t2374 * b1;
-    let t2554 = t2546 * b1;
-    let t2555 = t2345 * a1_dot;
-    let t2556 = t2347 * a1_dot;
-    let t2557 = t2471 * a0 * a1_dot;
-    let t2558 = t2288 * a1;
-    let t2559 = t2290 * a1;
-    let t2560 = t2475 * a1;
-    let t2561 = t1990 * t1042;
-    let t2562 = t2443 * t1042;
-    let t2563 = t673 * z_h;
-    let t2564 = t148 * z_h;
-    let t2565 = t2500 * b1;
-    let t2566 = t162 * z_h;
-    let t2567 = t2001 * t992;
-    let t2568 = t2456 * t992;
-    let t2569 = t221 * z_h;
-    let t2570 = t2569 * a1_dot;
-    let t2571 = t2466 * t89;
-    let t2572 = t2463 * t92;
-    let t2573 = t2353 * b1;
-    let t2574 = t2465 * b1;
-    let t2575 = t2001 * t1023;
-    let t2576 = t2456 * t1023;
-    let t2577 = t2569 * a0_dot;
-    let t2578 = t674 * z_h;
-    let t2579 = t2569 * a0;
-    let t2580 = t224 * z_h;
-    let t2581 = t2580 * a0;
-    let t2582 = t2285 * t427;
-    let t2583 = t108 * t2280;
-    let t2584 = t2048 * t427;
-    let t2585 = t306 * t2280;
-    let t2586 = t2506 * t7 * t96 + t2023 * theta0 + t2523 * t7 + t2528 * theta0
-        + t2498 * b1 * t89 + t2534 * t6 * t92 + t2138 * B1s + t2559 * t6 + t2565 * theta0
-        + t2573 * t6 * t89 + t2463 * b1 * t92 + t2198 * a0_dot;
-    let t2587 = t2586 + t2379 * b1 + t2373 * a1_dot + t1986 * t427 + t132 * t2280
-        + t311 * t2280 + t2054 * t427 + t314 * t2280 + t240 * t2280 + t2056 * t427
-        + t2034 * t427 + t324 * t2280;
-    let t2588 = t2587 - t2127 * t7 * t96 - t2508 * t7 - t2015 * theta0 - t2531 * b1 * t89
-        - t2533 * t6 * t92 - t2538 * t6 - t2550 * t6 - t2036 * theta0 - t2042 * theta0
-        - t2098 * b1 * t92 - t2574 * t6 * t89;
-    let t2589 = T::lit(0.125)
-        * (t2588 - t2366 * A1s - t117 * t2280 - t2049 * t427 - t307 * t2280
-            - t2012 * t427 - t200 * t2280 - t2032 * t427 - t322 * t2280 - t242 * t2280
-            - t2058 * t427);
-    let t2590 = t2060 * B1s + t2507 * t6 * t96 + t1313 * t92 + t2516 * A1s + t2312 * A1s
-        + t2520 * t7 + t2522 * t6 * t92 + t2099 * B1s + t2524 * B1s + t1978 * t1023 * t89
-        + t1638 * z_h + t2174 * B1s;
-    let t2591 = t2590 + t2487 * B1s + t2567 * t6 * t89 + t2468 * t992 * t92
-        + t2363 * a1_dot + t2355 * A1s + t2572 * A1s + t2007 * t1023 * t92
-        + t2576 * t6 * t89 - t2129 * t6 * t96 - t1306 * t92 - t2450 * B1s;
-    let t2592 = t2591 - t2509 * t6 - t2517 * t7 - t2518 * A1s - t2519 * A1s
-        - t2521 * t6 * t92 - t2464 * B1s - t2467 * B1s - t2440 * t1023 * t89
-        - t1639 * z_h - t2172 * B1s - t2489 * B1s - t2007 * t992 * t92;
-    let t2593 = t2504 * theta0 + t2505 * theta0 + t2511 * t6 + t2530 * t6 + t2537 * t6
-        + t2543 * t6 + t2152 * t6 * t96 + t1338 * t92 + t2547 * A1s + t2549 * t6
-        + t2554 * t6 + t2557 * t6;
-    let t2594 = t2593 + t2558 * t6 + t2030 * theta0 + t2566 * b1 + t2040 * theta0
-        + t2364 * A1s + t2569 * b1 * a0_dot + t2501 * B1s + t702 * z_h * a0
-        + t2579 * b1_dot + t2378 * b1 - t1982 * theta0 - t1983 * theta0;
-    let t2595 = t2594 - t2020 * theta0 - t2526 * t6 - t2132 * B1s - t2341 * A1s
-        - t2548 * t6 * t96 - t1342 * t92 - t2563 * theta0 - t2564 * b1 - t2365 * a1_dot
-        - t2194 * a0_dot - t2203 * B1s;
-    let t2596 = t1308 * z_h * t89 + t2503 * t6 * t92 + t2542 * t6 + t2553 * t6
-        + t2556 * t6 + t2561 * t6 * t92 + t2440 * t1042 * t89 + t2185 * a0_dot
-        + t2221 * b1_dot + t2102 * t427 + t719 * t2280;
-    let t2597 = T::lit(0.25)
-        * (t2596 + t2167 * t427 + t248 * t2280 - t2502 * t6 * t92 - t1309 * z_h * t89
-            - t1978 * t1042 * t89 - t2562 * t6 * t92 - t2292 * a1 - t2029 * t427
-            - t234 * t2280 - t721 * t2280 - t2038 * t427);
-    let t2598 = t2510 * t7 + t2541 * t6 + t2544 * t6 + t2552 * t6 + t2555 * t6
-        + t2166 * a0_dot + t2220 * t96 + t1351 * t7 * t89 + t2220 * b1_dot + t310 * t2280
-        + t316 * t2280 + t165 * t2280 - t2525 * t7;
-    let t2599 = t2589
+            * (t2464 * t7 + t2488 * t547 + t312 * t2326 - t2490 * t547 - t326 * t2326);
+    let t2507 = m * v;
+    let t2508 = t670 * t2354;
+    let t2509 = t668 * t2356;
+    let t2510 = t1261 * (z_vf * z_vf);
+    let t2511 = Ixz * q_2;
+    let t2512 = t260 * t6;
+    let t2513 = t2255 * t209;
+    let t2514 = t269 * y_h;
+    let t2515 = t2514 * t7;
+    let t2516 = t2252 * t7;
+    let t2517 = t2516 * t218;
+    let t2518 = t273 * z_h;
+    let t2519 = t2518 * B1s;
+    let t2520 = t2519 * t209;
+    let t2521 = t273 * y_h;
+    let t2522 = t2521 * B1s;
+    let t2523 = t2522 * t7;
+    let t2524 = t2523 * t218;
+    let t2525 = t277 * y_h;
+    let t2526 = t2525 * theta0;
+    let t2527 = t2526 * t7;
+    let t2528 = t280 * t6;
+    let t2529 = t282 * y_h;
+    let t2530 = t2529 * t7;
+    let t2531 = t2048 * b1;
+    let t2532 = t2531 * t7;
+    let t2533 = t2532 * t218;
+    let t2534 = t303 * y_h;
+    let t2535 = t2534 * b1;
+    let t2536 = t2535 * t7;
+    let t2537 = t2536 * t218;
+    let t2538 = t2039 * a1;
+    let t2539 = t2538 * t209;
+    let t2540 = t2064 * a0_dot;
+    let t2541 = t2540 * t7;
+    let t2542 = t2042 * a1;
+    let t2543 = t2542 * t7;
+    let t2544 = t2543 * t218;
+    let t2545 = t2060 * b1;
+    let t2546 = t2545 * t209;
+    let t2547 = t2518 * a1;
+    let t2548 = t2547 * t209;
+    let t2549 = t2067 * a0_dot;
+    let t2550 = t2521 * a1;
+    let t2551 = t2550 * t7;
+    let t2552 = t2551 * t218;
+    let t2553 = t303 * z_h;
+    let t2554 = t2553 * b1;
+    let t2555 = t2554 * t209;
+    let t2556 = t341 * y_h;
+    let t2557 = t2556 * a0_dot;
+    let t2558 = t2557 * t7;
+    let t2559 = t344 * y_h;
+    let t2560 = t2559 * a0;
+    let t2561 = t2560 * t7;
+    let t2562 = t2479 * t7;
+    let t2563 = t2562 * t209;
+    let t2564 = t2194 * t218;
+    let t2565 = t2521 * A1s;
+    let t2566 = t2565 * t7;
+    let t2567 = t2566 * t209;
+    let t2568 = t2518 * A1s;
+    let t2569 = t2568 * t218;
+    let t2570 = t2042 * b1;
+    let t2571 = t2570 * t7;
+    let t2572 = t2571 * t209;
+    let t2573 = t2039 * b1;
+    let t2574 = t2573 * t218;
+    let t2575 = t2521 * b1;
+    let t2576 = t2575 * t7;
+    let t2577 = t2576 * t209;
+    let t2578 = t2518 * b1;
+    let t2579 = t2578 * t218;
+    let t2580 = t2048 * a1;
+    let t2581 = t2580 * t7;
+    let t2582 = t2581 * t209;
+    let t2583 = t2060 * a1;
+    let t2584 = t2583 * t218;
+    let t2585 = t2534 * a1;
+    let t2586 = t2585 * t7;
+    let t2587 = t2586 * t209;
+    let t2588 = t2553 * a1;
+    let t2589 = t2588 * t218;
+    let t2590 = t277 * z_h;
+    let t2591 = t2590 * a0;
+    let t2592 = t229 * B1s;
+    let t2593 = t1383 * y_h;
+    let t2594 = t1384 * y_h;
+    let t2595 = t2556 * theta0;
+    let t2596 = t2175 * t279;
+    let t2597 = t280 * B1s;
+    let t2598 = t1387 * y_h;
+    let t2599 = t2175 * b1_dot;
+    let t2600 = t2177 * b1_dot;
+    let t2601 = t2179 * b1_dot;
+    let t2602 = t2181 * b1_dot;
+    let t2603 = t2183 * b1_dot;
+    let t2604 = t2185 * b1_dot;
+    let t2605 = t2595 * b1_dot;
+    let t2606 = t2596 * b1_dot;
+    let t2607 = t2598 * b1_dot;
+    let t2608 = t2477 * b1;
+    let t2609 = t565 * b1;
+    let t2610 = t2565 * b1;
+    let t2611 = t714 * b1;
+    let t2612 = t2036 * t1027;
+    let t2613 = t2521 * t1027;
+    let t2614 = t229 * a1;
+    let t2615 = t2248 * a1;
+    let t2616 = t260 * a1;
+    let t2617 = t2514 * a1;
+    let t2618 = t2333 * a1;
+    let t2619 = t2522 * a1;
+    let t2620 = t2526 * a1;
+    let t2621 = t280 * a1;
+    let t2622 = t2529 * a1;
+    let t2623 = t2051 * a1;
+    let t2624 = t2045 * a1;
+    let t2625 = t2624 * b1;
+    let t2626 = t2585 * b1;
+    let t2627 = t2036 * t1061;
+    let t2628 = t2521 * t1061;
+    let t2629 = t2102 * a0_dot;
+    let t2630 = t2113 * a0_dot;
+    let t2631 = t2556 * B1s * a0_dot;
+    let t2632 = t2119 * a0_dot;
+    let t2633 = t2130 * a0_dot;
+    let t2634 = t697 * y_h;
+    let t2635 = t2634 * b1 * a0_dot;
+    let t2636 = t2147 * a0_dot;
+    let t2637 = t2160 * a0_dot;
+    let t2638 = t2556 * a1 * a0_dot;
+    let t2639 = t2116 * a0;
+    let t2640 = t2438 * a0;
+    let t2641 = t2556 * q_2 * a0;
+    let t2642 = t2525 * A1s * a0;
+    let t2643 = t2634 * a0;
+    let t2644 = t2203 * b1_dot;
+    let t2645 = t2205 * b1_dot;
+    let t2646 = t2643 * b1_dot;
+    let t2647 = t2487 * b1;
+    let t2648 = t2489 * b1;
+    let t2649 = t2525 * a0;
+    let t2650 = t2649 * b1;
+    let t2651 = t2461 * a1_dot;
+    let t2652 = t2463 * a1_dot;
+    let t2653 = t2556 * a0 * a1_dot;
+    let t2654 = t2336 * a1;
+    let t2655 = t2338 * a1;
+    let t2656 = t2560 * a1;
+    let t2657 = t2036 * t1083;
+    let t2658 = t2521 * t1083;
+    let t2659 = t341 * z_h;
+    let t2660 = t2659 * theta0;
+    let t2661 = t1387 * z_h;
+    let t2662 = t2248 * b1;
+    let t2663 = t269 * z_h;
+    let t2664 = t2522 * b1;
+    let t2665 = t2590 * theta0;
+    let t2666 = t282 * z_h;
+    let t2667 = t2045 * t1027;
+    let t2668 = t2534 * t1027;
+    let t2669 = t2477 * a1;
+    let t2670 = t2565 * a1;
+    let t2671 = t2036 * a1;
+    let t2672 = t2671 * b1;
+    let t2673 = t2026 * a1;
+    let t2674 = t2550 * b1;
+    let t2675 = t2045 * t1061;
+    let t2676 = t2534 * t1061;
+    let t2677 = t697 * z_h;
+    let t2678 = t2659 * a0;
+    let t2679 = t344 * z_h;
+    let t2680 = t2679 * a0;
+    let t2681 = t2057 * t7 * t547;
+    let t2682 = t552 * t2326;
+    let t2683 = t2070 * t7 * t547;
+    let t2684 = t553 * t2326;
+    let t2685 = t2596 * t6 * t215 + t2604 * t7 + t2614 * t6 + t2620 * t7
+        + t2588 * b1 * t209 + t2626 * t7 * t218 + t2630 * t7 + t2655 * t7 + t2665 * b1
+        + t2672 * t7 * t209 + t2547 * b1 * t218 + t2242 * a0_dot;
+    let t2686 = t2685 + t2493 * b1 + t2486 * a1_dot + t2032 * t547 + t251 * t2326
+        + t430 * t2326 + t2095 * t547 + t433 * t2326 + t360 * t2326 + t2097 * t547
+        + t2078 * t547 + t443 * t2326;
+    let t2687 = t2686 - t2175 * t6 * t215 - t2599 * t6 - t2618 * t7 - t2623 * b1 * t209
+        - t2625 * t7 * t218 - t2633 * t7 - t2645 * t7 - t2491 * b1 - t2476 * a1_dot
+        - t2673 * b1 * t218 - t2674 * t7 * t209;
+    let t2688 = T::lit(0.125)
+        * (t2687 - t2214 * a0_dot - t234 * t2326 - t2090 * t547 - t426 * t2326
+            - t2056 * t547 - t320 * t2326 - t2076 * t547 - t441 * t2326 - t362 * t2326
+            - t2099 * t547);
+    let t2689 = t2592 * t6 + t1388 * t218 + t2598 * t7 * t215 + t2191 * b1 * t209
+        + t2608 * t7 * t218 + t2611 * t6 + t2613 * t7 * t218 + t2251 * a1 * t209
+        + t2615 * t7 * t218 + t2026 * t1061 * t209 + t2473 * q_2 + t2251 * b1 * t218
+        + t2664 * t7 * t209;
+    let t2690 = t2689 + t2667 * t7 * t209 + t2553 * t1027 * t218 + t2473 * a1_dot
+        + t2669 * t7 * t209 + t2568 * a1 * t218 + t2051 * t1061 * t218
+        + t2676 * t7 * t209 - t1380 * t218 - t2177 * t7 * t215 - t2597 * t6 - t2600 * t7;
+    let t2691 = t2690 - t2609 * t6 - t2568 * b1 * t209 - t2610 * t7 * t218
+        - t2612 * t7 * t218 - t2519 * a1 * t209 - t2619 * t7 * t218
+        - t2518 * t1061 * t209 - t2661 * q_2 - t2662 * t7 * t209 - t2519 * b1 * t218
+        - t2051 * t1027 * t218;
+    let t2692 = t1386 * t218 + t2595 * t7 * t215 + t2603 * t7 + t2622 * t7 + t2632 * t7
+        + t2638 * t7 + t1423 * t218 + t2203 * t7 * t215 + t2642 * t7 + t2644 * t7
+        + t2650 * t7 + t2653 * t7;
+    let t2693 = t2692 + t2654 * t7 + t2474 * q_2 + t2666 * b1 + t2474 * a1_dot
+        + t2211 * a0_dot + t2659 * b1 * a0_dot + t2590 * B1s * a0 + t2677 * q_2 * a0
+        + t2678 * b1_dot + t2492 * b1 - t1381 * t218 - t2179 * t7 * t215;
+    let t2694 = t2693 - t2601 * t7 - t2617 * t7 - t2629 * t7 - t2640 * t7 - t1427 * t218
+        - t2643 * t7 * t215 - t2660 * q_2 - t2663 * b1 - t2475 * a1_dot - t2239 * a0_dot
+        - t2216 * a0 - t2222 * a0;
+    let t2695 = t1383 * z_h * t209 + t2594 * t7 * t218 + t2637 * t7 + t2648 * t7
+        + t2652 * t7 + t2657 * t7 * t218 + t2518 * t1083 * t209 + t2232 * a0_dot
+        + t2267 * b1_dot + t2446 * t7 * t547 + t743 * t2326;
+    let t2696 = t2695 + t2075 * b1 * t547 + t368 * t2326 - t2593 * t7 * t218
+        - t1384 * z_h * t209 - t2026 * t1083 * t209 - t2658 * t7 * t218 - t2341 * a1
+        - t2072 * t547 - t354 * t2326 - t745 * t2326;
+    let t2697 = t2602 * t6 + t2636 * t7 + t2639 * t7 + t2647 * t7 + t2651 * t7
+        + t2215 * a0_dot + t2266 * t215 + t1436 * t6 * t209 + t2266 * b1_dot
+        + t429 * t2326 + t435 * t2326 + t285 * t2326 - t2616 * t6;
+    let t2698 = t2688
         + T::lit(0.0625)
-            * (t2592 - t2568 * t6 * t89 - t2356 * A1s - t2571 * A1s - t2575 * t6 * t89
-                - t2468 * t1023 * t92)
-        + T::lit(0.08333333333333333)
-            * (t2595 - t2175 * a0 - t2372 * a1_dot - t2501 * a1)
+            * (t2691 - t2668 * t7 * t209 - t2191 * a1 * t218 - t2670 * t7 * t209
+                - t2675 * t7 * t209 - t2553 * t1061 * t218)
+        + T::lit(0.08333333333333333) * (t2694 - t2485 * a1_dot - t2591 * a1)
         + T::lit(0.16666666666666666)
-            * (t2598 - t2545 * t6 - t1172 * t7 * t89 - t2579 * t96 - t2203 * a1
-                - t118 * t2280 - t318 * t2280)
+            * (t2697 - t2641 * t7 - t1314 * t6 * t209 - t2678 * t215 - t2340 * a1
+                - t235 * t2326 - t437 * t2326)
         + T::lit(0.041666666666666664)
-            * (t2529 * t7 + t2540 * t6 + t2551 * t6 + t2570 * theta0 + t2577 * A1s
-                - t2513 * theta0 - t2514 * t7 - t2473 * B1s - t2578 * a1 * a0_dot
-                - t2578 * a0 * a1_dot)
-        + T::lit(0.020833333333333332) * (t1312 * z_h * a1_dot - t2515 * t6);
-    let t2600 = t2599
+            * (t2621 * t6 + t2635 * t7 + t2646 * t7 + t2660 * a1_dot
+                + t2659 * A1s * a0_dot - t2605 * t7 - t2606 * t6 - t2631 * t7
+                - t2677 * a1 * a0_dot - t2677 * a0 * a1_dot)
+        + T::lit(0.020833333333333332) * (t2661 * a1_dot - t2607 * t7);
+    let t2699 = t2698
         + T::lit(0.1875)
-            * (t1978 * t992 * t89 + t2536 * t6 * t92 - t2440 * t992 * t89
-                - t2535 * t6 * t92) + T::lit(0.3333333333333333) * (t163 * t2280) - t2597
-        - T::lit(0.20833333333333334) * (t2560 * t6 + t2581 * b1)
-        - T::lit(0.5) * (t428 * t2280 + t174 * t2280 - t432 * t2280);
-    let t2601 = t728 * t2600;
-    let t2602 = t730 * t2392;
-    let t2603 = t1269 * (z_vf * z_vf);
-    let t2604 = t2603 * t1268;
-    let t2605 = t2286 + t2140;
-    let t2606 = t2442 + t2138 + t2462 + t2464 + t2467 + t2473 + t2478 + t2484 + t2178
-        + t2489 + t2494 + t2292 + t2497 - t2436;
-    let t2607 = T::lit(0.08333333333333333) * (t2450 - t2435)
+            * (t2026 * t1027 * t209 + t2628 * t7 * t218 - t2518 * t1027 * t209
+                - t2627 * t7 * t218) + T::lit(0.3333333333333333) * (t283 * t2326)
+        - T::lit(0.25) * (t2696 - t2082 * t547)
+        - T::lit(0.20833333333333334) * (t2656 * t7 + t2680 * b1)
+        - T::lit(0.5) * (t548 * t2326 + t294 * t2326 - t558 * t2326);
+    let t2700 = t751 * t2506;
+    let t2701 = t754 * t2699;
+    let t2702 = t2334 + t2549 * t7;
+    let t2703 = t2520 + t2541 + t2546 + t2548 + t2552 + t2558 + t2563 + t2569 + t2572
+        + t2579 + t2584 + t2341 + t2587 - t2513;
+    let t2704 = T::lit(0.08333333333333333) * (t2528 - t2512)
         + T::lit(0.125)
-            * (t2606 - t2106 - t2460 - t2470 - t2480 - t2482 - t2180 - t2487 - t2492
-                - t2499 - t2501) + T::lit(0.16666666666666666) * (t2452 - t2438);
-    let t2608 = t2607 + T::lit(0.375) * (t2439 + t2459 - t2446 - t2455)
-        - T::lit(0.25) * (t2605 + t2476 + t2582 + t2583 - t2449 - t2291 - t2584 - t2585);
-    let t2609 = -t2432 - t2433;
-    let t2610 = T::lit(0.25) * (t1655 * t2430);
-    let t2611 = t2434 + t733 * t2608 + y_h * t2609;
-    let t2612 = t2611 - t2601 - t2602 - T::lit(0.5) * t2604 - t2610;
-    let t2613 = R * t31 * t13 * epsilon * M_beta;
-    let t2614 = t2613 * t7;
-    let t2615 = t1995 * A1s;
-    let t2616 = t1999 * A1s;
-    let t2617 = t2441 * A1s;
-    let t2618 = t2445 * A1s;
-    let t2619 = t2491 * t92;
-    let t2620 = t2496 * t92;
-    let t2621 = t2179 * t89;
-    let t2622 = t2493 * t89;
-    let t2623 = t2498 * t89;
-    let t2624 = t2477 * B1s;
-    let t2625 = t2479 * B1s;
-    let t2626 = t2481 * B1s;
-    let t2627 = t2483 * B1s;
-    let t2628 = t2500 * theta0;
-    let t2629 = t2454 * t89;
-    let t2630 = t2461 * t92;
-    let t2631 = t2458 * t89;
-    let t2632 = t2469 * t92;
-    let t2633 = t98 * t31 * t13 * t151 * m_blade;
-    let t2634 = t235 * t2280;
-    let t2635 = t2035 * t427;
-    let t2636 = t321 * t2280;
-    let t2637 = t2037 * t427;
-    let t2638 = t2618 + t2619 + t2621 + t2314 + t2547 + t2625 + t2626 + t2359 + t2572
-        + t2629 + t2366 + t2632 + t2577 - t2616;
-    let t2639 = t2377 + t2367;
-    let t2640 = t727
-        * (T::lit(0.375) * (t2617 + t2622 - t2615 - t2623)
-            + T::lit(0.16666666666666666) * (t2564 - t2566)
+            * (t2703 - t2539 - t2544 - t2555 - t2564 - t2567 - t2574 - t2577 - t2582
+                - t2589 - t2591) + T::lit(0.16666666666666666) * (t2530 - t2515);
+    let t2705 = t2704 + T::lit(0.375) * (t2517 + t2537 - t2524 - t2533)
+        - T::lit(0.25) * (t2702 + t2561 + t2681 + t2682 - t2527 - t2339 - t2683 - t2684);
+    let t2706 = -t2508 - t2509;
+    let t2707 = t2510 * t1260 + t1348 * t2413;
+    let t2708 = t2511 + y_h * t2706 + t757 * t2705;
+    let t2709 = t2708 - T::lit(0.5) * t2707 - t2700 - t2701;
+    let t2710 = R * t31 * t13 * epsilon * M_beta;
+    let t2711 = t2710 * t6;
+    let t2712 = t2194 * t209;
+    let t2713 = t2562 * t218;
+    let t2714 = t2568 * t209;
+    let t2715 = t2566 * t218;
+    let t2716 = t2581 * t218;
+    let t2717 = t2586 * t218;
+    let t2718 = t2573 * t209;
+    let t2719 = t2571 * t218;
+    let t2720 = t2583 * t209;
+    let t2721 = t2578 * t209;
+    let t2722 = t2576 * t218;
+    let t2723 = t2588 * t209;
+    let t2724 = t2649 * t7;
+    let t2725 = t2516 * t209;
+    let t2726 = t2255 * t218;
+    let t2727 = t2523 * t209;
+    let t2728 = t2519 * t218;
+    let t2729 = t2543 * t209;
+    let t2730 = t2538 * t218;
+    let t2731 = t2551 * t209;
+    let t2732 = t2547 * t218;
+    let t2733 = t2532 * t209;
+    let t2734 = t2545 * t218;
+    let t2735 = t2084 * a0_dot;
+    let t2736 = t2536 * t209;
+    let t2737 = t2554 * t218;
+    let t2738 = t2659 * a0_dot;
+    let t2739 = t197 * t31 * t13 * t272 * m_blade;
+    let t2740 = t556 * t2326;
+    let t2741 = t2079 * t547;
+    let t2742 = t557 * t2326;
+    let t2743 = t2081 * t547;
+    let t2744 = t2715 + t2716 + t2718 + t2719 + t2724 + t2726 + t2727 + t2729 + t2732
+        + t2733 + t2735 + t2737 + t2738 - t2713;
+    let t2745 = t2491 + t2086 * a0_dot;
+    let t2746 = t753
+        * (T::lit(0.375) * (t2714 + t2720 - t2712 - t2723)
+            + T::lit(0.16666666666666666) * (t2663 - t2666)
             + T::lit(0.25)
-                * (t2639 + t2581 + t2635 + t2636 - t2628 - t2379 - t2634 - t2637) - t2614
-            - t2633 * t7
+                * (t2745 + t2680 + t2741 + t2742 - t2665 - t2493 - t2740 - t2743) - t2711
+            - t2739 * t6
             - T::lit(0.125)
-                * (t2638 - t2620 - t2375 - t2518 - t2519 - t2624 - t2627 - t2360 - t2571
-                    - t2630 - t2631));
-    let t2641 = T::lit(2.0) * t81;
-    let t2642 = t80 + t2640 + z_h * t2309 - r * Ixx - x_h * t2609;
-    let t2643 = t2642 - t2641;
-    let t2644 = t1404 * z_vf;
-    let t2645 = t2644 * t1268;
-    let t2646 = q_2 * y_h;
-    let t2647 = t1407 * y_h;
-    let t2648 = t1408 * y_h;
-    let t2649 = t2456 * a0;
-    let t2650 = t2116 * b1;
-    let t2651 = t2474 * b1;
-    let t2652 = t1980 + t2003 + t2023 + t2029 + t2038 + t2044 + t2647 * t6 * t92
-        + t2441 * theta0 + t2649 * t6 * t92 + t2650 * t6 + t2035 * A1s + t142 * t2280
-        - t1993 - t2009;
-    let t2653 = t2225 + t2648 * t6 * t92 + t2651 * t6 + t2500 * A1s + t2570
-        + t309 * t2280 - t2030 - t2040 - t1408 * z_h * t89 - t2448 * B1s - t2513
-        - t2580 * a1;
-    let t2654 = T::lit(0.25)
-        * (t2652 - t2026 - t2042 - t1407 * z_h * t89 - t2285 * B1s - t2445 * theta0
-            - t2468 * a0 * t89 - t2362) + T::lit(0.5) * (t2000 + t2018 - t1996 - t2006)
-        - T::lit(0.16666666666666666) * (t2222 + t2032 + t2281 - t1977 - t1986 - t2034)
-        - T::lit(0.08333333333333333) * t2653
+                * (t2744 - t2717 - t2490 - t2721 - t2722 - t2725 - t2728 - t2730 - t2731
+                    - t2734 - t2736));
+    let t2747 = T::lit(2.0) * t214;
+    let t2748 = t213 + t2746 + z_h * t2357 - Ixx * r - x_h * t2706;
+    let t2749 = t2748 - t2747;
+    let t2750 = t1494 * z_vf;
+    let t2751 = t2750 * t1260;
+    let t2752 = y_h * q_2;
+    let t2753 = t1497 * y_h;
+    let t2754 = t2521 * theta0;
+    let t2755 = t2525 * B1s;
+    let t2756 = t1500 * y_h;
+    let t2757 = t2534 * a0;
+    let t2758 = t2164 * b1;
+    let t2759 = t2525 * a1;
+    let t2760 = t2559 * b1;
+    let t2761 = t2556 * b1_dot;
+    let t2762 = t2028 + t2047 + t2066 + t2072 + t2082 + t2087 + t2753 * t7 * t218
+        + t2518 * theta0 * t209 + t2757 * t7 * t218 + t2758 * t7 + t2240 + t261 * t2326
+        - t2038 - t2053;
+    let t2763 = t2271 + t2756 * t7 * t218 + t2760 * t7 + t2590 * A1s + t2659 * a1_dot
+        + t428 * t2326 - t2074 - t2083 - t1500 * z_h * t209 - t2755 * t7 - t2761 * t7
+        - t2679 * a1;
+    let t2764 = T::lit(0.25)
+        * (t2762 - t2069 - t2085 - t1497 * z_h * t209 - t2152 * t7 - t2754 * t7 * t218
+            - t2553 * a0 * t209 - t2472) + T::lit(0.5) * (t2044 + t2062 - t2041 - t2050)
+        - T::lit(0.16666666666666666) * (t2268 + t2076 + t2327 - t2025 - t2032 - t2078)
+        - T::lit(0.08333333333333333) * t2763
         - T::lit(0.125)
-            * (t2015 + t2036 + t2528 + t1681 * z_h + t2565 - t2021 * t6 * t96
-                - t1406 * t92);
-    let t2655 = t2532 * t6;
-    let t2656 = t1991 * t89;
-    let t2657 = t1978 * t92;
-    let t2658 = t2001 * b1;
-    let t2659 = t2658 * t6;
-    let t2660 = t2007 * b1;
-    let t2661 = t2619 + t2621 + t2314 + t2625 + t2359 + t2629 + t2637 + t2202
-        + t2031 * t427 - t2616 - t2375 - t2624 - t2360 - t2630;
-    let t2662 = t2620 + t2518 + t2519 + t2627 + t2571 + t2631 + t2655 * t92 + t2516
-        + t2312 + t2657 * B1s + t2355 + t2659 * t89 - t2618 - t2626;
-    let t2663 = T::lit(2.0) * (t2614 + t31 * t7) + T::lit(0.75) * (t2622 - t2615)
-        + T::lit(0.375) * (t2617 + t1979 * A1s - t2623 - t2531 * t89)
+            * (t2059 + t2080 + t2759 * t7 + t2084 * q_2 + t2590 * b1 - t1496 * t218
+                - t2064 * t7 * t215);
+    let t2765 = t2477 * t7;
+    let t2766 = t2624 * t7;
+    let t2767 = t2026 * b1;
+    let t2768 = t2036 * b1;
+    let t2769 = t2768 * t7;
+    let t2770 = t2248 * t7;
+    let t2771 = t2671 * t7;
+    let t2772 = t2045 * b1;
+    let t2773 = t2772 * t7;
+    let t2774 = t2051 * b1;
+    let t2775 = t2716 + t2718 + t2719 + t2726 + t2729 + t2733 + t2743 + t2246
+        + t2075 * t547 - t2713 - t2490 - t2725 - t2730 - t2734;
+    let t2776 = t2717 + t2721 + t2722 + t2728 + t2731 + t2736 + t2766 * t218
+        + t2767 * t209 + t2769 * t218 + t2251 * t218 + t2771 * t209 + t2773 * t209
+        - t2715 - t2727;
+    let t2777 = T::lit(2.0) * (t2711 + t31 * t6) + T::lit(0.75) * (t2720 - t2712)
+        + T::lit(0.375) * (t2714 + t2191 * t209 - t2723 - t2623 * t209)
         + T::lit(0.125)
-            * (t2662 - t2572 - t2632 - t1992 * A1s - t2656 * B1s - t2356 - t2660 * t92)
-        + T::lit(0.3333333333333333) * (t2564 + t2378 - t2376)
-        + T::lit(0.5) * (t2639 + t2635 - t2366 - t2379 - t2634)
-        - T::lit(0.25) * (t2661 - t2636 - t239 * t2280)
-        - T::lit(0.08333333333333333) * (t2547 + t2566)
-        - T::lit(0.16666666666666666) * (t2628 + t2577 + t2341 - t2581 - t2364);
-    let t2664 = t2462 + t2478 + t2178 + t2494 + t2292 + t2584 + t2585 + t2283
-        + t1985 * t427 + t131 * t2280 - t2436 - t2106 - t2460 - t2480;
-    let t2665 = t2442 + t2464 + t2467 + t2484 + t2489 + t2497 + t2060 + t1979 * B1s
-        + t2099 + t2524 + t2657 * A1s + t2174 + t2655 * t89 - t2470;
-    let t2666 = T::lit(0.25) * (t2664 - t2180 - t2492) + T::lit(0.75) * (t2439 - t2455)
+            * (t2776 - t2732 - t2737 - t2765 * t218 - t2770 * t209 - t2673 * t218
+                - t2774 * t218) + T::lit(0.3333333333333333) * (t2663 + t2492 - t2247)
+        + T::lit(0.5) * (t2745 + t2741 - t2735 - t2493 - t2740)
+        - T::lit(0.25) * (t2775 - t2742 - t554 * t2326)
+        - T::lit(0.08333333333333333) * (t2724 + t2666)
+        - T::lit(0.16666666666666666) * (t2665 + t2738 + t2488 - t2680 - t2073 * a0_dot);
+    let t2778 = t2029 * a0_dot;
+    let t2779 = t2546 + t2563 + t2572 + t2584 + t2341 + t2683 + t2684 + t2330
+        + t2030 * t7 * t547 + t549 * t2326 - t2513 - t2539 - t2544 - t2564;
+    let t2780 = t2520 + t2548 + t2552 + t2569 + t2579 + t2587 + t2328 + t2251 * t209
+        + t2673 * t209 + t2771 * t218 + t2191 * t218 + t2767 * t218 + t2766 * t209
+        - t2555;
+    let t2781 = T::lit(0.25) * (t2779 - t2574 - t2582) + T::lit(0.75) * (t2517 - t2533)
         + T::lit(0.125)
-            * (t2665 - t2482 - t2487 - t2499 - t2660 * t89 - t2656 * A1s - t2172
-                - t2531 * t92)
-        + T::lit(0.375) * (t2459 + t2659 * t92 - t2446 - t1992 * B1s)
-        + T::lit(0.041666666666666664) * t2450
-        + T::lit(0.08333333333333333) * (t2452 - t2501)
-        - T::lit(0.5) * (t2605 + t2582 + t2583 - t2138 - t2291);
-    let t2667 = z_h * t7 - x_h * t6;
-    let t2668 = t95 * t12;
-    let t2669 = t106 * B1s;
-    let t2670 = t2669 * t2667;
-    let t2671 = t121 * t92 * t2667;
-    let t2672 = t126 * t92 * t2667;
-    let t2673 = t1685 * theta0 * t2667;
-    let t2674 = t1631 * theta0 * t2667;
-    let t2675 = t169 * t92 * t2667;
-    let t2676 = t178 * t92 * t2667;
-    let t2677 = t199 * t2667;
-    let t2678 = t207 * t2667;
-    let t2679 = t228 * t2667;
-    let t2680 = t230 * t2667;
-    let t2681 = t233 * t2667;
-    let t2682 = t232 * B1s;
-    let t2683 = t2682 * t2667;
-    let t2684 = t129 * A1s;
-    let t2685 = t304 * A1s;
-    let t2686 = t998 * t92;
-    let t2687 = t1002 * t92;
-    let t2688 = t1017 * t92;
-    let t2689 = t1021 * t92;
-    let t2690 = t696 * B1s;
-    let t2691 = t830 * B1s;
-    let t2692 = t981 * t89;
-    let t2693 = t986 * t89;
-    let t2694 = t1004 * t89;
-    let t2695 = t1008 * t89;
-    let t2696 = t1434 * t2667 + t226 * t2667;
-    let t2697 = t2670 + t2679 + t2681 + t302 * t92 * t2667 + t313 * t2667;
-    let t2698 = T::lit(0.125) * (t2696 + t2680 + t696 - t1437 * t2667 - t830)
-        + T::lit(0.5) * (t2673 + t2676 - t2674 - t2675);
-    let t2699 = t333 * (t2698 - T::lit(0.25) * (t2697 - t2672 - t2677 - t2678 - t2683));
-    let t2700 = t1069 * (t2699 + t335 * t331 * t325 * t12);
-    let t2701 = T::lit(0.5) * t2700;
-    let t2702 = t2668 - t2701;
-    let t2703 = T::lit(2.0) * (t2671 + t339 * t2702);
-    let t2704 = t2699 + t342 * t2702;
-    let t2705 = t349
-        * (T::lit(0.5) * (t2704 / t344 - t2700) - T::lit(0.25) * (t343 * t2703 / t347));
-    let t2706 = t578
-        * (T::lit(0.75) * (t348 * t2703 / t575) - T::lit(0.25) * (t342 * t2703 / t347)
-            - T::lit(0.5) * (t343 * t2702 / t347 + t339 * t2704 / t347));
-    let t2707 = t2668 + t2706;
-    let t2708 = t2707 - t2705 - t2701;
-    let t2709 = T::lit(2.0) * (t2671 + t351 * t2708);
-    let t2710 = t2699 + t342 * t2708;
-    let t2711 = t360
-        * (T::lit(0.5) * (t2710 / t355 - t2700) + t2706 - t2705
-            - T::lit(0.25) * (t354 * t2709 / t358));
-    let t2712 = t586
-        * (T::lit(0.75) * (t359 * t2709 / t583) - T::lit(0.25) * (t342 * t2709 / t358)
-            - T::lit(0.5) * (t354 * t2708 / t358 + t351 * t2710 / t358));
-    let t2713 = t2707 + t2712;
-    let t2714 = t2713 - t2705 - t2711 - t2701;
-    let t2715 = T::lit(2.0) * (t2671 + t362 * t2714);
-    let t2716 = t2699 + t342 * t2714;
-    let t2717 = t371
-        * (T::lit(0.5) * (t2716 / t366 - t2700) + t2706 + t2712 - t2705 - t2711
-            - T::lit(0.25) * (t365 * t2715 / t369));
-    let t2718 = t593
-        * (T::lit(0.75) * (t370 * t2715 / t590) - T::lit(0.25) * (t342 * t2715 / t369)
-            - T::lit(0.5) * (t365 * t2714 / t369 + t362 * t2716 / t369));
-    let t2719 = t2713 + t2718;
-    let t2720 = t2719 - t2705 - t2711 - t2717 - t2701;
-    let t2721 = T::lit(2.0) * (t2671 + t373 * t2720);
-    let t2722 = t2699 + t342 * t2720;
-    let t2723 = t382
-        * (T::lit(0.5) * (t2722 / t377 - t2700) + t2706 + t2712 + t2718 - t2705 - t2711
-            - t2717 - T::lit(0.25) * (t376 * t2721 / t380));
-    let t2724 = t600
-        * (T::lit(0.75) * (t381 * t2721 / t597) - T::lit(0.25) * (t342 * t2721 / t380)
-            - T::lit(0.5) * (t376 * t2720 / t380 + t373 * t2722 / t380));
-    let t2725 = t2719 + t2724;
-    let t2726 = t2725 - t2705 - t2711 - t2717 - t2723 - t2701;
-    let t2727 = T::lit(2.0) * (t2671 + t384 * t2726);
-    let t2728 = t2699 + t342 * t2726;
-    let t2729 = t393
-        * (T::lit(0.5) * (t2728 / t388 - t2700) + t2706 + t2712 + t2718 + t2724 - t2705
-            - t2711 - t2717 - t2723 - T::lit(0.25) * (t387 * t2727 / t391));
-    let t2730 = t607
-        * (T::lit(0.75) * (t392 * t2727 / t604) - T::lit(0.25) * (t342 * t2727 / t391)
-            - T::lit(0.5) * (t387 * t2726 / t391 + t384 * t2728 / t391));
-    let t2731 = t2725 + t2730;
-    let t2732 = t2731 - t2705 - t2711 - t2717 - t2723 - t2729 - t2701;
-    let t2733 = T::lit(2.0) * (t2671 + t395 * t2732);
-    let t2734 = t2699 + t342 * t2732;
-    let t2735 = T::lit(0.5) * (t2734 / t399 - t2700) + t2706 + t2712 + t2718 + t2724
-        + t2730 - t2705 - t2711 - t2717 - t2723 - t2729;
-    let t2736 = t404 * (t2735 - T::lit(0.25) * (t398 * t2733 / t402));
-    let t2737 = t614
-        * (T::lit(0.75) * (t403 * t2733 / t611) - T::lit(0.25) * (t342 * t2733 / t402)
-            - T::lit(0.5) * (t398 * t2732 / t402 + t395 * t2734 / t402));
-    let t2738 = t2731 + t2737;
-    let t2739 = t2738 - t2705 - t2711 - t2717 - t2723 - t2729 - t2736 - t2701;
-    let t2740 = T::lit(2.0) * (t2671 + t406 * t2739);
-    let t2741 = t2699 + t342 * t2739;
-    let t2742 = T::lit(0.5) * (t2741 / t410 - t2700) + t2706 + t2712 + t2718 + t2724
-        + t2730 + t2737 - t2705 - t2711 - t2717 - t2723;
-    let t2743 = t415 * (t2742 - t2729 - t2736 - T::lit(0.25) * (t409 * t2740 / t413));
-    let t2744 = t621
-        * (T::lit(0.75) * (t414 * t2740 / t618) - T::lit(0.25) * (t342 * t2740 / t413)
-            - T::lit(0.5) * (t409 * t2739 / t413 + t406 * t2741 / t413));
-    let t2745 = t2738 + t2744;
-    let t2746 = t2745 - t2705 - t2711 - t2717 - t2723 - t2729 - t2736 - t2743 - t2701;
-    let t2747 = T::lit(2.0) * (t2671 + t417 * t2746);
-    let t2748 = t2699 + t342 * t2746;
-    let t2749 = T::lit(0.5) * (t2748 / t421 - t2700) + t2706 + t2712 + t2718 + t2724
-        + t2730 + t2737 + t2744 - t2705 - t2711 - t2717;
-    let t2750 = t2745
-        + t628
-            * (T::lit(0.75) * (t425 * t2747 / t626)
-                - T::lit(0.25) * (t342 * t2747 / t424)
-                - T::lit(0.5) * (t420 * t2746 / t424 + t417 * t2748 / t424)) - t2705
-        - t2711 - t2717 - t2723 - t2729 - t2736;
-    let t2751 = t2750 - t2743
-        - t426
-            * (t2749 - t2723 - t2729 - t2736 - t2743
-                - T::lit(0.25) * (t420 * t2747 / t424)) - t2701;
-    let t2752 = t101 * t2751;
-    let t2753 = t2685 + t1544 * t2667 + t2686 + t980 * t2667 + t999 * t2667
-        + t1003 * t2667 + t1555 * t2667 + t2688 + t1007 * t2667 + t1011 * t2667
-        + t1014 * t2667 + t1018 * t2667 + t1022 * t2667;
-    let t2754 = t2753 + t2691 + t2692 - t2684 - t1542 * t2667 - t2687 - t984 * t2667
-        - t1552 * t2667 - t1554 * t2667 - t1559 * t2667 - t2689 - t1010 * t2667 - t2690
-        - t2693;
-    let t2755 = t979 * t2667 + t1562 * t2667 + t294 * theta0 * t2667 + t764 * B1s * t2667
-        + t114 * t2751 + t1566 * t2667 + t135 * t2751 + t285 * t2751 + t287 * t2751
-        + t1571 * t2667 + t214 * t2751 - t977 * t2667;
-    let t2756 = t1015 * t2667 + t1024 * t2667 + t1561 * t2667 + t1563 * t2667
-        + t1043 * t2667 + t1045 * t89 * t2667 + t115 * t2751 + t1569 * t2667
-        + t635 * t2751 + t637 * t2751 + t290 * t2751 - t713 * B1s * t2667
-        - t1016 * t2667;
-    let t2757 = T::lit(0.09375)
-        * (t1541 * t2667 + t1545 * t2667 + t1547 * t2667 + t1551 * t2667 - t1543 * t2667
-            - t1548 * t2667 - t988 * t2667 - t991 * t2667)
-        + T::lit(0.1875) * (t990 * t2667 + t1557 * t2667 - t1546 * t2667)
+            * (t2780 - t2567 - t2577 - t2589 - t2774 * t209 - t2765 * t209 - t2769 * t209
+                - t2623 * t218)
+        + T::lit(0.375) * (t2537 + t2773 * t218 - t2524 - t2770 * t218)
+        + T::lit(0.041666666666666664) * t2528
+        + T::lit(0.08333333333333333) * (t2530 - t2591)
+        - T::lit(0.5) * (t2702 + t2681 + t2682 - t2541 - t2339);
+    let t2782 = z_h * t6 - x_h * t7;
+    let t2783 = t222 * t12;
+    let t2784 = t250 * t2782;
+    let t2785 = t238 * t218 * t2782;
+    let t2786 = t244 * t218 * t2782;
+    let t2787 = t245 * t218 * t2782;
+    let t2788 = t265 * t218 * t2782;
+    let t2789 = t289 * t218 * t2782;
+    let t2790 = t298 * t218 * t2782;
+    let t2791 = t319 * t2782;
+    let t2792 = t327 * t2782;
+    let t2793 = t348 * t2782;
+    let t2794 = t350 * t2782;
+    let t2795 = t353 * t2782;
+    let t2796 = t425 * t2782;
+    let t2797 = t1002 * t218;
+    let t2798 = t1008 * t218;
+    let t2799 = t1034 * t218;
+    let t2800 = t1038 * t218;
+    let t2801 = t1055 * t218;
+    let t2802 = t1059 * t218;
+    let t2803 = t1000 * t209;
+    let t2804 = t1006 * t209;
+    let t2805 = t1016 * t209;
+    let t2806 = t1021 * t209;
+    let t2807 = t1040 * t209;
+    let t2808 = t1045 * t209;
+    let t2809 = t248 * t2782 + t346 * t2782;
+    let t2810 = t2784 + t2793 + t2795 + t421 * t218 * t2782 + t432 * t2782;
+    let t2811 = T::lit(0.125) * (t2809 + t2794 + t719 - t423 * t2782 - t855)
+        + T::lit(0.5) * (t2787 + t2790 - t2788 - t2789);
+    let t2812 = t452 * (t2811 - T::lit(0.25) * (t2810 - t2786 - t2791 - t2792 - t2796));
+    let t2813 = t1110 * (t2812 + t455 * t444 * t12);
+    let t2814 = T::lit(0.5) * t2813;
+    let t2815 = t2783 - t2814;
+    let t2816 = T::lit(2.0) * (t2785 + t459 * t2815);
+    let t2817 = t2812 + t462 * t2815;
+    let t2818 = t469
+        * (T::lit(0.5) * (t2817 / t464 - t2813) - T::lit(0.25) * (t463 * t2816 / t467));
+    let t2819 = t599
+        * (T::lit(0.75) * (t468 * t2816 / t596) - T::lit(0.25) * (t462 * t2816 / t467)
+            - T::lit(0.5) * (t463 * t2815 / t467 + t459 * t2817 / t467));
+    let t2820 = t2783 + t2819;
+    let t2821 = t2820 - t2818 - t2814;
+    let t2822 = T::lit(2.0) * (t2785 + t471 * t2821);
+    let t2823 = t2812 + t462 * t2821;
+    let t2824 = t480
+        * (T::lit(0.5) * (t2823 / t475 - t2813) + t2819 - t2818
+            - T::lit(0.25) * (t474 * t2822 / t478));
+    let t2825 = t607
+        * (T::lit(0.75) * (t479 * t2822 / t604) - T::lit(0.25) * (t462 * t2822 / t478)
+            - T::lit(0.5) * (t474 * t2821 / t478 + t471 * t2823 / t478));
+    let t2826 = t2820 + t2825;
+    let t2827 = t2826 - t2818 - t2824 - t2814;
+    let t2828 = T::lit(2.0) * (t2785 + t482 * t2827);
+    let t2829 = t2812 + t462 * t2827;
+    let t2830 = t491
+        * (T::lit(0.5) * (t2829 / t486 - t2813) + t2819 + t2825 - t2818 - t2824
+            - T::lit(0.25) * (t485 * t2828 / t489));
+    let t2831 = t614
+        * (T::lit(0.75) * (t490 * t2828 / t611) - T::lit(0.25) * (t462 * t2828 / t489)
+            - T::lit(0.5) * (t485 * t2827 / t489 + t482 * t2829 / t489));
+    let t2832 = t2826 + t2831;
+    let t2833 = t2832 - t2818 - t2824 - t2830 - t2814;
+    let t2834 = T::lit(2.0) * (t2785 + t493 * t2833);
+    let t2835 = t2812 + t462 * t2833;
+    let t2836 = t502
+        * (T::lit(0.5) * (t2835 / t497 - t2813) + t2819 + t2825 + t2831 - t2818 - t2824
+            - t2830 - T::lit(0.25) * (t496 * t2834 / t500));
+    let t2837 = t621
+        * (T::lit(0.75) * (t501 * t2834 / t618) - T::lit(0.25) * (t462 * t2834 / t500)
+            - T::lit(0.5) * (t496 * t2833 / t500 + t493 * t2835 / t500));
+    let t2838 = t2832 + t2837;
+    let t2839 = t2838 - t2818 - t2824 - t2830 - t2836 - t2814;
+    let t2840 = T::lit(2.0) * (t2785 + t504 * t2839);
+    let t2841 = t2812 + t462 * t2839;
+    let t2842 = t513
+        * (T::lit(0.5) * (t2841 / t508 - t2813) + t2819 + t2825 + t2831 + t2837 - t2818
+            - t2824 - t2830 - t2836 - T::lit(0.25) * (t507 * t2840 / t511));
+    let t2843 = t628
+        * (T::lit(0.75) * (t512 * t2840 / t625) - T::lit(0.25) * (t462 * t2840 / t511)
+            - T::lit(0.5) * (t507 * t2839 / t511 + t504 * t2841 / t511));
+    let t2844 = t2838 + t2843;
+    let t2845 = t2844 - t2818 - t2824 - t2830 - t2836 - t2842 - t2814;
+    let t2846 = T::lit(2.0) * (t2785 + t515 * t2845);
+    let t2847 = t2812 + t462 * t2845;
+    let t2848 = T::lit(0.5) * (t2847 / t519 - t2813) + t2819 + t2825 + t2831 + t2837
+        + t2843 - t2818 - t2824 - t2830 - t2836 - t2842;
+    let t2849 = t524 * (t2848 - T::lit(0.25) * (t518 * t2846 / t522));
+    let t2850 = t635
+        * (T::lit(0.75) * (t523 * t2846 / t632) - T::lit(0.25) * (t462 * t2846 / t522)
+            - T::lit(0.5) * (t518 * t2845 / t522 + t515 * t2847 / t522));
+    let t2851 = t2844 + t2850;
+    let t2852 = t2851 - t2818 - t2824 - t2830 - t2836 - t2842 - t2849 - t2814;
+    let t2853 = T::lit(2.0) * (t2785 + t526 * t2852);
+    let t2854 = t2812 + t462 * t2852;
+    let t2855 = T::lit(0.5) * (t2854 / t530 - t2813) + t2819 + t2825 + t2831 + t2837
+        + t2843 + t2850 - t2818 - t2824 - t2830 - t2836;
+    let t2856 = t535 * (t2855 - t2842 - t2849 - T::lit(0.25) * (t529 * t2853 / t533));
+    let t2857 = t642
+        * (T::lit(0.75) * (t534 * t2853 / t639) - T::lit(0.25) * (t462 * t2853 / t533)
+            - T::lit(0.5) * (t529 * t2852 / t533 + t526 * t2854 / t533));
+    let t2858 = t2851 + t2857;
+    let t2859 = t2858 - t2818 - t2824 - t2830 - t2836 - t2842 - t2849 - t2856 - t2814;
+    let t2860 = T::lit(2.0) * (t2785 + t537 * t2859);
+    let t2861 = t2812 + t462 * t2859;
+    let t2862 = T::lit(0.5) * (t2861 / t541 - t2813) + t2819 + t2825 + t2831 + t2837
+        + t2843 + t2850 + t2857 - t2818 - t2824 - t2830;
+    let t2863 = t2858
+        + t649
+            * (T::lit(0.75) * (t545 * t2860 / t647)
+                - T::lit(0.25) * (t462 * t2860 / t544)
+                - T::lit(0.5) * (t540 * t2859 / t544 + t537 * t2861 / t544)) - t2818
+        - t2824 - t2830 - t2836 - t2842 - t2849;
+    let t2864 = t2863 - t2856
+        - t546
+            * (t2862 - t2836 - t2842 - t2849 - t2856
+                - T::lit(0.25) * (t540 * t2860 / t544)) - t2814;
+    let t2865 = t199 * t2864;
+    let t2866 = t2798 + t1009 * t2782 + t2799 + t1015 * t2782 + t1035 * t2782
+        + t1039 * t2782 + t1678 * t2782 + t2801 + t1043 * t2782 + t1049 * t2782
+        + t1052 * t2782 + t1056 * t2782 + t1060 * t2782;
+    let t2867 = t2866 + t2804 + t2805 - t2797 - t1003 * t2782 - t2800 - t1019 * t2782
+        - t1030 * t2782 - t1033 * t2782 - t1679 * t2782 - t2802 - t1048 * t2782 - t2803
+        - t2806;
+    let t2868 = t1010 * t2782 + t1072 * t2782 + t1090 * t209 * t2782
+        + t1096 * t209 * t2782 + t231 * t2864 + t1681 * t2782 + t255 * t2864
+        + t401 * t2864 + t403 * t2864 + t1685 * t2782 + t334 * t2864 - t1005 * t2782
+        - t1080 * t2782;
+    let t2869 = t1053 * t2782 + t1062 * t2782 + t1068 * t2782 + t1074 * t2782
+        + t1084 * t2782 + t1086 * t209 * t2782 + t232 * t2864 + t1683 * t2782
+        + t656 * t2864 + t658 * t2864 + t406 * t2864 - t1042 * t2782 - t1054 * t2782;
+    let t2870 = T::lit(0.09375)
+        * (t1674 * t2782 + t1011 * t2782 + t1014 * t2782 + t1677 * t2782 - t1675 * t2782
+            - t1676 * t2782 - t1023 * t2782 - t1026 * t2782)
+        + T::lit(0.1875) * (t1025 * t2782 + t1044 * t2782 - t1013 * t2782)
         + T::lit(0.125)
-            * (t2756 - t1031 * t2667 - t1037 * t2667 - t1041 * t2667 - t1044 * t2667
-                - t1051 * t89 * t2667 - t1564 * t2667 - t134 * t2751 - t633 * t2751
-                - t166 * t2751)
-        + T::lit(0.08333333333333333) * (t1028 * t2667 + t2343 - t2338);
-    let t2758 = t2757 + T::lit(0.041666666666666664) * (t1035 * t2667)
-        + T::lit(0.15625) * (t2694 - t2695)
+            * (t2869 - t1070 * t2782 - t1078 * t2782 - t1082 * t2782 - t1085 * t2782
+                - t1092 * t209 * t2782 - t1680 * t2782 - t253 * t2864 - t654 * t2864
+                - t286 * t2864)
+        + T::lit(0.08333333333333333) * (t1066 * t2782 + t2459 - t2455);
+    let t2871 = t2870 + T::lit(0.041666666666666664) * (t1076 * t2782)
+        + T::lit(0.15625) * (t2807 - t2808)
         + T::lit(0.5)
-            * (t1059 * t89 * t2667 + t1063 * t89 * t2667 + t286 * t2751
-                - t1057 * t89 * t2667 - t1061 * t89 * t2667 - t289 * t2751)
-        + T::lit(0.375) * (t288 * t2751) + T::lit(0.75) * (t300 * t2751 - t297 * t2751)
-        - T::lit(0.03125) * t2754
+            * (t1100 * t209 * t2782 + t1104 * t209 * t2782 + t402 * t2864
+                - t1098 * t209 * t2782 - t1102 * t209 * t2782 - t405 * t2864)
+        + T::lit(0.375) * (t404 * t2864) + T::lit(0.75) * (t419 * t2864 - t416 * t2864)
+        - T::lit(0.03125) * t2867
         - T::lit(0.25)
-            * (t2755 - t1039 * t2667 - t292 * theta0 * t2667 - t761 * B1s * t2667
-                - t1568 * t2667 - t109 * t2751 - t632 * t2751 - t1570 * t2667
-                - t198 * t2751);
-    let t2759 = t2758
+            * (t2868 - t1088 * t209 * t2782 - t1094 * t209 * t2782 - t1682 * t2782
+                - t228 * t2864 - t653 * t2864 - t1684 * t2782 - t318 * t2864);
+    let t2872 = t2871
         - T::lit(0.0625)
-            * (t1549 * t2667 + t994 * t2667 + t1553 * t2667 + t1560 * t2667
-                + t1025 * t2667 + t1026 * t2667 - t1550 * t2667 - t993 * t2667
-                - t1001 * t2667 - t1013 * t2667 - t1020 * t2667);
-    let t2760 = t647 * t2759;
-    let t2761 = t2698
-        - T::lit(0.25) * (t2697 + t257 * t2751 - t2672 - t2677 - t2678 - t2683 - t2752);
-    let t2762 = t649 * t2761;
-    let t2763 = t2762 - t2310 - t2760;
-    let t2764 = t113 * theta0;
-    let t2765 = t129 * B1s;
-    let t2766 = t304 * B1s;
-    let t2767 = t315 * theta0;
-    let t2768 = t981 * t92;
-    let t2769 = t986 * t92;
-    let t2770 = t1004 * t92;
-    let t2771 = t1008 * t92;
-    let t2772 = t696 * A1s;
-    let t2773 = t830 * A1s;
-    let t2774 = t998 * t89;
-    let t2775 = t1002 * t89;
-    let t2776 = t1017 * t89;
-    let t2777 = t1021 * t89;
-    let t2778 = t113 * t427;
-    let t2779 = t181 * t427;
-    let t2780 = t2766 + t1436 * t2667 + t1438 * t2667 + t2768 + t1141 * t2667
-        + t1151 * t2667 + t1153 * t2667 + t1457 * t2667 + t1158 * t2667 + t1160 * t2667
-        + t2775 - t2765 - t1433 * t2667;
-    let t2781 = t1444 * t2667 + t1148 * t2667 + t2134 + t1171 * t2667 + t1424 * t2667
-        + t1427 * t2667 + t2778 + t112 * t2751 + t259 * t2751 + t261 * t2751
-        + t265 * t2751 + t283 * t2751 - t1443 * t2667;
-    let t2782 = t1161 * t2667 + t1166 * t2667 + t1423 * t2667 + t657 * t2751
-        + t258 * t2751 + t167 * t2751 + t264 * t2751 - t1456 * t2667 - t1162 * t2667
-        - t1426 * t2667 - t116 * t2751 - t658 * t2751 - t659 * t2751;
-    let t2783 = T::lit(0.0625)
-        * (t2059 + t1440 * t2667 + t1447 * t2667 + t1454 * t2667 + t1167 * t2667 - t2067
-            - t1149 * t2667 - t1152 * t2667 - t1458 * t2667 - t1159 * t2667)
+            * (t1018 * t2782 + t1029 * t2782 + t1032 * t2782 + t1047 * t2782
+                + t1063 * t2782 + t1064 * t2782 - t1020 * t2782 - t1028 * t2782
+                - t1037 * t2782 - t1051 * t2782 - t1058 * t2782);
+    let t2873 = t668 * t2872;
+    let t2874 = t2811
+        - T::lit(0.25) * (t2810 + t377 * t2864 - t2786 - t2791 - t2792 - t2796 - t2865);
+    let t2875 = t670 * t2874;
+    let t2876 = t2875 - t2414 - t2873;
+    let t2877 = T::lit(2.0) * (z_t * t74 - x_t * t75);
+    let t2878 = t76 * t2877;
+    let t2879 = t1179 * t2877;
+    let t2880 = t1182 * t2877;
+    let t2881 = T::lit(0.03125) * t2880;
+    let t2882 = T::lit(0.5) * t2879 - t2881;
+    let t2883 = t2878 - T::lit(0.125) * (t1186 * t2877);
+    let t2884 = T::lit(0.0625) * t2880;
+    let t2885 = t95
+        * (T::lit(0.25) * (t88 * t2882 / t87) - t2884
+            - T::lit(0.125) * (t89 * t2883 / t92));
+    let t2886 = t1192
+        * (T::lit(0.015625) * (t1189 * t2877 / t92)
+            + T::lit(0.375) * (t94 * t2883 / t1190)
+            - T::lit(0.0625) * (t88 * t2883 / t92) - T::lit(0.25) * (t93 * t2882 / t92));
+    let t2887 = t2886 - t2884 - t2885;
+    let t2888 = t2879 + t2886;
+    let t2889 = T::lit(0.5) * (t2888 - t2885) - t2881;
+    let t2890 = t2878 + T::lit(2.0) * (t97 * t2887);
+    let t2891 = t108
+        * (t2886 + T::lit(0.25) * (t88 * t2889 / t101) - t2884 - t2885
+            - T::lit(0.125) * (t102 * t2890 / t105));
+    let t2892 = t1200
+        * (T::lit(0.375) * (t107 * t2890 / t1198) - T::lit(0.0625) * (t88 * t2890 / t105)
+            - T::lit(0.25) * (t102 * t2887 / t105 + t106 * t2889 / t105));
+    let t2893 = t2886 + t2892;
+    let t2894 = t2893 - t2884 - t2885 - t2891;
+    let t2895 = t2888 + t2892;
+    let t2896 = T::lit(0.5) * (t2895 - t2885 - t2891) - t2881;
+    let t2897 = t2878 + T::lit(2.0) * (t110 * t2894);
+    let t2898 = t121
+        * (t2893 + T::lit(0.25) * (t88 * t2896 / t114) - t2884 - t2885 - t2891
+            - T::lit(0.125) * (t115 * t2897 / t118));
+    let t2899 = t1209
+        * (T::lit(0.375) * (t120 * t2897 / t1207) - T::lit(0.0625) * (t88 * t2897 / t118)
+            - T::lit(0.25) * (t115 * t2894 / t118 + t119 * t2896 / t118));
+    let t2900 = t2893 + t2899;
+    let t2901 = t2900 - t2884 - t2885 - t2891 - t2898;
+    let t2902 = t2895 + t2899;
+    let t2903 = T::lit(0.5) * (t2902 - t2885 - t2891 - t2898) - t2881;
+    let t2904 = t2878 + T::lit(2.0) * (t123 * t2901);
+    let t2905 = t134
+        * (t2900 + T::lit(0.25) * (t88 * t2903 / t127) - t2884 - t2885 - t2891 - t2898
+            - T::lit(0.125) * (t128 * t2904 / t131));
+    let t2906 = t1218
+        * (T::lit(0.375) * (t133 * t2904 / t1216) - T::lit(0.0625) * (t88 * t2904 / t131)
+            - T::lit(0.25) * (t128 * t2901 / t131 + t132 * t2903 / t131));
+    let t2907 = t2900 + t2906;
+    let t2908 = t2907 - t2884 - t2885 - t2891 - t2898 - t2905;
+    let t2909 = t2902 + t2906;
+    let t2910 = T::lit(0.5) * (t2909 - t2885 - t2891 - t2898 - t2905) - t2881;
+    let t2911 = t2878 + T::lit(2.0) * (t136 * t2908);
+    let t2912 = t147
+        * (t2907 + T::lit(0.25) * (t88 * t2910 / t140) - t2884 - t2885 - t2891 - t2898
+            - t2905 - T::lit(0.125) * (t141 * t2911 / t144));
+    let t2913 = t1227
+        * (T::lit(0.375) * (t146 * t2911 / t1225) - T::lit(0.0625) * (t88 * t2911 / t144)
+            - T::lit(0.25) * (t141 * t2908 / t144 + t145 * t2910 / t144));
+    let t2914 = t2907 + t2913;
+    let t2915 = t2914 - t2884 - t2885 - t2891 - t2898 - t2905 - t2912;
+    let t2916 = t2909 + t2913;
+    let t2917 = T::lit(0.5) * (t2916 - t2885 - t2891 - t2898 - t2905 - t2912) - t2881;
+    let t2918 = t2878 + T::lit(2.0) * (t149 * t2915);
+    let t2919 = t160
+        * (t2914 + T::lit(0.25) * (t88 * t2917 / t153) - t2884 - t2885 - t2891 - t2898
+            - t2905 - t2912 - T::lit(0.125) * (t154 * t2918 / t157));
+    let t2920 = t1236
+        * (T::lit(0.375) * (t159 * t2918 / t1234) - T::lit(0.0625) * (t88 * t2918 / t157)
+            - T::lit(0.25) * (t154 * t2915 / t157 + t158 * t2917 / t157));
+    let t2921 = t2914 + t2920;
+    let t2922 = t2921 - t2884 - t2885 - t2891 - t2898 - t2905 - t2912 - t2919;
+    let t2923 = t2916 + t2920;
+    let t2924 = T::lit(0.5) * (t2923 - t2885 - t2891 - t2898 - t2905 - t2912 - t2919)
+        - t2881;
+    let t2925 = t2878 + T::lit(2.0) * (t162 * t2922);
+    let t2926 = t173
+        * (t2921 + T::lit(0.25) * (t88 * t2924 / t166) - t2884 - t2885 - t2891 - t2898
+            - t2905 - t2912 - t2919 - T::lit(0.125) * (t167 * t2925 / t170));
+    let t2927 = t1245
+        * (T::lit(0.375) * (t172 * t2925 / t1243) - T::lit(0.0625) * (t88 * t2925 / t170)
+            - T::lit(0.25) * (t167 * t2922 / t170 + t171 * t2924 / t170));
+    let t2928 = t2921 + t2927;
+    let t2929 = t2928 - t2884 - t2885 - t2891 - t2898 - t2905 - t2912 - t2919 - t2926;
+    let t2930 = t2923 + t2927;
+    let t2931 = T::lit(0.5)
+        * (t2930 - t2885 - t2891 - t2898 - t2905 - t2912 - t2919 - t2926) - t2881;
+    let t2932 = t2878 + T::lit(2.0) * (t175 * t2929);
+    let t2933 = t2928 + T::lit(0.25) * (t88 * t2931 / t178) - t2884 - t2885 - t2891
+        - t2898 - t2905 - t2912 - t2919 - t2926 - T::lit(0.125) * (t179 * t2932 / t181);
+    let t2934 = t2930
+        + t1255
+            * (T::lit(0.375) * (t183 * t2932 / t1253)
+                - T::lit(0.0625) * (t88 * t2932 / t181)
+                - T::lit(0.25) * (t179 * t2929 / t181 + t182 * t2931 / t181)) - t2885
+        - t2891 - t2898 - t2905 - t2912 - t2919;
+    let t2935 = T::lit(0.5) * (t2934 - t2926 - t1254 * t2933) - t2881;
+    let t2936 = t1000 * t218;
+    let t2937 = t1006 * t218;
+    let t2938 = t1016 * t218;
+    let t2939 = t1021 * t218;
+    let t2940 = t1040 * t218;
+    let t2941 = t1045 * t218;
+    let t2942 = t1002 * t209;
+    let t2943 = t1008 * t209;
+    let t2944 = t1034 * t209;
+    let t2945 = t1038 * t209;
+    let t2946 = t1055 * t209;
+    let t2947 = t1059 * t209;
+    let t2948 = t229 * t547;
+    let t2949 = t301 * t547;
+    let t2950 = t2937 + t1268 * t2782 + t1527 * t2782 + t2938 + t1275 * t2782
+        + t1289 * t2782 + t1291 * t2782 + t1534 * t2782 + t1299 * t2782 + t1301 * t2782
+        + t2945 - t2936 - t1266 * t2782;
+    let t2951 = t1529 * t2782 + t1283 * t2782 + t2182 + t1313 * t2782 + t1517 * t2782
+        + t1520 * t2782 + t2948 + t230 * t2864 + t379 * t2864 + t381 * t2864
+        + t384 * t2864 + t399 * t2864 - t1274 * t2782;
+    let t2952 = t1302 * t2782 + t1307 * t2782 + t1516 * t2782 + t678 * t2864
+        + t378 * t2864 + t287 * t2864 + t383 * t2864 - t1293 * t2782 - t1303 * t2782
+        - t1519 * t2782 - t233 * t2864 - t679 * t2864 - t680 * t2864;
+    let t2953 = T::lit(0.0625)
+        * (t2100 + t1271 * t2782 + t1276 * t2782 + t1287 * t2782 + t1308 * t2782 - t2111
+            - t1284 * t2782 - t1290 * t2782 - t1295 * t2782 - t1300 * t2782)
         + T::lit(0.03125)
-            * (t2780 - t1435 * t2667 - t1439 * t2667 - t1441 * t2667 - t2769
-                - t1144 * t2667 - t1453 * t2667 - t1455 * t2667 - t1460 * t2667 - t2774)
+            * (t2950 - t1526 * t2782 - t1270 * t2782 - t1272 * t2782 - t2939
+                - t1279 * t2782 - t1286 * t2782 - t1288 * t2782 - t1535 * t2782 - t2944)
         + T::lit(0.15625)
-            * (t1442 * t2667 + t1145 * t2667 + t1147 * t2667 - t1450 * t2667);
-    let t2784 = t2783
+            * (t1528 * t2782 + t1280 * t2782 + t1282 * t2782 - t1532 * t2782);
+    let t2954 = t2953
         + T::lit(0.25)
-            * (t2781 - t1452 * t2667 - t1169 * t2667 - t1425 * t2667 - t1428 * t2667
-                - t2779 - t656 * t2751 - t269 * t2751 - t279 * t2751)
+            * (t2951 - t1533 * t2782 - t1310 * t2782 - t1518 * t2782 - t1521 * t2782
+                - t2949 - t677 * t2864 - t387 * t2864 - t395 * t2864)
         + T::lit(0.1875)
-            * (t1451 * t2667 + t1459 * t2667 - t1150 * t2667 - t1168 * t2667)
+            * (t1278 * t2782 + t1297 * t2782 - t1285 * t2782 - t1309 * t2782)
         + T::lit(0.21875)
-            * (t2770 + t1154 * t2667 + t1163 * t2667 + t1165 * t2667 - t2771
-                - t1156 * t2667);
-    let t2785 = t2784 + T::lit(0.125) * t2782
+            * (t2940 + t1292 * t2782 + t1304 * t2782 + t1306 * t2782 - t2941
+                - t1296 * t2782);
+    let t2955 = t2954 + T::lit(0.125) * t2952
         + T::lit(0.375)
-            * (t1466 * t2667 + t1173 * t2667 + t1177 * t2667 + t1178 * t2667
-                + t255 * t2751 - t1461 * t2667 - t1179 * t2667) + t1468 * t2667
-        + t1470 * t2667 + T::lit(0.09375) * (t2773 + t2776 - t2772 - t2777)
-        - T::lit(0.08333333333333333) * (t2767 + t2142 + t2145 - t2764 - t2147);
-    let t2786 = t2785
+            * (t1312 * t2782 + t1315 * t2782 + t1319 * t2782 + t1320 * t2782
+                + t375 * t2864 - t1311 * t2782 - t1321 * t2782) + t1539 * t2782
+        + t1541 * t2782 + T::lit(0.09375) * (t2943 + t2946 - t2942 - t2947)
+        - T::lit(0.08333333333333333) * (t2110 + t2189 + t2193 - t2101 - t2196);
+    let t2956 = t2955
         - T::lit(0.5)
-            * (t1449 * t2667 + t1465 * t2667 + t1430 * t2667 + t1431 * t2667
-                + t256 * t2751 + t260 * t2751 - t1446 * t2667 - t1463 * t2667
-                - t1429 * t2667 - t1432 * t2667) - T::lit(0.3125) * (t1146 * t2667);
-    let t2787 = t2786 - T::lit(0.4375) * (t1164 * t2667)
-        - T::lit(0.16666666666666666) * t2128 - t1467 * t2667 - t1469 * t2667
+            * (t1531 * t2782 + t1537 * t2782 + t1523 * t2782 + t1524 * t2782
+                + t376 * t2864 + t380 * t2864 - t1530 * t2782 - t1536 * t2782
+                - t1522 * t2782 - t1525 * t2782) - T::lit(0.3125) * (t1281 * t2782);
+    let t2957 = t2956 - T::lit(0.4375) * (t1305 * t2782)
+        - T::lit(0.16666666666666666) * t2176 - t1538 * t2782 - t1540 * t2782
         - T::lit(0.75)
-            * (t1175 * t2667 + t1527 * t2667 + t192 * t2751 - t1528 * t2667
-                - t206 * t2751);
-    let t2788 = t445 * z_t * t439;
-    let t2789 = t445 * x_t * t441;
-    let t2790 = t2788 - t2789;
-    let t2791 = t447 * theta_tr;
-    let t2792 = t2791 * t450 * t1201 * t452;
-    let t2793 = t2792 * t2790;
-    let t2794 = T::lit(2.0) * t2790 - T::lit(0.5) * (t2792 * t453 * t2790);
-    let t2795 = T::lit(0.5) * (t2791 * t2790);
-    let t2796 = t2795
-        - T::lit(0.0625) * (t1204 * t1205 * theta_tr * t450 * t1201 * t452 * t2790);
-    let t2797 = t462
-        * (T::lit(0.5) * (t2796 / t457) - T::lit(0.25) * (t2793 + t456 * t2794 / t460));
-    let t2798 = t1211
-        * (T::lit(0.125) * (t2792 * t456 * t2790 / t460)
-            + T::lit(0.75) * (t461 * t2794 / t1209)
-            - T::lit(0.0625) * (t447 * t2794 / t460)
-            - T::lit(0.5) * (t453 * t2796 / t460));
-    let t2799 = T::lit(0.25) * t2793;
-    let t2800 = t2798 - t2799 - t2797;
-    let t2801 = T::lit(2.0) * (t2788 + t464 * t2800 - t2789);
-    let t2802 = t2795 + T::lit(0.25) * (t447 * t2800);
-    let t2803 = t473
-        * (t2798 + T::lit(0.5) * (t2802 / t468)
-            - T::lit(0.25) * (t2793 + t467 * t2801 / t471) - t2797);
-    let t2804 = t2798
-        + t1219
-            * (T::lit(0.75) * (t472 * t2801 / t1217)
-                - T::lit(0.0625) * (t447 * t2801 / t471)
-                - T::lit(0.5) * (t467 * t2800 / t471 + t464 * t2802 / t471));
-    let t2805 = t2804 - t2799 - t2797 - t2803;
-    let t2806 = T::lit(2.0) * (t2788 + t475 * t2805 - t2789);
-    let t2807 = t2795 + T::lit(0.25) * (t447 * t2805);
-    let t2808 = t484
-        * (t2804 + T::lit(0.5) * (t2807 / t479)
-            - T::lit(0.25) * (t2793 + t478 * t2806 / t482) - t2797 - t2803);
-    let t2809 = t2804
-        + t1226
-            * (T::lit(0.75) * (t483 * t2806 / t1224)
-                - T::lit(0.0625) * (t447 * t2806 / t482)
-                - T::lit(0.5) * (t478 * t2805 / t482 + t475 * t2807 / t482));
-    let t2810 = t2809 - t2799 - t2797 - t2803 - t2808;
-    let t2811 = T::lit(2.0) * (t2788 + t486 * t2810 - t2789);
-    let t2812 = t2795 + T::lit(0.25) * (t447 * t2810);
-    let t2813 = t495
-        * (t2809 + T::lit(0.5) * (t2812 / t490)
-            - T::lit(0.25) * (t2793 + t489 * t2811 / t493) - t2797 - t2803 - t2808);
-    let t2814 = t2809
-        + t1233
-            * (T::lit(0.75) * (t494 * t2811 / t1231)
-                - T::lit(0.0625) * (t447 * t2811 / t493)
-                - T::lit(0.5) * (t489 * t2810 / t493 + t486 * t2812 / t493));
-    let t2815 = t2814 - t2799 - t2797 - t2803 - t2808 - t2813;
-    let t2816 = T::lit(2.0) * (t2788 + t497 * t2815 - t2789);
-    let t2817 = t2795 + T::lit(0.25) * (t447 * t2815);
-    let t2818 = t506
-        * (t2814 + T::lit(0.5) * (t2817 / t501)
-            - T::lit(0.25) * (t2793 + t500 * t2816 / t504) - t2797 - t2803 - t2808
-            - t2813);
-    let t2819 = t2814
-        + t1240
-            * (T::lit(0.75) * (t505 * t2816 / t1238)
-                - T::lit(0.0625) * (t447 * t2816 / t504)
-                - T::lit(0.5) * (t500 * t2815 / t504 + t497 * t2817 / t504));
-    let t2820 = t2819 - t2799 - t2797 - t2803 - t2808 - t2813 - t2818;
-    let t2821 = T::lit(2.0) * (t2788 + t508 * t2820 - t2789);
-    let t2822 = t2795 + T::lit(0.25) * (t447 * t2820);
-    let t2823 = t517
-        * (t2819 + T::lit(0.5) * (t2822 / t512)
-            - T::lit(0.25) * (t2793 + t511 * t2821 / t515) - t2797 - t2803 - t2808
-            - t2813 - t2818);
-    let t2824 = t2819
-        + t1247
-            * (T::lit(0.75) * (t516 * t2821 / t1245)
-                - T::lit(0.0625) * (t447 * t2821 / t515)
-                - T::lit(0.5) * (t511 * t2820 / t515 + t508 * t2822 / t515));
-    let t2825 = t2824 - t2799 - t2797 - t2803 - t2808 - t2813 - t2818 - t2823;
-    let t2826 = T::lit(2.0) * (t2788 + t519 * t2825 - t2789);
-    let t2827 = t2795 + T::lit(0.25) * (t447 * t2825);
-    let t2828 = t528
-        * (t2824 + T::lit(0.5) * (t2827 / t523)
-            - T::lit(0.25) * (t2793 + t522 * t2826 / t526) - t2797 - t2803 - t2808
-            - t2813 - t2818 - t2823);
-    let t2829 = t2824
-        + t1254
-            * (T::lit(0.75) * (t527 * t2826 / t1252)
-                - T::lit(0.0625) * (t447 * t2826 / t526)
-                - T::lit(0.5) * (t522 * t2825 / t526 + t519 * t2827 / t526));
-    let t2830 = t2829 - t2799 - t2797 - t2803 - t2808 - t2813 - t2818 - t2823 - t2828;
-    let t2831 = T::lit(2.0) * (t2788 + t530 * t2830 - t2789);
-    let t2832 = t2795 + T::lit(0.25) * (t447 * t2830);
-    let t2833 = t1260
-        * (t2829 + T::lit(0.5) * (t2832 / t534)
-            - T::lit(0.25) * (t2793 + t533 * t2831 / t536) - t2797 - t2803 - t2808
-            - t2813 - t2818 - t2823 - t2828);
-    let t2834 = t2829
-        + t1262
-            * (T::lit(0.75) * (t537 * t2831 / t1259)
-                - T::lit(0.0625) * (t447 * t2831 / t536)
-                - T::lit(0.5) * (t533 * t2830 / t536 + t530 * t2832 / t536)) - t2799
-        - t2797 - t2803 - t2808 - t2813 - t2818;
-    let t2835 = t2795 + T::lit(0.25) * (t447 * (t2834 - t2823 - t2828 - t2833));
-    let t2836 = u_2 * m;
-    let t2837 = t649 * t2759;
-    let t2838 = t647 * t2761;
-    let t2839 = t1963 + t2836;
-    let t2840 = t148 * t2667;
-    let t2841 = t1666 * t2667;
-    let t2842 = t1667 * t2667;
-    let t2843 = t1668 * t2667;
-    let t2844 = t162 * t2667;
-    let t2845 = t1669 * t2667;
-    let t2846 = t1670 * t2667;
-    let t2847 = t203 * t2667;
-    let t2848 = t1558 * t2667;
-    let t2849 = t213 * t2667;
-    let t2850 = t1640 * t2667;
-    let t2851 = t222 * t2667;
-    let t2852 = t225 * t2667;
-    let t2853 = t1664 * t2667;
-    let t2854 = t1665 * t2667;
-    let t2855 = t294 * t2667;
-    let t2856 = t295 * t2667;
-    let t2857 = t296 * t2667;
-    let t2858 = t301 * t2667;
-    let t2859 = t111 * t32 * a * chord * t13;
-    let t2860 = t113 * A1s;
-    let t2861 = t221 * t96;
-    let t2862 = t2859 * t158;
-    let t2863 = t160 * A1s;
-    let t2864 = t113 * b1;
-    let t2865 = t141 * b1;
-    let t2866 = t160 * b1;
-    let t2867 = t2127 * a1_dot;
-    let t2868 = t2133 * a1_dot;
-    let t2869 = t2506 * a1_dot;
-    let t2870 = t544 * a1;
-    let t2871 = t691 * a1;
-    let t2872 = t1172 * t92;
-    let t2873 = t1351 * t92;
-    let t2874 = t1027 * t89;
-    let t2875 = t696 * theta0;
-    let t2876 = t701 * theta0;
-    let t2877 = t1312 * t89;
-    let t2878 = t1036 * t89;
-    let t2879 = t1341 * t89;
-    let t2880 = t1671 * t2667;
-    let t2881 = t108 * t2751;
-    let t2882 = t1673 * t2667;
-    let t2883 = t306 * t2751;
-    let t2884 = t2859 + t2864 + t2867;
-    let t2885 = t2884 + t207 * theta0 * t2667 + t1325 * t92 * t2667 + t1330 * t2667
-        + t1344 * t2667 + t1362 * t89 * t2667 + t117 * t2751 + t2682 * t427 * t2667
-        + t307 * t2751 + t199 * t427 * t2667 + t200 * t2751;
-    let t2886 = t2885 + t322 * t2751 + t242 * t2751 - t2862 - t228 * theta0 * t2667
-        - t716 * theta0 * t2667 - t1326 * t92 * t2667 - t203 * B1s * t2667
-        - t1354 * t2667 - t1361 * t89 * t2667 - t2669 * t427 * t2667 - t132 * t2751
-        - t311 * t2751;
-    let t2887 = t1027 * t96 * t2667 + t2863 + t1314 * t2667 + t1635 * A1s * t2667
-        + t1319 * t92 * t2667 + t2870 + t1640 * B1s * t2667 + t2874 + t292 * B1s * t2667
-        + t1359 * t89 * t2667 + t276 * A1s * t2667 + t1363 * t89 * t2667;
-    let t2888 = T::lit(0.0625)
-        * (t2887 - t2860 - t1312 * t96 * t2667 - t1445 * A1s * t2667
-            - t1320 * t92 * t2667 - t1556 * B1s * t2667 - t2871 - t2877
-            - t295 * B1s * t2667 - t1358 * t89 * t2667 - t273 * A1s * t2667
-            - t1364 * t89 * t2667);
-    let t2889 = t2861 * theta0 * t2667 + t1315 * t2667 + t1324 * t2667 + t1329 * t2667
-        + t1336 * t2667 + t1036 * t96 * t2667 + t223 * A1s * t2667 + t1343 * t2667
-        + t1348 * t2667 + t1352 * t2667 + t1353 * t2667;
-    let t2890 = t1309 * t92 * t2667 + t1334 * t2667 + t1347 * t2667 + t1350 * t2667
-        + t1356 * t92 * t2667 + t713 * t427 * t2667 + t719 * t2751 + t248 * t2751
-        - t1308 * t92 * t2667 - t1357 * t92 * t2667 - t233 * t427 * t2667 - t234 * t2751;
-    let t2891 = t2865 + t2868;
-    let t2892 = t2891 + t1333 * t2667 + t2872 + t1337 * t2667 + t1346 * t2667
-        + t1349 * t2667 + t310 * t2751 + t316 * t2751 + t165 * t2751 - t2873
-        - t1339 * t2667 - t118 * t2751 - t318 * t2751;
-    let t2893 = T::lit(0.08333333333333333)
-        * (t2889 + t2876 + t2878 - t1434 * theta0 * t2667 - t226 * theta0 * t2667
-            - t1322 * t2667 - t189 * B1s * t2667 - t191 * A1s * t2667
-            - t1341 * t96 * t2667 - t2875 - t2879) + T::lit(0.16666666666666666) * t2892;
-    let t2894 = t2893 + T::lit(0.1875) * (t1328 * t92 * t2667 - t1327 * t92 * t2667)
-        + T::lit(0.3333333333333333) * (t163 * t2751)
-        - T::lit(0.125)
-            * (t2886 - t313 * t427 * t2667 - t314 * t2751 - t240 * t2751 - t324 * t2751)
-        - t2888 - T::lit(0.25) * (t2890 - t721 * t2751)
+            * (t1317 * t2782 + t1598 * t2782 + t312 * t2864 - t1599 * t2782
+                - t326 * t2864);
+    let t2958 = m * u_2;
+    let t2959 = t670 * t2872;
+    let t2960 = t668 * t2874;
+    let t2961 = t2007 + t2958;
+    let t2962 = t2510 * t195 * t196 / t1260;
+    let t2963 = t1348 * t2935;
+    let t2964 = t269 * t2782;
+    let t2965 = t1724 * t2782;
+    let t2966 = t1725 * t2782;
+    let t2967 = t278 * t2782;
+    let t2968 = t282 * t2782;
+    let t2969 = t1728 * t2782;
+    let t2970 = t1729 * t2782;
+    let t2971 = t323 * t2782;
+    let t2972 = t1726 * t2782;
+    let t2973 = t333 * t2782;
+    let t2974 = t1727 * t2782;
+    let t2975 = t342 * t2782;
+    let t2976 = t345 * t2782;
+    let t2977 = t407 * t2782;
+    let t2978 = t410 * t2782;
+    let t2979 = t413 * t2782;
+    let t2980 = t414 * t2782;
+    let t2981 = t415 * t2782;
+    let t2982 = t420 * t2782;
+    let t2983 = t2175 * q_2;
+    let t2984 = t229 * A1s;
+    let t2985 = t2596 * q_2;
+    let t2986 = t280 * A1s;
+    let t2987 = t229 * b1;
+    let t2988 = t260 * b1;
+    let t2989 = t280 * b1;
+    let t2990 = t2175 * a1_dot;
+    let t2991 = t2181 * a1_dot;
+    let t2992 = t2596 * a1_dot;
+    let t2993 = t565 * a1;
+    let t2994 = t714 * a1;
+    let t2995 = t1314 * t218;
+    let t2996 = t1436 * t218;
+    let t2997 = t1065 * t209;
+    let t2998 = t1067 * t209;
+    let t2999 = t1385 * t209;
+    let t3000 = t1387 * t209;
+    let t3001 = t1077 * t209;
+    let t3002 = t1426 * t209;
+    let t3003 = t1730 * t2782;
+    let t3004 = t552 * t2864;
+    let t3005 = t1732 * t2782;
+    let t3006 = t553 * t2864;
+    let t3007 = t2983 + t2987 + t2990;
+    let t3008 = t3007 + t1401 * t2782 + t1405 * t218 * t2782 + t1414 * t2782
+        + t1429 * t2782 + t1450 * t209 * t2782 + t234 * t2864 + t425 * t547 * t2782
+        + t426 * t2864 + t319 * t547 * t2782 + t320 * t2864 + t441 * t2864
+        + t362 * t2864;
+    let t3009 = t3008 - t2985 - t1392 * t2782 - t1403 * t2782 - t1406 * t218 * t2782
+        - t1410 * t2782 - t1439 * t2782 - t1449 * t209 * t2782 - t250 * t547 * t2782
+        - t251 * t2864 - t430 * t2864 - t432 * t547 * t2782 - t433 * t2864
+        - t360 * t2864;
+    let t3010 = t1065 * t215 * t2782 + t2986 + t1389 * t2782 + t1396 * t218 * t2782
+        + t1397 * t218 * t2782 + t2993 + t1402 * t218 * t2782 + t2997
+        + t1443 * t209 * t2782 + t1446 * t209 * t2782 + t1448 * t209 * t2782
+        + t1451 * t209 * t2782;
+    let t3011 = T::lit(0.0625)
+        * (t3010 - t2984 - t1387 * t215 * t2782 - t1395 * t218 * t2782
+            - t1398 * t218 * t2782 - t1399 * t218 * t2782 - t2994 - t3000
+            - t1444 * t209 * t2782 - t1445 * t209 * t2782 - t1447 * t209 * t2782
+            - t1452 * t209 * t2782);
+    let t3012 = t1385 * t215 * t2782 + t1391 * t2782 + t1404 * t2782 + t1413 * t2782
+        + t1420 * t2782 + t1077 * t215 * t2782 + t1425 * t2782 + t1428 * t2782
+        + t1433 * t2782 + t1437 * t2782 + t1438 * t2782 + t2999;
+    let t3013 = t1384 * t218 * t2782 + t1418 * t2782 + t1432 * t2782 + t1435 * t2782
+        + t1441 * t218 * t2782 + t737 * t547 * t2782 + t743 * t2864 + t368 * t2864
+        - t1383 * t218 * t2782 - t1442 * t218 * t2782 - t353 * t547 * t2782
+        - t354 * t2864;
+    let t3014 = t2988 + t2991;
+    let t3015 = t3014 + t1417 * t2782 + t2995 + t1421 * t2782 + t1431 * t2782
+        + t1434 * t2782 + t429 * t2864 + t435 * t2864 + t285 * t2864 - t2996
+        - t1424 * t2782 - t235 * t2864 - t437 * t2864;
+    let t3016 = T::lit(0.08333333333333333)
+        * (t3012 + t3001 - t1067 * t215 * t2782 - t1390 * t2782 - t1400 * t2782
+            - t1409 * t2782 - t1422 * t2782 - t1426 * t215 * t2782 - t2998 - t3002)
+        + T::lit(0.16666666666666666) * t3015
+        + T::lit(0.1875) * (t1408 * t218 * t2782 - t1407 * t218 * t2782);
+    let t3017 = t3016 + T::lit(0.3333333333333333) * (t283 * t2864)
+        - T::lit(0.125) * (t3009 - t443 * t2864) - t3011
+        - T::lit(0.25) * (t3013 - t745 * t2864)
         - T::lit(0.041666666666666664)
-            * (t705 * theta0 * t2667 + t2866 + t2869 + t222 * B1s * t2667 - t1332 * t2667
-                - t1345 * t2667) - T::lit(0.020833333333333332) * (t1317 * t2667)
-        - T::lit(0.20833333333333334) * (t1355 * t2667);
-    let t2895 = t2894 - T::lit(0.5) * (t428 * t2751 + t174 * t2751 - t432 * t2751);
-    let t2896 = t728 * t2895;
-    let t2897 = t730 * t2787;
-    let t2898 = t2603 * t437 * t438 / t1268;
-    let t2899 = t1379 * t2835;
-    let t2900 = t1567 * t2667 + t220 * t2667;
-    let t2901 = t2613 + t2633 + T::lit(0.16666666666666666) * (t2844 - t2840)
-        + T::lit(0.375) * (t2841 + t2846 - t2842 - t2845)
+            * (t1393 * t2782 + t2989 + t2992 + t1412 * t2782 - t1416 * t2782
+                - t1430 * t2782) - T::lit(0.020833333333333332) * (t1394 * t2782)
+        - T::lit(0.20833333333333334) * (t1440 * t2782)
+        - T::lit(0.5) * (t548 * t2864 + t294 * t2864 - t558 * t2864);
+    let t3018 = t751 * t2957;
+    let t3019 = t754 * t3017;
+    let t3020 = t227 * t2782 + t340 * t2782;
+    let t3021 = t2710 + t2739 + T::lit(0.16666666666666666) * (t2968 - t2964)
+        + T::lit(0.375) * (t2965 + t2970 - t2966 - t2969)
         + T::lit(0.125)
-            * (t2847 + t2850 + t2851 + t2853 + t2855 + t2858 - t2848 - t2854 - t2856
-                - t2857)
-        - T::lit(0.25) * (t2900 + t2852 + t2880 + t2881 - t2843 - t2849 - t2882 - t2883);
-    let t2902 = -t2837 - t2838;
-    let t2903 = t81 + r * Iyy + t733 * t2901 + y_h * t2902;
-    let t2904 = t2903 + T::lit(0.5) * t2898 - t80 - t2896 - t2897 - t2899;
-    let t2905 = t1632 * t2667;
-    let t2906 = t1634 * t2667;
-    let t2907 = t1636 * t2667;
-    let t2908 = t1637 * t2667;
-    let t2909 = t205 * t2667;
-    let t2910 = t1448 * t2667;
-    let t2911 = t1635 * t2667;
-    let t2912 = t223 * t2667;
-    let t2913 = t1629 * t2667;
-    let t2914 = t1630 * t2667;
-    let t2915 = t275 * t2667;
-    let t2916 = t276 * t2667;
-    let t2917 = t277 * t2667;
-    let t2918 = t284 * t2667;
-    let t2919 = t235 * t2751;
-    let t2920 = t321 * t2751;
-    let t2921 = t1275 * (x_ht * x_ht) * t1273;
-    let t2922 = t2905 + t2908 + t2909 + t2911 + t2913 + t2916 + t2918 - t2906 - t2907
-        - t2910 - t2912 - t2914 - t2915 - t2917;
-    let t2923 = t2762 - t2760;
-    let t2924 = x_h * t2902;
-    let t2925 = t727
-        * (T::lit(0.08333333333333333) * (t160 - t141) + T::lit(0.125) * t2922
-            + T::lit(0.25) * (t2920 - t2919)) + z_h * t2923;
-    let t2926 = t2925 - T::lit(0.5) * t2921 - t2924;
-    let t2927 = t202 * t89;
-    let t2928 = T::lit(0.25)
-        * (t2675 + t2679 + t2681 + t1407 * t92 * t2667 + t1409 * t92 * t2667
-            + t215 * t2667 + t142 * t2751 - t2673 - t2680 - t107 * B1s * t2667
-            - t1633 * theta0 * t2667) + T::lit(0.5) * (t2674 - t2676)
-        + T::lit(0.125) * (t202 * t96 * t2667 + t2927 - t2678 - t716 * t2667);
-    let t2929 = t746
-        * (t2928
+            * (t2971 + t2974 + t2975 + t2977 + t2979 + t2982 - t2972 - t2978 - t2980
+                - t2981)
+        - T::lit(0.25) * (t3020 + t2976 + t3003 + t3004 - t2967 - t2973 - t3005 - t3006);
+    let t3022 = -t2959 - t2960;
+    let t3023 = t214 + Iyy * r + y_h * t3022 + t757 * t3021;
+    let t3024 = t3023 + T::lit(0.5) * (t2962 - t2963) - t213 - t3018 - t3019;
+    let t3025 = t1342 * (x_ht * x_ht) * t1341;
+    let t3026 = t1697 * t2782;
+    let t3027 = t1698 * t2782;
+    let t3028 = t1701 * t2782;
+    let t3029 = t1702 * t2782;
+    let t3030 = t325 * t2782;
+    let t3031 = t1699 * t2782;
+    let t3032 = t1700 * t2782;
+    let t3033 = t343 * t2782;
+    let t3034 = t382 * t2782;
+    let t3035 = t388 * t2782;
+    let t3036 = t391 * t2782;
+    let t3037 = t392 * t2782;
+    let t3038 = t393 * t2782;
+    let t3039 = t400 * t2782;
+    let t3040 = t556 * t2864;
+    let t3041 = t557 * t2864;
+    let t3042 = t3026 + t3029 + t3030 + t3032 + t3034 + t3037 + t3039 - t3027 - t3028
+        - t3031 - t3033 - t3035 - t3036 - t3038;
+    let t3043 = t2875 - t2873;
+    let t3044 = x_h * t3022;
+    let t3045 = t753
+        * (T::lit(0.08333333333333333) * (t280 - t260) + T::lit(0.125) * t3042
+            + T::lit(0.25) * (t3041 - t3040)) + z_h * t3043;
+    let t3046 = t3045 - T::lit(0.5) * t3025 - t3044;
+    let t3047 = t322 * t209;
+    let t3048 = T::lit(0.25)
+        * (t2789 + t2793 + t2795 + t1497 * t218 * t2782 + t1501 * t218 * t2782
+            + t335 * t2782 + t261 * t2864 - t2787 - t2794 - t267 * t2782
+            - t1498 * t218 * t2782) + T::lit(0.5) * (t2788 - t2790)
+        + T::lit(0.125) * (t322 * t215 * t2782 + t3047 - t2792 - t740 * t2782);
+    let t3049 = t771
+        * (t3048
             - T::lit(0.08333333333333333)
-                * (t2696 + t696 + t1408 * t92 * t2667 + t708 * t2667 + t309 * t2751
-                    - t156 * B1s * t2667 - t705 * t2667)
-            - T::lit(0.16666666666666666) * (t2672 + t2677 + t2752 - t2670)
-            - T::lit(0.041666666666666664) * (t2861 * t2667 + t701)
-            - t1682
-                * (t7 * (t83 - u_2 - T::lit(2.0) * t82)
-                    - t6 * (t90 - T::lit(2.0) * t86)));
-    let t2930 = T::lit(0.125)
-        * (t2908 + t2911 + t2916 + t2918 + t113 + t1692 * t2667 + t1445 * t2667
-            + t273 * t2667 + t280 * t2667 - t2906 - t2914 - t1691 * t2667
-            - t1690 * t2667);
-    let t2931 = T::lit(0.041666666666666664) * t160;
-    let t2932 = T::lit(0.25)
-        * (t2905 + t2909 + t2913 + t2920 + t239 * t2751 - t2907 - t2910 - t2915 - t2917)
-        + t2930 + t2931 - T::lit(0.16666666666666666) * (t141 + t191 * t2667)
-        - T::lit(0.08333333333333333) * t2912;
-    let t2933 = T::lit(0.75) * (t2841 - t2845)
-        + T::lit(0.375) * (t2846 + t1687 * t2667 - t2842 - t1686 * t2667)
-        + T::lit(0.16666666666666666) * (t2843 + t2851 - t2852 - t189 * t2667)
-        + T::lit(0.08333333333333333) * t2844
+                * (t2809 + t719 + t1500 * t218 * t2782 + t732 * t2782 + t428 * t2864
+                    - t725 * t2782 - t729 * t2782)
+            - T::lit(0.16666666666666666) * (t2786 + t2791 + t2865 - t2784)
+            - T::lit(0.041666666666666664) * (t341 * t215 * t2782 + t724)
+            - t1502
+                * (t6 * (t202 - T::lit(2.0) * t201) - t216 - t217
+                    - t7 * (t206 - T::lit(2.0) * t207)));
+    let t3050 = T::lit(0.125)
+        * (t3029 + t3032 + t3037 + t3039 + t229 + t1748 * t2782 + t1747 * t2782
+            + t389 * t2782 + t396 * t2782 - t3027 - t3035 - t1746 * t2782
+            - t385 * t2782);
+    let t3051 = T::lit(0.041666666666666664) * t280;
+    let t3052 = T::lit(0.25)
+        * (t3026 + t3030 + t3034 + t3041 + t554 * t2864 - t3028 - t3031 - t3036 - t3038)
+        + t3050 + t3051 - T::lit(0.16666666666666666) * (t260 + t311 * t2782)
+        - T::lit(0.08333333333333333) * t3033;
+    let t3053 = T::lit(0.75) * (t2965 - t2969)
+        + T::lit(0.375) * (t2970 + t1743 * t2782 - t2966 - t1741 * t2782)
+        + T::lit(0.16666666666666666) * (t2967 + t2975 - t2976 - t309 * t2782)
+        + T::lit(0.08333333333333333) * t2968
         + T::lit(0.25)
-            * (t2853 + t2855 + t2882 + t2883 + t133 * t2667 + t1688 * t2667
-                + t131 * t2751 - t2848 - t2857)
+            * (t2977 + t2979 + t3005 + t3006 + t252 * t2782 + t1744 * t2782
+                + t549 * t2864 - t2972 - t2981)
         + T::lit(0.125)
-            * (t2850 + t2858 + t1556 * t2667 + t298 * t2667 - t2854 - t2856
-                - t1684 * t2667 - t292 * t2667) - T::lit(2.0) * (t31 + t2613)
-        - T::lit(0.5) * (t2900 + t2880 + t2881 - t2847 - t2849);
-    let t2934 = t1973 * t6;
-    let t2935 = t121 * x_h * t89;
-    let t2936 = t126 * x_h;
-    let t2937 = t123 * x_h;
-    let t2938 = t2937 * t89;
-    let t2939 = t2938 * theta0;
-    let t2940 = t1695 * t92;
-    let t2941 = t1981 * t7 * t96;
-    let t2942 = t1984 * t7;
-    let t2943 = t2942 * B1s;
-    let t2944 = t1987 * t7 * t92;
-    let t2945 = t1989 * t7 * t92;
-    let t2946 = t1990 * t7;
-    let t2947 = t2946 * t92;
-    let t2948 = t2947 * theta0;
-    let t2949 = t144 * x_h;
-    let t2950 = t2949 * t89;
-    let t2951 = t2950 * theta0;
-    let t2952 = t1997 * t7;
-    let t2953 = t2952 * t92;
-    let t2954 = t2953 * theta0;
-    let t2955 = t2002 * t7 * t92;
-    let t2956 = t2005 * t7 * t92;
-    let t2957 = t168 * x_h;
-    let t2958 = t2957 * a0;
-    let t2959 = t2958 * t89;
-    let t2960 = t2011 * t7;
-    let t2961 = t2014 * t7;
-    let t2962 = t177 * x_h;
-    let t2963 = t2962 * a0;
-    let t2964 = t2963 * t89;
-    let t2965 = t2019 * t7;
-    let t2966 = t2022 * t7;
-    let t2967 = t2025 * t7;
-    let t2968 = t2028 * t7;
-    let t2969 = t237 * x_h;
-    let t2970 = t106 * x_h;
-    let t2971 = t2970 * A1s;
-    let t2972 = t196 * x_h;
-    let t2973 = t2972 * a1;
-    let t2974 = t107 * x_h;
-    let t2975 = t2974 * b1;
-    let t2976 = t232 * x_h;
-    let t2977 = t2976 * b1;
-    let t2978 = t128 * x_h;
-    let t2979 = t2978 * a1_dot;
-    let t2980 = t202 * x_h;
-    let t2981 = t2980 * a1_dot;
-    let t2982 = t219 * x_h;
-    let t2983 = t2982 * a1_dot;
-    let t2984 = t302 * x_h;
-    let t2985 = t2984 * t89;
-    let t2986 = t1715 * t92;
-    let t2987 = t2024 * t7 * t96;
-    let t2988 = t2027 * t7;
-    let t2989 = t2988 * B1s;
-    let t2990 = t2053 * t7;
-    let t2991 = t319 * x_h;
-    let t2992 = t2976 * A1s;
-    let t2993 = t312 * x_h;
-    let t2994 = t2993 * a1;
-    let t2995 = t113 * t6;
-    let t2996 = t2061 * t7;
-    let t2997 = t2064 * t7;
-    let t2998 = t2071 * t7;
-    let t2999 = t2074 * t7;
-    let t3000 = t2085 * t7;
-    let t3001 = t2087 * t7;
-    let t3002 = t2089 * t7;
-    let t3003 = t2936 * a1;
-    let t3004 = t2937 * a1;
-    let t3005 = t3004 * t89;
-    let t3006 = t2101 * t7;
-    let t3007 = t2949 * a1;
-    let t3008 = t3007 * t89;
-    let t3009 = t2984 * a1;
-    let t3010 = t2131 * t7;
-    let t3011 = t2137 * t7;
-    let t3012 = t2139 * t7;
-    let t3013 = t2937 * a0;
-    let t3014 = t2949 * a0;
-    let t3015 = t3013 * b1;
-    let t3016 = t3014 * b1;
-    let t3017 = t2958 * a1;
-    let t3018 = t2963 * a1;
-    let t3019 = t2978 * t96;
-    let t3020 = t1695 * t89;
-    let t3021 = t2982 * t96;
-    let t3022 = t1715 * t89;
-    let t3023 = t2978 * b1_dot;
-    let t3024 = t2980 * b1_dot;
-    let t3025 = t2982 * b1_dot;
-    let t3026 = t2978 * b1;
-    let t3027 = t2970 * b1;
-    let t3028 = t2168 * t7;
-    let t3029 = t2937 * b1;
-    let t3030 = t3029 * t92;
-    let t3031 = t2170 * t7;
-    let t3032 = t3031 * t89;
-    let t3033 = t699 * x_h;
-    let t3034 = t2949 * b1;
-    let t3035 = t3034 * t92;
-    let t3036 = t2176 * t7;
-    let t3037 = t3036 * t89;
-    let t3038 = t2982 * b1;
-    let t3039 = t2182 * t7;
-    let t3040 = t749 * x_h;
-    let t3041 = t2980 * b1;
-    let t3042 = t212 * x_h;
-    let t3043 = t551 * x_h;
-    let t3044 = t3043 * b1;
-    let t3045 = t554 * x_h;
-    let t3046 = t3045 * b1;
-    let t3047 = t557 * x_h;
-    let t3048 = t3047 * b1;
-    let t3049 = t2970 * a1;
-    let t3050 = t3043 * a1;
-    let t3051 = t2974 * a1;
-    let t3052 = t2976 * a1;
-    let t3053 = t3047 * a1;
-    let t3054 = t3045 * a1;
-    let t3055 = t2978 * a1;
-    let t3056 = t2980 * a1;
-    let t3057 = t2982 * a1;
-    let t3058 = t133 * x_h;
-    let t3059 = t2970 * a0;
-    let t3060 = t3013 * t92;
-    let t3061 = t2204 * t7;
-    let t3062 = t3061 * t89;
-    let t3063 = t3014 * t92;
-    let t3064 = t2208 * t7;
-    let t3065 = t3064 * t89;
-    let t3066 = t2212 * t7;
-    let t3067 = t2214 * t7;
-    let t3068 = t2216 * t7;
-    let t3069 = t2218 * t7;
-    let t3070 = t2978 * a0;
-    let t3071 = t2980 * a0;
-    let t3072 = t2936 * t89 + t2943;
-    let t3073 = t3072 + t2966 + t2968 + t2973 + t2977 + t2050 * t7 * t92 + t2990 + t2992;
-    let t3074 = T::lit(0.5)
-        * (t2939 + t2954 + t2955 + t2964 - t2948 - t2951 - t2956 - t2959);
-    let t3075 = t2940 + t2969 + t2979;
-    let t3076 = T::lit(0.125)
-        * (t3075 + t2983 + t2987 - t2941 - t2965 - t2967 - t2986 - t2991);
-    let t3077 = t333
+            * (t2974 + t2982 + t1742 * t2782 + t417 * t2782 - t2978 - t2980
+                - t408 * t2782 - t411 * t2782) - T::lit(2.0) * (t31 + t2710)
+        - T::lit(0.5) * (t3020 + t3003 + t3004 - t2971 - t2973);
+    let t3054 = t2021 * t7;
+    let t3055 = t238 * x_h * t209;
+    let t3056 = t244 * x_h;
+    let t3057 = t240 * x_h;
+    let t3058 = t3057 * theta0;
+    let t3059 = t3058 * t209;
+    let t3060 = t2029 * t6 * t215;
+    let t3061 = t2031 * t6;
+    let t3062 = t2033 * t6 * t218;
+    let t3063 = t2035 * t6 * t218;
+    let t3064 = t2037 * t6 * t218;
+    let t3065 = t263 * x_h;
+    let t3066 = t3065 * theta0;
+    let t3067 = t3066 * t209;
+    let t3068 = t2043 * t6 * t218;
+    let t3069 = t2046 * t6 * t218;
+    let t3070 = t2049 * t6 * t218;
+    let t3071 = t288 * x_h;
+    let t3072 = t3071 * a0;
+    let t3073 = t3072 * t209;
+    let t3074 = t2055 * t6;
+    let t3075 = t2058 * t6;
+    let t3076 = t297 * x_h;
+    let t3077 = t3076 * a0;
+    let t3078 = t3077 * t209;
+    let t3079 = t2063 * t6;
+    let t3080 = t2065 * t6;
+    let t3081 = t2068 * t6;
+    let t3082 = t2071 * t6;
+    let t3083 = t247 * x_h;
+    let t3084 = t3083 * q_2;
+    let t3085 = t225 * x_h;
+    let t3086 = t3085 * A1s;
+    let t3087 = t316 * x_h;
+    let t3088 = t3087 * a1;
+    let t3089 = t226 * x_h;
+    let t3090 = t3089 * b1;
+    let t3091 = t352 * x_h;
+    let t3092 = t3091 * b1;
+    let t3093 = t322 * x_h;
+    let t3094 = t3093 * a1_dot;
+    let t3095 = t339 * x_h;
+    let t3096 = t3095 * a1_dot;
+    let t3097 = t421 * x_h;
+    let t3098 = t3097 * t209;
+    let t3099 = t2089 * t6;
+    let t3100 = t2094 * t6;
+    let t3101 = t3095 * q_2;
+    let t3102 = t3091 * A1s;
+    let t3103 = t431 * x_h;
+    let t3104 = t3103 * a1;
+    let t3105 = t3056 * a1;
+    let t3106 = t3058 * a1;
+    let t3107 = t3066 * a1;
+    let t3108 = t3097 * a1;
+    let t3109 = t3057 * A1s;
+    let t3110 = t3109 * a0;
+    let t3111 = t3065 * A1s;
+    let t3112 = t3111 * a0;
+    let t3113 = t3057 * a0;
+    let t3114 = t3113 * b1;
+    let t3115 = t3065 * a0;
+    let t3116 = t3115 * b1;
+    let t3117 = t3072 * a1;
+    let t3118 = t3077 * a1;
+    let t3119 = t3083 * B1s;
+    let t3120 = t3083 * A1s;
+    let t3121 = t3095 * B1s;
+    let t3122 = t3095 * A1s;
+    let t3123 = t3093 * A1s;
+    let t3124 = t3083 * b1;
+    let t3125 = t3085 * B1s;
+    let t3126 = t2217 * t6;
+    let t3127 = t2219 * t6;
+    let t3128 = t571 * x_h;
+    let t3129 = t3128 * q_2;
+    let t3130 = t3089 * B1s;
+    let t3131 = t2224 * t6;
+    let t3132 = t3095 * b1;
+    let t3133 = t3091 * B1s;
+    let t3134 = t2228 * t6;
+    let t3135 = t577 * x_h;
+    let t3136 = t3135 * q_2;
+    let t3137 = t3093 * b1;
+    let t3138 = t332 * x_h;
+    let t3139 = t3093 * B1s;
+    let t3140 = t3128 * b1;
+    let t3141 = t574 * x_h;
+    let t3142 = t3141 * b1;
+    let t3143 = t3135 * b1;
+    let t3144 = t3128 * a1;
+    let t3145 = t3089 * A1s;
+    let t3146 = t3135 * a1;
+    let t3147 = t3141 * a1;
+    let t3148 = t3083 * a1;
+    let t3149 = t3093 * a1;
+    let t3150 = t3095 * a1;
+    let t3151 = t252 * x_h;
+    let t3152 = t3085 * theta0;
+    let t3153 = t3057 * B1s;
+    let t3154 = t2249 * t6;
+    let t3155 = t3065 * B1s;
+    let t3156 = t2253 * t6;
+    let t3157 = t2256 * t6;
+    let t3158 = t2258 * t6;
+    let t3159 = t2261 * t6;
+    let t3160 = t2264 * t6;
+    let t3161 = t3083 * a0;
+    let t3162 = t3093 * a0;
+    let t3163 = t3056 * t209 + t3061;
+    let t3164 = t3163 + t3080 + t3082 + t3088 + t3092 + t2091 * t6 * t218 + t3100
+        + t3102;
+    let t3165 = T::lit(0.5)
+        * (t3059 + t3068 + t3069 + t3078 - t3064 - t3067 - t3070 - t3073);
+    let t3166 = t1751 * t218 + t3084 + t3083 * a1_dot;
+    let t3167 = T::lit(0.125)
+        * (t3166 + t3096 + t2067 * t6 * t215 - t3060 - t3079 - t3081 - t1764 * t218
+            - t3101);
+    let t3168 = t452
         * (T::lit(0.25)
-            * (t3073 - t2945 - t2960 - t2961 - t2971 - t2975 - t2981 - t2985 - t2989
-                - t2994) + t3074 + t3076);
-    let t3078 = t1069 * (t3077 + t2228 * t6 * t331 * t325);
-    let t3079 = T::lit(0.5) * t3078;
-    let t3080 = t2934 - t3079;
-    let t3081 = T::lit(2.0) * (t2935 + t339 * t3080 - t2944);
-    let t3082 = t3077 + t342 * t3080;
-    let t3083 = t349
-        * (T::lit(0.5) * (t3082 / t344 - t3078) - T::lit(0.25) * (t343 * t3081 / t347));
-    let t3084 = t578
-        * (T::lit(0.75) * (t348 * t3081 / t575) - T::lit(0.25) * (t342 * t3081 / t347)
-            - T::lit(0.5) * (t343 * t3080 / t347 + t339 * t3082 / t347));
-    let t3085 = t2934 + t3084;
-    let t3086 = t3085 - t3083 - t3079;
-    let t3087 = T::lit(2.0) * (t2935 + t351 * t3086 - t2944);
-    let t3088 = t3077 + t342 * t3086;
-    let t3089 = t360
-        * (T::lit(0.5) * (t3088 / t355 - t3078) + t3084 - t3083
-            - T::lit(0.25) * (t354 * t3087 / t358));
-    let t3090 = t586
-        * (T::lit(0.75) * (t359 * t3087 / t583) - T::lit(0.25) * (t342 * t3087 / t358)
-            - T::lit(0.5) * (t354 * t3086 / t358 + t351 * t3088 / t358));
-    let t3091 = t3085 + t3090;
-    let t3092 = t3091 - t3083 - t3089 - t3079;
-    let t3093 = T::lit(2.0) * (t2935 + t362 * t3092 - t2944);
-    let t3094 = t3077 + t342 * t3092;
-    let t3095 = t371
-        * (T::lit(0.5) * (t3094 / t366 - t3078) + t3084 + t3090 - t3083 - t3089
-            - T::lit(0.25) * (t365 * t3093 / t369));
-    let t3096 = t593
-        * (T::lit(0.75) * (t370 * t3093 / t590) - T::lit(0.25) * (t342 * t3093 / t369)
-            - T::lit(0.5) * (t365 * t3092 / t369 + t362 * t3094 / t369));
-    let t3097 = t3091 + t3096;
-    let t3098 = t3097 - t3083 - t3089 - t3095 - t3079;
-    let t3099 = T::lit(2.0) * (t2935 + t373 * t3098 - t2944);
-    let t3100 = t3077 + t342 * t3098;
-    let t3101 = t382
-        * (T::lit(0.5) * (t3100 / t377 - t3078) + t3084 + t3090 + t3096 - t3083 - t3089
-            - t3095 - T::lit(0.25) * (t376 * t3099 / t380));
-    let t3102 = t600
-        * (T::lit(0.75) * (t381 * t3099 / t597) - T::lit(0.25) * (t342 * t3099 / t380)
-            - T::lit(0.5) * (t376 * t3098 / t380 + t373 * t3100 / t380));
-    let t3103 = t3097 + t3102;
-    let t3104 = t3103 - t3083 - t3089 - t3095 - t3101 - t3079;
-    let t3105 = T::lit(2.0) * (t2935 + t384 * t3104 - t2944);
-    let t3106 = t3077 + t342 * t3104;
-    let t3107 = t393
-        * (T::lit(0.5) * (t3106 / t388 - t3078) + t3084 + t3090 + t3096 + t3102 - t3083
-            - t3089 - t3095 - t3101 - T::lit(0.25) * (t387 * t3105 / t391));
-    let t3108 = t607
-        * (T::lit(0.75) * (t392 * t3105 / t604) - T::lit(0.25) * (t342 * t3105 / t391)
-            - T::lit(0.5) * (t387 * t3104 / t391 + t384 * t3106 / t391));
-    let t3109 = t3103 + t3108;
-    let t3110 = t3109 - t3083 - t3089 - t3095 - t3101 - t3107 - t3079;
-    let t3111 = T::lit(2.0) * (t2935 + t395 * t3110 - t2944);
-    let t3112 = t3077 + t342 * t3110;
-    let t3113 = T::lit(0.5) * (t3112 / t399 - t3078) + t3084 + t3090 + t3096 + t3102
-        + t3108 - t3083 - t3089 - t3095 - t3101 - t3107;
-    let t3114 = t404 * (t3113 - T::lit(0.25) * (t398 * t3111 / t402));
-    let t3115 = t614
-        * (T::lit(0.75) * (t403 * t3111 / t611) - T::lit(0.25) * (t342 * t3111 / t402)
-            - T::lit(0.5) * (t398 * t3110 / t402 + t395 * t3112 / t402));
-    let t3116 = t3109 + t3115;
-    let t3117 = t3116 - t3083 - t3089 - t3095 - t3101 - t3107 - t3114 - t3079;
-    let t3118 = T::lit(2.0) * (t2935 + t406 * t3117 - t2944);
-    let t3119 = t3077 + t342 * t3117;
-    let t3120 = T::lit(0.5) * (t3119 / t410 - t3078) + t3084 + t3090 + t3096 + t3102
-        + t3108 + t3115 - t3083 - t3089 - t3095 - t3101;
-    let t3121 = t415 * (t3120 - t3107 - t3114 - T::lit(0.25) * (t409 * t3118 / t413));
-    let t3122 = t621
-        * (T::lit(0.75) * (t414 * t3118 / t618) - T::lit(0.25) * (t342 * t3118 / t413)
-            - T::lit(0.5) * (t409 * t3117 / t413 + t406 * t3119 / t413));
-    let t3123 = t3116 + t3122;
-    let t3124 = t3123 - t3083 - t3089 - t3095 - t3101 - t3107 - t3114 - t3121 - t3079;
-    let t3125 = T::lit(2.0) * (t2935 + t417 * t3124 - t2944);
-    let t3126 = t3077 + t342 * t3124;
-    let t3127 = T::lit(0.5) * (t3126 / t421 - t3078) + t3084 + t3090 + t3096 + t3102
-        + t3108 + t3115 + t3122 - t3083 - t3089 - t3095;
-    let t3128 = t3123
-        + t628
-            * (T::lit(0.75) * (t425 * t3125 / t626)
-                - T::lit(0.25) * (t342 * t3125 / t424)
-                - T::lit(0.5) * (t420 * t3124 / t424 + t417 * t3126 / t424)) - t3083
-        - t3089 - t3095 - t3101 - t3107 - t3114;
-    let t3129 = t3128 - t3121
-        - t426
-            * (t3127 - t3101 - t3107 - t3114 - t3121
-                - T::lit(0.25) * (t420 * t3125 / t424)) - t3079;
-    let t3130 = t101 * t3129;
-    let t3131 = t2282 * t7;
-    let t3132 = t2942 * theta0;
-    let t3133 = t2013 * t7;
-    let t3134 = t3133 * theta0;
-    let t3135 = t2288 * t7;
-    let t3136 = t2290 * t7;
-    let t3137 = t2974 * a0;
-    let t3138 = t2067 * t6 + t2998 * A1s + t2084 * t7 + t3001 * A1s + t2968 * B1s
-        + t2125 * t7 + t2126 * t7 + t3042 * t992 + t3046 * a1_dot + t3051 * A1s
-        + t3054 * b1_dot - t2059 * t6;
-    let t3139 = t2940 * B1s + t2987 * B1s + t2070 * t7 * t96 + t1725 * t92 + t2078 * t7
-        + t2082 * t7 - t2941 * B1s - t2986 * B1s - t2965 * B1s - t2967 * B1s
-        - t1722 * t92 - t2077 * t7 * t96;
-    let t3140 = t2997 * A1s + t2068 * t7 + t2092 * t7 + t2096 * t7 + t2100 * t7 * t96
-        + t2104 * t7 + t1731 * t92 + t2111 * t7 + t2114 * t7 + t2119 * t7 + t2123 * t7
-        + t2969 * B1s;
-    let t3141 = t3140 + t3019 * A1s + t3020 * A1s + t3023 * A1s + t3025 * A1s
-        + t3040 * b1 + t2979 * B1s + t2983 * B1s + t3053 * t96 + t1828 * t89
-        - t2996 * A1s - t2073 * t7;
-    let t3142 = t3141 - t3000 * A1s - t3002 * A1s - t1729 * t92 - t2108 * t7 * t96
-        - t2110 * t7 - t2991 * B1s - t3021 * A1s - t3022 * A1s - t3033 * b1
-        - t3044 * a1_dot - t3048 * a1_dot;
-    let t3143 = t2063 * t7 + t3009 * t89 + t2134 * t6 + t2155 * t7 + t3032 * theta0
-        + t3035 * theta0 + t3049 * A1s + t3058 * a0 + t3062 * B1s + t3063 * B1s
-        + t2995 * t427 + t114 * t3129 + t135 * t3129;
-    let t3144 = t3143 + t3134 * t427 + t285 * t3129 + t287 * t3129 + t3135 * t427
-        + t214 * t3129 - t2066 * t7 - t3003 * t89 - t3011 * theta0 - t3030 * theta0
-        - t3037 * theta0 - t2972 * t1023 - t3060 * B1s;
-    let t3145 = t3005 * theta0 + t3013 * t89 * A1s + t3066 * t89 + t2963 * b1 * t92
-        + t3068 * t89 + t3014 * a1 * t92 + t286 * t3129 - t3008 * theta0
-        - t3014 * t89 * A1s - t2958 * b1 * t92 - t3067 * t89 - t3013 * a1 * t92;
-    let t3146 = t3006 * B1s + t2117 * t7 + t2136 * t7 + t2153 * t7 + t2156 * t7
-        + t2158 * t7 + t2936 * b1 * t92 + t3039 * t89 + t2972 * t992 + t3051 * b1
-        + t115 * t3129 + t3131 * t427;
-    let t3147 = t3146 + t635 * t3129 + t637 * t3129 + t290 * t3129 - t2115 * t7
-        - t2124 * t7 - t3010 * theta0 - t3012 * theta0 - t2157 * t7 - t3027 * B1s
-        - t3028 * t89 - t2984 * b1 * t92 - t3049 * b1;
-    let t3148 = T::lit(0.0625)
-        * (t3138 - t2999 * A1s - t2083 * t7 - t2094 * t7 - t2113 * t7 - t2121 * t7
-            - t3024 * A1s - t2975 * B1s - t2981 * B1s - t3042 * t1023)
+            * (t3164 - t3063 - t3074 - t3075 - t3086 - t3090 - t3094 - t3098 - t3099
+                - t3104) + t3165 + t3167);
+    let t3169 = t1110 * (t3168 + t2274 * t7 * t450 * t444);
+    let t3170 = T::lit(0.5) * t3169;
+    let t3171 = t3054 - t3170;
+    let t3172 = T::lit(2.0) * (t3055 + t459 * t3171 - t3062);
+    let t3173 = t3168 + t462 * t3171;
+    let t3174 = t469
+        * (T::lit(0.5) * (t3173 / t464 - t3169) - T::lit(0.25) * (t463 * t3172 / t467));
+    let t3175 = t599
+        * (T::lit(0.75) * (t468 * t3172 / t596) - T::lit(0.25) * (t462 * t3172 / t467)
+            - T::lit(0.5) * (t463 * t3171 / t467 + t459 * t3173 / t467));
+    let t3176 = t3054 + t3175;
+    let t3177 = t3176 - t3174 - t3170;
+    let t3178 = T::lit(2.0) * (t3055 + t471 * t3177 - t3062);
+    let t3179 = t3168 + t462 * t3177;
+    let t3180 = t480
+        * (T::lit(0.5) * (t3179 / t475 - t3169) + t3175 - t3174
+            - T::lit(0.25) * (t474 * t3178 / t478));
+    let t3181 = t607
+        * (T::lit(0.75) * (t479 * t3178 / t604) - T::lit(0.25) * (t462 * t3178 / t478)
+            - T::lit(0.5) * (t474 * t3177 / t478 + t471 * t3179 / t478));
+    let t3182 = t3176 + t3181;
+    let t3183 = t3182 - t3174 - t3180 - t3170;
+    let t3184 = T::lit(2.0) * (t3055 + t482 * t3183 - t3062);
+    let t3185 = t3168 + t462 * t3183;
+    let t3186 = t491
+        * (T::lit(0.5) * (t3185 / t486 - t3169) + t3175 + t3181 - t3174 - t3180
+            - T::lit(0.25) * (t485 * t3184 / t489));
+    let t3187 = t614
+        * (T::lit(0.75) * (t490 * t3184 / t611) - T::lit(0.25) * (t462 * t3184 / t489)
+            - T::lit(0.5) * (t485 * t3183 / t489 + t482 * t3185 / t489));
+    let t3188 = t3182 + t3187;
+    let t3189 = t3188 - t3174 - t3180 - t3186 - t3170;
+    let t3190 = T::lit(2.0) * (t3055 + t493 * t3189 - t3062);
+    let t3191 = t3168 + t462 * t3189;
+    let t3192 = t502
+        * (T::lit(0.5) * (t3191 / t497 - t3169) + t3175 + t3181 + t3187 - t3174 - t3180
+            - t3186 - T::lit(0.25) * (t496 * t3190 / t500));
+    let t3193 = t621
+        * (T::lit(0.75) * (t501 * t3190 / t618) - T::lit(0.25) * (t462 * t3190 / t500)
+            - T::lit(0.5) * (t496 * t3189 / t500 + t493 * t3191 / t500));
+    let t3194 = t3188 + t3193;
+    let t3195 = t3194 - t3174 - t3180 - t3186 - t3192 - t3170;
+    let t3196 = T::lit(2.0) * (t3055 + t504 * t3195 - t3062);
+    let t3197 = t3168 + t462 * t3195;
+    let t3198 = t513
+        * (T::lit(0.5) * (t3197 / t508 - t3169) + t3175 + t3181 + t3187 + t3193 - t3174
+            - t3180 - t3186 - t3192 - T::lit(0.25) * (t507 * t3196 / t511));
+    let t3199 = t628
+        * (T::lit(0.75) * (t512 * t3196 / t625) - T::lit(0.25) * (t462 * t3196 / t511)
+            - T::lit(0.5) * (t507 * t3195 / t511 + t504 * t3197 / t511));
+    let t3200 = t3194 + t3199;
+    let t3201 = t3200 - t3174 - t3180 - t3186 - t3192 - t3198 - t3170;
+    let t3202 = T::lit(2.0) * (t3055 + t515 * t3201 - t3062);
+    let t3203 = t3168 + t462 * t3201;
+    let t3204 = T::lit(0.5) * (t3203 / t519 - t3169) + t3175 + t3181 + t3187 + t3193
+        + t3199 - t3174 - t3180 - t3186 - t3192 - t3198;
+    let t3205 = t524 * (t3204 - T::lit(0.25) * (t518 * t3202 / t522));
+    let t3206 = t635
+        * (T::lit(0.75) * (t523 * t3202 / t632) - T::lit(0.25) * (t462 * t3202 / t522)
+            - T::lit(0.5) * (t518 * t3201 / t522 + t515 * t3203 / t522));
+    let t3207 = t3200 + t3206;
+    let t3208 = t3207 - t3174 - t3180 - t3186 - t3192 - t3198 - t3205 - t3170;
+    let t3209 = T::lit(2.0) * (t3055 + t526 * t3208 - t3062);
+    let t3210 = t3168 + t462 * t3208;
+    let t3211 = T::lit(0.5) * (t3210 / t530 - t3169) + t3175 + t3181 + t3187 + t3193
+        + t3199 + t3206 - t3174 - t3180 - t3186 - t3192;
+    let t3212 = t535 * (t3211 - t3198 - t3205 - T::lit(0.25) * (t529 * t3209 / t533));
+    let t3213 = t642
+        * (T::lit(0.75) * (t534 * t3209 / t639) - T::lit(0.25) * (t462 * t3209 / t533)
+            - T::lit(0.5) * (t529 * t3208 / t533 + t526 * t3210 / t533));
+    let t3214 = t3207 + t3213;
+    let t3215 = t3214 - t3174 - t3180 - t3186 - t3192 - t3198 - t3205 - t3212 - t3170;
+    let t3216 = T::lit(2.0) * (t3055 + t537 * t3215 - t3062);
+    let t3217 = t3168 + t462 * t3215;
+    let t3218 = T::lit(0.5) * (t3217 / t541 - t3169) + t3175 + t3181 + t3187 + t3193
+        + t3199 + t3206 + t3213 - t3174 - t3180 - t3186;
+    let t3219 = t3214
+        + t649
+            * (T::lit(0.75) * (t545 * t3216 / t647)
+                - T::lit(0.25) * (t462 * t3216 / t544)
+                - T::lit(0.5) * (t540 * t3215 / t544 + t537 * t3217 / t544)) - t3174
+        - t3180 - t3186 - t3192 - t3198 - t3205;
+    let t3220 = t3219 - t3212
+        - t546
+            * (t3218 - t3192 - t3198 - t3205 - t3212
+                - T::lit(0.25) * (t540 * t3216 / t544)) - t3170;
+    let t3221 = t199 * t3220;
+    let t3222 = t229 * t7;
+    let t3223 = t2329 * t6;
+    let t3224 = t2331 * t6;
+    let t3225 = t2333 * t6;
+    let t3226 = t2336 * t6;
+    let t3227 = t2338 * t6;
+    let t3228 = t3085 * a0;
+    let t3229 = t3089 * a0;
+    let t3230 = t2111 * t7 + t2121 * t6 + t2134 * t6 + t2137 * t6 + t2156 * t6
+        + t2173 * t6 + t2174 * t6 + t3138 * t1027 + t3142 * a1_dot + t3145 * a1
+        + t3147 * b1_dot - t2100 * t7 - t2125 * t6;
+    let t3231 = t1767 * t218 + t2106 * t6 * t215 + t2119 * t6 * t215 + t1770 * t218
+        + t2128 * t6 + t2132 * t6 - t2102 * t6 * t215 - t1768 * t218 - t2112 * t6
+        - t2115 * t6 - t1769 * t218 - t2127 * t6 * t215;
+    let t3232 = t2108 * t6 + t2117 * t6 + t2140 * t6 + t2144 * t6 + t2147 * t6 * t215
+        + t2150 * t6 + t1772 * t218 + t2159 * t6 + t2162 * t6 + t2167 * t6 + t2171 * t6
+        + t3119 * q_2 + t3120 * t215;
+    let t3233 = t3232 + t1914 * t209 + t3120 * b1_dot + t3122 * b1_dot + t3136 * b1
+        + t3119 * a1_dot + t3121 * a1_dot + t3146 * t215 + t1919 * t209 - t2104 * t6
+        - t2123 * t6 - t2135 * t6 - t2138 * t6;
+    let t3234 = t3233 - t1771 * t218 - t2155 * t6 * t215 - t2158 * t6 - t3121 * q_2
+        - t3122 * t215 - t1915 * t209 - t3129 * b1 - t3140 * a1_dot - t3143 * a1_dot
+        - t3144 * t215 - t1918 * t209 - t3144 * b1_dot;
+    let t3235 = t2105 * t6 + t3108 * t209 + t2182 * t7 + t2206 * t6 + t3127 * t209
+        + t3066 * b1 * t218 + t3086 * a1 + t3151 * a0 + t3154 * t209 + t3155 * a0 * t218
+        + t3222 * t547 + t231 * t3220 + t255 * t3220;
+    let t3236 = t3235 + t3225 * t547 + t401 * t3220 + t403 * t3220 + t3226 * t547
+        + t334 * t3220 - t2109 * t6 - t3105 * t209 - t2186 * t6 - t3058 * b1 * t218
+        - t3131 * t209 - t3087 * t1061 - t3153 * a0 * t218;
+    let t3237 = t3106 * t209 + t3110 * t209 + t3157 * t209 + t3077 * b1 * t218
+        + t3159 * t209 + t3115 * a1 * t218 + t402 * t3220 - t3107 * t209 - t3112 * t209
+        - t3072 * b1 * t218 - t3158 * t209 - t3113 * a1 * t218 - t3160 * t209;
+    let t3238 = t2148 * t6 + t2165 * t6 + t2184 * t6 + t2204 * t6 + t2207 * t6
+        + t2209 * t6 + t3056 * b1 * t218 + t3134 * t209 + t3087 * t1027 + t3089 * a1 * b1
+        + t232 * t3220 + t3223 * t547 + t656 * t3220;
+    let t3239 = t3238 + t658 * t3220 + t406 * t3220 - t2163 * t6 - t2172 * t6
+        - t2180 * t6 - t2187 * t6 - t2208 * t6 - t3125 * b1 - t3126 * t209
+        - t3097 * b1 * t218 - t3085 * a1 * b1 - t253 * t3220;
+    let t3240 = T::lit(0.0625)
+        * (t3230 - t2133 * t6 - t2142 * t6 - t2161 * t6 - t2169 * t6 - t3123 * b1_dot
+            - t3130 * b1 - t3139 * a1_dot - t3138 * t1061)
         + T::lit(0.08333333333333333)
-            * (t315 * t6 * theta0 + t2142 * t6 + t2145 * t6 - t2995 * theta0 - t2130 * t7
-                - t2147 * t6);
-    let t3149 = t3148 + T::lit(0.09375) * t3139
-        + T::lit(0.03125)
-            * (t3142 - t3050 * t96 - t1827 * t89 - t3050 * b1_dot - t3053 * b1_dot)
-        + T::lit(0.5) * (t3145 - t3069 * t89 - t289 * t3129)
-        + T::lit(0.125)
-            * (t3147 - t134 * t3129 - t633 * t3129 - t2287 * t7 * t427 - t166 * t3129)
-        + T::lit(0.16666666666666666) * (t2128 * t6) + t3015 * t89 + t3018 * t89
+            * (t2110 * t7 + t2189 * t7 + t2193 * t7 - t2101 * t7 - t2178 * t6
+                - t2196 * t7) + T::lit(0.09375) * t3231
+        + T::lit(0.03125) * (t3234 - t3146 * b1_dot);
+    let t3241 = t3240 + T::lit(0.5) * (t3237 - t405 * t3220)
+        + T::lit(0.125) * (t3239 - t654 * t3220 - t2335 * t6 * t547 - t286 * t3220)
+        + T::lit(0.16666666666666666) * (t2176 * t7) + t3114 * t209 + t3118 * t209
         + T::lit(0.21875)
-            * (t3026 * t96 + t1823 * t89 + t3026 * b1_dot + t3038 * b1_dot - t3038 * t96
-                - t1826 * t89);
-    let t3150 = t3149
-        + T::lit(0.15625) * (t2969 * a1 + t3055 * a1_dot + t3057 * a1_dot - t2991 * a1)
+            * (t3124 * t215 + t1916 * t209 + t3124 * b1_dot + t3132 * b1_dot
+                - t3132 * t215 - t1917 * t209)
+        + T::lit(0.15625) * (t3084 * a1 + t3148 * a1_dot + t3150 * a1_dot - t3101 * a1)
         + T::lit(0.375)
-            * (t2976 * a0 * theta0 + t3070 * a0_dot + t2982 * a0 * a0_dot + t2972 * t1042
-                + t288 * t3129 - t3059 * theta0 - t2993 * t1042)
+            * (t3091 * theta0 * a0 + t3161 * a0_dot + t3095 * a0 * a0_dot + t3087 * t1083
+                + t404 * t3220 - t3152 * a0 - t3103 * t1083)
         - T::lit(0.25)
-            * (t3144 - t3065 * B1s - t560 * x_h * a0 - t3132 * t427 - t109 * t3129
-                - t181 * t6 * t427 - t632 * t3129 - t198 * t3129 - t3136 * t427)
+            * (t3236 - t3156 * t209 - t581 * x_h * a0 - t3224 * t547 - t228 * t3220
+                - t301 * t7 * t547 - t653 * t3220 - t318 * t3220 - t3227 * t547);
+    let t3242 = t3241
         - T::lit(0.1875)
-            * (t2081 * t7 + t2961 * B1s + t2993 * t992 + t2993 * t1023 - t2966 * B1s
-                - t2977 * B1s - t3052 * A1s);
-    let t3151 = t3150 - T::lit(0.041666666666666664) * (t2143 * t7) - t3016 * t89
-        - t3017 * t89 - T::lit(0.4375) * (t3041 * b1_dot)
-        - T::lit(0.3125) * (t3056 * a1_dot)
+            * (t2131 * t6 + t2153 * t6 + t3103 * t1027 + t3103 * t1061 - t2114 * t6
+                - t3133 * b1 - t3102 * a1) - T::lit(0.041666666666666664) * (t2190 * t6)
+        - t3116 * t209 - t3117 * t209 - T::lit(0.4375) * (t3137 * b1_dot);
+    let t3243 = t3242 - T::lit(0.3125) * (t3149 * a1_dot)
         - T::lit(0.75)
-            * (t3071 * a0_dot + t3059 * t427 + t297 * t3129 - t3137 * t427
-                - t300 * t3129);
-    let t3152 = t647 * t3151;
-    let t3153 = T::lit(0.25)
-        * (t3073 + t3130 - t2945 - t2960 - t2961 - t2971 - t2975 - t2981 - t2985 - t2989
-            - t2994 - t257 * t3129) + t3074;
-    let t3154 = t3153 + t3076;
-    let t3155 = t649 * t3154;
-    let t3156 = t2431 + t3155 - t3152;
-    let t3157 = t3031 * t92;
-    let t3158 = t3036 * t92;
-    let t3159 = t2340 * t7;
-    let t3160 = t3004 * t92;
-    let t3161 = t2353 * t7;
-    let t3162 = t3161 * t89;
-    let t3163 = t3007 * t92;
-    let t3164 = t2357 * t7;
-    let t3165 = t3164 * t89;
-    let t3166 = t3042 * a1;
-    let t3167 = t1027 * x_h;
-    let t3168 = t2978 * a0_dot;
-    let t3169 = t1030 * x_h;
-    let t3170 = t2980 * a0_dot;
-    let t3171 = t2982 * a0_dot;
-    let t3172 = t3043 * a0;
-    let t3173 = t3045 * a0;
-    let t3174 = t2374 * t7;
-    let t3175 = t2970 * theta0;
-    let t3176 = t2974 * theta0;
-    let t3177 = t2972 * a0;
-    let t3178 = t3042 * a0;
-    let t3179 = t2940 * A1s + t2997 * B1s + t2987 * A1s + t2313 * t7 + t2322 * t7
-        + t2324 * t7 + t2118 * t7 * t96 + t1828 * t92 + t2327 * t7 + t2329 * t7
-        + t3019 * B1s + t3020 * B1s;
-    let t3180 = t3179 + t3023 * B1s + t3025 * B1s + t2969 * b1 + t3048 * t96
-        + t1725 * t89 + t3026 * a1_dot + t3038 * a1_dot + t3055 * t96 + t1729 * t89
-        + t3055 * b1_dot + t3057 * b1_dot;
-    let t3181 = t3180 - t2996 * B1s - t2941 * A1s - t2986 * A1s - t2965 * A1s
-        - t2967 * A1s - t2315 * t7 - t3000 * B1s - t3002 * B1s - t1827 * t92
-        - t2122 * t7 * t96 - t3021 * B1s;
-    let t3182 = t2320 * t7 + t2323 * t7 + t2961 * A1s + t2328 * t7 + t3024 * B1s
-        + t2974 * t992 + t2976 * t992 + t3041 * a1_dot + t3052 * B1s + t3056 * b1_dot
-        + t2976 * t1023 - t2966 * A1s - t2998 * B1s;
-    let t3183 = t2311 * t7 * B1s + t3039 * t92 + t2339 * t7 + t979 * x_h + t3160 * theta0
-        + t3165 * theta0 + t3170 * theta0 + t3060 * A1s + t3065 * A1s + t112 * t3129
-        + t259 * t3129 + t261 * t3129;
-    let t3184 = t3183 + t3175 * t427 + t265 * t3129 + t3178 * t427 + t283 * t3129
-        - t3028 * t92 - t2319 * t7 - t2344 * t7 - t977 * x_h - t3162 * theta0
-        - t3163 * theta0 - t3062 * A1s - t3063 * A1s;
-    let t3185 = t3157 * theta0 + t3061 * t92 * B1s + t2368 * t7 * t89 + t3016 * t92
-        + t3017 * t92 + t2371 * t7 * t89 + t256 * t3129 + t260 * t3129 - t3158 * theta0
-        - t3064 * t92 * B1s - t3015 * t92 - t2369 * t7 * t89;
-    let t3186 = t3006 * A1s + t2331 * t7 + t3003 * t92 + t2361 * t7 * t89 + t2973 * b1
-        + t3169 * a0_dot + t3172 * a0_dot + t3047 * a0 * a0_dot + t2976 * t1042
-        + t657 * t3129 + t258 * t3129 + t167 * t3129;
-    let t3187 = t3186 + t3058 * t427 + t264 * t3129 - t2330 * t7 - t2335 * t7
-        - t3027 * A1s - t2970 * t992 - t2352 * t7 * t89 - t3009 * t92 - t3166 * b1
-        - t3168 * theta0 - t3171 * theta0 - t2970 * t1042;
-    let t3188 = T::lit(0.0625)
-        * (t3182 - t3001 * B1s - t2336 * t7 - t2977 * A1s - t3046 * b1_dot - t3051 * B1s
-            - t2974 * t1023)
+            * (t3162 * a0_dot + t3228 * t547 + t416 * t3220 - t3229 * t547
+                - t419 * t3220);
+    let t3244 = t668 * t3243;
+    let t3245 = T::lit(0.25)
+        * (t3164 + t3221 - t3063 - t3074 - t3075 - t3086 - t3090 - t3094 - t3098 - t3099
+            - t3104 - t377 * t3220) + t3165;
+    let t3246 = t3245 + t3167;
+    let t3247 = t670 * t3246;
+    let t3248 = t2507 + t3247 - t3244;
+    let t3249 = t72 * x_t;
+    let t3250 = t1612 * x_t * t79 * t1181 * t83;
+    let t3251 = T::lit(0.0625) * t3250;
+    let t3252 = t3251 - t3249;
+    let t3253 = T::lit(0.03125) * t3250;
+    let t3254 = t3253 - T::lit(0.5) * t3249;
+    let t3255 = t95 * (t3251 + T::lit(0.25) * (t88 * t3254 / t87 - t94 * t3252 / t92));
+    let t3256 = t1192
+        * (T::lit(0.75) * (t1618 * t3252 / t1190) - T::lit(0.125) * (t93 * t3252 / t92)
+            - T::lit(0.25) * (t89 * t3252 / t92 + t93 * t3254 / t92));
+    let t3257 = t3256 + t3251 - t3249 - t3255;
+    let t3258 = t3249 + t3255;
+    let t3259 = t3253 - T::lit(0.5) * (t3258 - t3256);
+    let t3260 = t3251 + t3256;
+    let t3261 = t108
+        * (t3260 + T::lit(0.25) * (t88 * t3259 / t101 - t107 * t3257 / t105) - t3255);
+    let t3262 = t1200
+        * (T::lit(0.75) * (t1625 * t3257 / t1198) - T::lit(0.125) * (t106 * t3257 / t105)
+            - T::lit(0.25) * (t102 * t3257 / t105 + t106 * t3259 / t105));
+    let t3263 = t3256 + t3262;
+    let t3264 = t3263 + t3251 - t3249 - t3255 - t3261;
+    let t3265 = t3258 + t3261;
+    let t3266 = t3253 - T::lit(0.5) * (t3265 - t3256 - t3262);
+    let t3267 = t3260 + t3262;
+    let t3268 = t121
+        * (t3267 + T::lit(0.25) * (t88 * t3266 / t114 - t120 * t3264 / t118) - t3255
+            - t3261);
+    let t3269 = t1209
+        * (T::lit(0.75) * (t1633 * t3264 / t1207) - T::lit(0.125) * (t119 * t3264 / t118)
+            - T::lit(0.25) * (t115 * t3264 / t118 + t119 * t3266 / t118));
+    let t3270 = t3263 + t3269;
+    let t3271 = t3270 + t3251 - t3249 - t3255 - t3261 - t3268;
+    let t3272 = t3265 + t3268;
+    let t3273 = t3253 - T::lit(0.5) * (t3272 - t3256 - t3262 - t3269);
+    let t3274 = t3267 + t3269;
+    let t3275 = t134
+        * (t3274 + T::lit(0.25) * (t88 * t3273 / t127 - t133 * t3271 / t131) - t3255
+            - t3261 - t3268);
+    let t3276 = t1218
+        * (T::lit(0.75) * (t1641 * t3271 / t1216) - T::lit(0.125) * (t132 * t3271 / t131)
+            - T::lit(0.25) * (t128 * t3271 / t131 + t132 * t3273 / t131));
+    let t3277 = t3270 + t3276;
+    let t3278 = t3277 + t3251 - t3249 - t3255 - t3261 - t3268 - t3275;
+    let t3279 = t3272 + t3275;
+    let t3280 = t3253 - T::lit(0.5) * (t3279 - t3256 - t3262 - t3269 - t3276);
+    let t3281 = t3274 + t3276;
+    let t3282 = t147
+        * (t3281 + T::lit(0.25) * (t88 * t3280 / t140 - t146 * t3278 / t144) - t3255
+            - t3261 - t3268 - t3275);
+    let t3283 = t1227
+        * (T::lit(0.75) * (t1649 * t3278 / t1225) - T::lit(0.125) * (t145 * t3278 / t144)
+            - T::lit(0.25) * (t141 * t3278 / t144 + t145 * t3280 / t144));
+    let t3284 = t3277 + t3283;
+    let t3285 = t3284 + t3251 - t3249 - t3255 - t3261 - t3268 - t3275 - t3282;
+    let t3286 = t3279 + t3282;
+    let t3287 = t3253 - T::lit(0.5) * (t3286 - t3256 - t3262 - t3269 - t3276 - t3283);
+    let t3288 = t3281 + t3283;
+    let t3289 = t160
+        * (t3288 + T::lit(0.25) * (t88 * t3287 / t153 - t159 * t3285 / t157) - t3255
+            - t3261 - t3268 - t3275 - t3282);
+    let t3290 = t1236
+        * (T::lit(0.75) * (t1657 * t3285 / t1234) - T::lit(0.125) * (t158 * t3285 / t157)
+            - T::lit(0.25) * (t154 * t3285 / t157 + t158 * t3287 / t157));
+    let t3291 = t3284 + t3290;
+    let t3292 = t3291 + t3251 - t3249 - t3255 - t3261 - t3268 - t3275 - t3282 - t3289;
+    let t3293 = t3286 + t3289;
+    let t3294 = t3253
+        - T::lit(0.5) * (t3293 - t3256 - t3262 - t3269 - t3276 - t3283 - t3290);
+    let t3295 = t3288 + t3290;
+    let t3296 = t173
+        * (t3295 + T::lit(0.25) * (t88 * t3294 / t166 - t172 * t3292 / t170) - t3255
+            - t3261 - t3268 - t3275 - t3282 - t3289);
+    let t3297 = t1245
+        * (T::lit(0.75) * (t1665 * t3292 / t1243) - T::lit(0.125) * (t171 * t3292 / t170)
+            - T::lit(0.25) * (t167 * t3292 / t170 + t171 * t3294 / t170));
+    let t3298 = t3291 + t3297 + t3251 - t3249 - t3255 - t3261 - t3268 - t3275 - t3282
+        - t3289 - t3296;
+    let t3299 = t3293 + t3296;
+    let t3300 = t3253
+        - T::lit(0.5) * (t3299 - t3256 - t3262 - t3269 - t3276 - t3283 - t3290 - t3297);
+    let t3301 = t1254
+        * (t3295 + t3297 + T::lit(0.25) * (t88 * t3300 / t178 - t183 * t3298 / t181)
+            - t3255 - t3261 - t3268 - t3275 - t3282 - t3289 - t3296);
+    let t3302 = t3253
+        - T::lit(0.5)
+            * (t3299 + t3301 - t3256 - t3262 - t3269 - t3276 - t3283 - t3290 - t3297
+                - t1255
+                    * (T::lit(0.75) * (t1671 * t3298 / t1253)
+                        - T::lit(0.125) * (t182 * t3298 / t181)
+                        - T::lit(0.25) * (t179 * t3298 / t181 + t182 * t3300 / t181)));
+    let t3303 = t3138 * a1;
+    let t3304 = t1065 * x_h;
+    let t3305 = t3083 * theta0;
+    let t3306 = t1069 * x_h;
+    let t3307 = t3093 * theta0;
+    let t3308 = t3128 * a0;
+    let t3309 = t3141 * a0;
+    let t3310 = t2487 * t6;
+    let t3311 = t2489 * t6;
+    let t3312 = t3089 * theta0;
+    let t3313 = t3087 * a0;
+    let t3314 = t3138 * a0;
+    let t3315 = t1914 * t218 + t2416 * t6 + t2107 * t6 * t215 + t2421 * t6 + t2434 * t6
+        + t2436 * t6 + t2166 * t6 * t215 + t1919 * t218 + t2443 * t6 + t2445 * t6
+        + t3119 * t215 + t1767 * t209 + t3119 * b1_dot;
+    let t3316 = t3315 + t3121 * b1_dot + t3084 * b1 + t3143 * t215 + t1770 * t209
+        + t3124 * a1_dot + t3132 * a1_dot + t3148 * t215 + t1771 * t209 + t3148 * b1_dot
+        + t3150 * b1_dot - t2415 * t6;
+    let t3317 = t3316 - t2103 * t6 * t215 - t1915 * t218 - t2417 * t6 - t2419 * t6
+        - t2424 * t6 - t2431 * t6 - t2433 * t6 - t1918 * t218 - t2170 * t6 * t215
+        - t3121 * t215 - t1768 * t209;
+    let t3318 = t2429 * t6 + t2435 * t6 + t2440 * t6 + t2444 * t6 + t3139 * b1_dot
+        + t3089 * t1027 + t3091 * t1027 + t3137 * a1_dot + t3133 * a1 + t3149 * b1_dot
+        + t3091 * t1061 - t2418 * t6 - t2422 * t6;
+    let t3319 = t2420 * t6 + t3134 * t218 + t2456 * t6 + t1010 * x_h + t3106 * t218
+        + t2470 * t6 * t209 + t3307 * a0_dot + t3110 * t218 + t2480 * t6 * t209
+        + t230 * t3220 + t379 * t3220 + t381 * t3220 + t3152 * t547;
+    let t3320 = t3319 + t384 * t3220 + t3314 * t547 + t399 * t3220 - t3126 * t218
+        - t2428 * t6 - t2460 * t6 - t1005 * x_h - t2469 * t6 * t209 - t3107 * t218
+        - t2478 * t6 * t209 - t3112 * t218 - t3309 * a0_dot;
+    let t3321 = t3127 * t218 + t3154 * t218 + t2481 * t6 * t209 + t3116 * t218
+        + t3117 * t218 + t2484 * t6 * t209 + t376 * t3220 + t380 * t3220 - t3131 * t218
+        - t3156 * t218 - t3114 * t218 - t2482 * t6 * t209 - t2483 * t6 * t209;
+    let t3322 = t2439 * t6 + t2448 * t6 + t3105 * t218 + t2471 * t6 * t209 + t3088 * b1
+        + t3306 * a0_dot + t3308 * a0_dot + t3135 * a0 * a0_dot + t3091 * t1083
+        + t678 * t3220 + t378 * t3220 + t287 * t3220 + t3151 * t547;
+    let t3323 = t3322 + t383 * t3220 - t2447 * t6 - t2452 * t6 - t3086 * b1
+        - t3085 * t1027 - t2468 * t6 * t209 - t3108 * t218 - t3303 * b1 - t3305 * a0_dot
+        - t3095 * theta0 * a0_dot - t3085 * t1083 - t233 * t3220;
+    let t3324 = T::lit(0.0625)
+        * (t3318 - t2432 * t6 - t2453 * t6 - t3102 * b1 - t3142 * b1_dot - t3130 * a1
+            - t3089 * t1061)
         + T::lit(0.25)
-            * (t3184 - t3173 * a0_dot - t656 * t3129 - t3176 * t427 - t269 * t3129
-                - t3177 * t427 - t279 * t3129)
+            * (t3320 - t677 * t3220 - t3312 * t547 - t387 * t3220 - t3313 * t547
+                - t395 * t3220)
         + T::lit(0.1875)
-            * (t2321 * t7 + t2337 * t7 + t2975 * A1s + t2981 * A1s - t2999 * B1s
-                - t2968 * A1s - t3054 * a1_dot) + T::lit(0.3125) * (t2317 * t7)
-        + T::lit(0.125)
-            * (t3187 - t116 * t3129 - t658 * t3129 - t634 * x_h * t427 - t659 * t3129);
-    let t3189 = t3188 + T::lit(0.4375) * (t2333 * t7) + t3066 * t92 + t3068 * t92
+            * (t2430 * t6 + t2454 * t6 + t3145 * b1 + t3123 * a1_dot - t2423 * t6
+                - t2442 * t6 - t3147 * a1_dot) + T::lit(0.3125) * (t2426 * t6)
+        + T::lit(0.125) * (t3323 - t679 * t3220 - t655 * x_h * t547 - t680 * t3220)
+        + T::lit(0.4375) * (t2450 * t6);
+    let t3325 = t3324 + t3157 * t218 + t3159 * t218
         + T::lit(0.75)
-            * (t2348 * t7 + t3159 * t427 + t206 * t3129 - t192 * t3129 - t3174 * t427)
+            * (t2464 * t6 + t3310 * t547 + t326 * t3220 - t312 * t3220 - t3311 * t547)
         + T::lit(0.09375)
-            * (t2991 * A1s + t3033 * a1 + t3050 * a1_dot + t3053 * a1_dot - t2969 * A1s
-                - t2979 * A1s - t2983 * A1s - t3040 * a1)
+            * (t3122 * q_2 + t3129 * a1 + t3144 * a1_dot + t3146 * a1_dot - t3120 * q_2
+                - t3120 * a1_dot - t3122 * a1_dot - t3136 * a1)
         - T::lit(0.03125)
-            * (t3181 - t3022 * B1s - t3044 * t96 - t1722 * t89 - t2991 * b1
-                - t3044 * b1_dot - t3048 * b1_dot - t3057 * t96 - t1731 * t89)
+            * (t3317 - t3140 * t215 - t1769 * t209 - t3101 * b1 - t3140 * b1_dot
+                - t3143 * b1_dot - t3150 * t215 - t1772 * t209)
         - T::lit(0.15625)
-            * (t2091 * t7 * t96 + t1826 * t92 + t2316 * t7 + t2318 * t7 - t1823 * t92
-                - t2095 * t7 * t96);
-    let t3190 = t3189 - T::lit(0.5) * (t3185 - t2370 * t7 * t89 - t3018 * t92)
-        - T::lit(0.21875) * (t2325 * t7 + t2332 * t7 + t2334 * t7 - t2326 * t7)
-        - T::lit(0.08333333333333333) * (t2338 * t6 + t3167 * a0_dot - t2343 * t6)
+            * (t2139 * t6 * t215 + t1917 * t218 + t2425 * t6 + t2427 * t6 - t1916 * t218
+                - t2143 * t6 * t215);
+    let t3326 = t3325 - T::lit(0.5) * (t3321 - t3118 * t218)
+        - T::lit(0.21875) * (t2437 * t6 + t2449 * t6 + t2451 * t6 - t2441 * t6)
+        - T::lit(0.08333333333333333) * (t2455 * t7 + t3304 * a0_dot - t2459 * t7)
         - T::lit(0.375)
-            * (t2342 * t7 * theta0 + t2346 * t7 + t2349 * t7 + t2350 * t7
-                - t3159 * theta0 - t2351 * t7 - t255 * t3129) - t3067 * t92 - t3069 * t92
-        - T::lit(0.041666666666666664) * (t1034 * x_h * a0_dot);
-    let t3191 = t444 * x_t;
-    let t3192 = t448 * x_t * t450 * t1201 * t452;
-    let t3193 = T::lit(0.125) * t3192;
-    let t3194 = t3193 - t3191;
-    let t3195 = t462
-        * (T::lit(0.125) * (t3192 + t447 * t3194 / t457)
-            - T::lit(0.5) * (t461 * t3194 / t460));
-    let t3196 = t1211
-        * (T::lit(1.5) * (t1581 * t3194 / t1209) - T::lit(0.25) * (t455 * t3194 / t460)
-            - T::lit(0.5) * (t456 * t3194 / t460));
-    let t3197 = t3196 + t3193 - t3191 - t3195;
-    let t3198 = t473
-        * (T::lit(0.125) * (t3192 + t447 * t3197 / t468) + t3196 - t3195
-            - T::lit(0.5) * (t472 * t3197 / t471));
-    let t3199 = t1219
-        * (T::lit(1.5) * (t1585 * t3197 / t1217) - T::lit(0.25) * (t466 * t3197 / t471)
-            - T::lit(0.5) * (t467 * t3197 / t471));
-    let t3200 = t3196 + t3199;
-    let t3201 = t3200 + t3193 - t3191 - t3195 - t3198;
-    let t3202 = t484
-        * (T::lit(0.125) * (t3192 + t447 * t3201 / t479) + t3196 + t3199 - t3195 - t3198
-            - T::lit(0.5) * (t483 * t3201 / t482));
-    let t3203 = t1226
-        * (T::lit(1.5) * (t1590 * t3201 / t1224) - T::lit(0.25) * (t477 * t3201 / t482)
-            - T::lit(0.5) * (t478 * t3201 / t482));
-    let t3204 = t3200 + t3203;
-    let t3205 = t3204 + t3193 - t3191 - t3195 - t3198 - t3202;
-    let t3206 = t495
-        * (T::lit(0.125) * (t3192 + t447 * t3205 / t490) + t3196 + t3199 + t3203 - t3195
-            - t3198 - t3202 - T::lit(0.5) * (t494 * t3205 / t493));
-    let t3207 = t1233
-        * (T::lit(1.5) * (t1595 * t3205 / t1231) - T::lit(0.25) * (t488 * t3205 / t493)
-            - T::lit(0.5) * (t489 * t3205 / t493));
-    let t3208 = t3204 + t3207;
-    let t3209 = t3208 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206;
-    let t3210 = T::lit(0.125) * (t3192 + t447 * t3209 / t501) + t3196 + t3199 + t3203
-        + t3207 - t3195 - t3198 - t3202 - t3206 - T::lit(0.5) * (t505 * t3209 / t504);
-    let t3211 = t506 * t3210;
-    let t3212 = t1240
-        * (T::lit(1.5) * (t1601 * t3209 / t1238) - T::lit(0.25) * (t499 * t3209 / t504)
-            - T::lit(0.5) * (t500 * t3209 / t504));
-    let t3213 = t3208 + t3212;
-    let t3214 = t3213 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206 - t3211;
-    let t3215 = T::lit(0.125) * (t3192 + t447 * t3214 / t512) + t3196 + t3199 + t3203
-        + t3207 + t3212 - t3195 - t3198 - t3202 - t3206;
-    let t3216 = t517 * (t3215 - t3211 - T::lit(0.5) * (t516 * t3214 / t515));
-    let t3217 = t1247
-        * (T::lit(1.5) * (t1607 * t3214 / t1245) - T::lit(0.25) * (t510 * t3214 / t515)
-            - T::lit(0.5) * (t511 * t3214 / t515));
-    let t3218 = t3213 + t3217;
-    let t3219 = t3218 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206 - t3211 - t3216;
-    let t3220 = T::lit(0.125) * (t3192 + t447 * t3219 / t523) + t3196 + t3199 + t3203
-        + t3207 + t3212 + t3217 - t3195 - t3198 - t3202;
-    let t3221 = t528
-        * (t3220 - t3206 - t3211 - t3216 - T::lit(0.5) * (t527 * t3219 / t526));
-    let t3222 = t1254
-        * (T::lit(1.5) * (t1613 * t3219 / t1252) - T::lit(0.25) * (t521 * t3219 / t526)
-            - T::lit(0.5) * (t522 * t3219 / t526));
-    let t3223 = t3218 + t3222;
-    let t3224 = t3223 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206 - t3211 - t3216
-        - t3221;
-    let t3225 = T::lit(0.125) * (t3192 + t447 * t3224 / t534) + t3196 + t3199 + t3203
-        + t3207 + t3212 + t3217 + t3222 - t3195 - t3198;
-    let t3226 = t3223
-        + t1262
-            * (T::lit(1.5) * (t1619 * t3224 / t1259)
-                - T::lit(0.25) * (t532 * t3224 / t536)
-                - T::lit(0.5) * (t533 * t3224 / t536)) + t3193 - t3191 - t3195 - t3198
-        - t3202 - t3206;
-    let t3227 = t3226 - t3211 - t3216 - t3221
-        - t1260
-            * (t3225 - t3202 - t3206 - t3211 - t3216 - t3221
-                - T::lit(0.5) * (t537 * t3224 / t536));
-    let t3228 = T::lit(0.5) * (t1404 * t1268);
-    let t3229 = t649 * t3151;
-    let t3230 = t647 * t3154;
-    let t3231 = -t3229 - t3230;
-    let t3232 = q_2 * Izz;
-    let t3233 = t141 * t6;
-    let t3234 = t2950 * B1s;
-    let t3235 = t2437 * t7;
-    let t3236 = t2953 * B1s;
-    let t3237 = t152 * x_h;
-    let t3238 = t3237 * t89;
-    let t3239 = t3238 * B1s;
-    let t3240 = t2443 * t7;
-    let t3241 = t3240 * t92;
-    let t3242 = t3241 * B1s;
-    let t3243 = t2447 * t7;
-    let t3244 = t3243 * theta0;
-    let t3245 = t160 * t6;
-    let t3246 = t2451 * t7;
-    let t3247 = t2453 * t7;
-    let t3248 = t3247 * t92;
-    let t3249 = t2457 * t7;
-    let t3250 = t3249 * t92;
-    let t3251 = t3164 * t92;
-    let t3252 = t2962 * b1;
-    let t3253 = t3252 * t89;
-    let t3254 = t3237 * a1;
-    let t3255 = t3254 * t89;
-    let t3256 = t2465 * t7;
-    let t3257 = t3256 * t92;
-    let t3258 = t183 * x_h;
-    let t3259 = t3258 * b1;
-    let t3260 = t3259 * t89;
-    let t3261 = t2472 * t7;
-    let t3262 = t2475 * t7;
-    let t3263 = t2949 * t92;
-    let t3264 = t3263 * A1s;
-    let t3265 = t2952 * t89;
-    let t3266 = t3265 * A1s;
-    let t3267 = t3237 * t92;
-    let t3268 = t3267 * A1s;
-    let t3269 = t3240 * t89;
-    let t3270 = t3269 * A1s;
-    let t3271 = t3237 * b1;
-    let t3272 = t3271 * t92;
-    let t3273 = t2485 * t7;
-    let t3274 = t3273 * t89;
-    let t3275 = t2962 * a1;
-    let t3276 = t3275 * t92;
-    let t3277 = t2490 * t7;
-    let t3278 = t3277 * t89;
-    let t3279 = t3258 * a1;
-    let t3280 = t3279 * t92;
-    let t3281 = t2495 * t7;
-    let t3282 = t3281 * t89;
-    let t3283 = t156 * x_h;
-    let t3284 = t3283 * a0;
-    let t3285 = t1918 * t92;
-    let t3286 = t2471 * t7 * t96;
-    let t3287 = t2512 * t7;
-    let t3288 = t3029 * t89;
-    let t3289 = t3271 * t89;
-    let t3290 = t3273 * t92;
-    let t3291 = t3161 * t92;
-    let t3292 = t2527 * t7;
-    let t3293 = t2957 * a1;
-    let t3294 = t2546 * t7;
-    let t3295 = t673 * x_h;
-    let t3296 = t148 * x_h;
-    let t3297 = t3283 * b1;
-    let t3298 = t162 * x_h;
-    let t3299 = t221 * x_h;
-    let t3300 = t3299 * a1_dot;
-    let t3301 = t3254 * t92;
-    let t3302 = t3256 * t89;
-    let t3303 = t3299 * a0_dot;
-    let t3304 = t674 * x_h;
-    let t3305 = t3299 * a0;
-    let t3306 = t224 * x_h;
-    let t3307 = t3306 * a0;
-    let t3308 = t108 * t3129;
-    let t3309 = t3133 * t427;
-    let t3310 = t306 * t3129;
-    let t3311 = t2988 * t427;
-    let t3312 = t2127 * t6 * t96 + t2508 * t6 + t2966 * theta0 + t3292 * theta0
-        + t3279 * b1 * t89 + t2534 * t7 * t92 + t3011 * B1s + t2559 * t7 + t3297 * theta0
-        + t2573 * t7 * t89 + t3254 * b1 * t92 + t3054 * a0_dot;
-    let t3313 = t3312 + t3178 * b1 + t3173 * a1_dot + t117 * t3129 + t2943 * t427
-        + t307 * t3129 + t200 * t3129 + t2990 * t427 + t2992 * t427 + t322 * t3129
-        + t2973 * t427 + t242 * t3129;
-    let t3314 = t3313 - t2506 * t6 * t96 - t2523 * t6 - t2961 * theta0 - t3293 * b1 * t89
-        - t2533 * t7 * t92 - t2538 * t7 - t2550 * t7 - t2975 * theta0 - t2981 * theta0
-        - t3004 * b1 * t92 - t2574 * t7 * t89;
-    let t3315 = T::lit(0.125)
-        * (t3314 - t3170 * A1s - t132 * t3129 - t2989 * t427 - t311 * t3129
-            - t2960 * t427 - t314 * t3129 - t2971 * t427 - t240 * t3129 - t2994 * t427
-            - t324 * t3129);
-    let t3316 = t2995 * B1s + t2129 * t7 * t96 + t1920 * t92 + t2509 * t7 + t3289 * A1s
-        + t3290 * A1s + t2520 * t6 + t2521 * t7 * t92 + t3255 * B1s + t3257 * B1s
-        + t3237 * t1023 * t89 + t1639 * x_h;
-    let t3317 = t3316 + t3032 * B1s + t3272 * B1s + t2957 * t992 * t92 + t2568 * t7 * t89
-        + t3160 * A1s + t3302 * A1s + t2575 * t7 * t89 + t3258 * t1023 * t92
-        - t1917 * t92 - t3245 * B1s - t2507 * t7 * t96;
-    let t3318 = t3317 - t3288 * A1s - t3157 * A1s - t2517 * t6 - t2522 * t7 * t92
-        - t3005 * B1s - t3291 * B1s - t2937 * t1023 * t89 - t1638 * x_h - t3030 * B1s
-        - t3274 * B1s - t2567 * t7 * t89;
-    let t3319 = t2940 * theta0 + t3286 * theta0 + t2511 * t7 + t2530 * t7 + t2537 * t7
-        + t2543 * t7 + t2152 * t7 * t96 + t3294 * A1s + t1927 * t92 + t2549 * t7
-        + t2554 * t7 + t2557 * t7;
-    let t3320 = t3319 + t2558 * t7 + t2969 * theta0 + t3298 * b1 + t2979 * theta0
-        + t3168 * A1s + t3299 * b1 * a0_dot + t3284 * B1s + t702 * x_h * a0
-        + t3305 * b1_dot + t3177 * b1 - t2941 * theta0 - t3285 * theta0;
-    let t3321 = t3320 - t2965 * theta0 - t2526 * t7 - t3010 * B1s - t3159 * A1s
-        - t1925 * t92 - t2548 * t7 * t96 - t3295 * theta0 - t3296 * b1 - t3169 * a1_dot
-        - t3050 * a0_dot - t3059 * B1s;
-    let t3322 = t1308 * x_h * t89 + t2503 * t7 * t92 + t2542 * t7 + t2553 * t7
-        + t2556 * t7 + t2561 * t7 * t92 + t3237 * t1042 * t89 + t3041 * a0_dot
-        + t3071 * b1_dot + t3006 * t427 + t234 * t3129;
-    let t3323 = T::lit(0.25)
-        * (t3322 + t3027 * t427 + t721 * t3129 - t2502 * t7 * t92 - t1309 * x_h * t89
-            - t2937 * t1042 * t89 - t2562 * t7 * t92 - t3137 * a1 - t719 * t3129
-            - t2968 * t427 - t2977 * t427 - t248 * t3129);
-    let t3324 = t2525 * t6 + t2541 * t7 + t2544 * t7 + t2552 * t7 + t2555 * t7
-        + t3026 * a0_dot + t3070 * t96 + t1172 * t6 * t89 + t3070 * b1_dot + t118 * t3129
-        + t318 * t3129 - t2510 * t6 - t2545 * t7;
-    let t3325 = T::lit(0.0625)
-        * (t3318 - t3258 * t992 * t92 - t3167 * a1_dot - t3162 * A1s - t3301 * A1s
-            - t2957 * t1023 * t92 - t2576 * t7 * t89) + t3323
+            * (t2458 * t6 + t2462 * t6 + t2465 * t6 + t2466 * t6 - t2457 * t6
+                - t2467 * t6 - t375 * t3220) - t3158 * t218 - t3160 * t218
+        - T::lit(0.041666666666666664) * (t1075 * x_h * a0_dot);
+    let t3327 = t670 * t3243;
+    let t3328 = t668 * t3246;
+    let t3329 = -t3327 - t3328;
+    let t3330 = t1348 * t3302;
+    let t3331 = Izz * q_2;
+    let t3332 = t260 * t7;
+    let t3333 = t3155 * t209;
+    let t3334 = t2514 * t6;
+    let t3335 = t2252 * t6;
+    let t3336 = t3335 * t218;
+    let t3337 = t273 * x_h;
+    let t3338 = t3337 * B1s;
+    let t3339 = t3338 * t209;
+    let t3340 = t2522 * t6;
+    let t3341 = t3340 * t218;
+    let t3342 = t2526 * t6;
+    let t3343 = t280 * t7;
+    let t3344 = t2529 * t6;
+    let t3345 = t2531 * t6;
+    let t3346 = t3345 * t218;
+    let t3347 = t2535 * t6;
+    let t3348 = t3347 * t218;
+    let t3349 = t3065 * a1;
+    let t3350 = t3349 * t209;
+    let t3351 = t2540 * t6;
+    let t3352 = t2542 * t6;
+    let t3353 = t3352 * t218;
+    let t3354 = t3076 * b1;
+    let t3355 = t3354 * t209;
+    let t3356 = t3337 * a1;
+    let t3357 = t3356 * t209;
+    let t3358 = t2550 * t6;
+    let t3359 = t3358 * t218;
+    let t3360 = t303 * x_h;
+    let t3361 = t3360 * b1;
+    let t3362 = t3361 * t209;
+    let t3363 = t2557 * t6;
+    let t3364 = t2560 * t6;
+    let t3365 = t3111 * t218;
+    let t3366 = t2479 * t6;
+    let t3367 = t3366 * t209;
+    let t3368 = t3337 * A1s;
+    let t3369 = t3368 * t218;
+    let t3370 = t2565 * t6;
+    let t3371 = t3370 * t209;
+    let t3372 = t3065 * b1;
+    let t3373 = t3372 * t218;
+    let t3374 = t2570 * t6;
+    let t3375 = t3374 * t209;
+    let t3376 = t3337 * b1;
+    let t3377 = t3376 * t218;
+    let t3378 = t2575 * t6;
+    let t3379 = t3378 * t209;
+    let t3380 = t3076 * a1;
+    let t3381 = t3380 * t218;
+    let t3382 = t2580 * t6;
+    let t3383 = t3382 * t209;
+    let t3384 = t3360 * a1;
+    let t3385 = t3384 * t218;
+    let t3386 = t2585 * t6;
+    let t3387 = t3386 * t209;
+    let t3388 = t277 * x_h;
+    let t3389 = t3388 * a0;
+    let t3390 = t3071 * a1;
+    let t3391 = t341 * x_h;
+    let t3392 = t3391 * theta0;
+    let t3393 = t1387 * x_h;
+    let t3394 = t269 * x_h;
+    let t3395 = t3388 * theta0;
+    let t3396 = t282 * x_h;
+    let t3397 = t3057 * a1;
+    let t3398 = t697 * x_h;
+    let t3399 = t3391 * a0;
+    let t3400 = t344 * x_h;
+    let t3401 = t3400 * a0;
+    let t3402 = t552 * t3220;
+    let t3403 = t2057 * t6 * t547;
+    let t3404 = t553 * t3220;
+    let t3405 = t2070 * t6 * t547;
+    let t3406 = t2175 * t7 * t215 + t2599 * t7 + t2604 * t6 + t2620 * t6
+        + t3384 * b1 * t209 + t2626 * t6 * t218 + t2630 * t6 + t2655 * t6 + t3395 * b1
+        + t2672 * t6 * t209 + t3356 * b1 * t218 + t3147 * a0_dot;
+    let t3407 = t3406 + t3314 * b1 + t3309 * a1_dot + t234 * t3220 + t3061 * t547
+        + t426 * t3220 + t320 * t3220 + t3100 * t547 + t3102 * t547 + t441 * t3220
+        + t3088 * t547 + t362 * t3220;
+    let t3408 = t3407 - t2596 * t7 * t215 - t2614 * t7 - t2618 * t6 - t3390 * b1 * t209
+        - t2625 * t6 * t218 - t2633 * t6 - t2645 * t6 - t3312 * b1 - t3307 * a1_dot
+        - t3397 * b1 * t218 - t2674 * t6 * t209;
+    let t3409 = T::lit(0.125)
+        * (t3408 - t3123 * a0_dot - t251 * t3220 - t3099 * t547 - t430 * t3220
+            - t3074 * t547 - t433 * t3220 - t3086 * t547 - t360 * t3220 - t3104 * t547
+            - t443 * t3220);
+    let t3410 = t2592 * t7 + t2177 * t6 * t215 + t1965 * t218 + t2600 * t6
+        + t3368 * b1 * t209 + t2610 * t6 * t218 + t2611 * t7 + t2612 * t6 * t218
+        + t3338 * a1 * t209 + t2619 * t6 * t218 + t3337 * t1061 * t209 + t3393 * q_2;
+    let t3411 = t3410 + t2662 * t6 * t209 + t3338 * b1 * t218 + t3071 * t1027 * t218
+        + t2668 * t6 * t209 + t3109 * a1 * t218 + t2670 * t6 * t209 + t2675 * t6 * t209
+        + t3360 * t1061 * t218 - t1962 * t218 - t2597 * t7 - t2598 * t6 * t215;
+    let t3412 = t3411 - t3109 * b1 * t209 - t2608 * t6 * t218 - t2609 * t7
+        - t2613 * t6 * t218 - t3153 * a1 * t209 - t2615 * t6 * t218
+        - t3057 * t1061 * t209 - t3304 * q_2 - t3153 * b1 * t218 - t2664 * t6 * t209;
+    let t3413 = t1963 * t218 + t2595 * t6 * t215 + t2603 * t6 + t2622 * t6 + t2632 * t6
+        + t2638 * t6 + t2203 * t6 * t215 + t2642 * t6 + t1967 * t218 + t2644 * t6
+        + t2650 * t6 + t2653 * t6;
+    let t3414 = t3413 + t2654 * t6 + t3305 * q_2 + t3396 * b1 + t3305 * a1_dot
+        + t3120 * a0_dot + t3391 * b1 * a0_dot + t3388 * B1s * a0 + t3398 * q_2 * a0
+        + t3399 * b1_dot + t3313 * b1 - t2179 * t6 * t215 - t1964 * t218;
+    let t3415 = t3414 - t2601 * t6 - t2617 * t6 - t2629 * t6 - t2640 * t6 - t1966 * t218
+        - t2643 * t6 * t215 - t3392 * q_2 - t3394 * b1 - t3306 * a1_dot - t3144 * a0_dot
+        - t3125 * a0 - t3129 * a0;
+    let t3416 = t1383 * x_h * t209 + t2594 * t6 * t218 + t2637 * t6 + t2648 * t6
+        + t2652 * t6 + t2657 * t6 * t218 + t3337 * t1083 * t209 + t3137 * a0_dot
+        + t3162 * b1_dot + t2446 * t6 * t547 + t354 * t3220;
+    let t3417 = t3416 + t3085 * b1 * t547 + t745 * t3220 - t2593 * t6 * t218
+        - t1384 * x_h * t209 - t3057 * t1083 * t209 - t2658 * t6 * t218 - t3229 * a1
+        - t743 * t3220 - t3082 * t547 - t3092 * t547;
+    let t3418 = t2616 * t7 + t2636 * t6 + t2639 * t6 + t2647 * t6 + t2651 * t6
+        + t3124 * a0_dot + t3161 * t215 + t1314 * t7 * t209 + t3161 * b1_dot
+        + t235 * t3220 + t437 * t3220 - t2602 * t7 - t2641 * t6;
+    let t3419 = T::lit(0.0625)
+        * (t3412 - t2667 * t6 * t209 - t3360 * t1027 * t218 - t3304 * a1_dot
+            - t2669 * t6 * t209 - t3368 * a1 * t218 - t3071 * t1061 * t218
+            - t2676 * t6 * t209) + T::lit(0.25) * (t3417 - t368 * t3220)
         + T::lit(0.041666666666666664)
-            * (t3287 * theta0 + t2529 * t6 + t3261 * B1s + t3304 * a1 * a0_dot
-                + t3304 * a0 * a1_dot - t2514 * t6 - t2540 * t7 - t2551 * t7
-                - t3300 * theta0 - t3303 * A1s);
-    let t3326 = t3325
-        + T::lit(0.020833333333333332) * (t2515 * t7 - t1312 * x_h * a1_dot)
+            * (t2605 * t6 + t2621 * t7 + t2631 * t6 + t3398 * a1 * a0_dot
+                + t3398 * a0 * a1_dot - t2606 * t7 - t2635 * t6 - t2646 * t6
+                - t3392 * a1_dot - t3391 * A1s * a0_dot)
+        + T::lit(0.020833333333333332) * (t2607 * t6 - t3393 * a1_dot);
+    let t3420 = t3419
         + T::lit(0.1875)
-            * (t3237 * t992 * t89 + t2535 * t7 * t92 - t2937 * t992 * t89
-                - t2536 * t7 * t92)
-        + T::lit(0.20833333333333334) * (t2560 * t7 + t3307 * b1)
-        + T::lit(0.3333333333333333) * (t163 * t3129) - t3315
-        - T::lit(0.08333333333333333)
-            * (t3321 - t3033 * a0 - t3172 * a1_dot - t3284 * a1)
+            * (t3337 * t1027 * t209 + t2627 * t6 * t218 - t3057 * t1027 * t209
+                - t2628 * t6 * t218)
+        + T::lit(0.20833333333333334) * (t2656 * t6 + t3401 * b1)
+        + T::lit(0.3333333333333333) * (t283 * t3220) - t3409
+        - T::lit(0.08333333333333333) * (t3415 - t3308 * a1_dot - t3389 * a1)
         - T::lit(0.16666666666666666)
-            * (t3324 - t3305 * t96 - t1351 * t6 * t89 - t3059 * a1 - t310 * t3129
-                - t316 * t3129 - t165 * t3129)
-        - T::lit(0.5) * (t428 * t3129 + t174 * t3129 - t432 * t3129);
-    let t3327 = t728 * t3326;
-    let t3328 = t730 * t3190;
-    let t3329 = t3134 + t3012;
-    let t3330 = t3239 + t3011 + t3253 + t3255 + t3257 + t3261 + t3266 + t3268 + t3037
-        + t3272 + t3276 + t3137 + t3282 - t3234;
-    let t3331 = T::lit(0.25)
-        * (t3329 + t3262 + t3309 + t3310 - t3244 - t3136 - t3308 - t3311)
-        + T::lit(0.08333333333333333) * (t3245 - t3233)
-        + T::lit(0.16666666666666666) * (t3235 - t3246)
-        + T::lit(0.375) * (t3242 + t3248 - t3236 - t3250)
+            * (t3418 - t3399 * t215 - t1436 * t7 * t209 - t3228 * a1 - t429 * t3220
+                - t435 * t3220 - t285 * t3220)
+        - T::lit(0.5) * (t548 * t3220 + t294 * t3220 - t558 * t3220);
+    let t3421 = t751 * t3326;
+    let t3422 = t754 * t3420;
+    let t3423 = t3225 + t2549 * t6;
+    let t3424 = t3339 + t3351 + t3355 + t3357 + t3359 + t3363 + t3367 + t3369 + t3375
+        + t3377 + t3381 + t3229 + t3387 - t3333;
+    let t3425 = T::lit(0.25)
+        * (t3423 + t3364 + t3403 + t3404 - t3342 - t3227 - t3402 - t3405)
+        + T::lit(0.08333333333333333) * (t3343 - t3332)
+        + T::lit(0.16666666666666666) * (t3334 - t3344)
+        + T::lit(0.375) * (t3341 + t3346 - t3336 - t3348)
         - T::lit(0.125)
-            * (t3330 - t3008 - t3251 - t3260 - t3264 - t3270 - t3035 - t3274 - t3278
-                - t3280 - t3284);
-    let t3332 = T::lit(0.5) * t2645;
-    let t3333 = T::lit(0.25) * (t1655 * t3227);
-    let t3334 = t79 + t733 * t3331 + y_h * t3231;
-    let t3335 = t3334 + t3332 - t3232 - t3327 - t3328 - t3333;
-    let t3336 = t2613 * t6;
-    let t3337 = t2950 * A1s;
-    let t3338 = t2953 * A1s;
-    let t3339 = t3238 * A1s;
-    let t3340 = t3241 * A1s;
-    let t3341 = t3277 * t92;
-    let t3342 = t3281 * t92;
-    let t3343 = t3034 * t89;
-    let t3344 = t3275 * t89;
-    let t3345 = t3279 * t89;
-    let t3346 = t3263 * B1s;
-    let t3347 = t3265 * B1s;
-    let t3348 = t3267 * B1s;
-    let t3349 = t3269 * B1s;
-    let t3350 = t3283 * theta0;
-    let t3351 = t3252 * t92;
-    let t3352 = t3247 * t89;
-    let t3353 = t3259 * t92;
-    let t3354 = t3249 * t89;
-    let t3355 = t2974 * t427;
-    let t3356 = t235 * t3129;
-    let t3357 = t2976 * t427;
-    let t3358 = t321 * t3129;
-    let t3359 = t3340 + t3341 + t3343 + t3158 + t3294 + t3346 + t3349 + t3165 + t3301
-        + t3352 + t3170 + t3353 + t3303 - t3338;
-    let t3360 = t3176 + t3171;
-    let t3361 = T::lit(0.375) * (t3337 + t3345 - t3339 - t3344)
+            * (t3424 - t3350 - t3353 - t3362 - t3365 - t3371 - t3373 - t3379 - t3383
+                - t3385 - t3389);
+    let t3426 = t212 + y_h * t3329 + t757 * t3425;
+    let t3427 = t3426 + T::lit(0.5) * (t2751 - t3330) - t3331 - t3421 - t3422;
+    let t3428 = t2710 * t7;
+    let t3429 = t3111 * t209;
+    let t3430 = t3366 * t218;
+    let t3431 = t3368 * t209;
+    let t3432 = t3370 * t218;
+    let t3433 = t3382 * t218;
+    let t3434 = t3386 * t218;
+    let t3435 = t3372 * t209;
+    let t3436 = t3374 * t218;
+    let t3437 = t3380 * t209;
+    let t3438 = t3376 * t209;
+    let t3439 = t3378 * t218;
+    let t3440 = t3384 * t209;
+    let t3441 = t2649 * t6;
+    let t3442 = t3155 * t218;
+    let t3443 = t3335 * t209;
+    let t3444 = t3338 * t218;
+    let t3445 = t3340 * t209;
+    let t3446 = t3349 * t218;
+    let t3447 = t3352 * t209;
+    let t3448 = t3356 * t218;
+    let t3449 = t3358 * t209;
+    let t3450 = t3354 * t218;
+    let t3451 = t3345 * t209;
+    let t3452 = t3093 * a0_dot;
+    let t3453 = t3361 * t218;
+    let t3454 = t3347 * t209;
+    let t3455 = t3391 * a0_dot;
+    let t3456 = t3089 * t547;
+    let t3457 = t556 * t3220;
+    let t3458 = t3091 * t547;
+    let t3459 = t557 * t3220;
+    let t3460 = t3432 + t3433 + t3435 + t3436 + t3441 + t3442 + t3445 + t3447 + t3448
+        + t3451 + t3452 + t3453 + t3455 - t3430;
+    let t3461 = t3312 + t3095 * a0_dot;
+    let t3462 = T::lit(0.375) * (t3429 + t3440 - t3431 - t3437)
         + T::lit(0.125)
-            * (t3359 - t3342 - t3174 - t3289 - t3290 - t3347 - t3348 - t3163 - t3302
-                - t3351 - t3354) + T::lit(0.16666666666666666) * (t3298 - t3296);
-    let t3362 = t3155 - t3152;
-    let t3363 = p * Izz
-        + t727
-            * (t3361 - t3336 - t2633 * t6
+            * (t3460 - t3434 - t3311 - t3438 - t3439 - t3443 - t3444 - t3446 - t3449
+                - t3450 - t3454) + T::lit(0.16666666666666666) * (t3396 - t3394);
+    let t3463 = t3247 - t3244;
+    let t3464 = Izz * p
+        + t753
+            * (t3462 - t3428 - t2739 * t7
                 - T::lit(0.25)
-                    * (t3360 + t3307 + t3355 + t3356 - t3350 - t3178 - t3357 - t3358))
-        + z_h * t3362 + T::lit(2.0) * t78;
-    let t3364 = t3363 - t77 - x_h * t3231;
-    let t3365 = t2939 + t2955 + t2966 + t2968 + t2977 + t2983 + t2647 * t7 * t92
-        + t3238 * theta0 + t2649 * t7 * t92 + t2650 * t7 + t2974 * A1s - t2948 - t2959
-        - t2967;
-    let t3366 = t3075 + t1408 * x_h * t89 + t3243 * B1s + t3287 + t3306 * a1
-        + t309 * t3129 - t2941 - t2965 - t2648 * t7 * t92 - t2651 * t7 - t3283 * A1s;
-    let t3367 = T::lit(0.5) * (t2951 + t2956 - t2954 - t2964)
+                    * (t3461 + t3401 + t3456 + t3457 - t3395 - t3314 - t3458 - t3459))
+        + z_h * t3463 + T::lit(2.0) * t211;
+    let t3465 = t3464 - t210 - x_h * t3329;
+    let t3466 = t3059 + t3069 + t3080 + t3082 + t3092 + t3096 + t2753 * t6 * t218
+        + t3337 * theta0 * t209 + t2757 * t6 * t218 + t2758 * t6 + t3145 - t3064 - t3073
+        - t3081;
+    let t3467 = t3166 + t1500 * x_h * t209 + t2755 * t6 + t2761 * t6 + t3400 * a1
+        + t428 * t3220 - t3060 - t3079 - t2756 * t6 * t218 - t2760 * t6 - t3388 * A1s;
+    let t3468 = T::lit(0.5) * (t3067 + t3070 - t3068 - t3078)
         + T::lit(0.125)
-            * (t2961 + t2975 + t1965 * t92 + t3292 + t1681 * x_h + t3297
-                - t2021 * t7 * t96)
-        - T::lit(0.16666666666666666) * (t3072 + t2973 + t3130 - t2945 - t2960 - t2971)
+            * (t3075 + t3090 + t2009 * t218 + t2759 * t6 + t3093 * q_2 + t3388 * b1
+                - t2064 * t6 * t215)
+        - T::lit(0.16666666666666666) * (t3163 + t3088 + t3221 - t3063 - t3074 - t3086)
         - T::lit(0.25)
-            * (t3365 - t2981 - t1407 * x_h * t89 - t3133 * B1s - t3241 * theta0
-                - t3258 * a0 * t89 - t3166 - t142 * t3129)
-        - T::lit(0.08333333333333333) * (t3366 - t3300)
-        - T::lit(0.041666666666666664) * (t3285 + t3295 - t3286);
-    let t3368 = t2532 * t7;
-    let t3369 = t2937 * t92;
-    let t3370 = t2946 * t89;
-    let t3371 = t2957 * b1;
-    let t3372 = t2658 * t7;
-    let t3373 = t3341 + t3343 + t3158 + t3346 + t3165 + t3352 + t3357 + t3358 + t3058
-        + t2970 * t427 + t239 * t3129 - t3338 - t3174 - t3347;
-    let t3374 = t3342 + t3289 + t3290 + t3348 + t3302 + t3354 + t3368 * t92 + t3288
-        + t3157 + t3369 * B1s + t3162 + t3372 * t89 - t3340 - t3349;
-    let t3375 = t3234 + t3008 + t3251 + t3264 + t3035 + t3278 + t3310 + t131 * t3129
-        - t3253 - t3266 - t3037 - t3276 - t3137 - t3311;
-    let t3376 = t3239 + t3255 + t3257 + t3268 + t3272 + t3282 + t2938 * B1s + t3005
-        + t3291 + t3369 * A1s + t3030 + t3368 * t89 - t3260 - t3270;
-    let t3377 = T::lit(0.5) * (t3329 + t3309 - t3011 - t3136 - t3308)
-        + T::lit(0.16666666666666666) * (t3262 + t3010 + t3059 - t3233 - t3244 - t3261)
-        + T::lit(0.25) * (t3375 - t3131 - t2942 * t427)
-        + T::lit(0.3333333333333333) * (t3235 + t3135 - t3132)
-        + T::lit(0.75) * (t3248 - t3236)
-        + T::lit(0.375) * (t3242 + t2947 * B1s - t3250 - t3372 * t92)
-        + T::lit(0.041666666666666664) * t3245
-        + T::lit(0.08333333333333333) * (t3284 - t3246);
-    let t3378 = t113 * B1s;
-    let t3379 = t1027 * t92;
-    let t3380 = t129 * theta0;
-    let t3381 = t2133 * t96;
-    let t3382 = t141 * B1s;
-    let t3383 = t1030 * t92;
-    let t3384 = t202 * t92;
-    let t3385 = t3384 * theta0;
-    let t3386 = t2127 * t151;
-    let t3387 = t3386 * b1_dot;
-    let t3388 = t549 * b1;
-    let t3389 = t181 * a1;
-    let t3390 = t1036 * t92;
-    let t3391 = t1038 * t92;
-    let t3392 = t1172 * t89;
-    let t3393 = t1174 * t89;
-    let t3394 = T::lit(0.16666666666666666) * t113;
-    let t3395 = T::lit(0.08333333333333333) * t315;
-    let t3396 = T::lit(0.25) * t141 - t3394 - t3395;
-    let t3397 = t333 * t3396;
-    let t3398 = t567 * t3396;
-    let t3399 = t3397 - T::lit(0.5) * (t569 * t3396);
-    let t3400 = t349
-        * (T::lit(0.5) * (t3399 / t344 - t3398) + T::lit(0.25) * (t572 * t3396 / t347));
-    let t3401 = t578
-        * (T::lit(0.25) * (t573 * t3396 / t347 + t574 * t3396 / t347)
-            - T::lit(0.5) * (t339 * t3399 / t347)
-            - T::lit(0.75) * (t576 * t3396 / t575));
-    let t3402 = T::lit(0.5) * t3398;
-    let t3403 = t3401 - t3402 - t3400;
-    let t3404 = t3397 + t342 * t3403;
-    let t3405 = t360
-        * (t3401 - T::lit(0.5) * (t3398 + t359 * t3403 / t358 - t3404 / t355) - t3400);
-    let t3406 = t3401
-        + t586
-            * (T::lit(1.5) * (t584 * t3403 / t583)
-                - T::lit(0.5)
-                    * (t353 * t3403 / t358 + t354 * t3403 / t358 + t351 * t3404 / t358));
-    let t3407 = t3406 - t3402 - t3400 - t3405;
-    let t3408 = t3397 + t342 * t3407;
-    let t3409 = t371
-        * (t3406 - T::lit(0.5) * (t3398 + t370 * t3407 / t369 - t3408 / t366) - t3400
-            - t3405);
-    let t3410 = t3406
-        + t593
-            * (T::lit(1.5) * (t591 * t3407 / t590)
-                - T::lit(0.5)
-                    * (t364 * t3407 / t369 + t365 * t3407 / t369 + t362 * t3408 / t369));
-    let t3411 = t3410 - t3402 - t3400 - t3405 - t3409;
-    let t3412 = t3397 + t342 * t3411;
-    let t3413 = t382
-        * (t3410 - T::lit(0.5) * (t3398 + t381 * t3411 / t380 - t3412 / t377) - t3400
-            - t3405 - t3409);
-    let t3414 = t3410
-        + t600
-            * (T::lit(1.5) * (t598 * t3411 / t597)
-                - T::lit(0.5)
-                    * (t375 * t3411 / t380 + t376 * t3411 / t380 + t373 * t3412 / t380));
-    let t3415 = t3414 - t3402 - t3400 - t3405 - t3409 - t3413;
-    let t3416 = t3397 + t342 * t3415;
-    let t3417 = t393
-        * (t3414 - T::lit(0.5) * (t3398 + t392 * t3415 / t391 - t3416 / t388) - t3400
-            - t3405 - t3409 - t3413);
-    let t3418 = t3414
-        + t607
-            * (T::lit(1.5) * (t605 * t3415 / t604)
-                - T::lit(0.5)
-                    * (t386 * t3415 / t391 + t387 * t3415 / t391 + t384 * t3416 / t391));
-    let t3419 = t3418 - t3402 - t3400 - t3405 - t3409 - t3413 - t3417;
-    let t3420 = t3397 + t342 * t3419;
-    let t3421 = t404
-        * (t3418 - T::lit(0.5) * (t3398 + t403 * t3419 / t402 - t3420 / t399) - t3400
-            - t3405 - t3409 - t3413 - t3417);
-    let t3422 = t3418
-        + t614
-            * (T::lit(1.5) * (t612 * t3419 / t611)
-                - T::lit(0.5)
-                    * (t397 * t3419 / t402 + t398 * t3419 / t402 + t395 * t3420 / t402));
-    let t3423 = t3422 - t3402 - t3400 - t3405 - t3409 - t3413 - t3417 - t3421;
-    let t3424 = t3397 + t342 * t3423;
-    let t3425 = t415
-        * (t3422 - T::lit(0.5) * (t3398 + t414 * t3423 / t413 - t3424 / t410) - t3400
-            - t3405 - t3409 - t3413 - t3417 - t3421);
-    let t3426 = t3422
-        + t621
-            * (T::lit(1.5) * (t619 * t3423 / t618)
-                - T::lit(0.5)
-                    * (t408 * t3423 / t413 + t409 * t3423 / t413 + t406 * t3424 / t413));
-    let t3427 = t3426 - t3402 - t3400 - t3405 - t3409 - t3413 - t3417 - t3421 - t3425;
-    let t3428 = t3397 + t342 * t3427;
-    let t3429 = t3426 - T::lit(0.5) * (t3398 + t425 * t3427 / t424 - t3428 / t421)
-        - t3400 - t3405 - t3409 - t3413 - t3417 - t3421 - t3425;
-    let t3430 = t3426
-        + t628
-            * (T::lit(1.5) * (t627 * t3427 / t626)
-                - T::lit(0.5)
-                    * (t419 * t3427 / t424 + t420 * t3427 / t424 + t417 * t3428 / t424))
-        - t3402 - t3400 - t3405 - t3409 - t3413;
-    let t3431 = t3430 - t3417 - t3421 - t3425 - t426 * t3429;
-    let t3432 = t101 * t3431;
-    let t3433 = t2127 * t96 + t2508;
-    let t3434 = t3380 + t3382 + t304 * theta0 + t315 * a1 + t115 * t3431 + t635 * t3431
-        + t637 * t3431 + t290 * t3431 - t3383 - t3388 - t3390 - t1040 * t92
-        - t134 * t3431;
-    let t3435 = T::lit(0.16666666666666666) * (t3433 - t2141 * b1_dot)
-        + T::lit(0.08333333333333333) * (t3379 + t2141 * t96 + t2517 - t3378)
-        + T::lit(0.125) * (t3434 - t633 * t3431 - t166 * t3431)
-        + T::lit(0.041666666666666664) * (t1034 * t92 + t547 * b1 - t315 * B1s)
-        + T::lit(0.625) * t2525 + T::lit(0.375) * (t3392 + t1176 * t89 + t288 * t3431)
-        - T::lit(0.25)
-            * (t3381 + t3385 + t2523 + t114 * t3431 + t135 * t3431 + t285 * t3431
-                + t287 * t3431 + t214 * t3431 - t3391 - t109 * t3431 - t632 * t3431
-                - t198 * t3431);
-    let t3436 = t3435
-        - T::lit(0.5) * (t2510 + t3389 + t289 * t3431 - t3387 - t286 * t3431)
-        - T::lit(0.75) * (t3393 + t297 * t3431 - t300 * t3431);
-    let t3437 = T::lit(0.25) * (t141 + t3432 - t257 * t3431) - t3394 - t3395;
-    let t3438 = t649 * t3437 - t647 * t3436;
-    let t3439 = t2859 * epsilon;
-    let t3440 = t141 * A1s;
-    let t3441 = t549 * a1;
-    let t3442 = t1174 * t92;
-    let t3443 = t1030 * t89;
-    let t3444 = t2927 * theta0;
-    let t3445 = t1038 * t89;
-    let t3446 = t2870 + t2874;
-    let t3447 = t181 * b1 + t3386 * a1_dot;
-    let t3448 = t2878 + t315 * b1 + t3441 + t3443 + t1040 * t89 + t657 * t3431
-        + t258 * t3431 + t167 * t3431 + t264 * t3431 - t2875 - t3440 - t830 * theta0;
-    let t3449 = T::lit(0.25)
-        * (t3439 + t3444 + t112 * t3431 + t259 * t3431 + t261 * t3431 + t265 * t3431
-            + t283 * t3431 - t2864 - t3445 - t656 * t3431 - t269 * t3431 - t279 * t3431)
-        + T::lit(0.625) * t2865;
-    let t3450 = t3449 + T::lit(0.375) * (t2872 + t1176 * t92 + t255 * t3431)
-        + T::lit(0.125) * (t3448 - t116 * t3431 - t658 * t3431 - t659 * t3431)
-        - T::lit(0.16666666666666666) * (t2859 + t2867 - t2141 * a1_dot)
-        - T::lit(0.08333333333333333) * (t3446 + t2859 * t155 - t2860)
-        - T::lit(0.5) * (t3447 + t256 * t3431 + t260 * t3431 - t2868)
-        - T::lit(0.041666666666666664) * (t547 * a1 + t1034 * t89 - t315 * A1s)
-        - T::lit(0.75) * (t3442 + t192 * t3431 - t206 * t3431);
-    let t3451 = t649 * t3436;
-    let t3452 = t647 * t3437;
-    let t3453 = -t3451 - t3452;
-    let t3454 = t221 * t92;
-    let t3455 = t141 * theta0;
-    let t3456 = t3384 * B1s;
-    let t3457 = t989 * t92;
-    let t3458 = t1012 * t92;
-    let t3459 = t3386 * a0_dot;
-    let t3460 = t549 * a0;
-    let t3461 = t2927 * A1s;
-    let t3462 = t1000 * t89;
-    let t3463 = t1019 * t89;
-    let t3464 = t306 * t3431;
-    let t3465 = t141 * t427;
-    let t3466 = t2145 + t141 * theta_t;
-    let t3467 = t3466 + t3457 + t3463 + t117 * t3431 + t307 * t3431 + t200 * t3431
-        + t322 * t3431 + t242 * t3431 - t2764 - t3456 - t3461 - t132 * t3431
-        - t311 * t3431 - t314 * t3431;
-    let t3468 = T::lit(0.1) * t2059
-        + T::lit(0.08333333333333333)
-            * (t2768 + t2776 + t1335 * t92 + t2506 * a0_dot - t2765 - t2772
-                - t1641 * t89)
-        + T::lit(0.16666666666666666)
-            * (t2770 + t3460 + t310 * t3431 + t315 * t427 + t316 * t3431 + t165 * t3431
-                - t2774 - t3455 - t118 * t3431 - t318 * t3431)
-        + T::lit(0.6666666666666666) * t2134
-        + T::lit(0.3333333333333333) * (t2778 + t163 * t3431);
-    let t3469 = t3468
-        + T::lit(0.041666666666666664)
-            * (t160 * theta0 + t1331 * t92 + t1642 * t89 - t3454 * B1s - t691 * a0
-                - t701 * A1s) + T::lit(0.025) * (t113 * (epsilon * t158) * theta_t)
-        - T::lit(0.125) * (t3467 - t240 * t3431 - t324 * t3431)
-        - T::lit(0.25)
-            * (t2128 + t3458 + t719 * t3431 + t248 * t3431 - t3462 - t234 * t3431
-                - t721 * t3431)
-        - T::lit(0.5) * (t3459 + t428 * t3431 + t3465 + t174 * t3431 - t432 * t3431);
-    let t3470 = t728 * t3469;
-    let t3471 = t730 * t3450;
-    let t3472 = t304 + t108 * t3431;
-    let t3473 = T::lit(0.125) * (t3384 + t3454) - T::lit(0.25) * (t3472 - t3464);
-    let t3474 = t733 * t3473 + y_h * t3453;
-    let t3475 = t3474 - t3470 - t3471;
-    let t3476 = t321 * t3431;
-    let t3477 = t830 + t235 * t3431;
-    let t3478 = t727 * (T::lit(0.125) * (t2927 + t701) - T::lit(0.25) * (t3477 - t3476))
-        + z_h * t3438 - x_h * t3453;
-    let t3479 = T::lit(0.3333333333333333) * t141;
-    let t3480 = T::lit(0.125) * t113;
-    let t3481 = t3384 * A1s;
-    let t3482 = t1000 * t92;
-    let t3483 = t1019 * t92;
-    let t3484 = t141 * a0;
-    let t3485 = t2927 * B1s;
-    let t3486 = t989 * t89;
-    let t3487 = t1012 * t89;
-    let t3488 = T::lit(0.125) * (t696 + t830);
-    let t3489 = t3488 - T::lit(0.25) * t2927;
-    let t3490 = t333 * t3489;
-    let t3491 = t567 * t3489;
-    let t3492 = t3490 - T::lit(0.5) * (t569 * t3489);
-    let t3493 = t349
-        * (T::lit(0.5) * (t3492 / t344 - t3491) + T::lit(0.25) * (t572 * t3489 / t347));
-    let t3494 = t578
-        * (T::lit(0.25) * (t573 * t3489 / t347 + t574 * t3489 / t347)
-            - T::lit(0.5) * (t339 * t3492 / t347)
-            - T::lit(0.75) * (t576 * t3489 / t575));
-    let t3495 = T::lit(0.5) * t3491;
-    let t3496 = t3494 - t3495 - t3493;
-    let t3497 = t3490 + t342 * t3496;
-    let t3498 = t360
-        * (t3494 - T::lit(0.5) * (t3491 + t359 * t3496 / t358 - t3497 / t355) - t3493);
-    let t3499 = t3494
-        + t586
-            * (T::lit(1.5) * (t584 * t3496 / t583)
-                - T::lit(0.5)
-                    * (t353 * t3496 / t358 + t354 * t3496 / t358 + t351 * t3497 / t358));
-    let t3500 = t3499 - t3495 - t3493 - t3498;
-    let t3501 = t3490 + t342 * t3500;
-    let t3502 = t371
-        * (t3499 - T::lit(0.5) * (t3491 + t370 * t3500 / t369 - t3501 / t366) - t3493
-            - t3498);
-    let t3503 = t3499
-        + t593
-            * (T::lit(1.5) * (t591 * t3500 / t590)
-                - T::lit(0.5)
-                    * (t364 * t3500 / t369 + t365 * t3500 / t369 + t362 * t3501 / t369));
-    let t3504 = t3503 - t3495 - t3493 - t3498 - t3502;
-    let t3505 = t3490 + t342 * t3504;
-    let t3506 = t382
-        * (t3503 - T::lit(0.5) * (t3491 + t381 * t3504 / t380 - t3505 / t377) - t3493
-            - t3498 - t3502);
-    let t3507 = t3503
-        + t600
-            * (T::lit(1.5) * (t598 * t3504 / t597)
-                - T::lit(0.5)
-                    * (t375 * t3504 / t380 + t376 * t3504 / t380 + t373 * t3505 / t380));
-    let t3508 = t3507 - t3495 - t3493 - t3498 - t3502 - t3506;
-    let t3509 = t3490 + t342 * t3508;
-    let t3510 = t393
-        * (t3507 - T::lit(0.5) * (t3491 + t392 * t3508 / t391 - t3509 / t388) - t3493
-            - t3498 - t3502 - t3506);
-    let t3511 = t3507
-        + t607
-            * (T::lit(1.5) * (t605 * t3508 / t604)
-                - T::lit(0.5)
-                    * (t386 * t3508 / t391 + t387 * t3508 / t391 + t384 * t3509 / t391));
-    let t3512 = t3511 - t3495 - t3493 - t3498 - t3502 - t3506 - t3510;
-    let t3513 = t3490 + t342 * t3512;
-    let t3514 = t404
-        * (t3511 - T::lit(0.5) * (t3491 + t403 * t3512 / t402 - t3513 / t399) - t3493
-            - t3498 - t3502 - t3506 - t3510);
-    let t3515 = t3511
-        + t614
-            * (T::lit(1.5) * (t612 * t3512 / t611)
-                - T::lit(0.5)
-                    * (t397 * t3512 / t402 + t398 * t3512 / t402 + t395 * t3513 / t402));
-    let t3516 = t3515 - t3495 - t3493 - t3498 - t3502 - t3506 - t3510 - t3514;
-    let t3517 = t3490 + t342 * t3516;
-    let t3518 = t415
-        * (t3515 - T::lit(0.5) * (t3491 + t414 * t3516 / t413 - t3517 / t410) - t3493
-            - t3498 - t3502 - t3506 - t3510 - t3514);
-    let t3519 = t3515
-        + t621
-            * (T::lit(1.5) * (t619 * t3516 / t618)
-                - T::lit(0.5)
-                    * (t408 * t3516 / t413 + t409 * t3516 / t413 + t406 * t3517 / t413));
-    let t3520 = t3519 - t3495 - t3493 - t3498 - t3502 - t3506 - t3510 - t3514 - t3518;
-    let t3521 = t3490 + t342 * t3520;
-    let t3522 = t3519 - T::lit(0.5) * (t3491 + t425 * t3520 / t424 - t3521 / t421)
-        - t3493 - t3498 - t3502 - t3506 - t3510 - t3514 - t3518;
-    let t3523 = t3519
-        + t628
-            * (T::lit(1.5) * (t627 * t3520 / t626)
-                - T::lit(0.5)
-                    * (t419 * t3520 / t424 + t420 * t3520 / t424 + t417 * t3521 / t424))
-        - t3495 - t3493 - t3498 - t3502 - t3506;
-    let t3524 = t3523 - t3510 - t3514 - t3518 - t426 * t3522;
-    let t3525 = t101 * t3524;
-    let t3526 = t2686 + t2687;
-    let t3527 = T::lit(0.08333333333333333) * t2338;
-    let t3528 = T::lit(0.041666666666666664) * t2343;
-    let t3529 = T::lit(0.15625) * (t2694 + t2695)
-        + T::lit(0.0625) * (t3482 + t3483 + t3486 - t3481 - t3485)
-        + T::lit(0.125)
-            * (t3484 + t115 * t3524 + t635 * t3524 + t637 * t3524 + t290 * t3524
-                - t134 * t3524 - t633 * t3524 - t166 * t3524)
-        + T::lit(0.5) * (t286 * t3524 - t289 * t3524) + T::lit(0.375) * (t288 * t3524)
-        + T::lit(0.75) * (t300 * t3524 - t297 * t3524);
-    let t3530 = t3529
-        - T::lit(0.03125)
-            * (t3526 + t2688 + t2689 + t2692 + t2693 - t2684 - t2685 - t2690 - t2691)
-        - t3527 - t3528 - T::lit(0.3125) * t3487;
-    let t3531 = t3530
-        - T::lit(0.25)
-            * (t114 * t3524 + t135 * t3524 + t285 * t3524 + t287 * t3524 + t214 * t3524
-                - t109 * t3524 - t632 * t3524 - t198 * t3524);
-    let t3532 = t3488 - T::lit(0.25) * (t2927 + t257 * t3524 - t3525);
-    let t3533 = t649 * t3532 - t647 * t3531;
-    let t3534 = T::lit(0.08333333333333333) * (t3466 - t2764);
-    let t3535 = t2765 + t2766;
-    let t3536 = T::lit(0.020833333333333332) * t2067;
-    let t3537 = t2770 + t2771;
-    let t3538 = t3459 + t3465;
-    let t3539 = t2778 + t2779;
-    let t3540 = T::lit(0.0625) * (t2059 + t3456 + t3462 - t3457)
-        + T::lit(0.041666666666666664) * (t2767 - t2147) + t3536
-        + T::lit(0.21875) * t3537 + T::lit(0.16666666666666666) * (t2142 - t2128)
-        + T::lit(0.09375) * (t2776 + t2777 - t2772 - t2773)
-        + T::lit(0.25)
-            * (t3539 + t112 * t3524 + t259 * t3524 + t261 * t3524 + t265 * t3524
-                + t283 * t3524 - t656 * t3524 - t269 * t3524 - t279 * t3524)
-        + T::lit(0.125)
-            * (t3460 + t657 * t3524 + t258 * t3524 + t167 * t3524 + t264 * t3524 - t3455
-                - t116 * t3524 - t658 * t3524 - t659 * t3524)
-        + T::lit(0.1875) * (t3461 - t3463);
-    let t3541 = t3540 + T::lit(0.375) * (t255 * t3524)
-        + T::lit(0.75) * (t206 * t3524 - t192 * t3524) - t3534
-        - T::lit(0.03125) * (t3535 + t2774 + t2775 - t2768 - t2769)
-        - T::lit(0.5) * (t3538 + t256 * t3524 + t260 * t3524 - t2134)
-        - T::lit(0.4375) * t3458;
-    let t3542 = t649 * t3531;
-    let t3543 = t647 * t3532;
-    let t3544 = -t3542 - t3543;
-    let t3545 = t108 * t3524;
-    let t3546 = t306 * t3524;
-    let t3547 = T::lit(0.125)
-        * (t2884 + t3445 + t117 * t3524 + t307 * t3524 + t200 * t3524 + t322 * t3524
-            + t242 * t3524 - t3444 - t132 * t3524 - t311 * t3524 - t314 * t3524
-            - t240 * t3524 - t324 * t3524);
-    let t3548 = T::lit(0.041666666666666664) * (t2866 + t2869 + t2879 - t2862 - t2876)
-        + T::lit(0.3333333333333333) * (t2891 + t163 * t3524)
-        + T::lit(0.16666666666666666)
-            * (t2872 + t3439 + t310 * t3524 + t316 * t3524 + t165 * t3524 - t118 * t3524
-                - t318 * t3524)
-        + T::lit(0.08333333333333333) * (t2873 + t2878 + t3441 + t3443 - t2875 - t3440)
-        - t3547 - T::lit(0.0625) * (t3446 - t2860)
-        - T::lit(0.020833333333333332) * (t2871 + t2877 - t2863)
-        - T::lit(0.25)
-            * (t3447 + t3442 + t719 * t3524 + t248 * t3524 - t234 * t3524
-                - t721 * t3524);
-    let t3549 = t3548 - T::lit(0.5) * (t428 * t3524 + t174 * t3524 - t432 * t3524);
-    let t3550 = t728 * t3549;
-    let t3551 = t730 * t3541;
-    let t3552 = t2613 + T::lit(0.25) * (t3546 - t3545);
-    let t3553 = t733 * t3552 + y_h * t3544;
-    let t3554 = t3553 - t3550 - t3551;
-    let t3555 = t235 * t3524;
-    let t3556 = t321 * t3524;
-    let t3557 = T::lit(0.08333333333333333) * t141;
-    let t3558 = T::lit(0.125) * t181;
-    let t3559 = t727 * (t3558 + T::lit(0.25) * (t3556 - t3555) - t3557 - t2931)
-        + z_h * t3533 - x_h * t3544;
-    let t3560 = T::lit(2.0) * t31;
-    let t3561 = T::lit(0.125) * (t304 + t129);
-    let t3562 = t3561 - T::lit(0.25) * t3384;
-    let t3563 = t333 * t3562;
-    let t3564 = t567 * t3562;
-    let t3565 = t3563 - T::lit(0.5) * (t569 * t3562);
-    let t3566 = t349
-        * (T::lit(0.5) * (t3565 / t344 - t3564) + T::lit(0.25) * (t572 * t3562 / t347));
-    let t3567 = t578
-        * (T::lit(0.25) * (t573 * t3562 / t347 + t574 * t3562 / t347)
-            - T::lit(0.5) * (t339 * t3565 / t347)
-            - T::lit(0.75) * (t576 * t3562 / t575));
-    let t3568 = T::lit(0.5) * t3564;
-    let t3569 = t3567 - t3568 - t3566;
-    let t3570 = t3563 + t342 * t3569;
-    let t3571 = t360
-        * (t3567 - T::lit(0.5) * (t3564 + t359 * t3569 / t358 - t3570 / t355) - t3566);
-    let t3572 = t3567
-        + t586
-            * (T::lit(1.5) * (t584 * t3569 / t583)
-                - T::lit(0.5)
-                    * (t353 * t3569 / t358 + t354 * t3569 / t358 + t351 * t3570 / t358));
-    let t3573 = t3572 - t3568 - t3566 - t3571;
-    let t3574 = t3563 + t342 * t3573;
-    let t3575 = t371
-        * (t3572 - T::lit(0.5) * (t3564 + t370 * t3573 / t369 - t3574 / t366) - t3566
-            - t3571);
-    let t3576 = t3572
-        + t593
-            * (T::lit(1.5) * (t591 * t3573 / t590)
-                - T::lit(0.5)
-                    * (t364 * t3573 / t369 + t365 * t3573 / t369 + t362 * t3574 / t369));
-    let t3577 = t3576 - t3568 - t3566 - t3571 - t3575;
-    let t3578 = t3563 + t342 * t3577;
-    let t3579 = t382
-        * (t3576 - T::lit(0.5) * (t3564 + t381 * t3577 / t380 - t3578 / t377) - t3566
-            - t3571 - t3575);
-    let t3580 = t3576
-        + t600
-            * (T::lit(1.5) * (t598 * t3577 / t597)
-                - T::lit(0.5)
-                    * (t375 * t3577 / t380 + t376 * t3577 / t380 + t373 * t3578 / t380));
-    let t3581 = t3580 - t3568 - t3566 - t3571 - t3575 - t3579;
-    let t3582 = t3563 + t342 * t3581;
-    let t3583 = t393
-        * (t3580 - T::lit(0.5) * (t3564 + t392 * t3581 / t391 - t3582 / t388) - t3566
-            - t3571 - t3575 - t3579);
-    let t3584 = t3580
-        + t607
-            * (T::lit(1.5) * (t605 * t3581 / t604)
-                - T::lit(0.5)
-                    * (t386 * t3581 / t391 + t387 * t3581 / t391 + t384 * t3582 / t391));
-    let t3585 = t3584 - t3568 - t3566 - t3571 - t3575 - t3579 - t3583;
-    let t3586 = t3563 + t342 * t3585;
-    let t3587 = t404
-        * (t3584 - T::lit(0.5) * (t3564 + t403 * t3585 / t402 - t3586 / t399) - t3566
-            - t3571 - t3575 - t3579 - t3583);
-    let t3588 = t3584
-        + t614
-            * (T::lit(1.5) * (t612 * t3585 / t611)
-                - T::lit(0.5)
-                    * (t397 * t3585 / t402 + t398 * t3585 / t402 + t395 * t3586 / t402));
-    let t3589 = t3588 - t3568 - t3566 - t3571 - t3575 - t3579 - t3583 - t3587;
-    let t3590 = t3563 + t342 * t3589;
-    let t3591 = t415
-        * (t3588 - T::lit(0.5) * (t3564 + t414 * t3589 / t413 - t3590 / t410) - t3566
-            - t3571 - t3575 - t3579 - t3583 - t3587);
-    let t3592 = t3588
-        + t621
-            * (T::lit(1.5) * (t619 * t3589 / t618)
-                - T::lit(0.5)
-                    * (t408 * t3589 / t413 + t409 * t3589 / t413 + t406 * t3590 / t413));
-    let t3593 = t3592 - t3568 - t3566 - t3571 - t3575 - t3579 - t3583 - t3587 - t3591;
-    let t3594 = t3563 + t342 * t3593;
-    let t3595 = t3592 - T::lit(0.5) * (t3564 + t425 * t3593 / t424 - t3594 / t421)
-        - t3566 - t3571 - t3575 - t3579 - t3583 - t3587 - t3591;
-    let t3596 = t3592
-        + t628
-            * (T::lit(1.5) * (t627 * t3593 / t626)
-                - T::lit(0.5)
-                    * (t419 * t3593 / t424 + t420 * t3593 / t424 + t417 * t3594 / t424))
-        - t3568 - t3566 - t3571 - t3575 - t3579;
-    let t3597 = t3596 - t3583 - t3587 - t3591 - t426 * t3595;
-    let t3598 = t101 * t3597;
-    let t3599 = T::lit(0.0625) * (t3458 + t3463 - t2059 - t3461) + t3534
-        + T::lit(0.09375) * (t3535 - t2768 - t2769)
-        + T::lit(0.041666666666666664) * (t2147 - t2767)
-        + T::lit(0.16666666666666666) * (t2128 - t2142)
-        + T::lit(0.5) * (t3538 + t286 * t3597 - t2134 - t289 * t3597)
-        + T::lit(0.21875) * (t2774 + t2775)
-        + T::lit(0.125)
-            * (t3455 + t115 * t3597 + t635 * t3597 + t637 * t3597 + t290 * t3597 - t3460
-                - t134 * t3597 - t633 * t3597 - t166 * t3597)
-        + T::lit(0.1875) * (t3457 - t3456) + T::lit(0.375) * (t288 * t3597);
-    let t3600 = t3599 + T::lit(0.75) * (t300 * t3597 - t297 * t3597) - t3536
-        - T::lit(0.03125) * (t3537 + t2776 + t2777 - t2772 - t2773)
-        - T::lit(0.25)
-            * (t3539 + t114 * t3597 + t135 * t3597 + t285 * t3597 + t287 * t3597
-                + t214 * t3597 - t109 * t3597 - t632 * t3597 - t198 * t3597)
-        - T::lit(0.4375) * t3462;
-    let t3601 = t3561 - T::lit(0.25) * (t3384 + t257 * t3597 - t3598);
-    let t3602 = t649 * t3601 - t647 * t3600;
-    let t3603 = T::lit(0.15625) * t3526
-        + T::lit(0.0625) * (t3481 + t3485 + t3487 - t3483 - t3486)
-        + T::lit(0.125)
-            * (t3484 + t657 * t3597 + t258 * t3597 + t167 * t3597 + t264 * t3597
-                - t116 * t3597 - t658 * t3597 - t659 * t3597)
-        + T::lit(0.25)
-            * (t112 * t3597 + t259 * t3597 + t261 * t3597 + t265 * t3597 + t283 * t3597
-                - t656 * t3597 - t269 * t3597 - t279 * t3597)
-        + T::lit(0.375) * (t255 * t3597) + T::lit(0.75) * (t206 * t3597 - t192 * t3597);
-    let t3604 = t3603
-        - T::lit(0.03125)
-            * (t2684 + t2685 + t2690 + t2691 + t2694 + t2695 - t2688 - t2689 - t2692
-                - t2693) - t3527 - t3528;
-    let t3605 = t3604 - T::lit(0.3125) * t3482
-        - T::lit(0.5) * (t256 * t3597 + t260 * t3597);
-    let t3606 = t649 * t3600;
-    let t3607 = t647 * t3601;
-    let t3608 = -t3606 - t3607;
-    let t3609 = t108 * t3597;
-    let t3610 = t306 * t3597;
-    let t3611 = t3433 + t3391 + t117 * t3597 + t307 * t3597 + t200 * t3597 + t322 * t3597
-        + t242 * t3597 - t3385 - t2523 - t132 * t3597 - t311 * t3597 - t314 * t3597
-        - t240 * t3597 - t324 * t3597;
-    let t3612 = T::lit(0.08333333333333333)
-        * (t3383 + t3388 + t3390 - t3380 - t3382 - t1351 * t89)
-        + T::lit(0.16666666666666666)
-            * (t3381 + t310 * t3597 + t316 * t3597 + t165 * t3597 - t3392 - t118 * t3597
-                - t318 * t3597)
-        + T::lit(0.3333333333333333) * (t2510 + t163 * t3597 - t2525)
-        + T::lit(0.25)
-            * (t3389 + t3393 + t234 * t3597 + t721 * t3597 - t3387 - t719 * t3597
-                - t248 * t3597) - T::lit(0.125) * t3611
-        - T::lit(0.0625) * (t3379 + t2517 - t3378);
-    let t3613 = t3612
+            * (t3466 - t3094 - t1497 * x_h * t209 - t2152 * t6 - t2754 * t6 * t218
+                - t3360 * a0 * t209 - t3303 - t261 * t3220)
+        - T::lit(0.08333333333333333) * (t3467 - t3391 * a1_dot)
         - T::lit(0.041666666666666664)
-            * (t3454 * theta0 + t2506 * t96 + t2529 - t2514 - t1341 * t92)
-        - T::lit(0.020833333333333332) * (t1312 * t92 + t2520 - t160 * B1s)
-        - T::lit(0.5) * (t428 * t3597 + t174 * t3597 - t432 * t3597);
-    let t3614 = t728 * t3613;
-    let t3615 = t730 * t3605;
-    let t3616 = t3558 + T::lit(0.25) * (t3610 - t3609) - t3557 - t2931;
-    let t3617 = t733 * t3616 + y_h * t3608;
-    let t3618 = t3617 - t3614 - t3615;
-    let t3619 = t235 * t3597;
-    let t3620 = t321 * t3597;
-    let t3621 = t727 * (T::lit(0.25) * (t3620 - t3619) - t2613) + z_h * t3602
-        - x_h * t3608;
-    let t3622 = g * t13 * M_beta;
-    let t3623 = t15 * t13 * M_beta;
-    let t3624 = t3623 * t6 * t8;
-    let t3625 = t14 * t8 * (t539 * t57 * t7 - t97 * t6) + t3622 * t55 * t6 * t8
-        - t3622 * t56 * t57 * t7 * t8;
-    let t3626 = t3623 * t7 * t8;
-    let t3627 = t733 * t726 + t740 * t665 + t728 * t732 + t20 * t735 - y_h * t650;
-    let t3628 = t733 * t860 + t740 * t847 + t728 * t866 + t20 * t868 - y_h * t815;
-    let t3629 = t733 * t940 + t740 * t931 + t728 * t943 + t20 * t945 - y_h * t926;
-    let t3630 = T::lit(0.25) * (t1404 * t438 * t1197 / t1268);
-    let t3631 = t733 * t1375 + t740 * t1196 + t1405 * t1264 + t728 * t1382 + t20 * t1386
-        - y_h * t1137;
-    let t3632 = t733 * t1651 + t740 * t1577 + t728 * t1658 + t20 * t1663
-        + T::lit(0.25) * (t1680 * t1621) - y_h * t1678;
-    let t3633 = t733 * t1939 + t740 * t1840 + t1405 * t1885 + t728 * t1944 + t20 * t1946
-        - y_h * t1960;
-    let t3634 = q_2 * Ixx + t733 * t2600 + t740 * t2392 + t728 * t2608 + t20 * t2612
-        + t3332 + T::lit(0.25) * (t1680 * t2430) - t79 - y_h * t2309;
-    let t3635 = T::lit(0.5) * (t2644 * t437 * t438 / t1268);
-    let t3636 = t77 + t733 * t2895 + t740 * t2787 + t1405 * t2835 + t728 * t2901
-        + t20 * t2904 - t78 - p * Iyy - y_h * t2923;
-    let t3637 = T::lit(0.5) * (t1269 * (x_vf * x_vf) * t1268);
-    let t3638 = t733 * t3326 + t740 * t3190 + t728 * t3331 + t20 * t3335
-        + T::lit(0.25) * (t1680 * t3227) - t2434 - y_h * t3362;
-    let t3639 = t733 * t3469 + t740 * t3450 + t728 * t3473 + t20 * t3475 - y_h * t3438;
-    let t3640 = t733 * t3549 + t740 * t3541 + t728 * t3552 + t20 * t3554 - y_h * t3533;
-    let t3641 = t733 * t3613 + t740 * t3605 + t728 * t3616 + t20 * t3618 - y_h * t3602;
-    let t3642 = t3 * t13 * M_beta * y_h * t7 * t8;
-    let t3643 = t3 * t35 * t42;
-    let t3644 = t26 * t12;
-    let t3645 = t25 * t35;
-    let t3646 = t3645 * t34;
-    let t3647 = t27 * t3627;
-    let t3648 = t3626 * t668 + t3642 * t735 + t3644 * t739
-        - t746
-            * (t745 + T::lit(0.125) * (t164 + t540 + t542 + t741 + t743) + t744
-                - T::lit(0.25) * (t563 - t142 * t630)
-                - T::lit(0.16666666666666666) * (t631 + t175)
-                - T::lit(0.08333333333333333) * (t309 * t630) + T::lit(1.0));
-    let t3649 = t3648 - t3624 * t650 - t3647 * t23;
-    let t3650 = t27 * t3628;
-    let t3651 = t3626 * t850 + t3642 * t868 + t3644 * t875
-        - t746
-            * (T::lit(0.25) * (t662 + t306 + t142 * t802) - T::lit(0.125) * (t108 + t157)
-                - T::lit(0.08333333333333333) * (t736 + t309 * t802)
-                - T::lit(0.16666666666666666) * (t660 + t803)) - t3624 * t815
-        - t3650 * t23;
-    let t3652 = t27 * t3629;
-    let t3653 = t3626 * t934 + t3642 * t945 + t3644 * t948
-        - t746
-            * (T::lit(0.25) * (t640 + t142 * t920 - t321) + T::lit(0.125) * (t235 + t272)
-                - T::lit(0.08333333333333333) * (t669 + t309 * t920)
-                - T::lit(0.16666666666666666) * (t638 + t921)) - t3624 * t926
-        - t3652 * t23;
-    let t3654 = t27 * (t3631 - t3630);
-    let t3655 = t3626 * (t1271 - t1272 - t1277 - t1278) + t3642 * t1386 + t3644 * t1403
-        - t1412 - t3624 * (t1137 - t1136) - t3654 * t23;
-    let t3656 = t27 * (t3632 - t3228);
-    let t3657 = t3626 * (-t1624 - t1625 - t1627 - t1628) + t3642 * t1663 + t3644 * t1679
-        - t746
-            * (t1683 - T::lit(0.16666666666666666) * (t825 + t241 + t1526 - t1421)
+            * (t2010 * t218 + t3391 * q_2 - t2556 * t6 * t215);
+    let t3469 = t2477 * t6;
+    let t3470 = t2624 * t6;
+    let t3471 = t3057 * b1;
+    let t3472 = t2768 * t6;
+    let t3473 = t2248 * t6;
+    let t3474 = t2671 * t6;
+    let t3475 = t3071 * b1;
+    let t3476 = t2772 * t6;
+    let t3477 = t3433 + t3435 + t3436 + t3442 + t3447 + t3451 + t3458 + t3459 + t3151
+        + t3085 * t547 + t554 * t3220 - t3430 - t3311 - t3443;
+    let t3478 = t3434 + t3438 + t3439 + t3444 + t3449 + t3454 + t3470 * t218
+        + t3471 * t209 + t3472 * t218 + t3153 * t218 + t3474 * t209 + t3476 * t209
+        - t3432 - t3445;
+    let t3479 = t3333 + t3350 + t3353 + t3365 + t3373 + t3383 + t3404 + t549 * t3220
+        - t3355 - t3367 - t3375 - t3381 - t3229 - t3405;
+    let t3480 = t3339 + t3357 + t3359 + t3369 + t3377 + t3387 + t3153 * t209
+        + t3397 * t209 + t3474 * t218 + t3109 * t218 + t3471 * t218 + t3470 * t209
+        - t3362 - t3371;
+    let t3481 = T::lit(0.5) * (t3423 + t3403 - t3351 - t3227 - t3402)
+        + T::lit(0.16666666666666666)
+            * (t3364 + t2778 * t6 + t3228 - t3332 - t3342 - t3363)
+        + T::lit(0.25) * (t3479 - t3223 - t2030 * t6 * t547)
+        + T::lit(0.3333333333333333) * (t3334 + t3226 - t3224)
+        + T::lit(0.75) * (t3346 - t3336)
+        + T::lit(0.375) * (t3341 + t3473 * t218 - t3348 - t3476 * t218)
+        + T::lit(0.041666666666666664) * t3343;
+    let t3482 = t1065 * t218;
+    let t3483 = t1067 * t218;
+    let t3484 = t2181 * t215;
+    let t3485 = t260 * B1s;
+    let t3486 = t1069 * t218;
+    let t3487 = t1071 * t218;
+    let t3488 = t2175 * t272;
+    let t3489 = t3488 * b1_dot;
+    let t3490 = t569 * b1;
+    let t3491 = t301 * a1;
+    let t3492 = t1077 * t218;
+    let t3493 = t1079 * t218;
+    let t3494 = t1314 * t209;
+    let t3495 = t1316 * t209;
+    let t3496 = T::lit(0.16666666666666666) * t229;
+    let t3497 = T::lit(0.08333333333333333) * t434;
+    let t3498 = T::lit(0.25) * t260 - t3496 - t3497;
+    let t3499 = t452 * t3498;
+    let t3500 = t588 * t3498;
+    let t3501 = t3499 - T::lit(0.5) * (t590 * t3498);
+    let t3502 = t469
+        * (T::lit(0.5) * (t3501 / t464 - t3500) + T::lit(0.25) * (t593 * t3498 / t467));
+    let t3503 = t599
+        * (T::lit(0.25) * (t594 * t3498 / t467 + t595 * t3498 / t467)
+            - T::lit(0.5) * (t459 * t3501 / t467)
+            - T::lit(0.75) * (t597 * t3498 / t596));
+    let t3504 = T::lit(0.5) * t3500;
+    let t3505 = t3503 - t3504 - t3502;
+    let t3506 = t3499 + t462 * t3505;
+    let t3507 = t480
+        * (t3503 - T::lit(0.5) * (t3500 + t479 * t3505 / t478 - t3506 / t475) - t3502);
+    let t3508 = t3503
+        + t607
+            * (T::lit(1.5) * (t605 * t3505 / t604)
+                - T::lit(0.5)
+                    * (t473 * t3505 / t478 + t474 * t3505 / t478 + t471 * t3506 / t478));
+    let t3509 = t3508 - t3504 - t3502 - t3507;
+    let t3510 = t3499 + t462 * t3509;
+    let t3511 = t491
+        * (t3508 - T::lit(0.5) * (t3500 + t490 * t3509 / t489 - t3510 / t486) - t3502
+            - t3507);
+    let t3512 = t3508
+        + t614
+            * (T::lit(1.5) * (t612 * t3509 / t611)
+                - T::lit(0.5)
+                    * (t484 * t3509 / t489 + t485 * t3509 / t489 + t482 * t3510 / t489));
+    let t3513 = t3512 - t3504 - t3502 - t3507 - t3511;
+    let t3514 = t3499 + t462 * t3513;
+    let t3515 = t502
+        * (t3512 - T::lit(0.5) * (t3500 + t501 * t3513 / t500 - t3514 / t497) - t3502
+            - t3507 - t3511);
+    let t3516 = t3512
+        + t621
+            * (T::lit(1.5) * (t619 * t3513 / t618)
+                - T::lit(0.5)
+                    * (t495 * t3513 / t500 + t496 * t3513 / t500 + t493 * t3514 / t500));
+    let t3517 = t3516 - t3504 - t3502 - t3507 - t3511 - t3515;
+    let t3518 = t3499 + t462 * t3517;
+    let t3519 = t513
+        * (t3516 - T::lit(0.5) * (t3500 + t512 * t3517 / t511 - t3518 / t508) - t3502
+            - t3507 - t3511 - t3515);
+    let t3520 = t3516
+        + t628
+            * (T::lit(1.5) * (t626 * t3517 / t625)
+                - T::lit(0.5)
+                    * (t506 * t3517 / t511 + t507 * t3517 / t511 + t504 * t3518 / t511));
+    let t3521 = t3520 - t3504 - t3502 - t3507 - t3511 - t3515 - t3519;
+    let t3522 = t3499 + t462 * t3521;
+    let t3523 = t524
+        * (t3520 - T::lit(0.5) * (t3500 + t523 * t3521 / t522 - t3522 / t519) - t3502
+            - t3507 - t3511 - t3515 - t3519);
+    let t3524 = t3520
+        + t635
+            * (T::lit(1.5) * (t633 * t3521 / t632)
+                - T::lit(0.5)
+                    * (t517 * t3521 / t522 + t518 * t3521 / t522 + t515 * t3522 / t522));
+    let t3525 = t3524 - t3504 - t3502 - t3507 - t3511 - t3515 - t3519 - t3523;
+    let t3526 = t3499 + t462 * t3525;
+    let t3527 = t535
+        * (t3524 - T::lit(0.5) * (t3500 + t534 * t3525 / t533 - t3526 / t530) - t3502
+            - t3507 - t3511 - t3515 - t3519 - t3523);
+    let t3528 = t3524
+        + t642
+            * (T::lit(1.5) * (t640 * t3525 / t639)
+                - T::lit(0.5)
+                    * (t528 * t3525 / t533 + t529 * t3525 / t533 + t526 * t3526 / t533));
+    let t3529 = t3528 - t3504 - t3502 - t3507 - t3511 - t3515 - t3519 - t3523 - t3527;
+    let t3530 = t3499 + t462 * t3529;
+    let t3531 = t3528 - T::lit(0.5) * (t3500 + t545 * t3529 / t544 - t3530 / t541)
+        - t3502 - t3507 - t3511 - t3515 - t3519 - t3523 - t3527;
+    let t3532 = t3528
+        + t649
+            * (T::lit(1.5) * (t648 * t3529 / t647)
+                - T::lit(0.5)
+                    * (t539 * t3529 / t544 + t540 * t3529 / t544 + t537 * t3530 / t544))
+        - t3504 - t3502 - t3507 - t3511 - t3515;
+    let t3533 = t3532 - t3519 - t3523 - t3527 - t546 * t3531;
+    let t3534 = t199 * t3533;
+    let t3535 = t2175 * t215 + t2599;
+    let t3536 = t3483 + t3485 + t1073 * t218 + t434 * a1 + t232 * t3533 + t656 * t3533
+        + t658 * t3533 + t406 * t3533 - t3486 - t3490 - t3492 - t1081 * t218
+        - t253 * t3533 - t654 * t3533;
+    let t3537 = T::lit(0.16666666666666666) * (t3535 - t2188 * b1_dot)
+        + T::lit(0.08333333333333333) * (t3482 + t2188 * t215 + t2609 - t2592)
+        + T::lit(0.125) * (t3536 - t286 * t3533)
+        + T::lit(0.041666666666666664) * (t1075 * t218 + t567 * b1 - t434 * B1s)
+        + T::lit(0.625) * t2616 + T::lit(0.375) * (t3494 + t1318 * t209 + t404 * t3533)
+        - T::lit(0.25)
+            * (t3484 + t3487 + t2614 + t231 * t3533 + t255 * t3533 + t401 * t3533
+                + t403 * t3533 + t334 * t3533 - t3493 - t228 * t3533 - t653 * t3533
+                - t318 * t3533);
+    let t3538 = t3537
+        - T::lit(0.5) * (t2602 + t3491 + t405 * t3533 - t3489 - t402 * t3533)
+        - T::lit(0.75) * (t3495 + t416 * t3533 - t419 * t3533);
+    let t3539 = T::lit(0.25) * (t260 + t3534 - t377 * t3533) - t3496 - t3497;
+    let t3540 = t670 * t3539 - t668 * t3538;
+    let t3541 = t2181 * q_2;
+    let t3542 = t260 * A1s;
+    let t3543 = t569 * a1;
+    let t3544 = t1316 * t218;
+    let t3545 = t1069 * t209;
+    let t3546 = t1071 * t209;
+    let t3547 = t1079 * t209;
+    let t3548 = t2993 + t2997;
+    let t3549 = t301 * b1 + t3488 * a1_dot;
+    let t3550 = t3001 + t434 * b1 + t3543 + t3545 + t1081 * t209 + t678 * t3533
+        + t378 * t3533 + t287 * t3533 + t383 * t3533 - t2998 - t3542 - t1073 * t209;
+    let t3551 = T::lit(0.25)
+        * (t3541 + t3546 + t230 * t3533 + t379 * t3533 + t381 * t3533 + t384 * t3533
+            + t399 * t3533 - t2987 - t3547 - t677 * t3533 - t387 * t3533 - t395 * t3533)
+        + T::lit(0.625) * t2988;
+    let t3552 = t3551 + T::lit(0.375) * (t2995 + t1318 * t218 + t375 * t3533)
+        + T::lit(0.125) * (t3550 - t233 * t3533 - t679 * t3533 - t680 * t3533)
+        - T::lit(0.16666666666666666) * (t2983 + t2990 - t2188 * a1_dot)
+        - T::lit(0.08333333333333333) * (t3548 + t2188 * q_2 - t2984)
+        - T::lit(0.5) * (t3549 + t376 * t3533 + t380 * t3533 - t2991)
+        - T::lit(0.041666666666666664) * (t567 * a1 + t1075 * t209 - t434 * A1s)
+        - T::lit(0.75) * (t3544 + t312 * t3533 - t326 * t3533);
+    let t3553 = t670 * t3538;
+    let t3554 = t668 * t3539;
+    let t3555 = -t3553 - t3554;
+    let t3556 = t322 * t218;
+    let t3557 = t339 * t218;
+    let t3558 = t341 * t218;
+    let t3559 = t260 * theta0;
+    let t3560 = t1012 * t218;
+    let t3561 = t1024 * t218;
+    let t3562 = t1050 * t218;
+    let t3563 = t3488 * a0_dot;
+    let t3564 = t569 * a0;
+    let t3565 = t1031 * t209;
+    let t3566 = t1036 * t209;
+    let t3567 = t1057 * t209;
+    let t3568 = t553 * t3533;
+    let t3569 = t260 * t547;
+    let t3570 = t2193 + t260 * theta_t;
+    let t3571 = t3570 + t3561 + t3567 + t234 * t3533 + t426 * t3533 + t320 * t3533
+        + t441 * t3533 + t362 * t3533 - t2101 - t3560 - t3565 - t251 * t3533
+        - t430 * t3533 - t433 * t3533;
+    let t3572 = T::lit(0.1) * t2100
+        + T::lit(0.08333333333333333)
+            * (t2938 + t2946 + t1419 * t218 + t2596 * a0_dot - t2936 - t2942
+                - t1704 * t209)
+        + T::lit(0.16666666666666666)
+            * (t2940 + t3564 + t429 * t3533 + t434 * t547 + t435 * t3533 + t285 * t3533
+                - t2944 - t3559 - t235 * t3533 - t437 * t3533)
+        + T::lit(0.6666666666666666) * t2182
+        + T::lit(0.3333333333333333) * (t2948 + t283 * t3533);
+    let t3573 = t3572
+        + T::lit(0.041666666666666664)
+            * (t280 * theta0 + t1415 * t218 + t1705 * t209 - t1411 * t218 - t714 * a0
+                - t1703 * t209) + T::lit(0.025) * (t229 * (epsilon * t279) * theta_t)
+        - T::lit(0.125) * (t3571 - t360 * t3533 - t443 * t3533)
+        - T::lit(0.25)
+            * (t2176 + t3562 + t743 * t3533 + t368 * t3533 - t3566 - t354 * t3533
+                - t745 * t3533)
+        - T::lit(0.5) * (t3563 + t548 * t3533 + t3569 + t294 * t3533 - t558 * t3533);
+    let t3574 = t751 * t3552;
+    let t3575 = t754 * t3573;
+    let t3576 = t3557 + t552 * t3533;
+    let t3577 = T::lit(0.125) * (t3556 + t3558) - T::lit(0.25) * (t3576 - t3568);
+    let t3578 = y_h * t3555 + t757 * t3577;
+    let t3579 = t3578 - t3574 - t3575;
+    let t3580 = t557 * t3533;
+    let t3581 = t855 + t556 * t3533;
+    let t3582 = t753 * (T::lit(0.125) * (t3047 + t724) - T::lit(0.25) * (t3581 - t3580))
+        + z_h * t3540 - x_h * t3555;
+    let t3583 = T::lit(0.3333333333333333) * t260;
+    let t3584 = T::lit(0.125) * t229;
+    let t3585 = t247 * t218;
+    let t3586 = t1031 * t218;
+    let t3587 = t1036 * t218;
+    let t3588 = t1057 * t218;
+    let t3589 = t260 * a0;
+    let t3590 = t1012 * t209;
+    let t3591 = t1024 * t209;
+    let t3592 = t1050 * t209;
+    let t3593 = T::lit(0.125) * (t719 + t855);
+    let t3594 = t3593 - T::lit(0.25) * t3047;
+    let t3595 = t452 * t3594;
+    let t3596 = t588 * t3594;
+    let t3597 = t3595 - T::lit(0.5) * (t590 * t3594);
+    let t3598 = t469
+        * (T::lit(0.5) * (t3597 / t464 - t3596) + T::lit(0.25) * (t593 * t3594 / t467));
+    let t3599 = t599
+        * (T::lit(0.25) * (t594 * t3594 / t467 + t595 * t3594 / t467)
+            - T::lit(0.5) * (t459 * t3597 / t467)
+            - T::lit(0.75) * (t597 * t3594 / t596));
+    let t3600 = T::lit(0.5) * t3596;
+    let t3601 = t3599 - t3600 - t3598;
+    let t3602 = t3595 + t462 * t3601;
+    let t3603 = t480
+        * (t3599 - T::lit(0.5) * (t3596 + t479 * t3601 / t478 - t3602 / t475) - t3598);
+    let t3604 = t3599
+        + t607
+            * (T::lit(1.5) * (t605 * t3601 / t604)
+                - T::lit(0.5)
+                    * (t473 * t3601 / t478 + t474 * t3601 / t478 + t471 * t3602 / t478));
+    let t3605 = t3604 - t3600 - t3598 - t3603;
+    let t3606 = t3595 + t462 * t3605;
+    let t3607 = t491
+        * (t3604 - T::lit(0.5) * (t3596 + t490 * t3605 / t489 - t3606 / t486) - t3598
+            - t3603);
+    let t3608 = t3604
+        + t614
+            * (T::lit(1.5) * (t612 * t3605 / t611)
+                - T::lit(0.5)
+                    * (t484 * t3605 / t489 + t485 * t3605 / t489 + t482 * t3606 / t489));
+    let t3609 = t3608 - t3600 - t3598 - t3603 - t3607;
+    let t3610 = t3595 + t462 * t3609;
+    let t3611 = t502
+        * (t3608 - T::lit(0.5) * (t3596 + t501 * t3609 / t500 - t3610 / t497) - t3598
+            - t3603 - t3607);
+    let t3612 = t3608
+        + t621
+            * (T::lit(1.5) * (t619 * t3609 / t618)
+                - T::lit(0.5)
+                    * (t495 * t3609 / t500 + t496 * t3609 / t500 + t493 * t3610 / t500));
+    let t3613 = t3612 - t3600 - t3598 - t3603 - t3607 - t3611;
+    let t3614 = t3595 + t462 * t3613;
+    let t3615 = t513
+        * (t3612 - T::lit(0.5) * (t3596 + t512 * t3613 / t511 - t3614 / t508) - t3598
+            - t3603 - t3607 - t3611);
+    let t3616 = t3612
+        + t628
+            * (T::lit(1.5) * (t626 * t3613 / t625)
+                - T::lit(0.5)
+                    * (t506 * t3613 / t511 + t507 * t3613 / t511 + t504 * t3614 / t511));
+    let t3617 = t3616 - t3600 - t3598 - t3603 - t3607 - t3611 - t3615;
+    let t3618 = t3595 + t462 * t3617;
+    let t3619 = t524
+        * (t3616 - T::lit(0.5) * (t3596 + t523 * t3617 / t522 - t3618 / t519) - t3598
+            - t3603 - t3607 - t3611 - t3615);
+    let t3620 = t3616
+        + t635
+            * (T::lit(1.5) * (t633 * t3617 / t632)
+                - T::lit(0.5)
+                    * (t517 * t3617 / t522 + t518 * t3617 / t522 + t515 * t3618 / t522));
+    let t3621 = t3620 - t3600 - t3598 - t3603 - t3607 - t3611 - t3615 - t3619;
+    let t3622 = t3595 + t462 * t3621;
+    let t3623 = t535
+        * (t3620 - T::lit(0.5) * (t3596 + t534 * t3621 / t533 - t3622 / t530) - t3598
+            - t3603 - t3607 - t3611 - t3615 - t3619);
+    let t3624 = t3620
+        + t642
+            * (T::lit(1.5) * (t640 * t3621 / t639)
+                - T::lit(0.5)
+                    * (t528 * t3621 / t533 + t529 * t3621 / t533 + t526 * t3622 / t533));
+    let t3625 = t3624 - t3600 - t3598 - t3603 - t3607 - t3611 - t3615 - t3619 - t3623;
+    let t3626 = t3595 + t462 * t3625;
+    let t3627 = t3624 - T::lit(0.5) * (t3596 + t545 * t3625 / t544 - t3626 / t541)
+        - t3598 - t3603 - t3607 - t3611 - t3615 - t3619 - t3623;
+    let t3628 = t3624
+        + t649
+            * (T::lit(1.5) * (t648 * t3625 / t647)
+                - T::lit(0.5)
+                    * (t539 * t3625 / t544 + t540 * t3625 / t544 + t537 * t3626 / t544))
+        - t3600 - t3598 - t3603 - t3607 - t3611;
+    let t3629 = t3628 - t3615 - t3619 - t3623 - t546 * t3627;
+    let t3630 = t199 * t3629;
+    let t3631 = t2799 + t2800;
+    let t3632 = T::lit(0.08333333333333333) * t2455;
+    let t3633 = T::lit(0.041666666666666664) * t2459;
+    let t3634 = T::lit(0.15625) * (t2807 + t2808)
+        + T::lit(0.0625) * (t3587 + t3588 + t3591 - t3586 - t3590)
+        + T::lit(0.125)
+            * (t3589 + t232 * t3629 + t656 * t3629 + t658 * t3629 + t406 * t3629
+                - t253 * t3629 - t654 * t3629 - t286 * t3629)
+        + T::lit(0.5) * (t402 * t3629 - t405 * t3629) + T::lit(0.375) * (t404 * t3629)
+        + T::lit(0.75) * (t419 * t3629 - t416 * t3629);
+    let t3635 = t3634
+        - T::lit(0.03125)
+            * (t3631 + t2801 + t2802 + t2805 + t2806 - t2797 - t2798 - t2803 - t2804)
+        - t3632 - t3633 - T::lit(0.3125) * t3592;
+    let t3636 = t3635
+        - T::lit(0.25)
+            * (t231 * t3629 + t255 * t3629 + t401 * t3629 + t403 * t3629 + t334 * t3629
+                - t228 * t3629 - t653 * t3629 - t318 * t3629);
+    let t3637 = t3593 - T::lit(0.25) * (t3047 + t377 * t3629 - t3630);
+    let t3638 = t670 * t3637 - t668 * t3636;
+    let t3639 = T::lit(0.08333333333333333) * (t3570 - t2101);
+    let t3640 = t2936 + t2937;
+    let t3641 = T::lit(0.020833333333333332) * t2111;
+    let t3642 = t2940 + t2941;
+    let t3643 = t3563 + t3569;
+    let t3644 = t2948 + t2949;
+    let t3645 = T::lit(0.0625) * (t2100 + t3560 + t3566 - t3561)
+        + T::lit(0.041666666666666664) * (t2110 - t2196) + t3641
+        + T::lit(0.21875) * t3642 + T::lit(0.16666666666666666) * (t2189 - t2176)
+        + T::lit(0.09375) * (t2946 + t2947 - t2942 - t2943)
+        + T::lit(0.25)
+            * (t3644 + t230 * t3629 + t379 * t3629 + t381 * t3629 + t384 * t3629
+                + t399 * t3629 - t677 * t3629 - t387 * t3629 - t395 * t3629)
+        + T::lit(0.125)
+            * (t3564 + t678 * t3629 + t378 * t3629 + t287 * t3629 + t383 * t3629 - t3559
+                - t233 * t3629 - t679 * t3629 - t680 * t3629)
+        + T::lit(0.1875) * (t3565 - t3567);
+    let t3646 = t3645 + T::lit(0.375) * (t375 * t3629)
+        + T::lit(0.75) * (t326 * t3629 - t312 * t3629) - t3639
+        - T::lit(0.03125) * (t3640 + t2944 + t2945 - t2938 - t2939)
+        - T::lit(0.5) * (t3643 + t376 * t3629 + t380 * t3629 - t2182)
+        - T::lit(0.4375) * t3562;
+    let t3647 = t670 * t3636;
+    let t3648 = t668 * t3637;
+    let t3649 = -t3647 - t3648;
+    let t3650 = t552 * t3629;
+    let t3651 = t553 * t3629;
+    let t3652 = T::lit(0.125)
+        * (t3007 + t3547 + t234 * t3629 + t426 * t3629 + t320 * t3629 + t441 * t3629
+            + t362 * t3629 - t3546 - t251 * t3629 - t430 * t3629 - t433 * t3629
+            - t360 * t3629 - t443 * t3629);
+    let t3653 = T::lit(0.041666666666666664) * (t2989 + t2992 + t3002 - t2985 - t2999)
+        + T::lit(0.3333333333333333) * (t3014 + t283 * t3629)
+        + T::lit(0.16666666666666666)
+            * (t2995 + t3541 + t429 * t3629 + t435 * t3629 + t285 * t3629 - t235 * t3629
+                - t437 * t3629)
+        + T::lit(0.08333333333333333) * (t2996 + t3001 + t3543 + t3545 - t2998 - t3542)
+        - t3652 - T::lit(0.0625) * (t3548 - t2984)
+        - T::lit(0.020833333333333332) * (t2994 + t3000 - t2986)
+        - T::lit(0.25)
+            * (t3549 + t3544 + t743 * t3629 + t368 * t3629 - t354 * t3629
+                - t745 * t3629);
+    let t3654 = t3653 - T::lit(0.5) * (t548 * t3629 + t294 * t3629 - t558 * t3629);
+    let t3655 = t751 * t3646;
+    let t3656 = t754 * t3654;
+    let t3657 = t2710 + T::lit(0.25) * (t3651 - t3650);
+    let t3658 = y_h * t3649 + t757 * t3657;
+    let t3659 = t3658 - t3655 - t3656;
+    let t3660 = t556 * t3629;
+    let t3661 = t557 * t3629;
+    let t3662 = T::lit(0.08333333333333333) * t260;
+    let t3663 = T::lit(0.125) * t301;
+    let t3664 = t753 * (t3663 + T::lit(0.25) * (t3661 - t3660) - t3662 - t3051)
+        + z_h * t3638 - x_h * t3649;
+    let t3665 = T::lit(2.0) * t31;
+    let t3666 = T::lit(0.125) * (t3557 + t3585);
+    let t3667 = t3666 - T::lit(0.25) * t3556;
+    let t3668 = t452 * t3667;
+    let t3669 = t588 * t3667;
+    let t3670 = t3668 - T::lit(0.5) * (t590 * t3667);
+    let t3671 = t469
+        * (T::lit(0.5) * (t3670 / t464 - t3669) + T::lit(0.25) * (t593 * t3667 / t467));
+    let t3672 = t599
+        * (T::lit(0.25) * (t594 * t3667 / t467 + t595 * t3667 / t467)
+            - T::lit(0.5) * (t459 * t3670 / t467)
+            - T::lit(0.75) * (t597 * t3667 / t596));
+    let t3673 = T::lit(0.5) * t3669;
+    let t3674 = t3672 - t3673 - t3671;
+    let t3675 = t3668 + t462 * t3674;
+    let t3676 = t480
+        * (t3672 - T::lit(0.5) * (t3669 + t479 * t3674 / t478 - t3675 / t475) - t3671);
+    let t3677 = t3672
+        + t607
+            * (T::lit(1.5) * (t605 * t3674 / t604)
+                - T::lit(0.5)
+                    * (t473 * t3674 / t478 + t474 * t3674 / t478 + t471 * t3675 / t478));
+    let t3678 = t3677 - t3673 - t3671 - t3676;
+    let t3679 = t3668 + t462 * t3678;
+    let t3680 = t491
+        * (t3677 - T::lit(0.5) * (t3669 + t490 * t3678 / t489 - t3679 / t486) - t3671
+            - t3676);
+    let t3681 = t3677
+        + t614
+            * (T::lit(1.5) * (t612 * t3678 / t611)
+                - T::lit(0.5)
+                    * (t484 * t3678 / t489 + t485 * t3678 / t489 + t482 * t3679 / t489));
+    let t3682 = t3681 - t3673 - t3671 - t3676 - t3680;
+    let t3683 = t3668 + t462 * t3682;
+    let t3684 = t502
+        * (t3681 - T::lit(0.5) * (t3669 + t501 * t3682 / t500 - t3683 / t497) - t3671
+            - t3676 - t3680);
+    let t3685 = t3681
+        + t621
+            * (T::lit(1.5) * (t619 * t3682 / t618)
+                - T::lit(0.5)
+                    * (t495 * t3682 / t500 + t496 * t3682 / t500 + t493 * t3683 / t500));
+    let t3686 = t3685 - t3673 - t3671 - t3676 - t3680 - t3684;
+    let t3687 = t3668 + t462 * t3686;
+    let t3688 = t513
+        * (t3685 - T::lit(0.5) * (t3669 + t512 * t3686 / t511 - t3687 / t508) - t3671
+            - t3676 - t3680 - t3684);
+    let t3689 = t3685
+        + t628
+            * (T::lit(1.5) * (t626 * t3686 / t625)
+                - T::lit(0.5)
+                    * (t506 * t3686 / t511 + t507 * t3686 / t511 + t504 * t3687 / t511));
+    let t3690 = t3689 - t3673 - t3671 - t3676 - t3680 - t3684 - t3688;
+    let t3691 = t3668 + t462 * t3690;
+    let t3692 = t524
+        * (t3689 - T::lit(0.5) * (t3669 + t523 * t3690 / t522 - t3691 / t519) - t3671
+            - t3676 - t3680 - t3684 - t3688);
+    let t3693 = t3689
+        + t635
+            * (T::lit(1.5) * (t633 * t3690 / t632)
+                - T::lit(0.5)
+                    * (t517 * t3690 / t522 + t518 * t3690 / t522 + t515 * t3691 / t522));
+    let t3694 = t3693 - t3673 - t3671 - t3676 - t3680 - t3684 - t3688 - t3692;
+    let t3695 = t3668 + t462 * t3694;
+    let t3696 = t535
+        * (t3693 - T::lit(0.5) * (t3669 + t534 * t3694 / t533 - t3695 / t530) - t3671
+            - t3676 - t3680 - t3684 - t3688 - t3692);
+    let t3697 = t3693
+        + t642
+            * (T::lit(1.5) * (t640 * t3694 / t639)
+                - T::lit(0.5)
+                    * (t528 * t3694 / t533 + t529 * t3694 / t533 + t526 * t3695 / t533));
+    let t3698 = t3697 - t3673 - t3671 - t3676 - t3680 - t3684 - t3688 - t3692 - t3696;
+    let t3699 = t3668 + t462 * t3698;
+    let t3700 = t3697 - T::lit(0.5) * (t3669 + t545 * t3698 / t544 - t3699 / t541)
+        - t3671 - t3676 - t3680 - t3684 - t3688 - t3692 - t3696;
+    let t3701 = t3697
+        + t649
+            * (T::lit(1.5) * (t648 * t3698 / t647)
+                - T::lit(0.5)
+                    * (t539 * t3698 / t544 + t540 * t3698 / t544 + t537 * t3699 / t544))
+        - t3673 - t3671 - t3676 - t3680 - t3684;
+    let t3702 = t3701 - t3688 - t3692 - t3696 - t546 * t3700;
+    let t3703 = t199 * t3702;
+    let t3704 = T::lit(0.0625) * (t3562 + t3567 - t2100 - t3565) + t3639
+        + T::lit(0.09375) * (t3640 - t2938 - t2939)
+        + T::lit(0.041666666666666664) * (t2196 - t2110)
+        + T::lit(0.16666666666666666) * (t2176 - t2189)
+        + T::lit(0.5) * (t3643 + t402 * t3702 - t2182 - t405 * t3702)
+        + T::lit(0.21875) * (t2944 + t2945)
+        + T::lit(0.125)
+            * (t3559 + t232 * t3702 + t656 * t3702 + t658 * t3702 + t406 * t3702 - t3564
+                - t253 * t3702 - t654 * t3702 - t286 * t3702)
+        + T::lit(0.1875) * (t3561 - t3560) + T::lit(0.375) * (t404 * t3702);
+    let t3705 = t3704 + T::lit(0.75) * (t419 * t3702 - t416 * t3702) - t3641
+        - T::lit(0.03125) * (t3642 + t2946 + t2947 - t2942 - t2943)
+        - T::lit(0.25)
+            * (t3644 + t231 * t3702 + t255 * t3702 + t401 * t3702 + t403 * t3702
+                + t334 * t3702 - t228 * t3702 - t653 * t3702 - t318 * t3702)
+        - T::lit(0.4375) * t3566;
+    let t3706 = t3666 - T::lit(0.25) * (t3556 + t377 * t3702 - t3703);
+    let t3707 = t670 * t3706 - t668 * t3705;
+    let t3708 = T::lit(0.15625) * t3631
+        + T::lit(0.0625) * (t3586 + t3590 + t3592 - t3588 - t3591)
+        + T::lit(0.125)
+            * (t3589 + t678 * t3702 + t378 * t3702 + t287 * t3702 + t383 * t3702
+                - t233 * t3702 - t679 * t3702 - t680 * t3702)
+        + T::lit(0.25)
+            * (t230 * t3702 + t379 * t3702 + t381 * t3702 + t384 * t3702 + t399 * t3702
+                - t677 * t3702 - t387 * t3702 - t395 * t3702)
+        + T::lit(0.375) * (t375 * t3702) + T::lit(0.75) * (t326 * t3702 - t312 * t3702);
+    let t3709 = t3708
+        - T::lit(0.03125)
+            * (t2797 + t2798 + t2803 + t2804 + t2807 + t2808 - t2801 - t2802 - t2805
+                - t2806) - t3632 - t3633;
+    let t3710 = t3709 - T::lit(0.3125) * t3587
+        - T::lit(0.5) * (t376 * t3702 + t380 * t3702);
+    let t3711 = t670 * t3705;
+    let t3712 = t668 * t3706;
+    let t3713 = -t3711 - t3712;
+    let t3714 = t552 * t3702;
+    let t3715 = t553 * t3702;
+    let t3716 = t3535 + t3493 + t234 * t3702 + t426 * t3702 + t320 * t3702 + t441 * t3702
+        + t362 * t3702 - t3487 - t2614 - t251 * t3702 - t430 * t3702 - t433 * t3702
+        - t360 * t3702 - t443 * t3702;
+    let t3717 = T::lit(0.08333333333333333)
+        * (t3486 + t3490 + t3492 - t3483 - t3485 - t1436 * t209)
+        + T::lit(0.16666666666666666)
+            * (t3484 + t429 * t3702 + t435 * t3702 + t285 * t3702 - t3494 - t235 * t3702
+                - t437 * t3702)
+        + T::lit(0.3333333333333333) * (t2602 + t283 * t3702 - t2616)
+        + T::lit(0.25)
+            * (t3491 + t3495 + t354 * t3702 + t745 * t3702 - t3489 - t743 * t3702
+                - t368 * t3702) - T::lit(0.125) * t3716
+        - T::lit(0.0625) * (t3482 + t2609 - t2592);
+    let t3718 = t3717
+        - T::lit(0.041666666666666664)
+            * (t1385 * t218 + t2596 * t215 + t2621 - t2606 - t1426 * t218)
+        - T::lit(0.020833333333333332) * (t1387 * t218 + t2611 - t2597)
+        - T::lit(0.5) * (t548 * t3702 + t294 * t3702 - t558 * t3702);
+    let t3719 = t751 * t3710;
+    let t3720 = t754 * t3718;
+    let t3721 = t3663 + T::lit(0.25) * (t3715 - t3714) - t3662 - t3051;
+    let t3722 = y_h * t3713 + t757 * t3721;
+    let t3723 = t3722 - t3719 - t3720;
+    let t3724 = t556 * t3702;
+    let t3725 = t557 * t3702;
+    let t3726 = t753 * (T::lit(0.25) * (t3725 - t3724) - t2710) + z_h * t3707
+        - x_h * t3713;
+    let t3727 = g * t13 * M_beta;
+    let t3728 = t15 * t13 * M_beta;
+    let t3729 = t3728 * t7 * t8;
+    let t3730 = t14 * t8 * (t560 * t57 * t6 - t220 * t7) + t3727 * t55 * t7 * t8
+        - t3727 * t56 * t57 * t6 * t8;
+    let t3731 = t3728 * t6 * t8;
+    let t3732 = t765 * t686 + t757 * t750 + t754 * t756 + t20 * t759 - y_h * t671;
+    let t3733 = t765 * t872 + t757 * t889 + t754 * t895 + t20 * t897 - y_h * t838;
+    let t3734 = t765 * t963 + t757 * t972 + t754 * t975 + t20 * t977 - y_h * t958;
+    let t3735 = T::lit(0.5) * (t1495 * t1257) + t765 * t1339 + t757 * t1463
+        + t754 * t1467 + t20 * t1470 - T::lit(0.25) * (t1494 * t196 * t1258 / t1260)
+        - y_h * t1489;
+    let t3736 = T::lit(0.5) * (t1495 * t1673 - t1739) + t765 * t1690 + t757 * t1714
+        + t754 * t1719 + t20 * t1723 - y_h * t1737;
+    let t3737 = T::lit(0.5) * (t1495 * t1913) + t765 * t1927 + t757 * t1978
+        + t754 * t1982 + t20 * t1985 - y_h * t2004;
+    let t3738 = Ixx * q_2 + t765 * t2506 + t757 * t2699 + t754 * t2705 + t20 * t2709
+        + T::lit(0.5) * (t2751 + t1495 * t2413) - t212 - y_h * t2357;
+    let t3739 = t210 + t765 * t2957 + t757 * t3017 + t754 * t3021 + t20 * t3024
+        + T::lit(0.5) * (t1495 * t2935 - t2750 * t195 * t196 / t1260) - t211 - Iyy * p
+        - y_h * t3043;
+    let t3740 = t765 * t3326 + t757 * t3420 + t754 * t3425 + t20 * t3427
+        + T::lit(0.5) * (t1495 * t3302 - t1261 * (x_vf * x_vf) * t1260) - t2511
+        - y_h * t3463;
+    let t3741 = t765 * t3552 + t757 * t3573 + t754 * t3577 + t20 * t3579 - y_h * t3540;
+    let t3742 = t765 * t3646 + t757 * t3654 + t754 * t3657 + t20 * t3659 - y_h * t3638;
+    let t3743 = t765 * t3710 + t757 * t3718 + t754 * t3721 + t20 * t3723 - y_h * t3707;
+    let t3744 = t3 * t13 * M_beta * y_h * t6 * t8;
+    let t3745 = t3 * t35 * t42;
+    let t3746 = t26 * t12;
+    let t3747 = t25 * t35;
+    let t3748 = t3747 * t34;
+    let t3749 = t27 * t3732;
+    let t3750 = t3731 * t689 + t3744 * t759 + t3746 * t764
+        - t771
+            * (t770 + T::lit(0.125) * (t284 + t561 + t563 + t766 + t768) + t769
+                - T::lit(0.25) * (t584 - t261 * t651)
+                - T::lit(0.16666666666666666) * (t652 + t295)
+                - T::lit(0.08333333333333333) * (t428 * t651) + T::lit(1.0));
+    let t3751 = t3750 - t3729 * t671 - t3749 * t23;
+    let t3752 = t27 * t3733;
+    let t3753 = t3731 * t875 + t3744 * t897 + t3746 * t906
+        - t771
+            * (T::lit(0.25) * (t683 + t553 + t261 * t825) - T::lit(0.125) * (t552 + t760)
+                - T::lit(0.08333333333333333) * (t761 + t428 * t825)
+                - T::lit(0.16666666666666666) * (t681 + t826)) - t3729 * t838
+        - t3752 * t23;
+    let t3754 = t27 * t3734;
+    let t3755 = t3731 * t966 + t3744 * t977 + t3746 * t980
+        - t771
+            * (T::lit(0.25) * (t661 + t261 * t952 - t557) + T::lit(0.125) * (t556 + t691)
+                - T::lit(0.08333333333333333) * (t690 + t428 * t952)
+                - T::lit(0.16666666666666666) * (t659 + t953)) - t3729 * t958
+        - t3754 * t23;
+    let t3756 = t27 * t3735;
+    let t3757 = t3731 * (t1343 - t1346 - t1344 - t1345) + t3744 * t1470 + t3746 * t1493
+        - t1505 - t3729 * t1176 - t3756 * t23;
+    let t3758 = t27 * t3736;
+    let t3759 = t3731 * (-t1694 - t1691 - t1692 - t1693) + t3744 * t1723 + t3746 * t1738
+        - t771
+            * (t1740 - T::lit(0.16666666666666666) * (t848 + t361 + t1597 - t359)
                 - T::lit(0.08333333333333333)
-                    * (t1472 + t1408 * t89 + t688 + t309 * t1525 - t156 * A1s - t685)
-                - T::lit(0.041666666666666664) * t673 - t1682 * t96)
-        - t3624 * (t1540 - t1539);
-    let t3658 = t3657 - t3656 * t23;
-    let t3659 = t27 * t3633;
-    let t3660 = t3626 * (t1889 - t1888) + t3642 * t1946 + t3644 * t1964 - t1967
-        - t3624 * (t1822 - t1821) - t3659 * t23;
-    let t3661 = t27 * t3634;
-    let t3662 = t3626 * (-t2431 - t2432 - t2433) + t3642 * t2612 + t3644 * t2643
-        - t746
-            * (t2654 - T::lit(0.041666666666666664) * (t2504 + t2505 - t2563)
-                - t1682 * (t7 * (t88 - T::lit(2.0) * t85) - t6 * (t2646 + r * z_h)))
-        - t3624 * t2309 - t3661 * t23;
-    let t3663 = t27 * (t3636 - t3635);
-    let t3664 = t3626 * (t2839 - t2837 - t2838) + t3642 * t2904 + t3644 * t2926 - t2929
-        - t3624 * t2763 - t3663 * t23;
-    let t3665 = t27 * (t3638 - t3637);
-    let t3666 = t3626 * t3231 + t3642 * t3335 + t3644 * t3364
-        - t746
-            * (t3367
-                - t1682 * (t7 * (t2646 + p * x_h) - t6 * (t85 - v - T::lit(2.0) * t84)))
-        - t3624 * t3156 - t3665 * t23;
-    let t3667 = t27 * t3639;
-    let t3668 = t3626 * t3453 + t3642 * t3475 + t3644 * t3478
-        - t746
-            * (t3480 + T::lit(0.25) * (t181 + t142 * t3431) - t3479 - t2931
-                - T::lit(0.16666666666666666) * t3432
-                - T::lit(0.08333333333333333) * (t309 * t3431)) - t3624 * t3438
-        - t3667 * t23;
-    let t3669 = t27 * t3640;
-    let t3670 = t3626 * t3544 + t3642 * t3554 + t3644 * t3559
-        - t746
-            * (T::lit(0.25) * (t2927 + t142 * t3524 - t830)
-                - T::lit(0.08333333333333333) * (t696 + t309 * t3524 - t701)
-                - T::lit(0.16666666666666666) * t3525) - t3624 * t3533 - t3669 * t23;
-    let t3671 = t27 * t3641;
-    let t3672 = t3626 * t3608 + t3642 * t3618 + t3644 * t3621
-        - t746
-            * (T::lit(0.25) * (t3384 + t142 * t3597 - t304)
-                - T::lit(0.08333333333333333) * (t129 + t309 * t3597 - t3454)
-                - T::lit(0.16666666666666666) * t3598) - t3624 * t3602 - t3671 * t23;
-    let t3673 = t3645 * t10 * t34;
-    let t3674 = t3673 * t37;
-    let t3675 = t3674 * t3649
+                    * (t1543 + t1500 * t209 + t711 + t428 * t1596 - t696 - t708)
+                - T::lit(0.041666666666666664) * t695 - t1502 * t215)
+        - t3729 * (t1611 - t1610);
+    let t3760 = t3759 - t3758 * t23;
+    let t3761 = t27 * t3737;
+    let t3762 = t3731 * (-t1930 - t1928 - t1929) + t3744 * t1985 + t3746 * t2008 - t2012
+        - t3729 * (t1854 - t1853) - t3761 * t23;
+    let t3763 = t27 * t3738;
+    let t3764 = t3731 * (-t2507 - t2508 - t2509) + t3744 * t2709 + t3746 * t2749
+        - t771
+            * (t2764
+                - T::lit(0.041666666666666664)
+                    * (t1499 * t218 + t2556 * t7 * t215 - t2659 * q_2)
+                - t1502
+                    * (t6 * (t204 - T::lit(2.0) * t205) + v * t6
+                        - t7 * (t2752 + z_h * r))) - t3729 * t2357 - t3763 * t23;
+    let t3765 = t27 * t3739;
+    let t3766 = t3731 * (t2961 - t2959 - t2960) + t3744 * t3024 + t3746 * t3046 - t3049
+        - t3729 * t2876 - t3765 * t23;
+    let t3767 = t27 * t3740;
+    let t3768 = t3731 * t3329 + t3744 * t3427 + t3746 * t3465
+        - t771
+            * (t3468
+                - t1502
+                    * (t6 * (t2752 + x_h * p) + v * t7
+                        - t7 * (t205 - T::lit(2.0) * t204))) - t3729 * t3248
+        - t3767 * t23;
+    let t3769 = t27 * t3741;
+    let t3770 = t3731 * t3555 + t3744 * t3579 + t3746 * t3582
+        - t771
+            * (t3584 + T::lit(0.25) * (t301 + t261 * t3533) - t3583 - t3051
+                - T::lit(0.16666666666666666) * t3534
+                - T::lit(0.08333333333333333) * (t428 * t3533)) - t3729 * t3540
+        - t3769 * t23;
+    let t3771 = t27 * t3742;
+    let t3772 = t3731 * t3649 + t3744 * t3659 + t3746 * t3664
+        - t771
+            * (T::lit(0.25) * (t3047 + t261 * t3629 - t855)
+                - T::lit(0.08333333333333333) * (t719 + t428 * t3629 - t724)
+                - T::lit(0.16666666666666666) * t3630) - t3729 * t3638 - t3771 * t23;
+    let t3773 = t27 * t3743;
+    let t3774 = t3731 * t3713 + t3744 * t3723 + t3746 * t3726
+        - t771
+            * (T::lit(0.25) * (t3556 + t261 * t3702 - t3557)
+                - T::lit(0.08333333333333333) * (t3585 + t428 * t3702 - t3558)
+                - T::lit(0.16666666666666666) * t3703) - t3729 * t3707 - t3773 * t23;
+    let t3775 = t3747 * t10 * t34;
+    let t3776 = t3775 * t37;
+    let t3777 = t3776 * t3751
         - t35
-            * (T::lit(0.25) * (t108 + t738 + t239 * t630) + T::lit(0.5) * (t662 - t737)
-                - T::lit(0.08333333333333333) * t157
-                - T::lit(0.16666666666666666) * (t736 + t131)
-                - T::lit(0.3333333333333333) * t660) - t3646 * t739;
-    let t3676 = t3674 * t3651 - t879 - t3646 * t875;
-    let t3677 = t3674 * t3653
+            * (T::lit(0.25) * (t552 + t763 + t554 * t651) + T::lit(0.5) * (t683 - t762)
+                - T::lit(0.08333333333333333) * t760
+                - T::lit(0.16666666666666666) * (t761 + t549)
+                - T::lit(0.3333333333333333) * t681) - t3748 * t764;
+    let t3778 = t3776 * t3753 - t911 - t3748 * t906;
+    let t3779 = t3776 * t3755
         - t35
-            * (T::lit(0.125) * (t101 + t145 + t852 + t880 - t149)
-                + T::lit(0.25) * (t257 + t947 + t239 * t920 - t851) + t881 - t882 - t865
-                - T::lit(0.5) * t946) - t3646 * t948;
-    let t3678 = t3674 * t3655
+            * (T::lit(0.125) * (t199 + t876 + t881 + t912 - t877)
+                + T::lit(0.25) * (t377 + t979 + t554 * t952 - t880) + t913 - t914 - t894
+                - T::lit(0.5) * t978) - t3748 * t980;
+    let t3780 = t3776 * t3757
         - t35
-            * (t1416 - T::lit(0.08333333333333333) * t1340 - T::lit(0.5) * t1395
-                - T::lit(0.16666666666666666) * t1170) - t3646 * t1403;
-    let t3679 = t3674 * t3658
-        - t35 * (t1689 - T::lit(0.5) * (t1676 + t1671 + t1672 - t203 - t213))
-        - t3646 * t1679;
-    let t3680 = t3674 * t3660
+            * (t1512 - T::lit(0.08333333333333333) * t1478 - T::lit(0.5) * t1485
+                - T::lit(0.16666666666666666) * t1332) - t3748 * t1493;
+    let t3781 = t3776 * t3760
+        - t35 * (t1745 - T::lit(0.5) * (t1735 + t1730 + t1731 - t323 - t333))
+        - t3748 * t1738;
+    let t3782 = t3776 * t3762
         - t35
-            * (t1971 - T::lit(0.08333333333333333) * t1926 - T::lit(0.5) * t1955
-                - T::lit(0.16666666666666666) * t1829) - t3646 * t1964;
-    let t3681 = t3674 * t3662 - t35 * t2663 - t3646 * t2643;
-    let t3682 = t3674 * t3664 - t35 * (t2932 - T::lit(0.5) * t2919) - t3646 * t2926;
-    let t3683 = t3674 * t3666
+            * (t2019 - T::lit(0.08333333333333333) * t1993 - T::lit(0.5) * t2000
+                - T::lit(0.16666666666666666) * t1920) - t3748 * t2008;
+    let t3783 = t3776 * t3764 - t35 * t2777 - t3748 * t2749;
+    let t3784 = t3776 * t3766 - t35 * (t3052 - T::lit(0.5) * t3040) - t3748 * t3046;
+    let t3785 = t3776 * t3768
         - t35
-            * (T::lit(2.0) * (t3336 + t31 * t6) + T::lit(0.75) * (t3337 - t3344)
-                + T::lit(0.25) * (t3373 - t3163 - t3351)
-                + T::lit(0.375) * (t3345 + t3293 * t89 - t3339 - t2938 * A1s)
-                + T::lit(0.08333333333333333) * (t3294 + t3298)
-                + T::lit(0.16666666666666666) * (t3350 + t3303 + t3159 - t3307 - t3168)
+            * (T::lit(2.0) * (t3428 + t31 * t7) + T::lit(0.75) * (t3429 - t3437)
+                + T::lit(0.25) * (t3477 - t3446 - t3450)
+                + T::lit(0.375) * (t3440 + t3390 * t209 - t3431 - t3109 * t209)
+                + T::lit(0.08333333333333333) * (t3441 + t3396)
+                + T::lit(0.16666666666666666)
+                    * (t3395 + t3455 + t3310 - t3401 - t3083 * a0_dot)
                 - T::lit(0.125)
-                    * (t3374 - t3301 - t3353 - t2947 * A1s - t3370 * B1s - t3160
-                        - t3371 * t92)
-                - T::lit(0.3333333333333333) * (t3296 + t3177 - t3175)
-                - T::lit(0.5) * (t3360 + t3355 + t3356 - t3170 - t3178));
-    let t3684 = t3683 - t3646 * t3364;
-    let t3685 = t3674 * t3668
+                    * (t3478 - t3448 - t3453 - t3469 * t218 - t3473 * t209 - t3397 * t218
+                        - t3475 * t218)
+                - T::lit(0.3333333333333333) * (t3394 + t3313 - t3152)
+                - T::lit(0.5) * (t3461 + t3456 + t3457 - t3452 - t3314));
+    let t3786 = t3785 - t3748 * t3465;
+    let t3787 = t3776 * t3770
         - t35
-            * (T::lit(0.16666666666666666) * (t701 - t696)
-                + T::lit(0.25) * (t3476 + t239 * t3431) - T::lit(0.5) * (t3477 - t2927))
-        - t3646 * t3478;
-    let t3686 = t3674 * t3670
+            * (T::lit(0.16666666666666666) * (t724 - t719)
+                + T::lit(0.25) * (t3580 + t554 * t3533) - T::lit(0.5) * (t3581 - t3047))
+        - t3748 * t3582;
+    let t3788 = t3776 * t3772
         - t35
-            * (t3480 + T::lit(0.25) * (t181 + t3556 + t239 * t3524) - t3479 - t2931
-                - T::lit(0.5) * t3555) - t3646 * t3559;
-    let t3687 = t3674 * t3672
-        - t35 * (t3560 + T::lit(0.25) * (t3620 + t239 * t3597) - T::lit(0.5) * t3619)
-        - t3646 * t3621;
-    let t3688 = T::lit(0.5) * (t38 * t3625 * t49 * t48 * t50) - t3625 * t37 * t48;
-    let t3689 = t36 * t13 * epsilon * t16 * t8 * t12;
-    let t3690 = t3689 * t37 * t48 * t50;
-    let t3691 = T::lit(0.5) * (t3690 * t3675)
+            * (t3584 + T::lit(0.25) * (t301 + t3661 + t554 * t3629) - t3583 - t3051
+                - T::lit(0.5) * t3660) - t3748 * t3664;
+    let t3789 = t3776 * t3774
+        - t35 * (t3665 + T::lit(0.25) * (t3725 + t554 * t3702) - T::lit(0.5) * t3724)
+        - t3748 * t3726;
+    let t3790 = T::lit(0.5) * (t38 * t3730 * t49 * t48 * t50) - t3730 * t37 * t48;
+    let t3791 = t36 * t13 * epsilon * t16 * t8 * t12;
+    let t3792 = t3791 * t37 * t48 * t50;
+    let t3793 = T::lit(0.5) * (t3792 * t3777)
         - t35
-            * (T::lit(0.5) * (t640 - t717) + T::lit(0.16666666666666666) * (t239 - t669)
-                + T::lit(0.25) * (t718 + t131 * t630 - t235)
-                + T::lit(0.08333333333333333) * t272 - T::lit(0.3333333333333333) * t638)
-        - t3643 * t735 - t3647 * t45 - t37 * t3649 * t48;
-    let t3692 = T::lit(0.5) * (t3690 * t3676)
+            * (T::lit(0.5) * (t661 - t741) + T::lit(0.16666666666666666) * (t554 - t690)
+                + T::lit(0.25) * (t742 + t549 * t651 - t556)
+                + T::lit(0.08333333333333333) * t691 - T::lit(0.3333333333333333) * t659)
+        - t3745 * t759 - t3749 * t45 - t37 * t3751 * t48;
+    let t3794 = T::lit(0.5) * (t3792 * t3778)
         - t35
-            * (T::lit(0.125) * (t145 + t852 + t880 - t101 - t149)
-                + T::lit(0.25) * (t855 + t131 * t802 - t257 - t851) + t881 + t882 + t865
-                - T::lit(0.5) * t854) - t3643 * t868;
-    let t3693 = t3692 - t3650 * t45 - t37 * t3651 * t48;
-    let t3694 = T::lit(0.5) * (t3690 * t3677)
+            * (T::lit(0.125) * (t876 + t881 + t912 - t199 - t877)
+                + T::lit(0.25) * (t884 + t549 * t825 - t377 - t880) + t913 + t914 + t894
+                - T::lit(0.5) * t883) - t3745 * t897;
+    let t3795 = t3794 - t3752 * t45 - t37 * t3753 * t48;
+    let t3796 = T::lit(0.5) * (t3792 * t3779)
         - t35
-            * (t745 + T::lit(0.1875) * t876 + T::lit(0.0625) * t877 + t744
-                + T::lit(0.25) * (t263 + t936 + t131 * t920)
-                - T::lit(0.125) * (t543 + t271 + t267 - t164) - T::lit(0.375) * t541
-                - t878 - T::lit(0.5) * t935) - t3643 * t945;
-    let t3695 = t3694 - t3652 * t45 - t37 * t3653 * t48;
-    let t3696 = T::lit(0.5) * (t3690 * t3678) - t35 * t1417 - t3643 * t1386 - t3654 * t45
-        - t37 * t3655 * t48;
-    let t3697 = T::lit(0.5) * (t3690 * t3679) - t35 * (t1693 - T::lit(0.5) * t1643)
-        - t3643 * t1663 - t3656 * t45 - t37 * t3658 * t48;
-    let t3698 = T::lit(0.5) * (t3690 * t3680) - t35 * t1972 - t3643 * t1946 - t3659 * t45
-        - t37 * t3660 * t48;
-    let t3699 = T::lit(0.5) * (t3690 * t3681)
+            * (t770 + T::lit(0.1875) * t908 + T::lit(0.0625) * t909 + t769
+                + T::lit(0.25) * (t898 + t968 + t549 * t952)
+                - T::lit(0.125) * (t564 + t899 + t907 - t284) - T::lit(0.375) * t562
+                - t910 - T::lit(0.5) * t967) - t3745 * t977;
+    let t3797 = t3796 - t3754 * t45 - t37 * t3755 * t48;
+    let t3798 = T::lit(0.5) * (t3792 * t3780) - t35 * t1513 - t3745 * t1470 - t3756 * t45
+        - t37 * t3757 * t48;
+    let t3799 = T::lit(0.5) * (t3792 * t3781) - t35 * (t1749 - T::lit(0.5) * t1706)
+        - t3745 * t1723 - t3758 * t45 - t37 * t3760 * t48;
+    let t3800 = T::lit(0.5) * (t3792 * t3782) - t35 * t2020 - t3745 * t1985 - t3761 * t45
+        - t37 * t3762 * t48;
+    let t3801 = T::lit(0.5) * (t3792 * t3783)
         - t35
-            * (t2666
+            * (t2781
                 - T::lit(0.16666666666666666)
-                    * (t2435 + t2476 + t2132 + t2203 - t2449 - t2473)
-                - T::lit(0.3333333333333333) * (t2438 + t2289 - t2284)) - t3643 * t2612
-        - t3661 * t45 - t37 * t3662 * t48;
-    let t3700 = T::lit(0.5) * (t3690 * t3682)
+                    * (t2512 + t2561 + t2778 * t7 + t2340 - t2527 - t2558)
+                - T::lit(0.3333333333333333) * (t2515 + t2337 - t2332)) - t3745 * t2709
+        - t3763 * t45 - t37 * t3764 * t48;
+    let t3802 = T::lit(0.5) * (t3792 * t3784)
         - t35
-            * (t2933
-                - T::lit(0.3333333333333333) * (t2840 + t197 * t2667 - t1565 * t2667))
-        - t3643 * t2904 - t3663 * t45 - t37 * t3664 * t48;
-    let t3701 = T::lit(0.5) * (t3690 * t3684)
+            * (t3053
+                - T::lit(0.3333333333333333) * (t2964 + t317 * t2782 - t254 * t2782))
+        - t3745 * t3024 - t3765 * t45 - t37 * t3766 * t48;
+    let t3803 = T::lit(0.5) * (t3792 * t3786)
         - t35
-            * (t3377
+            * (t3481 + T::lit(0.08333333333333333) * (t3389 - t3344)
                 - T::lit(0.125)
-                    * (t3376 - t3274 - t3280 - t2995 - t3371 * t89 - t3370 * A1s - t3032
-                        - t3293 * t92)) - t3643 * t3335 - t3665 * t45;
-    let t3702 = t3701 - t37 * t3666 * t48;
-    let t3703 = T::lit(0.5) * (t3690 * t3685)
+                    * (t3480 - t3379 - t3385 - t3222 - t3475 * t209 - t3469 * t209
+                        - t3472 * t209 - t3390 * t218)) - t3745 * t3427 - t3767 * t45;
+    let t3804 = t3803 - t37 * t3768 * t48;
+    let t3805 = T::lit(0.5) * (t3792 * t3787)
         - t35
-            * (T::lit(0.16666666666666666) * (t3454 - t129)
-                + T::lit(0.25) * (t3464 + t131 * t3431) - T::lit(0.5) * (t3472 - t3384))
-        - t3643 * t3475 - t3667 * t45 - t37 * t3668 * t48;
-    let t3704 = T::lit(0.5) * (t3690 * t3686)
-        - t35 * (T::lit(0.25) * (t3546 + t131 * t3524) - t3560 - T::lit(0.5) * t3545)
-        - t3643 * t3554 - t3669 * t45 - t37 * t3670 * t48;
-    let t3705 = T::lit(0.5) * (t3690 * t3687)
+            * (T::lit(0.16666666666666666) * (t3558 - t3585)
+                + T::lit(0.25) * (t3568 + t549 * t3533) - T::lit(0.5) * (t3576 - t3556))
+        - t3745 * t3579 - t3769 * t45 - t37 * t3770 * t48;
+    let t3806 = T::lit(0.5) * (t3792 * t3788)
+        - t35 * (T::lit(0.25) * (t3651 + t549 * t3629) - t3665 - T::lit(0.5) * t3650)
+        - t3745 * t3659 - t3771 * t45 - t37 * t3772 * t48;
+    let t3807 = T::lit(0.5) * (t3792 * t3789)
         - t35
-            * (t3480 + T::lit(0.25) * (t181 + t3610 + t131 * t3597) - t3479 - t2931
-                - T::lit(0.5) * t3609) - t3643 * t3618 - t3671 * t45 - t37 * t3672 * t48;
-    let t3706 = T::lit(1.0) / t51;
-    let t3707 = t3674 * t47 * t3706;
-    let t3708 = t3673 * t3625 * t37 - t3707 * t3688;
-    let t3709 = t3675 - t3707 * t3691;
-    let t3710 = t3676 - t3707 * t3693;
-    let t3711 = t3677 - t3707 * t3695;
-    let t3712 = t3678 - t3707 * t3696;
-    let t3713 = t3679 - t3707 * t3697;
-    let t3714 = t3680 - t3707 * t3698;
-    let t3715 = t3681 - t3707 * t3699;
-    let t3716 = t3682 - t3707 * t3700;
-    let t3717 = t3684 - t3707 * t3702;
-    let t3718 = t3685 - t3707 * t3703;
-    let t3719 = t3686 - t3707 * t3704;
-    let t3720 = t3687 - t3707 * t3705;
-    let t3721 = t47 * t3706;
-    let t3722 = t3689 * t50;
-    let t3723 = t3625 - t3721 * t3688 - T::lit(0.5) * (t3722 * t3708);
-    let t3724 = t3649 - t3721 * t3691 - T::lit(0.5) * (t3722 * t3709);
-    let t3725 = t3651 - t3721 * t3693 - T::lit(0.5) * (t3722 * t3710);
-    let t3726 = t3653 - t3721 * t3695 - T::lit(0.5) * (t3722 * t3711);
-    let t3727 = t3655 - t3721 * t3696 - T::lit(0.5) * (t3722 * t3712);
-    let t3728 = t3658 - t3721 * t3697 - T::lit(0.5) * (t3722 * t3713);
-    let t3729 = t3660 - t3721 * t3698 - T::lit(0.5) * (t3722 * t3714);
-    let t3730 = t3662 - t3721 * t3699 - T::lit(0.5) * (t3722 * t3715);
-    let t3731 = t3664 - t3721 * t3700 - T::lit(0.5) * (t3722 * t3716);
-    let t3732 = t3666 - t3721 * t3702 - T::lit(0.5) * (t3722 * t3717);
-    let t3733 = t3668 - t3721 * t3703 - T::lit(0.5) * (t3722 * t3718);
-    let t3734 = t3670 - t3721 * t3704 - T::lit(0.5) * (t3722 * t3719);
-    let t3735 = t3672 - t3721 * t3705 - T::lit(0.5) * (t3722 * t3720);
-    let t3736 = t22 * t37;
-    let t3737 = t43 * t3706;
-    let t3738 = -(t3736 * t3723) - t3737 * t3688;
-    let t3739 = t3627 - t3736 * t3724 - t3737 * t3691;
-    let t3740 = t3628 - t3736 * t3725 - t3737 * t3693;
-    let t3741 = t3629 - t3736 * t3726 - t3737 * t3695;
-    let t3742 = t3631 - t3736 * t3727 - t3737 * t3696 - t3630;
-    let t3743 = t3632 - t3736 * t3728 - t3737 * t3697 - t3228;
-    let t3744 = t3633 - t3736 * t3729 - t3737 * t3698;
-    let t3745 = t3634 - t3736 * t3730 - t3737 * t3699;
-    let t3746 = t3636 - t3736 * t3731 - t3737 * t3700 - t3635;
-    let t3747 = t3638 - t3736 * t3732 - t3737 * t3702 - t3637;
-    let t3748 = t3639 - t3736 * t3733 - t3737 * t3703;
-    let t3749 = t3640 - t3736 * t3734 - t3737 * t3704;
-    let t3750 = t3641 - t3736 * t3735 - t3737 * t3705;
-    let t3751 = t10 * t37;
-    let t3752 = t41 * t50;
-    let t3753 = Ixz * t27;
-    let t3754 = t11 * t7 * t37;
-    let t3755 = t41 * t7 * t3706;
-    let t3756 = t9 * t7 * t37;
-    let t3757 = t17 * t94 * t35 * I_beta;
-    let t3758 = t9 * t6 * t37;
-    let t3759 = -t64 - t66;
-    let t3760 = T::lit(1.0) / t55;
+            * (t3584 + T::lit(0.25) * (t301 + t3715 + t549 * t3702) - t3583 - t3051
+                - T::lit(0.5) * t3714) - t3745 * t3723 - t3773 * t45 - t37 * t3774 * t48;
+    let t3808 = T::lit(1.0) / t51;
+    let t3809 = t3776 * t47 * t3808;
+    let t3810 = t3775 * t3730 * t37 - t3809 * t3790;
+    let t3811 = t3777 - t3809 * t3793;
+    let t3812 = t3778 - t3809 * t3795;
+    let t3813 = t3779 - t3809 * t3797;
+    let t3814 = t3780 - t3809 * t3798;
+    let t3815 = t3781 - t3809 * t3799;
+    let t3816 = t3782 - t3809 * t3800;
+    let t3817 = t3783 - t3809 * t3801;
+    let t3818 = t3784 - t3809 * t3802;
+    let t3819 = t3786 - t3809 * t3804;
+    let t3820 = t3787 - t3809 * t3805;
+    let t3821 = t3788 - t3809 * t3806;
+    let t3822 = t3789 - t3809 * t3807;
+    let t3823 = t47 * t3808;
+    let t3824 = t3791 * t50;
+    let t3825 = t3730 - t3823 * t3790 - T::lit(0.5) * (t3824 * t3810);
+    let t3826 = t3751 - t3823 * t3793 - T::lit(0.5) * (t3824 * t3811);
+    let t3827 = t3753 - t3823 * t3795 - T::lit(0.5) * (t3824 * t3812);
+    let t3828 = t3755 - t3823 * t3797 - T::lit(0.5) * (t3824 * t3813);
+    let t3829 = t3757 - t3823 * t3798 - T::lit(0.5) * (t3824 * t3814);
+    let t3830 = t3760 - t3823 * t3799 - T::lit(0.5) * (t3824 * t3815);
+    let t3831 = t3762 - t3823 * t3800 - T::lit(0.5) * (t3824 * t3816);
+    let t3832 = t3764 - t3823 * t3801 - T::lit(0.5) * (t3824 * t3817);
+    let t3833 = t3766 - t3823 * t3802 - T::lit(0.5) * (t3824 * t3818);
+    let t3834 = t3768 - t3823 * t3804 - T::lit(0.5) * (t3824 * t3819);
+    let t3835 = t3770 - t3823 * t3805 - T::lit(0.5) * (t3824 * t3820);
+    let t3836 = t3772 - t3823 * t3806 - T::lit(0.5) * (t3824 * t3821);
+    let t3837 = t3774 - t3823 * t3807 - T::lit(0.5) * (t3824 * t3822);
+    let t3838 = t22 * t37;
+    let t3839 = t43 * t3808;
+    let t3840 = -(t3838 * t3825) - t3839 * t3790;
+    let t3841 = t3732 - t3838 * t3826 - t3839 * t3793;
+    let t3842 = t3733 - t3838 * t3827 - t3839 * t3795;
+    let t3843 = t3734 - t3838 * t3828 - t3839 * t3797;
+    let t3844 = t3735 - t3838 * t3829 - t3839 * t3798;
+    let t3845 = t3736 - t3838 * t3830 - t3839 * t3799;
+    let t3846 = t3737 - t3838 * t3831 - t3839 * t3800;
+    let t3847 = t3738 - t3838 * t3832 - t3839 * t3801;
+    let t3848 = t3739 - t3838 * t3833 - t3839 * t3802;
+    let t3849 = t3740 - t3838 * t3834 - t3839 * t3804;
+    let t3850 = t3741 - t3838 * t3835 - t3839 * t3805;
+    let t3851 = t3742 - t3838 * t3836 - t3839 * t3806;
+    let t3852 = t3743 - t3838 * t3837 - t3839 * t3807;
+    let t3853 = t10 * t37;
+    let t3854 = t41 * t50;
+    let t3855 = Ixz * t27;
+    let t3856 = t11 * t6 * t37;
+    let t3857 = t41 * t6 * t3808;
+    let t3858 = t9 * t6 * t37;
+    let t3859 = t17 * t221 * t35 * I_beta;
+    let t3860 = t9 * t7 * t37;
+    let t3861 = -t64 - t66;
+    let t3862 = T::lit(1.0) / t55;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             v * t63 + w * (t61 - t60),
-            v * t53 * t55 * t58 + w * t53 * t55 * t57 - t70 * t56,
-            v * t3759 + w * (t68 - t67) - t71 * t55,
+            v * t53 * t55 * t58 + w * t53 * t55 * t57 - t184 * t56,
+            v * t3861 + w * (t68 - t67) - t185 * t55,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9401,9 +9544,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t69 + w * t3759,
-            v * t54 * t55 * t58 + w * t54 * t55 * t57 - t71 * t56,
-            t70 * t55 + v * t62 + w * t63,
+            v * t69 + w * t3861,
+            v * t54 * t55 * t58 + w * t54 * t55 * t57 - t185 * t56,
+            t184 * t55 + v * t62 + w * t63,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9441,8 +9584,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t72 * t76,
-            t75 * (t72 * t72 + T::lit(1.0)),
+            t189 * t190,
+            t188 * (t189 * t189 + T::lit(1.0)),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9451,8 +9594,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            t58 * t72,
-            t57 * t72,
+            t58 * t189,
+            t57 * t189,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9461,7 +9604,7 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t73 - t74,
+            -t186 - t187,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9481,8 +9624,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3760 * t76,
-            t3760 * t3760 * t56 * t75,
+            t3862 * t190,
+            t3862 * t3862 * t56 * t188,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9491,8 +9634,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3760 * t58,
-            t3760 * t57,
+            t3862 * t58,
+            t3862 * t57,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9562,223 +9705,220 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t15 * (-(t538 * t55) - t3758 * t3723),
+            t15 * (-(t559 * t55) - t3860 * t3825),
             T::lit(0.0),
-            t15 * (t650 - t3758 * t3724),
-            t15 * (t815 - t3758 * t3725),
-            t15 * (t926 - t3758 * t3726),
-            t15 * (t1137 - t3758 * t3727 - t1136),
-            t15 * (t1540 - t3758 * t3728 - t1539),
-            t15 * (t1822 - t3758 * t3729 - t1821),
-            t15 * (t2309 - t3758 * t3730),
-            t15 * (t2763 - t3758 * t3731),
-            t15 * (t3156 - t3758 * t3732),
-            t15 * (t3438 - t3758 * t3733),
-            t15 * (t3533 - t3758 * t3734),
-            t15 * (t3602 - t3758 * t3735),
+            t15 * (t671 - t3860 * t3826),
+            t15 * (t838 - t3860 * t3827),
+            t15 * (t958 - t3860 * t3828),
+            t15 * (t1176 - t3860 * t3829),
+            t15 * (t1611 - t3860 * t3830 - t1610),
+            t15 * (t1854 - t3860 * t3831 - t1853),
+            t15 * (t2357 - t3860 * t3832),
+            t15 * (t2876 - t3860 * t3833),
+            t15 * (t3248 - t3860 * t3834),
+            t15 * (t3540 - t3860 * t3835),
+            t15 * (t3638 - t3860 * t3836),
+            t15 * (t3707 - t3860 * t3837),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t97 * t57,
-            -(t539 * t58),
+            t220 * t57,
+            -(t560 * t58),
             T::lit(0.0),
-            t3757 * t665,
-            t3757 * t847,
-            t3757 * t931,
+            t3859 * t686,
+            t3859 * t872,
+            t3859 * t963,
             t15
-                * (t646 * t1196 + t1267 * t1264 - t1138
-                    - T::lit(0.25) * (t1269 * t438 * t1197 / t1268)
-                    - T::lit(0.5) * (t1270 * S_y / t1134)),
+                * (T::lit(0.5) * (t1264 * t1257 - t1259 * u_2 * v / t981) + t667 * t1339
+                    - T::lit(0.25) * (t1261 * t196 * t1258 / t1260) - t1265),
             t15
-                * (t646 * t1577 + T::lit(0.25) * (t1623 * t1621)
+                * (t667 * t1690
                     - T::lit(0.5)
-                        * (t1269 * t1268 + rho * S_y * t1134
-                            + t434 * rho * S_y / t1134)),
+                        * (t1259 * t981 + t1259 * t192 / t981 + t1261 * t1260
+                            - t1264 * t1673)),
             t15
-                * (t1624 + t646 * t1840 + t1267 * t1885
-                    - T::lit(0.5) * (t1626 * S_y / t1134)),
-            t15 * (t1660 + t2310 + t646 * t2392 + T::lit(0.25) * (t1623 * t2430)),
+                * (t1691 + t667 * t1927
+                    + T::lit(0.5) * (t1264 * t1913 - t1259 * v * w / t981)),
+            t15 * (T::lit(0.5) * (t1695 + t1264 * t2413) + t2414 + t667 * t2506),
             t15
-                * (t646 * t2787 + t1267 * t2835
-                    - T::lit(0.5) * (t1378 * t437 * t438 / t1268)),
-            t15 * (t646 * t3190 + T::lit(0.25) * (t1623 * t3227) - t3228 - t2836),
-            t3757 * t3450,
-            t3757 * t3541,
-            t3757 * t3605,
+                * (T::lit(0.5) * (t1264 * t2935 - t1347 * t195 * t196 / t1260)
+                    + t667 * t2957),
+            t15 * (T::lit(0.5) * (t1264 * t3302 - t1739) + t667 * t3326 - t2958),
+            t3859 * t3552,
+            t3859 * t3646,
+            t3859 * t3710,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t97 * t58),
-            t15 * (t3756 * t3723 - t538 * t56 * t57),
+            -(t220 * t58),
+            t15 * (t3858 * t3825 - t559 * t56 * t57),
             T::lit(0.0),
-            t15 * (t3756 * t3724 - t666 - t667),
-            t15 * (t3756 * t3725 - t848 - t849),
-            t15 * (t3756 * t3726 - t932 - t933),
-            t15 * (t1271 + t3756 * t3727 - t1272 - t1277 - t1278),
-            t15 * (t3756 * t3728 - t1624 - t1625 - t1627 - t1628),
-            t15 * (t3756 * t3729 - t1886 - t1887 - t1888),
-            t15 * (t3756 * t3730 - t2431 - t2432 - t2433),
-            t15 * (t2839 + t3756 * t3731 - t2837 - t2838),
-            t15 * (t3756 * t3732 - t3229 - t3230),
-            t15 * (t3756 * t3733 - t3451 - t3452),
-            t15 * (t3756 * t3734 - t3542 - t3543),
-            t15 * (t3756 * t3735 - t3606 - t3607),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t3 * (t3753 * t3738 + t3754 * t3723 - T::lit(0.5) * (t3755 * t3688)),
-            T::lit(0.0),
-            t3
-                * (t734 + t3753 * t3739 + t3754 * t3724 - t729 - t731
-                    - T::lit(0.5) * (t3755 * t3691)),
-            t3
-                * (t867 + t3753 * t3740 + t3754 * t3725 - t861 - t862
-                    - T::lit(0.5) * (t3755 * t3693)),
-            t3
-                * (t944 + t3753 * t3741 + t3754 * t3726 - t941 - t942
-                    - T::lit(0.5) * (t3755 * t3695)),
-            t3
-                * (t1385 + t3753 * t3742 + t3754 * t3727 + t1384 - t1376 - t1377 - t1380
-                    - T::lit(0.5) * (t3755 * t3696)),
-            t3
-                * (t1662 + t3753 * t3743 + t3754 * t3728
-                    + T::lit(0.5) * (t1654 - t3755 * t3697) - t1652 - t1653 - t1661),
-            t3
-                * (t1945 + t3753 * t3744 + t3754 * t3729 - t1940 - t1941 - t1942
-                    - T::lit(0.5) * (t3755 * t3698)),
-            t3
-                * (t2611 + t3753 * t3745 + t3754 * t3730 - t2601 - t2602
-                    - T::lit(0.5) * (t2604 + t3755 * t3699) - t2610),
-            t3
-                * (t2903 + t3753 * t3746 + t3754 * t3731
-                    + T::lit(0.5) * (t2898 - t3755 * t3700) - t80 - t2896 - t2897
-                    - t2899),
-            t3
-                * (t3334 + t3753 * t3747 + t3754 * t3732
-                    + T::lit(0.5) * (t2645 - t3755 * t3702) - t3232 - t3327 - t3328
-                    - t3333),
-            t3
-                * (t3474 + t3753 * t3748 + t3754 * t3733 - t3470 - t3471
-                    - T::lit(0.5) * (t3755 * t3703)),
-            t3
-                * (t3553 + t3753 * t3749 + t3754 * t3734 - t3550 - t3551
-                    - T::lit(0.5) * (t3755 * t3704)),
-            t3
-                * (t3617 + t3753 * t3750 + t3754 * t3735 - t3614 - t3615
-                    - T::lit(0.5) * (t3755 * t3705)),
+            t15 * (t3858 * t3826 - t687 - t688),
+            t15 * (t3858 * t3827 - t873 - t874),
+            t15 * (t3858 * t3828 - t964 - t965),
+            t15 * (t1343 + t3858 * t3829 - t1346 - t1344 - t1345),
+            t15 * (t3858 * t3830 - t1694 - t1691 - t1692 - t1693),
+            t15 * (t3858 * t3831 - t1930 - t1928 - t1929),
+            t15 * (t3858 * t3832 - t2507 - t2508 - t2509),
+            t15 * (t2961 + t3858 * t3833 - t2959 - t2960),
+            t15 * (t3858 * t3834 - t3327 - t3328),
+            t15 * (t3858 * t3835 - t3553 - t3554),
+            t15 * (t3858 * t3836 - t3647 - t3648),
+            t15 * (t3858 * t3837 - t3711 - t3712),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t25 * (-(t3751 * t3723) - T::lit(0.5) * (t3752 * t3708)),
+            t3 * (t3855 * t3840 + t3856 * t3825 - T::lit(0.5) * (t3857 * t3790)),
             T::lit(0.0),
-            t25 * (t739 - t3751 * t3724 - T::lit(0.5) * (t3752 * t3709)),
-            t25 * (t875 - t3751 * t3725 - T::lit(0.5) * (t3752 * t3710)),
-            t25 * (t948 - t3751 * t3726 - T::lit(0.5) * (t3752 * t3711)),
+            t3
+                * (t758 + t3855 * t3841 + t3856 * t3826 - t752 - t755
+                    - T::lit(0.5) * (t3857 * t3793)),
+            t3
+                * (t896 + t3855 * t3842 + t3856 * t3827 - t890 - t891
+                    - T::lit(0.5) * (t3857 * t3795)),
+            t3
+                * (t976 + t3855 * t3843 + t3856 * t3828 - t973 - t974
+                    - T::lit(0.5) * (t3857 * t3797)),
+            t3
+                * (t1469 + t3855 * t3844 + t3856 * t3829
+                    - T::lit(0.5) * (t1349 + t3857 * t3798) - t1464 - t1465),
+            t3
+                * (t1721 + t1722 + t3855 * t3845 + t3856 * t3830
+                    - T::lit(0.5) * (t1696 + t3857 * t3799 - t1695) - t1715 - t1716),
+            t3
+                * (t1984 + t3855 * t3846 + t3856 * t3831
+                    - T::lit(0.5) * (t1931 + t3857 * t3800) - t1979 - t1980),
+            t3
+                * (t2708 + t3855 * t3847 + t3856 * t3832
+                    - T::lit(0.5) * (t2707 + t3857 * t3801) - t2700 - t2701),
+            t3
+                * (t3023 + t3855 * t3848 + t3856 * t3833 - t213 - t3018 - t3019
+                    - T::lit(0.5) * (t2963 + t3857 * t3802 - t2962)),
+            t3
+                * (t3426 + t3855 * t3849 + t3856 * t3834 - t3331 - t3421 - t3422
+                    - T::lit(0.5) * (t3330 + t3857 * t3804 - t2751)),
+            t3
+                * (t3578 + t3855 * t3850 + t3856 * t3835 - t3574 - t3575
+                    - T::lit(0.5) * (t3857 * t3805)),
+            t3
+                * (t3658 + t3855 * t3851 + t3856 * t3836 - t3655 - t3656
+                    - T::lit(0.5) * (t3857 * t3806)),
+            t3
+                * (t3722 + t3855 * t3852 + t3856 * t3837 - t3719 - t3720
+                    - T::lit(0.5) * (t3857 * t3807)),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t25 * (-(t3853 * t3825) - T::lit(0.5) * (t3854 * t3810)),
+            T::lit(0.0),
+            t25 * (t764 - t3853 * t3826 - T::lit(0.5) * (t3854 * t3811)),
+            t25 * (t906 - t3853 * t3827 - T::lit(0.5) * (t3854 * t3812)),
+            t25 * (t980 - t3853 * t3828 - T::lit(0.5) * (t3854 * t3813)),
             t25
-                * (T::lit(0.5) * (t1402 - t3752 * t3712) + t1399 + t1400 - t1401
-                    - t3751 * t3727),
-            t25 * (t1679 - t3751 * t3728 - T::lit(0.5) * (t3752 * t3713)),
+                * (T::lit(0.5) * (t1492 - t3854 * t3814) + t1488 + t1490 - t1491
+                    - t3853 * t3829),
+            t25 * (t1738 - t3853 * t3830 - T::lit(0.5) * (t3854 * t3815)),
             t25
-                * (T::lit(0.5) * (t1957 - t3752 * t3714) + t1959 + t1961 - t1962
-                    - t3751 * t3729),
-            t25 * (t2642 - t3751 * t3730 - t2641 - T::lit(0.5) * (t3752 * t3715)),
+                * (T::lit(0.5) * (t1986 - t3854 * t3816) + t2003 + t2005 - t2006
+                    - t3853 * t3831),
+            t25 * (t2748 - t3853 * t3832 - t2747 - T::lit(0.5) * (t3854 * t3817)),
             t25
-                * (t2925 - T::lit(0.5) * (t2921 + t3752 * t3716) - t2924
-                    - t3751 * t3731),
-            t25 * (t3364 - t3751 * t3732 - T::lit(0.5) * (t3752 * t3717)),
-            t25 * (t3478 - t3751 * t3733 - T::lit(0.5) * (t3752 * t3718)),
-            t25 * (t3559 - t3751 * t3734 - T::lit(0.5) * (t3752 * t3719)),
-            t25 * (t3621 - t3751 * t3735 - T::lit(0.5) * (t3752 * t3720)),
+                * (t3045 - T::lit(0.5) * (t3025 + t3854 * t3818) - t3044
+                    - t3853 * t3833),
+            t25 * (t3465 - t3853 * t3834 - T::lit(0.5) * (t3854 * t3819)),
+            t25 * (t3582 - t3853 * t3835 - T::lit(0.5) * (t3854 * t3820)),
+            t25 * (t3664 - t3853 * t3836 - T::lit(0.5) * (t3854 * t3821)),
+            t25 * (t3726 - t3853 * t3837 - T::lit(0.5) * (t3854 * t3822)),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t27 * t3738,
+            t27 * t3840,
             T::lit(0.0),
-            t27 * t3739,
-            t27 * t3740,
-            t27 * t3741,
-            t27 * t3742,
-            t27 * t3743,
-            t27 * t3744,
-            t27 * t3745,
-            t27 * t3746,
-            t27 * t3747,
-            t27 * t3748,
-            t27 * t3749,
-            t27 * t3750,
+            t27 * t3841,
+            t27 * t3842,
+            t27 * t3843,
+            t27 * t3844,
+            t27 * t3845,
+            t27 * t3846,
+            t27 * t3847,
+            t27 * t3848,
+            t27 * t3849,
+            t27 * t3850,
+            t27 * t3851,
+            t27 * t3852,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t37 * t3723,
+            t37 * t3825,
             T::lit(0.0),
-            t37 * t3724,
-            t37 * t3725,
-            t37 * t3726,
-            t37 * t3727,
-            t37 * t3728,
-            t37 * t3729,
-            t37 * t3730,
-            t37 * t3731,
-            t37 * t3732,
-            t37 * t3733,
-            t37 * t3734,
-            t37 * t3735,
+            t37 * t3826,
+            t37 * t3827,
+            t37 * t3828,
+            t37 * t3829,
+            t37 * t3830,
+            t37 * t3831,
+            t37 * t3832,
+            t37 * t3833,
+            t37 * t3834,
+            t37 * t3835,
+            t37 * t3836,
+            t37 * t3837,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t50 * t3708,
+            t50 * t3810,
             T::lit(0.0),
-            t50 * t3709,
-            t50 * t3710,
-            t50 * t3711,
-            t50 * t3712,
-            t50 * t3713,
-            t50 * t3714,
-            t50 * t3715,
-            t50 * t3716,
-            t50 * t3717,
-            t50 * t3718,
-            t50 * t3719,
-            t50 * t3720,
+            t50 * t3811,
+            t50 * t3812,
+            t50 * t3813,
+            t50 * t3814,
+            t50 * t3815,
+            t50 * t3816,
+            t50 * t3817,
+            t50 * t3818,
+            t50 * t3819,
+            t50 * t3820,
+            t50 * t3821,
+            t50 * t3822,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3706 * t3688,
+            t3808 * t3790,
             T::lit(0.0),
-            t3706 * t3691,
-            t3706 * t3693,
-            t3706 * t3695,
-            t3706 * t3696,
-            t3706 * t3697,
-            t3706 * t3698,
-            t3706 * t3699,
-            t3706 * t3700,
-            t3706 * t3702,
-            t3706 * t3703,
-            t3706 * t3704,
-            t3706 * t3705,
+            t3808 * t3793,
+            t3808 * t3795,
+            t3808 * t3797,
+            t3808 * t3798,
+            t3808 * t3799,
+            t3808 * t3800,
+            t3808 * t3801,
+            t3808 * t3802,
+            t3808 * t3804,
+            t3808 * t3805,
+            t3808 * t3806,
+            t3808 * t3807,
         ],
     ])
 }
@@ -9822,29 +9962,29 @@ pub fn jacobian_inputs<T: Real>(
             index: 5,
         });
     }
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
     let t8 = -teeter + T::lit(1.0);
     let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
     let t11 = t9 * y_h;
-    let t12 = -(x_h * t7) - z_h * t6;
+    let t12 = -(x_h * t6) - z_h * t7;
     let t13 = T::lit(1.0) / I_beta;
     let t14 = T::lit(1.0) / m;
     let t15 = M_beta * M_beta;
     let t16 = t14 * Nb;
     let t17 = t16 * t13 * t15;
-    let t18 = t7 * t7;
+    let t18 = t6 * t6;
     let t19 = t3 * Ixz;
     let t20 = t19 * Nb;
-    let t21 = -(t11 * t6) - t20 * M_beta * y_h * t7;
-    let t22 = -(t13 * M_beta * y_h * t6 * t8) - t19 * t13 * M_beta * y_h * t7 * t8;
+    let t21 = -(t11 * t7) - t20 * M_beta * y_h * t6;
+    let t22 = -(t13 * M_beta * y_h * t7 * t8) - t19 * t13 * M_beta * y_h * t6 * t8;
     let t23 = t3 * Nb;
     let t24 = T::lit(1.0) / Iyy;
     let t25 = t24 * t13 * M_beta * t8;
     let t26 = T::lit(1.0) / t4;
     let t27 = t26 * t21;
-    let t28 = t25 * t10 * t12 - t17 * (t6 * t6) * t8 - t17 * t18 * t8
+    let t28 = t25 * t10 * t12 - t17 * (t7 * t7) * t8 - t17 * t18 * t8
         - t23 * t13 * t15 * (y_h * y_h) * t18 * t8 - t27 * t22 + T::lit(1.0);
     let t29 = t28.abs();
     if !T::positive(t29) {
@@ -9869,17 +10009,17 @@ pub fn jacobian_inputs<T: Real>(
         });
     }
     let t40 = Nb * R * epsilon * M_beta;
-    let t41 = t31 * t7 + t32 * t7;
-    let t42 = T::lit(0.5) * (t40 * t6 + t20 * R * epsilon * M_beta * t7);
+    let t41 = t31 * t6 + t32 * t6;
+    let t42 = T::lit(0.5) * (t40 * t7 + t20 * R * epsilon * M_beta * t6);
     let t43 = t23 * R;
-    let t44 = t34 * (t31 * t6 + t32 * t6) + t19 * t34 * t41;
+    let t44 = t34 * (t31 * t7 + t32 * t7) + t19 * t34 * t41;
     let t45 = t26 * t42;
     let t46 = T::lit(0.5) * (t43 * t13 * epsilon * t15 * y_h * t18 * t8) - t45 * t22;
-    let t47 = t23 * t34 * M_beta * y_h * t7 * t41 - t27 * t44;
+    let t47 = t23 * t34 * M_beta * y_h * t6 * t41 - t27 * t44;
     let t48 = T::lit(1.0) / t38;
     let t49 = t37 * (t36 * t36);
     let t50 = T::lit(0.5)
-        * (t49 * t46 * t47 * t48 - t43 * t34 * epsilon * M_beta * t7 * t41) - t45 * t44
+        * (t49 * t46 * t47 * t48 - t43 * t34 * epsilon * M_beta * t6 * t41) - t45 * t44
         - t36 * t46 * t47 + T::lit(1.0);
     let t51 = t50.abs();
     if !T::positive(t51) {
@@ -9887,1069 +10027,1102 @@ pub fn jacobian_inputs<T: Real>(
             index: 8,
         });
     }
-    let t52 = u_2 + q_2 * z_h - r * y_h;
-    let t53 = v + r * x_h - p * z_h;
-    let t54 = w + p * y_h - q_2 * x_h;
-    let t55 = t7 * t52 + t6 * t54;
-    let t56 = t7 * t54 - t6 * t52;
-    let t57 = T::lit(1.0) / R;
-    let t58 = p * t7 + r * t6;
-    let t59 = R * R;
-    let t60 = t59 * t59;
-    let t61 = rho * t60;
-    let t62 = t61 * a * chord * t13;
-    let t63 = q_2 * rho;
-    let t64 = t63 * t60 * t30 * a * chord * t13;
-    let t65 = t61 * t30 * a * chord * t13;
-    let t66 = t65 * t58;
-    let t67 = t62 * theta_t;
-    let t68 = t62 * theta0;
-    let t69 = t57 * t57;
-    let t70 = t53 * t53;
-    let t71 = t69 * t31;
-    let t72 = rho * t59 * t31 * a * chord * t13;
-    let t73 = t72 * theta_t;
-    let t74 = t72 * t70;
-    let t75 = R * t59;
-    let t76 = rho * t75;
-    let t77 = t76 * t31 * a * chord * t13;
-    let t78 = t77 * t55 * t58;
-    let t79 = t76 * t30 * a * chord * t13;
-    let t80 = t79 * t55;
-    let t81 = t80 * B1s;
-    let t82 = t55 * t55;
-    let t83 = t72 * t82;
-    let t84 = t72 * epsilon;
-    let t85 = t84 * t70;
-    let t86 = t84 * t82;
-    let t87 = epsilon * epsilon;
-    let t88 = epsilon * t87;
-    let t89 = t77 * t88;
-    let t90 = t87 * t87;
-    let t91 = t65 * t90;
-    let t92 = t65 * a0_dot;
-    let t93 = t62 * K1;
-    let t94 = t93 * a0;
-    let t95 = t72 * K1 * a0;
-    let t96 = t65 * epsilon;
-    let t97 = t96 * a0_dot;
-    let t98 = t84 * K1 * a0;
-    let t99 = t72 * b1;
-    let t100 = t72 * a1;
-    let t101 = t100 * t70;
-    let t102 = t77 * a0_dot;
-    let t103 = t102 * t55;
-    let t104 = t79 * a0;
-    let t105 = t104 * t55;
-    let t106 = t99 * t82;
-    let t107 = t79 * K1;
-    let t108 = t107 * b1 * t55;
-    let t109 = t84 * a1;
-    let t110 = t77 * epsilon;
-    let t111 = t110 * a0_dot;
-    let t112 = t111 * t55;
-    let t113 = t79 * epsilon;
-    let t114 = t113 * a1;
-    let t115 = t114 * t55;
-    let t116 = t84 * b1;
-    let t117 = t72 * t87;
-    let t118 = t117 * b1;
-    let t119 = t117 * a1;
-    let t120 = t77 * t87;
-    let t121 = t120 * a0_dot;
-    let t122 = t89 * a0_dot;
-    let t123 = t79 * t88;
-    let t124 = t123 * a0;
-    let t125 = t77 * b1_dot;
-    let t126 = t125 * t55;
-    let t127 = t110 * b1_dot;
-    let t128 = t127 * t55;
-    let t129 = t120 * b1_dot;
-    let t130 = t129 * t55;
-    let t131 = t79 * t87;
-    let t132 = t131 * a1;
-    let t133 = t132 * t55;
-    let t134 = t63 * t75 * t31 * a * chord * t13;
-    let t135 = t134 * t53;
-    let t136 = t79 * t53;
-    let t137 = t136 * A1s;
-    let t138 = t107 * a1 * t53;
-    let t139 = t113 * b1;
-    let t140 = t139 * t53;
-    let t141 = t131 * b1;
-    let t142 = t141 * t53;
-    let t143 = t77 * a1_dot;
-    let t144 = t143 * t53;
-    let t145 = t110 * a1_dot;
-    let t146 = t145 * t53;
-    let t147 = t120 * a1_dot;
-    let t148 = t147 * t53;
-    let t149 = t62 * b1;
-    let t150 = t62 * epsilon;
-    let t151 = t150 * b1;
-    let t152 = t62 * t90;
-    let t153 = t65 * a1_dot;
-    let t154 = t96 * a1_dot;
-    let t155 = t100 * t53 * t55;
-    let t156 = t102 * t53;
-    let t157 = t111 * t53;
-    let t158 = t65 * b1_dot;
-    let t159 = t96 * b1_dot;
-    let t160 = t62 * a1;
-    let t161 = t150 * a1;
-    let t162 = t99 * t53 * t55;
-    let t163 = t104 * t53;
-    let t164 = t117 * theta_t;
-    let t165 = t120 * t55 * t58;
-    let t166 = t131 * t55;
-    let t167 = t166 * B1s;
-    let t168 = t62 * t88;
-    let t169 = t168 * theta0;
-    let t170 = t152 * theta_t;
-    let t171 = t131 * K1;
-    let t172 = t171 * b1 * t55;
-    let t173 = t65 * t88;
-    let t174 = t173 * a0_dot;
-    let t175 = t168 * K1 * a0;
-    let t176 = t134 * t87;
-    let t177 = t176 * t53;
-    let t178 = t131 * t53;
-    let t179 = t178 * A1s;
-    let t180 = t171 * a1 * t53;
-    let t181 = t62 * t87;
-    let t182 = T::lit(0.25) * (t62 - t181);
-    let t183 = t67 + t73 * t70 + t78 + t73 * t82 + t126 + t130 + t135 + t144 + t148
-        - t164 * t70 - t165 - t164 * t82 - t170;
-    let t184 = t81 + t85 * theta0 + t86 * theta0 + t95 * t82 + t95 * t70 + t128 + t133
-        + t137 + t140 + t146 + t172 + t180;
-    let t185 = t184 - t74 * theta0 - t83 * theta0 - t97 - t98 * t82 - t108 - t115
-        - t98 * t70 - t138 - t142 - t167 - t179;
-    let t186 = T::lit(1.0) / rho;
-    let t187 = t69 * t69;
-    let t188 = T::lit(1.0) / T::PI();
-    let t189 = t186 * Nb;
-    let t190 = t189 * (t57 * t187) * I_beta * t188;
-    let t191 = t190
-        * (T::lit(0.125) * (t183 - t177)
-            - T::lit(0.16666666666666666) * (t92 + t94 + t169 - t68 - t175)
-            - T::lit(0.25) * t185 - T::lit(0.08333333333333333) * t174);
-    let t192 = t191 + t189 * (t69 * t187) * t30 * I_beta * t56 * t188 * t182;
-    let t193 = t192 * t192 + T::lit(0.0000000001);
-    let t194 = (T::lit(0.5) * t193.sqrt()).sqrt();
-    let t195 = t57 * t30 * t56 - t194;
-    let t196 = t195 * t195;
-    let t197 = t71 * t70 + t71 * t82;
-    let t198 = t190 * t182;
-    let t199 = t191 + t198 * t195;
-    let t200 = (t197 + t196).sqrt();
-    let t201 = T::lit(0.5) * (t199 / t200) - t194;
-    let t202 = t200 * t200;
-    let t203 = t200 * t202;
-    let t204 = T::lit(1.0)
-        / (T::lit(0.5) * (t198 / t200 - t195 * t199 / t203) + T::lit(1.0));
-    let t205 = t201 * t204;
-    let t206 = t195 - t205;
-    let t207 = t206 * t206;
-    let t208 = t198 * t206;
-    let t209 = t191 + t208;
-    let t210 = (t197 + t207).sqrt();
-    let t211 = T::lit(0.5) * (t209 / t210) - t194 - t205;
-    let t212 = t210 * t210;
-    let t213 = t210 * t212;
-    let t214 = t206 * t209;
-    let t215 = T::lit(1.0) / (T::lit(0.5) * (t198 / t210 - t214 / t213) + T::lit(1.0));
-    let t216 = t211 * t215;
-    let t217 = t206 - t216;
-    let t218 = t217 * t217;
-    let t219 = t198 * t217;
-    let t220 = t191 + t219;
-    let t221 = (t197 + t218).sqrt();
-    let t222 = T::lit(0.5) * (t220 / t221) - t194 - t205 - t216;
-    let t223 = t221 * t221;
-    let t224 = t221 * t223;
-    let t225 = t217 * t220;
-    let t226 = T::lit(1.0) / (T::lit(0.5) * (t198 / t221 - t225 / t224) + T::lit(1.0));
-    let t227 = t222 * t226;
-    let t228 = t217 - t227;
-    let t229 = t228 * t228;
-    let t230 = t198 * t228;
-    let t231 = t191 + t230;
-    let t232 = (t197 + t229).sqrt();
-    let t233 = T::lit(0.5) * (t231 / t232) - t194 - t205 - t216 - t227;
-    let t234 = t232 * t232;
-    let t235 = t232 * t234;
-    let t236 = t228 * t231;
-    let t237 = T::lit(1.0) / (T::lit(0.5) * (t198 / t232 - t236 / t235) + T::lit(1.0));
-    let t238 = t233 * t237;
-    let t239 = t228 - t238;
-    let t240 = t239 * t239;
-    let t241 = t198 * t239;
-    let t242 = t191 + t241;
-    let t243 = (t197 + t240).sqrt();
-    let t244 = T::lit(0.5) * (t242 / t243) - t194 - t205 - t216 - t227 - t238;
-    let t245 = t243 * t243;
-    let t246 = t243 * t245;
-    let t247 = t239 * t242;
-    let t248 = T::lit(1.0) / (T::lit(0.5) * (t198 / t243 - t247 / t246) + T::lit(1.0));
-    let t249 = t244 * t248;
-    let t250 = t239 - t249;
-    let t251 = t250 * t250;
-    let t252 = t198 * t250;
-    let t253 = t191 + t252;
-    let t254 = (t197 + t251).sqrt();
-    let t255 = T::lit(0.5) * (t253 / t254) - t194 - t205 - t216 - t227 - t238 - t249;
-    let t256 = t254 * t254;
-    let t257 = t254 * t256;
-    let t258 = t250 * t253;
-    let t259 = T::lit(1.0) / (T::lit(0.5) * (t198 / t254 - t258 / t257) + T::lit(1.0));
-    let t260 = t255 * t259;
-    let t261 = t250 - t260;
-    let t262 = t261 * t261;
-    let t263 = t198 * t261;
-    let t264 = t191 + t263;
-    let t265 = (t197 + t262).sqrt();
-    let t266 = T::lit(0.5) * (t264 / t265) - t194 - t205 - t216 - t227 - t238 - t249
-        - t260;
-    let t267 = t265 * t265;
-    let t268 = t265 * t267;
-    let t269 = t261 * t264;
-    let t270 = T::lit(1.0) / (T::lit(0.5) * (t198 / t265 - t269 / t268) + T::lit(1.0));
-    let t271 = t266 * t270;
-    let t272 = t261 - t271;
-    let t273 = t272 * t272;
-    let t274 = t198 * t272;
-    let t275 = t191 + t274;
-    let t276 = (t197 + t273).sqrt();
-    let t277 = T::lit(0.5) * (t275 / t276) - t194 - t205 - t216 - t227 - t238 - t249
-        - t260 - t271;
-    let t278 = t276 * t276;
-    let t279 = t276 * t278;
-    let t280 = t272 * t275;
-    let t281 = T::lit(1.0) / (T::lit(0.5) * (t198 / t276 - t280 / t279) + T::lit(1.0));
-    let t282 = t272 - t277 * t281;
-    let t283 = t62 * t282;
-    let t284 = t80 * t282;
-    let t285 = t113 * t55;
-    let t286 = t136 * t282;
-    let t287 = t113 * t53;
-    let t288 = t181 * t282;
-    let t289 = u_2 + q_2 * z_t;
-    let t290 = v + r * x_t - p * z_t;
-    let t291 = w - q_2 * x_t;
-    let t292 = T::lit(1.0) / R_t;
-    let t293 = T::lit(1.0) / Omega_t;
-    let t294 = t292 * t292 * (t293 * t293);
-    let t295 = t292 * t293;
-    let t296 = t294 * (t289 * t289) + t294 * (t291 * t291);
-    let t297 = T::lit(0.5) * t296 + T::lit(0.3333333333333333);
-    let t298 = sigma_t * a_t;
-    let t299 = t298 * t297;
-    let t300 = T::lit(0.5) * (t299 * theta_tr);
-    let t301 = t300 - T::lit(0.25) * (t295 * sigma_t * a_t * t290);
-    let t302 = t301 * t301 + T::lit(0.0000000001);
-    let t303 = (T::lit(0.5) * t302.sqrt()).sqrt();
-    let t304 = -(t295 * t290) - t303;
-    let t305 = t304 * t304;
-    let t306 = t300 + T::lit(0.25) * (t298 * t304);
-    let t307 = (t296 + t305).sqrt();
-    let t308 = T::lit(0.5) * (t306 / t307) - t303;
-    let t309 = t307 * t307;
-    let t310 = t307 * t309;
-    let t311 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t307) - T::lit(0.5) * (t304 * t306 / t310)
-            + T::lit(1.0));
-    let t312 = t308 * t311;
-    let t313 = t304 - t312;
-    let t314 = t313 * t313;
-    let t315 = t298 * t313;
-    let t316 = t300 + T::lit(0.25) * t315;
-    let t317 = (t296 + t314).sqrt();
-    let t318 = T::lit(0.5) * (t316 / t317) - t303 - t312;
-    let t319 = t317 * t317;
-    let t320 = t317 * t319;
-    let t321 = t313 * t316;
-    let t322 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t317) - T::lit(0.5) * (t321 / t320) + T::lit(1.0));
-    let t323 = t318 * t322;
-    let t324 = t313 - t323;
-    let t325 = t324 * t324;
-    let t326 = t298 * t324;
-    let t327 = t300 + T::lit(0.25) * t326;
-    let t328 = (t296 + t325).sqrt();
-    let t329 = T::lit(0.5) * (t327 / t328) - t303 - t312 - t323;
-    let t330 = t328 * t328;
-    let t331 = t328 * t330;
-    let t332 = t324 * t327;
-    let t333 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t328) - T::lit(0.5) * (t332 / t331) + T::lit(1.0));
-    let t334 = t329 * t333;
-    let t335 = t324 - t334;
-    let t336 = t335 * t335;
-    let t337 = t298 * t335;
-    let t338 = t300 + T::lit(0.25) * t337;
-    let t339 = (t296 + t336).sqrt();
-    let t340 = T::lit(0.5) * (t338 / t339) - t303 - t312 - t323 - t334;
-    let t341 = t339 * t339;
-    let t342 = t339 * t341;
-    let t343 = t335 * t338;
-    let t344 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t339) - T::lit(0.5) * (t343 / t342) + T::lit(1.0));
-    let t345 = t340 * t344;
-    let t346 = t335 - t345;
-    let t347 = t346 * t346;
-    let t348 = t298 * t346;
-    let t349 = t300 + T::lit(0.25) * t348;
-    let t350 = (t296 + t347).sqrt();
-    let t351 = T::lit(0.5) * (t349 / t350) - t303 - t312 - t323 - t334 - t345;
-    let t352 = t350 * t350;
-    let t353 = t350 * t352;
-    let t354 = t346 * t349;
-    let t355 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t350) - T::lit(0.5) * (t354 / t353) + T::lit(1.0));
-    let t356 = t351 * t355;
-    let t357 = t346 - t356;
-    let t358 = t357 * t357;
-    let t359 = t298 * t357;
-    let t360 = t300 + T::lit(0.25) * t359;
-    let t361 = (t296 + t358).sqrt();
-    let t362 = T::lit(0.5) * (t360 / t361) - t303 - t312 - t323 - t334 - t345 - t356;
-    let t363 = t361 * t361;
-    let t364 = t361 * t363;
-    let t365 = t357 * t360;
-    let t366 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t361) - T::lit(0.5) * (t365 / t364) + T::lit(1.0));
-    let t367 = t362 * t366;
-    let t368 = t357 - t367;
-    let t369 = t368 * t368;
-    let t370 = t298 * t368;
-    let t371 = t300 + T::lit(0.25) * t370;
-    let t372 = (t296 + t369).sqrt();
-    let t373 = T::lit(0.5) * (t371 / t372) - t303 - t312 - t323 - t334 - t345 - t356
-        - t367;
-    let t374 = t372 * t372;
-    let t375 = t372 * t374;
-    let t376 = t368 * t371;
-    let t377 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t372) - T::lit(0.5) * (t376 / t375) + T::lit(1.0));
-    let t378 = t373 * t377;
-    let t379 = t368 - t378;
-    let t380 = t379 * t379;
-    let t381 = t298 * t379;
-    let t382 = t300 + T::lit(0.25) * t381;
-    let t383 = (t296 + t380).sqrt();
-    let t384 = t383 * t383;
-    let t385 = t383 * t384;
-    let t386 = t379 * t382;
-    let t387 = t131 * a0;
-    let t388 = t123 * t53;
-    let t389 = t79 * b1;
-    let t390 = t72 * a0;
-    let t391 = t79 * a1;
-    let t392 = t114 * t53;
-    let t393 = t123 * t55;
-    let t394 = t391 * t55;
-    let t395 = t389 * t53;
-    let t396 = t390 * t53 * t55;
-    let t397 = t84 * a0;
-    let t398 = t397 * t53 * t55;
-    let t399 = t132 * t53;
-    let t400 = t117 * t70;
-    let t401 = t117 * t82;
-    let t402 = t84 * t53 * t55;
-    let t403 = t117 * t53 * t55;
-    let t404 = t141 * t55;
-    let t405 = T::lit(0.16666666666666666) * (t62 - t168);
-    let t406 = t74 + t83;
-    let t407 = t405 + T::lit(0.25) * (t406 - t85 - t86);
-    let t408 = t190 * t407;
-    let t409 = T::lit(1.0) / t193;
-    let t410 = t190 * t192 * t409 * t194;
-    let t411 = t410 * t407;
-    let t412 = t186 * t186 * (Nb * Nb) * (t69 * (t187 * t187)) * (I_beta * I_beta)
-        * (t188 * t188) * t182 * t192 * t409 * t194;
-    let t413 = t408 - T::lit(0.5) * (t412 * t407);
-    let t414 = t410 * t195 * t199;
-    let t415 = t412 * t195;
-    let t416 = t410 * t199;
-    let t417 = t200 * (t202 * t202);
-    let t418 = t410 * t196 * t199;
-    let t419 = t204
-        * (T::lit(0.5) * (t413 / t200 - t411) + T::lit(0.25) * (t414 * t407 / t203));
-    let t420 = t201 * (t204 * t204);
-    let t421 = t420
-        * (T::lit(0.25) * (t415 * t407 / t203 + t416 * t407 / t203)
-            - T::lit(0.5) * (t195 * t413 / t203) - T::lit(0.75) * (t418 * t407 / t417));
-    let t422 = T::lit(0.5) * t411;
-    let t423 = t421 - t422 - t419;
-    let t424 = t408 + t198 * t423;
-    let t425 = t210 * (t212 * t212);
-    let t426 = t207 * t209;
-    let t427 = t215
-        * (t421 - T::lit(0.5) * (t411 + t214 * t423 / t213 - t424 / t210) - t419);
-    let t428 = t211 * (t215 * t215);
-    let t429 = t421
-        + t428
-            * (T::lit(1.5) * (t426 * t423 / t425)
-                - T::lit(0.5)
-                    * (t208 * t423 / t213 + t209 * t423 / t213 + t206 * t424 / t213));
-    let t430 = t429 - t422 - t419 - t427;
-    let t431 = t408 + t198 * t430;
-    let t432 = t221 * (t223 * t223);
-    let t433 = t218 * t220;
-    let t434 = t226
-        * (t429 - T::lit(0.5) * (t411 + t225 * t430 / t224 - t431 / t221) - t419 - t427);
-    let t435 = t222 * (t226 * t226);
-    let t436 = t429
-        + t435
-            * (T::lit(1.5) * (t433 * t430 / t432)
-                - T::lit(0.5)
-                    * (t219 * t430 / t224 + t220 * t430 / t224 + t217 * t431 / t224));
-    let t437 = t436 - t422 - t419 - t427 - t434;
-    let t438 = t408 + t198 * t437;
-    let t439 = t232 * (t234 * t234);
-    let t440 = t229 * t231;
-    let t441 = t237
-        * (t436 - T::lit(0.5) * (t411 + t236 * t437 / t235 - t438 / t232) - t419 - t427
-            - t434);
-    let t442 = t233 * (t237 * t237);
-    let t443 = t436
+    let t52 = T::lit(1.0) / R_t;
+    let t53 = T::lit(1.0) / Omega_t;
+    let t54 = t52 * t53 * (z_t * p - v - x_t * r);
+    let t55 = u_2 + z_t * q_2;
+    let t56 = w - x_t * q_2;
+    let t57 = t52 * t52 * (t53 * t53) * (t55 * t55 + t56 * t56);
+    let t58 = T::lit(0.5) * t57;
+    let t59 = t58 + T::lit(0.3333333333333333);
+    let t60 = theta_tr * t59;
+    let t61 = T::lit(0.5) * t54 + t60;
+    let t62 = sigma_t * sigma_t;
+    let t63 = a_t * a_t;
+    let t64 = t62 * t63;
+    let t65 = T::lit(0.25) * (t64 * (t61 * t61)) + T::lit(0.0000000001);
+    let t66 = (T::lit(0.5) * t65.sqrt()).sqrt();
+    let t67 = t54 - t66;
+    let t68 = T::lit(0.5) * t67 + t60;
+    let t69 = t67 * t67;
+    let t70 = (t57 + t69).sqrt();
+    let t71 = sigma_t * a_t;
+    let t72 = T::lit(0.25) * (t71 * t68 / t70) - t66;
+    let t73 = t70 * t70;
+    let t74 = t70 * t73;
+    let t75 = t71 * t67;
+    let t76 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t70) - T::lit(0.25) * (t75 * t68 / t74) + T::lit(1.0));
+    let t77 = t72 * t76;
+    let t78 = t67 - t77;
+    let t79 = t66 + t77;
+    let t80 = t60 - T::lit(0.5) * (t79 - t54);
+    let t81 = t78 * t78;
+    let t82 = (t57 + t81).sqrt();
+    let t83 = t71 * t80;
+    let t84 = T::lit(0.25) * (t83 / t82) - t66 - t77;
+    let t85 = t82 * t82;
+    let t86 = t82 * t85;
+    let t87 = t71 * t78;
+    let t88 = t87 * t80;
+    let t89 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t82) - T::lit(0.25) * (t88 / t86) + T::lit(1.0));
+    let t90 = t84 * t89;
+    let t91 = t78 - t90;
+    let t92 = t79 + t90;
+    let t93 = t60 - T::lit(0.5) * (t92 - t54);
+    let t94 = t91 * t91;
+    let t95 = (t57 + t94).sqrt();
+    let t96 = t71 * t93;
+    let t97 = T::lit(0.25) * (t96 / t95) - t66 - t77 - t90;
+    let t98 = t95 * t95;
+    let t99 = t95 * t98;
+    let t100 = t71 * t91;
+    let t101 = t100 * t93;
+    let t102 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t95) - T::lit(0.25) * (t101 / t99) + T::lit(1.0));
+    let t103 = t97 * t102;
+    let t104 = t91 - t103;
+    let t105 = t92 + t103;
+    let t106 = t60 - T::lit(0.5) * (t105 - t54);
+    let t107 = t104 * t104;
+    let t108 = (t57 + t107).sqrt();
+    let t109 = t71 * t106;
+    let t110 = T::lit(0.25) * (t109 / t108) - t66 - t77 - t90 - t103;
+    let t111 = t108 * t108;
+    let t112 = t108 * t111;
+    let t113 = t71 * t104;
+    let t114 = t113 * t106;
+    let t115 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t108) - T::lit(0.25) * (t114 / t112) + T::lit(1.0));
+    let t116 = t110 * t115;
+    let t117 = t104 - t116;
+    let t118 = t105 + t116;
+    let t119 = t60 - T::lit(0.5) * (t118 - t54);
+    let t120 = t117 * t117;
+    let t121 = (t57 + t120).sqrt();
+    let t122 = t71 * t119;
+    let t123 = T::lit(0.25) * (t122 / t121) - t66 - t77 - t90 - t103 - t116;
+    let t124 = t121 * t121;
+    let t125 = t121 * t124;
+    let t126 = t71 * t117;
+    let t127 = t126 * t119;
+    let t128 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t121) - T::lit(0.25) * (t127 / t125) + T::lit(1.0));
+    let t129 = t123 * t128;
+    let t130 = t117 - t129;
+    let t131 = t118 + t129;
+    let t132 = t60 - T::lit(0.5) * (t131 - t54);
+    let t133 = t130 * t130;
+    let t134 = (t57 + t133).sqrt();
+    let t135 = t71 * t132;
+    let t136 = T::lit(0.25) * (t135 / t134) - t66 - t77 - t90 - t103 - t116 - t129;
+    let t137 = t134 * t134;
+    let t138 = t134 * t137;
+    let t139 = t71 * t130;
+    let t140 = t139 * t132;
+    let t141 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t134) - T::lit(0.25) * (t140 / t138) + T::lit(1.0));
+    let t142 = t136 * t141;
+    let t143 = t130 - t142;
+    let t144 = t131 + t142;
+    let t145 = t60 - T::lit(0.5) * (t144 - t54);
+    let t146 = t143 * t143;
+    let t147 = (t57 + t146).sqrt();
+    let t148 = t71 * t145;
+    let t149 = T::lit(0.25) * (t148 / t147) - t66 - t77 - t90 - t103 - t116 - t129
+        - t142;
+    let t150 = t147 * t147;
+    let t151 = t147 * t150;
+    let t152 = t71 * t143;
+    let t153 = t152 * t145;
+    let t154 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t147) - T::lit(0.25) * (t153 / t151) + T::lit(1.0));
+    let t155 = t149 * t154;
+    let t156 = t143 - t155;
+    let t157 = t60 - T::lit(0.5) * (t144 + t155 - t54);
+    let t158 = t156 * t156;
+    let t159 = (t57 + t158).sqrt();
+    let t160 = t71 * t157;
+    let t161 = t159 * t159;
+    let t162 = t159 * t161;
+    let t163 = t71 * t156;
+    let t164 = t163 * t157;
+    let t165 = R * R;
+    let t166 = rho * (t165 * t165);
+    let t167 = t166 * a * chord * t13;
+    let t168 = z_h * q_2 - y_h * r;
+    let t169 = y_h * p - x_h * q_2;
+    let t170 = v + x_h * r - z_h * p;
+    let t171 = p * t6 + r * t7;
+    let t172 = t6 * t168 + t7 * t169 + u_2 * t6 + w * t7;
+    let t173 = t6 * t169 + w * t6 - t7 * t168 - u_2 * t7;
+    let t174 = T::lit(1.0) / R;
+    let t175 = t166 * t30 * a * chord * t13;
+    let t176 = t175 * q_2;
+    let t177 = t175 * t171;
+    let t178 = t167 * theta_t;
+    let t179 = t167 * theta0;
+    let t180 = t174 * t174;
+    let t181 = t170 * t170;
+    let t182 = t180 * t31;
+    let t183 = rho * t165 * t31 * a * chord * t13;
+    let t184 = t183 * theta_t;
+    let t185 = t183 * theta0;
+    let t186 = rho * (R * t165);
+    let t187 = t186 * t31 * a * chord * t13;
+    let t188 = t187 * t171 * t172;
+    let t189 = t186 * t30 * a * chord * t13;
+    let t190 = t189 * B1s * t172;
+    let t191 = t172 * t172;
+    let t192 = t183 * epsilon;
+    let t193 = t192 * theta0;
+    let t194 = epsilon * epsilon;
+    let t195 = epsilon * t194;
+    let t196 = t187 * t195;
+    let t197 = t194 * t194;
+    let t198 = t175 * t197;
+    let t199 = t175 * a0_dot;
+    let t200 = t167 * K1;
+    let t201 = t200 * a0;
+    let t202 = t183 * K1 * a0;
+    let t203 = t175 * epsilon;
+    let t204 = t203 * a0_dot;
+    let t205 = t192 * K1 * a0;
+    let t206 = t183 * b1;
+    let t207 = t183 * a1;
+    let t208 = t207 * t181;
+    let t209 = t187 * a0_dot;
+    let t210 = t209 * t172;
+    let t211 = t189 * a0;
+    let t212 = t211 * t172;
+    let t213 = t206 * t191;
+    let t214 = t189 * K1;
+    let t215 = t214 * b1 * t172;
+    let t216 = t192 * a1;
+    let t217 = t187 * epsilon;
+    let t218 = t217 * a0_dot;
+    let t219 = t218 * t172;
+    let t220 = t189 * epsilon;
+    let t221 = t220 * a1;
+    let t222 = t221 * t172;
+    let t223 = t192 * b1;
+    let t224 = t183 * t194;
+    let t225 = t224 * b1;
+    let t226 = t224 * a1;
+    let t227 = t187 * t194;
+    let t228 = t227 * a0_dot;
+    let t229 = t196 * a0_dot;
+    let t230 = t189 * t195;
+    let t231 = t230 * a0;
+    let t232 = t187 * b1_dot;
+    let t233 = t232 * t172;
+    let t234 = t217 * b1_dot;
+    let t235 = t234 * t172;
+    let t236 = t227 * b1_dot;
+    let t237 = t236 * t172;
+    let t238 = t189 * t194;
+    let t239 = t238 * a1;
+    let t240 = t239 * t172;
+    let t241 = t187 * q_2;
+    let t242 = t241 * t170;
+    let t243 = t189 * A1s * t170;
+    let t244 = t214 * a1 * t170;
+    let t245 = t220 * b1;
+    let t246 = t245 * t170;
+    let t247 = t238 * b1;
+    let t248 = t247 * t170;
+    let t249 = t187 * a1_dot;
+    let t250 = t249 * t170;
+    let t251 = t217 * a1_dot;
+    let t252 = t251 * t170;
+    let t253 = t227 * a1_dot;
+    let t254 = t253 * t170;
+    let t255 = t167 * b1;
+    let t256 = t167 * epsilon;
+    let t257 = t256 * b1;
+    let t258 = t167 * t197;
+    let t259 = t175 * a1_dot;
+    let t260 = t203 * a1_dot;
+    let t261 = t207 * t170 * t172;
+    let t262 = t209 * t170;
+    let t263 = t218 * t170;
+    let t264 = t175 * b1_dot;
+    let t265 = t203 * b1_dot;
+    let t266 = t167 * a1;
+    let t267 = t256 * a1;
+    let t268 = t206 * t170 * t172;
+    let t269 = t211 * t170;
+    let t270 = t224 * theta_t;
+    let t271 = t227 * t171 * t172;
+    let t272 = t238 * B1s * t172;
+    let t273 = t167 * t195;
+    let t274 = t273 * theta0;
+    let t275 = t258 * theta_t;
+    let t276 = t238 * K1;
+    let t277 = t276 * b1 * t172;
+    let t278 = t175 * t195;
+    let t279 = t278 * a0_dot;
+    let t280 = t273 * K1 * a0;
+    let t281 = t227 * q_2;
+    let t282 = t281 * t170;
+    let t283 = t238 * A1s * t170;
+    let t284 = t276 * a1 * t170;
+    let t285 = t167 * t194;
+    let t286 = T::lit(0.25) * (t167 - t285);
+    let t287 = t178 + t184 * t181 + t188 + t184 * t191 + t233 + t237 + t242 + t250 + t254
+        - t270 * t181 - t271 - t270 * t191 - t275;
+    let t288 = t190 + t193 * t181 + t193 * t191 + t202 * t191 + t202 * t181 + t235 + t240
+        + t243 + t246 + t252 + t277 + t284 - t185 * t181;
+    let t289 = T::lit(0.125) * (t287 - t282)
+        - T::lit(0.16666666666666666) * (t199 + t201 + t274 - t179 - t280)
+        - T::lit(0.25)
+            * (t288 - t185 * t191 - t204 - t205 * t191 - t215 - t222 - t205 * t181 - t244
+                - t248 - t272 - t283);
+    let t290 = T::lit(1.0) / rho;
+    let t291 = t180 * t180;
+    let t292 = T::lit(1.0) / T::PI();
+    let t293 = t290 * Nb;
+    let t294 = t293 * (t174 * t291) * I_beta * t292;
+    let t295 = t294 * (t289 - T::lit(0.08333333333333333) * t279);
+    let t296 = t295 + t293 * (t180 * t291) * t30 * I_beta * t292 * t173 * t286;
+    let t297 = t296 * t296 + T::lit(0.0000000001);
+    let t298 = (T::lit(0.5) * t297.sqrt()).sqrt();
+    let t299 = t174 * t30 * t173 - t298;
+    let t300 = t299 * t299;
+    let t301 = t182 * t181 + t182 * t191;
+    let t302 = t294 * t286;
+    let t303 = t295 + t302 * t299;
+    let t304 = (t301 + t300).sqrt();
+    let t305 = T::lit(0.5) * (t303 / t304) - t298;
+    let t306 = t304 * t304;
+    let t307 = t304 * t306;
+    let t308 = T::lit(1.0)
+        / (T::lit(0.5) * (t302 / t304 - t299 * t303 / t307) + T::lit(1.0));
+    let t309 = t305 * t308;
+    let t310 = t299 - t309;
+    let t311 = t310 * t310;
+    let t312 = t302 * t310;
+    let t313 = t295 + t312;
+    let t314 = (t301 + t311).sqrt();
+    let t315 = T::lit(0.5) * (t313 / t314) - t298 - t309;
+    let t316 = t314 * t314;
+    let t317 = t314 * t316;
+    let t318 = t310 * t313;
+    let t319 = T::lit(1.0) / (T::lit(0.5) * (t302 / t314 - t318 / t317) + T::lit(1.0));
+    let t320 = t315 * t319;
+    let t321 = t310 - t320;
+    let t322 = t321 * t321;
+    let t323 = t302 * t321;
+    let t324 = t295 + t323;
+    let t325 = (t301 + t322).sqrt();
+    let t326 = T::lit(0.5) * (t324 / t325) - t298 - t309 - t320;
+    let t327 = t325 * t325;
+    let t328 = t325 * t327;
+    let t329 = t321 * t324;
+    let t330 = T::lit(1.0) / (T::lit(0.5) * (t302 / t325 - t329 / t328) + T::lit(1.0));
+    let t331 = t326 * t330;
+    let t332 = t321 - t331;
+    let t333 = t332 * t332;
+    let t334 = t302 * t332;
+    let t335 = t295 + t334;
+    let t336 = (t301 + t333).sqrt();
+    let t337 = T::lit(0.5) * (t335 / t336) - t298 - t309 - t320 - t331;
+    let t338 = t336 * t336;
+    let t339 = t336 * t338;
+    let t340 = t332 * t335;
+    let t341 = T::lit(1.0) / (T::lit(0.5) * (t302 / t336 - t340 / t339) + T::lit(1.0));
+    let t342 = t337 * t341;
+    let t343 = t332 - t342;
+    let t344 = t343 * t343;
+    let t345 = t302 * t343;
+    let t346 = t295 + t345;
+    let t347 = (t301 + t344).sqrt();
+    let t348 = T::lit(0.5) * (t346 / t347) - t298 - t309 - t320 - t331 - t342;
+    let t349 = t347 * t347;
+    let t350 = t347 * t349;
+    let t351 = t343 * t346;
+    let t352 = T::lit(1.0) / (T::lit(0.5) * (t302 / t347 - t351 / t350) + T::lit(1.0));
+    let t353 = t348 * t352;
+    let t354 = t343 - t353;
+    let t355 = t354 * t354;
+    let t356 = t302 * t354;
+    let t357 = t295 + t356;
+    let t358 = (t301 + t355).sqrt();
+    let t359 = T::lit(0.5) * (t357 / t358) - t298 - t309 - t320 - t331 - t342 - t353;
+    let t360 = t358 * t358;
+    let t361 = t358 * t360;
+    let t362 = t354 * t357;
+    let t363 = T::lit(1.0) / (T::lit(0.5) * (t302 / t358 - t362 / t361) + T::lit(1.0));
+    let t364 = t359 * t363;
+    let t365 = t354 - t364;
+    let t366 = t365 * t365;
+    let t367 = t302 * t365;
+    let t368 = t295 + t367;
+    let t369 = (t301 + t366).sqrt();
+    let t370 = T::lit(0.5) * (t368 / t369) - t298 - t309 - t320 - t331 - t342 - t353
+        - t364;
+    let t371 = t369 * t369;
+    let t372 = t369 * t371;
+    let t373 = t365 * t368;
+    let t374 = T::lit(1.0) / (T::lit(0.5) * (t302 / t369 - t373 / t372) + T::lit(1.0));
+    let t375 = t370 * t374;
+    let t376 = t365 - t375;
+    let t377 = t376 * t376;
+    let t378 = t302 * t376;
+    let t379 = t295 + t378;
+    let t380 = (t301 + t377).sqrt();
+    let t381 = T::lit(0.5) * (t379 / t380) - t298 - t309 - t320 - t331 - t342 - t353
+        - t364 - t375;
+    let t382 = t380 * t380;
+    let t383 = t380 * t382;
+    let t384 = t376 * t379;
+    let t385 = T::lit(1.0) / (T::lit(0.5) * (t302 / t380 - t384 / t383) + T::lit(1.0));
+    let t386 = t376 - t381 * t385;
+    let t387 = t167 * t386;
+    let t388 = t189 * t172;
+    let t389 = t388 * t386;
+    let t390 = t220 * t172;
+    let t391 = t238 * t172;
+    let t392 = t189 * t170;
+    let t393 = t392 * t386;
+    let t394 = t220 * t170;
+    let t395 = t238 * t170;
+    let t396 = t285 * t386;
+    let t397 = t238 * a0;
+    let t398 = t230 * t170;
+    let t399 = t189 * b1;
+    let t400 = t183 * a0;
+    let t401 = t189 * a1;
+    let t402 = t221 * t170;
+    let t403 = t230 * t172;
+    let t404 = t401 * t172;
+    let t405 = t399 * t170;
+    let t406 = t400 * t170 * t172;
+    let t407 = t192 * a0;
+    let t408 = t407 * t170 * t172;
+    let t409 = t239 * t170;
+    let t410 = t192 * t181;
+    let t411 = t192 * t191;
+    let t412 = t224 * t181;
+    let t413 = t224 * t191;
+    let t414 = t192 * t170 * t172;
+    let t415 = t224 * t170 * t172;
+    let t416 = t183 * t181;
+    let t417 = t183 * t191;
+    let t418 = t247 * t172;
+    let t419 = T::lit(0.16666666666666666) * (t167 - t273);
+    let t420 = t416 + t417;
+    let t421 = t419 + T::lit(0.25) * (t420 - t410 - t411);
+    let t422 = t294 * t421;
+    let t423 = T::lit(1.0) / t297;
+    let t424 = t294 * t296 * t423 * t298;
+    let t425 = t424 * t421;
+    let t426 = t290 * t290 * (Nb * Nb) * (t180 * (t291 * t291)) * (I_beta * I_beta)
+        * (t292 * t292) * t286 * t296 * t423 * t298;
+    let t427 = t422 - T::lit(0.5) * (t426 * t421);
+    let t428 = t424 * t299 * t303;
+    let t429 = t426 * t299;
+    let t430 = t424 * t303;
+    let t431 = t304 * (t306 * t306);
+    let t432 = t424 * t300 * t303;
+    let t433 = t308
+        * (T::lit(0.5) * (t427 / t304 - t425) + T::lit(0.25) * (t428 * t421 / t307));
+    let t434 = t305 * (t308 * t308);
+    let t435 = t434
+        * (T::lit(0.25) * (t429 * t421 / t307 + t430 * t421 / t307)
+            - T::lit(0.5) * (t299 * t427 / t307) - T::lit(0.75) * (t432 * t421 / t431));
+    let t436 = T::lit(0.5) * t425;
+    let t437 = t435 - t436 - t433;
+    let t438 = t422 + t302 * t437;
+    let t439 = t314 * (t316 * t316);
+    let t440 = t311 * t313;
+    let t441 = t319
+        * (t435 - T::lit(0.5) * (t425 + t318 * t437 / t317 - t438 / t314) - t433);
+    let t442 = t315 * (t319 * t319);
+    let t443 = t435
         + t442
             * (T::lit(1.5) * (t440 * t437 / t439)
                 - T::lit(0.5)
-                    * (t230 * t437 / t235 + t231 * t437 / t235 + t228 * t438 / t235));
-    let t444 = t443 - t422 - t419 - t427 - t434 - t441;
-    let t445 = t408 + t198 * t444;
-    let t446 = t243 * (t245 * t245);
-    let t447 = t240 * t242;
-    let t448 = t248
-        * (t443 - T::lit(0.5) * (t411 + t247 * t444 / t246 - t445 / t243) - t419 - t427
-            - t434 - t441);
-    let t449 = t244 * (t248 * t248);
+                    * (t312 * t437 / t317 + t313 * t437 / t317 + t310 * t438 / t317));
+    let t444 = t443 - t436 - t433 - t441;
+    let t445 = t422 + t302 * t444;
+    let t446 = t325 * (t327 * t327);
+    let t447 = t322 * t324;
+    let t448 = t330
+        * (t443 - T::lit(0.5) * (t425 + t329 * t444 / t328 - t445 / t325) - t433 - t441);
+    let t449 = t326 * (t330 * t330);
     let t450 = t443
         + t449
             * (T::lit(1.5) * (t447 * t444 / t446)
                 - T::lit(0.5)
-                    * (t241 * t444 / t246 + t242 * t444 / t246 + t239 * t445 / t246));
-    let t451 = t450 - t422 - t419 - t427 - t434 - t441 - t448;
-    let t452 = t408 + t198 * t451;
-    let t453 = t254 * (t256 * t256);
-    let t454 = t251 * t253;
-    let t455 = t259
-        * (t450 - T::lit(0.5) * (t411 + t258 * t451 / t257 - t452 / t254) - t419 - t427
-            - t434 - t441 - t448);
-    let t456 = t255 * (t259 * t259);
+                    * (t323 * t444 / t328 + t324 * t444 / t328 + t321 * t445 / t328));
+    let t451 = t450 - t436 - t433 - t441 - t448;
+    let t452 = t422 + t302 * t451;
+    let t453 = t336 * (t338 * t338);
+    let t454 = t333 * t335;
+    let t455 = t341
+        * (t450 - T::lit(0.5) * (t425 + t340 * t451 / t339 - t452 / t336) - t433 - t441
+            - t448);
+    let t456 = t337 * (t341 * t341);
     let t457 = t450
         + t456
             * (T::lit(1.5) * (t454 * t451 / t453)
                 - T::lit(0.5)
-                    * (t252 * t451 / t257 + t253 * t451 / t257 + t250 * t452 / t257));
-    let t458 = t457 - t422 - t419 - t427 - t434 - t441 - t448 - t455;
-    let t459 = t408 + t198 * t458;
-    let t460 = t265 * (t267 * t267);
-    let t461 = t262 * t264;
-    let t462 = t270
-        * (t457 - T::lit(0.5) * (t411 + t269 * t458 / t268 - t459 / t265) - t419 - t427
-            - t434 - t441 - t448 - t455);
-    let t463 = t266 * (t270 * t270);
+                    * (t334 * t451 / t339 + t335 * t451 / t339 + t332 * t452 / t339));
+    let t458 = t457 - t436 - t433 - t441 - t448 - t455;
+    let t459 = t422 + t302 * t458;
+    let t460 = t347 * (t349 * t349);
+    let t461 = t344 * t346;
+    let t462 = t352
+        * (t457 - T::lit(0.5) * (t425 + t351 * t458 / t350 - t459 / t347) - t433 - t441
+            - t448 - t455);
+    let t463 = t348 * (t352 * t352);
     let t464 = t457
         + t463
             * (T::lit(1.5) * (t461 * t458 / t460)
                 - T::lit(0.5)
-                    * (t263 * t458 / t268 + t264 * t458 / t268 + t261 * t459 / t268));
-    let t465 = t464 - t422 - t419 - t427 - t434 - t441 - t448 - t455 - t462;
-    let t466 = t408 + t198 * t465;
-    let t467 = t464 - T::lit(0.5) * (t411 + t280 * t465 / t279 - t466 / t276) - t419
-        - t427 - t434 - t441 - t448 - t455 - t462;
-    let t468 = t276 * (t278 * t278);
-    let t469 = t273 * t275;
-    let t470 = t277 * (t281 * t281);
+                    * (t345 * t458 / t350 + t346 * t458 / t350 + t343 * t459 / t350));
+    let t465 = t464 - t436 - t433 - t441 - t448 - t455 - t462;
+    let t466 = t422 + t302 * t465;
+    let t467 = t358 * (t360 * t360);
+    let t468 = t355 * t357;
+    let t469 = t363
+        * (t464 - T::lit(0.5) * (t425 + t362 * t465 / t361 - t466 / t358) - t433 - t441
+            - t448 - t455 - t462);
+    let t470 = t359 * (t363 * t363);
     let t471 = t464
         + t470
-            * (T::lit(1.5) * (t469 * t465 / t468)
+            * (T::lit(1.5) * (t468 * t465 / t467)
                 - T::lit(0.5)
-                    * (t274 * t465 / t279 + t275 * t465 / t279 + t272 * t466 / t279))
-        - t422 - t419 - t427 - t434 - t441;
-    let t472 = t471 - t448 - t455 - t462 - t281 * t467;
-    let t473 = t62 * t472;
-    let t474 = t62 * B1s;
-    let t475 = t79 * theta_t;
-    let t476 = t475 * t55;
-    let t477 = t80 * theta0;
-    let t478 = t285 * theta0;
-    let t479 = t65 * t87;
-    let t480 = t479 * t58;
-    let t481 = t181 * B1s;
-    let t482 = t131 * theta_t;
-    let t483 = t482 * t55;
-    let t484 = t479 * b1_dot;
-    let t485 = t93 * b1;
-    let t486 = t181 * K1;
-    let t487 = t486 * b1;
-    let t488 = t181 * a1;
-    let t489 = t107 * a0;
-    let t490 = t489 * t55;
-    let t491 = t113 * K1 * a0;
-    let t492 = t491 * t55;
-    let t493 = t113 * a0;
-    let t494 = t493 * t53;
-    let t495 = t66 + t158;
-    let t496 = t109 * t70 + t112 + t116 * t53 * t55 + t284 + t66 * t472 + t477 * t472
-        + t158 * t472 + t484 * t472 + t492 * t472 - t101 - t162 - t285 * t282
-        - t478 * t472;
-    let t497 = T::lit(0.125)
-        * (t103 + t121 * t55 + t159 + t474 * t472 + t483 * t472 + t487 * t472
-            + t488 * t472 - t161 - t476 * t472 - t481 * t472 - t485 * t472)
-        + T::lit(0.16666666666666666) * t160;
-    let t498 = t497 + T::lit(0.375) * (t387 * t53 + t160 * t472 - t163)
-        + T::lit(0.5) * (t159 * t472 - t161 * t472)
-        + T::lit(0.75) * (t494 * t472 - t163 * t472)
-        - T::lit(0.08333333333333333) * (t495 - t173 * t58)
-        - T::lit(0.25) * (t496 - t480 * t472 - t490 * t472)
-        - T::lit(0.041666666666666664) * (t173 * b1_dot + t168 * a1);
-    let t499 = Nb * t57 * t34 * I_beta;
-    let t500 = t499 * t7;
-    let t501 = t405 + T::lit(0.25) * (t406 + t473 - t85 - t86 - t181 * t472);
-    let t502 = t499 * t6;
-    let t503 = t502 * t501 - t500 * t498;
-    let t504 = t62 * A1s;
-    let t505 = t64 * t87;
-    let t506 = t181 * A1s;
-    let t507 = t181 * b1;
-    let t508 = t479 * a1_dot;
-    let t509 = t93 * a1;
-    let t510 = t486 * a1;
-    let t511 = t493 * t55;
-    let t512 = t475 * t53;
-    let t513 = t136 * theta0;
-    let t514 = t287 * theta0;
-    let t515 = t482 * t53;
-    let t516 = t489 * t53;
-    let t517 = t491 * t53;
-    let t518 = t106 + t155 + t157 + t286 + t64 * t472 + t153 * t472 + t508 * t472
-        + t513 * t472 + t517 * t472 - t116 * t82 - t109 * t53 * t55 - t287 * t282
-        - t505 * t472 - t514 * t472;
-    let t519 = T::lit(0.08333333333333333) * (t64 + t153 - t64 * t88)
-        + T::lit(0.375) * (t387 * t55 + t149 * t472 - t105)
-        + T::lit(0.25) * (t518 - t516 * t472) + T::lit(0.16666666666666666) * t149
-        + T::lit(0.041666666666666664) * (t173 * a1_dot - t168 * b1)
-        + T::lit(0.75) * (t511 * t472 - t105 * t472)
+                    * (t356 * t465 / t361 + t357 * t465 / t361 + t354 * t466 / t361));
+    let t472 = t471 - t436 - t433 - t441 - t448 - t455 - t462 - t469;
+    let t473 = t422 + t302 * t472;
+    let t474 = t369 * (t371 * t371);
+    let t475 = t366 * t368;
+    let t476 = t374
+        * (t471 - T::lit(0.5) * (t425 + t373 * t472 / t372 - t473 / t369) - t433 - t441
+            - t448 - t455 - t462 - t469);
+    let t477 = t370 * (t374 * t374);
+    let t478 = t471
+        + t477
+            * (T::lit(1.5) * (t475 * t472 / t474)
+                - T::lit(0.5)
+                    * (t367 * t472 / t372 + t368 * t472 / t372 + t365 * t473 / t372));
+    let t479 = t478 - t436 - t433 - t441 - t448 - t455 - t462 - t469 - t476;
+    let t480 = t422 + t302 * t479;
+    let t481 = t478 - T::lit(0.5) * (t425 + t384 * t479 / t383 - t480 / t380) - t433
+        - t441 - t448 - t455 - t462 - t469 - t476;
+    let t482 = t380 * (t382 * t382);
+    let t483 = t377 * t379;
+    let t484 = t381 * (t385 * t385);
+    let t485 = t478
+        + t484
+            * (T::lit(1.5) * (t483 * t479 / t482)
+                - T::lit(0.5)
+                    * (t378 * t479 / t383 + t379 * t479 / t383 + t376 * t480 / t383))
+        - t436 - t433 - t441 - t448 - t455;
+    let t486 = t485 - t462 - t469 - t476 - t385 * t481;
+    let t487 = t167 * t486;
+    let t488 = t167 * B1s;
+    let t489 = t189 * theta_t;
+    let t490 = t489 * t172;
+    let t491 = t189 * theta0;
+    let t492 = t491 * t172;
+    let t493 = t220 * theta0;
+    let t494 = t493 * t172;
+    let t495 = t175 * t194;
+    let t496 = t495 * t171;
+    let t497 = t285 * B1s;
+    let t498 = t238 * theta_t;
+    let t499 = t498 * t172;
+    let t500 = t495 * b1_dot;
+    let t501 = t200 * b1;
+    let t502 = t285 * K1;
+    let t503 = t502 * b1;
+    let t504 = t285 * a1;
+    let t505 = t214 * a0;
+    let t506 = t505 * t172;
+    let t507 = t220 * K1 * a0;
+    let t508 = t507 * t172;
+    let t509 = t220 * a0;
+    let t510 = t509 * t170;
+    let t511 = t177 + t264;
+    let t512 = t216 * t181 + t219 + t223 * t170 * t172 + t389 + t177 * t486 + t492 * t486
+        + t264 * t486 + t500 * t486 + t508 * t486 - t208 - t268 - t390 * t386
+        - t494 * t486;
+    let t513 = T::lit(0.125)
+        * (t210 + t228 * t172 + t265 + t488 * t486 + t499 * t486 + t503 * t486
+            + t504 * t486 - t267 - t490 * t486 - t497 * t486 - t501 * t486)
+        + T::lit(0.16666666666666666) * t266;
+    let t514 = t513 + T::lit(0.375) * (t397 * t170 + t266 * t486 - t269)
+        + T::lit(0.5) * (t265 * t486 - t267 * t486)
+        + T::lit(0.75) * (t510 * t486 - t269 * t486)
+        - T::lit(0.08333333333333333) * (t511 - t278 * t171)
+        - T::lit(0.25) * (t512 - t496 * t486 - t506 * t486)
+        - T::lit(0.041666666666666664) * (t278 * b1_dot + t273 * a1);
+    let t515 = Nb * t174 * t34 * I_beta;
+    let t516 = t515 * t6;
+    let t517 = t419 + T::lit(0.25) * (t420 + t487 - t410 - t411 - t285 * t486);
+    let t518 = t515 * t7;
+    let t519 = t518 * t517 - t516 * t514;
+    let t520 = t167 * A1s;
+    let t521 = t495 * q_2;
+    let t522 = t285 * A1s;
+    let t523 = t285 * b1;
+    let t524 = t495 * a1_dot;
+    let t525 = t200 * a1;
+    let t526 = t502 * a1;
+    let t527 = t509 * t172;
+    let t528 = t489 * t170;
+    let t529 = t491 * t170;
+    let t530 = t493 * t170;
+    let t531 = t498 * t170;
+    let t532 = t505 * t170;
+    let t533 = t507 * t170;
+    let t534 = t213 + t261 + t263 + t393 + t176 * t486 + t259 * t486 + t524 * t486
+        + t529 * t486 + t533 * t486 - t223 * t191 - t216 * t170 * t172 - t394 * t386
+        - t521 * t486 - t530 * t486;
+    let t535 = T::lit(0.08333333333333333) * (t176 + t259 - t278 * q_2)
+        + T::lit(0.375) * (t397 * t172 + t255 * t486 - t212)
+        + T::lit(0.25) * (t534 - t532 * t486) + T::lit(0.16666666666666666) * t255
+        + T::lit(0.041666666666666664) * (t278 * a1_dot - t273 * b1)
+        + T::lit(0.75) * (t527 * t486 - t212 * t486)
         - T::lit(0.125)
-            * (t151 + t154 + t156 + t121 * t53 + t504 * t472 + t510 * t472 + t515 * t472
-                - t506 * t472 - t507 * t472 - t509 * t472 - t512 * t472)
-        - T::lit(0.5) * (t151 * t472 + t154 * t472);
-    let t520 = t502 * t498;
-    let t521 = t500 * t501;
-    let t522 = -t520 - t521;
-    let t523 = t285 * t472;
-    let t524 = t166 * t472;
-    let t525 = t78 + t126;
-    let t526 = t92 + t123 * a1 * t55 + t128 + t140 + t146 + t81 * t472 + t170 * t472
-        + t172 * t472 + t137 * t472 + t180 * t472 - t115;
-    let t527 = T::lit(0.125)
-        * (t526 - t123 * b1 * t53 - t67 * t472 - t167 * t472 - t108 * t472 - t179 * t472
-            - t138 * t472)
+            * (t257 + t260 + t262 + t228 * t170 + t520 * t486 + t526 * t486 + t531 * t486
+                - t522 * t486 - t523 * t486 - t525 * t486 - t528 * t486)
+        - T::lit(0.5) * (t257 * t486 + t260 * t486);
+    let t536 = t518 * t514;
+    let t537 = t516 * t517;
+    let t538 = -t536 - t537;
+    let t539 = t390 * t486;
+    let t540 = t391 * t486;
+    let t541 = t188 + t233;
+    let t542 = t199 + t230 * a1 * t172 + t235 + t246 + t252 + t190 * t486 + t275 * t486
+        + t277 * t486 + t243 * t486 + t284 * t486 - t222;
+    let t543 = T::lit(0.125)
+        * (t542 - t230 * b1 * t170 - t178 * t486 - t272 * t486 - t215 * t486
+            - t283 * t486 - t244 * t486)
         + T::lit(0.16666666666666666)
-            * (t168 * t282 + t169 * t472 + t174 * t472 + t94 * t472 - t97 - t283
-                - t68 * t472 - t175 * t472)
-        + T::lit(0.25) * (t133 * t472 + t395 * t472 - t394 * t472 - t142 * t472)
-        + T::lit(0.3333333333333333) * (t92 * t472);
-    let t528 = t527
+            * (t273 * t386 + t274 * t486 + t279 * t486 + t201 * t486 - t204 - t387
+                - t179 * t486 - t280 * t486)
+        + T::lit(0.25) * (t240 * t486 + t405 * t486 - t404 * t486 - t248 * t486)
+        + T::lit(0.3333333333333333) * (t199 * t486);
+    let t544 = t543
         - T::lit(0.08333333333333333)
-            * (t525 + t135 + t144 - t89 * t55 * t58 - t134 * t88 * t53)
+            * (t541 + t242 + t250 - t196 * t171 * t172 - t196 * q_2 * t170)
         - T::lit(0.041666666666666664)
-            * (t89 * b1_dot * t55 + t89 * a1_dot * t53 - t91 * a0_dot)
-        - T::lit(0.5) * (t283 * t472 + t97 * t472 - t288 * t472);
-    let t529 = Nb * t34 * I_beta;
-    let t530 = t529 * t6;
-    let t531 = t530 * t528;
-    let t532 = t499 * z_h;
-    let t533 = t532 * t519;
-    let t534 = T::lit(0.25) * (t393 + t524 - t285 - t523);
-    let t535 = t529 * t7;
-    let t536 = t535 * t534 + y_h * t522;
-    let t537 = t536 - t531 - t533;
-    let t538 = t287 * t472;
-    let t539 = t178 * t472;
-    let t540 = t529 * (T::lit(0.25) * (t388 + t539 - t287 - t538)) + z_h * t503
-        - x_h * t522;
-    let t541 = t499 * x_h;
-    let t542 = T::lit(0.041666666666666664) * t152;
-    let t543 = t34 * t8;
-    let t544 = T::lit(0.25) * (t178 - t136);
-    let t545 = t190 * t544;
-    let t546 = t410 * t544;
-    let t547 = t545 - T::lit(0.5) * (t412 * t544);
-    let t548 = t204
-        * (T::lit(0.5) * (t547 / t200 - t546) + T::lit(0.25) * (t414 * t544 / t203));
-    let t549 = t420
-        * (T::lit(0.25) * (t415 * t544 / t203 + t416 * t544 / t203)
-            - T::lit(0.5) * (t195 * t547 / t203) - T::lit(0.75) * (t418 * t544 / t417));
-    let t550 = T::lit(0.5) * t546;
-    let t551 = t549 - t550 - t548;
-    let t552 = t545 + t198 * t551;
-    let t553 = t215
-        * (t549 - T::lit(0.5) * (t546 + t214 * t551 / t213 - t552 / t210) - t548);
-    let t554 = t549
-        + t428
-            * (T::lit(1.5) * (t426 * t551 / t425)
-                - T::lit(0.5)
-                    * (t208 * t551 / t213 + t209 * t551 / t213 + t206 * t552 / t213));
-    let t555 = t554 - t550 - t548 - t553;
-    let t556 = t545 + t198 * t555;
-    let t557 = t226
-        * (t554 - T::lit(0.5) * (t546 + t225 * t555 / t224 - t556 / t221) - t548 - t553);
-    let t558 = t554
-        + t435
-            * (T::lit(1.5) * (t433 * t555 / t432)
-                - T::lit(0.5)
-                    * (t219 * t555 / t224 + t220 * t555 / t224 + t217 * t556 / t224));
-    let t559 = t558 - t550 - t548 - t553 - t557;
-    let t560 = t545 + t198 * t559;
-    let t561 = t237
-        * (t558 - T::lit(0.5) * (t546 + t236 * t559 / t235 - t560 / t232) - t548 - t553
-            - t557);
-    let t562 = t558
+            * (t196 * b1_dot * t172 + t196 * a1_dot * t170 - t198 * a0_dot)
+        - T::lit(0.5) * (t387 * t486 + t204 * t486 - t396 * t486);
+    let t545 = t515 * z_h;
+    let t546 = t545 * t535;
+    let t547 = Nb * t34 * I_beta;
+    let t548 = t547 * t7;
+    let t549 = t548 * t544;
+    let t550 = T::lit(0.25) * (t403 + t540 - t390 - t539);
+    let t551 = t547 * t6;
+    let t552 = y_h * t538 + t551 * t550;
+    let t553 = t552 - t546 - t549;
+    let t554 = t394 * t486;
+    let t555 = t395 * t486;
+    let t556 = t547 * (T::lit(0.25) * (t398 + t555 - t394 - t554)) + z_h * t519
+        - x_h * t538;
+    let t557 = t515 * x_h;
+    let t558 = T::lit(0.041666666666666664) * t258;
+    let t559 = t34 * t8;
+    let t560 = T::lit(0.25) * (t395 - t392);
+    let t561 = t294 * t560;
+    let t562 = t424 * t560;
+    let t563 = t561 - T::lit(0.5) * (t426 * t560);
+    let t564 = t308
+        * (T::lit(0.5) * (t563 / t304 - t562) + T::lit(0.25) * (t428 * t560 / t307));
+    let t565 = t434
+        * (T::lit(0.25) * (t429 * t560 / t307 + t430 * t560 / t307)
+            - T::lit(0.5) * (t299 * t563 / t307) - T::lit(0.75) * (t432 * t560 / t431));
+    let t566 = T::lit(0.5) * t562;
+    let t567 = t565 - t566 - t564;
+    let t568 = t561 + t302 * t567;
+    let t569 = t319
+        * (t565 - T::lit(0.5) * (t562 + t318 * t567 / t317 - t568 / t314) - t564);
+    let t570 = t565
         + t442
-            * (T::lit(1.5) * (t440 * t559 / t439)
+            * (T::lit(1.5) * (t440 * t567 / t439)
                 - T::lit(0.5)
-                    * (t230 * t559 / t235 + t231 * t559 / t235 + t228 * t560 / t235));
-    let t563 = t562 - t550 - t548 - t553 - t557 - t561;
-    let t564 = t545 + t198 * t563;
-    let t565 = t248
-        * (t562 - T::lit(0.5) * (t546 + t247 * t563 / t246 - t564 / t243) - t548 - t553
-            - t557 - t561);
-    let t566 = t562
-        + t449
-            * (T::lit(1.5) * (t447 * t563 / t446)
-                - T::lit(0.5)
-                    * (t241 * t563 / t246 + t242 * t563 / t246 + t239 * t564 / t246));
-    let t567 = t566 - t550 - t548 - t553 - t557 - t561 - t565;
-    let t568 = t545 + t198 * t567;
-    let t569 = t259
-        * (t566 - T::lit(0.5) * (t546 + t258 * t567 / t257 - t568 / t254) - t548 - t553
-            - t557 - t561 - t565);
-    let t570 = t566
-        + t456
-            * (T::lit(1.5) * (t454 * t567 / t453)
-                - T::lit(0.5)
-                    * (t252 * t567 / t257 + t253 * t567 / t257 + t250 * t568 / t257));
-    let t571 = t570 - t550 - t548 - t553 - t557 - t561 - t565 - t569;
-    let t572 = t545 + t198 * t571;
-    let t573 = t270
-        * (t570 - T::lit(0.5) * (t546 + t269 * t571 / t268 - t572 / t265) - t548 - t553
-            - t557 - t561 - t565 - t569);
+                    * (t312 * t567 / t317 + t313 * t567 / t317 + t310 * t568 / t317));
+    let t571 = t570 - t566 - t564 - t569;
+    let t572 = t561 + t302 * t571;
+    let t573 = t330
+        * (t570 - T::lit(0.5) * (t562 + t329 * t571 / t328 - t572 / t325) - t564 - t569);
     let t574 = t570
-        + t463
-            * (T::lit(1.5) * (t461 * t571 / t460)
-                - T::lit(0.5)
-                    * (t263 * t571 / t268 + t264 * t571 / t268 + t261 * t572 / t268));
-    let t575 = t574 - t550 - t548 - t553 - t557 - t561 - t565 - t569 - t573;
-    let t576 = t545 + t198 * t575;
-    let t577 = t574 - T::lit(0.5) * (t546 + t280 * t575 / t279 - t576 / t276) - t548
-        - t553 - t557 - t561 - t565 - t569 - t573;
-    let t578 = t574
-        + t470
-            * (T::lit(1.5) * (t469 * t575 / t468)
-                - T::lit(0.5)
-                    * (t274 * t575 / t279 + t275 * t575 / t279 + t272 * t576 / t279))
-        - t550 - t548 - t553 - t557 - t561;
-    let t579 = t578 - t565 - t569 - t573 - t281 * t577;
-    let t580 = t62 * t579;
-    let t581 = T::lit(0.03125)
-        * (t134 * t55 + t143 * t55 + t77 * t53 * t58 + t125 * t53 + t147 * t55
-            + t129 * t53 - t176 * t55 - t120 * t53 * t58);
-    let t582 = t139 * t55 + t145 * t55 + t127 * t53;
-    let t583 = T::lit(0.08333333333333333) * (t62 * a0 - t168 * a0);
-    let t584 = t581 + t583 + T::lit(0.1875) * t399
-        + T::lit(0.125)
-            * (t474 * t579 + t483 * t579 + t487 * t579 + t488 * t579 - t476 * t579
-                - t481 * t579 - t485 * t579) + T::lit(0.5) * (t159 * t579 - t161 * t579)
-        + T::lit(0.375) * (t160 * t579) + T::lit(0.75) * (t494 * t579 - t163 * t579)
-        - T::lit(0.0625) * (t582 - t392 - t404);
-    let t585 = t584
-        - T::lit(0.25)
-            * (t391 * t53 + t397 * t70 + t66 * t579 + t477 * t579 + t158 * t579
-                + t484 * t579 + t492 * t579 - t390 * t70 - t478 * t579 - t480 * t579
-                - t490 * t579);
-    let t586 = T::lit(0.25) * (t178 + t580 - t136 - t181 * t579);
-    let t587 = t502 * t586 - t500 * t585;
-    let t588 = t525 + t130 - t165;
-    let t589 = T::lit(0.08333333333333333) * t92;
-    let t590 = t97 + t283;
-    let t591 = t115 + t142 - t128;
-    let t592 = t133 + t140 + t146;
-    let t593 = t135 + t144 + t148 - t177;
-    let t594 = T::lit(0.041666666666666664) * t174;
-    let t595 = t589 + T::lit(0.1875) * t592 + t594
-        + T::lit(0.25)
-            * (t396 + t64 * t579 + t153 * t579 + t508 * t579 + t513 * t579 + t517 * t579
-                - t398 - t505 * t579 - t514 * t579 - t516 * t579)
-        + T::lit(0.375) * (t149 * t579);
-    let t596 = t595 + T::lit(0.75) * (t511 * t579 - t105 * t579) - T::lit(0.03125) * t588
-        - T::lit(0.125)
-            * (t590 + t394 + t395 + t504 * t579 + t510 * t579 + t515 * t579 - t288
-                - t506 * t579 - t507 * t579 - t509 * t579 - t512 * t579)
-        - T::lit(0.0625) * t591;
-    let t597 = t596 - T::lit(0.09375) * t593 - T::lit(0.5) * (t151 * t579 + t154 * t579);
-    let t598 = t502 * t585;
-    let t599 = t500 * t586;
-    let t600 = -t598 - t599;
-    let t601 = t285 * t579;
-    let t602 = t166 * t579;
-    let t603 = T::lit(0.125)
-        * (t157 + t286 + t81 * t579 + t170 * t579 + t172 * t579 + t137 * t579
-            + t180 * t579 - t178 * t282 - t67 * t579 - t167 * t579 - t108 * t579
-            - t179 * t579 - t138 * t579);
-    let t604 = T::lit(0.0625) * (t64 + t149 + t153 + t155 - t64 * t90 - t119 * t53 * t55)
-        + T::lit(0.03125) * (t106 + t118 * t70 - t99 * t70 - t118 * t82)
-        + T::lit(0.020833333333333332) * (t152 * b1 + t91 * a1_dot) + t603
-        + T::lit(0.16666666666666666)
-            * (t169 * t579 + t174 * t579 + t94 * t579 - t68 * t579 - t175 * t579)
-        + T::lit(0.25) * (t133 * t579 + t395 * t579 - t394 * t579 - t142 * t579)
-        + T::lit(0.3333333333333333) * (t92 * t579)
-        - T::lit(0.08333333333333333) * (t105 + t151 + t154 + t156 - t124 * t55);
-    let t605 = t604 - T::lit(0.041666666666666664) * (t122 * t53)
-        - T::lit(0.5) * (t283 * t579 + t97 * t579 - t288 * t579);
-    let t606 = t530 * t605;
-    let t607 = t532 * t597;
-    let t608 = T::lit(0.125) * (t402 - t403);
-    let t609 = t608 + T::lit(0.25) * (t602 - t601);
-    let t610 = t535 * t609 + y_h * t600;
-    let t611 = t610 - t606 - t607;
-    let t612 = t287 * t579;
-    let t613 = t178 * t579;
-    let t614 = t85 - t400;
-    let t615 = t86 - t401;
-    let t616 = T::lit(0.08333333333333333) * (t150 - t152);
-    let t617 = t529
-        * (T::lit(0.1875) * t614 + T::lit(0.0625) * t615 + t616
-            + T::lit(0.25) * (t613 - t612)) + z_h * t587 - x_h * t600;
-    let t618 = t400 + t74;
-    let t619 = t401 + t83;
-    let t620 = T::lit(0.16666666666666666) * t150;
-    let t621 = T::lit(0.125) * (t403 + t72 * t53 * t55);
-    let t622 = T::lit(0.25) * (t166 - t80);
-    let t623 = t190 * t622;
-    let t624 = t410 * t622;
-    let t625 = t623 - T::lit(0.5) * (t412 * t622);
-    let t626 = t204
-        * (T::lit(0.5) * (t625 / t200 - t624) + T::lit(0.25) * (t414 * t622 / t203));
-    let t627 = t420
-        * (T::lit(0.25) * (t415 * t622 / t203 + t416 * t622 / t203)
-            - T::lit(0.5) * (t195 * t625 / t203) - T::lit(0.75) * (t418 * t622 / t417));
-    let t628 = T::lit(0.5) * t624;
-    let t629 = t627 - t628 - t626;
-    let t630 = t623 + t198 * t629;
-    let t631 = t215
-        * (t627 - T::lit(0.5) * (t624 + t214 * t629 / t213 - t630 / t210) - t626);
-    let t632 = t627
-        + t428
-            * (T::lit(1.5) * (t426 * t629 / t425)
-                - T::lit(0.5)
-                    * (t208 * t629 / t213 + t209 * t629 / t213 + t206 * t630 / t213));
-    let t633 = t632 - t628 - t626 - t631;
-    let t634 = t623 + t198 * t633;
-    let t635 = t226
-        * (t632 - T::lit(0.5) * (t624 + t225 * t633 / t224 - t634 / t221) - t626 - t631);
-    let t636 = t632
-        + t435
-            * (T::lit(1.5) * (t433 * t633 / t432)
-                - T::lit(0.5)
-                    * (t219 * t633 / t224 + t220 * t633 / t224 + t217 * t634 / t224));
-    let t637 = t636 - t628 - t626 - t631 - t635;
-    let t638 = t623 + t198 * t637;
-    let t639 = t237
-        * (t636 - T::lit(0.5) * (t624 + t236 * t637 / t235 - t638 / t232) - t626 - t631
-            - t635);
-    let t640 = t636
-        + t442
-            * (T::lit(1.5) * (t440 * t637 / t439)
-                - T::lit(0.5)
-                    * (t230 * t637 / t235 + t231 * t637 / t235 + t228 * t638 / t235));
-    let t641 = t640 - t628 - t626 - t631 - t635 - t639;
-    let t642 = t623 + t198 * t641;
-    let t643 = t248
-        * (t640 - T::lit(0.5) * (t624 + t247 * t641 / t246 - t642 / t243) - t626 - t631
-            - t635 - t639);
-    let t644 = t640
         + t449
-            * (T::lit(1.5) * (t447 * t641 / t446)
+            * (T::lit(1.5) * (t447 * t571 / t446)
                 - T::lit(0.5)
-                    * (t241 * t641 / t246 + t242 * t641 / t246 + t239 * t642 / t246));
-    let t645 = t644 - t628 - t626 - t631 - t635 - t639 - t643;
-    let t646 = t623 + t198 * t645;
-    let t647 = t259
-        * (t644 - T::lit(0.5) * (t624 + t258 * t645 / t257 - t646 / t254) - t626 - t631
-            - t635 - t639 - t643);
-    let t648 = t644
+                    * (t323 * t571 / t328 + t324 * t571 / t328 + t321 * t572 / t328));
+    let t575 = t574 - t566 - t564 - t569 - t573;
+    let t576 = t561 + t302 * t575;
+    let t577 = t341
+        * (t574 - T::lit(0.5) * (t562 + t340 * t575 / t339 - t576 / t336) - t564 - t569
+            - t573);
+    let t578 = t574
         + t456
-            * (T::lit(1.5) * (t454 * t645 / t453)
+            * (T::lit(1.5) * (t454 * t575 / t453)
                 - T::lit(0.5)
-                    * (t252 * t645 / t257 + t253 * t645 / t257 + t250 * t646 / t257));
-    let t649 = t648 - t628 - t626 - t631 - t635 - t639 - t643 - t647;
-    let t650 = t623 + t198 * t649;
-    let t651 = t270
-        * (t648 - T::lit(0.5) * (t624 + t269 * t649 / t268 - t650 / t265) - t626 - t631
-            - t635 - t639 - t643 - t647);
-    let t652 = t648
+                    * (t334 * t575 / t339 + t335 * t575 / t339 + t332 * t576 / t339));
+    let t579 = t578 - t566 - t564 - t569 - t573 - t577;
+    let t580 = t561 + t302 * t579;
+    let t581 = t352
+        * (t578 - T::lit(0.5) * (t562 + t351 * t579 / t350 - t580 / t347) - t564 - t569
+            - t573 - t577);
+    let t582 = t578
         + t463
-            * (T::lit(1.5) * (t461 * t649 / t460)
+            * (T::lit(1.5) * (t461 * t579 / t460)
                 - T::lit(0.5)
-                    * (t263 * t649 / t268 + t264 * t649 / t268 + t261 * t650 / t268));
-    let t653 = t652 - t628 - t626 - t631 - t635 - t639 - t643 - t647 - t651;
-    let t654 = t623 + t198 * t653;
-    let t655 = t652 - T::lit(0.5) * (t624 + t280 * t653 / t279 - t654 / t276) - t626
-        - t631 - t635 - t639 - t643 - t647 - t651;
-    let t656 = t652
+                    * (t345 * t579 / t350 + t346 * t579 / t350 + t343 * t580 / t350));
+    let t583 = t582 - t566 - t564 - t569 - t573 - t577 - t581;
+    let t584 = t561 + t302 * t583;
+    let t585 = t363
+        * (t582 - T::lit(0.5) * (t562 + t362 * t583 / t361 - t584 / t358) - t564 - t569
+            - t573 - t577 - t581);
+    let t586 = t582
         + t470
-            * (T::lit(1.5) * (t469 * t653 / t468)
+            * (T::lit(1.5) * (t468 * t583 / t467)
                 - T::lit(0.5)
-                    * (t274 * t653 / t279 + t275 * t653 / t279 + t272 * t654 / t279))
-        - t628 - t626 - t631 - t635 - t639;
-    let t657 = t656 - t643 - t647 - t651 - t281 * t655;
-    let t658 = t62 * t657;
-    let t659 = T::lit(0.09375) * t588
+                    * (t356 * t583 / t361 + t357 * t583 / t361 + t354 * t584 / t361));
+    let t587 = t586 - t566 - t564 - t569 - t573 - t577 - t581 - t585;
+    let t588 = t561 + t302 * t587;
+    let t589 = t374
+        * (t586 - T::lit(0.5) * (t562 + t373 * t587 / t372 - t588 / t369) - t564 - t569
+            - t573 - t577 - t581 - t585);
+    let t590 = t586
+        + t477
+            * (T::lit(1.5) * (t475 * t587 / t474)
+                - T::lit(0.5)
+                    * (t367 * t587 / t372 + t368 * t587 / t372 + t365 * t588 / t372));
+    let t591 = t590 - t566 - t564 - t569 - t573 - t577 - t581 - t585 - t589;
+    let t592 = t561 + t302 * t591;
+    let t593 = t590 - T::lit(0.5) * (t562 + t384 * t591 / t383 - t592 / t380) - t564
+        - t569 - t573 - t577 - t581 - t585 - t589;
+    let t594 = t590
+        + t484
+            * (T::lit(1.5) * (t483 * t591 / t482)
+                - T::lit(0.5)
+                    * (t378 * t591 / t383 + t379 * t591 / t383 + t376 * t592 / t383))
+        - t566 - t564 - t569 - t573 - t577;
+    let t595 = t594 - t581 - t585 - t589 - t385 * t593;
+    let t596 = t167 * t595;
+    let t597 = T::lit(0.03125)
+        * (t241 * t172 + t249 * t172 + t187 * t170 * t171 + t232 * t170 + t253 * t172
+            + t236 * t170 - t281 * t172 - t227 * t170 * t171);
+    let t598 = t245 * t172 + t251 * t172 + t234 * t170;
+    let t599 = T::lit(0.08333333333333333) * (t167 * a0 - t273 * a0);
+    let t600 = t597 + t599 + T::lit(0.1875) * t409
         + T::lit(0.125)
-            * (t590 + t474 * t657 + t483 * t657 + t487 * t657 + t488 * t657 - t288 - t394
-                - t395 - t476 * t657 - t481 * t657 - t485 * t657);
-    let t660 = t659 + T::lit(0.1875) * t591 + T::lit(0.03125) * t593
-        + T::lit(0.5) * (t159 * t657 - t161 * t657) + T::lit(0.375) * (t160 * t657)
-        + T::lit(0.75) * (t494 * t657 - t163 * t657) - t589 - T::lit(0.0625) * t592
-        - t594
+            * (t488 * t595 + t499 * t595 + t503 * t595 + t504 * t595 - t490 * t595
+                - t497 * t595 - t501 * t595) + T::lit(0.5) * (t265 * t595 - t267 * t595)
+        + T::lit(0.375) * (t266 * t595) + T::lit(0.75) * (t510 * t595 - t269 * t595)
+        - T::lit(0.0625) * (t598 - t402 - t418);
+    let t601 = t600
         - T::lit(0.25)
-            * (t398 + t66 * t657 + t477 * t657 + t158 * t657 + t484 * t657 + t492 * t657
-                - t396 - t478 * t657 - t480 * t657 - t490 * t657);
-    let t661 = T::lit(0.25) * (t166 + t658 - t80 - t181 * t657);
-    let t662 = t502 * t661 - t500 * t660;
-    let t663 = T::lit(0.25)
-        * (t390 * t82 + t64 * t657 + t153 * t657 + t508 * t657 + t513 * t657
-            + t517 * t657 - t389 * t55 - t397 * t82 - t505 * t657 - t514 * t657
-            - t516 * t657) + T::lit(0.0625) * (t582 + t399 - t392);
-    let t664 = t663 + t583 + T::lit(0.1875) * t404
-        + T::lit(0.125)
-            * (t506 * t657 + t507 * t657 + t509 * t657 + t512 * t657 - t504 * t657
-                - t510 * t657 - t515 * t657) + T::lit(0.375) * (t149 * t657)
-        + T::lit(0.75) * (t511 * t657 - t105 * t657) - t581
-        - T::lit(0.5) * (t151 * t657 + t154 * t657);
-    let t665 = t502 * t660;
-    let t666 = t500 * t661;
-    let t667 = -t665 - t666;
-    let t668 = t285 * t657;
-    let t669 = t166 * t657;
-    let t670 = T::lit(0.125)
-        * (t112 + t284 + t81 * t657 + t170 * t657 + t172 * t657 + t137 * t657
-            + t180 * t657 - t166 * t282 - t67 * t657 - t167 * t657 - t108 * t657
-            - t179 * t657 - t138 * t657);
-    let t671 = T::lit(0.0625) * (t495 + t118 * t53 * t55 - t91 * t58 - t160 - t162)
-        + T::lit(0.03125) * (t100 * t82 + t119 * t70 - t101 - t119 * t82) + t670
-        + T::lit(0.020833333333333332) * (t91 * b1_dot - t152 * a1)
-        + T::lit(0.16666666666666666)
-            * (t169 * t657 + t174 * t657 + t94 * t657 - t68 * t657 - t175 * t657)
-        + T::lit(0.25) * (t133 * t657 + t395 * t657 - t394 * t657 - t142 * t657)
-        + T::lit(0.3333333333333333) * (t92 * t657);
-    let t672 = t671
-        - T::lit(0.08333333333333333) * (t103 + t159 + t124 * t53 - t161 - t163)
-        - T::lit(0.041666666666666664) * (t122 * t55)
-        - T::lit(0.5) * (t283 * t657 + t97 * t657 - t288 * t657);
-    let t673 = t530 * t672;
-    let t674 = t532 * t664;
-    let t675 = T::lit(0.0625) * t614 + T::lit(0.1875) * t615 + t616
-        + T::lit(0.25) * (t669 - t668);
-    let t676 = t535 * t675 + y_h * t667;
-    let t677 = t676 - t673 - t674;
-    let t678 = t287 * t657;
-    let t679 = t178 * t657;
-    let t680 = t529 * (t608 + T::lit(0.25) * (t679 - t678)) + z_h * t662 - x_h * t667;
-    let t681 = T::lit(1.0) / t302;
-    let t682 = t299 * t301 * t681 * t303;
-    let t683 = sigma_t * sigma_t * (a_t * a_t) * t297 * t301 * t681 * t303;
-    let t684 = T::lit(0.5) * t299;
-    let t685 = t684 - T::lit(0.0625) * t683;
-    let t686 = T::lit(0.25) * t682;
-    let t687 = t311
-        * (T::lit(0.5) * (t685 / t307) + T::lit(0.125) * (t682 * t304 * t306 / t310)
-            - t686);
-    let t688 = t308 * (t311 * t311)
-        * (T::lit(0.03125) * (t683 * t304 / t310) + T::lit(0.125) * (t682 * t306 / t310)
-            - T::lit(0.5) * (t304 * t685 / t310)
-            - T::lit(0.375) * (t682 * t305 * t306 / (t307 * (t309 * t309))));
-    let t689 = t688 - t686 - t687;
-    let t690 = t684 + T::lit(0.25) * (t298 * t689);
-    let t691 = t322
-        * (t688 + T::lit(0.5) * (t690 / t317 - t321 * t689 / t320) - t686 - t687);
-    let t692 = t688
-        + t318 * (t322 * t322)
-            * (T::lit(1.5) * (t314 * t316 * t689 / (t317 * (t319 * t319)))
-                - T::lit(0.125) * (t315 * t689 / t320)
-                - T::lit(0.5) * (t316 * t689 / t320 + t313 * t690 / t320));
-    let t693 = t692 - t686 - t687 - t691;
-    let t694 = t684 + T::lit(0.25) * (t298 * t693);
-    let t695 = t333
-        * (t692 + T::lit(0.5) * (t694 / t328 - t332 * t693 / t331) - t686 - t687 - t691);
-    let t696 = t692
-        + t329 * (t333 * t333)
-            * (T::lit(1.5) * (t325 * t327 * t693 / (t328 * (t330 * t330)))
-                - T::lit(0.125) * (t326 * t693 / t331)
-                - T::lit(0.5) * (t327 * t693 / t331 + t324 * t694 / t331));
-    let t697 = t696 - t686 - t687 - t691 - t695;
-    let t698 = t684 + T::lit(0.25) * (t298 * t697);
-    let t699 = t344
-        * (t696 + T::lit(0.5) * (t698 / t339 - t343 * t697 / t342) - t686 - t687 - t691
-            - t695);
-    let t700 = t696
-        + t340 * (t344 * t344)
-            * (T::lit(1.5) * (t336 * t338 * t697 / (t339 * (t341 * t341)))
-                - T::lit(0.125) * (t337 * t697 / t342)
-                - T::lit(0.5) * (t338 * t697 / t342 + t335 * t698 / t342));
-    let t701 = t700 - t686 - t687 - t691 - t695 - t699;
-    let t702 = t684 + T::lit(0.25) * (t298 * t701);
-    let t703 = t355
-        * (t700 + T::lit(0.5) * (t702 / t350 - t354 * t701 / t353) - t686 - t687 - t691
-            - t695 - t699);
-    let t704 = t700
-        + t351 * (t355 * t355)
-            * (T::lit(1.5) * (t347 * t349 * t701 / (t350 * (t352 * t352)))
-                - T::lit(0.125) * (t348 * t701 / t353)
-                - T::lit(0.5) * (t349 * t701 / t353 + t346 * t702 / t353));
-    let t705 = t704 - t686 - t687 - t691 - t695 - t699 - t703;
-    let t706 = t684 + T::lit(0.25) * (t298 * t705);
-    let t707 = t366
-        * (t704 + T::lit(0.5) * (t706 / t361 - t365 * t705 / t364) - t686 - t687 - t691
-            - t695 - t699 - t703);
-    let t708 = t704
-        + t362 * (t366 * t366)
-            * (T::lit(1.5) * (t358 * t360 * t705 / (t361 * (t363 * t363)))
-                - T::lit(0.125) * (t359 * t705 / t364)
-                - T::lit(0.5) * (t360 * t705 / t364 + t357 * t706 / t364));
-    let t709 = t708 - t686 - t687 - t691 - t695 - t699 - t703 - t707;
-    let t710 = t684 + T::lit(0.25) * (t298 * t709);
-    let t711 = t377
-        * (t708 + T::lit(0.5) * (t710 / t372 - t376 * t709 / t375) - t686 - t687 - t691
-            - t695 - t699 - t703 - t707);
-    let t712 = t708
-        + t373 * (t377 * t377)
-            * (T::lit(1.5) * (t369 * t371 * t709 / (t372 * (t374 * t374)))
-                - T::lit(0.125) * (t370 * t709 / t375)
-                - T::lit(0.5) * (t371 * t709 / t375 + t368 * t710 / t375));
-    let t713 = t712 - t686 - t687 - t691 - t695 - t699 - t703 - t707 - t711;
-    let t714 = t684 + T::lit(0.25) * (t298 * t713);
-    let t715 = t712 + T::lit(0.5) * (t714 / t383 - t386 * t713 / t385) - t686 - t687
-        - t691 - t695 - t699 - t703 - t707 - t711;
-    let t716 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t383) - T::lit(0.5) * (t386 / t385) + T::lit(1.0));
-    let t717 = t712
-        + (T::lit(0.5) * (t382 / t383) - t303 - t312 - t323 - t334 - t345 - t356 - t367
-            - t378) * (t716 * t716)
-            * (T::lit(1.5) * (t380 * t382 * t713 / (t383 * (t384 * t384)))
-                - T::lit(0.125) * (t381 * t713 / t385)
-                - T::lit(0.5) * (t382 * t713 / t385 + t379 * t714 / t385));
-    let t718 = t684
+            * (t401 * t170 + t407 * t181 + t177 * t595 + t492 * t595 + t264 * t595
+                + t500 * t595 + t508 * t595 - t400 * t181 - t494 * t595 - t496 * t595
+                - t506 * t595);
+    let t602 = T::lit(0.25) * (t395 + t596 - t392 - t285 * t595);
+    let t603 = t518 * t602 - t516 * t601;
+    let t604 = t541 + t237 - t271;
+    let t605 = T::lit(0.08333333333333333) * t199;
+    let t606 = t204 + t387;
+    let t607 = t222 + t248 - t235;
+    let t608 = t240 + t246 + t252;
+    let t609 = t242 + t250 + t254 - t282;
+    let t610 = T::lit(0.041666666666666664) * t279;
+    let t611 = t605 + T::lit(0.1875) * t608 + t610
         + T::lit(0.25)
-            * (t298
-                * (t717 - t686 - t687 - t691 - t695 - t699 - t703 - t707 - t711
-                    - t716 * t715));
-    let t719 = R_t * R_t;
-    let t720 = t719 * t719;
-    let t721 = Omega_t * Omega_t;
-    let t722 = rho * t720 * t721;
-    let t723 = t14 * t13 * M_beta;
-    let t724 = t723 * t6 * t8;
-    let t725 = t723 * t7 * t8;
-    let t726 = t535 * t528 + t541 * t519 + t530 * t534 + t19 * t537 - y_h * t503;
-    let t727 = t535 * t605 + t541 * t597 + t530 * t609 + t19 * t611 - y_h * t587;
-    let t728 = t535 * t672 + t541 * t664 + t530 * t675 + t19 * t677 - y_h * t662;
-    let t729 = t722 * x_t * T::PI() * t718
-        - t19 * rho * t720 * t721 * z_t * T::PI() * t718;
-    let t730 = t3 * t13 * M_beta * y_h * t7 * t8;
-    let t731 = t3 * rho;
-    let t732 = t3 * t34 * t41;
-    let t733 = t25 * t12;
-    let t734 = t24 * t34;
-    let t735 = t734 * t33;
-    let t736 = t26 * t726;
-    let t737 = t725 * t522 + t730 * t537 + t733 * t540
-        - t543
-            * (T::lit(0.25) * (t85 + t86 + t150 * t472)
-                + T::lit(0.16666666666666666) * (t150 - t473)
-                - T::lit(0.125) * (t62 + t400 + t401 + t74 + t83) - t542
-                - T::lit(0.08333333333333333) * (t168 * t472)) - t724 * t503
-        - t736 * t22;
-    let t738 = t26 * t727;
-    let t739 = t725 * t600 + t730 * t611 + t733 * t617
-        - t543
-            * (T::lit(0.25) * (t150 * t579 - t287)
-                + T::lit(0.08333333333333333) * (t388 - t168 * t579)
-                + T::lit(0.16666666666666666) * (t136 - t580)) - t724 * t587
-        - t738 * t22;
-    let t740 = t26 * t728;
-    let t741 = t725 * t667 + t730 * t677 + t733 * t680
-        - t543
-            * (T::lit(0.25) * (t150 * t657 - t285)
-                + T::lit(0.08333333333333333) * (t393 - t168 * t657)
-                + T::lit(0.16666666666666666) * (t80 - t658)) - t724 * t662 - t740 * t22;
-    let t742 = t26 * t729;
-    let t743 = -(t731 * t13 * M_beta * y_h * t720 * t721 * z_t * t7 * T::PI() * t8
-        * t718) - t742 * t22;
-    let t744 = t734 * t10 * t33 * t36;
-    let t745 = t744 * t737
+            * (t406 + t176 * t595 + t259 * t595 + t524 * t595 + t529 * t595 + t533 * t595
+                - t408 - t521 * t595 - t530 * t595 - t532 * t595)
+        + T::lit(0.375) * (t255 * t595);
+    let t612 = t611 + T::lit(0.75) * (t527 * t595 - t212 * t595) - T::lit(0.03125) * t604
+        - T::lit(0.125)
+            * (t606 + t404 + t405 + t520 * t595 + t526 * t595 + t531 * t595 - t396
+                - t522 * t595 - t523 * t595 - t525 * t595 - t528 * t595)
+        - T::lit(0.0625) * t607;
+    let t613 = t612 - T::lit(0.09375) * t609 - T::lit(0.5) * (t257 * t595 + t260 * t595);
+    let t614 = t518 * t601;
+    let t615 = t516 * t602;
+    let t616 = -t614 - t615;
+    let t617 = t390 * t595;
+    let t618 = t391 * t595;
+    let t619 = T::lit(0.125)
+        * (t263 + t393 + t190 * t595 + t275 * t595 + t277 * t595 + t243 * t595
+            + t284 * t595 - t395 * t386 - t178 * t595 - t272 * t595 - t215 * t595
+            - t283 * t595 - t244 * t595);
+    let t620 = T::lit(0.0625)
+        * (t176 + t255 + t259 + t261 - t198 * q_2 - t226 * t170 * t172)
+        + T::lit(0.03125) * (t213 + t225 * t181 - t206 * t181 - t225 * t191)
+        + T::lit(0.020833333333333332) * (t258 * b1 + t198 * a1_dot) + t619
+        + T::lit(0.16666666666666666)
+            * (t274 * t595 + t279 * t595 + t201 * t595 - t179 * t595 - t280 * t595)
+        + T::lit(0.25) * (t240 * t595 + t405 * t595 - t404 * t595 - t248 * t595)
+        + T::lit(0.3333333333333333) * (t199 * t595)
+        - T::lit(0.08333333333333333) * (t212 + t257 + t260 + t262 - t231 * t172);
+    let t621 = t620 - T::lit(0.041666666666666664) * (t229 * t170)
+        - T::lit(0.5) * (t387 * t595 + t204 * t595 - t396 * t595);
+    let t622 = t545 * t613;
+    let t623 = t548 * t621;
+    let t624 = T::lit(0.125) * (t414 - t415);
+    let t625 = t624 + T::lit(0.25) * (t618 - t617);
+    let t626 = y_h * t616 + t551 * t625;
+    let t627 = t626 - t622 - t623;
+    let t628 = t394 * t595;
+    let t629 = t395 * t595;
+    let t630 = t410 - t412;
+    let t631 = t411 - t413;
+    let t632 = T::lit(0.08333333333333333) * (t256 - t258);
+    let t633 = t547
+        * (T::lit(0.1875) * t630 + T::lit(0.0625) * t631 + t632
+            + T::lit(0.25) * (t629 - t628)) + z_h * t603 - x_h * t616;
+    let t634 = t412 + t416;
+    let t635 = t413 + t417;
+    let t636 = T::lit(0.16666666666666666) * t256;
+    let t637 = T::lit(0.125) * (t415 + t183 * t170 * t172);
+    let t638 = T::lit(0.25) * (t391 - t388);
+    let t639 = t294 * t638;
+    let t640 = t424 * t638;
+    let t641 = t639 - T::lit(0.5) * (t426 * t638);
+    let t642 = t308
+        * (T::lit(0.5) * (t641 / t304 - t640) + T::lit(0.25) * (t428 * t638 / t307));
+    let t643 = t434
+        * (T::lit(0.25) * (t429 * t638 / t307 + t430 * t638 / t307)
+            - T::lit(0.5) * (t299 * t641 / t307) - T::lit(0.75) * (t432 * t638 / t431));
+    let t644 = T::lit(0.5) * t640;
+    let t645 = t643 - t644 - t642;
+    let t646 = t639 + t302 * t645;
+    let t647 = t319
+        * (t643 - T::lit(0.5) * (t640 + t318 * t645 / t317 - t646 / t314) - t642);
+    let t648 = t643
+        + t442
+            * (T::lit(1.5) * (t440 * t645 / t439)
+                - T::lit(0.5)
+                    * (t312 * t645 / t317 + t313 * t645 / t317 + t310 * t646 / t317));
+    let t649 = t648 - t644 - t642 - t647;
+    let t650 = t639 + t302 * t649;
+    let t651 = t330
+        * (t648 - T::lit(0.5) * (t640 + t329 * t649 / t328 - t650 / t325) - t642 - t647);
+    let t652 = t648
+        + t449
+            * (T::lit(1.5) * (t447 * t649 / t446)
+                - T::lit(0.5)
+                    * (t323 * t649 / t328 + t324 * t649 / t328 + t321 * t650 / t328));
+    let t653 = t652 - t644 - t642 - t647 - t651;
+    let t654 = t639 + t302 * t653;
+    let t655 = t341
+        * (t652 - T::lit(0.5) * (t640 + t340 * t653 / t339 - t654 / t336) - t642 - t647
+            - t651);
+    let t656 = t652
+        + t456
+            * (T::lit(1.5) * (t454 * t653 / t453)
+                - T::lit(0.5)
+                    * (t334 * t653 / t339 + t335 * t653 / t339 + t332 * t654 / t339));
+    let t657 = t656 - t644 - t642 - t647 - t651 - t655;
+    let t658 = t639 + t302 * t657;
+    let t659 = t352
+        * (t656 - T::lit(0.5) * (t640 + t351 * t657 / t350 - t658 / t347) - t642 - t647
+            - t651 - t655);
+    let t660 = t656
+        + t463
+            * (T::lit(1.5) * (t461 * t657 / t460)
+                - T::lit(0.5)
+                    * (t345 * t657 / t350 + t346 * t657 / t350 + t343 * t658 / t350));
+    let t661 = t660 - t644 - t642 - t647 - t651 - t655 - t659;
+    let t662 = t639 + t302 * t661;
+    let t663 = t363
+        * (t660 - T::lit(0.5) * (t640 + t362 * t661 / t361 - t662 / t358) - t642 - t647
+            - t651 - t655 - t659);
+    let t664 = t660
+        + t470
+            * (T::lit(1.5) * (t468 * t661 / t467)
+                - T::lit(0.5)
+                    * (t356 * t661 / t361 + t357 * t661 / t361 + t354 * t662 / t361));
+    let t665 = t664 - t644 - t642 - t647 - t651 - t655 - t659 - t663;
+    let t666 = t639 + t302 * t665;
+    let t667 = t374
+        * (t664 - T::lit(0.5) * (t640 + t373 * t665 / t372 - t666 / t369) - t642 - t647
+            - t651 - t655 - t659 - t663);
+    let t668 = t664
+        + t477
+            * (T::lit(1.5) * (t475 * t665 / t474)
+                - T::lit(0.5)
+                    * (t367 * t665 / t372 + t368 * t665 / t372 + t365 * t666 / t372));
+    let t669 = t668 - t644 - t642 - t647 - t651 - t655 - t659 - t663 - t667;
+    let t670 = t639 + t302 * t669;
+    let t671 = t668 - T::lit(0.5) * (t640 + t384 * t669 / t383 - t670 / t380) - t642
+        - t647 - t651 - t655 - t659 - t663 - t667;
+    let t672 = t668
+        + t484
+            * (T::lit(1.5) * (t483 * t669 / t482)
+                - T::lit(0.5)
+                    * (t378 * t669 / t383 + t379 * t669 / t383 + t376 * t670 / t383))
+        - t644 - t642 - t647 - t651 - t655;
+    let t673 = t672 - t659 - t663 - t667 - t385 * t671;
+    let t674 = t167 * t673;
+    let t675 = T::lit(0.09375) * t604
+        + T::lit(0.125)
+            * (t606 + t488 * t673 + t499 * t673 + t503 * t673 + t504 * t673 - t396 - t404
+                - t405 - t490 * t673 - t497 * t673 - t501 * t673);
+    let t676 = t675 + T::lit(0.1875) * t607 + T::lit(0.03125) * t609
+        + T::lit(0.5) * (t265 * t673 - t267 * t673) + T::lit(0.375) * (t266 * t673)
+        + T::lit(0.75) * (t510 * t673 - t269 * t673) - t605 - T::lit(0.0625) * t608
+        - t610
+        - T::lit(0.25)
+            * (t408 + t177 * t673 + t492 * t673 + t264 * t673 + t500 * t673 + t508 * t673
+                - t406 - t494 * t673 - t496 * t673 - t506 * t673);
+    let t677 = T::lit(0.25) * (t391 + t674 - t388 - t285 * t673);
+    let t678 = t518 * t677 - t516 * t676;
+    let t679 = T::lit(0.25)
+        * (t400 * t191 + t176 * t673 + t259 * t673 + t524 * t673 + t529 * t673
+            + t533 * t673 - t399 * t172 - t407 * t191 - t521 * t673 - t530 * t673
+            - t532 * t673) + T::lit(0.0625) * (t598 + t409 - t402);
+    let t680 = t679 + t599 + T::lit(0.1875) * t418
+        + T::lit(0.125)
+            * (t522 * t673 + t523 * t673 + t525 * t673 + t528 * t673 - t520 * t673
+                - t526 * t673 - t531 * t673) + T::lit(0.375) * (t255 * t673)
+        + T::lit(0.75) * (t527 * t673 - t212 * t673) - t597
+        - T::lit(0.5) * (t257 * t673 + t260 * t673);
+    let t681 = t518 * t676;
+    let t682 = t516 * t677;
+    let t683 = -t681 - t682;
+    let t684 = t390 * t673;
+    let t685 = t391 * t673;
+    let t686 = T::lit(0.125)
+        * (t219 + t389 + t190 * t673 + t275 * t673 + t277 * t673 + t243 * t673
+            + t284 * t673 - t391 * t386 - t178 * t673 - t272 * t673 - t215 * t673
+            - t283 * t673 - t244 * t673);
+    let t687 = T::lit(0.0625) * (t511 + t225 * t170 * t172 - t198 * t171 - t266 - t268)
+        + T::lit(0.03125) * (t207 * t191 + t226 * t181 - t208 - t226 * t191) + t686
+        + T::lit(0.020833333333333332) * (t198 * b1_dot - t258 * a1)
+        + T::lit(0.16666666666666666)
+            * (t274 * t673 + t279 * t673 + t201 * t673 - t179 * t673 - t280 * t673)
+        + T::lit(0.25) * (t240 * t673 + t405 * t673 - t404 * t673 - t248 * t673)
+        + T::lit(0.3333333333333333) * (t199 * t673);
+    let t688 = t687
+        - T::lit(0.08333333333333333) * (t210 + t265 + t231 * t170 - t267 - t269)
+        - T::lit(0.041666666666666664) * (t229 * t172)
+        - T::lit(0.5) * (t387 * t673 + t204 * t673 - t396 * t673);
+    let t689 = t545 * t680;
+    let t690 = t548 * t688;
+    let t691 = T::lit(0.0625) * t630 + T::lit(0.1875) * t631 + t632
+        + T::lit(0.25) * (t685 - t684);
+    let t692 = y_h * t683 + t551 * t691;
+    let t693 = t692 - t689 - t690;
+    let t694 = t394 * t673;
+    let t695 = t395 * t673;
+    let t696 = t547 * (t624 + T::lit(0.25) * (t695 - t694)) + z_h * t678 - x_h * t683;
+    let t697 = T::lit(1.0) / t65;
+    let t698 = t64 * t59 * t61 * t697 * t66;
+    let t699 = T::lit(0.0625) * t698;
+    let t700 = t58 - t699 + T::lit(0.3333333333333333);
+    let t701 = sigma_t * t62 * (a_t * t63) * t59 * t61 * t697 * t66;
+    let t702 = t701 * t67;
+    let t703 = T::lit(0.125) * t698;
+    let t704 = t76
+        * (T::lit(0.25) * (t71 * t700 / t70) + T::lit(0.03125) * (t702 * t68 / t74)
+            - t703);
+    let t705 = t72 * (t76 * t76)
+        * (T::lit(0.015625) * (t702 / t74) + T::lit(0.03125) * (t701 * t68 / t74)
+            - T::lit(0.25) * (t75 * t700 / t74)
+            - T::lit(0.09375) * (t701 * t69 * t68 / (t70 * (t73 * t73))));
+    let t706 = t705 - t703 - t704;
+    let t707 = t57 + t705;
+    let t708 = T::lit(0.5) * (t707 - t704) - t699 + T::lit(0.3333333333333333);
+    let t709 = t89
+        * (t705 + T::lit(0.25) * (t71 * t708 / t82 - t88 * t706 / t86) - t703 - t704);
+    let t710 = t84 * (t89 * t89)
+        * (T::lit(0.75) * (t71 * t81 * t80 * t706 / (t82 * (t85 * t85)))
+            - T::lit(0.125) * (t87 * t706 / t86)
+            - T::lit(0.25) * (t83 * t706 / t86 + t87 * t708 / t86));
+    let t711 = t705 + t710;
+    let t712 = t711 - t703 - t704 - t709;
+    let t713 = t707 + t710;
+    let t714 = T::lit(0.5) * (t713 - t704 - t709) - t699 + T::lit(0.3333333333333333);
+    let t715 = t102
+        * (t711 + T::lit(0.25) * (t71 * t714 / t95 - t101 * t712 / t99) - t703 - t704
+            - t709);
+    let t716 = t97 * (t102 * t102)
+        * (T::lit(0.75) * (t71 * t94 * t93 * t712 / (t95 * (t98 * t98)))
+            - T::lit(0.125) * (t100 * t712 / t99)
+            - T::lit(0.25) * (t96 * t712 / t99 + t100 * t714 / t99));
+    let t717 = t711 + t716;
+    let t718 = t717 - t703 - t704 - t709 - t715;
+    let t719 = t713 + t716;
+    let t720 = T::lit(0.5) * (t719 - t704 - t709 - t715) - t699
+        + T::lit(0.3333333333333333);
+    let t721 = t115
+        * (t717 + T::lit(0.25) * (t71 * t720 / t108 - t114 * t718 / t112) - t703 - t704
+            - t709 - t715);
+    let t722 = t110 * (t115 * t115)
+        * (T::lit(0.75) * (t71 * t107 * t106 * t718 / (t108 * (t111 * t111)))
+            - T::lit(0.125) * (t113 * t718 / t112)
+            - T::lit(0.25) * (t109 * t718 / t112 + t113 * t720 / t112));
+    let t723 = t717 + t722;
+    let t724 = t723 - t703 - t704 - t709 - t715 - t721;
+    let t725 = t719 + t722;
+    let t726 = T::lit(0.5) * (t725 - t704 - t709 - t715 - t721) - t699
+        + T::lit(0.3333333333333333);
+    let t727 = t128
+        * (t723 + T::lit(0.25) * (t71 * t726 / t121 - t127 * t724 / t125) - t703 - t704
+            - t709 - t715 - t721);
+    let t728 = t123 * (t128 * t128)
+        * (T::lit(0.75) * (t71 * t120 * t119 * t724 / (t121 * (t124 * t124)))
+            - T::lit(0.125) * (t126 * t724 / t125)
+            - T::lit(0.25) * (t122 * t724 / t125 + t126 * t726 / t125));
+    let t729 = t723 + t728;
+    let t730 = t729 - t703 - t704 - t709 - t715 - t721 - t727;
+    let t731 = t725 + t728;
+    let t732 = T::lit(0.5) * (t731 - t704 - t709 - t715 - t721 - t727) - t699
+        + T::lit(0.3333333333333333);
+    let t733 = t141
+        * (t729 + T::lit(0.25) * (t71 * t732 / t134 - t140 * t730 / t138) - t703 - t704
+            - t709 - t715 - t721 - t727);
+    let t734 = t136 * (t141 * t141)
+        * (T::lit(0.75) * (t71 * t133 * t132 * t730 / (t134 * (t137 * t137)))
+            - T::lit(0.125) * (t139 * t730 / t138)
+            - T::lit(0.25) * (t135 * t730 / t138 + t139 * t732 / t138));
+    let t735 = t729 + t734;
+    let t736 = t735 - t703 - t704 - t709 - t715 - t721 - t727 - t733;
+    let t737 = t731 + t734;
+    let t738 = T::lit(0.5) * (t737 - t704 - t709 - t715 - t721 - t727 - t733) - t699
+        + T::lit(0.3333333333333333);
+    let t739 = t154
+        * (t735 + T::lit(0.25) * (t71 * t738 / t147 - t153 * t736 / t151) - t703 - t704
+            - t709 - t715 - t721 - t727 - t733);
+    let t740 = t149 * (t154 * t154)
+        * (T::lit(0.75) * (t71 * t146 * t145 * t736 / (t147 * (t150 * t150)))
+            - T::lit(0.125) * (t152 * t736 / t151)
+            - T::lit(0.25) * (t148 * t736 / t151 + t152 * t738 / t151));
+    let t741 = t735 + t740;
+    let t742 = t741 - t703 - t704 - t709 - t715 - t721 - t727 - t733 - t739;
+    let t743 = t737 + t740;
+    let t744 = T::lit(0.5) * (t743 - t704 - t709 - t715 - t721 - t727 - t733 - t739)
+        - t699 + T::lit(0.3333333333333333);
+    let t745 = t741 + T::lit(0.25) * (t71 * t744 / t159 - t164 * t742 / t162) - t703
+        - t704 - t709 - t715 - t721 - t727 - t733 - t739;
+    let t746 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t159) - T::lit(0.25) * (t164 / t162) + T::lit(1.0));
+    let t747 = t743
+        + (T::lit(0.25) * (t160 / t159) - t66 - t77 - t90 - t103 - t116 - t129 - t142
+            - t155) * (t746 * t746)
+            * (T::lit(0.75) * (t71 * t158 * t157 * t742 / (t159 * (t161 * t161)))
+                - T::lit(0.125) * (t163 * t742 / t162)
+                - T::lit(0.25) * (t160 * t742 / t162 + t163 * t744 / t162));
+    let t748 = T::lit(0.5)
+        * (t747 - t704 - t709 - t715 - t721 - t727 - t733 - t739 - t746 * t745) - t699
+        + T::lit(0.3333333333333333);
+    let t749 = R_t * R_t;
+    let t750 = t749 * t749;
+    let t751 = Omega_t * Omega_t;
+    let t752 = rho * t750 * t751 * sigma_t * a_t;
+    let t753 = t14 * t13 * M_beta;
+    let t754 = t753 * t7 * t8;
+    let t755 = t753 * t6 * t8;
+    let t756 = t557 * t535 + t551 * t544 + t548 * t550 + t19 * t553 - y_h * t519;
+    let t757 = t557 * t613 + t551 * t621 + t548 * t625 + t19 * t627 - y_h * t603;
+    let t758 = t557 * t680 + t551 * t688 + t548 * t691 + t19 * t693 - y_h * t678;
+    let t759 = T::lit(0.5)
+        * (t752 * x_t * T::PI() * t748
+            - t19 * rho * t750 * t751 * sigma_t * a_t * z_t * T::PI() * t748);
+    let t760 = t3 * t13 * M_beta * y_h * t6 * t8;
+    let t761 = t3 * rho;
+    let t762 = t761 * t13 * M_beta * y_h * t750 * t751 * sigma_t * a_t * z_t * t6
+        * T::PI() * t8 * t748;
+    let t763 = t3 * t34 * t41;
+    let t764 = t25 * t12;
+    let t765 = t24 * t34;
+    let t766 = t765 * t33;
+    let t767 = t26 * t756;
+    let t768 = t755 * t538 + t760 * t553 + t764 * t556
+        - t559
+            * (T::lit(0.25) * (t410 + t411 + t256 * t486)
+                + T::lit(0.16666666666666666) * (t256 - t487)
+                - T::lit(0.125) * (t167 + t412 + t413 + t416 + t417) - t558
+                - T::lit(0.08333333333333333) * (t273 * t486)) - t754 * t519
+        - t767 * t22;
+    let t769 = t26 * t757;
+    let t770 = t755 * t616 + t760 * t627 + t764 * t633
+        - t559
+            * (T::lit(0.25) * (t256 * t595 - t394)
+                + T::lit(0.08333333333333333) * (t398 - t273 * t595)
+                + T::lit(0.16666666666666666) * (t392 - t596)) - t754 * t603
+        - t769 * t22;
+    let t771 = t26 * t758;
+    let t772 = t755 * t683 + t760 * t693 + t764 * t696
+        - t559
+            * (T::lit(0.25) * (t256 * t673 - t390)
+                + T::lit(0.08333333333333333) * (t403 - t273 * t673)
+                + T::lit(0.16666666666666666) * (t388 - t674)) - t754 * t678
+        - t771 * t22;
+    let t773 = t26 * t759;
+    let t774 = t773 * t22;
+    let t775 = -(T::lit(0.5) * t762) - t774;
+    let t776 = t765 * t10 * t33 * t36;
+    let t777 = t776 * t768
         - t34
-            * (T::lit(0.16666666666666666) * t388 + T::lit(0.3333333333333333) * t136
-                + T::lit(0.25) * (t539 + t136 * t472) - T::lit(0.5) * (t287 + t538))
-        - t735 * t540;
-    let t746 = t744 * t739
+            * (T::lit(0.16666666666666666) * t398 + T::lit(0.3333333333333333) * t392
+                + T::lit(0.25) * (t555 + t392 * t486) - T::lit(0.5) * (t394 + t554))
+        - t766 * t556;
+    let t778 = t776 * t770
         - t34
-            * (T::lit(0.125) * (t86 - t62) + T::lit(0.375) * t85 + t620
-                + T::lit(0.25) * (t613 + t136 * t579) - T::lit(0.1875) * t618
-                - T::lit(0.0625) * t619 - t542 - T::lit(0.5) * t612) - t735 * t617;
-    let t747 = t744 * t741
-        - t34 * (T::lit(0.25) * (t402 + t679 + t136 * t657) - t621 - T::lit(0.5) * t678)
-        - t735 * t680;
-    let t748 = t35 * t13 * epsilon * t15 * t8 * t12;
-    let t749 = t748 * t36 * t47 * t48;
-    let t750 = T::lit(0.5) * (t749 * t745)
+            * (T::lit(0.125) * (t411 - t167) + T::lit(0.375) * t410 + t636
+                + T::lit(0.25) * (t629 + t392 * t595) - T::lit(0.1875) * t634
+                - T::lit(0.0625) * t635 - t558 - T::lit(0.5) * t628) - t766 * t633;
+    let t779 = t776 * t772
+        - t34 * (T::lit(0.25) * (t414 + t695 + t392 * t673) - t637 - T::lit(0.5) * t694)
+        - t766 * t696;
+    let t780 = t35 * t13 * epsilon * t15 * t8 * t12;
+    let t781 = t780 * t36 * t47 * t48;
+    let t782 = T::lit(0.5) * (t781 * t777)
         - t34
-            * (T::lit(0.16666666666666666) * t393 + T::lit(0.3333333333333333) * t80
-                + T::lit(0.25) * (t524 + t80 * t472) - T::lit(0.5) * (t285 + t523))
-        - t732 * t537 - t736 * t44 - t36 * t737 * t47;
-    let t751 = T::lit(0.5) * (t749 * t746)
-        - t34 * (T::lit(0.25) * (t402 + t602 + t80 * t579) - t621 - T::lit(0.5) * t601)
-        - t732 * t611 - t738 * t44 - t36 * t739 * t47;
-    let t752 = T::lit(0.5) * (t749 * t747)
+            * (T::lit(0.16666666666666666) * t403 + T::lit(0.3333333333333333) * t388
+                + T::lit(0.25) * (t540 + t388 * t486) - T::lit(0.5) * (t390 + t539))
+        - t763 * t553 - t767 * t44 - t36 * t768 * t47;
+    let t783 = T::lit(0.5) * (t781 * t778)
+        - t34 * (T::lit(0.25) * (t414 + t618 + t388 * t595) - t637 - T::lit(0.5) * t617)
+        - t763 * t627 - t769 * t44 - t36 * t770 * t47;
+    let t784 = T::lit(0.5) * (t781 * t779)
         - t34
-            * (T::lit(0.125) * (t85 - t62) + T::lit(0.375) * t86 + t620
-                + T::lit(0.25) * (t669 + t80 * t657) - T::lit(0.0625) * t618
-                - T::lit(0.1875) * t619 - t542 - T::lit(0.5) * t668) - t732 * t677
-        - t740 * t44;
-    let t753 = t752 - t36 * t741 * t47;
-    let t754 = t731 * t34 * t720 * t721 * z_t * T::PI() * t41 * t718
-        + T::lit(0.5) * (t49 * t743 * t47 * t48) - t742 * t44 - t36 * t743 * t47;
-    let t755 = T::lit(1.0) / t50;
-    let t756 = t744 * t46 * t755;
-    let t757 = t745 - t756 * t750;
-    let t758 = t746 - t756 * t751;
-    let t759 = t747 - t756 * t753;
-    let t760 = t744 * t743 - t756 * t754;
-    let t761 = t46 * t755;
-    let t762 = t748 * t48;
-    let t763 = t737 - t761 * t750 - T::lit(0.5) * (t762 * t757);
-    let t764 = t739 - t761 * t751 - T::lit(0.5) * (t762 * t758);
-    let t765 = t741 - t761 * t753 - T::lit(0.5) * (t762 * t759);
-    let t766 = t743 - t761 * t754 - T::lit(0.5) * (t762 * t760);
-    let t767 = t21 * t36;
-    let t768 = t42 * t755;
-    let t769 = t726 - t767 * t763 - t768 * t750;
-    let t770 = t727 - t767 * t764 - t768 * t751;
-    let t771 = t728 - t767 * t765 - t768 * t753;
-    let t772 = t729 - t767 * t766 - t768 * t754;
-    let t773 = t10 * t36;
-    let t774 = t40 * t48;
-    let t775 = Ixz * t26;
-    let t776 = t11 * t7 * t36;
-    let t777 = t40 * t7 * t755;
-    let t778 = t9 * t7 * t36;
-    let t779 = t16 * M_beta;
-    let t780 = t16 * t57 * t34 * I_beta;
-    let t781 = t9 * t6 * t36;
+            * (T::lit(0.125) * (t410 - t167) + T::lit(0.375) * t411 + t636
+                + T::lit(0.25) * (t685 + t388 * t673) - T::lit(0.0625) * t634
+                - T::lit(0.1875) * t635 - t558 - T::lit(0.5) * t684) - t763 * t693
+        - t771 * t44;
+    let t785 = t784 - t36 * t772 * t47;
+    let t786 = T::lit(0.5)
+        * (t761 * t34 * t750 * t751 * sigma_t * a_t * z_t * T::PI() * t41 * t748
+            + t49 * t775 * t47 * t48) - t773 * t44 - t36 * t775 * t47;
+    let t787 = T::lit(1.0) / t50;
+    let t788 = t776 * t46 * t787;
+    let t789 = t777 - t788 * t782;
+    let t790 = t778 - t788 * t783;
+    let t791 = t779 - t788 * t785;
+    let t792 = t776 * t775 - t788 * t786;
+    let t793 = t46 * t787;
+    let t794 = t780 * t48;
+    let t795 = t768 - t793 * t782 - T::lit(0.5) * (t794 * t789);
+    let t796 = t770 - t793 * t783 - T::lit(0.5) * (t794 * t790);
+    let t797 = t772 - t793 * t785 - T::lit(0.5) * (t794 * t791);
+    let t798 = -(T::lit(0.5) * (t762 + t794 * t792)) - t774 - t793 * t786;
+    let t799 = t21 * t36;
+    let t800 = t42 * t787;
+    let t801 = t756 - t799 * t795 - t800 * t782;
+    let t802 = t757 - t799 * t796 - t800 * t783;
+    let t803 = t758 - t799 * t797 - t800 * t785;
+    let t804 = t759 - t799 * t798 - t800 * t786;
+    let t805 = t10 * t36;
+    let t806 = t40 * t48;
+    let t807 = Ixz * t26;
+    let t808 = t11 * t6 * t36;
+    let t809 = t40 * t6 * t787;
+    let t810 = t9 * t6 * t36;
+    let t811 = t16 * M_beta;
+    let t812 = t16 * t174 * t34 * I_beta;
+    let t813 = t9 * t7 * t36;
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -10961,47 +11134,47 @@ pub fn jacobian_inputs<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
-            t14 * (t503 - t781 * t763),
-            t14 * (t587 - t781 * t764),
-            t14 * (t662 - t781 * t765),
-            -(t779 * t6 * t36 * t766),
+            t14 * (t519 - t813 * t795),
+            t14 * (t603 - t813 * t796),
+            t14 * (t678 - t813 * t797),
+            -(t811 * t7 * t36 * t798),
         ],
         [
-            t780 * t519,
-            t780 * t597,
-            t780 * t664,
-            t14 * rho * t720 * t721 * T::PI() * t718,
+            t812 * t535,
+            t812 * t613,
+            t812 * t680,
+            T::lit(0.5) * (t14 * rho * t750 * t751 * sigma_t * a_t * T::PI() * t748),
         ],
         [
-            t14 * (t778 * t763 - t520 - t521),
-            t14 * (t778 * t764 - t598 - t599),
-            t14 * (t778 * t765 - t665 - t666),
-            t779 * t7 * t36 * t766,
+            t14 * (t810 * t795 - t536 - t537),
+            t14 * (t810 * t796 - t614 - t615),
+            t14 * (t810 * t797 - t681 - t682),
+            t811 * t6 * t36 * t798,
         ],
         [
             t3
-                * (t536 + t775 * t769 + t776 * t763 - t531 - t533
-                    - T::lit(0.5) * (t777 * t750)),
+                * (t552 + t807 * t801 + t808 * t795 - t546 - t549
+                    - T::lit(0.5) * (t809 * t782)),
             t3
-                * (t610 + t775 * t770 + t776 * t764 - t606 - t607
-                    - T::lit(0.5) * (t777 * t751)),
+                * (t626 + t807 * t802 + t808 * t796 - t622 - t623
+                    - T::lit(0.5) * (t809 * t783)),
             t3
-                * (t676 + t775 * t771 + t776 * t765 - t673 - t674
-                    - T::lit(0.5) * (t777 * t753)),
+                * (t692 + t807 * t803 + t808 * t797 - t689 - t690
+                    - T::lit(0.5) * (t809 * t785)),
             t3
-                * (t775 * t772 + t776 * t766 - t722 * z_t * T::PI() * t718
-                    - T::lit(0.5) * (t777 * t754)),
+                * (t807 * t804 + t808 * t798
+                    - T::lit(0.5) * (t752 * z_t * T::PI() * t748 + t809 * t786)),
         ],
         [
-            t24 * (t540 - t773 * t763 - T::lit(0.5) * (t774 * t757)),
-            t24 * (t617 - t773 * t764 - T::lit(0.5) * (t774 * t758)),
-            t24 * (t680 - t773 * t765 - T::lit(0.5) * (t774 * t759)),
-            t24 * (-(t773 * t766) - T::lit(0.5) * (t774 * t760)),
+            t24 * (t556 - t805 * t795 - T::lit(0.5) * (t806 * t789)),
+            t24 * (t633 - t805 * t796 - T::lit(0.5) * (t806 * t790)),
+            t24 * (t696 - t805 * t797 - T::lit(0.5) * (t806 * t791)),
+            t24 * (-(t805 * t798) - T::lit(0.5) * (t806 * t792)),
         ],
-        [t26 * t769, t26 * t770, t26 * t771, t26 * t772],
-        [t36 * t763, t36 * t764, t36 * t765, t36 * t766],
-        [t48 * t757, t48 * t758, t48 * t759, t48 * t760],
-        [t755 * t750, t755 * t751, t755 * t753, t755 * t754],
+        [t26 * t801, t26 * t802, t26 * t803, t26 * t804],
+        [t36 * t795, t36 * t796, t36 * t797, t36 * t798],
+        [t48 * t789, t48 * t790, t48 * t791, t48 * t792],
+        [t787 * t782, t787 * t783, t787 * t785, t787 * t786],
     ])
 }
 /// State derivative [q̇; u̇] (calls `qdot` and `udot`); `Err` as `udot`.

@@ -46,6 +46,7 @@ pub mod manifest;
 pub mod mechanics;
 pub mod model;
 pub mod nalgebra_views;
+pub mod newton;
 pub mod number;
 pub mod poly;
 pub mod print;

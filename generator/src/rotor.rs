@@ -77,6 +77,7 @@ use std::ops::Mul;
 
 pub mod docs;
 pub mod modes;
+pub mod mounted;
 
 /// Symbol names used by the derivation (and by the rotor models' kernels).
 pub mod names {

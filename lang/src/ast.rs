@@ -207,6 +207,18 @@ pub enum Item {
         /// The closing brace.
         close: Span,
     },
+    /// `implicit x { residual: …, start: …, steps: 8 }`: an algebraic
+    /// unknown solved by Newton steps.
+    Implicit {
+        /// The `implicit` keyword.
+        kw: Ident,
+        /// The unknown's name.
+        name: Ident,
+        /// Its fields.
+        fields: Vec<Field>,
+        /// The closing brace.
+        close: Span,
+    },
     /// `kinematics { dot(q) = …; … }`
     Kinematics(Ident, Vec<KinEq>),
     /// `gravity v;`

@@ -226,7 +226,12 @@ impl Interp {
         for sc in firsts.chain(rest) {
             let name = sc.name.as_str();
             match sc.kind {
-                ScalarKind::Parameter | ScalarKind::Input => {
+                // a rotor's quantity or an implicit unknown: a placeholder
+                // (the coupling, resp. the Newton solution, replaces it)
+                ScalarKind::Parameter
+                | ScalarKind::Input
+                | ScalarKind::Rotor
+                | ScalarKind::Implicit => {
                     let v = self.s.ctx.var(name);
                     set(&mut self.vars, sc.slot, v);
                 }
@@ -510,6 +515,18 @@ pub fn build(
     for st in &m.steps {
         it.step(st)?;
     }
+    // the implicit unknowns: solved before anything names them
+    for im in &m.implicits {
+        let x = it.var(im.slot)?;
+        let residual = it.scalar(&im.residual)?;
+        let start = it.scalar(&im.start)?;
+        let sym = match it.s.ctx.node(x) {
+            kanegen::Node::Sym(s) => *s,
+            _ => return Err(it.internal("an implicit unknown")),
+        };
+        let (solution, _) = kanegen::newton::newton(&mut it.s.ctx, residual, sym, start, im.steps);
+        set(&mut it.vars, im.slot, solution);
+    }
     // phase 3: kinematic equations
     for (i, rate) in &m.kinematics {
         let q = it.coordinate(*i)?;
@@ -528,6 +545,9 @@ pub fn build(
     // phase 6
     let params: Vec<_> = m.params.iter().map(param).collect();
     let inputs: Vec<_> = m.inputs.iter().map(param).collect();
+    if let Some(mt) = &m.mount {
+        return mounted(it, m, mt, source, declaration, &params, &inputs);
+    }
     it.s.into_model(
         mechanics::ModelInfo {
             name: &m.name,
@@ -537,6 +557,86 @@ pub fn build(
         },
         &params,
         &inputs,
+    )
+}
+
+/// A vehicle with a mounted rotor: its system, the rotor's fields
+/// evaluated, coupled by `kanegen::rotor::mounted::couple`.
+fn mounted(
+    mut it: Interp,
+    m: &ir::Model,
+    mt: &ir::Mount,
+    source: &str,
+    declaration: &str,
+    params: &[mechanics::Param],
+    inputs: &[mechanics::Param],
+) -> R<kanegen::model::Model> {
+    let mut v = Vec::with_capacity(mt.scalars.len());
+    for s in &mt.scalars {
+        v.push(it.scalar(s)?);
+    }
+    let gravity = match m.loads.iter().find_map(|l| match l {
+        Load::Gravity(g) => Some(g),
+        _ => None,
+    }) {
+        Some(g) => Some(it.vector(g)?),
+        None => None,
+    };
+    let hub = it.point(mt.hub)?;
+    let shaft = it.frame(mt.shaft)?;
+    let n: Vec<&str> = mt.names.iter().map(String::as_str).collect();
+    if v.len() != 17 || n.len() != 16 {
+        return Err(it.internal("a mounted rotor's field"));
+    }
+    let mount = kanegen::rotor::mounted::Mount {
+        name: &mt.name,
+        hub,
+        shaft,
+        gravity,
+        speed: v[0],
+        radius: v[1],
+        blades: v[2],
+        blade_inertia: v[3],
+        density: v[4],
+        params: [v[5], v[6], v[7], v[8], v[9], v[10], v[11]],
+        controls: [v[12], v[13], v[14], v[15]],
+        teeter: v[16],
+        inflow_steps: mt.inflow_steps,
+        flapping: [n[0], n[1], n[2]],
+        rates: [n[3], n[4], n[5]],
+        quantities: kanegen::rotor::mounted::Quantities {
+            wind: [n[6], n[7]],
+            inflow: n[8],
+            inflow_residual: n[9],
+            loads: [n[10], n[11], n[12], n[13], n[14], n[15]],
+        },
+    };
+    let outputs: Vec<(String, Option<String>)> = m
+        .closing
+        .iter()
+        .filter_map(|c| match c {
+            Closing::Output(name, _) => Some((
+                name.clone(),
+                m.output_units
+                    .iter()
+                    .find(|(n, _)| n == name)
+                    .map(|(_, u)| u.clone()),
+            )),
+            _ => None,
+        })
+        .collect();
+    kanegen::rotor::mounted::couple(
+        it.s,
+        &mount,
+        mechanics::ModelInfo {
+            name: &m.name,
+            title: &m.title,
+            source,
+            declaration,
+        },
+        params,
+        inputs,
+        &outputs,
     )
 }
 

@@ -125,6 +125,12 @@ pub enum ScalarKind {
     /// A first-order state (a coordinate of the engine after all the
     /// others, its rate declared with `dot(x) = …`).
     State,
+    /// A quantity a mounted rotor declares (its flapping, inflow, advance
+    /// ratios, loads): a placeholder the rotor's coupling replaces.
+    Rotor,
+    /// An `implicit` unknown: the raw unknown inside its residual, its
+    /// Newton solution everywhere else.
+    Implicit,
 }
 
 /// A scalar declared in phase 1.
@@ -322,6 +328,103 @@ pub struct Model {
     /// A rotor declared alone (then the model is the rotor's: no frames,
     /// bodies or coordinates).
     pub rotor: Option<Rotor>,
+    /// A rotor mounted on the vehicle (a `rotor` with a `hub`).
+    pub mount: Option<Mount>,
+    /// The `implicit` unknowns, in declaration order.
+    pub implicits: Vec<Implicit>,
+}
+
+/// A rotor with a `hub`: mounted on the vehicle (`kanegen::rotor::mounted`).
+pub struct Mount {
+    /// The rotor's name.
+    pub name: String,
+    /// The hub point's index.
+    pub hub: usize,
+    /// The shaft frame's index.
+    pub shaft: usize,
+    /// In [`MOUNT_SCALARS`] order.
+    pub scalars: Vec<S>,
+    /// Newton steps of the momentum inflow.
+    pub inflow_steps: usize,
+    /// In [`MOUNT_NAMES`] order (each expanded: 3 flapping, 3 rates, 2
+    /// wind, inflow, its residual, 6 loads).
+    pub names: Vec<String>,
+}
+
+/// A mounted rotor's scalar fields, in [`Mount::scalars`] order (`cyclic`
+/// gives two).
+pub const MOUNT_SCALARS: [&str; 16] = [
+    "speed",
+    "radius",
+    "blades",
+    "blade_inertia",
+    "density",
+    "lock",
+    "hinge_offset",
+    "flap_spring",
+    "pitch_flap",
+    "first_moment",
+    "blade_mass",
+    "drag",
+    "collective",
+    "twist",
+    "cyclic",
+    "teeter",
+];
+
+/// The names a mounted rotor declares: field and count.
+pub const MOUNT_NAMES: [(&str, usize); 6] = [
+    ("flapping", 3),
+    ("rates", 3),
+    ("wind", 2),
+    ("inflow", 1),
+    ("inflow_residual", 1),
+    ("loads", 6),
+];
+
+/// An `implicit` unknown.
+pub struct Implicit {
+    /// Its scalar slot.
+    pub slot: usize,
+    /// The residual, zero at the solution.
+    pub residual: S,
+    /// The Newton start (free of the unknown).
+    pub start: S,
+    /// The number of Newton steps.
+    pub steps: usize,
+}
+
+impl S {
+    /// Whether the expression names the scalar `slot`.
+    pub fn uses(&self, slot: usize) -> bool {
+        match self {
+            S::Var(s) => *s == slot,
+            S::Int(_) | S::Float(_) | S::Pi | S::Time => false,
+            S::Neg(a) | S::Powi(a, _) | S::Call(_, a) => a.uses(slot),
+            S::Add(a, b)
+            | S::Sub(a, b)
+            | S::Mul(a, b)
+            | S::Div(a, b)
+            | S::Pow(a, b)
+            | S::Atan2(a, b) => a.uses(slot) || b.uses(slot),
+            S::Dot(a, b) => a.uses(slot) || b.uses(slot),
+        }
+    }
+}
+
+impl V {
+    /// Whether the expression names the scalar `slot`.
+    pub fn uses(&self, slot: usize) -> bool {
+        match self {
+            V::Components(_, c) => c.iter().any(|s| s.uses(slot)),
+            V::Unit(..) | V::Velocity(_) | V::AngularVelocity(_) | V::Position(_) | V::Zero => {
+                false
+            }
+            V::Cross(a, b) | V::Add(a, b) | V::Sub(a, b) => a.uses(slot) || b.uses(slot),
+            V::Neg(a) => a.uses(slot),
+            V::Scale(k, a) => k.uses(slot) || a.uses(slot),
+        }
+    }
 }
 
 /// A `rotor`: the declaration's names for each of the rotor derivation's

@@ -192,7 +192,7 @@ fn item(input: ParseStream) -> Result<Item> {
             semi(input)?;
             Item::Point { kw, name: n, def }
         }
-        "body" | "particle" | "rotor" => mass_item(input, kw)?,
+        "body" | "particle" | "rotor" | "implicit" => mass_item(input, kw)?,
         "kinematics" => kinematics(input, kw)?,
         "gravity" => {
             let e = expr(input)?;
@@ -381,6 +381,7 @@ fn mass_item(input: ParseStream, kw: Ident) -> Result<Item> {
         match k.as_str() {
             "body" => "the body's name",
             "rotor" => "the rotor's name",
+            "implicit" => "the unknown's name",
             _ => "the particle's name",
         },
     )?;
@@ -388,6 +389,7 @@ fn mass_item(input: ParseStream, kw: Ident) -> Result<Item> {
         return Err(input.error(match k.as_str() {
             "body" => "expected `{ mass: …, centre: …, frame: …, inertia: … }`",
             "rotor" => "expected `{ lock: …, hinge_offset: …, …, flapping: [a0, a1, b1], rates: [a0_d, a1_d, b1_d] }`",
+            "implicit" => "expected `{ residual: …, start: …, steps: 8 }`",
             _ => "expected `{ mass: …, at: … }`",
         }));
     }
@@ -410,6 +412,13 @@ fn mass_item(input: ParseStream, kw: Ident) -> Result<Item> {
     let close = brace.span.close();
     Ok(if k == "body" {
         Item::Body {
+            kw,
+            name: n,
+            fields,
+            close,
+        }
+    } else if k == "implicit" {
+        Item::Implicit {
             kw,
             name: n,
             fields,

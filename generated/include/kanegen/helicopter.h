@@ -10,7 +10,7 @@
 extern "C" {
 #endif
 
-/* q: Position (N: north, east, down), 3-2-1 Euler angles, tip-path-plane flapping (hub-body) (indices) */
+/* q: Coordinates, then the rotor `main`'s tip-path-plane flapping (hub-body) (indices) */
 #define KANEGEN_HELICOPTER_Q_LEN 9
 #define KANEGEN_HELICOPTER_Q_X 0 /* x [m] */
 #define KANEGEN_HELICOPTER_Q_Y 1 /* y [m] */
@@ -22,7 +22,7 @@ extern "C" {
 #define KANEGEN_HELICOPTER_Q_A1 7 /* a1 [rad] */
 #define KANEGEN_HELICOPTER_Q_B1 8 /* b1 [rad] */
 
-/* u: Body-axis velocity and rates, flapping rates (indices) */
+/* u: Speeds, then the flapping rates (indices) */
 #define KANEGEN_HELICOPTER_U_LEN 9
 #define KANEGEN_HELICOPTER_U_U 0 /* u [m/s] */
 #define KANEGEN_HELICOPTER_U_V 1 /* v [m/s] */
@@ -34,7 +34,7 @@ extern "C" {
 #define KANEGEN_HELICOPTER_U_A1_DOT 7 /* a1_dot [rad/s] */
 #define KANEGEN_HELICOPTER_U_B1_DOT 8 /* b1_dot [rad/s] */
 
-/* params: Helicopter parameters (kanegen_rotor_data) (indices) */
+/* params: Parameters (indices) */
 #define KANEGEN_HELICOPTER_PARAMS_LEN 42
 #define KANEGEN_HELICOPTER_PARAMS_M 0 /* m [kg] */
 #define KANEGEN_HELICOPTER_PARAMS_IXX 1 /* Ixx [kg m^2] */
@@ -79,7 +79,7 @@ extern "C" {
 #define KANEGEN_HELICOPTER_PARAMS_X_VF 40 /* x_vf [m] */
 #define KANEGEN_HELICOPTER_PARAMS_Z_VF 41 /* z_vf [m] */
 
-/* inputs: Controls (indices) */
+/* inputs: Inputs (indices) */
 #define KANEGEN_HELICOPTER_INPUTS_LEN 4
 #define KANEGEN_HELICOPTER_INPUTS_THETA0 0 /* theta0 [rad] */
 #define KANEGEN_HELICOPTER_INPUTS_A1S 1 /* A1s [rad] */
@@ -108,7 +108,7 @@ extern "C" {
 #define KANEGEN_HELICOPTER_OUTPUTS_ROTOR_M 17 /* rotor_M [N m] */
 #define KANEGEN_HELICOPTER_OUTPUTS_ROTOR_N 18 /* rotor_N [N m] */
 
-/* M of M u̇ = f (row-major, constant, not symmetric: the airframe's Kane mass matrix and the rotor's inertial couplings).
+/* M of M u̇ = f (row-major, constant, not symmetric: the vehicle's Kane mass matrix and the rotor's inertial couplings).
  * out: 81 values, 9×9 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
 int32_t kanegen_helicopter_mass_matrix_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[81]);
 int32_t kanegen_helicopter_mass_matrix_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[81]);
@@ -118,7 +118,7 @@ int32_t kanegen_helicopter_mass_matrix_f32(const float q[9], const float u[9], c
 int32_t kanegen_helicopter_forcing_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[9]);
 int32_t kanegen_helicopter_forcing_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[9]);
 
-/* Kinematics: position rates in N, 3-2-1 Euler-angle rates, flapping rates.
+/* Kinematics: the vehicle's coordinate rates, then the flapping rates.
  * out: 9 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
 int32_t kanegen_helicopter_qdot_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[9]);
 int32_t kanegen_helicopter_qdot_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[9]);
@@ -128,7 +128,7 @@ int32_t kanegen_helicopter_qdot_f32(const float q[9], const float u[9], const fl
 int32_t kanegen_helicopter_udot_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[9]);
 int32_t kanegen_helicopter_udot_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[9]);
 
-/* Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
+/* The declared outputs at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
  * out: 19 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_helicopter_outputs_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[19]);
 int32_t kanegen_helicopter_outputs_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[19]);

@@ -8,7 +8,7 @@
 #![allow(non_snake_case, clippy::too_many_arguments)]
 /// Batched [`crate::helicopter::mass_matrix`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
-/// M of M u̇ = f (row-major, constant, not symmetric: the airframe's Kane mass matrix and the rotor's inertial couplings).
+/// M of M u̇ = f (row-major, constant, not symmetric: the vehicle's Kane mass matrix and the rotor's inertial couplings).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
     _q: &[T; 9],
@@ -20,15 +20,15 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
     _, _, _, i_s, x_h, y_h, z_h, teeter, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _,
     _] = *params;
     let t0 = -Ixz;
-    let t1 = T::lit(1.0) / Omega;
-    let t2 = t1 * t1;
-    let t3 = i_s.sin();
-    let t4 = i_s.cos();
+    let t1 = i_s.cos();
+    let t2 = i_s.sin();
+    let t3 = T::lit(1.0) / Omega;
+    let t4 = t3 * t3;
     let t5 = -teeter + T::lit(1.0);
     let t6 = Nb * M_beta;
     let t7 = t6 * y_h;
     let t8 = T::lit(1.0) / I_beta;
-    let t9 = R * t2 * t8 * epsilon * M_beta;
+    let t9 = R * t4 * t8 * epsilon * M_beta;
     let t10 = Nb * R * epsilon * M_beta;
     let t11 = t8 * M_beta;
     let t12 = t11 * y_h;
@@ -41,7 +41,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t6 * t3,
+            t6 * t2,
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -63,7 +63,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t6 * t4),
+            -(t6 * t1),
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -74,9 +74,9 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             Ixx,
             T::lit(0.0),
             t0,
-            -(t7 * t4),
+            -(t7 * t1),
             T::lit(0.0),
-            T::lit(0.5) * (t10 * t4),
+            T::lit(0.5) * (t10 * t1),
         ],
         [
             T::lit(0.0),
@@ -85,7 +85,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             Iyy,
             T::lit(0.0),
-            t6 * z_h * t3 + t6 * x_h * t4,
+            t6 * z_h * t2 + t6 * x_h * t1,
             T::lit(0.5) * t10,
             T::lit(0.0),
         ],
@@ -96,17 +96,17 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             t0,
             T::lit(0.0),
             Izz,
-            -(t7 * t3),
+            -(t7 * t2),
             T::lit(0.0),
-            T::lit(0.5) * (t10 * t3),
+            T::lit(0.5) * (t10 * t2),
         ],
         [
-            t11 * t3 * t5,
+            t11 * t2 * t5,
             T::lit(0.0),
-            -(t11 * t4 * t5),
-            -(t12 * t4 * t5),
-            -(t11 * t5 * (-(x_h * t4) - z_h * t3)),
-            -(t12 * t3 * t5),
+            -(t11 * t1 * t5),
+            -(t12 * t1 * t5),
+            -(t11 * t5 * (-(x_h * t1) - z_h * t2)),
+            -(t12 * t2 * t5),
             T::lit(1.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -116,7 +116,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t13 * (t2 + t9),
+            t13 * (t4 + t9),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -126,9 +126,9 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t13 * (t2 * t4 + t9 * t4),
+            t13 * (t4 * t1 + t9 * t1),
             T::lit(0.0),
-            t13 * (t2 * t3 + t9 * t3),
+            t13 * (t4 * t2 + t9 * t2),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -155,981 +155,1002 @@ pub fn forcing<T: crate::batch::Lanes<L>, const L: usize>(
     let t0 = theta.cos();
     let t1 = theta.sin();
     let t2 = phi.cos();
-    let t3 = m * g;
-    let t4 = t3 * t0;
-    let t5 = w * q_2;
-    let t6 = v * r;
-    let t7 = v * p;
-    let t8 = u_2 * q_2;
-    let t9 = p * Ixx - r * Ixz;
-    let t10 = r * Izz - p * Ixz;
-    let t11 = i_s.sin();
-    let t12 = i_s.cos();
-    let t13 = q_2 * z_h;
-    let t14 = r * y_h;
-    let t15 = r * x_h;
-    let t16 = p * z_h;
-    let t17 = t15 - t16;
-    let t18 = p * y_h;
-    let t19 = q_2 * x_h;
-    let t20 = u_2 + t13 - t14;
-    let t21 = v + t15 - t16;
-    let t22 = w + t18 - t19;
-    let t23 = t12 * t20 + t11 * t22;
-    let t24 = t12 * t22 - t11 * t20;
-    let t25 = T::lit(1.0) / R;
-    let t26 = T::lit(1.0) / Omega;
-    let t27 = p * t12 + r * t11;
-    let t28 = R * R;
-    let t29 = t28 * t28;
-    let t30 = T::lit(1.0) / I_beta;
-    let t31 = rho * t29;
-    let t32 = t31 * a * chord * t30;
-    let t33 = R * t28;
-    let t34 = rho * t33;
-    let t35 = t34 * t26;
-    let t36 = t35 * a * chord * t30;
-    let t37 = t36 * epsilon;
-    let t38 = t37 * t23;
-    let t39 = t38 * theta0;
-    let t40 = q_2 * R * t26 * t30 * epsilon * M_beta;
-    let t41 = R * t26 * t30 * epsilon * M_beta;
-    let t42 = t41 * t27;
-    let t43 = q_2 * rho;
-    let t44 = t43 * t29;
-    let t45 = t44 * t26 * a * chord * t30;
-    let t46 = t31 * t26 * a * chord * t30;
-    let t47 = t46 * t27;
-    let t48 = t32 * B1s;
-    let t49 = t32 * A1s;
-    let t50 = t32 * theta_t;
-    let t51 = t32 * theta0;
-    let t52 = t25 * t25;
-    let t53 = t26 * t26;
-    let t54 = t21 * t21;
-    let t55 = t52 * t53;
-    let t56 = rho * t28 * t53;
-    let t57 = t56 * a * chord * t30;
-    let t58 = t57 * t54;
-    let t59 = t57 * theta_t;
-    let t60 = t59 * t54;
-    let t61 = t58 * theta0;
-    let t62 = t34 * t53 * a * chord * t30;
-    let t63 = t62 * t23 * t27;
-    let t64 = t36 * t23;
-    let t65 = t64 * B1s;
-    let t66 = t36 * theta_t;
-    let t67 = t66 * t23;
-    let t68 = t64 * theta0;
-    let t69 = t23 * t23;
-    let t70 = t57 * t69;
-    let t71 = t59 * t69;
-    let t72 = t70 * theta0;
-    let t73 = t45 * epsilon;
-    let t74 = t46 * epsilon;
-    let t75 = t74 * t27;
-    let t76 = t32 * epsilon;
-    let t77 = t76 * B1s;
-    let t78 = t76 * A1s;
-    let t79 = t76 * theta_t;
-    let t80 = t57 * epsilon;
-    let t81 = t80 * t54;
-    let t82 = t81 * B1s;
-    let t83 = t81 * A1s;
-    let t84 = t80 * theta_t;
-    let t85 = t81 * theta0;
-    let t86 = t62 * epsilon;
-    let t87 = t37 * theta_t;
-    let t88 = t87 * t23;
-    let t89 = t80 * t69;
-    let t90 = t89 * B1s;
-    let t91 = t89 * A1s;
-    let t92 = t89 * theta0;
-    let t93 = epsilon * epsilon;
-    let t94 = t57 * t93;
-    let t95 = t94 * t54;
-    let t96 = t95 * B1s;
-    let t97 = t95 * A1s;
-    let t98 = t94 * t69;
-    let t99 = t98 * B1s;
-    let t100 = t98 * A1s;
-    let t101 = epsilon * t93;
-    let t102 = t57 * t101 * theta_t;
-    let t103 = t62 * t101;
-    let t104 = t103 * t23 * t27;
-    let t105 = t36 * t101;
-    let t106 = t105 * t23;
-    let t107 = t106 * theta0;
-    let t108 = t93 * t93;
-    let t109 = t45 * t108;
-    let t110 = t46 * t108;
-    let t111 = t110 * t27;
-    let t112 = t32 * t108;
-    let t113 = t112 * B1s;
-    let t114 = t112 * A1s;
-    let t115 = t36 * t108 * theta_t;
-    let t116 = t115 * t23;
-    let t117 = epsilon * t108;
-    let t118 = t53 * t30;
-    let t119 = t118 * K_beta;
-    let t120 = t119 * b1;
-    let t121 = t119 * a1;
-    let t122 = R * t30 * epsilon * M_beta;
-    let t123 = t122 * b1;
-    let t124 = t122 * a1;
-    let t125 = t46 * a0_dot;
-    let t126 = t32 * K1;
-    let t127 = t126 * a0;
-    let t128 = t126 * b1;
-    let t129 = t126 * a1;
-    let t130 = t57 * K1;
-    let t131 = t130 * a0;
-    let t132 = t131 * t69;
-    let t133 = t130 * b1;
-    let t134 = t130 * a1;
-    let t135 = t74 * a0_dot;
-    let t136 = t76 * K1;
-    let t137 = t136 * a0;
-    let t138 = t136 * b1;
-    let t139 = t136 * a1;
-    let t140 = t80 * K1;
-    let t141 = t140 * a0;
-    let t142 = t141 * t69;
-    let t143 = t140 * b1;
-    let t144 = t143 * t69;
-    let t145 = t140 * a1;
-    let t146 = t145 * t69;
-    let t147 = t46 * t93;
-    let t148 = t94 * K1;
-    let t149 = t148 * a0;
-    let t150 = t148 * b1;
-    let t151 = t150 * t69;
-    let t152 = t148 * a1;
-    let t153 = t152 * t69;
-    let t154 = t110 * a0_dot;
-    let t155 = t112 * K1;
-    let t156 = t155 * b1;
-    let t157 = t155 * a1;
-    let t158 = t57 * b1;
-    let t159 = t158 * t54;
-    let t160 = t57 * a1;
-    let t161 = t160 * t54;
-    let t162 = t62 * a0_dot;
-    let t163 = t162 * t23;
-    let t164 = t36 * a0;
-    let t165 = t164 * t23;
-    let t166 = t158 * t69;
-    let t167 = t160 * t69;
-    let t168 = t131 * t54;
-    let t169 = t36 * K1;
-    let t170 = t169 * a0;
-    let t171 = t170 * t23;
-    let t172 = t169 * b1 * t23;
-    let t173 = t80 * b1;
-    let t174 = t173 * t54;
-    let t175 = t80 * a1;
-    let t176 = t175 * t54;
-    let t177 = t86 * a0_dot;
-    let t178 = t177 * t23;
-    let t179 = t37 * a0;
-    let t180 = t179 * t23;
-    let t181 = t37 * a1;
-    let t182 = t181 * t23;
-    let t183 = t173 * t69;
-    let t184 = t175 * t69;
-    let t185 = t141 * t54;
-    let t186 = t143 * t54;
-    let t187 = t145 * t54;
-    let t188 = t37 * K1;
-    let t189 = t188 * a0;
-    let t190 = t189 * t23;
-    let t191 = t94 * b1;
-    let t192 = t191 * t54;
-    let t193 = t94 * a1;
-    let t194 = t193 * t54;
-    let t195 = t62 * t93;
-    let t196 = t195 * a0_dot;
-    let t197 = t196 * t23;
-    let t198 = t191 * t69;
-    let t199 = t193 * t69;
-    let t200 = t150 * t54;
-    let t201 = t152 * t54;
-    let t202 = t103 * a0_dot;
-    let t203 = t202 * t23;
-    let t204 = t105 * a0;
-    let t205 = t204 * t23;
-    let t206 = t105 * a1 * t23;
-    let t207 = t105 * K1;
-    let t208 = t207 * a0;
-    let t209 = t208 * t23;
-    let t210 = t62 * b1_dot;
-    let t211 = t210 * t23;
-    let t212 = t86 * b1_dot;
-    let t213 = t212 * t23;
-    let t214 = t195 * b1_dot;
-    let t215 = t214 * t23;
-    let t216 = t103 * b1_dot * t23;
-    let t217 = t36 * t93;
-    let t218 = t217 * a1;
-    let t219 = t218 * t23;
-    let t220 = t37 * t21;
-    let t221 = t43 * t33 * t53 * a * chord * t30;
-    let t222 = t221 * t21;
-    let t223 = t36 * t21;
-    let t224 = t223 * A1s;
-    let t225 = t221 * t101;
-    let t226 = t225 * t21;
-    let t227 = t105 * t21;
-    let t228 = t169 * a1;
-    let t229 = t228 * t21;
-    let t230 = t37 * b1;
-    let t231 = t230 * t21;
-    let t232 = t188 * a1;
-    let t233 = t105 * b1 * t21;
-    let t234 = t217 * b1;
-    let t235 = t234 * t21;
-    let t236 = t62 * a1_dot;
-    let t237 = t236 * t21;
-    let t238 = t86 * a1_dot;
-    let t239 = t238 * t21;
-    let t240 = t195 * a1_dot;
-    let t241 = t240 * t21;
-    let t242 = t103 * a1_dot * t21;
-    let t243 = t32 * b1;
-    let t244 = t76 * b1;
-    let t245 = t32 * t93;
-    let t246 = t245 * b1;
-    let t247 = t112 * b1;
-    let t248 = t46 * a1_dot;
-    let t249 = t74 * a1_dot;
-    let t250 = t147 * a1_dot;
-    let t251 = t110 * a1_dot;
-    let t252 = t80 * t21 * t23;
-    let t253 = t66 * t21;
-    let t254 = t223 * theta0;
-    let t255 = t57 * t21 * t23;
-    let t256 = t87 * t21;
-    let t257 = t220 * theta0;
-    let t258 = t94 * t21 * t23;
-    let t259 = t258 * B1s;
-    let t260 = t227 * theta0;
-    let t261 = t115 * t21;
-    let t262 = t160 * t21 * t23;
-    let t263 = t175 * t21 * t23;
-    let t264 = t193 * t21 * t23;
-    let t265 = t143 * t21 * t23;
-    let t266 = t162 * t21;
-    let t267 = t170 * t21;
-    let t268 = t177 * t21;
-    let t269 = t189 * t21;
-    let t270 = t196 * t21;
-    let t271 = t150 * t21 * t23;
-    let t272 = t202 * t21;
-    let t273 = t208 * t21;
-    let t274 = t46 * b1_dot;
-    let t275 = t74 * b1_dot;
-    let t276 = t147 * b1_dot;
-    let t277 = t110 * b1_dot;
-    let t278 = t32 * a1;
-    let t279 = t76 * a1;
-    let t280 = t245 * a1;
-    let t281 = t112 * a1;
-    let t282 = t252 * A1s;
-    let t283 = t258 * A1s;
-    let t284 = t158 * t21 * t23;
-    let t285 = t173 * t21 * t23;
-    let t286 = t191 * t21 * t23;
-    let t287 = t145 * t21 * t23;
-    let t288 = t164 * t21;
-    let t289 = t179 * t21;
-    let t290 = t152 * t21 * t23;
-    let t291 = t204 * t21;
-    let t292 = t94 * theta_t;
-    let t293 = t195 * t23 * t27;
-    let t294 = t217 * t23;
-    let t295 = t294 * B1s;
-    let t296 = t32 * t101;
-    let t297 = t296 * theta0;
-    let t298 = t112 * theta_t;
-    let t299 = t217 * K1;
-    let t300 = t299 * b1 * t23;
-    let t301 = t46 * t101;
-    let t302 = t301 * a0_dot;
-    let t303 = t296 * K1 * a0;
-    let t304 = t221 * t93;
-    let t305 = t304 * t21;
-    let t306 = t217 * t21;
-    let t307 = t306 * A1s;
-    let t308 = t299 * a1 * t21;
-    let t309 = t46 * theta_t;
-    let t310 = t221 * t23;
-    let t311 = t35 * chord * t30;
-    let t312 = t311 * delta;
-    let t313 = t304 * t23;
-    let t314 = t311 * t93 * delta;
-    let t315 = t110 * theta_t;
-    let t316 = t74 * theta_t;
-    let t317 = t221 * b1;
-    let t318 = t62 * K1;
-    let t319 = t318 * b1;
-    let t320 = t230 * t23;
-    let t321 = t304 * b1;
-    let t322 = t234 * t23;
-    let t323 = t195 * K1;
-    let t324 = t323 * b1;
-    let t325 = t319 * b1_dot;
-    let t326 = t86 * K1;
-    let t327 = t326 * b1;
-    let t328 = t327 * b1_dot;
-    let t329 = t324 * b1_dot;
-    let t330 = b1 * b1;
-    let t331 = t37 * t330;
-    let t332 = t217 * t330;
-    let t333 = t236 * t23;
-    let t334 = t238 * t23;
-    let t335 = t240 * t23;
-    let t336 = t62 * b1;
-    let t337 = t336 * a1_dot;
-    let t338 = t86 * b1;
-    let t339 = t338 * a1_dot;
-    let t340 = t195 * b1;
-    let t341 = t340 * a1_dot;
-    let t342 = t59 * a1;
-    let t343 = t62 * a1;
-    let t344 = t36 * a1;
-    let t345 = t344 * t23;
-    let t346 = t221 * K1;
-    let t347 = t346 * a1;
-    let t348 = t292 * a1;
-    let t349 = t195 * a1;
-    let t350 = t304 * K1;
-    let t351 = t350 * a1;
-    let t352 = t343 * b1_dot;
-    let t353 = t86 * a1;
-    let t354 = t353 * b1_dot;
-    let t355 = t349 * b1_dot;
-    let t356 = t228 * b1;
-    let t357 = t232 * b1;
-    let t358 = t318 * a1;
-    let t359 = t358 * a1_dot;
-    let t360 = t326 * a1;
-    let t361 = t360 * a1_dot;
-    let t362 = t323 * a1;
-    let t363 = t362 * a1_dot;
-    let t364 = a1 * a1;
-    let t365 = t37 * t364;
-    let t366 = t217 * t364;
-    let t367 = t31 * t53 * a * chord * t30;
-    let t368 = t367 * a0_dot;
-    let t369 = t62 * theta_t;
-    let t370 = t369 * a0_dot;
-    let t371 = t367 * epsilon;
-    let t372 = t371 * a0_dot;
-    let t373 = t86 * theta_t;
-    let t374 = t373 * a0_dot;
-    let t375 = t367 * t101 * a0_dot;
-    let t376 = t103 * theta_t * a0_dot;
-    let t377 = t367 * t93;
-    let t378 = t377 * a0_dot;
-    let t379 = t46 * K1;
-    let t380 = t379 * b1;
-    let t381 = t74 * K1;
-    let t382 = t381 * b1;
-    let t383 = t301 * K1;
-    let t384 = t46 * a1;
-    let t385 = t74 * a1;
-    let t386 = t147 * a1;
-    let t387 = t32 * a0;
-    let t388 = t57 * a0;
-    let t389 = t379 * a0;
-    let t390 = t80 * a0;
-    let t391 = t45 * t101;
-    let t392 = t296 * a0;
-    let t393 = t383 * a0;
-    let t394 = t381 * a0;
-    let t395 = t388 * b1;
-    let t396 = t76 * a0;
-    let t397 = t390 * b1;
-    let t398 = t46 * a0;
-    let t399 = t74 * a0;
-    let t400 = t301 * a0;
-    let t401 = t131 * a1;
-    let t402 = t141 * a1;
-    let t403 = t318 * a0;
-    let t404 = t403 * a0_dot;
-    let t405 = t326 * a0;
-    let t406 = t405 * a0_dot;
-    let t407 = t323 * a0 * a0_dot;
-    let t408 = a0 * a0;
-    let t409 = t36 * t408;
-    let t410 = t217 * t408;
-    let t411 = t62 * t21 * t27;
-    let t412 = t195 * t21 * t27;
-    let t413 = t210 * t21;
-    let t414 = t212 * t21;
-    let t415 = t214 * t21;
-    let t416 = t36 * b1;
-    let t417 = t416 * t21;
-    let t418 = t59 * b1;
-    let t419 = t346 * b1;
-    let t420 = t292 * b1;
-    let t421 = t350 * b1;
-    let t422 = t336 * b1_dot;
-    let t423 = t338 * b1_dot;
-    let t424 = t340 * b1_dot;
-    let t425 = t169 * t330;
-    let t426 = t188 * t330;
-    let t427 = t299 * t330;
-    let t428 = t319 * a1_dot;
-    let t429 = t327 * a1_dot;
-    let t430 = t324 * a1_dot;
-    let t431 = t221 * a1;
-    let t432 = t181 * t21;
-    let t433 = t304 * a1;
-    let t434 = t218 * t21;
-    let t435 = t358 * b1_dot;
-    let t436 = t360 * b1_dot;
-    let t437 = t362 * b1_dot;
-    let t438 = t344 * b1;
-    let t439 = t181 * b1;
-    let t440 = t343 * a1_dot;
-    let t441 = t353 * a1_dot;
-    let t442 = t349 * a1_dot;
-    let t443 = t169 * t364;
-    let t444 = t188 * t364;
-    let t445 = t299 * t364;
-    let t446 = t66 * a0;
-    let t447 = t388 * t21 * t23;
-    let t448 = t390 * t21 * t23;
-    let t449 = t217 * a0;
-    let t450 = t105 * theta_t * a0;
-    let t451 = t131 * b1;
-    let t452 = t141 * b1;
-    let t453 = t388 * a1;
-    let t454 = t390 * a1;
-    let t455 = t62 * a0;
+    let t3 = i_s.cos();
+    let t4 = i_s.sin();
+    let t5 = T::lit(1.0) / R_t;
+    let t6 = T::lit(1.0) / Omega_t;
+    let t7 = t5 * t6 * (z_t * p - v - x_t * r);
+    let t8 = u_2 + z_t * q_2;
+    let t9 = w - x_t * q_2;
+    let t10 = t5 * t5 * (t6 * t6) * (t8 * t8 + t9 * t9);
+    let t11 = theta_tr * (T::lit(0.5) * t10 + T::lit(0.3333333333333333));
+    let t12 = T::lit(0.5) * t7 + t11;
+    let t13 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t12 * t12))
+            + T::lit(0.0000000001))
+            .sqrt())
+        .sqrt();
+    let t14 = t7 - t13;
+    let t15 = T::lit(0.5) * t14 + t11;
+    let t16 = (t10 + t14 * t14).sqrt();
+    let t17 = sigma_t * a_t;
+    let t18 = (T::lit(0.25) * (t17 * t15 / t16) - t13)
+        / (T::lit(0.125) * (t17 / t16)
+            - T::lit(0.25) * (t17 * t14 * t15 / (t16 * (t16 * t16))) + T::lit(1.0));
+    let t19 = t14 - t18;
+    let t20 = t13 + t18;
+    let t21 = t11 - T::lit(0.5) * (t20 - t7);
+    let t22 = (t10 + t19 * t19).sqrt();
+    let t23 = (T::lit(0.25) * (t17 * t21 / t22) - t13 - t18)
+        / (T::lit(0.125) * (t17 / t22)
+            - T::lit(0.25) * (t17 * t19 * t21 / (t22 * (t22 * t22))) + T::lit(1.0));
+    let t24 = t19 - t23;
+    let t25 = t20 + t23;
+    let t26 = t11 - T::lit(0.5) * (t25 - t7);
+    let t27 = (t10 + t24 * t24).sqrt();
+    let t28 = (T::lit(0.25) * (t17 * t26 / t27) - t13 - t18 - t23)
+        / (T::lit(0.125) * (t17 / t27)
+            - T::lit(0.25) * (t17 * t24 * t26 / (t27 * (t27 * t27))) + T::lit(1.0));
+    let t29 = t24 - t28;
+    let t30 = t25 + t28;
+    let t31 = t11 - T::lit(0.5) * (t30 - t7);
+    let t32 = (t10 + t29 * t29).sqrt();
+    let t33 = (T::lit(0.25) * (t17 * t31 / t32) - t13 - t18 - t23 - t28)
+        / (T::lit(0.125) * (t17 / t32)
+            - T::lit(0.25) * (t17 * t29 * t31 / (t32 * (t32 * t32))) + T::lit(1.0));
+    let t34 = t29 - t33;
+    let t35 = t30 + t33;
+    let t36 = t11 - T::lit(0.5) * (t35 - t7);
+    let t37 = (t10 + t34 * t34).sqrt();
+    let t38 = (T::lit(0.25) * (t17 * t36 / t37) - t13 - t18 - t23 - t28 - t33)
+        / (T::lit(0.125) * (t17 / t37)
+            - T::lit(0.25) * (t17 * t34 * t36 / (t37 * (t37 * t37))) + T::lit(1.0));
+    let t39 = t34 - t38;
+    let t40 = t35 + t38;
+    let t41 = t11 - T::lit(0.5) * (t40 - t7);
+    let t42 = (t10 + t39 * t39).sqrt();
+    let t43 = (T::lit(0.25) * (t17 * t41 / t42) - t13 - t18 - t23 - t28 - t33 - t38)
+        / (T::lit(0.125) * (t17 / t42)
+            - T::lit(0.25) * (t17 * t39 * t41 / (t42 * (t42 * t42))) + T::lit(1.0));
+    let t44 = t39 - t43;
+    let t45 = t40 + t43;
+    let t46 = t11 - T::lit(0.5) * (t45 - t7);
+    let t47 = (t10 + t44 * t44).sqrt();
+    let t48 = (T::lit(0.25) * (t17 * t46 / t47) - t13 - t18 - t23 - t28 - t33 - t38
+        - t43)
+        / (T::lit(0.125) * (t17 / t47)
+            - T::lit(0.25) * (t17 * t44 * t46 / (t47 * (t47 * t47))) + T::lit(1.0));
+    let t49 = t44 - t48;
+    let t50 = t45 + t48;
+    let t51 = t11 - T::lit(0.5) * (t50 - t7);
+    let t52 = (t10 + t49 * t49).sqrt();
+    let t53 = t50
+        + (T::lit(0.25) * (t17 * t51 / t52) - t13 - t18 - t23 - t28 - t33 - t38 - t43
+            - t48)
+            / (T::lit(0.125) * (t17 / t52)
+                - T::lit(0.25) * (t17 * t49 * t51 / (t52 * (t52 * t52))) + T::lit(1.0));
+    let t54 = t11 - T::lit(0.5) * (t53 - t7);
+    let t55 = u_2 * u_2;
+    let t56 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t57 = u_2 + z_vf * q_2;
+    let t58 = v + x_vf * r - z_vf * p;
+    let t59 = R * R;
+    let t60 = T::lit(1.0) / I_beta;
+    let t61 = rho * (t59 * t59);
+    let t62 = t61 * a * chord * t60;
+    let t63 = m * g;
+    let t64 = t63 * t0;
+    let t65 = (t55 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t66 = (t55 + T::lit(0.01)).sqrt();
+    let t67 = rho * S_ht * a_ht;
+    let t68 = (t57 * t57 + T::lit(0.01)).sqrt();
+    let t69 = rho * S_vf * a_vf;
+    let t70 = R_t * R_t;
+    let t71 = rho * (t70 * t70) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t72 = z_h * q_2 - y_h * r;
+    let t73 = x_h * r;
+    let t74 = z_h * p;
+    let t75 = t73 - t74;
+    let t76 = y_h * p - x_h * q_2;
+    let t77 = v + t73 - t74;
+    let t78 = w * q_2 - v * r;
+    let t79 = v * p - u_2 * q_2;
+    let t80 = Ixx * p - Ixz * r;
+    let t81 = Izz * r - Ixz * p;
+    let t82 = p * t3 + r * t4;
+    let t83 = t3 * t72 + t4 * t76 + u_2 * t3 + w * t4;
+    let t84 = t3 * t76 + w * t3 - t4 * t72 - u_2 * t4;
+    let t85 = T::lit(1.0) / R;
+    let t86 = T::lit(1.0) / Omega;
+    let t87 = rho * (R * t59);
+    let t88 = t87 * t86;
+    let t89 = t88 * a * chord * t60;
+    let t90 = t89 * epsilon;
+    let t91 = t90 * theta0;
+    let t92 = t91 * t83;
+    let t93 = R * t86 * t60 * epsilon * M_beta;
+    let t94 = t93 * q_2;
+    let t95 = t93 * t82;
+    let t96 = t61 * t86 * a * chord * t60;
+    let t97 = t96 * q_2;
+    let t98 = t96 * t82;
+    let t99 = t62 * B1s;
+    let t100 = t62 * A1s;
+    let t101 = t62 * theta_t;
+    let t102 = t62 * theta0;
+    let t103 = t85 * t85;
+    let t104 = t86 * t86;
+    let t105 = t77 * t77;
+    let t106 = t103 * t104;
+    let t107 = rho * t59 * t104;
+    let t108 = t107 * a * chord * t60;
+    let t109 = t108 * B1s;
+    let t110 = t108 * A1s;
+    let t111 = t108 * theta_t;
+    let t112 = t111 * t105;
+    let t113 = t108 * theta0;
+    let t114 = t113 * t105;
+    let t115 = t87 * t104 * a * chord * t60;
+    let t116 = t115 * t82 * t83;
+    let t117 = t89 * B1s;
+    let t118 = t117 * t83;
+    let t119 = t89 * theta_t;
+    let t120 = t119 * t83;
+    let t121 = t89 * theta0;
+    let t122 = t121 * t83;
+    let t123 = t83 * t83;
+    let t124 = t111 * t123;
+    let t125 = t113 * t123;
+    let t126 = t96 * epsilon;
+    let t127 = t126 * q_2;
+    let t128 = t126 * t82;
+    let t129 = t62 * epsilon;
+    let t130 = t129 * B1s;
+    let t131 = t129 * A1s;
+    let t132 = t129 * theta_t;
+    let t133 = t129 * theta0;
+    let t134 = t108 * epsilon;
+    let t135 = t134 * B1s;
+    let t136 = t135 * t105;
+    let t137 = t134 * A1s;
+    let t138 = t137 * t105;
+    let t139 = t134 * theta_t;
+    let t140 = t134 * theta0;
+    let t141 = t140 * t105;
+    let t142 = t115 * epsilon;
+    let t143 = t90 * B1s;
+    let t144 = t90 * theta_t;
+    let t145 = t144 * t83;
+    let t146 = t135 * t123;
+    let t147 = t137 * t123;
+    let t148 = t140 * t123;
+    let t149 = epsilon * epsilon;
+    let t150 = t108 * t149;
+    let t151 = t150 * B1s;
+    let t152 = t151 * t105;
+    let t153 = t150 * A1s;
+    let t154 = t153 * t105;
+    let t155 = t150 * theta0;
+    let t156 = t151 * t123;
+    let t157 = t153 * t123;
+    let t158 = epsilon * t149;
+    let t159 = t108 * t158 * theta_t;
+    let t160 = t115 * t158;
+    let t161 = t89 * t158;
+    let t162 = t161 * B1s;
+    let t163 = t161 * theta0;
+    let t164 = t163 * t83;
+    let t165 = t149 * t149;
+    let t166 = t96 * t165;
+    let t167 = t166 * q_2;
+    let t168 = t166 * t82;
+    let t169 = t62 * t165;
+    let t170 = t169 * B1s;
+    let t171 = t169 * A1s;
+    let t172 = t89 * t165 * theta_t;
+    let t173 = t172 * t83;
+    let t174 = epsilon * t165;
+    let t175 = t104 * t60;
+    let t176 = t175 * K_beta;
+    let t177 = t176 * b1;
+    let t178 = t176 * a1;
+    let t179 = R * t60 * epsilon * M_beta;
+    let t180 = t179 * b1;
+    let t181 = t179 * a1;
+    let t182 = t96 * a0_dot;
+    let t183 = t62 * K1;
+    let t184 = t183 * a0;
+    let t185 = t183 * b1;
+    let t186 = t183 * a1;
+    let t187 = t108 * K1;
+    let t188 = t187 * a0;
+    let t189 = t188 * t123;
+    let t190 = t187 * b1;
+    let t191 = t187 * a1;
+    let t192 = t126 * a0_dot;
+    let t193 = t129 * K1;
+    let t194 = t193 * a0;
+    let t195 = t193 * b1;
+    let t196 = t193 * a1;
+    let t197 = t134 * K1;
+    let t198 = t197 * a0;
+    let t199 = t198 * t123;
+    let t200 = t197 * b1;
+    let t201 = t200 * t123;
+    let t202 = t197 * a1;
+    let t203 = t202 * t123;
+    let t204 = t96 * t149;
+    let t205 = t150 * K1;
+    let t206 = t205 * a0;
+    let t207 = t205 * b1;
+    let t208 = t207 * t123;
+    let t209 = t205 * a1;
+    let t210 = t209 * t123;
+    let t211 = t169 * K1;
+    let t212 = t211 * b1;
+    let t213 = t211 * a1;
+    let t214 = t108 * b1;
+    let t215 = t108 * a1;
+    let t216 = t115 * a0_dot;
+    let t217 = t89 * a0;
+    let t218 = t217 * t83;
+    let t219 = t188 * t105;
+    let t220 = t89 * K1;
+    let t221 = t220 * a0;
+    let t222 = t221 * t83;
+    let t223 = t220 * b1 * t83;
+    let t224 = t134 * b1;
+    let t225 = t224 * t105;
+    let t226 = t134 * a1;
+    let t227 = t226 * t105;
+    let t228 = t142 * a0_dot;
+    let t229 = t228 * t83;
+    let t230 = t90 * a0;
+    let t231 = t230 * t83;
+    let t232 = t90 * a1;
+    let t233 = t232 * t83;
+    let t234 = t224 * t123;
+    let t235 = t226 * t123;
+    let t236 = t198 * t105;
+    let t237 = t200 * t105;
+    let t238 = t202 * t105;
+    let t239 = t90 * K1;
+    let t240 = t239 * a0;
+    let t241 = t240 * t83;
+    let t242 = t150 * b1;
+    let t243 = t242 * t105;
+    let t244 = t150 * a1;
+    let t245 = t244 * t105;
+    let t246 = t115 * t149;
+    let t247 = t246 * a0_dot;
+    let t248 = t242 * t123;
+    let t249 = t244 * t123;
+    let t250 = t207 * t105;
+    let t251 = t209 * t105;
+    let t252 = t160 * a0_dot;
+    let t253 = t252 * t83;
+    let t254 = t161 * a0;
+    let t255 = t254 * t83;
+    let t256 = t161 * K1;
+    let t257 = t256 * a0;
+    let t258 = t257 * t83;
+    let t259 = t115 * b1_dot * t83;
+    let t260 = t142 * b1_dot * t83;
+    let t261 = t246 * b1_dot * t83;
+    let t262 = t89 * t149;
+    let t263 = t262 * a1 * t83;
+    let t264 = t90 * A1s;
+    let t265 = t115 * q_2;
+    let t266 = t265 * t77;
+    let t267 = t89 * A1s;
+    let t268 = t267 * t77;
+    let t269 = t160 * q_2;
+    let t270 = t161 * A1s;
+    let t271 = t220 * a1;
+    let t272 = t271 * t77;
+    let t273 = t90 * b1 * t77;
+    let t274 = t239 * a1;
+    let t275 = t262 * b1 * t77;
+    let t276 = t115 * a1_dot * t77;
+    let t277 = t142 * a1_dot * t77;
+    let t278 = t246 * a1_dot * t77;
+    let t279 = t62 * b1;
+    let t280 = t129 * b1;
+    let t281 = t62 * t149;
+    let t282 = t281 * b1;
+    let t283 = t169 * b1;
+    let t284 = t96 * a1_dot;
+    let t285 = t126 * a1_dot;
+    let t286 = t204 * a1_dot;
+    let t287 = t166 * a1_dot;
+    let t288 = t119 * t77;
+    let t289 = t121 * t77;
+    let t290 = t144 * t77;
+    let t291 = t91 * t77;
+    let t292 = t151 * t77 * t83;
+    let t293 = t163 * t77;
+    let t294 = t172 * t77;
+    let t295 = t226 * t77 * t83;
+    let t296 = t244 * t77 * t83;
+    let t297 = t200 * t77 * t83;
+    let t298 = t221 * t77;
+    let t299 = t228 * t77;
+    let t300 = t240 * t77;
+    let t301 = t207 * t77 * t83;
+    let t302 = t252 * t77;
+    let t303 = t257 * t77;
+    let t304 = t96 * b1_dot;
+    let t305 = t126 * b1_dot;
+    let t306 = t204 * b1_dot;
+    let t307 = t166 * b1_dot;
+    let t308 = t62 * a1;
+    let t309 = t129 * a1;
+    let t310 = t281 * a1;
+    let t311 = t169 * a1;
+    let t312 = t137 * t77 * t83;
+    let t313 = t153 * t77 * t83;
+    let t314 = t224 * t77 * t83;
+    let t315 = t242 * t77 * t83;
+    let t316 = t202 * t77 * t83;
+    let t317 = t217 * t77;
+    let t318 = t230 * t77;
+    let t319 = t209 * t77 * t83;
+    let t320 = t254 * t77;
+    let t321 = t150 * theta_t;
+    let t322 = t262 * B1s;
+    let t323 = t322 * t83;
+    let t324 = t62 * t158;
+    let t325 = t324 * theta0;
+    let t326 = t169 * theta_t;
+    let t327 = t262 * K1;
+    let t328 = t327 * b1 * t83;
+    let t329 = t96 * t158;
+    let t330 = t329 * a0_dot;
+    let t331 = t324 * K1 * a0;
+    let t332 = t246 * q_2;
+    let t333 = t262 * A1s;
+    let t334 = t333 * t77;
+    let t335 = t327 * a1 * t77;
+    let t336 = t96 * theta_t;
+    let t337 = t96 * theta0;
+    let t338 = t115 * B1s;
+    let t339 = t115 * A1s;
+    let t340 = t339 * q_2;
+    let t341 = t88 * chord * t60;
+    let t342 = t341 * delta;
+    let t343 = t246 * B1s;
+    let t344 = t246 * A1s;
+    let t345 = t344 * q_2;
+    let t346 = t341 * t149 * delta;
+    let t347 = t329 * theta0;
+    let t348 = t166 * theta_t;
+    let t349 = t338 * b1_dot;
+    let t350 = t126 * theta_t;
+    let t351 = t126 * theta0;
+    let t352 = t142 * B1s;
+    let t353 = t352 * b1_dot;
+    let t354 = t343 * b1_dot;
+    let t355 = t265 * b1;
+    let t356 = t115 * K1;
+    let t357 = t356 * b1;
+    let t358 = t264 * b1;
+    let t359 = t332 * b1;
+    let t360 = t333 * b1;
+    let t361 = t246 * K1;
+    let t362 = t361 * b1;
+    let t363 = t357 * b1_dot;
+    let t364 = t142 * K1;
+    let t365 = t364 * b1;
+    let t366 = t365 * b1_dot;
+    let t367 = t362 * b1_dot;
+    let t368 = b1 * b1;
+    let t369 = t90 * t368;
+    let t370 = t262 * t368;
+    let t371 = t339 * a1_dot;
+    let t372 = t142 * A1s;
+    let t373 = t372 * a1_dot;
+    let t374 = t344 * a1_dot;
+    let t375 = t115 * b1;
+    let t376 = t375 * a1_dot;
+    let t377 = t142 * b1;
+    let t378 = t377 * a1_dot;
+    let t379 = t246 * b1;
+    let t380 = t379 * a1_dot;
+    let t381 = t111 * a1;
+    let t382 = t113 * a1;
+    let t383 = t115 * a1;
+    let t384 = t356 * q_2;
+    let t385 = t384 * a1;
+    let t386 = t140 * a1;
+    let t387 = t143 * a1;
+    let t388 = t321 * a1;
+    let t389 = t246 * a1;
+    let t390 = t322 * a1;
+    let t391 = t361 * q_2;
+    let t392 = t391 * a1;
+    let t393 = t383 * b1_dot;
+    let t394 = t142 * a1;
+    let t395 = t394 * b1_dot;
+    let t396 = t389 * b1_dot;
+    let t397 = t271 * b1;
+    let t398 = t274 * b1;
+    let t399 = t356 * a1;
+    let t400 = t399 * a1_dot;
+    let t401 = t364 * a1;
+    let t402 = t401 * a1_dot;
+    let t403 = t361 * a1;
+    let t404 = t403 * a1_dot;
+    let t405 = a1 * a1;
+    let t406 = t90 * t405;
+    let t407 = t262 * t405;
+    let t408 = t61 * t104 * a * chord * t60;
+    let t409 = t408 * a0_dot;
+    let t410 = t96 * B1s;
+    let t411 = t115 * theta_t;
+    let t412 = t411 * a0_dot;
+    let t413 = t115 * theta0;
+    let t414 = t413 * a0_dot;
+    let t415 = t408 * epsilon;
+    let t416 = t415 * a0_dot;
+    let t417 = t126 * B1s;
+    let t418 = t142 * theta_t;
+    let t419 = t418 * a0_dot;
+    let t420 = t142 * theta0;
+    let t421 = t420 * a0_dot;
+    let t422 = t246 * theta0 * a0_dot;
+    let t423 = t408 * t158;
+    let t424 = t423 * a0_dot;
+    let t425 = t160 * theta_t * a0_dot;
+    let t426 = t408 * t149;
+    let t427 = t426 * a0_dot;
+    let t428 = t96 * K1;
+    let t429 = t428 * b1;
+    let t430 = t126 * K1;
+    let t431 = t430 * b1;
+    let t432 = t329 * K1;
+    let t433 = t96 * a1;
+    let t434 = t126 * a1;
+    let t435 = t204 * a1;
+    let t436 = t110 * a0;
+    let t437 = t428 * a0;
+    let t438 = t137 * a0;
+    let t439 = t432 * a0;
+    let t440 = t430 * a0;
+    let t441 = t62 * a0;
+    let t442 = t108 * a0;
+    let t443 = t442 * b1;
+    let t444 = t129 * a0;
+    let t445 = t134 * a0;
+    let t446 = t445 * b1;
+    let t447 = t324 * a0;
+    let t448 = t96 * a0;
+    let t449 = t126 * a0;
+    let t450 = t329 * a0;
+    let t451 = t188 * a1;
+    let t452 = t198 * a1;
+    let t453 = t356 * a0;
+    let t454 = t453 * a0_dot;
+    let t455 = t364 * a0;
     let t456 = t455 * a0_dot;
-    let t457 = t86 * a0;
-    let t458 = t457 * a0_dot;
-    let t459 = t195 * a0 * a0_dot;
-    let t460 = t169 * t408;
-    let t461 = t299 * t408;
-    let t462 = t44 * t53 * a * chord * t30;
-    let t463 = t462 * epsilon;
-    let t464 = t46 * b1;
-    let t465 = t74 * b1;
-    let t466 = t147 * b1;
-    let t467 = t379 * a1;
-    let t468 = t381 * a1;
-    let t469 = t45 * K1;
-    let t470 = q_2 * q_2 * rho * t29 * t53 * a * chord * t30;
-    let t471 = t27 * t27;
-    let t472 = t31 * chord * t30;
-    let t473 = t56 * chord * t30;
-    let t474 = t473 * delta;
-    let t475 = t473 * t93 * delta;
-    let t476 = t367 * t108;
-    let t477 = t62 * t108 * theta_t;
-    let t478 = b1_dot * b1_dot;
-    let t479 = t110 * K1;
-    let t480 = t479 * b1;
-    let t481 = t57 * t330;
-    let t482 = t94 * t330;
-    let t483 = a1_dot * a1_dot;
-    let t484 = t110 * a1;
-    let t485 = t134 * b1;
-    let t486 = t152 * b1;
-    let t487 = t57 * t364;
-    let t488 = t94 * t364;
-    let t489 = t103 * K1;
-    let t490 = a0_dot * a0_dot;
-    let t491 = t489 * a0;
-    let t492 = t103 * a0;
-    let t493 = t57 * t408;
-    let t494 = t94 * t408;
-    let t495 = T::lit(0.25) * (t32 - t245);
-    let t496 = t50 + t60 + t63 + t71 + t211 + t215 + t222 + t237 + t241 - t292 * t54
-        - t293 - t292 * t69 - t298 - t305;
-    let t497 = t65 + t85 + t92 + t132 + t168 + t213 + t219 + t224 + t231 + t239 + t300
-        + t308;
-    let t498 = T::lit(0.08333333333333333) * t302;
-    let t499 = T::lit(0.125) * t496
-        - T::lit(0.16666666666666666) * (t125 + t127 + t297 - t51 - t303);
-    let t500 = t499
+    let t457 = t361 * a0 * a0_dot;
+    let t458 = a0 * a0;
+    let t459 = t89 * t458;
+    let t460 = t262 * t458;
+    let t461 = t338 * q_2;
+    let t462 = t343 * q_2;
+    let t463 = t339 * b1_dot;
+    let t464 = t372 * b1_dot;
+    let t465 = t344 * b1_dot;
+    let t466 = t117 * b1;
+    let t467 = t111 * b1;
+    let t468 = t113 * b1;
+    let t469 = t384 * b1;
+    let t470 = t143 * b1;
+    let t471 = t140 * b1;
+    let t472 = t322 * b1;
+    let t473 = t321 * b1;
+    let t474 = t391 * b1;
+    let t475 = t375 * b1_dot;
+    let t476 = t377 * b1_dot;
+    let t477 = t379 * b1_dot;
+    let t478 = t220 * t368;
+    let t479 = t239 * t368;
+    let t480 = t327 * t368;
+    let t481 = t338 * a1_dot;
+    let t482 = t352 * a1_dot;
+    let t483 = t343 * a1_dot;
+    let t484 = t357 * a1_dot;
+    let t485 = t365 * a1_dot;
+    let t486 = t362 * a1_dot;
+    let t487 = t265 * a1;
+    let t488 = t267 * a1;
+    let t489 = t264 * a1;
+    let t490 = t332 * a1;
+    let t491 = t333 * a1;
+    let t492 = t399 * b1_dot;
+    let t493 = t401 * b1_dot;
+    let t494 = t403 * b1_dot;
+    let t495 = t89 * a1;
+    let t496 = t495 * b1;
+    let t497 = t232 * b1;
+    let t498 = t383 * a1_dot;
+    let t499 = t394 * a1_dot;
+    let t500 = t389 * a1_dot;
+    let t501 = t220 * t405;
+    let t502 = t239 * t405;
+    let t503 = t327 * t405;
+    let t504 = t119 * a0;
+    let t505 = t121 * a0;
+    let t506 = t109 * a0;
+    let t507 = t135 * a0;
+    let t508 = t262 * theta0 * a0;
+    let t509 = t161 * theta_t * a0;
+    let t510 = t188 * b1;
+    let t511 = t198 * b1;
+    let t512 = t442 * a1;
+    let t513 = t445 * a1;
+    let t514 = t115 * a0;
+    let t515 = t514 * a0_dot;
+    let t516 = t142 * a0;
+    let t517 = t516 * a0_dot;
+    let t518 = t246 * a0 * a0_dot;
+    let t519 = t220 * t458;
+    let t520 = t327 * t458;
+    let t521 = t408 * q_2;
+    let t522 = t96 * A1s;
+    let t523 = t415 * q_2;
+    let t524 = t126 * A1s;
+    let t525 = t96 * b1;
+    let t526 = t126 * b1;
+    let t527 = t204 * b1;
+    let t528 = t428 * a1;
+    let t529 = t430 * a1;
+    let t530 = t428 * q_2;
+    let t531 = t59 * t86 * t60 * t149 * m_blade;
+    let t532 = q_2 * q_2;
+    let t533 = t82 * t82;
+    let t534 = t61 * chord * t60;
+    let t535 = t107 * chord * t60;
+    let t536 = t535 * delta;
+    let t537 = t535 * t149 * delta;
+    let t538 = t160 * theta0;
+    let t539 = t408 * t165;
+    let t540 = t166 * B1s;
+    let t541 = t166 * A1s;
+    let t542 = t115 * t165 * theta_t;
+    let t543 = b1_dot * b1_dot;
+    let t544 = t110 * b1;
+    let t545 = t153 * b1;
+    let t546 = t166 * K1;
+    let t547 = t546 * b1;
+    let t548 = t108 * t368;
+    let t549 = t150 * t368;
+    let t550 = a1_dot * a1_dot;
+    let t551 = t109 * a1;
+    let t552 = t151 * a1;
+    let t553 = t166 * a1;
+    let t554 = t191 * b1;
+    let t555 = t209 * b1;
+    let t556 = t108 * t405;
+    let t557 = t150 * t405;
+    let t558 = t160 * K1;
+    let t559 = a0_dot * a0_dot;
+    let t560 = t558 * a0;
+    let t561 = t160 * a0;
+    let t562 = t108 * t458;
+    let t563 = t150 * t458;
+    let t564 = T::lit(0.25) * (t62 - t281);
+    let t565 = t101 + t112 + t116 + t124 + t259 + t261 + t266 + t276 + t278 - t321 * t105
+        - t246 * t82 * t83 - t321 * t123 - t326 - t332 * t77;
+    let t566 = t118 + t141 + t148 + t189 + t219 + t260 + t263 + t268 + t273 + t277 + t328
+        + t335;
+    let t567 = T::lit(0.08333333333333333) * t330;
+    let t568 = T::lit(0.125) * t565
+        - T::lit(0.16666666666666666) * (t182 + t184 + t325 - t102 - t331);
+    let t569 = t568
         - T::lit(0.25)
-            * (t497 - t61 - t72 - t135 - t142 - t172 - t182 - t185 - t229 - t235 - t295
-                - t307);
-    let t501 = t52 * t52;
-    let t502 = T::lit(1.0) / T::PI();
-    let t503 = T::lit(1.0) / rho * Nb;
-    let t504 = t503 * (t25 * t501) * I_beta * t502;
-    let t505 = t504 * (t500 - t498);
-    let t506 = t505 + t503 * (t52 * t501) * t26 * I_beta * t24 * t502 * t495;
-    let t507 = (T::lit(0.5) * (t506 * t506 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t508 = t25 * t26 * t24 - t507;
-    let t509 = t55 * t54 + t55 * t69;
-    let t510 = t504 * t495;
-    let t511 = t505 + t510 * t508;
-    let t512 = (t509 + t508 * t508).sqrt();
-    let t513 = (T::lit(0.5) * (t511 / t512) - t507)
-        / (T::lit(0.5) * (t510 / t512 - t508 * t511 / (t512 * (t512 * t512)))
+            * (t566 - t114 - t125 - t192 - t199 - t223 - t233 - t236 - t272 - t275 - t323
+                - t334);
+    let t570 = t103 * t103;
+    let t571 = T::lit(1.0) / T::PI();
+    let t572 = T::lit(1.0) / rho * Nb;
+    let t573 = t572 * (t85 * t570) * I_beta * t571;
+    let t574 = t573 * (t569 - t567);
+    let t575 = t574 + t572 * (t103 * t570) * t86 * I_beta * t571 * t84 * t564;
+    let t576 = (T::lit(0.5) * (t575 * t575 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t577 = t85 * t86 * t84 - t576;
+    let t578 = t106 * t105 + t106 * t123;
+    let t579 = t573 * t564;
+    let t580 = t574 + t579 * t577;
+    let t581 = (t578 + t577 * t577).sqrt();
+    let t582 = (T::lit(0.5) * (t580 / t581) - t576)
+        / (T::lit(0.5) * (t579 / t581 - t577 * t580 / (t581 * (t581 * t581)))
             + T::lit(1.0));
-    let t514 = t508 - t513;
-    let t515 = t505 + t510 * t514;
-    let t516 = (t509 + t514 * t514).sqrt();
-    let t517 = (T::lit(0.5) * (t515 / t516) - t507 - t513)
-        / (T::lit(0.5) * (t510 / t516 - t514 * t515 / (t516 * (t516 * t516)))
+    let t583 = t577 - t582;
+    let t584 = t574 + t579 * t583;
+    let t585 = (t578 + t583 * t583).sqrt();
+    let t586 = (T::lit(0.5) * (t584 / t585) - t576 - t582)
+        / (T::lit(0.5) * (t579 / t585 - t583 * t584 / (t585 * (t585 * t585)))
             + T::lit(1.0));
-    let t518 = t514 - t517;
-    let t519 = t505 + t510 * t518;
-    let t520 = (t509 + t518 * t518).sqrt();
-    let t521 = (T::lit(0.5) * (t519 / t520) - t507 - t513 - t517)
-        / (T::lit(0.5) * (t510 / t520 - t518 * t519 / (t520 * (t520 * t520)))
+    let t587 = t583 - t586;
+    let t588 = t574 + t579 * t587;
+    let t589 = (t578 + t587 * t587).sqrt();
+    let t590 = (T::lit(0.5) * (t588 / t589) - t576 - t582 - t586)
+        / (T::lit(0.5) * (t579 / t589 - t587 * t588 / (t589 * (t589 * t589)))
             + T::lit(1.0));
-    let t522 = t518 - t521;
-    let t523 = t505 + t510 * t522;
-    let t524 = (t509 + t522 * t522).sqrt();
-    let t525 = (T::lit(0.5) * (t523 / t524) - t507 - t513 - t517 - t521)
-        / (T::lit(0.5) * (t510 / t524 - t522 * t523 / (t524 * (t524 * t524)))
+    let t591 = t587 - t590;
+    let t592 = t574 + t579 * t591;
+    let t593 = (t578 + t591 * t591).sqrt();
+    let t594 = (T::lit(0.5) * (t592 / t593) - t576 - t582 - t586 - t590)
+        / (T::lit(0.5) * (t579 / t593 - t591 * t592 / (t593 * (t593 * t593)))
             + T::lit(1.0));
-    let t526 = t522 - t525;
-    let t527 = t505 + t510 * t526;
-    let t528 = (t509 + t526 * t526).sqrt();
-    let t529 = (T::lit(0.5) * (t527 / t528) - t507 - t513 - t517 - t521 - t525)
-        / (T::lit(0.5) * (t510 / t528 - t526 * t527 / (t528 * (t528 * t528)))
+    let t595 = t591 - t594;
+    let t596 = t574 + t579 * t595;
+    let t597 = (t578 + t595 * t595).sqrt();
+    let t598 = (T::lit(0.5) * (t596 / t597) - t576 - t582 - t586 - t590 - t594)
+        / (T::lit(0.5) * (t579 / t597 - t595 * t596 / (t597 * (t597 * t597)))
             + T::lit(1.0));
-    let t530 = t526 - t529;
-    let t531 = t505 + t510 * t530;
-    let t532 = (t509 + t530 * t530).sqrt();
-    let t533 = (T::lit(0.5) * (t531 / t532) - t507 - t513 - t517 - t521 - t525 - t529)
-        / (T::lit(0.5) * (t510 / t532 - t530 * t531 / (t532 * (t532 * t532)))
+    let t599 = t595 - t598;
+    let t600 = t574 + t579 * t599;
+    let t601 = (t578 + t599 * t599).sqrt();
+    let t602 = (T::lit(0.5) * (t600 / t601) - t576 - t582 - t586 - t590 - t594 - t598)
+        / (T::lit(0.5) * (t579 / t601 - t599 * t600 / (t601 * (t601 * t601)))
             + T::lit(1.0));
-    let t534 = t530 - t533;
-    let t535 = t505 + t510 * t534;
-    let t536 = (t509 + t534 * t534).sqrt();
-    let t537 = (T::lit(0.5) * (t535 / t536) - t507 - t513 - t517 - t521 - t525 - t529
-        - t533)
-        / (T::lit(0.5) * (t510 / t536 - t534 * t535 / (t536 * (t536 * t536)))
+    let t603 = t599 - t602;
+    let t604 = t574 + t579 * t603;
+    let t605 = (t578 + t603 * t603).sqrt();
+    let t606 = (T::lit(0.5) * (t604 / t605) - t576 - t582 - t586 - t590 - t594 - t598
+        - t602)
+        / (T::lit(0.5) * (t579 / t605 - t603 * t604 / (t605 * (t605 * t605)))
             + T::lit(1.0));
-    let t538 = t534 - t537;
-    let t539 = t505 + t510 * t538;
-    let t540 = (t509 + t538 * t538).sqrt();
-    let t541 = t538
-        - (T::lit(0.5) * (t539 / t540) - t507 - t513 - t517 - t521 - t525 - t529 - t533
-            - t537)
-            / (T::lit(0.5) * (t510 / t540 - t538 * t539 / (t540 * (t540 * t540)))
+    let t607 = t603 - t606;
+    let t608 = t574 + t579 * t607;
+    let t609 = (t578 + t607 * t607).sqrt();
+    let t610 = t607
+        - (T::lit(0.5) * (t608 / t609) - t576 - t582 - t586 - t590 - t594 - t598 - t602
+            - t606)
+            / (T::lit(0.5) * (t579 / t609 - t607 * t608 / (t609 * (t609 * t609)))
                 + T::lit(1.0));
-    let t542 = t32 * t541;
-    let t543 = t38 * t541;
-    let t544 = t294 * t541;
-    let t545 = t220 * t541;
-    let t546 = t306 * t541;
-    let t547 = t217 * theta_t;
-    let t548 = t245 * K1;
-    let t549 = t309 * t27 + t309 * b1_dot + t320 * A1s + t332 * t23 + t334 * A1s
-        + t219 * B1s + t365 * t23 + t366 * t23 + t414 * A1s + t231 * B1s + t239 * B1s
-        + t444 * t21;
-    let t550 = t301 * t27 * theta0 + t316 * b1_dot + t370 * t23 + t375 * t27
-        + t380 * a0_dot + t387 * A1s + t389 * t27 + t391 * a0 + t389 * b1_dot
-        - t47 * theta0 - t274 * theta0 - t79 * a1;
-    let t551 = t313 * A1s + t317 * t23 + t337 * t23 + t341 * t23 + t343 * t23 * t27
-        + t347 * t23 + t352 * t23 + t355 * t23 + t359 * t23 + t363 * t23 + t305 * B1s
-        + t412 * A1s;
-    let t552 = t551 + t419 * t21 + t428 * t21 + t430 * t21 + t358 * t21 * t27
-        + t435 * t21 + t437 * t21 - t310 * A1s - t321 * t23 - t333 * A1s - t335 * A1s
-        - t349 * t23 * t27 - t351 * t23;
-    let t553 = t314 * t23 + t176 * theta0 + t372 * t27 + t178 * theta0 + t384 * a0_dot
-        + t390 * t54 * A1s + t127 * a1 + t285 * theta0 + t344 * t21 * A1s + t446 * t21
-        + t448 * B1s + t47 * t541;
-    let t554 = t553 + t68 * t541 + t274 * t541 + t276 * t541 + t190 * t541 - t312 * t23
-        - t161 * theta0 - t388 * t54 * A1s - t406 * t23 - t284 * theta0 - t443 * t21
-        - t447 * B1s - t450 * t21;
-    let t555 = t275 * theta0 + t50 * a1 + t342 * t54 + t356 * t23 + t36 * t364 * t23
-        + t163 * theta0 + t135 * B1s + t197 * theta0 + t301 * a1 * a0_dot + t396 * b1
-        + t399 * a1_dot + t137 * a1;
-    let t556 = t555 + t303 * a1 + t409 * t23 + t418 * t21 * t23 + t425 * t21 + t439 * t21
-        + t48 * t541 + t547 * t23 * t541 + t548 * b1 * t541 + t280 * t541 - t345 * B1s
-        - t279 * theta0;
-    let t557 = t556 - t348 * t54 - t357 * t23 - t374 * t23 - t382 * a0_dot
-        - t394 * b1_dot - t404 * t23 - t407 * t23 - t410 * t23 - t417 * B1s
-        - t420 * t21 * t23 - t438 * t21 - t67 * t541;
-    let t558 = t372 * b1_dot + t386 * a0_dot + t397 * t54 + t401 * t54 + t451 * t21 * t23
-        + t453 * t21 * t23 + t279 * t541 - t378 * b1_dot - t395 * t54 - t402 * t54
-        - t452 * t21 * t23 - t454 * t21 * t23;
-    let t559 = T::lit(0.08333333333333333)
-        * (t550 - t125 * B1s - t45 * a0 - t392 * A1s - t393 * t27 - t387 * b1
-            - t398 * a1_dot)
+    let t611 = t62 * t610;
+    let t612 = t90 * t83 * t610;
+    let t613 = t262 * t83 * t610;
+    let t614 = t90 * t77 * t610;
+    let t615 = t262 * t77 * t610;
+    let t616 = t262 * theta_t;
+    let t617 = t281 * K1;
+    let t618 = t336 * t82 + t336 * b1_dot + t358 * t83 + t370 * t83 + t373 * t83
+        + t390 * t83 + t406 * t83 + t407 * t83 + t464 * t77 + t470 * t77 + t482 * t77
+        + t502 * t77;
+    let t619 = t347 * t82 + t350 * b1_dot + t412 * t83 + t424 * t82 + t429 * a0_dot
+        + t100 * a0 + t437 * t82 + t329 * q_2 * a0 + t437 * b1_dot - t337 * t82
+        - t337 * b1_dot - t132 * a1;
+    let t620 = t345 * t83 + t355 * t83 + t376 * t83 + t380 * t83 + t383 * t82 * t83
+        + t385 * t83 + t393 * t83 + t396 * t83 + t400 * t83 + t404 * t83 + t462 * t77
+        + t344 * t77 * t82 + t469 * t77;
+    let t621 = t620 + t484 * t77 + t486 * t77 + t399 * t77 * t82 + t492 * t77
+        + t494 * t77 - t340 * t83 - t359 * t83 - t371 * t83 - t374 * t83
+        - t389 * t82 * t83 - t392 * t83 - t461 * t77;
+    let t622 = t346 * t83 + t386 * t105 + t416 * t82 + t421 * t83 + t433 * a0_dot
+        + t438 * t105 + t184 * a1 + t471 * t77 * t83 + t488 * t77 + t504 * t77
+        + t507 * t77 * t83 + t98 * t610 + t122 * t610;
+    let t623 = t622 + t304 * t610 + t306 * t610 + t241 * t610 - t342 * t83 - t382 * t105
+        - t436 * t105 - t456 * t83 - t468 * t77 * t83 - t501 * t77 - t506 * t77 * t83
+        - t509 * t77 - t92 * t610;
+    let t624 = t351 * b1_dot + t101 * a1 + t381 * t105 + t397 * t83 + t89 * t405 * t83
+        + t414 * t83 + t417 * a0_dot + t422 * t83 + t329 * a1 * a0_dot + t444 * b1
+        + t449 * a1_dot + t194 * a1;
+    let t625 = t624 + t331 * a1 + t459 * t83 + t467 * t77 * t83 + t478 * t77 + t497 * t77
+        + t99 * t610 + t616 * t83 * t610 + t617 * b1 * t610 + t310 * t610
+        - t117 * a1 * t83 - t133 * a1;
+    let t626 = t625 - t388 * t105 - t398 * t83 - t419 * t83 - t431 * a0_dot
+        - t440 * b1_dot - t454 * t83 - t457 * t83 - t460 * t83 - t466 * t77
+        - t473 * t77 * t83 - t496 * t77 - t120 * t610;
+    let t627 = t416 * b1_dot + t435 * a0_dot + t446 * t105 + t451 * t105
+        + t510 * t77 * t83 + t512 * t77 * t83 + t309 * t610 - t427 * b1_dot - t443 * t105
+        - t452 * t105 - t511 * t77 * t83 - t513 * t77 * t83;
+    let t628 = T::lit(0.08333333333333333)
+        * (t619 - t410 * a0_dot - t97 * a0 - t324 * A1s * a0 - t439 * t82 - t441 * b1
+            - t448 * a1_dot)
         + T::lit(0.09375)
-            * (t63 * B1s + t211 * B1s + t215 * B1s + t324 * t23 * t27 - t293 * B1s
-                - t319 * t23 * t27 - t325 * t23 - t329 * t23)
-        + T::lit(0.125) * (t557 - t245 * B1s * t541 - t128 * t541)
+            * (t338 * t82 * t83 + t349 * t83 + t354 * t83 + t362 * t82 * t83
+                - t343 * t82 * t83 - t357 * t82 * t83 - t363 * t83 - t367 * t83)
+        + T::lit(0.125) * (t626 - t281 * B1s * t610 - t185 * t610)
         + T::lit(0.1875)
-            * (t328 * t23 + t182 * B1s + t235 * B1s + t434 * A1s - t213 * B1s
-                - t427 * t21 - t445 * t21);
-    let t560 = t559
+            * (t366 * t83 + t387 * t83 + t472 * t77 + t491 * t77 - t353 * t83
+                - t480 * t77 - t503 * t77);
+    let t629 = t628
         + T::lit(0.16666666666666666)
-            * (t278 * theta0 + t368 * t27 + t368 * b1_dot - t375 * b1_dot)
-        + T::lit(0.625) * (t385 * a0_dot)
+            * (t102 * a1 + t409 * t82 + t409 * b1_dot - t424 * b1_dot)
+        + T::lit(0.625) * (t434 * a0_dot)
         + T::lit(0.21875)
-            * (t336 * t21 * t27 + t422 * t21 + t424 * t21 - t340 * t21 * t27)
-        + T::lit(0.15625) * (t431 * t21 + t440 * t21 + t442 * t21 - t433 * t21)
+            * (t375 * t77 * t82 + t475 * t77 + t477 * t77 - t379 * t77 * t82)
+        + T::lit(0.15625) * (t487 * t77 + t498 * t77 + t500 * t77 - t490 * t77)
         + T::lit(0.375)
-            * (t449 * t21 * theta0 + t456 * t21 + t459 * t21 + t460 * t21 + t278 * t541
-                - t288 * theta0 - t461 * t21)
+            * (t508 * t77 + t515 * t77 + t518 * t77 + t519 * t77 + t308 * t610
+                - t505 * t77 - t520 * t77)
         - T::lit(0.0625)
-            * (t549 - t315 * t27 - t322 * A1s - t331 * t23 - t339 * t23 - t354 * t23
-                - t361 * t23 - t426 * t21 - t429 * t21 - t432 * A1s - t436 * t21);
-    let t561 = t560
+            * (t618 - t348 * t82 - t360 * t83 - t369 * t83 - t378 * t83 - t395 * t83
+                - t402 * t83 - t479 * t77 - t485 * t77 - t489 * t77 - t493 * t77);
+    let t630 = t629
         - T::lit(0.03125)
-            * (t552 - t222 * B1s - t411 * A1s - t413 * A1s - t415 * A1s - t421 * t21
-                - t237 * B1s - t241 * B1s - t362 * t21 * t27)
-        - T::lit(0.25) * (t554 - t39 * t541 - t147 * t27 * t541 - t171 * t541);
-    let t562 = t561
+            * (t621 - t339 * t77 * t82 - t463 * t77 - t465 * t77 - t474 * t77
+                - t481 * t77 - t483 * t77 - t403 * t77 * t82)
+        - T::lit(0.25) * (t623 - t204 * t82 * t610 - t222 * t610)
         - T::lit(0.041666666666666664)
-            * (t301 * b1_dot * theta0 + t296 * a1 * theta0 + t298 * a1 + t302 * B1s
-                + t392 * b1 + t400 * a1_dot - t376 * t23 - t383 * b1 * a0_dot
-                - t393 * b1_dot);
-    let t563 = t562 - T::lit(0.020833333333333332) * (t315 * b1_dot)
-        - T::lit(0.5) * (t558 - t275 * t541) - T::lit(0.4375) * (t423 * t21)
-        - T::lit(0.3125) * (t441 * t21)
-        - T::lit(0.75) * (t458 * t21 + t288 * t541 - t289 * t541);
-    let t564 = t45 * theta_t + t213 * A1s + t320 * B1s + t309 * a1_dot + t334 * B1s
-        + t444 * t23 + t414 * B1s + t331 * t21 + t332 * t21 + t339 * t21 + t434 * B1s
-        + t354 * t21;
-    let t565 = t391 * theta0 + t79 * b1 + t316 * a1_dot + t462 * t101 * a0_dot
-        + t467 * a0_dot + t398 * t27 + t469 * a0 + t392 * B1s + t398 * b1_dot
-        + t389 * a1_dot + t370 * t21 - t45 * theta0;
-    let t566 = t310 * B1s + t63 * A1s + t211 * A1s + t215 * A1s + t421 * t23 + t333 * B1s
-        + t335 * B1s + t362 * t23 * t27 + t411 * B1s + t413 * B1s + t415 * B1s
-        + t317 * t21;
-    let t567 = t566 + t324 * t21 * t27 + t337 * t21 + t341 * t21 + t343 * t21 * t27
-        + t352 * t21 + t355 * t21 - t313 * B1s - t293 * A1s - t419 * t23 - t428 * t23
-        - t430 * t23;
-    let t568 = t50 * b1 + t418 * t69 + t438 * t23 + t443 * t23 + t301 * b1 * a0_dot
-        + t468 * a0_dot + t399 * b1_dot + t137 * b1 + t303 * b1 + t394 * a1_dot
-        + t342 * t21 * t23 + t356 * t21;
-    let t569 = t568 + t374 * t21 + t404 * t21 + t407 * t21 + t410 * t21
-        + t245 * A1s * t541 + t246 * t541 + t129 * t541 + t253 * t541 - t244 * theta0
-        - t420 * t69 - t249 * theta0 - t345 * A1s;
-    let t570 = t569 - t439 * t23 - t135 * A1s - t396 * a1 - t417 * A1s - t36 * t330 * t21
-        - t348 * t21 * t23 - t357 * t21 - t266 * theta0 - t270 * theta0 - t409 * t21
-        - t49 * t541 - t548 * a1 * t541;
-    let t571 = t166 * theta0 + t425 * t23 + t463 * a0_dot + t388 * t69 * B1s + t450 * t23
-        + t314 * t21 + t262 * theta0 + t268 * theta0 + t447 * A1s + t45 * t541
-        + t248 * t541 + t250 * t541;
-    let t572 = t571 + t254 * t541 + t269 * t541 - t416 * t23 * B1s - t183 * theta0
-        - t464 * a0_dot - t446 * t23 - t390 * t69 * B1s - t127 * b1 - t312 * t21
-        - t263 * theta0 - t448 * A1s - t406 * t21;
-    let t573 = t466 * a0_dot + t378 * a1_dot + t451 * t69 + t453 * t69 + t397 * t21 * t23
-        + t401 * t21 * t23 + t244 * t541 + t249 * t541 - t372 * a1_dot - t452 * t69
-        - t454 * t69 - t395 * t21 * t23;
-    let t574 = T::lit(0.0625)
-        * (t564 + t366 * t21 - t109 * theta_t - t426 * t23 - t429 * t23 - t182 * A1s
-            - t436 * t23 - t235 * A1s - t328 * t21 - t432 * B1s - t365 * t21)
-        + T::lit(0.125) * (t570 - t547 * t21 * t541);
-    let t575 = t574
+            * (t347 * b1_dot + t325 * a1 + t326 * a1 + t329 * B1s * a0_dot + t447 * b1
+                + t450 * a1_dot - t425 * t83 - t432 * b1 * a0_dot - t439 * b1_dot);
+    let t631 = t630 - T::lit(0.020833333333333332) * (t348 * b1_dot)
+        - T::lit(0.5) * (t627 - t305 * t610) - T::lit(0.4375) * (t476 * t77)
+        - T::lit(0.3125) * (t499 * t77)
+        - T::lit(0.75) * (t517 * t77 + t317 * t610 - t318 * t610);
+    let t632 = t336 * q_2 + t464 * t83 + t470 * t83 + t336 * a1_dot + t482 * t83
+        + t502 * t83 + t353 * t77 + t369 * t77 + t370 * t77 + t378 * t77 + t390 * t77
+        + t395 * t77;
+    let t633 = t347 * q_2 + t132 * b1 + t350 * a1_dot + t423 * q_2 * a0_dot
+        + t528 * a0_dot + t448 * t82 + t530 * a0 + t324 * B1s * a0 + t448 * b1_dot
+        + t437 * a1_dot + t412 * t77 - t337 * q_2;
+    let t634 = t461 * t83 + t339 * t82 * t83 + t463 * t83 + t465 * t83 + t474 * t83
+        + t481 * t83 + t483 * t83 + t403 * t82 * t83 + t338 * t77 * t82 + t349 * t77
+        + t354 * t77 + t355 * t77;
+    let t635 = t634 + t362 * t77 * t82 + t376 * t77 + t380 * t77 + t383 * t77 * t82
+        + t393 * t77 + t396 * t77 - t462 * t83 - t344 * t82 * t83 - t469 * t83
+        - t484 * t83 - t486 * t83;
+    let t636 = t101 * b1 + t467 * t123 + t496 * t83 + t501 * t83 + t329 * b1 * a0_dot
+        + t529 * a0_dot + t449 * b1_dot + t194 * b1 + t331 * b1 + t440 * a1_dot
+        + t381 * t77 * t83 + t397 * t77;
+    let t637 = t636 + t419 * t77 + t454 * t77 + t457 * t77 + t460 * t77
+        + t281 * A1s * t610 + t282 * t610 + t186 * t610 + t288 * t610 - t133 * b1
+        - t473 * t123 - t351 * a1_dot - t488 * t83;
+    let t638 = t637 - t497 * t83 - t524 * a0_dot - t444 * a1 - t267 * b1 * t77
+        - t89 * t368 * t77 - t388 * t77 * t83 - t398 * t77 - t414 * t77 - t422 * t77
+        - t459 * t77 - t100 * t610 - t617 * a1 * t610;
+    let t639 = t468 * t123 + t478 * t83 + t523 * a0_dot + t506 * t123 + t509 * t83
+        + t346 * t77 + t382 * t77 * t83 + t421 * t77 + t436 * t77 * t83 + t97 * t610
+        + t284 * t610 + t286 * t610 + t289 * t610;
+    let t640 = t639 + t300 * t610 - t466 * t83 - t471 * t123 - t525 * a0_dot - t504 * t83
+        - t507 * t123 - t184 * b1 - t342 * t77 - t386 * t77 * t83 - t438 * t77 * t83
+        - t456 * t77 - t204 * q_2 * t610;
+    let t641 = t527 * a0_dot + t427 * a1_dot + t510 * t123 + t512 * t123
+        + t446 * t77 * t83 + t451 * t77 * t83 + t280 * t610 + t285 * t610 - t416 * a1_dot
+        - t511 * t123 - t513 * t123 - t443 * t77 * t83;
+    let t642 = T::lit(0.0625)
+        * (t632 + t407 * t77 - t348 * q_2 - t479 * t83 - t485 * t83 - t489 * t83
+            - t493 * t83 - t360 * t77 - t366 * t77 - t387 * t77 - t406 * t77)
+        + T::lit(0.125) * (t638 - t616 * t77 * t610);
+    let t643 = t642
         + T::lit(0.16666666666666666)
-            * (t243 * theta0 + t375 * a1_dot - t462 * a0_dot - t368 * a1_dot)
+            * (t102 * b1 + t424 * a1_dot - t521 * a0_dot - t409 * a1_dot)
         + T::lit(0.15625)
-            * (t336 * t23 * t27 + t422 * t23 + t424 * t23 - t340 * t23 * t27)
-        + T::lit(0.25) * (t572 - t45 * t93 * t541 - t257 * t541 - t267 * t541)
+            * (t375 * t82 * t83 + t475 * t83 + t477 * t83 - t379 * t82 * t83)
+        + T::lit(0.25) * (t640 - t291 * t610 - t298 * t610)
         + T::lit(0.1875)
-            * (t322 * B1s + t219 * A1s + t231 * A1s + t239 * A1s - t427 * t23
-                - t445 * t23 - t361 * t21)
-        + T::lit(0.020833333333333332) * (t315 * a1_dot)
-        + T::lit(0.21875) * (t431 * t23 + t440 * t23 + t442 * t23 - t433 * t23)
-        + T::lit(0.625) * (t465 * a0_dot);
-    let t576 = t575
+            * (t472 * t83 + t491 * t83 + t358 * t77 + t373 * t77 - t480 * t83
+                - t503 * t83 - t402 * t77)
+        + T::lit(0.020833333333333332) * (t348 * a1_dot)
+        + T::lit(0.21875) * (t487 * t83 + t498 * t83 + t500 * t83 - t490 * t83)
+        + T::lit(0.625) * (t526 * a0_dot);
+    let t644 = t643
         + T::lit(0.375)
-            * (t449 * t23 * theta0 + t456 * t23 + t459 * t23 + t460 * t23 + t243 * t541
-                - t165 * theta0 - t461 * t23)
+            * (t508 * t83 + t515 * t83 + t518 * t83 + t519 * t83 + t279 * t610
+                - t505 * t83 - t520 * t83)
         + T::lit(0.09375)
-            * (t305 * A1s + t347 * t21 + t359 * t21 + t363 * t21 - t222 * A1s
-                - t237 * A1s - t241 * A1s - t351 * t21)
+            * (t345 * t77 + t385 * t77 + t400 * t77 + t404 * t77 - t340 * t77
+                - t371 * t77 - t374 * t77 - t392 * t77)
         - T::lit(0.08333333333333333)
-            * (t565 - t248 * theta0 - t125 * A1s - t387 * B1s - t400 * t27
-                - t391 * K1 * a0 - t387 * a1)
+            * (t633 - t337 * a1_dot - t522 * a0_dot - t99 * a0 - t450 * t82
+                - t432 * q_2 * a0 - t441 * a1)
         - T::lit(0.03125)
-            * (t567 - t358 * t23 * t27 - t435 * t23 - t437 * t23 - t412 * B1s
-                - t319 * t21 * t27 - t321 * t21 - t325 * t21 - t329 * t21
-                - t349 * t21 * t27);
-    let t577 = t576
+            * (t635 - t399 * t82 * t83 - t492 * t83 - t494 * t83 - t343 * t77 * t82
+                - t357 * t77 * t82 - t359 * t77 - t363 * t77 - t367 * t77
+                - t389 * t77 * t82);
+    let t645 = t644
         - T::lit(0.041666666666666664)
-            * (t296 * b1 * theta0 + t298 * b1 + t383 * a1 * a0_dot + t400 * b1_dot
-                + t393 * a1_dot + t376 * t21 - t301 * a1_dot * theta0 - t302 * A1s
-                - t392 * a1);
-    let t578 = t577 - T::lit(0.3125) * (t423 * t23) - T::lit(0.4375) * (t441 * t23)
-        - T::lit(0.5) * (t573 - t402 * t21 * t23)
-        - T::lit(0.75) * (t458 * t23 + t165 * t541 - t180 * t541);
-    let t579 = t541 * t541;
-    let t580 = t470 + t367 * t471 + t369 * t23 * t27 + t111 * B1s + t109 * A1s
-        + t369 * b1_dot * t23 + t367 * t478 + t380 * t27 + t380 * b1_dot + t32 * t330
-        + t367 * t483 + t278 * B1s + t469 * a1;
-    let t581 = t580 + t485 * t69 + t486 * t54 + t467 * a1_dot + t32 * t364
-        + t221 * theta_t * t21 + t284 * B1s + t148 * t330 * t21 * t23
-        + t369 * a1_dot * t21 + t264 * A1s + t130 * t364 * t21 * t23 - t47 * B1s
-        - t45 * A1s;
-    let t582 = t581 - t470 * t108 - t476 * t471 - t477 * t23 * t27 - t274 * B1s
-        - t243 * A1s - t480 * t27 - t248 * A1s - t109 * K1 * a1 - t485 * t54 - t486 * t69
-        - t221 * t108 * theta_t * t21 - t286 * B1s;
-    let t583 = t104 * theta0 + t373 * b1_dot * t23 + t382 * b1_dot + t279 * B1s
-        + t115 * a1 * t23 + t468 * a1_dot + t319 * a0_dot * t23
-        + t103 * a1 * a0_dot * t23 + t403 * t23 * t27 + t205 * A1s + t403 * b1_dot * t23;
-    let t584 = t583 + t204 * b1 * t23 + t492 * a1_dot * t23 + t170 * a1 * t23
-        + t226 * theta0 + t87 * b1 * t21 + t373 * a1_dot * t21 + t358 * a0_dot * t21
-        + t288 * B1s + t346 * a0 * t21 + t403 * a1_dot * t21;
-    let t585 = t584 + t204 * a1 * t21 - t63 * theta0 - t211 * theta0 - t275 * B1s
-        - t244 * A1s - t249 * A1s - t87 * a1 * t23 - t163 * B1s - t165 * A1s
-        - t491 * t23 * t27;
-    let t586 = t475 * t54 + t475 * t69 + t472 * t108 * delta + t367 * b1_dot * t27
-        + t377 * t478 + t45 * b1 + t245 * t330 + t462 * a1_dot + t464 * a1_dot
-        + t377 * t483 + t182 * theta0 + t245 * t364 + t316 * a0_dot;
-    let t587 = t586 + t327 * a0_dot * t23 + t367 * t490 + t405 * b1_dot * t23
-        + t389 * a0_dot + t493 * t54 + t493 * t69 + t233 * theta0 + t193 * b1 * t21 * t23
-        + t360 * a0_dot * t21 + t189 * b1 * t21;
-    let t588 = t587 + t405 * a1_dot * t21 + t50 * t541 + t295 * t541 + t172 * t541
-        + t307 * t541 + t229 * t541 - t472 * delta - t474 * t54 - t474 * t69
-        - t213 * theta0;
-    let t589 = t588 - t384 * t27 - t206 * theta0 - t384 * b1_dot - t125 * theta0
-        - t178 * B1s - t189 * a1 * t23 - t494 * t54 - t494 * t69 - t231 * theta0
-        - t239 * theta0 - t160 * b1 * t21 * t23 - t268 * A1s;
-    let t590 = t371 * b1_dot * t27 + t371 * t478 + t73 * b1 + t76 * t330 + t463 * a1_dot
-        + t371 * t483 + t76 * t364 + t343 * a0_dot * t23 + t221 * a0 * t23
-        + t164 * b1 * t23 + t455 * a1_dot * t23;
-    let t591 = t590 + t394 * a0_dot + t492 * t21 * t27 + t164 * a1 * t21 + t297 * t541
-        + t302 * t541 + t127 * t541 - t385 * t27 - t135 * theta0 - t225 * a0 * t23
-        - t336 * a0_dot * t21 - t455 * t21 * t27;
-    let t592 = t216 * theta0 + t476 * b1_dot * t27 + t109 * b1 + t462 * t108 * a1_dot
-        + t484 * b1_dot + t203 * B1s + t479 * a0 * a0_dot + t242 * theta0 + t272 * A1s
-        - t110 * b1 * a1_dot - t484 * t27;
-    let t593 = t277 * B1s + t476 * t478 + t247 * A1s + t112 * t330 + t251 * A1s
-        + t476 * t483 + t112 * t364 - t477 * b1_dot * t23 - t480 * b1_dot - t281 * B1s
-        - t479 * a1 * a1_dot - t477 * a1_dot * t21;
-    let t594 = t166 * A1s + t192 * A1s + t482 * t69 + t167 * B1s + t194 * B1s
-        + t488 * t54 - t159 * A1s - t198 * A1s - t481 * t69 - t161 * B1s - t199 * B1s
-        - t487 * t54;
-    let t595 = t466 * a1_dot + t353 * a0_dot * t23 + t377 * t490 + t179 * b1 * t23
-        + t457 * a1_dot * t23 + t179 * a1 * t21 + t32 * t579 + t345 * t541 + t235 * t541
-        - t386 * b1_dot - t338 * a0_dot * t21;
-    let t596 = T::lit(0.08333333333333333)
-        * (t585 - t222 * theta0 - t115 * b1 * t21 - t237 * theta0 - t266 * A1s
-            - t103 * b1 * a0_dot * t21 - t291 * B1s - t225 * K1 * a0 * t21
-            - t492 * b1_dot * t21 - t170 * b1 * t21)
+            * (t325 * b1 + t326 * b1 + t432 * a1 * a0_dot + t450 * b1_dot + t439 * a1_dot
+                + t425 * t77 - t347 * a1_dot - t329 * A1s * a0_dot - t447 * a1)
+        - T::lit(0.3125) * (t476 * t83);
+    let t646 = t645 - T::lit(0.4375) * (t499 * t83)
+        - T::lit(0.5) * (t641 - t452 * t77 * t83)
+        - T::lit(0.75) * (t517 * t83 + t218 * t610 - t231 * t610);
+    let t647 = t610 * t610;
+    let t648 = t408 * t532 + t408 * t533 + t411 * t82 * t83 + t540 * t82 + t541 * q_2
+        + t411 * b1_dot * t83 + t408 * t543 + t429 * t82 + t429 * b1_dot + t62 * t368
+        + t408 * t550 + t99 * a1 + t530 * a1;
+    let t649 = t648 + t554 * t123 + t555 * t105 + t528 * a1_dot + t62 * t405
+        + t411 * q_2 * t77 + t109 * b1 * t77 * t83 + t205 * t368 * t77 * t83
+        + t411 * a1_dot * t77 + t153 * a1 * t77 * t83 + t187 * t405 * t77 * t83
+        - t410 * t82 - t522 * q_2;
+    let t650 = t649 - t539 * t532 - t539 * t533 - t542 * t82 * t83 - t410 * b1_dot
+        - t100 * b1 - t547 * t82 - t522 * a1_dot - t546 * q_2 * a1 - t554 * t105
+        - t555 * t123 - t542 * q_2 * t77 - t151 * b1 * t77 * t83;
+    let t651 = t538 * t82 * t83 + t418 * b1_dot * t83 + t431 * b1_dot + t130 * a1
+        + t172 * a1 * t83 + t529 * a1_dot + t357 * a0_dot * t83
+        + t160 * a1 * a0_dot * t83 + t453 * t82 * t83 + t270 * a0 * t83
+        + t453 * b1_dot * t83;
+    let t652 = t651 + t254 * b1 * t83 + t561 * a1_dot * t83 + t221 * a1 * t83
+        + t538 * q_2 * t77 + t144 * b1 * t77 + t418 * a1_dot * t77 + t399 * a0_dot * t77
+        + t117 * a0 * t77 + t384 * a0 * t77 + t453 * a1_dot * t77;
+    let t653 = t652 + t254 * a1 * t77 - t413 * t82 * t83 - t413 * b1_dot * t83
+        - t417 * b1_dot - t131 * b1 - t524 * a1_dot - t144 * a1 * t83
+        - t338 * a0_dot * t83 - t267 * a0 * t83 - t560 * t82 * t83;
+    let t654 = T::lit(0.08333333333333333)
+        * (t653 - t413 * q_2 * t77 - t172 * b1 * t77 - t413 * a1_dot * t77
+            - t339 * a0_dot * t77 - t160 * b1 * a0_dot * t77 - t162 * a0 * t77
+            - t558 * q_2 * a0 * t77 - t561 * b1_dot * t77 - t221 * b1 * t77);
+    let t655 = t537 * t105 + t537 * t123 + t534 * t165 * delta + t408 * b1_dot * t82
+        + t426 * t543 + t97 * b1 + t281 * t368 + t521 * a1_dot + t525 * a1_dot
+        + t426 * t550 + t91 * a1 * t83 + t281 * t405 + t350 * a0_dot;
+    let t656 = t655 + t365 * a0_dot * t83 + t408 * t559 + t455 * b1_dot * t83
+        + t437 * a0_dot + t562 * t105 + t562 * t123 + t163 * b1 * t77
+        + t244 * b1 * t77 * t83 + t401 * a0_dot * t77 + t240 * b1 * t77;
+    let t657 = t656 + t455 * a1_dot * t77 + t101 * t610 + t323 * t610 + t223 * t610
+        + t334 * t610 + t272 * t610 - t534 * delta - t536 * t105 - t536 * t123
+        - t420 * b1_dot * t83;
+    let t658 = t657 - t433 * t82 - t163 * a1 * t83 - t433 * b1_dot - t337 * a0_dot
+        - t352 * a0_dot * t83 - t240 * a1 * t83 - t563 * t105 - t563 * t123
+        - t91 * b1 * t77 - t420 * a1_dot * t77 - t215 * b1 * t77 * t83;
+    let t659 = t415 * b1_dot * t82 + t415 * t543 + t127 * b1 + t129 * t368
+        + t523 * a1_dot + t415 * t550 + t129 * t405 + t383 * a0_dot * t83
+        + t265 * a0 * t83 + t217 * b1 * t83 + t514 * a1_dot * t83;
+    let t660 = t659 + t440 * a0_dot + t561 * t77 * t82 + t217 * a1 * t77 + t325 * t610
+        + t330 * t610 + t184 * t610 - t434 * t82 - t351 * a0_dot - t269 * a0 * t83
+        - t375 * a0_dot * t77 - t514 * t77 * t82;
+    let t661 = t538 * b1_dot * t83 + t539 * b1_dot * t82 + t167 * b1
+        + t539 * q_2 * a1_dot + t553 * b1_dot + t160 * B1s * a0_dot * t83
+        + t546 * a0 * a0_dot + t538 * a1_dot * t77 + t160 * A1s * a0_dot * t77
+        - t166 * b1 * a1_dot - t553 * t82;
+    let t662 = t540 * b1_dot + t539 * t543 + t171 * b1 + t169 * t368 + t541 * a1_dot
+        + t539 * t550 + t169 * t405 - t542 * b1_dot * t83 - t547 * b1_dot - t170 * a1
+        - t546 * a1 * a1_dot - t542 * a1_dot * t77;
+    let t663 = T::lit(0.03125)
+        * (t544 * t123 + t545 * t105 + t549 * t123 + t551 * t123 + t552 * t105
+            + t557 * t105 - t544 * t105 - t545 * t123 - t548 * t123 - t551 * t105
+            - t552 * t123 - t556 * t105);
+    let t664 = t527 * a1_dot + t394 * a0_dot * t83 + t426 * t559 + t230 * b1 * t83
+        + t516 * a1_dot * t83 + t230 * a1 * t77 + t62 * t647 + t495 * t83 * t610
+        + t275 * t610 - t435 * b1_dot - t377 * a0_dot * t77;
+    let t665 = t654
         + T::lit(0.16666666666666666)
-            * (t591 - t455 * b1_dot * t21 - t51 * t541 - t303 * t541);
-    let t597 = t596 + T::lit(0.020833333333333332) * t593 + T::lit(0.03125) * t594
-        + T::lit(0.09375) * (t482 * t54 + t488 * t69 - t481 * t54 - t487 * t69)
+            * (t660 - t514 * b1_dot * t77 - t102 * t610 - t331 * t610)
+        + T::lit(0.020833333333333332) * t662 + t663
+        + T::lit(0.09375) * (t549 * t105 + t557 * t123 - t548 * t105 - t556 * t123)
         + T::lit(0.3333333333333333)
-            * (t465 * a1_dot + t371 * t490 + t125 * t541 - t385 * b1_dot)
-        + T::lit(0.1) * (t309 * a0_dot) + T::lit(0.025) * (t46 * t117 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t208 * b1 * t21 - t208 * a1 * t23)
+            * (t526 * a1_dot + t415 * t559 + t182 * t610 - t434 * b1_dot)
+        + T::lit(0.1) * (t336 * a0_dot);
+    let t666 = t665 + T::lit(0.025) * (t96 * t174 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t257 * b1 * t77 - t257 * a1 * t83)
         - T::lit(0.0625)
-            * (t582 - t130 * t330 * t21 * t23 - t262 * A1s - t148 * t364 * t21 * t23)
+            * (t650 - t187 * t368 * t77 * t83 - t110 * a1 * t77 * t83
+                - t205 * t405 * t77 * t83)
         - T::lit(0.125)
-            * (t589 - t65 * t541 - t298 * t541 - t300 * t541 - t224 * t541 - t308 * t541)
+            * (t658 - t372 * a0_dot * t77 - t118 * t610 - t326 * t610 - t328 * t610
+                - t268 * t610 - t335 * t610)
         - T::lit(0.041666666666666664)
-            * (t592 - t154 * theta0 - t489 * b1 * a0_dot * t23 - t476 * t490
-                - t491 * b1_dot * t23 - t489 * a1 * a0_dot * t21 - t491 * a1_dot * t21);
-    let t598 = t597
+            * (t661 - t166 * theta0 * a0_dot - t558 * b1 * a0_dot * t83 - t539 * t559
+                - t560 * b1_dot * t83 - t558 * a1 * a0_dot * t77 - t560 * a1_dot * t77)
         - T::lit(0.25)
-            * (t595 - t457 * b1_dot * t21 - t245 * t579 - t219 * t541 - t417 * t541)
-        - T::lit(0.5) * (t135 * t541);
-    let t599 = Omega * Omega;
-    let t600 = Nb * t25 * t599 * I_beta;
-    let t601 = t600 * t12;
-    let t602 = t601 * t563;
-    let t603 = t600 * t11;
-    let t604 = t603 * t563;
-    let t605 = Nb * t599 * I_beta;
-    let t606 = t605 * t12;
-    let t607 = t605 * t11;
-    let t608 = u_2 * u_2;
-    let t609 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t610 = (t608 + T::lit(0.01)).sqrt();
-    let t611 = rho * S_ht * a_ht;
-    let t612 = u_2 + q_2 * z_vf;
-    let t613 = v + r * x_vf - p * z_vf;
-    let t614 = (t612 * t612 + T::lit(0.01)).sqrt();
-    let t615 = rho * S_vf * a_vf;
-    let t616 = u_2 + q_2 * z_t;
-    let t617 = v + r * x_t - p * z_t;
-    let t618 = w - q_2 * x_t;
-    let t619 = T::lit(1.0) / R_t;
-    let t620 = T::lit(1.0) / Omega_t;
-    let t621 = t619 * t619 * (t620 * t620);
-    let t622 = t619 * t620;
-    let t623 = t621 * (t616 * t616) + t621 * (t618 * t618);
-    let t624 = sigma_t * a_t;
-    let t625 = T::lit(0.5)
-        * (t624 * (T::lit(0.5) * t623 + T::lit(0.3333333333333333)) * theta_tr);
-    let t626 = t625 - T::lit(0.25) * (t622 * sigma_t * a_t * t617);
-    let t627 = (T::lit(0.5) * (t626 * t626 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t628 = -(t622 * t617) - t627;
-    let t629 = t625 + T::lit(0.25) * (t624 * t628);
-    let t630 = (t623 + t628 * t628).sqrt();
-    let t631 = (T::lit(0.5) * (t629 / t630) - t627)
-        / (T::lit(0.125) * (t624 / t630)
-            - T::lit(0.5) * (t628 * t629 / (t630 * (t630 * t630))) + T::lit(1.0));
-    let t632 = t628 - t631;
-    let t633 = t625 + T::lit(0.25) * (t624 * t632);
-    let t634 = (t623 + t632 * t632).sqrt();
-    let t635 = (T::lit(0.5) * (t633 / t634) - t627 - t631)
-        / (T::lit(0.125) * (t624 / t634)
-            - T::lit(0.5) * (t632 * t633 / (t634 * (t634 * t634))) + T::lit(1.0));
-    let t636 = t632 - t635;
-    let t637 = t625 + T::lit(0.25) * (t624 * t636);
-    let t638 = (t623 + t636 * t636).sqrt();
-    let t639 = (T::lit(0.5) * (t637 / t638) - t627 - t631 - t635)
-        / (T::lit(0.125) * (t624 / t638)
-            - T::lit(0.5) * (t636 * t637 / (t638 * (t638 * t638))) + T::lit(1.0));
-    let t640 = t636 - t639;
-    let t641 = t625 + T::lit(0.25) * (t624 * t640);
-    let t642 = (t623 + t640 * t640).sqrt();
-    let t643 = (T::lit(0.5) * (t641 / t642) - t627 - t631 - t635 - t639)
-        / (T::lit(0.125) * (t624 / t642)
-            - T::lit(0.5) * (t640 * t641 / (t642 * (t642 * t642))) + T::lit(1.0));
-    let t644 = t640 - t643;
-    let t645 = t625 + T::lit(0.25) * (t624 * t644);
-    let t646 = (t623 + t644 * t644).sqrt();
-    let t647 = (T::lit(0.5) * (t645 / t646) - t627 - t631 - t635 - t639 - t643)
-        / (T::lit(0.125) * (t624 / t646)
-            - T::lit(0.5) * (t644 * t645 / (t646 * (t646 * t646))) + T::lit(1.0));
-    let t648 = t644 - t647;
-    let t649 = t625 + T::lit(0.25) * (t624 * t648);
-    let t650 = (t623 + t648 * t648).sqrt();
-    let t651 = (T::lit(0.5) * (t649 / t650) - t627 - t631 - t635 - t639 - t643 - t647)
-        / (T::lit(0.125) * (t624 / t650)
-            - T::lit(0.5) * (t648 * t649 / (t650 * (t650 * t650))) + T::lit(1.0));
-    let t652 = t648 - t651;
-    let t653 = t625 + T::lit(0.25) * (t624 * t652);
-    let t654 = (t623 + t652 * t652).sqrt();
-    let t655 = (T::lit(0.5) * (t653 / t654) - t627 - t631 - t635 - t639 - t643 - t647
-        - t651)
-        / (T::lit(0.125) * (t624 / t654)
-            - T::lit(0.5) * (t652 * t653 / (t654 * (t654 * t654))) + T::lit(1.0));
-    let t656 = t652 - t655;
-    let t657 = t625 + T::lit(0.25) * (t624 * t656);
-    let t658 = (t623 + t656 * t656).sqrt();
-    let t659 = t624
-        * (t656
-            - (T::lit(0.5) * (t657 / t658) - t627 - t631 - t635 - t639 - t643 - t647
-                - t651 - t655)
-                / (T::lit(0.125) * (t624 / t658)
-                    - T::lit(0.5) * (t656 * t657 / (t658 * (t658 * t658)))
-                    + T::lit(1.0)));
-    let t660 = t625 + T::lit(0.25) * t659;
-    let t661 = R_t * R_t;
-    let t662 = rho * (t661 * t661) * (Omega_t * Omega_t);
-    let t663 = (t608 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t664 = t497 + t245 * t541 - t61 - t72 - t135 - t142 - t172 - t182 - t185 - t229
-        - t235 - t295 - t307;
-    let t665 = t499 - T::lit(0.25) * (t664 - t542) - t498;
-    let t666 = t603 * t665;
-    let t667 = t601 * t665;
-    let t668 = t39 + t197;
-    let t669 = t40 + q_2 * t28 * t26 * t30 * t93 * m_blade + t41 * a1_dot
+            * (t664 - t516 * b1_dot * t77 - t281 * t647 - t263 * t610
+                - t89 * b1 * t77 * t610);
+    let t667 = t666 - T::lit(0.5) * (t192 * t610);
+    let t668 = Omega * Omega;
+    let t669 = Nb * t85 * t668 * I_beta;
+    let t670 = t669 * t3;
+    let t671 = t670 * t631;
+    let t672 = t669 * t4;
+    let t673 = t672 * t631;
+    let t674 = Nb * t668 * I_beta;
+    let t675 = t674 * t4;
+    let t676 = t674 * t3;
+    let t677 = t566 + t281 * t610 - t114 - t125 - t192 - t199 - t223 - t233 - t236 - t272
+        - t275 - t323 - t334;
+    let t678 = t568 - T::lit(0.25) * (t677 - t611) - t567;
+    let t679 = t672 * t678;
+    let t680 = t670 * t678;
+    let t681 = t92 + t247 * t83;
+    let t682 = t94 + t531 * q_2 + t93 * a1_dot
         + T::lit(0.08333333333333333)
-            * (t77 + t111 + t156 + t279 - t75 - t113 - t138 - t275)
-        + T::lit(0.0625) * (t82 + t176 + t199 + t200 - t96 - t184 - t186 - t194)
-        + T::lit(0.16666666666666666) * (t116 - t88)
-        + T::lit(0.1875) * (t90 + t151 - t99 - t144) + T::lit(0.5) * (t120 + t123);
-    let t670 = t669
+            * (t130 + t168 + t212 + t309 - t128 - t170 - t195 - t305)
+        + T::lit(0.0625) * (t136 + t227 + t249 + t250 - t152 - t235 - t237 - t245)
+        + T::lit(0.16666666666666666) * (t173 - t145)
+        + T::lit(0.1875) * (t146 + t208 - t156 - t201) + T::lit(0.5) * (t177 + t180);
+    let t683 = t682
         + T::lit(0.125)
-            * (t178 + t203 + t276 + t282 + t285 + t290 + t291 - t280 - t283 - t286 - t287
-                - t289);
-    let t671 = t670 + T::lit(0.041666666666666664) * (t281 - t277)
-        - T::lit(0.25) * (t668 + t209 + t543 - t107 - t190 - t544);
-    let t672 = -t604 - t667;
-    let t673 = t180 + t246 + t250 + t252 * B1s;
-    let t674 = t257 + t270;
-    let t675 = T::lit(0.1875) * (t83 + t201 - t97 - t187)
-        + T::lit(0.0625) * (t91 + t153 + t174 + t198 - t100 - t146 - t183 - t192)
-        + T::lit(0.5) * (t121 + t124)
-        + T::lit(0.125) * (t673 + t264 + t268 + t271 + t272 - t205 - t259 - t263 - t265)
-        + T::lit(0.16666666666666666) * (t261 - t256) - t42;
-    let t676 = t666 - t602;
-    let t677 = p * t10
-        + t605
-            * (t675 - t28 * t26 * t30 * t93 * m_blade * t27 - t41 * b1_dot
+            * (t229 + t253 + t306 + t312 + t314 + t319 + t320 - t310 - t313 - t315 - t316
+                - t318);
+    let t684 = t683 + T::lit(0.041666666666666664) * (t311 - t307)
+        - T::lit(0.25) * (t681 + t258 + t612 - t164 - t241 - t613);
+    let t685 = -t673 - t680;
+    let t686 = t231 + t282 + t286 + t135 * t77 * t83;
+    let t687 = t291 + t247 * t77;
+    let t688 = T::lit(0.1875) * (t138 + t251 - t154 - t238)
+        + T::lit(0.0625) * (t147 + t210 + t225 + t248 - t157 - t203 - t234 - t243)
+        + T::lit(0.5) * (t178 + t181)
+        + T::lit(0.125) * (t686 + t296 + t299 + t301 + t302 - t255 - t292 - t295 - t297)
+        + T::lit(0.16666666666666666) * (t294 - t290) - t95;
+    let t689 = t679 - t671;
+    let t690 = T::lit(0.5) * (t67 * x_ht * t66 * t56) + p * t81
+        + t674
+            * (t688 - t531 * t82 - t93 * b1_dot
                 - T::lit(0.08333333333333333)
-                    * (t73 + t114 + t139 + t244 + t249 - t78 - t109 - t157)
-                - T::lit(0.041666666666666664) * (t247 + t251)
-                - T::lit(0.25) * (t674 + t273 + t545 - t260 - t269 - t546));
-    let t678 = t79 + t84 * t54 + t86 * t23 * t27 + t84 * t69 + t125 + t127 + t132
-        + t149 * t69 + t168 + t149 * t54 + t221 * epsilon * t21 + t231 + t233;
-    let t679 = t60 + t63 + t71 + t207 * b1 * t23 + t211 + t222 + t207 * a1 * t21 + t237
-        + t296 * t541 - t106 * B1s - t216 - t227 * A1s - t242;
-    let t680 = t85 + t92 + t147 * a0_dot + t188 * b1 * t23 + t213 + t219 + t232 * t21
-        + t239 + t76 * t541 - t38 * B1s - t142 - t185 - t215;
-    let t681 = a0 + t119 * a0 + t122 * a0
+                    * (t127 + t171 + t196 + t280 + t285 - t131 - t167 - t213)
+                - T::lit(0.041666666666666664) * (t283 + t287)
+                - T::lit(0.25) * (t687 + t303 + t614 - t293 - t300 - t615));
+    let t691 = t132 + t139 * t105 + t142 * t82 * t83 + t139 * t123 + t182 + t184 + t189
+        + t206 * t123 + t219 + t206 * t105 + t142 * q_2 * t77 + t273 + t161 * b1 * t77;
+    let t692 = t112 + t116 + t124 + t256 * b1 * t83 + t259 + t266 + t256 * a1 * t77
+        + t276 + t324 * t610 - t162 * t83 - t160 * b1_dot * t83 - t270 * t77
+        - t160 * a1_dot * t77;
+    let t693 = t141 + t148 + t204 * a0_dot + t239 * b1 * t83 + t260 + t263 + t274 * t77
+        + t277 + t129 * t610 - t143 * t83 - t199 - t236 - t261;
+    let t694 = a0 + t176 * a0 + t179 * a0
         + T::lit(0.125)
-            * (t678 - t51 - t61 - t72 - t95 * theta0 - t98 * theta0 - t182 - t206)
-        + T::lit(0.25) * (t680 - t220 * A1s - t235 - t241)
-        - t118 * M_beta
-            * (t12 * (t7 + p * t17 - t8 - q_2 * (t13 - t14) - g * t0 * t2)
-                - t11 * (t5 + q_2 * (t18 - t19) + g * t1 - t6 - r * t17))
-        - T::lit(0.1) * t50 - T::lit(0.08333333333333333) * t679;
-    let t682 = -(t599 * (-teeter + T::lit(1.0))
-        * (t681
+            * (t691 - t102 - t114 - t125 - t155 * t105 - t155 * t123 - t233
+                - t161 * a1 * t83) + T::lit(0.25) * (t693 - t264 * t77 - t275 - t278)
+        - t175 * M_beta
+            * (t3 * (p * t75 - q_2 * t72) + t3 * t79 - t4 * (q_2 * t76 - r * t75)
+                - t4 * t78 - g * t1 * t4 - g * t0 * t2 * t3) - T::lit(0.1) * t101
+        - T::lit(0.08333333333333333) * t692;
+    let t695 = t668 * (-teeter + T::lit(1.0))
+        * (t694
             - T::lit(0.16666666666666666)
-                * (t137 + t172 + t229 + t542 - t65 - t76 * theta0 - t224)
+                * (t194 + t223 + t272 + t611 - t118 - t133 - t268)
             - T::lit(0.041666666666666664)
-                * (t102 * t54 + t104 + t102 * t69 + t112 * theta0 + t154 + t226
-                    - t155 * a0) - T::lit(0.025) * (t32 * t117 * theta_t)
-            - T::lit(0.3333333333333333) * t135));
-    let t683 = t45 + t91 + t129 + t174 + t243 + t248 + t262 + t264 + t133 * t21 * t23
-        + t271 - t49 - t146 - t183 - t255 * B1s;
-    let t684 = T::lit(2.0) * (t26 * t27 + t26 * b1_dot + t42)
-        + T::lit(0.125) * (t683 - t259)
-        + T::lit(0.1875) * (t134 * t54 + t201 - t58 * A1s - t97)
+                * (t159 * t105 + t160 * t82 * t83 + t159 * t123 + t169 * theta0
+                    + t166 * a0_dot + t269 * t77 - t211 * a0)
+            - T::lit(0.025) * (t62 * t174 * theta_t)
+            - T::lit(0.3333333333333333) * t192);
+    let t696 = t97 + t147 + t186 + t225 + t279 + t284 + t215 * t77 * t83 + t296
+        + t190 * t77 * t83 + t301 - t100 - t203 - t234 - t109 * t77 * t83;
+    let t697 = T::lit(2.0) * (t86 * t82 + t86 * b1_dot + t95)
+        + T::lit(0.125) * (t696 - t292)
+        + T::lit(0.1875) * (t191 * t105 + t251 - t110 * t105 - t154)
         + T::lit(0.0625)
-            * (t134 * t69 + t153 + t166 + t198 - t70 * A1s - t100 - t159 - t192)
-        + T::lit(0.375) * (t83 - t187) + t121 + t124;
-    let t685 = t599
-        * (t684 + T::lit(0.25) * (t673 + t253 + t223 * t541 + t546 - t263 - t265)
-            + T::lit(0.08333333333333333) * (t261 - t205)
-            - T::lit(0.16666666666666666)
-                * (t73 + t139 + t165 + t266 + t273 - t78 - t260 - t272)
-            - T::lit(0.041666666666666664) * (t114 + t247 + t251 - t109 - t157)
-            - T::lit(0.3333333333333333) * (t244 + t249 + t256 + t267 - t254)
-            - T::lit(0.5) * (t674 + t545 - t268 - t269));
-    let t686 = t48 + t184 + t186 + t278 + t255 * A1s + t283 + t284 + t286 - t47 - t82
-        - t128 - t176 - t274 - t134 * t21 * t23;
-    let t687 = T::lit(0.0625)
-        * (t167 + t133 * t54 + t199 + t200 - t58 * B1s - t96 - t161 - t194)
+            * (t191 * t123 + t210 + t214 * t123 + t248 - t110 * t123 - t157 - t214 * t105
+                - t243) + T::lit(0.375) * (t138 - t238) + t178 + t181;
+    let t698 = t697
+        + T::lit(0.25) * (t686 + t288 + t89 * t77 * t610 + t615 - t295 - t297)
+        + T::lit(0.08333333333333333) * (t294 - t255)
+        - T::lit(0.16666666666666666)
+            * (t127 + t196 + t218 + t216 * t77 + t303 - t131 - t293 - t302)
+        - T::lit(0.041666666666666664) * (t171 + t283 + t287 - t167 - t213)
+        - T::lit(0.3333333333333333) * (t280 + t285 + t290 + t298 - t289)
+        - T::lit(0.5) * (t687 + t614 - t299 - t300);
+    let t699 = t99 + t235 + t237 + t308 + t110 * t77 * t83 + t313 + t214 * t77 * t83
+        + t315 - t98 - t136 - t185 - t227 - t304 - t191 * t77 * t83;
+    let t700 = T::lit(0.0625)
+        * (t215 * t123 + t190 * t105 + t249 + t250 - t109 * t105 - t152 - t215 * t105
+            - t245)
         + T::lit(0.25)
-            * (t67 + t276 + t282 + t285 + t64 * t541 + t544 - t280 - t287 - t289)
-        + T::lit(0.1875) * (t133 * t69 + t151 - t70 * B1s - t99)
+            * (t120 + t306 + t312 + t314 + t89 * t83 * t610 + t613 - t310 - t316 - t318)
+        + T::lit(0.1875) * (t190 * t123 + t208 - t109 * t123 - t156)
         + T::lit(0.16666666666666666)
-            * (t77 + t107 + t203 + t288 - t75 - t138 - t163 - t209)
-        + T::lit(0.375) * (t90 - t144);
-    let t688 = t687 + T::lit(0.041666666666666664) * (t111 + t156 + t281 - t113 - t277)
-        + T::lit(0.08333333333333333) * (t116 + t291) + t120 + t123
-        - T::lit(2.0) * (q_2 * t26 + t26 * a1_dot + t40)
-        - T::lit(0.5) * (t668 + t543 - t178 - t190) - T::lit(0.125) * (t686 - t290)
-        - T::lit(0.3333333333333333) * (t88 + t171 + t275 - t68 - t279);
+            * (t130 + t164 + t253 + t317 - t128 - t195 - t216 * t83 - t258)
+        + T::lit(0.375) * (t146 - t201);
+    let t701 = t700 + T::lit(0.041666666666666664) * (t168 + t212 + t311 - t170 - t307)
+        + T::lit(0.08333333333333333) * (t173 + t320) + t177 + t180
+        - T::lit(2.0) * (t86 * q_2 + t86 * a1_dot + t94)
+        - T::lit(0.5) * (t681 + t612 - t229 - t241) - T::lit(0.125) * (t699 - t319)
+        - T::lit(0.3333333333333333) * (t145 + t222 + t305 - t122 - t309);
     [
-        t666 - t3 * t1 - m * (t5 - t6) - t602 - T::lit(0.5) * (u_2 * rho * S_x * t663),
-        t4 * phi.sin() + t600 * t578 + t662 * T::PI() * t660 - m * (u_2 * r - w * p)
-            - T::lit(0.5) * (t615 * t613 * t614 + v * rho * S_y * t663),
-        t4 * t2 - m * (t7 - t8) - t604 - t667
-            - T::lit(0.5) * (t611 * t610 * t609 + w * rho * S_z * t663),
-        q_2 * r * Iyy + t606 * t671 + y_h * t672
-            + T::lit(0.5) * (t615 * z_vf * t613 * t614) - q_2 * t10 - t607 * t598
-            - t600 * z_h * t578 - t662 * z_t * T::PI() * t660,
-        t677 + z_h * t676 + T::lit(0.5) * (t611 * x_ht * t610 * t609) - r * t9
-            - x_h * t672,
-        q_2 * t9 + t606 * t598 + t600 * x_h * t578 + t662 * x_t * T::PI() * t660
-            + t607 * t671 - p * q_2 * Iyy - y_h * t676
-            - T::lit(0.5) * (t615 * x_vf * t613 * t614),
-        t682,
-        -t685,
-        -(t599 * t688),
+        t679 - t63 * t1 - m * t78 - t671 - T::lit(0.5) * (rho * S_x * u_2 * t65),
+        t64 * phi.sin() + t669 * t646 - m * (u_2 * r - w * p)
+            - T::lit(0.5)
+                * (rho * S_y * v * t65 + t69 * t68 * t58 - t71 * t54 * T::PI()),
+        t64 * t2 - m * t79 - t673 - t680
+            - T::lit(0.5) * (rho * S_z * w * t65 + t67 * t66 * t56),
+        T::lit(0.5) * (t69 * z_vf * t68 * t58 - t71 * z_t * t54 * T::PI())
+            + Iyy * q_2 * r + y_h * t685 + t676 * t684 - q_2 * t81 - t669 * z_h * t646
+            - t675 * t667,
+        t690 + z_h * t689 - r * t80 - x_h * t685,
+        T::lit(0.5) * (t71 * x_t * t54 * T::PI() - t69 * x_vf * t68 * t58) + q_2 * t80
+            + t669 * x_h * t646 + t676 * t667 + t675 * t684 - Iyy * p * q_2 - y_h * t689,
+        -t695,
+        -(t668 * t698),
+        -(t668 * t701),
     ]
 }
 /// Batched [`crate::helicopter::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
-/// Kinematics: position rates in N, 3-2-1 Euler-angle rates, flapping rates.
+/// Kinematics: the vehicle's coordinate rates, then the flapping rates.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
     q: &[T; 9],
@@ -1152,7 +1173,7 @@ pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
         u_2 * t0 * t2 + v * (t6 * t5 - t1 * t4) + w * (t1 * t5 + t6 * t4),
         u_2 * t1 * t2 + v * (t0 * t4 + t7 * t5) + w * (t7 * t4 - t0 * t5),
         v * t2 * t5 + w * t2 * t4 - u_2 * t3,
-        p + theta.tan() * t8,
+        p + t8 * theta.tan(),
         q_2 * t4 - r * t5,
         t8 / t2,
         a0_dot,
@@ -1212,28 +1233,28 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 5,
             },
         );
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
     let t8 = -teeter + T::lit(1.0);
     let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
     let t11 = t9 * y_h;
-    let t12 = -(x_h * t7) - z_h * t6;
+    let t12 = -(x_h * t6) - z_h * t7;
     let t13 = T::lit(1.0) / I_beta;
     let t14 = T::lit(1.0) / m;
     let t15 = M_beta * M_beta;
     let t16 = t14 * Nb * t13 * t15;
-    let t17 = t7 * t7;
+    let t17 = t6 * t6;
     let t18 = t3 * Ixz;
     let t19 = t18 * Nb;
-    let t20 = -(t11 * t6) - t19 * M_beta * y_h * t7;
-    let t21 = -(t13 * M_beta * y_h * t6 * t8) - t18 * t13 * M_beta * y_h * t7 * t8;
+    let t20 = -(t11 * t7) - t19 * M_beta * y_h * t6;
+    let t21 = -(t13 * M_beta * y_h * t7 * t8) - t18 * t13 * M_beta * y_h * t6 * t8;
     let t22 = t3 * Nb;
     let t23 = T::lit(1.0) / Iyy;
     let t24 = t23 * t13 * M_beta * t8;
     let t25 = T::lit(1.0) / t4;
     let t26 = t25 * t20;
-    let t27 = t24 * t10 * t12 - t16 * (t6 * t6) * t8 - t16 * t17 * t8
+    let t27 = t24 * t10 * t12 - t16 * (t7 * t7) * t8 - t16 * t17 * t8
         - t22 * t13 * t15 * (y_h * y_h) * t17 * t8 - t26 * t21 + T::lit(1.0);
     let t28 = t27.abs();
     guards
@@ -1262,16 +1283,16 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t39 = Nb * R * epsilon * M_beta;
-    let t40 = t30 * t7 + t31 * t7;
-    let t41 = T::lit(0.5) * (t39 * t6 + t19 * R * epsilon * M_beta * t7);
+    let t40 = t30 * t6 + t31 * t6;
+    let t41 = T::lit(0.5) * (t39 * t7 + t19 * R * epsilon * M_beta * t6);
     let t42 = t22 * R;
-    let t43 = t33 * (t30 * t6 + t31 * t6) + t18 * t33 * t40;
+    let t43 = t33 * (t30 * t7 + t31 * t7) + t18 * t33 * t40;
     let t44 = t25 * t41;
     let t45 = T::lit(0.5) * (t42 * t13 * epsilon * t15 * y_h * t17 * t8) - t44 * t21;
-    let t46 = t22 * t33 * M_beta * y_h * t7 * t40 - t26 * t43;
+    let t46 = t22 * t33 * M_beta * y_h * t6 * t40 - t26 * t43;
     let t47 = T::lit(1.0) / t37;
     let t48 = T::lit(0.5)
-        * (t36 * (t35 * t35) * t45 * t46 * t47 - t42 * t33 * epsilon * M_beta * t7 * t40)
+        * (t36 * (t35 * t35) * t45 * t46 * t47 - t42 * t33 * epsilon * M_beta * t6 * t40)
         - t44 * t43 - t35 * t45 * t46 + T::lit(1.0);
     let t49 = t48.abs();
     guards
@@ -1284,1013 +1305,1040 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
     let t50 = theta.cos();
     let t51 = theta.sin();
     let t52 = phi.cos();
-    let t53 = m * g;
-    let t54 = t53 * t50;
-    let t55 = t54 * t52;
-    let t56 = w * q_2;
-    let t57 = v * r;
-    let t58 = v * p;
-    let t59 = u_2 * q_2;
-    let t60 = p * Ixx - r * Ixz;
-    let t61 = r * Izz - p * Ixz;
-    let t62 = q_2 * t61;
-    let t63 = r * t60;
-    let t64 = m * (t58 - t59);
-    let t65 = q_2 * z_h;
-    let t66 = r * y_h;
-    let t67 = r * x_h;
-    let t68 = p * z_h;
-    let t69 = t67 - t68;
-    let t70 = p * y_h;
-    let t71 = q_2 * x_h;
-    let t72 = u_2 + t65 - t66;
-    let t73 = v + t67 - t68;
-    let t74 = w + t70 - t71;
-    let t75 = t7 * t72 + t6 * t74;
-    let t76 = t7 * t74 - t6 * t72;
-    let t77 = T::lit(1.0) / R;
-    let t78 = p * t7 + r * t6;
-    let t79 = R * R;
-    let t80 = t79 * t79;
-    let t81 = rho * t80;
-    let t82 = t81 * a * chord * t13;
-    let t83 = R * t79;
-    let t84 = rho * t83;
-    let t85 = t84 * t29;
-    let t86 = t85 * a * chord * t13;
-    let t87 = t86 * epsilon;
-    let t88 = t87 * t75;
-    let t89 = t88 * theta0;
-    let t90 = q_2 * R * t29 * t13 * epsilon * M_beta;
-    let t91 = R * t29 * t13 * epsilon * M_beta;
-    let t92 = t91 * t78;
-    let t93 = q_2 * rho;
-    let t94 = t93 * t80;
-    let t95 = t94 * t29 * a * chord * t13;
-    let t96 = t81 * t29 * a * chord * t13;
-    let t97 = t96 * t78;
-    let t98 = t82 * B1s;
-    let t99 = t82 * A1s;
-    let t100 = t82 * theta_t;
-    let t101 = t82 * theta0;
-    let t102 = t77 * t77;
-    let t103 = t73 * t73;
-    let t104 = t102 * t30;
-    let t105 = rho * t79 * t30;
-    let t106 = t105 * a * chord * t13;
-    let t107 = t106 * t103;
-    let t108 = t106 * theta_t;
-    let t109 = t108 * t103;
-    let t110 = t107 * theta0;
-    let t111 = t84 * t30 * a * chord * t13;
-    let t112 = t111 * t75 * t78;
-    let t113 = t86 * t75;
-    let t114 = t113 * B1s;
-    let t115 = t86 * theta_t;
-    let t116 = t115 * t75;
-    let t117 = t113 * theta0;
-    let t118 = t75 * t75;
-    let t119 = t106 * t118;
-    let t120 = t108 * t118;
-    let t121 = t119 * theta0;
-    let t122 = t95 * epsilon;
-    let t123 = t96 * epsilon;
-    let t124 = t123 * t78;
-    let t125 = t82 * epsilon;
-    let t126 = t125 * B1s;
-    let t127 = t125 * A1s;
-    let t128 = t125 * theta_t;
-    let t129 = t106 * epsilon;
-    let t130 = t129 * t103;
-    let t131 = t130 * B1s;
-    let t132 = t130 * A1s;
-    let t133 = t129 * theta_t;
-    let t134 = t130 * theta0;
-    let t135 = t111 * epsilon;
-    let t136 = t87 * theta_t;
-    let t137 = t136 * t75;
-    let t138 = t129 * t118;
-    let t139 = t138 * B1s;
-    let t140 = t138 * A1s;
-    let t141 = t138 * theta0;
-    let t142 = epsilon * epsilon;
-    let t143 = t106 * t142;
-    let t144 = t143 * t103;
-    let t145 = t144 * B1s;
-    let t146 = t144 * A1s;
-    let t147 = t143 * t118;
-    let t148 = t147 * B1s;
-    let t149 = t147 * A1s;
-    let t150 = epsilon * t142;
-    let t151 = t106 * t150 * theta_t;
-    let t152 = t111 * t150;
-    let t153 = t152 * t75 * t78;
-    let t154 = t86 * t150;
-    let t155 = t154 * t75;
-    let t156 = t155 * theta0;
-    let t157 = t142 * t142;
-    let t158 = t95 * t157;
-    let t159 = t96 * t157;
-    let t160 = t159 * t78;
-    let t161 = t82 * t157;
-    let t162 = t161 * B1s;
-    let t163 = t161 * A1s;
-    let t164 = t86 * t157 * theta_t;
-    let t165 = t164 * t75;
-    let t166 = epsilon * t157;
-    let t167 = t30 * t13;
-    let t168 = t167 * K_beta;
-    let t169 = t168 * b1;
-    let t170 = t168 * a1;
-    let t171 = R * t13 * epsilon * M_beta;
-    let t172 = t171 * b1;
-    let t173 = t171 * a1;
-    let t174 = t96 * a0_dot;
-    let t175 = t82 * K1;
-    let t176 = t175 * a0;
-    let t177 = t175 * b1;
-    let t178 = t175 * a1;
-    let t179 = t106 * K1;
-    let t180 = t179 * a0;
-    let t181 = t180 * t118;
-    let t182 = t179 * b1;
-    let t183 = t179 * a1;
-    let t184 = t123 * a0_dot;
-    let t185 = t125 * K1;
-    let t186 = t185 * a0;
-    let t187 = t185 * b1;
-    let t188 = t185 * a1;
-    let t189 = t129 * K1;
-    let t190 = t189 * a0;
-    let t191 = t190 * t118;
-    let t192 = t189 * b1;
-    let t193 = t192 * t118;
-    let t194 = t189 * a1;
-    let t195 = t194 * t118;
-    let t196 = t96 * t142;
-    let t197 = t143 * K1;
-    let t198 = t197 * a0;
-    let t199 = t197 * b1;
-    let t200 = t199 * t118;
-    let t201 = t197 * a1;
-    let t202 = t201 * t118;
-    let t203 = t159 * a0_dot;
-    let t204 = t161 * K1;
-    let t205 = t204 * b1;
-    let t206 = t204 * a1;
-    let t207 = t106 * b1;
-    let t208 = t207 * t103;
-    let t209 = t106 * a1;
-    let t210 = t209 * t103;
-    let t211 = t111 * a0_dot;
-    let t212 = t211 * t75;
-    let t213 = t86 * a0;
-    let t214 = t213 * t75;
-    let t215 = t207 * t118;
-    let t216 = t209 * t118;
-    let t217 = t180 * t103;
-    let t218 = t86 * K1;
-    let t219 = t218 * a0;
-    let t220 = t219 * t75;
-    let t221 = t218 * b1 * t75;
-    let t222 = t129 * b1;
-    let t223 = t222 * t103;
-    let t224 = t129 * a1;
-    let t225 = t224 * t103;
-    let t226 = t135 * a0_dot;
-    let t227 = t226 * t75;
-    let t228 = t87 * a0;
-    let t229 = t228 * t75;
-    let t230 = t87 * a1;
-    let t231 = t230 * t75;
-    let t232 = t222 * t118;
-    let t233 = t224 * t118;
-    let t234 = t190 * t103;
-    let t235 = t192 * t103;
-    let t236 = t194 * t103;
-    let t237 = t87 * K1;
-    let t238 = t237 * a0;
-    let t239 = t238 * t75;
-    let t240 = t143 * b1;
-    let t241 = t240 * t103;
-    let t242 = t143 * a1;
-    let t243 = t242 * t103;
-    let t244 = t111 * t142;
-    let t245 = t244 * a0_dot;
-    let t246 = t245 * t75;
-    let t247 = t240 * t118;
-    let t248 = t242 * t118;
-    let t249 = t199 * t103;
-    let t250 = t201 * t103;
-    let t251 = t152 * a0_dot;
-    let t252 = t251 * t75;
-    let t253 = t154 * a0;
-    let t254 = t253 * t75;
-    let t255 = t154 * a1 * t75;
-    let t256 = t154 * K1;
-    let t257 = t256 * a0;
-    let t258 = t257 * t75;
-    let t259 = t111 * b1_dot;
-    let t260 = t259 * t75;
-    let t261 = t135 * b1_dot;
-    let t262 = t261 * t75;
-    let t263 = t244 * b1_dot;
-    let t264 = t263 * t75;
-    let t265 = t152 * b1_dot * t75;
-    let t266 = t86 * t142;
-    let t267 = t266 * a1;
-    let t268 = t267 * t75;
-    let t269 = t87 * t73;
-    let t270 = t93 * t83 * t30 * a * chord * t13;
-    let t271 = t270 * t73;
-    let t272 = t86 * t73;
-    let t273 = t272 * A1s;
-    let t274 = t270 * t150;
-    let t275 = t274 * t73;
-    let t276 = t154 * t73;
-    let t277 = t218 * a1;
-    let t278 = t277 * t73;
-    let t279 = t87 * b1;
-    let t280 = t279 * t73;
-    let t281 = t237 * a1;
-    let t282 = t154 * b1 * t73;
-    let t283 = t266 * b1;
-    let t284 = t283 * t73;
-    let t285 = t111 * a1_dot;
-    let t286 = t285 * t73;
-    let t287 = t135 * a1_dot;
-    let t288 = t287 * t73;
-    let t289 = t244 * a1_dot;
-    let t290 = t289 * t73;
-    let t291 = t152 * a1_dot * t73;
-    let t292 = t82 * b1;
-    let t293 = t125 * b1;
-    let t294 = t82 * t142;
-    let t295 = t294 * b1;
-    let t296 = t161 * b1;
-    let t297 = t96 * a1_dot;
-    let t298 = t123 * a1_dot;
-    let t299 = t196 * a1_dot;
-    let t300 = t159 * a1_dot;
-    let t301 = t129 * t73 * t75;
-    let t302 = t115 * t73;
-    let t303 = t272 * theta0;
-    let t304 = t106 * t73 * t75;
-    let t305 = t136 * t73;
-    let t306 = t269 * theta0;
-    let t307 = t143 * t73 * t75;
-    let t308 = t307 * B1s;
-    let t309 = t276 * theta0;
-    let t310 = t164 * t73;
-    let t311 = t209 * t73 * t75;
-    let t312 = t224 * t73 * t75;
-    let t313 = t242 * t73 * t75;
-    let t314 = t192 * t73 * t75;
-    let t315 = t211 * t73;
-    let t316 = t219 * t73;
-    let t317 = t226 * t73;
-    let t318 = t238 * t73;
-    let t319 = t245 * t73;
-    let t320 = t199 * t73 * t75;
-    let t321 = t251 * t73;
-    let t322 = t257 * t73;
-    let t323 = t96 * b1_dot;
-    let t324 = t123 * b1_dot;
-    let t325 = t196 * b1_dot;
-    let t326 = t159 * b1_dot;
-    let t327 = t82 * a1;
-    let t328 = t125 * a1;
-    let t329 = t294 * a1;
-    let t330 = t161 * a1;
-    let t331 = t301 * A1s;
-    let t332 = t307 * A1s;
-    let t333 = t207 * t73 * t75;
-    let t334 = t222 * t73 * t75;
-    let t335 = t240 * t73 * t75;
-    let t336 = t194 * t73 * t75;
-    let t337 = t213 * t73;
-    let t338 = t228 * t73;
-    let t339 = t201 * t73 * t75;
-    let t340 = t253 * t73;
-    let t341 = t143 * theta_t;
-    let t342 = t244 * t75 * t78;
-    let t343 = t266 * t75;
-    let t344 = t343 * B1s;
-    let t345 = t82 * t150;
-    let t346 = t345 * theta0;
-    let t347 = t161 * theta_t;
-    let t348 = t266 * K1;
-    let t349 = t348 * b1 * t75;
-    let t350 = t96 * t150;
-    let t351 = t350 * a0_dot;
-    let t352 = t345 * K1 * a0;
-    let t353 = t270 * t142;
-    let t354 = t353 * t73;
-    let t355 = t266 * t73;
-    let t356 = t355 * A1s;
-    let t357 = t348 * a1 * t73;
-    let t358 = t96 * theta_t;
-    let t359 = t270 * t75;
-    let t360 = t85 * chord * t13;
-    let t361 = t360 * delta;
-    let t362 = t353 * t75;
-    let t363 = t360 * t142 * delta;
-    let t364 = t159 * theta_t;
-    let t365 = t123 * theta_t;
-    let t366 = t270 * b1;
-    let t367 = t111 * K1;
-    let t368 = t367 * b1;
-    let t369 = t279 * t75;
-    let t370 = t353 * b1;
-    let t371 = t283 * t75;
-    let t372 = t244 * K1;
-    let t373 = t372 * b1;
-    let t374 = t368 * b1_dot;
-    let t375 = t135 * K1;
-    let t376 = t375 * b1;
-    let t377 = t376 * b1_dot;
-    let t378 = t373 * b1_dot;
-    let t379 = b1 * b1;
-    let t380 = t87 * t379;
-    let t381 = t266 * t379;
-    let t382 = t285 * t75;
-    let t383 = t287 * t75;
-    let t384 = t289 * t75;
-    let t385 = t111 * b1;
-    let t386 = t385 * a1_dot;
-    let t387 = t135 * b1;
-    let t388 = t387 * a1_dot;
-    let t389 = t244 * b1;
-    let t390 = t389 * a1_dot;
-    let t391 = t108 * a1;
-    let t392 = t111 * a1;
-    let t393 = t86 * a1;
-    let t394 = t393 * t75;
-    let t395 = t270 * K1;
-    let t396 = t395 * a1;
-    let t397 = t341 * a1;
-    let t398 = t244 * a1;
-    let t399 = t353 * K1;
-    let t400 = t399 * a1;
-    let t401 = t392 * b1_dot;
-    let t402 = t135 * a1;
-    let t403 = t402 * b1_dot;
-    let t404 = t398 * b1_dot;
-    let t405 = t277 * b1;
-    let t406 = t281 * b1;
-    let t407 = t367 * a1;
-    let t408 = t407 * a1_dot;
-    let t409 = t375 * a1;
-    let t410 = t409 * a1_dot;
-    let t411 = t372 * a1;
-    let t412 = t411 * a1_dot;
-    let t413 = a1 * a1;
-    let t414 = t87 * t413;
-    let t415 = t266 * t413;
-    let t416 = t81 * t30 * a * chord * t13;
-    let t417 = t416 * a0_dot;
-    let t418 = t111 * theta_t;
-    let t419 = t418 * a0_dot;
-    let t420 = t416 * epsilon;
-    let t421 = t420 * a0_dot;
-    let t422 = t135 * theta_t;
-    let t423 = t422 * a0_dot;
-    let t424 = t416 * t150 * a0_dot;
-    let t425 = t152 * theta_t * a0_dot;
-    let t426 = t416 * t142;
-    let t427 = t426 * a0_dot;
-    let t428 = t96 * K1;
-    let t429 = t428 * b1;
-    let t430 = t123 * K1;
-    let t431 = t430 * b1;
-    let t432 = t350 * K1;
-    let t433 = t96 * a1;
-    let t434 = t123 * a1;
-    let t435 = t196 * a1;
-    let t436 = t82 * a0;
-    let t437 = t106 * a0;
-    let t438 = t428 * a0;
-    let t439 = t129 * a0;
-    let t440 = t95 * t150;
-    let t441 = t345 * a0;
-    let t442 = t432 * a0;
-    let t443 = t430 * a0;
-    let t444 = t437 * b1;
-    let t445 = t125 * a0;
-    let t446 = t439 * b1;
-    let t447 = t96 * a0;
-    let t448 = t123 * a0;
-    let t449 = t350 * a0;
-    let t450 = t180 * a1;
-    let t451 = t190 * a1;
-    let t452 = t367 * a0;
-    let t453 = t452 * a0_dot;
-    let t454 = t375 * a0;
-    let t455 = t454 * a0_dot;
-    let t456 = t372 * a0 * a0_dot;
-    let t457 = a0 * a0;
-    let t458 = t86 * t457;
-    let t459 = t266 * t457;
-    let t460 = t111 * t73 * t78;
-    let t461 = t244 * t73 * t78;
-    let t462 = t259 * t73;
-    let t463 = t261 * t73;
-    let t464 = t263 * t73;
-    let t465 = t86 * b1;
-    let t466 = t465 * t73;
-    let t467 = t108 * b1;
-    let t468 = t395 * b1;
-    let t469 = t341 * b1;
-    let t470 = t399 * b1;
-    let t471 = t385 * b1_dot;
-    let t472 = t387 * b1_dot;
-    let t473 = t389 * b1_dot;
-    let t474 = t218 * t379;
-    let t475 = t237 * t379;
-    let t476 = t348 * t379;
-    let t477 = t368 * a1_dot;
-    let t478 = t376 * a1_dot;
-    let t479 = t373 * a1_dot;
-    let t480 = t270 * a1;
-    let t481 = t230 * t73;
-    let t482 = t353 * a1;
-    let t483 = t267 * t73;
-    let t484 = t407 * b1_dot;
-    let t485 = t409 * b1_dot;
-    let t486 = t411 * b1_dot;
-    let t487 = t393 * b1;
-    let t488 = t230 * b1;
-    let t489 = t392 * a1_dot;
-    let t490 = t402 * a1_dot;
-    let t491 = t398 * a1_dot;
-    let t492 = t218 * t413;
-    let t493 = t237 * t413;
-    let t494 = t348 * t413;
-    let t495 = t115 * a0;
-    let t496 = t437 * t73 * t75;
-    let t497 = t439 * t73 * t75;
-    let t498 = t266 * a0;
-    let t499 = t154 * theta_t * a0;
-    let t500 = t180 * b1;
-    let t501 = t190 * b1;
-    let t502 = t437 * a1;
-    let t503 = t439 * a1;
-    let t504 = t111 * a0;
-    let t505 = t504 * a0_dot;
-    let t506 = t135 * a0;
-    let t507 = t506 * a0_dot;
-    let t508 = t244 * a0 * a0_dot;
-    let t509 = t218 * t457;
-    let t510 = t348 * t457;
-    let t511 = t94 * t30 * a * chord * t13;
-    let t512 = t511 * epsilon;
-    let t513 = t96 * b1;
-    let t514 = t123 * b1;
-    let t515 = t196 * b1;
-    let t516 = t428 * a1;
-    let t517 = t430 * a1;
-    let t518 = t95 * K1;
-    let t519 = q_2 * q_2 * rho * t80 * t30 * a * chord * t13;
-    let t520 = t78 * t78;
-    let t521 = t81 * chord * t13;
-    let t522 = t105 * chord * t13;
-    let t523 = t522 * delta;
-    let t524 = t522 * t142 * delta;
-    let t525 = t416 * t157;
-    let t526 = t111 * t157 * theta_t;
-    let t527 = b1_dot * b1_dot;
-    let t528 = t159 * K1;
-    let t529 = t528 * b1;
-    let t530 = t106 * t379;
-    let t531 = t143 * t379;
-    let t532 = a1_dot * a1_dot;
-    let t533 = t159 * a1;
-    let t534 = t183 * b1;
-    let t535 = t201 * b1;
-    let t536 = t106 * t413;
-    let t537 = t143 * t413;
-    let t538 = t152 * K1;
-    let t539 = a0_dot * a0_dot;
-    let t540 = t538 * a0;
-    let t541 = t152 * a0;
-    let t542 = t106 * t457;
-    let t543 = t143 * t457;
-    let t544 = T::lit(0.25) * (t82 - t294);
-    let t545 = t100 + t109 + t112 + t120 + t260 + t264 + t271 + t286 + t290 - t341 * t103
-        - t342 - t341 * t118 - t347 - t354;
-    let t546 = t114 + t134 + t141 + t181 + t217 + t262 + t268 + t273 + t280 + t288 + t349
-        + t357;
-    let t547 = T::lit(0.08333333333333333) * t351;
-    let t548 = T::lit(0.125) * t545
-        - T::lit(0.16666666666666666) * (t174 + t176 + t346 - t101 - t352);
-    let t549 = t548
-        - T::lit(0.25)
-            * (t546 - t110 - t121 - t184 - t191 - t221 - t231 - t234 - t278 - t284 - t344
-                - t356);
-    let t550 = t102 * t102;
-    let t551 = T::lit(1.0) / T::PI();
-    let t552 = T::lit(1.0) / rho * Nb;
-    let t553 = t552 * (t77 * t550) * I_beta * t551;
-    let t554 = t553 * (t549 - t547);
-    let t555 = t554 + t552 * (t102 * t550) * t29 * I_beta * t76 * t551 * t544;
-    let t556 = (T::lit(0.5) * (t555 * t555 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t557 = t77 * t29 * t76 - t556;
-    let t558 = t104 * t103 + t104 * t118;
-    let t559 = t553 * t544;
-    let t560 = t554 + t559 * t557;
-    let t561 = (t558 + t557 * t557).sqrt();
-    let t562 = (T::lit(0.5) * (t560 / t561) - t556)
-        / (T::lit(0.5) * (t559 / t561 - t557 * t560 / (t561 * (t561 * t561)))
-            + T::lit(1.0));
-    let t563 = t557 - t562;
-    let t564 = t554 + t559 * t563;
-    let t565 = (t558 + t563 * t563).sqrt();
-    let t566 = (T::lit(0.5) * (t564 / t565) - t556 - t562)
-        / (T::lit(0.5) * (t559 / t565 - t563 * t564 / (t565 * (t565 * t565)))
-            + T::lit(1.0));
-    let t567 = t563 - t566;
-    let t568 = t554 + t559 * t567;
-    let t569 = (t558 + t567 * t567).sqrt();
-    let t570 = (T::lit(0.5) * (t568 / t569) - t556 - t562 - t566)
-        / (T::lit(0.5) * (t559 / t569 - t567 * t568 / (t569 * (t569 * t569)))
-            + T::lit(1.0));
-    let t571 = t567 - t570;
-    let t572 = t554 + t559 * t571;
-    let t573 = (t558 + t571 * t571).sqrt();
-    let t574 = (T::lit(0.5) * (t572 / t573) - t556 - t562 - t566 - t570)
-        / (T::lit(0.5) * (t559 / t573 - t571 * t572 / (t573 * (t573 * t573)))
-            + T::lit(1.0));
-    let t575 = t571 - t574;
-    let t576 = t554 + t559 * t575;
-    let t577 = (t558 + t575 * t575).sqrt();
-    let t578 = (T::lit(0.5) * (t576 / t577) - t556 - t562 - t566 - t570 - t574)
-        / (T::lit(0.5) * (t559 / t577 - t575 * t576 / (t577 * (t577 * t577)))
-            + T::lit(1.0));
-    let t579 = t575 - t578;
-    let t580 = t554 + t559 * t579;
-    let t581 = (t558 + t579 * t579).sqrt();
-    let t582 = (T::lit(0.5) * (t580 / t581) - t556 - t562 - t566 - t570 - t574 - t578)
-        / (T::lit(0.5) * (t559 / t581 - t579 * t580 / (t581 * (t581 * t581)))
-            + T::lit(1.0));
-    let t583 = t579 - t582;
-    let t584 = t554 + t559 * t583;
-    let t585 = (t558 + t583 * t583).sqrt();
-    let t586 = (T::lit(0.5) * (t584 / t585) - t556 - t562 - t566 - t570 - t574 - t578
-        - t582)
-        / (T::lit(0.5) * (t559 / t585 - t583 * t584 / (t585 * (t585 * t585)))
-            + T::lit(1.0));
-    let t587 = t583 - t586;
-    let t588 = t554 + t559 * t587;
-    let t589 = (t558 + t587 * t587).sqrt();
-    let t590 = t587
-        - (T::lit(0.5) * (t588 / t589) - t556 - t562 - t566 - t570 - t574 - t578 - t582
-            - t586)
-            / (T::lit(0.5) * (t559 / t589 - t587 * t588 / (t589 * (t589 * t589)))
+    let t53 = T::lit(1.0) / R_t;
+    let t54 = T::lit(1.0) / Omega_t;
+    let t55 = t53 * t54 * (z_t * p - v - x_t * r);
+    let t56 = u_2 + z_t * q_2;
+    let t57 = w - x_t * q_2;
+    let t58 = t53 * t53 * (t54 * t54) * (t56 * t56 + t57 * t57);
+    let t59 = theta_tr * (T::lit(0.5) * t58 + T::lit(0.3333333333333333));
+    let t60 = T::lit(0.5) * t55 + t59;
+    let t61 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t60 * t60))
+            + T::lit(0.0000000001))
+            .sqrt())
+        .sqrt();
+    let t62 = t55 - t61;
+    let t63 = T::lit(0.5) * t62 + t59;
+    let t64 = (t58 + t62 * t62).sqrt();
+    let t65 = sigma_t * a_t;
+    let t66 = (T::lit(0.25) * (t65 * t63 / t64) - t61)
+        / (T::lit(0.125) * (t65 / t64)
+            - T::lit(0.25) * (t65 * t62 * t63 / (t64 * (t64 * t64))) + T::lit(1.0));
+    let t67 = t62 - t66;
+    let t68 = t61 + t66;
+    let t69 = t59 - T::lit(0.5) * (t68 - t55);
+    let t70 = (t58 + t67 * t67).sqrt();
+    let t71 = (T::lit(0.25) * (t65 * t69 / t70) - t61 - t66)
+        / (T::lit(0.125) * (t65 / t70)
+            - T::lit(0.25) * (t65 * t67 * t69 / (t70 * (t70 * t70))) + T::lit(1.0));
+    let t72 = t67 - t71;
+    let t73 = t68 + t71;
+    let t74 = t59 - T::lit(0.5) * (t73 - t55);
+    let t75 = (t58 + t72 * t72).sqrt();
+    let t76 = (T::lit(0.25) * (t65 * t74 / t75) - t61 - t66 - t71)
+        / (T::lit(0.125) * (t65 / t75)
+            - T::lit(0.25) * (t65 * t72 * t74 / (t75 * (t75 * t75))) + T::lit(1.0));
+    let t77 = t72 - t76;
+    let t78 = t73 + t76;
+    let t79 = t59 - T::lit(0.5) * (t78 - t55);
+    let t80 = (t58 + t77 * t77).sqrt();
+    let t81 = (T::lit(0.25) * (t65 * t79 / t80) - t61 - t66 - t71 - t76)
+        / (T::lit(0.125) * (t65 / t80)
+            - T::lit(0.25) * (t65 * t77 * t79 / (t80 * (t80 * t80))) + T::lit(1.0));
+    let t82 = t77 - t81;
+    let t83 = t78 + t81;
+    let t84 = t59 - T::lit(0.5) * (t83 - t55);
+    let t85 = (t58 + t82 * t82).sqrt();
+    let t86 = (T::lit(0.25) * (t65 * t84 / t85) - t61 - t66 - t71 - t76 - t81)
+        / (T::lit(0.125) * (t65 / t85)
+            - T::lit(0.25) * (t65 * t82 * t84 / (t85 * (t85 * t85))) + T::lit(1.0));
+    let t87 = t82 - t86;
+    let t88 = t83 + t86;
+    let t89 = t59 - T::lit(0.5) * (t88 - t55);
+    let t90 = (t58 + t87 * t87).sqrt();
+    let t91 = (T::lit(0.25) * (t65 * t89 / t90) - t61 - t66 - t71 - t76 - t81 - t86)
+        / (T::lit(0.125) * (t65 / t90)
+            - T::lit(0.25) * (t65 * t87 * t89 / (t90 * (t90 * t90))) + T::lit(1.0));
+    let t92 = t87 - t91;
+    let t93 = t88 + t91;
+    let t94 = t59 - T::lit(0.5) * (t93 - t55);
+    let t95 = (t58 + t92 * t92).sqrt();
+    let t96 = (T::lit(0.25) * (t65 * t94 / t95) - t61 - t66 - t71 - t76 - t81 - t86
+        - t91)
+        / (T::lit(0.125) * (t65 / t95)
+            - T::lit(0.25) * (t65 * t92 * t94 / (t95 * (t95 * t95))) + T::lit(1.0));
+    let t97 = t92 - t96;
+    let t98 = t93 + t96;
+    let t99 = t59 - T::lit(0.5) * (t98 - t55);
+    let t100 = (t58 + t97 * t97).sqrt();
+    let t101 = t98
+        + (T::lit(0.25) * (t65 * t99 / t100) - t61 - t66 - t71 - t76 - t81 - t86 - t91
+            - t96)
+            / (T::lit(0.125) * (t65 / t100)
+                - T::lit(0.25) * (t65 * t97 * t99 / (t100 * (t100 * t100)))
                 + T::lit(1.0));
-    let t591 = t82 * t590;
-    let t592 = t88 * t590;
-    let t593 = t343 * t590;
-    let t594 = t269 * t590;
-    let t595 = t355 * t590;
-    let t596 = t266 * theta_t;
-    let t597 = t294 * K1;
-    let t598 = t358 * t78 + t358 * b1_dot + t369 * A1s + t381 * t75 + t383 * A1s
-        + t268 * B1s + t414 * t75 + t415 * t75 + t463 * A1s + t280 * B1s + t288 * B1s
-        + t493 * t73;
-    let t599 = t350 * t78 * theta0 + t365 * b1_dot + t419 * t75 + t424 * t78
-        + t429 * a0_dot + t436 * A1s + t438 * t78 + t440 * a0 + t438 * b1_dot
-        - t97 * theta0 - t323 * theta0 - t128 * a1;
-    let t600 = t362 * A1s + t366 * t75 + t386 * t75 + t390 * t75 + t392 * t75 * t78
-        + t396 * t75 + t401 * t75 + t404 * t75 + t408 * t75 + t412 * t75 + t354 * B1s
-        + t461 * A1s;
-    let t601 = t600 + t468 * t73 + t477 * t73 + t479 * t73 + t407 * t73 * t78
-        + t484 * t73 + t486 * t73 - t359 * A1s - t370 * t75 - t382 * A1s - t384 * A1s
-        - t398 * t75 * t78 - t400 * t75;
-    let t602 = t363 * t75 + t225 * theta0 + t421 * t78 + t227 * theta0 + t433 * a0_dot
-        + t439 * t103 * A1s + t176 * a1 + t334 * theta0 + t393 * t73 * A1s + t495 * t73
-        + t497 * B1s + t97 * t590;
-    let t603 = t602 + t117 * t590 + t323 * t590 + t325 * t590 + t239 * t590 - t361 * t75
-        - t210 * theta0 - t437 * t103 * A1s - t455 * t75 - t333 * theta0 - t492 * t73
-        - t496 * B1s - t499 * t73;
-    let t604 = t324 * theta0 + t100 * a1 + t391 * t103 + t405 * t75 + t86 * t413 * t75
-        + t212 * theta0 + t184 * B1s + t246 * theta0 + t350 * a1 * a0_dot + t445 * b1
-        + t448 * a1_dot + t186 * a1;
-    let t605 = t604 + t352 * a1 + t458 * t75 + t467 * t73 * t75 + t474 * t73 + t488 * t73
-        + t98 * t590 + t596 * t75 * t590 + t597 * b1 * t590 + t329 * t590 - t394 * B1s
-        - t328 * theta0;
-    let t606 = t605 - t397 * t103 - t406 * t75 - t423 * t75 - t431 * a0_dot
-        - t443 * b1_dot - t453 * t75 - t456 * t75 - t459 * t75 - t466 * B1s
-        - t469 * t73 * t75 - t487 * t73 - t116 * t590;
-    let t607 = t421 * b1_dot + t435 * a0_dot + t446 * t103 + t450 * t103
-        + t500 * t73 * t75 + t502 * t73 * t75 + t328 * t590 - t427 * b1_dot - t444 * t103
-        - t451 * t103 - t501 * t73 * t75 - t503 * t73 * t75;
-    let t608 = T::lit(0.08333333333333333)
-        * (t599 - t174 * B1s - t95 * a0 - t441 * A1s - t442 * t78 - t436 * b1
-            - t447 * a1_dot)
-        + T::lit(0.09375)
-            * (t112 * B1s + t260 * B1s + t264 * B1s + t373 * t75 * t78 - t342 * B1s
-                - t368 * t75 * t78 - t374 * t75 - t378 * t75)
-        + T::lit(0.125) * (t606 - t294 * B1s * t590 - t177 * t590)
-        + T::lit(0.1875)
-            * (t377 * t75 + t231 * B1s + t284 * B1s + t483 * A1s - t262 * B1s
-                - t476 * t73 - t494 * t73);
-    let t609 = t608
-        + T::lit(0.16666666666666666)
-            * (t327 * theta0 + t417 * t78 + t417 * b1_dot - t424 * b1_dot)
-        + T::lit(0.625) * (t434 * a0_dot)
-        + T::lit(0.21875)
-            * (t385 * t73 * t78 + t471 * t73 + t473 * t73 - t389 * t73 * t78)
-        + T::lit(0.15625) * (t480 * t73 + t489 * t73 + t491 * t73 - t482 * t73)
-        + T::lit(0.375)
-            * (t498 * t73 * theta0 + t505 * t73 + t508 * t73 + t509 * t73 + t327 * t590
-                - t337 * theta0 - t510 * t73)
-        - T::lit(0.0625)
-            * (t598 - t364 * t78 - t371 * A1s - t380 * t75 - t388 * t75 - t403 * t75
-                - t410 * t75 - t475 * t73 - t478 * t73 - t481 * A1s - t485 * t73);
-    let t610 = t609
-        - T::lit(0.03125)
-            * (t601 - t271 * B1s - t460 * A1s - t462 * A1s - t464 * A1s - t470 * t73
-                - t286 * B1s - t290 * B1s - t411 * t73 * t78)
-        - T::lit(0.25) * (t603 - t89 * t590 - t196 * t78 * t590 - t220 * t590);
-    let t611 = t610
-        - T::lit(0.041666666666666664)
-            * (t350 * b1_dot * theta0 + t345 * a1 * theta0 + t347 * a1 + t351 * B1s
-                + t441 * b1 + t449 * a1_dot - t425 * t75 - t432 * b1 * a0_dot
-                - t442 * b1_dot);
-    let t612 = t611 - T::lit(0.020833333333333332) * (t364 * b1_dot)
-        - T::lit(0.5) * (t607 - t324 * t590) - T::lit(0.4375) * (t472 * t73)
-        - T::lit(0.3125) * (t490 * t73)
-        - T::lit(0.75) * (t507 * t73 + t337 * t590 - t338 * t590);
-    let t613 = t95 * theta_t + t262 * A1s + t369 * B1s + t358 * a1_dot + t383 * B1s
-        + t493 * t75 + t463 * B1s + t380 * t73 + t381 * t73 + t388 * t73 + t483 * B1s
-        + t403 * t73;
-    let t614 = t440 * theta0 + t128 * b1 + t365 * a1_dot + t511 * t150 * a0_dot
-        + t516 * a0_dot + t447 * t78 + t518 * a0 + t441 * B1s + t447 * b1_dot
-        + t438 * a1_dot + t419 * t73 - t95 * theta0;
-    let t615 = t359 * B1s + t112 * A1s + t260 * A1s + t264 * A1s + t470 * t75
-        + t382 * B1s + t384 * B1s + t411 * t75 * t78 + t460 * B1s + t462 * B1s
-        + t464 * B1s + t366 * t73;
-    let t616 = t615 + t373 * t73 * t78 + t386 * t73 + t390 * t73 + t392 * t73 * t78
-        + t401 * t73 + t404 * t73 - t362 * B1s - t342 * A1s - t468 * t75 - t477 * t75
-        - t479 * t75;
-    let t617 = t100 * b1 + t467 * t118 + t487 * t75 + t492 * t75 + t350 * b1 * a0_dot
-        + t517 * a0_dot + t448 * b1_dot + t186 * b1 + t352 * b1 + t443 * a1_dot
-        + t391 * t73 * t75 + t405 * t73;
-    let t618 = t617 + t423 * t73 + t453 * t73 + t456 * t73 + t459 * t73
-        + t294 * A1s * t590 + t295 * t590 + t178 * t590 + t302 * t590 - t293 * theta0
-        - t469 * t118 - t298 * theta0 - t394 * A1s;
-    let t619 = t618 - t488 * t75 - t184 * A1s - t445 * a1 - t466 * A1s - t86 * t379 * t73
-        - t397 * t73 * t75 - t406 * t73 - t315 * theta0 - t319 * theta0 - t458 * t73
-        - t99 * t590 - t597 * a1 * t590;
-    let t620 = t215 * theta0 + t474 * t75 + t512 * a0_dot + t437 * t118 * B1s
-        + t499 * t75 + t363 * t73 + t311 * theta0 + t317 * theta0 + t496 * A1s
-        + t95 * t590 + t297 * t590 + t299 * t590;
-    let t621 = t620 + t303 * t590 + t318 * t590 - t465 * t75 * B1s - t232 * theta0
-        - t513 * a0_dot - t495 * t75 - t439 * t118 * B1s - t176 * b1 - t361 * t73
-        - t312 * theta0 - t497 * A1s - t455 * t73;
-    let t622 = t515 * a0_dot + t427 * a1_dot + t500 * t118 + t502 * t118
-        + t446 * t73 * t75 + t450 * t73 * t75 + t293 * t590 + t298 * t590 - t421 * a1_dot
-        - t501 * t118 - t503 * t118 - t444 * t73 * t75;
-    let t623 = T::lit(0.0625)
-        * (t613 + t415 * t73 - t158 * theta_t - t475 * t75 - t478 * t75 - t231 * A1s
-            - t485 * t75 - t284 * A1s - t377 * t73 - t481 * B1s - t414 * t73)
-        + T::lit(0.125) * (t619 - t596 * t73 * t590);
-    let t624 = t623
-        + T::lit(0.16666666666666666)
-            * (t292 * theta0 + t424 * a1_dot - t511 * a0_dot - t417 * a1_dot)
-        + T::lit(0.15625)
-            * (t385 * t75 * t78 + t471 * t75 + t473 * t75 - t389 * t75 * t78)
-        + T::lit(0.25) * (t621 - t95 * t142 * t590 - t306 * t590 - t316 * t590)
-        + T::lit(0.1875)
-            * (t371 * B1s + t268 * A1s + t280 * A1s + t288 * A1s - t476 * t75
-                - t494 * t75 - t410 * t73)
-        + T::lit(0.020833333333333332) * (t364 * a1_dot)
-        + T::lit(0.21875) * (t480 * t75 + t489 * t75 + t491 * t75 - t482 * t75)
-        + T::lit(0.625) * (t514 * a0_dot);
-    let t625 = t624
-        + T::lit(0.375)
-            * (t498 * t75 * theta0 + t505 * t75 + t508 * t75 + t509 * t75 + t292 * t590
-                - t214 * theta0 - t510 * t75)
-        + T::lit(0.09375)
-            * (t354 * A1s + t396 * t73 + t408 * t73 + t412 * t73 - t271 * A1s
-                - t286 * A1s - t290 * A1s - t400 * t73)
-        - T::lit(0.08333333333333333)
-            * (t614 - t297 * theta0 - t174 * A1s - t436 * B1s - t449 * t78
-                - t440 * K1 * a0 - t436 * a1)
-        - T::lit(0.03125)
-            * (t616 - t407 * t75 * t78 - t484 * t75 - t486 * t75 - t461 * B1s
-                - t368 * t73 * t78 - t370 * t73 - t374 * t73 - t378 * t73
-                - t398 * t73 * t78);
-    let t626 = t625
-        - T::lit(0.041666666666666664)
-            * (t345 * b1 * theta0 + t347 * b1 + t432 * a1 * a0_dot + t449 * b1_dot
-                + t442 * a1_dot + t425 * t73 - t350 * a1_dot * theta0 - t351 * A1s
-                - t441 * a1);
-    let t627 = t626 - T::lit(0.3125) * (t472 * t75) - T::lit(0.4375) * (t490 * t75)
-        - T::lit(0.5) * (t622 - t451 * t73 * t75)
-        - T::lit(0.75) * (t507 * t75 + t214 * t590 - t229 * t590);
-    let t628 = t590 * t590;
-    let t629 = t519 + t416 * t520 + t418 * t75 * t78 + t160 * B1s + t158 * A1s
-        + t418 * b1_dot * t75 + t416 * t527 + t429 * t78 + t429 * b1_dot + t82 * t379
-        + t416 * t532 + t327 * B1s + t518 * a1;
-    let t630 = t629 + t534 * t118 + t535 * t103 + t516 * a1_dot + t82 * t413
-        + t270 * theta_t * t73 + t333 * B1s + t197 * t379 * t73 * t75
-        + t418 * a1_dot * t73 + t313 * A1s + t179 * t413 * t73 * t75 - t97 * B1s
-        - t95 * A1s;
-    let t631 = t630 - t519 * t157 - t525 * t520 - t526 * t75 * t78 - t323 * B1s
-        - t292 * A1s - t529 * t78 - t297 * A1s - t158 * K1 * a1 - t534 * t103
-        - t535 * t118 - t270 * t157 * theta_t * t73 - t335 * B1s;
-    let t632 = t153 * theta0 + t422 * b1_dot * t75 + t431 * b1_dot + t328 * B1s
-        + t164 * a1 * t75 + t517 * a1_dot + t368 * a0_dot * t75
-        + t152 * a1 * a0_dot * t75 + t452 * t75 * t78 + t254 * A1s + t452 * b1_dot * t75;
-    let t633 = t632 + t253 * b1 * t75 + t541 * a1_dot * t75 + t219 * a1 * t75
-        + t275 * theta0 + t136 * b1 * t73 + t422 * a1_dot * t73 + t407 * a0_dot * t73
-        + t337 * B1s + t395 * a0 * t73 + t452 * a1_dot * t73;
-    let t634 = t633 + t253 * a1 * t73 - t112 * theta0 - t260 * theta0 - t324 * B1s
-        - t293 * A1s - t298 * A1s - t136 * a1 * t75 - t212 * B1s - t214 * A1s
-        - t540 * t75 * t78;
-    let t635 = t524 * t103 + t524 * t118 + t521 * t157 * delta + t416 * b1_dot * t78
-        + t426 * t527 + t95 * b1 + t294 * t379 + t511 * a1_dot + t513 * a1_dot
-        + t426 * t532 + t231 * theta0 + t294 * t413 + t365 * a0_dot;
-    let t636 = t635 + t376 * a0_dot * t75 + t416 * t539 + t454 * b1_dot * t75
-        + t438 * a0_dot + t542 * t103 + t542 * t118 + t282 * theta0
-        + t242 * b1 * t73 * t75 + t409 * a0_dot * t73 + t238 * b1 * t73;
-    let t637 = t636 + t454 * a1_dot * t73 + t100 * t590 + t344 * t590 + t221 * t590
-        + t356 * t590 + t278 * t590 - t521 * delta - t523 * t103 - t523 * t118
-        - t262 * theta0;
-    let t638 = t637 - t433 * t78 - t255 * theta0 - t433 * b1_dot - t174 * theta0
-        - t227 * B1s - t238 * a1 * t75 - t543 * t103 - t543 * t118 - t280 * theta0
-        - t288 * theta0 - t209 * b1 * t73 * t75 - t317 * A1s;
-    let t639 = t420 * b1_dot * t78 + t420 * t527 + t122 * b1 + t125 * t379
-        + t512 * a1_dot + t420 * t532 + t125 * t413 + t392 * a0_dot * t75
-        + t270 * a0 * t75 + t213 * b1 * t75 + t504 * a1_dot * t75;
-    let t640 = t639 + t443 * a0_dot + t541 * t73 * t78 + t213 * a1 * t73 + t346 * t590
-        + t351 * t590 + t176 * t590 - t434 * t78 - t184 * theta0 - t274 * a0 * t75
-        - t385 * a0_dot * t73 - t504 * t73 * t78;
-    let t641 = t265 * theta0 + t525 * b1_dot * t78 + t158 * b1 + t511 * t157 * a1_dot
-        + t533 * b1_dot + t252 * B1s + t528 * a0 * a0_dot + t291 * theta0 + t321 * A1s
-        - t159 * b1 * a1_dot - t533 * t78;
-    let t642 = t326 * B1s + t525 * t527 + t296 * A1s + t161 * t379 + t300 * A1s
-        + t525 * t532 + t161 * t413 - t526 * b1_dot * t75 - t529 * b1_dot - t330 * B1s
-        - t528 * a1 * a1_dot - t526 * a1_dot * t73;
-    let t643 = t215 * A1s + t241 * A1s + t531 * t118 + t216 * B1s + t243 * B1s
-        + t537 * t103 - t208 * A1s - t247 * A1s - t530 * t118 - t210 * B1s - t248 * B1s
-        - t536 * t103;
-    let t644 = t515 * a1_dot + t402 * a0_dot * t75 + t426 * t539 + t228 * b1 * t75
-        + t506 * a1_dot * t75 + t228 * a1 * t73 + t82 * t628 + t394 * t590 + t284 * t590
-        - t435 * b1_dot - t387 * a0_dot * t73;
-    let t645 = T::lit(0.08333333333333333)
-        * (t634 - t271 * theta0 - t164 * b1 * t73 - t286 * theta0 - t315 * A1s
-            - t152 * b1 * a0_dot * t73 - t340 * B1s - t274 * K1 * a0 * t73
-            - t541 * b1_dot * t73 - t219 * b1 * t73)
-        + T::lit(0.16666666666666666)
-            * (t640 - t504 * b1_dot * t73 - t101 * t590 - t352 * t590);
-    let t646 = t645 + T::lit(0.020833333333333332) * t642 + T::lit(0.03125) * t643
-        + T::lit(0.09375) * (t531 * t103 + t537 * t118 - t530 * t103 - t536 * t118)
-        + T::lit(0.3333333333333333)
-            * (t514 * a1_dot + t420 * t539 + t174 * t590 - t434 * b1_dot)
-        + T::lit(0.1) * (t358 * a0_dot) + T::lit(0.025) * (t96 * t166 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t257 * b1 * t73 - t257 * a1 * t75)
-        - T::lit(0.0625)
-            * (t631 - t179 * t379 * t73 * t75 - t311 * A1s - t197 * t413 * t73 * t75)
-        - T::lit(0.125)
-            * (t638 - t114 * t590 - t347 * t590 - t349 * t590 - t273 * t590
-                - t357 * t590)
-        - T::lit(0.041666666666666664)
-            * (t641 - t203 * theta0 - t538 * b1 * a0_dot * t75 - t525 * t539
-                - t540 * b1_dot * t75 - t538 * a1 * a0_dot * t73 - t540 * a1_dot * t73);
-    let t647 = t646
+    let t102 = t59 - T::lit(0.5) * (t101 - t55);
+    let t103 = u_2 * u_2;
+    let t104 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t105 = u_2 + z_vf * q_2;
+    let t106 = v + x_vf * r - z_vf * p;
+    let t107 = R * R;
+    let t108 = rho * (t107 * t107);
+    let t109 = t108 * a * chord * t13;
+    let t110 = m * g;
+    let t111 = t110 * t50;
+    let t112 = t111 * t52;
+    let t113 = (t103 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t114 = (t103 + T::lit(0.01)).sqrt();
+    let t115 = rho * S_ht * a_ht;
+    let t116 = t115 * x_ht * t114 * t104;
+    let t117 = (t105 * t105 + T::lit(0.01)).sqrt();
+    let t118 = rho * S_vf * a_vf;
+    let t119 = t118 * z_vf * t117 * t106;
+    let t120 = R_t * R_t;
+    let t121 = rho * (t120 * t120) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t122 = t121 * z_t * t102 * T::PI();
+    let t123 = z_h * q_2 - y_h * r;
+    let t124 = x_h * r;
+    let t125 = z_h * p;
+    let t126 = t124 - t125;
+    let t127 = y_h * p - x_h * q_2;
+    let t128 = v + t124 - t125;
+    let t129 = w * q_2 - v * r;
+    let t130 = v * p - u_2 * q_2;
+    let t131 = Ixx * p - Ixz * r;
+    let t132 = Izz * r - Ixz * p;
+    let t133 = q_2 * t132;
+    let t134 = Iyy * q_2 * r;
+    let t135 = r * t131;
+    let t136 = p * t132;
+    let t137 = m * t130;
+    let t138 = p * t6 + r * t7;
+    let t139 = t6 * t123 + t7 * t127 + u_2 * t6 + w * t7;
+    let t140 = t6 * t127 + w * t6 - t7 * t123 - u_2 * t7;
+    let t141 = T::lit(1.0) / R;
+    let t142 = rho * (R * t107);
+    let t143 = t142 * t29;
+    let t144 = t143 * a * chord * t13;
+    let t145 = t144 * epsilon;
+    let t146 = t145 * theta0;
+    let t147 = t146 * t139;
+    let t148 = R * t29 * t13 * epsilon * M_beta;
+    let t149 = t148 * q_2;
+    let t150 = t148 * t138;
+    let t151 = t108 * t29 * a * chord * t13;
+    let t152 = t151 * q_2;
+    let t153 = t151 * t138;
+    let t154 = t109 * B1s;
+    let t155 = t109 * A1s;
+    let t156 = t109 * theta_t;
+    let t157 = t109 * theta0;
+    let t158 = t141 * t141;
+    let t159 = t128 * t128;
+    let t160 = t158 * t30;
+    let t161 = rho * t107 * t30;
+    let t162 = t161 * a * chord * t13;
+    let t163 = t162 * B1s;
+    let t164 = t162 * A1s;
+    let t165 = t162 * theta_t;
+    let t166 = t165 * t159;
+    let t167 = t162 * theta0;
+    let t168 = t167 * t159;
+    let t169 = t142 * t30 * a * chord * t13;
+    let t170 = t169 * t138 * t139;
+    let t171 = t144 * B1s;
+    let t172 = t171 * t139;
+    let t173 = t144 * theta_t;
+    let t174 = t173 * t139;
+    let t175 = t144 * theta0;
+    let t176 = t175 * t139;
+    let t177 = t139 * t139;
+    let t178 = t165 * t177;
+    let t179 = t167 * t177;
+    let t180 = t151 * epsilon;
+    let t181 = t180 * q_2;
+    let t182 = t180 * t138;
+    let t183 = t109 * epsilon;
+    let t184 = t183 * B1s;
+    let t185 = t183 * A1s;
+    let t186 = t183 * theta_t;
+    let t187 = t183 * theta0;
+    let t188 = t162 * epsilon;
+    let t189 = t188 * B1s;
+    let t190 = t189 * t159;
+    let t191 = t188 * A1s;
+    let t192 = t191 * t159;
+    let t193 = t188 * theta_t;
+    let t194 = t188 * theta0;
+    let t195 = t194 * t159;
+    let t196 = t169 * epsilon;
+    let t197 = t145 * B1s;
+    let t198 = t145 * theta_t;
+    let t199 = t198 * t139;
+    let t200 = t189 * t177;
+    let t201 = t191 * t177;
+    let t202 = t194 * t177;
+    let t203 = epsilon * epsilon;
+    let t204 = t162 * t203;
+    let t205 = t204 * B1s;
+    let t206 = t205 * t159;
+    let t207 = t204 * A1s;
+    let t208 = t207 * t159;
+    let t209 = t204 * theta0;
+    let t210 = t205 * t177;
+    let t211 = t207 * t177;
+    let t212 = epsilon * t203;
+    let t213 = t162 * t212 * theta_t;
+    let t214 = t169 * t212;
+    let t215 = t144 * t212;
+    let t216 = t215 * B1s;
+    let t217 = t215 * theta0;
+    let t218 = t217 * t139;
+    let t219 = t203 * t203;
+    let t220 = t151 * t219;
+    let t221 = t220 * q_2;
+    let t222 = t220 * t138;
+    let t223 = t109 * t219;
+    let t224 = t223 * B1s;
+    let t225 = t223 * A1s;
+    let t226 = t144 * t219 * theta_t;
+    let t227 = t226 * t139;
+    let t228 = epsilon * t219;
+    let t229 = t30 * t13;
+    let t230 = t229 * K_beta;
+    let t231 = t230 * b1;
+    let t232 = t230 * a1;
+    let t233 = R * t13 * epsilon * M_beta;
+    let t234 = t233 * b1;
+    let t235 = t233 * a1;
+    let t236 = t151 * a0_dot;
+    let t237 = t109 * K1;
+    let t238 = t237 * a0;
+    let t239 = t237 * b1;
+    let t240 = t237 * a1;
+    let t241 = t162 * K1;
+    let t242 = t241 * a0;
+    let t243 = t242 * t177;
+    let t244 = t241 * b1;
+    let t245 = t241 * a1;
+    let t246 = t180 * a0_dot;
+    let t247 = t183 * K1;
+    let t248 = t247 * a0;
+    let t249 = t247 * b1;
+    let t250 = t247 * a1;
+    let t251 = t188 * K1;
+    let t252 = t251 * a0;
+    let t253 = t252 * t177;
+    let t254 = t251 * b1;
+    let t255 = t254 * t177;
+    let t256 = t251 * a1;
+    let t257 = t256 * t177;
+    let t258 = t151 * t203;
+    let t259 = t204 * K1;
+    let t260 = t259 * a0;
+    let t261 = t259 * b1;
+    let t262 = t261 * t177;
+    let t263 = t259 * a1;
+    let t264 = t263 * t177;
+    let t265 = t223 * K1;
+    let t266 = t265 * b1;
+    let t267 = t265 * a1;
+    let t268 = t162 * b1;
+    let t269 = t162 * a1;
+    let t270 = t169 * a0_dot;
+    let t271 = t144 * a0;
+    let t272 = t271 * t139;
+    let t273 = t242 * t159;
+    let t274 = t144 * K1;
+    let t275 = t274 * a0;
+    let t276 = t275 * t139;
+    let t277 = t274 * b1 * t139;
+    let t278 = t188 * b1;
+    let t279 = t278 * t159;
+    let t280 = t188 * a1;
+    let t281 = t280 * t159;
+    let t282 = t196 * a0_dot;
+    let t283 = t282 * t139;
+    let t284 = t145 * a0;
+    let t285 = t284 * t139;
+    let t286 = t145 * a1;
+    let t287 = t286 * t139;
+    let t288 = t278 * t177;
+    let t289 = t280 * t177;
+    let t290 = t252 * t159;
+    let t291 = t254 * t159;
+    let t292 = t256 * t159;
+    let t293 = t145 * K1;
+    let t294 = t293 * a0;
+    let t295 = t294 * t139;
+    let t296 = t204 * b1;
+    let t297 = t296 * t159;
+    let t298 = t204 * a1;
+    let t299 = t298 * t159;
+    let t300 = t169 * t203;
+    let t301 = t300 * a0_dot;
+    let t302 = t296 * t177;
+    let t303 = t298 * t177;
+    let t304 = t261 * t159;
+    let t305 = t263 * t159;
+    let t306 = t214 * a0_dot;
+    let t307 = t306 * t139;
+    let t308 = t215 * a0;
+    let t309 = t308 * t139;
+    let t310 = t215 * K1;
+    let t311 = t310 * a0;
+    let t312 = t311 * t139;
+    let t313 = t169 * b1_dot * t139;
+    let t314 = t196 * b1_dot * t139;
+    let t315 = t300 * b1_dot * t139;
+    let t316 = t144 * t203;
+    let t317 = t316 * a1 * t139;
+    let t318 = t145 * A1s;
+    let t319 = t169 * q_2;
+    let t320 = t319 * t128;
+    let t321 = t144 * A1s;
+    let t322 = t321 * t128;
+    let t323 = t214 * q_2;
+    let t324 = t215 * A1s;
+    let t325 = t274 * a1;
+    let t326 = t325 * t128;
+    let t327 = t145 * b1 * t128;
+    let t328 = t293 * a1;
+    let t329 = t316 * b1 * t128;
+    let t330 = t169 * a1_dot * t128;
+    let t331 = t196 * a1_dot * t128;
+    let t332 = t300 * a1_dot * t128;
+    let t333 = t109 * b1;
+    let t334 = t183 * b1;
+    let t335 = t109 * t203;
+    let t336 = t335 * b1;
+    let t337 = t223 * b1;
+    let t338 = t151 * a1_dot;
+    let t339 = t180 * a1_dot;
+    let t340 = t258 * a1_dot;
+    let t341 = t220 * a1_dot;
+    let t342 = t173 * t128;
+    let t343 = t175 * t128;
+    let t344 = t198 * t128;
+    let t345 = t146 * t128;
+    let t346 = t205 * t128 * t139;
+    let t347 = t217 * t128;
+    let t348 = t226 * t128;
+    let t349 = t280 * t128 * t139;
+    let t350 = t298 * t128 * t139;
+    let t351 = t254 * t128 * t139;
+    let t352 = t275 * t128;
+    let t353 = t282 * t128;
+    let t354 = t294 * t128;
+    let t355 = t261 * t128 * t139;
+    let t356 = t306 * t128;
+    let t357 = t311 * t128;
+    let t358 = t151 * b1_dot;
+    let t359 = t180 * b1_dot;
+    let t360 = t258 * b1_dot;
+    let t361 = t220 * b1_dot;
+    let t362 = t109 * a1;
+    let t363 = t183 * a1;
+    let t364 = t335 * a1;
+    let t365 = t223 * a1;
+    let t366 = t191 * t128 * t139;
+    let t367 = t207 * t128 * t139;
+    let t368 = t278 * t128 * t139;
+    let t369 = t296 * t128 * t139;
+    let t370 = t256 * t128 * t139;
+    let t371 = t271 * t128;
+    let t372 = t284 * t128;
+    let t373 = t263 * t128 * t139;
+    let t374 = t308 * t128;
+    let t375 = t204 * theta_t;
+    let t376 = t316 * B1s;
+    let t377 = t376 * t139;
+    let t378 = t109 * t212;
+    let t379 = t378 * theta0;
+    let t380 = t223 * theta_t;
+    let t381 = t316 * K1;
+    let t382 = t381 * b1 * t139;
+    let t383 = t151 * t212;
+    let t384 = t383 * a0_dot;
+    let t385 = t378 * K1 * a0;
+    let t386 = t300 * q_2;
+    let t387 = t316 * A1s;
+    let t388 = t387 * t128;
+    let t389 = t381 * a1 * t128;
+    let t390 = t151 * theta_t;
+    let t391 = t151 * theta0;
+    let t392 = t169 * B1s;
+    let t393 = t169 * A1s;
+    let t394 = t393 * q_2;
+    let t395 = t143 * chord * t13;
+    let t396 = t395 * delta;
+    let t397 = t300 * B1s;
+    let t398 = t300 * A1s;
+    let t399 = t398 * q_2;
+    let t400 = t395 * t203 * delta;
+    let t401 = t383 * theta0;
+    let t402 = t220 * theta_t;
+    let t403 = t392 * b1_dot;
+    let t404 = t180 * theta_t;
+    let t405 = t180 * theta0;
+    let t406 = t196 * B1s;
+    let t407 = t406 * b1_dot;
+    let t408 = t397 * b1_dot;
+    let t409 = t319 * b1;
+    let t410 = t169 * K1;
+    let t411 = t410 * b1;
+    let t412 = t318 * b1;
+    let t413 = t386 * b1;
+    let t414 = t387 * b1;
+    let t415 = t300 * K1;
+    let t416 = t415 * b1;
+    let t417 = t411 * b1_dot;
+    let t418 = t196 * K1;
+    let t419 = t418 * b1;
+    let t420 = t419 * b1_dot;
+    let t421 = t416 * b1_dot;
+    let t422 = b1 * b1;
+    let t423 = t145 * t422;
+    let t424 = t316 * t422;
+    let t425 = t393 * a1_dot;
+    let t426 = t196 * A1s;
+    let t427 = t426 * a1_dot;
+    let t428 = t398 * a1_dot;
+    let t429 = t169 * b1;
+    let t430 = t429 * a1_dot;
+    let t431 = t196 * b1;
+    let t432 = t431 * a1_dot;
+    let t433 = t300 * b1;
+    let t434 = t433 * a1_dot;
+    let t435 = t165 * a1;
+    let t436 = t167 * a1;
+    let t437 = t169 * a1;
+    let t438 = t410 * q_2;
+    let t439 = t438 * a1;
+    let t440 = t194 * a1;
+    let t441 = t197 * a1;
+    let t442 = t375 * a1;
+    let t443 = t300 * a1;
+    let t444 = t376 * a1;
+    let t445 = t415 * q_2;
+    let t446 = t445 * a1;
+    let t447 = t437 * b1_dot;
+    let t448 = t196 * a1;
+    let t449 = t448 * b1_dot;
+    let t450 = t443 * b1_dot;
+    let t451 = t325 * b1;
+    let t452 = t328 * b1;
+    let t453 = t410 * a1;
+    let t454 = t453 * a1_dot;
+    let t455 = t418 * a1;
+    let t456 = t455 * a1_dot;
+    let t457 = t415 * a1;
+    let t458 = t457 * a1_dot;
+    let t459 = a1 * a1;
+    let t460 = t145 * t459;
+    let t461 = t316 * t459;
+    let t462 = t108 * t30 * a * chord * t13;
+    let t463 = t462 * a0_dot;
+    let t464 = t151 * B1s;
+    let t465 = t169 * theta_t;
+    let t466 = t465 * a0_dot;
+    let t467 = t169 * theta0;
+    let t468 = t467 * a0_dot;
+    let t469 = t462 * epsilon;
+    let t470 = t469 * a0_dot;
+    let t471 = t180 * B1s;
+    let t472 = t196 * theta_t;
+    let t473 = t472 * a0_dot;
+    let t474 = t196 * theta0;
+    let t475 = t474 * a0_dot;
+    let t476 = t300 * theta0 * a0_dot;
+    let t477 = t462 * t212;
+    let t478 = t477 * a0_dot;
+    let t479 = t214 * theta_t * a0_dot;
+    let t480 = t462 * t203;
+    let t481 = t480 * a0_dot;
+    let t482 = t151 * K1;
+    let t483 = t482 * b1;
+    let t484 = t180 * K1;
+    let t485 = t484 * b1;
+    let t486 = t383 * K1;
+    let t487 = t151 * a1;
+    let t488 = t180 * a1;
+    let t489 = t258 * a1;
+    let t490 = t164 * a0;
+    let t491 = t482 * a0;
+    let t492 = t191 * a0;
+    let t493 = t486 * a0;
+    let t494 = t484 * a0;
+    let t495 = t109 * a0;
+    let t496 = t162 * a0;
+    let t497 = t496 * b1;
+    let t498 = t183 * a0;
+    let t499 = t188 * a0;
+    let t500 = t499 * b1;
+    let t501 = t378 * a0;
+    let t502 = t151 * a0;
+    let t503 = t180 * a0;
+    let t504 = t383 * a0;
+    let t505 = t242 * a1;
+    let t506 = t252 * a1;
+    let t507 = t410 * a0;
+    let t508 = t507 * a0_dot;
+    let t509 = t418 * a0;
+    let t510 = t509 * a0_dot;
+    let t511 = t415 * a0 * a0_dot;
+    let t512 = a0 * a0;
+    let t513 = t144 * t512;
+    let t514 = t316 * t512;
+    let t515 = t392 * q_2;
+    let t516 = t397 * q_2;
+    let t517 = t393 * b1_dot;
+    let t518 = t426 * b1_dot;
+    let t519 = t398 * b1_dot;
+    let t520 = t171 * b1;
+    let t521 = t165 * b1;
+    let t522 = t167 * b1;
+    let t523 = t438 * b1;
+    let t524 = t197 * b1;
+    let t525 = t194 * b1;
+    let t526 = t376 * b1;
+    let t527 = t375 * b1;
+    let t528 = t445 * b1;
+    let t529 = t429 * b1_dot;
+    let t530 = t431 * b1_dot;
+    let t531 = t433 * b1_dot;
+    let t532 = t274 * t422;
+    let t533 = t293 * t422;
+    let t534 = t381 * t422;
+    let t535 = t392 * a1_dot;
+    let t536 = t406 * a1_dot;
+    let t537 = t397 * a1_dot;
+    let t538 = t411 * a1_dot;
+    let t539 = t419 * a1_dot;
+    let t540 = t416 * a1_dot;
+    let t541 = t319 * a1;
+    let t542 = t321 * a1;
+    let t543 = t318 * a1;
+    let t544 = t386 * a1;
+    let t545 = t387 * a1;
+    let t546 = t453 * b1_dot;
+    let t547 = t455 * b1_dot;
+    let t548 = t457 * b1_dot;
+    let t549 = t144 * a1;
+    let t550 = t549 * b1;
+    let t551 = t286 * b1;
+    let t552 = t437 * a1_dot;
+    let t553 = t448 * a1_dot;
+    let t554 = t443 * a1_dot;
+    let t555 = t274 * t459;
+    let t556 = t293 * t459;
+    let t557 = t381 * t459;
+    let t558 = t173 * a0;
+    let t559 = t175 * a0;
+    let t560 = t163 * a0;
+    let t561 = t189 * a0;
+    let t562 = t316 * theta0 * a0;
+    let t563 = t215 * theta_t * a0;
+    let t564 = t242 * b1;
+    let t565 = t252 * b1;
+    let t566 = t496 * a1;
+    let t567 = t499 * a1;
+    let t568 = t169 * a0;
+    let t569 = t568 * a0_dot;
+    let t570 = t196 * a0;
+    let t571 = t570 * a0_dot;
+    let t572 = t300 * a0 * a0_dot;
+    let t573 = t274 * t512;
+    let t574 = t381 * t512;
+    let t575 = t462 * q_2;
+    let t576 = t151 * A1s;
+    let t577 = t469 * q_2;
+    let t578 = t180 * A1s;
+    let t579 = t151 * b1;
+    let t580 = t180 * b1;
+    let t581 = t258 * b1;
+    let t582 = t482 * a1;
+    let t583 = t484 * a1;
+    let t584 = t482 * q_2;
+    let t585 = t107 * t29 * t13 * t203 * m_blade;
+    let t586 = q_2 * q_2;
+    let t587 = t138 * t138;
+    let t588 = t108 * chord * t13;
+    let t589 = t161 * chord * t13;
+    let t590 = t589 * delta;
+    let t591 = t589 * t203 * delta;
+    let t592 = t214 * theta0;
+    let t593 = t462 * t219;
+    let t594 = t220 * B1s;
+    let t595 = t220 * A1s;
+    let t596 = t169 * t219 * theta_t;
+    let t597 = b1_dot * b1_dot;
+    let t598 = t164 * b1;
+    let t599 = t207 * b1;
+    let t600 = t220 * K1;
+    let t601 = t600 * b1;
+    let t602 = t162 * t422;
+    let t603 = t204 * t422;
+    let t604 = a1_dot * a1_dot;
+    let t605 = t163 * a1;
+    let t606 = t205 * a1;
+    let t607 = t220 * a1;
+    let t608 = t245 * b1;
+    let t609 = t263 * b1;
+    let t610 = t162 * t459;
+    let t611 = t204 * t459;
+    let t612 = t214 * K1;
+    let t613 = a0_dot * a0_dot;
+    let t614 = t612 * a0;
+    let t615 = t214 * a0;
+    let t616 = t162 * t512;
+    let t617 = t204 * t512;
+    let t618 = T::lit(0.25) * (t109 - t335);
+    let t619 = t156 + t166 + t170 + t178 + t313 + t315 + t320 + t330 + t332 - t375 * t159
+        - t300 * t138 * t139 - t375 * t177 - t380 - t386 * t128;
+    let t620 = t172 + t195 + t202 + t243 + t273 + t314 + t317 + t322 + t327 + t331 + t382
+        + t389;
+    let t621 = T::lit(0.08333333333333333) * t384;
+    let t622 = T::lit(0.125) * t619
+        - T::lit(0.16666666666666666) * (t236 + t238 + t379 - t157 - t385);
+    let t623 = t622
         - T::lit(0.25)
-            * (t644 - t506 * b1_dot * t73 - t294 * t628 - t268 * t590 - t466 * t590)
-        - T::lit(0.5) * (t184 * t590);
-    let t648 = Nb * t77 * t33 * I_beta;
-    let t649 = t648 * t7;
-    let t650 = t649 * t612;
-    let t651 = t648 * t6;
-    let t652 = t651 * t612;
-    let t653 = Nb * t33 * I_beta;
-    let t654 = t653 * t7;
-    let t655 = t653 * t6;
-    let t656 = t655 * t647;
-    let t657 = t648 * z_h * t627;
-    let t658 = u_2 * u_2;
-    let t659 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t660 = (t658 + T::lit(0.01)).sqrt();
-    let t661 = rho * S_ht * a_ht;
-    let t662 = t661 * x_ht * t660 * t659;
-    let t663 = u_2 + q_2 * z_vf;
-    let t664 = v + r * x_vf - p * z_vf;
-    let t665 = (t663 * t663 + T::lit(0.01)).sqrt();
-    let t666 = rho * S_vf * a_vf;
-    let t667 = t666 * z_vf * t664 * t665;
-    let t668 = u_2 + q_2 * z_t;
-    let t669 = v + r * x_t - p * z_t;
-    let t670 = w - q_2 * x_t;
-    let t671 = T::lit(1.0) / R_t;
-    let t672 = T::lit(1.0) / Omega_t;
-    let t673 = t671 * t671 * (t672 * t672);
-    let t674 = t671 * t672;
-    let t675 = t673 * (t668 * t668) + t673 * (t670 * t670);
-    let t676 = sigma_t * a_t;
-    let t677 = T::lit(0.5)
-        * (t676 * (T::lit(0.5) * t675 + T::lit(0.3333333333333333)) * theta_tr);
-    let t678 = t677 - T::lit(0.25) * (t674 * sigma_t * a_t * t669);
-    let t679 = (T::lit(0.5) * (t678 * t678 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t680 = -(t674 * t669) - t679;
-    let t681 = t677 + T::lit(0.25) * (t676 * t680);
-    let t682 = (t675 + t680 * t680).sqrt();
-    let t683 = (T::lit(0.5) * (t681 / t682) - t679)
-        / (T::lit(0.125) * (t676 / t682)
-            - T::lit(0.5) * (t680 * t681 / (t682 * (t682 * t682))) + T::lit(1.0));
-    let t684 = t680 - t683;
-    let t685 = t677 + T::lit(0.25) * (t676 * t684);
-    let t686 = (t675 + t684 * t684).sqrt();
-    let t687 = (T::lit(0.5) * (t685 / t686) - t679 - t683)
-        / (T::lit(0.125) * (t676 / t686)
-            - T::lit(0.5) * (t684 * t685 / (t686 * (t686 * t686))) + T::lit(1.0));
-    let t688 = t684 - t687;
-    let t689 = t677 + T::lit(0.25) * (t676 * t688);
-    let t690 = (t675 + t688 * t688).sqrt();
-    let t691 = (T::lit(0.5) * (t689 / t690) - t679 - t683 - t687)
-        / (T::lit(0.125) * (t676 / t690)
-            - T::lit(0.5) * (t688 * t689 / (t690 * (t690 * t690))) + T::lit(1.0));
-    let t692 = t688 - t691;
-    let t693 = t677 + T::lit(0.25) * (t676 * t692);
-    let t694 = (t675 + t692 * t692).sqrt();
-    let t695 = (T::lit(0.5) * (t693 / t694) - t679 - t683 - t687 - t691)
-        / (T::lit(0.125) * (t676 / t694)
-            - T::lit(0.5) * (t692 * t693 / (t694 * (t694 * t694))) + T::lit(1.0));
-    let t696 = t692 - t695;
-    let t697 = t677 + T::lit(0.25) * (t676 * t696);
-    let t698 = (t675 + t696 * t696).sqrt();
-    let t699 = (T::lit(0.5) * (t697 / t698) - t679 - t683 - t687 - t691 - t695)
-        / (T::lit(0.125) * (t676 / t698)
-            - T::lit(0.5) * (t696 * t697 / (t698 * (t698 * t698))) + T::lit(1.0));
-    let t700 = t696 - t699;
-    let t701 = t677 + T::lit(0.25) * (t676 * t700);
-    let t702 = (t675 + t700 * t700).sqrt();
-    let t703 = (T::lit(0.5) * (t701 / t702) - t679 - t683 - t687 - t691 - t695 - t699)
-        / (T::lit(0.125) * (t676 / t702)
-            - T::lit(0.5) * (t700 * t701 / (t702 * (t702 * t702))) + T::lit(1.0));
-    let t704 = t700 - t703;
-    let t705 = t677 + T::lit(0.25) * (t676 * t704);
-    let t706 = (t675 + t704 * t704).sqrt();
-    let t707 = (T::lit(0.5) * (t705 / t706) - t679 - t683 - t687 - t691 - t695 - t699
-        - t703)
-        / (T::lit(0.125) * (t676 / t706)
-            - T::lit(0.5) * (t704 * t705 / (t706 * (t706 * t706))) + T::lit(1.0));
-    let t708 = t704 - t707;
-    let t709 = t677 + T::lit(0.25) * (t676 * t708);
-    let t710 = (t675 + t708 * t708).sqrt();
-    let t711 = t676
-        * (t708
-            - (T::lit(0.5) * (t709 / t710) - t679 - t683 - t687 - t691 - t695 - t699
-                - t703 - t707)
-                / (T::lit(0.125) * (t676 / t710)
-                    - T::lit(0.5) * (t708 * t709 / (t710 * (t710 * t710)))
-                    + T::lit(1.0)));
-    let t712 = t677 + T::lit(0.25) * t711;
-    let t713 = R_t * R_t;
-    let t714 = rho * (t713 * t713) * (Omega_t * Omega_t);
-    let t715 = t714 * z_t * T::PI() * t712;
-    let t716 = (t658 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t717 = t546 + t294 * t590 - t110 - t121 - t184 - t191 - t221 - t231 - t234 - t278
-        - t284 - t344 - t356;
-    let t718 = t548 - T::lit(0.25) * (t717 - t591) - t547;
-    let t719 = t651 * t718;
-    let t720 = T::lit(0.5) * (u_2 * rho * S_x * t716);
-    let t721 = t719 - t53 * t51 - m * (t56 - t57) - t650;
-    let t722 = t649 * t718;
-    let t723 = T::lit(0.5) * (t661 * t660 * t659 + w * rho * S_z * t716);
-    let t724 = t89 + t246;
-    let t725 = t90 + q_2 * t79 * t29 * t13 * t142 * m_blade + t91 * a1_dot
-        + T::lit(0.08333333333333333)
-            * (t126 + t160 + t205 + t328 - t124 - t162 - t187 - t324)
-        + T::lit(0.0625) * (t131 + t225 + t248 + t249 - t145 - t233 - t235 - t243)
-        + T::lit(0.16666666666666666) * (t165 - t137)
-        + T::lit(0.1875) * (t139 + t200 - t148 - t193) + T::lit(0.5) * (t169 + t172);
-    let t726 = t725
-        + T::lit(0.125)
-            * (t227 + t252 + t325 + t331 + t334 + t339 + t340 - t329 - t332 - t335 - t336
-                - t338);
-    let t727 = t726 + T::lit(0.041666666666666664) * (t330 - t326)
-        - T::lit(0.25) * (t724 + t258 + t592 - t156 - t239 - t593);
-    let t728 = -t652 - t722;
-    let t729 = q_2 * r * Iyy + t654 * t727 + y_h * t728;
-    let t730 = t729 + T::lit(0.5) * t667 - t62 - t656 - t657 - t715;
-    let t731 = t229 + t295 + t299 + t301 * B1s;
-    let t732 = t306 + t319;
-    let t733 = T::lit(0.1875) * (t132 + t250 - t146 - t236)
-        + T::lit(0.0625) * (t140 + t202 + t223 + t247 - t149 - t195 - t232 - t241)
-        + T::lit(0.5) * (t170 + t173)
-        + T::lit(0.125) * (t731 + t313 + t317 + t320 + t321 - t254 - t308 - t312 - t314)
-        + T::lit(0.16666666666666666) * (t310 - t305) - t92;
-    let t734 = t719 - t650;
-    let t735 = x_h * t728;
-    let t736 = p * t61
-        + t653
-            * (t733 - t79 * t29 * t13 * t142 * m_blade * t78 - t91 * b1_dot
-                - T::lit(0.08333333333333333)
-                    * (t122 + t163 + t188 + t293 + t298 - t127 - t158 - t206)
-                - T::lit(0.041666666666666664) * (t296 + t300)
-                - T::lit(0.25) * (t732 + t322 + t594 - t309 - t318 - t595));
-    let t737 = t736 + z_h * t734;
-    let t738 = t737 + T::lit(0.5) * t662 - t63 - t735;
-    let t739 = t128 + t133 * t103 + t135 * t75 * t78 + t133 * t118 + t174 + t176 + t181
-        + t198 * t118 + t217 + t198 * t103 + t270 * epsilon * t73 + t280 + t282;
-    let t740 = t109 + t112 + t120 + t256 * b1 * t75 + t260 + t271 + t256 * a1 * t73
-        + t286 + t345 * t590 - t155 * B1s - t265 - t276 * A1s - t291;
-    let t741 = t134 + t141 + t196 * a0_dot + t237 * b1 * t75 + t262 + t268 + t281 * t73
-        + t288 + t125 * t590 - t88 * B1s - t191 - t234 - t264;
-    let t742 = a0 + t168 * a0 + t171 * a0
-        + T::lit(0.125)
-            * (t739 - t101 - t110 - t121 - t144 * theta0 - t147 * theta0 - t231 - t255)
-        + T::lit(0.25) * (t741 - t269 * A1s - t284 - t290)
-        - t167 * M_beta
-            * (t7 * (t58 + p * t69 - t59 - q_2 * (t65 - t66) - g * t50 * t52)
-                - t6 * (t56 + q_2 * (t70 - t71) + g * t51 - t57 - r * t69))
-        - T::lit(0.1) * t100 - T::lit(0.08333333333333333) * t740;
-    let t743 = t95 + t140 + t178 + t223 + t292 + t297 + t311 + t313 + t182 * t73 * t75
-        + t320 - t99 - t195 - t232 - t304 * B1s;
-    let t744 = T::lit(2.0) * (t29 * t78 + t29 * b1_dot + t92)
-        + T::lit(0.125) * (t743 - t308)
-        + T::lit(0.1875) * (t183 * t103 + t250 - t107 * A1s - t146)
-        + T::lit(0.0625)
-            * (t183 * t118 + t202 + t215 + t247 - t119 * A1s - t149 - t208 - t241)
-        + T::lit(0.375) * (t132 - t236) + t170 + t173;
-    let t745 = t33
-        * (t744 + T::lit(0.25) * (t731 + t302 + t272 * t590 + t595 - t312 - t314)
-            + T::lit(0.08333333333333333) * (t310 - t254)
-            - T::lit(0.16666666666666666)
-                * (t122 + t188 + t214 + t315 + t322 - t127 - t309 - t321)
-            - T::lit(0.041666666666666664) * (t163 + t296 + t300 - t158 - t206)
-            - T::lit(0.3333333333333333) * (t293 + t298 + t305 + t316 - t303)
-            - T::lit(0.5) * (t732 + t594 - t317 - t318));
-    let t746 = t98 + t233 + t235 + t327 + t304 * A1s + t332 + t333 + t335 - t97 - t131
-        - t177 - t225 - t323 - t183 * t73 * t75;
-    let t747 = T::lit(0.0625)
-        * (t216 + t182 * t103 + t248 + t249 - t107 * B1s - t145 - t210 - t243)
-        + T::lit(0.25)
-            * (t116 + t325 + t331 + t334 + t113 * t590 + t593 - t329 - t336 - t338)
-        + T::lit(0.1875) * (t182 * t118 + t200 - t119 * B1s - t148)
+            * (t620 - t168 - t179 - t246 - t253 - t277 - t287 - t290 - t326 - t329 - t377
+                - t388);
+    let t624 = t158 * t158;
+    let t625 = T::lit(1.0) / T::PI();
+    let t626 = T::lit(1.0) / rho * Nb;
+    let t627 = t626 * (t141 * t624) * I_beta * t625;
+    let t628 = t627 * (t623 - t621);
+    let t629 = t628 + t626 * (t158 * t624) * t29 * I_beta * t625 * t140 * t618;
+    let t630 = (T::lit(0.5) * (t629 * t629 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t631 = t141 * t29 * t140 - t630;
+    let t632 = t160 * t159 + t160 * t177;
+    let t633 = t627 * t618;
+    let t634 = t628 + t633 * t631;
+    let t635 = (t632 + t631 * t631).sqrt();
+    let t636 = (T::lit(0.5) * (t634 / t635) - t630)
+        / (T::lit(0.5) * (t633 / t635 - t631 * t634 / (t635 * (t635 * t635)))
+            + T::lit(1.0));
+    let t637 = t631 - t636;
+    let t638 = t628 + t633 * t637;
+    let t639 = (t632 + t637 * t637).sqrt();
+    let t640 = (T::lit(0.5) * (t638 / t639) - t630 - t636)
+        / (T::lit(0.5) * (t633 / t639 - t637 * t638 / (t639 * (t639 * t639)))
+            + T::lit(1.0));
+    let t641 = t637 - t640;
+    let t642 = t628 + t633 * t641;
+    let t643 = (t632 + t641 * t641).sqrt();
+    let t644 = (T::lit(0.5) * (t642 / t643) - t630 - t636 - t640)
+        / (T::lit(0.5) * (t633 / t643 - t641 * t642 / (t643 * (t643 * t643)))
+            + T::lit(1.0));
+    let t645 = t641 - t644;
+    let t646 = t628 + t633 * t645;
+    let t647 = (t632 + t645 * t645).sqrt();
+    let t648 = (T::lit(0.5) * (t646 / t647) - t630 - t636 - t640 - t644)
+        / (T::lit(0.5) * (t633 / t647 - t645 * t646 / (t647 * (t647 * t647)))
+            + T::lit(1.0));
+    let t649 = t645 - t648;
+    let t650 = t628 + t633 * t649;
+    let t651 = (t632 + t649 * t649).sqrt();
+    let t652 = (T::lit(0.5) * (t650 / t651) - t630 - t636 - t640 - t644 - t648)
+        / (T::lit(0.5) * (t633 / t651 - t649 * t650 / (t651 * (t651 * t651)))
+            + T::lit(1.0));
+    let t653 = t649 - t652;
+    let t654 = t628 + t633 * t653;
+    let t655 = (t632 + t653 * t653).sqrt();
+    let t656 = (T::lit(0.5) * (t654 / t655) - t630 - t636 - t640 - t644 - t648 - t652)
+        / (T::lit(0.5) * (t633 / t655 - t653 * t654 / (t655 * (t655 * t655)))
+            + T::lit(1.0));
+    let t657 = t653 - t656;
+    let t658 = t628 + t633 * t657;
+    let t659 = (t632 + t657 * t657).sqrt();
+    let t660 = (T::lit(0.5) * (t658 / t659) - t630 - t636 - t640 - t644 - t648 - t652
+        - t656)
+        / (T::lit(0.5) * (t633 / t659 - t657 * t658 / (t659 * (t659 * t659)))
+            + T::lit(1.0));
+    let t661 = t657 - t660;
+    let t662 = t628 + t633 * t661;
+    let t663 = (t632 + t661 * t661).sqrt();
+    let t664 = t661
+        - (T::lit(0.5) * (t662 / t663) - t630 - t636 - t640 - t644 - t648 - t652 - t656
+            - t660)
+            / (T::lit(0.5) * (t633 / t663 - t661 * t662 / (t663 * (t663 * t663)))
+                + T::lit(1.0));
+    let t665 = t109 * t664;
+    let t666 = t145 * t139 * t664;
+    let t667 = t316 * t139 * t664;
+    let t668 = t145 * t128 * t664;
+    let t669 = t316 * t128 * t664;
+    let t670 = t316 * theta_t;
+    let t671 = t335 * K1;
+    let t672 = t390 * t138 + t390 * b1_dot + t412 * t139 + t424 * t139 + t427 * t139
+        + t444 * t139 + t460 * t139 + t461 * t139 + t518 * t128 + t524 * t128
+        + t536 * t128 + t556 * t128;
+    let t673 = t401 * t138 + t404 * b1_dot + t466 * t139 + t478 * t138 + t483 * a0_dot
+        + t155 * a0 + t491 * t138 + t383 * q_2 * a0 + t491 * b1_dot - t391 * t138
+        - t391 * b1_dot - t186 * a1;
+    let t674 = t399 * t139 + t409 * t139 + t430 * t139 + t434 * t139 + t437 * t138 * t139
+        + t439 * t139 + t447 * t139 + t450 * t139 + t454 * t139 + t458 * t139
+        + t516 * t128 + t398 * t128 * t138 + t523 * t128;
+    let t675 = t674 + t538 * t128 + t540 * t128 + t453 * t128 * t138 + t546 * t128
+        + t548 * t128 - t394 * t139 - t413 * t139 - t425 * t139 - t428 * t139
+        - t443 * t138 * t139 - t446 * t139 - t515 * t128;
+    let t676 = t400 * t139 + t440 * t159 + t470 * t138 + t475 * t139 + t487 * a0_dot
+        + t492 * t159 + t238 * a1 + t525 * t128 * t139 + t542 * t128 + t558 * t128
+        + t561 * t128 * t139 + t153 * t664 + t176 * t664;
+    let t677 = t676 + t358 * t664 + t360 * t664 + t295 * t664 - t396 * t139 - t436 * t159
+        - t490 * t159 - t510 * t139 - t522 * t128 * t139 - t555 * t128
+        - t560 * t128 * t139 - t563 * t128 - t147 * t664;
+    let t678 = t405 * b1_dot + t156 * a1 + t435 * t159 + t451 * t139 + t144 * t459 * t139
+        + t468 * t139 + t471 * a0_dot + t476 * t139 + t383 * a1 * a0_dot + t498 * b1
+        + t503 * a1_dot + t248 * a1;
+    let t679 = t678 + t385 * a1 + t513 * t139 + t521 * t128 * t139 + t532 * t128
+        + t551 * t128 + t154 * t664 + t670 * t139 * t664 + t671 * b1 * t664 + t364 * t664
+        - t171 * a1 * t139 - t187 * a1;
+    let t680 = t679 - t442 * t159 - t452 * t139 - t473 * t139 - t485 * a0_dot
+        - t494 * b1_dot - t508 * t139 - t511 * t139 - t514 * t139 - t520 * t128
+        - t527 * t128 * t139 - t550 * t128 - t174 * t664;
+    let t681 = t470 * b1_dot + t489 * a0_dot + t500 * t159 + t505 * t159
+        + t564 * t128 * t139 + t566 * t128 * t139 + t363 * t664 - t481 * b1_dot
+        - t497 * t159 - t506 * t159 - t565 * t128 * t139 - t567 * t128 * t139;
+    let t682 = T::lit(0.08333333333333333)
+        * (t673 - t464 * a0_dot - t152 * a0 - t378 * A1s * a0 - t493 * t138 - t495 * b1
+            - t502 * a1_dot)
+        + T::lit(0.09375)
+            * (t392 * t138 * t139 + t403 * t139 + t408 * t139 + t416 * t138 * t139
+                - t397 * t138 * t139 - t411 * t138 * t139 - t417 * t139 - t421 * t139)
+        + T::lit(0.125) * (t680 - t335 * B1s * t664 - t239 * t664)
+        + T::lit(0.1875)
+            * (t420 * t139 + t441 * t139 + t526 * t128 + t545 * t128 - t407 * t139
+                - t534 * t128 - t557 * t128);
+    let t683 = t682
         + T::lit(0.16666666666666666)
-            * (t126 + t156 + t252 + t337 - t124 - t187 - t212 - t258)
-        + T::lit(0.375) * (t139 - t193);
-    let t748 = t747 + T::lit(0.041666666666666664) * (t160 + t205 + t330 - t162 - t326)
-        + T::lit(0.08333333333333333) * (t165 + t340) + t169 + t172
-        - T::lit(2.0) * (q_2 * t29 + t29 * a1_dot + t90)
-        - T::lit(0.5) * (t724 + t592 - t227 - t239) - T::lit(0.125) * (t746 - t339)
-        - T::lit(0.3333333333333333) * (t137 + t220 + t324 - t117 - t328);
-    let t749 = t14 * t13 * M_beta;
-    let t750 = T::lit(0.5) * (t666 * x_vf * t664 * t665);
-    let t751 = q_2 * t60 + t654 * t647 + t648 * x_h * t627 + t714 * x_t * T::PI() * t712
-        + t655 * t727 + t18 * t730 - p * q_2 * Iyy - y_h * t734;
-    let t752 = t23 * t33;
-    let t753 = t25 * (t751 - t750);
-    let t754 = t749 * t7 * t8 * (t55 - t64 - t652 - t722 - t723)
-        + t3 * t13 * M_beta * y_h * t7 * t8 * t730 + t24 * t738 * t12
-        - t33 * t8
-            * (t742
-                - T::lit(0.16666666666666666)
-                    * (t186 + t221 + t278 + t591 - t114 - t125 * theta0 - t273)
-                - T::lit(0.041666666666666664)
-                    * (t151 * t103 + t153 + t151 * t118 + t161 * theta0 + t203 + t275
-                        - t204 * a0) - T::lit(0.025) * (t82 * t166 * theta_t)
-                - T::lit(0.3333333333333333) * t184);
-    let t755 = t754 - t749 * t6 * t8 * (t721 - t720) - t753 * t21;
-    let t756 = t752 * t10 * t32 * t35;
-    let t757 = t756 * t755 - t745 - t752 * t738 * t32;
-    let t758 = t34 * t13 * epsilon * t15 * t8 * t12;
-    let t759 = T::lit(0.5) * (t758 * t35 * t46 * t47 * t757) - t33 * t748
-        - t3 * t33 * t730 * t40 - t753 * t43 - t35 * t755 * t46;
-    let t760 = T::lit(1.0) / t48;
-    let t761 = t757 - t756 * t45 * t760 * t759;
-    let t762 = t755 - t45 * t760 * t759 - T::lit(0.5) * (t758 * t47 * t761);
-    let t763 = t751 - t20 * t35 * t762 - t41 * t760 * t759 - t750;
+            * (t157 * a1 + t463 * t138 + t463 * b1_dot - t478 * b1_dot)
+        + T::lit(0.625) * (t488 * a0_dot)
+        + T::lit(0.21875)
+            * (t429 * t128 * t138 + t529 * t128 + t531 * t128 - t433 * t128 * t138)
+        + T::lit(0.15625) * (t541 * t128 + t552 * t128 + t554 * t128 - t544 * t128)
+        + T::lit(0.375)
+            * (t562 * t128 + t569 * t128 + t572 * t128 + t573 * t128 + t362 * t664
+                - t559 * t128 - t574 * t128)
+        - T::lit(0.0625)
+            * (t672 - t402 * t138 - t414 * t139 - t423 * t139 - t432 * t139 - t449 * t139
+                - t456 * t139 - t533 * t128 - t539 * t128 - t543 * t128 - t547 * t128);
+    let t684 = t683
+        - T::lit(0.03125)
+            * (t675 - t393 * t128 * t138 - t517 * t128 - t519 * t128 - t528 * t128
+                - t535 * t128 - t537 * t128 - t457 * t128 * t138)
+        - T::lit(0.25) * (t677 - t258 * t138 * t664 - t276 * t664)
+        - T::lit(0.041666666666666664)
+            * (t401 * b1_dot + t379 * a1 + t380 * a1 + t383 * B1s * a0_dot + t501 * b1
+                + t504 * a1_dot - t479 * t139 - t486 * b1 * a0_dot - t493 * b1_dot);
+    let t685 = t684 - T::lit(0.020833333333333332) * (t402 * b1_dot)
+        - T::lit(0.5) * (t681 - t359 * t664) - T::lit(0.4375) * (t530 * t128)
+        - T::lit(0.3125) * (t553 * t128)
+        - T::lit(0.75) * (t571 * t128 + t371 * t664 - t372 * t664);
+    let t686 = t390 * q_2 + t518 * t139 + t524 * t139 + t390 * a1_dot + t536 * t139
+        + t556 * t139 + t407 * t128 + t423 * t128 + t424 * t128 + t432 * t128
+        + t444 * t128 + t449 * t128;
+    let t687 = t401 * q_2 + t186 * b1 + t404 * a1_dot + t477 * q_2 * a0_dot
+        + t582 * a0_dot + t502 * t138 + t584 * a0 + t378 * B1s * a0 + t502 * b1_dot
+        + t491 * a1_dot + t466 * t128 - t391 * q_2;
+    let t688 = t515 * t139 + t393 * t138 * t139 + t517 * t139 + t519 * t139 + t528 * t139
+        + t535 * t139 + t537 * t139 + t457 * t138 * t139 + t392 * t128 * t138
+        + t403 * t128 + t408 * t128 + t409 * t128;
+    let t689 = t688 + t416 * t128 * t138 + t430 * t128 + t434 * t128 + t437 * t128 * t138
+        + t447 * t128 + t450 * t128 - t516 * t139 - t398 * t138 * t139 - t523 * t139
+        - t538 * t139 - t540 * t139;
+    let t690 = t156 * b1 + t521 * t177 + t550 * t139 + t555 * t139 + t383 * b1 * a0_dot
+        + t583 * a0_dot + t503 * b1_dot + t248 * b1 + t385 * b1 + t494 * a1_dot
+        + t435 * t128 * t139 + t451 * t128;
+    let t691 = t690 + t473 * t128 + t508 * t128 + t511 * t128 + t514 * t128
+        + t335 * A1s * t664 + t336 * t664 + t240 * t664 + t342 * t664 - t187 * b1
+        - t527 * t177 - t405 * a1_dot - t542 * t139;
+    let t692 = t691 - t551 * t139 - t578 * a0_dot - t498 * a1 - t321 * b1 * t128
+        - t144 * t422 * t128 - t442 * t128 * t139 - t452 * t128 - t468 * t128
+        - t476 * t128 - t513 * t128 - t155 * t664 - t671 * a1 * t664;
+    let t693 = t522 * t177 + t532 * t139 + t577 * a0_dot + t560 * t177 + t563 * t139
+        + t400 * t128 + t436 * t128 * t139 + t475 * t128 + t490 * t128 * t139
+        + t152 * t664 + t338 * t664 + t340 * t664 + t343 * t664;
+    let t694 = t693 + t354 * t664 - t520 * t139 - t525 * t177 - t579 * a0_dot
+        - t558 * t139 - t561 * t177 - t238 * b1 - t396 * t128 - t440 * t128 * t139
+        - t492 * t128 * t139 - t510 * t128 - t258 * q_2 * t664;
+    let t695 = t581 * a0_dot + t481 * a1_dot + t564 * t177 + t566 * t177
+        + t500 * t128 * t139 + t505 * t128 * t139 + t334 * t664 + t339 * t664
+        - t470 * a1_dot - t565 * t177 - t567 * t177 - t497 * t128 * t139;
+    let t696 = T::lit(0.0625)
+        * (t686 + t461 * t128 - t402 * q_2 - t533 * t139 - t539 * t139 - t543 * t139
+            - t547 * t139 - t414 * t128 - t420 * t128 - t441 * t128 - t460 * t128)
+        + T::lit(0.125) * (t692 - t670 * t128 * t664);
+    let t697 = t696
+        + T::lit(0.16666666666666666)
+            * (t157 * b1 + t478 * a1_dot - t575 * a0_dot - t463 * a1_dot)
+        + T::lit(0.15625)
+            * (t429 * t138 * t139 + t529 * t139 + t531 * t139 - t433 * t138 * t139)
+        + T::lit(0.25) * (t694 - t345 * t664 - t352 * t664)
+        + T::lit(0.1875)
+            * (t526 * t139 + t545 * t139 + t412 * t128 + t427 * t128 - t534 * t139
+                - t557 * t139 - t456 * t128)
+        + T::lit(0.020833333333333332) * (t402 * a1_dot)
+        + T::lit(0.21875) * (t541 * t139 + t552 * t139 + t554 * t139 - t544 * t139)
+        + T::lit(0.625) * (t580 * a0_dot);
+    let t698 = t697
+        + T::lit(0.375)
+            * (t562 * t139 + t569 * t139 + t572 * t139 + t573 * t139 + t333 * t664
+                - t559 * t139 - t574 * t139)
+        + T::lit(0.09375)
+            * (t399 * t128 + t439 * t128 + t454 * t128 + t458 * t128 - t394 * t128
+                - t425 * t128 - t428 * t128 - t446 * t128)
+        - T::lit(0.08333333333333333)
+            * (t687 - t391 * a1_dot - t576 * a0_dot - t154 * a0 - t504 * t138
+                - t486 * q_2 * a0 - t495 * a1)
+        - T::lit(0.03125)
+            * (t689 - t453 * t138 * t139 - t546 * t139 - t548 * t139 - t397 * t128 * t138
+                - t411 * t128 * t138 - t413 * t128 - t417 * t128 - t421 * t128
+                - t443 * t128 * t138);
+    let t699 = t698
+        - T::lit(0.041666666666666664)
+            * (t379 * b1 + t380 * b1 + t486 * a1 * a0_dot + t504 * b1_dot + t493 * a1_dot
+                + t479 * t128 - t401 * a1_dot - t383 * A1s * a0_dot - t501 * a1)
+        - T::lit(0.3125) * (t530 * t139);
+    let t700 = t699 - T::lit(0.4375) * (t553 * t139)
+        - T::lit(0.5) * (t695 - t506 * t128 * t139)
+        - T::lit(0.75) * (t571 * t139 + t272 * t664 - t285 * t664);
+    let t701 = t664 * t664;
+    let t702 = t462 * t586 + t462 * t587 + t465 * t138 * t139 + t594 * t138 + t595 * q_2
+        + t465 * b1_dot * t139 + t462 * t597 + t483 * t138 + t483 * b1_dot + t109 * t422
+        + t462 * t604 + t154 * a1 + t584 * a1;
+    let t703 = t702 + t608 * t177 + t609 * t159 + t582 * a1_dot + t109 * t459
+        + t465 * q_2 * t128 + t163 * b1 * t128 * t139 + t259 * t422 * t128 * t139
+        + t465 * a1_dot * t128 + t207 * a1 * t128 * t139 + t241 * t459 * t128 * t139
+        - t464 * t138 - t576 * q_2;
+    let t704 = t703 - t593 * t586 - t593 * t587 - t596 * t138 * t139 - t464 * b1_dot
+        - t155 * b1 - t601 * t138 - t576 * a1_dot - t600 * q_2 * a1 - t608 * t159
+        - t609 * t177 - t596 * q_2 * t128 - t205 * b1 * t128 * t139;
+    let t705 = t592 * t138 * t139 + t472 * b1_dot * t139 + t485 * b1_dot + t184 * a1
+        + t226 * a1 * t139 + t583 * a1_dot + t411 * a0_dot * t139
+        + t214 * a1 * a0_dot * t139 + t507 * t138 * t139 + t324 * a0 * t139
+        + t507 * b1_dot * t139;
+    let t706 = t705 + t308 * b1 * t139 + t615 * a1_dot * t139 + t275 * a1 * t139
+        + t592 * q_2 * t128 + t198 * b1 * t128 + t472 * a1_dot * t128
+        + t453 * a0_dot * t128 + t171 * a0 * t128 + t438 * a0 * t128
+        + t507 * a1_dot * t128;
+    let t707 = t706 + t308 * a1 * t128 - t467 * t138 * t139 - t467 * b1_dot * t139
+        - t471 * b1_dot - t185 * b1 - t578 * a1_dot - t198 * a1 * t139
+        - t392 * a0_dot * t139 - t321 * a0 * t139 - t614 * t138 * t139;
+    let t708 = T::lit(0.08333333333333333)
+        * (t707 - t467 * q_2 * t128 - t226 * b1 * t128 - t467 * a1_dot * t128
+            - t393 * a0_dot * t128 - t214 * b1 * a0_dot * t128 - t216 * a0 * t128
+            - t612 * q_2 * a0 * t128 - t615 * b1_dot * t128 - t275 * b1 * t128);
+    let t709 = t591 * t159 + t591 * t177 + t588 * t219 * delta + t462 * b1_dot * t138
+        + t480 * t597 + t152 * b1 + t335 * t422 + t575 * a1_dot + t579 * a1_dot
+        + t480 * t604 + t146 * a1 * t139 + t335 * t459 + t404 * a0_dot;
+    let t710 = t709 + t419 * a0_dot * t139 + t462 * t613 + t509 * b1_dot * t139
+        + t491 * a0_dot + t616 * t159 + t616 * t177 + t217 * b1 * t128
+        + t298 * b1 * t128 * t139 + t455 * a0_dot * t128 + t294 * b1 * t128;
+    let t711 = t710 + t509 * a1_dot * t128 + t156 * t664 + t377 * t664 + t277 * t664
+        + t388 * t664 + t326 * t664 - t588 * delta - t590 * t159 - t590 * t177
+        - t474 * b1_dot * t139;
+    let t712 = t711 - t487 * t138 - t217 * a1 * t139 - t487 * b1_dot - t391 * a0_dot
+        - t406 * a0_dot * t139 - t294 * a1 * t139 - t617 * t159 - t617 * t177
+        - t146 * b1 * t128 - t474 * a1_dot * t128 - t269 * b1 * t128 * t139;
+    let t713 = t469 * b1_dot * t138 + t469 * t597 + t181 * b1 + t183 * t422
+        + t577 * a1_dot + t469 * t604 + t183 * t459 + t437 * a0_dot * t139
+        + t319 * a0 * t139 + t271 * b1 * t139 + t568 * a1_dot * t139;
+    let t714 = t713 + t494 * a0_dot + t615 * t128 * t138 + t271 * a1 * t128 + t379 * t664
+        + t384 * t664 + t238 * t664 - t488 * t138 - t405 * a0_dot - t323 * a0 * t139
+        - t429 * a0_dot * t128 - t568 * t128 * t138;
+    let t715 = t592 * b1_dot * t139 + t593 * b1_dot * t138 + t221 * b1
+        + t593 * q_2 * a1_dot + t607 * b1_dot + t214 * B1s * a0_dot * t139
+        + t600 * a0 * a0_dot + t592 * a1_dot * t128 + t214 * A1s * a0_dot * t128
+        - t220 * b1 * a1_dot - t607 * t138;
+    let t716 = t594 * b1_dot + t593 * t597 + t225 * b1 + t223 * t422 + t595 * a1_dot
+        + t593 * t604 + t223 * t459 - t596 * b1_dot * t139 - t601 * b1_dot - t224 * a1
+        - t600 * a1 * a1_dot - t596 * a1_dot * t128;
+    let t717 = T::lit(0.03125)
+        * (t598 * t177 + t599 * t159 + t603 * t177 + t605 * t177 + t606 * t159
+            + t611 * t159 - t598 * t159 - t599 * t177 - t602 * t177 - t605 * t159
+            - t606 * t177 - t610 * t159);
+    let t718 = t581 * a1_dot + t448 * a0_dot * t139 + t480 * t613 + t284 * b1 * t139
+        + t570 * a1_dot * t139 + t284 * a1 * t128 + t109 * t701 + t549 * t139 * t664
+        + t329 * t664 - t489 * b1_dot - t431 * a0_dot * t128;
+    let t719 = t708
+        + T::lit(0.16666666666666666)
+            * (t714 - t568 * b1_dot * t128 - t157 * t664 - t385 * t664)
+        + T::lit(0.020833333333333332) * t716 + t717
+        + T::lit(0.09375) * (t603 * t159 + t611 * t177 - t602 * t159 - t610 * t177)
+        + T::lit(0.3333333333333333)
+            * (t580 * a1_dot + t469 * t613 + t236 * t664 - t488 * b1_dot)
+        + T::lit(0.1) * (t390 * a0_dot);
+    let t720 = t719 + T::lit(0.025) * (t151 * t228 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t311 * b1 * t128 - t311 * a1 * t139)
+        - T::lit(0.0625)
+            * (t704 - t241 * t422 * t128 * t139 - t164 * a1 * t128 * t139
+                - t259 * t459 * t128 * t139)
+        - T::lit(0.125)
+            * (t712 - t426 * a0_dot * t128 - t172 * t664 - t380 * t664 - t382 * t664
+                - t322 * t664 - t389 * t664)
+        - T::lit(0.041666666666666664)
+            * (t715 - t220 * theta0 * a0_dot - t612 * b1 * a0_dot * t139 - t593 * t613
+                - t614 * b1_dot * t139 - t612 * a1 * a0_dot * t128
+                - t614 * a1_dot * t128)
+        - T::lit(0.25)
+            * (t718 - t570 * b1_dot * t128 - t335 * t701 - t317 * t664
+                - t144 * b1 * t128 * t664);
+    let t721 = t720 - T::lit(0.5) * (t246 * t664);
+    let t722 = Nb * t141 * t33 * I_beta;
+    let t723 = t722 * t6;
+    let t724 = t723 * t685;
+    let t725 = t722 * t7;
+    let t726 = t725 * t685;
+    let t727 = t722 * z_h * t700;
+    let t728 = Nb * t33 * I_beta;
+    let t729 = t728 * t7;
+    let t730 = t729 * t721;
+    let t731 = t728 * t6;
+    let t732 = t620 + t335 * t664 - t168 - t179 - t246 - t253 - t277 - t287 - t290 - t326
+        - t329 - t377 - t388;
+    let t733 = t622 - T::lit(0.25) * (t732 - t665) - t621;
+    let t734 = t725 * t733;
+    let t735 = T::lit(0.5) * (rho * S_x * u_2 * t113);
+    let t736 = t734 - t110 * t51 - m * t129 - t724;
+    let t737 = t723 * t733;
+    let t738 = T::lit(0.5) * (rho * S_z * w * t113 + t115 * t114 * t104);
+    let t739 = t147 + t301 * t139;
+    let t740 = t149 + t585 * q_2 + t148 * a1_dot
+        + T::lit(0.08333333333333333)
+            * (t184 + t222 + t266 + t363 - t182 - t224 - t249 - t359)
+        + T::lit(0.0625) * (t190 + t281 + t303 + t304 - t206 - t289 - t291 - t299)
+        + T::lit(0.16666666666666666) * (t227 - t199)
+        + T::lit(0.1875) * (t200 + t262 - t210 - t255) + T::lit(0.5) * (t231 + t234);
+    let t741 = t740
+        + T::lit(0.125)
+            * (t283 + t307 + t360 + t366 + t368 + t373 + t374 - t364 - t367 - t369 - t370
+                - t372);
+    let t742 = t741 + T::lit(0.041666666666666664) * (t365 - t361)
+        - T::lit(0.25) * (t739 + t312 + t666 - t218 - t295 - t667);
+    let t743 = -t726 - t737;
+    let t744 = y_h * t743;
+    let t745 = t731 * t742;
+    let t746 = T::lit(0.5) * (t119 - t122) + t134 + t744 + t745 - t133 - t727 - t730;
+    let t747 = t285 + t336 + t340 + t189 * t128 * t139;
+    let t748 = t345 + t301 * t128;
+    let t749 = T::lit(0.1875) * (t192 + t305 - t208 - t292)
+        + T::lit(0.0625) * (t201 + t264 + t279 + t302 - t211 - t257 - t288 - t297)
+        + T::lit(0.5) * (t232 + t235)
+        + T::lit(0.125) * (t747 + t350 + t353 + t355 + t356 - t309 - t346 - t349 - t351)
+        + T::lit(0.16666666666666666) * (t348 - t344) - t150;
+    let t750 = t728
+        * (t749 - t585 * t138 - t148 * b1_dot
+            - T::lit(0.08333333333333333)
+                * (t181 + t225 + t250 + t334 + t339 - t185 - t221 - t267)
+            - T::lit(0.041666666666666664) * (t337 + t341)
+            - T::lit(0.25) * (t748 + t357 + t668 - t347 - t354 - t669));
+    let t751 = t734 - t724;
+    let t752 = z_h * t751;
+    let t753 = x_h * t743;
+    let t754 = T::lit(0.5) * t116 + t136 + t750 + t752 - t135 - t753;
+    let t755 = t186 + t193 * t159 + t196 * t138 * t139 + t193 * t177 + t236 + t238 + t243
+        + t260 * t177 + t273 + t260 * t159 + t196 * q_2 * t128 + t327 + t215 * b1 * t128;
+    let t756 = t166 + t170 + t178 + t310 * b1 * t139 + t313 + t320 + t310 * a1 * t128
+        + t330 + t378 * t664 - t216 * t139 - t214 * b1_dot * t139 - t324 * t128
+        - t214 * a1_dot * t128;
+    let t757 = t195 + t202 + t258 * a0_dot + t293 * b1 * t139 + t314 + t317 + t328 * t128
+        + t331 + t183 * t664 - t197 * t139 - t253 - t290 - t315;
+    let t758 = a0 + t230 * a0 + t233 * a0
+        + T::lit(0.125)
+            * (t755 - t157 - t168 - t179 - t209 * t159 - t209 * t177 - t287
+                - t215 * a1 * t139) + T::lit(0.25) * (t757 - t318 * t128 - t329 - t332)
+        - t229 * M_beta
+            * (t6 * (p * t126 - q_2 * t123) + t6 * t130 - t7 * (q_2 * t127 - r * t126)
+                - t7 * t129 - g * t51 * t7 - g * t50 * t52 * t6) - T::lit(0.1) * t156
+        - T::lit(0.08333333333333333) * t756;
+    let t759 = t33 * t8
+        * (t758
+            - T::lit(0.16666666666666666)
+                * (t248 + t277 + t326 + t665 - t172 - t187 - t322)
+            - T::lit(0.041666666666666664)
+                * (t213 * t159 + t214 * t138 * t139 + t213 * t177 + t223 * theta0
+                    + t220 * a0_dot + t323 * t128 - t265 * a0)
+            - T::lit(0.025) * (t109 * t228 * theta_t)
+            - T::lit(0.3333333333333333) * t246);
+    let t760 = t152 + t201 + t240 + t279 + t333 + t338 + t269 * t128 * t139 + t350
+        + t244 * t128 * t139 + t355 - t155 - t257 - t288 - t163 * t128 * t139;
+    let t761 = T::lit(2.0) * (t29 * t138 + t29 * b1_dot + t150)
+        + T::lit(0.125) * (t760 - t346)
+        + T::lit(0.1875) * (t245 * t159 + t305 - t164 * t159 - t208)
+        + T::lit(0.0625)
+            * (t245 * t177 + t264 + t268 * t177 + t302 - t164 * t177 - t211 - t268 * t159
+                - t297) + T::lit(0.375) * (t192 - t292) + t232 + t235;
+    let t762 = t761
+        + T::lit(0.25) * (t747 + t342 + t144 * t128 * t664 + t669 - t349 - t351)
+        + T::lit(0.08333333333333333) * (t348 - t309)
+        - T::lit(0.16666666666666666)
+            * (t181 + t250 + t272 + t270 * t128 + t357 - t185 - t347 - t356)
+        - T::lit(0.041666666666666664) * (t225 + t337 + t341 - t221 - t267)
+        - T::lit(0.3333333333333333) * (t334 + t339 + t344 + t352 - t343)
+        - T::lit(0.5) * (t748 + t668 - t353 - t354);
+    let t763 = t154 + t289 + t291 + t362 + t164 * t128 * t139 + t367 + t268 * t128 * t139
+        + t369 - t153 - t190 - t239 - t281 - t358 - t245 * t128 * t139;
+    let t764 = T::lit(0.0625)
+        * (t269 * t177 + t244 * t159 + t303 + t304 - t163 * t159 - t206 - t269 * t159
+            - t299)
+        + T::lit(0.25)
+            * (t174 + t360 + t366 + t368 + t144 * t139 * t664 + t667 - t364 - t370
+                - t372) + T::lit(0.1875) * (t244 * t177 + t262 - t163 * t177 - t210)
+        + T::lit(0.16666666666666666)
+            * (t184 + t218 + t307 + t371 - t182 - t249 - t270 * t139 - t312)
+        + T::lit(0.375) * (t200 - t255);
+    let t765 = t764 + T::lit(0.041666666666666664) * (t222 + t266 + t365 - t224 - t361)
+        + T::lit(0.08333333333333333) * (t227 + t374) + t231 + t234
+        - T::lit(2.0) * (t29 * q_2 + t29 * a1_dot + t149)
+        - T::lit(0.5) * (t739 + t666 - t283 - t295) - T::lit(0.125) * (t763 - t373)
+        - T::lit(0.3333333333333333) * (t199 + t276 + t359 - t176 - t363);
+    let t766 = t14 * t13 * M_beta;
+    let t767 = T::lit(0.5) * (t121 * x_t * t102 * T::PI() - t118 * x_vf * t117 * t106)
+        + q_2 * t131 + t722 * x_h * t700 + t731 * t721 + t729 * t742 + t18 * t746
+        - Iyy * p * q_2 - y_h * t751;
+    let t768 = t23 * t33;
+    let t769 = t25 * t767;
+    let t770 = t766 * t6 * t8 * (t112 - t137 - t726 - t737 - t738)
+        + t3 * t13 * M_beta * y_h * t6 * t8 * t746 + t24 * t754 * t12 - t759
+        - t766 * t7 * t8 * (t736 - t735) - t769 * t21;
+    let t771 = t768 * t10 * t32 * t35;
+    let t772 = t771 * t770 - t33 * t762 - t768 * t754 * t32;
+    let t773 = t34 * t13 * epsilon * t15 * t8 * t12;
+    let t774 = T::lit(0.5) * (t773 * t35 * t46 * t47 * t772) - t33 * t765
+        - t3 * t33 * t746 * t40 - t769 * t43 - t35 * t770 * t46;
+    let t775 = T::lit(1.0) / t48;
+    let t776 = t772 - t771 * t45 * t775 * t774;
+    let t777 = t770 - t45 * t775 * t774 - T::lit(0.5) * (t773 * t47 * t776);
+    let t778 = t767 - t20 * t35 * t777 - t41 * t775 * t774;
     guards
         .finish([
-            t14 * (t721 - t9 * t6 * t35 * t762 - t720),
+            t14 * (t736 - t9 * t7 * t35 * t777 - t735),
             t14
-                * (t54 * phi.sin() + t648 * t627 + t714 * T::PI() * t712
-                    - m * (u_2 * r - w * p)
-                    - T::lit(0.5) * (t666 * t664 * t665 + v * rho * S_y * t716)),
-            t14 * (t55 + t9 * t7 * t35 * t762 - t64 - t652 - t722 - t723),
+                * (t111 * phi.sin() + t722 * t700 - m * (u_2 * r - w * p)
+                    - T::lit(0.5)
+                        * (rho * S_y * v * t113 + t118 * t117 * t106
+                            - t121 * t102 * T::PI())),
+            t14 * (t112 + t9 * t6 * t35 * t777 - t137 - t726 - t737 - t738),
             t3
-                * (t729 + Ixz * t25 * t763 + t11 * t7 * t35 * t762
-                    + T::lit(0.5) * (t667 - t39 * t7 * t760 * t759) - t62 - t656 - t657
-                    - t715),
+                * (t134 + t744 + t745 + Ixz * t25 * t778 + t11 * t6 * t35 * t777
+                    - T::lit(0.5) * (t122 + t39 * t6 * t775 * t774 - t119) - t133 - t727
+                    - t730),
             t23
-                * (t737 + T::lit(0.5) * (t662 - t39 * t47 * t761) - t63 - t735
-                    - t10 * t35 * t762),
-            t25 * t763,
-            t35 * t762,
-            t47 * t761,
-            t760 * t759,
+                * (T::lit(0.5) * (t116 - t39 * t47 * t776) + t136 + t750 + t752 - t135
+                    - t753 - t10 * t35 * t777),
+            t25 * t778,
+            t35 * t777,
+            t47 * t776,
+            t775 * t774,
         ])
 }
 /// Batched [`crate::helicopter::outputs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
-/// Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
+/// The declared outputs at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn outputs<T: crate::batch::Lanes<L>, const L: usize>(
     q: &[T; 9],
@@ -2340,26 +2388,26 @@ pub fn outputs<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 5,
             },
         );
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
     let t8 = -teeter + T::lit(1.0);
     let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
-    let t11 = -(x_h * t7) - z_h * t6;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
+    let t11 = -(x_h * t6) - z_h * t7;
     let t12 = T::lit(1.0) / I_beta;
     let t13 = T::lit(1.0) / m;
     let t14 = M_beta * M_beta;
     let t15 = t13 * Nb * t12 * t14;
-    let t16 = t7 * t7;
+    let t16 = t6 * t6;
     let t17 = t3 * Ixz;
     let t18 = t17 * Nb;
-    let t19 = -(t12 * M_beta * y_h * t6 * t8) - t17 * t12 * M_beta * y_h * t7 * t8;
+    let t19 = -(t12 * M_beta * y_h * t7 * t8) - t17 * t12 * M_beta * y_h * t6 * t8;
     let t20 = t3 * Nb;
     let t21 = T::lit(1.0) / Iyy;
     let t22 = t21 * t12 * M_beta * t8;
     let t23 = T::lit(1.0) / t4;
-    let t24 = t23 * (-(t9 * y_h * t6) - t18 * M_beta * y_h * t7);
-    let t25 = t22 * t10 * t11 - t15 * (t6 * t6) * t8 - t15 * t16 * t8
+    let t24 = t23 * (-(t9 * y_h * t7) - t18 * M_beta * y_h * t6);
+    let t25 = t22 * t10 * t11 - t15 * (t7 * t7) * t8 - t15 * t16 * t8
         - t20 * t12 * t14 * (y_h * y_h) * t16 * t8 - t24 * t19 + T::lit(1.0);
     let t26 = t25.abs();
     guards
@@ -2388,17 +2436,17 @@ pub fn outputs<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 7,
             },
         );
-    let t38 = t28 * t7 + t30 * t7;
+    let t38 = t28 * t6 + t30 * t6;
     let t39 = t20 * R;
-    let t40 = t32 * (t28 * t6 + t30 * t6) + t17 * t32 * t38;
+    let t40 = t32 * (t28 * t7 + t30 * t7) + t17 * t32 * t38;
     let t41 = t23
         * (T::lit(0.5)
-            * (Nb * R * epsilon * M_beta * t6 + t18 * R * epsilon * M_beta * t7));
+            * (Nb * R * epsilon * M_beta * t7 + t18 * R * epsilon * M_beta * t6));
     let t42 = T::lit(0.5) * (t39 * t12 * epsilon * t14 * y_h * t16 * t8) - t41 * t19;
-    let t43 = t20 * t32 * M_beta * y_h * t7 * t38 - t24 * t40;
+    let t43 = t20 * t32 * M_beta * y_h * t6 * t38 - t24 * t40;
     let t44 = T::lit(1.0) / t36;
     let t45 = T::lit(0.5)
-        * (t35 * (t34 * t34) * t42 * t43 * t44 - t39 * t32 * epsilon * M_beta * t7 * t38)
+        * (t35 * (t34 * t34) * t42 * t43 * t44 - t39 * t32 * epsilon * M_beta * t6 * t38)
         - t41 * t40 - t34 * t42 * t43 + T::lit(1.0);
     let t46 = t45.abs();
     guards
@@ -2411,1023 +2459,1043 @@ pub fn outputs<T: crate::batch::Lanes<L>, const L: usize>(
     let t47 = theta.cos();
     let t48 = theta.sin();
     let t49 = phi.cos();
-    let t50 = m * g;
-    let t51 = w * q_2;
-    let t52 = v * r;
-    let t53 = v * p;
-    let t54 = u_2 * q_2;
-    let t55 = p * Ixx - r * Ixz;
-    let t56 = r * Izz - p * Ixz;
-    let t57 = q_2 * z_h;
-    let t58 = r * y_h;
-    let t59 = r * x_h;
-    let t60 = p * z_h;
-    let t61 = t59 - t60;
-    let t62 = p * y_h;
-    let t63 = q_2 * x_h;
-    let t64 = u_2 + t57 - t58;
-    let t65 = v + t59 - t60;
-    let t66 = w + t62 - t63;
-    let t67 = t7 * t64 + t6 * t66;
-    let t68 = t7 * t66 - t6 * t64;
-    let t69 = T::lit(1.0) / R;
-    let t70 = t69 * t27;
-    let t71 = p * t7 + r * t6;
-    let t72 = R * R;
-    let t73 = t72 * t72;
-    let t74 = rho * t73;
-    let t75 = t74 * a * chord * t12;
-    let t76 = R * t72;
-    let t77 = rho * t76;
-    let t78 = t77 * t27;
-    let t79 = t78 * a * chord * t12;
-    let t80 = t79 * epsilon;
-    let t81 = t80 * t67;
-    let t82 = t81 * theta0;
-    let t83 = q_2 * R * t27 * t12 * epsilon * M_beta;
-    let t84 = R * t27 * t12 * epsilon * M_beta;
-    let t85 = t84 * t71;
-    let t86 = q_2 * rho;
-    let t87 = t86 * t73;
-    let t88 = t87 * t27 * a * chord * t12;
-    let t89 = t74 * t27 * a * chord * t12;
-    let t90 = t89 * t71;
-    let t91 = t75 * B1s;
-    let t92 = t75 * A1s;
-    let t93 = t75 * theta_t;
-    let t94 = t75 * theta0;
-    let t95 = t69 * t69;
-    let t96 = t65 * t65;
-    let t97 = t95 * t28;
-    let t98 = rho * t72 * t28;
-    let t99 = t98 * a * chord * t12;
-    let t100 = t99 * t96;
-    let t101 = t99 * theta_t;
-    let t102 = t101 * t96;
-    let t103 = t100 * theta0;
-    let t104 = t77 * t28 * a * chord * t12;
-    let t105 = t104 * t67 * t71;
-    let t106 = t79 * t67;
-    let t107 = t106 * B1s;
-    let t108 = t79 * theta_t;
-    let t109 = t108 * t67;
-    let t110 = t106 * theta0;
-    let t111 = t67 * t67;
-    let t112 = t99 * t111;
-    let t113 = t101 * t111;
-    let t114 = t112 * theta0;
-    let t115 = t88 * epsilon;
-    let t116 = t89 * epsilon;
-    let t117 = t116 * t71;
-    let t118 = t75 * epsilon;
-    let t119 = t118 * B1s;
-    let t120 = t118 * A1s;
-    let t121 = t118 * theta_t;
-    let t122 = t99 * epsilon;
-    let t123 = t122 * t96;
-    let t124 = t123 * B1s;
-    let t125 = t123 * A1s;
-    let t126 = t122 * theta_t;
-    let t127 = t123 * theta0;
-    let t128 = t104 * epsilon;
-    let t129 = t80 * theta_t;
-    let t130 = t129 * t67;
-    let t131 = t122 * t111;
-    let t132 = t131 * B1s;
-    let t133 = t131 * A1s;
-    let t134 = t131 * theta0;
-    let t135 = epsilon * epsilon;
-    let t136 = t99 * t135;
-    let t137 = t136 * t96;
-    let t138 = t137 * B1s;
-    let t139 = t137 * A1s;
-    let t140 = t136 * t111;
-    let t141 = t140 * B1s;
-    let t142 = t140 * A1s;
-    let t143 = epsilon * t135;
-    let t144 = t99 * t143 * theta_t;
-    let t145 = t104 * t143;
-    let t146 = t145 * t67 * t71;
-    let t147 = t79 * t143;
-    let t148 = t147 * t67;
-    let t149 = t148 * theta0;
-    let t150 = t135 * t135;
-    let t151 = t88 * t150;
-    let t152 = t89 * t150;
-    let t153 = t152 * t71;
-    let t154 = t75 * t150;
-    let t155 = t154 * B1s;
-    let t156 = t154 * A1s;
-    let t157 = t79 * t150 * theta_t;
-    let t158 = t157 * t67;
-    let t159 = epsilon * t150;
-    let t160 = t28 * t12;
-    let t161 = t160 * K_beta;
-    let t162 = t161 * b1;
-    let t163 = t161 * a1;
-    let t164 = R * t12 * epsilon * M_beta;
-    let t165 = t164 * b1;
-    let t166 = t164 * a1;
-    let t167 = t89 * a0_dot;
-    let t168 = t75 * K1;
-    let t169 = t168 * a0;
-    let t170 = t168 * b1;
-    let t171 = t168 * a1;
-    let t172 = t99 * K1;
-    let t173 = t172 * a0;
-    let t174 = t173 * t111;
-    let t175 = t172 * b1;
-    let t176 = t172 * a1;
-    let t177 = t116 * a0_dot;
-    let t178 = t118 * K1;
-    let t179 = t178 * a0;
-    let t180 = t178 * b1;
-    let t181 = t178 * a1;
-    let t182 = t122 * K1;
-    let t183 = t182 * a0;
-    let t184 = t183 * t111;
-    let t185 = t182 * b1;
-    let t186 = t185 * t111;
-    let t187 = t182 * a1;
-    let t188 = t187 * t111;
-    let t189 = t89 * t135;
-    let t190 = t136 * K1;
-    let t191 = t190 * a0;
-    let t192 = t190 * b1;
-    let t193 = t192 * t111;
-    let t194 = t190 * a1;
-    let t195 = t194 * t111;
-    let t196 = t152 * a0_dot;
-    let t197 = t154 * K1;
-    let t198 = t197 * b1;
-    let t199 = t197 * a1;
-    let t200 = t99 * b1;
-    let t201 = t200 * t96;
-    let t202 = t99 * a1;
-    let t203 = t202 * t96;
-    let t204 = t104 * a0_dot;
-    let t205 = t204 * t67;
-    let t206 = t79 * a0;
-    let t207 = t206 * t67;
-    let t208 = t200 * t111;
-    let t209 = t202 * t111;
-    let t210 = t173 * t96;
-    let t211 = t79 * K1;
-    let t212 = t211 * a0;
-    let t213 = t212 * t67;
-    let t214 = t211 * b1 * t67;
-    let t215 = t122 * b1;
-    let t216 = t215 * t96;
-    let t217 = t122 * a1;
-    let t218 = t217 * t96;
-    let t219 = t128 * a0_dot;
-    let t220 = t219 * t67;
-    let t221 = t80 * a0;
-    let t222 = t221 * t67;
-    let t223 = t80 * a1;
-    let t224 = t223 * t67;
-    let t225 = t215 * t111;
-    let t226 = t217 * t111;
-    let t227 = t183 * t96;
-    let t228 = t185 * t96;
-    let t229 = t187 * t96;
-    let t230 = t80 * K1;
-    let t231 = t230 * a0;
-    let t232 = t231 * t67;
-    let t233 = t136 * b1;
-    let t234 = t233 * t96;
-    let t235 = t136 * a1;
-    let t236 = t235 * t96;
-    let t237 = t104 * t135;
-    let t238 = t237 * a0_dot;
-    let t239 = t238 * t67;
-    let t240 = t233 * t111;
-    let t241 = t235 * t111;
-    let t242 = t192 * t96;
-    let t243 = t194 * t96;
-    let t244 = t145 * a0_dot;
-    let t245 = t244 * t67;
-    let t246 = t147 * a0;
-    let t247 = t246 * t67;
-    let t248 = t147 * a1 * t67;
-    let t249 = t147 * K1;
-    let t250 = t249 * a0;
-    let t251 = t250 * t67;
-    let t252 = t104 * b1_dot;
-    let t253 = t252 * t67;
-    let t254 = t128 * b1_dot;
-    let t255 = t254 * t67;
-    let t256 = t237 * b1_dot;
-    let t257 = t256 * t67;
-    let t258 = t145 * b1_dot * t67;
-    let t259 = t79 * t135;
-    let t260 = t259 * a1;
-    let t261 = t260 * t67;
-    let t262 = t80 * t65;
-    let t263 = t86 * t76 * t28 * a * chord * t12;
-    let t264 = t263 * t65;
-    let t265 = t79 * t65;
-    let t266 = t265 * A1s;
-    let t267 = t263 * t143;
-    let t268 = t267 * t65;
-    let t269 = t147 * t65;
-    let t270 = t211 * a1;
-    let t271 = t270 * t65;
-    let t272 = t80 * b1;
-    let t273 = t272 * t65;
-    let t274 = t230 * a1;
-    let t275 = t147 * b1 * t65;
-    let t276 = t259 * b1;
-    let t277 = t276 * t65;
-    let t278 = t104 * a1_dot;
-    let t279 = t278 * t65;
-    let t280 = t128 * a1_dot;
-    let t281 = t280 * t65;
-    let t282 = t237 * a1_dot;
-    let t283 = t282 * t65;
-    let t284 = t145 * a1_dot * t65;
-    let t285 = t75 * b1;
-    let t286 = t118 * b1;
-    let t287 = t75 * t135;
-    let t288 = t287 * b1;
-    let t289 = t154 * b1;
-    let t290 = t89 * a1_dot;
-    let t291 = t116 * a1_dot;
-    let t292 = t189 * a1_dot;
-    let t293 = t152 * a1_dot;
-    let t294 = t122 * t65 * t67;
-    let t295 = t108 * t65;
-    let t296 = t265 * theta0;
-    let t297 = t99 * t65 * t67;
-    let t298 = t129 * t65;
-    let t299 = t262 * theta0;
-    let t300 = t136 * t65 * t67;
-    let t301 = t300 * B1s;
-    let t302 = t269 * theta0;
-    let t303 = t157 * t65;
-    let t304 = t202 * t65 * t67;
-    let t305 = t217 * t65 * t67;
-    let t306 = t235 * t65 * t67;
-    let t307 = t185 * t65 * t67;
-    let t308 = t204 * t65;
-    let t309 = t212 * t65;
-    let t310 = t219 * t65;
-    let t311 = t231 * t65;
-    let t312 = t238 * t65;
-    let t313 = t192 * t65 * t67;
-    let t314 = t244 * t65;
-    let t315 = t250 * t65;
-    let t316 = t89 * b1_dot;
-    let t317 = t116 * b1_dot;
-    let t318 = t189 * b1_dot;
-    let t319 = t152 * b1_dot;
-    let t320 = t75 * a1;
-    let t321 = t118 * a1;
-    let t322 = t287 * a1;
-    let t323 = t154 * a1;
-    let t324 = t294 * A1s;
-    let t325 = t300 * A1s;
-    let t326 = t200 * t65 * t67;
-    let t327 = t215 * t65 * t67;
-    let t328 = t233 * t65 * t67;
-    let t329 = t187 * t65 * t67;
-    let t330 = t206 * t65;
-    let t331 = t221 * t65;
-    let t332 = t194 * t65 * t67;
-    let t333 = t246 * t65;
-    let t334 = t136 * theta_t;
-    let t335 = t237 * t67 * t71;
-    let t336 = t259 * t67;
-    let t337 = t336 * B1s;
-    let t338 = t75 * t143;
-    let t339 = t338 * theta0;
-    let t340 = t154 * theta_t;
-    let t341 = t259 * K1;
-    let t342 = t341 * b1 * t67;
-    let t343 = t89 * t143;
-    let t344 = t343 * a0_dot;
-    let t345 = t338 * K1 * a0;
-    let t346 = t263 * t135;
-    let t347 = t346 * t65;
-    let t348 = t259 * t65;
-    let t349 = t348 * A1s;
-    let t350 = t341 * a1 * t65;
-    let t351 = t89 * theta_t;
-    let t352 = t263 * t67;
-    let t353 = t78 * chord * t12;
-    let t354 = t353 * delta;
-    let t355 = t346 * t67;
-    let t356 = t353 * t135 * delta;
-    let t357 = t152 * theta_t;
-    let t358 = t116 * theta_t;
-    let t359 = t263 * b1;
-    let t360 = t104 * K1;
-    let t361 = t360 * b1;
-    let t362 = t272 * t67;
-    let t363 = t346 * b1;
-    let t364 = t276 * t67;
-    let t365 = t237 * K1;
-    let t366 = t365 * b1;
-    let t367 = t361 * b1_dot;
-    let t368 = t128 * K1;
-    let t369 = t368 * b1;
-    let t370 = t369 * b1_dot;
-    let t371 = t366 * b1_dot;
-    let t372 = b1 * b1;
-    let t373 = t80 * t372;
-    let t374 = t259 * t372;
-    let t375 = t278 * t67;
-    let t376 = t280 * t67;
-    let t377 = t282 * t67;
-    let t378 = t104 * b1;
-    let t379 = t378 * a1_dot;
-    let t380 = t128 * b1;
-    let t381 = t380 * a1_dot;
-    let t382 = t237 * b1;
-    let t383 = t382 * a1_dot;
-    let t384 = t101 * a1;
-    let t385 = t104 * a1;
-    let t386 = t79 * a1;
-    let t387 = t386 * t67;
-    let t388 = t263 * K1;
-    let t389 = t388 * a1;
-    let t390 = t334 * a1;
-    let t391 = t237 * a1;
-    let t392 = t346 * K1;
-    let t393 = t392 * a1;
-    let t394 = t385 * b1_dot;
-    let t395 = t128 * a1;
-    let t396 = t395 * b1_dot;
-    let t397 = t391 * b1_dot;
-    let t398 = t270 * b1;
-    let t399 = t274 * b1;
-    let t400 = t360 * a1;
-    let t401 = t400 * a1_dot;
-    let t402 = t368 * a1;
-    let t403 = t402 * a1_dot;
-    let t404 = t365 * a1;
-    let t405 = t404 * a1_dot;
-    let t406 = a1 * a1;
-    let t407 = t80 * t406;
-    let t408 = t259 * t406;
-    let t409 = t74 * t28 * a * chord * t12;
-    let t410 = t409 * a0_dot;
-    let t411 = t104 * theta_t;
-    let t412 = t411 * a0_dot;
-    let t413 = t409 * epsilon;
-    let t414 = t413 * a0_dot;
-    let t415 = t128 * theta_t;
-    let t416 = t415 * a0_dot;
-    let t417 = t409 * t143 * a0_dot;
-    let t418 = t145 * theta_t * a0_dot;
-    let t419 = t409 * t135;
-    let t420 = t419 * a0_dot;
-    let t421 = t89 * K1;
-    let t422 = t421 * b1;
-    let t423 = t116 * K1;
-    let t424 = t423 * b1;
-    let t425 = t343 * K1;
-    let t426 = t89 * a1;
-    let t427 = t116 * a1;
-    let t428 = t189 * a1;
-    let t429 = t75 * a0;
-    let t430 = t99 * a0;
-    let t431 = t421 * a0;
-    let t432 = t122 * a0;
-    let t433 = t88 * t143;
-    let t434 = t338 * a0;
-    let t435 = t425 * a0;
-    let t436 = t423 * a0;
-    let t437 = t430 * b1;
-    let t438 = t118 * a0;
-    let t439 = t432 * b1;
-    let t440 = t89 * a0;
-    let t441 = t116 * a0;
-    let t442 = t343 * a0;
-    let t443 = t173 * a1;
-    let t444 = t183 * a1;
-    let t445 = t360 * a0;
-    let t446 = t445 * a0_dot;
-    let t447 = t368 * a0;
-    let t448 = t447 * a0_dot;
-    let t449 = t365 * a0 * a0_dot;
-    let t450 = a0 * a0;
-    let t451 = t79 * t450;
-    let t452 = t259 * t450;
-    let t453 = t104 * t65 * t71;
-    let t454 = t237 * t65 * t71;
-    let t455 = t252 * t65;
-    let t456 = t254 * t65;
-    let t457 = t256 * t65;
-    let t458 = t79 * b1;
-    let t459 = t458 * t65;
-    let t460 = t101 * b1;
-    let t461 = t388 * b1;
-    let t462 = t334 * b1;
-    let t463 = t392 * b1;
-    let t464 = t378 * b1_dot;
-    let t465 = t380 * b1_dot;
-    let t466 = t382 * b1_dot;
-    let t467 = t211 * t372;
-    let t468 = t230 * t372;
-    let t469 = t341 * t372;
-    let t470 = t361 * a1_dot;
-    let t471 = t369 * a1_dot;
-    let t472 = t366 * a1_dot;
-    let t473 = t263 * a1;
-    let t474 = t223 * t65;
-    let t475 = t346 * a1;
-    let t476 = t260 * t65;
-    let t477 = t400 * b1_dot;
-    let t478 = t402 * b1_dot;
-    let t479 = t404 * b1_dot;
-    let t480 = t386 * b1;
-    let t481 = t223 * b1;
-    let t482 = t385 * a1_dot;
-    let t483 = t395 * a1_dot;
-    let t484 = t391 * a1_dot;
-    let t485 = t211 * t406;
-    let t486 = t230 * t406;
-    let t487 = t341 * t406;
-    let t488 = t108 * a0;
-    let t489 = t430 * t65 * t67;
-    let t490 = t432 * t65 * t67;
-    let t491 = t259 * a0;
-    let t492 = t147 * theta_t * a0;
-    let t493 = t173 * b1;
-    let t494 = t183 * b1;
-    let t495 = t430 * a1;
-    let t496 = t432 * a1;
-    let t497 = t104 * a0;
+    let t50 = T::lit(1.0) / R_t;
+    let t51 = T::lit(1.0) / Omega_t;
+    let t52 = t50 * t51 * (z_t * p - v - x_t * r);
+    let t53 = u_2 + z_t * q_2;
+    let t54 = w - x_t * q_2;
+    let t55 = t50 * t50 * (t51 * t51) * (t53 * t53 + t54 * t54);
+    let t56 = theta_tr * (T::lit(0.5) * t55 + T::lit(0.3333333333333333));
+    let t57 = T::lit(0.5) * t52 + t56;
+    let t58 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t57 * t57))
+            + T::lit(0.0000000001))
+            .sqrt())
+        .sqrt();
+    let t59 = t52 - t58;
+    let t60 = T::lit(0.5) * t59 + t56;
+    let t61 = (t55 + t59 * t59).sqrt();
+    let t62 = sigma_t * a_t;
+    let t63 = (T::lit(0.25) * (t62 * t60 / t61) - t58)
+        / (T::lit(0.125) * (t62 / t61)
+            - T::lit(0.25) * (t62 * t59 * t60 / (t61 * (t61 * t61))) + T::lit(1.0));
+    let t64 = t59 - t63;
+    let t65 = t58 + t63;
+    let t66 = t56 - T::lit(0.5) * (t65 - t52);
+    let t67 = (t55 + t64 * t64).sqrt();
+    let t68 = (T::lit(0.25) * (t62 * t66 / t67) - t58 - t63)
+        / (T::lit(0.125) * (t62 / t67)
+            - T::lit(0.25) * (t62 * t64 * t66 / (t67 * (t67 * t67))) + T::lit(1.0));
+    let t69 = t64 - t68;
+    let t70 = t65 + t68;
+    let t71 = t56 - T::lit(0.5) * (t70 - t52);
+    let t72 = (t55 + t69 * t69).sqrt();
+    let t73 = (T::lit(0.25) * (t62 * t71 / t72) - t58 - t63 - t68)
+        / (T::lit(0.125) * (t62 / t72)
+            - T::lit(0.25) * (t62 * t69 * t71 / (t72 * (t72 * t72))) + T::lit(1.0));
+    let t74 = t69 - t73;
+    let t75 = t70 + t73;
+    let t76 = t56 - T::lit(0.5) * (t75 - t52);
+    let t77 = (t55 + t74 * t74).sqrt();
+    let t78 = (T::lit(0.25) * (t62 * t76 / t77) - t58 - t63 - t68 - t73)
+        / (T::lit(0.125) * (t62 / t77)
+            - T::lit(0.25) * (t62 * t74 * t76 / (t77 * (t77 * t77))) + T::lit(1.0));
+    let t79 = t74 - t78;
+    let t80 = t75 + t78;
+    let t81 = t56 - T::lit(0.5) * (t80 - t52);
+    let t82 = (t55 + t79 * t79).sqrt();
+    let t83 = (T::lit(0.25) * (t62 * t81 / t82) - t58 - t63 - t68 - t73 - t78)
+        / (T::lit(0.125) * (t62 / t82)
+            - T::lit(0.25) * (t62 * t79 * t81 / (t82 * (t82 * t82))) + T::lit(1.0));
+    let t84 = t79 - t83;
+    let t85 = t80 + t83;
+    let t86 = t56 - T::lit(0.5) * (t85 - t52);
+    let t87 = (t55 + t84 * t84).sqrt();
+    let t88 = (T::lit(0.25) * (t62 * t86 / t87) - t58 - t63 - t68 - t73 - t78 - t83)
+        / (T::lit(0.125) * (t62 / t87)
+            - T::lit(0.25) * (t62 * t84 * t86 / (t87 * (t87 * t87))) + T::lit(1.0));
+    let t89 = t84 - t88;
+    let t90 = t85 + t88;
+    let t91 = t56 - T::lit(0.5) * (t90 - t52);
+    let t92 = (t55 + t89 * t89).sqrt();
+    let t93 = (T::lit(0.25) * (t62 * t91 / t92) - t58 - t63 - t68 - t73 - t78 - t83
+        - t88)
+        / (T::lit(0.125) * (t62 / t92)
+            - T::lit(0.25) * (t62 * t89 * t91 / (t92 * (t92 * t92))) + T::lit(1.0));
+    let t94 = t89 - t93;
+    let t95 = t90 + t93;
+    let t96 = t56 - T::lit(0.5) * (t95 - t52);
+    let t97 = (t55 + t94 * t94).sqrt();
+    let t98 = t95
+        + (T::lit(0.25) * (t62 * t96 / t97) - t58 - t63 - t68 - t73 - t78 - t83 - t88
+            - t93)
+            / (T::lit(0.125) * (t62 / t97)
+                - T::lit(0.25) * (t62 * t94 * t96 / (t97 * (t97 * t97))) + T::lit(1.0));
+    let t99 = t56 - T::lit(0.5) * (t98 - t52);
+    let t100 = u_2 * u_2;
+    let t101 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t102 = u_2 + z_vf * q_2;
+    let t103 = v + x_vf * r - z_vf * p;
+    let t104 = R_t * R_t;
+    let t105 = rho * (t104 * t104) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t106 = R * R;
+    let t107 = rho * (t106 * t106);
+    let t108 = t107 * a * chord * t12;
+    let t109 = m * g;
+    let t110 = (t100 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t111 = (t100 + T::lit(0.01)).sqrt();
+    let t112 = rho * S_ht * a_ht;
+    let t113 = (t102 * t102 + T::lit(0.01)).sqrt();
+    let t114 = rho * S_vf * a_vf;
+    let t115 = z_h * q_2 - y_h * r;
+    let t116 = x_h * r;
+    let t117 = z_h * p;
+    let t118 = t116 - t117;
+    let t119 = y_h * p - x_h * q_2;
+    let t120 = v + t116 - t117;
+    let t121 = w * q_2 - v * r;
+    let t122 = v * p - u_2 * q_2;
+    let t123 = Ixx * p - Ixz * r;
+    let t124 = Izz * r - Ixz * p;
+    let t125 = p * t6 + r * t7;
+    let t126 = t6 * t115 + t7 * t119 + u_2 * t6 + w * t7;
+    let t127 = t6 * t119 + w * t6 - t7 * t115 - u_2 * t7;
+    let t128 = T::lit(1.0) / R;
+    let t129 = t128 * t27;
+    let t130 = rho * (R * t106);
+    let t131 = t130 * t27;
+    let t132 = t131 * a * chord * t12;
+    let t133 = t132 * epsilon;
+    let t134 = t133 * theta0;
+    let t135 = t134 * t126;
+    let t136 = R * t27 * t12 * epsilon * M_beta;
+    let t137 = t136 * q_2;
+    let t138 = t136 * t125;
+    let t139 = t107 * t27 * a * chord * t12;
+    let t140 = t139 * q_2;
+    let t141 = t139 * t125;
+    let t142 = t108 * B1s;
+    let t143 = t108 * A1s;
+    let t144 = t108 * theta_t;
+    let t145 = t108 * theta0;
+    let t146 = t128 * t128;
+    let t147 = t120 * t120;
+    let t148 = t146 * t28;
+    let t149 = rho * t106 * t28;
+    let t150 = t149 * a * chord * t12;
+    let t151 = t150 * B1s;
+    let t152 = t150 * A1s;
+    let t153 = t150 * theta_t;
+    let t154 = t153 * t147;
+    let t155 = t150 * theta0;
+    let t156 = t155 * t147;
+    let t157 = t130 * t28 * a * chord * t12;
+    let t158 = t157 * t125 * t126;
+    let t159 = t132 * B1s;
+    let t160 = t159 * t126;
+    let t161 = t132 * theta_t;
+    let t162 = t161 * t126;
+    let t163 = t132 * theta0;
+    let t164 = t163 * t126;
+    let t165 = t126 * t126;
+    let t166 = t153 * t165;
+    let t167 = t155 * t165;
+    let t168 = t139 * epsilon;
+    let t169 = t168 * q_2;
+    let t170 = t168 * t125;
+    let t171 = t108 * epsilon;
+    let t172 = t171 * B1s;
+    let t173 = t171 * A1s;
+    let t174 = t171 * theta_t;
+    let t175 = t171 * theta0;
+    let t176 = t150 * epsilon;
+    let t177 = t176 * B1s;
+    let t178 = t177 * t147;
+    let t179 = t176 * A1s;
+    let t180 = t179 * t147;
+    let t181 = t176 * theta_t;
+    let t182 = t176 * theta0;
+    let t183 = t182 * t147;
+    let t184 = t157 * epsilon;
+    let t185 = t133 * B1s;
+    let t186 = t133 * theta_t;
+    let t187 = t186 * t126;
+    let t188 = t177 * t165;
+    let t189 = t179 * t165;
+    let t190 = t182 * t165;
+    let t191 = epsilon * epsilon;
+    let t192 = t150 * t191;
+    let t193 = t192 * B1s;
+    let t194 = t193 * t147;
+    let t195 = t192 * A1s;
+    let t196 = t195 * t147;
+    let t197 = t192 * theta0;
+    let t198 = t193 * t165;
+    let t199 = t195 * t165;
+    let t200 = epsilon * t191;
+    let t201 = t150 * t200 * theta_t;
+    let t202 = t157 * t200;
+    let t203 = t132 * t200;
+    let t204 = t203 * B1s;
+    let t205 = t203 * theta0;
+    let t206 = t205 * t126;
+    let t207 = t191 * t191;
+    let t208 = t139 * t207;
+    let t209 = t208 * q_2;
+    let t210 = t208 * t125;
+    let t211 = t108 * t207;
+    let t212 = t211 * B1s;
+    let t213 = t211 * A1s;
+    let t214 = t132 * t207 * theta_t;
+    let t215 = t214 * t126;
+    let t216 = epsilon * t207;
+    let t217 = t28 * t12;
+    let t218 = t217 * K_beta;
+    let t219 = t218 * b1;
+    let t220 = t218 * a1;
+    let t221 = R * t12 * epsilon * M_beta;
+    let t222 = t221 * b1;
+    let t223 = t221 * a1;
+    let t224 = t139 * a0_dot;
+    let t225 = t108 * K1;
+    let t226 = t225 * a0;
+    let t227 = t225 * b1;
+    let t228 = t225 * a1;
+    let t229 = t150 * K1;
+    let t230 = t229 * a0;
+    let t231 = t230 * t165;
+    let t232 = t229 * b1;
+    let t233 = t229 * a1;
+    let t234 = t168 * a0_dot;
+    let t235 = t171 * K1;
+    let t236 = t235 * a0;
+    let t237 = t235 * b1;
+    let t238 = t235 * a1;
+    let t239 = t176 * K1;
+    let t240 = t239 * a0;
+    let t241 = t240 * t165;
+    let t242 = t239 * b1;
+    let t243 = t242 * t165;
+    let t244 = t239 * a1;
+    let t245 = t244 * t165;
+    let t246 = t139 * t191;
+    let t247 = t192 * K1;
+    let t248 = t247 * a0;
+    let t249 = t247 * b1;
+    let t250 = t249 * t165;
+    let t251 = t247 * a1;
+    let t252 = t251 * t165;
+    let t253 = t211 * K1;
+    let t254 = t253 * b1;
+    let t255 = t253 * a1;
+    let t256 = t150 * b1;
+    let t257 = t150 * a1;
+    let t258 = t157 * a0_dot;
+    let t259 = t132 * a0;
+    let t260 = t259 * t126;
+    let t261 = t230 * t147;
+    let t262 = t132 * K1;
+    let t263 = t262 * a0;
+    let t264 = t263 * t126;
+    let t265 = t262 * b1 * t126;
+    let t266 = t176 * b1;
+    let t267 = t266 * t147;
+    let t268 = t176 * a1;
+    let t269 = t268 * t147;
+    let t270 = t184 * a0_dot;
+    let t271 = t270 * t126;
+    let t272 = t133 * a0;
+    let t273 = t272 * t126;
+    let t274 = t133 * a1;
+    let t275 = t274 * t126;
+    let t276 = t266 * t165;
+    let t277 = t268 * t165;
+    let t278 = t240 * t147;
+    let t279 = t242 * t147;
+    let t280 = t244 * t147;
+    let t281 = t133 * K1;
+    let t282 = t281 * a0;
+    let t283 = t282 * t126;
+    let t284 = t192 * b1;
+    let t285 = t284 * t147;
+    let t286 = t192 * a1;
+    let t287 = t286 * t147;
+    let t288 = t157 * t191;
+    let t289 = t288 * a0_dot;
+    let t290 = t284 * t165;
+    let t291 = t286 * t165;
+    let t292 = t249 * t147;
+    let t293 = t251 * t147;
+    let t294 = t202 * a0_dot;
+    let t295 = t294 * t126;
+    let t296 = t203 * a0;
+    let t297 = t296 * t126;
+    let t298 = t203 * K1;
+    let t299 = t298 * a0;
+    let t300 = t299 * t126;
+    let t301 = t157 * b1_dot * t126;
+    let t302 = t184 * b1_dot * t126;
+    let t303 = t288 * b1_dot * t126;
+    let t304 = t132 * t191;
+    let t305 = t304 * a1 * t126;
+    let t306 = t133 * A1s;
+    let t307 = t157 * q_2;
+    let t308 = t307 * t120;
+    let t309 = t132 * A1s;
+    let t310 = t309 * t120;
+    let t311 = t202 * q_2;
+    let t312 = t203 * A1s;
+    let t313 = t262 * a1;
+    let t314 = t313 * t120;
+    let t315 = t133 * b1 * t120;
+    let t316 = t281 * a1;
+    let t317 = t304 * b1 * t120;
+    let t318 = t157 * a1_dot * t120;
+    let t319 = t184 * a1_dot * t120;
+    let t320 = t288 * a1_dot * t120;
+    let t321 = t108 * b1;
+    let t322 = t171 * b1;
+    let t323 = t108 * t191;
+    let t324 = t323 * b1;
+    let t325 = t211 * b1;
+    let t326 = t139 * a1_dot;
+    let t327 = t168 * a1_dot;
+    let t328 = t246 * a1_dot;
+    let t329 = t208 * a1_dot;
+    let t330 = t161 * t120;
+    let t331 = t163 * t120;
+    let t332 = t186 * t120;
+    let t333 = t134 * t120;
+    let t334 = t193 * t120 * t126;
+    let t335 = t205 * t120;
+    let t336 = t214 * t120;
+    let t337 = t268 * t120 * t126;
+    let t338 = t286 * t120 * t126;
+    let t339 = t242 * t120 * t126;
+    let t340 = t263 * t120;
+    let t341 = t270 * t120;
+    let t342 = t282 * t120;
+    let t343 = t249 * t120 * t126;
+    let t344 = t294 * t120;
+    let t345 = t299 * t120;
+    let t346 = t139 * b1_dot;
+    let t347 = t168 * b1_dot;
+    let t348 = t246 * b1_dot;
+    let t349 = t208 * b1_dot;
+    let t350 = t108 * a1;
+    let t351 = t171 * a1;
+    let t352 = t323 * a1;
+    let t353 = t211 * a1;
+    let t354 = t179 * t120 * t126;
+    let t355 = t195 * t120 * t126;
+    let t356 = t266 * t120 * t126;
+    let t357 = t284 * t120 * t126;
+    let t358 = t244 * t120 * t126;
+    let t359 = t259 * t120;
+    let t360 = t272 * t120;
+    let t361 = t251 * t120 * t126;
+    let t362 = t296 * t120;
+    let t363 = t192 * theta_t;
+    let t364 = t304 * B1s;
+    let t365 = t364 * t126;
+    let t366 = t108 * t200;
+    let t367 = t366 * theta0;
+    let t368 = t211 * theta_t;
+    let t369 = t304 * K1;
+    let t370 = t369 * b1 * t126;
+    let t371 = t139 * t200;
+    let t372 = t371 * a0_dot;
+    let t373 = t366 * K1 * a0;
+    let t374 = t288 * q_2;
+    let t375 = t304 * A1s;
+    let t376 = t375 * t120;
+    let t377 = t369 * a1 * t120;
+    let t378 = t139 * theta_t;
+    let t379 = t139 * theta0;
+    let t380 = t157 * B1s;
+    let t381 = t157 * A1s;
+    let t382 = t381 * q_2;
+    let t383 = t131 * chord * t12;
+    let t384 = t383 * delta;
+    let t385 = t288 * B1s;
+    let t386 = t288 * A1s;
+    let t387 = t386 * q_2;
+    let t388 = t383 * t191 * delta;
+    let t389 = t371 * theta0;
+    let t390 = t208 * theta_t;
+    let t391 = t380 * b1_dot;
+    let t392 = t168 * theta_t;
+    let t393 = t168 * theta0;
+    let t394 = t184 * B1s;
+    let t395 = t394 * b1_dot;
+    let t396 = t385 * b1_dot;
+    let t397 = t307 * b1;
+    let t398 = t157 * K1;
+    let t399 = t398 * b1;
+    let t400 = t306 * b1;
+    let t401 = t374 * b1;
+    let t402 = t375 * b1;
+    let t403 = t288 * K1;
+    let t404 = t403 * b1;
+    let t405 = t399 * b1_dot;
+    let t406 = t184 * K1;
+    let t407 = t406 * b1;
+    let t408 = t407 * b1_dot;
+    let t409 = t404 * b1_dot;
+    let t410 = b1 * b1;
+    let t411 = t133 * t410;
+    let t412 = t304 * t410;
+    let t413 = t381 * a1_dot;
+    let t414 = t184 * A1s;
+    let t415 = t414 * a1_dot;
+    let t416 = t386 * a1_dot;
+    let t417 = t157 * b1;
+    let t418 = t417 * a1_dot;
+    let t419 = t184 * b1;
+    let t420 = t419 * a1_dot;
+    let t421 = t288 * b1;
+    let t422 = t421 * a1_dot;
+    let t423 = t153 * a1;
+    let t424 = t155 * a1;
+    let t425 = t157 * a1;
+    let t426 = t398 * q_2;
+    let t427 = t426 * a1;
+    let t428 = t182 * a1;
+    let t429 = t185 * a1;
+    let t430 = t363 * a1;
+    let t431 = t288 * a1;
+    let t432 = t364 * a1;
+    let t433 = t403 * q_2;
+    let t434 = t433 * a1;
+    let t435 = t425 * b1_dot;
+    let t436 = t184 * a1;
+    let t437 = t436 * b1_dot;
+    let t438 = t431 * b1_dot;
+    let t439 = t313 * b1;
+    let t440 = t316 * b1;
+    let t441 = t398 * a1;
+    let t442 = t441 * a1_dot;
+    let t443 = t406 * a1;
+    let t444 = t443 * a1_dot;
+    let t445 = t403 * a1;
+    let t446 = t445 * a1_dot;
+    let t447 = a1 * a1;
+    let t448 = t133 * t447;
+    let t449 = t304 * t447;
+    let t450 = t107 * t28 * a * chord * t12;
+    let t451 = t450 * a0_dot;
+    let t452 = t139 * B1s;
+    let t453 = t157 * theta_t;
+    let t454 = t453 * a0_dot;
+    let t455 = t157 * theta0;
+    let t456 = t455 * a0_dot;
+    let t457 = t450 * epsilon;
+    let t458 = t457 * a0_dot;
+    let t459 = t168 * B1s;
+    let t460 = t184 * theta_t;
+    let t461 = t460 * a0_dot;
+    let t462 = t184 * theta0;
+    let t463 = t462 * a0_dot;
+    let t464 = t288 * theta0 * a0_dot;
+    let t465 = t450 * t200;
+    let t466 = t465 * a0_dot;
+    let t467 = t202 * theta_t * a0_dot;
+    let t468 = t450 * t191;
+    let t469 = t468 * a0_dot;
+    let t470 = t139 * K1;
+    let t471 = t470 * b1;
+    let t472 = t168 * K1;
+    let t473 = t472 * b1;
+    let t474 = t371 * K1;
+    let t475 = t139 * a1;
+    let t476 = t168 * a1;
+    let t477 = t246 * a1;
+    let t478 = t152 * a0;
+    let t479 = t470 * a0;
+    let t480 = t179 * a0;
+    let t481 = t474 * a0;
+    let t482 = t472 * a0;
+    let t483 = t108 * a0;
+    let t484 = t150 * a0;
+    let t485 = t484 * b1;
+    let t486 = t171 * a0;
+    let t487 = t176 * a0;
+    let t488 = t487 * b1;
+    let t489 = t366 * a0;
+    let t490 = t139 * a0;
+    let t491 = t168 * a0;
+    let t492 = t371 * a0;
+    let t493 = t230 * a1;
+    let t494 = t240 * a1;
+    let t495 = t398 * a0;
+    let t496 = t495 * a0_dot;
+    let t497 = t406 * a0;
     let t498 = t497 * a0_dot;
-    let t499 = t128 * a0;
-    let t500 = t499 * a0_dot;
-    let t501 = t237 * a0 * a0_dot;
-    let t502 = t211 * t450;
-    let t503 = t341 * t450;
-    let t504 = t87 * t28 * a * chord * t12;
-    let t505 = t504 * epsilon;
-    let t506 = t89 * b1;
-    let t507 = t116 * b1;
-    let t508 = t189 * b1;
-    let t509 = t421 * a1;
-    let t510 = t423 * a1;
-    let t511 = t88 * K1;
-    let t512 = t72 * t27 * t12 * t135 * m_blade * t71;
-    let t513 = t84 * b1_dot;
-    let t514 = q_2 * q_2 * rho * t73 * t28 * a * chord * t12;
-    let t515 = t71 * t71;
-    let t516 = t74 * chord * t12;
-    let t517 = t98 * chord * t12;
-    let t518 = t517 * delta;
-    let t519 = t517 * t135 * delta;
-    let t520 = t409 * t150;
-    let t521 = t104 * t150 * theta_t;
-    let t522 = b1_dot * b1_dot;
-    let t523 = t152 * K1;
-    let t524 = t523 * b1;
-    let t525 = t99 * t372;
-    let t526 = t136 * t372;
-    let t527 = a1_dot * a1_dot;
-    let t528 = t152 * a1;
-    let t529 = t176 * b1;
-    let t530 = t194 * b1;
-    let t531 = t99 * t406;
-    let t532 = t136 * t406;
-    let t533 = t145 * K1;
-    let t534 = a0_dot * a0_dot;
-    let t535 = t533 * a0;
-    let t536 = t145 * a0;
-    let t537 = t99 * t450;
-    let t538 = t136 * t450;
-    let t539 = T::lit(0.25) * (t75 - t287);
-    let t540 = t93 + t102 + t105 + t113 + t253 + t257 + t264 + t279 + t283 - t334 * t96
-        - t335 - t334 * t111 - t340 - t347;
-    let t541 = t107 + t127 + t134 + t174 + t210 + t255 + t261 + t266 + t273 + t281 + t342
-        + t350;
-    let t542 = T::lit(0.08333333333333333) * t344;
-    let t543 = T::lit(0.125) * t540
-        - T::lit(0.16666666666666666) * (t167 + t169 + t339 - t94 - t345);
-    let t544 = t543
+    let t499 = t403 * a0 * a0_dot;
+    let t500 = a0 * a0;
+    let t501 = t132 * t500;
+    let t502 = t304 * t500;
+    let t503 = t380 * q_2;
+    let t504 = t385 * q_2;
+    let t505 = t381 * b1_dot;
+    let t506 = t414 * b1_dot;
+    let t507 = t386 * b1_dot;
+    let t508 = t159 * b1;
+    let t509 = t153 * b1;
+    let t510 = t155 * b1;
+    let t511 = t426 * b1;
+    let t512 = t185 * b1;
+    let t513 = t182 * b1;
+    let t514 = t364 * b1;
+    let t515 = t363 * b1;
+    let t516 = t433 * b1;
+    let t517 = t417 * b1_dot;
+    let t518 = t419 * b1_dot;
+    let t519 = t421 * b1_dot;
+    let t520 = t262 * t410;
+    let t521 = t281 * t410;
+    let t522 = t369 * t410;
+    let t523 = t380 * a1_dot;
+    let t524 = t394 * a1_dot;
+    let t525 = t385 * a1_dot;
+    let t526 = t399 * a1_dot;
+    let t527 = t407 * a1_dot;
+    let t528 = t404 * a1_dot;
+    let t529 = t307 * a1;
+    let t530 = t309 * a1;
+    let t531 = t306 * a1;
+    let t532 = t374 * a1;
+    let t533 = t375 * a1;
+    let t534 = t441 * b1_dot;
+    let t535 = t443 * b1_dot;
+    let t536 = t445 * b1_dot;
+    let t537 = t132 * a1;
+    let t538 = t537 * b1;
+    let t539 = t274 * b1;
+    let t540 = t425 * a1_dot;
+    let t541 = t436 * a1_dot;
+    let t542 = t431 * a1_dot;
+    let t543 = t262 * t447;
+    let t544 = t281 * t447;
+    let t545 = t369 * t447;
+    let t546 = t161 * a0;
+    let t547 = t163 * a0;
+    let t548 = t151 * a0;
+    let t549 = t177 * a0;
+    let t550 = t304 * theta0 * a0;
+    let t551 = t203 * theta_t * a0;
+    let t552 = t230 * b1;
+    let t553 = t240 * b1;
+    let t554 = t484 * a1;
+    let t555 = t487 * a1;
+    let t556 = t157 * a0;
+    let t557 = t556 * a0_dot;
+    let t558 = t184 * a0;
+    let t559 = t558 * a0_dot;
+    let t560 = t288 * a0 * a0_dot;
+    let t561 = t262 * t500;
+    let t562 = t369 * t500;
+    let t563 = t450 * q_2;
+    let t564 = t139 * A1s;
+    let t565 = t457 * q_2;
+    let t566 = t168 * A1s;
+    let t567 = t139 * b1;
+    let t568 = t168 * b1;
+    let t569 = t246 * b1;
+    let t570 = t470 * a1;
+    let t571 = t472 * a1;
+    let t572 = t470 * q_2;
+    let t573 = t106 * t27 * t12 * t191 * m_blade;
+    let t574 = t573 * t125;
+    let t575 = t136 * b1_dot;
+    let t576 = q_2 * q_2;
+    let t577 = t125 * t125;
+    let t578 = t107 * chord * t12;
+    let t579 = t149 * chord * t12;
+    let t580 = t579 * delta;
+    let t581 = t579 * t191 * delta;
+    let t582 = t202 * theta0;
+    let t583 = t450 * t207;
+    let t584 = t208 * B1s;
+    let t585 = t208 * A1s;
+    let t586 = t157 * t207 * theta_t;
+    let t587 = b1_dot * b1_dot;
+    let t588 = t152 * b1;
+    let t589 = t195 * b1;
+    let t590 = t208 * K1;
+    let t591 = t590 * b1;
+    let t592 = t150 * t410;
+    let t593 = t192 * t410;
+    let t594 = a1_dot * a1_dot;
+    let t595 = t151 * a1;
+    let t596 = t193 * a1;
+    let t597 = t208 * a1;
+    let t598 = t233 * b1;
+    let t599 = t251 * b1;
+    let t600 = t150 * t447;
+    let t601 = t192 * t447;
+    let t602 = t202 * K1;
+    let t603 = a0_dot * a0_dot;
+    let t604 = t602 * a0;
+    let t605 = t202 * a0;
+    let t606 = t150 * t500;
+    let t607 = t192 * t500;
+    let t608 = T::lit(0.25) * (t108 - t323);
+    let t609 = t144 + t154 + t158 + t166 + t301 + t303 + t308 + t318 + t320 - t363 * t147
+        - t288 * t125 * t126 - t363 * t165 - t368 - t374 * t120;
+    let t610 = t160 + t183 + t190 + t231 + t261 + t302 + t305 + t310 + t315 + t319 + t370
+        + t377;
+    let t611 = T::lit(0.08333333333333333) * t372;
+    let t612 = T::lit(0.125) * t609
+        - T::lit(0.16666666666666666) * (t224 + t226 + t367 - t145 - t373);
+    let t613 = t612
         - T::lit(0.25)
-            * (t541 - t103 - t114 - t177 - t184 - t214 - t224 - t227 - t271 - t277 - t337
-                - t349);
-    let t545 = t95 * t95;
-    let t546 = T::lit(1.0) / T::PI();
-    let t547 = T::lit(1.0) / rho * Nb;
-    let t548 = t547 * (t69 * t545) * I_beta * t546;
-    let t549 = t548 * (t544 - t542);
-    let t550 = t549 + t547 * (t95 * t545) * t27 * I_beta * t68 * t546 * t539;
-    let t551 = (T::lit(0.5) * (t550 * t550 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t552 = t70 * t68 - t551;
-    let t553 = t97 * t96 + t97 * t111;
-    let t554 = t548 * t539;
-    let t555 = t549 + t554 * t552;
-    let t556 = (t553 + t552 * t552).sqrt();
-    let t557 = (T::lit(0.5) * (t555 / t556) - t551)
-        / (T::lit(0.5) * (t554 / t556 - t552 * t555 / (t556 * (t556 * t556)))
+            * (t610 - t156 - t167 - t234 - t241 - t265 - t275 - t278 - t314 - t317 - t365
+                - t376);
+    let t614 = t146 * t146;
+    let t615 = T::lit(1.0) / T::PI();
+    let t616 = T::lit(1.0) / rho * Nb;
+    let t617 = t616 * (t128 * t614) * I_beta * t615;
+    let t618 = t617 * (t613 - t611);
+    let t619 = t618 + t616 * (t146 * t614) * t27 * I_beta * t615 * t127 * t608;
+    let t620 = (T::lit(0.5) * (t619 * t619 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t621 = t129 * t127 - t620;
+    let t622 = t148 * t147 + t148 * t165;
+    let t623 = t617 * t608;
+    let t624 = t618 + t623 * t621;
+    let t625 = (t622 + t621 * t621).sqrt();
+    let t626 = (T::lit(0.5) * (t624 / t625) - t620)
+        / (T::lit(0.5) * (t623 / t625 - t621 * t624 / (t625 * (t625 * t625)))
             + T::lit(1.0));
-    let t558 = t552 - t557;
-    let t559 = t549 + t554 * t558;
-    let t560 = (t553 + t558 * t558).sqrt();
-    let t561 = (T::lit(0.5) * (t559 / t560) - t551 - t557)
-        / (T::lit(0.5) * (t554 / t560 - t558 * t559 / (t560 * (t560 * t560)))
+    let t627 = t621 - t626;
+    let t628 = t618 + t623 * t627;
+    let t629 = (t622 + t627 * t627).sqrt();
+    let t630 = (T::lit(0.5) * (t628 / t629) - t620 - t626)
+        / (T::lit(0.5) * (t623 / t629 - t627 * t628 / (t629 * (t629 * t629)))
             + T::lit(1.0));
-    let t562 = t558 - t561;
-    let t563 = t549 + t554 * t562;
-    let t564 = (t553 + t562 * t562).sqrt();
-    let t565 = (T::lit(0.5) * (t563 / t564) - t551 - t557 - t561)
-        / (T::lit(0.5) * (t554 / t564 - t562 * t563 / (t564 * (t564 * t564)))
+    let t631 = t627 - t630;
+    let t632 = t618 + t623 * t631;
+    let t633 = (t622 + t631 * t631).sqrt();
+    let t634 = (T::lit(0.5) * (t632 / t633) - t620 - t626 - t630)
+        / (T::lit(0.5) * (t623 / t633 - t631 * t632 / (t633 * (t633 * t633)))
             + T::lit(1.0));
-    let t566 = t562 - t565;
-    let t567 = t549 + t554 * t566;
-    let t568 = (t553 + t566 * t566).sqrt();
-    let t569 = (T::lit(0.5) * (t567 / t568) - t551 - t557 - t561 - t565)
-        / (T::lit(0.5) * (t554 / t568 - t566 * t567 / (t568 * (t568 * t568)))
+    let t635 = t631 - t634;
+    let t636 = t618 + t623 * t635;
+    let t637 = (t622 + t635 * t635).sqrt();
+    let t638 = (T::lit(0.5) * (t636 / t637) - t620 - t626 - t630 - t634)
+        / (T::lit(0.5) * (t623 / t637 - t635 * t636 / (t637 * (t637 * t637)))
             + T::lit(1.0));
-    let t570 = t566 - t569;
-    let t571 = t549 + t554 * t570;
-    let t572 = (t553 + t570 * t570).sqrt();
-    let t573 = (T::lit(0.5) * (t571 / t572) - t551 - t557 - t561 - t565 - t569)
-        / (T::lit(0.5) * (t554 / t572 - t570 * t571 / (t572 * (t572 * t572)))
+    let t639 = t635 - t638;
+    let t640 = t618 + t623 * t639;
+    let t641 = (t622 + t639 * t639).sqrt();
+    let t642 = (T::lit(0.5) * (t640 / t641) - t620 - t626 - t630 - t634 - t638)
+        / (T::lit(0.5) * (t623 / t641 - t639 * t640 / (t641 * (t641 * t641)))
             + T::lit(1.0));
-    let t574 = t570 - t573;
-    let t575 = t549 + t554 * t574;
-    let t576 = (t553 + t574 * t574).sqrt();
-    let t577 = (T::lit(0.5) * (t575 / t576) - t551 - t557 - t561 - t565 - t569 - t573)
-        / (T::lit(0.5) * (t554 / t576 - t574 * t575 / (t576 * (t576 * t576)))
+    let t643 = t639 - t642;
+    let t644 = t618 + t623 * t643;
+    let t645 = (t622 + t643 * t643).sqrt();
+    let t646 = (T::lit(0.5) * (t644 / t645) - t620 - t626 - t630 - t634 - t638 - t642)
+        / (T::lit(0.5) * (t623 / t645 - t643 * t644 / (t645 * (t645 * t645)))
             + T::lit(1.0));
-    let t578 = t574 - t577;
-    let t579 = t549 + t554 * t578;
-    let t580 = (t553 + t578 * t578).sqrt();
-    let t581 = (T::lit(0.5) * (t579 / t580) - t551 - t557 - t561 - t565 - t569 - t573
-        - t577)
-        / (T::lit(0.5) * (t554 / t580 - t578 * t579 / (t580 * (t580 * t580)))
+    let t647 = t643 - t646;
+    let t648 = t618 + t623 * t647;
+    let t649 = (t622 + t647 * t647).sqrt();
+    let t650 = (T::lit(0.5) * (t648 / t649) - t620 - t626 - t630 - t634 - t638 - t642
+        - t646)
+        / (T::lit(0.5) * (t623 / t649 - t647 * t648 / (t649 * (t649 * t649)))
             + T::lit(1.0));
-    let t582 = t578 - t581;
-    let t583 = t549 + t554 * t582;
-    let t584 = (t553 + t582 * t582).sqrt();
-    let t585 = (T::lit(0.5) * (t583 / t584) - t551 - t557 - t561 - t565 - t569 - t573
-        - t577 - t581)
-        / (T::lit(0.5) * (t554 / t584 - t582 * t583 / (t584 * (t584 * t584)))
+    let t651 = t647 - t650;
+    let t652 = t618 + t623 * t651;
+    let t653 = (t622 + t651 * t651).sqrt();
+    let t654 = (T::lit(0.5) * (t652 / t653) - t620 - t626 - t630 - t634 - t638 - t642
+        - t646 - t650)
+        / (T::lit(0.5) * (t623 / t653 - t651 * t652 / (t653 * (t653 * t653)))
             + T::lit(1.0));
-    let t586 = t582 - t585;
-    let t587 = t586 * t586;
-    let t588 = T::lit(0.5) * ((t549 + t554 * t586) / (t553 + t587).sqrt()) - t551 - t557
-        - t561 - t565 - t569 - t573 - t577 - t581 - t585;
-    let t589 = t75 * t586;
-    let t590 = t81 * t586;
-    let t591 = t336 * t586;
-    let t592 = t262 * t586;
-    let t593 = t348 * t586;
-    let t594 = t259 * theta_t;
-    let t595 = t287 * K1;
-    let t596 = t351 * t71 + t351 * b1_dot + t362 * A1s + t374 * t67 + t376 * A1s
-        + t261 * B1s + t407 * t67 + t408 * t67 + t456 * A1s + t273 * B1s + t281 * B1s
-        + t486 * t65;
-    let t597 = t343 * t71 * theta0 + t358 * b1_dot + t412 * t67 + t417 * t71
-        + t422 * a0_dot + t429 * A1s + t431 * t71 + t433 * a0 + t431 * b1_dot
-        - t90 * theta0 - t316 * theta0 - t121 * a1;
-    let t598 = t355 * A1s + t359 * t67 + t379 * t67 + t383 * t67 + t385 * t67 * t71
-        + t389 * t67 + t394 * t67 + t397 * t67 + t401 * t67 + t405 * t67 + t347 * B1s
-        + t454 * A1s;
-    let t599 = t598 + t461 * t65 + t470 * t65 + t472 * t65 + t400 * t65 * t71
-        + t477 * t65 + t479 * t65 - t352 * A1s - t363 * t67 - t375 * A1s - t377 * A1s
-        - t391 * t67 * t71 - t393 * t67;
-    let t600 = t356 * t67 + t218 * theta0 + t414 * t71 + t220 * theta0 + t426 * a0_dot
-        + t432 * t96 * A1s + t169 * a1 + t327 * theta0 + t386 * t65 * A1s + t488 * t65
-        + t490 * B1s + t90 * t586;
-    let t601 = t600 + t110 * t586 + t316 * t586 + t318 * t586 + t232 * t586 - t354 * t67
-        - t203 * theta0 - t430 * t96 * A1s - t448 * t67 - t326 * theta0 - t485 * t65
-        - t489 * B1s - t492 * t65;
-    let t602 = t317 * theta0 + t93 * a1 + t384 * t96 + t398 * t67 + t79 * t406 * t67
-        + t205 * theta0 + t177 * B1s + t239 * theta0 + t343 * a1 * a0_dot + t438 * b1
-        + t441 * a1_dot + t179 * a1;
-    let t603 = t602 + t345 * a1 + t451 * t67 + t460 * t65 * t67 + t467 * t65 + t481 * t65
-        + t91 * t586 + t594 * t67 * t586 + t595 * b1 * t586 + t322 * t586 - t387 * B1s
-        - t321 * theta0;
-    let t604 = t603 - t390 * t96 - t399 * t67 - t416 * t67 - t424 * a0_dot
-        - t436 * b1_dot - t446 * t67 - t449 * t67 - t452 * t67 - t459 * B1s
-        - t462 * t65 * t67 - t480 * t65 - t109 * t586;
-    let t605 = t414 * b1_dot + t428 * a0_dot + t439 * t96 + t443 * t96 + t493 * t65 * t67
-        + t495 * t65 * t67 + t321 * t586 - t420 * b1_dot - t437 * t96 - t444 * t96
-        - t494 * t65 * t67 - t496 * t65 * t67;
-    let t606 = T::lit(0.08333333333333333)
-        * (t597 - t167 * B1s - t88 * a0 - t434 * A1s - t435 * t71 - t429 * b1
-            - t440 * a1_dot)
+    let t655 = t651 - t654;
+    let t656 = t655 * t655;
+    let t657 = T::lit(0.5) * ((t618 + t623 * t655) / (t622 + t656).sqrt()) - t620 - t626
+        - t630 - t634 - t638 - t642 - t646 - t650 - t654;
+    let t658 = t108 * t655;
+    let t659 = t133 * t126 * t655;
+    let t660 = t304 * t126 * t655;
+    let t661 = t133 * t120 * t655;
+    let t662 = t304 * t120 * t655;
+    let t663 = t304 * theta_t;
+    let t664 = t323 * K1;
+    let t665 = t378 * t125 + t378 * b1_dot + t400 * t126 + t412 * t126 + t415 * t126
+        + t432 * t126 + t448 * t126 + t449 * t126 + t506 * t120 + t512 * t120
+        + t524 * t120 + t544 * t120;
+    let t666 = t389 * t125 + t392 * b1_dot + t454 * t126 + t466 * t125 + t471 * a0_dot
+        + t143 * a0 + t479 * t125 + t371 * q_2 * a0 + t479 * b1_dot - t379 * t125
+        - t379 * b1_dot - t174 * a1;
+    let t667 = t387 * t126 + t397 * t126 + t418 * t126 + t422 * t126 + t425 * t125 * t126
+        + t427 * t126 + t435 * t126 + t438 * t126 + t442 * t126 + t446 * t126
+        + t504 * t120 + t386 * t120 * t125 + t511 * t120;
+    let t668 = t667 + t526 * t120 + t528 * t120 + t441 * t120 * t125 + t534 * t120
+        + t536 * t120 - t382 * t126 - t401 * t126 - t413 * t126 - t416 * t126
+        - t431 * t125 * t126 - t434 * t126 - t503 * t120;
+    let t669 = t388 * t126 + t428 * t147 + t458 * t125 + t463 * t126 + t475 * a0_dot
+        + t480 * t147 + t226 * a1 + t513 * t120 * t126 + t530 * t120 + t546 * t120
+        + t549 * t120 * t126 + t141 * t655 + t164 * t655;
+    let t670 = t669 + t346 * t655 + t348 * t655 + t283 * t655 - t384 * t126 - t424 * t147
+        - t478 * t147 - t498 * t126 - t510 * t120 * t126 - t543 * t120
+        - t548 * t120 * t126 - t551 * t120 - t135 * t655;
+    let t671 = t393 * b1_dot + t144 * a1 + t423 * t147 + t439 * t126 + t132 * t447 * t126
+        + t456 * t126 + t459 * a0_dot + t464 * t126 + t371 * a1 * a0_dot + t486 * b1
+        + t491 * a1_dot + t236 * a1;
+    let t672 = t671 + t373 * a1 + t501 * t126 + t509 * t120 * t126 + t520 * t120
+        + t539 * t120 + t142 * t655 + t663 * t126 * t655 + t664 * b1 * t655 + t352 * t655
+        - t159 * a1 * t126 - t175 * a1;
+    let t673 = t672 - t430 * t147 - t440 * t126 - t461 * t126 - t473 * a0_dot
+        - t482 * b1_dot - t496 * t126 - t499 * t126 - t502 * t126 - t508 * t120
+        - t515 * t120 * t126 - t538 * t120 - t162 * t655;
+    let t674 = t458 * b1_dot + t477 * a0_dot + t488 * t147 + t493 * t147
+        + t552 * t120 * t126 + t554 * t120 * t126 + t351 * t655 - t469 * b1_dot
+        - t485 * t147 - t494 * t147 - t553 * t120 * t126 - t555 * t120 * t126;
+    let t675 = T::lit(0.08333333333333333)
+        * (t666 - t452 * a0_dot - t140 * a0 - t366 * A1s * a0 - t481 * t125 - t483 * b1
+            - t490 * a1_dot)
         + T::lit(0.09375)
-            * (t105 * B1s + t253 * B1s + t257 * B1s + t366 * t67 * t71 - t335 * B1s
-                - t361 * t67 * t71 - t367 * t67 - t371 * t67)
-        + T::lit(0.125) * (t604 - t287 * B1s * t586 - t170 * t586)
+            * (t380 * t125 * t126 + t391 * t126 + t396 * t126 + t404 * t125 * t126
+                - t385 * t125 * t126 - t399 * t125 * t126 - t405 * t126 - t409 * t126)
+        + T::lit(0.125) * (t673 - t323 * B1s * t655 - t227 * t655)
         + T::lit(0.1875)
-            * (t370 * t67 + t224 * B1s + t277 * B1s + t476 * A1s - t255 * B1s
-                - t469 * t65 - t487 * t65);
-    let t607 = t606
+            * (t408 * t126 + t429 * t126 + t514 * t120 + t533 * t120 - t395 * t126
+                - t522 * t120 - t545 * t120);
+    let t676 = t675
         + T::lit(0.16666666666666666)
-            * (t320 * theta0 + t410 * t71 + t410 * b1_dot - t417 * b1_dot)
-        + T::lit(0.625) * (t427 * a0_dot)
+            * (t145 * a1 + t451 * t125 + t451 * b1_dot - t466 * b1_dot)
+        + T::lit(0.625) * (t476 * a0_dot)
         + T::lit(0.21875)
-            * (t378 * t65 * t71 + t464 * t65 + t466 * t65 - t382 * t65 * t71)
-        + T::lit(0.15625) * (t473 * t65 + t482 * t65 + t484 * t65 - t475 * t65)
+            * (t417 * t120 * t125 + t517 * t120 + t519 * t120 - t421 * t120 * t125)
+        + T::lit(0.15625) * (t529 * t120 + t540 * t120 + t542 * t120 - t532 * t120)
         + T::lit(0.375)
-            * (t491 * t65 * theta0 + t498 * t65 + t501 * t65 + t502 * t65 + t320 * t586
-                - t330 * theta0 - t503 * t65)
+            * (t550 * t120 + t557 * t120 + t560 * t120 + t561 * t120 + t350 * t655
+                - t547 * t120 - t562 * t120)
         - T::lit(0.0625)
-            * (t596 - t357 * t71 - t364 * A1s - t373 * t67 - t381 * t67 - t396 * t67
-                - t403 * t67 - t468 * t65 - t471 * t65 - t474 * A1s - t478 * t65);
-    let t608 = t607
+            * (t665 - t390 * t125 - t402 * t126 - t411 * t126 - t420 * t126 - t437 * t126
+                - t444 * t126 - t521 * t120 - t527 * t120 - t531 * t120 - t535 * t120);
+    let t677 = t676
         - T::lit(0.03125)
-            * (t599 - t264 * B1s - t453 * A1s - t455 * A1s - t457 * A1s - t463 * t65
-                - t279 * B1s - t283 * B1s - t404 * t65 * t71)
-        - T::lit(0.25) * (t601 - t82 * t586 - t189 * t71 * t586 - t213 * t586);
-    let t609 = t608
+            * (t668 - t381 * t120 * t125 - t505 * t120 - t507 * t120 - t516 * t120
+                - t523 * t120 - t525 * t120 - t445 * t120 * t125)
+        - T::lit(0.25) * (t670 - t246 * t125 * t655 - t264 * t655)
         - T::lit(0.041666666666666664)
-            * (t343 * b1_dot * theta0 + t338 * a1 * theta0 + t340 * a1 + t344 * B1s
-                + t434 * b1 + t442 * a1_dot - t418 * t67 - t425 * b1 * a0_dot
-                - t435 * b1_dot);
-    let t610 = t609 - T::lit(0.020833333333333332) * (t357 * b1_dot)
-        - T::lit(0.5) * (t605 - t317 * t586) - T::lit(0.4375) * (t465 * t65)
-        - T::lit(0.3125) * (t483 * t65)
-        - T::lit(0.75) * (t500 * t65 + t330 * t586 - t331 * t586);
-    let t611 = t88 * theta_t + t255 * A1s + t362 * B1s + t351 * a1_dot + t376 * B1s
-        + t486 * t67 + t456 * B1s + t373 * t65 + t374 * t65 + t381 * t65 + t476 * B1s
-        + t396 * t65;
-    let t612 = t433 * theta0 + t121 * b1 + t358 * a1_dot + t504 * t143 * a0_dot
-        + t509 * a0_dot + t440 * t71 + t511 * a0 + t434 * B1s + t440 * b1_dot
-        + t431 * a1_dot + t412 * t65 - t88 * theta0;
-    let t613 = t352 * B1s + t105 * A1s + t253 * A1s + t257 * A1s + t463 * t67
-        + t375 * B1s + t377 * B1s + t404 * t67 * t71 + t453 * B1s + t455 * B1s
-        + t457 * B1s + t359 * t65;
-    let t614 = t613 + t366 * t65 * t71 + t379 * t65 + t383 * t65 + t385 * t65 * t71
-        + t394 * t65 + t397 * t65 - t355 * B1s - t335 * A1s - t461 * t67 - t470 * t67
-        - t472 * t67;
-    let t615 = t93 * b1 + t460 * t111 + t480 * t67 + t485 * t67 + t343 * b1 * a0_dot
-        + t510 * a0_dot + t441 * b1_dot + t179 * b1 + t345 * b1 + t436 * a1_dot
-        + t384 * t65 * t67 + t398 * t65;
-    let t616 = t615 + t416 * t65 + t446 * t65 + t449 * t65 + t452 * t65
-        + t287 * A1s * t586 + t288 * t586 + t171 * t586 + t295 * t586 - t286 * theta0
-        - t462 * t111 - t291 * theta0 - t387 * A1s;
-    let t617 = t616 - t481 * t67 - t177 * A1s - t438 * a1 - t459 * A1s - t79 * t372 * t65
-        - t390 * t65 * t67 - t399 * t65 - t308 * theta0 - t312 * theta0 - t451 * t65
-        - t92 * t586 - t595 * a1 * t586;
-    let t618 = t208 * theta0 + t467 * t67 + t505 * a0_dot + t430 * t111 * B1s
-        + t492 * t67 + t356 * t65 + t304 * theta0 + t310 * theta0 + t489 * A1s
-        + t88 * t586 + t290 * t586 + t292 * t586;
-    let t619 = t618 + t296 * t586 + t311 * t586 - t458 * t67 * B1s - t225 * theta0
-        - t506 * a0_dot - t488 * t67 - t432 * t111 * B1s - t169 * b1 - t354 * t65
-        - t305 * theta0 - t490 * A1s - t448 * t65;
-    let t620 = t508 * a0_dot + t420 * a1_dot + t493 * t111 + t495 * t111
-        + t439 * t65 * t67 + t443 * t65 * t67 + t286 * t586 + t291 * t586 - t414 * a1_dot
-        - t494 * t111 - t496 * t111 - t437 * t65 * t67;
-    let t621 = T::lit(0.0625)
-        * (t611 + t408 * t65 - t151 * theta_t - t468 * t67 - t471 * t67 - t224 * A1s
-            - t478 * t67 - t277 * A1s - t370 * t65 - t474 * B1s - t407 * t65)
-        + T::lit(0.125) * (t617 - t594 * t65 * t586);
-    let t622 = t621
+            * (t389 * b1_dot + t367 * a1 + t368 * a1 + t371 * B1s * a0_dot + t489 * b1
+                + t492 * a1_dot - t467 * t126 - t474 * b1 * a0_dot - t481 * b1_dot);
+    let t678 = t677 - T::lit(0.020833333333333332) * (t390 * b1_dot)
+        - T::lit(0.5) * (t674 - t347 * t655) - T::lit(0.4375) * (t518 * t120)
+        - T::lit(0.3125) * (t541 * t120)
+        - T::lit(0.75) * (t559 * t120 + t359 * t655 - t360 * t655);
+    let t679 = t378 * q_2 + t506 * t126 + t512 * t126 + t378 * a1_dot + t524 * t126
+        + t544 * t126 + t395 * t120 + t411 * t120 + t412 * t120 + t420 * t120
+        + t432 * t120 + t437 * t120;
+    let t680 = t389 * q_2 + t174 * b1 + t392 * a1_dot + t465 * q_2 * a0_dot
+        + t570 * a0_dot + t490 * t125 + t572 * a0 + t366 * B1s * a0 + t490 * b1_dot
+        + t479 * a1_dot + t454 * t120 - t379 * q_2;
+    let t681 = t503 * t126 + t381 * t125 * t126 + t505 * t126 + t507 * t126 + t516 * t126
+        + t523 * t126 + t525 * t126 + t445 * t125 * t126 + t380 * t120 * t125
+        + t391 * t120 + t396 * t120 + t397 * t120;
+    let t682 = t681 + t404 * t120 * t125 + t418 * t120 + t422 * t120 + t425 * t120 * t125
+        + t435 * t120 + t438 * t120 - t504 * t126 - t386 * t125 * t126 - t511 * t126
+        - t526 * t126 - t528 * t126;
+    let t683 = t144 * b1 + t509 * t165 + t538 * t126 + t543 * t126 + t371 * b1 * a0_dot
+        + t571 * a0_dot + t491 * b1_dot + t236 * b1 + t373 * b1 + t482 * a1_dot
+        + t423 * t120 * t126 + t439 * t120;
+    let t684 = t683 + t461 * t120 + t496 * t120 + t499 * t120 + t502 * t120
+        + t323 * A1s * t655 + t324 * t655 + t228 * t655 + t330 * t655 - t175 * b1
+        - t515 * t165 - t393 * a1_dot - t530 * t126;
+    let t685 = t684 - t539 * t126 - t566 * a0_dot - t486 * a1 - t309 * b1 * t120
+        - t132 * t410 * t120 - t430 * t120 * t126 - t440 * t120 - t456 * t120
+        - t464 * t120 - t501 * t120 - t143 * t655 - t664 * a1 * t655;
+    let t686 = t510 * t165 + t520 * t126 + t565 * a0_dot + t548 * t165 + t551 * t126
+        + t388 * t120 + t424 * t120 * t126 + t463 * t120 + t478 * t120 * t126
+        + t140 * t655 + t326 * t655 + t328 * t655 + t331 * t655;
+    let t687 = t686 + t342 * t655 - t508 * t126 - t513 * t165 - t567 * a0_dot
+        - t546 * t126 - t549 * t165 - t226 * b1 - t384 * t120 - t428 * t120 * t126
+        - t480 * t120 * t126 - t498 * t120 - t246 * q_2 * t655;
+    let t688 = t569 * a0_dot + t469 * a1_dot + t552 * t165 + t554 * t165
+        + t488 * t120 * t126 + t493 * t120 * t126 + t322 * t655 + t327 * t655
+        - t458 * a1_dot - t553 * t165 - t555 * t165 - t485 * t120 * t126;
+    let t689 = T::lit(0.0625)
+        * (t679 + t449 * t120 - t390 * q_2 - t521 * t126 - t527 * t126 - t531 * t126
+            - t535 * t126 - t402 * t120 - t408 * t120 - t429 * t120 - t448 * t120)
+        + T::lit(0.125) * (t685 - t663 * t120 * t655);
+    let t690 = t689
         + T::lit(0.16666666666666666)
-            * (t285 * theta0 + t417 * a1_dot - t504 * a0_dot - t410 * a1_dot)
+            * (t145 * b1 + t466 * a1_dot - t563 * a0_dot - t451 * a1_dot)
         + T::lit(0.15625)
-            * (t378 * t67 * t71 + t464 * t67 + t466 * t67 - t382 * t67 * t71)
-        + T::lit(0.25) * (t619 - t88 * t135 * t586 - t299 * t586 - t309 * t586)
+            * (t417 * t125 * t126 + t517 * t126 + t519 * t126 - t421 * t125 * t126)
+        + T::lit(0.25) * (t687 - t333 * t655 - t340 * t655)
         + T::lit(0.1875)
-            * (t364 * B1s + t261 * A1s + t273 * A1s + t281 * A1s - t469 * t67
-                - t487 * t67 - t403 * t65)
-        + T::lit(0.020833333333333332) * (t357 * a1_dot)
-        + T::lit(0.21875) * (t473 * t67 + t482 * t67 + t484 * t67 - t475 * t67)
-        + T::lit(0.625) * (t507 * a0_dot);
-    let t623 = t622
+            * (t514 * t126 + t533 * t126 + t400 * t120 + t415 * t120 - t522 * t126
+                - t545 * t126 - t444 * t120)
+        + T::lit(0.020833333333333332) * (t390 * a1_dot)
+        + T::lit(0.21875) * (t529 * t126 + t540 * t126 + t542 * t126 - t532 * t126)
+        + T::lit(0.625) * (t568 * a0_dot);
+    let t691 = t690
         + T::lit(0.375)
-            * (t491 * t67 * theta0 + t498 * t67 + t501 * t67 + t502 * t67 + t285 * t586
-                - t207 * theta0 - t503 * t67)
+            * (t550 * t126 + t557 * t126 + t560 * t126 + t561 * t126 + t321 * t655
+                - t547 * t126 - t562 * t126)
         + T::lit(0.09375)
-            * (t347 * A1s + t389 * t65 + t401 * t65 + t405 * t65 - t264 * A1s
-                - t279 * A1s - t283 * A1s - t393 * t65)
+            * (t387 * t120 + t427 * t120 + t442 * t120 + t446 * t120 - t382 * t120
+                - t413 * t120 - t416 * t120 - t434 * t120)
         - T::lit(0.08333333333333333)
-            * (t612 - t290 * theta0 - t167 * A1s - t429 * B1s - t442 * t71
-                - t433 * K1 * a0 - t429 * a1)
+            * (t680 - t379 * a1_dot - t564 * a0_dot - t142 * a0 - t492 * t125
+                - t474 * q_2 * a0 - t483 * a1)
         - T::lit(0.03125)
-            * (t614 - t400 * t67 * t71 - t477 * t67 - t479 * t67 - t454 * B1s
-                - t361 * t65 * t71 - t363 * t65 - t367 * t65 - t371 * t65
-                - t391 * t65 * t71);
-    let t624 = t623
+            * (t682 - t441 * t125 * t126 - t534 * t126 - t536 * t126 - t385 * t120 * t125
+                - t399 * t120 * t125 - t401 * t120 - t405 * t120 - t409 * t120
+                - t431 * t120 * t125);
+    let t692 = t691
         - T::lit(0.041666666666666664)
-            * (t338 * b1 * theta0 + t340 * b1 + t425 * a1 * a0_dot + t442 * b1_dot
-                + t435 * a1_dot + t418 * t65 - t343 * a1_dot * theta0 - t344 * A1s
-                - t434 * a1);
-    let t625 = t624 - T::lit(0.3125) * (t465 * t67) - T::lit(0.4375) * (t483 * t67)
-        - T::lit(0.5) * (t620 - t444 * t65 * t67)
-        - T::lit(0.75) * (t500 * t67 + t207 * t586 - t222 * t586);
-    let t626 = t514 + t409 * t515 + t411 * t67 * t71 + t153 * B1s + t151 * A1s
-        + t411 * b1_dot * t67 + t409 * t522 + t422 * t71 + t422 * b1_dot + t75 * t372
-        + t409 * t527 + t320 * B1s + t511 * a1;
-    let t627 = t626 + t529 * t111 + t530 * t96 + t509 * a1_dot + t75 * t406
-        + t263 * theta_t * t65 + t326 * B1s + t190 * t372 * t65 * t67
-        + t411 * a1_dot * t65 + t306 * A1s + t172 * t406 * t65 * t67 - t90 * B1s
-        - t88 * A1s;
-    let t628 = t627 - t514 * t150 - t520 * t515 - t521 * t67 * t71 - t316 * B1s
-        - t285 * A1s - t524 * t71 - t290 * A1s - t151 * K1 * a1 - t529 * t96
-        - t530 * t111 - t263 * t150 * theta_t * t65 - t328 * B1s;
-    let t629 = t146 * theta0 + t415 * b1_dot * t67 + t424 * b1_dot + t321 * B1s
-        + t157 * a1 * t67 + t510 * a1_dot + t361 * a0_dot * t67
-        + t145 * a1 * a0_dot * t67 + t445 * t67 * t71 + t247 * A1s + t445 * b1_dot * t67;
-    let t630 = t629 + t246 * b1 * t67 + t536 * a1_dot * t67 + t212 * a1 * t67
-        + t268 * theta0 + t129 * b1 * t65 + t415 * a1_dot * t65 + t400 * a0_dot * t65
-        + t330 * B1s + t388 * a0 * t65 + t445 * a1_dot * t65;
-    let t631 = t630 + t246 * a1 * t65 - t105 * theta0 - t253 * theta0 - t317 * B1s
-        - t286 * A1s - t291 * A1s - t129 * a1 * t67 - t205 * B1s - t207 * A1s
-        - t535 * t67 * t71;
-    let t632 = t519 * t96 + t519 * t111 + t516 * t150 * delta + t409 * b1_dot * t71
-        + t419 * t522 + t88 * b1 + t287 * t372 + t504 * a1_dot + t506 * a1_dot
-        + t419 * t527 + t224 * theta0 + t287 * t406 + t358 * a0_dot;
-    let t633 = t632 + t369 * a0_dot * t67 + t409 * t534 + t447 * b1_dot * t67
-        + t431 * a0_dot + t537 * t96 + t537 * t111 + t275 * theta0
-        + t235 * b1 * t65 * t67 + t402 * a0_dot * t65 + t231 * b1 * t65;
-    let t634 = t633 + t447 * a1_dot * t65 + t93 * t586 + t337 * t586 + t214 * t586
-        + t349 * t586 + t271 * t586 - t516 * delta - t518 * t96 - t518 * t111
-        - t255 * theta0;
-    let t635 = t634 - t426 * t71 - t248 * theta0 - t426 * b1_dot - t167 * theta0
-        - t220 * B1s - t231 * a1 * t67 - t538 * t96 - t538 * t111 - t273 * theta0
-        - t281 * theta0 - t202 * b1 * t65 * t67 - t310 * A1s;
-    let t636 = t413 * b1_dot * t71 + t413 * t522 + t115 * b1 + t118 * t372
-        + t505 * a1_dot + t413 * t527 + t118 * t406 + t385 * a0_dot * t67
-        + t263 * a0 * t67 + t206 * b1 * t67 + t497 * a1_dot * t67;
-    let t637 = t636 + t436 * a0_dot + t536 * t65 * t71 + t206 * a1 * t65 + t339 * t586
-        + t344 * t586 + t169 * t586 - t427 * t71 - t177 * theta0 - t267 * a0 * t67
-        - t378 * a0_dot * t65 - t497 * t65 * t71;
-    let t638 = t258 * theta0 + t520 * b1_dot * t71 + t151 * b1 + t504 * t150 * a1_dot
-        + t528 * b1_dot + t245 * B1s + t523 * a0 * a0_dot + t284 * theta0 + t314 * A1s
-        - t152 * b1 * a1_dot - t528 * t71;
-    let t639 = t319 * B1s + t520 * t522 + t289 * A1s + t154 * t372 + t293 * A1s
-        + t520 * t527 + t154 * t406 - t521 * b1_dot * t67 - t524 * b1_dot - t323 * B1s
-        - t523 * a1 * a1_dot - t521 * a1_dot * t65;
-    let t640 = t208 * A1s + t234 * A1s + t526 * t111 + t209 * B1s + t236 * B1s
-        + t532 * t96 - t201 * A1s - t240 * A1s - t525 * t111 - t203 * B1s - t241 * B1s
-        - t531 * t96;
-    let t641 = t508 * a1_dot + t395 * a0_dot * t67 + t419 * t534 + t221 * b1 * t67
-        + t499 * a1_dot * t67 + t221 * a1 * t65 + t75 * t587 + t387 * t586 + t277 * t586
-        - t428 * b1_dot - t380 * a0_dot * t65;
-    let t642 = T::lit(0.08333333333333333)
-        * (t631 - t264 * theta0 - t157 * b1 * t65 - t279 * theta0 - t308 * A1s
-            - t145 * b1 * a0_dot * t65 - t333 * B1s - t267 * K1 * a0 * t65
-            - t536 * b1_dot * t65 - t212 * b1 * t65)
+            * (t367 * b1 + t368 * b1 + t474 * a1 * a0_dot + t492 * b1_dot + t481 * a1_dot
+                + t467 * t120 - t389 * a1_dot - t371 * A1s * a0_dot - t489 * a1)
+        - T::lit(0.3125) * (t518 * t126);
+    let t693 = t692 - T::lit(0.4375) * (t541 * t126)
+        - T::lit(0.5) * (t688 - t494 * t120 * t126)
+        - T::lit(0.75) * (t559 * t126 + t260 * t655 - t273 * t655);
+    let t694 = t450 * t576 + t450 * t577 + t453 * t125 * t126 + t584 * t125 + t585 * q_2
+        + t453 * b1_dot * t126 + t450 * t587 + t471 * t125 + t471 * b1_dot + t108 * t410
+        + t450 * t594 + t142 * a1 + t572 * a1;
+    let t695 = t694 + t598 * t165 + t599 * t147 + t570 * a1_dot + t108 * t447
+        + t453 * q_2 * t120 + t151 * b1 * t120 * t126 + t247 * t410 * t120 * t126
+        + t453 * a1_dot * t120 + t195 * a1 * t120 * t126 + t229 * t447 * t120 * t126
+        - t452 * t125 - t564 * q_2;
+    let t696 = t695 - t583 * t576 - t583 * t577 - t586 * t125 * t126 - t452 * b1_dot
+        - t143 * b1 - t591 * t125 - t564 * a1_dot - t590 * q_2 * a1 - t598 * t147
+        - t599 * t165 - t586 * q_2 * t120 - t193 * b1 * t120 * t126;
+    let t697 = t582 * t125 * t126 + t460 * b1_dot * t126 + t473 * b1_dot + t172 * a1
+        + t214 * a1 * t126 + t571 * a1_dot + t399 * a0_dot * t126
+        + t202 * a1 * a0_dot * t126 + t495 * t125 * t126 + t312 * a0 * t126
+        + t495 * b1_dot * t126;
+    let t698 = t697 + t296 * b1 * t126 + t605 * a1_dot * t126 + t263 * a1 * t126
+        + t582 * q_2 * t120 + t186 * b1 * t120 + t460 * a1_dot * t120
+        + t441 * a0_dot * t120 + t159 * a0 * t120 + t426 * a0 * t120
+        + t495 * a1_dot * t120;
+    let t699 = t698 + t296 * a1 * t120 - t455 * t125 * t126 - t455 * b1_dot * t126
+        - t459 * b1_dot - t173 * b1 - t566 * a1_dot - t186 * a1 * t126
+        - t380 * a0_dot * t126 - t309 * a0 * t126 - t604 * t125 * t126;
+    let t700 = T::lit(0.08333333333333333)
+        * (t699 - t455 * q_2 * t120 - t214 * b1 * t120 - t455 * a1_dot * t120
+            - t381 * a0_dot * t120 - t202 * b1 * a0_dot * t120 - t204 * a0 * t120
+            - t602 * q_2 * a0 * t120 - t605 * b1_dot * t120 - t263 * b1 * t120);
+    let t701 = t581 * t147 + t581 * t165 + t578 * t207 * delta + t450 * b1_dot * t125
+        + t468 * t587 + t140 * b1 + t323 * t410 + t563 * a1_dot + t567 * a1_dot
+        + t468 * t594 + t134 * a1 * t126 + t323 * t447 + t392 * a0_dot;
+    let t702 = t701 + t407 * a0_dot * t126 + t450 * t603 + t497 * b1_dot * t126
+        + t479 * a0_dot + t606 * t147 + t606 * t165 + t205 * b1 * t120
+        + t286 * b1 * t120 * t126 + t443 * a0_dot * t120 + t282 * b1 * t120;
+    let t703 = t702 + t497 * a1_dot * t120 + t144 * t655 + t365 * t655 + t265 * t655
+        + t376 * t655 + t314 * t655 - t578 * delta - t580 * t147 - t580 * t165
+        - t462 * b1_dot * t126;
+    let t704 = t703 - t475 * t125 - t205 * a1 * t126 - t475 * b1_dot - t379 * a0_dot
+        - t394 * a0_dot * t126 - t282 * a1 * t126 - t607 * t147 - t607 * t165
+        - t134 * b1 * t120 - t462 * a1_dot * t120 - t257 * b1 * t120 * t126;
+    let t705 = t457 * b1_dot * t125 + t457 * t587 + t169 * b1 + t171 * t410
+        + t565 * a1_dot + t457 * t594 + t171 * t447 + t425 * a0_dot * t126
+        + t307 * a0 * t126 + t259 * b1 * t126 + t556 * a1_dot * t126;
+    let t706 = t705 + t482 * a0_dot + t605 * t120 * t125 + t259 * a1 * t120 + t367 * t655
+        + t372 * t655 + t226 * t655 - t476 * t125 - t393 * a0_dot - t311 * a0 * t126
+        - t417 * a0_dot * t120 - t556 * t120 * t125;
+    let t707 = t582 * b1_dot * t126 + t583 * b1_dot * t125 + t209 * b1
+        + t583 * q_2 * a1_dot + t597 * b1_dot + t202 * B1s * a0_dot * t126
+        + t590 * a0 * a0_dot + t582 * a1_dot * t120 + t202 * A1s * a0_dot * t120
+        - t208 * b1 * a1_dot - t597 * t125;
+    let t708 = t584 * b1_dot + t583 * t587 + t213 * b1 + t211 * t410 + t585 * a1_dot
+        + t583 * t594 + t211 * t447 - t586 * b1_dot * t126 - t591 * b1_dot - t212 * a1
+        - t590 * a1 * a1_dot - t586 * a1_dot * t120;
+    let t709 = T::lit(0.03125)
+        * (t588 * t165 + t589 * t147 + t593 * t165 + t595 * t165 + t596 * t147
+            + t601 * t147 - t588 * t147 - t589 * t165 - t592 * t165 - t595 * t147
+            - t596 * t165 - t600 * t147);
+    let t710 = t569 * a1_dot + t436 * a0_dot * t126 + t468 * t603 + t272 * b1 * t126
+        + t558 * a1_dot * t126 + t272 * a1 * t120 + t108 * t656 + t537 * t126 * t655
+        + t317 * t655 - t477 * b1_dot - t419 * a0_dot * t120;
+    let t711 = t700
         + T::lit(0.16666666666666666)
-            * (t637 - t497 * b1_dot * t65 - t94 * t586 - t345 * t586);
-    let t643 = t642 + T::lit(0.020833333333333332) * t639 + T::lit(0.03125) * t640
-        + T::lit(0.09375) * (t526 * t96 + t532 * t111 - t525 * t96 - t531 * t111)
+            * (t706 - t556 * b1_dot * t120 - t145 * t655 - t373 * t655)
+        + T::lit(0.020833333333333332) * t708 + t709
+        + T::lit(0.09375) * (t593 * t147 + t601 * t165 - t592 * t147 - t600 * t165)
         + T::lit(0.3333333333333333)
-            * (t507 * a1_dot + t413 * t534 + t167 * t586 - t427 * b1_dot)
-        + T::lit(0.1) * (t351 * a0_dot) + T::lit(0.025) * (t89 * t159 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t250 * b1 * t65 - t250 * a1 * t67)
+            * (t568 * a1_dot + t457 * t603 + t224 * t655 - t476 * b1_dot)
+        + T::lit(0.1) * (t378 * a0_dot);
+    let t712 = t711 + T::lit(0.025) * (t139 * t216 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t299 * b1 * t120 - t299 * a1 * t126)
         - T::lit(0.0625)
-            * (t628 - t172 * t372 * t65 * t67 - t304 * A1s - t190 * t406 * t65 * t67)
+            * (t696 - t229 * t410 * t120 * t126 - t152 * a1 * t120 * t126
+                - t247 * t447 * t120 * t126)
         - T::lit(0.125)
-            * (t635 - t107 * t586 - t340 * t586 - t342 * t586 - t266 * t586
-                - t350 * t586)
+            * (t704 - t414 * a0_dot * t120 - t160 * t655 - t368 * t655 - t370 * t655
+                - t310 * t655 - t377 * t655)
         - T::lit(0.041666666666666664)
-            * (t638 - t196 * theta0 - t533 * b1 * a0_dot * t67 - t520 * t534
-                - t535 * b1_dot * t67 - t533 * a1 * a0_dot * t65 - t535 * a1_dot * t65);
-    let t644 = t643
+            * (t707 - t208 * theta0 * a0_dot - t602 * b1 * a0_dot * t126 - t583 * t603
+                - t604 * b1_dot * t126 - t602 * a1 * a0_dot * t120
+                - t604 * a1_dot * t120)
         - T::lit(0.25)
-            * (t641 - t499 * b1_dot * t65 - t287 * t587 - t261 * t586 - t459 * t586)
-        - T::lit(0.5) * (t177 * t586);
-    let t645 = Nb * t69 * t32 * I_beta;
-    let t646 = t645 * t625;
-    let t647 = Nb * t32 * I_beta;
-    let t648 = t645 * t7;
-    let t649 = t648 * t610;
-    let t650 = t645 * t6;
-    let t651 = t650 * t610;
-    let t652 = t647 * t7;
-    let t653 = t652 * t644;
-    let t654 = t647 * t6;
-    let t655 = t654 * t644;
-    let t656 = t645 * z_h * t625;
-    let t657 = t645 * x_h * t625;
-    let t658 = u_2 * u_2;
-    let t659 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t660 = (t658 + T::lit(0.01)).sqrt();
-    let t661 = rho * S_ht * a_ht;
-    let t662 = u_2 + q_2 * z_vf;
-    let t663 = v + r * x_vf - p * z_vf;
-    let t664 = (t662 * t662 + T::lit(0.01)).sqrt();
-    let t665 = rho * S_vf * a_vf;
-    let t666 = u_2 + q_2 * z_t;
-    let t667 = v + r * x_t - p * z_t;
-    let t668 = w - q_2 * x_t;
-    let t669 = T::lit(1.0) / R_t;
-    let t670 = T::lit(1.0) / Omega_t;
-    let t671 = t669 * t669 * (t670 * t670);
-    let t672 = t669 * t670;
-    let t673 = t671 * (t666 * t666) + t671 * (t668 * t668);
-    let t674 = sigma_t * a_t;
-    let t675 = T::lit(0.5)
-        * (t674 * (T::lit(0.5) * t673 + T::lit(0.3333333333333333)) * theta_tr);
-    let t676 = t675 - T::lit(0.25) * (t672 * sigma_t * a_t * t667);
-    let t677 = (T::lit(0.5) * (t676 * t676 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t678 = -(t672 * t667) - t677;
-    let t679 = t675 + T::lit(0.25) * (t674 * t678);
-    let t680 = (t673 + t678 * t678).sqrt();
-    let t681 = (T::lit(0.5) * (t679 / t680) - t677)
-        / (T::lit(0.125) * (t674 / t680)
-            - T::lit(0.5) * (t678 * t679 / (t680 * (t680 * t680))) + T::lit(1.0));
-    let t682 = t678 - t681;
-    let t683 = t675 + T::lit(0.25) * (t674 * t682);
-    let t684 = (t673 + t682 * t682).sqrt();
-    let t685 = (T::lit(0.5) * (t683 / t684) - t677 - t681)
-        / (T::lit(0.125) * (t674 / t684)
-            - T::lit(0.5) * (t682 * t683 / (t684 * (t684 * t684))) + T::lit(1.0));
-    let t686 = t682 - t685;
-    let t687 = t675 + T::lit(0.25) * (t674 * t686);
-    let t688 = (t673 + t686 * t686).sqrt();
-    let t689 = (T::lit(0.5) * (t687 / t688) - t677 - t681 - t685)
-        / (T::lit(0.125) * (t674 / t688)
-            - T::lit(0.5) * (t686 * t687 / (t688 * (t688 * t688))) + T::lit(1.0));
-    let t690 = t686 - t689;
-    let t691 = t675 + T::lit(0.25) * (t674 * t690);
-    let t692 = (t673 + t690 * t690).sqrt();
-    let t693 = (T::lit(0.5) * (t691 / t692) - t677 - t681 - t685 - t689)
-        / (T::lit(0.125) * (t674 / t692)
-            - T::lit(0.5) * (t690 * t691 / (t692 * (t692 * t692))) + T::lit(1.0));
-    let t694 = t690 - t693;
-    let t695 = t675 + T::lit(0.25) * (t674 * t694);
-    let t696 = (t673 + t694 * t694).sqrt();
-    let t697 = (T::lit(0.5) * (t695 / t696) - t677 - t681 - t685 - t689 - t693)
-        / (T::lit(0.125) * (t674 / t696)
-            - T::lit(0.5) * (t694 * t695 / (t696 * (t696 * t696))) + T::lit(1.0));
-    let t698 = t694 - t697;
-    let t699 = t675 + T::lit(0.25) * (t674 * t698);
-    let t700 = (t673 + t698 * t698).sqrt();
-    let t701 = (T::lit(0.5) * (t699 / t700) - t677 - t681 - t685 - t689 - t693 - t697)
-        / (T::lit(0.125) * (t674 / t700)
-            - T::lit(0.5) * (t698 * t699 / (t700 * (t700 * t700))) + T::lit(1.0));
-    let t702 = t698 - t701;
-    let t703 = t675 + T::lit(0.25) * (t674 * t702);
-    let t704 = (t673 + t702 * t702).sqrt();
-    let t705 = (T::lit(0.5) * (t703 / t704) - t677 - t681 - t685 - t689 - t693 - t697
-        - t701)
-        / (T::lit(0.125) * (t674 / t704)
-            - T::lit(0.5) * (t702 * t703 / (t704 * (t704 * t704))) + T::lit(1.0));
-    let t706 = t702 - t705;
-    let t707 = t675 + T::lit(0.25) * (t674 * t706);
-    let t708 = (t673 + t706 * t706).sqrt();
-    let t709 = t674
-        * (t706
-            - (T::lit(0.5) * (t707 / t708) - t677 - t681 - t685 - t689 - t693 - t697
-                - t701 - t705)
-                / (T::lit(0.125) * (t674 / t708)
-                    - T::lit(0.5) * (t706 * t707 / (t708 * (t708 * t708)))
-                    + T::lit(1.0)));
-    let t710 = t675 + T::lit(0.25) * t709;
-    let t711 = R_t * R_t;
-    let t712 = rho * (t711 * t711) * (Omega_t * Omega_t);
-    let t713 = (t658 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t714 = t541 + t287 * t586 - t103 - t114 - t177 - t184 - t214 - t224 - t227 - t271
-        - t277 - t337 - t349;
-    let t715 = t543 - T::lit(0.25) * (t714 - t589) - t542;
-    let t716 = t650 * t715;
-    let t717 = t648 * t715;
-    let t718 = t82 + t239;
-    let t719 = T::lit(0.25) * (t718 + t251 + t590 - t149 - t232 - t591);
-    let t720 = t162 + t165;
-    let t721 = T::lit(0.125)
-        * (t220 + t245 + t318 + t324 + t327 + t332 + t333 - t322 - t325 - t328 - t329
-            - t331);
-    let t722 = T::lit(0.041666666666666664) * (t323 - t319);
-    let t723 = t83 + q_2 * t72 * t27 * t12 * t135 * m_blade + t84 * a1_dot
+            * (t710 - t558 * b1_dot * t120 - t323 * t656 - t305 * t655
+                - t132 * b1 * t120 * t655);
+    let t713 = t712 - T::lit(0.5) * (t234 * t655);
+    let t714 = Nb * t128 * t32 * I_beta;
+    let t715 = t714 * t693;
+    let t716 = Nb * t32 * I_beta;
+    let t717 = t714 * t6;
+    let t718 = t717 * t678;
+    let t719 = t714 * t7;
+    let t720 = t719 * t678;
+    let t721 = t714 * z_h * t693;
+    let t722 = t716 * t7;
+    let t723 = t722 * t713;
+    let t724 = t714 * x_h * t693;
+    let t725 = t716 * t6;
+    let t726 = t725 * t713;
+    let t727 = t610 + t323 * t655 - t156 - t167 - t234 - t241 - t265 - t275 - t278 - t314
+        - t317 - t365 - t376;
+    let t728 = t612 - T::lit(0.25) * (t727 - t658) - t611;
+    let t729 = t719 * t728;
+    let t730 = t717 * t728;
+    let t731 = t135 + t289 * t126;
+    let t732 = T::lit(0.25) * (t731 + t300 + t659 - t206 - t283 - t660);
+    let t733 = t219 + t222;
+    let t734 = T::lit(0.125)
+        * (t271 + t295 + t348 + t354 + t356 + t361 + t362 - t352 - t355 - t357 - t358
+            - t360);
+    let t735 = T::lit(0.041666666666666664) * (t353 - t349);
+    let t736 = t137 + t573 * q_2 + t136 * a1_dot
         + T::lit(0.08333333333333333)
-            * (t119 + t153 + t198 + t321 - t117 - t155 - t180 - t317)
-        + T::lit(0.0625) * (t124 + t218 + t241 + t242 - t138 - t226 - t228 - t236)
-        + T::lit(0.16666666666666666) * (t158 - t130)
-        + T::lit(0.1875) * (t132 + t193 - t141 - t186);
-    let t724 = t723 + T::lit(0.5) * t720 + t721 + t722 - t719;
-    let t725 = -t651;
-    let t726 = t725 - t717;
-    let t727 = q_2 * r * Iyy + t652 * t724 + y_h * t726
-        + T::lit(0.5) * (t665 * z_vf * t663 * t664) - q_2 * t56 - t655 - t656
-        - t712 * z_t * T::PI() * t710;
-    let t728 = T::lit(0.08333333333333333)
-        * (t115 + t156 + t181 + t286 + t291 - t120 - t151 - t199);
-    let t729 = t163 + t166;
-    let t730 = t222 + t288 + t292 + t294 * B1s;
-    let t731 = T::lit(0.125)
-        * (t730 + t306 + t310 + t313 + t314 - t247 - t301 - t305 - t307);
-    let t732 = T::lit(0.041666666666666664) * (t289 + t293);
-    let t733 = T::lit(0.16666666666666666) * (t303 - t298);
-    let t734 = t299 + t312;
-    let t735 = T::lit(0.25) * (t734 + t315 + t592 - t302 - t311 - t593);
-    let t736 = T::lit(0.1875) * (t125 + t243 - t139 - t229)
-        + T::lit(0.0625) * (t133 + t195 + t216 + t240 - t142 - t188 - t225 - t234);
-    let t737 = t716 - t649;
-    let t738 = p * t56
-        + t647
-            * (t736 + T::lit(0.5) * t729 + t731 + t733 - t85 - t512 - t513 - t728 - t732
-                - t735);
-    let t739 = t738 + z_h * t737 + T::lit(0.5) * (t661 * x_ht * t660 * t659) - r * t55
-        - x_h * t726;
-    let t740 = t121 + t126 * t96 + t128 * t67 * t71 + t126 * t111 + t167 + t169 + t174
-        + t191 * t111 + t210 + t191 * t96 + t263 * epsilon * t65 + t273 + t275;
-    let t741 = t102 + t105 + t113 + t249 * b1 * t67 + t253 + t264 + t249 * a1 * t65
-        + t279 + t338 * t586 - t148 * B1s - t258 - t269 * A1s - t284;
-    let t742 = t127 + t134 + t189 * a0_dot + t230 * b1 * t67 + t255 + t261 + t274 * t65
-        + t281 + t118 * t586 - t81 * B1s - t184 - t227 - t257;
-    let t743 = a0 + t161 * a0 + t164 * a0
+            * (t172 + t210 + t254 + t351 - t170 - t212 - t237 - t347)
+        + T::lit(0.0625) * (t178 + t269 + t291 + t292 - t194 - t277 - t279 - t287)
+        + T::lit(0.16666666666666666) * (t215 - t187)
+        + T::lit(0.1875) * (t188 + t250 - t198 - t243);
+    let t737 = t736 + T::lit(0.5) * t733 + t734 + t735 - t732;
+    let t738 = -t720;
+    let t739 = t738 - t730;
+    let t740 = T::lit(0.5) * (t114 * z_vf * t113 * t103 - t105 * z_t * t99 * T::PI())
+        + Iyy * q_2 * r + y_h * t739 + t725 * t737 - q_2 * t124 - t721 - t723;
+    let t741 = T::lit(0.08333333333333333)
+        * (t169 + t213 + t238 + t322 + t327 - t173 - t209 - t255);
+    let t742 = t220 + t223;
+    let t743 = t273 + t324 + t328 + t177 * t120 * t126;
+    let t744 = T::lit(0.125)
+        * (t743 + t338 + t341 + t343 + t344 - t297 - t334 - t337 - t339);
+    let t745 = T::lit(0.041666666666666664) * (t325 + t329);
+    let t746 = T::lit(0.16666666666666666) * (t336 - t332);
+    let t747 = t333 + t289 * t120;
+    let t748 = T::lit(0.25) * (t747 + t345 + t661 - t335 - t342 - t662);
+    let t749 = T::lit(0.1875) * (t180 + t293 - t196 - t280)
+        + T::lit(0.0625) * (t189 + t252 + t267 + t290 - t199 - t245 - t276 - t285);
+    let t750 = t729 - t718;
+    let t751 = T::lit(0.5) * (t112 * x_ht * t111 * t101) + p * t124
+        + t716
+            * (t749 + T::lit(0.5) * t742 + t744 + t746 - t138 - t574 - t575 - t741 - t745
+                - t748);
+    let t752 = t751 + z_h * t750 - r * t123 - x_h * t739;
+    let t753 = t174 + t181 * t147 + t184 * t125 * t126 + t181 * t165 + t224 + t226 + t231
+        + t248 * t165 + t261 + t248 * t147 + t184 * q_2 * t120 + t315 + t203 * b1 * t120;
+    let t754 = t154 + t158 + t166 + t298 * b1 * t126 + t301 + t308 + t298 * a1 * t120
+        + t318 + t366 * t655 - t204 * t126 - t202 * b1_dot * t126 - t312 * t120
+        - t202 * a1_dot * t120;
+    let t755 = t183 + t190 + t246 * a0_dot + t281 * b1 * t126 + t302 + t305 + t316 * t120
+        + t319 + t171 * t655 - t185 * t126 - t241 - t278 - t303;
+    let t756 = a0 + t218 * a0 + t221 * a0
         + T::lit(0.125)
-            * (t740 - t94 - t103 - t114 - t137 * theta0 - t140 * theta0 - t224 - t248)
-        + T::lit(0.25) * (t742 - t262 * A1s - t277 - t283)
-        - t160 * M_beta
-            * (t7 * (t53 + p * t61 - t54 - q_2 * (t57 - t58) - g * t47 * t49)
-                - t6 * (t51 + q_2 * (t62 - t63) + g * t48 - t52 - r * t61))
-        - T::lit(0.1) * t93 - T::lit(0.08333333333333333) * t741;
-    let t744 = t88 + t133 + t171 + t216 + t285 + t290 + t304 + t306 + t175 * t65 * t67
-        + t313 - t92 - t188 - t225 - t297 * B1s;
-    let t745 = T::lit(2.0) * (t27 * t71 + t27 * b1_dot + t85)
-        + T::lit(0.125) * (t744 - t301)
-        + T::lit(0.1875) * (t176 * t96 + t243 - t100 * A1s - t139)
-        + T::lit(0.0625)
-            * (t176 * t111 + t195 + t208 + t240 - t112 * A1s - t142 - t201 - t234)
-        + T::lit(0.375) * (t125 - t229) + t163 + t166;
-    let t746 = t32
-        * (t745 + T::lit(0.25) * (t730 + t295 + t265 * t586 + t593 - t305 - t307)
-            + T::lit(0.08333333333333333) * (t303 - t247)
+            * (t753 - t145 - t156 - t167 - t197 * t147 - t197 * t165 - t275
+                - t203 * a1 * t126) + T::lit(0.25) * (t755 - t306 * t120 - t317 - t320)
+        - t217 * M_beta
+            * (t6 * (p * t118 - q_2 * t115) + t6 * t122 - t7 * (q_2 * t119 - r * t118)
+                - t7 * t121 - g * t48 * t7 - g * t47 * t49 * t6) - T::lit(0.1) * t144
+        - T::lit(0.08333333333333333) * t754;
+    let t757 = t32 * t8
+        * (t756
             - T::lit(0.16666666666666666)
-                * (t115 + t181 + t207 + t308 + t315 - t120 - t302 - t314)
-            - T::lit(0.041666666666666664) * (t156 + t289 + t293 - t151 - t199)
-            - T::lit(0.3333333333333333) * (t286 + t291 + t298 + t309 - t296)
-            - T::lit(0.5) * (t734 + t592 - t310 - t311));
-    let t747 = t91 + t226 + t228 + t320 + t297 * A1s + t325 + t326 + t328 - t90 - t124
-        - t170 - t218 - t316 - t176 * t65 * t67;
-    let t748 = T::lit(0.0625)
-        * (t209 + t175 * t96 + t241 + t242 - t100 * B1s - t138 - t203 - t236)
+                * (t236 + t265 + t314 + t658 - t160 - t175 - t310)
+            - T::lit(0.041666666666666664)
+                * (t201 * t147 + t202 * t125 * t126 + t201 * t165 + t211 * theta0
+                    + t208 * a0_dot + t311 * t120 - t253 * a0)
+            - T::lit(0.025) * (t108 * t216 * theta_t)
+            - T::lit(0.3333333333333333) * t234);
+    let t758 = t140 + t189 + t228 + t267 + t321 + t326 + t257 * t120 * t126 + t338
+        + t232 * t120 * t126 + t343 - t143 - t245 - t276 - t151 * t120 * t126;
+    let t759 = T::lit(2.0) * (t27 * t125 + t27 * b1_dot + t138)
+        + T::lit(0.125) * (t758 - t334)
+        + T::lit(0.1875) * (t233 * t147 + t293 - t152 * t147 - t196)
+        + T::lit(0.0625)
+            * (t233 * t165 + t252 + t256 * t165 + t290 - t152 * t165 - t199 - t256 * t147
+                - t285) + T::lit(0.375) * (t180 - t280) + t220 + t223;
+    let t760 = t759
+        + T::lit(0.25) * (t743 + t330 + t132 * t120 * t655 + t662 - t337 - t339)
+        + T::lit(0.08333333333333333) * (t336 - t297)
+        - T::lit(0.16666666666666666)
+            * (t169 + t238 + t260 + t258 * t120 + t345 - t173 - t335 - t344)
+        - T::lit(0.041666666666666664) * (t213 + t325 + t329 - t209 - t255)
+        - T::lit(0.3333333333333333) * (t322 + t327 + t332 + t340 - t331)
+        - T::lit(0.5) * (t747 + t661 - t341 - t342);
+    let t761 = t142 + t277 + t279 + t350 + t152 * t120 * t126 + t355 + t256 * t120 * t126
+        + t357 - t141 - t178 - t227 - t269 - t346 - t233 * t120 * t126;
+    let t762 = T::lit(0.0625)
+        * (t257 * t165 + t232 * t147 + t291 + t292 - t151 * t147 - t194 - t257 * t147
+            - t287)
         + T::lit(0.25)
-            * (t109 + t318 + t324 + t327 + t106 * t586 + t591 - t322 - t329 - t331)
-        + T::lit(0.1875) * (t175 * t111 + t193 - t112 * B1s - t141)
+            * (t162 + t348 + t354 + t356 + t132 * t126 * t655 + t660 - t352 - t358
+                - t360) + T::lit(0.1875) * (t232 * t165 + t250 - t151 * t165 - t198)
         + T::lit(0.16666666666666666)
-            * (t119 + t149 + t245 + t330 - t117 - t180 - t205 - t251)
-        + T::lit(0.375) * (t132 - t186);
-    let t749 = t748 + T::lit(0.041666666666666664) * (t153 + t198 + t323 - t155 - t319)
-        + T::lit(0.08333333333333333) * (t158 + t333) + t162 + t165
-        - T::lit(2.0) * (q_2 * t27 + t27 * a1_dot + t83)
-        - T::lit(0.5) * (t718 + t590 - t220 - t232) - T::lit(0.125) * (t747 - t332)
-        - T::lit(0.3333333333333333) * (t130 + t213 + t317 - t110 - t321);
-    let t750 = t13 * t12 * M_beta;
-    let t751 = t21 * t32;
-    let t752 = t23
-        * (q_2 * t55 + t653 + t657 + t712 * x_t * T::PI() * t710 + t654 * t724
-            + t17 * t727 - p * q_2 * Iyy - y_h * t737
-            - T::lit(0.5) * (t665 * x_vf * t663 * t664));
-    let t753 = t750 * t7 * t8
-        * (t50 * t47 * t49 - m * (t53 - t54) - t651 - t717
-            - T::lit(0.5) * (t661 * t660 * t659 + w * rho * S_z * t713))
-        + t3 * t12 * M_beta * y_h * t7 * t8 * t727 + t22 * t739 * t11
-        - t32 * t8
-            * (t743
-                - T::lit(0.16666666666666666)
-                    * (t179 + t214 + t271 + t589 - t107 - t118 * theta0 - t266)
-                - T::lit(0.041666666666666664)
-                    * (t144 * t96 + t146 + t144 * t111 + t154 * theta0 + t196 + t268
-                        - t197 * a0) - T::lit(0.025) * (t75 * t159 * theta_t)
-                - T::lit(0.3333333333333333) * t177);
-    let t754 = t753
-        - t750 * t6 * t8
-            * (t716 - t50 * t48 - m * (t51 - t52) - t649
-                - T::lit(0.5) * (u_2 * rho * S_x * t713)) - t752 * t19;
-    let t755 = t751 * t10 * t31 * t34;
-    let t756 = t755 * t754 - t746 - t751 * t739 * t31;
-    let t757 = t33 * t12 * epsilon * t14 * t8 * t11;
-    let t758 = T::lit(0.5) * (t757 * t34 * t43 * t44 * t756) - t32 * t749
-        - t3 * t32 * t727 * t38 - t752 * t40 - t34 * t754 * t43;
-    let t759 = T::lit(1.0) / t45;
-    let t760 = t756 - t755 * t42 * t759 * t758;
-    let t761 = t715
+            * (t172 + t206 + t295 + t359 - t170 - t237 - t258 * t126 - t300)
+        + T::lit(0.375) * (t188 - t243);
+    let t763 = t762 + T::lit(0.041666666666666664) * (t210 + t254 + t353 - t212 - t349)
+        + T::lit(0.08333333333333333) * (t215 + t362) + t219 + t222
+        - T::lit(2.0) * (t27 * q_2 + t27 * a1_dot + t137)
+        - T::lit(0.5) * (t731 + t659 - t271 - t283) - T::lit(0.125) * (t761 - t361)
+        - T::lit(0.3333333333333333) * (t187 + t264 + t347 - t164 - t351);
+    let t764 = t13 * t12 * M_beta;
+    let t765 = T::lit(0.5) * (t105 * x_t * t99 * T::PI() - t114 * x_vf * t113 * t103)
+        + q_2 * t123 + t724 + t726 + t722 * t737 + t17 * t740 - Iyy * p * q_2
+        - y_h * t750;
+    let t766 = t21 * t32;
+    let t767 = t23 * t765;
+    let t768 = t764 * t6 * t8
+        * (t109 * t47 * t49 - m * t122 - t720 - t730
+            - T::lit(0.5) * (rho * S_z * w * t110 + t112 * t111 * t101))
+        + t3 * t12 * M_beta * y_h * t6 * t8 * t740 + t22 * t752 * t11 - t757
+        - t764 * t7 * t8
+            * (t729 - t109 * t48 - m * t121 - t718
+                - T::lit(0.5) * (rho * S_x * u_2 * t110)) - t767 * t19;
+    let t769 = t766 * t10 * t31 * t34;
+    let t770 = t769 * t768 - t32 * t760 - t766 * t752 * t31;
+    let t771 = t33 * t12 * epsilon * t14 * t8 * t11;
+    let t772 = T::lit(0.5) * (t771 * t34 * t43 * t44 * t770) - t32 * t763
+        - t3 * t32 * t740 * t38 - t767 * t40 - t34 * t768 * t43;
+    let t773 = T::lit(1.0) / t45;
+    let t774 = t770 - t769 * t42 * t773 * t772;
+    let t775 = t728
         - t29 * M_beta * t34
-            * (t754 - t42 * t759 * t758 - T::lit(0.5) * (t757 * t44 * t760));
-    let t762 = t736 + T::lit(0.5) * (t729 - t30 * t44 * t760) + t731 + t733 - t85 - t512
-        - t513 - t728 - t732 - t735;
-    let t763 = t723 + T::lit(0.5) * (t720 - t30 * t759 * t758) + t721 + t722 - t719;
-    let t764 = t647 * t762;
-    let t765 = t650 * t761 - t649;
-    let t766 = t725 - t648 * t761;
+            * (t768 - t42 * t773 * t772 - T::lit(0.5) * (t771 * t44 * t774));
+    let t776 = t749 + T::lit(0.5) * (t742 - t30 * t44 * t774) + t744 + t746 - t138 - t574
+        - t575 - t741 - t745 - t748;
+    let t777 = t736 + T::lit(0.5) * (t733 - t30 * t773 * t772) + t734 + t735 - t732;
+    let t778 = t716 * t776;
+    let t779 = t738 - t717 * t775;
+    let t780 = t719 * t775 - t718;
     guards
         .finish([
-            t645 * t761,
-            t645 * t610,
-            t646,
-            t764,
-            t647 * t763,
-            t647 * t644,
-            t586,
-            t588,
-            t70 * t67,
-            -(t70 * t65),
-            t548 * t761,
-            t712 * T::PI() * t710,
-            Nb * (Omega * t32) * I_beta * t644,
-            t765,
-            t646,
-            t766,
-            t652 * t763 + y_h * t766 - t655 - t656,
-            t764 + z_h * t765 - x_h * t766,
-            t653 + t657 + t654 * t763 - y_h * t765,
+            t714 * t775,
+            t714 * t678,
+            t715,
+            t778,
+            t716 * t777,
+            t716 * t713,
+            t655,
+            t657,
+            t129 * t126,
+            -(t129 * t120),
+            t617 * t775,
+            T::lit(0.5) * (t105 * t99 * T::PI()),
+            Nb * (Omega * t32) * I_beta * t713,
+            t780,
+            t715,
+            t779,
+            y_h * t779 + t725 * t777 - t721 - t723,
+            t778 + z_h * t780 - x_h * t779,
+            t724 + t726 + t722 * t777 - y_h * t780,
         ])
 }
 /// Batched [`crate::helicopter::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

@@ -264,7 +264,7 @@ pub const ENTRIES: &[super::Entry] = &[
         f32: call_rhs_f32,
     },
 ];
-/// M of M u̇ = f (row-major, constant, not symmetric: the airframe's Kane mass matrix and the rotor's inertial couplings).
+/// M of M u̇ = f (row-major, constant, not symmetric: the vehicle's Kane mass matrix and the rotor's inertial couplings).
 ///
 /// C entry point of [`crate::helicopter::mass_matrix`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 81 values, 9×9 row-major.
@@ -313,7 +313,7 @@ unsafe fn call_mass_matrix_f64(
     };
     unsafe { kanegen_helicopter_mass_matrix_f64(q, u, params, inputs, out) }
 }
-/// M of M u̇ = f (row-major, constant, not symmetric: the airframe's Kane mass matrix and the rotor's inertial couplings).
+/// M of M u̇ = f (row-major, constant, not symmetric: the vehicle's Kane mass matrix and the rotor's inertial couplings).
 ///
 /// C entry point of [`crate::helicopter::mass_matrix`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 81 values, 9×9 row-major.
@@ -460,7 +460,7 @@ unsafe fn call_forcing_f32(
     };
     unsafe { kanegen_helicopter_forcing_f32(q, u, params, inputs, out) }
 }
-/// Kinematics: position rates in N, 3-2-1 Euler-angle rates, flapping rates.
+/// Kinematics: the vehicle's coordinate rates, then the flapping rates.
 ///
 /// C entry point of [`crate::helicopter::qdot`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values.
@@ -505,7 +505,7 @@ unsafe fn call_qdot_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -
     };
     unsafe { kanegen_helicopter_qdot_f64(q, u, params, inputs, out) }
 }
-/// Kinematics: position rates in N, 3-2-1 Euler-angle rates, flapping rates.
+/// Kinematics: the vehicle's coordinate rates, then the flapping rates.
 ///
 /// C entry point of [`crate::helicopter::qdot`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 9 values.
@@ -646,7 +646,7 @@ unsafe fn call_udot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
     };
     unsafe { kanegen_helicopter_udot_f32(q, u, params, inputs, out) }
 }
-/// Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
+/// The declared outputs at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
 ///
 /// C entry point of [`crate::helicopter::outputs`] in f64: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 19 values.
@@ -698,7 +698,7 @@ unsafe fn call_outputs_f64(
     };
     unsafe { kanegen_helicopter_outputs_f64(q, u, params, inputs, out) }
 }
-/// Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
+/// The declared outputs at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
 ///
 /// C entry point of [`crate::helicopter::outputs`] in f32: the arguments in its order,
 /// arrays as pointers to their first value; `out`: 19 values.

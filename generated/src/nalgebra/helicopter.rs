@@ -6,7 +6,7 @@
 use crate::real::Real;
 #[allow(unused_imports)]
 use ::nalgebra::{ArrayStorage, SMatrix, SVector, Scalar};
-/// [`crate::helicopter::mass_matrix`] in nalgebra types: M of M u̇ = f (row-major, constant, not symmetric: the airframe's Kane mass matrix and the rotor's inertial couplings).
+/// [`crate::helicopter::mass_matrix`] in nalgebra types: M of M u̇ = f (row-major, constant, not symmetric: the vehicle's Kane mass matrix and the rotor's inertial couplings).
 pub fn mass_matrix<T: Real + Scalar>(
     q: &SVector<T, 9>,
     u: &SVector<T, 9>,
@@ -57,7 +57,7 @@ pub fn forcing<T: Real + Scalar>(
     );
     SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5, v6, v7, v8]]))
 }
-/// [`crate::helicopter::qdot`] in nalgebra types: Kinematics: position rates in N, 3-2-1 Euler-angle rates, flapping rates.
+/// [`crate::helicopter::qdot`] in nalgebra types: Kinematics: the vehicle's coordinate rates, then the flapping rates.
 pub fn qdot<T: Real + Scalar>(
     q: &SVector<T, 9>,
     u: &SVector<T, 9>,
@@ -95,7 +95,7 @@ pub fn udot<T: Real + Scalar>(
     )?;
     Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5, v6, v7, v8]])))
 }
-/// [`crate::helicopter::outputs`] in nalgebra types: Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
+/// [`crate::helicopter::outputs`] in nalgebra types: The declared outputs at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
 pub fn outputs<T: Real + Scalar>(
     q: &SVector<T, 9>,
     u: &SVector<T, 9>,

@@ -820,6 +820,26 @@ impl System {
         out
     }
 
+    /// ᴺd/dt of a vector with the independent speeds' derivatives as the
+    /// symbols `udot` (e.g. [`Equations::udot`]): a point's acceleration
+    /// from its velocity, a frame's angular acceleration from its angular
+    /// velocity, for loads coupled in after [`System::kane`].
+    pub fn inertial_rate(&mut self, v: &Vector, udot: &[Symbol]) -> Vector {
+        let map = self.second_derivative_map(udot);
+        self.dt_inertial(v, &map)
+    }
+
+    /// The unit declared for a scalar ([`System::set_unit`]), if any.
+    pub fn unit_of(&self, name: &str) -> Option<&str> {
+        self.units.get(name).map(String::as_str)
+    }
+
+    /// The generalized coordinates, then the first-order states (the
+    /// kernels' `q`), in order.
+    pub fn coordinate_symbols(&self) -> &[Symbol] {
+        &self.q
+    }
+
     /// ᴬd/dt of a vector in frame `a` (transport theorem:
     /// ᴬdv/dt = ᴺdv/dt − ω_A × v), through the kinematic equations.
     pub fn dt_in(&mut self, v: &Vector, a: FrameId) -> Vector {

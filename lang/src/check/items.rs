@@ -49,6 +49,10 @@ pub(super) struct Statements<'a> {
     point_k: usize,
     /// The checked rotors (one at most is allowed, `check::rotor_alone`).
     pub(super) rotors: Vec<crate::ir::Rotor>,
+    /// The checked mounted rotors (one at most).
+    pub(super) mounts: Vec<crate::ir::Mount>,
+    /// The checked `implicit` unknowns.
+    pub(super) implicits: Vec<crate::ir::Implicit>,
 }
 
 impl<'a> Statements<'a> {
@@ -72,6 +76,8 @@ impl<'a> Statements<'a> {
             frame_k: 0,
             point_k: 0,
             rotors: Vec::new(),
+            mounts: Vec::new(),
+            implicits: Vec::new(),
         }
     }
 
@@ -84,6 +90,16 @@ impl<'a> Statements<'a> {
             Item::Point { kw, name, def } => self.point(c, d, early, kw, name, def.as_ref()),
             Item::Body { name, fields, .. } => self.body(c, early, name, fields),
             Item::Particle { name, fields, .. } => self.particle(c, early, name, fields),
+            Item::Rotor { name, fields, .. } if super::rotor::mounted(fields) => {
+                if let Some(m) = super::rotor::check_mounted(c, name, fields) {
+                    self.mounts.push(m);
+                }
+            }
+            Item::Implicit { name, fields, .. } => {
+                if let Some(m) = super::implicit::check(c, name, fields) {
+                    self.implicits.push(m);
+                }
+            }
             Item::Rotor { name, fields, .. } => {
                 if let Some(r) = super::rotor::check(c, name, fields) {
                     self.rotors.push(r);

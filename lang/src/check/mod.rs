@@ -18,6 +18,7 @@
 //! one `syn::Error`; each is spanned on the offending tokens and says what to
 //! do.
 
+mod implicit;
 mod items;
 mod names;
 mod rotor;
@@ -78,6 +79,8 @@ fn kind_name(k: Kind) -> &'static str {
         Kind::Scalar(ScalarKind::ConstraintForce, _) => "a constraint force",
         Kind::Scalar(ScalarKind::ConstraintTorque, _) => "a constraint torque",
         Kind::Scalar(ScalarKind::State, _) => "a first-order state",
+        Kind::Scalar(ScalarKind::Rotor, _) => "a mounted rotor's quantity",
+        Kind::Scalar(ScalarKind::Implicit, _) => "an implicit unknown",
         Kind::SpecifiedRate(_, 1) => "the rate of a specified function",
         Kind::SpecifiedRate(..) => "the acceleration of a specified function",
         Kind::SpeedRate => "the derivative of a speed",
@@ -164,6 +167,7 @@ pub(super) fn keyword(item: &Item) -> Span {
         | Item::Body { kw: k, .. }
         | Item::Particle { kw: k, .. }
         | Item::Rotor { kw: k, .. }
+        | Item::Implicit { kw: k, .. }
         | Item::Kinematics(k, _)
         | Item::Gravity(k, _)
         | Item::Force(k, _, _)
@@ -273,12 +277,13 @@ pub fn check(model: &ast::Model) -> Result<ir::Model, syn::Error> {
         closing: st.closing,
         constants: Vec::new(),
         rotor,
+        mount: st.mounts.pop(),
+        implicits: st.implicits,
     })
 }
 
-/// A rotor is declared alone so far (one per declaration, no frames,
-/// points, bodies, coordinates or loads beside it): its coupling into a
-/// vehicle's equations is not in the language yet.
+/// One rotor per declaration; a rotor without a `hub` is declared alone
+/// (no frames, points, bodies, coordinates or loads beside it).
 fn rotor_alone(c: &mut Checker, st: &items::Statements<'_>, model: &ast::Model) {
     let mut rotors = model.items.iter().filter_map(|it| match it {
         Item::Rotor { kw, .. } => Some(kw.span()),
@@ -292,6 +297,13 @@ fn rotor_alone(c: &mut Checker, st: &items::Statements<'_>, model: &ast::Model) 
             extra,
             "a declaration holds one rotor so far: declare each rotor in its own model",
         ));
+    }
+    // a rotor with a `hub` is mounted on the vehicle (`rotor::check_mounted`)
+    if model.items.iter().any(|it| match it {
+        Item::Rotor { fields, .. } => rotor::mounted(fields),
+        _ => false,
+    }) {
+        return;
     }
     let coupled = model.items.iter().find(|it| {
         matches!(

@@ -447,6 +447,13 @@ fn geometry_or_definition(c: &mut Checker, d: &mut Declared<'_>, i: usize, item:
             c.declare(name, Kind::Rotor, i);
             super::rotor::declare(c, i, fields);
         }
+        Item::Implicit { name, .. } => {
+            let d = ast::Decl {
+                name: name.clone(),
+                unit: None,
+            };
+            c.new_scalar(ScalarKind::Implicit, &d, i);
+        }
         Item::Let(_, n, e) => {
             let slot = c.lets.len();
             c.lets.push((e.clone(), false));

@@ -3,8 +3,10 @@
 //! (`kanegen::rotor::component`). Each field names the declaration's
 //! parameters or inputs (resolved here, spanned on the field's value), and
 //! `flapping` / `rates` declare the rotor's flapping coordinates and their
-//! rates (pass 1, [`declare`]). A rotor is so far declared alone: the
-//! coupling into a vehicle's bodies is not in the language yet.
+//! rates (pass 1, [`declare`]). A rotor with a `hub` is mounted on the
+//! vehicle ([`check_mounted`], `kanegen::rotor::mounted`): its fields are
+//! scalar expressions, and the quantities it declares (flapping, inflow,
+//! advance ratios, loads) are scalars the vehicle's loads and outputs name.
 
 use super::{err_at, error, kind_name, Checker, Kind};
 use crate::ast::{Expr, Field};
@@ -77,6 +79,10 @@ fn names(field: &Field, n: usize) -> Result<Vec<&Ident>, syn::Error> {
 
 /// Pass 1: the flapping coordinates and rates a rotor declares.
 pub(super) fn declare(c: &mut Checker, item: usize, fields: &[Field]) {
+    if mounted(fields) {
+        declare_mounted(c, item, fields);
+        return;
+    }
     for f in fields {
         let declares = FIELDS.iter().any(|x| x.1 == Role::New && f.name == x.0);
         if declares {
@@ -200,5 +206,151 @@ pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<i
         inputs: i.try_into().ok()?,
         flapping: fl[..3].to_vec().try_into().ok()?,
         rates: fl[3..].to_vec().try_into().ok()?,
+    })
+}
+
+/// Whether a rotor's fields mount it on the vehicle (it has a `hub`).
+pub(super) fn mounted(fields: &[Field]) -> bool {
+    fields.iter().any(|f| f.name == "hub")
+}
+
+/// The fields of a mounted rotor: the hub point and shaft frame, the
+/// scalar expressions of [`ir::MOUNT_SCALARS`], the Newton steps and the
+/// names of [`ir::MOUNT_NAMES`].
+fn mounted_fields() -> Vec<&'static str> {
+    let mut v = vec!["hub", "shaft"];
+    v.extend(ir::MOUNT_SCALARS);
+    v.push("inflow_steps");
+    v.extend(ir::MOUNT_NAMES.iter().map(|x| x.0));
+    v
+}
+
+/// Pass 1 of a mounted rotor: its quantities are scalars the vehicle's
+/// loads and outputs may name.
+fn declare_mounted(c: &mut Checker, item: usize, fields: &[Field]) {
+    for f in fields {
+        if let Some(&(_, n)) = ir::MOUNT_NAMES.iter().find(|x| f.name == x.0) {
+            if let Ok(ns) = names(f, n) {
+                for id in ns {
+                    let d = crate::ast::Decl {
+                        name: id.clone(),
+                        unit: None,
+                    };
+                    c.new_scalar(ScalarKind::Rotor, &d, item);
+                }
+            }
+        }
+    }
+}
+
+/// Pass 2 of a mounted rotor; `None` after reporting its errors.
+pub(super) fn check_mounted(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<ir::Mount> {
+    let allowed = mounted_fields();
+    let late = super::Phase::Late;
+    let mut seen: Vec<String> = Vec::new();
+    let (mut hub, mut shaft, mut steps) = (None, None, None);
+    let mut scalars: Vec<Option<Vec<ir::S>>> = vec![None; ir::MOUNT_SCALARS.len()];
+    let mut declared: Vec<Option<Vec<String>>> = vec![None; ir::MOUNT_NAMES.len()];
+    let mut ok = true;
+    for f in fields {
+        let key = f.name.to_string();
+        if !allowed.contains(&key.as_str()) {
+            c.push(err_at(
+                f.name.span(),
+                format!(
+                    "unknown field `{key}` of a rotor with a `hub` (mounted on the vehicle): it has {}",
+                    allowed
+                        .iter()
+                        .map(|x| format!("`{x}`"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ));
+            ok = false;
+            continue;
+        }
+        if seen.contains(&key) {
+            c.push(err_at(
+                f.name.span(),
+                format!("the rotor's `{key}` is given twice: keep one"),
+            ));
+            ok = false;
+            continue;
+        }
+        seen.push(key.clone());
+        let one_name = |c: &mut Checker| match &f.value {
+            Expr::Name(i) => Some(i.clone()),
+            _ => {
+                c.push(error(
+                    f.value.sp(),
+                    format!("the rotor's `{key}` is one name"),
+                ));
+                None
+            }
+        };
+        match key.as_str() {
+            "hub" => hub = one_name(c).and_then(|i| c.point(&i, late)),
+            "shaft" => shaft = one_name(c).and_then(|i| c.frame(&i, late)),
+            "inflow_steps" => match &f.value {
+                Expr::Int(v, _) if (1..=50).contains(v) => steps = usize::try_from(*v).ok(),
+                _ => c.push(error(
+                    f.value.sp(),
+                    "the rotor's `inflow_steps` is an integer from 1 to 50 (the Newton steps of the momentum inflow)",
+                )),
+            },
+            k => {
+                if let Some(at) = ir::MOUNT_SCALARS.iter().position(|x| *x == k) {
+                    scalars[at] = if k == "cyclic" {
+                        match &f.value {
+                            Expr::List { items, .. } if items.len() == 2 => items
+                                .iter()
+                                .map(|e| c.scalar(e, late))
+                                .collect::<Option<Vec<_>>>(),
+                            _ => {
+                                c.push(error(
+                                    f.value.sp(),
+                                    "the rotor's `cyclic` is a list of two scalars `[A1s, B1s]`",
+                                ));
+                                None
+                            }
+                        }
+                    } else {
+                        c.scalar(&f.value, late).map(|s| vec![s])
+                    };
+                } else if let Some(at) = ir::MOUNT_NAMES.iter().position(|x| x.0 == k) {
+                    declared[at] = names(f, ir::MOUNT_NAMES[at].1)
+                        .ok()
+                        .map(|ns| ns.iter().map(|i| i.to_string()).collect());
+                }
+            }
+        }
+    }
+    let missing: Vec<String> = allowed
+        .iter()
+        .filter(|x| !seen.iter().any(|s| s == *x))
+        .map(|x| format!("`{x}`"))
+        .collect();
+    if !missing.is_empty() {
+        c.push(err_at(
+            name.span(),
+            format!(
+                "rotor `{name}` (mounted: it has a `hub`) lacks {}",
+                missing.join(", ")
+            ),
+        ));
+        return None;
+    }
+    let scalars: Vec<ir::S> = scalars.into_iter().collect::<Option<Vec<_>>>()?.concat();
+    let names: Vec<String> = declared.into_iter().collect::<Option<Vec<_>>>()?.concat();
+    if !ok {
+        return None;
+    }
+    Some(ir::Mount {
+        name: name.to_string(),
+        hub: hub?,
+        shaft: shaft?,
+        scalars,
+        inflow_steps: steps?,
+        names,
     })
 }

@@ -119,8 +119,20 @@ impl Checker {
             return Some(T::S(S::Time));
         }
         let (kind, _) = self.lookup(id, "a scalar", false)?;
-        let _ = phase;
         match kind {
+            Kind::Scalar(k @ (ScalarKind::Implicit | ScalarKind::Rotor), _)
+                if matches!(phase, Phase::Declarations(_)) =>
+            {
+                self.push(err_at(
+                    id.span(),
+                    format!(
+                        "`{n}` is {}, known only after the frames, points and bodies: use it in \
+                         kinematics, loads and outputs",
+                        kind_name(Kind::Scalar(k, 0))
+                    ),
+                ));
+                None
+            }
             Kind::Scalar(k, slot) => {
                 if k == ScalarKind::AuxiliarySpeed && self.in_aux_velocity {
                     self.aux_used.push(slot);
