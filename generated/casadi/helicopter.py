@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "helicopter"
-DECLARATION_HASH = "1c92b03876704056"
+DECLARATION_HASH = "f9c989fe717a8ffc"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (9, 9)),
