@@ -120,15 +120,22 @@ impl Checker {
         }
         let (kind, _) = self.lookup(id, "a scalar", false)?;
         match kind {
-            Kind::Scalar(k @ (ScalarKind::Implicit | ScalarKind::Rotor), _)
-                if matches!(phase, Phase::Declarations(_)) =>
-            {
+            Kind::Scalar(ScalarKind::Implicit, _) if matches!(phase, Phase::Declarations(_)) => {
                 self.push(err_at(
                     id.span(),
                     format!(
-                        "`{n}` is {}, known only after the frames, points and bodies: use it in \
-                         kinematics, loads and outputs",
-                        kind_name(Kind::Scalar(k, 0))
+                        "`{n}` is an implicit unknown, known only after the frames, points and \
+                         bodies: use it in kinematics, loads and outputs"
+                    ),
+                ));
+                None
+            }
+            Kind::Scalar(ScalarKind::Rotor, _) if phase != Phase::Late => {
+                self.push(err_at(
+                    id.span(),
+                    format!(
+                        "`{n}` is a mounted rotor's quantity, known only with the rotor coupled \
+                         into the equations: use it in loads and outputs"
                     ),
                 ));
                 None
