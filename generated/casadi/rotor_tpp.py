@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "rotor_tpp"
-DECLARATION_HASH = "cc10c3a53b3383a4"
+DECLARATION_HASH = "6db1225551909f18"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 3)),

@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "f9c989fe717a8ffc",
+    declaration_hash: "14b30eadc31eede2",
     n_q: 9,
     n_u: 9,
     n_params: 42,

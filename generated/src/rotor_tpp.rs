@@ -80,7 +80,7 @@ pub mod inputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "rotor_tpp",
-    declaration_hash: "cc10c3a53b3383a4",
+    declaration_hash: "6db1225551909f18",
     n_q: 3,
     n_u: 3,
     n_params: 7,

@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "rotor_tpp"
-DECLARATION_HASH = "cc10c3a53b3383a4"
+DECLARATION_HASH = "6db1225551909f18"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "q": ["a0", "a1", "b1"],

@@ -861,17 +861,25 @@ pub fn blade_equation(
         "the coefficient of β″ is not 1: {}",
         c.display(inertia)
     );
-    let damping = c.diff(residual, s.beta[1].sym);
-    let stiffness = c.diff(residual, s.beta[0].sym);
-    let zero = c.zero();
-    let at0: HashMap<Symbol, Expr> = s.beta.iter().map(|b| (b.sym, zero)).collect();
-    let f0 = c.subst(residual, &at0);
-    let forcing = c.neg(f0);
-    BladeEquation {
-        residual,
-        damping,
-        stiffness,
-        forcing,
+    BladeEquation::of_residual(c, s, residual)
+}
+
+impl BladeEquation {
+    /// The equation of a residual linear in β, β′ with unit β″: its
+    /// damping and stiffness coefficients and forcing (β = β′ = 0).
+    fn of_residual(c: &mut Context, s: &RotorSymbols, residual: Expr) -> BladeEquation {
+        let damping = c.diff(residual, s.beta[1].sym);
+        let stiffness = c.diff(residual, s.beta[0].sym);
+        let zero = c.zero();
+        let at0: HashMap<Symbol, Expr> = s.beta.iter().map(|b| (b.sym, zero)).collect();
+        let f0 = c.subst(residual, &at0);
+        let forcing = c.neg(f0);
+        BladeEquation {
+            residual,
+            damping,
+            stiffness,
+            forcing,
+        }
     }
 }
 
@@ -1048,17 +1056,7 @@ pub fn teetering_equation(
     let diff = c.sub(plus, minus);
     let residual = c.mul(half, diff);
     let residual = expanded_in_azimuth(c, s, residual);
-    let damping = c.diff(residual, s.beta[1].sym);
-    let stiffness = c.diff(residual, s.beta[0].sym);
-    let at0: HashMap<Symbol, Expr> = s.beta.iter().map(|v| (v.sym, zero)).collect();
-    let f0 = c.subst(residual, &at0);
-    let forcing = c.neg(f0);
-    BladeEquation {
-        residual,
-        damping,
-        stiffness,
-        forcing,
-    }
+    BladeEquation::of_residual(c, s, residual)
 }
 
 /// Harmonic balance of the teetering equation with δ = −a1 cos ψ − b1 sin ψ

@@ -443,16 +443,7 @@ fn compiled_phasing_and_flap_matrices_are_the_derived_ones() {
         let mut v = values(&a);
         v.insert(names::K_SENS[0], 1.0);
         v.insert(names::K_SENS[1], 1.0);
-        let p = [
-            names::GAMMA,
-            names::EPSILON,
-            names::KBETA,
-            names::K1,
-            names::MBETA,
-            names::MBLADE,
-            names::DELTA,
-        ]
-        .map(|n| v[n]);
+        let p = kanegen::rotor::COMPONENT_PARAMS.map(|n| v[n]);
         let g = tpp::control_phasing(&p);
         let [tan_phi] = tpp::control_advance(&p);
         for i in 0..2 {
@@ -976,7 +967,7 @@ fn helicopter_model_is_newton_euler_with_the_papers_corrected_rotor() {
                 q[6] = kanegen_rotor_data::TEETER_PRECONE;
             }
             let acc = heli::udot(&q, &u, &p, &c).expect("udot");
-            let r = kanegen_tests::reference::helicopter::residuals(&Data(h), &q, &u, &c, &acc);
+            let r = kanegen_tests::reference::helicopter::evaluate(&Data(h), &q, &u, &c, &acc).0;
             let weight = h.get("m") * h.get("g");
             let om2 = h.get("Omega").powi(2);
             for i in 0..3 {

@@ -64,30 +64,18 @@ fn latex_name(name: &str) -> String {
 
 /// The printing order of symbols in monomials.
 fn rank(name: &str) -> usize {
-    const ORDER: [&str; 20] = [
+    // the parameters but ε, then the inputs in the component's order
+    const HEAD: [&str; 6] = [
         names::GAMMA,
         names::K1,
         names::KBETA,
         names::MBETA,
         names::MBLADE,
         names::DELTA,
-        names::MU,
-        names::MU_Y,
-        names::LAMBDA,
-        names::THETA0,
-        names::THETA_T,
-        names::A1C,
-        names::B1C,
-        names::P,
-        names::Q,
-        names::PDOT,
-        names::QDOT,
-        names::NZ,
-        "k1",
-        "k2",
     ];
-    ORDER
-        .iter()
+    HEAD.iter()
+        .chain(&super::COMPONENT_INPUTS)
+        .chain(&names::K_SENS)
         .position(|n| *n == name)
         .unwrap_or(if name == names::EPSILON { 100 } else { 50 })
 }
@@ -291,22 +279,13 @@ fn wind_hub(c: &mut Context, e: Expr) -> Expr {
 }
 
 fn inputs(c: &mut Context) -> Vec<Expr> {
-    [
-        names::THETA0,
-        names::THETA_T,
-        names::LAMBDA,
-        names::A1C,
-        names::B1C,
-        names::P,
-        names::Q,
-        names::PDOT,
-        names::QDOT,
-        names::NZ,
-        names::DELTA,
-    ]
-    .iter()
-    .map(|n| c.var(n))
-    .collect()
+    // θ0, θt, λ, then the component's inputs from A1c on, then δ/a
+    [names::THETA0, names::THETA_T, names::LAMBDA]
+        .iter()
+        .chain(&super::COMPONENT_INPUTS[5..])
+        .chain(&[names::DELTA])
+        .map(|n| c.var(n))
+        .collect()
 }
 
 fn params(c: &mut Context) -> Vec<Expr> {

@@ -100,7 +100,7 @@ pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<i
     let mut params: [Option<String>; 7] = Default::default();
     let mut inputs: [Option<String>; 12] = Default::default();
     let mut new: [Option<String>; 6] = Default::default();
-    let mut seen: Vec<&str> = Vec::new();
+    let mut seen: Vec<String> = Vec::new();
     let mut ok = true;
     for f in fields {
         let key = f.name.to_string();
@@ -112,15 +112,10 @@ pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<i
             ok = false;
             continue;
         };
-        if seen.contains(&fname) {
-            c.push(err_at(
-                f.name.span(),
-                format!("the rotor's `{fname}` is given twice: keep one"),
-            ));
+        if !first_time(c, f, &mut seen) {
             ok = false;
             continue;
         }
-        seen.push(fname);
         let ns = match names(f, n) {
             Ok(ns) => ns,
             Err(e) => {
@@ -177,7 +172,7 @@ pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<i
     }
     let missing: Vec<String> = FIELDS
         .iter()
-        .filter(|x| !seen.contains(&x.0))
+        .filter(|x| !seen.iter().any(|s| s == x.0))
         .map(|x| format!("`{}`", x.0))
         .collect();
     if !missing.is_empty() {
@@ -207,6 +202,20 @@ pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<i
         flapping: fl[..3].to_vec().try_into().ok()?,
         rates: fl[3..].to_vec().try_into().ok()?,
     })
+}
+
+/// Whether a field is given for the first time (reports a repeat).
+fn first_time(c: &mut Checker, f: &Field, seen: &mut Vec<String>) -> bool {
+    let key = f.name.to_string();
+    if seen.contains(&key) {
+        c.push(err_at(
+            f.name.span(),
+            format!("the rotor's `{key}` is given twice: keep one"),
+        ));
+        return false;
+    }
+    seen.push(key);
+    true
 }
 
 /// Whether a rotor's fields mount it on the vehicle (it has a `hub`).
@@ -269,15 +278,10 @@ pub(super) fn check_mounted(c: &mut Checker, name: &Ident, fields: &[Field]) -> 
             ok = false;
             continue;
         }
-        if seen.contains(&key) {
-            c.push(err_at(
-                f.name.span(),
-                format!("the rotor's `{key}` is given twice: keep one"),
-            ));
+        if !first_time(c, f, &mut seen) {
             ok = false;
             continue;
         }
-        seen.push(key.clone());
         let one_name = |c: &mut Checker| match &f.value {
             Expr::Name(i) => Some(i.clone()),
             _ => {

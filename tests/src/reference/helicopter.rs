@@ -48,20 +48,9 @@ pub fn inflow(c0: f64, c1: f64, mu2: f64, mu_z: f64) -> f64 {
 
 /// The residuals [airframe force (3), moment (3), flapping rows (3)] at a
 /// state q, u, controls (θ0, A1s, B1s, θ_tr) and accelerations
-/// `acc` = (u̇, v̇, ẇ, ṗ, q̇, ṙ, ä0, ä1, b̈1). The flapping rows are Ω²
-/// times the paper-normalised projections (the model's rows).
-pub fn residuals(
-    h: &dyn Params,
-    q: &[f64; 9],
-    u: &[f64; 9],
-    controls: &[f64; 4],
-    acc: &[f64; 9],
-) -> [f64; 9] {
-    evaluate(h, q, u, controls, acc).0
-}
-
-/// The residuals and the main rotor's hub-body loads [T, H, Y, L_HF,
-/// M_HF, Q, λ, μ] (N, N m).
+/// `acc` = (u̇, v̇, ẇ, ṗ, q̇, ṙ, ä0, ä1, b̈1) — the flapping rows Ω² times
+/// the paper-normalised projections (the model's rows) — and the main
+/// rotor's hub-body loads [T, H, Y, L_HF, M_HF, Q, λ, μ] (N, N m).
 pub fn evaluate(
     h: &dyn Params,
     q: &[f64; 9],
