@@ -176,12 +176,12 @@ fn rotor_in(
     ] {
         rename.insert(k, v);
     }
-    for k in 0..3 {
-        let q = c.var(r.flapping[k]);
-        let u = c.var(r.rates[k]);
-        rename.insert(names::TPP[k][0], q);
-        rename.insert(names::TPP[k][1], c.mul(u, inv_om));
-        rename.insert(names::TPP[k][2], c.mul(acc[k], inv_om2));
+    for (((tpp, q), u), &a) in names::TPP.iter().zip(r.flapping).zip(r.rates).zip(acc) {
+        let q = c.var(q);
+        let u = c.var(u);
+        rename.insert(tpp[0], q);
+        rename.insert(tpp[1], c.mul(u, inv_om));
+        rename.insert(tpp[2], c.mul(a, inv_om2));
     }
     let mut map = |c: &mut Context, name: &str| -> Expr {
         // every symbol of the derivation is one of the above
