@@ -247,54 +247,10 @@ pub fn couple(
         c.div(t, r.radius)
     };
     let moment_scale = c.mul(r.blades, ib_om2);
-    // C_T = T/(ρπR²(ΩR)²)
-    let pi = c.pi();
-    let ct_per_thrust = {
-        let r2 = c.powi(r.radius, 2);
-        let omr = c.mul(r.speed, r.radius);
-        let omr2 = c.powi(omr, 2);
-        let den = c.mul_all([r.density, pi, r2, omr2]);
-        c.powi(den, -1)
-    };
     let thrust_aero = c.subst(loads_nd[0], &no_acc);
-    let ct_lam = c.mul_all([thrust_aero, force_scale, ct_per_thrust]);
-    let c1 = c.diff(ct_lam, lam_sym);
-    let c2 = c.diff(c1, lam_sym);
-    if !c.is_zero(c2) {
-        return Err(model_error(
-            &info,
-            "the rotor's thrust is not linear in the inflow ratio".into(),
-        ));
-    }
-    let c0 = c.subst(ct_lam, &HashMap::from([(lam_sym, zero)]));
-    let [mu, mu_y, mu_z] = hub.wind;
-    let residual = {
-        let (m2, my2, l2) = (c.powi(mu, 2), c.powi(mu_y, 2), c.powi(lam, 2));
-        let s2 = c.add_all([m2, my2, l2]);
-        let sq = c.sqrt(s2);
-        let two = c.int(2);
-        let two_s = c.mul(two, sq);
-        let ct = {
-            let t = c.mul(c1, lam);
-            c.add(c0, t)
-        };
-        let a = c.sub(lam, mu_z);
-        let b = c.div(ct, two_s);
-        c.add(a, b)
-    };
-    let start = {
-        let t = c.mul(c1, mu_z);
-        let ct_z = c.add(c0, t);
-        let sq = c.powi(ct_z, 2);
-        let tiny = c.float(1e-10);
-        let s2 = c.add(sq, tiny);
-        let a = c.sqrt(s2);
-        let half = c.rat(1, 2);
-        let h = c.mul(half, a);
-        let v0 = c.sqrt(h);
-        c.sub(mu_z, v0)
-    };
-    let (lambda, lam_residual) = crate::newton::newton(c, residual, lam_sym, start, r.inflow_steps);
+    let (lambda, lam_residual) = momentum_inflow(c, r, hub.wind, thrust_aero, force_scale, lam_sym)
+        .map_err(|m| model_error(&info, m))?;
+    let [mu, mu_y, _] = hub.wind;
     let set_lambda = HashMap::from([(lam_sym, lambda)]);
     let tpp = c.subst_many(&tpp, &set_lambda);
     let loads_nd = c.subst_many(&loads_nd, &set_lambda);
@@ -416,6 +372,140 @@ pub fn couple(
     let outs = c.subst_many(&eqs.outputs, &values);
     let outs = c.subst_many(&outs, &at_acc);
 
+    package(
+        s,
+        r,
+        info,
+        params,
+        inputs,
+        outputs,
+        Kernels {
+            q: q_all,
+            u: u_all,
+            params: p_names,
+            inputs: input_syms,
+            mass_matrix: m_flat,
+            forcing,
+            qdot,
+            udot,
+            outputs: outs,
+            jacobian_state: jac_state,
+            jacobian_inputs: jac_inputs,
+            guards,
+            size,
+        },
+    )
+}
+
+/// The momentum inflow: λ solving λ = μ_z − C_T(λ)/(2√(μ² + μ_y² + λ²)),
+/// C_T from the aerodynamic thrust per blade `thrust_aero` (accelerations
+/// zero, λ the symbol `lam_sym`) times `force_scale`; the solution and the
+/// residual at the last Newton iterate.
+fn momentum_inflow(
+    c: &mut Context,
+    r: &Mount<'_>,
+    wind: [Expr; 3],
+    thrust_aero: Expr,
+    force_scale: Expr,
+    lam_sym: Symbol,
+) -> Result<(Expr, Expr), String> {
+    let zero = c.zero();
+    // C_T = T/(ρπR²(ΩR)²)
+    let pi = c.pi();
+    let ct_per_thrust = {
+        let r2 = c.powi(r.radius, 2);
+        let omr = c.mul(r.speed, r.radius);
+        let omr2 = c.powi(omr, 2);
+        let den = c.mul_all([r.density, pi, r2, omr2]);
+        c.powi(den, -1)
+    };
+    let ct_lam = c.mul_all([thrust_aero, force_scale, ct_per_thrust]);
+    let c1 = c.diff(ct_lam, lam_sym);
+    let c2 = c.diff(c1, lam_sym);
+    if !c.is_zero(c2) {
+        return Err("the rotor's thrust is not linear in the inflow ratio".into());
+    }
+    let c0 = c.subst(ct_lam, &HashMap::from([(lam_sym, zero)]));
+    let [mu, mu_y, mu_z] = wind;
+    let lam = c.sym(lam_sym);
+    let residual = {
+        let (m2, my2, l2) = (c.powi(mu, 2), c.powi(mu_y, 2), c.powi(lam, 2));
+        let s2 = c.add_all([m2, my2, l2]);
+        let sq = c.sqrt(s2);
+        let two = c.int(2);
+        let two_s = c.mul(two, sq);
+        let ct = {
+            let t = c.mul(c1, lam);
+            c.add(c0, t)
+        };
+        let a = c.sub(lam, mu_z);
+        let b = c.div(ct, two_s);
+        c.add(a, b)
+    };
+    let start = {
+        let t = c.mul(c1, mu_z);
+        let ct_z = c.add(c0, t);
+        let sq = c.powi(ct_z, 2);
+        let tiny = c.float(1e-10);
+        let s2 = c.add(sq, tiny);
+        let a = c.sqrt(s2);
+        let half = c.rat(1, 2);
+        let h = c.mul(half, a);
+        let v0 = c.sqrt(h);
+        c.sub(mu_z, v0)
+    };
+    Ok(crate::newton::newton(
+        c,
+        residual,
+        lam_sym,
+        start,
+        r.inflow_steps,
+    ))
+}
+
+/// The kernels' expressions and arguments of a coupled vehicle.
+struct Kernels {
+    q: Vec<Symbol>,
+    u: Vec<Symbol>,
+    params: Vec<String>,
+    inputs: Vec<Symbol>,
+    mass_matrix: Vec<Expr>,
+    forcing: Vec<Expr>,
+    qdot: Vec<Expr>,
+    udot: Vec<Expr>,
+    outputs: Vec<Expr>,
+    jacobian_state: Vec<Expr>,
+    jacobian_inputs: Vec<Expr>,
+    guards: Vec<Expr>,
+    size: usize,
+}
+
+/// The model: kernels (baked parameters as numbers), groups, `rhs`.
+fn package(
+    mut s: System,
+    r: &Mount<'_>,
+    info: ModelInfo<'_>,
+    params: &[Param],
+    inputs: &[Param],
+    outputs: &[(String, Option<String>)],
+    k: Kernels,
+) -> Result<Model, crate::Error> {
+    let c = &mut s.ctx;
+    let Kernels {
+        q: q_all,
+        u: u_all,
+        params: p_names,
+        inputs: input_syms,
+        mass_matrix: m_flat,
+        forcing,
+        qdot,
+        udot,
+        outputs: outs,
+        jacobian_state: jac_state,
+        jacobian_inputs: jac_inputs,
+        guards,
+        size,
+    } = k;
     // baked parameters become numbers
     let bake: HashMap<Symbol, Expr> = params
         .iter()
