@@ -194,6 +194,21 @@ fn rotor_in(
     (tpp.to_vec(), loads.to_vec())
 }
 
+/// Placeholder hub loads (force at the hub, moment on the shaft, shaft
+/// components), replaced by the rotor's after Kane's equations: their
+/// symbols.
+fn placeholder_loads(s: &mut System, r: &Mount<'_>) -> Vec<Symbol> {
+    let place: Vec<Expr> = ["X", "Y", "Z", "L", "M", "N"]
+        .iter()
+        .map(|a| s.ctx.var(&format!("{}.{a}", r.name)))
+        .collect();
+    let force = Vector::new(r.shaft, [place[0], place[1], place[2]]);
+    s.load(Load::Force(r.hub, force));
+    let moment = Vector::new(r.shaft, [place[3], place[4], place[5]]);
+    s.load(Load::Torque(r.shaft, moment));
+    place.iter().filter_map(|&e| symbol_of(&s.ctx, e)).collect()
+}
+
 /// The vehicle of `s` with the rotor `r` mounted on it, as a model: the
 /// kernels `mass_matrix`, `forcing`, `qdot`, `udot`, `outputs` (the
 /// system's declared outputs, at the solved accelerations),
@@ -207,20 +222,7 @@ pub fn couple(
     inputs: &[Param],
     outputs: &[(String, Option<String>)],
 ) -> Result<Model, crate::Error> {
-    // placeholder hub loads, replaced after Kane's equations
-    let place: Vec<Expr> = ["X", "Y", "Z", "L", "M", "N"]
-        .iter()
-        .map(|a| s.ctx.var(&format!("{}.{a}", r.name)))
-        .collect();
-    let place_syms: Vec<Symbol> = place.iter().filter_map(|&e| symbol_of(&s.ctx, e)).collect();
-    s.load(Load::Force(
-        r.hub,
-        Vector::new(r.shaft, [place[0], place[1], place[2]]),
-    ));
-    s.load(Load::Torque(
-        r.shaft,
-        Vector::new(r.shaft, [place[3], place[4], place[5]]),
-    ));
+    let place_syms = placeholder_loads(&mut s, r);
     let eqs = s.kane().map_err(|source| crate::Error::Kane {
         model: info.name.into(),
         source,
@@ -249,7 +251,7 @@ pub fn couple(
     let moment_scale = c.mul(r.blades, ib_om2);
     let thrust_aero = c.subst(loads_nd[0], &no_acc);
     let (lambda, lam_residual) = momentum_inflow(c, r, hub.wind, thrust_aero, force_scale, lam_sym)
-        .map_err(|m| model_error(&info, m))?;
+        .ok_or_else(|| model_error(&info, "the rotor's thrust is not linear in λ".into()))?;
     let [mu, mu_y, _] = hub.wind;
     let set_lambda = HashMap::from([(lam_sym, lambda)]);
     let tpp = c.subst_many(&tpp, &set_lambda);
@@ -400,7 +402,7 @@ pub fn couple(
 /// The momentum inflow: λ solving λ = μ_z − C_T(λ)/(2√(μ² + μ_y² + λ²)),
 /// C_T from the aerodynamic thrust per blade `thrust_aero` (accelerations
 /// zero, λ the symbol `lam_sym`) times `force_scale`; the solution and the
-/// residual at the last Newton iterate.
+/// residual at the last Newton iterate (`None` if C_T is not linear in λ).
 fn momentum_inflow(
     c: &mut Context,
     r: &Mount<'_>,
@@ -408,7 +410,7 @@ fn momentum_inflow(
     thrust_aero: Expr,
     force_scale: Expr,
     lam_sym: Symbol,
-) -> Result<(Expr, Expr), String> {
+) -> Option<(Expr, Expr)> {
     let zero = c.zero();
     // C_T = T/(ρπR²(ΩR)²)
     let pi = c.pi();
@@ -423,7 +425,7 @@ fn momentum_inflow(
     let c1 = c.diff(ct_lam, lam_sym);
     let c2 = c.diff(c1, lam_sym);
     if !c.is_zero(c2) {
-        return Err("the rotor's thrust is not linear in the inflow ratio".into());
+        return None;
     }
     let c0 = c.subst(ct_lam, &HashMap::from([(lam_sym, zero)]));
     let [mu, mu_y, mu_z] = wind;
@@ -454,7 +456,7 @@ fn momentum_inflow(
         let v0 = c.sqrt(h);
         c.sub(mu_z, v0)
     };
-    Ok(crate::newton::newton(
+    Some(crate::newton::newton(
         c,
         residual,
         lam_sym,
