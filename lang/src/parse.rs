@@ -187,7 +187,7 @@ fn item(input: ParseStream) -> Result<Item> {
             semi(input)?;
             Item::Point(PointDecl { kw, name: n, def })
         }
-        "body" | "particle" | "rotor" => mass_item(input, kw)?,
+        "body" | "particle" | "rotor" | "implicit" => mass_item(input, kw)?,
         "kinematics" => kinematics(input, kw)?,
         "gravity" => {
             let e = last(input)?;
@@ -364,6 +364,7 @@ fn mass_item(input: ParseStream, kw: Ident) -> Result<Item> {
         match k.as_str() {
             "body" => "the body's name",
             "rotor" => "the rotor's name",
+            "implicit" => "the unknown's name",
             _ => "the particle's name",
         },
     )?;
@@ -371,6 +372,7 @@ fn mass_item(input: ParseStream, kw: Ident) -> Result<Item> {
         return Err(input.error(match k.as_str() {
             "body" => "expected `{ mass: …, centre: …, frame: …, inertia: … }`",
             "rotor" => "expected `{ lock: …, hinge_offset: …, …, flapping: [a0, a1, b1], rates: [a0_d, a1_d, b1_d] }`",
+            "implicit" => "expected `{ residual: …, start: …, steps: 8 }`",
             _ => "expected `{ mass: …, at: … }`",
         }));
     }
@@ -393,6 +395,13 @@ fn mass_item(input: ParseStream, kw: Ident) -> Result<Item> {
     let close = brace.span.close();
     Ok(if k == "body" {
         Item::Body {
+            kw,
+            name: n,
+            fields,
+            close,
+        }
+    } else if k == "implicit" {
+        Item::Implicit {
             kw,
             name: n,
             fields,

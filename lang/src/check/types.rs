@@ -96,8 +96,27 @@ impl Checker {
             return Some(T::S(S::Time));
         }
         let (kind, _) = self.lookup(id, "a scalar", false)?;
-        let _ = phase;
         match kind {
+            Kind::Scalar(ScalarKind::Implicit, _) if matches!(phase, Phase::Declarations(_)) => {
+                self.push(err_at(
+                    id.span(),
+                    format!(
+                        "`{n}` is an implicit unknown, known only after the frames, points and \
+                         bodies: use it in kinematics, loads and outputs"
+                    ),
+                ));
+                None
+            }
+            Kind::Scalar(ScalarKind::Rotor, _) if phase != Phase::Late => {
+                self.push(err_at(
+                    id.span(),
+                    format!(
+                        "`{n}` is a mounted rotor's quantity, known only with the rotor coupled \
+                         into the equations: use it in loads and outputs"
+                    ),
+                ));
+                None
+            }
             Kind::Scalar(k, slot) => {
                 if k == ScalarKind::AuxiliarySpeed && self.in_aux_velocity {
                     self.aux_used.push(slot);
