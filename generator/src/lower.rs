@@ -26,6 +26,9 @@ use crate::expr::{clamp, Context, Expr, Func, Node, Symbol};
 use std::collections::HashMap;
 use std::ops::Neg;
 
+mod factor;
+mod nary;
+
 /// A slot: the index of an operation in a [`Program`].
 pub type Slot = u32;
 
@@ -247,17 +250,16 @@ fn apply(op: &Op, g: &dyn Fn(Slot) -> f64, inputs: &[f64]) -> f64 {
     }
 }
 
-struct Lowerer<'a> {
-    ctx: &'a Context,
-    input_index: HashMap<Symbol, u32>,
+/// Ops in order, value-numbered (commutative operands ordered) and folded
+/// where every operand is a constant: how both the lowering and the
+/// n-ary passes' rebuild ([`nary`]) push operations.
+#[derive(Default)]
+struct Builder {
     ops: Vec<Op>,
     numbering: HashMap<Op, Slot>,
-    slot_of: HashMap<Expr, Slot>,
-    /// Bases with a negative integer power in two or more products.
-    shared_denominators: std::collections::HashSet<Expr>,
 }
 
-impl Lowerer<'_> {
+impl Builder {
     fn push(&mut self, op: Op) -> Slot {
         // fold operations on constants
         let operands = op.operands();
@@ -280,6 +282,11 @@ impl Lowerer<'_> {
             );
             return self.constant(x);
         }
+        let op = match op {
+            Op::Add(a, b) if b < a => Op::Add(b, a),
+            Op::Mul(a, b) if b < a => Op::Mul(b, a),
+            op => op,
+        };
         if let Some(&s) = self.numbering.get(&op) {
             return s;
         }
@@ -292,6 +299,25 @@ impl Lowerer<'_> {
     fn constant(&mut self, x: f64) -> Slot {
         let x = if x == 0.0 { 0.0 } else { x };
         self.push(Op::Const(x.to_bits()))
+    }
+}
+
+struct Lowerer<'a> {
+    ctx: &'a Context,
+    input_index: HashMap<Symbol, u32>,
+    b: Builder,
+    slot_of: HashMap<Expr, Slot>,
+    /// Bases with a negative integer power in two or more products.
+    shared_denominators: std::collections::HashSet<Expr>,
+}
+
+impl Lowerer<'_> {
+    fn push(&mut self, op: Op) -> Slot {
+        self.b.push(op)
+    }
+
+    fn constant(&mut self, x: f64) -> Slot {
+        self.b.constant(x)
     }
 
     fn powi(&mut self, b: Slot, n: u64) -> Slot {
@@ -523,8 +549,7 @@ pub fn lower(
             .enumerate()
             .map(|(i, &s)| (s, i as u32))
             .collect(),
-        ops: Vec::new(),
-        numbering: HashMap::new(),
+        b: Builder::default(),
         slot_of: HashMap::new(),
         shared_denominators: Default::default(),
     };
@@ -588,11 +613,11 @@ pub fn lower(
         })
         .collect();
     let guards = guards.iter().map(|e| l.slot_of[e]).collect();
-    Ok(Program {
+    Ok(nary::optimise(Program {
         inputs: inputs.to_vec(),
-        ops: l.ops,
+        ops: l.b.ops,
         outputs,
         guards,
         guard_errors,
-    })
+    }))
 }
