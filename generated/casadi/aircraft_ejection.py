@@ -81,64 +81,64 @@ def mass_matrix(t, q, u, params, specified, inputs):
         0.0,
         v7,
         v8,
-        (((params[4] + v12) + v13) - (params[0] * (v4 + v5))),
+        ((v13 + (params[4] + v12)) - (params[0] * (v4 + v5))),
         v0,
         v1,
         v6,
         0.0,
         v11,
         v0,
-        (((params[5] + v12) + v14) - (params[0] * (v3 + v5))),
+        ((v14 + (params[5] + v12)) - (params[0] * (v3 + v5))),
         v2,
         v9,
         v10,
         0.0,
         v1,
         v2,
-        (((params[6] + v13) + v14) - (params[0] * (v3 + v4))),
+        ((v14 + (params[6] + v13)) - (params[0] * (v3 + v4))),
     ]
     return _matrix(out, 6, 6)
 
 
 def forcing(t, q, u, params, specified, inputs):
     "Forcing f(q, u, t) of Kane's equations M u̇ = f."
-    v0 = ca.cos(q[4])
-    v1 = ca.sin(q[4])
-    v2 = ca.cos(q[3])
-    v3 = ca.sin(q[3])
-    v4 = (params[1] * params[1])
-    v5 = (params[2] * params[2])
-    v6 = (params[3] * params[3])
-    v7 = (params[0] * params[1])
-    v8 = ((v7 * params[2]) - params[7])
-    v9 = ((v7 * params[3]) - params[9])
-    v10 = (params[0] * params[2])
-    v11 = ((v10 * params[3]) - params[8])
-    v12 = (params[0] * params[13])
-    v13 = (v12 * v0)
-    v14 = ((u[0] + (params[3] * u[4])) - (params[2] * u[5]))
-    v15 = ((u[1] + (params[1] * u[5])) - (params[3] * u[3]))
-    v16 = ((u[2] + (params[2] * u[3])) - (params[1] * u[4]))
-    v17 = (v10 * params[13])
-    v18 = (params[0] * params[3])
-    v19 = (v18 * params[13])
-    v20 = ((v7 * params[13]) * v0)
-    v21 = (params[11] * inputs[6])
-    v22 = (params[12] * inputs[6])
-    v23 = (params[10] * inputs[6])
-    v24 = ((u[4] * v16) - (u[5] * v15))
-    v25 = ((u[5] * v14) - (u[3] * v16))
-    v26 = ((u[3] * v15) - (u[4] * v14))
-    v27 = (((u[3] * (params[4] - (params[0] * (v5 + v6)))) + (u[4] * v8)) + (u[5] * v9))
-    v28 = (((u[3] * v8) + (u[4] * (params[5] - (params[0] * (v4 + v6))))) + (u[5] * v11))
-    v29 = (((u[3] * v9) + (u[4] * v11)) + (u[5] * (params[6] - (params[0] * (v4 + v5)))))
+    v0 = ca.sin(q[4])
+    v1 = (params[0] * params[13])
+    v2 = ((u[2] + (params[2] * u[3])) - (u[4] * params[1]))
+    v3 = ((u[1] + (params[1] * u[5])) - (u[3] * params[3]))
+    v4 = ((u[4] * v2) - (u[5] * v3))
+    v5 = ca.sin(q[3])
+    v6 = ca.cos(q[4])
+    v7 = (v1 * v6)
+    v8 = ((u[0] + (u[4] * params[3])) - (params[2] * u[5]))
+    v9 = ((u[5] * v8) - (u[3] * v2))
+    v10 = ca.cos(q[3])
+    v11 = ((u[3] * v3) - (u[4] * v8))
+    v12 = (params[0] * params[2])
+    v13 = (params[13] * v12)
+    v14 = (params[0] * params[3])
+    v15 = (params[13] * v14)
+    v16 = ((params[3] * v12) - params[8])
+    v17 = (params[0] * params[1])
+    v18 = ((params[2] * v17) - params[7])
+    v19 = (params[1] * params[1])
+    v20 = (params[3] * params[3])
+    v21 = ((u[4] * (params[5] - (params[0] * (v19 + v20)))) + ((u[5] * v16) + (u[3] * v18)))
+    v22 = (inputs[6] * params[11])
+    v23 = (inputs[6] * params[12])
+    v24 = (params[2] * params[2])
+    v25 = ((params[3] * v17) - params[9])
+    v26 = ((u[4] * v16) + ((u[5] * (params[6] - (params[0] * (v19 + v24)))) + (u[3] * v25)))
+    v27 = (v17 * (params[13] * v6))
+    v28 = (inputs[6] * params[10])
+    v29 = ((u[4] * v18) + ((u[5] * v25) + (u[3] * (params[4] - (params[0] * (v20 + v24))))))
     out = [
-        (((inputs[0] + (inputs[6] * inputs[7])) - (v12 * v1)) - (params[0] * v24)),
-        (((inputs[1] + (inputs[6] * inputs[8])) + (v13 * v3)) - (params[0] * v25)),
-        (((inputs[2] + (inputs[6] * inputs[9])) + (v13 * v2)) - (params[0] * v26)),
-        ((((((((inputs[3] + ((v17 * v0) * v2)) + (v21 * inputs[9])) + (u[5] * v28)) + (v18 * v25)) - ((v19 * v0) * v3)) - (v22 * inputs[8])) - (u[4] * v29)) - (v10 * v26)),
-        ((((((((inputs[4] + (v22 * inputs[7])) + (u[3] * v29)) + (v7 * v26)) - (v19 * v1)) - (v20 * v2)) - (v23 * inputs[9])) - (u[5] * v27)) - (v18 * v24)),
-        ((((((((inputs[5] + (v17 * v1)) + (v20 * v3)) + (v23 * inputs[8])) + (u[4] * v27)) + (v10 * v24)) - (v21 * inputs[7])) - (u[3] * v28)) - (v7 * v25)),
+        (((inputs[0] + (inputs[6] * inputs[7])) - (v0 * v1)) - (params[0] * v4)),
+        (((inputs[6] * inputs[8]) + ((v5 * v7) + inputs[1])) - (params[0] * v9)),
+        (((inputs[6] * inputs[9]) + ((v7 * v10) + inputs[2])) - (params[0] * v11)),
+        ((((inputs[3] + ((inputs[9] * v22) + ((u[5] * v21) + ((v6 * ((v10 * v13) - (v5 * v15))) + (v9 * v14))))) - (inputs[8] * v23)) - (u[4] * v26)) - (v11 * v12)),
+        (((((((inputs[7] * v23) + (inputs[4] + ((v11 * v17) + (u[3] * v26)))) - (v0 * v15)) - (v10 * v27)) - (inputs[9] * v28)) - (u[5] * v29)) - (v4 * v14)),
+        (((((v0 * v13) + (inputs[5] + ((v5 * v27) + ((inputs[8] * v28) + ((v4 * v12) + (u[4] * v29)))))) - (inputs[7] * v22)) - (u[3] * v21)) - (v9 * v17)),
     ]
     return _vector(out)
 
@@ -146,21 +146,22 @@ def forcing(t, q, u, params, specified, inputs):
 def qdot(t, q, u, params, specified, inputs):
     "Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
     v0 = ca.cos(q[4])
-    v1 = ca.cos(q[5])
-    v2 = ca.sin(q[5])
-    v3 = ca.sin(q[4])
-    v4 = ca.cos(q[3])
-    v5 = ca.sin(q[3])
-    v6 = (v1 * v3)
-    v7 = (v2 * v3)
-    v8 = ((u[4] * v5) + (u[5] * v4))
+    v1 = ca.sin(q[5])
+    v2 = ca.sin(q[3])
+    v3 = ca.cos(q[3])
+    v4 = ca.cos(q[5])
+    v5 = ca.sin(q[4])
+    v6 = (v4 * v5)
+    v7 = (v0 * u[0])
+    v8 = (v1 * v5)
+    v9 = ((v2 * u[4]) + (v3 * u[5]))
     out = [
-        ((((u[0] * v1) * v0) + (u[1] * ((v6 * v5) - (v2 * v4)))) + (u[2] * ((v2 * v5) + (v6 * v4)))),
-        ((((u[0] * v2) * v0) + (u[1] * ((v1 * v4) + (v7 * v5)))) + (u[2] * ((v7 * v4) - (v1 * v5)))),
-        ((((u[1] * v0) * v5) + ((u[2] * v0) * v4)) - (u[0] * v3)),
-        (u[3] + (v8 * ca.tan(q[4]))),
-        ((u[4] * v4) - (u[5] * v5)),
-        (v8 / v0),
+        ((u[1] * ((v2 * v6) - (v1 * v3))) + ((u[2] * ((v1 * v2) + (v3 * v6))) + (v4 * v7))),
+        ((u[1] * ((v3 * v4) + (v2 * v8))) + ((u[2] * ((v3 * v8) - (v2 * v4))) + (v1 * v7))),
+        ((v0 * ((v2 * u[1]) + (u[2] * v3))) - (v5 * u[0])),
+        (u[3] + (v9 * ca.tan(q[4]))),
+        ((v3 * u[4]) - (v2 * u[5])),
+        (v9 / v0),
     ]
     return _vector(out)
 
@@ -170,68 +171,65 @@ def udot(t, q, u, params, specified, inputs):
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[0] * (v1 + v2))
-    v4 = (params[0] * v2)
-    v5 = (params[0] * v1)
-    v6 = (params[4] - v3)
-    v7 = (params[1] * params[1])
-    v8 = (params[0] * (v7 + v2))
-    v9 = (params[0] * params[1])
-    v10 = ((v9 * params[2]) - params[7])
-    v11 = (params[0] * v7)
-    v12 = (1.0 / v6)
-    v13 = (params[5] - v8)
-    v14 = (v13 - (v12 * (v10 * v10)))
-    v15 = (params[0] * (v7 + v1))
-    v16 = ((v9 * params[3]) - params[9])
+    v3 = (params[4] - (params[0] * (v1 + v2)))
+    v4 = (params[0] * v1)
+    v5 = (params[0] * v2)
+    v6 = (params[1] * params[1])
+    v7 = (params[5] - (params[0] * (v2 + v6)))
+    v8 = (params[0] * params[1])
+    v9 = ((params[2] * v8) - params[7])
+    v10 = (1.0 / v3)
+    v11 = (v9 * v10)
+    v12 = (v7 - (v9 * v11))
+    v13 = (params[0] * v6)
+    v14 = (params[6] - (params[0] * (v1 + v6)))
+    v15 = ((params[3] * v8) - params[9])
+    v16 = (v10 * v15)
     v17 = (params[0] * params[2])
-    v18 = (v12 * v10)
-    v19 = ((v17 * params[3]) - params[8])
-    v20 = (v19 - (v18 * v16))
-    v21 = (1.0 / v14)
-    v22 = (params[6] - v15)
-    v23 = ((v22 - (v12 * (v16 * v16))) - (v21 * (v20 * v20)))
-    v24 = ca.cos(q[4])
-    v25 = ca.sin(q[4])
-    v26 = ca.cos(q[3])
-    v27 = ca.sin(q[3])
-    v28 = (params[0] * params[13])
-    v29 = (v28 * v24)
-    v30 = ((u[0] + (params[3] * u[4])) - (params[2] * u[5]))
-    v31 = ((u[1] + (params[1] * u[5])) - (params[3] * u[3]))
-    v32 = ((u[2] + (params[2] * u[3])) - (params[1] * u[4]))
-    v33 = (v17 * params[13])
-    v34 = (params[0] * params[3])
-    v35 = (v34 * params[13])
-    v36 = ((v9 * params[13]) * v24)
-    v37 = (params[11] * inputs[6])
-    v38 = (params[12] * inputs[6])
-    v39 = (params[10] * inputs[6])
-    v40 = ((u[4] * v32) - (u[5] * v31))
-    v41 = ((u[5] * v30) - (u[3] * v32))
-    v42 = ((u[3] * v31) - (u[4] * v30))
-    v43 = (((u[3] * v6) + (u[4] * v10)) + (u[5] * v16))
-    v44 = (((u[3] * v10) + (u[4] * v13)) + (u[5] * v19))
-    v45 = (((u[3] * v16) + (u[4] * v19)) + (u[5] * v22))
-    v46 = (((inputs[0] + (inputs[6] * inputs[7])) - (v28 * v25)) - (params[0] * v40))
-    v47 = (((inputs[1] + (inputs[6] * inputs[8])) + (v29 * v27)) - (params[0] * v41))
-    v48 = (((inputs[2] + (inputs[6] * inputs[9])) + (v29 * v26)) - (params[0] * v42))
-    v49 = ((((((((((inputs[3] + ((v33 * v24) * v26)) + (v37 * inputs[9])) + (u[5] * v44)) + (v34 * v41)) + (params[3] * v47)) - ((v35 * v24) * v27)) - (v38 * inputs[8])) - (u[4] * v45)) - (v17 * v42)) - (params[2] * v48))
-    v50 = (((((((((((inputs[4] + (v38 * inputs[7])) + (u[3] * v45)) + (v9 * v42)) + (params[1] * v48)) - (v35 * v25)) - (v36 * v26)) - (v39 * inputs[9])) - (u[5] * v43)) - (v34 * v40)) - (params[3] * v46)) - (v18 * v49))
-    v51 = (v12 * v16)
-    v52 = (v21 * v20)
-    v53 = ((((((((((((inputs[5] + (v33 * v25)) + (v36 * v27)) + (v39 * inputs[8])) + (u[4] * v43)) + (v17 * v40)) + (params[2] * v46)) - (v37 * inputs[7])) - (u[3] * v44)) - (v9 * v41)) - (params[1] * v47)) - (v51 * v49)) - (v52 * v50))
-    v54 = (1.0 / v23)
-    v55 = ((v21 * v50) - ((v52 * v54) * v53))
-    v56 = (((v12 * v49) - (v18 * v55)) - ((v51 * v54) * v53))
-    v57 = (1.0 / params[0])
+    v18 = ((params[3] * v17) - params[8])
+    v19 = (v18 - (v11 * v15))
+    v20 = (1.0 / v12)
+    v21 = (v19 * v20)
+    v22 = ((v14 - (v15 * v16)) - (v19 * v21))
+    v23 = ca.sin(q[4])
+    v24 = (params[0] * params[13])
+    v25 = ((u[2] + (params[2] * u[3])) - (params[1] * u[4]))
+    v26 = ((u[1] + (params[1] * u[5])) - (params[3] * u[3]))
+    v27 = ((u[4] * v25) - (u[5] * v26))
+    v28 = (((inputs[0] + (inputs[6] * inputs[7])) - (v23 * v24)) - (params[0] * v27))
+    v29 = (1.0 / params[0])
+    v30 = ((v9 * u[4]) + ((v15 * u[5]) + (v3 * u[3])))
+    v31 = (inputs[6] * params[10])
+    v32 = ca.sin(q[3])
+    v33 = ca.cos(q[4])
+    v34 = (params[13] * (v8 * v33))
+    v35 = (v17 * params[13])
+    v36 = (inputs[6] * params[11])
+    v37 = ((v7 * u[4]) + ((v18 * u[5]) + (v9 * u[3])))
+    v38 = ((u[0] + (params[3] * u[4])) - (params[2] * u[5]))
+    v39 = ((u[5] * v38) - (u[3] * v25))
+    v40 = (v24 * v33)
+    v41 = (((inputs[6] * inputs[8]) + ((v32 * v40) + inputs[1])) - (params[0] * v39))
+    v42 = ca.cos(q[3])
+    v43 = (params[0] * params[3])
+    v44 = (params[13] * v43)
+    v45 = (inputs[6] * params[12])
+    v46 = ((v18 * u[4]) + ((v14 * u[5]) + (v15 * u[3])))
+    v47 = ((u[3] * v26) - (u[4] * v38))
+    v48 = (((inputs[6] * inputs[9]) + ((v40 * v42) + inputs[2])) - (params[0] * v47))
+    v49 = (((((inputs[3] + ((v36 * inputs[9]) + ((u[5] * v37) + ((v39 * v43) + ((v33 * ((v35 * v42) - (v32 * v44))) + (params[3] * v41)))))) - (inputs[8] * v45)) - (u[4] * v46)) - (v17 * v47)) - (params[2] * v48))
+    v50 = (((((((((inputs[7] * v45) + (inputs[4] + ((u[3] * v46) + ((params[1] * v48) + (v8 * v47))))) - (v23 * v44)) - (v34 * v42)) - (v31 * inputs[9])) - (u[5] * v30)) - (v27 * v43)) - (params[3] * v28)) - (v11 * v49))
+    v51 = ((((((((v23 * v35) + (inputs[5] + ((v32 * v34) + ((inputs[8] * v31) + ((u[4] * v30) + ((params[2] * v28) + (v17 * v27))))))) - (inputs[7] * v36)) - (u[3] * v37)) - (v8 * v39)) - (params[1] * v41)) - (v16 * v49)) - (v21 * v50))
+    v52 = (v51 * (1.0 / v22))
+    v53 = ((v20 * v50) - (v21 * v52))
+    v54 = (((v10 * v49) - (v11 * v53)) - (v16 * v52))
     out = [
-        (((v57 * v46) + ((params[2] * v54) * v53)) - (params[3] * v55)),
-        (((v57 * v47) + (params[3] * v56)) - ((params[1] * v54) * v53)),
-        (((v57 * v48) + (params[1] * v55)) - (params[2] * v56)),
-        v56,
-        v55,
-        (v54 * v53),
+        (((v28 * v29) + (params[2] * v52)) - (params[3] * v53)),
+        (((v29 * v41) + (params[3] * v54)) - (params[1] * v52)),
+        (((v29 * v48) + (params[1] * v53)) - (params[2] * v54)),
+        v54,
+        v53,
+        v52,
     ]
     return _vector(out)
 
@@ -241,60 +239,59 @@ def impulse_response(t, q, u, params, specified, inputs):
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[0] * (v1 + v2))
-    v4 = (params[0] * v2)
-    v5 = (params[0] * v1)
-    v6 = (params[4] - v3)
-    v7 = (params[1] * params[1])
-    v8 = (params[0] * (v7 + v2))
-    v9 = (params[0] * params[1])
-    v10 = ((v9 * params[2]) - params[7])
-    v11 = (params[0] * v7)
-    v12 = (1.0 / v6)
-    v13 = ((params[5] - v8) - (v12 * (v10 * v10)))
-    v14 = (params[0] * (v7 + v1))
-    v15 = ((v9 * params[3]) - params[9])
-    v16 = (v12 * v10)
-    v17 = ((((params[0] * params[2]) * params[3]) - params[8]) - (v16 * v15))
-    v18 = (1.0 / v13)
-    v19 = (((params[6] - v14) - (v12 * (v15 * v15))) - (v18 * (v17 * v17)))
-    v20 = (((((params[11] * inputs[9]) * inputs[10]) + ((params[3] * inputs[8]) * inputs[10])) - ((params[12] * inputs[8]) * inputs[10])) - ((params[2] * inputs[9]) * inputs[10]))
-    v21 = ((((((params[12] * inputs[7]) * inputs[10]) + ((params[1] * inputs[9]) * inputs[10])) - ((params[10] * inputs[9]) * inputs[10])) - ((params[3] * inputs[7]) * inputs[10])) - (v16 * v20))
-    v22 = (v12 * v15)
-    v23 = (v18 * v17)
-    v24 = (((((((params[10] * inputs[8]) * inputs[10]) + ((params[2] * inputs[7]) * inputs[10])) - ((params[11] * inputs[7]) * inputs[10])) - ((params[1] * inputs[8]) * inputs[10])) - (v22 * v20)) - (v23 * v21))
-    v25 = (1.0 / v19)
-    v26 = ((v18 * v21) - ((v23 * v25) * v24))
-    v27 = (((v12 * v20) - (v16 * v26)) - ((v22 * v25) * v24))
-    v28 = (1.0 / params[0])
+    v3 = (params[4] - (params[0] * (v1 + v2)))
+    v4 = (params[0] * v1)
+    v5 = (params[0] * v2)
+    v6 = (params[1] * params[1])
+    v7 = (params[5] - (params[0] * (v2 + v6)))
+    v8 = (params[0] * params[1])
+    v9 = ((params[2] * v8) - params[7])
+    v10 = (1.0 / v3)
+    v11 = (v9 * v10)
+    v12 = (v7 - (v9 * v11))
+    v13 = (params[0] * v6)
+    v14 = (params[6] - (params[0] * (v1 + v6)))
+    v15 = ((params[3] * v8) - params[9])
+    v16 = (v10 * v15)
+    v17 = (((params[2] * (params[0] * params[3])) - params[8]) - (v11 * v15))
+    v18 = (1.0 / v12)
+    v19 = (v17 * v18)
+    v20 = ((v14 - (v15 * v16)) - (v17 * v19))
+    v21 = (inputs[10] * (1.0 / params[0]))
+    v22 = (inputs[10] * ((inputs[9] * (params[11] - params[2])) + (inputs[8] * (params[3] - params[12]))))
+    v23 = ((inputs[10] * ((inputs[7] * (params[12] - params[3])) + (inputs[9] * (params[1] - params[10])))) - (v11 * v22))
+    v24 = ((((inputs[10] * ((inputs[8] * (params[10] - params[1])) + (inputs[7] * (params[2] - params[11])))) - (v16 * v22)) - (v19 * v23)) * (1.0 / v20))
+    v25 = ((v18 * v23) - (v19 * v24))
+    v26 = (((v10 * v22) - (v11 * v25)) - (v16 * v24))
     out = [
-        ((((v28 * inputs[7]) * inputs[10]) + ((params[2] * v25) * v24)) - (params[3] * v26)),
-        ((((v28 * inputs[8]) * inputs[10]) + (params[3] * v27)) - ((params[1] * v25) * v24)),
-        ((((v28 * inputs[9]) * inputs[10]) + (params[1] * v26)) - (params[2] * v27)),
-        v27,
+        (((v21 * inputs[7]) + (params[2] * v24)) - (params[3] * v25)),
+        (((v21 * inputs[8]) + (params[3] * v26)) - (params[1] * v24)),
+        (((v21 * inputs[9]) + (params[1] * v25)) - (params[2] * v26)),
         v26,
-        (v25 * v24),
+        v25,
+        v24,
     ]
     return _vector(out)
 
 
 def mass_property_rates(t, q, u, params, specified, inputs):
     "Rates of the variable-mass bodies' mass properties (seed 001 eqs. 45–47): ṁ, the mass centre's velocity relative to the body, and the rates of the moments and products (∫xy dm) of inertia about the reference point, in the inertia's basis (names in the manifest group `mass_property_rates`)."
-    v0 = ((1.0 / params[0]) * inputs[6])
-    v1 = (params[10] * params[10])
-    v2 = (params[11] * params[11])
-    v3 = (params[12] * params[12])
+    v0 = (inputs[6] * (1.0 / params[0]))
+    v1 = (params[11] * params[11])
+    v2 = (params[12] * params[12])
+    v3 = (params[10] * params[10])
+    v4 = (inputs[6] * params[10])
     out = [
         inputs[6],
-        (v0 * (params[10] - params[1])),
+        ((params[10] - params[1]) * v0),
         (v0 * (params[11] - params[2])),
         (v0 * (params[12] - params[3])),
+        (inputs[6] * (v1 + v2)),
         (inputs[6] * (v2 + v3)),
         (inputs[6] * (v1 + v3)),
-        (inputs[6] * (v1 + v2)),
-        ((params[10] * params[11]) * inputs[6]),
-        ((params[11] * params[12]) * inputs[6]),
-        ((params[10] * params[12]) * inputs[6]),
+        (params[11] * v4),
+        (params[12] * (inputs[6] * params[11])),
+        (params[12] * v4),
     ]
     return _vector(out)
 
@@ -304,131 +301,131 @@ def jacobian_state(t, q, u, params, specified, inputs):
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[0] * (v1 + v2))
-    v4 = (params[0] * v2)
-    v5 = (params[0] * v1)
-    v6 = (params[4] - v3)
-    v7 = (params[1] * params[1])
-    v8 = (params[0] * (v7 + v2))
-    v9 = (params[0] * params[1])
-    v10 = ((v9 * params[2]) - params[7])
-    v11 = (params[0] * v7)
-    v12 = (1.0 / v6)
-    v13 = (params[5] - v8)
-    v14 = (v13 - (v12 * (v10 * v10)))
-    v15 = (params[0] * (v7 + v1))
-    v16 = ((v9 * params[3]) - params[9])
-    v17 = (v12 * v10)
-    v18 = (((params[0] * params[2]) * params[3]) - params[8])
-    v19 = (v18 - (v17 * v16))
-    v20 = (1.0 / v14)
-    v21 = (params[6] - v15)
-    v22 = ((v21 - (v12 * (v16 * v16))) - (v20 * (v19 * v19)))
-    v23 = ca.cos(q[4])
-    v24 = ca.cos(q[5])
-    v25 = ca.sin(q[5])
-    v26 = ca.sin(q[4])
-    v27 = ca.cos(q[3])
-    v28 = ca.sin(q[3])
-    v29 = (v24 * v26)
-    v30 = (v29 * v28)
-    v31 = (v25 * v27)
-    v32 = (v30 - v31)
-    v33 = ((v25 * v28) + (v29 * v27))
-    v34 = (v24 * v27)
+    v3 = (params[4] - (params[0] * (v1 + v2)))
+    v4 = (params[0] * v1)
+    v5 = (params[0] * v2)
+    v6 = (params[1] * params[1])
+    v7 = (params[5] - (params[0] * (v2 + v6)))
+    v8 = (params[0] * params[1])
+    v9 = ((params[2] * v8) - params[7])
+    v10 = (1.0 / v3)
+    v11 = (v9 * v10)
+    v12 = (v7 - (v9 * v11))
+    v13 = (params[0] * v6)
+    v14 = (params[6] - (params[0] * (v1 + v6)))
+    v15 = ((params[3] * v8) - params[9])
+    v16 = (v10 * v15)
+    v17 = ((params[2] * (params[0] * params[3])) - params[8])
+    v18 = (v17 - (v11 * v15))
+    v19 = (1.0 / v12)
+    v20 = (v18 * v19)
+    v21 = ((v14 - (v15 * v16)) - (v18 * v20))
+    v22 = ca.cos(q[4])
+    v23 = ca.sin(q[5])
+    v24 = ca.sin(q[3])
+    v25 = ca.cos(q[3])
+    v26 = ca.cos(q[5])
+    v27 = ca.sin(q[4])
+    v28 = (v26 * v27)
+    v29 = ((v23 * v24) + (v25 * v28))
+    v30 = (v23 * v25)
+    v31 = (v24 * v28)
+    v32 = (v22 * v26)
+    v33 = ((u[1] * v24) + (v25 * u[2]))
+    v34 = (v26 * u[0])
     v35 = (v25 * v26)
-    v36 = (v35 * v28)
-    v37 = (v35 * v27)
-    v38 = (v24 * v28)
-    v39 = (v37 - v38)
-    v40 = (u[0] * v24)
-    v41 = (u[0] * v25)
-    v42 = (u[4] * v28)
-    v43 = (u[5] * v27)
-    v44 = (v42 + v43)
+    v36 = (v23 * v27)
+    v37 = (v24 * v36)
+    v38 = ((-v35) - v37)
+    v39 = (v24 * v26)
+    v40 = (v25 * v36)
+    v41 = (v23 * u[0])
+    v42 = (v31 - v30)
+    v43 = (v40 - v39)
+    v44 = (v22 * v23)
     v45 = ca.tan(q[4])
-    v46 = ((u[4] * v27) - (u[5] * v28))
-    v47 = (params[3] * u[4])
-    v48 = (params[2] * u[5])
-    v49 = (params[1] * u[5])
-    v50 = (params[3] * u[3])
-    v51 = (params[2] * u[3])
-    v52 = (params[1] * u[4])
-    v53 = (u[3] * v6)
-    v54 = (u[4] * v10)
-    v55 = (u[5] * v16)
-    v56 = (u[3] * v10)
-    v57 = (u[4] * v13)
-    v58 = (u[5] * v18)
-    v59 = (u[3] * v16)
-    v60 = (u[4] * v18)
-    v61 = (u[5] * v21)
-    v62 = (params[13] * v23)
-    v63 = (params[13] * v26)
-    v64 = (params[2] * u[4])
-    v65 = (params[3] * u[5])
-    v66 = (u[4] * v16)
-    v67 = (u[5] * v10)
-    v68 = (v67 - v66)
-    v69 = (((((2.0 * v59) + v60) + v61) - (u[5] * v6)) - (v17 * v68))
-    v70 = (v12 * v16)
-    v71 = (v20 * v19)
-    v72 = ((((((u[4] * v6) - (2.0 * v56)) - v57) - v58) - (v70 * v68)) - (v71 * v69))
-    v73 = (1.0 / v22)
-    v74 = (v71 * v73)
-    v75 = ((v20 * v69) - (v74 * v72))
-    v76 = (v70 * v73)
-    v77 = (((v12 * v68) - (v17 * v75)) - (v76 * v72))
-    v78 = (params[1] * v73)
-    v79 = (params[2] * v73)
-    v80 = (params[1] * u[3])
-    v81 = (u[3] * v18)
-    v82 = ((((u[5] * v13) - v59) - v61) - (2.0 * v60))
-    v83 = ((v81 - v67) - (v17 * v82))
-    v84 = (((((v53 + v55) + (2.0 * v54)) - (u[3] * v13)) - (v70 * v82)) - (v71 * v83))
-    v85 = ((v20 * v83) - (v74 * v84))
-    v86 = (((v12 * v82) - (v17 * v85)) - (v76 * v84))
-    v87 = (((v56 + v57) + (2.0 * v58)) - (u[4] * v21))
-    v88 = (((((u[3] * v21) - v53) - v54) - (v17 * v87)) - (2.0 * v55))
-    v89 = (((v66 - v81) - (v70 * v87)) - (v71 * v88))
-    v90 = ((v20 * v88) - (v74 * v89))
-    v91 = (((v12 * v87) - (v17 * v90)) - (v76 * v89))
-    v92 = ((-v34) - v36)
-    v93 = (1.0 / v23)
+    v46 = ((v25 * u[4]) - (v24 * u[5]))
+    v47 = (v24 * u[4])
+    v48 = (v25 * u[5])
+    v49 = (v47 + v48)
+    v50 = (1.0 / v22)
+    v51 = (v22 * params[13])
+    v52 = (v9 * u[3])
+    v53 = (v7 * u[4])
+    v54 = (v17 * u[5])
+    v55 = (v9 * u[5])
+    v56 = (v15 * u[4])
+    v57 = (v55 - v56)
+    v58 = (v14 * u[5])
+    v59 = (v17 * u[4])
+    v60 = (v15 * u[3])
+    v61 = ((((2.0 * v60) + (v58 + v59)) - (v3 * u[5])) - (v11 * v57))
+    v62 = ((((((v3 * u[4]) - (2.0 * v52)) - v53) - v54) - (v16 * v57)) - (v20 * v61))
+    v63 = (1.0 / v21)
+    v64 = (params[2] * v63)
+    v65 = (params[2] * u[4])
+    v66 = (params[3] * u[5])
+    v67 = (v20 * v63)
+    v68 = ((v19 * v61) - (v62 * v67))
+    v69 = (v9 * u[4])
+    v70 = (v3 * u[3])
+    v71 = (v15 * u[5])
+    v72 = ((((v7 * u[5]) - v60) - v58) - (2.0 * v59))
+    v73 = (v17 * u[3])
+    v74 = ((v73 - v55) - (v11 * v72))
+    v75 = ((((v71 + ((2.0 * v69) + v70)) - (v7 * u[3])) - (v16 * v72)) - (v20 * v74))
+    v76 = (params[1] * u[4])
+    v77 = (params[2] * u[3])
+    v78 = ((v19 * v74) - (v67 * v75))
+    v79 = (params[1] * u[5])
+    v80 = ((v53 + (v52 + (2.0 * v54))) - (v14 * u[4]))
+    v81 = (((((v14 * u[3]) - v70) - v69) - (v11 * v80)) - (2.0 * v71))
+    v82 = (((v56 - v73) - (v16 * v80)) - (v20 * v81))
+    v83 = (params[3] * u[3])
+    v84 = ((v19 * v81) - (v67 * v82))
+    v85 = (v27 * params[13])
+    v86 = (v16 * v63)
+    v87 = (((v10 * v57) - (v11 * v68)) - (v62 * v86))
+    v88 = (params[1] * v63)
+    v89 = (((v10 * v72) - (v11 * v78)) - (v75 * v86))
+    v90 = (params[1] * u[3])
+    v91 = (((v10 * v80) - (v11 * v84)) - (v82 * v86))
+    v92 = (params[2] * u[5])
+    v93 = (params[3] * u[4])
     out = [
         0.0,
         0.0,
         0.0,
-        ((u[1] * v33) + (u[2] * (v31 - v30))),
-        (((((u[1] * v24) * v23) * v28) + (((u[2] * v24) * v23) * v27)) - (v40 * v26)),
-        (((u[1] * v92) + (u[2] * (v38 - v37))) - (v41 * v23)),
-        (v24 * v23),
+        ((u[1] * v29) + (u[2] * (v30 - v31))),
+        ((v32 * v33) - (v27 * v34)),
+        (((u[1] * v38) + (u[2] * (v39 - v40))) - (v22 * v41)),
         v32,
-        v33,
+        v42,
+        v29,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        ((u[1] * v39) + (u[2] * v92)),
-        (((((u[1] * v25) * v23) * v28) + (((u[2] * v25) * v23) * v27)) - (v41 * v26)),
-        (((v40 * v23) + (u[1] * v32)) + (u[2] * v33)),
-        (v25 * v23),
-        (v34 + v36),
-        v39,
+        ((u[1] * v43) + (u[2] * v38)),
+        ((v33 * v44) - (v27 * v41)),
+        ((u[1] * v42) + ((v29 * u[2]) + (v22 * v34))),
+        v44,
+        (v35 + v37),
+        v43,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        (((u[1] * v23) * v27) - ((u[2] * v23) * v28)),
-        (((-((u[1] * v26) * v28)) - ((u[2] * v26) * v27)) - (u[0] * v23)),
+        (v22 * ((u[1] * v25) - (v24 * u[2]))),
+        ((-(v27 * v33)) - (v22 * u[0])),
         0.0,
-        (-v26),
-        (v23 * v28),
-        (v23 * v27),
+        (-v27),
+        (v22 * v24),
+        (v22 * v25),
         0.0,
         0.0,
         0.0,
@@ -436,74 +433,74 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         (v45 * v46),
-        (v44 * ((v45 * v45) + 1.0)),
+        (v49 * (1.0 + (v45 * v45))),
         0.0,
         0.0,
         0.0,
         0.0,
         1.0,
-        (v28 * v45),
-        (v27 * v45),
+        (v24 * v45),
+        (v25 * v45),
         0.0,
         0.0,
         0.0,
-        ((-v42) - v43),
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        v27,
-        (-v28),
-        0.0,
-        0.0,
-        0.0,
-        (v93 * v46),
-        (((v93 * v93) * v26) * v44),
+        ((-v47) - v48),
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        (v93 * v28),
-        (v93 * v27),
+        0.0,
+        v25,
+        (-v24),
+        0.0,
+        0.0,
+        0.0,
+        (v46 * v50),
+        (v50 * (v50 * (v27 * v49))),
         0.0,
         0.0,
         0.0,
         0.0,
-        (-v62),
+        0.0,
+        (v24 * v50),
+        (v25 * v50),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (-v51),
         0.0,
         0.0,
         u[5],
         (-u[4]),
-        ((((v79 * v72) - v64) - v65) - (params[3] * v75)),
-        (((((v79 * v84) + (2.0 * v52)) - u[2]) - v51) - (params[3] * v85)),
-        ((((u[1] + (v79 * v89)) + (2.0 * v49)) - v50) - (params[3] * v90)),
+        ((((v62 * v64) - v65) - v66) - (params[3] * v68)),
+        (((((v64 * v75) + (2.0 * v76)) - u[2]) - v77) - (params[3] * v78)),
+        ((((v64 * v82) + (u[1] + (2.0 * v79))) - v83) - (params[3] * v84)),
         0.0,
         0.0,
         0.0,
-        (v62 * v27),
-        (-(v63 * v28)),
+        (v25 * v51),
+        (-(v24 * v85)),
         0.0,
         (-u[5]),
         0.0,
         u[3],
-        ((((u[2] + (params[3] * v77)) + (2.0 * v51)) - v52) - (v78 * v72)),
-        ((((params[3] * v86) - v65) - v80) - (v78 * v84)),
-        (((((params[3] * v91) + (2.0 * v48)) - u[0]) - v47) - (v78 * v89)),
+        ((((params[3] * v87) + (u[2] + (2.0 * v77))) - v76) - (v62 * v88)),
+        ((((params[3] * v89) - v66) - v90) - (v75 * v88)),
+        (((((params[3] * v91) + (2.0 * v92)) - u[0]) - v93) - (v82 * v88)),
         0.0,
         0.0,
         0.0,
-        (-(v62 * v28)),
-        (-(v63 * v27)),
+        (-(v24 * v51)),
+        (-(v25 * v85)),
         0.0,
         u[4],
         (-u[3]),
         0.0,
-        (((((params[1] * v75) + (2.0 * v50)) - u[1]) - v49) - (params[2] * v77)),
-        ((((u[0] + (params[1] * v85)) + (2.0 * v47)) - v48) - (params[2] * v86)),
-        ((((params[1] * v90) - v64) - v80) - (params[2] * v91)),
+        (((((params[1] * v68) + (2.0 * v83)) - u[1]) - v79) - (params[2] * v87)),
+        ((((params[1] * v78) + (u[0] + (2.0 * v93))) - v92) - (params[2] * v89)),
+        ((((params[1] * v84) - v65) - v90) - (params[2] * v91)),
         0.0,
         0.0,
         0.0,
@@ -513,8 +510,8 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v77,
-        v86,
+        v87,
+        v89,
         v91,
         0.0,
         0.0,
@@ -525,9 +522,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v75,
-        v85,
-        v90,
+        v68,
+        v78,
+        v84,
         0.0,
         0.0,
         0.0,
@@ -537,9 +534,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        (v73 * v72),
-        (v73 * v84),
-        (v73 * v89),
+        (v62 * v63),
+        (v63 * v75),
+        (v63 * v82),
     ]
     return _matrix(out, 12, 12)
 
@@ -549,82 +546,78 @@ def jacobian_inputs(t, q, u, params, specified, inputs):
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[0] * (v1 + v2))
-    v4 = (params[0] * v2)
-    v5 = (params[0] * v1)
-    v6 = (params[4] - v3)
-    v7 = (params[1] * params[1])
-    v8 = (params[0] * (v7 + v2))
-    v9 = (params[0] * params[1])
-    v10 = ((v9 * params[2]) - params[7])
-    v11 = (params[0] * v7)
-    v12 = (1.0 / v6)
-    v13 = ((params[5] - v8) - (v12 * (v10 * v10)))
-    v14 = (params[0] * (v7 + v1))
-    v15 = ((v9 * params[3]) - params[9])
-    v16 = (v12 * v10)
-    v17 = ((((params[0] * params[2]) * params[3]) - params[8]) - (v16 * v15))
-    v18 = (1.0 / v13)
-    v19 = (v17 * v17)
-    v20 = (((params[6] - v14) - (v12 * (v15 * v15))) - (v18 * v19))
+    v3 = (params[4] - (params[0] * (v1 + v2)))
+    v4 = (params[0] * v1)
+    v5 = (params[0] * v2)
+    v6 = (params[1] * params[1])
+    v7 = (params[5] - (params[0] * (v2 + v6)))
+    v8 = (params[0] * params[1])
+    v9 = ((params[2] * v8) - params[7])
+    v10 = (1.0 / v3)
+    v11 = (v9 * v10)
+    v12 = (v7 - (v9 * v11))
+    v13 = (params[0] * v6)
+    v14 = (params[6] - (params[0] * (v1 + v6)))
+    v15 = ((params[3] * v8) - params[9])
+    v16 = (v10 * v15)
+    v17 = (1.0 / v12)
+    v18 = (((params[2] * (params[0] * params[3])) - params[8]) - (v11 * v15))
+    v19 = (v17 * (v18 * v18))
+    v20 = ((v14 - (v15 * v16)) - v19)
     v21 = (1.0 / params[0])
-    v22 = (v21 * inputs[6])
-    v23 = (v12 * v15)
-    v24 = (1.0 / v20)
-    v25 = (params[3] * v18)
-    v26 = (v25 * v17)
-    v27 = (params[2] + v26)
-    v28 = (v18 * v17)
-    v29 = (v28 * v24)
-    v30 = ((-(v29 * v27)) - v25)
-    v31 = (v23 * v24)
-    v32 = ((-(v16 * v30)) - (v31 * v27))
-    v33 = (params[1] * v24)
-    v34 = (params[2] * v24)
-    v35 = (params[3] * v12)
-    v36 = ((v35 * v10) * v18)
-    v37 = (((v36 * v17) - params[1]) - (v35 * v15))
-    v38 = ((-(v29 * v37)) - v36)
-    v39 = ((v35 - (v16 * v38)) - (v31 * v37))
-    v40 = (params[2] * v12)
-    v41 = (params[1] + (v40 * v10))
-    v42 = ((v40 * v15) - (v28 * v41))
-    v43 = ((v18 * v41) - (v29 * v42))
-    v44 = (((-(v16 * v43)) - (v31 * v42)) - v40)
-    v45 = (v16 * v18)
-    v46 = (v45 * v17)
-    v47 = (v46 - v23)
-    v48 = ((-(v29 * v47)) - v45)
-    v49 = ((v12 - (v16 * v48)) - (v31 * v47))
-    v50 = (-v29)
-    v51 = (v18 + (((v18 * v18) * v19) * v24))
-    v52 = ((((v23 * v18) * v17) * v24) - (v16 * v51))
-    v53 = (((params[1] * v18) * v17) * v24)
-    v54 = ((v46 * v24) - v31)
-    v55 = ((((params[11] * inputs[9]) + (params[3] * inputs[8])) - (params[12] * inputs[8])) - (params[2] * inputs[9]))
-    v56 = (((((params[12] * inputs[7]) + (params[1] * inputs[9])) - (params[10] * inputs[9])) - (params[3] * inputs[7])) - (v16 * v55))
-    v57 = ((((((params[10] * inputs[8]) + (params[2] * inputs[7])) - (params[11] * inputs[7])) - (params[1] * inputs[8])) - (v23 * v55)) - (v28 * v56))
-    v58 = ((v18 * v56) - (v29 * v57))
-    v59 = (((v12 * v55) - (v16 * v58)) - (v31 * v57))
-    v60 = (params[12] * inputs[6])
-    v61 = (params[11] * inputs[6])
-    v62 = (params[3] * inputs[6])
-    v63 = (v60 - v62)
-    v64 = (params[2] * inputs[6])
-    v65 = ((v64 - v61) - (v28 * v63))
-    v66 = ((v18 * v63) - (v29 * v65))
-    v67 = ((-(v16 * v66)) - (v31 * v65))
-    v68 = (params[10] * inputs[6])
-    v69 = (v62 - v60)
-    v70 = (params[1] * inputs[6])
-    v71 = (((v68 + (v46 * v69)) - v70) - (v23 * v69))
-    v72 = ((-(v29 * v71)) - (v45 * v69))
-    v73 = (((v12 * v69) - (v16 * v72)) - (v31 * v71))
-    v74 = (v61 - v64)
-    v75 = ((v70 - v68) - (v16 * v74))
-    v76 = ((-(v23 * v74)) - (v28 * v75))
-    v77 = ((v18 * v75) - (v29 * v76))
-    v78 = (((v12 * v74) - (v16 * v77)) - (v31 * v76))
+    v22 = (params[3] * v17)
+    v23 = (v18 * v22)
+    v24 = (params[2] + v23)
+    v25 = (1.0 / v20)
+    v26 = (params[2] * v25)
+    v27 = (v17 * v18)
+    v28 = (v25 * v27)
+    v29 = ((-(v24 * v28)) - v22)
+    v30 = (params[3] * v10)
+    v31 = (v30 * (v9 * v17))
+    v32 = (((v18 * v31) - params[1]) - (v15 * v30))
+    v33 = ((-(v28 * v32)) - v31)
+    v34 = (params[2] * v10)
+    v35 = (params[1] + (v9 * v34))
+    v36 = ((v15 * v34) - (v27 * v35))
+    v37 = ((v17 * v35) - (v28 * v36))
+    v38 = (v11 * v17)
+    v39 = (v18 * v38)
+    v40 = (v39 - v16)
+    v41 = ((-(v28 * v40)) - v38)
+    v42 = (v17 + (v19 * (v17 * v25)))
+    v43 = ((inputs[9] * (params[11] - params[2])) + (inputs[8] * (params[3] - params[12])))
+    v44 = (((inputs[7] * (params[12] - params[3])) + (inputs[9] * (params[1] - params[10]))) - (v11 * v43))
+    v45 = ((((inputs[8] * (params[10] - params[1])) + (inputs[7] * (params[2] - params[11]))) - (v16 * v43)) - (v27 * v44))
+    v46 = ((v17 * v44) - (v28 * v45))
+    v47 = (v21 * inputs[6])
+    v48 = ((params[11] * inputs[6]) - (params[2] * inputs[6]))
+    v49 = (params[12] * inputs[6])
+    v50 = (params[3] * inputs[6])
+    v51 = (v49 - v50)
+    v52 = ((-v48) - (v27 * v51))
+    v53 = ((v17 * v51) - (v28 * v52))
+    v54 = (v50 - v49)
+    v55 = ((params[10] * inputs[6]) - (params[1] * inputs[6]))
+    v56 = ((v40 * v54) + v55)
+    v57 = ((-(v28 * v56)) - (v38 * v54))
+    v58 = ((-v55) - (v11 * v48))
+    v59 = ((-(v16 * v48)) - (v27 * v58))
+    v60 = ((v17 * v58) - (v28 * v59))
+    v61 = (v16 * v25)
+    v62 = ((-(v11 * v29)) - (v24 * v61))
+    v63 = (params[1] * v25)
+    v64 = ((v30 - (v11 * v33)) - (v32 * v61))
+    v65 = (((-(v11 * v37)) - (v36 * v61)) - v34)
+    v66 = ((v10 - (v11 * v41)) - (v40 * v61))
+    v67 = ((v27 * v61) - (v11 * v42))
+    v68 = (v27 * v63)
+    v69 = ((v25 * v39) - v61)
+    v70 = (((v10 * v43) - (v11 * v46)) - (v45 * v61))
+    v71 = ((-(v11 * v53)) - (v52 * v61))
+    v72 = (((v10 * v54) - (v11 * v57)) - (v56 * v61))
+    v73 = (((v10 * v48) - (v11 * v60)) - (v59 * v61))
+    v74 = (-v28)
     out = [
         0.0,
         0.0,
@@ -692,71 +685,71 @@ def jacobian_inputs(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        ((v21 + (v34 * v27)) - (params[3] * v30)),
-        ((v34 * v37) - (params[3] * v38)),
-        ((v34 * v42) - (params[3] * v43)),
-        ((v34 * v47) - (params[3] * v48)),
-        ((-(params[3] * v51)) - (((params[2] * v18) * v17) * v24)),
-        ((v26 * v24) + v34),
-        (((v21 * inputs[7]) + (v34 * v57)) - (params[3] * v58)),
-        ((v22 + (v34 * v65)) - (params[3] * v66)),
-        ((v34 * v71) - (params[3] * v72)),
-        ((v34 * v76) - (params[3] * v77)),
+        ((v21 + (v24 * v26)) - (params[3] * v29)),
+        ((v26 * v32) - (params[3] * v33)),
+        ((v26 * v36) - (params[3] * v37)),
+        ((v26 * v40) - (params[3] * v41)),
+        ((-(params[3] * v42)) - (v26 * v27)),
+        (v26 + (v23 * v25)),
+        (((v21 * inputs[7]) + (v26 * v45)) - (params[3] * v46)),
+        ((v47 + (v26 * v52)) - (params[3] * v53)),
+        ((v26 * v56) - (params[3] * v57)),
+        ((v26 * v59) - (params[3] * v60)),
         0.0,
-        ((params[3] * v32) - (v33 * v27)),
-        ((v21 + (params[3] * v39)) - (v33 * v37)),
-        ((params[3] * v44) - (v33 * v42)),
-        ((params[3] * v49) - (v33 * v47)),
-        ((params[3] * v52) + v53),
-        ((params[3] * v54) - v33),
-        (((v21 * inputs[8]) + (params[3] * v59)) - (v33 * v57)),
-        ((params[3] * v67) - (v33 * v65)),
-        ((v22 + (params[3] * v73)) - (v33 * v71)),
-        ((params[3] * v78) - (v33 * v76)),
+        ((params[3] * v62) - (v24 * v63)),
+        ((v21 + (params[3] * v64)) - (v32 * v63)),
+        ((params[3] * v65) - (v36 * v63)),
+        ((params[3] * v66) - (v40 * v63)),
+        ((params[3] * v67) + v68),
+        ((params[3] * v69) - v63),
+        (((v21 * inputs[8]) + (params[3] * v70)) - (v45 * v63)),
+        ((params[3] * v71) - (v52 * v63)),
+        ((v47 + (params[3] * v72)) - (v56 * v63)),
+        ((params[3] * v73) - (v59 * v63)),
         0.0,
-        ((params[1] * v30) - (params[2] * v32)),
-        ((params[1] * v38) - (params[2] * v39)),
-        ((v21 + (params[1] * v43)) - (params[2] * v44)),
-        ((params[1] * v48) - (params[2] * v49)),
-        ((params[1] * v51) - (params[2] * v52)),
-        ((-v53) - (params[2] * v54)),
-        (((v21 * inputs[9]) + (params[1] * v58)) - (params[2] * v59)),
-        ((params[1] * v66) - (params[2] * v67)),
-        ((params[1] * v72) - (params[2] * v73)),
-        ((v22 + (params[1] * v77)) - (params[2] * v78)),
+        ((params[1] * v29) - (params[2] * v62)),
+        ((params[1] * v33) - (params[2] * v64)),
+        ((v21 + (params[1] * v37)) - (params[2] * v65)),
+        ((params[1] * v41) - (params[2] * v66)),
+        ((params[1] * v42) - (params[2] * v67)),
+        ((-v68) - (params[2] * v69)),
+        (((v21 * inputs[9]) + (params[1] * v46)) - (params[2] * v70)),
+        ((params[1] * v53) - (params[2] * v71)),
+        ((params[1] * v57) - (params[2] * v72)),
+        ((v47 + (params[1] * v60)) - (params[2] * v73)),
         0.0,
-        v32,
-        v39,
-        v44,
-        v49,
-        v52,
-        v54,
-        v59,
-        v67,
-        v73,
-        v78,
-        0.0,
-        v30,
-        v38,
-        v43,
-        v48,
-        v51,
-        v50,
-        v58,
+        v62,
+        v64,
+        v65,
         v66,
+        v67,
+        v69,
+        v70,
+        v71,
         v72,
-        v77,
+        v73,
         0.0,
-        (v24 * v27),
-        (v24 * v37),
-        (v24 * v42),
-        (v24 * v47),
-        v50,
-        v24,
-        (v24 * v57),
-        (v24 * v65),
-        (v24 * v71),
-        (v24 * v76),
+        v29,
+        v33,
+        v37,
+        v41,
+        v42,
+        v74,
+        v46,
+        v53,
+        v57,
+        v60,
+        0.0,
+        (v24 * v25),
+        (v25 * v32),
+        (v25 * v36),
+        (v25 * v40),
+        v74,
+        v25,
+        (v25 * v45),
+        (v25 * v52),
+        (v25 * v56),
+        (v25 * v59),
         0.0,
     ]
     return _matrix(out, 12, 11)

@@ -175,9 +175,9 @@ pub fn mass_matrix<T: Real>(
         [m, T::lit(0.0), T::lit(0.0), T::lit(0.0), t6, t9],
         [T::lit(0.0), m, T::lit(0.0), t7, T::lit(0.0), t10],
         [T::lit(0.0), T::lit(0.0), m, t8, t11, T::lit(0.0)],
-        [T::lit(0.0), t7, t8, Ixx + t12 + t13 - m * (t4 + t5), t0, t1],
-        [t6, T::lit(0.0), t11, t0, Iyy + t12 + t14 - m * (t3 + t5), t2],
-        [t9, t10, T::lit(0.0), t1, t2, Izz + t13 + t14 - m * (t3 + t4)],
+        [T::lit(0.0), t7, t8, t13 + (Ixx + t12) - m * (t4 + t5), t0, t1],
+        [t6, T::lit(0.0), t11, t0, t14 + (Iyy + t12) - m * (t3 + t5), t2],
+        [t9, t10, T::lit(0.0), t1, t2, t14 + (Izz + t13) - m * (t3 + t4)],
     ]
 }
 /// Forcing f(q, u, t) of Kane's equations M u̇ = f.
@@ -194,46 +194,46 @@ pub fn forcing<T: Real>(
     let [u_2, v, w, p, q_2, r] = *u;
     let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, xe, ye, ze, g] = *params;
     let [X, Y, Z, L, M, N, mdot, VRx, VRy, VRz, _] = *inputs;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = phi.cos();
-    let t3 = phi.sin();
-    let t4 = xcg * xcg;
-    let t5 = ycg * ycg;
-    let t6 = zcg * zcg;
-    let t7 = m * xcg;
-    let t8 = t7 * ycg - Ixy;
-    let t9 = t7 * zcg - Ixz;
-    let t10 = m * ycg;
-    let t11 = t10 * zcg - Iyz;
-    let t12 = m * g;
-    let t13 = t12 * t0;
-    let t14 = u_2 + zcg * q_2 - ycg * r;
-    let t15 = v + xcg * r - zcg * p;
-    let t16 = w + ycg * p - xcg * q_2;
-    let t17 = t10 * g;
-    let t18 = m * zcg;
-    let t19 = t18 * g;
-    let t20 = t7 * g * t0;
-    let t21 = ye * mdot;
-    let t22 = ze * mdot;
-    let t23 = xe * mdot;
-    let t24 = q_2 * t16 - r * t15;
-    let t25 = r * t14 - p * t16;
-    let t26 = p * t15 - q_2 * t14;
-    let t27 = p * (Ixx - m * (t5 + t6)) + q_2 * t8 + r * t9;
-    let t28 = p * t8 + q_2 * (Iyy - m * (t4 + t6)) + r * t11;
-    let t29 = p * t9 + q_2 * t11 + r * (Izz - m * (t4 + t5));
+    let t0 = theta.sin();
+    let t1 = m * g;
+    let t2 = w + ycg * p - q_2 * xcg;
+    let t3 = v + xcg * r - p * zcg;
+    let t4 = q_2 * t2 - r * t3;
+    let t5 = phi.sin();
+    let t6 = theta.cos();
+    let t7 = t1 * t6;
+    let t8 = u_2 + q_2 * zcg - ycg * r;
+    let t9 = r * t8 - p * t2;
+    let t10 = phi.cos();
+    let t11 = p * t3 - q_2 * t8;
+    let t12 = m * ycg;
+    let t13 = g * t12;
+    let t14 = m * zcg;
+    let t15 = g * t14;
+    let t16 = zcg * t12 - Iyz;
+    let t17 = m * xcg;
+    let t18 = ycg * t17 - Ixy;
+    let t19 = xcg * xcg;
+    let t20 = zcg * zcg;
+    let t21 = q_2 * (Iyy - m * (t19 + t20)) + (r * t16 + p * t18);
+    let t22 = mdot * ye;
+    let t23 = mdot * ze;
+    let t24 = ycg * ycg;
+    let t25 = zcg * t17 - Ixz;
+    let t26 = q_2 * t16 + (r * (Izz - m * (t19 + t24)) + p * t25);
+    let t27 = t17 * (g * t6);
+    let t28 = mdot * xe;
+    let t29 = q_2 * t18 + (r * t25 + p * (Ixx - m * (t20 + t24)));
     [
-        X + mdot * VRx - t12 * t1 - m * t24,
-        Y + mdot * VRy + t13 * t3 - m * t25,
-        Z + mdot * VRz + t13 * t2 - m * t26,
-        L + t17 * t0 * t2 + t21 * VRz + r * t28 + t18 * t25 - t19 * t0 * t3 - t22 * VRy
-            - q_2 * t29 - t10 * t26,
-        M + t22 * VRx + p * t29 + t7 * t26 - t19 * t1 - t20 * t2 - t23 * VRz - r * t27
-            - t18 * t24,
-        N + t17 * t1 + t20 * t3 + t23 * VRy + q_2 * t27 + t10 * t24 - t21 * VRx - p * t28
-            - t7 * t25,
+        X + mdot * VRx - t0 * t1 - m * t4,
+        mdot * VRy + (t5 * t7 + Y) - m * t9,
+        mdot * VRz + (t7 * t10 + Z) - m * t11,
+        L + (VRz * t22 + (r * t21 + (t6 * (t10 * t13 - t5 * t15) + t9 * t14)))
+            - VRy * t23 - q_2 * t26 - t11 * t12,
+        VRx * t23 + (M + (t11 * t17 + p * t26)) - t0 * t15 - t10 * t27 - VRz * t28
+            - r * t29 - t4 * t14,
+        t0 * t13 + (N + (t5 * t27 + (VRy * t28 + (t4 * t12 + q_2 * t29)))) - VRx * t22
+            - p * t21 - t9 * t17,
     ]
 }
 /// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
@@ -255,21 +255,22 @@ pub fn qdot<T: Real>(
             index: 0,
         });
     }
-    let t2 = psi.cos();
-    let t3 = psi.sin();
-    let t4 = theta.sin();
-    let t5 = phi.cos();
-    let t6 = phi.sin();
-    let t7 = t2 * t4;
-    let t8 = t3 * t4;
-    let t9 = q_2 * t6 + r * t5;
+    let t2 = psi.sin();
+    let t3 = phi.sin();
+    let t4 = phi.cos();
+    let t5 = psi.cos();
+    let t6 = theta.sin();
+    let t7 = t5 * t6;
+    let t8 = t0 * u_2;
+    let t9 = t2 * t6;
+    let t10 = t3 * q_2 + t4 * r;
     Ok([
-        u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
-        u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
-        v * t0 * t6 + w * t0 * t5 - u_2 * t4,
-        p + t9 * theta.tan(),
-        q_2 * t5 - r * t6,
-        t9 / t0,
+        v * (t3 * t7 - t2 * t4) + (w * (t2 * t3 + t4 * t7) + t5 * t8),
+        v * (t4 * t5 + t3 * t9) + (w * (t4 * t9 - t3 * t5) + t2 * t8),
+        t0 * (t3 * v + w * t4) - t6 * u_2,
+        p + t10 * theta.tan(),
+        t4 * q_2 - t3 * r,
+        t10 / t0,
     ])
 }
 /// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
@@ -294,89 +295,89 @@ pub fn udot<T: Real>(
     }
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = m * (t1 + t2);
-    let t4 = m * t2;
-    let t5 = m * t1;
-    let t6 = Ixx - t3;
-    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
-    if !T::positive(t7) {
+    let t3 = Ixx - m * (t1 + t2);
+    let t4 = m * t1;
+    let t5 = m * t2;
+    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t8 = xcg * xcg;
-    let t9 = m * (t8 + t2);
-    let t10 = m * xcg;
-    let t11 = t10 * ycg - Ixy;
-    let t12 = m * t8;
-    let t13 = T::lit(1.0) / t6;
-    let t14 = Iyy - t9;
-    let t15 = t14 - t13 * (t11 * t11);
-    let t16 = t15 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
-    if !T::positive(t16) {
+    let t7 = xcg * xcg;
+    let t8 = Iyy - m * (t2 + t7);
+    let t9 = m * xcg;
+    let t10 = ycg * t9 - Ixy;
+    let t11 = T::lit(1.0) / t3;
+    let t12 = t10 * t11;
+    let t13 = t8 - t10 * t12;
+    let t14 = m * t7;
+    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
+    if !T::positive(t15) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t17 = m * (t8 + t1);
-    let t18 = t10 * zcg - Ixz;
+    let t16 = Izz - m * (t1 + t7);
+    let t17 = zcg * t9 - Ixz;
+    let t18 = t11 * t17;
     let t19 = m * ycg;
-    let t20 = t13 * t11;
-    let t21 = t19 * zcg - Iyz;
-    let t22 = t21 - t20 * t18;
-    let t23 = T::lit(1.0) / t15;
-    let t24 = Izz - t17;
-    let t25 = t24 - t13 * (t18 * t18) - t23 * (t22 * t22);
-    let t26 = t25 - (Izz + t5 + t12 - t17) * T::pivot_tolerance();
-    if !T::positive(t26) {
+    let t20 = zcg * t19 - Iyz;
+    let t21 = t20 - t12 * t17;
+    let t22 = T::lit(1.0) / t13;
+    let t23 = t21 * t22;
+    let t24 = t16 - t17 * t18 - t21 * t23;
+    let t25 = t24 - T::pivot_tolerance() * (t16 + (t4 + t14));
+    if !T::positive(t25) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t27 = theta.cos();
-    let t28 = theta.sin();
-    let t29 = phi.cos();
-    let t30 = phi.sin();
-    let t31 = m * g;
-    let t32 = t31 * t27;
-    let t33 = u_2 + zcg * q_2 - ycg * r;
-    let t34 = v + xcg * r - zcg * p;
-    let t35 = w + ycg * p - xcg * q_2;
-    let t36 = t19 * g;
-    let t37 = m * zcg;
-    let t38 = t37 * g;
-    let t39 = t10 * g * t27;
-    let t40 = ye * mdot;
-    let t41 = ze * mdot;
-    let t42 = xe * mdot;
-    let t43 = q_2 * t35 - r * t34;
-    let t44 = r * t33 - p * t35;
-    let t45 = p * t34 - q_2 * t33;
-    let t46 = p * t6 + q_2 * t11 + r * t18;
-    let t47 = p * t11 + q_2 * t14 + r * t21;
-    let t48 = p * t18 + q_2 * t21 + r * t24;
-    let t49 = X + mdot * VRx - t31 * t28 - m * t43;
-    let t50 = Y + mdot * VRy + t32 * t30 - m * t44;
-    let t51 = Z + mdot * VRz + t32 * t29 - m * t45;
-    let t52 = L + t36 * t27 * t29 + t40 * VRz + r * t47 + t37 * t44 + zcg * t50
-        - t38 * t27 * t30 - t41 * VRy - q_2 * t48 - t19 * t45 - ycg * t51;
-    let t53 = M + t41 * VRx + p * t48 + t10 * t45 + xcg * t51 - t38 * t28 - t39 * t29
-        - t42 * VRz - r * t46 - t37 * t43 - zcg * t49 - t20 * t52;
-    let t54 = t13 * t18;
-    let t55 = t23 * t22;
-    let t56 = N + t36 * t28 + t39 * t30 + t42 * VRy + q_2 * t46 + t19 * t43 + ycg * t49
-        - t40 * VRx - p * t47 - t10 * t44 - xcg * t50 - t54 * t52 - t55 * t53;
-    let t57 = T::lit(1.0) / t25;
-    let t58 = t23 * t53 - t55 * t57 * t56;
-    let t59 = t13 * t52 - t20 * t58 - t54 * t57 * t56;
-    let t60 = T::lit(1.0) / m;
+    let t26 = theta.sin();
+    let t27 = m * g;
+    let t28 = w + ycg * p - xcg * q_2;
+    let t29 = v + xcg * r - zcg * p;
+    let t30 = q_2 * t28 - r * t29;
+    let t31 = X + mdot * VRx - t26 * t27 - m * t30;
+    let t32 = T::lit(1.0) / m;
+    let t33 = t10 * q_2 + (t17 * r + t3 * p);
+    let t34 = mdot * xe;
+    let t35 = phi.sin();
+    let t36 = theta.cos();
+    let t37 = g * (t9 * t36);
+    let t38 = t19 * g;
+    let t39 = mdot * ye;
+    let t40 = t8 * q_2 + (t20 * r + t10 * p);
+    let t41 = u_2 + zcg * q_2 - ycg * r;
+    let t42 = r * t41 - p * t28;
+    let t43 = t27 * t36;
+    let t44 = mdot * VRy + (t35 * t43 + Y) - m * t42;
+    let t45 = phi.cos();
+    let t46 = m * zcg;
+    let t47 = g * t46;
+    let t48 = mdot * ze;
+    let t49 = t20 * q_2 + (t16 * r + t17 * p);
+    let t50 = p * t29 - q_2 * t41;
+    let t51 = mdot * VRz + (t43 * t45 + Z) - m * t50;
+    let t52 = L
+        + (t39 * VRz
+            + (r * t40 + (t42 * t46 + (t36 * (t38 * t45 - t35 * t47) + zcg * t44))))
+        - VRy * t48 - q_2 * t49 - t19 * t50 - ycg * t51;
+    let t53 = VRx * t48 + (M + (p * t49 + (xcg * t51 + t9 * t50))) - t26 * t47
+        - t37 * t45 - t34 * VRz - r * t33 - t30 * t46 - zcg * t31 - t12 * t52;
+    let t54 = t26 * t38
+        + (N + (t35 * t37 + (VRy * t34 + (q_2 * t33 + (ycg * t31 + t19 * t30)))))
+        - VRx * t39 - p * t40 - t9 * t42 - xcg * t44 - t18 * t52;
+    let t55 = (t54 - t23 * t53) * (T::lit(1.0) / t24);
+    let t56 = t22 * t53 - t23 * t55;
+    let t57 = t11 * t52 - t12 * t56 - t18 * t55;
     Ok([
-        t60 * t49 + ycg * t57 * t56 - zcg * t58,
-        t60 * t50 + zcg * t59 - xcg * t57 * t56,
-        t60 * t51 + xcg * t58 - ycg * t59,
-        t59,
-        t58,
-        t57 * t56,
+        t31 * t32 + ycg * t55 - zcg * t56,
+        t32 * t44 + zcg * t57 - xcg * t55,
+        t32 * t51 + xcg * t56 - ycg * t57,
+        t57,
+        t56,
+        t55,
     ])
 }
 /// The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
@@ -399,59 +400,56 @@ pub fn impulse_response<T: Real>(
     }
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = m * (t1 + t2);
-    let t4 = m * t2;
-    let t5 = m * t1;
-    let t6 = Ixx - t3;
-    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
-    if !T::positive(t7) {
+    let t3 = Ixx - m * (t1 + t2);
+    let t4 = m * t1;
+    let t5 = m * t2;
+    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t8 = xcg * xcg;
-    let t9 = m * (t8 + t2);
-    let t10 = m * xcg;
-    let t11 = t10 * ycg - Ixy;
-    let t12 = m * t8;
-    let t13 = T::lit(1.0) / t6;
-    let t14 = Iyy - t9 - t13 * (t11 * t11);
-    let t15 = t14 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    let t7 = xcg * xcg;
+    let t8 = Iyy - m * (t2 + t7);
+    let t9 = m * xcg;
+    let t10 = ycg * t9 - Ixy;
+    let t11 = T::lit(1.0) / t3;
+    let t12 = t10 * t11;
+    let t13 = t8 - t10 * t12;
+    let t14 = m * t7;
+    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
     if !T::positive(t15) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t16 = m * (t8 + t1);
-    let t17 = t10 * zcg - Ixz;
-    let t18 = t13 * t11;
-    let t19 = m * ycg * zcg - Iyz - t18 * t17;
-    let t20 = T::lit(1.0) / t14;
-    let t21 = Izz - t16 - t13 * (t17 * t17) - t20 * (t19 * t19);
-    let t22 = t21 - (Izz + t5 + t12 - t16) * T::pivot_tolerance();
-    if !T::positive(t22) {
+    let t16 = Izz - m * (t1 + t7);
+    let t17 = zcg * t9 - Ixz;
+    let t18 = t11 * t17;
+    let t19 = ycg * (m * zcg) - Iyz - t12 * t17;
+    let t20 = T::lit(1.0) / t13;
+    let t21 = t19 * t20;
+    let t22 = t16 - t17 * t18 - t19 * t21;
+    let t23 = t22 - T::pivot_tolerance() * (t16 + (t4 + t14));
+    if !T::positive(t23) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t23 = ye * VRz * dm + zcg * VRy * dm - ze * VRy * dm - ycg * VRz * dm;
-    let t24 = ze * VRx * dm + xcg * VRz * dm - xe * VRz * dm - zcg * VRx * dm
-        - t18 * t23;
-    let t25 = t13 * t17;
-    let t26 = t20 * t19;
-    let t27 = xe * VRy * dm + ycg * VRx * dm - ye * VRx * dm - xcg * VRy * dm - t25 * t23
-        - t26 * t24;
-    let t28 = T::lit(1.0) / t21;
-    let t29 = t20 * t24 - t26 * t28 * t27;
-    let t30 = t13 * t23 - t18 * t29 - t25 * t28 * t27;
-    let t31 = T::lit(1.0) / m;
+    let t24 = dm * (T::lit(1.0) / m);
+    let t25 = dm * (VRz * (ye - ycg) + VRy * (zcg - ze));
+    let t26 = dm * (VRx * (ze - zcg) + VRz * (xcg - xe)) - t12 * t25;
+    let t27 = (dm * (VRy * (xe - xcg) + VRx * (ycg - ye)) - t18 * t25 - t21 * t26)
+        * (T::lit(1.0) / t22);
+    let t28 = t20 * t26 - t21 * t27;
+    let t29 = t11 * t25 - t12 * t28 - t18 * t27;
     Ok([
-        t31 * VRx * dm + ycg * t28 * t27 - zcg * t29,
-        t31 * VRy * dm + zcg * t30 - xcg * t28 * t27,
-        t31 * VRz * dm + xcg * t29 - ycg * t30,
-        t30,
+        t24 * VRx + ycg * t27 - zcg * t28,
+        t24 * VRy + zcg * t29 - xcg * t27,
+        t24 * VRz + xcg * t28 - ycg * t29,
         t29,
-        t28 * t27,
+        t28,
+        t27,
     ])
 }
 /// Rates of the variable-mass bodies' mass properties (seed 001 eqs. 45–47): ṁ, the mass centre's velocity relative to the body, and the rates of the moments and products (∫xy dm) of inertia about the reference point, in the inertia's basis (names in the manifest group `mass_property_rates`).
@@ -466,21 +464,22 @@ pub fn mass_property_rates<T: Real>(
 ) -> [T; 10] {
     let [m, xcg, ycg, zcg, _, _, _, _, _, _, xe, ye, ze, _] = *params;
     let [_, _, _, _, _, _, mdot, _, _, _, _] = *inputs;
-    let t0 = T::lit(1.0) / m * mdot;
-    let t1 = xe * xe;
-    let t2 = ye * ye;
-    let t3 = ze * ze;
+    let t0 = mdot * (T::lit(1.0) / m);
+    let t1 = ye * ye;
+    let t2 = ze * ze;
+    let t3 = xe * xe;
+    let t4 = mdot * xe;
     [
         mdot,
-        t0 * (xe - xcg),
+        (xe - xcg) * t0,
         t0 * (ye - ycg),
         t0 * (ze - zcg),
+        mdot * (t1 + t2),
         mdot * (t2 + t3),
         mdot * (t1 + t3),
-        mdot * (t1 + t2),
-        xe * ye * mdot,
-        ye * ze * mdot,
-        xe * ze * mdot,
+        ye * t4,
+        ze * (mdot * ye),
+        ze * t4,
     ]
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
@@ -504,132 +503,132 @@ pub fn jacobian_state<T: Real>(
     }
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = m * (t1 + t2);
-    let t4 = m * t2;
-    let t5 = m * t1;
-    let t6 = Ixx - t3;
-    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
-    if !T::positive(t7) {
+    let t3 = Ixx - m * (t1 + t2);
+    let t4 = m * t1;
+    let t5 = m * t2;
+    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t8 = xcg * xcg;
-    let t9 = m * (t8 + t2);
-    let t10 = m * xcg;
-    let t11 = t10 * ycg - Ixy;
-    let t12 = m * t8;
-    let t13 = T::lit(1.0) / t6;
-    let t14 = Iyy - t9;
-    let t15 = t14 - t13 * (t11 * t11);
-    let t16 = t15 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
-    if !T::positive(t16) {
+    let t7 = xcg * xcg;
+    let t8 = Iyy - m * (t2 + t7);
+    let t9 = m * xcg;
+    let t10 = ycg * t9 - Ixy;
+    let t11 = T::lit(1.0) / t3;
+    let t12 = t10 * t11;
+    let t13 = t8 - t10 * t12;
+    let t14 = m * t7;
+    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
+    if !T::positive(t15) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t17 = m * (t8 + t1);
-    let t18 = t10 * zcg - Ixz;
-    let t19 = t13 * t11;
-    let t20 = m * ycg * zcg - Iyz;
-    let t21 = t20 - t19 * t18;
-    let t22 = T::lit(1.0) / t15;
-    let t23 = Izz - t17;
-    let t24 = t23 - t13 * (t18 * t18) - t22 * (t21 * t21);
-    let t25 = t24 - (Izz + t5 + t12 - t17) * T::pivot_tolerance();
-    if !T::positive(t25) {
+    let t16 = Izz - m * (t1 + t7);
+    let t17 = zcg * t9 - Ixz;
+    let t18 = t11 * t17;
+    let t19 = ycg * (m * zcg) - Iyz;
+    let t20 = t19 - t12 * t17;
+    let t21 = T::lit(1.0) / t13;
+    let t22 = t20 * t21;
+    let t23 = t16 - t17 * t18 - t20 * t22;
+    let t24 = t23 - T::pivot_tolerance() * (t16 + (t4 + t14));
+    if !T::positive(t24) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t26 = theta.cos();
-    let t27 = t26.abs() - T::singular_tolerance();
-    if !T::positive(t27) {
+    let t25 = theta.cos();
+    let t26 = t25.abs() - T::singular_tolerance();
+    if !T::positive(t26) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t28 = psi.cos();
-    let t29 = psi.sin();
-    let t30 = theta.sin();
-    let t31 = phi.cos();
-    let t32 = phi.sin();
-    let t33 = t28 * t30;
-    let t34 = t33 * t32;
-    let t35 = t29 * t31;
-    let t36 = t34 - t35;
-    let t37 = t29 * t32 + t33 * t31;
-    let t38 = t28 * t31;
+    let t27 = psi.sin();
+    let t28 = phi.sin();
+    let t29 = phi.cos();
+    let t30 = psi.cos();
+    let t31 = theta.sin();
+    let t32 = t30 * t31;
+    let t33 = t27 * t28 + t29 * t32;
+    let t34 = t27 * t29;
+    let t35 = t28 * t32;
+    let t36 = t25 * t30;
+    let t37 = v * t28 + t29 * w;
+    let t38 = t30 * u_2;
     let t39 = t29 * t30;
-    let t40 = t39 * t32;
-    let t41 = t39 * t31;
-    let t42 = t28 * t32;
-    let t43 = t41 - t42;
-    let t44 = u_2 * t28;
-    let t45 = u_2 * t29;
-    let t46 = q_2 * t32;
-    let t47 = r * t31;
-    let t48 = t46 + t47;
+    let t40 = t27 * t31;
+    let t41 = t28 * t40;
+    let t42 = -t39 - t41;
+    let t43 = t28 * t30;
+    let t44 = t29 * t40;
+    let t45 = t27 * u_2;
+    let t46 = t35 - t34;
+    let t47 = t44 - t43;
+    let t48 = t25 * t27;
     let t49 = theta.tan();
-    let t50 = q_2 * t31 - r * t32;
-    let t51 = zcg * q_2;
-    let t52 = ycg * r;
-    let t53 = xcg * r;
-    let t54 = zcg * p;
-    let t55 = ycg * p;
-    let t56 = xcg * q_2;
-    let t57 = p * t6;
-    let t58 = q_2 * t11;
-    let t59 = r * t18;
-    let t60 = p * t11;
-    let t61 = q_2 * t14;
-    let t62 = r * t20;
-    let t63 = p * t18;
-    let t64 = q_2 * t20;
-    let t65 = r * t23;
-    let t66 = g * t26;
-    let t67 = g * t30;
-    let t68 = ycg * q_2;
-    let t69 = zcg * r;
-    let t70 = q_2 * t18;
-    let t71 = r * t11;
-    let t72 = t71 - t70;
-    let t73 = T::lit(2.0) * t63 + t64 + t65 - r * t6 - t19 * t72;
-    let t74 = t13 * t18;
-    let t75 = t22 * t21;
-    let t76 = q_2 * t6 - T::lit(2.0) * t60 - t61 - t62 - t74 * t72 - t75 * t73;
-    let t77 = T::lit(1.0) / t24;
-    let t78 = t75 * t77;
-    let t79 = t22 * t73 - t78 * t76;
-    let t80 = t74 * t77;
-    let t81 = t13 * t72 - t19 * t79 - t80 * t76;
-    let t82 = xcg * t77;
-    let t83 = ycg * t77;
-    let t84 = xcg * p;
-    let t85 = p * t20;
-    let t86 = r * t14 - t63 - t65 - T::lit(2.0) * t64;
-    let t87 = t85 - t71 - t19 * t86;
-    let t88 = t57 + t59 + T::lit(2.0) * t58 - p * t14 - t74 * t86 - t75 * t87;
-    let t89 = t22 * t87 - t78 * t88;
-    let t90 = t13 * t86 - t19 * t89 - t80 * t88;
-    let t91 = t60 + t61 + T::lit(2.0) * t62 - q_2 * t23;
-    let t92 = p * t23 - t57 - t58 - t19 * t91 - T::lit(2.0) * t59;
-    let t93 = t70 - t85 - t74 * t91 - t75 * t92;
-    let t94 = t22 * t92 - t78 * t93;
-    let t95 = t13 * t91 - t19 * t94 - t80 * t93;
-    let t96 = -t38 - t40;
-    let t97 = T::lit(1.0) / t26;
+    let t50 = t29 * q_2 - t28 * r;
+    let t51 = t28 * q_2;
+    let t52 = t29 * r;
+    let t53 = t51 + t52;
+    let t54 = T::lit(1.0) / t25;
+    let t55 = t25 * g;
+    let t56 = t10 * p;
+    let t57 = t8 * q_2;
+    let t58 = t19 * r;
+    let t59 = t10 * r;
+    let t60 = t17 * q_2;
+    let t61 = t59 - t60;
+    let t62 = t16 * r;
+    let t63 = t19 * q_2;
+    let t64 = t17 * p;
+    let t65 = T::lit(2.0) * t64 + (t62 + t63) - t3 * r - t12 * t61;
+    let t66 = t3 * q_2 - T::lit(2.0) * t56 - t57 - t58 - t18 * t61 - t22 * t65;
+    let t67 = T::lit(1.0) / t23;
+    let t68 = ycg * t67;
+    let t69 = ycg * q_2;
+    let t70 = zcg * r;
+    let t71 = t22 * t67;
+    let t72 = t21 * t65 - t66 * t71;
+    let t73 = t10 * q_2;
+    let t74 = t3 * p;
+    let t75 = t17 * r;
+    let t76 = t8 * r - t64 - t62 - T::lit(2.0) * t63;
+    let t77 = t19 * p;
+    let t78 = t77 - t59 - t12 * t76;
+    let t79 = t75 + (T::lit(2.0) * t73 + t74) - t8 * p - t18 * t76 - t22 * t78;
+    let t80 = xcg * q_2;
+    let t81 = ycg * p;
+    let t82 = t21 * t78 - t71 * t79;
+    let t83 = xcg * r;
+    let t84 = t57 + (t56 + T::lit(2.0) * t58) - t16 * q_2;
+    let t85 = t16 * p - t74 - t73 - t12 * t84 - T::lit(2.0) * t75;
+    let t86 = t60 - t77 - t18 * t84 - t22 * t85;
+    let t87 = zcg * p;
+    let t88 = t21 * t85 - t71 * t86;
+    let t89 = t31 * g;
+    let t90 = t18 * t67;
+    let t91 = t11 * t61 - t12 * t72 - t66 * t90;
+    let t92 = xcg * t67;
+    let t93 = t11 * t76 - t12 * t82 - t79 * t90;
+    let t94 = xcg * p;
+    let t95 = t11 * t84 - t12 * t88 - t86 * t90;
+    let t96 = ycg * r;
+    let t97 = zcg * q_2;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t37 + w * (t35 - t34),
-            v * t28 * t26 * t32 + w * t28 * t26 * t31 - t44 * t30,
-            v * t96 + w * (t42 - t41) - t45 * t26,
-            t28 * t26,
+            v * t33 + w * (t34 - t35),
+            t36 * t37 - t31 * t38,
+            v * t42 + w * (t43 - t44) - t25 * t45,
             t36,
-            t37,
+            t46,
+            t33,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -638,12 +637,12 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t43 + w * t96,
-            v * t29 * t26 * t32 + w * t29 * t26 * t31 - t45 * t30,
-            t44 * t26 + v * t36 + w * t37,
-            t29 * t26,
-            t38 + t40,
-            t43,
+            v * t47 + w * t42,
+            t37 * t48 - t31 * t45,
+            v * t46 + (t33 * w + t25 * t38),
+            t48,
+            t39 + t41,
+            t47,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -652,12 +651,12 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t26 * t31 - w * t26 * t32,
-            -(v * t30 * t32) - w * t30 * t31 - u_2 * t26,
+            t25 * (v * t29 - t28 * w),
+            -(t31 * t37) - t25 * u_2,
             T::lit(0.0),
-            -t30,
-            t26 * t32,
-            t26 * t31,
+            -t31,
+            t25 * t28,
+            t25 * t29,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -667,84 +666,84 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             t49 * t50,
-            t48 * (t49 * t49 + T::lit(1.0)),
+            t53 * (T::lit(1.0) + t49 * t49),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            t32 * t49,
-            t31 * t49,
+            t28 * t49,
+            t29 * t49,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t46 - t47,
+            -t51 - t52,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t31,
-            -t32,
+            t29,
+            -t28,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t97 * t50,
-            t97 * t97 * t30 * t48,
+            t50 * t54,
+            t54 * (t54 * (t31 * t53)),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t97 * t32,
-            t97 * t31,
+            t28 * t54,
+            t29 * t54,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t66,
+            -t55,
             T::lit(0.0),
             T::lit(0.0),
             r,
             -q_2,
-            t83 * t76 - t68 - t69 - zcg * t79,
-            t83 * t88 + T::lit(2.0) * t56 - w - t55 - zcg * t89,
-            v + t83 * t93 + T::lit(2.0) * t53 - t54 - zcg * t94,
+            t66 * t68 - t69 - t70 - zcg * t72,
+            t68 * t79 + T::lit(2.0) * t80 - w - t81 - zcg * t82,
+            t68 * t86 + (v + T::lit(2.0) * t83) - t87 - zcg * t88,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t66 * t31,
-            -(t67 * t32),
+            t29 * t55,
+            -(t28 * t89),
             T::lit(0.0),
             -r,
             T::lit(0.0),
             p,
-            w + zcg * t81 + T::lit(2.0) * t55 - t56 - t82 * t76,
-            zcg * t90 - t69 - t84 - t82 * t88,
-            zcg * t95 + T::lit(2.0) * t52 - u_2 - t51 - t82 * t93,
+            zcg * t91 + (w + T::lit(2.0) * t81) - t80 - t66 * t92,
+            zcg * t93 - t70 - t94 - t79 * t92,
+            zcg * t95 + T::lit(2.0) * t96 - u_2 - t97 - t86 * t92,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t66 * t32),
-            -(t67 * t31),
+            -(t28 * t55),
+            -(t29 * t89),
             T::lit(0.0),
             q_2,
             -p,
             T::lit(0.0),
-            xcg * t79 + T::lit(2.0) * t54 - v - t53 - ycg * t81,
-            u_2 + xcg * t89 + T::lit(2.0) * t51 - t52 - ycg * t90,
-            xcg * t94 - t68 - t84 - ycg * t95,
+            xcg * t72 + T::lit(2.0) * t87 - v - t83 - ycg * t91,
+            xcg * t82 + (u_2 + T::lit(2.0) * t97) - t96 - ycg * t93,
+            xcg * t88 - t69 - t94 - ycg * t95,
         ],
         [
             T::lit(0.0),
@@ -756,8 +755,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t81,
-            t90,
+            t91,
+            t93,
             t95,
         ],
         [
@@ -770,9 +769,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t79,
-            t89,
-            t94,
+            t72,
+            t82,
+            t88,
         ],
         [
             T::lit(0.0),
@@ -784,9 +783,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t77 * t76,
-            t77 * t88,
-            t77 * t93,
+            t66 * t67,
+            t67 * t79,
+            t67 * t86,
         ],
     ])
 }
@@ -810,100 +809,96 @@ pub fn jacobian_inputs<T: Real>(
     }
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = m * (t1 + t2);
-    let t4 = m * t2;
-    let t5 = m * t1;
-    let t6 = Ixx - t3;
-    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
-    if !T::positive(t7) {
+    let t3 = Ixx - m * (t1 + t2);
+    let t4 = m * t1;
+    let t5 = m * t2;
+    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t8 = xcg * xcg;
-    let t9 = m * (t8 + t2);
-    let t10 = m * xcg;
-    let t11 = t10 * ycg - Ixy;
-    let t12 = m * t8;
-    let t13 = T::lit(1.0) / t6;
-    let t14 = Iyy - t9 - t13 * (t11 * t11);
-    let t15 = t14 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    let t7 = xcg * xcg;
+    let t8 = Iyy - m * (t2 + t7);
+    let t9 = m * xcg;
+    let t10 = ycg * t9 - Ixy;
+    let t11 = T::lit(1.0) / t3;
+    let t12 = t10 * t11;
+    let t13 = t8 - t10 * t12;
+    let t14 = m * t7;
+    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
     if !T::positive(t15) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t16 = m * (t8 + t1);
-    let t17 = t10 * zcg - Ixz;
-    let t18 = t13 * t11;
-    let t19 = m * ycg * zcg - Iyz - t18 * t17;
-    let t20 = T::lit(1.0) / t14;
-    let t21 = t19 * t19;
-    let t22 = Izz - t16 - t13 * (t17 * t17) - t20 * t21;
-    let t23 = t22 - (Izz + t5 + t12 - t16) * T::pivot_tolerance();
+    let t16 = Izz - m * (t1 + t7);
+    let t17 = zcg * t9 - Ixz;
+    let t18 = t11 * t17;
+    let t19 = T::lit(1.0) / t13;
+    let t20 = ycg * (m * zcg) - Iyz - t12 * t17;
+    let t21 = t19 * (t20 * t20);
+    let t22 = t16 - t17 * t18 - t21;
+    let t23 = t22 - T::pivot_tolerance() * (t16 + (t4 + t14));
     if !T::positive(t23) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
     let t24 = T::lit(1.0) / m;
-    let t25 = t24 * mdot;
-    let t26 = t13 * t17;
-    let t27 = T::lit(1.0) / t22;
-    let t28 = zcg * t20;
-    let t29 = t28 * t19;
-    let t30 = ycg + t29;
-    let t31 = t20 * t19;
-    let t32 = t31 * t27;
-    let t33 = -(t32 * t30) - t28;
-    let t34 = t26 * t27;
-    let t35 = -(t18 * t33) - t34 * t30;
-    let t36 = xcg * t27;
-    let t37 = ycg * t27;
-    let t38 = zcg * t13;
-    let t39 = t38 * t11 * t20;
-    let t40 = t39 * t19 - xcg - t38 * t17;
-    let t41 = -(t32 * t40) - t39;
-    let t42 = t38 - t18 * t41 - t34 * t40;
-    let t43 = ycg * t13;
-    let t44 = xcg + t43 * t11;
-    let t45 = t43 * t17 - t31 * t44;
-    let t46 = t20 * t44 - t32 * t45;
-    let t47 = -(t18 * t46) - t34 * t45 - t43;
-    let t48 = t18 * t20;
-    let t49 = t48 * t19;
-    let t50 = t49 - t26;
-    let t51 = -(t32 * t50) - t48;
-    let t52 = t13 - t18 * t51 - t34 * t50;
-    let t53 = -t32;
-    let t54 = t20 + t20 * t20 * t21 * t27;
-    let t55 = t26 * t20 * t19 * t27 - t18 * t54;
-    let t56 = xcg * t20 * t19 * t27;
-    let t57 = t49 * t27 - t34;
-    let t58 = ye * VRz + zcg * VRy - ze * VRy - ycg * VRz;
-    let t59 = ze * VRx + xcg * VRz - xe * VRz - zcg * VRx - t18 * t58;
-    let t60 = xe * VRy + ycg * VRx - ye * VRx - xcg * VRy - t26 * t58 - t31 * t59;
-    let t61 = t20 * t59 - t32 * t60;
-    let t62 = t13 * t58 - t18 * t61 - t34 * t60;
-    let t63 = ze * mdot;
-    let t64 = ye * mdot;
-    let t65 = zcg * mdot;
-    let t66 = t63 - t65;
-    let t67 = ycg * mdot;
-    let t68 = t67 - t64 - t31 * t66;
-    let t69 = t20 * t66 - t32 * t68;
-    let t70 = -(t18 * t69) - t34 * t68;
-    let t71 = xe * mdot;
-    let t72 = t65 - t63;
-    let t73 = xcg * mdot;
-    let t74 = t71 + t49 * t72 - t73 - t26 * t72;
-    let t75 = -(t32 * t74) - t48 * t72;
-    let t76 = t13 * t72 - t18 * t75 - t34 * t74;
-    let t77 = t64 - t67;
-    let t78 = t73 - t71 - t18 * t77;
-    let t79 = -(t26 * t77) - t31 * t78;
-    let t80 = t20 * t78 - t32 * t79;
-    let t81 = t13 * t77 - t18 * t80 - t34 * t79;
+    let t25 = zcg * t19;
+    let t26 = t20 * t25;
+    let t27 = ycg + t26;
+    let t28 = T::lit(1.0) / t22;
+    let t29 = ycg * t28;
+    let t30 = t19 * t20;
+    let t31 = t28 * t30;
+    let t32 = -(t27 * t31) - t25;
+    let t33 = zcg * t11;
+    let t34 = t33 * (t10 * t19);
+    let t35 = t20 * t34 - xcg - t17 * t33;
+    let t36 = -(t31 * t35) - t34;
+    let t37 = ycg * t11;
+    let t38 = xcg + t10 * t37;
+    let t39 = t17 * t37 - t30 * t38;
+    let t40 = t19 * t38 - t31 * t39;
+    let t41 = t12 * t19;
+    let t42 = t20 * t41;
+    let t43 = t42 - t18;
+    let t44 = -(t31 * t43) - t41;
+    let t45 = t19 + t21 * (t19 * t28);
+    let t46 = VRz * (ye - ycg) + VRy * (zcg - ze);
+    let t47 = VRx * (ze - zcg) + VRz * (xcg - xe) - t12 * t46;
+    let t48 = VRy * (xe - xcg) + VRx * (ycg - ye) - t18 * t46 - t30 * t47;
+    let t49 = t19 * t47 - t31 * t48;
+    let t50 = t24 * mdot;
+    let t51 = ye * mdot - ycg * mdot;
+    let t52 = ze * mdot;
+    let t53 = zcg * mdot;
+    let t54 = t52 - t53;
+    let t55 = -t51 - t30 * t54;
+    let t56 = t19 * t54 - t31 * t55;
+    let t57 = t53 - t52;
+    let t58 = xe * mdot - xcg * mdot;
+    let t59 = t43 * t57 + t58;
+    let t60 = -(t31 * t59) - t41 * t57;
+    let t61 = -t58 - t12 * t51;
+    let t62 = -(t18 * t51) - t30 * t61;
+    let t63 = t19 * t61 - t31 * t62;
+    let t64 = t18 * t28;
+    let t65 = -(t12 * t32) - t27 * t64;
+    let t66 = xcg * t28;
+    let t67 = t33 - t12 * t36 - t35 * t64;
+    let t68 = -(t12 * t40) - t39 * t64 - t37;
+    let t69 = t11 - t12 * t44 - t43 * t64;
+    let t70 = t30 * t64 - t12 * t45;
+    let t71 = t30 * t66;
+    let t72 = t28 * t42 - t64;
+    let t73 = t11 * t46 - t12 * t49 - t48 * t64;
+    let t74 = -(t12 * t56) - t55 * t64;
+    let t75 = t11 * t57 - t12 * t60 - t59 * t64;
+    let t76 = t11 * t51 - t12 * t63 - t62 * t64;
+    let t77 = -t31;
     Ok([
         [
             T::lit(0.0),
@@ -984,57 +979,57 @@ pub fn jacobian_inputs<T: Real>(
             T::lit(0.0),
         ],
         [
-            t24 + t37 * t30 - zcg * t33,
-            t37 * t40 - zcg * t41,
-            t37 * t45 - zcg * t46,
-            t37 * t50 - zcg * t51,
-            -(zcg * t54) - ycg * t20 * t19 * t27,
-            t29 * t27 + t37,
-            t24 * VRx + t37 * t60 - zcg * t61,
-            t25 + t37 * t68 - zcg * t69,
-            t37 * t74 - zcg * t75,
-            t37 * t79 - zcg * t80,
+            t24 + t27 * t29 - zcg * t32,
+            t29 * t35 - zcg * t36,
+            t29 * t39 - zcg * t40,
+            t29 * t43 - zcg * t44,
+            -(zcg * t45) - t29 * t30,
+            t29 + t26 * t28,
+            t24 * VRx + t29 * t48 - zcg * t49,
+            t50 + t29 * t55 - zcg * t56,
+            t29 * t59 - zcg * t60,
+            t29 * t62 - zcg * t63,
             T::lit(0.0),
         ],
         [
-            zcg * t35 - t36 * t30,
-            t24 + zcg * t42 - t36 * t40,
-            zcg * t47 - t36 * t45,
-            zcg * t52 - t36 * t50,
-            zcg * t55 + t56,
-            zcg * t57 - t36,
-            t24 * VRy + zcg * t62 - t36 * t60,
-            zcg * t70 - t36 * t68,
-            t25 + zcg * t76 - t36 * t74,
-            zcg * t81 - t36 * t79,
+            zcg * t65 - t27 * t66,
+            t24 + zcg * t67 - t35 * t66,
+            zcg * t68 - t39 * t66,
+            zcg * t69 - t43 * t66,
+            zcg * t70 + t71,
+            zcg * t72 - t66,
+            t24 * VRy + zcg * t73 - t48 * t66,
+            zcg * t74 - t55 * t66,
+            t50 + zcg * t75 - t59 * t66,
+            zcg * t76 - t62 * t66,
             T::lit(0.0),
         ],
         [
-            xcg * t33 - ycg * t35,
-            xcg * t41 - ycg * t42,
-            t24 + xcg * t46 - ycg * t47,
-            xcg * t51 - ycg * t52,
-            xcg * t54 - ycg * t55,
-            -t56 - ycg * t57,
-            t24 * VRz + xcg * t61 - ycg * t62,
-            xcg * t69 - ycg * t70,
-            xcg * t75 - ycg * t76,
-            t25 + xcg * t80 - ycg * t81,
+            xcg * t32 - ycg * t65,
+            xcg * t36 - ycg * t67,
+            t24 + xcg * t40 - ycg * t68,
+            xcg * t44 - ycg * t69,
+            xcg * t45 - ycg * t70,
+            -t71 - ycg * t72,
+            t24 * VRz + xcg * t49 - ycg * t73,
+            xcg * t56 - ycg * t74,
+            xcg * t60 - ycg * t75,
+            t50 + xcg * t63 - ycg * t76,
             T::lit(0.0),
         ],
-        [t35, t42, t47, t52, t55, t57, t62, t70, t76, t81, T::lit(0.0)],
-        [t33, t41, t46, t51, t54, t53, t61, t69, t75, t80, T::lit(0.0)],
+        [t65, t67, t68, t69, t70, t72, t73, t74, t75, t76, T::lit(0.0)],
+        [t32, t36, t40, t44, t45, t77, t49, t56, t60, t63, T::lit(0.0)],
         [
-            t27 * t30,
-            t27 * t40,
-            t27 * t45,
-            t27 * t50,
-            t53,
-            t27,
-            t27 * t60,
-            t27 * t68,
-            t27 * t74,
-            t27 * t79,
+            t27 * t28,
+            t28 * t35,
+            t28 * t39,
+            t28 * t43,
+            t77,
+            t28,
+            t28 * t48,
+            t28 * t55,
+            t28 * t59,
+            t28 * t62,
             T::lit(0.0),
         ],
     ])

@@ -223,20 +223,23 @@ pub fn mass_matrix<T: Real>(
     let [m, Ixx, Iyy, Izz, Ixz, _, _, Nb, R, Omega, _, _, I_beta, epsilon, _, _, M_beta,
     _, _, _, i_s, x_h, y_h, z_h, teeter, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _,
     _] = *params;
-    let t0 = -Ixz;
-    let t1 = T::lit(1.0) / Omega;
-    let t2 = t1 * t1;
-    let t3 = i_s.sin();
-    let t4 = i_s.cos();
-    let t5 = -teeter + T::lit(1.0);
-    let t6 = Nb * M_beta;
-    let t7 = t6 * y_h;
-    let t8 = T::lit(1.0) / I_beta;
-    let t9 = R * t2 * t8 * epsilon * M_beta;
-    let t10 = Nb * R * epsilon * M_beta;
-    let t11 = t8 * M_beta;
-    let t12 = t11 * y_h;
-    let t13 = Omega * Omega;
+    let t0 = i_s.sin();
+    let t1 = Nb * M_beta;
+    let t2 = i_s.cos();
+    let t3 = -Ixz;
+    let t4 = t1 * y_h;
+    let t5 = R * epsilon;
+    let t6 = T::lit(0.5) * (t1 * t5);
+    let t7 = t0 * z_h;
+    let t8 = t2 * x_h;
+    let t9 = T::lit(1.0) - teeter;
+    let t10 = M_beta * (T::lit(1.0) / I_beta);
+    let t11 = t9 * t10;
+    let t12 = t9 * (y_h * t10);
+    let t13 = T::lit(1.0) / Omega;
+    let t14 = t13 * t13;
+    let t15 = t14 + t14 * (t5 * t10);
+    let t16 = Omega * Omega;
     [
         [
             m,
@@ -245,7 +248,7 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t6 * t3,
+            t0 * t1,
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -267,7 +270,7 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t6 * t4),
+            -(t1 * t2),
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -277,10 +280,10 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             Ixx,
             T::lit(0.0),
-            t0,
-            -(t7 * t4),
+            t3,
+            -(t2 * t4),
             T::lit(0.0),
-            T::lit(0.5) * (t10 * t4),
+            t2 * t6,
         ],
         [
             T::lit(0.0),
@@ -289,28 +292,28 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             Iyy,
             T::lit(0.0),
-            t6 * z_h * t3 + t6 * x_h * t4,
-            T::lit(0.5) * t10,
+            t1 * (t7 + t8),
+            t6,
             T::lit(0.0),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t0,
+            t3,
             T::lit(0.0),
             Izz,
-            -(t7 * t3),
+            -(t0 * t4),
             T::lit(0.0),
-            T::lit(0.5) * (t10 * t3),
+            t0 * t6,
         ],
         [
-            t11 * t3 * t5,
+            t0 * t11,
             T::lit(0.0),
-            -(t11 * t4 * t5),
-            -(t12 * t4 * t5),
-            -(t11 * t5 * (-(x_h * t4) - z_h * t3)),
-            -(t12 * t3 * t5),
+            -(t2 * t11),
+            -(t2 * t12),
+            -(t11 * (-t8 - t7)),
+            -(t0 * t12),
             T::lit(1.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -320,7 +323,7 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t13 * (t2 + t9),
+            t15 * t16,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -330,9 +333,9 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t13 * (t2 * t4 + t9 * t4),
+            t16 * (t2 * t15),
             T::lit(0.0),
-            t13 * (t2 * t3 + t9 * t3),
+            t16 * (t0 * t15),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -354,979 +357,898 @@ pub fn forcing<T: Real>(
     sigma_t, a_t, x_t, z_t, S_x, S_y, S_z, S_ht, a_ht, x_ht, alpha_ht, S_vf, a_vf, x_vf,
     z_vf] = *params;
     let [theta0, A1s, B1s, theta_tr] = *inputs;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = phi.cos();
-    let t3 = m * g;
-    let t4 = t3 * t0;
-    let t5 = w * q_2;
-    let t6 = v * r;
-    let t7 = v * p;
-    let t8 = u_2 * q_2;
-    let t9 = p * Ixx - r * Ixz;
-    let t10 = r * Izz - p * Ixz;
-    let t11 = i_s.sin();
-    let t12 = i_s.cos();
-    let t13 = q_2 * z_h;
-    let t14 = r * y_h;
-    let t15 = r * x_h;
-    let t16 = p * z_h;
-    let t17 = t15 - t16;
-    let t18 = p * y_h;
-    let t19 = q_2 * x_h;
-    let t20 = u_2 + t13 - t14;
-    let t21 = v + t15 - t16;
-    let t22 = w + t18 - t19;
-    let t23 = t12 * t20 + t11 * t22;
-    let t24 = t12 * t22 - t11 * t20;
-    let t25 = T::lit(1.0) / R;
-    let t26 = T::lit(1.0) / Omega;
-    let t27 = p * t12 + r * t11;
-    let t28 = R * R;
-    let t29 = t28 * t28;
-    let t30 = T::lit(1.0) / I_beta;
-    let t31 = rho * t29;
-    let t32 = t31 * a * chord * t30;
-    let t33 = R * t28;
-    let t34 = rho * t33;
-    let t35 = t34 * t26;
-    let t36 = t35 * a * chord * t30;
-    let t37 = t36 * epsilon;
-    let t38 = t37 * t23;
-    let t39 = t38 * theta0;
-    let t40 = q_2 * R * t26 * t30 * epsilon * M_beta;
-    let t41 = R * t26 * t30 * epsilon * M_beta;
-    let t42 = t41 * t27;
-    let t43 = q_2 * rho;
-    let t44 = t43 * t29;
-    let t45 = t44 * t26 * a * chord * t30;
-    let t46 = t31 * t26 * a * chord * t30;
-    let t47 = t46 * t27;
-    let t48 = t32 * B1s;
-    let t49 = t32 * A1s;
-    let t50 = t32 * theta_t;
-    let t51 = t32 * theta0;
-    let t52 = t25 * t25;
-    let t53 = t26 * t26;
-    let t54 = t21 * t21;
-    let t55 = t52 * t53;
-    let t56 = rho * t28 * t53;
-    let t57 = t56 * a * chord * t30;
-    let t58 = t57 * t54;
-    let t59 = t57 * theta_t;
-    let t60 = t59 * t54;
-    let t61 = t58 * theta0;
-    let t62 = t34 * t53 * a * chord * t30;
-    let t63 = t62 * t23 * t27;
-    let t64 = t36 * t23;
-    let t65 = t64 * B1s;
-    let t66 = t36 * theta_t;
-    let t67 = t66 * t23;
-    let t68 = t64 * theta0;
-    let t69 = t23 * t23;
-    let t70 = t57 * t69;
-    let t71 = t59 * t69;
-    let t72 = t70 * theta0;
-    let t73 = t45 * epsilon;
-    let t74 = t46 * epsilon;
-    let t75 = t74 * t27;
-    let t76 = t32 * epsilon;
-    let t77 = t76 * B1s;
-    let t78 = t76 * A1s;
-    let t79 = t76 * theta_t;
-    let t80 = t57 * epsilon;
-    let t81 = t80 * t54;
-    let t82 = t81 * B1s;
-    let t83 = t81 * A1s;
-    let t84 = t80 * theta_t;
-    let t85 = t81 * theta0;
-    let t86 = t62 * epsilon;
-    let t87 = t37 * theta_t;
-    let t88 = t87 * t23;
-    let t89 = t80 * t69;
-    let t90 = t89 * B1s;
-    let t91 = t89 * A1s;
-    let t92 = t89 * theta0;
-    let t93 = epsilon * epsilon;
-    let t94 = t57 * t93;
-    let t95 = t94 * t54;
-    let t96 = t95 * B1s;
-    let t97 = t95 * A1s;
-    let t98 = t94 * t69;
-    let t99 = t98 * B1s;
-    let t100 = t98 * A1s;
-    let t101 = epsilon * t93;
-    let t102 = t57 * t101 * theta_t;
-    let t103 = t62 * t101;
-    let t104 = t103 * t23 * t27;
-    let t105 = t36 * t101;
-    let t106 = t105 * t23;
-    let t107 = t106 * theta0;
-    let t108 = t93 * t93;
-    let t109 = t45 * t108;
-    let t110 = t46 * t108;
-    let t111 = t110 * t27;
-    let t112 = t32 * t108;
-    let t113 = t112 * B1s;
-    let t114 = t112 * A1s;
-    let t115 = t36 * t108 * theta_t;
-    let t116 = t115 * t23;
-    let t117 = epsilon * t108;
-    let t118 = t53 * t30;
-    let t119 = t118 * K_beta;
-    let t120 = t119 * b1;
-    let t121 = t119 * a1;
-    let t122 = R * t30 * epsilon * M_beta;
-    let t123 = t122 * b1;
-    let t124 = t122 * a1;
-    let t125 = t46 * a0_dot;
-    let t126 = t32 * K1;
-    let t127 = t126 * a0;
-    let t128 = t126 * b1;
-    let t129 = t126 * a1;
-    let t130 = t57 * K1;
-    let t131 = t130 * a0;
-    let t132 = t131 * t69;
-    let t133 = t130 * b1;
-    let t134 = t130 * a1;
-    let t135 = t74 * a0_dot;
-    let t136 = t76 * K1;
-    let t137 = t136 * a0;
-    let t138 = t136 * b1;
-    let t139 = t136 * a1;
-    let t140 = t80 * K1;
-    let t141 = t140 * a0;
-    let t142 = t141 * t69;
-    let t143 = t140 * b1;
-    let t144 = t143 * t69;
-    let t145 = t140 * a1;
-    let t146 = t145 * t69;
-    let t147 = t46 * t93;
-    let t148 = t94 * K1;
-    let t149 = t148 * a0;
-    let t150 = t148 * b1;
-    let t151 = t150 * t69;
-    let t152 = t148 * a1;
-    let t153 = t152 * t69;
-    let t154 = t110 * a0_dot;
-    let t155 = t112 * K1;
-    let t156 = t155 * b1;
-    let t157 = t155 * a1;
-    let t158 = t57 * b1;
-    let t159 = t158 * t54;
-    let t160 = t57 * a1;
-    let t161 = t160 * t54;
-    let t162 = t62 * a0_dot;
-    let t163 = t162 * t23;
-    let t164 = t36 * a0;
-    let t165 = t164 * t23;
-    let t166 = t158 * t69;
-    let t167 = t160 * t69;
-    let t168 = t131 * t54;
-    let t169 = t36 * K1;
-    let t170 = t169 * a0;
-    let t171 = t170 * t23;
-    let t172 = t169 * b1 * t23;
-    let t173 = t80 * b1;
-    let t174 = t173 * t54;
-    let t175 = t80 * a1;
-    let t176 = t175 * t54;
-    let t177 = t86 * a0_dot;
-    let t178 = t177 * t23;
-    let t179 = t37 * a0;
-    let t180 = t179 * t23;
-    let t181 = t37 * a1;
-    let t182 = t181 * t23;
-    let t183 = t173 * t69;
-    let t184 = t175 * t69;
-    let t185 = t141 * t54;
-    let t186 = t143 * t54;
-    let t187 = t145 * t54;
-    let t188 = t37 * K1;
-    let t189 = t188 * a0;
-    let t190 = t189 * t23;
-    let t191 = t94 * b1;
-    let t192 = t191 * t54;
-    let t193 = t94 * a1;
-    let t194 = t193 * t54;
-    let t195 = t62 * t93;
-    let t196 = t195 * a0_dot;
-    let t197 = t196 * t23;
-    let t198 = t191 * t69;
-    let t199 = t193 * t69;
-    let t200 = t150 * t54;
-    let t201 = t152 * t54;
-    let t202 = t103 * a0_dot;
-    let t203 = t202 * t23;
-    let t204 = t105 * a0;
-    let t205 = t204 * t23;
-    let t206 = t105 * a1 * t23;
-    let t207 = t105 * K1;
-    let t208 = t207 * a0;
-    let t209 = t208 * t23;
-    let t210 = t62 * b1_dot;
-    let t211 = t210 * t23;
-    let t212 = t86 * b1_dot;
-    let t213 = t212 * t23;
-    let t214 = t195 * b1_dot;
-    let t215 = t214 * t23;
-    let t216 = t103 * b1_dot * t23;
-    let t217 = t36 * t93;
-    let t218 = t217 * a1;
-    let t219 = t218 * t23;
-    let t220 = t37 * t21;
-    let t221 = t43 * t33 * t53 * a * chord * t30;
-    let t222 = t221 * t21;
-    let t223 = t36 * t21;
-    let t224 = t223 * A1s;
-    let t225 = t221 * t101;
-    let t226 = t225 * t21;
-    let t227 = t105 * t21;
-    let t228 = t169 * a1;
-    let t229 = t228 * t21;
-    let t230 = t37 * b1;
-    let t231 = t230 * t21;
-    let t232 = t188 * a1;
-    let t233 = t105 * b1 * t21;
-    let t234 = t217 * b1;
-    let t235 = t234 * t21;
-    let t236 = t62 * a1_dot;
-    let t237 = t236 * t21;
-    let t238 = t86 * a1_dot;
-    let t239 = t238 * t21;
-    let t240 = t195 * a1_dot;
-    let t241 = t240 * t21;
-    let t242 = t103 * a1_dot * t21;
-    let t243 = t32 * b1;
-    let t244 = t76 * b1;
-    let t245 = t32 * t93;
-    let t246 = t245 * b1;
-    let t247 = t112 * b1;
-    let t248 = t46 * a1_dot;
-    let t249 = t74 * a1_dot;
-    let t250 = t147 * a1_dot;
-    let t251 = t110 * a1_dot;
-    let t252 = t80 * t21 * t23;
-    let t253 = t66 * t21;
-    let t254 = t223 * theta0;
-    let t255 = t57 * t21 * t23;
-    let t256 = t87 * t21;
-    let t257 = t220 * theta0;
-    let t258 = t94 * t21 * t23;
-    let t259 = t258 * B1s;
-    let t260 = t227 * theta0;
-    let t261 = t115 * t21;
-    let t262 = t160 * t21 * t23;
-    let t263 = t175 * t21 * t23;
-    let t264 = t193 * t21 * t23;
-    let t265 = t143 * t21 * t23;
-    let t266 = t162 * t21;
-    let t267 = t170 * t21;
-    let t268 = t177 * t21;
-    let t269 = t189 * t21;
-    let t270 = t196 * t21;
-    let t271 = t150 * t21 * t23;
-    let t272 = t202 * t21;
-    let t273 = t208 * t21;
-    let t274 = t46 * b1_dot;
-    let t275 = t74 * b1_dot;
-    let t276 = t147 * b1_dot;
-    let t277 = t110 * b1_dot;
-    let t278 = t32 * a1;
-    let t279 = t76 * a1;
-    let t280 = t245 * a1;
-    let t281 = t112 * a1;
-    let t282 = t252 * A1s;
-    let t283 = t258 * A1s;
-    let t284 = t158 * t21 * t23;
-    let t285 = t173 * t21 * t23;
-    let t286 = t191 * t21 * t23;
-    let t287 = t145 * t21 * t23;
-    let t288 = t164 * t21;
-    let t289 = t179 * t21;
-    let t290 = t152 * t21 * t23;
-    let t291 = t204 * t21;
-    let t292 = t94 * theta_t;
-    let t293 = t195 * t23 * t27;
-    let t294 = t217 * t23;
-    let t295 = t294 * B1s;
-    let t296 = t32 * t101;
-    let t297 = t296 * theta0;
-    let t298 = t112 * theta_t;
-    let t299 = t217 * K1;
-    let t300 = t299 * b1 * t23;
-    let t301 = t46 * t101;
-    let t302 = t301 * a0_dot;
-    let t303 = t296 * K1 * a0;
-    let t304 = t221 * t93;
-    let t305 = t304 * t21;
-    let t306 = t217 * t21;
-    let t307 = t306 * A1s;
-    let t308 = t299 * a1 * t21;
-    let t309 = t46 * theta_t;
-    let t310 = t221 * t23;
-    let t311 = t35 * chord * t30;
-    let t312 = t311 * delta;
-    let t313 = t304 * t23;
-    let t314 = t311 * t93 * delta;
-    let t315 = t110 * theta_t;
-    let t316 = t74 * theta_t;
-    let t317 = t221 * b1;
-    let t318 = t62 * K1;
-    let t319 = t318 * b1;
-    let t320 = t230 * t23;
-    let t321 = t304 * b1;
-    let t322 = t234 * t23;
-    let t323 = t195 * K1;
-    let t324 = t323 * b1;
-    let t325 = t319 * b1_dot;
-    let t326 = t86 * K1;
-    let t327 = t326 * b1;
-    let t328 = t327 * b1_dot;
-    let t329 = t324 * b1_dot;
-    let t330 = b1 * b1;
-    let t331 = t37 * t330;
-    let t332 = t217 * t330;
-    let t333 = t236 * t23;
-    let t334 = t238 * t23;
-    let t335 = t240 * t23;
-    let t336 = t62 * b1;
-    let t337 = t336 * a1_dot;
-    let t338 = t86 * b1;
-    let t339 = t338 * a1_dot;
-    let t340 = t195 * b1;
-    let t341 = t340 * a1_dot;
-    let t342 = t59 * a1;
-    let t343 = t62 * a1;
-    let t344 = t36 * a1;
-    let t345 = t344 * t23;
-    let t346 = t221 * K1;
-    let t347 = t346 * a1;
-    let t348 = t292 * a1;
-    let t349 = t195 * a1;
-    let t350 = t304 * K1;
-    let t351 = t350 * a1;
-    let t352 = t343 * b1_dot;
-    let t353 = t86 * a1;
-    let t354 = t353 * b1_dot;
-    let t355 = t349 * b1_dot;
-    let t356 = t228 * b1;
-    let t357 = t232 * b1;
-    let t358 = t318 * a1;
-    let t359 = t358 * a1_dot;
-    let t360 = t326 * a1;
-    let t361 = t360 * a1_dot;
-    let t362 = t323 * a1;
-    let t363 = t362 * a1_dot;
-    let t364 = a1 * a1;
-    let t365 = t37 * t364;
-    let t366 = t217 * t364;
-    let t367 = t31 * t53 * a * chord * t30;
-    let t368 = t367 * a0_dot;
-    let t369 = t62 * theta_t;
-    let t370 = t369 * a0_dot;
-    let t371 = t367 * epsilon;
-    let t372 = t371 * a0_dot;
-    let t373 = t86 * theta_t;
-    let t374 = t373 * a0_dot;
-    let t375 = t367 * t101 * a0_dot;
-    let t376 = t103 * theta_t * a0_dot;
-    let t377 = t367 * t93;
-    let t378 = t377 * a0_dot;
-    let t379 = t46 * K1;
-    let t380 = t379 * b1;
-    let t381 = t74 * K1;
-    let t382 = t381 * b1;
-    let t383 = t301 * K1;
-    let t384 = t46 * a1;
-    let t385 = t74 * a1;
-    let t386 = t147 * a1;
-    let t387 = t32 * a0;
-    let t388 = t57 * a0;
-    let t389 = t379 * a0;
-    let t390 = t80 * a0;
-    let t391 = t45 * t101;
-    let t392 = t296 * a0;
-    let t393 = t383 * a0;
-    let t394 = t381 * a0;
-    let t395 = t388 * b1;
-    let t396 = t76 * a0;
-    let t397 = t390 * b1;
-    let t398 = t46 * a0;
-    let t399 = t74 * a0;
-    let t400 = t301 * a0;
-    let t401 = t131 * a1;
-    let t402 = t141 * a1;
-    let t403 = t318 * a0;
-    let t404 = t403 * a0_dot;
-    let t405 = t326 * a0;
-    let t406 = t405 * a0_dot;
-    let t407 = t323 * a0 * a0_dot;
-    let t408 = a0 * a0;
-    let t409 = t36 * t408;
-    let t410 = t217 * t408;
-    let t411 = t62 * t21 * t27;
-    let t412 = t195 * t21 * t27;
-    let t413 = t210 * t21;
-    let t414 = t212 * t21;
-    let t415 = t214 * t21;
-    let t416 = t36 * b1;
-    let t417 = t416 * t21;
-    let t418 = t59 * b1;
-    let t419 = t346 * b1;
-    let t420 = t292 * b1;
-    let t421 = t350 * b1;
-    let t422 = t336 * b1_dot;
-    let t423 = t338 * b1_dot;
-    let t424 = t340 * b1_dot;
-    let t425 = t169 * t330;
-    let t426 = t188 * t330;
-    let t427 = t299 * t330;
-    let t428 = t319 * a1_dot;
-    let t429 = t327 * a1_dot;
-    let t430 = t324 * a1_dot;
-    let t431 = t221 * a1;
-    let t432 = t181 * t21;
-    let t433 = t304 * a1;
-    let t434 = t218 * t21;
-    let t435 = t358 * b1_dot;
-    let t436 = t360 * b1_dot;
-    let t437 = t362 * b1_dot;
-    let t438 = t344 * b1;
-    let t439 = t181 * b1;
-    let t440 = t343 * a1_dot;
-    let t441 = t353 * a1_dot;
-    let t442 = t349 * a1_dot;
-    let t443 = t169 * t364;
-    let t444 = t188 * t364;
-    let t445 = t299 * t364;
-    let t446 = t66 * a0;
-    let t447 = t388 * t21 * t23;
-    let t448 = t390 * t21 * t23;
-    let t449 = t217 * a0;
-    let t450 = t105 * theta_t * a0;
-    let t451 = t131 * b1;
-    let t452 = t141 * b1;
-    let t453 = t388 * a1;
-    let t454 = t390 * a1;
-    let t455 = t62 * a0;
-    let t456 = t455 * a0_dot;
-    let t457 = t86 * a0;
-    let t458 = t457 * a0_dot;
-    let t459 = t195 * a0 * a0_dot;
-    let t460 = t169 * t408;
-    let t461 = t299 * t408;
-    let t462 = t44 * t53 * a * chord * t30;
-    let t463 = t462 * epsilon;
-    let t464 = t46 * b1;
-    let t465 = t74 * b1;
-    let t466 = t147 * b1;
-    let t467 = t379 * a1;
-    let t468 = t381 * a1;
-    let t469 = t45 * K1;
-    let t470 = q_2 * q_2 * rho * t29 * t53 * a * chord * t30;
-    let t471 = t27 * t27;
-    let t472 = t31 * chord * t30;
-    let t473 = t56 * chord * t30;
-    let t474 = t473 * delta;
-    let t475 = t473 * t93 * delta;
-    let t476 = t367 * t108;
-    let t477 = t62 * t108 * theta_t;
-    let t478 = b1_dot * b1_dot;
-    let t479 = t110 * K1;
-    let t480 = t479 * b1;
-    let t481 = t57 * t330;
-    let t482 = t94 * t330;
-    let t483 = a1_dot * a1_dot;
-    let t484 = t110 * a1;
-    let t485 = t134 * b1;
-    let t486 = t152 * b1;
-    let t487 = t57 * t364;
-    let t488 = t94 * t364;
-    let t489 = t103 * K1;
-    let t490 = a0_dot * a0_dot;
-    let t491 = t489 * a0;
-    let t492 = t103 * a0;
-    let t493 = t57 * t408;
-    let t494 = t94 * t408;
-    let t495 = T::lit(0.25) * (t32 - t245);
-    let t496 = t50 + t60 + t63 + t71 + t211 + t215 + t222 + t237 + t241 - t292 * t54
-        - t293 - t292 * t69 - t298 - t305;
-    let t497 = t65 + t85 + t92 + t132 + t168 + t213 + t219 + t224 + t231 + t239 + t300
-        + t308;
-    let t498 = T::lit(0.08333333333333333) * t302;
-    let t499 = T::lit(0.125) * t496
-        - T::lit(0.16666666666666666) * (t125 + t127 + t297 - t51 - t303);
-    let t500 = t499
-        - T::lit(0.25)
-            * (t497 - t61 - t72 - t135 - t142 - t172 - t182 - t185 - t229 - t235 - t295
-                - t307);
-    let t501 = t52 * t52;
-    let t502 = T::lit(1.0) / T::PI();
-    let t503 = T::lit(1.0) / rho * Nb;
-    let t504 = t503 * (t25 * t501) * I_beta * t502;
-    let t505 = t504 * (t500 - t498);
-    let t506 = t505 + t503 * (t52 * t501) * t26 * I_beta * t24 * t502 * t495;
-    let t507 = (T::lit(0.5) * (t506 * t506 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t508 = t25 * t26 * t24 - t507;
-    let t509 = t55 * t54 + t55 * t69;
-    let t510 = t504 * t495;
-    let t511 = t505 + t510 * t508;
-    let t512 = (t509 + t508 * t508).sqrt();
-    let t513 = (T::lit(0.5) * (t511 / t512) - t507)
-        / (T::lit(0.5) * (t510 / t512 - t508 * t511 / (t512 * (t512 * t512)))
-            + T::lit(1.0));
-    let t514 = t508 - t513;
-    let t515 = t505 + t510 * t514;
-    let t516 = (t509 + t514 * t514).sqrt();
-    let t517 = (T::lit(0.5) * (t515 / t516) - t507 - t513)
-        / (T::lit(0.5) * (t510 / t516 - t514 * t515 / (t516 * (t516 * t516)))
-            + T::lit(1.0));
-    let t518 = t514 - t517;
-    let t519 = t505 + t510 * t518;
-    let t520 = (t509 + t518 * t518).sqrt();
-    let t521 = (T::lit(0.5) * (t519 / t520) - t507 - t513 - t517)
-        / (T::lit(0.5) * (t510 / t520 - t518 * t519 / (t520 * (t520 * t520)))
-            + T::lit(1.0));
-    let t522 = t518 - t521;
-    let t523 = t505 + t510 * t522;
-    let t524 = (t509 + t522 * t522).sqrt();
-    let t525 = (T::lit(0.5) * (t523 / t524) - t507 - t513 - t517 - t521)
-        / (T::lit(0.5) * (t510 / t524 - t522 * t523 / (t524 * (t524 * t524)))
-            + T::lit(1.0));
-    let t526 = t522 - t525;
-    let t527 = t505 + t510 * t526;
-    let t528 = (t509 + t526 * t526).sqrt();
-    let t529 = (T::lit(0.5) * (t527 / t528) - t507 - t513 - t517 - t521 - t525)
-        / (T::lit(0.5) * (t510 / t528 - t526 * t527 / (t528 * (t528 * t528)))
-            + T::lit(1.0));
-    let t530 = t526 - t529;
-    let t531 = t505 + t510 * t530;
-    let t532 = (t509 + t530 * t530).sqrt();
-    let t533 = (T::lit(0.5) * (t531 / t532) - t507 - t513 - t517 - t521 - t525 - t529)
-        / (T::lit(0.5) * (t510 / t532 - t530 * t531 / (t532 * (t532 * t532)))
-            + T::lit(1.0));
-    let t534 = t530 - t533;
-    let t535 = t505 + t510 * t534;
-    let t536 = (t509 + t534 * t534).sqrt();
-    let t537 = (T::lit(0.5) * (t535 / t536) - t507 - t513 - t517 - t521 - t525 - t529
-        - t533)
-        / (T::lit(0.5) * (t510 / t536 - t534 * t535 / (t536 * (t536 * t536)))
-            + T::lit(1.0));
-    let t538 = t534 - t537;
-    let t539 = t505 + t510 * t538;
-    let t540 = (t509 + t538 * t538).sqrt();
-    let t541 = t538
-        - (T::lit(0.5) * (t539 / t540) - t507 - t513 - t517 - t521 - t525 - t529 - t533
-            - t537)
-            / (T::lit(0.5) * (t510 / t540 - t538 * t539 / (t540 * (t540 * t540)))
-                + T::lit(1.0));
-    let t542 = t32 * t541;
-    let t543 = t38 * t541;
-    let t544 = t294 * t541;
-    let t545 = t220 * t541;
-    let t546 = t306 * t541;
-    let t547 = t217 * theta_t;
-    let t548 = t245 * K1;
-    let t549 = t309 * t27 + t309 * b1_dot + t320 * A1s + t332 * t23 + t334 * A1s
-        + t219 * B1s + t365 * t23 + t366 * t23 + t414 * A1s + t231 * B1s + t239 * B1s
-        + t444 * t21;
-    let t550 = t301 * t27 * theta0 + t316 * b1_dot + t370 * t23 + t375 * t27
-        + t380 * a0_dot + t387 * A1s + t389 * t27 + t391 * a0 + t389 * b1_dot
-        - t47 * theta0 - t274 * theta0 - t79 * a1;
-    let t551 = t313 * A1s + t317 * t23 + t337 * t23 + t341 * t23 + t343 * t23 * t27
-        + t347 * t23 + t352 * t23 + t355 * t23 + t359 * t23 + t363 * t23 + t305 * B1s
-        + t412 * A1s;
-    let t552 = t551 + t419 * t21 + t428 * t21 + t430 * t21 + t358 * t21 * t27
-        + t435 * t21 + t437 * t21 - t310 * A1s - t321 * t23 - t333 * A1s - t335 * A1s
-        - t349 * t23 * t27 - t351 * t23;
-    let t553 = t314 * t23 + t176 * theta0 + t372 * t27 + t178 * theta0 + t384 * a0_dot
-        + t390 * t54 * A1s + t127 * a1 + t285 * theta0 + t344 * t21 * A1s + t446 * t21
-        + t448 * B1s + t47 * t541;
-    let t554 = t553 + t68 * t541 + t274 * t541 + t276 * t541 + t190 * t541 - t312 * t23
-        - t161 * theta0 - t388 * t54 * A1s - t406 * t23 - t284 * theta0 - t443 * t21
-        - t447 * B1s - t450 * t21;
-    let t555 = t275 * theta0 + t50 * a1 + t342 * t54 + t356 * t23 + t36 * t364 * t23
-        + t163 * theta0 + t135 * B1s + t197 * theta0 + t301 * a1 * a0_dot + t396 * b1
-        + t399 * a1_dot + t137 * a1;
-    let t556 = t555 + t303 * a1 + t409 * t23 + t418 * t21 * t23 + t425 * t21 + t439 * t21
-        + t48 * t541 + t547 * t23 * t541 + t548 * b1 * t541 + t280 * t541 - t345 * B1s
-        - t279 * theta0;
-    let t557 = t556 - t348 * t54 - t357 * t23 - t374 * t23 - t382 * a0_dot
-        - t394 * b1_dot - t404 * t23 - t407 * t23 - t410 * t23 - t417 * B1s
-        - t420 * t21 * t23 - t438 * t21 - t67 * t541;
-    let t558 = t372 * b1_dot + t386 * a0_dot + t397 * t54 + t401 * t54 + t451 * t21 * t23
-        + t453 * t21 * t23 + t279 * t541 - t378 * b1_dot - t395 * t54 - t402 * t54
-        - t452 * t21 * t23 - t454 * t21 * t23;
-    let t559 = T::lit(0.08333333333333333)
-        * (t550 - t125 * B1s - t45 * a0 - t392 * A1s - t393 * t27 - t387 * b1
-            - t398 * a1_dot)
-        + T::lit(0.09375)
-            * (t63 * B1s + t211 * B1s + t215 * B1s + t324 * t23 * t27 - t293 * B1s
-                - t319 * t23 * t27 - t325 * t23 - t329 * t23)
-        + T::lit(0.125) * (t557 - t245 * B1s * t541 - t128 * t541)
-        + T::lit(0.1875)
-            * (t328 * t23 + t182 * B1s + t235 * B1s + t434 * A1s - t213 * B1s
-                - t427 * t21 - t445 * t21);
-    let t560 = t559
-        + T::lit(0.16666666666666666)
-            * (t278 * theta0 + t368 * t27 + t368 * b1_dot - t375 * b1_dot)
-        + T::lit(0.625) * (t385 * a0_dot)
-        + T::lit(0.21875)
-            * (t336 * t21 * t27 + t422 * t21 + t424 * t21 - t340 * t21 * t27)
-        + T::lit(0.15625) * (t431 * t21 + t440 * t21 + t442 * t21 - t433 * t21)
-        + T::lit(0.375)
-            * (t449 * t21 * theta0 + t456 * t21 + t459 * t21 + t460 * t21 + t278 * t541
-                - t288 * theta0 - t461 * t21)
+    let t0 = i_s.sin();
+    let t1 = Omega * Omega;
+    let t2 = T::lit(1.0) / R;
+    let t3 = t1 * (Nb * I_beta);
+    let t4 = t2 * t3;
+    let t5 = t0 * t4;
+    let t6 = T::lit(1.0) / I_beta;
+    let t7 = chord * t6;
+    let t8 = R * R;
+    let t9 = t8 * t8;
+    let t10 = rho * t9;
+    let t11 = t7 * (a * t10);
+    let t12 = epsilon * epsilon;
+    let t13 = t11 * t12;
+    let t14 = i_s.cos();
+    let t15 = p * y_h - q_2 * x_h;
+    let t16 = w + t15;
+    let t17 = q_2 * z_h - y_h * r;
+    let t18 = u_2 + t17;
+    let t19 = T::lit(1.0) / Omega;
+    let t20 = (t14 * t16 - t0 * t18) * t19;
+    let t21 = t14 * t18 + t0 * t16;
+    let t22 = t21 * t21;
+    let t23 = t7 * a;
+    let t24 = t19 * t19;
+    let t25 = t8 * (rho * t24);
+    let t26 = t23 * t25;
+    let t27 = epsilon * t26;
+    let t28 = K1 * t27;
+    let t29 = a0 * t28;
+    let t30 = x_h * r - p * z_h;
+    let t31 = v + t30;
+    let t32 = t31 * t31;
+    let t33 = t22 * t29 + t29 * t32;
+    let t34 = t11 * t19;
+    let t35 = epsilon * t34;
+    let t36 = a0_dot * t35;
+    let t37 = R * t8;
+    let t38 = rho * t37;
+    let t39 = t19 * t38;
+    let t40 = t23 * t39;
+    let t41 = t12 * t40;
+    let t42 = a1 * t41;
+    let t43 = t21 * t42;
+    let t44 = t7 * (a * t24);
+    let t45 = t38 * t44;
+    let t46 = epsilon * t45;
+    let t47 = a1_dot * t46;
+    let t48 = t31 * t47;
+    let t49 = t43 + t48;
+    let t50 = t27 * t32;
+    let t51 = t22 * t27;
+    let t52 = t49 + (theta0 * t50 + theta0 * t51);
+    let t53 = t46 * b1_dot;
+    let t54 = t21 * t53;
+    let t55 = epsilon * t40;
+    let t56 = b1 * t55;
+    let t57 = t31 * t56;
+    let t58 = K1 * t26;
+    let t59 = a0 * t58;
+    let t60 = t22 * t59 + t32 * t59;
+    let t61 = t21 * t40;
+    let t62 = t31 * t40;
+    let t63 = B1s * t61 + A1s * t62;
+    let t64 = t21 * b1;
+    let t65 = K1 * t41;
+    let t66 = t31 * a1;
+    let t67 = t63 + (t64 * t65 + t65 * t66);
+    let t68 = t33 + (t36 - (t67 + (t60 + (t52 + (t54 + t57)))));
+    let t69 = K1 * t40;
+    let t70 = a1 * t69;
+    let t71 = t64 * t69 + t31 * t70;
+    let t72 = t21 * t41;
+    let t73 = t31 * t41;
+    let t74 = t71 + (B1s * t72 + A1s * t73);
+    let t75 = a1 * t55;
+    let t76 = t21 * t75;
+    let t77 = t41 * b1;
+    let t78 = t31 * t77;
+    let t79 = t76 + t78;
+    let t80 = t26 * t32;
+    let t81 = t22 * t26;
+    let t82 = theta0 * t80 + theta0 * t81;
+    let t83 = t74 + (t79 + t82);
+    let t84 = epsilon * t12;
+    let t85 = t34 * t84;
+    let t86 = a0_dot * t85;
+    let t87 = t12 * t26;
+    let t88 = theta_t * t87;
+    let t89 = t22 + t32;
+    let t90 = t12 * t45;
+    let t91 = a1_dot * t90;
+    let t92 = t31 * t91;
+    let t93 = rho * q_2;
+    let t94 = t93 * (t37 * t44);
+    let t95 = t12 * t94;
+    let t96 = t92 - t31 * t95;
+    let t97 = b1_dot * t90;
+    let t98 = t21 * t97;
+    let t99 = t14 * p + t0 * r;
+    let t100 = t21 * t99;
+    let t101 = t98 - t90 * t100;
+    let t102 = t11 * theta_t;
+    let t103 = t12 * t12;
+    let t104 = t11 * t103;
+    let t105 = theta_t * t104;
+    let t106 = t102 - t105;
+    let t107 = t26 * theta_t;
+    let t108 = t45 * b1_dot;
+    let t109 = t45 * t100 + t21 * t108;
+    let t110 = t31 * t94;
+    let t111 = a1_dot * t45;
+    let t112 = t110 + t31 * t111;
+    let t113 = t109 + t112;
+    let t114 = t32 * t107 + t22 * t107 + t113;
+    let t115 = a0_dot * t34;
+    let t116 = t11 * K1;
+    let t117 = a0 * t116;
+    let t118 = t11 * theta0 - t117;
+    let t119 = t11 * t84;
+    let t120 = theta0 * t119;
+    let t121 = a0 * t119;
+    let t122 = K1 * t121;
+    let t123 = t118 - (t120 - t122);
+    let t124 = T::lit(0.08333333333333333) * t86
+        - (T::lit(0.125) * (t114 + (t106 + (t96 + t101)) - t88 * t89)
+            - T::lit(0.16666666666666666) * (t115 - t123));
+    let t125 = t2 * t2;
+    let t126 = t125 * t125;
+    let t127 = T::lit(1.0) / T::PI();
+    let t128 = Nb * (T::lit(1.0) / rho);
+    let t129 = t128 * (I_beta * t2 * (t126 * t127));
+    let t130 = (-(T::lit(0.25) * (-t68 - t83)) - t124) * t129;
+    let t131 = t11 - t13;
+    let t132 = T::lit(0.25) * t131;
+    let t133 = t130 + t125 * (I_beta * t126 * (t20 * (t132 * (t127 * t128))));
+    let t134 = (T::lit(0.5) * (t133 * t133 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t135 = t2 * t20 - t134;
+    let t136 = t129 * t132;
+    let t137 = t130 + t135 * t136;
+    let t138 = t89 * (t24 * t125);
+    let t139 = (t135 * t135 + t138).sqrt();
+    let t140 = (T::lit(0.5) * (t137 / t139) - t134)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t139 - t135 * t137 / (t139 * (t139 * t139))));
+    let t141 = t135 - t140;
+    let t142 = t130 + t136 * t141;
+    let t143 = (t138 + t141 * t141).sqrt();
+    let t144 = t134 + t140;
+    let t145 = (T::lit(0.5) * (t142 / t143) - t144)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t143 - t141 * t142 / (t143 * (t143 * t143))));
+    let t146 = t141 - t145;
+    let t147 = t130 + t136 * t146;
+    let t148 = (t138 + t146 * t146).sqrt();
+    let t149 = (T::lit(0.5) * (t147 / t148) - t144 - t145)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t148 - t146 * t147 / (t148 * (t148 * t148))));
+    let t150 = t146 - t149;
+    let t151 = t130 + t136 * t150;
+    let t152 = (t138 + t150 * t150).sqrt();
+    let t153 = t144 + (t145 + t149);
+    let t154 = (T::lit(0.5) * (t151 / t152) - t153)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t152 - t150 * t151 / (t152 * (t152 * t152))));
+    let t155 = t150 - t154;
+    let t156 = t130 + t136 * t155;
+    let t157 = (t138 + t155 * t155).sqrt();
+    let t158 = (T::lit(0.5) * (t156 / t157) - t153 - t154)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t157 - t155 * t156 / (t157 * (t157 * t157))));
+    let t159 = t155 - t158;
+    let t160 = t130 + t136 * t159;
+    let t161 = (t138 + t159 * t159).sqrt();
+    let t162 = t154 + t158;
+    let t163 = (T::lit(0.5) * (t160 / t161) - t153 - t162)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t161 - t159 * t160 / (t161 * (t161 * t161))));
+    let t164 = t159 - t163;
+    let t165 = t130 + t136 * t164;
+    let t166 = (t138 + t164 * t164).sqrt();
+    let t167 = t153 + (t162 + t163);
+    let t168 = (T::lit(0.5) * (t165 / t166) - t167)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t166 - t164 * t165 / (t166 * (t166 * t166))));
+    let t169 = t164 - t168;
+    let t170 = t130 + t136 * t169;
+    let t171 = (t138 + t169 * t169).sqrt();
+    let t172 = t169
+        - (T::lit(0.5) * (t170 / t171) - t167 - t168)
+            / (T::lit(1.0)
+                + T::lit(0.5) * (t136 / t171 - t169 * t170 / (t171 * (t171 * t171))));
+    let t173 = t11 * t172;
+    let t174 = -(T::lit(0.25) * (t13 * t172 - t68 - t83 - t173)) - t124;
+    let t175 = t5 * t174;
+    let t176 = theta.sin();
+    let t177 = m * g;
+    let t178 = w * q_2 - r * v;
+    let t179 = t46 * b1;
+    let t180 = b1_dot * t179;
+    let t181 = a1 * t46;
+    let t182 = a1_dot * t181;
+    let t183 = a0 * t45;
+    let t184 = a0 * a0_dot;
+    let t185 = a0 * a0;
+    let t186 = theta0 * (a0 * t41)
+        + (a0_dot * t183 + t90 * t184 + (t69 * t185 - t65 * t185));
+    let t187 = t11 * a1;
+    let t188 = a0 * t40;
+    let t189 = t31 * t188;
+    let t190 = a1 * t45;
+    let t191 = a1 * t90;
+    let t192 = a1 * t94 - a1 * t95 + (a1_dot * t190 + a1_dot * t191);
+    let t193 = t45 * b1;
+    let t194 = b1 * t90;
+    let t195 = t99 * (t193 - t194) + (b1_dot * t193 + b1_dot * t194);
+    let t196 = a0_dot * T::lit(0.625);
+    let t197 = t35 * a1;
+    let t198 = t10 * t44;
+    let t199 = a0_dot * t198;
+    let t200 = t84 * t199;
+    let t201 = b1 * b1;
+    let t202 = a1 * a1;
+    let t203 = t65 * t201 + t65 * t202;
+    let t204 = t31 * t42;
+    let t205 = K1 * t46;
+    let t206 = b1 * t205;
+    let t207 = b1_dot * t206;
+    let t208 = b1 * t107 - b1 * t88;
+    let t209 = t172 * (t41 * theta_t);
+    let t210 = K1 * t55;
+    let t211 = a1 * t210;
+    let t212 = b1 * t70 - b1 * t211;
+    let t213 = K1 * t90;
+    let t214 = t46 * theta_t;
+    let t215 = K1 * t45;
+    let t216 = a0 * t215;
+    let t217 = t184 * t213 - t40 * t185 + (t41 * t185 + (a0_dot * t214 + a0_dot * t216));
+    let t218 = t13 * K1;
+    let t219 = t11 * B1s - b1 * t116;
+    let t220 = t40 * theta_t;
+    let t221 = t13 * a1;
+    let t222 = t21 * t220 - t221;
+    let t223 = t11 * epsilon;
+    let t224 = K1 * t223;
+    let t225 = a0 * t224;
+    let t226 = t86 + (t122 + (t102 + t225));
+    let t227 = a0_dot * t90;
+    let t228 = t21 * t227;
+    let t229 = a0_dot * t45;
+    let t230 = t21 * t229;
+    let t231 = t35 * b1_dot;
+    let t232 = a1 * t223;
+    let t233 = t231 - t232;
+    let t234 = t69 * t201;
+    let t235 = a1 * t40;
+    let t236 = b1 * t235 - b1 * t75;
+    let t237 = t21 * t235;
+    let t238 = t40 * b1;
+    let t239 = t31 * t238;
+    let t240 = t237 + t239;
+    let t241 = a1 * t107 - a1 * t88;
+    let t242 = a0 * t35;
+    let t243 = a0 * t223;
+    let t244 = K1 * t35;
+    let t245 = b1 * t244;
+    let t246 = a0 * t244;
+    let t247 = a1_dot * t242
+        + (t32 * t241
+            + (B1s * (t36 - t240)
+                + (t31 * (t234 - t236)
+                    + (theta0 * (t233 + (t228 + t230))
+                        + (a1 * t226
+                            + (t21 * (t212 + (t40 * t202 + (t31 * t208 + t209)) - t217)
+                                + t172 * (b1 * t218 + t219 - t222 - t13 * B1s)))))));
+    let t248 = K1 * t34;
+    let t249 = a0 * t248;
+    let t250 = theta0 * t85;
+    let t251 = K1 * t85;
+    let t252 = a0 * t251;
+    let t253 = t249 + t35 * theta_t;
+    let t254 = t9 * t93;
+    let t255 = t254 * (t7 * (a * t19));
+    let t256 = t84 * t255;
+    let t257 = t11 * a0;
+    let t258 = t34 * t99 + t34 * b1_dot;
+    let t259 = b1 * t248;
+    let t260 = t45 * theta_t;
+    let t261 = a0_dot * t260;
+    let t262 = theta_t * t223;
+    let t263 = a0 * t34;
+    let t264 = t21 * t261
+        + (a0_dot * t259
+            + (A1s * (t257 - t121)
+                + (a0 * (t256 - t255)
+                    + (t99 * (t250 + (t200 + t249) - t252) + b1_dot * t253))))
+        - theta0 * t258 - a1 * t262 - B1s * t115 - b1 * t257;
+    let t265 = b1 * t213;
+    let t266 = b1 * t215;
+    let t267 = b1_dot * t266 + b1_dot * t265;
+    let t268 = t101 + t109;
+    let t269 = t41 * t201 + t41 * t202;
+    let t270 = t55 * t201 + a1_dot * t179 + (b1_dot * t181 - t55 * t202);
+    let t271 = a1 * t205;
+    let t272 = a1_dot * t271;
+    let t273 = t21 * t56 + t21 * t47 + (t31 * t53 - t31 * t75);
+    let t274 = t21 * t77;
+    let t275 = -(t201 * t210 + a1_dot * t206) - (b1_dot * t271 - t202 * t210);
+    let t276 = t49 + t57;
+    let t277 = t34 * theta_t;
+    let t278 = t34 * t103;
+    let t279 = theta_t * t278;
+    let t280 = t190 - t191;
+    let t281 = a1 * t215;
+    let t282 = a1 * t213;
+    let t283 = a1_dot * t281 + a1_dot * t282;
+    let t284 = b1_dot * t190 + b1_dot * t191
+        + (b1 * t94 - b1 * t95 + (a1_dot * t193 + a1_dot * t194));
+    let t285 = K1 * t94;
+    let t286 = K1 * t95;
+    let t287 = a1 * t285 - a1 * t286;
+    let t288 = b1_dot * t281 + b1_dot * t282
+        + (b1 * t285 - b1 * t286 + (a1_dot * t266 + a1_dot * t265));
+    let t289 = t21 * t94 - t21 * t95 + (t21 * t111 + t21 * t91);
+    let t290 = t31 * t99;
+    let t291 = t45 * t290 - t90 * t290 + (t31 * t108 + t31 * t97);
+    let t292 = -t112 - t96;
+    let t293 = a0 * t210;
+    let t294 = t21 * t293;
+    let t295 = t12 * t34;
+    let t296 = b1_dot * t295;
+    let t297 = a0 * t69;
+    let t298 = theta0 * t61 - t21 * t297;
+    let t299 = t21 * t55;
+    let t300 = theta0 * t299;
+    let t301 = a0_dot * t46;
+    let t302 = t21 * t301;
+    let t303 = t21 * t31;
+    let t304 = t27 * b1;
+    let t305 = t303 * t304;
+    let t306 = t302 + t305;
+    let t307 = t27 * a1;
+    let t308 = t32 * t307;
+    let t309 = t26 * b1;
+    let t310 = t303 * t309;
+    let t311 = t26 * a1;
+    let t312 = t32 * t311;
+    let t313 = t40 * t84;
+    let t314 = a0 * t313;
+    let t315 = a0 * t220 - theta_t * t314;
+    let t316 = t69 * t202;
+    let t317 = a0 * t27;
+    let t318 = a0 * t26;
+    let t319 = t7 * t39;
+    let t320 = t12 * delta;
+    let t321 = a0 * t205;
+    let t322 = -(delta * t319 - t319 * t320) - a0_dot * t321;
+    let t323 = t303 * t317;
+    let t324 = t303 * t318;
+    let t325 = t34 * a1;
+    let t326 = epsilon * t198;
+    let t327 = a0_dot * t326;
+    let t328 = a0_dot * t325
+        + (a1 * t117
+            + (B1s * (t323 - t324)
+                + (t21 * t322
+                    + ((t317 - t318) * (t32 * A1s)
+                        + (t31 * (t315 + A1s * t235 - t316)
+                            + (t172 * (t258 + (t298 + (t294 + t296)) - t300 - t99 * t295)
+                                + theta0 * (t306 + (t308 - t310) - t312)))))));
+    let t329 = a0_dot * t251;
+    let t330 = t105 + t120;
+    let t331 = a0 * t85;
+    let t332 = t45 * t84;
+    let t333 = a0_dot * t332;
+    let t334 = theta_t * t333;
+    let t335 = t279 * T::lit(0.020833333333333332);
+    let t336 = a1 * t318 - a1 * t317 + (b1 * t59 - t29 * b1);
+    let t337 = a1 * t59 - t29 * a1 - (b1 * t318 - b1 * t317);
+    let t338 = t12 * t198;
+    let t339 = a0_dot * t338;
+    let t340 = a1 * t295;
+    let t341 = a0 * t55;
+    let t342 = t31 * t341;
+    let t343 = a0 * t46;
+    let t344 = a0_dot * t343;
+    let t345 = T::lit(0.09375) * (t21 * (t99 * (t265 - t266) - t267) + B1s * t268)
+        + (T::lit(0.08333333333333333) * (t264 - a1_dot * t263)
+            + (T::lit(0.125) * (b1 * t243 + t247 - a0_dot * t245 - b1_dot * t246)
+                + (T::lit(0.1875)
+                    * (t21 * t207 + (B1s * (t79 - t54) + A1s * t204) - t31 * t203)
+                    + (T::lit(0.16666666666666666)
+                        * (t99 * t199 + (b1_dot * (t199 - t200) + theta0 * t187))
+                        + (t196 * t197
+                            + (T::lit(0.21875) * (t31 * t195)
+                                + (T::lit(0.375)
+                                    * (t31 * t186 + t172 * t187 - theta0 * t189)
+                                    + T::lit(0.15625) * (t31 * t192))))))))
+        - t31 * (T::lit(0.4375) * t180 + T::lit(0.3125) * t182);
+    let t346 = t345
         - T::lit(0.0625)
-            * (t549 - t315 * t27 - t322 * A1s - t331 * t23 - t339 * t23 - t354 * t23
-                - t361 * t23 - t426 * t21 - t429 * t21 - t432 * A1s - t436 * t21);
-    let t561 = t560
+            * (b1_dot * t277
+                + (t99 * (t277 - t279)
+                    + (B1s * t276
+                        + (t31 * t275
+                            + (t21 * (t269 - t270 - t272) + A1s * (t273 - t274))))))
         - T::lit(0.03125)
-            * (t552 - t222 * B1s - t411 * A1s - t413 * A1s - t415 * A1s - t421 * t21
-                - t237 * B1s - t241 * B1s - t362 * t21 * t27)
-        - T::lit(0.25) * (t554 - t39 * t541 - t147 * t27 * t541 - t171 * t541);
-    let t562 = t561
+            * (B1s * t292
+                + (A1s * (-t289 - t291)
+                    + (t21 * (t287 + (t284 + (t99 * t280 + t283)))
+                        + t31 * (t99 * (t281 - t282) + t288))))
+        - T::lit(0.25) * (t99 * t327 + t328)
         - T::lit(0.041666666666666664)
-            * (t301 * b1_dot * theta0 + t296 * a1 * theta0 + t298 * a1 + t302 * B1s
-                + t392 * b1 + t400 * a1_dot - t376 * t23 - t383 * b1 * a0_dot
-                - t393 * b1_dot);
-    let t563 = t562 - T::lit(0.020833333333333332) * (t315 * b1_dot)
-        - T::lit(0.5) * (t558 - t275 * t541) - T::lit(0.4375) * (t423 * t21)
-        - T::lit(0.3125) * (t441 * t21)
-        - T::lit(0.75) * (t458 * t21 + t288 * t541 - t289 * t541);
-    let t564 = t45 * theta_t + t213 * A1s + t320 * B1s + t309 * a1_dot + t334 * B1s
-        + t444 * t23 + t414 * B1s + t331 * t21 + t332 * t21 + t339 * t21 + t434 * B1s
-        + t354 * t21;
-    let t565 = t391 * theta0 + t79 * b1 + t316 * a1_dot + t462 * t101 * a0_dot
-        + t467 * a0_dot + t398 * t27 + t469 * a0 + t392 * B1s + t398 * b1_dot
-        + t389 * a1_dot + t370 * t21 - t45 * theta0;
-    let t566 = t310 * B1s + t63 * A1s + t211 * A1s + t215 * A1s + t421 * t23 + t333 * B1s
-        + t335 * B1s + t362 * t23 * t27 + t411 * B1s + t413 * B1s + t415 * B1s
-        + t317 * t21;
-    let t567 = t566 + t324 * t21 * t27 + t337 * t21 + t341 * t21 + t343 * t21 * t27
-        + t352 * t21 + t355 * t21 - t313 * B1s - t293 * A1s - t419 * t23 - t428 * t23
-        - t430 * t23;
-    let t568 = t50 * b1 + t418 * t69 + t438 * t23 + t443 * t23 + t301 * b1 * a0_dot
-        + t468 * a0_dot + t399 * b1_dot + t137 * b1 + t303 * b1 + t394 * a1_dot
-        + t342 * t21 * t23 + t356 * t21;
-    let t569 = t568 + t374 * t21 + t404 * t21 + t407 * t21 + t410 * t21
-        + t245 * A1s * t541 + t246 * t541 + t129 * t541 + t253 * t541 - t244 * theta0
-        - t420 * t69 - t249 * theta0 - t345 * A1s;
-    let t570 = t569 - t439 * t23 - t135 * A1s - t396 * a1 - t417 * A1s - t36 * t330 * t21
-        - t348 * t21 * t23 - t357 * t21 - t266 * theta0 - t270 * theta0 - t409 * t21
-        - t49 * t541 - t548 * a1 * t541;
-    let t571 = t166 * theta0 + t425 * t23 + t463 * a0_dot + t388 * t69 * B1s + t450 * t23
-        + t314 * t21 + t262 * theta0 + t268 * theta0 + t447 * A1s + t45 * t541
-        + t248 * t541 + t250 * t541;
-    let t572 = t571 + t254 * t541 + t269 * t541 - t416 * t23 * B1s - t183 * theta0
-        - t464 * a0_dot - t446 * t23 - t390 * t69 * B1s - t127 * b1 - t312 * t21
-        - t263 * theta0 - t448 * A1s - t406 * t21;
-    let t573 = t466 * a0_dot + t378 * a1_dot + t451 * t69 + t453 * t69 + t397 * t21 * t23
-        + t401 * t21 * t23 + t244 * t541 + t249 * t541 - t372 * a1_dot - t452 * t69
-        - t454 * t69 - t395 * t21 * t23;
-    let t574 = T::lit(0.0625)
-        * (t564 + t366 * t21 - t109 * theta_t - t426 * t23 - t429 * t23 - t182 * A1s
-            - t436 * t23 - t235 * A1s - t328 * t21 - t432 * B1s - t365 * t21)
-        + T::lit(0.125) * (t570 - t547 * t21 * t541);
-    let t575 = t574
-        + T::lit(0.16666666666666666)
-            * (t243 * theta0 + t375 * a1_dot - t462 * a0_dot - t368 * a1_dot)
-        + T::lit(0.15625)
-            * (t336 * t23 * t27 + t422 * t23 + t424 * t23 - t340 * t23 * t27)
-        + T::lit(0.25) * (t572 - t45 * t93 * t541 - t257 * t541 - t267 * t541)
-        + T::lit(0.1875)
-            * (t322 * B1s + t219 * A1s + t231 * A1s + t239 * A1s - t427 * t23
-                - t445 * t23 - t361 * t21)
-        + T::lit(0.020833333333333332) * (t315 * a1_dot)
-        + T::lit(0.21875) * (t431 * t23 + t440 * t23 + t442 * t23 - t433 * t23)
-        + T::lit(0.625) * (t465 * a0_dot);
-    let t576 = t575
-        + T::lit(0.375)
-            * (t449 * t23 * theta0 + t456 * t23 + t459 * t23 + t460 * t23 + t243 * t541
-                - t165 * theta0 - t461 * t23)
-        + T::lit(0.09375)
-            * (t305 * A1s + t347 * t21 + t359 * t21 + t363 * t21 - t222 * A1s
-                - t237 * A1s - t241 * A1s - t351 * t21)
-        - T::lit(0.08333333333333333)
-            * (t565 - t248 * theta0 - t125 * A1s - t387 * B1s - t400 * t27
-                - t391 * K1 * a0 - t387 * a1)
+            * (B1s * t86
+                + (a1_dot * t331
+                    + (b1_dot * (t250 - t252) + (b1 * (t121 - t329) + a1 * t330)))
+                - t21 * t334);
+    let t347 = t346 - b1_dot * t335
+        - T::lit(0.5)
+            * (a0_dot * t340
+                + (b1_dot * (t327 - t339)
+                    + (t172 * (t232 - t231) + (t303 * t336 + t32 * t337))))
+        - T::lit(0.75) * (t172 * (t189 - t342) + t31 * t344);
+    let t348 = t4 * t14;
+    let t349 = t347 * t348;
+    let t350 = u_2 * u_2 + T::lit(0.01);
+    let t351 = rho * (v * v + (w * w + t350)).sqrt();
+    let t352 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
+    let t353 = u_2 + q_2 * z_t;
+    let t354 = w - q_2 * x_t;
+    let t355 = t352 * t352 * (t353 * t353 + t354 * t354);
+    let t356 = sigma_t * a_t;
+    let t357 = t356
+        * ((T::lit(0.3333333333333333) + T::lit(0.5) * t355) * (T::lit(0.5) * theta_tr));
+    let t358 = T::lit(0.25) * t356;
+    let t359 = t352 * (v + r * x_t - p * z_t);
+    let t360 = t357 - t358 * t359;
+    let t361 = (T::lit(0.5) * (T::lit(0.0000000001) + t360 * t360).sqrt()).sqrt();
+    let t362 = -t359 - t361;
+    let t363 = t357 + t358 * t362;
+    let t364 = (t355 + t362 * t362).sqrt();
+    let t365 = (T::lit(0.5) * (t363 / t364) - t361)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t364)
+            - T::lit(0.5) * (t362 * t363 / (t364 * (t364 * t364))));
+    let t366 = t362 - t365;
+    let t367 = t357 + t358 * t366;
+    let t368 = (t355 + t366 * t366).sqrt();
+    let t369 = t361 + t365;
+    let t370 = (T::lit(0.5) * (t367 / t368) - t369)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t368)
+            - T::lit(0.5) * (t366 * t367 / (t368 * (t368 * t368))));
+    let t371 = t366 - t370;
+    let t372 = t357 + t358 * t371;
+    let t373 = (t355 + t371 * t371).sqrt();
+    let t374 = (T::lit(0.5) * (t372 / t373) - t369 - t370)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t373)
+            - T::lit(0.5) * (t371 * t372 / (t373 * (t373 * t373))));
+    let t375 = t371 - t374;
+    let t376 = t357 + t358 * t375;
+    let t377 = (t355 + t375 * t375).sqrt();
+    let t378 = t369 + (t370 + t374);
+    let t379 = (T::lit(0.5) * (t376 / t377) - t378)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t377)
+            - T::lit(0.5) * (t375 * t376 / (t377 * (t377 * t377))));
+    let t380 = t375 - t379;
+    let t381 = t357 + t358 * t380;
+    let t382 = (t355 + t380 * t380).sqrt();
+    let t383 = (T::lit(0.5) * (t381 / t382) - t378 - t379)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t382)
+            - T::lit(0.5) * (t380 * t381 / (t382 * (t382 * t382))));
+    let t384 = t380 - t383;
+    let t385 = t357 + t358 * t384;
+    let t386 = (t355 + t384 * t384).sqrt();
+    let t387 = t379 + t383;
+    let t388 = (T::lit(0.5) * (t385 / t386) - t378 - t387)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t386)
+            - T::lit(0.5) * (t384 * t385 / (t386 * (t386 * t386))));
+    let t389 = t384 - t388;
+    let t390 = t357 + t358 * t389;
+    let t391 = (t355 + t389 * t389).sqrt();
+    let t392 = t378 + (t387 + t388);
+    let t393 = (T::lit(0.5) * (t390 / t391) - t392)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t391)
+            - T::lit(0.5) * (t389 * t390 / (t391 * (t391 * t391))));
+    let t394 = t389 - t393;
+    let t395 = t357 + t358 * t394;
+    let t396 = (t355 + t394 * t394).sqrt();
+    let t397 = R_t * R_t;
+    let t398 = T::PI()
+        * (t357
+            + t358
+                * (t394
+                    - (T::lit(0.5) * (t395 / t396) - t392 - t393)
+                        / (T::lit(1.0) + T::lit(0.125) * (t356 / t396)
+                            - T::lit(0.5) * (t394 * t395 / (t396 * (t396 * t396))))))
+        * (t397 * (t397 * (rho * (Omega_t * Omega_t))));
+    let t399 = theta.cos();
+    let t400 = t177 * t399;
+    let t401 = t11 * b1;
+    let t402 = t21 * t188;
+    let t403 = t35 * b1;
+    let t404 = t31 * t293;
+    let t405 = theta0 * t62 - t31 * t297;
+    let t406 = a1_dot * t295;
+    let t407 = t255 + t34 * a1_dot;
+    let t408 = t31 * t55;
+    let t409 = theta0 * t408;
+    let t410 = t22 * t309;
+    let t411 = t22 * t304;
+    let t412 = t303 * t311;
+    let t413 = t303 * t307;
+    let t414 = t31 * t301;
+    let t415 = t44 * t254;
+    let t416 = epsilon * t415;
+    let t417 = t34 * b1;
+    let t418 = a0_dot * (t416 - t417)
+        + (A1s * (t324 - t323)
+            + ((t318 - t317) * (t22 * B1s)
+                + (t31 * t322
+                    + (t21 * (t234 - B1s * t238 - t315)
+                        + (t172 * (t407 + (t406 + (t404 + t405)) - t12 * t255 - t409)
+                            + theta0 * (t410 - (t411 - t412) - (t413 - t414)))))))
+        - b1 * t117;
+    let t419 = t103 * t255;
+    let t420 = t31 * t220;
+    let t421 = t13 * b1;
+    let t422 = t11 * A1s - a1 * t116;
+    let t423 = t35 * a1_dot + b1 * t223;
+    let t424 = t31 * t229;
+    let t425 = t31 * t227;
+    let t426 = a1 * t244;
+    let t427 = a0_dot * t426
+        + (b1_dot * t242
+            + (a1_dot * t246
+                + (t22 * t208
+                    + (t21 * (t236 + t316)
+                        + (b1 * t226
+                            + (t31 * (t212 + (t217 + t21 * t241) - t40 * t201 - t209)
+                                + t172
+                                    * (t13 * A1s + (t420 + t421) - t422 - a1 * t218)))))));
+    let t428 = b1_dot + t99;
+    let t429 = K1 * t255;
+    let t430 = a1 * t248;
+    let t431 = T::lit(0.08333333333333333)
+        * (b1 * t262
+            + (t31 * t261
+                + (a0_dot * (t430 + t84 * t415)
+                    + (a0 * (t429 - K1 * t256)
+                        + (B1s * (t121 - t257)
+                            + (t263 * t428
+                                + (theta0 * (t256 - t407) + a1_dot * t253)))))) - A1s * t115
+            - t99 * t331 - a1 * t257);
+    let t432 = b1 * t295;
+    let t433 = t21 * t341;
+    let t434 = T::lit(0.0625)
+        * (a1_dot * t277
+            + (theta_t * (t255 - t419)
+                + (A1s * (t54 - t79)
+                    + (t21 * t275
+                        + (t31 * (t269 + t270 - t207) + B1s * (t204 + t273))))))
+        + (T::lit(0.16666666666666666)
+            * (a1_dot * (t200 - t199) + theta0 * t401 - a0_dot * t415)
+            + (T::lit(0.15625) * (t21 * t195)
+                + (T::lit(0.25) * t418
+                    + (T::lit(0.1875)
+                        * (A1s * t276 + B1s * t274 - t21 * t203 - t31 * t272)
+                        + (a1_dot * t335
+                            + (T::lit(0.21875) * (t21 * t192)
+                                + (t196 * t403
+                                    + (T::lit(0.09375) * (t31 * (t283 + t287) + A1s * t292)
+                                        + T::lit(0.375)
+                                            * (t21 * t186 + t172 * t401 - theta0 * t402)))))))));
+    let t435 = T::lit(0.125)
+        * (t427 - theta0 * (t425 + (t423 + t424)) - A1s * (t36 + t240) - a1 * t243)
+        + t434 - t21 * (t180 * T::lit(0.3125) + T::lit(0.4375) * t182) - t431
         - T::lit(0.03125)
-            * (t567 - t358 * t23 * t27 - t435 * t23 - t437 * t23 - t412 * B1s
-                - t319 * t21 * t27 - t321 * t21 - t325 * t21 - t329 * t21
-                - t349 * t21 * t27);
-    let t577 = t576
+            * (A1s * t268
+                + (t21 * (t99 * (t282 - t281) - t288)
+                    + (t31 * (t284 + t99 * (t265 + t280 - t266) - t267)
+                        + B1s * (t289 + t291))))
         - T::lit(0.041666666666666664)
-            * (t296 * b1 * theta0 + t298 * b1 + t383 * a1 * a0_dot + t400 * b1_dot
-                + t393 * a1_dot + t376 * t21 - t301 * a1_dot * theta0 - t302 * A1s
-                - t392 * a1);
-    let t578 = t577 - T::lit(0.3125) * (t423 * t23) - T::lit(0.4375) * (t441 * t23)
-        - T::lit(0.5) * (t573 - t402 * t21 * t23)
-        - T::lit(0.75) * (t458 * t23 + t165 * t541 - t180 * t541);
-    let t579 = t541 * t541;
-    let t580 = t470 + t367 * t471 + t369 * t23 * t27 + t111 * B1s + t109 * A1s
-        + t369 * b1_dot * t23 + t367 * t478 + t380 * t27 + t380 * b1_dot + t32 * t330
-        + t367 * t483 + t278 * B1s + t469 * a1;
-    let t581 = t580 + t485 * t69 + t486 * t54 + t467 * a1_dot + t32 * t364
-        + t221 * theta_t * t21 + t284 * B1s + t148 * t330 * t21 * t23
-        + t369 * a1_dot * t21 + t264 * A1s + t130 * t364 * t21 * t23 - t47 * B1s
-        - t45 * A1s;
-    let t582 = t581 - t470 * t108 - t476 * t471 - t477 * t23 * t27 - t274 * B1s
-        - t243 * A1s - t480 * t27 - t248 * A1s - t109 * K1 * a1 - t485 * t54 - t486 * t69
-        - t221 * t108 * theta_t * t21 - t286 * B1s;
-    let t583 = t104 * theta0 + t373 * b1_dot * t23 + t382 * b1_dot + t279 * B1s
-        + t115 * a1 * t23 + t468 * a1_dot + t319 * a0_dot * t23
-        + t103 * a1 * a0_dot * t23 + t403 * t23 * t27 + t205 * A1s + t403 * b1_dot * t23;
-    let t584 = t583 + t204 * b1 * t23 + t492 * a1_dot * t23 + t170 * a1 * t23
-        + t226 * theta0 + t87 * b1 * t21 + t373 * a1_dot * t21 + t358 * a0_dot * t21
-        + t288 * B1s + t346 * a0 * t21 + t403 * a1_dot * t21;
-    let t585 = t584 + t204 * a1 * t21 - t63 * theta0 - t211 * theta0 - t275 * B1s
-        - t244 * A1s - t249 * A1s - t87 * a1 * t23 - t163 * B1s - t165 * A1s
-        - t491 * t23 * t27;
-    let t586 = t475 * t54 + t475 * t69 + t472 * t108 * delta + t367 * b1_dot * t27
-        + t377 * t478 + t45 * b1 + t245 * t330 + t462 * a1_dot + t464 * a1_dot
-        + t377 * t483 + t182 * theta0 + t245 * t364 + t316 * a0_dot;
-    let t587 = t586 + t327 * a0_dot * t23 + t367 * t490 + t405 * b1_dot * t23
-        + t389 * a0_dot + t493 * t54 + t493 * t69 + t233 * theta0 + t193 * b1 * t21 * t23
-        + t360 * a0_dot * t21 + t189 * b1 * t21;
-    let t588 = t587 + t405 * a1_dot * t21 + t50 * t541 + t295 * t541 + t172 * t541
-        + t307 * t541 + t229 * t541 - t472 * delta - t474 * t54 - t474 * t69
-        - t213 * theta0;
-    let t589 = t588 - t384 * t27 - t206 * theta0 - t384 * b1_dot - t125 * theta0
-        - t178 * B1s - t189 * a1 * t23 - t494 * t54 - t494 * t69 - t231 * theta0
-        - t239 * theta0 - t160 * b1 * t21 * t23 - t268 * A1s;
-    let t590 = t371 * b1_dot * t27 + t371 * t478 + t73 * b1 + t76 * t330 + t463 * a1_dot
-        + t371 * t483 + t76 * t364 + t343 * a0_dot * t23 + t221 * a0 * t23
-        + t164 * b1 * t23 + t455 * a1_dot * t23;
-    let t591 = t590 + t394 * a0_dot + t492 * t21 * t27 + t164 * a1 * t21 + t297 * t541
-        + t302 * t541 + t127 * t541 - t385 * t27 - t135 * theta0 - t225 * a0 * t23
-        - t336 * a0_dot * t21 - t455 * t21 * t27;
-    let t592 = t216 * theta0 + t476 * b1_dot * t27 + t109 * b1 + t462 * t108 * a1_dot
-        + t484 * b1_dot + t203 * B1s + t479 * a0 * a0_dot + t242 * theta0 + t272 * A1s
-        - t110 * b1 * a1_dot - t484 * t27;
-    let t593 = t277 * B1s + t476 * t478 + t247 * A1s + t112 * t330 + t251 * A1s
-        + t476 * t483 + t112 * t364 - t477 * b1_dot * t23 - t480 * b1_dot - t281 * B1s
-        - t479 * a1 * a1_dot - t477 * a1_dot * t21;
-    let t594 = t166 * A1s + t192 * A1s + t482 * t69 + t167 * B1s + t194 * B1s
-        + t488 * t54 - t159 * A1s - t198 * A1s - t481 * t69 - t161 * B1s - t199 * B1s
-        - t487 * t54;
-    let t595 = t466 * a1_dot + t353 * a0_dot * t23 + t377 * t490 + t179 * b1 * t23
-        + t457 * a1_dot * t23 + t179 * a1 * t21 + t32 * t579 + t345 * t541 + t235 * t541
-        - t386 * b1_dot - t338 * a0_dot * t21;
-    let t596 = T::lit(0.08333333333333333)
-        * (t585 - t222 * theta0 - t115 * b1 * t21 - t237 * theta0 - t266 * A1s
-            - t103 * b1 * a0_dot * t21 - t291 * B1s - t225 * K1 * a0 * t21
-            - t492 * b1_dot * t21 - t170 * b1 * t21)
-        + T::lit(0.16666666666666666)
-            * (t591 - t455 * b1_dot * t21 - t51 * t541 - t303 * t541);
-    let t597 = t596 + T::lit(0.020833333333333332) * t593 + T::lit(0.03125) * t594
-        + T::lit(0.09375) * (t482 * t54 + t488 * t69 - t481 * t54 - t487 * t69)
-        + T::lit(0.3333333333333333)
-            * (t465 * a1_dot + t371 * t490 + t125 * t541 - t385 * b1_dot)
-        + T::lit(0.1) * (t309 * a0_dot) + T::lit(0.025) * (t46 * t117 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t208 * b1 * t21 - t208 * a1 * t23)
+            * (b1_dot * t331
+                + (t31 * t334
+                    + (b1 * t330 + (a1_dot * (t252 - t250) + a1 * (t329 - t121))))
+                - A1s * t86)
+        - T::lit(0.5)
+            * (a0_dot * t432
+                + (a1_dot * (t339 - t327) + (t172 * t423 + (t303 * t337 + t22 * t336))));
+    let t436 = t4 * (t435 - T::lit(0.75) * (t172 * (t402 - t433) + t21 * t344));
+    let t437 = u_2 + q_2 * z_vf;
+    let t438 = (v + r * x_vf - p * z_vf) * (T::lit(0.01) + t437 * t437).sqrt();
+    let t439 = S_vf * (rho * a_vf);
+    let t440 = phi.cos();
+    let t441 = p * v - q_2 * u_2;
+    let t442 = t5 * t347;
+    let t443 = t174 * t348;
+    let t444 = (w + u_2 * alpha_ht - q_2 * x_ht) * t350.sqrt();
+    let t445 = S_ht * (rho * a_ht);
+    let t446 = r * Izz - p * Ixz;
+    let t447 = t438 * (T::lit(0.5) * t439);
+    let t448 = -t442 - t443;
+    let t449 = t3 * t14;
+    let t450 = a1 * t104;
+    let t451 = b1_dot * t278;
+    let t452 = t31 * t314;
+    let t453 = K1 * t87;
+    let t454 = a1 * t453;
+    let t455 = t87 * t303;
+    let t456 = b1 * t87;
+    let t457 = t303 * t456;
+    let t458 = t303 * t454 - (A1s * t455 + t457);
+    let t459 = t27 * t303;
+    let t460 = A1s * t459;
+    let t461 = t28 * a1;
+    let t462 = t303 * t461;
+    let t463 = t21 * t333;
+    let t464 = t6 * t24;
+    let t465 = K_beta * t464;
+    let t466 = R * epsilon;
+    let t467 = t6 * M_beta * t466;
+    let t468 = b1 * t465 + b1 * t467;
+    let t469 = t28 * b1;
+    let t470 = t51 * B1s - t22 * t469;
+    let t471 = t22 * t87;
+    let t472 = b1 * t453;
+    let t473 = B1s * t471 - t22 * t472;
+    let t474 = t103 * t220;
+    let t475 = t21 * t474;
+    let t476 = t55 * theta_t;
+    let t477 = t21 * t476;
+    let t478 = t308 + t50 * B1s - (t22 * t307 + t32 * t469);
+    let t479 = a1 * t87;
+    let t480 = t32 * t479 - t22 * t479;
+    let t481 = t32 * t87;
+    let t482 = t480 + (B1s * t481 - t32 * t472);
+    let t483 = K1 * t104;
+    let t484 = t99 * t278;
+    let t485 = b1 * t483 + (t484 - B1s * t104);
+    let t486 = b1 * t224 + (t35 * t99 - B1s * t223);
+    let t487 = t6 * t19;
+    let t488 = t466 * (M_beta * t487);
+    let t489 = q_2 * t487;
+    let t490 = t466 * (M_beta * t489);
+    let t491 = t8 * m_blade;
+    let t492 = t228 + t300 - (t294 - t172 * t299);
+    let t493 = t21 * t313;
+    let t494 = K1 * t313;
+    let t495 = a0 * t494;
+    let t496 = theta0 * t493 - t21 * t495;
+    let t497 = t72 * t172;
+    let t498 = T::lit(0.08333333333333333) * (t485 - t486 - t233)
+        + (T::lit(0.0625) * (t478 - t482)
+            + (T::lit(0.16666666666666666) * (t475 - t477)
+                + (T::lit(0.1875) * (t470 - t473)
+                    + (T::lit(0.5) * t468
+                        + (T::lit(0.041666666666666664) * (t450 - t451)
+                            + T::lit(0.125)
+                                * (t463
+                                    + (t306 + (t296 - t221 + (t460 - t462 + (t452 + t458))))
+                                    - t342))))));
+    let t499 = t489 * (t12 * t491) + (t490 + (a1_dot * t488 + t498))
+        - T::lit(0.25) * (t492 - t496 - t497);
+    let t500 = epsilon * t103 * T::lit(0.025);
+    let t501 = t31 * b1;
+    let t502 = t21 * a1;
+    let t503 = a0_dot * a0_dot;
+    let t504 = t87 * t201 - t26 * t201;
+    let t505 = t87 * t202 - t26 * t202;
+    let t506 = t312 - t22 * t311;
+    let t507 = t32 * t456 - t22 * t456;
+    let t508 = t32 * t309 - t410;
+    let t509 = t201 + t202;
+    let t510 = t103 * t198;
+    let t511 = a1_dot * a1_dot + b1_dot * b1_dot;
+    let t512 = a1_dot * t278 + b1 * t104;
+    let t513 = t451 - t450;
+    let t514 = t103 * t260;
+    let t515 = K1 * t278;
+    let t516 = b1 * t515;
+    let t517 = t297 - (t476 - t474);
+    let t518 = t214 + t216;
+    let t519 = t84 * t94;
+    let t520 = a0 * t332;
+    let t521 = K1 * t332;
+    let t522 = a0 * t521;
+    let t523 = t100 * t332 + t31 * t519;
+    let t524 = t230 - t189;
+    let t525 = t21 * t314;
+    let t526 = t402 + t424;
+    let t527 = A1s * (t525 - t423 - t526)
+        + (B1s * (-t233 - t524 - t452)
+            + (theta0 * (t523 - t113)
+                + (t31
+                    * (a0_dot * t281
+                        + (a1 * t314
+                            + (a0 * (t285 - K1 * t519)
+                                + (b1 * (-t333 - t517) + a1_dot * t518))) - b1_dot * t520)
+                    + t21
+                        * (a0_dot * t266
+                            + (b1 * t314
+                                + (a1_dot * t520
+                                    + (t99 * (t216 - t522)
+                                        + (a1 * (t333 + t517) + b1_dot * t518))))))));
+    let t528 = epsilon * t255;
+    let t529 = b1 * t528
+        + (a1_dot * t416
+            + (a0_dot * t246
+                + (t223 * t509
+                    + (t326 * (t511 + b1_dot * t99)
+                        + (t21
+                            * (a0_dot * t190
+                                + (b1 * t188 + (a0 * (t94 - t519) + a1_dot * t183)))
+                            + (t172 * (t86 - t123)
+                                + t31
+                                    * (t99 * (t520 - t183) + a1 * t188 - a0_dot * t193
+                                        - b1_dot * t183)))))));
+    let t530 = t303 * t479;
+    let t531 = t407 + (t401 + t412);
+    let t532 = t258 - (t187 + t310);
+    let t533 = t99 * t99;
+    let t534 = b1 * t454;
+    let t535 = a1 * t58;
+    let t536 = b1 * t535;
+    let t537 = q_2 * t415;
+    let t538 = t32 * (t534 - t536)
+        + (t11 * t509
+            + (t198 * (t511 + t533)
+                + (t99 * (t259 + t21 * (t260 - t514) - t516)
+                    + (B1s * (t484 - t532 - t457)
+                        + (t31
+                            * (a1_dot * t260
+                                + (t21 * (t58 * (t202 - t201) + t453 * (t201 - t202))
+                                    + (T::lit(1.0) - t103) * (theta_t * t94)))
+                            + A1s * (t419 + t530 - t531))))));
+    let t539 = t313 * t502 - t313 * t501;
+    let t540 = t115 - t76;
+    let t541 = t7 * t25;
+    let t542 = t26 * t185 - t87 * t185 - (delta * t541 - t320 * t541);
+    let t543 = b1_dot * (t21 * t321 + t99 * t198 - t325)
+        + (a1_dot * (t415 + (t417 + t31 * t321))
+            + (t32 * t542
+                + (t22 * t542
+                    + (a0_dot * (t253 + (t31 * t271 + t21 * t206))
+                        + (theta0 * (-t54 - t539 - t540 - (t48 + t57))
+                            + (t172 * (t74 + t106 - t67)
+                                + b1 * (t255 + t31 * (t293 + t21 * (t479 - t311)))))))));
+    let t544 = t332 * (t21 * b1_dot) + t332 * (t31 * a1_dot);
+    let t545 = a0_dot * t278;
+    let t546 = t64 + t66;
+    let t547 = a1 * t278;
+    let t548 = t31 * t333;
+    let t549 = T::lit(0.041666666666666664)
+        * (b1 * t419
+            + (B1s * t463
+                + (A1s * t548
+                    + (a1_dot * (t103 * t415 - b1 * t278 - t31 * t522)
+                        + (b1_dot * (t547 + t99 * t510 - t21 * t522)
+                            + (theta0 * (t544 - t545)
+                                + a0_dot * (a0 * t515 - t521 * t546)))))) - t99 * t547
+            - t503 * t510);
+    let t550 = T::lit(0.16666666666666666) * (t529 - t99 * t197 - t36 * theta0)
+        + (T::lit(0.08333333333333333) * (b1_dot * t245 + (a1_dot * t426 + t527))
+            + (T::lit(0.020833333333333332)
+                * (B1s * t513 + (A1s * t512 + (t104 * t509 + t510 * t511))
+                    - b1_dot * (t21 * t514 + t516) - a1_dot * (a1 * t515 + t31 * t514))
+                + (T::lit(0.03125)
+                    * (t22 * t504
+                        + (t32 * t505 + (B1s * (t480 - t506) + A1s * (t507 - t508))))
+                    + (T::lit(0.09375) * (t32 * t504 + t22 * t505)
+                        + (T::lit(0.3333333333333333)
+                            * (t326 * t503 + (t115 * t172 + a1_dot * t403)
+                                - b1_dot * t197)
+                            + (a0_dot * (t277 * t500 + t277 * T::lit(0.1))
+                                + T::lit(0.20833333333333334) * (t495 * (t501 - t502))))))))
         - T::lit(0.0625)
-            * (t582 - t130 * t330 * t21 * t23 - t262 * A1s - t148 * t364 * t21 * t23)
+            * (t537
+                + (a1_dot * t430
+                    + (b1_dot * (t259 + t21 * t260)
+                        + (a1 * (t429 - K1 * t419) + (t22 * (t536 - t534) + t538))))
+                - t103 * t537 - t510 * t533);
+    let t551 = t550
         - T::lit(0.125)
-            * (t589 - t65 * t541 - t298 * t541 - t300 * t541 - t224 * t541 - t308 * t541)
-        - T::lit(0.041666666666666664)
-            * (t592 - t154 * theta0 - t489 * b1 * a0_dot * t23 - t476 * t490
-                - t491 * b1_dot * t23 - t489 * a1 * a0_dot * t21 - t491 * a1_dot * t21);
-    let t598 = t597
+            * (t198 * t503
+                + (t338 * t511
+                    + (t13 * t509
+                        + ((t103 - T::lit(1.0)) * (delta * (t7 * t10)) + t543)))
+                - t99 * t325 - B1s * t302 - t293 * t502 - A1s * t414);
+    let t552 = t551 - t549
         - T::lit(0.25)
-            * (t595 - t457 * b1_dot * t21 - t245 * t579 - t219 * t541 - t417 * t541)
-        - T::lit(0.5) * (t135 * t541);
-    let t599 = Omega * Omega;
-    let t600 = Nb * t25 * t599 * I_beta;
-    let t601 = t600 * t12;
-    let t602 = t601 * t563;
-    let t603 = t600 * t11;
-    let t604 = t603 * t563;
-    let t605 = Nb * t599 * I_beta;
-    let t606 = t605 * t12;
-    let t607 = t605 * t11;
-    let t608 = u_2 * u_2;
-    let t609 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t610 = (t608 + T::lit(0.01)).sqrt();
-    let t611 = rho * S_ht * a_ht;
-    let t612 = u_2 + q_2 * z_vf;
-    let t613 = v + r * x_vf - p * z_vf;
-    let t614 = (t612 * t612 + T::lit(0.01)).sqrt();
-    let t615 = rho * S_vf * a_vf;
-    let t616 = u_2 + q_2 * z_t;
-    let t617 = v + r * x_t - p * z_t;
-    let t618 = w - q_2 * x_t;
-    let t619 = T::lit(1.0) / R_t;
-    let t620 = T::lit(1.0) / Omega_t;
-    let t621 = t619 * t619 * (t620 * t620);
-    let t622 = t619 * t620;
-    let t623 = t621 * (t616 * t616) + t621 * (t618 * t618);
-    let t624 = sigma_t * a_t;
-    let t625 = T::lit(0.5)
-        * (t624 * (T::lit(0.5) * t623 + T::lit(0.3333333333333333)) * theta_tr);
-    let t626 = t625 - T::lit(0.25) * (t622 * sigma_t * a_t * t617);
-    let t627 = (T::lit(0.5) * (t626 * t626 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t628 = -(t622 * t617) - t627;
-    let t629 = t625 + T::lit(0.25) * (t624 * t628);
-    let t630 = (t623 + t628 * t628).sqrt();
-    let t631 = (T::lit(0.5) * (t629 / t630) - t627)
-        / (T::lit(0.125) * (t624 / t630)
-            - T::lit(0.5) * (t628 * t629 / (t630 * (t630 * t630))) + T::lit(1.0));
-    let t632 = t628 - t631;
-    let t633 = t625 + T::lit(0.25) * (t624 * t632);
-    let t634 = (t623 + t632 * t632).sqrt();
-    let t635 = (T::lit(0.5) * (t633 / t634) - t627 - t631)
-        / (T::lit(0.125) * (t624 / t634)
-            - T::lit(0.5) * (t632 * t633 / (t634 * (t634 * t634))) + T::lit(1.0));
-    let t636 = t632 - t635;
-    let t637 = t625 + T::lit(0.25) * (t624 * t636);
-    let t638 = (t623 + t636 * t636).sqrt();
-    let t639 = (T::lit(0.5) * (t637 / t638) - t627 - t631 - t635)
-        / (T::lit(0.125) * (t624 / t638)
-            - T::lit(0.5) * (t636 * t637 / (t638 * (t638 * t638))) + T::lit(1.0));
-    let t640 = t636 - t639;
-    let t641 = t625 + T::lit(0.25) * (t624 * t640);
-    let t642 = (t623 + t640 * t640).sqrt();
-    let t643 = (T::lit(0.5) * (t641 / t642) - t627 - t631 - t635 - t639)
-        / (T::lit(0.125) * (t624 / t642)
-            - T::lit(0.5) * (t640 * t641 / (t642 * (t642 * t642))) + T::lit(1.0));
-    let t644 = t640 - t643;
-    let t645 = t625 + T::lit(0.25) * (t624 * t644);
-    let t646 = (t623 + t644 * t644).sqrt();
-    let t647 = (T::lit(0.5) * (t645 / t646) - t627 - t631 - t635 - t639 - t643)
-        / (T::lit(0.125) * (t624 / t646)
-            - T::lit(0.5) * (t644 * t645 / (t646 * (t646 * t646))) + T::lit(1.0));
-    let t648 = t644 - t647;
-    let t649 = t625 + T::lit(0.25) * (t624 * t648);
-    let t650 = (t623 + t648 * t648).sqrt();
-    let t651 = (T::lit(0.5) * (t649 / t650) - t627 - t631 - t635 - t639 - t643 - t647)
-        / (T::lit(0.125) * (t624 / t650)
-            - T::lit(0.5) * (t648 * t649 / (t650 * (t650 * t650))) + T::lit(1.0));
-    let t652 = t648 - t651;
-    let t653 = t625 + T::lit(0.25) * (t624 * t652);
-    let t654 = (t623 + t652 * t652).sqrt();
-    let t655 = (T::lit(0.5) * (t653 / t654) - t627 - t631 - t635 - t639 - t643 - t647
-        - t651)
-        / (T::lit(0.125) * (t624 / t654)
-            - T::lit(0.5) * (t652 * t653 / (t654 * (t654 * t654))) + T::lit(1.0));
-    let t656 = t652 - t655;
-    let t657 = t625 + T::lit(0.25) * (t624 * t656);
-    let t658 = (t623 + t656 * t656).sqrt();
-    let t659 = t624
-        * (t656
-            - (T::lit(0.5) * (t657 / t658) - t627 - t631 - t635 - t639 - t643 - t647
-                - t651 - t655)
-                / (T::lit(0.125) * (t624 / t658)
-                    - T::lit(0.5) * (t656 * t657 / (t658 * (t658 * t658)))
-                    + T::lit(1.0)));
-    let t660 = t625 + T::lit(0.25) * t659;
-    let t661 = R_t * R_t;
-    let t662 = rho * (t661 * t661) * (Omega_t * Omega_t);
-    let t663 = (t608 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t664 = t497 + t245 * t541 - t61 - t72 - t135 - t142 - t172 - t182 - t185 - t229
-        - t235 - t295 - t307;
-    let t665 = t499 - T::lit(0.25) * (t664 - t542) - t498;
-    let t666 = t603 * t665;
-    let t667 = t601 * t665;
-    let t668 = t39 + t197;
-    let t669 = t40 + q_2 * t28 * t26 * t30 * t93 * m_blade + t41 * a1_dot
-        + T::lit(0.08333333333333333)
-            * (t77 + t111 + t156 + t279 - t75 - t113 - t138 - t275)
-        + T::lit(0.0625) * (t82 + t176 + t199 + t200 - t96 - t184 - t186 - t194)
-        + T::lit(0.16666666666666666) * (t116 - t88)
-        + T::lit(0.1875) * (t90 + t151 - t99 - t144) + T::lit(0.5) * (t120 + t123);
-    let t670 = t669
-        + T::lit(0.125)
-            * (t178 + t203 + t276 + t282 + t285 + t290 + t291 - t280 - t283 - t286 - t287
-                - t289);
-    let t671 = t670 + T::lit(0.041666666666666664) * (t281 - t277)
-        - T::lit(0.25) * (t668 + t209 + t543 - t107 - t190 - t544);
-    let t672 = -t604 - t667;
-    let t673 = t180 + t246 + t250 + t252 * B1s;
-    let t674 = t257 + t270;
-    let t675 = T::lit(0.1875) * (t83 + t201 - t97 - t187)
-        + T::lit(0.0625) * (t91 + t153 + t174 + t198 - t100 - t146 - t183 - t192)
-        + T::lit(0.5) * (t121 + t124)
-        + T::lit(0.125) * (t673 + t264 + t268 + t271 + t272 - t205 - t259 - t263 - t265)
-        + T::lit(0.16666666666666666) * (t261 - t256) - t42;
-    let t676 = t666 - t602;
-    let t677 = p * t10
-        + t605
-            * (t675 - t28 * t26 * t30 * t93 * m_blade * t27 - t41 * b1_dot
-                - T::lit(0.08333333333333333)
-                    * (t73 + t114 + t139 + t244 + t249 - t78 - t109 - t157)
-                - T::lit(0.041666666666666664) * (t247 + t251)
-                - T::lit(0.25) * (t674 + t273 + t545 - t260 - t269 - t546));
-    let t678 = t79 + t84 * t54 + t86 * t23 * t27 + t84 * t69 + t125 + t127 + t132
-        + t149 * t69 + t168 + t149 * t54 + t221 * epsilon * t21 + t231 + t233;
-    let t679 = t60 + t63 + t71 + t207 * b1 * t23 + t211 + t222 + t207 * a1 * t21 + t237
-        + t296 * t541 - t106 * B1s - t216 - t227 * A1s - t242;
-    let t680 = t85 + t92 + t147 * a0_dot + t188 * b1 * t23 + t213 + t219 + t232 * t21
-        + t239 + t76 * t541 - t38 * B1s - t142 - t185 - t215;
-    let t681 = a0 + t119 * a0 + t122 * a0
-        + T::lit(0.125)
-            * (t678 - t51 - t61 - t72 - t95 * theta0 - t98 * theta0 - t182 - t206)
-        + T::lit(0.25) * (t680 - t220 * A1s - t235 - t241)
-        - t118 * M_beta
-            * (t12 * (t7 + p * t17 - t8 - q_2 * (t13 - t14) - g * t0 * t2)
-                - t11 * (t5 + q_2 * (t18 - t19) + g * t1 - t6 - r * t17))
-        - T::lit(0.1) * t50 - T::lit(0.08333333333333333) * t679;
-    let t682 = -(t599 * (-teeter + T::lit(1.0))
-        * (t681
-            - T::lit(0.16666666666666666)
-                * (t137 + t172 + t229 + t542 - t65 - t76 * theta0 - t224)
-            - T::lit(0.041666666666666664)
-                * (t102 * t54 + t104 + t102 * t69 + t112 * theta0 + t154 + t226
-                    - t155 * a0) - T::lit(0.025) * (t32 * t117 * theta_t)
-            - T::lit(0.3333333333333333) * t135));
-    let t683 = t45 + t91 + t129 + t174 + t243 + t248 + t262 + t264 + t133 * t21 * t23
-        + t271 - t49 - t146 - t183 - t255 * B1s;
-    let t684 = T::lit(2.0) * (t26 * t27 + t26 * b1_dot + t42)
-        + T::lit(0.125) * (t683 - t259)
-        + T::lit(0.1875) * (t134 * t54 + t201 - t58 * A1s - t97)
-        + T::lit(0.0625)
-            * (t134 * t69 + t153 + t166 + t198 - t70 * A1s - t100 - t159 - t192)
-        + T::lit(0.375) * (t83 - t187) + t121 + t124;
-    let t685 = t599
-        * (t684 + T::lit(0.25) * (t673 + t253 + t223 * t541 + t546 - t263 - t265)
-            + T::lit(0.08333333333333333) * (t261 - t205)
-            - T::lit(0.16666666666666666)
-                * (t73 + t139 + t165 + t266 + t273 - t78 - t260 - t272)
-            - T::lit(0.041666666666666664) * (t114 + t247 + t251 - t109 - t157)
-            - T::lit(0.3333333333333333) * (t244 + t249 + t256 + t267 - t254)
-            - T::lit(0.5) * (t674 + t545 - t268 - t269));
-    let t686 = t48 + t184 + t186 + t278 + t255 * A1s + t283 + t284 + t286 - t47 - t82
-        - t128 - t176 - t274 - t134 * t21 * t23;
-    let t687 = T::lit(0.0625)
-        * (t167 + t133 * t54 + t199 + t200 - t58 * B1s - t96 - t161 - t194)
+            * (a1_dot * t432
+                + (t338 * t503
+                    + (t131 * (t172 * t172)
+                        + (t21 * (a0_dot * t181 + (a1_dot * t343 + b1 * t341))
+                            + (t172 * (t237 - (t43 - t78) - t239)
+                                + t31 * (a1 * t341 - a0_dot * t179 - b1_dot * t343)))))
+                - b1_dot * t340);
+    let t553 = t552 - t172 * (T::lit(0.5) * t36);
+    let t554 = t0 * t3;
+    let t555 = t175 - t349;
+    let t556 = t31 * t474;
+    let t557 = t31 * t476;
+    let t558 = t303 * t472 - (B1s * t455 - t530);
+    let t559 = t421 + (t433 + (t406 + B1s * t459)) - (t413 + t303 * t469);
+    let t560 = a1 * t465 + a1 * t467;
+    let t561 = t50 * A1s - t32 * t461;
+    let t562 = A1s * t481 - t32 * t454;
+    let t563 = t51 * A1s - t22 * t461 + (t32 * t304 - t411);
+    let t564 = t507 + (A1s * t471 - t22 * t454);
+    let t565 = t99 * t488;
+    let t566 = a1 * t224 + (t528 - A1s * t223);
+    let t567 = a1 * t483 + (t419 - A1s * t104);
+    let t568 = t409 + t425 - (t404 - t172 * t408);
+    let t569 = t31 * t313;
+    let t570 = theta0 * t569 - t31 * t495;
+    let t571 = t73 * t172;
+    let t572 = T::lit(0.0625) * (t563 - t564)
+        + (T::lit(0.1875) * (t561 - t562)
+            + (T::lit(0.5) * t560
+                + (T::lit(0.16666666666666666) * (t556 - t557)
+                    + T::lit(0.125) * (t559 + (t414 + (t548 + t558)) - t525)))) - t565
+        - t12 * t487 * (t99 * t491) - b1_dot * t488
+        - T::lit(0.08333333333333333) * (t423 + t566 - t567);
+    let t573 = p * Ixx - r * Ixz;
+    let t574 = a0 * t453 + t27 * theta_t;
+    let t575 = T::lit(0.125)
+        * (t262
+            + (t46 * t100
+                + (t540 + (t60 + (epsilon * t110 + (t57 + (t32 * t574 + t22 * t574))))))
+            - theta0 * (t471 + t481) - t118 - t82 - t539);
+    let t576 = a0 * (t465 + (T::lit(1.0) + t467))
         + T::lit(0.25)
-            * (t67 + t276 + t282 + t285 + t64 * t541 + t544 - t280 - t287 - t289)
-        + T::lit(0.1875) * (t133 * t69 + t151 - t70 * B1s - t99)
-        + T::lit(0.16666666666666666)
-            * (t77 + t107 + t203 + t288 - t75 - t138 - t163 - t209)
-        + T::lit(0.375) * (t90 - t144);
-    let t688 = t687 + T::lit(0.041666666666666664) * (t111 + t156 + t281 - t113 - t277)
-        + T::lit(0.08333333333333333) * (t116 + t291) + t120 + t123
-        - T::lit(2.0) * (q_2 * t26 + t26 * a1_dot + t40)
-        - T::lit(0.5) * (t668 + t543 - t178 - t190) - T::lit(0.125) * (t686 - t290)
-        - T::lit(0.3333333333333333) * (t88 + t171 + t275 - t68 - t279);
+            * (a0_dot * t295 + (t64 * t210 + (t54 + (t52 + (t172 * t223 + t31 * t211))))
+                - B1s * t299 - t33 - (t92 + t98) - A1s * t408 - t78);
+    let t577 = t575 + t576
+        - t464
+            * (M_beta
+                * (t14 * (t441 + p * t30 - q_2 * t17 - t399 * (g * t440))
+                    - t0 * (q_2 * t15 + (t178 + t176 * g) - r * t30)))
+        - t102 * T::lit(0.1)
+        - T::lit(0.08333333333333333)
+            * (t114 + (t494 * t546 + t119 * t172) - B1s * t493 - t544 - A1s * t569)
+        - T::lit(0.16666666666666666) * (t225 + (t71 + t173) - t63 - theta0 * t223);
+    let t578 = -((T::lit(1.0) - teeter)
+        * (t1
+            * (t577
+                - T::lit(0.041666666666666664)
+                    * (t523 + (theta0 * t104 + (t545 + t89 * (t84 * t107))) - a0 * t483)
+                - t102 * t500 - t36 * T::lit(0.3333333333333333))));
+    let t579 = b1 * t58;
+    let t580 = t26 * t303;
+    let t581 = T::lit(0.125) * (t563 + (t531 + (t558 + t303 * t579)) - t422 - B1s * t580)
+        + (T::lit(2.0) * (t565 + t19 * t428)
+            + (T::lit(0.1875) * (t32 * t535 - A1s * t80 - t562)
+                + (T::lit(0.0625) * (t22 * t535 - A1s * t81 - t508 - t564)
+                    + (T::lit(0.375) * t561
+                        + (t560
+                            + (T::lit(0.08333333333333333) * (t556 - t525)
+                                + T::lit(0.25) * (t559 + (t420 + (t571 + t62 * t172)))))))))
+        - T::lit(0.16666666666666666) * (t526 + t566 - t570 - t548);
+    let t582 = T::lit(0.25)
+        * (t296 + t460 + (t222 + (t305 - t462 + (t497 + t61 * t172))) - t342)
+        + (T::lit(0.0625) * (t32 * t579 - B1s * t80 - t506 - t482)
+            + (T::lit(0.1875) * (t22 * t579 - B1s * t81 - t473)
+                + (T::lit(0.16666666666666666) * (t463 + t496 - t486 - t524)
+                    + (T::lit(0.375) * t470
+                        + (T::lit(0.041666666666666664) * (t485 - t513)
+                            + (t468 + T::lit(0.08333333333333333) * (t452 + t475)))))))
+        - T::lit(2.0) * (t490 + t19 * (q_2 + a1_dot)) - T::lit(0.5) * (t492 - t302)
+        - T::lit(0.125) * (t219 + A1s * t580 - t532 - t478 - t303 * t535 - t458)
+        - T::lit(0.3333333333333333) * (t233 + t477 - t298);
     [
-        t666 - t3 * t1 - m * (t5 - t6) - t602 - T::lit(0.5) * (u_2 * rho * S_x * t663),
-        t4 * phi.sin() + t600 * t578 + t662 * T::PI() * t660 - m * (u_2 * r - w * p)
-            - T::lit(0.5) * (t615 * t613 * t614 + v * rho * S_y * t663),
-        t4 * t2 - m * (t7 - t8) - t604 - t667
-            - T::lit(0.5) * (t611 * t610 * t609 + w * rho * S_z * t663),
-        q_2 * r * Iyy + t606 * t671 + y_h * t672
-            + T::lit(0.5) * (t615 * z_vf * t613 * t614) - q_2 * t10 - t607 * t598
-            - t600 * z_h * t578 - t662 * z_t * T::PI() * t660,
-        t677 + z_h * t676 + T::lit(0.5) * (t611 * x_ht * t610 * t609) - r * t9
-            - x_h * t672,
-        q_2 * t9 + t606 * t598 + t600 * x_h * t578 + t662 * x_t * T::PI() * t660
-            + t607 * t671 - p * q_2 * Iyy - y_h * t676
-            - T::lit(0.5) * (t615 * x_vf * t613 * t614),
-        t682,
-        -t685,
-        -(t599 * t688),
+        t175 - t176 * t177 - m * t178 - t349 - t351 * (u_2 * (T::lit(0.5) * S_x)),
+        t436 + (t398 + phi.sin() * t400) - m * (u_2 * r - w * p)
+            - T::lit(0.5) * (t438 * t439 + t351 * (v * S_y)),
+        t400 * t440 - m * t441 - t442 - t443
+            - T::lit(0.5) * (t444 * t445 + t351 * (w * S_z)),
+        t449 * t499 + (y_h * t448 + (q_2 * (r * Iyy - t446) + z_vf * t447)) - t553 * t554
+            - z_h * t436 - z_t * t398,
+        t3
+            * (t572 - T::lit(0.041666666666666664) * t512
+                - T::lit(0.25) * (t568 - t570 - t571))
+            + (p * t446 + (t445 * (x_ht * (T::lit(0.5) * t444)) + z_h * t555)) - r * t573
+            - x_h * t448,
+        t449 * t553
+            + (x_h * t436 + (x_t * t398 + (q_2 * (t573 - p * Iyy) + t499 * t554)))
+            - y_h * t555 - x_vf * t447,
+        t578,
+        -(t1
+            * (t581 - T::lit(0.041666666666666664) * (t512 - t567)
+                - T::lit(0.3333333333333333) * (t423 + t557 - t405)
+                - T::lit(0.5) * (t568 - t414))),
+        -(t1 * t582),
     ]
 }
 /// Kinematics: position rates in N, 3-2-1 Euler-angle rates, flapping rates.
@@ -1339,22 +1261,23 @@ pub fn qdot<T: Real>(
 ) -> [T; 9] {
     let [_, _, _, phi, theta, psi, _, _, _] = *q;
     let [u_2, v, w, p, q_2, r, a0_dot, a1_dot, b1_dot] = *u;
-    let t0 = psi.cos();
-    let t1 = psi.sin();
-    let t2 = theta.cos();
-    let t3 = theta.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t1 * t3;
-    let t8 = q_2 * t5 + r * t4;
+    let t0 = psi.sin();
+    let t1 = phi.sin();
+    let t2 = phi.cos();
+    let t3 = psi.cos();
+    let t4 = theta.sin();
+    let t5 = t3 * t4;
+    let t6 = theta.cos();
+    let t7 = u_2 * t6;
+    let t8 = t0 * t4;
+    let t9 = t1 * q_2 + t2 * r;
     [
-        u_2 * t0 * t2 + v * (t6 * t5 - t1 * t4) + w * (t1 * t5 + t6 * t4),
-        u_2 * t1 * t2 + v * (t0 * t4 + t7 * t5) + w * (t7 * t4 - t0 * t5),
-        v * t2 * t5 + w * t2 * t4 - u_2 * t3,
-        p + theta.tan() * t8,
-        q_2 * t4 - r * t5,
-        t8 / t2,
+        v * (t1 * t5 - t0 * t2) + (w * (t0 * t1 + t2 * t5) + t3 * t7),
+        v * (t2 * t3 + t1 * t8) + (w * (t2 * t8 - t1 * t3) + t0 * t7),
+        t6 * (t1 * v + w * t2) - t4 * u_2,
+        p + theta.tan() * t9,
+        t2 * q_2 - t1 * r,
+        t9 / t6,
         a0_dot,
         a1_dot,
         b1_dot,
@@ -1394,1080 +1317,1004 @@ pub fn udot<T: Real>(
         });
     }
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Izz - t3 * (Ixz * Ixz);
-    let t5 = t4.abs();
-    if !T::positive(t5) {
+    let t4 = Ixz * t3;
+    let t5 = Izz - Ixz * t4;
+    let t6 = t5.abs();
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
-    let t8 = -teeter + T::lit(1.0);
-    let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
-    let t11 = t9 * y_h;
-    let t12 = -(x_h * t7) - z_h * t6;
-    let t13 = T::lit(1.0) / I_beta;
-    let t14 = T::lit(1.0) / m;
-    let t15 = M_beta * M_beta;
-    let t16 = t14 * Nb * t13 * t15;
-    let t17 = t7 * t7;
-    let t18 = t3 * Ixz;
-    let t19 = t18 * Nb;
-    let t20 = -(t11 * t6) - t19 * M_beta * y_h * t7;
-    let t21 = -(t13 * M_beta * y_h * t6 * t8) - t18 * t13 * M_beta * y_h * t7 * t8;
-    let t22 = t3 * Nb;
+    let t7 = T::lit(1.0) - teeter;
+    let t8 = T::lit(1.0) / I_beta;
+    let t9 = M_beta * M_beta;
+    let t10 = t8 * t9;
+    let t11 = T::lit(1.0) / m;
+    let t12 = i_s.sin();
+    let t13 = i_s.cos();
+    let t14 = t13 * t13;
+    let t15 = t14 * y_h;
+    let t16 = t3 * Nb;
+    let t17 = M_beta * Nb;
+    let t18 = t12 * z_h;
+    let t19 = t13 * x_h;
+    let t20 = t17 * (t18 + t19);
+    let t21 = -t19 - t18;
+    let t22 = t20 * t21;
     let t23 = T::lit(1.0) / Iyy;
-    let t24 = t23 * t13 * M_beta * t8;
-    let t25 = T::lit(1.0) / t4;
-    let t26 = t25 * t20;
-    let t27 = t24 * t10 * t12 - t16 * (t6 * t6) * t8 - t16 * t17 * t8
-        - t22 * t13 * t15 * (y_h * y_h) * t17 * t8 - t26 * t21 + T::lit(1.0);
-    let t28 = t27.abs();
-    if !T::positive(t28) {
+    let t24 = t8 * M_beta;
+    let t25 = t7 * t23 * t24;
+    let t26 = -((t12 + t4 * t13) * (t24 * (t7 * y_h)));
+    let t27 = y_h * t17;
+    let t28 = t13 * (t4 * Nb);
+    let t29 = M_beta * y_h;
+    let t30 = -(t12 * t27) - t28 * t29;
+    let t31 = T::lit(1.0) / t5;
+    let t32 = t30 * t31;
+    let t33 = T::lit(1.0) + t22 * t25
+        - t7 * (t11 * (t10 * Nb) * (t12 * t12 + t14) + t10 * (t15 * (y_h * t16)))
+        - t26 * t32;
+    let t34 = t33.abs();
+    if !T::positive(t34) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t29 = T::lit(1.0) / Omega;
-    let t30 = t29 * t29;
-    let t31 = R * t30 * t13 * epsilon * M_beta;
-    let t32 = t30 + t31;
-    let t33 = Omega * Omega;
-    let t34 = t23 * Nb * R;
-    let t35 = T::lit(1.0) / t27;
-    let t36 = t23 * t23 * Nb * R * t33 * t13 * epsilon * t15 * t8 * t10 * t12 * t32;
-    let t37 = T::lit(0.5) * (t36 * t35 - t34 * t33 * epsilon * M_beta * t32)
-        + T::lit(1.0);
-    let t38 = t37.abs();
-    if !T::positive(t38) {
+    let t35 = T::lit(1.0) / t33;
+    let t36 = T::lit(1.0) / Omega;
+    let t37 = t36 * t36;
+    let t38 = t24 * (R * epsilon);
+    let t39 = t37 + t37 * t38;
+    let t40 = Omega * Omega;
+    let t41 = t23 * t40;
+    let t42 = t39 * t41;
+    let t43 = t8 * epsilon * (t7 * t9);
+    let t44 = Nb * R;
+    let t45 = t35 * (t23 * (t44 * (t43 * (t22 * t42))));
+    let t46 = M_beta * epsilon;
+    let t47 = t23 * t44;
+    let t48 = T::lit(1.0) + T::lit(0.5) * (t45 - t47 * (t39 * t40 * t46));
+    let t49 = t48.abs();
+    if !T::positive(t49) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t39 = Nb * R * epsilon * M_beta;
-    let t40 = t30 * t7 + t31 * t7;
-    let t41 = T::lit(0.5) * (t39 * t6 + t19 * R * epsilon * M_beta * t7);
-    let t42 = t22 * R;
-    let t43 = t33 * (t30 * t6 + t31 * t6) + t18 * t33 * t40;
-    let t44 = t25 * t41;
-    let t45 = T::lit(0.5) * (t42 * t13 * epsilon * t15 * y_h * t17 * t8) - t44 * t21;
-    let t46 = t22 * t33 * M_beta * y_h * t7 * t40 - t26 * t43;
-    let t47 = T::lit(1.0) / t37;
-    let t48 = T::lit(0.5)
-        * (t36 * (t35 * t35) * t45 * t46 * t47 - t42 * t33 * epsilon * M_beta * t7 * t40)
-        - t44 * t43 - t35 * t45 * t46 + T::lit(1.0);
-    let t49 = t48.abs();
-    if !T::positive(t49) {
+    let t50 = T::lit(1.0) / t48;
+    let t51 = t16 * R;
+    let t52 = t44 * t46;
+    let t53 = T::lit(0.5) * (t12 * t52 + R * (t28 * t46));
+    let t54 = t31 * t53;
+    let t55 = t51 * (t43 * (t15 * T::lit(0.5))) - t26 * t54;
+    let t56 = t13 * t39;
+    let t57 = t56 * (t13 * t40);
+    let t58 = t40 * (t12 * t39 + t4 * t56);
+    let t59 = t35 * (t16 * (t29 * t57) - t32 * t58);
+    let t60 = T::lit(1.0) + T::lit(0.5) * (t45 * (t59 * (t50 * t55)) - t51 * (t46 * t57))
+        - t54 * t58 - t55 * t59;
+    let t61 = t60.abs();
+    if !T::positive(t61) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
-    let t50 = theta.cos();
-    let t51 = theta.sin();
-    let t52 = phi.cos();
-    let t53 = m * g;
-    let t54 = t53 * t50;
-    let t55 = t54 * t52;
-    let t56 = w * q_2;
-    let t57 = v * r;
-    let t58 = v * p;
-    let t59 = u_2 * q_2;
-    let t60 = p * Ixx - r * Ixz;
-    let t61 = r * Izz - p * Ixz;
-    let t62 = q_2 * t61;
-    let t63 = r * t60;
-    let t64 = m * (t58 - t59);
-    let t65 = q_2 * z_h;
-    let t66 = r * y_h;
-    let t67 = r * x_h;
-    let t68 = p * z_h;
-    let t69 = t67 - t68;
-    let t70 = p * y_h;
-    let t71 = q_2 * x_h;
-    let t72 = u_2 + t65 - t66;
-    let t73 = v + t67 - t68;
-    let t74 = w + t70 - t71;
-    let t75 = t7 * t72 + t6 * t74;
-    let t76 = t7 * t74 - t6 * t72;
-    let t77 = T::lit(1.0) / R;
-    let t78 = p * t7 + r * t6;
-    let t79 = R * R;
+    let t62 = T::lit(1.0) / R;
+    let t63 = I_beta * t62;
+    let t64 = Nb * t40;
+    let t65 = t63 * t64;
+    let t66 = t12 * t65;
+    let t67 = t8 * chord;
+    let t68 = R * R;
+    let t69 = t68 * t68;
+    let t70 = rho * t69;
+    let t71 = t67 * (a * t70);
+    let t72 = epsilon * epsilon;
+    let t73 = t71 * t72;
+    let t74 = y_h * p - x_h * q_2;
+    let t75 = w + t74;
+    let t76 = z_h * q_2 - y_h * r;
+    let t77 = u_2 + t76;
+    let t78 = t36 * (t13 * t75 - t12 * t77);
+    let t79 = t13 * t77 + t12 * t75;
     let t80 = t79 * t79;
-    let t81 = rho * t80;
-    let t82 = t81 * a * chord * t13;
-    let t83 = R * t79;
-    let t84 = rho * t83;
-    let t85 = t84 * t29;
-    let t86 = t85 * a * chord * t13;
-    let t87 = t86 * epsilon;
-    let t88 = t87 * t75;
-    let t89 = t88 * theta0;
-    let t90 = q_2 * R * t29 * t13 * epsilon * M_beta;
-    let t91 = R * t29 * t13 * epsilon * M_beta;
-    let t92 = t91 * t78;
-    let t93 = q_2 * rho;
-    let t94 = t93 * t80;
-    let t95 = t94 * t29 * a * chord * t13;
-    let t96 = t81 * t29 * a * chord * t13;
-    let t97 = t96 * t78;
-    let t98 = t82 * B1s;
-    let t99 = t82 * A1s;
-    let t100 = t82 * theta_t;
-    let t101 = t82 * theta0;
-    let t102 = t77 * t77;
-    let t103 = t73 * t73;
-    let t104 = t102 * t30;
-    let t105 = rho * t79 * t30;
-    let t106 = t105 * a * chord * t13;
-    let t107 = t106 * t103;
-    let t108 = t106 * theta_t;
-    let t109 = t108 * t103;
-    let t110 = t107 * theta0;
-    let t111 = t84 * t30 * a * chord * t13;
-    let t112 = t111 * t75 * t78;
-    let t113 = t86 * t75;
-    let t114 = t113 * B1s;
-    let t115 = t86 * theta_t;
-    let t116 = t115 * t75;
-    let t117 = t113 * theta0;
-    let t118 = t75 * t75;
-    let t119 = t106 * t118;
-    let t120 = t108 * t118;
-    let t121 = t119 * theta0;
-    let t122 = t95 * epsilon;
-    let t123 = t96 * epsilon;
-    let t124 = t123 * t78;
-    let t125 = t82 * epsilon;
-    let t126 = t125 * B1s;
-    let t127 = t125 * A1s;
-    let t128 = t125 * theta_t;
-    let t129 = t106 * epsilon;
-    let t130 = t129 * t103;
-    let t131 = t130 * B1s;
-    let t132 = t130 * A1s;
-    let t133 = t129 * theta_t;
-    let t134 = t130 * theta0;
-    let t135 = t111 * epsilon;
-    let t136 = t87 * theta_t;
-    let t137 = t136 * t75;
-    let t138 = t129 * t118;
-    let t139 = t138 * B1s;
-    let t140 = t138 * A1s;
-    let t141 = t138 * theta0;
-    let t142 = epsilon * epsilon;
-    let t143 = t106 * t142;
-    let t144 = t143 * t103;
-    let t145 = t144 * B1s;
-    let t146 = t144 * A1s;
-    let t147 = t143 * t118;
-    let t148 = t147 * B1s;
-    let t149 = t147 * A1s;
-    let t150 = epsilon * t142;
-    let t151 = t106 * t150 * theta_t;
-    let t152 = t111 * t150;
-    let t153 = t152 * t75 * t78;
-    let t154 = t86 * t150;
-    let t155 = t154 * t75;
-    let t156 = t155 * theta0;
-    let t157 = t142 * t142;
-    let t158 = t95 * t157;
-    let t159 = t96 * t157;
-    let t160 = t159 * t78;
-    let t161 = t82 * t157;
-    let t162 = t161 * B1s;
-    let t163 = t161 * A1s;
-    let t164 = t86 * t157 * theta_t;
-    let t165 = t164 * t75;
-    let t166 = epsilon * t157;
-    let t167 = t30 * t13;
-    let t168 = t167 * K_beta;
-    let t169 = t168 * b1;
-    let t170 = t168 * a1;
-    let t171 = R * t13 * epsilon * M_beta;
-    let t172 = t171 * b1;
-    let t173 = t171 * a1;
-    let t174 = t96 * a0_dot;
-    let t175 = t82 * K1;
-    let t176 = t175 * a0;
-    let t177 = t175 * b1;
-    let t178 = t175 * a1;
-    let t179 = t106 * K1;
-    let t180 = t179 * a0;
-    let t181 = t180 * t118;
-    let t182 = t179 * b1;
-    let t183 = t179 * a1;
-    let t184 = t123 * a0_dot;
-    let t185 = t125 * K1;
-    let t186 = t185 * a0;
-    let t187 = t185 * b1;
-    let t188 = t185 * a1;
-    let t189 = t129 * K1;
-    let t190 = t189 * a0;
-    let t191 = t190 * t118;
-    let t192 = t189 * b1;
-    let t193 = t192 * t118;
-    let t194 = t189 * a1;
-    let t195 = t194 * t118;
-    let t196 = t96 * t142;
-    let t197 = t143 * K1;
-    let t198 = t197 * a0;
-    let t199 = t197 * b1;
-    let t200 = t199 * t118;
-    let t201 = t197 * a1;
-    let t202 = t201 * t118;
-    let t203 = t159 * a0_dot;
-    let t204 = t161 * K1;
-    let t205 = t204 * b1;
-    let t206 = t204 * a1;
-    let t207 = t106 * b1;
-    let t208 = t207 * t103;
-    let t209 = t106 * a1;
-    let t210 = t209 * t103;
-    let t211 = t111 * a0_dot;
-    let t212 = t211 * t75;
-    let t213 = t86 * a0;
-    let t214 = t213 * t75;
-    let t215 = t207 * t118;
-    let t216 = t209 * t118;
-    let t217 = t180 * t103;
-    let t218 = t86 * K1;
-    let t219 = t218 * a0;
-    let t220 = t219 * t75;
-    let t221 = t218 * b1 * t75;
-    let t222 = t129 * b1;
-    let t223 = t222 * t103;
-    let t224 = t129 * a1;
-    let t225 = t224 * t103;
-    let t226 = t135 * a0_dot;
-    let t227 = t226 * t75;
-    let t228 = t87 * a0;
-    let t229 = t228 * t75;
-    let t230 = t87 * a1;
-    let t231 = t230 * t75;
-    let t232 = t222 * t118;
-    let t233 = t224 * t118;
-    let t234 = t190 * t103;
-    let t235 = t192 * t103;
-    let t236 = t194 * t103;
-    let t237 = t87 * K1;
-    let t238 = t237 * a0;
-    let t239 = t238 * t75;
-    let t240 = t143 * b1;
-    let t241 = t240 * t103;
-    let t242 = t143 * a1;
-    let t243 = t242 * t103;
-    let t244 = t111 * t142;
-    let t245 = t244 * a0_dot;
-    let t246 = t245 * t75;
-    let t247 = t240 * t118;
-    let t248 = t242 * t118;
-    let t249 = t199 * t103;
-    let t250 = t201 * t103;
-    let t251 = t152 * a0_dot;
-    let t252 = t251 * t75;
-    let t253 = t154 * a0;
-    let t254 = t253 * t75;
-    let t255 = t154 * a1 * t75;
-    let t256 = t154 * K1;
-    let t257 = t256 * a0;
-    let t258 = t257 * t75;
-    let t259 = t111 * b1_dot;
-    let t260 = t259 * t75;
-    let t261 = t135 * b1_dot;
-    let t262 = t261 * t75;
-    let t263 = t244 * b1_dot;
-    let t264 = t263 * t75;
-    let t265 = t152 * b1_dot * t75;
-    let t266 = t86 * t142;
-    let t267 = t266 * a1;
-    let t268 = t267 * t75;
-    let t269 = t87 * t73;
-    let t270 = t93 * t83 * t30 * a * chord * t13;
-    let t271 = t270 * t73;
-    let t272 = t86 * t73;
-    let t273 = t272 * A1s;
-    let t274 = t270 * t150;
-    let t275 = t274 * t73;
-    let t276 = t154 * t73;
-    let t277 = t218 * a1;
-    let t278 = t277 * t73;
-    let t279 = t87 * b1;
-    let t280 = t279 * t73;
-    let t281 = t237 * a1;
-    let t282 = t154 * b1 * t73;
-    let t283 = t266 * b1;
-    let t284 = t283 * t73;
-    let t285 = t111 * a1_dot;
-    let t286 = t285 * t73;
-    let t287 = t135 * a1_dot;
-    let t288 = t287 * t73;
-    let t289 = t244 * a1_dot;
-    let t290 = t289 * t73;
-    let t291 = t152 * a1_dot * t73;
-    let t292 = t82 * b1;
-    let t293 = t125 * b1;
-    let t294 = t82 * t142;
-    let t295 = t294 * b1;
-    let t296 = t161 * b1;
-    let t297 = t96 * a1_dot;
-    let t298 = t123 * a1_dot;
-    let t299 = t196 * a1_dot;
-    let t300 = t159 * a1_dot;
-    let t301 = t129 * t73 * t75;
-    let t302 = t115 * t73;
-    let t303 = t272 * theta0;
-    let t304 = t106 * t73 * t75;
-    let t305 = t136 * t73;
-    let t306 = t269 * theta0;
-    let t307 = t143 * t73 * t75;
-    let t308 = t307 * B1s;
-    let t309 = t276 * theta0;
-    let t310 = t164 * t73;
-    let t311 = t209 * t73 * t75;
-    let t312 = t224 * t73 * t75;
-    let t313 = t242 * t73 * t75;
-    let t314 = t192 * t73 * t75;
-    let t315 = t211 * t73;
-    let t316 = t219 * t73;
-    let t317 = t226 * t73;
-    let t318 = t238 * t73;
-    let t319 = t245 * t73;
-    let t320 = t199 * t73 * t75;
-    let t321 = t251 * t73;
-    let t322 = t257 * t73;
-    let t323 = t96 * b1_dot;
-    let t324 = t123 * b1_dot;
-    let t325 = t196 * b1_dot;
-    let t326 = t159 * b1_dot;
-    let t327 = t82 * a1;
-    let t328 = t125 * a1;
-    let t329 = t294 * a1;
-    let t330 = t161 * a1;
-    let t331 = t301 * A1s;
-    let t332 = t307 * A1s;
-    let t333 = t207 * t73 * t75;
-    let t334 = t222 * t73 * t75;
-    let t335 = t240 * t73 * t75;
-    let t336 = t194 * t73 * t75;
-    let t337 = t213 * t73;
-    let t338 = t228 * t73;
-    let t339 = t201 * t73 * t75;
-    let t340 = t253 * t73;
-    let t341 = t143 * theta_t;
-    let t342 = t244 * t75 * t78;
-    let t343 = t266 * t75;
-    let t344 = t343 * B1s;
-    let t345 = t82 * t150;
-    let t346 = t345 * theta0;
-    let t347 = t161 * theta_t;
-    let t348 = t266 * K1;
-    let t349 = t348 * b1 * t75;
-    let t350 = t96 * t150;
-    let t351 = t350 * a0_dot;
-    let t352 = t345 * K1 * a0;
-    let t353 = t270 * t142;
-    let t354 = t353 * t73;
-    let t355 = t266 * t73;
-    let t356 = t355 * A1s;
-    let t357 = t348 * a1 * t73;
-    let t358 = t96 * theta_t;
-    let t359 = t270 * t75;
-    let t360 = t85 * chord * t13;
-    let t361 = t360 * delta;
-    let t362 = t353 * t75;
-    let t363 = t360 * t142 * delta;
-    let t364 = t159 * theta_t;
-    let t365 = t123 * theta_t;
-    let t366 = t270 * b1;
-    let t367 = t111 * K1;
-    let t368 = t367 * b1;
-    let t369 = t279 * t75;
-    let t370 = t353 * b1;
-    let t371 = t283 * t75;
-    let t372 = t244 * K1;
-    let t373 = t372 * b1;
-    let t374 = t368 * b1_dot;
-    let t375 = t135 * K1;
-    let t376 = t375 * b1;
-    let t377 = t376 * b1_dot;
-    let t378 = t373 * b1_dot;
-    let t379 = b1 * b1;
-    let t380 = t87 * t379;
-    let t381 = t266 * t379;
-    let t382 = t285 * t75;
-    let t383 = t287 * t75;
-    let t384 = t289 * t75;
-    let t385 = t111 * b1;
-    let t386 = t385 * a1_dot;
-    let t387 = t135 * b1;
-    let t388 = t387 * a1_dot;
-    let t389 = t244 * b1;
-    let t390 = t389 * a1_dot;
-    let t391 = t108 * a1;
-    let t392 = t111 * a1;
-    let t393 = t86 * a1;
-    let t394 = t393 * t75;
-    let t395 = t270 * K1;
-    let t396 = t395 * a1;
-    let t397 = t341 * a1;
-    let t398 = t244 * a1;
-    let t399 = t353 * K1;
-    let t400 = t399 * a1;
-    let t401 = t392 * b1_dot;
-    let t402 = t135 * a1;
-    let t403 = t402 * b1_dot;
-    let t404 = t398 * b1_dot;
-    let t405 = t277 * b1;
-    let t406 = t281 * b1;
-    let t407 = t367 * a1;
-    let t408 = t407 * a1_dot;
-    let t409 = t375 * a1;
-    let t410 = t409 * a1_dot;
-    let t411 = t372 * a1;
-    let t412 = t411 * a1_dot;
-    let t413 = a1 * a1;
-    let t414 = t87 * t413;
-    let t415 = t266 * t413;
-    let t416 = t81 * t30 * a * chord * t13;
-    let t417 = t416 * a0_dot;
-    let t418 = t111 * theta_t;
-    let t419 = t418 * a0_dot;
-    let t420 = t416 * epsilon;
-    let t421 = t420 * a0_dot;
-    let t422 = t135 * theta_t;
-    let t423 = t422 * a0_dot;
-    let t424 = t416 * t150 * a0_dot;
-    let t425 = t152 * theta_t * a0_dot;
-    let t426 = t416 * t142;
-    let t427 = t426 * a0_dot;
-    let t428 = t96 * K1;
-    let t429 = t428 * b1;
-    let t430 = t123 * K1;
-    let t431 = t430 * b1;
-    let t432 = t350 * K1;
-    let t433 = t96 * a1;
-    let t434 = t123 * a1;
-    let t435 = t196 * a1;
-    let t436 = t82 * a0;
-    let t437 = t106 * a0;
-    let t438 = t428 * a0;
-    let t439 = t129 * a0;
-    let t440 = t95 * t150;
-    let t441 = t345 * a0;
-    let t442 = t432 * a0;
-    let t443 = t430 * a0;
-    let t444 = t437 * b1;
-    let t445 = t125 * a0;
-    let t446 = t439 * b1;
-    let t447 = t96 * a0;
-    let t448 = t123 * a0;
-    let t449 = t350 * a0;
-    let t450 = t180 * a1;
-    let t451 = t190 * a1;
-    let t452 = t367 * a0;
-    let t453 = t452 * a0_dot;
-    let t454 = t375 * a0;
-    let t455 = t454 * a0_dot;
-    let t456 = t372 * a0 * a0_dot;
-    let t457 = a0 * a0;
-    let t458 = t86 * t457;
-    let t459 = t266 * t457;
-    let t460 = t111 * t73 * t78;
-    let t461 = t244 * t73 * t78;
-    let t462 = t259 * t73;
-    let t463 = t261 * t73;
-    let t464 = t263 * t73;
-    let t465 = t86 * b1;
-    let t466 = t465 * t73;
-    let t467 = t108 * b1;
-    let t468 = t395 * b1;
-    let t469 = t341 * b1;
-    let t470 = t399 * b1;
-    let t471 = t385 * b1_dot;
-    let t472 = t387 * b1_dot;
-    let t473 = t389 * b1_dot;
-    let t474 = t218 * t379;
-    let t475 = t237 * t379;
-    let t476 = t348 * t379;
-    let t477 = t368 * a1_dot;
-    let t478 = t376 * a1_dot;
-    let t479 = t373 * a1_dot;
-    let t480 = t270 * a1;
-    let t481 = t230 * t73;
-    let t482 = t353 * a1;
-    let t483 = t267 * t73;
-    let t484 = t407 * b1_dot;
-    let t485 = t409 * b1_dot;
-    let t486 = t411 * b1_dot;
-    let t487 = t393 * b1;
-    let t488 = t230 * b1;
-    let t489 = t392 * a1_dot;
-    let t490 = t402 * a1_dot;
-    let t491 = t398 * a1_dot;
-    let t492 = t218 * t413;
-    let t493 = t237 * t413;
-    let t494 = t348 * t413;
-    let t495 = t115 * a0;
-    let t496 = t437 * t73 * t75;
-    let t497 = t439 * t73 * t75;
-    let t498 = t266 * a0;
-    let t499 = t154 * theta_t * a0;
-    let t500 = t180 * b1;
-    let t501 = t190 * b1;
-    let t502 = t437 * a1;
-    let t503 = t439 * a1;
-    let t504 = t111 * a0;
-    let t505 = t504 * a0_dot;
-    let t506 = t135 * a0;
-    let t507 = t506 * a0_dot;
-    let t508 = t244 * a0 * a0_dot;
-    let t509 = t218 * t457;
-    let t510 = t348 * t457;
-    let t511 = t94 * t30 * a * chord * t13;
-    let t512 = t511 * epsilon;
-    let t513 = t96 * b1;
-    let t514 = t123 * b1;
-    let t515 = t196 * b1;
-    let t516 = t428 * a1;
-    let t517 = t430 * a1;
-    let t518 = t95 * K1;
-    let t519 = q_2 * q_2 * rho * t80 * t30 * a * chord * t13;
-    let t520 = t78 * t78;
-    let t521 = t81 * chord * t13;
-    let t522 = t105 * chord * t13;
-    let t523 = t522 * delta;
-    let t524 = t522 * t142 * delta;
-    let t525 = t416 * t157;
-    let t526 = t111 * t157 * theta_t;
-    let t527 = b1_dot * b1_dot;
-    let t528 = t159 * K1;
-    let t529 = t528 * b1;
-    let t530 = t106 * t379;
-    let t531 = t143 * t379;
-    let t532 = a1_dot * a1_dot;
-    let t533 = t159 * a1;
-    let t534 = t183 * b1;
-    let t535 = t201 * b1;
-    let t536 = t106 * t413;
-    let t537 = t143 * t413;
-    let t538 = t152 * K1;
-    let t539 = a0_dot * a0_dot;
-    let t540 = t538 * a0;
-    let t541 = t152 * a0;
-    let t542 = t106 * t457;
-    let t543 = t143 * t457;
-    let t544 = T::lit(0.25) * (t82 - t294);
-    let t545 = t100 + t109 + t112 + t120 + t260 + t264 + t271 + t286 + t290 - t341 * t103
-        - t342 - t341 * t118 - t347 - t354;
-    let t546 = t114 + t134 + t141 + t181 + t217 + t262 + t268 + t273 + t280 + t288 + t349
-        + t357;
-    let t547 = T::lit(0.08333333333333333) * t351;
-    let t548 = T::lit(0.125) * t545
-        - T::lit(0.16666666666666666) * (t174 + t176 + t346 - t101 - t352);
-    let t549 = t548
-        - T::lit(0.25)
-            * (t546 - t110 - t121 - t184 - t191 - t221 - t231 - t234 - t278 - t284 - t344
-                - t356);
-    let t550 = t102 * t102;
-    let t551 = T::lit(1.0) / T::PI();
-    let t552 = T::lit(1.0) / rho * Nb;
-    let t553 = t552 * (t77 * t550) * I_beta * t551;
-    let t554 = t553 * (t549 - t547);
-    let t555 = t554 + t552 * (t102 * t550) * t29 * I_beta * t76 * t551 * t544;
-    let t556 = (T::lit(0.5) * (t555 * t555 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t557 = t77 * t29 * t76 - t556;
-    let t558 = t104 * t103 + t104 * t118;
-    let t559 = t553 * t544;
-    let t560 = t554 + t559 * t557;
-    let t561 = (t558 + t557 * t557).sqrt();
-    let t562 = (T::lit(0.5) * (t560 / t561) - t556)
-        / (T::lit(0.5) * (t559 / t561 - t557 * t560 / (t561 * (t561 * t561)))
-            + T::lit(1.0));
-    let t563 = t557 - t562;
-    let t564 = t554 + t559 * t563;
-    let t565 = (t558 + t563 * t563).sqrt();
-    let t566 = (T::lit(0.5) * (t564 / t565) - t556 - t562)
-        / (T::lit(0.5) * (t559 / t565 - t563 * t564 / (t565 * (t565 * t565)))
-            + T::lit(1.0));
-    let t567 = t563 - t566;
-    let t568 = t554 + t559 * t567;
-    let t569 = (t558 + t567 * t567).sqrt();
-    let t570 = (T::lit(0.5) * (t568 / t569) - t556 - t562 - t566)
-        / (T::lit(0.5) * (t559 / t569 - t567 * t568 / (t569 * (t569 * t569)))
-            + T::lit(1.0));
-    let t571 = t567 - t570;
-    let t572 = t554 + t559 * t571;
-    let t573 = (t558 + t571 * t571).sqrt();
-    let t574 = (T::lit(0.5) * (t572 / t573) - t556 - t562 - t566 - t570)
-        / (T::lit(0.5) * (t559 / t573 - t571 * t572 / (t573 * (t573 * t573)))
-            + T::lit(1.0));
-    let t575 = t571 - t574;
-    let t576 = t554 + t559 * t575;
-    let t577 = (t558 + t575 * t575).sqrt();
-    let t578 = (T::lit(0.5) * (t576 / t577) - t556 - t562 - t566 - t570 - t574)
-        / (T::lit(0.5) * (t559 / t577 - t575 * t576 / (t577 * (t577 * t577)))
-            + T::lit(1.0));
-    let t579 = t575 - t578;
-    let t580 = t554 + t559 * t579;
-    let t581 = (t558 + t579 * t579).sqrt();
-    let t582 = (T::lit(0.5) * (t580 / t581) - t556 - t562 - t566 - t570 - t574 - t578)
-        / (T::lit(0.5) * (t559 / t581 - t579 * t580 / (t581 * (t581 * t581)))
-            + T::lit(1.0));
-    let t583 = t579 - t582;
-    let t584 = t554 + t559 * t583;
-    let t585 = (t558 + t583 * t583).sqrt();
-    let t586 = (T::lit(0.5) * (t584 / t585) - t556 - t562 - t566 - t570 - t574 - t578
-        - t582)
-        / (T::lit(0.5) * (t559 / t585 - t583 * t584 / (t585 * (t585 * t585)))
-            + T::lit(1.0));
-    let t587 = t583 - t586;
-    let t588 = t554 + t559 * t587;
-    let t589 = (t558 + t587 * t587).sqrt();
-    let t590 = t587
-        - (T::lit(0.5) * (t588 / t589) - t556 - t562 - t566 - t570 - t574 - t578 - t582
-            - t586)
-            / (T::lit(0.5) * (t559 / t589 - t587 * t588 / (t589 * (t589 * t589)))
-                + T::lit(1.0));
-    let t591 = t82 * t590;
-    let t592 = t88 * t590;
-    let t593 = t343 * t590;
-    let t594 = t269 * t590;
-    let t595 = t355 * t590;
-    let t596 = t266 * theta_t;
-    let t597 = t294 * K1;
-    let t598 = t358 * t78 + t358 * b1_dot + t369 * A1s + t381 * t75 + t383 * A1s
-        + t268 * B1s + t414 * t75 + t415 * t75 + t463 * A1s + t280 * B1s + t288 * B1s
-        + t493 * t73;
-    let t599 = t350 * t78 * theta0 + t365 * b1_dot + t419 * t75 + t424 * t78
-        + t429 * a0_dot + t436 * A1s + t438 * t78 + t440 * a0 + t438 * b1_dot
-        - t97 * theta0 - t323 * theta0 - t128 * a1;
-    let t600 = t362 * A1s + t366 * t75 + t386 * t75 + t390 * t75 + t392 * t75 * t78
-        + t396 * t75 + t401 * t75 + t404 * t75 + t408 * t75 + t412 * t75 + t354 * B1s
-        + t461 * A1s;
-    let t601 = t600 + t468 * t73 + t477 * t73 + t479 * t73 + t407 * t73 * t78
-        + t484 * t73 + t486 * t73 - t359 * A1s - t370 * t75 - t382 * A1s - t384 * A1s
-        - t398 * t75 * t78 - t400 * t75;
-    let t602 = t363 * t75 + t225 * theta0 + t421 * t78 + t227 * theta0 + t433 * a0_dot
-        + t439 * t103 * A1s + t176 * a1 + t334 * theta0 + t393 * t73 * A1s + t495 * t73
-        + t497 * B1s + t97 * t590;
-    let t603 = t602 + t117 * t590 + t323 * t590 + t325 * t590 + t239 * t590 - t361 * t75
-        - t210 * theta0 - t437 * t103 * A1s - t455 * t75 - t333 * theta0 - t492 * t73
-        - t496 * B1s - t499 * t73;
-    let t604 = t324 * theta0 + t100 * a1 + t391 * t103 + t405 * t75 + t86 * t413 * t75
-        + t212 * theta0 + t184 * B1s + t246 * theta0 + t350 * a1 * a0_dot + t445 * b1
-        + t448 * a1_dot + t186 * a1;
-    let t605 = t604 + t352 * a1 + t458 * t75 + t467 * t73 * t75 + t474 * t73 + t488 * t73
-        + t98 * t590 + t596 * t75 * t590 + t597 * b1 * t590 + t329 * t590 - t394 * B1s
-        - t328 * theta0;
-    let t606 = t605 - t397 * t103 - t406 * t75 - t423 * t75 - t431 * a0_dot
-        - t443 * b1_dot - t453 * t75 - t456 * t75 - t459 * t75 - t466 * B1s
-        - t469 * t73 * t75 - t487 * t73 - t116 * t590;
-    let t607 = t421 * b1_dot + t435 * a0_dot + t446 * t103 + t450 * t103
-        + t500 * t73 * t75 + t502 * t73 * t75 + t328 * t590 - t427 * b1_dot - t444 * t103
-        - t451 * t103 - t501 * t73 * t75 - t503 * t73 * t75;
-    let t608 = T::lit(0.08333333333333333)
-        * (t599 - t174 * B1s - t95 * a0 - t441 * A1s - t442 * t78 - t436 * b1
-            - t447 * a1_dot)
-        + T::lit(0.09375)
-            * (t112 * B1s + t260 * B1s + t264 * B1s + t373 * t75 * t78 - t342 * B1s
-                - t368 * t75 * t78 - t374 * t75 - t378 * t75)
-        + T::lit(0.125) * (t606 - t294 * B1s * t590 - t177 * t590)
-        + T::lit(0.1875)
-            * (t377 * t75 + t231 * B1s + t284 * B1s + t483 * A1s - t262 * B1s
-                - t476 * t73 - t494 * t73);
-    let t609 = t608
-        + T::lit(0.16666666666666666)
-            * (t327 * theta0 + t417 * t78 + t417 * b1_dot - t424 * b1_dot)
-        + T::lit(0.625) * (t434 * a0_dot)
-        + T::lit(0.21875)
-            * (t385 * t73 * t78 + t471 * t73 + t473 * t73 - t389 * t73 * t78)
-        + T::lit(0.15625) * (t480 * t73 + t489 * t73 + t491 * t73 - t482 * t73)
-        + T::lit(0.375)
-            * (t498 * t73 * theta0 + t505 * t73 + t508 * t73 + t509 * t73 + t327 * t590
-                - t337 * theta0 - t510 * t73)
+    let t81 = t67 * a;
+    let t82 = t68 * (t37 * rho);
+    let t83 = t81 * t82;
+    let t84 = epsilon * t83;
+    let t85 = K1 * t84;
+    let t86 = a0 * t85;
+    let t87 = x_h * r - z_h * p;
+    let t88 = v + t87;
+    let t89 = t88 * t88;
+    let t90 = t80 * t86 + t86 * t89;
+    let t91 = t36 * t71;
+    let t92 = epsilon * t91;
+    let t93 = a0_dot * t92;
+    let t94 = R * t68;
+    let t95 = rho * t94;
+    let t96 = t36 * t95;
+    let t97 = t81 * t96;
+    let t98 = t72 * t97;
+    let t99 = a1 * t98;
+    let t100 = t79 * t99;
+    let t101 = t67 * (t37 * a);
+    let t102 = t95 * t101;
+    let t103 = epsilon * t102;
+    let t104 = a1_dot * t103;
+    let t105 = t88 * t104;
+    let t106 = t100 + t105;
+    let t107 = t84 * t89;
+    let t108 = t80 * t84;
+    let t109 = t106 + (theta0 * t107 + theta0 * t108);
+    let t110 = t103 * b1_dot;
+    let t111 = t79 * t110;
+    let t112 = epsilon * t97;
+    let t113 = b1 * t112;
+    let t114 = t88 * t113;
+    let t115 = K1 * t83;
+    let t116 = a0 * t115;
+    let t117 = t80 * t116 + t89 * t116;
+    let t118 = t79 * t97;
+    let t119 = t88 * t97;
+    let t120 = B1s * t118 + A1s * t119;
+    let t121 = t79 * b1;
+    let t122 = K1 * t98;
+    let t123 = t88 * a1;
+    let t124 = t120 + (t121 * t122 + t122 * t123);
+    let t125 = t90 + (t93 - (t124 + (t117 + (t109 + (t111 + t114)))));
+    let t126 = K1 * t97;
+    let t127 = a1 * t126;
+    let t128 = t121 * t126 + t88 * t127;
+    let t129 = t79 * t98;
+    let t130 = t88 * t98;
+    let t131 = t128 + (B1s * t129 + A1s * t130);
+    let t132 = a1 * t112;
+    let t133 = t79 * t132;
+    let t134 = t98 * b1;
+    let t135 = t88 * t134;
+    let t136 = t133 + t135;
+    let t137 = t83 * t89;
+    let t138 = t80 * t83;
+    let t139 = theta0 * t137 + theta0 * t138;
+    let t140 = t131 + (t136 + t139);
+    let t141 = epsilon * t72;
+    let t142 = t91 * t141;
+    let t143 = a0_dot * t142;
+    let t144 = t72 * t83;
+    let t145 = theta_t * t144;
+    let t146 = t80 + t89;
+    let t147 = t72 * t102;
+    let t148 = a1_dot * t147;
+    let t149 = t88 * t148;
+    let t150 = rho * q_2;
+    let t151 = t150 * (t94 * t101);
+    let t152 = t72 * t151;
+    let t153 = t149 - t88 * t152;
+    let t154 = b1_dot * t147;
+    let t155 = t79 * t154;
+    let t156 = t13 * p + t12 * r;
+    let t157 = t79 * t156;
+    let t158 = t155 - t147 * t157;
+    let t159 = t71 * theta_t;
+    let t160 = t72 * t72;
+    let t161 = t71 * t160;
+    let t162 = theta_t * t161;
+    let t163 = t159 - t162;
+    let t164 = t83 * theta_t;
+    let t165 = t102 * b1_dot;
+    let t166 = t102 * t157 + t79 * t165;
+    let t167 = t88 * t151;
+    let t168 = a1_dot * t102;
+    let t169 = t167 + t88 * t168;
+    let t170 = t166 + t169;
+    let t171 = t89 * t164 + t80 * t164 + t170;
+    let t172 = a0_dot * t91;
+    let t173 = t71 * K1;
+    let t174 = a0 * t173;
+    let t175 = t71 * theta0 - t174;
+    let t176 = t71 * t141;
+    let t177 = theta0 * t176;
+    let t178 = a0 * t176;
+    let t179 = K1 * t178;
+    let t180 = t175 - (t177 - t179);
+    let t181 = T::lit(0.08333333333333333) * t143
+        - (T::lit(0.125) * (t171 + (t163 + (t153 + t158)) - t145 * t146)
+            - T::lit(0.16666666666666666) * (t172 - t180));
+    let t182 = t62 * t62;
+    let t183 = t182 * t182;
+    let t184 = T::lit(1.0) / T::PI();
+    let t185 = Nb * (T::lit(1.0) / rho);
+    let t186 = t185 * (t63 * (t183 * t184));
+    let t187 = (-(T::lit(0.25) * (-t125 - t140)) - t181) * t186;
+    let t188 = t71 - t73;
+    let t189 = T::lit(0.25) * t188;
+    let t190 = t187 + t182 * (t78 * (I_beta * t183 * (t189 * (t184 * t185))));
+    let t191 = (T::lit(0.5) * (t190 * t190 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t192 = t62 * t78 - t191;
+    let t193 = t186 * t189;
+    let t194 = t187 + t192 * t193;
+    let t195 = t146 * (t37 * t182);
+    let t196 = (t192 * t192 + t195).sqrt();
+    let t197 = (T::lit(0.5) * (t194 / t196) - t191)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t196 - t192 * t194 / (t196 * (t196 * t196))));
+    let t198 = t192 - t197;
+    let t199 = t187 + t193 * t198;
+    let t200 = (t195 + t198 * t198).sqrt();
+    let t201 = t191 + t197;
+    let t202 = (T::lit(0.5) * (t199 / t200) - t201)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t200 - t198 * t199 / (t200 * (t200 * t200))));
+    let t203 = t198 - t202;
+    let t204 = t187 + t193 * t203;
+    let t205 = (t195 + t203 * t203).sqrt();
+    let t206 = (T::lit(0.5) * (t204 / t205) - t201 - t202)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t205 - t203 * t204 / (t205 * (t205 * t205))));
+    let t207 = t203 - t206;
+    let t208 = t187 + t193 * t207;
+    let t209 = (t195 + t207 * t207).sqrt();
+    let t210 = t201 + (t202 + t206);
+    let t211 = (T::lit(0.5) * (t208 / t209) - t210)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t209 - t207 * t208 / (t209 * (t209 * t209))));
+    let t212 = t207 - t211;
+    let t213 = t187 + t193 * t212;
+    let t214 = (t195 + t212 * t212).sqrt();
+    let t215 = (T::lit(0.5) * (t213 / t214) - t210 - t211)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t214 - t212 * t213 / (t214 * (t214 * t214))));
+    let t216 = t212 - t215;
+    let t217 = t187 + t193 * t216;
+    let t218 = (t195 + t216 * t216).sqrt();
+    let t219 = t211 + t215;
+    let t220 = (T::lit(0.5) * (t217 / t218) - t210 - t219)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t218 - t216 * t217 / (t218 * (t218 * t218))));
+    let t221 = t216 - t220;
+    let t222 = t187 + t193 * t221;
+    let t223 = (t195 + t221 * t221).sqrt();
+    let t224 = t210 + (t219 + t220);
+    let t225 = (T::lit(0.5) * (t222 / t223) - t224)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t223 - t221 * t222 / (t223 * (t223 * t223))));
+    let t226 = t221 - t225;
+    let t227 = t187 + t193 * t226;
+    let t228 = (t195 + t226 * t226).sqrt();
+    let t229 = t226
+        - (T::lit(0.5) * (t227 / t228) - t224 - t225)
+            / (T::lit(1.0)
+                + T::lit(0.5) * (t193 / t228 - t226 * t227 / (t228 * (t228 * t228))));
+    let t230 = t71 * t229;
+    let t231 = -(T::lit(0.25) * (t73 * t229 - t125 - t140 - t230)) - t181;
+    let t232 = t66 * t231;
+    let t233 = theta.sin();
+    let t234 = m * g;
+    let t235 = w * q_2 - r * v;
+    let t236 = t103 * b1;
+    let t237 = b1_dot * t236;
+    let t238 = a1 * t103;
+    let t239 = a1_dot * t238;
+    let t240 = a0 * t102;
+    let t241 = a0 * a0_dot;
+    let t242 = a0 * a0;
+    let t243 = theta0 * (a0 * t98)
+        + (a0_dot * t240 + t147 * t241 + (t126 * t242 - t122 * t242));
+    let t244 = t71 * a1;
+    let t245 = a0 * t97;
+    let t246 = t88 * t245;
+    let t247 = a1 * t102;
+    let t248 = a1 * t147;
+    let t249 = a1 * t151 - a1 * t152 + (a1_dot * t247 + a1_dot * t248);
+    let t250 = t102 * b1;
+    let t251 = b1 * t147;
+    let t252 = t156 * (t250 - t251) + (b1_dot * t250 + b1_dot * t251);
+    let t253 = a0_dot * T::lit(0.625);
+    let t254 = t92 * a1;
+    let t255 = t70 * t101;
+    let t256 = a0_dot * t255;
+    let t257 = t141 * t256;
+    let t258 = b1 * b1;
+    let t259 = a1 * a1;
+    let t260 = t122 * t258 + t122 * t259;
+    let t261 = t88 * t99;
+    let t262 = K1 * t103;
+    let t263 = b1 * t262;
+    let t264 = b1_dot * t263;
+    let t265 = b1 * t164 - b1 * t145;
+    let t266 = t229 * (t98 * theta_t);
+    let t267 = K1 * t112;
+    let t268 = a1 * t267;
+    let t269 = b1 * t127 - b1 * t268;
+    let t270 = K1 * t147;
+    let t271 = t103 * theta_t;
+    let t272 = K1 * t102;
+    let t273 = a0 * t272;
+    let t274 = t241 * t270 - t97 * t242 + (t98 * t242 + (a0_dot * t271 + a0_dot * t273));
+    let t275 = t73 * K1;
+    let t276 = t71 * B1s - b1 * t173;
+    let t277 = t97 * theta_t;
+    let t278 = t73 * a1;
+    let t279 = t79 * t277 - t278;
+    let t280 = epsilon * t71;
+    let t281 = K1 * t280;
+    let t282 = a0 * t281;
+    let t283 = t143 + (t179 + (t159 + t282));
+    let t284 = a0_dot * t147;
+    let t285 = t79 * t284;
+    let t286 = a0_dot * t102;
+    let t287 = t79 * t286;
+    let t288 = t92 * b1_dot;
+    let t289 = a1 * t280;
+    let t290 = t288 - t289;
+    let t291 = t126 * t258;
+    let t292 = a1 * t97;
+    let t293 = b1 * t292 - b1 * t132;
+    let t294 = t79 * t292;
+    let t295 = t97 * b1;
+    let t296 = t88 * t295;
+    let t297 = t294 + t296;
+    let t298 = a1 * t164 - a1 * t145;
+    let t299 = a0 * t92;
+    let t300 = a0 * t280;
+    let t301 = K1 * t92;
+    let t302 = b1 * t301;
+    let t303 = a0 * t301;
+    let t304 = a1_dot * t299
+        + (t89 * t298
+            + (B1s * (t93 - t297)
+                + (t88 * (t291 - t293)
+                    + (theta0 * (t290 + (t285 + t287))
+                        + (a1 * t283
+                            + (t79 * (t269 + (t97 * t259 + (t88 * t265 + t266)) - t274)
+                                + t229 * (b1 * t275 + t276 - t279 - t73 * B1s)))))));
+    let t305 = K1 * t91;
+    let t306 = a0 * t305;
+    let t307 = theta0 * t142;
+    let t308 = K1 * t142;
+    let t309 = a0 * t308;
+    let t310 = t306 + t92 * theta_t;
+    let t311 = t69 * t150;
+    let t312 = t311 * (t67 * (t36 * a));
+    let t313 = t141 * t312;
+    let t314 = t71 * a0;
+    let t315 = t91 * t156 + t91 * b1_dot;
+    let t316 = b1 * t305;
+    let t317 = t102 * theta_t;
+    let t318 = a0_dot * t317;
+    let t319 = theta_t * t280;
+    let t320 = a0 * t91;
+    let t321 = t79 * t318
+        + (a0_dot * t316
+            + (A1s * (t314 - t178)
+                + (a0 * (t313 - t312)
+                    + (t156 * (t307 + (t257 + t306) - t309) + b1_dot * t310))))
+        - theta0 * t315 - a1 * t319 - B1s * t172 - b1 * t314;
+    let t322 = b1 * t270;
+    let t323 = b1 * t272;
+    let t324 = b1_dot * t323 + b1_dot * t322;
+    let t325 = t158 + t166;
+    let t326 = t98 * t258 + t98 * t259;
+    let t327 = t112 * t258 + a1_dot * t236 + (b1_dot * t238 - t112 * t259);
+    let t328 = a1 * t262;
+    let t329 = a1_dot * t328;
+    let t330 = t79 * t113 + t79 * t104 + (t88 * t110 - t88 * t132);
+    let t331 = t79 * t134;
+    let t332 = -(t258 * t267 + a1_dot * t263) - (b1_dot * t328 - t259 * t267);
+    let t333 = t106 + t114;
+    let t334 = t91 * theta_t;
+    let t335 = t91 * t160;
+    let t336 = theta_t * t335;
+    let t337 = t247 - t248;
+    let t338 = a1 * t272;
+    let t339 = a1 * t270;
+    let t340 = a1_dot * t338 + a1_dot * t339;
+    let t341 = b1_dot * t247 + b1_dot * t248
+        + (b1 * t151 - b1 * t152 + (a1_dot * t250 + a1_dot * t251));
+    let t342 = K1 * t151;
+    let t343 = K1 * t152;
+    let t344 = a1 * t342 - a1 * t343;
+    let t345 = b1_dot * t338 + b1_dot * t339
+        + (b1 * t342 - b1 * t343 + (a1_dot * t323 + a1_dot * t322));
+    let t346 = t79 * t151 - t79 * t152 + (t79 * t168 + t79 * t148);
+    let t347 = t88 * t156;
+    let t348 = t102 * t347 - t147 * t347 + (t88 * t165 + t88 * t154);
+    let t349 = -t169 - t153;
+    let t350 = a0 * t267;
+    let t351 = t79 * t350;
+    let t352 = t72 * t91;
+    let t353 = b1_dot * t352;
+    let t354 = a0 * t126;
+    let t355 = theta0 * t118 - t79 * t354;
+    let t356 = t79 * t112;
+    let t357 = theta0 * t356;
+    let t358 = a0_dot * t103;
+    let t359 = t79 * t358;
+    let t360 = t79 * t88;
+    let t361 = t84 * b1;
+    let t362 = t360 * t361;
+    let t363 = t359 + t362;
+    let t364 = t84 * a1;
+    let t365 = t89 * t364;
+    let t366 = t83 * b1;
+    let t367 = t360 * t366;
+    let t368 = t83 * a1;
+    let t369 = t89 * t368;
+    let t370 = t97 * t141;
+    let t371 = a0 * t370;
+    let t372 = a0 * t277 - theta_t * t371;
+    let t373 = t126 * t259;
+    let t374 = a0 * t84;
+    let t375 = a0 * t83;
+    let t376 = t67 * t96;
+    let t377 = t72 * delta;
+    let t378 = a0 * t262;
+    let t379 = -(delta * t376 - t376 * t377) - a0_dot * t378;
+    let t380 = t360 * t374;
+    let t381 = t360 * t375;
+    let t382 = t91 * a1;
+    let t383 = epsilon * t255;
+    let t384 = a0_dot * t383;
+    let t385 = a0_dot * t382
+        + (a1 * t174
+            + (B1s * (t380 - t381)
+                + (t79 * t379
+                    + ((t374 - t375) * (t89 * A1s)
+                        + (t88 * (t372 + A1s * t292 - t373)
+                            + (t229
+                                * (t315 + (t355 + (t351 + t353)) - t357 - t156 * t352)
+                                + theta0 * (t363 + (t365 - t367) - t369)))))));
+    let t386 = a0_dot * t308;
+    let t387 = t162 + t177;
+    let t388 = a0 * t142;
+    let t389 = t102 * t141;
+    let t390 = a0_dot * t389;
+    let t391 = theta_t * t390;
+    let t392 = t336 * T::lit(0.020833333333333332);
+    let t393 = a1 * t375 - a1 * t374 + (b1 * t116 - t86 * b1);
+    let t394 = a1 * t116 - t86 * a1 - (b1 * t375 - b1 * t374);
+    let t395 = t72 * t255;
+    let t396 = a0_dot * t395;
+    let t397 = a1 * t352;
+    let t398 = a0 * t112;
+    let t399 = t88 * t398;
+    let t400 = a0 * t103;
+    let t401 = a0_dot * t400;
+    let t402 = T::lit(0.09375) * (t79 * (t156 * (t322 - t323) - t324) + B1s * t325)
+        + (T::lit(0.08333333333333333) * (t321 - a1_dot * t320)
+            + (T::lit(0.125) * (b1 * t300 + t304 - a0_dot * t302 - b1_dot * t303)
+                + (T::lit(0.1875)
+                    * (t79 * t264 + (B1s * (t136 - t111) + A1s * t261) - t88 * t260)
+                    + (T::lit(0.16666666666666666)
+                        * (t156 * t256 + (b1_dot * (t256 - t257) + theta0 * t244))
+                        + (t253 * t254
+                            + (T::lit(0.21875) * (t88 * t252)
+                                + (T::lit(0.375)
+                                    * (t88 * t243 + t229 * t244 - theta0 * t246)
+                                    + T::lit(0.15625) * (t88 * t249))))))))
+        - t88 * (T::lit(0.4375) * t237 + T::lit(0.3125) * t239);
+    let t403 = t402
         - T::lit(0.0625)
-            * (t598 - t364 * t78 - t371 * A1s - t380 * t75 - t388 * t75 - t403 * t75
-                - t410 * t75 - t475 * t73 - t478 * t73 - t481 * A1s - t485 * t73);
-    let t610 = t609
+            * (b1_dot * t334
+                + (t156 * (t334 - t336)
+                    + (B1s * t333
+                        + (t88 * t332
+                            + (t79 * (t326 - t327 - t329) + A1s * (t330 - t331))))))
         - T::lit(0.03125)
-            * (t601 - t271 * B1s - t460 * A1s - t462 * A1s - t464 * A1s - t470 * t73
-                - t286 * B1s - t290 * B1s - t411 * t73 * t78)
-        - T::lit(0.25) * (t603 - t89 * t590 - t196 * t78 * t590 - t220 * t590);
-    let t611 = t610
+            * (B1s * t349
+                + (A1s * (-t346 - t348)
+                    + (t79 * (t344 + (t341 + (t156 * t337 + t340)))
+                        + t88 * (t156 * (t338 - t339) + t345))))
+        - T::lit(0.25) * (t156 * t384 + t385)
         - T::lit(0.041666666666666664)
-            * (t350 * b1_dot * theta0 + t345 * a1 * theta0 + t347 * a1 + t351 * B1s
-                + t441 * b1 + t449 * a1_dot - t425 * t75 - t432 * b1 * a0_dot
-                - t442 * b1_dot);
-    let t612 = t611 - T::lit(0.020833333333333332) * (t364 * b1_dot)
-        - T::lit(0.5) * (t607 - t324 * t590) - T::lit(0.4375) * (t472 * t73)
-        - T::lit(0.3125) * (t490 * t73)
-        - T::lit(0.75) * (t507 * t73 + t337 * t590 - t338 * t590);
-    let t613 = t95 * theta_t + t262 * A1s + t369 * B1s + t358 * a1_dot + t383 * B1s
-        + t493 * t75 + t463 * B1s + t380 * t73 + t381 * t73 + t388 * t73 + t483 * B1s
-        + t403 * t73;
-    let t614 = t440 * theta0 + t128 * b1 + t365 * a1_dot + t511 * t150 * a0_dot
-        + t516 * a0_dot + t447 * t78 + t518 * a0 + t441 * B1s + t447 * b1_dot
-        + t438 * a1_dot + t419 * t73 - t95 * theta0;
-    let t615 = t359 * B1s + t112 * A1s + t260 * A1s + t264 * A1s + t470 * t75
-        + t382 * B1s + t384 * B1s + t411 * t75 * t78 + t460 * B1s + t462 * B1s
-        + t464 * B1s + t366 * t73;
-    let t616 = t615 + t373 * t73 * t78 + t386 * t73 + t390 * t73 + t392 * t73 * t78
-        + t401 * t73 + t404 * t73 - t362 * B1s - t342 * A1s - t468 * t75 - t477 * t75
-        - t479 * t75;
-    let t617 = t100 * b1 + t467 * t118 + t487 * t75 + t492 * t75 + t350 * b1 * a0_dot
-        + t517 * a0_dot + t448 * b1_dot + t186 * b1 + t352 * b1 + t443 * a1_dot
-        + t391 * t73 * t75 + t405 * t73;
-    let t618 = t617 + t423 * t73 + t453 * t73 + t456 * t73 + t459 * t73
-        + t294 * A1s * t590 + t295 * t590 + t178 * t590 + t302 * t590 - t293 * theta0
-        - t469 * t118 - t298 * theta0 - t394 * A1s;
-    let t619 = t618 - t488 * t75 - t184 * A1s - t445 * a1 - t466 * A1s - t86 * t379 * t73
-        - t397 * t73 * t75 - t406 * t73 - t315 * theta0 - t319 * theta0 - t458 * t73
-        - t99 * t590 - t597 * a1 * t590;
-    let t620 = t215 * theta0 + t474 * t75 + t512 * a0_dot + t437 * t118 * B1s
-        + t499 * t75 + t363 * t73 + t311 * theta0 + t317 * theta0 + t496 * A1s
-        + t95 * t590 + t297 * t590 + t299 * t590;
-    let t621 = t620 + t303 * t590 + t318 * t590 - t465 * t75 * B1s - t232 * theta0
-        - t513 * a0_dot - t495 * t75 - t439 * t118 * B1s - t176 * b1 - t361 * t73
-        - t312 * theta0 - t497 * A1s - t455 * t73;
-    let t622 = t515 * a0_dot + t427 * a1_dot + t500 * t118 + t502 * t118
-        + t446 * t73 * t75 + t450 * t73 * t75 + t293 * t590 + t298 * t590 - t421 * a1_dot
-        - t501 * t118 - t503 * t118 - t444 * t73 * t75;
-    let t623 = T::lit(0.0625)
-        * (t613 + t415 * t73 - t158 * theta_t - t475 * t75 - t478 * t75 - t231 * A1s
-            - t485 * t75 - t284 * A1s - t377 * t73 - t481 * B1s - t414 * t73)
-        + T::lit(0.125) * (t619 - t596 * t73 * t590);
-    let t624 = t623
-        + T::lit(0.16666666666666666)
-            * (t292 * theta0 + t424 * a1_dot - t511 * a0_dot - t417 * a1_dot)
-        + T::lit(0.15625)
-            * (t385 * t75 * t78 + t471 * t75 + t473 * t75 - t389 * t75 * t78)
-        + T::lit(0.25) * (t621 - t95 * t142 * t590 - t306 * t590 - t316 * t590)
-        + T::lit(0.1875)
-            * (t371 * B1s + t268 * A1s + t280 * A1s + t288 * A1s - t476 * t75
-                - t494 * t75 - t410 * t73)
-        + T::lit(0.020833333333333332) * (t364 * a1_dot)
-        + T::lit(0.21875) * (t480 * t75 + t489 * t75 + t491 * t75 - t482 * t75)
-        + T::lit(0.625) * (t514 * a0_dot);
-    let t625 = t624
-        + T::lit(0.375)
-            * (t498 * t75 * theta0 + t505 * t75 + t508 * t75 + t509 * t75 + t292 * t590
-                - t214 * theta0 - t510 * t75)
-        + T::lit(0.09375)
-            * (t354 * A1s + t396 * t73 + t408 * t73 + t412 * t73 - t271 * A1s
-                - t286 * A1s - t290 * A1s - t400 * t73)
-        - T::lit(0.08333333333333333)
-            * (t614 - t297 * theta0 - t174 * A1s - t436 * B1s - t449 * t78
-                - t440 * K1 * a0 - t436 * a1)
+            * (B1s * t143
+                + (a1_dot * t388
+                    + (b1_dot * (t307 - t309) + (b1 * (t178 - t386) + a1 * t387)))
+                - t79 * t391);
+    let t404 = t403 - b1_dot * t392
+        - T::lit(0.5)
+            * (a0_dot * t397
+                + (b1_dot * (t384 - t396)
+                    + (t229 * (t289 - t288) + (t360 * t393 + t89 * t394))))
+        - T::lit(0.75) * (t229 * (t246 - t399) + t88 * t401);
+    let t405 = t13 * t65;
+    let t406 = t404 * t405;
+    let t407 = t232 - t233 * t234 - m * t235 - t406;
+    let t408 = t66 * t404;
+    let t409 = t231 * t405;
+    let t410 = t408 + t409;
+    let t411 = u_2 * u_2 + T::lit(0.01);
+    let t412 = (w + u_2 * alpha_ht - q_2 * x_ht) * t411.sqrt();
+    let t413 = S_ht * (rho * a_ht);
+    let t414 = rho * (v * v + (t411 + w * w)).sqrt();
+    let t415 = phi.cos();
+    let t416 = theta.cos();
+    let t417 = t234 * t416;
+    let t418 = p * v - q_2 * u_2;
+    let t419 = T::lit(0.5) * (t412 * t413 + t414 * (w * S_z)) - (t415 * t417 - m * t418);
+    let t420 = t11 * t24;
+    let t421 = u_2 + q_2 * z_vf;
+    let t422 = S_vf * (rho * a_vf)
+        * ((v + r * x_vf - p * z_vf) * (T::lit(0.01) + t421 * t421).sqrt());
+    let t423 = z_vf * t422;
+    let t424 = t71 * b1;
+    let t425 = t79 * t245;
+    let t426 = t92 * b1;
+    let t427 = t88 * t350;
+    let t428 = theta0 * t119 - t88 * t354;
+    let t429 = a1_dot * t352;
+    let t430 = t312 + t91 * a1_dot;
+    let t431 = t88 * t112;
+    let t432 = theta0 * t431;
+    let t433 = t80 * t366;
+    let t434 = t80 * t361;
+    let t435 = t360 * t368;
+    let t436 = t360 * t364;
+    let t437 = t88 * t358;
+    let t438 = t101 * t311;
+    let t439 = epsilon * t438;
+    let t440 = t91 * b1;
+    let t441 = a0_dot * (t439 - t440)
+        + (A1s * (t381 - t380)
+            + ((t375 - t374) * (t80 * B1s)
+                + (t88 * t379
+                    + (t79 * (t291 - B1s * t295 - t372)
+                        + (t229 * (t430 + (t429 + (t427 + t428)) - t72 * t312 - t432)
+                            + theta0 * (t433 - (t434 - t435) - (t436 - t437)))))))
+        - b1 * t174;
+    let t442 = t160 * t312;
+    let t443 = t88 * t277;
+    let t444 = t73 * b1;
+    let t445 = t71 * A1s - a1 * t173;
+    let t446 = t92 * a1_dot + b1 * t280;
+    let t447 = t88 * t286;
+    let t448 = t88 * t284;
+    let t449 = a1 * t301;
+    let t450 = a0_dot * t449
+        + (b1_dot * t299
+            + (a1_dot * t303
+                + (t80 * t265
+                    + (t79 * (t293 + t373)
+                        + (b1 * t283
+                            + (t88 * (t269 + (t274 + t79 * t298) - t97 * t258 - t266)
+                                + t229
+                                    * (t73 * A1s + (t443 + t444) - t445 - a1 * t275)))))));
+    let t451 = b1_dot + t156;
+    let t452 = K1 * t312;
+    let t453 = a1 * t305;
+    let t454 = T::lit(0.08333333333333333)
+        * (b1 * t319
+            + (t88 * t318
+                + (a0_dot * (t453 + t141 * t438)
+                    + (a0 * (t452 - K1 * t313)
+                        + (B1s * (t178 - t314)
+                            + (t320 * t451
+                                + (theta0 * (t313 - t430) + a1_dot * t310)))))) - A1s * t172
+            - t156 * t388 - a1 * t314);
+    let t455 = b1 * t352;
+    let t456 = t79 * t398;
+    let t457 = T::lit(0.0625)
+        * (a1_dot * t334
+            + (theta_t * (t312 - t442)
+                + (A1s * (t111 - t136)
+                    + (t79 * t332
+                        + (t88 * (t326 + t327 - t264) + B1s * (t261 + t330))))))
+        + (T::lit(0.16666666666666666)
+            * (a1_dot * (t257 - t256) + theta0 * t424 - a0_dot * t438)
+            + (T::lit(0.15625) * (t79 * t252)
+                + (T::lit(0.25) * t441
+                    + (T::lit(0.1875)
+                        * (A1s * t333 + B1s * t331 - t79 * t260 - t88 * t329)
+                        + (a1_dot * t392
+                            + (T::lit(0.21875) * (t79 * t249)
+                                + (t253 * t426
+                                    + (T::lit(0.09375) * (t88 * (t340 + t344) + A1s * t349)
+                                        + T::lit(0.375)
+                                            * (t79 * t243 + t229 * t424 - theta0 * t425)))))))));
+    let t458 = T::lit(0.125)
+        * (t450 - theta0 * (t448 + (t446 + t447)) - A1s * (t93 + t297) - a1 * t300)
+        + t457 - t79 * (t237 * T::lit(0.3125) + T::lit(0.4375) * t239) - t454
         - T::lit(0.03125)
-            * (t616 - t407 * t75 * t78 - t484 * t75 - t486 * t75 - t461 * B1s
-                - t368 * t73 * t78 - t370 * t73 - t374 * t73 - t378 * t73
-                - t398 * t73 * t78);
-    let t626 = t625
+            * (A1s * t325
+                + (t79 * (t156 * (t339 - t338) - t345)
+                    + (t88 * (t341 + t156 * (t322 + t337 - t323) - t324)
+                        + B1s * (t346 + t348))))
         - T::lit(0.041666666666666664)
-            * (t345 * b1 * theta0 + t347 * b1 + t432 * a1 * a0_dot + t449 * b1_dot
-                + t442 * a1_dot + t425 * t73 - t350 * a1_dot * theta0 - t351 * A1s
-                - t441 * a1);
-    let t627 = t626 - T::lit(0.3125) * (t472 * t75) - T::lit(0.4375) * (t490 * t75)
-        - T::lit(0.5) * (t622 - t451 * t73 * t75)
-        - T::lit(0.75) * (t507 * t75 + t214 * t590 - t229 * t590);
-    let t628 = t590 * t590;
-    let t629 = t519 + t416 * t520 + t418 * t75 * t78 + t160 * B1s + t158 * A1s
-        + t418 * b1_dot * t75 + t416 * t527 + t429 * t78 + t429 * b1_dot + t82 * t379
-        + t416 * t532 + t327 * B1s + t518 * a1;
-    let t630 = t629 + t534 * t118 + t535 * t103 + t516 * a1_dot + t82 * t413
-        + t270 * theta_t * t73 + t333 * B1s + t197 * t379 * t73 * t75
-        + t418 * a1_dot * t73 + t313 * A1s + t179 * t413 * t73 * t75 - t97 * B1s
-        - t95 * A1s;
-    let t631 = t630 - t519 * t157 - t525 * t520 - t526 * t75 * t78 - t323 * B1s
-        - t292 * A1s - t529 * t78 - t297 * A1s - t158 * K1 * a1 - t534 * t103
-        - t535 * t118 - t270 * t157 * theta_t * t73 - t335 * B1s;
-    let t632 = t153 * theta0 + t422 * b1_dot * t75 + t431 * b1_dot + t328 * B1s
-        + t164 * a1 * t75 + t517 * a1_dot + t368 * a0_dot * t75
-        + t152 * a1 * a0_dot * t75 + t452 * t75 * t78 + t254 * A1s + t452 * b1_dot * t75;
-    let t633 = t632 + t253 * b1 * t75 + t541 * a1_dot * t75 + t219 * a1 * t75
-        + t275 * theta0 + t136 * b1 * t73 + t422 * a1_dot * t73 + t407 * a0_dot * t73
-        + t337 * B1s + t395 * a0 * t73 + t452 * a1_dot * t73;
-    let t634 = t633 + t253 * a1 * t73 - t112 * theta0 - t260 * theta0 - t324 * B1s
-        - t293 * A1s - t298 * A1s - t136 * a1 * t75 - t212 * B1s - t214 * A1s
-        - t540 * t75 * t78;
-    let t635 = t524 * t103 + t524 * t118 + t521 * t157 * delta + t416 * b1_dot * t78
-        + t426 * t527 + t95 * b1 + t294 * t379 + t511 * a1_dot + t513 * a1_dot
-        + t426 * t532 + t231 * theta0 + t294 * t413 + t365 * a0_dot;
-    let t636 = t635 + t376 * a0_dot * t75 + t416 * t539 + t454 * b1_dot * t75
-        + t438 * a0_dot + t542 * t103 + t542 * t118 + t282 * theta0
-        + t242 * b1 * t73 * t75 + t409 * a0_dot * t73 + t238 * b1 * t73;
-    let t637 = t636 + t454 * a1_dot * t73 + t100 * t590 + t344 * t590 + t221 * t590
-        + t356 * t590 + t278 * t590 - t521 * delta - t523 * t103 - t523 * t118
-        - t262 * theta0;
-    let t638 = t637 - t433 * t78 - t255 * theta0 - t433 * b1_dot - t174 * theta0
-        - t227 * B1s - t238 * a1 * t75 - t543 * t103 - t543 * t118 - t280 * theta0
-        - t288 * theta0 - t209 * b1 * t73 * t75 - t317 * A1s;
-    let t639 = t420 * b1_dot * t78 + t420 * t527 + t122 * b1 + t125 * t379
-        + t512 * a1_dot + t420 * t532 + t125 * t413 + t392 * a0_dot * t75
-        + t270 * a0 * t75 + t213 * b1 * t75 + t504 * a1_dot * t75;
-    let t640 = t639 + t443 * a0_dot + t541 * t73 * t78 + t213 * a1 * t73 + t346 * t590
-        + t351 * t590 + t176 * t590 - t434 * t78 - t184 * theta0 - t274 * a0 * t75
-        - t385 * a0_dot * t73 - t504 * t73 * t78;
-    let t641 = t265 * theta0 + t525 * b1_dot * t78 + t158 * b1 + t511 * t157 * a1_dot
-        + t533 * b1_dot + t252 * B1s + t528 * a0 * a0_dot + t291 * theta0 + t321 * A1s
-        - t159 * b1 * a1_dot - t533 * t78;
-    let t642 = t326 * B1s + t525 * t527 + t296 * A1s + t161 * t379 + t300 * A1s
-        + t525 * t532 + t161 * t413 - t526 * b1_dot * t75 - t529 * b1_dot - t330 * B1s
-        - t528 * a1 * a1_dot - t526 * a1_dot * t73;
-    let t643 = t215 * A1s + t241 * A1s + t531 * t118 + t216 * B1s + t243 * B1s
-        + t537 * t103 - t208 * A1s - t247 * A1s - t530 * t118 - t210 * B1s - t248 * B1s
-        - t536 * t103;
-    let t644 = t515 * a1_dot + t402 * a0_dot * t75 + t426 * t539 + t228 * b1 * t75
-        + t506 * a1_dot * t75 + t228 * a1 * t73 + t82 * t628 + t394 * t590 + t284 * t590
-        - t435 * b1_dot - t387 * a0_dot * t73;
-    let t645 = T::lit(0.08333333333333333)
-        * (t634 - t271 * theta0 - t164 * b1 * t73 - t286 * theta0 - t315 * A1s
-            - t152 * b1 * a0_dot * t73 - t340 * B1s - t274 * K1 * a0 * t73
-            - t541 * b1_dot * t73 - t219 * b1 * t73)
-        + T::lit(0.16666666666666666)
-            * (t640 - t504 * b1_dot * t73 - t101 * t590 - t352 * t590);
-    let t646 = t645 + T::lit(0.020833333333333332) * t642 + T::lit(0.03125) * t643
-        + T::lit(0.09375) * (t531 * t103 + t537 * t118 - t530 * t103 - t536 * t118)
-        + T::lit(0.3333333333333333)
-            * (t514 * a1_dot + t420 * t539 + t174 * t590 - t434 * b1_dot)
-        + T::lit(0.1) * (t358 * a0_dot) + T::lit(0.025) * (t96 * t166 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t257 * b1 * t73 - t257 * a1 * t75)
+            * (b1_dot * t388
+                + (t88 * t391
+                    + (b1 * t387 + (a1_dot * (t309 - t307) + a1 * (t386 - t178))))
+                - A1s * t143)
+        - T::lit(0.5)
+            * (a0_dot * t455
+                + (a1_dot * (t396 - t384) + (t229 * t446 + (t360 * t394 + t80 * t393))));
+    let t459 = t65 * (t458 - T::lit(0.75) * (t229 * (t425 - t456) + t79 * t401));
+    let t460 = R_t * R_t;
+    let t461 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
+    let t462 = u_2 + q_2 * z_t;
+    let t463 = w - q_2 * x_t;
+    let t464 = t461 * t461 * (t462 * t462 + t463 * t463);
+    let t465 = sigma_t * a_t;
+    let t466 = t465
+        * ((T::lit(0.3333333333333333) + T::lit(0.5) * t464) * (T::lit(0.5) * theta_tr));
+    let t467 = T::lit(0.25) * t465;
+    let t468 = t461 * (v + r * x_t - p * z_t);
+    let t469 = t466 - t467 * t468;
+    let t470 = (T::lit(0.5) * (T::lit(0.0000000001) + t469 * t469).sqrt()).sqrt();
+    let t471 = -t468 - t470;
+    let t472 = t466 + t467 * t471;
+    let t473 = (t464 + t471 * t471).sqrt();
+    let t474 = (T::lit(0.5) * (t472 / t473) - t470)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t473)
+            - T::lit(0.5) * (t471 * t472 / (t473 * (t473 * t473))));
+    let t475 = t471 - t474;
+    let t476 = t466 + t467 * t475;
+    let t477 = (t464 + t475 * t475).sqrt();
+    let t478 = t470 + t474;
+    let t479 = (T::lit(0.5) * (t476 / t477) - t478)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t477)
+            - T::lit(0.5) * (t475 * t476 / (t477 * (t477 * t477))));
+    let t480 = t475 - t479;
+    let t481 = t466 + t467 * t480;
+    let t482 = (t464 + t480 * t480).sqrt();
+    let t483 = (T::lit(0.5) * (t481 / t482) - t478 - t479)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t482)
+            - T::lit(0.5) * (t480 * t481 / (t482 * (t482 * t482))));
+    let t484 = t480 - t483;
+    let t485 = t466 + t467 * t484;
+    let t486 = (t464 + t484 * t484).sqrt();
+    let t487 = t478 + (t479 + t483);
+    let t488 = (T::lit(0.5) * (t485 / t486) - t487)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t486)
+            - T::lit(0.5) * (t484 * t485 / (t486 * (t486 * t486))));
+    let t489 = t484 - t488;
+    let t490 = t466 + t467 * t489;
+    let t491 = (t464 + t489 * t489).sqrt();
+    let t492 = (T::lit(0.5) * (t490 / t491) - t487 - t488)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t491)
+            - T::lit(0.5) * (t489 * t490 / (t491 * (t491 * t491))));
+    let t493 = t489 - t492;
+    let t494 = t466 + t467 * t493;
+    let t495 = (t464 + t493 * t493).sqrt();
+    let t496 = t488 + t492;
+    let t497 = (T::lit(0.5) * (t494 / t495) - t487 - t496)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t495)
+            - T::lit(0.5) * (t493 * t494 / (t495 * (t495 * t495))));
+    let t498 = t493 - t497;
+    let t499 = t466 + t467 * t498;
+    let t500 = (t464 + t498 * t498).sqrt();
+    let t501 = t487 + (t496 + t497);
+    let t502 = (T::lit(0.5) * (t499 / t500) - t501)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t500)
+            - T::lit(0.5) * (t498 * t499 / (t500 * (t500 * t500))));
+    let t503 = t498 - t502;
+    let t504 = t466 + t467 * t503;
+    let t505 = (t464 + t503 * t503).sqrt();
+    let t506 = t460 * (t460 * (rho * (Omega_t * Omega_t)))
+        * (T::PI()
+            * (t466
+                + t467
+                    * (t503
+                        - (T::lit(0.5) * (t504 / t505) - t501 - t502)
+                            / (T::lit(1.0) + T::lit(0.125) * (t465 / t505)
+                                - T::lit(0.5) * (t503 * t504 / (t505 * (t505 * t505)))))));
+    let t507 = -t408 - t409;
+    let t508 = I_beta * t64;
+    let t509 = t13 * t508;
+    let t510 = a1 * t161;
+    let t511 = b1_dot * t335;
+    let t512 = t88 * t371;
+    let t513 = K1 * t144;
+    let t514 = a1 * t513;
+    let t515 = t144 * t360;
+    let t516 = b1 * t144;
+    let t517 = t360 * t516;
+    let t518 = t360 * t514 - (A1s * t515 + t517);
+    let t519 = t84 * t360;
+    let t520 = A1s * t519;
+    let t521 = t85 * a1;
+    let t522 = t360 * t521;
+    let t523 = t79 * t390;
+    let t524 = t8 * t37;
+    let t525 = K_beta * t524;
+    let t526 = b1 * t525 + t38 * b1;
+    let t527 = t85 * b1;
+    let t528 = t108 * B1s - t80 * t527;
+    let t529 = t80 * t144;
+    let t530 = b1 * t513;
+    let t531 = B1s * t529 - t80 * t530;
+    let t532 = t160 * t277;
+    let t533 = t79 * t532;
+    let t534 = t112 * theta_t;
+    let t535 = t79 * t534;
+    let t536 = t365 + t107 * B1s - (t80 * t364 + t89 * t527);
+    let t537 = a1 * t144;
+    let t538 = t89 * t537 - t80 * t537;
+    let t539 = t89 * t144;
+    let t540 = t538 + (B1s * t539 - t89 * t530);
+    let t541 = K1 * t161;
+    let t542 = t156 * t335;
+    let t543 = b1 * t541 + (t542 - B1s * t161);
+    let t544 = b1 * t281 + (t92 * t156 - B1s * t280);
+    let t545 = t36 * t38;
+    let t546 = t38 * (t36 * q_2);
+    let t547 = t68 * m_blade * (t72 * (t8 * t36));
+    let t548 = t285 + t357 - (t351 - t229 * t356);
+    let t549 = t79 * t370;
+    let t550 = K1 * t370;
+    let t551 = a0 * t550;
+    let t552 = theta0 * t549 - t79 * t551;
+    let t553 = t129 * t229;
+    let t554 = T::lit(0.08333333333333333) * (t543 - t544 - t290)
+        + (T::lit(0.0625) * (t536 - t540)
+            + (T::lit(0.16666666666666666) * (t533 - t535)
+                + (T::lit(0.1875) * (t528 - t531)
+                    + (T::lit(0.5) * t526
+                        + (T::lit(0.041666666666666664) * (t510 - t511)
+                            + T::lit(0.125)
+                                * (t523
+                                    + (t363 + (t353 - t278 + (t520 - t522 + (t512 + t518))))
+                                    - t399))))));
+    let t555 = q_2 * t547 + (t546 + (a1_dot * t545 + t554))
+        - T::lit(0.25) * (t548 - t552 - t553);
+    let t556 = Izz * r - Ixz * p;
+    let t557 = epsilon * t160 * T::lit(0.025);
+    let t558 = t88 * b1;
+    let t559 = t79 * a1;
+    let t560 = a0_dot * a0_dot;
+    let t561 = t144 * t258 - t83 * t258;
+    let t562 = t144 * t259 - t83 * t259;
+    let t563 = t369 - t80 * t368;
+    let t564 = t89 * t516 - t80 * t516;
+    let t565 = t89 * t366 - t433;
+    let t566 = t258 + t259;
+    let t567 = t160 * t255;
+    let t568 = a1_dot * a1_dot + b1_dot * b1_dot;
+    let t569 = a1_dot * t335 + b1 * t161;
+    let t570 = t511 - t510;
+    let t571 = t160 * t317;
+    let t572 = K1 * t335;
+    let t573 = b1 * t572;
+    let t574 = t354 - (t534 - t532);
+    let t575 = t271 + t273;
+    let t576 = t141 * t151;
+    let t577 = a0 * t389;
+    let t578 = K1 * t389;
+    let t579 = a0 * t578;
+    let t580 = t157 * t389 + t88 * t576;
+    let t581 = t287 - t246;
+    let t582 = t79 * t371;
+    let t583 = t425 + t447;
+    let t584 = A1s * (t582 - t446 - t583)
+        + (B1s * (-t290 - t581 - t512)
+            + (theta0 * (t580 - t170)
+                + (t88
+                    * (a0_dot * t338
+                        + (a1 * t371
+                            + (a0 * (t342 - K1 * t576)
+                                + (b1 * (-t390 - t574) + a1_dot * t575))) - b1_dot * t577)
+                    + t79
+                        * (a0_dot * t323
+                            + (b1 * t371
+                                + (a1_dot * t577
+                                    + (t156 * (t273 - t579)
+                                        + (a1 * (t390 + t574) + b1_dot * t575))))))));
+    let t585 = epsilon * t312;
+    let t586 = b1 * t585
+        + (a1_dot * t439
+            + (a0_dot * t303
+                + (t280 * t566
+                    + (t383 * (t568 + b1_dot * t156)
+                        + (t79
+                            * (a0_dot * t247
+                                + (b1 * t245 + (a0 * (t151 - t576) + a1_dot * t240)))
+                            + (t229 * (t143 - t180)
+                                + t88
+                                    * (t156 * (t577 - t240) + a1 * t245 - a0_dot * t250
+                                        - b1_dot * t240)))))));
+    let t587 = t360 * t537;
+    let t588 = t430 + (t424 + t435);
+    let t589 = t315 - (t244 + t367);
+    let t590 = t156 * t156;
+    let t591 = b1 * t514;
+    let t592 = a1 * t115;
+    let t593 = b1 * t592;
+    let t594 = q_2 * t438;
+    let t595 = t89 * (t591 - t593)
+        + (t71 * t566
+            + (t255 * (t568 + t590)
+                + (t156 * (t316 + t79 * (t317 - t571) - t573)
+                    + (B1s * (t542 - t589 - t517)
+                        + (t88
+                            * (a1_dot * t317
+                                + (t79 * (t115 * (t259 - t258) + t513 * (t258 - t259))
+                                    + (T::lit(1.0) - t160) * (theta_t * t151)))
+                            + A1s * (t442 + t587 - t588))))));
+    let t596 = t370 * t559 - t370 * t558;
+    let t597 = t172 - t133;
+    let t598 = t67 * t82;
+    let t599 = t83 * t242 - t144 * t242 - (delta * t598 - t377 * t598);
+    let t600 = b1_dot * (t79 * t378 + t156 * t255 - t382)
+        + (a1_dot * (t438 + (t440 + t88 * t378))
+            + (t89 * t599
+                + (t80 * t599
+                    + (a0_dot * (t310 + (t88 * t328 + t79 * t263))
+                        + (theta0 * (-t111 - t596 - t597 - (t105 + t114))
+                            + (t229 * (t131 + t163 - t124)
+                                + b1 * (t312 + t88 * (t350 + t79 * (t537 - t368)))))))));
+    let t601 = t389 * (t79 * b1_dot) + t389 * (t88 * a1_dot);
+    let t602 = a0_dot * t335;
+    let t603 = t121 + t123;
+    let t604 = a1 * t335;
+    let t605 = t88 * t390;
+    let t606 = T::lit(0.041666666666666664)
+        * (b1 * t442
+            + (B1s * t523
+                + (A1s * t605
+                    + (a1_dot * (t160 * t438 - b1 * t335 - t88 * t579)
+                        + (b1_dot * (t604 + t156 * t567 - t79 * t579)
+                            + (theta0 * (t601 - t602)
+                                + a0_dot * (a0 * t572 - t578 * t603)))))) - t156 * t604
+            - t560 * t567);
+    let t607 = T::lit(0.16666666666666666) * (t586 - t156 * t254 - t93 * theta0)
+        + (T::lit(0.08333333333333333) * (b1_dot * t302 + (a1_dot * t449 + t584))
+            + (T::lit(0.020833333333333332)
+                * (B1s * t570 + (A1s * t569 + (t161 * t566 + t567 * t568))
+                    - b1_dot * (t79 * t571 + t573) - a1_dot * (a1 * t572 + t88 * t571))
+                + (T::lit(0.03125)
+                    * (t80 * t561
+                        + (t89 * t562 + (B1s * (t538 - t563) + A1s * (t564 - t565))))
+                    + (T::lit(0.09375) * (t89 * t561 + t80 * t562)
+                        + (T::lit(0.3333333333333333)
+                            * (t383 * t560 + (t172 * t229 + a1_dot * t426)
+                                - b1_dot * t254)
+                            + (a0_dot * (t334 * t557 + t334 * T::lit(0.1))
+                                + T::lit(0.20833333333333334) * (t551 * (t558 - t559))))))))
         - T::lit(0.0625)
-            * (t631 - t179 * t379 * t73 * t75 - t311 * A1s - t197 * t413 * t73 * t75)
+            * (t594
+                + (a1_dot * t453
+                    + (b1_dot * (t316 + t79 * t317)
+                        + (a1 * (t452 - K1 * t442) + (t80 * (t593 - t591) + t595))))
+                - t160 * t594 - t567 * t590);
+    let t608 = t607
         - T::lit(0.125)
-            * (t638 - t114 * t590 - t347 * t590 - t349 * t590 - t273 * t590
-                - t357 * t590)
-        - T::lit(0.041666666666666664)
-            * (t641 - t203 * theta0 - t538 * b1 * a0_dot * t75 - t525 * t539
-                - t540 * b1_dot * t75 - t538 * a1 * a0_dot * t73 - t540 * a1_dot * t73);
-    let t647 = t646
+            * (t255 * t560
+                + (t395 * t568
+                    + (t73 * t566
+                        + ((t160 - T::lit(1.0)) * (delta * (t67 * t70)) + t600)))
+                - t156 * t382 - B1s * t359 - t350 * t559 - A1s * t437);
+    let t609 = t608 - t606
         - T::lit(0.25)
-            * (t644 - t506 * b1_dot * t73 - t294 * t628 - t268 * t590 - t466 * t590)
-        - T::lit(0.5) * (t184 * t590);
-    let t648 = Nb * t77 * t33 * I_beta;
-    let t649 = t648 * t7;
-    let t650 = t649 * t612;
-    let t651 = t648 * t6;
-    let t652 = t651 * t612;
-    let t653 = Nb * t33 * I_beta;
-    let t654 = t653 * t7;
-    let t655 = t653 * t6;
-    let t656 = t655 * t647;
-    let t657 = t648 * z_h * t627;
-    let t658 = u_2 * u_2;
-    let t659 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t660 = (t658 + T::lit(0.01)).sqrt();
-    let t661 = rho * S_ht * a_ht;
-    let t662 = t661 * x_ht * t660 * t659;
-    let t663 = u_2 + q_2 * z_vf;
-    let t664 = v + r * x_vf - p * z_vf;
-    let t665 = (t663 * t663 + T::lit(0.01)).sqrt();
-    let t666 = rho * S_vf * a_vf;
-    let t667 = t666 * z_vf * t664 * t665;
-    let t668 = u_2 + q_2 * z_t;
-    let t669 = v + r * x_t - p * z_t;
-    let t670 = w - q_2 * x_t;
-    let t671 = T::lit(1.0) / R_t;
-    let t672 = T::lit(1.0) / Omega_t;
-    let t673 = t671 * t671 * (t672 * t672);
-    let t674 = t671 * t672;
-    let t675 = t673 * (t668 * t668) + t673 * (t670 * t670);
-    let t676 = sigma_t * a_t;
-    let t677 = T::lit(0.5)
-        * (t676 * (T::lit(0.5) * t675 + T::lit(0.3333333333333333)) * theta_tr);
-    let t678 = t677 - T::lit(0.25) * (t674 * sigma_t * a_t * t669);
-    let t679 = (T::lit(0.5) * (t678 * t678 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t680 = -(t674 * t669) - t679;
-    let t681 = t677 + T::lit(0.25) * (t676 * t680);
-    let t682 = (t675 + t680 * t680).sqrt();
-    let t683 = (T::lit(0.5) * (t681 / t682) - t679)
-        / (T::lit(0.125) * (t676 / t682)
-            - T::lit(0.5) * (t680 * t681 / (t682 * (t682 * t682))) + T::lit(1.0));
-    let t684 = t680 - t683;
-    let t685 = t677 + T::lit(0.25) * (t676 * t684);
-    let t686 = (t675 + t684 * t684).sqrt();
-    let t687 = (T::lit(0.5) * (t685 / t686) - t679 - t683)
-        / (T::lit(0.125) * (t676 / t686)
-            - T::lit(0.5) * (t684 * t685 / (t686 * (t686 * t686))) + T::lit(1.0));
-    let t688 = t684 - t687;
-    let t689 = t677 + T::lit(0.25) * (t676 * t688);
-    let t690 = (t675 + t688 * t688).sqrt();
-    let t691 = (T::lit(0.5) * (t689 / t690) - t679 - t683 - t687)
-        / (T::lit(0.125) * (t676 / t690)
-            - T::lit(0.5) * (t688 * t689 / (t690 * (t690 * t690))) + T::lit(1.0));
-    let t692 = t688 - t691;
-    let t693 = t677 + T::lit(0.25) * (t676 * t692);
-    let t694 = (t675 + t692 * t692).sqrt();
-    let t695 = (T::lit(0.5) * (t693 / t694) - t679 - t683 - t687 - t691)
-        / (T::lit(0.125) * (t676 / t694)
-            - T::lit(0.5) * (t692 * t693 / (t694 * (t694 * t694))) + T::lit(1.0));
-    let t696 = t692 - t695;
-    let t697 = t677 + T::lit(0.25) * (t676 * t696);
-    let t698 = (t675 + t696 * t696).sqrt();
-    let t699 = (T::lit(0.5) * (t697 / t698) - t679 - t683 - t687 - t691 - t695)
-        / (T::lit(0.125) * (t676 / t698)
-            - T::lit(0.5) * (t696 * t697 / (t698 * (t698 * t698))) + T::lit(1.0));
-    let t700 = t696 - t699;
-    let t701 = t677 + T::lit(0.25) * (t676 * t700);
-    let t702 = (t675 + t700 * t700).sqrt();
-    let t703 = (T::lit(0.5) * (t701 / t702) - t679 - t683 - t687 - t691 - t695 - t699)
-        / (T::lit(0.125) * (t676 / t702)
-            - T::lit(0.5) * (t700 * t701 / (t702 * (t702 * t702))) + T::lit(1.0));
-    let t704 = t700 - t703;
-    let t705 = t677 + T::lit(0.25) * (t676 * t704);
-    let t706 = (t675 + t704 * t704).sqrt();
-    let t707 = (T::lit(0.5) * (t705 / t706) - t679 - t683 - t687 - t691 - t695 - t699
-        - t703)
-        / (T::lit(0.125) * (t676 / t706)
-            - T::lit(0.5) * (t704 * t705 / (t706 * (t706 * t706))) + T::lit(1.0));
-    let t708 = t704 - t707;
-    let t709 = t677 + T::lit(0.25) * (t676 * t708);
-    let t710 = (t675 + t708 * t708).sqrt();
-    let t711 = t676
-        * (t708
-            - (T::lit(0.5) * (t709 / t710) - t679 - t683 - t687 - t691 - t695 - t699
-                - t703 - t707)
-                / (T::lit(0.125) * (t676 / t710)
-                    - T::lit(0.5) * (t708 * t709 / (t710 * (t710 * t710)))
-                    + T::lit(1.0)));
-    let t712 = t677 + T::lit(0.25) * t711;
-    let t713 = R_t * R_t;
-    let t714 = rho * (t713 * t713) * (Omega_t * Omega_t);
-    let t715 = t714 * z_t * T::PI() * t712;
-    let t716 = (t658 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t717 = t546 + t294 * t590 - t110 - t121 - t184 - t191 - t221 - t231 - t234 - t278
-        - t284 - t344 - t356;
-    let t718 = t548 - T::lit(0.25) * (t717 - t591) - t547;
-    let t719 = t651 * t718;
-    let t720 = T::lit(0.5) * (u_2 * rho * S_x * t716);
-    let t721 = t719 - t53 * t51 - m * (t56 - t57) - t650;
-    let t722 = t649 * t718;
-    let t723 = T::lit(0.5) * (t661 * t660 * t659 + w * rho * S_z * t716);
-    let t724 = t89 + t246;
-    let t725 = t90 + q_2 * t79 * t29 * t13 * t142 * m_blade + t91 * a1_dot
-        + T::lit(0.08333333333333333)
-            * (t126 + t160 + t205 + t328 - t124 - t162 - t187 - t324)
-        + T::lit(0.0625) * (t131 + t225 + t248 + t249 - t145 - t233 - t235 - t243)
-        + T::lit(0.16666666666666666) * (t165 - t137)
-        + T::lit(0.1875) * (t139 + t200 - t148 - t193) + T::lit(0.5) * (t169 + t172);
-    let t726 = t725
-        + T::lit(0.125)
-            * (t227 + t252 + t325 + t331 + t334 + t339 + t340 - t329 - t332 - t335 - t336
-                - t338);
-    let t727 = t726 + T::lit(0.041666666666666664) * (t330 - t326)
-        - T::lit(0.25) * (t724 + t258 + t592 - t156 - t239 - t593);
-    let t728 = -t652 - t722;
-    let t729 = q_2 * r * Iyy + t654 * t727 + y_h * t728;
-    let t730 = t729 + T::lit(0.5) * t667 - t62 - t656 - t657 - t715;
-    let t731 = t229 + t295 + t299 + t301 * B1s;
-    let t732 = t306 + t319;
-    let t733 = T::lit(0.1875) * (t132 + t250 - t146 - t236)
-        + T::lit(0.0625) * (t140 + t202 + t223 + t247 - t149 - t195 - t232 - t241)
-        + T::lit(0.5) * (t170 + t173)
-        + T::lit(0.125) * (t731 + t313 + t317 + t320 + t321 - t254 - t308 - t312 - t314)
-        + T::lit(0.16666666666666666) * (t310 - t305) - t92;
-    let t734 = t719 - t650;
-    let t735 = x_h * t728;
-    let t736 = p * t61
-        + t653
-            * (t733 - t79 * t29 * t13 * t142 * m_blade * t78 - t91 * b1_dot
-                - T::lit(0.08333333333333333)
-                    * (t122 + t163 + t188 + t293 + t298 - t127 - t158 - t206)
-                - T::lit(0.041666666666666664) * (t296 + t300)
-                - T::lit(0.25) * (t732 + t322 + t594 - t309 - t318 - t595));
-    let t737 = t736 + z_h * t734;
-    let t738 = t737 + T::lit(0.5) * t662 - t63 - t735;
-    let t739 = t128 + t133 * t103 + t135 * t75 * t78 + t133 * t118 + t174 + t176 + t181
-        + t198 * t118 + t217 + t198 * t103 + t270 * epsilon * t73 + t280 + t282;
-    let t740 = t109 + t112 + t120 + t256 * b1 * t75 + t260 + t271 + t256 * a1 * t73
-        + t286 + t345 * t590 - t155 * B1s - t265 - t276 * A1s - t291;
-    let t741 = t134 + t141 + t196 * a0_dot + t237 * b1 * t75 + t262 + t268 + t281 * t73
-        + t288 + t125 * t590 - t88 * B1s - t191 - t234 - t264;
-    let t742 = a0 + t168 * a0 + t171 * a0
-        + T::lit(0.125)
-            * (t739 - t101 - t110 - t121 - t144 * theta0 - t147 * theta0 - t231 - t255)
-        + T::lit(0.25) * (t741 - t269 * A1s - t284 - t290)
-        - t167 * M_beta
-            * (t7 * (t58 + p * t69 - t59 - q_2 * (t65 - t66) - g * t50 * t52)
-                - t6 * (t56 + q_2 * (t70 - t71) + g * t51 - t57 - r * t69))
-        - T::lit(0.1) * t100 - T::lit(0.08333333333333333) * t740;
-    let t743 = t95 + t140 + t178 + t223 + t292 + t297 + t311 + t313 + t182 * t73 * t75
-        + t320 - t99 - t195 - t232 - t304 * B1s;
-    let t744 = T::lit(2.0) * (t29 * t78 + t29 * b1_dot + t92)
-        + T::lit(0.125) * (t743 - t308)
-        + T::lit(0.1875) * (t183 * t103 + t250 - t107 * A1s - t146)
-        + T::lit(0.0625)
-            * (t183 * t118 + t202 + t215 + t247 - t119 * A1s - t149 - t208 - t241)
-        + T::lit(0.375) * (t132 - t236) + t170 + t173;
-    let t745 = t33
-        * (t744 + T::lit(0.25) * (t731 + t302 + t272 * t590 + t595 - t312 - t314)
-            + T::lit(0.08333333333333333) * (t310 - t254)
-            - T::lit(0.16666666666666666)
-                * (t122 + t188 + t214 + t315 + t322 - t127 - t309 - t321)
-            - T::lit(0.041666666666666664) * (t163 + t296 + t300 - t158 - t206)
-            - T::lit(0.3333333333333333) * (t293 + t298 + t305 + t316 - t303)
-            - T::lit(0.5) * (t732 + t594 - t317 - t318));
-    let t746 = t98 + t233 + t235 + t327 + t304 * A1s + t332 + t333 + t335 - t97 - t131
-        - t177 - t225 - t323 - t183 * t73 * t75;
-    let t747 = T::lit(0.0625)
-        * (t216 + t182 * t103 + t248 + t249 - t107 * B1s - t145 - t210 - t243)
+            * (a1_dot * t455
+                + (t395 * t560
+                    + (t188 * (t229 * t229)
+                        + (t79 * (a0_dot * t238 + (a1_dot * t400 + b1 * t398))
+                            + (t229 * (t294 - (t100 - t135) - t296)
+                                + t88 * (a1 * t398 - a0_dot * t236 - b1_dot * t400)))))
+                - b1_dot * t397);
+    let t610 = t609 - t229 * (T::lit(0.5) * t93);
+    let t611 = t12 * t508;
+    let t612 = z_h * t459 + z_t * t506
+        - (t509 * t555 + (y_h * t507 + r * (Iyy * q_2)) - (q_2 * t556 + t610 * t611));
+    let t613 = T::lit(0.5) * t423 - t612;
+    let t614 = t3 * t613;
+    let t615 = a0 * t513 + t84 * theta_t;
+    let t616 = T::lit(0.125)
+        * (t319
+            + (t103 * t157
+                + (t597
+                    + (t117 + (epsilon * t167 + (t114 + (t89 * t615 + t80 * t615))))))
+            - theta0 * (t529 + t539) - t175 - t139 - t596);
+    let t617 = t88 * t370;
+    let t618 = a0 * (t525 + (T::lit(1.0) + t38))
         + T::lit(0.25)
-            * (t116 + t325 + t331 + t334 + t113 * t590 + t593 - t329 - t336 - t338)
-        + T::lit(0.1875) * (t182 * t118 + t200 - t119 * B1s - t148)
-        + T::lit(0.16666666666666666)
-            * (t126 + t156 + t252 + t337 - t124 - t187 - t212 - t258)
-        + T::lit(0.375) * (t139 - t193);
-    let t748 = t747 + T::lit(0.041666666666666664) * (t160 + t205 + t330 - t162 - t326)
-        + T::lit(0.08333333333333333) * (t165 + t340) + t169 + t172
-        - T::lit(2.0) * (q_2 * t29 + t29 * a1_dot + t90)
-        - T::lit(0.5) * (t724 + t592 - t227 - t239) - T::lit(0.125) * (t746 - t339)
-        - T::lit(0.3333333333333333) * (t137 + t220 + t324 - t117 - t328);
-    let t749 = t14 * t13 * M_beta;
-    let t750 = T::lit(0.5) * (t666 * x_vf * t664 * t665);
-    let t751 = q_2 * t60 + t654 * t647 + t648 * x_h * t627 + t714 * x_t * T::PI() * t712
-        + t655 * t727 + t18 * t730 - p * q_2 * Iyy - y_h * t734;
-    let t752 = t23 * t33;
-    let t753 = t25 * (t751 - t750);
-    let t754 = t749 * t7 * t8 * (t55 - t64 - t652 - t722 - t723)
-        + t3 * t13 * M_beta * y_h * t7 * t8 * t730 + t24 * t738 * t12
-        - t33 * t8
-            * (t742
-                - T::lit(0.16666666666666666)
-                    * (t186 + t221 + t278 + t591 - t114 - t125 * theta0 - t273)
+            * (a0_dot * t352
+                + (t121 * t267 + (t111 + (t109 + (t229 * t280 + t88 * t268))))
+                - B1s * t356 - t90 - (t149 + t155) - A1s * t431 - t135);
+    let t619 = t616 + t618
+        - t524
+            * (M_beta
+                * (t13 * (t418 + p * t87 - q_2 * t76 - t416 * (g * t415))
+                    - t12 * (q_2 * t74 + (t235 + t233 * g) - r * t87)))
+        - t159 * T::lit(0.1)
+        - T::lit(0.08333333333333333)
+            * (t171 + (t550 * t603 + t176 * t229) - B1s * t549 - t601 - A1s * t617)
+        - T::lit(0.16666666666666666) * (t282 + (t128 + t230) - t120 - theta0 * t280);
+    let t620 = t414 * (u_2 * (T::lit(0.5) * S_x));
+    let t621 = t13 * ((-t410 - t419) * t420 + t614 * (y_h * t24))
+        - t40
+            * (t619
                 - T::lit(0.041666666666666664)
-                    * (t151 * t103 + t153 + t151 * t118 + t161 * theta0 + t203 + t275
-                        - t204 * a0) - T::lit(0.025) * (t82 * t166 * theta_t)
-                - T::lit(0.3333333333333333) * t184);
-    let t755 = t754 - t749 * t6 * t8 * (t721 - t720) - t753 * t21;
-    let t756 = t752 * t10 * t32 * t35;
-    let t757 = t756 * t755 - t745 - t752 * t738 * t32;
-    let t758 = t34 * t13 * epsilon * t15 * t8 * t12;
-    let t759 = T::lit(0.5) * (t758 * t35 * t46 * t47 * t757) - t33 * t748
-        - t3 * t33 * t730 * t40 - t753 * t43 - t35 * t755 * t46;
-    let t760 = T::lit(1.0) / t48;
-    let t761 = t757 - t756 * t45 * t760 * t759;
-    let t762 = t755 - t45 * t760 * t759 - T::lit(0.5) * (t758 * t47 * t761);
-    let t763 = t751 - t20 * t35 * t762 - t41 * t760 * t759 - t750;
+                    * (t580 + (theta0 * t161 + (t602 + t146 * (t141 * t164)))
+                        - a0 * t541) - t159 * t557 - t93 * T::lit(0.3333333333333333))
+        - t12 * (t420 * (t407 - t620));
+    let t622 = t413 * (x_ht * t412);
+    let t623 = t232 - t406;
+    let t624 = t88 * t532;
+    let t625 = t88 * t534;
+    let t626 = t360 * t530 - (B1s * t515 - t587);
+    let t627 = t444 + (t456 + (t429 + B1s * t519)) - (t436 + t360 * t527);
+    let t628 = a1 * t525 + t38 * a1;
+    let t629 = t107 * A1s - t89 * t521;
+    let t630 = A1s * t539 - t89 * t514;
+    let t631 = t108 * A1s - t80 * t521 + (t89 * t361 - t434);
+    let t632 = t564 + (A1s * t529 - t80 * t514);
+    let t633 = t156 * t545;
+    let t634 = a1 * t281 + (t585 - A1s * t280);
+    let t635 = a1 * t541 + (t442 - A1s * t161);
+    let t636 = t432 + t448 - (t427 - t229 * t431);
+    let t637 = theta0 * t617 - t88 * t551;
+    let t638 = t130 * t229;
+    let t639 = T::lit(0.0625) * (t631 - t632)
+        + (T::lit(0.1875) * (t629 - t630)
+            + (T::lit(0.5) * t628
+                + (T::lit(0.16666666666666666) * (t624 - t625)
+                    + T::lit(0.125) * (t627 + (t437 + (t605 + t626)) - t582)))) - t633
+        - t156 * t547 - b1_dot * t545
+        - T::lit(0.08333333333333333) * (t446 + t634 - t635);
+    let t640 = Ixx * p - Ixz * r;
+    let t641 = t508
+        * (t639 - T::lit(0.041666666666666664) * t569
+            - T::lit(0.25) * (t636 - t637 - t638)) + (z_h * t623 + p * t556)
+        - (r * t640 + x_h * t507);
+    let t642 = T::lit(0.5) * t622 + t641;
+    let t643 = t509 * t610
+        + (x_h * t459
+            + (x_t * t506 + (t555 * t611 + (q_2 * (t640 - Iyy * p) + t4 * t613))))
+        - y_h * t623;
+    let t644 = t422 * (T::lit(0.5) * x_vf);
+    let t645 = t31 * (t643 - t644);
+    let t646 = t7 * t621 + t642 * (t21 * t25) - t26 * t645;
+    let t647 = t41 * (t35 * (t20 * t39));
+    let t648 = b1 * t115;
+    let t649 = t83 * t360;
+    let t650 = T::lit(0.125) * (t631 + (t588 + (t626 + t360 * t648)) - t445 - B1s * t649)
+        + (T::lit(2.0) * (t633 + t36 * t451)
+            + (T::lit(0.1875) * (t89 * t592 - A1s * t137 - t630)
+                + (T::lit(0.0625) * (t80 * t592 - A1s * t138 - t565 - t632)
+                    + (T::lit(0.375) * t629
+                        + (t628
+                            + (T::lit(0.08333333333333333) * (t624 - t582)
+                                + T::lit(0.25)
+                                    * (t627 + (t443 + (t638 + t119 * t229)))))))))
+        - T::lit(0.16666666666666666) * (t583 + t634 - t637 - t605);
+    let t651 = t646 * t647
+        - t40
+            * (t650 - T::lit(0.041666666666666664) * (t569 - t635)
+                - T::lit(0.3333333333333333) * (t446 + t625 - t428)
+                - T::lit(0.5) * (t636 - t437)) - t42 * t642;
+    let t652 = t47 * (t21 * t43);
+    let t653 = T::lit(0.25)
+        * (t353 + t520 + (t279 + (t362 - t522 + (t553 + t118 * t229))) - t399)
+        + (T::lit(0.0625) * (t89 * t648 - B1s * t137 - t563 - t540)
+            + (T::lit(0.1875) * (t80 * t648 - B1s * t138 - t531)
+                + (T::lit(0.16666666666666666) * (t523 + t552 - t544 - t581)
+                    + (T::lit(0.375) * t528
+                        + (T::lit(0.041666666666666664) * (t543 - t570)
+                            + (t526 + T::lit(0.08333333333333333) * (t512 + t533)))))))
+        - T::lit(2.0) * (t546 + t36 * (q_2 + a1_dot)) - T::lit(0.5) * (t548 - t359)
+        - T::lit(0.125) * (t276 + A1s * t649 - t589 - t536 - t360 * t592 - t518)
+        - T::lit(0.3333333333333333) * (t290 + t535 - t355);
+    let t654 = (t59 * (t652 * (T::lit(0.5) * t50 * t651) - t646)
+        - t40 * (t653 + t56 * t614) - t58 * t645) * (T::lit(1.0) / t60);
+    let t655 = t55 * t654;
+    let t656 = t50 * (t651 - t647 * t655);
+    let t657 = t35 * (t646 - t655 - T::lit(0.5) * t652 * t656);
+    let t658 = t13 * t657;
+    let t659 = t31 * (t643 - t30 * t657 - t53 * t654 - t644);
     Ok([
-        t14 * (t721 - t9 * t6 * t35 * t762 - t720),
-        t14
-            * (t54 * phi.sin() + t648 * t627 + t714 * T::PI() * t712
-                - m * (u_2 * r - w * p)
-                - T::lit(0.5) * (t666 * t664 * t665 + v * rho * S_y * t716)),
-        t14 * (t55 + t9 * t7 * t35 * t762 - t64 - t652 - t722 - t723),
+        t11 * (t407 - t17 * (t12 * t657) - t620),
+        t11
+            * (t459 + (t506 + t417 * phi.sin()) - m * (u_2 * r - w * p)
+                - T::lit(0.5) * (t422 + t414 * (v * S_y))),
+        t11 * (t17 * t658 - t410 - t419),
         t3
-            * (t729 + Ixz * t25 * t763 + t11 * t7 * t35 * t762
-                + T::lit(0.5) * (t667 - t39 * t7 * t760 * t759) - t62 - t656 - t657
-                - t715),
-        t23
-            * (t737 + T::lit(0.5) * (t662 - t39 * t47 * t761) - t63 - t735
-                - t10 * t35 * t762),
-        t25 * t763,
-        t35 * t762,
-        t47 * t761,
-        t760 * t759,
+            * (Ixz * t659 + (T::lit(0.5) * (t423 - t52 * (t13 * t654)) + t27 * t658)
+                - t612),
+        t23 * (t641 + T::lit(0.5) * (t622 - t52 * t656) - t20 * t657),
+        t659,
+        t657,
+        t656,
+        t654,
     ])
 }
 /// Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
@@ -2504,1094 +2351,1005 @@ pub fn outputs<T: Real>(
         });
     }
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Izz - t3 * (Ixz * Ixz);
-    let t5 = t4.abs();
-    if !T::positive(t5) {
+    let t4 = Ixz * t3;
+    let t5 = Izz - Ixz * t4;
+    let t6 = t5.abs();
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
-    let t8 = -teeter + T::lit(1.0);
-    let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
-    let t11 = -(x_h * t7) - z_h * t6;
-    let t12 = T::lit(1.0) / I_beta;
-    let t13 = T::lit(1.0) / m;
-    let t14 = M_beta * M_beta;
-    let t15 = t13 * Nb * t12 * t14;
-    let t16 = t7 * t7;
-    let t17 = t3 * Ixz;
-    let t18 = t17 * Nb;
-    let t19 = -(t12 * M_beta * y_h * t6 * t8) - t17 * t12 * M_beta * y_h * t7 * t8;
-    let t20 = t3 * Nb;
-    let t21 = T::lit(1.0) / Iyy;
-    let t22 = t21 * t12 * M_beta * t8;
-    let t23 = T::lit(1.0) / t4;
-    let t24 = t23 * (-(t9 * y_h * t6) - t18 * M_beta * y_h * t7);
-    let t25 = t22 * t10 * t11 - t15 * (t6 * t6) * t8 - t15 * t16 * t8
-        - t20 * t12 * t14 * (y_h * y_h) * t16 * t8 - t24 * t19 + T::lit(1.0);
-    let t26 = t25.abs();
-    if !T::positive(t26) {
+    let t7 = T::lit(1.0) - teeter;
+    let t8 = T::lit(1.0) / I_beta;
+    let t9 = M_beta * M_beta;
+    let t10 = t8 * t9;
+    let t11 = T::lit(1.0) / m;
+    let t12 = i_s.sin();
+    let t13 = i_s.cos();
+    let t14 = t13 * t13;
+    let t15 = t14 * y_h;
+    let t16 = t3 * Nb;
+    let t17 = M_beta * Nb;
+    let t18 = t12 * z_h;
+    let t19 = t13 * x_h;
+    let t20 = t17 * (t18 + t19);
+    let t21 = -t19 - t18;
+    let t22 = t20 * t21;
+    let t23 = T::lit(1.0) / Iyy;
+    let t24 = t8 * M_beta;
+    let t25 = t7 * t23 * t24;
+    let t26 = -((t12 + t4 * t13) * (t24 * (t7 * y_h)));
+    let t27 = t4 * Nb;
+    let t28 = T::lit(1.0) / t5;
+    let t29 = -(y_h * (t12 * t17 + M_beta * t13 * t27)) * t28;
+    let t30 = T::lit(1.0) + t22 * t25
+        - t7 * (t11 * (t10 * Nb) * (t12 * t12 + t14) + t10 * (t15 * (y_h * t16)))
+        - t26 * t29;
+    let t31 = t30.abs();
+    if !T::positive(t31) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t27 = T::lit(1.0) / Omega;
-    let t28 = t27 * t27;
-    let t29 = R * t28 * t12;
-    let t30 = t29 * epsilon * M_beta;
-    let t31 = t28 + t30;
-    let t32 = Omega * Omega;
-    let t33 = t21 * Nb * R;
-    let t34 = T::lit(1.0) / t25;
-    let t35 = t21 * t21 * Nb * R * t32 * t12 * epsilon * t14 * t8 * t10 * t11 * t31;
-    let t36 = T::lit(0.5) * (t35 * t34 - t33 * t32 * epsilon * M_beta * t31)
-        + T::lit(1.0);
-    let t37 = t36.abs();
-    if !T::positive(t37) {
+    let t32 = T::lit(1.0) / t30;
+    let t33 = T::lit(1.0) / Omega;
+    let t34 = t33 * t33;
+    let t35 = M_beta * epsilon;
+    let t36 = t8 * t34;
+    let t37 = t36 * R;
+    let t38 = t35 * t37;
+    let t39 = t34 + t38;
+    let t40 = t8 * epsilon * (t7 * t9);
+    let t41 = Omega * Omega;
+    let t42 = Nb * t41;
+    let t43 = t32 * (t23 * (t23 * (t42 * (R * (t40 * (t22 * t39))))));
+    let t44 = R * (Nb * t23);
+    let t45 = T::lit(1.0) + T::lit(0.5) * (t43 - t44 * (t35 * (t39 * t41)));
+    let t46 = t45.abs();
+    if !T::positive(t46) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t38 = t28 * t7 + t30 * t7;
-    let t39 = t20 * R;
-    let t40 = t32 * (t28 * t6 + t30 * t6) + t17 * t32 * t38;
-    let t41 = t23
-        * (T::lit(0.5)
-            * (Nb * R * epsilon * M_beta * t6 + t18 * R * epsilon * M_beta * t7));
-    let t42 = T::lit(0.5) * (t39 * t12 * epsilon * t14 * y_h * t16 * t8) - t41 * t19;
-    let t43 = t20 * t32 * M_beta * y_h * t7 * t38 - t24 * t40;
-    let t44 = T::lit(1.0) / t36;
-    let t45 = T::lit(0.5)
-        * (t35 * (t34 * t34) * t42 * t43 * t44 - t39 * t32 * epsilon * M_beta * t7 * t38)
-        - t41 * t40 - t34 * t42 * t43 + T::lit(1.0);
-    let t46 = t45.abs();
-    if !T::positive(t46) {
+    let t47 = T::lit(1.0) / t45;
+    let t48 = t16 * R;
+    let t49 = (Nb * t12 + t13 * t27) * (t35 * R) * (t28 * T::lit(0.5));
+    let t50 = t48 * (t40 * (t15 * T::lit(0.5))) - t26 * t49;
+    let t51 = t13 * t39;
+    let t52 = t51 * (t13 * t41);
+    let t53 = t41 * (t12 * t39 + t4 * t51);
+    let t54 = t32 * (t16 * (t52 * (M_beta * y_h)) - t29 * t53);
+    let t55 = T::lit(1.0) + T::lit(0.5) * (t43 * (t54 * (t47 * t50)) - t48 * (t35 * t52))
+        - t49 * t53 - t50 * t54;
+    let t56 = t55.abs();
+    if !T::positive(t56) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
-    let t47 = theta.cos();
-    let t48 = theta.sin();
-    let t49 = phi.cos();
-    let t50 = m * g;
-    let t51 = w * q_2;
-    let t52 = v * r;
-    let t53 = v * p;
-    let t54 = u_2 * q_2;
-    let t55 = p * Ixx - r * Ixz;
-    let t56 = r * Izz - p * Ixz;
-    let t57 = q_2 * z_h;
-    let t58 = r * y_h;
-    let t59 = r * x_h;
-    let t60 = p * z_h;
-    let t61 = t59 - t60;
-    let t62 = p * y_h;
-    let t63 = q_2 * x_h;
-    let t64 = u_2 + t57 - t58;
-    let t65 = v + t59 - t60;
-    let t66 = w + t62 - t63;
-    let t67 = t7 * t64 + t6 * t66;
-    let t68 = t7 * t66 - t6 * t64;
-    let t69 = T::lit(1.0) / R;
-    let t70 = t69 * t27;
-    let t71 = p * t7 + r * t6;
-    let t72 = R * R;
-    let t73 = t72 * t72;
-    let t74 = rho * t73;
-    let t75 = t74 * a * chord * t12;
-    let t76 = R * t72;
-    let t77 = rho * t76;
-    let t78 = t77 * t27;
-    let t79 = t78 * a * chord * t12;
-    let t80 = t79 * epsilon;
-    let t81 = t80 * t67;
-    let t82 = t81 * theta0;
-    let t83 = q_2 * R * t27 * t12 * epsilon * M_beta;
-    let t84 = R * t27 * t12 * epsilon * M_beta;
-    let t85 = t84 * t71;
-    let t86 = q_2 * rho;
-    let t87 = t86 * t73;
-    let t88 = t87 * t27 * a * chord * t12;
-    let t89 = t74 * t27 * a * chord * t12;
-    let t90 = t89 * t71;
-    let t91 = t75 * B1s;
-    let t92 = t75 * A1s;
-    let t93 = t75 * theta_t;
-    let t94 = t75 * theta0;
-    let t95 = t69 * t69;
-    let t96 = t65 * t65;
-    let t97 = t95 * t28;
-    let t98 = rho * t72 * t28;
-    let t99 = t98 * a * chord * t12;
-    let t100 = t99 * t96;
-    let t101 = t99 * theta_t;
-    let t102 = t101 * t96;
-    let t103 = t100 * theta0;
-    let t104 = t77 * t28 * a * chord * t12;
-    let t105 = t104 * t67 * t71;
-    let t106 = t79 * t67;
-    let t107 = t106 * B1s;
-    let t108 = t79 * theta_t;
-    let t109 = t108 * t67;
-    let t110 = t106 * theta0;
-    let t111 = t67 * t67;
-    let t112 = t99 * t111;
-    let t113 = t101 * t111;
-    let t114 = t112 * theta0;
-    let t115 = t88 * epsilon;
-    let t116 = t89 * epsilon;
-    let t117 = t116 * t71;
-    let t118 = t75 * epsilon;
-    let t119 = t118 * B1s;
-    let t120 = t118 * A1s;
-    let t121 = t118 * theta_t;
-    let t122 = t99 * epsilon;
-    let t123 = t122 * t96;
-    let t124 = t123 * B1s;
-    let t125 = t123 * A1s;
-    let t126 = t122 * theta_t;
-    let t127 = t123 * theta0;
-    let t128 = t104 * epsilon;
-    let t129 = t80 * theta_t;
-    let t130 = t129 * t67;
-    let t131 = t122 * t111;
-    let t132 = t131 * B1s;
-    let t133 = t131 * A1s;
-    let t134 = t131 * theta0;
-    let t135 = epsilon * epsilon;
-    let t136 = t99 * t135;
-    let t137 = t136 * t96;
-    let t138 = t137 * B1s;
-    let t139 = t137 * A1s;
-    let t140 = t136 * t111;
-    let t141 = t140 * B1s;
-    let t142 = t140 * A1s;
-    let t143 = epsilon * t135;
-    let t144 = t99 * t143 * theta_t;
-    let t145 = t104 * t143;
-    let t146 = t145 * t67 * t71;
-    let t147 = t79 * t143;
-    let t148 = t147 * t67;
-    let t149 = t148 * theta0;
-    let t150 = t135 * t135;
-    let t151 = t88 * t150;
-    let t152 = t89 * t150;
-    let t153 = t152 * t71;
-    let t154 = t75 * t150;
-    let t155 = t154 * B1s;
-    let t156 = t154 * A1s;
-    let t157 = t79 * t150 * theta_t;
-    let t158 = t157 * t67;
-    let t159 = epsilon * t150;
-    let t160 = t28 * t12;
-    let t161 = t160 * K_beta;
-    let t162 = t161 * b1;
-    let t163 = t161 * a1;
-    let t164 = R * t12 * epsilon * M_beta;
-    let t165 = t164 * b1;
-    let t166 = t164 * a1;
-    let t167 = t89 * a0_dot;
-    let t168 = t75 * K1;
-    let t169 = t168 * a0;
-    let t170 = t168 * b1;
-    let t171 = t168 * a1;
-    let t172 = t99 * K1;
-    let t173 = t172 * a0;
-    let t174 = t173 * t111;
-    let t175 = t172 * b1;
-    let t176 = t172 * a1;
-    let t177 = t116 * a0_dot;
-    let t178 = t118 * K1;
-    let t179 = t178 * a0;
-    let t180 = t178 * b1;
-    let t181 = t178 * a1;
-    let t182 = t122 * K1;
-    let t183 = t182 * a0;
-    let t184 = t183 * t111;
-    let t185 = t182 * b1;
-    let t186 = t185 * t111;
-    let t187 = t182 * a1;
-    let t188 = t187 * t111;
-    let t189 = t89 * t135;
-    let t190 = t136 * K1;
-    let t191 = t190 * a0;
-    let t192 = t190 * b1;
-    let t193 = t192 * t111;
-    let t194 = t190 * a1;
-    let t195 = t194 * t111;
-    let t196 = t152 * a0_dot;
-    let t197 = t154 * K1;
-    let t198 = t197 * b1;
-    let t199 = t197 * a1;
-    let t200 = t99 * b1;
-    let t201 = t200 * t96;
-    let t202 = t99 * a1;
-    let t203 = t202 * t96;
-    let t204 = t104 * a0_dot;
-    let t205 = t204 * t67;
-    let t206 = t79 * a0;
-    let t207 = t206 * t67;
-    let t208 = t200 * t111;
-    let t209 = t202 * t111;
-    let t210 = t173 * t96;
-    let t211 = t79 * K1;
-    let t212 = t211 * a0;
-    let t213 = t212 * t67;
-    let t214 = t211 * b1 * t67;
-    let t215 = t122 * b1;
-    let t216 = t215 * t96;
-    let t217 = t122 * a1;
-    let t218 = t217 * t96;
-    let t219 = t128 * a0_dot;
-    let t220 = t219 * t67;
-    let t221 = t80 * a0;
-    let t222 = t221 * t67;
-    let t223 = t80 * a1;
-    let t224 = t223 * t67;
-    let t225 = t215 * t111;
-    let t226 = t217 * t111;
-    let t227 = t183 * t96;
-    let t228 = t185 * t96;
-    let t229 = t187 * t96;
-    let t230 = t80 * K1;
-    let t231 = t230 * a0;
-    let t232 = t231 * t67;
-    let t233 = t136 * b1;
-    let t234 = t233 * t96;
-    let t235 = t136 * a1;
-    let t236 = t235 * t96;
-    let t237 = t104 * t135;
-    let t238 = t237 * a0_dot;
-    let t239 = t238 * t67;
-    let t240 = t233 * t111;
-    let t241 = t235 * t111;
-    let t242 = t192 * t96;
-    let t243 = t194 * t96;
-    let t244 = t145 * a0_dot;
-    let t245 = t244 * t67;
-    let t246 = t147 * a0;
-    let t247 = t246 * t67;
-    let t248 = t147 * a1 * t67;
-    let t249 = t147 * K1;
-    let t250 = t249 * a0;
-    let t251 = t250 * t67;
-    let t252 = t104 * b1_dot;
-    let t253 = t252 * t67;
-    let t254 = t128 * b1_dot;
-    let t255 = t254 * t67;
-    let t256 = t237 * b1_dot;
-    let t257 = t256 * t67;
-    let t258 = t145 * b1_dot * t67;
-    let t259 = t79 * t135;
-    let t260 = t259 * a1;
-    let t261 = t260 * t67;
-    let t262 = t80 * t65;
-    let t263 = t86 * t76 * t28 * a * chord * t12;
-    let t264 = t263 * t65;
-    let t265 = t79 * t65;
-    let t266 = t265 * A1s;
-    let t267 = t263 * t143;
-    let t268 = t267 * t65;
-    let t269 = t147 * t65;
-    let t270 = t211 * a1;
-    let t271 = t270 * t65;
-    let t272 = t80 * b1;
-    let t273 = t272 * t65;
-    let t274 = t230 * a1;
-    let t275 = t147 * b1 * t65;
-    let t276 = t259 * b1;
-    let t277 = t276 * t65;
-    let t278 = t104 * a1_dot;
-    let t279 = t278 * t65;
-    let t280 = t128 * a1_dot;
-    let t281 = t280 * t65;
-    let t282 = t237 * a1_dot;
-    let t283 = t282 * t65;
-    let t284 = t145 * a1_dot * t65;
-    let t285 = t75 * b1;
-    let t286 = t118 * b1;
-    let t287 = t75 * t135;
-    let t288 = t287 * b1;
-    let t289 = t154 * b1;
-    let t290 = t89 * a1_dot;
-    let t291 = t116 * a1_dot;
-    let t292 = t189 * a1_dot;
-    let t293 = t152 * a1_dot;
-    let t294 = t122 * t65 * t67;
-    let t295 = t108 * t65;
-    let t296 = t265 * theta0;
-    let t297 = t99 * t65 * t67;
-    let t298 = t129 * t65;
-    let t299 = t262 * theta0;
-    let t300 = t136 * t65 * t67;
-    let t301 = t300 * B1s;
-    let t302 = t269 * theta0;
-    let t303 = t157 * t65;
-    let t304 = t202 * t65 * t67;
-    let t305 = t217 * t65 * t67;
-    let t306 = t235 * t65 * t67;
-    let t307 = t185 * t65 * t67;
-    let t308 = t204 * t65;
-    let t309 = t212 * t65;
-    let t310 = t219 * t65;
-    let t311 = t231 * t65;
-    let t312 = t238 * t65;
-    let t313 = t192 * t65 * t67;
-    let t314 = t244 * t65;
-    let t315 = t250 * t65;
-    let t316 = t89 * b1_dot;
-    let t317 = t116 * b1_dot;
-    let t318 = t189 * b1_dot;
-    let t319 = t152 * b1_dot;
-    let t320 = t75 * a1;
-    let t321 = t118 * a1;
-    let t322 = t287 * a1;
-    let t323 = t154 * a1;
-    let t324 = t294 * A1s;
-    let t325 = t300 * A1s;
-    let t326 = t200 * t65 * t67;
-    let t327 = t215 * t65 * t67;
-    let t328 = t233 * t65 * t67;
-    let t329 = t187 * t65 * t67;
-    let t330 = t206 * t65;
-    let t331 = t221 * t65;
-    let t332 = t194 * t65 * t67;
-    let t333 = t246 * t65;
-    let t334 = t136 * theta_t;
-    let t335 = t237 * t67 * t71;
-    let t336 = t259 * t67;
-    let t337 = t336 * B1s;
-    let t338 = t75 * t143;
-    let t339 = t338 * theta0;
-    let t340 = t154 * theta_t;
-    let t341 = t259 * K1;
-    let t342 = t341 * b1 * t67;
-    let t343 = t89 * t143;
-    let t344 = t343 * a0_dot;
-    let t345 = t338 * K1 * a0;
-    let t346 = t263 * t135;
-    let t347 = t346 * t65;
-    let t348 = t259 * t65;
-    let t349 = t348 * A1s;
-    let t350 = t341 * a1 * t65;
-    let t351 = t89 * theta_t;
-    let t352 = t263 * t67;
-    let t353 = t78 * chord * t12;
-    let t354 = t353 * delta;
-    let t355 = t346 * t67;
-    let t356 = t353 * t135 * delta;
-    let t357 = t152 * theta_t;
-    let t358 = t116 * theta_t;
-    let t359 = t263 * b1;
-    let t360 = t104 * K1;
-    let t361 = t360 * b1;
-    let t362 = t272 * t67;
-    let t363 = t346 * b1;
-    let t364 = t276 * t67;
-    let t365 = t237 * K1;
-    let t366 = t365 * b1;
-    let t367 = t361 * b1_dot;
-    let t368 = t128 * K1;
-    let t369 = t368 * b1;
-    let t370 = t369 * b1_dot;
-    let t371 = t366 * b1_dot;
-    let t372 = b1 * b1;
-    let t373 = t80 * t372;
-    let t374 = t259 * t372;
-    let t375 = t278 * t67;
-    let t376 = t280 * t67;
-    let t377 = t282 * t67;
-    let t378 = t104 * b1;
-    let t379 = t378 * a1_dot;
-    let t380 = t128 * b1;
-    let t381 = t380 * a1_dot;
-    let t382 = t237 * b1;
-    let t383 = t382 * a1_dot;
-    let t384 = t101 * a1;
-    let t385 = t104 * a1;
-    let t386 = t79 * a1;
-    let t387 = t386 * t67;
-    let t388 = t263 * K1;
-    let t389 = t388 * a1;
-    let t390 = t334 * a1;
-    let t391 = t237 * a1;
-    let t392 = t346 * K1;
-    let t393 = t392 * a1;
-    let t394 = t385 * b1_dot;
-    let t395 = t128 * a1;
-    let t396 = t395 * b1_dot;
-    let t397 = t391 * b1_dot;
-    let t398 = t270 * b1;
-    let t399 = t274 * b1;
-    let t400 = t360 * a1;
-    let t401 = t400 * a1_dot;
-    let t402 = t368 * a1;
-    let t403 = t402 * a1_dot;
-    let t404 = t365 * a1;
-    let t405 = t404 * a1_dot;
-    let t406 = a1 * a1;
-    let t407 = t80 * t406;
-    let t408 = t259 * t406;
-    let t409 = t74 * t28 * a * chord * t12;
-    let t410 = t409 * a0_dot;
-    let t411 = t104 * theta_t;
-    let t412 = t411 * a0_dot;
-    let t413 = t409 * epsilon;
-    let t414 = t413 * a0_dot;
-    let t415 = t128 * theta_t;
-    let t416 = t415 * a0_dot;
-    let t417 = t409 * t143 * a0_dot;
-    let t418 = t145 * theta_t * a0_dot;
-    let t419 = t409 * t135;
-    let t420 = t419 * a0_dot;
-    let t421 = t89 * K1;
-    let t422 = t421 * b1;
-    let t423 = t116 * K1;
-    let t424 = t423 * b1;
-    let t425 = t343 * K1;
-    let t426 = t89 * a1;
-    let t427 = t116 * a1;
-    let t428 = t189 * a1;
-    let t429 = t75 * a0;
-    let t430 = t99 * a0;
-    let t431 = t421 * a0;
-    let t432 = t122 * a0;
-    let t433 = t88 * t143;
-    let t434 = t338 * a0;
-    let t435 = t425 * a0;
-    let t436 = t423 * a0;
-    let t437 = t430 * b1;
-    let t438 = t118 * a0;
-    let t439 = t432 * b1;
-    let t440 = t89 * a0;
-    let t441 = t116 * a0;
-    let t442 = t343 * a0;
-    let t443 = t173 * a1;
-    let t444 = t183 * a1;
-    let t445 = t360 * a0;
-    let t446 = t445 * a0_dot;
-    let t447 = t368 * a0;
-    let t448 = t447 * a0_dot;
-    let t449 = t365 * a0 * a0_dot;
-    let t450 = a0 * a0;
-    let t451 = t79 * t450;
-    let t452 = t259 * t450;
-    let t453 = t104 * t65 * t71;
-    let t454 = t237 * t65 * t71;
-    let t455 = t252 * t65;
-    let t456 = t254 * t65;
-    let t457 = t256 * t65;
-    let t458 = t79 * b1;
-    let t459 = t458 * t65;
-    let t460 = t101 * b1;
-    let t461 = t388 * b1;
-    let t462 = t334 * b1;
-    let t463 = t392 * b1;
-    let t464 = t378 * b1_dot;
-    let t465 = t380 * b1_dot;
-    let t466 = t382 * b1_dot;
-    let t467 = t211 * t372;
-    let t468 = t230 * t372;
-    let t469 = t341 * t372;
-    let t470 = t361 * a1_dot;
-    let t471 = t369 * a1_dot;
-    let t472 = t366 * a1_dot;
-    let t473 = t263 * a1;
-    let t474 = t223 * t65;
-    let t475 = t346 * a1;
-    let t476 = t260 * t65;
-    let t477 = t400 * b1_dot;
-    let t478 = t402 * b1_dot;
-    let t479 = t404 * b1_dot;
-    let t480 = t386 * b1;
-    let t481 = t223 * b1;
-    let t482 = t385 * a1_dot;
-    let t483 = t395 * a1_dot;
-    let t484 = t391 * a1_dot;
-    let t485 = t211 * t406;
-    let t486 = t230 * t406;
-    let t487 = t341 * t406;
-    let t488 = t108 * a0;
-    let t489 = t430 * t65 * t67;
-    let t490 = t432 * t65 * t67;
-    let t491 = t259 * a0;
-    let t492 = t147 * theta_t * a0;
-    let t493 = t173 * b1;
-    let t494 = t183 * b1;
-    let t495 = t430 * a1;
-    let t496 = t432 * a1;
-    let t497 = t104 * a0;
-    let t498 = t497 * a0_dot;
-    let t499 = t128 * a0;
-    let t500 = t499 * a0_dot;
-    let t501 = t237 * a0 * a0_dot;
-    let t502 = t211 * t450;
-    let t503 = t341 * t450;
-    let t504 = t87 * t28 * a * chord * t12;
-    let t505 = t504 * epsilon;
-    let t506 = t89 * b1;
-    let t507 = t116 * b1;
-    let t508 = t189 * b1;
-    let t509 = t421 * a1;
-    let t510 = t423 * a1;
-    let t511 = t88 * K1;
-    let t512 = t72 * t27 * t12 * t135 * m_blade * t71;
-    let t513 = t84 * b1_dot;
-    let t514 = q_2 * q_2 * rho * t73 * t28 * a * chord * t12;
-    let t515 = t71 * t71;
-    let t516 = t74 * chord * t12;
-    let t517 = t98 * chord * t12;
-    let t518 = t517 * delta;
-    let t519 = t517 * t135 * delta;
-    let t520 = t409 * t150;
-    let t521 = t104 * t150 * theta_t;
-    let t522 = b1_dot * b1_dot;
-    let t523 = t152 * K1;
-    let t524 = t523 * b1;
-    let t525 = t99 * t372;
-    let t526 = t136 * t372;
-    let t527 = a1_dot * a1_dot;
-    let t528 = t152 * a1;
-    let t529 = t176 * b1;
-    let t530 = t194 * b1;
-    let t531 = t99 * t406;
-    let t532 = t136 * t406;
-    let t533 = t145 * K1;
-    let t534 = a0_dot * a0_dot;
-    let t535 = t533 * a0;
-    let t536 = t145 * a0;
-    let t537 = t99 * t450;
-    let t538 = t136 * t450;
-    let t539 = T::lit(0.25) * (t75 - t287);
-    let t540 = t93 + t102 + t105 + t113 + t253 + t257 + t264 + t279 + t283 - t334 * t96
-        - t335 - t334 * t111 - t340 - t347;
-    let t541 = t107 + t127 + t134 + t174 + t210 + t255 + t261 + t266 + t273 + t281 + t342
-        + t350;
-    let t542 = T::lit(0.08333333333333333) * t344;
-    let t543 = T::lit(0.125) * t540
-        - T::lit(0.16666666666666666) * (t167 + t169 + t339 - t94 - t345);
-    let t544 = t543
-        - T::lit(0.25)
-            * (t541 - t103 - t114 - t177 - t184 - t214 - t224 - t227 - t271 - t277 - t337
-                - t349);
-    let t545 = t95 * t95;
-    let t546 = T::lit(1.0) / T::PI();
-    let t547 = T::lit(1.0) / rho * Nb;
-    let t548 = t547 * (t69 * t545) * I_beta * t546;
-    let t549 = t548 * (t544 - t542);
-    let t550 = t549 + t547 * (t95 * t545) * t27 * I_beta * t68 * t546 * t539;
-    let t551 = (T::lit(0.5) * (t550 * t550 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t552 = t70 * t68 - t551;
-    let t553 = t97 * t96 + t97 * t111;
-    let t554 = t548 * t539;
-    let t555 = t549 + t554 * t552;
-    let t556 = (t553 + t552 * t552).sqrt();
-    let t557 = (T::lit(0.5) * (t555 / t556) - t551)
-        / (T::lit(0.5) * (t554 / t556 - t552 * t555 / (t556 * (t556 * t556)))
-            + T::lit(1.0));
-    let t558 = t552 - t557;
-    let t559 = t549 + t554 * t558;
-    let t560 = (t553 + t558 * t558).sqrt();
-    let t561 = (T::lit(0.5) * (t559 / t560) - t551 - t557)
-        / (T::lit(0.5) * (t554 / t560 - t558 * t559 / (t560 * (t560 * t560)))
-            + T::lit(1.0));
-    let t562 = t558 - t561;
-    let t563 = t549 + t554 * t562;
-    let t564 = (t553 + t562 * t562).sqrt();
-    let t565 = (T::lit(0.5) * (t563 / t564) - t551 - t557 - t561)
-        / (T::lit(0.5) * (t554 / t564 - t562 * t563 / (t564 * (t564 * t564)))
-            + T::lit(1.0));
-    let t566 = t562 - t565;
-    let t567 = t549 + t554 * t566;
-    let t568 = (t553 + t566 * t566).sqrt();
-    let t569 = (T::lit(0.5) * (t567 / t568) - t551 - t557 - t561 - t565)
-        / (T::lit(0.5) * (t554 / t568 - t566 * t567 / (t568 * (t568 * t568)))
-            + T::lit(1.0));
-    let t570 = t566 - t569;
-    let t571 = t549 + t554 * t570;
-    let t572 = (t553 + t570 * t570).sqrt();
-    let t573 = (T::lit(0.5) * (t571 / t572) - t551 - t557 - t561 - t565 - t569)
-        / (T::lit(0.5) * (t554 / t572 - t570 * t571 / (t572 * (t572 * t572)))
-            + T::lit(1.0));
-    let t574 = t570 - t573;
-    let t575 = t549 + t554 * t574;
-    let t576 = (t553 + t574 * t574).sqrt();
-    let t577 = (T::lit(0.5) * (t575 / t576) - t551 - t557 - t561 - t565 - t569 - t573)
-        / (T::lit(0.5) * (t554 / t576 - t574 * t575 / (t576 * (t576 * t576)))
-            + T::lit(1.0));
-    let t578 = t574 - t577;
-    let t579 = t549 + t554 * t578;
-    let t580 = (t553 + t578 * t578).sqrt();
-    let t581 = (T::lit(0.5) * (t579 / t580) - t551 - t557 - t561 - t565 - t569 - t573
-        - t577)
-        / (T::lit(0.5) * (t554 / t580 - t578 * t579 / (t580 * (t580 * t580)))
-            + T::lit(1.0));
-    let t582 = t578 - t581;
-    let t583 = t549 + t554 * t582;
-    let t584 = (t553 + t582 * t582).sqrt();
-    let t585 = (T::lit(0.5) * (t583 / t584) - t551 - t557 - t561 - t565 - t569 - t573
-        - t577 - t581)
-        / (T::lit(0.5) * (t554 / t584 - t582 * t583 / (t584 * (t584 * t584)))
-            + T::lit(1.0));
-    let t586 = t582 - t585;
-    let t587 = t586 * t586;
-    let t588 = T::lit(0.5) * ((t549 + t554 * t586) / (t553 + t587).sqrt()) - t551 - t557
-        - t561 - t565 - t569 - t573 - t577 - t581 - t585;
-    let t589 = t75 * t586;
-    let t590 = t81 * t586;
-    let t591 = t336 * t586;
-    let t592 = t262 * t586;
-    let t593 = t348 * t586;
-    let t594 = t259 * theta_t;
-    let t595 = t287 * K1;
-    let t596 = t351 * t71 + t351 * b1_dot + t362 * A1s + t374 * t67 + t376 * A1s
-        + t261 * B1s + t407 * t67 + t408 * t67 + t456 * A1s + t273 * B1s + t281 * B1s
-        + t486 * t65;
-    let t597 = t343 * t71 * theta0 + t358 * b1_dot + t412 * t67 + t417 * t71
-        + t422 * a0_dot + t429 * A1s + t431 * t71 + t433 * a0 + t431 * b1_dot
-        - t90 * theta0 - t316 * theta0 - t121 * a1;
-    let t598 = t355 * A1s + t359 * t67 + t379 * t67 + t383 * t67 + t385 * t67 * t71
-        + t389 * t67 + t394 * t67 + t397 * t67 + t401 * t67 + t405 * t67 + t347 * B1s
-        + t454 * A1s;
-    let t599 = t598 + t461 * t65 + t470 * t65 + t472 * t65 + t400 * t65 * t71
-        + t477 * t65 + t479 * t65 - t352 * A1s - t363 * t67 - t375 * A1s - t377 * A1s
-        - t391 * t67 * t71 - t393 * t67;
-    let t600 = t356 * t67 + t218 * theta0 + t414 * t71 + t220 * theta0 + t426 * a0_dot
-        + t432 * t96 * A1s + t169 * a1 + t327 * theta0 + t386 * t65 * A1s + t488 * t65
-        + t490 * B1s + t90 * t586;
-    let t601 = t600 + t110 * t586 + t316 * t586 + t318 * t586 + t232 * t586 - t354 * t67
-        - t203 * theta0 - t430 * t96 * A1s - t448 * t67 - t326 * theta0 - t485 * t65
-        - t489 * B1s - t492 * t65;
-    let t602 = t317 * theta0 + t93 * a1 + t384 * t96 + t398 * t67 + t79 * t406 * t67
-        + t205 * theta0 + t177 * B1s + t239 * theta0 + t343 * a1 * a0_dot + t438 * b1
-        + t441 * a1_dot + t179 * a1;
-    let t603 = t602 + t345 * a1 + t451 * t67 + t460 * t65 * t67 + t467 * t65 + t481 * t65
-        + t91 * t586 + t594 * t67 * t586 + t595 * b1 * t586 + t322 * t586 - t387 * B1s
-        - t321 * theta0;
-    let t604 = t603 - t390 * t96 - t399 * t67 - t416 * t67 - t424 * a0_dot
-        - t436 * b1_dot - t446 * t67 - t449 * t67 - t452 * t67 - t459 * B1s
-        - t462 * t65 * t67 - t480 * t65 - t109 * t586;
-    let t605 = t414 * b1_dot + t428 * a0_dot + t439 * t96 + t443 * t96 + t493 * t65 * t67
-        + t495 * t65 * t67 + t321 * t586 - t420 * b1_dot - t437 * t96 - t444 * t96
-        - t494 * t65 * t67 - t496 * t65 * t67;
-    let t606 = T::lit(0.08333333333333333)
-        * (t597 - t167 * B1s - t88 * a0 - t434 * A1s - t435 * t71 - t429 * b1
-            - t440 * a1_dot)
-        + T::lit(0.09375)
-            * (t105 * B1s + t253 * B1s + t257 * B1s + t366 * t67 * t71 - t335 * B1s
-                - t361 * t67 * t71 - t367 * t67 - t371 * t67)
-        + T::lit(0.125) * (t604 - t287 * B1s * t586 - t170 * t586)
-        + T::lit(0.1875)
-            * (t370 * t67 + t224 * B1s + t277 * B1s + t476 * A1s - t255 * B1s
-                - t469 * t65 - t487 * t65);
-    let t607 = t606
-        + T::lit(0.16666666666666666)
-            * (t320 * theta0 + t410 * t71 + t410 * b1_dot - t417 * b1_dot)
-        + T::lit(0.625) * (t427 * a0_dot)
-        + T::lit(0.21875)
-            * (t378 * t65 * t71 + t464 * t65 + t466 * t65 - t382 * t65 * t71)
-        + T::lit(0.15625) * (t473 * t65 + t482 * t65 + t484 * t65 - t475 * t65)
-        + T::lit(0.375)
-            * (t491 * t65 * theta0 + t498 * t65 + t501 * t65 + t502 * t65 + t320 * t586
-                - t330 * theta0 - t503 * t65)
+    let t57 = T::lit(1.0) / R;
+    let t58 = I_beta * t57;
+    let t59 = t42 * t58;
+    let t60 = t8 * chord;
+    let t61 = R * R;
+    let t62 = t61 * t61;
+    let t63 = rho * t62;
+    let t64 = t60 * (a * t63);
+    let t65 = epsilon * epsilon;
+    let t66 = t64 * t65;
+    let t67 = y_h * p - x_h * q_2;
+    let t68 = w + t67;
+    let t69 = z_h * q_2 - y_h * r;
+    let t70 = u_2 + t69;
+    let t71 = t13 * t68 - t12 * t70;
+    let t72 = t33 * t57;
+    let t73 = t13 * t70 + t12 * t68;
+    let t74 = t73 * t73;
+    let t75 = t60 * a;
+    let t76 = t61 * (t34 * rho);
+    let t77 = t75 * t76;
+    let t78 = epsilon * t77;
+    let t79 = K1 * t78;
+    let t80 = a0 * t79;
+    let t81 = x_h * r - z_h * p;
+    let t82 = v + t81;
+    let t83 = t82 * t82;
+    let t84 = t74 * t80 + t80 * t83;
+    let t85 = t33 * t64;
+    let t86 = epsilon * t85;
+    let t87 = a0_dot * t86;
+    let t88 = R * t61;
+    let t89 = rho * t88;
+    let t90 = t33 * t89;
+    let t91 = t75 * t90;
+    let t92 = t65 * t91;
+    let t93 = a1 * t92;
+    let t94 = t73 * t93;
+    let t95 = t60 * (t34 * a);
+    let t96 = t89 * t95;
+    let t97 = epsilon * t96;
+    let t98 = a1_dot * t97;
+    let t99 = t82 * t98;
+    let t100 = t94 + t99;
+    let t101 = t78 * t83;
+    let t102 = t74 * t78;
+    let t103 = t100 + (theta0 * t101 + theta0 * t102);
+    let t104 = t97 * b1_dot;
+    let t105 = t73 * t104;
+    let t106 = epsilon * t91;
+    let t107 = b1 * t106;
+    let t108 = t82 * t107;
+    let t109 = K1 * t77;
+    let t110 = a0 * t109;
+    let t111 = t74 * t110 + t83 * t110;
+    let t112 = t73 * t91;
+    let t113 = t82 * t91;
+    let t114 = B1s * t112 + A1s * t113;
+    let t115 = t73 * b1;
+    let t116 = K1 * t92;
+    let t117 = t82 * a1;
+    let t118 = t114 + (t115 * t116 + t116 * t117);
+    let t119 = t84 + (t87 - (t118 + (t111 + (t103 + (t105 + t108)))));
+    let t120 = K1 * t91;
+    let t121 = a1 * t120;
+    let t122 = t115 * t120 + t82 * t121;
+    let t123 = t73 * t92;
+    let t124 = t82 * t92;
+    let t125 = t122 + (B1s * t123 + A1s * t124);
+    let t126 = a1 * t106;
+    let t127 = t73 * t126;
+    let t128 = t92 * b1;
+    let t129 = t82 * t128;
+    let t130 = t127 + t129;
+    let t131 = t77 * t83;
+    let t132 = t74 * t77;
+    let t133 = theta0 * t131 + theta0 * t132;
+    let t134 = t125 + (t130 + t133);
+    let t135 = epsilon * t65;
+    let t136 = t85 * t135;
+    let t137 = a0_dot * t136;
+    let t138 = t65 * t77;
+    let t139 = theta_t * t138;
+    let t140 = t74 + t83;
+    let t141 = t65 * t96;
+    let t142 = a1_dot * t141;
+    let t143 = t82 * t142;
+    let t144 = rho * q_2;
+    let t145 = t144 * (t88 * t95);
+    let t146 = t65 * t145;
+    let t147 = t143 - t82 * t146;
+    let t148 = b1_dot * t141;
+    let t149 = t73 * t148;
+    let t150 = t13 * p + t12 * r;
+    let t151 = t73 * t150;
+    let t152 = t149 - t141 * t151;
+    let t153 = t64 * theta_t;
+    let t154 = t65 * t65;
+    let t155 = t64 * t154;
+    let t156 = theta_t * t155;
+    let t157 = t153 - t156;
+    let t158 = t77 * theta_t;
+    let t159 = t96 * b1_dot;
+    let t160 = t96 * t151 + t73 * t159;
+    let t161 = t82 * t145;
+    let t162 = a1_dot * t96;
+    let t163 = t161 + t82 * t162;
+    let t164 = t160 + t163;
+    let t165 = t83 * t158 + t74 * t158 + t164;
+    let t166 = a0_dot * t85;
+    let t167 = t64 * K1;
+    let t168 = a0 * t167;
+    let t169 = t64 * theta0 - t168;
+    let t170 = t64 * t135;
+    let t171 = theta0 * t170;
+    let t172 = a0 * t170;
+    let t173 = K1 * t172;
+    let t174 = t169 - (t171 - t173);
+    let t175 = T::lit(0.08333333333333333) * t137
+        - (T::lit(0.125) * (t165 + (t157 + (t147 + t152)) - t139 * t140)
+            - T::lit(0.16666666666666666) * (t166 - t174));
+    let t176 = t57 * t57;
+    let t177 = t176 * t176;
+    let t178 = T::lit(1.0) / T::PI();
+    let t179 = Nb * (T::lit(1.0) / rho);
+    let t180 = t179 * (t58 * (t177 * t178));
+    let t181 = (-(T::lit(0.25) * (-t119 - t134)) - t175) * t180;
+    let t182 = t64 - t66;
+    let t183 = T::lit(0.25) * t182;
+    let t184 = t181 + t176 * (t33 * (I_beta * t177 * (t71 * (t183 * (t178 * t179)))));
+    let t185 = (T::lit(0.5) * (t184 * t184 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t186 = t71 * t72 - t185;
+    let t187 = t180 * t183;
+    let t188 = t181 + t186 * t187;
+    let t189 = t140 * (t34 * t176);
+    let t190 = (t186 * t186 + t189).sqrt();
+    let t191 = (T::lit(0.5) * (t188 / t190) - t185)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t190 - t186 * t188 / (t190 * (t190 * t190))));
+    let t192 = t186 - t191;
+    let t193 = t181 + t187 * t192;
+    let t194 = (t189 + t192 * t192).sqrt();
+    let t195 = t185 + t191;
+    let t196 = (T::lit(0.5) * (t193 / t194) - t195)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t194 - t192 * t193 / (t194 * (t194 * t194))));
+    let t197 = t192 - t196;
+    let t198 = t181 + t187 * t197;
+    let t199 = (t189 + t197 * t197).sqrt();
+    let t200 = (T::lit(0.5) * (t198 / t199) - t195 - t196)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t199 - t197 * t198 / (t199 * (t199 * t199))));
+    let t201 = t197 - t200;
+    let t202 = t181 + t187 * t201;
+    let t203 = (t189 + t201 * t201).sqrt();
+    let t204 = t195 + (t196 + t200);
+    let t205 = (T::lit(0.5) * (t202 / t203) - t204)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t203 - t201 * t202 / (t203 * (t203 * t203))));
+    let t206 = t201 - t205;
+    let t207 = t181 + t187 * t206;
+    let t208 = (t189 + t206 * t206).sqrt();
+    let t209 = (T::lit(0.5) * (t207 / t208) - t204 - t205)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t208 - t206 * t207 / (t208 * (t208 * t208))));
+    let t210 = t206 - t209;
+    let t211 = t181 + t187 * t210;
+    let t212 = (t189 + t210 * t210).sqrt();
+    let t213 = t205 + t209;
+    let t214 = t204 + t213;
+    let t215 = (T::lit(0.5) * (t211 / t212) - t214)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t212 - t210 * t211 / (t212 * (t212 * t212))));
+    let t216 = t210 - t215;
+    let t217 = t181 + t187 * t216;
+    let t218 = (t189 + t216 * t216).sqrt();
+    let t219 = (T::lit(0.5) * (t217 / t218) - t214 - t215)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t218 - t216 * t217 / (t218 * (t218 * t218))));
+    let t220 = t216 - t219;
+    let t221 = t181 + t187 * t220;
+    let t222 = (t189 + t220 * t220).sqrt();
+    let t223 = t204 + (t213 + (t215 + t219));
+    let t224 = (T::lit(0.5) * (t221 / t222) - t223)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t222 - t220 * t221 / (t222 * (t222 * t222))));
+    let t225 = t220 - t224;
+    let t226 = t64 * t225;
+    let t227 = -(T::lit(0.25) * (t66 * t225 - t119 - t134 - t226)) - t175;
+    let t228 = theta.cos() * phi.cos();
+    let t229 = m * g;
+    let t230 = p * v - q_2 * u_2;
+    let t231 = t97 * b1;
+    let t232 = b1_dot * t231;
+    let t233 = a1 * t97;
+    let t234 = a1_dot * t233;
+    let t235 = a0 * t96;
+    let t236 = a0 * a0_dot;
+    let t237 = a0 * a0;
+    let t238 = theta0 * (a0 * t92)
+        + (a0_dot * t235 + t141 * t236 + (t120 * t237 - t116 * t237));
+    let t239 = t64 * a1;
+    let t240 = a0 * t91;
+    let t241 = t82 * t240;
+    let t242 = a1 * t96;
+    let t243 = a1 * t141;
+    let t244 = a1 * t145 - a1 * t146 + (a1_dot * t242 + a1_dot * t243);
+    let t245 = t96 * b1;
+    let t246 = b1 * t141;
+    let t247 = t150 * (t245 - t246) + (b1_dot * t245 + b1_dot * t246);
+    let t248 = a0_dot * T::lit(0.625);
+    let t249 = t86 * a1;
+    let t250 = t63 * t95;
+    let t251 = a0_dot * t250;
+    let t252 = t135 * t251;
+    let t253 = b1 * b1;
+    let t254 = a1 * a1;
+    let t255 = t116 * t253 + t116 * t254;
+    let t256 = t82 * t93;
+    let t257 = K1 * t97;
+    let t258 = b1 * t257;
+    let t259 = b1_dot * t258;
+    let t260 = b1 * t158 - b1 * t139;
+    let t261 = t225 * (t92 * theta_t);
+    let t262 = K1 * t106;
+    let t263 = a1 * t262;
+    let t264 = b1 * t121 - b1 * t263;
+    let t265 = K1 * t141;
+    let t266 = t97 * theta_t;
+    let t267 = K1 * t96;
+    let t268 = a0 * t267;
+    let t269 = t236 * t265 - t91 * t237 + (t92 * t237 + (a0_dot * t266 + a0_dot * t268));
+    let t270 = t66 * K1;
+    let t271 = t64 * B1s - b1 * t167;
+    let t272 = t91 * theta_t;
+    let t273 = t66 * a1;
+    let t274 = t73 * t272 - t273;
+    let t275 = epsilon * t64;
+    let t276 = K1 * t275;
+    let t277 = a0 * t276;
+    let t278 = t137 + (t173 + (t153 + t277));
+    let t279 = a0_dot * t141;
+    let t280 = t73 * t279;
+    let t281 = a0_dot * t96;
+    let t282 = t73 * t281;
+    let t283 = t86 * b1_dot;
+    let t284 = a1 * t275;
+    let t285 = t283 - t284;
+    let t286 = t120 * t253;
+    let t287 = a1 * t91;
+    let t288 = b1 * t287 - b1 * t126;
+    let t289 = t73 * t287;
+    let t290 = t91 * b1;
+    let t291 = t82 * t290;
+    let t292 = t289 + t291;
+    let t293 = a1 * t158 - a1 * t139;
+    let t294 = a0 * t86;
+    let t295 = a0 * t275;
+    let t296 = K1 * t86;
+    let t297 = b1 * t296;
+    let t298 = a0 * t296;
+    let t299 = a1_dot * t294
+        + (t83 * t293
+            + (B1s * (t87 - t292)
+                + (t82 * (t286 - t288)
+                    + (theta0 * (t285 + (t280 + t282))
+                        + (a1 * t278
+                            + (t73 * (t264 + (t91 * t254 + (t82 * t260 + t261)) - t269)
+                                + t225 * (b1 * t270 + t271 - t274 - t66 * B1s)))))));
+    let t300 = K1 * t85;
+    let t301 = a0 * t300;
+    let t302 = theta0 * t136;
+    let t303 = K1 * t136;
+    let t304 = a0 * t303;
+    let t305 = t301 + t86 * theta_t;
+    let t306 = t62 * t144;
+    let t307 = t306 * (t60 * (t33 * a));
+    let t308 = t135 * t307;
+    let t309 = t64 * a0;
+    let t310 = t85 * t150 + t85 * b1_dot;
+    let t311 = b1 * t300;
+    let t312 = t96 * theta_t;
+    let t313 = a0_dot * t312;
+    let t314 = theta_t * t275;
+    let t315 = a0 * t85;
+    let t316 = t73 * t313
+        + (a0_dot * t311
+            + (A1s * (t309 - t172)
+                + (a0 * (t308 - t307)
+                    + (t150 * (t302 + (t252 + t301) - t304) + b1_dot * t305))))
+        - theta0 * t310 - a1 * t314 - B1s * t166 - b1 * t309;
+    let t317 = b1 * t265;
+    let t318 = b1 * t267;
+    let t319 = b1_dot * t318 + b1_dot * t317;
+    let t320 = t152 + t160;
+    let t321 = t92 * t253 + t92 * t254;
+    let t322 = t106 * t253 + a1_dot * t231 + (b1_dot * t233 - t106 * t254);
+    let t323 = a1 * t257;
+    let t324 = a1_dot * t323;
+    let t325 = t73 * t107 + t73 * t98 + (t82 * t104 - t82 * t126);
+    let t326 = t73 * t128;
+    let t327 = -(t253 * t262 + a1_dot * t258) - (b1_dot * t323 - t254 * t262);
+    let t328 = t100 + t108;
+    let t329 = t85 * theta_t;
+    let t330 = t85 * t154;
+    let t331 = theta_t * t330;
+    let t332 = t242 - t243;
+    let t333 = a1 * t267;
+    let t334 = a1 * t265;
+    let t335 = a1_dot * t333 + a1_dot * t334;
+    let t336 = b1_dot * t242 + b1_dot * t243
+        + (b1 * t145 - b1 * t146 + (a1_dot * t245 + a1_dot * t246));
+    let t337 = K1 * t145;
+    let t338 = K1 * t146;
+    let t339 = a1 * t337 - a1 * t338;
+    let t340 = b1_dot * t333 + b1_dot * t334
+        + (b1 * t337 - b1 * t338 + (a1_dot * t318 + a1_dot * t317));
+    let t341 = t73 * t145 - t73 * t146 + (t73 * t162 + t73 * t142);
+    let t342 = t82 * t150;
+    let t343 = t96 * t342 - t141 * t342 + (t82 * t159 + t82 * t148);
+    let t344 = -t163 - t147;
+    let t345 = a0 * t262;
+    let t346 = t73 * t345;
+    let t347 = t65 * t85;
+    let t348 = b1_dot * t347;
+    let t349 = a0 * t120;
+    let t350 = theta0 * t112 - t73 * t349;
+    let t351 = t73 * t106;
+    let t352 = theta0 * t351;
+    let t353 = a0_dot * t97;
+    let t354 = t73 * t353;
+    let t355 = t73 * t82;
+    let t356 = t78 * b1;
+    let t357 = t355 * t356;
+    let t358 = t354 + t357;
+    let t359 = t78 * a1;
+    let t360 = t83 * t359;
+    let t361 = t77 * b1;
+    let t362 = t355 * t361;
+    let t363 = t77 * a1;
+    let t364 = t83 * t363;
+    let t365 = t91 * t135;
+    let t366 = a0 * t365;
+    let t367 = a0 * t272 - theta_t * t366;
+    let t368 = t120 * t254;
+    let t369 = a0 * t78;
+    let t370 = a0 * t77;
+    let t371 = t60 * t90;
+    let t372 = t65 * delta;
+    let t373 = a0 * t257;
+    let t374 = -(delta * t371 - t371 * t372) - a0_dot * t373;
+    let t375 = t355 * t369;
+    let t376 = t355 * t370;
+    let t377 = t85 * a1;
+    let t378 = epsilon * t250;
+    let t379 = a0_dot * t378;
+    let t380 = a0_dot * t377
+        + (a1 * t168
+            + (B1s * (t375 - t376)
+                + (t73 * t374
+                    + ((t369 - t370) * (t83 * A1s)
+                        + (t82 * (t367 + A1s * t287 - t368)
+                            + (t225
+                                * (t310 + (t350 + (t346 + t348)) - t352 - t150 * t347)
+                                + theta0 * (t358 + (t360 - t362) - t364)))))));
+    let t381 = a0_dot * t303;
+    let t382 = t156 + t171;
+    let t383 = a0 * t136;
+    let t384 = t96 * t135;
+    let t385 = a0_dot * t384;
+    let t386 = theta_t * t385;
+    let t387 = t331 * T::lit(0.020833333333333332);
+    let t388 = a1 * t370 - a1 * t369 + (b1 * t110 - t80 * b1);
+    let t389 = a1 * t110 - t80 * a1 - (b1 * t370 - b1 * t369);
+    let t390 = t65 * t250;
+    let t391 = a0_dot * t390;
+    let t392 = a1 * t347;
+    let t393 = a0 * t106;
+    let t394 = t82 * t393;
+    let t395 = a0 * t97;
+    let t396 = a0_dot * t395;
+    let t397 = T::lit(0.09375) * (t73 * (t150 * (t317 - t318) - t319) + B1s * t320)
+        + (T::lit(0.08333333333333333) * (t316 - a1_dot * t315)
+            + (T::lit(0.125) * (b1 * t295 + t299 - a0_dot * t297 - b1_dot * t298)
+                + (T::lit(0.1875)
+                    * (t73 * t259 + (B1s * (t130 - t105) + A1s * t256) - t82 * t255)
+                    + (T::lit(0.16666666666666666)
+                        * (t150 * t251 + (b1_dot * (t251 - t252) + theta0 * t239))
+                        + (t248 * t249
+                            + (T::lit(0.21875) * (t82 * t247)
+                                + (T::lit(0.375)
+                                    * (t82 * t238 + t225 * t239 - theta0 * t241)
+                                    + T::lit(0.15625) * (t82 * t244))))))))
+        - t82 * (T::lit(0.4375) * t232 + T::lit(0.3125) * t234);
+    let t398 = t397
         - T::lit(0.0625)
-            * (t596 - t357 * t71 - t364 * A1s - t373 * t67 - t381 * t67 - t396 * t67
-                - t403 * t67 - t468 * t65 - t471 * t65 - t474 * A1s - t478 * t65);
-    let t608 = t607
+            * (b1_dot * t329
+                + (t150 * (t329 - t331)
+                    + (B1s * t328
+                        + (t82 * t327
+                            + (t73 * (t321 - t322 - t324) + A1s * (t325 - t326))))))
         - T::lit(0.03125)
-            * (t599 - t264 * B1s - t453 * A1s - t455 * A1s - t457 * A1s - t463 * t65
-                - t279 * B1s - t283 * B1s - t404 * t65 * t71)
-        - T::lit(0.25) * (t601 - t82 * t586 - t189 * t71 * t586 - t213 * t586);
-    let t609 = t608
+            * (B1s * t344
+                + (A1s * (-t341 - t343)
+                    + (t73 * (t339 + (t336 + (t150 * t332 + t335)))
+                        + t82 * (t150 * (t333 - t334) + t340))))
+        - T::lit(0.25) * (t150 * t379 + t380)
         - T::lit(0.041666666666666664)
-            * (t343 * b1_dot * theta0 + t338 * a1 * theta0 + t340 * a1 + t344 * B1s
-                + t434 * b1 + t442 * a1_dot - t418 * t67 - t425 * b1 * a0_dot
-                - t435 * b1_dot);
-    let t610 = t609 - T::lit(0.020833333333333332) * (t357 * b1_dot)
-        - T::lit(0.5) * (t605 - t317 * t586) - T::lit(0.4375) * (t465 * t65)
-        - T::lit(0.3125) * (t483 * t65)
-        - T::lit(0.75) * (t500 * t65 + t330 * t586 - t331 * t586);
-    let t611 = t88 * theta_t + t255 * A1s + t362 * B1s + t351 * a1_dot + t376 * B1s
-        + t486 * t67 + t456 * B1s + t373 * t65 + t374 * t65 + t381 * t65 + t476 * B1s
-        + t396 * t65;
-    let t612 = t433 * theta0 + t121 * b1 + t358 * a1_dot + t504 * t143 * a0_dot
-        + t509 * a0_dot + t440 * t71 + t511 * a0 + t434 * B1s + t440 * b1_dot
-        + t431 * a1_dot + t412 * t65 - t88 * theta0;
-    let t613 = t352 * B1s + t105 * A1s + t253 * A1s + t257 * A1s + t463 * t67
-        + t375 * B1s + t377 * B1s + t404 * t67 * t71 + t453 * B1s + t455 * B1s
-        + t457 * B1s + t359 * t65;
-    let t614 = t613 + t366 * t65 * t71 + t379 * t65 + t383 * t65 + t385 * t65 * t71
-        + t394 * t65 + t397 * t65 - t355 * B1s - t335 * A1s - t461 * t67 - t470 * t67
-        - t472 * t67;
-    let t615 = t93 * b1 + t460 * t111 + t480 * t67 + t485 * t67 + t343 * b1 * a0_dot
-        + t510 * a0_dot + t441 * b1_dot + t179 * b1 + t345 * b1 + t436 * a1_dot
-        + t384 * t65 * t67 + t398 * t65;
-    let t616 = t615 + t416 * t65 + t446 * t65 + t449 * t65 + t452 * t65
-        + t287 * A1s * t586 + t288 * t586 + t171 * t586 + t295 * t586 - t286 * theta0
-        - t462 * t111 - t291 * theta0 - t387 * A1s;
-    let t617 = t616 - t481 * t67 - t177 * A1s - t438 * a1 - t459 * A1s - t79 * t372 * t65
-        - t390 * t65 * t67 - t399 * t65 - t308 * theta0 - t312 * theta0 - t451 * t65
-        - t92 * t586 - t595 * a1 * t586;
-    let t618 = t208 * theta0 + t467 * t67 + t505 * a0_dot + t430 * t111 * B1s
-        + t492 * t67 + t356 * t65 + t304 * theta0 + t310 * theta0 + t489 * A1s
-        + t88 * t586 + t290 * t586 + t292 * t586;
-    let t619 = t618 + t296 * t586 + t311 * t586 - t458 * t67 * B1s - t225 * theta0
-        - t506 * a0_dot - t488 * t67 - t432 * t111 * B1s - t169 * b1 - t354 * t65
-        - t305 * theta0 - t490 * A1s - t448 * t65;
-    let t620 = t508 * a0_dot + t420 * a1_dot + t493 * t111 + t495 * t111
-        + t439 * t65 * t67 + t443 * t65 * t67 + t286 * t586 + t291 * t586 - t414 * a1_dot
-        - t494 * t111 - t496 * t111 - t437 * t65 * t67;
-    let t621 = T::lit(0.0625)
-        * (t611 + t408 * t65 - t151 * theta_t - t468 * t67 - t471 * t67 - t224 * A1s
-            - t478 * t67 - t277 * A1s - t370 * t65 - t474 * B1s - t407 * t65)
-        + T::lit(0.125) * (t617 - t594 * t65 * t586);
-    let t622 = t621
-        + T::lit(0.16666666666666666)
-            * (t285 * theta0 + t417 * a1_dot - t504 * a0_dot - t410 * a1_dot)
-        + T::lit(0.15625)
-            * (t378 * t67 * t71 + t464 * t67 + t466 * t67 - t382 * t67 * t71)
-        + T::lit(0.25) * (t619 - t88 * t135 * t586 - t299 * t586 - t309 * t586)
-        + T::lit(0.1875)
-            * (t364 * B1s + t261 * A1s + t273 * A1s + t281 * A1s - t469 * t67
-                - t487 * t67 - t403 * t65)
-        + T::lit(0.020833333333333332) * (t357 * a1_dot)
-        + T::lit(0.21875) * (t473 * t67 + t482 * t67 + t484 * t67 - t475 * t67)
-        + T::lit(0.625) * (t507 * a0_dot);
-    let t623 = t622
-        + T::lit(0.375)
-            * (t491 * t67 * theta0 + t498 * t67 + t501 * t67 + t502 * t67 + t285 * t586
-                - t207 * theta0 - t503 * t67)
-        + T::lit(0.09375)
-            * (t347 * A1s + t389 * t65 + t401 * t65 + t405 * t65 - t264 * A1s
-                - t279 * A1s - t283 * A1s - t393 * t65)
-        - T::lit(0.08333333333333333)
-            * (t612 - t290 * theta0 - t167 * A1s - t429 * B1s - t442 * t71
-                - t433 * K1 * a0 - t429 * a1)
-        - T::lit(0.03125)
-            * (t614 - t400 * t67 * t71 - t477 * t67 - t479 * t67 - t454 * B1s
-                - t361 * t65 * t71 - t363 * t65 - t367 * t65 - t371 * t65
-                - t391 * t65 * t71);
-    let t624 = t623
-        - T::lit(0.041666666666666664)
-            * (t338 * b1 * theta0 + t340 * b1 + t425 * a1 * a0_dot + t442 * b1_dot
-                + t435 * a1_dot + t418 * t65 - t343 * a1_dot * theta0 - t344 * A1s
-                - t434 * a1);
-    let t625 = t624 - T::lit(0.3125) * (t465 * t67) - T::lit(0.4375) * (t483 * t67)
-        - T::lit(0.5) * (t620 - t444 * t65 * t67)
-        - T::lit(0.75) * (t500 * t67 + t207 * t586 - t222 * t586);
-    let t626 = t514 + t409 * t515 + t411 * t67 * t71 + t153 * B1s + t151 * A1s
-        + t411 * b1_dot * t67 + t409 * t522 + t422 * t71 + t422 * b1_dot + t75 * t372
-        + t409 * t527 + t320 * B1s + t511 * a1;
-    let t627 = t626 + t529 * t111 + t530 * t96 + t509 * a1_dot + t75 * t406
-        + t263 * theta_t * t65 + t326 * B1s + t190 * t372 * t65 * t67
-        + t411 * a1_dot * t65 + t306 * A1s + t172 * t406 * t65 * t67 - t90 * B1s
-        - t88 * A1s;
-    let t628 = t627 - t514 * t150 - t520 * t515 - t521 * t67 * t71 - t316 * B1s
-        - t285 * A1s - t524 * t71 - t290 * A1s - t151 * K1 * a1 - t529 * t96
-        - t530 * t111 - t263 * t150 * theta_t * t65 - t328 * B1s;
-    let t629 = t146 * theta0 + t415 * b1_dot * t67 + t424 * b1_dot + t321 * B1s
-        + t157 * a1 * t67 + t510 * a1_dot + t361 * a0_dot * t67
-        + t145 * a1 * a0_dot * t67 + t445 * t67 * t71 + t247 * A1s + t445 * b1_dot * t67;
-    let t630 = t629 + t246 * b1 * t67 + t536 * a1_dot * t67 + t212 * a1 * t67
-        + t268 * theta0 + t129 * b1 * t65 + t415 * a1_dot * t65 + t400 * a0_dot * t65
-        + t330 * B1s + t388 * a0 * t65 + t445 * a1_dot * t65;
-    let t631 = t630 + t246 * a1 * t65 - t105 * theta0 - t253 * theta0 - t317 * B1s
-        - t286 * A1s - t291 * A1s - t129 * a1 * t67 - t205 * B1s - t207 * A1s
-        - t535 * t67 * t71;
-    let t632 = t519 * t96 + t519 * t111 + t516 * t150 * delta + t409 * b1_dot * t71
-        + t419 * t522 + t88 * b1 + t287 * t372 + t504 * a1_dot + t506 * a1_dot
-        + t419 * t527 + t224 * theta0 + t287 * t406 + t358 * a0_dot;
-    let t633 = t632 + t369 * a0_dot * t67 + t409 * t534 + t447 * b1_dot * t67
-        + t431 * a0_dot + t537 * t96 + t537 * t111 + t275 * theta0
-        + t235 * b1 * t65 * t67 + t402 * a0_dot * t65 + t231 * b1 * t65;
-    let t634 = t633 + t447 * a1_dot * t65 + t93 * t586 + t337 * t586 + t214 * t586
-        + t349 * t586 + t271 * t586 - t516 * delta - t518 * t96 - t518 * t111
-        - t255 * theta0;
-    let t635 = t634 - t426 * t71 - t248 * theta0 - t426 * b1_dot - t167 * theta0
-        - t220 * B1s - t231 * a1 * t67 - t538 * t96 - t538 * t111 - t273 * theta0
-        - t281 * theta0 - t202 * b1 * t65 * t67 - t310 * A1s;
-    let t636 = t413 * b1_dot * t71 + t413 * t522 + t115 * b1 + t118 * t372
-        + t505 * a1_dot + t413 * t527 + t118 * t406 + t385 * a0_dot * t67
-        + t263 * a0 * t67 + t206 * b1 * t67 + t497 * a1_dot * t67;
-    let t637 = t636 + t436 * a0_dot + t536 * t65 * t71 + t206 * a1 * t65 + t339 * t586
-        + t344 * t586 + t169 * t586 - t427 * t71 - t177 * theta0 - t267 * a0 * t67
-        - t378 * a0_dot * t65 - t497 * t65 * t71;
-    let t638 = t258 * theta0 + t520 * b1_dot * t71 + t151 * b1 + t504 * t150 * a1_dot
-        + t528 * b1_dot + t245 * B1s + t523 * a0 * a0_dot + t284 * theta0 + t314 * A1s
-        - t152 * b1 * a1_dot - t528 * t71;
-    let t639 = t319 * B1s + t520 * t522 + t289 * A1s + t154 * t372 + t293 * A1s
-        + t520 * t527 + t154 * t406 - t521 * b1_dot * t67 - t524 * b1_dot - t323 * B1s
-        - t523 * a1 * a1_dot - t521 * a1_dot * t65;
-    let t640 = t208 * A1s + t234 * A1s + t526 * t111 + t209 * B1s + t236 * B1s
-        + t532 * t96 - t201 * A1s - t240 * A1s - t525 * t111 - t203 * B1s - t241 * B1s
-        - t531 * t96;
-    let t641 = t508 * a1_dot + t395 * a0_dot * t67 + t419 * t534 + t221 * b1 * t67
-        + t499 * a1_dot * t67 + t221 * a1 * t65 + t75 * t587 + t387 * t586 + t277 * t586
-        - t428 * b1_dot - t380 * a0_dot * t65;
-    let t642 = T::lit(0.08333333333333333)
-        * (t631 - t264 * theta0 - t157 * b1 * t65 - t279 * theta0 - t308 * A1s
-            - t145 * b1 * a0_dot * t65 - t333 * B1s - t267 * K1 * a0 * t65
-            - t536 * b1_dot * t65 - t212 * b1 * t65)
-        + T::lit(0.16666666666666666)
-            * (t637 - t497 * b1_dot * t65 - t94 * t586 - t345 * t586);
-    let t643 = t642 + T::lit(0.020833333333333332) * t639 + T::lit(0.03125) * t640
-        + T::lit(0.09375) * (t526 * t96 + t532 * t111 - t525 * t96 - t531 * t111)
-        + T::lit(0.3333333333333333)
-            * (t507 * a1_dot + t413 * t534 + t167 * t586 - t427 * b1_dot)
-        + T::lit(0.1) * (t351 * a0_dot) + T::lit(0.025) * (t89 * t159 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t250 * b1 * t65 - t250 * a1 * t67)
-        - T::lit(0.0625)
-            * (t628 - t172 * t372 * t65 * t67 - t304 * A1s - t190 * t406 * t65 * t67)
+            * (B1s * t137
+                + (a1_dot * t383
+                    + (b1_dot * (t302 - t304) + (b1 * (t172 - t381) + a1 * t382)))
+                - t73 * t386);
+    let t399 = t398 - b1_dot * t387
+        - T::lit(0.5)
+            * (a0_dot * t392
+                + (b1_dot * (t379 - t391)
+                    + (t225 * (t284 - t283) + (t355 * t388 + t83 * t389))))
+        - T::lit(0.75) * (t225 * (t241 - t394) + t82 * t396);
+    let t400 = t12 * t59;
+    let t401 = t399 * t400;
+    let t402 = t13 * t59;
+    let t403 = t227 * t402;
+    let t404 = u_2 * u_2 + T::lit(0.01);
+    let t405 = (w + u_2 * alpha_ht - q_2 * x_ht) * t404.sqrt();
+    let t406 = S_ht * (rho * a_ht);
+    let t407 = rho * (v * v + (t404 + w * w)).sqrt();
+    let t408 = t11 * t24;
+    let t409 = Izz * r - Ixz * p;
+    let t410 = u_2 + q_2 * z_vf;
+    let t411 = T::lit(0.5) * (v + r * x_vf - p * z_vf)
+        * ((T::lit(0.01) + t410 * t410).sqrt() * (S_vf * (rho * a_vf)));
+    let t412 = -t401;
+    let t413 = t412 - t403;
+    let t414 = I_beta * t42;
+    let t415 = t13 * t414;
+    let t416 = t36 * K_beta;
+    let t417 = t24 * (epsilon * R);
+    let t418 = b1 * t416 + b1 * t417;
+    let t419 = t280 + t352 - (t346 - t225 * t351);
+    let t420 = t73 * t365;
+    let t421 = K1 * t365;
+    let t422 = a0 * t421;
+    let t423 = theta0 * t420 - t73 * t422;
+    let t424 = t123 * t225;
+    let t425 = t82 * t366;
+    let t426 = K1 * t138;
+    let t427 = a1 * t426;
+    let t428 = t138 * t355;
+    let t429 = b1 * t138;
+    let t430 = t355 * t429;
+    let t431 = t355 * t427 - (A1s * t428 + t430);
+    let t432 = t78 * t355;
+    let t433 = A1s * t432;
+    let t434 = t79 * a1;
+    let t435 = t355 * t434;
+    let t436 = t73 * t385;
+    let t437 = a1 * t155;
+    let t438 = b1_dot * t330;
+    let t439 = t79 * b1;
+    let t440 = t102 * B1s - t74 * t439;
+    let t441 = t74 * t138;
+    let t442 = b1 * t426;
+    let t443 = B1s * t441 - t74 * t442;
+    let t444 = t154 * t272;
+    let t445 = t73 * t444;
+    let t446 = t106 * theta_t;
+    let t447 = t73 * t446;
+    let t448 = t360 + t101 * B1s - (t74 * t359 + t83 * t439);
+    let t449 = a1 * t138;
+    let t450 = t83 * t449 - t74 * t449;
+    let t451 = t83 * t138;
+    let t452 = t450 + (B1s * t451 - t83 * t442);
+    let t453 = K1 * t155;
+    let t454 = t150 * t330;
+    let t455 = b1 * t453 + (t454 - B1s * t155);
+    let t456 = b1 * t276 + (t86 * t150 - B1s * t275);
+    let t457 = t33 * t417;
+    let t458 = t417 * (t33 * q_2);
+    let t459 = t61 * m_blade * (t65 * (t8 * t33));
+    let t460 = T::lit(0.25) * (t419 - t423 - t424)
         - T::lit(0.125)
-            * (t635 - t107 * t586 - t340 * t586 - t342 * t586 - t266 * t586
-                - t350 * t586)
-        - T::lit(0.041666666666666664)
-            * (t638 - t196 * theta0 - t533 * b1 * a0_dot * t67 - t520 * t534
-                - t535 * b1_dot * t67 - t533 * a1 * a0_dot * t65 - t535 * a1_dot * t65);
-    let t644 = t643
+            * (t436 + (t358 + (t348 - t273 + (t433 - t435 + (t425 + t431)))) - t394)
+        - (T::lit(0.041666666666666664) * (t437 - t438)
+            + (q_2 * t459
+                + (t458
+                    + (a1_dot * t457
+                        + (T::lit(0.08333333333333333) * (t455 - t456 - t285)
+                            + (T::lit(0.0625) * (t448 - t452)
+                                + (T::lit(0.1875) * (t440 - t443)
+                                    + T::lit(0.16666666666666666) * (t445 - t447))))))));
+    let t461 = T::lit(0.5) * t418 - t460;
+    let t462 = epsilon * t154 * T::lit(0.025);
+    let t463 = t82 * b1;
+    let t464 = t73 * a1;
+    let t465 = t86 * b1;
+    let t466 = a0_dot * a0_dot;
+    let t467 = t138 * t253 - t77 * t253;
+    let t468 = t138 * t254 - t77 * t254;
+    let t469 = t364 - t74 * t363;
+    let t470 = t83 * t429 - t74 * t429;
+    let t471 = t74 * t361;
+    let t472 = t83 * t361 - t471;
+    let t473 = t253 + t254;
+    let t474 = t154 * t250;
+    let t475 = a1_dot * a1_dot + b1_dot * b1_dot;
+    let t476 = a1_dot * t330 + b1 * t155;
+    let t477 = t438 - t437;
+    let t478 = t154 * t312;
+    let t479 = K1 * t330;
+    let t480 = b1 * t479;
+    let t481 = t349 - (t446 - t444);
+    let t482 = t266 + t268;
+    let t483 = t135 * t145;
+    let t484 = a0 * t384;
+    let t485 = K1 * t384;
+    let t486 = a0 * t485;
+    let t487 = t151 * t384 + t82 * t483;
+    let t488 = t282 - t241;
+    let t489 = t73 * t366;
+    let t490 = t86 * a1_dot + b1 * t275;
+    let t491 = t73 * t240;
+    let t492 = t82 * t281;
+    let t493 = t491 + t492;
+    let t494 = a1 * t296;
+    let t495 = A1s * (t489 - t490 - t493)
+        + (B1s * (-t285 - t488 - t425)
+            + (theta0 * (t487 - t164)
+                + (t82
+                    * (a0_dot * t333
+                        + (a1 * t366
+                            + (a0 * (t337 - K1 * t483)
+                                + (b1 * (-t385 - t481) + a1_dot * t482))) - b1_dot * t484)
+                    + t73
+                        * (a0_dot * t318
+                            + (b1 * t366
+                                + (a1_dot * t484
+                                    + (t150 * (t268 - t486)
+                                        + (a1 * (t385 + t481) + b1_dot * t482))))))));
+    let t496 = t95 * t306;
+    let t497 = epsilon * t496;
+    let t498 = epsilon * t307;
+    let t499 = b1 * t498
+        + (a1_dot * t497
+            + (a0_dot * t298
+                + (t275 * t473
+                    + (t378 * (t475 + b1_dot * t150)
+                        + (t73
+                            * (a0_dot * t242
+                                + (b1 * t240 + (a0 * (t145 - t483) + a1_dot * t235)))
+                            + (t225 * (t137 - t174)
+                                + t82
+                                    * (t150 * (t484 - t235) + a1 * t240 - a0_dot * t245
+                                        - b1_dot * t235)))))));
+    let t500 = t355 * t449;
+    let t501 = t154 * t307;
+    let t502 = t307 + t85 * a1_dot;
+    let t503 = t64 * b1;
+    let t504 = t355 * t363;
+    let t505 = t502 + (t503 + t504);
+    let t506 = t310 - (t239 + t362);
+    let t507 = t150 * t150;
+    let t508 = b1 * t427;
+    let t509 = a1 * t109;
+    let t510 = b1 * t509;
+    let t511 = K1 * t307;
+    let t512 = a1 * t300;
+    let t513 = q_2 * t496;
+    let t514 = t83 * (t508 - t510)
+        + (t64 * t473
+            + (t250 * (t475 + t507)
+                + (t150 * (t311 + t73 * (t312 - t478) - t480)
+                    + (B1s * (t454 - t506 - t430)
+                        + (t82
+                            * (a1_dot * t312
+                                + (t73 * (t109 * (t254 - t253) + t426 * (t253 - t254))
+                                    + (T::lit(1.0) - t154) * (theta_t * t145)))
+                            + A1s * (t500 + t501 - t505))))));
+    let t515 = t365 * t464 - t365 * t463;
+    let t516 = t166 - t127;
+    let t517 = t60 * t76;
+    let t518 = t77 * t237 - t138 * t237 - (delta * t517 - t372 * t517);
+    let t519 = t85 * b1;
+    let t520 = t82 * t353;
+    let t521 = b1_dot * (t73 * t373 + t150 * t250 - t377)
+        + (a1_dot * (t496 + (t82 * t373 + t519))
+            + (t83 * t518
+                + (t74 * t518
+                    + (a0_dot * (t305 + (t82 * t323 + t73 * t258))
+                        + (theta0 * (-t105 - t515 - t516 - (t99 + t108))
+                            + (t225 * (t125 + t157 - t118)
+                                + b1 * (t307 + t82 * (t345 + t73 * (t449 - t363)))))))));
+    let t522 = t384 * (t73 * b1_dot) + t384 * (t82 * a1_dot);
+    let t523 = a0_dot * t330;
+    let t524 = t115 + t117;
+    let t525 = a1 * t330;
+    let t526 = t82 * t385;
+    let t527 = T::lit(0.041666666666666664)
+        * (b1 * t501
+            + (B1s * t436
+                + (A1s * t526
+                    + (a1_dot * (t154 * t496 - b1 * t330 - t82 * t486)
+                        + (b1_dot * (t525 + t150 * t474 - t73 * t486)
+                            + (theta0 * (t522 - t523)
+                                + a0_dot * (a0 * t479 - t485 * t524)))))) - t150 * t525
+            - t466 * t474);
+    let t528 = t225 * t225;
+    let t529 = b1 * t347;
+    let t530 = T::lit(0.16666666666666666) * (t499 - t150 * t249 - t87 * theta0)
+        + (T::lit(0.08333333333333333) * (b1_dot * t297 + (a1_dot * t494 + t495))
+            + (T::lit(0.020833333333333332)
+                * (B1s * t477 + (A1s * t476 + (t155 * t473 + t474 * t475))
+                    - b1_dot * (t73 * t478 + t480) - a1_dot * (a1 * t479 + t82 * t478))
+                + (T::lit(0.03125)
+                    * (t74 * t467
+                        + (t83 * t468 + (B1s * (t450 - t469) + A1s * (t470 - t472))))
+                    + (T::lit(0.09375) * (t83 * t467 + t74 * t468)
+                        + (T::lit(0.3333333333333333)
+                            * (t378 * t466 + (t166 * t225 + a1_dot * t465)
+                                - b1_dot * t249)
+                            + (a0_dot * (t329 * t462 + t329 * T::lit(0.1))
+                                + T::lit(0.20833333333333334) * (t422 * (t463 - t464))))))))
+        - T::lit(0.0625)
+            * (t513
+                + (a1_dot * t512
+                    + (b1_dot * (t311 + t73 * t312)
+                        + (a1 * (t511 - K1 * t501) + (t74 * (t510 - t508) + t514))))
+                - t154 * t513 - t474 * t507);
+    let t531 = t530
+        - T::lit(0.125)
+            * (t250 * t466
+                + (t390 * t475
+                    + (t66 * t473
+                        + ((t154 - T::lit(1.0)) * (delta * (t60 * t63)) + t521)))
+                - t150 * t377 - B1s * t354 - t345 * t464 - A1s * t520);
+    let t532 = t531 - t527
         - T::lit(0.25)
-            * (t641 - t499 * b1_dot * t65 - t287 * t587 - t261 * t586 - t459 * t586)
-        - T::lit(0.5) * (t177 * t586);
-    let t645 = Nb * t69 * t32 * I_beta;
-    let t646 = t645 * t625;
-    let t647 = Nb * t32 * I_beta;
-    let t648 = t645 * t7;
-    let t649 = t648 * t610;
-    let t650 = t645 * t6;
-    let t651 = t650 * t610;
-    let t652 = t647 * t7;
-    let t653 = t652 * t644;
-    let t654 = t647 * t6;
-    let t655 = t654 * t644;
-    let t656 = t645 * z_h * t625;
-    let t657 = t645 * x_h * t625;
-    let t658 = u_2 * u_2;
-    let t659 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t660 = (t658 + T::lit(0.01)).sqrt();
-    let t661 = rho * S_ht * a_ht;
-    let t662 = u_2 + q_2 * z_vf;
-    let t663 = v + r * x_vf - p * z_vf;
-    let t664 = (t662 * t662 + T::lit(0.01)).sqrt();
-    let t665 = rho * S_vf * a_vf;
-    let t666 = u_2 + q_2 * z_t;
-    let t667 = v + r * x_t - p * z_t;
-    let t668 = w - q_2 * x_t;
-    let t669 = T::lit(1.0) / R_t;
-    let t670 = T::lit(1.0) / Omega_t;
-    let t671 = t669 * t669 * (t670 * t670);
-    let t672 = t669 * t670;
-    let t673 = t671 * (t666 * t666) + t671 * (t668 * t668);
-    let t674 = sigma_t * a_t;
-    let t675 = T::lit(0.5)
-        * (t674 * (T::lit(0.5) * t673 + T::lit(0.3333333333333333)) * theta_tr);
-    let t676 = t675 - T::lit(0.25) * (t672 * sigma_t * a_t * t667);
-    let t677 = (T::lit(0.5) * (t676 * t676 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t678 = -(t672 * t667) - t677;
-    let t679 = t675 + T::lit(0.25) * (t674 * t678);
-    let t680 = (t673 + t678 * t678).sqrt();
-    let t681 = (T::lit(0.5) * (t679 / t680) - t677)
-        / (T::lit(0.125) * (t674 / t680)
-            - T::lit(0.5) * (t678 * t679 / (t680 * (t680 * t680))) + T::lit(1.0));
-    let t682 = t678 - t681;
-    let t683 = t675 + T::lit(0.25) * (t674 * t682);
-    let t684 = (t673 + t682 * t682).sqrt();
-    let t685 = (T::lit(0.5) * (t683 / t684) - t677 - t681)
-        / (T::lit(0.125) * (t674 / t684)
-            - T::lit(0.5) * (t682 * t683 / (t684 * (t684 * t684))) + T::lit(1.0));
-    let t686 = t682 - t685;
-    let t687 = t675 + T::lit(0.25) * (t674 * t686);
-    let t688 = (t673 + t686 * t686).sqrt();
-    let t689 = (T::lit(0.5) * (t687 / t688) - t677 - t681 - t685)
-        / (T::lit(0.125) * (t674 / t688)
-            - T::lit(0.5) * (t686 * t687 / (t688 * (t688 * t688))) + T::lit(1.0));
-    let t690 = t686 - t689;
-    let t691 = t675 + T::lit(0.25) * (t674 * t690);
-    let t692 = (t673 + t690 * t690).sqrt();
-    let t693 = (T::lit(0.5) * (t691 / t692) - t677 - t681 - t685 - t689)
-        / (T::lit(0.125) * (t674 / t692)
-            - T::lit(0.5) * (t690 * t691 / (t692 * (t692 * t692))) + T::lit(1.0));
-    let t694 = t690 - t693;
-    let t695 = t675 + T::lit(0.25) * (t674 * t694);
-    let t696 = (t673 + t694 * t694).sqrt();
-    let t697 = (T::lit(0.5) * (t695 / t696) - t677 - t681 - t685 - t689 - t693)
-        / (T::lit(0.125) * (t674 / t696)
-            - T::lit(0.5) * (t694 * t695 / (t696 * (t696 * t696))) + T::lit(1.0));
-    let t698 = t694 - t697;
-    let t699 = t675 + T::lit(0.25) * (t674 * t698);
-    let t700 = (t673 + t698 * t698).sqrt();
-    let t701 = (T::lit(0.5) * (t699 / t700) - t677 - t681 - t685 - t689 - t693 - t697)
-        / (T::lit(0.125) * (t674 / t700)
-            - T::lit(0.5) * (t698 * t699 / (t700 * (t700 * t700))) + T::lit(1.0));
-    let t702 = t698 - t701;
-    let t703 = t675 + T::lit(0.25) * (t674 * t702);
-    let t704 = (t673 + t702 * t702).sqrt();
-    let t705 = (T::lit(0.5) * (t703 / t704) - t677 - t681 - t685 - t689 - t693 - t697
-        - t701)
-        / (T::lit(0.125) * (t674 / t704)
-            - T::lit(0.5) * (t702 * t703 / (t704 * (t704 * t704))) + T::lit(1.0));
-    let t706 = t702 - t705;
-    let t707 = t675 + T::lit(0.25) * (t674 * t706);
-    let t708 = (t673 + t706 * t706).sqrt();
-    let t709 = t674
-        * (t706
-            - (T::lit(0.5) * (t707 / t708) - t677 - t681 - t685 - t689 - t693 - t697
-                - t701 - t705)
-                / (T::lit(0.125) * (t674 / t708)
-                    - T::lit(0.5) * (t706 * t707 / (t708 * (t708 * t708)))
-                    + T::lit(1.0)));
-    let t710 = t675 + T::lit(0.25) * t709;
-    let t711 = R_t * R_t;
-    let t712 = rho * (t711 * t711) * (Omega_t * Omega_t);
-    let t713 = (t658 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t714 = t541 + t287 * t586 - t103 - t114 - t177 - t184 - t214 - t224 - t227 - t271
-        - t277 - t337 - t349;
-    let t715 = t543 - T::lit(0.25) * (t714 - t589) - t542;
-    let t716 = t650 * t715;
-    let t717 = t648 * t715;
-    let t718 = t82 + t239;
-    let t719 = T::lit(0.25) * (t718 + t251 + t590 - t149 - t232 - t591);
-    let t720 = t162 + t165;
-    let t721 = T::lit(0.125)
-        * (t220 + t245 + t318 + t324 + t327 + t332 + t333 - t322 - t325 - t328 - t329
-            - t331);
-    let t722 = T::lit(0.041666666666666664) * (t323 - t319);
-    let t723 = t83 + q_2 * t72 * t27 * t12 * t135 * m_blade + t84 * a1_dot
-        + T::lit(0.08333333333333333)
-            * (t119 + t153 + t198 + t321 - t117 - t155 - t180 - t317)
-        + T::lit(0.0625) * (t124 + t218 + t241 + t242 - t138 - t226 - t228 - t236)
-        + T::lit(0.16666666666666666) * (t158 - t130)
-        + T::lit(0.1875) * (t132 + t193 - t141 - t186);
-    let t724 = t723 + T::lit(0.5) * t720 + t721 + t722 - t719;
-    let t725 = -t651;
-    let t726 = t725 - t717;
-    let t727 = q_2 * r * Iyy + t652 * t724 + y_h * t726
-        + T::lit(0.5) * (t665 * z_vf * t663 * t664) - q_2 * t56 - t655 - t656
-        - t712 * z_t * T::PI() * t710;
-    let t728 = T::lit(0.08333333333333333)
-        * (t115 + t156 + t181 + t286 + t291 - t120 - t151 - t199);
-    let t729 = t163 + t166;
-    let t730 = t222 + t288 + t292 + t294 * B1s;
-    let t731 = T::lit(0.125)
-        * (t730 + t306 + t310 + t313 + t314 - t247 - t301 - t305 - t307);
-    let t732 = T::lit(0.041666666666666664) * (t289 + t293);
-    let t733 = T::lit(0.16666666666666666) * (t303 - t298);
-    let t734 = t299 + t312;
-    let t735 = T::lit(0.25) * (t734 + t315 + t592 - t302 - t311 - t593);
-    let t736 = T::lit(0.1875) * (t125 + t243 - t139 - t229)
-        + T::lit(0.0625) * (t133 + t195 + t216 + t240 - t142 - t188 - t225 - t234);
-    let t737 = t716 - t649;
-    let t738 = p * t56
-        + t647
-            * (t736 + T::lit(0.5) * t729 + t731 + t733 - t85 - t512 - t513 - t728 - t732
-                - t735);
-    let t739 = t738 + z_h * t737 + T::lit(0.5) * (t661 * x_ht * t660 * t659) - r * t55
-        - x_h * t726;
-    let t740 = t121 + t126 * t96 + t128 * t67 * t71 + t126 * t111 + t167 + t169 + t174
-        + t191 * t111 + t210 + t191 * t96 + t263 * epsilon * t65 + t273 + t275;
-    let t741 = t102 + t105 + t113 + t249 * b1 * t67 + t253 + t264 + t249 * a1 * t65
-        + t279 + t338 * t586 - t148 * B1s - t258 - t269 * A1s - t284;
-    let t742 = t127 + t134 + t189 * a0_dot + t230 * b1 * t67 + t255 + t261 + t274 * t65
-        + t281 + t118 * t586 - t81 * B1s - t184 - t227 - t257;
-    let t743 = a0 + t161 * a0 + t164 * a0
-        + T::lit(0.125)
-            * (t740 - t94 - t103 - t114 - t137 * theta0 - t140 * theta0 - t224 - t248)
-        + T::lit(0.25) * (t742 - t262 * A1s - t277 - t283)
-        - t160 * M_beta
-            * (t7 * (t53 + p * t61 - t54 - q_2 * (t57 - t58) - g * t47 * t49)
-                - t6 * (t51 + q_2 * (t62 - t63) + g * t48 - t52 - r * t61))
-        - T::lit(0.1) * t93 - T::lit(0.08333333333333333) * t741;
-    let t744 = t88 + t133 + t171 + t216 + t285 + t290 + t304 + t306 + t175 * t65 * t67
-        + t313 - t92 - t188 - t225 - t297 * B1s;
-    let t745 = T::lit(2.0) * (t27 * t71 + t27 * b1_dot + t85)
-        + T::lit(0.125) * (t744 - t301)
-        + T::lit(0.1875) * (t176 * t96 + t243 - t100 * A1s - t139)
-        + T::lit(0.0625)
-            * (t176 * t111 + t195 + t208 + t240 - t112 * A1s - t142 - t201 - t234)
-        + T::lit(0.375) * (t125 - t229) + t163 + t166;
-    let t746 = t32
-        * (t745 + T::lit(0.25) * (t730 + t295 + t265 * t586 + t593 - t305 - t307)
-            + T::lit(0.08333333333333333) * (t303 - t247)
-            - T::lit(0.16666666666666666)
-                * (t115 + t181 + t207 + t308 + t315 - t120 - t302 - t314)
-            - T::lit(0.041666666666666664) * (t156 + t289 + t293 - t151 - t199)
-            - T::lit(0.3333333333333333) * (t286 + t291 + t298 + t309 - t296)
-            - T::lit(0.5) * (t734 + t592 - t310 - t311));
-    let t747 = t91 + t226 + t228 + t320 + t297 * A1s + t325 + t326 + t328 - t90 - t124
-        - t170 - t218 - t316 - t176 * t65 * t67;
-    let t748 = T::lit(0.0625)
-        * (t209 + t175 * t96 + t241 + t242 - t100 * B1s - t138 - t203 - t236)
+            * (a1_dot * t529
+                + (t390 * t466
+                    + (t182 * t528
+                        + (t73 * (a0_dot * t233 + (a1_dot * t395 + b1 * t393))
+                            + (t225 * (t289 - (t94 - t129) - t291)
+                                + t82 * (a1 * t393 - a0_dot * t231 - b1_dot * t395)))))
+                - b1_dot * t392);
+    let t533 = t532 - t225 * (T::lit(0.5) * t87);
+    let t534 = t12 * t414;
+    let t535 = t82 * t345;
+    let t536 = theta0 * t113 - t82 * t349;
+    let t537 = a1_dot * t347;
+    let t538 = t82 * t106;
+    let t539 = theta0 * t538;
+    let t540 = t74 * t356;
+    let t541 = t355 * t359;
+    let t542 = a0_dot * (t497 - t519)
+        + (A1s * (t376 - t375)
+            + ((t370 - t369) * (t74 * B1s)
+                + (t82 * t374
+                    + (t73 * (t286 - B1s * t290 - t367)
+                        + (t225 * (t502 + (t537 + (t535 + t536)) - t65 * t307 - t539)
+                            + theta0 * (t471 - (t540 - t504) - (t541 - t520)))))))
+        - b1 * t168;
+    let t543 = t82 * t272;
+    let t544 = t66 * b1;
+    let t545 = t64 * A1s - a1 * t167;
+    let t546 = t82 * t279;
+    let t547 = a0_dot * t494
+        + (b1_dot * t294
+            + (a1_dot * t298
+                + (t74 * t260
+                    + (t73 * (t288 + t368)
+                        + (b1 * t278
+                            + (t82 * (t264 + (t269 + t73 * t293) - t91 * t253 - t261)
+                                + t225
+                                    * (t66 * A1s + (t543 + t544) - t545 - a1 * t270)))))));
+    let t548 = b1_dot + t150;
+    let t549 = T::lit(0.08333333333333333)
+        * (b1 * t314
+            + (t82 * t313
+                + (a0_dot * (t512 + t135 * t496)
+                    + (a0 * (t511 - K1 * t308)
+                        + (B1s * (t172 - t309)
+                            + (t315 * t548
+                                + (theta0 * (t308 - t502) + a1_dot * t305)))))) - A1s * t166
+            - t150 * t383 - a1 * t309);
+    let t550 = t73 * t393;
+    let t551 = T::lit(0.0625)
+        * (a1_dot * t329
+            + (theta_t * (t307 - t501)
+                + (A1s * (t105 - t130)
+                    + (t73 * t327
+                        + (t82 * (t321 + t322 - t259) + B1s * (t256 + t325))))))
+        + (T::lit(0.16666666666666666)
+            * (a1_dot * (t252 - t251) + theta0 * t503 - a0_dot * t496)
+            + (T::lit(0.15625) * (t73 * t247)
+                + (T::lit(0.25) * t542
+                    + (T::lit(0.1875)
+                        * (A1s * t328 + B1s * t326 - t73 * t255 - t82 * t324)
+                        + (a1_dot * t387
+                            + (T::lit(0.21875) * (t73 * t244)
+                                + (t248 * t465
+                                    + (T::lit(0.09375) * (t82 * (t335 + t339) + A1s * t344)
+                                        + T::lit(0.375)
+                                            * (t73 * t238 + t225 * t503 - theta0 * t491)))))))));
+    let t552 = T::lit(0.125)
+        * (t547 - theta0 * (t546 + (t490 + t492)) - A1s * (t87 + t292) - a1 * t295)
+        + t551 - t73 * (t232 * T::lit(0.3125) + T::lit(0.4375) * t234) - t549
+        - T::lit(0.03125)
+            * (A1s * t320
+                + (t73 * (t150 * (t334 - t333) - t340)
+                    + (t82 * (t336 + t150 * (t317 + t332 - t318) - t319)
+                        + B1s * (t341 + t343))))
+        - T::lit(0.041666666666666664)
+            * (b1_dot * t383
+                + (t82 * t386
+                    + (b1 * t382 + (a1_dot * (t304 - t302) + a1 * (t381 - t172))))
+                - A1s * t137)
+        - T::lit(0.5)
+            * (a0_dot * t529
+                + (a1_dot * (t391 - t379) + (t225 * t490 + (t355 * t389 + t74 * t388))));
+    let t553 = t59 * (t552 - T::lit(0.75) * (t225 * (t491 - t550) + t73 * t396));
+    let t554 = t533 * t534 + z_h * t553;
+    let t555 = R_t * R_t;
+    let t556 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
+    let t557 = u_2 + q_2 * z_t;
+    let t558 = w - q_2 * x_t;
+    let t559 = t556 * t556 * (t557 * t557 + t558 * t558);
+    let t560 = sigma_t * a_t;
+    let t561 = t560
+        * ((T::lit(0.3333333333333333) + T::lit(0.5) * t559) * (T::lit(0.5) * theta_tr));
+    let t562 = T::lit(0.25) * t560;
+    let t563 = t556 * (v + r * x_t - p * z_t);
+    let t564 = t561 - t562 * t563;
+    let t565 = (T::lit(0.5) * (T::lit(0.0000000001) + t564 * t564).sqrt()).sqrt();
+    let t566 = -t563 - t565;
+    let t567 = t561 + t562 * t566;
+    let t568 = (t559 + t566 * t566).sqrt();
+    let t569 = (T::lit(0.5) * (t567 / t568) - t565)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t568)
+            - T::lit(0.5) * (t566 * t567 / (t568 * (t568 * t568))));
+    let t570 = t566 - t569;
+    let t571 = t561 + t562 * t570;
+    let t572 = (t559 + t570 * t570).sqrt();
+    let t573 = t565 + t569;
+    let t574 = (T::lit(0.5) * (t571 / t572) - t573)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t572)
+            - T::lit(0.5) * (t570 * t571 / (t572 * (t572 * t572))));
+    let t575 = t570 - t574;
+    let t576 = t561 + t562 * t575;
+    let t577 = (t559 + t575 * t575).sqrt();
+    let t578 = (T::lit(0.5) * (t576 / t577) - t573 - t574)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t577)
+            - T::lit(0.5) * (t575 * t576 / (t577 * (t577 * t577))));
+    let t579 = t575 - t578;
+    let t580 = t561 + t562 * t579;
+    let t581 = (t559 + t579 * t579).sqrt();
+    let t582 = t573 + (t574 + t578);
+    let t583 = (T::lit(0.5) * (t580 / t581) - t582)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t581)
+            - T::lit(0.5) * (t579 * t580 / (t581 * (t581 * t581))));
+    let t584 = t579 - t583;
+    let t585 = t561 + t562 * t584;
+    let t586 = (t559 + t584 * t584).sqrt();
+    let t587 = (T::lit(0.5) * (t585 / t586) - t582 - t583)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t586)
+            - T::lit(0.5) * (t584 * t585 / (t586 * (t586 * t586))));
+    let t588 = t584 - t587;
+    let t589 = t561 + t562 * t588;
+    let t590 = (t559 + t588 * t588).sqrt();
+    let t591 = t583 + t587;
+    let t592 = (T::lit(0.5) * (t589 / t590) - t582 - t591)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t590)
+            - T::lit(0.5) * (t588 * t589 / (t590 * (t590 * t590))));
+    let t593 = t588 - t592;
+    let t594 = t561 + t562 * t593;
+    let t595 = (t559 + t593 * t593).sqrt();
+    let t596 = t582 + (t591 + t592);
+    let t597 = (T::lit(0.5) * (t594 / t595) - t596)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t595)
+            - T::lit(0.5) * (t593 * t594 / (t595 * (t595 * t595))));
+    let t598 = t593 - t597;
+    let t599 = t561 + t562 * t598;
+    let t600 = (t559 + t598 * t598).sqrt();
+    let t601 = t555 * (t555 * (rho * (Omega_t * Omega_t)))
+        * (T::PI()
+            * (t561
+                + t562
+                    * (t598
+                        - (T::lit(0.5) * (t599 / t600) - t596 - t597)
+                            / (T::lit(1.0) + T::lit(0.125) * (t560 / t600)
+                                - T::lit(0.5) * (t598 * t599 / (t600 * (t600 * t600)))))));
+    let t602 = t415 * t461 + (y_h * t413 + (q_2 * (Iyy * r - t409) + z_vf * t411)) - t554
+        - z_t * t601;
+    let t603 = t3 * t602;
+    let t604 = a0 * t426 + t78 * theta_t;
+    let t605 = T::lit(0.125)
+        * (t314
+            + (t97 * t151
+                + (t516
+                    + (t111 + (epsilon * t161 + (t108 + (t83 * t604 + t74 * t604))))))
+            - theta0 * (t441 + t451) - t169 - t133 - t515);
+    let t606 = theta.sin();
+    let t607 = w * q_2 - r * v;
+    let t608 = t82 * t365;
+    let t609 = a0 * (t416 + (T::lit(1.0) + t417))
         + T::lit(0.25)
-            * (t109 + t318 + t324 + t327 + t106 * t586 + t591 - t322 - t329 - t331)
-        + T::lit(0.1875) * (t175 * t111 + t193 - t112 * B1s - t141)
-        + T::lit(0.16666666666666666)
-            * (t119 + t149 + t245 + t330 - t117 - t180 - t205 - t251)
-        + T::lit(0.375) * (t132 - t186);
-    let t749 = t748 + T::lit(0.041666666666666664) * (t153 + t198 + t323 - t155 - t319)
-        + T::lit(0.08333333333333333) * (t158 + t333) + t162 + t165
-        - T::lit(2.0) * (q_2 * t27 + t27 * a1_dot + t83)
-        - T::lit(0.5) * (t718 + t590 - t220 - t232) - T::lit(0.125) * (t747 - t332)
-        - T::lit(0.3333333333333333) * (t130 + t213 + t317 - t110 - t321);
-    let t750 = t13 * t12 * M_beta;
-    let t751 = t21 * t32;
-    let t752 = t23
-        * (q_2 * t55 + t653 + t657 + t712 * x_t * T::PI() * t710 + t654 * t724
-            + t17 * t727 - p * q_2 * Iyy - y_h * t737
-            - T::lit(0.5) * (t665 * x_vf * t663 * t664));
-    let t753 = t750 * t7 * t8
-        * (t50 * t47 * t49 - m * (t53 - t54) - t651 - t717
-            - T::lit(0.5) * (t661 * t660 * t659 + w * rho * S_z * t713))
-        + t3 * t12 * M_beta * y_h * t7 * t8 * t727 + t22 * t739 * t11
-        - t32 * t8
-            * (t743
-                - T::lit(0.16666666666666666)
-                    * (t179 + t214 + t271 + t589 - t107 - t118 * theta0 - t266)
+            * (a0_dot * t347
+                + (t115 * t262 + (t105 + (t103 + (t225 * t275 + t82 * t263))))
+                - B1s * t351 - t84 - (t143 + t149) - A1s * t538 - t129);
+    let t610 = t605 + t609
+        - t36
+            * (M_beta
+                * (t13 * (t230 + p * t81 - q_2 * t69 - t228 * g)
+                    - t12 * (q_2 * t67 + (g * t606 + t607) - r * t81)))
+        - t153 * T::lit(0.1)
+        - T::lit(0.08333333333333333)
+            * (t165 + (t421 * t524 + t170 * t225) - B1s * t420 - t522 - A1s * t608)
+        - T::lit(0.16666666666666666) * (t277 + (t122 + t226) - t114 - theta0 * t275);
+    let t611 = t227 * t400;
+    let t612 = t399 * t402;
+    let t613 = t13
+        * ((t228 * t229 - m * t230 - t401 - t403
+            - T::lit(0.5) * (t405 * t406 + t407 * (w * S_z))) * t408
+            + t603 * (y_h * t24))
+        - t41
+            * (t610
                 - T::lit(0.041666666666666664)
-                    * (t144 * t96 + t146 + t144 * t111 + t154 * theta0 + t196 + t268
-                        - t197 * a0) - T::lit(0.025) * (t75 * t159 * theta_t)
-                - T::lit(0.3333333333333333) * t177);
-    let t754 = t753
-        - t750 * t6 * t8
-            * (t716 - t50 * t48 - m * (t51 - t52) - t649
-                - T::lit(0.5) * (u_2 * rho * S_x * t713)) - t752 * t19;
-    let t755 = t751 * t10 * t31 * t34;
-    let t756 = t755 * t754 - t746 - t751 * t739 * t31;
-    let t757 = t33 * t12 * epsilon * t14 * t8 * t11;
-    let t758 = T::lit(0.5) * (t757 * t34 * t43 * t44 * t756) - t32 * t749
-        - t3 * t32 * t727 * t38 - t752 * t40 - t34 * t754 * t43;
-    let t759 = T::lit(1.0) / t45;
-    let t760 = t756 - t755 * t42 * t759 * t758;
-    let t761 = t715
-        - t29 * M_beta * t34
-            * (t754 - t42 * t759 * t758 - T::lit(0.5) * (t757 * t44 * t760));
-    let t762 = t736 + T::lit(0.5) * (t729 - t30 * t44 * t760) + t731 + t733 - t85 - t512
-        - t513 - t728 - t732 - t735;
-    let t763 = t723 + T::lit(0.5) * (t720 - t30 * t759 * t758) + t721 + t722 - t719;
-    let t764 = t647 * t762;
-    let t765 = t650 * t761 - t649;
-    let t766 = t725 - t648 * t761;
+                    * (t487 + (theta0 * t155 + (t523 + t140 * (t135 * t158)))
+                        - a0 * t453) - t153 * t462 - t87 * T::lit(0.3333333333333333))
+        - t12
+            * (t408
+                * (t611 - t229 * t606 - m * t607 - t612
+                    - t407 * (u_2 * (T::lit(0.5) * S_x))));
+    let t614 = t611 - t612;
+    let t615 = a1 * t416 + a1 * t417;
+    let t616 = a1 * t276 + (t498 - A1s * t275);
+    let t617 = a1 * t453 + (t501 - A1s * t155);
+    let t618 = t355 * t442 - (B1s * t428 - t500);
+    let t619 = t544 + (t550 + (t537 + B1s * t432)) - (t541 + t355 * t439);
+    let t620 = t82 * t444;
+    let t621 = t82 * t446;
+    let t622 = t539 + t546 - (t535 - t225 * t538);
+    let t623 = theta0 * t608 - t82 * t422;
+    let t624 = t124 * t225;
+    let t625 = t101 * A1s - t83 * t434;
+    let t626 = A1s * t451 - t83 * t427;
+    let t627 = t102 * A1s - t74 * t434 + (t83 * t356 - t540);
+    let t628 = t470 + (A1s * t441 - t74 * t427);
+    let t629 = t150 * t457;
+    let t630 = b1_dot * t457 + T::lit(0.08333333333333333) * (t490 + t616 - t617)
+        - (T::lit(0.125) * (t619 + (t520 + (t526 + t618)) - t489)
+            - T::lit(0.041666666666666664) * t476)
+        - (T::lit(0.16666666666666666) * (t620 - t621)
+            - T::lit(0.25) * (t622 - t623 - t624)
+            + (T::lit(0.1875) * (t625 - t626) + T::lit(0.0625) * (t627 - t628)
+                - (t629 + t150 * t459)));
+    let t631 = Ixx * p - Ixz * r;
+    let t632 = t414 * (T::lit(0.5) * t615 - t630)
+        + (p * t409 + (t406 * (x_ht * (T::lit(0.5) * t405)) + z_h * t614)) - r * t631
+        - x_h * t413;
+    let t633 = t415 * t533 + x_h * t553;
+    let t634 = t28
+        * (t633 + (x_t * t601 + (t461 * t534 + (q_2 * (t631 - Iyy * p) + t4 * t602)))
+            - y_h * t614 - x_vf * t411);
+    let t635 = t7 * t613 + t632 * (t21 * t25) - t26 * t634;
+    let t636 = t23 * t41;
+    let t637 = t636 * (t32 * (t20 * t39));
+    let t638 = b1 * t109;
+    let t639 = t77 * t355;
+    let t640 = T::lit(0.125) * (t627 + (t505 + (t618 + t355 * t638)) - t545 - B1s * t639)
+        + (T::lit(2.0) * (t629 + t33 * t548)
+            + (T::lit(0.1875) * (t83 * t509 - A1s * t131 - t626)
+                + (T::lit(0.0625) * (t74 * t509 - A1s * t132 - t472 - t628)
+                    + (T::lit(0.375) * t625
+                        + (t615
+                            + (T::lit(0.08333333333333333) * (t620 - t489)
+                                + T::lit(0.25)
+                                    * (t619 + (t543 + (t624 + t113 * t225)))))))))
+        - T::lit(0.16666666666666666) * (t493 + t616 - t623 - t526);
+    let t641 = t635 * t637
+        - t41
+            * (t640 - T::lit(0.041666666666666664) * (t476 - t617)
+                - T::lit(0.3333333333333333) * (t490 + t621 - t536)
+                - T::lit(0.5) * (t622 - t520)) - t632 * (t39 * t636);
+    let t642 = t44 * (t21 * t40) * (T::lit(0.5) * t47);
+    let t643 = T::lit(0.25)
+        * (t348 + t433 + (t274 + (t357 - t435 + (t424 + t112 * t225))) - t394)
+        + (T::lit(0.0625) * (t83 * t638 - B1s * t131 - t469 - t452)
+            + (T::lit(0.1875) * (t74 * t638 - B1s * t132 - t443)
+                + (T::lit(0.16666666666666666) * (t423 + t436 - t456 - t488)
+                    + (T::lit(0.375) * t440
+                        + (T::lit(0.041666666666666664) * (t455 - t477)
+                            + (t418 + T::lit(0.08333333333333333) * (t425 + t445)))))))
+        - T::lit(2.0) * (t458 + t33 * (q_2 + a1_dot)) - T::lit(0.5) * (t419 - t354)
+        - T::lit(0.125) * (t271 + A1s * t639 - t506 - t448 - t355 * t509 - t431)
+        - T::lit(0.3333333333333333) * (t285 + t447 - t350);
+    let t644 = (t54 * (t641 * t642 - t635) - t41 * (t643 + t51 * t603) - t53 * t634)
+        * (T::lit(1.0) / t55);
+    let t645 = t50 * t644;
+    let t646 = t641 - t637 * t645;
+    let t647 = t227 - t37 * (M_beta * (t32 * (t635 - t645 - t642 * t646)));
+    let t648 = t414 * (T::lit(0.5) * (t615 - t38 * (t47 * t646)) - t630);
+    let t649 = T::lit(0.5) * (t418 - t38 * t644) - t460;
+    let t650 = t400 * t647 - t612;
+    let t651 = t412 - t402 * t647;
     Ok([
-        t645 * t761,
-        t645 * t610,
-        t646,
-        t764,
-        t647 * t763,
-        t647 * t644,
-        t586,
-        t588,
-        t70 * t67,
-        -(t70 * t65),
-        t548 * t761,
-        t712 * T::PI() * t710,
-        Nb * (Omega * t32) * I_beta * t644,
-        t765,
-        t646,
-        t766,
-        t652 * t763 + y_h * t766 - t655 - t656,
-        t764 + z_h * t765 - x_h * t766,
-        t653 + t657 + t654 * t763 - y_h * t765,
+        t59 * t647,
+        t59 * t399,
+        t553,
+        t648,
+        t414 * t649,
+        t414 * t533,
+        t225,
+        T::lit(0.5) * ((t181 + t187 * t225) / (t189 + t528).sqrt()) - t223 - t224,
+        t72 * t73,
+        -(t72 * t82),
+        t180 * t647,
+        t601,
+        Omega * (t42 * (I_beta * t533)),
+        t650,
+        t553,
+        t651,
+        t415 * t649 + y_h * t651 - t554,
+        t648 + z_h * t650 - x_h * t651,
+        t633 + t534 * t649 - y_h * t650,
     ])
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), = [∂q̇/∂x; M⁻¹ ∂f/∂x] (M is constant). `Err` if a pivot of the elimination of M vanishes.
@@ -3628,5788 +3386,5246 @@ pub fn jacobian_state<T: Real>(
         });
     }
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Izz - t3 * (Ixz * Ixz);
-    let t5 = t4.abs();
-    if !T::positive(t5) {
+    let t4 = Ixz * t3;
+    let t5 = Izz - Ixz * t4;
+    let t6 = t5.abs();
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
-    let t8 = -teeter + T::lit(1.0);
-    let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
-    let t11 = t9 * y_h;
-    let t12 = -(x_h * t7) - z_h * t6;
-    let t13 = T::lit(1.0) / I_beta;
-    let t14 = t13 * M_beta;
-    let t15 = T::lit(1.0) / m;
-    let t16 = M_beta * M_beta;
-    let t17 = t15 * Nb;
-    let t18 = t17 * t13 * t16;
-    let t19 = t7 * t7;
-    let t20 = t3 * Ixz;
-    let t21 = t20 * Nb;
-    let t22 = -(t11 * t6) - t21 * M_beta * y_h * t7;
-    let t23 = -(t14 * y_h * t6 * t8) - t20 * t13 * M_beta * y_h * t7 * t8;
-    let t24 = t3 * Nb;
-    let t25 = T::lit(1.0) / Iyy;
-    let t26 = t25 * t13 * M_beta * t8;
-    let t27 = T::lit(1.0) / t4;
-    let t28 = t27 * t22;
-    let t29 = t26 * t10 * t12 - t18 * (t6 * t6) * t8 - t18 * t19 * t8
-        - t24 * t13 * t16 * (y_h * y_h) * t19 * t8 - t28 * t23 + T::lit(1.0);
-    let t30 = t29.abs();
-    if !T::positive(t30) {
+    let t7 = T::lit(1.0) - teeter;
+    let t8 = T::lit(1.0) / I_beta;
+    let t9 = M_beta * M_beta;
+    let t10 = t8 * t9;
+    let t11 = T::lit(1.0) / m;
+    let t12 = Nb * t11;
+    let t13 = i_s.sin();
+    let t14 = i_s.cos();
+    let t15 = t14 * t14;
+    let t16 = t3 * Nb;
+    let t17 = y_h * t16;
+    let t18 = M_beta * Nb;
+    let t19 = t13 * z_h;
+    let t20 = t14 * x_h;
+    let t21 = t18 * (t19 + t20);
+    let t22 = -t20 - t19;
+    let t23 = t21 * t22;
+    let t24 = T::lit(1.0) / Iyy;
+    let t25 = t8 * M_beta;
+    let t26 = t7 * t24 * t25;
+    let t27 = t7 * y_h;
+    let t28 = -(t27 * (t13 * t25 + t4 * (t14 * t25)));
+    let t29 = y_h * t18;
+    let t30 = M_beta * t14;
+    let t31 = t4 * Nb;
+    let t32 = -(t13 * t29) - t31 * (y_h * t30);
+    let t33 = T::lit(1.0) / t5;
+    let t34 = t32 * t33;
+    let t35 = T::lit(1.0) + t23 * t26
+        - t7 * (t10 * t12 * (t13 * t13 + t15) + t10 * (t15 * y_h * t17)) - t28 * t34;
+    let t36 = t35.abs();
+    if !T::positive(t36) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t31 = T::lit(1.0) / Omega;
-    let t32 = t31 * t31;
-    let t33 = R * t32 * t13 * epsilon * M_beta;
-    let t34 = t32 + t33;
-    let t35 = Omega * Omega;
-    let t36 = t25 * Nb * R;
-    let t37 = T::lit(1.0) / t29;
-    let t38 = t25 * t25 * Nb * R * t35 * t13 * epsilon * t16 * t8 * t10 * t12 * t34;
-    let t39 = T::lit(0.5) * (t38 * t37 - t36 * t35 * epsilon * M_beta * t34)
-        + T::lit(1.0);
-    let t40 = t39.abs();
-    if !T::positive(t40) {
+    let t37 = T::lit(1.0) / t35;
+    let t38 = T::lit(1.0) / Omega;
+    let t39 = t38 * t38;
+    let t40 = t25 * t39;
+    let t41 = R * epsilon;
+    let t42 = t39 + t40 * t41;
+    let t43 = Omega * Omega;
+    let t44 = t24 * t43;
+    let t45 = t42 * t44;
+    let t46 = t8 * epsilon;
+    let t47 = t46 * (t7 * t9);
+    let t48 = Nb * R;
+    let t49 = t24 * (t48 * (t47 * (t23 * t45)));
+    let t50 = M_beta * epsilon;
+    let t51 = t24 * t48;
+    let t52 = T::lit(1.0) + T::lit(0.5) * (t37 * t49 - t51 * (t42 * t43 * t50));
+    let t53 = t52.abs();
+    if !T::positive(t53) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t41 = Nb * R * epsilon * M_beta;
-    let t42 = t32 * t7 + t33 * t7;
-    let t43 = T::lit(0.5) * (t41 * t6 + t21 * R * epsilon * M_beta * t7);
-    let t44 = t24 * R;
-    let t45 = t35 * (t32 * t6 + t33 * t6) + t20 * t35 * t42;
-    let t46 = t27 * t43;
-    let t47 = T::lit(0.5) * (t44 * t13 * epsilon * t16 * y_h * t19 * t8) - t46 * t23;
-    let t48 = t24 * t35 * M_beta * y_h * t7 * t42 - t28 * t45;
-    let t49 = t37 * t37;
-    let t50 = T::lit(1.0) / t39;
-    let t51 = T::lit(0.5)
-        * (t38 * t49 * t47 * t48 * t50 - t44 * t35 * epsilon * M_beta * t7 * t42)
-        - t46 * t45 - t37 * t47 * t48 + T::lit(1.0);
-    let t52 = t51.abs();
-    if !T::positive(t52) {
+    let t54 = t14 * t42;
+    let t55 = t43 * t54;
+    let t56 = t43 * (t13 * t42 + t4 * t54);
+    let t57 = t55 * (t17 * t30) - t34 * t56;
+    let t58 = T::lit(1.0) / t52;
+    let t59 = t16 * R;
+    let t60 = t48 * t50;
+    let t61 = T::lit(0.5) * (t13 * t60 + R * (t50 * (t14 * t31)));
+    let t62 = t33 * t61;
+    let t63 = t59 * (t46 * (t9 * t15 * (t27 * T::lit(0.5)))) - t28 * t62;
+    let t64 = t49 * (t37 * t37);
+    let t65 = t37 * t57;
+    let t66 = T::lit(1.0)
+        + T::lit(0.5) * (t64 * (t57 * t58 * t63) - t59 * (t55 * (t14 * t50))) - t56 * t62
+        - t63 * t65;
+    let t67 = t66.abs();
+    if !T::positive(t67) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
-    let t53 = psi.cos();
-    let t54 = psi.sin();
-    let t55 = theta.cos();
-    let t56 = theta.sin();
-    let t57 = phi.cos();
-    let t58 = phi.sin();
-    let t59 = t53 * t56;
-    let t60 = t59 * t58;
-    let t61 = t54 * t57;
-    let t62 = t60 - t61;
-    let t63 = t54 * t58 + t59 * t57;
-    let t64 = t53 * t57;
-    let t65 = t54 * t56;
-    let t66 = t65 * t58;
-    let t67 = t65 * t57;
-    let t68 = t53 * t58;
-    let t69 = t67 - t68;
-    let t70 = u_2 * t53;
-    let t71 = u_2 * t54;
-    let t72 = theta.tan();
-    let t73 = q_2 * t58;
-    let t74 = r * t57;
-    let t75 = t73 + t74;
-    let t76 = q_2 * t57 - r * t58;
-    let t77 = p * Ixx;
-    let t78 = r * Ixz;
-    let t79 = q_2 * Iyy;
-    let t80 = r * Izz;
-    let t81 = p * Ixz;
-    let t82 = q_2 * z_h;
-    let t83 = r * y_h;
-    let t84 = r * x_h;
-    let t85 = p * z_h;
-    let t86 = q_2 * x_h;
-    let t87 = u_2 + t82 - t83;
-    let t88 = v + t84;
-    let t89 = t88 - t85;
-    let t90 = w + p * y_h;
-    let t91 = t90 - t86;
-    let t92 = t7 * t87 + t6 * t91;
-    let t93 = t7 * t91 - t6 * t87;
-    let t94 = T::lit(1.0) / R;
-    let t95 = t94 * t31;
-    let t96 = p * t7 + r * t6;
-    let t97 = g * t55;
-    let t98 = R * R;
-    let t99 = t98 * t98;
-    let t100 = rho * t99;
-    let t101 = t100 * a * chord * t13;
-    let t102 = t32 * t13;
-    let t103 = R * t98;
-    let t104 = rho * t103;
-    let t105 = t104 * t31;
-    let t106 = t105 * a * chord * t13;
-    let t107 = t106 * epsilon;
-    let t108 = t107 * t92;
-    let t109 = t108 * theta0;
-    let t110 = q_2 * rho;
-    let t111 = t110 * t99;
-    let t112 = t111 * t31 * a * chord * t13;
-    let t113 = t100 * t31 * a * chord * t13;
-    let t114 = t113 * t96;
-    let t115 = t101 * B1s;
-    let t116 = t101 * A1s;
-    let t117 = t101 * theta_t;
-    let t118 = t101 * theta0;
-    let t119 = t94 * t94;
-    let t120 = t89 * t89;
-    let t121 = t119 * t32;
-    let t122 = rho * t98 * t32;
-    let t123 = t122 * a * chord * t13;
-    let t124 = t123 * t120;
-    let t125 = t124 * A1s;
-    let t126 = t123 * theta_t;
-    let t127 = t124 * theta0;
-    let t128 = t104 * t32 * a * chord * t13;
-    let t129 = t128 * t92;
-    let t130 = t129 * t96;
-    let t131 = t106 * t92;
-    let t132 = t131 * B1s;
-    let t133 = t106 * theta_t;
-    let t134 = t133 * t92;
-    let t135 = t131 * theta0;
-    let t136 = t92 * t92;
-    let t137 = t123 * t136;
-    let t138 = t137 * B1s;
-    let t139 = t126 * t136;
-    let t140 = t137 * theta0;
-    let t141 = t113 * epsilon;
-    let t142 = t101 * epsilon;
-    let t143 = t142 * theta0;
-    let t144 = t123 * epsilon;
-    let t145 = t144 * t120;
-    let t146 = t145 * theta0;
-    let t147 = t108 * B1s;
-    let t148 = t107 * theta_t;
-    let t149 = t144 * t136;
-    let t150 = t149 * theta0;
-    let t151 = epsilon * epsilon;
-    let t152 = t123 * t151;
-    let t153 = t152 * t120;
-    let t154 = t152 * t136;
-    let t155 = epsilon * t151;
-    let t156 = t106 * t155;
-    let t157 = t156 * t92;
-    let t158 = t151 * t151;
-    let t159 = t112 * t158;
-    let t160 = t113 * t158;
-    let t161 = t101 * t158;
-    let t162 = t106 * t158 * theta_t;
-    let t163 = t113 * a0_dot;
-    let t164 = t101 * K1;
-    let t165 = t164 * a0;
-    let t166 = t164 * b1;
-    let t167 = t164 * a1;
-    let t168 = t123 * K1;
-    let t169 = t168 * a0;
-    let t170 = t169 * t136;
-    let t171 = t168 * b1;
-    let t172 = t171 * t136;
-    let t173 = t168 * a1;
-    let t174 = t141 * a0_dot;
-    let t175 = t142 * K1;
-    let t176 = t175 * a0;
-    let t177 = t144 * K1;
-    let t178 = t177 * a0;
-    let t179 = t178 * t136;
-    let t180 = t177 * b1;
-    let t181 = t113 * t151;
-    let t182 = t181 * a0_dot;
-    let t183 = t152 * K1;
-    let t184 = t183 * b1;
-    let t185 = t183 * a1;
-    let t186 = t123 * b1;
-    let t187 = t186 * t120;
-    let t188 = t123 * a1;
-    let t189 = t128 * a0_dot;
-    let t190 = t189 * t92;
-    let t191 = t106 * a0;
-    let t192 = t191 * t92;
-    let t193 = t188 * t136;
-    let t194 = t169 * t120;
-    let t195 = t173 * t120;
-    let t196 = t106 * K1;
-    let t197 = t196 * a0;
-    let t198 = t197 * t92;
+    let t68 = psi.sin();
+    let t69 = phi.sin();
+    let t70 = phi.cos();
+    let t71 = psi.cos();
+    let t72 = theta.sin();
+    let t73 = t71 * t72;
+    let t74 = t68 * t69 + t70 * t73;
+    let t75 = t68 * t70;
+    let t76 = t69 * t73;
+    let t77 = theta.cos();
+    let t78 = t71 * t77;
+    let t79 = v * t69 + t70 * w;
+    let t80 = t71 * u_2;
+    let t81 = t70 * t71;
+    let t82 = t68 * t72;
+    let t83 = t69 * t82;
+    let t84 = -t81 - t83;
+    let t85 = t69 * t71;
+    let t86 = t70 * t82;
+    let t87 = t68 * u_2;
+    let t88 = t76 - t75;
+    let t89 = t86 - t85;
+    let t90 = t68 * t77;
+    let t91 = theta.tan();
+    let t92 = t70 * q_2 - t69 * r;
+    let t93 = t69 * q_2;
+    let t94 = t70 * r;
+    let t95 = t93 + t94;
+    let t96 = T::lit(1.0) / t77;
+    let t97 = m * g;
+    let t98 = t14 * t70;
+    let t99 = t72 * g;
+    let t100 = t77 * g;
+    let t101 = t7 * (t25 * g * (t13 * t77 - t72 * t98) + t25 * (t98 * t99 - t13 * t100));
+    let t102 = (t64 * (T::lit(0.5) * t58) - t37) * (t57 * t101);
+    let t103 = T::lit(1.0) / t66;
+    let t104 = t63 * t103;
+    let t105 = t58 * (t51 * (t22 * t47));
+    let t106 = T::lit(0.5) * t105;
+    let t107 = t37 * (t44 * (t21 * t42));
+    let t108 = t104 * t107;
+    let t109 = t101 * t107 - t102 * t108;
+    let t110 = t101 - t102 * t104 - t106 * t109;
+    let t111 = t18 * (t13 * t37);
+    let t112 = t8 * chord;
+    let t113 = R * R;
+    let t114 = t113 * t113;
+    let t115 = rho * t114;
+    let t116 = t112 * (a * t115);
+    let t117 = epsilon * epsilon;
+    let t118 = epsilon * t117;
+    let t119 = t116 * t118;
+    let t120 = K1 * t119;
+    let t121 = K1 * t116;
+    let t122 = T::lit(0.16666666666666666) * (t120 - t121);
+    let t123 = u_2 - y_h * r;
+    let t124 = z_h * q_2;
+    let t125 = t123 + t124;
+    let t126 = w + y_h * p;
+    let t127 = x_h * q_2;
+    let t128 = t126 - t127;
+    let t129 = t14 * t125 + t13 * t128;
+    let t130 = t129 * t129;
+    let t131 = t112 * a;
+    let t132 = t113 * (t39 * rho);
+    let t133 = t131 * t132;
+    let t134 = epsilon * t133;
+    let t135 = K1 * t134;
+    let t136 = t130 * t135;
+    let t137 = x_h * r;
+    let t138 = v + t137;
+    let t139 = z_h * p;
+    let t140 = t138 - t139;
+    let t141 = t140 * t140;
+    let t142 = t135 * t141;
+    let t143 = t136 + t142;
+    let t144 = t116 * t117;
+    let t145 = T::lit(0.25) * (t116 - t144);
+    let t146 = T::lit(1.0) / R;
+    let t147 = t146 * t146;
+    let t148 = t147 * t147;
+    let t149 = T::lit(1.0) / T::PI();
+    let t150 = T::lit(1.0) / rho;
+    let t151 = Nb * t150;
+    let t152 = t151 * (I_beta * t146 * (t148 * t149));
+    let t153 = t145 * t152;
+    let t154 = t14 * t128 - t13 * t125;
+    let t155 = t38 * t146;
+    let t156 = t112 * (t39 * a);
+    let t157 = R * t113;
+    let t158 = q_2 * rho;
+    let t159 = t158 * (t156 * t157);
+    let t160 = rho * t157;
+    let t161 = t156 * t160;
+    let t162 = a1_dot * t161;
+    let t163 = t117 * t161;
+    let t164 = a1_dot * t163;
+    let t165 = t117 * t159;
+    let t166 = t140 * t159 + t140 * t162 + (t140 * t164 - t140 * t165);
+    let t167 = t163 * b1_dot;
+    let t168 = t129 * t167;
+    let t169 = t133 * theta_t;
+    let t170 = t117 * t133;
+    let t171 = theta_t * t170;
+    let t172 = t130 * t169 - t130 * t171;
+    let t173 = t14 * p + t13 * r;
+    let t174 = t129 * t161;
+    let t175 = t161 * b1_dot;
+    let t176 = t173 * t174 + t129 * t175;
+    let t177 = t116 * theta_t;
+    let t178 = t141 * t171 - (t177 + t141 * t169);
+    let t179 = t129 * t163;
+    let t180 = t173 * t179;
+    let t181 = t117 * t117;
+    let t182 = t116 * t181;
+    let t183 = theta_t * t182;
+    let t184 = t38 * t116;
+    let t185 = a0_dot * t184;
+    let t186 = t116 * theta0;
+    let t187 = t121 * a0;
+    let t188 = t119 * theta0;
+    let t189 = t120 * a0;
+    let t190 = t186 - t187 - (t188 - t189);
+    let t191 = epsilon * t161;
+    let t192 = a1_dot * t191;
+    let t193 = t140 * t192;
+    let t194 = t38 * t160;
+    let t195 = t131 * t194;
+    let t196 = t117 * t195;
+    let t197 = a1 * t196;
+    let t198 = t129 * t197;
     let t199 = t196 * b1;
-    let t200 = t199 * t92;
-    let t201 = t144 * b1;
-    let t202 = t128 * epsilon;
-    let t203 = t202 * a0_dot;
-    let t204 = t203 * t92;
-    let t205 = t107 * a0;
-    let t206 = t205 * t92;
-    let t207 = t107 * a1;
-    let t208 = t207 * t92;
-    let t209 = t144 * a1;
-    let t210 = t178 * t120;
-    let t211 = t177 * a1;
-    let t212 = t107 * K1;
-    let t213 = t212 * a0;
-    let t214 = t213 * t92;
-    let t215 = t212 * b1;
-    let t216 = t215 * t92;
-    let t217 = t152 * b1;
-    let t218 = t152 * a1;
-    let t219 = t128 * t151;
-    let t220 = t219 * a0_dot;
-    let t221 = t128 * t155;
-    let t222 = t221 * a0_dot;
-    let t223 = t156 * a0;
-    let t224 = t156 * K1;
-    let t225 = t224 * a0;
-    let t226 = t128 * b1_dot;
-    let t227 = t226 * t92;
-    let t228 = t202 * b1_dot;
-    let t229 = t228 * t92;
-    let t230 = t219 * b1_dot;
-    let t231 = t230 * t92;
-    let t232 = t106 * t151;
-    let t233 = t232 * a1;
-    let t234 = t233 * t92;
-    let t235 = t107 * t89;
-    let t236 = t235 * A1s;
-    let t237 = t110 * t103 * t32 * a * chord * t13;
-    let t238 = t237 * t89;
-    let t239 = t106 * t89;
-    let t240 = t239 * A1s;
-    let t241 = t196 * a1;
-    let t242 = t241 * t89;
-    let t243 = t107 * b1;
-    let t244 = t243 * t89;
-    let t245 = t212 * a1;
-    let t246 = t245 * t89;
-    let t247 = t232 * b1;
-    let t248 = t247 * t89;
-    let t249 = t128 * a1_dot;
-    let t250 = t249 * t89;
-    let t251 = t202 * a1_dot;
-    let t252 = t251 * t89;
-    let t253 = t219 * a1_dot;
-    let t254 = t253 * t89;
-    let t255 = t101 * b1;
-    let t256 = t142 * b1;
-    let t257 = t101 * t151;
-    let t258 = t257 * b1;
-    let t259 = t113 * a1_dot;
-    let t260 = t141 * a1_dot;
-    let t261 = t181 * a1_dot;
-    let t262 = t144 * t89;
-    let t263 = t262 * t92;
-    let t264 = t133 * t89;
-    let t265 = t239 * theta0;
-    let t266 = t123 * t89;
-    let t267 = t266 * t92;
-    let t268 = t267 * B1s;
-    let t269 = t235 * theta0;
-    let t270 = t152 * t89;
-    let t271 = t270 * t92;
-    let t272 = t156 * t89;
-    let t273 = t188 * t89;
-    let t274 = t273 * t92;
-    let t275 = t209 * t89;
-    let t276 = t218 * t89;
-    let t277 = t180 * t89;
-    let t278 = t189 * t89;
-    let t279 = t197 * t89;
-    let t280 = t171 * t89;
-    let t281 = t280 * t92;
-    let t282 = t203 * t89;
-    let t283 = t213 * t89;
-    let t284 = t184 * t89;
-    let t285 = t113 * b1_dot;
-    let t286 = t141 * b1_dot;
-    let t287 = t181 * b1_dot;
-    let t288 = t101 * a1;
-    let t289 = t142 * a1;
-    let t290 = t257 * a1;
-    let t291 = t267 * A1s;
-    let t292 = t186 * t89;
-    let t293 = t292 * t92;
-    let t294 = t201 * t89;
-    let t295 = t217 * t89;
-    let t296 = t211 * t89;
-    let t297 = t191 * t89;
-    let t298 = t173 * t89;
-    let t299 = t298 * t92;
-    let t300 = t205 * t89;
-    let t301 = t185 * t89;
-    let t302 = t152 * theta_t;
-    let t303 = t302 * t120;
-    let t304 = t219 * t92;
-    let t305 = t304 * t96;
-    let t306 = t232 * t92;
-    let t307 = t306 * B1s;
-    let t308 = t302 * t136;
-    let t309 = t101 * t155;
-    let t310 = t309 * theta0;
-    let t311 = t161 * theta_t;
-    let t312 = t232 * K1;
-    let t313 = t312 * b1;
-    let t314 = t313 * t92;
-    let t315 = t113 * t155;
-    let t316 = t315 * a0_dot;
-    let t317 = t309 * K1;
-    let t318 = t317 * a0;
-    let t319 = t237 * t151;
-    let t320 = t319 * t89;
-    let t321 = t232 * t89;
-    let t322 = t321 * A1s;
-    let t323 = t312 * a1;
-    let t324 = t323 * t89;
-    let t325 = T::lit(0.25) * (t101 - t257);
-    let t326 = t117 + t126 * t120;
-    let t327 = T::lit(0.125)
-        * (t326 + t130 + t139 + t227 + t231 + t238 + t250 + t254 - t303 - t305 - t308
-            - t311 - t320);
-    let t328 = t132 + t146 + t150 + t170 + t194 + t229 + t234 + t240 + t244 + t252 + t314
-        + t324 - t127 - t140;
-    let t329 = T::lit(1.0) / rho;
-    let t330 = t119 * t119;
-    let t331 = T::lit(1.0) / T::PI();
-    let t332 = t329 * Nb;
-    let t333 = t332 * (t94 * t330) * I_beta * t331;
-    let t334 = t333
-        * (t327 - T::lit(0.16666666666666666) * (t163 + t165 + t310 - t118 - t318)
+    let t200 = t140 * t199;
+    let t201 = t198 - t200;
+    let t202 = b1_dot * t191;
+    let t203 = t129 * t202;
+    let t204 = K1 * t133;
+    let t205 = a0 * t204;
+    let t206 = t135 * a0;
+    let t207 = t141 * t205 - t141 * t206;
+    let t208 = t130 * t205 - t130 * t206;
+    let t209 = t129 * t195;
+    let t210 = B1s * t209;
+    let t211 = K1 * t195;
+    let t212 = b1 * t211;
+    let t213 = t129 * t212;
+    let t214 = t210 - t213;
+    let t215 = t140 * t195;
+    let t216 = A1s * t215;
+    let t217 = a1 * t211;
+    let t218 = t140 * t217;
+    let t219 = t216 - t218;
+    let t220 = t129 * t196;
+    let t221 = B1s * t220;
+    let t222 = K1 * t196;
+    let t223 = b1 * t222;
+    let t224 = t129 * t223;
+    let t225 = t140 * t196;
+    let t226 = A1s * t225;
+    let t227 = a1 * t222;
+    let t228 = t140 * t227;
+    let t229 = t214 + t219 - (t221 - t224 + (t226 - t228));
+    let t230 = t133 * t141;
+    let t231 = t134 * t141;
+    let t232 = theta0 * t230 - theta0 * t231;
+    let t233 = t130 * t133;
+    let t234 = theta0 * t233;
+    let t235 = t130 * t134;
+    let t236 = theta0 * t235;
+    let t237 = epsilon * t184;
+    let t238 = a0_dot * t237;
+    let t239 = epsilon * t195;
+    let t240 = a1 * t239;
+    let t241 = b1 * t239;
+    let t242 = t129 * t240 - t140 * t241;
+    let t243 = t118 * t184;
+    let t244 = a0_dot * t243;
+    let t245 = t152
+        * (T::lit(0.125) * (t176 + (t172 + (t166 + t168)) - t178 - t180 - t183)
+            - T::lit(0.16666666666666666) * (t185 - t190)
             - T::lit(0.25)
-                * (t328 - t174 - t179 - t200 - t208 - t210 - t242 - t248 - t307 - t322)
-            - T::lit(0.08333333333333333) * t316);
-    let t335 = t332 * (t119 * t330) * t31 * I_beta;
-    let t336 = t334 + t335 * t93 * t331 * t325;
-    let t337 = t336 * t336 + T::lit(0.0000000001);
-    let t338 = (T::lit(0.5) * t337.sqrt()).sqrt();
-    let t339 = t95 * t93 - t338;
-    let t340 = t339 * t339;
-    let t341 = t121 * t120 + t121 * t136;
-    let t342 = t333 * t325;
-    let t343 = t334 + t342 * t339;
-    let t344 = (t341 + t340).sqrt();
-    let t345 = T::lit(0.5) * (t343 / t344) - t338;
-    let t346 = t344 * t344;
-    let t347 = t344 * t346;
-    let t348 = t339 * t343;
-    let t349 = T::lit(1.0) / (T::lit(0.5) * (t342 / t344 - t348 / t347) + T::lit(1.0));
-    let t350 = t345 * t349;
-    let t351 = t339 - t350;
-    let t352 = t351 * t351;
-    let t353 = t342 * t351;
-    let t354 = t334 + t353;
-    let t355 = (t341 + t352).sqrt();
-    let t356 = T::lit(0.5) * (t354 / t355) - t338 - t350;
-    let t357 = t355 * t355;
-    let t358 = t355 * t357;
-    let t359 = t351 * t354;
-    let t360 = T::lit(1.0) / (T::lit(0.5) * (t342 / t355 - t359 / t358) + T::lit(1.0));
+                * (t229 + (t208 + (t207 + (t203 + (t193 + t201)))) - t232 - (t234 - t236)
+                    - t238 - t242) - T::lit(0.08333333333333333) * t244);
+    let t246 = t151 * (I_beta * t148);
+    let t247 = t147 * (t38 * t246);
+    let t248 = t145 * t149;
+    let t249 = t247 * t248;
+    let t250 = t245 + t154 * t249;
+    let t251 = t250 * t250 + T::lit(0.0000000001);
+    let t252 = (T::lit(0.5) * t251.sqrt()).sqrt();
+    let t253 = t154 * t155 - t252;
+    let t254 = t253 * t253;
+    let t255 = t39 * t147;
+    let t256 = t130 + t141;
+    let t257 = t255 * t256;
+    let t258 = (t254 + t257).sqrt();
+    let t259 = t245 + t153 * t253;
+    let t260 = t253 * t259;
+    let t261 = t258 * t258;
+    let t262 = t258 * t261;
+    let t263 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t153 / t258 - t260 / t262));
+    let t264 = t130 * t204;
+    let t265 = t141 * t204;
+    let t266 = t264 + t265;
+    let t267 = t122 + T::lit(0.25) * (t143 - t266);
+    let t268 = t152 * t267;
+    let t269 = T::lit(1.0) / t251 * (t250 * t252);
+    let t270 = I_beta * Nb;
+    let t271 = t246 * (t270 * (t150 * (t147 * t148 * (t149 * (t248 * t269)))));
+    let t272 = T::lit(0.5) * t271;
+    let t273 = t268 - t267 * t272;
+    let t274 = t152 * t269;
+    let t275 = t267 * t274;
+    let t276 = t253 * t274;
+    let t277 = t259 * t276;
+    let t278 = t263
+        * (T::lit(0.5) * (t273 / t258 - t275) + T::lit(0.25) * (t267 * t277 / t262));
+    let t279 = t263 * (T::lit(0.5) * (t259 / t258) - t252);
+    let t280 = t253 - t279;
+    let t281 = t280 * t280;
+    let t282 = (t257 + t281).sqrt();
+    let t283 = t153 * t280;
+    let t284 = t245 + t283;
+    let t285 = t280 * t284;
+    let t286 = t282 * t282;
+    let t287 = t282 * t286;
+    let t288 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t153 / t282 - t285 / t287));
+    let t289 = t253 * t271;
+    let t290 = t259 * t274;
+    let t291 = t254 * t290;
+    let t292 = t261 * t262;
+    let t293 = t263 * t279;
+    let t294 = (T::lit(0.25) * (t267 * t289 / t262 + t267 * t290 / t262)
+        - T::lit(0.5) * (t253 * t273 / t262) - T::lit(0.75) * (t267 * t291 / t292))
+        * t293;
+    let t295 = T::lit(0.5) * t275;
+    let t296 = t294 - (t278 + t295);
+    let t297 = t268 + t153 * t296;
+    let t298 = t278
+        + t288 * (t294 - T::lit(0.5) * (t275 + t285 * t296 / t287 - t297 / t282) - t278);
+    let t299 = t252 + t279;
+    let t300 = t288 * (T::lit(0.5) * (t284 / t282) - t299);
+    let t301 = t280 - t300;
+    let t302 = t301 * t301;
+    let t303 = (t257 + t302).sqrt();
+    let t304 = t153 * t301;
+    let t305 = t245 + t304;
+    let t306 = t301 * t305;
+    let t307 = t303 * t303;
+    let t308 = t303 * t307;
+    let t309 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t153 / t303 - t306 / t308));
+    let t310 = t281 * t284;
+    let t311 = t286 * t287;
+    let t312 = t288 * t300;
+    let t313 = t294
+        + (T::lit(1.5) * (t296 * t310 / t311)
+            - T::lit(0.5)
+                * (t284 * t296 / t287 + (t280 * t297 / t287 + t283 * t296 / t287)))
+            * t312;
+    let t314 = t313 - (t295 + t298);
+    let t315 = t268 + t153 * t314;
+    let t316 = t309
+        * (t313 - T::lit(0.5) * (t275 + t306 * t314 / t308 - t315 / t303) - t298);
+    let t317 = t309 * (T::lit(0.5) * (t305 / t303) - t299 - t300);
+    let t318 = t301 - t317;
+    let t319 = t318 * t318;
+    let t320 = (t257 + t319).sqrt();
+    let t321 = t153 * t318;
+    let t322 = t245 + t321;
+    let t323 = t318 * t322;
+    let t324 = t320 * t320;
+    let t325 = t320 * t324;
+    let t326 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t153 / t320 - t323 / t325));
+    let t327 = t302 * t305;
+    let t328 = t307 * t308;
+    let t329 = t309 * t317;
+    let t330 = t313
+        + (T::lit(1.5) * (t314 * t327 / t328)
+            - T::lit(0.5)
+                * (t305 * t314 / t308 + (t301 * t315 / t308 + t304 * t314 / t308)))
+            * t329;
+    let t331 = t330 - (t295 + t316) - t298;
+    let t332 = t268 + t153 * t331;
+    let t333 = t298
+        + (t316
+            + t326
+                * (-(T::lit(0.5) * (t275 + t323 * t331 / t325 - t332 / t320)) - t298
+                    - (t316 - t330)));
+    let t334 = t299 + (t300 + t317);
+    let t335 = t326 * (T::lit(0.5) * (t322 / t320) - t334);
+    let t336 = t318 - t335;
+    let t337 = t336 * t336;
+    let t338 = (t257 + t337).sqrt();
+    let t339 = t153 * t336;
+    let t340 = t245 + t339;
+    let t341 = t336 * t340;
+    let t342 = t338 * t338;
+    let t343 = t338 * t342;
+    let t344 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t153 / t338 - t341 / t343));
+    let t345 = t319 * t322;
+    let t346 = t324 * t325;
+    let t347 = t326 * t335;
+    let t348 = t330
+        + (T::lit(1.5) * (t331 * t345 / t346)
+            - T::lit(0.5)
+                * (t322 * t331 / t325 + (t318 * t332 / t325 + t321 * t331 / t325)))
+            * t347;
+    let t349 = t348 - t333;
+    let t350 = t349 - t295;
+    let t351 = t268 + t153 * t350;
+    let t352 = t344 * (t349 - T::lit(0.5) * (t275 + t341 * t350 / t343 - t351 / t338));
+    let t353 = t344 * (T::lit(0.5) * (t340 / t338) - t334 - t335);
+    let t354 = t336 - t353;
+    let t355 = t354 * t354;
+    let t356 = (t257 + t355).sqrt();
+    let t357 = t153 * t354;
+    let t358 = t245 + t357;
+    let t359 = t354 * t358;
+    let t360 = t356 * t356;
     let t361 = t356 * t360;
-    let t362 = t351 - t361;
-    let t363 = t362 * t362;
-    let t364 = t342 * t362;
-    let t365 = t334 + t364;
-    let t366 = (t341 + t363).sqrt();
-    let t367 = T::lit(0.5) * (t365 / t366) - t338 - t350 - t361;
-    let t368 = t366 * t366;
-    let t369 = t366 * t368;
-    let t370 = t362 * t365;
-    let t371 = T::lit(1.0) / (T::lit(0.5) * (t342 / t366 - t370 / t369) + T::lit(1.0));
-    let t372 = t367 * t371;
-    let t373 = t362 - t372;
+    let t362 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t153 / t356 - t359 / t361));
+    let t363 = t337 * t340;
+    let t364 = t342 * t343;
+    let t365 = t344 * t353;
+    let t366 = t348
+        + (T::lit(1.5) * (t350 * t363 / t364)
+            - T::lit(0.5)
+                * (t340 * t350 / t343 + (t336 * t351 / t343 + t339 * t350 / t343)))
+            * t365;
+    let t367 = t366 - (t295 + t352) - t333;
+    let t368 = t268 + t153 * t367;
+    let t369 = t352
+        + t362
+            * (-(T::lit(0.5) * (t275 + t359 * t367 / t361 - t368 / t356)) - t333
+                - (t352 - t366));
+    let t370 = t333 + (t295 + t369);
+    let t371 = t335 + t353;
+    let t372 = t362 * (T::lit(0.5) * (t358 / t356) - t334 - t371);
+    let t373 = t354 - t372;
     let t374 = t373 * t373;
-    let t375 = t342 * t373;
-    let t376 = t334 + t375;
-    let t377 = (t341 + t374).sqrt();
-    let t378 = T::lit(0.5) * (t376 / t377) - t338 - t350 - t361 - t372;
-    let t379 = t377 * t377;
-    let t380 = t377 * t379;
-    let t381 = t373 * t376;
-    let t382 = T::lit(1.0) / (T::lit(0.5) * (t342 / t377 - t381 / t380) + T::lit(1.0));
-    let t383 = t378 * t382;
-    let t384 = t373 - t383;
-    let t385 = t384 * t384;
-    let t386 = t342 * t384;
-    let t387 = t334 + t386;
-    let t388 = (t341 + t385).sqrt();
-    let t389 = T::lit(0.5) * (t387 / t388) - t338 - t350 - t361 - t372 - t383;
-    let t390 = t388 * t388;
-    let t391 = t388 * t390;
-    let t392 = t384 * t387;
-    let t393 = T::lit(1.0) / (T::lit(0.5) * (t342 / t388 - t392 / t391) + T::lit(1.0));
-    let t394 = t389 * t393;
-    let t395 = t384 - t394;
+    let t375 = (t257 + t374).sqrt();
+    let t376 = t153 * t373;
+    let t377 = t245 + t376;
+    let t378 = t373 * t377;
+    let t379 = t375 * t375;
+    let t380 = t375 * t379;
+    let t381 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t153 / t375 - t378 / t380));
+    let t382 = t355 * t358;
+    let t383 = t360 * t361;
+    let t384 = t362 * t372;
+    let t385 = t366
+        + (T::lit(1.5) * (t367 * t382 / t383)
+            - T::lit(0.5)
+                * (t358 * t367 / t361 + (t354 * t368 / t361 + t357 * t367 / t361)))
+            * t384;
+    let t386 = t385 - t370;
+    let t387 = t268 + t153 * t386;
+    let t388 = t374 * t377;
+    let t389 = t379 * t380;
+    let t390 = t334 + (t371 + t372);
+    let t391 = t381 * (T::lit(0.5) * (t377 / t375) - t390);
+    let t392 = t381 * t391;
+    let t393 = t381
+        * (t385 - t369 - T::lit(0.5) * (t275 + t378 * t386 / t380 - t387 / t375) - t333)
+        - (t385
+            + (T::lit(1.5) * (t386 * t388 / t389)
+                - T::lit(0.5)
+                    * (t377 * t386 / t380 + (t373 * t387 / t380 + t376 * t386 / t380)))
+                * t392);
+    let t394 = -t370 - t393;
+    let t395 = t373 - t391;
     let t396 = t395 * t395;
-    let t397 = t342 * t395;
-    let t398 = t334 + t397;
-    let t399 = (t341 + t396).sqrt();
-    let t400 = T::lit(0.5) * (t398 / t399) - t338 - t350 - t361 - t372 - t383 - t394;
-    let t401 = t399 * t399;
-    let t402 = t399 * t401;
-    let t403 = t395 * t398;
-    let t404 = T::lit(1.0) / (T::lit(0.5) * (t342 / t399 - t403 / t402) + T::lit(1.0));
-    let t405 = t400 * t404;
-    let t406 = t395 - t405;
-    let t407 = t406 * t406;
-    let t408 = t342 * t406;
-    let t409 = t334 + t408;
-    let t410 = (t341 + t407).sqrt();
-    let t411 = T::lit(0.5) * (t409 / t410) - t338 - t350 - t361 - t372 - t383 - t394
-        - t405;
-    let t412 = t410 * t410;
-    let t413 = t410 * t412;
-    let t414 = t406 * t409;
-    let t415 = T::lit(1.0) / (T::lit(0.5) * (t342 / t410 - t414 / t413) + T::lit(1.0));
-    let t416 = t411 * t415;
-    let t417 = t406 - t416;
-    let t418 = t417 * t417;
-    let t419 = t342 * t417;
-    let t420 = t334 + t419;
-    let t421 = (t341 + t418).sqrt();
-    let t422 = T::lit(0.5) * (t420 / t421) - t338 - t350 - t361 - t372 - t383 - t394
-        - t405 - t416;
-    let t423 = t421 * t421;
-    let t424 = t421 * t423;
-    let t425 = t417 * t420;
-    let t426 = T::lit(1.0) / (T::lit(0.5) * (t342 / t421 - t425 / t424) + T::lit(1.0));
-    let t427 = t417 - t422 * t426;
-    let t428 = t101 * t427;
-    let t429 = t131 * t427;
-    let t430 = t142 * t427;
-    let t431 = t239 * t427;
-    let t432 = t257 * t427;
-    let t433 = u_2 * u_2;
-    let t434 = v * v;
-    let t435 = w * w;
-    let t436 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t437 = u_2 + q_2 * z_vf;
-    let t438 = v + r * x_vf - p * z_vf;
-    let t439 = u_2 + q_2 * z_t;
-    let t440 = v + r * x_t - p * z_t;
-    let t441 = w - q_2 * x_t;
-    let t442 = T::lit(1.0) / R_t;
-    let t443 = T::lit(1.0) / Omega_t;
-    let t444 = t442 * t443;
-    let t445 = t442 * t442 * (t443 * t443);
-    let t446 = t445 * (t439 * t439) + t445 * (t441 * t441);
-    let t447 = sigma_t * a_t;
-    let t448 = t444 * sigma_t * a_t;
-    let t449 = T::lit(0.5)
-        * (t447 * (T::lit(0.5) * t446 + T::lit(0.3333333333333333)) * theta_tr);
-    let t450 = t449 - T::lit(0.25) * (t448 * t440);
-    let t451 = t450 * t450 + T::lit(0.0000000001);
-    let t452 = (T::lit(0.5) * t451.sqrt()).sqrt();
-    let t453 = -(t444 * t440) - t452;
-    let t454 = t453 * t453;
-    let t455 = t447 * t453;
-    let t456 = t449 + T::lit(0.25) * t455;
-    let t457 = (t446 + t454).sqrt();
-    let t458 = T::lit(0.5) * (t456 / t457) - t452;
-    let t459 = t457 * t457;
-    let t460 = t457 * t459;
-    let t461 = t453 * t456;
-    let t462 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t457) - T::lit(0.5) * (t461 / t460) + T::lit(1.0));
-    let t463 = t458 * t462;
-    let t464 = t453 - t463;
-    let t465 = t464 * t464;
-    let t466 = t447 * t464;
-    let t467 = t449 + T::lit(0.25) * t466;
-    let t468 = (t446 + t465).sqrt();
-    let t469 = T::lit(0.5) * (t467 / t468) - t452 - t463;
-    let t470 = t468 * t468;
-    let t471 = t468 * t470;
-    let t472 = t464 * t467;
-    let t473 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t468) - T::lit(0.5) * (t472 / t471) + T::lit(1.0));
-    let t474 = t469 * t473;
-    let t475 = t464 - t474;
-    let t476 = t475 * t475;
-    let t477 = t447 * t475;
-    let t478 = t449 + T::lit(0.25) * t477;
-    let t479 = (t446 + t476).sqrt();
-    let t480 = T::lit(0.5) * (t478 / t479) - t452 - t463 - t474;
-    let t481 = t479 * t479;
-    let t482 = t479 * t481;
-    let t483 = t475 * t478;
-    let t484 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t479) - T::lit(0.5) * (t483 / t482) + T::lit(1.0));
-    let t485 = t480 * t484;
-    let t486 = t475 - t485;
-    let t487 = t486 * t486;
-    let t488 = t447 * t486;
-    let t489 = t449 + T::lit(0.25) * t488;
-    let t490 = (t446 + t487).sqrt();
-    let t491 = T::lit(0.5) * (t489 / t490) - t452 - t463 - t474 - t485;
-    let t492 = t490 * t490;
-    let t493 = t490 * t492;
-    let t494 = t486 * t489;
-    let t495 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t490) - T::lit(0.5) * (t494 / t493) + T::lit(1.0));
-    let t496 = t491 * t495;
-    let t497 = t486 - t496;
-    let t498 = t497 * t497;
-    let t499 = t447 * t497;
-    let t500 = t449 + T::lit(0.25) * t499;
-    let t501 = (t446 + t498).sqrt();
-    let t502 = T::lit(0.5) * (t500 / t501) - t452 - t463 - t474 - t485 - t496;
-    let t503 = t501 * t501;
-    let t504 = t501 * t503;
-    let t505 = t497 * t500;
-    let t506 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t501) - T::lit(0.5) * (t505 / t504) + T::lit(1.0));
-    let t507 = t502 * t506;
-    let t508 = t497 - t507;
-    let t509 = t508 * t508;
-    let t510 = t447 * t508;
-    let t511 = t449 + T::lit(0.25) * t510;
-    let t512 = (t446 + t509).sqrt();
-    let t513 = T::lit(0.5) * (t511 / t512) - t452 - t463 - t474 - t485 - t496 - t507;
-    let t514 = t512 * t512;
-    let t515 = t512 * t514;
-    let t516 = t508 * t511;
-    let t517 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t512) - T::lit(0.5) * (t516 / t515) + T::lit(1.0));
-    let t518 = t513 * t517;
-    let t519 = t508 - t518;
-    let t520 = t519 * t519;
-    let t521 = t447 * t519;
-    let t522 = t449 + T::lit(0.25) * t521;
-    let t523 = (t446 + t520).sqrt();
-    let t524 = T::lit(0.5) * (t522 / t523) - t452 - t463 - t474 - t485 - t496 - t507
-        - t518;
-    let t525 = t523 * t523;
-    let t526 = t523 * t525;
-    let t527 = t519 * t522;
-    let t528 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t523) - T::lit(0.5) * (t527 / t526) + T::lit(1.0));
-    let t529 = t524 * t528;
-    let t530 = t519 - t529;
-    let t531 = t530 * t530;
-    let t532 = t447 * t530;
-    let t533 = t449 + T::lit(0.25) * t532;
-    let t534 = (t446 + t531).sqrt();
-    let t535 = t534 * t534;
-    let t536 = t534 * t535;
-    let t537 = t530 * t533;
-    let t538 = m * g;
-    let t539 = g * t56;
-    let t540 = t168 * t136;
-    let t541 = t177 * t136;
-    let t542 = t168 * t120;
-    let t543 = t177 * t120;
-    let t544 = t113 * K1;
-    let t545 = t544 * t96;
-    let t546 = t112 * t155;
-    let t547 = t315 * K1;
-    let t548 = t544 * b1_dot;
-    let t549 = t141 * K1;
-    let t550 = t549 * b1_dot;
-    let t551 = t128 * K1;
-    let t552 = t551 * a0_dot;
-    let t553 = t552 * t92;
-    let t554 = t202 * K1;
-    let t555 = t554 * a0_dot;
-    let t556 = t555 * t92;
-    let t557 = t219 * K1;
-    let t558 = t557 * a0_dot;
-    let t559 = t232 * a0;
-    let t560 = t156 * theta_t;
-    let t561 = t312 * a0;
-    let t562 = T::lit(0.16666666666666666) * (t317 - t164);
-    let t563 = t541 + t543;
-    let t564 = t562 + T::lit(0.25) * (t563 - t540 - t542);
-    let t565 = t333 * t564;
-    let t566 = T::lit(1.0) / t337;
-    let t567 = t333 * t336 * t566 * t338;
-    let t568 = t567 * t564;
-    let t569 = t329 * t329 * (Nb * Nb) * (t119 * (t330 * t330)) * (I_beta * I_beta)
-        * (t331 * t331) * t325 * t336 * t566 * t338;
-    let t570 = t565 - T::lit(0.5) * (t569 * t564);
-    let t571 = t567 * t339;
-    let t572 = t571 * t343;
-    let t573 = t569 * t339;
-    let t574 = t567 * t343;
-    let t575 = t344 * (t346 * t346);
-    let t576 = t567 * t340 * t343;
-    let t577 = t349
-        * (T::lit(0.5) * (t570 / t344 - t568) + T::lit(0.25) * (t572 * t564 / t347));
-    let t578 = t345 * (t349 * t349);
-    let t579 = t578
-        * (T::lit(0.25) * (t573 * t564 / t347 + t574 * t564 / t347)
-            - T::lit(0.5) * (t339 * t570 / t347) - T::lit(0.75) * (t576 * t564 / t575));
-    let t580 = T::lit(0.5) * t568;
-    let t581 = t579 - t580 - t577;
-    let t582 = t565 + t342 * t581;
-    let t583 = t355 * (t357 * t357);
-    let t584 = t352 * t354;
-    let t585 = t360
-        * (t579 - T::lit(0.5) * (t568 + t359 * t581 / t358 - t582 / t355) - t577);
-    let t586 = t356 * (t360 * t360);
-    let t587 = t579
-        + t586
-            * (T::lit(1.5) * (t584 * t581 / t583)
-                - T::lit(0.5)
-                    * (t353 * t581 / t358 + t354 * t581 / t358 + t351 * t582 / t358));
-    let t588 = t587 - t580 - t577 - t585;
-    let t589 = t565 + t342 * t588;
-    let t590 = t366 * (t368 * t368);
-    let t591 = t363 * t365;
-    let t592 = t371
-        * (t587 - T::lit(0.5) * (t568 + t370 * t588 / t369 - t589 / t366) - t577 - t585);
-    let t593 = t367 * (t371 * t371);
-    let t594 = t587
-        + t593
-            * (T::lit(1.5) * (t591 * t588 / t590)
-                - T::lit(0.5)
-                    * (t364 * t588 / t369 + t365 * t588 / t369 + t362 * t589 / t369));
-    let t595 = t594 - t580 - t577 - t585 - t592;
-    let t596 = t565 + t342 * t595;
-    let t597 = t377 * (t379 * t379);
-    let t598 = t374 * t376;
-    let t599 = t382
-        * (t594 - T::lit(0.5) * (t568 + t381 * t595 / t380 - t596 / t377) - t577 - t585
-            - t592);
-    let t600 = t378 * (t382 * t382);
-    let t601 = t594
-        + t600
-            * (T::lit(1.5) * (t598 * t595 / t597)
-                - T::lit(0.5)
-                    * (t375 * t595 / t380 + t376 * t595 / t380 + t373 * t596 / t380));
-    let t602 = t601 - t580 - t577 - t585 - t592 - t599;
-    let t603 = t565 + t342 * t602;
-    let t604 = t388 * (t390 * t390);
-    let t605 = t385 * t387;
-    let t606 = t393
-        * (t601 - T::lit(0.5) * (t568 + t392 * t602 / t391 - t603 / t388) - t577 - t585
-            - t592 - t599);
-    let t607 = t389 * (t393 * t393);
-    let t608 = t601
-        + t607
-            * (T::lit(1.5) * (t605 * t602 / t604)
-                - T::lit(0.5)
-                    * (t386 * t602 / t391 + t387 * t602 / t391 + t384 * t603 / t391));
-    let t609 = t608 - t580 - t577 - t585 - t592 - t599 - t606;
-    let t610 = t565 + t342 * t609;
-    let t611 = t399 * (t401 * t401);
-    let t612 = t396 * t398;
-    let t613 = t404
-        * (t608 - T::lit(0.5) * (t568 + t403 * t609 / t402 - t610 / t399) - t577 - t585
-            - t592 - t599 - t606);
-    let t614 = t400 * (t404 * t404);
-    let t615 = t608
-        + t614
-            * (T::lit(1.5) * (t612 * t609 / t611)
-                - T::lit(0.5)
-                    * (t397 * t609 / t402 + t398 * t609 / t402 + t395 * t610 / t402));
-    let t616 = t615 - t580 - t577 - t585 - t592 - t599 - t606 - t613;
-    let t617 = t565 + t342 * t616;
-    let t618 = t410 * (t412 * t412);
-    let t619 = t407 * t409;
-    let t620 = t415
-        * (t615 - T::lit(0.5) * (t568 + t414 * t616 / t413 - t617 / t410) - t577 - t585
-            - t592 - t599 - t606 - t613);
-    let t621 = t411 * (t415 * t415);
-    let t622 = t615
-        + t621
-            * (T::lit(1.5) * (t619 * t616 / t618)
-                - T::lit(0.5)
-                    * (t408 * t616 / t413 + t409 * t616 / t413 + t406 * t617 / t413));
-    let t623 = t622 - t580 - t577 - t585 - t592 - t599 - t606 - t613 - t620;
-    let t624 = t565 + t342 * t623;
-    let t625 = t622 - T::lit(0.5) * (t568 + t425 * t623 / t424 - t624 / t421) - t577
-        - t585 - t592 - t599 - t606 - t613 - t620;
-    let t626 = t421 * (t423 * t423);
-    let t627 = t418 * t420;
-    let t628 = t422 * (t426 * t426);
-    let t629 = t622
-        + t628
-            * (T::lit(1.5) * (t627 * t623 / t626)
-                - T::lit(0.5)
-                    * (t419 * t623 / t424 + t420 * t623 / t424 + t417 * t624 / t424))
-        - t580 - t577 - t585 - t592 - t599;
-    let t630 = t629 - t606 - t613 - t620 - t426 * t625;
-    let t631 = t101 * t630;
-    let t632 = t181 * t96;
-    let t633 = t257 * B1s;
-    let t634 = t232 * theta_t;
-    let t635 = t634 * t92;
-    let t636 = t257 * K1;
-    let t637 = t636 * b1;
-    let t638 = t196 * t92;
-    let t639 = t638 * t427;
-    let t640 = t212 * t92;
-    let t641 = t112 + t255 + t259;
-    let t642 = t145 * A1s + t167 + t263 * B1s + t264 + t559 * t92 + t114 * t630
-        + t135 * t630 + t285 * t630 + t287 * t630 + t640 * t427 + t214 * t630 - t125;
-    let t643 = t175 * a1 + t256 + t260 + t317 * a1 + t115 * t630 + t635 * t630
-        + t637 * t630 + t290 * t630 - t550 - t553 - t558 * t92 - t134 * t630;
-    let t644 = T::lit(0.125) * (t643 - t633 * t630 - t166 * t630)
-        + T::lit(0.5)
-            * (t187 + t211 * t120 + t275 * t92 + t277 * t92 + t286 * t630 - t195
-                - t201 * t120 - t274 - t281 - t289 * t630)
-        + T::lit(0.375) * (t278 + t220 * t89 + t321 * theta0 + t288 * t630 - t265);
-    let t645 = t644
+    let t397 = t153 * t395;
+    let t398 = t245 + t397;
+    let t399 = t396 * t398;
+    let t400 = (t257 + t396).sqrt();
+    let t401 = t400 * t400;
+    let t402 = t400 * t401;
+    let t403 = t401 * t402;
+    let t404 = t268 + t153 * t394;
+    let t405 = t395 * t398;
+    let t406 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t153 / t400 - t405 / t402));
+    let t407 = (T::lit(0.5) * (t398 / t400) - t390 - t391) * t406;
+    let t408 = t406 * t407;
+    let t409 = (T::lit(1.5) * (t394 * t399 / t403)
+        - T::lit(0.5) * (t394 * t398 / t402 + (t395 * t404 / t402 + t394 * t397 / t402)))
+        * t408 - t370 - t393
+        - t406
+            * (-(T::lit(0.5) * (t275 + t394 * t405 / t402 - t404 / t400)) - t333
+                - (t369 + t393));
+    let t410 = t116 * t409;
+    let t411 = t122 + T::lit(0.25) * (t143 + t410 - t266 - t144 * t409);
+    let t412 = t270 * (t43 * t146);
+    let t413 = t13 * t412;
+    let t414 = t116 * a1;
+    let t415 = t161 * a0_dot;
+    let t416 = t140 * t415;
+    let t417 = t163 * a0_dot;
+    let t418 = theta0 * t215;
+    let t419 = K1 * t144;
+    let t420 = theta_t * t195;
+    let t421 = t129 * t420 + t121 * b1;
+    let t422 = t116 * B1s;
+    let t423 = t144 * a1;
+    let t424 = theta_t * t196;
+    let t425 = b1 * t419 - t421 + (t422 + t423 - (t144 * B1s - t129 * t424));
+    let t426 = epsilon * t116;
+    let t427 = K1 * t426;
+    let t428 = t120 + t427;
+    let t429 = a1_dot * t237 + b1 * t426;
+    let t430 = K1 * t237;
+    let t431 = K1 * t161;
+    let t432 = a0_dot * t431;
+    let t433 = b1_dot * t430 + t129 * t432;
+    let t434 = K1 * t163;
+    let t435 = a0_dot * t434;
+    let t436 = b1_dot * t237;
+    let t437 = a1 * t426;
+    let t438 = t436 - t437;
+    let t439 = t135 * b1;
+    let t440 = t140 * t439;
+    let t441 = t134 * a1;
+    let t442 = t140 * t441;
+    let t443 = t135 * a1;
+    let t444 = t134 * b1;
+    let t445 = t133 * b1;
+    let t446 = t141 * t445;
+    let t447 = a1 * t204;
+    let t448 = t141 * t447;
+    let t449 = t133 * a1;
+    let t450 = t140 * t449;
+    let t451 = b1 * t204;
+    let t452 = t140 * t451;
+    let t453 = t129 * t450 + t129 * t452;
+    let t454 = K1 * t243;
+    let t455 = t114 * t158;
+    let t456 = t455 * (t112 * (t38 * a));
+    let t457 = t456 + a1_dot * t184;
+    let t458 = t116 * b1;
+    let t459 = t457 + t458;
+    let t460 = t116 * A1s;
+    let t461 = K1 * t184;
+    let t462 = t173 * t461 + b1_dot * t461;
+    let t463 = t118 * t456;
+    let t464 = theta0 * t209;
+    let t465 = a0 * t211;
+    let t466 = t129 * t465;
+    let t467 = t117 * t184;
+    let t468 = b1_dot * t467;
+    let t469 = t173 * t184 + b1_dot * t184;
+    let t470 = t129 * t239;
+    let t471 = K1 * t239;
+    let t472 = a0 * t471;
+    let t473 = t469 - (theta0 * t470 - t129 * t472);
+    let t474 = t464 - t466 + (t468 - t173 * t467) + t473;
+    let t475 = t395 - t407;
+    let t476 = t129 * t471;
+    let t477 = a0 * t196;
+    let t478 = t134 * t140;
+    let t479 = t129 * t478;
+    let t480 = t121 * a1 + t140 * t420;
+    let t481 = A1s * t230;
+    let t482 = a0 * t195;
+    let t483 = t129 * t482;
+    let t484 = t133 * t140;
+    let t485 = t129 * t484;
+    let t486 = B1s * t485;
+    let t487 = K1 * t191;
+    let t488 = a0_dot * t487;
+    let t489 = t129 * t211;
+    let t490 = t129 * t488 + t475 * t489;
+    let t491 = t118 * t195;
+    let t492 = theta_t * t491;
+    let t493 = t140 * t482;
+    let t494 = a0 * t239;
+    let t495 = t140 * t494;
+    let t496 = t493 - t495;
+    let t497 = a0 * t222;
+    let t498 = a0_dot * t191;
+    let t499 = t140 * t498 + t215 * t475;
+    let t500 = t140 * t465;
+    let t501 = t140 * t239;
+    let t502 = T::lit(0.5)
+        * (t446 + (t141 * (t443 - t444) + (t409 * t438 + t129 * (t440 + t442))) - t448
+            - t453)
+        + (T::lit(0.375) * (t140 * t417 + (t416 + (t409 * t414 + theta0 * t225)) - t418)
+            + T::lit(0.125) * (t429 + (t409 * t425 + a1 * t428) - t433 - t129 * t435))
         - T::lit(0.08333333333333333)
-            * (t641 + t309 * A1s + t547 * t96 - t116 - t545 - t546 - t548)
+            * (t459 + (t173 * t454 + t119 * A1s) - t460 - t462 - t463)
         - T::lit(0.25)
-            * (t642 - t192 - t268 - t556 - t560 * t89 - t109 * t630 - t632 * t630 - t639
-                - t198 * t630)
-        - T::lit(0.75)
-            * (t282 + t431 + t561 * t89 + t297 * t630 - t279 - t235 * t427 - t300 * t630)
-        - T::lit(0.041666666666666664) * (t309 * b1 + t315 * a1_dot - t547 * b1_dot);
-    let t646 = Nb * t94 * t35 * I_beta;
-    let t647 = t646 * t7;
-    let t648 = t562 + T::lit(0.25) * (t563 + t631 - t540 - t542 - t257 * t630);
-    let t649 = t646 * t6;
-    let t650 = t649 * t648 - t647 * t645;
-    let t651 = t112 * K1;
-    let t652 = t544 * a1_dot;
-    let t653 = t549 * a1_dot;
-    let t654 = t552 * t89;
-    let t655 = t555 * t89;
-    let t656 = t112 * t151;
-    let t657 = t257 * A1s;
-    let t658 = t636 * a1;
-    let t659 = t634 * t89;
-    let t660 = t196 * t89;
-    let t661 = t660 * t427;
-    let t662 = t212 * t89;
-    let t663 = t138 + t291 + t560 * t92 + t559 * t89 + t112 * t630 + t259 * t630
-        + t261 * t630 + t265 * t630 + t662 * t427 + t283 * t630 - t134 - t149 * B1s
-        - t166 - t263 * A1s;
-    let t664 = t175 * b1 + t286 + t317 * b1 + t653 + t654 + t558 * t89 + t657 * t630
-        + t258 * t630 + t167 * t630 + t264 * t630 - t289 - t116 * t630;
-    let t665 = T::lit(0.25)
-        * (t663 - t297 - t655 - t656 * t630 - t269 * t630 - t661 - t279 * t630)
-        + T::lit(0.375) * (t190 + t220 * t92 + t306 * theta0 + t255 * t630 - t135)
-        + T::lit(0.125) * (t664 - t658 * t630 - t659 * t630)
-        - T::lit(0.08333333333333333)
-            * (t114 + t285 + t651 + t309 * B1s + t652 - t115 - t288 - t315 * t96
-                - t546 * K1)
-        - T::lit(0.5)
-            * (t172 + t193 + t294 * t92 + t299 + t256 * t630 + t260 * t630 - t180 * t136
-                - t209 * t136 - t293 - t296 * t92)
-        - T::lit(0.75)
-            * (t204 + t429 + t561 * t92 + t192 * t630 - t198 - t108 * t427 - t206 * t630)
-        - T::lit(0.041666666666666664) * (t315 * b1_dot + t547 * a1_dot - t309 * a1);
-    let t666 = t649 * t645;
-    let t667 = t647 * t648;
-    let t668 = -t666 - t667;
-    let t669 = t224 * t92;
-    let t670 = t237 * t92;
-    let t671 = t131 * A1s;
-    let t672 = t551 * t92 * t96;
-    let t673 = t237 * t155;
-    let t674 = t221 * K1;
-    let t675 = t551 * b1_dot;
-    let t676 = t675 * t92;
-    let t677 = t554 * b1_dot;
-    let t678 = t677 * t92;
-    let t679 = t106 * b1;
-    let t680 = t679 * t92;
-    let t681 = t243 * t92;
-    let t682 = t156 * b1;
-    let t683 = t249 * t92;
-    let t684 = t251 * t92;
-    let t685 = t221 * a1_dot;
-    let t686 = t241 * t92;
-    let t687 = t245 * t92;
-    let t688 = t224 * a1;
-    let t689 = t544 * a0_dot;
-    let t690 = t549 * a0_dot;
-    let t691 = t160 * K1;
-    let t692 = t123 * a0;
-    let t693 = t692 * t120;
-    let t694 = t692 * t136;
-    let t695 = t152 * a0;
-    let t696 = t128 * t89;
-    let t697 = t696 * t96;
-    let t698 = t239 * B1s;
-    let t699 = t237 * K1;
-    let t700 = t699 * t89;
-    let t701 = t221 * t89;
-    let t702 = t673 * K1;
-    let t703 = t226 * t89;
-    let t704 = t228 * t89;
-    let t705 = t221 * b1_dot;
-    let t706 = t199 * t89;
-    let t707 = t215 * t89;
-    let t708 = t224 * b1;
-    let t709 = t551 * a1_dot;
-    let t710 = t709 * t89;
-    let t711 = t554 * a1_dot;
-    let t712 = t711 * t89;
-    let t713 = t106 * a1;
-    let t714 = t713 * t89;
-    let t715 = t207 * t89;
-    let t716 = t156 * a1;
-    let t717 = t108 * t630;
-    let t718 = t306 * t630;
-    let t719 = t713 * t92;
-    let t720 = t164 * t427;
-    let t721 = t679 * t89;
-    let t722 = t670 + t680 + t683 + t690 + t701 * t96 + t714 + t310 * t630 + t316 * t630
-        + t720 + t165 * t630 - t673 * t92 - t697 - t703 - t118 * t630;
-    let t723 = t672 + t157 * A1s + t676 + t682 * t92 + t685 * t92 + t686 + t698 + t700
-        + t710 + t716 * t89 - t671 - t674 * t92 * t96;
-    let t724 = t678 + t689 + t707 + t712 + t117 * t630 + t307 * t630 + t200 * t630
-        + t322 * t630 + t242 * t630 - t687 - t132 * t630 - t311 * t630 - t314 * t630
-        - t240 * t630;
-    let t725 = T::lit(0.16666666666666666) * (t722 - t317 * t427 - t318 * t630)
-        + T::lit(0.08333333333333333)
-            * (t723 - t272 * B1s - t702 * t89 - t705 * t89 - t706)
-        + T::lit(0.041666666666666664)
-            * (t674 * b1_dot * t92 + t674 * a1_dot * t89 - t691 * a0_dot)
-        + T::lit(0.20833333333333334) * (t708 * t89 - t688 * t92)
-        + T::lit(0.3333333333333333) * (t163 * t630)
-        - T::lit(0.125) * (t724 - t324 * t630)
+            * (t480
+                + (A1s * t231
+                    + (B1s * t479 + (t129 * t477 + (t409 * t474 + t475 * t476)))) - t481
+                - t483 - t486 - t490 - t140 * t492);
+    let t503 = t502
+        - T::lit(0.75) * (t499 + (t409 * t496 + t140 * t497) - t500 - t475 * t501)
+        - T::lit(0.041666666666666664) * (t119 * b1 + a1_dot * t243 - b1_dot * t454);
+    let t504 = t14 * t412;
+    let t505 = t411 * t413 - t503 * t504;
+    let t506 = t43 * t270;
+    let t507 = t129 * t491;
+    let t508 = t140 * t471;
+    let t509 = t508 - t409 * t501;
+    let t510 = t225 * t409;
+    let t511 = K1 * t491;
+    let t512 = t140 * t511;
+    let t513 = t413 * t503;
+    let t514 = t411 * t504;
+    let t515 = -t513 - t514;
+    let t516 = t506
+        * (T::lit(0.125) * (t470 - t507) + T::lit(0.25) * (t509 + t510 - t512))
+        + z_h * t505 - x_h * t515;
+    let t517 = t22 * t26;
+    let t518 = t11 * t25;
+    let t519 = t7 * t14 * t518;
+    let t520 = t476 - t409 * t470;
+    let t521 = t220 * t409;
+    let t522 = t129 * t511;
+    let t523 = t140 * t491;
+    let t524 = T::lit(0.25) * (t520 + t521 - t522) + T::lit(0.125) * (t523 - t501);
+    let t525 = t14 * t506;
+    let t526 = t524 * t525 + y_h * t515;
+    let t527 = t185 * T::lit(0.3333333333333333);
+    let t528 = b1 * t511;
+    let t529 = a1 * t511;
+    let t530 = t118 * t161;
+    let t531 = K1 * t530;
+    let t532 = t181 * t184;
+    let t533 = K1 * t532;
+    let t534 = t244 - t190;
+    let t535 = a1 * t195;
+    let t536 = t140 * t535;
+    let t537 = t140 * t530;
+    let t538 = t129 * t159 + t129 * t162;
+    let t539 = t195 * b1;
+    let t540 = a0_dot * t430 + t121 * t475;
+    let t541 = t129 * t539 + t540;
+    let t542 = t118 * t159;
+    let t543 = t140 * t161;
+    let t544 = t173 * t543 + t140 * t175;
+    let t545 = a1 * t491;
+    let t546 = K1 * t542;
+    let t547 = b1_dot * t530;
+    let t548 = a1_dot * t530;
+    let t549 = b1 * t491;
+    let t550 = K1 * t159;
+    let t551 = a1_dot * t431;
+    let t552 = t140 * t550 + t140 * t551;
+    let t553 = B1s * t215;
+    let t554 = t129 * t217;
+    let t555 = t129 * t173;
+    let t556 = b1_dot * t431;
+    let t557 = t431 * t555 + t129 * t556;
+    let t558 = t209 * A1s;
+    let t559 = t140 * t212;
+    let t560 = T::lit(0.08333333333333333)
+        * (A1s * t507
+            + (t557
+                + (t554
+                    + (t553
+                        + (t552
+                            + (t140 * (t545 - t546 - t547)
+                                + t129 * (t548 + t549 - t173 * t531)))))) - t558
+            - B1s * t523 - t559);
+    let t561 = t177 - t183;
+    let t562 = t561 - t229;
+    let t563 = a1_dot * t487;
+    let t564 = t140 * t563;
+    let t565 = b1_dot * t487;
+    let t566 = t129 * t565;
+    let t567 = a0_dot * t461;
+    let t568 = a1 * t471;
+    let t569 = b1 * t471;
+    let t570 = t129 * t568 - t140 * t569;
+    let t571 = t129 * t535;
+    let t572 = t140 * t539;
+    let t573 = t571 - t572;
+    let t574 = t573 - t201;
+    let t575 = t133 * a0;
+    let t576 = t130 * t575;
+    let t577 = t141 * t575;
+    let t578 = t129 * t241 + t140 * t240;
+    let t579 = t129 * t192;
+    let t580 = t140 * t202;
+    let t581 = t116 * t475;
+    let t582 = t144 * t475;
+    let t583 = t238 + t581 - t582;
+    let t584 = t560
+        + (T::lit(0.16666666666666666)
+            * (t541 + (t538 + (t173 * t537 + (t409 * t534 + t536))) - t129 * t542 - t544
+                - t120 * t475)
+            + (T::lit(0.041666666666666664)
+                * (t531 * (t129 * b1_dot + t140 * a1_dot) - a0_dot * t533)
+                + (t409 * t527
+                    + T::lit(0.20833333333333334) * (t140 * t528 - t129 * t529))))
+        - T::lit(0.125) * (t567 + (t566 + (t409 * t562 + t564)) - t570)
         - T::lit(0.25)
-            * (t681 + t684 + t693 + t694 + t715 + t719 * t630 + t248 * t630 - t695 * t120
-                - t695 * t136 - t704 - t234 * t630 - t721 * t630);
-    let t726 = t725 - T::lit(0.5) * (t428 * t630 + t174 * t630 - t432 * t630);
-    let t727 = Nb * t35 * I_beta;
-    let t728 = t727 * t6;
-    let t729 = t728 * t726;
-    let t730 = t646 * z_h;
-    let t731 = t730 * t665;
-    let t732 = T::lit(0.25) * (t640 + t718 - t669 - t717)
-        + T::lit(0.125) * (t272 - t235);
-    let t733 = t727 * t7;
-    let t734 = t733 * t732 + y_h * t668;
-    let t735 = t734 - t729 - t731;
-    let t736 = t224 * t89;
-    let t737 = t235 * t630;
-    let t738 = t321 * t630;
-    let t739 = t727
-        * (T::lit(0.125) * (t108 - t157) + T::lit(0.25) * (t662 + t738 - t736 - t737))
-        + z_h * t650 - x_h * t668;
-    let t740 = t646 * x_h;
-    let t741 = t183 * t136;
-    let t742 = t161 * K1;
-    let t743 = t183 * t120;
-    let t744 = T::lit(0.041666666666666664) * t742;
-    let t745 = t102 * K_beta + R * t13 * epsilon * M_beta;
-    let t746 = t35 * t8;
-    let t747 = t312 * t89;
-    let t748 = t699 * t92;
-    let t749 = t319 * K1;
-    let t750 = t749 * t92;
-    let t751 = t709 * t92;
-    let t752 = t711 * t92;
-    let t753 = t557 * a1_dot;
-    let t754 = t753 * t92;
-    let t755 = t551 * t89 * t96;
-    let t756 = t557 * t89 * t96;
-    let t757 = t675 * t89;
-    let t758 = t677 * t89;
-    let t759 = t557 * b1_dot;
-    let t760 = t759 * t89;
-    let t761 = t692 * t89;
-    let t762 = t761 * t92;
-    let t763 = t144 * a0;
-    let t764 = t763 * t89;
-    let t765 = t764 * t92;
-    let t766 = t108 + t660;
-    let t767 = T::lit(0.25) * (t766 - t306 - t747);
-    let t768 = t333 * t767;
-    let t769 = t567 * t767;
-    let t770 = t768 - T::lit(0.5) * (t569 * t767);
-    let t771 = t349
-        * (T::lit(0.5) * (t770 / t344 - t769) + T::lit(0.25) * (t572 * t767 / t347));
-    let t772 = t578
-        * (T::lit(0.25) * (t573 * t767 / t347 + t574 * t767 / t347)
-            - T::lit(0.5) * (t339 * t770 / t347) - T::lit(0.75) * (t576 * t767 / t575));
-    let t773 = T::lit(0.5) * t769;
-    let t774 = t772 - t773 - t771;
-    let t775 = t768 + t342 * t774;
-    let t776 = t360
-        * (t772 - T::lit(0.5) * (t769 + t359 * t774 / t358 - t775 / t355) - t771);
-    let t777 = t772
-        + t586
-            * (T::lit(1.5) * (t584 * t774 / t583)
-                - T::lit(0.5)
-                    * (t353 * t774 / t358 + t354 * t774 / t358 + t351 * t775 / t358));
-    let t778 = t777 - t773 - t771 - t776;
-    let t779 = t768 + t342 * t778;
-    let t780 = t371
-        * (t777 - T::lit(0.5) * (t769 + t370 * t778 / t369 - t779 / t366) - t771 - t776);
-    let t781 = t777
-        + t593
-            * (T::lit(1.5) * (t591 * t778 / t590)
-                - T::lit(0.5)
-                    * (t364 * t778 / t369 + t365 * t778 / t369 + t362 * t779 / t369));
-    let t782 = t781 - t773 - t771 - t776 - t780;
-    let t783 = t768 + t342 * t782;
-    let t784 = t382
-        * (t781 - T::lit(0.5) * (t769 + t381 * t782 / t380 - t783 / t377) - t771 - t776
-            - t780);
-    let t785 = t781
-        + t600
-            * (T::lit(1.5) * (t598 * t782 / t597)
-                - T::lit(0.5)
-                    * (t375 * t782 / t380 + t376 * t782 / t380 + t373 * t783 / t380));
-    let t786 = t785 - t773 - t771 - t776 - t780 - t784;
-    let t787 = t768 + t342 * t786;
-    let t788 = t393
-        * (t785 - T::lit(0.5) * (t769 + t392 * t786 / t391 - t787 / t388) - t771 - t776
-            - t780 - t784);
-    let t789 = t785
-        + t607
-            * (T::lit(1.5) * (t605 * t786 / t604)
-                - T::lit(0.5)
-                    * (t386 * t786 / t391 + t387 * t786 / t391 + t384 * t787 / t391));
-    let t790 = t789 - t773 - t771 - t776 - t780 - t784 - t788;
-    let t791 = t768 + t342 * t790;
-    let t792 = t404
-        * (t789 - T::lit(0.5) * (t769 + t403 * t790 / t402 - t791 / t399) - t771 - t776
-            - t780 - t784 - t788);
-    let t793 = t789
-        + t614
-            * (T::lit(1.5) * (t612 * t790 / t611)
-                - T::lit(0.5)
-                    * (t397 * t790 / t402 + t398 * t790 / t402 + t395 * t791 / t402));
-    let t794 = t793 - t773 - t771 - t776 - t780 - t784 - t788 - t792;
-    let t795 = t768 + t342 * t794;
-    let t796 = t415
-        * (t793 - T::lit(0.5) * (t769 + t414 * t794 / t413 - t795 / t410) - t771 - t776
-            - t780 - t784 - t788 - t792);
-    let t797 = t793
-        + t621
-            * (T::lit(1.5) * (t619 * t794 / t618)
-                - T::lit(0.5)
-                    * (t408 * t794 / t413 + t409 * t794 / t413 + t406 * t795 / t413));
-    let t798 = t797 - t773 - t771 - t776 - t780 - t784 - t788 - t792 - t796;
-    let t799 = t768 + t342 * t798;
-    let t800 = t797 - T::lit(0.5) * (t769 + t425 * t798 / t424 - t799 / t421) - t771
-        - t776 - t780 - t784 - t788 - t792 - t796;
-    let t801 = t797
-        + t628
-            * (T::lit(1.5) * (t627 * t798 / t626)
-                - T::lit(0.5)
-                    * (t419 * t798 / t424 + t420 * t798 / t424 + t417 * t799 / t424))
-        - t773 - t771 - t776 - t780 - t784;
-    let t802 = t801 - t788 - t792 - t796 - t426 * t800;
-    let t803 = t101 * t802;
-    let t804 = t326 + t176 + t200 + t244 + t316 + t318 + t432 + t115 * t802 + t635 * t802
-        + t637 * t802 + t290 * t802 - t132 - t143 - t208;
-    let t805 = T::lit(0.16666666666666666) * t118;
-    let t806 = t146 + t163 + t165 + t240 + t114 * t802 + t135 * t802 + t285 * t802
-        + t287 * t802 + t214 * t802 - t127 - t719 - t109 * t802 - t632 * t802
-        - t198 * t802;
-    let t807 = t130 + t227 + t231;
-    let t808 = T::lit(0.08333333333333333) * (t142 * theta_t);
-    let t809 = T::lit(0.625) * t174;
-    let t810 = T::lit(0.041666666666666664) * (t310 + t311);
-    let t811 = T::lit(0.125)
-        * (t804 - t216 - t234 - t246 - t303 - t721 - t134 * t802 - t633 * t802
-            - t166 * t802) + t805 + T::lit(0.1875) * (t147 + t322) + t809
-        + T::lit(0.0625) * (t229 + t236 + t752 + t758 - t307);
-    let t812 = t811 + T::lit(0.15625) * (t238 + t250 + t254 - t320)
-        + T::lit(0.375) * (t428 + t288 * t802 - t324)
-        + T::lit(0.75) * (t300 * t802 - t297 * t802) - T::lit(0.25) * t806
-        - T::lit(0.03125)
-            * (t807 + t748 + t751 + t754 + t755 + t757 + t760 - t305 - t750 - t756)
-        - t808
-        - T::lit(0.5)
-            * (t182 + t194 + t430 + t762 + t289 * t802 - t210 - t242 - t765
-                - t286 * t802);
-    let t813 = t812 - T::lit(0.3125) * t252 - t810;
-    let t814 = T::lit(0.25) * (t766 + t803 - t306 - t747 - t257 * t802);
-    let t815 = t649 * t814 - t647 * t813;
-    let t816 = t108 * A1s;
-    let t817 = t319 * t92;
-    let t818 = t306 * A1s;
-    let t819 = t557 * t92 * t96;
-    let t820 = t253 * t92;
-    let t821 = t547 * a0_dot;
-    let t822 = t101 * a0;
-    let t823 = t142 * a0;
-    let t824 = t309 * a0;
-    let t825 = t126 * t89;
-    let t826 = t825 * t92;
-    let t827 = t267 * theta0;
-    let t828 = t235 * B1s;
-    let t829 = t263 * theta0;
-    let t830 = t219 * t89;
-    let t831 = t830 * t96;
-    let t832 = t321 * B1s;
-    let t833 = t302 * t89;
-    let t834 = t833 * t92;
-    let t835 = t749 * t89;
-    let t836 = t230 * t89;
-    let t837 = t753 * t89;
-    let t838 = t169 * t89;
-    let t839 = t838 * t92;
-    let t840 = t178 * t89;
-    let t841 = t840 * t92;
-    let t842 = t636 * t427;
-    let t843 = t670 + t683;
-    let t844 = t680 + t687 + t690 + t706 + t720 + t826 + t233 * t89 + t657 * t802
-        + t258 * t802 + t167 * t802 + t264 * t802 - t671 - t681 - t707;
-    let t845 = t672 + t676 + t759 * t92;
-    let t846 = T::lit(0.21875) * (t843 + t820 - t817)
-        + T::lit(0.125)
-            * (t844 - t715 - t823 - t834 - t116 * t802 - t842 - t658 * t802
-                - t659 * t802)
-        + T::lit(0.03125) * (t845 + t831 - t697 - t703 - t819 - t836)
+            * (t579 + (t578 + (t577 + (t409 * t574 + t576))) - t256 * (t170 * a0)
+                - t580);
+    let t585 = t584 - T::lit(0.5) * (t409 * t583);
+    let t586 = t13 * t506;
+    let t587 = t144 * b1;
+    let t588 = -(t460 - t587 - (t144 * A1s - a1 * t419)) - (t140 * t424 - t480);
+    let t589 = a1_dot * t430 + t140 * t432;
+    let t590 = a1_dot * t467;
+    let t591 = t418 + t590 - (t500 + t117 * t456);
+    let t592 = theta0 * t501 - t140 * t472;
+    let t593 = t457 - t592;
+    let t594 = t591 + t593;
+    let t595 = B1s * t233;
+    let t596 = A1s * t485;
+    let t597 = t140 * t211;
+    let t598 = t140 * t488 + t475 * t597;
+    let t599 = t129 * t415;
+    let t600 = K1 * t456 + a1_dot * t461;
+    let t601 = t140 * t444;
+    let t602 = t140 * t443;
+    let t603 = t130 * t451;
+    let t604 = t130 * t449;
+    let t605 = t140 * t445;
+    let t606 = t140 * t447;
+    let t607 = t129 * t605 - t129 * t606;
+    let t608 = t129 * t494;
+    let t609 = t483 - t608;
+    let t610 = t129 * t498 + t209 * t475;
+    let t611 = T::lit(0.125)
+        * (t438 + (t589 + (t140 * t435 + (t409 * t588 + b1 * t428))))
         + T::lit(0.25)
-            * (t686 + t827 + t112 * t802 + t259 * t802 + t261 * t802 + t265 * t802
-                + t283 * t802 - t829 - t656 * t802 - t269 * t802 - t279 * t802)
-        + T::lit(0.08333333333333333) * (t822 - t689);
-    let t847 = t846 + T::lit(0.09375) * (t700 + t710 + t837 - t835)
-        + T::lit(0.1875) * (t818 - t712) + T::lit(0.375) * (t255 * t802 - t323 * t92)
-        + T::lit(0.041666666666666664) * (t824 - t821)
-        + T::lit(0.75) * (t206 * t802 - t192 * t802)
-        - T::lit(0.0625) * (t678 + t816 + t828 - t704 - t832) - T::lit(0.4375) * t684
-        - T::lit(0.5) * (t694 + t839 + t256 * t802 + t260 * t802 - t763 * t136 - t841);
-    let t848 = t649 * t813;
-    let t849 = t647 * t814;
-    let t850 = -t848 - t849;
-    let t851 = t177 * t89 * t92;
-    let t852 = t183 * t89 * t92;
-    let t853 = t674 * a0_dot;
-    let t854 = t108 * t802;
-    let t855 = t306 * t802;
-    let t856 = t114 + t157 * theta0 + t214 + t285 + t293 + t301 * t92 + t132 * t802
-        + t311 * t802 + t314 * t802 + t240 * t802 + t747 * t427 + t324 * t802;
-    let t857 = T::lit(0.125)
-        * (t856 - t109 - t288 - t295 * t92 - t299 - t655 - t661 - t117 * t802
-            - t307 * t802 - t200 * t802 - t322 * t802 - t242 * t802)
-        + T::lit(0.03125) * (t138 + t153 * B1s - t124 * B1s - t154 * B1s);
-    let t858 = t857
-        + T::lit(0.16666666666666666)
-            * (t190 + t297 + t310 * t802 + t316 * t802 + t165 * t802 - t141 * t96
-                - t118 * t802 - t318 * t802)
-        + T::lit(0.08333333333333333)
-            * (t142 * B1s + t162 * t92 + t198 + t222 * t92 + t223 * t89 + t653 + t654
-                - t148 * t92)
-        + T::lit(0.041666666666666664)
-            * (t160 * t96 + t161 * a1 + t853 * t89 - t160 * b1_dot)
-        + T::lit(0.1875) * (t218 * t136 - t193);
-    let t859 = t858 + T::lit(0.3333333333333333) * (t289 + t163 * t802 - t286)
-        - T::lit(0.0625)
-            * (t115 + t172 + t188 * t120 + t184 * t120 + t271 * A1s + t651 + t652
-                - t184 * t136 - t171 * t120 - t218 * t120 - t291 - t159 * K1);
-    let t860 = t859 - T::lit(0.020833333333333332) * (t161 * B1s + t691 * a1_dot)
-        - T::lit(0.25)
-            * (t204 + t290 + t300 + t429 + t719 * t802 + t248 * t802 - t287 - t306 * t427
-                - t234 * t802 - t721 * t802) - T::lit(0.20833333333333334) * (t225 * t92)
-        - T::lit(0.5) * (t428 * t802 + t174 * t802 - t432 * t802);
-    let t861 = t728 * t860;
-    let t862 = t730 * t847;
-    let t863 = T::lit(0.0625) * (t145 + t154 - t149 - t153);
-    let t864 = T::lit(0.08333333333333333) * t142;
-    let t865 = T::lit(0.041666666666666664) * t161;
-    let t866 = t863 + t864 + t865 + T::lit(0.25) * (t855 - t854)
-        - T::lit(0.125) * (t257 + t851 - t852);
-    let t867 = t733 * t866 + y_h * t850;
-    let t868 = t867 - t861 - t862;
-    let t869 = t235 * t802;
-    let t870 = t321 * t802;
-    let t871 = T::lit(0.5) * t745;
-    let t872 = t741 - t541;
-    let t873 = t743 - t543;
-    let t874 = T::lit(0.08333333333333333) * (t742 - t175);
-    let t875 = t727
-        * (t871 + T::lit(0.0625) * t872 + T::lit(0.1875) * t873 + t874
-            + T::lit(0.125) * (t271 - t263) + T::lit(0.25) * (t870 - t869)) + z_h * t815
-        - x_h * t850;
-    let t876 = t540 + t741;
-    let t877 = t542 + t743;
-    let t878 = T::lit(0.16666666666666666) * t175;
-    let t879 = t35
-        * (t745 + T::lit(0.125) * (t164 + t271 + t267 - t541) + T::lit(0.0625) * t876
-            + T::lit(0.1875) * t877 + t744 + T::lit(0.25) * (t870 + t239 * t802 - t263)
-            - T::lit(0.375) * t543 - t878 - T::lit(0.5) * t869);
-    let t880 = t168 * t89 * t92;
-    let t881 = T::lit(0.0625) * (t154 + t137 - t153 - t124);
-    let t882 = T::lit(0.3333333333333333) * t142;
-    let t883 = t312 * t92;
-    let t884 = t638 + t321;
-    let t885 = T::lit(0.25) * (t884 - t235 - t883);
-    let t886 = t333 * t885;
-    let t887 = t567 * t885;
-    let t888 = t886 - T::lit(0.5) * (t569 * t885);
-    let t889 = t349
-        * (T::lit(0.5) * (t888 / t344 - t887) + T::lit(0.25) * (t572 * t885 / t347));
-    let t890 = t578
-        * (T::lit(0.25) * (t573 * t885 / t347 + t574 * t885 / t347)
-            - T::lit(0.5) * (t339 * t888 / t347) - T::lit(0.75) * (t576 * t885 / t575));
-    let t891 = T::lit(0.5) * t887;
-    let t892 = t890 - t891 - t889;
-    let t893 = t886 + t342 * t892;
-    let t894 = t360
-        * (t890 - T::lit(0.5) * (t887 + t359 * t892 / t358 - t893 / t355) - t889);
-    let t895 = t890
-        + t586
-            * (T::lit(1.5) * (t584 * t892 / t583)
-                - T::lit(0.5)
-                    * (t353 * t892 / t358 + t354 * t892 / t358 + t351 * t893 / t358));
-    let t896 = t895 - t891 - t889 - t894;
-    let t897 = t886 + t342 * t896;
-    let t898 = t371
-        * (t895 - T::lit(0.5) * (t887 + t370 * t896 / t369 - t897 / t366) - t889 - t894);
-    let t899 = t895
-        + t593
-            * (T::lit(1.5) * (t591 * t896 / t590)
-                - T::lit(0.5)
-                    * (t364 * t896 / t369 + t365 * t896 / t369 + t362 * t897 / t369));
-    let t900 = t899 - t891 - t889 - t894 - t898;
-    let t901 = t886 + t342 * t900;
-    let t902 = t382
-        * (t899 - T::lit(0.5) * (t887 + t381 * t900 / t380 - t901 / t377) - t889 - t894
-            - t898);
-    let t903 = t899
-        + t600
-            * (T::lit(1.5) * (t598 * t900 / t597)
-                - T::lit(0.5)
-                    * (t375 * t900 / t380 + t376 * t900 / t380 + t373 * t901 / t380));
-    let t904 = t903 - t891 - t889 - t894 - t898 - t902;
-    let t905 = t886 + t342 * t904;
-    let t906 = t393
-        * (t903 - T::lit(0.5) * (t887 + t392 * t904 / t391 - t905 / t388) - t889 - t894
-            - t898 - t902);
-    let t907 = t903
-        + t607
-            * (T::lit(1.5) * (t605 * t904 / t604)
-                - T::lit(0.5)
-                    * (t386 * t904 / t391 + t387 * t904 / t391 + t384 * t905 / t391));
-    let t908 = t907 - t891 - t889 - t894 - t898 - t902 - t906;
-    let t909 = t886 + t342 * t908;
-    let t910 = t404
-        * (t907 - T::lit(0.5) * (t887 + t403 * t908 / t402 - t909 / t399) - t889 - t894
-            - t898 - t902 - t906);
-    let t911 = t907
-        + t614
-            * (T::lit(1.5) * (t612 * t908 / t611)
-                - T::lit(0.5)
-                    * (t397 * t908 / t402 + t398 * t908 / t402 + t395 * t909 / t402));
-    let t912 = t911 - t891 - t889 - t894 - t898 - t902 - t906 - t910;
-    let t913 = t886 + t342 * t912;
-    let t914 = t415
-        * (t911 - T::lit(0.5) * (t887 + t414 * t912 / t413 - t913 / t410) - t889 - t894
-            - t898 - t902 - t906 - t910);
-    let t915 = t911
-        + t621
-            * (T::lit(1.5) * (t619 * t912 / t618)
-                - T::lit(0.5)
-                    * (t408 * t912 / t413 + t409 * t912 / t413 + t406 * t913 / t413));
-    let t916 = t915 - t891 - t889 - t894 - t898 - t902 - t906 - t910 - t914;
-    let t917 = t886 + t342 * t916;
-    let t918 = t915 - T::lit(0.5) * (t887 + t425 * t916 / t424 - t917 / t421) - t889
-        - t894 - t898 - t902 - t906 - t910 - t914;
-    let t919 = t915
-        + t628
-            * (T::lit(1.5) * (t627 * t916 / t626)
-                - T::lit(0.5)
-                    * (t419 * t916 / t424 + t420 * t916 / t424 + t417 * t917 / t424))
-        - t891 - t889 - t894 - t898 - t902;
-    let t920 = t919 - t906 - t910 - t914 - t426 * t918;
-    let t921 = t101 * t920;
-    let t922 = t681 + t686 + t707 + t715 + t823 + t826 + t842 + t115 * t920 + t635 * t920
-        + t637 * t920 + t290 * t920 - t687 - t690 - t698;
-    let t923 = T::lit(0.1875) * (t678 + t832)
-        + T::lit(0.125)
-            * (t922 - t714 - t720 - t834 - t247 * t92 - t134 * t920 - t633 * t920
-                - t166 * t920) + T::lit(0.0625) * (t684 + t712 + t818 - t816 - t828)
-        + T::lit(0.08333333333333333) * (t689 - t822)
-        + T::lit(0.5) * (t693 + t841 + t286 * t920 - t839 - t763 * t120 - t289 * t920)
-        + T::lit(0.21875) * (t697 + t703 + t836 - t831);
-    let t924 = t923 + T::lit(0.041666666666666664) * (t821 - t824)
-        + T::lit(0.375) * (t288 * t920 - t313 * t89)
-        + T::lit(0.75) * (t300 * t920 - t297 * t920)
-        - T::lit(0.03125) * (t843 + t700 + t710 + t820 + t837 - t817 - t835)
-        - T::lit(0.09375) * (t845 - t819) - T::lit(0.4375) * t704
-        - T::lit(0.25)
-            * (t829 + t114 * t920 + t135 * t920 + t285 * t920 + t287 * t920 + t214 * t920
-                - t706 - t827 - t109 * t920 - t632 * t920 - t198 * t920);
-    let t925 = T::lit(0.25) * (t884 + t921 - t235 - t883 - t257 * t920);
-    let t926 = t649 * t925 - t647 * t924;
-    let t927 = t117 + t139 + t176 + t242 + t244 + t248 + t316 + t318 + t432 + t719
-        + t657 * t920 + t258 * t920 + t167 * t920 + t264 * t920;
-    let t928 = t132 + t150 + t163 + t165 + t721 + t656 * t920 + t269 * t920 + t279 * t920
-        - t140 - t112 * t920 - t259 * t920 - t261 * t920 - t265 * t920 - t283 * t920;
-    let t929 = T::lit(0.125)
-        * (t927 - t143 - t208 - t216 - t240 - t246 - t308 - t116 * t920 - t658 * t920
-            - t659 * t920) + t805 + T::lit(0.15625) * (t807 - t305) + t809;
-    let t930 = t929 + T::lit(0.1875) * (t236 + t307)
-        + T::lit(0.03125)
-            * (t320 + t748 + t751 + t754 + t755 + t757 + t760 - t238 - t250 - t254 - t750
-                - t756);
-    let t931 = t930 + T::lit(0.375) * (t428 + t255 * t920 - t314)
-        + T::lit(0.75) * (t206 * t920 - t192 * t920) - T::lit(0.25) * t928 - t808
-        - T::lit(0.0625) * (t322 + t752 + t758 - t147 - t252)
+            * (t596
+                + (t595 + (t129 * t492 + (t140 * t477 + (t409 * t594 + t475 * t508))))
+                - t421 - B1s * t235 - A1s * t479 - t493 - t598);
+    let t612 = T::lit(0.375)
+        * (t129 * t417 + (t599 + (t409 * t458 + theta0 * t220)) - t464) + t611
+        - T::lit(0.08333333333333333)
+            * (t119 * B1s + t600 - t422 - (t414 - t469) - t173 * t243 - K1 * t463)
         - T::lit(0.5)
-            * (t170 + t182 + t430 + t765 + t256 * t920 + t260 * t920 - t179 - t200
-                - t762) - T::lit(0.3125) * t229 - t810;
-    let t932 = t649 * t924;
-    let t933 = t647 * t925;
-    let t934 = -t932 - t933;
-    let t935 = t108 * t920;
-    let t936 = t306 * t920;
-    let t937 = t641 + t272 * theta0 + t276 * t92 + t283 + t284 * t92 + t556 + t639
-        + t117 * t920 + t307 * t920 + t200 * t920 + t322 * t920 + t242 * t920;
-    let t938 = T::lit(0.0625)
-        * (t116 + t185 * t136 + t195 + t217 * t136 + t271 * B1s + t691 * t96
-            - t173 * t136 - t186 * t136 - t185 * t120 - t268 - t545 - t548);
-    let t939 = t938 + T::lit(0.03125) * (t137 * A1s + t153 * A1s - t125 - t154 * A1s)
-        + T::lit(0.16666666666666666)
-            * (t112 * epsilon + t192 + t310 * t920 + t316 * t920 + t165 * t920 - t278
-                - t118 * t920 - t318 * t920)
-        + T::lit(0.08333333333333333)
-            * (t223 * t92 + t148 * t89 + t550 + t553 - t142 * A1s - t162 * t89 - t279
-                - t222 * t89)
-        + T::lit(0.041666666666666664) * (t161 * b1 + t160 * a1_dot + t853 * t92 - t159);
-    let t940 = t939 + T::lit(0.020833333333333332) * (t161 * A1s - t691 * b1_dot)
-        + T::lit(0.1875) * (t217 * t120 - t187)
-        + T::lit(0.3333333333333333) * (t256 + t260 + t163 * t920)
-        + T::lit(0.20833333333333334) * (t225 * t89)
+            * (t604 + (t603 + (t409 * t429 + t129 * (t601 - t602)))
+                - t130 * (t439 + t441) - t607)
+        - T::lit(0.75) * (t610 + (t409 * t609 + t129 * t497) - t466 - t470 * t475)
+        - T::lit(0.041666666666666664) * (b1_dot * t243 + a1_dot * t454 - t119 * a1);
+    let t613 = z_h * t412;
+    let t614 = t585 * t586 + t612 * t613;
+    let t615 = t526 - t614;
+    let t616 = t3 * (t25 * (t7 * (t14 * y_h)));
+    let t617 = K1 * t182;
+    let t618 = t8 * t39;
+    let t619 = t25 * t41;
+    let t620 = K_beta * t618 + t619;
+    let t621 = T::lit(0.041666666666666664) * t617 + t620;
+    let t622 = K1 * t170;
+    let t623 = t141 * t622;
+    let t624 = t130 * t622;
+    let t625 = t119 * T::lit(0.08333333333333333);
+    let t626 = t7 * t43;
+    let t627 = t518 * (t7 * t13);
+    let t628 = x_h * t412;
+    let t629 = t612 * t628 + (t525 * t585 + (t4 * t615 + t524 * t586)) - y_h * t505;
+    let t630 = t33 * t629;
+    let t631 = t615 * t616 + (t516 * t517 + t515 * t519)
+        - (T::lit(0.125) * (t266 + (t121 + (t623 + t624))) + (T::lit(1.0) + t621)
+            - T::lit(0.25) * (t143 - t409 * t426)
+            - T::lit(0.16666666666666666) * (t410 + t427) - t409 * t625) * t626
+        - t505 * t627 - t28 * t630;
+    let t632 = T::lit(0.5) * (t65 * t105);
+    let t633 = t107 * t631
+        - t43
+            * (T::lit(0.25) * (t510 + (t470 + t215 * t409)) + T::lit(0.5) * t509
+                - T::lit(0.08333333333333333) * t507
+                - T::lit(0.16666666666666666) * (t209 + t512)
+                - T::lit(0.3333333333333333) * t597) - t45 * t516;
+    let t634 = t3 * t55;
+    let t635 = t632 * t633
+        - t43
+            * (T::lit(0.16666666666666666) * (t215 - t522)
+                + (T::lit(0.5) * t520
+                    + (T::lit(0.08333333333333333) * t523
+                        + T::lit(0.25) * (t521 + t209 * t409 - t501)))
+                - t489 * T::lit(0.3333333333333333)) - t615 * t634 - t56 * t630
+        - t65 * t631;
+    let t636 = t633 - t108 * t635;
+    let t637 = t631 - t104 * t635 - t106 * t636;
+    let t638 = t470 + t597;
+    let t639 = t140 * t222;
+    let t640 = t220 + t639;
+    let t641 = T::lit(0.25) * (t638 - t640);
+    let t642 = t152 * t641;
+    let t643 = t642 - t272 * t641;
+    let t644 = t274 * t641;
+    let t645 = t263
+        * (T::lit(0.5) * (t643 / t258 - t644) + T::lit(0.25) * (t277 * t641 / t262));
+    let t646 = t293
+        * (T::lit(0.25) * (t289 * t641 / t262 + t290 * t641 / t262)
+            - T::lit(0.5) * (t253 * t643 / t262) - T::lit(0.75) * (t291 * t641 / t292));
+    let t647 = T::lit(0.5) * t644;
+    let t648 = t646 - (t645 + t647);
+    let t649 = t642 + t153 * t648;
+    let t650 = t645
+        + t288 * (t646 - T::lit(0.5) * (t644 + t285 * t648 / t287 - t649 / t282) - t645);
+    let t651 = t646
+        + t312
+            * (T::lit(1.5) * (t310 * t648 / t311)
+                - T::lit(0.5)
+                    * (t284 * t648 / t287 + (t280 * t649 / t287 + t283 * t648 / t287)));
+    let t652 = t651 - (t647 + t650);
+    let t653 = t642 + t153 * t652;
+    let t654 = t309
+        * (t651 - T::lit(0.5) * (t644 + t306 * t652 / t308 - t653 / t303) - t650);
+    let t655 = t651
+        + t329
+            * (T::lit(1.5) * (t327 * t652 / t328)
+                - T::lit(0.5)
+                    * (t305 * t652 / t308 + (t301 * t653 / t308 + t304 * t652 / t308)));
+    let t656 = t655 - (t647 + t654) - t650;
+    let t657 = t642 + t153 * t656;
+    let t658 = t650
+        + (t654
+            + t326
+                * (-(T::lit(0.5) * (t644 + t323 * t656 / t325 - t657 / t320)) - t650
+                    - (t654 - t655)));
+    let t659 = t655
+        + t347
+            * (T::lit(1.5) * (t345 * t656 / t346)
+                - T::lit(0.5)
+                    * (t322 * t656 / t325 + (t318 * t657 / t325 + t321 * t656 / t325)));
+    let t660 = t659 - t658;
+    let t661 = t660 - t647;
+    let t662 = t642 + t153 * t661;
+    let t663 = t344 * (t660 - T::lit(0.5) * (t644 + t341 * t661 / t343 - t662 / t338));
+    let t664 = t659
+        + t365
+            * (T::lit(1.5) * (t363 * t661 / t364)
+                - T::lit(0.5)
+                    * (t340 * t661 / t343 + (t336 * t662 / t343 + t339 * t661 / t343)));
+    let t665 = t664 - (t647 + t663) - t658;
+    let t666 = t642 + t153 * t665;
+    let t667 = t663
+        + t362
+            * (-(T::lit(0.5) * (t644 + t359 * t665 / t361 - t666 / t356)) - t658
+                - (t663 - t664));
+    let t668 = t658 + (t647 + t667);
+    let t669 = t664
+        + t384
+            * (T::lit(1.5) * (t382 * t665 / t383)
+                - T::lit(0.5)
+                    * (t358 * t665 / t361 + (t354 * t666 / t361 + t357 * t665 / t361)));
+    let t670 = t669 - t668;
+    let t671 = t642 + t153 * t670;
+    let t672 = t381
+        * (t669 - t667 - T::lit(0.5) * (t644 + t378 * t670 / t380 - t671 / t375) - t658)
+        - (t669
+            + t392
+                * (T::lit(1.5) * (t388 * t670 / t389)
+                    - T::lit(0.5)
+                        * (t377 * t670 / t380
+                            + (t373 * t671 / t380 + t376 * t670 / t380))));
+    let t673 = -t668 - t672;
+    let t674 = t642 + t153 * t673;
+    let t675 = t408
+        * (T::lit(1.5) * (t399 * t673 / t403)
+            - T::lit(0.5)
+                * (t398 * t673 / t402 + (t395 * t674 / t402 + t397 * t673 / t402)))
+        - t668 - t672
+        - t406
+            * (-(T::lit(0.5) * (t644 + t405 * t673 / t402 - t674 / t400)) - t658
+                - (t667 + t672));
+    let t676 = t116 * t675;
+    let t677 = T::lit(0.25) * (t638 + t676 - t640 - t144 * t675);
+    let t678 = t495 - t493;
+    let t679 = t129 * t563 + t140 * t565;
+    let t680 = A1s * t501;
+    let t681 = B1s * t470;
+    let t682 = theta0 * t426 - a0 * t427 + (t129 * t569 + t140 * t568)
+        - (t189 + t244 + (t582 - t242));
+    let t683 = T::lit(0.08333333333333333) * t426;
+    let t684 = T::lit(0.16666666666666666) * t186 - theta_t * t683
+        + (t238 * T::lit(0.625) - T::lit(0.041666666666666664) * (t183 + t188));
+    let t685 = t185 + t187;
+    let t686 = K1 * t165;
+    let t687 = a1_dot * t434;
+    let t688 = t140 * t173;
+    let t689 = b1_dot * t434;
+    let t690 = t129 * t550 - t129 * t686 + (t129 * t551 + t129 * t687)
+        + (t431 * t688 - t434 * t688 + (t140 * t556 + t140 * t689));
+    let t691 = t168 + t176;
+    let t692 = t437 - t436;
+    let t693 = t140 * t575;
+    let t694 = t134 * a0;
+    let t695 = t140 * t694;
+    let t696 = t129 * t693 - t129 * t695;
+    let t697 = a0_dot * t467 + t426 * t475;
+    let t698 = t684
+        + (T::lit(0.125) * (t425 * t675 - t214 - t682 - (t198 + t572) - t178)
+            + (T::lit(0.1875) * (t226 + t681)
+                + (T::lit(0.0625) * (t680 + (t679 + (t203 - t221)))
+                    + (t166 * T::lit(0.15625)
+                        + (T::lit(0.75) * (t675 * t678)
+                            + T::lit(0.375) * (t581 + t414 * t675 - t228))))))
+        - T::lit(0.25) * (t685 + (t474 * t675 + (t216 - t571)) - t232)
+        - T::lit(0.03125) * (t690 + t691 - t180)
+        - T::lit(0.5) * (t207 + (t697 + (t675 * t692 + t696)) - t218);
+    let t699 = t698 - t193 * T::lit(0.3125);
+    let t700 = t413 * t677 - t504 * t699;
+    let t701 = t225 * t675;
+    let t702 = t501 * t675;
+    let t703 = t140 * t170;
+    let t704 = t129 * t703;
+    let t705 = t623 - t142;
+    let t706 = T::lit(0.5) * t620 + T::lit(0.08333333333333333) * (t617 - t427);
+    let t707 = t624 - t136;
+    let t708 = t413 * t699;
+    let t709 = t504 * t677;
+    let t710 = -t708 - t709;
+    let t711 = t506
+        * (T::lit(0.0625) * t707
+            + (t706
+                + (T::lit(0.1875) * t705
+                    + (T::lit(0.25) * (t701 - t702) + T::lit(0.125) * (t704 - t479)))))
+        + z_h * t700 - x_h * t710;
+    let t712 = t220 * t675;
+    let t713 = t470 * t675;
+    let t714 = t231 - t235;
+    let t715 = t141 * t170 - t130 * t170;
+    let t716 = T::lit(0.0625) * (t714 - t715);
+    let t717 = t182 * T::lit(0.041666666666666664);
+    let t718 = t683 + t717;
+    let t719 = t129 * t140;
+    let t720 = t135 * t719;
+    let t721 = t144 + t720;
+    let t722 = t622 * t719;
+    let t723 = t718 + (T::lit(0.25) * (t712 - t713) + t716)
+        - T::lit(0.125) * (t721 - t722);
+    let t724 = t525 * t723 + y_h * t710;
+    let t725 = t170 * a1;
+    let t726 = a0_dot * t531;
+    let t727 = a0_dot * t530;
+    let t728 = theta_t * t239;
+    let t729 = theta_t * t181;
+    let t730 = t195 * t729;
+    let t731 = t728 - t730;
+    let t732 = a0 * t491;
+    let t733 = t229 - t561;
+    let t734 = a1 * t622;
+    let t735 = t140 * t734;
+    let t736 = t170 * b1;
+    let t737 = t140 * t736;
+    let t738 = b1 * t622;
+    let t739 = t181 * t456;
+    let t740 = a0 * t511;
+    let t741 = T::lit(0.20833333333333334) * t740;
+    let t742 = T::lit(0.03125) * (t595 + B1s * (t715 - t230))
+        + (T::lit(0.125)
+            * (theta0 * t507
+                + (t473 + (t607 + (t475 * t639 + (t675 * t733 + t129 * (t735 - t737)))))
+                - t414 - t598)
+            + (T::lit(0.16666666666666666) * (t493 + (t599 + t534 * t675) - t173 * t237)
+                + (T::lit(0.08333333333333333)
+                    * (B1s * t426
+                        + (t466 + (t140 * t732 + (t589 + t129 * (t727 - t731)))))
+                    + (T::lit(0.041666666666666664)
+                        * (t182 * a1 + (t532 * (t173 - b1_dot) + t140 * t726))
+                        + (T::lit(0.3333333333333333) * (t185 * t675 - t438)
+                            + T::lit(0.1875) * (t130 * t725 - t604))))))
+        - T::lit(0.0625)
+            * (t603 + (t422 + (A1s * t704 + (t600 + t141 * (t449 + t738 - t451 - t725))))
+                - t130 * t738 - t596 - K1 * t739);
+    let t743 = t742 - T::lit(0.020833333333333332) * (t182 * B1s + a1_dot * t533)
+        - T::lit(0.25) * (t423 + (t610 + (t495 + t574 * t675)) - t468 - t220 * t475)
+        - t129 * t741 - T::lit(0.5) * (t583 * t675);
+    let t744 = t608 - t483;
+    let t745 = t119 * a0;
+    let t746 = a0_dot * t454;
+    let t747 = A1s * t220;
+    let t748 = t140 * t686 - t140 * t687;
+    let t749 = t116 * a0;
+    let t750 = theta0 * t485 - theta0 * t479;
+    let t751 = t140 * t163;
+    let t752 = t173 * t751 - t140 * t167;
+    let t753 = t557 + t129 * t689;
+    let t754 = t434 * t555;
+    let t755 = t129 * t165 - t129 * t164;
+    let t756 = t140 * t169;
+    let t757 = t140 * t171;
+    let t758 = t129 * t756 - t129 * t757;
+    let t759 = a0 * t426 + t419 * t475 + (t578 - t570);
+    let t760 = A1s * t470 + B1s * t501;
+    let t761 = B1s * t225;
+    let t762 = t140 * t205;
+    let t763 = t140 * t206;
+    let t764 = t129 * t762 - t129 * t763;
+    let t765 = T::lit(0.125)
+        * (t541 + (t559 + (t758 + (t588 * t675 + t140 * t197))) - t558 - t759)
+        + (T::lit(0.21875) * (t538 - t755)
+            + (T::lit(0.03125) * (t752 + t753 - t544 - t754)
+                + (T::lit(0.25) * (t750 + (t554 + t594 * t675))
+                    + (T::lit(0.08333333333333333) * (t749 - t567)
+                        + (T::lit(0.09375) * (t552 - t748)
+                            + (T::lit(0.1875) * (t747 - t564)
+                                + (T::lit(0.375) * (t458 * t675 - t129 * t227)
+                                    + (T::lit(0.75) * (t675 * t744)
+                                        + T::lit(0.041666666666666664) * (t745 - t746)))))))))
+        - T::lit(0.0625) * (t566 + t760 - t580 - t761) - t579 * T::lit(0.4375);
+    let t766 = t765 - T::lit(0.5) * (t764 + (t576 + t429 * t675) - t130 * t694);
+    let t767 = t586 * t743 + t613 * t766;
+    let t768 = t724 - t767;
+    let t769 = t628 * t766 + (t525 * t743 + (t4 * t768 + t586 * t723)) - y_h * t700;
+    let t770 = t33 * t769;
+    let t771 = t616 * t768 + (t517 * t711 + t519 * t710)
+        - t626
+            * (T::lit(0.25) * (t508 + (t220 + t426 * t675))
+                - T::lit(0.125) * (t470 + t507)
+                - T::lit(0.08333333333333333) * (t512 + t119 * t675)
+                - T::lit(0.16666666666666666) * (t597 + t676)) - t627 * t700
+        - t28 * t770;
+    let t772 = t265 + t623;
+    let t773 = t264 + t624;
+    let t774 = t485 + t704;
+    let t775 = T::lit(0.16666666666666666) * t427 - t621;
+    let t776 = t107 * t771
+        - t43
+            * (T::lit(0.125) * (t121 + t774 - t136)
+                + (T::lit(0.0625) * t773
+                    + (T::lit(0.25) * (t701 + t215 * t675 - t479)
+                        + T::lit(0.1875) * t772)) - t142 * T::lit(0.375) - t775
+                - T::lit(0.5) * t702) - t45 * t711;
+    let t777 = t717 + t426 * T::lit(0.3333333333333333);
+    let t778 = T::lit(0.0625) * (t233 - t715 - t230);
+    let t779 = t714 + (t722 + t204 * t719);
+    let t780 = t632 * t776
+        - t43
+            * (T::lit(0.25) * (t712 + t209 * t675 - t721)
+                + (T::lit(0.125) * (t779 - t116) + (t777 + t778)) - T::lit(0.5) * t713)
+        - t634 * t768 - t56 * t770 - t65 * t771;
+    let t781 = t776 - t108 * t780;
+    let t782 = t771 - t104 * t780 - t106 * t781;
+    let t783 = t225 + t489;
+    let t784 = t129 * t222;
+    let t785 = t501 + t784;
+    let t786 = T::lit(0.25) * (t783 - t785);
+    let t787 = t152 * t786;
+    let t788 = t787 - t272 * t786;
+    let t789 = t274 * t786;
+    let t790 = t263
+        * (T::lit(0.5) * (t788 / t258 - t789) + T::lit(0.25) * (t277 * t786 / t262));
+    let t791 = t293
+        * (T::lit(0.25) * (t289 * t786 / t262 + t290 * t786 / t262)
+            - T::lit(0.5) * (t253 * t788 / t262) - T::lit(0.75) * (t291 * t786 / t292));
+    let t792 = T::lit(0.5) * t789;
+    let t793 = t791 - (t790 + t792);
+    let t794 = t787 + t153 * t793;
+    let t795 = t790
+        + t288 * (t791 - T::lit(0.5) * (t789 + t285 * t793 / t287 - t794 / t282) - t790);
+    let t796 = t791
+        + t312
+            * (T::lit(1.5) * (t310 * t793 / t311)
+                - T::lit(0.5)
+                    * (t284 * t793 / t287 + (t280 * t794 / t287 + t283 * t793 / t287)));
+    let t797 = t796 - (t792 + t795);
+    let t798 = t787 + t153 * t797;
+    let t799 = t309
+        * (t796 - T::lit(0.5) * (t789 + t306 * t797 / t308 - t798 / t303) - t795);
+    let t800 = t796
+        + t329
+            * (T::lit(1.5) * (t327 * t797 / t328)
+                - T::lit(0.5)
+                    * (t305 * t797 / t308 + (t301 * t798 / t308 + t304 * t797 / t308)));
+    let t801 = t800 - (t792 + t799) - t795;
+    let t802 = t787 + t153 * t801;
+    let t803 = t795
+        + (t799
+            + t326
+                * (-(T::lit(0.5) * (t789 + t323 * t801 / t325 - t802 / t320)) - t795
+                    - (t799 - t800)));
+    let t804 = t800
+        + t347
+            * (T::lit(1.5) * (t345 * t801 / t346)
+                - T::lit(0.5)
+                    * (t322 * t801 / t325 + (t318 * t802 / t325 + t321 * t801 / t325)));
+    let t805 = t804 - t803;
+    let t806 = t805 - t792;
+    let t807 = t787 + t153 * t806;
+    let t808 = t344 * (t805 - T::lit(0.5) * (t789 + t341 * t806 / t343 - t807 / t338));
+    let t809 = t804
+        + t365
+            * (T::lit(1.5) * (t363 * t806 / t364)
+                - T::lit(0.5)
+                    * (t340 * t806 / t343 + (t336 * t807 / t343 + t339 * t806 / t343)));
+    let t810 = t809 - (t792 + t808) - t803;
+    let t811 = t787 + t153 * t810;
+    let t812 = t808
+        + t362
+            * (-(T::lit(0.5) * (t789 + t359 * t810 / t361 - t811 / t356)) - t803
+                - (t808 - t809));
+    let t813 = t803 + (t792 + t812);
+    let t814 = t809
+        + t384
+            * (T::lit(1.5) * (t382 * t810 / t383)
+                - T::lit(0.5)
+                    * (t358 * t810 / t361 + (t354 * t811 / t361 + t357 * t810 / t361)));
+    let t815 = t814 - t813;
+    let t816 = t787 + t153 * t815;
+    let t817 = t381
+        * (t814 - t812 - T::lit(0.5) * (t789 + t378 * t815 / t380 - t816 / t375) - t803)
+        - (t814
+            + t392
+                * (T::lit(1.5) * (t388 * t815 / t389)
+                    - T::lit(0.5)
+                        * (t377 * t815 / t380
+                            + (t373 * t816 / t380 + t376 * t815 / t380))));
+    let t818 = -t813 - t817;
+    let t819 = t787 + t153 * t818;
+    let t820 = t408
+        * (T::lit(1.5) * (t399 * t818 / t403)
+            - T::lit(0.5)
+                * (t398 * t818 / t402 + (t395 * t819 / t402 + t397 * t818 / t402)))
+        - t813 - t817
+        - t406
+            * (-(T::lit(0.5) * (t789 + t405 * t818 / t402 - t819 / t400)) - t803
+                - (t812 + t817));
+    let t821 = t116 * t820;
+    let t822 = T::lit(0.25) * (t783 + t821 - t785 - t144 * t820);
+    let t823 = T::lit(0.125)
+        * (t554 + (t759 + (t758 + t425 * t820)) - t553 - (t536 + t540) - t129 * t199)
+        + (T::lit(0.1875) * (t566 + t761)
+            + (T::lit(0.0625) * (t564 + (t579 + t747) - t760)
+                + (T::lit(0.08333333333333333) * (t567 - t749)
+                    + (T::lit(0.5) * (t577 + t438 * t820 - t764 - t141 * t694)
+                        + (T::lit(0.21875) * (t544 - t752)
+                            + (T::lit(0.041666666666666664) * (t746 - t745)
+                                + (T::lit(0.75) * (t678 * t820)
+                                    + T::lit(0.375) * (t414 * t820 - t140 * t223))))))))
+        - T::lit(0.03125) * (t538 + t552 - t755 - t748)
+        - T::lit(0.09375) * (t753 - t754);
+    let t824 = t823 - t580 * T::lit(0.4375) - T::lit(0.25) * (t474 * t820 - t559 - t750);
+    let t825 = t413 * t822 - t504 * t824;
+    let t826 = t225 * t820;
+    let t827 = t501 * t820;
+    let t828 = t144 - t720;
+    let t829 = t413 * t824;
+    let t830 = t504 * t822;
+    let t831 = -t829 - t830;
+    let t832 = t506
+        * (T::lit(0.125) * (t722 + t828) + (t716 + T::lit(0.25) * (t826 - t827)) - t718)
+        + z_h * t825 - x_h * t831;
+    let t833 = t220 * t820;
+    let t834 = t470 * t820;
+    let t835 = T::lit(0.1875) * t707
+        + (t706
+            + (T::lit(0.0625) * t705
+                + (T::lit(0.25) * (t833 - t834) + T::lit(0.125) * (t479 - t704))));
+    let t836 = t525 * t835 + y_h * t831;
+    let t837 = t140 * t738;
+    let t838 = t140 * t725;
+    let t839 = T::lit(0.0625)
+        * (t460
+            + (t448 + (B1s * t704 + (t130 * (t734 + t736 - t447 - t445) + t173 * t533)))
+            - t141 * t734 - t486 - t462)
+        + (T::lit(0.16666666666666666) * (t483 + (t534 * t820 + epsilon * t456) - t416)
+            + (T::lit(0.08333333333333333)
+                * (t129 * t732 + (t433 + t140 * (t731 - t727)) - A1s * t426 - t500)
+                + (T::lit(0.041666666666666664)
+                    * (a1_dot * t532 + (t129 * t726 + t182 * b1) - t739)
+                    + (T::lit(0.020833333333333332) * (t182 * A1s - b1_dot * t533)
+                        + (T::lit(0.1875) * (t141 * t736 - t446)
+                            + (t140 * t741
+                                + T::lit(0.3333333333333333) * (t429 + t185 * t820)))))));
+    let t840 = T::lit(0.03125) * (A1s * (t233 + t715) - t481) + t839
         - T::lit(0.125)
-            * (t937 - t269 - t274 - t281 - t132 * t920 - t311 * t920 - t883 * t427
-                - t314 * t920 - t240 * t920 - t324 * t920)
+            * (t459 + (theta0 * t523 + (t490 + (t562 * t820 + t129 * (t837 + t838))))
+                - t592 - t453 - t475 * t784)
+        - T::lit(0.25) * (t587 + (t608 + (t590 + (t574 * t820 + t225 * t475))) - t499)
+        - T::lit(0.5) * (t583 * t820);
+    let t841 = T::lit(0.125)
+        * (t172 + (t177 + (t588 * t820 + (t200 + t571))) - t682 - t219)
+        + (t684
+            + (T::lit(0.15625) * (t691 - t180)
+                + (T::lit(0.1875) * (t221 + t680)
+                    + (T::lit(0.03125) * (t690 - t166)
+                        + (T::lit(0.75) * (t744 * t820)
+                            + T::lit(0.375) * (t581 + t458 * t820 - t224))))))
+        - T::lit(0.25) * (t236 + (t210 - t234 + (t685 + (t572 + t820 * (-t593 - t591)))))
+        - T::lit(0.0625) * (t679 - t681 - (t193 - t226))
+        - T::lit(0.5) * (t697 + (t208 + t429 * t820) - t213 - t696);
+    let t842 = t841 - t203 * T::lit(0.3125);
+    let t843 = t586 * t840 + t613 * t842;
+    let t844 = t836 - t843;
+    let t845 = t628 * t842 + (t525 * t840 + (t4 * t844 + t586 * t835)) - y_h * t825;
+    let t846 = t33 * t845;
+    let t847 = t616 * t844 + (t517 * t832 + t519 * t831)
+        - t626
+            * (T::lit(0.25) * (t476 + t426 * t820 - t225) + T::lit(0.125) * (t501 + t523)
+                - T::lit(0.08333333333333333) * (t522 + t119 * t820)
+                - T::lit(0.16666666666666666) * (t489 + t821)) - t627 * t825
+        - t28 * t846;
+    let t848 = t107 * t847
+        - t43
+            * (T::lit(0.25) * (t826 + (t828 + t215 * t820))
+                + (t778 + T::lit(0.125) * (t116 + t779)) - t777 - T::lit(0.5) * t827)
+        - t45 * t832;
+    let t849 = t632 * t848
+        - t43
+            * (T::lit(0.1875) * t773
+                + (T::lit(0.25) * (t833 + (t479 + t209 * t820)) + T::lit(0.0625) * t772)
+                - T::lit(0.125) * (t142 + t774 - t121) - t136 * T::lit(0.375) - t775
+                - T::lit(0.5) * t834) - t634 * t844;
+    let t850 = t849 - t56 * t846 - t65 * t847;
+    let t851 = t848 - t108 * t850;
+    let t852 = t847 - t104 * t850 - t106 * t851;
+    let t853 = t14 * t167;
+    let t854 = t14 * t163;
+    let t855 = t853 - t173 * t854;
+    let t856 = t14 * t161;
+    let t857 = t173 * t856 + t14 * t175;
+    let t858 = t855 + t857;
+    let t859 = t14 * t133;
+    let t860 = t129 * t859;
+    let t861 = t14 * t129;
+    let t862 = theta0 * t860 - t205 * t861;
+    let t863 = t14 * t134;
+    let t864 = t129 * t863;
+    let t865 = theta0 * t864 - t206 * t861;
+    let t866 = T::lit(0.125) * t858 + T::lit(0.5) * (t862 - t865);
+    let t867 = t14 * t195;
+    let t868 = B1s * t867;
+    let t869 = t868 + t14 * t223;
+    let t870 = t14 * t202;
+    let t871 = t14 * t197;
+    let t872 = t870 + t871;
+    let t873 = t14 * t212;
+    let t874 = t169 * t861 + t873;
+    let t875 = t872 + (t171 * t861 + t869) - t874;
+    let t876 = t255 * t861;
+    let t877 = t14 * t240;
+    let t878 = t14 * t196;
+    let t879 = B1s * t878;
+    let t880 = t877 + t879;
+    let t881 = t152 * (t866 - T::lit(0.25) * (t875 - t880));
+    let t882 = t13 * t155;
+    let t883 = t269 * (t881 - t13 * t249);
+    let t884 = T::lit(0.5) * t883;
+    let t885 = -t882 - t884;
+    let t886 = t881 + t153 * t885;
+    let t887 = T::lit(2.0) * (t876 + t253 * t885);
+    let t888 = t263
+        * (T::lit(0.5) * (t886 / t258 - t883) - T::lit(0.25) * (t259 * t887 / t262));
+    let t889 = t882 + t884;
+    let t890 = t293
+        * (T::lit(0.75) * (t260 * t887 / t292) - T::lit(0.25) * (t153 * t887 / t262)
+            - T::lit(0.5) * (t259 * t885 / t262 + t253 * t886 / t262));
+    let t891 = t888 - t890;
+    let t892 = -t889 - t891;
+    let t893 = t881 + t153 * t892;
+    let t894 = T::lit(2.0) * (t876 + t280 * t892);
+    let t895 = t888
+        + t288
+            * (T::lit(0.5) * (t893 / t282 - t883) - t891
+                - T::lit(0.25) * (t284 * t894 / t287));
+    let t896 = t890
+        + t312
+            * (T::lit(0.75) * (t285 * t894 / t311) - T::lit(0.25) * (t153 * t894 / t287)
+                - T::lit(0.5) * (t284 * t892 / t287 + t280 * t893 / t287));
+    let t897 = t896 - t895;
+    let t898 = t897 - t889;
+    let t899 = t881 + t153 * t898;
+    let t900 = T::lit(2.0) * (t876 + t301 * t898);
+    let t901 = t309
+        * (t897 + T::lit(0.5) * (t899 / t303 - t883)
+            - T::lit(0.25) * (t305 * t900 / t308));
+    let t902 = t329
+        * (T::lit(0.75) * (t306 * t900 / t328) - T::lit(0.25) * (t153 * t900 / t308)
+            - T::lit(0.5) * (t305 * t898 / t308 + t301 * t899 / t308));
+    let t903 = t896 + t902;
+    let t904 = t903 - (t889 + t895) - t901;
+    let t905 = t881 + t153 * t904;
+    let t906 = T::lit(2.0) * (t876 + t318 * t904);
+    let t907 = t895
+        + (t901
+            + t326
+                * (t897 + T::lit(0.5) * (t905 / t320 - t883) - (t901 - t902)
+                    - T::lit(0.25) * (t322 * t906 / t325)));
+    let t908 = t347
+        * (T::lit(0.75) * (t323 * t906 / t346) - T::lit(0.25) * (t153 * t906 / t325)
+            - T::lit(0.5) * (t322 * t904 / t325 + t318 * t905 / t325));
+    let t909 = t903 + t908;
+    let t910 = t889 + t907;
+    let t911 = t909 - t910;
+    let t912 = t881 + t153 * t911;
+    let t913 = t907 - (t896 + (t902 + t908));
+    let t914 = T::lit(2.0) * (t876 + t336 * t911);
+    let t915 = t344
+        * (T::lit(0.5) * (t912 / t338 - t883) - t913
+            - T::lit(0.25) * (t340 * t914 / t343));
+    let t916 = t365
+        * (T::lit(0.75) * (t341 * t914 / t364) - T::lit(0.25) * (t153 * t914 / t343)
+            - T::lit(0.5) * (t340 * t911 / t343 + t336 * t912 / t343));
+    let t917 = t909 + t916;
+    let t918 = t917 - t910 - t915;
+    let t919 = t881 + t153 * t918;
+    let t920 = T::lit(2.0) * (t876 + t354 * t918);
+    let t921 = t915
+        + t362
+            * (T::lit(0.5) * (t919 / t356 - t883) - t913 - (t915 - t916)
+                - T::lit(0.25) * (t358 * t920 / t361));
+    let t922 = t907 + (t889 + t921);
+    let t923 = t384
+        * (T::lit(0.75) * (t359 * t920 / t383) - T::lit(0.25) * (t153 * t920 / t361)
+            - T::lit(0.5) * (t358 * t918 / t361 + t354 * t919 / t361));
+    let t924 = t917 + t923;
+    let t925 = t924 - t922;
+    let t926 = t881 + t153 * t925;
+    let t927 = t913 + (t921 - (t916 + t923));
+    let t928 = T::lit(2.0) * (t876 + t373 * t925);
+    let t929 = t381
+        * (T::lit(0.5) * (t926 / t375 - t883) - t927
+            - T::lit(0.25) * (t377 * t928 / t380));
+    let t930 = t392
+        * (T::lit(0.75) * (t378 * t928 / t389) - T::lit(0.25) * (t153 * t928 / t380)
+            - T::lit(0.5) * (t377 * t925 / t380 + t373 * t926 / t380));
+    let t931 = t929 - (t924 + t930);
+    let t932 = -t922 - t931;
+    let t933 = T::lit(2.0) * (t876 + t395 * t932);
+    let t934 = t881 + t153 * t932;
+    let t935 = t408
+        * (T::lit(0.75) * (t405 * t933 / t403) - T::lit(0.25) * (t153 * t933 / t402)
+            - T::lit(0.5) * (t398 * t932 / t402 + t395 * t934 / t402)) - t922 - t931
+        - t406
+            * (t930 + T::lit(0.5) * (t934 / t400 - t883) - t927 - t929
+                - T::lit(0.25) * (t398 * t933 / t402));
+    let t936 = t116 * t935;
+    let t937 = t866 - T::lit(0.25) * (t875 + t144 * t935 - t880 - t936);
+    let t938 = theta_t * t530;
+    let t939 = a0_dot * t938;
+    let t940 = T::lit(0.041666666666666664) * t939;
+    let t941 = t161 * theta_t;
+    let t942 = a0_dot * t941;
+    let t943 = T::lit(0.08333333333333333) * t942;
+    let t944 = t940 + t943;
+    let t945 = T::lit(0.375) * t414;
+    let t946 = b1 * t205;
+    let t947 = b1 * t206;
+    let t948 = a1 * t575;
+    let t949 = a1 * t694;
+    let t950 = -(t14 * t946 - t14 * t947) - (t14 * t948 - t14 * t949);
+    let t951 = t424 * t475;
+    let t952 = theta_t * t191;
+    let t953 = a0 * t431;
+    let t954 = a0 * t434;
+    let t955 = a0 * a0;
+    let t956 = a0_dot * t952 + a0_dot * t953 + (a0_dot * t954 - t195 * t955);
+    let t957 = b1 * t217 - b1 * t568;
+    let t958 = a1 * a1;
+    let t959 = t196 * t955;
+    let t960 = t956 - (t957 + (t195 * t958 - t959));
+    let t961 = t951 - t960;
+    let t962 = t169 * b1;
+    let t963 = t171 * b1;
+    let t964 = t14 * t962 - t14 * t963;
+    let t965 = t14 * t417;
+    let t966 = t14 * t415;
+    let t967 = t14 * t535;
+    let t968 = t14 * t420;
+    let t969 = b1 * t434;
+    let t970 = t14 * t969;
+    let t971 = b1 * t431;
+    let t972 = t14 * t971;
+    let t973 = t970 - t972;
+    let t974 = b1_dot * t971 + b1_dot * t969;
+    let t975 = t877 - t870;
+    let t976 = b1 * t487;
+    let t977 = b1_dot * t976;
+    let t978 = t161 * a1;
+    let t979 = t163 * a1;
+    let t980 = b1_dot * t978 + b1_dot * t979;
+    let t981 = t161 * b1;
+    let t982 = t163 * b1;
+    let t983 = t159 * b1 - t165 * b1 + (a1_dot * t981 + a1_dot * t982);
+    let t984 = a1 * t431;
+    let t985 = a1 * t434;
+    let t986 = a1 * t550 - a1 * t686 + (a1_dot * t984 + a1_dot * t985);
+    let t987 = t983 + t986;
+    let t988 = t980 + t987;
+    let t989 = -(t14 * t159 - t14 * t165) - (t14 * t162 + t14 * t164);
+    let t990 = t14 * t978 - t14 * t979;
+    let t991 = t14 * t472;
+    let t992 = theta0 * t867 - t14 * t465;
+    let t993 = t14 * t239;
+    let t994 = theta0 * t993;
+    let t995 = t14 * t498;
+    let t996 = t14 * t444;
+    let t997 = t140 * t996;
+    let t998 = t995 + t997;
+    let t999 = t14 * t445;
+    let t1000 = t140 * t999;
+    let t1001 = t112 * t194;
+    let t1002 = delta * t1001;
+    let t1003 = t117 * delta;
+    let t1004 = t1001 * t1003;
+    let t1005 = t1002 - t1004;
+    let t1006 = a0 * t487;
+    let t1007 = a0_dot * t1006;
+    let t1008 = -t1005 - t1007;
+    let t1009 = t14 * t694;
+    let t1010 = t140 * t1009;
+    let t1011 = t14 * t575;
+    let t1012 = t140 * t1011;
+    let t1013 = b1 * b1;
+    let t1014 = t191 * b1;
+    let t1015 = t191 * a1;
+    let t1016 = t239 * t1013 + a1_dot * t1014 + (b1_dot * t1015 - t239 * t958);
+    let t1017 = a1 * t487;
+    let t1018 = a1_dot * t1017;
+    let t1019 = t196 * t1013 + t196 * t958;
+    let t1020 = -t1016 - (t1018 - t1019);
+    let t1021 = t14 * t192 + t14 * t241;
+    let t1022 = t14 * t199;
+    let t1023 = T::lit(0.1875) * (B1s * t975 + t14 * t977)
+        + (T::lit(0.09375) * (B1s * t858 + t173 * t973 - t14 * t974)
+            + (T::lit(0.125)
+                * (theta0 * (t965 + t966) + (t140 * t964 + (t14 * t961 + t425 * t935))
+                    - B1s * t967 - t475 * t968)
+                + (T::lit(0.5) * (t140 * t950 + t438 * t935)
+                    + (t935 * t945 + (t14 * t944 + T::lit(0.75) * (t678 * t935))))))
+        - T::lit(0.03125) * (t173 * t990 + (t14 * t988 + A1s * t989))
         - T::lit(0.25)
-            * (t206 + t258 + t261 + t321 * t427 + t719 * t920 + t248 * t920 - t282 - t431
-                - t234 * t920 - t721 * t920)
-        - T::lit(0.5) * (t428 * t920 + t174 * t920 - t432 * t920);
-    let t941 = t728 * t940;
-    let t942 = t730 * t931;
-    let t943 = t871 + T::lit(0.1875) * t872 + T::lit(0.0625) * t873 + t874
-        + T::lit(0.125) * (t263 - t271) + T::lit(0.25) * (t936 - t935);
-    let t944 = t733 * t943 + y_h * t934;
-    let t945 = t944 - t941 - t942;
-    let t946 = t235 * t920;
-    let t947 = t321 * t920;
-    let t948 = t727
-        * (T::lit(0.125) * (t257 + t852 - t851) + t863 + T::lit(0.25) * (t947 - t946)
-            - t864 - t865) + z_h * t926 - x_h * t934;
-    let t949 = t95 * t6;
-    let t950 = t128 * t7;
-    let t951 = t950 * t96;
-    let t952 = t106 * t7;
-    let t953 = t952 * B1s;
-    let t954 = t121 * t7 * t92;
-    let t955 = t126 * t7 * t92;
-    let t956 = t123 * t7;
-    let t957 = t956 * t92;
-    let t958 = t957 * theta0;
-    let t959 = t144 * t7;
-    let t960 = t959 * t92;
-    let t961 = t960 * theta0;
-    let t962 = t169 * t7 * t92;
-    let t963 = t178 * t7 * t92;
-    let t964 = t199 * t7;
-    let t965 = t207 * t7;
-    let t966 = t226 * t7;
-    let t967 = t228 * t7;
-    let t968 = t230 * t7;
-    let t969 = t233 * t7;
-    let t970 = t219 * t7;
-    let t971 = t970 * t96;
-    let t972 = t232 * t7;
-    let t973 = t972 * B1s;
-    let t974 = t313 * t7;
-    let t975 = t237 * t7;
-    let t976 = t105 * chord * t13;
-    let t977 = t976 * delta;
-    let t978 = t319 * t7;
-    let t979 = t976 * t151 * delta;
-    let t980 = t237 * b1;
-    let t981 = t551 * b1;
-    let t982 = t981 * t7;
-    let t983 = t243 * t7;
-    let t984 = t319 * b1;
-    let t985 = t247 * t7;
-    let t986 = t557 * b1;
-    let t987 = t986 * t7;
-    let t988 = t981 * b1_dot;
-    let t989 = t554 * b1;
-    let t990 = t989 * b1_dot;
-    let t991 = t986 * b1_dot;
-    let t992 = b1 * b1;
-    let t993 = t107 * t992;
-    let t994 = t232 * t992;
-    let t995 = t249 * t7;
-    let t996 = t251 * t7;
-    let t997 = t253 * t7;
-    let t998 = t128 * b1;
-    let t999 = t998 * a1_dot;
-    let t1000 = t202 * b1;
-    let t1001 = t1000 * a1_dot;
-    let t1002 = t219 * b1;
-    let t1003 = t1002 * a1_dot;
-    let t1004 = t128 * a1;
-    let t1005 = t1004 * t7;
-    let t1006 = t713 * t7;
-    let t1007 = t699 * a1;
-    let t1008 = t219 * a1;
-    let t1009 = t1008 * t7;
-    let t1010 = t749 * a1;
-    let t1011 = t1004 * b1_dot;
-    let t1012 = t202 * a1;
-    let t1013 = t1012 * b1_dot;
-    let t1014 = t1008 * b1_dot;
-    let t1015 = t241 * b1;
-    let t1016 = t245 * b1;
-    let t1017 = t551 * a1;
-    let t1018 = t1017 * a1_dot;
-    let t1019 = t554 * a1;
-    let t1020 = t1019 * a1_dot;
-    let t1021 = t557 * a1;
-    let t1022 = t1021 * a1_dot;
-    let t1023 = a1 * a1;
-    let t1024 = t106 * t1023;
-    let t1025 = t107 * t1023;
-    let t1026 = t232 * t1023;
-    let t1027 = t128 * theta_t;
-    let t1028 = t1027 * a0_dot;
-    let t1029 = t189 * t7;
-    let t1030 = t202 * theta_t;
-    let t1031 = t1030 * a0_dot;
-    let t1032 = t203 * t7;
-    let t1033 = t220 * t7;
-    let t1034 = t221 * theta_t;
-    let t1035 = t1034 * a0_dot;
-    let t1036 = t551 * a0;
-    let t1037 = t1036 * a0_dot;
-    let t1038 = t554 * a0;
-    let t1039 = t1038 * a0_dot;
-    let t1040 = t557 * a0;
-    let t1041 = t1040 * a0_dot;
-    let t1042 = a0 * a0;
-    let t1043 = t106 * t1042;
-    let t1044 = t232 * t1042;
-    let t1045 = t126 * b1;
-    let t1046 = t1045 * t7;
-    let t1047 = t186 * t7;
-    let t1048 = t1047 * t89;
-    let t1049 = t201 * t7;
-    let t1050 = t1049 * t89;
-    let t1051 = t302 * b1;
-    let t1052 = t1051 * t7;
-    let t1053 = t692 * t7;
-    let t1054 = t1053 * t89;
-    let t1055 = t763 * t7;
-    let t1056 = t1055 * t89;
-    let t1057 = t169 * b1;
-    let t1058 = t1057 * t7;
-    let t1059 = t178 * b1;
-    let t1060 = t1059 * t7;
-    let t1061 = t692 * a1;
-    let t1062 = t1061 * t7;
-    let t1063 = t763 * a1;
-    let t1064 = t1063 * t7;
-    let t1065 = t951 + t966;
-    let t1066 = t953 + t967 + t969 + t302 * t7 * t92 + t974;
-    let t1067 = T::lit(0.125) * (t1065 + t968 - t971)
-        + T::lit(0.5) * (t958 + t963 - t961 - t962);
-    let t1068 = t333 * (t1067 - T::lit(0.25) * (t1066 - t955 - t964 - t965 - t973));
-    let t1069 = t336 * t566 * t338;
-    let t1070 = t1069 * (t1068 - t335 * t6 * t331 * t325);
-    let t1071 = T::lit(0.5) * t1070;
-    let t1072 = -t949 - t1071;
-    let t1073 = T::lit(2.0) * (t954 + t339 * t1072);
-    let t1074 = t1068 + t342 * t1072;
-    let t1075 = t349
-        * (T::lit(0.5) * (t1074 / t344 - t1070) - T::lit(0.25) * (t343 * t1073 / t347));
-    let t1076 = t578
-        * (T::lit(0.75) * (t348 * t1073 / t575) - T::lit(0.25) * (t342 * t1073 / t347)
-            - T::lit(0.5) * (t343 * t1072 / t347 + t339 * t1074 / t347));
-    let t1077 = t1076 - t949 - t1075 - t1071;
-    let t1078 = T::lit(2.0) * (t954 + t351 * t1077);
-    let t1079 = t1068 + t342 * t1077;
-    let t1080 = t360
-        * (T::lit(0.5) * (t1079 / t355 - t1070) + t1076 - t1075
-            - T::lit(0.25) * (t354 * t1078 / t358));
-    let t1081 = t586
-        * (T::lit(0.75) * (t359 * t1078 / t583) - T::lit(0.25) * (t342 * t1078 / t358)
-            - T::lit(0.5) * (t354 * t1077 / t358 + t351 * t1079 / t358));
-    let t1082 = t1076 + t1081;
-    let t1083 = t1082 - t949 - t1075 - t1080 - t1071;
-    let t1084 = T::lit(2.0) * (t954 + t362 * t1083);
-    let t1085 = t1068 + t342 * t1083;
-    let t1086 = t371
-        * (T::lit(0.5) * (t1085 / t366 - t1070) + t1076 + t1081 - t1075 - t1080
-            - T::lit(0.25) * (t365 * t1084 / t369));
-    let t1087 = t593
-        * (T::lit(0.75) * (t370 * t1084 / t590) - T::lit(0.25) * (t342 * t1084 / t369)
-            - T::lit(0.5) * (t365 * t1083 / t369 + t362 * t1085 / t369));
-    let t1088 = t1082 + t1087;
-    let t1089 = t1088 - t949 - t1075 - t1080 - t1086 - t1071;
-    let t1090 = T::lit(2.0) * (t954 + t373 * t1089);
-    let t1091 = t1068 + t342 * t1089;
-    let t1092 = t382
-        * (T::lit(0.5) * (t1091 / t377 - t1070) + t1076 + t1081 + t1087 - t1075 - t1080
-            - t1086 - T::lit(0.25) * (t376 * t1090 / t380));
-    let t1093 = t600
-        * (T::lit(0.75) * (t381 * t1090 / t597) - T::lit(0.25) * (t342 * t1090 / t380)
-            - T::lit(0.5) * (t376 * t1089 / t380 + t373 * t1091 / t380));
-    let t1094 = t1088 + t1093;
-    let t1095 = t1094 - t949 - t1075 - t1080 - t1086 - t1092 - t1071;
-    let t1096 = T::lit(2.0) * (t954 + t384 * t1095);
-    let t1097 = t1068 + t342 * t1095;
-    let t1098 = t393
-        * (T::lit(0.5) * (t1097 / t388 - t1070) + t1076 + t1081 + t1087 + t1093 - t1075
-            - t1080 - t1086 - t1092 - T::lit(0.25) * (t387 * t1096 / t391));
-    let t1099 = t607
-        * (T::lit(0.75) * (t392 * t1096 / t604) - T::lit(0.25) * (t342 * t1096 / t391)
-            - T::lit(0.5) * (t387 * t1095 / t391 + t384 * t1097 / t391));
-    let t1100 = t1094 + t1099;
-    let t1101 = t1100 - t949 - t1075 - t1080 - t1086 - t1092 - t1098 - t1071;
-    let t1102 = T::lit(2.0) * (t954 + t395 * t1101);
-    let t1103 = t1068 + t342 * t1101;
-    let t1104 = T::lit(0.5) * (t1103 / t399 - t1070) + t1076 + t1081 + t1087 + t1093
-        + t1099 - t1075 - t1080 - t1086 - t1092 - t1098;
-    let t1105 = t404 * (t1104 - T::lit(0.25) * (t398 * t1102 / t402));
-    let t1106 = t614
-        * (T::lit(0.75) * (t403 * t1102 / t611) - T::lit(0.25) * (t342 * t1102 / t402)
-            - T::lit(0.5) * (t398 * t1101 / t402 + t395 * t1103 / t402));
-    let t1107 = t1100 + t1106;
-    let t1108 = t1107 - t949 - t1075 - t1080 - t1086 - t1092 - t1098 - t1105 - t1071;
-    let t1109 = T::lit(2.0) * (t954 + t406 * t1108);
-    let t1110 = t1068 + t342 * t1108;
-    let t1111 = T::lit(0.5) * (t1110 / t410 - t1070) + t1076 + t1081 + t1087 + t1093
-        + t1099 + t1106 - t1075 - t1080 - t1086 - t1092;
-    let t1112 = t415 * (t1111 - t1098 - t1105 - T::lit(0.25) * (t409 * t1109 / t413));
-    let t1113 = t621
-        * (T::lit(0.75) * (t414 * t1109 / t618) - T::lit(0.25) * (t342 * t1109 / t413)
-            - T::lit(0.5) * (t409 * t1108 / t413 + t406 * t1110 / t413));
-    let t1114 = t1107 + t1113;
-    let t1115 = t1114 - t949 - t1075 - t1080 - t1086 - t1092 - t1098 - t1105 - t1112
-        - t1071;
-    let t1116 = T::lit(2.0) * (t954 + t417 * t1115);
-    let t1117 = t1068 + t342 * t1115;
-    let t1118 = T::lit(0.5) * (t1117 / t421 - t1070) + t1076 + t1081 + t1087 + t1093
-        + t1099 + t1106 + t1113 - t1075 - t1080 - t1086;
-    let t1119 = t1114
-        + t628
-            * (T::lit(0.75) * (t425 * t1116 / t626)
-                - T::lit(0.25) * (t342 * t1116 / t424)
-                - T::lit(0.5) * (t420 * t1115 / t424 + t417 * t1117 / t424)) - t949
-        - t1075 - t1080 - t1086 - t1092 - t1098;
-    let t1120 = t1119 - t1105 - t1112
-        - t426
-            * (t1118 - t1092 - t1098 - t1105 - t1112
-                - T::lit(0.25) * (t420 * t1116 / t424)) - t1071;
-    let t1121 = t101 * t1120;
-    let t1122 = t133 * t7;
-    let t1123 = t952 * theta0;
-    let t1124 = t107 * t7;
-    let t1125 = t1124 * theta0;
-    let t1126 = t197 * t7;
-    let t1127 = t213 * t7;
-    let t1128 = t978 * A1s + t980 * t7 + t999 * t7 + t1003 * t7 + t1005 * t96
-        + t1007 * t7 + t1011 * t7 + t1014 * t7 + t1018 * t7 + t1022 * t7 - t975 * A1s
-        - t984 * t7;
-    let t1129 = t979 * t7 + t1032 * theta0 + t1050 * theta0 + t1056 * B1s + t114 * t1120
-        + t1123 * t427 + t135 * t1120 + t285 * t1120 + t287 * t1120 + t1127 * t427
-        + t214 * t1120 - t977 * t7;
-    let t1130 = T::lit(0.0625)
-        * (t983 * A1s + t994 * t7 + t996 * A1s + t969 * B1s + t1025 * t7 + t1026 * t7
-            - t985 * A1s - t993 * t7 - t1001 * t7 - t1013 * t7 - t1020 * t7);
-    let t1131 = t1015 * t7 + t1024 * t7 + t1029 * theta0 + t1033 * theta0 + t1043 * t7
-        + t1046 * t89 + t115 * t1120 + t634 * t7 * t427 + t635 * t1120 + t637 * t1120
-        + t290 * t1120 - t1006 * B1s - t1016 * t7;
-    let t1132 = T::lit(0.09375)
-        * (t951 * B1s + t966 * B1s + t968 * B1s + t987 * t96 - t971 * B1s - t982 * t96
-            - t988 * t7 - t991 * t7)
-        + T::lit(0.1875) * (t990 * t7 + t965 * B1s - t967 * B1s)
-        + T::lit(0.125)
-            * (t1131 - t1031 * t7 - t1037 * t7 - t1041 * t7 - t1044 * t7 - t1052 * t89
-                - t1122 * t427 - t134 * t1120 - t633 * t1120 - t166 * t1120)
-        + T::lit(0.08333333333333333) * (t1028 * t7);
-    let t1133 = t1132 + T::lit(0.041666666666666664) * (t1035 * t7)
-        + T::lit(0.5)
-            * (t1060 * t89 + t1064 * t89 + t286 * t1120 - t1058 * t89 - t1062 * t89
-                - t289 * t1120) + T::lit(0.375) * (t288 * t1120)
-        + T::lit(0.75) * (t300 * t1120 - t297 * t1120)
-        - T::lit(0.03125) * (t1128 - t995 * A1s - t997 * A1s - t1009 * t96 - t1010 * t7)
-        - T::lit(0.25)
-            * (t1129 - t1039 * t7 - t1048 * theta0 - t1054 * B1s - t1125 * t427
-                - t109 * t1120 - t632 * t1120 - t1126 * t427 - t198 * t1120) - t1130;
-    let t1134 = (t433 + t434 + t435 + T::lit(0.01)).sqrt();
-    let t1135 = t1067
-        - T::lit(0.25) * (t1066 + t257 * t1120 - t955 - t964 - t965 - t973 - t1121);
-    let t1136 = T::lit(0.5) * (rho * S_x * t1134 + t433 * rho * S_x / t1134);
-    let t1137 = t649 * t1135 - t647 * t1133;
-    let t1138 = r * m;
-    let t1139 = t998 * t7;
-    let t1140 = t1047 * t92;
-    let t1141 = t699 * b1;
-    let t1142 = t1049 * t92;
-    let t1143 = t1002 * t7;
-    let t1144 = t749 * b1;
-    let t1145 = t998 * b1_dot;
-    let t1146 = t1000 * b1_dot;
-    let t1147 = t1002 * b1_dot;
-    let t1148 = t196 * t992;
-    let t1149 = t212 * t992;
-    let t1150 = t312 * t992;
-    let t1151 = t981 * a1_dot;
-    let t1152 = t989 * a1_dot;
-    let t1153 = t986 * a1_dot;
-    let t1154 = t237 * a1;
-    let t1155 = t1017 * t7;
-    let t1156 = t319 * a1;
-    let t1157 = t1021 * t7;
-    let t1158 = t1017 * b1_dot;
-    let t1159 = t1019 * b1_dot;
-    let t1160 = t1021 * b1_dot;
-    let t1161 = t713 * b1;
-    let t1162 = t207 * b1;
-    let t1163 = t1004 * a1_dot;
-    let t1164 = t1012 * a1_dot;
-    let t1165 = t1008 * a1_dot;
-    let t1166 = t196 * t1023;
-    let t1167 = t212 * t1023;
-    let t1168 = t312 * t1023;
-    let t1169 = t133 * a0;
-    let t1170 = t191 * t7;
-    let t1171 = t560 * a0;
-    let t1172 = t128 * a0;
-    let t1173 = t1172 * a0_dot;
-    let t1174 = t202 * a0;
-    let t1175 = t1174 * a0_dot;
-    let t1176 = t219 * a0;
-    let t1177 = t1176 * a0_dot;
-    let t1178 = t196 * t1042;
-    let t1179 = t312 * t1042;
-    let t1180 = t126 * a1;
-    let t1181 = t188 * t7;
-    let t1182 = t1181 * t89;
-    let t1183 = t209 * t7;
-    let t1184 = t1183 * t89;
-    let t1185 = t302 * a1;
-    let t1186 = t692 * b1;
-    let t1187 = t763 * b1;
-    let t1188 = t169 * a1;
-    let t1189 = t178 * a1;
-    let t1190 = t205 * t7;
-    let t1191 = t978 * B1s + t971 * A1s + t1141 * t7 + t1151 * t7 + t1153 * t7
-        + t1155 * t96 + t1158 * t7 + t1160 * t7 - t975 * B1s - t951 * A1s - t966 * A1s
-        - t968 * A1s;
-    let t1192 = t1046 * t92 + t1148 * t7 + t1171 * t7 + t1182 * theta0 + t1054 * A1s
-        + t112 * t1120 + t259 * t1120 + t261 * t1120 + t265 * t1120 + t283 * t1120
-        - t679 * t7 * B1s - t1052 * t92 - t1169 * t7;
-    let t1193 = t1161 * t7 + t1166 * t7 + t1180 * t7 * t89 + t657 * t1120 + t258 * t1120
-        + t167 * t1120 + t264 * t1120 - t1006 * A1s - t1162 * t7 - t1185 * t7 * t89
-        - t116 * t1120 - t658 * t1120 - t659 * t1120;
-    let t1194 = T::lit(0.03125)
-        * (t1191 - t1144 * t7 - t995 * B1s - t997 * B1s - t1157 * t96)
-        + T::lit(0.0625)
-            * (t967 * A1s + t983 * B1s + t996 * B1s + t1167 * t7 - t1149 * t7
-                - t1152 * t7 - t965 * A1s - t1159 * t7)
-        + T::lit(0.15625) * (t1139 * t96 + t1145 * t7 + t1147 * t7 - t1143 * t96)
-        + T::lit(0.25)
-            * (t1192 - t1184 * theta0 - t1056 * A1s - t656 * t1120 - t269 * t1120
-                - t279 * t1120);
-    let t1195 = t1194
-        + T::lit(0.1875) * (t985 * B1s + t969 * A1s - t1150 * t7 - t1168 * t7)
-        + T::lit(0.21875) * (t1154 * t7 + t1163 * t7 + t1165 * t7 - t1156 * t7)
-        + T::lit(0.125) * t1193
-        + T::lit(0.375)
-            * (t559 * t7 * theta0 + t1173 * t7 + t1177 * t7 + t1178 * t7 + t255 * t1120
-                - t1170 * theta0 - t1179 * t7) + t1060 * t92 + t1064 * t92
+            * (B1s * (t1010 - t1012)
+                + (t14 * t1008
+                    + (theta0 * (t998 - t1000)
+                        + (t474 * t935 + t475 * (t991 + t992 - t994)))))
+        - T::lit(0.0625) * (B1s * t871 + (t14 * t1020 + A1s * (t1021 - t1022)));
+    let t1024 = t413 * t937 - t504 * t1023;
+    let t1025 = u_2 * rho;
+    let t1026 = (w + u_2 * alpha_ht - q_2 * x_ht) * (t1025 * (a_ht * S_ht));
+    let t1027 = u_2 * u_2;
+    let t1028 = t1027 + T::lit(0.01);
+    let t1029 = t1028.sqrt();
+    let t1030 = a_ht * (rho * S_ht);
+    let t1031 = t1029 * (x_ht * t1030);
+    let t1032 = x_ht * t1026 / t1029 + alpha_ht * t1031;
+    let t1033 = t413 * t1023;
+    let t1034 = t504 * t937;
+    let t1035 = -t1033 - t1034;
+    let t1036 = t14 * t732;
+    let t1037 = t14 * t170;
+    let t1038 = t140 * t1037;
+    let t1039 = t14 * t738;
+    let t1040 = t14 * t736;
+    let t1041 = t14 * t725;
+    let t1042 = t129 * t1040 + t140 * t1041;
+    let t1043 = t129 * t1037;
+    let t1044 = t14 * t734;
+    let t1045 = B1s * t1038 - t140 * t1039 - (t1042 - (A1s * t1043 - t129 * t1044));
+    let t1046 = t14 * t439;
+    let t1047 = t129 * t996;
+    let t1048 = t14 * t441;
+    let t1049 = t140 * t1048;
+    let t1050 = t14 * t494;
+    let t1051 = t14 * t443;
+    let t1052 = t140 * t863;
+    let t1053 = t140 * t1046 + (t1047 + t1049)
+        - (t1050 + A1s * t864 - (t129 * t1051 - B1s * t1052));
+    let t1054 = t225 * t935;
+    let t1055 = t501 * t935;
+    let t1056 = x_h * t1035
+        - (t506
+            * (T::lit(0.125) * (-t1036 - t1045 - t1053) + T::lit(0.25) * (t1054 - t1055))
+            + z_h * t1024);
+    let t1057 = T::lit(0.5) * t1032 - t1056;
+    let t1058 = m * q_2;
+    let t1059 = t1058 - t1033;
+    let t1060 = w * t1025;
+    let t1061 = w * w;
+    let t1062 = v * v;
+    let t1063 = (t1062 + (t1028 + t1061)).sqrt();
+    let t1064 = t1029 * t1030;
+    let t1065 = t1034
+        + T::lit(0.5) * (alpha_ht * t1064 + (S_z * t1060 / t1063 + t1026 / t1029));
+    let t1066 = t14 * t727;
+    let t1067 = t129 * t1041 - t140 * t1040;
+    let t1068 = t1067 - (A1s * t1038 - t140 * t1044);
+    let t1069 = t129 * t1048;
+    let t1070 = A1s * t1052;
+    let t1071 = t140 * t1051;
+    let t1072 = t14 * t730;
+    let t1073 = t14 * t728;
+    let t1074 = B1s * t864 - t129 * t1046;
+    let t1075 = B1s * t1043 - t129 * t1039;
+    let t1076 = t14 * t491;
+    let t1077 = theta0 * t1076 - t14 * t740;
+    let t1078 = t991 - t475 * t993 - (t470 * t935 + (t965 + t994));
+    let t1079 = t475 * t878 + t220 * t935;
+    let t1080 = T::lit(0.375) * (t1074 - t1075)
+        + (T::lit(0.125) * (t1068 + (t998 + t1066) - (t1069 - t1070) - t1071)
+            + T::lit(0.16666666666666666) * (t1072 - t1073))
+        - T::lit(0.25) * (-t1077 - t1078 - t1079);
+    let t1081 = t161 * t729;
+    let t1082 = T::lit(0.020833333333333332) * (b1_dot * t1081)
+        + T::lit(0.20833333333333334) * (a1 * t740);
+    let t1083 = t161 * a0;
+    let t1084 = a1_dot * t1083 + (a0_dot * t978 + t159 * a0) - (a0 * t542 - b1 * t482);
+    let t1085 = t170 * t958;
+    let t1086 = t133 * t958;
+    let t1087 = t1085 - t1086;
+    let t1088 = b1 * t531;
+    let t1089 = a0 * t531;
+    let t1090 = a0_dot * t1088 + b1_dot * t1089;
+    let t1091 = t14 * t547;
+    let t1092 = a0 * t530;
+    let t1093 = b1 * t732 + a1_dot * t1092 + (a1 * t465 + (b1_dot * t952 - a1 * t728));
+    let t1094 = a1 * t530;
+    let t1095 = a1 * t730 + a0_dot * t971 + (a0_dot * t1094 + b1_dot * t953);
+    let t1096 = t1093 + t1095;
+    let t1097 = t14 * t530;
+    let t1098 = t173 * t1097;
+    let t1099 = t14 * t482;
+    let t1100 = t14 * t953 - t14 * t1089;
+    let t1101 = b1 * t449;
+    let t1102 = b1 * t725;
+    let t1103 = b1 * t734;
+    let t1104 = b1 * t447;
+    let t1105 = t1103 - t1104;
+    let t1106 = a1 * t472 - (a0_dot * t976 + b1_dot * t1006);
+    let t1107 = t1106 + (t140 * (t1101 - t1102) + t129 * t1105);
+    let t1108 = t14 * t545;
+    let t1109 = t204 * t958 - t622 * t958 - (t204 * t1013 - t622 * t1013);
+    let t1110 = t140 * t1109;
+    let t1111 = t133 * t1013;
+    let t1112 = t170 * t1013;
+    let t1113 = t129 * (t1111 - t1112);
+    let t1114 = b1_dot * t941;
+    let t1115 = t1114 + (t1110 + t1113);
+    let t1116 = t129 * t999;
+    let t1117 = t14 * t449;
+    let t1118 = t140 * t1117;
+    let t1119 = t1116 + t1118;
+    let t1120 = t1000 - t129 * t1117;
+    let t1121 = t14 * t941 - t14 * t1081;
+    let t1122 = t133 * t955 - t170 * t955;
+    let t1123 = t112 * t132;
+    let t1124 = delta * t1123;
+    let t1125 = t1003 * t1123;
+    let t1126 = t1124 - t1125;
+    let t1127 = t129 * (t1122 - t1126);
+    let t1128 = a0 * t191;
+    let t1129 = a1_dot * t1128 + (a0_dot * t1015 + b1 * t494);
+    let t1130 = t1127 + t1129;
+    let t1131 = T::lit(0.125)
+        * (B1s * t995
+            + (theta0 * (t1108 - t975)
+                + (t475 * (t869 - (t873 + t879)) + (t733 * t935 + t14 * t1107))))
+        + (T::lit(0.08333333333333333)
+            * (t173 * t1100
+                + (A1s * (t1036 - t1099) + (t14 * t1096 + theta0 * (t1098 - t857)))
+                - B1s * t966)
+            + (T::lit(0.041666666666666664)
+                * (t14 * t1090 - theta0 * t1091 - B1s * t1066)
+                + (T::lit(0.1875) * (t861 * t1087)
+                    + (t527 * t935
+                        + T::lit(0.16666666666666666) * (t534 * t935 + t14 * t1084)))))
+        - t14 * t1082
+        - T::lit(0.0625)
+            * (t173 * t1121
+                + (B1s * (t1067 + t1120) + (t14 * t1115 + A1s * (t1042 - t1119))))
+        - T::lit(0.25) * (t475 * (t967 - t871) + (t14 * t1130 + t574 * t935))
+        - T::lit(0.5) * (t583 * t935);
+    let t1132 = b1_dot * t1014;
+    let t1133 = T::lit(0.3125) * t1132;
+    let t1134 = a1_dot * t1015;
+    let t1135 = T::lit(0.4375) * t1134;
+    let t1136 = t1133 + t1135;
+    let t1137 = theta0 * t477;
+    let t1138 = t163 * a0;
+    let t1139 = a0_dot * t1083 + a0_dot * t1138 + (t211 * t955 - t222 * t955);
+    let t1140 = t1137 + t1139;
+    let t1141 = t169 * a1;
+    let t1142 = t171 * a1;
+    let t1143 = t1141 - t1142;
+    let t1144 = t211 * t958;
+    let t1145 = b1 * t535 - b1 * t240;
+    let t1146 = t140 * t1143 + (t1144 + t1145);
+    let t1147 = t159 * a1 - t165 * a1 + (a1_dot * t978 + a1_dot * t979);
+    let t1148 = t222 * t1013 + t222 * t958;
+    let t1149 = t211 * t1013;
+    let t1150 = a0 * t420 - a0 * t492;
+    let t1151 = B1s * t539;
+    let t1152 = t1149 - t1150 - t1151;
+    let t1153 = b1_dot * t982 + b1_dot * t981;
+    let t1154 = t14 * t981;
+    let t1155 = t14 * t982;
+    let t1156 = t1154 - t1155;
+    let t1157 = b1_dot * t984 + b1_dot * t985;
+    let t1158 = b1 * t550 - b1 * t686 + (a1_dot * t971 + a1_dot * t969);
+    let t1159 = t1157 + t1158;
+    let t1160 = t14 * t984 - t14 * t985;
+    let t1161 = t471 * t1013 + a1_dot * t976;
+    let t1162 = b1_dot * t1017 - t471 * t958;
+    let t1163 = -t1161 - t1162;
+    let t1164 = t14 * t140;
+    let t1165 = a1 * t205;
+    let t1166 = a1 * t206;
+    let t1167 = b1 * t575;
+    let t1168 = b1 * t694;
+    let t1169 = t1165 - t1166 - (t1167 - t1168);
+    let t1170 = t129 * B1s;
+    let t1171 = a0_dot * t1128;
+    let t1172 = T::lit(0.0625) * (A1s * (t870 - t877) + (t14 * t1163 + B1s * t1021))
+        + (T::lit(0.03125)
+            * (t173 * t1160 + (A1s * (-t857 - t855) + (t14 * t1159 + B1s * t989)))
+            + (T::lit(0.15625) * (t14 * t1153 + t173 * t1156)
+                + (T::lit(0.25)
+                    * (t129 * t964
+                        + (theta0 * (t1118 - t1049)
+                            + (A1s * (t1012 - t1010) + (t594 * t935 + t14 * t1152))))
+                    + (T::lit(0.1875) * (B1s * t1022 + A1s * t871 - t14 * t1148)
+                        + (T::lit(0.21875) * (t14 * t1147)
+                            + (T::lit(0.125) * (t588 * t935 + t14 * t1146 - A1s * t967)
+                                + (t129 * t950
+                                    + T::lit(0.375)
+                                        * (t14 * t1140 + t458 * t935 - theta0 * t1099))))))))
+        - t14 * t1136;
+    let t1173 = t1172
         - T::lit(0.5)
-            * (t1142 * theta0 + t1055 * t92 * B1s + t1187 * t7 * t89 + t1188 * t7 * t89
-                + t256 * t1120 + t260 * t1120 - t1140 * theta0 - t1053 * t92 * B1s
-                - t1186 * t7 * t89 - t1189 * t7 * t89);
-    let t1196 = t1195 - T::lit(0.3125) * (t1146 * t7) - T::lit(0.4375) * (t1164 * t7)
-        - t1058 * t92 - t1062 * t92
-        - T::lit(0.75)
-            * (t1175 * t7 + t1170 * t427 + t192 * t1120 - t1190 * t427 - t206 * t1120);
-    let t1197 = T::lit(2.0) * t437;
-    let t1198 = t445 * t439;
-    let t1199 = t445 * sigma_t * a_t;
-    let t1200 = t1199 * t439 * theta_tr;
-    let t1201 = T::lit(1.0) / t451;
-    let t1202 = t1200 * t450 * t1201 * t452;
-    let t1203 = T::lit(2.0) * t1198 - T::lit(0.5) * (t1202 * t453);
-    let t1204 = sigma_t * sigma_t;
-    let t1205 = a_t * a_t;
-    let t1206 = t445 * t1204 * t1205;
-    let t1207 = T::lit(0.5) * t1200;
-    let t1208 = t1207 - T::lit(0.0625) * (t1206 * t439 * theta_tr * t450 * t1201 * t452);
-    let t1209 = t457 * (t459 * t459);
-    let t1210 = t462
-        * (T::lit(0.5) * (t1208 / t457) - T::lit(0.25) * (t1202 + t456 * t1203 / t460));
-    let t1211 = t458 * (t462 * t462);
-    let t1212 = t1211
-        * (T::lit(0.125) * (t1202 * t456 / t460) + T::lit(0.75) * (t461 * t1203 / t1209)
-            - T::lit(0.0625) * (t447 * t1203 / t460)
-            - T::lit(0.5) * (t453 * t1208 / t460));
-    let t1213 = T::lit(0.25) * t1202;
-    let t1214 = t1212 - t1213 - t1210;
-    let t1215 = T::lit(2.0) * (t1198 + t464 * t1214);
-    let t1216 = t1207 + T::lit(0.25) * (t447 * t1214);
-    let t1217 = t468 * (t470 * t470);
-    let t1218 = t473
-        * (t1212 + T::lit(0.5) * (t1216 / t468)
-            - T::lit(0.25) * (t1202 + t467 * t1215 / t471) - t1210);
-    let t1219 = t469 * (t473 * t473);
-    let t1220 = t1212
-        + t1219
-            * (T::lit(0.75) * (t472 * t1215 / t1217)
-                - T::lit(0.0625) * (t447 * t1215 / t471)
-                - T::lit(0.5) * (t467 * t1214 / t471 + t464 * t1216 / t471));
-    let t1221 = t1220 - t1213 - t1210 - t1218;
-    let t1222 = T::lit(2.0) * (t1198 + t475 * t1221);
-    let t1223 = t1207 + T::lit(0.25) * (t447 * t1221);
-    let t1224 = t479 * (t481 * t481);
-    let t1225 = t484
-        * (t1220 + T::lit(0.5) * (t1223 / t479)
-            - T::lit(0.25) * (t1202 + t478 * t1222 / t482) - t1210 - t1218);
-    let t1226 = t480 * (t484 * t484);
-    let t1227 = t1220
-        + t1226
-            * (T::lit(0.75) * (t483 * t1222 / t1224)
-                - T::lit(0.0625) * (t447 * t1222 / t482)
-                - T::lit(0.5) * (t478 * t1221 / t482 + t475 * t1223 / t482));
-    let t1228 = t1227 - t1213 - t1210 - t1218 - t1225;
-    let t1229 = T::lit(2.0) * (t1198 + t486 * t1228);
-    let t1230 = t1207 + T::lit(0.25) * (t447 * t1228);
-    let t1231 = t490 * (t492 * t492);
-    let t1232 = t495
-        * (t1227 + T::lit(0.5) * (t1230 / t490)
-            - T::lit(0.25) * (t1202 + t489 * t1229 / t493) - t1210 - t1218 - t1225);
-    let t1233 = t491 * (t495 * t495);
-    let t1234 = t1227
-        + t1233
-            * (T::lit(0.75) * (t494 * t1229 / t1231)
-                - T::lit(0.0625) * (t447 * t1229 / t493)
-                - T::lit(0.5) * (t489 * t1228 / t493 + t486 * t1230 / t493));
-    let t1235 = t1234 - t1213 - t1210 - t1218 - t1225 - t1232;
-    let t1236 = T::lit(2.0) * (t1198 + t497 * t1235);
-    let t1237 = t1207 + T::lit(0.25) * (t447 * t1235);
-    let t1238 = t501 * (t503 * t503);
-    let t1239 = t506
-        * (t1234 + T::lit(0.5) * (t1237 / t501)
-            - T::lit(0.25) * (t1202 + t500 * t1236 / t504) - t1210 - t1218 - t1225
-            - t1232);
-    let t1240 = t502 * (t506 * t506);
-    let t1241 = t1234
-        + t1240
-            * (T::lit(0.75) * (t505 * t1236 / t1238)
-                - T::lit(0.0625) * (t447 * t1236 / t504)
-                - T::lit(0.5) * (t500 * t1235 / t504 + t497 * t1237 / t504));
-    let t1242 = t1241 - t1213 - t1210 - t1218 - t1225 - t1232 - t1239;
-    let t1243 = T::lit(2.0) * (t1198 + t508 * t1242);
-    let t1244 = t1207 + T::lit(0.25) * (t447 * t1242);
-    let t1245 = t512 * (t514 * t514);
-    let t1246 = t517
-        * (t1241 + T::lit(0.5) * (t1244 / t512)
-            - T::lit(0.25) * (t1202 + t511 * t1243 / t515) - t1210 - t1218 - t1225
-            - t1232 - t1239);
-    let t1247 = t513 * (t517 * t517);
-    let t1248 = t1241
-        + t1247
-            * (T::lit(0.75) * (t516 * t1243 / t1245)
-                - T::lit(0.0625) * (t447 * t1243 / t515)
-                - T::lit(0.5) * (t511 * t1242 / t515 + t508 * t1244 / t515));
-    let t1249 = t1248 - t1213 - t1210 - t1218 - t1225 - t1232 - t1239 - t1246;
-    let t1250 = T::lit(2.0) * (t1198 + t519 * t1249);
-    let t1251 = t1207 + T::lit(0.25) * (t447 * t1249);
-    let t1252 = t523 * (t525 * t525);
-    let t1253 = t528
-        * (t1248 + T::lit(0.5) * (t1251 / t523)
-            - T::lit(0.25) * (t1202 + t522 * t1250 / t526) - t1210 - t1218 - t1225
-            - t1232 - t1239 - t1246);
-    let t1254 = t524 * (t528 * t528);
-    let t1255 = t1248
+            * (theta0 * (t1047 - t1116)
+                + (t429 * t935 + (t1164 * t1169 + t1170 * (t1009 - t1011))))
+        - T::lit(0.75) * (t14 * t1171 + (t609 * t935 + t475 * (t1099 - t1050)));
+    let t1174 = t525 * t1080 + y_h * t1035 - (t586 * t1131 + t613 * t1173);
+    let t1175 = u_2 + q_2 * z_t;
+    let t1176 = sigma_t * a_t;
+    let t1177 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
+    let t1178 = t1177 * t1177;
+    let t1179 = t1176 * t1178;
+    let t1180 = t1175 * theta_tr * t1179;
+    let t1181 = T::lit(0.5) * t1180;
+    let t1182 = T::lit(0.25) * t1176;
+    let t1183 = v + r * x_t - p * z_t;
+    let t1184 = theta_tr * t1176;
+    let t1185 = T::lit(0.5) * t1184;
+    let t1186 = w - q_2 * x_t;
+    let t1187 = t1178 * (t1175 * t1175 + t1186 * t1186);
+    let t1188 = t1185 * (T::lit(0.3333333333333333) + T::lit(0.5) * t1187);
+    let t1189 = t1176 * t1177;
+    let t1190 = t1188 - t1189 * (T::lit(0.25) * t1183);
+    let t1191 = T::lit(0.0000000001) + t1190 * t1190;
+    let t1192 = (T::lit(0.5) * t1191.sqrt()).sqrt();
+    let t1193 = -(t1177 * t1183) - t1192;
+    let t1194 = t1176 * t1193;
+    let t1195 = t1188 + T::lit(0.25) * t1194;
+    let t1196 = t1193 * t1193;
+    let t1197 = (t1187 + t1196).sqrt();
+    let t1198 = t1193 * t1195;
+    let t1199 = t1197 * t1197;
+    let t1200 = t1197 * t1199;
+    let t1201 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t1176 / t1197)
+            - T::lit(0.5) * (t1198 / t1200));
+    let t1202 = (T::lit(0.5) * (t1195 / t1197) - t1192) * t1201;
+    let t1203 = t1193 - t1202;
+    let t1204 = t1176 * t1203;
+    let t1205 = t1188 + T::lit(0.25) * t1204;
+    let t1206 = t1203 * t1203;
+    let t1207 = (t1187 + t1206).sqrt();
+    let t1208 = t1192 + t1202;
+    let t1209 = t1203 * t1205;
+    let t1210 = t1207 * t1207;
+    let t1211 = t1207 * t1210;
+    let t1212 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t1176 / t1207)
+            - T::lit(0.5) * (t1209 / t1211));
+    let t1213 = (T::lit(0.5) * (t1205 / t1207) - t1208) * t1212;
+    let t1214 = t1203 - t1213;
+    let t1215 = t1176 * t1214;
+    let t1216 = t1188 + T::lit(0.25) * t1215;
+    let t1217 = t1214 * t1214;
+    let t1218 = (t1187 + t1217).sqrt();
+    let t1219 = t1214 * t1216;
+    let t1220 = t1218 * t1218;
+    let t1221 = t1218 * t1220;
+    let t1222 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t1176 / t1218)
+            - T::lit(0.5) * (t1219 / t1221));
+    let t1223 = (T::lit(0.5) * (t1216 / t1218) - t1208 - t1213) * t1222;
+    let t1224 = t1214 - t1223;
+    let t1225 = t1176 * t1224;
+    let t1226 = t1188 + T::lit(0.25) * t1225;
+    let t1227 = t1224 * t1224;
+    let t1228 = (t1187 + t1227).sqrt();
+    let t1229 = t1208 + (t1213 + t1223);
+    let t1230 = t1224 * t1226;
+    let t1231 = t1228 * t1228;
+    let t1232 = t1228 * t1231;
+    let t1233 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t1176 / t1228)
+            - T::lit(0.5) * (t1230 / t1232));
+    let t1234 = (T::lit(0.5) * (t1226 / t1228) - t1229) * t1233;
+    let t1235 = t1224 - t1234;
+    let t1236 = t1176 * t1235;
+    let t1237 = t1188 + T::lit(0.25) * t1236;
+    let t1238 = t1235 * t1235;
+    let t1239 = (t1187 + t1238).sqrt();
+    let t1240 = t1235 * t1237;
+    let t1241 = t1239 * t1239;
+    let t1242 = t1239 * t1241;
+    let t1243 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t1176 / t1239)
+            - T::lit(0.5) * (t1240 / t1242));
+    let t1244 = (T::lit(0.5) * (t1237 / t1239) - t1229 - t1234) * t1243;
+    let t1245 = t1235 - t1244;
+    let t1246 = t1176 * t1245;
+    let t1247 = t1188 + T::lit(0.25) * t1246;
+    let t1248 = t1245 * t1245;
+    let t1249 = (t1187 + t1248).sqrt();
+    let t1250 = t1234 + t1244;
+    let t1251 = t1245 * t1247;
+    let t1252 = t1249 * t1249;
+    let t1253 = t1249 * t1252;
+    let t1254 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t1176 / t1249)
+            - T::lit(0.5) * (t1251 / t1253));
+    let t1255 = (T::lit(0.5) * (t1247 / t1249) - t1229 - t1250) * t1254;
+    let t1256 = t1245 - t1255;
+    let t1257 = t1176 * t1256;
+    let t1258 = t1188 + T::lit(0.25) * t1257;
+    let t1259 = t1256 * t1256;
+    let t1260 = (t1187 + t1259).sqrt();
+    let t1261 = t1229 + (t1250 + t1255);
+    let t1262 = t1256 * t1258;
+    let t1263 = t1260 * t1260;
+    let t1264 = t1260 * t1263;
+    let t1265 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t1176 / t1260)
+            - T::lit(0.5) * (t1262 / t1264));
+    let t1266 = (T::lit(0.5) * (t1258 / t1260) - t1261) * t1265;
+    let t1267 = t1256 - t1266;
+    let t1268 = t1176 * t1267;
+    let t1269 = t1188 + T::lit(0.25) * t1268;
+    let t1270 = t1267 * t1269;
+    let t1271 = t1175 * t1178;
+    let t1272 = T::lit(1.0) / t1191;
+    let t1273 = sigma_t * sigma_t * (a_t * a_t);
+    let t1274 = t1190 * t1192;
+    let t1275 = T::lit(0.0625) * theta_tr;
+    let t1276 = t1272 * (t1178 * t1273) * (t1274 * t1275);
+    let t1277 = t1181 - t1175 * t1276;
+    let t1278 = t1272 * t1274;
+    let t1279 = t1180 * t1278;
+    let t1280 = T::lit(0.5) * t1193;
+    let t1281 = T::lit(2.0) * t1271 - t1279 * t1280;
+    let t1282 = t1201
+        * (T::lit(0.5) * (t1277 / t1197)
+            - T::lit(0.25) * (t1279 + t1195 * t1281 / t1200));
+    let t1283 = t1199 * t1200;
+    let t1284 = t1201 * t1202;
+    let t1285 = (T::lit(0.125) * (t1195 * t1279 / t1200)
+        + T::lit(0.75) * (t1198 * t1281 / t1283)
+        - T::lit(0.0625) * (t1176 * t1281 / t1200)
+        - T::lit(0.5) * (t1193 * t1277 / t1200)) * t1284;
+    let t1286 = T::lit(0.25) * t1279;
+    let t1287 = t1285 - (t1282 + t1286);
+    let t1288 = t1181 + t1182 * t1287;
+    let t1289 = T::lit(2.0) * (t1271 + t1203 * t1287);
+    let t1290 = t1282
+        + t1212
+            * (t1285 + T::lit(0.5) * (t1288 / t1207)
+                - T::lit(0.25) * (t1279 + t1205 * t1289 / t1211) - t1282);
+    let t1291 = t1210 * t1211;
+    let t1292 = t1212 * t1213;
+    let t1293 = t1285
+        + (T::lit(0.75) * (t1209 * t1289 / t1291)
+            - T::lit(0.0625) * (t1176 * t1289 / t1211)
+            - T::lit(0.5) * (t1205 * t1287 / t1211 + t1203 * t1288 / t1211)) * t1292;
+    let t1294 = t1293 - (t1286 + t1290);
+    let t1295 = t1181 + t1182 * t1294;
+    let t1296 = T::lit(2.0) * (t1271 + t1214 * t1294);
+    let t1297 = t1222
+        * (t1293 + T::lit(0.5) * (t1295 / t1218)
+            - T::lit(0.25) * (t1279 + t1216 * t1296 / t1221) - t1290);
+    let t1298 = t1220 * t1221;
+    let t1299 = t1222 * t1223;
+    let t1300 = t1293
+        + (T::lit(0.75) * (t1219 * t1296 / t1298)
+            - T::lit(0.0625) * (t1176 * t1296 / t1221)
+            - T::lit(0.5) * (t1216 * t1294 / t1221 + t1214 * t1295 / t1221)) * t1299;
+    let t1301 = t1300 - (t1286 + t1297) - t1290;
+    let t1302 = t1181 + t1182 * t1301;
+    let t1303 = T::lit(2.0) * (t1271 + t1224 * t1301);
+    let t1304 = t1290
+        + (t1297
+            + t1233
+                * (T::lit(0.5) * (t1302 / t1228)
+                    - T::lit(0.25) * (t1279 + t1226 * t1303 / t1232) - t1290
+                    - (t1297 - t1300)));
+    let t1305 = t1231 * t1232;
+    let t1306 = t1233 * t1234;
+    let t1307 = t1300
+        + (T::lit(0.75) * (t1230 * t1303 / t1305)
+            - T::lit(0.0625) * (t1176 * t1303 / t1232)
+            - T::lit(0.5) * (t1226 * t1301 / t1232 + t1224 * t1302 / t1232)) * t1306;
+    let t1308 = t1307 - t1304;
+    let t1309 = t1308 - t1286;
+    let t1310 = t1181 + t1182 * t1309;
+    let t1311 = T::lit(2.0) * (t1271 + t1235 * t1309);
+    let t1312 = t1243
+        * (t1308 + T::lit(0.5) * (t1310 / t1239)
+            - T::lit(0.25) * (t1279 + t1237 * t1311 / t1242));
+    let t1313 = t1241 * t1242;
+    let t1314 = t1243 * t1244;
+    let t1315 = t1307
+        + (T::lit(0.75) * (t1240 * t1311 / t1313)
+            - T::lit(0.0625) * (t1176 * t1311 / t1242)
+            - T::lit(0.5) * (t1237 * t1309 / t1242 + t1235 * t1310 / t1242)) * t1314;
+    let t1316 = t1315 - (t1286 + t1312) - t1304;
+    let t1317 = t1181 + t1182 * t1316;
+    let t1318 = T::lit(2.0) * (t1271 + t1245 * t1316);
+    let t1319 = t1312
         + t1254
-            * (T::lit(0.75) * (t527 * t1250 / t1252)
-                - T::lit(0.0625) * (t447 * t1250 / t526)
-                - T::lit(0.5) * (t522 * t1249 / t526 + t519 * t1251 / t526));
-    let t1256 = t1255 - t1213 - t1210 - t1218 - t1225 - t1232 - t1239 - t1246 - t1253;
-    let t1257 = T::lit(2.0) * (t1198 + t530 * t1256);
-    let t1258 = t1207 + T::lit(0.25) * (t447 * t1256);
-    let t1259 = t534 * (t535 * t535);
-    let t1260 = T::lit(1.0)
-        / (T::lit(0.125) * (t447 / t534) - T::lit(0.5) * (t537 / t536) + T::lit(1.0));
-    let t1261 = t1260
-        * (t1255 + T::lit(0.5) * (t1258 / t534)
-            - T::lit(0.25) * (t1202 + t533 * t1257 / t536) - t1210 - t1218 - t1225
-            - t1232 - t1239 - t1246 - t1253);
-    let t1262 = (T::lit(0.5) * (t533 / t534) - t452 - t463 - t474 - t485 - t496 - t507
-        - t518 - t529) * (t1260 * t1260);
-    let t1263 = t1255
-        + t1262
-            * (T::lit(0.75) * (t537 * t1257 / t1259)
-                - T::lit(0.0625) * (t447 * t1257 / t536)
-                - T::lit(0.5) * (t533 * t1256 / t536 + t530 * t1258 / t536)) - t1213
-        - t1210 - t1218 - t1225 - t1232 - t1239;
-    let t1264 = t1207 + T::lit(0.25) * (t447 * (t1263 - t1246 - t1253 - t1261));
-    let t1265 = R_t * R_t;
-    let t1266 = rho * (t1265 * t1265) * (Omega_t * Omega_t);
-    let t1267 = t1266 * T::PI();
-    let t1268 = (t437 * t437 + T::lit(0.01)).sqrt();
-    let t1269 = rho * S_vf * a_vf;
-    let t1270 = u_2 * v * rho;
-    let t1271 = q_2 * m;
-    let t1272 = t649 * t1133;
-    let t1273 = (t433 + T::lit(0.01)).sqrt();
-    let t1274 = u_2 * rho * S_ht * a_ht;
-    let t1275 = rho * S_ht * a_ht;
-    let t1276 = u_2 * w * rho;
-    let t1277 = t647 * t1135;
-    let t1278 = T::lit(0.5)
-        * (t1274 * t436 / t1273 + t1275 * alpha_ht * t1273 + t1276 * S_z / t1134);
-    let t1279 = t148 * t7;
-    let t1280 = t960 * B1s;
-    let t1281 = t152 * t7;
-    let t1282 = t1281 * t92;
-    let t1283 = t1282 * B1s;
-    let t1284 = t156 * t7;
-    let t1285 = t1284 * theta0;
-    let t1286 = t162 * t7;
-    let t1287 = t180 * t7;
-    let t1288 = t1287 * t92;
-    let t1289 = t184 * t7;
-    let t1290 = t1289 * t92;
-    let t1291 = t1183 * t92;
-    let t1292 = t218 * t7;
-    let t1293 = t1292 * t92;
-    let t1294 = t222 * t7;
-    let t1295 = t225 * t7;
-    let t1296 = t959 * t89;
-    let t1297 = t1296 * A1s;
-    let t1298 = t1281 * t89;
-    let t1299 = t1298 * A1s;
-    let t1300 = t217 * t7;
-    let t1301 = t1300 * t89;
-    let t1302 = t211 * t7;
-    let t1303 = t1302 * t89;
-    let t1304 = t185 * t7;
-    let t1305 = t1304 * t89;
-    let t1306 = t1027 * t7;
-    let t1307 = t122 * chord * t13;
-    let t1308 = t1307 * delta;
-    let t1309 = t1307 * t151 * delta;
-    let t1310 = t221 * t7;
-    let t1311 = t1310 * t96;
-    let t1312 = t128 * t158 * theta_t;
-    let t1313 = t1312 * t7;
-    let t1314 = t1027 * b1_dot;
-    let t1315 = t1030 * b1_dot;
-    let t1316 = t705 * t7;
-    let t1317 = t1312 * b1_dot;
-    let t1318 = t1300 * t92;
-    let t1319 = t123 * t992;
-    let t1320 = t152 * t992;
-    let t1321 = t1181 * t92;
-    let t1322 = t148 * a1;
-    let t1323 = t716 * t7;
-    let t1324 = t162 * a1;
-    let t1325 = t173 * b1;
-    let t1326 = t185 * b1;
-    let t1327 = t123 * t1023;
-    let t1328 = t152 * t1023;
-    let t1329 = t981 * a0_dot;
-    let t1330 = t989 * a0_dot;
-    let t1331 = t674 * b1;
-    let t1332 = t1331 * a0_dot;
-    let t1333 = t1004 * a0_dot;
-    let t1334 = t1012 * a0_dot;
-    let t1335 = t221 * a1;
-    let t1336 = t1335 * a0_dot;
-    let t1337 = t237 * a0;
-    let t1338 = t1036 * t7;
-    let t1339 = t673 * a0;
-    let t1340 = t223 * t7;
-    let t1341 = t674 * a0;
-    let t1342 = t1341 * t7;
-    let t1343 = t1036 * b1_dot;
-    let t1344 = t1038 * b1_dot;
-    let t1345 = t1341 * b1_dot;
-    let t1346 = t191 * b1;
-    let t1347 = t205 * b1;
-    let t1348 = t223 * b1;
-    let t1349 = t1172 * a1_dot;
-    let t1350 = t1174 * a1_dot;
-    let t1351 = t221 * a0;
-    let t1352 = t1351 * a1_dot;
-    let t1353 = t197 * a1;
-    let t1354 = t213 * a1;
-    let t1355 = t225 * a1;
-    let t1356 = t123 * t1042;
-    let t1357 = t152 * t1042;
-    let t1358 = t168 * t992;
-    let t1359 = t183 * t992;
-    let t1360 = t1292 * t89;
-    let t1361 = t188 * b1;
-    let t1362 = t218 * b1;
-    let t1363 = t168 * t1023;
-    let t1364 = t183 * t1023;
-    let t1365 = t1124 * t427;
-    let t1366 = t108 * t1120;
-    let t1367 = t972 * t427;
-    let t1368 = t306 * t1120;
-    let t1369 = t1306 * t96 + t1314 * t7 + t1318 * A1s + t1319 * t7 * t92 + t1293 * B1s
-        + t1048 * B1s + t1359 * t7 * t89 + t1360 * A1s + t1363 * t7 * t89 - t1313 * t96
-        - t1140 * A1s - t1320 * t7 * t92 - t1321 * B1s;
-    let t1370 = t1311 * theta0 + t1315 * t7 + t1324 * t7 + t1329 * t7 + t1336 * t7
-        + t1338 * t96 + t1340 * A1s + t1343 * t7 + t1348 * t7 + t1352 * t7 + t1353 * t7
-        - t951 * theta0;
-    let t1371 = t1309 * t7 * t92 + t1334 * t7 + t1347 * t7 + t1350 * t7
-        + t1356 * t7 * t92 + t1006 * t427 + t719 * t1120 + t248 * t1120
-        - t1308 * t7 * t92 - t1357 * t7 * t92 - t969 * t427 - t234 * t1120;
-    let t1372 = t967 * theta0 + t1323 * theta0 + t1326 * t7 * t92 + t1032 * B1s
-        + t1354 * t7 + t1361 * t7 * t89 + t953 * t427 + t132 * t1120 + t311 * t1120
-        + t974 * t427 + t314 * t1120 + t240 * t1120;
-    let t1373 = t1372 + t324 * t1120 - t965 * theta0 - t1325 * t7 * t92 - t1330 * t7
-        - t1344 * t7 - t1362 * t7 * t89 - t117 * t1120 - t973 * t427 - t307 * t1120
-        - t964 * t427 - t200 * t1120 - t322 * t1120;
-    let t1374 = T::lit(0.08333333333333333)
-        * (t1370 - t966 * theta0 - t1322 * t7 - t1029 * B1s - t1170 * A1s - t1342 * t96)
-        + T::lit(0.125) * (t1373 - t242 * t1120)
-        + T::lit(0.041666666666666664)
-            * (t1332 * t7 + t1345 * t7 - t1316 * theta0 - t1294 * B1s)
-        + T::lit(0.1875) * (t1328 * t7 * t92 - t1327 * t7 * t92)
-        + T::lit(0.16666666666666666)
-            * (t1333 * t7 + t1337 * t7 + t1346 * t7 + t1349 * t7 + t310 * t1120
-                + t316 * t1120 + t165 * t1120 - t1339 * t7 - t118 * t1120 - t318 * t1120)
-        + T::lit(0.3333333333333333) * (t163 * t1120);
-    let t1375 = t1374
-        - T::lit(0.0625)
-            * (t1369 - t1301 * B1s - t1358 * t7 * t89 - t1182 * A1s - t1364 * t7 * t89)
-        - T::lit(0.25) * (t1371 - t721 * t1120)
-        - T::lit(0.020833333333333332) * (t1317 * t7)
-        - T::lit(0.20833333333333334) * (t1355 * t7)
-        - T::lit(0.5) * (t428 * t1120 + t174 * t1120 - t432 * t1120);
-    let t1376 = t728 * t1375;
-    let t1377 = t730 * t1196;
-    let t1378 = t1269 * z_vf;
-    let t1379 = t1266 * z_t * T::PI();
-    let t1380 = t1379 * t1264;
-    let t1381 = t1125 + t1033;
-    let t1382 = T::lit(0.16666666666666666) * (t1286 - t1279)
-        + T::lit(0.375) * (t1280 + t1290 - t1283 - t1288)
-        + T::lit(0.125)
-            * (t1032 + t1293 + t1294 + t1297 + t1050 + t1305 - t1291 - t1299 - t1301
-                - t1303)
-        - T::lit(0.25) * (t1381 + t1295 + t1365 + t1366 - t1285 - t1127 - t1367 - t1368);
-    let t1383 = -t1272 - t1277;
-    let t1384 = T::lit(0.25) * (t1378 * t438 * t1197 / t1268);
-    let t1385 = t733 * t1382 + y_h * t1383;
-    let t1386 = t1385 + t1384 - t1376 - t1377 - t1380;
-    let t1387 = t960 * A1s;
-    let t1388 = t1282 * A1s;
-    let t1389 = t1302 * t92;
-    let t1390 = t1304 * t92;
-    let t1391 = t1296 * B1s;
-    let t1392 = t1298 * B1s;
-    let t1393 = t1287 * t89;
-    let t1394 = t1289 * t89;
-    let t1395 = t235 * t1120;
-    let t1396 = t321 * t1120;
-    let t1397 = t1275 * x_ht;
-    let t1398 = t1387 + t1390 + t1190 + t1318 + t1391 + t1360 + t1394 - t1388 - t1389
-        - t1142 - t1340 - t1392 - t1184 - t1393;
-    let t1399 = t727 * (T::lit(0.125) * t1398 + T::lit(0.25) * (t1396 - t1395));
-    let t1400 = z_h * t1137;
-    let t1401 = x_h * t1383;
-    let t1402 = t1274 * x_ht * t436 / t1273 + t1397 * alpha_ht * t1273;
-    let t1403 = T::lit(0.5) * t1402 + t1399 + t1400 - t1401;
-    let t1404 = t1269 * x_vf;
-    let t1405 = t1266 * x_t * T::PI();
-    let t1406 = t202 * t7;
-    let t1407 = t144 * theta_t;
-    let t1408 = t123 * t155 * theta_t;
-    let t1409 = t183 * a0;
-    let t1410 = q_2 * t32 * t13 * M_beta;
-    let t1411 = T::lit(0.25)
-        * (t962 + t967 + t969 + t1407 * t7 * t92 + t1409 * t7 * t92 + t215 * t7
-            + t142 * t1120 - t958 - t968 - t1124 * B1s - t1282 * theta0)
-        + T::lit(0.5) * (t961 - t963) + t1410 * t7;
-    let t1412 = t746
-        * (t1411
-            - T::lit(0.08333333333333333)
-                * (t1065 + t1408 * t7 * t92 + t708 * t7 + t309 * t1120 - t1284 * B1s
-                    - t1316) - T::lit(0.16666666666666666) * (t955 + t964 + t1121 - t953)
-            - T::lit(0.125) * (t965 + t1323 - t1406 * t96)
-            - T::lit(0.041666666666666664) * t1311);
-    let t1413 = t173 * t7;
-    let t1414 = t956 * t89;
-    let t1415 = t171 * t7;
-    let t1416 = T::lit(0.25)
-        * (t1387 + t1190 + t1391 + t1396 + t239 * t1120 - t1389 - t1142 - t1184 - t1393)
-        + T::lit(0.125)
-            * (t1390 + t1318 + t1360 + t1394 + t1413 * t92 + t1140 + t1182 + t1415 * t89
-                - t1388 - t1392 - t957 * A1s - t1414 * B1s);
-    let t1417 = T::lit(0.75) * (t1280 - t1288)
-        + T::lit(0.375) * (t1290 + t1415 * t92 - t1283 - t957 * B1s)
-        + T::lit(0.16666666666666666) * (t1285 + t1294 - t1295 - t1029)
-        + T::lit(0.08333333333333333) * t1286
-        + T::lit(0.25)
-            * (t1297 + t1050 + t1367 + t1368 + t1122 + t952 * t427 + t131 * t1120 - t1291
-                - t1303)
-        + T::lit(0.125)
-            * (t1293 + t1305 + t1321 + t1413 * t89 - t1299 - t1301 - t1414 * A1s - t1048)
-        - T::lit(0.5) * (t1381 + t1365 + t1366 - t1032 - t1127)
-        - T::lit(0.3333333333333333) * (t1279 + t1126 - t1123);
-    let t1418 = t121 * t89;
-    let t1419 = t266 * theta0;
-    let t1420 = t262 * theta0;
-    let t1421 = t106 * A1s;
-    let t1422 = t232 * A1s;
-    let t1423 = t1180 * t89;
-    let t1424 = t273 * theta0;
-    let t1425 = t275 * theta0;
-    let t1426 = t1185 * t89;
-    let t1427 = t761 * A1s;
-    let t1428 = t764 * A1s;
-    let t1429 = t1186 * t89;
-    let t1430 = t1187 * t89;
-    let t1431 = t1188 * t89;
-    let t1432 = t1189 * t89;
-    let t1433 = t237 * B1s;
-    let t1434 = t128 * t96;
-    let t1435 = t1434 * A1s;
-    let t1436 = t319 * B1s;
-    let t1437 = t219 * t96;
-    let t1438 = t1437 * A1s;
-    let t1439 = t226 * A1s;
-    let t1440 = t228 * A1s;
-    let t1441 = t230 * A1s;
-    let t1442 = t998 * t96;
-    let t1443 = t679 * B1s;
-    let t1444 = t1045 * t92;
-    let t1445 = t186 * t92;
-    let t1446 = t1445 * theta0;
-    let t1447 = t243 * B1s;
-    let t1448 = t201 * t92;
-    let t1449 = t1448 * theta0;
-    let t1450 = t1002 * t96;
-    let t1451 = t247 * B1s;
-    let t1452 = t1051 * t92;
-    let t1453 = t249 * B1s;
-    let t1454 = t251 * B1s;
-    let t1455 = t253 * B1s;
-    let t1456 = t713 * A1s;
-    let t1457 = t1017 * t96;
-    let t1458 = t207 * A1s;
-    let t1459 = t233 * A1s;
-    let t1460 = t1021 * t96;
-    let t1461 = t191 * theta0;
-    let t1462 = t692 * t92;
-    let t1463 = t1462 * B1s;
-    let t1464 = t763 * t92;
-    let t1465 = t1464 * B1s;
-    let t1466 = t559 * theta0;
-    let t1467 = t1057 * t92;
-    let t1468 = t1059 * t92;
-    let t1469 = t1061 * t92;
-    let t1470 = t1063 * t92;
-    let t1471 = t1421 + t243 + t251 + t833 + t323;
-    let t1472 = t237 + t249;
-    let t1473 = T::lit(0.5) * (t1419 + t840 - t1420 - t838)
-        + T::lit(0.125) * (t1472 + t253 - t319);
-    let t1474 = t1473 - T::lit(0.25) * (t1471 - t825 - t241 - t247 - t1422);
-    let t1475 = t333 * t1474;
-    let t1476 = t567 * t1474;
-    let t1477 = T::lit(2.0) * t1418 - t571 * t1474;
-    let t1478 = t1475 - T::lit(0.5) * (t569 * t1474);
-    let t1479 = t349
-        * (T::lit(0.5) * (t1478 / t344 - t1476) - T::lit(0.25) * (t343 * t1477 / t347));
-    let t1480 = t578
-        * (T::lit(0.25) * (t574 * t1474 / t347 - t342 * t1477 / t347)
-            + T::lit(0.75) * (t348 * t1477 / t575)
-            - T::lit(0.5) * (t339 * t1478 / t347));
-    let t1481 = T::lit(0.5) * t1476;
-    let t1482 = t1480 - t1481 - t1479;
-    let t1483 = T::lit(2.0) * (t1418 + t351 * t1482);
-    let t1484 = t1475 + t342 * t1482;
-    let t1485 = t360
-        * (T::lit(0.5) * (t1484 / t355 - t1476) + t1480 - t1479
-            - T::lit(0.25) * (t354 * t1483 / t358));
-    let t1486 = t586
-        * (T::lit(0.75) * (t359 * t1483 / t583) - T::lit(0.25) * (t342 * t1483 / t358)
-            - T::lit(0.5) * (t354 * t1482 / t358 + t351 * t1484 / t358));
-    let t1487 = t1480 + t1486;
-    let t1488 = t1487 - t1481 - t1479 - t1485;
-    let t1489 = T::lit(2.0) * (t1418 + t362 * t1488);
-    let t1490 = t1475 + t342 * t1488;
-    let t1491 = t371
-        * (T::lit(0.5) * (t1490 / t366 - t1476) + t1480 + t1486 - t1479 - t1485
-            - T::lit(0.25) * (t365 * t1489 / t369));
-    let t1492 = t593
-        * (T::lit(0.75) * (t370 * t1489 / t590) - T::lit(0.25) * (t342 * t1489 / t369)
-            - T::lit(0.5) * (t365 * t1488 / t369 + t362 * t1490 / t369));
-    let t1493 = t1487 + t1492;
-    let t1494 = t1493 - t1481 - t1479 - t1485 - t1491;
-    let t1495 = T::lit(2.0) * (t1418 + t373 * t1494);
-    let t1496 = t1475 + t342 * t1494;
-    let t1497 = t382
-        * (T::lit(0.5) * (t1496 / t377 - t1476) + t1480 + t1486 + t1492 - t1479 - t1485
-            - t1491 - T::lit(0.25) * (t376 * t1495 / t380));
-    let t1498 = t600
-        * (T::lit(0.75) * (t381 * t1495 / t597) - T::lit(0.25) * (t342 * t1495 / t380)
-            - T::lit(0.5) * (t376 * t1494 / t380 + t373 * t1496 / t380));
-    let t1499 = t1493 + t1498;
-    let t1500 = t1499 - t1481 - t1479 - t1485 - t1491 - t1497;
-    let t1501 = T::lit(2.0) * (t1418 + t384 * t1500);
-    let t1502 = t1475 + t342 * t1500;
-    let t1503 = t393
-        * (T::lit(0.5) * (t1502 / t388 - t1476) + t1480 + t1486 + t1492 + t1498 - t1479
-            - t1485 - t1491 - t1497 - T::lit(0.25) * (t387 * t1501 / t391));
-    let t1504 = t607
-        * (T::lit(0.75) * (t392 * t1501 / t604) - T::lit(0.25) * (t342 * t1501 / t391)
-            - T::lit(0.5) * (t387 * t1500 / t391 + t384 * t1502 / t391));
-    let t1505 = t1499 + t1504;
-    let t1506 = t1505 - t1481 - t1479 - t1485 - t1491 - t1497 - t1503;
-    let t1507 = T::lit(2.0) * (t1418 + t395 * t1506);
-    let t1508 = t1475 + t342 * t1506;
-    let t1509 = T::lit(0.5) * (t1508 / t399 - t1476) + t1480 + t1486 + t1492 + t1498
-        + t1504 - t1479 - t1485 - t1491 - t1497 - t1503;
-    let t1510 = t404 * (t1509 - T::lit(0.25) * (t398 * t1507 / t402));
-    let t1511 = t614
-        * (T::lit(0.75) * (t403 * t1507 / t611) - T::lit(0.25) * (t342 * t1507 / t402)
-            - T::lit(0.5) * (t398 * t1506 / t402 + t395 * t1508 / t402));
-    let t1512 = t1505 + t1511;
-    let t1513 = t1512 - t1481 - t1479 - t1485 - t1491 - t1497 - t1503 - t1510;
-    let t1514 = T::lit(2.0) * (t1418 + t406 * t1513);
-    let t1515 = t1475 + t342 * t1513;
-    let t1516 = T::lit(0.5) * (t1515 / t410 - t1476) + t1480 + t1486 + t1492 + t1498
-        + t1504 + t1511 - t1479 - t1485 - t1491 - t1497;
-    let t1517 = t415 * (t1516 - t1503 - t1510 - T::lit(0.25) * (t409 * t1514 / t413));
-    let t1518 = t621
-        * (T::lit(0.75) * (t414 * t1514 / t618) - T::lit(0.25) * (t342 * t1514 / t413)
-            - T::lit(0.5) * (t409 * t1513 / t413 + t406 * t1515 / t413));
-    let t1519 = t1512 + t1518;
-    let t1520 = t1519 - t1481 - t1479 - t1485 - t1491 - t1497 - t1503 - t1510 - t1517;
-    let t1521 = T::lit(2.0) * (t1418 + t417 * t1520);
-    let t1522 = t1475 + t342 * t1520;
-    let t1523 = T::lit(0.5) * (t1522 / t421 - t1476) + t1480 + t1486 + t1492 + t1498
-        + t1504 + t1511 + t1518 - t1479 - t1485 - t1491;
-    let t1524 = t1519
-        + t628
-            * (T::lit(0.75) * (t425 * t1521 / t626)
-                - T::lit(0.25) * (t342 * t1521 / t424)
-                - T::lit(0.5) * (t420 * t1520 / t424 + t417 * t1522 / t424)) - t1481
-        - t1479 - t1485 - t1491 - t1497 - t1503;
-    let t1525 = t1524 - t1510 - t1517
-        - t426
-            * (t1523 - t1497 - t1503 - t1510 - t1517
-                - T::lit(0.25) * (t420 * t1521 / t424));
-    let t1526 = t101 * t1525;
-    let t1527 = t191 * t427;
-    let t1528 = t205 * t427;
-    let t1529 = t1426 + t1449 + t1456 + t1169 + t1465 + t114 * t1525 + t135 * t1525
-        + t285 * t1525 + t287 * t1525 + t214 * t1525 - t1423 - t1446 - t1166 - t1463;
-    let t1530 = t1433 + t1435 + t1439 + t1441 + t1144 + t1453 + t1455 + t1460 - t1436
-        - t1438 - t1141 - t1151 - t1153 - t1457;
-    let t1531 = T::lit(0.125)
-        * (t1444 + t1148 + t1162 + t115 * t1525 + t635 * t1525 + t637 * t1525
-            + t290 * t1525 - t1443 - t1452 - t1161 - t134 * t1525 - t633 * t1525
-            - t166 * t1525);
-    let t1532 = T::lit(0.5)
-        * (t1424 + t1427 + t1468 + t1470 + t286 * t1525 - t1425 - t1428 - t1467 - t1469
-            - t289 * t1525) + t1429 + t1432 + T::lit(0.03125) * (t1530 - t1158 - t1160);
-    let t1533 = t1532
-        + T::lit(0.0625)
-            * (t1149 + t1152 + t1458 + t1159 - t1440 - t1447 - t1454 - t1167)
-        + T::lit(0.21875) * (t1442 + t1145 + t1147 - t1450) + t1531
-        + T::lit(0.1875) * (t1451 + t1459 - t1150 - t1168)
-        + T::lit(0.15625) * (t1154 + t1163 + t1165 - t1156);
-    let t1534 = t1533
-        + T::lit(0.375) * (t1466 + t1173 + t1177 + t1178 + t288 * t1525 - t1461 - t1179)
-        - T::lit(0.25) * (t1529 - t1171 - t109 * t1525 - t632 * t1525 - t198 * t1525)
-        - t1430 - t1431 - T::lit(0.4375) * t1146 - T::lit(0.3125) * t1164;
-    let t1535 = t1534
-        - T::lit(0.75) * (t1175 + t1527 + t297 * t1525 - t1528 - t300 * t1525);
-    let t1536 = t647 * t1535;
-    let t1537 = t1473
-        - T::lit(0.25) * (t1471 + t257 * t1525 - t825 - t241 - t247 - t1422 - t1526);
-    let t1538 = t649 * t1537;
-    let t1539 = T::lit(0.5) * (t1270 * S_x / t1134);
-    let t1540 = t1138 + t1538 - t1536;
-    let t1541 = t1434 * B1s;
-    let t1542 = t237 * A1s;
-    let t1543 = t1437 * B1s;
-    let t1544 = t319 * A1s;
-    let t1545 = t226 * B1s;
-    let t1546 = t228 * B1s;
-    let t1547 = t230 * B1s;
-    let t1548 = t981 * t96;
-    let t1549 = t243 * A1s;
-    let t1550 = t247 * A1s;
-    let t1551 = t986 * t96;
-    let t1552 = t249 * A1s;
-    let t1553 = t251 * A1s;
-    let t1554 = t253 * A1s;
-    let t1555 = t1004 * t96;
-    let t1556 = t188 * t92;
-    let t1557 = t207 * B1s;
-    let t1558 = t209 * t92;
-    let t1559 = t1008 * t96;
-    let t1560 = t233 * B1s;
-    let t1561 = t189 * theta0;
-    let t1562 = t203 * theta0;
-    let t1563 = t220 * theta0;
-    let t1564 = t133 * t427;
-    let t1565 = t106 * theta0;
-    let t1566 = t1565 * t427;
-    let t1567 = t107 * theta0;
-    let t1568 = t1567 * t427;
-    let t1569 = t634 * t427;
-    let t1570 = t197 * t427;
-    let t1571 = t213 * t427;
-    let t1572 = t1541 + t1545 + t1547 + t980 + t1551 + t999 + t1003 + t1555 + t1011
-        + t1014 - t1543 - t1548 - t984 - t988;
-    let t1573 = t979 + t1556 * theta0 + t1562 + t1462 * A1s + t112 * t1525 + t259 * t1525
-        + t261 * t1525 + t1566 + t265 * t1525 + t1571 + t283 * t1525 - t977;
-    let t1574 = t1180 * t92 + t1015 + t1031 + t1037 + t1041 + t1044 + t657 * t1525
-        + t258 * t1525 + t167 * t1525 + t1564 + t264 * t1525 - t679 * A1s - t106 * t992;
-    let t1575 = T::lit(0.09375)
-        * (t1544 + t1007 + t1018 + t1022 - t1542 - t1552 - t1554 - t1010)
-        + T::lit(0.25)
-            * (t1573 - t1558 * theta0 - t1464 * A1s - t1039 - t656 * t1525 - t1568
-                - t269 * t1525 - t1570 - t279 * t1525)
-        + T::lit(0.0625)
-            * (t1546 + t993 + t994 + t1001 + t1560 + t1013 + t1026 - t1550 - t990 - t1557
-                - t1025);
-    let t1576 = t1575
-        + T::lit(0.125)
-            * (t1574 - t1185 * t92 - t1016 - t1561 - t1563 - t1043 - t116 * t1525
-                - t658 * t1525 - t1569 - t659 * t1525)
-        + T::lit(0.1875) * (t1549 + t1553 - t1020);
-    let t1577 = t1576 + T::lit(0.375) * (t255 * t1525)
-        + T::lit(0.75) * (t206 * t1525 - t192 * t1525)
-        - T::lit(0.03125) * (t1572 - t991 - t1559) - T::lit(0.08333333333333333) * t1028
-        - T::lit(0.041666666666666664) * t1035
-        - T::lit(0.5)
-            * (t1187 * t92 + t1188 * t92 + t256 * t1525 + t260 * t1525 - t1186 * t92
-                - t1189 * t92);
-    let t1578 = t448 * t450 * t1201 * t452;
-    let t1579 = T::lit(0.125) * t1578;
-    let t1580 = t1579 - t444;
-    let t1581 = t454 * t456;
-    let t1582 = t462
-        * (T::lit(0.125) * (t1578 + t447 * t1580 / t457)
-            - T::lit(0.5) * (t461 * t1580 / t460));
-    let t1583 = t1211
-        * (T::lit(1.5) * (t1581 * t1580 / t1209) - T::lit(0.25) * (t455 * t1580 / t460)
-            - T::lit(0.5) * (t456 * t1580 / t460));
-    let t1584 = t1583 + t1579 - t444 - t1582;
-    let t1585 = t465 * t467;
-    let t1586 = t473
-        * (T::lit(0.125) * (t1578 + t447 * t1584 / t468) + t1583 - t1582
-            - T::lit(0.5) * (t472 * t1584 / t471));
-    let t1587 = t1219
-        * (T::lit(1.5) * (t1585 * t1584 / t1217) - T::lit(0.25) * (t466 * t1584 / t471)
-            - T::lit(0.5) * (t467 * t1584 / t471));
-    let t1588 = t1583 + t1587;
-    let t1589 = t1588 + t1579 - t444 - t1582 - t1586;
-    let t1590 = t476 * t478;
-    let t1591 = t484
-        * (T::lit(0.125) * (t1578 + t447 * t1589 / t479) + t1583 + t1587 - t1582 - t1586
-            - T::lit(0.5) * (t483 * t1589 / t482));
-    let t1592 = t1226
-        * (T::lit(1.5) * (t1590 * t1589 / t1224) - T::lit(0.25) * (t477 * t1589 / t482)
-            - T::lit(0.5) * (t478 * t1589 / t482));
-    let t1593 = t1588 + t1592;
-    let t1594 = t1593 + t1579 - t444 - t1582 - t1586 - t1591;
-    let t1595 = t487 * t489;
-    let t1596 = t495
-        * (T::lit(0.125) * (t1578 + t447 * t1594 / t490) + t1583 + t1587 + t1592 - t1582
-            - t1586 - t1591 - T::lit(0.5) * (t494 * t1594 / t493));
-    let t1597 = t1233
-        * (T::lit(1.5) * (t1595 * t1594 / t1231) - T::lit(0.25) * (t488 * t1594 / t493)
-            - T::lit(0.5) * (t489 * t1594 / t493));
-    let t1598 = t1593 + t1597;
-    let t1599 = t1598 + t1579 - t444 - t1582 - t1586 - t1591 - t1596;
-    let t1600 = T::lit(0.125) * (t1578 + t447 * t1599 / t501) + t1583 + t1587 + t1592
-        + t1597 - t1582 - t1586 - t1591 - t1596 - T::lit(0.5) * (t505 * t1599 / t504);
-    let t1601 = t498 * t500;
-    let t1602 = t506 * t1600;
-    let t1603 = t1240
-        * (T::lit(1.5) * (t1601 * t1599 / t1238) - T::lit(0.25) * (t499 * t1599 / t504)
-            - T::lit(0.5) * (t500 * t1599 / t504));
-    let t1604 = t1598 + t1603;
-    let t1605 = t1604 + t1579 - t444 - t1582 - t1586 - t1591 - t1596 - t1602;
-    let t1606 = T::lit(0.125) * (t1578 + t447 * t1605 / t512) + t1583 + t1587 + t1592
-        + t1597 + t1603 - t1582 - t1586 - t1591 - t1596;
-    let t1607 = t509 * t511;
-    let t1608 = t517 * (t1606 - t1602 - T::lit(0.5) * (t516 * t1605 / t515));
-    let t1609 = t1247
-        * (T::lit(1.5) * (t1607 * t1605 / t1245) - T::lit(0.25) * (t510 * t1605 / t515)
-            - T::lit(0.5) * (t511 * t1605 / t515));
-    let t1610 = t1604 + t1609;
-    let t1611 = t1610 + t1579 - t444 - t1582 - t1586 - t1591 - t1596 - t1602 - t1608;
-    let t1612 = T::lit(0.125) * (t1578 + t447 * t1611 / t523) + t1583 + t1587 + t1592
-        + t1597 + t1603 + t1609 - t1582 - t1586 - t1591;
-    let t1613 = t520 * t522;
-    let t1614 = t528
-        * (t1612 - t1596 - t1602 - t1608 - T::lit(0.5) * (t527 * t1611 / t526));
-    let t1615 = t1254
-        * (T::lit(1.5) * (t1613 * t1611 / t1252) - T::lit(0.25) * (t521 * t1611 / t526)
-            - T::lit(0.5) * (t522 * t1611 / t526));
-    let t1616 = t1610 + t1615;
-    let t1617 = t1616 + t1579 - t444 - t1582 - t1586 - t1591 - t1596 - t1602 - t1608
-        - t1614;
-    let t1618 = T::lit(0.125) * (t1578 + t447 * t1617 / t534) + t1583 + t1587 + t1592
-        + t1597 + t1603 + t1609 + t1615 - t1582 - t1586;
-    let t1619 = t531 * t533;
-    let t1620 = t1616
-        + t1262
-            * (T::lit(1.5) * (t1619 * t1617 / t1259)
-                - T::lit(0.25) * (t532 * t1617 / t536)
-                - T::lit(0.5) * (t533 * t1617 / t536)) + t1579 - t444 - t1582 - t1586
-        - t1591 - t1596;
-    let t1621 = t1620 - t1602 - t1608 - t1614
-        - t1260
-            * (t1618 - t1591 - t1596 - t1602 - t1608 - t1614
-                - T::lit(0.5) * (t537 * t1617 / t536));
-    let t1622 = t1266 * sigma_t * a_t;
-    let t1623 = t1622 * T::PI();
-    let t1624 = p * m;
-    let t1625 = t649 * t1535;
-    let t1626 = v * w * rho;
-    let t1627 = t647 * t1537;
-    let t1628 = T::lit(0.5) * (t1626 * S_z / t1134);
-    let t1629 = t262 * B1s;
-    let t1630 = t270 * B1s;
-    let t1631 = t144 * t92;
-    let t1632 = t1631 * A1s;
-    let t1633 = t152 * t92;
-    let t1634 = t1633 * A1s;
-    let t1635 = t217 * t92;
-    let t1636 = t211 * t92;
-    let t1637 = t185 * t92;
-    let t1638 = t237 * theta_t;
-    let t1639 = t237 * t158 * theta_t;
-    let t1640 = t218 * t92;
-    let t1641 = t221 * b1;
-    let t1642 = t674 * a1;
-    let t1643 = t108 * t1525;
-    let t1644 = t306 * t1525;
-    let t1645 = t1308 * t89 + t1357 * t89 + t1000 * a0_dot + t1174 * b1_dot
-        + t234 * t1525 + t679 * t427 + t721 * t1525 - t1309 * t89 - t1356 * t89
-        - t205 * a1 - t719 * t1525 - t247 * t427 - t248 * t1525;
-    let t1646 = t292 * A1s + t273 * B1s + t1327 * t89 + t1638 + t1445 * B1s + t1359 * t92
-        + t1027 * a1_dot + t1640 * A1s + t1363 * t92 - t295 * A1s - t276 * B1s
-        - t1328 * t89;
-    let t1647 = t1326 * t89 + t682 * theta0 + t1362 * t92 + t1019 * a0_dot + t213 * b1
-        + t1038 * a1_dot + t117 * t1525 + t307 * t1525 + t200 * t1525 + t1422 * t427
-        + t322 * t1525 + t241 * t427;
-    let t1648 = t1647 + t242 * t1525 - t1325 * t89 - t243 * theta0 - t251 * theta0
-        - t1361 * t92 - t203 * A1s - t132 * t1525 - t311 * t1525 - t314 * t1525
-        - t1421 * t427 - t240 * t1525 - t323 * t427;
-    let t1649 = t237 * theta0 + t162 * b1 + t249 * theta0 + t189 * A1s + t1641 * a0_dot
-        + t223 * B1s + t702 * a0 + t1351 * b1_dot + t197 * b1 - t673 * theta0 - t148 * b1
-        - t1030 * a1_dot;
-    let t1650 = T::lit(0.25) * t1645 + T::lit(0.1875) * (t1320 * t89 - t1319 * t89)
-        + T::lit(0.041666666666666664)
-            * (t1642 * a0_dot + t1341 * a1_dot - t685 * theta0 - t222 * A1s)
-        + T::lit(0.16666666666666666)
-            * (t1351 * t96 + t191 * a1 + t310 * t1525 + t316 * t1525 + t165 * t1525
-                - t998 * a0_dot - t1172 * t96 - t1172 * b1_dot - t118 * t1525
-                - t318 * t1525);
-    let t1651 = t1650 + T::lit(0.20833333333333334) * (t225 * b1)
-        + T::lit(0.3333333333333333) * (t163 * t1525)
-        - T::lit(0.0625)
-            * (t1646 - t1639 - t1635 * B1s - t1358 * t92 - t1556 * A1s - t1364 * t92)
-        - T::lit(0.125) * (t1648 - t324 * t1525)
-        - T::lit(0.08333333333333333)
-            * (t1649 - t1017 * a0_dot - t191 * B1s - t699 * a0 - t1036 * a1_dot
-                - t223 * a1) - T::lit(0.020833333333333332) * (t1312 * a1_dot)
-        - T::lit(0.5) * (t428 * t1525 + t174 * t1525 - t432 * t1525);
-    let t1652 = t728 * t1651;
-    let t1653 = t730 * t1577;
-    let t1654 = t1378 * t1268;
-    let t1655 = t1622 * z_t * T::PI();
-    let t1656 = t1629 + t275;
-    let t1657 = T::lit(0.125)
-        * (t1656 + t284 + t1632 + t1448 + t1637 + t223 - t1630 - t277 - t276 - t1634
-            - t1635 - t1636 - t205);
-    let t1658 = t1657 + T::lit(0.25) * (t1644 - t1643);
-    let t1659 = -t1625 - t1627;
-    let t1660 = T::lit(0.5) * t1654;
-    let t1661 = T::lit(0.25) * (t1655 * t1621);
-    let t1662 = t733 * t1658 + y_h * t1659;
-    let t1663 = t1662 + t1660 - t1652 - t1653 - t1661;
-    let t1664 = t262 * A1s;
-    let t1665 = t270 * A1s;
-    let t1666 = t1631 * B1s;
-    let t1667 = t1633 * B1s;
-    let t1668 = t156 * theta0;
-    let t1669 = t180 * t92;
-    let t1670 = t184 * t92;
-    let t1671 = t107 * t427;
-    let t1672 = t235 * t1525;
-    let t1673 = t232 * t427;
-    let t1674 = t321 * t1525;
-    let t1675 = t294 + t1666;
-    let t1676 = t1567 + t220;
-    let t1677 = t727
-        * (T::lit(0.375) * (t1664 + t301 - t1665 - t296)
-            + T::lit(0.125)
-                * (t1675 + t1640 + t203 + t1670 + t222 - t295 - t1667 - t1558 - t1669)
-            + T::lit(0.16666666666666666) * (t162 - t148)
-            - T::lit(0.25)
-                * (t1676 + t225 + t1671 + t1672 - t1668 - t213 - t1673 - t1674));
-    let t1678 = t1538 - t1536;
-    let t1679 = t1677 + z_h * t1678 - x_h * t1659;
-    let t1680 = t1622 * x_t * T::PI();
-    let t1681 = t237 * epsilon;
-    let t1682 = t102 * M_beta;
-    let t1683 = T::lit(0.25)
-        * (t838 + t251 + t1407 * t89 + t1409 * t89 + t245 + t142 * t1525 - t1419 - t247
-            - t253 - t270 * theta0 - t107 * A1s) + T::lit(0.5) * (t1420 - t840)
-        + T::lit(0.125) * (t243 + t1681 + t682);
-    let t1684 = t266 * A1s;
-    let t1685 = t123 * t92;
-    let t1686 = t1685 * B1s;
-    let t1687 = t171 * t92;
-    let t1688 = t106 * t427;
-    let t1689 = T::lit(0.75) * (t1664 - t296)
-        + T::lit(0.375) * (t301 + t298 - t1665 - t1684)
-        + T::lit(0.25)
-            * (t1675 + t1673 + t1674 + t133 + t1688 + t239 * t1525 - t1558 - t1669)
-        + T::lit(0.125) * (t1640 + t1670 + t1556 + t1687 - t295 - t1667 - t292 - t1686)
-        + T::lit(0.16666666666666666) * (t1668 + t222 - t225 - t189)
-        + T::lit(0.08333333333333333) * t162
-        - T::lit(0.3333333333333333) * (t148 + t197 - t1565);
-    let t1690 = t266 * B1s;
-    let t1691 = t1685 * A1s;
-    let t1692 = t173 * t92;
-    let t1693 = T::lit(0.25)
-        * (t1656 + t1632 + t1448 + t1644 + t131 * t1525 - t277 - t1636 - t205)
-        + T::lit(0.08333333333333333) * t223 + T::lit(0.16666666666666666) * t191
-        - T::lit(0.125)
-            * (t1630 + t276 + t1634 + t1635 + t1690 + t273 + t1691 + t1445 - t284 - t1637
-                - t280 - t1692);
-    let t1694 = t95 * t7;
-    let t1695 = t128 * t6;
-    let t1696 = t1695 * t96;
-    let t1697 = t106 * t6;
-    let t1698 = t1697 * B1s;
-    let t1699 = t121 * t6 * t92;
-    let t1700 = t126 * t6 * t92;
-    let t1701 = t123 * t6;
-    let t1702 = t1701 * t92;
-    let t1703 = t1702 * theta0;
-    let t1704 = t144 * t6;
-    let t1705 = t1704 * t92;
-    let t1706 = t1705 * theta0;
-    let t1707 = t169 * t6 * t92;
-    let t1708 = t178 * t6 * t92;
-    let t1709 = t199 * t6;
-    let t1710 = t207 * t6;
-    let t1711 = t226 * t6;
-    let t1712 = t228 * t6;
-    let t1713 = t230 * t6;
-    let t1714 = t233 * t6;
-    let t1715 = t219 * t6;
-    let t1716 = t1715 * t96;
-    let t1717 = t232 * t6;
-    let t1718 = t1717 * B1s;
-    let t1719 = t313 * t6;
-    let t1720 = t237 * t6;
-    let t1721 = t319 * t6;
-    let t1722 = t981 * t6;
-    let t1723 = t243 * t6;
-    let t1724 = t247 * t6;
-    let t1725 = t986 * t6;
-    let t1726 = t249 * t6;
-    let t1727 = t251 * t6;
-    let t1728 = t253 * t6;
-    let t1729 = t1004 * t6;
-    let t1730 = t713 * t6;
-    let t1731 = t1008 * t6;
-    let t1732 = t189 * t6;
-    let t1733 = t203 * t6;
-    let t1734 = t220 * t6;
-    let t1735 = t1045 * t6;
-    let t1736 = t186 * t6;
-    let t1737 = t1736 * t89;
-    let t1738 = t201 * t6;
-    let t1739 = t1738 * t89;
-    let t1740 = t1051 * t6;
-    let t1741 = t692 * t6;
-    let t1742 = t1741 * t89;
-    let t1743 = t763 * t6;
-    let t1744 = t1743 * t89;
-    let t1745 = t1057 * t6;
-    let t1746 = t1059 * t6;
-    let t1747 = t1061 * t6;
-    let t1748 = t1063 * t6;
-    let t1749 = t1696 + t1711;
-    let t1750 = t1698 + t1712 + t1714 + t302 * t6 * t92 + t1719;
-    let t1751 = T::lit(0.125) * (t1749 + t1713 - t1716)
-        + T::lit(0.5) * (t1703 + t1708 - t1706 - t1707);
-    let t1752 = t333 * (t1751 - T::lit(0.25) * (t1750 - t1700 - t1709 - t1710 - t1718));
-    let t1753 = t1069 * (t1752 + t335 * t7 * t331 * t325);
-    let t1754 = T::lit(0.5) * t1753;
-    let t1755 = t1694 - t1754;
-    let t1756 = T::lit(2.0) * (t1699 + t339 * t1755);
-    let t1757 = t1752 + t342 * t1755;
-    let t1758 = t349
-        * (T::lit(0.5) * (t1757 / t344 - t1753) - T::lit(0.25) * (t343 * t1756 / t347));
-    let t1759 = t578
-        * (T::lit(0.75) * (t348 * t1756 / t575) - T::lit(0.25) * (t342 * t1756 / t347)
-            - T::lit(0.5) * (t343 * t1755 / t347 + t339 * t1757 / t347));
-    let t1760 = t1694 + t1759;
-    let t1761 = t1760 - t1758 - t1754;
-    let t1762 = T::lit(2.0) * (t1699 + t351 * t1761);
-    let t1763 = t1752 + t342 * t1761;
-    let t1764 = t360
-        * (T::lit(0.5) * (t1763 / t355 - t1753) + t1759 - t1758
-            - T::lit(0.25) * (t354 * t1762 / t358));
-    let t1765 = t586
-        * (T::lit(0.75) * (t359 * t1762 / t583) - T::lit(0.25) * (t342 * t1762 / t358)
-            - T::lit(0.5) * (t354 * t1761 / t358 + t351 * t1763 / t358));
-    let t1766 = t1760 + t1765;
-    let t1767 = t1766 - t1758 - t1764 - t1754;
-    let t1768 = T::lit(2.0) * (t1699 + t362 * t1767);
-    let t1769 = t1752 + t342 * t1767;
-    let t1770 = t371
-        * (T::lit(0.5) * (t1769 / t366 - t1753) + t1759 + t1765 - t1758 - t1764
-            - T::lit(0.25) * (t365 * t1768 / t369));
-    let t1771 = t593
-        * (T::lit(0.75) * (t370 * t1768 / t590) - T::lit(0.25) * (t342 * t1768 / t369)
-            - T::lit(0.5) * (t365 * t1767 / t369 + t362 * t1769 / t369));
-    let t1772 = t1766 + t1771;
-    let t1773 = t1772 - t1758 - t1764 - t1770 - t1754;
-    let t1774 = T::lit(2.0) * (t1699 + t373 * t1773);
-    let t1775 = t1752 + t342 * t1773;
-    let t1776 = t382
-        * (T::lit(0.5) * (t1775 / t377 - t1753) + t1759 + t1765 + t1771 - t1758 - t1764
-            - t1770 - T::lit(0.25) * (t376 * t1774 / t380));
-    let t1777 = t600
-        * (T::lit(0.75) * (t381 * t1774 / t597) - T::lit(0.25) * (t342 * t1774 / t380)
-            - T::lit(0.5) * (t376 * t1773 / t380 + t373 * t1775 / t380));
-    let t1778 = t1772 + t1777;
-    let t1779 = t1778 - t1758 - t1764 - t1770 - t1776 - t1754;
-    let t1780 = T::lit(2.0) * (t1699 + t384 * t1779);
-    let t1781 = t1752 + t342 * t1779;
-    let t1782 = t393
-        * (T::lit(0.5) * (t1781 / t388 - t1753) + t1759 + t1765 + t1771 + t1777 - t1758
-            - t1764 - t1770 - t1776 - T::lit(0.25) * (t387 * t1780 / t391));
-    let t1783 = t607
-        * (T::lit(0.75) * (t392 * t1780 / t604) - T::lit(0.25) * (t342 * t1780 / t391)
-            - T::lit(0.5) * (t387 * t1779 / t391 + t384 * t1781 / t391));
-    let t1784 = t1778 + t1783;
-    let t1785 = t1784 - t1758 - t1764 - t1770 - t1776 - t1782 - t1754;
-    let t1786 = T::lit(2.0) * (t1699 + t395 * t1785);
-    let t1787 = t1752 + t342 * t1785;
-    let t1788 = T::lit(0.5) * (t1787 / t399 - t1753) + t1759 + t1765 + t1771 + t1777
-        + t1783 - t1758 - t1764 - t1770 - t1776 - t1782;
-    let t1789 = t404 * (t1788 - T::lit(0.25) * (t398 * t1786 / t402));
-    let t1790 = t614
-        * (T::lit(0.75) * (t403 * t1786 / t611) - T::lit(0.25) * (t342 * t1786 / t402)
-            - T::lit(0.5) * (t398 * t1785 / t402 + t395 * t1787 / t402));
-    let t1791 = t1784 + t1790;
-    let t1792 = t1791 - t1758 - t1764 - t1770 - t1776 - t1782 - t1789 - t1754;
-    let t1793 = T::lit(2.0) * (t1699 + t406 * t1792);
-    let t1794 = t1752 + t342 * t1792;
-    let t1795 = T::lit(0.5) * (t1794 / t410 - t1753) + t1759 + t1765 + t1771 + t1777
-        + t1783 + t1790 - t1758 - t1764 - t1770 - t1776;
-    let t1796 = t415 * (t1795 - t1782 - t1789 - T::lit(0.25) * (t409 * t1793 / t413));
-    let t1797 = t621
-        * (T::lit(0.75) * (t414 * t1793 / t618) - T::lit(0.25) * (t342 * t1793 / t413)
-            - T::lit(0.5) * (t409 * t1792 / t413 + t406 * t1794 / t413));
-    let t1798 = t1791 + t1797;
-    let t1799 = t1798 - t1758 - t1764 - t1770 - t1776 - t1782 - t1789 - t1796 - t1754;
-    let t1800 = T::lit(2.0) * (t1699 + t417 * t1799);
-    let t1801 = t1752 + t342 * t1799;
-    let t1802 = T::lit(0.5) * (t1801 / t421 - t1753) + t1759 + t1765 + t1771 + t1777
-        + t1783 + t1790 + t1797 - t1758 - t1764 - t1770;
-    let t1803 = t1798
-        + t628
-            * (T::lit(0.75) * (t425 * t1800 / t626)
-                - T::lit(0.25) * (t342 * t1800 / t424)
-                - T::lit(0.5) * (t420 * t1799 / t424 + t417 * t1801 / t424)) - t1758
-        - t1764 - t1770 - t1776 - t1782 - t1789;
-    let t1804 = t1803 - t1796
-        - t426
-            * (t1802 - t1776 - t1782 - t1789 - t1796
-                - T::lit(0.25) * (t420 * t1800 / t424)) - t1754;
-    let t1805 = t101 * t1804;
-    let t1806 = t133 * t6;
-    let t1807 = t1697 * theta0;
-    let t1808 = t107 * t6;
-    let t1809 = t1808 * theta0;
-    let t1810 = t197 * t6;
-    let t1811 = t213 * t6;
-    let t1812 = t1721 * A1s + t980 * t6 + t999 * t6 + t1003 * t6 + t1729 * t96
-        + t1007 * t6 + t1011 * t6 + t1014 * t6 + t1018 * t6 + t1022 * t6 - t1720 * A1s
-        - t984 * t6;
-    let t1813 = t979 * t6 + t1733 * theta0 + t1739 * theta0 + t1744 * B1s + t114 * t1804
-        + t1807 * t427 + t135 * t1804 + t285 * t1804 + t287 * t1804 + t1811 * t427
-        + t214 * t1804 - t977 * t6;
-    let t1814 = T::lit(0.0625)
-        * (t1723 * A1s + t994 * t6 + t1727 * A1s + t1714 * B1s + t1025 * t6 + t1026 * t6
-            - t1724 * A1s - t993 * t6 - t1001 * t6 - t1013 * t6 - t1020 * t6);
-    let t1815 = t1015 * t6 + t1024 * t6 + t1732 * theta0 + t1734 * theta0 + t1043 * t6
-        + t1735 * t89 + t115 * t1804 + t634 * t6 * t427 + t635 * t1804 + t637 * t1804
-        + t290 * t1804 - t1730 * B1s - t1016 * t6;
-    let t1816 = T::lit(0.09375)
-        * (t1696 * B1s + t1711 * B1s + t1713 * B1s + t1725 * t96 - t1716 * B1s
-            - t1722 * t96 - t988 * t6 - t991 * t6)
-        + T::lit(0.1875) * (t990 * t6 + t1710 * B1s - t1712 * B1s)
-        + T::lit(0.125)
-            * (t1815 - t1031 * t6 - t1037 * t6 - t1041 * t6 - t1044 * t6 - t1740 * t89
-                - t1806 * t427 - t134 * t1804 - t633 * t1804 - t166 * t1804)
-        + T::lit(0.08333333333333333) * (t1028 * t6);
-    let t1817 = t1816 + T::lit(0.041666666666666664) * (t1035 * t6)
-        + T::lit(0.5)
-            * (t1746 * t89 + t1748 * t89 + t286 * t1804 - t1745 * t89 - t1747 * t89
-                - t289 * t1804) + T::lit(0.375) * (t288 * t1804)
-        + T::lit(0.75) * (t300 * t1804 - t297 * t1804)
-        - T::lit(0.03125)
-            * (t1812 - t1726 * A1s - t1728 * A1s - t1731 * t96 - t1010 * t6)
-        - T::lit(0.25)
-            * (t1813 - t1039 * t6 - t1737 * theta0 - t1742 * B1s - t1809 * t427
-                - t109 * t1804 - t632 * t1804 - t1810 * t427 - t198 * t1804) - t1814;
-    let t1818 = t647 * t1817;
-    let t1819 = t1751
-        - T::lit(0.25) * (t1750 + t257 * t1804 - t1700 - t1709 - t1710 - t1718 - t1805);
-    let t1820 = t649 * t1819;
-    let t1821 = T::lit(0.5) * (t1276 * S_x / t1134);
-    let t1822 = t1820 - t1271 - t1818;
-    let t1823 = t998 * t6;
-    let t1824 = t1736 * t92;
-    let t1825 = t1738 * t92;
-    let t1826 = t1002 * t6;
-    let t1827 = t1017 * t6;
-    let t1828 = t1021 * t6;
-    let t1829 = t191 * t6;
-    let t1830 = t188 * t6;
-    let t1831 = t1830 * t89;
-    let t1832 = t209 * t6;
-    let t1833 = t1832 * t89;
-    let t1834 = t205 * t6;
-    let t1835 = t1721 * B1s + t1716 * A1s + t1141 * t6 + t1151 * t6 + t1153 * t6
-        + t1827 * t96 + t1158 * t6 + t1160 * t6 - t1720 * B1s - t1696 * A1s - t1711 * A1s
-        - t1713 * A1s;
-    let t1836 = t1735 * t92 + t1148 * t6 + t1171 * t6 + t1831 * theta0 + t1742 * A1s
-        + t112 * t1804 + t259 * t1804 + t261 * t1804 + t265 * t1804 + t283 * t1804
-        - t679 * t6 * B1s - t1740 * t92 - t1169 * t6;
-    let t1837 = t1161 * t6 + t1166 * t6 + t1180 * t6 * t89 + t657 * t1804 + t258 * t1804
-        + t167 * t1804 + t264 * t1804 - t1730 * A1s - t1162 * t6 - t1185 * t6 * t89
-        - t116 * t1804 - t658 * t1804 - t659 * t1804;
-    let t1838 = T::lit(0.03125)
-        * (t1835 - t1144 * t6 - t1726 * B1s - t1728 * B1s - t1828 * t96)
-        + T::lit(0.0625)
-            * (t1712 * A1s + t1723 * B1s + t1727 * B1s + t1167 * t6 - t1149 * t6
-                - t1152 * t6 - t1710 * A1s - t1159 * t6)
-        + T::lit(0.15625) * (t1823 * t96 + t1145 * t6 + t1147 * t6 - t1826 * t96)
-        + T::lit(0.25)
-            * (t1836 - t1833 * theta0 - t1744 * A1s - t656 * t1804 - t269 * t1804
-                - t279 * t1804);
-    let t1839 = t1838
-        + T::lit(0.1875) * (t1724 * B1s + t1714 * A1s - t1150 * t6 - t1168 * t6)
-        + T::lit(0.21875) * (t1154 * t6 + t1163 * t6 + t1165 * t6 - t1156 * t6)
-        + T::lit(0.125) * t1837
-        + T::lit(0.375)
-            * (t559 * t6 * theta0 + t1173 * t6 + t1177 * t6 + t1178 * t6 + t255 * t1804
-                - t1829 * theta0 - t1179 * t6) + t1746 * t92 + t1748 * t92
-        - T::lit(0.5)
-            * (t1825 * theta0 + t1743 * t92 * B1s + t1187 * t6 * t89 + t1188 * t6 * t89
-                + t256 * t1804 + t260 * t1804 - t1824 * theta0 - t1741 * t92 * B1s
-                - t1186 * t6 * t89 - t1189 * t6 * t89);
-    let t1840 = t1839 - T::lit(0.3125) * (t1146 * t6) - T::lit(0.4375) * (t1164 * t6)
-        - t1745 * t92 - t1747 * t92
-        - T::lit(0.75)
-            * (t1175 * t6 + t1829 * t427 + t192 * t1804 - t1834 * t427 - t206 * t1804);
-    let t1841 = t445 * t441;
-    let t1842 = t1199 * t441 * theta_tr;
-    let t1843 = t1842 * t450 * t1201 * t452;
-    let t1844 = T::lit(2.0) * t1841 - T::lit(0.5) * (t1843 * t453);
-    let t1845 = T::lit(0.5) * t1842;
-    let t1846 = t1845 - T::lit(0.0625) * (t1206 * t441 * theta_tr * t450 * t1201 * t452);
-    let t1847 = t462
-        * (T::lit(0.5) * (t1846 / t457) - T::lit(0.25) * (t1843 + t456 * t1844 / t460));
-    let t1848 = t1211
-        * (T::lit(0.125) * (t1843 * t456 / t460) + T::lit(0.75) * (t461 * t1844 / t1209)
-            - T::lit(0.0625) * (t447 * t1844 / t460)
-            - T::lit(0.5) * (t453 * t1846 / t460));
-    let t1849 = T::lit(0.25) * t1843;
-    let t1850 = t1848 - t1849 - t1847;
-    let t1851 = T::lit(2.0) * (t1841 + t464 * t1850);
-    let t1852 = t1845 + T::lit(0.25) * (t447 * t1850);
-    let t1853 = t473
-        * (t1848 + T::lit(0.5) * (t1852 / t468)
-            - T::lit(0.25) * (t1843 + t467 * t1851 / t471) - t1847);
-    let t1854 = t1848
-        + t1219
-            * (T::lit(0.75) * (t472 * t1851 / t1217)
-                - T::lit(0.0625) * (t447 * t1851 / t471)
-                - T::lit(0.5) * (t467 * t1850 / t471 + t464 * t1852 / t471));
-    let t1855 = t1854 - t1849 - t1847 - t1853;
-    let t1856 = T::lit(2.0) * (t1841 + t475 * t1855);
-    let t1857 = t1845 + T::lit(0.25) * (t447 * t1855);
-    let t1858 = t484
-        * (t1854 + T::lit(0.5) * (t1857 / t479)
-            - T::lit(0.25) * (t1843 + t478 * t1856 / t482) - t1847 - t1853);
-    let t1859 = t1854
-        + t1226
-            * (T::lit(0.75) * (t483 * t1856 / t1224)
-                - T::lit(0.0625) * (t447 * t1856 / t482)
-                - T::lit(0.5) * (t478 * t1855 / t482 + t475 * t1857 / t482));
-    let t1860 = t1859 - t1849 - t1847 - t1853 - t1858;
-    let t1861 = T::lit(2.0) * (t1841 + t486 * t1860);
-    let t1862 = t1845 + T::lit(0.25) * (t447 * t1860);
-    let t1863 = t495
-        * (t1859 + T::lit(0.5) * (t1862 / t490)
-            - T::lit(0.25) * (t1843 + t489 * t1861 / t493) - t1847 - t1853 - t1858);
-    let t1864 = t1859
-        + t1233
-            * (T::lit(0.75) * (t494 * t1861 / t1231)
-                - T::lit(0.0625) * (t447 * t1861 / t493)
-                - T::lit(0.5) * (t489 * t1860 / t493 + t486 * t1862 / t493));
-    let t1865 = t1864 - t1849 - t1847 - t1853 - t1858 - t1863;
-    let t1866 = T::lit(2.0) * (t1841 + t497 * t1865);
-    let t1867 = t1845 + T::lit(0.25) * (t447 * t1865);
-    let t1868 = t506
-        * (t1864 + T::lit(0.5) * (t1867 / t501)
-            - T::lit(0.25) * (t1843 + t500 * t1866 / t504) - t1847 - t1853 - t1858
-            - t1863);
-    let t1869 = t1864
-        + t1240
-            * (T::lit(0.75) * (t505 * t1866 / t1238)
-                - T::lit(0.0625) * (t447 * t1866 / t504)
-                - T::lit(0.5) * (t500 * t1865 / t504 + t497 * t1867 / t504));
-    let t1870 = t1869 - t1849 - t1847 - t1853 - t1858 - t1863 - t1868;
-    let t1871 = T::lit(2.0) * (t1841 + t508 * t1870);
-    let t1872 = t1845 + T::lit(0.25) * (t447 * t1870);
-    let t1873 = t517
-        * (t1869 + T::lit(0.5) * (t1872 / t512)
-            - T::lit(0.25) * (t1843 + t511 * t1871 / t515) - t1847 - t1853 - t1858
-            - t1863 - t1868);
-    let t1874 = t1869
-        + t1247
-            * (T::lit(0.75) * (t516 * t1871 / t1245)
-                - T::lit(0.0625) * (t447 * t1871 / t515)
-                - T::lit(0.5) * (t511 * t1870 / t515 + t508 * t1872 / t515));
-    let t1875 = t1874 - t1849 - t1847 - t1853 - t1858 - t1863 - t1868 - t1873;
-    let t1876 = T::lit(2.0) * (t1841 + t519 * t1875);
-    let t1877 = t1845 + T::lit(0.25) * (t447 * t1875);
-    let t1878 = t528
-        * (t1874 + T::lit(0.5) * (t1877 / t523)
-            - T::lit(0.25) * (t1843 + t522 * t1876 / t526) - t1847 - t1853 - t1858
-            - t1863 - t1868 - t1873);
-    let t1879 = t1874
-        + t1254
-            * (T::lit(0.75) * (t527 * t1876 / t1252)
-                - T::lit(0.0625) * (t447 * t1876 / t526)
-                - T::lit(0.5) * (t522 * t1875 / t526 + t519 * t1877 / t526));
-    let t1880 = t1879 - t1849 - t1847 - t1853 - t1858 - t1863 - t1868 - t1873 - t1878;
-    let t1881 = T::lit(2.0) * (t1841 + t530 * t1880);
-    let t1882 = t1845 + T::lit(0.25) * (t447 * t1880);
-    let t1883 = t1260
-        * (t1879 + T::lit(0.5) * (t1882 / t534)
-            - T::lit(0.25) * (t1843 + t533 * t1881 / t536) - t1847 - t1853 - t1858
-            - t1863 - t1868 - t1873 - t1878);
-    let t1884 = t1879
-        + t1262
-            * (T::lit(0.75) * (t537 * t1881 / t1259)
-                - T::lit(0.0625) * (t447 * t1881 / t536)
-                - T::lit(0.5) * (t533 * t1880 / t536 + t530 * t1882 / t536)) - t1849
-        - t1847 - t1853 - t1858 - t1863 - t1868;
-    let t1885 = t1845 + T::lit(0.25) * (t447 * (t1884 - t1873 - t1878 - t1883));
-    let t1886 = t649 * t1817;
-    let t1887 = t647 * t1819;
-    let t1888 = T::lit(0.5)
-        * (t1275 * t1273 + rho * S_z * t1134 + t435 * rho * S_z / t1134);
-    let t1889 = -t1886 - t1887;
-    let t1890 = t148 * t6;
-    let t1891 = t1705 * B1s;
-    let t1892 = t152 * t6;
-    let t1893 = t1892 * t92;
-    let t1894 = t1893 * B1s;
-    let t1895 = t156 * t6;
-    let t1896 = t1895 * theta0;
-    let t1897 = t162 * t6;
-    let t1898 = t180 * t6;
-    let t1899 = t1898 * t92;
-    let t1900 = t184 * t6;
-    let t1901 = t1900 * t92;
-    let t1902 = t1832 * t92;
-    let t1903 = t218 * t6;
-    let t1904 = t1903 * t92;
-    let t1905 = t222 * t6;
-    let t1906 = t225 * t6;
-    let t1907 = t1704 * t89;
-    let t1908 = t1907 * A1s;
-    let t1909 = t1892 * t89;
-    let t1910 = t1909 * A1s;
-    let t1911 = t217 * t6;
-    let t1912 = t1911 * t89;
-    let t1913 = t211 * t6;
-    let t1914 = t1913 * t89;
-    let t1915 = t185 * t6;
-    let t1916 = t1915 * t89;
-    let t1917 = t1027 * t6;
-    let t1918 = t221 * t6;
-    let t1919 = t1918 * t96;
-    let t1920 = t1312 * t6;
-    let t1921 = t705 * t6;
-    let t1922 = t1911 * t92;
-    let t1923 = t1830 * t92;
-    let t1924 = t716 * t6;
-    let t1925 = t1036 * t6;
-    let t1926 = t223 * t6;
-    let t1927 = t1341 * t6;
-    let t1928 = t1903 * t89;
-    let t1929 = t1808 * t427;
-    let t1930 = t108 * t1804;
-    let t1931 = t1717 * t427;
-    let t1932 = t306 * t1804;
-    let t1933 = t1917 * t96 + t1314 * t6 + t1922 * A1s + t1319 * t6 * t92 + t1904 * B1s
-        + t1737 * B1s + t1359 * t6 * t89 + t1928 * A1s + t1363 * t6 * t89 - t1920 * t96
-        - t1824 * A1s - t1320 * t6 * t92 - t1923 * B1s;
-    let t1934 = t1919 * theta0 + t1315 * t6 + t1324 * t6 + t1329 * t6 + t1336 * t6
-        + t1925 * t96 + t1926 * A1s + t1343 * t6 + t1348 * t6 + t1352 * t6 + t1353 * t6
-        - t1696 * theta0;
-    let t1935 = t1309 * t6 * t92 + t1334 * t6 + t1347 * t6 + t1350 * t6
-        + t1356 * t6 * t92 + t1730 * t427 + t719 * t1804 + t248 * t1804
-        - t1308 * t6 * t92 - t1357 * t6 * t92 - t1714 * t427 - t234 * t1804;
-    let t1936 = t1712 * theta0 + t1924 * theta0 + t1326 * t6 * t92 + t1733 * B1s
-        + t1354 * t6 + t1361 * t6 * t89 + t1698 * t427 + t132 * t1804 + t311 * t1804
-        + t1719 * t427 + t314 * t1804 + t240 * t1804;
-    let t1937 = t1936 + t324 * t1804 - t1710 * theta0 - t1325 * t6 * t92 - t1330 * t6
-        - t1344 * t6 - t1362 * t6 * t89 - t117 * t1804 - t1718 * t427 - t307 * t1804
-        - t1709 * t427 - t200 * t1804 - t322 * t1804;
-    let t1938 = T::lit(0.08333333333333333)
-        * (t1934 - t1711 * theta0 - t1322 * t6 - t1732 * B1s - t1829 * A1s - t1927 * t96)
-        + T::lit(0.125) * (t1937 - t242 * t1804)
-        + T::lit(0.041666666666666664)
-            * (t1332 * t6 + t1345 * t6 - t1921 * theta0 - t1905 * B1s)
-        + T::lit(0.1875) * (t1328 * t6 * t92 - t1327 * t6 * t92)
-        + T::lit(0.16666666666666666)
-            * (t1333 * t6 + t1337 * t6 + t1346 * t6 + t1349 * t6 + t310 * t1804
-                + t316 * t1804 + t165 * t1804 - t1339 * t6 - t118 * t1804 - t318 * t1804)
-        + T::lit(0.3333333333333333) * (t163 * t1804);
-    let t1939 = t1938
-        - T::lit(0.0625)
-            * (t1933 - t1912 * B1s - t1358 * t6 * t89 - t1831 * A1s - t1364 * t6 * t89)
-        - T::lit(0.25) * (t1935 - t721 * t1804)
-        - T::lit(0.020833333333333332) * (t1317 * t6)
-        - T::lit(0.20833333333333334) * (t1355 * t6)
-        - T::lit(0.5) * (t428 * t1804 + t174 * t1804 - t432 * t1804);
-    let t1940 = t728 * t1939;
-    let t1941 = t730 * t1840;
-    let t1942 = t1379 * t1885;
-    let t1943 = t1809 + t1734;
-    let t1944 = T::lit(0.16666666666666666) * (t1897 - t1890)
-        + T::lit(0.375) * (t1891 + t1901 - t1894 - t1899)
-        + T::lit(0.125)
-            * (t1733 + t1904 + t1905 + t1908 + t1739 + t1916 - t1902 - t1910 - t1912
-                - t1914)
-        - T::lit(0.25) * (t1943 + t1906 + t1929 + t1930 - t1896 - t1811 - t1931 - t1932);
-    let t1945 = t733 * t1944 + y_h * t1889;
-    let t1946 = t1945 - t1940 - t1941 - t1942;
-    let t1947 = t1705 * A1s;
-    let t1948 = t1893 * A1s;
-    let t1949 = t1913 * t92;
-    let t1950 = t1915 * t92;
-    let t1951 = t1907 * B1s;
-    let t1952 = t1909 * B1s;
-    let t1953 = t1898 * t89;
-    let t1954 = t1900 * t89;
-    let t1955 = t235 * t1804;
-    let t1956 = t321 * t1804;
-    let t1957 = t1397 * t1273;
-    let t1958 = t1947 + t1950 + t1834 + t1922 + t1951 + t1928 + t1954 - t1948 - t1949
-        - t1825 - t1926 - t1952 - t1833 - t1953;
-    let t1959 = t727 * (T::lit(0.125) * t1958 + T::lit(0.25) * (t1956 - t1955));
-    let t1960 = t1820 - t1818;
-    let t1961 = z_h * t1960;
-    let t1962 = x_h * t1889;
-    let t1963 = T::lit(0.5) * t1957;
-    let t1964 = t1963 + t1959 + t1961 - t1962;
-    let t1965 = t202 * t6;
-    let t1966 = T::lit(0.25)
-        * (t1707 + t1712 + t1714 + t1407 * t6 * t92 + t1409 * t6 * t92 + t215 * t6
-            + t142 * t1804 - t1703 - t1713 - t1808 * B1s - t1893 * theta0)
-        + T::lit(0.5) * (t1706 - t1708) + t1410 * t6;
-    let t1967 = t746
-        * (t1966
-            - T::lit(0.08333333333333333)
-                * (t1749 + t1408 * t6 * t92 + t708 * t6 + t309 * t1804 - t1895 * B1s
-                    - t1921)
-            - T::lit(0.16666666666666666) * (t1700 + t1709 + t1805 - t1698)
-            - T::lit(0.125) * (t1710 + t1924 - t1965 * t96)
-            - T::lit(0.041666666666666664) * t1919);
-    let t1968 = t173 * t6;
-    let t1969 = t1701 * t89;
-    let t1970 = t171 * t6;
-    let t1971 = T::lit(0.25)
-        * (t1947 + t1834 + t1951 + t1956 + t239 * t1804 - t1949 - t1825 - t1833 - t1953)
-        + T::lit(0.125)
-            * (t1950 + t1922 + t1928 + t1954 + t1968 * t92 + t1824 + t1831 + t1970 * t89
-                - t1948 - t1952 - t1702 * A1s - t1969 * B1s);
-    let t1972 = T::lit(0.75) * (t1891 - t1899)
-        + T::lit(0.375) * (t1901 + t1970 * t92 - t1894 - t1702 * B1s)
-        + T::lit(0.16666666666666666) * (t1896 + t1905 - t1906 - t1732)
-        + T::lit(0.08333333333333333) * t1897
-        + T::lit(0.25)
-            * (t1908 + t1739 + t1931 + t1932 + t1806 + t1697 * t427 + t131 * t1804
-                - t1902 - t1914)
-        + T::lit(0.125)
-            * (t1904 + t1916 + t1923 + t1968 * t89 - t1910 - t1912 - t1969 * A1s - t1737)
-        - T::lit(0.5) * (t1943 + t1929 + t1930 - t1733 - t1811)
-        - T::lit(0.3333333333333333) * (t1890 + t1810 - t1807);
-    let t1973 = t95 * y_h;
-    let t1974 = t1973 * t7;
-    let t1975 = t121 * z_h * t89;
-    let t1976 = t126 * z_h;
-    let t1977 = t1976 * t89;
-    let t1978 = t123 * z_h;
-    let t1979 = t1978 * t89;
-    let t1980 = t1979 * theta0;
-    let t1981 = t128 * y_h;
-    let t1982 = t1981 * t6 * t96;
-    let t1983 = t950 * t92;
-    let t1984 = t106 * y_h;
-    let t1985 = t1984 * t6;
-    let t1986 = t1985 * B1s;
-    let t1987 = t121 * y_h;
-    let t1988 = t1987 * t6 * t92;
-    let t1989 = t126 * y_h;
-    let t1990 = t123 * y_h;
-    let t1991 = t1990 * t6;
-    let t1992 = t1991 * t92;
-    let t1993 = t1992 * theta0;
-    let t1994 = t144 * z_h;
-    let t1995 = t1994 * t89;
-    let t1996 = t1995 * theta0;
-    let t1997 = t144 * y_h;
-    let t1998 = t1997 * t6;
-    let t1999 = t1998 * t92;
-    let t2000 = t1999 * theta0;
-    let t2001 = t168 * y_h;
-    let t2002 = t2001 * a0;
-    let t2003 = t2002 * t6 * t92;
-    let t2004 = t177 * y_h;
-    let t2005 = t2004 * a0;
-    let t2006 = t2005 * t6 * t92;
-    let t2007 = t168 * z_h;
-    let t2008 = t2007 * a0;
-    let t2009 = t2008 * t89;
-    let t2010 = t196 * y_h;
-    let t2011 = t2010 * b1;
-    let t2012 = t2011 * t6;
-    let t2013 = t107 * y_h;
-    let t2014 = t2013 * a1;
-    let t2015 = t2014 * t6;
-    let t2016 = t177 * z_h;
-    let t2017 = t2016 * a0;
-    let t2018 = t2017 * t89;
-    let t2019 = t1981 * b1_dot;
-    let t2020 = t2019 * t6;
-    let t2021 = t202 * y_h;
-    let t2022 = t2021 * b1_dot;
-    let t2023 = t2022 * t6;
-    let t2024 = t219 * y_h;
-    let t2025 = t2024 * b1_dot;
-    let t2026 = t2025 * t6;
-    let t2027 = t232 * y_h;
-    let t2028 = t2027 * a1;
-    let t2029 = t2028 * t6;
-    let t2030 = t237 * z_h;
-    let t2031 = t106 * z_h;
-    let t2032 = t2031 * A1s;
-    let t2033 = t196 * z_h;
-    let t2034 = t2033 * a1;
-    let t2035 = t107 * z_h;
-    let t2036 = t2035 * b1;
-    let t2037 = t232 * z_h;
-    let t2038 = t2037 * b1;
-    let t2039 = t128 * z_h;
-    let t2040 = t2039 * a1_dot;
-    let t2041 = t202 * z_h;
-    let t2042 = t2041 * a1_dot;
-    let t2043 = t219 * z_h;
-    let t2044 = t2043 * a1_dot;
-    let t2045 = t302 * z_h;
-    let t2046 = t2024 * t6 * t96;
-    let t2047 = t970 * t92;
-    let t2048 = t2027 * t6;
-    let t2049 = t2048 * B1s;
-    let t2050 = t302 * y_h;
-    let t2051 = t2050 * t6 * t92;
-    let t2052 = t312 * y_h;
-    let t2053 = t2052 * b1;
-    let t2054 = t2053 * t6;
-    let t2055 = t319 * z_h;
-    let t2056 = t2037 * A1s;
-    let t2057 = t312 * z_h;
-    let t2058 = t2057 * a1;
-    let t2059 = t113 * theta_t;
-    let t2060 = t113 * t7;
-    let t2061 = t237 * y_h;
-    let t2062 = t2061 * t6;
-    let t2063 = t977 * y_h;
-    let t2064 = t319 * y_h;
-    let t2065 = t2064 * t6;
-    let t2066 = t979 * y_h;
-    let t2067 = t160 * theta_t;
-    let t2068 = t2061 * b1;
-    let t2069 = t551 * y_h;
-    let t2070 = t2069 * b1;
-    let t2071 = t2013 * b1;
-    let t2072 = t2071 * t6;
-    let t2073 = t2064 * b1;
-    let t2074 = t2027 * b1;
-    let t2075 = t2074 * t6;
-    let t2076 = t557 * y_h;
-    let t2077 = t2076 * b1;
-    let t2078 = t2070 * b1_dot;
-    let t2079 = t554 * y_h;
-    let t2080 = t2079 * b1;
-    let t2081 = t2080 * b1_dot;
-    let t2082 = t2077 * b1_dot;
-    let t2083 = t2013 * t992;
-    let t2084 = t2027 * t992;
-    let t2085 = t1981 * a1_dot;
-    let t2086 = t2085 * t6;
-    let t2087 = t2021 * a1_dot;
-    let t2088 = t2087 * t6;
-    let t2089 = t2024 * a1_dot;
-    let t2090 = t2089 * t6;
-    let t2091 = t1981 * b1;
-    let t2092 = t2091 * a1_dot;
-    let t2093 = t2021 * b1;
-    let t2094 = t2093 * a1_dot;
-    let t2095 = t2024 * b1;
-    let t2096 = t2095 * a1_dot;
-    let t2097 = t1976 * a1;
-    let t2098 = t1978 * a1;
-    let t2099 = t2098 * t89;
-    let t2100 = t1981 * a1;
-    let t2101 = t1984 * a1;
-    let t2102 = t2101 * t6;
-    let t2103 = t699 * y_h;
-    let t2104 = t2103 * a1;
-    let t2105 = t1994 * a1;
-    let t2106 = t2105 * t89;
-    let t2107 = t2045 * a1;
-    let t2108 = t2024 * a1;
-    let t2109 = t749 * y_h;
-    let t2110 = t2109 * a1;
-    let t2111 = t2100 * b1_dot;
-    let t2112 = t2021 * a1;
-    let t2113 = t2112 * b1_dot;
-    let t2114 = t2108 * b1_dot;
-    let t2115 = t2010 * a1 * b1;
-    let t2116 = t212 * y_h;
-    let t2117 = t2116 * a1 * b1;
-    let t2118 = t2069 * a1;
-    let t2119 = t2118 * a1_dot;
-    let t2120 = t2079 * a1;
-    let t2121 = t2120 * a1_dot;
-    let t2122 = t2076 * a1;
-    let t2123 = t2122 * a1_dot;
-    let t2124 = t1984 * t1023;
-    let t2125 = t2013 * t1023;
-    let t2126 = t2027 * t1023;
-    let t2127 = t100 * t32 * a * chord * t13;
-    let t2128 = t2127 * a0_dot;
-    let t2129 = t1027 * y_h;
-    let t2130 = t2129 * a0_dot;
-    let t2131 = t1981 * a0_dot;
-    let t2132 = t2131 * t6;
-    let t2133 = t2127 * epsilon;
-    let t2134 = t2133 * a0_dot;
-    let t2135 = t1030 * y_h;
-    let t2136 = t2135 * a0_dot;
-    let t2137 = t2021 * a0_dot;
-    let t2138 = t2137 * t6;
-    let t2139 = t2024 * a0_dot;
-    let t2140 = t2139 * t6;
-    let t2141 = t2127 * t155;
-    let t2142 = t2141 * a0_dot;
-    let t2143 = t1034 * y_h * a0_dot;
-    let t2144 = t1978 * a0;
-    let t2145 = t544 * a0;
-    let t2146 = t1994 * a0;
-    let t2147 = t547 * a0;
-    let t2148 = t2144 * b1;
-    let t2149 = t2146 * b1;
-    let t2150 = t2008 * a1;
-    let t2151 = t2017 * a1;
-    let t2152 = t2069 * a0;
-    let t2153 = t2152 * a0_dot;
-    let t2154 = t2079 * a0;
-    let t2155 = t2154 * a0_dot;
-    let t2156 = t2076 * a0 * a0_dot;
-    let t2157 = t1984 * t1042;
-    let t2158 = t2027 * t1042;
-    let t2159 = t950 * t89;
-    let t2160 = t2039 * t96;
-    let t2161 = t970 * t89;
-    let t2162 = t2043 * t96;
-    let t2163 = t2039 * b1_dot;
-    let t2164 = t2041 * b1_dot;
-    let t2165 = t2043 * b1_dot;
-    let t2166 = t2039 * b1;
-    let t2167 = t2031 * b1;
-    let t2168 = t1989 * b1;
-    let t2169 = t2168 * t6;
-    let t2170 = t1990 * b1;
-    let t2171 = t2170 * t6;
-    let t2172 = t2171 * t89;
-    let t2173 = t1978 * b1;
-    let t2174 = t2173 * t92;
-    let t2175 = t699 * z_h;
-    let t2176 = t1997 * b1;
-    let t2177 = t2176 * t6;
-    let t2178 = t2177 * t89;
-    let t2179 = t1994 * b1;
-    let t2180 = t2179 * t92;
-    let t2181 = t2043 * b1;
-    let t2182 = t2050 * b1;
-    let t2183 = t2182 * t6;
-    let t2184 = t749 * z_h;
-    let t2185 = t2041 * b1;
-    let t2186 = t212 * z_h;
-    let t2187 = t551 * z_h;
-    let t2188 = t2187 * b1;
-    let t2189 = t554 * z_h;
-    let t2190 = t2189 * b1;
-    let t2191 = t557 * z_h;
-    let t2192 = t2191 * b1;
-    let t2193 = t2031 * a1;
-    let t2194 = t2187 * a1;
-    let t2195 = t2035 * a1;
-    let t2196 = t2037 * a1;
-    let t2197 = t2191 * a1;
-    let t2198 = t2189 * a1;
-    let t2199 = t2039 * a1;
-    let t2200 = t2041 * a1;
-    let t2201 = t2043 * a1;
-    let t2202 = t133 * z_h;
-    let t2203 = t2031 * a0;
-    let t2204 = t1990 * a0;
-    let t2205 = t2204 * t6;
-    let t2206 = t2205 * t89;
-    let t2207 = t2144 * t92;
-    let t2208 = t1997 * a0;
-    let t2209 = t2208 * t6;
-    let t2210 = t2209 * t89;
-    let t2211 = t2146 * t92;
-    let t2212 = t2002 * b1;
-    let t2213 = t2212 * t6;
-    let t2214 = t2005 * b1;
-    let t2215 = t2214 * t6;
-    let t2216 = t2204 * a1;
-    let t2217 = t2216 * t6;
-    let t2218 = t2208 * a1;
-    let t2219 = t2218 * t6;
-    let t2220 = t2039 * a0;
-    let t2221 = t2041 * a0;
-    let t2222 = t1989 * t6 * t92 + t2012;
-    let t2223 = t2222 + t2015 + t2032 + t2036 + t2042 + t2045 * t89 + t2049 + t2058;
-    let t2224 = T::lit(0.5)
-        * (t1993 + t1996 + t2006 + t2009 - t1980 - t2000 - t2003 - t2018);
-    let t2225 = t1982 + t1983 + t2020;
-    let t2226 = T::lit(0.125)
-        * (t2225 + t2026 + t2055 - t2030 - t2040 - t2044 - t2046 - t2047);
-    let t2227 = t333
-        * (T::lit(0.25)
-            * (t2223 - t1977 - t1986 - t2023 - t2029 - t2034 - t2038 - t2051 - t2054
-                - t2056) + t2224 + t2226);
-    let t2228 = t335 * y_h;
-    let t2229 = t1069 * (t2227 + t2228 * t7 * t331 * t325);
-    let t2230 = T::lit(0.5) * t2229;
-    let t2231 = t1974 - t2230;
-    let t2232 = T::lit(2.0) * (t1988 + t339 * t2231 - t1975);
-    let t2233 = t2227 + t342 * t2231;
-    let t2234 = t349
-        * (T::lit(0.5) * (t2233 / t344 - t2229) - T::lit(0.25) * (t343 * t2232 / t347));
-    let t2235 = t578
-        * (T::lit(0.75) * (t348 * t2232 / t575) - T::lit(0.25) * (t342 * t2232 / t347)
-            - T::lit(0.5) * (t343 * t2231 / t347 + t339 * t2233 / t347));
-    let t2236 = t1974 + t2235;
-    let t2237 = t2236 - t2234 - t2230;
-    let t2238 = T::lit(2.0) * (t1988 + t351 * t2237 - t1975);
-    let t2239 = t2227 + t342 * t2237;
-    let t2240 = t360
-        * (T::lit(0.5) * (t2239 / t355 - t2229) + t2235 - t2234
-            - T::lit(0.25) * (t354 * t2238 / t358));
-    let t2241 = t586
-        * (T::lit(0.75) * (t359 * t2238 / t583) - T::lit(0.25) * (t342 * t2238 / t358)
-            - T::lit(0.5) * (t354 * t2237 / t358 + t351 * t2239 / t358));
-    let t2242 = t2236 + t2241;
-    let t2243 = t2242 - t2234 - t2240 - t2230;
-    let t2244 = T::lit(2.0) * (t1988 + t362 * t2243 - t1975);
-    let t2245 = t2227 + t342 * t2243;
-    let t2246 = t371
-        * (T::lit(0.5) * (t2245 / t366 - t2229) + t2235 + t2241 - t2234 - t2240
-            - T::lit(0.25) * (t365 * t2244 / t369));
-    let t2247 = t593
-        * (T::lit(0.75) * (t370 * t2244 / t590) - T::lit(0.25) * (t342 * t2244 / t369)
-            - T::lit(0.5) * (t365 * t2243 / t369 + t362 * t2245 / t369));
-    let t2248 = t2242 + t2247;
-    let t2249 = t2248 - t2234 - t2240 - t2246 - t2230;
-    let t2250 = T::lit(2.0) * (t1988 + t373 * t2249 - t1975);
-    let t2251 = t2227 + t342 * t2249;
-    let t2252 = t382
-        * (T::lit(0.5) * (t2251 / t377 - t2229) + t2235 + t2241 + t2247 - t2234 - t2240
-            - t2246 - T::lit(0.25) * (t376 * t2250 / t380));
-    let t2253 = t600
-        * (T::lit(0.75) * (t381 * t2250 / t597) - T::lit(0.25) * (t342 * t2250 / t380)
-            - T::lit(0.5) * (t376 * t2249 / t380 + t373 * t2251 / t380));
-    let t2254 = t2248 + t2253;
-    let t2255 = t2254 - t2234 - t2240 - t2246 - t2252 - t2230;
-    let t2256 = T::lit(2.0) * (t1988 + t384 * t2255 - t1975);
-    let t2257 = t2227 + t342 * t2255;
-    let t2258 = t393
-        * (T::lit(0.5) * (t2257 / t388 - t2229) + t2235 + t2241 + t2247 + t2253 - t2234
-            - t2240 - t2246 - t2252 - T::lit(0.25) * (t387 * t2256 / t391));
-    let t2259 = t607
-        * (T::lit(0.75) * (t392 * t2256 / t604) - T::lit(0.25) * (t342 * t2256 / t391)
-            - T::lit(0.5) * (t387 * t2255 / t391 + t384 * t2257 / t391));
-    let t2260 = t2254 + t2259;
-    let t2261 = t2260 - t2234 - t2240 - t2246 - t2252 - t2258 - t2230;
-    let t2262 = T::lit(2.0) * (t1988 + t395 * t2261 - t1975);
-    let t2263 = t2227 + t342 * t2261;
-    let t2264 = T::lit(0.5) * (t2263 / t399 - t2229) + t2235 + t2241 + t2247 + t2253
-        + t2259 - t2234 - t2240 - t2246 - t2252 - t2258;
-    let t2265 = t404 * (t2264 - T::lit(0.25) * (t398 * t2262 / t402));
-    let t2266 = t614
-        * (T::lit(0.75) * (t403 * t2262 / t611) - T::lit(0.25) * (t342 * t2262 / t402)
-            - T::lit(0.5) * (t398 * t2261 / t402 + t395 * t2263 / t402));
-    let t2267 = t2260 + t2266;
-    let t2268 = t2267 - t2234 - t2240 - t2246 - t2252 - t2258 - t2265 - t2230;
-    let t2269 = T::lit(2.0) * (t1988 + t406 * t2268 - t1975);
-    let t2270 = t2227 + t342 * t2268;
-    let t2271 = T::lit(0.5) * (t2270 / t410 - t2229) + t2235 + t2241 + t2247 + t2253
-        + t2259 + t2266 - t2234 - t2240 - t2246 - t2252;
-    let t2272 = t415 * (t2271 - t2258 - t2265 - T::lit(0.25) * (t409 * t2269 / t413));
-    let t2273 = t621
-        * (T::lit(0.75) * (t414 * t2269 / t618) - T::lit(0.25) * (t342 * t2269 / t413)
-            - T::lit(0.5) * (t409 * t2268 / t413 + t406 * t2270 / t413));
-    let t2274 = t2267 + t2273;
-    let t2275 = t2274 - t2234 - t2240 - t2246 - t2252 - t2258 - t2265 - t2272 - t2230;
-    let t2276 = T::lit(2.0) * (t1988 + t417 * t2275 - t1975);
-    let t2277 = t2227 + t342 * t2275;
-    let t2278 = T::lit(0.5) * (t2277 / t421 - t2229) + t2235 + t2241 + t2247 + t2253
-        + t2259 + t2266 + t2273 - t2234 - t2240 - t2246;
-    let t2279 = t2274
-        + t628
-            * (T::lit(0.75) * (t425 * t2276 / t626)
-                - T::lit(0.25) * (t342 * t2276 / t424)
-                - T::lit(0.5) * (t420 * t2275 / t424 + t417 * t2277 / t424)) - t2234
-        - t2240 - t2246 - t2252 - t2258 - t2265;
-    let t2280 = t2279 - t2272
-        - t426
-            * (t2278 - t2252 - t2258 - t2265 - t2272
-                - T::lit(0.25) * (t420 * t2276 / t424)) - t2230;
-    let t2281 = t101 * t2280;
-    let t2282 = t133 * y_h;
-    let t2283 = t2282 * t6;
-    let t2284 = t1985 * theta0;
-    let t2285 = t2013 * t6;
-    let t2286 = t2285 * theta0;
-    let t2287 = t634 * y_h;
-    let t2288 = t2010 * a0;
-    let t2289 = t2288 * t6;
-    let t2290 = t2116 * a0;
-    let t2291 = t2290 * t6;
-    let t2292 = t2035 * a0;
-    let t2293 = t2059 * t7 + t2072 * A1s + t2084 * t6 + t2088 * A1s + t2029 * B1s
-        + t2125 * t6 + t2126 * t6 + t2186 * t992 + t2190 * a1_dot + t2195 * A1s
-        + t2198 * b1_dot - t2067 * t7;
-    let t2294 = t1982 * B1s + t1983 * B1s + t2020 * B1s + t2026 * B1s + t2077 * t6 * t96
-        + t987 * t92 - t2046 * B1s - t2047 * B1s - t2070 * t6 * t96 - t982 * t92
-        - t2078 * t6 - t2082 * t6;
-    let t2295 = t2065 * A1s + t2068 * t6 + t2092 * t6 + t2096 * t6 + t2100 * t6 * t96
-        + t1005 * t92 + t2104 * t6 + t2111 * t6 + t2114 * t6 + t2119 * t6 + t2123 * t6
-        + t2030 * B1s;
-    let t2296 = t2295 + t2160 * A1s + t2161 * A1s + t2163 * A1s + t2165 * A1s
-        + t2184 * b1 + t2040 * B1s + t2044 * B1s + t1155 * t89 + t2197 * t96
-        - t2062 * A1s - t2073 * t6;
-    let t2297 = t2296 - t2086 * A1s - t2090 * A1s - t2108 * t6 * t96 - t1009 * t92
-        - t2110 * t6 - t2159 * A1s - t2055 * B1s - t2162 * A1s - t2175 * b1
-        - t2188 * a1_dot - t2192 * a1_dot;
-    let t2298 = t2066 * t6 + t2097 * t89 + t2134 * t7 + t2138 * theta0 + t2174 * theta0
-        + t2178 * theta0 + t2033 * t1023 + t2207 * B1s + t2210 * B1s + t560 * z_h * a0
-        + t2060 * t427 + t114 * t2280 + t2284 * t427;
-    let t2299 = t2298 + t135 * t2280 + t285 * t2280 + t287 * t2280 + t2291 * t427
-        + t214 * t2280 - t2063 * t6 - t2107 * t89 - t2155 * t6 - t2172 * theta0
-        - t2180 * theta0 - t2193 * A1s - t2202 * a0;
-    let t2300 = t2106 * theta0 + t2146 * t89 * A1s + t2008 * b1 * t92 + t2215 * t89
-        + t2144 * a1 * t92 + t2219 * t89 + t286 * t2280 - t2099 * theta0
-        - t2144 * t89 * A1s - t2213 * t89 - t2017 * b1 * t92 - t2217 * t89;
-    let t2301 = t2115 * t6 + t2124 * t6 + t2132 * theta0 + t2140 * theta0 + t2157 * t6
-        + t2167 * B1s + t2169 * t89 + t2045 * b1 * t92 + t2193 * b1 + t115 * t2280
-        + t2287 * t6 * t427 + t635 * t2280 + t637 * t2280;
-    let t2302 = t2301 + t290 * t2280 - t2102 * B1s - t2117 * t6 - t2136 * t6 - t2153 * t6
-        - t2156 * t6 - t2158 * t6 - t1976 * b1 * t92 - t2183 * t89 - t2033 * t992
-        - t2195 * b1 - t2283 * t427;
-    let t2303 = T::lit(0.08333333333333333)
-        * (t315 * t7 * theta0 + t2130 * t6 + t2142 * t7 + t2145 * t7 - t2060 * theta0
-            - t2147 * t7) + T::lit(0.09375) * t2294
-        + T::lit(0.1875)
-            * (t2081 * t6 + t2015 * B1s + t2057 * t992 + t2057 * t1023 - t2023 * B1s
-                - t2038 * B1s - t2196 * A1s)
-        + T::lit(0.5) * (t2300 - t2146 * a1 * t92 - t289 * t2280)
-        + T::lit(0.125) * (t2302 - t134 * t2280 - t633 * t2280 - t166 * t2280)
-        + T::lit(0.16666666666666666) * (t2128 * t7);
-    let t2304 = t2303 + T::lit(0.041666666666666664) * (t2143 * t6) + t2149 * t89
-        + t2150 * t89 + T::lit(0.4375) * (t2185 * b1_dot)
-        + T::lit(0.3125) * (t2200 * a1_dot)
-        + T::lit(0.75)
-            * (t2221 * a0_dot + t2203 * t427 + t300 * t2280 - t297 * t2280
-                - t2292 * t427)
-        - T::lit(0.0625)
-            * (t2293 - t2075 * A1s - t2083 * t6 - t2094 * t6 - t2113 * t6 - t2121 * t6
-                - t2164 * A1s - t2036 * B1s - t2042 * B1s - t2186 * t1023);
-    let t2305 = t2304
-        - T::lit(0.03125)
-            * (t2297 - t2194 * t96 - t1157 * t89 - t2194 * b1_dot - t2197 * b1_dot)
-        - T::lit(0.25)
-            * (t2299 - t2206 * B1s - t2211 * B1s - t2286 * t427 - t109 * t2280
-                - t181 * t7 * t427 - t632 * t2280 - t2289 * t427 - t198 * t2280)
-        - t2148 * t89;
-    let t2306 = t2305 - t2151 * t89
-        - T::lit(0.21875)
-            * (t2166 * t96 + t1143 * t89 + t2166 * b1_dot + t2181 * b1_dot - t1139 * t89
-                - t2181 * t96)
-        - T::lit(0.15625) * (t2030 * a1 + t2199 * a1_dot + t2201 * a1_dot - t2055 * a1)
-        - T::lit(0.375)
-            * (t2037 * a0 * theta0 + t2220 * a0_dot + t2043 * a0 * a0_dot + t2033 * t1042
-                - t2203 * theta0 - t2057 * t1042 - t288 * t2280);
-    let t2307 = T::lit(0.25)
-        * (t2223 + t2281 - t1977 - t1986 - t2023 - t2029 - t2034 - t2038 - t2051 - t2054
-            - t2056 - t257 * t2280) + t2224;
-    let t2308 = t2307 + t2226;
-    let t2309 = t649 * t2308 - t647 * t2306;
-    let t2310 = w * m;
-    let t2311 = t1984 * b1;
-    let t2312 = t2171 * t92;
-    let t2313 = t2103 * b1;
-    let t2314 = t2177 * t92;
-    let t2315 = t2109 * b1;
-    let t2316 = t2091 * b1_dot;
-    let t2317 = t2093 * b1_dot;
-    let t2318 = t2095 * b1_dot;
-    let t2319 = t2010 * t992;
-    let t2320 = t2116 * t992;
-    let t2321 = t2052 * t992;
-    let t2322 = t2070 * a1_dot;
-    let t2323 = t2080 * a1_dot;
-    let t2324 = t2077 * a1_dot;
-    let t2325 = t2061 * a1;
-    let t2326 = t2064 * a1;
-    let t2327 = t2118 * b1_dot;
-    let t2328 = t2120 * b1_dot;
-    let t2329 = t2122 * b1_dot;
-    let t2330 = t2101 * b1;
-    let t2331 = t2014 * b1;
-    let t2332 = t2100 * a1_dot;
-    let t2333 = t2112 * a1_dot;
-    let t2334 = t2108 * a1_dot;
-    let t2335 = t2010 * t1023;
-    let t2336 = t2116 * t1023;
-    let t2337 = t2052 * t1023;
-    let t2338 = t113 * a0;
-    let t2339 = t2282 * a0;
-    let t2340 = t1984 * a0;
-    let t2341 = t2340 * t6;
-    let t2342 = t2027 * a0;
-    let t2343 = t315 * a0;
-    let t2344 = t560 * y_h * a0;
-    let t2345 = t1981 * a0;
-    let t2346 = t2345 * a0_dot;
-    let t2347 = t2021 * a0;
-    let t2348 = t2347 * a0_dot;
-    let t2349 = t2024 * a0 * a0_dot;
-    let t2350 = t2010 * t1042;
-    let t2351 = t2052 * t1042;
-    let t2352 = t1989 * a1;
-    let t2353 = t1990 * a1;
-    let t2354 = t2353 * t6;
-    let t2355 = t2354 * t89;
-    let t2356 = t2098 * t92;
-    let t2357 = t1997 * a1;
-    let t2358 = t2357 * t6;
-    let t2359 = t2358 * t89;
-    let t2360 = t2105 * t92;
-    let t2361 = t2050 * a1;
-    let t2362 = t2186 * a1;
-    let t2363 = t1027 * z_h;
-    let t2364 = t2039 * a0_dot;
-    let t2365 = t1030 * z_h;
-    let t2366 = t2041 * a0_dot;
-    let t2367 = t2043 * a0_dot;
-    let t2368 = t2204 * b1;
-    let t2369 = t2208 * b1;
-    let t2370 = t2002 * a1;
-    let t2371 = t2005 * a1;
-    let t2372 = t2187 * a0;
-    let t2373 = t2189 * a0;
-    let t2374 = t2013 * a0;
-    let t2375 = t2374 * t6;
-    let t2376 = t2031 * theta0;
-    let t2377 = t2035 * theta0;
-    let t2378 = t2033 * a0;
-    let t2379 = t2186 * a0;
-    let t2380 = t2065 * B1s + t2046 * A1s + t2047 * A1s + t2313 * t6 + t2322 * t6
-        + t2324 * t6 + t2118 * t6 * t96 + t1155 * t92 + t2327 * t6 + t2329 * t6
-        + t2160 * B1s + t2161 * B1s;
-    let t2381 = t2380 + t2163 * B1s + t2165 * B1s + t2030 * b1 + t982 * t89 + t2192 * t96
-        + t2166 * a1_dot + t2181 * a1_dot + t2199 * t96 + t1009 * t89 + t2199 * b1_dot
-        + t2201 * b1_dot;
-    let t2382 = t2381 - t2062 * B1s - t1982 * A1s - t1983 * A1s - t2020 * A1s
-        - t2026 * A1s - t2315 * t6 - t2086 * B1s - t2090 * B1s - t2122 * t6 * t96
-        - t1157 * t92 - t2159 * B1s;
-    let t2383 = t2320 * t6 + t2323 * t6 + t2015 * A1s + t2328 * t6 + t2164 * B1s
-        + t2035 * t992 + t2037 * t992 + t2185 * a1_dot + t2196 * B1s + t2200 * b1_dot
-        + t2037 * t1023 - t2023 * A1s - t2072 * B1s;
-    let t2384 = t2169 * t92 + t2319 * t6 + t2344 * t6 + t977 * z_h + t2355 * theta0
-        + t2360 * theta0 + t2206 * A1s + t2211 * A1s + t2373 * a0_dot + t112 * t2280
-        + t259 * t2280 + t261 * t2280 + t265 * t2280;
-    let t2385 = t2384 + t2377 * t427 + t2378 * t427 + t283 * t2280 - t2311 * t6 * B1s
-        - t2183 * t92 - t2339 * t6 - t979 * z_h - t2356 * theta0 - t2359 * theta0
-        - t2366 * theta0 - t2207 * A1s - t2210 * A1s;
-    let t2386 = t2314 * theta0 + t2209 * t92 * B1s + t2148 * t92 + t2369 * t6 * t89
-        + t2370 * t6 * t89 + t2151 * t92 + t256 * t2280 + t260 * t2280 - t2312 * theta0
-        - t2205 * t92 * B1s - t2368 * t6 * t89 - t2149 * t92;
-    let t2387 = t2330 * t6 + t2335 * t6 + t2167 * A1s + t2031 * t992 + t2352 * t6 * t89
-        + t2107 * t92 + t2362 * b1 + t2364 * theta0 + t2367 * theta0 + t2031 * t1042
-        + t657 * t2280 + t258 * t2280 + t167 * t2280;
-    let t2388 = t2387 + t264 * t2280 + t634 * z_h * t427 - t2102 * A1s - t2331 * t6
-        - t2097 * t92 - t2361 * t6 * t89 - t2034 * b1 - t2365 * a0_dot - t2372 * a0_dot
-        - t2191 * a0 * a0_dot - t2037 * t1042;
-    let t2389 = T::lit(0.03125)
-        * (t2382 - t2162 * B1s - t2188 * t96 - t2055 * b1 - t987 * t89 - t2188 * b1_dot
-            - t2192 * b1_dot - t1005 * t89 - t2201 * t96)
-        + T::lit(0.15625)
-            * (t2091 * t6 * t96 + t1139 * t92 + t2316 * t6 + t2318 * t6
-                - t2095 * t6 * t96 - t1143 * t92)
-        + T::lit(0.25)
-            * (t2385 - t656 * t2280 - t2376 * t427 - t269 * t2280 - t279 * t2280
-                - t2379 * t427);
-    let t2390 = t2389
-        + T::lit(0.21875) * (t2325 * t6 + t2332 * t6 + t2334 * t6 - t2326 * t6)
-        + T::lit(0.125)
-            * (t2388 - t116 * t2280 - t658 * t2280 - t2202 * t427 - t659 * t2280)
-        + T::lit(0.08333333333333333) * (t2343 * t7 + t2363 * a0_dot - t2338 * t7)
-        + T::lit(0.375)
-            * (t2342 * t6 * theta0 + t2346 * t6 + t2349 * t6 + t2350 * t6 + t255 * t2280
-                - t2341 * theta0 - t2351 * t6) + t2215 * t92 + t2219 * t92
-        + T::lit(0.09375)
-            * (t2030 * A1s + t2040 * A1s + t2044 * A1s + t2184 * a1 - t2055 * A1s
-                - t2175 * a1 - t2194 * a1_dot - t2197 * a1_dot);
-    let t2391 = t2390 + T::lit(0.041666666666666664) * (t1034 * z_h * a0_dot)
-        - T::lit(0.0625)
-            * (t2383 - t2088 * B1s - t2336 * t6 - t2038 * A1s - t2190 * b1_dot
-                - t2195 * B1s - t2035 * t1023)
-        - T::lit(0.5) * (t2386 - t2150 * t92 - t2371 * t6 * t89)
-        - T::lit(0.1875)
-            * (t2321 * t6 + t2337 * t6 + t2036 * A1s + t2042 * A1s - t2075 * B1s
-                - t2029 * A1s - t2198 * a1_dot) - T::lit(0.3125) * (t2317 * t6);
-    let t2392 = t2391 - T::lit(0.4375) * (t2333 * t6) - t2213 * t92 - t2217 * t92
-        - T::lit(0.75)
-            * (t2348 * t6 + t2341 * t427 + t192 * t2280 - t2375 * t427 - t206 * t2280);
-    let t2393 = t444 * z_t;
-    let t2394 = t448 * z_t * t450 * t1201 * t452;
-    let t2395 = T::lit(0.125) * t2394;
-    let t2396 = t2393 - t2395;
-    let t2397 = t462
-        * (T::lit(0.125) * (t447 * t2396 / t457 - t2394)
-            - T::lit(0.5) * (t461 * t2396 / t460));
-    let t2398 = t1211
-        * (T::lit(1.5) * (t1581 * t2396 / t1209) - T::lit(0.25) * (t455 * t2396 / t460)
-            - T::lit(0.5) * (t456 * t2396 / t460));
-    let t2399 = t2393 + t2398;
-    let t2400 = t2399 - t2397 - t2395;
-    let t2401 = t473
-        * (T::lit(0.125) * (t447 * t2400 / t468 - t2394) + t2398 - t2397
-            - T::lit(0.5) * (t472 * t2400 / t471));
-    let t2402 = t1219
-        * (T::lit(1.5) * (t1585 * t2400 / t1217) - T::lit(0.25) * (t466 * t2400 / t471)
-            - T::lit(0.5) * (t467 * t2400 / t471));
-    let t2403 = t2399 + t2402;
-    let t2404 = t2403 - t2397 - t2401 - t2395;
-    let t2405 = t484
-        * (T::lit(0.125) * (t447 * t2404 / t479 - t2394) + t2398 + t2402 - t2397 - t2401
-            - T::lit(0.5) * (t483 * t2404 / t482));
-    let t2406 = t1226
-        * (T::lit(1.5) * (t1590 * t2404 / t1224) - T::lit(0.25) * (t477 * t2404 / t482)
-            - T::lit(0.5) * (t478 * t2404 / t482));
-    let t2407 = t2403 + t2406;
-    let t2408 = t2407 - t2397 - t2401 - t2405 - t2395;
-    let t2409 = t495
-        * (T::lit(0.125) * (t447 * t2408 / t490 - t2394) + t2398 + t2402 + t2406 - t2397
-            - t2401 - t2405 - T::lit(0.5) * (t494 * t2408 / t493));
-    let t2410 = t1233
-        * (T::lit(1.5) * (t1595 * t2408 / t1231) - T::lit(0.25) * (t488 * t2408 / t493)
-            - T::lit(0.5) * (t489 * t2408 / t493));
-    let t2411 = t2407 + t2410;
-    let t2412 = t2411 - t2397 - t2401 - t2405 - t2409 - t2395;
-    let t2413 = T::lit(0.125) * (t447 * t2412 / t501 - t2394) + t2398 + t2402 + t2406
-        + t2410 - t2397 - t2401 - t2405 - t2409 - T::lit(0.5) * (t505 * t2412 / t504);
-    let t2414 = t506 * t2413;
-    let t2415 = t1240
-        * (T::lit(1.5) * (t1601 * t2412 / t1238) - T::lit(0.25) * (t499 * t2412 / t504)
-            - T::lit(0.5) * (t500 * t2412 / t504));
-    let t2416 = t2411 + t2415;
-    let t2417 = t2416 - t2397 - t2401 - t2405 - t2409 - t2414 - t2395;
-    let t2418 = T::lit(0.125) * (t447 * t2417 / t512 - t2394) + t2398 + t2402 + t2406
-        + t2410 + t2415 - t2397 - t2401 - t2405 - t2409;
-    let t2419 = t517 * (t2418 - t2414 - T::lit(0.5) * (t516 * t2417 / t515));
-    let t2420 = t1247
-        * (T::lit(1.5) * (t1607 * t2417 / t1245) - T::lit(0.25) * (t510 * t2417 / t515)
-            - T::lit(0.5) * (t511 * t2417 / t515));
-    let t2421 = t2416 + t2420;
-    let t2422 = t2421 - t2397 - t2401 - t2405 - t2409 - t2414 - t2419 - t2395;
-    let t2423 = T::lit(0.125) * (t447 * t2422 / t523 - t2394) + t2398 + t2402 + t2406
-        + t2410 + t2415 + t2420 - t2397 - t2401 - t2405;
-    let t2424 = t528
-        * (t2423 - t2409 - t2414 - t2419 - T::lit(0.5) * (t527 * t2422 / t526));
-    let t2425 = t1254
-        * (T::lit(1.5) * (t1613 * t2422 / t1252) - T::lit(0.25) * (t521 * t2422 / t526)
-            - T::lit(0.5) * (t522 * t2422 / t526));
-    let t2426 = t2421 + t2425;
-    let t2427 = t2426 - t2397 - t2401 - t2405 - t2409 - t2414 - t2419 - t2424 - t2395;
-    let t2428 = T::lit(0.125) * (t447 * t2427 / t534 - t2394) + t2398 + t2402 + t2406
-        + t2410 + t2415 + t2420 + t2425 - t2397 - t2401;
-    let t2429 = t2426
-        + t1262
-            * (T::lit(1.5) * (t1619 * t2427 / t1259)
-                - T::lit(0.25) * (t532 * t2427 / t536)
-                - T::lit(0.5) * (t533 * t2427 / t536)) - t2397 - t2401 - t2405 - t2409
-        - t2414 - t2419;
-    let t2430 = t2429 - t2424
-        - t1260
-            * (t2428 - t2405 - t2409 - t2414 - t2419 - t2424
-                - T::lit(0.5) * (t537 * t2427 / t536)) - t2395;
-    let t2431 = v * m;
-    let t2432 = t649 * t2306;
-    let t2433 = t647 * t2308;
-    let t2434 = q_2 * Ixz;
-    let t2435 = t141 * t7;
-    let t2436 = t1995 * B1s;
-    let t2437 = t148 * y_h;
-    let t2438 = t2437 * t6;
-    let t2439 = t1999 * B1s;
-    let t2440 = t152 * z_h;
-    let t2441 = t2440 * t89;
-    let t2442 = t2441 * B1s;
-    let t2443 = t152 * y_h;
-    let t2444 = t2443 * t6;
-    let t2445 = t2444 * t92;
-    let t2446 = t2445 * B1s;
-    let t2447 = t156 * y_h;
-    let t2448 = t2447 * t6;
-    let t2449 = t2448 * theta0;
-    let t2450 = t160 * t7;
-    let t2451 = t162 * y_h;
-    let t2452 = t2451 * t6;
-    let t2453 = t2004 * b1;
-    let t2454 = t2453 * t6;
-    let t2455 = t2454 * t92;
-    let t2456 = t183 * y_h;
-    let t2457 = t2456 * b1;
-    let t2458 = t2457 * t6;
-    let t2459 = t2458 * t92;
-    let t2460 = t2358 * t92;
-    let t2461 = t2016 * b1;
-    let t2462 = t2461 * t89;
-    let t2463 = t2440 * a1;
-    let t2464 = t2463 * t89;
-    let t2465 = t2443 * a1;
-    let t2466 = t2465 * t6;
-    let t2467 = t2466 * t92;
-    let t2468 = t183 * z_h;
-    let t2469 = t2468 * b1;
-    let t2470 = t2469 * t89;
-    let t2471 = t221 * y_h;
-    let t2472 = t2471 * a0_dot;
-    let t2473 = t2472 * t6;
-    let t2474 = t224 * y_h;
-    let t2475 = t2474 * a0;
-    let t2476 = t2475 * t6;
-    let t2477 = t1998 * t89;
-    let t2478 = t2477 * A1s;
-    let t2479 = t1994 * t92;
-    let t2480 = t2479 * A1s;
-    let t2481 = t2444 * t89;
-    let t2482 = t2481 * A1s;
-    let t2483 = t2440 * t92;
-    let t2484 = t2483 * A1s;
-    let t2485 = t2443 * b1;
-    let t2486 = t2485 * t6;
-    let t2487 = t2486 * t89;
-    let t2488 = t2440 * b1;
-    let t2489 = t2488 * t92;
-    let t2490 = t2004 * a1;
-    let t2491 = t2490 * t6;
-    let t2492 = t2491 * t89;
-    let t2493 = t2016 * a1;
-    let t2494 = t2493 * t92;
-    let t2495 = t2456 * a1;
-    let t2496 = t2495 * t6;
-    let t2497 = t2496 * t89;
-    let t2498 = t2468 * a1;
-    let t2499 = t2498 * t92;
-    let t2500 = t156 * z_h;
-    let t2501 = t2500 * a0;
-    let t2502 = t1308 * y_h;
-    let t2503 = t1309 * y_h;
-    let t2504 = t2471 * t6 * t96;
-    let t2505 = t1310 * t92;
-    let t2506 = t2127 * t158;
-    let t2507 = t1312 * y_h;
-    let t2508 = t2127 * b1_dot;
-    let t2509 = t2129 * b1_dot;
-    let t2510 = t2133 * b1_dot;
-    let t2511 = t2135 * b1_dot;
-    let t2512 = t2471 * b1_dot;
-    let t2513 = t2512 * t6;
-    let t2514 = t2506 * b1_dot;
-    let t2515 = t2507 * b1_dot;
-    let t2516 = t2173 * t89;
-    let t2517 = t544 * b1;
-    let t2518 = t2488 * t89;
-    let t2519 = t2486 * t92;
-    let t2520 = t691 * b1;
-    let t2521 = t1990 * t992;
-    let t2522 = t2443 * t992;
-    let t2523 = t113 * a1;
-    let t2524 = t2354 * t92;
-    let t2525 = t141 * a1;
-    let t2526 = t2437 * a1;
-    let t2527 = t2447 * a1;
-    let t2528 = t2527 * t6;
-    let t2529 = t160 * a1;
-    let t2530 = t2451 * a1;
-    let t2531 = t2007 * a1;
-    let t2532 = t2001 * a1;
-    let t2533 = t2532 * b1;
-    let t2534 = t2495 * b1;
-    let t2535 = t1990 * t1023;
-    let t2536 = t2443 * t1023;
-    let t2537 = t2070 * a0_dot;
-    let t2538 = t2080 * a0_dot;
-    let t2539 = t674 * y_h;
-    let t2540 = t2539 * b1 * a0_dot;
-    let t2541 = t2100 * a0_dot;
-    let t2542 = t2112 * a0_dot;
-    let t2543 = t2471 * a1 * a0_dot;
-    let t2544 = t2061 * a0;
-    let t2545 = t673 * y_h * a0;
-    let t2546 = t2447 * a0;
-    let t2547 = t2546 * t6;
-    let t2548 = t2539 * a0;
-    let t2549 = t2152 * b1_dot;
-    let t2550 = t2154 * b1_dot;
-    let t2551 = t2548 * b1_dot;
-    let t2552 = t2340 * b1;
-    let t2553 = t2374 * b1;
-    let t2554 = t2546 * b1;
-    let t2555 = t2345 * a1_dot;
-    let t2556 = t2347 * a1_dot;
-    let t2557 = t2471 * a0 * a1_dot;
-    let t2558 = t2288 * a1;
-    let t2559 = t2290 * a1;
-    let t2560 = t2475 * a1;
-    let t2561 = t1990 * t1042;
-    let t2562 = t2443 * t1042;
-    let t2563 = t673 * z_h;
-    let t2564 = t148 * z_h;
-    let t2565 = t2500 * b1;
-    let t2566 = t162 * z_h;
-    let t2567 = t2001 * t992;
-    let t2568 = t2456 * t992;
-    let t2569 = t221 * z_h;
-    let t2570 = t2569 * a1_dot;
-    let t2571 = t2466 * t89;
-    let t2572 = t2463 * t92;
-    let t2573 = t2353 * b1;
-    let t2574 = t2465 * b1;
-    let t2575 = t2001 * t1023;
-    let t2576 = t2456 * t1023;
-    let t2577 = t2569 * a0_dot;
-    let t2578 = t674 * z_h;
-    let t2579 = t2569 * a0;
-    let t2580 = t224 * z_h;
-    let t2581 = t2580 * a0;
-    let t2582 = t2285 * t427;
-    let t2583 = t108 * t2280;
-    let t2584 = t2048 * t427;
-    let t2585 = t306 * t2280;
-    let t2586 = t2506 * t7 * t96 + t2023 * theta0 + t2523 * t7 + t2528 * theta0
-        + t2498 * b1 * t89 + t2534 * t6 * t92 + t2138 * B1s + t2559 * t6 + t2565 * theta0
-        + t2573 * t6 * t89 + t2463 * b1 * t92 + t2198 * a0_dot;
-    let t2587 = t2586 + t2379 * b1 + t2373 * a1_dot + t1986 * t427 + t132 * t2280
-        + t311 * t2280 + t2054 * t427 + t314 * t2280 + t240 * t2280 + t2056 * t427
-        + t2034 * t427 + t324 * t2280;
-    let t2588 = t2587 - t2127 * t7 * t96 - t2508 * t7 - t2015 * theta0 - t2531 * b1 * t89
-        - t2533 * t6 * t92 - t2538 * t6 - t2550 * t6 - t2036 * theta0 - t2042 * theta0
-        - t2098 * b1 * t92 - t2574 * t6 * t89;
-    let t2589 = T::lit(0.125)
-        * (t2588 - t2366 * A1s - t117 * t2280 - t2049 * t427 - t307 * t2280
-            - t2012 * t427 - t200 * t2280 - t2032 * t427 - t322 * t2280 - t242 * t2280
-            - t2058 * t427);
-    let t2590 = t2060 * B1s + t2507 * t6 * t96 + t1313 * t92 + t2516 * A1s + t2312 * A1s
-        + t2520 * t7 + t2522 * t6 * t92 + t2099 * B1s + t2524 * B1s + t1978 * t1023 * t89
-        + t1638 * z_h + t2174 * B1s;
-    let t2591 = t2590 + t2487 * B1s + t2567 * t6 * t89 + t2468 * t992 * t92
-        + t2363 * a1_dot + t2355 * A1s + t2572 * A1s + t2007 * t1023 * t92
-        + t2576 * t6 * t89 - t2129 * t6 * t96 - t1306 * t92 - t2450 * B1s;
-    let t2592 = t2591 - t2509 * t6 - t2517 * t7 - t2518 * A1s - t2519 * A1s
-        - t2521 * t6 * t92 - t2464 * B1s - t2467 * B1s - t2440 * t1023 * t89
-        - t1639 * z_h - t2172 * B1s - t2489 * B1s - t2007 * t992 * t92;
-    let t2593 = t2504 * theta0 + t2505 * theta0 + t2511 * t6 + t2530 * t6 + t2537 * t6
-        + t2543 * t6 + t2152 * t6 * t96 + t1338 * t92 + t2547 * A1s + t2549 * t6
-        + t2554 * t6 + t2557 * t6;
-    let t2594 = t2593 + t2558 * t6 + t2030 * theta0 + t2566 * b1 + t2040 * theta0
-        + t2364 * A1s + t2569 * b1 * a0_dot + t2501 * B1s + t702 * z_h * a0
-        + t2579 * b1_dot + t2378 * b1 - t1982 * theta0 - t1983 * theta0;
-    let t2595 = t2594 - t2020 * theta0 - t2526 * t6 - t2132 * B1s - t2341 * A1s
-        - t2548 * t6 * t96 - t1342 * t92 - t2563 * theta0 - t2564 * b1 - t2365 * a1_dot
-        - t2194 * a0_dot - t2203 * B1s;
-    let t2596 = t1308 * z_h * t89 + t2503 * t6 * t92 + t2542 * t6 + t2553 * t6
-        + t2556 * t6 + t2561 * t6 * t92 + t2440 * t1042 * t89 + t2185 * a0_dot
-        + t2221 * b1_dot + t2102 * t427 + t719 * t2280;
-    let t2597 = T::lit(0.25)
-        * (t2596 + t2167 * t427 + t248 * t2280 - t2502 * t6 * t92 - t1309 * z_h * t89
-            - t1978 * t1042 * t89 - t2562 * t6 * t92 - t2292 * a1 - t2029 * t427
-            - t234 * t2280 - t721 * t2280 - t2038 * t427);
-    let t2598 = t2510 * t7 + t2541 * t6 + t2544 * t6 + t2552 * t6 + t2555 * t6
-        + t2166 * a0_dot + t2220 * t96 + t1351 * t7 * t89 + t2220 * b1_dot + t310 * t2280
-        + t316 * t2280 + t165 * t2280 - t2525 * t7;
-    let t2599 = t2589
-        + T::lit(0.0625)
-            * (t2592 - t2568 * t6 * t89 - t2356 * A1s - t2571 * A1s - t2575 * t6 * t89
-                - t2468 * t1023 * t92)
-        + T::lit(0.08333333333333333)
-            * (t2595 - t2175 * a0 - t2372 * a1_dot - t2501 * a1)
-        + T::lit(0.16666666666666666)
-            * (t2598 - t2545 * t6 - t1172 * t7 * t89 - t2579 * t96 - t2203 * a1
-                - t118 * t2280 - t318 * t2280)
-        + T::lit(0.041666666666666664)
-            * (t2529 * t7 + t2540 * t6 + t2551 * t6 + t2570 * theta0 + t2577 * A1s
-                - t2513 * theta0 - t2514 * t7 - t2473 * B1s - t2578 * a1 * a0_dot
-                - t2578 * a0 * a1_dot)
-        + T::lit(0.020833333333333332) * (t1312 * z_h * a1_dot - t2515 * t6);
-    let t2600 = t2599
-        + T::lit(0.1875)
-            * (t1978 * t992 * t89 + t2536 * t6 * t92 - t2440 * t992 * t89
-                - t2535 * t6 * t92) + T::lit(0.3333333333333333) * (t163 * t2280) - t2597
-        - T::lit(0.20833333333333334) * (t2560 * t6 + t2581 * b1)
-        - T::lit(0.5) * (t428 * t2280 + t174 * t2280 - t432 * t2280);
-    let t2601 = t728 * t2600;
-    let t2602 = t730 * t2392;
-    let t2603 = t1269 * (z_vf * z_vf);
-    let t2604 = t2603 * t1268;
-    let t2605 = t2286 + t2140;
-    let t2606 = t2442 + t2138 + t2462 + t2464 + t2467 + t2473 + t2478 + t2484 + t2178
-        + t2489 + t2494 + t2292 + t2497 - t2436;
-    let t2607 = T::lit(0.08333333333333333) * (t2450 - t2435)
-        + T::lit(0.125)
-            * (t2606 - t2106 - t2460 - t2470 - t2480 - t2482 - t2180 - t2487 - t2492
-                - t2499 - t2501) + T::lit(0.16666666666666666) * (t2452 - t2438);
-    let t2608 = t2607 + T::lit(0.375) * (t2439 + t2459 - t2446 - t2455)
-        - T::lit(0.25) * (t2605 + t2476 + t2582 + t2583 - t2449 - t2291 - t2584 - t2585);
-    let t2609 = -t2432 - t2433;
-    let t2610 = T::lit(0.25) * (t1655 * t2430);
-    let t2611 = t2434 + t733 * t2608 + y_h * t2609;
-    let t2612 = t2611 - t2601 - t2602 - T::lit(0.5) * t2604 - t2610;
-    let t2613 = R * t31 * t13 * epsilon * M_beta;
-    let t2614 = t2613 * t7;
-    let t2615 = t1995 * A1s;
-    let t2616 = t1999 * A1s;
-    let t2617 = t2441 * A1s;
-    let t2618 = t2445 * A1s;
-    let t2619 = t2491 * t92;
-    let t2620 = t2496 * t92;
-    let t2621 = t2179 * t89;
-    let t2622 = t2493 * t89;
-    let t2623 = t2498 * t89;
-    let t2624 = t2477 * B1s;
-    let t2625 = t2479 * B1s;
-    let t2626 = t2481 * B1s;
-    let t2627 = t2483 * B1s;
-    let t2628 = t2500 * theta0;
-    let t2629 = t2454 * t89;
-    let t2630 = t2461 * t92;
-    let t2631 = t2458 * t89;
-    let t2632 = t2469 * t92;
-    let t2633 = t98 * t31 * t13 * t151 * m_blade;
-    let t2634 = t235 * t2280;
-    let t2635 = t2035 * t427;
-    let t2636 = t321 * t2280;
-    let t2637 = t2037 * t427;
-    let t2638 = t2618 + t2619 + t2621 + t2314 + t2547 + t2625 + t2626 + t2359 + t2572
-        + t2629 + t2366 + t2632 + t2577 - t2616;
-    let t2639 = t2377 + t2367;
-    let t2640 = t727
-        * (T::lit(0.375) * (t2617 + t2622 - t2615 - t2623)
-            + T::lit(0.16666666666666666) * (t2564 - t2566)
+            * (T::lit(0.5) * (t1317 / t1249)
+                - T::lit(0.25) * (t1279 + t1247 * t1318 / t1253) - t1304
+                - (t1312 - t1315));
+    let t1320 = t1304 + (t1286 + t1319);
+    let t1321 = t1252 * t1253;
+    let t1322 = t1254 * t1255;
+    let t1323 = t1315
+        + (T::lit(0.75) * (t1251 * t1318 / t1321)
+            - T::lit(0.0625) * (t1176 * t1318 / t1253)
+            - T::lit(0.5) * (t1247 * t1316 / t1253 + t1245 * t1317 / t1253)) * t1322;
+    let t1324 = t1323 - t1320;
+    let t1325 = t1181 + t1182 * t1324;
+    let t1326 = T::lit(2.0) * (t1271 + t1256 * t1324);
+    let t1327 = t1263 * t1264;
+    let t1328 = t1265 * t1266;
+    let t1329 = t1265
+        * (t1323 - t1319 + T::lit(0.5) * (t1325 / t1260)
+            - T::lit(0.25) * (t1279 + t1258 * t1326 / t1264) - t1304)
+        - (t1323
+            + (T::lit(0.75) * (t1262 * t1326 / t1327)
+                - T::lit(0.0625) * (t1176 * t1326 / t1264)
+                - T::lit(0.5) * (t1258 * t1324 / t1264 + t1256 * t1325 / t1264))
+                * t1328);
+    let t1330 = -t1320 - t1329;
+    let t1331 = T::lit(2.0) * (t1271 + t1267 * t1330);
+    let t1332 = t1267 * t1267;
+    let t1333 = (t1187 + t1332).sqrt();
+    let t1334 = t1333 * t1333;
+    let t1335 = t1333 * t1334;
+    let t1336 = t1334 * t1335;
+    let t1337 = t1181 + t1182 * t1330;
+    let t1338 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t1176 / t1333)
+            - T::lit(0.5) * (t1270 / t1335));
+    let t1339 = t1338 * ((T::lit(0.5) * (t1269 / t1333) - t1261 - t1266) * t1338);
+    let t1340 = t1181
+        + t1182
+            * ((T::lit(0.75) * (t1270 * t1331 / t1336)
+                - T::lit(0.0625) * (t1176 * t1331 / t1335)
+                - T::lit(0.5) * (t1269 * t1330 / t1335 + t1267 * t1337 / t1335)) * t1339
+                - t1320 - t1329
+                - t1338
+                    * (T::lit(0.5) * (t1337 / t1333)
+                        - T::lit(0.25) * (t1279 + t1269 * t1331 / t1335) - t1304
+                        - (t1319 + t1329)));
+    let t1341 = R_t * R_t;
+    let t1342 = t1341 * (t1341 * (rho * (Omega_t * Omega_t)));
+    let t1343 = T::PI() * t1342;
+    let t1344 = z_t * t1343;
+    let t1345 = v + r * x_vf - p * z_vf;
+    let t1346 = u_2 + q_2 * z_vf;
+    let t1347 = t1345 * (T::lit(2.0) * t1346);
+    let t1348 = S_vf * (rho * a_vf);
+    let t1349 = z_vf * t1348;
+    let t1350 = (T::lit(0.01) + t1346 * t1346).sqrt();
+    let t1351 = t1340 * t1344 - T::lit(0.25) * (t1347 * t1349 / t1350);
+    let t1352 = t1174 - t1351;
+    let t1353 = t40 * q_2;
+    let t1354 = t134 * theta_t;
+    let t1355 = a0 * t622 + t1354;
+    let t1356 = t569 + t129 * t1355;
+    let t1357 = t118 * t169;
+    let t1358 = t528 + t129 * t1357;
+    let t1359 = t14 * t191;
+    let t1360 = T::lit(0.5) * t865
+        + (t14 * t1353
             + T::lit(0.25)
-                * (t2639 + t2581 + t2635 + t2636 - t2628 - t2379 - t2634 - t2637) - t2614
-            - t2633 * t7
-            - T::lit(0.125)
-                * (t2638 - t2620 - t2375 - t2518 - t2519 - t2624 - t2627 - t2360 - t2571
-                    - t2630 - t2631));
-    let t2641 = T::lit(2.0) * t81;
-    let t2642 = t80 + t2640 + z_h * t2309 - r * Ixx - x_h * t2609;
-    let t2643 = t2642 - t2641;
-    let t2644 = t1404 * z_vf;
-    let t2645 = t2644 * t1268;
-    let t2646 = q_2 * y_h;
-    let t2647 = t1407 * y_h;
-    let t2648 = t1408 * y_h;
-    let t2649 = t2456 * a0;
-    let t2650 = t2116 * b1;
-    let t2651 = t2474 * b1;
-    let t2652 = t1980 + t2003 + t2023 + t2029 + t2038 + t2044 + t2647 * t6 * t92
-        + t2441 * theta0 + t2649 * t6 * t92 + t2650 * t6 + t2035 * A1s + t142 * t2280
-        - t1993 - t2009;
-    let t2653 = t2225 + t2648 * t6 * t92 + t2651 * t6 + t2500 * A1s + t2570
-        + t309 * t2280 - t2030 - t2040 - t1408 * z_h * t89 - t2448 * B1s - t2513
-        - t2580 * a1;
-    let t2654 = T::lit(0.25)
-        * (t2652 - t2026 - t2042 - t1407 * z_h * t89 - t2285 * B1s - t2445 * theta0
-            - t2468 * a0 * t89 - t2362) + T::lit(0.5) * (t2000 + t2018 - t1996 - t2006)
-        - T::lit(0.16666666666666666) * (t2222 + t2032 + t2281 - t1977 - t1986 - t2034)
-        - T::lit(0.08333333333333333) * t2653
-        - T::lit(0.125)
-            * (t2015 + t2036 + t2528 + t1681 * z_h + t2565 - t2021 * t6 * t96
-                - t1406 * t92);
-    let t2655 = t2532 * t6;
-    let t2656 = t1991 * t89;
-    let t2657 = t1978 * t92;
-    let t2658 = t2001 * b1;
-    let t2659 = t2658 * t6;
-    let t2660 = t2007 * b1;
-    let t2661 = t2619 + t2621 + t2314 + t2625 + t2359 + t2629 + t2637 + t2202
-        + t2031 * t427 - t2616 - t2375 - t2624 - t2360 - t2630;
-    let t2662 = t2620 + t2518 + t2519 + t2627 + t2571 + t2631 + t2655 * t92 + t2516
-        + t2312 + t2657 * B1s + t2355 + t2659 * t89 - t2618 - t2626;
-    let t2663 = T::lit(2.0) * (t2614 + t31 * t7) + T::lit(0.75) * (t2622 - t2615)
-        + T::lit(0.375) * (t2617 + t1979 * A1s - t2623 - t2531 * t89)
-        + T::lit(0.125)
-            * (t2662 - t2572 - t2632 - t1992 * A1s - t2656 * B1s - t2356 - t2660 * t92)
-        + T::lit(0.3333333333333333) * (t2564 + t2378 - t2376)
-        + T::lit(0.5) * (t2639 + t2635 - t2366 - t2379 - t2634)
-        - T::lit(0.25) * (t2661 - t2636 - t239 * t2280)
-        - T::lit(0.08333333333333333) * (t2547 + t2566)
-        - T::lit(0.16666666666666666) * (t2628 + t2577 + t2341 - t2581 - t2364);
-    let t2664 = t2462 + t2478 + t2178 + t2494 + t2292 + t2584 + t2585 + t2283
-        + t1985 * t427 + t131 * t2280 - t2436 - t2106 - t2460 - t2480;
-    let t2665 = t2442 + t2464 + t2467 + t2484 + t2489 + t2497 + t2060 + t1979 * B1s
-        + t2099 + t2524 + t2657 * A1s + t2174 + t2655 * t89 - t2470;
-    let t2666 = T::lit(0.25) * (t2664 - t2180 - t2492) + T::lit(0.75) * (t2439 - t2455)
-        + T::lit(0.125)
-            * (t2665 - t2482 - t2487 - t2499 - t2660 * t89 - t2656 * A1s - t2172
-                - t2531 * t92)
-        + T::lit(0.375) * (t2459 + t2659 * t92 - t2446 - t1992 * B1s)
-        + T::lit(0.041666666666666664) * t2450
-        + T::lit(0.08333333333333333) * (t2452 - t2501)
-        - T::lit(0.5) * (t2605 + t2582 + t2583 - t2138 - t2291);
-    let t2667 = z_h * t7 - x_h * t6;
-    let t2668 = t95 * t12;
-    let t2669 = t106 * B1s;
-    let t2670 = t2669 * t2667;
-    let t2671 = t121 * t92 * t2667;
-    let t2672 = t126 * t92 * t2667;
-    let t2673 = t1685 * theta0 * t2667;
-    let t2674 = t1631 * theta0 * t2667;
-    let t2675 = t169 * t92 * t2667;
-    let t2676 = t178 * t92 * t2667;
-    let t2677 = t199 * t2667;
-    let t2678 = t207 * t2667;
-    let t2679 = t228 * t2667;
-    let t2680 = t230 * t2667;
-    let t2681 = t233 * t2667;
-    let t2682 = t232 * B1s;
-    let t2683 = t2682 * t2667;
-    let t2684 = t129 * A1s;
-    let t2685 = t304 * A1s;
-    let t2686 = t998 * t92;
-    let t2687 = t1002 * t92;
-    let t2688 = t1017 * t92;
-    let t2689 = t1021 * t92;
-    let t2690 = t696 * B1s;
-    let t2691 = t830 * B1s;
-    let t2692 = t981 * t89;
-    let t2693 = t986 * t89;
-    let t2694 = t1004 * t89;
-    let t2695 = t1008 * t89;
-    let t2696 = t1434 * t2667 + t226 * t2667;
-    let t2697 = t2670 + t2679 + t2681 + t302 * t92 * t2667 + t313 * t2667;
-    let t2698 = T::lit(0.125) * (t2696 + t2680 + t696 - t1437 * t2667 - t830)
-        + T::lit(0.5) * (t2673 + t2676 - t2674 - t2675);
-    let t2699 = t333 * (t2698 - T::lit(0.25) * (t2697 - t2672 - t2677 - t2678 - t2683));
-    let t2700 = t1069 * (t2699 + t335 * t331 * t325 * t12);
-    let t2701 = T::lit(0.5) * t2700;
-    let t2702 = t2668 - t2701;
-    let t2703 = T::lit(2.0) * (t2671 + t339 * t2702);
-    let t2704 = t2699 + t342 * t2702;
-    let t2705 = t349
-        * (T::lit(0.5) * (t2704 / t344 - t2700) - T::lit(0.25) * (t343 * t2703 / t347));
-    let t2706 = t578
-        * (T::lit(0.75) * (t348 * t2703 / t575) - T::lit(0.25) * (t342 * t2703 / t347)
-            - T::lit(0.5) * (t343 * t2702 / t347 + t339 * t2704 / t347));
-    let t2707 = t2668 + t2706;
-    let t2708 = t2707 - t2705 - t2701;
-    let t2709 = T::lit(2.0) * (t2671 + t351 * t2708);
-    let t2710 = t2699 + t342 * t2708;
-    let t2711 = t360
-        * (T::lit(0.5) * (t2710 / t355 - t2700) + t2706 - t2705
-            - T::lit(0.25) * (t354 * t2709 / t358));
-    let t2712 = t586
-        * (T::lit(0.75) * (t359 * t2709 / t583) - T::lit(0.25) * (t342 * t2709 / t358)
-            - T::lit(0.5) * (t354 * t2708 / t358 + t351 * t2710 / t358));
-    let t2713 = t2707 + t2712;
-    let t2714 = t2713 - t2705 - t2711 - t2701;
-    let t2715 = T::lit(2.0) * (t2671 + t362 * t2714);
-    let t2716 = t2699 + t342 * t2714;
-    let t2717 = t371
-        * (T::lit(0.5) * (t2716 / t366 - t2700) + t2706 + t2712 - t2705 - t2711
-            - T::lit(0.25) * (t365 * t2715 / t369));
-    let t2718 = t593
-        * (T::lit(0.75) * (t370 * t2715 / t590) - T::lit(0.25) * (t342 * t2715 / t369)
-            - T::lit(0.5) * (t365 * t2714 / t369 + t362 * t2716 / t369));
-    let t2719 = t2713 + t2718;
-    let t2720 = t2719 - t2705 - t2711 - t2717 - t2701;
-    let t2721 = T::lit(2.0) * (t2671 + t373 * t2720);
-    let t2722 = t2699 + t342 * t2720;
-    let t2723 = t382
-        * (T::lit(0.5) * (t2722 / t377 - t2700) + t2706 + t2712 + t2718 - t2705 - t2711
-            - t2717 - T::lit(0.25) * (t376 * t2721 / t380));
-    let t2724 = t600
-        * (T::lit(0.75) * (t381 * t2721 / t597) - T::lit(0.25) * (t342 * t2721 / t380)
-            - T::lit(0.5) * (t376 * t2720 / t380 + t373 * t2722 / t380));
-    let t2725 = t2719 + t2724;
-    let t2726 = t2725 - t2705 - t2711 - t2717 - t2723 - t2701;
-    let t2727 = T::lit(2.0) * (t2671 + t384 * t2726);
-    let t2728 = t2699 + t342 * t2726;
-    let t2729 = t393
-        * (T::lit(0.5) * (t2728 / t388 - t2700) + t2706 + t2712 + t2718 + t2724 - t2705
-            - t2711 - t2717 - t2723 - T::lit(0.25) * (t387 * t2727 / t391));
-    let t2730 = t607
-        * (T::lit(0.75) * (t392 * t2727 / t604) - T::lit(0.25) * (t342 * t2727 / t391)
-            - T::lit(0.5) * (t387 * t2726 / t391 + t384 * t2728 / t391));
-    let t2731 = t2725 + t2730;
-    let t2732 = t2731 - t2705 - t2711 - t2717 - t2723 - t2729 - t2701;
-    let t2733 = T::lit(2.0) * (t2671 + t395 * t2732);
-    let t2734 = t2699 + t342 * t2732;
-    let t2735 = T::lit(0.5) * (t2734 / t399 - t2700) + t2706 + t2712 + t2718 + t2724
-        + t2730 - t2705 - t2711 - t2717 - t2723 - t2729;
-    let t2736 = t404 * (t2735 - T::lit(0.25) * (t398 * t2733 / t402));
-    let t2737 = t614
-        * (T::lit(0.75) * (t403 * t2733 / t611) - T::lit(0.25) * (t342 * t2733 / t402)
-            - T::lit(0.5) * (t398 * t2732 / t402 + t395 * t2734 / t402));
-    let t2738 = t2731 + t2737;
-    let t2739 = t2738 - t2705 - t2711 - t2717 - t2723 - t2729 - t2736 - t2701;
-    let t2740 = T::lit(2.0) * (t2671 + t406 * t2739);
-    let t2741 = t2699 + t342 * t2739;
-    let t2742 = T::lit(0.5) * (t2741 / t410 - t2700) + t2706 + t2712 + t2718 + t2724
-        + t2730 + t2737 - t2705 - t2711 - t2717 - t2723;
-    let t2743 = t415 * (t2742 - t2729 - t2736 - T::lit(0.25) * (t409 * t2740 / t413));
-    let t2744 = t621
-        * (T::lit(0.75) * (t414 * t2740 / t618) - T::lit(0.25) * (t342 * t2740 / t413)
-            - T::lit(0.5) * (t409 * t2739 / t413 + t406 * t2741 / t413));
-    let t2745 = t2738 + t2744;
-    let t2746 = t2745 - t2705 - t2711 - t2717 - t2723 - t2729 - t2736 - t2743 - t2701;
-    let t2747 = T::lit(2.0) * (t2671 + t417 * t2746);
-    let t2748 = t2699 + t342 * t2746;
-    let t2749 = T::lit(0.5) * (t2748 / t421 - t2700) + t2706 + t2712 + t2718 + t2724
-        + t2730 + t2737 + t2744 - t2705 - t2711 - t2717;
-    let t2750 = t2745
-        + t628
-            * (T::lit(0.75) * (t425 * t2747 / t626)
-                - T::lit(0.25) * (t342 * t2747 / t424)
-                - T::lit(0.5) * (t420 * t2746 / t424 + t417 * t2748 / t424)) - t2705
-        - t2711 - t2717 - t2723 - t2729 - t2736;
-    let t2751 = t2750 - t2743
-        - t426
-            * (t2749 - t2723 - t2729 - t2736 - t2743
-                - T::lit(0.25) * (t420 * t2747 / t424)) - t2701;
-    let t2752 = t101 * t2751;
-    let t2753 = t2685 + t1544 * t2667 + t2686 + t980 * t2667 + t999 * t2667
-        + t1003 * t2667 + t1555 * t2667 + t2688 + t1007 * t2667 + t1011 * t2667
-        + t1014 * t2667 + t1018 * t2667 + t1022 * t2667;
-    let t2754 = t2753 + t2691 + t2692 - t2684 - t1542 * t2667 - t2687 - t984 * t2667
-        - t1552 * t2667 - t1554 * t2667 - t1559 * t2667 - t2689 - t1010 * t2667 - t2690
-        - t2693;
-    let t2755 = t979 * t2667 + t1562 * t2667 + t294 * theta0 * t2667 + t764 * B1s * t2667
-        + t114 * t2751 + t1566 * t2667 + t135 * t2751 + t285 * t2751 + t287 * t2751
-        + t1571 * t2667 + t214 * t2751 - t977 * t2667;
-    let t2756 = t1015 * t2667 + t1024 * t2667 + t1561 * t2667 + t1563 * t2667
-        + t1043 * t2667 + t1045 * t89 * t2667 + t115 * t2751 + t1569 * t2667
-        + t635 * t2751 + t637 * t2751 + t290 * t2751 - t713 * B1s * t2667
-        - t1016 * t2667;
-    let t2757 = T::lit(0.09375)
-        * (t1541 * t2667 + t1545 * t2667 + t1547 * t2667 + t1551 * t2667 - t1543 * t2667
-            - t1548 * t2667 - t988 * t2667 - t991 * t2667)
-        + T::lit(0.1875) * (t990 * t2667 + t1557 * t2667 - t1546 * t2667)
-        + T::lit(0.125)
-            * (t2756 - t1031 * t2667 - t1037 * t2667 - t1041 * t2667 - t1044 * t2667
-                - t1051 * t89 * t2667 - t1564 * t2667 - t134 * t2751 - t633 * t2751
-                - t166 * t2751)
-        + T::lit(0.08333333333333333) * (t1028 * t2667 + t2343 - t2338);
-    let t2758 = t2757 + T::lit(0.041666666666666664) * (t1035 * t2667)
-        + T::lit(0.15625) * (t2694 - t2695)
-        + T::lit(0.5)
-            * (t1059 * t89 * t2667 + t1063 * t89 * t2667 + t286 * t2751
-                - t1057 * t89 * t2667 - t1061 * t89 * t2667 - t289 * t2751)
-        + T::lit(0.375) * (t288 * t2751) + T::lit(0.75) * (t300 * t2751 - t297 * t2751)
-        - T::lit(0.03125) * t2754
-        - T::lit(0.25)
-            * (t2755 - t1039 * t2667 - t292 * theta0 * t2667 - t761 * B1s * t2667
-                - t1568 * t2667 - t109 * t2751 - t632 * t2751 - t1570 * t2667
-                - t198 * t2751);
-    let t2759 = t2758
-        - T::lit(0.0625)
-            * (t1549 * t2667 + t994 * t2667 + t1553 * t2667 + t1560 * t2667
-                + t1025 * t2667 + t1026 * t2667 - t1550 * t2667 - t993 * t2667
-                - t1001 * t2667 - t1013 * t2667 - t1020 * t2667);
-    let t2760 = t647 * t2759;
-    let t2761 = t2698
-        - T::lit(0.25) * (t2697 + t257 * t2751 - t2672 - t2677 - t2678 - t2683 - t2752);
-    let t2762 = t649 * t2761;
-    let t2763 = t2762 - t2310 - t2760;
-    let t2764 = t113 * theta0;
-    let t2765 = t129 * B1s;
-    let t2766 = t304 * B1s;
-    let t2767 = t315 * theta0;
-    let t2768 = t981 * t92;
-    let t2769 = t986 * t92;
-    let t2770 = t1004 * t92;
-    let t2771 = t1008 * t92;
-    let t2772 = t696 * A1s;
-    let t2773 = t830 * A1s;
-    let t2774 = t998 * t89;
-    let t2775 = t1002 * t89;
-    let t2776 = t1017 * t89;
-    let t2777 = t1021 * t89;
-    let t2778 = t113 * t427;
-    let t2779 = t181 * t427;
-    let t2780 = t2766 + t1436 * t2667 + t1438 * t2667 + t2768 + t1141 * t2667
-        + t1151 * t2667 + t1153 * t2667 + t1457 * t2667 + t1158 * t2667 + t1160 * t2667
-        + t2775 - t2765 - t1433 * t2667;
-    let t2781 = t1444 * t2667 + t1148 * t2667 + t2134 + t1171 * t2667 + t1424 * t2667
-        + t1427 * t2667 + t2778 + t112 * t2751 + t259 * t2751 + t261 * t2751
-        + t265 * t2751 + t283 * t2751 - t1443 * t2667;
-    let t2782 = t1161 * t2667 + t1166 * t2667 + t1423 * t2667 + t657 * t2751
-        + t258 * t2751 + t167 * t2751 + t264 * t2751 - t1456 * t2667 - t1162 * t2667
-        - t1426 * t2667 - t116 * t2751 - t658 * t2751 - t659 * t2751;
-    let t2783 = T::lit(0.0625)
-        * (t2059 + t1440 * t2667 + t1447 * t2667 + t1454 * t2667 + t1167 * t2667 - t2067
-            - t1149 * t2667 - t1152 * t2667 - t1458 * t2667 - t1159 * t2667)
-        + T::lit(0.03125)
-            * (t2780 - t1435 * t2667 - t1439 * t2667 - t1441 * t2667 - t2769
-                - t1144 * t2667 - t1453 * t2667 - t1455 * t2667 - t1460 * t2667 - t2774)
-        + T::lit(0.15625)
-            * (t1442 * t2667 + t1145 * t2667 + t1147 * t2667 - t1450 * t2667);
-    let t2784 = t2783
-        + T::lit(0.25)
-            * (t2781 - t1452 * t2667 - t1169 * t2667 - t1425 * t2667 - t1428 * t2667
-                - t2779 - t656 * t2751 - t269 * t2751 - t279 * t2751)
-        + T::lit(0.1875)
-            * (t1451 * t2667 + t1459 * t2667 - t1150 * t2667 - t1168 * t2667)
-        + T::lit(0.21875)
-            * (t2770 + t1154 * t2667 + t1163 * t2667 + t1165 * t2667 - t2771
-                - t1156 * t2667);
-    let t2785 = t2784 + T::lit(0.125) * t2782
-        + T::lit(0.375)
-            * (t1466 * t2667 + t1173 * t2667 + t1177 * t2667 + t1178 * t2667
-                + t255 * t2751 - t1461 * t2667 - t1179 * t2667) + t1468 * t2667
-        + t1470 * t2667 + T::lit(0.09375) * (t2773 + t2776 - t2772 - t2777)
-        - T::lit(0.08333333333333333) * (t2767 + t2142 + t2145 - t2764 - t2147);
-    let t2786 = t2785
-        - T::lit(0.5)
-            * (t1449 * t2667 + t1465 * t2667 + t1430 * t2667 + t1431 * t2667
-                + t256 * t2751 + t260 * t2751 - t1446 * t2667 - t1463 * t2667
-                - t1429 * t2667 - t1432 * t2667) - T::lit(0.3125) * (t1146 * t2667);
-    let t2787 = t2786 - T::lit(0.4375) * (t1164 * t2667)
-        - T::lit(0.16666666666666666) * t2128 - t1467 * t2667 - t1469 * t2667
-        - T::lit(0.75)
-            * (t1175 * t2667 + t1527 * t2667 + t192 * t2751 - t1528 * t2667
-                - t206 * t2751);
-    let t2788 = t445 * z_t * t439;
-    let t2789 = t445 * x_t * t441;
-    let t2790 = t2788 - t2789;
-    let t2791 = t447 * theta_tr;
-    let t2792 = t2791 * t450 * t1201 * t452;
-    let t2793 = t2792 * t2790;
-    let t2794 = T::lit(2.0) * t2790 - T::lit(0.5) * (t2792 * t453 * t2790);
-    let t2795 = T::lit(0.5) * (t2791 * t2790);
-    let t2796 = t2795
-        - T::lit(0.0625) * (t1204 * t1205 * theta_tr * t450 * t1201 * t452 * t2790);
-    let t2797 = t462
-        * (T::lit(0.5) * (t2796 / t457) - T::lit(0.25) * (t2793 + t456 * t2794 / t460));
-    let t2798 = t1211
-        * (T::lit(0.125) * (t2792 * t456 * t2790 / t460)
-            + T::lit(0.75) * (t461 * t2794 / t1209)
-            - T::lit(0.0625) * (t447 * t2794 / t460)
-            - T::lit(0.5) * (t453 * t2796 / t460));
-    let t2799 = T::lit(0.25) * t2793;
-    let t2800 = t2798 - t2799 - t2797;
-    let t2801 = T::lit(2.0) * (t2788 + t464 * t2800 - t2789);
-    let t2802 = t2795 + T::lit(0.25) * (t447 * t2800);
-    let t2803 = t473
-        * (t2798 + T::lit(0.5) * (t2802 / t468)
-            - T::lit(0.25) * (t2793 + t467 * t2801 / t471) - t2797);
-    let t2804 = t2798
-        + t1219
-            * (T::lit(0.75) * (t472 * t2801 / t1217)
-                - T::lit(0.0625) * (t447 * t2801 / t471)
-                - T::lit(0.5) * (t467 * t2800 / t471 + t464 * t2802 / t471));
-    let t2805 = t2804 - t2799 - t2797 - t2803;
-    let t2806 = T::lit(2.0) * (t2788 + t475 * t2805 - t2789);
-    let t2807 = t2795 + T::lit(0.25) * (t447 * t2805);
-    let t2808 = t484
-        * (t2804 + T::lit(0.5) * (t2807 / t479)
-            - T::lit(0.25) * (t2793 + t478 * t2806 / t482) - t2797 - t2803);
-    let t2809 = t2804
-        + t1226
-            * (T::lit(0.75) * (t483 * t2806 / t1224)
-                - T::lit(0.0625) * (t447 * t2806 / t482)
-                - T::lit(0.5) * (t478 * t2805 / t482 + t475 * t2807 / t482));
-    let t2810 = t2809 - t2799 - t2797 - t2803 - t2808;
-    let t2811 = T::lit(2.0) * (t2788 + t486 * t2810 - t2789);
-    let t2812 = t2795 + T::lit(0.25) * (t447 * t2810);
-    let t2813 = t495
-        * (t2809 + T::lit(0.5) * (t2812 / t490)
-            - T::lit(0.25) * (t2793 + t489 * t2811 / t493) - t2797 - t2803 - t2808);
-    let t2814 = t2809
-        + t1233
-            * (T::lit(0.75) * (t494 * t2811 / t1231)
-                - T::lit(0.0625) * (t447 * t2811 / t493)
-                - T::lit(0.5) * (t489 * t2810 / t493 + t486 * t2812 / t493));
-    let t2815 = t2814 - t2799 - t2797 - t2803 - t2808 - t2813;
-    let t2816 = T::lit(2.0) * (t2788 + t497 * t2815 - t2789);
-    let t2817 = t2795 + T::lit(0.25) * (t447 * t2815);
-    let t2818 = t506
-        * (t2814 + T::lit(0.5) * (t2817 / t501)
-            - T::lit(0.25) * (t2793 + t500 * t2816 / t504) - t2797 - t2803 - t2808
-            - t2813);
-    let t2819 = t2814
-        + t1240
-            * (T::lit(0.75) * (t505 * t2816 / t1238)
-                - T::lit(0.0625) * (t447 * t2816 / t504)
-                - T::lit(0.5) * (t500 * t2815 / t504 + t497 * t2817 / t504));
-    let t2820 = t2819 - t2799 - t2797 - t2803 - t2808 - t2813 - t2818;
-    let t2821 = T::lit(2.0) * (t2788 + t508 * t2820 - t2789);
-    let t2822 = t2795 + T::lit(0.25) * (t447 * t2820);
-    let t2823 = t517
-        * (t2819 + T::lit(0.5) * (t2822 / t512)
-            - T::lit(0.25) * (t2793 + t511 * t2821 / t515) - t2797 - t2803 - t2808
-            - t2813 - t2818);
-    let t2824 = t2819
-        + t1247
-            * (T::lit(0.75) * (t516 * t2821 / t1245)
-                - T::lit(0.0625) * (t447 * t2821 / t515)
-                - T::lit(0.5) * (t511 * t2820 / t515 + t508 * t2822 / t515));
-    let t2825 = t2824 - t2799 - t2797 - t2803 - t2808 - t2813 - t2818 - t2823;
-    let t2826 = T::lit(2.0) * (t2788 + t519 * t2825 - t2789);
-    let t2827 = t2795 + T::lit(0.25) * (t447 * t2825);
-    let t2828 = t528
-        * (t2824 + T::lit(0.5) * (t2827 / t523)
-            - T::lit(0.25) * (t2793 + t522 * t2826 / t526) - t2797 - t2803 - t2808
-            - t2813 - t2818 - t2823);
-    let t2829 = t2824
-        + t1254
-            * (T::lit(0.75) * (t527 * t2826 / t1252)
-                - T::lit(0.0625) * (t447 * t2826 / t526)
-                - T::lit(0.5) * (t522 * t2825 / t526 + t519 * t2827 / t526));
-    let t2830 = t2829 - t2799 - t2797 - t2803 - t2808 - t2813 - t2818 - t2823 - t2828;
-    let t2831 = T::lit(2.0) * (t2788 + t530 * t2830 - t2789);
-    let t2832 = t2795 + T::lit(0.25) * (t447 * t2830);
-    let t2833 = t1260
-        * (t2829 + T::lit(0.5) * (t2832 / t534)
-            - T::lit(0.25) * (t2793 + t533 * t2831 / t536) - t2797 - t2803 - t2808
-            - t2813 - t2818 - t2823 - t2828);
-    let t2834 = t2829
-        + t1262
-            * (T::lit(0.75) * (t537 * t2831 / t1259)
-                - T::lit(0.0625) * (t447 * t2831 / t536)
-                - T::lit(0.5) * (t533 * t2830 / t536 + t530 * t2832 / t536)) - t2799
-        - t2797 - t2803 - t2808 - t2813 - t2818;
-    let t2835 = t2795 + T::lit(0.25) * (t447 * (t2834 - t2823 - t2828 - t2833));
-    let t2836 = u_2 * m;
-    let t2837 = t649 * t2759;
-    let t2838 = t647 * t2761;
-    let t2839 = t1963 + t2836;
-    let t2840 = t148 * t2667;
-    let t2841 = t1666 * t2667;
-    let t2842 = t1667 * t2667;
-    let t2843 = t1668 * t2667;
-    let t2844 = t162 * t2667;
-    let t2845 = t1669 * t2667;
-    let t2846 = t1670 * t2667;
-    let t2847 = t203 * t2667;
-    let t2848 = t1558 * t2667;
-    let t2849 = t213 * t2667;
-    let t2850 = t1640 * t2667;
-    let t2851 = t222 * t2667;
-    let t2852 = t225 * t2667;
-    let t2853 = t1664 * t2667;
-    let t2854 = t1665 * t2667;
-    let t2855 = t294 * t2667;
-    let t2856 = t295 * t2667;
-    let t2857 = t296 * t2667;
-    let t2858 = t301 * t2667;
-    let t2859 = t111 * t32 * a * chord * t13;
-    let t2860 = t113 * A1s;
-    let t2861 = t221 * t96;
-    let t2862 = t2859 * t158;
-    let t2863 = t160 * A1s;
-    let t2864 = t113 * b1;
-    let t2865 = t141 * b1;
-    let t2866 = t160 * b1;
-    let t2867 = t2127 * a1_dot;
-    let t2868 = t2133 * a1_dot;
-    let t2869 = t2506 * a1_dot;
-    let t2870 = t544 * a1;
-    let t2871 = t691 * a1;
-    let t2872 = t1172 * t92;
-    let t2873 = t1351 * t92;
-    let t2874 = t1027 * t89;
-    let t2875 = t696 * theta0;
-    let t2876 = t701 * theta0;
-    let t2877 = t1312 * t89;
-    let t2878 = t1036 * t89;
-    let t2879 = t1341 * t89;
-    let t2880 = t1671 * t2667;
-    let t2881 = t108 * t2751;
-    let t2882 = t1673 * t2667;
-    let t2883 = t306 * t2751;
-    let t2884 = t2859 + t2864 + t2867;
-    let t2885 = t2884 + t207 * theta0 * t2667 + t1325 * t92 * t2667 + t1330 * t2667
-        + t1344 * t2667 + t1362 * t89 * t2667 + t117 * t2751 + t2682 * t427 * t2667
-        + t307 * t2751 + t199 * t427 * t2667 + t200 * t2751;
-    let t2886 = t2885 + t322 * t2751 + t242 * t2751 - t2862 - t228 * theta0 * t2667
-        - t716 * theta0 * t2667 - t1326 * t92 * t2667 - t203 * B1s * t2667
-        - t1354 * t2667 - t1361 * t89 * t2667 - t2669 * t427 * t2667 - t132 * t2751
-        - t311 * t2751;
-    let t2887 = t1027 * t96 * t2667 + t2863 + t1314 * t2667 + t1635 * A1s * t2667
-        + t1319 * t92 * t2667 + t2870 + t1640 * B1s * t2667 + t2874 + t292 * B1s * t2667
-        + t1359 * t89 * t2667 + t276 * A1s * t2667 + t1363 * t89 * t2667;
-    let t2888 = T::lit(0.0625)
-        * (t2887 - t2860 - t1312 * t96 * t2667 - t1445 * A1s * t2667
-            - t1320 * t92 * t2667 - t1556 * B1s * t2667 - t2871 - t2877
-            - t295 * B1s * t2667 - t1358 * t89 * t2667 - t273 * A1s * t2667
-            - t1364 * t89 * t2667);
-    let t2889 = t2861 * theta0 * t2667 + t1315 * t2667 + t1324 * t2667 + t1329 * t2667
-        + t1336 * t2667 + t1036 * t96 * t2667 + t223 * A1s * t2667 + t1343 * t2667
-        + t1348 * t2667 + t1352 * t2667 + t1353 * t2667;
-    let t2890 = t1309 * t92 * t2667 + t1334 * t2667 + t1347 * t2667 + t1350 * t2667
-        + t1356 * t92 * t2667 + t713 * t427 * t2667 + t719 * t2751 + t248 * t2751
-        - t1308 * t92 * t2667 - t1357 * t92 * t2667 - t233 * t427 * t2667 - t234 * t2751;
-    let t2891 = t2865 + t2868;
-    let t2892 = t2891 + t1333 * t2667 + t2872 + t1337 * t2667 + t1346 * t2667
-        + t1349 * t2667 + t310 * t2751 + t316 * t2751 + t165 * t2751 - t2873
-        - t1339 * t2667 - t118 * t2751 - t318 * t2751;
-    let t2893 = T::lit(0.08333333333333333)
-        * (t2889 + t2876 + t2878 - t1434 * theta0 * t2667 - t226 * theta0 * t2667
-            - t1322 * t2667 - t189 * B1s * t2667 - t191 * A1s * t2667
-            - t1341 * t96 * t2667 - t2875 - t2879) + T::lit(0.16666666666666666) * t2892;
-    let t2894 = t2893 + T::lit(0.1875) * (t1328 * t92 * t2667 - t1327 * t92 * t2667)
-        + T::lit(0.3333333333333333) * (t163 * t2751)
-        - T::lit(0.125)
-            * (t2886 - t313 * t427 * t2667 - t314 * t2751 - t240 * t2751 - t324 * t2751)
-        - t2888 - T::lit(0.25) * (t2890 - t721 * t2751)
-        - T::lit(0.041666666666666664)
-            * (t705 * theta0 * t2667 + t2866 + t2869 + t222 * B1s * t2667 - t1332 * t2667
-                - t1345 * t2667) - T::lit(0.020833333333333332) * (t1317 * t2667)
-        - T::lit(0.20833333333333334) * (t1355 * t2667);
-    let t2895 = t2894 - T::lit(0.5) * (t428 * t2751 + t174 * t2751 - t432 * t2751);
-    let t2896 = t728 * t2895;
-    let t2897 = t730 * t2787;
-    let t2898 = t2603 * t437 * t438 / t1268;
-    let t2899 = t1379 * t2835;
-    let t2900 = t1567 * t2667 + t220 * t2667;
-    let t2901 = t2613 + t2633 + T::lit(0.16666666666666666) * (t2844 - t2840)
-        + T::lit(0.375) * (t2841 + t2846 - t2842 - t2845)
-        + T::lit(0.125)
-            * (t2847 + t2850 + t2851 + t2853 + t2855 + t2858 - t2848 - t2854 - t2856
-                - t2857)
-        - T::lit(0.25) * (t2900 + t2852 + t2880 + t2881 - t2843 - t2849 - t2882 - t2883);
-    let t2902 = -t2837 - t2838;
-    let t2903 = t81 + r * Iyy + t733 * t2901 + y_h * t2902;
-    let t2904 = t2903 + T::lit(0.5) * t2898 - t80 - t2896 - t2897 - t2899;
-    let t2905 = t1632 * t2667;
-    let t2906 = t1634 * t2667;
-    let t2907 = t1636 * t2667;
-    let t2908 = t1637 * t2667;
-    let t2909 = t205 * t2667;
-    let t2910 = t1448 * t2667;
-    let t2911 = t1635 * t2667;
-    let t2912 = t223 * t2667;
-    let t2913 = t1629 * t2667;
-    let t2914 = t1630 * t2667;
-    let t2915 = t275 * t2667;
-    let t2916 = t276 * t2667;
-    let t2917 = t277 * t2667;
-    let t2918 = t284 * t2667;
-    let t2919 = t235 * t2751;
-    let t2920 = t321 * t2751;
-    let t2921 = t1275 * (x_ht * x_ht) * t1273;
-    let t2922 = t2905 + t2908 + t2909 + t2911 + t2913 + t2916 + t2918 - t2906 - t2907
-        - t2910 - t2912 - t2914 - t2915 - t2917;
-    let t2923 = t2762 - t2760;
-    let t2924 = x_h * t2902;
-    let t2925 = t727
-        * (T::lit(0.08333333333333333) * (t160 - t141) + T::lit(0.125) * t2922
-            + T::lit(0.25) * (t2920 - t2919)) + z_h * t2923;
-    let t2926 = t2925 - T::lit(0.5) * t2921 - t2924;
-    let t2927 = t202 * t89;
-    let t2928 = T::lit(0.25)
-        * (t2675 + t2679 + t2681 + t1407 * t92 * t2667 + t1409 * t92 * t2667
-            + t215 * t2667 + t142 * t2751 - t2673 - t2680 - t107 * B1s * t2667
-            - t1633 * theta0 * t2667) + T::lit(0.5) * (t2674 - t2676)
-        + T::lit(0.125) * (t202 * t96 * t2667 + t2927 - t2678 - t716 * t2667);
-    let t2929 = t746
-        * (t2928
-            - T::lit(0.08333333333333333)
-                * (t2696 + t696 + t1408 * t92 * t2667 + t708 * t2667 + t309 * t2751
-                    - t156 * B1s * t2667 - t705 * t2667)
-            - T::lit(0.16666666666666666) * (t2672 + t2677 + t2752 - t2670)
-            - T::lit(0.041666666666666664) * (t2861 * t2667 + t701)
-            - t1682
-                * (t7 * (t83 - u_2 - T::lit(2.0) * t82)
-                    - t6 * (t90 - T::lit(2.0) * t86)));
-    let t2930 = T::lit(0.125)
-        * (t2908 + t2911 + t2916 + t2918 + t113 + t1692 * t2667 + t1445 * t2667
-            + t273 * t2667 + t280 * t2667 - t2906 - t2914 - t1691 * t2667
-            - t1690 * t2667);
-    let t2931 = T::lit(0.041666666666666664) * t160;
-    let t2932 = T::lit(0.25)
-        * (t2905 + t2909 + t2913 + t2920 + t239 * t2751 - t2907 - t2910 - t2915 - t2917)
-        + t2930 + t2931 - T::lit(0.16666666666666666) * (t141 + t191 * t2667)
-        - T::lit(0.08333333333333333) * t2912;
-    let t2933 = T::lit(0.75) * (t2841 - t2845)
-        + T::lit(0.375) * (t2846 + t1687 * t2667 - t2842 - t1686 * t2667)
-        + T::lit(0.16666666666666666) * (t2843 + t2851 - t2852 - t189 * t2667)
-        + T::lit(0.08333333333333333) * t2844
-        + T::lit(0.25)
-            * (t2853 + t2855 + t2882 + t2883 + t133 * t2667 + t1688 * t2667
-                + t131 * t2751 - t2848 - t2857)
-        + T::lit(0.125)
-            * (t2850 + t2858 + t1556 * t2667 + t298 * t2667 - t2854 - t2856
-                - t1684 * t2667 - t292 * t2667) - T::lit(2.0) * (t31 + t2613)
-        - T::lit(0.5) * (t2900 + t2880 + t2881 - t2847 - t2849);
-    let t2934 = t1973 * t6;
-    let t2935 = t121 * x_h * t89;
-    let t2936 = t126 * x_h;
-    let t2937 = t123 * x_h;
-    let t2938 = t2937 * t89;
-    let t2939 = t2938 * theta0;
-    let t2940 = t1695 * t92;
-    let t2941 = t1981 * t7 * t96;
-    let t2942 = t1984 * t7;
-    let t2943 = t2942 * B1s;
-    let t2944 = t1987 * t7 * t92;
-    let t2945 = t1989 * t7 * t92;
-    let t2946 = t1990 * t7;
-    let t2947 = t2946 * t92;
-    let t2948 = t2947 * theta0;
-    let t2949 = t144 * x_h;
-    let t2950 = t2949 * t89;
-    let t2951 = t2950 * theta0;
-    let t2952 = t1997 * t7;
-    let t2953 = t2952 * t92;
-    let t2954 = t2953 * theta0;
-    let t2955 = t2002 * t7 * t92;
-    let t2956 = t2005 * t7 * t92;
-    let t2957 = t168 * x_h;
-    let t2958 = t2957 * a0;
-    let t2959 = t2958 * t89;
-    let t2960 = t2011 * t7;
-    let t2961 = t2014 * t7;
-    let t2962 = t177 * x_h;
-    let t2963 = t2962 * a0;
-    let t2964 = t2963 * t89;
-    let t2965 = t2019 * t7;
-    let t2966 = t2022 * t7;
-    let t2967 = t2025 * t7;
-    let t2968 = t2028 * t7;
-    let t2969 = t237 * x_h;
-    let t2970 = t106 * x_h;
-    let t2971 = t2970 * A1s;
-    let t2972 = t196 * x_h;
-    let t2973 = t2972 * a1;
-    let t2974 = t107 * x_h;
-    let t2975 = t2974 * b1;
-    let t2976 = t232 * x_h;
-    let t2977 = t2976 * b1;
-    let t2978 = t128 * x_h;
-    let t2979 = t2978 * a1_dot;
-    let t2980 = t202 * x_h;
-    let t2981 = t2980 * a1_dot;
-    let t2982 = t219 * x_h;
-    let t2983 = t2982 * a1_dot;
-    let t2984 = t302 * x_h;
-    let t2985 = t2984 * t89;
-    let t2986 = t1715 * t92;
-    let t2987 = t2024 * t7 * t96;
-    let t2988 = t2027 * t7;
-    let t2989 = t2988 * B1s;
-    let t2990 = t2053 * t7;
-    let t2991 = t319 * x_h;
-    let t2992 = t2976 * A1s;
-    let t2993 = t312 * x_h;
-    let t2994 = t2993 * a1;
-    let t2995 = t113 * t6;
-    let t2996 = t2061 * t7;
-    let t2997 = t2064 * t7;
-    let t2998 = t2071 * t7;
-    let t2999 = t2074 * t7;
-    let t3000 = t2085 * t7;
-    let t3001 = t2087 * t7;
-    let t3002 = t2089 * t7;
-    let t3003 = t2936 * a1;
-    let t3004 = t2937 * a1;
-    let t3005 = t3004 * t89;
-    let t3006 = t2101 * t7;
-    let t3007 = t2949 * a1;
-    let t3008 = t3007 * t89;
-    let t3009 = t2984 * a1;
-    let t3010 = t2131 * t7;
-    let t3011 = t2137 * t7;
-    let t3012 = t2139 * t7;
-    let t3013 = t2937 * a0;
-    let t3014 = t2949 * a0;
-    let t3015 = t3013 * b1;
-    let t3016 = t3014 * b1;
-    let t3017 = t2958 * a1;
-    let t3018 = t2963 * a1;
-    let t3019 = t2978 * t96;
-    let t3020 = t1695 * t89;
-    let t3021 = t2982 * t96;
-    let t3022 = t1715 * t89;
-    let t3023 = t2978 * b1_dot;
-    let t3024 = t2980 * b1_dot;
-    let t3025 = t2982 * b1_dot;
-    let t3026 = t2978 * b1;
-    let t3027 = t2970 * b1;
-    let t3028 = t2168 * t7;
-    let t3029 = t2937 * b1;
-    let t3030 = t3029 * t92;
-    let t3031 = t2170 * t7;
-    let t3032 = t3031 * t89;
-    let t3033 = t699 * x_h;
-    let t3034 = t2949 * b1;
-    let t3035 = t3034 * t92;
-    let t3036 = t2176 * t7;
-    let t3037 = t3036 * t89;
-    let t3038 = t2982 * b1;
-    let t3039 = t2182 * t7;
-    let t3040 = t749 * x_h;
-    let t3041 = t2980 * b1;
-    let t3042 = t212 * x_h;
-    let t3043 = t551 * x_h;
-    let t3044 = t3043 * b1;
-    let t3045 = t554 * x_h;
-    let t3046 = t3045 * b1;
-    let t3047 = t557 * x_h;
-    let t3048 = t3047 * b1;
-    let t3049 = t2970 * a1;
-    let t3050 = t3043 * a1;
-    let t3051 = t2974 * a1;
-    let t3052 = t2976 * a1;
-    let t3053 = t3047 * a1;
-    let t3054 = t3045 * a1;
-    let t3055 = t2978 * a1;
-    let t3056 = t2980 * a1;
-    let t3057 = t2982 * a1;
-    let t3058 = t133 * x_h;
-    let t3059 = t2970 * a0;
-    let t3060 = t3013 * t92;
-    let t3061 = t2204 * t7;
-    let t3062 = t3061 * t89;
-    let t3063 = t3014 * t92;
-    let t3064 = t2208 * t7;
-    let t3065 = t3064 * t89;
-    let t3066 = t2212 * t7;
-    let t3067 = t2214 * t7;
-    let t3068 = t2216 * t7;
-    let t3069 = t2218 * t7;
-    let t3070 = t2978 * a0;
-    let t3071 = t2980 * a0;
-    let t3072 = t2936 * t89 + t2943;
-    let t3073 = t3072 + t2966 + t2968 + t2973 + t2977 + t2050 * t7 * t92 + t2990 + t2992;
-    let t3074 = T::lit(0.5)
-        * (t2939 + t2954 + t2955 + t2964 - t2948 - t2951 - t2956 - t2959);
-    let t3075 = t2940 + t2969 + t2979;
-    let t3076 = T::lit(0.125)
-        * (t3075 + t2983 + t2987 - t2941 - t2965 - t2967 - t2986 - t2991);
-    let t3077 = t333
-        * (T::lit(0.25)
-            * (t3073 - t2945 - t2960 - t2961 - t2971 - t2975 - t2981 - t2985 - t2989
-                - t2994) + t3074 + t3076);
-    let t3078 = t1069 * (t3077 + t2228 * t6 * t331 * t325);
-    let t3079 = T::lit(0.5) * t3078;
-    let t3080 = t2934 - t3079;
-    let t3081 = T::lit(2.0) * (t2935 + t339 * t3080 - t2944);
-    let t3082 = t3077 + t342 * t3080;
-    let t3083 = t349
-        * (T::lit(0.5) * (t3082 / t344 - t3078) - T::lit(0.25) * (t343 * t3081 / t347));
-    let t3084 = t578
-        * (T::lit(0.75) * (t348 * t3081 / t575) - T::lit(0.25) * (t342 * t3081 / t347)
-            - T::lit(0.5) * (t343 * t3080 / t347 + t339 * t3082 / t347));
-    let t3085 = t2934 + t3084;
-    let t3086 = t3085 - t3083 - t3079;
-    let t3087 = T::lit(2.0) * (t2935 + t351 * t3086 - t2944);
-    let t3088 = t3077 + t342 * t3086;
-    let t3089 = t360
-        * (T::lit(0.5) * (t3088 / t355 - t3078) + t3084 - t3083
-            - T::lit(0.25) * (t354 * t3087 / t358));
-    let t3090 = t586
-        * (T::lit(0.75) * (t359 * t3087 / t583) - T::lit(0.25) * (t342 * t3087 / t358)
-            - T::lit(0.5) * (t354 * t3086 / t358 + t351 * t3088 / t358));
-    let t3091 = t3085 + t3090;
-    let t3092 = t3091 - t3083 - t3089 - t3079;
-    let t3093 = T::lit(2.0) * (t2935 + t362 * t3092 - t2944);
-    let t3094 = t3077 + t342 * t3092;
-    let t3095 = t371
-        * (T::lit(0.5) * (t3094 / t366 - t3078) + t3084 + t3090 - t3083 - t3089
-            - T::lit(0.25) * (t365 * t3093 / t369));
-    let t3096 = t593
-        * (T::lit(0.75) * (t370 * t3093 / t590) - T::lit(0.25) * (t342 * t3093 / t369)
-            - T::lit(0.5) * (t365 * t3092 / t369 + t362 * t3094 / t369));
-    let t3097 = t3091 + t3096;
-    let t3098 = t3097 - t3083 - t3089 - t3095 - t3079;
-    let t3099 = T::lit(2.0) * (t2935 + t373 * t3098 - t2944);
-    let t3100 = t3077 + t342 * t3098;
-    let t3101 = t382
-        * (T::lit(0.5) * (t3100 / t377 - t3078) + t3084 + t3090 + t3096 - t3083 - t3089
-            - t3095 - T::lit(0.25) * (t376 * t3099 / t380));
-    let t3102 = t600
-        * (T::lit(0.75) * (t381 * t3099 / t597) - T::lit(0.25) * (t342 * t3099 / t380)
-            - T::lit(0.5) * (t376 * t3098 / t380 + t373 * t3100 / t380));
-    let t3103 = t3097 + t3102;
-    let t3104 = t3103 - t3083 - t3089 - t3095 - t3101 - t3079;
-    let t3105 = T::lit(2.0) * (t2935 + t384 * t3104 - t2944);
-    let t3106 = t3077 + t342 * t3104;
-    let t3107 = t393
-        * (T::lit(0.5) * (t3106 / t388 - t3078) + t3084 + t3090 + t3096 + t3102 - t3083
-            - t3089 - t3095 - t3101 - T::lit(0.25) * (t387 * t3105 / t391));
-    let t3108 = t607
-        * (T::lit(0.75) * (t392 * t3105 / t604) - T::lit(0.25) * (t342 * t3105 / t391)
-            - T::lit(0.5) * (t387 * t3104 / t391 + t384 * t3106 / t391));
-    let t3109 = t3103 + t3108;
-    let t3110 = t3109 - t3083 - t3089 - t3095 - t3101 - t3107 - t3079;
-    let t3111 = T::lit(2.0) * (t2935 + t395 * t3110 - t2944);
-    let t3112 = t3077 + t342 * t3110;
-    let t3113 = T::lit(0.5) * (t3112 / t399 - t3078) + t3084 + t3090 + t3096 + t3102
-        + t3108 - t3083 - t3089 - t3095 - t3101 - t3107;
-    let t3114 = t404 * (t3113 - T::lit(0.25) * (t398 * t3111 / t402));
-    let t3115 = t614
-        * (T::lit(0.75) * (t403 * t3111 / t611) - T::lit(0.25) * (t342 * t3111 / t402)
-            - T::lit(0.5) * (t398 * t3110 / t402 + t395 * t3112 / t402));
-    let t3116 = t3109 + t3115;
-    let t3117 = t3116 - t3083 - t3089 - t3095 - t3101 - t3107 - t3114 - t3079;
-    let t3118 = T::lit(2.0) * (t2935 + t406 * t3117 - t2944);
-    let t3119 = t3077 + t342 * t3117;
-    let t3120 = T::lit(0.5) * (t3119 / t410 - t3078) + t3084 + t3090 + t3096 + t3102
-        + t3108 + t3115 - t3083 - t3089 - t3095 - t3101;
-    let t3121 = t415 * (t3120 - t3107 - t3114 - T::lit(0.25) * (t409 * t3118 / t413));
-    let t3122 = t621
-        * (T::lit(0.75) * (t414 * t3118 / t618) - T::lit(0.25) * (t342 * t3118 / t413)
-            - T::lit(0.5) * (t409 * t3117 / t413 + t406 * t3119 / t413));
-    let t3123 = t3116 + t3122;
-    let t3124 = t3123 - t3083 - t3089 - t3095 - t3101 - t3107 - t3114 - t3121 - t3079;
-    let t3125 = T::lit(2.0) * (t2935 + t417 * t3124 - t2944);
-    let t3126 = t3077 + t342 * t3124;
-    let t3127 = T::lit(0.5) * (t3126 / t421 - t3078) + t3084 + t3090 + t3096 + t3102
-        + t3108 + t3115 + t3122 - t3083 - t3089 - t3095;
-    let t3128 = t3123
-        + t628
-            * (T::lit(0.75) * (t425 * t3125 / t626)
-                - T::lit(0.25) * (t342 * t3125 / t424)
-                - T::lit(0.5) * (t420 * t3124 / t424 + t417 * t3126 / t424)) - t3083
-        - t3089 - t3095 - t3101 - t3107 - t3114;
-    let t3129 = t3128 - t3121
-        - t426
-            * (t3127 - t3101 - t3107 - t3114 - t3121
-                - T::lit(0.25) * (t420 * t3125 / t424)) - t3079;
-    let t3130 = t101 * t3129;
-    let t3131 = t2282 * t7;
-    let t3132 = t2942 * theta0;
-    let t3133 = t2013 * t7;
-    let t3134 = t3133 * theta0;
-    let t3135 = t2288 * t7;
-    let t3136 = t2290 * t7;
-    let t3137 = t2974 * a0;
-    let t3138 = t2067 * t6 + t2998 * A1s + t2084 * t7 + t3001 * A1s + t2968 * B1s
-        + t2125 * t7 + t2126 * t7 + t3042 * t992 + t3046 * a1_dot + t3051 * A1s
-        + t3054 * b1_dot - t2059 * t6;
-    let t3139 = t2940 * B1s + t2987 * B1s + t2070 * t7 * t96 + t1725 * t92 + t2078 * t7
-        + t2082 * t7 - t2941 * B1s - t2986 * B1s - t2965 * B1s - t2967 * B1s
-        - t1722 * t92 - t2077 * t7 * t96;
-    let t3140 = t2997 * A1s + t2068 * t7 + t2092 * t7 + t2096 * t7 + t2100 * t7 * t96
-        + t2104 * t7 + t1731 * t92 + t2111 * t7 + t2114 * t7 + t2119 * t7 + t2123 * t7
-        + t2969 * B1s;
-    let t3141 = t3140 + t3019 * A1s + t3020 * A1s + t3023 * A1s + t3025 * A1s
-        + t3040 * b1 + t2979 * B1s + t2983 * B1s + t3053 * t96 + t1828 * t89
-        - t2996 * A1s - t2073 * t7;
-    let t3142 = t3141 - t3000 * A1s - t3002 * A1s - t1729 * t92 - t2108 * t7 * t96
-        - t2110 * t7 - t2991 * B1s - t3021 * A1s - t3022 * A1s - t3033 * b1
-        - t3044 * a1_dot - t3048 * a1_dot;
-    let t3143 = t2063 * t7 + t3009 * t89 + t2134 * t6 + t2155 * t7 + t3032 * theta0
-        + t3035 * theta0 + t3049 * A1s + t3058 * a0 + t3062 * B1s + t3063 * B1s
-        + t2995 * t427 + t114 * t3129 + t135 * t3129;
-    let t3144 = t3143 + t3134 * t427 + t285 * t3129 + t287 * t3129 + t3135 * t427
-        + t214 * t3129 - t2066 * t7 - t3003 * t89 - t3011 * theta0 - t3030 * theta0
-        - t3037 * theta0 - t2972 * t1023 - t3060 * B1s;
-    let t3145 = t3005 * theta0 + t3013 * t89 * A1s + t3066 * t89 + t2963 * b1 * t92
-        + t3068 * t89 + t3014 * a1 * t92 + t286 * t3129 - t3008 * theta0
-        - t3014 * t89 * A1s - t2958 * b1 * t92 - t3067 * t89 - t3013 * a1 * t92;
-    let t3146 = t3006 * B1s + t2117 * t7 + t2136 * t7 + t2153 * t7 + t2156 * t7
-        + t2158 * t7 + t2936 * b1 * t92 + t3039 * t89 + t2972 * t992 + t3051 * b1
-        + t115 * t3129 + t3131 * t427;
-    let t3147 = t3146 + t635 * t3129 + t637 * t3129 + t290 * t3129 - t2115 * t7
-        - t2124 * t7 - t3010 * theta0 - t3012 * theta0 - t2157 * t7 - t3027 * B1s
-        - t3028 * t89 - t2984 * b1 * t92 - t3049 * b1;
-    let t3148 = T::lit(0.0625)
-        * (t3138 - t2999 * A1s - t2083 * t7 - t2094 * t7 - t2113 * t7 - t2121 * t7
-            - t3024 * A1s - t2975 * B1s - t2981 * B1s - t3042 * t1023)
-        + T::lit(0.08333333333333333)
-            * (t315 * t6 * theta0 + t2142 * t6 + t2145 * t6 - t2995 * theta0 - t2130 * t7
-                - t2147 * t6);
-    let t3149 = t3148 + T::lit(0.09375) * t3139
-        + T::lit(0.03125)
-            * (t3142 - t3050 * t96 - t1827 * t89 - t3050 * b1_dot - t3053 * b1_dot)
-        + T::lit(0.5) * (t3145 - t3069 * t89 - t289 * t3129)
-        + T::lit(0.125)
-            * (t3147 - t134 * t3129 - t633 * t3129 - t2287 * t7 * t427 - t166 * t3129)
-        + T::lit(0.16666666666666666) * (t2128 * t6) + t3015 * t89 + t3018 * t89
-        + T::lit(0.21875)
-            * (t3026 * t96 + t1823 * t89 + t3026 * b1_dot + t3038 * b1_dot - t3038 * t96
-                - t1826 * t89);
-    let t3150 = t3149
-        + T::lit(0.15625) * (t2969 * a1 + t3055 * a1_dot + t3057 * a1_dot - t2991 * a1)
-        + T::lit(0.375)
-            * (t2976 * a0 * theta0 + t3070 * a0_dot + t2982 * a0 * a0_dot + t2972 * t1042
-                + t288 * t3129 - t3059 * theta0 - t2993 * t1042)
-        - T::lit(0.25)
-            * (t3144 - t3065 * B1s - t560 * x_h * a0 - t3132 * t427 - t109 * t3129
-                - t181 * t6 * t427 - t632 * t3129 - t198 * t3129 - t3136 * t427)
-        - T::lit(0.1875)
-            * (t2081 * t7 + t2961 * B1s + t2993 * t992 + t2993 * t1023 - t2966 * B1s
-                - t2977 * B1s - t3052 * A1s);
-    let t3151 = t3150 - T::lit(0.041666666666666664) * (t2143 * t7) - t3016 * t89
-        - t3017 * t89 - T::lit(0.4375) * (t3041 * b1_dot)
-        - T::lit(0.3125) * (t3056 * a1_dot)
-        - T::lit(0.75)
-            * (t3071 * a0_dot + t3059 * t427 + t297 * t3129 - t3137 * t427
-                - t300 * t3129);
-    let t3152 = t647 * t3151;
-    let t3153 = T::lit(0.25)
-        * (t3073 + t3130 - t2945 - t2960 - t2961 - t2971 - t2975 - t2981 - t2985 - t2989
-            - t2994 - t257 * t3129) + t3074;
-    let t3154 = t3153 + t3076;
-    let t3155 = t649 * t3154;
-    let t3156 = t2431 + t3155 - t3152;
-    let t3157 = t3031 * t92;
-    let t3158 = t3036 * t92;
-    let t3159 = t2340 * t7;
-    let t3160 = t3004 * t92;
-    let t3161 = t2353 * t7;
-    let t3162 = t3161 * t89;
-    let t3163 = t3007 * t92;
-    let t3164 = t2357 * t7;
-    let t3165 = t3164 * t89;
-    let t3166 = t3042 * a1;
-    let t3167 = t1027 * x_h;
-    let t3168 = t2978 * a0_dot;
-    let t3169 = t1030 * x_h;
-    let t3170 = t2980 * a0_dot;
-    let t3171 = t2982 * a0_dot;
-    let t3172 = t3043 * a0;
-    let t3173 = t3045 * a0;
-    let t3174 = t2374 * t7;
-    let t3175 = t2970 * theta0;
-    let t3176 = t2974 * theta0;
-    let t3177 = t2972 * a0;
-    let t3178 = t3042 * a0;
-    let t3179 = t2940 * A1s + t2997 * B1s + t2987 * A1s + t2313 * t7 + t2322 * t7
-        + t2324 * t7 + t2118 * t7 * t96 + t1828 * t92 + t2327 * t7 + t2329 * t7
-        + t3019 * B1s + t3020 * B1s;
-    let t3180 = t3179 + t3023 * B1s + t3025 * B1s + t2969 * b1 + t3048 * t96
-        + t1725 * t89 + t3026 * a1_dot + t3038 * a1_dot + t3055 * t96 + t1729 * t89
-        + t3055 * b1_dot + t3057 * b1_dot;
-    let t3181 = t3180 - t2996 * B1s - t2941 * A1s - t2986 * A1s - t2965 * A1s
-        - t2967 * A1s - t2315 * t7 - t3000 * B1s - t3002 * B1s - t1827 * t92
-        - t2122 * t7 * t96 - t3021 * B1s;
-    let t3182 = t2320 * t7 + t2323 * t7 + t2961 * A1s + t2328 * t7 + t3024 * B1s
-        + t2974 * t992 + t2976 * t992 + t3041 * a1_dot + t3052 * B1s + t3056 * b1_dot
-        + t2976 * t1023 - t2966 * A1s - t2998 * B1s;
-    let t3183 = t2311 * t7 * B1s + t3039 * t92 + t2339 * t7 + t979 * x_h + t3160 * theta0
-        + t3165 * theta0 + t3170 * theta0 + t3060 * A1s + t3065 * A1s + t112 * t3129
-        + t259 * t3129 + t261 * t3129;
-    let t3184 = t3183 + t3175 * t427 + t265 * t3129 + t3178 * t427 + t283 * t3129
-        - t3028 * t92 - t2319 * t7 - t2344 * t7 - t977 * x_h - t3162 * theta0
-        - t3163 * theta0 - t3062 * A1s - t3063 * A1s;
-    let t3185 = t3157 * theta0 + t3061 * t92 * B1s + t2368 * t7 * t89 + t3016 * t92
-        + t3017 * t92 + t2371 * t7 * t89 + t256 * t3129 + t260 * t3129 - t3158 * theta0
-        - t3064 * t92 * B1s - t3015 * t92 - t2369 * t7 * t89;
-    let t3186 = t3006 * A1s + t2331 * t7 + t3003 * t92 + t2361 * t7 * t89 + t2973 * b1
-        + t3169 * a0_dot + t3172 * a0_dot + t3047 * a0 * a0_dot + t2976 * t1042
-        + t657 * t3129 + t258 * t3129 + t167 * t3129;
-    let t3187 = t3186 + t3058 * t427 + t264 * t3129 - t2330 * t7 - t2335 * t7
-        - t3027 * A1s - t2970 * t992 - t2352 * t7 * t89 - t3009 * t92 - t3166 * b1
-        - t3168 * theta0 - t3171 * theta0 - t2970 * t1042;
-    let t3188 = T::lit(0.0625)
-        * (t3182 - t3001 * B1s - t2336 * t7 - t2977 * A1s - t3046 * b1_dot - t3051 * B1s
-            - t2974 * t1023)
-        + T::lit(0.25)
-            * (t3184 - t3173 * a0_dot - t656 * t3129 - t3176 * t427 - t269 * t3129
-                - t3177 * t427 - t279 * t3129)
-        + T::lit(0.1875)
-            * (t2321 * t7 + t2337 * t7 + t2975 * A1s + t2981 * A1s - t2999 * B1s
-                - t2968 * A1s - t3054 * a1_dot) + T::lit(0.3125) * (t2317 * t7)
-        + T::lit(0.125)
-            * (t3187 - t116 * t3129 - t658 * t3129 - t634 * x_h * t427 - t659 * t3129);
-    let t3189 = t3188 + T::lit(0.4375) * (t2333 * t7) + t3066 * t92 + t3068 * t92
-        + T::lit(0.75)
-            * (t2348 * t7 + t3159 * t427 + t206 * t3129 - t192 * t3129 - t3174 * t427)
-        + T::lit(0.09375)
-            * (t2991 * A1s + t3033 * a1 + t3050 * a1_dot + t3053 * a1_dot - t2969 * A1s
-                - t2979 * A1s - t2983 * A1s - t3040 * a1)
-        - T::lit(0.03125)
-            * (t3181 - t3022 * B1s - t3044 * t96 - t1722 * t89 - t2991 * b1
-                - t3044 * b1_dot - t3048 * b1_dot - t3057 * t96 - t1731 * t89)
-        - T::lit(0.15625)
-            * (t2091 * t7 * t96 + t1826 * t92 + t2316 * t7 + t2318 * t7 - t1823 * t92
-                - t2095 * t7 * t96);
-    let t3190 = t3189 - T::lit(0.5) * (t3185 - t2370 * t7 * t89 - t3018 * t92)
-        - T::lit(0.21875) * (t2325 * t7 + t2332 * t7 + t2334 * t7 - t2326 * t7)
-        - T::lit(0.08333333333333333) * (t2338 * t6 + t3167 * a0_dot - t2343 * t6)
-        - T::lit(0.375)
-            * (t2342 * t7 * theta0 + t2346 * t7 + t2349 * t7 + t2350 * t7
-                - t3159 * theta0 - t2351 * t7 - t255 * t3129) - t3067 * t92 - t3069 * t92
-        - T::lit(0.041666666666666664) * (t1034 * x_h * a0_dot);
-    let t3191 = t444 * x_t;
-    let t3192 = t448 * x_t * t450 * t1201 * t452;
-    let t3193 = T::lit(0.125) * t3192;
-    let t3194 = t3193 - t3191;
-    let t3195 = t462
-        * (T::lit(0.125) * (t3192 + t447 * t3194 / t457)
-            - T::lit(0.5) * (t461 * t3194 / t460));
-    let t3196 = t1211
-        * (T::lit(1.5) * (t1581 * t3194 / t1209) - T::lit(0.25) * (t455 * t3194 / t460)
-            - T::lit(0.5) * (t456 * t3194 / t460));
-    let t3197 = t3196 + t3193 - t3191 - t3195;
-    let t3198 = t473
-        * (T::lit(0.125) * (t3192 + t447 * t3197 / t468) + t3196 - t3195
-            - T::lit(0.5) * (t472 * t3197 / t471));
-    let t3199 = t1219
-        * (T::lit(1.5) * (t1585 * t3197 / t1217) - T::lit(0.25) * (t466 * t3197 / t471)
-            - T::lit(0.5) * (t467 * t3197 / t471));
-    let t3200 = t3196 + t3199;
-    let t3201 = t3200 + t3193 - t3191 - t3195 - t3198;
-    let t3202 = t484
-        * (T::lit(0.125) * (t3192 + t447 * t3201 / t479) + t3196 + t3199 - t3195 - t3198
-            - T::lit(0.5) * (t483 * t3201 / t482));
-    let t3203 = t1226
-        * (T::lit(1.5) * (t1590 * t3201 / t1224) - T::lit(0.25) * (t477 * t3201 / t482)
-            - T::lit(0.5) * (t478 * t3201 / t482));
-    let t3204 = t3200 + t3203;
-    let t3205 = t3204 + t3193 - t3191 - t3195 - t3198 - t3202;
-    let t3206 = t495
-        * (T::lit(0.125) * (t3192 + t447 * t3205 / t490) + t3196 + t3199 + t3203 - t3195
-            - t3198 - t3202 - T::lit(0.5) * (t494 * t3205 / t493));
-    let t3207 = t1233
-        * (T::lit(1.5) * (t1595 * t3205 / t1231) - T::lit(0.25) * (t488 * t3205 / t493)
-            - T::lit(0.5) * (t489 * t3205 / t493));
-    let t3208 = t3204 + t3207;
-    let t3209 = t3208 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206;
-    let t3210 = T::lit(0.125) * (t3192 + t447 * t3209 / t501) + t3196 + t3199 + t3203
-        + t3207 - t3195 - t3198 - t3202 - t3206 - T::lit(0.5) * (t505 * t3209 / t504);
-    let t3211 = t506 * t3210;
-    let t3212 = t1240
-        * (T::lit(1.5) * (t1601 * t3209 / t1238) - T::lit(0.25) * (t499 * t3209 / t504)
-            - T::lit(0.5) * (t500 * t3209 / t504));
-    let t3213 = t3208 + t3212;
-    let t3214 = t3213 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206 - t3211;
-    let t3215 = T::lit(0.125) * (t3192 + t447 * t3214 / t512) + t3196 + t3199 + t3203
-        + t3207 + t3212 - t3195 - t3198 - t3202 - t3206;
-    let t3216 = t517 * (t3215 - t3211 - T::lit(0.5) * (t516 * t3214 / t515));
-    let t3217 = t1247
-        * (T::lit(1.5) * (t1607 * t3214 / t1245) - T::lit(0.25) * (t510 * t3214 / t515)
-            - T::lit(0.5) * (t511 * t3214 / t515));
-    let t3218 = t3213 + t3217;
-    let t3219 = t3218 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206 - t3211 - t3216;
-    let t3220 = T::lit(0.125) * (t3192 + t447 * t3219 / t523) + t3196 + t3199 + t3203
-        + t3207 + t3212 + t3217 - t3195 - t3198 - t3202;
-    let t3221 = t528
-        * (t3220 - t3206 - t3211 - t3216 - T::lit(0.5) * (t527 * t3219 / t526));
-    let t3222 = t1254
-        * (T::lit(1.5) * (t1613 * t3219 / t1252) - T::lit(0.25) * (t521 * t3219 / t526)
-            - T::lit(0.5) * (t522 * t3219 / t526));
-    let t3223 = t3218 + t3222;
-    let t3224 = t3223 + t3193 - t3191 - t3195 - t3198 - t3202 - t3206 - t3211 - t3216
-        - t3221;
-    let t3225 = T::lit(0.125) * (t3192 + t447 * t3224 / t534) + t3196 + t3199 + t3203
-        + t3207 + t3212 + t3217 + t3222 - t3195 - t3198;
-    let t3226 = t3223
-        + t1262
-            * (T::lit(1.5) * (t1619 * t3224 / t1259)
-                - T::lit(0.25) * (t532 * t3224 / t536)
-                - T::lit(0.5) * (t533 * t3224 / t536)) + t3193 - t3191 - t3195 - t3198
-        - t3202 - t3206;
-    let t3227 = t3226 - t3211 - t3216 - t3221
-        - t1260
-            * (t3225 - t3202 - t3206 - t3211 - t3216 - t3221
-                - T::lit(0.5) * (t537 * t3224 / t536));
-    let t3228 = T::lit(0.5) * (t1404 * t1268);
-    let t3229 = t649 * t3151;
-    let t3230 = t647 * t3154;
-    let t3231 = -t3229 - t3230;
-    let t3232 = q_2 * Izz;
-    let t3233 = t141 * t6;
-    let t3234 = t2950 * B1s;
-    let t3235 = t2437 * t7;
-    let t3236 = t2953 * B1s;
-    let t3237 = t152 * x_h;
-    let t3238 = t3237 * t89;
-    let t3239 = t3238 * B1s;
-    let t3240 = t2443 * t7;
-    let t3241 = t3240 * t92;
-    let t3242 = t3241 * B1s;
-    let t3243 = t2447 * t7;
-    let t3244 = t3243 * theta0;
-    let t3245 = t160 * t6;
-    let t3246 = t2451 * t7;
-    let t3247 = t2453 * t7;
-    let t3248 = t3247 * t92;
-    let t3249 = t2457 * t7;
-    let t3250 = t3249 * t92;
-    let t3251 = t3164 * t92;
-    let t3252 = t2962 * b1;
-    let t3253 = t3252 * t89;
-    let t3254 = t3237 * a1;
-    let t3255 = t3254 * t89;
-    let t3256 = t2465 * t7;
-    let t3257 = t3256 * t92;
-    let t3258 = t183 * x_h;
-    let t3259 = t3258 * b1;
-    let t3260 = t3259 * t89;
-    let t3261 = t2472 * t7;
-    let t3262 = t2475 * t7;
-    let t3263 = t2949 * t92;
-    let t3264 = t3263 * A1s;
-    let t3265 = t2952 * t89;
-    let t3266 = t3265 * A1s;
-    let t3267 = t3237 * t92;
-    let t3268 = t3267 * A1s;
-    let t3269 = t3240 * t89;
-    let t3270 = t3269 * A1s;
-    let t3271 = t3237 * b1;
-    let t3272 = t3271 * t92;
-    let t3273 = t2485 * t7;
-    let t3274 = t3273 * t89;
-    let t3275 = t2962 * a1;
-    let t3276 = t3275 * t92;
-    let t3277 = t2490 * t7;
-    let t3278 = t3277 * t89;
-    let t3279 = t3258 * a1;
-    let t3280 = t3279 * t92;
-    let t3281 = t2495 * t7;
-    let t3282 = t3281 * t89;
-    let t3283 = t156 * x_h;
-    let t3284 = t3283 * a0;
-    let t3285 = t1918 * t92;
-    let t3286 = t2471 * t7 * t96;
-    let t3287 = t2512 * t7;
-    let t3288 = t3029 * t89;
-    let t3289 = t3271 * t89;
-    let t3290 = t3273 * t92;
-    let t3291 = t3161 * t92;
-    let t3292 = t2527 * t7;
-    let t3293 = t2957 * a1;
-    let t3294 = t2546 * t7;
-    let t3295 = t673 * x_h;
-    let t3296 = t148 * x_h;
-    let t3297 = t3283 * b1;
-    let t3298 = t162 * x_h;
-    let t3299 = t221 * x_h;
-    let t3300 = t3299 * a1_dot;
-    let t3301 = t3254 * t92;
-    let t3302 = t3256 * t89;
-    let t3303 = t3299 * a0_dot;
-    let t3304 = t674 * x_h;
-    let t3305 = t3299 * a0;
-    let t3306 = t224 * x_h;
-    let t3307 = t3306 * a0;
-    let t3308 = t108 * t3129;
-    let t3309 = t3133 * t427;
-    let t3310 = t306 * t3129;
-    let t3311 = t2988 * t427;
-    let t3312 = t2127 * t6 * t96 + t2508 * t6 + t2966 * theta0 + t3292 * theta0
-        + t3279 * b1 * t89 + t2534 * t7 * t92 + t3011 * B1s + t2559 * t7 + t3297 * theta0
-        + t2573 * t7 * t89 + t3254 * b1 * t92 + t3054 * a0_dot;
-    let t3313 = t3312 + t3178 * b1 + t3173 * a1_dot + t117 * t3129 + t2943 * t427
-        + t307 * t3129 + t200 * t3129 + t2990 * t427 + t2992 * t427 + t322 * t3129
-        + t2973 * t427 + t242 * t3129;
-    let t3314 = t3313 - t2506 * t6 * t96 - t2523 * t6 - t2961 * theta0 - t3293 * b1 * t89
-        - t2533 * t7 * t92 - t2538 * t7 - t2550 * t7 - t2975 * theta0 - t2981 * theta0
-        - t3004 * b1 * t92 - t2574 * t7 * t89;
-    let t3315 = T::lit(0.125)
-        * (t3314 - t3170 * A1s - t132 * t3129 - t2989 * t427 - t311 * t3129
-            - t2960 * t427 - t314 * t3129 - t2971 * t427 - t240 * t3129 - t2994 * t427
-            - t324 * t3129);
-    let t3316 = t2995 * B1s + t2129 * t7 * t96 + t1920 * t92 + t2509 * t7 + t3289 * A1s
-        + t3290 * A1s + t2520 * t6 + t2521 * t7 * t92 + t3255 * B1s + t3257 * B1s
-        + t3237 * t1023 * t89 + t1639 * x_h;
-    let t3317 = t3316 + t3032 * B1s + t3272 * B1s + t2957 * t992 * t92 + t2568 * t7 * t89
-        + t3160 * A1s + t3302 * A1s + t2575 * t7 * t89 + t3258 * t1023 * t92
-        - t1917 * t92 - t3245 * B1s - t2507 * t7 * t96;
-    let t3318 = t3317 - t3288 * A1s - t3157 * A1s - t2517 * t6 - t2522 * t7 * t92
-        - t3005 * B1s - t3291 * B1s - t2937 * t1023 * t89 - t1638 * x_h - t3030 * B1s
-        - t3274 * B1s - t2567 * t7 * t89;
-    let t3319 = t2940 * theta0 + t3286 * theta0 + t2511 * t7 + t2530 * t7 + t2537 * t7
-        + t2543 * t7 + t2152 * t7 * t96 + t3294 * A1s + t1927 * t92 + t2549 * t7
-        + t2554 * t7 + t2557 * t7;
-    let t3320 = t3319 + t2558 * t7 + t2969 * theta0 + t3298 * b1 + t2979 * theta0
-        + t3168 * A1s + t3299 * b1 * a0_dot + t3284 * B1s + t702 * x_h * a0
-        + t3305 * b1_dot + t3177 * b1 - t2941 * theta0 - t3285 * theta0;
-    let t3321 = t3320 - t2965 * theta0 - t2526 * t7 - t3010 * B1s - t3159 * A1s
-        - t1925 * t92 - t2548 * t7 * t96 - t3295 * theta0 - t3296 * b1 - t3169 * a1_dot
-        - t3050 * a0_dot - t3059 * B1s;
-    let t3322 = t1308 * x_h * t89 + t2503 * t7 * t92 + t2542 * t7 + t2553 * t7
-        + t2556 * t7 + t2561 * t7 * t92 + t3237 * t1042 * t89 + t3041 * a0_dot
-        + t3071 * b1_dot + t3006 * t427 + t234 * t3129;
-    let t3323 = T::lit(0.25)
-        * (t3322 + t3027 * t427 + t721 * t3129 - t2502 * t7 * t92 - t1309 * x_h * t89
-            - t2937 * t1042 * t89 - t2562 * t7 * t92 - t3137 * a1 - t719 * t3129
-            - t2968 * t427 - t2977 * t427 - t248 * t3129);
-    let t3324 = t2525 * t6 + t2541 * t7 + t2544 * t7 + t2552 * t7 + t2555 * t7
-        + t3026 * a0_dot + t3070 * t96 + t1172 * t6 * t89 + t3070 * b1_dot + t118 * t3129
-        + t318 * t3129 - t2510 * t6 - t2545 * t7;
-    let t3325 = T::lit(0.0625)
-        * (t3318 - t3258 * t992 * t92 - t3167 * a1_dot - t3162 * A1s - t3301 * A1s
-            - t2957 * t1023 * t92 - t2576 * t7 * t89) + t3323
-        + T::lit(0.041666666666666664)
-            * (t3287 * theta0 + t2529 * t6 + t3261 * B1s + t3304 * a1 * a0_dot
-                + t3304 * a0 * a1_dot - t2514 * t6 - t2540 * t7 - t2551 * t7
-                - t3300 * theta0 - t3303 * A1s);
-    let t3326 = t3325
-        + T::lit(0.020833333333333332) * (t2515 * t7 - t1312 * x_h * a1_dot)
-        + T::lit(0.1875)
-            * (t3237 * t992 * t89 + t2535 * t7 * t92 - t2937 * t992 * t89
-                - t2536 * t7 * t92)
-        + T::lit(0.20833333333333334) * (t2560 * t7 + t3307 * b1)
-        + T::lit(0.3333333333333333) * (t163 * t3129) - t3315
+                * (t872 + (t14 * t1356 + t426 * t935) - t862 - t853 - B1s * t993
+                    - theta0 * t1043))
         - T::lit(0.08333333333333333)
-            * (t3321 - t3033 * a0 - t3172 * a1_dot - t3284 * a1)
-        - T::lit(0.16666666666666666)
-            * (t3324 - t3305 * t96 - t1351 * t6 * t89 - t3059 * a1 - t310 * t3129
-                - t316 * t3129 - t165 * t3129)
-        - T::lit(0.5) * (t428 * t3129 + t174 * t3129 - t432 * t3129);
-    let t3327 = t728 * t3326;
-    let t3328 = t730 * t3190;
-    let t3329 = t3134 + t3012;
-    let t3330 = t3239 + t3011 + t3253 + t3255 + t3257 + t3261 + t3266 + t3268 + t3037
-        + t3272 + t3276 + t3137 + t3282 - t3234;
-    let t3331 = T::lit(0.25)
-        * (t3329 + t3262 + t3309 + t3310 - t3244 - t3136 - t3308 - t3311)
-        + T::lit(0.08333333333333333) * (t3245 - t3233)
-        + T::lit(0.16666666666666666) * (t3235 - t3246)
-        + T::lit(0.375) * (t3242 + t3248 - t3236 - t3250)
+            * (t857 + (t14 * t1358 + t119 * t935) - B1s * t1076 - t1091)
+        - T::lit(0.16666666666666666) * (t874 + t936 - t868)
+        - T::lit(0.125) * (t877 + t1108 - t173 * t1359);
+    let t1361 = rho * t1063;
+    let t1362 = T::lit(0.5) * (t1361 * S_x + t1027 * (rho * S_x) / t1063);
+    let t1363 = x_t * t1343;
+    let t1364 = t628 * t1173
+        + (t525 * t1131 + (t1340 * t1363 + (t4 * t1352 + t586 * t1080))) - y_h * t1024;
+    let t1365 = x_vf * t1348;
+    let t1366 = T::lit(0.25) * (t1347 * t1365 / t1350);
+    let t1367 = t33 * (t1364 - t1366);
+    let t1368 = t616 * t1352 + (t517 * t1057 + t519 * (t1059 - t1065))
+        - t626 * (t1360 - T::lit(0.041666666666666664) * t1098) - t627 * (t1024 - t1362)
+        - t28 * t1367;
+    let t1369 = t14 * t451;
+    let t1370 = t14 * t447;
+    let t1371 = t140 * t859;
+    let t1372 = t107 * t1368
+        - t43
+            * (T::lit(0.25) * (t1054 + t215 * t935 - t1053)
+                + T::lit(0.125)
+                    * (t129 * t1370 + (t1119 + t140 * t1369) - t1045 - A1s * t860
+                        - B1s * t1371) - T::lit(0.08333333333333333) * t1036
+                - T::lit(0.5) * t1055 - T::lit(0.16666666666666666) * t1099);
+    let t1373 = t1372 - t45 * t1057;
+    let t1374 = T::lit(0.375) * (t129 * t1369 - t1075 - B1s * t860)
+        + (T::lit(0.75) * t1074
+            + (T::lit(0.16666666666666666) * (t1066 + t1077 - t966)
+                + (T::lit(0.08333333333333333) * t1072
+                    + (T::lit(0.125) * (t1068 + t140 * t1370 - A1s * t1371 - t1120)
+                        + T::lit(0.25)
+                            * (t1070 - t1071
+                                + (t997 - t1069
+                                    + (t1079 + (t968 + (t209 * t935 + t475 * t867)))))))))
+        - T::lit(0.5) * (-t995 - t1078);
+    let t1375 = t632 * t1373
+        - t43 * (t1374 - T::lit(0.3333333333333333) * (t1073 - t992)) - t634 * t1352
+        - t56 * t1367 - t65 * t1368;
+    let t1376 = t1373 - t108 * t1375;
+    let t1377 = t1368 - t104 * t1375 - t106 * t1376;
+    let t1378 = m * r;
+    let t1379 = theta0 * t478;
+    let t1380 = t762 - theta0 * t484;
+    let t1381 = t159 + t162;
+    let t1382 = T::lit(0.5) * (t763 - t1379 - t1380)
+        + T::lit(0.125) * (t164 + t1381 - t165);
+    let t1383 = t195 * A1s;
+    let t1384 = t227 + t1383;
+    let t1385 = t192 + t241;
+    let t1386 = t217 + t756;
+    let t1387 = t1385 + (t757 + t1384) - t1386;
+    let t1388 = t196 * A1s;
+    let t1389 = t199 + t1388;
+    let t1390 = t1382 - T::lit(0.25) * (t1387 - t1389);
+    let t1391 = t140 * t255;
+    let t1392 = T::lit(2.0) * t1391 - t276 * t1390;
+    let t1393 = t152 * t1390;
+    let t1394 = t1393 - t272 * t1390;
+    let t1395 = t293
+        * (T::lit(0.25) * (t290 * t1390 / t262 - t153 * t1392 / t262)
+            + T::lit(0.75) * (t260 * t1392 / t292)
+            - T::lit(0.5) * (t253 * t1394 / t262));
+    let t1396 = t274 * t1390;
+    let t1397 = T::lit(0.5) * t1396;
+    let t1398 = t263
+        * (T::lit(0.5) * (t1394 / t258 - t1396) - T::lit(0.25) * (t259 * t1392 / t262));
+    let t1399 = t1398 - t1395;
+    let t1400 = -t1397 - t1399;
+    let t1401 = T::lit(2.0) * (t1391 + t280 * t1400);
+    let t1402 = t1393 + t153 * t1400;
+    let t1403 = t1395
+        + t312
+            * (T::lit(0.75) * (t285 * t1401 / t311)
+                - T::lit(0.25) * (t153 * t1401 / t287)
+                - T::lit(0.5) * (t284 * t1400 / t287 + t280 * t1402 / t287));
+    let t1404 = t1398
+        + t288
+            * (T::lit(0.5) * (t1402 / t282 - t1396) - t1399
+                - T::lit(0.25) * (t284 * t1401 / t287));
+    let t1405 = t1403 - t1404;
+    let t1406 = t1405 - t1397;
+    let t1407 = T::lit(2.0) * (t1391 + t301 * t1406);
+    let t1408 = t1393 + t153 * t1406;
+    let t1409 = t329
+        * (T::lit(0.75) * (t306 * t1407 / t328) - T::lit(0.25) * (t153 * t1407 / t308)
+            - T::lit(0.5) * (t305 * t1406 / t308 + t301 * t1408 / t308));
+    let t1410 = t1403 + t1409;
+    let t1411 = t309
+        * (t1405 + T::lit(0.5) * (t1408 / t303 - t1396)
+            - T::lit(0.25) * (t305 * t1407 / t308));
+    let t1412 = t1410 - (t1397 + t1411) - t1404;
+    let t1413 = T::lit(2.0) * (t1391 + t318 * t1412);
+    let t1414 = t1393 + t153 * t1412;
+    let t1415 = t347
+        * (T::lit(0.75) * (t323 * t1413 / t346) - T::lit(0.25) * (t153 * t1413 / t325)
+            - T::lit(0.5) * (t322 * t1412 / t325 + t318 * t1414 / t325));
+    let t1416 = t1410 + t1415;
+    let t1417 = t1404
+        + (t1411
+            + t326
+                * (t1405 + T::lit(0.5) * (t1414 / t320 - t1396) - (t1411 - t1409)
+                    - T::lit(0.25) * (t322 * t1413 / t325)));
+    let t1418 = t1397 + t1417;
+    let t1419 = t1416 - t1418;
+    let t1420 = T::lit(2.0) * (t1391 + t336 * t1419);
+    let t1421 = t1393 + t153 * t1419;
+    let t1422 = t365
+        * (T::lit(0.75) * (t341 * t1420 / t364) - T::lit(0.25) * (t153 * t1420 / t343)
+            - T::lit(0.5) * (t340 * t1419 / t343 + t336 * t1421 / t343));
+    let t1423 = t1416 + t1422;
+    let t1424 = t1417 - (t1403 + (t1409 + t1415));
+    let t1425 = t344
+        * (T::lit(0.5) * (t1421 / t338 - t1396) - t1424
+            - T::lit(0.25) * (t340 * t1420 / t343));
+    let t1426 = t1423 - (t1397 + t1425) - t1417;
+    let t1427 = T::lit(2.0) * (t1391 + t354 * t1426);
+    let t1428 = t1393 + t153 * t1426;
+    let t1429 = t384
+        * (T::lit(0.75) * (t359 * t1427 / t383) - T::lit(0.25) * (t153 * t1427 / t361)
+            - T::lit(0.5) * (t358 * t1426 / t361 + t354 * t1428 / t361));
+    let t1430 = t1423 + t1429;
+    let t1431 = t1425
+        + t362
+            * (T::lit(0.5) * (t1428 / t356 - t1396) - t1424 - (t1425 - t1422)
+                - T::lit(0.25) * (t358 * t1427 / t361));
+    let t1432 = t1430 - t1418 - t1431;
+    let t1433 = T::lit(2.0) * (t1391 + t373 * t1432);
+    let t1434 = t1393 + t153 * t1432;
+    let t1435 = t392
+        * (T::lit(0.75) * (t378 * t1433 / t389) - T::lit(0.25) * (t153 * t1433 / t380)
+            - T::lit(0.5) * (t377 * t1432 / t380 + t373 * t1434 / t380));
+    let t1436 = t1430 + t1435 - t1431;
+    let t1437 = t1424 + (t1431 - (t1422 + t1429));
+    let t1438 = t381
+        * (T::lit(0.5) * (t1434 / t375 - t1396) - t1437
+            - T::lit(0.25) * (t377 * t1433 / t380));
+    let t1439 = t1417 + (t1397 + t1438);
+    let t1440 = t1436 - t1439;
+    let t1441 = T::lit(2.0) * (t1391 + t395 * t1440);
+    let t1442 = t1393 + t153 * t1440;
+    let t1443 = t1436
+        + t408
+            * (T::lit(0.75) * (t405 * t1441 / t403)
+                - T::lit(0.25) * (t153 * t1441 / t402)
+                - T::lit(0.5) * (t398 * t1440 / t402 + t395 * t1442 / t402)) - t1439
+        - t406
+            * (t1435 + T::lit(0.5) * (t1442 / t400 - t1396) - t1437 - t1438
+                - T::lit(0.25) * (t398 * t1441 / t402));
+    let t1444 = t116 * t1443;
+    let t1445 = t1382 - T::lit(0.25) * (t1387 + t144 * t1443 - t1389 - t1444);
+    let t1446 = t413 * t1445;
+    let t1447 = theta0 * t482 - t1137;
+    let t1448 = t199 * B1s + t197 * A1s - t1148;
+    let t1449 = t1149 - t1151 + (t129 * t962 - t129 * t963);
+    let t1450 = t1153 + (t173 * t981 - t173 * t982);
+    let t1451 = t1161 + t1162;
+    let t1452 = t202 * A1s + B1s * t241 + (t192 * B1s - A1s * t240);
+    let t1453 = t163 * t173;
+    let t1454 = t165 * B1s + A1s * t1453 - (t175 * A1s + t167 * A1s)
+        - (t162 * B1s + t164 * B1s - (t173 * t984 - t173 * t985));
+    let t1455 = t161 * t173;
+    let t1456 = t1158 + (t1157 - (t159 * B1s + A1s * t1455));
+    let t1457 = t140 * t1167 - t140 * t1168 - (t140 * t1165 - t140 * t1166);
+    let t1458 = theta0 * t450 - theta0 * t442 + (A1s * t693 - A1s * t695);
+    let t1459 = t129 * t946 - t129 * t947 + (t129 * t948 - t129 * t949);
+    let t1460 = t129 * t445;
+    let t1461 = t129 * t444;
+    let t1462 = t129 * t575;
+    let t1463 = t129 * t694;
+    let t1464 = theta0 * t1460 - theta0 * t1461 + (B1s * t1462 - B1s * t1463);
+    let t1465 = t1144 + t140 * t1141 - (t140 * t1142 + A1s * t535);
+    let t1466 = t1171 + t475 * t482;
+    let t1467 = t475 * t494;
+    let t1468 = T::lit(0.5) * (t438 * t1443 + t1458 - t1459)
+        + (t1457
+            + (T::lit(0.03125) * (-t1454 - t1456)
+                + (T::lit(0.0625) * (t1451 - t1452)
+                    + (T::lit(0.21875) * t1450
+                        + (T::lit(0.125) * (t425 * t1443 + t1449 - t1145)
+                            + (T::lit(0.1875) * t1448
+                                + (T::lit(0.375) * (t1139 + t414 * t1443 - t1447)
+                                    + T::lit(0.15625) * t1147)))))))
+        - T::lit(0.25) * (t1150 + t474 * t1443 - t1464 - t1465);
+    let t1469 = t1468 - T::lit(0.4375) * t1132 - T::lit(0.3125) * t1134
+        - T::lit(0.75) * (t496 * t1443 + t1466 - t1467);
+    let t1470 = t504 * t1469;
+    let t1471 = t1378 + t1446 - t1470;
+    let t1472 = A1s * t703;
+    let t1473 = t735 - t1472;
+    let t1474 = A1s * t478;
+    let t1475 = t129 * t134;
+    let t1476 = B1s * t1475;
+    let t1477 = t129 * t441;
+    let t1478 = t129 * t439;
+    let t1479 = t601 + t1476 - (t1477 + t1478);
+    let t1480 = t129 * t725;
+    let t1481 = t737 - t1480;
+    let t1482 = t129 * t170;
+    let t1483 = B1s * t1482;
+    let t1484 = t129 * t738;
+    let t1485 = t1481 + (t1483 - t1484);
+    let t1486 = theta0 * t491;
+    let t1487 = t740 - t1486;
+    let t1488 = t239 * t475;
+    let t1489 = theta0 * t239;
+    let t1490 = t417 + t1489;
+    let t1491 = t472 - t1488 - (t501 * t1443 + t1490);
+    let t1492 = t196 * t475;
+    let t1493 = t1492 + t225 * t1443;
+    let t1494 = t1446 - t1470;
+    let t1495 = t413 * t1469;
+    let t1496 = t504 * t1445;
+    let t1497 = -t1495 - t1496;
+    let t1498 = t506
+        * (T::lit(0.125) * (t1479 + (t498 + t727) - t1485)
+            + (T::lit(0.16666666666666666) * (t730 - t728)
+                + T::lit(0.375) * (t1473 + t1474 - t602))
+            - T::lit(0.25) * (t1487 - t1491 - t1493)) + z_h * t1494 - x_h * t1497;
+    let t1499 = m * p;
+    let t1500 = t1495 + t1499;
+    let t1501 = w * (v * rho);
+    let t1502 = t1496 + T::lit(0.5) * (S_z * t1501 / t1063);
+    let t1503 = t1349 * t1350;
+    let t1504 = T::lit(0.5) * t1503;
+    let t1505 = t1092 - t1083;
+    let t1506 = a1 * t531;
+    let t1507 = t201 - t573;
+    let t1508 = t129 * t449;
+    let t1509 = t605 - t1508;
+    let t1510 = t1509 - t1481;
+    let t1511 = t450 + t1460;
+    let t1512 = t129 * t736;
+    let t1513 = t838 + t1512;
+    let t1514 = t159 * theta_t;
+    let t1515 = t159 * t729;
+    let t1516 = t1514 - t1515;
+    let t1517 = t1102 - t1101;
+    let t1518 = t732 - t482;
+    let t1519 = b1 * t530;
+    let t1520 = a1_dot * t1081;
+    let t1521 = T::lit(0.1875) * (t140 * (t1112 - t1111))
+        + (T::lit(0.25)
+            * (a0_dot * t1014
+                + (b1_dot * t1128
+                    + (t475 * (t539 - t199) + (t1443 * t1507 + t140 * (t1126 - t1122))))
+                - a1 * t494)
+            + (T::lit(0.041666666666666664)
+                * (a0_dot * t1506 + a1_dot * t1089 - theta0 * t548 - A1s * t727)
+                + (T::lit(0.16666666666666666)
+                    * (a1 * t482 + (t534 * t1443 + t173 * t1505) - a0_dot * t981
+                        - b1_dot * t1083) + (t527 * t1443 + b1 * t741))))
+        - T::lit(0.0625)
+            * (t1516
+                + (a1_dot * t941
+                    + (t140 * (t1086 - t1085)
+                        + (B1s * (t1511 - t1513) + (t129 * t1109 + A1s * t1510)))))
         - T::lit(0.125)
-            * (t3330 - t3008 - t3251 - t3260 - t3264 - t3270 - t3035 - t3274 - t3278
-                - t3280 - t3284);
-    let t3332 = T::lit(0.5) * t2645;
-    let t3333 = T::lit(0.25) * (t1655 * t3227);
-    let t3334 = t79 + t733 * t3331 + y_h * t3231;
-    let t3335 = t3334 + t3332 - t3232 - t3327 - t3328 - t3333;
-    let t3336 = t2613 * t6;
-    let t3337 = t2950 * A1s;
-    let t3338 = t2953 * A1s;
-    let t3339 = t3238 * A1s;
-    let t3340 = t3241 * A1s;
-    let t3341 = t3277 * t92;
-    let t3342 = t3281 * t92;
-    let t3343 = t3034 * t89;
-    let t3344 = t3275 * t89;
-    let t3345 = t3279 * t89;
-    let t3346 = t3263 * B1s;
-    let t3347 = t3265 * B1s;
-    let t3348 = t3267 * B1s;
-    let t3349 = t3269 * B1s;
-    let t3350 = t3283 * theta0;
-    let t3351 = t3252 * t92;
-    let t3352 = t3247 * t89;
-    let t3353 = t3259 * t92;
-    let t3354 = t3249 * t89;
-    let t3355 = t2974 * t427;
-    let t3356 = t235 * t3129;
-    let t3357 = t2976 * t427;
-    let t3358 = t321 * t3129;
-    let t3359 = t3340 + t3341 + t3343 + t3158 + t3294 + t3346 + t3349 + t3165 + t3301
-        + t3352 + t3170 + t3353 + t3303 - t3338;
-    let t3360 = t3176 + t3171;
-    let t3361 = T::lit(0.375) * (t3337 + t3345 - t3339 - t3344)
-        + T::lit(0.125)
-            * (t3359 - t3342 - t3174 - t3289 - t3290 - t3347 - t3348 - t3163 - t3302
-                - t3351 - t3354) + T::lit(0.16666666666666666) * (t3298 - t3296);
-    let t3362 = t3155 - t3152;
-    let t3363 = p * Izz
-        + t727
-            * (t3361 - t3336 - t2633 * t6
-                - T::lit(0.25)
-                    * (t3360 + t3307 + t3355 + t3356 - t3350 - t3178 - t3357 - t3358))
-        + z_h * t3362 + T::lit(2.0) * t78;
-    let t3364 = t3363 - t77 - x_h * t3231;
-    let t3365 = t2939 + t2955 + t2966 + t2968 + t2977 + t2983 + t2647 * t7 * t92
-        + t3238 * theta0 + t2649 * t7 * t92 + t2650 * t7 + t2974 * A1s - t2948 - t2959
-        - t2967;
-    let t3366 = t3075 + t1408 * x_h * t89 + t3243 * B1s + t3287 + t3306 * a1
-        + t309 * t3129 - t2941 - t2965 - t2648 * t7 * t92 - t2651 * t7 - t3283 * A1s;
-    let t3367 = T::lit(0.5) * (t2951 + t2956 - t2954 - t2964)
-        + T::lit(0.125)
-            * (t2961 + t2975 + t1965 * t92 + t3292 + t1681 * x_h + t3297
-                - t2021 * t7 * t96)
-        - T::lit(0.16666666666666666) * (t3072 + t2973 + t3130 - t2945 - t2960 - t2971)
-        - T::lit(0.25)
-            * (t3365 - t2981 - t1407 * x_h * t89 - t3133 * B1s - t3241 * theta0
-                - t3258 * a0 * t89 - t3166 - t142 * t3129)
-        - T::lit(0.08333333333333333) * (t3366 - t3300)
-        - T::lit(0.041666666666666664) * (t3285 + t3295 - t3286);
-    let t3368 = t2532 * t7;
-    let t3369 = t2937 * t92;
-    let t3370 = t2946 * t89;
-    let t3371 = t2957 * b1;
-    let t3372 = t2658 * t7;
-    let t3373 = t3341 + t3343 + t3158 + t3346 + t3165 + t3352 + t3357 + t3358 + t3058
-        + t2970 * t427 + t239 * t3129 - t3338 - t3174 - t3347;
-    let t3374 = t3342 + t3289 + t3290 + t3348 + t3302 + t3354 + t3368 * t92 + t3288
-        + t3157 + t3369 * B1s + t3162 + t3372 * t89 - t3340 - t3349;
-    let t3375 = t3234 + t3008 + t3251 + t3264 + t3035 + t3278 + t3310 + t131 * t3129
-        - t3253 - t3266 - t3037 - t3276 - t3137 - t3311;
-    let t3376 = t3239 + t3255 + t3257 + t3268 + t3272 + t3282 + t2938 * B1s + t3005
-        + t3291 + t3369 * A1s + t3030 + t3368 * t89 - t3260 - t3270;
-    let t3377 = T::lit(0.5) * (t3329 + t3309 - t3011 - t3136 - t3308)
-        + T::lit(0.16666666666666666) * (t3262 + t3010 + t3059 - t3233 - t3244 - t3261)
-        + T::lit(0.25) * (t3375 - t3131 - t2942 * t427)
-        + T::lit(0.3333333333333333) * (t3235 + t3135 - t3132)
-        + T::lit(0.75) * (t3248 - t3236)
-        + T::lit(0.375) * (t3242 + t2947 * B1s - t3250 - t3372 * t92)
-        + T::lit(0.041666666666666664) * t3245
-        + T::lit(0.08333333333333333) * (t3284 - t3246);
-    let t3378 = t113 * B1s;
-    let t3379 = t1027 * t92;
-    let t3380 = t129 * theta0;
-    let t3381 = t2133 * t96;
-    let t3382 = t141 * B1s;
-    let t3383 = t1030 * t92;
-    let t3384 = t202 * t92;
-    let t3385 = t3384 * theta0;
-    let t3386 = t2127 * t151;
-    let t3387 = t3386 * b1_dot;
-    let t3388 = t549 * b1;
-    let t3389 = t181 * a1;
-    let t3390 = t1036 * t92;
-    let t3391 = t1038 * t92;
-    let t3392 = t1172 * t89;
-    let t3393 = t1174 * t89;
-    let t3394 = T::lit(0.16666666666666666) * t113;
-    let t3395 = T::lit(0.08333333333333333) * t315;
-    let t3396 = T::lit(0.25) * t141 - t3394 - t3395;
-    let t3397 = t333 * t3396;
-    let t3398 = t567 * t3396;
-    let t3399 = t3397 - T::lit(0.5) * (t569 * t3396);
-    let t3400 = t349
-        * (T::lit(0.5) * (t3399 / t344 - t3398) + T::lit(0.25) * (t572 * t3396 / t347));
-    let t3401 = t578
-        * (T::lit(0.25) * (t573 * t3396 / t347 + t574 * t3396 / t347)
-            - T::lit(0.5) * (t339 * t3399 / t347)
-            - T::lit(0.75) * (t576 * t3396 / t575));
-    let t3402 = T::lit(0.5) * t3398;
-    let t3403 = t3401 - t3402 - t3400;
-    let t3404 = t3397 + t342 * t3403;
-    let t3405 = t360
-        * (t3401 - T::lit(0.5) * (t3398 + t359 * t3403 / t358 - t3404 / t355) - t3400);
-    let t3406 = t3401
-        + t586
-            * (T::lit(1.5) * (t584 * t3403 / t583)
-                - T::lit(0.5)
-                    * (t353 * t3403 / t358 + t354 * t3403 / t358 + t351 * t3404 / t358));
-    let t3407 = t3406 - t3402 - t3400 - t3405;
-    let t3408 = t3397 + t342 * t3407;
-    let t3409 = t371
-        * (t3406 - T::lit(0.5) * (t3398 + t370 * t3407 / t369 - t3408 / t366) - t3400
-            - t3405);
-    let t3410 = t3406
-        + t593
-            * (T::lit(1.5) * (t591 * t3407 / t590)
-                - T::lit(0.5)
-                    * (t364 * t3407 / t369 + t365 * t3407 / t369 + t362 * t3408 / t369));
-    let t3411 = t3410 - t3402 - t3400 - t3405 - t3409;
-    let t3412 = t3397 + t342 * t3411;
-    let t3413 = t382
-        * (t3410 - T::lit(0.5) * (t3398 + t381 * t3411 / t380 - t3412 / t377) - t3400
-            - t3405 - t3409);
-    let t3414 = t3410
-        + t600
-            * (T::lit(1.5) * (t598 * t3411 / t597)
-                - T::lit(0.5)
-                    * (t375 * t3411 / t380 + t376 * t3411 / t380 + t373 * t3412 / t380));
-    let t3415 = t3414 - t3402 - t3400 - t3405 - t3409 - t3413;
-    let t3416 = t3397 + t342 * t3415;
-    let t3417 = t393
-        * (t3414 - T::lit(0.5) * (t3398 + t392 * t3415 / t391 - t3416 / t388) - t3400
-            - t3405 - t3409 - t3413);
-    let t3418 = t3414
-        + t607
-            * (T::lit(1.5) * (t605 * t3415 / t604)
-                - T::lit(0.5)
-                    * (t386 * t3415 / t391 + t387 * t3415 / t391 + t384 * t3416 / t391));
-    let t3419 = t3418 - t3402 - t3400 - t3405 - t3409 - t3413 - t3417;
-    let t3420 = t3397 + t342 * t3419;
-    let t3421 = t404
-        * (t3418 - T::lit(0.5) * (t3398 + t403 * t3419 / t402 - t3420 / t399) - t3400
-            - t3405 - t3409 - t3413 - t3417);
-    let t3422 = t3418
-        + t614
-            * (T::lit(1.5) * (t612 * t3419 / t611)
-                - T::lit(0.5)
-                    * (t397 * t3419 / t402 + t398 * t3419 / t402 + t395 * t3420 / t402));
-    let t3423 = t3422 - t3402 - t3400 - t3405 - t3409 - t3413 - t3417 - t3421;
-    let t3424 = t3397 + t342 * t3423;
-    let t3425 = t415
-        * (t3422 - T::lit(0.5) * (t3398 + t414 * t3423 / t413 - t3424 / t410) - t3400
-            - t3405 - t3409 - t3413 - t3417 - t3421);
-    let t3426 = t3422
-        + t621
-            * (T::lit(1.5) * (t619 * t3423 / t618)
-                - T::lit(0.5)
-                    * (t408 * t3423 / t413 + t409 * t3423 / t413 + t406 * t3424 / t413));
-    let t3427 = t3426 - t3402 - t3400 - t3405 - t3409 - t3413 - t3417 - t3421 - t3425;
-    let t3428 = t3397 + t342 * t3427;
-    let t3429 = t3426 - T::lit(0.5) * (t3398 + t425 * t3427 / t424 - t3428 / t421)
-        - t3400 - t3405 - t3409 - t3413 - t3417 - t3421 - t3425;
-    let t3430 = t3426
-        + t628
-            * (T::lit(1.5) * (t627 * t3427 / t626)
-                - T::lit(0.5)
-                    * (t419 * t3427 / t424 + t420 * t3427 / t424 + t417 * t3428 / t424))
-        - t3402 - t3400 - t3405 - t3409 - t3413;
-    let t3431 = t3430 - t3417 - t3421 - t3425 - t426 * t3429;
-    let t3432 = t101 * t3431;
-    let t3433 = t2127 * t96 + t2508;
-    let t3434 = t3380 + t3382 + t304 * theta0 + t315 * a1 + t115 * t3431 + t635 * t3431
-        + t637 * t3431 + t290 * t3431 - t3383 - t3388 - t3390 - t1040 * t92
-        - t134 * t3431;
-    let t3435 = T::lit(0.16666666666666666) * (t3433 - t2141 * b1_dot)
-        + T::lit(0.08333333333333333) * (t3379 + t2141 * t96 + t2517 - t3378)
-        + T::lit(0.125) * (t3434 - t633 * t3431 - t166 * t3431)
-        + T::lit(0.041666666666666664) * (t1034 * t92 + t547 * b1 - t315 * B1s)
-        + T::lit(0.625) * t2525 + T::lit(0.375) * (t3392 + t1176 * t89 + t288 * t3431)
-        - T::lit(0.25)
-            * (t3381 + t3385 + t2523 + t114 * t3431 + t135 * t3431 + t285 * t3431
-                + t287 * t3431 + t214 * t3431 - t3391 - t109 * t3431 - t632 * t3431
-                - t198 * t3431);
-    let t3436 = t3435
-        - T::lit(0.5) * (t2510 + t3389 + t289 * t3431 - t3387 - t286 * t3431)
-        - T::lit(0.75) * (t3393 + t297 * t3431 - t300 * t3431);
-    let t3437 = T::lit(0.25) * (t141 + t3432 - t257 * t3431) - t3394 - t3395;
-    let t3438 = t649 * t3437 - t647 * t3436;
-    let t3439 = t2859 * epsilon;
-    let t3440 = t141 * A1s;
-    let t3441 = t549 * a1;
-    let t3442 = t1174 * t92;
-    let t3443 = t1030 * t89;
-    let t3444 = t2927 * theta0;
-    let t3445 = t1038 * t89;
-    let t3446 = t2870 + t2874;
-    let t3447 = t181 * b1 + t3386 * a1_dot;
-    let t3448 = t2878 + t315 * b1 + t3441 + t3443 + t1040 * t89 + t657 * t3431
-        + t258 * t3431 + t167 * t3431 + t264 * t3431 - t2875 - t3440 - t830 * theta0;
-    let t3449 = T::lit(0.25)
-        * (t3439 + t3444 + t112 * t3431 + t259 * t3431 + t261 * t3431 + t265 * t3431
-            + t283 * t3431 - t2864 - t3445 - t656 * t3431 - t269 * t3431 - t279 * t3431)
-        + T::lit(0.625) * t2865;
-    let t3450 = t3449 + T::lit(0.375) * (t2872 + t1176 * t92 + t255 * t3431)
-        + T::lit(0.125) * (t3448 - t116 * t3431 - t658 * t3431 - t659 * t3431)
-        - T::lit(0.16666666666666666) * (t2859 + t2867 - t2141 * a1_dot)
-        - T::lit(0.08333333333333333) * (t3446 + t2859 * t155 - t2860)
-        - T::lit(0.5) * (t3447 + t256 * t3431 + t260 * t3431 - t2868)
-        - T::lit(0.041666666666666664) * (t547 * a1 + t1034 * t89 - t315 * A1s)
-        - T::lit(0.75) * (t3442 + t192 * t3431 - t206 * t3431);
-    let t3451 = t649 * t3436;
-    let t3452 = t647 * t3437;
-    let t3453 = -t3451 - t3452;
-    let t3454 = t221 * t92;
-    let t3455 = t141 * theta0;
-    let t3456 = t3384 * B1s;
-    let t3457 = t989 * t92;
-    let t3458 = t1012 * t92;
-    let t3459 = t3386 * a0_dot;
-    let t3460 = t549 * a0;
-    let t3461 = t2927 * A1s;
-    let t3462 = t1000 * t89;
-    let t3463 = t1019 * t89;
-    let t3464 = t306 * t3431;
-    let t3465 = t141 * t427;
-    let t3466 = t2145 + t141 * theta_t;
-    let t3467 = t3466 + t3457 + t3463 + t117 * t3431 + t307 * t3431 + t200 * t3431
-        + t322 * t3431 + t242 * t3431 - t2764 - t3456 - t3461 - t132 * t3431
-        - t311 * t3431 - t314 * t3431;
-    let t3468 = T::lit(0.1) * t2059
-        + T::lit(0.08333333333333333)
-            * (t2768 + t2776 + t1335 * t92 + t2506 * a0_dot - t2765 - t2772
-                - t1641 * t89)
-        + T::lit(0.16666666666666666)
-            * (t2770 + t3460 + t310 * t3431 + t315 * t427 + t316 * t3431 + t165 * t3431
-                - t2774 - t3455 - t118 * t3431 - t318 * t3431)
-        + T::lit(0.6666666666666666) * t2134
-        + T::lit(0.3333333333333333) * (t2778 + t163 * t3431);
-    let t3469 = t3468
-        + T::lit(0.041666666666666664)
-            * (t160 * theta0 + t1331 * t92 + t1642 * t89 - t3454 * B1s - t691 * a0
-                - t701 * A1s) + T::lit(0.025) * (t113 * (epsilon * t158) * theta_t)
-        - T::lit(0.125) * (t3467 - t240 * t3431 - t324 * t3431)
-        - T::lit(0.25)
-            * (t2128 + t3458 + t719 * t3431 + t248 * t3431 - t3462 - t234 * t3431
-                - t721 * t3431)
-        - T::lit(0.5) * (t3459 + t428 * t3431 + t3465 + t174 * t3431 - t432 * t3431);
-    let t3470 = t728 * t3469;
-    let t3471 = t730 * t3450;
-    let t3472 = t304 + t108 * t3431;
-    let t3473 = T::lit(0.125) * (t3384 + t3454) - T::lit(0.25) * (t3472 - t3464);
-    let t3474 = t733 * t3473 + y_h * t3453;
-    let t3475 = t3474 - t3470 - t3471;
-    let t3476 = t321 * t3431;
-    let t3477 = t830 + t235 * t3431;
-    let t3478 = t727 * (T::lit(0.125) * (t2927 + t701) - T::lit(0.25) * (t3477 - t3476))
-        + z_h * t3438 - x_h * t3453;
-    let t3479 = T::lit(0.3333333333333333) * t141;
-    let t3480 = T::lit(0.125) * t113;
-    let t3481 = t3384 * A1s;
-    let t3482 = t1000 * t92;
-    let t3483 = t1019 * t92;
-    let t3484 = t141 * a0;
-    let t3485 = t2927 * B1s;
-    let t3486 = t989 * t89;
-    let t3487 = t1012 * t89;
-    let t3488 = T::lit(0.125) * (t696 + t830);
-    let t3489 = t3488 - T::lit(0.25) * t2927;
-    let t3490 = t333 * t3489;
-    let t3491 = t567 * t3489;
-    let t3492 = t3490 - T::lit(0.5) * (t569 * t3489);
-    let t3493 = t349
-        * (T::lit(0.5) * (t3492 / t344 - t3491) + T::lit(0.25) * (t572 * t3489 / t347));
-    let t3494 = t578
-        * (T::lit(0.25) * (t573 * t3489 / t347 + t574 * t3489 / t347)
-            - T::lit(0.5) * (t339 * t3492 / t347)
-            - T::lit(0.75) * (t576 * t3489 / t575));
-    let t3495 = T::lit(0.5) * t3491;
-    let t3496 = t3494 - t3495 - t3493;
-    let t3497 = t3490 + t342 * t3496;
-    let t3498 = t360
-        * (t3494 - T::lit(0.5) * (t3491 + t359 * t3496 / t358 - t3497 / t355) - t3493);
-    let t3499 = t3494
-        + t586
-            * (T::lit(1.5) * (t584 * t3496 / t583)
-                - T::lit(0.5)
-                    * (t353 * t3496 / t358 + t354 * t3496 / t358 + t351 * t3497 / t358));
-    let t3500 = t3499 - t3495 - t3493 - t3498;
-    let t3501 = t3490 + t342 * t3500;
-    let t3502 = t371
-        * (t3499 - T::lit(0.5) * (t3491 + t370 * t3500 / t369 - t3501 / t366) - t3493
-            - t3498);
-    let t3503 = t3499
-        + t593
-            * (T::lit(1.5) * (t591 * t3500 / t590)
-                - T::lit(0.5)
-                    * (t364 * t3500 / t369 + t365 * t3500 / t369 + t362 * t3501 / t369));
-    let t3504 = t3503 - t3495 - t3493 - t3498 - t3502;
-    let t3505 = t3490 + t342 * t3504;
-    let t3506 = t382
-        * (t3503 - T::lit(0.5) * (t3491 + t381 * t3504 / t380 - t3505 / t377) - t3493
-            - t3498 - t3502);
-    let t3507 = t3503
-        + t600
-            * (T::lit(1.5) * (t598 * t3504 / t597)
-                - T::lit(0.5)
-                    * (t375 * t3504 / t380 + t376 * t3504 / t380 + t373 * t3505 / t380));
-    let t3508 = t3507 - t3495 - t3493 - t3498 - t3502 - t3506;
-    let t3509 = t3490 + t342 * t3508;
-    let t3510 = t393
-        * (t3507 - T::lit(0.5) * (t3491 + t392 * t3508 / t391 - t3509 / t388) - t3493
-            - t3498 - t3502 - t3506);
-    let t3511 = t3507
-        + t607
-            * (T::lit(1.5) * (t605 * t3508 / t604)
-                - T::lit(0.5)
-                    * (t386 * t3508 / t391 + t387 * t3508 / t391 + t384 * t3509 / t391));
-    let t3512 = t3511 - t3495 - t3493 - t3498 - t3502 - t3506 - t3510;
-    let t3513 = t3490 + t342 * t3512;
-    let t3514 = t404
-        * (t3511 - T::lit(0.5) * (t3491 + t403 * t3512 / t402 - t3513 / t399) - t3493
-            - t3498 - t3502 - t3506 - t3510);
-    let t3515 = t3511
-        + t614
-            * (T::lit(1.5) * (t612 * t3512 / t611)
-                - T::lit(0.5)
-                    * (t397 * t3512 / t402 + t398 * t3512 / t402 + t395 * t3513 / t402));
-    let t3516 = t3515 - t3495 - t3493 - t3498 - t3502 - t3506 - t3510 - t3514;
-    let t3517 = t3490 + t342 * t3516;
-    let t3518 = t415
-        * (t3515 - T::lit(0.5) * (t3491 + t414 * t3516 / t413 - t3517 / t410) - t3493
-            - t3498 - t3502 - t3506 - t3510 - t3514);
-    let t3519 = t3515
-        + t621
-            * (T::lit(1.5) * (t619 * t3516 / t618)
-                - T::lit(0.5)
-                    * (t408 * t3516 / t413 + t409 * t3516 / t413 + t406 * t3517 / t413));
-    let t3520 = t3519 - t3495 - t3493 - t3498 - t3502 - t3506 - t3510 - t3514 - t3518;
-    let t3521 = t3490 + t342 * t3520;
-    let t3522 = t3519 - T::lit(0.5) * (t3491 + t425 * t3520 / t424 - t3521 / t421)
-        - t3493 - t3498 - t3502 - t3506 - t3510 - t3514 - t3518;
-    let t3523 = t3519
-        + t628
-            * (T::lit(1.5) * (t627 * t3520 / t626)
-                - T::lit(0.5)
-                    * (t419 * t3520 / t424 + t420 * t3520 / t424 + t417 * t3521 / t424))
-        - t3495 - t3493 - t3498 - t3502 - t3506;
-    let t3524 = t3523 - t3510 - t3514 - t3518 - t426 * t3522;
-    let t3525 = t101 * t3524;
-    let t3526 = t2686 + t2687;
-    let t3527 = T::lit(0.08333333333333333) * t2338;
-    let t3528 = T::lit(0.041666666666666664) * t2343;
-    let t3529 = T::lit(0.15625) * (t2694 + t2695)
-        + T::lit(0.0625) * (t3482 + t3483 + t3486 - t3481 - t3485)
-        + T::lit(0.125)
-            * (t3484 + t115 * t3524 + t635 * t3524 + t637 * t3524 + t290 * t3524
-                - t134 * t3524 - t633 * t3524 - t166 * t3524)
-        + T::lit(0.5) * (t286 * t3524 - t289 * t3524) + T::lit(0.375) * (t288 * t3524)
-        + T::lit(0.75) * (t300 * t3524 - t297 * t3524);
-    let t3530 = t3529
-        - T::lit(0.03125)
-            * (t3526 + t2688 + t2689 + t2692 + t2693 - t2684 - t2685 - t2690 - t2691)
-        - t3527 - t3528 - T::lit(0.3125) * t3487;
-    let t3531 = t3530
-        - T::lit(0.25)
-            * (t114 * t3524 + t135 * t3524 + t285 * t3524 + t287 * t3524 + t214 * t3524
-                - t109 * t3524 - t632 * t3524 - t198 * t3524);
-    let t3532 = t3488 - T::lit(0.25) * (t2927 + t257 * t3524 - t3525);
-    let t3533 = t649 * t3532 - t647 * t3531;
-    let t3534 = T::lit(0.08333333333333333) * (t3466 - t2764);
-    let t3535 = t2765 + t2766;
-    let t3536 = T::lit(0.020833333333333332) * t2067;
-    let t3537 = t2770 + t2771;
-    let t3538 = t3459 + t3465;
-    let t3539 = t2778 + t2779;
-    let t3540 = T::lit(0.0625) * (t2059 + t3456 + t3462 - t3457)
-        + T::lit(0.041666666666666664) * (t2767 - t2147) + t3536
-        + T::lit(0.21875) * t3537 + T::lit(0.16666666666666666) * (t2142 - t2128)
-        + T::lit(0.09375) * (t2776 + t2777 - t2772 - t2773)
-        + T::lit(0.25)
-            * (t3539 + t112 * t3524 + t259 * t3524 + t261 * t3524 + t265 * t3524
-                + t283 * t3524 - t656 * t3524 - t269 * t3524 - t279 * t3524)
-        + T::lit(0.125)
-            * (t3460 + t657 * t3524 + t258 * t3524 + t167 * t3524 + t264 * t3524 - t3455
-                - t116 * t3524 - t658 * t3524 - t659 * t3524)
-        + T::lit(0.1875) * (t3461 - t3463);
-    let t3541 = t3540 + T::lit(0.375) * (t255 * t3524)
-        + T::lit(0.75) * (t206 * t3524 - t192 * t3524) - t3534
-        - T::lit(0.03125) * (t3535 + t2774 + t2775 - t2768 - t2769)
-        - T::lit(0.5) * (t3538 + t256 * t3524 + t260 * t3524 - t2134)
-        - T::lit(0.4375) * t3458;
-    let t3542 = t649 * t3531;
-    let t3543 = t647 * t3532;
-    let t3544 = -t3542 - t3543;
-    let t3545 = t108 * t3524;
-    let t3546 = t306 * t3524;
-    let t3547 = T::lit(0.125)
-        * (t2884 + t3445 + t117 * t3524 + t307 * t3524 + t200 * t3524 + t322 * t3524
-            + t242 * t3524 - t3444 - t132 * t3524 - t311 * t3524 - t314 * t3524
-            - t240 * t3524 - t324 * t3524);
-    let t3548 = T::lit(0.041666666666666664) * (t2866 + t2869 + t2879 - t2862 - t2876)
-        + T::lit(0.3333333333333333) * (t2891 + t163 * t3524)
-        + T::lit(0.16666666666666666)
-            * (t2872 + t3439 + t310 * t3524 + t316 * t3524 + t165 * t3524 - t118 * t3524
-                - t318 * t3524)
-        + T::lit(0.08333333333333333) * (t2873 + t2878 + t3441 + t3443 - t2875 - t3440)
-        - t3547 - T::lit(0.0625) * (t3446 - t2860)
-        - T::lit(0.020833333333333332) * (t2871 + t2877 - t2863)
-        - T::lit(0.25)
-            * (t3447 + t3442 + t719 * t3524 + t248 * t3524 - t234 * t3524
-                - t721 * t3524);
-    let t3549 = t3548 - T::lit(0.5) * (t428 * t3524 + t174 * t3524 - t432 * t3524);
-    let t3550 = t728 * t3549;
-    let t3551 = t730 * t3541;
-    let t3552 = t2613 + T::lit(0.25) * (t3546 - t3545);
-    let t3553 = t733 * t3552 + y_h * t3544;
-    let t3554 = t3553 - t3550 - t3551;
-    let t3555 = t235 * t3524;
-    let t3556 = t321 * t3524;
-    let t3557 = T::lit(0.08333333333333333) * t141;
-    let t3558 = T::lit(0.125) * t181;
-    let t3559 = t727 * (t3558 + T::lit(0.25) * (t3556 - t3555) - t3557 - t2931)
-        + z_h * t3533 - x_h * t3544;
-    let t3560 = T::lit(2.0) * t31;
-    let t3561 = T::lit(0.125) * (t304 + t129);
-    let t3562 = t3561 - T::lit(0.25) * t3384;
-    let t3563 = t333 * t3562;
-    let t3564 = t567 * t3562;
-    let t3565 = t3563 - T::lit(0.5) * (t569 * t3562);
-    let t3566 = t349
-        * (T::lit(0.5) * (t3565 / t344 - t3564) + T::lit(0.25) * (t572 * t3562 / t347));
-    let t3567 = t578
-        * (T::lit(0.25) * (t573 * t3562 / t347 + t574 * t3562 / t347)
-            - T::lit(0.5) * (t339 * t3565 / t347)
-            - T::lit(0.75) * (t576 * t3562 / t575));
-    let t3568 = T::lit(0.5) * t3564;
-    let t3569 = t3567 - t3568 - t3566;
-    let t3570 = t3563 + t342 * t3569;
-    let t3571 = t360
-        * (t3567 - T::lit(0.5) * (t3564 + t359 * t3569 / t358 - t3570 / t355) - t3566);
-    let t3572 = t3567
-        + t586
-            * (T::lit(1.5) * (t584 * t3569 / t583)
-                - T::lit(0.5)
-                    * (t353 * t3569 / t358 + t354 * t3569 / t358 + t351 * t3570 / t358));
-    let t3573 = t3572 - t3568 - t3566 - t3571;
-    let t3574 = t3563 + t342 * t3573;
-    let t3575 = t371
-        * (t3572 - T::lit(0.5) * (t3564 + t370 * t3573 / t369 - t3574 / t366) - t3566
-            - t3571);
-    let t3576 = t3572
-        + t593
-            * (T::lit(1.5) * (t591 * t3573 / t590)
-                - T::lit(0.5)
-                    * (t364 * t3573 / t369 + t365 * t3573 / t369 + t362 * t3574 / t369));
-    let t3577 = t3576 - t3568 - t3566 - t3571 - t3575;
-    let t3578 = t3563 + t342 * t3577;
-    let t3579 = t382
-        * (t3576 - T::lit(0.5) * (t3564 + t381 * t3577 / t380 - t3578 / t377) - t3566
-            - t3571 - t3575);
-    let t3580 = t3576
-        + t600
-            * (T::lit(1.5) * (t598 * t3577 / t597)
-                - T::lit(0.5)
-                    * (t375 * t3577 / t380 + t376 * t3577 / t380 + t373 * t3578 / t380));
-    let t3581 = t3580 - t3568 - t3566 - t3571 - t3575 - t3579;
-    let t3582 = t3563 + t342 * t3581;
-    let t3583 = t393
-        * (t3580 - T::lit(0.5) * (t3564 + t392 * t3581 / t391 - t3582 / t388) - t3566
-            - t3571 - t3575 - t3579);
-    let t3584 = t3580
-        + t607
-            * (T::lit(1.5) * (t605 * t3581 / t604)
-                - T::lit(0.5)
-                    * (t386 * t3581 / t391 + t387 * t3581 / t391 + t384 * t3582 / t391));
-    let t3585 = t3584 - t3568 - t3566 - t3571 - t3575 - t3579 - t3583;
-    let t3586 = t3563 + t342 * t3585;
-    let t3587 = t404
-        * (t3584 - T::lit(0.5) * (t3564 + t403 * t3585 / t402 - t3586 / t399) - t3566
-            - t3571 - t3575 - t3579 - t3583);
-    let t3588 = t3584
-        + t614
-            * (T::lit(1.5) * (t612 * t3585 / t611)
-                - T::lit(0.5)
-                    * (t397 * t3585 / t402 + t398 * t3585 / t402 + t395 * t3586 / t402));
-    let t3589 = t3588 - t3568 - t3566 - t3571 - t3575 - t3579 - t3583 - t3587;
-    let t3590 = t3563 + t342 * t3589;
-    let t3591 = t415
-        * (t3588 - T::lit(0.5) * (t3564 + t414 * t3589 / t413 - t3590 / t410) - t3566
-            - t3571 - t3575 - t3579 - t3583 - t3587);
-    let t3592 = t3588
-        + t621
-            * (T::lit(1.5) * (t619 * t3589 / t618)
-                - T::lit(0.5)
-                    * (t408 * t3589 / t413 + t409 * t3589 / t413 + t406 * t3590 / t413));
-    let t3593 = t3592 - t3568 - t3566 - t3571 - t3575 - t3579 - t3583 - t3587 - t3591;
-    let t3594 = t3563 + t342 * t3593;
-    let t3595 = t3592 - T::lit(0.5) * (t3564 + t425 * t3593 / t424 - t3594 / t421)
-        - t3566 - t3571 - t3575 - t3579 - t3583 - t3587 - t3591;
-    let t3596 = t3592
-        + t628
-            * (T::lit(1.5) * (t627 * t3593 / t626)
-                - T::lit(0.5)
-                    * (t419 * t3593 / t424 + t420 * t3593 / t424 + t417 * t3594 / t424))
-        - t3568 - t3566 - t3571 - t3575 - t3579;
-    let t3597 = t3596 - t3583 - t3587 - t3591 - t426 * t3595;
-    let t3598 = t101 * t3597;
-    let t3599 = T::lit(0.0625) * (t3458 + t3463 - t2059 - t3461) + t3534
-        + T::lit(0.09375) * (t3535 - t2768 - t2769)
-        + T::lit(0.041666666666666664) * (t2147 - t2767)
-        + T::lit(0.16666666666666666) * (t2128 - t2142)
-        + T::lit(0.5) * (t3538 + t286 * t3597 - t2134 - t289 * t3597)
-        + T::lit(0.21875) * (t2774 + t2775)
-        + T::lit(0.125)
-            * (t3455 + t115 * t3597 + t635 * t3597 + t637 * t3597 + t290 * t3597 - t3460
-                - t134 * t3597 - t633 * t3597 - t166 * t3597)
-        + T::lit(0.1875) * (t3457 - t3456) + T::lit(0.375) * (t288 * t3597);
-    let t3600 = t3599 + T::lit(0.75) * (t300 * t3597 - t297 * t3597) - t3536
-        - T::lit(0.03125) * (t3537 + t2776 + t2777 - t2772 - t2773)
-        - T::lit(0.25)
-            * (t3539 + t114 * t3597 + t135 * t3597 + t285 * t3597 + t287 * t3597
-                + t214 * t3597 - t109 * t3597 - t632 * t3597 - t198 * t3597)
-        - T::lit(0.4375) * t3462;
-    let t3601 = t3561 - T::lit(0.25) * (t3384 + t257 * t3597 - t3598);
-    let t3602 = t649 * t3601 - t647 * t3600;
-    let t3603 = T::lit(0.15625) * t3526
-        + T::lit(0.0625) * (t3481 + t3485 + t3487 - t3483 - t3486)
-        + T::lit(0.125)
-            * (t3484 + t657 * t3597 + t258 * t3597 + t167 * t3597 + t264 * t3597
-                - t116 * t3597 - t658 * t3597 - t659 * t3597)
-        + T::lit(0.25)
-            * (t112 * t3597 + t259 * t3597 + t261 * t3597 + t265 * t3597 + t283 * t3597
-                - t656 * t3597 - t269 * t3597 - t279 * t3597)
-        + T::lit(0.375) * (t255 * t3597) + T::lit(0.75) * (t206 * t3597 - t192 * t3597);
-    let t3604 = t3603
-        - T::lit(0.03125)
-            * (t2684 + t2685 + t2690 + t2691 + t2694 + t2695 - t2688 - t2689 - t2692
-                - t2693) - t3527 - t3528;
-    let t3605 = t3604 - T::lit(0.3125) * t3482
-        - T::lit(0.5) * (t256 * t3597 + t260 * t3597);
-    let t3606 = t649 * t3600;
-    let t3607 = t647 * t3601;
-    let t3608 = -t3606 - t3607;
-    let t3609 = t108 * t3597;
-    let t3610 = t306 * t3597;
-    let t3611 = t3433 + t3391 + t117 * t3597 + t307 * t3597 + t200 * t3597 + t322 * t3597
-        + t242 * t3597 - t3385 - t2523 - t132 * t3597 - t311 * t3597 - t314 * t3597
-        - t240 * t3597 - t324 * t3597;
-    let t3612 = T::lit(0.08333333333333333)
-        * (t3383 + t3388 + t3390 - t3380 - t3382 - t1351 * t89)
-        + T::lit(0.16666666666666666)
-            * (t3381 + t310 * t3597 + t316 * t3597 + t165 * t3597 - t3392 - t118 * t3597
-                - t318 * t3597)
-        + T::lit(0.3333333333333333) * (t2510 + t163 * t3597 - t2525)
-        + T::lit(0.25)
-            * (t3389 + t3393 + t234 * t3597 + t721 * t3597 - t3387 - t719 * t3597
-                - t248 * t3597) - T::lit(0.125) * t3611
-        - T::lit(0.0625) * (t3379 + t2517 - t3378);
-    let t3613 = t3612
-        - T::lit(0.041666666666666664)
-            * (t3454 * theta0 + t2506 * t96 + t2529 - t2514 - t1341 * t92)
-        - T::lit(0.020833333333333332) * (t1312 * t92 + t2520 - t160 * B1s)
-        - T::lit(0.5) * (t428 * t3597 + t174 * t3597 - t432 * t3597);
-    let t3614 = t728 * t3613;
-    let t3615 = t730 * t3605;
-    let t3616 = t3558 + T::lit(0.25) * (t3610 - t3609) - t3557 - t2931;
-    let t3617 = t733 * t3616 + y_h * t3608;
-    let t3618 = t3617 - t3614 - t3615;
-    let t3619 = t235 * t3597;
-    let t3620 = t321 * t3597;
-    let t3621 = t727 * (T::lit(0.25) * (t3620 - t3619) - t2613) + z_h * t3602
-        - x_h * t3608;
-    let t3622 = g * t13 * M_beta;
-    let t3623 = t15 * t13 * M_beta;
-    let t3624 = t3623 * t6 * t8;
-    let t3625 = t14 * t8 * (t539 * t57 * t7 - t97 * t6) + t3622 * t55 * t6 * t8
-        - t3622 * t56 * t57 * t7 * t8;
-    let t3626 = t3623 * t7 * t8;
-    let t3627 = t733 * t726 + t740 * t665 + t728 * t732 + t20 * t735 - y_h * t650;
-    let t3628 = t733 * t860 + t740 * t847 + t728 * t866 + t20 * t868 - y_h * t815;
-    let t3629 = t733 * t940 + t740 * t931 + t728 * t943 + t20 * t945 - y_h * t926;
-    let t3630 = T::lit(0.25) * (t1404 * t438 * t1197 / t1268);
-    let t3631 = t733 * t1375 + t740 * t1196 + t1405 * t1264 + t728 * t1382 + t20 * t1386
-        - y_h * t1137;
-    let t3632 = t733 * t1651 + t740 * t1577 + t728 * t1658 + t20 * t1663
-        + T::lit(0.25) * (t1680 * t1621) - y_h * t1678;
-    let t3633 = t733 * t1939 + t740 * t1840 + t1405 * t1885 + t728 * t1944 + t20 * t1946
-        - y_h * t1960;
-    let t3634 = q_2 * Ixx + t733 * t2600 + t740 * t2392 + t728 * t2608 + t20 * t2612
-        + t3332 + T::lit(0.25) * (t1680 * t2430) - t79 - y_h * t2309;
-    let t3635 = T::lit(0.5) * (t2644 * t437 * t438 / t1268);
-    let t3636 = t77 + t733 * t2895 + t740 * t2787 + t1405 * t2835 + t728 * t2901
-        + t20 * t2904 - t78 - p * Iyy - y_h * t2923;
-    let t3637 = T::lit(0.5) * (t1269 * (x_vf * x_vf) * t1268);
-    let t3638 = t733 * t3326 + t740 * t3190 + t728 * t3331 + t20 * t3335
-        + T::lit(0.25) * (t1680 * t3227) - t2434 - y_h * t3362;
-    let t3639 = t733 * t3469 + t740 * t3450 + t728 * t3473 + t20 * t3475 - y_h * t3438;
-    let t3640 = t733 * t3549 + t740 * t3541 + t728 * t3552 + t20 * t3554 - y_h * t3533;
-    let t3641 = t733 * t3613 + t740 * t3605 + t728 * t3616 + t20 * t3618 - y_h * t3602;
-    let t3642 = t3 * t13 * M_beta * y_h * t7 * t8;
-    let t3643 = t3 * t35 * t42;
-    let t3644 = t26 * t12;
-    let t3645 = t25 * t35;
-    let t3646 = t3645 * t34;
-    let t3647 = t27 * t3627;
-    let t3648 = t3626 * t668 + t3642 * t735 + t3644 * t739
-        - t746
-            * (t745 + T::lit(0.125) * (t164 + t540 + t542 + t741 + t743) + t744
-                - T::lit(0.25) * (t563 - t142 * t630)
-                - T::lit(0.16666666666666666) * (t631 + t175)
-                - T::lit(0.08333333333333333) * (t309 * t630) + T::lit(1.0));
-    let t3649 = t3648 - t3624 * t650 - t3647 * t23;
-    let t3650 = t27 * t3628;
-    let t3651 = t3626 * t850 + t3642 * t868 + t3644 * t875
-        - t746
-            * (T::lit(0.25) * (t662 + t306 + t142 * t802) - T::lit(0.125) * (t108 + t157)
-                - T::lit(0.08333333333333333) * (t736 + t309 * t802)
-                - T::lit(0.16666666666666666) * (t660 + t803)) - t3624 * t815
-        - t3650 * t23;
-    let t3652 = t27 * t3629;
-    let t3653 = t3626 * t934 + t3642 * t945 + t3644 * t948
-        - t746
-            * (T::lit(0.25) * (t640 + t142 * t920 - t321) + T::lit(0.125) * (t235 + t272)
-                - T::lit(0.08333333333333333) * (t669 + t309 * t920)
-                - T::lit(0.16666666666666666) * (t638 + t921)) - t3624 * t926
-        - t3652 * t23;
-    let t3654 = t27 * (t3631 - t3630);
-    let t3655 = t3626 * (t1271 - t1272 - t1277 - t1278) + t3642 * t1386 + t3644 * t1403
-        - t1412 - t3624 * (t1137 - t1136) - t3654 * t23;
-    let t3656 = t27 * (t3632 - t3228);
-    let t3657 = t3626 * (-t1624 - t1625 - t1627 - t1628) + t3642 * t1663 + t3644 * t1679
-        - t746
-            * (t1683 - T::lit(0.16666666666666666) * (t825 + t241 + t1526 - t1421)
+            * (a0_dot * t1017
+                + (b1 * t472
+                    + (a1_dot * t1006
+                        + (t140 * t1105
+                            + (t129 * t1517
+                                + (theta0 * (t549 - t1385)
+                                    + (t562 * t1443 + t475 * (t217 + t1388 - t1384)))))))
+                - A1s * t498);
+    let t1522 = t1521
+        - T::lit(0.08333333333333333)
+            * (A1s * t415
+                + (b1_dot * t1092
+                    + (a0_dot * (t1519 - t984)
+                        + (B1s * t1518
+                            + (a0 * (t546 - t550)
+                                + (b1 * (t465 - t731) + theta0 * (t1381 - t542))))))
+                - a1_dot * (t952 + t953) - a1 * t732)
+        - T::lit(0.020833333333333332) * t1520;
+    let t1523 = t1522 - T::lit(0.5) * (t583 * t1443);
+    let t1524 = T::lit(0.375) * t458;
+    let t1525 = t192 * A1s;
+    let t1526 = t1018 - A1s * t241;
+    let t1527 = theta0 * t415;
+    let t1528 = theta0 * t417;
+    let t1529 = t420 * t475;
+    let t1530 = t1019 - (t199 * A1s - t197 * B1s);
+    let t1531 = t977 - t202 * B1s;
+    let t1532 = B1s * t240;
+    let t1533 = t159 * A1s - t165 * A1s + (t162 * A1s + t164 * A1s);
+    let t1534 = theta0 * t195;
+    let t1535 = t1005 + (t1007 - theta0 * t498)
+        - (t475 * t1534 - t475 * t1489 - (t465 * t475 - t472 * t475));
+    let t1536 = t980 + (t173 * t978 - t173 * t979);
+    let t1537 = t175 * B1s + t167 * B1s - (t173 * t971 - t173 * t969);
+    let t1538 = t974 - (B1s * t1455 - B1s * t1453);
+    let t1539 = T::lit(0.09375) * (t986 - t1533)
+        + (T::lit(0.0625) * (t1016 + t1530 - t1531 - t1532)
+            + (T::lit(0.125)
+                * (t957 + (t956 + (t959 - t1527 + (t588 * t1443 + t129 * t1143)))
+                    - A1s * t539 - t195 * t1013 - (t1528 - t1529) - t951)
+                + (T::lit(0.1875) * (t1525 - t1526)
+                    + (T::lit(0.75) * (t744 * t1443) + t1443 * t1524))));
+    let t1540 = T::lit(0.25)
+        * (theta0 * (t1508 - t1477) + (t594 * t1443 + A1s * (t1462 - t1463)) - t1535)
+        + t1539 - T::lit(0.03125) * (t983 + t1536 + t1537 - t1538) - t943 - t940
+        - T::lit(0.5) * (t129 * t1169 + t429 * t1443);
+    let t1541 = t1274 * (t1189 * t1272);
+    let t1542 = T::lit(0.125) * t1541;
+    let t1543 = t1542 - t1177;
+    let t1544 = t1201
+        * (T::lit(0.125) * (t1541 + t1176 * t1543 / t1197)
+            - T::lit(0.5) * (t1198 * t1543 / t1200));
+    let t1545 = t1177 - t1542;
+    let t1546 = t1195 * t1196;
+    let t1547 = t1284
+        * (T::lit(1.5) * (t1543 * t1546 / t1283) - T::lit(0.25) * (t1194 * t1543 / t1200)
+            - T::lit(0.5) * (t1195 * t1543 / t1200));
+    let t1548 = t1544 - t1547;
+    let t1549 = -t1545 - t1548;
+    let t1550 = t1544
+        + t1212
+            * (T::lit(0.125) * (t1541 + t1176 * t1549 / t1207) - t1548
+                - T::lit(0.5) * (t1209 * t1549 / t1211));
+    let t1551 = t1205 * t1206;
+    let t1552 = t1547
+        + t1292
+            * (T::lit(1.5) * (t1549 * t1551 / t1291)
+                - T::lit(0.25) * (t1204 * t1549 / t1211)
+                - T::lit(0.5) * (t1205 * t1549 / t1211));
+    let t1553 = t1552 - t1550;
+    let t1554 = t1553 - t1545;
+    let t1555 = t1222
+        * (t1553 + T::lit(0.125) * (t1541 + t1176 * t1554 / t1218)
+            - T::lit(0.5) * (t1219 * t1554 / t1221));
+    let t1556 = t1216 * t1217;
+    let t1557 = t1299
+        * (T::lit(1.5) * (t1554 * t1556 / t1298) - T::lit(0.25) * (t1215 * t1554 / t1221)
+            - T::lit(0.5) * (t1216 * t1554 / t1221));
+    let t1558 = t1552 + t1557;
+    let t1559 = t1558 - (t1545 + t1550) - t1555;
+    let t1560 = t1550
+        + (t1555
+            + t1233
+                * (t1553 + T::lit(0.125) * (t1541 + t1176 * t1559 / t1228)
+                    - (t1555 - t1557) - T::lit(0.5) * (t1230 * t1559 / t1232)));
+    let t1561 = t1226 * t1227;
+    let t1562 = t1306
+        * (T::lit(1.5) * (t1559 * t1561 / t1305) - T::lit(0.25) * (t1225 * t1559 / t1232)
+            - T::lit(0.5) * (t1226 * t1559 / t1232));
+    let t1563 = t1558 + t1562;
+    let t1564 = t1545 + t1560;
+    let t1565 = t1563 - t1564;
+    let t1566 = t1560 - (t1552 + (t1557 + t1562));
+    let t1567 = t1243
+        * (T::lit(0.125) * (t1541 + t1176 * t1565 / t1239) - t1566
+            - T::lit(0.5) * (t1240 * t1565 / t1242));
+    let t1568 = t1237 * t1238;
+    let t1569 = t1314
+        * (T::lit(1.5) * (t1565 * t1568 / t1313) - T::lit(0.25) * (t1236 * t1565 / t1242)
+            - T::lit(0.5) * (t1237 * t1565 / t1242));
+    let t1570 = t1563 + t1569;
+    let t1571 = t1570 - t1564 - t1567;
+    let t1572 = t1567
+        + t1254
+            * (T::lit(0.125) * (t1541 + t1176 * t1571 / t1249) - t1566 - (t1567 - t1569)
+                - T::lit(0.5) * (t1251 * t1571 / t1253));
+    let t1573 = t1560 + (t1545 + t1572);
+    let t1574 = t1247 * t1248;
+    let t1575 = t1322
+        * (T::lit(1.5) * (t1571 * t1574 / t1321) - T::lit(0.25) * (t1246 * t1571 / t1253)
+            - T::lit(0.5) * (t1247 * t1571 / t1253));
+    let t1576 = t1570 + t1575;
+    let t1577 = t1576 - t1573;
+    let t1578 = t1566 + (t1572 - (t1569 + t1575));
+    let t1579 = t1265
+        * (T::lit(0.125) * (t1541 + t1176 * t1577 / t1260) - t1578
+            - T::lit(0.5) * (t1262 * t1577 / t1264));
+    let t1580 = t1258 * t1259;
+    let t1581 = t1328
+        * (T::lit(1.5) * (t1577 * t1580 / t1327) - T::lit(0.25) * (t1257 * t1577 / t1264)
+            - T::lit(0.5) * (t1258 * t1577 / t1264));
+    let t1582 = t1579 - (t1576 + t1581);
+    let t1583 = -t1573 - t1582;
+    let t1584 = t1269 * t1332;
+    let t1585 = T::lit(0.25)
+        * (t1339
+            * (T::lit(1.5) * (t1583 * t1584 / t1336)
+                - T::lit(0.25) * (t1268 * t1583 / t1335)
+                - T::lit(0.5) * (t1269 * t1583 / t1335)) - t1573 - t1582
+            - t1338
+                * (t1581 + T::lit(0.125) * (t1541 + t1176 * t1583 / t1333) - t1578
+                    - t1579 - T::lit(0.5) * (t1270 * t1583 / t1335)));
+    let t1586 = T::PI() * (t1176 * t1342);
+    let t1587 = z_t * t1586;
+    let t1588 = A1s * t1482;
+    let t1589 = t129 * t734;
+    let t1590 = B1s * t703;
+    let t1591 = t1588 - t1589 + (t1513 - (t837 - t1590));
+    let t1592 = t129 * t443;
+    let t1593 = B1s * t478;
+    let t1594 = A1s * t1475;
+    let t1595 = t1592 - (t442 + t1593) + (t440 + t494 - (t1461 + t1594));
+    let t1596 = t220 * t1443;
+    let t1597 = t470 * t1443;
+    let t1598 = T::lit(0.125) * (t732 - t1591 - t1595) + T::lit(0.25) * (t1596 - t1597);
+    let t1599 = t586 * t1523 + t613 * t1540
+        + (t1585 * t1587 - (t525 * t1598 + y_h * t1497));
+    let t1600 = t1504 - t1599;
+    let t1601 = epsilon * t159;
+    let t1602 = t140 * t1357;
+    let t1603 = M_beta * t618;
+    let t1604 = T::lit(0.5) * (t1379 - t763)
+        + (T::lit(0.125) * (t1601 + (t241 + t549))
+            + T::lit(0.25)
+                * (t1380 + (t192 + (t568 + (t140 * t1355 + t426 * t1443))) - t199 - t164
+                    - theta0 * t703 - A1s * t239))
+        - T::lit(0.16666666666666666) * (t1386 + t1444 - t1383);
+    let t1605 = v * t1025;
+    let t1606 = T::lit(0.5) * (S_x * t1605 / t1063);
+    let t1607 = x_t * t1586;
+    let t1608 = t628 * t1540
+        + (t525 * t1523 + (t586 * t1598 + (t1585 * t1607 + t4 * t1600))) - y_h * t1494;
+    let t1609 = t1365 * (T::lit(0.5) * t1350);
+    let t1610 = t33 * (t1608 - t1609);
+    let t1611 = t616 * t1600 + (t517 * t1498 + t519 * (-t1500 - t1502))
+        - t626
+            * (t1604
                 - T::lit(0.08333333333333333)
-                    * (t1472 + t1408 * t89 + t688 + t309 * t1525 - t156 * A1s - t685)
-                - T::lit(0.041666666666666664) * t673 - t1682 * t96)
-        - t3624 * (t1540 - t1539);
-    let t3658 = t3657 - t3656 * t23;
-    let t3659 = t27 * t3633;
-    let t3660 = t3626 * (t1889 - t1888) + t3642 * t1946 + t3644 * t1964 - t1967
-        - t3624 * (t1822 - t1821) - t3659 * t23;
-    let t3661 = t27 * t3634;
-    let t3662 = t3626 * (-t2431 - t2432 - t2433) + t3642 * t2612 + t3644 * t2643
-        - t746
-            * (t2654 - T::lit(0.041666666666666664) * (t2504 + t2505 - t2563)
-                - t1682 * (t7 * (t88 - T::lit(2.0) * t85) - t6 * (t2646 + r * z_h)))
-        - t3624 * t2309 - t3661 * t23;
-    let t3663 = t27 * (t3636 - t3635);
-    let t3664 = t3626 * (t2839 - t2837 - t2838) + t3642 * t2904 + t3644 * t2926 - t2929
-        - t3624 * t2763 - t3663 * t23;
-    let t3665 = t27 * (t3638 - t3637);
-    let t3666 = t3626 * t3231 + t3642 * t3335 + t3644 * t3364
-        - t746
-            * (t3367
-                - t1682 * (t7 * (t2646 + p * x_h) - t6 * (t85 - v - T::lit(2.0) * t84)))
-        - t3624 * t3156 - t3665 * t23;
-    let t3667 = t27 * t3639;
-    let t3668 = t3626 * t3453 + t3642 * t3475 + t3644 * t3478
-        - t746
-            * (t3480 + T::lit(0.25) * (t181 + t142 * t3431) - t3479 - t2931
-                - T::lit(0.16666666666666666) * t3432
-                - T::lit(0.08333333333333333) * (t309 * t3431)) - t3624 * t3438
-        - t3667 * t23;
-    let t3669 = t27 * t3640;
-    let t3670 = t3626 * t3544 + t3642 * t3554 + t3644 * t3559
-        - t746
-            * (T::lit(0.25) * (t2927 + t142 * t3524 - t830)
-                - T::lit(0.08333333333333333) * (t696 + t309 * t3524 - t701)
-                - T::lit(0.16666666666666666) * t3525) - t3624 * t3533 - t3669 * t23;
-    let t3671 = t27 * t3641;
-    let t3672 = t3626 * t3608 + t3642 * t3618 + t3644 * t3621
-        - t746
-            * (T::lit(0.25) * (t3384 + t142 * t3597 - t304)
-                - T::lit(0.08333333333333333) * (t129 + t309 * t3597 - t3454)
-                - T::lit(0.16666666666666666) * t3598) - t3624 * t3602 - t3671 * t23;
-    let t3673 = t3645 * t10 * t34;
-    let t3674 = t3673 * t37;
-    let t3675 = t3674 * t3649
-        - t35
-            * (T::lit(0.25) * (t108 + t738 + t239 * t630) + T::lit(0.5) * (t662 - t737)
-                - T::lit(0.08333333333333333) * t157
-                - T::lit(0.16666666666666666) * (t736 + t131)
-                - T::lit(0.3333333333333333) * t660) - t3646 * t739;
-    let t3676 = t3674 * t3651 - t879 - t3646 * t875;
-    let t3677 = t3674 * t3653
-        - t35
-            * (T::lit(0.125) * (t101 + t145 + t852 + t880 - t149)
-                + T::lit(0.25) * (t257 + t947 + t239 * t920 - t851) + t881 - t882 - t865
-                - T::lit(0.5) * t946) - t3646 * t948;
-    let t3678 = t3674 * t3655
-        - t35
-            * (t1416 - T::lit(0.08333333333333333) * t1340 - T::lit(0.5) * t1395
-                - T::lit(0.16666666666666666) * t1170) - t3646 * t1403;
-    let t3679 = t3674 * t3658
-        - t35 * (t1689 - T::lit(0.5) * (t1676 + t1671 + t1672 - t203 - t213))
-        - t3646 * t1679;
-    let t3680 = t3674 * t3660
-        - t35
-            * (t1971 - T::lit(0.08333333333333333) * t1926 - T::lit(0.5) * t1955
-                - T::lit(0.16666666666666666) * t1829) - t3646 * t1964;
-    let t3681 = t3674 * t3662 - t35 * t2663 - t3646 * t2643;
-    let t3682 = t3674 * t3664 - t35 * (t2932 - T::lit(0.5) * t2919) - t3646 * t2926;
-    let t3683 = t3674 * t3666
-        - t35
-            * (T::lit(2.0) * (t3336 + t31 * t6) + T::lit(0.75) * (t3337 - t3344)
-                + T::lit(0.25) * (t3373 - t3163 - t3351)
-                + T::lit(0.375) * (t3345 + t3293 * t89 - t3339 - t2938 * A1s)
-                + T::lit(0.08333333333333333) * (t3294 + t3298)
-                + T::lit(0.16666666666666666) * (t3350 + t3303 + t3159 - t3307 - t3168)
-                - T::lit(0.125)
-                    * (t3374 - t3301 - t3353 - t2947 * A1s - t3370 * B1s - t3160
-                        - t3371 * t92)
-                - T::lit(0.3333333333333333) * (t3296 + t3177 - t3175)
-                - T::lit(0.5) * (t3360 + t3355 + t3356 - t3170 - t3178));
-    let t3684 = t3683 - t3646 * t3364;
-    let t3685 = t3674 * t3668
-        - t35
-            * (T::lit(0.16666666666666666) * (t701 - t696)
-                + T::lit(0.25) * (t3476 + t239 * t3431) - T::lit(0.5) * (t3477 - t2927))
-        - t3646 * t3478;
-    let t3686 = t3674 * t3670
-        - t35
-            * (t3480 + T::lit(0.25) * (t181 + t3556 + t239 * t3524) - t3479 - t2931
-                - T::lit(0.5) * t3555) - t3646 * t3559;
-    let t3687 = t3674 * t3672
-        - t35 * (t3560 + T::lit(0.25) * (t3620 + t239 * t3597) - T::lit(0.5) * t3619)
-        - t3646 * t3621;
-    let t3688 = T::lit(0.5) * (t38 * t3625 * t49 * t48 * t50) - t3625 * t37 * t48;
-    let t3689 = t36 * t13 * epsilon * t16 * t8 * t12;
-    let t3690 = t3689 * t37 * t48 * t50;
-    let t3691 = T::lit(0.5) * (t3690 * t3675)
-        - t35
-            * (T::lit(0.5) * (t640 - t717) + T::lit(0.16666666666666666) * (t239 - t669)
-                + T::lit(0.25) * (t718 + t131 * t630 - t235)
-                + T::lit(0.08333333333333333) * t272 - T::lit(0.3333333333333333) * t638)
-        - t3643 * t735 - t3647 * t45 - t37 * t3649 * t48;
-    let t3692 = T::lit(0.5) * (t3690 * t3676)
-        - t35
-            * (T::lit(0.125) * (t145 + t852 + t880 - t101 - t149)
-                + T::lit(0.25) * (t855 + t131 * t802 - t257 - t851) + t881 + t882 + t865
-                - T::lit(0.5) * t854) - t3643 * t868;
-    let t3693 = t3692 - t3650 * t45 - t37 * t3651 * t48;
-    let t3694 = T::lit(0.5) * (t3690 * t3677)
-        - t35
-            * (t745 + T::lit(0.1875) * t876 + T::lit(0.0625) * t877 + t744
-                + T::lit(0.25) * (t263 + t936 + t131 * t920)
-                - T::lit(0.125) * (t543 + t271 + t267 - t164) - T::lit(0.375) * t541
-                - t878 - T::lit(0.5) * t935) - t3643 * t945;
-    let t3695 = t3694 - t3652 * t45 - t37 * t3653 * t48;
-    let t3696 = T::lit(0.5) * (t3690 * t3678) - t35 * t1417 - t3643 * t1386 - t3654 * t45
-        - t37 * t3655 * t48;
-    let t3697 = T::lit(0.5) * (t3690 * t3679) - t35 * (t1693 - T::lit(0.5) * t1643)
-        - t3643 * t1663 - t3656 * t45 - t37 * t3658 * t48;
-    let t3698 = T::lit(0.5) * (t3690 * t3680) - t35 * t1972 - t3643 * t1946 - t3659 * t45
-        - t37 * t3660 * t48;
-    let t3699 = T::lit(0.5) * (t3690 * t3681)
-        - t35
-            * (t2666
-                - T::lit(0.16666666666666666)
-                    * (t2435 + t2476 + t2132 + t2203 - t2449 - t2473)
-                - T::lit(0.3333333333333333) * (t2438 + t2289 - t2284)) - t3643 * t2612
-        - t3661 * t45 - t37 * t3662 * t48;
-    let t3700 = T::lit(0.5) * (t3690 * t3682)
-        - t35
-            * (t2933
-                - T::lit(0.3333333333333333) * (t2840 + t197 * t2667 - t1565 * t2667))
-        - t3643 * t2904 - t3663 * t45 - t37 * t3664 * t48;
-    let t3701 = T::lit(0.5) * (t3690 * t3684)
-        - t35
-            * (t3377
-                - T::lit(0.125)
-                    * (t3376 - t3274 - t3280 - t2995 - t3371 * t89 - t3370 * A1s - t3032
-                        - t3293 * t92)) - t3643 * t3335 - t3665 * t45;
-    let t3702 = t3701 - t37 * t3666 * t48;
-    let t3703 = T::lit(0.5) * (t3690 * t3685)
-        - t35
-            * (T::lit(0.16666666666666666) * (t3454 - t129)
-                + T::lit(0.25) * (t3464 + t131 * t3431) - T::lit(0.5) * (t3472 - t3384))
-        - t3643 * t3475 - t3667 * t45 - t37 * t3668 * t48;
-    let t3704 = T::lit(0.5) * (t3690 * t3686)
-        - t35 * (T::lit(0.25) * (t3546 + t131 * t3524) - t3560 - T::lit(0.5) * t3545)
-        - t3643 * t3554 - t3669 * t45 - t37 * t3670 * t48;
-    let t3705 = T::lit(0.5) * (t3690 * t3687)
-        - t35
-            * (t3480 + T::lit(0.25) * (t181 + t3610 + t131 * t3597) - t3479 - t2931
-                - T::lit(0.5) * t3609) - t3643 * t3618 - t3671 * t45 - t37 * t3672 * t48;
-    let t3706 = T::lit(1.0) / t51;
-    let t3707 = t3674 * t47 * t3706;
-    let t3708 = t3673 * t3625 * t37 - t3707 * t3688;
-    let t3709 = t3675 - t3707 * t3691;
-    let t3710 = t3676 - t3707 * t3693;
-    let t3711 = t3677 - t3707 * t3695;
-    let t3712 = t3678 - t3707 * t3696;
-    let t3713 = t3679 - t3707 * t3697;
-    let t3714 = t3680 - t3707 * t3698;
-    let t3715 = t3681 - t3707 * t3699;
-    let t3716 = t3682 - t3707 * t3700;
-    let t3717 = t3684 - t3707 * t3702;
-    let t3718 = t3685 - t3707 * t3703;
-    let t3719 = t3686 - t3707 * t3704;
-    let t3720 = t3687 - t3707 * t3705;
-    let t3721 = t47 * t3706;
-    let t3722 = t3689 * t50;
-    let t3723 = t3625 - t3721 * t3688 - T::lit(0.5) * (t3722 * t3708);
-    let t3724 = t3649 - t3721 * t3691 - T::lit(0.5) * (t3722 * t3709);
-    let t3725 = t3651 - t3721 * t3693 - T::lit(0.5) * (t3722 * t3710);
-    let t3726 = t3653 - t3721 * t3695 - T::lit(0.5) * (t3722 * t3711);
-    let t3727 = t3655 - t3721 * t3696 - T::lit(0.5) * (t3722 * t3712);
-    let t3728 = t3658 - t3721 * t3697 - T::lit(0.5) * (t3722 * t3713);
-    let t3729 = t3660 - t3721 * t3698 - T::lit(0.5) * (t3722 * t3714);
-    let t3730 = t3662 - t3721 * t3699 - T::lit(0.5) * (t3722 * t3715);
-    let t3731 = t3664 - t3721 * t3700 - T::lit(0.5) * (t3722 * t3716);
-    let t3732 = t3666 - t3721 * t3702 - T::lit(0.5) * (t3722 * t3717);
-    let t3733 = t3668 - t3721 * t3703 - T::lit(0.5) * (t3722 * t3718);
-    let t3734 = t3670 - t3721 * t3704 - T::lit(0.5) * (t3722 * t3719);
-    let t3735 = t3672 - t3721 * t3705 - T::lit(0.5) * (t3722 * t3720);
-    let t3736 = t22 * t37;
-    let t3737 = t43 * t3706;
-    let t3738 = -(t3736 * t3723) - t3737 * t3688;
-    let t3739 = t3627 - t3736 * t3724 - t3737 * t3691;
-    let t3740 = t3628 - t3736 * t3725 - t3737 * t3693;
-    let t3741 = t3629 - t3736 * t3726 - t3737 * t3695;
-    let t3742 = t3631 - t3736 * t3727 - t3737 * t3696 - t3630;
-    let t3743 = t3632 - t3736 * t3728 - t3737 * t3697 - t3228;
-    let t3744 = t3633 - t3736 * t3729 - t3737 * t3698;
-    let t3745 = t3634 - t3736 * t3730 - t3737 * t3699;
-    let t3746 = t3636 - t3736 * t3731 - t3737 * t3700 - t3635;
-    let t3747 = t3638 - t3736 * t3732 - t3737 * t3702 - t3637;
-    let t3748 = t3639 - t3736 * t3733 - t3737 * t3703;
-    let t3749 = t3640 - t3736 * t3734 - t3737 * t3704;
-    let t3750 = t3641 - t3736 * t3735 - t3737 * t3705;
-    let t3751 = t10 * t37;
-    let t3752 = t41 * t50;
-    let t3753 = Ixz * t27;
-    let t3754 = t11 * t7 * t37;
-    let t3755 = t41 * t7 * t3706;
-    let t3756 = t9 * t7 * t37;
-    let t3757 = t17 * t94 * t35 * I_beta;
-    let t3758 = t9 * t6 * t37;
-    let t3759 = -t64 - t66;
-    let t3760 = T::lit(1.0) / t55;
+                    * (t1602 + (t1381 + (t529 + t119 * t1443)) - A1s * t491 - t548)
+                - T::lit(0.041666666666666664) * t542 - t173 * t1603)
+        - t627 * (t1471 - t1606);
+    let t1612 = t1611 - t28 * t1610;
+    let t1613 = t129 * t451;
+    let t1614 = t129 * t133;
+    let t1615 = B1s * t1614;
+    let t1616 = t420 + t195 * t475;
+    let t1617 = t606 - A1s * t484;
+    let t1618 = t465 - t1534;
+    let t1619 = t107 * t1612
+        - t43
+            * (T::lit(0.375) * (t1473 + t1617)
+                + (T::lit(0.75) * (t1474 - t602)
+                    + (T::lit(0.25) * (t1479 + (t1493 + (t215 * t1443 + t1616)))
+                        + (T::lit(0.125) * (t1613 - t1485 - t1509 - t1615)
+                            + (T::lit(0.08333333333333333) * t730
+                                + T::lit(0.16666666666666666) * (t727 - t1487 - t415)))))
+                - T::lit(0.3333333333333333) * (t728 + t1618)
+                - T::lit(0.5) * (-t498 - t1491)) - t45 * t1498;
+    let t1620 = t452 - B1s * t484 - (A1s * t1614 - t129 * t447);
+    let t1621 = t632 * t1619
+        - t43
+            * (T::lit(0.08333333333333333) * t732
+                + (T::lit(0.16666666666666666) * t482
+                    + T::lit(0.25) * (t1596 + t209 * t1443 - t1595))
+                - T::lit(0.125) * (t1511 + t1591 - t1620) - T::lit(0.5) * t1597)
+        - t634 * t1600 - t56 * t1610 - t65 * t1612;
+    let t1622 = t1619 - t108 * t1621;
+    let t1623 = t1612 - t104 * t1621 - t106 * t1622;
+    let t1624 = t13 * t167;
+    let t1625 = t13 * t163;
+    let t1626 = t1624 - t173 * t1625;
+    let t1627 = t13 * t161;
+    let t1628 = t173 * t1627 + t13 * t175;
+    let t1629 = t1626 + t1628;
+    let t1630 = t13 * t133;
+    let t1631 = t129 * t1630;
+    let t1632 = t13 * t129;
+    let t1633 = theta0 * t1631 - t205 * t1632;
+    let t1634 = t13 * t134;
+    let t1635 = t129 * t1634;
+    let t1636 = theta0 * t1635 - t206 * t1632;
+    let t1637 = T::lit(0.125) * t1629 + T::lit(0.5) * (t1633 - t1636);
+    let t1638 = t13 * t195;
+    let t1639 = B1s * t1638;
+    let t1640 = t1639 + t13 * t223;
+    let t1641 = t13 * t202;
+    let t1642 = t13 * t197;
+    let t1643 = t1641 + t1642;
+    let t1644 = t13 * t212;
+    let t1645 = t169 * t1632 + t1644;
+    let t1646 = t1643 + (t171 * t1632 + t1640) - t1645;
+    let t1647 = t14 * t155;
+    let t1648 = t255 * t1632;
+    let t1649 = t13 * t240;
+    let t1650 = t13 * t196;
+    let t1651 = B1s * t1650;
+    let t1652 = t1649 + t1651;
+    let t1653 = t152 * (t1637 - T::lit(0.25) * (t1646 - t1652));
+    let t1654 = t269 * (t1653 + t14 * t249);
+    let t1655 = T::lit(0.5) * t1654;
+    let t1656 = t1647 - t1655;
+    let t1657 = T::lit(2.0) * (t1648 + t253 * t1656);
+    let t1658 = t1653 + t153 * t1656;
+    let t1659 = t293
+        * (T::lit(0.75) * (t260 * t1657 / t292) - T::lit(0.25) * (t153 * t1657 / t262)
+            - T::lit(0.5) * (t259 * t1656 / t262 + t253 * t1658 / t262));
+    let t1660 = t1647 + t1659;
+    let t1661 = t263
+        * (T::lit(0.5) * (t1658 / t258 - t1654) - T::lit(0.25) * (t259 * t1657 / t262));
+    let t1662 = t1660 - (t1655 + t1661);
+    let t1663 = T::lit(2.0) * (t1648 + t280 * t1662);
+    let t1664 = t1653 + t153 * t1662;
+    let t1665 = t312
+        * (T::lit(0.75) * (t285 * t1663 / t311) - T::lit(0.25) * (t153 * t1663 / t287)
+            - T::lit(0.5) * (t284 * t1662 / t287 + t280 * t1664 / t287));
+    let t1666 = t1660 + t1665;
+    let t1667 = t1661
+        + t288
+            * (T::lit(0.5) * (t1664 / t282 - t1654) - (t1661 - t1659)
+                - T::lit(0.25) * (t284 * t1663 / t287));
+    let t1668 = t1666 - (t1655 + t1667);
+    let t1669 = T::lit(2.0) * (t1648 + t301 * t1668);
+    let t1670 = t1653 + t153 * t1668;
+    let t1671 = t329
+        * (T::lit(0.75) * (t306 * t1669 / t328) - T::lit(0.25) * (t153 * t1669 / t308)
+            - T::lit(0.5) * (t305 * t1668 / t308 + t301 * t1670 / t308));
+    let t1672 = t1666 + t1671;
+    let t1673 = t1659 + t1665;
+    let t1674 = t1667 - t1673;
+    let t1675 = t309
+        * (T::lit(0.5) * (t1670 / t303 - t1654) - t1674
+            - T::lit(0.25) * (t305 * t1669 / t308));
+    let t1676 = t1672 - t1667 - (t1655 + t1675);
+    let t1677 = T::lit(2.0) * (t1648 + t318 * t1676);
+    let t1678 = t1653 + t153 * t1676;
+    let t1679 = t347
+        * (T::lit(0.75) * (t323 * t1677 / t346) - T::lit(0.25) * (t153 * t1677 / t325)
+            - T::lit(0.5) * (t322 * t1676 / t325 + t318 * t1678 / t325));
+    let t1680 = t1672 + t1679;
+    let t1681 = t1667
+        + (t1675
+            + t326
+                * (T::lit(0.5) * (t1678 / t320 - t1654) - t1674 - (t1675 - t1671)
+                    - T::lit(0.25) * (t322 * t1677 / t325)));
+    let t1682 = t1655 + t1681;
+    let t1683 = t1680 - t1682;
+    let t1684 = T::lit(2.0) * (t1648 + t336 * t1683);
+    let t1685 = t1653 + t153 * t1683;
+    let t1686 = t365
+        * (T::lit(0.75) * (t341 * t1684 / t364) - T::lit(0.25) * (t153 * t1684 / t343)
+            - T::lit(0.5) * (t340 * t1683 / t343 + t336 * t1685 / t343));
+    let t1687 = t1680 + t1686;
+    let t1688 = t1681 - (t1673 + (t1671 + t1679));
+    let t1689 = t344
+        * (T::lit(0.5) * (t1685 / t338 - t1654) - t1688
+            - T::lit(0.25) * (t340 * t1684 / t343));
+    let t1690 = t1687 - t1681 - (t1655 + t1689);
+    let t1691 = T::lit(2.0) * (t1648 + t354 * t1690);
+    let t1692 = t1653 + t153 * t1690;
+    let t1693 = t384
+        * (T::lit(0.75) * (t359 * t1691 / t383) - T::lit(0.25) * (t153 * t1691 / t361)
+            - T::lit(0.5) * (t358 * t1690 / t361 + t354 * t1692 / t361));
+    let t1694 = t1687 + t1693;
+    let t1695 = t1689
+        + t362
+            * (T::lit(0.5) * (t1692 / t356 - t1654) - t1688 - (t1689 - t1686)
+                - T::lit(0.25) * (t358 * t1691 / t361));
+    let t1696 = t1694 - t1695 - t1682;
+    let t1697 = T::lit(2.0) * (t1648 + t373 * t1696);
+    let t1698 = t1653 + t153 * t1696;
+    let t1699 = t392
+        * (T::lit(0.75) * (t378 * t1697 / t389) - T::lit(0.25) * (t153 * t1697 / t380)
+            - T::lit(0.5) * (t377 * t1696 / t380 + t373 * t1698 / t380));
+    let t1700 = t1694 + t1699 - t1695;
+    let t1701 = t1688 + (t1695 - (t1686 + t1693));
+    let t1702 = t381
+        * (T::lit(0.5) * (t1698 / t375 - t1654) - t1701
+            - T::lit(0.25) * (t377 * t1697 / t380));
+    let t1703 = t1681 + (t1655 + t1702);
+    let t1704 = t1700 - t1703;
+    let t1705 = T::lit(2.0) * (t1648 + t395 * t1704);
+    let t1706 = t1653 + t153 * t1704;
+    let t1707 = t1700
+        + t408
+            * (T::lit(0.75) * (t405 * t1705 / t403)
+                - T::lit(0.25) * (t153 * t1705 / t402)
+                - T::lit(0.5) * (t398 * t1704 / t402 + t395 * t1706 / t402))
+        - t406
+            * (t1699 + T::lit(0.5) * (t1706 / t400 - t1654) - t1701 - t1702
+                - T::lit(0.25) * (t398 * t1705 / t402)) - t1703;
+    let t1708 = t116 * t1707;
+    let t1709 = t1637 - T::lit(0.25) * (t1646 + t144 * t1707 - t1652 - t1708);
+    let t1710 = t413 * t1709;
+    let t1711 = -(t13 * t946 - t13 * t947) - (t13 * t948 - t13 * t949);
+    let t1712 = t13 * t962 - t13 * t963;
+    let t1713 = t13 * t417;
+    let t1714 = t13 * t415;
+    let t1715 = t13 * t535;
+    let t1716 = t13 * t420;
+    let t1717 = t13 * t969;
+    let t1718 = t13 * t971;
+    let t1719 = t1717 - t1718;
+    let t1720 = t1649 - t1641;
+    let t1721 = -(t13 * t159 - t13 * t165) - (t13 * t162 + t13 * t164);
+    let t1722 = t13 * t978;
+    let t1723 = t13 * t979;
+    let t1724 = t1722 - t1723;
+    let t1725 = t13 * t472;
+    let t1726 = theta0 * t1638 - t13 * t465;
+    let t1727 = t13 * t239;
+    let t1728 = theta0 * t1727;
+    let t1729 = t13 * t498;
+    let t1730 = t13 * t444;
+    let t1731 = t140 * t1730;
+    let t1732 = t1729 + t1731;
+    let t1733 = t13 * t445;
+    let t1734 = t140 * t1733;
+    let t1735 = t13 * t694;
+    let t1736 = t140 * t1735;
+    let t1737 = t13 * t575;
+    let t1738 = t140 * t1737;
+    let t1739 = t13 * t192 + t13 * t241;
+    let t1740 = t13 * t199;
+    let t1741 = T::lit(0.1875) * (B1s * t1720 + t13 * t977)
+        + (T::lit(0.09375) * (B1s * t1629 + t173 * t1719 - t13 * t974)
+            + (T::lit(0.125)
+                * (theta0 * (t1713 + t1714)
+                    + (t140 * t1712 + (t13 * t961 + t425 * t1707)) - B1s * t1715
+                    - t475 * t1716)
+                + (T::lit(0.5) * (t140 * t1711 + t438 * t1707)
+                    + (t945 * t1707 + (t13 * t944 + T::lit(0.75) * (t678 * t1707))))))
+        - T::lit(0.03125) * (t173 * t1724 + (t13 * t988 + A1s * t1721))
+        - T::lit(0.25)
+            * (B1s * (t1736 - t1738)
+                + (t13 * t1008
+                    + (theta0 * (t1732 - t1734)
+                        + (t474 * t1707 + t475 * (t1725 + t1726 - t1728)))))
+        - T::lit(0.0625) * (B1s * t1642 + (t13 * t1020 + A1s * (t1739 - t1740)));
+    let t1742 = t504 * t1741;
+    let t1743 = t1710 - t1058 - t1742;
+    let t1744 = T::lit(0.5) * t1031;
+    let t1745 = t413 * t1741;
+    let t1746 = t504 * t1709;
+    let t1747 = -t1745 - t1746;
+    let t1748 = t13 * t732;
+    let t1749 = t13 * t170;
+    let t1750 = t140 * t1749;
+    let t1751 = t13 * t738;
+    let t1752 = t13 * t736;
+    let t1753 = t13 * t725;
+    let t1754 = t129 * t1752 + t140 * t1753;
+    let t1755 = t129 * t1749;
+    let t1756 = t13 * t734;
+    let t1757 = B1s * t1750 - t140 * t1751 - (t1754 - (A1s * t1755 - t129 * t1756));
+    let t1758 = t13 * t439;
+    let t1759 = t129 * t1730;
+    let t1760 = t13 * t441;
+    let t1761 = t140 * t1760;
+    let t1762 = t13 * t494;
+    let t1763 = t13 * t443;
+    let t1764 = t140 * t1634;
+    let t1765 = t140 * t1758 + (t1759 + t1761)
+        - (t1762 + A1s * t1635 - (t129 * t1763 - B1s * t1764));
+    let t1766 = t225 * t1707;
+    let t1767 = t501 * t1707;
+    let t1768 = t1710 - t1742;
+    let t1769 = x_h * t1747
+        - (t506
+            * (T::lit(0.125) * (-t1748 - t1757 - t1765) + T::lit(0.25) * (t1766 - t1767))
+            + z_h * t1768);
+    let t1770 = t1744 - t1769;
+    let t1771 = T::lit(0.5) * (S_z * t1361 + (t1064 + t1061 * (rho * S_z) / t1063));
+    let t1772 = t13 * t547;
+    let t1773 = t13 * t727;
+    let t1774 = t13 * t530;
+    let t1775 = t173 * t1774;
+    let t1776 = t13 * t482;
+    let t1777 = t13 * t953;
+    let t1778 = t13 * t1089;
+    let t1779 = t13 * t545;
+    let t1780 = t129 * t1733;
+    let t1781 = t13 * t449;
+    let t1782 = t140 * t1781;
+    let t1783 = t1780 + t1782;
+    let t1784 = t1734 - t129 * t1781;
+    let t1785 = t129 * t1753 - t140 * t1752;
+    let t1786 = t13 * t941 - t13 * t1081;
+    let t1787 = T::lit(0.125)
+        * (B1s * t1729
+            + (theta0 * (t1779 - t1720)
+                + (t475 * (t1640 - (t1644 + t1651)) + (t733 * t1707 + t13 * t1107))))
+        + (T::lit(0.08333333333333333)
+            * (t173 * (t1777 - t1778)
+                + (A1s * (t1748 - t1776) + (t13 * t1096 + theta0 * (t1775 - t1628)))
+                - B1s * t1714)
+            + (T::lit(0.041666666666666664)
+                * (t13 * t1090 - theta0 * t1772 - B1s * t1773)
+                + (T::lit(0.1875) * (t1087 * t1632)
+                    + (t527 * t1707
+                        + T::lit(0.16666666666666666) * (t534 * t1707 + t13 * t1084)))))
+        - t13 * t1082
+        - T::lit(0.0625)
+            * (t173 * t1786
+                + (B1s * (t1784 + t1785) + (t13 * t1115 + A1s * (t1754 - t1783))))
+        - T::lit(0.25) * (t475 * (t1715 - t1642) + (t13 * t1130 + t574 * t1707))
+        - T::lit(0.5) * (t583 * t1707);
+    let t1788 = t13 * t981;
+    let t1789 = t13 * t982;
+    let t1790 = t1788 - t1789;
+    let t1791 = t13 * t984;
+    let t1792 = t13 * t985;
+    let t1793 = t13 * t140;
+    let t1794 = T::lit(0.0625) * (A1s * (t1641 - t1649) + (t13 * t1163 + B1s * t1739))
+        + (T::lit(0.03125)
+            * (t173 * (t1791 - t1792)
+                + (A1s * (-t1628 - t1626) + (t13 * t1159 + B1s * t1721)))
+            + (T::lit(0.15625) * (t13 * t1153 + t173 * t1790)
+                + (T::lit(0.25)
+                    * (t129 * t1712
+                        + (theta0 * (t1782 - t1761)
+                            + (A1s * (t1738 - t1736) + (t594 * t1707 + t13 * t1152))))
+                    + (T::lit(0.1875) * (B1s * t1740 + A1s * t1642 - t13 * t1148)
+                        + (T::lit(0.21875) * (t13 * t1147)
+                            + (T::lit(0.125) * (t588 * t1707 + t13 * t1146 - A1s * t1715)
+                                + (t129 * t1711
+                                    + T::lit(0.375)
+                                        * (t13 * t1140 + t458 * t1707 - theta0 * t1776))))))))
+        - t13 * t1136;
+    let t1795 = t1794
+        - T::lit(0.5)
+            * (theta0 * (t1759 - t1780)
+                + (t429 * t1707 + (t1169 * t1793 + t1170 * (t1735 - t1737))))
+        - T::lit(0.75) * (t13 * t1171 + (t609 * t1707 + t475 * (t1776 - t1762)));
+    let t1796 = t586 * t1787 + t613 * t1795;
+    let t1797 = t1179 * (theta_tr * t1186);
+    let t1798 = T::lit(0.5) * t1797;
+    let t1799 = t1178 * t1186;
+    let t1800 = t1798 - t1186 * t1276;
+    let t1801 = t1278 * t1797;
+    let t1802 = T::lit(2.0) * t1799 - t1280 * t1801;
+    let t1803 = t1201
+        * (T::lit(0.5) * (t1800 / t1197)
+            - T::lit(0.25) * (t1801 + t1195 * t1802 / t1200));
+    let t1804 = t1284
+        * (T::lit(0.125) * (t1195 * t1801 / t1200)
+            + T::lit(0.75) * (t1198 * t1802 / t1283)
+            - T::lit(0.0625) * (t1176 * t1802 / t1200)
+            - T::lit(0.5) * (t1193 * t1800 / t1200));
+    let t1805 = T::lit(0.25) * t1801;
+    let t1806 = t1804 - (t1803 + t1805);
+    let t1807 = t1798 + t1182 * t1806;
+    let t1808 = T::lit(2.0) * (t1799 + t1203 * t1806);
+    let t1809 = t1803
+        + t1212
+            * (t1804 + T::lit(0.5) * (t1807 / t1207)
+                - T::lit(0.25) * (t1801 + t1205 * t1808 / t1211) - t1803);
+    let t1810 = t1804
+        + t1292
+            * (T::lit(0.75) * (t1209 * t1808 / t1291)
+                - T::lit(0.0625) * (t1176 * t1808 / t1211)
+                - T::lit(0.5) * (t1205 * t1806 / t1211 + t1203 * t1807 / t1211));
+    let t1811 = t1810 - (t1805 + t1809);
+    let t1812 = t1798 + t1182 * t1811;
+    let t1813 = T::lit(2.0) * (t1799 + t1214 * t1811);
+    let t1814 = t1222
+        * (t1810 + T::lit(0.5) * (t1812 / t1218)
+            - T::lit(0.25) * (t1801 + t1216 * t1813 / t1221) - t1809);
+    let t1815 = t1810
+        + t1299
+            * (T::lit(0.75) * (t1219 * t1813 / t1298)
+                - T::lit(0.0625) * (t1176 * t1813 / t1221)
+                - T::lit(0.5) * (t1216 * t1811 / t1221 + t1214 * t1812 / t1221));
+    let t1816 = t1815 - (t1805 + t1814) - t1809;
+    let t1817 = t1798 + t1182 * t1816;
+    let t1818 = T::lit(2.0) * (t1799 + t1224 * t1816);
+    let t1819 = t1809
+        + (t1814
+            + t1233
+                * (T::lit(0.5) * (t1817 / t1228)
+                    - T::lit(0.25) * (t1801 + t1226 * t1818 / t1232) - t1809
+                    - (t1814 - t1815)));
+    let t1820 = t1815
+        + t1306
+            * (T::lit(0.75) * (t1230 * t1818 / t1305)
+                - T::lit(0.0625) * (t1176 * t1818 / t1232)
+                - T::lit(0.5) * (t1226 * t1816 / t1232 + t1224 * t1817 / t1232));
+    let t1821 = t1820 - t1819;
+    let t1822 = t1821 - t1805;
+    let t1823 = t1798 + t1182 * t1822;
+    let t1824 = T::lit(2.0) * (t1799 + t1235 * t1822);
+    let t1825 = t1243
+        * (t1821 + T::lit(0.5) * (t1823 / t1239)
+            - T::lit(0.25) * (t1801 + t1237 * t1824 / t1242));
+    let t1826 = t1820
+        + t1314
+            * (T::lit(0.75) * (t1240 * t1824 / t1313)
+                - T::lit(0.0625) * (t1176 * t1824 / t1242)
+                - T::lit(0.5) * (t1237 * t1822 / t1242 + t1235 * t1823 / t1242));
+    let t1827 = t1826 - (t1805 + t1825) - t1819;
+    let t1828 = t1798 + t1182 * t1827;
+    let t1829 = T::lit(2.0) * (t1799 + t1245 * t1827);
+    let t1830 = t1825
+        + t1254
+            * (T::lit(0.5) * (t1828 / t1249)
+                - T::lit(0.25) * (t1801 + t1247 * t1829 / t1253) - t1819
+                - (t1825 - t1826));
+    let t1831 = t1819 + (t1805 + t1830);
+    let t1832 = t1826
+        + t1322
+            * (T::lit(0.75) * (t1251 * t1829 / t1321)
+                - T::lit(0.0625) * (t1176 * t1829 / t1253)
+                - T::lit(0.5) * (t1247 * t1827 / t1253 + t1245 * t1828 / t1253));
+    let t1833 = t1832 - t1831;
+    let t1834 = t1798 + t1182 * t1833;
+    let t1835 = T::lit(2.0) * (t1799 + t1256 * t1833);
+    let t1836 = t1265
+        * (t1832 - t1830 + T::lit(0.5) * (t1834 / t1260)
+            - T::lit(0.25) * (t1801 + t1258 * t1835 / t1264) - t1819)
+        - (t1832
+            + t1328
+                * (T::lit(0.75) * (t1262 * t1835 / t1327)
+                    - T::lit(0.0625) * (t1176 * t1835 / t1264)
+                    - T::lit(0.5) * (t1258 * t1833 / t1264 + t1256 * t1834 / t1264)));
+    let t1837 = -t1831 - t1836;
+    let t1838 = T::lit(2.0) * (t1799 + t1267 * t1837);
+    let t1839 = t1798 + t1182 * t1837;
+    let t1840 = t1798
+        + t1182
+            * (t1339
+                * (T::lit(0.75) * (t1270 * t1838 / t1336)
+                    - T::lit(0.0625) * (t1176 * t1838 / t1335)
+                    - T::lit(0.5) * (t1269 * t1837 / t1335 + t1267 * t1839 / t1335))
+                - t1831 - t1836
+                - t1338
+                    * (T::lit(0.5) * (t1839 / t1333)
+                        - T::lit(0.25) * (t1801 + t1269 * t1838 / t1335) - t1819
+                        - (t1830 + t1836)));
+    let t1841 = t1785 - (A1s * t1750 - t140 * t1756);
+    let t1842 = t129 * t1760;
+    let t1843 = A1s * t1764;
+    let t1844 = t140 * t1763;
+    let t1845 = t13 * t730;
+    let t1846 = t13 * t728;
+    let t1847 = B1s * t1635 - t129 * t1758;
+    let t1848 = B1s * t1755 - t129 * t1751;
+    let t1849 = t13 * t491;
+    let t1850 = theta0 * t1849 - t13 * t740;
+    let t1851 = t1725 - t475 * t1727 - (t470 * t1707 + (t1713 + t1728));
+    let t1852 = t475 * t1650 + t220 * t1707;
+    let t1853 = T::lit(0.375) * (t1847 - t1848)
+        + (T::lit(0.125) * (t1841 + (t1732 + t1773) - (t1842 - t1843) - t1844)
+            + T::lit(0.16666666666666666) * (t1845 - t1846))
+        - T::lit(0.25) * (-t1850 - t1851 - t1852);
+    let t1854 = t1344 * t1840 - (t525 * t1853 + y_h * t1747);
+    let t1855 = -t1796 - t1854;
+    let t1856 = t13 * t191;
+    let t1857 = T::lit(0.5) * t1636
+        + (t13 * t1353
+            + T::lit(0.25)
+                * (t1643 + (t13 * t1356 + t426 * t1707) - t1633 - t1624 - B1s * t1727
+                    - theta0 * t1755))
+        - T::lit(0.08333333333333333)
+            * (t1628 + (t13 * t1358 + t119 * t1707) - B1s * t1849 - t1772)
+        - T::lit(0.16666666666666666) * (t1645 + t1708 - t1639)
+        - T::lit(0.125) * (t1649 + t1779 - t173 * t1856);
+    let t1858 = T::lit(0.5) * (t1060 * S_x / t1063);
+    let t1859 = t628 * t1795
+        + (t525 * t1787 + (t1363 * t1840 + (t4 * t1855 + t586 * t1853))) - y_h * t1768;
+    let t1860 = t33 * t1859;
+    let t1861 = t616 * t1855 + (t517 * t1770 + t519 * (t1747 - t1771))
+        - t626 * (t1857 - T::lit(0.041666666666666664) * t1775) - t627 * (t1743 - t1858)
+        - t28 * t1860;
+    let t1862 = t13 * t451;
+    let t1863 = t13 * t447;
+    let t1864 = t140 * t1630;
+    let t1865 = t107 * t1861
+        - t43
+            * (T::lit(0.25) * (t1766 + t215 * t1707 - t1765)
+                + T::lit(0.125)
+                    * (t129 * t1863 + (t1783 + t140 * t1862) - t1757 - A1s * t1631
+                        - B1s * t1864) - T::lit(0.08333333333333333) * t1748
+                - T::lit(0.5) * t1767 - T::lit(0.16666666666666666) * t1776);
+    let t1866 = t1865 - t45 * t1770;
+    let t1867 = T::lit(0.375) * (t129 * t1862 - t1848 - B1s * t1631)
+        + (T::lit(0.75) * t1847
+            + (T::lit(0.16666666666666666) * (t1773 + t1850 - t1714)
+                + (T::lit(0.08333333333333333) * t1845
+                    + (T::lit(0.125) * (t1841 + t140 * t1863 - A1s * t1864 - t1784)
+                        + T::lit(0.25)
+                            * (t1843 - t1844
+                                + (t1731 - t1842
+                                    + (t1852 + (t1716 + (t209 * t1707 + t475 * t1638)))))))))
+        - T::lit(0.5) * (-t1729 - t1851);
+    let t1868 = t632 * t1866
+        - t43 * (t1867 - T::lit(0.3333333333333333) * (t1846 - t1726)) - t634 * t1855
+        - t56 * t1860 - t65 * t1861;
+    let t1869 = t1866 - t108 * t1868;
+    let t1870 = t1861 - t104 * t1868 - t106 * t1869;
+    let t1871 = y_h * t135;
+    let t1872 = a0 * t1871;
+    let t1873 = z_h * t135;
+    let t1874 = a0 * t1873;
+    let t1875 = t1632 * t1872 - t140 * t1874;
+    let t1876 = z_h * t134;
+    let t1877 = t140 * t1876;
+    let t1878 = y_h * t134;
+    let t1879 = t13 * t1878;
+    let t1880 = t129 * t1879;
+    let t1881 = theta0 * t1877 - theta0 * t1880;
+    let t1882 = z_h * t133;
+    let t1883 = t140 * t1882;
+    let t1884 = y_h * t133;
+    let t1885 = t13 * t1884;
+    let t1886 = t129 * t1885;
+    let t1887 = y_h * t204;
+    let t1888 = a0 * t1887;
+    let t1889 = z_h * t204;
+    let t1890 = a0 * t1889;
+    let t1891 = theta0 * t1883 - theta0 * t1886 + (t1632 * t1888 - t140 * t1890);
+    let t1892 = y_h * t163;
+    let t1893 = b1_dot * t1892;
+    let t1894 = t13 * t1893;
+    let t1895 = t13 * t173;
+    let t1896 = t1894 - t1892 * t1895;
+    let t1897 = y_h * t161;
+    let t1898 = b1_dot * t1897;
+    let t1899 = t13 * t1898;
+    let t1900 = t1895 * t1897 + t129 * t856;
+    let t1901 = z_h * t159;
+    let t1902 = z_h * t161;
+    let t1903 = t1901 + a1_dot * t1902;
+    let t1904 = t1899 + t1900 - t1903;
+    let t1905 = z_h * t163;
+    let t1906 = a1_dot * t1905;
+    let t1907 = z_h * t165;
+    let t1908 = t1906 - t1907;
+    let t1909 = t129 * t854;
+    let t1910 = T::lit(0.5) * (t1875 + t1881 - t1891)
+        + T::lit(0.125) * (t1896 + t1904 - t1908 - t1909);
+    let t1911 = y_h * t155;
+    let t1912 = t14 * t1911;
+    let t1913 = y_h * t191;
+    let t1914 = b1_dot * t1913;
+    let t1915 = t13 * t1914;
+    let t1916 = z_h * t196;
+    let t1917 = b1 * t1916;
+    let t1918 = t1915 + t1917;
+    let t1919 = z_h * t169;
+    let t1920 = t140 * t1919;
+    let t1921 = y_h * t196;
+    let t1922 = a1 * t1921;
+    let t1923 = t13 * t1922;
+    let t1924 = t1918 + (t1920 + t1923);
+    let t1925 = y_h * t171;
+    let t1926 = z_h * t222;
+    let t1927 = z_h * t195;
+    let t1928 = A1s * t1927;
+    let t1929 = t13 * t1921;
+    let t1930 = a1 * t1926 + (t1928 + B1s * t1929);
+    let t1931 = z_h * t171;
+    let t1932 = y_h * t239;
+    let t1933 = a1 * t1932;
+    let t1934 = t13 * t1933;
+    let t1935 = z_h * t239;
+    let t1936 = b1 * t1935;
+    let t1937 = z_h * t191;
+    let t1938 = a1_dot * t1937;
+    let t1939 = t1936 + t1938;
+    let t1940 = t1934 + t1939;
+    let t1941 = y_h * t169;
+    let t1942 = y_h * t211;
+    let t1943 = b1 * t1942;
+    let t1944 = t13 * t1943;
+    let t1945 = t1632 * t1941 + t1944;
+    let t1946 = y_h * t195;
+    let t1947 = t13 * t1946;
+    let t1948 = z_h * t211;
+    let t1949 = a1 * t1948;
+    let t1950 = B1s * t1947 + t1949;
+    let t1951 = y_h * t222;
+    let t1952 = b1 * t1951;
+    let t1953 = t1950 + (t13 * t1952 + A1s * t1916);
+    let t1954 = t1632 * t1925 - (t1945 + (t1940 + (t1930 + t140 * t1931))) + t1953;
+    let t1955 = t152 * (t1910 + T::lit(0.25) * (-t1924 - t1954));
+    let t1956 = t248 * (y_h * t247);
+    let t1957 = t269 * (t1955 + t14 * t1956);
+    let t1958 = T::lit(0.5) * t1957;
+    let t1959 = t1912 - t1958;
+    let t1960 = y_h * t255;
+    let t1961 = z_h * t1391 - t1632 * t1960;
+    let t1962 = T::lit(2.0) * (t253 * t1959 - t1961);
+    let t1963 = t1955 + t153 * t1959;
+    let t1964 = t293
+        * (T::lit(0.75) * (t260 * t1962 / t292) - T::lit(0.25) * (t153 * t1962 / t262)
+            - T::lit(0.5) * (t259 * t1959 / t262 + t253 * t1963 / t262));
+    let t1965 = t1912 + t1964;
+    let t1966 = t263
+        * (T::lit(0.5) * (t1963 / t258 - t1957) - T::lit(0.25) * (t259 * t1962 / t262));
+    let t1967 = t1965 - (t1958 + t1966);
+    let t1968 = T::lit(2.0) * (t280 * t1967 - t1961);
+    let t1969 = t1955 + t153 * t1967;
+    let t1970 = t312
+        * (T::lit(0.75) * (t285 * t1968 / t311) - T::lit(0.25) * (t153 * t1968 / t287)
+            - T::lit(0.5) * (t284 * t1967 / t287 + t280 * t1969 / t287));
+    let t1971 = t1965 + t1970;
+    let t1972 = t1966
+        + t288
+            * (T::lit(0.5) * (t1969 / t282 - t1957) - (t1966 - t1964)
+                - T::lit(0.25) * (t284 * t1968 / t287));
+    let t1973 = t1971 - (t1958 + t1972);
+    let t1974 = T::lit(2.0) * (t301 * t1973 - t1961);
+    let t1975 = t1955 + t153 * t1973;
+    let t1976 = t329
+        * (T::lit(0.75) * (t306 * t1974 / t328) - T::lit(0.25) * (t153 * t1974 / t308)
+            - T::lit(0.5) * (t305 * t1973 / t308 + t301 * t1975 / t308));
+    let t1977 = t1971 + t1976;
+    let t1978 = t1964 + t1970;
+    let t1979 = t1972 - t1978;
+    let t1980 = t309
+        * (T::lit(0.5) * (t1975 / t303 - t1957) - t1979
+            - T::lit(0.25) * (t305 * t1974 / t308));
+    let t1981 = t1977 - t1972 - (t1958 + t1980);
+    let t1982 = T::lit(2.0) * (t318 * t1981 - t1961);
+    let t1983 = t1955 + t153 * t1981;
+    let t1984 = t347
+        * (T::lit(0.75) * (t323 * t1982 / t346) - T::lit(0.25) * (t153 * t1982 / t325)
+            - T::lit(0.5) * (t322 * t1981 / t325 + t318 * t1983 / t325));
+    let t1985 = t1977 + t1984;
+    let t1986 = t1972
+        + (t1980
+            + t326
+                * (T::lit(0.5) * (t1983 / t320 - t1957) - t1979 - (t1980 - t1976)
+                    - T::lit(0.25) * (t322 * t1982 / t325)));
+    let t1987 = t1958 + t1986;
+    let t1988 = t1985 - t1987;
+    let t1989 = T::lit(2.0) * (t336 * t1988 - t1961);
+    let t1990 = t1955 + t153 * t1988;
+    let t1991 = t365
+        * (T::lit(0.75) * (t341 * t1989 / t364) - T::lit(0.25) * (t153 * t1989 / t343)
+            - T::lit(0.5) * (t340 * t1988 / t343 + t336 * t1990 / t343));
+    let t1992 = t1985 + t1991;
+    let t1993 = t1986 - (t1978 + (t1976 + t1984));
+    let t1994 = t344
+        * (T::lit(0.5) * (t1990 / t338 - t1957) - t1993
+            - T::lit(0.25) * (t340 * t1989 / t343));
+    let t1995 = t1992 - t1986 - (t1958 + t1994);
+    let t1996 = T::lit(2.0) * (t354 * t1995 - t1961);
+    let t1997 = t1955 + t153 * t1995;
+    let t1998 = t384
+        * (T::lit(0.75) * (t359 * t1996 / t383) - T::lit(0.25) * (t153 * t1996 / t361)
+            - T::lit(0.5) * (t358 * t1995 / t361 + t354 * t1997 / t361));
+    let t1999 = t1992 + t1998;
+    let t2000 = t1994
+        + t362
+            * (T::lit(0.5) * (t1997 / t356 - t1957) - t1993 - (t1994 - t1991)
+                - T::lit(0.25) * (t358 * t1996 / t361));
+    let t2001 = t1999 - t2000 - t1987;
+    let t2002 = T::lit(2.0) * (t373 * t2001 - t1961);
+    let t2003 = t1955 + t153 * t2001;
+    let t2004 = t392
+        * (T::lit(0.75) * (t378 * t2002 / t389) - T::lit(0.25) * (t153 * t2002 / t380)
+            - T::lit(0.5) * (t377 * t2001 / t380 + t373 * t2003 / t380));
+    let t2005 = t1999 + t2004 - t2000;
+    let t2006 = t1993 + (t2000 - (t1991 + t1998));
+    let t2007 = t381
+        * (T::lit(0.5) * (t2003 / t375 - t1957) - t2006
+            - T::lit(0.25) * (t377 * t2002 / t380));
+    let t2008 = t1986 + (t1958 + t2007);
+    let t2009 = t2005 - t2008;
+    let t2010 = T::lit(2.0) * (t395 * t2009 - t1961);
+    let t2011 = t1955 + t153 * t2009;
+    let t2012 = t2005
+        + t408
+            * (T::lit(0.75) * (t405 * t2010 / t403)
+                - T::lit(0.25) * (t153 * t2010 / t402)
+                - T::lit(0.5) * (t398 * t2009 / t402 + t395 * t2011 / t402))
+        - t406
+            * (t2004 + T::lit(0.5) * (t2011 / t400 - t1957) - t2006 - t2007
+                - T::lit(0.25) * (t398 * t2010 / t402)) - t2008;
+    let t2013 = t116 * t2012;
+    let t2014 = t1910 + T::lit(0.25) * (t2013 - t1924 - t1954 - t144 * t2012);
+    let t2015 = a1 * t1890 - a1 * t1874;
+    let t2016 = a0 * t1882;
+    let t2017 = a0 * t1876;
+    let t2018 = b1 * t2016 - b1 * t2017;
+    let t2019 = a0 * t1927;
+    let t2020 = a0 * t1935;
+    let t2021 = a0 * t1937;
+    let t2022 = a1_dot * T::lit(0.3125);
+    let t2023 = a1 * t1937;
+    let t2024 = b1_dot * T::lit(0.4375);
+    let t2025 = b1 * t1937;
+    let t2026 = T::lit(0.041666666666666664) * (y_h * t939);
+    let t2027 = t115 * t156;
+    let t2028 = a0_dot * t2027;
+    let t2029 = T::lit(0.16666666666666666) * t2028;
+    let t2030 = t475 * (y_h * t424);
+    let t2031 = a1 * b1;
+    let t2032 = y_h * t471;
+    let t2033 = y_h * t952;
+    let t2034 = y_h * t431;
+    let t2035 = a0 * t2034;
+    let t2036 = a0_dot * a0;
+    let t2037 = y_h * t434;
+    let t2038 = t1942 * t2031 - t2031 * t2032 + (t958 * t1946 - a0_dot * t2033)
+        - (a0_dot * t2035 + t2036 * t2037 - (t955 * t1946 - t955 * t1921));
+    let t2039 = a1 * t1927;
+    let t2040 = a1 * t1935;
+    let t2041 = b1 * t1941;
+    let t2042 = b1 * t1925;
+    let t2043 = t13 * t2041 - t13 * t2042;
+    let t2044 = b1 * t1927;
+    let t2045 = a1 * t1946;
+    let t2046 = t13 * t2045;
+    let t2047 = t2044 - t2046;
+    let t2048 = a0_dot * t1892;
+    let t2049 = t13 * t2048;
+    let t2050 = a0_dot * t1897;
+    let t2051 = t13 * t2050;
+    let t2052 = y_h * t420;
+    let t2053 = t13 * t2052;
+    let t2054 = b1 * t1888;
+    let t2055 = b1 * t1872;
+    let t2056 = t13 * t2054 - t13 * t2055;
+    let t2057 = a0 * t1884;
+    let t2058 = a1 * t2057;
+    let t2059 = a0 * t1878;
+    let t2060 = a1 * t2059;
+    let t2061 = t13 * t2058 - t13 * t2060;
+    let t2062 = a1 * t1876;
+    let t2063 = t140 * t2062;
+    let t2064 = a1 * t1882;
+    let t2065 = t140 * t2064;
+    let t2066 = t1934 - t1918;
+    let t2067 = t958 + t1013;
+    let t2068 = y_h * t487;
+    let t2069 = b1 * t2068;
+    let t2070 = b1_dot * t2069;
+    let t2071 = a1 * t1916;
+    let t2072 = theta0 * t243;
+    let t2073 = a0 * t454;
+    let t2074 = t118 * t2027;
+    let t2075 = a0_dot * t2074;
+    let t2076 = a0 * t461;
+    let t2077 = t2075 + t2076;
+    let t2078 = t2072 - (t2073 - t2077);
+    let t2079 = y_h * t941;
+    let t2080 = a0_dot * t2079;
+    let t2081 = t14 * t184;
+    let t2082 = t1899 - t1909;
+    let t2083 = t1896 + t1900;
+    let t2084 = b1 * t2037;
+    let t2085 = b1 * t2034;
+    let t2086 = b1_dot * t2085 + b1_dot * t2084;
+    let t2087 = b1 * t1913;
+    let t2088 = a1 * t1913;
+    let t2089 = a1 * t2068;
+    let t2090 = t958 * t1921 - (t1013 * t1932 - t1013 * t1921)
+        - (a1_dot * t2087 + b1_dot * t2088 + (a1_dot * t2089 - t958 * t1932));
+    let t2091 = b1 * t1932;
+    let t2092 = a1_dot * t1913;
+    let t2093 = t13 * t2091 + t13 * t2092 - (b1_dot * t1937 - t2040);
+    let t2094 = b1 * t1921;
+    let t2095 = t13 * t2094;
+    let t2096 = z_h * t471;
+    let t2097 = t1013 - t958;
+    let t2098 = theta_t * t184;
+    let t2099 = theta_t * t532;
+    let t2100 = t2098 - t2099;
+    let t2101 = z_h * t487;
+    let t2102 = a1 * t2101;
+    let t2103 = b1 * t2101;
+    let t2104 = a1 * t1897;
+    let t2105 = a1 * t1892;
+    let t2106 = y_h * t550;
+    let t2107 = y_h * t686;
+    let t2108 = a1 * t2034;
+    let t2109 = a1 * t2037;
+    let t2110 = y_h * t159;
+    let t2111 = y_h * t165;
+    let t2112 = b1 * t1897;
+    let t2113 = b1 * t1892;
+    let t2114 = t173 * (t2104 - t2105)
+        + (a1 * t2106 - a1 * t2107 + (b1_dot * t2104 + b1_dot * t2105)
+            + (a1_dot * t2108 + a1_dot * t2109
+                + (b1 * t2110 - b1 * t2111 + (a1_dot * t2112 + a1_dot * t2113))));
+    let t2115 = a1_dot * t1897;
+    let t2116 = a1_dot * t1892;
+    let t2117 = b1_dot * t1902 + b1_dot * t1905
+        - (t13 * t2110 - t13 * t2111 + (t13 * t2115 + t13 * t2116))
+        - (t140 * t856 - t173 * t1902 - (t140 * t854 - t173 * t1905));
+    let t2118 = t1903 + t1908;
+    let t2119 = z_h * t434;
+    let t2120 = a1 * t2119;
+    let t2121 = z_h * t431;
+    let t2122 = a1 * t2121;
+    let t2123 = z_h * t550;
+    let t2124 = z_h * t686 - t2123;
+    let t2125 = b1 * t2121;
+    let t2126 = b1 * t2119;
+    let t2127 = t2125 + t2126;
+    let t2128 = t2120 + t2122;
+    let t2129 = a0 * t2032;
+    let t2130 = t13 * t2129;
+    let t2131 = a0 * t1942;
+    let t2132 = theta0 * t1947 - t13 * t2131;
+    let t2133 = t13 * t1932;
+    let t2134 = theta0 * t2133;
+    let t2135 = a0_dot * t1913;
+    let t2136 = t13 * t2135;
+    let t2137 = b1 * t1878;
+    let t2138 = t13 * t2137;
+    let t2139 = b1 * t1876;
+    let t2140 = t140 * t2138 - t129 * t2139;
+    let t2141 = t2136 + t2140;
+    let t2142 = b1 * t1884;
+    let t2143 = t13 * t2142;
+    let t2144 = b1 * t1882;
+    let t2145 = t140 * t2143 - t129 * t2144;
+    let t2146 = t13 * t2059;
+    let t2147 = t140 * t2146 - t129 * t2017;
+    let t2148 = t13 * t2057;
+    let t2149 = t140 * t2148 - t129 * t2016;
+    let t2150 = y_h * t1002 - y_h * t1004;
+    let t2151 = a0 * t2068;
+    let t2152 = a0_dot * t2151;
+    let t2153 = z_h * t420;
+    let t2154 = a1 * t1919;
+    let t2155 = a1 * t1931;
+    let t2156 = epsilon * t2027;
+    let t2157 = a0_dot * t2156;
+    let t2158 = t14 * t2157
+        + (t958 * t1948
+            + (t140 * (t2154 - t2155)
+                + (a0 * (z_h * t492 - t2153)
+                    + (t13 * (-t2150 - t2152)
+                        + (B1s * (t2147 - t2149)
+                            + (theta0 * (t2141 - t2145)
+                                + (t474 * t2012
+                                    + t475
+                                        * (t2081 + (t2130 + t2132) - t2134 - t14 * t467))))))));
+    let t2159 = b1 * t1905;
+    let t2160 = b1 * t1902;
+    let t2161 = t2159 + t2160;
+    let t2162 = a1 * t1905;
+    let t2163 = a1 * t1902;
+    let t2164 = t2162 + t2163;
+    let t2165 = t1901 - t1907;
+    let t2166 = a0 * t1902;
+    let t2167 = T::lit(0.125)
+        * (theta0 * (t2049 + t2051)
+            + (B1s * t2047
+                + (t140 * t2043
+                    + (b1 * (t129 * (t1931 - t1919) + t2039 - t2040)
+                        + (t13 * (t2030 + t2038) + t425 * t2012)))) - t1013 * t1948
+            - t475 * t2053)
+        + (t14 * t2029
+            + (t13 * t2026
+                + (t2024 * t2025
+                    + (t2022 * t2023
+                        + (t140 * (t2015 - t2018)
+                            + T::lit(0.75)
+                                * (a0_dot * t2021
+                                    + (t678 * t2012 + t475 * (t2019 - t2020))))))));
+    let t2168 = T::lit(0.09375)
+        * (t129 * t973
+            + (B1s * (t2082 + t2083) + t13 * (t173 * (t2084 - t2085) - t2086)))
+        + (T::lit(0.08333333333333333) * (t14 * t2078 + t13 * t2080 - theta0 * t2081)
+            + (T::lit(0.1875)
+                * (t13 * t2070 + (B1s * t2066 + t1926 * t2067) - A1s * t2071)
+                + (T::lit(0.5)
+                    * (theta0 * (t2063 - t2065)
+                        + (t438 * t2012
+                            + (t140 * (A1s * (t2017 - t2016) - t2056 - t2061)
+                                + t129 * (a1 * (t2016 - t2017) + b1 * (t1890 - t1874)))))
+                    + t2167)));
+    let t2169 = t2168
+        - T::lit(0.0625)
+            * (a1_dot * t2103
+                + (b1_dot * t2102
+                    + (t14 * t2100
+                        + (t2096 * t2097
+                            + (B1s * (t1923 - t1939)
+                                + (t13 * t2090 + A1s * (t2093 - t2095)))))))
+        - T::lit(0.03125)
+            * (t129 * t990
+                + (b1 * t2124
+                    + (t140 * t1160
+                        + (t173 * (t2120 - t2122)
+                            + (B1s * t2118 + (t13 * t2114 + A1s * t2117)))))
+                - a1_dot * t2127 - b1_dot * t2128)
+        - T::lit(0.25) * (t2158 - A1s * t2039);
+    let t2170 = t2169
+        - T::lit(0.21875)
+            * (t140 * (t1155 - t1154) + (b1_dot * t2161 + t173 * (t2160 - t2159)))
+        - T::lit(0.15625) * (a1_dot * t2164 + a1 * t2165)
+        - T::lit(0.375)
+            * (theta0 * (a0 * t1916 - t2019)
+                + (t955 * (t1948 - t1926) + a0_dot * (a0 * t1905 + t2166))
+                - t414 * t2012);
+    let t2171 = t413 * t2014 - t504 * t2170;
+    let t2172 = Izz * r;
+    let t2173 = t225 * t2012 - t475 * t1916;
+    let t2174 = z_h * t511;
+    let t2175 = a0 * t2174;
+    let t2176 = z_h * t491;
+    let t2177 = t2175 - theta0 * t2176;
+    let t2178 = a0 * t2096;
+    let t2179 = a0_dot * t1905;
+    let t2180 = theta0 * t1935;
+    let t2181 = t2178 + t501 * t2012 - (t475 * t1935 + (t2179 + t2180));
+    let t2182 = z_h * t170;
+    let t2183 = t140 * t2182;
+    let t2184 = z_h * t622;
+    let t2185 = a1 * t2184;
+    let t2186 = A1s * t2183 - t140 * t2185;
+    let t2187 = a1 * t1873;
+    let t2188 = t140 * t2187;
+    let t2189 = A1s * t1877;
+    let t2190 = z_h * t728;
+    let t2191 = z_h * t730;
+    let t2192 = t2190 - t2191;
+    let t2193 = t38 * t619;
+    let t2194 = t14 * t2193;
+    let t2195 = t113 * (t8 * t38 * (t117 * m_blade));
+    let t2196 = z_h * t530;
+    let t2197 = a0_dot * t2196;
+    let t2198 = a0_dot * t1937;
+    let t2199 = a1 * t1878;
+    let t2200 = t13 * t2199;
+    let t2201 = t140 * t2200 - t129 * t2062;
+    let t2202 = t2198 + t2201;
+    let t2203 = t129 * t1876;
+    let t2204 = b1 * t1871;
+    let t2205 = t13 * t2204;
+    let t2206 = B1s * t2203 + t140 * t2205;
+    let t2207 = y_h * t491;
+    let t2208 = a0 * t2207;
+    let t2209 = t13 * t2208;
+    let t2210 = y_h * t170;
+    let t2211 = t13 * t2210;
+    let t2212 = t129 * t2211;
+    let t2213 = y_h * t622;
+    let t2214 = a1 * t2213;
+    let t2215 = t13 * t2214;
+    let t2216 = t140 * t2211;
+    let t2217 = t129 * t2182;
+    let t2218 = b1 * t2213;
+    let t2219 = t13 * t2218;
+    let t2220 = b1 * t2184;
+    let t2221 = b1 * t2182;
+    let t2222 = b1 * t2210;
+    let t2223 = t13 * t2222;
+    let t2224 = a1 * t2210;
+    let t2225 = t13 * t2224;
+    let t2226 = a1 * t2182;
+    let t2227 = t140 * t2221 + t129 * t2223 + (t140 * t2225 - t129 * t2226);
+    let t2228 = A1s * t2212 - t129 * t2215 + (B1s * t2216 - B1s * t2217)
+        - (t140 * t2219 - t129 * t2220 + t2227);
+    let t2229 = a1 * t1871;
+    let t2230 = t13 * t2229;
+    let t2231 = A1s * t1880 - t129 * t2230;
+    let t2232 = t140 * t1879;
+    let t2233 = t140 * t2139 - B1s * t2232;
+    let t2234 = b1 * t1873;
+    let t2235 = t129 * t2234;
+    let t2236 = t129 * t2138;
+    let t2237 = a0 * t1932;
+    let t2238 = t13 * t2237;
+    let t2239 = t2236 - t2238;
+    let t2240 = t413 * t2170;
+    let t2241 = t504 * t2014;
+    let t2242 = -t2240 - t2241;
+    let t2243 = t506
+        * (T::lit(0.16666666666666666) * t2192
+            + (T::lit(0.25) * (t2173 + t2177 - t2181)
+                + T::lit(0.375) * (t2186 + t2188 - t2189)) - t2194 - t14 * t2195
+            - T::lit(0.125)
+                * (t2228 + (t2209 + (t2206 + (t2197 + t2202))) - (t2231 - t2233)
+                    - (t2235 - t2239))) + (z_h * t2171 + t2172) - Ixx * r - x_h * t2242;
+    let t2244 = Ixz * p;
+    let t2245 = T::lit(2.0) * t2244;
+    let t2246 = t2243 - t2245;
+    let t2247 = m * v;
+    let t2248 = t2240 + t2247;
+    let t2249 = t140 * t1013;
+    let t2250 = t1882 - t2182;
+    let t2251 = t958 * t2210;
+    let t2252 = t958 * t1884;
+    let t2253 = y_h * t1081;
+    let t2254 = b1_dot * t2253;
+    let t2255 = a1_dot * t2196;
+    let t2256 = y_h * t530;
+    let t2257 = b1_dot * t2256;
+    let t2258 = t13 * t2257;
+    let t2259 = y_h * t531;
+    let t2260 = a0 * t2259;
+    let t2261 = b1_dot * t2260 + t2259 * (a0_dot * b1);
+    let t2262 = a1 * t532;
+    let t2263 = t181 * t2027;
+    let t2264 = b1_dot * t2263;
+    let t2265 = t2262 - t2264;
+    let t2266 = a0_dot * a1;
+    let t2267 = a1_dot * a0;
+    let t2268 = t2266 + t2267;
+    let t2269 = a0_dot * t2256;
+    let t2270 = t13 * t2269;
+    let t2271 = a0 * t1897;
+    let t2272 = y_h * a0;
+    let t2273 = a0 * t1946;
+    let t2274 = a1_dot * t2271 + (a0_dot * t2104 + a0 * t2110)
+        - (t542 * t2272 - b1 * t2273);
+    let t2275 = b1_dot * t2156;
+    let t2276 = a1 * t237;
+    let t2277 = t2275 - t2276;
+    let t2278 = b1_dot + t173;
+    let t2279 = a0 * t2196;
+    let t2280 = y_h * t730;
+    let t2281 = y_h * t728;
+    let t2282 = t173 * (t2035 - t2260)
+        + (a1 * t2280 + a0_dot * t2085 + (t2256 * t2266 + b1_dot * t2035)
+            + (b1 * t2208 + t2256 * t2267
+                + (a1 * t2131 + (b1_dot * t2033 - a1 * t2281))));
+    let t2283 = t1895 * t2256 + t129 * t1097;
+    let t2284 = z_h * t542;
+    let t2285 = a0 * t1948;
+    let t2286 = a0 * t2176;
+    let t2287 = t2019 + t2051;
+    let t2288 = t13 * t2273;
+    let t2289 = a0_dot * t1902;
+    let t2290 = t2288 - t2289;
+    let t2291 = z_h * t952 + a0 * t2121;
+    let t2292 = b1_dot * t2279
+        + (t129 * t1100
+            + (a0 * (z_h * t546 - t2123)
+                + (A1s * (t2209 - t2290)
+                    + (B1s * (t2286 - t2287)
+                        + (b1 * (t2197 + t2285 - t2192)
+                            + (t13 * t2282
+                                + theta0 * (t1903 + t2283 - t1900 - t1899 - t2284)))))))
+        - a1_dot * t2291;
+    let t2293 = a1 * t1887;
+    let t2294 = a1 * t1884;
+    let t2295 = a1 * t2129 - (a0_dot * t2069 + b1_dot * t2151)
+        + (t129 * (b1 * t2214 - b1 * t2293) + t140 * (b1 * t2294 - b1 * t2224));
+    let t2296 = a1 * t2207;
+    let t2297 = t13 * t2296 + b1 * t2176;
+    let t2298 = a1 * t1889;
+    let t2299 = b1_dot * t2027;
+    let t2300 = t184 * a1;
+    let t2301 = t2299 - t2300;
+    let t2302 = a0 * t2101;
+    let t2303 = T::lit(0.125)
+        * (B1s * t2136
+            + (a0_dot * t2102
+                + (a1_dot * t2302
+                    + (t14 * (t173 * (t2263 - t2027) - t2301)
+                        + (b1
+                            * (t2178 + (t129 * (t2226 - t2064) + t140 * (t2185 - t2298)))
+                            + (theta0 * (t1915 + t2297 - t1940)
+                                + (t13 * t2295
+                                    + (t733 * t2012 + t475 * (t1953 - t1944 - t1930))))))))
+            - A1s * t2198);
+    let t2304 = t13 * t2294;
+    let t2305 = t2065 + t2081 + (t129 * t2304 - t2145);
+    let t2306 = t14 * t532;
+    let t2307 = t140 * t2226 + t129 * t2225 - (t140 * t2223 - t129 * t2221);
+    let t2308 = t1013 * t1887 - t1013 * t2213;
+    let t2309 = t958 * t1887 - t958 * t2213;
+    let t2310 = t1013 * t2210;
+    let t2311 = t1013 * t1884;
+    let t2312 = b1_dot * t2079;
+    let t2313 = t140 * t2304 - t129 * t2064;
+    let t2314 = t129 * t2143;
+    let t2315 = t2313 + (t2314 + t140 * t2144);
+    let t2316 = t140 * t958;
+    let t2317 = b1 * t533;
+    let t2318 = b1 * t461;
+    let t2319 = t2317 - t2318;
+    let t2320 = z_h * t941;
+    let t2321 = a1_dot * t2320
+        + (t14 * t2319
+            + (z_h * t1516
+                + (t2250 * t2316
+                    + (t129 * (t958 * (t1889 - t2184) + t1013 * (t2184 - t1889) - t1121)
+                        + (A1s * (t2315 - t2227)
+                            + (B1s * (t2305 - t2306 - t2307)
+                                + t13
+                                    * (t173 * (t2253 - t2079)
+                                        + (t140 * (t2308 - t2309) + t129 * (t2310 - t2311))
+                                        - t2312)))))));
+    let t2322 = a0 * t1913;
+    let t2323 = t129 * (t955 * t1884 - t955 * t2210 - (y_h * t1124 - y_h * t1125))
+        + (a1_dot * t2322 + (a0_dot * t2088 + b1 * t2237));
+    let t2324 = y_h * t511;
+    let t2325 = a0 * t2324;
+    let t2326 = a1 * t2325;
+    let t2327 = T::lit(0.0625) * t2321
+        + (t2303
+            + (T::lit(0.08333333333333333) * (t2292 - a0_dot * t2122 - a1 * t2286)
+                + (T::lit(0.16666666666666666)
+                    * (a0_dot * t2160
+                        + (t2166 * t2278
+                            + (t14 * (t140 * t1505 + t2277)
+                                + (t534 * t2012 + t13 * t2274))) - t173 * t2279
+                        - a1 * t2019)
+                    + (T::lit(0.041666666666666664)
+                        * (A1s * t2197
+                            + (t14 * t2265 + (theta0 * (t2255 - t2258) + t13 * t2261))
+                            - z_h * t531 * t2268 - B1s * t2270)
+                        + (T::lit(0.020833333333333332) * (z_h * t1520 - t13 * t2254)
+                            + (t527 * t2012
+                                + T::lit(0.1875)
+                                    * (t2249 * t2250 + t1632 * (t2251 - t2252))))))));
+    let t2328 = t2327
+        - T::lit(0.25)
+            * (a0_dot * t2025
+                + (b1_dot * t2021
+                    + (t140 * (t955 * (t2182 - t1882) + z_h * t1126)
+                        + (t475 * (t2044 + t2046 - (t1917 + t1923))
+                            + (t13 * t2323 + t574 * t2012)))) - a1 * t2020)
+        - T::lit(0.20833333333333334) * (t13 * t2326 + b1 * t2175)
+        - T::lit(0.5) * (t583 * t2012);
+    let t2329 = T::lit(0.3125) * (b1_dot * t2087) + T::lit(0.4375) * (a1_dot * t2088);
+    let t2330 = theta0 * (a0 * t1921)
+        + (a0_dot * t2271 + t1892 * t2036 + (t955 * t1942 - t955 * t1951));
+    let t2331 = a0 * t243;
+    let t2332 = t184 * a0;
+    let t2333 = a1 * t1941;
+    let t2334 = a1 * t1925;
+    let t2335 = t958 * t1942 + (b1 * t2045 - b1 * t1933);
+    let t2336 = a1 * t2096;
+    let t2337 = t1013 * t1927
+        + (A1s * t2047
+            + (t129 * (t2155 - t2154)
+                + (b1 * (t2336 - t1949)
+                    + (theta0 * (t2179 + t2289)
+                        + (t955 * (t1927 - t1916)
+                            + (t475 * (z_h * t424 - t2153)
+                                + (t588 * t2012
+                                    + t13 * (t140 * (t2333 - t2334) + t2335))))))))
+        - a0_dot * (t2291 + a0 * t2119);
+    let t2338 = a1 * t2110 - a1 * t2111 + (a1_dot * t2104 + a1_dot * t2105);
+    let t2339 = theta0 * t1927 - t2285;
+    let t2340 = t492 * t2272 + (t1013 * t1942 - a0 * t2052);
+    let t2341 = B1s * (b1 * t1946);
+    let t2342 = t173 * (t2108 - t2109)
+        + (b1_dot * t2108 + b1_dot * t2109
+            + (b1 * t2106 - b1 * t2107 + (a1_dot * t2085 + a1_dot * t2084)));
+    let t2343 = t173 * (t2112 - t2113) + (b1_dot * t2112 + b1_dot * t2113);
+    let t2344 = b1_dot * t2089 - t958 * t2032 + (t1013 * t2032 + a1_dot * t2069);
+    let t2345 = a1 * t1888 - a1 * t1872;
+    let t2346 = b1 * t2057 - b1 * t2059;
+    let t2347 = t1013 * t1951 + t958 * t1951;
+    let t2348 = a0_dot * t2322;
+    let t2349 = T::lit(0.15625) * (t13 * t2343 + t129 * t1156)
+        + (T::lit(0.03125)
+            * (t129 * t1160
+                + (b1 * t2165
+                    + (a1_dot * t2161
+                        + (t173 * (t2126 - t2162 - (t2125 - t2163))
+                            + (t140 * (t972 - t970 - t990)
+                                + (b1_dot * (t2164 - t2127)
+                                    + (A1s * (-t2083 - t2082)
+                                        + (B1s * t2117 + t13 * t2342))))))))
+            + (T::lit(0.25)
+                * (a0_dot * t2302
+                    + (t129 * t2043
+                        + (z_h * t1005
+                            + (t13 * (t2340 - t2341)
+                                + (A1s * (t2149 - t2147)
+                                    + (t475 * (t2180 - t2339 - t2178)
+                                        + (t594 * t2012 + theta0 * (t2313 - t2202))))))))
+                + (T::lit(0.21875) * (t13 * t2338)
+                    + (T::lit(0.125) * t2337
+                        + (T::lit(0.08333333333333333)
+                            * (t14 * (t2331 - t2332) + a0_dot * t2320)
+                            + (T::lit(0.375)
+                                * (t13 * t2330 + t458 * t2012 - theta0 * t2288)
+                                + (T::lit(0.09375)
+                                    * (A1s * t2118 + a1 * t2124 - a1_dot * t2128)
+                                    + (t129 * (-t2056 - t2061) + z_h * t940))))))));
+    let t2350 = t2349 - t13 * t2329
+        - T::lit(0.0625)
+            * (a1_dot * t2025
+                + (t1013 * (t1916 + t1935)
+                    + (b1_dot * (t2023 - t2103)
+                        + (t958 * (t1916 - t1935)
+                            + (A1s * t2066 + (B1s * (t2071 - t2093) + t13 * t2344))))))
+        - T::lit(0.5)
+            * (theta0 * (t2236 - t2314)
+                + (t429 * t2012
+                    + (t1793 * (t2345 - t2346)
+                        + t129 * (t2018 + B1s * (t2146 - t2148) - t2015))))
+        - T::lit(0.1875)
+            * (A1s * (t1939 - t1923) + t13 * t2347 - B1s * t2095 - a1_dot * t2102)
+        - T::lit(0.75) * (t13 * t2348 + (t609 * t2012 + t475 * (t2288 - t2238)));
+    let t2351 = T::lit(0.25) * t1587;
+    let t2352 = z_t * t1177;
+    let t2353 = z_t * t1541;
+    let t2354 = T::lit(0.125) * t2353;
+    let t2355 = t2352 - t2354;
+    let t2356 = t1284
+        * (T::lit(1.5) * (t1546 * t2355 / t1283) - T::lit(0.25) * (t1194 * t2355 / t1200)
+            - T::lit(0.5) * (t1195 * t2355 / t1200));
+    let t2357 = t2352 + t2356;
+    let t2358 = t1201
+        * (T::lit(0.125) * (t1176 * t2355 / t1197 - t2353)
+            - T::lit(0.5) * (t1198 * t2355 / t1200));
+    let t2359 = t2357 - (t2354 + t2358);
+    let t2360 = t1292
+        * (T::lit(1.5) * (t1551 * t2359 / t1291) - T::lit(0.25) * (t1204 * t2359 / t1211)
+            - T::lit(0.5) * (t1205 * t2359 / t1211));
+    let t2361 = t2357 + t2360;
+    let t2362 = t2358
+        + t1212
+            * (T::lit(0.125) * (t1176 * t2359 / t1207 - t2353) - (t2358 - t2356)
+                - T::lit(0.5) * (t1209 * t2359 / t1211));
+    let t2363 = t2361 - (t2354 + t2362);
+    let t2364 = t1299
+        * (T::lit(1.5) * (t1556 * t2363 / t1298) - T::lit(0.25) * (t1215 * t2363 / t1221)
+            - T::lit(0.5) * (t1216 * t2363 / t1221));
+    let t2365 = t2361 + t2364;
+    let t2366 = t2356 + t2360;
+    let t2367 = t2362 - t2366;
+    let t2368 = t1222
+        * (T::lit(0.125) * (t1176 * t2363 / t1218 - t2353) - t2367
+            - T::lit(0.5) * (t1219 * t2363 / t1221));
+    let t2369 = t2365 - t2362 - (t2354 + t2368);
+    let t2370 = t1306
+        * (T::lit(1.5) * (t1561 * t2369 / t1305) - T::lit(0.25) * (t1225 * t2369 / t1232)
+            - T::lit(0.5) * (t1226 * t2369 / t1232));
+    let t2371 = t2365 + t2370;
+    let t2372 = t2362
+        + (t2368
+            + t1233
+                * (T::lit(0.125) * (t1176 * t2369 / t1228 - t2353) - t2367
+                    - (t2368 - t2364) - T::lit(0.5) * (t1230 * t2369 / t1232)));
+    let t2373 = t2354 + t2372;
+    let t2374 = t2371 - t2373;
+    let t2375 = t1314
+        * (T::lit(1.5) * (t1568 * t2374 / t1313) - T::lit(0.25) * (t1236 * t2374 / t1242)
+            - T::lit(0.5) * (t1237 * t2374 / t1242));
+    let t2376 = t2371 + t2375;
+    let t2377 = t2372 - (t2366 + (t2364 + t2370));
+    let t2378 = t1243
+        * (T::lit(0.125) * (t1176 * t2374 / t1239 - t2353) - t2377
+            - T::lit(0.5) * (t1240 * t2374 / t1242));
+    let t2379 = t2376 - t2372 - (t2354 + t2378);
+    let t2380 = t1322
+        * (T::lit(1.5) * (t1574 * t2379 / t1321) - T::lit(0.25) * (t1246 * t2379 / t1253)
+            - T::lit(0.5) * (t1247 * t2379 / t1253));
+    let t2381 = t2376 + t2380;
+    let t2382 = t2378
+        + t1254
+            * (T::lit(0.125) * (t1176 * t2379 / t1249 - t2353) - t2377 - (t2378 - t2375)
+                - T::lit(0.5) * (t1251 * t2379 / t1253));
+    let t2383 = t2381 - t2382 - t2373;
+    let t2384 = t1328
+        * (T::lit(1.5) * (t1580 * t2383 / t1327) - T::lit(0.25) * (t1257 * t2383 / t1264)
+            - T::lit(0.5) * (t1258 * t2383 / t1264));
+    let t2385 = t2381 + t2384 - t2382;
+    let t2386 = t2377 + (t2382 - (t2375 + t2380));
+    let t2387 = t1265
+        * (T::lit(0.125) * (t1176 * t2383 / t1260 - t2353) - t2386
+            - T::lit(0.5) * (t1262 * t2383 / t1264));
+    let t2388 = t2372 + (t2354 + t2387);
+    let t2389 = t2385 - t2388;
+    let t2390 = t2385
+        + t1339
+            * (T::lit(1.5) * (t1584 * t2389 / t1336)
+                - T::lit(0.25) * (t1268 * t2389 / t1335)
+                - T::lit(0.5) * (t1269 * t2389 / t1335))
+        - t1338
+            * (t2384 + T::lit(0.125) * (t1176 * t2389 / t1333 - t2353) - t2386 - t2387
+                - T::lit(0.5) * (t1270 * t2389 / t1335)) - t2388;
+    let t2391 = Ixz * q_2;
+    let t2392 = B1s * t1880 - t129 * t2205;
+    let t2393 = B1s * t2212 - t129 * t2219;
+    let t2394 = t13 * t2280;
+    let t2395 = t13 * t2281;
+    let t2396 = t14 * t237;
+    let t2397 = t129 * t2187;
+    let t2398 = t2063 - t2020;
+    let t2399 = B1s * t2183 - t140 * t2220 - (A1s * t2216 - A1s * t2217)
+        + (t2307 + (t140 * t2215 - t129 * t2185));
+    let t2400 = B1s * t1877 + t129 * t2200;
+    let t2401 = t140 * t2234 + A1s * t2232;
+    let t2402 = A1s * t2203 + t140 * t2230;
+    let t2403 = t13 * t2207;
+    let t2404 = theta0 * t2403 - t13 * t2325;
+    let t2405 = t2130 - t475 * t2133 - (t470 * t2012 + (t2049 + t2134));
+    let t2406 = t475 * t1929 + t220 * t2012;
+    let t2407 = T::lit(0.125)
+        * (t2399 + (t2141 + (t2270 + (t2397 - t2398))) - (t2400 - t2401) - t2402 - t2286)
+        + (T::lit(0.08333333333333333) * (t2306 - t2396)
+            + (T::lit(0.375) * (t2392 - t2393)
+                + T::lit(0.16666666666666666) * (t2394 - t2395)))
+        - T::lit(0.25) * (-t2404 - t2405 - t2406);
+    let t2408 = t586 * t2328 + t613 * t2350
+        + (t2351 * t2390 - (t525 * t2407 + (y_h * t2242 + t2391)));
+    let t2409 = z_vf * t1349;
+    let t2410 = t1350 * t2409;
+    let t2411 = -t2408 - T::lit(0.5) * t2410;
+    let t2412 = t129 * (a0 * t2213 + y_h * t1354) + b1 * t2032;
+    let t2413 = t1891
+        + (t1918
+            + (t1923
+                + (A1s * t1935
+                    + (t426 * t2012 + (t13 * t2412 + theta0 * (t2183 - t2212))))))
+        - t140 * (z_h * t1354 + a0 * t2184) - (t1894 - t1906) - t1938 - B1s * t2133
+        - t2336;
+    let t2414 = b1 * t2324 + t129 * (y_h * t1357);
+    let t2415 = y_h * q_2;
+    let t2416 = T::lit(0.25) * t2413 + T::lit(0.5) * (-t1881 - t1875)
+        - T::lit(0.16666666666666666) * (t1928 + t1945 - (t1920 - t2013) - t1950)
+        - T::lit(0.08333333333333333)
+            * (t1904 + (A1s * t2176 + (t2255 + (t13 * t2414 + t119 * t2012)))
+                - z_h * t1602 - B1s * t2403 - t2258 - a1 * t2174)
+        - T::lit(0.125)
+            * (t1934 + t1936 + (t2297 + z_h * t1601) - t1895 * t1913 - t129 * t1359)
+        - T::lit(0.041666666666666664) * (t2283 - t2284);
+    let t2417 = T::lit(0.25) * t1607;
+    let t2418 = z_vf * t1365;
+    let t2419 = t1350 * t2418;
+    let t2420 = T::lit(0.5) * t2419;
+    let t2421 = Iyy * q_2;
+    let t2422 = t525 * t2328
+        + (Ixx * q_2
+            + (t628 * t2350 + (t586 * t2407 + (t4 * t2411 + (t2390 * t2417 + t2420)))))
+        - t2421 - y_h * t2171;
+    let t2423 = t33 * t2422;
+    let t2424 = t616 * t2411 + (t517 * t2246 + t519 * (-t2248 - t2241))
+        - t626
+            * (t2416
+                - t1603 * (t14 * (t138 - t139 * T::lit(2.0)) - t13 * (t2415 + z_h * r)))
+        - t627 * t2171 - t28 * t2423;
+    let t2425 = t129 * t1882 - t140 * t1885;
+    let t2426 = t13 * t2293 - b1 * t1889;
+    let t2427 = b1 * t1887;
+    let t2428 = t13 * t2427;
+    let t2429 = T::lit(0.75) * (t2188 - t2189)
+        + (T::lit(2.0) * (t2194 + t14 * t38)
+            + (T::lit(0.375) * (t2186 + A1s * t1883 - t140 * t2298)
+                + (T::lit(0.125)
+                    * (t2315 + (t140 * t2428 + (B1s * t2425 + t129 * t2426)) - t2228
+                        - A1s * t1886)
+                    + (T::lit(0.5) * (-t2198 - t2181)
+                        + T::lit(0.3333333333333333) * (t2190 - t2339)))))
+        - T::lit(0.25)
+            * (t2206 + t2233 + (t2239 - t2231 + (t2153 + t475 * t1927)) - (t2235 - t2201)
+                - t2173 - t215 * t2012);
+    let t2430 = t107 * t2424
+        - t43
+            * (t2429 - T::lit(0.08333333333333333) * (t2191 + t2209)
+                - T::lit(0.16666666666666666) * (t2197 + t2290 - t2177)) - t45 * t2246;
+    let t2431 = T::lit(0.75) * t2392
+        + (T::lit(0.25)
+            * (t2401 - t2402
+                + (t2140 + t2397 + (t2406 + (t2053 + (t209 * t2012 + t475 * t1947))))
+                - (t2398 + t2400))
+            + (T::lit(0.125)
+                * (t2399 + (t2305 + (B1s * t1883 + (t140 * t2426 + A1s * t2425)))
+                    - t129 * t2298)
+                + (T::lit(0.375) * (t129 * t2428 - t2393 - B1s * t1886)
+                    + (T::lit(0.08333333333333333) * (t2394 - t2286)
+                        + T::lit(0.041666666666666664) * t2306))))
+        - T::lit(0.5) * (-t2136 - t2405)
+        - T::lit(0.16666666666666666) * (t2287 + t2396 - t2404 - t2270);
+    let t2432 = t632 * t2430
+        - t43 * (t2431 - T::lit(0.3333333333333333) * (t2395 - t2132)) - t634 * t2411
+        - t56 * t2423 - t65 * t2424;
+    let t2433 = t2430 - t108 * t2432;
+    let t2434 = t2424 - t104 * t2432 - t106 * t2433;
+    let t2435 = t14 * z_h - t13 * x_h;
+    let t2436 = t175 + t1455;
+    let t2437 = t543 + t2435 * t2436;
+    let t2438 = t167 * t2435;
+    let t2439 = theta0 * t2435;
+    let t2440 = t129 * t2435;
+    let t2441 = t1614 * t2439 - t205 * t2440;
+    let t2442 = t1475 * t2439 - t206 * t2440;
+    let t2443 = T::lit(0.125) * (t2437 + t2438 - t1453 * t2435 - t751)
+        + T::lit(0.5) * (t2441 - t2442);
+    let t2444 = t195 * B1s;
+    let t2445 = t2435 * t2444;
+    let t2446 = t202 * t2435 + t197 * t2435;
+    let t2447 = t169 * t2440 + t212 * t2435;
+    let t2448 = t2446 + (t2435 * (t223 + t129 * t171) + t2445) - t2447;
+    let t2449 = t22 * t155;
+    let t2450 = t255 * t2440;
+    let t2451 = t240 * t2435;
+    let t2452 = t196 * B1s;
+    let t2453 = t2451 + t2435 * t2452;
+    let t2454 = t152 * (t2443 - T::lit(0.25) * (t2448 - t2453));
+    let t2455 = t269 * (t2454 + t22 * t249);
+    let t2456 = T::lit(0.5) * t2455;
+    let t2457 = t2449 - t2456;
+    let t2458 = T::lit(2.0) * (t2450 + t253 * t2457);
+    let t2459 = t2454 + t153 * t2457;
+    let t2460 = t293
+        * (T::lit(0.75) * (t260 * t2458 / t292) - T::lit(0.25) * (t153 * t2458 / t262)
+            - T::lit(0.5) * (t259 * t2457 / t262 + t253 * t2459 / t262));
+    let t2461 = t2449 + t2460;
+    let t2462 = t263
+        * (T::lit(0.5) * (t2459 / t258 - t2455) - T::lit(0.25) * (t259 * t2458 / t262));
+    let t2463 = t2461 - (t2456 + t2462);
+    let t2464 = T::lit(2.0) * (t2450 + t280 * t2463);
+    let t2465 = t2454 + t153 * t2463;
+    let t2466 = t312
+        * (T::lit(0.75) * (t285 * t2464 / t311) - T::lit(0.25) * (t153 * t2464 / t287)
+            - T::lit(0.5) * (t284 * t2463 / t287 + t280 * t2465 / t287));
+    let t2467 = t2461 + t2466;
+    let t2468 = t2462
+        + t288
+            * (T::lit(0.5) * (t2465 / t282 - t2455) - (t2462 - t2460)
+                - T::lit(0.25) * (t284 * t2464 / t287));
+    let t2469 = t2467 - (t2456 + t2468);
+    let t2470 = T::lit(2.0) * (t2450 + t301 * t2469);
+    let t2471 = t2454 + t153 * t2469;
+    let t2472 = t329
+        * (T::lit(0.75) * (t306 * t2470 / t328) - T::lit(0.25) * (t153 * t2470 / t308)
+            - T::lit(0.5) * (t305 * t2469 / t308 + t301 * t2471 / t308));
+    let t2473 = t2467 + t2472;
+    let t2474 = t2460 + t2466;
+    let t2475 = t2468 - t2474;
+    let t2476 = t309
+        * (T::lit(0.5) * (t2471 / t303 - t2455) - t2475
+            - T::lit(0.25) * (t305 * t2470 / t308));
+    let t2477 = t2473 - t2468 - (t2456 + t2476);
+    let t2478 = T::lit(2.0) * (t2450 + t318 * t2477);
+    let t2479 = t2454 + t153 * t2477;
+    let t2480 = t347
+        * (T::lit(0.75) * (t323 * t2478 / t346) - T::lit(0.25) * (t153 * t2478 / t325)
+            - T::lit(0.5) * (t322 * t2477 / t325 + t318 * t2479 / t325));
+    let t2481 = t2473 + t2480;
+    let t2482 = t2468
+        + (t2476
+            + t326
+                * (T::lit(0.5) * (t2479 / t320 - t2455) - t2475 - (t2476 - t2472)
+                    - T::lit(0.25) * (t322 * t2478 / t325)));
+    let t2483 = t2456 + t2482;
+    let t2484 = t2481 - t2483;
+    let t2485 = T::lit(2.0) * (t2450 + t336 * t2484);
+    let t2486 = t2454 + t153 * t2484;
+    let t2487 = t365
+        * (T::lit(0.75) * (t341 * t2485 / t364) - T::lit(0.25) * (t153 * t2485 / t343)
+            - T::lit(0.5) * (t340 * t2484 / t343 + t336 * t2486 / t343));
+    let t2488 = t2481 + t2487;
+    let t2489 = t2482 - (t2474 + (t2472 + t2480));
+    let t2490 = t344
+        * (T::lit(0.5) * (t2486 / t338 - t2455) - t2489
+            - T::lit(0.25) * (t340 * t2485 / t343));
+    let t2491 = t2488 - t2482 - (t2456 + t2490);
+    let t2492 = T::lit(2.0) * (t2450 + t354 * t2491);
+    let t2493 = t2454 + t153 * t2491;
+    let t2494 = t384
+        * (T::lit(0.75) * (t359 * t2492 / t383) - T::lit(0.25) * (t153 * t2492 / t361)
+            - T::lit(0.5) * (t358 * t2491 / t361 + t354 * t2493 / t361));
+    let t2495 = t2488 + t2494;
+    let t2496 = t2490
+        + t362
+            * (T::lit(0.5) * (t2493 / t356 - t2455) - t2489 - (t2490 - t2487)
+                - T::lit(0.25) * (t358 * t2492 / t361));
+    let t2497 = t2495 - t2496 - t2483;
+    let t2498 = T::lit(2.0) * (t2450 + t373 * t2497);
+    let t2499 = t2454 + t153 * t2497;
+    let t2500 = t392
+        * (T::lit(0.75) * (t378 * t2498 / t389) - T::lit(0.25) * (t153 * t2498 / t380)
+            - T::lit(0.5) * (t377 * t2497 / t380 + t373 * t2499 / t380));
+    let t2501 = t2495 + t2500 - t2496;
+    let t2502 = t2489 + (t2496 - (t2487 + t2494));
+    let t2503 = t381
+        * (T::lit(0.5) * (t2499 / t375 - t2455) - t2502
+            - T::lit(0.25) * (t377 * t2498 / t380));
+    let t2504 = t2482 + (t2456 + t2503);
+    let t2505 = t2501 - t2504;
+    let t2506 = T::lit(2.0) * (t2450 + t395 * t2505);
+    let t2507 = t2454 + t153 * t2505;
+    let t2508 = t2501
+        + t408
+            * (T::lit(0.75) * (t405 * t2506 / t403)
+                - T::lit(0.25) * (t153 * t2506 / t402)
+                - T::lit(0.5) * (t398 * t2505 / t402 + t395 * t2507 / t402))
+        - t406
+            * (t2500 + T::lit(0.5) * (t2507 / t400 - t2455) - t2502 - t2503
+                - T::lit(0.25) * (t398 * t2506 / t402)) - t2504;
+    let t2509 = t116 * t2508;
+    let t2510 = t2443 - T::lit(0.25) * (t2448 + t144 * t2508 - t2453 - t2509);
+    let t2511 = t413 * t2510;
+    let t2512 = m * w;
+    let t2513 = t140 * t978;
+    let t2514 = t140 * t979;
+    let t2515 = t2332 - t2331;
+    let t2516 = t129 * t981;
+    let t2517 = t179 * A1s - t129 * t985 + (B1s * t751 - t140 * t969);
+    let t2518 = t174 * A1s - t129 * t984 + (B1s * t543 - t140 * t971);
+    let t2519 = t129 * t982;
+    let t2520 = T::lit(0.1875) * (t2435 * (t1531 + t1532))
+        + (T::lit(0.09375) * (t2435 * (t1537 - t1538))
+            + (T::lit(0.125)
+                * (t2435
+                    * (t140 * (t962 - t963) + (t1527 + t1528) - B1s * t535 - t960
+                        - (t1529 - t951)) + t425 * t2508)
+                + (T::lit(0.08333333333333333) * (t942 * t2435 - t2515)
+                    + (t940 * t2435
+                        + (T::lit(0.15625) * (t2513 - t2514)
+                            + (T::lit(0.5)
+                                * ((t947 + t949 - t946 - t948) * (t140 * t2435)
+                                    + t438 * t2508)
+                                + (T::lit(0.75) * (t678 * t2508) + t945 * t2508)))))));
+    let t2521 = t2520
+        - T::lit(0.03125)
+            * (t2517 + (t2435 * (t987 + t1536 - t1533) + t2516) - t2518 - t2519)
+        - T::lit(0.25)
+            * (t2435 * (B1s * (t695 - t693) + theta0 * (t601 - t605) - t1535)
+                + t474 * t2508)
+        - T::lit(0.0625) * (t2435 * (t1525 + t1530 - t1016 - t1526));
+    let t2522 = t504 * t2521;
+    let t2523 = t2511 - t2512 - t2522;
+    let t2524 = x_ht * (x_ht * t1064);
+    let t2525 = t413 * t2521;
+    let t2526 = t504 * t2510;
+    let t2527 = -t2525 - t2526;
+    let t2528 = t225 * t2508;
+    let t2529 = t501 * t2508;
+    let t2530 = t838 * t2435 + t837 * t2435
+        - (t1588 * t2435 - t1589 * t2435 - (t1512 * t2435 - t1590 * t2435));
+    let t2531 = t732 * t2435;
+    let t2532 = t440 * t2435 - (t1594 * t2435 - t1592 * t2435)
+        - (t494 * t2435 - t1461 * t2435 + (t1593 * t2435 - t442 * t2435));
+    let t2533 = t2511 - t2522;
+    let t2534 = x_h * t2527
+        - (t506
+            * (T::lit(0.125) * (t2530 - t2531 - t2532)
+                + (T::lit(0.25) * (t2528 - t2529)
+                    + T::lit(0.08333333333333333) * (t532 - t237))) + z_h * t2533);
+    let t2535 = -(T::lit(0.5) * t2524) - t2534;
+    let t2536 = m * u_2;
+    let t2537 = t1744 + t2536;
+    let t2538 = t2525 + t2526;
+    let t2539 = t1345 * t1346;
+    let t2540 = t2409 * t2539 / t1350;
+    let t2541 = A1s * t751 - t140 * t985;
+    let t2542 = A1s * t543 - t140 * t984;
+    let t2543 = t129 * t978;
+    let t2544 = t129 * t979;
+    let t2545 = t184 * t475;
+    let t2546 = t467 * t475;
+    let t2547 = t179 * B1s;
+    let t2548 = t174 * B1s;
+    let t2549 = t129 * t971;
+    let t2550 = t2548 - t2549;
+    let t2551 = t129 * t969;
+    let t2552 = t140 * t982;
+    let t2553 = t140 * t981;
+    let t2554 = t184 * theta0;
+    let t2555 = t2073 - t2072;
+    let t2556 = T::lit(0.03125)
+        * (t2435 * (t1454 + t1456) + t2547 - t2550 - (t2551 - t2552) - t2553)
+        + (T::lit(0.0625) * (t2100 + t2435 * (t1452 - t1451))
+            + (T::lit(0.15625) * (t1450 * t2435)
+                + (T::lit(0.25)
+                    * (t2157 + (t2545 + (t2435 * (t1449 + t1458 - t1150) + t594 * t2508))
+                        - t2546)
+                    + (T::lit(0.1875) * (t1448 * t2435)
+                        + (T::lit(0.21875) * (t1147 * t2435 + t2543 - t2544)
+                            + (T::lit(0.125) * (t588 * t2508 + t2435 * (t1145 + t1465))
+                                + (T::lit(0.375) * (t2435 * (t1139 - t1447) + t458 * t2508)
+                                    + (t2435 * (-t1133 - t1135 - t1459)
+                                        + T::lit(0.09375) * (t2541 - t2542)))))))));
+    let t2557 = t2556 - T::lit(0.08333333333333333) * (t2077 - t2554 - t2555)
+        - T::lit(0.5) * (t2435 * (-t1464 - t1457) + t429 * t2508) - t2029
+        - T::lit(0.75) * (t2435 * (t1466 - t1467) + t609 * t2508);
+    let t2558 = z_t * t1271 - x_t * t1799;
+    let t2559 = t1185 * t2558;
+    let t2560 = t2559 - t1273 * (t1275 * (t1278 * t2558));
+    let t2561 = t1184 * t1278;
+    let t2562 = t2558 * t2561;
+    let t2563 = t2558 * (T::lit(2.0) - t1280 * t2561);
+    let t2564 = t1201
+        * (T::lit(0.5) * (t2560 / t1197)
+            - T::lit(0.25) * (t2562 + t1195 * t2563 / t1200));
+    let t2565 = t1284
+        * (T::lit(0.125) * (t1195 * t2562 / t1200)
+            + T::lit(0.75) * (t1198 * t2563 / t1283)
+            - T::lit(0.0625) * (t1176 * t2563 / t1200)
+            - T::lit(0.5) * (t1193 * t2560 / t1200));
+    let t2566 = T::lit(0.25) * t2562;
+    let t2567 = t2565 - (t2564 + t2566);
+    let t2568 = t2559 + t1182 * t2567;
+    let t2569 = T::lit(2.0) * (t2558 + t1203 * t2567);
+    let t2570 = t2564
+        + t1212
+            * (t2565 + T::lit(0.5) * (t2568 / t1207)
+                - T::lit(0.25) * (t2562 + t1205 * t2569 / t1211) - t2564);
+    let t2571 = t2565
+        + t1292
+            * (T::lit(0.75) * (t1209 * t2569 / t1291)
+                - T::lit(0.0625) * (t1176 * t2569 / t1211)
+                - T::lit(0.5) * (t1205 * t2567 / t1211 + t1203 * t2568 / t1211));
+    let t2572 = t2571 - (t2566 + t2570);
+    let t2573 = t2559 + t1182 * t2572;
+    let t2574 = T::lit(2.0) * (t2558 + t1214 * t2572);
+    let t2575 = t1222
+        * (t2571 + T::lit(0.5) * (t2573 / t1218)
+            - T::lit(0.25) * (t2562 + t1216 * t2574 / t1221) - t2570);
+    let t2576 = t2571
+        + t1299
+            * (T::lit(0.75) * (t1219 * t2574 / t1298)
+                - T::lit(0.0625) * (t1176 * t2574 / t1221)
+                - T::lit(0.5) * (t1216 * t2572 / t1221 + t1214 * t2573 / t1221));
+    let t2577 = t2576 - (t2566 + t2575) - t2570;
+    let t2578 = t2559 + t1182 * t2577;
+    let t2579 = T::lit(2.0) * (t2558 + t1224 * t2577);
+    let t2580 = t2570
+        + (t2575
+            + t1233
+                * (T::lit(0.5) * (t2578 / t1228)
+                    - T::lit(0.25) * (t2562 + t1226 * t2579 / t1232) - t2570
+                    - (t2575 - t2576)));
+    let t2581 = t2576
+        + t1306
+            * (T::lit(0.75) * (t1230 * t2579 / t1305)
+                - T::lit(0.0625) * (t1176 * t2579 / t1232)
+                - T::lit(0.5) * (t1226 * t2577 / t1232 + t1224 * t2578 / t1232));
+    let t2582 = t2581 - t2580;
+    let t2583 = t2582 - t2566;
+    let t2584 = t2559 + t1182 * t2583;
+    let t2585 = T::lit(2.0) * (t2558 + t1235 * t2583);
+    let t2586 = t1243
+        * (t2582 + T::lit(0.5) * (t2584 / t1239)
+            - T::lit(0.25) * (t2562 + t1237 * t2585 / t1242));
+    let t2587 = t2581
+        + t1314
+            * (T::lit(0.75) * (t1240 * t2585 / t1313)
+                - T::lit(0.0625) * (t1176 * t2585 / t1242)
+                - T::lit(0.5) * (t1237 * t2583 / t1242 + t1235 * t2584 / t1242));
+    let t2588 = t2587 - (t2566 + t2586) - t2580;
+    let t2589 = t2559 + t1182 * t2588;
+    let t2590 = T::lit(2.0) * (t2558 + t1245 * t2588);
+    let t2591 = t2586
+        + t1254
+            * (T::lit(0.5) * (t2589 / t1249)
+                - T::lit(0.25) * (t2562 + t1247 * t2590 / t1253) - t2580
+                - (t2586 - t2587));
+    let t2592 = t2580 + (t2566 + t2591);
+    let t2593 = t2587
+        + t1322
+            * (T::lit(0.75) * (t1251 * t2590 / t1321)
+                - T::lit(0.0625) * (t1176 * t2590 / t1253)
+                - T::lit(0.5) * (t1247 * t2588 / t1253 + t1245 * t2589 / t1253));
+    let t2594 = t2593 - t2592;
+    let t2595 = t2559 + t1182 * t2594;
+    let t2596 = T::lit(2.0) * (t2558 + t1256 * t2594);
+    let t2597 = t1265
+        * (t2593 - t2591 + T::lit(0.5) * (t2595 / t1260)
+            - T::lit(0.25) * (t2562 + t1258 * t2596 / t1264) - t2580)
+        - (t2593
+            + t1328
+                * (T::lit(0.75) * (t1262 * t2596 / t1327)
+                    - T::lit(0.0625) * (t1176 * t2596 / t1264)
+                    - T::lit(0.5) * (t1258 * t2594 / t1264 + t1256 * t2595 / t1264)));
+    let t2598 = -t2592 - t2597;
+    let t2599 = T::lit(2.0) * (t2558 + t1267 * t2598);
+    let t2600 = t2559 + t1182 * t2598;
+    let t2601 = t2559
+        + t1182
+            * (t1339
+                * (T::lit(0.75) * (t1270 * t2599 / t1336)
+                    - T::lit(0.0625) * (t1176 * t2599 / t1335)
+                    - T::lit(0.5) * (t1269 * t2598 / t1335 + t1267 * t2600 / t1335))
+                - t2592 - t2597
+                - t1338
+                    * (T::lit(0.5) * (t2600 / t1333)
+                        - T::lit(0.25) * (t2562 + t1269 * t2599 / t1335) - t2580
+                        - (t2591 + t2597)));
+    let t2602 = t727 * t2435;
+    let t2603 = t498 * t2435;
+    let t2604 = t1480 * t2435 - t1472 * t2435 - (t737 * t2435 - t735 * t2435);
+    let t2605 = t1477 * t2435 - t1474 * t2435 - (t601 * t2435 - t602 * t2435);
+    let t2606 = t1476 * t2435 - t1478 * t2435;
+    let t2607 = t1483 * t2435 - t1484 * t2435;
+    let t2608 = t730 * t2435;
+    let t2609 = t728 * t2435;
+    let t2610 = t1486 * t2435 - t740 * t2435;
+    let t2611 = t472 * t2435 - t1488 * t2435 - (t470 * t2508 + t1490 * t2435);
+    let t2612 = t1492 * t2435 + t220 * t2508;
+    let t2613 = t2195
+        + (t2193
+            + (T::lit(0.16666666666666666) * (t2608 - t2609)
+                + (T::lit(0.125) * (t2604 + (t2602 + t2603) - t2605)
+                    + T::lit(0.375) * (t2606 - t2607))))
+        - T::lit(0.25) * (-t2610 - t2611 - t2612);
+    let t2614 = t173 * t530;
+    let t2615 = theta0 * t537 - t140 * t1089;
+    let t2616 = theta0 * t543 - t140 * t953;
+    let t2617 = t129 * t1083;
+    let t2618 = b1 * t237;
+    let t2619 = a1_dot * t2156;
+    let t2620 = t2618 + t2619;
+    let t2621 = t129 * t1092;
+    let t2622 = t156 * t455;
+    let t2623 = t2622 + a1_dot * t2027;
+    let t2624 = t184 * b1;
+    let t2625 = t2623 + t2624;
+    let t2626 = t181 * t2622;
+    let t2627 = t2625
+        + (t2435
+            * (t129 * (t1104 - t1103)
+                + (t140 * t1517
+                    + (t475 * (t212 + t2452 - t2444 - t223)
+                        + theta0 * (t240 - t202 - t545))) - B1s * t498 - t1106)
+            + t562 * t2508) - t2626;
+    let t2628 = A1s * t532 - a1 * t533;
+    let t2629 = t184 * A1s;
+    let t2630 = a1 * t461 + t140 * t941;
+    let t2631 = t2629 - t2630;
+    let t2632 = t140 * t1081;
+    let t2633 = b1 * t532 + a1_dot * t2263;
+    let t2634 = T::lit(0.16666666666666666)
+        * (t2620 + (t2617 + (t534 * t2508 + t1084 * t2435)) - t2621)
+        + (T::lit(0.08333333333333333)
+            * (t2435
+                * (t1095
+                    + (t1093
+                        + (t173 * (t953 - t1089)
+                            + (theta0 * (t2614 - t2436) + A1s * t1518))) - B1s * t415)
+                + t2615 - t2616) + (t527 * t2508 + T::lit(0.1875) * (t1087 * t2440)));
+    let t2635 = t2634 - t1082 * t2435 - T::lit(0.125) * t2627
+        - T::lit(0.0625)
+            * (t2435
+                * (t1114
+                    + (t173 * (t941 - t1081)
+                        + (t1113 + (B1s * t1510 + (t1110 + A1s * (t1513 - t1511))))))
+                + t2628 - t2631 - t2632);
+    let t2636 = t2635
+        - T::lit(0.25)
+            * (t2435 * (t1129 + (t1127 + t475 * (t535 - t197))) + t574 * t2508)
+        - T::lit(0.041666666666666664)
+            * (t2435 * (B1s * t727 + theta0 * t547 - t1090) + t2633)
+        - T::lit(0.5) * (t583 * t2508);
+    let t2637 = t613 * t2557 + t1344 * t2601
+        - (Iyy * r + (t2244 + (y_h * t2527 + t525 * t2613)) - (t2172 + t586 * t2636));
+    let t2638 = T::lit(0.5) * t2540 - t2637;
+    let t2639 = t140 * t191;
+    let t2640 = T::lit(0.5) * t2442
+        + (T::lit(0.125) * (t2435 * (t173 * t191 - t545) + t2639 - t2451)
+            + T::lit(0.25)
+                * (t2446 + (t2435 * (t1356 - B1s * t239 - theta0 * t1482) + t426 * t2508)
+                    - t2441 - t2438))
+        - T::lit(0.08333333333333333)
+            * (t2437 + (t2435 * (t1358 - B1s * t491 - t547) + t119 * t2508));
+    let t2641 = Ixx * p;
+    let t2642 = Ixz * r;
+    let t2643 = t525 * t2636
+        + (t2641 + (t628 * t2557 + (t1363 * t2601 + (t4 * t2638 + t586 * t2613))))
+        - t2642 - Iyy * p - y_h * t2533;
+    let t2644 = T::lit(0.5) * (t2418 * t2539 / t1350);
+    let t2645 = t33 * (t2643 - t2644);
+    let t2646 = t616 * t2638 + (t517 * t2535 + t519 * (t2537 - t2538))
+        - t626
+            * (t2640 - T::lit(0.16666666666666666) * (t2447 + t2509 - t2445)
+                - T::lit(0.041666666666666664) * (t537 + t2435 * t2614)
+                - t1603
+                    * (t14 * (-t123 - t124 * T::lit(2.0))
+                        - t13 * (t126 - t127 * T::lit(2.0)))) - t627 * t2523
+        - t28 * t2645;
+    let t2647 = T::lit(0.041666666666666664) * t532;
+    let t2648 = t107 * t2646
+        - t43
+            * (T::lit(0.125) * (t2530 + (t184 + t2435 * (t1511 + t1620)))
+                + (t2647 + T::lit(0.25) * (t2528 + t215 * t2508 - t2532))
+                - T::lit(0.16666666666666666) * (t237 + t482 * t2435)
+                - T::lit(0.08333333333333333) * t2531 - T::lit(0.5) * t2529)
+        - t45 * t2535;
+    let t2649 = T::lit(0.375) * (t2435 * (t1613 - t1615) - t2607)
+        + (T::lit(0.75) * t2606
+            + (T::lit(0.16666666666666666) * (t2602 + t2610 - t415 * t2435)
+                + (T::lit(0.08333333333333333) * t2608
+                    + (T::lit(0.125) * (t2604 + t2435 * (t1617 - t1509))
+                        + T::lit(0.25)
+                            * (t2612 + (t1616 * t2435 + t209 * t2508) - t2605)))))
+        - T::lit(2.0) * (t38 + t2193) - T::lit(0.5) * (-t2603 - t2611)
+        - T::lit(0.3333333333333333) * (t2609 + t1618 * t2435);
+    let t2650 = t632 * t2648 - t43 * t2649 - t634 * t2638 - t56 * t2645 - t65 * t2646;
+    let t2651 = t2648 - t108 * t2650;
+    let t2652 = t2646 - t104 * t2650 - t106 * t2651;
+    let t2653 = x_h * t133;
+    let t2654 = t140 * t2653;
+    let t2655 = t14 * t1884;
+    let t2656 = t129 * t2655;
+    let t2657 = x_h * t204;
+    let t2658 = a0 * t2657;
+    let t2659 = theta0 * t2654 - theta0 * t2656 + (t861 * t1888 - t140 * t2658);
+    let t2660 = x_h * t134;
+    let t2661 = t140 * t2660;
+    let t2662 = t14 * t1878;
+    let t2663 = t129 * t2662;
+    let t2664 = theta0 * t2661 - theta0 * t2663;
+    let t2665 = x_h * t135;
+    let t2666 = a0 * t2665;
+    let t2667 = t861 * t1872 - t140 * t2666;
+    let t2668 = t14 * t173;
+    let t2669 = t1892 * t2668;
+    let t2670 = x_h * t163;
+    let t2671 = a1_dot * t2670;
+    let t2672 = x_h * t165;
+    let t2673 = t2671 - t2672;
+    let t2674 = t129 * t1627;
+    let t2675 = x_h * t159;
+    let t2676 = x_h * t161;
+    let t2677 = t2675 + a1_dot * t2676;
+    let t2678 = t2674 + t2677;
+    let t2679 = t1897 * t2668 + t14 * t1898;
+    let t2680 = t14 * t1893;
+    let t2681 = t2679 + (t2680 + t129 * t1625);
+    let t2682 = T::lit(0.5) * (t2659 - t2664 - t2667)
+        + T::lit(0.125) * (t2678 + (t2669 + t2673) - t2681);
+    let t2683 = t13 * t1911;
+    let t2684 = x_h * t1391 - t861 * t1960;
+    let t2685 = x_h * t239;
+    let t2686 = b1 * t2685;
+    let t2687 = x_h * t191;
+    let t2688 = a1_dot * t2687;
+    let t2689 = t2686 + t2688;
+    let t2690 = t861 * t1941;
+    let t2691 = t14 * t1933;
+    let t2692 = t2689 + (t2690 + t2691);
+    let t2693 = x_h * t171;
+    let t2694 = x_h * t196;
+    let t2695 = x_h * t211;
+    let t2696 = a1 * t2695;
+    let t2697 = A1s * t2694 + (t2696 + t14 * t1952);
+    let t2698 = t14 * t1922;
+    let t2699 = t14 * t1914;
+    let t2700 = b1 * t2694;
+    let t2701 = t2699 + t2700;
+    let t2702 = t2698 + t2701;
+    let t2703 = x_h * t169;
+    let t2704 = t14 * t1946;
+    let t2705 = B1s * t2704;
+    let t2706 = t140 * t2703 + t2705;
+    let t2707 = x_h * t195;
+    let t2708 = t14 * t1943 + A1s * t2707;
+    let t2709 = t14 * t1921;
+    let t2710 = x_h * t222;
+    let t2711 = t2708 + (B1s * t2709 + a1 * t2710);
+    let t2712 = t140 * t2693 - (t2706 + (t2702 + (t2697 + t861 * t1925))) + t2711;
+    let t2713 = t152 * (t2682 + T::lit(0.25) * (-t2692 - t2712));
+    let t2714 = t269 * (t2713 + t13 * t1956);
+    let t2715 = T::lit(0.5) * t2714;
+    let t2716 = t2683 - t2715;
+    let t2717 = T::lit(2.0) * (t2684 + t253 * t2716);
+    let t2718 = t2713 + t153 * t2716;
+    let t2719 = t293
+        * (T::lit(0.75) * (t260 * t2717 / t292) - T::lit(0.25) * (t153 * t2717 / t262)
+            - T::lit(0.5) * (t259 * t2716 / t262 + t253 * t2718 / t262));
+    let t2720 = t2683 + t2719;
+    let t2721 = t263
+        * (T::lit(0.5) * (t2718 / t258 - t2714) - T::lit(0.25) * (t259 * t2717 / t262));
+    let t2722 = t2720 - (t2715 + t2721);
+    let t2723 = T::lit(2.0) * (t2684 + t280 * t2722);
+    let t2724 = t2713 + t153 * t2722;
+    let t2725 = t312
+        * (T::lit(0.75) * (t285 * t2723 / t311) - T::lit(0.25) * (t153 * t2723 / t287)
+            - T::lit(0.5) * (t284 * t2722 / t287 + t280 * t2724 / t287));
+    let t2726 = t2720 + t2725;
+    let t2727 = t2721
+        + t288
+            * (T::lit(0.5) * (t2724 / t282 - t2714) - (t2721 - t2719)
+                - T::lit(0.25) * (t284 * t2723 / t287));
+    let t2728 = t2726 - (t2715 + t2727);
+    let t2729 = T::lit(2.0) * (t2684 + t301 * t2728);
+    let t2730 = t2713 + t153 * t2728;
+    let t2731 = t329
+        * (T::lit(0.75) * (t306 * t2729 / t328) - T::lit(0.25) * (t153 * t2729 / t308)
+            - T::lit(0.5) * (t305 * t2728 / t308 + t301 * t2730 / t308));
+    let t2732 = t2726 + t2731;
+    let t2733 = t2719 + t2725;
+    let t2734 = t2727 - t2733;
+    let t2735 = t309
+        * (T::lit(0.5) * (t2730 / t303 - t2714) - t2734
+            - T::lit(0.25) * (t305 * t2729 / t308));
+    let t2736 = t2732 - t2727 - (t2715 + t2735);
+    let t2737 = T::lit(2.0) * (t2684 + t318 * t2736);
+    let t2738 = t2713 + t153 * t2736;
+    let t2739 = t347
+        * (T::lit(0.75) * (t323 * t2737 / t346) - T::lit(0.25) * (t153 * t2737 / t325)
+            - T::lit(0.5) * (t322 * t2736 / t325 + t318 * t2738 / t325));
+    let t2740 = t2732 + t2739;
+    let t2741 = t2727
+        + (t2735
+            + t326
+                * (T::lit(0.5) * (t2738 / t320 - t2714) - t2734 - (t2735 - t2731)
+                    - T::lit(0.25) * (t322 * t2737 / t325)));
+    let t2742 = t2715 + t2741;
+    let t2743 = t2740 - t2742;
+    let t2744 = T::lit(2.0) * (t2684 + t336 * t2743);
+    let t2745 = t2713 + t153 * t2743;
+    let t2746 = t365
+        * (T::lit(0.75) * (t341 * t2744 / t364) - T::lit(0.25) * (t153 * t2744 / t343)
+            - T::lit(0.5) * (t340 * t2743 / t343 + t336 * t2745 / t343));
+    let t2747 = t2740 + t2746;
+    let t2748 = t2741 - (t2733 + (t2731 + t2739));
+    let t2749 = t344
+        * (T::lit(0.5) * (t2745 / t338 - t2714) - t2748
+            - T::lit(0.25) * (t340 * t2744 / t343));
+    let t2750 = t2747 - t2741 - (t2715 + t2749);
+    let t2751 = T::lit(2.0) * (t2684 + t354 * t2750);
+    let t2752 = t2713 + t153 * t2750;
+    let t2753 = t384
+        * (T::lit(0.75) * (t359 * t2751 / t383) - T::lit(0.25) * (t153 * t2751 / t361)
+            - T::lit(0.5) * (t358 * t2750 / t361 + t354 * t2752 / t361));
+    let t2754 = t2747 + t2753;
+    let t2755 = t2749
+        + t362
+            * (T::lit(0.5) * (t2752 / t356 - t2714) - t2748 - (t2749 - t2746)
+                - T::lit(0.25) * (t358 * t2751 / t361));
+    let t2756 = t2754 - t2755 - t2742;
+    let t2757 = T::lit(2.0) * (t2684 + t373 * t2756);
+    let t2758 = t2713 + t153 * t2756;
+    let t2759 = t392
+        * (T::lit(0.75) * (t378 * t2757 / t389) - T::lit(0.25) * (t153 * t2757 / t380)
+            - T::lit(0.5) * (t377 * t2756 / t380 + t373 * t2758 / t380));
+    let t2760 = t2754 + t2759 - t2755;
+    let t2761 = t2748 + (t2755 - (t2746 + t2753));
+    let t2762 = t381
+        * (T::lit(0.5) * (t2758 / t375 - t2714) - t2761
+            - T::lit(0.25) * (t377 * t2757 / t380));
+    let t2763 = t2741 + (t2715 + t2762);
+    let t2764 = t2760 - t2763;
+    let t2765 = T::lit(2.0) * (t2684 + t395 * t2764);
+    let t2766 = t2713 + t153 * t2764;
+    let t2767 = t2760
+        + t408
+            * (T::lit(0.75) * (t405 * t2765 / t403)
+                - T::lit(0.25) * (t153 * t2765 / t402)
+                - T::lit(0.5) * (t398 * t2764 / t402 + t395 * t2766 / t402))
+        - t406
+            * (t2759 + T::lit(0.5) * (t2766 / t400 - t2714) - t2761 - t2762
+                - T::lit(0.25) * (t398 * t2765 / t402)) - t2763;
+    let t2768 = t116 * t2767;
+    let t2769 = t2682 + T::lit(0.25) * (t2768 - t2692 - t2712 - t144 * t2767);
+    let t2770 = t413 * t2769;
+    let t2771 = a0 * t2653;
+    let t2772 = a0 * t2660;
+    let t2773 = b1 * t2771 - b1 * t2772;
+    let t2774 = a1 * t2658 - a1 * t2666;
+    let t2775 = a0 * t2676;
+    let t2776 = a0 * t2707;
+    let t2777 = a1 * t2670;
+    let t2778 = a1 * t2676;
+    let t2779 = t2777 + t2778;
+    let t2780 = t2675 - t2672;
+    let t2781 = b1 * t2670;
+    let t2782 = b1 * t2676;
+    let t2783 = t2781 + t2782;
+    let t2784 = a1 * t2685;
+    let t2785 = a1 * t2707;
+    let t2786 = t14 * t2042 - t14 * t2041;
+    let t2787 = t14 * t2045;
+    let t2788 = b1 * t2707;
+    let t2789 = t2787 - t2788;
+    let t2790 = t14 * t2050;
+    let t2791 = t14 * t2048;
+    let t2792 = t14 * t2052;
+    let t2793 = t14 * t2058 - t14 * t2060;
+    let t2794 = t14 * t2054 - t14 * t2055;
+    let t2795 = a1 * t2653;
+    let t2796 = t140 * t2795;
+    let t2797 = a1 * t2660;
+    let t2798 = t140 * t2797;
+    let t2799 = b1_dot * t2676 + b1_dot * t2670
+        - (t14 * t2110 - t14 * t2111 + (t14 * t2115 + t14 * t2116))
+        + (t173 * t2676 + t140 * t1627 - (t173 * t2670 + t140 * t1625));
+    let t2800 = t1792 - t1791;
+    let t2801 = x_h * t434;
+    let t2802 = a1 * t2801;
+    let t2803 = x_h * t431;
+    let t2804 = a1 * t2803;
+    let t2805 = x_h * t686;
+    let t2806 = x_h * t550;
+    let t2807 = b1 * t2803;
+    let t2808 = b1 * t2801;
+    let t2809 = t2807 + t2808;
+    let t2810 = t2802 + t2804;
+    let t2811 = t2669 + t2674 - t2681;
+    let t2812 = t14 * t2091 + t14 * t2092 - (b1_dot * t2687 - t2784);
+    let t2813 = t14 * t2094;
+    let t2814 = x_h * t471;
+    let t2815 = x_h * t487;
+    let t2816 = a1 * t2815;
+    let t2817 = b1 * t2815;
+    let t2818 = t13 * t184;
+    let t2819 = t14 * t1932;
+    let t2820 = theta0 * t2819;
+    let t2821 = theta0 * t2704 - t14 * t2131;
+    let t2822 = t14 * t2129;
+    let t2823 = t14 * t2135;
+    let t2824 = b1 * t2660;
+    let t2825 = t14 * t2137;
+    let t2826 = t129 * t2824 - t140 * t2825;
+    let t2827 = t2823 - t2826;
+    let t2828 = b1 * t2653;
+    let t2829 = t14 * t2142;
+    let t2830 = t129 * t2828 - t140 * t2829;
+    let t2831 = t14 * t2059;
+    let t2832 = t129 * t2772 - t140 * t2831;
+    let t2833 = t14 * t2057;
+    let t2834 = t129 * t2771 - t140 * t2833;
+    let t2835 = x_h * t420;
+    let t2836 = a1 * t2693;
+    let t2837 = a1 * t2703;
+    let t2838 = t13 * t2157
+        + (A1s * t2785
+            + (t140 * (t2836 - t2837)
+                + (a0 * (t2835 - x_h * t492)
+                    + (t14 * (t2150 + t2152)
+                        + (B1s * (t2832 - t2834)
+                            + (theta0 * (-t2827 - t2830)
+                                + (t474 * t2767
+                                    + t475
+                                        * (t2818 + t2820 - t2821 - t13 * t467 - t2822))))))));
+    let t2839 = t2691 - t2701;
+    let t2840 = a1 * t2694;
+    let t2841 = b1 * t2687;
+    let t2842 = a1 * t2687;
+    let t2843 = a0 * t2685;
+    let t2844 = a0 * t2687;
+    let t2845 = T::lit(0.125)
+        * (t1013 * t2695
+            + (t475 * t2792
+                + (B1s * t2789
+                    + (t140 * t2786
+                        + (b1 * (t129 * (t2703 - t2693) + t2784 - t2785)
+                            + (t14 * (-t2038 - t2030) + t425 * t2767)))))
+            - theta0 * (t2790 + t2791))
+        + (t13 * t2029
+            + (T::lit(0.21875)
+                * (t140 * t1790 + (b1_dot * t2783 + t173 * (t2782 - t2781)))
+                + (T::lit(0.15625) * (a1_dot * t2779 + a1 * t2780)
+                    + (t140 * (t2773 - t2774)
+                        + T::lit(0.375)
+                            * (t414 * t2767
+                                + (theta0 * (a0 * t2694 - t2776)
+                                    + (t955 * (t2695 - t2710)
+                                        + a0_dot * (a0 * t2670 + t2775))))))));
+    let t2846 = T::lit(0.09375)
+        * (t129 * t1719 + (B1s * t2811 + t14 * (t2086 + t173 * (t2085 - t2084))))
+        + (T::lit(0.03125)
+            * (t129 * (t1723 - t1722)
+                + (b1 * (t2805 - t2806)
+                    + (t173 * (t2802 - t2804)
+                        + (t140 * t2800
+                            + (B1s * (t2673 + t2677) + (t14 * t2114 + A1s * t2799)))))
+                - a1_dot * t2809 - b1_dot * t2810)
+            + (T::lit(0.5)
+                * (theta0 * (t2796 - t2798)
+                    + (t438 * t2767
+                        + (t140 * (t2794 + (A1s * (t2771 - t2772) + t2793))
+                            + t129 * (a1 * (t2772 - t2771) + b1 * (t2666 - t2658)))))
+                + t2845));
+    let t2847 = T::lit(0.08333333333333333)
+        * (t13 * t2078 - theta0 * t2818 - t14 * t2080)
+        + (T::lit(0.0625)
+            * (a1_dot * t2817
+                + (b1_dot * t2816
+                    + (t13 * (t2099 - t2098)
+                        + (t2097 * t2814
+                            + (B1s * (t2698 - t2689)
+                                + (t14 * t2090 + A1s * (t2812 - t2813))))))) + t2846)
+        - T::lit(0.25) * (t2838 - t958 * t2695)
+        - T::lit(0.1875) * (t14 * t2070 + (B1s * t2839 + t2067 * t2710) - A1s * t2840);
+    let t2848 = t2847 - t14 * t2026 - t2024 * t2841 - t2022 * t2842
+        - T::lit(0.75) * (a0_dot * t2844 + (t496 * t2767 + t475 * (t2776 - t2843)));
+    let t2849 = t504 * t2848;
+    let t2850 = t2247 + t2770 - t2849;
+    let t2851 = t2770 - t2849;
+    let t2852 = x_h * t730;
+    let t2853 = x_h * t728;
+    let t2854 = a1 * t2665;
+    let t2855 = A1s * t2661 - t140 * t2854;
+    let t2856 = x_h * t170;
+    let t2857 = t140 * t2856;
+    let t2858 = x_h * t622;
+    let t2859 = a1 * t2858;
+    let t2860 = A1s * t2857 - t140 * t2859;
+    let t2861 = x_h * t530;
+    let t2862 = a0_dot * t2861;
+    let t2863 = a0_dot * t2687;
+    let t2864 = t14 * t2199;
+    let t2865 = t129 * t2797 - t140 * t2864;
+    let t2866 = t2863 - t2865;
+    let t2867 = t14 * t2204;
+    let t2868 = t140 * t2867;
+    let t2869 = t129 * t2825;
+    let t2870 = t14 * t2237;
+    let t2871 = t2869 - t2870;
+    let t2872 = t14 * t2208;
+    let t2873 = t14 * t2210;
+    let t2874 = t129 * t2873;
+    let t2875 = t14 * t2214;
+    let t2876 = t129 * t2856;
+    let t2877 = t140 * t2873;
+    let t2878 = b1 * t2858;
+    let t2879 = t14 * t2218;
+    let t2880 = b1 * t2856;
+    let t2881 = t14 * t2222;
+    let t2882 = a1 * t2856;
+    let t2883 = t14 * t2224;
+    let t2884 = t140 * t2880 + t129 * t2881 - (t129 * t2882 - t140 * t2883);
+    let t2885 = A1s * t2874 - t129 * t2875 - (B1s * t2876 - B1s * t2877)
+        + (t129 * t2878 - t140 * t2879 - t2884);
+    let t2886 = t14 * t2229;
+    let t2887 = A1s * t2663 - t129 * t2886;
+    let t2888 = t129 * t2660;
+    let t2889 = t140 * t2824 + B1s * t2888;
+    let t2890 = t140 * t2662;
+    let t2891 = b1 * t2665;
+    let t2892 = B1s * t2890 + t129 * t2891;
+    let t2893 = t13 * t2193;
+    let t2894 = x_h * t511;
+    let t2895 = a0 * t2894;
+    let t2896 = x_h * t491;
+    let t2897 = t2895 - theta0 * t2896;
+    let t2898 = a0 * t2814;
+    let t2899 = a0_dot * t2670;
+    let t2900 = theta0 * t2685;
+    let t2901 = t2898 - t475 * t2685 - (t501 * t2767 + (t2899 + t2900));
+    let t2902 = t475 * t2694 + t225 * t2767;
+    let t2903 = t413 * t2848;
+    let t2904 = t504 * t2769;
+    let t2905 = -t2903 - t2904;
+    let t2906 = t506
+        * (T::lit(0.125)
+            * (t2885 + (t2872 + (t2868 + t2871 + (t2862 + t2866))) - (t2887 - t2889)
+                - t2892)
+            + (T::lit(0.16666666666666666) * (t2852 - t2853)
+                + T::lit(0.375) * (t2855 - t2860)) - t2893 - t13 * t2195
+            - T::lit(0.25) * (t2897 - t2901 - t2902))
+        + (Izz * p + (T::lit(2.0) * t2642 + z_h * t2851));
+    let t2907 = t2906 - t2641 - x_h * t2905;
+    let t2908 = t14 * t2273;
+    let t2909 = x_h * t952 + a0 * t2803;
+    let t2910 = a1 * t2814;
+    let t2911 = a0_dot * t2676;
+    let t2912 = A1s * t2789
+        + (t129 * (t2837 - t2836)
+            + (b1 * (t2696 - t2910)
+                + (t955 * (t2694 - t2707)
+                    + (t475 * (t2835 - x_h * t424)
+                        + (a0_dot * (a0 * t2801 + t2909)
+                            + (t588 * t2767
+                                + t14 * (t140 * (t2334 - t2333) - t2335)))))))
+        - theta0 * (t2899 + t2911) - t1013 * t2707;
+    let t2913 = t14 * t2294;
+    let t2914 = t129 * t2795 - t140 * t2913;
+    let t2915 = a0 * t2695;
+    let t2916 = theta0 * t2707 - t2915;
+    let t2917 = a0 * t2815;
+    let t2918 = t129 * t2829;
+    let t2919 = x_h * t941;
+    let t2920 = T::lit(0.25)
+        * (t129 * t2786
+            + (x_h * (t1004 - t1002)
+                + (t14 * (t2341 - t2340)
+                    + (A1s * (t2834 - t2832)
+                        + (t475 * (t2898 + t2916 - t2900)
+                            + (t594 * t2767 + theta0 * (t2866 + t2914))))))
+            - a0_dot * t2917)
+        + (T::lit(0.0625)
+            * (a1_dot * t2841
+                + (t1013 * (t2685 + t2694)
+                    + (b1_dot * (t2842 - t2817)
+                        + (t958 * (t2694 - t2685)
+                            + (A1s * t2839 + (B1s * (t2840 - t2812) + t14 * t2344))))))
+            + (T::lit(0.1875)
+                * (A1s * (t2689 - t2698) + t14 * t2347 - B1s * t2813 - a1_dot * t2816)
+                + (T::lit(0.125) * t2912
+                    + (T::lit(0.75)
+                        * (t14 * t2348 + (t744 * t2767 + t475 * (t2908 - t2870)))
+                        + (T::lit(0.09375)
+                            * (a1 * (t2806 - t2805)
+                                + (A1s * (-t2677 - t2673) + a1_dot * t2810))
+                            + (t129 * (t2793 + t2794) + t14 * t2329))))))
+        - T::lit(0.03125)
+            * (t129 * t2800
+                + (b1 * t2780
+                    + (a1_dot * t2783
+                        + (t173 * (t2808 - t2777 - (t2807 - t2778))
+                            + (t140 * (t1717 + t1724 - t1718)
+                                + (b1_dot * (t2779 - t2809)
+                                    + (A1s * t2811 + (B1s * t2799 + t14 * t2342))))))));
+    let t2921 = t2920 - T::lit(0.15625) * (t14 * t2343 + t129 * (t1789 - t1788))
+        - T::lit(0.5)
+            * (theta0 * (t2918 - t2869)
+                + (t429 * t2767
+                    + (t1164 * (t2346 - t2345)
+                        + t129 * (t2774 + B1s * (t2833 - t2831) - t2773))))
+        - T::lit(0.21875) * (t14 * t2338)
+        - T::lit(0.08333333333333333) * (t13 * t2515 + a0_dot * t2919)
+        - T::lit(0.375) * (t14 * t2330 - theta0 * t2908 - t458 * t2767);
+    let t2922 = t2921 - x_h * t940;
+    let t2923 = x_t * t1541;
+    let t2924 = T::lit(0.125) * t2923;
+    let t2925 = t1177 * x_t;
+    let t2926 = t2924 - t2925;
+    let t2927 = t1201
+        * (T::lit(0.125) * (t2923 + t1176 * t2926 / t1197)
+            - T::lit(0.5) * (t1198 * t2926 / t1200));
+    let t2928 = t2925 - t2924;
+    let t2929 = t1284
+        * (T::lit(1.5) * (t1546 * t2926 / t1283) - T::lit(0.25) * (t1194 * t2926 / t1200)
+            - T::lit(0.5) * (t1195 * t2926 / t1200));
+    let t2930 = t2927 - t2929;
+    let t2931 = -t2928 - t2930;
+    let t2932 = t2927
+        + t1212
+            * (T::lit(0.125) * (t2923 + t1176 * t2931 / t1207) - t2930
+                - T::lit(0.5) * (t1209 * t2931 / t1211));
+    let t2933 = t2929
+        + t1292
+            * (T::lit(1.5) * (t1551 * t2931 / t1291)
+                - T::lit(0.25) * (t1204 * t2931 / t1211)
+                - T::lit(0.5) * (t1205 * t2931 / t1211));
+    let t2934 = t2933 - t2932;
+    let t2935 = t2934 - t2928;
+    let t2936 = t1222
+        * (t2934 + T::lit(0.125) * (t2923 + t1176 * t2935 / t1218)
+            - T::lit(0.5) * (t1219 * t2935 / t1221));
+    let t2937 = t1299
+        * (T::lit(1.5) * (t1556 * t2935 / t1298) - T::lit(0.25) * (t1215 * t2935 / t1221)
+            - T::lit(0.5) * (t1216 * t2935 / t1221));
+    let t2938 = t2933 + t2937;
+    let t2939 = t2938 - (t2928 + t2932) - t2936;
+    let t2940 = t2932
+        + (t2936
+            + t1233
+                * (t2934 + T::lit(0.125) * (t2923 + t1176 * t2939 / t1228)
+                    - (t2936 - t2937) - T::lit(0.5) * (t1230 * t2939 / t1232)));
+    let t2941 = t1306
+        * (T::lit(1.5) * (t1561 * t2939 / t1305) - T::lit(0.25) * (t1225 * t2939 / t1232)
+            - T::lit(0.5) * (t1226 * t2939 / t1232));
+    let t2942 = t2938 + t2941;
+    let t2943 = t2928 + t2940;
+    let t2944 = t2942 - t2943;
+    let t2945 = t2940 - (t2933 + (t2937 + t2941));
+    let t2946 = t1243
+        * (T::lit(0.125) * (t2923 + t1176 * t2944 / t1239) - t2945
+            - T::lit(0.5) * (t1240 * t2944 / t1242));
+    let t2947 = t1314
+        * (T::lit(1.5) * (t1568 * t2944 / t1313) - T::lit(0.25) * (t1236 * t2944 / t1242)
+            - T::lit(0.5) * (t1237 * t2944 / t1242));
+    let t2948 = t2942 + t2947;
+    let t2949 = t2948 - t2943 - t2946;
+    let t2950 = t2946
+        + t1254
+            * (T::lit(0.125) * (t2923 + t1176 * t2949 / t1249) - t2945 - (t2946 - t2947)
+                - T::lit(0.5) * (t1251 * t2949 / t1253));
+    let t2951 = t2940 + (t2928 + t2950);
+    let t2952 = t1322
+        * (T::lit(1.5) * (t1574 * t2949 / t1321) - T::lit(0.25) * (t1246 * t2949 / t1253)
+            - T::lit(0.5) * (t1247 * t2949 / t1253));
+    let t2953 = t2948 + t2952;
+    let t2954 = t2953 - t2951;
+    let t2955 = t2945 + (t2950 - (t2947 + t2952));
+    let t2956 = t1265
+        * (T::lit(0.125) * (t2923 + t1176 * t2954 / t1260) - t2955
+            - T::lit(0.5) * (t1262 * t2954 / t1264));
+    let t2957 = t1328
+        * (T::lit(1.5) * (t1580 * t2954 / t1327) - T::lit(0.25) * (t1257 * t2954 / t1264)
+            - T::lit(0.5) * (t1258 * t2954 / t1264));
+    let t2958 = t2956 - (t2953 + t2957);
+    let t2959 = -t2951 - t2958;
+    let t2960 = t1339
+        * (T::lit(1.5) * (t1584 * t2959 / t1336) - T::lit(0.25) * (t1268 * t2959 / t1335)
+            - T::lit(0.5) * (t1269 * t2959 / t1335)) - t2951 - t2958
+        - t1338
+            * (t2957 + T::lit(0.125) * (t2923 + t1176 * t2959 / t1333) - t2955 - t2956
+                - T::lit(0.5) * (t1270 * t2959 / t1335));
+    let t2961 = B1s * t2874 - t129 * t2879;
+    let t2962 = t129 * t2867;
+    let t2963 = B1s * t2663;
+    let t2964 = t14 * t2281;
+    let t2965 = t14 * t2280;
+    let t2966 = t220 * t2767 - t475 * t2709;
+    let t2967 = t14 * t2207;
+    let t2968 = theta0 * t2967 - t14 * t2325;
+    let t2969 = t2822 + t470 * t2767 - (t475 * t2819 + (t2791 + t2820));
+    let t2970 = t13 * t532;
+    let t2971 = t13 * t237;
+    let t2972 = A1s * t2890 + t129 * t2854;
+    let t2973 = t14 * t2269;
+    let t2974 = t140 * t2882 + t129 * t2883 + (t129 * t2880 - t140 * t2881);
+    let t2975 = B1s * t2857 - t140 * t2878 + (A1s * t2876 - A1s * t2877)
+        - (t129 * t2859 - t140 * t2875 - t2974);
+    let t2976 = B1s * t2661 + t129 * t2864;
+    let t2977 = t140 * t2891 - A1s * t2888;
+    let t2978 = t140 * t2886;
+    let t2979 = t2798 - t2843;
+    let t2980 = a0 * t2896;
+    let t2981 = T::lit(0.08333333333333333) * (t2970 - t2971)
+        + (T::lit(0.25) * (t2966 - t2968 - t2969)
+            + (T::lit(0.375) * (t2961 + t2962 - t2963)
+                + T::lit(0.16666666666666666) * (t2964 - t2965)))
+        - T::lit(0.125)
+            * (t2975 + (t2827 + (t2972 + t2973)) - (t2976 - t2977) - (t2978 + t2979)
+                - t2980);
+    let t2982 = t2856 - t2653;
+    let t2983 = t14 * t2257 - a1_dot * t2861;
+    let t2984 = t2818 - t2796 - (t2830 + t129 * t2913);
+    let t2985 = t2914 - (t2918 + t140 * t2828);
+    let t2986 = t13 * t2319
+        + (x_h * (t1515 - t1514)
+            + (t2316 * t2982
+                + (t129 * (t958 * (t2858 - t2657) + t1013 * (t2657 - t2858) - t1786)
+                    + (A1s * (t2884 + t2985)
+                        + (B1s * (t2974 + t2984 - t2970)
+                            + t14
+                                * (t2312
+                                    + (t173 * (t2079 - t2253)
+                                        + (t140 * (t2309 - t2308) + t129 * (t2311 - t2310)))))))))
+        - a1_dot * t2919;
+    let t2987 = t14 * t2296 + b1 * t2896;
+    let t2988 = a1 * t2657;
+    let t2989 = T::lit(0.125)
+        * (B1s * t2823
+            + (a0_dot * t2816
+                + (a1_dot * t2917
+                    + (t13 * (t2301 + t173 * (t2027 - t2263))
+                        + (b1
+                            * (t2898 + (t129 * (t2882 - t2795) + t140 * (t2859 - t2988)))
+                            + (theta0 * (t2699 + t2987 - t2691 - t2689)
+                                + (t14 * t2295
+                                    + (t562 * t2767 + t475 * (t2697 + t2705 - t2711))))))))
+            - A1s * t2863);
+    let t2990 = t129 * t1774 - t2256 * t2668;
+    let t2991 = x_h * t542;
+    let t2992 = t2678 - t2679;
+    let t2993 = t2776 + t2790;
+    let t2994 = t2908 - t2911;
+    let t2995 = a0 * t2861;
+    let t2996 = b1_dot * t2995
+        + (t129 * (t1778 - t1777)
+            + (a0 * (x_h * t546 - t2806)
+                + (A1s * (t2872 - t2994)
+                    + (B1s * (t2980 - t2993)
+                        + (b1 * (t2852 + (t2862 + t2915) - t2853)
+                            + (t14 * t2282 + theta0 * (t2992 - t2990 - t2991)))))))
+        - a1_dot * t2909 - a0_dot * t2804 - a1 * t2980;
+    let t2997 = T::lit(0.25)
+        * (a0_dot * t2841
+            + (b1_dot * t2844
+                + (t140 * (t955 * t2982 + x_h * t1126)
+                    + (t475 * (t2787 + t2788 - (t2698 + t2700))
+                        + (t14 * t2323 + t1507 * t2767)))) - a1 * t2843)
+        + (T::lit(0.0625) * t2986
+            + (T::lit(0.041666666666666664)
+                * (B1s * t2973 + (t13 * t2265 + (t2268 * (x_h * t531) + theta0 * t2983))
+                    - t14 * t2261 - A1s * t2862)
+                + (T::lit(0.020833333333333332) * (t14 * t2254 - x_h * t1520)
+                    + (T::lit(0.1875) * (t2249 * t2982 + t861 * (t2252 - t2251))
+                        + (t527 * t2767
+                            + T::lit(0.20833333333333334)
+                                * (t14 * t2326 + b1 * t2895)))))) - t2989;
+    let t2998 = t2997 - T::lit(0.08333333333333333) * t2996
+        - T::lit(0.16666666666666666)
+            * (a0_dot * t2782
+                + (t2278 * t2775
+                    + (t13 * (t140 * (t1083 - t1092) - t2277)
+                        + (t2767 * (t190 - t244) + t14 * t2274))) - t173 * t2995
+                - a1 * t2776) - T::lit(0.5) * (t583 * t2767);
+    let t2999 = t613 * t2922 + t2351 * t2960
+        - (t525 * t2981 + (t2421 + y_h * t2905) - (Izz * q_2 + t586 * t2998));
+    let t3000 = t2420 - t2999;
+    let t3001 = T::lit(0.25)
+        * (t2659 + (t2702 + (A1s * t2685 + (t14 * t2412 + theta0 * (t2857 - t2874))))
+            - t140 * (x_h * t1354 + a0 * t2858) - (t2680 - t2671) - t2688 - B1s * t2819
+            - t2910 - t426 * t2767);
+    let t3002 = T::lit(0.5) * (t2664 + t2667)
+        + T::lit(0.125)
+            * (t2686 + t2691 + (t129 * t1856 + (t2987 + x_h * t1601)) - t1913 * t2668)
+        - T::lit(0.16666666666666666) * (t2696 + t2706 - (t2690 - t2768) - t2708) - t3001
+        - T::lit(0.08333333333333333)
+            * (x_h * t1602
+                + (t2992 + (B1s * t2967 + (t2983 + (t119 * t2767 + a1 * t2894))))
+                - t14 * t2414 - A1s * t2896)
+        - T::lit(0.041666666666666664) * (t2990 + t2991)
+        - t1603 * (t14 * (t2415 + x_h * p) - t13 * (t139 - v - t137 * T::lit(2.0)));
+    let t3003 = t628 * t2922
+        + (t525 * t2998 + (t586 * t2981 + (t2417 * t2960 + t4 * t3000))) - t2391
+        - y_h * t2851;
+    let t3004 = x_vf * t1609;
+    let t3005 = t33 * (t3003 - t3004);
+    let t3006 = t616 * t3000 + (t517 * t2907 + t519 * t2905) - t626 * t3002
+        - t627 * t2850 - t28 * t3005;
+    let t3007 = t129 * t2653 - t140 * t2655;
+    let t3008 = t14 * t2293 - b1 * t2657;
+    let t3009 = t14 * t2427;
+    let t3010 = T::lit(0.75) * t2855
+        + (T::lit(2.0) * (t2893 + t13 * t38)
+            + (T::lit(0.25)
+                * (t2889 - t2892
+                    + (t2871 - t2887
+                        + (t2868 - t2865
+                            + (t2902 + (t2835 + (t215 * t2767 + t475 * t2707))))))
+                + (T::lit(0.375) * (t140 * t2988 - t2860 - A1s * t2654)
+                    + (T::lit(0.16666666666666666) * (t2862 + t2994 - t2897)
+                        + T::lit(0.08333333333333333) * (t2852 + t2872)))))
+        - T::lit(0.125)
+            * (t140 * t3009 + (B1s * t3007 + t129 * t3008) - t2885 - A1s * t2656 - t2985)
+        - T::lit(0.3333333333333333) * (t2853 - t2916);
+    let t3011 = t107 * t3006 - t43 * (t3010 - T::lit(0.5) * (-t2863 - t2901))
+        - t45 * t2907;
+    let t3012 = t43
+        * (T::lit(0.16666666666666666) * (t2993 - t2971 - t2968 - t2973)
+            + (T::lit(0.5) * (-t2823 - t2969)
+                + (T::lit(0.25)
+                    * (t2976 + t2979 + (t2826 + t2978 + (t2966 + t209 * t2767))
+                        - (t2972 + t2977) - t2792 - t475 * t2704)
+                    + (T::lit(0.3333333333333333) * (t2964 - t2821)
+                        + (T::lit(0.75) * (t2962 - t2963)
+                            + (T::lit(0.375) * (t2961 + B1s * t2656 - t129 * t3009)
+                                + (T::lit(0.08333333333333333) * (t2980 - t2965)
+                                    + T::lit(0.041666666666666664) * t2970))))))
+            - T::lit(0.125)
+                * (t2975 + (B1s * t2654 + (t140 * t3008 + A1s * t3007)) - t2984
+                    - t129 * t2988));
+    let t3013 = t632 * t3011 - t3012 - t634 * t3000 - t56 * t3005 - t65 * t3006;
+    let t3014 = t3011 - t108 * t3013;
+    let t3015 = t3006 - t104 * t3013 - t106 * t3014;
+    let t3016 = T::lit(0.16666666666666666) * t184 + T::lit(0.08333333333333333) * t243;
+    let t3017 = T::lit(0.25) * t237 - t3016;
+    let t3018 = t152 * t3017;
+    let t3019 = t3018 - t272 * t3017;
+    let t3020 = t274 * t3017;
+    let t3021 = t263
+        * (T::lit(0.5) * (t3019 / t258 - t3020) + T::lit(0.25) * (t277 * t3017 / t262));
+    let t3022 = t293
+        * (T::lit(0.25) * (t289 * t3017 / t262 + t290 * t3017 / t262)
+            - T::lit(0.5) * (t253 * t3019 / t262)
+            - T::lit(0.75) * (t291 * t3017 / t292));
+    let t3023 = T::lit(0.5) * t3020;
+    let t3024 = t3022 - (t3021 + t3023);
+    let t3025 = t3018 + t153 * t3024;
+    let t3026 = t3021
+        + t288
+            * (t3022 - T::lit(0.5) * (t3020 + t285 * t3024 / t287 - t3025 / t282)
+                - t3021);
+    let t3027 = t3022
+        + t312
+            * (T::lit(1.5) * (t310 * t3024 / t311)
+                - T::lit(0.5)
+                    * (t284 * t3024 / t287
+                        + (t280 * t3025 / t287 + t283 * t3024 / t287)));
+    let t3028 = t3027 - (t3023 + t3026);
+    let t3029 = t3018 + t153 * t3028;
+    let t3030 = t309
+        * (t3027 - T::lit(0.5) * (t3020 + t306 * t3028 / t308 - t3029 / t303) - t3026);
+    let t3031 = t3027
+        + t329
+            * (T::lit(1.5) * (t327 * t3028 / t328)
+                - T::lit(0.5)
+                    * (t305 * t3028 / t308
+                        + (t301 * t3029 / t308 + t304 * t3028 / t308)));
+    let t3032 = t3031 - (t3023 + t3030) - t3026;
+    let t3033 = t3018 + t153 * t3032;
+    let t3034 = t3026
+        + (t3030
+            + t326
+                * (-(T::lit(0.5) * (t3020 + t323 * t3032 / t325 - t3033 / t320)) - t3026
+                    - (t3030 - t3031)));
+    let t3035 = t3031
+        + t347
+            * (T::lit(1.5) * (t345 * t3032 / t346)
+                - T::lit(0.5)
+                    * (t322 * t3032 / t325
+                        + (t318 * t3033 / t325 + t321 * t3032 / t325)));
+    let t3036 = t3035 - t3034;
+    let t3037 = t3036 - t3023;
+    let t3038 = t3018 + t153 * t3037;
+    let t3039 = t344
+        * (t3036 - T::lit(0.5) * (t3020 + t341 * t3037 / t343 - t3038 / t338));
+    let t3040 = t3035
+        + t365
+            * (T::lit(1.5) * (t363 * t3037 / t364)
+                - T::lit(0.5)
+                    * (t340 * t3037 / t343
+                        + (t336 * t3038 / t343 + t339 * t3037 / t343)));
+    let t3041 = t3040 - (t3023 + t3039) - t3034;
+    let t3042 = t3018 + t153 * t3041;
+    let t3043 = t3039
+        + t362
+            * (-(T::lit(0.5) * (t3020 + t359 * t3041 / t361 - t3042 / t356)) - t3034
+                - (t3039 - t3040));
+    let t3044 = t3034 + (t3023 + t3043);
+    let t3045 = t3040
+        + t384
+            * (T::lit(1.5) * (t382 * t3041 / t383)
+                - T::lit(0.5)
+                    * (t358 * t3041 / t361
+                        + (t354 * t3042 / t361 + t357 * t3041 / t361)));
+    let t3046 = t3045 - t3044;
+    let t3047 = t3018 + t153 * t3046;
+    let t3048 = t381
+        * (t3045 - t3043 - T::lit(0.5) * (t3020 + t378 * t3046 / t380 - t3047 / t375)
+            - t3034)
+        - (t3045
+            + t392
+                * (T::lit(1.5) * (t388 * t3046 / t389)
+                    - T::lit(0.5)
+                        * (t377 * t3046 / t380
+                            + (t373 * t3047 / t380 + t376 * t3046 / t380))));
+    let t3049 = -t3044 - t3048;
+    let t3050 = t3018 + t153 * t3049;
+    let t3051 = t408
+        * (T::lit(1.5) * (t399 * t3049 / t403)
+            - T::lit(0.5)
+                * (t398 * t3049 / t402 + (t395 * t3050 / t402 + t397 * t3049 / t402)))
+        - t3044 - t3048
+        - t406
+            * (-(T::lit(0.5) * (t3020 + t405 * t3049 / t402 - t3050 / t400)) - t3034
+                - (t3043 + t3048));
+    let t3052 = t116 * t3051;
+    let t3053 = T::lit(0.25) * (t237 + t3052 - t144 * t3051) - t3016;
+    let t3054 = t140 * t1083;
+    let t3055 = t129 * t952 + b1 * t430 + (t129 * t953 - (t174 * theta0 + B1s * t237));
+    let t3056 = t2299 + t173 * t2027;
+    let t3057 = t2318 - t184 * B1s + t129 * t941;
+    let t3058 = t173 * t2156;
+    let t3059 = t129 * t191;
+    let t3060 = t129 * t1006 - (t2300 + theta0 * t3059);
+    let t3061 = t117 * t2027;
+    let t3062 = b1_dot * t3061 - a1 * t467;
+    let t3063 = t140 * t1128;
+    let t3064 = T::lit(0.08333333333333333) * (t173 * t2074 + t3057)
+        + (T::lit(0.16666666666666666) * (t3056 - b1_dot * t2074)
+            + (T::lit(0.125)
+                * (t179 * theta0 + (t425 * t3051 + a1 * t243) - t3055 - t129 * t954)
+                + (T::lit(0.041666666666666664) * (t129 * t938 + b1 * t454 - B1s * t243)
+                    + (T::lit(0.375) * (t140 * t1138 + (t414 * t3051 + t3054))
+                        + T::lit(0.625) * t2276))))
+        - T::lit(0.25) * (t474 * t3051 + t3058 - t3060)
+        - T::lit(0.5) * (t2275 + t692 * t3051 - t3062)
+        - T::lit(0.75) * (t496 * t3051 + t3063);
+    let t3065 = t413 * t3053 - t504 * t3064;
+    let t3066 = t751 + t501 * t3051;
+    let t3067 = t225 * t3051;
+    let t3068 = t413 * t3064;
+    let t3069 = t504 * t3053;
+    let t3070 = -t3068 - t3069;
+    let t3071 = t506 * (T::lit(0.125) * (t537 + t2639) - T::lit(0.25) * (t3066 - t3067))
+        + z_h * t3065 - x_h * t3070;
+    let t3072 = t129 * t530;
+    let t3073 = t179 + t470 * t3051;
+    let t3074 = t220 * t3051;
+    let t3075 = T::lit(0.125) * (t3059 + t3072) - T::lit(0.25) * (t3073 - t3074);
+    let t3076 = t525 * t3075 + y_h * t3070;
+    let t3077 = theta0 * t237 - a0 * t430;
+    let t3078 = t2076 + theta_t * t237;
+    let t3079 = B1s * t3059;
+    let t3080 = t129 * t976;
+    let t3081 = t3079 - t3080;
+    let t3082 = A1s * t2639 - t140 * t1017;
+    let t3083 = t129 * t1015;
+    let t3084 = t140 * t1014;
+    let t3085 = a0_dot * t3061 + t237 * t475;
+    let t3086 = t2098 * T::lit(0.1)
+        + (T::lit(0.16666666666666666)
+            * (t2543 + (t534 * t3051 + t243 * t475) - t2553 - t3077)
+            + (t2157 * T::lit(0.6666666666666666)
+                + (T::lit(0.3333333333333333) * (t2545 + t185 * t3051)
+                    + (t237 * (t729 * T::lit(0.025))
+                        + T::lit(0.041666666666666664)
+                            * (t129 * t1088 + (t140 * t1506 + theta0 * t532)
+                                - B1s * t3072 - a0 * t533 - A1s * t537)))));
+    let t3087 = T::lit(0.08333333333333333)
+        * (a0_dot * t2263 + t129 * t1094 - t2550 - t2542 - t140 * t1519) + t3086
+        - T::lit(0.125) * (t562 * t3051 + t3078 - t2554 - t3081 - t3082)
+        - T::lit(0.25) * (t3083 + (t2028 + t574 * t3051) - t3084)
+        - T::lit(0.5) * (t583 * t3051 + t3085);
+    let t3088 = A1s * t237 - a1 * t430 - (t140 * t952 - t2616);
+    let t3089 = epsilon * t2622;
+    let t3090 = theta0 * t2639 - t140 * t1006;
+    let t3091 = b1 * t467 + a1_dot * t3061;
+    let t3092 = t129 * t1128;
+    let t3093 = T::lit(0.625) * t2618
+        + (T::lit(0.25) * (t3090 + (t594 * t3051 + t3089) - t2624)
+            + (T::lit(0.125)
+                * (b1 * t243 + (t588 * t3051 + t140 * t954) - t3088 - theta0 * t751)
+                + T::lit(0.375) * (t129 * t1138 + (t2617 + t458 * t3051))))
+        - T::lit(0.16666666666666666) * (t2623 - a1_dot * t2074)
+        - T::lit(0.08333333333333333) * (t118 * t2622 - t2631)
+        - T::lit(0.5) * (t429 * t3051 + t3091 - t2619)
+        - T::lit(0.041666666666666664) * (a1 * t454 + t140 * t938 - A1s * t243);
+    let t3094 = t3093 - T::lit(0.75) * (t609 * t3051 + t3092);
+    let t3095 = t586 * t3087 + t613 * t3094;
+    let t3096 = t3076 - t3095;
+    let t3097 = T::lit(0.125) * t184 - (t2647 + t237 * T::lit(0.3333333333333333));
+    let t3098 = t628 * t3094 + (t525 * t3087 + (t4 * t3096 + t586 * t3075))
+        - y_h * t3065;
+    let t3099 = t33 * t3098;
+    let t3100 = t616 * t3096 + (t517 * t3071 + t519 * t3070)
+        - t626
+            * (t3097 + T::lit(0.25) * (t467 + t426 * t3051)
+                - T::lit(0.16666666666666666) * t3052 - t625 * t3051) - t627 * t3065
+        - t28 * t3099;
+    let t3101 = t107 * t3100
+        - t43
+            * (T::lit(0.16666666666666666) * (t537 - t543)
+                + T::lit(0.25) * (t3067 + t215 * t3051) - T::lit(0.5) * (t3066 - t2639))
+        - t45 * t3071;
+    let t3102 = t632 * t3101
+        - t43
+            * (T::lit(0.16666666666666666) * (t3072 - t174)
+                + T::lit(0.25) * (t3074 + t209 * t3051) - T::lit(0.5) * (t3073 - t3059))
+        - t634 * t3096 - t56 * t3099 - t65 * t3100;
+    let t3103 = t3101 - t108 * t3102;
+    let t3104 = t3100 - t104 * t3102 - t106 * t3103;
+    let t3105 = T::lit(0.125) * (t543 + t751);
+    let t3106 = t3105 - T::lit(0.25) * t2639;
+    let t3107 = t152 * t3106;
+    let t3108 = t3107 - t272 * t3106;
+    let t3109 = t274 * t3106;
+    let t3110 = t263
+        * (T::lit(0.5) * (t3108 / t258 - t3109) + T::lit(0.25) * (t277 * t3106 / t262));
+    let t3111 = t293
+        * (T::lit(0.25) * (t289 * t3106 / t262 + t290 * t3106 / t262)
+            - T::lit(0.5) * (t253 * t3108 / t262)
+            - T::lit(0.75) * (t291 * t3106 / t292));
+    let t3112 = T::lit(0.5) * t3109;
+    let t3113 = t3111 - (t3110 + t3112);
+    let t3114 = t3107 + t153 * t3113;
+    let t3115 = t3110
+        + t288
+            * (t3111 - T::lit(0.5) * (t3109 + t285 * t3113 / t287 - t3114 / t282)
+                - t3110);
+    let t3116 = t3111
+        + t312
+            * (T::lit(1.5) * (t310 * t3113 / t311)
+                - T::lit(0.5)
+                    * (t284 * t3113 / t287
+                        + (t280 * t3114 / t287 + t283 * t3113 / t287)));
+    let t3117 = t3116 - (t3112 + t3115);
+    let t3118 = t3107 + t153 * t3117;
+    let t3119 = t309
+        * (t3116 - T::lit(0.5) * (t3109 + t306 * t3117 / t308 - t3118 / t303) - t3115);
+    let t3120 = t3116
+        + t329
+            * (T::lit(1.5) * (t327 * t3117 / t328)
+                - T::lit(0.5)
+                    * (t305 * t3117 / t308
+                        + (t301 * t3118 / t308 + t304 * t3117 / t308)));
+    let t3121 = t3120 - (t3112 + t3119) - t3115;
+    let t3122 = t3107 + t153 * t3121;
+    let t3123 = t3115
+        + (t3119
+            + t326
+                * (-(T::lit(0.5) * (t3109 + t323 * t3121 / t325 - t3122 / t320)) - t3115
+                    - (t3119 - t3120)));
+    let t3124 = t3120
+        + t347
+            * (T::lit(1.5) * (t345 * t3121 / t346)
+                - T::lit(0.5)
+                    * (t322 * t3121 / t325
+                        + (t318 * t3122 / t325 + t321 * t3121 / t325)));
+    let t3125 = t3124 - t3123;
+    let t3126 = t3125 - t3112;
+    let t3127 = t3107 + t153 * t3126;
+    let t3128 = t344
+        * (t3125 - T::lit(0.5) * (t3109 + t341 * t3126 / t343 - t3127 / t338));
+    let t3129 = t3124
+        + t365
+            * (T::lit(1.5) * (t363 * t3126 / t364)
+                - T::lit(0.5)
+                    * (t340 * t3126 / t343
+                        + (t336 * t3127 / t343 + t339 * t3126 / t343)));
+    let t3130 = t3129 - (t3112 + t3128) - t3123;
+    let t3131 = t3107 + t153 * t3130;
+    let t3132 = t3128
+        + t362
+            * (-(T::lit(0.5) * (t3109 + t359 * t3130 / t361 - t3131 / t356)) - t3123
+                - (t3128 - t3129));
+    let t3133 = t3123 + (t3112 + t3132);
+    let t3134 = t3129
+        + t384
+            * (T::lit(1.5) * (t382 * t3130 / t383)
+                - T::lit(0.5)
+                    * (t358 * t3130 / t361
+                        + (t354 * t3131 / t361 + t357 * t3130 / t361)));
+    let t3135 = t3134 - t3133;
+    let t3136 = t3107 + t153 * t3135;
+    let t3137 = t381
+        * (t3134 - t3132 - T::lit(0.5) * (t3109 + t378 * t3135 / t380 - t3136 / t375)
+            - t3123)
+        - (t3134
+            + t392
+                * (T::lit(1.5) * (t388 * t3135 / t389)
+                    - T::lit(0.5)
+                        * (t377 * t3135 / t380
+                            + (t373 * t3136 / t380 + t376 * t3135 / t380))));
+    let t3138 = -t3133 - t3137;
+    let t3139 = t3107 + t153 * t3138;
+    let t3140 = t408
+        * (T::lit(1.5) * (t399 * t3138 / t403)
+            - T::lit(0.5)
+                * (t398 * t3138 / t402 + (t395 * t3139 / t402 + t397 * t3138 / t402)))
+        - t3133 - t3137
+        - t406
+            * (-(T::lit(0.5) * (t3109 + t405 * t3138 / t402 - t3139 / t400)) - t3123
+                - (t3132 + t3137));
+    let t3141 = t116 * t3140;
+    let t3142 = t3105 - T::lit(0.25) * (t2639 + t144 * t3140 - t3141);
+    let t3143 = a0 * t237;
+    let t3144 = t2513 + t2514;
+    let t3145 = t129 * t1014;
+    let t3146 = A1s * t3059 - t129 * t1017 + (B1s * t2639 - t140 * t976);
+    let t3147 = t2516 + t2519;
+    let t3148 = t2517 + t2518;
+    let t3149 = T::lit(0.08333333333333333) * t2332
+        + T::lit(0.041666666666666664) * t2331;
+    let t3150 = t140 * t1015;
+    let t3151 = T::lit(0.0625) * (t3145 - t3146)
+        + (T::lit(0.15625) * t3144
+            + (T::lit(0.125) * (t425 * t3140 + t3143)
+                + (T::lit(0.5) * (t438 * t3140)
+                    + (T::lit(0.75) * (t678 * t3140) + t945 * t3140))))
+        - T::lit(0.03125) * (t3147 - t3148) - t3149 - T::lit(0.3125) * t3150
+        - T::lit(0.25) * (t474 * t3140);
+    let t3152 = t413 * t3142 - t504 * t3151;
+    let t3153 = T::lit(0.125) * t467 - (t2647 + t237 * T::lit(0.08333333333333333));
+    let t3154 = t225 * t3140;
+    let t3155 = t501 * t3140;
+    let t3156 = t413 * t3151;
+    let t3157 = t504 * t3142;
+    let t3158 = -t3156 - t3157;
+    let t3159 = t506 * (t3153 + T::lit(0.25) * (t3154 - t3155)) + z_h * t3152
+        - x_h * t3158;
+    let t3160 = t220 * t3140;
+    let t3161 = t470 * t3140;
+    let t3162 = t2193 + T::lit(0.25) * (t3160 - t3161);
+    let t3163 = t525 * t3162 + y_h * t3158;
+    let t3164 = T::lit(0.3333333333333333) * (t2620 + t185 * t3140)
+        + (T::lit(0.041666666666666664) * (t2633 - t2626 - t2615)
+            + (T::lit(0.08333333333333333) * (t2621 - t3088)
+                + T::lit(0.16666666666666666) * (t3089 + (t2617 + t534 * t3140))))
+        - T::lit(0.125) * (t2625 + t562 * t3140 - t3090)
+        - T::lit(0.0625) * (t2630 - t2629)
+        - T::lit(0.020833333333333332) * (t2632 - t2628)
+        - T::lit(0.25) * (t3091 + (t3092 + t574 * t3140)) - T::lit(0.5) * (t583 * t3140);
+    let t3165 = t2545 + t2546;
+    let t3166 = t2543 + t2544;
+    let t3167 = T::lit(0.08333333333333333) * (t3078 - t2554)
+        - T::lit(0.020833333333333332) * t2099;
+    let t3168 = t2552 + t2553;
+    let t3169 = t2547 + t2548;
+    let t3170 = t2549 + t2551;
+    let t3171 = t2157 - t3085;
+    let t3172 = T::lit(0.041666666666666664) * (t2072 - t2073)
+        + (T::lit(0.0625) * (t3081 + (t2098 + t3084))
+            + (T::lit(0.21875) * t3166
+                + (T::lit(0.16666666666666666) * (t2075 - t2028)
+                    + (T::lit(0.09375) * (-t2542 - t2541)
+                        + (T::lit(0.25) * (t594 * t3140 + t3165)
+                            + (T::lit(0.125) * (t588 * t3140 - t3077)
+                                + (T::lit(0.1875) * t3082
+                                    + (T::lit(0.75) * (t744 * t3140) + t1524 * t3140))))))))
+        - t3167 - T::lit(0.03125) * (t3168 + t3169 - t3170);
+    let t3173 = t3172 - T::lit(0.5) * (t429 * t3140 - t3171) - T::lit(0.4375) * t3083;
+    let t3174 = t586 * t3164 + t613 * t3173;
+    let t3175 = t3163 - t3174;
+    let t3176 = t628 * t3173 + (t525 * t3164 + (t4 * t3175 + t586 * t3162))
+        - y_h * t3152;
+    let t3177 = t33 * t3176;
+    let t3178 = t616 * t3175 + (t517 * t3159 + t519 * t3158)
+        - t626
+            * (T::lit(0.25) * (t2639 + t426 * t3140 - t751)
+                - T::lit(0.08333333333333333) * (t543 + t119 * t3140 - t537)
+                - T::lit(0.16666666666666666) * t3141) - t627 * t3152 - t28 * t3177;
+    let t3179 = t107 * t3178
+        - t43
+            * (t3097 + T::lit(0.25) * (t3154 + (t467 + t215 * t3140))
+                - T::lit(0.5) * t3155) - t45 * t3159;
+    let t3180 = t38 * T::lit(2.0);
+    let t3181 = t632 * t3179
+        - t43 * (T::lit(0.25) * (t3160 + t209 * t3140) - t3180 - T::lit(0.5) * t3161)
+        - t634 * t3175 - t56 * t3177 - t65 * t3178;
+    let t3182 = t3179 - t108 * t3181;
+    let t3183 = t3178 - t104 * t3181 - t106 * t3182;
+    let t3184 = T::lit(0.125) * (t174 + t179);
+    let t3185 = t3184 - T::lit(0.25) * t3059;
+    let t3186 = t152 * t3185;
+    let t3187 = t3186 - t272 * t3185;
+    let t3188 = t274 * t3185;
+    let t3189 = t263
+        * (T::lit(0.5) * (t3187 / t258 - t3188) + T::lit(0.25) * (t277 * t3185 / t262));
+    let t3190 = t293
+        * (T::lit(0.25) * (t289 * t3185 / t262 + t290 * t3185 / t262)
+            - T::lit(0.5) * (t253 * t3187 / t262)
+            - T::lit(0.75) * (t291 * t3185 / t292));
+    let t3191 = T::lit(0.5) * t3188;
+    let t3192 = t3190 - (t3189 + t3191);
+    let t3193 = t3186 + t153 * t3192;
+    let t3194 = t3189
+        + t288
+            * (t3190 - T::lit(0.5) * (t3188 + t285 * t3192 / t287 - t3193 / t282)
+                - t3189);
+    let t3195 = t3190
+        + t312
+            * (T::lit(1.5) * (t310 * t3192 / t311)
+                - T::lit(0.5)
+                    * (t284 * t3192 / t287
+                        + (t280 * t3193 / t287 + t283 * t3192 / t287)));
+    let t3196 = t3195 - (t3191 + t3194);
+    let t3197 = t3186 + t153 * t3196;
+    let t3198 = t309
+        * (t3195 - T::lit(0.5) * (t3188 + t306 * t3196 / t308 - t3197 / t303) - t3194);
+    let t3199 = t3195
+        + t329
+            * (T::lit(1.5) * (t327 * t3196 / t328)
+                - T::lit(0.5)
+                    * (t305 * t3196 / t308
+                        + (t301 * t3197 / t308 + t304 * t3196 / t308)));
+    let t3200 = t3199 - (t3191 + t3198) - t3194;
+    let t3201 = t3186 + t153 * t3200;
+    let t3202 = t3194
+        + (t3198
+            + t326
+                * (-(T::lit(0.5) * (t3188 + t323 * t3200 / t325 - t3201 / t320)) - t3194
+                    - (t3198 - t3199)));
+    let t3203 = t3199
+        + t347
+            * (T::lit(1.5) * (t345 * t3200 / t346)
+                - T::lit(0.5)
+                    * (t322 * t3200 / t325
+                        + (t318 * t3201 / t325 + t321 * t3200 / t325)));
+    let t3204 = t3203 - t3202;
+    let t3205 = t3204 - t3191;
+    let t3206 = t3186 + t153 * t3205;
+    let t3207 = t344
+        * (t3204 - T::lit(0.5) * (t3188 + t341 * t3205 / t343 - t3206 / t338));
+    let t3208 = t3203
+        + t365
+            * (T::lit(1.5) * (t363 * t3205 / t364)
+                - T::lit(0.5)
+                    * (t340 * t3205 / t343
+                        + (t336 * t3206 / t343 + t339 * t3205 / t343)));
+    let t3209 = t3208 - (t3191 + t3207) - t3202;
+    let t3210 = t3186 + t153 * t3209;
+    let t3211 = t3207
+        + t362
+            * (-(T::lit(0.5) * (t3188 + t359 * t3209 / t361 - t3210 / t356)) - t3202
+                - (t3207 - t3208));
+    let t3212 = t3202 + (t3191 + t3211);
+    let t3213 = t3208
+        + t384
+            * (T::lit(1.5) * (t382 * t3209 / t383)
+                - T::lit(0.5)
+                    * (t358 * t3209 / t361
+                        + (t354 * t3210 / t361 + t357 * t3209 / t361)));
+    let t3214 = t3213 - t3212;
+    let t3215 = t3186 + t153 * t3214;
+    let t3216 = t381
+        * (t3213 - t3211 - T::lit(0.5) * (t3188 + t378 * t3214 / t380 - t3215 / t375)
+            - t3202)
+        - (t3213
+            + t392
+                * (T::lit(1.5) * (t388 * t3214 / t389)
+                    - T::lit(0.5)
+                        * (t377 * t3214 / t380
+                            + (t373 * t3215 / t380 + t376 * t3214 / t380))));
+    let t3217 = -t3212 - t3216;
+    let t3218 = t3186 + t153 * t3217;
+    let t3219 = t408
+        * (T::lit(1.5) * (t399 * t3217 / t403)
+            - T::lit(0.5)
+                * (t398 * t3217 / t402 + (t395 * t3218 / t402 + t397 * t3217 / t402)))
+        - t3212 - t3216
+        - t406
+            * (-(T::lit(0.5) * (t3188 + t405 * t3217 / t402 - t3218 / t400)) - t3202
+                - (t3211 + t3216));
+    let t3220 = t116 * t3219;
+    let t3221 = t3184 - T::lit(0.25) * (t3059 + t144 * t3219 - t3220);
+    let t3222 = T::lit(0.0625) * (t3083 - t2098 - t3082)
+        + (t3167
+            + (T::lit(0.09375) * (t3169 - t3170)
+                + (T::lit(0.041666666666666664) * t2555
+                    + (T::lit(0.16666666666666666) * (t2028 - t2075)
+                        + (T::lit(0.5) * (t438 * t3219 - t3171)
+                            + (T::lit(0.21875) * t3168
+                                + (T::lit(0.125) * (t3077 + t425 * t3219)
+                                    + (T::lit(0.1875) * (t3080 - t3079)
+                                        + (T::lit(0.75) * (t678 * t3219) + t945 * t3219)))))))))
+        - T::lit(0.03125) * (t3166 - t2542 - t2541);
+    let t3223 = t3222 - T::lit(0.25) * (t3165 + t474 * t3219) - T::lit(0.4375) * t3084;
+    let t3224 = t413 * t3221 - t504 * t3223;
+    let t3225 = t225 * t3219;
+    let t3226 = t501 * t3219;
+    let t3227 = t413 * t3223;
+    let t3228 = t504 * t3221;
+    let t3229 = -t3227 - t3228;
+    let t3230 = t506 * (T::lit(0.25) * (t3225 - t3226) - t2193) + z_h * t3224
+        - x_h * t3229;
+    let t3231 = t220 * t3219;
+    let t3232 = t470 * t3219;
+    let t3233 = t3153 + T::lit(0.25) * (t3231 - t3232);
+    let t3234 = t525 * t3233 + y_h * t3229;
+    let t3235 = T::lit(0.16666666666666666) * (t3058 + t534 * t3219 - t3054)
+        + (T::lit(0.08333333333333333) * (t3055 - t140 * t1092)
+            + (T::lit(0.25) * (t3063 + t1507 * t3219 - t3062)
+                + T::lit(0.3333333333333333) * (t2277 + t185 * t3219)))
+        - T::lit(0.125) * (t3056 + (t3060 + t562 * t3219)) - T::lit(0.0625) * t3057
+        - T::lit(0.041666666666666664)
+            * (t173 * t2263 + (t2262 + theta0 * t3072) - t2264 - t129 * t1089)
+        - T::lit(0.020833333333333332) * (t2317 + t129 * t1081 - B1s * t532)
+        - T::lit(0.5) * (t583 * t3219);
+    let t3236 = T::lit(0.0625) * (t3146 + t3150)
+        + (T::lit(0.15625) * t3147
+            + (T::lit(0.125) * (t3143 + t588 * t3219)
+                + (T::lit(0.25) * (t594 * t3219)
+                    + (T::lit(0.75) * (t744 * t3219) + t1524 * t3219))))
+        - T::lit(0.03125) * (t3144 + t3148) - t3149 - T::lit(0.3125) * t3145
+        - T::lit(0.5) * (t429 * t3219);
+    let t3237 = t586 * t3235 + t613 * t3236;
+    let t3238 = t3234 - t3237;
+    let t3239 = t628 * t3236 + (t525 * t3235 + (t4 * t3238 + t586 * t3233))
+        - y_h * t3224;
+    let t3240 = t33 * t3239;
+    let t3241 = t616 * t3238 + (t517 * t3230 + t519 * t3229)
+        - t626
+            * (T::lit(0.25) * (t3059 + t426 * t3219 - t179)
+                - T::lit(0.08333333333333333) * (t174 + t119 * t3219 - t3072)
+                - T::lit(0.16666666666666666) * t3220) - t627 * t3224 - t28 * t3240;
+    let t3242 = t107 * t3241
+        - t43 * (t3180 + T::lit(0.25) * (t3225 + t215 * t3219) - T::lit(0.5) * t3226)
+        - t45 * t3230;
+    let t3243 = t632 * t3242
+        - t43
+            * (t3097 + T::lit(0.25) * (t3231 + (t467 + t209 * t3219))
+                - T::lit(0.5) * t3232) - t634 * t3238 - t56 * t3240 - t65 * t3241;
+    let t3244 = t3242 - t108 * t3243;
+    let t3245 = t3241 - t104 * t3243 - t106 * t3244;
+    let t3246 = t146 * (t12 * (I_beta * t43));
+    let t3247 = T::lit(0.25) * t1586;
+    let t3248 = t14 * t37;
+    let t3249 = t18 * t3248;
+    let t3250 = t32 * t37;
+    let t3251 = t61 * t103;
+    let t3252 = -(t110 * t3250) - t102 * t3251;
+    let t3253 = Ixz * t33;
+    let t3254 = t29 * t3248;
+    let t3255 = t60 * (t14 * t103);
+    let t3256 = T::lit(0.5) * t3255;
+    let t3257 = t629 - t637 * t3250 - t635 * t3251;
+    let t3258 = t769 - t782 * t3250 - t780 * t3251;
+    let t3259 = t845 - t852 * t3250 - t850 * t3251;
+    let t3260 = t1364 - t1377 * t3250 - t1375 * t3251 - t1366;
+    let t3261 = t1608 - t1623 * t3250 - t1621 * t3251 - t1609;
+    let t3262 = t1859 - t1870 * t3250 - t1868 * t3251;
+    let t3263 = t2422 - t2434 * t3250 - t2432 * t3251;
+    let t3264 = t2643 - t2652 * t3250 - t2650 * t3251 - t2644;
+    let t3265 = t3003 - t3015 * t3250 - t3013 * t3251 - t3004;
+    let t3266 = t3098 - t3104 * t3250 - t3102 * t3251;
+    let t3267 = t3176 - t3183 * t3250 - t3181 * t3251;
+    let t3268 = t3239 - t3245 * t3250 - t3243 * t3251;
+    let t3269 = t21 * t37;
+    let t3270 = t58 * t60;
+    let t3271 = T::lit(0.5) * t3270;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t63 + w * (t61 - t60),
-            v * t53 * t55 * t58 + w * t53 * t55 * t57 - t70 * t56,
-            v * t3759 + w * (t68 - t67) - t71 * t55,
+            v * t74 + w * (t75 - t76),
+            t78 * t79 - t72 * t80,
+            v * t84 + w * (t85 - t86) - t77 * t87,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t53 * t55,
-            t62,
-            t63,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            v * t69 + w * t3759,
-            v * t54 * t55 * t58 + w * t54 * t55 * t57 - t71 * t56,
-            t70 * t55 + v * t62 + w * t63,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t54 * t55,
-            t64 + t66,
-            t69,
+            t78,
+            t88,
+            t74,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9421,15 +8637,15 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t55 * t57 - w * t55 * t58,
-            -(v * t56 * t58) - w * t56 * t57 - u_2 * t55,
+            v * t89 + w * t84,
+            t79 * t90 - t72 * t87,
+            v * t88 + (t74 * w + t77 * t80),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            T::lit(0.0),
-            -t56,
-            t55 * t58,
-            t55 * t57,
+            t90,
+            t81 + t83,
+            t89,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9441,8 +8657,28 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t72 * t76,
-            t75 * (t72 * t72 + T::lit(1.0)),
+            t77 * (v * t70 - t69 * w),
+            -(t72 * t79) - t77 * u_2,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            -t72,
+            t69 * t77,
+            t70 * t77,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t91 * t92,
+            t95 * (T::lit(1.0) + t91 * t91),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9451,8 +8687,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            t58 * t72,
-            t57 * t72,
+            t69 * t91,
+            t70 * t91,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9461,7 +8697,7 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t73 - t74,
+            -t93 - t94,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9471,28 +8707,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t57,
-            -t58,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t3760 * t76,
-            t3760 * t3760 * t56 * t75,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t3760 * t58,
-            t3760 * t57,
+            t70,
+            -t69,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9501,6 +8717,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
+            t92 * t96,
+            t96 * (t96 * (t72 * t95)),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9509,16 +8727,13 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
+            t69 * t96,
+            t70 * t96,
             T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(1.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
         [
-            T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -9536,6 +8751,27 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(1.0),
             T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(1.0),
+            T::lit(0.0),
         ],
         [
             T::lit(0.0),
@@ -9562,223 +8798,196 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t15 * (-(t538 * t55) - t3758 * t3723),
+            t11 * (-(t77 * t97) - t110 * t111),
             T::lit(0.0),
-            t15 * (t650 - t3758 * t3724),
-            t15 * (t815 - t3758 * t3725),
-            t15 * (t926 - t3758 * t3726),
-            t15 * (t1137 - t3758 * t3727 - t1136),
-            t15 * (t1540 - t3758 * t3728 - t1539),
-            t15 * (t1822 - t3758 * t3729 - t1821),
-            t15 * (t2309 - t3758 * t3730),
-            t15 * (t2763 - t3758 * t3731),
-            t15 * (t3156 - t3758 * t3732),
-            t15 * (t3438 - t3758 * t3733),
-            t15 * (t3533 - t3758 * t3734),
-            t15 * (t3602 - t3758 * t3735),
+            t11 * (t505 - t111 * t637),
+            t11 * (t700 - t111 * t782),
+            t11 * (t825 - t111 * t852),
+            t11 * (t1024 - t111 * t1377 - t1362),
+            t11 * (t1471 - t111 * t1623 - t1606),
+            t11 * (t1743 - t111 * t1870 - t1858),
+            t11 * (t2171 - t111 * t2434),
+            t11 * (t2523 - t111 * t2652),
+            t11 * (t2850 - t111 * t3015),
+            t11 * (t3065 - t111 * t3104),
+            t11 * (t3152 - t111 * t3183),
+            t11 * (t3224 - t111 * t3245),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t97 * t57,
-            -(t539 * t58),
+            t70 * t100,
+            -(t69 * t99),
             T::lit(0.0),
-            t3757 * t665,
-            t3757 * t847,
-            t3757 * t931,
-            t15
-                * (t646 * t1196 + t1267 * t1264 - t1138
-                    - T::lit(0.25) * (t1269 * t438 * t1197 / t1268)
-                    - T::lit(0.5) * (t1270 * S_y / t1134)),
-            t15
-                * (t646 * t1577 + T::lit(0.25) * (t1623 * t1621)
+            t612 * t3246,
+            t766 * t3246,
+            t842 * t3246,
+            t11
+                * (t412 * t1173 + t1340 * t1343 - t1378
+                    - T::lit(0.25) * (t1347 * t1348 / t1350)
+                    - T::lit(0.5) * (t1605 * S_y / t1063)),
+            t11
+                * (t412 * t1540 + t1585 * t1586
                     - T::lit(0.5)
-                        * (t1269 * t1268 + rho * S_y * t1134
-                            + t434 * rho * S_y / t1134)),
-            t15
-                * (t1624 + t646 * t1840 + t1267 * t1885
-                    - T::lit(0.5) * (t1626 * S_y / t1134)),
-            t15 * (t1660 + t2310 + t646 * t2392 + T::lit(0.25) * (t1623 * t2430)),
-            t15
-                * (t646 * t2787 + t1267 * t2835
-                    - T::lit(0.5) * (t1378 * t437 * t438 / t1268)),
-            t15 * (t646 * t3190 + T::lit(0.25) * (t1623 * t3227) - t3228 - t2836),
-            t3757 * t3450,
-            t3757 * t3541,
-            t3757 * t3605,
+                        * (t1361 * S_y + (t1062 * (rho * S_y) / t1063 + t1348 * t1350))),
+            t11
+                * (t412 * t1795 + (t1499 + t1343 * t1840)
+                    - T::lit(0.5) * (t1501 * S_y / t1063)),
+            t11 * (t2512 + (t1504 + (t2390 * t3247 + t412 * t2350))),
+            t11 * (t412 * t2557 + t1343 * t2601 - T::lit(0.5) * (t1349 * t2539 / t1350)),
+            t11 * (t412 * t2922 + t2960 * t3247 - t1609 - t2536),
+            t3094 * t3246,
+            t3173 * t3246,
+            t3236 * t3246,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t97 * t58),
-            t15 * (t3756 * t3723 - t538 * t56 * t57),
+            -(t69 * t100),
+            t11 * (t110 * t3249 - t97 * (t70 * t72)),
             T::lit(0.0),
-            t15 * (t3756 * t3724 - t666 - t667),
-            t15 * (t3756 * t3725 - t848 - t849),
-            t15 * (t3756 * t3726 - t932 - t933),
-            t15 * (t1271 + t3756 * t3727 - t1272 - t1277 - t1278),
-            t15 * (t3756 * t3728 - t1624 - t1625 - t1627 - t1628),
-            t15 * (t3756 * t3729 - t1886 - t1887 - t1888),
-            t15 * (t3756 * t3730 - t2431 - t2432 - t2433),
-            t15 * (t2839 + t3756 * t3731 - t2837 - t2838),
-            t15 * (t3756 * t3732 - t3229 - t3230),
-            t15 * (t3756 * t3733 - t3451 - t3452),
-            t15 * (t3756 * t3734 - t3542 - t3543),
-            t15 * (t3756 * t3735 - t3606 - t3607),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t3 * (t3753 * t3738 + t3754 * t3723 - T::lit(0.5) * (t3755 * t3688)),
-            T::lit(0.0),
-            t3
-                * (t734 + t3753 * t3739 + t3754 * t3724 - t729 - t731
-                    - T::lit(0.5) * (t3755 * t3691)),
-            t3
-                * (t867 + t3753 * t3740 + t3754 * t3725 - t861 - t862
-                    - T::lit(0.5) * (t3755 * t3693)),
-            t3
-                * (t944 + t3753 * t3741 + t3754 * t3726 - t941 - t942
-                    - T::lit(0.5) * (t3755 * t3695)),
-            t3
-                * (t1385 + t3753 * t3742 + t3754 * t3727 + t1384 - t1376 - t1377 - t1380
-                    - T::lit(0.5) * (t3755 * t3696)),
-            t3
-                * (t1662 + t3753 * t3743 + t3754 * t3728
-                    + T::lit(0.5) * (t1654 - t3755 * t3697) - t1652 - t1653 - t1661),
-            t3
-                * (t1945 + t3753 * t3744 + t3754 * t3729 - t1940 - t1941 - t1942
-                    - T::lit(0.5) * (t3755 * t3698)),
-            t3
-                * (t2611 + t3753 * t3745 + t3754 * t3730 - t2601 - t2602
-                    - T::lit(0.5) * (t2604 + t3755 * t3699) - t2610),
-            t3
-                * (t2903 + t3753 * t3746 + t3754 * t3731
-                    + T::lit(0.5) * (t2898 - t3755 * t3700) - t80 - t2896 - t2897
-                    - t2899),
-            t3
-                * (t3334 + t3753 * t3747 + t3754 * t3732
-                    + T::lit(0.5) * (t2645 - t3755 * t3702) - t3232 - t3327 - t3328
-                    - t3333),
-            t3
-                * (t3474 + t3753 * t3748 + t3754 * t3733 - t3470 - t3471
-                    - T::lit(0.5) * (t3755 * t3703)),
-            t3
-                * (t3553 + t3753 * t3749 + t3754 * t3734 - t3550 - t3551
-                    - T::lit(0.5) * (t3755 * t3704)),
-            t3
-                * (t3617 + t3753 * t3750 + t3754 * t3735 - t3614 - t3615
-                    - T::lit(0.5) * (t3755 * t3705)),
+            t11 * (t637 * t3249 - t513 - t514),
+            t11 * (t782 * t3249 - t708 - t709),
+            t11 * (t852 * t3249 - t829 - t830),
+            t11 * (t1059 + t1377 * t3249 - t1065),
+            t11 * (t1623 * t3249 - t1500 - t1502),
+            t11 * (t1870 * t3249 - t1745 - t1746 - t1771),
+            t11 * (t2434 * t3249 - t2248 - t2241),
+            t11 * (t2537 + t2652 * t3249 - t2538),
+            t11 * (t3015 * t3249 - t2903 - t2904),
+            t11 * (t3104 * t3249 - t3068 - t3069),
+            t11 * (t3183 * t3249 - t3156 - t3157),
+            t11 * (t3245 * t3249 - t3227 - t3228),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t25 * (-(t3751 * t3723) - T::lit(0.5) * (t3752 * t3708)),
+            t3 * (t3252 * t3253 + t110 * t3254 - t102 * t3256),
             T::lit(0.0),
-            t25 * (t739 - t3751 * t3724 - T::lit(0.5) * (t3752 * t3709)),
-            t25 * (t875 - t3751 * t3725 - T::lit(0.5) * (t3752 * t3710)),
-            t25 * (t948 - t3751 * t3726 - T::lit(0.5) * (t3752 * t3711)),
-            t25
-                * (T::lit(0.5) * (t1402 - t3752 * t3712) + t1399 + t1400 - t1401
-                    - t3751 * t3727),
-            t25 * (t1679 - t3751 * t3728 - T::lit(0.5) * (t3752 * t3713)),
-            t25
-                * (T::lit(0.5) * (t1957 - t3752 * t3714) + t1959 + t1961 - t1962
-                    - t3751 * t3729),
-            t25 * (t2642 - t3751 * t3730 - t2641 - T::lit(0.5) * (t3752 * t3715)),
-            t25
-                * (t2925 - T::lit(0.5) * (t2921 + t3752 * t3716) - t2924
-                    - t3751 * t3731),
-            t25 * (t3364 - t3751 * t3732 - T::lit(0.5) * (t3752 * t3717)),
-            t25 * (t3478 - t3751 * t3733 - T::lit(0.5) * (t3752 * t3718)),
-            t25 * (t3559 - t3751 * t3734 - T::lit(0.5) * (t3752 * t3719)),
-            t25 * (t3621 - t3751 * t3735 - T::lit(0.5) * (t3752 * t3720)),
+            t3 * (t3253 * t3257 + (t526 + t637 * t3254) - t614 - t635 * t3256),
+            t3 * (t3253 * t3258 + (t724 + t782 * t3254) - t767 - t780 * t3256),
+            t3 * (t3253 * t3259 + (t836 + t852 * t3254) - t843 - t850 * t3256),
+            t3 * (t3253 * t3260 + (t1174 + t1377 * t3254) - t1351 - t1375 * t3256),
+            t3
+                * (t3253 * t3261
+                    + (T::lit(0.5) * (t1503 - t1621 * t3255) + t1623 * t3254) - t1599),
+            t3 * (t1870 * t3254 + t3253 * t3262 - t1796 - t1854 - t1868 * t3256),
+            t3
+                * (t2434 * t3254 + t3253 * t3263 - t2408
+                    - T::lit(0.5) * (t2410 + t2432 * t3255)),
+            t3
+                * (t3253 * t3264
+                    + (T::lit(0.5) * (t2540 - t2650 * t3255) + t2652 * t3254) - t2637),
+            t3
+                * (t3253 * t3265
+                    + (T::lit(0.5) * (t2419 - t3013 * t3255) + t3015 * t3254) - t2999),
+            t3 * (t3253 * t3266 + (t3076 + t3104 * t3254) - t3095 - t3102 * t3256),
+            t3 * (t3253 * t3267 + (t3163 + t3183 * t3254) - t3174 - t3181 * t3256),
+            t3 * (t3253 * t3268 + (t3234 + t3245 * t3254) - t3237 - t3243 * t3256),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t27 * t3738,
+            t24 * (-(t110 * t3269) - t109 * t3271),
             T::lit(0.0),
-            t27 * t3739,
-            t27 * t3740,
-            t27 * t3741,
-            t27 * t3742,
-            t27 * t3743,
-            t27 * t3744,
-            t27 * t3745,
-            t27 * t3746,
-            t27 * t3747,
-            t27 * t3748,
-            t27 * t3749,
-            t27 * t3750,
+            t24 * (t516 - t637 * t3269 - t636 * t3271),
+            t24 * (t711 - t782 * t3269 - t781 * t3271),
+            t24 * (t832 - t852 * t3269 - t851 * t3271),
+            t24 * (T::lit(0.5) * (t1032 - t1376 * t3270) - t1056 - t1377 * t3269),
+            t24 * (t1498 - t1623 * t3269 - t1622 * t3271),
+            t24 * (T::lit(0.5) * (t1031 - t1869 * t3270) - t1769 - t1870 * t3269),
+            t24 * (t2243 - t2434 * t3269 - t2245 - t2433 * t3271),
+            t24 * (-(T::lit(0.5) * (t2524 + t2651 * t3270)) - t2534 - t2652 * t3269),
+            t24 * (t2907 - t3015 * t3269 - t3014 * t3271),
+            t24 * (t3071 - t3104 * t3269 - t3103 * t3271),
+            t24 * (t3159 - t3183 * t3269 - t3182 * t3271),
+            t24 * (t3230 - t3245 * t3269 - t3244 * t3271),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t37 * t3723,
+            t33 * t3252,
             T::lit(0.0),
-            t37 * t3724,
-            t37 * t3725,
-            t37 * t3726,
-            t37 * t3727,
-            t37 * t3728,
-            t37 * t3729,
-            t37 * t3730,
-            t37 * t3731,
-            t37 * t3732,
-            t37 * t3733,
-            t37 * t3734,
-            t37 * t3735,
+            t33 * t3257,
+            t33 * t3258,
+            t33 * t3259,
+            t33 * t3260,
+            t33 * t3261,
+            t33 * t3262,
+            t33 * t3263,
+            t33 * t3264,
+            t33 * t3265,
+            t33 * t3266,
+            t33 * t3267,
+            t33 * t3268,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t50 * t3708,
+            t37 * t110,
             T::lit(0.0),
-            t50 * t3709,
-            t50 * t3710,
-            t50 * t3711,
-            t50 * t3712,
-            t50 * t3713,
-            t50 * t3714,
-            t50 * t3715,
-            t50 * t3716,
-            t50 * t3717,
-            t50 * t3718,
-            t50 * t3719,
-            t50 * t3720,
+            t37 * t637,
+            t37 * t782,
+            t37 * t852,
+            t37 * t1377,
+            t37 * t1623,
+            t37 * t1870,
+            t37 * t2434,
+            t37 * t2652,
+            t37 * t3015,
+            t37 * t3104,
+            t37 * t3183,
+            t37 * t3245,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3706 * t3688,
+            t58 * t109,
             T::lit(0.0),
-            t3706 * t3691,
-            t3706 * t3693,
-            t3706 * t3695,
-            t3706 * t3696,
-            t3706 * t3697,
-            t3706 * t3698,
-            t3706 * t3699,
-            t3706 * t3700,
-            t3706 * t3702,
-            t3706 * t3703,
-            t3706 * t3704,
-            t3706 * t3705,
+            t58 * t636,
+            t58 * t781,
+            t58 * t851,
+            t58 * t1376,
+            t58 * t1622,
+            t58 * t1869,
+            t58 * t2433,
+            t58 * t2651,
+            t58 * t3014,
+            t58 * t3103,
+            t58 * t3182,
+            t58 * t3244,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t102 * t103,
+            T::lit(0.0),
+            t103 * t635,
+            t103 * t780,
+            t103 * t850,
+            t103 * t1375,
+            t103 * t1621,
+            t103 * t1868,
+            t103 * t2432,
+            t103 * t2650,
+            t103 * t3013,
+            t103 * t3102,
+            t103 * t3181,
+            t103 * t3243,
         ],
     ])
 }
@@ -9815,1141 +9024,1094 @@ pub fn jacobian_inputs<T: Real>(
         });
     }
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Izz - t3 * (Ixz * Ixz);
-    let t5 = t4.abs();
-    if !T::positive(t5) {
+    let t4 = Ixz * t3;
+    let t5 = Izz - Ixz * t4;
+    let t6 = t5.abs();
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
-    let t8 = -teeter + T::lit(1.0);
-    let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
-    let t11 = t9 * y_h;
-    let t12 = -(x_h * t7) - z_h * t6;
-    let t13 = T::lit(1.0) / I_beta;
-    let t14 = T::lit(1.0) / m;
-    let t15 = M_beta * M_beta;
-    let t16 = t14 * Nb;
-    let t17 = t16 * t13 * t15;
-    let t18 = t7 * t7;
-    let t19 = t3 * Ixz;
-    let t20 = t19 * Nb;
-    let t21 = -(t11 * t6) - t20 * M_beta * y_h * t7;
-    let t22 = -(t13 * M_beta * y_h * t6 * t8) - t19 * t13 * M_beta * y_h * t7 * t8;
-    let t23 = t3 * Nb;
-    let t24 = T::lit(1.0) / Iyy;
-    let t25 = t24 * t13 * M_beta * t8;
-    let t26 = T::lit(1.0) / t4;
-    let t27 = t26 * t21;
-    let t28 = t25 * t10 * t12 - t17 * (t6 * t6) * t8 - t17 * t18 * t8
-        - t23 * t13 * t15 * (y_h * y_h) * t18 * t8 - t27 * t22 + T::lit(1.0);
-    let t29 = t28.abs();
-    if !T::positive(t29) {
+    let t7 = T::lit(1.0) - teeter;
+    let t8 = T::lit(1.0) / I_beta;
+    let t9 = M_beta * M_beta;
+    let t10 = T::lit(1.0) / m;
+    let t11 = Nb * t10;
+    let t12 = i_s.sin();
+    let t13 = i_s.cos();
+    let t14 = t13 * t13;
+    let t15 = t3 * Nb;
+    let t16 = M_beta * Nb;
+    let t17 = t12 * z_h;
+    let t18 = t13 * x_h;
+    let t19 = t16 * (t17 + t18);
+    let t20 = -t18 - t17;
+    let t21 = t19 * t20;
+    let t22 = T::lit(1.0) / Iyy;
+    let t23 = t7 * t8;
+    let t24 = t22 * t23;
+    let t25 = M_beta * t24;
+    let t26 = -((t12 + t4 * t13) * (t23 * (M_beta * y_h)));
+    let t27 = y_h * t16;
+    let t28 = M_beta * t13;
+    let t29 = y_h * t28;
+    let t30 = t4 * Nb;
+    let t31 = -(t12 * t27) - t29 * t30;
+    let t32 = T::lit(1.0) / t5;
+    let t33 = t31 * t32;
+    let t34 = T::lit(1.0) + t21 * t25
+        - t7
+            * (t8 * t9 * t11 * (t12 * t12 + t14) + t15 * (t9 * y_h * (t14 * (t8 * y_h))))
+        - t26 * t33;
+    let t35 = t34.abs();
+    if !T::positive(t35) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t30 = T::lit(1.0) / Omega;
-    let t31 = t30 * t30;
-    let t32 = R * t31 * t13 * epsilon * M_beta;
-    let t33 = t31 + t32;
-    let t34 = Omega * Omega;
-    let t35 = t24 * Nb * R;
-    let t36 = T::lit(1.0) / t28;
-    let t37 = t24 * t24 * Nb * R * t34 * t13 * epsilon * t15 * t8 * t10 * t12 * t33;
-    let t38 = T::lit(0.5) * (t37 * t36 - t35 * t34 * epsilon * M_beta * t33)
-        + T::lit(1.0);
-    let t39 = t38.abs();
-    if !T::positive(t39) {
+    let t36 = T::lit(1.0) / t34;
+    let t37 = T::lit(1.0) / Omega;
+    let t38 = t37 * t37;
+    let t39 = t8 * M_beta;
+    let t40 = R * epsilon;
+    let t41 = t38 + t38 * (t39 * t40);
+    let t42 = Omega * Omega;
+    let t43 = t36 * (t22 * (t24 * (Nb * t42 * (t40 * (t9 * (t21 * t41))))));
+    let t44 = M_beta * epsilon;
+    let t45 = Nb * R;
+    let t46 = t22 * t45;
+    let t47 = T::lit(1.0) + T::lit(0.5) * (t43 - t46 * (t41 * t42 * t44));
+    let t48 = t47.abs();
+    if !T::positive(t48) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t40 = Nb * R * epsilon * M_beta;
-    let t41 = t31 * t7 + t32 * t7;
-    let t42 = T::lit(0.5) * (t40 * t6 + t20 * R * epsilon * M_beta * t7);
-    let t43 = t23 * R;
-    let t44 = t34 * (t31 * t6 + t32 * t6) + t19 * t34 * t41;
-    let t45 = t26 * t42;
-    let t46 = T::lit(0.5) * (t43 * t13 * epsilon * t15 * y_h * t18 * t8) - t45 * t22;
-    let t47 = t23 * t34 * M_beta * y_h * t7 * t41 - t27 * t44;
-    let t48 = T::lit(1.0) / t38;
-    let t49 = t37 * (t36 * t36);
-    let t50 = T::lit(0.5)
-        * (t49 * t46 * t47 * t48 - t43 * t34 * epsilon * M_beta * t7 * t41) - t45 * t44
-        - t36 * t46 * t47 + T::lit(1.0);
-    let t51 = t50.abs();
-    if !T::positive(t51) {
+    let t49 = t13 * t41;
+    let t50 = t42 * t49;
+    let t51 = t28 * t50;
+    let t52 = t42 * (t12 * t41 + t4 * t49);
+    let t53 = y_h * t15 * t51 - t33 * t52;
+    let t54 = T::lit(1.0) / t47;
+    let t55 = t23 * (t9 * epsilon);
+    let t56 = t15 * R;
+    let t57 = t44 * t45;
+    let t58 = T::lit(0.5) * (t12 * t57 + t40 * (t28 * t30));
+    let t59 = t32 * t58;
+    let t60 = t56 * (t14 * y_h * (T::lit(0.5) * t55)) - t26 * t59;
+    let t61 = t36 * t43;
+    let t62 = t36 * t53;
+    let t63 = T::lit(1.0)
+        + T::lit(0.5) * (t61 * (t53 * t54 * t60) - t51 * (epsilon * t56)) - t52 * t59
+        - t60 * t62;
+    let t64 = t63.abs();
+    if !T::positive(t64) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
-    let t52 = u_2 + q_2 * z_h - r * y_h;
-    let t53 = v + r * x_h - p * z_h;
-    let t54 = w + p * y_h - q_2 * x_h;
-    let t55 = t7 * t52 + t6 * t54;
-    let t56 = t7 * t54 - t6 * t52;
-    let t57 = T::lit(1.0) / R;
-    let t58 = p * t7 + r * t6;
-    let t59 = R * R;
-    let t60 = t59 * t59;
-    let t61 = rho * t60;
-    let t62 = t61 * a * chord * t13;
-    let t63 = q_2 * rho;
-    let t64 = t63 * t60 * t30 * a * chord * t13;
-    let t65 = t61 * t30 * a * chord * t13;
-    let t66 = t65 * t58;
-    let t67 = t62 * theta_t;
-    let t68 = t62 * theta0;
-    let t69 = t57 * t57;
-    let t70 = t53 * t53;
-    let t71 = t69 * t31;
-    let t72 = rho * t59 * t31 * a * chord * t13;
-    let t73 = t72 * theta_t;
-    let t74 = t72 * t70;
-    let t75 = R * t59;
-    let t76 = rho * t75;
-    let t77 = t76 * t31 * a * chord * t13;
-    let t78 = t77 * t55 * t58;
-    let t79 = t76 * t30 * a * chord * t13;
-    let t80 = t79 * t55;
-    let t81 = t80 * B1s;
-    let t82 = t55 * t55;
-    let t83 = t72 * t82;
-    let t84 = t72 * epsilon;
-    let t85 = t84 * t70;
-    let t86 = t84 * t82;
-    let t87 = epsilon * epsilon;
-    let t88 = epsilon * t87;
-    let t89 = t77 * t88;
-    let t90 = t87 * t87;
-    let t91 = t65 * t90;
-    let t92 = t65 * a0_dot;
-    let t93 = t62 * K1;
-    let t94 = t93 * a0;
-    let t95 = t72 * K1 * a0;
-    let t96 = t65 * epsilon;
-    let t97 = t96 * a0_dot;
-    let t98 = t84 * K1 * a0;
-    let t99 = t72 * b1;
-    let t100 = t72 * a1;
-    let t101 = t100 * t70;
-    let t102 = t77 * a0_dot;
-    let t103 = t102 * t55;
-    let t104 = t79 * a0;
-    let t105 = t104 * t55;
-    let t106 = t99 * t82;
-    let t107 = t79 * K1;
-    let t108 = t107 * b1 * t55;
-    let t109 = t84 * a1;
-    let t110 = t77 * epsilon;
-    let t111 = t110 * a0_dot;
-    let t112 = t111 * t55;
-    let t113 = t79 * epsilon;
-    let t114 = t113 * a1;
-    let t115 = t114 * t55;
-    let t116 = t84 * b1;
-    let t117 = t72 * t87;
-    let t118 = t117 * b1;
-    let t119 = t117 * a1;
-    let t120 = t77 * t87;
-    let t121 = t120 * a0_dot;
-    let t122 = t89 * a0_dot;
-    let t123 = t79 * t88;
-    let t124 = t123 * a0;
-    let t125 = t77 * b1_dot;
-    let t126 = t125 * t55;
-    let t127 = t110 * b1_dot;
-    let t128 = t127 * t55;
-    let t129 = t120 * b1_dot;
-    let t130 = t129 * t55;
-    let t131 = t79 * t87;
-    let t132 = t131 * a1;
-    let t133 = t132 * t55;
-    let t134 = t63 * t75 * t31 * a * chord * t13;
-    let t135 = t134 * t53;
-    let t136 = t79 * t53;
-    let t137 = t136 * A1s;
-    let t138 = t107 * a1 * t53;
-    let t139 = t113 * b1;
-    let t140 = t139 * t53;
-    let t141 = t131 * b1;
-    let t142 = t141 * t53;
-    let t143 = t77 * a1_dot;
-    let t144 = t143 * t53;
-    let t145 = t110 * a1_dot;
-    let t146 = t145 * t53;
-    let t147 = t120 * a1_dot;
-    let t148 = t147 * t53;
-    let t149 = t62 * b1;
-    let t150 = t62 * epsilon;
-    let t151 = t150 * b1;
-    let t152 = t62 * t90;
-    let t153 = t65 * a1_dot;
-    let t154 = t96 * a1_dot;
-    let t155 = t100 * t53 * t55;
-    let t156 = t102 * t53;
-    let t157 = t111 * t53;
-    let t158 = t65 * b1_dot;
-    let t159 = t96 * b1_dot;
-    let t160 = t62 * a1;
-    let t161 = t150 * a1;
-    let t162 = t99 * t53 * t55;
-    let t163 = t104 * t53;
-    let t164 = t117 * theta_t;
-    let t165 = t120 * t55 * t58;
-    let t166 = t131 * t55;
-    let t167 = t166 * B1s;
-    let t168 = t62 * t88;
-    let t169 = t168 * theta0;
-    let t170 = t152 * theta_t;
-    let t171 = t131 * K1;
-    let t172 = t171 * b1 * t55;
-    let t173 = t65 * t88;
-    let t174 = t173 * a0_dot;
-    let t175 = t168 * K1 * a0;
-    let t176 = t134 * t87;
-    let t177 = t176 * t53;
-    let t178 = t131 * t53;
-    let t179 = t178 * A1s;
-    let t180 = t171 * a1 * t53;
-    let t181 = t62 * t87;
-    let t182 = T::lit(0.25) * (t62 - t181);
-    let t183 = t67 + t73 * t70 + t78 + t73 * t82 + t126 + t130 + t135 + t144 + t148
-        - t164 * t70 - t165 - t164 * t82 - t170;
-    let t184 = t81 + t85 * theta0 + t86 * theta0 + t95 * t82 + t95 * t70 + t128 + t133
-        + t137 + t140 + t146 + t172 + t180;
-    let t185 = t184 - t74 * theta0 - t83 * theta0 - t97 - t98 * t82 - t108 - t115
-        - t98 * t70 - t138 - t142 - t167 - t179;
-    let t186 = T::lit(1.0) / rho;
-    let t187 = t69 * t69;
-    let t188 = T::lit(1.0) / T::PI();
-    let t189 = t186 * Nb;
-    let t190 = t189 * (t57 * t187) * I_beta * t188;
-    let t191 = t190
-        * (T::lit(0.125) * (t183 - t177)
-            - T::lit(0.16666666666666666) * (t92 + t94 + t169 - t68 - t175)
-            - T::lit(0.25) * t185 - T::lit(0.08333333333333333) * t174);
-    let t192 = t191 + t189 * (t69 * t187) * t30 * I_beta * t56 * t188 * t182;
-    let t193 = t192 * t192 + T::lit(0.0000000001);
-    let t194 = (T::lit(0.5) * t193.sqrt()).sqrt();
-    let t195 = t57 * t30 * t56 - t194;
-    let t196 = t195 * t195;
-    let t197 = t71 * t70 + t71 * t82;
-    let t198 = t190 * t182;
-    let t199 = t191 + t198 * t195;
-    let t200 = (t197 + t196).sqrt();
-    let t201 = T::lit(0.5) * (t199 / t200) - t194;
-    let t202 = t200 * t200;
-    let t203 = t200 * t202;
-    let t204 = T::lit(1.0)
-        / (T::lit(0.5) * (t198 / t200 - t195 * t199 / t203) + T::lit(1.0));
-    let t205 = t201 * t204;
-    let t206 = t195 - t205;
-    let t207 = t206 * t206;
-    let t208 = t198 * t206;
-    let t209 = t191 + t208;
-    let t210 = (t197 + t207).sqrt();
-    let t211 = T::lit(0.5) * (t209 / t210) - t194 - t205;
-    let t212 = t210 * t210;
-    let t213 = t210 * t212;
-    let t214 = t206 * t209;
-    let t215 = T::lit(1.0) / (T::lit(0.5) * (t198 / t210 - t214 / t213) + T::lit(1.0));
-    let t216 = t211 * t215;
-    let t217 = t206 - t216;
-    let t218 = t217 * t217;
-    let t219 = t198 * t217;
-    let t220 = t191 + t219;
-    let t221 = (t197 + t218).sqrt();
-    let t222 = T::lit(0.5) * (t220 / t221) - t194 - t205 - t216;
-    let t223 = t221 * t221;
-    let t224 = t221 * t223;
-    let t225 = t217 * t220;
-    let t226 = T::lit(1.0) / (T::lit(0.5) * (t198 / t221 - t225 / t224) + T::lit(1.0));
-    let t227 = t222 * t226;
-    let t228 = t217 - t227;
-    let t229 = t228 * t228;
-    let t230 = t198 * t228;
-    let t231 = t191 + t230;
-    let t232 = (t197 + t229).sqrt();
-    let t233 = T::lit(0.5) * (t231 / t232) - t194 - t205 - t216 - t227;
-    let t234 = t232 * t232;
-    let t235 = t232 * t234;
-    let t236 = t228 * t231;
-    let t237 = T::lit(1.0) / (T::lit(0.5) * (t198 / t232 - t236 / t235) + T::lit(1.0));
-    let t238 = t233 * t237;
-    let t239 = t228 - t238;
-    let t240 = t239 * t239;
-    let t241 = t198 * t239;
-    let t242 = t191 + t241;
-    let t243 = (t197 + t240).sqrt();
-    let t244 = T::lit(0.5) * (t242 / t243) - t194 - t205 - t216 - t227 - t238;
-    let t245 = t243 * t243;
-    let t246 = t243 * t245;
-    let t247 = t239 * t242;
-    let t248 = T::lit(1.0) / (T::lit(0.5) * (t198 / t243 - t247 / t246) + T::lit(1.0));
-    let t249 = t244 * t248;
-    let t250 = t239 - t249;
-    let t251 = t250 * t250;
-    let t252 = t198 * t250;
-    let t253 = t191 + t252;
-    let t254 = (t197 + t251).sqrt();
-    let t255 = T::lit(0.5) * (t253 / t254) - t194 - t205 - t216 - t227 - t238 - t249;
-    let t256 = t254 * t254;
-    let t257 = t254 * t256;
-    let t258 = t250 * t253;
-    let t259 = T::lit(1.0) / (T::lit(0.5) * (t198 / t254 - t258 / t257) + T::lit(1.0));
-    let t260 = t255 * t259;
-    let t261 = t250 - t260;
+    let t65 = t8 * a;
+    let t66 = R * R;
+    let t67 = t66 * t66;
+    let t68 = rho * t67;
+    let t69 = t65 * (chord * t68);
+    let t70 = epsilon * epsilon;
+    let t71 = epsilon * t70;
+    let t72 = t69 * t71;
+    let t73 = t69 - t72;
+    let t74 = T::lit(0.16666666666666666) * t73;
+    let t75 = v + x_h * r - z_h * p;
+    let t76 = t75 * t75;
+    let t77 = t65 * (t38 * chord);
+    let t78 = t66 * (rho * t77);
+    let t79 = t76 * t78;
+    let t80 = u_2 + z_h * q_2 - y_h * r;
+    let t81 = w + y_h * p - x_h * q_2;
+    let t82 = t13 * t80 + t12 * t81;
+    let t83 = t82 * t82;
+    let t84 = t78 * t83;
+    let t85 = t79 + t84;
+    let t86 = t69 * t70;
+    let t87 = T::lit(0.25) * (t69 - t86);
+    let t88 = T::lit(1.0) / R;
+    let t89 = T::lit(1.0) / rho;
+    let t90 = Nb * t89;
+    let t91 = t88 * t88;
+    let t92 = t91 * t91;
+    let t93 = T::lit(1.0) / T::PI();
+    let t94 = t92 * t93;
+    let t95 = I_beta * t88 * (t90 * t94);
+    let t96 = t87 * t95;
+    let t97 = t37 * (t13 * t81 - t12 * t80);
+    let t98 = t76 + t83;
+    let t99 = t70 * t78;
+    let t100 = R * t66;
+    let t101 = rho * t100;
+    let t102 = t77 * t101;
+    let t103 = t70 * t102;
+    let t104 = a1_dot * t103;
+    let t105 = rho * q_2;
+    let t106 = t100 * (t77 * t105);
+    let t107 = t70 * t106;
+    let t108 = t75 * t104 - t75 * t107;
+    let t109 = t103 * b1_dot;
+    let t110 = t13 * p + t12 * r;
+    let t111 = t82 * t110;
+    let t112 = t82 * t109 - t103 * t111;
+    let t113 = t102 * b1_dot;
+    let t114 = t102 * t111 + t82 * t113;
+    let t115 = t75 * t106;
+    let t116 = a1_dot * t102;
+    let t117 = t115 + t75 * t116;
+    let t118 = t114 + t117;
+    let t119 = t70 * t70;
+    let t120 = t69 * t119;
+    let t121 = t69 * theta_t - theta_t * t120;
+    let t122 = t65 * (t37 * chord);
+    let t123 = t68 * t122;
+    let t124 = a0_dot * t123;
+    let t125 = t69 * K1;
+    let t126 = a0 * K1;
+    let t127 = t69 * theta0 - a0 * t125 - (t72 * theta0 - t72 * t126);
+    let t128 = epsilon * t78;
+    let t129 = t76 * t128;
+    let t130 = t83 * t128;
+    let t131 = t129 + t130;
+    let t132 = t78 * t126 - t126 * t128;
+    let t133 = t101 * t122;
+    let t134 = t70 * t133;
+    let t135 = a1 * t134;
+    let t136 = t82 * t135;
+    let t137 = t134 * b1;
+    let t138 = t75 * t137;
+    let t139 = t136 - t138;
+    let t140 = t82 * t133;
+    let t141 = t82 * b1;
+    let t142 = K1 * t133;
+    let t143 = t75 * t133;
+    let t144 = t75 * a1;
+    let t145 = t82 * t134;
+    let t146 = K1 * t134;
+    let t147 = t75 * t134;
+    let t148 = B1s * t140 - t141 * t142 + (A1s * t143 - t142 * t144)
+        - (B1s * t145 - t141 * t146 + (A1s * t147 - t144 * t146));
+    let t149 = epsilon * t123;
+    let t150 = a0_dot * t149;
+    let t151 = epsilon * t133;
+    let t152 = a1 * t151;
+    let t153 = epsilon * t102;
+    let t154 = b1_dot * t153;
+    let t155 = t82 * t152 - t82 * t154;
+    let t156 = b1 * t151;
+    let t157 = a1_dot * t153;
+    let t158 = t75 * t156 + t75 * t157;
+    let t159 = t155 - t158;
+    let t160 = t71 * t123;
+    let t161 = a0_dot * t160;
+    let t162 = t95
+        * (T::lit(0.125)
+            * (t121 + (t118 + (t112 + (t78 * theta_t * t98 + t108)))
+                - t98 * (theta_t * t99)) - T::lit(0.16666666666666666) * (t124 - t127)
+            - T::lit(0.25)
+                * (t148 + (t139 + (t83 * t132 + (theta0 * (t131 - t85) + t76 * t132)))
+                    - t150 - t159) - T::lit(0.08333333333333333) * t161);
+    let t163 = t90 * t93 * (I_beta * t92 * (t87 * t91));
+    let t164 = t162 + t97 * t163;
+    let t165 = t164 * t164 + T::lit(0.0000000001);
+    let t166 = (T::lit(0.5) * t165.sqrt()).sqrt();
+    let t167 = t88 * t97 - t166;
+    let t168 = t167 * t167;
+    let t169 = t98 * (t38 * t91);
+    let t170 = (t168 + t169).sqrt();
+    let t171 = t162 + t96 * t167;
+    let t172 = t170 * t170;
+    let t173 = t170 * t172;
+    let t174 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.5) * (t96 / t170 - t167 * t171 / t173));
+    let t175 = t74 + T::lit(0.25) * (t85 - t131);
+    let t176 = t95 * t175;
+    let t177 = T::lit(1.0) / t165 * (t164 * t166);
+    let t178 = I_beta * Nb;
+    let t179 = t178 * (t89 * (t94 * (t163 * t177)));
+    let t180 = T::lit(0.5) * t179;
+    let t181 = t176 - t175 * t180;
+    let t182 = t95 * t177;
+    let t183 = t175 * t182;
+    let t184 = t171 * t182;
+    let t185 = t167 * t184;
+    let t186 = t174
+        * (T::lit(0.5) * (t181 / t170 - t183) + T::lit(0.25) * (t175 * t185 / t173));
+    let t187 = t174 * (T::lit(0.5) * (t171 / t170) - t166);
+    let t188 = t167 - t187;
+    let t189 = t188 * t188;
+    let t190 = (t169 + t189).sqrt();
+    let t191 = t96 * t188;
+    let t192 = t162 + t191;
+    let t193 = t188 * t192;
+    let t194 = t190 * t190;
+    let t195 = t190 * t194;
+    let t196 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t190 - t193 / t195));
+    let t197 = t167 * t179;
+    let t198 = t168 * t184;
+    let t199 = t172 * t173;
+    let t200 = t174 * t187;
+    let t201 = (T::lit(0.25) * (t175 * t197 / t173 + t175 * t184 / t173)
+        - T::lit(0.5) * (t167 * t181 / t173) - T::lit(0.75) * (t175 * t198 / t199))
+        * t200;
+    let t202 = T::lit(0.5) * t183;
+    let t203 = t201 - (t186 + t202);
+    let t204 = t176 + t96 * t203;
+    let t205 = t186
+        + t196 * (t201 - T::lit(0.5) * (t183 + t193 * t203 / t195 - t204 / t190) - t186);
+    let t206 = t166 + t187;
+    let t207 = t196 * (T::lit(0.5) * (t192 / t190) - t206);
+    let t208 = t188 - t207;
+    let t209 = t208 * t208;
+    let t210 = (t169 + t209).sqrt();
+    let t211 = t96 * t208;
+    let t212 = t162 + t211;
+    let t213 = t208 * t212;
+    let t214 = t210 * t210;
+    let t215 = t210 * t214;
+    let t216 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t210 - t213 / t215));
+    let t217 = t189 * t192;
+    let t218 = t194 * t195;
+    let t219 = t196 * t207;
+    let t220 = t201
+        + (T::lit(1.5) * (t203 * t217 / t218)
+            - T::lit(0.5)
+                * (t192 * t203 / t195 + (t188 * t204 / t195 + t191 * t203 / t195)))
+            * t219;
+    let t221 = t220 - (t202 + t205);
+    let t222 = t176 + t96 * t221;
+    let t223 = t216
+        * (t220 - T::lit(0.5) * (t183 + t213 * t221 / t215 - t222 / t210) - t205);
+    let t224 = t216 * (T::lit(0.5) * (t212 / t210) - t206 - t207);
+    let t225 = t208 - t224;
+    let t226 = t225 * t225;
+    let t227 = (t169 + t226).sqrt();
+    let t228 = t96 * t225;
+    let t229 = t162 + t228;
+    let t230 = t225 * t229;
+    let t231 = t227 * t227;
+    let t232 = t227 * t231;
+    let t233 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t227 - t230 / t232));
+    let t234 = t209 * t212;
+    let t235 = t214 * t215;
+    let t236 = t216 * t224;
+    let t237 = t220
+        + (T::lit(1.5) * (t221 * t234 / t235)
+            - T::lit(0.5)
+                * (t212 * t221 / t215 + (t208 * t222 / t215 + t211 * t221 / t215)))
+            * t236;
+    let t238 = t237 - (t202 + t223) - t205;
+    let t239 = t176 + t96 * t238;
+    let t240 = t205
+        + (t223
+            + t233
+                * (-(T::lit(0.5) * (t183 + t230 * t238 / t232 - t239 / t227)) - t205
+                    - (t223 - t237)));
+    let t241 = t206 + (t207 + t224);
+    let t242 = t233 * (T::lit(0.5) * (t229 / t227) - t241);
+    let t243 = t225 - t242;
+    let t244 = t243 * t243;
+    let t245 = (t169 + t244).sqrt();
+    let t246 = t96 * t243;
+    let t247 = t162 + t246;
+    let t248 = t243 * t247;
+    let t249 = t245 * t245;
+    let t250 = t245 * t249;
+    let t251 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t245 - t248 / t250));
+    let t252 = t226 * t229;
+    let t253 = t231 * t232;
+    let t254 = t233 * t242;
+    let t255 = t237
+        + (T::lit(1.5) * (t238 * t252 / t253)
+            - T::lit(0.5)
+                * (t229 * t238 / t232 + (t225 * t239 / t232 + t228 * t238 / t232)))
+            * t254;
+    let t256 = t255 - t240;
+    let t257 = t256 - t202;
+    let t258 = t176 + t96 * t257;
+    let t259 = t251 * (t256 - T::lit(0.5) * (t183 + t248 * t257 / t250 - t258 / t245));
+    let t260 = t251 * (T::lit(0.5) * (t247 / t245) - t241 - t242);
+    let t261 = t243 - t260;
     let t262 = t261 * t261;
-    let t263 = t198 * t261;
-    let t264 = t191 + t263;
-    let t265 = (t197 + t262).sqrt();
-    let t266 = T::lit(0.5) * (t264 / t265) - t194 - t205 - t216 - t227 - t238 - t249
-        - t260;
-    let t267 = t265 * t265;
-    let t268 = t265 * t267;
-    let t269 = t261 * t264;
-    let t270 = T::lit(1.0) / (T::lit(0.5) * (t198 / t265 - t269 / t268) + T::lit(1.0));
-    let t271 = t266 * t270;
-    let t272 = t261 - t271;
-    let t273 = t272 * t272;
-    let t274 = t198 * t272;
-    let t275 = t191 + t274;
-    let t276 = (t197 + t273).sqrt();
-    let t277 = T::lit(0.5) * (t275 / t276) - t194 - t205 - t216 - t227 - t238 - t249
-        - t260 - t271;
-    let t278 = t276 * t276;
-    let t279 = t276 * t278;
-    let t280 = t272 * t275;
-    let t281 = T::lit(1.0) / (T::lit(0.5) * (t198 / t276 - t280 / t279) + T::lit(1.0));
-    let t282 = t272 - t277 * t281;
-    let t283 = t62 * t282;
-    let t284 = t80 * t282;
-    let t285 = t113 * t55;
-    let t286 = t136 * t282;
-    let t287 = t113 * t53;
-    let t288 = t181 * t282;
-    let t289 = u_2 + q_2 * z_t;
-    let t290 = v + r * x_t - p * z_t;
-    let t291 = w - q_2 * x_t;
-    let t292 = T::lit(1.0) / R_t;
-    let t293 = T::lit(1.0) / Omega_t;
-    let t294 = t292 * t292 * (t293 * t293);
-    let t295 = t292 * t293;
-    let t296 = t294 * (t289 * t289) + t294 * (t291 * t291);
-    let t297 = T::lit(0.5) * t296 + T::lit(0.3333333333333333);
-    let t298 = sigma_t * a_t;
-    let t299 = t298 * t297;
-    let t300 = T::lit(0.5) * (t299 * theta_tr);
-    let t301 = t300 - T::lit(0.25) * (t295 * sigma_t * a_t * t290);
-    let t302 = t301 * t301 + T::lit(0.0000000001);
-    let t303 = (T::lit(0.5) * t302.sqrt()).sqrt();
-    let t304 = -(t295 * t290) - t303;
-    let t305 = t304 * t304;
-    let t306 = t300 + T::lit(0.25) * (t298 * t304);
-    let t307 = (t296 + t305).sqrt();
-    let t308 = T::lit(0.5) * (t306 / t307) - t303;
-    let t309 = t307 * t307;
-    let t310 = t307 * t309;
-    let t311 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t307) - T::lit(0.5) * (t304 * t306 / t310)
-            + T::lit(1.0));
-    let t312 = t308 * t311;
-    let t313 = t304 - t312;
-    let t314 = t313 * t313;
-    let t315 = t298 * t313;
-    let t316 = t300 + T::lit(0.25) * t315;
-    let t317 = (t296 + t314).sqrt();
-    let t318 = T::lit(0.5) * (t316 / t317) - t303 - t312;
-    let t319 = t317 * t317;
-    let t320 = t317 * t319;
-    let t321 = t313 * t316;
-    let t322 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t317) - T::lit(0.5) * (t321 / t320) + T::lit(1.0));
-    let t323 = t318 * t322;
-    let t324 = t313 - t323;
-    let t325 = t324 * t324;
-    let t326 = t298 * t324;
-    let t327 = t300 + T::lit(0.25) * t326;
-    let t328 = (t296 + t325).sqrt();
-    let t329 = T::lit(0.5) * (t327 / t328) - t303 - t312 - t323;
-    let t330 = t328 * t328;
-    let t331 = t328 * t330;
-    let t332 = t324 * t327;
-    let t333 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t328) - T::lit(0.5) * (t332 / t331) + T::lit(1.0));
-    let t334 = t329 * t333;
-    let t335 = t324 - t334;
-    let t336 = t335 * t335;
-    let t337 = t298 * t335;
-    let t338 = t300 + T::lit(0.25) * t337;
-    let t339 = (t296 + t336).sqrt();
-    let t340 = T::lit(0.5) * (t338 / t339) - t303 - t312 - t323 - t334;
-    let t341 = t339 * t339;
-    let t342 = t339 * t341;
-    let t343 = t335 * t338;
-    let t344 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t339) - T::lit(0.5) * (t343 / t342) + T::lit(1.0));
-    let t345 = t340 * t344;
-    let t346 = t335 - t345;
-    let t347 = t346 * t346;
-    let t348 = t298 * t346;
-    let t349 = t300 + T::lit(0.25) * t348;
-    let t350 = (t296 + t347).sqrt();
-    let t351 = T::lit(0.5) * (t349 / t350) - t303 - t312 - t323 - t334 - t345;
-    let t352 = t350 * t350;
-    let t353 = t350 * t352;
-    let t354 = t346 * t349;
-    let t355 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t350) - T::lit(0.5) * (t354 / t353) + T::lit(1.0));
-    let t356 = t351 * t355;
-    let t357 = t346 - t356;
-    let t358 = t357 * t357;
-    let t359 = t298 * t357;
-    let t360 = t300 + T::lit(0.25) * t359;
-    let t361 = (t296 + t358).sqrt();
-    let t362 = T::lit(0.5) * (t360 / t361) - t303 - t312 - t323 - t334 - t345 - t356;
-    let t363 = t361 * t361;
-    let t364 = t361 * t363;
-    let t365 = t357 * t360;
-    let t366 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t361) - T::lit(0.5) * (t365 / t364) + T::lit(1.0));
-    let t367 = t362 * t366;
-    let t368 = t357 - t367;
-    let t369 = t368 * t368;
-    let t370 = t298 * t368;
-    let t371 = t300 + T::lit(0.25) * t370;
-    let t372 = (t296 + t369).sqrt();
-    let t373 = T::lit(0.5) * (t371 / t372) - t303 - t312 - t323 - t334 - t345 - t356
-        - t367;
-    let t374 = t372 * t372;
-    let t375 = t372 * t374;
-    let t376 = t368 * t371;
-    let t377 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t372) - T::lit(0.5) * (t376 / t375) + T::lit(1.0));
-    let t378 = t373 * t377;
-    let t379 = t368 - t378;
-    let t380 = t379 * t379;
-    let t381 = t298 * t379;
-    let t382 = t300 + T::lit(0.25) * t381;
-    let t383 = (t296 + t380).sqrt();
-    let t384 = t383 * t383;
-    let t385 = t383 * t384;
-    let t386 = t379 * t382;
-    let t387 = t131 * a0;
-    let t388 = t123 * t53;
-    let t389 = t79 * b1;
-    let t390 = t72 * a0;
-    let t391 = t79 * a1;
-    let t392 = t114 * t53;
-    let t393 = t123 * t55;
-    let t394 = t391 * t55;
-    let t395 = t389 * t53;
-    let t396 = t390 * t53 * t55;
-    let t397 = t84 * a0;
-    let t398 = t397 * t53 * t55;
-    let t399 = t132 * t53;
-    let t400 = t117 * t70;
-    let t401 = t117 * t82;
-    let t402 = t84 * t53 * t55;
-    let t403 = t117 * t53 * t55;
-    let t404 = t141 * t55;
-    let t405 = T::lit(0.16666666666666666) * (t62 - t168);
-    let t406 = t74 + t83;
-    let t407 = t405 + T::lit(0.25) * (t406 - t85 - t86);
-    let t408 = t190 * t407;
-    let t409 = T::lit(1.0) / t193;
-    let t410 = t190 * t192 * t409 * t194;
-    let t411 = t410 * t407;
-    let t412 = t186 * t186 * (Nb * Nb) * (t69 * (t187 * t187)) * (I_beta * I_beta)
-        * (t188 * t188) * t182 * t192 * t409 * t194;
-    let t413 = t408 - T::lit(0.5) * (t412 * t407);
-    let t414 = t410 * t195 * t199;
-    let t415 = t412 * t195;
-    let t416 = t410 * t199;
-    let t417 = t200 * (t202 * t202);
-    let t418 = t410 * t196 * t199;
-    let t419 = t204
-        * (T::lit(0.5) * (t413 / t200 - t411) + T::lit(0.25) * (t414 * t407 / t203));
-    let t420 = t201 * (t204 * t204);
-    let t421 = t420
-        * (T::lit(0.25) * (t415 * t407 / t203 + t416 * t407 / t203)
-            - T::lit(0.5) * (t195 * t413 / t203) - T::lit(0.75) * (t418 * t407 / t417));
-    let t422 = T::lit(0.5) * t411;
-    let t423 = t421 - t422 - t419;
-    let t424 = t408 + t198 * t423;
-    let t425 = t210 * (t212 * t212);
-    let t426 = t207 * t209;
-    let t427 = t215
-        * (t421 - T::lit(0.5) * (t411 + t214 * t423 / t213 - t424 / t210) - t419);
-    let t428 = t211 * (t215 * t215);
-    let t429 = t421
-        + t428
-            * (T::lit(1.5) * (t426 * t423 / t425)
+    let t263 = (t169 + t262).sqrt();
+    let t264 = t96 * t261;
+    let t265 = t162 + t264;
+    let t266 = t261 * t265;
+    let t267 = t263 * t263;
+    let t268 = t263 * t267;
+    let t269 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t263 - t266 / t268));
+    let t270 = t244 * t247;
+    let t271 = t249 * t250;
+    let t272 = t251 * t260;
+    let t273 = t255
+        + (T::lit(1.5) * (t257 * t270 / t271)
+            - T::lit(0.5)
+                * (t247 * t257 / t250 + (t243 * t258 / t250 + t246 * t257 / t250)))
+            * t272;
+    let t274 = t273 - (t202 + t259) - t240;
+    let t275 = t176 + t96 * t274;
+    let t276 = t259
+        + t269
+            * (-(T::lit(0.5) * (t183 + t266 * t274 / t268 - t275 / t263)) - t240
+                - (t259 - t273));
+    let t277 = t240 + (t202 + t276);
+    let t278 = t242 + t260;
+    let t279 = t269 * (T::lit(0.5) * (t265 / t263) - t241 - t278);
+    let t280 = t261 - t279;
+    let t281 = t280 * t280;
+    let t282 = (t169 + t281).sqrt();
+    let t283 = t96 * t280;
+    let t284 = t162 + t283;
+    let t285 = t280 * t284;
+    let t286 = t282 * t282;
+    let t287 = t282 * t286;
+    let t288 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t282 - t285 / t287));
+    let t289 = t262 * t265;
+    let t290 = t267 * t268;
+    let t291 = t269 * t279;
+    let t292 = t273
+        + (T::lit(1.5) * (t274 * t289 / t290)
+            - T::lit(0.5)
+                * (t265 * t274 / t268 + (t261 * t275 / t268 + t264 * t274 / t268)))
+            * t291;
+    let t293 = t292 - t277;
+    let t294 = t176 + t96 * t293;
+    let t295 = t281 * t284;
+    let t296 = t286 * t287;
+    let t297 = t241 + (t278 + t279);
+    let t298 = t288 * (T::lit(0.5) * (t284 / t282) - t297);
+    let t299 = t288 * t298;
+    let t300 = t288
+        * (t292 - t276 - T::lit(0.5) * (t183 + t285 * t293 / t287 - t294 / t282) - t240)
+        - (t292
+            + (T::lit(1.5) * (t293 * t295 / t296)
                 - T::lit(0.5)
-                    * (t208 * t423 / t213 + t209 * t423 / t213 + t206 * t424 / t213));
-    let t430 = t429 - t422 - t419 - t427;
-    let t431 = t408 + t198 * t430;
-    let t432 = t221 * (t223 * t223);
-    let t433 = t218 * t220;
-    let t434 = t226
-        * (t429 - T::lit(0.5) * (t411 + t225 * t430 / t224 - t431 / t221) - t419 - t427);
-    let t435 = t222 * (t226 * t226);
-    let t436 = t429
-        + t435
-            * (T::lit(1.5) * (t433 * t430 / t432)
-                - T::lit(0.5)
-                    * (t219 * t430 / t224 + t220 * t430 / t224 + t217 * t431 / t224));
-    let t437 = t436 - t422 - t419 - t427 - t434;
-    let t438 = t408 + t198 * t437;
-    let t439 = t232 * (t234 * t234);
-    let t440 = t229 * t231;
-    let t441 = t237
-        * (t436 - T::lit(0.5) * (t411 + t236 * t437 / t235 - t438 / t232) - t419 - t427
-            - t434);
-    let t442 = t233 * (t237 * t237);
-    let t443 = t436
-        + t442
-            * (T::lit(1.5) * (t440 * t437 / t439)
-                - T::lit(0.5)
-                    * (t230 * t437 / t235 + t231 * t437 / t235 + t228 * t438 / t235));
-    let t444 = t443 - t422 - t419 - t427 - t434 - t441;
-    let t445 = t408 + t198 * t444;
-    let t446 = t243 * (t245 * t245);
-    let t447 = t240 * t242;
-    let t448 = t248
-        * (t443 - T::lit(0.5) * (t411 + t247 * t444 / t246 - t445 / t243) - t419 - t427
-            - t434 - t441);
-    let t449 = t244 * (t248 * t248);
-    let t450 = t443
-        + t449
-            * (T::lit(1.5) * (t447 * t444 / t446)
-                - T::lit(0.5)
-                    * (t241 * t444 / t246 + t242 * t444 / t246 + t239 * t445 / t246));
-    let t451 = t450 - t422 - t419 - t427 - t434 - t441 - t448;
-    let t452 = t408 + t198 * t451;
-    let t453 = t254 * (t256 * t256);
-    let t454 = t251 * t253;
-    let t455 = t259
-        * (t450 - T::lit(0.5) * (t411 + t258 * t451 / t257 - t452 / t254) - t419 - t427
-            - t434 - t441 - t448);
-    let t456 = t255 * (t259 * t259);
-    let t457 = t450
-        + t456
-            * (T::lit(1.5) * (t454 * t451 / t453)
-                - T::lit(0.5)
-                    * (t252 * t451 / t257 + t253 * t451 / t257 + t250 * t452 / t257));
-    let t458 = t457 - t422 - t419 - t427 - t434 - t441 - t448 - t455;
-    let t459 = t408 + t198 * t458;
-    let t460 = t265 * (t267 * t267);
-    let t461 = t262 * t264;
-    let t462 = t270
-        * (t457 - T::lit(0.5) * (t411 + t269 * t458 / t268 - t459 / t265) - t419 - t427
-            - t434 - t441 - t448 - t455);
-    let t463 = t266 * (t270 * t270);
-    let t464 = t457
-        + t463
-            * (T::lit(1.5) * (t461 * t458 / t460)
-                - T::lit(0.5)
-                    * (t263 * t458 / t268 + t264 * t458 / t268 + t261 * t459 / t268));
-    let t465 = t464 - t422 - t419 - t427 - t434 - t441 - t448 - t455 - t462;
-    let t466 = t408 + t198 * t465;
-    let t467 = t464 - T::lit(0.5) * (t411 + t280 * t465 / t279 - t466 / t276) - t419
-        - t427 - t434 - t441 - t448 - t455 - t462;
-    let t468 = t276 * (t278 * t278);
-    let t469 = t273 * t275;
-    let t470 = t277 * (t281 * t281);
-    let t471 = t464
-        + t470
-            * (T::lit(1.5) * (t469 * t465 / t468)
-                - T::lit(0.5)
-                    * (t274 * t465 / t279 + t275 * t465 / t279 + t272 * t466 / t279))
-        - t422 - t419 - t427 - t434 - t441;
-    let t472 = t471 - t448 - t455 - t462 - t281 * t467;
-    let t473 = t62 * t472;
-    let t474 = t62 * B1s;
-    let t475 = t79 * theta_t;
-    let t476 = t475 * t55;
-    let t477 = t80 * theta0;
-    let t478 = t285 * theta0;
-    let t479 = t65 * t87;
-    let t480 = t479 * t58;
-    let t481 = t181 * B1s;
-    let t482 = t131 * theta_t;
-    let t483 = t482 * t55;
-    let t484 = t479 * b1_dot;
-    let t485 = t93 * b1;
-    let t486 = t181 * K1;
-    let t487 = t486 * b1;
-    let t488 = t181 * a1;
-    let t489 = t107 * a0;
-    let t490 = t489 * t55;
-    let t491 = t113 * K1 * a0;
-    let t492 = t491 * t55;
-    let t493 = t113 * a0;
-    let t494 = t493 * t53;
-    let t495 = t66 + t158;
-    let t496 = t109 * t70 + t112 + t116 * t53 * t55 + t284 + t66 * t472 + t477 * t472
-        + t158 * t472 + t484 * t472 + t492 * t472 - t101 - t162 - t285 * t282
-        - t478 * t472;
-    let t497 = T::lit(0.125)
-        * (t103 + t121 * t55 + t159 + t474 * t472 + t483 * t472 + t487 * t472
-            + t488 * t472 - t161 - t476 * t472 - t481 * t472 - t485 * t472)
-        + T::lit(0.16666666666666666) * t160;
-    let t498 = t497 + T::lit(0.375) * (t387 * t53 + t160 * t472 - t163)
-        + T::lit(0.5) * (t159 * t472 - t161 * t472)
-        + T::lit(0.75) * (t494 * t472 - t163 * t472)
-        - T::lit(0.08333333333333333) * (t495 - t173 * t58)
-        - T::lit(0.25) * (t496 - t480 * t472 - t490 * t472)
-        - T::lit(0.041666666666666664) * (t173 * b1_dot + t168 * a1);
-    let t499 = Nb * t57 * t34 * I_beta;
-    let t500 = t499 * t7;
-    let t501 = t405 + T::lit(0.25) * (t406 + t473 - t85 - t86 - t181 * t472);
-    let t502 = t499 * t6;
-    let t503 = t502 * t501 - t500 * t498;
-    let t504 = t62 * A1s;
-    let t505 = t64 * t87;
-    let t506 = t181 * A1s;
-    let t507 = t181 * b1;
-    let t508 = t479 * a1_dot;
-    let t509 = t93 * a1;
-    let t510 = t486 * a1;
-    let t511 = t493 * t55;
-    let t512 = t475 * t53;
-    let t513 = t136 * theta0;
-    let t514 = t287 * theta0;
-    let t515 = t482 * t53;
-    let t516 = t489 * t53;
-    let t517 = t491 * t53;
-    let t518 = t106 + t155 + t157 + t286 + t64 * t472 + t153 * t472 + t508 * t472
-        + t513 * t472 + t517 * t472 - t116 * t82 - t109 * t53 * t55 - t287 * t282
-        - t505 * t472 - t514 * t472;
-    let t519 = T::lit(0.08333333333333333) * (t64 + t153 - t64 * t88)
-        + T::lit(0.375) * (t387 * t55 + t149 * t472 - t105)
-        + T::lit(0.25) * (t518 - t516 * t472) + T::lit(0.16666666666666666) * t149
-        + T::lit(0.041666666666666664) * (t173 * a1_dot - t168 * b1)
-        + T::lit(0.75) * (t511 * t472 - t105 * t472)
-        - T::lit(0.125)
-            * (t151 + t154 + t156 + t121 * t53 + t504 * t472 + t510 * t472 + t515 * t472
-                - t506 * t472 - t507 * t472 - t509 * t472 - t512 * t472)
-        - T::lit(0.5) * (t151 * t472 + t154 * t472);
-    let t520 = t502 * t498;
-    let t521 = t500 * t501;
-    let t522 = -t520 - t521;
-    let t523 = t285 * t472;
-    let t524 = t166 * t472;
-    let t525 = t78 + t126;
-    let t526 = t92 + t123 * a1 * t55 + t128 + t140 + t146 + t81 * t472 + t170 * t472
-        + t172 * t472 + t137 * t472 + t180 * t472 - t115;
-    let t527 = T::lit(0.125)
-        * (t526 - t123 * b1 * t53 - t67 * t472 - t167 * t472 - t108 * t472 - t179 * t472
-            - t138 * t472)
-        + T::lit(0.16666666666666666)
-            * (t168 * t282 + t169 * t472 + t174 * t472 + t94 * t472 - t97 - t283
-                - t68 * t472 - t175 * t472)
-        + T::lit(0.25) * (t133 * t472 + t395 * t472 - t394 * t472 - t142 * t472)
-        + T::lit(0.3333333333333333) * (t92 * t472);
-    let t528 = t527
-        - T::lit(0.08333333333333333)
-            * (t525 + t135 + t144 - t89 * t55 * t58 - t134 * t88 * t53)
+                    * (t284 * t293 / t287 + (t280 * t294 / t287 + t283 * t293 / t287)))
+                * t299);
+    let t301 = -t277 - t300;
+    let t302 = t280 - t298;
+    let t303 = t302 * t302;
+    let t304 = t96 * t302;
+    let t305 = t162 + t304;
+    let t306 = t303 * t305;
+    let t307 = (t169 + t303).sqrt();
+    let t308 = t307 * t307;
+    let t309 = t307 * t308;
+    let t310 = t308 * t309;
+    let t311 = t176 + t96 * t301;
+    let t312 = t302 * t305;
+    let t313 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t307 - t312 / t309));
+    let t314 = (T::lit(0.5) * (t305 / t307) - t297 - t298) * t313;
+    let t315 = t313 * t314;
+    let t316 = (T::lit(1.5) * (t301 * t306 / t310)
+        - T::lit(0.5) * (t301 * t305 / t309 + (t302 * t311 / t309 + t301 * t304 / t309)))
+        * t315 - t277 - t300
+        - t313
+            * (-(T::lit(0.5) * (t183 + t301 * t312 / t309 - t311 / t307)) - t240
+                - (t276 + t300));
+    let t317 = t69 * t316;
+    let t318 = t74 + T::lit(0.25) * (t85 + t317 - t131 - t86 * t316);
+    let t319 = t178 * (t42 * t88);
+    let t320 = t12 * t319;
+    let t321 = a0 * t151;
+    let t322 = a0 * t133;
+    let t323 = t75 * t322;
+    let t324 = t75 * t321 - t323;
+    let t325 = epsilon * t69;
+    let t326 = b1_dot * t149 - a1 * t325;
+    let t327 = a0 * t134;
+    let t328 = t69 * a1;
+    let t329 = theta_t * t133;
+    let t330 = theta_t * t134;
+    let t331 = t86 * K1;
+    let t332 = t86 * a1 + (t69 * B1s - t82 * t329)
+        - (t86 * B1s - t82 * t330 + (t125 * b1 - b1 * t331));
+    let t333 = t102 * a0_dot;
+    let t334 = t326 + t82 * t333;
+    let t335 = t103 * a0_dot;
+    let t336 = t110 * t123 + b1_dot * t123;
+    let t337 = t82 * t151;
+    let t338 = t70 * t123;
+    let t339 = a0 * t142;
+    let t340 = t126 * t151;
+    let t341 = t336 + (theta0 * t140 - theta0 * t337)
+        - (t110 * t338 - b1_dot * t338 + (t82 * t339 - t82 * t340));
+    let t342 = t75 * t82;
+    let t343 = t128 * b1;
+    let t344 = t128 * a1;
+    let t345 = a0_dot * t153;
+    let t346 = t302 - t314;
+    let t347 = t82 * t345 + t140 * t346;
+    let t348 = t78 * a1;
+    let t349 = t76 * t348;
+    let t350 = t78 * b1;
+    let t351 = t342 * t350;
+    let t352 = T::lit(0.16666666666666666) * t328
+        + (T::lit(0.125) * (t82 * t335 + (t316 * t332 + t334))
+            + (T::lit(0.375) * (t75 * t327 + t316 * t328 - t323)
+                + (T::lit(0.75) * (t316 * t324) + T::lit(0.5) * (t316 * t326))))
+        - T::lit(0.08333333333333333) * (t336 - t110 * t160)
+        - T::lit(0.25)
+            * (t347 + (t76 * t344 + (t316 * t341 + t342 * t343)) - t349 - t351
+                - t337 * t346)
+        - T::lit(0.041666666666666664) * (b1_dot * t160 + t72 * a1);
+    let t353 = t13 * t319;
+    let t354 = t318 * t320 - t352 * t353;
+    let t355 = t42 * t178;
+    let t356 = t71 * t133;
+    let t357 = t75 * t356;
+    let t358 = t147 * t316;
+    let t359 = t75 * t151;
+    let t360 = t359 + t316 * t359;
+    let t361 = t320 * t352;
+    let t362 = t318 * t353;
+    let t363 = -t361 - t362;
+    let t364 = (t357 + t358 - t360) * (T::lit(0.25) * t355) + z_h * t354 - x_h * t363;
+    let t365 = t20 * t25;
+    let t366 = t10 * t39;
+    let t367 = t7 * t13 * t366;
+    let t368 = t82 * t356;
+    let t369 = t145 * t316;
+    let t370 = t337 + t316 * t337;
+    let t371 = T::lit(0.25) * (t368 + t369 - t370);
+    let t372 = t13 * t355;
+    let t373 = t371 * t372 + y_h * t363;
+    let t374 = t124 * T::lit(0.3333333333333333);
+    let t375 = a1 * t133;
+    let t376 = t82 * t375;
+    let t377 = t133 * b1;
+    let t378 = t75 * t377;
+    let t379 = t139 - (t376 - t378);
+    let t380 = t148 - t121;
+    let t381 = t161 - t127;
+    let t382 = t150 + t69 * t346;
+    let t383 = t71 * t102;
+    let t384 = t119 * t123;
+    let t385 = t86 * t346;
+    let t386 = t382 - t385;
+    let t387 = T::lit(0.16666666666666666) * (t316 * t381 + t72 * t346 - t382)
+        + (T::lit(0.125) * (t124 + (t316 * t380 + t356 * (t82 * a1 - t75 * b1)) - t159)
+            + (t316 * t374 + T::lit(0.25) * (t316 * t379)))
+        - T::lit(0.08333333333333333) * (t118 - t111 * t383 - t71 * t115)
         - T::lit(0.041666666666666664)
-            * (t89 * b1_dot * t55 + t89 * a1_dot * t53 - t91 * a0_dot)
-        - T::lit(0.5) * (t283 * t472 + t97 * t472 - t288 * t472);
-    let t529 = Nb * t34 * I_beta;
-    let t530 = t529 * t6;
-    let t531 = t530 * t528;
-    let t532 = t499 * z_h;
-    let t533 = t532 * t519;
-    let t534 = T::lit(0.25) * (t393 + t524 - t285 - t523);
-    let t535 = t529 * t7;
-    let t536 = t535 * t534 + y_h * t522;
-    let t537 = t536 - t531 - t533;
-    let t538 = t287 * t472;
-    let t539 = t178 * t472;
-    let t540 = t529 * (T::lit(0.25) * (t388 + t539 - t287 - t538)) + z_h * t503
-        - x_h * t522;
-    let t541 = t499 * x_h;
-    let t542 = T::lit(0.041666666666666664) * t152;
-    let t543 = t34 * t8;
-    let t544 = T::lit(0.25) * (t178 - t136);
-    let t545 = t190 * t544;
-    let t546 = t410 * t544;
-    let t547 = t545 - T::lit(0.5) * (t412 * t544);
-    let t548 = t204
-        * (T::lit(0.5) * (t547 / t200 - t546) + T::lit(0.25) * (t414 * t544 / t203));
-    let t549 = t420
-        * (T::lit(0.25) * (t415 * t544 / t203 + t416 * t544 / t203)
-            - T::lit(0.5) * (t195 * t547 / t203) - T::lit(0.75) * (t418 * t544 / t417));
-    let t550 = T::lit(0.5) * t546;
-    let t551 = t549 - t550 - t548;
-    let t552 = t545 + t198 * t551;
-    let t553 = t215
-        * (t549 - T::lit(0.5) * (t546 + t214 * t551 / t213 - t552 / t210) - t548);
-    let t554 = t549
-        + t428
-            * (T::lit(1.5) * (t426 * t551 / t425)
+            * (t383 * (t82 * b1_dot + t75 * a1_dot) - a0_dot * t384)
+        - T::lit(0.5) * (t316 * t386);
+    let t388 = t12 * t355;
+    let t389 = t82 * t322;
+    let t390 = t82 * t321 - t389;
+    let t391 = t69 * b1;
+    let t392 = t105 * (t67 * t122);
+    let t393 = t392 + a1_dot * t123;
+    let t394 = theta0 * t143 - theta0 * t359 - (t75 * t339 - t75 * t340)
+        + (t393 - (t70 * t392 - a1_dot * t338));
+    let t395 = t75 * t345 + t143 * t346;
+    let t396 = t83 * t350;
+    let t397 = t342 * t348;
+    let t398 = t75 * t330 + (t69 * A1s - t86 * A1s);
+    let t399 = t86 * b1 + t125 * a1 - (a1 * t331 - t75 * t329);
+    let t400 = t398 - t399;
+    let t401 = b1 * t325 + a1_dot * t149;
+    let t402 = t75 * t333 + t401;
+    let t403 = T::lit(0.375) * (t82 * t327 + t316 * t391 - t389)
+        + (T::lit(0.08333333333333333) * (t393 - t71 * t392)
+            + (T::lit(0.25)
+                * (t397 + (t396 + (t316 * t394 + t395)) - t83 * t343 - t342 * t344
+                    - t346 * t359)
+                + (T::lit(0.16666666666666666) * t391
+                    + (T::lit(0.75) * (t316 * t390)
+                        + T::lit(0.041666666666666664) * (a1_dot * t160 - t72 * b1)))))
+        - T::lit(0.125) * (t402 + (t316 * t400 + t75 * t335))
+        - T::lit(0.5) * (t316 * t401);
+    let t404 = z_h * t319;
+    let t405 = t387 * t388 + t403 * t404;
+    let t406 = t373 - t405;
+    let t407 = t23 * t29;
+    let t408 = t3 * t407;
+    let t409 = t83 * t99;
+    let t410 = t76 * t99;
+    let t411 = t120 * T::lit(0.041666666666666664);
+    let t412 = t7 * t42;
+    let t413 = t366 * (t7 * t12);
+    let t414 = x_h * t319;
+    let t415 = t403 * t414 + (t372 * t387 + (t4 * t406 + t371 * t388)) - y_h * t354;
+    let t416 = t32 * t415;
+    let t417 = t406 * t408 + (t364 * t365 + t363 * t367)
+        - (T::lit(0.25) * (t131 + t316 * t325)
+            + T::lit(0.16666666666666666) * (t325 - t317)
+            - T::lit(0.125) * (t410 + (t69 + (t85 + t409))) - t411
+            - t316 * (t72 * T::lit(0.08333333333333333))) * t412 - t354 * t413
+        - t26 * t416;
+    let t418 = t54 * (t46 * (t20 * t55));
+    let t419 = T::lit(0.5) * (t62 * t418);
+    let t420 = t22 * t42;
+    let t421 = t420 * (t36 * (t19 * t41));
+    let t422 = t41 * t420;
+    let t423 = t417 * t421
+        - t42
+            * (t143 * T::lit(0.3333333333333333)
+                + (T::lit(0.25) * (t358 + t143 * t316)
+                    + T::lit(0.16666666666666666) * t357) - T::lit(0.5) * t360)
+        - t364 * t422;
+    let t424 = t3 * t50;
+    let t425 = t419 * t423
+        - t42
+            * (t140 * T::lit(0.3333333333333333)
+                + (T::lit(0.25) * (t369 + t140 * t316)
+                    + T::lit(0.16666666666666666) * t368) - T::lit(0.5) * t370)
+        - t406 * t424 - t52 * t416 - t62 * t417;
+    let t426 = T::lit(1.0) / t63;
+    let t427 = t60 * t426;
+    let t428 = T::lit(0.5) * t418;
+    let t429 = t421 * t427;
+    let t430 = t423 - t425 * t429;
+    let t431 = t417 - t425 * t427 - t428 * t430;
+    let t432 = t16 * (t12 * t36);
+    let t433 = T::lit(0.25) * (t147 - t143);
+    let t434 = t95 * t433;
+    let t435 = t434 - t180 * t433;
+    let t436 = t182 * t433;
+    let t437 = t174
+        * (T::lit(0.5) * (t435 / t170 - t436) + T::lit(0.25) * (t185 * t433 / t173));
+    let t438 = t200
+        * (T::lit(0.25) * (t197 * t433 / t173 + t184 * t433 / t173)
+            - T::lit(0.5) * (t167 * t435 / t173) - T::lit(0.75) * (t198 * t433 / t199));
+    let t439 = T::lit(0.5) * t436;
+    let t440 = t438 - (t437 + t439);
+    let t441 = t434 + t96 * t440;
+    let t442 = t437
+        + t196 * (t438 - T::lit(0.5) * (t436 + t193 * t440 / t195 - t441 / t190) - t437);
+    let t443 = t438
+        + t219
+            * (T::lit(1.5) * (t217 * t440 / t218)
                 - T::lit(0.5)
-                    * (t208 * t551 / t213 + t209 * t551 / t213 + t206 * t552 / t213));
-    let t555 = t554 - t550 - t548 - t553;
-    let t556 = t545 + t198 * t555;
-    let t557 = t226
-        * (t554 - T::lit(0.5) * (t546 + t225 * t555 / t224 - t556 / t221) - t548 - t553);
-    let t558 = t554
-        + t435
-            * (T::lit(1.5) * (t433 * t555 / t432)
+                    * (t192 * t440 / t195 + (t188 * t441 / t195 + t191 * t440 / t195)));
+    let t444 = t443 - (t439 + t442);
+    let t445 = t434 + t96 * t444;
+    let t446 = t216
+        * (t443 - T::lit(0.5) * (t436 + t213 * t444 / t215 - t445 / t210) - t442);
+    let t447 = t443
+        + t236
+            * (T::lit(1.5) * (t234 * t444 / t235)
                 - T::lit(0.5)
-                    * (t219 * t555 / t224 + t220 * t555 / t224 + t217 * t556 / t224));
-    let t559 = t558 - t550 - t548 - t553 - t557;
-    let t560 = t545 + t198 * t559;
-    let t561 = t237
-        * (t558 - T::lit(0.5) * (t546 + t236 * t559 / t235 - t560 / t232) - t548 - t553
-            - t557);
-    let t562 = t558
-        + t442
-            * (T::lit(1.5) * (t440 * t559 / t439)
+                    * (t212 * t444 / t215 + (t208 * t445 / t215 + t211 * t444 / t215)));
+    let t448 = t447 - (t439 + t446) - t442;
+    let t449 = t434 + t96 * t448;
+    let t450 = t442
+        + (t446
+            + t233
+                * (-(T::lit(0.5) * (t436 + t230 * t448 / t232 - t449 / t227)) - t442
+                    - (t446 - t447)));
+    let t451 = t447
+        + t254
+            * (T::lit(1.5) * (t252 * t448 / t253)
                 - T::lit(0.5)
-                    * (t230 * t559 / t235 + t231 * t559 / t235 + t228 * t560 / t235));
-    let t563 = t562 - t550 - t548 - t553 - t557 - t561;
-    let t564 = t545 + t198 * t563;
-    let t565 = t248
-        * (t562 - T::lit(0.5) * (t546 + t247 * t563 / t246 - t564 / t243) - t548 - t553
-            - t557 - t561);
-    let t566 = t562
-        + t449
-            * (T::lit(1.5) * (t447 * t563 / t446)
+                    * (t229 * t448 / t232 + (t225 * t449 / t232 + t228 * t448 / t232)));
+    let t452 = t451 - t450;
+    let t453 = t452 - t439;
+    let t454 = t434 + t96 * t453;
+    let t455 = t251 * (t452 - T::lit(0.5) * (t436 + t248 * t453 / t250 - t454 / t245));
+    let t456 = t451
+        + t272
+            * (T::lit(1.5) * (t270 * t453 / t271)
                 - T::lit(0.5)
-                    * (t241 * t563 / t246 + t242 * t563 / t246 + t239 * t564 / t246));
-    let t567 = t566 - t550 - t548 - t553 - t557 - t561 - t565;
-    let t568 = t545 + t198 * t567;
-    let t569 = t259
-        * (t566 - T::lit(0.5) * (t546 + t258 * t567 / t257 - t568 / t254) - t548 - t553
-            - t557 - t561 - t565);
-    let t570 = t566
-        + t456
-            * (T::lit(1.5) * (t454 * t567 / t453)
+                    * (t247 * t453 / t250 + (t243 * t454 / t250 + t246 * t453 / t250)));
+    let t457 = t456 - (t439 + t455) - t450;
+    let t458 = t434 + t96 * t457;
+    let t459 = t455
+        + t269
+            * (-(T::lit(0.5) * (t436 + t266 * t457 / t268 - t458 / t263)) - t450
+                - (t455 - t456));
+    let t460 = t450 + (t439 + t459);
+    let t461 = t456
+        + t291
+            * (T::lit(1.5) * (t289 * t457 / t290)
                 - T::lit(0.5)
-                    * (t252 * t567 / t257 + t253 * t567 / t257 + t250 * t568 / t257));
-    let t571 = t570 - t550 - t548 - t553 - t557 - t561 - t565 - t569;
-    let t572 = t545 + t198 * t571;
-    let t573 = t270
-        * (t570 - T::lit(0.5) * (t546 + t269 * t571 / t268 - t572 / t265) - t548 - t553
-            - t557 - t561 - t565 - t569);
-    let t574 = t570
-        + t463
-            * (T::lit(1.5) * (t461 * t571 / t460)
+                    * (t265 * t457 / t268 + (t261 * t458 / t268 + t264 * t457 / t268)));
+    let t462 = t461 - t460;
+    let t463 = t434 + t96 * t462;
+    let t464 = t288
+        * (t461 - t459 - T::lit(0.5) * (t436 + t285 * t462 / t287 - t463 / t282) - t450)
+        - (t461
+            + t299
+                * (T::lit(1.5) * (t295 * t462 / t296)
+                    - T::lit(0.5)
+                        * (t284 * t462 / t287
+                            + (t280 * t463 / t287 + t283 * t462 / t287))));
+    let t465 = -t460 - t464;
+    let t466 = t434 + t96 * t465;
+    let t467 = t315
+        * (T::lit(1.5) * (t306 * t465 / t310)
+            - T::lit(0.5)
+                * (t305 * t465 / t309 + (t302 * t466 / t309 + t304 * t465 / t309)))
+        - t460 - t464
+        - t313
+            * (-(T::lit(0.5) * (t436 + t312 * t465 / t309 - t466 / t307)) - t450
+                - (t459 + t464));
+    let t468 = t143 - t69 * t467;
+    let t469 = T::lit(0.25) * (t147 - t468 - t86 * t467);
+    let t470 = T::lit(0.375) * t328;
+    let t471 = t75 * t135;
+    let t472 = T::lit(0.03125)
+        * (t75 * (t113 + (t109 + t110 * (t102 - t103)))
+            + t82 * (t116 + (t104 + t106) - t107));
+    let t473 = T::lit(0.08333333333333333) * (t73 * a0);
+    let t474 = t75 * t152 - (t82 * (t156 + t157) + t75 * t154);
+    let t475 = t82 * t137;
+    let t476 = a0 * t128;
+    let t477 = t78 * a0;
+    let t478 = t473
+        + (t472
+            + (T::lit(0.1875) * t471
+                + (T::lit(0.125) * (t332 * t467)
+                    + (T::lit(0.5) * (t326 * t467)
+                        + (T::lit(0.75) * (t324 * t467) + t467 * t470)))))
+        - T::lit(0.0625) * (-t474 - t475)
+        - T::lit(0.25) * (t75 * t375 + (t341 * t467 + t76 * (t476 - t477)));
+    let t479 = t320 * t469 - t353 * t478;
+    let t480 = t147 * t467;
+    let t481 = t359 * t467;
+    let t482 = T::lit(0.08333333333333333) * (t325 - t120);
+    let t483 = t129 - t410;
+    let t484 = t130 - t409;
+    let t485 = t320 * t478;
+    let t486 = t353 * t469;
+    let t487 = -t485 - t486;
+    let t488 = t355
+        * (T::lit(0.0625) * t484
+            + (T::lit(0.1875) * t483 + (T::lit(0.25) * (t480 - t481) + t482)))
+        + z_h * t479 - x_h * t487;
+    let t489 = t128 * t342;
+    let t490 = t99 * t342;
+    let t491 = T::lit(0.125) * (t489 - t490);
+    let t492 = t145 * t467;
+    let t493 = t337 * t467;
+    let t494 = t491 + T::lit(0.25) * (t492 - t493);
+    let t495 = t372 * t494 + y_h * t487;
+    let t496 = t99 * a1;
+    let t497 = t99 * b1;
+    let t498 = a0 * t356;
+    let t499 = T::lit(0.041666666666666664) * (a0_dot * t383);
+    let t500 = T::lit(0.03125) * (t396 + t76 * (t497 - t350) - t83 * t497)
+        + (T::lit(0.0625) * (t391 + (t393 + t397) - t119 * t392 - t342 * t496)
+            + (T::lit(0.020833333333333332) * (t120 * b1 + a1_dot * t384)
+                + (T::lit(0.125) * (t395 + t380 * t467 - t147 * t346)
+                    + (T::lit(0.16666666666666666) * (t381 * t467)
+                        + (t374 * t467 + T::lit(0.25) * (t379 * t467))))))
+        - T::lit(0.08333333333333333) * (t389 + t402 - t82 * t498) - t75 * t499
+        - T::lit(0.5) * (t386 * t467);
+    let t501 = T::lit(0.375) * t391;
+    let t502 = t342 * t477 - t342 * t476;
+    let t503 = t124 * T::lit(0.08333333333333333) + t161 * T::lit(0.041666666666666664);
+    let t504 = t136 + t158;
+    let t505 = t112 + t114;
+    let t506 = t376 + t378;
+    let t507 = t385 - t382;
+    let t508 = t138 + t155;
+    let t509 = t108 + t117;
+    let t510 = T::lit(0.1875) * t504
+        + (t503
+            + (T::lit(0.25) * (t394 * t467 + t502)
+                + (T::lit(0.75) * (t390 * t467) + t467 * t501))) - T::lit(0.03125) * t505
+        - T::lit(0.125) * (t400 * t467 + t506 - t507) - T::lit(0.0625) * t508
+        - T::lit(0.09375) * t509 - T::lit(0.5) * (t401 * t467);
+    let t511 = t388 * t500 + t404 * t510;
+    let t512 = t495 - t511;
+    let t513 = t414 * t510 + (t372 * t500 + (t4 * t512 + t388 * t494)) - y_h * t479;
+    let t514 = t32 * t513;
+    let t515 = t408 * t512 + (t365 * t488 + t367 * t487)
+        - t412
+            * (T::lit(0.08333333333333333) * (t357 - t72 * t467)
+                + (T::lit(0.16666666666666666) * t468
+                    + T::lit(0.25) * (t325 * t467 - t359))) - t413 * t479 - t26 * t514;
+    let t516 = t79 + t410;
+    let t517 = t84 + t409;
+    let t518 = t411 - T::lit(0.16666666666666666) * t325;
+    let t519 = t421 * t515
+        - t42
+            * (t129 * T::lit(0.375)
+                + (T::lit(0.25) * (t480 + t143 * t467) + T::lit(0.125) * (t130 - t69))
+                - T::lit(0.1875) * t516 - T::lit(0.0625) * t517 - t518
+                - T::lit(0.5) * t481) - t422 * t488;
+    let t520 = T::lit(0.125) * (t490 + t78 * t342);
+    let t521 = t419 * t519
+        - t42
+            * (T::lit(0.25) * (t492 + (t489 + t140 * t467)) - t520 - T::lit(0.5) * t493)
+        - t424 * t512 - t52 * t514 - t62 * t515;
+    let t522 = t519 - t429 * t521;
+    let t523 = t515 - t427 * t521 - t428 * t522;
+    let t524 = T::lit(0.25) * (t145 - t140);
+    let t525 = t95 * t524;
+    let t526 = t525 - t180 * t524;
+    let t527 = t182 * t524;
+    let t528 = t174
+        * (T::lit(0.5) * (t526 / t170 - t527) + T::lit(0.25) * (t185 * t524 / t173));
+    let t529 = t200
+        * (T::lit(0.25) * (t197 * t524 / t173 + t184 * t524 / t173)
+            - T::lit(0.5) * (t167 * t526 / t173) - T::lit(0.75) * (t198 * t524 / t199));
+    let t530 = T::lit(0.5) * t527;
+    let t531 = t529 - (t528 + t530);
+    let t532 = t525 + t96 * t531;
+    let t533 = t528
+        + t196 * (t529 - T::lit(0.5) * (t527 + t193 * t531 / t195 - t532 / t190) - t528);
+    let t534 = t529
+        + t219
+            * (T::lit(1.5) * (t217 * t531 / t218)
                 - T::lit(0.5)
-                    * (t263 * t571 / t268 + t264 * t571 / t268 + t261 * t572 / t268));
-    let t575 = t574 - t550 - t548 - t553 - t557 - t561 - t565 - t569 - t573;
-    let t576 = t545 + t198 * t575;
-    let t577 = t574 - T::lit(0.5) * (t546 + t280 * t575 / t279 - t576 / t276) - t548
-        - t553 - t557 - t561 - t565 - t569 - t573;
-    let t578 = t574
-        + t470
-            * (T::lit(1.5) * (t469 * t575 / t468)
+                    * (t192 * t531 / t195 + (t188 * t532 / t195 + t191 * t531 / t195)));
+    let t535 = t534 - (t530 + t533);
+    let t536 = t525 + t96 * t535;
+    let t537 = t216
+        * (t534 - T::lit(0.5) * (t527 + t213 * t535 / t215 - t536 / t210) - t533);
+    let t538 = t534
+        + t236
+            * (T::lit(1.5) * (t234 * t535 / t235)
                 - T::lit(0.5)
-                    * (t274 * t575 / t279 + t275 * t575 / t279 + t272 * t576 / t279))
-        - t550 - t548 - t553 - t557 - t561;
-    let t579 = t578 - t565 - t569 - t573 - t281 * t577;
-    let t580 = t62 * t579;
-    let t581 = T::lit(0.03125)
-        * (t134 * t55 + t143 * t55 + t77 * t53 * t58 + t125 * t53 + t147 * t55
-            + t129 * t53 - t176 * t55 - t120 * t53 * t58);
-    let t582 = t139 * t55 + t145 * t55 + t127 * t53;
-    let t583 = T::lit(0.08333333333333333) * (t62 * a0 - t168 * a0);
-    let t584 = t581 + t583 + T::lit(0.1875) * t399
-        + T::lit(0.125)
-            * (t474 * t579 + t483 * t579 + t487 * t579 + t488 * t579 - t476 * t579
-                - t481 * t579 - t485 * t579) + T::lit(0.5) * (t159 * t579 - t161 * t579)
-        + T::lit(0.375) * (t160 * t579) + T::lit(0.75) * (t494 * t579 - t163 * t579)
-        - T::lit(0.0625) * (t582 - t392 - t404);
-    let t585 = t584
-        - T::lit(0.25)
-            * (t391 * t53 + t397 * t70 + t66 * t579 + t477 * t579 + t158 * t579
-                + t484 * t579 + t492 * t579 - t390 * t70 - t478 * t579 - t480 * t579
-                - t490 * t579);
-    let t586 = T::lit(0.25) * (t178 + t580 - t136 - t181 * t579);
-    let t587 = t502 * t586 - t500 * t585;
-    let t588 = t525 + t130 - t165;
-    let t589 = T::lit(0.08333333333333333) * t92;
-    let t590 = t97 + t283;
-    let t591 = t115 + t142 - t128;
-    let t592 = t133 + t140 + t146;
-    let t593 = t135 + t144 + t148 - t177;
-    let t594 = T::lit(0.041666666666666664) * t174;
-    let t595 = t589 + T::lit(0.1875) * t592 + t594
-        + T::lit(0.25)
-            * (t396 + t64 * t579 + t153 * t579 + t508 * t579 + t513 * t579 + t517 * t579
-                - t398 - t505 * t579 - t514 * t579 - t516 * t579)
-        + T::lit(0.375) * (t149 * t579);
-    let t596 = t595 + T::lit(0.75) * (t511 * t579 - t105 * t579) - T::lit(0.03125) * t588
-        - T::lit(0.125)
-            * (t590 + t394 + t395 + t504 * t579 + t510 * t579 + t515 * t579 - t288
-                - t506 * t579 - t507 * t579 - t509 * t579 - t512 * t579)
-        - T::lit(0.0625) * t591;
-    let t597 = t596 - T::lit(0.09375) * t593 - T::lit(0.5) * (t151 * t579 + t154 * t579);
-    let t598 = t502 * t585;
-    let t599 = t500 * t586;
-    let t600 = -t598 - t599;
-    let t601 = t285 * t579;
-    let t602 = t166 * t579;
-    let t603 = T::lit(0.125)
-        * (t157 + t286 + t81 * t579 + t170 * t579 + t172 * t579 + t137 * t579
-            + t180 * t579 - t178 * t282 - t67 * t579 - t167 * t579 - t108 * t579
-            - t179 * t579 - t138 * t579);
-    let t604 = T::lit(0.0625) * (t64 + t149 + t153 + t155 - t64 * t90 - t119 * t53 * t55)
-        + T::lit(0.03125) * (t106 + t118 * t70 - t99 * t70 - t118 * t82)
-        + T::lit(0.020833333333333332) * (t152 * b1 + t91 * a1_dot) + t603
-        + T::lit(0.16666666666666666)
-            * (t169 * t579 + t174 * t579 + t94 * t579 - t68 * t579 - t175 * t579)
-        + T::lit(0.25) * (t133 * t579 + t395 * t579 - t394 * t579 - t142 * t579)
-        + T::lit(0.3333333333333333) * (t92 * t579)
-        - T::lit(0.08333333333333333) * (t105 + t151 + t154 + t156 - t124 * t55);
-    let t605 = t604 - T::lit(0.041666666666666664) * (t122 * t53)
-        - T::lit(0.5) * (t283 * t579 + t97 * t579 - t288 * t579);
-    let t606 = t530 * t605;
-    let t607 = t532 * t597;
-    let t608 = T::lit(0.125) * (t402 - t403);
-    let t609 = t608 + T::lit(0.25) * (t602 - t601);
-    let t610 = t535 * t609 + y_h * t600;
-    let t611 = t610 - t606 - t607;
-    let t612 = t287 * t579;
-    let t613 = t178 * t579;
-    let t614 = t85 - t400;
-    let t615 = t86 - t401;
-    let t616 = T::lit(0.08333333333333333) * (t150 - t152);
-    let t617 = t529
-        * (T::lit(0.1875) * t614 + T::lit(0.0625) * t615 + t616
-            + T::lit(0.25) * (t613 - t612)) + z_h * t587 - x_h * t600;
-    let t618 = t400 + t74;
-    let t619 = t401 + t83;
-    let t620 = T::lit(0.16666666666666666) * t150;
-    let t621 = T::lit(0.125) * (t403 + t72 * t53 * t55);
-    let t622 = T::lit(0.25) * (t166 - t80);
-    let t623 = t190 * t622;
-    let t624 = t410 * t622;
-    let t625 = t623 - T::lit(0.5) * (t412 * t622);
-    let t626 = t204
-        * (T::lit(0.5) * (t625 / t200 - t624) + T::lit(0.25) * (t414 * t622 / t203));
-    let t627 = t420
-        * (T::lit(0.25) * (t415 * t622 / t203 + t416 * t622 / t203)
-            - T::lit(0.5) * (t195 * t625 / t203) - T::lit(0.75) * (t418 * t622 / t417));
-    let t628 = T::lit(0.5) * t624;
-    let t629 = t627 - t628 - t626;
-    let t630 = t623 + t198 * t629;
-    let t631 = t215
-        * (t627 - T::lit(0.5) * (t624 + t214 * t629 / t213 - t630 / t210) - t626);
-    let t632 = t627
-        + t428
-            * (T::lit(1.5) * (t426 * t629 / t425)
+                    * (t212 * t535 / t215 + (t208 * t536 / t215 + t211 * t535 / t215)));
+    let t539 = t538 - (t530 + t537) - t533;
+    let t540 = t525 + t96 * t539;
+    let t541 = t533
+        + (t537
+            + t233
+                * (-(T::lit(0.5) * (t527 + t230 * t539 / t232 - t540 / t227)) - t533
+                    - (t537 - t538)));
+    let t542 = t538
+        + t254
+            * (T::lit(1.5) * (t252 * t539 / t253)
                 - T::lit(0.5)
-                    * (t208 * t629 / t213 + t209 * t629 / t213 + t206 * t630 / t213));
-    let t633 = t632 - t628 - t626 - t631;
-    let t634 = t623 + t198 * t633;
-    let t635 = t226
-        * (t632 - T::lit(0.5) * (t624 + t225 * t633 / t224 - t634 / t221) - t626 - t631);
-    let t636 = t632
-        + t435
-            * (T::lit(1.5) * (t433 * t633 / t432)
+                    * (t229 * t539 / t232 + (t225 * t540 / t232 + t228 * t539 / t232)));
+    let t543 = t542 - t541;
+    let t544 = t543 - t530;
+    let t545 = t525 + t96 * t544;
+    let t546 = t251 * (t543 - T::lit(0.5) * (t527 + t248 * t544 / t250 - t545 / t245));
+    let t547 = t542
+        + t272
+            * (T::lit(1.5) * (t270 * t544 / t271)
                 - T::lit(0.5)
-                    * (t219 * t633 / t224 + t220 * t633 / t224 + t217 * t634 / t224));
-    let t637 = t636 - t628 - t626 - t631 - t635;
-    let t638 = t623 + t198 * t637;
-    let t639 = t237
-        * (t636 - T::lit(0.5) * (t624 + t236 * t637 / t235 - t638 / t232) - t626 - t631
-            - t635);
-    let t640 = t636
-        + t442
-            * (T::lit(1.5) * (t440 * t637 / t439)
+                    * (t247 * t544 / t250 + (t243 * t545 / t250 + t246 * t544 / t250)));
+    let t548 = t547 - (t530 + t546) - t541;
+    let t549 = t525 + t96 * t548;
+    let t550 = t546
+        + t269
+            * (-(T::lit(0.5) * (t527 + t266 * t548 / t268 - t549 / t263)) - t541
+                - (t546 - t547));
+    let t551 = t541 + (t530 + t550);
+    let t552 = t547
+        + t291
+            * (T::lit(1.5) * (t289 * t548 / t290)
                 - T::lit(0.5)
-                    * (t230 * t637 / t235 + t231 * t637 / t235 + t228 * t638 / t235));
-    let t641 = t640 - t628 - t626 - t631 - t635 - t639;
-    let t642 = t623 + t198 * t641;
-    let t643 = t248
-        * (t640 - T::lit(0.5) * (t624 + t247 * t641 / t246 - t642 / t243) - t626 - t631
-            - t635 - t639);
-    let t644 = t640
-        + t449
-            * (T::lit(1.5) * (t447 * t641 / t446)
-                - T::lit(0.5)
-                    * (t241 * t641 / t246 + t242 * t641 / t246 + t239 * t642 / t246));
-    let t645 = t644 - t628 - t626 - t631 - t635 - t639 - t643;
-    let t646 = t623 + t198 * t645;
-    let t647 = t259
-        * (t644 - T::lit(0.5) * (t624 + t258 * t645 / t257 - t646 / t254) - t626 - t631
-            - t635 - t639 - t643);
-    let t648 = t644
-        + t456
-            * (T::lit(1.5) * (t454 * t645 / t453)
-                - T::lit(0.5)
-                    * (t252 * t645 / t257 + t253 * t645 / t257 + t250 * t646 / t257));
-    let t649 = t648 - t628 - t626 - t631 - t635 - t639 - t643 - t647;
-    let t650 = t623 + t198 * t649;
-    let t651 = t270
-        * (t648 - T::lit(0.5) * (t624 + t269 * t649 / t268 - t650 / t265) - t626 - t631
-            - t635 - t639 - t643 - t647);
-    let t652 = t648
-        + t463
-            * (T::lit(1.5) * (t461 * t649 / t460)
-                - T::lit(0.5)
-                    * (t263 * t649 / t268 + t264 * t649 / t268 + t261 * t650 / t268));
-    let t653 = t652 - t628 - t626 - t631 - t635 - t639 - t643 - t647 - t651;
-    let t654 = t623 + t198 * t653;
-    let t655 = t652 - T::lit(0.5) * (t624 + t280 * t653 / t279 - t654 / t276) - t626
-        - t631 - t635 - t639 - t643 - t647 - t651;
-    let t656 = t652
-        + t470
-            * (T::lit(1.5) * (t469 * t653 / t468)
-                - T::lit(0.5)
-                    * (t274 * t653 / t279 + t275 * t653 / t279 + t272 * t654 / t279))
-        - t628 - t626 - t631 - t635 - t639;
-    let t657 = t656 - t643 - t647 - t651 - t281 * t655;
-    let t658 = t62 * t657;
-    let t659 = T::lit(0.09375) * t588
-        + T::lit(0.125)
-            * (t590 + t474 * t657 + t483 * t657 + t487 * t657 + t488 * t657 - t288 - t394
-                - t395 - t476 * t657 - t481 * t657 - t485 * t657);
-    let t660 = t659 + T::lit(0.1875) * t591 + T::lit(0.03125) * t593
-        + T::lit(0.5) * (t159 * t657 - t161 * t657) + T::lit(0.375) * (t160 * t657)
-        + T::lit(0.75) * (t494 * t657 - t163 * t657) - t589 - T::lit(0.0625) * t592
-        - t594
-        - T::lit(0.25)
-            * (t398 + t66 * t657 + t477 * t657 + t158 * t657 + t484 * t657 + t492 * t657
-                - t396 - t478 * t657 - t480 * t657 - t490 * t657);
-    let t661 = T::lit(0.25) * (t166 + t658 - t80 - t181 * t657);
-    let t662 = t502 * t661 - t500 * t660;
-    let t663 = T::lit(0.25)
-        * (t390 * t82 + t64 * t657 + t153 * t657 + t508 * t657 + t513 * t657
-            + t517 * t657 - t389 * t55 - t397 * t82 - t505 * t657 - t514 * t657
-            - t516 * t657) + T::lit(0.0625) * (t582 + t399 - t392);
-    let t664 = t663 + t583 + T::lit(0.1875) * t404
-        + T::lit(0.125)
-            * (t506 * t657 + t507 * t657 + t509 * t657 + t512 * t657 - t504 * t657
-                - t510 * t657 - t515 * t657) + T::lit(0.375) * (t149 * t657)
-        + T::lit(0.75) * (t511 * t657 - t105 * t657) - t581
-        - T::lit(0.5) * (t151 * t657 + t154 * t657);
-    let t665 = t502 * t660;
-    let t666 = t500 * t661;
-    let t667 = -t665 - t666;
-    let t668 = t285 * t657;
-    let t669 = t166 * t657;
-    let t670 = T::lit(0.125)
-        * (t112 + t284 + t81 * t657 + t170 * t657 + t172 * t657 + t137 * t657
-            + t180 * t657 - t166 * t282 - t67 * t657 - t167 * t657 - t108 * t657
-            - t179 * t657 - t138 * t657);
-    let t671 = T::lit(0.0625) * (t495 + t118 * t53 * t55 - t91 * t58 - t160 - t162)
-        + T::lit(0.03125) * (t100 * t82 + t119 * t70 - t101 - t119 * t82) + t670
-        + T::lit(0.020833333333333332) * (t91 * b1_dot - t152 * a1)
-        + T::lit(0.16666666666666666)
-            * (t169 * t657 + t174 * t657 + t94 * t657 - t68 * t657 - t175 * t657)
-        + T::lit(0.25) * (t133 * t657 + t395 * t657 - t394 * t657 - t142 * t657)
-        + T::lit(0.3333333333333333) * (t92 * t657);
-    let t672 = t671
-        - T::lit(0.08333333333333333) * (t103 + t159 + t124 * t53 - t161 - t163)
-        - T::lit(0.041666666666666664) * (t122 * t55)
-        - T::lit(0.5) * (t283 * t657 + t97 * t657 - t288 * t657);
-    let t673 = t530 * t672;
-    let t674 = t532 * t664;
-    let t675 = T::lit(0.0625) * t614 + T::lit(0.1875) * t615 + t616
-        + T::lit(0.25) * (t669 - t668);
-    let t676 = t535 * t675 + y_h * t667;
-    let t677 = t676 - t673 - t674;
-    let t678 = t287 * t657;
-    let t679 = t178 * t657;
-    let t680 = t529 * (t608 + T::lit(0.25) * (t679 - t678)) + z_h * t662 - x_h * t667;
-    let t681 = T::lit(1.0) / t302;
-    let t682 = t299 * t301 * t681 * t303;
-    let t683 = sigma_t * sigma_t * (a_t * a_t) * t297 * t301 * t681 * t303;
-    let t684 = T::lit(0.5) * t299;
-    let t685 = t684 - T::lit(0.0625) * t683;
-    let t686 = T::lit(0.25) * t682;
-    let t687 = t311
-        * (T::lit(0.5) * (t685 / t307) + T::lit(0.125) * (t682 * t304 * t306 / t310)
-            - t686);
-    let t688 = t308 * (t311 * t311)
-        * (T::lit(0.03125) * (t683 * t304 / t310) + T::lit(0.125) * (t682 * t306 / t310)
-            - T::lit(0.5) * (t304 * t685 / t310)
-            - T::lit(0.375) * (t682 * t305 * t306 / (t307 * (t309 * t309))));
-    let t689 = t688 - t686 - t687;
-    let t690 = t684 + T::lit(0.25) * (t298 * t689);
-    let t691 = t322
-        * (t688 + T::lit(0.5) * (t690 / t317 - t321 * t689 / t320) - t686 - t687);
-    let t692 = t688
-        + t318 * (t322 * t322)
-            * (T::lit(1.5) * (t314 * t316 * t689 / (t317 * (t319 * t319)))
-                - T::lit(0.125) * (t315 * t689 / t320)
-                - T::lit(0.5) * (t316 * t689 / t320 + t313 * t690 / t320));
-    let t693 = t692 - t686 - t687 - t691;
-    let t694 = t684 + T::lit(0.25) * (t298 * t693);
-    let t695 = t333
-        * (t692 + T::lit(0.5) * (t694 / t328 - t332 * t693 / t331) - t686 - t687 - t691);
-    let t696 = t692
-        + t329 * (t333 * t333)
-            * (T::lit(1.5) * (t325 * t327 * t693 / (t328 * (t330 * t330)))
-                - T::lit(0.125) * (t326 * t693 / t331)
-                - T::lit(0.5) * (t327 * t693 / t331 + t324 * t694 / t331));
-    let t697 = t696 - t686 - t687 - t691 - t695;
-    let t698 = t684 + T::lit(0.25) * (t298 * t697);
-    let t699 = t344
-        * (t696 + T::lit(0.5) * (t698 / t339 - t343 * t697 / t342) - t686 - t687 - t691
-            - t695);
-    let t700 = t696
-        + t340 * (t344 * t344)
-            * (T::lit(1.5) * (t336 * t338 * t697 / (t339 * (t341 * t341)))
-                - T::lit(0.125) * (t337 * t697 / t342)
-                - T::lit(0.5) * (t338 * t697 / t342 + t335 * t698 / t342));
-    let t701 = t700 - t686 - t687 - t691 - t695 - t699;
-    let t702 = t684 + T::lit(0.25) * (t298 * t701);
-    let t703 = t355
-        * (t700 + T::lit(0.5) * (t702 / t350 - t354 * t701 / t353) - t686 - t687 - t691
-            - t695 - t699);
-    let t704 = t700
-        + t351 * (t355 * t355)
-            * (T::lit(1.5) * (t347 * t349 * t701 / (t350 * (t352 * t352)))
-                - T::lit(0.125) * (t348 * t701 / t353)
-                - T::lit(0.5) * (t349 * t701 / t353 + t346 * t702 / t353));
-    let t705 = t704 - t686 - t687 - t691 - t695 - t699 - t703;
-    let t706 = t684 + T::lit(0.25) * (t298 * t705);
-    let t707 = t366
-        * (t704 + T::lit(0.5) * (t706 / t361 - t365 * t705 / t364) - t686 - t687 - t691
-            - t695 - t699 - t703);
-    let t708 = t704
-        + t362 * (t366 * t366)
-            * (T::lit(1.5) * (t358 * t360 * t705 / (t361 * (t363 * t363)))
-                - T::lit(0.125) * (t359 * t705 / t364)
-                - T::lit(0.5) * (t360 * t705 / t364 + t357 * t706 / t364));
-    let t709 = t708 - t686 - t687 - t691 - t695 - t699 - t703 - t707;
-    let t710 = t684 + T::lit(0.25) * (t298 * t709);
-    let t711 = t377
-        * (t708 + T::lit(0.5) * (t710 / t372 - t376 * t709 / t375) - t686 - t687 - t691
-            - t695 - t699 - t703 - t707);
-    let t712 = t708
-        + t373 * (t377 * t377)
-            * (T::lit(1.5) * (t369 * t371 * t709 / (t372 * (t374 * t374)))
-                - T::lit(0.125) * (t370 * t709 / t375)
-                - T::lit(0.5) * (t371 * t709 / t375 + t368 * t710 / t375));
-    let t713 = t712 - t686 - t687 - t691 - t695 - t699 - t703 - t707 - t711;
-    let t714 = t684 + T::lit(0.25) * (t298 * t713);
-    let t715 = t712 + T::lit(0.5) * (t714 / t383 - t386 * t713 / t385) - t686 - t687
-        - t691 - t695 - t699 - t703 - t707 - t711;
-    let t716 = T::lit(1.0)
-        / (T::lit(0.125) * (t298 / t383) - T::lit(0.5) * (t386 / t385) + T::lit(1.0));
-    let t717 = t712
-        + (T::lit(0.5) * (t382 / t383) - t303 - t312 - t323 - t334 - t345 - t356 - t367
-            - t378) * (t716 * t716)
-            * (T::lit(1.5) * (t380 * t382 * t713 / (t383 * (t384 * t384)))
-                - T::lit(0.125) * (t381 * t713 / t385)
-                - T::lit(0.5) * (t382 * t713 / t385 + t379 * t714 / t385));
-    let t718 = t684
-        + T::lit(0.25)
-            * (t298
-                * (t717 - t686 - t687 - t691 - t695 - t699 - t703 - t707 - t711
-                    - t716 * t715));
-    let t719 = R_t * R_t;
-    let t720 = t719 * t719;
-    let t721 = Omega_t * Omega_t;
-    let t722 = rho * t720 * t721;
-    let t723 = t14 * t13 * M_beta;
-    let t724 = t723 * t6 * t8;
-    let t725 = t723 * t7 * t8;
-    let t726 = t535 * t528 + t541 * t519 + t530 * t534 + t19 * t537 - y_h * t503;
-    let t727 = t535 * t605 + t541 * t597 + t530 * t609 + t19 * t611 - y_h * t587;
-    let t728 = t535 * t672 + t541 * t664 + t530 * t675 + t19 * t677 - y_h * t662;
-    let t729 = t722 * x_t * T::PI() * t718
-        - t19 * rho * t720 * t721 * z_t * T::PI() * t718;
-    let t730 = t3 * t13 * M_beta * y_h * t7 * t8;
-    let t731 = t3 * rho;
-    let t732 = t3 * t34 * t41;
-    let t733 = t25 * t12;
-    let t734 = t24 * t34;
-    let t735 = t734 * t33;
-    let t736 = t26 * t726;
-    let t737 = t725 * t522 + t730 * t537 + t733 * t540
-        - t543
-            * (T::lit(0.25) * (t85 + t86 + t150 * t472)
-                + T::lit(0.16666666666666666) * (t150 - t473)
-                - T::lit(0.125) * (t62 + t400 + t401 + t74 + t83) - t542
-                - T::lit(0.08333333333333333) * (t168 * t472)) - t724 * t503
-        - t736 * t22;
-    let t738 = t26 * t727;
-    let t739 = t725 * t600 + t730 * t611 + t733 * t617
-        - t543
-            * (T::lit(0.25) * (t150 * t579 - t287)
-                + T::lit(0.08333333333333333) * (t388 - t168 * t579)
-                + T::lit(0.16666666666666666) * (t136 - t580)) - t724 * t587
-        - t738 * t22;
-    let t740 = t26 * t728;
-    let t741 = t725 * t667 + t730 * t677 + t733 * t680
-        - t543
-            * (T::lit(0.25) * (t150 * t657 - t285)
-                + T::lit(0.08333333333333333) * (t393 - t168 * t657)
-                + T::lit(0.16666666666666666) * (t80 - t658)) - t724 * t662 - t740 * t22;
-    let t742 = t26 * t729;
-    let t743 = -(t731 * t13 * M_beta * y_h * t720 * t721 * z_t * t7 * T::PI() * t8
-        * t718) - t742 * t22;
-    let t744 = t734 * t10 * t33 * t36;
-    let t745 = t744 * t737
-        - t34
-            * (T::lit(0.16666666666666666) * t388 + T::lit(0.3333333333333333) * t136
-                + T::lit(0.25) * (t539 + t136 * t472) - T::lit(0.5) * (t287 + t538))
-        - t735 * t540;
-    let t746 = t744 * t739
-        - t34
-            * (T::lit(0.125) * (t86 - t62) + T::lit(0.375) * t85 + t620
-                + T::lit(0.25) * (t613 + t136 * t579) - T::lit(0.1875) * t618
-                - T::lit(0.0625) * t619 - t542 - T::lit(0.5) * t612) - t735 * t617;
-    let t747 = t744 * t741
-        - t34 * (T::lit(0.25) * (t402 + t679 + t136 * t657) - t621 - T::lit(0.5) * t678)
-        - t735 * t680;
-    let t748 = t35 * t13 * epsilon * t15 * t8 * t12;
-    let t749 = t748 * t36 * t47 * t48;
-    let t750 = T::lit(0.5) * (t749 * t745)
-        - t34
-            * (T::lit(0.16666666666666666) * t393 + T::lit(0.3333333333333333) * t80
-                + T::lit(0.25) * (t524 + t80 * t472) - T::lit(0.5) * (t285 + t523))
-        - t732 * t537 - t736 * t44 - t36 * t737 * t47;
-    let t751 = T::lit(0.5) * (t749 * t746)
-        - t34 * (T::lit(0.25) * (t402 + t602 + t80 * t579) - t621 - T::lit(0.5) * t601)
-        - t732 * t611 - t738 * t44 - t36 * t739 * t47;
-    let t752 = T::lit(0.5) * (t749 * t747)
-        - t34
-            * (T::lit(0.125) * (t85 - t62) + T::lit(0.375) * t86 + t620
-                + T::lit(0.25) * (t669 + t80 * t657) - T::lit(0.0625) * t618
-                - T::lit(0.1875) * t619 - t542 - T::lit(0.5) * t668) - t732 * t677
-        - t740 * t44;
-    let t753 = t752 - t36 * t741 * t47;
-    let t754 = t731 * t34 * t720 * t721 * z_t * T::PI() * t41 * t718
-        + T::lit(0.5) * (t49 * t743 * t47 * t48) - t742 * t44 - t36 * t743 * t47;
-    let t755 = T::lit(1.0) / t50;
-    let t756 = t744 * t46 * t755;
-    let t757 = t745 - t756 * t750;
-    let t758 = t746 - t756 * t751;
-    let t759 = t747 - t756 * t753;
-    let t760 = t744 * t743 - t756 * t754;
-    let t761 = t46 * t755;
-    let t762 = t748 * t48;
-    let t763 = t737 - t761 * t750 - T::lit(0.5) * (t762 * t757);
-    let t764 = t739 - t761 * t751 - T::lit(0.5) * (t762 * t758);
-    let t765 = t741 - t761 * t753 - T::lit(0.5) * (t762 * t759);
-    let t766 = t743 - t761 * t754 - T::lit(0.5) * (t762 * t760);
-    let t767 = t21 * t36;
-    let t768 = t42 * t755;
-    let t769 = t726 - t767 * t763 - t768 * t750;
-    let t770 = t727 - t767 * t764 - t768 * t751;
-    let t771 = t728 - t767 * t765 - t768 * t753;
-    let t772 = t729 - t767 * t766 - t768 * t754;
-    let t773 = t10 * t36;
-    let t774 = t40 * t48;
-    let t775 = Ixz * t26;
-    let t776 = t11 * t7 * t36;
-    let t777 = t40 * t7 * t755;
-    let t778 = t9 * t7 * t36;
-    let t779 = t16 * M_beta;
-    let t780 = t16 * t57 * t34 * I_beta;
-    let t781 = t9 * t6 * t36;
+                    * (t265 * t548 / t268 + (t261 * t549 / t268 + t264 * t548 / t268)));
+    let t553 = t552 - t551;
+    let t554 = t525 + t96 * t553;
+    let t555 = t288
+        * (t552 - t550 - T::lit(0.5) * (t527 + t285 * t553 / t287 - t554 / t282) - t541)
+        - (t552
+            + t299
+                * (T::lit(1.5) * (t295 * t553 / t296)
+                    - T::lit(0.5)
+                        * (t284 * t553 / t287
+                            + (t280 * t554 / t287 + t283 * t553 / t287))));
+    let t556 = -t551 - t555;
+    let t557 = t525 + t96 * t556;
+    let t558 = t315
+        * (T::lit(1.5) * (t306 * t556 / t310)
+            - T::lit(0.5)
+                * (t305 * t556 / t309 + (t302 * t557 / t309 + t304 * t556 / t309)))
+        - t551 - t555
+        - t313
+            * (-(T::lit(0.5) * (t527 + t312 * t556 / t309 - t557 / t307)) - t541
+                - (t550 + t555));
+    let t559 = t140 - t69 * t558;
+    let t560 = T::lit(0.25) * (t145 - t559 - t86 * t558);
+    let t561 = T::lit(0.125) * (t332 * t558 - t507 - t506)
+        + (t505 * T::lit(0.09375)
+            + (T::lit(0.1875) * t508
+                + (T::lit(0.03125) * t509
+                    + (T::lit(0.5) * (t326 * t558)
+                        + (T::lit(0.75) * (t324 * t558) + t470 * t558))))) - t503
+        - T::lit(0.0625) * t504 - T::lit(0.25) * (t341 * t558 - t502);
+    let t562 = t320 * t560 - t353 * t561;
+    let t563 = t147 * t558;
+    let t564 = t359 * t558;
+    let t565 = t320 * t561;
+    let t566 = t353 * t560;
+    let t567 = -t565 - t566;
+    let t568 = t355 * (t491 + T::lit(0.25) * (t563 - t564)) + z_h * t562 - x_h * t567;
+    let t569 = t145 * t558;
+    let t570 = t337 * t558;
+    let t571 = T::lit(0.1875) * t484
+        + (T::lit(0.0625) * t483 + (t482 + T::lit(0.25) * (t569 - t570)));
+    let t572 = t372 * t571 + y_h * t567;
+    let t573 = T::lit(0.03125) * (t83 * (t348 - t496) + t76 * t496 - t349)
+        + (T::lit(0.0625) * (t336 + t342 * t497 - t110 * t384 - t328 - t351)
+            + (T::lit(0.125) * (t347 + t380 * t558 - t145 * t346)
+                + (T::lit(0.020833333333333332) * (b1_dot * t384 - t120 * a1)
+                    + (T::lit(0.16666666666666666) * (t381 * t558)
+                        + (t374 * t558 + T::lit(0.25) * (t379 * t558))))))
+        - T::lit(0.08333333333333333) * (t334 + t75 * t498 - t323) - t82 * t499
+        - T::lit(0.5) * (t386 * t558);
+    let t574 = T::lit(0.0625) * (t471 - t474)
+        + (T::lit(0.25) * (t394 * t558 + t83 * (t477 - t476) - t82 * t377)
+            + (t473
+                + (T::lit(0.1875) * t475
+                    + (T::lit(0.125) * (t558 * (t399 - t398))
+                        + (T::lit(0.75) * (t390 * t558) + t501 * t558))))) - t472
+        - T::lit(0.5) * (t401 * t558);
+    let t575 = t388 * t573 + t404 * t574;
+    let t576 = t572 - t575;
+    let t577 = t414 * t574 + (t372 * t573 + (t4 * t576 + t388 * t571)) - y_h * t562;
+    let t578 = t32 * t577;
+    let t579 = t408 * t576 + (t365 * t568 + t367 * t567)
+        - t412
+            * (T::lit(0.08333333333333333) * (t368 - t72 * t558)
+                + (T::lit(0.16666666666666666) * t559
+                    + T::lit(0.25) * (t325 * t558 - t337))) - t413 * t562 - t26 * t578;
+    let t580 = t421 * t579
+        - t42
+            * (T::lit(0.25) * (t563 + (t489 + t143 * t558)) - t520 - T::lit(0.5) * t564)
+        - t422 * t568;
+    let t581 = t419 * t580
+        - t42
+            * (t130 * T::lit(0.375)
+                + (T::lit(0.25) * (t569 + t140 * t558) + T::lit(0.125) * (t129 - t69))
+                - T::lit(0.0625) * t516 - T::lit(0.1875) * t517 - t518
+                - T::lit(0.5) * t570) - t424 * t576 - t52 * t578;
+    let t582 = t581 - t62 * t579;
+    let t583 = t580 - t429 * t582;
+    let t584 = t579 - t427 * t582 - t428 * t583;
+    let t585 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
+    let t586 = u_2 + q_2 * z_t;
+    let t587 = w - q_2 * x_t;
+    let t588 = t585 * t585 * (t586 * t586 + t587 * t587);
+    let t589 = sigma_t * a_t;
+    let t590 = (T::lit(0.3333333333333333) + T::lit(0.5) * t588) * t589;
+    let t591 = T::lit(0.5) * t590;
+    let t592 = T::lit(0.25) * t589;
+    let t593 = t585 * (v + r * x_t - p * z_t);
+    let t594 = t591 * theta_tr;
+    let t595 = t594 - t592 * t593;
+    let t596 = T::lit(0.0000000001) + t595 * t595;
+    let t597 = (T::lit(0.5) * t596.sqrt()).sqrt();
+    let t598 = -t593 - t597;
+    let t599 = t594 + t592 * t598;
+    let t600 = t598 * t598;
+    let t601 = (t588 + t600).sqrt();
+    let t602 = t601 * t601;
+    let t603 = t601 * t602;
+    let t604 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t589 / t601)
+            - T::lit(0.5) * (t598 * t599 / t603));
+    let t605 = (T::lit(0.5) * (t599 / t601) - t597) * t604;
+    let t606 = t598 - t605;
+    let t607 = t589 * t606;
+    let t608 = t594 + T::lit(0.25) * t607;
+    let t609 = t606 * t606;
+    let t610 = (t588 + t609).sqrt();
+    let t611 = t597 + t605;
+    let t612 = t606 * t608;
+    let t613 = t610 * t610;
+    let t614 = t610 * t613;
+    let t615 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t589 / t610) - T::lit(0.5) * (t612 / t614));
+    let t616 = (T::lit(0.5) * (t608 / t610) - t611) * t615;
+    let t617 = t606 - t616;
+    let t618 = t589 * t617;
+    let t619 = t594 + T::lit(0.25) * t618;
+    let t620 = t617 * t617;
+    let t621 = (t588 + t620).sqrt();
+    let t622 = t617 * t619;
+    let t623 = t621 * t621;
+    let t624 = t621 * t623;
+    let t625 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t589 / t621) - T::lit(0.5) * (t622 / t624));
+    let t626 = (T::lit(0.5) * (t619 / t621) - t611 - t616) * t625;
+    let t627 = t617 - t626;
+    let t628 = t589 * t627;
+    let t629 = t594 + T::lit(0.25) * t628;
+    let t630 = t627 * t627;
+    let t631 = (t588 + t630).sqrt();
+    let t632 = t611 + (t616 + t626);
+    let t633 = t627 * t629;
+    let t634 = t631 * t631;
+    let t635 = t631 * t634;
+    let t636 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t589 / t631) - T::lit(0.5) * (t633 / t635));
+    let t637 = (T::lit(0.5) * (t629 / t631) - t632) * t636;
+    let t638 = t627 - t637;
+    let t639 = t589 * t638;
+    let t640 = t594 + T::lit(0.25) * t639;
+    let t641 = t638 * t638;
+    let t642 = (t588 + t641).sqrt();
+    let t643 = t638 * t640;
+    let t644 = t642 * t642;
+    let t645 = t642 * t644;
+    let t646 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t589 / t642) - T::lit(0.5) * (t643 / t645));
+    let t647 = (T::lit(0.5) * (t640 / t642) - t632 - t637) * t646;
+    let t648 = t638 - t647;
+    let t649 = t589 * t648;
+    let t650 = t594 + T::lit(0.25) * t649;
+    let t651 = t648 * t648;
+    let t652 = (t588 + t651).sqrt();
+    let t653 = t637 + t647;
+    let t654 = t648 * t650;
+    let t655 = t652 * t652;
+    let t656 = t652 * t655;
+    let t657 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t589 / t652) - T::lit(0.5) * (t654 / t656));
+    let t658 = (T::lit(0.5) * (t650 / t652) - t632 - t653) * t657;
+    let t659 = t648 - t658;
+    let t660 = t589 * t659;
+    let t661 = t594 + T::lit(0.25) * t660;
+    let t662 = t659 * t659;
+    let t663 = (t588 + t662).sqrt();
+    let t664 = t632 + (t653 + t658);
+    let t665 = t659 * t661;
+    let t666 = t663 * t663;
+    let t667 = t663 * t666;
+    let t668 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t589 / t663) - T::lit(0.5) * (t665 / t667));
+    let t669 = (T::lit(0.5) * (t661 / t663) - t664) * t668;
+    let t670 = t659 - t669;
+    let t671 = t670 * t670;
+    let t672 = (t588 + t671).sqrt();
+    let t673 = t589 * t670;
+    let t674 = t594 + T::lit(0.25) * t673;
+    let t675 = t670 * t674;
+    let t676 = t672 * t672;
+    let t677 = t672 * t676;
+    let t678 = T::lit(1.0)
+        / (T::lit(1.0) + T::lit(0.125) * (t589 / t672) - T::lit(0.5) * (t675 / t677));
+    let t679 = t590 * (T::lit(1.0) / t596 * (t595 * t597));
+    let t680 = t589 * t679;
+    let t681 = t599 * t679;
+    let t682 = t591 - T::lit(0.0625) * t680;
+    let t683 = t604
+        * (t605
+            * (T::lit(0.03125) * (t598 * t680 / t603) + T::lit(0.125) * (t681 / t603)
+                - T::lit(0.5) * (t598 * t682 / t603)
+                - T::lit(0.375) * (t600 * t681 / (t602 * t603))));
+    let t684 = T::lit(0.25) * t679;
+    let t685 = t684
+        + t604
+            * (T::lit(0.5) * (t682 / t601) + T::lit(0.125) * (t598 * t681 / t603)
+                - t684);
+    let t686 = t683 - t685;
+    let t687 = t608 * t686;
+    let t688 = t591 + t592 * t686;
+    let t689 = t683
+        + t615
+            * (t616
+                * (T::lit(1.5) * (t609 * t687 / (t613 * t614))
+                    - T::lit(0.125) * (t607 * t686 / t614)
+                    - T::lit(0.5) * (t687 / t614 + t606 * t688 / t614)));
+    let t690 = t615 * (t683 + T::lit(0.5) * (t688 / t610 - t612 * t686 / t614) - t685);
+    let t691 = t690 - t689;
+    let t692 = -t685 - t691;
+    let t693 = t619 * t692;
+    let t694 = t591 + t592 * t692;
+    let t695 = t689
+        + t625
+            * (t626
+                * (T::lit(1.5) * (t620 * t693 / (t623 * t624))
+                    - T::lit(0.125) * (t618 * t692 / t624)
+                    - T::lit(0.5) * (t693 / t624 + t617 * t694 / t624)));
+    let t696 = t685
+        + (t690
+            + t625 * (T::lit(0.5) * (t694 / t621 - t622 * t692 / t624) - t685 - t691));
+    let t697 = t695 - t696;
+    let t698 = t629 * t697;
+    let t699 = t591 + t592 * t697;
+    let t700 = t695
+        + t636
+            * (t637
+                * (T::lit(1.5) * (t630 * t698 / (t634 * t635))
+                    - T::lit(0.125) * (t628 * t697 / t635)
+                    - T::lit(0.5) * (t698 / t635 + t627 * t699 / t635)));
+    let t701 = t636 * (t695 + T::lit(0.5) * (t699 / t631 - t633 * t697 / t635) - t696);
+    let t702 = t701 - t700;
+    let t703 = -t696;
+    let t704 = t703 - t702;
+    let t705 = t640 * t704;
+    let t706 = t591 + t592 * t704;
+    let t707 = t700
+        + t646
+            * (t647
+                * (T::lit(1.5) * (t641 * t705 / (t644 * t645))
+                    - T::lit(0.125) * (t639 * t704 / t645)
+                    - T::lit(0.5) * (t705 / t645 + t638 * t706 / t645)));
+    let t708 = t701
+        + t646 * (T::lit(0.5) * (t706 / t642 - t643 * t704 / t645) - t696 - t702);
+    let t709 = t707 - t708;
+    let t710 = t709 - t696;
+    let t711 = t650 * t710;
+    let t712 = t591 + t592 * t710;
+    let t713 = t707
+        + t657
+            * (t658
+                * (T::lit(1.5) * (t651 * t711 / (t655 * t656))
+                    - T::lit(0.125) * (t649 * t710 / t656)
+                    - T::lit(0.5) * (t711 / t656 + t648 * t712 / t656)));
+    let t714 = t657 * (t709 + T::lit(0.5) * (t712 / t652 - t654 * t710 / t656) - t696);
+    let t715 = t708 + (t714 - t713);
+    let t716 = t703 - t715;
+    let t717 = t661 * t716;
+    let t718 = t591 + t592 * t716;
+    let t719 = t713
+        + t668
+            * (t669
+                * (T::lit(1.5) * (t662 * t717 / (t666 * t667))
+                    - T::lit(0.125) * (t660 * t716 / t667)
+                    - T::lit(0.5) * (t717 / t667 + t659 * t718 / t667))) - t708
+        - (t696
+            + (t714
+                + t668
+                    * (T::lit(0.5) * (t718 / t663 - t665 * t716 / t667) - t696 - t715)));
+    let t720 = t674 * t719;
+    let t721 = t591 + t592 * t719;
+    let t722 = T::PI()
+        * (t591
+            + t592
+                * (t719
+                    + t678
+                        * (t678
+                            * ((T::lit(1.5) * (t671 * t720 / (t676 * t677))
+                                - T::lit(0.125) * (t673 * t719 / t677)
+                                - T::lit(0.5) * (t720 / t677 + t670 * t721 / t677))
+                                * (T::lit(0.5) * (t674 / t672) - t664 - t669))
+                            - (t719
+                                + T::lit(0.5) * (t721 / t672 - t675 * t719 / t677)))));
+    let t723 = R_t * R_t;
+    let t724 = t723 * t723 * (Omega_t * Omega_t);
+    let t725 = t722 * t724;
+    let t726 = z_t * (t3 * rho) * t725;
+    let t727 = rho * t724;
+    let t728 = t722 * (x_t * t727 - t727 * (t4 * z_t));
+    let t729 = t32 * t728;
+    let t730 = -(t407 * t726) - t26 * t729;
+    let t731 = (T::lit(0.5) * (t54 * t61) - t36) * (t53 * t730) + t50 * t726
+        - t52 * t729;
+    let t732 = t421 * t730 - t429 * t731;
+    let t733 = t730 - t427 * t731 - t428 * t732;
+    let t734 = t36 * t733;
+    let t735 = M_beta * t11;
+    let t736 = t88 * (t11 * (I_beta * t42));
+    let t737 = t13 * t36;
+    let t738 = t16 * t737;
+    let t739 = t27 * t737;
+    let t740 = t31 * t36;
+    let t741 = t58 * t426;
+    let t742 = t415 - t431 * t740 - t425 * t741;
+    let t743 = Ixz * t32;
+    let t744 = T::lit(0.5) * (t57 * (t13 * t426));
+    let t745 = t513 - t523 * t740 - t521 * t741;
+    let t746 = t577 - t584 * t740 - t582 * t741;
+    let t747 = t728 - t733 * t740 - t731 * t741;
+    let t748 = t19 * t36;
+    let t749 = T::lit(0.5) * (t54 * t57);
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -10961,47 +10123,34 @@ pub fn jacobian_inputs<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
-            t14 * (t503 - t781 * t763),
-            t14 * (t587 - t781 * t764),
-            t14 * (t662 - t781 * t765),
-            -(t779 * t6 * t36 * t766),
+            t10 * (t354 - t431 * t432),
+            t10 * (t479 - t432 * t523),
+            t10 * (t562 - t432 * t584),
+            -(t735 * (t12 * t734)),
+        ],
+        [t403 * t736, t510 * t736, t574 * t736, rho * (t10 * t725)],
+        [
+            t10 * (t431 * t738 - t361 - t362),
+            t10 * (t523 * t738 - t485 - t486),
+            t10 * (t584 * t738 - t565 - t566),
+            t737 * (t733 * t735),
         ],
         [
-            t780 * t519,
-            t780 * t597,
-            t780 * t664,
-            t14 * rho * t720 * t721 * T::PI() * t718,
+            t3 * (t742 * t743 + (t373 + t431 * t739) - t405 - t425 * t744),
+            t3 * (t743 * t745 + (t495 + t523 * t739) - t511 - t521 * t744),
+            t3 * (t743 * t746 + (t572 + t584 * t739) - t575 - t582 * t744),
+            t3 * (t743 * t747 + t733 * t739 - t727 * (z_t * t722) - t731 * t744),
         ],
         [
-            t14 * (t778 * t763 - t520 - t521),
-            t14 * (t778 * t764 - t598 - t599),
-            t14 * (t778 * t765 - t665 - t666),
-            t779 * t7 * t36 * t766,
+            t22 * (t364 - t431 * t748 - t430 * t749),
+            t22 * (t488 - t523 * t748 - t522 * t749),
+            t22 * (t568 - t584 * t748 - t583 * t749),
+            t22 * (-(t733 * t748) - t732 * t749),
         ],
-        [
-            t3
-                * (t536 + t775 * t769 + t776 * t763 - t531 - t533
-                    - T::lit(0.5) * (t777 * t750)),
-            t3
-                * (t610 + t775 * t770 + t776 * t764 - t606 - t607
-                    - T::lit(0.5) * (t777 * t751)),
-            t3
-                * (t676 + t775 * t771 + t776 * t765 - t673 - t674
-                    - T::lit(0.5) * (t777 * t753)),
-            t3
-                * (t775 * t772 + t776 * t766 - t722 * z_t * T::PI() * t718
-                    - T::lit(0.5) * (t777 * t754)),
-        ],
-        [
-            t24 * (t540 - t773 * t763 - T::lit(0.5) * (t774 * t757)),
-            t24 * (t617 - t773 * t764 - T::lit(0.5) * (t774 * t758)),
-            t24 * (t680 - t773 * t765 - T::lit(0.5) * (t774 * t759)),
-            t24 * (-(t773 * t766) - T::lit(0.5) * (t774 * t760)),
-        ],
-        [t26 * t769, t26 * t770, t26 * t771, t26 * t772],
-        [t36 * t763, t36 * t764, t36 * t765, t36 * t766],
-        [t48 * t757, t48 * t758, t48 * t759, t48 * t760],
-        [t755 * t750, t755 * t751, t755 * t753, t755 * t754],
+        [t32 * t742, t32 * t745, t32 * t746, t32 * t747],
+        [t36 * t431, t36 * t523, t36 * t584, t734],
+        [t54 * t430, t54 * t522, t54 * t583, t54 * t732],
+        [t425 * t426, t426 * t521, t426 * t582, t426 * t731],
     ])
 }
 /// State derivative [q̇; u̇] (calls `qdot` and `udot`); `Err` as `udot`.

@@ -101,7 +101,7 @@ pub fn forcing<T: Real>(
 ) -> [T; 1] {
     let [theta, T_] = *q;
     let [m, l, g, _] = *params;
-    [T_ - m * l * g * theta.sin()]
+    [T_ - theta.sin() * (g * (m * l))]
 }
 /// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -131,14 +131,15 @@ pub fn udot<T: Real>(
 ) -> Result<[T; 1], crate::real::KernelError> {
     let [theta, T_] = *q;
     let [m, l, g, _] = *params;
-    let t0 = m * (l * l);
-    let t1 = t0 - t0 * T::pivot_tolerance();
-    if !T::positive(t1) {
+    let t0 = m * l;
+    let t1 = l * t0;
+    let t2 = t1 - t1 * T::pivot_tolerance();
+    if !T::positive(t2) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    Ok([(T_ - m * l * g * theta.sin()) / t0])
+    Ok([(T_ - t0 * (theta.sin() * g)) / t1])
 }
 /// The declared outputs.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -177,7 +178,7 @@ pub fn jacobian_state<T: Real>(
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(1.0)],
         [T::lit(0.0), -(T::lit(1.0) / tau), T::lit(0.0)],
-        [-(t2 * g * theta.cos()), t2 * t2 / m, T::lit(0.0)],
+        [-(theta.cos() * (g * t2)), t2 * t2 / m, T::lit(0.0)],
     ])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).

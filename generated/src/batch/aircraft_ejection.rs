@@ -38,9 +38,9 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
         [m, T::lit(0.0), T::lit(0.0), T::lit(0.0), t6, t9],
         [T::lit(0.0), m, T::lit(0.0), t7, T::lit(0.0), t10],
         [T::lit(0.0), T::lit(0.0), m, t8, t11, T::lit(0.0)],
-        [T::lit(0.0), t7, t8, Ixx + t12 + t13 - m * (t4 + t5), t0, t1],
-        [t6, T::lit(0.0), t11, t0, Iyy + t12 + t14 - m * (t3 + t5), t2],
-        [t9, t10, T::lit(0.0), t1, t2, Izz + t13 + t14 - m * (t3 + t4)],
+        [T::lit(0.0), t7, t8, t13 + (Ixx + t12) - m * (t4 + t5), t0, t1],
+        [t6, T::lit(0.0), t11, t0, t14 + (Iyy + t12) - m * (t3 + t5), t2],
+        [t9, t10, T::lit(0.0), t1, t2, t14 + (Izz + t13) - m * (t3 + t4)],
     ]
 }
 /// Batched [`crate::aircraft_ejection::forcing`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -59,46 +59,46 @@ pub fn forcing<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [u_2, v, w, p, q_2, r] = *u;
     let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, xe, ye, ze, g] = *params;
     let [X, Y, Z, L, M, N, mdot, VRx, VRy, VRz, _] = *inputs;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = phi.cos();
-    let t3 = phi.sin();
-    let t4 = xcg * xcg;
-    let t5 = ycg * ycg;
-    let t6 = zcg * zcg;
-    let t7 = m * xcg;
-    let t8 = t7 * ycg - Ixy;
-    let t9 = t7 * zcg - Ixz;
-    let t10 = m * ycg;
-    let t11 = t10 * zcg - Iyz;
-    let t12 = m * g;
-    let t13 = t12 * t0;
-    let t14 = u_2 + zcg * q_2 - ycg * r;
-    let t15 = v + xcg * r - zcg * p;
-    let t16 = w + ycg * p - xcg * q_2;
-    let t17 = t10 * g;
-    let t18 = m * zcg;
-    let t19 = t18 * g;
-    let t20 = t7 * g * t0;
-    let t21 = ye * mdot;
-    let t22 = ze * mdot;
-    let t23 = xe * mdot;
-    let t24 = q_2 * t16 - r * t15;
-    let t25 = r * t14 - p * t16;
-    let t26 = p * t15 - q_2 * t14;
-    let t27 = p * (Ixx - m * (t5 + t6)) + q_2 * t8 + r * t9;
-    let t28 = p * t8 + q_2 * (Iyy - m * (t4 + t6)) + r * t11;
-    let t29 = p * t9 + q_2 * t11 + r * (Izz - m * (t4 + t5));
+    let t0 = theta.sin();
+    let t1 = m * g;
+    let t2 = w + ycg * p - q_2 * xcg;
+    let t3 = v + xcg * r - p * zcg;
+    let t4 = q_2 * t2 - r * t3;
+    let t5 = phi.sin();
+    let t6 = theta.cos();
+    let t7 = t1 * t6;
+    let t8 = u_2 + q_2 * zcg - ycg * r;
+    let t9 = r * t8 - p * t2;
+    let t10 = phi.cos();
+    let t11 = p * t3 - q_2 * t8;
+    let t12 = m * ycg;
+    let t13 = g * t12;
+    let t14 = m * zcg;
+    let t15 = g * t14;
+    let t16 = zcg * t12 - Iyz;
+    let t17 = m * xcg;
+    let t18 = ycg * t17 - Ixy;
+    let t19 = xcg * xcg;
+    let t20 = zcg * zcg;
+    let t21 = q_2 * (Iyy - m * (t19 + t20)) + (r * t16 + p * t18);
+    let t22 = mdot * ye;
+    let t23 = mdot * ze;
+    let t24 = ycg * ycg;
+    let t25 = zcg * t17 - Ixz;
+    let t26 = q_2 * t16 + (r * (Izz - m * (t19 + t24)) + p * t25);
+    let t27 = t17 * (g * t6);
+    let t28 = mdot * xe;
+    let t29 = q_2 * t18 + (r * t25 + p * (Ixx - m * (t20 + t24)));
     [
-        X + mdot * VRx - t12 * t1 - m * t24,
-        Y + mdot * VRy + t13 * t3 - m * t25,
-        Z + mdot * VRz + t13 * t2 - m * t26,
-        L + t17 * t0 * t2 + t21 * VRz + r * t28 + t18 * t25 - t19 * t0 * t3 - t22 * VRy
-            - q_2 * t29 - t10 * t26,
-        M + t22 * VRx + p * t29 + t7 * t26 - t19 * t1 - t20 * t2 - t23 * VRz - r * t27
-            - t18 * t24,
-        N + t17 * t1 + t20 * t3 + t23 * VRy + q_2 * t27 + t10 * t24 - t21 * VRx - p * t28
-            - t7 * t25,
+        X + mdot * VRx - t0 * t1 - m * t4,
+        mdot * VRy + (t5 * t7 + Y) - m * t9,
+        mdot * VRz + (t7 * t10 + Z) - m * t11,
+        L + (VRz * t22 + (r * t21 + (t6 * (t10 * t13 - t5 * t15) + t9 * t14)))
+            - VRy * t23 - q_2 * t26 - t11 * t12,
+        VRx * t23 + (M + (t11 * t17 + p * t26)) - t0 * t15 - t10 * t27 - VRz * t28
+            - r * t29 - t4 * t14,
+        t0 * t13 + (N + (t5 * t27 + (VRy * t28 + (t4 * t12 + q_2 * t29)))) - VRx * t22
+            - p * t21 - t9 * t17,
     ]
 }
 /// Batched [`crate::aircraft_ejection::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -125,22 +125,23 @@ pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 0,
             },
         );
-    let t2 = psi.cos();
-    let t3 = psi.sin();
-    let t4 = theta.sin();
-    let t5 = phi.cos();
-    let t6 = phi.sin();
-    let t7 = t2 * t4;
-    let t8 = t3 * t4;
-    let t9 = q_2 * t6 + r * t5;
+    let t2 = psi.sin();
+    let t3 = phi.sin();
+    let t4 = phi.cos();
+    let t5 = psi.cos();
+    let t6 = theta.sin();
+    let t7 = t5 * t6;
+    let t8 = t0 * u_2;
+    let t9 = t2 * t6;
+    let t10 = t3 * q_2 + t4 * r;
     guards
         .finish([
-            u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
-            u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
-            v * t0 * t6 + w * t0 * t5 - u_2 * t4,
-            p + t9 * theta.tan(),
-            q_2 * t5 - r * t6,
-            t9 / t0,
+            v * (t3 * t7 - t2 * t4) + (w * (t2 * t3 + t4 * t7) + t5 * t8),
+            v * (t4 * t5 + t3 * t9) + (w * (t4 * t9 - t3 * t5) + t2 * t8),
+            t0 * (t3 * v + w * t4) - t6 * u_2,
+            p + t10 * theta.tan(),
+            t4 * q_2 - t3 * r,
+            t10 / t0,
         ])
 }
 /// Batched [`crate::aircraft_ejection::udot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -170,96 +171,96 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
         );
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = m * (t1 + t2);
-    let t4 = m * t2;
-    let t5 = m * t1;
-    let t6 = Ixx - t3;
-    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    let t3 = Ixx - m * (t1 + t2);
+    let t4 = m * t1;
+    let t5 = m * t2;
+    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
     guards
         .check(
-            T::positive(t7),
+            T::positive(t6),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
-    let t8 = xcg * xcg;
-    let t9 = m * (t8 + t2);
-    let t10 = m * xcg;
-    let t11 = t10 * ycg - Ixy;
-    let t12 = m * t8;
-    let t13 = T::lit(1.0) / t6;
-    let t14 = Iyy - t9;
-    let t15 = t14 - t13 * (t11 * t11);
-    let t16 = t15 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    let t7 = xcg * xcg;
+    let t8 = Iyy - m * (t2 + t7);
+    let t9 = m * xcg;
+    let t10 = ycg * t9 - Ixy;
+    let t11 = T::lit(1.0) / t3;
+    let t12 = t10 * t11;
+    let t13 = t8 - t10 * t12;
+    let t14 = m * t7;
+    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
     guards
         .check(
-            T::positive(t16),
+            T::positive(t15),
             crate::real::KernelError::NonPositivePivot {
                 index: 4,
             },
         );
-    let t17 = m * (t8 + t1);
-    let t18 = t10 * zcg - Ixz;
+    let t16 = Izz - m * (t1 + t7);
+    let t17 = zcg * t9 - Ixz;
+    let t18 = t11 * t17;
     let t19 = m * ycg;
-    let t20 = t13 * t11;
-    let t21 = t19 * zcg - Iyz;
-    let t22 = t21 - t20 * t18;
-    let t23 = T::lit(1.0) / t15;
-    let t24 = Izz - t17;
-    let t25 = t24 - t13 * (t18 * t18) - t23 * (t22 * t22);
-    let t26 = t25 - (Izz + t5 + t12 - t17) * T::pivot_tolerance();
+    let t20 = zcg * t19 - Iyz;
+    let t21 = t20 - t12 * t17;
+    let t22 = T::lit(1.0) / t13;
+    let t23 = t21 * t22;
+    let t24 = t16 - t17 * t18 - t21 * t23;
+    let t25 = t24 - T::pivot_tolerance() * (t16 + (t4 + t14));
     guards
         .check(
-            T::positive(t26),
+            T::positive(t25),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t27 = theta.cos();
-    let t28 = theta.sin();
-    let t29 = phi.cos();
-    let t30 = phi.sin();
-    let t31 = m * g;
-    let t32 = t31 * t27;
-    let t33 = u_2 + zcg * q_2 - ycg * r;
-    let t34 = v + xcg * r - zcg * p;
-    let t35 = w + ycg * p - xcg * q_2;
-    let t36 = t19 * g;
-    let t37 = m * zcg;
-    let t38 = t37 * g;
-    let t39 = t10 * g * t27;
-    let t40 = ye * mdot;
-    let t41 = ze * mdot;
-    let t42 = xe * mdot;
-    let t43 = q_2 * t35 - r * t34;
-    let t44 = r * t33 - p * t35;
-    let t45 = p * t34 - q_2 * t33;
-    let t46 = p * t6 + q_2 * t11 + r * t18;
-    let t47 = p * t11 + q_2 * t14 + r * t21;
-    let t48 = p * t18 + q_2 * t21 + r * t24;
-    let t49 = X + mdot * VRx - t31 * t28 - m * t43;
-    let t50 = Y + mdot * VRy + t32 * t30 - m * t44;
-    let t51 = Z + mdot * VRz + t32 * t29 - m * t45;
-    let t52 = L + t36 * t27 * t29 + t40 * VRz + r * t47 + t37 * t44 + zcg * t50
-        - t38 * t27 * t30 - t41 * VRy - q_2 * t48 - t19 * t45 - ycg * t51;
-    let t53 = M + t41 * VRx + p * t48 + t10 * t45 + xcg * t51 - t38 * t28 - t39 * t29
-        - t42 * VRz - r * t46 - t37 * t43 - zcg * t49 - t20 * t52;
-    let t54 = t13 * t18;
-    let t55 = t23 * t22;
-    let t56 = N + t36 * t28 + t39 * t30 + t42 * VRy + q_2 * t46 + t19 * t43 + ycg * t49
-        - t40 * VRx - p * t47 - t10 * t44 - xcg * t50 - t54 * t52 - t55 * t53;
-    let t57 = T::lit(1.0) / t25;
-    let t58 = t23 * t53 - t55 * t57 * t56;
-    let t59 = t13 * t52 - t20 * t58 - t54 * t57 * t56;
-    let t60 = T::lit(1.0) / m;
+    let t26 = theta.sin();
+    let t27 = m * g;
+    let t28 = w + ycg * p - xcg * q_2;
+    let t29 = v + xcg * r - zcg * p;
+    let t30 = q_2 * t28 - r * t29;
+    let t31 = X + mdot * VRx - t26 * t27 - m * t30;
+    let t32 = T::lit(1.0) / m;
+    let t33 = t10 * q_2 + (t17 * r + t3 * p);
+    let t34 = mdot * xe;
+    let t35 = phi.sin();
+    let t36 = theta.cos();
+    let t37 = g * (t9 * t36);
+    let t38 = t19 * g;
+    let t39 = mdot * ye;
+    let t40 = t8 * q_2 + (t20 * r + t10 * p);
+    let t41 = u_2 + zcg * q_2 - ycg * r;
+    let t42 = r * t41 - p * t28;
+    let t43 = t27 * t36;
+    let t44 = mdot * VRy + (t35 * t43 + Y) - m * t42;
+    let t45 = phi.cos();
+    let t46 = m * zcg;
+    let t47 = g * t46;
+    let t48 = mdot * ze;
+    let t49 = t20 * q_2 + (t16 * r + t17 * p);
+    let t50 = p * t29 - q_2 * t41;
+    let t51 = mdot * VRz + (t43 * t45 + Z) - m * t50;
+    let t52 = L
+        + (t39 * VRz
+            + (r * t40 + (t42 * t46 + (t36 * (t38 * t45 - t35 * t47) + zcg * t44))))
+        - VRy * t48 - q_2 * t49 - t19 * t50 - ycg * t51;
+    let t53 = VRx * t48 + (M + (p * t49 + (xcg * t51 + t9 * t50))) - t26 * t47
+        - t37 * t45 - t34 * VRz - r * t33 - t30 * t46 - zcg * t31 - t12 * t52;
+    let t54 = t26 * t38
+        + (N + (t35 * t37 + (VRy * t34 + (q_2 * t33 + (ycg * t31 + t19 * t30)))))
+        - VRx * t39 - p * t40 - t9 * t42 - xcg * t44 - t18 * t52;
+    let t55 = (t54 - t23 * t53) * (T::lit(1.0) / t24);
+    let t56 = t22 * t53 - t23 * t55;
+    let t57 = t11 * t52 - t12 * t56 - t18 * t55;
     guards
         .finish([
-            t60 * t49 + ycg * t57 * t56 - zcg * t58,
-            t60 * t50 + zcg * t59 - xcg * t57 * t56,
-            t60 * t51 + xcg * t58 - ycg * t59,
-            t59,
-            t58,
-            t57 * t56,
+            t31 * t32 + ycg * t55 - zcg * t56,
+            t32 * t44 + zcg * t57 - xcg * t55,
+            t32 * t51 + xcg * t56 - ycg * t57,
+            t57,
+            t56,
+            t55,
         ])
 }
 /// Batched [`crate::aircraft_ejection::impulse_response`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -287,26 +288,26 @@ pub fn impulse_response<T: crate::batch::Lanes<L>, const L: usize>(
         );
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = m * (t1 + t2);
-    let t4 = m * t2;
-    let t5 = m * t1;
-    let t6 = Ixx - t3;
-    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    let t3 = Ixx - m * (t1 + t2);
+    let t4 = m * t1;
+    let t5 = m * t2;
+    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
     guards
         .check(
-            T::positive(t7),
+            T::positive(t6),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
-    let t8 = xcg * xcg;
-    let t9 = m * (t8 + t2);
-    let t10 = m * xcg;
-    let t11 = t10 * ycg - Ixy;
-    let t12 = m * t8;
-    let t13 = T::lit(1.0) / t6;
-    let t14 = Iyy - t9 - t13 * (t11 * t11);
-    let t15 = t14 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    let t7 = xcg * xcg;
+    let t8 = Iyy - m * (t2 + t7);
+    let t9 = m * xcg;
+    let t10 = ycg * t9 - Ixy;
+    let t11 = T::lit(1.0) / t3;
+    let t12 = t10 * t11;
+    let t13 = t8 - t10 * t12;
+    let t14 = m * t7;
+    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
     guards
         .check(
             T::positive(t15),
@@ -314,39 +315,36 @@ pub fn impulse_response<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 4,
             },
         );
-    let t16 = m * (t8 + t1);
-    let t17 = t10 * zcg - Ixz;
-    let t18 = t13 * t11;
-    let t19 = m * ycg * zcg - Iyz - t18 * t17;
-    let t20 = T::lit(1.0) / t14;
-    let t21 = Izz - t16 - t13 * (t17 * t17) - t20 * (t19 * t19);
-    let t22 = t21 - (Izz + t5 + t12 - t16) * T::pivot_tolerance();
+    let t16 = Izz - m * (t1 + t7);
+    let t17 = zcg * t9 - Ixz;
+    let t18 = t11 * t17;
+    let t19 = ycg * (m * zcg) - Iyz - t12 * t17;
+    let t20 = T::lit(1.0) / t13;
+    let t21 = t19 * t20;
+    let t22 = t16 - t17 * t18 - t19 * t21;
+    let t23 = t22 - T::pivot_tolerance() * (t16 + (t4 + t14));
     guards
         .check(
-            T::positive(t22),
+            T::positive(t23),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t23 = ye * VRz * dm + zcg * VRy * dm - ze * VRy * dm - ycg * VRz * dm;
-    let t24 = ze * VRx * dm + xcg * VRz * dm - xe * VRz * dm - zcg * VRx * dm
-        - t18 * t23;
-    let t25 = t13 * t17;
-    let t26 = t20 * t19;
-    let t27 = xe * VRy * dm + ycg * VRx * dm - ye * VRx * dm - xcg * VRy * dm - t25 * t23
-        - t26 * t24;
-    let t28 = T::lit(1.0) / t21;
-    let t29 = t20 * t24 - t26 * t28 * t27;
-    let t30 = t13 * t23 - t18 * t29 - t25 * t28 * t27;
-    let t31 = T::lit(1.0) / m;
+    let t24 = dm * (T::lit(1.0) / m);
+    let t25 = dm * (VRz * (ye - ycg) + VRy * (zcg - ze));
+    let t26 = dm * (VRx * (ze - zcg) + VRz * (xcg - xe)) - t12 * t25;
+    let t27 = (dm * (VRy * (xe - xcg) + VRx * (ycg - ye)) - t18 * t25 - t21 * t26)
+        * (T::lit(1.0) / t22);
+    let t28 = t20 * t26 - t21 * t27;
+    let t29 = t11 * t25 - t12 * t28 - t18 * t27;
     guards
         .finish([
-            t31 * VRx * dm + ycg * t28 * t27 - zcg * t29,
-            t31 * VRy * dm + zcg * t30 - xcg * t28 * t27,
-            t31 * VRz * dm + xcg * t29 - ycg * t30,
-            t30,
+            t24 * VRx + ycg * t27 - zcg * t28,
+            t24 * VRy + zcg * t29 - xcg * t27,
+            t24 * VRz + xcg * t28 - ycg * t29,
             t29,
-            t28 * t27,
+            t28,
+            t27,
         ])
 }
 /// Batched [`crate::aircraft_ejection::mass_property_rates`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -363,21 +361,22 @@ pub fn mass_property_rates<T: crate::batch::Lanes<L>, const L: usize>(
 ) -> [T; 10] {
     let [m, xcg, ycg, zcg, _, _, _, _, _, _, xe, ye, ze, _] = *params;
     let [_, _, _, _, _, _, mdot, _, _, _, _] = *inputs;
-    let t0 = T::lit(1.0) / m * mdot;
-    let t1 = xe * xe;
-    let t2 = ye * ye;
-    let t3 = ze * ze;
+    let t0 = mdot * (T::lit(1.0) / m);
+    let t1 = ye * ye;
+    let t2 = ze * ze;
+    let t3 = xe * xe;
+    let t4 = mdot * xe;
     [
         mdot,
-        t0 * (xe - xcg),
+        (xe - xcg) * t0,
         t0 * (ye - ycg),
         t0 * (ze - zcg),
+        mdot * (t1 + t2),
         mdot * (t2 + t3),
         mdot * (t1 + t3),
-        mdot * (t1 + t2),
-        xe * ye * mdot,
-        ye * ze * mdot,
-        xe * ze * mdot,
+        ye * t4,
+        ze * (mdot * ye),
+        ze * t4,
     ]
 }
 /// Batched [`crate::aircraft_ejection::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

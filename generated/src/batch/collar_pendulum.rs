@@ -19,7 +19,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L_>, const L_: usize>(
 ) -> [[T; 1]; 1] {
     let [M, m, L, _] = *params;
     let [r, _, _] = *specified;
-    [[T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r)]]
+    [[m * (r * r) + M * (L * L) * T::lit(0.3333333333333333)]]
 }
 /// Batched [`crate::collar_pendulum::forcing`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
@@ -37,10 +37,10 @@ pub fn forcing<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [w] = *u;
     let [M, m, L, g] = *params;
     let [r, r_dot, _] = *specified;
-    let t0 = theta.sin();
+    let t0 = r * m;
     [
-        -(T::lit(0.5) * (M * L * g * t0)) - m * g * r * t0
-            - T::lit(2.0) * (m * w * r * r_dot),
+        -((L * (T::lit(0.5) * M) + t0) * (theta.sin() * g))
+            - w * (t0 * (T::lit(2.0) * r_dot)),
     ]
 }
 /// Batched [`crate::collar_pendulum::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -75,20 +75,21 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [w] = *u;
     let [M, m, L, g] = *params;
     let [r, r_dot, _] = *specified;
-    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
-    let t1 = t0 - t0 * T::pivot_tolerance();
+    let t0 = r * m;
+    let t1 = M * L;
+    let t2 = r * t0 + L * (T::lit(0.3333333333333333) * t1);
+    let t3 = t2 - t2 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t1),
+            T::positive(t3),
             crate::real::KernelError::NonPositivePivot {
                 index: 0,
             },
         );
-    let t2 = theta.sin();
     guards
         .finish([
-            (-(T::lit(0.5) * (M * L * g * t2)) - m * g * r * t2
-                - T::lit(2.0) * (m * w * r * r_dot)) / t0,
+            (-((t0 + t1 * T::lit(0.5)) * (theta.sin() * g))
+                - w * (t0 * (T::lit(2.0) * r_dot))) / t2,
         ])
 }
 /// Batched [`crate::collar_pendulum::constraint_forces`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -108,24 +109,30 @@ pub fn constraint_forces<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [w] = *u;
     let [M, m, L, g] = *params;
     let [r, r_dot, r_ddot] = *specified;
-    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
-    let t1 = t0 - t0 * T::pivot_tolerance();
+    let t0 = m * r;
+    let t1 = M * L;
+    let t2 = r * t0 + L * (T::lit(0.3333333333333333) * t1);
+    let t3 = t2 - t2 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t1),
+            T::positive(t3),
             crate::real::KernelError::NonPositivePivot {
                 index: 0,
             },
         );
-    let t2 = theta.sin();
-    let t3 = m * g;
-    let t4 = t3 * t2
-        + m
-            * (T::lit(2.0) * (w * r_dot)
-                + r
-                    * (-(T::lit(0.5) * (M * L * g * t2)) - t3 * r * t2
-                        - T::lit(2.0) * (m * w * r * r_dot)) / t0);
-    guards.finish([-(t3 * theta.cos()) - m * (w * w * r - r_ddot), t4])
+    let t4 = m * g;
+    let t5 = theta.sin();
+    let t6 = t4 * t5;
+    let t7 = w * r_dot;
+    guards
+        .finish([
+            -(theta.cos() * t4) - m * (w * (r * w) - r_ddot),
+            t6
+                + m
+                    * (r
+                        * (-(t1 * (g * (t5 * T::lit(0.5)))) - r * t6
+                            - t7 * (t0 * T::lit(2.0))) / t2 + T::lit(2.0) * t7),
+        ])
 }
 /// Batched [`crate::collar_pendulum::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///

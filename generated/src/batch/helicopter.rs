@@ -19,20 +19,23 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
     let [m, Ixx, Iyy, Izz, Ixz, _, _, Nb, R, Omega, _, _, I_beta, epsilon, _, _, M_beta,
     _, _, _, i_s, x_h, y_h, z_h, teeter, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _,
     _] = *params;
-    let t0 = -Ixz;
-    let t1 = T::lit(1.0) / Omega;
-    let t2 = t1 * t1;
-    let t3 = i_s.sin();
-    let t4 = i_s.cos();
-    let t5 = -teeter + T::lit(1.0);
-    let t6 = Nb * M_beta;
-    let t7 = t6 * y_h;
-    let t8 = T::lit(1.0) / I_beta;
-    let t9 = R * t2 * t8 * epsilon * M_beta;
-    let t10 = Nb * R * epsilon * M_beta;
-    let t11 = t8 * M_beta;
-    let t12 = t11 * y_h;
-    let t13 = Omega * Omega;
+    let t0 = i_s.sin();
+    let t1 = Nb * M_beta;
+    let t2 = i_s.cos();
+    let t3 = -Ixz;
+    let t4 = t1 * y_h;
+    let t5 = R * epsilon;
+    let t6 = T::lit(0.5) * (t1 * t5);
+    let t7 = t0 * z_h;
+    let t8 = t2 * x_h;
+    let t9 = T::lit(1.0) - teeter;
+    let t10 = M_beta * (T::lit(1.0) / I_beta);
+    let t11 = t9 * t10;
+    let t12 = t9 * (y_h * t10);
+    let t13 = T::lit(1.0) / Omega;
+    let t14 = t13 * t13;
+    let t15 = t14 + t14 * (t5 * t10);
+    let t16 = Omega * Omega;
     [
         [
             m,
@@ -41,7 +44,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t6 * t3,
+            t0 * t1,
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -63,7 +66,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t6 * t4),
+            -(t1 * t2),
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -73,10 +76,10 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             Ixx,
             T::lit(0.0),
-            t0,
-            -(t7 * t4),
+            t3,
+            -(t2 * t4),
             T::lit(0.0),
-            T::lit(0.5) * (t10 * t4),
+            t2 * t6,
         ],
         [
             T::lit(0.0),
@@ -85,28 +88,28 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             Iyy,
             T::lit(0.0),
-            t6 * z_h * t3 + t6 * x_h * t4,
-            T::lit(0.5) * t10,
+            t1 * (t7 + t8),
+            t6,
             T::lit(0.0),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t0,
+            t3,
             T::lit(0.0),
             Izz,
-            -(t7 * t3),
+            -(t0 * t4),
             T::lit(0.0),
-            T::lit(0.5) * (t10 * t3),
+            t0 * t6,
         ],
         [
-            t11 * t3 * t5,
+            t0 * t11,
             T::lit(0.0),
-            -(t11 * t4 * t5),
-            -(t12 * t4 * t5),
-            -(t11 * t5 * (-(x_h * t4) - z_h * t3)),
-            -(t12 * t3 * t5),
+            -(t2 * t11),
+            -(t2 * t12),
+            -(t11 * (-t8 - t7)),
+            -(t0 * t12),
             T::lit(1.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -116,7 +119,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t13 * (t2 + t9),
+            t15 * t16,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -126,9 +129,9 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t13 * (t2 * t4 + t9 * t4),
+            t16 * (t2 * t15),
             T::lit(0.0),
-            t13 * (t2 * t3 + t9 * t3),
+            t16 * (t0 * t15),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -152,979 +155,898 @@ pub fn forcing<T: crate::batch::Lanes<L>, const L: usize>(
     sigma_t, a_t, x_t, z_t, S_x, S_y, S_z, S_ht, a_ht, x_ht, alpha_ht, S_vf, a_vf, x_vf,
     z_vf] = *params;
     let [theta0, A1s, B1s, theta_tr] = *inputs;
-    let t0 = theta.cos();
-    let t1 = theta.sin();
-    let t2 = phi.cos();
-    let t3 = m * g;
-    let t4 = t3 * t0;
-    let t5 = w * q_2;
-    let t6 = v * r;
-    let t7 = v * p;
-    let t8 = u_2 * q_2;
-    let t9 = p * Ixx - r * Ixz;
-    let t10 = r * Izz - p * Ixz;
-    let t11 = i_s.sin();
-    let t12 = i_s.cos();
-    let t13 = q_2 * z_h;
-    let t14 = r * y_h;
-    let t15 = r * x_h;
-    let t16 = p * z_h;
-    let t17 = t15 - t16;
-    let t18 = p * y_h;
-    let t19 = q_2 * x_h;
-    let t20 = u_2 + t13 - t14;
-    let t21 = v + t15 - t16;
-    let t22 = w + t18 - t19;
-    let t23 = t12 * t20 + t11 * t22;
-    let t24 = t12 * t22 - t11 * t20;
-    let t25 = T::lit(1.0) / R;
-    let t26 = T::lit(1.0) / Omega;
-    let t27 = p * t12 + r * t11;
-    let t28 = R * R;
-    let t29 = t28 * t28;
-    let t30 = T::lit(1.0) / I_beta;
-    let t31 = rho * t29;
-    let t32 = t31 * a * chord * t30;
-    let t33 = R * t28;
-    let t34 = rho * t33;
-    let t35 = t34 * t26;
-    let t36 = t35 * a * chord * t30;
-    let t37 = t36 * epsilon;
-    let t38 = t37 * t23;
-    let t39 = t38 * theta0;
-    let t40 = q_2 * R * t26 * t30 * epsilon * M_beta;
-    let t41 = R * t26 * t30 * epsilon * M_beta;
-    let t42 = t41 * t27;
-    let t43 = q_2 * rho;
-    let t44 = t43 * t29;
-    let t45 = t44 * t26 * a * chord * t30;
-    let t46 = t31 * t26 * a * chord * t30;
-    let t47 = t46 * t27;
-    let t48 = t32 * B1s;
-    let t49 = t32 * A1s;
-    let t50 = t32 * theta_t;
-    let t51 = t32 * theta0;
-    let t52 = t25 * t25;
-    let t53 = t26 * t26;
-    let t54 = t21 * t21;
-    let t55 = t52 * t53;
-    let t56 = rho * t28 * t53;
-    let t57 = t56 * a * chord * t30;
-    let t58 = t57 * t54;
-    let t59 = t57 * theta_t;
-    let t60 = t59 * t54;
-    let t61 = t58 * theta0;
-    let t62 = t34 * t53 * a * chord * t30;
-    let t63 = t62 * t23 * t27;
-    let t64 = t36 * t23;
-    let t65 = t64 * B1s;
-    let t66 = t36 * theta_t;
-    let t67 = t66 * t23;
-    let t68 = t64 * theta0;
-    let t69 = t23 * t23;
-    let t70 = t57 * t69;
-    let t71 = t59 * t69;
-    let t72 = t70 * theta0;
-    let t73 = t45 * epsilon;
-    let t74 = t46 * epsilon;
-    let t75 = t74 * t27;
-    let t76 = t32 * epsilon;
-    let t77 = t76 * B1s;
-    let t78 = t76 * A1s;
-    let t79 = t76 * theta_t;
-    let t80 = t57 * epsilon;
-    let t81 = t80 * t54;
-    let t82 = t81 * B1s;
-    let t83 = t81 * A1s;
-    let t84 = t80 * theta_t;
-    let t85 = t81 * theta0;
-    let t86 = t62 * epsilon;
-    let t87 = t37 * theta_t;
-    let t88 = t87 * t23;
-    let t89 = t80 * t69;
-    let t90 = t89 * B1s;
-    let t91 = t89 * A1s;
-    let t92 = t89 * theta0;
-    let t93 = epsilon * epsilon;
-    let t94 = t57 * t93;
-    let t95 = t94 * t54;
-    let t96 = t95 * B1s;
-    let t97 = t95 * A1s;
-    let t98 = t94 * t69;
-    let t99 = t98 * B1s;
-    let t100 = t98 * A1s;
-    let t101 = epsilon * t93;
-    let t102 = t57 * t101 * theta_t;
-    let t103 = t62 * t101;
-    let t104 = t103 * t23 * t27;
-    let t105 = t36 * t101;
-    let t106 = t105 * t23;
-    let t107 = t106 * theta0;
-    let t108 = t93 * t93;
-    let t109 = t45 * t108;
-    let t110 = t46 * t108;
-    let t111 = t110 * t27;
-    let t112 = t32 * t108;
-    let t113 = t112 * B1s;
-    let t114 = t112 * A1s;
-    let t115 = t36 * t108 * theta_t;
-    let t116 = t115 * t23;
-    let t117 = epsilon * t108;
-    let t118 = t53 * t30;
-    let t119 = t118 * K_beta;
-    let t120 = t119 * b1;
-    let t121 = t119 * a1;
-    let t122 = R * t30 * epsilon * M_beta;
-    let t123 = t122 * b1;
-    let t124 = t122 * a1;
-    let t125 = t46 * a0_dot;
-    let t126 = t32 * K1;
-    let t127 = t126 * a0;
-    let t128 = t126 * b1;
-    let t129 = t126 * a1;
-    let t130 = t57 * K1;
-    let t131 = t130 * a0;
-    let t132 = t131 * t69;
-    let t133 = t130 * b1;
-    let t134 = t130 * a1;
-    let t135 = t74 * a0_dot;
-    let t136 = t76 * K1;
-    let t137 = t136 * a0;
-    let t138 = t136 * b1;
-    let t139 = t136 * a1;
-    let t140 = t80 * K1;
-    let t141 = t140 * a0;
-    let t142 = t141 * t69;
-    let t143 = t140 * b1;
-    let t144 = t143 * t69;
-    let t145 = t140 * a1;
-    let t146 = t145 * t69;
-    let t147 = t46 * t93;
-    let t148 = t94 * K1;
-    let t149 = t148 * a0;
-    let t150 = t148 * b1;
-    let t151 = t150 * t69;
-    let t152 = t148 * a1;
-    let t153 = t152 * t69;
-    let t154 = t110 * a0_dot;
-    let t155 = t112 * K1;
-    let t156 = t155 * b1;
-    let t157 = t155 * a1;
-    let t158 = t57 * b1;
-    let t159 = t158 * t54;
-    let t160 = t57 * a1;
-    let t161 = t160 * t54;
-    let t162 = t62 * a0_dot;
-    let t163 = t162 * t23;
-    let t164 = t36 * a0;
-    let t165 = t164 * t23;
-    let t166 = t158 * t69;
-    let t167 = t160 * t69;
-    let t168 = t131 * t54;
-    let t169 = t36 * K1;
-    let t170 = t169 * a0;
-    let t171 = t170 * t23;
-    let t172 = t169 * b1 * t23;
-    let t173 = t80 * b1;
-    let t174 = t173 * t54;
-    let t175 = t80 * a1;
-    let t176 = t175 * t54;
-    let t177 = t86 * a0_dot;
-    let t178 = t177 * t23;
-    let t179 = t37 * a0;
-    let t180 = t179 * t23;
-    let t181 = t37 * a1;
-    let t182 = t181 * t23;
-    let t183 = t173 * t69;
-    let t184 = t175 * t69;
-    let t185 = t141 * t54;
-    let t186 = t143 * t54;
-    let t187 = t145 * t54;
-    let t188 = t37 * K1;
-    let t189 = t188 * a0;
-    let t190 = t189 * t23;
-    let t191 = t94 * b1;
-    let t192 = t191 * t54;
-    let t193 = t94 * a1;
-    let t194 = t193 * t54;
-    let t195 = t62 * t93;
-    let t196 = t195 * a0_dot;
-    let t197 = t196 * t23;
-    let t198 = t191 * t69;
-    let t199 = t193 * t69;
-    let t200 = t150 * t54;
-    let t201 = t152 * t54;
-    let t202 = t103 * a0_dot;
-    let t203 = t202 * t23;
-    let t204 = t105 * a0;
-    let t205 = t204 * t23;
-    let t206 = t105 * a1 * t23;
-    let t207 = t105 * K1;
-    let t208 = t207 * a0;
-    let t209 = t208 * t23;
-    let t210 = t62 * b1_dot;
-    let t211 = t210 * t23;
-    let t212 = t86 * b1_dot;
-    let t213 = t212 * t23;
-    let t214 = t195 * b1_dot;
-    let t215 = t214 * t23;
-    let t216 = t103 * b1_dot * t23;
-    let t217 = t36 * t93;
-    let t218 = t217 * a1;
-    let t219 = t218 * t23;
-    let t220 = t37 * t21;
-    let t221 = t43 * t33 * t53 * a * chord * t30;
-    let t222 = t221 * t21;
-    let t223 = t36 * t21;
-    let t224 = t223 * A1s;
-    let t225 = t221 * t101;
-    let t226 = t225 * t21;
-    let t227 = t105 * t21;
-    let t228 = t169 * a1;
-    let t229 = t228 * t21;
-    let t230 = t37 * b1;
-    let t231 = t230 * t21;
-    let t232 = t188 * a1;
-    let t233 = t105 * b1 * t21;
-    let t234 = t217 * b1;
-    let t235 = t234 * t21;
-    let t236 = t62 * a1_dot;
-    let t237 = t236 * t21;
-    let t238 = t86 * a1_dot;
-    let t239 = t238 * t21;
-    let t240 = t195 * a1_dot;
-    let t241 = t240 * t21;
-    let t242 = t103 * a1_dot * t21;
-    let t243 = t32 * b1;
-    let t244 = t76 * b1;
-    let t245 = t32 * t93;
-    let t246 = t245 * b1;
-    let t247 = t112 * b1;
-    let t248 = t46 * a1_dot;
-    let t249 = t74 * a1_dot;
-    let t250 = t147 * a1_dot;
-    let t251 = t110 * a1_dot;
-    let t252 = t80 * t21 * t23;
-    let t253 = t66 * t21;
-    let t254 = t223 * theta0;
-    let t255 = t57 * t21 * t23;
-    let t256 = t87 * t21;
-    let t257 = t220 * theta0;
-    let t258 = t94 * t21 * t23;
-    let t259 = t258 * B1s;
-    let t260 = t227 * theta0;
-    let t261 = t115 * t21;
-    let t262 = t160 * t21 * t23;
-    let t263 = t175 * t21 * t23;
-    let t264 = t193 * t21 * t23;
-    let t265 = t143 * t21 * t23;
-    let t266 = t162 * t21;
-    let t267 = t170 * t21;
-    let t268 = t177 * t21;
-    let t269 = t189 * t21;
-    let t270 = t196 * t21;
-    let t271 = t150 * t21 * t23;
-    let t272 = t202 * t21;
-    let t273 = t208 * t21;
-    let t274 = t46 * b1_dot;
-    let t275 = t74 * b1_dot;
-    let t276 = t147 * b1_dot;
-    let t277 = t110 * b1_dot;
-    let t278 = t32 * a1;
-    let t279 = t76 * a1;
-    let t280 = t245 * a1;
-    let t281 = t112 * a1;
-    let t282 = t252 * A1s;
-    let t283 = t258 * A1s;
-    let t284 = t158 * t21 * t23;
-    let t285 = t173 * t21 * t23;
-    let t286 = t191 * t21 * t23;
-    let t287 = t145 * t21 * t23;
-    let t288 = t164 * t21;
-    let t289 = t179 * t21;
-    let t290 = t152 * t21 * t23;
-    let t291 = t204 * t21;
-    let t292 = t94 * theta_t;
-    let t293 = t195 * t23 * t27;
-    let t294 = t217 * t23;
-    let t295 = t294 * B1s;
-    let t296 = t32 * t101;
-    let t297 = t296 * theta0;
-    let t298 = t112 * theta_t;
-    let t299 = t217 * K1;
-    let t300 = t299 * b1 * t23;
-    let t301 = t46 * t101;
-    let t302 = t301 * a0_dot;
-    let t303 = t296 * K1 * a0;
-    let t304 = t221 * t93;
-    let t305 = t304 * t21;
-    let t306 = t217 * t21;
-    let t307 = t306 * A1s;
-    let t308 = t299 * a1 * t21;
-    let t309 = t46 * theta_t;
-    let t310 = t221 * t23;
-    let t311 = t35 * chord * t30;
-    let t312 = t311 * delta;
-    let t313 = t304 * t23;
-    let t314 = t311 * t93 * delta;
-    let t315 = t110 * theta_t;
-    let t316 = t74 * theta_t;
-    let t317 = t221 * b1;
-    let t318 = t62 * K1;
-    let t319 = t318 * b1;
-    let t320 = t230 * t23;
-    let t321 = t304 * b1;
-    let t322 = t234 * t23;
-    let t323 = t195 * K1;
-    let t324 = t323 * b1;
-    let t325 = t319 * b1_dot;
-    let t326 = t86 * K1;
-    let t327 = t326 * b1;
-    let t328 = t327 * b1_dot;
-    let t329 = t324 * b1_dot;
-    let t330 = b1 * b1;
-    let t331 = t37 * t330;
-    let t332 = t217 * t330;
-    let t333 = t236 * t23;
-    let t334 = t238 * t23;
-    let t335 = t240 * t23;
-    let t336 = t62 * b1;
-    let t337 = t336 * a1_dot;
-    let t338 = t86 * b1;
-    let t339 = t338 * a1_dot;
-    let t340 = t195 * b1;
-    let t341 = t340 * a1_dot;
-    let t342 = t59 * a1;
-    let t343 = t62 * a1;
-    let t344 = t36 * a1;
-    let t345 = t344 * t23;
-    let t346 = t221 * K1;
-    let t347 = t346 * a1;
-    let t348 = t292 * a1;
-    let t349 = t195 * a1;
-    let t350 = t304 * K1;
-    let t351 = t350 * a1;
-    let t352 = t343 * b1_dot;
-    let t353 = t86 * a1;
-    let t354 = t353 * b1_dot;
-    let t355 = t349 * b1_dot;
-    let t356 = t228 * b1;
-    let t357 = t232 * b1;
-    let t358 = t318 * a1;
-    let t359 = t358 * a1_dot;
-    let t360 = t326 * a1;
-    let t361 = t360 * a1_dot;
-    let t362 = t323 * a1;
-    let t363 = t362 * a1_dot;
-    let t364 = a1 * a1;
-    let t365 = t37 * t364;
-    let t366 = t217 * t364;
-    let t367 = t31 * t53 * a * chord * t30;
-    let t368 = t367 * a0_dot;
-    let t369 = t62 * theta_t;
-    let t370 = t369 * a0_dot;
-    let t371 = t367 * epsilon;
-    let t372 = t371 * a0_dot;
-    let t373 = t86 * theta_t;
-    let t374 = t373 * a0_dot;
-    let t375 = t367 * t101 * a0_dot;
-    let t376 = t103 * theta_t * a0_dot;
-    let t377 = t367 * t93;
-    let t378 = t377 * a0_dot;
-    let t379 = t46 * K1;
-    let t380 = t379 * b1;
-    let t381 = t74 * K1;
-    let t382 = t381 * b1;
-    let t383 = t301 * K1;
-    let t384 = t46 * a1;
-    let t385 = t74 * a1;
-    let t386 = t147 * a1;
-    let t387 = t32 * a0;
-    let t388 = t57 * a0;
-    let t389 = t379 * a0;
-    let t390 = t80 * a0;
-    let t391 = t45 * t101;
-    let t392 = t296 * a0;
-    let t393 = t383 * a0;
-    let t394 = t381 * a0;
-    let t395 = t388 * b1;
-    let t396 = t76 * a0;
-    let t397 = t390 * b1;
-    let t398 = t46 * a0;
-    let t399 = t74 * a0;
-    let t400 = t301 * a0;
-    let t401 = t131 * a1;
-    let t402 = t141 * a1;
-    let t403 = t318 * a0;
-    let t404 = t403 * a0_dot;
-    let t405 = t326 * a0;
-    let t406 = t405 * a0_dot;
-    let t407 = t323 * a0 * a0_dot;
-    let t408 = a0 * a0;
-    let t409 = t36 * t408;
-    let t410 = t217 * t408;
-    let t411 = t62 * t21 * t27;
-    let t412 = t195 * t21 * t27;
-    let t413 = t210 * t21;
-    let t414 = t212 * t21;
-    let t415 = t214 * t21;
-    let t416 = t36 * b1;
-    let t417 = t416 * t21;
-    let t418 = t59 * b1;
-    let t419 = t346 * b1;
-    let t420 = t292 * b1;
-    let t421 = t350 * b1;
-    let t422 = t336 * b1_dot;
-    let t423 = t338 * b1_dot;
-    let t424 = t340 * b1_dot;
-    let t425 = t169 * t330;
-    let t426 = t188 * t330;
-    let t427 = t299 * t330;
-    let t428 = t319 * a1_dot;
-    let t429 = t327 * a1_dot;
-    let t430 = t324 * a1_dot;
-    let t431 = t221 * a1;
-    let t432 = t181 * t21;
-    let t433 = t304 * a1;
-    let t434 = t218 * t21;
-    let t435 = t358 * b1_dot;
-    let t436 = t360 * b1_dot;
-    let t437 = t362 * b1_dot;
-    let t438 = t344 * b1;
-    let t439 = t181 * b1;
-    let t440 = t343 * a1_dot;
-    let t441 = t353 * a1_dot;
-    let t442 = t349 * a1_dot;
-    let t443 = t169 * t364;
-    let t444 = t188 * t364;
-    let t445 = t299 * t364;
-    let t446 = t66 * a0;
-    let t447 = t388 * t21 * t23;
-    let t448 = t390 * t21 * t23;
-    let t449 = t217 * a0;
-    let t450 = t105 * theta_t * a0;
-    let t451 = t131 * b1;
-    let t452 = t141 * b1;
-    let t453 = t388 * a1;
-    let t454 = t390 * a1;
-    let t455 = t62 * a0;
-    let t456 = t455 * a0_dot;
-    let t457 = t86 * a0;
-    let t458 = t457 * a0_dot;
-    let t459 = t195 * a0 * a0_dot;
-    let t460 = t169 * t408;
-    let t461 = t299 * t408;
-    let t462 = t44 * t53 * a * chord * t30;
-    let t463 = t462 * epsilon;
-    let t464 = t46 * b1;
-    let t465 = t74 * b1;
-    let t466 = t147 * b1;
-    let t467 = t379 * a1;
-    let t468 = t381 * a1;
-    let t469 = t45 * K1;
-    let t470 = q_2 * q_2 * rho * t29 * t53 * a * chord * t30;
-    let t471 = t27 * t27;
-    let t472 = t31 * chord * t30;
-    let t473 = t56 * chord * t30;
-    let t474 = t473 * delta;
-    let t475 = t473 * t93 * delta;
-    let t476 = t367 * t108;
-    let t477 = t62 * t108 * theta_t;
-    let t478 = b1_dot * b1_dot;
-    let t479 = t110 * K1;
-    let t480 = t479 * b1;
-    let t481 = t57 * t330;
-    let t482 = t94 * t330;
-    let t483 = a1_dot * a1_dot;
-    let t484 = t110 * a1;
-    let t485 = t134 * b1;
-    let t486 = t152 * b1;
-    let t487 = t57 * t364;
-    let t488 = t94 * t364;
-    let t489 = t103 * K1;
-    let t490 = a0_dot * a0_dot;
-    let t491 = t489 * a0;
-    let t492 = t103 * a0;
-    let t493 = t57 * t408;
-    let t494 = t94 * t408;
-    let t495 = T::lit(0.25) * (t32 - t245);
-    let t496 = t50 + t60 + t63 + t71 + t211 + t215 + t222 + t237 + t241 - t292 * t54
-        - t293 - t292 * t69 - t298 - t305;
-    let t497 = t65 + t85 + t92 + t132 + t168 + t213 + t219 + t224 + t231 + t239 + t300
-        + t308;
-    let t498 = T::lit(0.08333333333333333) * t302;
-    let t499 = T::lit(0.125) * t496
-        - T::lit(0.16666666666666666) * (t125 + t127 + t297 - t51 - t303);
-    let t500 = t499
-        - T::lit(0.25)
-            * (t497 - t61 - t72 - t135 - t142 - t172 - t182 - t185 - t229 - t235 - t295
-                - t307);
-    let t501 = t52 * t52;
-    let t502 = T::lit(1.0) / T::PI();
-    let t503 = T::lit(1.0) / rho * Nb;
-    let t504 = t503 * (t25 * t501) * I_beta * t502;
-    let t505 = t504 * (t500 - t498);
-    let t506 = t505 + t503 * (t52 * t501) * t26 * I_beta * t24 * t502 * t495;
-    let t507 = (T::lit(0.5) * (t506 * t506 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t508 = t25 * t26 * t24 - t507;
-    let t509 = t55 * t54 + t55 * t69;
-    let t510 = t504 * t495;
-    let t511 = t505 + t510 * t508;
-    let t512 = (t509 + t508 * t508).sqrt();
-    let t513 = (T::lit(0.5) * (t511 / t512) - t507)
-        / (T::lit(0.5) * (t510 / t512 - t508 * t511 / (t512 * (t512 * t512)))
-            + T::lit(1.0));
-    let t514 = t508 - t513;
-    let t515 = t505 + t510 * t514;
-    let t516 = (t509 + t514 * t514).sqrt();
-    let t517 = (T::lit(0.5) * (t515 / t516) - t507 - t513)
-        / (T::lit(0.5) * (t510 / t516 - t514 * t515 / (t516 * (t516 * t516)))
-            + T::lit(1.0));
-    let t518 = t514 - t517;
-    let t519 = t505 + t510 * t518;
-    let t520 = (t509 + t518 * t518).sqrt();
-    let t521 = (T::lit(0.5) * (t519 / t520) - t507 - t513 - t517)
-        / (T::lit(0.5) * (t510 / t520 - t518 * t519 / (t520 * (t520 * t520)))
-            + T::lit(1.0));
-    let t522 = t518 - t521;
-    let t523 = t505 + t510 * t522;
-    let t524 = (t509 + t522 * t522).sqrt();
-    let t525 = (T::lit(0.5) * (t523 / t524) - t507 - t513 - t517 - t521)
-        / (T::lit(0.5) * (t510 / t524 - t522 * t523 / (t524 * (t524 * t524)))
-            + T::lit(1.0));
-    let t526 = t522 - t525;
-    let t527 = t505 + t510 * t526;
-    let t528 = (t509 + t526 * t526).sqrt();
-    let t529 = (T::lit(0.5) * (t527 / t528) - t507 - t513 - t517 - t521 - t525)
-        / (T::lit(0.5) * (t510 / t528 - t526 * t527 / (t528 * (t528 * t528)))
-            + T::lit(1.0));
-    let t530 = t526 - t529;
-    let t531 = t505 + t510 * t530;
-    let t532 = (t509 + t530 * t530).sqrt();
-    let t533 = (T::lit(0.5) * (t531 / t532) - t507 - t513 - t517 - t521 - t525 - t529)
-        / (T::lit(0.5) * (t510 / t532 - t530 * t531 / (t532 * (t532 * t532)))
-            + T::lit(1.0));
-    let t534 = t530 - t533;
-    let t535 = t505 + t510 * t534;
-    let t536 = (t509 + t534 * t534).sqrt();
-    let t537 = (T::lit(0.5) * (t535 / t536) - t507 - t513 - t517 - t521 - t525 - t529
-        - t533)
-        / (T::lit(0.5) * (t510 / t536 - t534 * t535 / (t536 * (t536 * t536)))
-            + T::lit(1.0));
-    let t538 = t534 - t537;
-    let t539 = t505 + t510 * t538;
-    let t540 = (t509 + t538 * t538).sqrt();
-    let t541 = t538
-        - (T::lit(0.5) * (t539 / t540) - t507 - t513 - t517 - t521 - t525 - t529 - t533
-            - t537)
-            / (T::lit(0.5) * (t510 / t540 - t538 * t539 / (t540 * (t540 * t540)))
-                + T::lit(1.0));
-    let t542 = t32 * t541;
-    let t543 = t38 * t541;
-    let t544 = t294 * t541;
-    let t545 = t220 * t541;
-    let t546 = t306 * t541;
-    let t547 = t217 * theta_t;
-    let t548 = t245 * K1;
-    let t549 = t309 * t27 + t309 * b1_dot + t320 * A1s + t332 * t23 + t334 * A1s
-        + t219 * B1s + t365 * t23 + t366 * t23 + t414 * A1s + t231 * B1s + t239 * B1s
-        + t444 * t21;
-    let t550 = t301 * t27 * theta0 + t316 * b1_dot + t370 * t23 + t375 * t27
-        + t380 * a0_dot + t387 * A1s + t389 * t27 + t391 * a0 + t389 * b1_dot
-        - t47 * theta0 - t274 * theta0 - t79 * a1;
-    let t551 = t313 * A1s + t317 * t23 + t337 * t23 + t341 * t23 + t343 * t23 * t27
-        + t347 * t23 + t352 * t23 + t355 * t23 + t359 * t23 + t363 * t23 + t305 * B1s
-        + t412 * A1s;
-    let t552 = t551 + t419 * t21 + t428 * t21 + t430 * t21 + t358 * t21 * t27
-        + t435 * t21 + t437 * t21 - t310 * A1s - t321 * t23 - t333 * A1s - t335 * A1s
-        - t349 * t23 * t27 - t351 * t23;
-    let t553 = t314 * t23 + t176 * theta0 + t372 * t27 + t178 * theta0 + t384 * a0_dot
-        + t390 * t54 * A1s + t127 * a1 + t285 * theta0 + t344 * t21 * A1s + t446 * t21
-        + t448 * B1s + t47 * t541;
-    let t554 = t553 + t68 * t541 + t274 * t541 + t276 * t541 + t190 * t541 - t312 * t23
-        - t161 * theta0 - t388 * t54 * A1s - t406 * t23 - t284 * theta0 - t443 * t21
-        - t447 * B1s - t450 * t21;
-    let t555 = t275 * theta0 + t50 * a1 + t342 * t54 + t356 * t23 + t36 * t364 * t23
-        + t163 * theta0 + t135 * B1s + t197 * theta0 + t301 * a1 * a0_dot + t396 * b1
-        + t399 * a1_dot + t137 * a1;
-    let t556 = t555 + t303 * a1 + t409 * t23 + t418 * t21 * t23 + t425 * t21 + t439 * t21
-        + t48 * t541 + t547 * t23 * t541 + t548 * b1 * t541 + t280 * t541 - t345 * B1s
-        - t279 * theta0;
-    let t557 = t556 - t348 * t54 - t357 * t23 - t374 * t23 - t382 * a0_dot
-        - t394 * b1_dot - t404 * t23 - t407 * t23 - t410 * t23 - t417 * B1s
-        - t420 * t21 * t23 - t438 * t21 - t67 * t541;
-    let t558 = t372 * b1_dot + t386 * a0_dot + t397 * t54 + t401 * t54 + t451 * t21 * t23
-        + t453 * t21 * t23 + t279 * t541 - t378 * b1_dot - t395 * t54 - t402 * t54
-        - t452 * t21 * t23 - t454 * t21 * t23;
-    let t559 = T::lit(0.08333333333333333)
-        * (t550 - t125 * B1s - t45 * a0 - t392 * A1s - t393 * t27 - t387 * b1
-            - t398 * a1_dot)
-        + T::lit(0.09375)
-            * (t63 * B1s + t211 * B1s + t215 * B1s + t324 * t23 * t27 - t293 * B1s
-                - t319 * t23 * t27 - t325 * t23 - t329 * t23)
-        + T::lit(0.125) * (t557 - t245 * B1s * t541 - t128 * t541)
-        + T::lit(0.1875)
-            * (t328 * t23 + t182 * B1s + t235 * B1s + t434 * A1s - t213 * B1s
-                - t427 * t21 - t445 * t21);
-    let t560 = t559
-        + T::lit(0.16666666666666666)
-            * (t278 * theta0 + t368 * t27 + t368 * b1_dot - t375 * b1_dot)
-        + T::lit(0.625) * (t385 * a0_dot)
-        + T::lit(0.21875)
-            * (t336 * t21 * t27 + t422 * t21 + t424 * t21 - t340 * t21 * t27)
-        + T::lit(0.15625) * (t431 * t21 + t440 * t21 + t442 * t21 - t433 * t21)
-        + T::lit(0.375)
-            * (t449 * t21 * theta0 + t456 * t21 + t459 * t21 + t460 * t21 + t278 * t541
-                - t288 * theta0 - t461 * t21)
+    let t0 = i_s.sin();
+    let t1 = Omega * Omega;
+    let t2 = T::lit(1.0) / R;
+    let t3 = t1 * (Nb * I_beta);
+    let t4 = t2 * t3;
+    let t5 = t0 * t4;
+    let t6 = T::lit(1.0) / I_beta;
+    let t7 = chord * t6;
+    let t8 = R * R;
+    let t9 = t8 * t8;
+    let t10 = rho * t9;
+    let t11 = t7 * (a * t10);
+    let t12 = epsilon * epsilon;
+    let t13 = t11 * t12;
+    let t14 = i_s.cos();
+    let t15 = p * y_h - q_2 * x_h;
+    let t16 = w + t15;
+    let t17 = q_2 * z_h - y_h * r;
+    let t18 = u_2 + t17;
+    let t19 = T::lit(1.0) / Omega;
+    let t20 = (t14 * t16 - t0 * t18) * t19;
+    let t21 = t14 * t18 + t0 * t16;
+    let t22 = t21 * t21;
+    let t23 = t7 * a;
+    let t24 = t19 * t19;
+    let t25 = t8 * (rho * t24);
+    let t26 = t23 * t25;
+    let t27 = epsilon * t26;
+    let t28 = K1 * t27;
+    let t29 = a0 * t28;
+    let t30 = x_h * r - p * z_h;
+    let t31 = v + t30;
+    let t32 = t31 * t31;
+    let t33 = t22 * t29 + t29 * t32;
+    let t34 = t11 * t19;
+    let t35 = epsilon * t34;
+    let t36 = a0_dot * t35;
+    let t37 = R * t8;
+    let t38 = rho * t37;
+    let t39 = t19 * t38;
+    let t40 = t23 * t39;
+    let t41 = t12 * t40;
+    let t42 = a1 * t41;
+    let t43 = t21 * t42;
+    let t44 = t7 * (a * t24);
+    let t45 = t38 * t44;
+    let t46 = epsilon * t45;
+    let t47 = a1_dot * t46;
+    let t48 = t31 * t47;
+    let t49 = t43 + t48;
+    let t50 = t27 * t32;
+    let t51 = t22 * t27;
+    let t52 = t49 + (theta0 * t50 + theta0 * t51);
+    let t53 = t46 * b1_dot;
+    let t54 = t21 * t53;
+    let t55 = epsilon * t40;
+    let t56 = b1 * t55;
+    let t57 = t31 * t56;
+    let t58 = K1 * t26;
+    let t59 = a0 * t58;
+    let t60 = t22 * t59 + t32 * t59;
+    let t61 = t21 * t40;
+    let t62 = t31 * t40;
+    let t63 = B1s * t61 + A1s * t62;
+    let t64 = t21 * b1;
+    let t65 = K1 * t41;
+    let t66 = t31 * a1;
+    let t67 = t63 + (t64 * t65 + t65 * t66);
+    let t68 = t33 + (t36 - (t67 + (t60 + (t52 + (t54 + t57)))));
+    let t69 = K1 * t40;
+    let t70 = a1 * t69;
+    let t71 = t64 * t69 + t31 * t70;
+    let t72 = t21 * t41;
+    let t73 = t31 * t41;
+    let t74 = t71 + (B1s * t72 + A1s * t73);
+    let t75 = a1 * t55;
+    let t76 = t21 * t75;
+    let t77 = t41 * b1;
+    let t78 = t31 * t77;
+    let t79 = t76 + t78;
+    let t80 = t26 * t32;
+    let t81 = t22 * t26;
+    let t82 = theta0 * t80 + theta0 * t81;
+    let t83 = t74 + (t79 + t82);
+    let t84 = epsilon * t12;
+    let t85 = t34 * t84;
+    let t86 = a0_dot * t85;
+    let t87 = t12 * t26;
+    let t88 = theta_t * t87;
+    let t89 = t22 + t32;
+    let t90 = t12 * t45;
+    let t91 = a1_dot * t90;
+    let t92 = t31 * t91;
+    let t93 = rho * q_2;
+    let t94 = t93 * (t37 * t44);
+    let t95 = t12 * t94;
+    let t96 = t92 - t31 * t95;
+    let t97 = b1_dot * t90;
+    let t98 = t21 * t97;
+    let t99 = t14 * p + t0 * r;
+    let t100 = t21 * t99;
+    let t101 = t98 - t90 * t100;
+    let t102 = t11 * theta_t;
+    let t103 = t12 * t12;
+    let t104 = t11 * t103;
+    let t105 = theta_t * t104;
+    let t106 = t102 - t105;
+    let t107 = t26 * theta_t;
+    let t108 = t45 * b1_dot;
+    let t109 = t45 * t100 + t21 * t108;
+    let t110 = t31 * t94;
+    let t111 = a1_dot * t45;
+    let t112 = t110 + t31 * t111;
+    let t113 = t109 + t112;
+    let t114 = t32 * t107 + t22 * t107 + t113;
+    let t115 = a0_dot * t34;
+    let t116 = t11 * K1;
+    let t117 = a0 * t116;
+    let t118 = t11 * theta0 - t117;
+    let t119 = t11 * t84;
+    let t120 = theta0 * t119;
+    let t121 = a0 * t119;
+    let t122 = K1 * t121;
+    let t123 = t118 - (t120 - t122);
+    let t124 = T::lit(0.08333333333333333) * t86
+        - (T::lit(0.125) * (t114 + (t106 + (t96 + t101)) - t88 * t89)
+            - T::lit(0.16666666666666666) * (t115 - t123));
+    let t125 = t2 * t2;
+    let t126 = t125 * t125;
+    let t127 = T::lit(1.0) / T::PI();
+    let t128 = Nb * (T::lit(1.0) / rho);
+    let t129 = t128 * (I_beta * t2 * (t126 * t127));
+    let t130 = (-(T::lit(0.25) * (-t68 - t83)) - t124) * t129;
+    let t131 = t11 - t13;
+    let t132 = T::lit(0.25) * t131;
+    let t133 = t130 + t125 * (I_beta * t126 * (t20 * (t132 * (t127 * t128))));
+    let t134 = (T::lit(0.5) * (t133 * t133 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t135 = t2 * t20 - t134;
+    let t136 = t129 * t132;
+    let t137 = t130 + t135 * t136;
+    let t138 = t89 * (t24 * t125);
+    let t139 = (t135 * t135 + t138).sqrt();
+    let t140 = (T::lit(0.5) * (t137 / t139) - t134)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t139 - t135 * t137 / (t139 * (t139 * t139))));
+    let t141 = t135 - t140;
+    let t142 = t130 + t136 * t141;
+    let t143 = (t138 + t141 * t141).sqrt();
+    let t144 = t134 + t140;
+    let t145 = (T::lit(0.5) * (t142 / t143) - t144)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t143 - t141 * t142 / (t143 * (t143 * t143))));
+    let t146 = t141 - t145;
+    let t147 = t130 + t136 * t146;
+    let t148 = (t138 + t146 * t146).sqrt();
+    let t149 = (T::lit(0.5) * (t147 / t148) - t144 - t145)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t148 - t146 * t147 / (t148 * (t148 * t148))));
+    let t150 = t146 - t149;
+    let t151 = t130 + t136 * t150;
+    let t152 = (t138 + t150 * t150).sqrt();
+    let t153 = t144 + (t145 + t149);
+    let t154 = (T::lit(0.5) * (t151 / t152) - t153)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t152 - t150 * t151 / (t152 * (t152 * t152))));
+    let t155 = t150 - t154;
+    let t156 = t130 + t136 * t155;
+    let t157 = (t138 + t155 * t155).sqrt();
+    let t158 = (T::lit(0.5) * (t156 / t157) - t153 - t154)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t157 - t155 * t156 / (t157 * (t157 * t157))));
+    let t159 = t155 - t158;
+    let t160 = t130 + t136 * t159;
+    let t161 = (t138 + t159 * t159).sqrt();
+    let t162 = t154 + t158;
+    let t163 = (T::lit(0.5) * (t160 / t161) - t153 - t162)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t161 - t159 * t160 / (t161 * (t161 * t161))));
+    let t164 = t159 - t163;
+    let t165 = t130 + t136 * t164;
+    let t166 = (t138 + t164 * t164).sqrt();
+    let t167 = t153 + (t162 + t163);
+    let t168 = (T::lit(0.5) * (t165 / t166) - t167)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t136 / t166 - t164 * t165 / (t166 * (t166 * t166))));
+    let t169 = t164 - t168;
+    let t170 = t130 + t136 * t169;
+    let t171 = (t138 + t169 * t169).sqrt();
+    let t172 = t169
+        - (T::lit(0.5) * (t170 / t171) - t167 - t168)
+            / (T::lit(1.0)
+                + T::lit(0.5) * (t136 / t171 - t169 * t170 / (t171 * (t171 * t171))));
+    let t173 = t11 * t172;
+    let t174 = -(T::lit(0.25) * (t13 * t172 - t68 - t83 - t173)) - t124;
+    let t175 = t5 * t174;
+    let t176 = theta.sin();
+    let t177 = m * g;
+    let t178 = w * q_2 - r * v;
+    let t179 = t46 * b1;
+    let t180 = b1_dot * t179;
+    let t181 = a1 * t46;
+    let t182 = a1_dot * t181;
+    let t183 = a0 * t45;
+    let t184 = a0 * a0_dot;
+    let t185 = a0 * a0;
+    let t186 = theta0 * (a0 * t41)
+        + (a0_dot * t183 + t90 * t184 + (t69 * t185 - t65 * t185));
+    let t187 = t11 * a1;
+    let t188 = a0 * t40;
+    let t189 = t31 * t188;
+    let t190 = a1 * t45;
+    let t191 = a1 * t90;
+    let t192 = a1 * t94 - a1 * t95 + (a1_dot * t190 + a1_dot * t191);
+    let t193 = t45 * b1;
+    let t194 = b1 * t90;
+    let t195 = t99 * (t193 - t194) + (b1_dot * t193 + b1_dot * t194);
+    let t196 = a0_dot * T::lit(0.625);
+    let t197 = t35 * a1;
+    let t198 = t10 * t44;
+    let t199 = a0_dot * t198;
+    let t200 = t84 * t199;
+    let t201 = b1 * b1;
+    let t202 = a1 * a1;
+    let t203 = t65 * t201 + t65 * t202;
+    let t204 = t31 * t42;
+    let t205 = K1 * t46;
+    let t206 = b1 * t205;
+    let t207 = b1_dot * t206;
+    let t208 = b1 * t107 - b1 * t88;
+    let t209 = t172 * (t41 * theta_t);
+    let t210 = K1 * t55;
+    let t211 = a1 * t210;
+    let t212 = b1 * t70 - b1 * t211;
+    let t213 = K1 * t90;
+    let t214 = t46 * theta_t;
+    let t215 = K1 * t45;
+    let t216 = a0 * t215;
+    let t217 = t184 * t213 - t40 * t185 + (t41 * t185 + (a0_dot * t214 + a0_dot * t216));
+    let t218 = t13 * K1;
+    let t219 = t11 * B1s - b1 * t116;
+    let t220 = t40 * theta_t;
+    let t221 = t13 * a1;
+    let t222 = t21 * t220 - t221;
+    let t223 = t11 * epsilon;
+    let t224 = K1 * t223;
+    let t225 = a0 * t224;
+    let t226 = t86 + (t122 + (t102 + t225));
+    let t227 = a0_dot * t90;
+    let t228 = t21 * t227;
+    let t229 = a0_dot * t45;
+    let t230 = t21 * t229;
+    let t231 = t35 * b1_dot;
+    let t232 = a1 * t223;
+    let t233 = t231 - t232;
+    let t234 = t69 * t201;
+    let t235 = a1 * t40;
+    let t236 = b1 * t235 - b1 * t75;
+    let t237 = t21 * t235;
+    let t238 = t40 * b1;
+    let t239 = t31 * t238;
+    let t240 = t237 + t239;
+    let t241 = a1 * t107 - a1 * t88;
+    let t242 = a0 * t35;
+    let t243 = a0 * t223;
+    let t244 = K1 * t35;
+    let t245 = b1 * t244;
+    let t246 = a0 * t244;
+    let t247 = a1_dot * t242
+        + (t32 * t241
+            + (B1s * (t36 - t240)
+                + (t31 * (t234 - t236)
+                    + (theta0 * (t233 + (t228 + t230))
+                        + (a1 * t226
+                            + (t21 * (t212 + (t40 * t202 + (t31 * t208 + t209)) - t217)
+                                + t172 * (b1 * t218 + t219 - t222 - t13 * B1s)))))));
+    let t248 = K1 * t34;
+    let t249 = a0 * t248;
+    let t250 = theta0 * t85;
+    let t251 = K1 * t85;
+    let t252 = a0 * t251;
+    let t253 = t249 + t35 * theta_t;
+    let t254 = t9 * t93;
+    let t255 = t254 * (t7 * (a * t19));
+    let t256 = t84 * t255;
+    let t257 = t11 * a0;
+    let t258 = t34 * t99 + t34 * b1_dot;
+    let t259 = b1 * t248;
+    let t260 = t45 * theta_t;
+    let t261 = a0_dot * t260;
+    let t262 = theta_t * t223;
+    let t263 = a0 * t34;
+    let t264 = t21 * t261
+        + (a0_dot * t259
+            + (A1s * (t257 - t121)
+                + (a0 * (t256 - t255)
+                    + (t99 * (t250 + (t200 + t249) - t252) + b1_dot * t253))))
+        - theta0 * t258 - a1 * t262 - B1s * t115 - b1 * t257;
+    let t265 = b1 * t213;
+    let t266 = b1 * t215;
+    let t267 = b1_dot * t266 + b1_dot * t265;
+    let t268 = t101 + t109;
+    let t269 = t41 * t201 + t41 * t202;
+    let t270 = t55 * t201 + a1_dot * t179 + (b1_dot * t181 - t55 * t202);
+    let t271 = a1 * t205;
+    let t272 = a1_dot * t271;
+    let t273 = t21 * t56 + t21 * t47 + (t31 * t53 - t31 * t75);
+    let t274 = t21 * t77;
+    let t275 = -(t201 * t210 + a1_dot * t206) - (b1_dot * t271 - t202 * t210);
+    let t276 = t49 + t57;
+    let t277 = t34 * theta_t;
+    let t278 = t34 * t103;
+    let t279 = theta_t * t278;
+    let t280 = t190 - t191;
+    let t281 = a1 * t215;
+    let t282 = a1 * t213;
+    let t283 = a1_dot * t281 + a1_dot * t282;
+    let t284 = b1_dot * t190 + b1_dot * t191
+        + (b1 * t94 - b1 * t95 + (a1_dot * t193 + a1_dot * t194));
+    let t285 = K1 * t94;
+    let t286 = K1 * t95;
+    let t287 = a1 * t285 - a1 * t286;
+    let t288 = b1_dot * t281 + b1_dot * t282
+        + (b1 * t285 - b1 * t286 + (a1_dot * t266 + a1_dot * t265));
+    let t289 = t21 * t94 - t21 * t95 + (t21 * t111 + t21 * t91);
+    let t290 = t31 * t99;
+    let t291 = t45 * t290 - t90 * t290 + (t31 * t108 + t31 * t97);
+    let t292 = -t112 - t96;
+    let t293 = a0 * t210;
+    let t294 = t21 * t293;
+    let t295 = t12 * t34;
+    let t296 = b1_dot * t295;
+    let t297 = a0 * t69;
+    let t298 = theta0 * t61 - t21 * t297;
+    let t299 = t21 * t55;
+    let t300 = theta0 * t299;
+    let t301 = a0_dot * t46;
+    let t302 = t21 * t301;
+    let t303 = t21 * t31;
+    let t304 = t27 * b1;
+    let t305 = t303 * t304;
+    let t306 = t302 + t305;
+    let t307 = t27 * a1;
+    let t308 = t32 * t307;
+    let t309 = t26 * b1;
+    let t310 = t303 * t309;
+    let t311 = t26 * a1;
+    let t312 = t32 * t311;
+    let t313 = t40 * t84;
+    let t314 = a0 * t313;
+    let t315 = a0 * t220 - theta_t * t314;
+    let t316 = t69 * t202;
+    let t317 = a0 * t27;
+    let t318 = a0 * t26;
+    let t319 = t7 * t39;
+    let t320 = t12 * delta;
+    let t321 = a0 * t205;
+    let t322 = -(delta * t319 - t319 * t320) - a0_dot * t321;
+    let t323 = t303 * t317;
+    let t324 = t303 * t318;
+    let t325 = t34 * a1;
+    let t326 = epsilon * t198;
+    let t327 = a0_dot * t326;
+    let t328 = a0_dot * t325
+        + (a1 * t117
+            + (B1s * (t323 - t324)
+                + (t21 * t322
+                    + ((t317 - t318) * (t32 * A1s)
+                        + (t31 * (t315 + A1s * t235 - t316)
+                            + (t172 * (t258 + (t298 + (t294 + t296)) - t300 - t99 * t295)
+                                + theta0 * (t306 + (t308 - t310) - t312)))))));
+    let t329 = a0_dot * t251;
+    let t330 = t105 + t120;
+    let t331 = a0 * t85;
+    let t332 = t45 * t84;
+    let t333 = a0_dot * t332;
+    let t334 = theta_t * t333;
+    let t335 = t279 * T::lit(0.020833333333333332);
+    let t336 = a1 * t318 - a1 * t317 + (b1 * t59 - t29 * b1);
+    let t337 = a1 * t59 - t29 * a1 - (b1 * t318 - b1 * t317);
+    let t338 = t12 * t198;
+    let t339 = a0_dot * t338;
+    let t340 = a1 * t295;
+    let t341 = a0 * t55;
+    let t342 = t31 * t341;
+    let t343 = a0 * t46;
+    let t344 = a0_dot * t343;
+    let t345 = T::lit(0.09375) * (t21 * (t99 * (t265 - t266) - t267) + B1s * t268)
+        + (T::lit(0.08333333333333333) * (t264 - a1_dot * t263)
+            + (T::lit(0.125) * (b1 * t243 + t247 - a0_dot * t245 - b1_dot * t246)
+                + (T::lit(0.1875)
+                    * (t21 * t207 + (B1s * (t79 - t54) + A1s * t204) - t31 * t203)
+                    + (T::lit(0.16666666666666666)
+                        * (t99 * t199 + (b1_dot * (t199 - t200) + theta0 * t187))
+                        + (t196 * t197
+                            + (T::lit(0.21875) * (t31 * t195)
+                                + (T::lit(0.375)
+                                    * (t31 * t186 + t172 * t187 - theta0 * t189)
+                                    + T::lit(0.15625) * (t31 * t192))))))))
+        - t31 * (T::lit(0.4375) * t180 + T::lit(0.3125) * t182);
+    let t346 = t345
         - T::lit(0.0625)
-            * (t549 - t315 * t27 - t322 * A1s - t331 * t23 - t339 * t23 - t354 * t23
-                - t361 * t23 - t426 * t21 - t429 * t21 - t432 * A1s - t436 * t21);
-    let t561 = t560
+            * (b1_dot * t277
+                + (t99 * (t277 - t279)
+                    + (B1s * t276
+                        + (t31 * t275
+                            + (t21 * (t269 - t270 - t272) + A1s * (t273 - t274))))))
         - T::lit(0.03125)
-            * (t552 - t222 * B1s - t411 * A1s - t413 * A1s - t415 * A1s - t421 * t21
-                - t237 * B1s - t241 * B1s - t362 * t21 * t27)
-        - T::lit(0.25) * (t554 - t39 * t541 - t147 * t27 * t541 - t171 * t541);
-    let t562 = t561
+            * (B1s * t292
+                + (A1s * (-t289 - t291)
+                    + (t21 * (t287 + (t284 + (t99 * t280 + t283)))
+                        + t31 * (t99 * (t281 - t282) + t288))))
+        - T::lit(0.25) * (t99 * t327 + t328)
         - T::lit(0.041666666666666664)
-            * (t301 * b1_dot * theta0 + t296 * a1 * theta0 + t298 * a1 + t302 * B1s
-                + t392 * b1 + t400 * a1_dot - t376 * t23 - t383 * b1 * a0_dot
-                - t393 * b1_dot);
-    let t563 = t562 - T::lit(0.020833333333333332) * (t315 * b1_dot)
-        - T::lit(0.5) * (t558 - t275 * t541) - T::lit(0.4375) * (t423 * t21)
-        - T::lit(0.3125) * (t441 * t21)
-        - T::lit(0.75) * (t458 * t21 + t288 * t541 - t289 * t541);
-    let t564 = t45 * theta_t + t213 * A1s + t320 * B1s + t309 * a1_dot + t334 * B1s
-        + t444 * t23 + t414 * B1s + t331 * t21 + t332 * t21 + t339 * t21 + t434 * B1s
-        + t354 * t21;
-    let t565 = t391 * theta0 + t79 * b1 + t316 * a1_dot + t462 * t101 * a0_dot
-        + t467 * a0_dot + t398 * t27 + t469 * a0 + t392 * B1s + t398 * b1_dot
-        + t389 * a1_dot + t370 * t21 - t45 * theta0;
-    let t566 = t310 * B1s + t63 * A1s + t211 * A1s + t215 * A1s + t421 * t23 + t333 * B1s
-        + t335 * B1s + t362 * t23 * t27 + t411 * B1s + t413 * B1s + t415 * B1s
-        + t317 * t21;
-    let t567 = t566 + t324 * t21 * t27 + t337 * t21 + t341 * t21 + t343 * t21 * t27
-        + t352 * t21 + t355 * t21 - t313 * B1s - t293 * A1s - t419 * t23 - t428 * t23
-        - t430 * t23;
-    let t568 = t50 * b1 + t418 * t69 + t438 * t23 + t443 * t23 + t301 * b1 * a0_dot
-        + t468 * a0_dot + t399 * b1_dot + t137 * b1 + t303 * b1 + t394 * a1_dot
-        + t342 * t21 * t23 + t356 * t21;
-    let t569 = t568 + t374 * t21 + t404 * t21 + t407 * t21 + t410 * t21
-        + t245 * A1s * t541 + t246 * t541 + t129 * t541 + t253 * t541 - t244 * theta0
-        - t420 * t69 - t249 * theta0 - t345 * A1s;
-    let t570 = t569 - t439 * t23 - t135 * A1s - t396 * a1 - t417 * A1s - t36 * t330 * t21
-        - t348 * t21 * t23 - t357 * t21 - t266 * theta0 - t270 * theta0 - t409 * t21
-        - t49 * t541 - t548 * a1 * t541;
-    let t571 = t166 * theta0 + t425 * t23 + t463 * a0_dot + t388 * t69 * B1s + t450 * t23
-        + t314 * t21 + t262 * theta0 + t268 * theta0 + t447 * A1s + t45 * t541
-        + t248 * t541 + t250 * t541;
-    let t572 = t571 + t254 * t541 + t269 * t541 - t416 * t23 * B1s - t183 * theta0
-        - t464 * a0_dot - t446 * t23 - t390 * t69 * B1s - t127 * b1 - t312 * t21
-        - t263 * theta0 - t448 * A1s - t406 * t21;
-    let t573 = t466 * a0_dot + t378 * a1_dot + t451 * t69 + t453 * t69 + t397 * t21 * t23
-        + t401 * t21 * t23 + t244 * t541 + t249 * t541 - t372 * a1_dot - t452 * t69
-        - t454 * t69 - t395 * t21 * t23;
-    let t574 = T::lit(0.0625)
-        * (t564 + t366 * t21 - t109 * theta_t - t426 * t23 - t429 * t23 - t182 * A1s
-            - t436 * t23 - t235 * A1s - t328 * t21 - t432 * B1s - t365 * t21)
-        + T::lit(0.125) * (t570 - t547 * t21 * t541);
-    let t575 = t574
-        + T::lit(0.16666666666666666)
-            * (t243 * theta0 + t375 * a1_dot - t462 * a0_dot - t368 * a1_dot)
-        + T::lit(0.15625)
-            * (t336 * t23 * t27 + t422 * t23 + t424 * t23 - t340 * t23 * t27)
-        + T::lit(0.25) * (t572 - t45 * t93 * t541 - t257 * t541 - t267 * t541)
-        + T::lit(0.1875)
-            * (t322 * B1s + t219 * A1s + t231 * A1s + t239 * A1s - t427 * t23
-                - t445 * t23 - t361 * t21)
-        + T::lit(0.020833333333333332) * (t315 * a1_dot)
-        + T::lit(0.21875) * (t431 * t23 + t440 * t23 + t442 * t23 - t433 * t23)
-        + T::lit(0.625) * (t465 * a0_dot);
-    let t576 = t575
-        + T::lit(0.375)
-            * (t449 * t23 * theta0 + t456 * t23 + t459 * t23 + t460 * t23 + t243 * t541
-                - t165 * theta0 - t461 * t23)
-        + T::lit(0.09375)
-            * (t305 * A1s + t347 * t21 + t359 * t21 + t363 * t21 - t222 * A1s
-                - t237 * A1s - t241 * A1s - t351 * t21)
-        - T::lit(0.08333333333333333)
-            * (t565 - t248 * theta0 - t125 * A1s - t387 * B1s - t400 * t27
-                - t391 * K1 * a0 - t387 * a1)
+            * (B1s * t86
+                + (a1_dot * t331
+                    + (b1_dot * (t250 - t252) + (b1 * (t121 - t329) + a1 * t330)))
+                - t21 * t334);
+    let t347 = t346 - b1_dot * t335
+        - T::lit(0.5)
+            * (a0_dot * t340
+                + (b1_dot * (t327 - t339)
+                    + (t172 * (t232 - t231) + (t303 * t336 + t32 * t337))))
+        - T::lit(0.75) * (t172 * (t189 - t342) + t31 * t344);
+    let t348 = t4 * t14;
+    let t349 = t347 * t348;
+    let t350 = u_2 * u_2 + T::lit(0.01);
+    let t351 = rho * (v * v + (w * w + t350)).sqrt();
+    let t352 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
+    let t353 = u_2 + q_2 * z_t;
+    let t354 = w - q_2 * x_t;
+    let t355 = t352 * t352 * (t353 * t353 + t354 * t354);
+    let t356 = sigma_t * a_t;
+    let t357 = t356
+        * ((T::lit(0.3333333333333333) + T::lit(0.5) * t355) * (T::lit(0.5) * theta_tr));
+    let t358 = T::lit(0.25) * t356;
+    let t359 = t352 * (v + r * x_t - p * z_t);
+    let t360 = t357 - t358 * t359;
+    let t361 = (T::lit(0.5) * (T::lit(0.0000000001) + t360 * t360).sqrt()).sqrt();
+    let t362 = -t359 - t361;
+    let t363 = t357 + t358 * t362;
+    let t364 = (t355 + t362 * t362).sqrt();
+    let t365 = (T::lit(0.5) * (t363 / t364) - t361)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t364)
+            - T::lit(0.5) * (t362 * t363 / (t364 * (t364 * t364))));
+    let t366 = t362 - t365;
+    let t367 = t357 + t358 * t366;
+    let t368 = (t355 + t366 * t366).sqrt();
+    let t369 = t361 + t365;
+    let t370 = (T::lit(0.5) * (t367 / t368) - t369)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t368)
+            - T::lit(0.5) * (t366 * t367 / (t368 * (t368 * t368))));
+    let t371 = t366 - t370;
+    let t372 = t357 + t358 * t371;
+    let t373 = (t355 + t371 * t371).sqrt();
+    let t374 = (T::lit(0.5) * (t372 / t373) - t369 - t370)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t373)
+            - T::lit(0.5) * (t371 * t372 / (t373 * (t373 * t373))));
+    let t375 = t371 - t374;
+    let t376 = t357 + t358 * t375;
+    let t377 = (t355 + t375 * t375).sqrt();
+    let t378 = t369 + (t370 + t374);
+    let t379 = (T::lit(0.5) * (t376 / t377) - t378)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t377)
+            - T::lit(0.5) * (t375 * t376 / (t377 * (t377 * t377))));
+    let t380 = t375 - t379;
+    let t381 = t357 + t358 * t380;
+    let t382 = (t355 + t380 * t380).sqrt();
+    let t383 = (T::lit(0.5) * (t381 / t382) - t378 - t379)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t382)
+            - T::lit(0.5) * (t380 * t381 / (t382 * (t382 * t382))));
+    let t384 = t380 - t383;
+    let t385 = t357 + t358 * t384;
+    let t386 = (t355 + t384 * t384).sqrt();
+    let t387 = t379 + t383;
+    let t388 = (T::lit(0.5) * (t385 / t386) - t378 - t387)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t386)
+            - T::lit(0.5) * (t384 * t385 / (t386 * (t386 * t386))));
+    let t389 = t384 - t388;
+    let t390 = t357 + t358 * t389;
+    let t391 = (t355 + t389 * t389).sqrt();
+    let t392 = t378 + (t387 + t388);
+    let t393 = (T::lit(0.5) * (t390 / t391) - t392)
+        / (T::lit(1.0) + T::lit(0.125) * (t356 / t391)
+            - T::lit(0.5) * (t389 * t390 / (t391 * (t391 * t391))));
+    let t394 = t389 - t393;
+    let t395 = t357 + t358 * t394;
+    let t396 = (t355 + t394 * t394).sqrt();
+    let t397 = R_t * R_t;
+    let t398 = T::PI()
+        * (t357
+            + t358
+                * (t394
+                    - (T::lit(0.5) * (t395 / t396) - t392 - t393)
+                        / (T::lit(1.0) + T::lit(0.125) * (t356 / t396)
+                            - T::lit(0.5) * (t394 * t395 / (t396 * (t396 * t396))))))
+        * (t397 * (t397 * (rho * (Omega_t * Omega_t))));
+    let t399 = theta.cos();
+    let t400 = t177 * t399;
+    let t401 = t11 * b1;
+    let t402 = t21 * t188;
+    let t403 = t35 * b1;
+    let t404 = t31 * t293;
+    let t405 = theta0 * t62 - t31 * t297;
+    let t406 = a1_dot * t295;
+    let t407 = t255 + t34 * a1_dot;
+    let t408 = t31 * t55;
+    let t409 = theta0 * t408;
+    let t410 = t22 * t309;
+    let t411 = t22 * t304;
+    let t412 = t303 * t311;
+    let t413 = t303 * t307;
+    let t414 = t31 * t301;
+    let t415 = t44 * t254;
+    let t416 = epsilon * t415;
+    let t417 = t34 * b1;
+    let t418 = a0_dot * (t416 - t417)
+        + (A1s * (t324 - t323)
+            + ((t318 - t317) * (t22 * B1s)
+                + (t31 * t322
+                    + (t21 * (t234 - B1s * t238 - t315)
+                        + (t172 * (t407 + (t406 + (t404 + t405)) - t12 * t255 - t409)
+                            + theta0 * (t410 - (t411 - t412) - (t413 - t414)))))))
+        - b1 * t117;
+    let t419 = t103 * t255;
+    let t420 = t31 * t220;
+    let t421 = t13 * b1;
+    let t422 = t11 * A1s - a1 * t116;
+    let t423 = t35 * a1_dot + b1 * t223;
+    let t424 = t31 * t229;
+    let t425 = t31 * t227;
+    let t426 = a1 * t244;
+    let t427 = a0_dot * t426
+        + (b1_dot * t242
+            + (a1_dot * t246
+                + (t22 * t208
+                    + (t21 * (t236 + t316)
+                        + (b1 * t226
+                            + (t31 * (t212 + (t217 + t21 * t241) - t40 * t201 - t209)
+                                + t172
+                                    * (t13 * A1s + (t420 + t421) - t422 - a1 * t218)))))));
+    let t428 = b1_dot + t99;
+    let t429 = K1 * t255;
+    let t430 = a1 * t248;
+    let t431 = T::lit(0.08333333333333333)
+        * (b1 * t262
+            + (t31 * t261
+                + (a0_dot * (t430 + t84 * t415)
+                    + (a0 * (t429 - K1 * t256)
+                        + (B1s * (t121 - t257)
+                            + (t263 * t428
+                                + (theta0 * (t256 - t407) + a1_dot * t253)))))) - A1s * t115
+            - t99 * t331 - a1 * t257);
+    let t432 = b1 * t295;
+    let t433 = t21 * t341;
+    let t434 = T::lit(0.0625)
+        * (a1_dot * t277
+            + (theta_t * (t255 - t419)
+                + (A1s * (t54 - t79)
+                    + (t21 * t275
+                        + (t31 * (t269 + t270 - t207) + B1s * (t204 + t273))))))
+        + (T::lit(0.16666666666666666)
+            * (a1_dot * (t200 - t199) + theta0 * t401 - a0_dot * t415)
+            + (T::lit(0.15625) * (t21 * t195)
+                + (T::lit(0.25) * t418
+                    + (T::lit(0.1875)
+                        * (A1s * t276 + B1s * t274 - t21 * t203 - t31 * t272)
+                        + (a1_dot * t335
+                            + (T::lit(0.21875) * (t21 * t192)
+                                + (t196 * t403
+                                    + (T::lit(0.09375) * (t31 * (t283 + t287) + A1s * t292)
+                                        + T::lit(0.375)
+                                            * (t21 * t186 + t172 * t401 - theta0 * t402)))))))));
+    let t435 = T::lit(0.125)
+        * (t427 - theta0 * (t425 + (t423 + t424)) - A1s * (t36 + t240) - a1 * t243)
+        + t434 - t21 * (t180 * T::lit(0.3125) + T::lit(0.4375) * t182) - t431
         - T::lit(0.03125)
-            * (t567 - t358 * t23 * t27 - t435 * t23 - t437 * t23 - t412 * B1s
-                - t319 * t21 * t27 - t321 * t21 - t325 * t21 - t329 * t21
-                - t349 * t21 * t27);
-    let t577 = t576
+            * (A1s * t268
+                + (t21 * (t99 * (t282 - t281) - t288)
+                    + (t31 * (t284 + t99 * (t265 + t280 - t266) - t267)
+                        + B1s * (t289 + t291))))
         - T::lit(0.041666666666666664)
-            * (t296 * b1 * theta0 + t298 * b1 + t383 * a1 * a0_dot + t400 * b1_dot
-                + t393 * a1_dot + t376 * t21 - t301 * a1_dot * theta0 - t302 * A1s
-                - t392 * a1);
-    let t578 = t577 - T::lit(0.3125) * (t423 * t23) - T::lit(0.4375) * (t441 * t23)
-        - T::lit(0.5) * (t573 - t402 * t21 * t23)
-        - T::lit(0.75) * (t458 * t23 + t165 * t541 - t180 * t541);
-    let t579 = t541 * t541;
-    let t580 = t470 + t367 * t471 + t369 * t23 * t27 + t111 * B1s + t109 * A1s
-        + t369 * b1_dot * t23 + t367 * t478 + t380 * t27 + t380 * b1_dot + t32 * t330
-        + t367 * t483 + t278 * B1s + t469 * a1;
-    let t581 = t580 + t485 * t69 + t486 * t54 + t467 * a1_dot + t32 * t364
-        + t221 * theta_t * t21 + t284 * B1s + t148 * t330 * t21 * t23
-        + t369 * a1_dot * t21 + t264 * A1s + t130 * t364 * t21 * t23 - t47 * B1s
-        - t45 * A1s;
-    let t582 = t581 - t470 * t108 - t476 * t471 - t477 * t23 * t27 - t274 * B1s
-        - t243 * A1s - t480 * t27 - t248 * A1s - t109 * K1 * a1 - t485 * t54 - t486 * t69
-        - t221 * t108 * theta_t * t21 - t286 * B1s;
-    let t583 = t104 * theta0 + t373 * b1_dot * t23 + t382 * b1_dot + t279 * B1s
-        + t115 * a1 * t23 + t468 * a1_dot + t319 * a0_dot * t23
-        + t103 * a1 * a0_dot * t23 + t403 * t23 * t27 + t205 * A1s + t403 * b1_dot * t23;
-    let t584 = t583 + t204 * b1 * t23 + t492 * a1_dot * t23 + t170 * a1 * t23
-        + t226 * theta0 + t87 * b1 * t21 + t373 * a1_dot * t21 + t358 * a0_dot * t21
-        + t288 * B1s + t346 * a0 * t21 + t403 * a1_dot * t21;
-    let t585 = t584 + t204 * a1 * t21 - t63 * theta0 - t211 * theta0 - t275 * B1s
-        - t244 * A1s - t249 * A1s - t87 * a1 * t23 - t163 * B1s - t165 * A1s
-        - t491 * t23 * t27;
-    let t586 = t475 * t54 + t475 * t69 + t472 * t108 * delta + t367 * b1_dot * t27
-        + t377 * t478 + t45 * b1 + t245 * t330 + t462 * a1_dot + t464 * a1_dot
-        + t377 * t483 + t182 * theta0 + t245 * t364 + t316 * a0_dot;
-    let t587 = t586 + t327 * a0_dot * t23 + t367 * t490 + t405 * b1_dot * t23
-        + t389 * a0_dot + t493 * t54 + t493 * t69 + t233 * theta0 + t193 * b1 * t21 * t23
-        + t360 * a0_dot * t21 + t189 * b1 * t21;
-    let t588 = t587 + t405 * a1_dot * t21 + t50 * t541 + t295 * t541 + t172 * t541
-        + t307 * t541 + t229 * t541 - t472 * delta - t474 * t54 - t474 * t69
-        - t213 * theta0;
-    let t589 = t588 - t384 * t27 - t206 * theta0 - t384 * b1_dot - t125 * theta0
-        - t178 * B1s - t189 * a1 * t23 - t494 * t54 - t494 * t69 - t231 * theta0
-        - t239 * theta0 - t160 * b1 * t21 * t23 - t268 * A1s;
-    let t590 = t371 * b1_dot * t27 + t371 * t478 + t73 * b1 + t76 * t330 + t463 * a1_dot
-        + t371 * t483 + t76 * t364 + t343 * a0_dot * t23 + t221 * a0 * t23
-        + t164 * b1 * t23 + t455 * a1_dot * t23;
-    let t591 = t590 + t394 * a0_dot + t492 * t21 * t27 + t164 * a1 * t21 + t297 * t541
-        + t302 * t541 + t127 * t541 - t385 * t27 - t135 * theta0 - t225 * a0 * t23
-        - t336 * a0_dot * t21 - t455 * t21 * t27;
-    let t592 = t216 * theta0 + t476 * b1_dot * t27 + t109 * b1 + t462 * t108 * a1_dot
-        + t484 * b1_dot + t203 * B1s + t479 * a0 * a0_dot + t242 * theta0 + t272 * A1s
-        - t110 * b1 * a1_dot - t484 * t27;
-    let t593 = t277 * B1s + t476 * t478 + t247 * A1s + t112 * t330 + t251 * A1s
-        + t476 * t483 + t112 * t364 - t477 * b1_dot * t23 - t480 * b1_dot - t281 * B1s
-        - t479 * a1 * a1_dot - t477 * a1_dot * t21;
-    let t594 = t166 * A1s + t192 * A1s + t482 * t69 + t167 * B1s + t194 * B1s
-        + t488 * t54 - t159 * A1s - t198 * A1s - t481 * t69 - t161 * B1s - t199 * B1s
-        - t487 * t54;
-    let t595 = t466 * a1_dot + t353 * a0_dot * t23 + t377 * t490 + t179 * b1 * t23
-        + t457 * a1_dot * t23 + t179 * a1 * t21 + t32 * t579 + t345 * t541 + t235 * t541
-        - t386 * b1_dot - t338 * a0_dot * t21;
-    let t596 = T::lit(0.08333333333333333)
-        * (t585 - t222 * theta0 - t115 * b1 * t21 - t237 * theta0 - t266 * A1s
-            - t103 * b1 * a0_dot * t21 - t291 * B1s - t225 * K1 * a0 * t21
-            - t492 * b1_dot * t21 - t170 * b1 * t21)
-        + T::lit(0.16666666666666666)
-            * (t591 - t455 * b1_dot * t21 - t51 * t541 - t303 * t541);
-    let t597 = t596 + T::lit(0.020833333333333332) * t593 + T::lit(0.03125) * t594
-        + T::lit(0.09375) * (t482 * t54 + t488 * t69 - t481 * t54 - t487 * t69)
-        + T::lit(0.3333333333333333)
-            * (t465 * a1_dot + t371 * t490 + t125 * t541 - t385 * b1_dot)
-        + T::lit(0.1) * (t309 * a0_dot) + T::lit(0.025) * (t46 * t117 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t208 * b1 * t21 - t208 * a1 * t23)
+            * (b1_dot * t331
+                + (t31 * t334
+                    + (b1 * t330 + (a1_dot * (t252 - t250) + a1 * (t329 - t121))))
+                - A1s * t86)
+        - T::lit(0.5)
+            * (a0_dot * t432
+                + (a1_dot * (t339 - t327) + (t172 * t423 + (t303 * t337 + t22 * t336))));
+    let t436 = t4 * (t435 - T::lit(0.75) * (t172 * (t402 - t433) + t21 * t344));
+    let t437 = u_2 + q_2 * z_vf;
+    let t438 = (v + r * x_vf - p * z_vf) * (T::lit(0.01) + t437 * t437).sqrt();
+    let t439 = S_vf * (rho * a_vf);
+    let t440 = phi.cos();
+    let t441 = p * v - q_2 * u_2;
+    let t442 = t5 * t347;
+    let t443 = t174 * t348;
+    let t444 = (w + u_2 * alpha_ht - q_2 * x_ht) * t350.sqrt();
+    let t445 = S_ht * (rho * a_ht);
+    let t446 = r * Izz - p * Ixz;
+    let t447 = t438 * (T::lit(0.5) * t439);
+    let t448 = -t442 - t443;
+    let t449 = t3 * t14;
+    let t450 = a1 * t104;
+    let t451 = b1_dot * t278;
+    let t452 = t31 * t314;
+    let t453 = K1 * t87;
+    let t454 = a1 * t453;
+    let t455 = t87 * t303;
+    let t456 = b1 * t87;
+    let t457 = t303 * t456;
+    let t458 = t303 * t454 - (A1s * t455 + t457);
+    let t459 = t27 * t303;
+    let t460 = A1s * t459;
+    let t461 = t28 * a1;
+    let t462 = t303 * t461;
+    let t463 = t21 * t333;
+    let t464 = t6 * t24;
+    let t465 = K_beta * t464;
+    let t466 = R * epsilon;
+    let t467 = t6 * M_beta * t466;
+    let t468 = b1 * t465 + b1 * t467;
+    let t469 = t28 * b1;
+    let t470 = t51 * B1s - t22 * t469;
+    let t471 = t22 * t87;
+    let t472 = b1 * t453;
+    let t473 = B1s * t471 - t22 * t472;
+    let t474 = t103 * t220;
+    let t475 = t21 * t474;
+    let t476 = t55 * theta_t;
+    let t477 = t21 * t476;
+    let t478 = t308 + t50 * B1s - (t22 * t307 + t32 * t469);
+    let t479 = a1 * t87;
+    let t480 = t32 * t479 - t22 * t479;
+    let t481 = t32 * t87;
+    let t482 = t480 + (B1s * t481 - t32 * t472);
+    let t483 = K1 * t104;
+    let t484 = t99 * t278;
+    let t485 = b1 * t483 + (t484 - B1s * t104);
+    let t486 = b1 * t224 + (t35 * t99 - B1s * t223);
+    let t487 = t6 * t19;
+    let t488 = t466 * (M_beta * t487);
+    let t489 = q_2 * t487;
+    let t490 = t466 * (M_beta * t489);
+    let t491 = t8 * m_blade;
+    let t492 = t228 + t300 - (t294 - t172 * t299);
+    let t493 = t21 * t313;
+    let t494 = K1 * t313;
+    let t495 = a0 * t494;
+    let t496 = theta0 * t493 - t21 * t495;
+    let t497 = t72 * t172;
+    let t498 = T::lit(0.08333333333333333) * (t485 - t486 - t233)
+        + (T::lit(0.0625) * (t478 - t482)
+            + (T::lit(0.16666666666666666) * (t475 - t477)
+                + (T::lit(0.1875) * (t470 - t473)
+                    + (T::lit(0.5) * t468
+                        + (T::lit(0.041666666666666664) * (t450 - t451)
+                            + T::lit(0.125)
+                                * (t463
+                                    + (t306 + (t296 - t221 + (t460 - t462 + (t452 + t458))))
+                                    - t342))))));
+    let t499 = t489 * (t12 * t491) + (t490 + (a1_dot * t488 + t498))
+        - T::lit(0.25) * (t492 - t496 - t497);
+    let t500 = epsilon * t103 * T::lit(0.025);
+    let t501 = t31 * b1;
+    let t502 = t21 * a1;
+    let t503 = a0_dot * a0_dot;
+    let t504 = t87 * t201 - t26 * t201;
+    let t505 = t87 * t202 - t26 * t202;
+    let t506 = t312 - t22 * t311;
+    let t507 = t32 * t456 - t22 * t456;
+    let t508 = t32 * t309 - t410;
+    let t509 = t201 + t202;
+    let t510 = t103 * t198;
+    let t511 = a1_dot * a1_dot + b1_dot * b1_dot;
+    let t512 = a1_dot * t278 + b1 * t104;
+    let t513 = t451 - t450;
+    let t514 = t103 * t260;
+    let t515 = K1 * t278;
+    let t516 = b1 * t515;
+    let t517 = t297 - (t476 - t474);
+    let t518 = t214 + t216;
+    let t519 = t84 * t94;
+    let t520 = a0 * t332;
+    let t521 = K1 * t332;
+    let t522 = a0 * t521;
+    let t523 = t100 * t332 + t31 * t519;
+    let t524 = t230 - t189;
+    let t525 = t21 * t314;
+    let t526 = t402 + t424;
+    let t527 = A1s * (t525 - t423 - t526)
+        + (B1s * (-t233 - t524 - t452)
+            + (theta0 * (t523 - t113)
+                + (t31
+                    * (a0_dot * t281
+                        + (a1 * t314
+                            + (a0 * (t285 - K1 * t519)
+                                + (b1 * (-t333 - t517) + a1_dot * t518))) - b1_dot * t520)
+                    + t21
+                        * (a0_dot * t266
+                            + (b1 * t314
+                                + (a1_dot * t520
+                                    + (t99 * (t216 - t522)
+                                        + (a1 * (t333 + t517) + b1_dot * t518))))))));
+    let t528 = epsilon * t255;
+    let t529 = b1 * t528
+        + (a1_dot * t416
+            + (a0_dot * t246
+                + (t223 * t509
+                    + (t326 * (t511 + b1_dot * t99)
+                        + (t21
+                            * (a0_dot * t190
+                                + (b1 * t188 + (a0 * (t94 - t519) + a1_dot * t183)))
+                            + (t172 * (t86 - t123)
+                                + t31
+                                    * (t99 * (t520 - t183) + a1 * t188 - a0_dot * t193
+                                        - b1_dot * t183)))))));
+    let t530 = t303 * t479;
+    let t531 = t407 + (t401 + t412);
+    let t532 = t258 - (t187 + t310);
+    let t533 = t99 * t99;
+    let t534 = b1 * t454;
+    let t535 = a1 * t58;
+    let t536 = b1 * t535;
+    let t537 = q_2 * t415;
+    let t538 = t32 * (t534 - t536)
+        + (t11 * t509
+            + (t198 * (t511 + t533)
+                + (t99 * (t259 + t21 * (t260 - t514) - t516)
+                    + (B1s * (t484 - t532 - t457)
+                        + (t31
+                            * (a1_dot * t260
+                                + (t21 * (t58 * (t202 - t201) + t453 * (t201 - t202))
+                                    + (T::lit(1.0) - t103) * (theta_t * t94)))
+                            + A1s * (t419 + t530 - t531))))));
+    let t539 = t313 * t502 - t313 * t501;
+    let t540 = t115 - t76;
+    let t541 = t7 * t25;
+    let t542 = t26 * t185 - t87 * t185 - (delta * t541 - t320 * t541);
+    let t543 = b1_dot * (t21 * t321 + t99 * t198 - t325)
+        + (a1_dot * (t415 + (t417 + t31 * t321))
+            + (t32 * t542
+                + (t22 * t542
+                    + (a0_dot * (t253 + (t31 * t271 + t21 * t206))
+                        + (theta0 * (-t54 - t539 - t540 - (t48 + t57))
+                            + (t172 * (t74 + t106 - t67)
+                                + b1 * (t255 + t31 * (t293 + t21 * (t479 - t311)))))))));
+    let t544 = t332 * (t21 * b1_dot) + t332 * (t31 * a1_dot);
+    let t545 = a0_dot * t278;
+    let t546 = t64 + t66;
+    let t547 = a1 * t278;
+    let t548 = t31 * t333;
+    let t549 = T::lit(0.041666666666666664)
+        * (b1 * t419
+            + (B1s * t463
+                + (A1s * t548
+                    + (a1_dot * (t103 * t415 - b1 * t278 - t31 * t522)
+                        + (b1_dot * (t547 + t99 * t510 - t21 * t522)
+                            + (theta0 * (t544 - t545)
+                                + a0_dot * (a0 * t515 - t521 * t546)))))) - t99 * t547
+            - t503 * t510);
+    let t550 = T::lit(0.16666666666666666) * (t529 - t99 * t197 - t36 * theta0)
+        + (T::lit(0.08333333333333333) * (b1_dot * t245 + (a1_dot * t426 + t527))
+            + (T::lit(0.020833333333333332)
+                * (B1s * t513 + (A1s * t512 + (t104 * t509 + t510 * t511))
+                    - b1_dot * (t21 * t514 + t516) - a1_dot * (a1 * t515 + t31 * t514))
+                + (T::lit(0.03125)
+                    * (t22 * t504
+                        + (t32 * t505 + (B1s * (t480 - t506) + A1s * (t507 - t508))))
+                    + (T::lit(0.09375) * (t32 * t504 + t22 * t505)
+                        + (T::lit(0.3333333333333333)
+                            * (t326 * t503 + (t115 * t172 + a1_dot * t403)
+                                - b1_dot * t197)
+                            + (a0_dot * (t277 * t500 + t277 * T::lit(0.1))
+                                + T::lit(0.20833333333333334) * (t495 * (t501 - t502))))))))
         - T::lit(0.0625)
-            * (t582 - t130 * t330 * t21 * t23 - t262 * A1s - t148 * t364 * t21 * t23)
+            * (t537
+                + (a1_dot * t430
+                    + (b1_dot * (t259 + t21 * t260)
+                        + (a1 * (t429 - K1 * t419) + (t22 * (t536 - t534) + t538))))
+                - t103 * t537 - t510 * t533);
+    let t551 = t550
         - T::lit(0.125)
-            * (t589 - t65 * t541 - t298 * t541 - t300 * t541 - t224 * t541 - t308 * t541)
-        - T::lit(0.041666666666666664)
-            * (t592 - t154 * theta0 - t489 * b1 * a0_dot * t23 - t476 * t490
-                - t491 * b1_dot * t23 - t489 * a1 * a0_dot * t21 - t491 * a1_dot * t21);
-    let t598 = t597
+            * (t198 * t503
+                + (t338 * t511
+                    + (t13 * t509
+                        + ((t103 - T::lit(1.0)) * (delta * (t7 * t10)) + t543)))
+                - t99 * t325 - B1s * t302 - t293 * t502 - A1s * t414);
+    let t552 = t551 - t549
         - T::lit(0.25)
-            * (t595 - t457 * b1_dot * t21 - t245 * t579 - t219 * t541 - t417 * t541)
-        - T::lit(0.5) * (t135 * t541);
-    let t599 = Omega * Omega;
-    let t600 = Nb * t25 * t599 * I_beta;
-    let t601 = t600 * t12;
-    let t602 = t601 * t563;
-    let t603 = t600 * t11;
-    let t604 = t603 * t563;
-    let t605 = Nb * t599 * I_beta;
-    let t606 = t605 * t12;
-    let t607 = t605 * t11;
-    let t608 = u_2 * u_2;
-    let t609 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t610 = (t608 + T::lit(0.01)).sqrt();
-    let t611 = rho * S_ht * a_ht;
-    let t612 = u_2 + q_2 * z_vf;
-    let t613 = v + r * x_vf - p * z_vf;
-    let t614 = (t612 * t612 + T::lit(0.01)).sqrt();
-    let t615 = rho * S_vf * a_vf;
-    let t616 = u_2 + q_2 * z_t;
-    let t617 = v + r * x_t - p * z_t;
-    let t618 = w - q_2 * x_t;
-    let t619 = T::lit(1.0) / R_t;
-    let t620 = T::lit(1.0) / Omega_t;
-    let t621 = t619 * t619 * (t620 * t620);
-    let t622 = t619 * t620;
-    let t623 = t621 * (t616 * t616) + t621 * (t618 * t618);
-    let t624 = sigma_t * a_t;
-    let t625 = T::lit(0.5)
-        * (t624 * (T::lit(0.5) * t623 + T::lit(0.3333333333333333)) * theta_tr);
-    let t626 = t625 - T::lit(0.25) * (t622 * sigma_t * a_t * t617);
-    let t627 = (T::lit(0.5) * (t626 * t626 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t628 = -(t622 * t617) - t627;
-    let t629 = t625 + T::lit(0.25) * (t624 * t628);
-    let t630 = (t623 + t628 * t628).sqrt();
-    let t631 = (T::lit(0.5) * (t629 / t630) - t627)
-        / (T::lit(0.125) * (t624 / t630)
-            - T::lit(0.5) * (t628 * t629 / (t630 * (t630 * t630))) + T::lit(1.0));
-    let t632 = t628 - t631;
-    let t633 = t625 + T::lit(0.25) * (t624 * t632);
-    let t634 = (t623 + t632 * t632).sqrt();
-    let t635 = (T::lit(0.5) * (t633 / t634) - t627 - t631)
-        / (T::lit(0.125) * (t624 / t634)
-            - T::lit(0.5) * (t632 * t633 / (t634 * (t634 * t634))) + T::lit(1.0));
-    let t636 = t632 - t635;
-    let t637 = t625 + T::lit(0.25) * (t624 * t636);
-    let t638 = (t623 + t636 * t636).sqrt();
-    let t639 = (T::lit(0.5) * (t637 / t638) - t627 - t631 - t635)
-        / (T::lit(0.125) * (t624 / t638)
-            - T::lit(0.5) * (t636 * t637 / (t638 * (t638 * t638))) + T::lit(1.0));
-    let t640 = t636 - t639;
-    let t641 = t625 + T::lit(0.25) * (t624 * t640);
-    let t642 = (t623 + t640 * t640).sqrt();
-    let t643 = (T::lit(0.5) * (t641 / t642) - t627 - t631 - t635 - t639)
-        / (T::lit(0.125) * (t624 / t642)
-            - T::lit(0.5) * (t640 * t641 / (t642 * (t642 * t642))) + T::lit(1.0));
-    let t644 = t640 - t643;
-    let t645 = t625 + T::lit(0.25) * (t624 * t644);
-    let t646 = (t623 + t644 * t644).sqrt();
-    let t647 = (T::lit(0.5) * (t645 / t646) - t627 - t631 - t635 - t639 - t643)
-        / (T::lit(0.125) * (t624 / t646)
-            - T::lit(0.5) * (t644 * t645 / (t646 * (t646 * t646))) + T::lit(1.0));
-    let t648 = t644 - t647;
-    let t649 = t625 + T::lit(0.25) * (t624 * t648);
-    let t650 = (t623 + t648 * t648).sqrt();
-    let t651 = (T::lit(0.5) * (t649 / t650) - t627 - t631 - t635 - t639 - t643 - t647)
-        / (T::lit(0.125) * (t624 / t650)
-            - T::lit(0.5) * (t648 * t649 / (t650 * (t650 * t650))) + T::lit(1.0));
-    let t652 = t648 - t651;
-    let t653 = t625 + T::lit(0.25) * (t624 * t652);
-    let t654 = (t623 + t652 * t652).sqrt();
-    let t655 = (T::lit(0.5) * (t653 / t654) - t627 - t631 - t635 - t639 - t643 - t647
-        - t651)
-        / (T::lit(0.125) * (t624 / t654)
-            - T::lit(0.5) * (t652 * t653 / (t654 * (t654 * t654))) + T::lit(1.0));
-    let t656 = t652 - t655;
-    let t657 = t625 + T::lit(0.25) * (t624 * t656);
-    let t658 = (t623 + t656 * t656).sqrt();
-    let t659 = t624
-        * (t656
-            - (T::lit(0.5) * (t657 / t658) - t627 - t631 - t635 - t639 - t643 - t647
-                - t651 - t655)
-                / (T::lit(0.125) * (t624 / t658)
-                    - T::lit(0.5) * (t656 * t657 / (t658 * (t658 * t658)))
-                    + T::lit(1.0)));
-    let t660 = t625 + T::lit(0.25) * t659;
-    let t661 = R_t * R_t;
-    let t662 = rho * (t661 * t661) * (Omega_t * Omega_t);
-    let t663 = (t608 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t664 = t497 + t245 * t541 - t61 - t72 - t135 - t142 - t172 - t182 - t185 - t229
-        - t235 - t295 - t307;
-    let t665 = t499 - T::lit(0.25) * (t664 - t542) - t498;
-    let t666 = t603 * t665;
-    let t667 = t601 * t665;
-    let t668 = t39 + t197;
-    let t669 = t40 + q_2 * t28 * t26 * t30 * t93 * m_blade + t41 * a1_dot
-        + T::lit(0.08333333333333333)
-            * (t77 + t111 + t156 + t279 - t75 - t113 - t138 - t275)
-        + T::lit(0.0625) * (t82 + t176 + t199 + t200 - t96 - t184 - t186 - t194)
-        + T::lit(0.16666666666666666) * (t116 - t88)
-        + T::lit(0.1875) * (t90 + t151 - t99 - t144) + T::lit(0.5) * (t120 + t123);
-    let t670 = t669
-        + T::lit(0.125)
-            * (t178 + t203 + t276 + t282 + t285 + t290 + t291 - t280 - t283 - t286 - t287
-                - t289);
-    let t671 = t670 + T::lit(0.041666666666666664) * (t281 - t277)
-        - T::lit(0.25) * (t668 + t209 + t543 - t107 - t190 - t544);
-    let t672 = -t604 - t667;
-    let t673 = t180 + t246 + t250 + t252 * B1s;
-    let t674 = t257 + t270;
-    let t675 = T::lit(0.1875) * (t83 + t201 - t97 - t187)
-        + T::lit(0.0625) * (t91 + t153 + t174 + t198 - t100 - t146 - t183 - t192)
-        + T::lit(0.5) * (t121 + t124)
-        + T::lit(0.125) * (t673 + t264 + t268 + t271 + t272 - t205 - t259 - t263 - t265)
-        + T::lit(0.16666666666666666) * (t261 - t256) - t42;
-    let t676 = t666 - t602;
-    let t677 = p * t10
-        + t605
-            * (t675 - t28 * t26 * t30 * t93 * m_blade * t27 - t41 * b1_dot
-                - T::lit(0.08333333333333333)
-                    * (t73 + t114 + t139 + t244 + t249 - t78 - t109 - t157)
-                - T::lit(0.041666666666666664) * (t247 + t251)
-                - T::lit(0.25) * (t674 + t273 + t545 - t260 - t269 - t546));
-    let t678 = t79 + t84 * t54 + t86 * t23 * t27 + t84 * t69 + t125 + t127 + t132
-        + t149 * t69 + t168 + t149 * t54 + t221 * epsilon * t21 + t231 + t233;
-    let t679 = t60 + t63 + t71 + t207 * b1 * t23 + t211 + t222 + t207 * a1 * t21 + t237
-        + t296 * t541 - t106 * B1s - t216 - t227 * A1s - t242;
-    let t680 = t85 + t92 + t147 * a0_dot + t188 * b1 * t23 + t213 + t219 + t232 * t21
-        + t239 + t76 * t541 - t38 * B1s - t142 - t185 - t215;
-    let t681 = a0 + t119 * a0 + t122 * a0
-        + T::lit(0.125)
-            * (t678 - t51 - t61 - t72 - t95 * theta0 - t98 * theta0 - t182 - t206)
-        + T::lit(0.25) * (t680 - t220 * A1s - t235 - t241)
-        - t118 * M_beta
-            * (t12 * (t7 + p * t17 - t8 - q_2 * (t13 - t14) - g * t0 * t2)
-                - t11 * (t5 + q_2 * (t18 - t19) + g * t1 - t6 - r * t17))
-        - T::lit(0.1) * t50 - T::lit(0.08333333333333333) * t679;
-    let t682 = -(t599 * (-teeter + T::lit(1.0))
-        * (t681
-            - T::lit(0.16666666666666666)
-                * (t137 + t172 + t229 + t542 - t65 - t76 * theta0 - t224)
-            - T::lit(0.041666666666666664)
-                * (t102 * t54 + t104 + t102 * t69 + t112 * theta0 + t154 + t226
-                    - t155 * a0) - T::lit(0.025) * (t32 * t117 * theta_t)
-            - T::lit(0.3333333333333333) * t135));
-    let t683 = t45 + t91 + t129 + t174 + t243 + t248 + t262 + t264 + t133 * t21 * t23
-        + t271 - t49 - t146 - t183 - t255 * B1s;
-    let t684 = T::lit(2.0) * (t26 * t27 + t26 * b1_dot + t42)
-        + T::lit(0.125) * (t683 - t259)
-        + T::lit(0.1875) * (t134 * t54 + t201 - t58 * A1s - t97)
-        + T::lit(0.0625)
-            * (t134 * t69 + t153 + t166 + t198 - t70 * A1s - t100 - t159 - t192)
-        + T::lit(0.375) * (t83 - t187) + t121 + t124;
-    let t685 = t599
-        * (t684 + T::lit(0.25) * (t673 + t253 + t223 * t541 + t546 - t263 - t265)
-            + T::lit(0.08333333333333333) * (t261 - t205)
-            - T::lit(0.16666666666666666)
-                * (t73 + t139 + t165 + t266 + t273 - t78 - t260 - t272)
-            - T::lit(0.041666666666666664) * (t114 + t247 + t251 - t109 - t157)
-            - T::lit(0.3333333333333333) * (t244 + t249 + t256 + t267 - t254)
-            - T::lit(0.5) * (t674 + t545 - t268 - t269));
-    let t686 = t48 + t184 + t186 + t278 + t255 * A1s + t283 + t284 + t286 - t47 - t82
-        - t128 - t176 - t274 - t134 * t21 * t23;
-    let t687 = T::lit(0.0625)
-        * (t167 + t133 * t54 + t199 + t200 - t58 * B1s - t96 - t161 - t194)
+            * (a1_dot * t432
+                + (t338 * t503
+                    + (t131 * (t172 * t172)
+                        + (t21 * (a0_dot * t181 + (a1_dot * t343 + b1 * t341))
+                            + (t172 * (t237 - (t43 - t78) - t239)
+                                + t31 * (a1 * t341 - a0_dot * t179 - b1_dot * t343)))))
+                - b1_dot * t340);
+    let t553 = t552 - t172 * (T::lit(0.5) * t36);
+    let t554 = t0 * t3;
+    let t555 = t175 - t349;
+    let t556 = t31 * t474;
+    let t557 = t31 * t476;
+    let t558 = t303 * t472 - (B1s * t455 - t530);
+    let t559 = t421 + (t433 + (t406 + B1s * t459)) - (t413 + t303 * t469);
+    let t560 = a1 * t465 + a1 * t467;
+    let t561 = t50 * A1s - t32 * t461;
+    let t562 = A1s * t481 - t32 * t454;
+    let t563 = t51 * A1s - t22 * t461 + (t32 * t304 - t411);
+    let t564 = t507 + (A1s * t471 - t22 * t454);
+    let t565 = t99 * t488;
+    let t566 = a1 * t224 + (t528 - A1s * t223);
+    let t567 = a1 * t483 + (t419 - A1s * t104);
+    let t568 = t409 + t425 - (t404 - t172 * t408);
+    let t569 = t31 * t313;
+    let t570 = theta0 * t569 - t31 * t495;
+    let t571 = t73 * t172;
+    let t572 = T::lit(0.0625) * (t563 - t564)
+        + (T::lit(0.1875) * (t561 - t562)
+            + (T::lit(0.5) * t560
+                + (T::lit(0.16666666666666666) * (t556 - t557)
+                    + T::lit(0.125) * (t559 + (t414 + (t548 + t558)) - t525)))) - t565
+        - t12 * t487 * (t99 * t491) - b1_dot * t488
+        - T::lit(0.08333333333333333) * (t423 + t566 - t567);
+    let t573 = p * Ixx - r * Ixz;
+    let t574 = a0 * t453 + t27 * theta_t;
+    let t575 = T::lit(0.125)
+        * (t262
+            + (t46 * t100
+                + (t540 + (t60 + (epsilon * t110 + (t57 + (t32 * t574 + t22 * t574))))))
+            - theta0 * (t471 + t481) - t118 - t82 - t539);
+    let t576 = a0 * (t465 + (T::lit(1.0) + t467))
         + T::lit(0.25)
-            * (t67 + t276 + t282 + t285 + t64 * t541 + t544 - t280 - t287 - t289)
-        + T::lit(0.1875) * (t133 * t69 + t151 - t70 * B1s - t99)
-        + T::lit(0.16666666666666666)
-            * (t77 + t107 + t203 + t288 - t75 - t138 - t163 - t209)
-        + T::lit(0.375) * (t90 - t144);
-    let t688 = t687 + T::lit(0.041666666666666664) * (t111 + t156 + t281 - t113 - t277)
-        + T::lit(0.08333333333333333) * (t116 + t291) + t120 + t123
-        - T::lit(2.0) * (q_2 * t26 + t26 * a1_dot + t40)
-        - T::lit(0.5) * (t668 + t543 - t178 - t190) - T::lit(0.125) * (t686 - t290)
-        - T::lit(0.3333333333333333) * (t88 + t171 + t275 - t68 - t279);
+            * (a0_dot * t295 + (t64 * t210 + (t54 + (t52 + (t172 * t223 + t31 * t211))))
+                - B1s * t299 - t33 - (t92 + t98) - A1s * t408 - t78);
+    let t577 = t575 + t576
+        - t464
+            * (M_beta
+                * (t14 * (t441 + p * t30 - q_2 * t17 - t399 * (g * t440))
+                    - t0 * (q_2 * t15 + (t178 + t176 * g) - r * t30)))
+        - t102 * T::lit(0.1)
+        - T::lit(0.08333333333333333)
+            * (t114 + (t494 * t546 + t119 * t172) - B1s * t493 - t544 - A1s * t569)
+        - T::lit(0.16666666666666666) * (t225 + (t71 + t173) - t63 - theta0 * t223);
+    let t578 = -((T::lit(1.0) - teeter)
+        * (t1
+            * (t577
+                - T::lit(0.041666666666666664)
+                    * (t523 + (theta0 * t104 + (t545 + t89 * (t84 * t107))) - a0 * t483)
+                - t102 * t500 - t36 * T::lit(0.3333333333333333))));
+    let t579 = b1 * t58;
+    let t580 = t26 * t303;
+    let t581 = T::lit(0.125) * (t563 + (t531 + (t558 + t303 * t579)) - t422 - B1s * t580)
+        + (T::lit(2.0) * (t565 + t19 * t428)
+            + (T::lit(0.1875) * (t32 * t535 - A1s * t80 - t562)
+                + (T::lit(0.0625) * (t22 * t535 - A1s * t81 - t508 - t564)
+                    + (T::lit(0.375) * t561
+                        + (t560
+                            + (T::lit(0.08333333333333333) * (t556 - t525)
+                                + T::lit(0.25) * (t559 + (t420 + (t571 + t62 * t172)))))))))
+        - T::lit(0.16666666666666666) * (t526 + t566 - t570 - t548);
+    let t582 = T::lit(0.25)
+        * (t296 + t460 + (t222 + (t305 - t462 + (t497 + t61 * t172))) - t342)
+        + (T::lit(0.0625) * (t32 * t579 - B1s * t80 - t506 - t482)
+            + (T::lit(0.1875) * (t22 * t579 - B1s * t81 - t473)
+                + (T::lit(0.16666666666666666) * (t463 + t496 - t486 - t524)
+                    + (T::lit(0.375) * t470
+                        + (T::lit(0.041666666666666664) * (t485 - t513)
+                            + (t468 + T::lit(0.08333333333333333) * (t452 + t475)))))))
+        - T::lit(2.0) * (t490 + t19 * (q_2 + a1_dot)) - T::lit(0.5) * (t492 - t302)
+        - T::lit(0.125) * (t219 + A1s * t580 - t532 - t478 - t303 * t535 - t458)
+        - T::lit(0.3333333333333333) * (t233 + t477 - t298);
     [
-        t666 - t3 * t1 - m * (t5 - t6) - t602 - T::lit(0.5) * (u_2 * rho * S_x * t663),
-        t4 * phi.sin() + t600 * t578 + t662 * T::PI() * t660 - m * (u_2 * r - w * p)
-            - T::lit(0.5) * (t615 * t613 * t614 + v * rho * S_y * t663),
-        t4 * t2 - m * (t7 - t8) - t604 - t667
-            - T::lit(0.5) * (t611 * t610 * t609 + w * rho * S_z * t663),
-        q_2 * r * Iyy + t606 * t671 + y_h * t672
-            + T::lit(0.5) * (t615 * z_vf * t613 * t614) - q_2 * t10 - t607 * t598
-            - t600 * z_h * t578 - t662 * z_t * T::PI() * t660,
-        t677 + z_h * t676 + T::lit(0.5) * (t611 * x_ht * t610 * t609) - r * t9
-            - x_h * t672,
-        q_2 * t9 + t606 * t598 + t600 * x_h * t578 + t662 * x_t * T::PI() * t660
-            + t607 * t671 - p * q_2 * Iyy - y_h * t676
-            - T::lit(0.5) * (t615 * x_vf * t613 * t614),
-        t682,
-        -t685,
-        -(t599 * t688),
+        t175 - t176 * t177 - m * t178 - t349 - t351 * (u_2 * (T::lit(0.5) * S_x)),
+        t436 + (t398 + phi.sin() * t400) - m * (u_2 * r - w * p)
+            - T::lit(0.5) * (t438 * t439 + t351 * (v * S_y)),
+        t400 * t440 - m * t441 - t442 - t443
+            - T::lit(0.5) * (t444 * t445 + t351 * (w * S_z)),
+        t449 * t499 + (y_h * t448 + (q_2 * (r * Iyy - t446) + z_vf * t447)) - t553 * t554
+            - z_h * t436 - z_t * t398,
+        t3
+            * (t572 - T::lit(0.041666666666666664) * t512
+                - T::lit(0.25) * (t568 - t570 - t571))
+            + (p * t446 + (t445 * (x_ht * (T::lit(0.5) * t444)) + z_h * t555)) - r * t573
+            - x_h * t448,
+        t449 * t553
+            + (x_h * t436 + (x_t * t398 + (q_2 * (t573 - p * Iyy) + t499 * t554)))
+            - y_h * t555 - x_vf * t447,
+        t578,
+        -(t1
+            * (t581 - T::lit(0.041666666666666664) * (t512 - t567)
+                - T::lit(0.3333333333333333) * (t423 + t557 - t405)
+                - T::lit(0.5) * (t568 - t414))),
+        -(t1 * t582),
     ]
 }
 /// Batched [`crate::helicopter::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -1139,22 +1061,23 @@ pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
 ) -> [T; 9] {
     let [_, _, _, phi, theta, psi, _, _, _] = *q;
     let [u_2, v, w, p, q_2, r, a0_dot, a1_dot, b1_dot] = *u;
-    let t0 = psi.cos();
-    let t1 = psi.sin();
-    let t2 = theta.cos();
-    let t3 = theta.sin();
-    let t4 = phi.cos();
-    let t5 = phi.sin();
-    let t6 = t0 * t3;
-    let t7 = t1 * t3;
-    let t8 = q_2 * t5 + r * t4;
+    let t0 = psi.sin();
+    let t1 = phi.sin();
+    let t2 = phi.cos();
+    let t3 = psi.cos();
+    let t4 = theta.sin();
+    let t5 = t3 * t4;
+    let t6 = theta.cos();
+    let t7 = u_2 * t6;
+    let t8 = t0 * t4;
+    let t9 = t1 * q_2 + t2 * r;
     [
-        u_2 * t0 * t2 + v * (t6 * t5 - t1 * t4) + w * (t1 * t5 + t6 * t4),
-        u_2 * t1 * t2 + v * (t0 * t4 + t7 * t5) + w * (t7 * t4 - t0 * t5),
-        v * t2 * t5 + w * t2 * t4 - u_2 * t3,
-        p + theta.tan() * t8,
-        q_2 * t4 - r * t5,
-        t8 / t2,
+        v * (t1 * t5 - t0 * t2) + (w * (t0 * t1 + t2 * t5) + t3 * t7),
+        v * (t2 * t3 + t1 * t8) + (w * (t2 * t8 - t1 * t3) + t0 * t7),
+        t6 * (t1 * v + w * t2) - t4 * u_2,
+        p + theta.tan() * t9,
+        t2 * q_2 - t1 * r,
+        t9 / t6,
         a0_dot,
         a1_dot,
         b1_dot,
@@ -1203,1089 +1126,1013 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Izz - t3 * (Ixz * Ixz);
-    let t5 = t4.abs();
+    let t4 = Ixz * t3;
+    let t5 = Izz - Ixz * t4;
+    let t6 = t5.abs();
     guards
         .check(
-            T::positive(t5),
+            T::positive(t6),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
-    let t8 = -teeter + T::lit(1.0);
-    let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
-    let t11 = t9 * y_h;
-    let t12 = -(x_h * t7) - z_h * t6;
-    let t13 = T::lit(1.0) / I_beta;
-    let t14 = T::lit(1.0) / m;
-    let t15 = M_beta * M_beta;
-    let t16 = t14 * Nb * t13 * t15;
-    let t17 = t7 * t7;
-    let t18 = t3 * Ixz;
-    let t19 = t18 * Nb;
-    let t20 = -(t11 * t6) - t19 * M_beta * y_h * t7;
-    let t21 = -(t13 * M_beta * y_h * t6 * t8) - t18 * t13 * M_beta * y_h * t7 * t8;
-    let t22 = t3 * Nb;
+    let t7 = T::lit(1.0) - teeter;
+    let t8 = T::lit(1.0) / I_beta;
+    let t9 = M_beta * M_beta;
+    let t10 = t8 * t9;
+    let t11 = T::lit(1.0) / m;
+    let t12 = i_s.sin();
+    let t13 = i_s.cos();
+    let t14 = t13 * t13;
+    let t15 = t14 * y_h;
+    let t16 = t3 * Nb;
+    let t17 = M_beta * Nb;
+    let t18 = t12 * z_h;
+    let t19 = t13 * x_h;
+    let t20 = t17 * (t18 + t19);
+    let t21 = -t19 - t18;
+    let t22 = t20 * t21;
     let t23 = T::lit(1.0) / Iyy;
-    let t24 = t23 * t13 * M_beta * t8;
-    let t25 = T::lit(1.0) / t4;
-    let t26 = t25 * t20;
-    let t27 = t24 * t10 * t12 - t16 * (t6 * t6) * t8 - t16 * t17 * t8
-        - t22 * t13 * t15 * (y_h * y_h) * t17 * t8 - t26 * t21 + T::lit(1.0);
-    let t28 = t27.abs();
+    let t24 = t8 * M_beta;
+    let t25 = t7 * t23 * t24;
+    let t26 = -((t12 + t4 * t13) * (t24 * (t7 * y_h)));
+    let t27 = y_h * t17;
+    let t28 = t13 * (t4 * Nb);
+    let t29 = M_beta * y_h;
+    let t30 = -(t12 * t27) - t28 * t29;
+    let t31 = T::lit(1.0) / t5;
+    let t32 = t30 * t31;
+    let t33 = T::lit(1.0) + t22 * t25
+        - t7 * (t11 * (t10 * Nb) * (t12 * t12 + t14) + t10 * (t15 * (y_h * t16)))
+        - t26 * t32;
+    let t34 = t33.abs();
     guards
         .check(
-            T::positive(t28),
+            T::positive(t34),
             crate::real::KernelError::NonPositivePivot {
                 index: 6,
             },
         );
-    let t29 = T::lit(1.0) / Omega;
-    let t30 = t29 * t29;
-    let t31 = R * t30 * t13 * epsilon * M_beta;
-    let t32 = t30 + t31;
-    let t33 = Omega * Omega;
-    let t34 = t23 * Nb * R;
-    let t35 = T::lit(1.0) / t27;
-    let t36 = t23 * t23 * Nb * R * t33 * t13 * epsilon * t15 * t8 * t10 * t12 * t32;
-    let t37 = T::lit(0.5) * (t36 * t35 - t34 * t33 * epsilon * M_beta * t32)
-        + T::lit(1.0);
-    let t38 = t37.abs();
-    guards
-        .check(
-            T::positive(t38),
-            crate::real::KernelError::NonPositivePivot {
-                index: 7,
-            },
-        );
-    let t39 = Nb * R * epsilon * M_beta;
-    let t40 = t30 * t7 + t31 * t7;
-    let t41 = T::lit(0.5) * (t39 * t6 + t19 * R * epsilon * M_beta * t7);
-    let t42 = t22 * R;
-    let t43 = t33 * (t30 * t6 + t31 * t6) + t18 * t33 * t40;
-    let t44 = t25 * t41;
-    let t45 = T::lit(0.5) * (t42 * t13 * epsilon * t15 * y_h * t17 * t8) - t44 * t21;
-    let t46 = t22 * t33 * M_beta * y_h * t7 * t40 - t26 * t43;
-    let t47 = T::lit(1.0) / t37;
-    let t48 = T::lit(0.5)
-        * (t36 * (t35 * t35) * t45 * t46 * t47 - t42 * t33 * epsilon * M_beta * t7 * t40)
-        - t44 * t43 - t35 * t45 * t46 + T::lit(1.0);
+    let t35 = T::lit(1.0) / t33;
+    let t36 = T::lit(1.0) / Omega;
+    let t37 = t36 * t36;
+    let t38 = t24 * (R * epsilon);
+    let t39 = t37 + t37 * t38;
+    let t40 = Omega * Omega;
+    let t41 = t23 * t40;
+    let t42 = t39 * t41;
+    let t43 = t8 * epsilon * (t7 * t9);
+    let t44 = Nb * R;
+    let t45 = t35 * (t23 * (t44 * (t43 * (t22 * t42))));
+    let t46 = M_beta * epsilon;
+    let t47 = t23 * t44;
+    let t48 = T::lit(1.0) + T::lit(0.5) * (t45 - t47 * (t39 * t40 * t46));
     let t49 = t48.abs();
     guards
         .check(
             T::positive(t49),
             crate::real::KernelError::NonPositivePivot {
+                index: 7,
+            },
+        );
+    let t50 = T::lit(1.0) / t48;
+    let t51 = t16 * R;
+    let t52 = t44 * t46;
+    let t53 = T::lit(0.5) * (t12 * t52 + R * (t28 * t46));
+    let t54 = t31 * t53;
+    let t55 = t51 * (t43 * (t15 * T::lit(0.5))) - t26 * t54;
+    let t56 = t13 * t39;
+    let t57 = t56 * (t13 * t40);
+    let t58 = t40 * (t12 * t39 + t4 * t56);
+    let t59 = t35 * (t16 * (t29 * t57) - t32 * t58);
+    let t60 = T::lit(1.0) + T::lit(0.5) * (t45 * (t59 * (t50 * t55)) - t51 * (t46 * t57))
+        - t54 * t58 - t55 * t59;
+    let t61 = t60.abs();
+    guards
+        .check(
+            T::positive(t61),
+            crate::real::KernelError::NonPositivePivot {
                 index: 8,
             },
         );
-    let t50 = theta.cos();
-    let t51 = theta.sin();
-    let t52 = phi.cos();
-    let t53 = m * g;
-    let t54 = t53 * t50;
-    let t55 = t54 * t52;
-    let t56 = w * q_2;
-    let t57 = v * r;
-    let t58 = v * p;
-    let t59 = u_2 * q_2;
-    let t60 = p * Ixx - r * Ixz;
-    let t61 = r * Izz - p * Ixz;
-    let t62 = q_2 * t61;
-    let t63 = r * t60;
-    let t64 = m * (t58 - t59);
-    let t65 = q_2 * z_h;
-    let t66 = r * y_h;
-    let t67 = r * x_h;
-    let t68 = p * z_h;
-    let t69 = t67 - t68;
-    let t70 = p * y_h;
-    let t71 = q_2 * x_h;
-    let t72 = u_2 + t65 - t66;
-    let t73 = v + t67 - t68;
-    let t74 = w + t70 - t71;
-    let t75 = t7 * t72 + t6 * t74;
-    let t76 = t7 * t74 - t6 * t72;
-    let t77 = T::lit(1.0) / R;
-    let t78 = p * t7 + r * t6;
-    let t79 = R * R;
+    let t62 = T::lit(1.0) / R;
+    let t63 = I_beta * t62;
+    let t64 = Nb * t40;
+    let t65 = t63 * t64;
+    let t66 = t12 * t65;
+    let t67 = t8 * chord;
+    let t68 = R * R;
+    let t69 = t68 * t68;
+    let t70 = rho * t69;
+    let t71 = t67 * (a * t70);
+    let t72 = epsilon * epsilon;
+    let t73 = t71 * t72;
+    let t74 = y_h * p - x_h * q_2;
+    let t75 = w + t74;
+    let t76 = z_h * q_2 - y_h * r;
+    let t77 = u_2 + t76;
+    let t78 = t36 * (t13 * t75 - t12 * t77);
+    let t79 = t13 * t77 + t12 * t75;
     let t80 = t79 * t79;
-    let t81 = rho * t80;
-    let t82 = t81 * a * chord * t13;
-    let t83 = R * t79;
-    let t84 = rho * t83;
-    let t85 = t84 * t29;
-    let t86 = t85 * a * chord * t13;
-    let t87 = t86 * epsilon;
-    let t88 = t87 * t75;
-    let t89 = t88 * theta0;
-    let t90 = q_2 * R * t29 * t13 * epsilon * M_beta;
-    let t91 = R * t29 * t13 * epsilon * M_beta;
-    let t92 = t91 * t78;
-    let t93 = q_2 * rho;
-    let t94 = t93 * t80;
-    let t95 = t94 * t29 * a * chord * t13;
-    let t96 = t81 * t29 * a * chord * t13;
-    let t97 = t96 * t78;
-    let t98 = t82 * B1s;
-    let t99 = t82 * A1s;
-    let t100 = t82 * theta_t;
-    let t101 = t82 * theta0;
-    let t102 = t77 * t77;
-    let t103 = t73 * t73;
-    let t104 = t102 * t30;
-    let t105 = rho * t79 * t30;
-    let t106 = t105 * a * chord * t13;
-    let t107 = t106 * t103;
-    let t108 = t106 * theta_t;
-    let t109 = t108 * t103;
-    let t110 = t107 * theta0;
-    let t111 = t84 * t30 * a * chord * t13;
-    let t112 = t111 * t75 * t78;
-    let t113 = t86 * t75;
-    let t114 = t113 * B1s;
-    let t115 = t86 * theta_t;
-    let t116 = t115 * t75;
-    let t117 = t113 * theta0;
-    let t118 = t75 * t75;
-    let t119 = t106 * t118;
-    let t120 = t108 * t118;
-    let t121 = t119 * theta0;
-    let t122 = t95 * epsilon;
-    let t123 = t96 * epsilon;
-    let t124 = t123 * t78;
-    let t125 = t82 * epsilon;
-    let t126 = t125 * B1s;
-    let t127 = t125 * A1s;
-    let t128 = t125 * theta_t;
-    let t129 = t106 * epsilon;
-    let t130 = t129 * t103;
-    let t131 = t130 * B1s;
-    let t132 = t130 * A1s;
-    let t133 = t129 * theta_t;
-    let t134 = t130 * theta0;
-    let t135 = t111 * epsilon;
-    let t136 = t87 * theta_t;
-    let t137 = t136 * t75;
-    let t138 = t129 * t118;
-    let t139 = t138 * B1s;
-    let t140 = t138 * A1s;
-    let t141 = t138 * theta0;
-    let t142 = epsilon * epsilon;
-    let t143 = t106 * t142;
-    let t144 = t143 * t103;
-    let t145 = t144 * B1s;
-    let t146 = t144 * A1s;
-    let t147 = t143 * t118;
-    let t148 = t147 * B1s;
-    let t149 = t147 * A1s;
-    let t150 = epsilon * t142;
-    let t151 = t106 * t150 * theta_t;
-    let t152 = t111 * t150;
-    let t153 = t152 * t75 * t78;
-    let t154 = t86 * t150;
-    let t155 = t154 * t75;
-    let t156 = t155 * theta0;
-    let t157 = t142 * t142;
-    let t158 = t95 * t157;
-    let t159 = t96 * t157;
-    let t160 = t159 * t78;
-    let t161 = t82 * t157;
-    let t162 = t161 * B1s;
-    let t163 = t161 * A1s;
-    let t164 = t86 * t157 * theta_t;
-    let t165 = t164 * t75;
-    let t166 = epsilon * t157;
-    let t167 = t30 * t13;
-    let t168 = t167 * K_beta;
-    let t169 = t168 * b1;
-    let t170 = t168 * a1;
-    let t171 = R * t13 * epsilon * M_beta;
-    let t172 = t171 * b1;
-    let t173 = t171 * a1;
-    let t174 = t96 * a0_dot;
-    let t175 = t82 * K1;
-    let t176 = t175 * a0;
-    let t177 = t175 * b1;
-    let t178 = t175 * a1;
-    let t179 = t106 * K1;
-    let t180 = t179 * a0;
-    let t181 = t180 * t118;
-    let t182 = t179 * b1;
-    let t183 = t179 * a1;
-    let t184 = t123 * a0_dot;
-    let t185 = t125 * K1;
-    let t186 = t185 * a0;
-    let t187 = t185 * b1;
-    let t188 = t185 * a1;
-    let t189 = t129 * K1;
-    let t190 = t189 * a0;
-    let t191 = t190 * t118;
-    let t192 = t189 * b1;
-    let t193 = t192 * t118;
-    let t194 = t189 * a1;
-    let t195 = t194 * t118;
-    let t196 = t96 * t142;
-    let t197 = t143 * K1;
-    let t198 = t197 * a0;
-    let t199 = t197 * b1;
-    let t200 = t199 * t118;
-    let t201 = t197 * a1;
-    let t202 = t201 * t118;
-    let t203 = t159 * a0_dot;
-    let t204 = t161 * K1;
-    let t205 = t204 * b1;
-    let t206 = t204 * a1;
-    let t207 = t106 * b1;
-    let t208 = t207 * t103;
-    let t209 = t106 * a1;
-    let t210 = t209 * t103;
-    let t211 = t111 * a0_dot;
-    let t212 = t211 * t75;
-    let t213 = t86 * a0;
-    let t214 = t213 * t75;
-    let t215 = t207 * t118;
-    let t216 = t209 * t118;
-    let t217 = t180 * t103;
-    let t218 = t86 * K1;
-    let t219 = t218 * a0;
-    let t220 = t219 * t75;
-    let t221 = t218 * b1 * t75;
-    let t222 = t129 * b1;
-    let t223 = t222 * t103;
-    let t224 = t129 * a1;
-    let t225 = t224 * t103;
-    let t226 = t135 * a0_dot;
-    let t227 = t226 * t75;
-    let t228 = t87 * a0;
-    let t229 = t228 * t75;
-    let t230 = t87 * a1;
-    let t231 = t230 * t75;
-    let t232 = t222 * t118;
-    let t233 = t224 * t118;
-    let t234 = t190 * t103;
-    let t235 = t192 * t103;
-    let t236 = t194 * t103;
-    let t237 = t87 * K1;
-    let t238 = t237 * a0;
-    let t239 = t238 * t75;
-    let t240 = t143 * b1;
-    let t241 = t240 * t103;
-    let t242 = t143 * a1;
-    let t243 = t242 * t103;
-    let t244 = t111 * t142;
-    let t245 = t244 * a0_dot;
-    let t246 = t245 * t75;
-    let t247 = t240 * t118;
-    let t248 = t242 * t118;
-    let t249 = t199 * t103;
-    let t250 = t201 * t103;
-    let t251 = t152 * a0_dot;
-    let t252 = t251 * t75;
-    let t253 = t154 * a0;
-    let t254 = t253 * t75;
-    let t255 = t154 * a1 * t75;
-    let t256 = t154 * K1;
-    let t257 = t256 * a0;
-    let t258 = t257 * t75;
-    let t259 = t111 * b1_dot;
-    let t260 = t259 * t75;
-    let t261 = t135 * b1_dot;
-    let t262 = t261 * t75;
-    let t263 = t244 * b1_dot;
-    let t264 = t263 * t75;
-    let t265 = t152 * b1_dot * t75;
-    let t266 = t86 * t142;
-    let t267 = t266 * a1;
-    let t268 = t267 * t75;
-    let t269 = t87 * t73;
-    let t270 = t93 * t83 * t30 * a * chord * t13;
-    let t271 = t270 * t73;
-    let t272 = t86 * t73;
-    let t273 = t272 * A1s;
-    let t274 = t270 * t150;
-    let t275 = t274 * t73;
-    let t276 = t154 * t73;
-    let t277 = t218 * a1;
-    let t278 = t277 * t73;
-    let t279 = t87 * b1;
-    let t280 = t279 * t73;
-    let t281 = t237 * a1;
-    let t282 = t154 * b1 * t73;
-    let t283 = t266 * b1;
-    let t284 = t283 * t73;
-    let t285 = t111 * a1_dot;
-    let t286 = t285 * t73;
-    let t287 = t135 * a1_dot;
-    let t288 = t287 * t73;
-    let t289 = t244 * a1_dot;
-    let t290 = t289 * t73;
-    let t291 = t152 * a1_dot * t73;
-    let t292 = t82 * b1;
-    let t293 = t125 * b1;
-    let t294 = t82 * t142;
-    let t295 = t294 * b1;
-    let t296 = t161 * b1;
-    let t297 = t96 * a1_dot;
-    let t298 = t123 * a1_dot;
-    let t299 = t196 * a1_dot;
-    let t300 = t159 * a1_dot;
-    let t301 = t129 * t73 * t75;
-    let t302 = t115 * t73;
-    let t303 = t272 * theta0;
-    let t304 = t106 * t73 * t75;
-    let t305 = t136 * t73;
-    let t306 = t269 * theta0;
-    let t307 = t143 * t73 * t75;
-    let t308 = t307 * B1s;
-    let t309 = t276 * theta0;
-    let t310 = t164 * t73;
-    let t311 = t209 * t73 * t75;
-    let t312 = t224 * t73 * t75;
-    let t313 = t242 * t73 * t75;
-    let t314 = t192 * t73 * t75;
-    let t315 = t211 * t73;
-    let t316 = t219 * t73;
-    let t317 = t226 * t73;
-    let t318 = t238 * t73;
-    let t319 = t245 * t73;
-    let t320 = t199 * t73 * t75;
-    let t321 = t251 * t73;
-    let t322 = t257 * t73;
-    let t323 = t96 * b1_dot;
-    let t324 = t123 * b1_dot;
-    let t325 = t196 * b1_dot;
-    let t326 = t159 * b1_dot;
-    let t327 = t82 * a1;
-    let t328 = t125 * a1;
-    let t329 = t294 * a1;
-    let t330 = t161 * a1;
-    let t331 = t301 * A1s;
-    let t332 = t307 * A1s;
-    let t333 = t207 * t73 * t75;
-    let t334 = t222 * t73 * t75;
-    let t335 = t240 * t73 * t75;
-    let t336 = t194 * t73 * t75;
-    let t337 = t213 * t73;
-    let t338 = t228 * t73;
-    let t339 = t201 * t73 * t75;
-    let t340 = t253 * t73;
-    let t341 = t143 * theta_t;
-    let t342 = t244 * t75 * t78;
-    let t343 = t266 * t75;
-    let t344 = t343 * B1s;
-    let t345 = t82 * t150;
-    let t346 = t345 * theta0;
-    let t347 = t161 * theta_t;
-    let t348 = t266 * K1;
-    let t349 = t348 * b1 * t75;
-    let t350 = t96 * t150;
-    let t351 = t350 * a0_dot;
-    let t352 = t345 * K1 * a0;
-    let t353 = t270 * t142;
-    let t354 = t353 * t73;
-    let t355 = t266 * t73;
-    let t356 = t355 * A1s;
-    let t357 = t348 * a1 * t73;
-    let t358 = t96 * theta_t;
-    let t359 = t270 * t75;
-    let t360 = t85 * chord * t13;
-    let t361 = t360 * delta;
-    let t362 = t353 * t75;
-    let t363 = t360 * t142 * delta;
-    let t364 = t159 * theta_t;
-    let t365 = t123 * theta_t;
-    let t366 = t270 * b1;
-    let t367 = t111 * K1;
-    let t368 = t367 * b1;
-    let t369 = t279 * t75;
-    let t370 = t353 * b1;
-    let t371 = t283 * t75;
-    let t372 = t244 * K1;
-    let t373 = t372 * b1;
-    let t374 = t368 * b1_dot;
-    let t375 = t135 * K1;
-    let t376 = t375 * b1;
-    let t377 = t376 * b1_dot;
-    let t378 = t373 * b1_dot;
-    let t379 = b1 * b1;
-    let t380 = t87 * t379;
-    let t381 = t266 * t379;
-    let t382 = t285 * t75;
-    let t383 = t287 * t75;
-    let t384 = t289 * t75;
-    let t385 = t111 * b1;
-    let t386 = t385 * a1_dot;
-    let t387 = t135 * b1;
-    let t388 = t387 * a1_dot;
-    let t389 = t244 * b1;
-    let t390 = t389 * a1_dot;
-    let t391 = t108 * a1;
-    let t392 = t111 * a1;
-    let t393 = t86 * a1;
-    let t394 = t393 * t75;
-    let t395 = t270 * K1;
-    let t396 = t395 * a1;
-    let t397 = t341 * a1;
-    let t398 = t244 * a1;
-    let t399 = t353 * K1;
-    let t400 = t399 * a1;
-    let t401 = t392 * b1_dot;
-    let t402 = t135 * a1;
-    let t403 = t402 * b1_dot;
-    let t404 = t398 * b1_dot;
-    let t405 = t277 * b1;
-    let t406 = t281 * b1;
-    let t407 = t367 * a1;
-    let t408 = t407 * a1_dot;
-    let t409 = t375 * a1;
-    let t410 = t409 * a1_dot;
-    let t411 = t372 * a1;
-    let t412 = t411 * a1_dot;
-    let t413 = a1 * a1;
-    let t414 = t87 * t413;
-    let t415 = t266 * t413;
-    let t416 = t81 * t30 * a * chord * t13;
-    let t417 = t416 * a0_dot;
-    let t418 = t111 * theta_t;
-    let t419 = t418 * a0_dot;
-    let t420 = t416 * epsilon;
-    let t421 = t420 * a0_dot;
-    let t422 = t135 * theta_t;
-    let t423 = t422 * a0_dot;
-    let t424 = t416 * t150 * a0_dot;
-    let t425 = t152 * theta_t * a0_dot;
-    let t426 = t416 * t142;
-    let t427 = t426 * a0_dot;
-    let t428 = t96 * K1;
-    let t429 = t428 * b1;
-    let t430 = t123 * K1;
-    let t431 = t430 * b1;
-    let t432 = t350 * K1;
-    let t433 = t96 * a1;
-    let t434 = t123 * a1;
-    let t435 = t196 * a1;
-    let t436 = t82 * a0;
-    let t437 = t106 * a0;
-    let t438 = t428 * a0;
-    let t439 = t129 * a0;
-    let t440 = t95 * t150;
-    let t441 = t345 * a0;
-    let t442 = t432 * a0;
-    let t443 = t430 * a0;
-    let t444 = t437 * b1;
-    let t445 = t125 * a0;
-    let t446 = t439 * b1;
-    let t447 = t96 * a0;
-    let t448 = t123 * a0;
-    let t449 = t350 * a0;
-    let t450 = t180 * a1;
-    let t451 = t190 * a1;
-    let t452 = t367 * a0;
-    let t453 = t452 * a0_dot;
-    let t454 = t375 * a0;
-    let t455 = t454 * a0_dot;
-    let t456 = t372 * a0 * a0_dot;
-    let t457 = a0 * a0;
-    let t458 = t86 * t457;
-    let t459 = t266 * t457;
-    let t460 = t111 * t73 * t78;
-    let t461 = t244 * t73 * t78;
-    let t462 = t259 * t73;
-    let t463 = t261 * t73;
-    let t464 = t263 * t73;
-    let t465 = t86 * b1;
-    let t466 = t465 * t73;
-    let t467 = t108 * b1;
-    let t468 = t395 * b1;
-    let t469 = t341 * b1;
-    let t470 = t399 * b1;
-    let t471 = t385 * b1_dot;
-    let t472 = t387 * b1_dot;
-    let t473 = t389 * b1_dot;
-    let t474 = t218 * t379;
-    let t475 = t237 * t379;
-    let t476 = t348 * t379;
-    let t477 = t368 * a1_dot;
-    let t478 = t376 * a1_dot;
-    let t479 = t373 * a1_dot;
-    let t480 = t270 * a1;
-    let t481 = t230 * t73;
-    let t482 = t353 * a1;
-    let t483 = t267 * t73;
-    let t484 = t407 * b1_dot;
-    let t485 = t409 * b1_dot;
-    let t486 = t411 * b1_dot;
-    let t487 = t393 * b1;
-    let t488 = t230 * b1;
-    let t489 = t392 * a1_dot;
-    let t490 = t402 * a1_dot;
-    let t491 = t398 * a1_dot;
-    let t492 = t218 * t413;
-    let t493 = t237 * t413;
-    let t494 = t348 * t413;
-    let t495 = t115 * a0;
-    let t496 = t437 * t73 * t75;
-    let t497 = t439 * t73 * t75;
-    let t498 = t266 * a0;
-    let t499 = t154 * theta_t * a0;
-    let t500 = t180 * b1;
-    let t501 = t190 * b1;
-    let t502 = t437 * a1;
-    let t503 = t439 * a1;
-    let t504 = t111 * a0;
-    let t505 = t504 * a0_dot;
-    let t506 = t135 * a0;
-    let t507 = t506 * a0_dot;
-    let t508 = t244 * a0 * a0_dot;
-    let t509 = t218 * t457;
-    let t510 = t348 * t457;
-    let t511 = t94 * t30 * a * chord * t13;
-    let t512 = t511 * epsilon;
-    let t513 = t96 * b1;
-    let t514 = t123 * b1;
-    let t515 = t196 * b1;
-    let t516 = t428 * a1;
-    let t517 = t430 * a1;
-    let t518 = t95 * K1;
-    let t519 = q_2 * q_2 * rho * t80 * t30 * a * chord * t13;
-    let t520 = t78 * t78;
-    let t521 = t81 * chord * t13;
-    let t522 = t105 * chord * t13;
-    let t523 = t522 * delta;
-    let t524 = t522 * t142 * delta;
-    let t525 = t416 * t157;
-    let t526 = t111 * t157 * theta_t;
-    let t527 = b1_dot * b1_dot;
-    let t528 = t159 * K1;
-    let t529 = t528 * b1;
-    let t530 = t106 * t379;
-    let t531 = t143 * t379;
-    let t532 = a1_dot * a1_dot;
-    let t533 = t159 * a1;
-    let t534 = t183 * b1;
-    let t535 = t201 * b1;
-    let t536 = t106 * t413;
-    let t537 = t143 * t413;
-    let t538 = t152 * K1;
-    let t539 = a0_dot * a0_dot;
-    let t540 = t538 * a0;
-    let t541 = t152 * a0;
-    let t542 = t106 * t457;
-    let t543 = t143 * t457;
-    let t544 = T::lit(0.25) * (t82 - t294);
-    let t545 = t100 + t109 + t112 + t120 + t260 + t264 + t271 + t286 + t290 - t341 * t103
-        - t342 - t341 * t118 - t347 - t354;
-    let t546 = t114 + t134 + t141 + t181 + t217 + t262 + t268 + t273 + t280 + t288 + t349
-        + t357;
-    let t547 = T::lit(0.08333333333333333) * t351;
-    let t548 = T::lit(0.125) * t545
-        - T::lit(0.16666666666666666) * (t174 + t176 + t346 - t101 - t352);
-    let t549 = t548
-        - T::lit(0.25)
-            * (t546 - t110 - t121 - t184 - t191 - t221 - t231 - t234 - t278 - t284 - t344
-                - t356);
-    let t550 = t102 * t102;
-    let t551 = T::lit(1.0) / T::PI();
-    let t552 = T::lit(1.0) / rho * Nb;
-    let t553 = t552 * (t77 * t550) * I_beta * t551;
-    let t554 = t553 * (t549 - t547);
-    let t555 = t554 + t552 * (t102 * t550) * t29 * I_beta * t76 * t551 * t544;
-    let t556 = (T::lit(0.5) * (t555 * t555 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t557 = t77 * t29 * t76 - t556;
-    let t558 = t104 * t103 + t104 * t118;
-    let t559 = t553 * t544;
-    let t560 = t554 + t559 * t557;
-    let t561 = (t558 + t557 * t557).sqrt();
-    let t562 = (T::lit(0.5) * (t560 / t561) - t556)
-        / (T::lit(0.5) * (t559 / t561 - t557 * t560 / (t561 * (t561 * t561)))
-            + T::lit(1.0));
-    let t563 = t557 - t562;
-    let t564 = t554 + t559 * t563;
-    let t565 = (t558 + t563 * t563).sqrt();
-    let t566 = (T::lit(0.5) * (t564 / t565) - t556 - t562)
-        / (T::lit(0.5) * (t559 / t565 - t563 * t564 / (t565 * (t565 * t565)))
-            + T::lit(1.0));
-    let t567 = t563 - t566;
-    let t568 = t554 + t559 * t567;
-    let t569 = (t558 + t567 * t567).sqrt();
-    let t570 = (T::lit(0.5) * (t568 / t569) - t556 - t562 - t566)
-        / (T::lit(0.5) * (t559 / t569 - t567 * t568 / (t569 * (t569 * t569)))
-            + T::lit(1.0));
-    let t571 = t567 - t570;
-    let t572 = t554 + t559 * t571;
-    let t573 = (t558 + t571 * t571).sqrt();
-    let t574 = (T::lit(0.5) * (t572 / t573) - t556 - t562 - t566 - t570)
-        / (T::lit(0.5) * (t559 / t573 - t571 * t572 / (t573 * (t573 * t573)))
-            + T::lit(1.0));
-    let t575 = t571 - t574;
-    let t576 = t554 + t559 * t575;
-    let t577 = (t558 + t575 * t575).sqrt();
-    let t578 = (T::lit(0.5) * (t576 / t577) - t556 - t562 - t566 - t570 - t574)
-        / (T::lit(0.5) * (t559 / t577 - t575 * t576 / (t577 * (t577 * t577)))
-            + T::lit(1.0));
-    let t579 = t575 - t578;
-    let t580 = t554 + t559 * t579;
-    let t581 = (t558 + t579 * t579).sqrt();
-    let t582 = (T::lit(0.5) * (t580 / t581) - t556 - t562 - t566 - t570 - t574 - t578)
-        / (T::lit(0.5) * (t559 / t581 - t579 * t580 / (t581 * (t581 * t581)))
-            + T::lit(1.0));
-    let t583 = t579 - t582;
-    let t584 = t554 + t559 * t583;
-    let t585 = (t558 + t583 * t583).sqrt();
-    let t586 = (T::lit(0.5) * (t584 / t585) - t556 - t562 - t566 - t570 - t574 - t578
-        - t582)
-        / (T::lit(0.5) * (t559 / t585 - t583 * t584 / (t585 * (t585 * t585)))
-            + T::lit(1.0));
-    let t587 = t583 - t586;
-    let t588 = t554 + t559 * t587;
-    let t589 = (t558 + t587 * t587).sqrt();
-    let t590 = t587
-        - (T::lit(0.5) * (t588 / t589) - t556 - t562 - t566 - t570 - t574 - t578 - t582
-            - t586)
-            / (T::lit(0.5) * (t559 / t589 - t587 * t588 / (t589 * (t589 * t589)))
-                + T::lit(1.0));
-    let t591 = t82 * t590;
-    let t592 = t88 * t590;
-    let t593 = t343 * t590;
-    let t594 = t269 * t590;
-    let t595 = t355 * t590;
-    let t596 = t266 * theta_t;
-    let t597 = t294 * K1;
-    let t598 = t358 * t78 + t358 * b1_dot + t369 * A1s + t381 * t75 + t383 * A1s
-        + t268 * B1s + t414 * t75 + t415 * t75 + t463 * A1s + t280 * B1s + t288 * B1s
-        + t493 * t73;
-    let t599 = t350 * t78 * theta0 + t365 * b1_dot + t419 * t75 + t424 * t78
-        + t429 * a0_dot + t436 * A1s + t438 * t78 + t440 * a0 + t438 * b1_dot
-        - t97 * theta0 - t323 * theta0 - t128 * a1;
-    let t600 = t362 * A1s + t366 * t75 + t386 * t75 + t390 * t75 + t392 * t75 * t78
-        + t396 * t75 + t401 * t75 + t404 * t75 + t408 * t75 + t412 * t75 + t354 * B1s
-        + t461 * A1s;
-    let t601 = t600 + t468 * t73 + t477 * t73 + t479 * t73 + t407 * t73 * t78
-        + t484 * t73 + t486 * t73 - t359 * A1s - t370 * t75 - t382 * A1s - t384 * A1s
-        - t398 * t75 * t78 - t400 * t75;
-    let t602 = t363 * t75 + t225 * theta0 + t421 * t78 + t227 * theta0 + t433 * a0_dot
-        + t439 * t103 * A1s + t176 * a1 + t334 * theta0 + t393 * t73 * A1s + t495 * t73
-        + t497 * B1s + t97 * t590;
-    let t603 = t602 + t117 * t590 + t323 * t590 + t325 * t590 + t239 * t590 - t361 * t75
-        - t210 * theta0 - t437 * t103 * A1s - t455 * t75 - t333 * theta0 - t492 * t73
-        - t496 * B1s - t499 * t73;
-    let t604 = t324 * theta0 + t100 * a1 + t391 * t103 + t405 * t75 + t86 * t413 * t75
-        + t212 * theta0 + t184 * B1s + t246 * theta0 + t350 * a1 * a0_dot + t445 * b1
-        + t448 * a1_dot + t186 * a1;
-    let t605 = t604 + t352 * a1 + t458 * t75 + t467 * t73 * t75 + t474 * t73 + t488 * t73
-        + t98 * t590 + t596 * t75 * t590 + t597 * b1 * t590 + t329 * t590 - t394 * B1s
-        - t328 * theta0;
-    let t606 = t605 - t397 * t103 - t406 * t75 - t423 * t75 - t431 * a0_dot
-        - t443 * b1_dot - t453 * t75 - t456 * t75 - t459 * t75 - t466 * B1s
-        - t469 * t73 * t75 - t487 * t73 - t116 * t590;
-    let t607 = t421 * b1_dot + t435 * a0_dot + t446 * t103 + t450 * t103
-        + t500 * t73 * t75 + t502 * t73 * t75 + t328 * t590 - t427 * b1_dot - t444 * t103
-        - t451 * t103 - t501 * t73 * t75 - t503 * t73 * t75;
-    let t608 = T::lit(0.08333333333333333)
-        * (t599 - t174 * B1s - t95 * a0 - t441 * A1s - t442 * t78 - t436 * b1
-            - t447 * a1_dot)
-        + T::lit(0.09375)
-            * (t112 * B1s + t260 * B1s + t264 * B1s + t373 * t75 * t78 - t342 * B1s
-                - t368 * t75 * t78 - t374 * t75 - t378 * t75)
-        + T::lit(0.125) * (t606 - t294 * B1s * t590 - t177 * t590)
-        + T::lit(0.1875)
-            * (t377 * t75 + t231 * B1s + t284 * B1s + t483 * A1s - t262 * B1s
-                - t476 * t73 - t494 * t73);
-    let t609 = t608
-        + T::lit(0.16666666666666666)
-            * (t327 * theta0 + t417 * t78 + t417 * b1_dot - t424 * b1_dot)
-        + T::lit(0.625) * (t434 * a0_dot)
-        + T::lit(0.21875)
-            * (t385 * t73 * t78 + t471 * t73 + t473 * t73 - t389 * t73 * t78)
-        + T::lit(0.15625) * (t480 * t73 + t489 * t73 + t491 * t73 - t482 * t73)
-        + T::lit(0.375)
-            * (t498 * t73 * theta0 + t505 * t73 + t508 * t73 + t509 * t73 + t327 * t590
-                - t337 * theta0 - t510 * t73)
+    let t81 = t67 * a;
+    let t82 = t68 * (t37 * rho);
+    let t83 = t81 * t82;
+    let t84 = epsilon * t83;
+    let t85 = K1 * t84;
+    let t86 = a0 * t85;
+    let t87 = x_h * r - z_h * p;
+    let t88 = v + t87;
+    let t89 = t88 * t88;
+    let t90 = t80 * t86 + t86 * t89;
+    let t91 = t36 * t71;
+    let t92 = epsilon * t91;
+    let t93 = a0_dot * t92;
+    let t94 = R * t68;
+    let t95 = rho * t94;
+    let t96 = t36 * t95;
+    let t97 = t81 * t96;
+    let t98 = t72 * t97;
+    let t99 = a1 * t98;
+    let t100 = t79 * t99;
+    let t101 = t67 * (t37 * a);
+    let t102 = t95 * t101;
+    let t103 = epsilon * t102;
+    let t104 = a1_dot * t103;
+    let t105 = t88 * t104;
+    let t106 = t100 + t105;
+    let t107 = t84 * t89;
+    let t108 = t80 * t84;
+    let t109 = t106 + (theta0 * t107 + theta0 * t108);
+    let t110 = t103 * b1_dot;
+    let t111 = t79 * t110;
+    let t112 = epsilon * t97;
+    let t113 = b1 * t112;
+    let t114 = t88 * t113;
+    let t115 = K1 * t83;
+    let t116 = a0 * t115;
+    let t117 = t80 * t116 + t89 * t116;
+    let t118 = t79 * t97;
+    let t119 = t88 * t97;
+    let t120 = B1s * t118 + A1s * t119;
+    let t121 = t79 * b1;
+    let t122 = K1 * t98;
+    let t123 = t88 * a1;
+    let t124 = t120 + (t121 * t122 + t122 * t123);
+    let t125 = t90 + (t93 - (t124 + (t117 + (t109 + (t111 + t114)))));
+    let t126 = K1 * t97;
+    let t127 = a1 * t126;
+    let t128 = t121 * t126 + t88 * t127;
+    let t129 = t79 * t98;
+    let t130 = t88 * t98;
+    let t131 = t128 + (B1s * t129 + A1s * t130);
+    let t132 = a1 * t112;
+    let t133 = t79 * t132;
+    let t134 = t98 * b1;
+    let t135 = t88 * t134;
+    let t136 = t133 + t135;
+    let t137 = t83 * t89;
+    let t138 = t80 * t83;
+    let t139 = theta0 * t137 + theta0 * t138;
+    let t140 = t131 + (t136 + t139);
+    let t141 = epsilon * t72;
+    let t142 = t91 * t141;
+    let t143 = a0_dot * t142;
+    let t144 = t72 * t83;
+    let t145 = theta_t * t144;
+    let t146 = t80 + t89;
+    let t147 = t72 * t102;
+    let t148 = a1_dot * t147;
+    let t149 = t88 * t148;
+    let t150 = rho * q_2;
+    let t151 = t150 * (t94 * t101);
+    let t152 = t72 * t151;
+    let t153 = t149 - t88 * t152;
+    let t154 = b1_dot * t147;
+    let t155 = t79 * t154;
+    let t156 = t13 * p + t12 * r;
+    let t157 = t79 * t156;
+    let t158 = t155 - t147 * t157;
+    let t159 = t71 * theta_t;
+    let t160 = t72 * t72;
+    let t161 = t71 * t160;
+    let t162 = theta_t * t161;
+    let t163 = t159 - t162;
+    let t164 = t83 * theta_t;
+    let t165 = t102 * b1_dot;
+    let t166 = t102 * t157 + t79 * t165;
+    let t167 = t88 * t151;
+    let t168 = a1_dot * t102;
+    let t169 = t167 + t88 * t168;
+    let t170 = t166 + t169;
+    let t171 = t89 * t164 + t80 * t164 + t170;
+    let t172 = a0_dot * t91;
+    let t173 = t71 * K1;
+    let t174 = a0 * t173;
+    let t175 = t71 * theta0 - t174;
+    let t176 = t71 * t141;
+    let t177 = theta0 * t176;
+    let t178 = a0 * t176;
+    let t179 = K1 * t178;
+    let t180 = t175 - (t177 - t179);
+    let t181 = T::lit(0.08333333333333333) * t143
+        - (T::lit(0.125) * (t171 + (t163 + (t153 + t158)) - t145 * t146)
+            - T::lit(0.16666666666666666) * (t172 - t180));
+    let t182 = t62 * t62;
+    let t183 = t182 * t182;
+    let t184 = T::lit(1.0) / T::PI();
+    let t185 = Nb * (T::lit(1.0) / rho);
+    let t186 = t185 * (t63 * (t183 * t184));
+    let t187 = (-(T::lit(0.25) * (-t125 - t140)) - t181) * t186;
+    let t188 = t71 - t73;
+    let t189 = T::lit(0.25) * t188;
+    let t190 = t187 + t182 * (t78 * (I_beta * t183 * (t189 * (t184 * t185))));
+    let t191 = (T::lit(0.5) * (t190 * t190 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t192 = t62 * t78 - t191;
+    let t193 = t186 * t189;
+    let t194 = t187 + t192 * t193;
+    let t195 = t146 * (t37 * t182);
+    let t196 = (t192 * t192 + t195).sqrt();
+    let t197 = (T::lit(0.5) * (t194 / t196) - t191)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t196 - t192 * t194 / (t196 * (t196 * t196))));
+    let t198 = t192 - t197;
+    let t199 = t187 + t193 * t198;
+    let t200 = (t195 + t198 * t198).sqrt();
+    let t201 = t191 + t197;
+    let t202 = (T::lit(0.5) * (t199 / t200) - t201)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t200 - t198 * t199 / (t200 * (t200 * t200))));
+    let t203 = t198 - t202;
+    let t204 = t187 + t193 * t203;
+    let t205 = (t195 + t203 * t203).sqrt();
+    let t206 = (T::lit(0.5) * (t204 / t205) - t201 - t202)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t205 - t203 * t204 / (t205 * (t205 * t205))));
+    let t207 = t203 - t206;
+    let t208 = t187 + t193 * t207;
+    let t209 = (t195 + t207 * t207).sqrt();
+    let t210 = t201 + (t202 + t206);
+    let t211 = (T::lit(0.5) * (t208 / t209) - t210)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t209 - t207 * t208 / (t209 * (t209 * t209))));
+    let t212 = t207 - t211;
+    let t213 = t187 + t193 * t212;
+    let t214 = (t195 + t212 * t212).sqrt();
+    let t215 = (T::lit(0.5) * (t213 / t214) - t210 - t211)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t214 - t212 * t213 / (t214 * (t214 * t214))));
+    let t216 = t212 - t215;
+    let t217 = t187 + t193 * t216;
+    let t218 = (t195 + t216 * t216).sqrt();
+    let t219 = t211 + t215;
+    let t220 = (T::lit(0.5) * (t217 / t218) - t210 - t219)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t218 - t216 * t217 / (t218 * (t218 * t218))));
+    let t221 = t216 - t220;
+    let t222 = t187 + t193 * t221;
+    let t223 = (t195 + t221 * t221).sqrt();
+    let t224 = t210 + (t219 + t220);
+    let t225 = (T::lit(0.5) * (t222 / t223) - t224)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t193 / t223 - t221 * t222 / (t223 * (t223 * t223))));
+    let t226 = t221 - t225;
+    let t227 = t187 + t193 * t226;
+    let t228 = (t195 + t226 * t226).sqrt();
+    let t229 = t226
+        - (T::lit(0.5) * (t227 / t228) - t224 - t225)
+            / (T::lit(1.0)
+                + T::lit(0.5) * (t193 / t228 - t226 * t227 / (t228 * (t228 * t228))));
+    let t230 = t71 * t229;
+    let t231 = -(T::lit(0.25) * (t73 * t229 - t125 - t140 - t230)) - t181;
+    let t232 = t66 * t231;
+    let t233 = theta.sin();
+    let t234 = m * g;
+    let t235 = w * q_2 - r * v;
+    let t236 = t103 * b1;
+    let t237 = b1_dot * t236;
+    let t238 = a1 * t103;
+    let t239 = a1_dot * t238;
+    let t240 = a0 * t102;
+    let t241 = a0 * a0_dot;
+    let t242 = a0 * a0;
+    let t243 = theta0 * (a0 * t98)
+        + (a0_dot * t240 + t147 * t241 + (t126 * t242 - t122 * t242));
+    let t244 = t71 * a1;
+    let t245 = a0 * t97;
+    let t246 = t88 * t245;
+    let t247 = a1 * t102;
+    let t248 = a1 * t147;
+    let t249 = a1 * t151 - a1 * t152 + (a1_dot * t247 + a1_dot * t248);
+    let t250 = t102 * b1;
+    let t251 = b1 * t147;
+    let t252 = t156 * (t250 - t251) + (b1_dot * t250 + b1_dot * t251);
+    let t253 = a0_dot * T::lit(0.625);
+    let t254 = t92 * a1;
+    let t255 = t70 * t101;
+    let t256 = a0_dot * t255;
+    let t257 = t141 * t256;
+    let t258 = b1 * b1;
+    let t259 = a1 * a1;
+    let t260 = t122 * t258 + t122 * t259;
+    let t261 = t88 * t99;
+    let t262 = K1 * t103;
+    let t263 = b1 * t262;
+    let t264 = b1_dot * t263;
+    let t265 = b1 * t164 - b1 * t145;
+    let t266 = t229 * (t98 * theta_t);
+    let t267 = K1 * t112;
+    let t268 = a1 * t267;
+    let t269 = b1 * t127 - b1 * t268;
+    let t270 = K1 * t147;
+    let t271 = t103 * theta_t;
+    let t272 = K1 * t102;
+    let t273 = a0 * t272;
+    let t274 = t241 * t270 - t97 * t242 + (t98 * t242 + (a0_dot * t271 + a0_dot * t273));
+    let t275 = t73 * K1;
+    let t276 = t71 * B1s - b1 * t173;
+    let t277 = t97 * theta_t;
+    let t278 = t73 * a1;
+    let t279 = t79 * t277 - t278;
+    let t280 = epsilon * t71;
+    let t281 = K1 * t280;
+    let t282 = a0 * t281;
+    let t283 = t143 + (t179 + (t159 + t282));
+    let t284 = a0_dot * t147;
+    let t285 = t79 * t284;
+    let t286 = a0_dot * t102;
+    let t287 = t79 * t286;
+    let t288 = t92 * b1_dot;
+    let t289 = a1 * t280;
+    let t290 = t288 - t289;
+    let t291 = t126 * t258;
+    let t292 = a1 * t97;
+    let t293 = b1 * t292 - b1 * t132;
+    let t294 = t79 * t292;
+    let t295 = t97 * b1;
+    let t296 = t88 * t295;
+    let t297 = t294 + t296;
+    let t298 = a1 * t164 - a1 * t145;
+    let t299 = a0 * t92;
+    let t300 = a0 * t280;
+    let t301 = K1 * t92;
+    let t302 = b1 * t301;
+    let t303 = a0 * t301;
+    let t304 = a1_dot * t299
+        + (t89 * t298
+            + (B1s * (t93 - t297)
+                + (t88 * (t291 - t293)
+                    + (theta0 * (t290 + (t285 + t287))
+                        + (a1 * t283
+                            + (t79 * (t269 + (t97 * t259 + (t88 * t265 + t266)) - t274)
+                                + t229 * (b1 * t275 + t276 - t279 - t73 * B1s)))))));
+    let t305 = K1 * t91;
+    let t306 = a0 * t305;
+    let t307 = theta0 * t142;
+    let t308 = K1 * t142;
+    let t309 = a0 * t308;
+    let t310 = t306 + t92 * theta_t;
+    let t311 = t69 * t150;
+    let t312 = t311 * (t67 * (t36 * a));
+    let t313 = t141 * t312;
+    let t314 = t71 * a0;
+    let t315 = t91 * t156 + t91 * b1_dot;
+    let t316 = b1 * t305;
+    let t317 = t102 * theta_t;
+    let t318 = a0_dot * t317;
+    let t319 = theta_t * t280;
+    let t320 = a0 * t91;
+    let t321 = t79 * t318
+        + (a0_dot * t316
+            + (A1s * (t314 - t178)
+                + (a0 * (t313 - t312)
+                    + (t156 * (t307 + (t257 + t306) - t309) + b1_dot * t310))))
+        - theta0 * t315 - a1 * t319 - B1s * t172 - b1 * t314;
+    let t322 = b1 * t270;
+    let t323 = b1 * t272;
+    let t324 = b1_dot * t323 + b1_dot * t322;
+    let t325 = t158 + t166;
+    let t326 = t98 * t258 + t98 * t259;
+    let t327 = t112 * t258 + a1_dot * t236 + (b1_dot * t238 - t112 * t259);
+    let t328 = a1 * t262;
+    let t329 = a1_dot * t328;
+    let t330 = t79 * t113 + t79 * t104 + (t88 * t110 - t88 * t132);
+    let t331 = t79 * t134;
+    let t332 = -(t258 * t267 + a1_dot * t263) - (b1_dot * t328 - t259 * t267);
+    let t333 = t106 + t114;
+    let t334 = t91 * theta_t;
+    let t335 = t91 * t160;
+    let t336 = theta_t * t335;
+    let t337 = t247 - t248;
+    let t338 = a1 * t272;
+    let t339 = a1 * t270;
+    let t340 = a1_dot * t338 + a1_dot * t339;
+    let t341 = b1_dot * t247 + b1_dot * t248
+        + (b1 * t151 - b1 * t152 + (a1_dot * t250 + a1_dot * t251));
+    let t342 = K1 * t151;
+    let t343 = K1 * t152;
+    let t344 = a1 * t342 - a1 * t343;
+    let t345 = b1_dot * t338 + b1_dot * t339
+        + (b1 * t342 - b1 * t343 + (a1_dot * t323 + a1_dot * t322));
+    let t346 = t79 * t151 - t79 * t152 + (t79 * t168 + t79 * t148);
+    let t347 = t88 * t156;
+    let t348 = t102 * t347 - t147 * t347 + (t88 * t165 + t88 * t154);
+    let t349 = -t169 - t153;
+    let t350 = a0 * t267;
+    let t351 = t79 * t350;
+    let t352 = t72 * t91;
+    let t353 = b1_dot * t352;
+    let t354 = a0 * t126;
+    let t355 = theta0 * t118 - t79 * t354;
+    let t356 = t79 * t112;
+    let t357 = theta0 * t356;
+    let t358 = a0_dot * t103;
+    let t359 = t79 * t358;
+    let t360 = t79 * t88;
+    let t361 = t84 * b1;
+    let t362 = t360 * t361;
+    let t363 = t359 + t362;
+    let t364 = t84 * a1;
+    let t365 = t89 * t364;
+    let t366 = t83 * b1;
+    let t367 = t360 * t366;
+    let t368 = t83 * a1;
+    let t369 = t89 * t368;
+    let t370 = t97 * t141;
+    let t371 = a0 * t370;
+    let t372 = a0 * t277 - theta_t * t371;
+    let t373 = t126 * t259;
+    let t374 = a0 * t84;
+    let t375 = a0 * t83;
+    let t376 = t67 * t96;
+    let t377 = t72 * delta;
+    let t378 = a0 * t262;
+    let t379 = -(delta * t376 - t376 * t377) - a0_dot * t378;
+    let t380 = t360 * t374;
+    let t381 = t360 * t375;
+    let t382 = t91 * a1;
+    let t383 = epsilon * t255;
+    let t384 = a0_dot * t383;
+    let t385 = a0_dot * t382
+        + (a1 * t174
+            + (B1s * (t380 - t381)
+                + (t79 * t379
+                    + ((t374 - t375) * (t89 * A1s)
+                        + (t88 * (t372 + A1s * t292 - t373)
+                            + (t229
+                                * (t315 + (t355 + (t351 + t353)) - t357 - t156 * t352)
+                                + theta0 * (t363 + (t365 - t367) - t369)))))));
+    let t386 = a0_dot * t308;
+    let t387 = t162 + t177;
+    let t388 = a0 * t142;
+    let t389 = t102 * t141;
+    let t390 = a0_dot * t389;
+    let t391 = theta_t * t390;
+    let t392 = t336 * T::lit(0.020833333333333332);
+    let t393 = a1 * t375 - a1 * t374 + (b1 * t116 - t86 * b1);
+    let t394 = a1 * t116 - t86 * a1 - (b1 * t375 - b1 * t374);
+    let t395 = t72 * t255;
+    let t396 = a0_dot * t395;
+    let t397 = a1 * t352;
+    let t398 = a0 * t112;
+    let t399 = t88 * t398;
+    let t400 = a0 * t103;
+    let t401 = a0_dot * t400;
+    let t402 = T::lit(0.09375) * (t79 * (t156 * (t322 - t323) - t324) + B1s * t325)
+        + (T::lit(0.08333333333333333) * (t321 - a1_dot * t320)
+            + (T::lit(0.125) * (b1 * t300 + t304 - a0_dot * t302 - b1_dot * t303)
+                + (T::lit(0.1875)
+                    * (t79 * t264 + (B1s * (t136 - t111) + A1s * t261) - t88 * t260)
+                    + (T::lit(0.16666666666666666)
+                        * (t156 * t256 + (b1_dot * (t256 - t257) + theta0 * t244))
+                        + (t253 * t254
+                            + (T::lit(0.21875) * (t88 * t252)
+                                + (T::lit(0.375)
+                                    * (t88 * t243 + t229 * t244 - theta0 * t246)
+                                    + T::lit(0.15625) * (t88 * t249))))))))
+        - t88 * (T::lit(0.4375) * t237 + T::lit(0.3125) * t239);
+    let t403 = t402
         - T::lit(0.0625)
-            * (t598 - t364 * t78 - t371 * A1s - t380 * t75 - t388 * t75 - t403 * t75
-                - t410 * t75 - t475 * t73 - t478 * t73 - t481 * A1s - t485 * t73);
-    let t610 = t609
+            * (b1_dot * t334
+                + (t156 * (t334 - t336)
+                    + (B1s * t333
+                        + (t88 * t332
+                            + (t79 * (t326 - t327 - t329) + A1s * (t330 - t331))))))
         - T::lit(0.03125)
-            * (t601 - t271 * B1s - t460 * A1s - t462 * A1s - t464 * A1s - t470 * t73
-                - t286 * B1s - t290 * B1s - t411 * t73 * t78)
-        - T::lit(0.25) * (t603 - t89 * t590 - t196 * t78 * t590 - t220 * t590);
-    let t611 = t610
+            * (B1s * t349
+                + (A1s * (-t346 - t348)
+                    + (t79 * (t344 + (t341 + (t156 * t337 + t340)))
+                        + t88 * (t156 * (t338 - t339) + t345))))
+        - T::lit(0.25) * (t156 * t384 + t385)
         - T::lit(0.041666666666666664)
-            * (t350 * b1_dot * theta0 + t345 * a1 * theta0 + t347 * a1 + t351 * B1s
-                + t441 * b1 + t449 * a1_dot - t425 * t75 - t432 * b1 * a0_dot
-                - t442 * b1_dot);
-    let t612 = t611 - T::lit(0.020833333333333332) * (t364 * b1_dot)
-        - T::lit(0.5) * (t607 - t324 * t590) - T::lit(0.4375) * (t472 * t73)
-        - T::lit(0.3125) * (t490 * t73)
-        - T::lit(0.75) * (t507 * t73 + t337 * t590 - t338 * t590);
-    let t613 = t95 * theta_t + t262 * A1s + t369 * B1s + t358 * a1_dot + t383 * B1s
-        + t493 * t75 + t463 * B1s + t380 * t73 + t381 * t73 + t388 * t73 + t483 * B1s
-        + t403 * t73;
-    let t614 = t440 * theta0 + t128 * b1 + t365 * a1_dot + t511 * t150 * a0_dot
-        + t516 * a0_dot + t447 * t78 + t518 * a0 + t441 * B1s + t447 * b1_dot
-        + t438 * a1_dot + t419 * t73 - t95 * theta0;
-    let t615 = t359 * B1s + t112 * A1s + t260 * A1s + t264 * A1s + t470 * t75
-        + t382 * B1s + t384 * B1s + t411 * t75 * t78 + t460 * B1s + t462 * B1s
-        + t464 * B1s + t366 * t73;
-    let t616 = t615 + t373 * t73 * t78 + t386 * t73 + t390 * t73 + t392 * t73 * t78
-        + t401 * t73 + t404 * t73 - t362 * B1s - t342 * A1s - t468 * t75 - t477 * t75
-        - t479 * t75;
-    let t617 = t100 * b1 + t467 * t118 + t487 * t75 + t492 * t75 + t350 * b1 * a0_dot
-        + t517 * a0_dot + t448 * b1_dot + t186 * b1 + t352 * b1 + t443 * a1_dot
-        + t391 * t73 * t75 + t405 * t73;
-    let t618 = t617 + t423 * t73 + t453 * t73 + t456 * t73 + t459 * t73
-        + t294 * A1s * t590 + t295 * t590 + t178 * t590 + t302 * t590 - t293 * theta0
-        - t469 * t118 - t298 * theta0 - t394 * A1s;
-    let t619 = t618 - t488 * t75 - t184 * A1s - t445 * a1 - t466 * A1s - t86 * t379 * t73
-        - t397 * t73 * t75 - t406 * t73 - t315 * theta0 - t319 * theta0 - t458 * t73
-        - t99 * t590 - t597 * a1 * t590;
-    let t620 = t215 * theta0 + t474 * t75 + t512 * a0_dot + t437 * t118 * B1s
-        + t499 * t75 + t363 * t73 + t311 * theta0 + t317 * theta0 + t496 * A1s
-        + t95 * t590 + t297 * t590 + t299 * t590;
-    let t621 = t620 + t303 * t590 + t318 * t590 - t465 * t75 * B1s - t232 * theta0
-        - t513 * a0_dot - t495 * t75 - t439 * t118 * B1s - t176 * b1 - t361 * t73
-        - t312 * theta0 - t497 * A1s - t455 * t73;
-    let t622 = t515 * a0_dot + t427 * a1_dot + t500 * t118 + t502 * t118
-        + t446 * t73 * t75 + t450 * t73 * t75 + t293 * t590 + t298 * t590 - t421 * a1_dot
-        - t501 * t118 - t503 * t118 - t444 * t73 * t75;
-    let t623 = T::lit(0.0625)
-        * (t613 + t415 * t73 - t158 * theta_t - t475 * t75 - t478 * t75 - t231 * A1s
-            - t485 * t75 - t284 * A1s - t377 * t73 - t481 * B1s - t414 * t73)
-        + T::lit(0.125) * (t619 - t596 * t73 * t590);
-    let t624 = t623
-        + T::lit(0.16666666666666666)
-            * (t292 * theta0 + t424 * a1_dot - t511 * a0_dot - t417 * a1_dot)
-        + T::lit(0.15625)
-            * (t385 * t75 * t78 + t471 * t75 + t473 * t75 - t389 * t75 * t78)
-        + T::lit(0.25) * (t621 - t95 * t142 * t590 - t306 * t590 - t316 * t590)
-        + T::lit(0.1875)
-            * (t371 * B1s + t268 * A1s + t280 * A1s + t288 * A1s - t476 * t75
-                - t494 * t75 - t410 * t73)
-        + T::lit(0.020833333333333332) * (t364 * a1_dot)
-        + T::lit(0.21875) * (t480 * t75 + t489 * t75 + t491 * t75 - t482 * t75)
-        + T::lit(0.625) * (t514 * a0_dot);
-    let t625 = t624
-        + T::lit(0.375)
-            * (t498 * t75 * theta0 + t505 * t75 + t508 * t75 + t509 * t75 + t292 * t590
-                - t214 * theta0 - t510 * t75)
-        + T::lit(0.09375)
-            * (t354 * A1s + t396 * t73 + t408 * t73 + t412 * t73 - t271 * A1s
-                - t286 * A1s - t290 * A1s - t400 * t73)
-        - T::lit(0.08333333333333333)
-            * (t614 - t297 * theta0 - t174 * A1s - t436 * B1s - t449 * t78
-                - t440 * K1 * a0 - t436 * a1)
+            * (B1s * t143
+                + (a1_dot * t388
+                    + (b1_dot * (t307 - t309) + (b1 * (t178 - t386) + a1 * t387)))
+                - t79 * t391);
+    let t404 = t403 - b1_dot * t392
+        - T::lit(0.5)
+            * (a0_dot * t397
+                + (b1_dot * (t384 - t396)
+                    + (t229 * (t289 - t288) + (t360 * t393 + t89 * t394))))
+        - T::lit(0.75) * (t229 * (t246 - t399) + t88 * t401);
+    let t405 = t13 * t65;
+    let t406 = t404 * t405;
+    let t407 = t232 - t233 * t234 - m * t235 - t406;
+    let t408 = t66 * t404;
+    let t409 = t231 * t405;
+    let t410 = t408 + t409;
+    let t411 = u_2 * u_2 + T::lit(0.01);
+    let t412 = (w + u_2 * alpha_ht - q_2 * x_ht) * t411.sqrt();
+    let t413 = S_ht * (rho * a_ht);
+    let t414 = rho * (v * v + (t411 + w * w)).sqrt();
+    let t415 = phi.cos();
+    let t416 = theta.cos();
+    let t417 = t234 * t416;
+    let t418 = p * v - q_2 * u_2;
+    let t419 = T::lit(0.5) * (t412 * t413 + t414 * (w * S_z)) - (t415 * t417 - m * t418);
+    let t420 = t11 * t24;
+    let t421 = u_2 + q_2 * z_vf;
+    let t422 = S_vf * (rho * a_vf)
+        * ((v + r * x_vf - p * z_vf) * (T::lit(0.01) + t421 * t421).sqrt());
+    let t423 = z_vf * t422;
+    let t424 = t71 * b1;
+    let t425 = t79 * t245;
+    let t426 = t92 * b1;
+    let t427 = t88 * t350;
+    let t428 = theta0 * t119 - t88 * t354;
+    let t429 = a1_dot * t352;
+    let t430 = t312 + t91 * a1_dot;
+    let t431 = t88 * t112;
+    let t432 = theta0 * t431;
+    let t433 = t80 * t366;
+    let t434 = t80 * t361;
+    let t435 = t360 * t368;
+    let t436 = t360 * t364;
+    let t437 = t88 * t358;
+    let t438 = t101 * t311;
+    let t439 = epsilon * t438;
+    let t440 = t91 * b1;
+    let t441 = a0_dot * (t439 - t440)
+        + (A1s * (t381 - t380)
+            + ((t375 - t374) * (t80 * B1s)
+                + (t88 * t379
+                    + (t79 * (t291 - B1s * t295 - t372)
+                        + (t229 * (t430 + (t429 + (t427 + t428)) - t72 * t312 - t432)
+                            + theta0 * (t433 - (t434 - t435) - (t436 - t437)))))))
+        - b1 * t174;
+    let t442 = t160 * t312;
+    let t443 = t88 * t277;
+    let t444 = t73 * b1;
+    let t445 = t71 * A1s - a1 * t173;
+    let t446 = t92 * a1_dot + b1 * t280;
+    let t447 = t88 * t286;
+    let t448 = t88 * t284;
+    let t449 = a1 * t301;
+    let t450 = a0_dot * t449
+        + (b1_dot * t299
+            + (a1_dot * t303
+                + (t80 * t265
+                    + (t79 * (t293 + t373)
+                        + (b1 * t283
+                            + (t88 * (t269 + (t274 + t79 * t298) - t97 * t258 - t266)
+                                + t229
+                                    * (t73 * A1s + (t443 + t444) - t445 - a1 * t275)))))));
+    let t451 = b1_dot + t156;
+    let t452 = K1 * t312;
+    let t453 = a1 * t305;
+    let t454 = T::lit(0.08333333333333333)
+        * (b1 * t319
+            + (t88 * t318
+                + (a0_dot * (t453 + t141 * t438)
+                    + (a0 * (t452 - K1 * t313)
+                        + (B1s * (t178 - t314)
+                            + (t320 * t451
+                                + (theta0 * (t313 - t430) + a1_dot * t310)))))) - A1s * t172
+            - t156 * t388 - a1 * t314);
+    let t455 = b1 * t352;
+    let t456 = t79 * t398;
+    let t457 = T::lit(0.0625)
+        * (a1_dot * t334
+            + (theta_t * (t312 - t442)
+                + (A1s * (t111 - t136)
+                    + (t79 * t332
+                        + (t88 * (t326 + t327 - t264) + B1s * (t261 + t330))))))
+        + (T::lit(0.16666666666666666)
+            * (a1_dot * (t257 - t256) + theta0 * t424 - a0_dot * t438)
+            + (T::lit(0.15625) * (t79 * t252)
+                + (T::lit(0.25) * t441
+                    + (T::lit(0.1875)
+                        * (A1s * t333 + B1s * t331 - t79 * t260 - t88 * t329)
+                        + (a1_dot * t392
+                            + (T::lit(0.21875) * (t79 * t249)
+                                + (t253 * t426
+                                    + (T::lit(0.09375) * (t88 * (t340 + t344) + A1s * t349)
+                                        + T::lit(0.375)
+                                            * (t79 * t243 + t229 * t424 - theta0 * t425)))))))));
+    let t458 = T::lit(0.125)
+        * (t450 - theta0 * (t448 + (t446 + t447)) - A1s * (t93 + t297) - a1 * t300)
+        + t457 - t79 * (t237 * T::lit(0.3125) + T::lit(0.4375) * t239) - t454
         - T::lit(0.03125)
-            * (t616 - t407 * t75 * t78 - t484 * t75 - t486 * t75 - t461 * B1s
-                - t368 * t73 * t78 - t370 * t73 - t374 * t73 - t378 * t73
-                - t398 * t73 * t78);
-    let t626 = t625
+            * (A1s * t325
+                + (t79 * (t156 * (t339 - t338) - t345)
+                    + (t88 * (t341 + t156 * (t322 + t337 - t323) - t324)
+                        + B1s * (t346 + t348))))
         - T::lit(0.041666666666666664)
-            * (t345 * b1 * theta0 + t347 * b1 + t432 * a1 * a0_dot + t449 * b1_dot
-                + t442 * a1_dot + t425 * t73 - t350 * a1_dot * theta0 - t351 * A1s
-                - t441 * a1);
-    let t627 = t626 - T::lit(0.3125) * (t472 * t75) - T::lit(0.4375) * (t490 * t75)
-        - T::lit(0.5) * (t622 - t451 * t73 * t75)
-        - T::lit(0.75) * (t507 * t75 + t214 * t590 - t229 * t590);
-    let t628 = t590 * t590;
-    let t629 = t519 + t416 * t520 + t418 * t75 * t78 + t160 * B1s + t158 * A1s
-        + t418 * b1_dot * t75 + t416 * t527 + t429 * t78 + t429 * b1_dot + t82 * t379
-        + t416 * t532 + t327 * B1s + t518 * a1;
-    let t630 = t629 + t534 * t118 + t535 * t103 + t516 * a1_dot + t82 * t413
-        + t270 * theta_t * t73 + t333 * B1s + t197 * t379 * t73 * t75
-        + t418 * a1_dot * t73 + t313 * A1s + t179 * t413 * t73 * t75 - t97 * B1s
-        - t95 * A1s;
-    let t631 = t630 - t519 * t157 - t525 * t520 - t526 * t75 * t78 - t323 * B1s
-        - t292 * A1s - t529 * t78 - t297 * A1s - t158 * K1 * a1 - t534 * t103
-        - t535 * t118 - t270 * t157 * theta_t * t73 - t335 * B1s;
-    let t632 = t153 * theta0 + t422 * b1_dot * t75 + t431 * b1_dot + t328 * B1s
-        + t164 * a1 * t75 + t517 * a1_dot + t368 * a0_dot * t75
-        + t152 * a1 * a0_dot * t75 + t452 * t75 * t78 + t254 * A1s + t452 * b1_dot * t75;
-    let t633 = t632 + t253 * b1 * t75 + t541 * a1_dot * t75 + t219 * a1 * t75
-        + t275 * theta0 + t136 * b1 * t73 + t422 * a1_dot * t73 + t407 * a0_dot * t73
-        + t337 * B1s + t395 * a0 * t73 + t452 * a1_dot * t73;
-    let t634 = t633 + t253 * a1 * t73 - t112 * theta0 - t260 * theta0 - t324 * B1s
-        - t293 * A1s - t298 * A1s - t136 * a1 * t75 - t212 * B1s - t214 * A1s
-        - t540 * t75 * t78;
-    let t635 = t524 * t103 + t524 * t118 + t521 * t157 * delta + t416 * b1_dot * t78
-        + t426 * t527 + t95 * b1 + t294 * t379 + t511 * a1_dot + t513 * a1_dot
-        + t426 * t532 + t231 * theta0 + t294 * t413 + t365 * a0_dot;
-    let t636 = t635 + t376 * a0_dot * t75 + t416 * t539 + t454 * b1_dot * t75
-        + t438 * a0_dot + t542 * t103 + t542 * t118 + t282 * theta0
-        + t242 * b1 * t73 * t75 + t409 * a0_dot * t73 + t238 * b1 * t73;
-    let t637 = t636 + t454 * a1_dot * t73 + t100 * t590 + t344 * t590 + t221 * t590
-        + t356 * t590 + t278 * t590 - t521 * delta - t523 * t103 - t523 * t118
-        - t262 * theta0;
-    let t638 = t637 - t433 * t78 - t255 * theta0 - t433 * b1_dot - t174 * theta0
-        - t227 * B1s - t238 * a1 * t75 - t543 * t103 - t543 * t118 - t280 * theta0
-        - t288 * theta0 - t209 * b1 * t73 * t75 - t317 * A1s;
-    let t639 = t420 * b1_dot * t78 + t420 * t527 + t122 * b1 + t125 * t379
-        + t512 * a1_dot + t420 * t532 + t125 * t413 + t392 * a0_dot * t75
-        + t270 * a0 * t75 + t213 * b1 * t75 + t504 * a1_dot * t75;
-    let t640 = t639 + t443 * a0_dot + t541 * t73 * t78 + t213 * a1 * t73 + t346 * t590
-        + t351 * t590 + t176 * t590 - t434 * t78 - t184 * theta0 - t274 * a0 * t75
-        - t385 * a0_dot * t73 - t504 * t73 * t78;
-    let t641 = t265 * theta0 + t525 * b1_dot * t78 + t158 * b1 + t511 * t157 * a1_dot
-        + t533 * b1_dot + t252 * B1s + t528 * a0 * a0_dot + t291 * theta0 + t321 * A1s
-        - t159 * b1 * a1_dot - t533 * t78;
-    let t642 = t326 * B1s + t525 * t527 + t296 * A1s + t161 * t379 + t300 * A1s
-        + t525 * t532 + t161 * t413 - t526 * b1_dot * t75 - t529 * b1_dot - t330 * B1s
-        - t528 * a1 * a1_dot - t526 * a1_dot * t73;
-    let t643 = t215 * A1s + t241 * A1s + t531 * t118 + t216 * B1s + t243 * B1s
-        + t537 * t103 - t208 * A1s - t247 * A1s - t530 * t118 - t210 * B1s - t248 * B1s
-        - t536 * t103;
-    let t644 = t515 * a1_dot + t402 * a0_dot * t75 + t426 * t539 + t228 * b1 * t75
-        + t506 * a1_dot * t75 + t228 * a1 * t73 + t82 * t628 + t394 * t590 + t284 * t590
-        - t435 * b1_dot - t387 * a0_dot * t73;
-    let t645 = T::lit(0.08333333333333333)
-        * (t634 - t271 * theta0 - t164 * b1 * t73 - t286 * theta0 - t315 * A1s
-            - t152 * b1 * a0_dot * t73 - t340 * B1s - t274 * K1 * a0 * t73
-            - t541 * b1_dot * t73 - t219 * b1 * t73)
-        + T::lit(0.16666666666666666)
-            * (t640 - t504 * b1_dot * t73 - t101 * t590 - t352 * t590);
-    let t646 = t645 + T::lit(0.020833333333333332) * t642 + T::lit(0.03125) * t643
-        + T::lit(0.09375) * (t531 * t103 + t537 * t118 - t530 * t103 - t536 * t118)
-        + T::lit(0.3333333333333333)
-            * (t514 * a1_dot + t420 * t539 + t174 * t590 - t434 * b1_dot)
-        + T::lit(0.1) * (t358 * a0_dot) + T::lit(0.025) * (t96 * t166 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t257 * b1 * t73 - t257 * a1 * t75)
+            * (b1_dot * t388
+                + (t88 * t391
+                    + (b1 * t387 + (a1_dot * (t309 - t307) + a1 * (t386 - t178))))
+                - A1s * t143)
+        - T::lit(0.5)
+            * (a0_dot * t455
+                + (a1_dot * (t396 - t384) + (t229 * t446 + (t360 * t394 + t80 * t393))));
+    let t459 = t65 * (t458 - T::lit(0.75) * (t229 * (t425 - t456) + t79 * t401));
+    let t460 = R_t * R_t;
+    let t461 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
+    let t462 = u_2 + q_2 * z_t;
+    let t463 = w - q_2 * x_t;
+    let t464 = t461 * t461 * (t462 * t462 + t463 * t463);
+    let t465 = sigma_t * a_t;
+    let t466 = t465
+        * ((T::lit(0.3333333333333333) + T::lit(0.5) * t464) * (T::lit(0.5) * theta_tr));
+    let t467 = T::lit(0.25) * t465;
+    let t468 = t461 * (v + r * x_t - p * z_t);
+    let t469 = t466 - t467 * t468;
+    let t470 = (T::lit(0.5) * (T::lit(0.0000000001) + t469 * t469).sqrt()).sqrt();
+    let t471 = -t468 - t470;
+    let t472 = t466 + t467 * t471;
+    let t473 = (t464 + t471 * t471).sqrt();
+    let t474 = (T::lit(0.5) * (t472 / t473) - t470)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t473)
+            - T::lit(0.5) * (t471 * t472 / (t473 * (t473 * t473))));
+    let t475 = t471 - t474;
+    let t476 = t466 + t467 * t475;
+    let t477 = (t464 + t475 * t475).sqrt();
+    let t478 = t470 + t474;
+    let t479 = (T::lit(0.5) * (t476 / t477) - t478)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t477)
+            - T::lit(0.5) * (t475 * t476 / (t477 * (t477 * t477))));
+    let t480 = t475 - t479;
+    let t481 = t466 + t467 * t480;
+    let t482 = (t464 + t480 * t480).sqrt();
+    let t483 = (T::lit(0.5) * (t481 / t482) - t478 - t479)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t482)
+            - T::lit(0.5) * (t480 * t481 / (t482 * (t482 * t482))));
+    let t484 = t480 - t483;
+    let t485 = t466 + t467 * t484;
+    let t486 = (t464 + t484 * t484).sqrt();
+    let t487 = t478 + (t479 + t483);
+    let t488 = (T::lit(0.5) * (t485 / t486) - t487)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t486)
+            - T::lit(0.5) * (t484 * t485 / (t486 * (t486 * t486))));
+    let t489 = t484 - t488;
+    let t490 = t466 + t467 * t489;
+    let t491 = (t464 + t489 * t489).sqrt();
+    let t492 = (T::lit(0.5) * (t490 / t491) - t487 - t488)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t491)
+            - T::lit(0.5) * (t489 * t490 / (t491 * (t491 * t491))));
+    let t493 = t489 - t492;
+    let t494 = t466 + t467 * t493;
+    let t495 = (t464 + t493 * t493).sqrt();
+    let t496 = t488 + t492;
+    let t497 = (T::lit(0.5) * (t494 / t495) - t487 - t496)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t495)
+            - T::lit(0.5) * (t493 * t494 / (t495 * (t495 * t495))));
+    let t498 = t493 - t497;
+    let t499 = t466 + t467 * t498;
+    let t500 = (t464 + t498 * t498).sqrt();
+    let t501 = t487 + (t496 + t497);
+    let t502 = (T::lit(0.5) * (t499 / t500) - t501)
+        / (T::lit(1.0) + T::lit(0.125) * (t465 / t500)
+            - T::lit(0.5) * (t498 * t499 / (t500 * (t500 * t500))));
+    let t503 = t498 - t502;
+    let t504 = t466 + t467 * t503;
+    let t505 = (t464 + t503 * t503).sqrt();
+    let t506 = t460 * (t460 * (rho * (Omega_t * Omega_t)))
+        * (T::PI()
+            * (t466
+                + t467
+                    * (t503
+                        - (T::lit(0.5) * (t504 / t505) - t501 - t502)
+                            / (T::lit(1.0) + T::lit(0.125) * (t465 / t505)
+                                - T::lit(0.5) * (t503 * t504 / (t505 * (t505 * t505)))))));
+    let t507 = -t408 - t409;
+    let t508 = I_beta * t64;
+    let t509 = t13 * t508;
+    let t510 = a1 * t161;
+    let t511 = b1_dot * t335;
+    let t512 = t88 * t371;
+    let t513 = K1 * t144;
+    let t514 = a1 * t513;
+    let t515 = t144 * t360;
+    let t516 = b1 * t144;
+    let t517 = t360 * t516;
+    let t518 = t360 * t514 - (A1s * t515 + t517);
+    let t519 = t84 * t360;
+    let t520 = A1s * t519;
+    let t521 = t85 * a1;
+    let t522 = t360 * t521;
+    let t523 = t79 * t390;
+    let t524 = t8 * t37;
+    let t525 = K_beta * t524;
+    let t526 = b1 * t525 + t38 * b1;
+    let t527 = t85 * b1;
+    let t528 = t108 * B1s - t80 * t527;
+    let t529 = t80 * t144;
+    let t530 = b1 * t513;
+    let t531 = B1s * t529 - t80 * t530;
+    let t532 = t160 * t277;
+    let t533 = t79 * t532;
+    let t534 = t112 * theta_t;
+    let t535 = t79 * t534;
+    let t536 = t365 + t107 * B1s - (t80 * t364 + t89 * t527);
+    let t537 = a1 * t144;
+    let t538 = t89 * t537 - t80 * t537;
+    let t539 = t89 * t144;
+    let t540 = t538 + (B1s * t539 - t89 * t530);
+    let t541 = K1 * t161;
+    let t542 = t156 * t335;
+    let t543 = b1 * t541 + (t542 - B1s * t161);
+    let t544 = b1 * t281 + (t92 * t156 - B1s * t280);
+    let t545 = t36 * t38;
+    let t546 = t38 * (t36 * q_2);
+    let t547 = t68 * m_blade * (t72 * (t8 * t36));
+    let t548 = t285 + t357 - (t351 - t229 * t356);
+    let t549 = t79 * t370;
+    let t550 = K1 * t370;
+    let t551 = a0 * t550;
+    let t552 = theta0 * t549 - t79 * t551;
+    let t553 = t129 * t229;
+    let t554 = T::lit(0.08333333333333333) * (t543 - t544 - t290)
+        + (T::lit(0.0625) * (t536 - t540)
+            + (T::lit(0.16666666666666666) * (t533 - t535)
+                + (T::lit(0.1875) * (t528 - t531)
+                    + (T::lit(0.5) * t526
+                        + (T::lit(0.041666666666666664) * (t510 - t511)
+                            + T::lit(0.125)
+                                * (t523
+                                    + (t363 + (t353 - t278 + (t520 - t522 + (t512 + t518))))
+                                    - t399))))));
+    let t555 = q_2 * t547 + (t546 + (a1_dot * t545 + t554))
+        - T::lit(0.25) * (t548 - t552 - t553);
+    let t556 = Izz * r - Ixz * p;
+    let t557 = epsilon * t160 * T::lit(0.025);
+    let t558 = t88 * b1;
+    let t559 = t79 * a1;
+    let t560 = a0_dot * a0_dot;
+    let t561 = t144 * t258 - t83 * t258;
+    let t562 = t144 * t259 - t83 * t259;
+    let t563 = t369 - t80 * t368;
+    let t564 = t89 * t516 - t80 * t516;
+    let t565 = t89 * t366 - t433;
+    let t566 = t258 + t259;
+    let t567 = t160 * t255;
+    let t568 = a1_dot * a1_dot + b1_dot * b1_dot;
+    let t569 = a1_dot * t335 + b1 * t161;
+    let t570 = t511 - t510;
+    let t571 = t160 * t317;
+    let t572 = K1 * t335;
+    let t573 = b1 * t572;
+    let t574 = t354 - (t534 - t532);
+    let t575 = t271 + t273;
+    let t576 = t141 * t151;
+    let t577 = a0 * t389;
+    let t578 = K1 * t389;
+    let t579 = a0 * t578;
+    let t580 = t157 * t389 + t88 * t576;
+    let t581 = t287 - t246;
+    let t582 = t79 * t371;
+    let t583 = t425 + t447;
+    let t584 = A1s * (t582 - t446 - t583)
+        + (B1s * (-t290 - t581 - t512)
+            + (theta0 * (t580 - t170)
+                + (t88
+                    * (a0_dot * t338
+                        + (a1 * t371
+                            + (a0 * (t342 - K1 * t576)
+                                + (b1 * (-t390 - t574) + a1_dot * t575))) - b1_dot * t577)
+                    + t79
+                        * (a0_dot * t323
+                            + (b1 * t371
+                                + (a1_dot * t577
+                                    + (t156 * (t273 - t579)
+                                        + (a1 * (t390 + t574) + b1_dot * t575))))))));
+    let t585 = epsilon * t312;
+    let t586 = b1 * t585
+        + (a1_dot * t439
+            + (a0_dot * t303
+                + (t280 * t566
+                    + (t383 * (t568 + b1_dot * t156)
+                        + (t79
+                            * (a0_dot * t247
+                                + (b1 * t245 + (a0 * (t151 - t576) + a1_dot * t240)))
+                            + (t229 * (t143 - t180)
+                                + t88
+                                    * (t156 * (t577 - t240) + a1 * t245 - a0_dot * t250
+                                        - b1_dot * t240)))))));
+    let t587 = t360 * t537;
+    let t588 = t430 + (t424 + t435);
+    let t589 = t315 - (t244 + t367);
+    let t590 = t156 * t156;
+    let t591 = b1 * t514;
+    let t592 = a1 * t115;
+    let t593 = b1 * t592;
+    let t594 = q_2 * t438;
+    let t595 = t89 * (t591 - t593)
+        + (t71 * t566
+            + (t255 * (t568 + t590)
+                + (t156 * (t316 + t79 * (t317 - t571) - t573)
+                    + (B1s * (t542 - t589 - t517)
+                        + (t88
+                            * (a1_dot * t317
+                                + (t79 * (t115 * (t259 - t258) + t513 * (t258 - t259))
+                                    + (T::lit(1.0) - t160) * (theta_t * t151)))
+                            + A1s * (t442 + t587 - t588))))));
+    let t596 = t370 * t559 - t370 * t558;
+    let t597 = t172 - t133;
+    let t598 = t67 * t82;
+    let t599 = t83 * t242 - t144 * t242 - (delta * t598 - t377 * t598);
+    let t600 = b1_dot * (t79 * t378 + t156 * t255 - t382)
+        + (a1_dot * (t438 + (t440 + t88 * t378))
+            + (t89 * t599
+                + (t80 * t599
+                    + (a0_dot * (t310 + (t88 * t328 + t79 * t263))
+                        + (theta0 * (-t111 - t596 - t597 - (t105 + t114))
+                            + (t229 * (t131 + t163 - t124)
+                                + b1 * (t312 + t88 * (t350 + t79 * (t537 - t368)))))))));
+    let t601 = t389 * (t79 * b1_dot) + t389 * (t88 * a1_dot);
+    let t602 = a0_dot * t335;
+    let t603 = t121 + t123;
+    let t604 = a1 * t335;
+    let t605 = t88 * t390;
+    let t606 = T::lit(0.041666666666666664)
+        * (b1 * t442
+            + (B1s * t523
+                + (A1s * t605
+                    + (a1_dot * (t160 * t438 - b1 * t335 - t88 * t579)
+                        + (b1_dot * (t604 + t156 * t567 - t79 * t579)
+                            + (theta0 * (t601 - t602)
+                                + a0_dot * (a0 * t572 - t578 * t603)))))) - t156 * t604
+            - t560 * t567);
+    let t607 = T::lit(0.16666666666666666) * (t586 - t156 * t254 - t93 * theta0)
+        + (T::lit(0.08333333333333333) * (b1_dot * t302 + (a1_dot * t449 + t584))
+            + (T::lit(0.020833333333333332)
+                * (B1s * t570 + (A1s * t569 + (t161 * t566 + t567 * t568))
+                    - b1_dot * (t79 * t571 + t573) - a1_dot * (a1 * t572 + t88 * t571))
+                + (T::lit(0.03125)
+                    * (t80 * t561
+                        + (t89 * t562 + (B1s * (t538 - t563) + A1s * (t564 - t565))))
+                    + (T::lit(0.09375) * (t89 * t561 + t80 * t562)
+                        + (T::lit(0.3333333333333333)
+                            * (t383 * t560 + (t172 * t229 + a1_dot * t426)
+                                - b1_dot * t254)
+                            + (a0_dot * (t334 * t557 + t334 * T::lit(0.1))
+                                + T::lit(0.20833333333333334) * (t551 * (t558 - t559))))))))
         - T::lit(0.0625)
-            * (t631 - t179 * t379 * t73 * t75 - t311 * A1s - t197 * t413 * t73 * t75)
+            * (t594
+                + (a1_dot * t453
+                    + (b1_dot * (t316 + t79 * t317)
+                        + (a1 * (t452 - K1 * t442) + (t80 * (t593 - t591) + t595))))
+                - t160 * t594 - t567 * t590);
+    let t608 = t607
         - T::lit(0.125)
-            * (t638 - t114 * t590 - t347 * t590 - t349 * t590 - t273 * t590
-                - t357 * t590)
-        - T::lit(0.041666666666666664)
-            * (t641 - t203 * theta0 - t538 * b1 * a0_dot * t75 - t525 * t539
-                - t540 * b1_dot * t75 - t538 * a1 * a0_dot * t73 - t540 * a1_dot * t73);
-    let t647 = t646
+            * (t255 * t560
+                + (t395 * t568
+                    + (t73 * t566
+                        + ((t160 - T::lit(1.0)) * (delta * (t67 * t70)) + t600)))
+                - t156 * t382 - B1s * t359 - t350 * t559 - A1s * t437);
+    let t609 = t608 - t606
         - T::lit(0.25)
-            * (t644 - t506 * b1_dot * t73 - t294 * t628 - t268 * t590 - t466 * t590)
-        - T::lit(0.5) * (t184 * t590);
-    let t648 = Nb * t77 * t33 * I_beta;
-    let t649 = t648 * t7;
-    let t650 = t649 * t612;
-    let t651 = t648 * t6;
-    let t652 = t651 * t612;
-    let t653 = Nb * t33 * I_beta;
-    let t654 = t653 * t7;
-    let t655 = t653 * t6;
-    let t656 = t655 * t647;
-    let t657 = t648 * z_h * t627;
-    let t658 = u_2 * u_2;
-    let t659 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t660 = (t658 + T::lit(0.01)).sqrt();
-    let t661 = rho * S_ht * a_ht;
-    let t662 = t661 * x_ht * t660 * t659;
-    let t663 = u_2 + q_2 * z_vf;
-    let t664 = v + r * x_vf - p * z_vf;
-    let t665 = (t663 * t663 + T::lit(0.01)).sqrt();
-    let t666 = rho * S_vf * a_vf;
-    let t667 = t666 * z_vf * t664 * t665;
-    let t668 = u_2 + q_2 * z_t;
-    let t669 = v + r * x_t - p * z_t;
-    let t670 = w - q_2 * x_t;
-    let t671 = T::lit(1.0) / R_t;
-    let t672 = T::lit(1.0) / Omega_t;
-    let t673 = t671 * t671 * (t672 * t672);
-    let t674 = t671 * t672;
-    let t675 = t673 * (t668 * t668) + t673 * (t670 * t670);
-    let t676 = sigma_t * a_t;
-    let t677 = T::lit(0.5)
-        * (t676 * (T::lit(0.5) * t675 + T::lit(0.3333333333333333)) * theta_tr);
-    let t678 = t677 - T::lit(0.25) * (t674 * sigma_t * a_t * t669);
-    let t679 = (T::lit(0.5) * (t678 * t678 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t680 = -(t674 * t669) - t679;
-    let t681 = t677 + T::lit(0.25) * (t676 * t680);
-    let t682 = (t675 + t680 * t680).sqrt();
-    let t683 = (T::lit(0.5) * (t681 / t682) - t679)
-        / (T::lit(0.125) * (t676 / t682)
-            - T::lit(0.5) * (t680 * t681 / (t682 * (t682 * t682))) + T::lit(1.0));
-    let t684 = t680 - t683;
-    let t685 = t677 + T::lit(0.25) * (t676 * t684);
-    let t686 = (t675 + t684 * t684).sqrt();
-    let t687 = (T::lit(0.5) * (t685 / t686) - t679 - t683)
-        / (T::lit(0.125) * (t676 / t686)
-            - T::lit(0.5) * (t684 * t685 / (t686 * (t686 * t686))) + T::lit(1.0));
-    let t688 = t684 - t687;
-    let t689 = t677 + T::lit(0.25) * (t676 * t688);
-    let t690 = (t675 + t688 * t688).sqrt();
-    let t691 = (T::lit(0.5) * (t689 / t690) - t679 - t683 - t687)
-        / (T::lit(0.125) * (t676 / t690)
-            - T::lit(0.5) * (t688 * t689 / (t690 * (t690 * t690))) + T::lit(1.0));
-    let t692 = t688 - t691;
-    let t693 = t677 + T::lit(0.25) * (t676 * t692);
-    let t694 = (t675 + t692 * t692).sqrt();
-    let t695 = (T::lit(0.5) * (t693 / t694) - t679 - t683 - t687 - t691)
-        / (T::lit(0.125) * (t676 / t694)
-            - T::lit(0.5) * (t692 * t693 / (t694 * (t694 * t694))) + T::lit(1.0));
-    let t696 = t692 - t695;
-    let t697 = t677 + T::lit(0.25) * (t676 * t696);
-    let t698 = (t675 + t696 * t696).sqrt();
-    let t699 = (T::lit(0.5) * (t697 / t698) - t679 - t683 - t687 - t691 - t695)
-        / (T::lit(0.125) * (t676 / t698)
-            - T::lit(0.5) * (t696 * t697 / (t698 * (t698 * t698))) + T::lit(1.0));
-    let t700 = t696 - t699;
-    let t701 = t677 + T::lit(0.25) * (t676 * t700);
-    let t702 = (t675 + t700 * t700).sqrt();
-    let t703 = (T::lit(0.5) * (t701 / t702) - t679 - t683 - t687 - t691 - t695 - t699)
-        / (T::lit(0.125) * (t676 / t702)
-            - T::lit(0.5) * (t700 * t701 / (t702 * (t702 * t702))) + T::lit(1.0));
-    let t704 = t700 - t703;
-    let t705 = t677 + T::lit(0.25) * (t676 * t704);
-    let t706 = (t675 + t704 * t704).sqrt();
-    let t707 = (T::lit(0.5) * (t705 / t706) - t679 - t683 - t687 - t691 - t695 - t699
-        - t703)
-        / (T::lit(0.125) * (t676 / t706)
-            - T::lit(0.5) * (t704 * t705 / (t706 * (t706 * t706))) + T::lit(1.0));
-    let t708 = t704 - t707;
-    let t709 = t677 + T::lit(0.25) * (t676 * t708);
-    let t710 = (t675 + t708 * t708).sqrt();
-    let t711 = t676
-        * (t708
-            - (T::lit(0.5) * (t709 / t710) - t679 - t683 - t687 - t691 - t695 - t699
-                - t703 - t707)
-                / (T::lit(0.125) * (t676 / t710)
-                    - T::lit(0.5) * (t708 * t709 / (t710 * (t710 * t710)))
-                    + T::lit(1.0)));
-    let t712 = t677 + T::lit(0.25) * t711;
-    let t713 = R_t * R_t;
-    let t714 = rho * (t713 * t713) * (Omega_t * Omega_t);
-    let t715 = t714 * z_t * T::PI() * t712;
-    let t716 = (t658 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t717 = t546 + t294 * t590 - t110 - t121 - t184 - t191 - t221 - t231 - t234 - t278
-        - t284 - t344 - t356;
-    let t718 = t548 - T::lit(0.25) * (t717 - t591) - t547;
-    let t719 = t651 * t718;
-    let t720 = T::lit(0.5) * (u_2 * rho * S_x * t716);
-    let t721 = t719 - t53 * t51 - m * (t56 - t57) - t650;
-    let t722 = t649 * t718;
-    let t723 = T::lit(0.5) * (t661 * t660 * t659 + w * rho * S_z * t716);
-    let t724 = t89 + t246;
-    let t725 = t90 + q_2 * t79 * t29 * t13 * t142 * m_blade + t91 * a1_dot
-        + T::lit(0.08333333333333333)
-            * (t126 + t160 + t205 + t328 - t124 - t162 - t187 - t324)
-        + T::lit(0.0625) * (t131 + t225 + t248 + t249 - t145 - t233 - t235 - t243)
-        + T::lit(0.16666666666666666) * (t165 - t137)
-        + T::lit(0.1875) * (t139 + t200 - t148 - t193) + T::lit(0.5) * (t169 + t172);
-    let t726 = t725
-        + T::lit(0.125)
-            * (t227 + t252 + t325 + t331 + t334 + t339 + t340 - t329 - t332 - t335 - t336
-                - t338);
-    let t727 = t726 + T::lit(0.041666666666666664) * (t330 - t326)
-        - T::lit(0.25) * (t724 + t258 + t592 - t156 - t239 - t593);
-    let t728 = -t652 - t722;
-    let t729 = q_2 * r * Iyy + t654 * t727 + y_h * t728;
-    let t730 = t729 + T::lit(0.5) * t667 - t62 - t656 - t657 - t715;
-    let t731 = t229 + t295 + t299 + t301 * B1s;
-    let t732 = t306 + t319;
-    let t733 = T::lit(0.1875) * (t132 + t250 - t146 - t236)
-        + T::lit(0.0625) * (t140 + t202 + t223 + t247 - t149 - t195 - t232 - t241)
-        + T::lit(0.5) * (t170 + t173)
-        + T::lit(0.125) * (t731 + t313 + t317 + t320 + t321 - t254 - t308 - t312 - t314)
-        + T::lit(0.16666666666666666) * (t310 - t305) - t92;
-    let t734 = t719 - t650;
-    let t735 = x_h * t728;
-    let t736 = p * t61
-        + t653
-            * (t733 - t79 * t29 * t13 * t142 * m_blade * t78 - t91 * b1_dot
-                - T::lit(0.08333333333333333)
-                    * (t122 + t163 + t188 + t293 + t298 - t127 - t158 - t206)
-                - T::lit(0.041666666666666664) * (t296 + t300)
-                - T::lit(0.25) * (t732 + t322 + t594 - t309 - t318 - t595));
-    let t737 = t736 + z_h * t734;
-    let t738 = t737 + T::lit(0.5) * t662 - t63 - t735;
-    let t739 = t128 + t133 * t103 + t135 * t75 * t78 + t133 * t118 + t174 + t176 + t181
-        + t198 * t118 + t217 + t198 * t103 + t270 * epsilon * t73 + t280 + t282;
-    let t740 = t109 + t112 + t120 + t256 * b1 * t75 + t260 + t271 + t256 * a1 * t73
-        + t286 + t345 * t590 - t155 * B1s - t265 - t276 * A1s - t291;
-    let t741 = t134 + t141 + t196 * a0_dot + t237 * b1 * t75 + t262 + t268 + t281 * t73
-        + t288 + t125 * t590 - t88 * B1s - t191 - t234 - t264;
-    let t742 = a0 + t168 * a0 + t171 * a0
-        + T::lit(0.125)
-            * (t739 - t101 - t110 - t121 - t144 * theta0 - t147 * theta0 - t231 - t255)
-        + T::lit(0.25) * (t741 - t269 * A1s - t284 - t290)
-        - t167 * M_beta
-            * (t7 * (t58 + p * t69 - t59 - q_2 * (t65 - t66) - g * t50 * t52)
-                - t6 * (t56 + q_2 * (t70 - t71) + g * t51 - t57 - r * t69))
-        - T::lit(0.1) * t100 - T::lit(0.08333333333333333) * t740;
-    let t743 = t95 + t140 + t178 + t223 + t292 + t297 + t311 + t313 + t182 * t73 * t75
-        + t320 - t99 - t195 - t232 - t304 * B1s;
-    let t744 = T::lit(2.0) * (t29 * t78 + t29 * b1_dot + t92)
-        + T::lit(0.125) * (t743 - t308)
-        + T::lit(0.1875) * (t183 * t103 + t250 - t107 * A1s - t146)
-        + T::lit(0.0625)
-            * (t183 * t118 + t202 + t215 + t247 - t119 * A1s - t149 - t208 - t241)
-        + T::lit(0.375) * (t132 - t236) + t170 + t173;
-    let t745 = t33
-        * (t744 + T::lit(0.25) * (t731 + t302 + t272 * t590 + t595 - t312 - t314)
-            + T::lit(0.08333333333333333) * (t310 - t254)
-            - T::lit(0.16666666666666666)
-                * (t122 + t188 + t214 + t315 + t322 - t127 - t309 - t321)
-            - T::lit(0.041666666666666664) * (t163 + t296 + t300 - t158 - t206)
-            - T::lit(0.3333333333333333) * (t293 + t298 + t305 + t316 - t303)
-            - T::lit(0.5) * (t732 + t594 - t317 - t318));
-    let t746 = t98 + t233 + t235 + t327 + t304 * A1s + t332 + t333 + t335 - t97 - t131
-        - t177 - t225 - t323 - t183 * t73 * t75;
-    let t747 = T::lit(0.0625)
-        * (t216 + t182 * t103 + t248 + t249 - t107 * B1s - t145 - t210 - t243)
+            * (a1_dot * t455
+                + (t395 * t560
+                    + (t188 * (t229 * t229)
+                        + (t79 * (a0_dot * t238 + (a1_dot * t400 + b1 * t398))
+                            + (t229 * (t294 - (t100 - t135) - t296)
+                                + t88 * (a1 * t398 - a0_dot * t236 - b1_dot * t400)))))
+                - b1_dot * t397);
+    let t610 = t609 - t229 * (T::lit(0.5) * t93);
+    let t611 = t12 * t508;
+    let t612 = z_h * t459 + z_t * t506
+        - (t509 * t555 + (y_h * t507 + r * (Iyy * q_2)) - (q_2 * t556 + t610 * t611));
+    let t613 = T::lit(0.5) * t423 - t612;
+    let t614 = t3 * t613;
+    let t615 = a0 * t513 + t84 * theta_t;
+    let t616 = T::lit(0.125)
+        * (t319
+            + (t103 * t157
+                + (t597
+                    + (t117 + (epsilon * t167 + (t114 + (t89 * t615 + t80 * t615))))))
+            - theta0 * (t529 + t539) - t175 - t139 - t596);
+    let t617 = t88 * t370;
+    let t618 = a0 * (t525 + (T::lit(1.0) + t38))
         + T::lit(0.25)
-            * (t116 + t325 + t331 + t334 + t113 * t590 + t593 - t329 - t336 - t338)
-        + T::lit(0.1875) * (t182 * t118 + t200 - t119 * B1s - t148)
-        + T::lit(0.16666666666666666)
-            * (t126 + t156 + t252 + t337 - t124 - t187 - t212 - t258)
-        + T::lit(0.375) * (t139 - t193);
-    let t748 = t747 + T::lit(0.041666666666666664) * (t160 + t205 + t330 - t162 - t326)
-        + T::lit(0.08333333333333333) * (t165 + t340) + t169 + t172
-        - T::lit(2.0) * (q_2 * t29 + t29 * a1_dot + t90)
-        - T::lit(0.5) * (t724 + t592 - t227 - t239) - T::lit(0.125) * (t746 - t339)
-        - T::lit(0.3333333333333333) * (t137 + t220 + t324 - t117 - t328);
-    let t749 = t14 * t13 * M_beta;
-    let t750 = T::lit(0.5) * (t666 * x_vf * t664 * t665);
-    let t751 = q_2 * t60 + t654 * t647 + t648 * x_h * t627 + t714 * x_t * T::PI() * t712
-        + t655 * t727 + t18 * t730 - p * q_2 * Iyy - y_h * t734;
-    let t752 = t23 * t33;
-    let t753 = t25 * (t751 - t750);
-    let t754 = t749 * t7 * t8 * (t55 - t64 - t652 - t722 - t723)
-        + t3 * t13 * M_beta * y_h * t7 * t8 * t730 + t24 * t738 * t12
-        - t33 * t8
-            * (t742
-                - T::lit(0.16666666666666666)
-                    * (t186 + t221 + t278 + t591 - t114 - t125 * theta0 - t273)
+            * (a0_dot * t352
+                + (t121 * t267 + (t111 + (t109 + (t229 * t280 + t88 * t268))))
+                - B1s * t356 - t90 - (t149 + t155) - A1s * t431 - t135);
+    let t619 = t616 + t618
+        - t524
+            * (M_beta
+                * (t13 * (t418 + p * t87 - q_2 * t76 - t416 * (g * t415))
+                    - t12 * (q_2 * t74 + (t235 + t233 * g) - r * t87)))
+        - t159 * T::lit(0.1)
+        - T::lit(0.08333333333333333)
+            * (t171 + (t550 * t603 + t176 * t229) - B1s * t549 - t601 - A1s * t617)
+        - T::lit(0.16666666666666666) * (t282 + (t128 + t230) - t120 - theta0 * t280);
+    let t620 = t414 * (u_2 * (T::lit(0.5) * S_x));
+    let t621 = t13 * ((-t410 - t419) * t420 + t614 * (y_h * t24))
+        - t40
+            * (t619
                 - T::lit(0.041666666666666664)
-                    * (t151 * t103 + t153 + t151 * t118 + t161 * theta0 + t203 + t275
-                        - t204 * a0) - T::lit(0.025) * (t82 * t166 * theta_t)
-                - T::lit(0.3333333333333333) * t184);
-    let t755 = t754 - t749 * t6 * t8 * (t721 - t720) - t753 * t21;
-    let t756 = t752 * t10 * t32 * t35;
-    let t757 = t756 * t755 - t745 - t752 * t738 * t32;
-    let t758 = t34 * t13 * epsilon * t15 * t8 * t12;
-    let t759 = T::lit(0.5) * (t758 * t35 * t46 * t47 * t757) - t33 * t748
-        - t3 * t33 * t730 * t40 - t753 * t43 - t35 * t755 * t46;
-    let t760 = T::lit(1.0) / t48;
-    let t761 = t757 - t756 * t45 * t760 * t759;
-    let t762 = t755 - t45 * t760 * t759 - T::lit(0.5) * (t758 * t47 * t761);
-    let t763 = t751 - t20 * t35 * t762 - t41 * t760 * t759 - t750;
+                    * (t580 + (theta0 * t161 + (t602 + t146 * (t141 * t164)))
+                        - a0 * t541) - t159 * t557 - t93 * T::lit(0.3333333333333333))
+        - t12 * (t420 * (t407 - t620));
+    let t622 = t413 * (x_ht * t412);
+    let t623 = t232 - t406;
+    let t624 = t88 * t532;
+    let t625 = t88 * t534;
+    let t626 = t360 * t530 - (B1s * t515 - t587);
+    let t627 = t444 + (t456 + (t429 + B1s * t519)) - (t436 + t360 * t527);
+    let t628 = a1 * t525 + t38 * a1;
+    let t629 = t107 * A1s - t89 * t521;
+    let t630 = A1s * t539 - t89 * t514;
+    let t631 = t108 * A1s - t80 * t521 + (t89 * t361 - t434);
+    let t632 = t564 + (A1s * t529 - t80 * t514);
+    let t633 = t156 * t545;
+    let t634 = a1 * t281 + (t585 - A1s * t280);
+    let t635 = a1 * t541 + (t442 - A1s * t161);
+    let t636 = t432 + t448 - (t427 - t229 * t431);
+    let t637 = theta0 * t617 - t88 * t551;
+    let t638 = t130 * t229;
+    let t639 = T::lit(0.0625) * (t631 - t632)
+        + (T::lit(0.1875) * (t629 - t630)
+            + (T::lit(0.5) * t628
+                + (T::lit(0.16666666666666666) * (t624 - t625)
+                    + T::lit(0.125) * (t627 + (t437 + (t605 + t626)) - t582)))) - t633
+        - t156 * t547 - b1_dot * t545
+        - T::lit(0.08333333333333333) * (t446 + t634 - t635);
+    let t640 = Ixx * p - Ixz * r;
+    let t641 = t508
+        * (t639 - T::lit(0.041666666666666664) * t569
+            - T::lit(0.25) * (t636 - t637 - t638)) + (z_h * t623 + p * t556)
+        - (r * t640 + x_h * t507);
+    let t642 = T::lit(0.5) * t622 + t641;
+    let t643 = t509 * t610
+        + (x_h * t459
+            + (x_t * t506 + (t555 * t611 + (q_2 * (t640 - Iyy * p) + t4 * t613))))
+        - y_h * t623;
+    let t644 = t422 * (T::lit(0.5) * x_vf);
+    let t645 = t31 * (t643 - t644);
+    let t646 = t7 * t621 + t642 * (t21 * t25) - t26 * t645;
+    let t647 = t41 * (t35 * (t20 * t39));
+    let t648 = b1 * t115;
+    let t649 = t83 * t360;
+    let t650 = T::lit(0.125) * (t631 + (t588 + (t626 + t360 * t648)) - t445 - B1s * t649)
+        + (T::lit(2.0) * (t633 + t36 * t451)
+            + (T::lit(0.1875) * (t89 * t592 - A1s * t137 - t630)
+                + (T::lit(0.0625) * (t80 * t592 - A1s * t138 - t565 - t632)
+                    + (T::lit(0.375) * t629
+                        + (t628
+                            + (T::lit(0.08333333333333333) * (t624 - t582)
+                                + T::lit(0.25)
+                                    * (t627 + (t443 + (t638 + t119 * t229)))))))))
+        - T::lit(0.16666666666666666) * (t583 + t634 - t637 - t605);
+    let t651 = t646 * t647
+        - t40
+            * (t650 - T::lit(0.041666666666666664) * (t569 - t635)
+                - T::lit(0.3333333333333333) * (t446 + t625 - t428)
+                - T::lit(0.5) * (t636 - t437)) - t42 * t642;
+    let t652 = t47 * (t21 * t43);
+    let t653 = T::lit(0.25)
+        * (t353 + t520 + (t279 + (t362 - t522 + (t553 + t118 * t229))) - t399)
+        + (T::lit(0.0625) * (t89 * t648 - B1s * t137 - t563 - t540)
+            + (T::lit(0.1875) * (t80 * t648 - B1s * t138 - t531)
+                + (T::lit(0.16666666666666666) * (t523 + t552 - t544 - t581)
+                    + (T::lit(0.375) * t528
+                        + (T::lit(0.041666666666666664) * (t543 - t570)
+                            + (t526 + T::lit(0.08333333333333333) * (t512 + t533)))))))
+        - T::lit(2.0) * (t546 + t36 * (q_2 + a1_dot)) - T::lit(0.5) * (t548 - t359)
+        - T::lit(0.125) * (t276 + A1s * t649 - t589 - t536 - t360 * t592 - t518)
+        - T::lit(0.3333333333333333) * (t290 + t535 - t355);
+    let t654 = (t59 * (t652 * (T::lit(0.5) * t50 * t651) - t646)
+        - t40 * (t653 + t56 * t614) - t58 * t645) * (T::lit(1.0) / t60);
+    let t655 = t55 * t654;
+    let t656 = t50 * (t651 - t647 * t655);
+    let t657 = t35 * (t646 - t655 - T::lit(0.5) * t652 * t656);
+    let t658 = t13 * t657;
+    let t659 = t31 * (t643 - t30 * t657 - t53 * t654 - t644);
     guards
         .finish([
-            t14 * (t721 - t9 * t6 * t35 * t762 - t720),
-            t14
-                * (t54 * phi.sin() + t648 * t627 + t714 * T::PI() * t712
-                    - m * (u_2 * r - w * p)
-                    - T::lit(0.5) * (t666 * t664 * t665 + v * rho * S_y * t716)),
-            t14 * (t55 + t9 * t7 * t35 * t762 - t64 - t652 - t722 - t723),
+            t11 * (t407 - t17 * (t12 * t657) - t620),
+            t11
+                * (t459 + (t506 + t417 * phi.sin()) - m * (u_2 * r - w * p)
+                    - T::lit(0.5) * (t422 + t414 * (v * S_y))),
+            t11 * (t17 * t658 - t410 - t419),
             t3
-                * (t729 + Ixz * t25 * t763 + t11 * t7 * t35 * t762
-                    + T::lit(0.5) * (t667 - t39 * t7 * t760 * t759) - t62 - t656 - t657
-                    - t715),
-            t23
-                * (t737 + T::lit(0.5) * (t662 - t39 * t47 * t761) - t63 - t735
-                    - t10 * t35 * t762),
-            t25 * t763,
-            t35 * t762,
-            t47 * t761,
-            t760 * t759,
+                * (Ixz * t659 + (T::lit(0.5) * (t423 - t52 * (t13 * t654)) + t27 * t658)
+                    - t612),
+            t23 * (t641 + T::lit(0.5) * (t622 - t52 * t656) - t20 * t657),
+            t659,
+            t657,
+            t656,
+            t654,
         ])
 }
 /// Batched [`crate::helicopter::outputs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -2331,1103 +2178,1014 @@ pub fn outputs<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Izz - t3 * (Ixz * Ixz);
-    let t5 = t4.abs();
+    let t4 = Ixz * t3;
+    let t5 = Izz - Ixz * t4;
+    let t6 = t5.abs();
     guards
         .check(
-            T::positive(t5),
+            T::positive(t6),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t6 = i_s.sin();
-    let t7 = i_s.cos();
-    let t8 = -teeter + T::lit(1.0);
-    let t9 = Nb * M_beta;
-    let t10 = t9 * z_h * t6 + t9 * x_h * t7;
-    let t11 = -(x_h * t7) - z_h * t6;
-    let t12 = T::lit(1.0) / I_beta;
-    let t13 = T::lit(1.0) / m;
-    let t14 = M_beta * M_beta;
-    let t15 = t13 * Nb * t12 * t14;
-    let t16 = t7 * t7;
-    let t17 = t3 * Ixz;
-    let t18 = t17 * Nb;
-    let t19 = -(t12 * M_beta * y_h * t6 * t8) - t17 * t12 * M_beta * y_h * t7 * t8;
-    let t20 = t3 * Nb;
-    let t21 = T::lit(1.0) / Iyy;
-    let t22 = t21 * t12 * M_beta * t8;
-    let t23 = T::lit(1.0) / t4;
-    let t24 = t23 * (-(t9 * y_h * t6) - t18 * M_beta * y_h * t7);
-    let t25 = t22 * t10 * t11 - t15 * (t6 * t6) * t8 - t15 * t16 * t8
-        - t20 * t12 * t14 * (y_h * y_h) * t16 * t8 - t24 * t19 + T::lit(1.0);
-    let t26 = t25.abs();
+    let t7 = T::lit(1.0) - teeter;
+    let t8 = T::lit(1.0) / I_beta;
+    let t9 = M_beta * M_beta;
+    let t10 = t8 * t9;
+    let t11 = T::lit(1.0) / m;
+    let t12 = i_s.sin();
+    let t13 = i_s.cos();
+    let t14 = t13 * t13;
+    let t15 = t14 * y_h;
+    let t16 = t3 * Nb;
+    let t17 = M_beta * Nb;
+    let t18 = t12 * z_h;
+    let t19 = t13 * x_h;
+    let t20 = t17 * (t18 + t19);
+    let t21 = -t19 - t18;
+    let t22 = t20 * t21;
+    let t23 = T::lit(1.0) / Iyy;
+    let t24 = t8 * M_beta;
+    let t25 = t7 * t23 * t24;
+    let t26 = -((t12 + t4 * t13) * (t24 * (t7 * y_h)));
+    let t27 = t4 * Nb;
+    let t28 = T::lit(1.0) / t5;
+    let t29 = -(y_h * (t12 * t17 + M_beta * t13 * t27)) * t28;
+    let t30 = T::lit(1.0) + t22 * t25
+        - t7 * (t11 * (t10 * Nb) * (t12 * t12 + t14) + t10 * (t15 * (y_h * t16)))
+        - t26 * t29;
+    let t31 = t30.abs();
     guards
         .check(
-            T::positive(t26),
+            T::positive(t31),
             crate::real::KernelError::NonPositivePivot {
                 index: 6,
             },
         );
-    let t27 = T::lit(1.0) / Omega;
-    let t28 = t27 * t27;
-    let t29 = R * t28 * t12;
-    let t30 = t29 * epsilon * M_beta;
-    let t31 = t28 + t30;
-    let t32 = Omega * Omega;
-    let t33 = t21 * Nb * R;
-    let t34 = T::lit(1.0) / t25;
-    let t35 = t21 * t21 * Nb * R * t32 * t12 * epsilon * t14 * t8 * t10 * t11 * t31;
-    let t36 = T::lit(0.5) * (t35 * t34 - t33 * t32 * epsilon * M_beta * t31)
-        + T::lit(1.0);
-    let t37 = t36.abs();
-    guards
-        .check(
-            T::positive(t37),
-            crate::real::KernelError::NonPositivePivot {
-                index: 7,
-            },
-        );
-    let t38 = t28 * t7 + t30 * t7;
-    let t39 = t20 * R;
-    let t40 = t32 * (t28 * t6 + t30 * t6) + t17 * t32 * t38;
-    let t41 = t23
-        * (T::lit(0.5)
-            * (Nb * R * epsilon * M_beta * t6 + t18 * R * epsilon * M_beta * t7));
-    let t42 = T::lit(0.5) * (t39 * t12 * epsilon * t14 * y_h * t16 * t8) - t41 * t19;
-    let t43 = t20 * t32 * M_beta * y_h * t7 * t38 - t24 * t40;
-    let t44 = T::lit(1.0) / t36;
-    let t45 = T::lit(0.5)
-        * (t35 * (t34 * t34) * t42 * t43 * t44 - t39 * t32 * epsilon * M_beta * t7 * t38)
-        - t41 * t40 - t34 * t42 * t43 + T::lit(1.0);
+    let t32 = T::lit(1.0) / t30;
+    let t33 = T::lit(1.0) / Omega;
+    let t34 = t33 * t33;
+    let t35 = M_beta * epsilon;
+    let t36 = t8 * t34;
+    let t37 = t36 * R;
+    let t38 = t35 * t37;
+    let t39 = t34 + t38;
+    let t40 = t8 * epsilon * (t7 * t9);
+    let t41 = Omega * Omega;
+    let t42 = Nb * t41;
+    let t43 = t32 * (t23 * (t23 * (t42 * (R * (t40 * (t22 * t39))))));
+    let t44 = R * (Nb * t23);
+    let t45 = T::lit(1.0) + T::lit(0.5) * (t43 - t44 * (t35 * (t39 * t41)));
     let t46 = t45.abs();
     guards
         .check(
             T::positive(t46),
             crate::real::KernelError::NonPositivePivot {
+                index: 7,
+            },
+        );
+    let t47 = T::lit(1.0) / t45;
+    let t48 = t16 * R;
+    let t49 = (Nb * t12 + t13 * t27) * (t35 * R) * (t28 * T::lit(0.5));
+    let t50 = t48 * (t40 * (t15 * T::lit(0.5))) - t26 * t49;
+    let t51 = t13 * t39;
+    let t52 = t51 * (t13 * t41);
+    let t53 = t41 * (t12 * t39 + t4 * t51);
+    let t54 = t32 * (t16 * (t52 * (M_beta * y_h)) - t29 * t53);
+    let t55 = T::lit(1.0) + T::lit(0.5) * (t43 * (t54 * (t47 * t50)) - t48 * (t35 * t52))
+        - t49 * t53 - t50 * t54;
+    let t56 = t55.abs();
+    guards
+        .check(
+            T::positive(t56),
+            crate::real::KernelError::NonPositivePivot {
                 index: 8,
             },
         );
-    let t47 = theta.cos();
-    let t48 = theta.sin();
-    let t49 = phi.cos();
-    let t50 = m * g;
-    let t51 = w * q_2;
-    let t52 = v * r;
-    let t53 = v * p;
-    let t54 = u_2 * q_2;
-    let t55 = p * Ixx - r * Ixz;
-    let t56 = r * Izz - p * Ixz;
-    let t57 = q_2 * z_h;
-    let t58 = r * y_h;
-    let t59 = r * x_h;
-    let t60 = p * z_h;
-    let t61 = t59 - t60;
-    let t62 = p * y_h;
-    let t63 = q_2 * x_h;
-    let t64 = u_2 + t57 - t58;
-    let t65 = v + t59 - t60;
-    let t66 = w + t62 - t63;
-    let t67 = t7 * t64 + t6 * t66;
-    let t68 = t7 * t66 - t6 * t64;
-    let t69 = T::lit(1.0) / R;
-    let t70 = t69 * t27;
-    let t71 = p * t7 + r * t6;
-    let t72 = R * R;
-    let t73 = t72 * t72;
-    let t74 = rho * t73;
-    let t75 = t74 * a * chord * t12;
-    let t76 = R * t72;
-    let t77 = rho * t76;
-    let t78 = t77 * t27;
-    let t79 = t78 * a * chord * t12;
-    let t80 = t79 * epsilon;
-    let t81 = t80 * t67;
-    let t82 = t81 * theta0;
-    let t83 = q_2 * R * t27 * t12 * epsilon * M_beta;
-    let t84 = R * t27 * t12 * epsilon * M_beta;
-    let t85 = t84 * t71;
-    let t86 = q_2 * rho;
-    let t87 = t86 * t73;
-    let t88 = t87 * t27 * a * chord * t12;
-    let t89 = t74 * t27 * a * chord * t12;
-    let t90 = t89 * t71;
-    let t91 = t75 * B1s;
-    let t92 = t75 * A1s;
-    let t93 = t75 * theta_t;
-    let t94 = t75 * theta0;
-    let t95 = t69 * t69;
-    let t96 = t65 * t65;
-    let t97 = t95 * t28;
-    let t98 = rho * t72 * t28;
-    let t99 = t98 * a * chord * t12;
-    let t100 = t99 * t96;
-    let t101 = t99 * theta_t;
-    let t102 = t101 * t96;
-    let t103 = t100 * theta0;
-    let t104 = t77 * t28 * a * chord * t12;
-    let t105 = t104 * t67 * t71;
-    let t106 = t79 * t67;
-    let t107 = t106 * B1s;
-    let t108 = t79 * theta_t;
-    let t109 = t108 * t67;
-    let t110 = t106 * theta0;
-    let t111 = t67 * t67;
-    let t112 = t99 * t111;
-    let t113 = t101 * t111;
-    let t114 = t112 * theta0;
-    let t115 = t88 * epsilon;
-    let t116 = t89 * epsilon;
-    let t117 = t116 * t71;
-    let t118 = t75 * epsilon;
-    let t119 = t118 * B1s;
-    let t120 = t118 * A1s;
-    let t121 = t118 * theta_t;
-    let t122 = t99 * epsilon;
-    let t123 = t122 * t96;
-    let t124 = t123 * B1s;
-    let t125 = t123 * A1s;
-    let t126 = t122 * theta_t;
-    let t127 = t123 * theta0;
-    let t128 = t104 * epsilon;
-    let t129 = t80 * theta_t;
-    let t130 = t129 * t67;
-    let t131 = t122 * t111;
-    let t132 = t131 * B1s;
-    let t133 = t131 * A1s;
-    let t134 = t131 * theta0;
-    let t135 = epsilon * epsilon;
-    let t136 = t99 * t135;
-    let t137 = t136 * t96;
-    let t138 = t137 * B1s;
-    let t139 = t137 * A1s;
-    let t140 = t136 * t111;
-    let t141 = t140 * B1s;
-    let t142 = t140 * A1s;
-    let t143 = epsilon * t135;
-    let t144 = t99 * t143 * theta_t;
-    let t145 = t104 * t143;
-    let t146 = t145 * t67 * t71;
-    let t147 = t79 * t143;
-    let t148 = t147 * t67;
-    let t149 = t148 * theta0;
-    let t150 = t135 * t135;
-    let t151 = t88 * t150;
-    let t152 = t89 * t150;
-    let t153 = t152 * t71;
-    let t154 = t75 * t150;
-    let t155 = t154 * B1s;
-    let t156 = t154 * A1s;
-    let t157 = t79 * t150 * theta_t;
-    let t158 = t157 * t67;
-    let t159 = epsilon * t150;
-    let t160 = t28 * t12;
-    let t161 = t160 * K_beta;
-    let t162 = t161 * b1;
-    let t163 = t161 * a1;
-    let t164 = R * t12 * epsilon * M_beta;
-    let t165 = t164 * b1;
-    let t166 = t164 * a1;
-    let t167 = t89 * a0_dot;
-    let t168 = t75 * K1;
-    let t169 = t168 * a0;
-    let t170 = t168 * b1;
-    let t171 = t168 * a1;
-    let t172 = t99 * K1;
-    let t173 = t172 * a0;
-    let t174 = t173 * t111;
-    let t175 = t172 * b1;
-    let t176 = t172 * a1;
-    let t177 = t116 * a0_dot;
-    let t178 = t118 * K1;
-    let t179 = t178 * a0;
-    let t180 = t178 * b1;
-    let t181 = t178 * a1;
-    let t182 = t122 * K1;
-    let t183 = t182 * a0;
-    let t184 = t183 * t111;
-    let t185 = t182 * b1;
-    let t186 = t185 * t111;
-    let t187 = t182 * a1;
-    let t188 = t187 * t111;
-    let t189 = t89 * t135;
-    let t190 = t136 * K1;
-    let t191 = t190 * a0;
-    let t192 = t190 * b1;
-    let t193 = t192 * t111;
-    let t194 = t190 * a1;
-    let t195 = t194 * t111;
-    let t196 = t152 * a0_dot;
-    let t197 = t154 * K1;
-    let t198 = t197 * b1;
-    let t199 = t197 * a1;
-    let t200 = t99 * b1;
-    let t201 = t200 * t96;
-    let t202 = t99 * a1;
-    let t203 = t202 * t96;
-    let t204 = t104 * a0_dot;
-    let t205 = t204 * t67;
-    let t206 = t79 * a0;
-    let t207 = t206 * t67;
-    let t208 = t200 * t111;
-    let t209 = t202 * t111;
-    let t210 = t173 * t96;
-    let t211 = t79 * K1;
-    let t212 = t211 * a0;
-    let t213 = t212 * t67;
-    let t214 = t211 * b1 * t67;
-    let t215 = t122 * b1;
-    let t216 = t215 * t96;
-    let t217 = t122 * a1;
-    let t218 = t217 * t96;
-    let t219 = t128 * a0_dot;
-    let t220 = t219 * t67;
-    let t221 = t80 * a0;
-    let t222 = t221 * t67;
-    let t223 = t80 * a1;
-    let t224 = t223 * t67;
-    let t225 = t215 * t111;
-    let t226 = t217 * t111;
-    let t227 = t183 * t96;
-    let t228 = t185 * t96;
-    let t229 = t187 * t96;
-    let t230 = t80 * K1;
-    let t231 = t230 * a0;
-    let t232 = t231 * t67;
-    let t233 = t136 * b1;
-    let t234 = t233 * t96;
-    let t235 = t136 * a1;
-    let t236 = t235 * t96;
-    let t237 = t104 * t135;
-    let t238 = t237 * a0_dot;
-    let t239 = t238 * t67;
-    let t240 = t233 * t111;
-    let t241 = t235 * t111;
-    let t242 = t192 * t96;
-    let t243 = t194 * t96;
-    let t244 = t145 * a0_dot;
-    let t245 = t244 * t67;
-    let t246 = t147 * a0;
-    let t247 = t246 * t67;
-    let t248 = t147 * a1 * t67;
-    let t249 = t147 * K1;
-    let t250 = t249 * a0;
-    let t251 = t250 * t67;
-    let t252 = t104 * b1_dot;
-    let t253 = t252 * t67;
-    let t254 = t128 * b1_dot;
-    let t255 = t254 * t67;
-    let t256 = t237 * b1_dot;
-    let t257 = t256 * t67;
-    let t258 = t145 * b1_dot * t67;
-    let t259 = t79 * t135;
-    let t260 = t259 * a1;
-    let t261 = t260 * t67;
-    let t262 = t80 * t65;
-    let t263 = t86 * t76 * t28 * a * chord * t12;
-    let t264 = t263 * t65;
-    let t265 = t79 * t65;
-    let t266 = t265 * A1s;
-    let t267 = t263 * t143;
-    let t268 = t267 * t65;
-    let t269 = t147 * t65;
-    let t270 = t211 * a1;
-    let t271 = t270 * t65;
-    let t272 = t80 * b1;
-    let t273 = t272 * t65;
-    let t274 = t230 * a1;
-    let t275 = t147 * b1 * t65;
-    let t276 = t259 * b1;
-    let t277 = t276 * t65;
-    let t278 = t104 * a1_dot;
-    let t279 = t278 * t65;
-    let t280 = t128 * a1_dot;
-    let t281 = t280 * t65;
-    let t282 = t237 * a1_dot;
-    let t283 = t282 * t65;
-    let t284 = t145 * a1_dot * t65;
-    let t285 = t75 * b1;
-    let t286 = t118 * b1;
-    let t287 = t75 * t135;
-    let t288 = t287 * b1;
-    let t289 = t154 * b1;
-    let t290 = t89 * a1_dot;
-    let t291 = t116 * a1_dot;
-    let t292 = t189 * a1_dot;
-    let t293 = t152 * a1_dot;
-    let t294 = t122 * t65 * t67;
-    let t295 = t108 * t65;
-    let t296 = t265 * theta0;
-    let t297 = t99 * t65 * t67;
-    let t298 = t129 * t65;
-    let t299 = t262 * theta0;
-    let t300 = t136 * t65 * t67;
-    let t301 = t300 * B1s;
-    let t302 = t269 * theta0;
-    let t303 = t157 * t65;
-    let t304 = t202 * t65 * t67;
-    let t305 = t217 * t65 * t67;
-    let t306 = t235 * t65 * t67;
-    let t307 = t185 * t65 * t67;
-    let t308 = t204 * t65;
-    let t309 = t212 * t65;
-    let t310 = t219 * t65;
-    let t311 = t231 * t65;
-    let t312 = t238 * t65;
-    let t313 = t192 * t65 * t67;
-    let t314 = t244 * t65;
-    let t315 = t250 * t65;
-    let t316 = t89 * b1_dot;
-    let t317 = t116 * b1_dot;
-    let t318 = t189 * b1_dot;
-    let t319 = t152 * b1_dot;
-    let t320 = t75 * a1;
-    let t321 = t118 * a1;
-    let t322 = t287 * a1;
-    let t323 = t154 * a1;
-    let t324 = t294 * A1s;
-    let t325 = t300 * A1s;
-    let t326 = t200 * t65 * t67;
-    let t327 = t215 * t65 * t67;
-    let t328 = t233 * t65 * t67;
-    let t329 = t187 * t65 * t67;
-    let t330 = t206 * t65;
-    let t331 = t221 * t65;
-    let t332 = t194 * t65 * t67;
-    let t333 = t246 * t65;
-    let t334 = t136 * theta_t;
-    let t335 = t237 * t67 * t71;
-    let t336 = t259 * t67;
-    let t337 = t336 * B1s;
-    let t338 = t75 * t143;
-    let t339 = t338 * theta0;
-    let t340 = t154 * theta_t;
-    let t341 = t259 * K1;
-    let t342 = t341 * b1 * t67;
-    let t343 = t89 * t143;
-    let t344 = t343 * a0_dot;
-    let t345 = t338 * K1 * a0;
-    let t346 = t263 * t135;
-    let t347 = t346 * t65;
-    let t348 = t259 * t65;
-    let t349 = t348 * A1s;
-    let t350 = t341 * a1 * t65;
-    let t351 = t89 * theta_t;
-    let t352 = t263 * t67;
-    let t353 = t78 * chord * t12;
-    let t354 = t353 * delta;
-    let t355 = t346 * t67;
-    let t356 = t353 * t135 * delta;
-    let t357 = t152 * theta_t;
-    let t358 = t116 * theta_t;
-    let t359 = t263 * b1;
-    let t360 = t104 * K1;
-    let t361 = t360 * b1;
-    let t362 = t272 * t67;
-    let t363 = t346 * b1;
-    let t364 = t276 * t67;
-    let t365 = t237 * K1;
-    let t366 = t365 * b1;
-    let t367 = t361 * b1_dot;
-    let t368 = t128 * K1;
-    let t369 = t368 * b1;
-    let t370 = t369 * b1_dot;
-    let t371 = t366 * b1_dot;
-    let t372 = b1 * b1;
-    let t373 = t80 * t372;
-    let t374 = t259 * t372;
-    let t375 = t278 * t67;
-    let t376 = t280 * t67;
-    let t377 = t282 * t67;
-    let t378 = t104 * b1;
-    let t379 = t378 * a1_dot;
-    let t380 = t128 * b1;
-    let t381 = t380 * a1_dot;
-    let t382 = t237 * b1;
-    let t383 = t382 * a1_dot;
-    let t384 = t101 * a1;
-    let t385 = t104 * a1;
-    let t386 = t79 * a1;
-    let t387 = t386 * t67;
-    let t388 = t263 * K1;
-    let t389 = t388 * a1;
-    let t390 = t334 * a1;
-    let t391 = t237 * a1;
-    let t392 = t346 * K1;
-    let t393 = t392 * a1;
-    let t394 = t385 * b1_dot;
-    let t395 = t128 * a1;
-    let t396 = t395 * b1_dot;
-    let t397 = t391 * b1_dot;
-    let t398 = t270 * b1;
-    let t399 = t274 * b1;
-    let t400 = t360 * a1;
-    let t401 = t400 * a1_dot;
-    let t402 = t368 * a1;
-    let t403 = t402 * a1_dot;
-    let t404 = t365 * a1;
-    let t405 = t404 * a1_dot;
-    let t406 = a1 * a1;
-    let t407 = t80 * t406;
-    let t408 = t259 * t406;
-    let t409 = t74 * t28 * a * chord * t12;
-    let t410 = t409 * a0_dot;
-    let t411 = t104 * theta_t;
-    let t412 = t411 * a0_dot;
-    let t413 = t409 * epsilon;
-    let t414 = t413 * a0_dot;
-    let t415 = t128 * theta_t;
-    let t416 = t415 * a0_dot;
-    let t417 = t409 * t143 * a0_dot;
-    let t418 = t145 * theta_t * a0_dot;
-    let t419 = t409 * t135;
-    let t420 = t419 * a0_dot;
-    let t421 = t89 * K1;
-    let t422 = t421 * b1;
-    let t423 = t116 * K1;
-    let t424 = t423 * b1;
-    let t425 = t343 * K1;
-    let t426 = t89 * a1;
-    let t427 = t116 * a1;
-    let t428 = t189 * a1;
-    let t429 = t75 * a0;
-    let t430 = t99 * a0;
-    let t431 = t421 * a0;
-    let t432 = t122 * a0;
-    let t433 = t88 * t143;
-    let t434 = t338 * a0;
-    let t435 = t425 * a0;
-    let t436 = t423 * a0;
-    let t437 = t430 * b1;
-    let t438 = t118 * a0;
-    let t439 = t432 * b1;
-    let t440 = t89 * a0;
-    let t441 = t116 * a0;
-    let t442 = t343 * a0;
-    let t443 = t173 * a1;
-    let t444 = t183 * a1;
-    let t445 = t360 * a0;
-    let t446 = t445 * a0_dot;
-    let t447 = t368 * a0;
-    let t448 = t447 * a0_dot;
-    let t449 = t365 * a0 * a0_dot;
-    let t450 = a0 * a0;
-    let t451 = t79 * t450;
-    let t452 = t259 * t450;
-    let t453 = t104 * t65 * t71;
-    let t454 = t237 * t65 * t71;
-    let t455 = t252 * t65;
-    let t456 = t254 * t65;
-    let t457 = t256 * t65;
-    let t458 = t79 * b1;
-    let t459 = t458 * t65;
-    let t460 = t101 * b1;
-    let t461 = t388 * b1;
-    let t462 = t334 * b1;
-    let t463 = t392 * b1;
-    let t464 = t378 * b1_dot;
-    let t465 = t380 * b1_dot;
-    let t466 = t382 * b1_dot;
-    let t467 = t211 * t372;
-    let t468 = t230 * t372;
-    let t469 = t341 * t372;
-    let t470 = t361 * a1_dot;
-    let t471 = t369 * a1_dot;
-    let t472 = t366 * a1_dot;
-    let t473 = t263 * a1;
-    let t474 = t223 * t65;
-    let t475 = t346 * a1;
-    let t476 = t260 * t65;
-    let t477 = t400 * b1_dot;
-    let t478 = t402 * b1_dot;
-    let t479 = t404 * b1_dot;
-    let t480 = t386 * b1;
-    let t481 = t223 * b1;
-    let t482 = t385 * a1_dot;
-    let t483 = t395 * a1_dot;
-    let t484 = t391 * a1_dot;
-    let t485 = t211 * t406;
-    let t486 = t230 * t406;
-    let t487 = t341 * t406;
-    let t488 = t108 * a0;
-    let t489 = t430 * t65 * t67;
-    let t490 = t432 * t65 * t67;
-    let t491 = t259 * a0;
-    let t492 = t147 * theta_t * a0;
-    let t493 = t173 * b1;
-    let t494 = t183 * b1;
-    let t495 = t430 * a1;
-    let t496 = t432 * a1;
-    let t497 = t104 * a0;
-    let t498 = t497 * a0_dot;
-    let t499 = t128 * a0;
-    let t500 = t499 * a0_dot;
-    let t501 = t237 * a0 * a0_dot;
-    let t502 = t211 * t450;
-    let t503 = t341 * t450;
-    let t504 = t87 * t28 * a * chord * t12;
-    let t505 = t504 * epsilon;
-    let t506 = t89 * b1;
-    let t507 = t116 * b1;
-    let t508 = t189 * b1;
-    let t509 = t421 * a1;
-    let t510 = t423 * a1;
-    let t511 = t88 * K1;
-    let t512 = t72 * t27 * t12 * t135 * m_blade * t71;
-    let t513 = t84 * b1_dot;
-    let t514 = q_2 * q_2 * rho * t73 * t28 * a * chord * t12;
-    let t515 = t71 * t71;
-    let t516 = t74 * chord * t12;
-    let t517 = t98 * chord * t12;
-    let t518 = t517 * delta;
-    let t519 = t517 * t135 * delta;
-    let t520 = t409 * t150;
-    let t521 = t104 * t150 * theta_t;
-    let t522 = b1_dot * b1_dot;
-    let t523 = t152 * K1;
-    let t524 = t523 * b1;
-    let t525 = t99 * t372;
-    let t526 = t136 * t372;
-    let t527 = a1_dot * a1_dot;
-    let t528 = t152 * a1;
-    let t529 = t176 * b1;
-    let t530 = t194 * b1;
-    let t531 = t99 * t406;
-    let t532 = t136 * t406;
-    let t533 = t145 * K1;
-    let t534 = a0_dot * a0_dot;
-    let t535 = t533 * a0;
-    let t536 = t145 * a0;
-    let t537 = t99 * t450;
-    let t538 = t136 * t450;
-    let t539 = T::lit(0.25) * (t75 - t287);
-    let t540 = t93 + t102 + t105 + t113 + t253 + t257 + t264 + t279 + t283 - t334 * t96
-        - t335 - t334 * t111 - t340 - t347;
-    let t541 = t107 + t127 + t134 + t174 + t210 + t255 + t261 + t266 + t273 + t281 + t342
-        + t350;
-    let t542 = T::lit(0.08333333333333333) * t344;
-    let t543 = T::lit(0.125) * t540
-        - T::lit(0.16666666666666666) * (t167 + t169 + t339 - t94 - t345);
-    let t544 = t543
-        - T::lit(0.25)
-            * (t541 - t103 - t114 - t177 - t184 - t214 - t224 - t227 - t271 - t277 - t337
-                - t349);
-    let t545 = t95 * t95;
-    let t546 = T::lit(1.0) / T::PI();
-    let t547 = T::lit(1.0) / rho * Nb;
-    let t548 = t547 * (t69 * t545) * I_beta * t546;
-    let t549 = t548 * (t544 - t542);
-    let t550 = t549 + t547 * (t95 * t545) * t27 * I_beta * t68 * t546 * t539;
-    let t551 = (T::lit(0.5) * (t550 * t550 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t552 = t70 * t68 - t551;
-    let t553 = t97 * t96 + t97 * t111;
-    let t554 = t548 * t539;
-    let t555 = t549 + t554 * t552;
-    let t556 = (t553 + t552 * t552).sqrt();
-    let t557 = (T::lit(0.5) * (t555 / t556) - t551)
-        / (T::lit(0.5) * (t554 / t556 - t552 * t555 / (t556 * (t556 * t556)))
-            + T::lit(1.0));
-    let t558 = t552 - t557;
-    let t559 = t549 + t554 * t558;
-    let t560 = (t553 + t558 * t558).sqrt();
-    let t561 = (T::lit(0.5) * (t559 / t560) - t551 - t557)
-        / (T::lit(0.5) * (t554 / t560 - t558 * t559 / (t560 * (t560 * t560)))
-            + T::lit(1.0));
-    let t562 = t558 - t561;
-    let t563 = t549 + t554 * t562;
-    let t564 = (t553 + t562 * t562).sqrt();
-    let t565 = (T::lit(0.5) * (t563 / t564) - t551 - t557 - t561)
-        / (T::lit(0.5) * (t554 / t564 - t562 * t563 / (t564 * (t564 * t564)))
-            + T::lit(1.0));
-    let t566 = t562 - t565;
-    let t567 = t549 + t554 * t566;
-    let t568 = (t553 + t566 * t566).sqrt();
-    let t569 = (T::lit(0.5) * (t567 / t568) - t551 - t557 - t561 - t565)
-        / (T::lit(0.5) * (t554 / t568 - t566 * t567 / (t568 * (t568 * t568)))
-            + T::lit(1.0));
-    let t570 = t566 - t569;
-    let t571 = t549 + t554 * t570;
-    let t572 = (t553 + t570 * t570).sqrt();
-    let t573 = (T::lit(0.5) * (t571 / t572) - t551 - t557 - t561 - t565 - t569)
-        / (T::lit(0.5) * (t554 / t572 - t570 * t571 / (t572 * (t572 * t572)))
-            + T::lit(1.0));
-    let t574 = t570 - t573;
-    let t575 = t549 + t554 * t574;
-    let t576 = (t553 + t574 * t574).sqrt();
-    let t577 = (T::lit(0.5) * (t575 / t576) - t551 - t557 - t561 - t565 - t569 - t573)
-        / (T::lit(0.5) * (t554 / t576 - t574 * t575 / (t576 * (t576 * t576)))
-            + T::lit(1.0));
-    let t578 = t574 - t577;
-    let t579 = t549 + t554 * t578;
-    let t580 = (t553 + t578 * t578).sqrt();
-    let t581 = (T::lit(0.5) * (t579 / t580) - t551 - t557 - t561 - t565 - t569 - t573
-        - t577)
-        / (T::lit(0.5) * (t554 / t580 - t578 * t579 / (t580 * (t580 * t580)))
-            + T::lit(1.0));
-    let t582 = t578 - t581;
-    let t583 = t549 + t554 * t582;
-    let t584 = (t553 + t582 * t582).sqrt();
-    let t585 = (T::lit(0.5) * (t583 / t584) - t551 - t557 - t561 - t565 - t569 - t573
-        - t577 - t581)
-        / (T::lit(0.5) * (t554 / t584 - t582 * t583 / (t584 * (t584 * t584)))
-            + T::lit(1.0));
-    let t586 = t582 - t585;
-    let t587 = t586 * t586;
-    let t588 = T::lit(0.5) * ((t549 + t554 * t586) / (t553 + t587).sqrt()) - t551 - t557
-        - t561 - t565 - t569 - t573 - t577 - t581 - t585;
-    let t589 = t75 * t586;
-    let t590 = t81 * t586;
-    let t591 = t336 * t586;
-    let t592 = t262 * t586;
-    let t593 = t348 * t586;
-    let t594 = t259 * theta_t;
-    let t595 = t287 * K1;
-    let t596 = t351 * t71 + t351 * b1_dot + t362 * A1s + t374 * t67 + t376 * A1s
-        + t261 * B1s + t407 * t67 + t408 * t67 + t456 * A1s + t273 * B1s + t281 * B1s
-        + t486 * t65;
-    let t597 = t343 * t71 * theta0 + t358 * b1_dot + t412 * t67 + t417 * t71
-        + t422 * a0_dot + t429 * A1s + t431 * t71 + t433 * a0 + t431 * b1_dot
-        - t90 * theta0 - t316 * theta0 - t121 * a1;
-    let t598 = t355 * A1s + t359 * t67 + t379 * t67 + t383 * t67 + t385 * t67 * t71
-        + t389 * t67 + t394 * t67 + t397 * t67 + t401 * t67 + t405 * t67 + t347 * B1s
-        + t454 * A1s;
-    let t599 = t598 + t461 * t65 + t470 * t65 + t472 * t65 + t400 * t65 * t71
-        + t477 * t65 + t479 * t65 - t352 * A1s - t363 * t67 - t375 * A1s - t377 * A1s
-        - t391 * t67 * t71 - t393 * t67;
-    let t600 = t356 * t67 + t218 * theta0 + t414 * t71 + t220 * theta0 + t426 * a0_dot
-        + t432 * t96 * A1s + t169 * a1 + t327 * theta0 + t386 * t65 * A1s + t488 * t65
-        + t490 * B1s + t90 * t586;
-    let t601 = t600 + t110 * t586 + t316 * t586 + t318 * t586 + t232 * t586 - t354 * t67
-        - t203 * theta0 - t430 * t96 * A1s - t448 * t67 - t326 * theta0 - t485 * t65
-        - t489 * B1s - t492 * t65;
-    let t602 = t317 * theta0 + t93 * a1 + t384 * t96 + t398 * t67 + t79 * t406 * t67
-        + t205 * theta0 + t177 * B1s + t239 * theta0 + t343 * a1 * a0_dot + t438 * b1
-        + t441 * a1_dot + t179 * a1;
-    let t603 = t602 + t345 * a1 + t451 * t67 + t460 * t65 * t67 + t467 * t65 + t481 * t65
-        + t91 * t586 + t594 * t67 * t586 + t595 * b1 * t586 + t322 * t586 - t387 * B1s
-        - t321 * theta0;
-    let t604 = t603 - t390 * t96 - t399 * t67 - t416 * t67 - t424 * a0_dot
-        - t436 * b1_dot - t446 * t67 - t449 * t67 - t452 * t67 - t459 * B1s
-        - t462 * t65 * t67 - t480 * t65 - t109 * t586;
-    let t605 = t414 * b1_dot + t428 * a0_dot + t439 * t96 + t443 * t96 + t493 * t65 * t67
-        + t495 * t65 * t67 + t321 * t586 - t420 * b1_dot - t437 * t96 - t444 * t96
-        - t494 * t65 * t67 - t496 * t65 * t67;
-    let t606 = T::lit(0.08333333333333333)
-        * (t597 - t167 * B1s - t88 * a0 - t434 * A1s - t435 * t71 - t429 * b1
-            - t440 * a1_dot)
-        + T::lit(0.09375)
-            * (t105 * B1s + t253 * B1s + t257 * B1s + t366 * t67 * t71 - t335 * B1s
-                - t361 * t67 * t71 - t367 * t67 - t371 * t67)
-        + T::lit(0.125) * (t604 - t287 * B1s * t586 - t170 * t586)
-        + T::lit(0.1875)
-            * (t370 * t67 + t224 * B1s + t277 * B1s + t476 * A1s - t255 * B1s
-                - t469 * t65 - t487 * t65);
-    let t607 = t606
-        + T::lit(0.16666666666666666)
-            * (t320 * theta0 + t410 * t71 + t410 * b1_dot - t417 * b1_dot)
-        + T::lit(0.625) * (t427 * a0_dot)
-        + T::lit(0.21875)
-            * (t378 * t65 * t71 + t464 * t65 + t466 * t65 - t382 * t65 * t71)
-        + T::lit(0.15625) * (t473 * t65 + t482 * t65 + t484 * t65 - t475 * t65)
-        + T::lit(0.375)
-            * (t491 * t65 * theta0 + t498 * t65 + t501 * t65 + t502 * t65 + t320 * t586
-                - t330 * theta0 - t503 * t65)
+    let t57 = T::lit(1.0) / R;
+    let t58 = I_beta * t57;
+    let t59 = t42 * t58;
+    let t60 = t8 * chord;
+    let t61 = R * R;
+    let t62 = t61 * t61;
+    let t63 = rho * t62;
+    let t64 = t60 * (a * t63);
+    let t65 = epsilon * epsilon;
+    let t66 = t64 * t65;
+    let t67 = y_h * p - x_h * q_2;
+    let t68 = w + t67;
+    let t69 = z_h * q_2 - y_h * r;
+    let t70 = u_2 + t69;
+    let t71 = t13 * t68 - t12 * t70;
+    let t72 = t33 * t57;
+    let t73 = t13 * t70 + t12 * t68;
+    let t74 = t73 * t73;
+    let t75 = t60 * a;
+    let t76 = t61 * (t34 * rho);
+    let t77 = t75 * t76;
+    let t78 = epsilon * t77;
+    let t79 = K1 * t78;
+    let t80 = a0 * t79;
+    let t81 = x_h * r - z_h * p;
+    let t82 = v + t81;
+    let t83 = t82 * t82;
+    let t84 = t74 * t80 + t80 * t83;
+    let t85 = t33 * t64;
+    let t86 = epsilon * t85;
+    let t87 = a0_dot * t86;
+    let t88 = R * t61;
+    let t89 = rho * t88;
+    let t90 = t33 * t89;
+    let t91 = t75 * t90;
+    let t92 = t65 * t91;
+    let t93 = a1 * t92;
+    let t94 = t73 * t93;
+    let t95 = t60 * (t34 * a);
+    let t96 = t89 * t95;
+    let t97 = epsilon * t96;
+    let t98 = a1_dot * t97;
+    let t99 = t82 * t98;
+    let t100 = t94 + t99;
+    let t101 = t78 * t83;
+    let t102 = t74 * t78;
+    let t103 = t100 + (theta0 * t101 + theta0 * t102);
+    let t104 = t97 * b1_dot;
+    let t105 = t73 * t104;
+    let t106 = epsilon * t91;
+    let t107 = b1 * t106;
+    let t108 = t82 * t107;
+    let t109 = K1 * t77;
+    let t110 = a0 * t109;
+    let t111 = t74 * t110 + t83 * t110;
+    let t112 = t73 * t91;
+    let t113 = t82 * t91;
+    let t114 = B1s * t112 + A1s * t113;
+    let t115 = t73 * b1;
+    let t116 = K1 * t92;
+    let t117 = t82 * a1;
+    let t118 = t114 + (t115 * t116 + t116 * t117);
+    let t119 = t84 + (t87 - (t118 + (t111 + (t103 + (t105 + t108)))));
+    let t120 = K1 * t91;
+    let t121 = a1 * t120;
+    let t122 = t115 * t120 + t82 * t121;
+    let t123 = t73 * t92;
+    let t124 = t82 * t92;
+    let t125 = t122 + (B1s * t123 + A1s * t124);
+    let t126 = a1 * t106;
+    let t127 = t73 * t126;
+    let t128 = t92 * b1;
+    let t129 = t82 * t128;
+    let t130 = t127 + t129;
+    let t131 = t77 * t83;
+    let t132 = t74 * t77;
+    let t133 = theta0 * t131 + theta0 * t132;
+    let t134 = t125 + (t130 + t133);
+    let t135 = epsilon * t65;
+    let t136 = t85 * t135;
+    let t137 = a0_dot * t136;
+    let t138 = t65 * t77;
+    let t139 = theta_t * t138;
+    let t140 = t74 + t83;
+    let t141 = t65 * t96;
+    let t142 = a1_dot * t141;
+    let t143 = t82 * t142;
+    let t144 = rho * q_2;
+    let t145 = t144 * (t88 * t95);
+    let t146 = t65 * t145;
+    let t147 = t143 - t82 * t146;
+    let t148 = b1_dot * t141;
+    let t149 = t73 * t148;
+    let t150 = t13 * p + t12 * r;
+    let t151 = t73 * t150;
+    let t152 = t149 - t141 * t151;
+    let t153 = t64 * theta_t;
+    let t154 = t65 * t65;
+    let t155 = t64 * t154;
+    let t156 = theta_t * t155;
+    let t157 = t153 - t156;
+    let t158 = t77 * theta_t;
+    let t159 = t96 * b1_dot;
+    let t160 = t96 * t151 + t73 * t159;
+    let t161 = t82 * t145;
+    let t162 = a1_dot * t96;
+    let t163 = t161 + t82 * t162;
+    let t164 = t160 + t163;
+    let t165 = t83 * t158 + t74 * t158 + t164;
+    let t166 = a0_dot * t85;
+    let t167 = t64 * K1;
+    let t168 = a0 * t167;
+    let t169 = t64 * theta0 - t168;
+    let t170 = t64 * t135;
+    let t171 = theta0 * t170;
+    let t172 = a0 * t170;
+    let t173 = K1 * t172;
+    let t174 = t169 - (t171 - t173);
+    let t175 = T::lit(0.08333333333333333) * t137
+        - (T::lit(0.125) * (t165 + (t157 + (t147 + t152)) - t139 * t140)
+            - T::lit(0.16666666666666666) * (t166 - t174));
+    let t176 = t57 * t57;
+    let t177 = t176 * t176;
+    let t178 = T::lit(1.0) / T::PI();
+    let t179 = Nb * (T::lit(1.0) / rho);
+    let t180 = t179 * (t58 * (t177 * t178));
+    let t181 = (-(T::lit(0.25) * (-t119 - t134)) - t175) * t180;
+    let t182 = t64 - t66;
+    let t183 = T::lit(0.25) * t182;
+    let t184 = t181 + t176 * (t33 * (I_beta * t177 * (t71 * (t183 * (t178 * t179)))));
+    let t185 = (T::lit(0.5) * (t184 * t184 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t186 = t71 * t72 - t185;
+    let t187 = t180 * t183;
+    let t188 = t181 + t186 * t187;
+    let t189 = t140 * (t34 * t176);
+    let t190 = (t186 * t186 + t189).sqrt();
+    let t191 = (T::lit(0.5) * (t188 / t190) - t185)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t190 - t186 * t188 / (t190 * (t190 * t190))));
+    let t192 = t186 - t191;
+    let t193 = t181 + t187 * t192;
+    let t194 = (t189 + t192 * t192).sqrt();
+    let t195 = t185 + t191;
+    let t196 = (T::lit(0.5) * (t193 / t194) - t195)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t194 - t192 * t193 / (t194 * (t194 * t194))));
+    let t197 = t192 - t196;
+    let t198 = t181 + t187 * t197;
+    let t199 = (t189 + t197 * t197).sqrt();
+    let t200 = (T::lit(0.5) * (t198 / t199) - t195 - t196)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t199 - t197 * t198 / (t199 * (t199 * t199))));
+    let t201 = t197 - t200;
+    let t202 = t181 + t187 * t201;
+    let t203 = (t189 + t201 * t201).sqrt();
+    let t204 = t195 + (t196 + t200);
+    let t205 = (T::lit(0.5) * (t202 / t203) - t204)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t203 - t201 * t202 / (t203 * (t203 * t203))));
+    let t206 = t201 - t205;
+    let t207 = t181 + t187 * t206;
+    let t208 = (t189 + t206 * t206).sqrt();
+    let t209 = (T::lit(0.5) * (t207 / t208) - t204 - t205)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t208 - t206 * t207 / (t208 * (t208 * t208))));
+    let t210 = t206 - t209;
+    let t211 = t181 + t187 * t210;
+    let t212 = (t189 + t210 * t210).sqrt();
+    let t213 = t205 + t209;
+    let t214 = t204 + t213;
+    let t215 = (T::lit(0.5) * (t211 / t212) - t214)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t212 - t210 * t211 / (t212 * (t212 * t212))));
+    let t216 = t210 - t215;
+    let t217 = t181 + t187 * t216;
+    let t218 = (t189 + t216 * t216).sqrt();
+    let t219 = (T::lit(0.5) * (t217 / t218) - t214 - t215)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t218 - t216 * t217 / (t218 * (t218 * t218))));
+    let t220 = t216 - t219;
+    let t221 = t181 + t187 * t220;
+    let t222 = (t189 + t220 * t220).sqrt();
+    let t223 = t204 + (t213 + (t215 + t219));
+    let t224 = (T::lit(0.5) * (t221 / t222) - t223)
+        / (T::lit(1.0)
+            + T::lit(0.5) * (t187 / t222 - t220 * t221 / (t222 * (t222 * t222))));
+    let t225 = t220 - t224;
+    let t226 = t64 * t225;
+    let t227 = -(T::lit(0.25) * (t66 * t225 - t119 - t134 - t226)) - t175;
+    let t228 = theta.cos() * phi.cos();
+    let t229 = m * g;
+    let t230 = p * v - q_2 * u_2;
+    let t231 = t97 * b1;
+    let t232 = b1_dot * t231;
+    let t233 = a1 * t97;
+    let t234 = a1_dot * t233;
+    let t235 = a0 * t96;
+    let t236 = a0 * a0_dot;
+    let t237 = a0 * a0;
+    let t238 = theta0 * (a0 * t92)
+        + (a0_dot * t235 + t141 * t236 + (t120 * t237 - t116 * t237));
+    let t239 = t64 * a1;
+    let t240 = a0 * t91;
+    let t241 = t82 * t240;
+    let t242 = a1 * t96;
+    let t243 = a1 * t141;
+    let t244 = a1 * t145 - a1 * t146 + (a1_dot * t242 + a1_dot * t243);
+    let t245 = t96 * b1;
+    let t246 = b1 * t141;
+    let t247 = t150 * (t245 - t246) + (b1_dot * t245 + b1_dot * t246);
+    let t248 = a0_dot * T::lit(0.625);
+    let t249 = t86 * a1;
+    let t250 = t63 * t95;
+    let t251 = a0_dot * t250;
+    let t252 = t135 * t251;
+    let t253 = b1 * b1;
+    let t254 = a1 * a1;
+    let t255 = t116 * t253 + t116 * t254;
+    let t256 = t82 * t93;
+    let t257 = K1 * t97;
+    let t258 = b1 * t257;
+    let t259 = b1_dot * t258;
+    let t260 = b1 * t158 - b1 * t139;
+    let t261 = t225 * (t92 * theta_t);
+    let t262 = K1 * t106;
+    let t263 = a1 * t262;
+    let t264 = b1 * t121 - b1 * t263;
+    let t265 = K1 * t141;
+    let t266 = t97 * theta_t;
+    let t267 = K1 * t96;
+    let t268 = a0 * t267;
+    let t269 = t236 * t265 - t91 * t237 + (t92 * t237 + (a0_dot * t266 + a0_dot * t268));
+    let t270 = t66 * K1;
+    let t271 = t64 * B1s - b1 * t167;
+    let t272 = t91 * theta_t;
+    let t273 = t66 * a1;
+    let t274 = t73 * t272 - t273;
+    let t275 = epsilon * t64;
+    let t276 = K1 * t275;
+    let t277 = a0 * t276;
+    let t278 = t137 + (t173 + (t153 + t277));
+    let t279 = a0_dot * t141;
+    let t280 = t73 * t279;
+    let t281 = a0_dot * t96;
+    let t282 = t73 * t281;
+    let t283 = t86 * b1_dot;
+    let t284 = a1 * t275;
+    let t285 = t283 - t284;
+    let t286 = t120 * t253;
+    let t287 = a1 * t91;
+    let t288 = b1 * t287 - b1 * t126;
+    let t289 = t73 * t287;
+    let t290 = t91 * b1;
+    let t291 = t82 * t290;
+    let t292 = t289 + t291;
+    let t293 = a1 * t158 - a1 * t139;
+    let t294 = a0 * t86;
+    let t295 = a0 * t275;
+    let t296 = K1 * t86;
+    let t297 = b1 * t296;
+    let t298 = a0 * t296;
+    let t299 = a1_dot * t294
+        + (t83 * t293
+            + (B1s * (t87 - t292)
+                + (t82 * (t286 - t288)
+                    + (theta0 * (t285 + (t280 + t282))
+                        + (a1 * t278
+                            + (t73 * (t264 + (t91 * t254 + (t82 * t260 + t261)) - t269)
+                                + t225 * (b1 * t270 + t271 - t274 - t66 * B1s)))))));
+    let t300 = K1 * t85;
+    let t301 = a0 * t300;
+    let t302 = theta0 * t136;
+    let t303 = K1 * t136;
+    let t304 = a0 * t303;
+    let t305 = t301 + t86 * theta_t;
+    let t306 = t62 * t144;
+    let t307 = t306 * (t60 * (t33 * a));
+    let t308 = t135 * t307;
+    let t309 = t64 * a0;
+    let t310 = t85 * t150 + t85 * b1_dot;
+    let t311 = b1 * t300;
+    let t312 = t96 * theta_t;
+    let t313 = a0_dot * t312;
+    let t314 = theta_t * t275;
+    let t315 = a0 * t85;
+    let t316 = t73 * t313
+        + (a0_dot * t311
+            + (A1s * (t309 - t172)
+                + (a0 * (t308 - t307)
+                    + (t150 * (t302 + (t252 + t301) - t304) + b1_dot * t305))))
+        - theta0 * t310 - a1 * t314 - B1s * t166 - b1 * t309;
+    let t317 = b1 * t265;
+    let t318 = b1 * t267;
+    let t319 = b1_dot * t318 + b1_dot * t317;
+    let t320 = t152 + t160;
+    let t321 = t92 * t253 + t92 * t254;
+    let t322 = t106 * t253 + a1_dot * t231 + (b1_dot * t233 - t106 * t254);
+    let t323 = a1 * t257;
+    let t324 = a1_dot * t323;
+    let t325 = t73 * t107 + t73 * t98 + (t82 * t104 - t82 * t126);
+    let t326 = t73 * t128;
+    let t327 = -(t253 * t262 + a1_dot * t258) - (b1_dot * t323 - t254 * t262);
+    let t328 = t100 + t108;
+    let t329 = t85 * theta_t;
+    let t330 = t85 * t154;
+    let t331 = theta_t * t330;
+    let t332 = t242 - t243;
+    let t333 = a1 * t267;
+    let t334 = a1 * t265;
+    let t335 = a1_dot * t333 + a1_dot * t334;
+    let t336 = b1_dot * t242 + b1_dot * t243
+        + (b1 * t145 - b1 * t146 + (a1_dot * t245 + a1_dot * t246));
+    let t337 = K1 * t145;
+    let t338 = K1 * t146;
+    let t339 = a1 * t337 - a1 * t338;
+    let t340 = b1_dot * t333 + b1_dot * t334
+        + (b1 * t337 - b1 * t338 + (a1_dot * t318 + a1_dot * t317));
+    let t341 = t73 * t145 - t73 * t146 + (t73 * t162 + t73 * t142);
+    let t342 = t82 * t150;
+    let t343 = t96 * t342 - t141 * t342 + (t82 * t159 + t82 * t148);
+    let t344 = -t163 - t147;
+    let t345 = a0 * t262;
+    let t346 = t73 * t345;
+    let t347 = t65 * t85;
+    let t348 = b1_dot * t347;
+    let t349 = a0 * t120;
+    let t350 = theta0 * t112 - t73 * t349;
+    let t351 = t73 * t106;
+    let t352 = theta0 * t351;
+    let t353 = a0_dot * t97;
+    let t354 = t73 * t353;
+    let t355 = t73 * t82;
+    let t356 = t78 * b1;
+    let t357 = t355 * t356;
+    let t358 = t354 + t357;
+    let t359 = t78 * a1;
+    let t360 = t83 * t359;
+    let t361 = t77 * b1;
+    let t362 = t355 * t361;
+    let t363 = t77 * a1;
+    let t364 = t83 * t363;
+    let t365 = t91 * t135;
+    let t366 = a0 * t365;
+    let t367 = a0 * t272 - theta_t * t366;
+    let t368 = t120 * t254;
+    let t369 = a0 * t78;
+    let t370 = a0 * t77;
+    let t371 = t60 * t90;
+    let t372 = t65 * delta;
+    let t373 = a0 * t257;
+    let t374 = -(delta * t371 - t371 * t372) - a0_dot * t373;
+    let t375 = t355 * t369;
+    let t376 = t355 * t370;
+    let t377 = t85 * a1;
+    let t378 = epsilon * t250;
+    let t379 = a0_dot * t378;
+    let t380 = a0_dot * t377
+        + (a1 * t168
+            + (B1s * (t375 - t376)
+                + (t73 * t374
+                    + ((t369 - t370) * (t83 * A1s)
+                        + (t82 * (t367 + A1s * t287 - t368)
+                            + (t225
+                                * (t310 + (t350 + (t346 + t348)) - t352 - t150 * t347)
+                                + theta0 * (t358 + (t360 - t362) - t364)))))));
+    let t381 = a0_dot * t303;
+    let t382 = t156 + t171;
+    let t383 = a0 * t136;
+    let t384 = t96 * t135;
+    let t385 = a0_dot * t384;
+    let t386 = theta_t * t385;
+    let t387 = t331 * T::lit(0.020833333333333332);
+    let t388 = a1 * t370 - a1 * t369 + (b1 * t110 - t80 * b1);
+    let t389 = a1 * t110 - t80 * a1 - (b1 * t370 - b1 * t369);
+    let t390 = t65 * t250;
+    let t391 = a0_dot * t390;
+    let t392 = a1 * t347;
+    let t393 = a0 * t106;
+    let t394 = t82 * t393;
+    let t395 = a0 * t97;
+    let t396 = a0_dot * t395;
+    let t397 = T::lit(0.09375) * (t73 * (t150 * (t317 - t318) - t319) + B1s * t320)
+        + (T::lit(0.08333333333333333) * (t316 - a1_dot * t315)
+            + (T::lit(0.125) * (b1 * t295 + t299 - a0_dot * t297 - b1_dot * t298)
+                + (T::lit(0.1875)
+                    * (t73 * t259 + (B1s * (t130 - t105) + A1s * t256) - t82 * t255)
+                    + (T::lit(0.16666666666666666)
+                        * (t150 * t251 + (b1_dot * (t251 - t252) + theta0 * t239))
+                        + (t248 * t249
+                            + (T::lit(0.21875) * (t82 * t247)
+                                + (T::lit(0.375)
+                                    * (t82 * t238 + t225 * t239 - theta0 * t241)
+                                    + T::lit(0.15625) * (t82 * t244))))))))
+        - t82 * (T::lit(0.4375) * t232 + T::lit(0.3125) * t234);
+    let t398 = t397
         - T::lit(0.0625)
-            * (t596 - t357 * t71 - t364 * A1s - t373 * t67 - t381 * t67 - t396 * t67
-                - t403 * t67 - t468 * t65 - t471 * t65 - t474 * A1s - t478 * t65);
-    let t608 = t607
+            * (b1_dot * t329
+                + (t150 * (t329 - t331)
+                    + (B1s * t328
+                        + (t82 * t327
+                            + (t73 * (t321 - t322 - t324) + A1s * (t325 - t326))))))
         - T::lit(0.03125)
-            * (t599 - t264 * B1s - t453 * A1s - t455 * A1s - t457 * A1s - t463 * t65
-                - t279 * B1s - t283 * B1s - t404 * t65 * t71)
-        - T::lit(0.25) * (t601 - t82 * t586 - t189 * t71 * t586 - t213 * t586);
-    let t609 = t608
+            * (B1s * t344
+                + (A1s * (-t341 - t343)
+                    + (t73 * (t339 + (t336 + (t150 * t332 + t335)))
+                        + t82 * (t150 * (t333 - t334) + t340))))
+        - T::lit(0.25) * (t150 * t379 + t380)
         - T::lit(0.041666666666666664)
-            * (t343 * b1_dot * theta0 + t338 * a1 * theta0 + t340 * a1 + t344 * B1s
-                + t434 * b1 + t442 * a1_dot - t418 * t67 - t425 * b1 * a0_dot
-                - t435 * b1_dot);
-    let t610 = t609 - T::lit(0.020833333333333332) * (t357 * b1_dot)
-        - T::lit(0.5) * (t605 - t317 * t586) - T::lit(0.4375) * (t465 * t65)
-        - T::lit(0.3125) * (t483 * t65)
-        - T::lit(0.75) * (t500 * t65 + t330 * t586 - t331 * t586);
-    let t611 = t88 * theta_t + t255 * A1s + t362 * B1s + t351 * a1_dot + t376 * B1s
-        + t486 * t67 + t456 * B1s + t373 * t65 + t374 * t65 + t381 * t65 + t476 * B1s
-        + t396 * t65;
-    let t612 = t433 * theta0 + t121 * b1 + t358 * a1_dot + t504 * t143 * a0_dot
-        + t509 * a0_dot + t440 * t71 + t511 * a0 + t434 * B1s + t440 * b1_dot
-        + t431 * a1_dot + t412 * t65 - t88 * theta0;
-    let t613 = t352 * B1s + t105 * A1s + t253 * A1s + t257 * A1s + t463 * t67
-        + t375 * B1s + t377 * B1s + t404 * t67 * t71 + t453 * B1s + t455 * B1s
-        + t457 * B1s + t359 * t65;
-    let t614 = t613 + t366 * t65 * t71 + t379 * t65 + t383 * t65 + t385 * t65 * t71
-        + t394 * t65 + t397 * t65 - t355 * B1s - t335 * A1s - t461 * t67 - t470 * t67
-        - t472 * t67;
-    let t615 = t93 * b1 + t460 * t111 + t480 * t67 + t485 * t67 + t343 * b1 * a0_dot
-        + t510 * a0_dot + t441 * b1_dot + t179 * b1 + t345 * b1 + t436 * a1_dot
-        + t384 * t65 * t67 + t398 * t65;
-    let t616 = t615 + t416 * t65 + t446 * t65 + t449 * t65 + t452 * t65
-        + t287 * A1s * t586 + t288 * t586 + t171 * t586 + t295 * t586 - t286 * theta0
-        - t462 * t111 - t291 * theta0 - t387 * A1s;
-    let t617 = t616 - t481 * t67 - t177 * A1s - t438 * a1 - t459 * A1s - t79 * t372 * t65
-        - t390 * t65 * t67 - t399 * t65 - t308 * theta0 - t312 * theta0 - t451 * t65
-        - t92 * t586 - t595 * a1 * t586;
-    let t618 = t208 * theta0 + t467 * t67 + t505 * a0_dot + t430 * t111 * B1s
-        + t492 * t67 + t356 * t65 + t304 * theta0 + t310 * theta0 + t489 * A1s
-        + t88 * t586 + t290 * t586 + t292 * t586;
-    let t619 = t618 + t296 * t586 + t311 * t586 - t458 * t67 * B1s - t225 * theta0
-        - t506 * a0_dot - t488 * t67 - t432 * t111 * B1s - t169 * b1 - t354 * t65
-        - t305 * theta0 - t490 * A1s - t448 * t65;
-    let t620 = t508 * a0_dot + t420 * a1_dot + t493 * t111 + t495 * t111
-        + t439 * t65 * t67 + t443 * t65 * t67 + t286 * t586 + t291 * t586 - t414 * a1_dot
-        - t494 * t111 - t496 * t111 - t437 * t65 * t67;
-    let t621 = T::lit(0.0625)
-        * (t611 + t408 * t65 - t151 * theta_t - t468 * t67 - t471 * t67 - t224 * A1s
-            - t478 * t67 - t277 * A1s - t370 * t65 - t474 * B1s - t407 * t65)
-        + T::lit(0.125) * (t617 - t594 * t65 * t586);
-    let t622 = t621
-        + T::lit(0.16666666666666666)
-            * (t285 * theta0 + t417 * a1_dot - t504 * a0_dot - t410 * a1_dot)
-        + T::lit(0.15625)
-            * (t378 * t67 * t71 + t464 * t67 + t466 * t67 - t382 * t67 * t71)
-        + T::lit(0.25) * (t619 - t88 * t135 * t586 - t299 * t586 - t309 * t586)
-        + T::lit(0.1875)
-            * (t364 * B1s + t261 * A1s + t273 * A1s + t281 * A1s - t469 * t67
-                - t487 * t67 - t403 * t65)
-        + T::lit(0.020833333333333332) * (t357 * a1_dot)
-        + T::lit(0.21875) * (t473 * t67 + t482 * t67 + t484 * t67 - t475 * t67)
-        + T::lit(0.625) * (t507 * a0_dot);
-    let t623 = t622
-        + T::lit(0.375)
-            * (t491 * t67 * theta0 + t498 * t67 + t501 * t67 + t502 * t67 + t285 * t586
-                - t207 * theta0 - t503 * t67)
-        + T::lit(0.09375)
-            * (t347 * A1s + t389 * t65 + t401 * t65 + t405 * t65 - t264 * A1s
-                - t279 * A1s - t283 * A1s - t393 * t65)
-        - T::lit(0.08333333333333333)
-            * (t612 - t290 * theta0 - t167 * A1s - t429 * B1s - t442 * t71
-                - t433 * K1 * a0 - t429 * a1)
-        - T::lit(0.03125)
-            * (t614 - t400 * t67 * t71 - t477 * t67 - t479 * t67 - t454 * B1s
-                - t361 * t65 * t71 - t363 * t65 - t367 * t65 - t371 * t65
-                - t391 * t65 * t71);
-    let t624 = t623
-        - T::lit(0.041666666666666664)
-            * (t338 * b1 * theta0 + t340 * b1 + t425 * a1 * a0_dot + t442 * b1_dot
-                + t435 * a1_dot + t418 * t65 - t343 * a1_dot * theta0 - t344 * A1s
-                - t434 * a1);
-    let t625 = t624 - T::lit(0.3125) * (t465 * t67) - T::lit(0.4375) * (t483 * t67)
-        - T::lit(0.5) * (t620 - t444 * t65 * t67)
-        - T::lit(0.75) * (t500 * t67 + t207 * t586 - t222 * t586);
-    let t626 = t514 + t409 * t515 + t411 * t67 * t71 + t153 * B1s + t151 * A1s
-        + t411 * b1_dot * t67 + t409 * t522 + t422 * t71 + t422 * b1_dot + t75 * t372
-        + t409 * t527 + t320 * B1s + t511 * a1;
-    let t627 = t626 + t529 * t111 + t530 * t96 + t509 * a1_dot + t75 * t406
-        + t263 * theta_t * t65 + t326 * B1s + t190 * t372 * t65 * t67
-        + t411 * a1_dot * t65 + t306 * A1s + t172 * t406 * t65 * t67 - t90 * B1s
-        - t88 * A1s;
-    let t628 = t627 - t514 * t150 - t520 * t515 - t521 * t67 * t71 - t316 * B1s
-        - t285 * A1s - t524 * t71 - t290 * A1s - t151 * K1 * a1 - t529 * t96
-        - t530 * t111 - t263 * t150 * theta_t * t65 - t328 * B1s;
-    let t629 = t146 * theta0 + t415 * b1_dot * t67 + t424 * b1_dot + t321 * B1s
-        + t157 * a1 * t67 + t510 * a1_dot + t361 * a0_dot * t67
-        + t145 * a1 * a0_dot * t67 + t445 * t67 * t71 + t247 * A1s + t445 * b1_dot * t67;
-    let t630 = t629 + t246 * b1 * t67 + t536 * a1_dot * t67 + t212 * a1 * t67
-        + t268 * theta0 + t129 * b1 * t65 + t415 * a1_dot * t65 + t400 * a0_dot * t65
-        + t330 * B1s + t388 * a0 * t65 + t445 * a1_dot * t65;
-    let t631 = t630 + t246 * a1 * t65 - t105 * theta0 - t253 * theta0 - t317 * B1s
-        - t286 * A1s - t291 * A1s - t129 * a1 * t67 - t205 * B1s - t207 * A1s
-        - t535 * t67 * t71;
-    let t632 = t519 * t96 + t519 * t111 + t516 * t150 * delta + t409 * b1_dot * t71
-        + t419 * t522 + t88 * b1 + t287 * t372 + t504 * a1_dot + t506 * a1_dot
-        + t419 * t527 + t224 * theta0 + t287 * t406 + t358 * a0_dot;
-    let t633 = t632 + t369 * a0_dot * t67 + t409 * t534 + t447 * b1_dot * t67
-        + t431 * a0_dot + t537 * t96 + t537 * t111 + t275 * theta0
-        + t235 * b1 * t65 * t67 + t402 * a0_dot * t65 + t231 * b1 * t65;
-    let t634 = t633 + t447 * a1_dot * t65 + t93 * t586 + t337 * t586 + t214 * t586
-        + t349 * t586 + t271 * t586 - t516 * delta - t518 * t96 - t518 * t111
-        - t255 * theta0;
-    let t635 = t634 - t426 * t71 - t248 * theta0 - t426 * b1_dot - t167 * theta0
-        - t220 * B1s - t231 * a1 * t67 - t538 * t96 - t538 * t111 - t273 * theta0
-        - t281 * theta0 - t202 * b1 * t65 * t67 - t310 * A1s;
-    let t636 = t413 * b1_dot * t71 + t413 * t522 + t115 * b1 + t118 * t372
-        + t505 * a1_dot + t413 * t527 + t118 * t406 + t385 * a0_dot * t67
-        + t263 * a0 * t67 + t206 * b1 * t67 + t497 * a1_dot * t67;
-    let t637 = t636 + t436 * a0_dot + t536 * t65 * t71 + t206 * a1 * t65 + t339 * t586
-        + t344 * t586 + t169 * t586 - t427 * t71 - t177 * theta0 - t267 * a0 * t67
-        - t378 * a0_dot * t65 - t497 * t65 * t71;
-    let t638 = t258 * theta0 + t520 * b1_dot * t71 + t151 * b1 + t504 * t150 * a1_dot
-        + t528 * b1_dot + t245 * B1s + t523 * a0 * a0_dot + t284 * theta0 + t314 * A1s
-        - t152 * b1 * a1_dot - t528 * t71;
-    let t639 = t319 * B1s + t520 * t522 + t289 * A1s + t154 * t372 + t293 * A1s
-        + t520 * t527 + t154 * t406 - t521 * b1_dot * t67 - t524 * b1_dot - t323 * B1s
-        - t523 * a1 * a1_dot - t521 * a1_dot * t65;
-    let t640 = t208 * A1s + t234 * A1s + t526 * t111 + t209 * B1s + t236 * B1s
-        + t532 * t96 - t201 * A1s - t240 * A1s - t525 * t111 - t203 * B1s - t241 * B1s
-        - t531 * t96;
-    let t641 = t508 * a1_dot + t395 * a0_dot * t67 + t419 * t534 + t221 * b1 * t67
-        + t499 * a1_dot * t67 + t221 * a1 * t65 + t75 * t587 + t387 * t586 + t277 * t586
-        - t428 * b1_dot - t380 * a0_dot * t65;
-    let t642 = T::lit(0.08333333333333333)
-        * (t631 - t264 * theta0 - t157 * b1 * t65 - t279 * theta0 - t308 * A1s
-            - t145 * b1 * a0_dot * t65 - t333 * B1s - t267 * K1 * a0 * t65
-            - t536 * b1_dot * t65 - t212 * b1 * t65)
-        + T::lit(0.16666666666666666)
-            * (t637 - t497 * b1_dot * t65 - t94 * t586 - t345 * t586);
-    let t643 = t642 + T::lit(0.020833333333333332) * t639 + T::lit(0.03125) * t640
-        + T::lit(0.09375) * (t526 * t96 + t532 * t111 - t525 * t96 - t531 * t111)
-        + T::lit(0.3333333333333333)
-            * (t507 * a1_dot + t413 * t534 + t167 * t586 - t427 * b1_dot)
-        + T::lit(0.1) * (t351 * a0_dot) + T::lit(0.025) * (t89 * t159 * theta_t * a0_dot)
-        + T::lit(0.20833333333333334) * (t250 * b1 * t65 - t250 * a1 * t67)
-        - T::lit(0.0625)
-            * (t628 - t172 * t372 * t65 * t67 - t304 * A1s - t190 * t406 * t65 * t67)
+            * (B1s * t137
+                + (a1_dot * t383
+                    + (b1_dot * (t302 - t304) + (b1 * (t172 - t381) + a1 * t382)))
+                - t73 * t386);
+    let t399 = t398 - b1_dot * t387
+        - T::lit(0.5)
+            * (a0_dot * t392
+                + (b1_dot * (t379 - t391)
+                    + (t225 * (t284 - t283) + (t355 * t388 + t83 * t389))))
+        - T::lit(0.75) * (t225 * (t241 - t394) + t82 * t396);
+    let t400 = t12 * t59;
+    let t401 = t399 * t400;
+    let t402 = t13 * t59;
+    let t403 = t227 * t402;
+    let t404 = u_2 * u_2 + T::lit(0.01);
+    let t405 = (w + u_2 * alpha_ht - q_2 * x_ht) * t404.sqrt();
+    let t406 = S_ht * (rho * a_ht);
+    let t407 = rho * (v * v + (t404 + w * w)).sqrt();
+    let t408 = t11 * t24;
+    let t409 = Izz * r - Ixz * p;
+    let t410 = u_2 + q_2 * z_vf;
+    let t411 = T::lit(0.5) * (v + r * x_vf - p * z_vf)
+        * ((T::lit(0.01) + t410 * t410).sqrt() * (S_vf * (rho * a_vf)));
+    let t412 = -t401;
+    let t413 = t412 - t403;
+    let t414 = I_beta * t42;
+    let t415 = t13 * t414;
+    let t416 = t36 * K_beta;
+    let t417 = t24 * (epsilon * R);
+    let t418 = b1 * t416 + b1 * t417;
+    let t419 = t280 + t352 - (t346 - t225 * t351);
+    let t420 = t73 * t365;
+    let t421 = K1 * t365;
+    let t422 = a0 * t421;
+    let t423 = theta0 * t420 - t73 * t422;
+    let t424 = t123 * t225;
+    let t425 = t82 * t366;
+    let t426 = K1 * t138;
+    let t427 = a1 * t426;
+    let t428 = t138 * t355;
+    let t429 = b1 * t138;
+    let t430 = t355 * t429;
+    let t431 = t355 * t427 - (A1s * t428 + t430);
+    let t432 = t78 * t355;
+    let t433 = A1s * t432;
+    let t434 = t79 * a1;
+    let t435 = t355 * t434;
+    let t436 = t73 * t385;
+    let t437 = a1 * t155;
+    let t438 = b1_dot * t330;
+    let t439 = t79 * b1;
+    let t440 = t102 * B1s - t74 * t439;
+    let t441 = t74 * t138;
+    let t442 = b1 * t426;
+    let t443 = B1s * t441 - t74 * t442;
+    let t444 = t154 * t272;
+    let t445 = t73 * t444;
+    let t446 = t106 * theta_t;
+    let t447 = t73 * t446;
+    let t448 = t360 + t101 * B1s - (t74 * t359 + t83 * t439);
+    let t449 = a1 * t138;
+    let t450 = t83 * t449 - t74 * t449;
+    let t451 = t83 * t138;
+    let t452 = t450 + (B1s * t451 - t83 * t442);
+    let t453 = K1 * t155;
+    let t454 = t150 * t330;
+    let t455 = b1 * t453 + (t454 - B1s * t155);
+    let t456 = b1 * t276 + (t86 * t150 - B1s * t275);
+    let t457 = t33 * t417;
+    let t458 = t417 * (t33 * q_2);
+    let t459 = t61 * m_blade * (t65 * (t8 * t33));
+    let t460 = T::lit(0.25) * (t419 - t423 - t424)
         - T::lit(0.125)
-            * (t635 - t107 * t586 - t340 * t586 - t342 * t586 - t266 * t586
-                - t350 * t586)
-        - T::lit(0.041666666666666664)
-            * (t638 - t196 * theta0 - t533 * b1 * a0_dot * t67 - t520 * t534
-                - t535 * b1_dot * t67 - t533 * a1 * a0_dot * t65 - t535 * a1_dot * t65);
-    let t644 = t643
+            * (t436 + (t358 + (t348 - t273 + (t433 - t435 + (t425 + t431)))) - t394)
+        - (T::lit(0.041666666666666664) * (t437 - t438)
+            + (q_2 * t459
+                + (t458
+                    + (a1_dot * t457
+                        + (T::lit(0.08333333333333333) * (t455 - t456 - t285)
+                            + (T::lit(0.0625) * (t448 - t452)
+                                + (T::lit(0.1875) * (t440 - t443)
+                                    + T::lit(0.16666666666666666) * (t445 - t447))))))));
+    let t461 = T::lit(0.5) * t418 - t460;
+    let t462 = epsilon * t154 * T::lit(0.025);
+    let t463 = t82 * b1;
+    let t464 = t73 * a1;
+    let t465 = t86 * b1;
+    let t466 = a0_dot * a0_dot;
+    let t467 = t138 * t253 - t77 * t253;
+    let t468 = t138 * t254 - t77 * t254;
+    let t469 = t364 - t74 * t363;
+    let t470 = t83 * t429 - t74 * t429;
+    let t471 = t74 * t361;
+    let t472 = t83 * t361 - t471;
+    let t473 = t253 + t254;
+    let t474 = t154 * t250;
+    let t475 = a1_dot * a1_dot + b1_dot * b1_dot;
+    let t476 = a1_dot * t330 + b1 * t155;
+    let t477 = t438 - t437;
+    let t478 = t154 * t312;
+    let t479 = K1 * t330;
+    let t480 = b1 * t479;
+    let t481 = t349 - (t446 - t444);
+    let t482 = t266 + t268;
+    let t483 = t135 * t145;
+    let t484 = a0 * t384;
+    let t485 = K1 * t384;
+    let t486 = a0 * t485;
+    let t487 = t151 * t384 + t82 * t483;
+    let t488 = t282 - t241;
+    let t489 = t73 * t366;
+    let t490 = t86 * a1_dot + b1 * t275;
+    let t491 = t73 * t240;
+    let t492 = t82 * t281;
+    let t493 = t491 + t492;
+    let t494 = a1 * t296;
+    let t495 = A1s * (t489 - t490 - t493)
+        + (B1s * (-t285 - t488 - t425)
+            + (theta0 * (t487 - t164)
+                + (t82
+                    * (a0_dot * t333
+                        + (a1 * t366
+                            + (a0 * (t337 - K1 * t483)
+                                + (b1 * (-t385 - t481) + a1_dot * t482))) - b1_dot * t484)
+                    + t73
+                        * (a0_dot * t318
+                            + (b1 * t366
+                                + (a1_dot * t484
+                                    + (t150 * (t268 - t486)
+                                        + (a1 * (t385 + t481) + b1_dot * t482))))))));
+    let t496 = t95 * t306;
+    let t497 = epsilon * t496;
+    let t498 = epsilon * t307;
+    let t499 = b1 * t498
+        + (a1_dot * t497
+            + (a0_dot * t298
+                + (t275 * t473
+                    + (t378 * (t475 + b1_dot * t150)
+                        + (t73
+                            * (a0_dot * t242
+                                + (b1 * t240 + (a0 * (t145 - t483) + a1_dot * t235)))
+                            + (t225 * (t137 - t174)
+                                + t82
+                                    * (t150 * (t484 - t235) + a1 * t240 - a0_dot * t245
+                                        - b1_dot * t235)))))));
+    let t500 = t355 * t449;
+    let t501 = t154 * t307;
+    let t502 = t307 + t85 * a1_dot;
+    let t503 = t64 * b1;
+    let t504 = t355 * t363;
+    let t505 = t502 + (t503 + t504);
+    let t506 = t310 - (t239 + t362);
+    let t507 = t150 * t150;
+    let t508 = b1 * t427;
+    let t509 = a1 * t109;
+    let t510 = b1 * t509;
+    let t511 = K1 * t307;
+    let t512 = a1 * t300;
+    let t513 = q_2 * t496;
+    let t514 = t83 * (t508 - t510)
+        + (t64 * t473
+            + (t250 * (t475 + t507)
+                + (t150 * (t311 + t73 * (t312 - t478) - t480)
+                    + (B1s * (t454 - t506 - t430)
+                        + (t82
+                            * (a1_dot * t312
+                                + (t73 * (t109 * (t254 - t253) + t426 * (t253 - t254))
+                                    + (T::lit(1.0) - t154) * (theta_t * t145)))
+                            + A1s * (t500 + t501 - t505))))));
+    let t515 = t365 * t464 - t365 * t463;
+    let t516 = t166 - t127;
+    let t517 = t60 * t76;
+    let t518 = t77 * t237 - t138 * t237 - (delta * t517 - t372 * t517);
+    let t519 = t85 * b1;
+    let t520 = t82 * t353;
+    let t521 = b1_dot * (t73 * t373 + t150 * t250 - t377)
+        + (a1_dot * (t496 + (t82 * t373 + t519))
+            + (t83 * t518
+                + (t74 * t518
+                    + (a0_dot * (t305 + (t82 * t323 + t73 * t258))
+                        + (theta0 * (-t105 - t515 - t516 - (t99 + t108))
+                            + (t225 * (t125 + t157 - t118)
+                                + b1 * (t307 + t82 * (t345 + t73 * (t449 - t363)))))))));
+    let t522 = t384 * (t73 * b1_dot) + t384 * (t82 * a1_dot);
+    let t523 = a0_dot * t330;
+    let t524 = t115 + t117;
+    let t525 = a1 * t330;
+    let t526 = t82 * t385;
+    let t527 = T::lit(0.041666666666666664)
+        * (b1 * t501
+            + (B1s * t436
+                + (A1s * t526
+                    + (a1_dot * (t154 * t496 - b1 * t330 - t82 * t486)
+                        + (b1_dot * (t525 + t150 * t474 - t73 * t486)
+                            + (theta0 * (t522 - t523)
+                                + a0_dot * (a0 * t479 - t485 * t524)))))) - t150 * t525
+            - t466 * t474);
+    let t528 = t225 * t225;
+    let t529 = b1 * t347;
+    let t530 = T::lit(0.16666666666666666) * (t499 - t150 * t249 - t87 * theta0)
+        + (T::lit(0.08333333333333333) * (b1_dot * t297 + (a1_dot * t494 + t495))
+            + (T::lit(0.020833333333333332)
+                * (B1s * t477 + (A1s * t476 + (t155 * t473 + t474 * t475))
+                    - b1_dot * (t73 * t478 + t480) - a1_dot * (a1 * t479 + t82 * t478))
+                + (T::lit(0.03125)
+                    * (t74 * t467
+                        + (t83 * t468 + (B1s * (t450 - t469) + A1s * (t470 - t472))))
+                    + (T::lit(0.09375) * (t83 * t467 + t74 * t468)
+                        + (T::lit(0.3333333333333333)
+                            * (t378 * t466 + (t166 * t225 + a1_dot * t465)
+                                - b1_dot * t249)
+                            + (a0_dot * (t329 * t462 + t329 * T::lit(0.1))
+                                + T::lit(0.20833333333333334) * (t422 * (t463 - t464))))))))
+        - T::lit(0.0625)
+            * (t513
+                + (a1_dot * t512
+                    + (b1_dot * (t311 + t73 * t312)
+                        + (a1 * (t511 - K1 * t501) + (t74 * (t510 - t508) + t514))))
+                - t154 * t513 - t474 * t507);
+    let t531 = t530
+        - T::lit(0.125)
+            * (t250 * t466
+                + (t390 * t475
+                    + (t66 * t473
+                        + ((t154 - T::lit(1.0)) * (delta * (t60 * t63)) + t521)))
+                - t150 * t377 - B1s * t354 - t345 * t464 - A1s * t520);
+    let t532 = t531 - t527
         - T::lit(0.25)
-            * (t641 - t499 * b1_dot * t65 - t287 * t587 - t261 * t586 - t459 * t586)
-        - T::lit(0.5) * (t177 * t586);
-    let t645 = Nb * t69 * t32 * I_beta;
-    let t646 = t645 * t625;
-    let t647 = Nb * t32 * I_beta;
-    let t648 = t645 * t7;
-    let t649 = t648 * t610;
-    let t650 = t645 * t6;
-    let t651 = t650 * t610;
-    let t652 = t647 * t7;
-    let t653 = t652 * t644;
-    let t654 = t647 * t6;
-    let t655 = t654 * t644;
-    let t656 = t645 * z_h * t625;
-    let t657 = t645 * x_h * t625;
-    let t658 = u_2 * u_2;
-    let t659 = w + u_2 * alpha_ht - q_2 * x_ht;
-    let t660 = (t658 + T::lit(0.01)).sqrt();
-    let t661 = rho * S_ht * a_ht;
-    let t662 = u_2 + q_2 * z_vf;
-    let t663 = v + r * x_vf - p * z_vf;
-    let t664 = (t662 * t662 + T::lit(0.01)).sqrt();
-    let t665 = rho * S_vf * a_vf;
-    let t666 = u_2 + q_2 * z_t;
-    let t667 = v + r * x_t - p * z_t;
-    let t668 = w - q_2 * x_t;
-    let t669 = T::lit(1.0) / R_t;
-    let t670 = T::lit(1.0) / Omega_t;
-    let t671 = t669 * t669 * (t670 * t670);
-    let t672 = t669 * t670;
-    let t673 = t671 * (t666 * t666) + t671 * (t668 * t668);
-    let t674 = sigma_t * a_t;
-    let t675 = T::lit(0.5)
-        * (t674 * (T::lit(0.5) * t673 + T::lit(0.3333333333333333)) * theta_tr);
-    let t676 = t675 - T::lit(0.25) * (t672 * sigma_t * a_t * t667);
-    let t677 = (T::lit(0.5) * (t676 * t676 + T::lit(0.0000000001)).sqrt()).sqrt();
-    let t678 = -(t672 * t667) - t677;
-    let t679 = t675 + T::lit(0.25) * (t674 * t678);
-    let t680 = (t673 + t678 * t678).sqrt();
-    let t681 = (T::lit(0.5) * (t679 / t680) - t677)
-        / (T::lit(0.125) * (t674 / t680)
-            - T::lit(0.5) * (t678 * t679 / (t680 * (t680 * t680))) + T::lit(1.0));
-    let t682 = t678 - t681;
-    let t683 = t675 + T::lit(0.25) * (t674 * t682);
-    let t684 = (t673 + t682 * t682).sqrt();
-    let t685 = (T::lit(0.5) * (t683 / t684) - t677 - t681)
-        / (T::lit(0.125) * (t674 / t684)
-            - T::lit(0.5) * (t682 * t683 / (t684 * (t684 * t684))) + T::lit(1.0));
-    let t686 = t682 - t685;
-    let t687 = t675 + T::lit(0.25) * (t674 * t686);
-    let t688 = (t673 + t686 * t686).sqrt();
-    let t689 = (T::lit(0.5) * (t687 / t688) - t677 - t681 - t685)
-        / (T::lit(0.125) * (t674 / t688)
-            - T::lit(0.5) * (t686 * t687 / (t688 * (t688 * t688))) + T::lit(1.0));
-    let t690 = t686 - t689;
-    let t691 = t675 + T::lit(0.25) * (t674 * t690);
-    let t692 = (t673 + t690 * t690).sqrt();
-    let t693 = (T::lit(0.5) * (t691 / t692) - t677 - t681 - t685 - t689)
-        / (T::lit(0.125) * (t674 / t692)
-            - T::lit(0.5) * (t690 * t691 / (t692 * (t692 * t692))) + T::lit(1.0));
-    let t694 = t690 - t693;
-    let t695 = t675 + T::lit(0.25) * (t674 * t694);
-    let t696 = (t673 + t694 * t694).sqrt();
-    let t697 = (T::lit(0.5) * (t695 / t696) - t677 - t681 - t685 - t689 - t693)
-        / (T::lit(0.125) * (t674 / t696)
-            - T::lit(0.5) * (t694 * t695 / (t696 * (t696 * t696))) + T::lit(1.0));
-    let t698 = t694 - t697;
-    let t699 = t675 + T::lit(0.25) * (t674 * t698);
-    let t700 = (t673 + t698 * t698).sqrt();
-    let t701 = (T::lit(0.5) * (t699 / t700) - t677 - t681 - t685 - t689 - t693 - t697)
-        / (T::lit(0.125) * (t674 / t700)
-            - T::lit(0.5) * (t698 * t699 / (t700 * (t700 * t700))) + T::lit(1.0));
-    let t702 = t698 - t701;
-    let t703 = t675 + T::lit(0.25) * (t674 * t702);
-    let t704 = (t673 + t702 * t702).sqrt();
-    let t705 = (T::lit(0.5) * (t703 / t704) - t677 - t681 - t685 - t689 - t693 - t697
-        - t701)
-        / (T::lit(0.125) * (t674 / t704)
-            - T::lit(0.5) * (t702 * t703 / (t704 * (t704 * t704))) + T::lit(1.0));
-    let t706 = t702 - t705;
-    let t707 = t675 + T::lit(0.25) * (t674 * t706);
-    let t708 = (t673 + t706 * t706).sqrt();
-    let t709 = t674
-        * (t706
-            - (T::lit(0.5) * (t707 / t708) - t677 - t681 - t685 - t689 - t693 - t697
-                - t701 - t705)
-                / (T::lit(0.125) * (t674 / t708)
-                    - T::lit(0.5) * (t706 * t707 / (t708 * (t708 * t708)))
-                    + T::lit(1.0)));
-    let t710 = t675 + T::lit(0.25) * t709;
-    let t711 = R_t * R_t;
-    let t712 = rho * (t711 * t711) * (Omega_t * Omega_t);
-    let t713 = (t658 + v * v + w * w + T::lit(0.01)).sqrt();
-    let t714 = t541 + t287 * t586 - t103 - t114 - t177 - t184 - t214 - t224 - t227 - t271
-        - t277 - t337 - t349;
-    let t715 = t543 - T::lit(0.25) * (t714 - t589) - t542;
-    let t716 = t650 * t715;
-    let t717 = t648 * t715;
-    let t718 = t82 + t239;
-    let t719 = T::lit(0.25) * (t718 + t251 + t590 - t149 - t232 - t591);
-    let t720 = t162 + t165;
-    let t721 = T::lit(0.125)
-        * (t220 + t245 + t318 + t324 + t327 + t332 + t333 - t322 - t325 - t328 - t329
-            - t331);
-    let t722 = T::lit(0.041666666666666664) * (t323 - t319);
-    let t723 = t83 + q_2 * t72 * t27 * t12 * t135 * m_blade + t84 * a1_dot
-        + T::lit(0.08333333333333333)
-            * (t119 + t153 + t198 + t321 - t117 - t155 - t180 - t317)
-        + T::lit(0.0625) * (t124 + t218 + t241 + t242 - t138 - t226 - t228 - t236)
-        + T::lit(0.16666666666666666) * (t158 - t130)
-        + T::lit(0.1875) * (t132 + t193 - t141 - t186);
-    let t724 = t723 + T::lit(0.5) * t720 + t721 + t722 - t719;
-    let t725 = -t651;
-    let t726 = t725 - t717;
-    let t727 = q_2 * r * Iyy + t652 * t724 + y_h * t726
-        + T::lit(0.5) * (t665 * z_vf * t663 * t664) - q_2 * t56 - t655 - t656
-        - t712 * z_t * T::PI() * t710;
-    let t728 = T::lit(0.08333333333333333)
-        * (t115 + t156 + t181 + t286 + t291 - t120 - t151 - t199);
-    let t729 = t163 + t166;
-    let t730 = t222 + t288 + t292 + t294 * B1s;
-    let t731 = T::lit(0.125)
-        * (t730 + t306 + t310 + t313 + t314 - t247 - t301 - t305 - t307);
-    let t732 = T::lit(0.041666666666666664) * (t289 + t293);
-    let t733 = T::lit(0.16666666666666666) * (t303 - t298);
-    let t734 = t299 + t312;
-    let t735 = T::lit(0.25) * (t734 + t315 + t592 - t302 - t311 - t593);
-    let t736 = T::lit(0.1875) * (t125 + t243 - t139 - t229)
-        + T::lit(0.0625) * (t133 + t195 + t216 + t240 - t142 - t188 - t225 - t234);
-    let t737 = t716 - t649;
-    let t738 = p * t56
-        + t647
-            * (t736 + T::lit(0.5) * t729 + t731 + t733 - t85 - t512 - t513 - t728 - t732
-                - t735);
-    let t739 = t738 + z_h * t737 + T::lit(0.5) * (t661 * x_ht * t660 * t659) - r * t55
-        - x_h * t726;
-    let t740 = t121 + t126 * t96 + t128 * t67 * t71 + t126 * t111 + t167 + t169 + t174
-        + t191 * t111 + t210 + t191 * t96 + t263 * epsilon * t65 + t273 + t275;
-    let t741 = t102 + t105 + t113 + t249 * b1 * t67 + t253 + t264 + t249 * a1 * t65
-        + t279 + t338 * t586 - t148 * B1s - t258 - t269 * A1s - t284;
-    let t742 = t127 + t134 + t189 * a0_dot + t230 * b1 * t67 + t255 + t261 + t274 * t65
-        + t281 + t118 * t586 - t81 * B1s - t184 - t227 - t257;
-    let t743 = a0 + t161 * a0 + t164 * a0
-        + T::lit(0.125)
-            * (t740 - t94 - t103 - t114 - t137 * theta0 - t140 * theta0 - t224 - t248)
-        + T::lit(0.25) * (t742 - t262 * A1s - t277 - t283)
-        - t160 * M_beta
-            * (t7 * (t53 + p * t61 - t54 - q_2 * (t57 - t58) - g * t47 * t49)
-                - t6 * (t51 + q_2 * (t62 - t63) + g * t48 - t52 - r * t61))
-        - T::lit(0.1) * t93 - T::lit(0.08333333333333333) * t741;
-    let t744 = t88 + t133 + t171 + t216 + t285 + t290 + t304 + t306 + t175 * t65 * t67
-        + t313 - t92 - t188 - t225 - t297 * B1s;
-    let t745 = T::lit(2.0) * (t27 * t71 + t27 * b1_dot + t85)
-        + T::lit(0.125) * (t744 - t301)
-        + T::lit(0.1875) * (t176 * t96 + t243 - t100 * A1s - t139)
-        + T::lit(0.0625)
-            * (t176 * t111 + t195 + t208 + t240 - t112 * A1s - t142 - t201 - t234)
-        + T::lit(0.375) * (t125 - t229) + t163 + t166;
-    let t746 = t32
-        * (t745 + T::lit(0.25) * (t730 + t295 + t265 * t586 + t593 - t305 - t307)
-            + T::lit(0.08333333333333333) * (t303 - t247)
-            - T::lit(0.16666666666666666)
-                * (t115 + t181 + t207 + t308 + t315 - t120 - t302 - t314)
-            - T::lit(0.041666666666666664) * (t156 + t289 + t293 - t151 - t199)
-            - T::lit(0.3333333333333333) * (t286 + t291 + t298 + t309 - t296)
-            - T::lit(0.5) * (t734 + t592 - t310 - t311));
-    let t747 = t91 + t226 + t228 + t320 + t297 * A1s + t325 + t326 + t328 - t90 - t124
-        - t170 - t218 - t316 - t176 * t65 * t67;
-    let t748 = T::lit(0.0625)
-        * (t209 + t175 * t96 + t241 + t242 - t100 * B1s - t138 - t203 - t236)
+            * (a1_dot * t529
+                + (t390 * t466
+                    + (t182 * t528
+                        + (t73 * (a0_dot * t233 + (a1_dot * t395 + b1 * t393))
+                            + (t225 * (t289 - (t94 - t129) - t291)
+                                + t82 * (a1 * t393 - a0_dot * t231 - b1_dot * t395)))))
+                - b1_dot * t392);
+    let t533 = t532 - t225 * (T::lit(0.5) * t87);
+    let t534 = t12 * t414;
+    let t535 = t82 * t345;
+    let t536 = theta0 * t113 - t82 * t349;
+    let t537 = a1_dot * t347;
+    let t538 = t82 * t106;
+    let t539 = theta0 * t538;
+    let t540 = t74 * t356;
+    let t541 = t355 * t359;
+    let t542 = a0_dot * (t497 - t519)
+        + (A1s * (t376 - t375)
+            + ((t370 - t369) * (t74 * B1s)
+                + (t82 * t374
+                    + (t73 * (t286 - B1s * t290 - t367)
+                        + (t225 * (t502 + (t537 + (t535 + t536)) - t65 * t307 - t539)
+                            + theta0 * (t471 - (t540 - t504) - (t541 - t520)))))))
+        - b1 * t168;
+    let t543 = t82 * t272;
+    let t544 = t66 * b1;
+    let t545 = t64 * A1s - a1 * t167;
+    let t546 = t82 * t279;
+    let t547 = a0_dot * t494
+        + (b1_dot * t294
+            + (a1_dot * t298
+                + (t74 * t260
+                    + (t73 * (t288 + t368)
+                        + (b1 * t278
+                            + (t82 * (t264 + (t269 + t73 * t293) - t91 * t253 - t261)
+                                + t225
+                                    * (t66 * A1s + (t543 + t544) - t545 - a1 * t270)))))));
+    let t548 = b1_dot + t150;
+    let t549 = T::lit(0.08333333333333333)
+        * (b1 * t314
+            + (t82 * t313
+                + (a0_dot * (t512 + t135 * t496)
+                    + (a0 * (t511 - K1 * t308)
+                        + (B1s * (t172 - t309)
+                            + (t315 * t548
+                                + (theta0 * (t308 - t502) + a1_dot * t305)))))) - A1s * t166
+            - t150 * t383 - a1 * t309);
+    let t550 = t73 * t393;
+    let t551 = T::lit(0.0625)
+        * (a1_dot * t329
+            + (theta_t * (t307 - t501)
+                + (A1s * (t105 - t130)
+                    + (t73 * t327
+                        + (t82 * (t321 + t322 - t259) + B1s * (t256 + t325))))))
+        + (T::lit(0.16666666666666666)
+            * (a1_dot * (t252 - t251) + theta0 * t503 - a0_dot * t496)
+            + (T::lit(0.15625) * (t73 * t247)
+                + (T::lit(0.25) * t542
+                    + (T::lit(0.1875)
+                        * (A1s * t328 + B1s * t326 - t73 * t255 - t82 * t324)
+                        + (a1_dot * t387
+                            + (T::lit(0.21875) * (t73 * t244)
+                                + (t248 * t465
+                                    + (T::lit(0.09375) * (t82 * (t335 + t339) + A1s * t344)
+                                        + T::lit(0.375)
+                                            * (t73 * t238 + t225 * t503 - theta0 * t491)))))))));
+    let t552 = T::lit(0.125)
+        * (t547 - theta0 * (t546 + (t490 + t492)) - A1s * (t87 + t292) - a1 * t295)
+        + t551 - t73 * (t232 * T::lit(0.3125) + T::lit(0.4375) * t234) - t549
+        - T::lit(0.03125)
+            * (A1s * t320
+                + (t73 * (t150 * (t334 - t333) - t340)
+                    + (t82 * (t336 + t150 * (t317 + t332 - t318) - t319)
+                        + B1s * (t341 + t343))))
+        - T::lit(0.041666666666666664)
+            * (b1_dot * t383
+                + (t82 * t386
+                    + (b1 * t382 + (a1_dot * (t304 - t302) + a1 * (t381 - t172))))
+                - A1s * t137)
+        - T::lit(0.5)
+            * (a0_dot * t529
+                + (a1_dot * (t391 - t379) + (t225 * t490 + (t355 * t389 + t74 * t388))));
+    let t553 = t59 * (t552 - T::lit(0.75) * (t225 * (t491 - t550) + t73 * t396));
+    let t554 = t533 * t534 + z_h * t553;
+    let t555 = R_t * R_t;
+    let t556 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
+    let t557 = u_2 + q_2 * z_t;
+    let t558 = w - q_2 * x_t;
+    let t559 = t556 * t556 * (t557 * t557 + t558 * t558);
+    let t560 = sigma_t * a_t;
+    let t561 = t560
+        * ((T::lit(0.3333333333333333) + T::lit(0.5) * t559) * (T::lit(0.5) * theta_tr));
+    let t562 = T::lit(0.25) * t560;
+    let t563 = t556 * (v + r * x_t - p * z_t);
+    let t564 = t561 - t562 * t563;
+    let t565 = (T::lit(0.5) * (T::lit(0.0000000001) + t564 * t564).sqrt()).sqrt();
+    let t566 = -t563 - t565;
+    let t567 = t561 + t562 * t566;
+    let t568 = (t559 + t566 * t566).sqrt();
+    let t569 = (T::lit(0.5) * (t567 / t568) - t565)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t568)
+            - T::lit(0.5) * (t566 * t567 / (t568 * (t568 * t568))));
+    let t570 = t566 - t569;
+    let t571 = t561 + t562 * t570;
+    let t572 = (t559 + t570 * t570).sqrt();
+    let t573 = t565 + t569;
+    let t574 = (T::lit(0.5) * (t571 / t572) - t573)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t572)
+            - T::lit(0.5) * (t570 * t571 / (t572 * (t572 * t572))));
+    let t575 = t570 - t574;
+    let t576 = t561 + t562 * t575;
+    let t577 = (t559 + t575 * t575).sqrt();
+    let t578 = (T::lit(0.5) * (t576 / t577) - t573 - t574)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t577)
+            - T::lit(0.5) * (t575 * t576 / (t577 * (t577 * t577))));
+    let t579 = t575 - t578;
+    let t580 = t561 + t562 * t579;
+    let t581 = (t559 + t579 * t579).sqrt();
+    let t582 = t573 + (t574 + t578);
+    let t583 = (T::lit(0.5) * (t580 / t581) - t582)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t581)
+            - T::lit(0.5) * (t579 * t580 / (t581 * (t581 * t581))));
+    let t584 = t579 - t583;
+    let t585 = t561 + t562 * t584;
+    let t586 = (t559 + t584 * t584).sqrt();
+    let t587 = (T::lit(0.5) * (t585 / t586) - t582 - t583)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t586)
+            - T::lit(0.5) * (t584 * t585 / (t586 * (t586 * t586))));
+    let t588 = t584 - t587;
+    let t589 = t561 + t562 * t588;
+    let t590 = (t559 + t588 * t588).sqrt();
+    let t591 = t583 + t587;
+    let t592 = (T::lit(0.5) * (t589 / t590) - t582 - t591)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t590)
+            - T::lit(0.5) * (t588 * t589 / (t590 * (t590 * t590))));
+    let t593 = t588 - t592;
+    let t594 = t561 + t562 * t593;
+    let t595 = (t559 + t593 * t593).sqrt();
+    let t596 = t582 + (t591 + t592);
+    let t597 = (T::lit(0.5) * (t594 / t595) - t596)
+        / (T::lit(1.0) + T::lit(0.125) * (t560 / t595)
+            - T::lit(0.5) * (t593 * t594 / (t595 * (t595 * t595))));
+    let t598 = t593 - t597;
+    let t599 = t561 + t562 * t598;
+    let t600 = (t559 + t598 * t598).sqrt();
+    let t601 = t555 * (t555 * (rho * (Omega_t * Omega_t)))
+        * (T::PI()
+            * (t561
+                + t562
+                    * (t598
+                        - (T::lit(0.5) * (t599 / t600) - t596 - t597)
+                            / (T::lit(1.0) + T::lit(0.125) * (t560 / t600)
+                                - T::lit(0.5) * (t598 * t599 / (t600 * (t600 * t600)))))));
+    let t602 = t415 * t461 + (y_h * t413 + (q_2 * (Iyy * r - t409) + z_vf * t411)) - t554
+        - z_t * t601;
+    let t603 = t3 * t602;
+    let t604 = a0 * t426 + t78 * theta_t;
+    let t605 = T::lit(0.125)
+        * (t314
+            + (t97 * t151
+                + (t516
+                    + (t111 + (epsilon * t161 + (t108 + (t83 * t604 + t74 * t604))))))
+            - theta0 * (t441 + t451) - t169 - t133 - t515);
+    let t606 = theta.sin();
+    let t607 = w * q_2 - r * v;
+    let t608 = t82 * t365;
+    let t609 = a0 * (t416 + (T::lit(1.0) + t417))
         + T::lit(0.25)
-            * (t109 + t318 + t324 + t327 + t106 * t586 + t591 - t322 - t329 - t331)
-        + T::lit(0.1875) * (t175 * t111 + t193 - t112 * B1s - t141)
-        + T::lit(0.16666666666666666)
-            * (t119 + t149 + t245 + t330 - t117 - t180 - t205 - t251)
-        + T::lit(0.375) * (t132 - t186);
-    let t749 = t748 + T::lit(0.041666666666666664) * (t153 + t198 + t323 - t155 - t319)
-        + T::lit(0.08333333333333333) * (t158 + t333) + t162 + t165
-        - T::lit(2.0) * (q_2 * t27 + t27 * a1_dot + t83)
-        - T::lit(0.5) * (t718 + t590 - t220 - t232) - T::lit(0.125) * (t747 - t332)
-        - T::lit(0.3333333333333333) * (t130 + t213 + t317 - t110 - t321);
-    let t750 = t13 * t12 * M_beta;
-    let t751 = t21 * t32;
-    let t752 = t23
-        * (q_2 * t55 + t653 + t657 + t712 * x_t * T::PI() * t710 + t654 * t724
-            + t17 * t727 - p * q_2 * Iyy - y_h * t737
-            - T::lit(0.5) * (t665 * x_vf * t663 * t664));
-    let t753 = t750 * t7 * t8
-        * (t50 * t47 * t49 - m * (t53 - t54) - t651 - t717
-            - T::lit(0.5) * (t661 * t660 * t659 + w * rho * S_z * t713))
-        + t3 * t12 * M_beta * y_h * t7 * t8 * t727 + t22 * t739 * t11
-        - t32 * t8
-            * (t743
-                - T::lit(0.16666666666666666)
-                    * (t179 + t214 + t271 + t589 - t107 - t118 * theta0 - t266)
+            * (a0_dot * t347
+                + (t115 * t262 + (t105 + (t103 + (t225 * t275 + t82 * t263))))
+                - B1s * t351 - t84 - (t143 + t149) - A1s * t538 - t129);
+    let t610 = t605 + t609
+        - t36
+            * (M_beta
+                * (t13 * (t230 + p * t81 - q_2 * t69 - t228 * g)
+                    - t12 * (q_2 * t67 + (g * t606 + t607) - r * t81)))
+        - t153 * T::lit(0.1)
+        - T::lit(0.08333333333333333)
+            * (t165 + (t421 * t524 + t170 * t225) - B1s * t420 - t522 - A1s * t608)
+        - T::lit(0.16666666666666666) * (t277 + (t122 + t226) - t114 - theta0 * t275);
+    let t611 = t227 * t400;
+    let t612 = t399 * t402;
+    let t613 = t13
+        * ((t228 * t229 - m * t230 - t401 - t403
+            - T::lit(0.5) * (t405 * t406 + t407 * (w * S_z))) * t408
+            + t603 * (y_h * t24))
+        - t41
+            * (t610
                 - T::lit(0.041666666666666664)
-                    * (t144 * t96 + t146 + t144 * t111 + t154 * theta0 + t196 + t268
-                        - t197 * a0) - T::lit(0.025) * (t75 * t159 * theta_t)
-                - T::lit(0.3333333333333333) * t177);
-    let t754 = t753
-        - t750 * t6 * t8
-            * (t716 - t50 * t48 - m * (t51 - t52) - t649
-                - T::lit(0.5) * (u_2 * rho * S_x * t713)) - t752 * t19;
-    let t755 = t751 * t10 * t31 * t34;
-    let t756 = t755 * t754 - t746 - t751 * t739 * t31;
-    let t757 = t33 * t12 * epsilon * t14 * t8 * t11;
-    let t758 = T::lit(0.5) * (t757 * t34 * t43 * t44 * t756) - t32 * t749
-        - t3 * t32 * t727 * t38 - t752 * t40 - t34 * t754 * t43;
-    let t759 = T::lit(1.0) / t45;
-    let t760 = t756 - t755 * t42 * t759 * t758;
-    let t761 = t715
-        - t29 * M_beta * t34
-            * (t754 - t42 * t759 * t758 - T::lit(0.5) * (t757 * t44 * t760));
-    let t762 = t736 + T::lit(0.5) * (t729 - t30 * t44 * t760) + t731 + t733 - t85 - t512
-        - t513 - t728 - t732 - t735;
-    let t763 = t723 + T::lit(0.5) * (t720 - t30 * t759 * t758) + t721 + t722 - t719;
-    let t764 = t647 * t762;
-    let t765 = t650 * t761 - t649;
-    let t766 = t725 - t648 * t761;
+                    * (t487 + (theta0 * t155 + (t523 + t140 * (t135 * t158)))
+                        - a0 * t453) - t153 * t462 - t87 * T::lit(0.3333333333333333))
+        - t12
+            * (t408
+                * (t611 - t229 * t606 - m * t607 - t612
+                    - t407 * (u_2 * (T::lit(0.5) * S_x))));
+    let t614 = t611 - t612;
+    let t615 = a1 * t416 + a1 * t417;
+    let t616 = a1 * t276 + (t498 - A1s * t275);
+    let t617 = a1 * t453 + (t501 - A1s * t155);
+    let t618 = t355 * t442 - (B1s * t428 - t500);
+    let t619 = t544 + (t550 + (t537 + B1s * t432)) - (t541 + t355 * t439);
+    let t620 = t82 * t444;
+    let t621 = t82 * t446;
+    let t622 = t539 + t546 - (t535 - t225 * t538);
+    let t623 = theta0 * t608 - t82 * t422;
+    let t624 = t124 * t225;
+    let t625 = t101 * A1s - t83 * t434;
+    let t626 = A1s * t451 - t83 * t427;
+    let t627 = t102 * A1s - t74 * t434 + (t83 * t356 - t540);
+    let t628 = t470 + (A1s * t441 - t74 * t427);
+    let t629 = t150 * t457;
+    let t630 = b1_dot * t457 + T::lit(0.08333333333333333) * (t490 + t616 - t617)
+        - (T::lit(0.125) * (t619 + (t520 + (t526 + t618)) - t489)
+            - T::lit(0.041666666666666664) * t476)
+        - (T::lit(0.16666666666666666) * (t620 - t621)
+            - T::lit(0.25) * (t622 - t623 - t624)
+            + (T::lit(0.1875) * (t625 - t626) + T::lit(0.0625) * (t627 - t628)
+                - (t629 + t150 * t459)));
+    let t631 = Ixx * p - Ixz * r;
+    let t632 = t414 * (T::lit(0.5) * t615 - t630)
+        + (p * t409 + (t406 * (x_ht * (T::lit(0.5) * t405)) + z_h * t614)) - r * t631
+        - x_h * t413;
+    let t633 = t415 * t533 + x_h * t553;
+    let t634 = t28
+        * (t633 + (x_t * t601 + (t461 * t534 + (q_2 * (t631 - Iyy * p) + t4 * t602)))
+            - y_h * t614 - x_vf * t411);
+    let t635 = t7 * t613 + t632 * (t21 * t25) - t26 * t634;
+    let t636 = t23 * t41;
+    let t637 = t636 * (t32 * (t20 * t39));
+    let t638 = b1 * t109;
+    let t639 = t77 * t355;
+    let t640 = T::lit(0.125) * (t627 + (t505 + (t618 + t355 * t638)) - t545 - B1s * t639)
+        + (T::lit(2.0) * (t629 + t33 * t548)
+            + (T::lit(0.1875) * (t83 * t509 - A1s * t131 - t626)
+                + (T::lit(0.0625) * (t74 * t509 - A1s * t132 - t472 - t628)
+                    + (T::lit(0.375) * t625
+                        + (t615
+                            + (T::lit(0.08333333333333333) * (t620 - t489)
+                                + T::lit(0.25)
+                                    * (t619 + (t543 + (t624 + t113 * t225)))))))))
+        - T::lit(0.16666666666666666) * (t493 + t616 - t623 - t526);
+    let t641 = t635 * t637
+        - t41
+            * (t640 - T::lit(0.041666666666666664) * (t476 - t617)
+                - T::lit(0.3333333333333333) * (t490 + t621 - t536)
+                - T::lit(0.5) * (t622 - t520)) - t632 * (t39 * t636);
+    let t642 = t44 * (t21 * t40) * (T::lit(0.5) * t47);
+    let t643 = T::lit(0.25)
+        * (t348 + t433 + (t274 + (t357 - t435 + (t424 + t112 * t225))) - t394)
+        + (T::lit(0.0625) * (t83 * t638 - B1s * t131 - t469 - t452)
+            + (T::lit(0.1875) * (t74 * t638 - B1s * t132 - t443)
+                + (T::lit(0.16666666666666666) * (t423 + t436 - t456 - t488)
+                    + (T::lit(0.375) * t440
+                        + (T::lit(0.041666666666666664) * (t455 - t477)
+                            + (t418 + T::lit(0.08333333333333333) * (t425 + t445)))))))
+        - T::lit(2.0) * (t458 + t33 * (q_2 + a1_dot)) - T::lit(0.5) * (t419 - t354)
+        - T::lit(0.125) * (t271 + A1s * t639 - t506 - t448 - t355 * t509 - t431)
+        - T::lit(0.3333333333333333) * (t285 + t447 - t350);
+    let t644 = (t54 * (t641 * t642 - t635) - t41 * (t643 + t51 * t603) - t53 * t634)
+        * (T::lit(1.0) / t55);
+    let t645 = t50 * t644;
+    let t646 = t641 - t637 * t645;
+    let t647 = t227 - t37 * (M_beta * (t32 * (t635 - t645 - t642 * t646)));
+    let t648 = t414 * (T::lit(0.5) * (t615 - t38 * (t47 * t646)) - t630);
+    let t649 = T::lit(0.5) * (t418 - t38 * t644) - t460;
+    let t650 = t400 * t647 - t612;
+    let t651 = t412 - t402 * t647;
     guards
         .finish([
-            t645 * t761,
-            t645 * t610,
-            t646,
-            t764,
-            t647 * t763,
-            t647 * t644,
-            t586,
-            t588,
-            t70 * t67,
-            -(t70 * t65),
-            t548 * t761,
-            t712 * T::PI() * t710,
-            Nb * (Omega * t32) * I_beta * t644,
-            t765,
-            t646,
-            t766,
-            t652 * t763 + y_h * t766 - t655 - t656,
-            t764 + z_h * t765 - x_h * t766,
-            t653 + t657 + t654 * t763 - y_h * t765,
+            t59 * t647,
+            t59 * t399,
+            t553,
+            t648,
+            t414 * t649,
+            t414 * t533,
+            t225,
+            T::lit(0.5) * ((t181 + t187 * t225) / (t189 + t528).sqrt()) - t223 - t224,
+            t72 * t73,
+            -(t72 * t82),
+            t180 * t647,
+            t601,
+            Omega * (t42 * (I_beta * t533)),
+            t650,
+            t553,
+            t651,
+            t415 * t649 + y_h * t651 - t554,
+            t648 + z_h * t650 - x_h * t651,
+            t633 + t534 * t649 - y_h * t650,
         ])
 }
 /// Batched [`crate::helicopter::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
