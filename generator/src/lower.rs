@@ -19,6 +19,11 @@
 //!   precedes every division it protects; their thresholds are
 //!   [`Tolerance`]s of the scalar type.
 //!
+//! - Then the n-ary passes ([`nary`]): products and sums flattened, sums of
+//!   products factored by their symbolic common factors ([`factor`]), and
+//!   binarised by the operand pair most shared across the program; kept
+//!   only where they shorten the program.
+//!
 //! The program is what gets emitted as Rust, and [`Program::eval`] runs it
 //! directly, so tests can check that lowering never changes a value.
 
