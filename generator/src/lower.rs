@@ -305,6 +305,28 @@ impl Builder {
         let x = if x == 0.0 { 0.0 } else { x };
         self.push(Op::Const(x.to_bits()))
     }
+
+    /// Σ pos − Σ neg, positive terms first (at least one term).
+    fn signed_sum(&mut self, pos: Vec<Slot>, mut neg: Vec<Slot>) -> Slot {
+        let mut acc = match pos.split_first() {
+            Some((&f, rest)) => rest.iter().fold(f, |a, &v| self.push(Op::Add(a, v))),
+            None => {
+                let f = neg.remove(0);
+                self.push(Op::Neg(f))
+            }
+        };
+        for v in neg {
+            acc = self.push(Op::Sub(acc, v));
+        }
+        acc
+    }
+
+    /// The factors multiplied in order (`None` for no factor).
+    fn product(&mut self, factors: &[Slot]) -> Option<Slot> {
+        let mut it = factors.iter().copied();
+        let first = it.next()?;
+        Some(it.fold(first, |acc, f| self.push(Op::Mul(acc, f))))
+    }
 }
 
 struct Lowerer<'a> {
@@ -348,25 +370,12 @@ impl Lowerer<'_> {
         }
     }
 
-    /// Σ pos − Σ neg, positive terms first (at least one term).
-    fn signed_sum(&mut self, pos: Vec<Slot>, mut neg: Vec<Slot>) -> Slot {
-        let mut acc = match pos.split_first() {
-            Some((&f, rest)) => rest.iter().fold(f, |a, &v| self.push(Op::Add(a, v))),
-            None => {
-                let f = neg.remove(0);
-                self.push(Op::Neg(f))
-            }
-        };
-        for v in neg {
-            acc = self.push(Op::Sub(acc, v));
-        }
-        acc
+    fn signed_sum(&mut self, pos: Vec<Slot>, neg: Vec<Slot>) -> Slot {
+        self.b.signed_sum(pos, neg)
     }
 
     fn product(&mut self, factors: &[Slot]) -> Option<Slot> {
-        let mut it = factors.iter().copied();
-        let first = it.next()?;
-        Some(it.fold(first, |acc, f| self.push(Op::Mul(acc, f))))
+        self.b.product(factors)
     }
 
     fn lower_node(&mut self, e: Expr) -> Result<Slot, LowerError> {

@@ -548,10 +548,7 @@ impl Graph {
                                 neg = false;
                             }
                         }
-                        let mut acc = fs[0];
-                        for &f in &fs[1..] {
-                            acc = b.push(Op::Mul(acc, f));
-                        }
+                        let acc = b.product(&fs).unwrap_or(0);
                         if neg {
                             b.push(Op::Neg(acc))
                         } else {
@@ -561,20 +558,10 @@ impl Graph {
                     Node::Sum(terms) => {
                         let (neg, pos): (Vec<&(Id, bool)>, Vec<&(Id, bool)>) =
                             terms.iter().partition(|t| t.1);
-                        let mut neg: Vec<Slot> = neg.iter().map(|t| s(t.0)).collect();
-                        let mut acc = match pos.split_first() {
-                            Some((f, rest)) => {
-                                rest.iter().fold(s(f.0), |a, t| b.push(Op::Add(a, s(t.0))))
-                            }
-                            None => {
-                                let f = neg.remove(0);
-                                b.push(Op::Neg(f))
-                            }
-                        };
-                        for v in neg {
-                            acc = b.push(Op::Sub(acc, v));
-                        }
-                        acc
+                        b.signed_sum(
+                            pos.iter().map(|t| s(t.0)).collect(),
+                            neg.iter().map(|t| s(t.0)).collect(),
+                        )
                     }
                 };
                 slot[x as usize] = Some(v);
