@@ -50,8 +50,11 @@ fn unfactored_cost(terms: &[(usize, u128)]) -> usize {
         .sum()
 }
 
+/// A (sub)sum's terms: (index in the sum, factors left).
+type Terms = Vec<(usize, u128)>;
+
 struct Search {
-    memo: HashMap<Vec<(usize, u128)>, (usize, Vec<Item>)>,
+    memo: HashMap<Terms, (usize, Vec<Item>)>,
     budget: usize,
 }
 

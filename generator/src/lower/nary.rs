@@ -68,8 +68,8 @@ fn rebuilt(program: &Program, factor_sums: bool) -> Program {
     let mut g = Graph::flatten(program);
     if factor_sums {
         let live = g.live();
-        for id in 0..g.nodes.len() {
-            if live[id] && matches!(g.nodes[id], Node::Sum(_)) {
+        for (id, &alive) in live.iter().enumerate() {
+            if alive && matches!(g.nodes[id], Node::Sum(_)) {
                 g.factor_sum(id as Id);
             }
         }
@@ -556,12 +556,14 @@ impl Graph {
                         }
                     }
                     Node::Sum(terms) => {
-                        let (neg, pos): (Vec<&(Id, bool)>, Vec<&(Id, bool)>) =
-                            terms.iter().partition(|t| t.1);
-                        b.signed_sum(
-                            pos.iter().map(|t| s(t.0)).collect(),
-                            neg.iter().map(|t| s(t.0)).collect(),
-                        )
+                        let signed = |sub: bool| -> Vec<Slot> {
+                            terms
+                                .iter()
+                                .filter(|t| t.1 == sub)
+                                .map(|t| s(t.0))
+                                .collect()
+                        };
+                        b.signed_sum(signed(false), signed(true))
                     }
                 };
                 slot[x as usize] = Some(v);
