@@ -14,6 +14,15 @@ struct Values {
     values: &'static [f64],
 }
 
+/// The row of [`VALUES`] giving `model`'s own `values` for `group`.
+const fn own(model: &'static str, group: &'static str, values: &'static [f64]) -> Values {
+    Values {
+        model,
+        group,
+        values,
+    }
+}
+
 /// The MGA's parameters: M_F, M_W, I_x, I_y, I_z, I1, I2, I3 (as
 /// `kanegen simulate mga-adrc`) and g at 30 km.
 const MGA_PARAMS: &[f64] = &[
@@ -29,171 +38,75 @@ const RIGID_BODY_PARAMS: &[f64] = &[2.0, 1.5, 2.5, 4.0, 0.0, 0.0, 0.0, 9.81];
 const RIGID_BODY_U: &[f64] = &[1.2, -0.7, 0.4, 0.5, -0.8, 0.3];
 
 const VALUES: &[Values] = &[
-    Values {
-        model: "euler_body",
-        group: "x",
-        values: &[1.0, -0.5, 0.2, 0.5, -0.8, 0.3],
-    },
-    Values {
-        model: "euler_body",
-        group: "params",
-        values: &[1.5, 2.5, 4.0, 0.0, 0.0, 0.0, 9.81],
-    },
-    Values {
-        model: "rigid_body",
-        group: "params",
-        values: RIGID_BODY_PARAMS,
-    },
-    Values {
-        model: "rigid_body",
-        group: "q",
-        values: &[0.0, 0.0, 0.0, 0.3, -0.2, 1.1],
-    },
-    Values {
-        model: "rigid_body",
-        group: "u",
-        values: RIGID_BODY_U,
-    },
-    Values {
-        model: "rigid_body_quaternion",
-        group: "params",
-        values: RIGID_BODY_PARAMS,
-    },
-    Values {
-        // a unit quaternion (the Euler parameters of a 120° turn about [1, 1, 1])
-        model: "rigid_body_quaternion",
-        group: "q",
-        values: &[0.0, 0.0, 0.0, 0.5, 0.5, 0.5, 0.5],
-    },
-    Values {
-        model: "rigid_body_quaternion",
-        group: "u",
-        values: RIGID_BODY_U,
-    },
-    Values {
-        model: "nlink_cart_3",
-        group: "params",
-        values: &[1.0, 0.5, 0.5, 9.81],
-    },
-    Values {
-        model: "nlink_cart_3",
-        group: "q",
-        values: &[0.0, 0.3, -0.2, 0.1],
-    },
-    Values {
-        model: "nlink_cart_3",
-        group: "u",
-        values: &[0.0, 0.0, 0.5, 0.0],
-    },
-    Values {
-        model: "rolling_disc",
-        group: "params",
-        values: &[1.0, 0.5, 9.81],
-    },
-    Values {
-        model: "rolling_disc",
-        group: "q",
-        values: &[0.0, 0.1, 0.0, 0.0, 0.0],
-    },
-    Values {
-        model: "rolling_disc",
-        group: "u",
-        values: &[0.0, 6.0, 0.3],
-    },
-    Values {
-        model: "collar_pendulum",
-        group: "params",
-        values: &[1.0, 0.5, 1.0, 9.81],
-    },
-    Values {
-        model: "collar_pendulum",
-        group: "specified",
-        values: &[0.4, 0.0, 0.0],
-    },
-    Values {
-        model: "collar_pendulum",
-        group: "q",
-        values: &[0.5],
-    },
-    Values {
-        model: "collar_pendulum",
-        group: "u",
-        values: &[0.0],
-    },
-    Values {
-        model: "cartesian_pendulum",
-        group: "params",
-        values: &[1.0, 1.0, 9.81],
-    },
-    Values {
-        model: "cartesian_pendulum",
-        group: "q",
-        // on the circle x² + y² = l²: (sin 0.5, −cos 0.5)
-        values: &[0.479_425_538_604_203, -0.877_582_561_890_372_8],
-    },
-    Values {
-        model: "cartesian_pendulum",
-        group: "u",
-        values: &[0.0],
-    },
-    Values {
-        model: "mga",
-        group: "params",
-        values: MGA_PARAMS,
-    },
-    Values {
-        model: "mga",
-        group: "specified",
-        values: &[
+    own("euler_body", "x", &[1.0, -0.5, 0.2, 0.5, -0.8, 0.3]),
+    own(
+        "euler_body",
+        "params",
+        &[1.5, 2.5, 4.0, 0.0, 0.0, 0.0, 9.81],
+    ),
+    own("rigid_body", "params", RIGID_BODY_PARAMS),
+    own("rigid_body", "q", &[0.0, 0.0, 0.0, 0.3, -0.2, 1.1]),
+    own("rigid_body", "u", RIGID_BODY_U),
+    own("rigid_body_quaternion", "params", RIGID_BODY_PARAMS),
+    // a unit quaternion (the Euler parameters of a 120° turn about [1, 1, 1])
+    own(
+        "rigid_body_quaternion",
+        "q",
+        &[0.0, 0.0, 0.0, 0.5, 0.5, 0.5, 0.5],
+    ),
+    own("rigid_body_quaternion", "u", RIGID_BODY_U),
+    own("nlink_cart_3", "params", &[1.0, 0.5, 0.5, 9.81]),
+    own("nlink_cart_3", "q", &[0.0, 0.3, -0.2, 0.1]),
+    own("nlink_cart_3", "u", &[0.0, 0.0, 0.5, 0.0]),
+    own("rolling_disc", "params", &[1.0, 0.5, 9.81]),
+    own("rolling_disc", "q", &[0.0, 0.1, 0.0, 0.0, 0.0]),
+    own("rolling_disc", "u", &[0.0, 6.0, 0.3]),
+    own("collar_pendulum", "params", &[1.0, 0.5, 1.0, 9.81]),
+    own("collar_pendulum", "specified", &[0.4, 0.0, 0.0]),
+    own("collar_pendulum", "q", &[0.5]),
+    own("collar_pendulum", "u", &[0.0]),
+    own("cartesian_pendulum", "params", &[1.0, 1.0, 9.81]),
+    // on the circle x² + y² = l²: (sin 0.5, −cos 0.5)
+    own(
+        "cartesian_pendulum",
+        "q",
+        &[0.479_425_538_604_203, -0.877_582_561_890_372_8],
+    ),
+    own("cartesian_pendulum", "u", &[0.0]),
+    own("mga", "params", MGA_PARAMS),
+    own(
+        "mga",
+        "specified",
+        &[
             0.688, 0.0, 0.0, 0.688, 0.0, 0.0, 0.688, 0.0, 0.0, 0.688, 0.0, 0.0,
         ],
-    },
-    Values {
-        model: "mga",
-        group: "q",
-        values: MGA_Q,
-    },
-    Values {
-        model: "mga",
-        group: "u",
-        values: MGA_U,
-    },
-    Values {
-        model: "mga_symmetric",
-        group: "params",
-        values: MGA_PARAMS,
-    },
-    Values {
-        model: "mga_symmetric",
-        group: "specified",
-        values: &[0.688, 0.0, 0.0, 0.688, 0.0, 0.0],
-    },
-    Values {
-        model: "mga_symmetric",
-        group: "q",
-        values: MGA_Q,
-    },
-    Values {
-        model: "mga_symmetric",
-        group: "u",
-        values: MGA_U,
-    },
+    ),
+    own("mga", "q", MGA_Q),
+    own("mga", "u", MGA_U),
+    own("mga_symmetric", "params", MGA_PARAMS),
+    own(
+        "mga_symmetric",
+        "specified",
+        &[0.688, 0.0, 0.0, 0.688, 0.0, 0.0],
+    ),
+    own("mga_symmetric", "q", MGA_Q),
+    own("mga_symmetric", "u", MGA_U),
     // seed 001 after the port store has gone (CG off the plane of
     // symmetry): m, r_cg, inertia about o, the port, g
-    Values {
-        model: "aircraft_ejection",
-        group: "params",
-        values: &[
+    own(
+        "aircraft_ejection",
+        "params",
+        &[
             23_100.0, 0.0, 0.068_571, -0.017_532, 3.2332e4, 2.6412e5, 2.8831e5, 0.0, 713.0, 0.0,
             0.0, -1.76, 0.45, 9.80665,
         ],
-    },
+    ),
     // level at 3000 m, θ = 0.0859 rad: the Euler parameters
     // (cos θ/2, 0, sin θ/2, 0)
-    Values {
-        model: "aircraft_ejection",
-        group: "q",
-        values: &[
+    own(
+        "aircraft_ejection",
+        "q",
+        &[
             0.0,
             0.0,
             -3000.0,
@@ -202,23 +115,15 @@ const VALUES: &[Values] = &[
             0.042_936_796_222_515_075,
             0.0,
         ],
-    },
-    Values {
-        model: "aircraft_ejection",
-        group: "u",
-        values: &[196.4, 0.0, 16.9, 0.0, 0.0, 0.0],
-    },
+    ),
+    own("aircraft_ejection", "u", &[196.4, 0.0, 16.9, 0.0, 0.0, 0.0]),
     // seed 002: the Lynx data set trimmed at μ = 0.1 (`kanegen simulate
     // rotor`), and its tip-path-plane rotor in forward flight
-    Values {
-        model: "helicopter",
-        group: "params",
-        values: &kanegen_rotor_data::LYNX.values,
-    },
-    Values {
-        model: "helicopter",
-        group: "q",
-        values: &[
+    own("helicopter", "params", &kanegen_rotor_data::LYNX.values),
+    own(
+        "helicopter",
+        "q",
+        &[
             0.0,
             0.0,
             0.0,
@@ -229,11 +134,11 @@ const VALUES: &[Values] = &[
             0.007_711_776_484_328,
             -0.002_150_319_648_204,
         ],
-    },
-    Values {
-        model: "helicopter",
-        group: "u",
-        values: &[
+    ),
+    own(
+        "helicopter",
+        "u",
+        &[
             22.782_222_057_842_65,
             0.0,
             0.977_899_967_863_778,
@@ -244,21 +149,21 @@ const VALUES: &[Values] = &[
             0.0,
             0.0,
         ],
-    },
-    Values {
-        model: "helicopter",
-        group: "inputs",
-        values: &[
+    ),
+    own(
+        "helicopter",
+        "inputs",
+        &[
             0.212_351_072_788_580,
             -0.006_498_159_176_169,
             0.014_761_818_077_250,
             0.080_147_851_065_921,
         ],
-    },
-    Values {
-        model: "rotor_tpp",
-        group: "params",
-        values: &[
+    ),
+    own(
+        "rotor_tpp",
+        "params",
+        &[
             7.109_918_630_607_254,
             0.0,
             0.193_231_097_247_62,
@@ -267,27 +172,23 @@ const VALUES: &[Values] = &[
             3.0,
             0.001_866_666_666_667,
         ],
-    },
-    Values {
-        model: "rotor_tpp",
-        group: "q",
-        values: &[0.045, 0.008, -0.002],
-    },
-    Values {
-        model: "rotor_tpp",
-        group: "inputs",
-        values: &[
+    ),
+    own("rotor_tpp", "q", &[0.045, 0.008, -0.002]),
+    own(
+        "rotor_tpp",
+        "inputs",
+        &[
             0.1, 0.0, -0.05, 0.21, -0.14, -0.0065, 0.015, 0.0, 0.0, 0.0, 0.0, 1.0,
         ],
-    },
+    ),
     // thrust 25 kN, lift and the ejection's relative velocity
-    Values {
-        model: "aircraft_ejection",
-        group: "inputs",
-        values: &[
+    own(
+        "aircraft_ejection",
+        "inputs",
+        &[
             25_000.0, 0.0, -2.3e5, 0.0, 0.0, 0.0, 0.0, 100.0, 0.0, 10.0, -900.0,
         ],
-    },
+    ),
 ];
 
 /// Value `i` of group `group` (of `len` values) of `model`.

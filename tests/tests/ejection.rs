@@ -25,7 +25,7 @@ use kanegen_kernels::aircraft_ejection::{
 use kanegen_loops::integrate::rk4_infallible;
 use kanegen_tests::reference::attitude;
 use kanegen_tests::reference::ejection::{
-    self as ej, accelerations_eq49, accelerations_newton_euler, Loads, MassProperties, Port,
+    self as ej, accelerations_eq49, accelerations_newton_euler, stack, Loads, MassProperties, Port,
 };
 use kanegen_tests::reference::rigid_body::{body_accelerations, gravity_body};
 use kanegen_tests::reference::TestRng;
@@ -210,12 +210,20 @@ fn random_case(rng: &mut TestRng) -> Case {
     }
 }
 
+/// Calls `each` on `n` random cases from a generator seeded `seed`, with
+/// the generator for what else `each` draws after its case.
+fn for_random_cases(seed: u64, n: usize, mut each: impl FnMut(&mut TestRng, Case)) {
+    let mut rng = TestRng::new(seed);
+    for _ in 0..n {
+        let c = random_case(&mut rng);
+        each(&mut rng, c);
+    }
+}
+
 #[test]
 fn matches_eq49_and_newton_euler_at_1000_random_states() {
-    let mut rng = TestRng::new(0x5eed_0001);
     let (mut worst49, mut worst_ne) = (Worst::located(), Worst::located());
-    for _ in 0..1000 {
-        let c = random_case(&mut rng);
+    for_random_cases(0x5eed_0001, 1000, |_, c| {
         let got = generated_udot(&c.mp, &c.s, &c.port, c.force, c.moment, c.mdot);
         let loads = Loads::new(c.mdot, c.force, c.moment, G);
         let a49 = accelerations_eq49(&c.mp, &c.s, &c.port, &loads);
@@ -223,7 +231,7 @@ fn matches_eq49_and_newton_euler_at_1000_random_states() {
         let scale = error_floor(&a49, 0.0);
         worst49.merge(worst_rel_err(&got, &a49, scale));
         worst_ne.merge(worst_rel_err(&got, &ane, scale));
-    }
+    });
     println!(
         "aircraft_ejection u̇: vs eq. (49) {worst49}, vs Newton–Euler {worst_ne} (1000 states)"
     );
@@ -233,10 +241,8 @@ fn matches_eq49_and_newton_euler_at_1000_random_states() {
 
 #[test]
 fn reduces_to_appendix_a_without_offset_or_ejection() {
-    let mut rng = TestRng::new(0x5eed_0002);
     let mut worst = Worst::located();
-    for _ in 0..500 {
-        let c = random_case(&mut rng);
+    for_random_cases(0x5eed_0002, 500, |_, c| {
         let mut mp = c.mp;
         mp.inertia_o = mp.inertia_cg();
         mp.cg = [0.0; 3];
@@ -255,19 +261,17 @@ fn reduces_to_appendix_a_without_offset_or_ejection() {
             total,
             c.moment,
         );
-        let want = [vdot[0], vdot[1], vdot[2], wdot[0], wdot[1], wdot[2]];
+        let want = stack(vdot, wdot);
         worst.merge(worst_rel_err(&got, &want, error_floor(&want, 0.0)));
-    }
+    });
     println!("aircraft_ejection with r_cg = 0, ṁ = 0 vs Appendix A: {worst}");
     worst.assert_within(1e-12, "u̇ vs Appendix A");
 }
 
 #[test]
 fn mass_property_rates_and_the_discrete_jump() {
-    let mut rng = TestRng::new(0x5eed_0003);
     let (mut worst_rates, mut worst_jump) = (Worst::new(), Worst::located());
-    for _ in 0..200 {
-        let c = random_case(&mut rng);
+    for_random_cases(0x5eed_0003, 200, |rng, c| {
         let dm = rng.uniform(-2000.0, -10.0);
         let (q, u) = split(&c.s);
         let kp = kernel_params(&c.mp, &c.port, G);
@@ -280,7 +284,7 @@ fn mass_property_rates_and_the_discrete_jump() {
         let jump = impulse_response(0.0, &q, &u, &kp, &[], &ki).expect("positive definite");
         let want = ej::impulse_eq52(&c.mp, &c.s, &c.port, dm);
         worst_jump.merge(worst_rel_err(&jump, &want, error_floor(&want, 0.0)));
-    }
+    });
     println!("mass_property_rates vs eqs. (45)–(47): {worst_rates}; impulse_response vs eq. (52): {worst_jump}");
     worst_rates.assert_within(1e-12, "mass_property_rates vs eqs. (45)–(47)");
     worst_jump.assert_within(1e-10, "impulse_response vs eq. (52)");

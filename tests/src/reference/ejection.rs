@@ -473,8 +473,7 @@ pub fn accelerations_newton_euler(
 ) -> [f64; 6] {
     let m = mp.m;
     let rc = mp.cg;
-    let vel = [state[6], state[7], state[8]];
-    let om = [state[9], state[10], state[11]];
+    let (vel, om) = velocity_and_rate(state);
     let weight = scale(gravity_body(state, loads.g), m);
     let wxv = cross(om, vel);
     // m (V̇ + ω̇ × r_cg) = b1
@@ -496,6 +495,20 @@ pub fn accelerations_newton_euler(
     // V̇ = b1/m + r_cg × ω̇ ⇒ (I_o − m S Sᵀ) ω̇ = b2 − r_cg × b1
     let wdot = mat_vec(&inverse3(&mp.inertia_cg()), sub(b2, cross(rc, b1)));
     let vdot = add(scale(b1, 1.0 / m), cross(rc, wdot));
+    stack(vdot, wdot)
+}
+
+/// The body-axis velocity `V = (u, v, w)` of `o` and the rate
+/// `ω = (p, q, r)` of a 12-state.
+pub fn velocity_and_rate(state: &[f64; 12]) -> (Vec3, Vec3) {
+    (
+        [state[6], state[7], state[8]],
+        [state[9], state[10], state[11]],
+    )
+}
+
+/// `(u̇, v̇, ẇ, ṗ, q̇, ṙ)` from `V̇` and `ω̇`.
+pub fn stack(vdot: Vec3, wdot: Vec3) -> [f64; 6] {
     [vdot[0], vdot[1], vdot[2], wdot[0], wdot[1], wdot[2]]
 }
 
@@ -509,8 +522,7 @@ pub fn state_derivative(
     loads: &Loads,
 ) -> [f64; 12] {
     let c = dcm(state);
-    let vel = [state[6], state[7], state[8]];
-    let om = [state[9], state[10], state[11]];
+    let (vel, om) = velocity_and_rate(state);
     let xd = mat_vec(&transpose(&c), vel);
     let er = euler_rates(state[3], state[4], om);
     let a = accelerations_newton_euler(mp, state, port, loads);
@@ -526,8 +538,7 @@ pub fn state_derivative(
 pub fn momenta(mp: &MassProperties, state: &[f64; 12]) -> (Vec3, Vec3) {
     let ct = transpose(&dcm(state));
     let ro = [state[0], state[1], state[2]];
-    let vel = [state[6], state[7], state[8]];
-    let om = [state[9], state[10], state[11]];
+    let (vel, om) = velocity_and_rate(state);
     let p_b = scale(add(vel, cross(om, mp.cg)), mp.m);
     let h_o = add(scale(cross(mp.cg, vel), mp.m), mat_vec(&mp.inertia_o, om));
     let p = mat_vec(&ct, p_b);
@@ -539,8 +550,7 @@ pub fn momenta(mp: &MassProperties, state: &[f64; 12]) -> (Vec3, Vec3) {
 pub fn ejection_point_and_velocity(state: &[f64; 12], port: &Port) -> (Vec3, Vec3) {
     let ct = transpose(&dcm(state));
     let ro = [state[0], state[1], state[2]];
-    let vel = [state[6], state[7], state[8]];
-    let om = [state[9], state[10], state[11]];
+    let (vel, om) = velocity_and_rate(state);
     let pos = add(ro, mat_vec(&ct, port.r_e));
     let v = mat_vec(&ct, add(add(vel, cross(om, port.r_e)), port.v_rel));
     (pos, v)
@@ -633,8 +643,7 @@ pub fn apply_discrete_ejection(
 /// Eq. (64): the velocity, in body axes, of the airframe point at the CG,
 /// `V′ = V + ω × r_cg`, i.e. `(u′, v′, w′) = (u, v, w) + S(r_cg) (p, q, r)`.
 pub fn shifted_cg_velocity(state: &[f64; 12], cg: Vec3) -> Vec3 {
-    let vel = [state[6], state[7], state[8]];
-    let om = [state[9], state[10], state[11]];
+    let (vel, om) = velocity_and_rate(state);
     add(vel, mat_vec(&s_matrix(cg), om))
 }
 
@@ -676,10 +685,8 @@ pub fn accelerations_shifted_cg(
     port: &Port,
     loads: &Loads,
 ) -> [f64; 6] {
-    let m = mp.m;
-    let rc = mp.cg;
-    let vc = [state_cg[6], state_cg[7], state_cg[8]];
-    let om = [state_cg[9], state_cg[10], state_cg[11]];
+    let (m, rc) = (mp.m, mp.cg);
+    let (vc, om) = velocity_and_rate(state_cg);
     let arm = sub(port.r_e, rc);
     let thrust = scale(add(port.v_rel, cross(om, arm)), loads.mdot);
     let f_t = add(
@@ -693,7 +700,7 @@ pub fn accelerations_shifted_cg(
         scale(cross(arm, port.v_rel), loads.mdot),
     );
     let wdot = mat_vec(&inverse3(&i_cg), sub(m_cg, cross(om, mat_vec(&i_cg, om))));
-    [vdot[0], vdot[1], vdot[2], wdot[0], wdot[1], wdot[2]]
+    stack(vdot, wdot)
 }
 
 /// §3.4 as the paper states it: eq. (63) `V̇′ = −ω × V′ + F/m` (gravity
@@ -708,8 +715,7 @@ pub fn accelerations_shifted_cg_as_printed(
     moment_o: Vec3,
     g: f64,
 ) -> [f64; 6] {
-    let vc = [state_cg[6], state_cg[7], state_cg[8]];
-    let om = [state_cg[9], state_cg[10], state_cg[11]];
+    let (vc, om) = velocity_and_rate(state_cg);
     let f_t = add(force, scale(gravity_body(state_cg, g), mp.m));
     let vdot = sub(scale(f_t, 1.0 / mp.m), cross(om, vc));
     let i_cg = mp.inertia_cg();
@@ -717,7 +723,7 @@ pub fn accelerations_shifted_cg_as_printed(
         &inverse3(&i_cg),
         sub(moment_o, cross(om, mat_vec(&i_cg, om))),
     );
-    [vdot[0], vdot[1], vdot[2], wdot[0], wdot[1], wdot[2]]
+    stack(vdot, wdot)
 }
 
 /// The aircraft of the paper's Appendix C ("Aircraft model", "Geometric
@@ -861,6 +867,32 @@ mod tests {
         }
     }
 
+    /// Random mass properties, state and port, drawn in that order.
+    fn random_body(rng: &mut TestRng) -> (MassProperties, [f64; 12], Port) {
+        let mp = random_mass_properties(rng);
+        let s = random_state(rng);
+        (mp, s, random_port(rng))
+    }
+
+    /// Runs `each` `n` times with a generator seeded `seed`.
+    fn for_draws(seed: u64, n: usize, mut each: impl FnMut(&mut TestRng)) {
+        let mut rng = TestRng::new(seed);
+        for _ in 0..n {
+            each(&mut rng);
+        }
+    }
+
+    /// The worst (NaN-propagating) of `each` over `n` draws from `rng`.
+    fn worst_over(rng: &mut TestRng, n: usize, mut each: impl FnMut(&mut TestRng) -> f64) -> f64 {
+        (0..n).fold(0.0, |worst, _| nan_max(worst, each(rng)))
+    }
+
+    /// Prints `worst` after `label` and asserts it is below `tol`.
+    fn assert_worst(label: &str, worst: f64, tol: f64) {
+        println!("{label} {worst:.2e}");
+        assert!(worst < tol, "{worst:e}");
+    }
+
     /// A mass flow (ṁ in [−5, 0]) and a force and moment (±50 each).
     fn random_flow_and_loads(rng: &mut TestRng) -> (f64, Vec3, Vec3) {
         let mdot = rng.uniform(-5.0, 0.0);
@@ -918,12 +950,11 @@ mod tests {
     /// [`mass_after`], which is the point cloud without the ejected mass.
     #[test]
     fn mass_rates_integrate_to_mass_after() {
-        let mut rng = TestRng::new(4);
-        for _ in 0..20 {
+        for_draws(4, 20, |rng| {
             let mut pts: Vec<(f64, Vec3)> = (0..5)
                 .map(|_| (rng.uniform(0.5, 3.0), rng.vec3(-1.5, 1.5)))
                 .collect();
-            let port = random_port(&mut rng);
+            let port = random_port(rng);
             let store = rng.uniform(0.2, 2.0);
             pts.push((store, port.r_e));
             let before = MassProperties::from_point_masses(&pts);
@@ -936,52 +967,34 @@ mod tests {
 
             // integrate (m, r_cg, I_o) over a burn of 1 s at ṁ = −store
             let mdot = -store;
-            let pack = |mp: &MassProperties| -> [f64; 13] {
-                let mut x = [0.0; 13];
-                x[0] = mp.m;
-                x[1..4].copy_from_slice(&mp.cg);
-                x[4..].copy_from_slice(&mp.inertia_o.concat());
-                x
-            };
-            let unpack = |x: &[f64; 13]| MassProperties {
-                m: x[0],
-                cg: [x[1], x[2], x[3]],
-                inertia_o: [
-                    [x[4], x[5], x[6]],
-                    [x[7], x[8], x[9]],
-                    [x[10], x[11], x[12]],
-                ],
-            };
             let f = |x: &[f64; 13]| -> [f64; 13] {
-                let (md, rd, id) = mass_property_rates(&unpack(x), &port, mdot);
+                let (md, rd, id) = mass_property_rates(&read_mass_properties(x), &port, mdot);
                 let mut d = [0.0; 13];
-                d[0] = md;
-                d[1..4].copy_from_slice(&rd);
-                d[4..].copy_from_slice(&id.concat());
+                write_mass_properties(md, rd, &id, &mut d);
                 d
             };
-            let mut x = pack(&before);
+            let mut x = [0.0; 13];
+            write_mass_properties(before.m, before.cg, &before.inertia_o, &mut x);
             for _ in 0..200 {
                 x = rk4_step(f, &x, 1.0 / 200.0);
             }
-            let integ = unpack(&x);
+            let integ = read_mass_properties(&x);
             assert!((integ.m - after.m).abs() < 1e-12);
             assert!(
                 norm(sub(integ.cg, after.cg)) < 1e-9,
                 "{integ:?} vs {after:?}"
             );
             assert!(max_rel_diff(&integ.inertia_o.concat(), &after.inertia_o.concat()) < 1e-12);
-        }
+        });
     }
 
     /// Eqs. (50)–(51): the gravity force is `C (0, 0, m g)` and its moment
     /// about `o` is `r_cg × F_G`.
     #[test]
     fn gravity_terms_are_the_weight_at_the_cg() {
-        let mut rng = TestRng::new(6);
-        for _ in 0..100 {
-            let mp = random_mass_properties(&mut rng);
-            let s = random_state(&mut rng);
+        for_draws(6, 100, |rng| {
+            let mp = random_mass_properties(rng);
+            let s = random_state(rng);
             let g = 9.80665;
             let fg = gravity_force_eq50(&mp, &s, g);
             let expect = mat_vec(&dcm(&s), [0.0, 0.0, mp.m * g]);
@@ -989,7 +1002,7 @@ mod tests {
             assert!(
                 norm(sub(gravity_moment_eq51(&mp, &s, g), cross(mp.cg, fg))) < 1e-12 * mp.m * g
             );
-        }
+        });
     }
 
     /// Deliverable 3: the transcribed compact form (49) and the independent
@@ -998,34 +1011,35 @@ mod tests {
     #[test]
     fn eq49_agrees_with_newton_euler_at_1000_random_states() {
         let mut rng = TestRng::new(49);
-        let mut worst: f64 = 0.0;
-        for _ in 0..1000 {
-            let mp = random_mass_properties(&mut rng);
-            let s = random_state(&mut rng);
-            let port = random_port(&mut rng);
-            let (mdot, f, mo) = random_flow_and_loads(&mut rng);
+        let random = worst_over(&mut rng, 1000, |rng| {
+            let (mp, s, port) = random_body(rng);
+            let (mdot, f, mo) = random_flow_and_loads(rng);
             let g = rng.uniform(0.0, 10.0);
             let loads = Loads::new(mdot, f, mo, g);
             let a49 = accelerations_eq49(&mp, &s, &port, &loads);
             let ane = accelerations_newton_euler(&mp, &s, &port, &loads);
-            worst = nan_max(worst, max_rel_diff(&a49, &ane));
-        }
+            max_rel_diff(&a49, &ane)
+        });
         // the aircraft-scale store case as well
         let case = paper_store_case();
-        for _ in 0..100 {
-            let mut s = random_state(&mut rng);
+        let store = worst_over(&mut rng, 100, |rng| {
+            let mut s = random_state(rng);
             s[6] += 200.0;
             let f = rng.vec3(-3e5, 3e5);
             let mo = rng.vec3(-3e5, 3e5);
-            for mp in [case.before, case.after] {
-                let loads = Loads::new(-900.0, f, mo, 9.80665);
-                let a49 = accelerations_eq49(&mp, &s, &case.port, &loads);
-                let ane = accelerations_newton_euler(&mp, &s, &case.port, &loads);
-                worst = nan_max(worst, max_rel_diff(&a49, &ane));
-            }
-        }
-        println!("eq. (49) vs Newton–Euler: max relative difference {worst:.2e}");
-        assert!(worst < 1e-13, "{worst:e}");
+            let loads = Loads::new(-900.0, f, mo, 9.80665);
+            let diff = |mp: &MassProperties| {
+                let a49 = accelerations_eq49(mp, &s, &case.port, &loads);
+                let ane = accelerations_newton_euler(mp, &s, &case.port, &loads);
+                max_rel_diff(&a49, &ane)
+            };
+            nan_max(diff(&case.before), diff(&case.after))
+        });
+        assert_worst(
+            "eq. (49) vs Newton–Euler: max relative difference",
+            nan_max(random, store),
+            1e-13,
+        );
     }
 
     /// Deliverable 5: with `r_cg = 0` and `ṁ = 0` both forms are the
@@ -1033,14 +1047,10 @@ mod tests {
     /// gravity added to the force, products with its sign convention).
     #[test]
     fn reduces_to_appendix_a_rigid_body() {
-        let mut rng = TestRng::new(5);
-        let mut worst: f64 = 0.0;
-        for _ in 0..500 {
-            let mut mp = random_mass_properties(&mut rng);
+        let worst = worst_over(&mut TestRng::new(5), 500, |rng| {
+            let (mut mp, s, port) = random_body(rng);
             mp.inertia_o = mp.inertia_cg();
             mp.cg = [0.0; 3];
-            let s = random_state(&mut rng);
-            let port = random_port(&mut rng);
             let f = rng.vec3(-50.0, 50.0);
             let mo = rng.vec3(-50.0, 50.0);
             let g = 9.81;
@@ -1053,29 +1063,24 @@ mod tests {
                 add(f, weight),
                 mo,
             );
-            let expect = [vd[0], vd[1], vd[2], wd[0], wd[1], wd[2]];
-            for a in [
-                accelerations_eq49(&mp, &s, &port, &Loads::new(0.0, f, mo, g)),
-                accelerations_newton_euler(&mp, &s, &port, &Loads::new(0.0, f, mo, g)),
-            ] {
-                worst = nan_max(worst, max_rel_diff(&a, &expect));
-            }
-        }
-        println!("r_cg = 0, ṁ = 0 vs Appendix A rigid body: {worst:.2e}");
-        assert!(worst < 1e-14, "{worst:e}");
+            let expect = stack(vd, wd);
+            let a49 = accelerations_eq49(&mp, &s, &port, &Loads::new(0.0, f, mo, g));
+            let ane = accelerations_newton_euler(&mp, &s, &port, &Loads::new(0.0, f, mo, g));
+            nan_max(max_rel_diff(&a49, &expect), max_rel_diff(&ane, &expect))
+        });
+        assert_worst("r_cg = 0, ṁ = 0 vs Appendix A rigid body:", worst, 1e-14);
     }
 
     /// Mass leaving with `V_R = 0` causes no reaction: the accelerations do
     /// not depend on `ṁ` (the paper's remark after eq. 51).
     #[test]
     fn release_without_relative_velocity_has_no_reaction() {
-        let mut rng = TestRng::new(8);
-        for _ in 0..100 {
-            let mp = random_mass_properties(&mut rng);
-            let s = random_state(&mut rng);
+        for_draws(8, 100, |rng| {
+            let mp = random_mass_properties(rng);
+            let s = random_state(rng);
             let port = Port {
                 v_rel: [0.0; 3],
-                ..random_port(&mut rng)
+                ..random_port(rng)
             };
             let (f, mo) = (rng.vec3(-5.0, 5.0), rng.vec3(-5.0, 5.0));
             let a0 = accelerations_newton_euler(&mp, &s, &port, &Loads::new(0.0, f, mo, 9.81));
@@ -1085,7 +1090,7 @@ mod tests {
             ] {
                 assert!(max_rel_diff(&a, &a0) < 1e-12);
             }
-        }
+        });
     }
 
     /// Under gravity alone (CG off `o`, products of inertia, no ejection) the
@@ -1093,14 +1098,11 @@ mod tests {
     /// torque-free about its CG: `I_cg ω̇ + ω × I_cg ω = 0`.
     #[test]
     fn gravity_alone_accelerates_the_cg_at_g_without_torque() {
-        let mut rng = TestRng::new(10);
         let g = 9.80665;
-        for _ in 0..200 {
-            let mp = random_mass_properties(&mut rng);
-            let s = random_state(&mut rng);
-            let port = random_port(&mut rng);
+        for_draws(10, 200, |rng| {
+            let (mp, s, port) = random_body(rng);
             let a = accelerations_eq49(&mp, &s, &port, &Loads::gravity_only(g));
-            let (vel, om) = ([s[6], s[7], s[8]], [s[9], s[10], s[11]]);
+            let (vel, om) = velocity_and_rate(&s);
             let (vd, wd) = ([a[0], a[1], a[2]], [a[3], a[4], a[5]]);
             let a_o = add(vd, cross(om, vel));
             let a_cg = add(add(a_o, cross(wd, mp.cg)), cross(om, cross(om, mp.cg)));
@@ -1112,7 +1114,7 @@ mod tests {
                 norm(res) < 1e-10 * (1.0 + norm(mat_vec(&ic, om))),
                 "{res:?}"
             );
-        }
+        });
     }
 
     /// Without loads or ejection the kinetic energy
@@ -1124,7 +1126,7 @@ mod tests {
         let mp = random_mass_properties(&mut rng);
         let port = random_port(&mut rng);
         let energy = |s: &[f64; 12]| {
-            let (vel, om) = ([s[6], s[7], s[8]], [s[9], s[10], s[11]]);
+            let (vel, om) = velocity_and_rate(s);
             0.5 * mp.m * dot(vel, vel)
                 + mp.m * dot(vel, cross(om, mp.cg))
                 + 0.5 * dot(om, mat_vec(&mp.inertia_o, om))
@@ -1152,27 +1154,38 @@ mod tests {
     /// the Earth origin (Earth axes).
     const NA: usize = 12 + 1 + 3 + 9 + 3 + 3;
 
+    /// Writes `m, r_cg, I_o` (by rows) into the 13 values of `x`.
+    fn write_mass_properties(m: f64, cg: Vec3, inertia_o: &Mat3, x: &mut [f64]) {
+        x[0] = m;
+        x[1..4].copy_from_slice(&cg);
+        x[4..13].copy_from_slice(&inertia_o.concat());
+    }
+
+    /// The mass properties in the 13 values of `x` (as
+    /// [`write_mass_properties`]).
+    fn read_mass_properties(x: &[f64]) -> MassProperties {
+        MassProperties {
+            m: x[0],
+            cg: [x[1], x[2], x[3]],
+            inertia_o: [
+                [x[4], x[5], x[6]],
+                [x[7], x[8], x[9]],
+                [x[10], x[11], x[12]],
+            ],
+        }
+    }
+
     fn pack(mp: &MassProperties, s: &[f64; 12], pe: Vec3, he: Vec3) -> [f64; NA] {
         let mut x = [0.0; NA];
         x[..12].copy_from_slice(s);
-        x[12] = mp.m;
-        x[13..16].copy_from_slice(&mp.cg);
-        x[16..25].copy_from_slice(&mp.inertia_o.concat());
+        write_mass_properties(mp.m, mp.cg, &mp.inertia_o, &mut x[12..25]);
         x[25..28].copy_from_slice(&pe);
         x[28..31].copy_from_slice(&he);
         x
     }
 
     fn unpack(x: &[f64; NA]) -> (MassProperties, [f64; 12], Vec3, Vec3) {
-        let mp = MassProperties {
-            m: x[12],
-            cg: [x[13], x[14], x[15]],
-            inertia_o: [
-                [x[16], x[17], x[18]],
-                [x[19], x[20], x[21]],
-                [x[22], x[23], x[24]],
-            ],
-        };
+        let mp = read_mass_properties(&x[12..25]);
         let s: [f64; 12] = std::array::from_fn(|i| x[i]);
         (mp, s, [x[25], x[26], x[27]], [x[28], x[29], x[30]])
     }
@@ -1191,9 +1204,7 @@ mod tests {
         let (pos, ve) = ejection_point_and_velocity(&s, port);
         let mut d = [0.0; NA];
         d[..12].copy_from_slice(&sd);
-        d[12] = md;
-        d[13..16].copy_from_slice(&rd);
-        d[16..25].copy_from_slice(&id.concat());
+        write_mass_properties(md, rd, &id, &mut d[12..25]);
         d[25..28].copy_from_slice(&scale(ve, -mdot));
         d[28..31].copy_from_slice(&scale(cross(pos, ve), -mdot));
         d
@@ -1310,57 +1321,47 @@ mod tests {
     /// order in `μ/m`, so the choice matters.
     #[test]
     fn eq52_matrix_uses_pre_ejection_properties() {
-        let mut rng = TestRng::new(52);
         let mut gap: f64 = 0.0;
-        for _ in 0..200 {
-            let mp = random_mass_properties(&mut rng);
-            let port = random_port(&mut rng);
-            let s = random_state(&mut rng);
+        for_draws(52, 200, |rng| {
+            let mp = random_mass_properties(rng);
+            let port = random_port(rng);
+            let s = random_state(rng);
             let delta_m = -rng.uniform(0.02, 0.4) * mp.m;
             let after = mass_after(&mp, &port, delta_m);
             let (p0, h0) = momenta(&mp, &s);
 
+            // the jump `j` conserves the total momenta, `V_R` relative to
+            // the motion after the jump or (`relative_to_after` false) before
+            let conserves = |j: [f64; 6], relative_to_after: bool| {
+                let mut sj = s;
+                for (x, d) in sj[6..].iter_mut().zip(j) {
+                    *x += d;
+                }
+                let (pj, hj) = momenta(&after, &sj);
+                let ejected_from = if relative_to_after { &sj } else { &s };
+                let (pe, he) = ejected_momenta(ejected_from, &port, -delta_m);
+                assert!(norm(sub(add(pj, pe), p0)) < 1e-12 * norm(p0));
+                assert!(norm(sub(add(hj, he), h0)) < 1e-12 * norm(h0));
+            };
             let ja = impulse_eq52(&mp, &s, &port, delta_m);
-            let mut sa = s;
-            for (x, d) in sa[6..].iter_mut().zip(ja) {
-                *x += d;
-            }
-            let (pa, ha) = momenta(&after, &sa);
-            let (psa, hsa) = ejected_momenta(&sa, &port, -delta_m);
-            assert!(norm(sub(add(pa, psa), p0)) < 1e-12 * norm(p0));
-            assert!(norm(sub(add(ha, hsa), h0)) < 1e-12 * norm(h0));
-
+            conserves(ja, true);
             let jb = impulse_pre_motion_relative(&mp, &port, delta_m);
-            let mut sb = s;
-            for (x, d) in sb[6..].iter_mut().zip(jb) {
-                *x += d;
-            }
-            let (pb, hb) = momenta(&after, &sb);
-            let (psb, hsb) = ejected_momenta(&s, &port, -delta_m);
-            assert!(norm(sub(add(pb, psb), p0)) < 1e-12 * norm(p0));
-            assert!(norm(sub(add(hb, hsb), h0)) < 1e-12 * norm(h0));
+            conserves(jb, false);
 
             // the jump does not depend on the state
-            let other = impulse_eq52(&mp, &random_state(&mut rng), &port, delta_m);
+            let other = impulse_eq52(&mp, &random_state(rng), &port, delta_m);
             assert_eq!(ja, other);
 
             // the paper's form Δx = m₀ A₅₂⁻¹ [V_R; r_e × V_R] literally: A₅₂ Δx
             let a52 = matrix_eq52(&mp);
             let rv = cross(port.r_e, port.v_rel);
-            let rhs = [
-                port.v_rel[0],
-                port.v_rel[1],
-                port.v_rel[2],
-                rv[0],
-                rv[1],
-                rv[2],
-            ];
+            let rhs = stack(port.v_rel, rv);
             for (i, row) in a52.iter().enumerate() {
                 let lhs: f64 = row.iter().zip(ja).map(|(a, d)| a * d).sum();
                 assert!((lhs - delta_m * rhs[i]).abs() < 1e-10 * (1.0 + (delta_m * rhs[i]).abs()));
             }
             gap = nan_max(gap, max_rel_diff(&ja, &jb) / (-delta_m / mp.m));
-        }
+        });
         // A and B differ by O(μ/m) relative to the jump
         assert!(gap > 0.1, "{gap}");
     }
@@ -1450,11 +1451,10 @@ mod tests {
     /// (finite differences, no ejection).
     #[test]
     fn shifted_cg_velocity_is_the_velocity_of_the_cg_point() {
-        let mut rng = TestRng::new(64);
-        for _ in 0..50 {
-            let mp = random_mass_properties(&mut rng);
-            let port = random_port(&mut rng);
-            let s = random_state(&mut rng);
+        for_draws(64, 50, |rng| {
+            let mp = random_mass_properties(rng);
+            let port = random_port(rng);
+            let s = random_state(rng);
             let v1 = shifted_cg_velocity(&s, mp.cg);
             let om = [s[9], s[10], s[11]];
             let [x, y, z] = mp.cg;
@@ -1476,7 +1476,7 @@ mod tests {
                 norm(sub(rate, expect)) < 1e-6 * (1.0 + norm(expect)),
                 "{rate:?} {expect:?}"
             );
-        }
+        });
     }
 
     /// Deliverable 7: on the same motion the shifted-CG equations give the
@@ -1487,13 +1487,9 @@ mod tests {
     /// moment transfer `−r_cg × F`.
     #[test]
     fn shifted_cg_equations_match_transported_newton_euler() {
-        let mut rng = TestRng::new(63);
-        let mut worst: f64 = 0.0;
-        for _ in 0..500 {
-            let mp = random_mass_properties(&mut rng);
-            let s = random_state(&mut rng);
-            let port = random_port(&mut rng);
-            let (mdot, f, mo) = random_flow_and_loads(&mut rng);
+        let worst = worst_over(&mut TestRng::new(63), 500, |rng| {
+            let (mp, s, port) = random_body(rng);
+            let (mdot, f, mo) = random_flow_and_loads(rng);
             let g = 9.81;
             let a = accelerations_newton_euler(&mp, &s, &port, &Loads::new(mdot, f, mo, g));
             let om = [s[9], s[10], s[11]];
@@ -1503,18 +1499,18 @@ mod tests {
                 add([a[0], a[1], a[2]], cross(wd, mp.cg)),
                 cross(om, rcg_dot),
             );
-            let expect = [vd_cg[0], vd_cg[1], vd_cg[2], wd[0], wd[1], wd[2]];
+            let expect = stack(vd_cg, wd);
             let sc = shifted_cg_state(&s, mp.cg);
             let got = accelerations_shifted_cg(&mp, &sc, &port, &Loads::new(mdot, f, mo, g));
-            worst = nan_max(worst, max_rel_diff(&got, &expect));
+            let transported = max_rel_diff(&got, &expect);
 
             // the printed reading: right with ṁ = 0 and no force
             let a0 = accelerations_newton_euler(&mp, &s, &port, &Loads::new(0.0, [0.0; 3], mo, g));
             let wd0 = [a0[3], a0[4], a0[5]];
             let vd0 = add([a0[0], a0[1], a0[2]], cross(wd0, mp.cg));
             let printed = accelerations_shifted_cg_as_printed(&mp, &sc, [0.0; 3], mo, g);
-            let e0 = [vd0[0], vd0[1], vd0[2], wd0[0], wd0[1], wd0[2]];
-            worst = nan_max(worst, max_rel_diff(&printed, &e0));
+            let e0 = stack(vd0, wd0);
+            let printed_reading = max_rel_diff(&printed, &e0);
             // ...and with a force it misses I_cg⁻¹ (r_cg × F) in ω̇
             let full = accelerations_shifted_cg(&mp, &sc, &port, &Loads::new(0.0, f, mo, g));
             let printed = accelerations_shifted_cg_as_printed(&mp, &sc, f, mo, g);
@@ -1524,9 +1520,9 @@ mod tests {
                 let d = printed[3 + k] - full[3 + k];
                 assert!((d - miss[k]).abs() < 1e-10 * (1.0 + miss[k].abs()));
             }
-        }
-        println!("shifted-CG vs transported Newton–Euler: {worst:.2e}");
-        assert!(worst < 1e-13, "{worst:e}");
+            nan_max(transported, printed_reading)
+        });
+        assert_worst("shifted-CG vs transported Newton–Euler:", worst, 1e-13);
     }
 
     /// The two formulations integrated side by side through a continuous
@@ -1544,15 +1540,7 @@ mod tests {
         // [o-state (12), V′ (3), ω (3) of the shifted form, m, r_cg, I_o]
         const N: usize = 12 + 6 + 13;
         let rhs = |x: &[f64; N]| -> [f64; N] {
-            let mp = MassProperties {
-                m: x[18],
-                cg: [x[19], x[20], x[21]],
-                inertia_o: [
-                    [x[22], x[23], x[24]],
-                    [x[25], x[26], x[27]],
-                    [x[28], x[29], x[30]],
-                ],
-            };
+            let mp = read_mass_properties(&x[18..]);
             let s: [f64; 12] = std::array::from_fn(|i| x[i]);
             let mut sc = s;
             sc[6..12].copy_from_slice(&x[12..18]);
@@ -1570,18 +1558,14 @@ mod tests {
                 &Loads::new(mdot, f, mo, g),
             ));
             let (md, rd, id) = mass_property_rates(&mp, &port, mdot);
-            d[18] = md;
-            d[19..22].copy_from_slice(&rd);
-            d[22..].copy_from_slice(&id.concat());
+            write_mass_properties(md, rd, &id, &mut d[18..]);
             d
         };
         let mut x = [0.0; N];
         x[..12].copy_from_slice(&s0);
         x[12..15].copy_from_slice(&shifted_cg_velocity(&s0, mp0.cg));
         x[15..18].copy_from_slice(&s0[9..]);
-        x[18] = mp0.m;
-        x[19..22].copy_from_slice(&mp0.cg);
-        x[22..].copy_from_slice(&mp0.inertia_o.concat());
+        write_mass_properties(mp0.m, mp0.cg, &mp0.inertia_o, &mut x[18..]);
         for _ in 0..2000 {
             x = rk4_step(rhs, &x, 1e-3);
         }
