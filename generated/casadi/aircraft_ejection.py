@@ -20,9 +20,12 @@ KERNELS = {
     "forcing": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (6, 1)),
     "qdot": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (6, 1)),
     "udot": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (6, 1)),
+    "solve": ([("m", 36, False), ("f", 6, False)], (6, 1)),
     "impulse_response": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (6, 1)),
     "mass_property_rates": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (10, 1)),
     "jacobian_state": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (12, 12)),
+    "jacobian_state_q": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (12, 6)),
+    "jacobian_state_u": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (12, 6)),
     "jacobian_inputs": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (12, 11)),
     "rhs": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (12, 1)),
     "rhs_with_mass": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (22, 1)),
@@ -232,6 +235,45 @@ def udot(t, q, u, params, specified, inputs):
         v56,
         v55,
         (v54 * v53),
+    ]
+    return _vector(out)
+
+
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (1.0 / m[7])
+    v1 = (1.0 / m[14])
+    v2 = ((m[21] - (v0 * (m[19] * m[19]))) - (v1 * (m[20] * m[20])))
+    v3 = (v1 * m[20])
+    v4 = (m[27] - (v3 * m[26]))
+    v5 = (1.0 / m[0])
+    v6 = (1.0 / v2)
+    v7 = (((m[28] - (v5 * (m[24] * m[24]))) - (v1 * (m[26] * m[26]))) - (v6 * (v4 * v4)))
+    v8 = (v0 * m[19])
+    v9 = (m[33] - (v8 * m[31]))
+    v10 = (v5 * m[24])
+    v11 = (v6 * v4)
+    v12 = ((m[34] - (v10 * m[30])) - (v11 * v9))
+    v13 = (1.0 / v7)
+    v14 = ((((m[35] - (v5 * (m[30] * m[30]))) - (v0 * (m[31] * m[31]))) - (v6 * (v9 * v9))) - (v13 * (v12 * v12)))
+    v15 = ((f[3] - (v8 * f[1])) - (v3 * f[2]))
+    v16 = (v1 * m[26])
+    v17 = (((f[4] - (v10 * f[0])) - (v16 * f[2])) - (v11 * v15))
+    v18 = (v5 * m[30])
+    v19 = (v0 * m[31])
+    v20 = (v6 * v9)
+    v21 = (v13 * v12)
+    v22 = ((((f[5] - (v18 * f[0])) - (v19 * f[1])) - (v20 * v15)) - (v21 * v17))
+    v23 = (1.0 / v14)
+    v24 = ((v13 * v17) - ((v21 * v23) * v22))
+    v25 = (((v6 * v15) - (v11 * v24)) - ((v20 * v23) * v22))
+    out = [
+        (((v5 * f[0]) - (v10 * v24)) - ((v18 * v23) * v22)),
+        (((v0 * f[1]) - (v8 * v25)) - ((v19 * v23) * v22)),
+        (((v1 * f[2]) - (v3 * v25)) - (v16 * v24)),
+        v25,
+        v24,
+        (v23 * v22),
     ]
     return _vector(out)
 
@@ -542,6 +584,281 @@ def jacobian_state(t, q, u, params, specified, inputs):
         (v73 * v89),
     ]
     return _matrix(out, 12, 12)
+
+
+def jacobian_state_q(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂q (row-major): the first 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (params[2] * params[2])
+    v2 = (params[3] * params[3])
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = ((params[5] - v8) - (v12 * (v10 * v10)))
+    v14 = (params[0] * (v7 + v1))
+    v15 = ((v9 * params[3]) - params[9])
+    v16 = ((((params[0] * params[2]) * params[3]) - params[8]) - ((v12 * v10) * v15))
+    v17 = ca.cos(q[4])
+    v18 = ca.cos(q[5])
+    v19 = ca.sin(q[5])
+    v20 = ca.sin(q[4])
+    v21 = ca.cos(q[3])
+    v22 = ca.sin(q[3])
+    v23 = (v18 * v20)
+    v24 = (v23 * v22)
+    v25 = (v19 * v21)
+    v26 = ((v19 * v22) + (v23 * v21))
+    v27 = (v19 * v20)
+    v28 = (v27 * v21)
+    v29 = (v18 * v22)
+    v30 = (u[0] * v18)
+    v31 = (u[0] * v19)
+    v32 = (u[4] * v22)
+    v33 = (u[5] * v21)
+    v34 = (v32 + v33)
+    v35 = ca.tan(q[4])
+    v36 = ((u[4] * v21) - (u[5] * v22))
+    v37 = (params[13] * v17)
+    v38 = (params[13] * v20)
+    v39 = ((-(v18 * v21)) - (v27 * v22))
+    v40 = (1.0 / v17)
+    out = [
+        0.0,
+        0.0,
+        0.0,
+        ((u[1] * v26) + (u[2] * (v25 - v24))),
+        (((((u[1] * v18) * v17) * v22) + (((u[2] * v18) * v17) * v21)) - (v30 * v20)),
+        (((u[1] * v39) + (u[2] * (v29 - v28))) - (v31 * v17)),
+        0.0,
+        0.0,
+        0.0,
+        ((u[1] * (v28 - v29)) + (u[2] * v39)),
+        (((((u[1] * v19) * v17) * v22) + (((u[2] * v19) * v17) * v21)) - (v31 * v20)),
+        (((v30 * v17) + (u[1] * (v24 - v25))) + (u[2] * v26)),
+        0.0,
+        0.0,
+        0.0,
+        (((u[1] * v17) * v21) - ((u[2] * v17) * v22)),
+        (((-((u[1] * v20) * v22)) - ((u[2] * v20) * v21)) - (u[0] * v17)),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (v35 * v36),
+        (v34 * ((v35 * v35) + 1.0)),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        ((-v32) - v33),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (v40 * v36),
+        (((v40 * v40) * v20) * v34),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (-v37),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (v37 * v21),
+        (-(v38 * v22)),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (-(v37 * v22)),
+        (-(v38 * v21)),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ]
+    return _matrix(out, 12, 6)
+
+
+def jacobian_state_u(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (params[2] * params[2])
+    v2 = (params[3] * params[3])
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = (params[5] - v8)
+    v14 = (v13 - (v12 * (v10 * v10)))
+    v15 = (params[0] * (v7 + v1))
+    v16 = ((v9 * params[3]) - params[9])
+    v17 = (v12 * v10)
+    v18 = (((params[0] * params[2]) * params[3]) - params[8])
+    v19 = (v18 - (v17 * v16))
+    v20 = (1.0 / v14)
+    v21 = (params[6] - v15)
+    v22 = ((v21 - (v12 * (v16 * v16))) - (v20 * (v19 * v19)))
+    v23 = ca.cos(q[4])
+    v24 = ca.cos(q[5])
+    v25 = ca.sin(q[5])
+    v26 = ca.sin(q[4])
+    v27 = ca.cos(q[3])
+    v28 = ca.sin(q[3])
+    v29 = (v24 * v26)
+    v30 = (v25 * v26)
+    v31 = ca.tan(q[4])
+    v32 = (params[3] * u[4])
+    v33 = (params[2] * u[5])
+    v34 = (params[1] * u[5])
+    v35 = (params[3] * u[3])
+    v36 = (params[2] * u[3])
+    v37 = (params[1] * u[4])
+    v38 = (u[3] * v6)
+    v39 = (u[4] * v10)
+    v40 = (u[5] * v16)
+    v41 = (u[3] * v10)
+    v42 = (u[4] * v13)
+    v43 = (u[5] * v18)
+    v44 = (u[3] * v16)
+    v45 = (u[4] * v18)
+    v46 = (u[5] * v21)
+    v47 = (params[2] * u[4])
+    v48 = (params[3] * u[5])
+    v49 = (u[4] * v16)
+    v50 = (u[5] * v10)
+    v51 = (v50 - v49)
+    v52 = (((((2.0 * v44) + v45) + v46) - (u[5] * v6)) - (v17 * v51))
+    v53 = (v12 * v16)
+    v54 = (v20 * v19)
+    v55 = ((((((u[4] * v6) - (2.0 * v41)) - v42) - v43) - (v53 * v51)) - (v54 * v52))
+    v56 = (1.0 / v22)
+    v57 = (v54 * v56)
+    v58 = ((v20 * v52) - (v57 * v55))
+    v59 = (v53 * v56)
+    v60 = (((v12 * v51) - (v17 * v58)) - (v59 * v55))
+    v61 = (params[1] * v56)
+    v62 = (params[2] * v56)
+    v63 = (params[1] * u[3])
+    v64 = (u[3] * v18)
+    v65 = ((((u[5] * v13) - v44) - v46) - (2.0 * v45))
+    v66 = ((v64 - v50) - (v17 * v65))
+    v67 = (((((v38 + v40) + (2.0 * v39)) - (u[3] * v13)) - (v53 * v65)) - (v54 * v66))
+    v68 = ((v20 * v66) - (v57 * v67))
+    v69 = (((v12 * v65) - (v17 * v68)) - (v59 * v67))
+    v70 = (((v41 + v42) + (2.0 * v43)) - (u[4] * v21))
+    v71 = (((((u[3] * v21) - v38) - v39) - (v17 * v70)) - (2.0 * v40))
+    v72 = (((v49 - v64) - (v53 * v70)) - (v54 * v71))
+    v73 = ((v20 * v71) - (v57 * v72))
+    v74 = (((v12 * v70) - (v17 * v73)) - (v59 * v72))
+    v75 = (1.0 / v23)
+    out = [
+        (v24 * v23),
+        ((v29 * v28) - (v25 * v27)),
+        ((v25 * v28) + (v29 * v27)),
+        0.0,
+        0.0,
+        0.0,
+        (v25 * v23),
+        ((v24 * v27) + (v30 * v28)),
+        ((v30 * v27) - (v24 * v28)),
+        0.0,
+        0.0,
+        0.0,
+        (-v26),
+        (v23 * v28),
+        (v23 * v27),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        (v28 * v31),
+        (v27 * v31),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v27,
+        (-v28),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (v75 * v28),
+        (v75 * v27),
+        0.0,
+        u[5],
+        (-u[4]),
+        ((((v62 * v55) - v47) - v48) - (params[3] * v58)),
+        (((((v62 * v67) + (2.0 * v37)) - u[2]) - v36) - (params[3] * v68)),
+        ((((u[1] + (v62 * v72)) + (2.0 * v34)) - v35) - (params[3] * v73)),
+        (-u[5]),
+        0.0,
+        u[3],
+        ((((u[2] + (params[3] * v60)) + (2.0 * v36)) - v37) - (v61 * v55)),
+        ((((params[3] * v69) - v48) - v63) - (v61 * v67)),
+        (((((params[3] * v74) + (2.0 * v33)) - u[0]) - v32) - (v61 * v72)),
+        u[4],
+        (-u[3]),
+        0.0,
+        (((((params[1] * v58) + (2.0 * v35)) - u[1]) - v34) - (params[2] * v60)),
+        ((((u[0] + (params[1] * v68)) + (2.0 * v32)) - v33) - (params[2] * v69)),
+        ((((params[1] * v73) - v47) - v63) - (params[2] * v74)),
+        0.0,
+        0.0,
+        0.0,
+        v60,
+        v69,
+        v74,
+        0.0,
+        0.0,
+        0.0,
+        v58,
+        v68,
+        v73,
+        0.0,
+        0.0,
+        0.0,
+        (v56 * v55),
+        (v56 * v67),
+        (v56 * v72),
+    ]
+    return _matrix(out, 12, 6)
 
 
 def jacobian_inputs(t, q, u, params, specified, inputs):

@@ -20,9 +20,12 @@ KERNELS = {
     "forcing": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (1, 1)),
     "qdot": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (2, 1)),
     "udot": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (1, 1)),
+    "solve": ([("m", 1, False), ("f", 1, False)], (1, 1)),
     "dependent_speeds": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (1, 1)),
     "configuration_residuals": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (1, 1)),
     "jacobian_state": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (3, 3)),
+    "jacobian_state_q": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (3, 2)),
+    "jacobian_state_u": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (3, 1)),
     "rhs": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (3, 1)),
 }
 
@@ -82,6 +85,14 @@ def udot(t, q, u, params, specified, inputs):
     return _vector(out)
 
 
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    out = [
+        (f[0] / m[0]),
+    ]
+    return _vector(out)
+
+
 def dependent_speeds(t, q, u, params, specified, inputs):
     "The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes."
     v0 = ca.fabs((2.0 * q[1]))
@@ -128,6 +139,46 @@ def jacobian_state(t, q, u, params, specified, inputs):
         ((v13 * v11) * (-(2.0 * (v14 + (v8 * u[0]))))),
     ]
     return _matrix(out, 3, 3)
+
+
+def jacobian_state_q(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂q (row-major): the first 2 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale."
+    v0 = ca.fabs((2.0 * q[1]))
+    v1 = (q[0] * q[0])
+    v2 = (1.0 / q[1])
+    v3 = (v2 * v2)
+    v4 = (params[0] * v1)
+    v5 = (params[0] + (v4 * v3))
+    v6 = (u[0] * u[0])
+    v7 = (v2 * v3)
+    v8 = ((-(params[0] * params[2])) - (params[0] * ((-(v2 * v6)) - ((v1 * v7) * v6))))
+    v9 = (v3 * v3)
+    v10 = (1.0 / v5)
+    v11 = (q[0] * v3)
+    out = [
+        0.0,
+        0.0,
+        (-(v2 * u[0])),
+        (v11 * u[0]),
+        (v10 * ((2.0 * ((((v4 * v7) * v10) * v8) - ((v4 * v9) * v6))) - (v2 * v8))),
+        (v10 * (((v11 * v8) + (((params[0] * q[0]) * v2) * ((v3 * v6) + (3.0 * ((v1 * v9) * v6))))) - (2.0 * ((((params[0] * (q[0] * v1)) * v9) * v10) * v8)))),
+    ]
+    return _matrix(out, 3, 2)
+
+
+def jacobian_state_u(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale."
+    v0 = ca.fabs((2.0 * q[1]))
+    v1 = (q[0] * q[0])
+    v2 = (1.0 / q[1])
+    v3 = (v2 * v2)
+    v4 = (params[0] + ((params[0] * v1) * v3))
+    out = [
+        1.0,
+        (-(q[0] * v2)),
+        ((((params[0] * q[0]) * v2) * (-(2.0 * ((v2 * u[0]) + ((v1 * (v2 * v3)) * u[0]))))) / v4),
+    ]
+    return _matrix(out, 3, 1)
 
 
 def rhs(t, q, u, params, specified, inputs):

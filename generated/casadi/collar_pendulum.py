@@ -20,8 +20,11 @@ KERNELS = {
     "forcing": ([("t", 1, True), ("q", 1, False), ("u", 1, False), ("params", 4, False), ("specified", 3, False), ("inputs", 0, False)], (1, 1)),
     "qdot": ([("t", 1, True), ("q", 1, False), ("u", 1, False), ("params", 4, False), ("specified", 3, False), ("inputs", 0, False)], (1, 1)),
     "udot": ([("t", 1, True), ("q", 1, False), ("u", 1, False), ("params", 4, False), ("specified", 3, False), ("inputs", 0, False)], (1, 1)),
+    "solve": ([("m", 1, False), ("f", 1, False)], (1, 1)),
     "constraint_forces": ([("t", 1, True), ("q", 1, False), ("u", 1, False), ("params", 4, False), ("specified", 3, False), ("inputs", 0, False)], (2, 1)),
     "jacobian_state": ([("t", 1, True), ("q", 1, False), ("u", 1, False), ("params", 4, False), ("specified", 3, False), ("inputs", 0, False)], (2, 2)),
+    "jacobian_state_q": ([("t", 1, True), ("q", 1, False), ("u", 1, False), ("params", 4, False), ("specified", 3, False), ("inputs", 0, False)], (2, 1)),
+    "jacobian_state_u": ([("t", 1, True), ("q", 1, False), ("u", 1, False), ("params", 4, False), ("specified", 3, False), ("inputs", 0, False)], (2, 1)),
     "rhs": ([("t", 1, True), ("q", 1, False), ("u", 1, False), ("params", 4, False), ("specified", 3, False), ("inputs", 0, False)], (2, 1)),
 }
 
@@ -74,6 +77,14 @@ def udot(t, q, u, params, specified, inputs):
     return _vector(out)
 
 
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    out = [
+        (f[0] / m[0]),
+    ]
+    return _vector(out)
+
+
 def constraint_forces(t, q, u, params, specified, inputs):
     "Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
@@ -98,6 +109,27 @@ def jacobian_state(t, q, u, params, specified, inputs):
         (-(2.0 * (((params[1] * specified[0]) * specified[1]) * v2))),
     ]
     return _matrix(out, 2, 2)
+
+
+def jacobian_state_q(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂q (row-major): the first 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
+    v1 = ca.cos(q[0])
+    out = [
+        0.0,
+        (((-(0.5 * (((params[0] * params[2]) * params[3]) * v1))) - (((params[1] * params[3]) * specified[0]) * v1)) / v0),
+    ]
+    return _matrix(out, 2, 1)
+
+
+def jacobian_state_u(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
+    out = [
+        1.0,
+        (-((2.0 * ((params[1] * specified[0]) * specified[1])) / v0)),
+    ]
+    return _matrix(out, 2, 1)
 
 
 def rhs(t, q, u, params, specified, inputs):

@@ -13,13 +13,14 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "helicopter"
-DECLARATION_HASH = "682babb303131b48"
+DECLARATION_HASH = "39cbe98387bce1b1"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (9, 9)),
     "forcing": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (9, 1)),
     "qdot": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (9, 1)),
     "udot": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (9, 1)),
+    "solve": ([("m", 81, False), ("f", 9, False)], (9, 1)),
     "outputs": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (19, 1)),
     "jacobian_state": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (18, 18)),
     "jacobian_inputs": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (18, 4)),
@@ -1638,6 +1639,75 @@ def udot(q, u, params, inputs):
         (v31 * v754),
         (v42 * v753),
         (v752 * v751),
+    ]
+    return _vector(out)
+
+
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale."
+    v0 = ca.fabs(m[0])
+    v1 = ca.fabs(m[10])
+    v2 = ca.fabs(m[20])
+    v3 = ca.fabs(m[30])
+    v4 = ca.fabs(m[40])
+    v5 = (1.0 / m[30])
+    v6 = (v5 * m[32])
+    v7 = (m[50] - (v6 * m[48]))
+    v8 = (v5 * m[33])
+    v9 = (m[51] - (v8 * m[48]))
+    v10 = (v5 * m[35])
+    v11 = (m[53] - (v10 * m[48]))
+    v12 = ca.fabs(v7)
+    v13 = (1.0 / m[0])
+    v14 = (1.0 / m[20])
+    v15 = (m[59] - (v6 * m[57]))
+    v16 = (v10 * m[57])
+    v17 = (1.0 / m[40])
+    v18 = (v17 * m[42])
+    v19 = (v17 * m[43])
+    v20 = (v19 * m[58])
+    v21 = (1.0 / v7)
+    v22 = (v21 * v9)
+    v23 = ((((((-((v13 * m[6]) * m[54])) - ((v14 * m[24]) * m[56])) - (v8 * m[57])) - (v18 * m[58])) - (v22 * v15)) + 1.0)
+    v24 = (v21 * v11)
+    v25 = (v24 * v15)
+    v26 = ca.fabs(v23)
+    v27 = ((-v16) - v25)
+    v28 = (1.0 / v23)
+    v29 = (((((v17 * v17) * m[42]) * m[43]) * m[58]) * m[67])
+    v30 = (((-(v19 * m[67])) - (v29 * v28)) + 1.0)
+    v31 = ((v18 * m[67]) * v28)
+    v32 = (v31 * v27)
+    v33 = ca.fabs(v30)
+    v34 = (m[77] - (v6 * m[75]))
+    v35 = ((-(v8 * m[75])) - (v22 * v34))
+    v36 = (1.0 / v30)
+    v37 = (((((-(v10 * m[75])) - (v24 * v34)) - ((v28 * v27) * v35)) - ((((v29 * (v28 * v28)) * v27) * v35) * v36)) + 1.0)
+    v38 = ca.fabs(v37)
+    v39 = ((v13 * m[54]) * f[0])
+    v40 = ((v14 * m[56]) * f[2])
+    v41 = (f[5] - ((v5 * m[48]) * f[3]))
+    v42 = ((v5 * m[57]) * f[3])
+    v43 = ((v17 * m[58]) * f[4])
+    v44 = (v21 * v41)
+    v45 = (v44 * v15)
+    v46 = (((((f[6] - v39) - v40) - v42) - v43) - v45)
+    v47 = ((f[7] + (v31 * v46)) - ((v17 * m[67]) * f[4]))
+    v48 = ((((f[8] - ((v5 * m[75]) * f[3])) - (v44 * v34)) - ((v28 * v46) * v35)) - ((((v20 * v28) * v35) * v36) * v47))
+    v49 = (1.0 / v37)
+    v50 = (v47 - ((v32 * v49) * v48))
+    v51 = (((((((f[6] + ((v20 * v36) * v50)) - v39) - v40) - v42) - v43) - v45) - ((v27 * v49) * v48))
+    v52 = ((v41 - ((v9 * v28) * v51)) - ((v11 * v49) * v48))
+    out = [
+        (v13 * (f[0] - ((m[6] * v28) * v51))),
+        (f[1] / m[10]),
+        (v14 * (f[2] - ((m[24] * v28) * v51))),
+        (v5 * (((f[3] - ((m[32] * v21) * v52)) - ((m[33] * v28) * v51)) - ((m[35] * v49) * v48))),
+        (v17 * ((f[4] - ((m[42] * v28) * v51)) - ((m[43] * v36) * v50))),
+        (v21 * v52),
+        (v28 * v51),
+        (v36 * v50),
+        (v49 * v48),
     ]
     return _vector(out)
 

@@ -20,8 +20,11 @@ KERNELS = {
     "forcing": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (1, 1)),
     "qdot": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (2, 1)),
     "udot": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (1, 1)),
+    "solve": ([("m", 1, False), ("f", 1, False)], (1, 1)),
     "outputs": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (1, 1)),
     "jacobian_state": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (3, 3)),
+    "jacobian_state_q": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (3, 2)),
+    "jacobian_state_u": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (3, 1)),
     "jacobian_inputs": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (3, 1)),
     "rhs": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (3, 1)),
 }
@@ -74,6 +77,14 @@ def udot(t, q, u, params, specified, inputs):
     return _vector(out)
 
 
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    out = [
+        (f[0] / m[0]),
+    ]
+    return _vector(out)
+
+
 def outputs(t, q, u, params, specified, inputs):
     "The declared outputs."
     out = [
@@ -98,6 +109,32 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
     ]
     return _matrix(out, 3, 3)
+
+
+def jacobian_state_q(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂q (row-major): the first 2 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] * (params[1] * params[1]))
+    v1 = (1.0 / params[1])
+    out = [
+        0.0,
+        0.0,
+        0.0,
+        (-(1.0 / params[3])),
+        (-((v1 * params[2]) * ca.cos(q[0]))),
+        ((v1 * v1) / params[0]),
+    ]
+    return _matrix(out, 3, 2)
+
+
+def jacobian_state_u(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] * (params[1] * params[1]))
+    out = [
+        1.0,
+        0.0,
+        0.0,
+    ]
+    return _matrix(out, 3, 1)
 
 
 def jacobian_inputs(t, q, u, params, specified, inputs):

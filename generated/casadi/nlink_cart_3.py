@@ -20,7 +20,10 @@ KERNELS = {
     "forcing": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (4, 1)),
     "qdot": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (4, 1)),
     "udot": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (4, 1)),
+    "solve": ([("m", 16, False), ("f", 4, False)], (4, 1)),
     "jacobian_state": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (8, 8)),
+    "jacobian_state_q": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (8, 4)),
+    "jacobian_state_u": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (8, 4)),
     "jacobian_inputs": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (8, 1)),
     "rhs": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (8, 1)),
 }
@@ -179,6 +182,38 @@ def udot(t, q, u, params, specified, inputs):
         v52,
         v51,
         (v50 * v49),
+    ]
+    return _vector(out)
+
+
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (1.0 / m[0])
+    v1 = (m[5] - (v0 * (m[4] * m[4])))
+    v2 = (v0 * m[4])
+    v3 = (m[9] - (v2 * m[8]))
+    v4 = (1.0 / v1)
+    v5 = ((m[10] - (v0 * (m[8] * m[8]))) - (v4 * (v3 * v3)))
+    v6 = (m[13] - (v2 * m[12]))
+    v7 = (v0 * m[8])
+    v8 = (v4 * v3)
+    v9 = ((m[14] - (v7 * m[12])) - (v8 * v6))
+    v10 = (1.0 / v5)
+    v11 = (((m[15] - (v0 * (m[12] * m[12]))) - (v4 * (v6 * v6))) - (v10 * (v9 * v9)))
+    v12 = (f[1] - (v2 * f[0]))
+    v13 = ((f[2] - (v7 * f[0])) - (v8 * v12))
+    v14 = (v0 * m[12])
+    v15 = (v4 * v6)
+    v16 = (v10 * v9)
+    v17 = (((f[3] - (v14 * f[0])) - (v15 * v12)) - (v16 * v13))
+    v18 = (1.0 / v11)
+    v19 = ((v10 * v13) - ((v16 * v18) * v17))
+    v20 = (((v4 * v12) - (v8 * v19)) - ((v15 * v18) * v17))
+    out = [
+        ((((v0 * f[0]) - (v2 * v20)) - (v7 * v19)) - ((v14 * v18) * v17)),
+        v20,
+        v19,
+        (v18 * v17),
     ]
     return _vector(out)
 
@@ -379,6 +414,246 @@ def jacobian_state(t, q, u, params, specified, inputs):
         (v59 * v124),
     ]
     return _matrix(out, 8, 8)
+
+
+def jacobian_state_q(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂q (row-major): the first 4 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] + (3.0 * params[1]))
+    v1 = ca.cos(q[1])
+    v2 = (params[2] * params[2])
+    v3 = (params[1] * v2)
+    v4 = (v1 * v1)
+    v5 = (1.0 / v0)
+    v6 = ((params[1] * params[1]) * v2)
+    v7 = (v3 * 1.4210854715202004e-14)
+    v8 = (v3 - v7)
+    v9 = (9.0 * ((v6 * v4) * v5))
+    v10 = ca.sin(q[1])
+    v11 = ca.cos(q[2])
+    v12 = ca.sin(q[2])
+    v13 = (v3 * v1)
+    v14 = (v3 * v10)
+    v15 = (v6 * v1)
+    v16 = ((2.0 * ((v13 * v11) + (v14 * v12))) - (6.0 * ((v15 * v11) * v5)))
+    v17 = (1.0 / ((3.0 * v3) - v9))
+    v18 = (v17 * (v16 * v16))
+    v19 = (v11 * v11)
+    v20 = (4.0 * ((v6 * v19) * v5))
+    v21 = ca.cos(q[3])
+    v22 = ca.sin(q[3])
+    v23 = (v3 * v11)
+    v24 = (v3 * v12)
+    v25 = (((v13 * v21) + (v14 * v22)) - (3.0 * ((v15 * v21) * v5)))
+    v26 = (v17 * v16)
+    v27 = ((((v23 * v21) + (v24 * v22)) - (v26 * v25)) - (2.0 * (((v6 * v11) * v21) * v5)))
+    v28 = (v21 * v21)
+    v29 = (1.0 / (((2.0 * v3) - v18) - v20))
+    v30 = (((v3 - ((v6 * v28) * v5)) - (v17 * (v25 * v25))) - (v29 * (v27 * v27)))
+    v31 = (params[1] * params[2])
+    v32 = (v31 * params[3])
+    v33 = (u[1] * u[1])
+    v34 = (params[2] * v33)
+    v35 = (u[2] * u[2])
+    v36 = (params[2] * v35)
+    v37 = (u[3] * u[3])
+    v38 = (params[2] * v37)
+    v39 = ((-(v34 * v10)) - (v36 * v12))
+    v40 = (v39 - (v38 * v22))
+    v41 = (v31 * v33)
+    v42 = (((inputs[0] + (v41 * v10)) - (params[1] * v39)) - (params[1] * v40))
+    v43 = ((v34 * v1) + (v36 * v11))
+    v44 = (v31 * v1)
+    v45 = (v31 * v10)
+    v46 = (v43 + (v38 * v21))
+    v47 = (v31 * v11)
+    v48 = (v31 * v12)
+    v49 = (v31 * v21)
+    v50 = (v31 * v22)
+    v51 = (v44 * v5)
+    v52 = (((((-(3.0 * ((v32 * v10) + (v51 * v42)))) - (v44 * v39)) - (v45 * v43)) - (v44 * v40)) - (v45 * v46))
+    v53 = (v47 * v5)
+    v54 = ((((((-(2.0 * ((v32 * v12) + (v53 * v42)))) - (v47 * v39)) - (v48 * v43)) - (v47 * v40)) - (v48 * v46)) - (v26 * v52))
+    v55 = (v49 * v5)
+    v56 = (v17 * v25)
+    v57 = (v29 * v27)
+    v58 = ((((((-(v32 * v22)) - (v49 * v40)) - (v50 * v46)) - (v55 * v42)) - (v56 * v52)) - (v57 * v54))
+    v59 = (1.0 / v30)
+    v60 = (v57 * v59)
+    v61 = ((v29 * v54) - (v60 * v58))
+    v62 = (v56 * v59)
+    v63 = (((v17 * v52) - (v26 * v61)) - (v62 * v58))
+    v64 = (v55 * v59)
+    v65 = ((((v5 * v42) - (v64 * v58)) - (3.0 * (v51 * v63))) - (2.0 * (v53 * v61)))
+    v66 = (v3 * v33)
+    v67 = (v14 * v11)
+    v68 = (v13 * v12)
+    v69 = (2.0 * (v68 - v67))
+    v70 = (v14 * v21)
+    v71 = (v13 * v22)
+    v72 = (v71 - v70)
+    v73 = (v66 * v1)
+    v74 = (v66 * v10)
+    v75 = (3.0 * ((v41 * v1) + (v45 * v63)))
+    v76 = (v59 * v58)
+    v77 = ((((((((v45 * v39) + (v45 * v40)) + (2.0 * ((v66 * v4) + (v66 * (v10 * v10))))) - (3.0 * (((v32 * v1) + (v51 * v75)) - (v45 * v65)))) - (v44 * v43)) - (v44 * v46)) - (v61 * v69)) - (v76 * v72))
+    v78 = (((2.0 * (((v73 * v11) + (v74 * v12)) - (v53 * v75))) - (v63 * v69)) - (v26 * v77))
+    v79 = ((((((v73 * v21) + (v74 * v22)) - (v63 * v72)) - (v55 * v75)) - (v56 * v77)) - (v57 * v78))
+    v80 = ((v29 * v78) - (v60 * v79))
+    v81 = (((v17 * v77) - (v26 * v80)) - (v62 * v79))
+    v82 = (v3 * v35)
+    v83 = (2.0 * (v67 - v68))
+    v84 = (v24 * v21)
+    v85 = (v23 * v22)
+    v86 = (v85 - v84)
+    v87 = (2.0 * (((v31 * v35) * v11) + (v48 * v61)))
+    v88 = (((2.0 * (((v82 * v1) * v11) + ((v82 * v10) * v12))) - (v61 * v83)) - (3.0 * (v51 * v87)))
+    v89 = (((((((2.0 * (((((v82 * v19) + (v82 * (v12 * v12))) + (v48 * v65)) - (v32 * v11)) - (v53 * v87))) + (v48 * v39)) + (v48 * v40)) - (v47 * v43)) - (v47 * v46)) - (v63 * v83)) - (v76 * v86))
+    v90 = (v89 - (v26 * v88))
+    v91 = (((((((v82 * v11) * v21) + ((v82 * v12) * v22)) - (v61 * v86)) - (v55 * v87)) - (v56 * v88)) - (v57 * v90))
+    v92 = ((v29 * v90) - (v60 * v91))
+    v93 = (((v17 * v88) - (v26 * v92)) - (v62 * v91))
+    v94 = (v3 * v37)
+    v95 = (v70 - v71)
+    v96 = (v84 - v85)
+    v97 = (((v31 * v37) * v21) + ((v50 * v59) * v58))
+    v98 = (((((v94 * v1) * v21) + ((v94 * v10) * v22)) - (v76 * v95)) - (3.0 * (v51 * v97)))
+    v99 = ((((((v94 * v11) * v21) + ((v94 * v12) * v22)) - (v76 * v96)) - (v26 * v98)) - (2.0 * (v53 * v97)))
+    v100 = (((((((((((v50 * v40) + (v94 * v28)) + (v94 * (v22 * v22))) + (v50 * v65)) - (v32 * v21)) - (v49 * v46)) - (v63 * v95)) - (v61 * v96)) - (v55 * v97)) - (v56 * v98)) - (v57 * v99))
+    v101 = ((v29 * v99) - (v60 * v100))
+    v102 = (((v17 * v98) - (v26 * v101)) - (v62 * v100))
+    out = [
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        ((((v5 * v75) - (v64 * v79)) - (3.0 * (v51 * v81))) - (2.0 * (v53 * v80))),
+        ((((v5 * v87) - (v64 * v91)) - (3.0 * (v51 * v93))) - (2.0 * (v53 * v92))),
+        ((((v5 * v97) - (v64 * v100)) - (3.0 * (v51 * v102))) - (2.0 * (v53 * v101))),
+        0.0,
+        v81,
+        v93,
+        v102,
+        0.0,
+        v80,
+        v92,
+        v101,
+        0.0,
+        (v59 * v79),
+        (v59 * v91),
+        (v59 * v100),
+    ]
+    return _matrix(out, 8, 4)
+
+
+def jacobian_state_u(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂u (row-major): the last 4 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] + (3.0 * params[1]))
+    v1 = ca.cos(q[1])
+    v2 = (params[2] * params[2])
+    v3 = (params[1] * v2)
+    v4 = (1.0 / v0)
+    v5 = ((params[1] * params[1]) * v2)
+    v6 = (v3 * 1.4210854715202004e-14)
+    v7 = (v3 - v6)
+    v8 = (9.0 * ((v5 * (v1 * v1)) * v4))
+    v9 = ca.sin(q[1])
+    v10 = ca.cos(q[2])
+    v11 = ca.sin(q[2])
+    v12 = (v3 * v1)
+    v13 = (v3 * v9)
+    v14 = (v5 * v1)
+    v15 = ((2.0 * ((v12 * v10) + (v13 * v11))) - (6.0 * ((v14 * v10) * v4)))
+    v16 = (1.0 / ((3.0 * v3) - v8))
+    v17 = (v16 * (v15 * v15))
+    v18 = (4.0 * ((v5 * (v10 * v10)) * v4))
+    v19 = ca.cos(q[3])
+    v20 = ca.sin(q[3])
+    v21 = (((v12 * v19) + (v13 * v20)) - (3.0 * ((v14 * v19) * v4)))
+    v22 = (v16 * v15)
+    v23 = (((((v3 * v10) * v19) + ((v3 * v11) * v20)) - (v22 * v21)) - (2.0 * (((v5 * v10) * v19) * v4)))
+    v24 = (1.0 / (((2.0 * v3) - v17) - v18))
+    v25 = (((v3 - ((v5 * (v19 * v19)) * v4)) - (v16 * (v21 * v21))) - (v24 * (v23 * v23)))
+    v26 = (v3 * u[1])
+    v27 = (v26 * v9)
+    v28 = (v26 * v1)
+    v29 = (v5 * u[1])
+    v30 = (v29 * v9)
+    v31 = ((((v29 * v1) * v9) * v4) * v16)
+    v32 = (((4.0 * ((v27 * v10) - (v28 * v11))) + (18.0 * (v31 * v15))) - (12.0 * ((v30 * v10) * v4)))
+    v33 = (v24 * v23)
+    v34 = ((((2.0 * ((v27 * v19) - (v28 * v20))) + (18.0 * (v31 * v21))) - (v33 * v32)) - (6.0 * ((v30 * v19) * v4)))
+    v35 = (1.0 / v25)
+    v36 = (v33 * v35)
+    v37 = ((v24 * v32) - (v36 * v34))
+    v38 = (v16 * v21)
+    v39 = (v38 * v35)
+    v40 = (((-(v22 * v37)) - (v39 * v34)) - (18.0 * v31))
+    v41 = (params[1] * params[2])
+    v42 = (((v41 * v19) * v4) * v35)
+    v43 = ((v41 * v1) * v4)
+    v44 = ((v41 * v10) * v4)
+    v45 = (v3 * u[2])
+    v46 = (v5 * u[2])
+    v47 = ((4.0 * (((v45 * v1) * v11) - ((v45 * v9) * v10))) - (12.0 * (((v46 * v1) * v11) * v4)))
+    v48 = ((-(v22 * v47)) - (8.0 * (((v46 * v10) * v11) * v4)))
+    v49 = ((((2.0 * (((v45 * v11) * v19) - ((v45 * v10) * v20))) - (v38 * v47)) - (v33 * v48)) - (4.0 * (((v46 * v11) * v19) * v4)))
+    v50 = ((v24 * v48) - (v36 * v49))
+    v51 = (((v16 * v47) - (v22 * v50)) - (v39 * v49))
+    v52 = (v3 * u[3])
+    v53 = (v5 * u[3])
+    v54 = ((2.0 * (((v52 * v1) * v20) - ((v52 * v9) * v19))) - (6.0 * (((v53 * v1) * v20) * v4)))
+    v55 = (((2.0 * (((v52 * v10) * v20) - ((v52 * v11) * v19))) - (v22 * v54)) - (4.0 * (((v53 * v10) * v20) * v4)))
+    v56 = (((-(v38 * v54)) - (v33 * v55)) - (2.0 * (((v53 * v19) * v20) * v4)))
+    v57 = ((v24 * v55) - (v36 * v56))
+    v58 = (((v16 * v54) - (v22 * v57)) - (v39 * v56))
+    out = [
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        0.0,
+        ((((6.0 * (((v41 * u[1]) * v9) * v4)) - (v42 * v34)) - (3.0 * (v43 * v40))) - (2.0 * (v44 * v37))),
+        ((((4.0 * (((v41 * u[2]) * v11) * v4)) - (v42 * v49)) - (3.0 * (v43 * v51))) - (2.0 * (v44 * v50))),
+        (((2.0 * ((((v41 * u[3]) * v20) * v4) - (v44 * v57))) - (v42 * v56)) - (3.0 * (v43 * v58))),
+        0.0,
+        v40,
+        v51,
+        v58,
+        0.0,
+        v37,
+        v50,
+        v57,
+        0.0,
+        (v35 * v34),
+        (v35 * v49),
+        (v35 * v56),
+    ]
+    return _matrix(out, 8, 4)
 
 
 def jacobian_inputs(t, q, u, params, specified, inputs):

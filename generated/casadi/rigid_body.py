@@ -20,7 +20,10 @@ KERNELS = {
     "forcing": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (6, 1)),
     "qdot": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (6, 1)),
     "udot": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (6, 1)),
+    "solve": ([("m", 36, False), ("f", 6, False)], (6, 1)),
     "jacobian_state": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (12, 12)),
+    "jacobian_state_q": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (12, 6)),
+    "jacobian_state_u": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (12, 6)),
     "jacobian_inputs": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (12, 6)),
     "rhs": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (12, 1)),
 }
@@ -154,6 +157,31 @@ def udot(t, q, u, params, specified, inputs):
         (((v1 * v12) + (v3 * v18)) + ((v14 * v17) * v16)),
         v18,
         (v17 * v16),
+    ]
+    return _vector(out)
+
+
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (1.0 / m[21])
+    v1 = (m[28] - (v0 * (m[27] * m[27])))
+    v2 = (v0 * m[27])
+    v3 = (m[34] - (v2 * m[33]))
+    v4 = (1.0 / v1)
+    v5 = ((m[35] - (v0 * (m[33] * m[33]))) - (v4 * (v3 * v3)))
+    v6 = (f[4] - (v2 * f[3]))
+    v7 = (v0 * m[33])
+    v8 = (v4 * v3)
+    v9 = ((f[5] - (v7 * f[3])) - (v8 * v6))
+    v10 = (1.0 / v5)
+    v11 = ((v4 * v6) - ((v8 * v10) * v9))
+    out = [
+        (f[0] / m[0]),
+        (f[1] / m[7]),
+        (f[2] / m[14]),
+        (((v0 * f[3]) - (v2 * v11)) - ((v7 * v10) * v9)),
+        v11,
+        (v10 * v9),
     ]
     return _vector(out)
 
@@ -371,6 +399,238 @@ def jacobian_state(t, q, u, params, specified, inputs):
         (v49 * v60),
     ]
     return _matrix(out, 12, 12)
+
+
+def jacobian_state_q(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂q (row-major): the first 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (1.0 / params[1])
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = ((-params[5]) - ((v1 * params[4]) * params[6]))
+    v4 = ca.cos(q[4])
+    v5 = ca.cos(q[5])
+    v6 = ca.sin(q[5])
+    v7 = ca.sin(q[4])
+    v8 = ca.cos(q[3])
+    v9 = ca.sin(q[3])
+    v10 = (v5 * v7)
+    v11 = (v10 * v9)
+    v12 = (v6 * v8)
+    v13 = ((v6 * v9) + (v10 * v8))
+    v14 = (v6 * v7)
+    v15 = (v14 * v8)
+    v16 = (v5 * v9)
+    v17 = (u[0] * v5)
+    v18 = (u[0] * v6)
+    v19 = (u[4] * v9)
+    v20 = (u[5] * v8)
+    v21 = (v19 + v20)
+    v22 = ca.tan(q[4])
+    v23 = ((u[4] * v8) - (u[5] * v9))
+    v24 = (params[7] * v4)
+    v25 = (params[7] * v7)
+    v26 = ((-(v5 * v8)) - (v14 * v9))
+    v27 = (1.0 / v4)
+    out = [
+        0.0,
+        0.0,
+        0.0,
+        ((u[1] * v13) + (u[2] * (v12 - v11))),
+        (((((u[1] * v5) * v4) * v9) + (((u[2] * v5) * v4) * v8)) - (v17 * v7)),
+        (((u[1] * v26) + (u[2] * (v16 - v15))) - (v18 * v4)),
+        0.0,
+        0.0,
+        0.0,
+        ((u[1] * (v15 - v16)) + (u[2] * v26)),
+        (((((u[1] * v6) * v4) * v9) + (((u[2] * v6) * v4) * v8)) - (v18 * v7)),
+        (((v17 * v4) + (u[1] * (v11 - v12))) + (u[2] * v13)),
+        0.0,
+        0.0,
+        0.0,
+        (((u[1] * v4) * v8) - ((u[2] * v4) * v9)),
+        (((-((u[1] * v7) * v9)) - ((u[2] * v7) * v8)) - (u[0] * v4)),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (v22 * v23),
+        (v21 * ((v22 * v22) + 1.0)),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        ((-v19) - v20),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (v27 * v23),
+        (((v27 * v27) * v7) * v21),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (-v24),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (v24 * v8),
+        (-(v25 * v9)),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (-(v24 * v9)),
+        (-(v25 * v8)),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ]
+    return _matrix(out, 12, 6)
+
+
+def jacobian_state_u(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (1.0 / params[1])
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * (v4 * v4)))
+    v7 = ca.cos(q[4])
+    v8 = ca.cos(q[5])
+    v9 = ca.sin(q[5])
+    v10 = ca.sin(q[4])
+    v11 = ca.cos(q[3])
+    v12 = ca.sin(q[3])
+    v13 = (v8 * v10)
+    v14 = (v9 * v10)
+    v15 = ca.tan(q[4])
+    v16 = (params[1] * u[3])
+    v17 = (params[4] * u[4])
+    v18 = (params[6] * u[5])
+    v19 = (params[2] * u[4])
+    v20 = (params[4] * u[3])
+    v21 = (params[5] * u[5])
+    v22 = (params[3] * u[5])
+    v23 = (params[6] * u[3])
+    v24 = (params[5] * u[4])
+    v25 = (params[6] * u[4])
+    v26 = (params[4] * u[5])
+    v27 = (v25 - v26)
+    v28 = ((((v22 + (v3 * v27)) - v24) - (params[1] * u[5])) - (2.0 * v23))
+    v29 = (v1 * params[6])
+    v30 = (v5 * v4)
+    v31 = (((((v21 + (params[1] * u[4])) + (v29 * v27)) + (2.0 * v20)) - v19) - (v30 * v28))
+    v32 = (1.0 / v6)
+    v33 = (v30 * v32)
+    v34 = ((v5 * v28) - (v33 * v31))
+    v35 = (v29 * v32)
+    v36 = (((v23 + (params[2] * u[5])) + (2.0 * v24)) - v22)
+    v37 = (params[5] * u[3])
+    v38 = ((v26 + (v3 * v36)) - v37)
+    v39 = (((((v16 + (v29 * v36)) - v18) - (params[2] * u[3])) - (v30 * v38)) - (2.0 * v17))
+    v40 = ((v5 * v38) - (v33 * v39))
+    v41 = (((v19 - v20) - (params[3] * u[4])) - (2.0 * v21))
+    v42 = ((((v17 + (params[3] * u[3])) + (v3 * v41)) + (2.0 * v18)) - v16)
+    v43 = (((v37 + (v29 * v41)) - v25) - (v30 * v42))
+    v44 = ((v5 * v42) - (v33 * v43))
+    v45 = (1.0 / v7)
+    out = [
+        (v8 * v7),
+        ((v13 * v12) - (v9 * v11)),
+        ((v9 * v12) + (v13 * v11)),
+        0.0,
+        0.0,
+        0.0,
+        (v9 * v7),
+        ((v8 * v11) + (v14 * v12)),
+        ((v14 * v11) - (v8 * v12)),
+        0.0,
+        0.0,
+        0.0,
+        (-v10),
+        (v7 * v12),
+        (v7 * v11),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        (v12 * v15),
+        (v11 * v15),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v11,
+        (-v12),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (v45 * v12),
+        (v45 * v11),
+        0.0,
+        u[5],
+        (-u[4]),
+        0.0,
+        (-u[2]),
+        u[1],
+        (-u[5]),
+        0.0,
+        u[3],
+        u[2],
+        0.0,
+        (-u[0]),
+        u[4],
+        (-u[3]),
+        0.0,
+        (-u[1]),
+        u[0],
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (((v1 * v27) + (v3 * v34)) + (v35 * v31)),
+        (((v1 * v36) + (v3 * v40)) + (v35 * v39)),
+        (((v1 * v41) + (v3 * v44)) + (v35 * v43)),
+        0.0,
+        0.0,
+        0.0,
+        v34,
+        v40,
+        v44,
+        0.0,
+        0.0,
+        0.0,
+        (v32 * v31),
+        (v32 * v39),
+        (v32 * v43),
+    ]
+    return _matrix(out, 12, 6)
 
 
 def jacobian_inputs(t, q, u, params, specified, inputs):

@@ -20,9 +20,12 @@ KERNELS = {
     "forcing": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (6, 1)),
     "qdot": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (7, 1)),
     "udot": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (6, 1)),
+    "solve": ([("m", 36, False), ("f", 6, False)], (6, 1)),
     "outputs": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (12, 1)),
     "normalized_q": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (7, 1)),
     "jacobian_state": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (13, 13)),
+    "jacobian_state_q": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (13, 7)),
+    "jacobian_state_u": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (13, 6)),
     "jacobian_inputs": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (13, 6)),
     "rhs": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (13, 1)),
 }
@@ -156,6 +159,31 @@ def udot(t, q, u, params, specified, inputs):
         (((v1 * v11) + (v3 * v17)) + ((v13 * v16) * v15)),
         v17,
         (v16 * v15),
+    ]
+    return _vector(out)
+
+
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (1.0 / m[21])
+    v1 = (m[28] - (v0 * (m[27] * m[27])))
+    v2 = (v0 * m[27])
+    v3 = (m[34] - (v2 * m[33]))
+    v4 = (1.0 / v1)
+    v5 = ((m[35] - (v0 * (m[33] * m[33]))) - (v4 * (v3 * v3)))
+    v6 = (f[4] - (v2 * f[3]))
+    v7 = (v0 * m[33])
+    v8 = (v4 * v3)
+    v9 = ((f[5] - (v7 * f[3])) - (v8 * v6))
+    v10 = (1.0 / v5)
+    v11 = ((v4 * v6) - ((v8 * v10) * v9))
+    out = [
+        (f[0] / m[0]),
+        (f[1] / m[7]),
+        (f[2] / m[14]),
+        (((v0 * f[3]) - (v2 * v11)) - ((v7 * v10) * v9)),
+        v11,
+        (v10 * v9),
     ]
     return _vector(out)
 
@@ -450,6 +478,261 @@ def jacobian_state(t, q, u, params, specified, inputs):
         (v38 * v49),
     ]
     return _matrix(out, 13, 13)
+
+
+def jacobian_state_q(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂q (row-major): the first 7 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (1.0 / params[1])
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = ((-params[5]) - ((v1 * params[4]) * params[6]))
+    v4 = (2.0 * (params[7] * q[3]))
+    v5 = (2.0 * (params[7] * q[4]))
+    v6 = (2.0 * (params[7] * q[5]))
+    v7 = (-v6)
+    v8 = (2.0 * (params[7] * q[6]))
+    v9 = (2.0 * (((q[3] * u[0]) + (q[5] * u[2])) - (q[6] * u[1])))
+    v10 = (2.0 * (((q[4] * u[0]) + (q[5] * u[1])) + (q[6] * u[2])))
+    v11 = (2.0 * (((q[4] * u[1]) + (q[3] * u[2])) - (q[5] * u[0])))
+    v12 = (2.0 * (((q[6] * u[0]) + (q[3] * u[1])) - (q[4] * u[2])))
+    v13 = (0.5 * u[3])
+    v14 = (-v13)
+    v15 = (0.5 * u[4])
+    v16 = (-v15)
+    v17 = (0.5 * u[5])
+    v18 = (-v17)
+    out = [
+        0.0,
+        0.0,
+        0.0,
+        v9,
+        v10,
+        v11,
+        (-v12),
+        0.0,
+        0.0,
+        0.0,
+        v12,
+        (-v11),
+        v10,
+        v9,
+        0.0,
+        0.0,
+        0.0,
+        v11,
+        v12,
+        (-v9),
+        v10,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v14,
+        v16,
+        v18,
+        0.0,
+        0.0,
+        0.0,
+        v13,
+        0.0,
+        v17,
+        v16,
+        0.0,
+        0.0,
+        0.0,
+        v15,
+        v18,
+        0.0,
+        v13,
+        0.0,
+        0.0,
+        0.0,
+        v17,
+        v15,
+        v14,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v7,
+        v8,
+        (-v4),
+        v5,
+        0.0,
+        0.0,
+        0.0,
+        v5,
+        v4,
+        v8,
+        v6,
+        0.0,
+        0.0,
+        0.0,
+        v4,
+        (-v5),
+        v7,
+        v8,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ]
+    return _matrix(out, 13, 7)
+
+
+def jacobian_state_u(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (1.0 / params[1])
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * (v4 * v4)))
+    v7 = (q[3] * q[3])
+    v8 = (q[4] * q[4])
+    v9 = (q[5] * q[5])
+    v10 = (q[6] * q[6])
+    v11 = (q[4] * q[5])
+    v12 = (q[3] * q[6])
+    v13 = (q[4] * q[6])
+    v14 = (q[3] * q[5])
+    v15 = (q[5] * q[6])
+    v16 = (q[3] * q[4])
+    v17 = (params[1] * u[3])
+    v18 = (params[4] * u[4])
+    v19 = (params[6] * u[5])
+    v20 = (params[2] * u[4])
+    v21 = (params[4] * u[3])
+    v22 = (params[5] * u[5])
+    v23 = (params[3] * u[5])
+    v24 = (params[6] * u[3])
+    v25 = (params[5] * u[4])
+    v26 = (params[6] * u[4])
+    v27 = (params[4] * u[5])
+    v28 = (v26 - v27)
+    v29 = ((((v23 + (v3 * v28)) - v25) - (params[1] * u[5])) - (2.0 * v24))
+    v30 = (v1 * params[6])
+    v31 = (v5 * v4)
+    v32 = (((((v22 + (params[1] * u[4])) + (v30 * v28)) + (2.0 * v21)) - v20) - (v31 * v29))
+    v33 = (1.0 / v6)
+    v34 = (v31 * v33)
+    v35 = ((v5 * v29) - (v34 * v32))
+    v36 = (v30 * v33)
+    v37 = (((v24 + (params[2] * u[5])) + (2.0 * v25)) - v23)
+    v38 = (params[5] * u[3])
+    v39 = ((v27 + (v3 * v37)) - v38)
+    v40 = (((((v17 + (v30 * v37)) - v19) - (params[2] * u[3])) - (v31 * v39)) - (2.0 * v18))
+    v41 = ((v5 * v39) - (v34 * v40))
+    v42 = (((v20 - v21) - (params[3] * u[4])) - (2.0 * v22))
+    v43 = ((((v18 + (params[3] * u[3])) + (v3 * v42)) + (2.0 * v19)) - v17)
+    v44 = (((v38 + (v30 * v42)) - v26) - (v31 * v43))
+    v45 = ((v5 * v43) - (v34 * v44))
+    v46 = (0.5 * q[4])
+    v47 = (-v46)
+    v48 = (0.5 * q[5])
+    v49 = (-v48)
+    v50 = (0.5 * q[6])
+    v51 = (-v50)
+    v52 = (0.5 * q[3])
+    out = [
+        (((v7 + v8) - v9) - v10),
+        (2.0 * (v11 - v12)),
+        (2.0 * (v13 + v14)),
+        0.0,
+        0.0,
+        0.0,
+        (2.0 * (v11 + v12)),
+        (((v7 + v9) - v8) - v10),
+        (2.0 * (v15 - v16)),
+        0.0,
+        0.0,
+        0.0,
+        (2.0 * (v13 - v14)),
+        (2.0 * (v15 + v16)),
+        (((v7 + v10) - v8) - v9),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v47,
+        v49,
+        v51,
+        0.0,
+        0.0,
+        0.0,
+        v52,
+        v51,
+        v48,
+        0.0,
+        0.0,
+        0.0,
+        v50,
+        v52,
+        v47,
+        0.0,
+        0.0,
+        0.0,
+        v49,
+        v46,
+        v52,
+        0.0,
+        u[5],
+        (-u[4]),
+        0.0,
+        (-u[2]),
+        u[1],
+        (-u[5]),
+        0.0,
+        u[3],
+        u[2],
+        0.0,
+        (-u[0]),
+        u[4],
+        (-u[3]),
+        0.0,
+        (-u[1]),
+        u[0],
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (((v1 * v28) + (v3 * v35)) + (v36 * v32)),
+        (((v1 * v37) + (v3 * v41)) + (v36 * v40)),
+        (((v1 * v42) + (v3 * v45)) + (v36 * v44)),
+        0.0,
+        0.0,
+        0.0,
+        v35,
+        v41,
+        v45,
+        0.0,
+        0.0,
+        0.0,
+        (v33 * v32),
+        (v33 * v40),
+        (v33 * v44),
+    ]
+    return _matrix(out, 13, 6)
 
 
 def jacobian_inputs(t, q, u, params, specified, inputs):

@@ -379,6 +379,88 @@ pub fn udot<T: Real>(
         t57 * t56,
     ])
 }
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: Real>(
+    m: &[T; 36],
+    f: &[T; 6],
+) -> Result<[T; 6], crate::real::KernelError> {
+    let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, m_3_1,
+    m_3_2, m_3_3, _, _, m_4_0, _, m_4_2, m_4_3, m_4_4, _, m_5_0, m_5_1, _, m_5_3, m_5_4,
+    m_5_5] = *m;
+    let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t1 = m_1_1 - T::pivot_tolerance() * m_1_1;
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 1,
+        });
+    }
+    let t2 = m_2_2 - T::pivot_tolerance() * m_2_2;
+    if !T::positive(t2) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 2,
+        });
+    }
+    let t3 = T::lit(1.0) / m_1_1;
+    let t4 = T::lit(1.0) / m_2_2;
+    let t5 = m_3_3 - t3 * (m_3_1 * m_3_1) - t4 * (m_3_2 * m_3_2);
+    let t6 = t5 - T::pivot_tolerance() * m_3_3;
+    if !T::positive(t6) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t7 = t4 * m_3_2;
+    let t8 = m_4_3 - t7 * m_4_2;
+    let t9 = T::lit(1.0) / m_0_0;
+    let t10 = T::lit(1.0) / t5;
+    let t11 = m_4_4 - t9 * (m_4_0 * m_4_0) - t4 * (m_4_2 * m_4_2) - t10 * (t8 * t8);
+    let t12 = t11 - T::pivot_tolerance() * m_4_4;
+    if !T::positive(t12) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t13 = t3 * m_3_1;
+    let t14 = m_5_3 - t13 * m_5_1;
+    let t15 = t9 * m_4_0;
+    let t16 = t10 * t8;
+    let t17 = m_5_4 - t15 * m_5_0 - t16 * t14;
+    let t18 = T::lit(1.0) / t11;
+    let t19 = m_5_5 - t9 * (m_5_0 * m_5_0) - t3 * (m_5_1 * m_5_1) - t10 * (t14 * t14)
+        - t18 * (t17 * t17);
+    let t20 = t19 - T::pivot_tolerance() * m_5_5;
+    if !T::positive(t20) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t21 = f_3 - t13 * f_1 - t7 * f_2;
+    let t22 = t4 * m_4_2;
+    let t23 = f_4 - t15 * f_0 - t22 * f_2 - t16 * t21;
+    let t24 = t9 * m_5_0;
+    let t25 = t3 * m_5_1;
+    let t26 = t10 * t14;
+    let t27 = t18 * t17;
+    let t28 = f_5 - t24 * f_0 - t25 * f_1 - t26 * t21 - t27 * t23;
+    let t29 = T::lit(1.0) / t19;
+    let t30 = t18 * t23 - t27 * t29 * t28;
+    let t31 = t10 * t21 - t16 * t30 - t26 * t29 * t28;
+    Ok([
+        t9 * f_0 - t15 * t30 - t24 * t29 * t28,
+        t3 * f_1 - t13 * t31 - t25 * t29 * t28,
+        t4 * f_2 - t7 * t31 - t22 * t30,
+        t31,
+        t30,
+        t29 * t28,
+    ])
+}
 /// The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn impulse_response<T: Real>(
@@ -788,6 +870,308 @@ pub fn jacobian_state<T: Real>(
             t77 * t88,
             t77 * t93,
         ],
+    ])
+}
+/// ∂[q̇; u̇]/∂q (row-major): the first 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_q<T: Real>(
+    _t: T,
+    q: &[T; 6],
+    u: &[T; 6],
+    params: &[T; 14],
+    _specified: &[T; 0],
+    _inputs: &[T; 11],
+) -> Result<[[T; 6]; 12], crate::real::KernelError> {
+    let [_, _, _, phi, theta, psi] = *q;
+    let [u_2, v, w, _, q_2, r] = *u;
+    let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, _, _, _, g] = *params;
+    let t0 = m - m * T::pivot_tolerance();
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t1 = ycg * ycg;
+    let t2 = zcg * zcg;
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    if !T::positive(t7) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9 - t13 * (t11 * t11);
+    let t15 = t14 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    if !T::positive(t15) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t16 = m * (t8 + t1);
+    let t17 = t10 * zcg - Ixz;
+    let t18 = m * ycg * zcg - Iyz - t13 * t11 * t17;
+    let t19 = Izz - t16 - t13 * (t17 * t17) - t18 * t18 / t14
+        - (Izz + t5 + t12 - t16) * T::pivot_tolerance();
+    if !T::positive(t19) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t20 = theta.cos();
+    let t21 = t20.abs() - T::singular_tolerance();
+    if !T::positive(t21) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t22 = psi.cos();
+    let t23 = psi.sin();
+    let t24 = theta.sin();
+    let t25 = phi.cos();
+    let t26 = phi.sin();
+    let t27 = t22 * t24;
+    let t28 = t27 * t26;
+    let t29 = t23 * t25;
+    let t30 = t23 * t26 + t27 * t25;
+    let t31 = t23 * t24;
+    let t32 = t31 * t25;
+    let t33 = t22 * t26;
+    let t34 = u_2 * t22;
+    let t35 = u_2 * t23;
+    let t36 = q_2 * t26;
+    let t37 = r * t25;
+    let t38 = t36 + t37;
+    let t39 = theta.tan();
+    let t40 = q_2 * t25 - r * t26;
+    let t41 = g * t20;
+    let t42 = g * t24;
+    let t43 = -(t22 * t25) - t31 * t26;
+    let t44 = T::lit(1.0) / t20;
+    Ok([
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            v * t30 + w * (t29 - t28),
+            v * t22 * t20 * t26 + w * t22 * t20 * t25 - t34 * t24,
+            v * t43 + w * (t33 - t32) - t35 * t20,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            v * (t32 - t33) + w * t43,
+            v * t23 * t20 * t26 + w * t23 * t20 * t25 - t35 * t24,
+            t34 * t20 + v * (t28 - t29) + w * t30,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            v * t20 * t25 - w * t20 * t26,
+            -(v * t24 * t26) - w * t24 * t25 - u_2 * t20,
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t39 * t40,
+            t38 * (t39 * t39 + T::lit(1.0)),
+            T::lit(0.0),
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), -t36 - t37, T::lit(0.0), T::lit(0.0)],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t44 * t40,
+            t44 * t44 * t24 * t38,
+            T::lit(0.0),
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), -t41, T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t41 * t25, -(t42 * t26), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), -(t41 * t26), -(t42 * t25), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+    ])
+}
+/// ∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_u<T: Real>(
+    _t: T,
+    q: &[T; 6],
+    u: &[T; 6],
+    params: &[T; 14],
+    _specified: &[T; 0],
+    _inputs: &[T; 11],
+) -> Result<[[T; 6]; 12], crate::real::KernelError> {
+    let [_, _, _, phi, theta, psi] = *q;
+    let [u_2, v, w, p, q_2, r] = *u;
+    let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, _, _, _, _] = *params;
+    let t0 = m - m * T::pivot_tolerance();
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t1 = ycg * ycg;
+    let t2 = zcg * zcg;
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    if !T::positive(t7) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9;
+    let t15 = t14 - t13 * (t11 * t11);
+    let t16 = t15 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    if !T::positive(t16) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t17 = m * (t8 + t1);
+    let t18 = t10 * zcg - Ixz;
+    let t19 = t13 * t11;
+    let t20 = m * ycg * zcg - Iyz;
+    let t21 = t20 - t19 * t18;
+    let t22 = T::lit(1.0) / t15;
+    let t23 = Izz - t17;
+    let t24 = t23 - t13 * (t18 * t18) - t22 * (t21 * t21);
+    let t25 = t24 - (Izz + t5 + t12 - t17) * T::pivot_tolerance();
+    if !T::positive(t25) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t26 = theta.cos();
+    let t27 = t26.abs() - T::singular_tolerance();
+    if !T::positive(t27) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t28 = psi.cos();
+    let t29 = psi.sin();
+    let t30 = theta.sin();
+    let t31 = phi.cos();
+    let t32 = phi.sin();
+    let t33 = t28 * t30;
+    let t34 = t29 * t30;
+    let t35 = theta.tan();
+    let t36 = zcg * q_2;
+    let t37 = ycg * r;
+    let t38 = xcg * r;
+    let t39 = zcg * p;
+    let t40 = ycg * p;
+    let t41 = xcg * q_2;
+    let t42 = p * t6;
+    let t43 = q_2 * t11;
+    let t44 = r * t18;
+    let t45 = p * t11;
+    let t46 = q_2 * t14;
+    let t47 = r * t20;
+    let t48 = p * t18;
+    let t49 = q_2 * t20;
+    let t50 = r * t23;
+    let t51 = ycg * q_2;
+    let t52 = zcg * r;
+    let t53 = q_2 * t18;
+    let t54 = r * t11;
+    let t55 = t54 - t53;
+    let t56 = T::lit(2.0) * t48 + t49 + t50 - r * t6 - t19 * t55;
+    let t57 = t13 * t18;
+    let t58 = t22 * t21;
+    let t59 = q_2 * t6 - T::lit(2.0) * t45 - t46 - t47 - t57 * t55 - t58 * t56;
+    let t60 = T::lit(1.0) / t24;
+    let t61 = t58 * t60;
+    let t62 = t22 * t56 - t61 * t59;
+    let t63 = t57 * t60;
+    let t64 = t13 * t55 - t19 * t62 - t63 * t59;
+    let t65 = xcg * t60;
+    let t66 = ycg * t60;
+    let t67 = xcg * p;
+    let t68 = p * t20;
+    let t69 = r * t14 - t48 - t50 - T::lit(2.0) * t49;
+    let t70 = t68 - t54 - t19 * t69;
+    let t71 = t42 + t44 + T::lit(2.0) * t43 - p * t14 - t57 * t69 - t58 * t70;
+    let t72 = t22 * t70 - t61 * t71;
+    let t73 = t13 * t69 - t19 * t72 - t63 * t71;
+    let t74 = t45 + t46 + T::lit(2.0) * t47 - q_2 * t23;
+    let t75 = p * t23 - t42 - t43 - t19 * t74 - T::lit(2.0) * t44;
+    let t76 = t53 - t68 - t57 * t74 - t58 * t75;
+    let t77 = t22 * t75 - t61 * t76;
+    let t78 = t13 * t74 - t19 * t77 - t63 * t76;
+    let t79 = T::lit(1.0) / t26;
+    Ok([
+        [
+            t28 * t26,
+            t33 * t32 - t29 * t31,
+            t29 * t32 + t33 * t31,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            t29 * t26,
+            t28 * t31 + t34 * t32,
+            t34 * t31 - t28 * t32,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [-t30, t26 * t32, t26 * t31, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), t32 * t35, t31 * t35],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t31, -t32],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t79 * t32, t79 * t31],
+        [
+            T::lit(0.0),
+            r,
+            -q_2,
+            t66 * t59 - t51 - t52 - zcg * t62,
+            t66 * t71 + T::lit(2.0) * t41 - w - t40 - zcg * t72,
+            v + t66 * t76 + T::lit(2.0) * t38 - t39 - zcg * t77,
+        ],
+        [
+            -r,
+            T::lit(0.0),
+            p,
+            w + zcg * t64 + T::lit(2.0) * t40 - t41 - t65 * t59,
+            zcg * t73 - t52 - t67 - t65 * t71,
+            zcg * t78 + T::lit(2.0) * t37 - u_2 - t36 - t65 * t76,
+        ],
+        [
+            q_2,
+            -p,
+            T::lit(0.0),
+            xcg * t62 + T::lit(2.0) * t39 - v - t38 - ycg * t64,
+            u_2 + xcg * t72 + T::lit(2.0) * t36 - t37 - ycg * t73,
+            xcg * t77 - t51 - t67 - ycg * t78,
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t64, t73, t78],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t62, t72, t77],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t60 * t59, t60 * t71, t60 * t76],
     ])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).

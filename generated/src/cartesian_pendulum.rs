@@ -157,6 +157,22 @@ pub fn udot<T: Real>(
     let t7 = ux * ux;
     Ok([-(x * t3 * (-(m * g) - m * (-(t3 * t7) - t2 * (t3 * t4) * t7)) / t5)])
 }
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: Real>(
+    m: &[T; 1],
+    f: &[T; 1],
+) -> Result<[T; 1], crate::real::KernelError> {
+    let [m_0_0] = *m;
+    let [f_0] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    Ok([f_0 / m_0_0])
+}
 /// The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn dependent_speeds<T: Real>(
@@ -242,6 +258,90 @@ pub fn jacobian_state<T: Real>(
                     - T::lit(2.0) * (m * (x * t2) * t12 * t13 * t11)),
             t15 * t13 * -(T::lit(2.0) * (t16 + t10 * ux)),
         ],
+    ])
+}
+/// ∂[q̇; u̇]/∂q (row-major): the first 2 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_q<T: Real>(
+    _t: T,
+    q: &[T; 2],
+    u: &[T; 1],
+    params: &[T; 3],
+    _specified: &[T; 0],
+    _inputs: &[T; 0],
+) -> Result<[[T; 2]; 3], crate::real::KernelError> {
+    let [x, y] = *q;
+    let [ux] = *u;
+    let [m, _, g] = *params;
+    let t0 = (T::lit(2.0) * y).abs();
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t2 = x * x;
+    let t3 = T::lit(1.0) / y;
+    let t4 = t3 * t3;
+    let t5 = m * t2;
+    let t6 = m + t5 * t4;
+    let t7 = t6 - t6 * T::pivot_tolerance();
+    if !T::positive(t7) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t8 = ux * ux;
+    let t9 = t3 * t4;
+    let t10 = -(m * g) - m * (-(t3 * t8) - t2 * t9 * t8);
+    let t11 = t4 * t4;
+    let t12 = T::lit(1.0) / t6;
+    let t13 = x * t4;
+    Ok([
+        [T::lit(0.0), T::lit(0.0)],
+        [-(t3 * ux), t13 * ux],
+        [
+            t12 * (T::lit(2.0) * (t5 * t9 * t12 * t10 - t5 * t11 * t8) - t3 * t10),
+            t12
+                * (t13 * t10 + m * x * t3 * (t4 * t8 + T::lit(3.0) * (t2 * t11 * t8))
+                    - T::lit(2.0) * (m * (x * t2) * t11 * t12 * t10)),
+        ],
+    ])
+}
+/// ∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_u<T: Real>(
+    _t: T,
+    q: &[T; 2],
+    u: &[T; 1],
+    params: &[T; 3],
+    _specified: &[T; 0],
+    _inputs: &[T; 0],
+) -> Result<[[T; 1]; 3], crate::real::KernelError> {
+    let [x, y] = *q;
+    let [ux] = *u;
+    let [m, _, _] = *params;
+    let t0 = (T::lit(2.0) * y).abs();
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t2 = x * x;
+    let t3 = T::lit(1.0) / y;
+    let t4 = t3 * t3;
+    let t5 = m + m * t2 * t4;
+    let t6 = t5 - t5 * T::pivot_tolerance();
+    if !T::positive(t6) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    Ok([
+        [T::lit(1.0)],
+        [-(x * t3)],
+        [m * x * t3 * -(T::lit(2.0) * (t3 * ux + t2 * (t3 * t4) * ux)) / t5],
     ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.

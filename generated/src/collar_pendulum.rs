@@ -147,6 +147,22 @@ pub fn udot<T: Real>(
             - T::lit(2.0) * (m * w * r * r_dot)) / t0,
     ])
 }
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: Real>(
+    m: &[T; 1],
+    f: &[T; 1],
+) -> Result<[T; 1], crate::real::KernelError> {
+    let [m_0_0] = *m;
+    let [f_0] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    Ok([f_0 / m_0_0])
+}
 /// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn constraint_forces<T: Real>(
@@ -207,6 +223,50 @@ pub fn jacobian_state<T: Real>(
             -(T::lit(2.0) * (m * r * r_dot * t3)),
         ],
     ])
+}
+/// ∂[q̇; u̇]/∂q (row-major): the first 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_q<T: Real>(
+    _t: T,
+    q: &[T; 1],
+    _u: &[T; 1],
+    params: &[T; 4],
+    specified: &[T; 3],
+    _inputs: &[T; 0],
+) -> Result<[[T; 1]; 2], crate::real::KernelError> {
+    let [theta] = *q;
+    let [M, m, L, g] = *params;
+    let [r, _, _] = *specified;
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t2 = theta.cos();
+    Ok([[T::lit(0.0)], [(-(T::lit(0.5) * (M * L * g * t2)) - m * g * r * t2) / t0]])
+}
+/// ∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_u<T: Real>(
+    _t: T,
+    _q: &[T; 1],
+    _u: &[T; 1],
+    params: &[T; 4],
+    specified: &[T; 3],
+    _inputs: &[T; 0],
+) -> Result<[[T; 1]; 2], crate::real::KernelError> {
+    let [M, m, L, _] = *params;
+    let [r, r_dot, _] = *specified;
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    Ok([[T::lit(1.0)], [-(T::lit(2.0) * (m * r * r_dot) / t0)]])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
 pub fn rhs<T: Real>(

@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "682babb303131b48",
+    declaration_hash: "39cbe98387bce1b1",
     n_q: 9,
     n_u: 9,
     n_params: 42,
@@ -2468,6 +2468,141 @@ pub fn udot<T: Real>(
         t35 * t762,
         t47 * t761,
         t760 * t759,
+    ])
+}
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: Real>(
+    m: &[T; 81],
+    f: &[T; 9],
+) -> Result<[T; 9], crate::real::KernelError> {
+    let [m_0_0, _, _, _, _, _, m_0_6, _, _, _, m_1_1, _, _, _, _, _, _, _, _, _, m_2_2,
+    _, _, _, m_2_6, _, _, _, _, _, m_3_3, _, m_3_5, m_3_6, _, m_3_8, _, _, _, _, m_4_4,
+    _, m_4_6, m_4_7, _, _, _, _, m_5_3, _, m_5_5, m_5_6, _, m_5_8, m_6_0, _, m_6_2,
+    m_6_3, m_6_4, m_6_5, _, _, _, _, _, _, _, m_7_4, _, _, _, _, _, _, _, m_8_3, _,
+    m_8_5, _, _, _] = *m;
+    let [f_0, f_1, f_2, f_3, f_4, f_5, f_6, f_7, f_8] = *f;
+    let t0 = m_0_0.abs();
+    let t1 = t0 - (t0 + m_0_6.abs()) * T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t2 = m_1_1.abs();
+    let t3 = t2 - t2 * T::singular_tolerance();
+    if !T::positive(t3) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 1,
+        });
+    }
+    let t4 = m_2_2.abs();
+    let t5 = t4 - (t4 + m_2_6.abs()) * T::singular_tolerance();
+    if !T::positive(t5) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 2,
+        });
+    }
+    let t6 = m_3_3.abs();
+    let t7 = t6
+        - (t6 + m_3_5.abs() + m_3_6.abs() + m_3_8.abs()) * T::singular_tolerance();
+    if !T::positive(t7) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 3,
+        });
+    }
+    let t8 = m_4_4.abs();
+    let t9 = t8 - (t8 + m_4_6.abs() + m_4_7.abs()) * T::singular_tolerance();
+    if !T::positive(t9) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 4,
+        });
+    }
+    let t10 = T::lit(1.0) / m_3_3;
+    let t11 = t10 * m_3_5;
+    let t12 = m_5_5 - t11 * m_5_3;
+    let t13 = t10 * m_3_6;
+    let t14 = m_5_6 - t13 * m_5_3;
+    let t15 = t10 * m_3_8;
+    let t16 = m_5_8 - t15 * m_5_3;
+    let t17 = t12.abs();
+    let t18 = t17 - (t17 + t14.abs() + t16.abs()) * T::singular_tolerance();
+    if !T::positive(t18) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 5,
+        });
+    }
+    let t19 = T::lit(1.0) / m_0_0;
+    let t20 = T::lit(1.0) / m_2_2;
+    let t21 = m_6_5 - t11 * m_6_3;
+    let t22 = t15 * m_6_3;
+    let t23 = T::lit(1.0) / m_4_4;
+    let t24 = t23 * m_4_6;
+    let t25 = t23 * m_4_7;
+    let t26 = t25 * m_6_4;
+    let t27 = T::lit(1.0) / t12;
+    let t28 = t27 * t14;
+    let t29 = -(t19 * m_0_6 * m_6_0) - t20 * m_2_6 * m_6_2 - t13 * m_6_3 - t24 * m_6_4
+        - t28 * t21 + T::lit(1.0);
+    let t30 = t27 * t16;
+    let t31 = t30 * t21;
+    let t32 = t29.abs();
+    let t33 = t32 - (t32 + t26.abs() + (t22 + t31).abs()) * T::singular_tolerance();
+    if !T::positive(t33) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 6,
+        });
+    }
+    let t34 = -t22 - t31;
+    let t35 = T::lit(1.0) / t29;
+    let t36 = t23 * t23 * m_4_6 * m_4_7 * m_6_4 * m_7_4;
+    let t37 = -(t25 * m_7_4) - t36 * t35 + T::lit(1.0);
+    let t38 = t24 * m_7_4 * t35;
+    let t39 = t38 * t34;
+    let t40 = t37.abs();
+    let t41 = t40 - (t40 + t39.abs()) * T::singular_tolerance();
+    if !T::positive(t41) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 7,
+        });
+    }
+    let t42 = m_8_5 - t11 * m_8_3;
+    let t43 = -(t13 * m_8_3) - t28 * t42;
+    let t44 = T::lit(1.0) / t37;
+    let t45 = -(t15 * m_8_3) - t30 * t42 - t35 * t34 * t43
+        - t36 * (t35 * t35) * t34 * t43 * t44 + T::lit(1.0);
+    let t46 = t45.abs();
+    let t47 = t46 - t46 * T::singular_tolerance();
+    if !T::positive(t47) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 8,
+        });
+    }
+    let t48 = t19 * m_6_0 * f_0;
+    let t49 = t20 * m_6_2 * f_2;
+    let t50 = f_5 - t10 * m_5_3 * f_3;
+    let t51 = t10 * m_6_3 * f_3;
+    let t52 = t23 * m_6_4 * f_4;
+    let t53 = t27 * t50;
+    let t54 = t53 * t21;
+    let t55 = f_6 - t48 - t49 - t51 - t52 - t54;
+    let t56 = f_7 + t38 * t55 - t23 * m_7_4 * f_4;
+    let t57 = f_8 - t10 * m_8_3 * f_3 - t53 * t42 - t35 * t55 * t43
+        - t26 * t35 * t43 * t44 * t56;
+    let t58 = T::lit(1.0) / t45;
+    let t59 = t56 - t39 * t58 * t57;
+    let t60 = f_6 + t26 * t44 * t59 - t48 - t49 - t51 - t52 - t54 - t34 * t58 * t57;
+    let t61 = t50 - t14 * t35 * t60 - t16 * t58 * t57;
+    Ok([
+        t19 * (f_0 - m_0_6 * t35 * t60),
+        f_1 / m_1_1,
+        t20 * (f_2 - m_2_6 * t35 * t60),
+        t10 * (f_3 - m_3_5 * t27 * t61 - m_3_6 * t35 * t60 - m_3_8 * t58 * t57),
+        t23 * (f_4 - m_4_6 * t35 * t60 - m_4_7 * t44 * t59),
+        t27 * t61,
+        t35 * t60,
+        t44 * t59,
+        t58 * t57,
     ])
 }
 /// Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.

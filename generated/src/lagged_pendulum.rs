@@ -140,6 +140,22 @@ pub fn udot<T: Real>(
     }
     Ok([(T_ - m * l * g * theta.sin()) / t0])
 }
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: Real>(
+    m: &[T; 1],
+    f: &[T; 1],
+) -> Result<[T; 1], crate::real::KernelError> {
+    let [m_0_0] = *m;
+    let [f_0] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    Ok([f_0 / m_0_0])
+}
 /// The declared outputs.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn outputs<T: Real>(
@@ -179,6 +195,52 @@ pub fn jacobian_state<T: Real>(
         [T::lit(0.0), -(T::lit(1.0) / tau), T::lit(0.0)],
         [-(t2 * g * theta.cos()), t2 * t2 / m, T::lit(0.0)],
     ])
+}
+/// ∂[q̇; u̇]/∂q (row-major): the first 2 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_q<T: Real>(
+    _t: T,
+    q: &[T; 2],
+    _u: &[T; 1],
+    params: &[T; 4],
+    _specified: &[T; 0],
+    _inputs: &[T; 1],
+) -> Result<[[T; 2]; 3], crate::real::KernelError> {
+    let [theta, _] = *q;
+    let [m, l, g, tau] = *params;
+    let t0 = m * (l * l);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t2 = T::lit(1.0) / l;
+    Ok([
+        [T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), -(T::lit(1.0) / tau)],
+        [-(t2 * g * theta.cos()), t2 * t2 / m],
+    ])
+}
+/// ∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_u<T: Real>(
+    _t: T,
+    _q: &[T; 2],
+    _u: &[T; 1],
+    params: &[T; 4],
+    _specified: &[T; 0],
+    _inputs: &[T; 1],
+) -> Result<[[T; 1]; 3], crate::real::KernelError> {
+    let [m, l, _, _] = *params;
+    let t0 = m * (l * l);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    Ok([[T::lit(1.0)], [T::lit(0.0)], [T::lit(0.0)]])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]

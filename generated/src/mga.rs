@@ -652,6 +652,79 @@ pub fn udot<T: Real>(
         t139 * t138,
     ])
 }
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: Real>(
+    m: &[T; 36],
+    f: &[T; 6],
+) -> Result<[T; 6], crate::real::KernelError> {
+    let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, m_3_1, _,
+    m_3_3, _, _, m_4_0, _, m_4_2, _, m_4_4, _, _, m_5_1, _, m_5_3, _, m_5_5] = *m;
+    let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t1 = m_1_1 - T::pivot_tolerance() * m_1_1;
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 1,
+        });
+    }
+    let t2 = m_2_2 - T::pivot_tolerance() * m_2_2;
+    if !T::positive(t2) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 2,
+        });
+    }
+    let t3 = T::lit(1.0) / m_1_1;
+    let t4 = m_3_3 - t3 * (m_3_1 * m_3_1);
+    let t5 = t4 - T::pivot_tolerance() * m_3_3;
+    if !T::positive(t5) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t6 = T::lit(1.0) / m_0_0;
+    let t7 = T::lit(1.0) / m_2_2;
+    let t8 = m_4_4 - t6 * (m_4_0 * m_4_0) - t7 * (m_4_2 * m_4_2);
+    let t9 = t8 - T::pivot_tolerance() * m_4_4;
+    if !T::positive(t9) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t10 = t3 * m_3_1;
+    let t11 = m_5_3 - t10 * m_5_1;
+    let t12 = T::lit(1.0) / t4;
+    let t13 = m_5_5 - t3 * (m_5_1 * m_5_1) - t12 * (t11 * t11);
+    let t14 = t13 - T::pivot_tolerance() * m_5_5;
+    if !T::positive(t14) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t15 = f_3 - t10 * f_1;
+    let t16 = t6 * m_4_0;
+    let t17 = t7 * m_4_2;
+    let t18 = f_4 - t16 * f_0 - t17 * f_2;
+    let t19 = t3 * m_5_1;
+    let t20 = t12 * t11;
+    let t21 = f_5 - t19 * f_1 - t20 * t15;
+    let t22 = T::lit(1.0) / t13;
+    let t23 = T::lit(1.0) / t8;
+    let t24 = t12 * t15 - t20 * t22 * t21;
+    Ok([
+        t6 * f_0 - t16 * t23 * t18,
+        t3 * f_1 - t10 * t24 - t19 * t22 * t21,
+        t7 * f_2 - t17 * t23 * t18,
+        t24,
+        t23 * t18,
+        t22 * t21,
+    ])
+}
 /// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn constraint_forces<T: Real>(
@@ -1457,6 +1530,627 @@ pub fn jacobian_state<T: Real>(
             t115 * t295,
             t115 * t311,
         ],
+    ])
+}
+/// ∂[q̇; u̇]/∂q (row-major): the first 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_q<T: Real>(
+    _t: T,
+    q: &[T; 6],
+    u: &[T; 6],
+    params: &[T; 9],
+    specified: &[T; 12],
+    _inputs: &[T; 6],
+) -> Result<[[T; 6]; 12], crate::real::KernelError> {
+    let [_, _, _, theta, psi, phi] = *q;
+    let [u_2, v, w, _, q_2, r] = *u;
+    let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, g] = *params;
+    let [Delta1, _, _, Delta2, _, _, Delta3, _, _, Delta4, _, _] = *specified;
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
+    let t16 = T::lit(1.0) / t0;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = T::lit(0.644217687237691) * Delta3;
+    let t24 = t23 + T::lit(0.279795918513922);
+    let t25 = T::lit(0.644217687237691) * t6;
+    let t26 = t25 + T::lit(0.7286868029811451);
+    let t27 = M_W * t20 + M_W * t22 + M_W * t24 + M_W * t26;
+    let t28 = Iy + M_W * (t20 * t20) + M_W * (t22 * t22) + M_W * (t24 * t24)
+        + M_W * (t26 * t26) + T::lit(4.0) * I2 + t14;
+    let t29 = t28 - t16 * (t12 * t12) - t16 * (t27 * t27);
+    let t30 = t29 - t28 * T::pivot_tolerance();
+    if !T::positive(t30) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t31 = -t19 - T::lit(0.279795918513922);
+    let t32 = -t21 - T::lit(0.7286868029811451);
+    let t33 = -t23 - T::lit(0.279795918513922);
+    let t34 = -t25 - T::lit(0.7286868029811451);
+    let t35 = M_W * t31 + M_W * t32 + M_W * t33 + M_W * t34;
+    let t36 = Iz + M_W * (t31 * t31) + M_W * (t32 * t32) + M_W * (t33 * t33)
+        + M_W * (t34 * t34) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t37 = t16 * t13;
+    let t38 = -(T::lit(0.7648421872844885)
+        * (t8 * t31 + t9 * t32 + t10 * t33 + t11 * t34)) - t37 * t35;
+    let t39 = T::lit(1.0) / t17;
+    let t40 = t36 - t16 * (t35 * t35) - t39 * (t38 * t38);
+    let t41 = t40 - t36 * T::pivot_tolerance();
+    if !T::positive(t41) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t42 = psi.cos();
+    let t43 = t42.abs() - T::singular_tolerance();
+    if !T::positive(t43) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t44 = theta.cos();
+    let t45 = theta.sin();
+    let t46 = psi.sin();
+    let t47 = phi.cos();
+    let t48 = phi.sin();
+    let t49 = t44 * t46;
+    let t50 = t49 * t48;
+    let t51 = t45 * t47;
+    let t52 = t50 - t51;
+    let t53 = t45 * t48 + t49 * t47;
+    let t54 = t45 * t46;
+    let t55 = t54 * t47;
+    let t56 = t44 * t48;
+    let t57 = t55 - t56;
+    let t58 = u_2 * t44;
+    let t59 = u_2 * t45;
+    let t60 = q_2 * t48;
+    let t61 = r * t47;
+    let t62 = t60 + t61;
+    let t63 = q_2 * t47 - r * t48;
+    let t64 = psi.tan();
+    let t65 = M_F * g;
+    let t66 = M_W * g;
+    let t67 = t66 * t57;
+    let t68 = t66 * t44 * t42;
+    let t69 = -(t65 * t44 * t42) - T::lit(4.0) * t68;
+    let t70 = t66 * t52;
+    let t71 = -(t65 * t52) - T::lit(4.0) * t70;
+    let t72 = t66 * t53;
+    let t73 = -(t65 * t53) - T::lit(4.0) * t72;
+    let t74 = T::lit(0.7648421872844885) * (t70 * t3 + t70 * t4 + t70 * t5 + t70 * t7)
+        - t37 * t71;
+    let t75 = t16 * t12;
+    let t76 = t16 * t27;
+    let t77 = -(t72 * t20) - t72 * t22 - t72 * t24 - t72 * t26 - t75 * t69 - t76 * t73
+        - T::lit(0.7648421872844885) * (t68 * t3 + t68 * t4 + t68 * t5 + t68 * t7);
+    let t78 = t16 * t35;
+    let t79 = t39 * t38;
+    let t80 = -(t70 * t31) - t70 * t32 - t70 * t33 - t70 * t34 - t78 * t71 - t79 * t74;
+    let t81 = T::lit(1.0) / t40;
+    let t82 = T::lit(1.0) / t29;
+    let t83 = t79 * t81;
+    let t84 = t39 * t74 - t83 * t80;
+    let t85 = t76 * t82;
+    let t86 = t78 * t81;
+    let t87 = t75 * t82;
+    let t88 = t65 * t45;
+    let t89 = t66 * t45;
+    let t90 = t89 * t46;
+    let t91 = t88 * t46 + T::lit(4.0) * t90;
+    let t92 = t88 * t42;
+    let t93 = t89 * t42;
+    let t94 = t93 * t48;
+    let t95 = -(t92 * t48) - T::lit(4.0) * t94;
+    let t96 = t93 * t47;
+    let t97 = -(t92 * t47) - T::lit(4.0) * t96;
+    let t98 = T::lit(0.7648421872844885) * (t94 * t3 + t94 * t4 + t94 * t5 + t94 * t7)
+        - t37 * t95;
+    let t99 = T::lit(0.7648421872844885) * (t90 * t3 + t90 * t4 + t90 * t5 + t90 * t7)
+        - t96 * t20 - t96 * t22 - t96 * t24 - t96 * t26 - t75 * t91 - t76 * t97;
+    let t100 = -(t94 * t31) - t94 * t32 - t94 * t33 - t94 * t34 - t78 * t95 - t79 * t98;
+    let t101 = t39 * t98 - t83 * t100;
+    let t102 = -(t44 * t47) - t54 * t48;
+    let t103 = -(t65 * t102) - T::lit(4.0) * (t66 * t102);
+    let t104 = (-(t65 * t57) - T::lit(4.0) * t67) * t16;
+    let t105 = T::lit(0.7648421872844885) * (t67 * t3 + t67 * t4 + t67 * t5 + t67 * t7)
+        - t104 * t13;
+    let t106 = -(t66 * t20 * t102) - t66 * t22 * t102 - t66 * t24 * t102
+        - t66 * t26 * t102 - t76 * t103;
+    let t107 = -(t67 * t31) - t67 * t32 - t67 * t33 - t67 * t34 - t104 * t35
+        - t79 * t105;
+    let t108 = t39 * t105 - t83 * t107;
+    let t109 = T::lit(1.0) / t42;
+    Ok([
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            v * t102 + w * (t56 - t55) - t59 * t42,
+            v * t44 * t42 * t48 + w * t44 * t42 * t47 - t58 * t46,
+            v * t53 + w * (t51 - t50),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t58 * t42 + v * t52 + w * t53,
+            v * t45 * t42 * t48 + w * t45 * t42 * t47 - t59 * t46,
+            v * t57 + w * t102,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            -(v * t46 * t48) - w * t46 * t47 - u_2 * t42,
+            v * t42 * t47 - w * t42 * t48,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t109 * t109 * t46 * t62,
+            t109 * t63,
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), -t60 - t61],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t62 * (t64 * t64 + T::lit(1.0)),
+            t63 * t64,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t16 * t69 - t87 * t77,
+            t16 * t91 - t87 * t99,
+            -(t87 * t106),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t16 * t71 - t37 * t84 - t86 * t80,
+            t16 * t95 - t37 * t101 - t86 * t100,
+            t104 - t37 * t108 - t86 * t107,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t16 * t73 - t85 * t77,
+            t16 * t97 - t85 * t99,
+            t16 * t103 - t85 * t106,
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t84, t101, t108],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t82 * t77, t82 * t99, t82 * t106],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t81 * t80, t81 * t100, t81 * t107],
+    ])
+}
+/// ∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_u<T: Real>(
+    _t: T,
+    q: &[T; 6],
+    u: &[T; 6],
+    params: &[T; 9],
+    specified: &[T; 12],
+    inputs: &[T; 6],
+) -> Result<[[T; 6]; 12], crate::real::KernelError> {
+    let [_, _, _, theta, psi, phi] = *q;
+    let [u_2, v, w, p, q_2, r] = *u;
+    let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, _] = *params;
+    let [Delta1, Delta1_dot, _, Delta2, Delta2_dot, _, Delta3, Delta3_dot, _, Delta4,
+    Delta4_dot, _] = *specified;
+    let [D, L, Y, _, _, _] = *inputs;
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
+    let t16 = T::lit(1.0) / t0;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = Delta1 + Delta2;
+    let t22 = T::lit(0.644217687237691) * t21;
+    let t23 = t22 + T::lit(0.7286868029811451);
+    let t24 = T::lit(0.644217687237691) * Delta3;
+    let t25 = t24 + T::lit(0.279795918513922);
+    let t26 = T::lit(0.644217687237691) * t6;
+    let t27 = t26 + T::lit(0.7286868029811451);
+    let t28 = M_W * t20;
+    let t29 = M_W * t23;
+    let t30 = M_W * t25;
+    let t31 = M_W * t27;
+    let t32 = t28 + t29 + t30 + t31;
+    let t33 = Iy + M_W * (t20 * t20) + M_W * (t23 * t23) + M_W * (t25 * t25)
+        + M_W * (t27 * t27) + T::lit(4.0) * I2 + t14;
+    let t34 = t33 - t16 * (t12 * t12) - t16 * (t32 * t32);
+    let t35 = t34 - t33 * T::pivot_tolerance();
+    if !T::positive(t35) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t36 = -t19 - T::lit(0.279795918513922);
+    let t37 = -t22 - T::lit(0.7286868029811451);
+    let t38 = -t24 - T::lit(0.279795918513922);
+    let t39 = -t26 - T::lit(0.7286868029811451);
+    let t40 = M_W * t36;
+    let t41 = M_W * t37;
+    let t42 = M_W * t38;
+    let t43 = M_W * t39;
+    let t44 = t40 + t41 + t42 + t43;
+    let t45 = Iz + M_W * (t36 * t36) + M_W * (t37 * t37) + M_W * (t38 * t38)
+        + M_W * (t39 * t39) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t46 = t16 * t13;
+    let t47 = -(T::lit(0.7648421872844885)
+        * (t8 * t36 + t9 * t37 + t10 * t38 + t11 * t39)) - t46 * t44;
+    let t48 = T::lit(1.0) / t17;
+    let t49 = t45 - t16 * (t44 * t44) - t48 * (t47 * t47);
+    let t50 = t49 - t45 * T::pivot_tolerance();
+    if !T::positive(t50) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t51 = psi.cos();
+    let t52 = t51.abs() - T::singular_tolerance();
+    if !T::positive(t52) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t53 = theta.cos();
+    let t54 = theta.sin();
+    let t55 = psi.sin();
+    let t56 = phi.cos();
+    let t57 = phi.sin();
+    let t58 = t53 * t55;
+    let t59 = t54 * t55;
+    let t60 = psi.tan();
+    let t61 = u_2 * u_2;
+    let t62 = v * v;
+    let t63 = t61 + t62;
+    let t64 = w * w;
+    let t65 = Ix * p;
+    let t66 = Iy * q_2;
+    let t67 = Iz * r;
+    let t68 = T::lit(0.7648421872844885) * p;
+    let t69 = T::lit(0.644217687237691) * r;
+    let t70 = t68 - t69;
+    let t71 = T::lit(0.644217687237691) * p;
+    let t72 = T::lit(0.7648421872844885) * r;
+    let t73 = t71 + t72;
+    let t74 = t3 * t70;
+    let t75 = q_2 * t3;
+    let t76 = t4 * t70;
+    let t77 = q_2 * t4;
+    let t78 = t68 + t69;
+    let t79 = t72 - t71;
+    let t80 = t5 * t78;
+    let t81 = q_2 * t5;
+    let t82 = t7 * t78;
+    let t83 = q_2 * t7;
+    let t84 = (t63 + t64).sqrt();
+    let t85 = D / t84;
+    let t86 = t84 * (t84 * t84);
+    let t87 = t63.sqrt();
+    let t88 = t87 * (t87 * t87);
+    let t89 = L * u_2 * v / t88;
+    let t90 = Y * w;
+    let t91 = t87 * t84;
+    let t92 = t90 / t91;
+    let t93 = Y * t61 * w;
+    let t94 = t88 * t84;
+    let t95 = t87 * t86;
+    let t96 = D * t61 / t86 + t89 + t93 / t94 + t93 / t95 - t85 - t92;
+    let t97 = L / t87;
+    let t98 = D * u_2;
+    let t99 = t98 * v / t86;
+    let t100 = Y * u_2;
+    let t101 = t100 * v * w;
+    let t102 = t101 / t94;
+    let t103 = t101 / t95;
+    let t104 = M_F * r;
+    let t105 = M_W * r;
+    let t106 = T::lit(4.0) * t105;
+    let t107 = t97 + t99 + t102 + t103 - L * t61 / t88 - t104 - t106;
+    let t108 = t100 / t91;
+    let t109 = t98 * w / t86;
+    let t110 = M_F * q_2;
+    let t111 = M_W * q_2;
+    let t112 = T::lit(4.0) * t111;
+    let t113 = t108 + t109 + t110 + t112 - t100 * t87 / t86;
+    let t114 = t105 * t3;
+    let t115 = t105 * t4;
+    let t116 = t105 * t5;
+    let t117 = t105 * t7;
+    let t118 = T::lit(0.7648421872844885) * (t114 + t115 + t116 + t117);
+    let t119 = t118 - t46 * t107;
+    let t120 = t16 * t12;
+    let t121 = t16 * t32;
+    let t122 = T::lit(1.0) * (t111 * t20 + t111 * t23 + t111 * t25 + t111 * t27)
+        - t120 * t96 - t121 * t113;
+    let t123 = t16 * t44;
+    let t124 = t48 * t47;
+    let t125 = -(T::lit(1.0) * (t105 * t36 + t105 * t37 + t105 * t38 + t105 * t39))
+        - t123 * t107 - t124 * t119;
+    let t126 = T::lit(1.0) / t49;
+    let t127 = T::lit(1.0) / t34;
+    let t128 = t124 * t126;
+    let t129 = t48 * t119 - t128 * t125;
+    let t130 = t121 * t127;
+    let t131 = t123 * t126;
+    let t132 = t120 * t127;
+    let t133 = t99 + t102 + t103 + t104 + L * t62 / t88 + t106 - t97;
+    let t134 = Y * t62 * w;
+    let t135 = D * t62 / t86 + t134 / t94 + t134 / t95 - t85 - t89 - t92;
+    let t136 = Y * v;
+    let t137 = t136 / t91;
+    let t138 = D * v * w / t86;
+    let t139 = M_F * p;
+    let t140 = M_W * p;
+    let t141 = T::lit(4.0) * t140;
+    let t142 = t137 + t138 - t136 * t87 / t86 - t139 - t141;
+    let t143 = t140 * t20;
+    let t144 = t140 * t23;
+    let t145 = t140 * t25;
+    let t146 = t140 * t27;
+    let t147 = t118 - T::lit(1.0) * (t143 + t144 + t145 + t146) - t120 * t133
+        - t121 * t142;
+    let t148 = t46 * t48;
+    let t149 = t148 * t47 * t135 - t123 * t135;
+    let t150 = -(t128 * t149) - t148 * t135;
+    let t151 = t109 + t100 * t64 / t95 - t108 - t110 - t112;
+    let t152 = t138 + t139 + t136 * t64 / t95 + t141 - t137;
+    let t153 = D * t64 / t86 - t85 - t90 * t87 / t86;
+    let t154 = t140 * t36;
+    let t155 = t140 * t37;
+    let t156 = t140 * t38;
+    let t157 = t140 * t39;
+    let t158 = -(T::lit(0.7648421872844885)
+        * (t140 * t3 + t140 * t4 + t140 * t5 + t140 * t7)) - t46 * t152;
+    let t159 = -(T::lit(0.7648421872844885)
+        * (t111 * t3 + t111 * t4 + t111 * t5 + t111 * t7)) - t120 * t151 - t121 * t153;
+    let t160 = T::lit(1.0) * (t154 + t155 + t156 + t157) - t123 * t152 - t124 * t158;
+    let t161 = t48 * t158 - t128 * t160;
+    let t162 = T::lit(0.7648421872844885) * Delta1;
+    let t163 = -t162 - T::lit(0.6883579685560397);
+    let t164 = t162 + T::lit(0.6883579685560397);
+    let t165 = T::lit(0.7648421872844885) * t21;
+    let t166 = -t165 - T::lit(1.2213000046558713);
+    let t167 = t165 + T::lit(1.2213000046558713);
+    let t168 = T::lit(0.7648421872844885) * Delta3;
+    let t169 = t168 + T::lit(0.6883579685560397);
+    let t170 = -t168 - T::lit(0.6883579685560397);
+    let t171 = T::lit(0.7648421872844885) * t6;
+    let t172 = t171 + T::lit(1.2213000046558713);
+    let t173 = -t171 - T::lit(1.2213000046558713);
+    let t174 = t105 * t164 + t105 * t167 + t105 * t170 + t105 * t173;
+    let t175 = M_F * w;
+    let t176 = T::lit(0.3) * q_2;
+    let t177 = T::lit(1.529684374568977) * Delta1_dot;
+    let t178 = T::lit(0.644217687237691) * t75;
+    let t179 = t176 + t177 + t178 - w;
+    let t180 = Delta1_dot + Delta2_dot;
+    let t181 = T::lit(1.529684374568977) * t180;
+    let t182 = T::lit(0.644217687237691) * t77;
+    let t183 = t176 + t181 + t182 - w;
+    let t184 = T::lit(1.529684374568977) * Delta3_dot;
+    let t185 = T::lit(0.644217687237691) * t81;
+    let t186 = t176 - w;
+    let t187 = t186 - t184 - t185;
+    let t188 = Delta3_dot + Delta4_dot;
+    let t189 = T::lit(1.529684374568977) * t188;
+    let t190 = T::lit(0.644217687237691) * t83;
+    let t191 = t186 - t189 - t190;
+    let t192 = t175 - M_W * t179 - M_W * t183 - M_W * t187 - M_W * t191;
+    let t193 = M_F * v;
+    let t194 = T::lit(0.3) * r;
+    let t195 = v + p * t164 + t194 - t74;
+    let t196 = v + p * t167 + t194 - t76;
+    let t197 = v + p * t170 + t194 - t80;
+    let t198 = v + p * t173 + t194 - t82;
+    let t199 = -t193 - M_W * t195 - M_W * t196 - M_W * t197 - M_W * t198;
+    let t200 = I3 * q_2;
+    let t201 = I1 * q_2;
+    let t202 = I1 * t73;
+    let t203 = I1 * t70;
+    let t204 = I3 * t73;
+    let t205 = I3 * t70;
+    let t206 = I1 * t79;
+    let t207 = I1 * t78;
+    let t208 = I3 * t79;
+    let t209 = I3 * t78;
+    let t210 = T::lit(0.7648421872844885)
+        * (t8 * t179 + t9 * t183 + t10 * t187 + t11 * t191) - t46 * t192;
+    let t211 = t67 + T::lit(1.529684374568977) * (t204 + t208 - t202 - t206)
+        + T::lit(1.288435374475382) * (t205 + t207 - t203 - t209)
+        + T::lit(0.7648421872844885)
+            * (t114 * t164 + t115 * t167 + t116 * t170 + t117 * t173) - Ix * r
+        - t28 * t195 - t29 * t196 - t30 * t197 - t31 * t198 - t120 * t174;
+    let t212 = t211 - t121 * t199;
+    let t213 = T::lit(4.0) * (I2 * q_2);
+    let t214 = Ix * q_2 + T::lit(1.6600657141995179) * t200
+        + T::lit(2.3399342858004823) * t201 - t66 - t40 * t179 - t41 * t183 - t42 * t187
+        - t43 * t191 - t123 * t192 - t124 * t210 - t213;
+    let t215 = t48 * t210 - t128 * t214;
+    let t216 = w + q_2 * t20 - t176 - t177 - t178;
+    let t217 = w + q_2 * t23 - t176 - t181 - t182;
+    let t218 = w + q_2 * t25 + t184 + t185 - t176;
+    let t219 = w + q_2 * t27 + t189 + t190 - t176;
+    let t220 = -t175 - M_W * t216 - M_W * t217 - M_W * t218 - M_W * t219;
+    let t221 = r * t163 - p * t20;
+    let t222 = r * t166 - p * t23;
+    let t223 = r * t169 - p * t25;
+    let t224 = r * t172 - p * t27;
+    let t225 = -(M_W * t221) - M_W * t222 - M_W * t223 - M_W * t224;
+    let t226 = M_F * u_2;
+    let t227 = T::lit(1.288435374475382) * Delta1_dot;
+    let t228 = T::lit(0.7648421872844885) * t75;
+    let t229 = t227 - u_2 - q_2 * t163 - t228;
+    let t230 = T::lit(1.288435374475382) * t180;
+    let t231 = T::lit(0.7648421872844885) * t77;
+    let t232 = t230 - u_2 - q_2 * t166 - t231;
+    let t233 = T::lit(1.288435374475382) * Delta3_dot;
+    let t234 = T::lit(0.7648421872844885) * t81;
+    let t235 = t233 - u_2 - q_2 * t169 - t234;
+    let t236 = T::lit(1.288435374475382) * t188;
+    let t237 = T::lit(0.7648421872844885) * t83;
+    let t238 = t236 - u_2 - q_2 * t172 - t237;
+    let t239 = t226 - M_W * t229 - M_W * t232 - M_W * t235 - M_W * t238;
+    let t240 = I2 * t73;
+    let t241 = I2 * t70;
+    let t242 = I2 * t79;
+    let t243 = I2 * t78;
+    let t244 = Iy * r + T::lit(1.288435374475382) * (t203 + t243 - t207 - t241)
+        + T::lit(1.529684374568977) * (t240 + t242 - t204 - t208)
+        + T::lit(0.7648421872844885) * (t8 * t221 + t9 * t222 + t10 * t223 + t11 * t224)
+        - t67 - t46 * t225;
+    let t245 = -(t28 * t229) - t29 * t232 - t30 * t235 - t31 * t238 - t120 * t220
+        - t121 * t239
+        - T::lit(0.7648421872844885) * (t8 * t216 + t9 * t217 + t10 * t218 + t11 * t219);
+    let t246 = t65 + T::lit(1.529684374568977) * (t203 + t207 - t241 - t243)
+        + T::lit(1.288435374475382) * (t204 + t242 - t208 - t240) - Iy * p - t40 * t221
+        - t41 * t222 - t42 * t223 - t43 * t224 - t123 * t225 - t124 * t244;
+    let t247 = t48 * t244 - t128 * t246;
+    let t248 = t74 - v - r * t36 - t194;
+    let t249 = t76 - v - r * t37 - t194;
+    let t250 = t80 - v - r * t38 - t194;
+    let t251 = t82 - v - r * t39 - t194;
+    let t252 = t193 - M_W * t248 - M_W * t249 - M_W * t250 - M_W * t251;
+    let t253 = u_2 + t228 - t227;
+    let t254 = u_2 + t231 - t230;
+    let t255 = u_2 + t234 - t233;
+    let t256 = u_2 + t237 - t236;
+    let t257 = -t226 - M_W * t253 - M_W * t254 - M_W * t255 - M_W * t256;
+    let t258 = -t154 - t155 - t156 - t157;
+    let t259 = t66 + t213
+        + T::lit(0.7648421872844885) * (t8 * t253 + t9 * t254 + t10 * t255 + t11 * t256)
+        - Iz * q_2 - t46 * t257 - T::lit(2.3399342858004823) * t200
+        - T::lit(1.6600657141995179) * t201;
+    let t260 = Iz * p + T::lit(1.288435374475382) * (t202 + t208 - t204 - t206)
+        + T::lit(1.529684374568977) * (t205 + t209 - t203 - t207) - t65 - t143 * t36
+        - t144 * t37 - t145 * t38 - t146 * t39 - t120 * t252 - t121 * t258;
+    let t261 = t260
+        - T::lit(0.7648421872844885) * (t8 * t248 + t9 * t249 + t10 * t250 + t11 * t251);
+    let t262 = -(t40 * t253) - t41 * t254 - t42 * t255 - t43 * t256 - t123 * t257
+        - t124 * t259;
+    let t263 = t48 * t259 - t128 * t262;
+    let t264 = T::lit(1.0) / t51;
+    Ok([
+        [
+            t53 * t51,
+            t58 * t57 - t54 * t56,
+            t54 * t57 + t58 * t56,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            t54 * t51,
+            t53 * t56 + t59 * t57,
+            t59 * t56 - t53 * t57,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [-t55, t51 * t57, t51 * t56, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t264 * t57, t264 * t56],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t56, -t57],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), t57 * t60, t56 * t60],
+        [
+            t16 * t96 - t132 * t122,
+            t16 * t133 - t132 * t147,
+            t16 * t151 - t132 * t159,
+            t16 * t174 - t132 * t212,
+            t16 * t220 - t132 * t245,
+            t16 * t252 - t132 * t261,
+        ],
+        [
+            t16 * t107 - t46 * t129 - t131 * t125,
+            t16 * t135 - t46 * t150 - t131 * t149,
+            t16 * t152 - t46 * t161 - t131 * t160,
+            t16 * t192 - t46 * t215 - t131 * t214,
+            t16 * t225 - t46 * t247 - t131 * t246,
+            t16 * t257 - t46 * t263 - t131 * t262,
+        ],
+        [
+            t16 * t113 - t130 * t122,
+            t16 * t142 - t130 * t147,
+            t16 * t153 - t130 * t159,
+            t16 * t199 - t130 * t212,
+            t16 * t239 - t130 * t245,
+            t16 * t258 - t130 * t261,
+        ],
+        [t129, t150, t161, t215, t247, t263],
+        [t127 * t122, t127 * t147, t127 * t159, t127 * t212, t127 * t245, t127 * t261],
+        [t126 * t125, t126 * t149, t126 * t160, t126 * t214, t126 * t246, t126 * t262],
     ])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).

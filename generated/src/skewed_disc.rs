@@ -143,6 +143,22 @@ pub fn udot<T: Real>(
     }
     Ok([Tz / t2])
 }
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: Real>(
+    m: &[T; 1],
+    f: &[T; 1],
+) -> Result<[T; 1], crate::real::KernelError> {
+    let [m_0_0] = *m;
+    let [f_0] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    Ok([f_0 / m_0_0])
+}
 /// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn constraint_forces<T: Real>(
@@ -205,6 +221,50 @@ pub fn jacobian_state<T: Real>(
         });
     }
     Ok([[T::lit(0.0), T::lit(1.0)], [T::lit(0.0), T::lit(0.0)]])
+}
+/// ∂[q̇; u̇]/∂q (row-major): the first 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_q<T: Real>(
+    _t: T,
+    _q: &[T; 1],
+    _u: &[T; 1],
+    params: &[T; 6],
+    _specified: &[T; 0],
+    _inputs: &[T; 1],
+) -> Result<[[T; 1]; 2], crate::real::KernelError> {
+    let [m, I, J, e, beta, _] = *params;
+    let t0 = beta.cos();
+    let t1 = beta.sin();
+    let t2 = J * (t0 * t0) + I * (t1 * t1) + m * (e * e);
+    let t3 = t2 - t2 * T::pivot_tolerance();
+    if !T::positive(t3) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    Ok([[T::lit(0.0)], [T::lit(0.0)]])
+}
+/// ∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_u<T: Real>(
+    _t: T,
+    _q: &[T; 1],
+    _u: &[T; 1],
+    params: &[T; 6],
+    _specified: &[T; 0],
+    _inputs: &[T; 1],
+) -> Result<[[T; 1]; 2], crate::real::KernelError> {
+    let [m, I, J, e, beta, _] = *params;
+    let t0 = beta.cos();
+    let t1 = beta.sin();
+    let t2 = J * (t0 * t0) + I * (t1 * t1) + m * (e * e);
+    let t3 = t2 - t2 * T::pivot_tolerance();
+    if !T::positive(t3) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    Ok([[T::lit(1.0)], [T::lit(0.0)]])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]

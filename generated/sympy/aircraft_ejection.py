@@ -27,6 +27,8 @@ ARGUMENTS = {
     "params": ["m", "xcg", "ycg", "zcg", "Ixx", "Iyy", "Izz", "Ixy", "Iyz", "Ixz", "xe", "ye", "ze", "g"],
     "specified": [],
     "inputs": ["X", "Y", "Z", "L", "M", "N", "mdot", "VRx", "VRy", "VRz", "dm"],
+    "m": ["m_0_0", "m_0_1", "m_0_2", "m_0_3", "m_0_4", "m_0_5", "m_1_0", "m_1_1", "m_1_2", "m_1_3", "m_1_4", "m_1_5", "m_2_0", "m_2_1", "m_2_2", "m_2_3", "m_2_4", "m_2_5", "m_3_0", "m_3_1", "m_3_2", "m_3_3", "m_3_4", "m_3_5", "m_4_0", "m_4_1", "m_4_2", "m_4_3", "m_4_4", "m_4_5", "m_5_0", "m_5_1", "m_5_2", "m_5_3", "m_5_4", "m_5_5"],
+    "f": ["f_0", "f_1", "f_2", "f_3", "f_4", "f_5"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -34,6 +36,7 @@ KERNELS = {
     "forcing": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
     "qdot": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
     "udot": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
+    "solve": (["m", "f"], (6, 1)),
     "impulse_response": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
     "mass_property_rates": (["t", "q", "u", "params", "specified", "inputs"], (10, 1)),
     "rhs": (["t", "q", "u", "params", "specified", "inputs"], (12, 1)),
@@ -61,6 +64,8 @@ def equations(values=None):
     [u, v, w, p, q, r] = s["u"]
     [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, xe, ye, ze, g] = s["params"]
     [X, Y, Z, L, M, N, mdot, VRx, VRy, VRz, dm] = s["inputs"]
+    [m_0_0, m_0_1, m_0_2, m_0_3, m_0_4, m_0_5, m_1_0, m_1_1, m_1_2, m_1_3, m_1_4, m_1_5, m_2_0, m_2_1, m_2_2, m_2_3, m_2_4, m_2_5, m_3_0, m_3_1, m_3_2, m_3_3, m_3_4, m_3_5, m_4_0, m_4_1, m_4_2, m_4_3, m_4_4, m_4_5, m_5_0, m_5_1, m_5_2, m_5_3, m_5_4, m_5_5] = s["m"]
+    [f_0, f_1, f_2, f_3, f_4, f_5] = s["f"]
     _x0 = sp.cos(psi)
     _x1 = sp.sin(psi)
     _x2 = sp.cos(theta)
@@ -143,6 +148,17 @@ def equations(values=None):
     _x79 = sp.Add(sp.Mul(xe, VRy, dm), -sp.Mul(ye, VRx, dm), sp.Mul(ycg, VRx, dm), -sp.Mul(xcg, VRy, dm), -sp.Mul(_x15**(-1), _x17, _x77), -sp.Mul(_x69**(-1), _x70, _x78))
     _x80 = sp.Add(sp.Mul(_x69**(-1), _x78), -sp.Mul(_x69**(-1), _x70, _x71**(-1), _x79))
     _x81 = sp.Add(sp.Mul(_x15**(-1), _x77), -sp.Mul(_x15**(-1), _x16, _x80), -sp.Mul(_x15**(-1), _x17, _x71**(-1), _x79))
+    _x82 = sp.Add(m_3_3, -sp.Mul(m_1_1**(-1), m_3_1**2), -sp.Mul(m_2_2**(-1), m_3_2**2))
+    _x83 = sp.Add(m_4_3, -sp.Mul(m_2_2**(-1), m_3_2, m_4_2))
+    _x84 = sp.Add(m_5_3, -sp.Mul(m_1_1**(-1), m_3_1, m_5_1))
+    _x85 = sp.Add(m_4_4, -sp.Mul(m_0_0**(-1), m_4_0**2), -sp.Mul(m_2_2**(-1), m_4_2**2), -sp.Mul(_x82**(-1), _x83**2))
+    _x86 = sp.Add(m_5_4, -sp.Mul(m_0_0**(-1), m_4_0, m_5_0), -sp.Mul(_x82**(-1), _x83, _x84))
+    _x87 = sp.Add(m_5_5, -sp.Mul(m_0_0**(-1), m_5_0**2), -sp.Mul(m_1_1**(-1), m_5_1**2), -sp.Mul(_x82**(-1), _x84**2), -sp.Mul(_x85**(-1), _x86**2))
+    _x88 = sp.Add(f_3, -sp.Mul(m_1_1**(-1), m_3_1, f_1), -sp.Mul(m_2_2**(-1), m_3_2, f_2))
+    _x89 = sp.Add(f_4, -sp.Mul(m_0_0**(-1), m_4_0, f_0), -sp.Mul(m_2_2**(-1), m_4_2, f_2), -sp.Mul(_x82**(-1), _x83, _x88))
+    _x90 = sp.Add(f_5, -sp.Mul(m_0_0**(-1), m_5_0, f_0), -sp.Mul(m_1_1**(-1), m_5_1, f_1), -sp.Mul(_x82**(-1), _x84, _x88), -sp.Mul(_x85**(-1), _x86, _x89))
+    _x91 = sp.Add(sp.Mul(_x85**(-1), _x89), -sp.Mul(_x85**(-1), _x86, _x87**(-1), _x90))
+    _x92 = sp.Add(sp.Mul(_x82**(-1), _x88), -sp.Mul(_x82**(-1), _x83, _x91), -sp.Mul(_x82**(-1), _x84, _x87**(-1), _x90))
     out = {}
     out["mass_matrix"] = sp.Matrix(6, 6, [
         m,
@@ -205,6 +221,14 @@ def equations(values=None):
         _x76,
         _x75,
         sp.Mul(_x71**(-1), _x74),
+    ])
+    out["solve"] = sp.Matrix(6, 1, [
+        sp.Add(sp.Mul(m_0_0**(-1), f_0), -sp.Mul(m_0_0**(-1), m_4_0, _x91), -sp.Mul(m_0_0**(-1), m_5_0, _x87**(-1), _x90)),
+        sp.Add(sp.Mul(m_1_1**(-1), f_1), -sp.Mul(m_1_1**(-1), m_3_1, _x92), -sp.Mul(m_1_1**(-1), m_5_1, _x87**(-1), _x90)),
+        sp.Add(sp.Mul(m_2_2**(-1), f_2), -sp.Mul(m_2_2**(-1), m_3_2, _x92), -sp.Mul(m_2_2**(-1), m_4_2, _x91)),
+        _x92,
+        _x91,
+        sp.Mul(_x87**(-1), _x90),
     ])
     out["impulse_response"] = sp.Matrix(6, 1, [
         sp.Add(sp.Mul(m**(-1), VRx, dm), -sp.Mul(zcg, _x80), sp.Mul(ycg, _x71**(-1), _x79)),

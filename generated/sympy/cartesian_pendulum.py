@@ -27,6 +27,8 @@ ARGUMENTS = {
     "params": ["m", "l", "g"],
     "specified": [],
     "inputs": [],
+    "m": ["m_0_0"],
+    "f": ["f_0"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -34,6 +36,7 @@ KERNELS = {
     "forcing": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
     "qdot": (["t", "q", "u", "params", "specified", "inputs"], (2, 1)),
     "udot": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
+    "solve": (["m", "f"], (1, 1)),
     "dependent_speeds": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
     "configuration_residuals": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
     "rhs": (["t", "q", "u", "params", "specified", "inputs"], (3, 1)),
@@ -59,6 +62,8 @@ def equations(values=None):
     [x, y] = s["q"]
     [ux] = s["u"]
     [m, l, g] = s["params"]
+    [m_0_0] = s["m"]
+    [f_0] = s["f"]
     _x0 = sp.Mul((-1), x, y**(-1), ux)
     _x1 = sp.Add(m, sp.Mul(m, x**2, y**(-2)))
     _x2 = sp.Add(-sp.Mul(m, g), -sp.Mul(m, sp.Add(-sp.Mul(y**(-1), ux**2), -sp.Mul(x**2, y**(-3), ux**2))))
@@ -75,6 +80,9 @@ def equations(values=None):
     ])
     out["udot"] = sp.Matrix(1, 1, [
         sp.Mul((-1), x, y**(-1), _x1**(-1), _x2),
+    ])
+    out["solve"] = sp.Matrix(1, 1, [
+        sp.Mul(m_0_0**(-1), f_0),
     ])
     out["dependent_speeds"] = sp.Matrix(1, 1, [
         _x0,

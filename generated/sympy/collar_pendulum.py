@@ -27,6 +27,8 @@ ARGUMENTS = {
     "params": ["M", "m", "L", "g"],
     "specified": ["r", "r_dot", "r_ddot"],
     "inputs": [],
+    "m": ["m_0_0"],
+    "f": ["f_0"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -34,6 +36,7 @@ KERNELS = {
     "forcing": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
     "qdot": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
     "udot": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
+    "solve": (["m", "f"], (1, 1)),
     "constraint_forces": (["t", "q", "u", "params", "specified", "inputs"], (2, 1)),
     "rhs": (["t", "q", "u", "params", "specified", "inputs"], (2, 1)),
 }
@@ -59,6 +62,8 @@ def equations(values=None):
     [w] = s["u"]
     [M, m, L, g] = s["params"]
     [r, r_dot, r_ddot] = s["specified"]
+    [m_0_0] = s["m"]
+    [f_0] = s["f"]
     _x0 = sp.sin(theta)
     _x1 = sp.Add(sp.Rational(1, 3)*sp.Mul(M, L**2), sp.Mul(m, r**2))
     _x2 = sp.Add(sp.Rational(-1, 2)*sp.Mul(M, L, g, _x0), -sp.Mul(m, g, r, _x0), (-2)*sp.Mul(m, w, r, r_dot))
@@ -74,6 +79,9 @@ def equations(values=None):
     ])
     out["udot"] = sp.Matrix(1, 1, [
         sp.Mul(_x1**(-1), _x2),
+    ])
+    out["solve"] = sp.Matrix(1, 1, [
+        sp.Mul(m_0_0**(-1), f_0),
     ])
     out["constraint_forces"] = sp.Matrix(2, 1, [
         sp.Add(-sp.Mul(m, g, sp.cos(theta)), -sp.Mul(m, sp.Add(-r_ddot, sp.Mul(w**2, r)))),

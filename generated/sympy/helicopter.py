@@ -18,13 +18,15 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "helicopter"
-DECLARATION_HASH = "682babb303131b48"
+DECLARATION_HASH = "39cbe98387bce1b1"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "q": ["x", "y", "z", "phi", "theta", "psi", "a0", "a1", "b1"],
     "u": ["u", "v", "w", "p", "q", "r", "a0_dot", "a1_dot", "b1_dot"],
     "params": ["m", "Ixx", "Iyy", "Izz", "Ixz", "g", "rho", "Nb", "R", "Omega", "a", "chord", "I_beta", "epsilon", "K_beta", "K1", "M_beta", "m_blade", "theta_t", "delta", "i_s", "x_h", "y_h", "z_h", "teeter", "R_t", "Omega_t", "sigma_t", "a_t", "x_t", "z_t", "S_x", "S_y", "S_z", "S_ht", "a_ht", "x_ht", "alpha_ht", "S_vf", "a_vf", "x_vf", "z_vf"],
     "inputs": ["theta0", "A1s", "B1s", "theta_tr"],
+    "m": ["m_0_0", "m_0_1", "m_0_2", "m_0_3", "m_0_4", "m_0_5", "m_0_6", "m_0_7", "m_0_8", "m_1_0", "m_1_1", "m_1_2", "m_1_3", "m_1_4", "m_1_5", "m_1_6", "m_1_7", "m_1_8", "m_2_0", "m_2_1", "m_2_2", "m_2_3", "m_2_4", "m_2_5", "m_2_6", "m_2_7", "m_2_8", "m_3_0", "m_3_1", "m_3_2", "m_3_3", "m_3_4", "m_3_5", "m_3_6", "m_3_7", "m_3_8", "m_4_0", "m_4_1", "m_4_2", "m_4_3", "m_4_4", "m_4_5", "m_4_6", "m_4_7", "m_4_8", "m_5_0", "m_5_1", "m_5_2", "m_5_3", "m_5_4", "m_5_5", "m_5_6", "m_5_7", "m_5_8", "m_6_0", "m_6_1", "m_6_2", "m_6_3", "m_6_4", "m_6_5", "m_6_6", "m_6_7", "m_6_8", "m_7_0", "m_7_1", "m_7_2", "m_7_3", "m_7_4", "m_7_5", "m_7_6", "m_7_7", "m_7_8", "m_8_0", "m_8_1", "m_8_2", "m_8_3", "m_8_4", "m_8_5", "m_8_6", "m_8_7", "m_8_8"],
+    "f": ["f_0", "f_1", "f_2", "f_3", "f_4", "f_5", "f_6", "f_7", "f_8"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -32,6 +34,7 @@ KERNELS = {
     "forcing": (["q", "u", "params", "inputs"], (9, 1)),
     "qdot": (["q", "u", "params", "inputs"], (9, 1)),
     "udot": (["q", "u", "params", "inputs"], (9, 1)),
+    "solve": (["m", "f"], (9, 1)),
     "outputs": (["q", "u", "params", "inputs"], (19, 1)),
     "rhs": (["q", "u", "params", "inputs"], (18, 1)),
 }
@@ -56,6 +59,8 @@ def equations(values=None):
     [u, v, w, p, q, r, a0_dot, a1_dot, b1_dot] = s["u"]
     [m, Ixx, Iyy, Izz, Ixz, g, rho, Nb, R, Omega, a, chord, I_beta, epsilon, K_beta, K1, M_beta, m_blade, theta_t, delta, i_s, x_h, y_h, z_h, teeter, R_t, Omega_t, sigma_t, a_t, x_t, z_t, S_x, S_y, S_z, S_ht, a_ht, x_ht, alpha_ht, S_vf, a_vf, x_vf, z_vf] = s["params"]
     [theta0, A1s, B1s, theta_tr] = s["inputs"]
+    [m_0_0, m_0_1, m_0_2, m_0_3, m_0_4, m_0_5, m_0_6, m_0_7, m_0_8, m_1_0, m_1_1, m_1_2, m_1_3, m_1_4, m_1_5, m_1_6, m_1_7, m_1_8, m_2_0, m_2_1, m_2_2, m_2_3, m_2_4, m_2_5, m_2_6, m_2_7, m_2_8, m_3_0, m_3_1, m_3_2, m_3_3, m_3_4, m_3_5, m_3_6, m_3_7, m_3_8, m_4_0, m_4_1, m_4_2, m_4_3, m_4_4, m_4_5, m_4_6, m_4_7, m_4_8, m_5_0, m_5_1, m_5_2, m_5_3, m_5_4, m_5_5, m_5_6, m_5_7, m_5_8, m_6_0, m_6_1, m_6_2, m_6_3, m_6_4, m_6_5, m_6_6, m_6_7, m_6_8, m_7_0, m_7_1, m_7_2, m_7_3, m_7_4, m_7_5, m_7_6, m_7_7, m_7_8, m_8_0, m_8_1, m_8_2, m_8_3, m_8_4, m_8_5, m_8_6, m_8_7, m_8_8] = s["m"]
+    [f_0, f_1, f_2, f_3, f_4, f_5, f_6, f_7, f_8] = s["f"]
     _x0 = sp.cos(psi)
     _x1 = sp.sin(psi)
     _x2 = sp.cos(theta)
@@ -396,6 +401,30 @@ def equations(values=None):
     _x337 = sp.Mul(Nb, Omega**2, I_beta, sp.Add(-_x42, sp.Rational(-1, 12)*_x53, sp.Rational(1, 12)*_x56, sp.Rational(3, 16)*_x58, sp.Rational(1, 16)*_x62, sp.Rational(-3, 16)*_x65, sp.Rational(-1, 16)*_x67, sp.Rational(1, 12)*_x69, sp.Rational(-1, 12)*_x72, sp.Rational(1, 2)*_x75, sp.Rational(1, 2)*_x77, sp.Rational(-1, 12)*_x83, sp.Rational(-1, 16)*_x86, sp.Rational(1, 16)*_x88, sp.Rational(1, 12)*_x90, sp.Rational(1, 16)*_x93, sp.Rational(1, 8)*_x96, sp.Rational(-1, 16)*_x98, sp.Rational(-3, 16)*_x102, sp.Rational(-1, 16)*_x104, sp.Rational(1, 16)*_x107, sp.Rational(3, 16)*_x110, sp.Rational(-1, 8)*_x112, sp.Rational(-1, 12)*_x126, sp.Rational(1, 8)*_x127, sp.Rational(-1, 24)*_x128, sp.Rational(-1, 12)*_x129, sp.Rational(1, 8)*_x130, sp.Rational(-1, 24)*_x131, sp.Rational(1, 8)*_x132, sp.Rational(-1, 6)*_x133, sp.Rational(-1, 4)*_x134, sp.Rational(-1, 8)*_x135, sp.Rational(1, 4)*_x136, sp.Rational(1, 6)*_x137, sp.Rational(-1, 8)*_x138, sp.Rational(1, 8)*_x139, sp.Rational(-1, 8)*_x140, sp.Rational(1, 8)*_x141, sp.Rational(1, 4)*_x142, sp.Rational(-1, 4)*_x143, sp.Rational(1, 8)*_x144, sp.Rational(1, 8)*_x145, sp.Rational(-1, 4)*_x146, -_x173, -_x174, sp.Rational(-1, 4)*_x216, sp.Rational(1, 4)*_x217, sp.Rational(-1, 2)*sp.Mul(R, Omega**(-2), I_beta**(-1), epsilon, M_beta, _x328**(-1), _x332)))
     _x338 = sp.Add(-_x223, sp.Mul(Nb, R**(-1), Omega**2, I_beta, _x24, _x335))
     _x339 = sp.Add(-_x224, -sp.Mul(Nb, R**(-1), Omega**2, I_beta, _x25, _x335))
+    _x340 = sp.Mul(m_0_0**(-1), m_6_0, f_0)
+    _x341 = sp.Mul(m_2_2**(-1), m_6_2, f_2)
+    _x342 = sp.Add(m_5_5, -sp.Mul(m_3_3**(-1), m_3_5, m_5_3))
+    _x343 = sp.Add(m_5_6, -sp.Mul(m_3_3**(-1), m_3_6, m_5_3))
+    _x344 = sp.Add(m_5_8, -sp.Mul(m_3_3**(-1), m_3_8, m_5_3))
+    _x345 = sp.Mul(m_3_3**(-1), m_5_3, f_3)
+    _x346 = sp.Add(f_5, -_x345)
+    _x347 = sp.Add(m_6_5, -sp.Mul(m_3_3**(-1), m_3_5, m_6_3))
+    _x348 = sp.Mul(m_3_3**(-1), m_6_3, f_3)
+    _x349 = sp.Add(m_8_5, -sp.Mul(m_3_3**(-1), m_3_5, m_8_3))
+    _x350 = sp.Mul(m_4_4**(-1), m_6_4, f_4)
+    _x351 = sp.Mul(m_4_4**(-1), m_7_4, f_4)
+    _x352 = sp.Add(1, -sp.Mul(m_0_0**(-1), m_0_6, m_6_0), -sp.Mul(m_2_2**(-1), m_2_6, m_6_2), -sp.Mul(m_3_3**(-1), m_3_6, m_6_3), -sp.Mul(m_4_4**(-1), m_4_6, m_6_4), -sp.Mul(_x342**(-1), _x343, _x347))
+    _x353 = sp.Add(-sp.Mul(m_3_3**(-1), m_3_8, m_6_3), -sp.Mul(_x342**(-1), _x344, _x347))
+    _x354 = sp.Mul(_x342**(-1), _x346, _x347)
+    _x355 = sp.Add(f_6, -_x340, -_x341, -_x348, -_x350, -_x354)
+    _x356 = sp.Add(-sp.Mul(m_3_3**(-1), m_3_6, m_8_3), -sp.Mul(_x342**(-1), _x343, _x349))
+    _x357 = sp.Add(1, -sp.Mul(m_4_4**(-1), m_4_7, m_7_4), -sp.Mul(m_4_4**(-2), m_4_6, m_4_7, m_6_4, m_7_4, _x352**(-1)))
+    _x358 = sp.Mul(m_4_4**(-1), m_4_6, m_7_4, _x352**(-1), _x355)
+    _x359 = sp.Add(1, -sp.Mul(m_3_3**(-1), m_3_8, m_8_3), -sp.Mul(_x342**(-1), _x344, _x349), -sp.Mul(_x352**(-1), _x353, _x356), -sp.Mul(m_4_4**(-2), m_4_6, m_4_7, m_6_4, m_7_4, _x352**(-2), _x353, _x356, _x357**(-1)))
+    _x360 = sp.Add(f_8, -sp.Mul(m_3_3**(-1), m_8_3, f_3), -sp.Mul(_x342**(-1), _x346, _x349), -sp.Mul(_x352**(-1), _x355, _x356), -sp.Mul(m_4_4**(-1), m_4_7, m_6_4, _x352**(-1), _x356, _x357**(-1), sp.Add(f_7, -_x351, _x358)))
+    _x361 = sp.Add(f_7, -_x351, _x358, -sp.Mul(m_4_4**(-1), m_4_6, m_7_4, _x352**(-1), _x353, _x359**(-1), _x360))
+    _x362 = sp.Add(f_6, -_x340, -_x341, -_x348, -_x350, -_x354, sp.Mul(m_4_4**(-1), m_4_7, m_6_4, _x357**(-1), _x361), -sp.Mul(_x353, _x359**(-1), _x360))
+    _x363 = sp.Add(f_5, -_x345, -sp.Mul(_x343, _x352**(-1), _x362), -sp.Mul(_x344, _x359**(-1), _x360))
     out = {}
     out["mass_matrix"] = sp.Matrix(9, 9, [
         m,
@@ -512,6 +541,17 @@ def equations(values=None):
         sp.Mul(_x323**(-1), _x333),
         sp.Mul(_x328**(-1), _x332),
         sp.Mul(_x330**(-1), _x331),
+    ])
+    out["solve"] = sp.Matrix(9, 1, [
+        sp.Mul(m_0_0**(-1), sp.Add(f_0, -sp.Mul(m_0_6, _x352**(-1), _x362))),
+        sp.Mul(m_1_1**(-1), f_1),
+        sp.Mul(m_2_2**(-1), sp.Add(f_2, -sp.Mul(m_2_6, _x352**(-1), _x362))),
+        sp.Mul(m_3_3**(-1), sp.Add(f_3, -sp.Mul(m_3_5, _x342**(-1), _x363), -sp.Mul(m_3_6, _x352**(-1), _x362), -sp.Mul(m_3_8, _x359**(-1), _x360))),
+        sp.Mul(m_4_4**(-1), sp.Add(f_4, -sp.Mul(m_4_6, _x352**(-1), _x362), -sp.Mul(m_4_7, _x357**(-1), _x361))),
+        sp.Mul(_x342**(-1), _x363),
+        sp.Mul(_x352**(-1), _x362),
+        sp.Mul(_x357**(-1), _x361),
+        sp.Mul(_x359**(-1), _x360),
     ])
     out["outputs"] = sp.Matrix(19, 1, [
         sp.Mul(Nb, R**(-1), Omega**2, I_beta, _x335),

@@ -27,6 +27,8 @@ ARGUMENTS = {
     "params": ["m", "l", "g", "tau"],
     "specified": [],
     "inputs": ["Tc"],
+    "m": ["m_0_0"],
+    "f": ["f_0"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -34,6 +36,7 @@ KERNELS = {
     "forcing": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
     "qdot": (["t", "q", "u", "params", "specified", "inputs"], (2, 1)),
     "udot": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
+    "solve": (["m", "f"], (1, 1)),
     "outputs": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
     "rhs": (["t", "q", "u", "params", "specified", "inputs"], (3, 1)),
 }
@@ -59,6 +62,8 @@ def equations(values=None):
     [omega] = s["u"]
     [m, l, g, tau] = s["params"]
     [Tc] = s["inputs"]
+    [m_0_0] = s["m"]
+    [f_0] = s["f"]
     _x0 = sp.Add(T, -sp.Mul(m, l, g, sp.sin(theta)))
     out = {}
     out["mass_matrix"] = sp.Matrix(1, 1, [
@@ -73,6 +78,9 @@ def equations(values=None):
     ])
     out["udot"] = sp.Matrix(1, 1, [
         sp.Mul(m**(-1), l**(-2), _x0),
+    ])
+    out["solve"] = sp.Matrix(1, 1, [
+        sp.Mul(m_0_0**(-1), f_0),
     ])
     out["outputs"] = sp.Matrix(1, 1, [
         sp.Mul(omega, T),

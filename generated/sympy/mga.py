@@ -27,6 +27,8 @@ ARGUMENTS = {
     "params": ["M_F", "M_W", "Ix", "Iy", "Iz", "I1", "I2", "I3", "g"],
     "specified": ["Delta1", "Delta1_dot", "Delta1_ddot", "Delta2", "Delta2_dot", "Delta2_ddot", "Delta3", "Delta3_dot", "Delta3_ddot", "Delta4", "Delta4_dot", "Delta4_ddot"],
     "inputs": ["D", "L", "Y", "Mx", "My", "Mz"],
+    "m": ["m_0_0", "m_0_1", "m_0_2", "m_0_3", "m_0_4", "m_0_5", "m_1_0", "m_1_1", "m_1_2", "m_1_3", "m_1_4", "m_1_5", "m_2_0", "m_2_1", "m_2_2", "m_2_3", "m_2_4", "m_2_5", "m_3_0", "m_3_1", "m_3_2", "m_3_3", "m_3_4", "m_3_5", "m_4_0", "m_4_1", "m_4_2", "m_4_3", "m_4_4", "m_4_5", "m_5_0", "m_5_1", "m_5_2", "m_5_3", "m_5_4", "m_5_5"],
+    "f": ["f_0", "f_1", "f_2", "f_3", "f_4", "f_5"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -34,6 +36,7 @@ KERNELS = {
     "forcing": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
     "qdot": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
     "udot": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
+    "solve": (["m", "f"], (6, 1)),
     "constraint_forces": (["t", "q", "u", "params", "specified", "inputs"], (4, 1)),
     "outputs": (["t", "q", "u", "params", "specified", "inputs"], (3, 1)),
     "rhs": (["t", "q", "u", "params", "specified", "inputs"], (12, 1)),
@@ -61,6 +64,8 @@ def equations(values=None):
     [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, g] = s["params"]
     [Delta1, Delta1_dot, Delta1_ddot, Delta2, Delta2_dot, Delta2_ddot, Delta3, Delta3_dot, Delta3_ddot, Delta4, Delta4_dot, Delta4_ddot] = s["specified"]
     [D, L, Y, Mx, My, Mz] = s["inputs"]
+    [m_0_0, m_0_1, m_0_2, m_0_3, m_0_4, m_0_5, m_1_0, m_1_1, m_1_2, m_1_3, m_1_4, m_1_5, m_2_0, m_2_1, m_2_2, m_2_3, m_2_4, m_2_5, m_3_0, m_3_1, m_3_2, m_3_3, m_3_4, m_3_5, m_4_0, m_4_1, m_4_2, m_4_3, m_4_4, m_4_5, m_5_0, m_5_1, m_5_2, m_5_3, m_5_4, m_5_5] = s["m"]
+    [f_0, f_1, f_2, f_3, f_4, f_5] = s["f"]
     _x0 = sp.cos(theta)
     _x1 = sp.sin(theta)
     _x2 = sp.cos(psi)
@@ -242,6 +247,14 @@ def equations(values=None):
     _x178 = sp.Mul(M_W, sp.Add(sp.Float(-0.7648421872844885)*Delta1_ddot, sp.Float(-0.7648421872844885)*Delta2_ddot, _x73, -_x88, sp.Float(-0.644217687237691)*_x89, sp.Float(-0.3)*_x167, _x169, -_x170, sp.Float(-0.644217687237691)*_x174))
     _x179 = sp.Mul(M_W, sp.Add(sp.Float(-0.644217687237691)*Delta3_ddot, sp.Float(-0.644217687237691)*Delta4_ddot, -_x82, _x93, sp.Float(0.7648421872844885)*_x95, _x171, -_x172, sp.Float(0.7648421872844885)*_x176))
     _x180 = sp.Mul(M_W, sp.Add(sp.Float(0.7648421872844885)*Delta3_ddot, sp.Float(0.7648421872844885)*Delta4_ddot, _x83, -_x94, sp.Float(0.644217687237691)*_x95, sp.Float(-0.3)*_x167, _x169, -_x170, sp.Float(0.644217687237691)*_x176))
+    _x181 = sp.Add(m_3_3, -sp.Mul(m_1_1**(-1), m_3_1**2))
+    _x182 = sp.Add(m_5_3, -sp.Mul(m_1_1**(-1), m_3_1, m_5_1))
+    _x183 = sp.Add(m_4_4, -sp.Mul(m_0_0**(-1), m_4_0**2), -sp.Mul(m_2_2**(-1), m_4_2**2))
+    _x184 = sp.Add(m_5_5, -sp.Mul(m_1_1**(-1), m_5_1**2), -sp.Mul(_x181**(-1), _x182**2))
+    _x185 = sp.Add(f_3, -sp.Mul(m_1_1**(-1), m_3_1, f_1))
+    _x186 = sp.Add(f_4, -sp.Mul(m_0_0**(-1), m_4_0, f_0), -sp.Mul(m_2_2**(-1), m_4_2, f_2))
+    _x187 = sp.Add(f_5, -sp.Mul(m_1_1**(-1), m_5_1, f_1), -sp.Mul(_x181**(-1), _x182, _x185))
+    _x188 = sp.Add(sp.Mul(_x181**(-1), _x185), -sp.Mul(_x181**(-1), _x182, _x184**(-1), _x187))
     out = {}
     out["mass_matrix"] = sp.Matrix(6, 6, [
         _x23,
@@ -304,6 +317,14 @@ def equations(values=None):
         _x168,
         _x167,
         sp.Mul(_x163**(-1), _x166),
+    ])
+    out["solve"] = sp.Matrix(6, 1, [
+        sp.Add(sp.Mul(m_0_0**(-1), f_0), -sp.Mul(m_0_0**(-1), m_4_0, _x183**(-1), _x186)),
+        sp.Add(sp.Mul(m_1_1**(-1), f_1), -sp.Mul(m_1_1**(-1), m_3_1, _x188), -sp.Mul(m_1_1**(-1), m_5_1, _x184**(-1), _x187)),
+        sp.Add(sp.Mul(m_2_2**(-1), f_2), -sp.Mul(m_2_2**(-1), m_4_2, _x183**(-1), _x186)),
+        _x188,
+        sp.Mul(_x183**(-1), _x186),
+        sp.Mul(_x184**(-1), _x187),
     ])
     out["constraint_forces"] = sp.Matrix(4, 1, [
         sp.Add(sp.Float(-1.288435374475382)*_x13, sp.Float(-1.529684374568977)*_x14, sp.Float(-0.644217687237691)*sp.Mul(M_W, sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, -_x64, _x84, sp.Float(-0.7648421872844885)*_x86, _x171, -_x172, sp.Float(0.7648421872844885)*_x173)), sp.Float(-0.7648421872844885)*sp.Mul(M_W, sp.Add(sp.Float(-0.7648421872844885)*Delta1_ddot, _x65, -_x85, sp.Float(0.644217687237691)*_x86, sp.Float(-0.3)*_x167, _x169, -_x170, sp.Float(-0.644217687237691)*_x173)), sp.Float(-0.644217687237691)*_x177, sp.Float(-0.7648421872844885)*_x178),

@@ -27,6 +27,8 @@ ARGUMENTS = {
     "params": ["M_F", "M_W", "Ix", "Iy", "Iz", "I1", "I2", "I3", "g"],
     "specified": ["Delta1", "Delta1_dot", "Delta1_ddot", "Delta2", "Delta2_dot", "Delta2_ddot"],
     "inputs": ["D", "L", "Y", "Mx", "My", "Mz"],
+    "m": ["m_0_0", "m_0_1", "m_0_2", "m_0_3", "m_0_4", "m_0_5", "m_1_0", "m_1_1", "m_1_2", "m_1_3", "m_1_4", "m_1_5", "m_2_0", "m_2_1", "m_2_2", "m_2_3", "m_2_4", "m_2_5", "m_3_0", "m_3_1", "m_3_2", "m_3_3", "m_3_4", "m_3_5", "m_4_0", "m_4_1", "m_4_2", "m_4_3", "m_4_4", "m_4_5", "m_5_0", "m_5_1", "m_5_2", "m_5_3", "m_5_4", "m_5_5"],
+    "f": ["f_0", "f_1", "f_2", "f_3", "f_4", "f_5"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -34,6 +36,7 @@ KERNELS = {
     "forcing": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
     "qdot": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
     "udot": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
+    "solve": (["m", "f"], (6, 1)),
     "constraint_forces": (["t", "q", "u", "params", "specified", "inputs"], (4, 1)),
     "outputs": (["t", "q", "u", "params", "specified", "inputs"], (3, 1)),
     "rhs": (["t", "q", "u", "params", "specified", "inputs"], (12, 1)),
@@ -61,6 +64,8 @@ def equations(values=None):
     [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, g] = s["params"]
     [Delta1, Delta1_dot, Delta1_ddot, Delta2, Delta2_dot, Delta2_ddot] = s["specified"]
     [D, L, Y, Mx, My, Mz] = s["inputs"]
+    [m_0_0, m_0_1, m_0_2, m_0_3, m_0_4, m_0_5, m_1_0, m_1_1, m_1_2, m_1_3, m_1_4, m_1_5, m_2_0, m_2_1, m_2_2, m_2_3, m_2_4, m_2_5, m_3_0, m_3_1, m_3_2, m_3_3, m_3_4, m_3_5, m_4_0, m_4_1, m_4_2, m_4_3, m_4_4, m_4_5, m_5_0, m_5_1, m_5_2, m_5_3, m_5_4, m_5_5] = s["m"]
+    [f_0, f_1, f_2, f_3, f_4, f_5] = s["f"]
     _x0 = sp.cos(theta)
     _x1 = sp.sin(theta)
     _x2 = sp.cos(psi)
@@ -156,125 +161,133 @@ def equations(values=None):
     _x92 = sp.Mul(M_W, _x41**2)
     _x93 = sp.Mul(M_W, _x33, _x71)
     _x94 = sp.Mul(M_W, _x41, _x72)
-    _x95 = sp.Add(sp.Float(0.9), Delta1)
-    _x96 = sp.Add(sp.Float(1.5968), Delta1, Delta2)
-    _x97 = sp.Mul(M_W, _x95)
-    _x98 = sp.Mul(M_W, _x96)
-    _x99 = sp.Add(sp.Float(-0.7648421872844885)*_x67, sp.Float(-0.7648421872844885)*_x68, sp.Float(-0.7648421872844885)*_x97, sp.Float(-0.7648421872844885)*_x98)
-    _x100 = sp.Add(sp.Float(0.7648421872844885)*_x67, sp.Float(0.7648421872844885)*_x68, sp.Float(0.7648421872844885)*_x97, sp.Float(0.7648421872844885)*_x98)
-    _x101 = sp.Add(2*sp.Mul(M_W, _x33), 2*sp.Mul(M_W, _x41))
-    _x102 = sp.Add(2*sp.Mul(M_W, _x31), 2*sp.Mul(M_W, _x39))
-    _x103 = sp.Mul(M_W, _x95**2)
-    _x104 = sp.Mul(M_W, _x96**2)
-    _x105 = sp.Mul(M_W, _x33, _x95)
-    _x106 = sp.Mul(M_W, _x41, _x96)
-    _x107 = sp.Add(sp.Float(-0.7648421872844885)*_x77, sp.Float(-0.7648421872844885)*_x78, sp.Float(-0.7648421872844885)*_x105, sp.Float(-0.7648421872844885)*_x106)
-    _x108 = sp.Add(Delta1_dot, Delta2_dot)
-    _x109 = sp.Mul(q, _x95)
-    _x110 = sp.Add(u, sp.Float(-0.644217687237691)*Delta1_dot, sp.Float(0.7648421872844885)*_x109)
-    _x111 = sp.Add(v, sp.Float(0.3)*r, -sp.Mul(_x43, _x95))
-    _x112 = sp.Add(w, sp.Float(-0.3)*q, sp.Float(0.7648421872844885)*Delta1_dot, sp.Float(0.644217687237691)*_x109)
-    _x113 = sp.Mul(q, _x96)
-    _x114 = sp.Add(u, sp.Float(-0.644217687237691)*Delta1_dot, sp.Float(-0.644217687237691)*Delta2_dot, sp.Float(0.7648421872844885)*_x113)
-    _x115 = sp.Add(v, sp.Float(0.3)*r, -sp.Mul(_x43, _x96))
-    _x116 = sp.Add(w, sp.Float(-0.3)*q, sp.Float(0.7648421872844885)*Delta1_dot, sp.Float(0.7648421872844885)*Delta2_dot, sp.Float(0.644217687237691)*_x113)
-    _x117 = sp.Mul(r, _x111)
-    _x118 = sp.Mul(p, _x111)
-    _x119 = sp.Mul(r, _x115)
-    _x120 = sp.Mul(p, _x115)
-    _x121 = sp.Mul(q, _x112)
-    _x122 = sp.Mul(q, _x110)
-    _x123 = sp.Mul(q, _x116)
-    _x124 = sp.Mul(q, _x114)
-    _x125 = sp.Mul(q, _x108)
-    _x126 = sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, sp.Float(0.7648421872844885)*_x63, -_x117, _x121)
-    _x127 = sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, sp.Float(-0.644217687237691)*Delta2_ddot, -_x119, _x123, sp.Float(0.7648421872844885)*_x125)
-    _x128 = sp.Add(-sp.Mul(M_F, g, _x1, _x2), (-4)*_x13, -sp.Mul(D, u, _x12**sp.Rational(-1, 2)), -sp.Mul(L, v, _x11**sp.Rational(-1, 2)), -sp.Mul(Y, u, w, _x11**sp.Rational(-1, 2), _x12**sp.Rational(-1, 2)), -sp.Mul(M_F, sp.Add(sp.Mul(w, q), -sp.Mul(v, r))), -sp.Mul(M_W, _x69), -sp.Mul(M_W, _x70), -sp.Mul(M_W, _x126), -sp.Mul(M_W, _x127))
-    _x129 = sp.Add(-sp.Mul(Delta1_dot, _x43), sp.Mul(r, _x110), -sp.Mul(p, _x112))
-    _x130 = sp.Add(-sp.Mul(_x43, _x108), sp.Mul(r, _x114), -sp.Mul(p, _x116))
-    _x131 = sp.Add(sp.Mul(L, u, _x11**sp.Rational(-1, 2)), -sp.Mul(M_F, g, _x6), (-4)*sp.Mul(M_W, g, _x6), -sp.Mul(D, v, _x12**sp.Rational(-1, 2)), -sp.Mul(Y, v, w, _x11**sp.Rational(-1, 2), _x12**sp.Rational(-1, 2)), -sp.Mul(M_F, sp.Add(sp.Mul(u, r), -sp.Mul(w, p))), -sp.Mul(M_W, _x71), -sp.Mul(M_W, _x72), -sp.Mul(M_W, _x129), -sp.Mul(M_W, _x130))
-    _x132 = sp.Add(sp.Float(0.7648421872844885)*Delta1_ddot, sp.Float(0.644217687237691)*_x63, _x118, -_x122)
-    _x133 = sp.Add(sp.Float(0.7648421872844885)*Delta1_ddot, sp.Float(0.7648421872844885)*Delta2_ddot, _x120, -_x124, sp.Float(0.644217687237691)*_x125)
-    _x134 = sp.Add(sp.Mul(Y, _x11**sp.Rational(1, 2), _x12**sp.Rational(-1, 2)), -sp.Mul(M_F, g, _x7), (-4)*_x14, -sp.Mul(D, w, _x12**sp.Rational(-1, 2)), -sp.Mul(M_F, sp.Add(sp.Mul(v, p), -sp.Mul(u, q))), -sp.Mul(M_W, _x73), -sp.Mul(M_W, _x74), -sp.Mul(M_W, _x132), -sp.Mul(M_W, _x133))
-    _x135 = sp.Mul(M_W, g, _x6, _x95)
-    _x136 = sp.Mul(M_W, g, _x6, _x96)
-    _x137 = sp.Mul(M_W, _x95, _x129)
-    _x138 = sp.Mul(M_W, _x96, _x130)
-    _x139 = sp.Mul(M_W, _x31, _x132)
-    _x140 = sp.Mul(M_W, _x39, _x133)
-    _x141 = sp.Mul(M_W, g, _x1, _x2, _x95)
-    _x142 = sp.Mul(M_W, g, _x1, _x2, _x96)
-    _x143 = sp.Mul(M_W, _x95, _x126)
-    _x144 = sp.Mul(M_W, _x96, _x127)
-    _x145 = sp.Mul(M_W, _x33, _x129)
-    _x146 = sp.Mul(M_W, _x41, _x130)
-    _x147 = sp.Add(Ix, sp.Float(2.3399342858004823)*I1, sp.Float(1.6600657141995179)*I3, sp.Float(0.5849835714501206)*_x75, sp.Float(0.5849835714501206)*_x76, sp.Float(0.5849835714501206)*_x103, sp.Float(0.5849835714501206)*_x104, -sp.Mul(_x22**(-1), _x99**2))
-    _x148 = sp.Add(sp.Float(-0.7648421872844885)*_x77, sp.Float(-0.7648421872844885)*_x78, sp.Float(-0.7648421872844885)*_x105, sp.Float(-0.7648421872844885)*_x106, -sp.Mul(_x22**(-1), _x99, _x101))
-    _x149 = sp.Add(Iy, 4*I2, sp.Float(0.5849835714501206)*_x75, sp.Float(0.5849835714501206)*_x76, 2*_x83, 2*_x84, sp.Float(0.5849835714501206)*_x103, sp.Float(0.5849835714501206)*_x104, -sp.Mul(_x22**(-1), _x100**2), -sp.Mul(_x22**(-1), _x102**2))
-    _x150 = sp.Add(Iz, sp.Float(1.6600657141995179)*I1, sp.Float(2.3399342858004823)*I3, 2*_x91, 2*_x92, -sp.Mul(_x22**(-1), _x101**2), -sp.Mul(_x147**(-1), _x148**2))
-    _x151 = sp.Add(Mx, -_x16, _x17, sp.Float(-1.529684374568977)*_x47, sp.Float(1.529684374568977)*_x48, sp.Float(-1.288435374475382)*_x51, sp.Float(1.288435374475382)*_x52, sp.Float(-1.529684374568977)*_x55, sp.Float(1.529684374568977)*_x56, sp.Float(1.288435374475382)*_x59, sp.Float(-1.288435374475382)*_x60, sp.Float(0.7648421872844885)*_x79, sp.Float(0.7648421872844885)*_x80, sp.Float(0.7648421872844885)*_x81, sp.Float(0.7648421872844885)*_x82, sp.Float(0.7648421872844885)*_x135, sp.Float(0.7648421872844885)*_x136, sp.Float(0.7648421872844885)*_x137, sp.Float(0.7648421872844885)*_x138, -sp.Mul(_x22**(-1), _x99, _x131))
-    _x152 = sp.Add(My, -_x18, _x19, (-2)*_x32, (-2)*_x40, (-2)*_x49, 2*_x50, (-2)*_x57, 2*_x58, -_x85, -_x86, sp.Float(-0.7648421872844885)*_x87, sp.Float(-0.7648421872844885)*_x88, sp.Float(-0.7648421872844885)*_x89, sp.Float(-0.7648421872844885)*_x90, -_x139, -_x140, sp.Float(-0.7648421872844885)*_x141, sp.Float(-0.7648421872844885)*_x142, sp.Float(-0.7648421872844885)*_x143, sp.Float(-0.7648421872844885)*_x144, -sp.Mul(_x22**(-1), _x100, _x128), -sp.Mul(_x22**(-1), _x102, _x134))
-    _x153 = sp.Add(Mz, -_x20, _x21, (-2)*_x34, (-2)*_x42, sp.Float(1.288435374475382)*_x47, sp.Float(-1.288435374475382)*_x48, sp.Float(-1.529684374568977)*_x51, sp.Float(1.529684374568977)*_x52, sp.Float(-1.288435374475382)*_x55, sp.Float(1.288435374475382)*_x56, sp.Float(-1.529684374568977)*_x59, sp.Float(1.529684374568977)*_x60, -_x93, -_x94, -_x145, -_x146, -sp.Mul(_x22**(-1), _x101, _x131), -sp.Mul(_x147**(-1), _x148, _x151))
-    _x154 = sp.Mul(_x149**(-1), _x152)
-    _x155 = sp.Add(sp.Mul(_x147**(-1), _x151), -sp.Mul(_x147**(-1), _x148, _x150**(-1), _x153))
-    _x156 = sp.Mul(_x22**(-1), _x134)
-    _x157 = sp.Mul(_x22**(-1), _x102, _x149**(-1), _x152)
-    _x158 = sp.Mul(_x22**(-1), _x128)
-    _x159 = sp.Mul(_x22**(-1), _x100, _x149**(-1), _x152)
-    _x160 = sp.Mul(_x23, _x149**(-1), _x152)
-    _x161 = sp.Mul(_x24, _x149**(-1), _x152)
-    _x162 = sp.Mul(_x95, _x149**(-1), _x152)
-    _x163 = sp.Mul(_x96, _x149**(-1), _x152)
-    _x164 = sp.Mul(M_W, sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, sp.Float(-0.644217687237691)*Delta2_ddot, -_x53, _x64, sp.Float(0.7648421872844885)*_x66, _x158, -_x159, sp.Float(0.7648421872844885)*_x161))
-    _x165 = sp.Mul(M_W, sp.Add(sp.Float(-0.7648421872844885)*Delta1_ddot, sp.Float(-0.7648421872844885)*Delta2_ddot, _x54, -_x65, sp.Float(-0.644217687237691)*_x66, sp.Float(-0.3)*_x154, _x156, -_x157, sp.Float(-0.644217687237691)*_x161))
-    _x166 = sp.Mul(M_W, sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, sp.Float(-0.644217687237691)*Delta2_ddot, -_x119, _x123, sp.Float(0.7648421872844885)*_x125, _x158, -_x159, sp.Float(0.7648421872844885)*_x163))
-    _x167 = sp.Mul(M_W, sp.Add(sp.Float(0.7648421872844885)*Delta1_ddot, sp.Float(0.7648421872844885)*Delta2_ddot, _x120, -_x124, sp.Float(0.644217687237691)*_x125, sp.Float(-0.3)*_x154, _x156, -_x157, sp.Float(0.644217687237691)*_x163))
+    _x95 = sp.Add(m_3_3, -sp.Mul(m_1_1**(-1), m_3_1**2))
+    _x96 = sp.Add(m_5_3, -sp.Mul(m_1_1**(-1), m_3_1, m_5_1))
+    _x97 = sp.Add(m_4_4, -sp.Mul(m_0_0**(-1), m_4_0**2), -sp.Mul(m_2_2**(-1), m_4_2**2))
+    _x98 = sp.Add(m_5_5, -sp.Mul(m_1_1**(-1), m_5_1**2), -sp.Mul(_x95**(-1), _x96**2))
+    _x99 = sp.Add(f_3, -sp.Mul(m_1_1**(-1), m_3_1, f_1))
+    _x100 = sp.Add(f_4, -sp.Mul(m_0_0**(-1), m_4_0, f_0), -sp.Mul(m_2_2**(-1), m_4_2, f_2))
+    _x101 = sp.Add(f_5, -sp.Mul(m_1_1**(-1), m_5_1, f_1), -sp.Mul(_x95**(-1), _x96, _x99))
+    _x102 = sp.Add(sp.Mul(_x95**(-1), _x99), -sp.Mul(_x95**(-1), _x96, _x98**(-1), _x101))
+    _x103 = sp.Add(sp.Float(0.9), Delta1)
+    _x104 = sp.Add(sp.Float(1.5968), Delta1, Delta2)
+    _x105 = sp.Mul(M_W, _x103)
+    _x106 = sp.Mul(M_W, _x104)
+    _x107 = sp.Add(sp.Float(-0.7648421872844885)*_x67, sp.Float(-0.7648421872844885)*_x68, sp.Float(-0.7648421872844885)*_x105, sp.Float(-0.7648421872844885)*_x106)
+    _x108 = sp.Add(sp.Float(0.7648421872844885)*_x67, sp.Float(0.7648421872844885)*_x68, sp.Float(0.7648421872844885)*_x105, sp.Float(0.7648421872844885)*_x106)
+    _x109 = sp.Add(2*sp.Mul(M_W, _x33), 2*sp.Mul(M_W, _x41))
+    _x110 = sp.Add(2*sp.Mul(M_W, _x31), 2*sp.Mul(M_W, _x39))
+    _x111 = sp.Mul(M_W, _x103**2)
+    _x112 = sp.Mul(M_W, _x104**2)
+    _x113 = sp.Mul(M_W, _x33, _x103)
+    _x114 = sp.Mul(M_W, _x41, _x104)
+    _x115 = sp.Add(sp.Float(-0.7648421872844885)*_x77, sp.Float(-0.7648421872844885)*_x78, sp.Float(-0.7648421872844885)*_x113, sp.Float(-0.7648421872844885)*_x114)
+    _x116 = sp.Add(Delta1_dot, Delta2_dot)
+    _x117 = sp.Mul(q, _x103)
+    _x118 = sp.Add(u, sp.Float(-0.644217687237691)*Delta1_dot, sp.Float(0.7648421872844885)*_x117)
+    _x119 = sp.Add(v, sp.Float(0.3)*r, -sp.Mul(_x43, _x103))
+    _x120 = sp.Add(w, sp.Float(-0.3)*q, sp.Float(0.7648421872844885)*Delta1_dot, sp.Float(0.644217687237691)*_x117)
+    _x121 = sp.Mul(q, _x104)
+    _x122 = sp.Add(u, sp.Float(-0.644217687237691)*Delta1_dot, sp.Float(-0.644217687237691)*Delta2_dot, sp.Float(0.7648421872844885)*_x121)
+    _x123 = sp.Add(v, sp.Float(0.3)*r, -sp.Mul(_x43, _x104))
+    _x124 = sp.Add(w, sp.Float(-0.3)*q, sp.Float(0.7648421872844885)*Delta1_dot, sp.Float(0.7648421872844885)*Delta2_dot, sp.Float(0.644217687237691)*_x121)
+    _x125 = sp.Mul(r, _x119)
+    _x126 = sp.Mul(p, _x119)
+    _x127 = sp.Mul(r, _x123)
+    _x128 = sp.Mul(p, _x123)
+    _x129 = sp.Mul(q, _x120)
+    _x130 = sp.Mul(q, _x118)
+    _x131 = sp.Mul(q, _x124)
+    _x132 = sp.Mul(q, _x122)
+    _x133 = sp.Mul(q, _x116)
+    _x134 = sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, sp.Float(0.7648421872844885)*_x63, -_x125, _x129)
+    _x135 = sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, sp.Float(-0.644217687237691)*Delta2_ddot, -_x127, _x131, sp.Float(0.7648421872844885)*_x133)
+    _x136 = sp.Add(-sp.Mul(M_F, g, _x1, _x2), (-4)*_x13, -sp.Mul(D, u, _x12**sp.Rational(-1, 2)), -sp.Mul(L, v, _x11**sp.Rational(-1, 2)), -sp.Mul(Y, u, w, _x11**sp.Rational(-1, 2), _x12**sp.Rational(-1, 2)), -sp.Mul(M_F, sp.Add(sp.Mul(w, q), -sp.Mul(v, r))), -sp.Mul(M_W, _x69), -sp.Mul(M_W, _x70), -sp.Mul(M_W, _x134), -sp.Mul(M_W, _x135))
+    _x137 = sp.Add(-sp.Mul(Delta1_dot, _x43), sp.Mul(r, _x118), -sp.Mul(p, _x120))
+    _x138 = sp.Add(-sp.Mul(_x43, _x116), sp.Mul(r, _x122), -sp.Mul(p, _x124))
+    _x139 = sp.Add(sp.Mul(L, u, _x11**sp.Rational(-1, 2)), -sp.Mul(M_F, g, _x6), (-4)*sp.Mul(M_W, g, _x6), -sp.Mul(D, v, _x12**sp.Rational(-1, 2)), -sp.Mul(Y, v, w, _x11**sp.Rational(-1, 2), _x12**sp.Rational(-1, 2)), -sp.Mul(M_F, sp.Add(sp.Mul(u, r), -sp.Mul(w, p))), -sp.Mul(M_W, _x71), -sp.Mul(M_W, _x72), -sp.Mul(M_W, _x137), -sp.Mul(M_W, _x138))
+    _x140 = sp.Add(sp.Float(0.7648421872844885)*Delta1_ddot, sp.Float(0.644217687237691)*_x63, _x126, -_x130)
+    _x141 = sp.Add(sp.Float(0.7648421872844885)*Delta1_ddot, sp.Float(0.7648421872844885)*Delta2_ddot, _x128, -_x132, sp.Float(0.644217687237691)*_x133)
+    _x142 = sp.Add(sp.Mul(Y, _x11**sp.Rational(1, 2), _x12**sp.Rational(-1, 2)), -sp.Mul(M_F, g, _x7), (-4)*_x14, -sp.Mul(D, w, _x12**sp.Rational(-1, 2)), -sp.Mul(M_F, sp.Add(sp.Mul(v, p), -sp.Mul(u, q))), -sp.Mul(M_W, _x73), -sp.Mul(M_W, _x74), -sp.Mul(M_W, _x140), -sp.Mul(M_W, _x141))
+    _x143 = sp.Mul(M_W, g, _x6, _x103)
+    _x144 = sp.Mul(M_W, g, _x6, _x104)
+    _x145 = sp.Mul(M_W, _x103, _x137)
+    _x146 = sp.Mul(M_W, _x104, _x138)
+    _x147 = sp.Mul(M_W, _x31, _x140)
+    _x148 = sp.Mul(M_W, _x39, _x141)
+    _x149 = sp.Mul(M_W, g, _x1, _x2, _x103)
+    _x150 = sp.Mul(M_W, g, _x1, _x2, _x104)
+    _x151 = sp.Mul(M_W, _x103, _x134)
+    _x152 = sp.Mul(M_W, _x104, _x135)
+    _x153 = sp.Mul(M_W, _x33, _x137)
+    _x154 = sp.Mul(M_W, _x41, _x138)
+    _x155 = sp.Add(Ix, sp.Float(2.3399342858004823)*I1, sp.Float(1.6600657141995179)*I3, sp.Float(0.5849835714501206)*_x75, sp.Float(0.5849835714501206)*_x76, sp.Float(0.5849835714501206)*_x111, sp.Float(0.5849835714501206)*_x112, -sp.Mul(_x22**(-1), _x107**2))
+    _x156 = sp.Add(sp.Float(-0.7648421872844885)*_x77, sp.Float(-0.7648421872844885)*_x78, sp.Float(-0.7648421872844885)*_x113, sp.Float(-0.7648421872844885)*_x114, -sp.Mul(_x22**(-1), _x107, _x109))
+    _x157 = sp.Add(Iy, 4*I2, sp.Float(0.5849835714501206)*_x75, sp.Float(0.5849835714501206)*_x76, 2*_x83, 2*_x84, sp.Float(0.5849835714501206)*_x111, sp.Float(0.5849835714501206)*_x112, -sp.Mul(_x22**(-1), _x108**2), -sp.Mul(_x22**(-1), _x110**2))
+    _x158 = sp.Add(Iz, sp.Float(1.6600657141995179)*I1, sp.Float(2.3399342858004823)*I3, 2*_x91, 2*_x92, -sp.Mul(_x22**(-1), _x109**2), -sp.Mul(_x155**(-1), _x156**2))
+    _x159 = sp.Add(Mx, -_x16, _x17, sp.Float(-1.529684374568977)*_x47, sp.Float(1.529684374568977)*_x48, sp.Float(-1.288435374475382)*_x51, sp.Float(1.288435374475382)*_x52, sp.Float(-1.529684374568977)*_x55, sp.Float(1.529684374568977)*_x56, sp.Float(1.288435374475382)*_x59, sp.Float(-1.288435374475382)*_x60, sp.Float(0.7648421872844885)*_x79, sp.Float(0.7648421872844885)*_x80, sp.Float(0.7648421872844885)*_x81, sp.Float(0.7648421872844885)*_x82, sp.Float(0.7648421872844885)*_x143, sp.Float(0.7648421872844885)*_x144, sp.Float(0.7648421872844885)*_x145, sp.Float(0.7648421872844885)*_x146, -sp.Mul(_x22**(-1), _x107, _x139))
+    _x160 = sp.Add(My, -_x18, _x19, (-2)*_x32, (-2)*_x40, (-2)*_x49, 2*_x50, (-2)*_x57, 2*_x58, -_x85, -_x86, sp.Float(-0.7648421872844885)*_x87, sp.Float(-0.7648421872844885)*_x88, sp.Float(-0.7648421872844885)*_x89, sp.Float(-0.7648421872844885)*_x90, -_x147, -_x148, sp.Float(-0.7648421872844885)*_x149, sp.Float(-0.7648421872844885)*_x150, sp.Float(-0.7648421872844885)*_x151, sp.Float(-0.7648421872844885)*_x152, -sp.Mul(_x22**(-1), _x108, _x136), -sp.Mul(_x22**(-1), _x110, _x142))
+    _x161 = sp.Add(Mz, -_x20, _x21, (-2)*_x34, (-2)*_x42, sp.Float(1.288435374475382)*_x47, sp.Float(-1.288435374475382)*_x48, sp.Float(-1.529684374568977)*_x51, sp.Float(1.529684374568977)*_x52, sp.Float(-1.288435374475382)*_x55, sp.Float(1.288435374475382)*_x56, sp.Float(-1.529684374568977)*_x59, sp.Float(1.529684374568977)*_x60, -_x93, -_x94, -_x153, -_x154, -sp.Mul(_x22**(-1), _x109, _x139), -sp.Mul(_x155**(-1), _x156, _x159))
+    _x162 = sp.Mul(_x157**(-1), _x160)
+    _x163 = sp.Add(sp.Mul(_x155**(-1), _x159), -sp.Mul(_x155**(-1), _x156, _x158**(-1), _x161))
+    _x164 = sp.Mul(_x22**(-1), _x142)
+    _x165 = sp.Mul(_x22**(-1), _x110, _x157**(-1), _x160)
+    _x166 = sp.Mul(_x22**(-1), _x136)
+    _x167 = sp.Mul(_x22**(-1), _x108, _x157**(-1), _x160)
+    _x168 = sp.Mul(_x23, _x157**(-1), _x160)
+    _x169 = sp.Mul(_x24, _x157**(-1), _x160)
+    _x170 = sp.Mul(_x103, _x157**(-1), _x160)
+    _x171 = sp.Mul(_x104, _x157**(-1), _x160)
+    _x172 = sp.Mul(M_W, sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, sp.Float(-0.644217687237691)*Delta2_ddot, -_x53, _x64, sp.Float(0.7648421872844885)*_x66, _x166, -_x167, sp.Float(0.7648421872844885)*_x169))
+    _x173 = sp.Mul(M_W, sp.Add(sp.Float(-0.7648421872844885)*Delta1_ddot, sp.Float(-0.7648421872844885)*Delta2_ddot, _x54, -_x65, sp.Float(-0.644217687237691)*_x66, sp.Float(-0.3)*_x162, _x164, -_x165, sp.Float(-0.644217687237691)*_x169))
+    _x174 = sp.Mul(M_W, sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, sp.Float(-0.644217687237691)*Delta2_ddot, -_x127, _x131, sp.Float(0.7648421872844885)*_x133, _x166, -_x167, sp.Float(0.7648421872844885)*_x171))
+    _x175 = sp.Mul(M_W, sp.Add(sp.Float(0.7648421872844885)*Delta1_ddot, sp.Float(0.7648421872844885)*Delta2_ddot, _x128, -_x132, sp.Float(0.644217687237691)*_x133, sp.Float(-0.3)*_x162, _x164, -_x165, sp.Float(0.644217687237691)*_x171))
     out = {}
     out["mass_matrix"] = sp.Matrix(6, 6, [
         _x22,
         sp.Integer(0),
         sp.Integer(0),
         sp.Integer(0),
-        _x100,
+        _x108,
         sp.Integer(0),
         sp.Integer(0),
         _x22,
         sp.Integer(0),
-        _x99,
+        _x107,
         sp.Integer(0),
-        _x101,
+        _x109,
         sp.Integer(0),
         sp.Integer(0),
         _x22,
         sp.Integer(0),
-        _x102,
+        _x110,
         sp.Integer(0),
-        sp.Integer(0),
-        _x99,
-        sp.Integer(0),
-        sp.Add(Ix, sp.Float(2.3399342858004823)*I1, sp.Float(1.6600657141995179)*I3, sp.Float(0.5849835714501206)*_x75, sp.Float(0.5849835714501206)*_x76, sp.Float(0.5849835714501206)*_x103, sp.Float(0.5849835714501206)*_x104),
         sp.Integer(0),
         _x107,
-        _x100,
         sp.Integer(0),
-        _x102,
+        sp.Add(Ix, sp.Float(2.3399342858004823)*I1, sp.Float(1.6600657141995179)*I3, sp.Float(0.5849835714501206)*_x75, sp.Float(0.5849835714501206)*_x76, sp.Float(0.5849835714501206)*_x111, sp.Float(0.5849835714501206)*_x112),
         sp.Integer(0),
-        sp.Add(Iy, 4*I2, sp.Float(0.5849835714501206)*_x75, sp.Float(0.5849835714501206)*_x76, 2*_x83, 2*_x84, sp.Float(0.5849835714501206)*_x103, sp.Float(0.5849835714501206)*_x104),
+        _x115,
+        _x108,
+        sp.Integer(0),
+        _x110,
+        sp.Integer(0),
+        sp.Add(Iy, 4*I2, sp.Float(0.5849835714501206)*_x75, sp.Float(0.5849835714501206)*_x76, 2*_x83, 2*_x84, sp.Float(0.5849835714501206)*_x111, sp.Float(0.5849835714501206)*_x112),
         sp.Integer(0),
         sp.Integer(0),
-        _x101,
+        _x109,
         sp.Integer(0),
-        _x107,
+        _x115,
         sp.Integer(0),
         sp.Add(Iz, sp.Float(1.6600657141995179)*I1, sp.Float(2.3399342858004823)*I3, 2*_x91, 2*_x92),
     ])
     out["forcing"] = sp.Matrix(6, 1, [
-        _x128,
-        _x131,
-        _x134,
-        sp.Add(Mx, -_x16, _x17, sp.Float(-1.529684374568977)*_x47, sp.Float(1.529684374568977)*_x48, sp.Float(-1.288435374475382)*_x51, sp.Float(1.288435374475382)*_x52, sp.Float(-1.529684374568977)*_x55, sp.Float(1.529684374568977)*_x56, sp.Float(1.288435374475382)*_x59, sp.Float(-1.288435374475382)*_x60, sp.Float(0.7648421872844885)*_x79, sp.Float(0.7648421872844885)*_x80, sp.Float(0.7648421872844885)*_x81, sp.Float(0.7648421872844885)*_x82, sp.Float(0.7648421872844885)*_x135, sp.Float(0.7648421872844885)*_x136, sp.Float(0.7648421872844885)*_x137, sp.Float(0.7648421872844885)*_x138),
-        sp.Add(My, -_x18, _x19, (-2)*_x32, (-2)*_x40, (-2)*_x49, 2*_x50, (-2)*_x57, 2*_x58, -_x85, -_x86, sp.Float(-0.7648421872844885)*_x87, sp.Float(-0.7648421872844885)*_x88, sp.Float(-0.7648421872844885)*_x89, sp.Float(-0.7648421872844885)*_x90, -_x139, -_x140, sp.Float(-0.7648421872844885)*_x141, sp.Float(-0.7648421872844885)*_x142, sp.Float(-0.7648421872844885)*_x143, sp.Float(-0.7648421872844885)*_x144),
-        sp.Add(Mz, -_x20, _x21, (-2)*_x34, (-2)*_x42, sp.Float(1.288435374475382)*_x47, sp.Float(-1.288435374475382)*_x48, sp.Float(-1.529684374568977)*_x51, sp.Float(1.529684374568977)*_x52, sp.Float(-1.288435374475382)*_x55, sp.Float(1.288435374475382)*_x56, sp.Float(-1.529684374568977)*_x59, sp.Float(1.529684374568977)*_x60, -_x93, -_x94, -_x145, -_x146),
+        _x136,
+        _x139,
+        _x142,
+        sp.Add(Mx, -_x16, _x17, sp.Float(-1.529684374568977)*_x47, sp.Float(1.529684374568977)*_x48, sp.Float(-1.288435374475382)*_x51, sp.Float(1.288435374475382)*_x52, sp.Float(-1.529684374568977)*_x55, sp.Float(1.529684374568977)*_x56, sp.Float(1.288435374475382)*_x59, sp.Float(-1.288435374475382)*_x60, sp.Float(0.7648421872844885)*_x79, sp.Float(0.7648421872844885)*_x80, sp.Float(0.7648421872844885)*_x81, sp.Float(0.7648421872844885)*_x82, sp.Float(0.7648421872844885)*_x143, sp.Float(0.7648421872844885)*_x144, sp.Float(0.7648421872844885)*_x145, sp.Float(0.7648421872844885)*_x146),
+        sp.Add(My, -_x18, _x19, (-2)*_x32, (-2)*_x40, (-2)*_x49, 2*_x50, (-2)*_x57, 2*_x58, -_x85, -_x86, sp.Float(-0.7648421872844885)*_x87, sp.Float(-0.7648421872844885)*_x88, sp.Float(-0.7648421872844885)*_x89, sp.Float(-0.7648421872844885)*_x90, -_x147, -_x148, sp.Float(-0.7648421872844885)*_x149, sp.Float(-0.7648421872844885)*_x150, sp.Float(-0.7648421872844885)*_x151, sp.Float(-0.7648421872844885)*_x152),
+        sp.Add(Mz, -_x20, _x21, (-2)*_x34, (-2)*_x42, sp.Float(1.288435374475382)*_x47, sp.Float(-1.288435374475382)*_x48, sp.Float(-1.529684374568977)*_x51, sp.Float(1.529684374568977)*_x52, sp.Float(-1.288435374475382)*_x55, sp.Float(1.288435374475382)*_x56, sp.Float(-1.529684374568977)*_x59, sp.Float(1.529684374568977)*_x60, -_x93, -_x94, -_x153, -_x154),
     ])
     out["qdot"] = sp.Matrix(6, 1, [
         sp.Add(sp.Mul(u, _x0, _x2), sp.Mul(v, sp.Add(sp.Mul(_x0, _x3, _x5), -sp.Mul(_x1, _x4))), sp.Mul(w, sp.Add(sp.Mul(_x1, _x5), sp.Mul(_x0, _x3, _x4)))),
@@ -285,18 +298,26 @@ def equations(values=None):
         sp.Add(p, sp.Mul(_x8, sp.tan(psi))),
     ])
     out["udot"] = sp.Matrix(6, 1, [
-        sp.Add(_x158, -_x159),
-        sp.Add(sp.Mul(_x22**(-1), _x131), -sp.Mul(_x22**(-1), _x99, _x155), -sp.Mul(_x22**(-1), _x101, _x150**(-1), _x153)),
-        sp.Add(_x156, -_x157),
-        _x155,
-        _x154,
-        sp.Mul(_x150**(-1), _x153),
+        sp.Add(_x166, -_x167),
+        sp.Add(sp.Mul(_x22**(-1), _x139), -sp.Mul(_x22**(-1), _x107, _x163), -sp.Mul(_x22**(-1), _x109, _x158**(-1), _x161)),
+        sp.Add(_x164, -_x165),
+        _x163,
+        _x162,
+        sp.Mul(_x158**(-1), _x161),
+    ])
+    out["solve"] = sp.Matrix(6, 1, [
+        sp.Add(sp.Mul(m_0_0**(-1), f_0), -sp.Mul(m_0_0**(-1), m_4_0, _x97**(-1), _x100)),
+        sp.Add(sp.Mul(m_1_1**(-1), f_1), -sp.Mul(m_1_1**(-1), m_3_1, _x102), -sp.Mul(m_1_1**(-1), m_5_1, _x98**(-1), _x101)),
+        sp.Add(sp.Mul(m_2_2**(-1), f_2), -sp.Mul(m_2_2**(-1), m_4_2, _x97**(-1), _x100)),
+        _x102,
+        sp.Mul(_x97**(-1), _x100),
+        sp.Mul(_x98**(-1), _x101),
     ])
     out["constraint_forces"] = sp.Matrix(4, 1, [
-        sp.Add(sp.Float(-1.288435374475382)*_x13, sp.Float(-1.529684374568977)*_x14, sp.Float(-0.644217687237691)*sp.Mul(M_W, sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, -_x45, _x61, sp.Float(-0.7648421872844885)*_x63, _x158, -_x159, sp.Float(0.7648421872844885)*_x160)), sp.Float(-0.7648421872844885)*sp.Mul(M_W, sp.Add(sp.Float(-0.7648421872844885)*Delta1_ddot, _x46, -_x62, sp.Float(0.644217687237691)*_x63, sp.Float(-0.3)*_x154, _x156, -_x157, sp.Float(-0.644217687237691)*_x160)), sp.Float(-0.644217687237691)*_x164, sp.Float(-0.7648421872844885)*_x165),
-        sp.Add(sp.Float(-0.644217687237691)*_x13, sp.Float(-0.7648421872844885)*_x14, sp.Float(-0.644217687237691)*_x164, sp.Float(-0.7648421872844885)*_x165),
-        sp.Add(sp.Float(-1.288435374475382)*_x13, sp.Float(1.529684374568977)*_x14, sp.Float(-0.644217687237691)*sp.Mul(M_W, sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, sp.Float(0.7648421872844885)*_x63, -_x117, _x121, _x158, -_x159, sp.Float(0.7648421872844885)*_x162)), sp.Float(0.7648421872844885)*sp.Mul(M_W, sp.Add(sp.Float(0.7648421872844885)*Delta1_ddot, sp.Float(0.644217687237691)*_x63, _x118, -_x122, sp.Float(-0.3)*_x154, _x156, -_x157, sp.Float(0.644217687237691)*_x162)), sp.Float(-0.644217687237691)*_x166, sp.Float(0.7648421872844885)*_x167),
-        sp.Add(sp.Float(-0.644217687237691)*_x13, sp.Float(0.7648421872844885)*_x14, sp.Float(-0.644217687237691)*_x166, sp.Float(0.7648421872844885)*_x167),
+        sp.Add(sp.Float(-1.288435374475382)*_x13, sp.Float(-1.529684374568977)*_x14, sp.Float(-0.644217687237691)*sp.Mul(M_W, sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, -_x45, _x61, sp.Float(-0.7648421872844885)*_x63, _x166, -_x167, sp.Float(0.7648421872844885)*_x168)), sp.Float(-0.7648421872844885)*sp.Mul(M_W, sp.Add(sp.Float(-0.7648421872844885)*Delta1_ddot, _x46, -_x62, sp.Float(0.644217687237691)*_x63, sp.Float(-0.3)*_x162, _x164, -_x165, sp.Float(-0.644217687237691)*_x168)), sp.Float(-0.644217687237691)*_x172, sp.Float(-0.7648421872844885)*_x173),
+        sp.Add(sp.Float(-0.644217687237691)*_x13, sp.Float(-0.7648421872844885)*_x14, sp.Float(-0.644217687237691)*_x172, sp.Float(-0.7648421872844885)*_x173),
+        sp.Add(sp.Float(-1.288435374475382)*_x13, sp.Float(1.529684374568977)*_x14, sp.Float(-0.644217687237691)*sp.Mul(M_W, sp.Add(sp.Float(-0.644217687237691)*Delta1_ddot, sp.Float(0.7648421872844885)*_x63, -_x125, _x129, _x166, -_x167, sp.Float(0.7648421872844885)*_x170)), sp.Float(0.7648421872844885)*sp.Mul(M_W, sp.Add(sp.Float(0.7648421872844885)*Delta1_ddot, sp.Float(0.644217687237691)*_x63, _x126, -_x130, sp.Float(-0.3)*_x162, _x164, -_x165, sp.Float(0.644217687237691)*_x170)), sp.Float(-0.644217687237691)*_x174, sp.Float(0.7648421872844885)*_x175),
+        sp.Add(sp.Float(-0.644217687237691)*_x13, sp.Float(0.7648421872844885)*_x14, sp.Float(-0.644217687237691)*_x174, sp.Float(0.7648421872844885)*_x175),
     ])
     out["outputs"] = sp.Matrix(3, 1, [
         sp.atan2(sp.Mul((-1), v), u),

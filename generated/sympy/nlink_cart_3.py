@@ -27,6 +27,8 @@ ARGUMENTS = {
     "params": ["m0", "m", "l", "g"],
     "specified": [],
     "inputs": ["F"],
+    "m": ["m_0_0", "m_0_1", "m_0_2", "m_0_3", "m_1_0", "m_1_1", "m_1_2", "m_1_3", "m_2_0", "m_2_1", "m_2_2", "m_2_3", "m_3_0", "m_3_1", "m_3_2", "m_3_3"],
+    "f": ["f_0", "f_1", "f_2", "f_3"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -34,6 +36,7 @@ KERNELS = {
     "forcing": (["t", "q", "u", "params", "specified", "inputs"], (4, 1)),
     "qdot": (["t", "q", "u", "params", "specified", "inputs"], (4, 1)),
     "udot": (["t", "q", "u", "params", "specified", "inputs"], (4, 1)),
+    "solve": (["m", "f"], (4, 1)),
     "rhs": (["t", "q", "u", "params", "specified", "inputs"], (8, 1)),
 }
 
@@ -58,6 +61,8 @@ def equations(values=None):
     [ux, u1, u2, u3] = s["u"]
     [m0, m, l, g] = s["params"]
     [F] = s["inputs"]
+    [m_0_0, m_0_1, m_0_2, m_0_3, m_1_0, m_1_1, m_1_2, m_1_3, m_2_0, m_2_1, m_2_2, m_2_3, m_3_0, m_3_1, m_3_2, m_3_3] = s["m"]
+    [f_0, f_1, f_2, f_3] = s["f"]
     _x0 = sp.cos(q1)
     _x1 = sp.sin(q1)
     _x2 = sp.cos(q2)
@@ -111,6 +116,17 @@ def equations(values=None):
     _x50 = sp.Add(-_x8, -_x40, -_x41, -sp.Mul(m, l, _x4, _x13**(-1), _x19), -sp.Mul(_x42**(-1), _x44, _x48), -sp.Mul(_x45**(-1), _x46, _x49))
     _x51 = sp.Add(sp.Mul(_x45**(-1), _x49), -sp.Mul(_x45**(-1), _x46, _x47**(-1), _x50))
     _x52 = sp.Add(sp.Mul(_x42**(-1), _x48), -sp.Mul(_x42**(-1), _x43, _x51), -sp.Mul(_x42**(-1), _x44, _x47**(-1), _x50))
+    _x53 = sp.Add(m_1_1, -sp.Mul(m_0_0**(-1), m_1_0**2))
+    _x54 = sp.Add(m_2_1, -sp.Mul(m_0_0**(-1), m_1_0, m_2_0))
+    _x55 = sp.Add(m_3_1, -sp.Mul(m_0_0**(-1), m_1_0, m_3_0))
+    _x56 = sp.Add(m_2_2, -sp.Mul(m_0_0**(-1), m_2_0**2), -sp.Mul(_x53**(-1), _x54**2))
+    _x57 = sp.Add(m_3_2, -sp.Mul(m_0_0**(-1), m_2_0, m_3_0), -sp.Mul(_x53**(-1), _x54, _x55))
+    _x58 = sp.Add(m_3_3, -sp.Mul(m_0_0**(-1), m_3_0**2), -sp.Mul(_x53**(-1), _x55**2), -sp.Mul(_x56**(-1), _x57**2))
+    _x59 = sp.Add(f_1, -sp.Mul(m_0_0**(-1), m_1_0, f_0))
+    _x60 = sp.Add(f_2, -sp.Mul(m_0_0**(-1), m_2_0, f_0), -sp.Mul(_x53**(-1), _x54, _x59))
+    _x61 = sp.Add(f_3, -sp.Mul(m_0_0**(-1), m_3_0, f_0), -sp.Mul(_x53**(-1), _x55, _x59), -sp.Mul(_x56**(-1), _x57, _x60))
+    _x62 = sp.Add(sp.Mul(_x56**(-1), _x60), -sp.Mul(_x56**(-1), _x57, _x58**(-1), _x61))
+    _x63 = sp.Add(sp.Mul(_x53**(-1), _x59), -sp.Mul(_x53**(-1), _x54, _x62), -sp.Mul(_x53**(-1), _x55, _x58**(-1), _x61))
     out = {}
     out["mass_matrix"] = sp.Matrix(4, 4, [
         _x13,
@@ -147,6 +163,12 @@ def equations(values=None):
         _x52,
         _x51,
         sp.Mul(_x47**(-1), _x50),
+    ])
+    out["solve"] = sp.Matrix(4, 1, [
+        sp.Add(sp.Mul(m_0_0**(-1), f_0), -sp.Mul(m_0_0**(-1), m_1_0, _x63), -sp.Mul(m_0_0**(-1), m_2_0, _x62), -sp.Mul(m_0_0**(-1), m_3_0, _x58**(-1), _x61)),
+        _x63,
+        _x62,
+        sp.Mul(_x58**(-1), _x61),
     ])
     out["rhs"] = sp.Matrix.vstack(out["qdot"], out["udot"])
     return out

@@ -27,6 +27,8 @@ ARGUMENTS = {
     "params": ["m", "Ixx", "Iyy", "Izz", "Ixy", "Iyz", "Ixz", "g"],
     "specified": [],
     "inputs": ["X", "Y", "Z", "L", "M", "N"],
+    "m": ["m_0_0", "m_0_1", "m_0_2", "m_0_3", "m_0_4", "m_0_5", "m_1_0", "m_1_1", "m_1_2", "m_1_3", "m_1_4", "m_1_5", "m_2_0", "m_2_1", "m_2_2", "m_2_3", "m_2_4", "m_2_5", "m_3_0", "m_3_1", "m_3_2", "m_3_3", "m_3_4", "m_3_5", "m_4_0", "m_4_1", "m_4_2", "m_4_3", "m_4_4", "m_4_5", "m_5_0", "m_5_1", "m_5_2", "m_5_3", "m_5_4", "m_5_5"],
+    "f": ["f_0", "f_1", "f_2", "f_3", "f_4", "f_5"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -34,6 +36,7 @@ KERNELS = {
     "forcing": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
     "qdot": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
     "udot": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
+    "solve": (["m", "f"], (6, 1)),
     "rhs": (["t", "q", "u", "params", "specified", "inputs"], (12, 1)),
 }
 
@@ -58,6 +61,8 @@ def equations(values=None):
     [u, v, w, p, q, r] = s["u"]
     [m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g] = s["params"]
     [X, Y, Z, L, M, N] = s["inputs"]
+    [m_0_0, m_0_1, m_0_2, m_0_3, m_0_4, m_0_5, m_1_0, m_1_1, m_1_2, m_1_3, m_1_4, m_1_5, m_2_0, m_2_1, m_2_2, m_2_3, m_2_4, m_2_5, m_3_0, m_3_1, m_3_2, m_3_3, m_3_4, m_3_5, m_4_0, m_4_1, m_4_2, m_4_3, m_4_4, m_4_5, m_5_0, m_5_1, m_5_2, m_5_3, m_5_4, m_5_5] = s["m"]
+    [f_0, f_1, f_2, f_3, f_4, f_5] = s["f"]
     _x0 = sp.cos(psi)
     _x1 = sp.sin(psi)
     _x2 = sp.cos(theta)
@@ -85,6 +90,12 @@ def equations(values=None):
     _x24 = sp.Add(M, -_x13, _x14, sp.Mul(Ixx**(-1), Ixy, _x20))
     _x25 = sp.Add(N, -_x15, _x16, sp.Mul(Ixx**(-1), Ixz, _x20), -sp.Mul(_x21**(-1), _x22, _x24))
     _x26 = sp.Add(sp.Mul(_x21**(-1), _x24), -sp.Mul(_x21**(-1), _x22, _x23**(-1), _x25))
+    _x27 = sp.Add(m_4_4, -sp.Mul(m_3_3**(-1), m_4_3**2))
+    _x28 = sp.Add(m_5_4, -sp.Mul(m_3_3**(-1), m_4_3, m_5_3))
+    _x29 = sp.Add(m_5_5, -sp.Mul(m_3_3**(-1), m_5_3**2), -sp.Mul(_x27**(-1), _x28**2))
+    _x30 = sp.Add(f_4, -sp.Mul(m_3_3**(-1), m_4_3, f_3))
+    _x31 = sp.Add(f_5, -sp.Mul(m_3_3**(-1), m_5_3, f_3), -sp.Mul(_x27**(-1), _x28, _x30))
+    _x32 = sp.Add(sp.Mul(_x27**(-1), _x30), -sp.Mul(_x27**(-1), _x28, _x29**(-1), _x31))
     out = {}
     out["mass_matrix"] = sp.Matrix(6, 6, [
         m,
@@ -147,6 +158,14 @@ def equations(values=None):
         sp.Add(sp.Mul(Ixx**(-1), _x20), sp.Mul(Ixx**(-1), Ixy, _x26), sp.Mul(Ixx**(-1), Ixz, _x23**(-1), _x25)),
         _x26,
         sp.Mul(_x23**(-1), _x25),
+    ])
+    out["solve"] = sp.Matrix(6, 1, [
+        sp.Mul(m_0_0**(-1), f_0),
+        sp.Mul(m_1_1**(-1), f_1),
+        sp.Mul(m_2_2**(-1), f_2),
+        sp.Add(sp.Mul(m_3_3**(-1), f_3), -sp.Mul(m_3_3**(-1), m_4_3, _x32), -sp.Mul(m_3_3**(-1), m_5_3, _x29**(-1), _x31)),
+        _x32,
+        sp.Mul(_x29**(-1), _x31),
     ])
     out["rhs"] = sp.Matrix.vstack(out["qdot"], out["udot"])
     return out

@@ -27,6 +27,8 @@ ARGUMENTS = {
     "params": ["m", "Ixx", "Iyy", "Izz", "Ixy", "Iyz", "Ixz", "g"],
     "specified": [],
     "inputs": ["X", "Y", "Z", "L", "M", "N"],
+    "m": ["m_0_0", "m_0_1", "m_0_2", "m_0_3", "m_0_4", "m_0_5", "m_1_0", "m_1_1", "m_1_2", "m_1_3", "m_1_4", "m_1_5", "m_2_0", "m_2_1", "m_2_2", "m_2_3", "m_2_4", "m_2_5", "m_3_0", "m_3_1", "m_3_2", "m_3_3", "m_3_4", "m_3_5", "m_4_0", "m_4_1", "m_4_2", "m_4_3", "m_4_4", "m_4_5", "m_5_0", "m_5_1", "m_5_2", "m_5_3", "m_5_4", "m_5_5"],
+    "f": ["f_0", "f_1", "f_2", "f_3", "f_4", "f_5"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -34,6 +36,7 @@ KERNELS = {
     "forcing": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
     "qdot": (["t", "q", "u", "params", "specified", "inputs"], (7, 1)),
     "udot": (["t", "q", "u", "params", "specified", "inputs"], (6, 1)),
+    "solve": (["m", "f"], (6, 1)),
     "outputs": (["t", "q", "u", "params", "specified", "inputs"], (12, 1)),
     "normalized_q": (["t", "q", "u", "params", "specified", "inputs"], (7, 1)),
     "rhs": (["t", "q", "u", "params", "specified", "inputs"], (13, 1)),
@@ -60,6 +63,8 @@ def equations(values=None):
     [u, v, w, p, q, r] = s["u"]
     [m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g] = s["params"]
     [X, Y, Z, L, M, N] = s["inputs"]
+    [m_0_0, m_0_1, m_0_2, m_0_3, m_0_4, m_0_5, m_1_0, m_1_1, m_1_2, m_1_3, m_1_4, m_1_5, m_2_0, m_2_1, m_2_2, m_2_3, m_2_4, m_2_5, m_3_0, m_3_1, m_3_2, m_3_3, m_3_4, m_3_5, m_4_0, m_4_1, m_4_2, m_4_3, m_4_4, m_4_5, m_5_0, m_5_1, m_5_2, m_5_3, m_5_4, m_5_5] = s["m"]
+    [f_0, f_1, f_2, f_3, f_4, f_5] = s["f"]
     _x0 = (e0**2)
     _x1 = (e1**2)
     _x2 = (e2**2)
@@ -100,6 +105,12 @@ def equations(values=None):
     _x37 = sp.Add(N, -_x27, _x28, sp.Mul(Ixx**(-1), Ixz, _x32), -sp.Mul(_x33**(-1), _x34, _x36))
     _x38 = sp.Add(sp.Mul(_x33**(-1), _x36), -sp.Mul(_x33**(-1), _x34, _x35**(-1), _x37))
     _x39 = sp.Add(_x0, _x1, _x2, _x3)
+    _x40 = sp.Add(m_4_4, -sp.Mul(m_3_3**(-1), m_4_3**2))
+    _x41 = sp.Add(m_5_4, -sp.Mul(m_3_3**(-1), m_4_3, m_5_3))
+    _x42 = sp.Add(m_5_5, -sp.Mul(m_3_3**(-1), m_5_3**2), -sp.Mul(_x40**(-1), _x41**2))
+    _x43 = sp.Add(f_4, -sp.Mul(m_3_3**(-1), m_4_3, f_3))
+    _x44 = sp.Add(f_5, -sp.Mul(m_3_3**(-1), m_5_3, f_3), -sp.Mul(_x40**(-1), _x41, _x43))
+    _x45 = sp.Add(sp.Mul(_x40**(-1), _x43), -sp.Mul(_x40**(-1), _x41, _x42**(-1), _x44))
     out = {}
     out["mass_matrix"] = sp.Matrix(6, 6, [
         m,
@@ -163,6 +174,14 @@ def equations(values=None):
         sp.Add(sp.Mul(Ixx**(-1), _x32), sp.Mul(Ixx**(-1), Ixy, _x38), sp.Mul(Ixx**(-1), Ixz, _x35**(-1), _x37)),
         _x38,
         sp.Mul(_x35**(-1), _x37),
+    ])
+    out["solve"] = sp.Matrix(6, 1, [
+        sp.Mul(m_0_0**(-1), f_0),
+        sp.Mul(m_1_1**(-1), f_1),
+        sp.Mul(m_2_2**(-1), f_2),
+        sp.Add(sp.Mul(m_3_3**(-1), f_3), -sp.Mul(m_3_3**(-1), m_4_3, _x45), -sp.Mul(m_3_3**(-1), m_5_3, _x42**(-1), _x44)),
+        _x45,
+        sp.Mul(_x42**(-1), _x44),
     ])
     out["outputs"] = sp.Matrix(12, 1, [
         sp.atan2(_x18, _x6),

@@ -27,6 +27,8 @@ ARGUMENTS = {
     "params": ["m", "R", "g"],
     "specified": [],
     "inputs": [],
+    "m": ["m_0_0", "m_0_1", "m_0_2", "m_1_0", "m_1_1", "m_1_2", "m_2_0", "m_2_1", "m_2_2"],
+    "f": ["f_0", "f_1", "f_2"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -34,6 +36,7 @@ KERNELS = {
     "forcing": (["t", "q", "u", "params", "specified", "inputs"], (3, 1)),
     "qdot": (["t", "q", "u", "params", "specified", "inputs"], (5, 1)),
     "udot": (["t", "q", "u", "params", "specified", "inputs"], (3, 1)),
+    "solve": (["m", "f"], (3, 1)),
     "dependent_speeds": (["t", "q", "u", "params", "specified", "inputs"], (2, 1)),
     "rhs": (["t", "q", "u", "params", "specified", "inputs"], (8, 1)),
 }
@@ -58,6 +61,8 @@ def equations(values=None):
     [q1, q2, q3, x, y] = s["q"]
     [u1, u2, u3] = s["u"]
     [m, R, g] = s["params"]
+    [m_0_0, m_0_1, m_0_2, m_1_0, m_1_1, m_1_2, m_2_0, m_2_1, m_2_2] = s["m"]
+    [f_0, f_1, f_2] = s["f"]
     _x0 = sp.cos(q1)
     _x1 = sp.sin(q1)
     _x2 = sp.cos(q2)
@@ -104,6 +109,8 @@ def equations(values=None):
     _x43 = sp.Mul(m, _x19, _x26)
     _x44 = sp.Add(sp.Rational(1, 4)*_x4, sp.Rational(1, 2)*_x33, _x34, _x35, _x36, _x37, sp.Rational(-4, 5)*sp.Mul(m**(-1), R**(-2), _x31**2), sp.Rational(-2, 3)*sp.Mul(m**(-1), R**(-2), _x32**2))
     _x45 = sp.Add(sp.Rational(-1, 4)*_x9, sp.Rational(-1, 4)*_x38, sp.Rational(-1, 2)*_x39, -_x40, -_x41, -_x42, -_x43, sp.Rational(-4, 5)*sp.Mul(m**(-1), R**(-2), _x27, _x31), sp.Rational(-2, 3)*sp.Mul(m**(-1), R**(-2), _x30, _x32))
+    _x46 = sp.Add(m_2_2, -sp.Mul(m_0_0**(-1), m_2_0**2), -sp.Mul(m_1_1**(-1), m_2_1**2))
+    _x47 = sp.Add(f_2, -sp.Mul(m_0_0**(-1), m_2_0, f_0), -sp.Mul(m_1_1**(-1), m_2_1, f_1))
     out = {}
     out["mass_matrix"] = sp.Matrix(3, 3, [
         sp.Mul(sp.Rational(5, 4), m, R**2),
@@ -132,6 +139,11 @@ def equations(values=None):
         sp.Add(sp.Rational(4, 5)*sp.Mul(m**(-1), R**(-2), _x27), sp.Rational(-4, 5)*sp.Mul(m**(-1), R**(-2), _x31, _x44**(-1), _x45)),
         sp.Add(sp.Rational(2, 3)*sp.Mul(m**(-1), R**(-2), _x30), sp.Rational(-2, 3)*sp.Mul(m**(-1), R**(-2), _x32, _x44**(-1), _x45)),
         sp.Mul(_x44**(-1), _x45),
+    ])
+    out["solve"] = sp.Matrix(3, 1, [
+        sp.Add(sp.Mul(m_0_0**(-1), f_0), -sp.Mul(m_0_0**(-1), m_2_0, _x46**(-1), _x47)),
+        sp.Add(sp.Mul(m_1_1**(-1), f_1), -sp.Mul(m_1_1**(-1), m_2_1, _x46**(-1), _x47)),
+        sp.Mul(_x46**(-1), _x47),
     ])
     out["dependent_speeds"] = sp.Matrix(2, 1, [
         _x20,

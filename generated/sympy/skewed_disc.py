@@ -27,6 +27,8 @@ ARGUMENTS = {
     "params": ["m", "I", "J", "e", "beta", "g"],
     "specified": [],
     "inputs": ["Tz"],
+    "m": ["m_0_0"],
+    "f": ["f_0"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -34,6 +36,7 @@ KERNELS = {
     "forcing": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
     "qdot": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
     "udot": (["t", "q", "u", "params", "specified", "inputs"], (1, 1)),
+    "solve": (["m", "f"], (1, 1)),
     "constraint_forces": (["t", "q", "u", "params", "specified", "inputs"], (5, 1)),
     "rhs": (["t", "q", "u", "params", "specified", "inputs"], (2, 1)),
 }
@@ -59,6 +62,8 @@ def equations(values=None):
     [u] = s["u"]
     [m, I, J, e, beta, g] = s["params"]
     [Tz] = s["inputs"]
+    [m_0_0] = s["m"]
+    [f_0] = s["f"]
     _x0 = sp.cos(q)
     _x1 = sp.sin(q)
     _x2 = sp.cos(beta)
@@ -78,6 +83,9 @@ def equations(values=None):
     ])
     out["udot"] = sp.Matrix(1, 1, [
         sp.Mul(Tz, _x4**(-1)),
+    ])
+    out["solve"] = sp.Matrix(1, 1, [
+        sp.Mul(m_0_0**(-1), f_0),
     ])
     out["constraint_forces"] = sp.Matrix(5, 1, [
         sp.Add(sp.Mul(m, _x0, _x6), sp.Mul(m, _x1, _x5)),

@@ -319,3 +319,15 @@ pub fn fill<T: crate::Precision>(model: &str, group: &str, dst: &mut [T]) {
         *d = T::from_f64(value(model, group, i, len));
     }
 }
+
+/// The kernel (of the same model) whose result argument `arg` of `kernel`
+/// is, where it is not a group of values: `solve` takes `m` and `f` as
+/// `mass_matrix` and `forcing` return them (the firmware and its host test
+/// call those first, so that M is the model's, positive definite).
+pub fn produced_by(kernel: &str, arg: &str) -> Option<&'static str> {
+    match (kernel, arg) {
+        ("solve", "m") => Some("mass_matrix"),
+        ("solve", "f") => Some("forcing"),
+        _ => None,
+    }
+}

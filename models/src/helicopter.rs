@@ -681,11 +681,14 @@ pub fn build() -> Result<Model, kanegen::Error> {
             form: Default::default(),
         };
     let guard_doc = "`Err` if a pivot of the elimination of M vanishes.";
+    let solve = kanegen::mechanics::solve::gauss_kernel(c, &m)
+        .ok_or_else(|| err("singular mass matrix".into()))?;
     let kernels = vec![
         kernel("mass_matrix", "M of M u̇ = f (row-major, constant, not symmetric: the airframe's Kane mass matrix and the rotor's inertial couplings).", Shape::Matrix(9, 9), m_flat, vec![]),
         kernel("forcing", "f of M u̇ = f.", Shape::Vector(9), forcing, vec![]),
         kernel("qdot", "Kinematics: position rates in N, 3-2-1 Euler-angle rates, flapping rates.", Shape::Vector(9), qdot, vec![]),
         kernel("udot", &format!("u̇ = M⁻¹ f by Gaussian elimination. {guard_doc}"), Shape::Vector(9), udot, guards.clone()),
+        solve,
         kernel("outputs", &format!("Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. {guard_doc}"), Shape::Vector(OUTPUTS.len()), outputs, guards.clone()),
         kernel("jacobian_state", &format!("∂[q̇; u̇]/∂[q; u] (row-major), = [∂q̇/∂x; M⁻¹ ∂f/∂x] (M is constant). {guard_doc}"), Shape::Matrix(18, 18), jac_state, guards.clone()),
         kernel("jacobian_inputs", &format!("∂[q̇; u̇]/∂inputs (row-major). {guard_doc}"), Shape::Matrix(18, 4), jac_inputs, guards),

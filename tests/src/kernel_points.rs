@@ -24,10 +24,15 @@ use std::process::Command;
 
 /// Values of one argument group for one point: positive parameters over two
 /// decades (masses, lengths, inertias, g), specified functions in
-/// [−0.5, 0.5], t in [0, 10], anything else in [−1, 1].
+/// [−0.5, 0.5], t in [0, 10], `solve`'s `m` diagonally dominant (diagonal
+/// in [2n, 2n + 1]), anything else in [−1, 1].
 pub fn draw(rng: &mut TestRng, arg: &str, n: usize) -> Vec<f64> {
+    // `solve`'s M (side × side, row-major): diagonally dominant, so that
+    // it is regular (and, read symmetrically, positive definite)
+    let side = (n as f64).sqrt() as usize;
     (0..n)
-        .map(|_| match arg {
+        .map(|k| match arg {
+            "m" if k / side == k % side => 2.0 * side as f64 + rng.uniform(0.0, 1.0),
             "params" => 10f64.powf(rng.uniform(-1.0, 1.0)),
             "specified" => rng.uniform(-0.5, 0.5),
             "t" => rng.uniform(0.0, 10.0),

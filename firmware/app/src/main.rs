@@ -193,7 +193,57 @@ impl Call for f32 {
     }
 }
 
-fn measure<T: Call>(out: &mut Out, e: &Entry, baseline: usize) {
+/// The kernel of the same model whose result is argument `arg` of
+/// `kernel`: `solve` takes M and f as `mass_matrix` and `forcing` return
+/// them (`kanegen_loops::setup::produced_by`).
+fn source<'a>(entries: &'a [Entry], e: &Entry, arg: &str) -> Option<&'a Entry> {
+    let kernel = setup::produced_by(e.kernel, arg)?;
+    entries.iter().find(|s| s.kernel == kernel)
+}
+
+/// Fills the arguments of `e` (arrays into `arrays`, pointers to them in
+/// `pointers`, scalars in `scalars`) with the setup values of its model, or
+/// with the result of the kernel that produces them (`source`), called in
+/// the same precision; returns the numbers of scalars and arrays, or `None`
+/// if they do not fit the buffers or a producing kernel fails.
+fn fill_args<T: Call>(
+    entries: &[Entry],
+    e: &Entry,
+    arrays: &mut [[T; MAX_LEN]; MAX_ARGS],
+    scalars: &mut [T; MAX_ARGS],
+    pointers: &mut [*const T; MAX_ARGS],
+) -> Option<(usize, usize)> {
+    let (mut ns, mut na) = (0, 0);
+    for a in e.args {
+        if a.scalar {
+            *scalars.get_mut(ns)? = T::from_f64(setup::value(e.model, a.name, 0, 1));
+            ns += 1;
+        } else {
+            let values = arrays.get_mut(na)?.get_mut(..a.len)?;
+            match source(entries, e, a.name) {
+                Some(s) if s.out_len == a.len => {
+                    let (mut sa, mut ss) = ([[T::zero(); MAX_LEN]; MAX_ARGS], [T::zero(); MAX_ARGS]);
+                    let mut sp = [core::ptr::null::<T>(); MAX_ARGS];
+                    let (sn, sm) = fill_args(&[], s, &mut sa, &mut ss, &mut sp)?;
+                    // SAFETY: the source's arguments are filled as `measure`
+                    // fills them, `values` has room for its `out_len`.
+                    let status = unsafe {
+                        (T::entry(s))(ss.get(..sn)?, sp.get(..sm)?, values.as_mut_ptr())
+                    };
+                    if status != 0 {
+                        return None;
+                    }
+                }
+                _ => setup::fill(e.model, a.name, values),
+            }
+            *pointers.get_mut(na)? = values.as_ptr();
+            na += 1;
+        }
+    }
+    Some((ns, na))
+}
+
+fn measure<T: Call>(out: &mut Out, entries: &[Entry], e: &Entry, baseline: usize) {
     out.str("kernel");
     out.word(e.model);
     out.word(e.kernel);
@@ -201,29 +251,12 @@ fn measure<T: Call>(out: &mut Out, e: &Entry, baseline: usize) {
     let mut arrays = [[T::zero(); MAX_LEN]; MAX_ARGS];
     let mut scalars = [T::zero(); MAX_ARGS];
     let mut pointers = [core::ptr::null::<T>(); MAX_ARGS];
-    let (mut ns, mut na) = (0, 0);
-    for a in e.args {
-        if a.scalar {
-            if let Some(s) = scalars.get_mut(ns) {
-                *s = T::from_f64(setup::value(e.model, a.name, 0, 1));
-            }
-            ns += 1;
-        } else {
-            if let (Some(buf), Some(p)) = (arrays.get_mut(na), pointers.get_mut(na)) {
-                if let Some(values) = buf.get_mut(..a.len) {
-                    setup::fill(e.model, a.name, values);
-                    *p = values.as_ptr();
-                }
-            }
-            na += 1;
-        }
-    }
-    let too_large = ns > MAX_ARGS
-        || na > MAX_ARGS
-        || e.out_len > MAX_OUT
-        || e.args.iter().any(|a| a.len > MAX_LEN);
-    let (Some(scalars), Some(pointers), false) = (scalars.get(..ns), pointers.get(..na), too_large)
-    else {
+    let filled = fill_args(entries, e, &mut arrays, &mut scalars, &mut pointers);
+    let (Some((ns, na)), false) = (filled, e.out_len > MAX_OUT) else {
+        out.word("skip\n");
+        return;
+    };
+    let (Some(scalars), Some(pointers)) = (scalars.get(..ns), pointers.get(..na)) else {
         out.word("skip\n");
         return;
     };
@@ -292,8 +325,8 @@ fn main() -> ! {
     out.byte(b'\n');
     for (_, entries) in c_abi::MODELS {
         for e in *entries {
-            measure::<f64>(&mut out, e, baseline);
-            measure::<f32>(&mut out, e, baseline);
+            measure::<f64>(&mut out, entries, e, baseline);
+            measure::<f32>(&mut out, entries, e, baseline);
         }
     }
     out.flush();

@@ -291,7 +291,10 @@ pub fn host_runs() -> Vec<Run> {
 }
 
 /// Calls an entry point of the C ABI on the host (through its uniform
-/// adapter) with the inputs the firmware uses: status and outputs.
+/// adapter) with the inputs the firmware uses: status and outputs. An
+/// argument another kernel produces (`kanegen_loops::setup::produced_by`:
+/// `solve`'s M and f) is that kernel's result in the same precision, as in
+/// the firmware.
 pub fn call_entry(e: &kanegen_kernels::c_abi::Entry, precision: &str) -> (i32, Vec<f64>) {
     use kanegen_loops::setup;
     let mut scalars = Vec::new();
@@ -299,6 +302,18 @@ pub fn call_entry(e: &kanegen_kernels::c_abi::Entry, precision: &str) -> (i32, V
     for a in e.args {
         if a.scalar {
             scalars.push(setup::value(e.model, a.name, 0, 1));
+        } else if let Some(s) = setup::produced_by(e.kernel, a.name).and_then(|k| {
+            kanegen_kernels::c_abi::MODELS
+                .iter()
+                .filter(|(m, _)| *m == e.model)
+                .flat_map(|(_, entries)| entries.iter())
+                .find(|s| s.kernel == k && s.out_len == a.len)
+        }) {
+            let (status, values) = call_entry(s, precision);
+            if status != 0 {
+                return (status, Vec::new());
+            }
+            arrays.push(values);
         } else {
             arrays.push(
                 (0..a.len)

@@ -59,6 +59,11 @@ int32_t kanegen_cartesian_pendulum_qdot_f32(float t, const float q[2], const flo
 int32_t kanegen_cartesian_pendulum_udot_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[1]);
 int32_t kanegen_cartesian_pendulum_udot_f32(float t, const float q[2], const float u[1], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[1]);
 
+/* u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 1 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_cartesian_pendulum_solve_f64(const double m[1], const double f[1], double out[1]);
+int32_t kanegen_cartesian_pendulum_solve_f32(const float m[1], const float f[1], float out[1]);
+
 /* The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.
  * out: 1 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_cartesian_pendulum_dependent_speeds_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[1]);
@@ -73,6 +78,16 @@ int32_t kanegen_cartesian_pendulum_configuration_residuals_f32(float t, const fl
  * out: 9 values, 3×3 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_cartesian_pendulum_jacobian_state_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[9]);
 int32_t kanegen_cartesian_pendulum_jacobian_state_f32(float t, const float q[2], const float u[1], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[9]);
+
+/* ∂[q̇; u̇]/∂q (row-major): the first 2 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
+ * out: 6 values, 3×2 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_cartesian_pendulum_jacobian_state_q_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[6]);
+int32_t kanegen_cartesian_pendulum_jacobian_state_q_f32(float t, const float q[2], const float u[1], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[6]);
+
+/* ∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
+ * out: 3 values, 3×1 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_cartesian_pendulum_jacobian_state_u_f64(double t, const double q[2], const double u[1], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[3]);
+int32_t kanegen_cartesian_pendulum_jacobian_state_u_f32(float t, const float q[2], const float u[1], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[3]);
 
 /* State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
  * out: 3 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */

@@ -128,6 +128,11 @@ int32_t kanegen_helicopter_qdot_f32(const float q[9], const float u[9], const fl
 int32_t kanegen_helicopter_udot_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[9]);
 int32_t kanegen_helicopter_udot_f32(const float q[9], const float u[9], const float params[42], const float inputs[4], float out[9]);
 
+/* u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+ * out: 9 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_helicopter_solve_f64(const double m[81], const double f[9], double out[9]);
+int32_t kanegen_helicopter_solve_f32(const float m[81], const float f[9], float out[9]);
+
 /* Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
  * out: 19 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_helicopter_outputs_f64(const double q[9], const double u[9], const double params[42], const double inputs[4], double out[19]);

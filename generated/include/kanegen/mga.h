@@ -104,6 +104,11 @@ int32_t kanegen_mga_qdot_f32(float t, const float q[6], const float u[6], const 
 int32_t kanegen_mga_udot_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[12], const double inputs[6], double out[6]);
 int32_t kanegen_mga_udot_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[12], const float inputs[6], float out[6]);
 
+/* u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 6 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_mga_solve_f64(const double m[36], const double f[6], double out[6]);
+int32_t kanegen_mga_solve_f32(const float m[36], const float f[6], float out[6]);
+
 /* Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
  * out: 4 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_mga_constraint_forces_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[12], const double inputs[6], double out[4]);
@@ -118,6 +123,16 @@ int32_t kanegen_mga_outputs_f32(float t, const float q[6], const float u[6], con
  * out: 144 values, 12×12 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_mga_jacobian_state_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[12], const double inputs[6], double out[144]);
 int32_t kanegen_mga_jacobian_state_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[12], const float inputs[6], float out[144]);
+
+/* ∂[q̇; u̇]/∂q (row-major): the first 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 72 values, 12×6 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_mga_jacobian_state_q_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[12], const double inputs[6], double out[72]);
+int32_t kanegen_mga_jacobian_state_q_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[12], const float inputs[6], float out[72]);
+
+/* ∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 72 values, 12×6 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_mga_jacobian_state_u_f64(double t, const double q[6], const double u[6], const double params[9], const double specified[12], const double inputs[6], double out[72]);
+int32_t kanegen_mga_jacobian_state_u_f32(float t, const float q[6], const float u[6], const float params[9], const float specified[12], const float inputs[6], float out[72]);
 
 /* ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
  * out: 72 values, 12×6 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */

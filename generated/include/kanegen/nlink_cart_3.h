@@ -58,10 +58,25 @@ int32_t kanegen_nlink_cart_3_qdot_f32(float t, const float q[4], const float u[4
 int32_t kanegen_nlink_cart_3_udot_f64(double t, const double q[4], const double u[4], const double params[4], const double *specified /* no values: may be NULL */, const double inputs[1], double out[4]);
 int32_t kanegen_nlink_cart_3_udot_f32(float t, const float q[4], const float u[4], const float params[4], const float *specified /* no values: may be NULL */, const float inputs[1], float out[4]);
 
+/* u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 4 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_nlink_cart_3_solve_f64(const double m[16], const double f[4], double out[4]);
+int32_t kanegen_nlink_cart_3_solve_f32(const float m[16], const float f[4], float out[4]);
+
 /* ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
  * out: 64 values, 8×8 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_nlink_cart_3_jacobian_state_f64(double t, const double q[4], const double u[4], const double params[4], const double *specified /* no values: may be NULL */, const double inputs[1], double out[64]);
 int32_t kanegen_nlink_cart_3_jacobian_state_f32(float t, const float q[4], const float u[4], const float params[4], const float *specified /* no values: may be NULL */, const float inputs[1], float out[64]);
+
+/* ∂[q̇; u̇]/∂q (row-major): the first 4 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 32 values, 8×4 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_nlink_cart_3_jacobian_state_q_f64(double t, const double q[4], const double u[4], const double params[4], const double *specified /* no values: may be NULL */, const double inputs[1], double out[32]);
+int32_t kanegen_nlink_cart_3_jacobian_state_q_f32(float t, const float q[4], const float u[4], const float params[4], const float *specified /* no values: may be NULL */, const float inputs[1], float out[32]);
+
+/* ∂[q̇; u̇]/∂u (row-major): the last 4 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 32 values, 8×4 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_nlink_cart_3_jacobian_state_u_f64(double t, const double q[4], const double u[4], const double params[4], const double *specified /* no values: may be NULL */, const double inputs[1], double out[32]);
+int32_t kanegen_nlink_cart_3_jacobian_state_u_f32(float t, const float q[4], const float u[4], const float params[4], const float *specified /* no values: may be NULL */, const float inputs[1], float out[32]);
 
 /* ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
  * out: 8 values, 8×1 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */

@@ -87,6 +87,11 @@ int32_t kanegen_rigid_body_quaternion_qdot_f32(float t, const float q[7], const 
 int32_t kanegen_rigid_body_quaternion_udot_f64(double t, const double q[7], const double u[6], const double params[8], const double *specified /* no values: may be NULL */, const double inputs[6], double out[6]);
 int32_t kanegen_rigid_body_quaternion_udot_f32(float t, const float q[7], const float u[6], const float params[8], const float *specified /* no values: may be NULL */, const float inputs[6], float out[6]);
 
+/* u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 6 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_rigid_body_quaternion_solve_f64(const double m[36], const double f[6], double out[6]);
+int32_t kanegen_rigid_body_quaternion_solve_f32(const float m[36], const float f[6], float out[6]);
+
 /* The declared outputs.
  * out: 12 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
 int32_t kanegen_rigid_body_quaternion_outputs_f64(double t, const double q[7], const double u[6], const double params[8], const double *specified /* no values: may be NULL */, const double inputs[6], double out[12]);
@@ -101,6 +106,16 @@ int32_t kanegen_rigid_body_quaternion_normalized_q_f32(float t, const float q[7]
  * out: 169 values, 13×13 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_rigid_body_quaternion_jacobian_state_f64(double t, const double q[7], const double u[6], const double params[8], const double *specified /* no values: may be NULL */, const double inputs[6], double out[169]);
 int32_t kanegen_rigid_body_quaternion_jacobian_state_f32(float t, const float q[7], const float u[6], const float params[8], const float *specified /* no values: may be NULL */, const float inputs[6], float out[169]);
+
+/* ∂[q̇; u̇]/∂q (row-major): the first 7 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 91 values, 13×7 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_rigid_body_quaternion_jacobian_state_q_f64(double t, const double q[7], const double u[6], const double params[8], const double *specified /* no values: may be NULL */, const double inputs[6], double out[91]);
+int32_t kanegen_rigid_body_quaternion_jacobian_state_q_f32(float t, const float q[7], const float u[6], const float params[8], const float *specified /* no values: may be NULL */, const float inputs[6], float out[91]);
+
+/* ∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 78 values, 13×6 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_rigid_body_quaternion_jacobian_state_u_f64(double t, const double q[7], const double u[6], const double params[8], const double *specified /* no values: may be NULL */, const double inputs[6], double out[78]);
+int32_t kanegen_rigid_body_quaternion_jacobian_state_u_f32(float t, const float q[7], const float u[6], const float params[8], const float *specified /* no values: may be NULL */, const float inputs[6], float out[78]);
 
 /* ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
  * out: 78 values, 13×6 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */

@@ -61,6 +61,11 @@ int32_t kanegen_rolling_disc_qdot_f32(float t, const float q[5], const float u[3
 int32_t kanegen_rolling_disc_udot_f64(double t, const double q[5], const double u[3], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[3]);
 int32_t kanegen_rolling_disc_udot_f32(float t, const float q[5], const float u[3], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[3]);
 
+/* u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 3 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_rolling_disc_solve_f64(const double m[9], const double f[3], double out[3]);
+int32_t kanegen_rolling_disc_solve_f32(const float m[9], const float f[3], float out[3]);
+
 /* The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.
  * out: 2 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_rolling_disc_dependent_speeds_f64(double t, const double q[5], const double u[3], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[2]);
@@ -70,6 +75,16 @@ int32_t kanegen_rolling_disc_dependent_speeds_f32(float t, const float q[5], con
  * out: 64 values, 8×8 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_rolling_disc_jacobian_state_f64(double t, const double q[5], const double u[3], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[64]);
 int32_t kanegen_rolling_disc_jacobian_state_f32(float t, const float q[5], const float u[3], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[64]);
+
+/* ∂[q̇; u̇]/∂q (row-major): the first 5 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 40 values, 8×5 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_rolling_disc_jacobian_state_q_f64(double t, const double q[5], const double u[3], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[40]);
+int32_t kanegen_rolling_disc_jacobian_state_q_f32(float t, const float q[5], const float u[3], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[40]);
+
+/* ∂[q̇; u̇]/∂u (row-major): the last 3 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
+ * out: 24 values, 8×3 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_rolling_disc_jacobian_state_u_f64(double t, const double q[5], const double u[3], const double params[3], const double *specified /* no values: may be NULL */, const double *inputs /* no values: may be NULL */, double out[24]);
+int32_t kanegen_rolling_disc_jacobian_state_u_f32(float t, const float q[5], const float u[3], const float params[3], const float *specified /* no values: may be NULL */, const float *inputs /* no values: may be NULL */, float out[24]);
 
 /* State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
  * out: 8 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */

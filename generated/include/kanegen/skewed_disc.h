@@ -62,6 +62,11 @@ int32_t kanegen_skewed_disc_qdot_f32(float t, const float q[1], const float u[1]
 int32_t kanegen_skewed_disc_udot_f64(double t, const double q[1], const double u[1], const double params[6], const double *specified /* no values: may be NULL */, const double inputs[1], double out[1]);
 int32_t kanegen_skewed_disc_udot_f32(float t, const float q[1], const float u[1], const float params[6], const float *specified /* no values: may be NULL */, const float inputs[1], float out[1]);
 
+/* u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 1 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_skewed_disc_solve_f64(const double m[1], const double f[1], double out[1]);
+int32_t kanegen_skewed_disc_solve_f32(const float m[1], const float f[1], float out[1]);
+
 /* Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
  * out: 5 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_skewed_disc_constraint_forces_f64(double t, const double q[1], const double u[1], const double params[6], const double *specified /* no values: may be NULL */, const double inputs[1], double out[5]);
@@ -71,6 +76,16 @@ int32_t kanegen_skewed_disc_constraint_forces_f32(float t, const float q[1], con
  * out: 4 values, 2×2 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
 int32_t kanegen_skewed_disc_jacobian_state_f64(double t, const double q[1], const double u[1], const double params[6], const double *specified /* no values: may be NULL */, const double inputs[1], double out[4]);
 int32_t kanegen_skewed_disc_jacobian_state_f32(float t, const float q[1], const float u[1], const float params[6], const float *specified /* no values: may be NULL */, const float inputs[1], float out[4]);
+
+/* ∂[q̇; u̇]/∂q (row-major): the first 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 2 values, 2×1 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_skewed_disc_jacobian_state_q_f64(double t, const double q[1], const double u[1], const double params[6], const double *specified /* no values: may be NULL */, const double inputs[1], double out[2]);
+int32_t kanegen_skewed_disc_jacobian_state_q_f32(float t, const float q[1], const float u[1], const float params[6], const float *specified /* no values: may be NULL */, const float inputs[1], float out[2]);
+
+/* ∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+ * out: 2 values, 2×1 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */
+int32_t kanegen_skewed_disc_jacobian_state_u_f64(double t, const double q[1], const double u[1], const double params[6], const double *specified /* no values: may be NULL */, const double inputs[1], double out[2]);
+int32_t kanegen_skewed_disc_jacobian_state_u_f32(float t, const float q[1], const float u[1], const float params[6], const float *specified /* no values: may be NULL */, const float inputs[1], float out[2]);
 
 /* ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
  * out: 2 values, 2×1 row-major; returns KANEGEN_OK, KANEGEN_ERR_POINTER, KANEGEN_ERR_PIVOT + i or KANEGEN_ERR_SINGULAR - i. */

@@ -4,6 +4,8 @@
 //!
 //! Not batched:
 //! - `jacobian_state`: a Jacobian: not batched
+//! - `jacobian_state_q`: a Jacobian: not batched
+//! - `jacobian_state_u`: a Jacobian: not batched
 //! - `jacobian_inputs`: a Jacobian: not batched
 #![allow(non_snake_case, clippy::too_many_arguments)]
 /// Batched [`crate::aircraft_ejection::mass_matrix`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -260,6 +262,104 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
             t59,
             t58,
             t57 * t56,
+        ])
+}
+/// Batched [`crate::aircraft_ejection::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
+///
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
+    m: &[T; 36],
+    f: &[T; 6],
+) -> crate::batch::Batch<[T; 6], L> {
+    let mut guards = crate::batch::Guards::<L>::new();
+    let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, m_3_1,
+    m_3_2, m_3_3, _, _, m_4_0, _, m_4_2, m_4_3, m_4_4, _, m_5_0, m_5_1, _, m_5_3, m_5_4,
+    m_5_5] = *m;
+    let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    guards
+        .check(
+            T::positive(t0),
+            crate::real::KernelError::NonPositivePivot {
+                index: 0,
+            },
+        );
+    let t1 = m_1_1 - T::pivot_tolerance() * m_1_1;
+    guards
+        .check(
+            T::positive(t1),
+            crate::real::KernelError::NonPositivePivot {
+                index: 1,
+            },
+        );
+    let t2 = m_2_2 - T::pivot_tolerance() * m_2_2;
+    guards
+        .check(
+            T::positive(t2),
+            crate::real::KernelError::NonPositivePivot {
+                index: 2,
+            },
+        );
+    let t3 = T::lit(1.0) / m_1_1;
+    let t4 = T::lit(1.0) / m_2_2;
+    let t5 = m_3_3 - t3 * (m_3_1 * m_3_1) - t4 * (m_3_2 * m_3_2);
+    let t6 = t5 - T::pivot_tolerance() * m_3_3;
+    guards
+        .check(
+            T::positive(t6),
+            crate::real::KernelError::NonPositivePivot {
+                index: 3,
+            },
+        );
+    let t7 = t4 * m_3_2;
+    let t8 = m_4_3 - t7 * m_4_2;
+    let t9 = T::lit(1.0) / m_0_0;
+    let t10 = T::lit(1.0) / t5;
+    let t11 = m_4_4 - t9 * (m_4_0 * m_4_0) - t4 * (m_4_2 * m_4_2) - t10 * (t8 * t8);
+    let t12 = t11 - T::pivot_tolerance() * m_4_4;
+    guards
+        .check(
+            T::positive(t12),
+            crate::real::KernelError::NonPositivePivot {
+                index: 4,
+            },
+        );
+    let t13 = t3 * m_3_1;
+    let t14 = m_5_3 - t13 * m_5_1;
+    let t15 = t9 * m_4_0;
+    let t16 = t10 * t8;
+    let t17 = m_5_4 - t15 * m_5_0 - t16 * t14;
+    let t18 = T::lit(1.0) / t11;
+    let t19 = m_5_5 - t9 * (m_5_0 * m_5_0) - t3 * (m_5_1 * m_5_1) - t10 * (t14 * t14)
+        - t18 * (t17 * t17);
+    let t20 = t19 - T::pivot_tolerance() * m_5_5;
+    guards
+        .check(
+            T::positive(t20),
+            crate::real::KernelError::NonPositivePivot {
+                index: 5,
+            },
+        );
+    let t21 = f_3 - t13 * f_1 - t7 * f_2;
+    let t22 = t4 * m_4_2;
+    let t23 = f_4 - t15 * f_0 - t22 * f_2 - t16 * t21;
+    let t24 = t9 * m_5_0;
+    let t25 = t3 * m_5_1;
+    let t26 = t10 * t14;
+    let t27 = t18 * t17;
+    let t28 = f_5 - t24 * f_0 - t25 * f_1 - t26 * t21 - t27 * t23;
+    let t29 = T::lit(1.0) / t19;
+    let t30 = t18 * t23 - t27 * t29 * t28;
+    let t31 = t10 * t21 - t16 * t30 - t26 * t29 * t28;
+    guards
+        .finish([
+            t9 * f_0 - t15 * t30 - t24 * t29 * t28,
+            t3 * f_1 - t13 * t31 - t25 * t29 * t28,
+            t4 * f_2 - t7 * t31 - t22 * t30,
+            t31,
+            t30,
+            t29 * t28,
         ])
 }
 /// Batched [`crate::aircraft_ejection::impulse_response`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

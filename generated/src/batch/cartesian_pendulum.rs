@@ -4,6 +4,8 @@
 //!
 //! Not batched:
 //! - `jacobian_state`: a Jacobian: not batched
+//! - `jacobian_state_q`: a Jacobian: not batched
+//! - `jacobian_state_u`: a Jacobian: not batched
 #![allow(non_snake_case, clippy::too_many_arguments)]
 /// Batched [`crate::cartesian_pendulum::mass_matrix`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
@@ -105,6 +107,27 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
         );
     let t7 = ux * ux;
     guards.finish([-(x * t3 * (-(m * g) - m * (-(t3 * t7) - t2 * (t3 * t4) * t7)) / t5)])
+}
+/// Batched [`crate::cartesian_pendulum::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
+///
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
+    m: &[T; 1],
+    f: &[T; 1],
+) -> crate::batch::Batch<[T; 1], L> {
+    let mut guards = crate::batch::Guards::<L>::new();
+    let [m_0_0] = *m;
+    let [f_0] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    guards
+        .check(
+            T::positive(t0),
+            crate::real::KernelError::NonPositivePivot {
+                index: 0,
+            },
+        );
+    guards.finish([f_0 / m_0_0])
 }
 /// Batched [`crate::cartesian_pendulum::dependent_speeds`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///

@@ -4,6 +4,8 @@
 //!
 //! Not batched:
 //! - `jacobian_state`: a Jacobian: not batched
+//! - `jacobian_state_q`: a Jacobian: not batched
+//! - `jacobian_state_u`: a Jacobian: not batched
 //! - `jacobian_inputs`: a Jacobian: not batched
 #![allow(non_snake_case, clippy::too_many_arguments)]
 /// Batched [`crate::mga_symmetric::mass_matrix`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -481,6 +483,95 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
             t137,
             t136 * t130,
             t135 * t134,
+        ])
+}
+/// Batched [`crate::mga_symmetric::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
+///
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
+    m: &[T; 36],
+    f: &[T; 6],
+) -> crate::batch::Batch<[T; 6], L> {
+    let mut guards = crate::batch::Guards::<L>::new();
+    let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, m_3_1, _,
+    m_3_3, _, _, m_4_0, _, m_4_2, _, m_4_4, _, _, m_5_1, _, m_5_3, _, m_5_5] = *m;
+    let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    guards
+        .check(
+            T::positive(t0),
+            crate::real::KernelError::NonPositivePivot {
+                index: 0,
+            },
+        );
+    let t1 = m_1_1 - T::pivot_tolerance() * m_1_1;
+    guards
+        .check(
+            T::positive(t1),
+            crate::real::KernelError::NonPositivePivot {
+                index: 1,
+            },
+        );
+    let t2 = m_2_2 - T::pivot_tolerance() * m_2_2;
+    guards
+        .check(
+            T::positive(t2),
+            crate::real::KernelError::NonPositivePivot {
+                index: 2,
+            },
+        );
+    let t3 = T::lit(1.0) / m_1_1;
+    let t4 = m_3_3 - t3 * (m_3_1 * m_3_1);
+    let t5 = t4 - T::pivot_tolerance() * m_3_3;
+    guards
+        .check(
+            T::positive(t5),
+            crate::real::KernelError::NonPositivePivot {
+                index: 3,
+            },
+        );
+    let t6 = T::lit(1.0) / m_0_0;
+    let t7 = T::lit(1.0) / m_2_2;
+    let t8 = m_4_4 - t6 * (m_4_0 * m_4_0) - t7 * (m_4_2 * m_4_2);
+    let t9 = t8 - T::pivot_tolerance() * m_4_4;
+    guards
+        .check(
+            T::positive(t9),
+            crate::real::KernelError::NonPositivePivot {
+                index: 4,
+            },
+        );
+    let t10 = t3 * m_3_1;
+    let t11 = m_5_3 - t10 * m_5_1;
+    let t12 = T::lit(1.0) / t4;
+    let t13 = m_5_5 - t3 * (m_5_1 * m_5_1) - t12 * (t11 * t11);
+    let t14 = t13 - T::pivot_tolerance() * m_5_5;
+    guards
+        .check(
+            T::positive(t14),
+            crate::real::KernelError::NonPositivePivot {
+                index: 5,
+            },
+        );
+    let t15 = f_3 - t10 * f_1;
+    let t16 = t6 * m_4_0;
+    let t17 = t7 * m_4_2;
+    let t18 = f_4 - t16 * f_0 - t17 * f_2;
+    let t19 = t3 * m_5_1;
+    let t20 = t12 * t11;
+    let t21 = f_5 - t19 * f_1 - t20 * t15;
+    let t22 = T::lit(1.0) / t13;
+    let t23 = T::lit(1.0) / t8;
+    let t24 = t12 * t15 - t20 * t22 * t21;
+    guards
+        .finish([
+            t6 * f_0 - t16 * t23 * t18,
+            t3 * f_1 - t10 * t24 - t19 * t22 * t21,
+            t7 * f_2 - t17 * t23 * t18,
+            t24,
+            t23 * t18,
+            t22 * t21,
         ])
 }
 /// Batched [`crate::mga_symmetric::constraint_forces`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

@@ -4,6 +4,8 @@
 //!
 //! Not batched:
 //! - `jacobian_state`: a Jacobian: not batched
+//! - `jacobian_state_q`: a Jacobian: not batched
+//! - `jacobian_state_u`: a Jacobian: not batched
 //! - `jacobian_inputs`: a Jacobian: not batched
 #![allow(non_snake_case, clippy::too_many_arguments)]
 /// Batched [`crate::nlink_cart_3::mass_matrix`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -214,6 +216,74 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
             t55,
             t54 * t53,
         ])
+}
+/// Batched [`crate::nlink_cart_3::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
+///
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
+    m: &[T; 16],
+    f: &[T; 4],
+) -> crate::batch::Batch<[T; 4], L> {
+    let mut guards = crate::batch::Guards::<L>::new();
+    let [m_0_0, _, _, _, m_1_0, m_1_1, _, _, m_2_0, m_2_1, m_2_2, _, m_3_0, m_3_1, m_3_2,
+    m_3_3] = *m;
+    let [f_0, f_1, f_2, f_3] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    guards
+        .check(
+            T::positive(t0),
+            crate::real::KernelError::NonPositivePivot {
+                index: 0,
+            },
+        );
+    let t1 = T::lit(1.0) / m_0_0;
+    let t2 = m_1_1 - t1 * (m_1_0 * m_1_0);
+    let t3 = t2 - T::pivot_tolerance() * m_1_1;
+    guards
+        .check(
+            T::positive(t3),
+            crate::real::KernelError::NonPositivePivot {
+                index: 1,
+            },
+        );
+    let t4 = t1 * m_1_0;
+    let t5 = m_2_1 - t4 * m_2_0;
+    let t6 = T::lit(1.0) / t2;
+    let t7 = m_2_2 - t1 * (m_2_0 * m_2_0) - t6 * (t5 * t5);
+    let t8 = t7 - T::pivot_tolerance() * m_2_2;
+    guards
+        .check(
+            T::positive(t8),
+            crate::real::KernelError::NonPositivePivot {
+                index: 2,
+            },
+        );
+    let t9 = m_3_1 - t4 * m_3_0;
+    let t10 = t1 * m_2_0;
+    let t11 = t6 * t5;
+    let t12 = m_3_2 - t10 * m_3_0 - t11 * t9;
+    let t13 = T::lit(1.0) / t7;
+    let t14 = m_3_3 - t1 * (m_3_0 * m_3_0) - t6 * (t9 * t9) - t13 * (t12 * t12);
+    let t15 = t14 - T::pivot_tolerance() * m_3_3;
+    guards
+        .check(
+            T::positive(t15),
+            crate::real::KernelError::NonPositivePivot {
+                index: 3,
+            },
+        );
+    let t16 = f_1 - t4 * f_0;
+    let t17 = f_2 - t10 * f_0 - t11 * t16;
+    let t18 = t1 * m_3_0;
+    let t19 = t6 * t9;
+    let t20 = t13 * t12;
+    let t21 = f_3 - t18 * f_0 - t19 * t16 - t20 * t17;
+    let t22 = T::lit(1.0) / t14;
+    let t23 = t13 * t17 - t20 * t22 * t21;
+    let t24 = t6 * t16 - t11 * t23 - t19 * t22 * t21;
+    guards
+        .finish([t1 * f_0 - t4 * t24 - t10 * t23 - t18 * t22 * t21, t24, t23, t22 * t21])
 }
 /// Batched [`crate::nlink_cart_3::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///

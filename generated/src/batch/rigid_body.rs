@@ -4,6 +4,8 @@
 //!
 //! Not batched:
 //! - `jacobian_state`: a Jacobian: not batched
+//! - `jacobian_state_q`: a Jacobian: not batched
+//! - `jacobian_state_u`: a Jacobian: not batched
 //! - `jacobian_inputs`: a Jacobian: not batched
 #![allow(non_snake_case, clippy::too_many_arguments)]
 /// Batched [`crate::rigid_body::mass_matrix`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -179,6 +181,88 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
             t2 * t15 + t5 * t21 + t17 * t20 * t19,
             t21,
             t20 * t19,
+        ])
+}
+/// Batched [`crate::rigid_body::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
+///
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
+    m: &[T; 36],
+    f: &[T; 6],
+) -> crate::batch::Batch<[T; 6], L> {
+    let mut guards = crate::batch::Guards::<L>::new();
+    let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, _, _,
+    m_3_3, _, _, _, _, _, m_4_3, m_4_4, _, _, _, _, m_5_3, m_5_4, m_5_5] = *m;
+    let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    guards
+        .check(
+            T::positive(t0),
+            crate::real::KernelError::NonPositivePivot {
+                index: 0,
+            },
+        );
+    let t1 = m_1_1 - T::pivot_tolerance() * m_1_1;
+    guards
+        .check(
+            T::positive(t1),
+            crate::real::KernelError::NonPositivePivot {
+                index: 1,
+            },
+        );
+    let t2 = m_2_2 - T::pivot_tolerance() * m_2_2;
+    guards
+        .check(
+            T::positive(t2),
+            crate::real::KernelError::NonPositivePivot {
+                index: 2,
+            },
+        );
+    let t3 = m_3_3 - T::pivot_tolerance() * m_3_3;
+    guards
+        .check(
+            T::positive(t3),
+            crate::real::KernelError::NonPositivePivot {
+                index: 3,
+            },
+        );
+    let t4 = T::lit(1.0) / m_3_3;
+    let t5 = m_4_4 - t4 * (m_4_3 * m_4_3);
+    let t6 = t5 - T::pivot_tolerance() * m_4_4;
+    guards
+        .check(
+            T::positive(t6),
+            crate::real::KernelError::NonPositivePivot {
+                index: 4,
+            },
+        );
+    let t7 = t4 * m_4_3;
+    let t8 = m_5_4 - t7 * m_5_3;
+    let t9 = T::lit(1.0) / t5;
+    let t10 = m_5_5 - t4 * (m_5_3 * m_5_3) - t9 * (t8 * t8);
+    let t11 = t10 - T::pivot_tolerance() * m_5_5;
+    guards
+        .check(
+            T::positive(t11),
+            crate::real::KernelError::NonPositivePivot {
+                index: 5,
+            },
+        );
+    let t12 = f_4 - t7 * f_3;
+    let t13 = t4 * m_5_3;
+    let t14 = t9 * t8;
+    let t15 = f_5 - t13 * f_3 - t14 * t12;
+    let t16 = T::lit(1.0) / t10;
+    let t17 = t9 * t12 - t14 * t16 * t15;
+    guards
+        .finish([
+            f_0 / m_0_0,
+            f_1 / m_1_1,
+            f_2 / m_2_2,
+            t4 * f_3 - t7 * t17 - t13 * t16 * t15,
+            t17,
+            t16 * t15,
         ])
 }
 /// Batched [`crate::rigid_body::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

@@ -4,6 +4,8 @@
 //!
 //! Not batched:
 //! - `jacobian_state`: a Jacobian: not batched
+//! - `jacobian_state_q`: a Jacobian: not batched
+//! - `jacobian_state_u`: a Jacobian: not batched
 #![allow(non_snake_case, clippy::too_many_arguments)]
 /// Batched [`crate::rolling_disc::mass_matrix`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
@@ -330,6 +332,50 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.6666666666666666) * (t76 - t41 * t34 * t79 * t78),
             t79 * t78,
         ])
+}
+/// Batched [`crate::rolling_disc::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
+///
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
+    m: &[T; 9],
+    f: &[T; 3],
+) -> crate::batch::Batch<[T; 3], L> {
+    let mut guards = crate::batch::Guards::<L>::new();
+    let [m_0_0, _, _, _, m_1_1, _, m_2_0, m_2_1, m_2_2] = *m;
+    let [f_0, f_1, f_2] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    guards
+        .check(
+            T::positive(t0),
+            crate::real::KernelError::NonPositivePivot {
+                index: 0,
+            },
+        );
+    let t1 = m_1_1 - T::pivot_tolerance() * m_1_1;
+    guards
+        .check(
+            T::positive(t1),
+            crate::real::KernelError::NonPositivePivot {
+                index: 1,
+            },
+        );
+    let t2 = T::lit(1.0) / m_0_0;
+    let t3 = T::lit(1.0) / m_1_1;
+    let t4 = m_2_2 - t2 * (m_2_0 * m_2_0) - t3 * (m_2_1 * m_2_1);
+    let t5 = t4 - T::pivot_tolerance() * m_2_2;
+    guards
+        .check(
+            T::positive(t5),
+            crate::real::KernelError::NonPositivePivot {
+                index: 2,
+            },
+        );
+    let t6 = t2 * m_2_0;
+    let t7 = t3 * m_2_1;
+    let t8 = f_2 - t6 * f_0 - t7 * f_1;
+    let t9 = T::lit(1.0) / t4;
+    guards.finish([t2 * f_0 - t6 * t9 * t8, t3 * f_1 - t7 * t9 * t8, t9 * t8])
 }
 /// Batched [`crate::rolling_disc::dependent_speeds`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///

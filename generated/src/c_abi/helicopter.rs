@@ -137,6 +137,28 @@ pub const ENTRIES: &[super::Entry] = &[
     },
     super::Entry {
         model: "helicopter",
+        kernel: "solve",
+        symbol_f64: "kanegen_helicopter_solve_f64",
+        symbol_f32: "kanegen_helicopter_solve_f32",
+        args: &[
+            super::Arg {
+                name: "m",
+                len: 81,
+                scalar: false,
+            },
+            super::Arg {
+                name: "f",
+                len: 9,
+                scalar: false,
+            },
+        ],
+        out_len: 9,
+        fallible: true,
+        f64: call_solve_f64,
+        f32: call_solve_f32,
+    },
+    super::Entry {
+        model: "helicopter",
         kernel: "outputs",
         symbol_f64: "kanegen_helicopter_outputs_f64",
         symbol_f32: "kanegen_helicopter_outputs_f32",
@@ -645,6 +667,94 @@ unsafe fn call_udot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
         return super::KANEGEN_ERR_LENGTH;
     };
     unsafe { kanegen_helicopter_udot_f32(q, u, params, inputs, out) }
+}
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+///
+/// C entry point of [`crate::helicopter::solve`] in f64: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 9 values.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/helicopter.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_helicopter_solve_f64(
+    m: *const f64,
+    f: *const f64,
+    out: *mut f64,
+) -> i32 {
+    let (Some(m), Some(f)) = (
+        unsafe { super::input::<f64, 81>(m) },
+        unsafe { super::input::<f64, 9>(f) },
+    ) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 9) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [f64; 9] = match crate::helicopter::solve(m, f) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_solve_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -> i32 {
+    let (&[], &[m, f]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe { kanegen_helicopter_solve_f64(m, f, out) }
+}
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+///
+/// C entry point of [`crate::helicopter::solve`] in f32: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 9 values.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/helicopter.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_helicopter_solve_f32(
+    m: *const f32,
+    f: *const f32,
+    out: *mut f32,
+) -> i32 {
+    let (Some(m), Some(f)) = (
+        unsafe { super::input::<f32, 81>(m) },
+        unsafe { super::input::<f32, 9>(f) },
+    ) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 9) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [f32; 9] = match crate::helicopter::solve(m, f) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_solve_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -> i32 {
+    let (&[], &[m, f]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe { kanegen_helicopter_solve_f32(m, f, out) }
 }
 /// Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
 ///

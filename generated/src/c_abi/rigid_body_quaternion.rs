@@ -177,6 +177,28 @@ pub const ENTRIES: &[super::Entry] = &[
     },
     super::Entry {
         model: "rigid_body_quaternion",
+        kernel: "solve",
+        symbol_f64: "kanegen_rigid_body_quaternion_solve_f64",
+        symbol_f32: "kanegen_rigid_body_quaternion_solve_f32",
+        args: &[
+            super::Arg {
+                name: "m",
+                len: 36,
+                scalar: false,
+            },
+            super::Arg {
+                name: "f",
+                len: 6,
+                scalar: false,
+            },
+        ],
+        out_len: 6,
+        fallible: true,
+        f64: call_solve_f64,
+        f32: call_solve_f32,
+    },
+    super::Entry {
+        model: "rigid_body_quaternion",
         kernel: "outputs",
         symbol_f64: "kanegen_rigid_body_quaternion_outputs_f64",
         symbol_f32: "kanegen_rigid_body_quaternion_outputs_f32",
@@ -300,6 +322,90 @@ pub const ENTRIES: &[super::Entry] = &[
         fallible: true,
         f64: call_jacobian_state_f64,
         f32: call_jacobian_state_f32,
+    },
+    super::Entry {
+        model: "rigid_body_quaternion",
+        kernel: "jacobian_state_q",
+        symbol_f64: "kanegen_rigid_body_quaternion_jacobian_state_q_f64",
+        symbol_f32: "kanegen_rigid_body_quaternion_jacobian_state_q_f32",
+        args: &[
+            super::Arg {
+                name: "t",
+                len: 1,
+                scalar: true,
+            },
+            super::Arg {
+                name: "q",
+                len: 7,
+                scalar: false,
+            },
+            super::Arg {
+                name: "u",
+                len: 6,
+                scalar: false,
+            },
+            super::Arg {
+                name: "params",
+                len: 8,
+                scalar: false,
+            },
+            super::Arg {
+                name: "specified",
+                len: 0,
+                scalar: false,
+            },
+            super::Arg {
+                name: "inputs",
+                len: 6,
+                scalar: false,
+            },
+        ],
+        out_len: 91,
+        fallible: true,
+        f64: call_jacobian_state_q_f64,
+        f32: call_jacobian_state_q_f32,
+    },
+    super::Entry {
+        model: "rigid_body_quaternion",
+        kernel: "jacobian_state_u",
+        symbol_f64: "kanegen_rigid_body_quaternion_jacobian_state_u_f64",
+        symbol_f32: "kanegen_rigid_body_quaternion_jacobian_state_u_f32",
+        args: &[
+            super::Arg {
+                name: "t",
+                len: 1,
+                scalar: true,
+            },
+            super::Arg {
+                name: "q",
+                len: 7,
+                scalar: false,
+            },
+            super::Arg {
+                name: "u",
+                len: 6,
+                scalar: false,
+            },
+            super::Arg {
+                name: "params",
+                len: 8,
+                scalar: false,
+            },
+            super::Arg {
+                name: "specified",
+                len: 0,
+                scalar: false,
+            },
+            super::Arg {
+                name: "inputs",
+                len: 6,
+                scalar: false,
+            },
+        ],
+        out_len: 78,
+        fallible: true,
+        f64: call_jacobian_state_u_f64,
+        f32: call_jacobian_state_u_f32,
     },
     super::Entry {
         model: "rigid_body_quaternion",
@@ -896,6 +1002,94 @@ unsafe fn call_udot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
         kanegen_rigid_body_quaternion_udot_f32(t, q, u, params, specified, inputs, out)
     }
 }
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+///
+/// C entry point of [`crate::rigid_body_quaternion::solve`] in f64: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 6 values.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rigid_body_quaternion.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rigid_body_quaternion_solve_f64(
+    m: *const f64,
+    f: *const f64,
+    out: *mut f64,
+) -> i32 {
+    let (Some(m), Some(f)) = (
+        unsafe { super::input::<f64, 36>(m) },
+        unsafe { super::input::<f64, 6>(f) },
+    ) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 6) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [f64; 6] = match crate::rigid_body_quaternion::solve(m, f) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_solve_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -> i32 {
+    let (&[], &[m, f]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe { kanegen_rigid_body_quaternion_solve_f64(m, f, out) }
+}
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+///
+/// C entry point of [`crate::rigid_body_quaternion::solve`] in f32: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 6 values.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rigid_body_quaternion.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rigid_body_quaternion_solve_f32(
+    m: *const f32,
+    f: *const f32,
+    out: *mut f32,
+) -> i32 {
+    let (Some(m), Some(f)) = (
+        unsafe { super::input::<f32, 36>(m) },
+        unsafe { super::input::<f32, 6>(f) },
+    ) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 6) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [f32; 6] = match crate::rigid_body_quaternion::solve(m, f) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_solve_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -> i32 {
+    let (&[], &[m, f]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe { kanegen_rigid_body_quaternion_solve_f32(m, f, out) }
+}
 /// The declared outputs.
 ///
 /// C entry point of [`crate::rigid_body_quaternion::outputs`] in f64: the arguments in its order,
@@ -1306,6 +1500,294 @@ unsafe fn call_jacobian_state_f32(
     };
     unsafe {
         kanegen_rigid_body_quaternion_jacobian_state_f32(
+            t,
+            q,
+            u,
+            params,
+            specified,
+            inputs,
+            out,
+        )
+    }
+}
+/// ∂[q̇; u̇]/∂q (row-major): the first 7 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+///
+/// C entry point of [`crate::rigid_body_quaternion::jacobian_state_q`] in f64: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 91 values, 13×7 row-major.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rigid_body_quaternion.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rigid_body_quaternion_jacobian_state_q_f64(
+    t: f64,
+    q: *const f64,
+    u: *const f64,
+    params: *const f64,
+    specified: *const f64,
+    inputs: *const f64,
+    out: *mut f64,
+) -> i32 {
+    let (Some(q), Some(u), Some(params), Some(specified), Some(inputs)) = (
+        unsafe { super::input::<f64, 7>(q) },
+        unsafe { super::input::<f64, 6>(u) },
+        unsafe { super::input::<f64, 8>(params) },
+        unsafe { super::input::<f64, 0>(specified) },
+        unsafe { super::input::<f64, 6>(inputs) },
+    ) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 91) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [[f64; 7]; 13] = match crate::rigid_body_quaternion::jacobian_state_q(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_jacobian_state_q_f64(
+    scalars: &[f64],
+    arrays: &[*const f64],
+    out: *mut f64,
+) -> i32 {
+    let (&[t], &[q, u, params, specified, inputs]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe {
+        kanegen_rigid_body_quaternion_jacobian_state_q_f64(
+            t,
+            q,
+            u,
+            params,
+            specified,
+            inputs,
+            out,
+        )
+    }
+}
+/// ∂[q̇; u̇]/∂q (row-major): the first 7 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+///
+/// C entry point of [`crate::rigid_body_quaternion::jacobian_state_q`] in f32: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 91 values, 13×7 row-major.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rigid_body_quaternion.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rigid_body_quaternion_jacobian_state_q_f32(
+    t: f32,
+    q: *const f32,
+    u: *const f32,
+    params: *const f32,
+    specified: *const f32,
+    inputs: *const f32,
+    out: *mut f32,
+) -> i32 {
+    let (Some(q), Some(u), Some(params), Some(specified), Some(inputs)) = (
+        unsafe { super::input::<f32, 7>(q) },
+        unsafe { super::input::<f32, 6>(u) },
+        unsafe { super::input::<f32, 8>(params) },
+        unsafe { super::input::<f32, 0>(specified) },
+        unsafe { super::input::<f32, 6>(inputs) },
+    ) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 91) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [[f32; 7]; 13] = match crate::rigid_body_quaternion::jacobian_state_q(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_jacobian_state_q_f32(
+    scalars: &[f32],
+    arrays: &[*const f32],
+    out: *mut f32,
+) -> i32 {
+    let (&[t], &[q, u, params, specified, inputs]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe {
+        kanegen_rigid_body_quaternion_jacobian_state_q_f32(
+            t,
+            q,
+            u,
+            params,
+            specified,
+            inputs,
+            out,
+        )
+    }
+}
+/// ∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+///
+/// C entry point of [`crate::rigid_body_quaternion::jacobian_state_u`] in f64: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 78 values, 13×6 row-major.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rigid_body_quaternion.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rigid_body_quaternion_jacobian_state_u_f64(
+    t: f64,
+    q: *const f64,
+    u: *const f64,
+    params: *const f64,
+    specified: *const f64,
+    inputs: *const f64,
+    out: *mut f64,
+) -> i32 {
+    let (Some(q), Some(u), Some(params), Some(specified), Some(inputs)) = (
+        unsafe { super::input::<f64, 7>(q) },
+        unsafe { super::input::<f64, 6>(u) },
+        unsafe { super::input::<f64, 8>(params) },
+        unsafe { super::input::<f64, 0>(specified) },
+        unsafe { super::input::<f64, 6>(inputs) },
+    ) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 78) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [[f64; 6]; 13] = match crate::rigid_body_quaternion::jacobian_state_u(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_jacobian_state_u_f64(
+    scalars: &[f64],
+    arrays: &[*const f64],
+    out: *mut f64,
+) -> i32 {
+    let (&[t], &[q, u, params, specified, inputs]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe {
+        kanegen_rigid_body_quaternion_jacobian_state_u_f64(
+            t,
+            q,
+            u,
+            params,
+            specified,
+            inputs,
+            out,
+        )
+    }
+}
+/// ∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+///
+/// C entry point of [`crate::rigid_body_quaternion::jacobian_state_u`] in f32: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 78 values, 13×6 row-major.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rigid_body_quaternion.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rigid_body_quaternion_jacobian_state_u_f32(
+    t: f32,
+    q: *const f32,
+    u: *const f32,
+    params: *const f32,
+    specified: *const f32,
+    inputs: *const f32,
+    out: *mut f32,
+) -> i32 {
+    let (Some(q), Some(u), Some(params), Some(specified), Some(inputs)) = (
+        unsafe { super::input::<f32, 7>(q) },
+        unsafe { super::input::<f32, 6>(u) },
+        unsafe { super::input::<f32, 8>(params) },
+        unsafe { super::input::<f32, 0>(specified) },
+        unsafe { super::input::<f32, 6>(inputs) },
+    ) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 78) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [[f32; 6]; 13] = match crate::rigid_body_quaternion::jacobian_state_u(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    ) {
+        Ok(v) => v,
+        Err(e) => return super::status(e),
+    };
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_jacobian_state_u_f32(
+    scalars: &[f32],
+    arrays: &[*const f32],
+    out: *mut f32,
+) -> i32 {
+    let (&[t], &[q, u, params, specified, inputs]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe {
+        kanegen_rigid_body_quaternion_jacobian_state_u_f32(
             t,
             q,
             u,

@@ -81,6 +81,16 @@ pub fn udot<T: Real + Scalar>(
     let [v0] = crate::cartesian_pendulum::udot(t, q, u, params, specified, inputs)?;
     Ok(SVector::from_array_storage(ArrayStorage([[v0]])))
 }
+/// [`crate::cartesian_pendulum::solve`] in nalgebra types: u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+pub fn solve<T: Real + Scalar>(
+    m: &SVector<T, 1>,
+    f: &SVector<T, 1>,
+) -> Result<SVector<T, 1>, crate::real::KernelError> {
+    let [m] = &m.data.0;
+    let [f] = &f.data.0;
+    let [v0] = crate::cartesian_pendulum::solve(m, f)?;
+    Ok(SVector::from_array_storage(ArrayStorage([[v0]])))
+}
 /// [`crate::cartesian_pendulum::dependent_speeds`] in nalgebra types: The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.
 pub fn dependent_speeds<T: Real + Scalar>(
     t: T,
@@ -156,6 +166,58 @@ pub fn jacobian_state<T: Real + Scalar>(
             ArrayStorage([[m0_0, m1_0, m2_0], [m0_1, m1_1, m2_1], [m0_2, m1_2, m2_2]]),
         ),
     )
+}
+/// [`crate::cartesian_pendulum::jacobian_state_q`] in nalgebra types: ∂[q̇; u̇]/∂q (row-major): the first 2 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
+pub fn jacobian_state_q<T: Real + Scalar>(
+    t: T,
+    q: &SVector<T, 2>,
+    u: &SVector<T, 1>,
+    params: &SVector<T, 3>,
+    specified: &SVector<T, 0>,
+    inputs: &SVector<T, 0>,
+) -> Result<SMatrix<T, 3, 2>, crate::real::KernelError> {
+    let [q] = &q.data.0;
+    let [u] = &u.data.0;
+    let [params] = &params.data.0;
+    let [specified] = &specified.data.0;
+    let [inputs] = &inputs.data.0;
+    let [[m0_0, m0_1], [m1_0, m1_1], [m2_0, m2_1]] = crate::cartesian_pendulum::jacobian_state_q(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    )?;
+    Ok(
+        SMatrix::from_array_storage(
+            ArrayStorage([[m0_0, m1_0, m2_0], [m0_1, m1_1, m2_1]]),
+        ),
+    )
+}
+/// [`crate::cartesian_pendulum::jacobian_state_u`] in nalgebra types: ∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
+pub fn jacobian_state_u<T: Real + Scalar>(
+    t: T,
+    q: &SVector<T, 2>,
+    u: &SVector<T, 1>,
+    params: &SVector<T, 3>,
+    specified: &SVector<T, 0>,
+    inputs: &SVector<T, 0>,
+) -> Result<SMatrix<T, 3, 1>, crate::real::KernelError> {
+    let [q] = &q.data.0;
+    let [u] = &u.data.0;
+    let [params] = &params.data.0;
+    let [specified] = &specified.data.0;
+    let [inputs] = &inputs.data.0;
+    let [[m0_0], [m1_0], [m2_0]] = crate::cartesian_pendulum::jacobian_state_u(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    )?;
+    Ok(SMatrix::from_array_storage(ArrayStorage([[m0_0, m1_0, m2_0]])))
 }
 /// [`crate::cartesian_pendulum::rhs`] in nalgebra types: State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
 pub fn rhs<T: Real + Scalar>(

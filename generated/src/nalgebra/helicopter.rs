@@ -95,6 +95,16 @@ pub fn udot<T: Real + Scalar>(
     )?;
     Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5, v6, v7, v8]])))
 }
+/// [`crate::helicopter::solve`] in nalgebra types: u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+pub fn solve<T: Real + Scalar>(
+    m: &SVector<T, 81>,
+    f: &SVector<T, 9>,
+) -> Result<SVector<T, 9>, crate::real::KernelError> {
+    let [m] = &m.data.0;
+    let [f] = &f.data.0;
+    let [v0, v1, v2, v3, v4, v5, v6, v7, v8] = crate::helicopter::solve(m, f)?;
+    Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5, v6, v7, v8]])))
+}
 /// [`crate::helicopter::outputs`] in nalgebra types: Rotor loads (hub-body), inflow, advance ratios, C_T, tail-rotor thrust, power, at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
 pub fn outputs<T: Real + Scalar>(
     q: &SVector<T, 9>,

@@ -113,6 +113,16 @@ pub fn udot<T: Real + Scalar>(
     )?;
     Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5]])))
 }
+/// [`crate::rigid_body::solve`] in nalgebra types: u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+pub fn solve<T: Real + Scalar>(
+    m: &SVector<T, 36>,
+    f: &SVector<T, 6>,
+) -> Result<SVector<T, 6>, crate::real::KernelError> {
+    let [m] = &m.data.0;
+    let [f] = &f.data.0;
+    let [v0, v1, v2, v3, v4, v5] = crate::rigid_body::solve(m, f)?;
+    Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2, v3, v4, v5]])))
+}
 /// [`crate::rigid_body::jacobian_state`] in nalgebra types: ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 pub fn jacobian_state<T: Real + Scalar>(
     t: T,
@@ -316,6 +326,242 @@ pub fn jacobian_state<T: Real + Scalar>(
                     m9_11,
                     m10_11,
                     m11_11,
+                ],
+            ]),
+        ),
+    )
+}
+/// [`crate::rigid_body::jacobian_state_q`] in nalgebra types: ∂[q̇; u̇]/∂q (row-major): the first 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
+pub fn jacobian_state_q<T: Real + Scalar>(
+    t: T,
+    q: &SVector<T, 6>,
+    u: &SVector<T, 6>,
+    params: &SVector<T, 8>,
+    specified: &SVector<T, 0>,
+    inputs: &SVector<T, 6>,
+) -> Result<SMatrix<T, 12, 6>, crate::real::KernelError> {
+    let [q] = &q.data.0;
+    let [u] = &u.data.0;
+    let [params] = &params.data.0;
+    let [specified] = &specified.data.0;
+    let [inputs] = &inputs.data.0;
+    let [[m0_0, m0_1, m0_2, m0_3, m0_4, m0_5], [m1_0, m1_1, m1_2, m1_3, m1_4, m1_5],
+    [m2_0, m2_1, m2_2, m2_3, m2_4, m2_5], [m3_0, m3_1, m3_2, m3_3, m3_4, m3_5], [m4_0,
+    m4_1, m4_2, m4_3, m4_4, m4_5], [m5_0, m5_1, m5_2, m5_3, m5_4, m5_5], [m6_0, m6_1,
+    m6_2, m6_3, m6_4, m6_5], [m7_0, m7_1, m7_2, m7_3, m7_4, m7_5], [m8_0, m8_1, m8_2,
+    m8_3, m8_4, m8_5], [m9_0, m9_1, m9_2, m9_3, m9_4, m9_5], [m10_0, m10_1, m10_2, m10_3,
+    m10_4, m10_5], [m11_0, m11_1, m11_2, m11_3, m11_4, m11_5]] = crate::rigid_body::jacobian_state_q(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    )?;
+    Ok(
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [
+                    m0_0,
+                    m1_0,
+                    m2_0,
+                    m3_0,
+                    m4_0,
+                    m5_0,
+                    m6_0,
+                    m7_0,
+                    m8_0,
+                    m9_0,
+                    m10_0,
+                    m11_0,
+                ],
+                [
+                    m0_1,
+                    m1_1,
+                    m2_1,
+                    m3_1,
+                    m4_1,
+                    m5_1,
+                    m6_1,
+                    m7_1,
+                    m8_1,
+                    m9_1,
+                    m10_1,
+                    m11_1,
+                ],
+                [
+                    m0_2,
+                    m1_2,
+                    m2_2,
+                    m3_2,
+                    m4_2,
+                    m5_2,
+                    m6_2,
+                    m7_2,
+                    m8_2,
+                    m9_2,
+                    m10_2,
+                    m11_2,
+                ],
+                [
+                    m0_3,
+                    m1_3,
+                    m2_3,
+                    m3_3,
+                    m4_3,
+                    m5_3,
+                    m6_3,
+                    m7_3,
+                    m8_3,
+                    m9_3,
+                    m10_3,
+                    m11_3,
+                ],
+                [
+                    m0_4,
+                    m1_4,
+                    m2_4,
+                    m3_4,
+                    m4_4,
+                    m5_4,
+                    m6_4,
+                    m7_4,
+                    m8_4,
+                    m9_4,
+                    m10_4,
+                    m11_4,
+                ],
+                [
+                    m0_5,
+                    m1_5,
+                    m2_5,
+                    m3_5,
+                    m4_5,
+                    m5_5,
+                    m6_5,
+                    m7_5,
+                    m8_5,
+                    m9_5,
+                    m10_5,
+                    m11_5,
+                ],
+            ]),
+        ),
+    )
+}
+/// [`crate::rigid_body::jacobian_state_u`] in nalgebra types: ∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
+pub fn jacobian_state_u<T: Real + Scalar>(
+    t: T,
+    q: &SVector<T, 6>,
+    u: &SVector<T, 6>,
+    params: &SVector<T, 8>,
+    specified: &SVector<T, 0>,
+    inputs: &SVector<T, 6>,
+) -> Result<SMatrix<T, 12, 6>, crate::real::KernelError> {
+    let [q] = &q.data.0;
+    let [u] = &u.data.0;
+    let [params] = &params.data.0;
+    let [specified] = &specified.data.0;
+    let [inputs] = &inputs.data.0;
+    let [[m0_0, m0_1, m0_2, m0_3, m0_4, m0_5], [m1_0, m1_1, m1_2, m1_3, m1_4, m1_5],
+    [m2_0, m2_1, m2_2, m2_3, m2_4, m2_5], [m3_0, m3_1, m3_2, m3_3, m3_4, m3_5], [m4_0,
+    m4_1, m4_2, m4_3, m4_4, m4_5], [m5_0, m5_1, m5_2, m5_3, m5_4, m5_5], [m6_0, m6_1,
+    m6_2, m6_3, m6_4, m6_5], [m7_0, m7_1, m7_2, m7_3, m7_4, m7_5], [m8_0, m8_1, m8_2,
+    m8_3, m8_4, m8_5], [m9_0, m9_1, m9_2, m9_3, m9_4, m9_5], [m10_0, m10_1, m10_2, m10_3,
+    m10_4, m10_5], [m11_0, m11_1, m11_2, m11_3, m11_4, m11_5]] = crate::rigid_body::jacobian_state_u(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    )?;
+    Ok(
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [
+                    m0_0,
+                    m1_0,
+                    m2_0,
+                    m3_0,
+                    m4_0,
+                    m5_0,
+                    m6_0,
+                    m7_0,
+                    m8_0,
+                    m9_0,
+                    m10_0,
+                    m11_0,
+                ],
+                [
+                    m0_1,
+                    m1_1,
+                    m2_1,
+                    m3_1,
+                    m4_1,
+                    m5_1,
+                    m6_1,
+                    m7_1,
+                    m8_1,
+                    m9_1,
+                    m10_1,
+                    m11_1,
+                ],
+                [
+                    m0_2,
+                    m1_2,
+                    m2_2,
+                    m3_2,
+                    m4_2,
+                    m5_2,
+                    m6_2,
+                    m7_2,
+                    m8_2,
+                    m9_2,
+                    m10_2,
+                    m11_2,
+                ],
+                [
+                    m0_3,
+                    m1_3,
+                    m2_3,
+                    m3_3,
+                    m4_3,
+                    m5_3,
+                    m6_3,
+                    m7_3,
+                    m8_3,
+                    m9_3,
+                    m10_3,
+                    m11_3,
+                ],
+                [
+                    m0_4,
+                    m1_4,
+                    m2_4,
+                    m3_4,
+                    m4_4,
+                    m5_4,
+                    m6_4,
+                    m7_4,
+                    m8_4,
+                    m9_4,
+                    m10_4,
+                    m11_4,
+                ],
+                [
+                    m0_5,
+                    m1_5,
+                    m2_5,
+                    m3_5,
+                    m4_5,
+                    m5_5,
+                    m6_5,
+                    m7_5,
+                    m8_5,
+                    m9_5,
+                    m10_5,
+                    m11_5,
                 ],
             ]),
         ),

@@ -90,6 +90,16 @@ pub fn udot<T: Real + Scalar>(
     let [v0, v1, v2] = crate::rolling_disc::udot(t, q, u, params, specified, inputs)?;
     Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2]])))
 }
+/// [`crate::rolling_disc::solve`] in nalgebra types: u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+pub fn solve<T: Real + Scalar>(
+    m: &SVector<T, 9>,
+    f: &SVector<T, 3>,
+) -> Result<SVector<T, 3>, crate::real::KernelError> {
+    let [m] = &m.data.0;
+    let [f] = &f.data.0;
+    let [v0, v1, v2] = crate::rolling_disc::solve(m, f)?;
+    Ok(SVector::from_array_storage(ArrayStorage([[v0, v1, v2]])))
+}
 /// [`crate::rolling_disc::dependent_speeds`] in nalgebra types: The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.
 pub fn dependent_speeds<T: Real + Scalar>(
     t: T,
@@ -151,6 +161,76 @@ pub fn jacobian_state<T: Real + Scalar>(
                 [m0_5, m1_5, m2_5, m3_5, m4_5, m5_5, m6_5, m7_5],
                 [m0_6, m1_6, m2_6, m3_6, m4_6, m5_6, m6_6, m7_6],
                 [m0_7, m1_7, m2_7, m3_7, m4_7, m5_7, m6_7, m7_7],
+            ]),
+        ),
+    )
+}
+/// [`crate::rolling_disc::jacobian_state_q`] in nalgebra types: ∂[q̇; u̇]/∂q (row-major): the first 5 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
+pub fn jacobian_state_q<T: Real + Scalar>(
+    t: T,
+    q: &SVector<T, 5>,
+    u: &SVector<T, 3>,
+    params: &SVector<T, 3>,
+    specified: &SVector<T, 0>,
+    inputs: &SVector<T, 0>,
+) -> Result<SMatrix<T, 8, 5>, crate::real::KernelError> {
+    let [q] = &q.data.0;
+    let [u] = &u.data.0;
+    let [params] = &params.data.0;
+    let [specified] = &specified.data.0;
+    let [inputs] = &inputs.data.0;
+    let [[m0_0, m0_1, m0_2, m0_3, m0_4], [m1_0, m1_1, m1_2, m1_3, m1_4], [m2_0, m2_1,
+    m2_2, m2_3, m2_4], [m3_0, m3_1, m3_2, m3_3, m3_4], [m4_0, m4_1, m4_2, m4_3, m4_4],
+    [m5_0, m5_1, m5_2, m5_3, m5_4], [m6_0, m6_1, m6_2, m6_3, m6_4], [m7_0, m7_1, m7_2,
+    m7_3, m7_4]] = crate::rolling_disc::jacobian_state_q(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    )?;
+    Ok(
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [m0_0, m1_0, m2_0, m3_0, m4_0, m5_0, m6_0, m7_0],
+                [m0_1, m1_1, m2_1, m3_1, m4_1, m5_1, m6_1, m7_1],
+                [m0_2, m1_2, m2_2, m3_2, m4_2, m5_2, m6_2, m7_2],
+                [m0_3, m1_3, m2_3, m3_3, m4_3, m5_3, m6_3, m7_3],
+                [m0_4, m1_4, m2_4, m3_4, m4_4, m5_4, m6_4, m7_4],
+            ]),
+        ),
+    )
+}
+/// [`crate::rolling_disc::jacobian_state_u`] in nalgebra types: ∂[q̇; u̇]/∂u (row-major): the last 3 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
+pub fn jacobian_state_u<T: Real + Scalar>(
+    t: T,
+    q: &SVector<T, 5>,
+    u: &SVector<T, 3>,
+    params: &SVector<T, 3>,
+    specified: &SVector<T, 0>,
+    inputs: &SVector<T, 0>,
+) -> Result<SMatrix<T, 8, 3>, crate::real::KernelError> {
+    let [q] = &q.data.0;
+    let [u] = &u.data.0;
+    let [params] = &params.data.0;
+    let [specified] = &specified.data.0;
+    let [inputs] = &inputs.data.0;
+    let [[m0_0, m0_1, m0_2], [m1_0, m1_1, m1_2], [m2_0, m2_1, m2_2], [m3_0, m3_1, m3_2],
+    [m4_0, m4_1, m4_2], [m5_0, m5_1, m5_2], [m6_0, m6_1, m6_2], [m7_0, m7_1, m7_2]] = crate::rolling_disc::jacobian_state_u(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    )?;
+    Ok(
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [m0_0, m1_0, m2_0, m3_0, m4_0, m5_0, m6_0, m7_0],
+                [m0_1, m1_1, m2_1, m3_1, m4_1, m5_1, m6_1, m7_1],
+                [m0_2, m1_2, m2_2, m3_2, m4_2, m5_2, m6_2, m7_2],
             ]),
         ),
     )

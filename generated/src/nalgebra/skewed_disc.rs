@@ -74,6 +74,16 @@ pub fn udot<T: Real + Scalar>(
     let [v0] = crate::skewed_disc::udot(t, q, u, params, specified, inputs)?;
     Ok(SVector::from_array_storage(ArrayStorage([[v0]])))
 }
+/// [`crate::skewed_disc::solve`] in nalgebra types: u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+pub fn solve<T: Real + Scalar>(
+    m: &SVector<T, 1>,
+    f: &SVector<T, 1>,
+) -> Result<SVector<T, 1>, crate::real::KernelError> {
+    let [m] = &m.data.0;
+    let [f] = &f.data.0;
+    let [v0] = crate::skewed_disc::solve(m, f)?;
+    Ok(SVector::from_array_storage(ArrayStorage([[v0]])))
+}
 /// [`crate::skewed_disc::constraint_forces`] in nalgebra types: Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 pub fn constraint_forces<T: Real + Scalar>(
     t: T,
@@ -121,6 +131,54 @@ pub fn jacobian_state<T: Real + Scalar>(
         inputs,
     )?;
     Ok(SMatrix::from_array_storage(ArrayStorage([[m0_0, m1_0], [m0_1, m1_1]])))
+}
+/// [`crate::skewed_disc::jacobian_state_q`] in nalgebra types: ∂[q̇; u̇]/∂q (row-major): the first 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+pub fn jacobian_state_q<T: Real + Scalar>(
+    t: T,
+    q: &SVector<T, 1>,
+    u: &SVector<T, 1>,
+    params: &SVector<T, 6>,
+    specified: &SVector<T, 0>,
+    inputs: &SVector<T, 1>,
+) -> Result<SMatrix<T, 2, 1>, crate::real::KernelError> {
+    let [q] = &q.data.0;
+    let [u] = &u.data.0;
+    let [params] = &params.data.0;
+    let [specified] = &specified.data.0;
+    let [inputs] = &inputs.data.0;
+    let [[m0_0], [m1_0]] = crate::skewed_disc::jacobian_state_q(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    )?;
+    Ok(SMatrix::from_array_storage(ArrayStorage([[m0_0, m1_0]])))
+}
+/// [`crate::skewed_disc::jacobian_state_u`] in nalgebra types: ∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+pub fn jacobian_state_u<T: Real + Scalar>(
+    t: T,
+    q: &SVector<T, 1>,
+    u: &SVector<T, 1>,
+    params: &SVector<T, 6>,
+    specified: &SVector<T, 0>,
+    inputs: &SVector<T, 1>,
+) -> Result<SMatrix<T, 2, 1>, crate::real::KernelError> {
+    let [q] = &q.data.0;
+    let [u] = &u.data.0;
+    let [params] = &params.data.0;
+    let [specified] = &specified.data.0;
+    let [inputs] = &inputs.data.0;
+    let [[m0_0], [m1_0]] = crate::skewed_disc::jacobian_state_u(
+        t,
+        q,
+        u,
+        params,
+        specified,
+        inputs,
+    )?;
+    Ok(SMatrix::from_array_storage(ArrayStorage([[m0_0, m1_0]])))
 }
 /// [`crate::skewed_disc::jacobian_inputs`] in nalgebra types: ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 pub fn jacobian_inputs<T: Real + Scalar>(

@@ -27,6 +27,7 @@ pub mod kane;
 pub mod linalg;
 pub mod package;
 pub mod quaternion;
+pub mod solve;
 pub mod states;
 pub mod torques;
 pub mod vector;

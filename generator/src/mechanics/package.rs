@@ -19,9 +19,13 @@
 //!   constraints), `outputs` (with declared outputs);
 //! - `normalized_q` (with quaternion frames): q with every quaternion
 //!   divided by its norm;
+//! - `solve`: u̇ = M⁻¹ f from a given M and f (the `solve` module), so
+//!   that `mass_matrix`, `forcing` and `solve` compose to `udot`;
 //! - `jacobian_state` = ∂[q̇; u̇]/∂[q; u] and `jacobian_inputs` =
-//!   ∂[q̇; u̇]/∂inputs, for linearisation (unless
-//!   [`System::set_jacobians`] turned them off);
+//!   ∂[q̇; u̇]/∂inputs, for linearisation, and `jacobian_state`'s column
+//!   blocks `jacobian_state_q` (∂/∂q) and `jacobian_state_u` (∂/∂u) as
+//!   kernels of their own (unless [`System::set_jacobians`] turned them
+//!   off);
 //! - `rhs` = [q̇; u̇] (calls `qdot` and `udot`).
 
 use super::{Ldlt, System};
@@ -330,7 +334,16 @@ impl System {
         } else {
             (vec![], vec![])
         };
+        // the column blocks ∂/∂q and ∂/∂u of `jacobian_state`, each a kernel
+        // of its own (the firmware's flash and stack targets)
+        let (jac_q, jac_u) = if self.jacobians {
+            let speeds = d.eqs.speeds.clone();
+            (d.jacobian(c, &self.q), d.jacobian(c, &speeds))
+        } else {
+            (vec![], vec![])
+        };
         let looped = d.factors.is_none();
+        let d_m = d.m.clone();
         let Derived {
             eqs,
             m_flat,
@@ -399,6 +412,8 @@ impl System {
         let output_guards = guarded(c, &outputs, &constraint_guards, kin);
         let jac_state_guards = guarded(c, &jac_state, &udot_guards, kin);
         let jac_input_guards = guarded(c, &jac_inputs, &udot_guards, kin);
+        let jac_q_guards = guarded(c, &jac_q, &udot_guards, kin);
+        let jac_u_guards = guarded(c, &jac_u, &udot_guards, kin);
         let singular_doc = singular_doc(c, constraint_guards.len(), &kinematic_denominators);
         let guard_doc = format!("`Err(NonPositivePivot {{ index }})` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).{singular_doc}");
         let mut kernels = vec![
@@ -418,6 +433,7 @@ impl System {
                 doc,
             );
         }
+        kernels.push(super::solve::ldlt_kernel(c, &d_m));
         if !dependent.is_empty() {
             kernels.push(kernel("dependent_speeds", "The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.", Shape::Vector(dependent.len()), dependent, dependent_guards));
         }
@@ -471,6 +487,20 @@ impl System {
                 Shape::Matrix(ns, ns),
                 jac_state,
                 jac_state_guards,
+            ));
+            kernels.push(kernel(
+                "jacobian_state_q",
+                &format!("∂[q̇; u̇]/∂q (row-major): the first {nq} columns of `jacobian_state`, as a kernel of its own. {guard_doc}"),
+                Shape::Matrix(ns, nq),
+                jac_q,
+                jac_q_guards,
+            ));
+            kernels.push(kernel(
+                "jacobian_state_u",
+                &format!("∂[q̇; u̇]/∂u (row-major): the last {n} columns of `jacobian_state`, as a kernel of its own. {guard_doc}"),
+                Shape::Matrix(ns, n),
+                jac_u,
+                jac_u_guards,
             ));
             if !input_syms.is_empty() {
                 kernels.push(kernel(
