@@ -13,13 +13,14 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "rotor_tpp"
-DECLARATION_HASH = "35d65e9f91f8f2d4"
+DECLARATION_HASH = "002f6629db093594"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 3)),
     "forcing": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 1)),
     "qdot": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 1)),
     "udot": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 1)),
+    "solve": ([("m", 9, False), ("f", 3, False)], (3, 1)),
     "loads": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (6, 1)),
     "jacobian_state": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (6, 6)),
     "tpp_damping": ([("params", 7, False), ("inputs", 12, False)], (3, 3)),
@@ -218,6 +219,16 @@ def udot(q, u, params, inputs):
         (((v61 - (q[1] * ((((0.25 * (v30 - v6)) + (0.16666666666666666 * v17)) + (0.08333333333333333 * v41)) - (0.125 * (v3 + v39))))) - (u[2] * ((0.25 * v53) + (0.08333333333333333 * v54)))) - (q[2] * ((((0.25 * (v7 + v28)) - (0.125 * (v2 + v38))) - (0.16666666666666666 * v19)) - (0.08333333333333333 * v42)))),
         (v63 - (0.375 * (v22 * inputs[5]))),
         (((((v65 - (0.25 * ((((v12 * inputs[4]) + (v12 * inputs[2])) + (v30 * inputs[2])) - (v4 * inputs[5])))) - (0.125 * (((((params[0] * inputs[7]) + (v13 * inputs[5])) + (v22 * inputs[6])) + (v31 * inputs[5])) - (params[0] * inputs[6])))) - (0.16666666666666666 * (((v1 * inputs[6]) + (v39 * inputs[3])) - (v1 * inputs[7])))) - (0.375 * (v23 * inputs[6]))) - (0.08333333333333333 * ((v44 * inputs[0]) * inputs[4]))),
+    ]
+    return _vector(out)
+
+
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale."
+    out = [
+        f[0],
+        f[1],
+        f[2],
     ]
     return _vector(out)
 

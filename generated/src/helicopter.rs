@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "39cbe98387bce1b1",
+    declaration_hash: "aec806bed29e1db1",
     n_q: 9,
     n_u: 9,
     n_params: 42,

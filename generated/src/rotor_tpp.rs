@@ -80,7 +80,7 @@ pub mod inputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "rotor_tpp",
-    declaration_hash: "35d65e9f91f8f2d4",
+    declaration_hash: "002f6629db093594",
     n_q: 3,
     n_u: 3,
     n_params: 7,
@@ -421,6 +421,12 @@ pub fn udot<T: Real>(
             - T::lit(0.375) * (t23 * B1s)
             - T::lit(0.08333333333333333) * (t44 * mu * theta_t),
     ]
+}
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: Real>(_m: &[T; 9], f: &[T; 3]) -> [T; 3] {
+    let [f_0, f_1, f_2] = *f;
+    [f_0, f_1, f_2]
 }
 /// Rotor loads per blade [T, H, Y, M_H, L_H, Q] in the hub-body system (x aft, y at ψ′ = 90°, z up the shaft): forces per I_βΩ²/R, moments per I_βΩ² (multiply by N); a″ from the dynamics.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]

@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "helicopter"
-DECLARATION_HASH = "39cbe98387bce1b1"
+DECLARATION_HASH = "aec806bed29e1db1"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "q": ["x", "y", "z", "phi", "theta", "psi", "a0", "a1", "b1"],

@@ -18,13 +18,15 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "rotor_tpp"
-DECLARATION_HASH = "35d65e9f91f8f2d4"
+DECLARATION_HASH = "002f6629db093594"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "q": ["a0", "a1", "b1"],
     "u": ["a0_d", "a1_d", "b1_d"],
     "params": ["gamma", "epsilon", "kbeta", "K1", "mbeta", "mblade", "delta_a"],
     "inputs": ["mu", "mu_y", "lambda", "theta0", "theta_t", "A1s", "B1s", "p_bar", "q_bar", "pdot_bar", "qdot_bar", "nz_bar"],
+    "m": ["m_0_0", "m_0_1", "m_0_2", "m_1_0", "m_1_1", "m_1_2", "m_2_0", "m_2_1", "m_2_2"],
+    "f": ["f_0", "f_1", "f_2"],
 }
 # kernel: (argument groups, (rows, columns))
 KERNELS = {
@@ -32,6 +34,7 @@ KERNELS = {
     "forcing": (["q", "u", "params", "inputs"], (3, 1)),
     "qdot": (["q", "u", "params", "inputs"], (3, 1)),
     "udot": (["q", "u", "params", "inputs"], (3, 1)),
+    "solve": (["m", "f"], (3, 1)),
     "loads": (["q", "u", "params", "inputs"], (6, 1)),
     "tpp_damping": (["params", "inputs"], (3, 3)),
     "tpp_stiffness": (["params", "inputs"], (3, 3)),
@@ -61,6 +64,8 @@ def equations(values=None):
     [a0_d, a1_d, b1_d] = s["u"]
     [gamma, epsilon, kbeta, K1, mbeta, mblade, delta_a] = s["params"]
     [mu, mu_y, _s16, theta0, theta_t, A1s, B1s, p_bar, q_bar, pdot_bar, qdot_bar, nz_bar] = s["inputs"]
+    [m_0_0, m_0_1, m_0_2, m_1_0, m_1_1, m_1_2, m_2_0, m_2_1, m_2_2] = s["m"]
+    [f_0, f_1, f_2] = s["f"]
     _x0 = sp.Mul(epsilon, mbeta)
     _x1 = sp.Mul(gamma, epsilon)
     _x2 = sp.Mul(gamma, epsilon, mu_y)
@@ -232,6 +237,11 @@ def equations(values=None):
         _x142,
         _x143,
         _x144,
+    ])
+    out["solve"] = sp.Matrix(3, 1, [
+        f_0,
+        f_1,
+        f_2,
     ])
     out["loads"] = sp.Matrix(6, 1, [
         sp.Add(sp.Rational(1, 8)*_x22, sp.Rational(1, 6)*_x23, sp.Rational(1, 4)*_x24, sp.Rational(-1, 8)*_x26, sp.Rational(1, 4)*_x27, sp.Rational(1, 8)*_x34, sp.Rational(1, 4)*_x35, sp.Rational(1, 8)*_x37, sp.Rational(-1, 4)*_x38, sp.Rational(1, 8)*_x48, sp.Rational(1, 4)*_x49, sp.Rational(-1, 4)*_x71, sp.Rational(-1, 4)*_x80, sp.Rational(-1, 6)*sp.Mul(a0_d, gamma), sp.Rational(-1, 6)*sp.Mul(a0, gamma, K1), sp.Rational(-1, 4)*sp.Mul(a0, gamma, K1, mu**2), sp.Rational(1, 4)*sp.Mul(a0_d, gamma, epsilon), sp.Rational(1, 4)*sp.Mul(a0, gamma, epsilon, K1, mu**2), sp.Rational(-1, 4)*sp.Mul(a1, gamma, K1, mu_y), sp.Rational(-1, 4)*sp.Mul(a0, gamma, K1, mu_y**2), sp.Rational(1, 4)*sp.Mul(b1, gamma, K1, mu), sp.Rational(1, 4)*sp.Mul(b1, gamma, epsilon, mu_y), sp.Rational(1, 4)*sp.Mul(a1, gamma, epsilon, mu), sp.Rational(1, 4)*sp.Mul(a0, gamma, epsilon, K1, mu_y**2), sp.Rational(1, 8)*sp.Mul(b1_d, gamma, mu), sp.Rational(-1, 4)*sp.Mul(b1_d, gamma, epsilon, mu), sp.Rational(1, 8)*sp.Mul(b1_d, gamma, epsilon**2, mu), sp.Rational(-1, 4)*sp.Mul(b1, gamma, epsilon**2, mu_y), sp.Rational(-1, 8)*sp.Mul(a1_d, gamma, mu_y), sp.Rational(1, 4)*sp.Mul(a1_d, gamma, epsilon, mu_y), sp.Rational(-1, 8)*sp.Mul(a1_d, gamma, epsilon**2, mu_y), sp.Rational(-1, 4)*sp.Mul(a1, gamma, epsilon**2, mu), sp.Rational(-1, 4)*sp.Mul(gamma, epsilon**2, _s16), sp.Rational(1, 8)*sp.Mul(gamma, epsilon**2, mu_y, q_bar), sp.Rational(-1, 4)*sp.Mul(gamma, epsilon**2, mu_y, A1s), sp.Rational(-1, 8)*sp.Mul(gamma, epsilon**2, mu_y**2, theta_t), sp.Rational(-1, 8)*sp.Mul(gamma, epsilon**2, mu, p_bar), sp.Rational(1, 4)*sp.Mul(gamma, epsilon**2, mu, B1s), sp.Rational(-1, 8)*sp.Mul(gamma, epsilon**2, mu**2, theta_t), sp.Rational(-1, 6)*sp.Mul(gamma, epsilon**3, theta0), sp.Rational(-1, 8)*sp.Mul(gamma, epsilon**4, theta_t), sp.Rational(-1, 4)*sp.Mul(b1, gamma, epsilon**2, K1, mu), sp.Rational(1, 4)*sp.Mul(a1, gamma, epsilon**2, K1, mu_y), sp.Rational(-1, 12)*sp.Mul(a0_d, gamma, epsilon**3), sp.Rational(1, 6)*sp.Mul(a0, gamma, epsilon**3, K1), -sp.Mul(mbeta, _x142)),

@@ -1345,11 +1345,21 @@ pub fn component(n: &ComponentNames) -> Result<crate::model::Model, crate::Error
             guards: vec![],
             form: Default::default(),
         };
+    // `solve` over the identity: u̇ = f (m is not read), for the uniform
+    // mass_matrix + forcing + solve composition
+    let identity_rows: Vec<Vec<Expr>> = identity.chunks(3).map(<[Expr]>::to_vec).collect();
+    let solve = crate::mechanics::solve::gauss_kernel(&mut c, &identity_rows).ok_or_else(|| {
+        crate::Error::Model {
+            model: n.name.into(),
+            message: "the identity is singular".into(),
+        }
+    })?;
     let kernels = vec![
         kernel("mass_matrix", "The identity: the tip-path-plane equations are a″ = f − D a′ − K a.", &args, Shape::Matrix(3, 3), identity),
         kernel("forcing", "f − D a′ − K a (per rad² of azimuth).", &args, Shape::Vector(3), udot.clone()),
         kernel("qdot", "a′ (per rad of azimuth).", &args, Shape::Vector(3), u.clone()),
         kernel("udot", "a″ = f − D a′ − K a (per rad² of azimuth).", &args, Shape::Vector(3), udot),
+        solve,
         kernel(
             "loads",
             "Rotor loads per blade [T, H, Y, M_H, L_H, Q] in the hub-body system (x aft, y at ψ′ = 90°, z up the shaft): forces per I_βΩ²/R, moments per I_βΩ² (multiply by N); a″ from the dynamics.",

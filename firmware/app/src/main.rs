@@ -222,14 +222,14 @@ fn fill_args<T: Call>(
             let values = arrays.get_mut(na)?.get_mut(..a.len)?;
             match source(entries, e, a.name) {
                 Some(s) if s.out_len == a.len => {
-                    let (mut sa, mut ss) = ([[T::zero(); MAX_LEN]; MAX_ARGS], [T::zero(); MAX_ARGS]);
+                    let (mut sa, mut ss) =
+                        ([[T::zero(); MAX_LEN]; MAX_ARGS], [T::zero(); MAX_ARGS]);
                     let mut sp = [core::ptr::null::<T>(); MAX_ARGS];
                     let (sn, sm) = fill_args(&[], s, &mut sa, &mut ss, &mut sp)?;
                     // SAFETY: the source's arguments are filled as `measure`
                     // fills them, `values` has room for its `out_len`.
-                    let status = unsafe {
-                        (T::entry(s))(ss.get(..sn)?, sp.get(..sm)?, values.as_mut_ptr())
-                    };
+                    let status =
+                        unsafe { (T::entry(s))(ss.get(..sn)?, sp.get(..sm)?, values.as_mut_ptr()) };
                     if status != 0 {
                         return None;
                     }

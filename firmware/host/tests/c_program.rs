@@ -16,26 +16,47 @@ use std::fmt::Write as _;
 use std::process::Command;
 
 fn c_f64(v: f64) -> String {
-    format!("d(0x{:016x}ULL)", v.to_bits())
+    format!("bits64(0x{:016x}ULL)", v.to_bits())
 }
 
 fn c_f32(v: f32) -> String {
-    format!("f(0x{:08x}UL)", v.to_bits())
+    format!("bits32(0x{:08x}UL)", v.to_bits())
 }
 
-/// The C statements calling one entry point on the values of `setup`.
+/// The C statements calling one entry point on the values of `setup` (an
+/// argument another kernel produces, `setup::produced_by`, that kernel's
+/// result, as the firmware and `call_entry` do), into `out`.
 fn call(e: &Entry, precision: &str) -> String {
+    let mut s = String::from("    {\n");
+    invoke(e, precision, &mut s, "out");
+    let _ = writeln!(
+        s,
+        "        print_{precision}(\"{}\", \"{}\", status, out, {});\n    }}",
+        e.model, e.kernel, e.out_len
+    );
+    s
+}
+
+/// Declares `e`'s arguments and `out` (its output array) in `s` and calls
+/// `e` into it, the status in `status`.
+fn invoke(e: &Entry, precision: &str, s: &mut String, out: &str) {
     let (ty, lit): (&str, &dyn Fn(f64) -> String) = match precision {
         "f64" => ("double", &|v| c_f64(v)),
         _ => ("float", &|v| c_f32(v as f32)),
     };
-    let mut s = String::from("    {\n");
     let mut args = Vec::new();
     for a in e.args {
         if a.scalar {
             args.push(lit(setup::value(e.model, a.name, 0, 1)));
         } else if a.len == 0 {
             args.push("NULL".into());
+        } else if let Some(src) = source(e, a.name) {
+            // the producing kernel in a block of its own, into `a.name`
+            let _ = writeln!(s, "        {ty} {}[{}];", a.name, a.len);
+            s.push_str("        {\n");
+            invoke(src, precision, s, a.name);
+            s.push_str("        (void)status;\n        }\n");
+            args.push(a.name.to_string());
         } else {
             let _ = writeln!(s, "        {ty} {}[{}];", a.name, a.len);
             for i in 0..a.len {
@@ -54,20 +75,26 @@ fn call(e: &Entry, precision: &str) -> String {
     } else {
         e.symbol_f32
     };
-    let n = e.out_len.max(1);
-    let _ = writeln!(s, "        {ty} out[{n}];");
+    if out == "out" {
+        let n = e.out_len.max(1);
+        let _ = writeln!(s, "        {ty} out[{n}];");
+    }
     args.push(if e.out_len == 0 {
         "NULL".into()
     } else {
-        "out".into()
+        out.into()
     });
     let _ = writeln!(s, "        int32_t status = {symbol}({});", args.join(", "));
-    let _ = writeln!(
-        s,
-        "        print_{precision}(\"{}\", \"{}\", status, out, {});\n    }}",
-        e.model, e.kernel, e.out_len
-    );
-    s
+}
+
+/// The entry of `e`'s model whose result argument `arg` of `e` is.
+fn source(e: &Entry, arg: &str) -> Option<&'static Entry> {
+    let kernel = setup::produced_by(e.kernel, arg)?;
+    c_abi::MODELS
+        .iter()
+        .filter(|(m, _)| *m == e.model)
+        .flat_map(|(_, entries)| entries.iter())
+        .find(|s| s.kernel == kernel)
 }
 
 const PRELUDE: &str = r#"/* written by firmware/host/tests/c_program.rs */
@@ -78,8 +105,8 @@ const PRELUDE: &str = r#"/* written by firmware/host/tests/c_program.rs */
 
 #include "kanegen.h"
 
-static double d(uint64_t b) { double x; memcpy(&x, &b, sizeof x); return x; }
-static float f(uint32_t b) { float x; memcpy(&x, &b, sizeof x); return x; }
+static double bits64(uint64_t b) { double x; memcpy(&x, &b, sizeof x); return x; }
+static float bits32(uint32_t b) { float x; memcpy(&x, &b, sizeof x); return x; }
 
 static void print_f64(const char *model, const char *kernel, int32_t status, const double *out, size_t n) {
     size_t i;

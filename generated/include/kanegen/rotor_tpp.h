@@ -67,6 +67,11 @@ int32_t kanegen_rotor_tpp_qdot_f32(const float q[3], const float u[3], const flo
 int32_t kanegen_rotor_tpp_udot_f64(const double q[3], const double u[3], const double params[7], const double inputs[12], double out[3]);
 int32_t kanegen_rotor_tpp_udot_f32(const float q[3], const float u[3], const float params[7], const float inputs[12], float out[3]);
 
+/* u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+ * out: 3 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
+int32_t kanegen_rotor_tpp_solve_f64(const double m[9], const double f[3], double out[3]);
+int32_t kanegen_rotor_tpp_solve_f32(const float m[9], const float f[3], float out[3]);
+
 /* Rotor loads per blade [T, H, Y, M_H, L_H, Q] in the hub-body system (x aft, y at ψ′ = 90°, z up the shaft): forces per I_βΩ²/R, moments per I_βΩ² (multiply by N); a″ from the dynamics.
  * out: 6 values; returns KANEGEN_OK, KANEGEN_ERR_POINTER. */
 int32_t kanegen_rotor_tpp_loads_f64(const double q[3], const double u[3], const double params[7], const double inputs[12], double out[6]);

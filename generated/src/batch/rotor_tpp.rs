@@ -344,6 +344,17 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
             - T::lit(0.08333333333333333) * (t44 * mu * theta_t),
     ]
 }
+/// Batched [`crate::rotor_tpp::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
+///
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
+    _m: &[T; 9],
+    f: &[T; 3],
+) -> [T; 3] {
+    let [f_0, f_1, f_2] = *f;
+    [f_0, f_1, f_2]
+}
 /// Batched [`crate::rotor_tpp::loads`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
 /// Rotor loads per blade [T, H, Y, M_H, L_H, Q] in the hub-body system (x aft, y at ψ′ = 90°, z up the shaft): forces per I_βΩ²/R, moments per I_βΩ² (multiply by N); a″ from the dynamics.

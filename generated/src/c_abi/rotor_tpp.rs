@@ -137,6 +137,28 @@ pub const ENTRIES: &[super::Entry] = &[
     },
     super::Entry {
         model: "rotor_tpp",
+        kernel: "solve",
+        symbol_f64: "kanegen_rotor_tpp_solve_f64",
+        symbol_f32: "kanegen_rotor_tpp_solve_f32",
+        args: &[
+            super::Arg {
+                name: "m",
+                len: 9,
+                scalar: false,
+            },
+            super::Arg {
+                name: "f",
+                len: 3,
+                scalar: false,
+            },
+        ],
+        out_len: 3,
+        fallible: false,
+        f64: call_solve_f64,
+        f32: call_solve_f32,
+    },
+    super::Entry {
+        model: "rotor_tpp",
         kernel: "loads",
         symbol_f64: "kanegen_rotor_tpp_loads_f64",
         symbol_f32: "kanegen_rotor_tpp_loads_f32",
@@ -707,6 +729,88 @@ unsafe fn call_udot_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -
         return super::KANEGEN_ERR_LENGTH;
     };
     unsafe { kanegen_rotor_tpp_udot_f32(q, u, params, inputs, out) }
+}
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+///
+/// C entry point of [`crate::rotor_tpp::solve`] in f64: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 3 values.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rotor_tpp.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rotor_tpp_solve_f64(
+    m: *const f64,
+    f: *const f64,
+    out: *mut f64,
+) -> i32 {
+    let (Some(m), Some(f)) = (
+        unsafe { super::input::<f64, 9>(m) },
+        unsafe { super::input::<f64, 3>(f) },
+    ) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 3) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [f64; 3] = crate::rotor_tpp::solve(m, f);
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_solve_f64(scalars: &[f64], arrays: &[*const f64], out: *mut f64) -> i32 {
+    let (&[], &[m, f]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe { kanegen_rotor_tpp_solve_f64(m, f, out) }
+}
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+///
+/// C entry point of [`crate::rotor_tpp::solve`] in f32: the arguments in its order,
+/// arrays as pointers to their first value; `out`: 3 values.
+/// Returns `KANEGEN_OK` (0), `KANEGEN_ERR_POINTER` (−1: a pointer to a non-empty
+/// array is null or misaligned), `KANEGEN_ERR_PIVOT + i` (pivot `i` of the mass
+/// matrix is not positive) or `KANEGEN_ERR_SINGULAR - i` (singular-configuration
+/// guard `i` failed); the output is written only on success, after every
+/// input has been read (it may alias an input).
+///
+/// # Safety
+///
+/// Every non-null pointer must point to as many values as its array has (see
+/// `generated/include/kanegen/rotor_tpp.h`), readable (inputs) or writable (`out`).
+#[no_mangle]
+#[inline(never)]
+pub unsafe extern "C" fn kanegen_rotor_tpp_solve_f32(
+    m: *const f32,
+    f: *const f32,
+    out: *mut f32,
+) -> i32 {
+    let (Some(m), Some(f)) = (
+        unsafe { super::input::<f32, 9>(m) },
+        unsafe { super::input::<f32, 3>(f) },
+    ) else {
+        return super::KANEGEN_ERR_POINTER;
+    };
+    if !super::writable(out, 3) {
+        return super::KANEGEN_ERR_POINTER;
+    }
+    let value: [f32; 3] = crate::rotor_tpp::solve(m, f);
+    unsafe { super::store(out, value) };
+    super::KANEGEN_OK
+}
+/// The entry table's adapter: scalars and array pointers as slices.
+unsafe fn call_solve_f32(scalars: &[f32], arrays: &[*const f32], out: *mut f32) -> i32 {
+    let (&[], &[m, f]) = (scalars, arrays) else {
+        return super::KANEGEN_ERR_LENGTH;
+    };
+    unsafe { kanegen_rotor_tpp_solve_f32(m, f, out) }
 }
 /// Rotor loads per blade [T, H, Y, M_H, L_H, Q] in the hub-body system (x aft, y at ψ′ = 90°, z up the shaft): forces per I_βΩ²/R, moments per I_βΩ² (multiply by N); a″ from the dynamics.
 ///

@@ -69,6 +69,13 @@ pub fn udot<T: Real + Scalar>(
     let [v0, v1, v2] = crate::rotor_tpp::udot(q, u, params, inputs);
     SVector::from_array_storage(ArrayStorage([[v0, v1, v2]]))
 }
+/// [`crate::rotor_tpp::solve`] in nalgebra types: u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+pub fn solve<T: Real + Scalar>(m: &SVector<T, 9>, f: &SVector<T, 3>) -> SVector<T, 3> {
+    let [m] = &m.data.0;
+    let [f] = &f.data.0;
+    let [v0, v1, v2] = crate::rotor_tpp::solve(m, f);
+    SVector::from_array_storage(ArrayStorage([[v0, v1, v2]]))
+}
 /// [`crate::rotor_tpp::loads`] in nalgebra types: Rotor loads per blade [T, H, Y, M_H, L_H, Q] in the hub-body system (x aft, y at ψ′ = 90°, z up the shaft): forces per I_βΩ²/R, moments per I_βΩ² (multiply by N); a″ from the dynamics.
 pub fn loads<T: Real + Scalar>(
     q: &SVector<T, 3>,

@@ -149,7 +149,9 @@ mod tests {
         let inputs: Vec<Symbol> = k.args.iter().flat_map(|a| a.symbols.clone()).collect();
         let p = lower(&c, &inputs, &k.outputs, &k.guards).expect("lowers");
         // m = [[4, 9], [9, 9]] (entries other than m₀₀ not read), f = [2, 3]
-        let x = p.eval(&[4.0, 9.0, 9.0, 9.0, 2.0, 3.0]).expect("positive pivots");
+        let x = p
+            .eval(&[4.0, 9.0, 9.0, 9.0, 2.0, 3.0])
+            .expect("positive pivots");
         assert_eq!(x, vec![0.5, 1.5]);
         // a non-positive pivot is pivot 0's error
         assert_eq!(p.eval(&[-4.0, 0.0, 0.0, 0.0, 2.0, 3.0]), Err(0));
@@ -166,6 +168,9 @@ mod tests {
         let p = lower(&c, &inputs, &k.outputs, &k.guards).expect("lowers");
         // [[2, 1], [1, 3]] x = [3, 4]: x = [1, 1]
         let x = p.eval(&[2.0, 7.0, 1.0, 3.0, 3.0, 4.0]).expect("regular");
-        assert!((x[0] - 1.0).abs() < 1e-15 && (x[1] - 1.0).abs() < 1e-15, "{x:?}");
+        assert!(
+            (x[0] - 1.0).abs() < 1e-15 && (x[1] - 1.0).abs() < 1e-15,
+            "{x:?}"
+        );
     }
 }
