@@ -45,22 +45,35 @@ fn arguments(
     symmetric: bool,
 ) -> (Vec<ArgSpec>, Vec<Vec<Expr>>, Vec<Expr>) {
     let n = model_m.len();
+    // one symbol per slot of `m` (the unread ones stay unused)
     let mut m_syms = Vec::with_capacity(n * n);
-    let mut m = vec![vec![c.zero(); n]; n];
     for i in 0..n {
         for j in 0..n {
-            // one symbol per slot of `m` (the unread ones stay unused)
-            let s = fresh(c, format!("m_{i}_{j}"));
-            m_syms.push(s);
-            let (a, b) = if symmetric && j > i { (j, i) } else { (i, j) };
-            let e = model_m[a][b];
-            m[i][j] = if c.as_number(e).is_some() {
-                e
-            } else if symmetric && j > i {
-                m[j][i]
-            } else {
-                c.sym(s)
-            };
+            m_syms.push(fresh(c, format!("m_{i}_{j}")));
+        }
+    }
+    let mut m: Vec<Vec<Expr>> = Vec::with_capacity(n);
+    for (i, row) in model_m.iter().enumerate() {
+        let read: Vec<Expr> = row
+            .iter()
+            .zip(&m_syms[i * n..])
+            .map(|(&e, &s)| {
+                if c.as_number(e).is_some() {
+                    e
+                } else {
+                    c.sym(s)
+                }
+            })
+            .collect();
+        m.push(read);
+    }
+    if symmetric {
+        // the upper triangle mirrors the lower one (never read by the LDLᵀ)
+        let lower = m.clone();
+        for (i, row) in m.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate().skip(i + 1) {
+                *x = lower[j][i];
+            }
         }
     }
     let f_syms: Vec<Symbol> = (0..n).map(|i| fresh(c, format!("f_{i}"))).collect();
