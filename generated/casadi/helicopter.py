@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "helicopter"
-DECLARATION_HASH = "aec806bed29e1db1"
+DECLARATION_HASH = "77c99b20ae7b7dce"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (9, 9)),

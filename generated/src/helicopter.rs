@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "aec806bed29e1db1",
+    declaration_hash: "77c99b20ae7b7dce",
     n_q: 9,
     n_u: 9,
     n_params: 42,

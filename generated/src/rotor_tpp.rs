@@ -80,7 +80,7 @@ pub mod inputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "rotor_tpp",
-    declaration_hash: "002f6629db093594",
+    declaration_hash: "d7a34789d4d2e69f",
     n_q: 3,
     n_u: 3,
     n_params: 7,

@@ -1227,6 +1227,20 @@ fn unit_phasing(d: &mut Derivation) -> [Expr; 5] {
     [g00, g01, g10, g11, cp.tan_phi].map(|e| d.ctx.subst(e, &unit))
 }
 
+/// `solve` over the tip-path-plane equations' identity M: u̇ = f (m is not
+/// read), for the uniform mass_matrix + forcing + solve composition.
+fn identity_solve(
+    c: &mut Context,
+    identity: &[Expr],
+    model: &str,
+) -> Result<crate::emit::KernelSpec, crate::Error> {
+    let rows: Vec<Vec<Expr>> = identity.chunks(3).map(<[Expr]>::to_vec).collect();
+    crate::mechanics::solve::gauss_kernel(c, &rows).ok_or_else(|| crate::Error::Model {
+        model: model.into(),
+        message: "the identity is singular".into(),
+    })
+}
+
 /// A rotor alone as a model: the exact (in ε) harmonic-balance derivation
 /// ([`derive`] with [`Options::EXACT`]) moved into the model's context under
 /// the declaration's names ([`transplant`]), with the tip-path-plane
@@ -1345,15 +1359,7 @@ pub fn component(n: &ComponentNames) -> Result<crate::model::Model, crate::Error
             guards: vec![],
             form: Default::default(),
         };
-    // `solve` over the identity: u̇ = f (m is not read), for the uniform
-    // mass_matrix + forcing + solve composition
-    let identity_rows: Vec<Vec<Expr>> = identity.chunks(3).map(<[Expr]>::to_vec).collect();
-    let solve = crate::mechanics::solve::gauss_kernel(&mut c, &identity_rows).ok_or_else(|| {
-        crate::Error::Model {
-            model: n.name.into(),
-            message: "the identity is singular".into(),
-        }
-    })?;
+    let solve = identity_solve(&mut c, &identity, n.name)?;
     let kernels = vec![
         kernel("mass_matrix", "The identity: the tip-path-plane equations are a″ = f − D a′ − K a.", &args, Shape::Matrix(3, 3), identity),
         kernel("forcing", "f − D a′ − K a (per rad² of azimuth).", &args, Shape::Vector(3), udot.clone()),

@@ -334,14 +334,11 @@ impl System {
         } else {
             (vec![], vec![])
         };
-        // the column blocks ∂/∂q and ∂/∂u of `jacobian_state`, each a kernel
-        // of its own (the firmware's flash and stack targets)
-        let (jac_q, jac_u) = if self.jacobians {
-            let speeds = d.eqs.speeds.clone();
-            (d.jacobian(c, &self.q), d.jacobian(c, &speeds))
-        } else {
-            (vec![], vec![])
-        };
+        // `jacobian_state`'s column blocks ∂/∂q and ∂/∂u (firmware targets)
+        let speeds = d.eqs.speeds.clone();
+        let blocks = self
+            .jacobians
+            .then(|| [d.jacobian(c, &self.q), d.jacobian(c, &speeds)]);
         let looped = d.factors.is_none();
         let d_m = d.m.clone();
         let Derived {
@@ -412,8 +409,6 @@ impl System {
         let output_guards = guarded(c, &outputs, &constraint_guards, kin);
         let jac_state_guards = guarded(c, &jac_state, &udot_guards, kin);
         let jac_input_guards = guarded(c, &jac_inputs, &udot_guards, kin);
-        let jac_q_guards = guarded(c, &jac_q, &udot_guards, kin);
-        let jac_u_guards = guarded(c, &jac_u, &udot_guards, kin);
         let singular_doc = singular_doc(c, constraint_guards.len(), &kinematic_denominators);
         let guard_doc = format!("`Err(NonPositivePivot {{ index }})` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).{singular_doc}");
         let mut kernels = vec![
@@ -488,20 +483,19 @@ impl System {
                 jac_state,
                 jac_state_guards,
             ));
-            kernels.push(kernel(
-                "jacobian_state_q",
-                &format!("∂[q̇; u̇]/∂q (row-major): the first {nq} columns of `jacobian_state`, as a kernel of its own. {guard_doc}"),
-                Shape::Matrix(ns, nq),
-                jac_q,
-                jac_q_guards,
-            ));
-            kernels.push(kernel(
-                "jacobian_state_u",
-                &format!("∂[q̇; u̇]/∂u (row-major): the last {n} columns of `jacobian_state`, as a kernel of its own. {guard_doc}"),
-                Shape::Matrix(ns, n),
-                jac_u,
-                jac_u_guards,
-            ));
+            let (widths, blocks) = ([nq, n], blocks.unwrap_or_default());
+            let names = [("q", "first"), ("u", "last")];
+            for (((suffix, end), width), block) in names.into_iter().zip(widths).zip(blocks) {
+                let guards = guarded(c, &block, &udot_guards, kin);
+                let doc = format!("∂[q̇; u̇]/∂{suffix} (row-major): the {end} {width} columns of `jacobian_state`, as a kernel of its own. {guard_doc}");
+                kernels.push(kernel(
+                    &format!("jacobian_state_{suffix}"),
+                    &doc,
+                    Shape::Matrix(ns, width),
+                    block,
+                    guards,
+                ));
+            }
             if !input_syms.is_empty() {
                 kernels.push(kernel(
                     "jacobian_inputs",
