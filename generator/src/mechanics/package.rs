@@ -483,19 +483,17 @@ impl System {
                 jac_state,
                 jac_state_guards,
             ));
-            let (widths, blocks) = ([nq, n], blocks.unwrap_or_default());
-            let names = [("q", "first"), ("u", "last")];
-            for (((suffix, end), width), block) in names.into_iter().zip(widths).zip(blocks) {
-                let guards = guarded(c, &block, &udot_guards, kin);
-                let doc = format!("∂[q̇; u̇]/∂{suffix} (row-major): the {end} {width} columns of `jacobian_state`, as a kernel of its own. {guard_doc}");
-                kernels.push(kernel(
-                    &format!("jacobian_state_{suffix}"),
-                    &doc,
-                    Shape::Matrix(ns, width),
-                    block,
-                    guards,
-                ));
-            }
+            let widths = [nq, n];
+            kernels.extend(state_blocks(
+                c,
+                blocks,
+                widths,
+                ns,
+                &udot_guards,
+                kin,
+                &guard_doc,
+                &kernel,
+            ));
             if !input_syms.is_empty() {
                 kernels.push(kernel(
                     "jacobian_inputs",
@@ -797,6 +795,36 @@ fn singular_doc(c: &Context, constraint_pivots: usize, kinematic_denominators: &
         ));
     }
     doc
+}
+
+/// `jacobian_state`'s column blocks ∂/∂q and ∂/∂u (`widths` columns each)
+/// as kernels of their own, `jacobian_state_q` and `jacobian_state_u`.
+#[allow(clippy::too_many_arguments)]
+fn state_blocks(
+    c: &mut Context,
+    blocks: Option<[Vec<Expr>; 2]>,
+    widths: [usize; 2],
+    ns: usize,
+    udot_guards: &[Expr],
+    kin: (&[Expr], &[Expr], &[Symbol]),
+    guard_doc: &str,
+    kernel: &dyn Fn(&str, &str, Shape, Vec<Expr>, Vec<Expr>) -> KernelSpec,
+) -> Vec<KernelSpec> {
+    let names = [("q", "first"), ("u", "last")];
+    let blocks = blocks.unwrap_or_default();
+    let mut out = Vec::new();
+    for (((suffix, end), width), block) in names.into_iter().zip(widths).zip(blocks) {
+        let guards = guarded(c, &block, udot_guards, kin);
+        let doc = format!("∂[q̇; u̇]/∂{suffix} (row-major): the {end} {width} columns of `jacobian_state`, as a kernel of its own. {guard_doc}");
+        out.push(kernel(
+            &format!("jacobian_state_{suffix}"),
+            &doc,
+            Shape::Matrix(ns, width),
+            block,
+            guards,
+        ));
+    }
+    out
 }
 
 /// The composite kernels: `rhs`, and `rhs_with_mass` for a variable-mass model.
