@@ -334,13 +334,10 @@ impl System {
         } else {
             (vec![], vec![])
         };
-        // `jacobian_state`'s column blocks ∂/∂q and ∂/∂u (firmware targets)
-        let speeds = d.eqs.speeds.clone();
         let blocks = self
             .jacobians
-            .then(|| [d.jacobian(c, &self.q), d.jacobian(c, &speeds)]);
+            .then(|| [&self.q, &d.eqs.speeds].map(|w| d.jacobian(c, w)));
         let looped = d.factors.is_none();
-        let d_m = d.m.clone();
         let Derived {
             eqs,
             m_flat,
@@ -428,7 +425,7 @@ impl System {
                 doc,
             );
         }
-        kernels.push(super::solve::ldlt_kernel(c, &d_m));
+        kernels.push(super::solve::ldlt_kernel(c, &d.m));
         if !dependent.is_empty() {
             kernels.push(kernel("dependent_speeds", "The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.", Shape::Vector(dependent.len()), dependent, dependent_guards));
         }
@@ -483,17 +480,8 @@ impl System {
                 jac_state,
                 jac_state_guards,
             ));
-            let widths = [nq, n];
-            kernels.extend(state_blocks(
-                c,
-                blocks,
-                widths,
-                ns,
-                &udot_guards,
-                kin,
-                &guard_doc,
-                &kernel,
-            ));
+            let g = (&udot_guards[..], kin, &guard_doc[..]);
+            kernels.extend(state_blocks(c, blocks, ns, g, &kernel));
             if !input_syms.is_empty() {
                 kernels.push(kernel(
                     "jacobian_inputs",
@@ -797,23 +785,20 @@ fn singular_doc(c: &Context, constraint_pivots: usize, kinematic_denominators: &
     doc
 }
 
-/// `jacobian_state`'s column blocks ∂/∂q and ∂/∂u (`widths` columns each)
-/// as kernels of their own, `jacobian_state_q` and `jacobian_state_u`.
-#[allow(clippy::too_many_arguments)]
+/// `jacobian_state`'s column blocks ∂/∂q and ∂/∂u as kernels of their
+/// own, `jacobian_state_q` and `jacobian_state_u`.
 fn state_blocks(
     c: &mut Context,
     blocks: Option<[Vec<Expr>; 2]>,
-    widths: [usize; 2],
     ns: usize,
-    udot_guards: &[Expr],
-    kin: (&[Expr], &[Expr], &[Symbol]),
-    guard_doc: &str,
+    (udot_guards, kin, guard_doc): (&[Expr], (&[Expr], &[Expr], &[Symbol]), &str),
     kernel: &dyn Fn(&str, &str, Shape, Vec<Expr>, Vec<Expr>) -> KernelSpec,
 ) -> Vec<KernelSpec> {
     let names = [("q", "first"), ("u", "last")];
     let blocks = blocks.unwrap_or_default();
     let mut out = Vec::new();
-    for (((suffix, end), width), block) in names.into_iter().zip(widths).zip(blocks) {
+    for ((suffix, end), block) in names.into_iter().zip(blocks) {
+        let width = block.len() / ns.max(1);
         let guards = guarded(c, &block, udot_guards, kin);
         let doc = format!("∂[q̇; u̇]/∂{suffix} (row-major): the {end} {width} columns of `jacobian_state`, as a kernel of its own. {guard_doc}");
         out.push(kernel(
