@@ -785,14 +785,19 @@ fn singular_doc(c: &Context, constraint_pivots: usize, kinematic_denominators: &
     doc
 }
 
+/// The u̇ guards, the kinematic denominators and guards with q, the guard doc.
+type BlockGuards<'a> = (&'a [Expr], (&'a [Expr], &'a [Expr], &'a [Symbol]), &'a str);
+/// The packaging's kernel constructor (name, doc, shape, outputs, guards).
+type KernelFn<'a> = dyn Fn(&str, &str, Shape, Vec<Expr>, Vec<Expr>) -> KernelSpec + 'a;
+
 /// `jacobian_state`'s column blocks ∂/∂q and ∂/∂u as kernels of their
 /// own, `jacobian_state_q` and `jacobian_state_u`.
 fn state_blocks(
     c: &mut Context,
     blocks: Option<[Vec<Expr>; 2]>,
     ns: usize,
-    (udot_guards, kin, guard_doc): (&[Expr], (&[Expr], &[Expr], &[Symbol]), &str),
-    kernel: &dyn Fn(&str, &str, Shape, Vec<Expr>, Vec<Expr>) -> KernelSpec,
+    (udot_guards, kin, guard_doc): BlockGuards<'_>,
+    kernel: &KernelFn<'_>,
 ) -> Vec<KernelSpec> {
     let names = [("q", "first"), ("u", "last")];
     let blocks = blocks.unwrap_or_default();
