@@ -20,10 +20,13 @@ KERNELS = {
     "forcing": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (6, 1)),
     "qdot": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (7, 1)),
     "udot": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (6, 1)),
+    "solve": ([("m", 36, False), ("f", 6, False)], (6, 1)),
     "impulse_response": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (6, 1)),
     "mass_property_rates": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (10, 1)),
     "normalized_q": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (7, 1)),
     "jacobian_state": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (13, 13)),
+    "jacobian_state_q": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (13, 7)),
+    "jacobian_state_u": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (13, 6)),
     "jacobian_inputs": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (13, 11)),
     "rhs": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (13, 1)),
     "rhs_with_mass": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (23, 1)),
@@ -233,6 +236,44 @@ def udot(t, q, u, params, specified, inputs):
         v52,
         v51,
         v50,
+    ]
+    return _vector(out)
+
+
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (1.0 / m[7])
+    v1 = (m[19] * v0)
+    v2 = (1.0 / m[14])
+    v3 = (m[20] * v2)
+    v4 = ((m[21] - (m[19] * v1)) - (m[20] * v3))
+    v5 = (1.0 / m[0])
+    v6 = (m[24] * v5)
+    v7 = (v2 * m[26])
+    v8 = (m[27] - (v3 * m[26]))
+    v9 = (1.0 / v4)
+    v10 = (v8 * v9)
+    v11 = (((m[28] - (m[24] * v6)) - (m[26] * v7)) - (v8 * v10))
+    v12 = (v5 * m[30])
+    v13 = (v0 * m[31])
+    v14 = (m[33] - (v1 * m[31]))
+    v15 = (v9 * v14)
+    v16 = ((m[34] - (v6 * m[30])) - (v10 * v14))
+    v17 = (1.0 / v11)
+    v18 = (v16 * v17)
+    v19 = ((((m[35] - (m[30] * v12)) - (m[31] * v13)) - (v14 * v15)) - (v16 * v18))
+    v20 = ((f[3] - (v1 * f[1])) - (v3 * f[2]))
+    v21 = (((f[4] - (v6 * f[0])) - (v7 * f[2])) - (v10 * v20))
+    v22 = (((((f[5] - (v12 * f[0])) - (v13 * f[1])) - (v15 * v20)) - (v18 * v21)) * (1.0 / v19))
+    v23 = ((v17 * v21) - (v18 * v22))
+    v24 = (((v9 * v20) - (v10 * v23)) - (v15 * v22))
+    out = [
+        (((v5 * f[0]) - (v6 * v23)) - (v12 * v22)),
+        (((v0 * f[1]) - (v1 * v24)) - (v13 * v22)),
+        (((v2 * f[2]) - (v3 * v24)) - (v7 * v23)),
+        v24,
+        v23,
+        v22,
     ]
     return _vector(out)
 
@@ -586,6 +627,304 @@ def jacobian_state(t, q, u, params, specified, inputs):
         (v68 * v87),
     ]
     return _matrix(out, 13, 13)
+
+
+def jacobian_state_q(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂q (row-major): the first 7 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (params[2] * params[2])
+    v2 = (params[3] * params[3])
+    v3 = (params[4] - (params[0] * (v1 + v2)))
+    v4 = (params[0] * v1)
+    v5 = (params[0] * v2)
+    v6 = (params[1] * params[1])
+    v7 = (params[5] - (params[0] * (v2 + v6)))
+    v8 = (params[0] * params[1])
+    v9 = ((params[2] * v8) - params[7])
+    v10 = (1.0 / v3)
+    v11 = (v9 * v10)
+    v12 = (v7 - (v9 * v11))
+    v13 = (params[0] * v6)
+    v14 = (params[6] - (params[0] * (v1 + v6)))
+    v15 = ((params[3] * v8) - params[9])
+    v16 = (((params[2] * (params[0] * params[3])) - params[8]) - (v11 * v15))
+    v17 = (2.0 * (((q[3] * u[0]) + (q[5] * u[2])) - (q[6] * u[1])))
+    v18 = (2.0 * ((q[5] * u[1]) + ((u[2] * q[6]) + (u[0] * q[4]))))
+    v19 = (2.0 * (((u[1] * q[4]) + (q[3] * u[2])) - (u[0] * q[5])))
+    v20 = (2.0 * (((u[0] * q[6]) + (q[3] * u[1])) - (u[2] * q[4])))
+    v21 = (0.5 * u[3])
+    v22 = (-v21)
+    v23 = (0.5 * u[4])
+    v24 = (-v23)
+    v25 = (0.5 * u[5])
+    v26 = (-v25)
+    v27 = (2.0 * params[13])
+    v28 = (q[5] * v27)
+    v29 = (-v28)
+    v30 = (q[6] * v27)
+    v31 = (q[3] * v27)
+    v32 = (q[4] * v27)
+    out = [
+        0.0,
+        0.0,
+        0.0,
+        v17,
+        v18,
+        v19,
+        (-v20),
+        0.0,
+        0.0,
+        0.0,
+        v20,
+        (-v19),
+        v18,
+        v17,
+        0.0,
+        0.0,
+        0.0,
+        v19,
+        v20,
+        (-v17),
+        v18,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v22,
+        v24,
+        v26,
+        0.0,
+        0.0,
+        0.0,
+        v21,
+        0.0,
+        v25,
+        v24,
+        0.0,
+        0.0,
+        0.0,
+        v23,
+        v26,
+        0.0,
+        v21,
+        0.0,
+        0.0,
+        0.0,
+        v25,
+        v23,
+        v22,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v29,
+        v30,
+        (-v31),
+        v32,
+        0.0,
+        0.0,
+        0.0,
+        v32,
+        v31,
+        v30,
+        v28,
+        0.0,
+        0.0,
+        0.0,
+        v31,
+        (-v32),
+        v29,
+        v30,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ]
+    return _matrix(out, 13, 7)
+
+
+def jacobian_state_u(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (params[2] * params[2])
+    v2 = (params[3] * params[3])
+    v3 = (params[4] - (params[0] * (v1 + v2)))
+    v4 = (params[0] * v1)
+    v5 = (params[0] * v2)
+    v6 = (params[1] * params[1])
+    v7 = (params[5] - (params[0] * (v2 + v6)))
+    v8 = (params[0] * params[1])
+    v9 = ((params[2] * v8) - params[7])
+    v10 = (1.0 / v3)
+    v11 = (v9 * v10)
+    v12 = (v7 - (v9 * v11))
+    v13 = (params[0] * v6)
+    v14 = (params[6] - (params[0] * (v1 + v6)))
+    v15 = ((params[3] * v8) - params[9])
+    v16 = (v10 * v15)
+    v17 = ((params[2] * (params[0] * params[3])) - params[8])
+    v18 = (v17 - (v11 * v15))
+    v19 = (1.0 / v12)
+    v20 = (v18 * v19)
+    v21 = ((v14 - (v15 * v16)) - (v18 * v20))
+    v22 = (q[3] * q[3])
+    v23 = (q[5] * q[5])
+    v24 = (q[4] * q[4])
+    v25 = (q[6] * q[6])
+    v26 = (q[5] * q[4])
+    v27 = (q[3] * q[6])
+    v28 = (q[4] * q[6])
+    v29 = (q[3] * q[5])
+    v30 = (v22 - v24)
+    v31 = (v23 - v25)
+    v32 = (q[5] * q[6])
+    v33 = (q[3] * q[4])
+    v34 = (q[4] * 0.5)
+    v35 = (-v34)
+    v36 = (q[5] * 0.5)
+    v37 = (-v36)
+    v38 = (q[6] * 0.5)
+    v39 = (-v38)
+    v40 = (q[3] * 0.5)
+    v41 = (v9 * u[3])
+    v42 = (v7 * u[4])
+    v43 = (v17 * u[5])
+    v44 = (v9 * u[5])
+    v45 = (v15 * u[4])
+    v46 = (v44 - v45)
+    v47 = (v14 * u[5])
+    v48 = (v17 * u[4])
+    v49 = (v15 * u[3])
+    v50 = ((((2.0 * v49) + (v47 + v48)) - (v3 * u[5])) - (v11 * v46))
+    v51 = ((((((v3 * u[4]) - (2.0 * v41)) - v42) - v43) - (v16 * v46)) - (v20 * v50))
+    v52 = (1.0 / v21)
+    v53 = (params[2] * v52)
+    v54 = (params[2] * u[4])
+    v55 = (params[3] * u[5])
+    v56 = (v20 * v52)
+    v57 = ((v19 * v50) - (v51 * v56))
+    v58 = (v9 * u[4])
+    v59 = (v3 * u[3])
+    v60 = (v15 * u[5])
+    v61 = ((((v7 * u[5]) - v49) - v47) - (2.0 * v48))
+    v62 = (v17 * u[3])
+    v63 = ((v62 - v44) - (v11 * v61))
+    v64 = ((((v60 + ((2.0 * v58) + v59)) - (v7 * u[3])) - (v16 * v61)) - (v20 * v63))
+    v65 = (params[1] * u[4])
+    v66 = (params[2] * u[3])
+    v67 = ((v19 * v63) - (v56 * v64))
+    v68 = (params[1] * u[5])
+    v69 = ((v42 + (v41 + (2.0 * v43))) - (v14 * u[4]))
+    v70 = (((((v14 * u[3]) - v59) - v58) - (v11 * v69)) - (2.0 * v60))
+    v71 = (((v45 - v62) - (v16 * v69)) - (v20 * v70))
+    v72 = (params[3] * u[3])
+    v73 = ((v19 * v70) - (v56 * v71))
+    v74 = (v16 * v52)
+    v75 = (((v10 * v46) - (v11 * v57)) - (v51 * v74))
+    v76 = (params[1] * v52)
+    v77 = (((v10 * v61) - (v11 * v67)) - (v64 * v74))
+    v78 = (params[1] * u[3])
+    v79 = (((v10 * v69) - (v11 * v73)) - (v71 * v74))
+    v80 = (params[2] * u[5])
+    v81 = (params[3] * u[4])
+    out = [
+        ((v22 - v23) + (v24 - v25)),
+        (2.0 * (v26 - v27)),
+        (2.0 * (v28 + v29)),
+        0.0,
+        0.0,
+        0.0,
+        (2.0 * (v26 + v27)),
+        (v30 + v31),
+        (2.0 * (v32 - v33)),
+        0.0,
+        0.0,
+        0.0,
+        (2.0 * (v28 - v29)),
+        (2.0 * (v32 + v33)),
+        (v30 - v31),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v35,
+        v37,
+        v39,
+        0.0,
+        0.0,
+        0.0,
+        v40,
+        v39,
+        v36,
+        0.0,
+        0.0,
+        0.0,
+        v38,
+        v40,
+        v35,
+        0.0,
+        0.0,
+        0.0,
+        v37,
+        v34,
+        v40,
+        0.0,
+        u[5],
+        (-u[4]),
+        ((((v51 * v53) - v54) - v55) - (params[3] * v57)),
+        (((((v53 * v64) + (2.0 * v65)) - u[2]) - v66) - (params[3] * v67)),
+        ((((v53 * v71) + ((2.0 * v68) + u[1])) - v72) - (params[3] * v73)),
+        (-u[5]),
+        0.0,
+        u[3],
+        ((((params[3] * v75) + (u[2] + (2.0 * v66))) - v65) - (v51 * v76)),
+        ((((params[3] * v77) - v55) - v78) - (v64 * v76)),
+        (((((params[3] * v79) + (2.0 * v80)) - u[0]) - v81) - (v71 * v76)),
+        u[4],
+        (-u[3]),
+        0.0,
+        (((((params[1] * v57) + (2.0 * v72)) - u[1]) - v68) - (params[2] * v75)),
+        ((((params[1] * v67) + (u[0] + (2.0 * v81))) - v80) - (params[2] * v77)),
+        ((((params[1] * v73) - v54) - v78) - (params[2] * v79)),
+        0.0,
+        0.0,
+        0.0,
+        v75,
+        v77,
+        v79,
+        0.0,
+        0.0,
+        0.0,
+        v57,
+        v67,
+        v73,
+        0.0,
+        0.0,
+        0.0,
+        (v51 * v52),
+        (v52 * v64),
+        (v52 * v71),
+    ]
+    return _matrix(out, 13, 6)
 
 
 def jacobian_inputs(t, q, u, params, specified, inputs):

@@ -20,9 +20,12 @@ KERNELS = {
     "forcing": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (1, 1)),
     "qdot": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (2, 1)),
     "udot": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (1, 1)),
+    "solve": ([("m", 1, False), ("f", 1, False)], (1, 1)),
     "dependent_speeds": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (1, 1)),
     "configuration_residuals": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (1, 1)),
     "jacobian_state": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (3, 3)),
+    "jacobian_state_q": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (3, 2)),
+    "jacobian_state_u": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (3, 1)),
     "rhs": ([("t", 1, True), ("q", 2, False), ("u", 1, False), ("params", 3, False), ("specified", 0, False), ("inputs", 0, False)], (3, 1)),
 }
 
@@ -80,6 +83,14 @@ def udot(t, q, u, params, specified, inputs):
     return _vector(out)
 
 
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    out = [
+        (f[0] / m[0]),
+    ]
+    return _vector(out)
+
+
 def dependent_speeds(t, q, u, params, specified, inputs):
     "The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes."
     v0 = ca.fabs((q[1] * 2.0))
@@ -127,6 +138,49 @@ def jacobian_state(t, q, u, params, specified, inputs):
         (-(v15 * ((2.0 * v9) * (v7 + (u[0] * v12))))),
     ]
     return _matrix(out, 3, 3)
+
+
+def jacobian_state_q(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂q (row-major): the first 2 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale."
+    v0 = ca.fabs((2.0 * q[1]))
+    v1 = (1.0 / q[1])
+    v2 = (v1 * v1)
+    v3 = (q[0] * q[0])
+    v4 = (params[0] * v3)
+    v5 = (params[0] + (v2 * v4))
+    v6 = (q[0] * v2)
+    v7 = (1.0 / v5)
+    v8 = (u[0] * u[0])
+    v9 = (v1 * v2)
+    v10 = (-(params[0] * (params[2] + (-(v8 * (v1 + (v3 * v9)))))))
+    v11 = (v7 * v10)
+    v12 = (v2 * v2)
+    v13 = (v3 * v12)
+    out = [
+        0.0,
+        0.0,
+        (-(v1 * u[0])),
+        (u[0] * v6),
+        (v7 * ((2.0 * (v4 * ((v9 * v11) - (v8 * v12)))) - (v1 * v10))),
+        (v7 * ((((v1 * (v8 * (v2 + (3.0 * v13)))) - (v13 * (2.0 * v11))) * (q[0] * params[0])) + (v6 * v10))),
+    ]
+    return _matrix(out, 3, 2)
+
+
+def jacobian_state_u(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale."
+    v0 = ca.fabs((2.0 * q[1]))
+    v1 = (2.0 * q[0])
+    v2 = (1.0 / q[1])
+    v3 = ((q[0] * q[0]) * (v2 * v2))
+    v4 = (params[0] + (params[0] * v3))
+    v5 = (v2 * u[0])
+    out = [
+        1.0,
+        (-(q[0] * v2)),
+        ((-(params[0] * (v1 * (v2 * (v5 + (v3 * v5)))))) / v4),
+    ]
+    return _matrix(out, 3, 1)
 
 
 def rhs(t, q, u, params, specified, inputs):

@@ -13,13 +13,14 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "helicopter"
-DECLARATION_HASH = "559686ffdecf9f31"
+DECLARATION_HASH = "c76a541b20c1d888"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (9, 9)),
     "forcing": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (9, 1)),
     "qdot": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (9, 1)),
     "udot": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (9, 1)),
+    "solve": ([("m", 81, False), ("f", 9, False)], (9, 1)),
     "outputs": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (19, 1)),
     "jacobian_state": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (18, 18)),
     "jacobian_inputs": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (18, 4)),
@@ -1394,6 +1395,76 @@ def udot(q, u, params, inputs):
         v631,
         v630,
         v628,
+    ]
+    return _vector(out)
+
+
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale."
+    v0 = ca.fabs(m[0])
+    v1 = ca.fabs(m[10])
+    v2 = ca.fabs(m[20])
+    v3 = ca.fabs(m[30])
+    v4 = ca.fabs(m[40])
+    v5 = (1.0 / m[30])
+    v6 = (m[32] * v5)
+    v7 = (m[50] - (m[48] * v6))
+    v8 = ca.fabs(v7)
+    v9 = (m[35] * v5)
+    v10 = (m[53] - (m[48] * v9))
+    v11 = (m[33] * v5)
+    v12 = (m[51] - (m[48] * v11))
+    v13 = (1.0 / m[0])
+    v14 = (m[54] * v13)
+    v15 = (1.0 / m[20])
+    v16 = (m[56] * v15)
+    v17 = (1.0 / m[40])
+    v18 = (m[42] * v17)
+    v19 = (m[58] * v18)
+    v20 = (m[59] - (v6 * m[57]))
+    v21 = (1.0 / v7)
+    v22 = (v12 * v21)
+    v23 = (((((1.0 - (m[6] * v14)) - (m[24] * v16)) - (v11 * m[57])) - v19) - (v20 * v22))
+    v24 = ca.fabs(v23)
+    v25 = (v9 * m[57])
+    v26 = (v10 * v21)
+    v27 = (v20 * v26)
+    v28 = (m[43] * v17)
+    v29 = (m[58] * v28)
+    v30 = (v28 * m[67])
+    v31 = (1.0 / v23)
+    v32 = (v31 * (v19 * v30))
+    v33 = ((1.0 - v30) - v32)
+    v34 = ca.fabs(v33)
+    v35 = ((-v25) - v27)
+    v36 = (v31 * (v18 * m[67]))
+    v37 = (v35 * v36)
+    v38 = (m[77] - (v6 * m[75]))
+    v39 = (v31 * ((-(v11 * m[75])) - (v22 * v38)))
+    v40 = (1.0 / v33)
+    v41 = (((1.0 - ((1.0 + (v32 * v40)) * (v35 * v39))) - (v9 * m[75])) - (v26 * v38))
+    v42 = ca.fabs(v41)
+    v43 = (v5 * f[3])
+    v44 = ((f[6] - (v14 * f[0])) - ((v16 * f[2]) + (m[57] * v43)))
+    v45 = (f[5] - (m[48] * v43))
+    v46 = (v21 * v45)
+    v47 = ((f[4] * (m[58] * v17)) + (v20 * v46))
+    v48 = (v44 - v47)
+    v49 = ((f[7] + (v36 * v48)) - (f[4] * (v17 * m[67])))
+    v50 = ((((f[8] - (v39 * (v48 + (v29 * (v40 * v49))))) - (m[75] * v43)) - (v38 * v46)) * (1.0 / v41))
+    v51 = (v40 * (v49 - (v37 * v50)))
+    v52 = (v31 * (((v44 + (v29 * v51)) - v47) - (v35 * v50)))
+    v53 = (v21 * ((v45 - (v12 * v52)) - (v10 * v50)))
+    out = [
+        (v13 * (f[0] - (m[6] * v52))),
+        (f[1] / m[10]),
+        (v15 * (f[2] - (m[24] * v52))),
+        (v5 * (((f[3] - (m[32] * v53)) - (m[33] * v52)) - (m[35] * v50))),
+        (v17 * ((f[4] - (m[42] * v52)) - (m[43] * v51))),
+        v53,
+        v52,
+        v51,
+        v50,
     ]
     return _vector(out)
 

@@ -20,7 +20,10 @@ KERNELS = {
     "forcing": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (4, 1)),
     "qdot": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (4, 1)),
     "udot": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (4, 1)),
+    "solve": ([("m", 16, False), ("f", 4, False)], (4, 1)),
     "jacobian_state": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (8, 8)),
+    "jacobian_state_q": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (8, 4)),
+    "jacobian_state_u": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (8, 4)),
     "jacobian_inputs": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (8, 1)),
     "rhs": ([("t", 1, True), ("q", 4, False), ("u", 4, False), ("params", 4, False), ("specified", 0, False), ("inputs", 1, False)], (8, 1)),
 }
@@ -177,6 +180,37 @@ def udot(t, q, u, params, specified, inputs):
         v51,
         v50,
         v49,
+    ]
+    return _vector(out)
+
+
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (1.0 / m[0])
+    v1 = (m[4] * v0)
+    v2 = (m[5] - (m[4] * v1))
+    v3 = (v0 * m[8])
+    v4 = (m[9] - (v1 * m[8]))
+    v5 = (1.0 / v2)
+    v6 = (v4 * v5)
+    v7 = ((m[10] - (m[8] * v3)) - (v4 * v6))
+    v8 = (v0 * m[12])
+    v9 = (m[13] - (v1 * m[12]))
+    v10 = (v5 * v9)
+    v11 = ((m[14] - (v3 * m[12])) - (v6 * v9))
+    v12 = (1.0 / v7)
+    v13 = (v11 * v12)
+    v14 = (((m[15] - (m[12] * v8)) - (v9 * v10)) - (v11 * v13))
+    v15 = (f[1] - (v1 * f[0]))
+    v16 = ((f[2] - (v3 * f[0])) - (v6 * v15))
+    v17 = ((((f[3] - (v8 * f[0])) - (v10 * v15)) - (v13 * v16)) * (1.0 / v14))
+    v18 = ((v12 * v16) - (v13 * v17))
+    v19 = (((v5 * v15) - (v6 * v18)) - (v10 * v17))
+    out = [
+        ((((v0 * f[0]) - (v1 * v19)) - (v3 * v18)) - (v8 * v17)),
+        v19,
+        v18,
+        v17,
     ]
     return _vector(out)
 
@@ -387,6 +421,253 @@ def jacobian_state(t, q, u, params, specified, inputs):
         (v61 * v134),
     ]
     return _matrix(out, 8, 8)
+
+
+def jacobian_state_q(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂q (row-major): the first 4 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] + (3.0 * params[1]))
+    v1 = (params[1] * (params[2] * params[2]))
+    v2 = (1.4210854715202004e-14 * v1)
+    v3 = (v1 - v2)
+    v4 = (1.0 / v0)
+    v5 = (params[1] * v1)
+    v6 = (v4 * v5)
+    v7 = ca.cos(q[1])
+    v8 = (v7 * v7)
+    v9 = (v8 * (9.0 * v6))
+    v10 = ca.cos(q[2])
+    v11 = (v1 * v7)
+    v12 = ca.sin(q[2])
+    v13 = ca.sin(q[1])
+    v14 = (v1 * v13)
+    v15 = (v5 * v7)
+    v16 = ((2.0 * ((v10 * v11) + (v12 * v14))) - (v15 * (6.0 * (v4 * v10))))
+    v17 = (1.0 / ((3.0 * v1) - v9))
+    v18 = (v16 * v17)
+    v19 = (v10 * v10)
+    v20 = ((v16 * v18) + (v19 * (v6 * 4.0)))
+    v21 = ca.cos(q[3])
+    v22 = (v21 * v21)
+    v23 = ca.sin(q[3])
+    v24 = ((v21 * (v11 - (3.0 * (v4 * v15)))) + (v14 * v23))
+    v25 = (v17 * v24)
+    v26 = (v1 * v10)
+    v27 = (v1 * v12)
+    v28 = (((v21 * (v26 - (v10 * (v6 * 2.0)))) + (v23 * v27)) - (v18 * v24))
+    v29 = (1.0 / ((v1 * 2.0) - v20))
+    v30 = (v28 * v29)
+    v31 = (((v1 - (v6 * v22)) - (v24 * v25)) - (v28 * v30))
+    v32 = (params[1] * params[2])
+    v33 = (u[1] * u[1])
+    v34 = (v32 * v33)
+    v35 = (v13 * v32)
+    v36 = (v7 * v32)
+    v37 = (params[2] * v33)
+    v38 = (u[2] * u[2])
+    v39 = (params[2] * v38)
+    v40 = ((-(v13 * v37)) - (v12 * v39))
+    v41 = (u[3] * u[3])
+    v42 = (params[2] * v41)
+    v43 = (v40 - (v23 * v42))
+    v44 = (v40 + v43)
+    v45 = ((v7 * v37) + (v10 * v39))
+    v46 = (v45 + (v21 * v42))
+    v47 = (v45 + v46)
+    v48 = (v32 * params[3])
+    v49 = ((inputs[0] + (v13 * v34)) - (params[1] * v44))
+    v50 = (v4 * v36)
+    v51 = (((-(v36 * v44)) - (v35 * v47)) - (3.0 * ((v13 * v48) + (v49 * v50))))
+    v52 = (v10 * v32)
+    v53 = (v12 * v32)
+    v54 = (v4 * v52)
+    v55 = ((((-(v44 * v52)) - (v47 * v53)) - (2.0 * ((v12 * v48) + (v49 * v54)))) - (v18 * v51))
+    v56 = (v21 * v32)
+    v57 = (v23 * v32)
+    v58 = (v4 * v56)
+    v59 = ((((((-(v23 * v48)) - (v43 * v56)) - (v46 * v57)) - (v49 * v58)) - (v25 * v51)) - (v30 * v55))
+    v60 = (1.0 / v31)
+    v61 = (v30 * v60)
+    v62 = ((v29 * v55) - (v59 * v61))
+    v63 = (v25 * v60)
+    v64 = (((v17 * v51) - (v18 * v62)) - (v59 * v63))
+    v65 = (3.0 * ((v7 * v34) + (v35 * v64)))
+    v66 = (v58 * v60)
+    v67 = (v1 * v33)
+    v68 = (v7 * v67)
+    v69 = (v13 * v67)
+    v70 = (v11 * v23)
+    v71 = (v14 * v21)
+    v72 = (v70 - v71)
+    v73 = (3.0 * v50)
+    v74 = (2.0 * v54)
+    v75 = ((((v4 * v49) - (v59 * v66)) - (v64 * v73)) - (v62 * v74))
+    v76 = (v11 * v12)
+    v77 = (v10 * v14)
+    v78 = (2.0 * (v76 - v77))
+    v79 = (v59 * v60)
+    v80 = ((((((v35 * v44) + (2.0 * (v67 * (v8 + (v13 * v13))))) - (v36 * v47)) - (3.0 * (((v7 * v48) + (v50 * v65)) - (v35 * v75)))) - (v62 * v78)) - (v72 * v79))
+    v81 = (((2.0 * (((v10 * v68) + (v12 * v69)) - (v54 * v65))) - (v64 * v78)) - (v18 * v80))
+    v82 = ((((((v21 * v68) + (v23 * v69)) - (v64 * v72)) - (v58 * v65)) - (v25 * v80)) - (v30 * v81))
+    v83 = ((v29 * v81) - (v61 * v82))
+    v84 = (((v17 * v80) - (v18 * v83)) - (v63 * v82))
+    v85 = (2.0 * ((v38 * v52) + (v53 * v62)))
+    v86 = (v1 * v38)
+    v87 = ((v10 * v21) + (v12 * v23))
+    v88 = (v23 * v26)
+    v89 = (v21 * v27)
+    v90 = (v88 - v89)
+    v91 = (2.0 * (v77 - v76))
+    v92 = (((2.0 * (v86 * ((v7 * v10) + (v12 * v13)))) - (v62 * v91)) - (v73 * v85))
+    v93 = ((((((v44 * v53) + (2.0 * ((((v86 * (v19 + (v12 * v12))) + (v53 * v75)) - (v10 * v48)) - (v54 * v85)))) - (v47 * v52)) - (v64 * v91)) - (v79 * v90)) - (v18 * v92))
+    v94 = (((((v86 * v87) - (v62 * v90)) - (v58 * v85)) - (v25 * v92)) - (v30 * v93))
+    v95 = ((v29 * v93) - (v61 * v94))
+    v96 = (((v17 * v92) - (v18 * v95)) - (v63 * v94))
+    v97 = ((v41 * v56) + (v57 * v79))
+    v98 = (v1 * v41)
+    v99 = (v71 - v70)
+    v100 = (v89 - v88)
+    v101 = (((v98 * ((v7 * v21) + (v13 * v23))) - (v79 * v99)) - (v73 * v97))
+    v102 = ((((v87 * v98) - (v79 * v100)) - (v18 * v101)) - (v74 * v97))
+    v103 = (((((((((v57 * (v43 + v75)) + (v98 * (v22 + (v23 * v23)))) - (v21 * v48)) - (v46 * v56)) - (v64 * v99)) - (v62 * v100)) - (v58 * v97)) - (v25 * v101)) - (v30 * v102))
+    v104 = ((v29 * v102) - (v61 * v103))
+    v105 = (((v17 * v101) - (v18 * v104)) - (v63 * v103))
+    out = [
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        ((((v4 * v65) - (v66 * v82)) - (v73 * v84)) - (v74 * v83)),
+        ((((v4 * v85) - (v66 * v94)) - (v73 * v96)) - (v74 * v95)),
+        ((((v4 * v97) - (v66 * v103)) - (v73 * v105)) - (v74 * v104)),
+        0.0,
+        v84,
+        v96,
+        v105,
+        0.0,
+        v83,
+        v95,
+        v104,
+        0.0,
+        (v60 * v82),
+        (v60 * v94),
+        (v60 * v103),
+    ]
+    return _matrix(out, 8, 4)
+
+
+def jacobian_state_u(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂u (row-major): the last 4 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] + (3.0 * params[1]))
+    v1 = (params[1] * (params[2] * params[2]))
+    v2 = (1.4210854715202004e-14 * v1)
+    v3 = (v1 - v2)
+    v4 = ca.cos(q[1])
+    v5 = (1.0 / v0)
+    v6 = (v4 * v5)
+    v7 = (params[1] * v1)
+    v8 = (v4 * v7)
+    v9 = (v8 * (9.0 * v6))
+    v10 = ca.cos(q[2])
+    v11 = (v1 * v4)
+    v12 = ca.sin(q[2])
+    v13 = ca.sin(q[1])
+    v14 = (v1 * v13)
+    v15 = (v5 * v10)
+    v16 = ((2.0 * ((v10 * v11) + (v12 * v14))) - (v8 * (6.0 * v15)))
+    v17 = (1.0 / ((3.0 * v1) - v9))
+    v18 = (v16 * v17)
+    v19 = ((v16 * v18) + ((v10 * 4.0) * (v7 * v15)))
+    v20 = ca.cos(q[3])
+    v21 = (v5 * v20)
+    v22 = ca.sin(q[3])
+    v23 = ((v20 * (v11 - (3.0 * (v5 * v8)))) + (v14 * v22))
+    v24 = (v17 * v23)
+    v25 = ((((v1 - (2.0 * (v5 * v7))) * (v10 * v20)) + (v12 * (v1 * v22))) - (v18 * v23))
+    v26 = (1.0 / ((v1 * 2.0) - v19))
+    v27 = (v25 * v26)
+    v28 = (((v1 - (v20 * (v7 * v21))) - (v23 * v24)) - (v25 * v27))
+    v29 = (params[1] * params[2])
+    v30 = (v5 * v29)
+    v31 = (v1 * u[1])
+    v32 = (v13 * v31)
+    v33 = (v4 * v31)
+    v34 = (v13 * (v7 * u[1]))
+    v35 = (18.0 * (v6 * (v17 * v34)))
+    v36 = (((4.0 * ((v10 * v32) - (v12 * v33))) + (v16 * v35)) - (v34 * (v15 * 12.0)))
+    v37 = ((((2.0 * ((v20 * v32) - (v22 * v33))) + (v23 * v35)) - (v27 * v36)) - (v34 * (6.0 * v21)))
+    v38 = (1.0 / v28)
+    v39 = (v20 * (v30 * v38))
+    v40 = (3.0 * (v4 * v30))
+    v41 = (v27 * v38)
+    v42 = ((v26 * v36) - (v37 * v41))
+    v43 = (v24 * v38)
+    v44 = (((-(v18 * v42)) - (v37 * v43)) - v35)
+    v45 = (v15 * v29)
+    v46 = (2.0 * v45)
+    v47 = (v1 * u[2])
+    v48 = (v12 * v20)
+    v49 = (v10 * v22)
+    v50 = (v12 * (v7 * u[2]))
+    v51 = ((4.0 * (v47 * ((v4 * v12) - (v10 * v13)))) - (v6 * (12.0 * v50)))
+    v52 = ((-(v18 * v51)) - (v50 * (v15 * 8.0)))
+    v53 = ((((2.0 * (v47 * (v48 - v49))) - (v24 * v51)) - (v27 * v52)) - (v50 * (4.0 * v21)))
+    v54 = ((v26 * v52) - (v41 * v53))
+    v55 = (((v17 * v51) - (v18 * v54)) - (v43 * v53))
+    v56 = (v1 * u[3])
+    v57 = (v22 * (v7 * u[3]))
+    v58 = ((2.0 * (v56 * ((v4 * v22) - (v13 * v20)))) - (v6 * (6.0 * v57)))
+    v59 = (((2.0 * (v56 * (v49 - v48))) - (v18 * v58)) - (v57 * (v15 * 4.0)))
+    v60 = (((-(v24 * v58)) - (v27 * v59)) - (v57 * (2.0 * v21)))
+    v61 = ((v26 * v59) - (v41 * v60))
+    v62 = (((v17 * v58) - (v18 * v61)) - (v43 * v60))
+    out = [
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        0.0,
+        ((((u[1] * (v13 * (6.0 * v30))) - (v37 * v39)) - (v40 * v44)) - (v42 * v46)),
+        ((((u[2] * (v30 * (v12 * 4.0))) - (v39 * v53)) - (v40 * v55)) - (v46 * v54)),
+        (((2.0 * ((u[3] * (v22 * v30)) - (v45 * v61))) - (v39 * v60)) - (v40 * v62)),
+        0.0,
+        v44,
+        v55,
+        v62,
+        0.0,
+        v42,
+        v54,
+        v61,
+        0.0,
+        (v37 * v38),
+        (v38 * v53),
+        (v38 * v60),
+    ]
+    return _matrix(out, 8, 4)
 
 
 def jacobian_inputs(t, q, u, params, specified, inputs):

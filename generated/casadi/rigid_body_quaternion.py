@@ -20,9 +20,12 @@ KERNELS = {
     "forcing": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (6, 1)),
     "qdot": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (7, 1)),
     "udot": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (6, 1)),
+    "solve": ([("m", 36, False), ("f", 6, False)], (6, 1)),
     "outputs": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (12, 1)),
     "normalized_q": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (7, 1)),
     "jacobian_state": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (13, 13)),
+    "jacobian_state_q": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (13, 7)),
+    "jacobian_state_u": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (13, 6)),
     "jacobian_inputs": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (13, 6)),
     "rhs": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (13, 1)),
 }
@@ -162,6 +165,30 @@ def udot(t, q, u, params, specified, inputs):
         ((v2 * v18) + ((v4 * v17) + (v1 * v14))),
         v18,
         v17,
+    ]
+    return _vector(out)
+
+
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (1.0 / m[21])
+    v1 = (m[27] * v0)
+    v2 = (m[28] - (m[27] * v1))
+    v3 = (v0 * m[33])
+    v4 = (m[34] - (v1 * m[33]))
+    v5 = (1.0 / v2)
+    v6 = (v4 * v5)
+    v7 = ((m[35] - (m[33] * v3)) - (v4 * v6))
+    v8 = (f[4] - (v1 * f[3]))
+    v9 = (((f[5] - (v3 * f[3])) - (v6 * v8)) * (1.0 / v7))
+    v10 = ((v5 * v8) - (v6 * v9))
+    out = [
+        (f[0] / m[0]),
+        (f[1] / m[7]),
+        (f[2] / m[14]),
+        (((v0 * f[3]) - (v1 * v10)) - (v3 * v9)),
+        v10,
+        v9,
     ]
     return _vector(out)
 
@@ -461,6 +488,265 @@ def jacobian_state(t, q, u, params, specified, inputs):
         (v55 * v69),
     ]
     return _matrix(out, 13, 13)
+
+
+def jacobian_state_q(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂q (row-major): the first 7 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (1.0 / params[1])
+    v2 = (params[4] * v1)
+    v3 = (params[2] - (params[4] * v2))
+    v4 = ((-params[5]) - (v2 * params[6]))
+    v5 = (2.0 * (((q[3] * u[0]) + (q[5] * u[2])) - (q[6] * u[1])))
+    v6 = (2.0 * ((q[5] * u[1]) + ((u[2] * q[6]) + (u[0] * q[4]))))
+    v7 = (2.0 * (((u[1] * q[4]) + (q[3] * u[2])) - (u[0] * q[5])))
+    v8 = (2.0 * (((u[0] * q[6]) + (q[3] * u[1])) - (u[2] * q[4])))
+    v9 = (0.5 * u[3])
+    v10 = (-v9)
+    v11 = (0.5 * u[4])
+    v12 = (-v11)
+    v13 = (0.5 * u[5])
+    v14 = (-v13)
+    v15 = (2.0 * params[7])
+    v16 = (q[5] * v15)
+    v17 = (-v16)
+    v18 = (q[6] * v15)
+    v19 = (q[3] * v15)
+    v20 = (q[4] * v15)
+    out = [
+        0.0,
+        0.0,
+        0.0,
+        v5,
+        v6,
+        v7,
+        (-v8),
+        0.0,
+        0.0,
+        0.0,
+        v8,
+        (-v7),
+        v6,
+        v5,
+        0.0,
+        0.0,
+        0.0,
+        v7,
+        v8,
+        (-v5),
+        v6,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v10,
+        v12,
+        v14,
+        0.0,
+        0.0,
+        0.0,
+        v9,
+        0.0,
+        v13,
+        v12,
+        0.0,
+        0.0,
+        0.0,
+        v11,
+        v14,
+        0.0,
+        v9,
+        0.0,
+        0.0,
+        0.0,
+        v13,
+        v11,
+        v10,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v17,
+        v18,
+        (-v19),
+        v20,
+        0.0,
+        0.0,
+        0.0,
+        v20,
+        v19,
+        v18,
+        v16,
+        0.0,
+        0.0,
+        0.0,
+        v19,
+        (-v20),
+        v17,
+        v18,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ]
+    return _matrix(out, 13, 7)
+
+
+def jacobian_state_u(t, q, u, params, specified, inputs):
+    "∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
+    v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
+    v1 = (1.0 / params[1])
+    v2 = (params[4] * v1)
+    v3 = (params[2] - (params[4] * v2))
+    v4 = (v1 * params[6])
+    v5 = ((-params[5]) - (v2 * params[6]))
+    v6 = (1.0 / v3)
+    v7 = (v5 * v6)
+    v8 = ((params[3] - (params[6] * v4)) - (v5 * v7))
+    v9 = (q[3] * q[3])
+    v10 = (q[5] * q[5])
+    v11 = (q[4] * q[4])
+    v12 = (q[6] * q[6])
+    v13 = (q[5] * q[4])
+    v14 = (q[3] * q[6])
+    v15 = (q[4] * q[6])
+    v16 = (q[3] * q[5])
+    v17 = (v9 - v11)
+    v18 = (v10 - v12)
+    v19 = (q[5] * q[6])
+    v20 = (q[3] * q[4])
+    v21 = (q[4] * 0.5)
+    v22 = (-v21)
+    v23 = (q[5] * 0.5)
+    v24 = (-v23)
+    v25 = (q[6] * 0.5)
+    v26 = (-v25)
+    v27 = (q[3] * 0.5)
+    v28 = (params[4] * u[3])
+    v29 = (params[6] * u[4])
+    v30 = (params[4] * u[5])
+    v31 = (v29 - v30)
+    v32 = (params[5] * u[5])
+    v33 = (params[2] * u[4])
+    v34 = (params[3] * u[5])
+    v35 = (params[5] * u[4])
+    v36 = (params[6] * u[3])
+    v37 = ((((v34 + (v2 * v31)) - v35) - (params[1] * u[5])) - (2.0 * v36))
+    v38 = ((((params[1] * u[4]) + (v32 + ((2.0 * v28) + (v4 * v31)))) - v33) - (v7 * v37))
+    v39 = (1.0 / v8)
+    v40 = (v4 * v39)
+    v41 = (v7 * v39)
+    v42 = ((v6 * v37) - (v38 * v41))
+    v43 = (params[1] * u[3])
+    v44 = (((params[2] * u[5]) + (v36 + (2.0 * v35))) - v34)
+    v45 = (params[6] * u[5])
+    v46 = (params[5] * u[3])
+    v47 = ((v30 + (v2 * v44)) - v46)
+    v48 = (params[4] * u[4])
+    v49 = (((((v43 + (v4 * v44)) - v45) - (params[2] * u[3])) - (v7 * v47)) - (2.0 * v48))
+    v50 = ((v6 * v47) - (v41 * v49))
+    v51 = (((v33 - v28) - (params[3] * u[4])) - (2.0 * v32))
+    v52 = (((params[3] * u[3]) + (v48 + ((2.0 * v45) + (v2 * v51)))) - v43)
+    v53 = (((v46 + (v4 * v51)) - v29) - (v7 * v52))
+    v54 = ((v6 * v52) - (v41 * v53))
+    out = [
+        ((v9 - v10) + (v11 - v12)),
+        (2.0 * (v13 - v14)),
+        (2.0 * (v15 + v16)),
+        0.0,
+        0.0,
+        0.0,
+        (2.0 * (v13 + v14)),
+        (v17 + v18),
+        (2.0 * (v19 - v20)),
+        0.0,
+        0.0,
+        0.0,
+        (2.0 * (v15 - v16)),
+        (2.0 * (v19 + v20)),
+        (v17 - v18),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v22,
+        v24,
+        v26,
+        0.0,
+        0.0,
+        0.0,
+        v27,
+        v26,
+        v23,
+        0.0,
+        0.0,
+        0.0,
+        v25,
+        v27,
+        v22,
+        0.0,
+        0.0,
+        0.0,
+        v24,
+        v21,
+        v27,
+        0.0,
+        u[5],
+        (-u[4]),
+        0.0,
+        (-u[2]),
+        u[1],
+        (-u[5]),
+        0.0,
+        u[3],
+        u[2],
+        0.0,
+        (-u[0]),
+        u[4],
+        (-u[3]),
+        0.0,
+        (-u[1]),
+        u[0],
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        ((v2 * v42) + ((v38 * v40) + (v1 * v31))),
+        ((v2 * v50) + ((v40 * v49) + (v1 * v44))),
+        ((v2 * v54) + ((v40 * v53) + (v1 * v51))),
+        0.0,
+        0.0,
+        0.0,
+        v42,
+        v50,
+        v54,
+        0.0,
+        0.0,
+        0.0,
+        (v38 * v39),
+        (v39 * v49),
+        (v39 * v53),
+    ]
+    return _matrix(out, 13, 6)
 
 
 def jacobian_inputs(t, q, u, params, specified, inputs):

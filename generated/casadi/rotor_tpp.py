@@ -13,13 +13,14 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "rotor_tpp"
-DECLARATION_HASH = "6db1225551909f18"
+DECLARATION_HASH = "85e3536f70b36463"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 3)),
     "forcing": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 1)),
     "qdot": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 1)),
     "udot": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 1)),
+    "solve": ([("m", 9, False), ("f", 3, False)], (3, 1)),
     "loads": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (6, 1)),
     "jacobian_state": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (6, 6)),
     "tpp_damping": ([("params", 7, False), ("inputs", 12, False)], (3, 3)),
@@ -206,6 +207,16 @@ def udot(q, u, params, inputs):
         ((((((v46 - (u[0] * v23)) - (q[0] * ((1.0 + ((0.125 * (v27 + (v24 + v26))) + v30)) - (0.25 * (v31 + v32))))) - (u[1] * ((0.25 * v34) + (0.08333333333333333 * v35)))) - (q[1] * (((0.16666666666666666 * v40) + ((0.08333333333333333 * v37) + (0.25 * (v38 - v39)))) - (0.125 * (v7 + v20))))) - (u[2] * ((0.25 * v41) + (0.08333333333333333 * v42)))) - (q[2] * ((((0.25 * (v33 + v43)) - (0.125 * (v8 + v19))) - (0.16666666666666666 * v44)) - (0.08333333333333333 * v45)))),
         v56,
         v59,
+    ]
+    return _vector(out)
+
+
+def solve(m, f):
+    "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale."
+    out = [
+        f[0],
+        f[1],
+        f[2],
     ]
     return _vector(out)
 

@@ -375,6 +375,87 @@ pub fn udot<T: Real>(
         t53,
     ])
 }
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: Real>(
+    m: &[T; 36],
+    f: &[T; 6],
+) -> Result<[T; 6], crate::real::KernelError> {
+    let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, m_3_1,
+    m_3_2, m_3_3, _, _, m_4_0, _, m_4_2, m_4_3, m_4_4, _, m_5_0, m_5_1, _, m_5_3, m_5_4,
+    m_5_5] = *m;
+    let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
+    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t1 = m_1_1 - T::pivot_tolerance() * m_1_1;
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 1,
+        });
+    }
+    let t2 = m_2_2 - T::pivot_tolerance() * m_2_2;
+    if !T::positive(t2) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 2,
+        });
+    }
+    let t3 = T::lit(1.0) / m_1_1;
+    let t4 = m_3_1 * t3;
+    let t5 = T::lit(1.0) / m_2_2;
+    let t6 = m_3_2 * t5;
+    let t7 = m_3_3 - m_3_1 * t4 - m_3_2 * t6;
+    let t8 = t7 - T::pivot_tolerance() * m_3_3;
+    if !T::positive(t8) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t9 = T::lit(1.0) / m_0_0;
+    let t10 = m_4_0 * t9;
+    let t11 = t5 * m_4_2;
+    let t12 = m_4_3 - t6 * m_4_2;
+    let t13 = T::lit(1.0) / t7;
+    let t14 = t12 * t13;
+    let t15 = m_4_4 - m_4_0 * t10 - m_4_2 * t11 - t12 * t14;
+    let t16 = t15 - T::pivot_tolerance() * m_4_4;
+    if !T::positive(t16) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t17 = t9 * m_5_0;
+    let t18 = t3 * m_5_1;
+    let t19 = m_5_3 - t4 * m_5_1;
+    let t20 = t13 * t19;
+    let t21 = m_5_4 - t10 * m_5_0 - t14 * t19;
+    let t22 = T::lit(1.0) / t15;
+    let t23 = t21 * t22;
+    let t24 = m_5_5 - m_5_0 * t17 - m_5_1 * t18 - t19 * t20 - t21 * t23;
+    let t25 = t24 - T::pivot_tolerance() * m_5_5;
+    if !T::positive(t25) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t26 = f_3 - t4 * f_1 - t6 * f_2;
+    let t27 = f_4 - t10 * f_0 - t11 * f_2 - t14 * t26;
+    let t28 = (f_5 - t17 * f_0 - t18 * f_1 - t20 * t26 - t23 * t27)
+        * (T::lit(1.0) / t24);
+    let t29 = t22 * t27 - t23 * t28;
+    let t30 = t13 * t26 - t14 * t29 - t20 * t28;
+    Ok([
+        t9 * f_0 - t10 * t29 - t17 * t28,
+        t3 * f_1 - t4 * t30 - t18 * t28,
+        t5 * f_2 - t6 * t30 - t11 * t29,
+        t30,
+        t29,
+        t28,
+    ])
+}
 /// The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn impulse_response<T: Real>(
@@ -821,6 +902,292 @@ pub fn jacobian_state<T: Real>(
             t71 * t83,
             t71 * t90,
         ],
+    ])
+}
+/// ∂[q̇; u̇]/∂q (row-major): the first 7 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_q<T: Real>(
+    _t: T,
+    q: &[T; 7],
+    u: &[T; 6],
+    params: &[T; 14],
+    _specified: &[T; 0],
+    _inputs: &[T; 11],
+) -> Result<[[T; 7]; 13], crate::real::KernelError> {
+    let [_, _, _, e0, e1, e2, e3] = *q;
+    let [u_2, v, w, p, q_2, r] = *u;
+    let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, _, _, _, g] = *params;
+    let t0 = m - m * T::pivot_tolerance();
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t1 = ycg * ycg;
+    let t2 = zcg * zcg;
+    let t3 = Ixx - m * (t1 + t2);
+    let t4 = m * t1;
+    let t5 = m * t2;
+    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
+    if !T::positive(t6) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t7 = xcg * xcg;
+    let t8 = Iyy - m * (t2 + t7);
+    let t9 = m * xcg;
+    let t10 = ycg * t9 - Ixy;
+    let t11 = T::lit(1.0) / t3;
+    let t12 = t10 * t11;
+    let t13 = t8 - t10 * t12;
+    let t14 = m * t7;
+    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
+    if !T::positive(t15) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t16 = Izz - m * (t1 + t7);
+    let t17 = zcg * t9 - Ixz;
+    let t18 = ycg * (m * zcg) - Iyz - t12 * t17;
+    let t19 = t16 - t17 * (t11 * t17) - t18 * t18 / t13
+        - T::pivot_tolerance() * (t16 + (t4 + t14));
+    if !T::positive(t19) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t20 = T::lit(2.0) * (e0 * u_2 + e2 * w - e3 * v);
+    let t21 = T::lit(2.0) * (e2 * v + (w * e3 + u_2 * e1));
+    let t22 = T::lit(2.0) * (v * e1 + e0 * w - u_2 * e2);
+    let t23 = T::lit(2.0) * (u_2 * e3 + e0 * v - w * e1);
+    let t24 = T::lit(0.5) * p;
+    let t25 = -t24;
+    let t26 = T::lit(0.5) * q_2;
+    let t27 = -t26;
+    let t28 = T::lit(0.5) * r;
+    let t29 = -t28;
+    let t30 = T::lit(2.0) * g;
+    let t31 = e2 * t30;
+    let t32 = -t31;
+    let t33 = e3 * t30;
+    let t34 = e0 * t30;
+    let t35 = e1 * t30;
+    Ok([
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t20, t21, t22, -t23],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t23, -t22, t21, t20],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t22, t23, -t20, t21],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t25, t27, t29],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t24, T::lit(0.0), t28, t27],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t26, t29, T::lit(0.0), t24],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t28, t26, t25, T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t32, t33, -t34, t35],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t35, t34, t33, t31],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t34, -t35, t32, t33],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+    ])
+}
+/// ∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_u<T: Real>(
+    _t: T,
+    q: &[T; 7],
+    u: &[T; 6],
+    params: &[T; 14],
+    _specified: &[T; 0],
+    _inputs: &[T; 11],
+) -> Result<[[T; 6]; 13], crate::real::KernelError> {
+    let [_, _, _, e0, e1, e2, e3] = *q;
+    let [u_2, v, w, p, q_2, r] = *u;
+    let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, _, _, _, _] = *params;
+    let t0 = m - m * T::pivot_tolerance();
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t1 = ycg * ycg;
+    let t2 = zcg * zcg;
+    let t3 = Ixx - m * (t1 + t2);
+    let t4 = m * t1;
+    let t5 = m * t2;
+    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
+    if !T::positive(t6) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t7 = xcg * xcg;
+    let t8 = Iyy - m * (t2 + t7);
+    let t9 = m * xcg;
+    let t10 = ycg * t9 - Ixy;
+    let t11 = T::lit(1.0) / t3;
+    let t12 = t10 * t11;
+    let t13 = t8 - t10 * t12;
+    let t14 = m * t7;
+    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
+    if !T::positive(t15) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t16 = Izz - m * (t1 + t7);
+    let t17 = zcg * t9 - Ixz;
+    let t18 = t11 * t17;
+    let t19 = ycg * (m * zcg) - Iyz;
+    let t20 = t19 - t12 * t17;
+    let t21 = T::lit(1.0) / t13;
+    let t22 = t20 * t21;
+    let t23 = t16 - t17 * t18 - t20 * t22;
+    let t24 = t23 - T::pivot_tolerance() * (t16 + (t4 + t14));
+    if !T::positive(t24) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t25 = e0 * e0;
+    let t26 = e2 * e2;
+    let t27 = e1 * e1;
+    let t28 = e3 * e3;
+    let t29 = e2 * e1;
+    let t30 = e0 * e3;
+    let t31 = e1 * e3;
+    let t32 = e0 * e2;
+    let t33 = t25 - t27;
+    let t34 = t26 - t28;
+    let t35 = e2 * e3;
+    let t36 = e0 * e1;
+    let t37 = e1 * T::lit(0.5);
+    let t38 = -t37;
+    let t39 = e2 * T::lit(0.5);
+    let t40 = -t39;
+    let t41 = e3 * T::lit(0.5);
+    let t42 = -t41;
+    let t43 = e0 * T::lit(0.5);
+    let t44 = t10 * p;
+    let t45 = t8 * q_2;
+    let t46 = t19 * r;
+    let t47 = t10 * r;
+    let t48 = t17 * q_2;
+    let t49 = t47 - t48;
+    let t50 = t16 * r;
+    let t51 = t19 * q_2;
+    let t52 = t17 * p;
+    let t53 = T::lit(2.0) * t52 + (t50 + t51) - t3 * r - t12 * t49;
+    let t54 = t3 * q_2 - T::lit(2.0) * t44 - t45 - t46 - t18 * t49 - t22 * t53;
+    let t55 = T::lit(1.0) / t23;
+    let t56 = ycg * t55;
+    let t57 = ycg * q_2;
+    let t58 = zcg * r;
+    let t59 = t22 * t55;
+    let t60 = t21 * t53 - t54 * t59;
+    let t61 = t10 * q_2;
+    let t62 = t3 * p;
+    let t63 = t17 * r;
+    let t64 = t8 * r - t52 - t50 - T::lit(2.0) * t51;
+    let t65 = t19 * p;
+    let t66 = t65 - t47 - t12 * t64;
+    let t67 = t63 + (T::lit(2.0) * t61 + t62) - t8 * p - t18 * t64 - t22 * t66;
+    let t68 = xcg * q_2;
+    let t69 = ycg * p;
+    let t70 = t21 * t66 - t59 * t67;
+    let t71 = xcg * r;
+    let t72 = t45 + (t44 + T::lit(2.0) * t46) - t16 * q_2;
+    let t73 = t16 * p - t62 - t61 - t12 * t72 - T::lit(2.0) * t63;
+    let t74 = t48 - t65 - t18 * t72 - t22 * t73;
+    let t75 = zcg * p;
+    let t76 = t21 * t73 - t59 * t74;
+    let t77 = t18 * t55;
+    let t78 = t11 * t49 - t12 * t60 - t54 * t77;
+    let t79 = xcg * t55;
+    let t80 = t11 * t64 - t12 * t70 - t67 * t77;
+    let t81 = xcg * p;
+    let t82 = t11 * t72 - t12 * t76 - t74 * t77;
+    let t83 = ycg * r;
+    let t84 = zcg * q_2;
+    Ok([
+        [
+            t25 - t26 + (t27 - t28),
+            T::lit(2.0) * (t29 - t30),
+            T::lit(2.0) * (t31 + t32),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(2.0) * (t29 + t30),
+            t33 + t34,
+            T::lit(2.0) * (t35 - t36),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(2.0) * (t31 - t32),
+            T::lit(2.0) * (t35 + t36),
+            t33 - t34,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t38, t40, t42],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t43, t42, t39],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t41, t43, t38],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t40, t37, t43],
+        [
+            T::lit(0.0),
+            r,
+            -q_2,
+            t54 * t56 - t57 - t58 - zcg * t60,
+            t56 * t67 + T::lit(2.0) * t68 - w - t69 - zcg * t70,
+            t56 * t74 + (T::lit(2.0) * t71 + v) - t75 - zcg * t76,
+        ],
+        [
+            -r,
+            T::lit(0.0),
+            p,
+            zcg * t78 + (w + T::lit(2.0) * t69) - t68 - t54 * t79,
+            zcg * t80 - t58 - t81 - t67 * t79,
+            zcg * t82 + T::lit(2.0) * t83 - u_2 - t84 - t74 * t79,
+        ],
+        [
+            q_2,
+            -p,
+            T::lit(0.0),
+            xcg * t60 + T::lit(2.0) * t75 - v - t71 - ycg * t78,
+            xcg * t70 + (u_2 + T::lit(2.0) * t84) - t83 - ycg * t80,
+            xcg * t76 - t57 - t81 - ycg * t82,
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t78, t80, t82],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t60, t70, t76],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t54 * t55, t55 * t67, t55 * t74],
     ])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).

@@ -155,6 +155,22 @@ pub fn udot<T: Real>(
     }
     Ok([-(t2 * (x * -(m * (g + -((T::lit(1.0) + t3) * (t2 * (ux * ux)))))) / t4)])
 }
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: Real>(
+    m: &[T; 1],
+    f: &[T; 1],
+) -> Result<[T; 1], crate::real::KernelError> {
+    let [m_0_0] = *m;
+    let [f_0] = *f;
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    Ok([f_0 / m_0_0])
+}
 /// The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn dependent_speeds<T: Real>(
@@ -242,6 +258,89 @@ pub fn jacobian_state<T: Real>(
             -(t17 * (T::lit(2.0) * t11 * (t9 + ux * t14))),
         ],
     ])
+}
+/// ∂[q̇; u̇]/∂q (row-major): the first 2 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_q<T: Real>(
+    _t: T,
+    q: &[T; 2],
+    u: &[T; 1],
+    params: &[T; 3],
+    _specified: &[T; 0],
+    _inputs: &[T; 0],
+) -> Result<[[T; 2]; 3], crate::real::KernelError> {
+    let [x, y] = *q;
+    let [ux] = *u;
+    let [m, _, g] = *params;
+    let t0 = (T::lit(2.0) * y).abs();
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t2 = T::lit(1.0) / y;
+    let t3 = t2 * t2;
+    let t4 = x * x;
+    let t5 = m * t4;
+    let t6 = m + t3 * t5;
+    let t7 = t6 - t6 * T::pivot_tolerance();
+    if !T::positive(t7) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t8 = x * t3;
+    let t9 = T::lit(1.0) / t6;
+    let t10 = ux * ux;
+    let t11 = t2 * t3;
+    let t12 = -(m * (g + -(t10 * (t2 + t4 * t11))));
+    let t13 = t9 * t12;
+    let t14 = t3 * t3;
+    let t15 = t4 * t14;
+    Ok([
+        [T::lit(0.0), T::lit(0.0)],
+        [-(t2 * ux), ux * t8],
+        [
+            t9 * (T::lit(2.0) * (t5 * (t11 * t13 - t10 * t14)) - t2 * t12),
+            t9
+                * ((t2 * (t10 * (t3 + T::lit(3.0) * t15)) - t15 * (T::lit(2.0) * t13))
+                    * (x * m) + t8 * t12),
+        ],
+    ])
+}
+/// ∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_u<T: Real>(
+    _t: T,
+    q: &[T; 2],
+    u: &[T; 1],
+    params: &[T; 3],
+    _specified: &[T; 0],
+    _inputs: &[T; 0],
+) -> Result<[[T; 1]; 3], crate::real::KernelError> {
+    let [x, y] = *q;
+    let [ux] = *u;
+    let [m, _, _] = *params;
+    let t0 = (T::lit(2.0) * y).abs();
+    let t1 = T::lit(2.0) * x;
+    let t2 = t0 - (t0 + t1.abs()) * T::singular_tolerance();
+    if !T::positive(t2) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t3 = T::lit(1.0) / y;
+    let t4 = x * x * (t3 * t3);
+    let t5 = m + m * t4;
+    let t6 = t5 - t5 * T::pivot_tolerance();
+    if !T::positive(t6) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t7 = t3 * ux;
+    Ok([[T::lit(1.0)], [-(x * t3)], [-(m * (t1 * (t3 * (t7 + t4 * t7)))) / t5]])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
 pub fn rhs<T: Real>(

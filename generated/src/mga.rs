@@ -653,6 +653,77 @@ pub fn udot<T: Real>(
         t136,
     ])
 }
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: Real>(
+    m: &[T; 36],
+    f: &[T; 6],
+) -> Result<[T; 6], crate::real::KernelError> {
+    let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, m_3_1, _,
+    m_3_3, _, _, m_4_0, _, m_4_2, _, m_4_4, _, _, m_5_1, _, m_5_3, _, m_5_5] = *m;
+    let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
+    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    if !T::positive(t0) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t1 = m_1_1 - T::pivot_tolerance() * m_1_1;
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 1,
+        });
+    }
+    let t2 = m_2_2 - T::pivot_tolerance() * m_2_2;
+    if !T::positive(t2) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 2,
+        });
+    }
+    let t3 = T::lit(1.0) / m_1_1;
+    let t4 = m_3_1 * t3;
+    let t5 = m_3_3 - m_3_1 * t4;
+    let t6 = t5 - T::pivot_tolerance() * m_3_3;
+    if !T::positive(t6) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t7 = T::lit(1.0) / m_0_0;
+    let t8 = m_4_0 * t7;
+    let t9 = T::lit(1.0) / m_2_2;
+    let t10 = m_4_2 * t9;
+    let t11 = m_4_4 - m_4_0 * t8 - m_4_2 * t10;
+    let t12 = t11 - T::pivot_tolerance() * m_4_4;
+    if !T::positive(t12) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t13 = t3 * m_5_1;
+    let t14 = m_5_3 - t4 * m_5_1;
+    let t15 = T::lit(1.0) / t5;
+    let t16 = t14 * t15;
+    let t17 = m_5_5 - m_5_1 * t13 - t14 * t16;
+    let t18 = t17 - T::pivot_tolerance() * m_5_5;
+    if !T::positive(t18) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t19 = (f_4 - t8 * f_0 - t10 * f_2) * (T::lit(1.0) / t11);
+    let t20 = f_3 - t4 * f_1;
+    let t21 = (f_5 - t13 * f_1 - t16 * t20) * (T::lit(1.0) / t17);
+    let t22 = t15 * t20 - t16 * t21;
+    Ok([
+        t7 * f_0 - t8 * t19,
+        t3 * f_1 - t4 * t22 - t13 * t21,
+        t9 * f_2 - t10 * t19,
+        t22,
+        t19,
+        t21,
+    ])
+}
 /// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn constraint_forces<T: Real>(
@@ -1435,6 +1506,619 @@ pub fn jacobian_state<T: Real>(
             t247 * t296,
             t247 * t304,
         ],
+    ])
+}
+/// ∂[q̇; u̇]/∂q (row-major): the first 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_q<T: Real>(
+    _t: T,
+    q: &[T; 6],
+    u: &[T; 6],
+    params: &[T; 9],
+    specified: &[T; 12],
+    _inputs: &[T; 6],
+) -> Result<[[T; 6]; 12], crate::real::KernelError> {
+    let [_, _, _, theta, psi, phi] = *q;
+    let [u_2, v, w, _, q_2, r] = *u;
+    let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, g] = *params;
+    let [Delta1, _, _, Delta2, _, _, Delta3, _, _, Delta4, _, _] = *specified;
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t2 = Delta3 + Delta4;
+    let t3 = T::lit(1.5968) + t2;
+    let t4 = Delta3 + T::lit(0.9);
+    let t5 = -Delta1;
+    let t6 = t5 - T::lit(0.9);
+    let t7 = t5 - Delta2 - T::lit(1.5968);
+    let t8 = T::lit(0.5849835714501206)
+        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
+    let t9 = T::lit(2.3399342858004823) * I1
+        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
+    let t10 = M_W * t3;
+    let t11 = M_W * t4;
+    let t12 = M_W * t6;
+    let t13 = M_W * t7;
+    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
+    let t15 = -t14;
+    let t16 = T::lit(1.0) / t0;
+    let t17 = t15 * t16;
+    let t18 = t9 - t15 * t17;
+    let t19 = t18 - T::pivot_tolerance() * t9;
+    if !T::positive(t19) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t20 = Delta3 * T::lit(0.644217687237691);
+    let t21 = T::lit(0.279795918513922) + t20;
+    let t22 = t2 * T::lit(0.644217687237691);
+    let t23 = T::lit(0.7286868029811451) + t22;
+    let t24 = Delta1 * T::lit(0.644217687237691);
+    let t25 = T::lit(0.279795918513922) + t24;
+    let t26 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t27 = T::lit(0.7286868029811451) + t26;
+    let t28 = t21 + t23 + (t25 + t27);
+    let t29 = M_W * t28;
+    let t30 = Iy
+        + (T::lit(4.0) * I2
+            + (t8 + M_W * (t25 * t25 + (t27 * t27 + (t23 * t23 + t21 * t21)))));
+    let t31 = t30 - t16 * (t14 * t14 + t29 * t29);
+    let t32 = t31 - T::pivot_tolerance() * t30;
+    if !T::positive(t32) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t33 = -t22 - T::lit(0.7286868029811451);
+    let t34 = -t20 - T::lit(0.279795918513922);
+    let t35 = -t26 - T::lit(0.7286868029811451);
+    let t36 = -t24 - T::lit(0.279795918513922);
+    let t37 = Iz
+        + (T::lit(1.6600657141995179) * I1
+            + (M_W * (t36 * t36 + (t35 * t35 + (t33 * t33 + t34 * t34)))
+                + I3 * T::lit(2.3399342858004823)));
+    let t38 = t33 + t34 + (t35 + t36);
+    let t39 = M_W * t38;
+    let t40 = t16 * t39;
+    let t41 = -(T::lit(0.7648421872844885)
+        * (t13 * t35 + (t12 * t36 + (t10 * t33 + t11 * t34)))) - t17 * t39;
+    let t42 = T::lit(1.0) / t18;
+    let t43 = t41 * t42;
+    let t44 = t37 - t39 * t40 - t41 * t43;
+    let t45 = t44 - T::pivot_tolerance() * t37;
+    if !T::positive(t45) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t46 = psi.cos();
+    let t47 = t46.abs() - T::singular_tolerance();
+    if !T::positive(t47) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t48 = theta.cos();
+    let t49 = phi.cos();
+    let t50 = phi.sin();
+    let t51 = theta.sin();
+    let t52 = psi.sin();
+    let t53 = t51 * t52;
+    let t54 = -(t48 * t49) - t50 * t53;
+    let t55 = t48 * t50;
+    let t56 = t49 * t53;
+    let t57 = t51 * u_2;
+    let t58 = t46 * t48;
+    let t59 = v * t50 + t49 * w;
+    let t60 = t48 * u_2;
+    let t61 = t48 * t52;
+    let t62 = t50 * t51 + t49 * t61;
+    let t63 = t49 * t51;
+    let t64 = t50 * t61;
+    let t65 = t64 - t63;
+    let t66 = t56 - t55;
+    let t67 = t50 * q_2;
+    let t68 = t49 * r;
+    let t69 = t67 + t68;
+    let t70 = T::lit(1.0) / t46;
+    let t71 = t49 * q_2 - t50 * r;
+    let t72 = psi.tan();
+    let t73 = M_F * g;
+    let t74 = M_W * g;
+    let t75 = t58 * t74;
+    let t76 = -(t58 * t73) - T::lit(4.0) * t75;
+    let t77 = t62 * t74;
+    let t78 = t14 * t16;
+    let t79 = -(t62 * t73) - T::lit(4.0) * t77;
+    let t80 = t16 * t29;
+    let t81 = t3 + t4 + (t6 + t7);
+    let t82 = -(t28 * t77) - t76 * t78 - t79 * t80
+        - T::lit(0.7648421872844885) * (t75 * t81);
+    let t83 = T::lit(1.0) / t31;
+    let t84 = t78 * t83;
+    let t85 = t51 * t73;
+    let t86 = t51 * t74;
+    let t87 = t52 * t86;
+    let t88 = t52 * t85 + T::lit(4.0) * t87;
+    let t89 = t46 * t86;
+    let t90 = t49 * t89;
+    let t91 = t46 * t85;
+    let t92 = -(t49 * t91) - T::lit(4.0) * t90;
+    let t93 = T::lit(0.7648421872844885) * (t81 * t87) - t28 * t90 - t78 * t88
+        - t80 * t92;
+    let t94 = -(t54 * (t73 + T::lit(4.0) * t74));
+    let t95 = -(t28 * (t54 * t74)) - t80 * t94;
+    let t96 = t65 * t74;
+    let t97 = -(t65 * t73) - T::lit(4.0) * t96;
+    let t98 = T::lit(0.7648421872844885) * (t81 * t96) - t17 * t97;
+    let t99 = -(t38 * t96) - t40 * t97 - t43 * t98;
+    let t100 = T::lit(1.0) / t44;
+    let t101 = t43 * t100;
+    let t102 = t42 * t98 - t99 * t101;
+    let t103 = t40 * t100;
+    let t104 = t50 * t89;
+    let t105 = -(t50 * t91) - T::lit(4.0) * t104;
+    let t106 = T::lit(0.7648421872844885) * (t81 * t104) - t17 * t105;
+    let t107 = -(t38 * t104) - t40 * t105 - t43 * t106;
+    let t108 = t42 * t106 - t101 * t107;
+    let t109 = t66 * t74;
+    let t110 = t16 * (-(t66 * t73) - T::lit(4.0) * t109);
+    let t111 = T::lit(0.7648421872844885) * (t81 * t109) - t15 * t110;
+    let t112 = -(t38 * t109) - t39 * t110 - t43 * t111;
+    let t113 = t42 * t111 - t101 * t112;
+    let t114 = t80 * t83;
+    Ok([
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            v * t54 + w * (t55 - t56) - t46 * t57,
+            t58 * t59 - t52 * t60,
+            v * t62 + w * (t63 - t64),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            v * t65 + (w * t62 + t46 * t60),
+            t59 * (t46 * t51) - t52 * t57,
+            v * t66 + t54 * w,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            -(t52 * t59) - t46 * u_2,
+            t46 * (v * t49 - t50 * w),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t70 * (t70 * (t52 * t69)),
+            t70 * t71,
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), -t67 - t68],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t69 * (T::lit(1.0) + t72 * t72),
+            t71 * t72,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t16 * t76 - t82 * t84,
+            t16 * t88 - t84 * t93,
+            -(t84 * t95),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t16 * t97 - t17 * t102 - t99 * t103,
+            t16 * t105 - t17 * t108 - t103 * t107,
+            t110 - t17 * t113 - t103 * t112,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t16 * t79 - t82 * t114,
+            t16 * t92 - t93 * t114,
+            t16 * t94 - t95 * t114,
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t102, t108, t113],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t82 * t83, t83 * t93, t83 * t95],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t99 * t100, t100 * t107, t100 * t112],
+    ])
+}
+/// ∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn jacobian_state_u<T: Real>(
+    _t: T,
+    q: &[T; 6],
+    u: &[T; 6],
+    params: &[T; 9],
+    specified: &[T; 12],
+    inputs: &[T; 6],
+) -> Result<[[T; 6]; 12], crate::real::KernelError> {
+    let [_, _, _, theta, psi, phi] = *q;
+    let [u_2, v, w, p, q_2, r] = *u;
+    let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, _] = *params;
+    let [Delta1, Delta1_dot, _, Delta2, Delta2_dot, _, Delta3, Delta3_dot, _, Delta4,
+    Delta4_dot, _] = *specified;
+    let [D, L, Y, _, _, _] = *inputs;
+    let t0 = M_F + T::lit(4.0) * M_W;
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 0,
+        });
+    }
+    let t2 = Delta3 + Delta4;
+    let t3 = T::lit(1.5968) + t2;
+    let t4 = Delta3 + T::lit(0.9);
+    let t5 = -Delta1;
+    let t6 = t5 - T::lit(0.9);
+    let t7 = t5 - Delta2 - T::lit(1.5968);
+    let t8 = T::lit(0.5849835714501206)
+        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
+    let t9 = T::lit(2.3399342858004823) * I1
+        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
+    let t10 = M_W * t3;
+    let t11 = M_W * t4;
+    let t12 = M_W * t6;
+    let t13 = M_W * t7;
+    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
+    let t15 = -t14;
+    let t16 = T::lit(1.0) / t0;
+    let t17 = t15 * t16;
+    let t18 = t9 - t15 * t17;
+    let t19 = t18 - T::pivot_tolerance() * t9;
+    if !T::positive(t19) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 3,
+        });
+    }
+    let t20 = t2 * T::lit(0.644217687237691);
+    let t21 = T::lit(0.7286868029811451) + t20;
+    let t22 = M_W * t21;
+    let t23 = Delta3 * T::lit(0.644217687237691);
+    let t24 = T::lit(0.279795918513922) + t23;
+    let t25 = M_W * t24;
+    let t26 = Delta1 * T::lit(0.644217687237691);
+    let t27 = T::lit(0.279795918513922) + t26;
+    let t28 = M_W * t27;
+    let t29 = Delta1 + Delta2;
+    let t30 = T::lit(0.644217687237691) * t29;
+    let t31 = T::lit(0.7286868029811451) + t30;
+    let t32 = M_W * t31;
+    let t33 = t32 + (t28 + (t22 + t25));
+    let t34 = T::lit(4.0) * I2;
+    let t35 = Iy
+        + (t34 + (t8 + M_W * (t27 * t27 + (t31 * t31 + (t21 * t21 + t24 * t24)))));
+    let t36 = t35 - t16 * (t14 * t14 + t33 * t33);
+    let t37 = t36 - T::pivot_tolerance() * t35;
+    if !T::positive(t37) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 4,
+        });
+    }
+    let t38 = -t20 - T::lit(0.7286868029811451);
+    let t39 = -t23 - T::lit(0.279795918513922);
+    let t40 = -t30 - T::lit(0.7286868029811451);
+    let t41 = -t26 - T::lit(0.279795918513922);
+    let t42 = Iz
+        + (T::lit(1.6600657141995179) * I1
+            + (M_W * (t41 * t41 + (t40 * t40 + (t38 * t38 + t39 * t39)))
+                + I3 * T::lit(2.3399342858004823)));
+    let t43 = M_W * t38;
+    let t44 = M_W * t39;
+    let t45 = M_W * t41;
+    let t46 = M_W * t40;
+    let t47 = t46 + (t45 + (t43 + t44));
+    let t48 = t16 * t47;
+    let t49 = -(T::lit(0.7648421872844885)
+        * (t13 * t40 + (t12 * t41 + (t10 * t38 + t11 * t39)))) - t17 * t47;
+    let t50 = T::lit(1.0) / t18;
+    let t51 = t49 * t50;
+    let t52 = t42 - t47 * t48 - t49 * t51;
+    let t53 = t52 - T::pivot_tolerance() * t42;
+    if !T::positive(t53) {
+        return Err(crate::real::KernelError::NonPositivePivot {
+            index: 5,
+        });
+    }
+    let t54 = psi.cos();
+    let t55 = t54.abs() - T::singular_tolerance();
+    if !T::positive(t55) {
+        return Err(crate::real::KernelError::SingularConfiguration {
+            index: 0,
+        });
+    }
+    let t56 = theta.cos();
+    let t57 = phi.sin();
+    let t58 = psi.sin();
+    let t59 = t56 * t58;
+    let t60 = theta.sin();
+    let t61 = phi.cos();
+    let t62 = t58 * t60;
+    let t63 = T::lit(1.0) / t54;
+    let t64 = psi.tan();
+    let t65 = Y * w;
+    let t66 = u_2 * u_2;
+    let t67 = t65 * t66;
+    let t68 = v * v;
+    let t69 = t66 + t68;
+    let t70 = w * w;
+    let t71 = (t69 + t70).sqrt();
+    let t72 = t71 * (t71 * t71);
+    let t73 = t69.sqrt();
+    let t74 = t72 * t73;
+    let t75 = t73 * (t73 * t73);
+    let t76 = t71 * t75;
+    let t77 = u_2 * (v * L) / t75;
+    let t78 = D / t71;
+    let t79 = t71 * t73;
+    let t80 = t78 + t65 / t79;
+    let t81 = t77 + (t66 * D / t72 + (t67 / t74 + t67 / t76)) - t80;
+    let t82 = M_W * q_2;
+    let t83 = t14 * t16;
+    let t84 = Y * u_2;
+    let t85 = T::lit(4.0) * t82 + (t84 / t79 + M_F * q_2);
+    let t86 = u_2 * D;
+    let t87 = w * t86 / t72;
+    let t88 = t85 + t87 - t73 * t84 / t72;
+    let t89 = t16 * t33;
+    let t90 = t82 * (t31 + (t27 + (t21 + t24))) - t81 * t83 - t88 * t89;
+    let t91 = T::lit(1.0) / t36;
+    let t92 = t83 * t91;
+    let t93 = M_W * r;
+    let t94 = T::lit(4.0) * t93 - (L / t73 - M_F * r);
+    let t95 = w * v;
+    let t96 = t84 * t95;
+    let t97 = t96 / t74 + (v * t86 / t72 + t96 / t76);
+    let t98 = t97 + (t94 + t68 * L / t75);
+    let t99 = t3 * t93;
+    let t100 = t4 * t93;
+    let t101 = t6 * t93;
+    let t102 = t7 * t93;
+    let t103 = T::lit(0.7648421872844885) * (t102 + (t101 + (t99 + t100)));
+    let t104 = M_W * p;
+    let t105 = t21 * t104;
+    let t106 = t24 * t104;
+    let t107 = t27 * t104;
+    let t108 = t31 * t104;
+    let t109 = D * t95 / t72;
+    let t110 = Y * v;
+    let t111 = T::lit(4.0) * t104 - (t110 / t79 - M_F * p);
+    let t112 = t109 - t73 * t110 / t72 - t111;
+    let t113 = t103 - (t108 + (t107 + (t105 + t106))) - t83 * t98 - t89 * t112;
+    let t114 = t87 + t70 * t84 / t74 - t85;
+    let t115 = t3 + t4 + (t6 + t7);
+    let t116 = t70 * D / t72 - t78 - t65 * t73 / t72;
+    let t117 = -(T::lit(0.7648421872844885) * (t82 * t115)) - t83 * t114 - t89 * t116;
+    let t118 = t2 * T::lit(0.7648421872844885);
+    let t119 = -t118 - T::lit(1.2213000046558713);
+    let t120 = Delta3 * T::lit(0.7648421872844885);
+    let t121 = -t120 - T::lit(0.6883579685560397);
+    let t122 = Delta1 * T::lit(0.7648421872844885);
+    let t123 = T::lit(0.6883579685560397) + t122;
+    let t124 = T::lit(0.7648421872844885) * t29;
+    let t125 = T::lit(1.2213000046558713) + t124;
+    let t126 = t93 * (t125 + (t123 + (t119 + t121)));
+    let t127 = T::lit(0.7648421872844885) * p;
+    let t128 = T::lit(0.644217687237691) * r;
+    let t129 = t127 + t128;
+    let t130 = I1 * t129;
+    let t131 = t130 - I3 * t129;
+    let t132 = t127 - t128;
+    let t133 = I1 * t132;
+    let t134 = t133 - I3 * t132;
+    let t135 = Iz * r;
+    let t136 = T::lit(0.644217687237691) * p;
+    let t137 = T::lit(0.7648421872844885) * r;
+    let t138 = t136 + t137;
+    let t139 = I3 * t138;
+    let t140 = I1 * t138 - t139;
+    let t141 = t137 - t136;
+    let t142 = I3 * t141;
+    let t143 = I1 * t141 - t142;
+    let t144 = v + r * T::lit(0.3);
+    let t145 = t6 * t132 - t144;
+    let t146 = p * t123 - t145;
+    let t147 = t7 * t132 - t144;
+    let t148 = p * t125 - t147;
+    let t149 = t4 * t129 - t144;
+    let t150 = p * t121 - t149;
+    let t151 = t3 * t129 - t144;
+    let t152 = p * t119 - t151;
+    let t153 = M_F * v;
+    let t154 = -(M_W * (t152 + (t150 + (t146 + t148)))) - t153;
+    let t155 = T::lit(1.529684374568977) * (-t140 - t143)
+        + (t135
+            + (T::lit(0.7648421872844885)
+                * (t102 * t125 + (t101 * t123 + (t99 * t119 + t100 * t121)))
+                + T::lit(1.288435374475382) * (t131 - t134))) - Ix * r - t28 * t146
+        - t32 * t148 - t25 * t150 - t22 * t152;
+    let t156 = t155 - t83 * t126 - t89 * t154;
+    let t157 = q_2 * T::lit(0.3);
+    let t158 = w - t157;
+    let t159 = t6 * q_2;
+    let t160 = T::lit(1.529684374568977) * Delta1_dot + T::lit(0.644217687237691) * t159;
+    let t161 = t158 + t27 * q_2 - t160;
+    let t162 = Delta1_dot + Delta2_dot;
+    let t163 = t7 * q_2;
+    let t164 = T::lit(1.529684374568977) * t162 + T::lit(0.644217687237691) * t163;
+    let t165 = t158 + t31 * q_2 - t164;
+    let t166 = t4 * q_2;
+    let t167 = T::lit(1.529684374568977) * Delta3_dot + T::lit(0.644217687237691) * t166;
+    let t168 = t24 * q_2 + (t158 + t167);
+    let t169 = Delta3_dot + Delta4_dot;
+    let t170 = t3 * q_2;
+    let t171 = T::lit(1.529684374568977) * t169 + T::lit(0.644217687237691) * t170;
+    let t172 = t21 * q_2 + (t158 + t171);
+    let t173 = M_F * w;
+    let t174 = -(M_W * (t172 + (t168 + (t161 + t165)))) - t173;
+    let t175 = u_2 - T::lit(1.288435374475382) * Delta1_dot;
+    let t176 = -t122 - T::lit(0.6883579685560397);
+    let t177 = T::lit(0.7648421872844885) * t159;
+    let t178 = -t175 - q_2 * t176 - t177;
+    let t179 = u_2 - T::lit(1.288435374475382) * t162;
+    let t180 = -t124 - T::lit(1.2213000046558713);
+    let t181 = T::lit(0.7648421872844885) * t163;
+    let t182 = -t179 - q_2 * t180 - t181;
+    let t183 = u_2 - T::lit(1.288435374475382) * Delta3_dot;
+    let t184 = t120 + T::lit(0.6883579685560397);
+    let t185 = T::lit(0.7648421872844885) * t166;
+    let t186 = -t183 - q_2 * t184 - t185;
+    let t187 = u_2 - T::lit(1.288435374475382) * t169;
+    let t188 = t118 + T::lit(1.2213000046558713);
+    let t189 = T::lit(0.7648421872844885) * t170;
+    let t190 = -t187 - q_2 * t188 - t189;
+    let t191 = M_F * u_2;
+    let t192 = t191 - M_W * (t190 + (t186 + (t178 + t182)));
+    let t193 = -(t28 * t178) - t32 * t182 - t25 * t186 - t22 * t190 - t83 * t174
+        - t89 * t192
+        - T::lit(0.7648421872844885)
+            * (t13 * t165 + (t12 * t161 + (t10 * t172 + t11 * t168)));
+    let t194 = t145 - t41 * r;
+    let t195 = t147 - t40 * r;
+    let t196 = t149 - t39 * r;
+    let t197 = t151 - t38 * r;
+    let t198 = t153 - M_W * (t197 + (t196 + (t194 + t195)));
+    let t199 = Ix * p;
+    let t200 = t41 * t104 + t40 * t104;
+    let t201 = t39 * t104 + t38 * t104;
+    let t202 = -t200 - t201;
+    let t203 = T::lit(1.288435374475382) * (t140 - t143)
+        + (T::lit(1.529684374568977) * (-t134 - t131) + Iz * p) - t199 - t41 * t107
+        - t40 * t108 - t39 * t106 - t38 * t105 - t83 * t198 - t89 * t202
+        - T::lit(0.7648421872844885)
+            * (t13 * t195 + (t12 * t194 + (t10 * t197 + t11 * t196)));
+    let t204 = t97 - t66 * L / t75 - t94;
+    let t205 = t103 - t17 * t204;
+    let t206 = -(t93 * (t40 + (t41 + (t38 + t39)))) - t48 * t204 - t51 * t205;
+    let t207 = T::lit(1.0) / t52;
+    let t208 = t51 * t207;
+    let t209 = t50 * t205 - t206 * t208;
+    let t210 = t48 * t207;
+    let t211 = t65 * t68;
+    let t212 = t211 / t76 + (t211 / t74 + t68 * D / t72) - t80 - t77;
+    let t213 = t17 * t50;
+    let t214 = t212 * (t49 * t213 - t48);
+    let t215 = -(t208 * t214) - t212 * t213;
+    let t216 = t109 + (t111 + t70 * t110 / t74);
+    let t217 = -(T::lit(0.7648421872844885) * (t104 * t115)) - t17 * t216;
+    let t218 = t200 + t201 - t48 * t216 - t51 * t217;
+    let t219 = t50 * t217 - t208 * t218;
+    let t220 = t160 - t158;
+    let t221 = t164 - t158;
+    let t222 = t157 - w;
+    let t223 = t222 - t167;
+    let t224 = t222 - t171;
+    let t225 = t173 - M_W * (t224 + (t223 + (t220 + t221)));
+    let t226 = T::lit(0.7648421872844885)
+        * (t13 * t221 + (t12 * t220 + (t10 * t224 + t11 * t223))) - t17 * t225;
+    let t227 = I1 * q_2;
+    let t228 = I3 * q_2;
+    let t229 = Iy * q_2 + t34 * q_2;
+    let t230 = T::lit(1.6600657141995179) * t228
+        + (T::lit(2.3399342858004823) * t227 + Ix * q_2) - t229 - t45 * t220 - t46 * t221
+        - t44 * t223 - t43 * t224 - t48 * t225 - t51 * t226;
+    let t231 = t50 * t226 - t208 * t230;
+    let t232 = r * t176 - t27 * p;
+    let t233 = r * t180 - t31 * p;
+    let t234 = r * t184 - t24 * p;
+    let t235 = r * t188 - t21 * p;
+    let t236 = -(M_W * (t235 + (t234 + (t232 + t233))));
+    let t237 = I2 * t138;
+    let t238 = I2 * t141;
+    let t239 = I2 * t129;
+    let t240 = I2 * t132;
+    let t241 = T::lit(1.288435374475382) * (t133 - t130 + t239 - t240)
+        + (Iy * r
+            + (T::lit(0.7648421872844885)
+                * (t13 * t233 + (t12 * t232 + (t10 * t235 + t11 * t234)))
+                + T::lit(1.529684374568977) * (t237 + t238 - (t139 + t142)))) - t135
+        - t17 * t236;
+    let t242 = T::lit(1.529684374568977) * (t130 + t133 - t240 - t239)
+        + (t199 + T::lit(1.288435374475382) * (t238 + (t139 - t142) - t237)) - Iy * p
+        - t45 * t232 - t46 * t233 - t44 * t234 - t43 * t235 - t48 * t236 - t51 * t241;
+    let t243 = t50 * t241 - t208 * t242;
+    let t244 = t175 + t177;
+    let t245 = t179 + t181;
+    let t246 = t183 + t185;
+    let t247 = t187 + t189;
+    let t248 = -(M_W * (t247 + (t246 + (t244 + t245)))) - t191;
+    let t249 = t229
+        + T::lit(0.7648421872844885)
+            * (t13 * t245 + (t12 * t244 + (t10 * t247 + t11 * t246))) - Iz * q_2
+        - t17 * t248 - T::lit(2.3399342858004823) * t228
+        - T::lit(1.6600657141995179) * t227;
+    let t250 = -(t45 * t244) - t46 * t245 - t44 * t246 - t43 * t247 - t48 * t248
+        - t51 * t249;
+    let t251 = t50 * t249 - t208 * t250;
+    let t252 = t89 * t91;
+    Ok([
+        [
+            t54 * t56,
+            t57 * t59 - t60 * t61,
+            t57 * t60 + t59 * t61,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            t54 * t60,
+            t56 * t61 + t57 * t62,
+            t61 * t62 - t56 * t57,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [-t58, t54 * t57, t54 * t61, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t57 * t63, t61 * t63],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t61, -t57],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), t57 * t64, t61 * t64],
+        [
+            t16 * t81 - t90 * t92,
+            t16 * t98 - t92 * t113,
+            t16 * t114 - t92 * t117,
+            t16 * t126 - t92 * t156,
+            t16 * t174 - t92 * t193,
+            t16 * t198 - t92 * t203,
+        ],
+        [
+            t16 * t204 - t17 * t209 - t206 * t210,
+            t16 * t212 - t17 * t215 - t210 * t214,
+            t16 * t216 - t17 * t219 - t210 * t218,
+            t16 * t225 - t17 * t231 - t210 * t230,
+            t16 * t236 - t17 * t243 - t210 * t242,
+            t16 * t248 - t17 * t251 - t210 * t250,
+        ],
+        [
+            t16 * t88 - t90 * t252,
+            t16 * t112 - t113 * t252,
+            t16 * t116 - t117 * t252,
+            t16 * t154 - t156 * t252,
+            t16 * t192 - t193 * t252,
+            t16 * t202 - t203 * t252,
+        ],
+        [t209, t215, t219, t231, t243, t251],
+        [t90 * t91, t91 * t113, t91 * t117, t91 * t156, t91 * t193, t91 * t203],
+        [t206 * t207, t207 * t214, t207 * t218, t207 * t230, t207 * t242, t207 * t250],
     ])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).

@@ -2113,6 +2113,163 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
             t638,
         ])
 }
+/// Batched [`crate::helicopter::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
+///
+/// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
+pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
+    m: &[T; 81],
+    f: &[T; 9],
+) -> crate::batch::Batch<[T; 9], L> {
+    let mut guards = crate::batch::Guards::<L>::new();
+    let [m_0_0, _, _, _, _, _, m_0_6, _, _, _, m_1_1, _, _, _, _, _, _, _, _, _, m_2_2,
+    _, _, _, m_2_6, _, _, _, _, _, m_3_3, _, m_3_5, m_3_6, _, m_3_8, _, _, _, _, m_4_4,
+    _, m_4_6, m_4_7, _, _, _, _, m_5_3, _, m_5_5, m_5_6, _, m_5_8, m_6_0, _, m_6_2,
+    m_6_3, m_6_4, m_6_5, _, _, _, _, _, _, _, m_7_4, _, _, _, _, _, _, _, m_8_3, _,
+    m_8_5, _, _, _] = *m;
+    let [f_0, f_1, f_2, f_3, f_4, f_5, f_6, f_7, f_8] = *f;
+    let t0 = m_0_0.abs();
+    let t1 = t0 - (t0 + m_0_6.abs()) * T::singular_tolerance();
+    guards
+        .check(
+            T::positive(t1),
+            crate::real::KernelError::SingularConfiguration {
+                index: 0,
+            },
+        );
+    let t2 = m_1_1.abs();
+    let t3 = t2 - T::singular_tolerance() * t2;
+    guards
+        .check(
+            T::positive(t3),
+            crate::real::KernelError::SingularConfiguration {
+                index: 1,
+            },
+        );
+    let t4 = m_2_2.abs();
+    let t5 = t4 - T::singular_tolerance() * (t4 + m_2_6.abs());
+    guards
+        .check(
+            T::positive(t5),
+            crate::real::KernelError::SingularConfiguration {
+                index: 2,
+            },
+        );
+    let t6 = m_3_3.abs();
+    let t7 = t6
+        - T::singular_tolerance() * (m_3_5.abs() + (t6 + (m_3_8.abs() + m_3_6.abs())));
+    guards
+        .check(
+            T::positive(t7),
+            crate::real::KernelError::SingularConfiguration {
+                index: 3,
+            },
+        );
+    let t8 = m_4_4.abs();
+    let t9 = t8 - T::singular_tolerance() * (m_4_6.abs() + (t8 + m_4_7.abs()));
+    guards
+        .check(
+            T::positive(t9),
+            crate::real::KernelError::SingularConfiguration {
+                index: 4,
+            },
+        );
+    let t10 = T::lit(1.0) / m_3_3;
+    let t11 = m_3_5 * t10;
+    let t12 = m_5_5 - m_5_3 * t11;
+    let t13 = t12.abs();
+    let t14 = m_3_8 * t10;
+    let t15 = m_5_8 - m_5_3 * t14;
+    let t16 = m_3_6 * t10;
+    let t17 = m_5_6 - m_5_3 * t16;
+    let t18 = t13 - T::singular_tolerance() * (t17.abs() + (t13 + t15.abs()));
+    guards
+        .check(
+            T::positive(t18),
+            crate::real::KernelError::SingularConfiguration {
+                index: 5,
+            },
+        );
+    let t19 = T::lit(1.0) / m_0_0;
+    let t20 = m_6_0 * t19;
+    let t21 = T::lit(1.0) / m_2_2;
+    let t22 = m_6_2 * t21;
+    let t23 = T::lit(1.0) / m_4_4;
+    let t24 = m_4_6 * t23;
+    let t25 = m_6_4 * t24;
+    let t26 = m_6_5 - t11 * m_6_3;
+    let t27 = T::lit(1.0) / t12;
+    let t28 = t17 * t27;
+    let t29 = T::lit(1.0) - m_0_6 * t20 - m_2_6 * t22 - t16 * m_6_3 - t25 - t26 * t28;
+    let t30 = t29.abs();
+    let t31 = t14 * m_6_3;
+    let t32 = t15 * t27;
+    let t33 = t26 * t32;
+    let t34 = m_4_7 * t23;
+    let t35 = m_6_4 * t34;
+    let t36 = t30 - T::singular_tolerance() * (t35.abs() + (t30 + (t31 + t33).abs()));
+    guards
+        .check(
+            T::positive(t36),
+            crate::real::KernelError::SingularConfiguration {
+                index: 6,
+            },
+        );
+    let t37 = t34 * m_7_4;
+    let t38 = T::lit(1.0) / t29;
+    let t39 = t38 * (t25 * t37);
+    let t40 = T::lit(1.0) - t37 - t39;
+    let t41 = t40.abs();
+    let t42 = -t31 - t33;
+    let t43 = t38 * (t24 * m_7_4);
+    let t44 = t42 * t43;
+    let t45 = t41 - T::singular_tolerance() * (t41 + t44.abs());
+    guards
+        .check(
+            T::positive(t45),
+            crate::real::KernelError::SingularConfiguration {
+                index: 7,
+            },
+        );
+    let t46 = m_8_5 - t11 * m_8_3;
+    let t47 = t38 * (-(t16 * m_8_3) - t28 * t46);
+    let t48 = T::lit(1.0) / t40;
+    let t49 = T::lit(1.0) - (T::lit(1.0) + t39 * t48) * (t42 * t47) - t14 * m_8_3
+        - t32 * t46;
+    let t50 = t49.abs();
+    let t51 = t50 - T::singular_tolerance() * t50;
+    guards
+        .check(
+            T::positive(t51),
+            crate::real::KernelError::SingularConfiguration {
+                index: 8,
+            },
+        );
+    let t52 = t10 * f_3;
+    let t53 = f_6 - t20 * f_0 - (t22 * f_2 + m_6_3 * t52);
+    let t54 = f_5 - m_5_3 * t52;
+    let t55 = t27 * t54;
+    let t56 = f_4 * (m_6_4 * t23) + t26 * t55;
+    let t57 = t53 - t56;
+    let t58 = f_7 + t43 * t57 - f_4 * (t23 * m_7_4);
+    let t59 = (f_8 - t47 * (t57 + t35 * (t48 * t58)) - m_8_3 * t52 - t46 * t55)
+        * (T::lit(1.0) / t49);
+    let t60 = t48 * (t58 - t44 * t59);
+    let t61 = t38 * (t53 + t35 * t60 - t56 - t42 * t59);
+    let t62 = t27 * (t54 - t17 * t61 - t15 * t59);
+    guards
+        .finish([
+            t19 * (f_0 - m_0_6 * t61),
+            f_1 / m_1_1,
+            t21 * (f_2 - m_2_6 * t61),
+            t10 * (f_3 - m_3_5 * t62 - m_3_6 * t61 - m_3_8 * t59),
+            t23 * (f_4 - m_4_6 * t61 - m_4_7 * t60),
+            t62,
+            t61,
+            t60,
+            t59,
+        ])
+}
 /// Batched [`crate::helicopter::outputs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
 /// The declared outputs at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.

@@ -28,6 +28,7 @@ pub mod linalg;
 pub mod package;
 pub mod quaternion;
 pub mod recursive;
+pub mod solve;
 pub mod states;
 pub mod torques;
 pub mod vector;

@@ -21,9 +21,13 @@
 //!   constraints), `outputs` (with declared outputs);
 //! - `normalized_q` (with quaternion frames): q with every quaternion
 //!   divided by its norm;
+//! - `solve`: u̇ = M⁻¹ f from a given M and f (the `solve` module), so
+//!   that `mass_matrix`, `forcing` and `solve` compose to `udot`;
 //! - `jacobian_state` = ∂[q̇; u̇]/∂[q; u] and `jacobian_inputs` =
-//!   ∂[q̇; u̇]/∂inputs, for linearisation (unless
-//!   [`System::set_jacobians`] turned them off);
+//!   ∂[q̇; u̇]/∂inputs, for linearisation, and `jacobian_state`'s column
+//!   blocks `jacobian_state_q` (∂/∂q) and `jacobian_state_u` (∂/∂u) as
+//!   kernels of their own (unless [`System::set_jacobians`] turned them
+//!   off);
 //! - `rhs` = [q̇; u̇] (calls `qdot` and `udot`).
 
 use super::{Ldlt, System};
@@ -347,6 +351,9 @@ impl System {
         } else {
             (vec![], vec![])
         };
+        let blocks = self
+            .jacobians
+            .then(|| [&self.q, &d.eqs.speeds].map(|w| d.jacobian(c, w)));
         let looped = d.factors.is_none() && d.udot.is_empty();
         let recursive = d.factors.is_none() && !d.udot.is_empty();
         let (n, nq) = (d.eqs.speeds.len(), self.q.len());
@@ -424,6 +431,7 @@ impl System {
                 doc,
             );
         }
+        kernels.push(super::solve::ldlt_kernel(c, &d.m));
         if !d.dependent.is_empty() {
             kernels.push(kernel("dependent_speeds", "The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.", Shape::Vector(d.dependent.len()), d.dependent, dependent_guards));
         }
@@ -478,6 +486,8 @@ impl System {
                 jac_state,
                 jac_state_guards,
             ));
+            let g = (&d.udot_guards[..], kin, &guard_doc[..]);
+            kernels.extend(state_blocks(c, blocks, ns, g, &kernel));
             if !input_syms.is_empty() {
                 kernels.push(kernel(
                     "jacobian_inputs",
@@ -779,6 +789,38 @@ fn singular_doc(c: &Context, constraint_pivots: usize, kinematic_denominators: &
         ));
     }
     doc
+}
+
+/// The u̇ guards, the kinematic denominators and guards with q, the guard doc.
+type BlockGuards<'a> = (&'a [Expr], (&'a [Expr], &'a [Expr], &'a [Symbol]), &'a str);
+/// The packaging's kernel constructor (name, doc, shape, outputs, guards).
+type KernelFn<'a> = dyn Fn(&str, &str, Shape, Vec<Expr>, Vec<Expr>) -> KernelSpec + 'a;
+
+/// `jacobian_state`'s column blocks ∂/∂q and ∂/∂u as kernels of their
+/// own, `jacobian_state_q` and `jacobian_state_u`.
+fn state_blocks(
+    c: &mut Context,
+    blocks: Option<[Vec<Expr>; 2]>,
+    ns: usize,
+    (udot_guards, kin, guard_doc): BlockGuards<'_>,
+    kernel: &KernelFn<'_>,
+) -> Vec<KernelSpec> {
+    let names = [("q", "first"), ("u", "last")];
+    let blocks = blocks.unwrap_or_default();
+    let mut out = Vec::new();
+    for ((suffix, end), block) in names.into_iter().zip(blocks) {
+        let width = block.len() / ns.max(1);
+        let guards = guarded(c, &block, udot_guards, kin);
+        let doc = format!("∂[q̇; u̇]/∂{suffix} (row-major): the {end} {width} columns of `jacobian_state`, as a kernel of its own. {guard_doc}");
+        out.push(kernel(
+            &format!("jacobian_state_{suffix}"),
+            &doc,
+            Shape::Matrix(ns, width),
+            block,
+            guards,
+        ));
+    }
+    out
 }
 
 /// The composite kernels: `rhs`, and `rhs_with_mass` for a variable-mass model.

@@ -550,6 +550,15 @@ fn package(
             guards,
             form: Default::default(),
         });
+        if name == "udot" {
+            // M u̇ = f solved alone, over the (baked) structure of M
+            let m = &kernels[0].outputs;
+            let rows: Vec<Vec<Expr>> = m.chunks(size).map(<[Expr]>::to_vec).collect();
+            let solve = crate::mechanics::solve::gauss_kernel(c, &rows).ok_or_else(|| {
+                model_error(&info, "the mass matrix is structurally singular".into())
+            })?;
+            kernels.push(solve);
+        }
     }
     let sig = |name: &str, unit: Option<String>| Signal {
         name: name.into(),
