@@ -54,16 +54,16 @@ def mass_matrix(t, q, u, params, specified, inputs):
 def forcing(t, q, u, params, specified, inputs):
     "Forcing f(q, u, t) of Kane's equations M u̇ = f."
     v0 = (1.0 / q[1])
-    v1 = (v0 * q[0])
+    v1 = (u[0] * u[0])
     out = [
-        (-(v1 * (-(params[0] * (params[2] + (-((1.0 + (v1 * v1)) * (v0 * (u[0] * u[0]))))))))),
+        (-((q[0] * v0) * ((-(params[0] * params[2])) - (params[0] * ((-(v0 * v1)) - (((q[0] * q[0]) * (v0 * (v0 * v0))) * v1)))))),
     ]
     return _vector(out)
 
 
 def qdot(t, q, u, params, specified, inputs):
     "Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale."
-    v0 = ca.fabs((q[1] * 2.0))
+    v0 = ca.fabs((2.0 * q[1]))
     out = [
         u[0],
         (-((q[0] * u[0]) / q[1])),
@@ -74,11 +74,13 @@ def qdot(t, q, u, params, specified, inputs):
 def udot(t, q, u, params, specified, inputs):
     "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale."
     v0 = ca.fabs((2.0 * q[1]))
-    v1 = (1.0 / q[1])
-    v2 = ((q[0] * q[0]) * (v1 * v1))
-    v3 = (params[0] + (params[0] * v2))
+    v1 = (q[0] * q[0])
+    v2 = (1.0 / q[1])
+    v3 = (v2 * v2)
+    v4 = (params[0] + ((params[0] * v1) * v3))
+    v5 = (u[0] * u[0])
     out = [
-        (-((v1 * (q[0] * (-(params[0] * (params[2] + (-((1.0 + v2) * (v1 * (u[0] * u[0]))))))))) / v3)),
+        (-(((q[0] * v2) * ((-(params[0] * params[2])) - (params[0] * ((-(v2 * v5)) - ((v1 * (v2 * v3)) * v5))))) / v4)),
     ]
     return _vector(out)
 
@@ -93,7 +95,7 @@ def solve(m, f):
 
 def dependent_speeds(t, q, u, params, specified, inputs):
     "The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes."
-    v0 = ca.fabs((q[1] * 2.0))
+    v0 = ca.fabs((2.0 * q[1]))
     out = [
         (-((q[0] * u[0]) / q[1])),
     ]
@@ -111,31 +113,30 @@ def configuration_residuals(t, q, u, params, specified, inputs):
 def jacobian_state(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale."
     v0 = ca.fabs((2.0 * q[1]))
-    v1 = (2.0 * q[0])
+    v1 = (q[0] * q[0])
     v2 = (1.0 / q[1])
     v3 = (v2 * v2)
-    v4 = (q[0] * q[0])
-    v5 = (params[0] * v4)
-    v6 = (params[0] + (v3 * v5))
-    v7 = (v2 * u[0])
-    v8 = (q[0] * v3)
-    v9 = (1.0 / v6)
-    v10 = (u[0] * u[0])
-    v11 = (v2 * v3)
-    v12 = (v4 * v11)
-    v13 = (-(params[0] * (params[2] + (-(v10 * (v2 + v12))))))
-    v14 = (v3 * v3)
-    v15 = (v2 * (q[0] * params[0]))
+    v4 = (params[0] * v1)
+    v5 = (params[0] + (v4 * v3))
+    v6 = (u[0] * u[0])
+    v7 = (v2 * v3)
+    v8 = (v1 * v7)
+    v9 = ((-(params[0] * params[2])) - (params[0] * ((-(v2 * v6)) - (v8 * v6))))
+    v10 = (v3 * v3)
+    v11 = (1.0 / v5)
+    v12 = (q[0] * v3)
+    v13 = ((params[0] * q[0]) * v2)
+    v14 = (v2 * u[0])
     out = [
         0.0,
         0.0,
         1.0,
-        (-v7),
-        (u[0] * v8),
+        (-v14),
+        (v12 * u[0]),
         (-(q[0] * v2)),
-        (v9 * ((2.0 * (v5 * ((v11 * (v9 * v13)) - (v10 * v14)))) - (v2 * v13))),
-        (v9 * ((v13 * (v8 - (v1 * (v5 * (v9 * v14))))) + ((v10 * (v3 + (3.0 * (v4 * v14)))) * v15))),
-        (-(v15 * ((2.0 * v9) * (v7 + (u[0] * v12))))),
+        (v11 * ((2.0 * ((((v4 * v7) * v11) * v9) - ((v4 * v10) * v6))) - (v2 * v9))),
+        (v11 * (((v12 * v9) + (v13 * ((v3 * v6) + (3.0 * ((v1 * v10) * v6))))) - (2.0 * ((((params[0] * (q[0] * v1)) * v10) * v11) * v9)))),
+        ((v13 * v11) * (-(2.0 * (v14 + (v8 * u[0]))))),
     ]
     return _matrix(out, 3, 3)
 

@@ -45,16 +45,16 @@ def _matrix(out, rows, cols):
 def mass_matrix(t, q, u, params, specified, inputs):
     "Mass matrix M(q, t) of Kane's equations M u̇ = f (row-major, symmetric)."
     out = [
-        ((params[1] * (specified[0] * specified[0])) + ((params[0] * (params[2] * params[2])) * 0.3333333333333333)),
+        ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0]))),
     ]
     return _matrix(out, 1, 1)
 
 
 def forcing(t, q, u, params, specified, inputs):
     "Forcing f(q, u, t) of Kane's equations M u̇ = f."
-    v0 = (specified[0] * params[1])
+    v0 = ca.sin(q[0])
     out = [
-        ((-(((params[2] * (0.5 * params[0])) + v0) * (ca.sin(q[0]) * params[3]))) - (u[0] * (v0 * (2.0 * specified[1])))),
+        (((-(0.5 * (((params[0] * params[2]) * params[3]) * v0))) - (((params[1] * params[3]) * specified[0]) * v0)) - (2.0 * (((params[1] * u[0]) * specified[0]) * specified[1]))),
     ]
     return _vector(out)
 
@@ -69,11 +69,10 @@ def qdot(t, q, u, params, specified, inputs):
 
 def udot(t, q, u, params, specified, inputs):
     "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
-    v0 = (specified[0] * params[1])
-    v1 = (params[0] * params[2])
-    v2 = ((specified[0] * v0) + (params[2] * (0.3333333333333333 * v1)))
+    v0 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
+    v1 = ca.sin(q[0])
     out = [
-        (((-((v0 + (v1 * 0.5)) * (ca.sin(q[0]) * params[3]))) - (u[0] * (v0 * (2.0 * specified[1])))) / v2),
+        ((((-(0.5 * (((params[0] * params[2]) * params[3]) * v1))) - (((params[1] * params[3]) * specified[0]) * v1)) - (2.0 * (((params[1] * u[0]) * specified[0]) * specified[1]))) / v0),
     ]
     return _vector(out)
 
@@ -88,31 +87,26 @@ def solve(m, f):
 
 def constraint_forces(t, q, u, params, specified, inputs):
     "Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
-    v0 = (params[1] * specified[0])
-    v1 = (params[0] * params[2])
-    v2 = ((specified[0] * v0) + (params[2] * (0.3333333333333333 * v1)))
-    v3 = (params[1] * params[3])
-    v4 = ca.sin(q[0])
-    v5 = (v3 * v4)
-    v6 = (u[0] * specified[1])
+    v0 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
+    v1 = ca.sin(q[0])
+    v2 = (params[1] * params[3])
     out = [
-        ((-(ca.cos(q[0]) * v3)) - (params[1] * ((u[0] * (specified[0] * u[0])) - specified[2]))),
-        (v5 + (params[1] * (((specified[0] * (((-(v1 * (params[3] * (v4 * 0.5)))) - (specified[0] * v5)) - (v6 * (v0 * 2.0)))) / v2) + (2.0 * v6)))),
+        ((-(v2 * ca.cos(q[0]))) - (params[1] * (((u[0] * u[0]) * specified[0]) - specified[2]))),
+        ((v2 * v1) + (params[1] * ((2.0 * (u[0] * specified[1])) + ((specified[0] * (((-(0.5 * (((params[0] * params[2]) * params[3]) * v1))) - ((v2 * specified[0]) * v1)) - (2.0 * (((params[1] * u[0]) * specified[0]) * specified[1])))) / v0)))),
     ]
     return _vector(out)
 
 
 def jacobian_state(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
-    v0 = (specified[0] * params[1])
-    v1 = (params[0] * params[2])
-    v2 = ((specified[0] * v0) + (params[2] * (0.3333333333333333 * v1)))
-    v3 = (1.0 / v2)
+    v0 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
+    v1 = ca.cos(q[0])
+    v2 = (1.0 / v0)
     out = [
         0.0,
         1.0,
-        ((-((v0 + (v1 * 0.5)) * (ca.cos(q[0]) * params[3]))) * v3),
-        (v0 * (specified[1] * (v3 * (-2.0)))),
+        (v2 * ((-(0.5 * (((params[0] * params[2]) * params[3]) * v1))) - (((params[1] * params[3]) * specified[0]) * v1))),
+        (-(2.0 * (((params[1] * specified[0]) * specified[1]) * v2))),
     ]
     return _matrix(out, 2, 2)
 

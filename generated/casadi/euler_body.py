@@ -35,27 +35,28 @@ def _matrix(out, rows, cols):
 
 def rhs(x, params):
     "State derivative ẋ = [v̇; ω̇] for x = [vx, vy, vz, p, q, r]."
-    v0 = (params[3] * params[4])
-    v1 = (v0 + (params[1] * params[5]))
-    v2 = (((params[0] * x[3]) - (params[3] * x[4])) - (params[5] * x[5]))
-    v3 = (((params[1] * x[4]) - (params[3] * x[3])) - (params[4] * x[5]))
-    v4 = ((params[1] * params[0]) - (params[3] * params[3]))
-    v5 = (params[4] * params[4])
+    v0 = (((params[0] * x[3]) - (params[3] * x[4])) - (params[5] * x[5]))
+    v1 = (((params[1] * x[4]) - (params[3] * x[3])) - (params[4] * x[5]))
+    v2 = (((params[2] * x[5]) - (params[5] * x[3])) - (params[4] * x[4]))
+    v3 = (params[0] * params[1])
+    v4 = (params[4] * params[4])
+    v5 = (params[3] * params[3])
     v6 = (params[5] * params[5])
-    v7 = (1.0 / ((((params[2] * v4) - (params[0] * v5)) - (params[1] * v6)) - (v0 * (params[5] * 2.0))))
-    v8 = (((x[4] * v2) - (x[3] * v3)) * v7)
-    v9 = (((x[5] * params[2]) - (params[5] * x[3])) - (params[4] * x[4]))
-    v10 = (v7 * ((x[5] * v3) - (x[4] * v9)))
-    v11 = ((params[4] * params[5]) + (params[3] * params[2]))
-    v12 = (v7 * ((x[3] * v9) - (x[5] * v2)))
-    v13 = ((params[3] * params[5]) + (params[4] * params[0]))
+    v7 = (params[3] * params[4])
+    v8 = (1.0 / (((((v3 * params[2]) - (params[0] * v4)) - (params[2] * v5)) - (params[1] * v6)) - (2.0 * (v7 * params[5]))))
+    v9 = (((x[5] * v1) - (x[4] * v2)) * v8)
+    v10 = ((params[4] * params[5]) + (params[2] * params[3]))
+    v11 = (((x[3] * v2) - (x[5] * v0)) * v8)
+    v12 = (v7 + (params[1] * params[5]))
+    v13 = (((x[4] * v0) - (x[3] * v1)) * v8)
+    v14 = ((params[3] * params[5]) + (params[0] * params[4]))
     out = [
         0.0,
         0.0,
         params[6],
-        ((v11 * v12) + ((v1 * v8) + (((params[1] * params[2]) - v5) * v10))),
-        ((v12 * ((params[0] * params[2]) - v6)) + ((v8 * v13) + (v10 * v11))),
-        ((v12 * v13) + ((v4 * v8) + (v1 * v10))),
+        (((v9 * ((params[1] * params[2]) - v4)) + (v11 * v10)) + (v13 * v12)),
+        (((v9 * v10) + (v11 * ((params[0] * params[2]) - v6))) + (v13 * v14)),
+        (((v9 * v12) + (v11 * v14)) + (v13 * (v3 - v5))),
     ]
     return _vector(out)
 

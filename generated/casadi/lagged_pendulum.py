@@ -54,7 +54,7 @@ def mass_matrix(t, q, u, params, specified, inputs):
 def forcing(t, q, u, params, specified, inputs):
     "Forcing f(q, u, t) of Kane's equations M u̇ = f."
     out = [
-        (q[1] - (ca.sin(q[0]) * (params[2] * (params[0] * params[1])))),
+        (q[1] - (((params[0] * params[1]) * params[2]) * ca.sin(q[0]))),
     ]
     return _vector(out)
 
@@ -70,10 +70,9 @@ def qdot(t, q, u, params, specified, inputs):
 
 def udot(t, q, u, params, specified, inputs):
     "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
-    v0 = (params[0] * params[1])
-    v1 = (params[1] * v0)
+    v0 = (params[0] * (params[1] * params[1]))
     out = [
-        ((q[1] - (v0 * (ca.sin(q[0]) * params[2]))) / v1),
+        ((q[1] - (((params[0] * params[1]) * params[2]) * ca.sin(q[0]))) / v0),
     ]
     return _vector(out)
 
@@ -105,7 +104,7 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         (-(1.0 / params[3])),
         0.0,
-        (-(ca.cos(q[0]) * (params[2] * v1))),
+        (-((v1 * params[2]) * ca.cos(q[0]))),
         ((v1 * v1) / params[0]),
         0.0,
     ]

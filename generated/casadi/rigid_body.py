@@ -91,14 +91,14 @@ def mass_matrix(t, q, u, params, specified, inputs):
 def forcing(t, q, u, params, specified, inputs):
     "Forcing f(q, u, t) of Kane's equations M u̇ = f."
     v0 = (params[0] * params[7])
-    v1 = (ca.cos(q[4]) * v0)
+    v1 = (v0 * ca.cos(q[4]))
     v2 = (((params[1] * u[3]) - (params[4] * u[4])) - (params[6] * u[5]))
     v3 = (((params[2] * u[4]) - (params[4] * u[3])) - (params[5] * u[5]))
     v4 = (((params[3] * u[5]) - (params[6] * u[3])) - (params[5] * u[4]))
     out = [
-        ((inputs[0] - (ca.sin(q[4]) * v0)) - (params[0] * ((u[2] * u[4]) - (u[1] * u[5])))),
-        ((inputs[1] + (ca.sin(q[3]) * v1)) - (params[0] * ((u[0] * u[5]) - (u[2] * u[3])))),
-        ((inputs[2] + (ca.cos(q[3]) * v1)) - (params[0] * ((u[1] * u[3]) - (u[0] * u[4])))),
+        ((inputs[0] - (v0 * ca.sin(q[4]))) - (params[0] * ((u[2] * u[4]) - (u[1] * u[5])))),
+        ((inputs[1] + (v1 * ca.sin(q[3]))) - (params[0] * ((u[0] * u[5]) - (u[2] * u[3])))),
+        ((inputs[2] + (v1 * ca.cos(q[3]))) - (params[0] * ((u[1] * u[3]) - (u[0] * u[4])))),
         ((inputs[3] + (u[5] * v3)) - (u[4] * v4)),
         ((inputs[4] + (u[3] * v4)) - (u[5] * v2)),
         ((inputs[5] + (u[4] * v2)) - (u[3] * v3)),
@@ -109,22 +109,21 @@ def forcing(t, q, u, params, specified, inputs):
 def qdot(t, q, u, params, specified, inputs):
     "Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
     v0 = ca.cos(q[4])
-    v1 = ca.sin(q[5])
-    v2 = ca.sin(q[3])
-    v3 = ca.cos(q[3])
-    v4 = ca.cos(q[5])
-    v5 = ca.sin(q[4])
-    v6 = (v4 * v5)
-    v7 = (v0 * u[0])
-    v8 = (v1 * v5)
-    v9 = ((v2 * u[4]) + (v3 * u[5]))
+    v1 = ca.cos(q[5])
+    v2 = ca.sin(q[5])
+    v3 = ca.sin(q[4])
+    v4 = ca.cos(q[3])
+    v5 = ca.sin(q[3])
+    v6 = (v1 * v3)
+    v7 = (v2 * v3)
+    v8 = ((u[4] * v5) + (u[5] * v4))
     out = [
-        ((u[1] * ((v2 * v6) - (v1 * v3))) + ((u[2] * ((v1 * v2) + (v3 * v6))) + (v4 * v7))),
-        ((u[1] * ((v3 * v4) + (v2 * v8))) + ((u[2] * ((v3 * v8) - (v2 * v4))) + (v1 * v7))),
-        ((v0 * ((v2 * u[1]) + (u[2] * v3))) - (v5 * u[0])),
-        (u[3] + (v9 * ca.tan(q[4]))),
-        ((v3 * u[4]) - (v2 * u[5])),
-        (v9 / v0),
+        ((((u[0] * v1) * v0) + (u[1] * ((v6 * v5) - (v2 * v4)))) + (u[2] * ((v2 * v5) + (v6 * v4)))),
+        ((((u[0] * v2) * v0) + (u[1] * ((v1 * v4) + (v7 * v5)))) + (u[2] * ((v7 * v4) - (v1 * v5)))),
+        ((((u[1] * v0) * v5) + ((u[2] * v0) * v4)) - (u[0] * v3)),
+        (u[3] + (v8 * ca.tan(q[4]))),
+        ((u[4] * v4) - (u[5] * v5)),
+        (v8 / v0),
     ]
     return _vector(out)
 
@@ -133,30 +132,31 @@ def udot(t, q, u, params, specified, inputs):
     "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (1.0 / params[1])
-    v2 = (params[4] * v1)
-    v3 = (params[2] - (params[4] * v2))
-    v4 = (v1 * params[6])
-    v5 = ((-params[5]) - (v2 * params[6]))
-    v6 = (1.0 / v3)
-    v7 = (v5 * v6)
-    v8 = ((params[3] - (params[6] * v4)) - (v5 * v7))
-    v9 = (params[0] * params[7])
-    v10 = (1.0 / params[0])
-    v11 = (v9 * ca.cos(q[4]))
-    v12 = (((params[2] * u[4]) - (params[4] * u[3])) - (params[5] * u[5]))
-    v13 = (((params[3] * u[5]) - (params[6] * u[3])) - (params[5] * u[4]))
-    v14 = ((inputs[3] + (u[5] * v12)) - (u[4] * v13))
-    v15 = (((params[1] * u[3]) - (params[4] * u[4])) - (params[6] * u[5]))
-    v16 = (((u[3] * v13) + ((v2 * v14) + inputs[4])) - (u[5] * v15))
-    v17 = (((((u[4] * v15) + ((v4 * v14) + inputs[5])) - (u[3] * v12)) - (v7 * v16)) * (1.0 / v8))
-    v18 = ((v6 * v16) - (v7 * v17))
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * (v4 * v4)))
+    v7 = (params[0] * params[7])
+    v8 = (v7 * ca.cos(q[4]))
+    v9 = (((params[1] * u[3]) - (params[4] * u[4])) - (params[6] * u[5]))
+    v10 = (((params[2] * u[4]) - (params[4] * u[3])) - (params[5] * u[5]))
+    v11 = (((params[3] * u[5]) - (params[6] * u[3])) - (params[5] * u[4]))
+    v12 = ((inputs[3] + (u[5] * v10)) - (u[4] * v11))
+    v13 = (((inputs[4] + (u[3] * v11)) + (v3 * v12)) - (u[5] * v9))
+    v14 = (v1 * params[6])
+    v15 = (v5 * v4)
+    v16 = ((((inputs[5] + (u[4] * v9)) + (v14 * v12)) - (u[3] * v10)) - (v15 * v13))
+    v17 = (1.0 / v6)
+    v18 = ((v5 * v13) - ((v15 * v17) * v16))
+    v19 = (1.0 / params[0])
     out = [
-        (((inputs[0] - (ca.sin(q[4]) * v9)) - (params[0] * ((u[2] * u[4]) - (u[1] * u[5])))) * v10),
-        (v10 * ((inputs[1] + (ca.sin(q[3]) * v11)) - (params[0] * ((u[5] * u[0]) - (u[2] * u[3]))))),
-        (v10 * ((inputs[2] + (v11 * ca.cos(q[3]))) - (params[0] * ((u[1] * u[3]) - (u[4] * u[0]))))),
-        ((v2 * v18) + ((v4 * v17) + (v1 * v14))),
+        (v19 * ((inputs[0] - (v7 * ca.sin(q[4]))) - (params[0] * ((u[2] * u[4]) - (u[1] * u[5]))))),
+        (v19 * ((inputs[1] + (v8 * ca.sin(q[3]))) - (params[0] * ((u[0] * u[5]) - (u[2] * u[3]))))),
+        (v19 * ((inputs[2] + (v8 * ca.cos(q[3]))) - (params[0] * ((u[1] * u[3]) - (u[0] * u[4]))))),
+        (((v1 * v12) + (v3 * v18)) + ((v14 * v17) * v16)),
         v18,
-        v17,
+        (v17 * v16),
     ]
     return _vector(out)
 
@@ -189,149 +189,146 @@ def jacobian_state(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (1.0 / params[1])
-    v2 = (params[4] * v1)
-    v3 = (params[2] - (params[4] * v2))
-    v4 = (v1 * params[6])
-    v5 = ((-params[5]) - (v2 * params[6]))
-    v6 = (1.0 / v3)
-    v7 = (v5 * v6)
-    v8 = ((params[3] - (params[6] * v4)) - (v5 * v7))
-    v9 = ca.cos(q[4])
-    v10 = ca.sin(q[5])
-    v11 = ca.sin(q[3])
-    v12 = ca.cos(q[3])
-    v13 = ca.cos(q[5])
-    v14 = ca.sin(q[4])
-    v15 = (v13 * v14)
-    v16 = ((v10 * v11) + (v12 * v15))
-    v17 = (v10 * v12)
-    v18 = (v11 * v15)
-    v19 = (v9 * v13)
-    v20 = ((u[1] * v11) + (v12 * u[2]))
-    v21 = (v13 * u[0])
-    v22 = (v12 * v13)
-    v23 = (v10 * v14)
-    v24 = (v11 * v23)
-    v25 = ((-v22) - v24)
-    v26 = (v11 * v13)
-    v27 = (v12 * v23)
-    v28 = (v10 * u[0])
-    v29 = (v18 - v17)
-    v30 = (v27 - v26)
-    v31 = (v9 * v10)
-    v32 = ca.tan(q[4])
-    v33 = ((v12 * u[4]) - (v11 * u[5]))
-    v34 = (v11 * u[4])
-    v35 = (v12 * u[5])
-    v36 = (v34 + v35)
-    v37 = (1.0 / v9)
-    v38 = (v9 * params[7])
-    v39 = (v14 * params[7])
-    v40 = (params[4] * u[3])
-    v41 = (params[6] * u[4])
-    v42 = (params[4] * u[5])
-    v43 = (v41 - v42)
-    v44 = (params[5] * u[5])
-    v45 = (params[2] * u[4])
-    v46 = (params[3] * u[5])
-    v47 = (params[5] * u[4])
-    v48 = (params[6] * u[3])
-    v49 = ((((v46 + (v2 * v43)) - v47) - (params[1] * u[5])) - (2.0 * v48))
-    v50 = ((((params[1] * u[4]) + (v44 + ((2.0 * v40) + (v4 * v43)))) - v45) - (v7 * v49))
-    v51 = (1.0 / v8)
-    v52 = (v4 * v51)
-    v53 = (v7 * v51)
-    v54 = ((v6 * v49) - (v50 * v53))
-    v55 = (params[1] * u[3])
-    v56 = (((params[2] * u[5]) + (v48 + (2.0 * v47))) - v46)
-    v57 = (params[6] * u[5])
-    v58 = (params[5] * u[3])
-    v59 = ((v42 + (v2 * v56)) - v58)
-    v60 = (params[4] * u[4])
-    v61 = (((((v55 + (v4 * v56)) - v57) - (params[2] * u[3])) - (v7 * v59)) - (2.0 * v60))
-    v62 = ((v6 * v59) - (v53 * v61))
-    v63 = (((v45 - v40) - (params[3] * u[4])) - (2.0 * v44))
-    v64 = (((params[3] * u[3]) + (v60 + ((2.0 * v57) + (v2 * v63)))) - v55)
-    v65 = (((v58 + (v4 * v63)) - v41) - (v7 * v64))
-    v66 = ((v6 * v64) - (v53 * v65))
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * (v4 * v4)))
+    v7 = ca.cos(q[4])
+    v8 = ca.cos(q[5])
+    v9 = ca.sin(q[5])
+    v10 = ca.sin(q[4])
+    v11 = ca.cos(q[3])
+    v12 = ca.sin(q[3])
+    v13 = (v8 * v10)
+    v14 = (v13 * v12)
+    v15 = (v9 * v11)
+    v16 = (v14 - v15)
+    v17 = ((v9 * v12) + (v13 * v11))
+    v18 = (v8 * v11)
+    v19 = (v9 * v10)
+    v20 = (v19 * v12)
+    v21 = (v19 * v11)
+    v22 = (v8 * v12)
+    v23 = (v21 - v22)
+    v24 = (u[0] * v8)
+    v25 = (u[0] * v9)
+    v26 = (u[4] * v12)
+    v27 = (u[5] * v11)
+    v28 = (v26 + v27)
+    v29 = ca.tan(q[4])
+    v30 = ((u[4] * v11) - (u[5] * v12))
+    v31 = (params[1] * u[3])
+    v32 = (params[4] * u[4])
+    v33 = (params[6] * u[5])
+    v34 = (params[2] * u[4])
+    v35 = (params[4] * u[3])
+    v36 = (params[5] * u[5])
+    v37 = (params[3] * u[5])
+    v38 = (params[6] * u[3])
+    v39 = (params[5] * u[4])
+    v40 = (params[7] * v7)
+    v41 = (params[7] * v10)
+    v42 = (params[6] * u[4])
+    v43 = (params[4] * u[5])
+    v44 = (v42 - v43)
+    v45 = ((((v37 + (v3 * v44)) - v39) - (params[1] * u[5])) - (2.0 * v38))
+    v46 = (v1 * params[6])
+    v47 = (v5 * v4)
+    v48 = (((((v36 + (params[1] * u[4])) + (v46 * v44)) + (2.0 * v35)) - v34) - (v47 * v45))
+    v49 = (1.0 / v6)
+    v50 = (v47 * v49)
+    v51 = ((v5 * v45) - (v50 * v48))
+    v52 = (v46 * v49)
+    v53 = (((v38 + (params[2] * u[5])) + (2.0 * v39)) - v37)
+    v54 = (params[5] * u[3])
+    v55 = ((v43 + (v3 * v53)) - v54)
+    v56 = (((((v31 + (v46 * v53)) - v33) - (params[2] * u[3])) - (v47 * v55)) - (2.0 * v32))
+    v57 = ((v5 * v55) - (v50 * v56))
+    v58 = (((v34 - v35) - (params[3] * u[4])) - (2.0 * v36))
+    v59 = ((((v32 + (params[3] * u[3])) + (v3 * v58)) + (2.0 * v33)) - v31)
+    v60 = (((v54 + (v46 * v58)) - v42) - (v47 * v59))
+    v61 = ((v5 * v59) - (v50 * v60))
+    v62 = ((-v18) - v20)
+    v63 = (1.0 / v7)
     out = [
         0.0,
         0.0,
         0.0,
-        ((u[1] * v16) + (u[2] * (v17 - v18))),
-        ((v19 * v20) - (v14 * v21)),
-        (((u[1] * v25) + (u[2] * (v26 - v27))) - (v9 * v28)),
-        v19,
-        v29,
+        ((u[1] * v17) + (u[2] * (v15 - v14))),
+        (((((u[1] * v8) * v7) * v12) + (((u[2] * v8) * v7) * v11)) - (v24 * v10)),
+        (((u[1] * v62) + (u[2] * (v22 - v21))) - (v25 * v7)),
+        (v8 * v7),
         v16,
+        v17,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        ((u[1] * v30) + (u[2] * v25)),
-        ((v20 * v31) - (v14 * v28)),
-        ((u[1] * v29) + ((v16 * u[2]) + (v9 * v21))),
-        v31,
-        (v22 + v24),
-        v30,
+        ((u[1] * v23) + (u[2] * v62)),
+        (((((u[1] * v9) * v7) * v12) + (((u[2] * v9) * v7) * v11)) - (v25 * v10)),
+        (((v24 * v7) + (u[1] * v16)) + (u[2] * v17)),
+        (v9 * v7),
+        (v18 + v20),
+        v23,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        (v9 * ((u[1] * v12) - (v11 * u[2]))),
-        ((-(v14 * v20)) - (v9 * u[0])),
+        (((u[1] * v7) * v11) - ((u[2] * v7) * v12)),
+        (((-((u[1] * v10) * v12)) - ((u[2] * v10) * v11)) - (u[0] * v7)),
         0.0,
-        (-v14),
-        (v9 * v11),
-        (v9 * v12),
-        0.0,
-        0.0,
+        (-v10),
+        (v7 * v12),
+        (v7 * v11),
         0.0,
         0.0,
         0.0,
         0.0,
-        (v32 * v33),
-        (v36 * (1.0 + (v32 * v32))),
+        0.0,
+        0.0,
+        (v29 * v30),
+        (v28 * ((v29 * v29) + 1.0)),
         0.0,
         0.0,
         0.0,
         0.0,
         1.0,
-        (v11 * v32),
-        (v12 * v32),
+        (v12 * v29),
+        (v11 * v29),
         0.0,
         0.0,
         0.0,
-        ((-v34) - v35),
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        v12,
-        (-v11),
-        0.0,
-        0.0,
-        0.0,
-        (v33 * v37),
-        (v37 * (v37 * (v14 * v36))),
+        ((-v26) - v27),
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        (v11 * v37),
-        (v12 * v37),
+        0.0,
+        v11,
+        (-v12),
+        0.0,
+        0.0,
+        0.0,
+        (v63 * v30),
+        (((v63 * v63) * v10) * v28),
         0.0,
         0.0,
         0.0,
         0.0,
-        (-v38),
+        0.0,
+        (v63 * v12),
+        (v63 * v11),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (-v40),
         0.0,
         0.0,
         u[5],
@@ -342,8 +339,8 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        (v12 * v38),
-        (-(v11 * v39)),
+        (v40 * v11),
+        (-(v41 * v12)),
         0.0,
         (-u[5]),
         0.0,
@@ -354,8 +351,8 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        (-(v11 * v38)),
-        (-(v12 * v39)),
+        (-(v40 * v12)),
+        (-(v41 * v11)),
         0.0,
         u[4],
         (-u[3]),
@@ -372,9 +369,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        ((v2 * v54) + ((v50 * v52) + (v1 * v43))),
-        ((v2 * v62) + ((v52 * v61) + (v1 * v56))),
-        ((v2 * v66) + ((v52 * v65) + (v1 * v63))),
+        (((v1 * v44) + (v3 * v51)) + (v52 * v48)),
+        (((v1 * v53) + (v3 * v57)) + (v52 * v56)),
+        (((v1 * v58) + (v3 * v61)) + (v52 * v60)),
         0.0,
         0.0,
         0.0,
@@ -384,9 +381,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v54,
-        v62,
-        v66,
+        v51,
+        v57,
+        v61,
         0.0,
         0.0,
         0.0,
@@ -396,9 +393,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        (v50 * v51),
-        (v51 * v61),
-        (v51 * v65),
+        (v49 * v48),
+        (v49 * v56),
+        (v49 * v60),
     ]
     return _matrix(out, 12, 12)
 
@@ -641,24 +638,23 @@ def jacobian_inputs(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (1.0 / params[1])
-    v2 = (params[4] * v1)
-    v3 = (params[2] - (params[4] * v2))
-    v4 = (v1 * params[6])
-    v5 = (1.0 / v3)
-    v6 = ((-params[5]) - (v2 * params[6]))
-    v7 = (v5 * (v6 * v6))
-    v8 = ((params[3] - (params[6] * v4)) - v7)
-    v9 = (1.0 / params[0])
-    v10 = (v2 * v5)
-    v11 = (v6 * v10)
-    v12 = (v4 - v11)
-    v13 = (1.0 / v8)
-    v14 = (v4 * v13)
-    v15 = (v5 * v13)
-    v16 = (v6 * v15)
-    v17 = (v10 - (v12 * v16))
-    v18 = (v5 + (v7 * v15))
-    v19 = (-v16)
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = (v4 * v4)
+    v7 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * v6))
+    v8 = (1.0 / params[0])
+    v9 = (1.0 / v7)
+    v10 = (v1 * params[6])
+    v11 = (v3 * v5)
+    v12 = (v11 * v4)
+    v13 = (v10 - v12)
+    v14 = ((v5 * v4) * v9)
+    v15 = (v11 - (v14 * v13))
+    v16 = (v10 * v9)
+    v17 = (-v14)
+    v18 = (v5 + (((v5 * v5) * v6) * v9))
     out = [
         0.0,
         0.0,
@@ -696,42 +692,42 @@ def jacobian_inputs(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v9,
+        v8,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        v9,
+        v8,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        v9,
+        v8,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        ((v2 * v17) + (v1 + (v12 * v14))),
-        ((v2 * v18) - (v4 * v16)),
-        (v14 - (v11 * v13)),
+        ((v1 + (v3 * v15)) + (v16 * v13)),
+        ((v3 * v18) - (((v10 * v5) * v4) * v9)),
+        (v16 - (v12 * v9)),
         0.0,
         0.0,
         0.0,
-        v17,
+        v15,
         v18,
-        v19,
+        v17,
         0.0,
         0.0,
         0.0,
-        (v12 * v13),
-        v19,
-        v13,
+        (v9 * v13),
+        v17,
+        v9,
     ]
     return _matrix(out, 12, 6)
 

@@ -93,43 +93,37 @@ def mass_matrix(t, q, u, params, specified, inputs):
 def forcing(t, q, u, params, specified, inputs):
     "Forcing f(q, u, t) of Kane's equations M u̇ = f."
     v0 = (params[0] * params[7])
-    v1 = (2.0 * v0)
-    v2 = (((u[4] * params[2]) - (u[3] * params[4])) - (u[5] * params[5]))
-    v3 = (((u[5] * params[3]) - (u[3] * params[6])) - (u[4] * params[5]))
-    v4 = (((u[3] * params[1]) - (u[4] * params[4])) - (u[5] * params[6]))
+    v1 = (((params[1] * u[3]) - (params[4] * u[4])) - (params[6] * u[5]))
+    v2 = (((params[2] * u[4]) - (params[4] * u[3])) - (params[5] * u[5]))
+    v3 = (((params[3] * u[5]) - (params[6] * u[3])) - (params[5] * u[4]))
     out = [
-        ((inputs[0] + (v1 * ((q[4] * q[6]) - (q[3] * q[5])))) - (params[0] * ((u[2] * u[4]) - (u[1] * u[5])))),
-        ((inputs[1] + (v1 * ((q[6] * q[5]) + (q[4] * q[3])))) - (params[0] * ((u[5] * u[0]) - (u[2] * u[3])))),
-        ((inputs[2] + (v0 * ((((q[3] * q[3]) + (q[6] * q[6])) - (q[4] * q[4])) - (q[5] * q[5])))) - (params[0] * ((u[1] * u[3]) - (u[4] * u[0])))),
+        ((inputs[0] + (v0 * (2.0 * ((q[4] * q[6]) - (q[3] * q[5]))))) - (params[0] * ((u[2] * u[4]) - (u[1] * u[5])))),
+        ((inputs[1] + (v0 * (2.0 * ((q[5] * q[6]) + (q[3] * q[4]))))) - (params[0] * ((u[0] * u[5]) - (u[2] * u[3])))),
+        ((inputs[2] + (v0 * ((((q[3] * q[3]) + (q[6] * q[6])) - (q[4] * q[4])) - (q[5] * q[5])))) - (params[0] * ((u[1] * u[3]) - (u[0] * u[4])))),
         ((inputs[3] + (u[5] * v2)) - (u[4] * v3)),
-        ((inputs[4] + (u[3] * v3)) - (u[5] * v4)),
-        ((inputs[5] + (u[4] * v4)) - (u[3] * v2)),
+        ((inputs[4] + (u[3] * v3)) - (u[5] * v1)),
+        ((inputs[5] + (u[4] * v1)) - (u[3] * v2)),
     ]
     return _vector(out)
 
 
 def qdot(t, q, u, params, specified, inputs):
     "Kinematic differential equations q̇ = W(q, t) u + w(q, t)."
-    v0 = (u[2] * 2.0)
-    v1 = (q[4] * q[6])
-    v2 = (q[3] * q[5])
-    v3 = (q[3] * q[3])
-    v4 = (q[5] * q[5])
-    v5 = (q[4] * q[4])
-    v6 = (q[6] * q[6])
-    v7 = (2.0 * u[1])
-    v8 = (q[4] * q[5])
-    v9 = (q[6] * q[3])
-    v10 = (q[6] * q[5])
-    v11 = (q[4] * q[3])
-    v12 = (2.0 * u[0])
-    v13 = (v3 - v5)
-    v14 = (v4 - v6)
+    v0 = (q[3] * q[3])
+    v1 = (q[4] * q[4])
+    v2 = (q[5] * q[5])
+    v3 = (q[6] * q[6])
+    v4 = (q[4] * q[5])
+    v5 = (q[3] * q[6])
+    v6 = (q[4] * q[6])
+    v7 = (q[3] * q[5])
+    v8 = (q[5] * q[6])
+    v9 = (q[3] * q[4])
     out = [
-        ((v7 * (v8 - v9)) + ((v0 * (v1 + v2)) + (u[0] * ((v3 - v4) + (v5 - v6))))),
-        ((u[1] * (v13 + v14)) + ((v0 * (v10 - v11)) + (v12 * (v8 + v9)))),
-        ((v7 * (v10 + v11)) + ((u[2] * (v13 - v14)) + (v12 * (v1 - v2)))),
-        (((q[5] * u[4]) + ((q[6] * u[5]) + (q[4] * u[3]))) * (-0.5)),
+        (((u[0] * (((v0 + v1) - v2) - v3)) + (u[1] * (2.0 * (v4 - v5)))) + (u[2] * (2.0 * (v6 + v7)))),
+        (((u[0] * (2.0 * (v4 + v5))) + (u[1] * (((v0 + v2) - v1) - v3))) + (u[2] * (2.0 * (v8 - v9)))),
+        (((u[0] * (2.0 * (v6 - v7))) + (u[1] * (2.0 * (v8 + v9)))) + (u[2] * (((v0 + v3) - v1) - v2))),
+        (-(0.5 * (((q[4] * u[3]) + (q[5] * u[4])) + (q[6] * u[5])))),
         (0.5 * (((q[3] * u[3]) + (q[5] * u[5])) - (q[6] * u[4]))),
         (0.5 * (((q[6] * u[3]) + (q[3] * u[4])) - (q[4] * u[5]))),
         (0.5 * (((q[4] * u[4]) + (q[3] * u[5])) - (q[5] * u[3]))),
@@ -141,30 +135,30 @@ def udot(t, q, u, params, specified, inputs):
     "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (1.0 / params[1])
-    v2 = (params[4] * v1)
-    v3 = (params[2] - (params[4] * v2))
-    v4 = (v1 * params[6])
-    v5 = ((-params[5]) - (v2 * params[6]))
-    v6 = (1.0 / v3)
-    v7 = (v5 * v6)
-    v8 = ((params[3] - (params[6] * v4)) - (v5 * v7))
-    v9 = (params[0] * params[7])
-    v10 = (2.0 * v9)
-    v11 = (1.0 / params[0])
-    v12 = (((params[2] * u[4]) - (params[4] * u[3])) - (params[5] * u[5]))
-    v13 = (((params[3] * u[5]) - (params[6] * u[3])) - (params[5] * u[4]))
-    v14 = ((inputs[3] + (u[5] * v12)) - (u[4] * v13))
-    v15 = (((params[1] * u[3]) - (params[4] * u[4])) - (params[6] * u[5]))
-    v16 = (((u[3] * v13) + ((v2 * v14) + inputs[4])) - (u[5] * v15))
-    v17 = (((((u[4] * v15) + ((v4 * v14) + inputs[5])) - (u[3] * v12)) - (v7 * v16)) * (1.0 / v8))
-    v18 = ((v6 * v16) - (v7 * v17))
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * (v4 * v4)))
+    v7 = (params[0] * params[7])
+    v8 = (((params[1] * u[3]) - (params[4] * u[4])) - (params[6] * u[5]))
+    v9 = (((params[2] * u[4]) - (params[4] * u[3])) - (params[5] * u[5]))
+    v10 = (((params[3] * u[5]) - (params[6] * u[3])) - (params[5] * u[4]))
+    v11 = ((inputs[3] + (u[5] * v9)) - (u[4] * v10))
+    v12 = (((inputs[4] + (u[3] * v10)) + (v3 * v11)) - (u[5] * v8))
+    v13 = (v1 * params[6])
+    v14 = (v5 * v4)
+    v15 = ((((inputs[5] + (u[4] * v8)) + (v13 * v11)) - (u[3] * v9)) - (v14 * v12))
+    v16 = (1.0 / v6)
+    v17 = ((v5 * v12) - ((v14 * v16) * v15))
+    v18 = (1.0 / params[0])
     out = [
-        (((inputs[0] + (v10 * ((q[4] * q[6]) - (q[3] * q[5])))) - (params[0] * ((u[2] * u[4]) - (u[1] * u[5])))) * v11),
-        (v11 * ((inputs[1] + (v10 * ((q[6] * q[5]) + (q[4] * q[3])))) - (params[0] * ((u[5] * u[0]) - (u[2] * u[3]))))),
-        (v11 * ((inputs[2] + (v9 * ((((q[3] * q[3]) + (q[6] * q[6])) - (q[4] * q[4])) - (q[5] * q[5])))) - (params[0] * ((u[1] * u[3]) - (u[4] * u[0]))))),
-        ((v2 * v18) + ((v4 * v17) + (v1 * v14))),
-        v18,
+        (v18 * ((inputs[0] + (v7 * (2.0 * ((q[4] * q[6]) - (q[3] * q[5]))))) - (params[0] * ((u[2] * u[4]) - (u[1] * u[5]))))),
+        (v18 * ((inputs[1] + (v7 * (2.0 * ((q[5] * q[6]) + (q[3] * q[4]))))) - (params[0] * ((u[0] * u[5]) - (u[2] * u[3]))))),
+        (v18 * ((inputs[2] + (v7 * ((((q[3] * q[3]) + (q[6] * q[6])) - (q[4] * q[4])) - (q[5] * q[5])))) - (params[0] * ((u[1] * u[3]) - (u[0] * u[4]))))),
+        (((v1 * v11) + (v3 * v17)) + ((v13 * v16) * v15)),
         v17,
+        (v16 * v15),
     ]
     return _vector(out)
 
@@ -195,42 +189,40 @@ def solve(m, f):
 
 def outputs(t, q, u, params, specified, inputs):
     "The declared outputs."
-    v0 = (q[5] * q[6])
-    v1 = (q[3] * q[4])
-    v2 = (2.0 * (v0 + v1))
-    v3 = (q[3] * q[3])
-    v4 = (q[4] * q[4])
-    v5 = (v3 - v4)
-    v6 = (q[5] * q[5])
-    v7 = (q[6] * q[6])
-    v8 = (v6 - v7)
-    v9 = (v5 - v8)
-    v10 = (q[5] * q[3])
-    v11 = (q[6] * q[4])
-    v12 = ((v3 - v6) + (v4 - v7))
-    v13 = (q[5] * q[4])
-    v14 = (q[6] * q[3])
-    v15 = (2.0 * (v13 + v14))
+    v0 = (q[3] * q[3])
+    v1 = (q[4] * q[4])
+    v2 = (q[5] * q[5])
+    v3 = (q[6] * q[6])
+    v4 = (((v0 + v1) - v2) - v3)
+    v5 = (((v0 + v3) - v1) - v2)
+    v6 = (q[4] * q[5])
+    v7 = (q[3] * q[6])
+    v8 = (q[4] * q[6])
+    v9 = (q[3] * q[5])
+    v10 = (2.0 * (v6 + v7))
+    v11 = (q[5] * q[6])
+    v12 = (q[3] * q[4])
+    v13 = (2.0 * (v11 + v12))
     out = [
-        ca.atan2(v2, v9),
-        ca.atan2((2.0 * (v10 - v11)), ca.sqrt(((v12 * v12) + (v15 * v15)))),
-        ca.atan2(v15, v12),
-        v12,
-        (2.0 * (v13 - v14)),
-        (2.0 * (v10 + v11)),
-        v15,
-        (v5 + v8),
-        (2.0 * (v0 - v1)),
-        (2.0 * (v11 - v10)),
-        v2,
-        v9,
+        ca.atan2(v13, v5),
+        ca.atan2((2.0 * (v9 - v8)), ca.sqrt(((v4 * v4) + (v10 * v10)))),
+        ca.atan2(v10, v4),
+        v4,
+        (2.0 * (v6 - v7)),
+        (2.0 * (v8 + v9)),
+        v10,
+        (((v0 + v2) - v1) - v3),
+        (2.0 * (v11 - v12)),
+        (2.0 * (v8 - v9)),
+        v13,
+        v5,
     ]
     return _vector(out)
 
 
 def normalized_q(t, q, u, params, specified, inputs):
     "q with every quaternion (Euler parameters) divided by its norm, the other coordinates unchanged: renormalise the state with it after an integration step if the drift of the norm matters (the equations integrate ė = ½ e ⊗ ω without enforcing |e| = 1)."
-    v0 = ca.sqrt(((q[6] * q[6]) + ((q[5] * q[5]) + ((q[3] * q[3]) + (q[4] * q[4])))))
+    v0 = ca.sqrt(((((q[3] * q[3]) + (q[4] * q[4])) + (q[5] * q[5])) + (q[6] * q[6])))
     out = [
         q[0],
         q[1],
@@ -247,112 +239,109 @@ def jacobian_state(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (1.0 / params[1])
-    v2 = (params[4] * v1)
-    v3 = (params[2] - (params[4] * v2))
-    v4 = (v1 * params[6])
-    v5 = ((-params[5]) - (v2 * params[6]))
-    v6 = (1.0 / v3)
-    v7 = (v5 * v6)
-    v8 = ((params[3] - (params[6] * v4)) - (v5 * v7))
-    v9 = (2.0 * (((q[3] * u[0]) + (q[5] * u[2])) - (q[6] * u[1])))
-    v10 = (2.0 * ((q[5] * u[1]) + ((u[2] * q[6]) + (u[0] * q[4]))))
-    v11 = (2.0 * (((u[1] * q[4]) + (q[3] * u[2])) - (u[0] * q[5])))
-    v12 = (2.0 * (((u[0] * q[6]) + (q[3] * u[1])) - (u[2] * q[4])))
-    v13 = (q[3] * q[3])
-    v14 = (q[5] * q[5])
-    v15 = (q[4] * q[4])
-    v16 = (q[6] * q[6])
-    v17 = (q[5] * q[4])
-    v18 = (q[3] * q[6])
-    v19 = (q[6] * q[4])
-    v20 = (q[3] * q[5])
-    v21 = (v13 - v15)
-    v22 = (v14 - v16)
-    v23 = (q[5] * q[6])
-    v24 = (q[3] * q[4])
-    v25 = (0.5 * u[3])
-    v26 = (-v25)
-    v27 = (0.5 * u[4])
-    v28 = (-v27)
-    v29 = (0.5 * u[5])
-    v30 = (-v29)
-    v31 = (q[4] * 0.5)
-    v32 = (-v31)
-    v33 = (q[5] * 0.5)
-    v34 = (-v33)
-    v35 = (q[6] * 0.5)
-    v36 = (-v35)
-    v37 = (q[3] * 0.5)
-    v38 = (2.0 * params[7])
-    v39 = (q[5] * v38)
-    v40 = (-v39)
-    v41 = (q[6] * v38)
-    v42 = (q[3] * v38)
-    v43 = (q[4] * v38)
-    v44 = (params[4] * u[3])
-    v45 = (params[6] * u[4])
-    v46 = (params[4] * u[5])
-    v47 = (v45 - v46)
-    v48 = (params[5] * u[5])
-    v49 = (params[2] * u[4])
-    v50 = (params[3] * u[5])
-    v51 = (params[5] * u[4])
-    v52 = (params[6] * u[3])
-    v53 = ((((v50 + (v2 * v47)) - v51) - (params[1] * u[5])) - (2.0 * v52))
-    v54 = ((((params[1] * u[4]) + (v48 + ((2.0 * v44) + (v4 * v47)))) - v49) - (v7 * v53))
-    v55 = (1.0 / v8)
-    v56 = (v4 * v55)
-    v57 = (v7 * v55)
-    v58 = ((v6 * v53) - (v54 * v57))
-    v59 = (params[1] * u[3])
-    v60 = (((params[2] * u[5]) + (v52 + (2.0 * v51))) - v50)
-    v61 = (params[6] * u[5])
-    v62 = (params[5] * u[3])
-    v63 = ((v46 + (v2 * v60)) - v62)
-    v64 = (params[4] * u[4])
-    v65 = (((((v59 + (v4 * v60)) - v61) - (params[2] * u[3])) - (v7 * v63)) - (2.0 * v64))
-    v66 = ((v6 * v63) - (v57 * v65))
-    v67 = (((v49 - v44) - (params[3] * u[4])) - (2.0 * v48))
-    v68 = (((params[3] * u[3]) + (v64 + ((2.0 * v61) + (v2 * v67)))) - v59)
-    v69 = (((v62 + (v4 * v67)) - v45) - (v7 * v68))
-    v70 = ((v6 * v68) - (v57 * v69))
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * (v4 * v4)))
+    v7 = (q[3] * q[3])
+    v8 = (q[4] * q[4])
+    v9 = (q[5] * q[5])
+    v10 = (q[6] * q[6])
+    v11 = (q[4] * q[5])
+    v12 = (q[3] * q[6])
+    v13 = (q[4] * q[6])
+    v14 = (q[3] * q[5])
+    v15 = (q[5] * q[6])
+    v16 = (q[3] * q[4])
+    v17 = (params[1] * u[3])
+    v18 = (params[4] * u[4])
+    v19 = (params[6] * u[5])
+    v20 = (params[2] * u[4])
+    v21 = (params[4] * u[3])
+    v22 = (params[5] * u[5])
+    v23 = (params[3] * u[5])
+    v24 = (params[6] * u[3])
+    v25 = (params[5] * u[4])
+    v26 = (2.0 * (params[7] * q[3]))
+    v27 = (2.0 * (params[7] * q[4]))
+    v28 = (2.0 * (params[7] * q[5]))
+    v29 = (-v28)
+    v30 = (2.0 * (params[7] * q[6]))
+    v31 = (params[6] * u[4])
+    v32 = (params[4] * u[5])
+    v33 = (v31 - v32)
+    v34 = ((((v23 + (v3 * v33)) - v25) - (params[1] * u[5])) - (2.0 * v24))
+    v35 = (v1 * params[6])
+    v36 = (v5 * v4)
+    v37 = (((((v22 + (params[1] * u[4])) + (v35 * v33)) + (2.0 * v21)) - v20) - (v36 * v34))
+    v38 = (1.0 / v6)
+    v39 = (v36 * v38)
+    v40 = ((v5 * v34) - (v39 * v37))
+    v41 = (v35 * v38)
+    v42 = (((v24 + (params[2] * u[5])) + (2.0 * v25)) - v23)
+    v43 = (params[5] * u[3])
+    v44 = ((v32 + (v3 * v42)) - v43)
+    v45 = (((((v17 + (v35 * v42)) - v19) - (params[2] * u[3])) - (v36 * v44)) - (2.0 * v18))
+    v46 = ((v5 * v44) - (v39 * v45))
+    v47 = (((v20 - v21) - (params[3] * u[4])) - (2.0 * v22))
+    v48 = ((((v18 + (params[3] * u[3])) + (v3 * v47)) + (2.0 * v19)) - v17)
+    v49 = (((v43 + (v35 * v47)) - v31) - (v36 * v48))
+    v50 = ((v5 * v48) - (v39 * v49))
+    v51 = (2.0 * (((q[3] * u[0]) + (q[5] * u[2])) - (q[6] * u[1])))
+    v52 = (2.0 * (((q[4] * u[0]) + (q[5] * u[1])) + (q[6] * u[2])))
+    v53 = (2.0 * (((q[4] * u[1]) + (q[3] * u[2])) - (q[5] * u[0])))
+    v54 = (2.0 * (((q[6] * u[0]) + (q[3] * u[1])) - (q[4] * u[2])))
+    v55 = (0.5 * u[3])
+    v56 = (-v55)
+    v57 = (0.5 * u[4])
+    v58 = (-v57)
+    v59 = (0.5 * u[5])
+    v60 = (-v59)
+    v61 = (0.5 * q[4])
+    v62 = (-v61)
+    v63 = (0.5 * q[5])
+    v64 = (-v63)
+    v65 = (0.5 * q[6])
+    v66 = (-v65)
+    v67 = (0.5 * q[3])
     out = [
         0.0,
         0.0,
         0.0,
-        v9,
-        v10,
-        v11,
-        (-v12),
-        ((v13 - v14) + (v15 - v16)),
-        (2.0 * (v17 - v18)),
-        (2.0 * (v19 + v20)),
+        v51,
+        v52,
+        v53,
+        (-v54),
+        (((v7 + v8) - v9) - v10),
+        (2.0 * (v11 - v12)),
+        (2.0 * (v13 + v14)),
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        v12,
-        (-v11),
-        v10,
-        v9,
-        (2.0 * (v17 + v18)),
-        (v21 + v22),
-        (2.0 * (v23 - v24)),
+        v54,
+        (-v53),
+        v52,
+        v51,
+        (2.0 * (v11 + v12)),
+        (((v7 + v9) - v8) - v10),
+        (2.0 * (v15 - v16)),
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        v11,
-        v12,
-        (-v9),
-        v10,
-        (2.0 * (v19 - v20)),
-        (2.0 * (v23 + v24)),
-        (v21 - v22),
+        v53,
+        v54,
+        (-v51),
+        v52,
+        (2.0 * (v13 - v14)),
+        (2.0 * (v15 + v16)),
+        (((v7 + v10) - v8) - v9),
         0.0,
         0.0,
         0.0,
@@ -360,61 +349,61 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v26,
-        v28,
-        v30,
+        v56,
+        v58,
+        v60,
         0.0,
         0.0,
         0.0,
-        v32,
-        v34,
-        v36,
+        v62,
+        v64,
+        v66,
         0.0,
         0.0,
         0.0,
-        v25,
+        v55,
+        0.0,
+        v59,
+        v58,
+        0.0,
+        0.0,
+        0.0,
+        v67,
+        v66,
+        v63,
+        0.0,
+        0.0,
+        0.0,
+        v57,
+        v60,
+        0.0,
+        v55,
+        0.0,
+        0.0,
+        0.0,
+        v65,
+        v67,
+        v62,
+        0.0,
+        0.0,
+        0.0,
+        v59,
+        v57,
+        v56,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v64,
+        v61,
+        v67,
+        0.0,
+        0.0,
         0.0,
         v29,
-        v28,
-        0.0,
-        0.0,
-        0.0,
-        v37,
-        v36,
-        v33,
-        0.0,
-        0.0,
-        0.0,
-        v27,
         v30,
-        0.0,
-        v25,
-        0.0,
-        0.0,
-        0.0,
-        v35,
-        v37,
-        v32,
-        0.0,
-        0.0,
-        0.0,
-        v29,
+        (-v26),
         v27,
-        v26,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        v34,
-        v31,
-        v37,
-        0.0,
-        0.0,
-        0.0,
-        v40,
-        v41,
-        (-v42),
-        v43,
         0.0,
         u[5],
         (-u[4]),
@@ -424,10 +413,10 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v43,
-        v42,
-        v41,
-        v39,
+        v27,
+        v26,
+        v30,
+        v28,
         (-u[5]),
         0.0,
         u[3],
@@ -437,10 +426,10 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v42,
-        (-v43),
-        v40,
-        v41,
+        v26,
+        (-v27),
+        v29,
+        v30,
         u[4],
         (-u[3]),
         0.0,
@@ -457,9 +446,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        ((v2 * v58) + ((v54 * v56) + (v1 * v47))),
-        ((v2 * v66) + ((v56 * v65) + (v1 * v60))),
-        ((v2 * v70) + ((v56 * v69) + (v1 * v67))),
+        (((v1 * v33) + (v3 * v40)) + (v41 * v37)),
+        (((v1 * v42) + (v3 * v46)) + (v41 * v45)),
+        (((v1 * v47) + (v3 * v50)) + (v41 * v49)),
         0.0,
         0.0,
         0.0,
@@ -470,9 +459,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v58,
-        v66,
-        v70,
+        v40,
+        v46,
+        v50,
         0.0,
         0.0,
         0.0,
@@ -483,9 +472,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        (v54 * v55),
-        (v55 * v65),
-        (v55 * v69),
+        (v38 * v37),
+        (v38 * v45),
+        (v38 * v49),
     ]
     return _matrix(out, 13, 13)
 
@@ -753,24 +742,23 @@ def jacobian_inputs(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (1.0 / params[1])
-    v2 = (params[4] * v1)
-    v3 = (params[2] - (params[4] * v2))
-    v4 = (v1 * params[6])
-    v5 = (1.0 / v3)
-    v6 = ((-params[5]) - (v2 * params[6]))
-    v7 = (v5 * (v6 * v6))
-    v8 = ((params[3] - (params[6] * v4)) - v7)
-    v9 = (1.0 / params[0])
-    v10 = (v2 * v5)
-    v11 = (v6 * v10)
-    v12 = (v4 - v11)
-    v13 = (1.0 / v8)
-    v14 = (v4 * v13)
-    v15 = (v5 * v13)
-    v16 = (v6 * v15)
-    v17 = (v10 - (v12 * v16))
-    v18 = (v5 + (v7 * v15))
-    v19 = (-v16)
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = (v4 * v4)
+    v7 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * v6))
+    v8 = (1.0 / params[0])
+    v9 = (1.0 / v7)
+    v10 = (v1 * params[6])
+    v11 = (v3 * v5)
+    v12 = (v11 * v4)
+    v13 = (v10 - v12)
+    v14 = ((v5 * v4) * v9)
+    v15 = (v11 - (v14 * v13))
+    v16 = (v10 * v9)
+    v17 = (-v14)
+    v18 = (v5 + (((v5 * v5) * v6) * v9))
     out = [
         0.0,
         0.0,
@@ -814,42 +802,42 @@ def jacobian_inputs(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v9,
+        v8,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        v9,
+        v8,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        v9,
+        v8,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        ((v2 * v17) + (v1 + (v12 * v14))),
-        ((v2 * v18) - (v4 * v16)),
-        (v14 - (v11 * v13)),
+        ((v1 + (v3 * v15)) + (v16 * v13)),
+        ((v3 * v18) - (((v10 * v5) * v4) * v9)),
+        (v16 - (v12 * v9)),
         0.0,
         0.0,
         0.0,
-        v17,
+        v15,
         v18,
-        v19,
+        v17,
         0.0,
         0.0,
         0.0,
-        (v12 * v13),
-        v19,
-        v13,
+        (v9 * v13),
+        v17,
+        v9,
     ]
     return _matrix(out, 13, 6)
 

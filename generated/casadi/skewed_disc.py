@@ -48,7 +48,7 @@ def mass_matrix(t, q, u, params, specified, inputs):
     v0 = ca.cos(params[4])
     v1 = ca.sin(params[4])
     out = [
-        ((params[0] * (params[3] * params[3])) + ((params[2] * (v0 * v0)) + (params[1] * (v1 * v1)))),
+        (((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))) + (params[0] * (params[3] * params[3]))),
     ]
     return _matrix(out, 1, 1)
 
@@ -73,7 +73,7 @@ def udot(t, q, u, params, specified, inputs):
     "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = ca.cos(params[4])
     v1 = ca.sin(params[4])
-    v2 = ((params[0] * (params[3] * params[3])) + ((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))))
+    v2 = (((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))) + (params[0] * (params[3] * params[3])))
     out = [
         (inputs[0] / v2),
     ]
@@ -90,27 +90,25 @@ def solve(m, f):
 
 def constraint_forces(t, q, u, params, specified, inputs):
     "Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
-    v0 = (params[0] * params[3])
-    v1 = ca.cos(params[4])
-    v2 = ca.sin(params[4])
-    v3 = ((v2 * (params[1] * v2)) + ((params[3] * v0) + (v1 * (params[2] * v1))))
-    v4 = ca.cos(q[0])
+    v0 = ca.cos(params[4])
+    v1 = ca.sin(params[4])
+    v2 = (((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))) + (params[0] * (params[3] * params[3])))
+    v3 = ca.cos(q[0])
+    v4 = ca.sin(q[0])
     v5 = (u[0] * u[0])
     v6 = (params[3] * v5)
-    v7 = (1.0 / v3)
-    v8 = (v7 * (params[3] * inputs[0]))
-    v9 = ca.sin(q[0])
-    v10 = ((-(v4 * v6)) - (v8 * v9))
-    v11 = (params[0] * v4)
-    v12 = ((v4 * v8) - (v6 * v9))
-    v13 = (params[0] * v9)
-    v14 = (v1 * v2)
+    v7 = (1.0 / v2)
+    v8 = (params[3] * inputs[0])
+    v9 = (((v8 * v3) * v7) - (v6 * v4))
+    v10 = ((-(v6 * v3)) - ((v8 * v4) * v7))
+    v11 = (params[0] * v3)
+    v12 = (params[0] * v4)
     out = [
-        ((v10 * v11) + (v12 * v13)),
-        ((v11 * v12) - (v10 * v13)),
+        ((v11 * v10) + (v12 * v9)),
+        ((v11 * v9) - (v12 * v10)),
         (params[0] * params[5]),
-        ((params[2] - params[1]) * (v5 * v14)),
-        (((params[1] - params[2]) * (inputs[0] * (v7 * v14))) - (v0 * params[5])),
+        ((((params[2] * v5) * v0) * v1) - (((params[1] * v5) * v0) * v1)),
+        ((((((params[1] * inputs[0]) * v0) * v1) * v7) - ((params[0] * params[3]) * params[5])) - ((((params[2] * inputs[0]) * v0) * v1) * v7)),
     ]
     return _vector(out)
 
@@ -119,7 +117,7 @@ def jacobian_state(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = ca.cos(params[4])
     v1 = ca.sin(params[4])
-    v2 = ((params[0] * (params[3] * params[3])) + ((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))))
+    v2 = (((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))) + (params[0] * (params[3] * params[3])))
     out = [
         0.0,
         1.0,
@@ -157,7 +155,7 @@ def jacobian_inputs(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = ca.cos(params[4])
     v1 = ca.sin(params[4])
-    v2 = ((params[0] * (params[3] * params[3])) + ((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))))
+    v2 = (((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))) + (params[0] * (params[3] * params[3])))
     out = [
         0.0,
         (1.0 / v2),

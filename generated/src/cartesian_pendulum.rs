@@ -100,8 +100,8 @@ pub fn forcing<T: Real>(
     let [ux] = *u;
     let [m, _, g] = *params;
     let t0 = T::lit(1.0) / y;
-    let t1 = t0 * x;
-    [-(t1 * -(m * (g + -((T::lit(1.0) + t1 * t1) * (t0 * (ux * ux))))))]
+    let t1 = ux * ux;
+    [-(x * t0 * (-(m * g) - m * (-(t0 * t1) - x * x * (t0 * (t0 * t0)) * t1)))]
 }
 /// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -115,8 +115,8 @@ pub fn qdot<T: Real>(
 ) -> Result<[T; 2], crate::real::KernelError> {
     let [x, y] = *q;
     let [ux] = *u;
-    let t0 = (y * T::lit(2.0)).abs();
-    let t1 = t0 - (t0 + (x * T::lit(2.0)).abs()) * T::singular_tolerance();
+    let t0 = (T::lit(2.0) * y).abs();
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
@@ -144,16 +144,18 @@ pub fn udot<T: Real>(
             index: 0,
         });
     }
-    let t2 = T::lit(1.0) / y;
-    let t3 = x * x * (t2 * t2);
-    let t4 = m + m * t3;
-    let t5 = t4 - t4 * T::pivot_tolerance();
-    if !T::positive(t5) {
+    let t2 = x * x;
+    let t3 = T::lit(1.0) / y;
+    let t4 = t3 * t3;
+    let t5 = m + m * t2 * t4;
+    let t6 = t5 - t5 * T::pivot_tolerance();
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    Ok([-(t2 * (x * -(m * (g + -((T::lit(1.0) + t3) * (t2 * (ux * ux)))))) / t4)])
+    let t7 = ux * ux;
+    Ok([-(x * t3 * (-(m * g) - m * (-(t3 * t7) - t2 * (t3 * t4) * t7)) / t5)])
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -183,8 +185,8 @@ pub fn dependent_speeds<T: Real>(
 ) -> Result<[T; 1], crate::real::KernelError> {
     let [x, y] = *q;
     let [ux] = *u;
-    let t0 = (y * T::lit(2.0)).abs();
-    let t1 = t0 - (t0 + (x * T::lit(2.0)).abs()) * T::singular_tolerance();
+    let t0 = (T::lit(2.0) * y).abs();
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
@@ -220,42 +222,41 @@ pub fn jacobian_state<T: Real>(
     let [ux] = *u;
     let [m, _, g] = *params;
     let t0 = (T::lit(2.0) * y).abs();
-    let t1 = T::lit(2.0) * x;
-    let t2 = t0 - (t0 + t1.abs()) * T::singular_tolerance();
-    if !T::positive(t2) {
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
+    let t2 = x * x;
     let t3 = T::lit(1.0) / y;
     let t4 = t3 * t3;
-    let t5 = x * x;
-    let t6 = m * t5;
-    let t7 = m + t4 * t6;
-    let t8 = t7 - t7 * T::pivot_tolerance();
-    if !T::positive(t8) {
+    let t5 = m * t2;
+    let t6 = m + t5 * t4;
+    let t7 = t6 - t6 * T::pivot_tolerance();
+    if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t9 = t3 * ux;
-    let t10 = x * t4;
-    let t11 = T::lit(1.0) / t7;
-    let t12 = ux * ux;
-    let t13 = t3 * t4;
-    let t14 = t5 * t13;
-    let t15 = -(m * (g + -(t12 * (t3 + t14))));
-    let t16 = t4 * t4;
-    let t17 = t3 * (x * m);
+    let t8 = ux * ux;
+    let t9 = t3 * t4;
+    let t10 = t2 * t9;
+    let t11 = -(m * g) - m * (-(t3 * t8) - t10 * t8);
+    let t12 = t4 * t4;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = x * t4;
+    let t15 = m * x * t3;
+    let t16 = t3 * ux;
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(1.0)],
-        [-t9, ux * t10, -(x * t3)],
+        [-t16, t14 * ux, -(x * t3)],
         [
-            t11 * (T::lit(2.0) * (t6 * (t13 * (t11 * t15) - t12 * t16)) - t3 * t15),
-            t11
-                * (t15 * (t10 - t1 * (t6 * (t11 * t16)))
-                    + t12 * (t4 + T::lit(3.0) * (t5 * t16)) * t17),
-            -(t17 * (T::lit(2.0) * t11 * (t9 + ux * t14))),
+            t13 * (T::lit(2.0) * (t5 * t9 * t13 * t11 - t5 * t12 * t8) - t3 * t11),
+            t13
+                * (t14 * t11 + t15 * (t4 * t8 + T::lit(3.0) * (t2 * t12 * t8))
+                    - T::lit(2.0) * (m * (x * t2) * t12 * t13 * t11)),
+            t15 * t13 * -(T::lit(2.0) * (t16 + t10 * ux)),
         ],
     ])
 }

@@ -85,7 +85,7 @@ pub fn mass_matrix<T: Real>(
 ) -> [[T; 1]; 1] {
     let [M, m, L, _] = *params;
     let [r, _, _] = *specified;
-    [[m * (r * r) + M * (L * L) * T::lit(0.3333333333333333)]]
+    [[T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r)]]
 }
 /// Forcing f(q, u, t) of Kane's equations M u̇ = f.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -101,10 +101,10 @@ pub fn forcing<T: Real>(
     let [w] = *u;
     let [M, m, L, g] = *params;
     let [r, r_dot, _] = *specified;
-    let t0 = r * m;
+    let t0 = theta.sin();
     [
-        -((L * (T::lit(0.5) * M) + t0) * (theta.sin() * g))
-            - w * (t0 * (T::lit(2.0) * r_dot)),
+        -(T::lit(0.5) * (M * L * g * t0)) - m * g * r * t0
+            - T::lit(2.0) * (m * w * r * r_dot),
     ]
 }
 /// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
@@ -134,18 +134,17 @@ pub fn udot<T: Real>(
     let [w] = *u;
     let [M, m, L, g] = *params;
     let [r, r_dot, _] = *specified;
-    let t0 = r * m;
-    let t1 = M * L;
-    let t2 = r * t0 + L * (T::lit(0.3333333333333333) * t1);
-    let t3 = t2 - t2 * T::pivot_tolerance();
-    if !T::positive(t3) {
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
+    let t2 = theta.sin();
     Ok([
-        (-((t0 + t1 * T::lit(0.5)) * (theta.sin() * g))
-            - w * (t0 * (T::lit(2.0) * r_dot))) / t2,
+        (-(T::lit(0.5) * (M * L * g * t2)) - m * g * r * t2
+            - T::lit(2.0) * (m * w * r * r_dot)) / t0,
     ])
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -178,27 +177,22 @@ pub fn constraint_forces<T: Real>(
     let [w] = *u;
     let [M, m, L, g] = *params;
     let [r, r_dot, r_ddot] = *specified;
-    let t0 = m * r;
-    let t1 = M * L;
-    let t2 = r * t0 + L * (T::lit(0.3333333333333333) * t1);
-    let t3 = t2 - t2 * T::pivot_tolerance();
-    if !T::positive(t3) {
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t4 = m * g;
-    let t5 = theta.sin();
-    let t6 = t4 * t5;
-    let t7 = w * r_dot;
-    Ok([
-        -(theta.cos() * t4) - m * (w * (r * w) - r_ddot),
-        t6
-            + m
-                * (r
-                    * (-(t1 * (g * (t5 * T::lit(0.5)))) - r * t6
-                        - t7 * (t0 * T::lit(2.0))) / t2 + T::lit(2.0) * t7),
-    ])
+    let t2 = theta.sin();
+    let t3 = m * g;
+    let t4 = t3 * t2
+        + m
+            * (T::lit(2.0) * (w * r_dot)
+                + r
+                    * (-(T::lit(0.5) * (M * L * g * t2)) - t3 * r * t2
+                        - T::lit(2.0) * (m * w * r * r_dot)) / t0);
+    Ok([-(t3 * theta.cos()) - m * (w * w * r - r_ddot), t4])
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -213,21 +207,20 @@ pub fn jacobian_state<T: Real>(
     let [theta] = *q;
     let [M, m, L, g] = *params;
     let [r, r_dot, _] = *specified;
-    let t0 = r * m;
-    let t1 = M * L;
-    let t2 = r * t0 + L * (T::lit(0.3333333333333333) * t1);
-    let t3 = t2 - t2 * T::pivot_tolerance();
-    if !T::positive(t3) {
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t4 = T::lit(1.0) / t2;
+    let t2 = theta.cos();
+    let t3 = T::lit(1.0) / t0;
     Ok([
         [T::lit(0.0), T::lit(1.0)],
         [
-            -((t0 + t1 * T::lit(0.5)) * (theta.cos() * g)) * t4,
-            t0 * (r_dot * (t4 * T::lit(-2.0))),
+            t3 * (-(T::lit(0.5) * (M * L * g * t2)) - m * g * r * t2),
+            -(T::lit(2.0) * (m * r * r_dot * t3)),
         ],
     ])
 }

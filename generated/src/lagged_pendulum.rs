@@ -101,7 +101,7 @@ pub fn forcing<T: Real>(
 ) -> [T; 1] {
     let [theta, T_] = *q;
     let [m, l, g, _] = *params;
-    [T_ - theta.sin() * (g * (m * l))]
+    [T_ - m * l * g * theta.sin()]
 }
 /// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -131,15 +131,14 @@ pub fn udot<T: Real>(
 ) -> Result<[T; 1], crate::real::KernelError> {
     let [theta, T_] = *q;
     let [m, l, g, _] = *params;
-    let t0 = m * l;
-    let t1 = l * t0;
-    let t2 = t1 - t1 * T::pivot_tolerance();
-    if !T::positive(t2) {
+    let t0 = m * (l * l);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    Ok([(T_ - t0 * (theta.sin() * g)) / t1])
+    Ok([(T_ - m * l * g * theta.sin()) / t0])
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -194,7 +193,7 @@ pub fn jacobian_state<T: Real>(
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(1.0)],
         [T::lit(0.0), -(T::lit(1.0) / tau), T::lit(0.0)],
-        [-(theta.cos() * (g * t2)), t2 * t2 / m, T::lit(0.0)],
+        [-(t2 * g * theta.cos()), t2 * t2 / m, T::lit(0.0)],
     ])
 }
 /// ∂[q̇; u̇]/∂q (row-major): the first 2 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).

@@ -174,69 +174,66 @@ pub fn mass_matrix<T: Real>(
     let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, _] = *params;
     let [Delta1, _, _, Delta2, _, _, Delta3, _, _, Delta4, _, _] = *specified;
     let t0 = M_F + T::lit(4.0) * M_W;
-    let t1 = Delta3 + Delta4;
-    let t2 = T::lit(1.5968) + t1;
-    let t3 = M_W * t2;
+    let t1 = -Delta1;
+    let t2 = t1 - T::lit(0.9);
+    let t3 = t1 - Delta2 - T::lit(1.5968);
     let t4 = Delta3 + T::lit(0.9);
-    let t5 = M_W * t4;
-    let t6 = -Delta1;
-    let t7 = t6 - T::lit(0.9);
-    let t8 = M_W * t7;
-    let t9 = t6 - Delta2 - T::lit(1.5968);
-    let t10 = M_W * t9;
-    let t11 = T::lit(0.7648421872844885) * (t10 + (t8 + (t3 + t5)));
-    let t12 = -t11;
-    let t13 = t1 * T::lit(0.644217687237691);
-    let t14 = -t13 - T::lit(0.7286868029811451);
-    let t15 = Delta3 * T::lit(0.644217687237691);
-    let t16 = -t15 - T::lit(0.279795918513922);
-    let t17 = Delta1 * T::lit(0.644217687237691);
-    let t18 = -t17 - T::lit(0.279795918513922);
-    let t19 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t20 = -t19 - T::lit(0.7286868029811451);
-    let t21 = M_W * (t20 + (t18 + (t14 + t16)));
-    let t22 = t13 + T::lit(0.7286868029811451);
-    let t23 = t15 + T::lit(0.279795918513922);
-    let t24 = T::lit(0.279795918513922) + t17;
-    let t25 = T::lit(0.7286868029811451) + t19;
-    let t26 = M_W * (t25 + (t24 + (t22 + t23)));
+    let t5 = Delta3 + Delta4;
+    let t6 = t5 + T::lit(1.5968);
+    let t7 = T::lit(0.644217687237691) * Delta1;
+    let t8 = t7 + T::lit(0.279795918513922);
+    let t9 = -t7 - T::lit(0.279795918513922);
+    let t10 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t11 = t10 + T::lit(0.7286868029811451);
+    let t12 = -t10 - T::lit(0.7286868029811451);
+    let t13 = T::lit(0.644217687237691) * Delta3;
+    let t14 = t13 + T::lit(0.279795918513922);
+    let t15 = -t13 - T::lit(0.279795918513922);
+    let t16 = T::lit(0.644217687237691) * t5;
+    let t17 = t16 + T::lit(0.7286868029811451);
+    let t18 = -t16 - T::lit(0.7286868029811451);
+    let t19 = M_W * t2;
+    let t20 = M_W * t3;
+    let t21 = M_W * t4;
+    let t22 = M_W * t6;
+    let t23 = T::lit(0.7648421872844885) * (t19 + t20 + t21 + t22);
+    let t24 = -t23;
+    let t25 = M_W * t9 + M_W * t12 + M_W * t15 + M_W * t18;
+    let t26 = M_W * t8 + M_W * t11 + M_W * t14 + M_W * t17;
     let t27 = T::lit(0.5849835714501206)
-        * (M_W * (t9 * t9 + (t7 * t7 + (t2 * t2 + t4 * t4))));
-    let t28 = (t10 * t20 + (t8 * t18 + (t3 * t14 + t5 * t16)))
-        * T::lit(-0.7648421872844885);
+        * (M_W * (t2 * t2) + M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t6 * t6));
+    let t28 = -(T::lit(0.7648421872844885)
+        * (t19 * t9 + t20 * t12 + t21 * t15 + t22 * t18));
     [
-        [t0, T::lit(0.0), T::lit(0.0), T::lit(0.0), t11, T::lit(0.0)],
-        [T::lit(0.0), t0, T::lit(0.0), t12, T::lit(0.0), t21],
+        [t0, T::lit(0.0), T::lit(0.0), T::lit(0.0), t23, T::lit(0.0)],
+        [T::lit(0.0), t0, T::lit(0.0), t24, T::lit(0.0), t25],
         [T::lit(0.0), T::lit(0.0), t0, T::lit(0.0), t26, T::lit(0.0)],
         [
             T::lit(0.0),
-            t12,
+            t24,
             T::lit(0.0),
-            T::lit(2.3399342858004823) * I1
-                + (Ix + (t27 + T::lit(1.6600657141995179) * I3)),
+            Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3 + t27,
             T::lit(0.0),
             t28,
         ],
         [
-            t11,
+            t23,
             T::lit(0.0),
             t26,
             T::lit(0.0),
-            Iy
-                + (T::lit(4.0) * I2
-                    + (t27 + M_W * (t24 * t24 + (t25 * t25 + (t22 * t22 + t23 * t23))))),
+            Iy + M_W * (t8 * t8) + M_W * (t11 * t11) + M_W * (t14 * t14)
+                + M_W * (t17 * t17) + T::lit(4.0) * I2 + t27,
             T::lit(0.0),
         ],
         [
             T::lit(0.0),
-            t21,
+            t25,
             T::lit(0.0),
             t28,
             T::lit(0.0),
-            Iz
-                + (T::lit(1.6600657141995179) * I1
-                    + (M_W * (t18 * t18 + (t20 * t20 + (t14 * t14 + t16 * t16)))
-                        + I3 * T::lit(2.3399342858004823))),
+            Iz + M_W * (t9 * t9) + M_W * (t12 * t12) + M_W * (t15 * t15)
+                + M_W * (t18 * t18) + T::lit(1.6600657141995179) * I1
+                + T::lit(2.3399342858004823) * I3,
         ],
     ]
 }
@@ -256,139 +253,143 @@ pub fn forcing<T: Real>(
     let [Delta1, Delta1_dot, Delta1_ddot, Delta2, Delta2_dot, Delta2_ddot, Delta3,
     Delta3_dot, Delta3_ddot, Delta4, Delta4_dot, Delta4_ddot] = *specified;
     let [D, L, Y, Mx, My, Mz] = *inputs;
-    let t0 = w - q_2 * T::lit(0.3);
-    let t1 = -Delta1;
-    let t2 = t1 - T::lit(0.9);
-    let t3 = q_2 * t2;
-    let t4 = t0 - T::lit(0.7648421872844885) * Delta1_dot
-        - T::lit(0.644217687237691) * t3;
-    let t5 = v + T::lit(0.3) * r;
-    let t6 = T::lit(0.7648421872844885) * p;
-    let t7 = T::lit(0.644217687237691) * r;
-    let t8 = t6 - t7;
-    let t9 = t5 - t2 * t8;
-    let t10 = q_2 * Delta1_dot;
-    let t11 = q_2 * t4 - T::lit(0.644217687237691) * Delta1_ddot - r * t9
-        - T::lit(0.7648421872844885) * t10;
-    let t12 = Delta1_dot + Delta2_dot;
-    let t13 = t1 - Delta2 - T::lit(1.5968);
-    let t14 = q_2 * t13;
-    let t15 = t0 - T::lit(0.7648421872844885) * t12 - T::lit(0.644217687237691) * t14;
+    let t0 = theta.cos();
+    let t1 = theta.sin();
+    let t2 = psi.cos();
+    let t3 = phi.cos();
+    let t4 = phi.sin();
+    let t5 = t1 * psi.sin();
+    let t6 = t0 * t3 + t5 * t4;
+    let t7 = t5 * t3 - t0 * t4;
+    let t8 = u_2 * u_2 + v * v;
+    let t9 = t8.sqrt();
+    let t10 = (t8 + w * w).sqrt();
+    let t11 = M_F * g;
+    let t12 = M_W * g;
+    let t13 = t12 * t1 * t2;
+    let t14 = t12 * t6;
+    let t15 = t12 * t7;
     let t16 = -Delta1_dot - Delta2_dot;
-    let t17 = q_2 * t16;
-    let t18 = Delta1_ddot + Delta2_ddot;
-    let t19 = t5 - t8 * t13;
-    let t20 = q_2 * t15 + T::lit(0.7648421872844885) * t17
-        - T::lit(0.644217687237691) * t18 - r * t19;
-    let t21 = T::lit(0.9) + Delta3;
-    let t22 = q_2 * t21;
-    let t23 = T::lit(0.7648421872844885) * Delta3_dot
-        + (t0 + T::lit(0.644217687237691) * t22);
-    let t24 = q_2 * Delta3_dot;
-    let t25 = t6 + t7;
-    let t26 = t5 - t21 * t25;
-    let t27 = q_2 * t23 + T::lit(0.7648421872844885) * t24
-        - T::lit(0.644217687237691) * Delta3_ddot - r * t26;
-    let t28 = Delta3 + Delta4;
-    let t29 = T::lit(1.5968) + t28;
-    let t30 = q_2 * t29;
-    let t31 = Delta3_dot + Delta4_dot;
-    let t32 = T::lit(0.7648421872844885) * t31 + (t0 + T::lit(0.644217687237691) * t30);
-    let t33 = q_2 * t31;
-    let t34 = Delta3_ddot + Delta4_ddot;
-    let t35 = t5 - t25 * t29;
-    let t36 = q_2 * t32 + T::lit(0.7648421872844885) * t33
-        - T::lit(0.644217687237691) * t34 - r * t35;
-    let t37 = theta.sin();
-    let t38 = t37 * psi.cos();
-    let t39 = M_F * g;
-    let t40 = u_2 * u_2 + v * v;
-    let t41 = (t40 + w * w).sqrt();
-    let t42 = t40.sqrt();
-    let t43 = w * Y;
-    let t44 = t41 * t42;
-    let t45 = M_W * g;
-    let t46 = t38 * t45;
-    let t47 = u_2 + T::lit(0.7648421872844885) * t3
-        - Delta1_dot * T::lit(0.644217687237691);
-    let t48 = Delta1_dot * t8 + r * t47 - t4 * p;
-    let t49 = u_2 + T::lit(0.7648421872844885) * t14 - T::lit(0.644217687237691) * t12;
-    let t50 = r * t49 - t8 * t16 - p * t15;
-    let t51 = u_2 + T::lit(0.7648421872844885) * t22
+    let t17 = Delta3_dot + Delta4_dot;
+    let t18 = t9 * t10;
+    let t19 = Ix * p;
+    let t20 = -Delta1;
+    let t21 = t20 - T::lit(0.9);
+    let t22 = t20 - Delta2 - T::lit(1.5968);
+    let t23 = Delta3 + T::lit(0.9);
+    let t24 = Delta3 + Delta4;
+    let t25 = t24 + T::lit(1.5968);
+    let t26 = T::lit(0.7648421872844885) * p;
+    let t27 = T::lit(0.644217687237691) * r;
+    let t28 = t26 - t27;
+    let t29 = T::lit(0.644217687237691) * p;
+    let t30 = T::lit(0.7648421872844885) * r;
+    let t31 = t29 + t30;
+    let t32 = q_2 * t21;
+    let t33 = u_2 + T::lit(0.7648421872844885) * t32
+        - T::lit(0.644217687237691) * Delta1_dot;
+    let t34 = v + T::lit(0.3) * r;
+    let t35 = t34 - t21 * t28;
+    let t36 = T::lit(0.3) * q_2;
+    let t37 = w - t36;
+    let t38 = t37 - T::lit(0.7648421872844885) * Delta1_dot
+        - T::lit(0.644217687237691) * t32;
+    let t39 = T::lit(0.644217687237691) * Delta1;
+    let t40 = t39 + T::lit(0.279795918513922);
+    let t41 = -t39 - T::lit(0.279795918513922);
+    let t42 = q_2 * t22;
+    let t43 = Delta1_dot + Delta2_dot;
+    let t44 = u_2 + T::lit(0.7648421872844885) * t42 - T::lit(0.644217687237691) * t43;
+    let t45 = t34 - t22 * t28;
+    let t46 = t37 - T::lit(0.7648421872844885) * t43 - T::lit(0.644217687237691) * t42;
+    let t47 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t48 = t47 + T::lit(0.7286868029811451);
+    let t49 = -t47 - T::lit(0.7286868029811451);
+    let t50 = t26 + t27;
+    let t51 = t30 - t29;
+    let t52 = q_2 * t23;
+    let t53 = u_2 + T::lit(0.7648421872844885) * t52
         - T::lit(0.644217687237691) * Delta3_dot;
-    let t52 = r * t51 - Delta3_dot * t25 - p * t23;
-    let t53 = u_2 + T::lit(0.7648421872844885) * t30 - T::lit(0.644217687237691) * t31;
-    let t54 = r * t53 - t25 * t31 - p * t32;
-    let t55 = theta.cos();
-    let t56 = phi.cos();
-    let t57 = phi.sin();
-    let t58 = t37 * psi.sin();
-    let t59 = t55 * t56 + t57 * t58;
-    let t60 = t45 * t59;
-    let t61 = p * t9 + T::lit(0.644217687237691) * t10
-        - T::lit(0.7648421872844885) * Delta1_ddot - q_2 * t47;
-    let t62 = p * t19 - T::lit(0.7648421872844885) * t18 - q_2 * t49
-        - T::lit(0.644217687237691) * t17;
-    let t63 = T::lit(0.7648421872844885) * Delta3_ddot
-        + (T::lit(0.644217687237691) * t24 + p * t26) - q_2 * t51;
-    let t64 = T::lit(0.7648421872844885) * t34
-        + (T::lit(0.644217687237691) * t33 + p * t35) - q_2 * t53;
-    let t65 = t56 * t58 - t55 * t57;
-    let t66 = t45 * t65;
-    let t67 = t21 + t29 + (t2 + t13);
-    let t68 = M_W * t29;
-    let t69 = M_W * t21;
-    let t70 = M_W * t13;
-    let t71 = M_W * t2;
-    let t72 = q_2 * I2;
-    let t73 = q_2 * I1;
-    let t74 = t25 * t72 - t25 * t73;
-    let t75 = t8 * t72 - t8 * t73;
-    let t76 = T::lit(0.644217687237691) * p;
-    let t77 = T::lit(0.7648421872844885) * r;
-    let t78 = t76 + t77;
-    let t79 = q_2 * I3;
-    let t80 = t78 * t79 - t72 * t78;
-    let t81 = t77 - t76;
-    let t82 = t79 * t81 - t72 * t81;
-    let t83 = T::lit(0.644217687237691) * Delta1;
-    let t84 = t83 + T::lit(0.279795918513922);
-    let t85 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t86 = t85 + T::lit(0.7286868029811451);
-    let t87 = T::lit(0.644217687237691) * Delta3;
-    let t88 = T::lit(0.279795918513922) + t87;
-    let t89 = T::lit(0.644217687237691) * t28;
-    let t90 = T::lit(0.7286868029811451) + t89;
-    let t91 = p * Ix;
-    let t92 = I3 - I1;
-    let t93 = -t83 - T::lit(0.279795918513922);
-    let t94 = -t85 - T::lit(0.7286868029811451);
-    let t95 = -t87 - T::lit(0.279795918513922);
-    let t96 = -t89 - T::lit(0.7286868029811451);
+    let t54 = t34 - t23 * t50;
+    let t55 = w + T::lit(0.7648421872844885) * Delta3_dot
+        + T::lit(0.644217687237691) * t52 - t36;
+    let t56 = T::lit(0.644217687237691) * Delta3;
+    let t57 = t56 + T::lit(0.279795918513922);
+    let t58 = -t56 - T::lit(0.279795918513922);
+    let t59 = q_2 * t25;
+    let t60 = u_2 + T::lit(0.7648421872844885) * t59 - T::lit(0.644217687237691) * t17;
+    let t61 = t34 - t25 * t50;
+    let t62 = w + T::lit(0.7648421872844885) * t17 + T::lit(0.644217687237691) * t59
+        - t36;
+    let t63 = T::lit(0.644217687237691) * t24;
+    let t64 = t63 + T::lit(0.7286868029811451);
+    let t65 = -t63 - T::lit(0.7286868029811451);
+    let t66 = I3 * q_2;
+    let t67 = t66 * t31;
+    let t68 = I2 * q_2;
+    let t69 = t68 * t31;
+    let t70 = t68 * t28;
+    let t71 = I1 * q_2;
+    let t72 = t71 * t28;
+    let t73 = t66 * t51;
+    let t74 = t68 * t51;
+    let t75 = t68 * t50;
+    let t76 = t71 * t50;
+    let t77 = q_2 * Delta1_dot;
+    let t78 = q_2 * t16;
+    let t79 = q_2 * Delta3_dot;
+    let t80 = q_2 * t17;
+    let t81 = q_2 * t38 - T::lit(0.644217687237691) * Delta1_ddot - r * t35
+        - T::lit(0.7648421872844885) * t77;
+    let t82 = Delta1_ddot + Delta2_ddot;
+    let t83 = q_2 * t46 + T::lit(0.7648421872844885) * t78
+        - T::lit(0.644217687237691) * t82 - r * t45;
+    let t84 = q_2 * t55 + T::lit(0.7648421872844885) * t79
+        - T::lit(0.644217687237691) * Delta3_ddot - r * t54;
+    let t85 = Delta3_ddot + Delta4_ddot;
+    let t86 = q_2 * t62 + T::lit(0.7648421872844885) * t80
+        - T::lit(0.644217687237691) * t85 - r * t61;
+    let t87 = Delta1_dot * t28 + r * t33 - p * t38;
+    let t88 = r * t44 - t16 * t28 - p * t46;
+    let t89 = r * t53 - Delta3_dot * t50 - p * t55;
+    let t90 = r * t60 - t17 * t50 - p * t62;
+    let t91 = p * t35 + T::lit(0.644217687237691) * t77
+        - T::lit(0.7648421872844885) * Delta1_ddot - q_2 * t33;
+    let t92 = p * t45 - T::lit(0.7648421872844885) * t82 - q_2 * t44
+        - T::lit(0.644217687237691) * t78;
+    let t93 = T::lit(0.7648421872844885) * Delta3_ddot + p * t54
+        + T::lit(0.644217687237691) * t79 - q_2 * t53;
+    let t94 = T::lit(0.7648421872844885) * t85 + p * t61
+        + T::lit(0.644217687237691) * t80 - q_2 * t60;
+    let t95 = M_W * t21;
+    let t96 = M_W * t22;
+    let t97 = M_W * t23;
+    let t98 = M_W * t25;
+    let t99 = My + Iz * p * r
+        + T::lit(2.0)
+            * (I3 * t28 * t31 + I3 * t50 * t51 - I1 * t28 * t31 - I1 * t50 * t51)
+        - t19 * r - t15 * t40 - t15 * t48 - t15 * t57 - t15 * t64;
+    let t100 = Mz + t19 * q_2 + T::lit(1.288435374475382) * (t67 + t74 - t69 - t73)
+        + T::lit(1.529684374568977) * (t72 + t76 - t70 - t75) - Iy * p * q_2 - t14 * t41
+        - t14 * t49 - t14 * t58 - t14 * t65 - M_W * t41 * t87 - M_W * t49 * t88;
     [
-        -(M_W * (t36 + (t27 + (t11 + t20)))) - t38 * t39 - D * u_2 / t41 - v * L / t42
-            - u_2 * t43 / t44 - M_F * (q_2 * w - r * v) - T::lit(4.0) * t46,
-        u_2 * L / t42 - M_W * (t54 + (t52 + (t48 + t50))) - t39 * t59 - v * D / t41
-            - v * t43 / t44 - M_F * (r * u_2 - w * p) - T::lit(4.0) * t60,
-        t42 * Y / t41 - M_W * (t64 + (t63 + (t61 + t62))) - t39 * t65 - w * D / t41
-            - M_F * (v * p - q_2 * u_2) - T::lit(4.0) * t66,
-        Mx
-            + (T::lit(1.529684374568977) * (-t80 - t82)
-                + (T::lit(1.288435374475382) * (t74 - t75)
-                    + ((Iy - Iz) * (q_2 * r)
-                        + T::lit(0.7648421872844885)
-                            * (t48 * t71
-                                + (t50 * t70 + (t52 * t69 + (t60 * t67 + t54 * t68))))))),
-        My + (r * (p * Iz - t91) + T::lit(2.0) * (t92 * (t8 * t78) + t92 * (t25 * t81)))
-            - t66 * (t90 + (t88 + (t84 + t86)))
-            - M_W * (t64 * t90 + (t63 * t88 + (t61 * t84 + t62 * t86)))
+        -(t11 * t1 * t2) - D * u_2 / t10 - L * v / t9 - Y * u_2 * w / t18
+            - M_F * (w * q_2 - v * r) - M_W * t81 - M_W * t83 - M_W * t84 - M_W * t86
+            - T::lit(4.0) * t13,
+        L * u_2 / t9 - t11 * t6 - D * v / t10 - Y * v * w / t18 - M_F * (u_2 * r - w * p)
+            - M_W * t87 - M_W * t88 - M_W * t89 - M_W * t90 - T::lit(4.0) * t14,
+        Y * t9 / t10 - t11 * t7 - D * w / t10 - M_F * (v * p - u_2 * q_2) - M_W * t91
+            - M_W * t92 - M_W * t93 - M_W * t94 - T::lit(4.0) * t15,
+        Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t69 + t74 - t67 - t73)
+            + T::lit(1.288435374475382) * (t72 + t75 - t70 - t76)
+            + T::lit(0.7648421872844885)
+                * (t14 * t21 + t14 * t22 + t14 * t23 + t14 * t25 + t95 * t87 + t96 * t88
+                    + t97 * t89 + t98 * t90) - Iz * q_2 * r,
+        t99 - M_W * t40 * t91 - M_W * t48 * t92 - M_W * t57 * t93 - M_W * t64 * t94
             - T::lit(0.7648421872844885)
-                * (t11 * t71 + (t20 * t70 + (t27 * t69 + (t46 * t67 + t36 * t68)))),
-        Mz
-            + (T::lit(1.288435374475382) * (t80 - t82)
-                + (q_2 * (t91 - p * Iy) + T::lit(1.529684374568977) * (-t75 - t74)))
-            - t60 * (t96 + (t95 + (t93 + t94)))
-            - M_W * (t54 * t96 + (t52 * t95 + (t48 * t93 + t50 * t94))),
+                * (t13 * t21 + t13 * t22 + t13 * t23 + t13 * t25 + t95 * t81 + t96 * t83
+                    + t97 * t84 + t98 * t86),
+        t100 - M_W * t58 * t89 - M_W * t65 * t90,
     ]
 }
 /// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
@@ -410,22 +411,21 @@ pub fn qdot<T: Real>(
             index: 0,
         });
     }
-    let t2 = theta.sin();
-    let t3 = phi.sin();
-    let t4 = phi.cos();
-    let t5 = theta.cos();
-    let t6 = psi.sin();
-    let t7 = t5 * t6;
-    let t8 = t0 * u_2;
-    let t9 = t2 * t6;
-    let t10 = t3 * q_2 + t4 * r;
+    let t2 = theta.cos();
+    let t3 = theta.sin();
+    let t4 = psi.sin();
+    let t5 = phi.cos();
+    let t6 = phi.sin();
+    let t7 = t2 * t4;
+    let t8 = t3 * t4;
+    let t9 = q_2 * t6 + r * t5;
     Ok([
-        v * (t3 * t7 - t2 * t4) + (w * (t2 * t3 + t4 * t7) + t5 * t8),
-        v * (t4 * t5 + t3 * t9) + (w * (t4 * t9 - t3 * t5) + t2 * t8),
-        t0 * (t3 * v + w * t4) - t6 * u_2,
-        t10 / t0,
-        t4 * q_2 - t3 * r,
-        p + t10 * psi.tan(),
+        u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
+        u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
+        v * t0 * t6 + w * t0 * t5 - u_2 * t4,
+        t9 / t0,
+        q_2 * t5 - r * t6,
+        p + t9 * psi.tan(),
     ])
 }
 /// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
@@ -451,206 +451,205 @@ pub fn udot<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta3 + Delta4;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta3 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
-    if !T::positive(t19) {
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t20 = t2 * T::lit(0.644217687237691);
-    let t21 = T::lit(0.7286868029811451) + t20;
-    let t22 = M_W * t21;
-    let t23 = Delta3 * T::lit(0.644217687237691);
-    let t24 = T::lit(0.279795918513922) + t23;
-    let t25 = M_W * t24;
-    let t26 = Delta1 * T::lit(0.644217687237691);
-    let t27 = T::lit(0.279795918513922) + t26;
-    let t28 = M_W * t27;
-    let t29 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t30 = T::lit(0.7286868029811451) + t29;
-    let t31 = M_W * t30;
-    let t32 = t31 + (t28 + (t22 + t25));
-    let t33 = Iy
-        + (T::lit(4.0) * I2
-            + (t8 + M_W * (t27 * t27 + (t30 * t30 + (t21 * t21 + t24 * t24)))));
-    let t34 = t33 - t16 * (t14 * t14 + t32 * t32);
-    let t35 = t34 - T::pivot_tolerance() * t33;
-    if !T::positive(t35) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = T::lit(0.644217687237691) * Delta3;
+    let t24 = t23 + T::lit(0.279795918513922);
+    let t25 = T::lit(0.644217687237691) * t6;
+    let t26 = t25 + T::lit(0.7286868029811451);
+    let t27 = M_W * t20;
+    let t28 = M_W * t22;
+    let t29 = M_W * t24;
+    let t30 = M_W * t26;
+    let t31 = t27 + t28 + t29 + t30;
+    let t32 = Iy + M_W * (t20 * t20) + M_W * (t22 * t22) + M_W * (t24 * t24)
+        + M_W * (t26 * t26) + T::lit(4.0) * I2 + t14;
+    let t33 = t32 - t16 * (t12 * t12) - t16 * (t31 * t31);
+    let t34 = t33 - t32 * T::pivot_tolerance();
+    if !T::positive(t34) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t36 = -t20 - T::lit(0.7286868029811451);
+    let t35 = -t19 - T::lit(0.279795918513922);
+    let t36 = -t21 - T::lit(0.7286868029811451);
     let t37 = -t23 - T::lit(0.279795918513922);
-    let t38 = -t29 - T::lit(0.7286868029811451);
-    let t39 = -t26 - T::lit(0.279795918513922);
-    let t40 = Iz
-        + (T::lit(1.6600657141995179) * I1
-            + (M_W * (t39 * t39 + (t38 * t38 + (t36 * t36 + t37 * t37)))
-                + I3 * T::lit(2.3399342858004823)));
-    let t41 = M_W * t36;
-    let t42 = M_W * t37;
-    let t43 = M_W * t39;
-    let t44 = M_W * t38;
-    let t45 = t44 + (t43 + (t41 + t42));
-    let t46 = t16 * t45;
-    let t47 = -(T::lit(0.7648421872844885)
-        * (t13 * t38 + (t12 * t39 + (t10 * t36 + t11 * t37)))) - t17 * t45;
-    let t48 = T::lit(1.0) / t18;
-    let t49 = t47 * t48;
-    let t50 = t40 - t45 * t46 - t47 * t49;
-    let t51 = t50 - T::pivot_tolerance() * t40;
-    if !T::positive(t51) {
+    let t38 = -t25 - T::lit(0.7286868029811451);
+    let t39 = M_W * t35;
+    let t40 = M_W * t36;
+    let t41 = M_W * t37;
+    let t42 = M_W * t38;
+    let t43 = t39 + t40 + t41 + t42;
+    let t44 = Iz + M_W * (t35 * t35) + M_W * (t36 * t36) + M_W * (t37 * t37)
+        + M_W * (t38 * t38) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t45 = t16 * t13;
+    let t46 = -(T::lit(0.7648421872844885)
+        * (t8 * t35 + t9 * t36 + t10 * t37 + t11 * t38)) - t45 * t43;
+    let t47 = T::lit(1.0) / t17;
+    let t48 = t44 - t16 * (t43 * t43) - t47 * (t46 * t46);
+    let t49 = t48 - t44 * T::pivot_tolerance();
+    if !T::positive(t49) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t52 = w - q_2 * T::lit(0.3);
-    let t53 = t6 * q_2;
-    let t54 = t52 - T::lit(0.7648421872844885) * Delta1_dot
-        - T::lit(0.644217687237691) * t53;
-    let t55 = v + T::lit(0.3) * r;
-    let t56 = T::lit(0.7648421872844885) * p;
-    let t57 = T::lit(0.644217687237691) * r;
-    let t58 = t56 - t57;
-    let t59 = t55 - t6 * t58;
-    let t60 = q_2 * Delta1_dot;
-    let t61 = q_2 * t54 - T::lit(0.644217687237691) * Delta1_ddot - r * t59
-        - T::lit(0.7648421872844885) * t60;
-    let t62 = Delta1_dot + Delta2_dot;
-    let t63 = t7 * q_2;
-    let t64 = t52 - T::lit(0.7648421872844885) * t62 - T::lit(0.644217687237691) * t63;
-    let t65 = -Delta1_dot - Delta2_dot;
-    let t66 = q_2 * t65;
-    let t67 = Delta1_ddot + Delta2_ddot;
-    let t68 = t55 - t7 * t58;
-    let t69 = q_2 * t64 + T::lit(0.7648421872844885) * t66
-        - T::lit(0.644217687237691) * t67 - r * t68;
-    let t70 = t4 * q_2;
-    let t71 = T::lit(0.7648421872844885) * Delta3_dot
-        + (t52 + T::lit(0.644217687237691) * t70);
-    let t72 = q_2 * Delta3_dot;
-    let t73 = t56 + t57;
-    let t74 = t55 - t4 * t73;
-    let t75 = q_2 * t71 + T::lit(0.7648421872844885) * t72
-        - T::lit(0.644217687237691) * Delta3_ddot - r * t74;
-    let t76 = t3 * q_2;
-    let t77 = Delta3_dot + Delta4_dot;
-    let t78 = T::lit(0.7648421872844885) * t77 + (t52 + T::lit(0.644217687237691) * t76);
-    let t79 = q_2 * t77;
-    let t80 = Delta3_ddot + Delta4_ddot;
-    let t81 = t55 - t3 * t73;
-    let t82 = q_2 * t78 + T::lit(0.7648421872844885) * t79
-        - T::lit(0.644217687237691) * t80 - r * t81;
-    let t83 = theta.sin();
-    let t84 = t83 * psi.cos();
-    let t85 = M_F * g;
-    let t86 = u_2 * u_2 + v * v;
-    let t87 = (t86 + w * w).sqrt();
-    let t88 = t86.sqrt();
-    let t89 = w * Y;
-    let t90 = t87 * t88;
-    let t91 = M_W * g;
-    let t92 = t84 * t91;
-    let t93 = -(M_W * (t82 + (t75 + (t61 + t69)))) - t84 * t85 - D * u_2 / t87
-        - v * L / t88 - u_2 * t89 / t90 - M_F * (q_2 * w - r * v) - T::lit(4.0) * t92;
-    let t94 = phi.cos();
-    let t95 = t83 * psi.sin();
-    let t96 = theta.cos();
-    let t97 = phi.sin();
-    let t98 = t94 * t95 - t96 * t97;
-    let t99 = t91 * t98;
-    let t100 = Ix * p;
-    let t101 = T::lit(0.644217687237691) * p;
-    let t102 = T::lit(0.7648421872844885) * r;
-    let t103 = t101 + t102;
-    let t104 = I3 - I1;
-    let t105 = t102 - t101;
-    let t106 = u_2 + T::lit(0.7648421872844885) * t53
+    let t50 = theta.cos();
+    let t51 = theta.sin();
+    let t52 = psi.cos();
+    let t53 = phi.cos();
+    let t54 = phi.sin();
+    let t55 = t51 * psi.sin();
+    let t56 = t50 * t53 + t55 * t54;
+    let t57 = t55 * t53 - t50 * t54;
+    let t58 = u_2 * u_2 + v * v;
+    let t59 = t58.sqrt();
+    let t60 = (t58 + w * w).sqrt();
+    let t61 = M_F * g;
+    let t62 = M_W * g;
+    let t63 = t62 * t51 * t52;
+    let t64 = t62 * t56;
+    let t65 = t62 * t57;
+    let t66 = -Delta1_dot - Delta2_dot;
+    let t67 = Delta3_dot + Delta4_dot;
+    let t68 = t59 * t60;
+    let t69 = Ix * p;
+    let t70 = T::lit(0.7648421872844885) * p;
+    let t71 = T::lit(0.644217687237691) * r;
+    let t72 = t70 - t71;
+    let t73 = T::lit(0.644217687237691) * p;
+    let t74 = T::lit(0.7648421872844885) * r;
+    let t75 = t73 + t74;
+    let t76 = q_2 * t3;
+    let t77 = u_2 + T::lit(0.7648421872844885) * t76
         - T::lit(0.644217687237691) * Delta1_dot;
-    let t107 = p * t59 + T::lit(0.644217687237691) * t60
-        - T::lit(0.7648421872844885) * Delta1_ddot - q_2 * t106;
-    let t108 = u_2 + T::lit(0.7648421872844885) * t63 - T::lit(0.644217687237691) * t62;
-    let t109 = p * t68 - T::lit(0.7648421872844885) * t67 - q_2 * t108
-        - T::lit(0.644217687237691) * t66;
-    let t110 = u_2 + T::lit(0.7648421872844885) * t70
+    let t78 = v + T::lit(0.3) * r;
+    let t79 = t78 - t3 * t72;
+    let t80 = T::lit(0.3) * q_2;
+    let t81 = w - t80;
+    let t82 = t81 - T::lit(0.7648421872844885) * Delta1_dot
+        - T::lit(0.644217687237691) * t76;
+    let t83 = q_2 * t4;
+    let t84 = Delta1_dot + Delta2_dot;
+    let t85 = u_2 + T::lit(0.7648421872844885) * t83 - T::lit(0.644217687237691) * t84;
+    let t86 = t78 - t4 * t72;
+    let t87 = t81 - T::lit(0.7648421872844885) * t84 - T::lit(0.644217687237691) * t83;
+    let t88 = t70 + t71;
+    let t89 = t74 - t73;
+    let t90 = q_2 * t5;
+    let t91 = u_2 + T::lit(0.7648421872844885) * t90
         - T::lit(0.644217687237691) * Delta3_dot;
-    let t111 = T::lit(0.7648421872844885) * Delta3_ddot
-        + (T::lit(0.644217687237691) * t72 + p * t74) - q_2 * t110;
-    let t112 = u_2 + T::lit(0.7648421872844885) * t76 - T::lit(0.644217687237691) * t77;
-    let t113 = T::lit(0.7648421872844885) * t80
-        + (T::lit(0.644217687237691) * t79 + p * t81) - q_2 * t112;
-    let t114 = t14 * t16;
-    let t115 = t88 * Y / t87 - M_W * (t113 + (t111 + (t107 + t109))) - t85 * t98
-        - w * D / t87 - M_F * (v * p - q_2 * u_2) - T::lit(4.0) * t99;
-    let t116 = t16 * t32;
-    let t117 = t3 + t4 + (t6 + t7);
-    let t118 = My
-        + (r * (Iz * p - t100)
-            + T::lit(2.0) * (t104 * (t58 * t103) + t104 * (t73 * t105)))
-        - t99 * (t21 + (t24 + (t27 + t30))) - t28 * t107 - t31 * t109 - t25 * t111
-        - t22 * t113 - t93 * t114 - t115 * t116;
-    let t119 = (t118
+    let t92 = t78 - t5 * t88;
+    let t93 = w + T::lit(0.7648421872844885) * Delta3_dot
+        + T::lit(0.644217687237691) * t90 - t80;
+    let t94 = q_2 * t7;
+    let t95 = u_2 + T::lit(0.7648421872844885) * t94 - T::lit(0.644217687237691) * t67;
+    let t96 = t78 - t7 * t88;
+    let t97 = w + T::lit(0.7648421872844885) * t67 + T::lit(0.644217687237691) * t94
+        - t80;
+    let t98 = I3 * q_2;
+    let t99 = t98 * t75;
+    let t100 = I2 * q_2;
+    let t101 = t100 * t75;
+    let t102 = t100 * t72;
+    let t103 = I1 * q_2;
+    let t104 = t103 * t72;
+    let t105 = t98 * t89;
+    let t106 = t100 * t89;
+    let t107 = t100 * t88;
+    let t108 = t103 * t88;
+    let t109 = q_2 * Delta1_dot;
+    let t110 = q_2 * t66;
+    let t111 = q_2 * Delta3_dot;
+    let t112 = q_2 * t67;
+    let t113 = q_2 * t82 - T::lit(0.644217687237691) * Delta1_ddot - r * t79
+        - T::lit(0.7648421872844885) * t109;
+    let t114 = Delta1_ddot + Delta2_ddot;
+    let t115 = q_2 * t87 + T::lit(0.7648421872844885) * t110
+        - T::lit(0.644217687237691) * t114 - r * t86;
+    let t116 = q_2 * t93 + T::lit(0.7648421872844885) * t111
+        - T::lit(0.644217687237691) * Delta3_ddot - r * t92;
+    let t117 = Delta3_ddot + Delta4_ddot;
+    let t118 = q_2 * t97 + T::lit(0.7648421872844885) * t112
+        - T::lit(0.644217687237691) * t117 - r * t96;
+    let t119 = -(t61 * t51 * t52) - D * u_2 / t60 - L * v / t59 - Y * u_2 * w / t68
+        - M_F * (w * q_2 - v * r) - M_W * t113 - M_W * t115 - M_W * t116 - M_W * t118
+        - T::lit(4.0) * t63;
+    let t120 = Delta1_dot * t72 + r * t77 - p * t82;
+    let t121 = r * t85 - t66 * t72 - p * t87;
+    let t122 = r * t91 - Delta3_dot * t88 - p * t93;
+    let t123 = r * t95 - t67 * t88 - p * t97;
+    let t124 = L * u_2 / t59 - t61 * t56 - D * v / t60 - Y * v * w / t68
+        - M_F * (u_2 * r - w * p) - M_W * t120 - M_W * t121 - M_W * t122 - M_W * t123
+        - T::lit(4.0) * t64;
+    let t125 = p * t79 + T::lit(0.644217687237691) * t109
+        - T::lit(0.7648421872844885) * Delta1_ddot - q_2 * t77;
+    let t126 = p * t86 - T::lit(0.7648421872844885) * t114 - q_2 * t85
+        - T::lit(0.644217687237691) * t110;
+    let t127 = T::lit(0.7648421872844885) * Delta3_ddot + p * t92
+        + T::lit(0.644217687237691) * t111 - q_2 * t91;
+    let t128 = T::lit(0.7648421872844885) * t117 + p * t96
+        + T::lit(0.644217687237691) * t112 - q_2 * t95;
+    let t129 = Y * t59 / t60 - t61 * t57 - D * w / t60 - M_F * (v * p - u_2 * q_2)
+        - M_W * t125 - M_W * t126 - M_W * t127 - M_W * t128 - T::lit(4.0) * t65;
+    let t130 = Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t101 + t106 - t99 - t105)
+        + T::lit(1.288435374475382) * (t104 + t107 - t102 - t108)
+        + T::lit(0.7648421872844885)
+            * (t64 * t3 + t64 * t4 + t64 * t5 + t64 * t7 + t8 * t120 + t9 * t121
+                + t10 * t122 + t11 * t123) - Iz * q_2 * r - t45 * t124;
+    let t131 = t16 * t12;
+    let t132 = t16 * t31;
+    let t133 = My + Iz * p * r
+        + T::lit(2.0)
+            * (I3 * t72 * t75 + I3 * t88 * t89 - I1 * t72 * t75 - I1 * t88 * t89)
+        - t69 * r - t65 * t20 - t65 * t22 - t65 * t24 - t65 * t26;
+    let t134 = t133 - t27 * t125 - t28 * t126 - t29 * t127 - t30 * t128 - t131 * t119
+        - t132 * t129
         - T::lit(0.7648421872844885)
-            * (t12 * t61 + (t13 * t69 + (t11 * t75 + (t92 * t117 + t10 * t82)))))
-        * (T::lit(1.0) / t34);
-    let t120 = Delta1_dot * t58 + r * t106 - t54 * p;
-    let t121 = r * t108 - t58 * t65 - p * t64;
-    let t122 = r * t110 - Delta3_dot * t73 - p * t71;
-    let t123 = r * t112 - t73 * t77 - p * t78;
-    let t124 = t94 * t96 + t95 * t97;
-    let t125 = t91 * t124;
-    let t126 = u_2 * L / t88 - M_W * (t123 + (t122 + (t120 + t121))) - t85 * t124
-        - v * D / t87 - v * t89 / t90 - M_F * (r * u_2 - w * p) - T::lit(4.0) * t125;
-    let t127 = I2 * q_2;
-    let t128 = I1 * q_2;
-    let t129 = t73 * t127 - t73 * t128;
-    let t130 = t58 * t127 - t58 * t128;
-    let t131 = I3 * q_2;
-    let t132 = t103 * t131 - t103 * t127;
-    let t133 = t105 * t131 - t105 * t127;
-    let t134 = Mx
-        + (T::lit(1.529684374568977) * (-t132 - t133)
-            + (T::lit(1.288435374475382) * (t129 - t130)
-                + ((Iy - Iz) * (q_2 * r)
-                    + T::lit(0.7648421872844885)
-                        * (t12 * t120
-                            + (t13 * t121
-                                + (t11 * t122 + (t117 * t125 + t10 * t123)))))))
-        - t17 * t126;
-    let t135 = Mz
-        + (T::lit(1.288435374475382) * (t132 - t133)
-            + (q_2 * (t100 - Iy * p) + T::lit(1.529684374568977) * (-t130 - t129)))
-        - t125 * (t36 + (t37 + (t38 + t39))) - t43 * t120 - t44 * t121 - t42 * t122
-        - t41 * t123 - t46 * t126;
-    let t136 = (t135 - t49 * t134) * (T::lit(1.0) / t50);
-    let t137 = t48 * t134 - t49 * t136;
+            * (t63 * t3 + t63 * t4 + t63 * t5 + t63 * t7 + t8 * t113 + t9 * t115
+                + t10 * t116 + t11 * t118);
+    let t135 = t16 * t43;
+    let t136 = t47 * t46;
+    let t137 = Mz + t69 * q_2 + T::lit(1.288435374475382) * (t99 + t106 - t101 - t105)
+        + T::lit(1.529684374568977) * (t104 + t108 - t102 - t107) - Iy * p * q_2
+        - t64 * t35 - t64 * t36 - t64 * t37 - t64 * t38 - t39 * t120 - t40 * t121;
+    let t138 = t137 - t41 * t122 - t42 * t123 - t135 * t124 - t136 * t130;
+    let t139 = T::lit(1.0) / t48;
+    let t140 = T::lit(1.0) / t33;
+    let t141 = t47 * t130 - t136 * t139 * t138;
     Ok([
-        t16 * t93 - t114 * t119,
-        t16 * t126 - t17 * t137 - t46 * t136,
-        t16 * t115 - t116 * t119,
-        t137,
-        t119,
-        t136,
+        t16 * t119 - t131 * t140 * t134,
+        t16 * t124 - t45 * t141 - t135 * t139 * t138,
+        t16 * t129 - t132 * t140 * t134,
+        t141,
+        t140 * t134,
+        t139 * t138,
     ])
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -747,196 +746,205 @@ pub fn constraint_forces<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta3 + Delta4;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta3 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
-    if !T::positive(t19) {
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t20 = t2 * T::lit(0.644217687237691);
-    let t21 = T::lit(0.7286868029811451) + t20;
-    let t22 = M_W * t21;
-    let t23 = Delta3 * T::lit(0.644217687237691);
-    let t24 = T::lit(0.279795918513922) + t23;
-    let t25 = M_W * t24;
-    let t26 = Delta1 * T::lit(0.644217687237691);
-    let t27 = T::lit(0.279795918513922) + t26;
-    let t28 = M_W * t27;
-    let t29 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t30 = T::lit(0.7286868029811451) + t29;
-    let t31 = M_W * t30;
-    let t32 = t31 + (t28 + (t22 + t25));
-    let t33 = Iy
-        + (T::lit(4.0) * I2
-            + (t8 + M_W * (t27 * t27 + (t30 * t30 + (t21 * t21 + t24 * t24)))));
-    let t34 = t33 - t16 * (t14 * t14 + t32 * t32);
-    let t35 = t34 - T::pivot_tolerance() * t33;
-    if !T::positive(t35) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = T::lit(0.644217687237691) * Delta3;
+    let t24 = t23 + T::lit(0.279795918513922);
+    let t25 = T::lit(0.644217687237691) * t6;
+    let t26 = t25 + T::lit(0.7286868029811451);
+    let t27 = M_W * t20;
+    let t28 = M_W * t22;
+    let t29 = M_W * t24;
+    let t30 = M_W * t26;
+    let t31 = t27 + t28 + t29 + t30;
+    let t32 = Iy + M_W * (t20 * t20) + M_W * (t22 * t22) + M_W * (t24 * t24)
+        + M_W * (t26 * t26) + T::lit(4.0) * I2 + t14;
+    let t33 = t32 - t16 * (t12 * t12) - t16 * (t31 * t31);
+    let t34 = t33 - t32 * T::pivot_tolerance();
+    if !T::positive(t34) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t36 = -t20 - T::lit(0.7286868029811451);
+    let t35 = -t19 - T::lit(0.279795918513922);
+    let t36 = -t21 - T::lit(0.7286868029811451);
     let t37 = -t23 - T::lit(0.279795918513922);
-    let t38 = -t29 - T::lit(0.7286868029811451);
-    let t39 = -t26 - T::lit(0.279795918513922);
-    let t40 = Iz
-        + (T::lit(1.6600657141995179) * I1
-            + (M_W * (t39 * t39 + (t38 * t38 + (t36 * t36 + t37 * t37)))
-                + I3 * T::lit(2.3399342858004823)));
-    let t41 = M_W * (t38 + (t39 + (t36 + t37)));
-    let t42 = -(T::lit(0.7648421872844885)
-        * (t13 * t38 + (t12 * t39 + (t10 * t36 + t11 * t37)))) - t17 * t41;
-    let t43 = t40 - t41 * (t16 * t41) - t42 * t42 / t18 - T::pivot_tolerance() * t40;
-    if !T::positive(t43) {
+    let t38 = -t25 - T::lit(0.7286868029811451);
+    let t39 = M_W * t35 + M_W * t36 + M_W * t37 + M_W * t38;
+    let t40 = Iz + M_W * (t35 * t35) + M_W * (t36 * t36) + M_W * (t37 * t37)
+        + M_W * (t38 * t38) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t41 = -(T::lit(0.7648421872844885)
+        * (t8 * t35 + t9 * t36 + t10 * t37 + t11 * t38)) - t16 * t13 * t39;
+    let t42 = t40 - t16 * (t39 * t39) - t41 * t41 / t17 - t40 * T::pivot_tolerance();
+    if !T::positive(t42) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t44 = theta.sin();
-    let t45 = t44 * psi.cos();
-    let t46 = M_W * g;
-    let t47 = t45 * t46;
-    let t48 = T::lit(1.288435374475382) * t47;
-    let t49 = psi.sin() * (t44 * phi.cos()) - theta.cos() * phi.sin();
-    let t50 = t46 * t49;
-    let t51 = T::lit(1.529684374568977) * t50;
-    let t52 = T::lit(0.644217687237691) * p;
-    let t53 = T::lit(0.7648421872844885) * r;
+    let t43 = theta.sin();
+    let t44 = psi.cos();
+    let t45 = t43 * psi.sin() * phi.cos() - theta.cos() * phi.sin();
+    let t46 = u_2 * u_2 + v * v;
+    let t47 = t46.sqrt();
+    let t48 = (t46 + w * w).sqrt();
+    let t49 = M_F * g;
+    let t50 = M_W * g;
+    let t51 = t50 * t43 * t44;
+    let t52 = t50 * t45;
+    let t53 = Delta3_dot + Delta4_dot;
     let t54 = T::lit(0.7648421872844885) * p;
     let t55 = T::lit(0.644217687237691) * r;
     let t56 = t54 - t55;
-    let t57 = I3 - I1;
-    let t58 = t54 + t55;
-    let t59 = q_2 * Delta1_dot;
-    let t60 = v + r * T::lit(0.3);
-    let t61 = t60 - t6 * t56;
-    let t62 = t6 * q_2;
-    let t63 = T::lit(0.7648421872844885) * Delta1_ddot
-        - (p * t61
-            - q_2
-                * (u_2 + T::lit(0.7648421872844885) * t62
-                    - T::lit(0.644217687237691) * Delta1_dot));
-    let t64 = T::lit(0.644217687237691) * t59 - t63;
-    let t65 = Delta1_ddot + Delta2_ddot;
-    let t66 = t60 - t7 * t56;
-    let t67 = t7 * q_2;
-    let t68 = Delta1_dot + Delta2_dot;
-    let t69 = q_2 * (-Delta1_dot - Delta2_dot);
-    let t70 = -(T::lit(0.7648421872844885) * t65
-        - (p * t66
-            - q_2
-                * (u_2 + T::lit(0.7648421872844885) * t67
-                    - T::lit(0.644217687237691) * t68)));
-    let t71 = t70 - T::lit(0.644217687237691) * t69;
-    let t72 = q_2 * Delta3_dot;
-    let t73 = t4 * q_2;
-    let t74 = t60 - t4 * t58;
-    let t75 = q_2
-        * (u_2 + T::lit(0.7648421872844885) * t73
-            - T::lit(0.644217687237691) * Delta3_dot)
-        - (p * t74 + T::lit(0.7648421872844885) * Delta3_ddot);
-    let t76 = T::lit(0.644217687237691) * t72 - t75;
-    let t77 = Delta3_dot + Delta4_dot;
-    let t78 = q_2 * t77;
-    let t79 = t3 * q_2;
-    let t80 = t60 - t3 * t58;
-    let t81 = Delta3_ddot + Delta4_ddot;
-    let t82 = q_2
-        * (u_2 + T::lit(0.7648421872844885) * t79 - T::lit(0.644217687237691) * t77)
-        - (p * t80 + T::lit(0.7648421872844885) * t81);
-    let t83 = T::lit(0.644217687237691) * t78 - t82;
-    let t84 = w - q_2 * T::lit(0.3);
-    let t85 = T::lit(0.644217687237691) * Delta1_ddot
-        + (r * t61
-            - q_2
-                * (t84 - T::lit(0.7648421872844885) * Delta1_dot
-                    - T::lit(0.644217687237691) * t62));
-    let t86 = -t85 - T::lit(0.7648421872844885) * t59;
-    let t87 = T::lit(0.644217687237691) * t65
-        + (r * t66
-            - q_2
-                * (t84 - T::lit(0.7648421872844885) * t68
-                    - T::lit(0.644217687237691) * t67));
-    let t88 = T::lit(0.7648421872844885) * t69 - t87;
-    let t89 = T::lit(0.644217687237691) * Delta3_ddot
-        + (r * t74
-            - q_2
-                * (T::lit(0.7648421872844885) * Delta3_dot
-                    + (t84 + T::lit(0.644217687237691) * t73)));
-    let t90 = T::lit(0.7648421872844885) * t72 - t89;
-    let t91 = T::lit(0.644217687237691) * t81
-        + (r * t80
-            - q_2
-                * (T::lit(0.7648421872844885) * t77
-                    + (t84 + T::lit(0.644217687237691) * t79)));
-    let t92 = T::lit(0.7648421872844885) * t78 - t91;
-    let t93 = M_F * g;
-    let t94 = u_2 * u_2 + v * v;
-    let t95 = (t94 + w * w).sqrt();
-    let t96 = t94.sqrt();
-    let t97 = -(M_W * (t92 + (t90 + (t86 + t88)))) - t45 * t93 - u_2 * D / t95
-        - v * L / t96 - u_2 * (w * Y) / (t95 * t96) - M_F * (q_2 * w - r * v)
-        - T::lit(4.0) * t47;
-    let t98 = t14 * t16;
-    let t99 = t96 * Y / t95 - M_W * (t83 + (t76 + (t64 + t71))) - t49 * t93 - w * D / t95
-        - M_F * (p * v - q_2 * u_2) - T::lit(4.0) * t50;
-    let t100 = t16 * t32;
-    let t101 = My
-        + ((Iz - Ix) * (r * p)
-            + T::lit(2.0) * (t57 * ((t52 + t53) * t56) + t57 * ((t53 - t52) * t58)))
-        - t50 * (t21 + (t24 + (t27 + t30))) - t28 * t64 - t31 * t71 - t25 * t76
-        - t22 * t83 - t97 * t98;
-    let t102 = (t101 - t99 * t100
+    let t57 = T::lit(0.644217687237691) * p;
+    let t58 = T::lit(0.7648421872844885) * r;
+    let t59 = t57 + t58;
+    let t60 = q_2 * t3;
+    let t61 = v + T::lit(0.3) * r;
+    let t62 = t61 - t3 * t56;
+    let t63 = T::lit(0.3) * q_2;
+    let t64 = w - t63;
+    let t65 = q_2 * t4;
+    let t66 = Delta1_dot + Delta2_dot;
+    let t67 = t61 - t4 * t56;
+    let t68 = t54 + t55;
+    let t69 = t58 - t57;
+    let t70 = q_2 * t5;
+    let t71 = t61 - t5 * t68;
+    let t72 = q_2 * t7;
+    let t73 = t61 - t7 * t68;
+    let t74 = r * t62;
+    let t75 = p * t62;
+    let t76 = r * t67;
+    let t77 = p * t67;
+    let t78 = r * t71;
+    let t79 = r * t73;
+    let t80 = q_2
+        * (t64 - T::lit(0.7648421872844885) * Delta1_dot
+            - T::lit(0.644217687237691) * t60);
+    let t81 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t60
+            - T::lit(0.644217687237691) * Delta1_dot);
+    let t82 = q_2 * Delta1_dot;
+    let t83 = q_2
+        * (t64 - T::lit(0.7648421872844885) * t66 - T::lit(0.644217687237691) * t65);
+    let t84 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t65 - T::lit(0.644217687237691) * t66);
+    let t85 = q_2 * (-Delta1_dot - Delta2_dot);
+    let t86 = q_2
+        * (w + T::lit(0.7648421872844885) * Delta3_dot + T::lit(0.644217687237691) * t70
+            - t63);
+    let t87 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t70
+            - T::lit(0.644217687237691) * Delta3_dot);
+    let t88 = q_2 * Delta3_dot;
+    let t89 = q_2
+        * (w + T::lit(0.7648421872844885) * t53 + T::lit(0.644217687237691) * t72 - t63);
+    let t90 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t72 - T::lit(0.644217687237691) * t53);
+    let t91 = q_2 * t53;
+    let t92 = T::lit(0.644217687237691) * Delta1_ddot;
+    let t93 = t80 - t92 - t74 - T::lit(0.7648421872844885) * t82;
+    let t94 = Delta1_ddot + Delta2_ddot;
+    let t95 = T::lit(0.644217687237691) * t94;
+    let t96 = t83 + T::lit(0.7648421872844885) * t85 - t95 - t76;
+    let t97 = T::lit(0.644217687237691) * Delta3_ddot;
+    let t98 = t86 + T::lit(0.7648421872844885) * t88 - t97 - t78;
+    let t99 = Delta3_ddot + Delta4_ddot;
+    let t100 = T::lit(0.644217687237691) * t99;
+    let t101 = t89 + T::lit(0.7648421872844885) * t91 - t100 - t79;
+    let t102 = -(t49 * t43 * t44) - D * u_2 / t48 - L * v / t47
+        - Y * u_2 * w / (t47 * t48) - M_F * (w * q_2 - v * r) - M_W * t93 - M_W * t96
+        - M_W * t98 - M_W * t101 - T::lit(4.0) * t51;
+    let t103 = T::lit(0.7648421872844885) * Delta1_ddot;
+    let t104 = t75 + T::lit(0.644217687237691) * t82 - t103 - t81;
+    let t105 = T::lit(0.7648421872844885) * t94;
+    let t106 = t77 - t105 - t84 - T::lit(0.644217687237691) * t85;
+    let t107 = T::lit(0.7648421872844885) * Delta3_ddot + p * t71;
+    let t108 = t107 + T::lit(0.644217687237691) * t88 - t87;
+    let t109 = T::lit(0.7648421872844885) * t99 + p * t73;
+    let t110 = t109 + T::lit(0.644217687237691) * t91 - t90;
+    let t111 = Y * t47 / t48 - t49 * t45 - D * w / t48 - M_F * (v * p - u_2 * q_2)
+        - M_W * t104 - M_W * t106 - M_W * t108 - M_W * t110 - T::lit(4.0) * t52;
+    let t112 = t16 * t12;
+    let t113 = t16 * t31;
+    let t114 = My + Iz * p * r
+        + T::lit(2.0)
+            * (I3 * t56 * t59 + I3 * t68 * t69 - I1 * t56 * t59 - I1 * t68 * t69)
+        - Ix * p * r - t52 * t20 - t52 * t22 - t52 * t24 - t52 * t26;
+    let t115 = t114 - t27 * t104 - t28 * t106 - t29 * t108 - t30 * t110 - t112 * t102
+        - t113 * t111
         - T::lit(0.7648421872844885)
-            * (t12 * t86
-                + (t13 * t88
-                    + (t11 * t90 + (t47 * (t7 + (t6 + (t3 + t4))) + t10 * t92)))))
-        * (T::lit(1.0) / t34);
-    let t103 = t6 * t102;
-    let t104 = t16 * t97 - t98 * t102;
-    let t105 = t69 + t7 * t102;
-    let t106 = M_W * (t104 + T::lit(0.7648421872844885) * t105 - t87);
-    let t107 = T::lit(0.3) * t102 - (t16 * t99 - t100 * t102);
-    let t108 = M_W * (t70 - T::lit(0.644217687237691) * t105 - t107);
-    let t109 = t72 + t4 * t102;
-    let t110 = t78 + t3 * t102;
-    let t111 = M_W * (T::lit(0.644217687237691) * t110 - t82 - t107);
-    let t112 = M_W * (t104 + T::lit(0.7648421872844885) * t110 - t91);
+            * (t51 * t3 + t51 * t4 + t51 * t5 + t51 * t7 + t8 * t93 + t9 * t96
+                + t10 * t98 + t11 * t101);
+    let t116 = T::lit(1.0) / t33;
+    let t117 = t16 * t111;
+    let t118 = t113 * t116 * t115;
+    let t119 = t16 * t102;
+    let t120 = t112 * t116 * t115;
+    let t121 = t3 * t116 * t115;
+    let t122 = T::lit(0.3) * (t116 * t115);
+    let t123 = t85 + t4 * t116 * t115;
+    let t124 = t88 + t5 * t116 * t115;
+    let t125 = t91 + t7 * t116 * t115;
+    let t126 = M_W * (t83 + t119 + T::lit(0.7648421872844885) * t123 - t95 - t76 - t120);
+    let t127 = M_W
+        * (t77 + t117 - t105 - t84 - t118 - T::lit(0.644217687237691) * t123 - t122);
+    let t128 = T::lit(1.288435374475382) * t51;
+    let t129 = T::lit(1.529684374568977) * t52;
+    let t130 = M_W
+        * (t89 + t119 + T::lit(0.7648421872844885) * t125 - t100 - t79 - t120);
+    let t131 = M_W
+        * (t109 + t117 + T::lit(0.644217687237691) * t125 - t90 - t118 - t122);
     Ok([
-        -t48 - t51
+        -t128 - t129
             - T::lit(0.644217687237691)
-                * (M_W * (T::lit(0.7648421872844885) * (t103 - t59) + t104 - t85) + t106)
+                * (M_W
+                    * (t80 + t119 + T::lit(0.7648421872844885) * (t121 - t82) - t92 - t74
+                        - t120) + t126)
             - T::lit(0.7648421872844885)
-                * (M_W * (T::lit(0.644217687237691) * (t59 - t103) - t63 - t107) + t108),
-        -(T::lit(0.644217687237691) * (t47 + t106))
-            - T::lit(0.7648421872844885) * (t50 + t108),
-        t51
+                * (M_W
+                    * (t75 + t117 + T::lit(0.644217687237691) * (t82 - t121) - t103 - t81
+                        - t118 - t122) + t127),
+        -(T::lit(0.644217687237691) * (t51 + t126))
+            - T::lit(0.7648421872844885) * (t52 + t127),
+        t129
             + T::lit(0.7648421872844885)
-                * (M_W * (T::lit(0.644217687237691) * t109 - t75 - t107) + t111) - t48
+                * (M_W
+                    * (t107 + t117 + T::lit(0.644217687237691) * t124 - t87 - t118
+                        - t122) + t131) - t128
             - T::lit(0.644217687237691)
-                * (M_W * (t104 + T::lit(0.7648421872844885) * t109 - t89) + t112),
-        T::lit(0.7648421872844885) * (t50 + t111)
-            - T::lit(0.644217687237691) * (t47 + t112),
+                * (M_W
+                    * (t86 + t119 + T::lit(0.7648421872844885) * t124 - t97 - t78 - t120)
+                    + t130),
+        T::lit(0.7648421872844885) * (t52 + t131)
+            - T::lit(0.644217687237691) * (t51 + t130),
     ])
 }
 /// The declared outputs.
@@ -976,392 +984,406 @@ pub fn jacobian_state<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta3 + Delta4;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta3 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
-    if !T::positive(t19) {
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t20 = t2 * T::lit(0.644217687237691);
-    let t21 = T::lit(0.7286868029811451) + t20;
-    let t22 = M_W * t21;
-    let t23 = Delta3 * T::lit(0.644217687237691);
-    let t24 = T::lit(0.279795918513922) + t23;
-    let t25 = M_W * t24;
-    let t26 = Delta1 * T::lit(0.644217687237691);
-    let t27 = T::lit(0.279795918513922) + t26;
-    let t28 = M_W * t27;
-    let t29 = Delta1 + Delta2;
-    let t30 = T::lit(0.644217687237691) * t29;
-    let t31 = T::lit(0.7286868029811451) + t30;
-    let t32 = M_W * t31;
-    let t33 = t32 + (t28 + (t22 + t25));
-    let t34 = T::lit(4.0) * I2;
-    let t35 = Iy
-        + (t34 + (t8 + M_W * (t27 * t27 + (t31 * t31 + (t21 * t21 + t24 * t24)))));
-    let t36 = t35 - t16 * (t14 * t14 + t33 * t33);
-    let t37 = t36 - T::pivot_tolerance() * t35;
-    if !T::positive(t37) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = Delta1 + Delta2;
+    let t22 = T::lit(0.644217687237691) * t21;
+    let t23 = t22 + T::lit(0.7286868029811451);
+    let t24 = T::lit(0.644217687237691) * Delta3;
+    let t25 = t24 + T::lit(0.279795918513922);
+    let t26 = T::lit(0.644217687237691) * t6;
+    let t27 = t26 + T::lit(0.7286868029811451);
+    let t28 = M_W * t20;
+    let t29 = M_W * t23;
+    let t30 = M_W * t25;
+    let t31 = M_W * t27;
+    let t32 = t28 + t29 + t30 + t31;
+    let t33 = Iy + M_W * (t20 * t20) + M_W * (t23 * t23) + M_W * (t25 * t25)
+        + M_W * (t27 * t27) + T::lit(4.0) * I2 + t14;
+    let t34 = t33 - t16 * (t12 * t12) - t16 * (t32 * t32);
+    let t35 = t34 - t33 * T::pivot_tolerance();
+    if !T::positive(t35) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t38 = -t20 - T::lit(0.7286868029811451);
-    let t39 = -t23 - T::lit(0.279795918513922);
-    let t40 = -t30 - T::lit(0.7286868029811451);
-    let t41 = -t26 - T::lit(0.279795918513922);
-    let t42 = Iz
-        + (T::lit(1.6600657141995179) * I1
-            + (M_W * (t41 * t41 + (t40 * t40 + (t38 * t38 + t39 * t39)))
-                + I3 * T::lit(2.3399342858004823)));
-    let t43 = M_W * t38;
-    let t44 = M_W * t39;
-    let t45 = M_W * t41;
-    let t46 = M_W * t40;
-    let t47 = t46 + (t45 + (t43 + t44));
-    let t48 = t16 * t47;
-    let t49 = -(T::lit(0.7648421872844885)
-        * (t13 * t40 + (t12 * t41 + (t10 * t38 + t11 * t39)))) - t17 * t47;
-    let t50 = T::lit(1.0) / t18;
-    let t51 = t49 * t50;
-    let t52 = t42 - t47 * t48 - t49 * t51;
-    let t53 = t52 - T::pivot_tolerance() * t42;
-    if !T::positive(t53) {
+    let t36 = -t19 - T::lit(0.279795918513922);
+    let t37 = -t22 - T::lit(0.7286868029811451);
+    let t38 = -t24 - T::lit(0.279795918513922);
+    let t39 = -t26 - T::lit(0.7286868029811451);
+    let t40 = M_W * t36;
+    let t41 = M_W * t37;
+    let t42 = M_W * t38;
+    let t43 = M_W * t39;
+    let t44 = t40 + t41 + t42 + t43;
+    let t45 = Iz + M_W * (t36 * t36) + M_W * (t37 * t37) + M_W * (t38 * t38)
+        + M_W * (t39 * t39) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t46 = t16 * t13;
+    let t47 = -(T::lit(0.7648421872844885)
+        * (t8 * t36 + t9 * t37 + t10 * t38 + t11 * t39)) - t46 * t44;
+    let t48 = T::lit(1.0) / t17;
+    let t49 = t45 - t16 * (t44 * t44) - t48 * (t47 * t47);
+    let t50 = t49 - t45 * T::pivot_tolerance();
+    if !T::positive(t50) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t54 = psi.cos();
-    let t55 = t54.abs() - T::singular_tolerance();
-    if !T::positive(t55) {
+    let t51 = psi.cos();
+    let t52 = t51.abs() - T::singular_tolerance();
+    if !T::positive(t52) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t56 = theta.cos();
-    let t57 = phi.cos();
-    let t58 = t56 * t57;
-    let t59 = phi.sin();
-    let t60 = theta.sin();
-    let t61 = psi.sin();
-    let t62 = t60 * t61;
-    let t63 = t59 * t62;
-    let t64 = -t58 - t63;
-    let t65 = t56 * t59;
-    let t66 = t57 * t62;
-    let t67 = t60 * u_2;
-    let t68 = t54 * t56;
-    let t69 = v * t59 + t57 * w;
-    let t70 = t56 * u_2;
-    let t71 = t56 * t61;
-    let t72 = t59 * t60 + t57 * t71;
-    let t73 = t57 * t60;
-    let t74 = t59 * t71;
-    let t75 = t74 - t73;
-    let t76 = t54 * t60;
-    let t77 = t66 - t65;
-    let t78 = t59 * q_2;
-    let t79 = t57 * r;
-    let t80 = t78 + t79;
-    let t81 = T::lit(1.0) / t54;
-    let t82 = t57 * q_2 - t59 * r;
-    let t83 = psi.tan();
-    let t84 = M_F * g;
-    let t85 = M_W * g;
-    let t86 = t68 * t85;
-    let t87 = -(t68 * t84) - T::lit(4.0) * t86;
-    let t88 = t72 * t85;
-    let t89 = t27 + t31 + (t21 + t24);
-    let t90 = t14 * t16;
-    let t91 = -(t72 * t84) - T::lit(4.0) * t88;
-    let t92 = t16 * t33;
-    let t93 = t3 + t4 + (t6 + t7);
-    let t94 = -(t88 * t89) - t87 * t90 - t91 * t92
-        - T::lit(0.7648421872844885) * (t86 * t93);
-    let t95 = T::lit(1.0) / t36;
-    let t96 = t90 * t95;
-    let t97 = t60 * t84;
-    let t98 = t60 * t85;
-    let t99 = t61 * t98;
-    let t100 = t61 * t97 + T::lit(4.0) * t99;
-    let t101 = t54 * t98;
-    let t102 = t57 * t101;
-    let t103 = t54 * t97;
-    let t104 = -(t57 * t103) - T::lit(4.0) * t102;
-    let t105 = T::lit(0.7648421872844885) * (t93 * t99) - t89 * t102 - t90 * t100
-        - t92 * t104;
-    let t106 = -(t64 * (t84 + T::lit(4.0) * t85));
-    let t107 = -(t89 * (t64 * t85)) - t92 * t106;
-    let t108 = w * Y;
-    let t109 = u_2 * u_2;
-    let t110 = t108 * t109;
-    let t111 = v * v;
-    let t112 = t109 + t111;
-    let t113 = w * w;
-    let t114 = (t112 + t113).sqrt();
-    let t115 = t114 * (t114 * t114);
-    let t116 = t112.sqrt();
-    let t117 = t115 * t116;
-    let t118 = t116 * (t116 * t116);
-    let t119 = t114 * t118;
-    let t120 = u_2 * (v * L) / t118;
-    let t121 = D / t114;
-    let t122 = t114 * t116;
-    let t123 = t121 + t108 / t122;
-    let t124 = t120 + (t109 * D / t115 + (t110 / t117 + t110 / t119)) - t123;
-    let t125 = M_W * q_2;
-    let t126 = u_2 * Y;
-    let t127 = T::lit(4.0) * t125 + (t126 / t122 + M_F * q_2);
-    let t128 = u_2 * D;
-    let t129 = w * t128 / t115;
-    let t130 = t127 + t129 - t116 * t126 / t115;
-    let t131 = t89 * t125 - t90 * t124 - t92 * t130;
-    let t132 = M_W * r;
-    let t133 = T::lit(4.0) * t132 - (L / t116 - M_F * r);
-    let t134 = v * w;
-    let t135 = t126 * t134;
-    let t136 = t135 / t117 + (v * t128 / t115 + t135 / t119);
-    let t137 = t136 + (t133 + t111 * L / t118);
-    let t138 = t3 * t132;
-    let t139 = t4 * t132;
-    let t140 = t6 * t132;
-    let t141 = t7 * t132;
-    let t142 = T::lit(0.7648421872844885) * (t141 + (t140 + (t138 + t139)));
-    let t143 = M_W * p;
-    let t144 = t21 * t143;
-    let t145 = t24 * t143;
-    let t146 = t27 * t143;
-    let t147 = t31 * t143;
-    let t148 = D * t134 / t115;
-    let t149 = v * Y;
-    let t150 = T::lit(4.0) * t143 - (t149 / t122 - M_F * p);
-    let t151 = t148 - t116 * t149 / t115 - t150;
-    let t152 = t142 - (t147 + (t146 + (t144 + t145))) - t90 * t137 - t92 * t151;
-    let t153 = t129 + t113 * t126 / t117 - t127;
-    let t154 = t113 * D / t115 - t121 - t108 * t116 / t115;
-    let t155 = -(T::lit(0.7648421872844885) * (t93 * t125)) - t90 * t153 - t92 * t154;
-    let t156 = t2 * T::lit(0.7648421872844885);
-    let t157 = -t156 - T::lit(1.2213000046558713);
-    let t158 = Delta3 * T::lit(0.7648421872844885);
-    let t159 = -t158 - T::lit(0.6883579685560397);
-    let t160 = Delta1 * T::lit(0.7648421872844885);
-    let t161 = T::lit(0.6883579685560397) + t160;
-    let t162 = T::lit(0.7648421872844885) * t29;
-    let t163 = T::lit(1.2213000046558713) + t162;
-    let t164 = t132 * (t163 + (t161 + (t157 + t159)));
-    let t165 = T::lit(0.7648421872844885) * p;
-    let t166 = T::lit(0.644217687237691) * r;
-    let t167 = t165 + t166;
-    let t168 = I1 * t167;
-    let t169 = t168 - I3 * t167;
-    let t170 = t165 - t166;
-    let t171 = I1 * t170;
-    let t172 = t171 - I3 * t170;
-    let t173 = Iz * r;
-    let t174 = T::lit(0.644217687237691) * p;
-    let t175 = T::lit(0.7648421872844885) * r;
-    let t176 = t174 + t175;
-    let t177 = I3 * t176;
-    let t178 = I1 * t176 - t177;
-    let t179 = t175 - t174;
-    let t180 = I3 * t179;
-    let t181 = I1 * t179 - t180;
-    let t182 = v + r * T::lit(0.3);
-    let t183 = t6 * t170 - t182;
-    let t184 = p * t161 - t183;
-    let t185 = t7 * t170 - t182;
-    let t186 = p * t163 - t185;
-    let t187 = t4 * t167 - t182;
-    let t188 = p * t159 - t187;
-    let t189 = t3 * t167 - t182;
-    let t190 = p * t157 - t189;
-    let t191 = M_F * v;
-    let t192 = -(M_W * (t190 + (t188 + (t184 + t186)))) - t191;
-    let t193 = T::lit(1.529684374568977) * (-t178 - t181)
-        + (t173
-            + (T::lit(0.7648421872844885)
-                * (t141 * t163 + (t140 * t161 + (t138 * t157 + t139 * t159)))
-                + T::lit(1.288435374475382) * (t169 - t172))) - Ix * r - t28 * t184
-        - t32 * t186 - t25 * t188 - t22 * t190;
-    let t194 = t193 - t90 * t164 - t92 * t192;
-    let t195 = q_2 * T::lit(0.3);
-    let t196 = w - t195;
-    let t197 = t6 * q_2;
-    let t198 = T::lit(1.529684374568977) * Delta1_dot + T::lit(0.644217687237691) * t197;
-    let t199 = t196 + t27 * q_2 - t198;
-    let t200 = Delta1_dot + Delta2_dot;
-    let t201 = t7 * q_2;
-    let t202 = T::lit(1.529684374568977) * t200 + T::lit(0.644217687237691) * t201;
-    let t203 = t196 + t31 * q_2 - t202;
-    let t204 = t4 * q_2;
-    let t205 = T::lit(1.529684374568977) * Delta3_dot + T::lit(0.644217687237691) * t204;
-    let t206 = t24 * q_2 + (t196 + t205);
-    let t207 = Delta3_dot + Delta4_dot;
-    let t208 = t3 * q_2;
-    let t209 = T::lit(1.529684374568977) * t207 + T::lit(0.644217687237691) * t208;
-    let t210 = t21 * q_2 + (t196 + t209);
-    let t211 = M_F * w;
-    let t212 = -(M_W * (t210 + (t206 + (t199 + t203)))) - t211;
-    let t213 = u_2 - T::lit(1.288435374475382) * Delta1_dot;
-    let t214 = -t160 - T::lit(0.6883579685560397);
-    let t215 = T::lit(0.7648421872844885) * t197;
-    let t216 = -t213 - q_2 * t214 - t215;
-    let t217 = u_2 - T::lit(1.288435374475382) * t200;
-    let t218 = -t162 - T::lit(1.2213000046558713);
-    let t219 = T::lit(0.7648421872844885) * t201;
-    let t220 = -t217 - q_2 * t218 - t219;
-    let t221 = u_2 - T::lit(1.288435374475382) * Delta3_dot;
-    let t222 = t158 + T::lit(0.6883579685560397);
-    let t223 = T::lit(0.7648421872844885) * t204;
-    let t224 = -t221 - q_2 * t222 - t223;
-    let t225 = u_2 - T::lit(1.288435374475382) * t207;
-    let t226 = t156 + T::lit(1.2213000046558713);
-    let t227 = T::lit(0.7648421872844885) * t208;
-    let t228 = -t225 - q_2 * t226 - t227;
-    let t229 = M_F * u_2;
-    let t230 = t229 - M_W * (t228 + (t224 + (t216 + t220)));
-    let t231 = -(t28 * t216) - t32 * t220 - t25 * t224 - t22 * t228 - t90 * t212
-        - t92 * t230
-        - T::lit(0.7648421872844885)
-            * (t13 * t203 + (t12 * t199 + (t10 * t210 + t11 * t206)));
-    let t232 = t183 - t41 * r;
-    let t233 = t185 - t40 * r;
-    let t234 = t187 - t39 * r;
-    let t235 = t189 - t38 * r;
-    let t236 = t191 - M_W * (t235 + (t234 + (t232 + t233)));
-    let t237 = Ix * p;
-    let t238 = t41 * t143 + t40 * t143;
-    let t239 = t39 * t143 + t38 * t143;
-    let t240 = -t238 - t239;
-    let t241 = T::lit(1.288435374475382) * (t178 - t181)
-        + (T::lit(1.529684374568977) * (-t172 - t169) + Iz * p) - t237 - t41 * t146
-        - t40 * t147 - t39 * t145 - t38 * t144 - t90 * t236 - t92 * t240
-        - T::lit(0.7648421872844885)
-            * (t13 * t233 + (t12 * t232 + (t10 * t235 + t11 * t234)));
-    let t242 = t75 * t85;
-    let t243 = -(t75 * t84) - T::lit(4.0) * t242;
-    let t244 = T::lit(0.7648421872844885) * (t93 * t242) - t17 * t243;
-    let t245 = t40 + t41 + (t38 + t39);
-    let t246 = -(t242 * t245) - t48 * t243 - t51 * t244;
-    let t247 = T::lit(1.0) / t52;
-    let t248 = t51 * t247;
-    let t249 = t50 * t244 - t246 * t248;
-    let t250 = t48 * t247;
-    let t251 = t59 * t101;
-    let t252 = -(t59 * t103) - T::lit(4.0) * t251;
-    let t253 = T::lit(0.7648421872844885) * (t93 * t251) - t17 * t252;
-    let t254 = -(t245 * t251) - t48 * t252 - t51 * t253;
-    let t255 = t50 * t253 - t248 * t254;
-    let t256 = t77 * t85;
-    let t257 = t16 * (-(t77 * t84) - T::lit(4.0) * t256);
-    let t258 = T::lit(0.7648421872844885) * (t93 * t256) - t15 * t257;
-    let t259 = -(t245 * t256) - t47 * t257 - t51 * t258;
-    let t260 = t50 * t258 - t248 * t259;
-    let t261 = t136 - t109 * L / t118 - t133;
-    let t262 = t142 - t17 * t261;
-    let t263 = -(t132 * t245) - t48 * t261 - t51 * t262;
-    let t264 = t50 * t262 - t248 * t263;
-    let t265 = t108 * t111;
-    let t266 = t265 / t119 + (t265 / t117 + t111 * D / t115) - t123 - t120;
-    let t267 = t17 * t50;
-    let t268 = t266 * (t49 * t267 - t48);
-    let t269 = -(t248 * t268) - t266 * t267;
-    let t270 = t148 + (t150 + t113 * t149 / t117);
-    let t271 = -(T::lit(0.7648421872844885) * (t93 * t143)) - t17 * t270;
-    let t272 = t238 + t239 - t48 * t270 - t51 * t271;
-    let t273 = t50 * t271 - t248 * t272;
-    let t274 = t198 - t196;
-    let t275 = t202 - t196;
-    let t276 = t195 - w;
-    let t277 = t276 - t205;
-    let t278 = t276 - t209;
-    let t279 = t211 - M_W * (t278 + (t277 + (t274 + t275)));
-    let t280 = T::lit(0.7648421872844885)
-        * (t13 * t275 + (t12 * t274 + (t10 * t278 + t11 * t277))) - t17 * t279;
-    let t281 = I1 * q_2;
-    let t282 = I3 * q_2;
-    let t283 = Iy * q_2 + t34 * q_2;
-    let t284 = T::lit(1.6600657141995179) * t282
-        + (T::lit(2.3399342858004823) * t281 + Ix * q_2) - t283 - t45 * t274 - t46 * t275
-        - t44 * t277 - t43 * t278 - t48 * t279 - t51 * t280;
-    let t285 = t50 * t280 - t248 * t284;
-    let t286 = r * t214 - t27 * p;
-    let t287 = r * t218 - t31 * p;
-    let t288 = r * t222 - t24 * p;
-    let t289 = r * t226 - t21 * p;
-    let t290 = -(M_W * (t289 + (t288 + (t286 + t287))));
-    let t291 = I2 * t176;
-    let t292 = I2 * t179;
-    let t293 = I2 * t167;
-    let t294 = I2 * t170;
-    let t295 = T::lit(1.288435374475382) * (t171 - t168 + t293 - t294)
-        + (Iy * r
-            + (T::lit(0.7648421872844885)
-                * (t13 * t287 + (t12 * t286 + (t10 * t289 + t11 * t288)))
-                + T::lit(1.529684374568977) * (t291 + t292 - (t177 + t180)))) - t173
-        - t17 * t290;
-    let t296 = T::lit(1.529684374568977) * (t168 + t171 - t294 - t293)
-        + (t237 + T::lit(1.288435374475382) * (t292 + (t177 - t180) - t291)) - Iy * p
-        - t45 * t286 - t46 * t287 - t44 * t288 - t43 * t289 - t48 * t290 - t51 * t295;
-    let t297 = t50 * t295 - t248 * t296;
-    let t298 = t213 + t215;
-    let t299 = t217 + t219;
-    let t300 = t221 + t223;
-    let t301 = t225 + t227;
-    let t302 = -(M_W * (t301 + (t300 + (t298 + t299)))) - t229;
-    let t303 = t283
+    let t53 = theta.cos();
+    let t54 = theta.sin();
+    let t55 = psi.sin();
+    let t56 = phi.cos();
+    let t57 = phi.sin();
+    let t58 = t53 * t55;
+    let t59 = t58 * t57;
+    let t60 = t54 * t56;
+    let t61 = t59 - t60;
+    let t62 = t54 * t57 + t58 * t56;
+    let t63 = t53 * t56;
+    let t64 = t54 * t55;
+    let t65 = t64 * t57;
+    let t66 = t64 * t56;
+    let t67 = t53 * t57;
+    let t68 = t66 - t67;
+    let t69 = u_2 * t53;
+    let t70 = u_2 * t54;
+    let t71 = q_2 * t57;
+    let t72 = r * t56;
+    let t73 = t71 + t72;
+    let t74 = q_2 * t56 - r * t57;
+    let t75 = psi.tan();
+    let t76 = u_2 * u_2;
+    let t77 = v * v;
+    let t78 = t76 + t77;
+    let t79 = w * w;
+    let t80 = M_F * g;
+    let t81 = M_W * g;
+    let t82 = t81 * t68;
+    let t83 = Ix * p;
+    let t84 = Iy * q_2;
+    let t85 = Iz * r;
+    let t86 = T::lit(0.7648421872844885) * p;
+    let t87 = T::lit(0.644217687237691) * r;
+    let t88 = t86 - t87;
+    let t89 = T::lit(0.644217687237691) * p;
+    let t90 = T::lit(0.7648421872844885) * r;
+    let t91 = t89 + t90;
+    let t92 = t3 * t88;
+    let t93 = q_2 * t3;
+    let t94 = t4 * t88;
+    let t95 = q_2 * t4;
+    let t96 = t86 + t87;
+    let t97 = t90 - t89;
+    let t98 = t5 * t96;
+    let t99 = q_2 * t5;
+    let t100 = t7 * t96;
+    let t101 = q_2 * t7;
+    let t102 = t81 * t53 * t51;
+    let t103 = -(t80 * t53 * t51) - T::lit(4.0) * t102;
+    let t104 = t81 * t61;
+    let t105 = -(t80 * t61) - T::lit(4.0) * t104;
+    let t106 = t81 * t62;
+    let t107 = -(t80 * t62) - T::lit(4.0) * t106;
+    let t108 = T::lit(0.7648421872844885)
+        * (t104 * t3 + t104 * t4 + t104 * t5 + t104 * t7) - t46 * t105;
+    let t109 = t16 * t12;
+    let t110 = t16 * t32;
+    let t111 = -(t106 * t20) - t106 * t23 - t106 * t25 - t106 * t27 - t109 * t103
+        - t110 * t107
+        - T::lit(0.7648421872844885) * (t102 * t3 + t102 * t4 + t102 * t5 + t102 * t7);
+    let t112 = t16 * t44;
+    let t113 = t48 * t47;
+    let t114 = -(t104 * t36) - t104 * t37 - t104 * t38 - t104 * t39 - t112 * t105
+        - t113 * t108;
+    let t115 = T::lit(1.0) / t49;
+    let t116 = T::lit(1.0) / t34;
+    let t117 = t113 * t115;
+    let t118 = t48 * t108 - t117 * t114;
+    let t119 = t110 * t116;
+    let t120 = t112 * t115;
+    let t121 = t109 * t116;
+    let t122 = t80 * t54;
+    let t123 = t81 * t54;
+    let t124 = t123 * t55;
+    let t125 = t122 * t55 + T::lit(4.0) * t124;
+    let t126 = t122 * t51;
+    let t127 = t123 * t51;
+    let t128 = t127 * t57;
+    let t129 = -(t126 * t57) - T::lit(4.0) * t128;
+    let t130 = t127 * t56;
+    let t131 = -(t126 * t56) - T::lit(4.0) * t130;
+    let t132 = T::lit(0.7648421872844885)
+        * (t128 * t3 + t128 * t4 + t128 * t5 + t128 * t7) - t46 * t129;
+    let t133 = T::lit(0.7648421872844885)
+        * (t124 * t3 + t124 * t4 + t124 * t5 + t124 * t7) - t130 * t20 - t130 * t23
+        - t130 * t25 - t130 * t27 - t109 * t125 - t110 * t131;
+    let t134 = -(t128 * t36) - t128 * t37 - t128 * t38 - t128 * t39 - t112 * t129
+        - t113 * t132;
+    let t135 = t48 * t132 - t117 * t134;
+    let t136 = -t63 - t65;
+    let t137 = -(t80 * t136) - T::lit(4.0) * (t81 * t136);
+    let t138 = (-(t80 * t68) - T::lit(4.0) * t82) * t16;
+    let t139 = T::lit(0.7648421872844885) * (t82 * t3 + t82 * t4 + t82 * t5 + t82 * t7)
+        - t138 * t13;
+    let t140 = -(t81 * t20 * t136) - t81 * t23 * t136 - t81 * t25 * t136
+        - t81 * t27 * t136 - t110 * t137;
+    let t141 = -(t82 * t36) - t82 * t37 - t82 * t38 - t82 * t39 - t138 * t44
+        - t113 * t139;
+    let t142 = t48 * t139 - t117 * t141;
+    let t143 = (t78 + t79).sqrt();
+    let t144 = D / t143;
+    let t145 = t143 * (t143 * t143);
+    let t146 = t78.sqrt();
+    let t147 = t146 * (t146 * t146);
+    let t148 = L * u_2 * v / t147;
+    let t149 = Y * w;
+    let t150 = t146 * t143;
+    let t151 = t149 / t150;
+    let t152 = Y * t76 * w;
+    let t153 = t147 * t143;
+    let t154 = t146 * t145;
+    let t155 = D * t76 / t145 + t148 + t152 / t153 + t152 / t154 - t144 - t151;
+    let t156 = L / t146;
+    let t157 = D * u_2;
+    let t158 = t157 * v / t145;
+    let t159 = Y * u_2;
+    let t160 = t159 * v * w;
+    let t161 = t160 / t153;
+    let t162 = t160 / t154;
+    let t163 = M_F * r;
+    let t164 = M_W * r;
+    let t165 = T::lit(4.0) * t164;
+    let t166 = t156 + t158 + t161 + t162 - L * t76 / t147 - t163 - t165;
+    let t167 = t159 / t150;
+    let t168 = t157 * w / t145;
+    let t169 = M_F * q_2;
+    let t170 = M_W * q_2;
+    let t171 = T::lit(4.0) * t170;
+    let t172 = t167 + t168 + t169 + t171 - t159 * t146 / t145;
+    let t173 = t164 * t3;
+    let t174 = t164 * t4;
+    let t175 = t164 * t5;
+    let t176 = t164 * t7;
+    let t177 = T::lit(0.7648421872844885) * (t173 + t174 + t175 + t176);
+    let t178 = t177 - t46 * t166;
+    let t179 = T::lit(1.0) * (t170 * t20 + t170 * t23 + t170 * t25 + t170 * t27)
+        - t109 * t155 - t110 * t172;
+    let t180 = -(T::lit(1.0) * (t164 * t36 + t164 * t37 + t164 * t38 + t164 * t39))
+        - t112 * t166 - t113 * t178;
+    let t181 = t48 * t178 - t117 * t180;
+    let t182 = t158 + t161 + t162 + t163 + L * t77 / t147 + t165 - t156;
+    let t183 = Y * t77 * w;
+    let t184 = D * t77 / t145 + t183 / t153 + t183 / t154 - t144 - t148 - t151;
+    let t185 = Y * v;
+    let t186 = t185 / t150;
+    let t187 = D * v * w / t145;
+    let t188 = M_F * p;
+    let t189 = M_W * p;
+    let t190 = T::lit(4.0) * t189;
+    let t191 = t186 + t187 - t185 * t146 / t145 - t188 - t190;
+    let t192 = t189 * t20;
+    let t193 = t189 * t23;
+    let t194 = t189 * t25;
+    let t195 = t189 * t27;
+    let t196 = t177 - T::lit(1.0) * (t192 + t193 + t194 + t195) - t109 * t182
+        - t110 * t191;
+    let t197 = t46 * t48;
+    let t198 = t197 * t47 * t184 - t112 * t184;
+    let t199 = -(t117 * t198) - t197 * t184;
+    let t200 = t168 + t159 * t79 / t154 - t167 - t169 - t171;
+    let t201 = t187 + t188 + t185 * t79 / t154 + t190 - t186;
+    let t202 = D * t79 / t145 - t144 - t149 * t146 / t145;
+    let t203 = t189 * t36;
+    let t204 = t189 * t37;
+    let t205 = t189 * t38;
+    let t206 = t189 * t39;
+    let t207 = -(T::lit(0.7648421872844885)
+        * (t189 * t3 + t189 * t4 + t189 * t5 + t189 * t7)) - t46 * t201;
+    let t208 = -(T::lit(0.7648421872844885)
+        * (t170 * t3 + t170 * t4 + t170 * t5 + t170 * t7)) - t109 * t200 - t110 * t202;
+    let t209 = T::lit(1.0) * (t203 + t204 + t205 + t206) - t112 * t201 - t113 * t207;
+    let t210 = t48 * t207 - t117 * t209;
+    let t211 = T::lit(0.7648421872844885) * Delta1;
+    let t212 = -t211 - T::lit(0.6883579685560397);
+    let t213 = t211 + T::lit(0.6883579685560397);
+    let t214 = T::lit(0.7648421872844885) * t21;
+    let t215 = -t214 - T::lit(1.2213000046558713);
+    let t216 = t214 + T::lit(1.2213000046558713);
+    let t217 = T::lit(0.7648421872844885) * Delta3;
+    let t218 = t217 + T::lit(0.6883579685560397);
+    let t219 = -t217 - T::lit(0.6883579685560397);
+    let t220 = T::lit(0.7648421872844885) * t6;
+    let t221 = t220 + T::lit(1.2213000046558713);
+    let t222 = -t220 - T::lit(1.2213000046558713);
+    let t223 = t164 * t213 + t164 * t216 + t164 * t219 + t164 * t222;
+    let t224 = M_F * w;
+    let t225 = T::lit(0.3) * q_2;
+    let t226 = T::lit(1.529684374568977) * Delta1_dot;
+    let t227 = T::lit(0.644217687237691) * t93;
+    let t228 = t225 + t226 + t227 - w;
+    let t229 = Delta1_dot + Delta2_dot;
+    let t230 = T::lit(1.529684374568977) * t229;
+    let t231 = T::lit(0.644217687237691) * t95;
+    let t232 = t225 + t230 + t231 - w;
+    let t233 = T::lit(1.529684374568977) * Delta3_dot;
+    let t234 = T::lit(0.644217687237691) * t99;
+    let t235 = t225 - w;
+    let t236 = t235 - t233 - t234;
+    let t237 = Delta3_dot + Delta4_dot;
+    let t238 = T::lit(1.529684374568977) * t237;
+    let t239 = T::lit(0.644217687237691) * t101;
+    let t240 = t235 - t238 - t239;
+    let t241 = t224 - M_W * t228 - M_W * t232 - M_W * t236 - M_W * t240;
+    let t242 = M_F * v;
+    let t243 = T::lit(0.3) * r;
+    let t244 = v + p * t213 + t243 - t92;
+    let t245 = v + p * t216 + t243 - t94;
+    let t246 = v + p * t219 + t243 - t98;
+    let t247 = v + p * t222 + t243 - t100;
+    let t248 = -t242 - M_W * t244 - M_W * t245 - M_W * t246 - M_W * t247;
+    let t249 = I3 * q_2;
+    let t250 = I1 * q_2;
+    let t251 = I1 * t91;
+    let t252 = I1 * t88;
+    let t253 = I3 * t91;
+    let t254 = I3 * t88;
+    let t255 = I1 * t97;
+    let t256 = I1 * t96;
+    let t257 = I3 * t97;
+    let t258 = I3 * t96;
+    let t259 = T::lit(0.7648421872844885)
+        * (t8 * t228 + t9 * t232 + t10 * t236 + t11 * t240) - t46 * t241;
+    let t260 = t85 + T::lit(1.529684374568977) * (t253 + t257 - t251 - t255)
+        + T::lit(1.288435374475382) * (t254 + t256 - t252 - t258)
         + T::lit(0.7648421872844885)
-            * (t13 * t299 + (t12 * t298 + (t10 * t301 + t11 * t300))) - Iz * q_2
-        - t17 * t302 - T::lit(2.3399342858004823) * t282
-        - T::lit(1.6600657141995179) * t281;
-    let t304 = -(t45 * t298) - t46 * t299 - t44 * t300 - t43 * t301 - t48 * t302
-        - t51 * t303;
-    let t305 = t50 * t303 - t248 * t304;
-    let t306 = t92 * t95;
+            * (t173 * t213 + t174 * t216 + t175 * t219 + t176 * t222) - Ix * r
+        - t28 * t244 - t29 * t245 - t30 * t246 - t31 * t247 - t109 * t223;
+    let t261 = t260 - t110 * t248;
+    let t262 = T::lit(4.0) * (I2 * q_2);
+    let t263 = Ix * q_2 + T::lit(1.6600657141995179) * t249
+        + T::lit(2.3399342858004823) * t250 - t84 - t40 * t228 - t41 * t232 - t42 * t236
+        - t43 * t240 - t112 * t241 - t113 * t259 - t262;
+    let t264 = t48 * t259 - t117 * t263;
+    let t265 = w + q_2 * t20 - t225 - t226 - t227;
+    let t266 = w + q_2 * t23 - t225 - t230 - t231;
+    let t267 = w + q_2 * t25 + t233 + t234 - t225;
+    let t268 = w + q_2 * t27 + t238 + t239 - t225;
+    let t269 = -t224 - M_W * t265 - M_W * t266 - M_W * t267 - M_W * t268;
+    let t270 = r * t212 - p * t20;
+    let t271 = r * t215 - p * t23;
+    let t272 = r * t218 - p * t25;
+    let t273 = r * t221 - p * t27;
+    let t274 = -(M_W * t270) - M_W * t271 - M_W * t272 - M_W * t273;
+    let t275 = M_F * u_2;
+    let t276 = T::lit(1.288435374475382) * Delta1_dot;
+    let t277 = T::lit(0.7648421872844885) * t93;
+    let t278 = t276 - u_2 - q_2 * t212 - t277;
+    let t279 = T::lit(1.288435374475382) * t229;
+    let t280 = T::lit(0.7648421872844885) * t95;
+    let t281 = t279 - u_2 - q_2 * t215 - t280;
+    let t282 = T::lit(1.288435374475382) * Delta3_dot;
+    let t283 = T::lit(0.7648421872844885) * t99;
+    let t284 = t282 - u_2 - q_2 * t218 - t283;
+    let t285 = T::lit(1.288435374475382) * t237;
+    let t286 = T::lit(0.7648421872844885) * t101;
+    let t287 = t285 - u_2 - q_2 * t221 - t286;
+    let t288 = t275 - M_W * t278 - M_W * t281 - M_W * t284 - M_W * t287;
+    let t289 = I2 * t91;
+    let t290 = I2 * t88;
+    let t291 = I2 * t97;
+    let t292 = I2 * t96;
+    let t293 = Iy * r + T::lit(1.288435374475382) * (t252 + t292 - t256 - t290)
+        + T::lit(1.529684374568977) * (t289 + t291 - t253 - t257)
+        + T::lit(0.7648421872844885) * (t8 * t270 + t9 * t271 + t10 * t272 + t11 * t273)
+        - t85 - t46 * t274;
+    let t294 = -(t28 * t278) - t29 * t281 - t30 * t284 - t31 * t287 - t109 * t269
+        - t110 * t288
+        - T::lit(0.7648421872844885) * (t8 * t265 + t9 * t266 + t10 * t267 + t11 * t268);
+    let t295 = t83 + T::lit(1.529684374568977) * (t252 + t256 - t290 - t292)
+        + T::lit(1.288435374475382) * (t253 + t291 - t257 - t289) - Iy * p - t40 * t270
+        - t41 * t271 - t42 * t272 - t43 * t273 - t112 * t274 - t113 * t293;
+    let t296 = t48 * t293 - t117 * t295;
+    let t297 = t92 - v - r * t36 - t243;
+    let t298 = t94 - v - r * t37 - t243;
+    let t299 = t98 - v - r * t38 - t243;
+    let t300 = t100 - v - r * t39 - t243;
+    let t301 = t242 - M_W * t297 - M_W * t298 - M_W * t299 - M_W * t300;
+    let t302 = u_2 + t277 - t276;
+    let t303 = u_2 + t280 - t279;
+    let t304 = u_2 + t283 - t282;
+    let t305 = u_2 + t286 - t285;
+    let t306 = -t275 - M_W * t302 - M_W * t303 - M_W * t304 - M_W * t305;
+    let t307 = -t203 - t204 - t205 - t206;
+    let t308 = t84 + t262
+        + T::lit(0.7648421872844885) * (t8 * t302 + t9 * t303 + t10 * t304 + t11 * t305)
+        - Iz * q_2 - t46 * t306 - T::lit(2.3399342858004823) * t249
+        - T::lit(1.6600657141995179) * t250;
+    let t309 = Iz * p + T::lit(1.288435374475382) * (t251 + t257 - t253 - t255)
+        + T::lit(1.529684374568977) * (t254 + t258 - t252 - t256) - t83 - t192 * t36
+        - t193 * t37 - t194 * t38 - t195 * t39 - t109 * t301 - t110 * t307;
+    let t310 = t309
+        - T::lit(0.7648421872844885) * (t8 * t297 + t9 * t298 + t10 * t299 + t11 * t300);
+    let t311 = -(t40 * t302) - t41 * t303 - t42 * t304 - t43 * t305 - t112 * t306
+        - t113 * t308;
+    let t312 = t48 * t308 - t117 * t311;
+    let t313 = T::lit(1.0) / t51;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t64 + w * (t65 - t66) - t54 * t67,
-            t68 * t69 - t61 * t70,
-            v * t72 + w * (t73 - t74),
+            v * t136 + w * (t67 - t66) - t70 * t51,
+            v * t53 * t51 * t57 + w * t53 * t51 * t56 - t69 * t55,
+            v * t62 + w * (t60 - t59),
+            t53 * t51,
+            t61,
+            t62,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t69 * t51 + v * t61 + w * t62,
+            v * t54 * t51 * t57 + w * t54 * t51 * t56 - t70 * t55,
+            v * t68 + w * t136,
+            t54 * t51,
+            t63 + t65,
             t68,
-            t75,
-            t72,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            v * t75 + (w * t72 + t54 * t70),
-            t69 * t76 - t61 * t67,
-            v * t77 + t64 * w,
-            t76,
-            t58 + t63,
-            t77,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -1371,11 +1393,11 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t61 * t69) - t54 * u_2,
-            t54 * (v * t57 - t59 * w),
-            -t61,
-            t54 * t59,
-            t54 * t57,
+            -(v * t55 * t57) - w * t55 * t56 - u_2 * t51,
+            v * t51 * t56 - w * t51 * t57,
+            -t55,
+            t51 * t57,
+            t51 * t56,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -1385,14 +1407,14 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t81 * (t81 * (t61 * t80)),
-            t81 * t82,
+            t313 * t313 * t55 * t73,
+            t313 * t74,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t59 * t81,
-            t57 * t81,
+            t313 * t57,
+            t313 * t56,
         ],
         [
             T::lit(0.0),
@@ -1400,111 +1422,111 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t78 - t79,
+            -t71 - t72,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t57,
-            -t59,
+            t56,
+            -t57,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t80 * (T::lit(1.0) + t83 * t83),
-            t82 * t83,
+            t73 * (t75 * t75 + T::lit(1.0)),
+            t74 * t75,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            t59 * t83,
-            t57 * t83,
+            t57 * t75,
+            t56 * t75,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t16 * t87 - t94 * t96,
-            t16 * t100 - t96 * t105,
-            -(t96 * t107),
-            t16 * t124 - t96 * t131,
-            t16 * t137 - t96 * t152,
-            t16 * t153 - t96 * t155,
-            t16 * t164 - t96 * t194,
-            t16 * t212 - t96 * t231,
-            t16 * t236 - t96 * t241,
+            t16 * t103 - t121 * t111,
+            t16 * t125 - t121 * t133,
+            -(t121 * t140),
+            t16 * t155 - t121 * t179,
+            t16 * t182 - t121 * t196,
+            t16 * t200 - t121 * t208,
+            t16 * t223 - t121 * t261,
+            t16 * t269 - t121 * t294,
+            t16 * t301 - t121 * t310,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t16 * t243 - t17 * t249 - t246 * t250,
-            t16 * t252 - t17 * t255 - t250 * t254,
-            t257 - t17 * t260 - t250 * t259,
-            t16 * t261 - t17 * t264 - t250 * t263,
-            t16 * t266 - t17 * t269 - t250 * t268,
-            t16 * t270 - t17 * t273 - t250 * t272,
-            t16 * t279 - t17 * t285 - t250 * t284,
-            t16 * t290 - t17 * t297 - t250 * t296,
-            t16 * t302 - t17 * t305 - t250 * t304,
+            t16 * t105 - t46 * t118 - t120 * t114,
+            t16 * t129 - t46 * t135 - t120 * t134,
+            t138 - t46 * t142 - t120 * t141,
+            t16 * t166 - t46 * t181 - t120 * t180,
+            t16 * t184 - t46 * t199 - t120 * t198,
+            t16 * t201 - t46 * t210 - t120 * t209,
+            t16 * t241 - t46 * t264 - t120 * t263,
+            t16 * t274 - t46 * t296 - t120 * t295,
+            t16 * t306 - t46 * t312 - t120 * t311,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t16 * t91 - t94 * t306,
-            t16 * t104 - t105 * t306,
-            t16 * t106 - t107 * t306,
-            t16 * t130 - t131 * t306,
-            t16 * t151 - t152 * t306,
-            t16 * t154 - t155 * t306,
-            t16 * t192 - t194 * t306,
-            t16 * t230 - t231 * t306,
-            t16 * t240 - t241 * t306,
+            t16 * t107 - t119 * t111,
+            t16 * t131 - t119 * t133,
+            t16 * t137 - t119 * t140,
+            t16 * t172 - t119 * t179,
+            t16 * t191 - t119 * t196,
+            t16 * t202 - t119 * t208,
+            t16 * t248 - t119 * t261,
+            t16 * t288 - t119 * t294,
+            t16 * t307 - t119 * t310,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t249,
-            t255,
-            t260,
+            t118,
+            t135,
+            t142,
+            t181,
+            t199,
+            t210,
             t264,
-            t269,
-            t273,
-            t285,
-            t297,
-            t305,
+            t296,
+            t312,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t94 * t95,
-            t95 * t105,
-            t95 * t107,
-            t95 * t131,
-            t95 * t152,
-            t95 * t155,
-            t95 * t194,
-            t95 * t231,
-            t95 * t241,
+            t116 * t111,
+            t116 * t133,
+            t116 * t140,
+            t116 * t179,
+            t116 * t196,
+            t116 * t208,
+            t116 * t261,
+            t116 * t294,
+            t116 * t310,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t246 * t247,
-            t247 * t254,
-            t247 * t259,
-            t247 * t263,
-            t247 * t268,
-            t247 * t272,
-            t247 * t284,
-            t247 * t296,
-            t247 * t304,
+            t115 * t114,
+            t115 * t134,
+            t115 * t141,
+            t115 * t180,
+            t115 * t198,
+            t115 * t209,
+            t115 * t263,
+            t115 * t295,
+            t115 * t311,
         ],
     ])
 }
@@ -2141,105 +2163,100 @@ pub fn jacobian_inputs<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta3 + Delta4;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta3 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
-    if !T::positive(t19) {
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t20 = t14 * t14;
-    let t21 = t2 * T::lit(0.644217687237691);
-    let t22 = T::lit(0.7286868029811451) + t21;
-    let t23 = Delta3 * T::lit(0.644217687237691);
-    let t24 = T::lit(0.279795918513922) + t23;
-    let t25 = Delta1 * T::lit(0.644217687237691);
-    let t26 = T::lit(0.279795918513922) + t25;
-    let t27 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t28 = T::lit(0.7286868029811451) + t27;
-    let t29 = M_W * (t28 + (t26 + (t22 + t24)));
-    let t30 = Iy
-        + (T::lit(4.0) * I2
-            + (t8 + M_W * (t26 * t26 + (t28 * t28 + (t22 * t22 + t24 * t24)))));
-    let t31 = t30 - t16 * (t20 + t29 * t29);
-    let t32 = t31 - T::pivot_tolerance() * t30;
-    if !T::positive(t32) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = T::lit(0.644217687237691) * Delta3;
+    let t24 = t23 + T::lit(0.279795918513922);
+    let t25 = T::lit(0.644217687237691) * t6;
+    let t26 = t25 + T::lit(0.7286868029811451);
+    let t27 = M_W * t20 + M_W * t22 + M_W * t24 + M_W * t26;
+    let t28 = Iy + M_W * (t20 * t20) + M_W * (t22 * t22) + M_W * (t24 * t24)
+        + M_W * (t26 * t26) + T::lit(4.0) * I2 + t14;
+    let t29 = t12 * t12;
+    let t30 = t28 - t16 * t29 - t16 * (t27 * t27);
+    let t31 = t30 - t28 * T::pivot_tolerance();
+    if !T::positive(t31) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
+    let t32 = -t19 - T::lit(0.279795918513922);
     let t33 = -t21 - T::lit(0.7286868029811451);
     let t34 = -t23 - T::lit(0.279795918513922);
-    let t35 = -t27 - T::lit(0.7286868029811451);
-    let t36 = -t25 - T::lit(0.279795918513922);
-    let t37 = Iz
-        + (T::lit(1.6600657141995179) * I1
-            + (M_W * (t36 * t36 + (t35 * t35 + (t33 * t33 + t34 * t34)))
-                + I3 * T::lit(2.3399342858004823)));
-    let t38 = M_W * (t35 + (t36 + (t33 + t34)));
-    let t39 = t16 * t38;
-    let t40 = T::lit(1.0) / t18;
-    let t41 = -(T::lit(0.7648421872844885)
-        * (t13 * t35 + (t12 * t36 + (t10 * t33 + t11 * t34)))) - t17 * t38;
-    let t42 = t40 * (t41 * t41);
-    let t43 = t37 - t38 * t39 - t42;
-    let t44 = t43 - T::pivot_tolerance() * t37;
-    if !T::positive(t44) {
+    let t35 = -t25 - T::lit(0.7286868029811451);
+    let t36 = M_W * t32 + M_W * t33 + M_W * t34 + M_W * t35;
+    let t37 = Iz + M_W * (t32 * t32) + M_W * (t33 * t33) + M_W * (t34 * t34)
+        + M_W * (t35 * t35) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t38 = t16 * t13;
+    let t39 = -(T::lit(0.7648421872844885)
+        * (t8 * t32 + t9 * t33 + t10 * t34 + t11 * t35)) - t38 * t36;
+    let t40 = T::lit(1.0) / t17;
+    let t41 = t39 * t39;
+    let t42 = t37 - t16 * (t36 * t36) - t40 * t41;
+    let t43 = t42 - t37 * T::pivot_tolerance();
+    if !T::positive(t43) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t45 = t16 * u_2;
-    let t46 = u_2 * u_2 + v * v;
-    let t47 = (t46 + w * w).sqrt();
-    let t48 = t16 * w;
-    let t49 = t14 * t45 / t47 + t29 * t48 / t47;
-    let t50 = T::lit(1.0) / t31;
-    let t51 = t14 * t50;
-    let t52 = t16 * t51;
-    let t53 = t16 * v;
-    let t54 = t16 * t53;
-    let t55 = t46.sqrt();
-    let t56 = u_2 * t48;
-    let t57 = t47 * t55;
-    let t58 = t16 * t55;
-    let t59 = t14 * t56 / t57 - t29 * t58 / t47;
-    let t60 = t15 * t40;
-    let t61 = t53 * t60;
-    let t62 = t38 * t53 / t47 - t41 * t61 / t47;
-    let t63 = T::lit(1.0) / t43;
-    let t64 = t40 * t63;
-    let t65 = t41 * t64;
-    let t66 = t61 / t47 - t62 * t65;
-    let t67 = t39 * t63;
-    let t68 = t45 * t60;
-    let t69 = t41 * t68 / t55 - t38 * t45 / t55;
-    let t70 = -(t65 * t69) - t68 / t55;
-    let t71 = w * t53;
-    let t72 = t60 * t71;
-    let t73 = t38 * t71 / t57 - t41 * t72 / t57;
-    let t74 = t72 / t57 - t65 * t73;
-    let t75 = t40 + t42 * t64;
-    let t76 = t16 * (t29 * t50);
-    let t77 = -t65;
+    let t44 = u_2 * u_2 + v * v;
+    let t45 = (t44 + w * w).sqrt();
+    let t46 = u_2 * t16;
+    let t47 = w * t16;
+    let t48 = t46 * t12 / t45 + t47 * t27 / t45;
+    let t49 = v * t16;
+    let t50 = t49 * t13 * t40;
+    let t51 = t49 * t36 / t45 - t50 * t39 / t45;
+    let t52 = T::lit(1.0) / t42;
+    let t53 = T::lit(1.0) / t30;
+    let t54 = t40 * t39 * t52;
+    let t55 = t50 / t45 - t54 * t51;
+    let t56 = t16 * t27 * t53;
+    let t57 = t16 * t36;
+    let t58 = t57 * t52;
+    let t59 = t16 * t12 * t53;
+    let t60 = t44.sqrt();
+    let t61 = t46 * t13 * t40;
+    let t62 = t61 * t39 / t60 - t46 * t36 / t60;
+    let t63 = -(t54 * t62) - t61 / t60;
+    let t64 = v * (t16 * t16);
+    let t65 = u_2 * w * t16;
+    let t66 = t60 * t45;
+    let t67 = t60 * t16;
+    let t68 = t65 * t12 / t66 - t67 * t27 / t45;
+    let t69 = v * w * t16;
+    let t70 = t69 * t13 * t40;
+    let t71 = t69 * t36 / t66 - t70 * t39 / t66;
+    let t72 = t70 / t66 - t54 * t71;
+    let t73 = -(T::lit(1.0) * t54);
+    let t74 = T::lit(1.0) * (t40 + t40 * t40 * t41 * t52);
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -2248,32 +2265,39 @@ pub fn jacobian_inputs<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
-            -(t49 * t52) - t45 / t47,
-            -(t20 * (t50 * t54) / t55) - t53 / t55,
-            -(t52 * t59) - t56 / t57,
+            -(t59 * t48) - t46 / t45,
+            -(t64 * t29 * t53 / t60) - t49 / t60,
+            -(t59 * t68) - t65 / t66,
             T::lit(0.0),
-            -t52,
+            -(T::lit(1.0) * t59),
             T::lit(0.0),
         ],
         [
-            -(t17 * t66) - t62 * t67 - t53 / t47,
-            t45 / t55 - t17 * t70 - t67 * t69,
-            -(t17 * t74) - t67 * t73 - t71 / t57,
-            t39 * t65 - t17 * t75,
+            -(t38 * t55) - t58 * t51 - t49 / t45,
+            t46 / t60 - t38 * t63 - t58 * t62,
+            -(t38 * t72) - t58 * t71 - t69 / t66,
+            T::lit(1.0) * (t57 * t40 * t39 * t52) - t38 * t74,
             T::lit(0.0),
-            t17 * t65 - t67,
+            T::lit(1.0) * (t38 * t40 * t39 * t52 - t58),
         ],
         [
-            -(t49 * t76) - t48 / t47,
-            -(t54 * (t29 * t51) / t55),
-            t58 / t47 - t59 * t76,
+            -(t56 * t48) - t47 / t45,
+            -(t64 * t12 * t27 * t53 / t60),
+            t67 / t45 - t56 * t68,
             T::lit(0.0),
-            -t76,
+            -(T::lit(1.0) * t56),
             T::lit(0.0),
         ],
-        [t66, t70, t74, t75, T::lit(0.0), t77],
-        [t49 * t50, t51 * t53 / t55, t50 * t59, T::lit(0.0), t50, T::lit(0.0)],
-        [t62 * t63, t63 * t69, t63 * t73, t77, T::lit(0.0), t63],
+        [t55, t63, t72, t74, T::lit(0.0), t73],
+        [
+            t53 * t48,
+            t49 * t12 * t53 / t60,
+            t53 * t68,
+            T::lit(0.0),
+            T::lit(1.0) * t53,
+            T::lit(0.0),
+        ],
+        [t52 * t51, t52 * t62, t52 * t71, t73, T::lit(0.0), T::lit(1.0) * t52],
     ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.

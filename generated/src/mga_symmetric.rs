@@ -162,64 +162,59 @@ pub fn mass_matrix<T: Real>(
     let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, _] = *params;
     let [Delta1, _, _, Delta2, _, _] = *specified;
     let t0 = M_F + T::lit(4.0) * M_W;
-    let t1 = Delta1 + Delta2;
-    let t2 = T::lit(1.5968) + t1;
-    let t3 = M_W * t2;
-    let t4 = Delta1 + T::lit(0.9);
-    let t5 = M_W * t4;
-    let t6 = -Delta1;
-    let t7 = t6 - T::lit(0.9);
-    let t8 = M_W * t7;
-    let t9 = t6 - Delta2 - T::lit(1.5968);
-    let t10 = M_W * t9;
-    let t11 = T::lit(0.7648421872844885) * (t10 + (t8 + (t3 + t5)));
-    let t12 = -t11;
-    let t13 = Delta1 * T::lit(0.644217687237691);
-    let t14 = -t13 - T::lit(0.279795918513922);
-    let t15 = M_W * t14;
-    let t16 = t1 * T::lit(0.644217687237691);
-    let t17 = -t16 - T::lit(0.7286868029811451);
-    let t18 = M_W * t17;
-    let t19 = T::lit(2.0) * (t15 + t18);
-    let t20 = t13 + T::lit(0.279795918513922);
-    let t21 = M_W * t20;
-    let t22 = t16 + T::lit(0.7286868029811451);
-    let t23 = M_W * t22;
-    let t24 = T::lit(2.0) * (t21 + t23);
-    let t25 = T::lit(0.5849835714501206) * (t9 * t10 + (t7 * t8 + (t2 * t3 + t4 * t5)));
-    let t26 = (t10 * t17 + (t8 * t14 + (t2 * t18 + t4 * t15)))
-        * T::lit(-0.7648421872844885);
+    let t1 = -Delta1;
+    let t2 = t1 - T::lit(0.9);
+    let t3 = t1 - Delta2 - T::lit(1.5968);
+    let t4 = T::lit(0.644217687237691) * Delta1;
+    let t5 = t4 + T::lit(0.279795918513922);
+    let t6 = -t4 - T::lit(0.279795918513922);
+    let t7 = Delta1 + Delta2;
+    let t8 = T::lit(0.644217687237691) * t7;
+    let t9 = t8 + T::lit(0.7286868029811451);
+    let t10 = -t8 - T::lit(0.7286868029811451);
+    let t11 = M_W * t2;
+    let t12 = M_W * t3;
+    let t13 = M_W * t6;
+    let t14 = M_W * t10;
+    let t15 = Delta1 + T::lit(0.9);
+    let t16 = t7 + T::lit(1.5968);
+    let t17 = T::lit(0.7648421872844885) * (t11 + t12 + M_W * t15 + M_W * t16);
+    let t18 = -t17;
+    let t19 = T::lit(2.0) * (t13 + t14);
+    let t20 = T::lit(2.0) * (M_W * t5 + M_W * t9);
+    let t21 = T::lit(0.5849835714501206)
+        * (M_W * (t2 * t2) + M_W * (t3 * t3) + M_W * (t15 * t15) + M_W * (t16 * t16));
+    let t22 = -(T::lit(0.7648421872844885)
+        * (t11 * t6 + t12 * t10 + t13 * t15 + t14 * t16));
     [
-        [t0, T::lit(0.0), T::lit(0.0), T::lit(0.0), t11, T::lit(0.0)],
-        [T::lit(0.0), t0, T::lit(0.0), t12, T::lit(0.0), t19],
-        [T::lit(0.0), T::lit(0.0), t0, T::lit(0.0), t24, T::lit(0.0)],
+        [t0, T::lit(0.0), T::lit(0.0), T::lit(0.0), t17, T::lit(0.0)],
+        [T::lit(0.0), t0, T::lit(0.0), t18, T::lit(0.0), t19],
+        [T::lit(0.0), T::lit(0.0), t0, T::lit(0.0), t20, T::lit(0.0)],
         [
             T::lit(0.0),
-            t12,
+            t18,
             T::lit(0.0),
-            T::lit(2.3399342858004823) * I1
-                + (Ix + (t25 + T::lit(1.6600657141995179) * I3)),
+            Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3 + t21,
             T::lit(0.0),
-            t26,
+            t22,
         ],
         [
-            t11,
+            t17,
             T::lit(0.0),
-            t24,
+            t20,
             T::lit(0.0),
-            T::lit(4.0) * I2 + (Iy + (t25 + T::lit(2.0) * (t20 * t21 + t22 * t23))),
+            Iy + T::lit(4.0) * I2 + t21
+                + T::lit(2.0) * (M_W * (t5 * t5) + M_W * (t9 * t9)),
             T::lit(0.0),
         ],
         [
             T::lit(0.0),
             t19,
             T::lit(0.0),
-            t26,
+            t22,
             T::lit(0.0),
-            T::lit(1.6600657141995179) * I1
-                + (Iz
-                    + (T::lit(2.0) * (t14 * t15 + t17 * t18)
-                        + I3 * T::lit(2.3399342858004823))),
+            Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+                + T::lit(2.0) * (M_W * (t6 * t6) + M_W * (t10 * t10)),
         ],
     ]
 }
@@ -238,127 +233,134 @@ pub fn forcing<T: Real>(
     let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, g] = *params;
     let [Delta1, Delta1_dot, Delta1_ddot, Delta2, Delta2_dot, Delta2_ddot] = *specified;
     let [D, L, Y, Mx, My, Mz] = *inputs;
-    let t0 = w - q_2 * T::lit(0.3);
-    let t1 = T::lit(0.7648421872844885) * Delta1_dot;
-    let t2 = -Delta1;
-    let t3 = t2 - T::lit(0.9);
-    let t4 = q_2 * t3;
-    let t5 = t0 - t1 - T::lit(0.644217687237691) * t4;
-    let t6 = T::lit(0.644217687237691) * Delta1_ddot;
-    let t7 = v + T::lit(0.3) * r;
-    let t8 = T::lit(0.7648421872844885) * p;
-    let t9 = T::lit(0.644217687237691) * r;
-    let t10 = t8 - t9;
-    let t11 = t7 - t3 * t10;
-    let t12 = q_2 * Delta1_dot;
-    let t13 = T::lit(0.7648421872844885) * t12;
-    let t14 = q_2 * t5 - t6 - r * t11 - t13;
-    let t15 = Delta1_dot + Delta2_dot;
-    let t16 = T::lit(0.7648421872844885) * t15;
-    let t17 = t2 - Delta2 - T::lit(1.5968);
-    let t18 = q_2 * t17;
-    let t19 = t0 - t16 - T::lit(0.644217687237691) * t18;
-    let t20 = -Delta1_dot - Delta2_dot;
-    let t21 = q_2 * t20;
-    let t22 = Delta1_ddot + Delta2_ddot;
-    let t23 = T::lit(0.644217687237691) * t22;
-    let t24 = t7 - t10 * t17;
-    let t25 = q_2 * t19 + T::lit(0.7648421872844885) * t21 - t23 - r * t24;
-    let t26 = Delta1 + T::lit(0.9);
-    let t27 = q_2 * t26;
-    let t28 = t1 + (t0 + T::lit(0.644217687237691) * t27);
-    let t29 = t8 + t9;
-    let t30 = t7 - t26 * t29;
-    let t31 = t13 + q_2 * t28 - t6 - r * t30;
-    let t32 = Delta1 + Delta2;
-    let t33 = T::lit(1.5968) + t32;
-    let t34 = q_2 * t33;
-    let t35 = t16 + (t0 + T::lit(0.644217687237691) * t34);
-    let t36 = q_2 * t15;
-    let t37 = t7 - t29 * t33;
-    let t38 = q_2 * t35 + T::lit(0.7648421872844885) * t36 - t23 - r * t37;
-    let t39 = theta.sin();
-    let t40 = t39 * psi.cos();
-    let t41 = M_F * g;
-    let t42 = u_2 * u_2 + v * v;
-    let t43 = (t42 + w * w).sqrt();
-    let t44 = t42.sqrt();
-    let t45 = w * Y;
-    let t46 = t43 * t44;
-    let t47 = M_W * g;
-    let t48 = t40 * t47;
-    let t49 = u_2 - Delta1_dot * T::lit(0.644217687237691);
-    let t50 = t49 + T::lit(0.7648421872844885) * t4;
-    let t51 = Delta1_dot * t10 + r * t50 - t5 * p;
-    let t52 = t49 + T::lit(0.7648421872844885) * t27;
-    let t53 = r * t52 - Delta1_dot * t29 - p * t28;
-    let t54 = t51 + t53;
-    let t55 = u_2 - T::lit(0.644217687237691) * t15;
-    let t56 = t55 + T::lit(0.7648421872844885) * t18;
-    let t57 = r * t56 - t10 * t20 - p * t19;
-    let t58 = t55 + T::lit(0.7648421872844885) * t34;
-    let t59 = r * t58 - t15 * t29 - p * t35;
-    let t60 = t57 + t59;
-    let t61 = theta.cos();
-    let t62 = phi.cos();
-    let t63 = phi.sin();
-    let t64 = t39 * psi.sin();
-    let t65 = t61 * t62 + t63 * t64;
-    let t66 = t47 * t65;
-    let t67 = T::lit(0.644217687237691) * t12;
-    let t68 = T::lit(0.7648421872844885) * Delta1_ddot;
-    let t69 = p * t11 + t67 - t68 - q_2 * t50 + (t67 + (t68 + p * t30) - q_2 * t52);
-    let t70 = T::lit(0.7648421872844885) * t22;
-    let t71 = p * t24 - t70 - q_2 * t56 - T::lit(0.644217687237691) * t21
-        + (p * t37 + (t70 + T::lit(0.644217687237691) * t36) - q_2 * t58);
-    let t72 = t62 * t64 - t61 * t63;
-    let t73 = t47 * t72;
-    let t74 = t26 + t33 + (t3 + t17);
-    let t75 = M_W * t33;
-    let t76 = M_W * t26;
-    let t77 = M_W * t17;
-    let t78 = M_W * t3;
-    let t79 = q_2 * I2;
-    let t80 = q_2 * I1;
-    let t81 = t29 * t79 - t29 * t80;
-    let t82 = t10 * t79 - t10 * t80;
-    let t83 = T::lit(0.644217687237691) * p;
-    let t84 = T::lit(0.7648421872844885) * r;
-    let t85 = t83 + t84;
-    let t86 = q_2 * I3;
-    let t87 = t85 * t86 - t79 * t85;
-    let t88 = t84 - t83;
-    let t89 = t86 * t88 - t79 * t88;
-    let t90 = p * Ix;
-    let t91 = T::lit(0.644217687237691) * Delta1;
-    let t92 = t91 + T::lit(0.279795918513922);
-    let t93 = T::lit(0.644217687237691) * t32;
-    let t94 = t93 + T::lit(0.7286868029811451);
-    let t95 = I1 - I3;
-    let t96 = -t91 - T::lit(0.279795918513922);
-    let t97 = -t93 - T::lit(0.7286868029811451);
+    let t0 = theta.cos();
+    let t1 = theta.sin();
+    let t2 = psi.cos();
+    let t3 = phi.cos();
+    let t4 = phi.sin();
+    let t5 = t1 * psi.sin();
+    let t6 = t0 * t3 + t5 * t4;
+    let t7 = t5 * t3 - t0 * t4;
+    let t8 = u_2 * u_2 + v * v;
+    let t9 = t8.sqrt();
+    let t10 = (t8 + w * w).sqrt();
+    let t11 = M_F * g;
+    let t12 = M_W * g;
+    let t13 = t12 * t1 * t2;
+    let t14 = t12 * t6;
+    let t15 = t12 * t7;
+    let t16 = -Delta1_dot - Delta2_dot;
+    let t17 = t9 * t10;
+    let t18 = Ix * p;
+    let t19 = -Delta1;
+    let t20 = t19 - T::lit(0.9);
+    let t21 = t19 - Delta2 - T::lit(1.5968);
+    let t22 = T::lit(0.7648421872844885) * p;
+    let t23 = T::lit(0.644217687237691) * r;
+    let t24 = t22 - t23;
+    let t25 = T::lit(0.644217687237691) * p;
+    let t26 = T::lit(0.7648421872844885) * r;
+    let t27 = t25 + t26;
+    let t28 = q_2 * t20;
+    let t29 = T::lit(0.644217687237691) * Delta1_dot;
+    let t30 = u_2 + T::lit(0.7648421872844885) * t28 - t29;
+    let t31 = v + T::lit(0.3) * r;
+    let t32 = t31 - t20 * t24;
+    let t33 = T::lit(0.3) * q_2;
+    let t34 = T::lit(0.7648421872844885) * Delta1_dot;
+    let t35 = w - t33;
+    let t36 = t35 - t34 - T::lit(0.644217687237691) * t28;
+    let t37 = T::lit(0.644217687237691) * Delta1;
+    let t38 = t37 + T::lit(0.279795918513922);
+    let t39 = -t37 - T::lit(0.279795918513922);
+    let t40 = q_2 * t21;
+    let t41 = Delta1_dot + Delta2_dot;
+    let t42 = T::lit(0.644217687237691) * t41;
+    let t43 = u_2 + T::lit(0.7648421872844885) * t40 - t42;
+    let t44 = t31 - t21 * t24;
+    let t45 = T::lit(0.7648421872844885) * t41;
+    let t46 = t35 - t45 - T::lit(0.644217687237691) * t40;
+    let t47 = Delta1 + Delta2;
+    let t48 = T::lit(0.644217687237691) * t47;
+    let t49 = t48 + T::lit(0.7286868029811451);
+    let t50 = -t48 - T::lit(0.7286868029811451);
+    let t51 = t22 + t23;
+    let t52 = t26 - t25;
+    let t53 = I3 * q_2;
+    let t54 = t53 * t27;
+    let t55 = I2 * q_2;
+    let t56 = t55 * t27;
+    let t57 = t55 * t24;
+    let t58 = I1 * q_2;
+    let t59 = t58 * t24;
+    let t60 = t53 * t52;
+    let t61 = t55 * t52;
+    let t62 = t55 * t51;
+    let t63 = t58 * t51;
+    let t64 = q_2 * Delta1_dot;
+    let t65 = q_2 * t16;
+    let t66 = T::lit(0.644217687237691) * Delta1_ddot;
+    let t67 = T::lit(0.7648421872844885) * t64;
+    let t68 = q_2 * t36 - t66 - r * t32 - t67;
+    let t69 = Delta1_ddot + Delta2_ddot;
+    let t70 = T::lit(0.644217687237691) * t69;
+    let t71 = q_2 * t46 + T::lit(0.7648421872844885) * t65 - t70 - r * t44;
+    let t72 = Delta1_dot * t24 + r * t30 - p * t36;
+    let t73 = r * t43 - t16 * t24 - p * t46;
+    let t74 = T::lit(0.7648421872844885) * Delta1_ddot;
+    let t75 = T::lit(0.644217687237691) * t64;
+    let t76 = p * t32 + t75 - t74 - q_2 * t30;
+    let t77 = T::lit(0.7648421872844885) * t69;
+    let t78 = p * t44 - t77 - q_2 * t43 - T::lit(0.644217687237691) * t65;
+    let t79 = M_W * t20;
+    let t80 = M_W * t21;
+    let t81 = M_W * t38;
+    let t82 = M_W * t49;
+    let t83 = M_W * t39;
+    let t84 = M_W * t50;
+    let t85 = Delta1 + T::lit(0.9);
+    let t86 = t47 + T::lit(1.5968);
+    let t87 = q_2 * t85;
+    let t88 = u_2 + T::lit(0.7648421872844885) * t87 - t29;
+    let t89 = t31 - t51 * t85;
+    let t90 = w + t34 + T::lit(0.644217687237691) * t87 - t33;
+    let t91 = q_2 * t86;
+    let t92 = u_2 + T::lit(0.7648421872844885) * t91 - t42;
+    let t93 = t31 - t51 * t86;
+    let t94 = w + t45 + T::lit(0.644217687237691) * t91 - t33;
+    let t95 = q_2 * t41;
+    let t96 = t67 + q_2 * t90 - t66 - r * t89;
+    let t97 = q_2 * t94 + T::lit(0.7648421872844885) * t95 - t70 - r * t93;
+    let t98 = r * t88 - Delta1_dot * t51 - p * t90;
+    let t99 = r * t92 - t51 * t41 - p * t94;
+    let t100 = t74 + t75 + p * t89 - q_2 * t88;
+    let t101 = t77 + p * t93 + T::lit(0.644217687237691) * t95 - q_2 * t92;
+    let t102 = M_W * t85;
+    let t103 = M_W * t86;
     [
-        -(M_W * (t38 + (t31 + (t14 + t25)))) - t40 * t41 - D * u_2 / t43 - v * L / t44
-            - u_2 * t45 / t46 - M_F * (q_2 * w - r * v) - T::lit(4.0) * t48,
-        u_2 * L / t44 - M_W * (t54 + t60) - t41 * t65 - v * D / t43 - v * t45 / t46
-            - M_F * (r * u_2 - w * p) - T::lit(4.0) * t66,
-        t44 * Y / t43 - M_W * (t69 + t71) - t41 * t72 - w * D / t43
-            - M_F * (v * p - q_2 * u_2) - T::lit(4.0) * t73,
-        Mx
-            + (T::lit(1.529684374568977) * (-t87 - t89)
-                + (T::lit(1.288435374475382) * (t81 - t82)
-                    + ((Iy - Iz) * (q_2 * r)
-                        + T::lit(0.7648421872844885)
-                            * (t51 * t78
-                                + (t57 * t77 + (t53 * t76 + (t66 * t74 + t59 * t75))))))),
-        r * (p * Iz - t90) + My - t69 * (M_W * t92) - t71 * (M_W * t94)
-            - T::lit(2.0) * (t73 * (t92 + t94) + (t95 * (t29 * t88) + t95 * (t10 * t85)))
+        -(t11 * t1 * t2) - D * u_2 / t10 - L * v / t9 - Y * u_2 * w / t17
+            - M_F * (w * q_2 - v * r) - M_W * t68 - M_W * t71 - M_W * t96 - M_W * t97
+            - T::lit(4.0) * t13,
+        L * u_2 / t9 - t11 * t6 - D * v / t10 - Y * v * w / t17 - M_F * (u_2 * r - w * p)
+            - M_W * t72 - M_W * t73 - M_W * t98 - M_W * t99 - T::lit(4.0) * t14,
+        Y * t9 / t10 - t11 * t7 - D * w / t10 - M_F * (v * p - u_2 * q_2) - M_W * t76
+            - M_W * t78 - M_W * t100 - M_W * t101 - T::lit(4.0) * t15,
+        Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t56 + t61 - t54 - t60)
+            + T::lit(1.288435374475382) * (t59 + t62 - t57 - t63)
+            + T::lit(0.7648421872844885)
+                * (t14 * t20 + t14 * t21 + t79 * t72 + t80 * t73 + t14 * t85 + t14 * t86
+                    + t102 * t98 + t103 * t99) - Iz * q_2 * r,
+        My + Iz * p * r - t18 * r - t81 * t76 - t82 * t78 - t81 * t100 - t82 * t101
+            - T::lit(2.0)
+                * (t15 * t38 + t15 * t49 + I1 * t24 * t27 + I1 * t51 * t52
+                    - I3 * t24 * t27 - I3 * t51 * t52)
             - T::lit(0.7648421872844885)
-                * (t14 * t78 + (t25 * t77 + (t31 * t76 + (t48 * t74 + t38 * t75)))),
-        Mz
-            + (T::lit(1.288435374475382) * (t87 - t89)
-                + (q_2 * (t90 - p * Iy) + T::lit(1.529684374568977) * (-t82 - t81)))
-            - t54 * (M_W * t96) - t60 * (M_W * t97) - T::lit(2.0) * (t66 * (t96 + t97)),
+                * (t13 * t20 + t13 * t21 + t79 * t68 + t80 * t71 + t13 * t85 + t13 * t86
+                    + t102 * t96 + t103 * t97),
+        Mz + t18 * q_2 + T::lit(1.288435374475382) * (t54 + t61 - t56 - t60)
+            + T::lit(1.529684374568977) * (t59 + t63 - t57 - t62) - Iy * p * q_2
+            - t83 * t72 - t84 * t73 - t83 * t98 - t84 * t99
+            - T::lit(2.0) * (t14 * t39 + t14 * t50),
     ]
 }
 /// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
@@ -380,22 +382,21 @@ pub fn qdot<T: Real>(
             index: 0,
         });
     }
-    let t2 = theta.sin();
-    let t3 = phi.sin();
-    let t4 = phi.cos();
-    let t5 = theta.cos();
-    let t6 = psi.sin();
-    let t7 = t5 * t6;
-    let t8 = t0 * u_2;
-    let t9 = t2 * t6;
-    let t10 = t3 * q_2 + t4 * r;
+    let t2 = theta.cos();
+    let t3 = theta.sin();
+    let t4 = psi.sin();
+    let t5 = phi.cos();
+    let t6 = phi.sin();
+    let t7 = t2 * t4;
+    let t8 = t3 * t4;
+    let t9 = q_2 * t6 + r * t5;
     Ok([
-        v * (t3 * t7 - t2 * t4) + (w * (t2 * t3 + t4 * t7) + t5 * t8),
-        v * (t4 * t5 + t3 * t9) + (w * (t4 * t9 - t3 * t5) + t2 * t8),
-        t0 * (t3 * v + w * t4) - t6 * u_2,
-        t10 / t0,
-        t4 * q_2 - t3 * r,
-        p + t10 * psi.tan(),
+        u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
+        u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
+        v * t0 * t6 + w * t0 * t5 - u_2 * t4,
+        t9 / t0,
+        q_2 * t5 - r * t6,
+        p + t9 * psi.tan(),
     ])
 }
 /// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
@@ -420,187 +421,187 @@ pub fn udot<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta1 + Delta2;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta1 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
+    let t8 = Delta1 + Delta2;
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = M_W * t7;
+    let t11 = M_W * t9;
+    let t12 = T::lit(0.7648421872844885) * (t5 + t6 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
-    if !T::positive(t19) {
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - T::pivot_tolerance() * t15;
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t20 = Delta1 * T::lit(0.644217687237691);
-    let t21 = t20 + T::lit(0.279795918513922);
-    let t22 = M_W * t21;
-    let t23 = t2 * T::lit(0.644217687237691);
-    let t24 = t23 + T::lit(0.7286868029811451);
-    let t25 = M_W * t24;
-    let t26 = T::lit(2.0) * (t22 + t25);
-    let t27 = T::lit(4.0) * I2
-        + (Iy + (t8 + T::lit(2.0) * (M_W * (t21 * t21 + t24 * t24))));
-    let t28 = t27 - t16 * (t14 * t14 + t26 * t26);
-    let t29 = t28 - T::pivot_tolerance() * t27;
-    if !T::positive(t29) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * t8;
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = M_W * t20;
+    let t24 = M_W * t22;
+    let t25 = T::lit(2.0) * (t23 + t24);
+    let t26 = Iy + T::lit(4.0) * I2 + t14
+        + T::lit(2.0) * (M_W * (t20 * t20) + M_W * (t22 * t22));
+    let t27 = t26 - t16 * (t12 * t12) - t16 * (t25 * t25);
+    let t28 = t27 - T::pivot_tolerance() * t26;
+    if !T::positive(t28) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t30 = -t20 - T::lit(0.279795918513922);
-    let t31 = -t23 - T::lit(0.7286868029811451);
-    let t32 = T::lit(1.6600657141995179) * I1
-        + (Iz
-            + (T::lit(2.0) * (M_W * (t30 * t30 + t31 * t31))
-                + I3 * T::lit(2.3399342858004823)));
-    let t33 = M_W * t30;
-    let t34 = M_W * t31;
-    let t35 = T::lit(2.0) * (t33 + t34);
-    let t36 = t16 * t35;
-    let t37 = -(T::lit(0.7648421872844885)
-        * (t13 * t31 + (t12 * t30 + (t3 * t34 + t4 * t33)))) - t17 * t35;
-    let t38 = T::lit(1.0) / t18;
-    let t39 = t37 * t38;
-    let t40 = t32 - t35 * t36 - t37 * t39;
-    let t41 = t40 - T::pivot_tolerance() * t32;
-    if !T::positive(t41) {
+    let t29 = -t19 - T::lit(0.279795918513922);
+    let t30 = -t21 - T::lit(0.7286868029811451);
+    let t31 = M_W * t29;
+    let t32 = M_W * t30;
+    let t33 = T::lit(2.0) * (t31 + t32);
+    let t34 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t29 * t29) + M_W * (t30 * t30));
+    let t35 = t16 * t13;
+    let t36 = -(T::lit(0.7648421872844885) * (t5 * t29 + t6 * t30 + t31 * t7 + t32 * t9))
+        - t35 * t33;
+    let t37 = T::lit(1.0) / t17;
+    let t38 = t34 - t16 * (t33 * t33) - t37 * (t36 * t36);
+    let t39 = t38 - T::pivot_tolerance() * t34;
+    if !T::positive(t39) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t42 = w - q_2 * T::lit(0.3);
-    let t43 = T::lit(0.7648421872844885) * Delta1_dot;
-    let t44 = t6 * q_2;
-    let t45 = t42 - t43 - T::lit(0.644217687237691) * t44;
-    let t46 = T::lit(0.644217687237691) * Delta1_ddot;
-    let t47 = v + T::lit(0.3) * r;
-    let t48 = T::lit(0.7648421872844885) * p;
-    let t49 = T::lit(0.644217687237691) * r;
-    let t50 = t48 - t49;
-    let t51 = t47 - t6 * t50;
-    let t52 = q_2 * Delta1_dot;
-    let t53 = T::lit(0.7648421872844885) * t52;
-    let t54 = q_2 * t45 - t46 - r * t51 - t53;
-    let t55 = Delta1_dot + Delta2_dot;
-    let t56 = T::lit(0.7648421872844885) * t55;
-    let t57 = t7 * q_2;
-    let t58 = t42 - t56 - T::lit(0.644217687237691) * t57;
-    let t59 = -Delta1_dot - Delta2_dot;
-    let t60 = q_2 * t59;
-    let t61 = Delta1_ddot + Delta2_ddot;
-    let t62 = T::lit(0.644217687237691) * t61;
-    let t63 = t47 - t7 * t50;
-    let t64 = q_2 * t58 + T::lit(0.7648421872844885) * t60 - t62 - r * t63;
-    let t65 = t4 * q_2;
-    let t66 = t43 + (t42 + T::lit(0.644217687237691) * t65);
-    let t67 = t48 + t49;
-    let t68 = t47 - t4 * t67;
-    let t69 = t53 + q_2 * t66 - t46 - r * t68;
-    let t70 = t3 * q_2;
-    let t71 = t56 + (t42 + T::lit(0.644217687237691) * t70);
-    let t72 = q_2 * t55;
-    let t73 = t47 - t3 * t67;
-    let t74 = q_2 * t71 + T::lit(0.7648421872844885) * t72 - t62 - r * t73;
-    let t75 = theta.sin();
-    let t76 = t75 * psi.cos();
-    let t77 = M_F * g;
-    let t78 = u_2 * u_2 + v * v;
-    let t79 = (t78 + w * w).sqrt();
-    let t80 = t78.sqrt();
-    let t81 = w * Y;
-    let t82 = t79 * t80;
-    let t83 = M_W * g;
-    let t84 = t76 * t83;
-    let t85 = -(M_W * (t74 + (t69 + (t54 + t64)))) - t76 * t77 - D * u_2 / t79
-        - v * L / t80 - u_2 * t81 / t82 - M_F * (q_2 * w - r * v) - T::lit(4.0) * t84;
-    let t86 = Ix * p;
-    let t87 = T::lit(0.644217687237691) * t52;
-    let t88 = T::lit(0.7648421872844885) * Delta1_ddot;
-    let t89 = u_2 - T::lit(0.644217687237691) * Delta1_dot;
-    let t90 = t89 + T::lit(0.7648421872844885) * t44;
-    let t91 = t89 + T::lit(0.7648421872844885) * t65;
-    let t92 = p * t51 + t87 - t88 - q_2 * t90 + (t87 + (t88 + p * t68) - q_2 * t91);
-    let t93 = T::lit(0.7648421872844885) * t61;
-    let t94 = u_2 - T::lit(0.644217687237691) * t55;
-    let t95 = t94 + T::lit(0.7648421872844885) * t57;
-    let t96 = t94 + T::lit(0.7648421872844885) * t70;
-    let t97 = p * t63 - t93 - q_2 * t95 - T::lit(0.644217687237691) * t60
-        + (p * t73 + (t93 + T::lit(0.644217687237691) * t72) - q_2 * t96);
-    let t98 = t14 * t16;
-    let t99 = phi.cos();
-    let t100 = t75 * psi.sin();
-    let t101 = theta.cos();
-    let t102 = phi.sin();
-    let t103 = t99 * t100 - t101 * t102;
-    let t104 = t83 * t103;
-    let t105 = t80 * Y / t79 - M_W * (t92 + t97) - t77 * t103 - w * D / t79
-        - M_F * (v * p - q_2 * u_2) - T::lit(4.0) * t104;
-    let t106 = t16 * t26;
-    let t107 = T::lit(0.7648421872844885) * r;
-    let t108 = T::lit(0.644217687237691) * p;
-    let t109 = t107 - t108;
-    let t110 = I1 - I3;
-    let t111 = t107 + t108;
-    let t112 = t3 + t4 + (t6 + t7);
-    let t113 = (r * (Iz * p - t86) + My - t22 * t92 - t25 * t97 - t85 * t98 - t105 * t106
+    let t40 = theta.cos();
+    let t41 = theta.sin();
+    let t42 = psi.cos();
+    let t43 = phi.cos();
+    let t44 = phi.sin();
+    let t45 = t41 * psi.sin();
+    let t46 = t40 * t43 + t45 * t44;
+    let t47 = t45 * t43 - t40 * t44;
+    let t48 = u_2 * u_2 + v * v;
+    let t49 = t48.sqrt();
+    let t50 = (t48 + w * w).sqrt();
+    let t51 = M_F * g;
+    let t52 = M_W * g;
+    let t53 = t52 * t41 * t42;
+    let t54 = t52 * t46;
+    let t55 = t52 * t47;
+    let t56 = -Delta1_dot - Delta2_dot;
+    let t57 = t49 * t50;
+    let t58 = Ix * p;
+    let t59 = T::lit(0.7648421872844885) * p;
+    let t60 = T::lit(0.644217687237691) * r;
+    let t61 = t59 - t60;
+    let t62 = T::lit(0.644217687237691) * p;
+    let t63 = T::lit(0.7648421872844885) * r;
+    let t64 = t62 + t63;
+    let t65 = q_2 * t3;
+    let t66 = T::lit(0.644217687237691) * Delta1_dot;
+    let t67 = u_2 + T::lit(0.7648421872844885) * t65 - t66;
+    let t68 = v + T::lit(0.3) * r;
+    let t69 = t68 - t3 * t61;
+    let t70 = T::lit(0.3) * q_2;
+    let t71 = T::lit(0.7648421872844885) * Delta1_dot;
+    let t72 = w - t70;
+    let t73 = t72 - t71 - T::lit(0.644217687237691) * t65;
+    let t74 = q_2 * t4;
+    let t75 = Delta1_dot + Delta2_dot;
+    let t76 = T::lit(0.644217687237691) * t75;
+    let t77 = u_2 + T::lit(0.7648421872844885) * t74 - t76;
+    let t78 = t68 - t4 * t61;
+    let t79 = T::lit(0.7648421872844885) * t75;
+    let t80 = t72 - t79 - T::lit(0.644217687237691) * t74;
+    let t81 = t59 + t60;
+    let t82 = t63 - t62;
+    let t83 = I3 * q_2;
+    let t84 = t83 * t64;
+    let t85 = I2 * q_2;
+    let t86 = t85 * t64;
+    let t87 = t85 * t61;
+    let t88 = I1 * q_2;
+    let t89 = t88 * t61;
+    let t90 = t83 * t82;
+    let t91 = t85 * t82;
+    let t92 = t85 * t81;
+    let t93 = t88 * t81;
+    let t94 = q_2 * Delta1_dot;
+    let t95 = q_2 * t56;
+    let t96 = T::lit(0.644217687237691) * Delta1_ddot;
+    let t97 = T::lit(0.7648421872844885) * t94;
+    let t98 = q_2 * t73 - t96 - r * t69 - t97;
+    let t99 = Delta1_ddot + Delta2_ddot;
+    let t100 = T::lit(0.644217687237691) * t99;
+    let t101 = q_2 * t80 + T::lit(0.7648421872844885) * t95 - t100 - r * t78;
+    let t102 = Delta1_dot * t61 + r * t67 - p * t73;
+    let t103 = r * t77 - t56 * t61 - p * t80;
+    let t104 = T::lit(0.7648421872844885) * Delta1_ddot;
+    let t105 = T::lit(0.644217687237691) * t94;
+    let t106 = p * t69 + t105 - t104 - q_2 * t67;
+    let t107 = T::lit(0.7648421872844885) * t99;
+    let t108 = p * t78 - t107 - q_2 * t77 - T::lit(0.644217687237691) * t95;
+    let t109 = q_2 * t7;
+    let t110 = u_2 + T::lit(0.7648421872844885) * t109 - t66;
+    let t111 = t68 - t81 * t7;
+    let t112 = w + t71 + T::lit(0.644217687237691) * t109 - t70;
+    let t113 = q_2 * t9;
+    let t114 = u_2 + T::lit(0.7648421872844885) * t113 - t76;
+    let t115 = t68 - t81 * t9;
+    let t116 = w + t79 + T::lit(0.644217687237691) * t113 - t70;
+    let t117 = q_2 * t75;
+    let t118 = t97 + q_2 * t112 - t96 - r * t111;
+    let t119 = q_2 * t116 + T::lit(0.7648421872844885) * t117 - t100 - r * t115;
+    let t120 = -(t51 * t41 * t42) - D * u_2 / t50 - L * v / t49 - Y * u_2 * w / t57
+        - M_F * (w * q_2 - v * r) - M_W * t98 - M_W * t101 - M_W * t118 - M_W * t119
+        - T::lit(4.0) * t53;
+    let t121 = r * t110 - Delta1_dot * t81 - p * t112;
+    let t122 = r * t114 - t81 * t75 - p * t116;
+    let t123 = L * u_2 / t49 - t51 * t46 - D * v / t50 - Y * v * w / t57
+        - M_F * (u_2 * r - w * p) - M_W * t102 - M_W * t103 - M_W * t121 - M_W * t122
+        - T::lit(4.0) * t54;
+    let t124 = t104 + t105 + p * t111 - q_2 * t110;
+    let t125 = t107 + p * t115 + T::lit(0.644217687237691) * t117 - q_2 * t114;
+    let t126 = Y * t49 / t50 - t51 * t47 - D * w / t50 - M_F * (v * p - u_2 * q_2)
+        - M_W * t106 - M_W * t108 - M_W * t124 - M_W * t125 - T::lit(4.0) * t55;
+    let t127 = Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t86 + t91 - t84 - t90)
+        + T::lit(1.288435374475382) * (t89 + t92 - t87 - t93)
+        + T::lit(0.7648421872844885)
+            * (t54 * t3 + t54 * t4 + t5 * t102 + t6 * t103 + t54 * t7 + t54 * t9
+                + t10 * t121 + t11 * t122) - Iz * q_2 * r - t35 * t123;
+    let t128 = t16 * t12;
+    let t129 = t16 * t25;
+    let t130 = My + Iz * p * r - t58 * r - t23 * t106 - t24 * t108 - t23 * t124
+        - t24 * t125 - t128 * t120 - t129 * t126
         - T::lit(2.0)
-            * (t104 * (t21 + t24) + (t110 * (t67 * t109) + t110 * (t50 * t111)))
+            * (t55 * t20 + t55 * t22 + I1 * t61 * t64 + I1 * t81 * t82 - I3 * t61 * t64
+                - I3 * t81 * t82)
         - T::lit(0.7648421872844885)
-            * (t12 * t54 + (t13 * t64 + (t11 * t69 + (t84 * t112 + t10 * t74)))))
-        * (T::lit(1.0) / t28);
-    let t114 = Delta1_dot * t50 + r * t90 - t45 * p;
-    let t115 = r * t91 - Delta1_dot * t67 - p * t66;
-    let t116 = t114 + t115;
-    let t117 = r * t95 - t50 * t59 - p * t58;
-    let t118 = r * t96 - t55 * t67 - p * t71;
-    let t119 = t117 + t118;
-    let t120 = t99 * t101 + t100 * t102;
-    let t121 = t83 * t120;
-    let t122 = u_2 * L / t80 - M_W * (t116 + t119) - t77 * t120 - v * D / t79
-        - v * t81 / t82 - M_F * (r * u_2 - w * p) - T::lit(4.0) * t121;
-    let t123 = I2 * q_2;
-    let t124 = I1 * q_2;
-    let t125 = t67 * t123 - t67 * t124;
-    let t126 = t50 * t123 - t50 * t124;
-    let t127 = I3 * q_2;
-    let t128 = t111 * t127 - t111 * t123;
-    let t129 = t109 * t127 - t109 * t123;
-    let t130 = Mx
-        + (T::lit(1.529684374568977) * (-t128 - t129)
-            + (T::lit(1.288435374475382) * (t125 - t126)
-                + ((Iy - Iz) * (q_2 * r)
-                    + T::lit(0.7648421872844885)
-                        * (t12 * t114
-                            + (t13 * t117
-                                + (t11 * t115 + (t112 * t121 + t10 * t118)))))))
-        - t17 * t122;
-    let t131 = (Mz
-        + (T::lit(1.288435374475382) * (t128 - t129)
-            + (q_2 * (t86 - Iy * p) + T::lit(1.529684374568977) * (-t126 - t125)))
-        - t33 * t116 - t34 * t119 - t36 * t122 - t39 * t130
-        - T::lit(2.0) * (t121 * (t30 + t31))) * (T::lit(1.0) / t40);
-    let t132 = t38 * t130 - t39 * t131;
+            * (t53 * t3 + t53 * t4 + t5 * t98 + t6 * t101 + t53 * t7 + t53 * t9
+                + t10 * t118 + t11 * t119);
+    let t131 = t16 * t33;
+    let t132 = t37 * t36;
+    let t133 = Mz + t58 * q_2 + T::lit(1.288435374475382) * (t84 + t91 - t86 - t90)
+        + T::lit(1.529684374568977) * (t89 + t93 - t87 - t92) - Iy * p * q_2 - t31 * t102
+        - t32 * t103 - t31 * t121 - t32 * t122 - t131 * t123 - t132 * t127;
+    let t134 = t133 - T::lit(2.0) * (t54 * t29 + t54 * t30);
+    let t135 = T::lit(1.0) / t38;
+    let t136 = T::lit(1.0) / t27;
+    let t137 = t37 * t127 - t132 * t135 * t134;
     Ok([
-        t16 * t85 - t98 * t113,
-        t16 * t122 - t17 * t132 - t36 * t131,
-        t16 * t105 - t106 * t113,
-        t132,
-        t113,
-        t131,
+        t16 * t120 - t128 * t136 * t130,
+        t16 * t123 - t35 * t137 - t131 * t135 * t134,
+        t16 * t126 - t129 * t136 * t130,
+        t137,
+        t136 * t130,
+        t135 * t134,
     ])
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -696,164 +697,186 @@ pub fn constraint_forces<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta1 + Delta2;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta1 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
+    let t8 = Delta1 + Delta2;
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = M_W * t7;
+    let t11 = M_W * t9;
+    let t12 = T::lit(0.7648421872844885) * (t5 + t6 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
-    if !T::positive(t19) {
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - T::pivot_tolerance() * t15;
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t20 = Delta1 * T::lit(0.644217687237691);
-    let t21 = t20 + T::lit(0.279795918513922);
-    let t22 = M_W * t21;
-    let t23 = t2 * T::lit(0.644217687237691);
-    let t24 = t23 + T::lit(0.7286868029811451);
-    let t25 = M_W * t24;
-    let t26 = T::lit(2.0) * (t22 + t25);
-    let t27 = T::lit(4.0) * I2
-        + (Iy + (t8 + T::lit(2.0) * (M_W * (t21 * t21 + t24 * t24))));
-    let t28 = t27 - t16 * (t14 * t14 + t26 * t26);
-    let t29 = t28 - T::pivot_tolerance() * t27;
-    if !T::positive(t29) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * t8;
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = M_W * t20;
+    let t24 = M_W * t22;
+    let t25 = T::lit(2.0) * (t23 + t24);
+    let t26 = Iy + T::lit(4.0) * I2 + t14
+        + T::lit(2.0) * (M_W * (t20 * t20) + M_W * (t22 * t22));
+    let t27 = t26 - t16 * (t12 * t12) - t16 * (t25 * t25);
+    let t28 = t27 - T::pivot_tolerance() * t26;
+    if !T::positive(t28) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t30 = -t20 - T::lit(0.279795918513922);
-    let t31 = -t23 - T::lit(0.7286868029811451);
-    let t32 = T::lit(1.6600657141995179) * I1
-        + (Iz
-            + (T::lit(2.0) * (M_W * (t30 * t30 + t31 * t31))
-                + I3 * T::lit(2.3399342858004823)));
-    let t33 = M_W * t30;
-    let t34 = M_W * t31;
-    let t35 = T::lit(2.0) * (t33 + t34);
-    let t36 = -(T::lit(0.7648421872844885)
-        * (t13 * t31 + (t12 * t30 + (t3 * t34 + t4 * t33)))) - t17 * t35;
-    let t37 = t32 - t35 * (t16 * t35) - t36 * t36 / t18 - T::pivot_tolerance() * t32;
-    if !T::positive(t37) {
+    let t29 = -t19 - T::lit(0.279795918513922);
+    let t30 = -t21 - T::lit(0.7286868029811451);
+    let t31 = M_W * t29;
+    let t32 = M_W * t30;
+    let t33 = T::lit(2.0) * (t31 + t32);
+    let t34 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t29 * t29) + M_W * (t30 * t30));
+    let t35 = -(T::lit(0.7648421872844885) * (t5 * t29 + t6 * t30 + t31 * t7 + t32 * t9))
+        - t16 * t13 * t33;
+    let t36 = t34 - t16 * (t33 * t33) - t35 * t35 / t17 - T::pivot_tolerance() * t34;
+    if !T::positive(t36) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t38 = theta.sin();
-    let t39 = t38 * psi.cos();
-    let t40 = M_W * g;
-    let t41 = t39 * t40;
-    let t42 = T::lit(1.288435374475382) * t41;
-    let t43 = psi.sin() * (t38 * phi.cos()) - theta.cos() * phi.sin();
-    let t44 = t40 * t43;
-    let t45 = T::lit(1.529684374568977) * t44;
-    let t46 = q_2 * Delta1_dot;
-    let t47 = T::lit(0.644217687237691) * t46;
-    let t48 = T::lit(0.7648421872844885) * Delta1_ddot;
-    let t49 = v + r * T::lit(0.3);
-    let t50 = T::lit(0.7648421872844885) * p;
-    let t51 = T::lit(0.644217687237691) * r;
-    let t52 = t50 - t51;
-    let t53 = t49 - t6 * t52;
-    let t54 = u_2 - T::lit(0.644217687237691) * Delta1_dot;
-    let t55 = t6 * q_2;
-    let t56 = t48 - (p * t53 - q_2 * (t54 + T::lit(0.7648421872844885) * t55));
-    let t57 = t4 * q_2;
-    let t58 = t50 + t51;
-    let t59 = t49 - t4 * t58;
-    let t60 = q_2 * (t54 + T::lit(0.7648421872844885) * t57) - (t48 + p * t59);
-    let t61 = t47 - t56 + (t47 - t60);
-    let t62 = Delta1_ddot + Delta2_ddot;
-    let t63 = T::lit(0.7648421872844885) * t62;
-    let t64 = t49 - t7 * t52;
-    let t65 = Delta1_dot + Delta2_dot;
-    let t66 = u_2 - T::lit(0.644217687237691) * t65;
-    let t67 = t7 * q_2;
-    let t68 = q_2 * (-Delta1_dot - Delta2_dot);
-    let t69 = -(t63 - (p * t64 - q_2 * (t66 + T::lit(0.7648421872844885) * t67)));
-    let t70 = q_2 * t65;
-    let t71 = t3 * q_2;
-    let t72 = t49 - t3 * t58;
-    let t73 = q_2 * (t66 + T::lit(0.7648421872844885) * t71) - (t63 + p * t72);
-    let t74 = t69 - T::lit(0.644217687237691) * t68
-        + (T::lit(0.644217687237691) * t70 - t73);
-    let t75 = T::lit(0.644217687237691) * Delta1_ddot;
-    let t76 = w - q_2 * T::lit(0.3);
-    let t77 = T::lit(0.7648421872844885) * Delta1_dot;
-    let t78 = t75 + (r * t53 - q_2 * (t76 - t77 - T::lit(0.644217687237691) * t55));
-    let t79 = T::lit(0.7648421872844885) * t46;
-    let t80 = -t78 - t79;
-    let t81 = T::lit(0.644217687237691) * t62;
-    let t82 = T::lit(0.7648421872844885) * t65;
-    let t83 = t81 + (r * t64 - q_2 * (t76 - t82 - T::lit(0.644217687237691) * t67));
-    let t84 = T::lit(0.7648421872844885) * t68 - t83;
-    let t85 = q_2 * (t77 + (t76 + T::lit(0.644217687237691) * t57)) - (t75 + r * t59);
-    let t86 = t79 + t85;
-    let t87 = q_2 * (t82 + (t76 + T::lit(0.644217687237691) * t71)) - (t81 + r * t72);
-    let t88 = t87 + T::lit(0.7648421872844885) * t70;
-    let t89 = M_F * g;
-    let t90 = u_2 * u_2 + v * v;
-    let t91 = (t90 + w * w).sqrt();
-    let t92 = t90.sqrt();
-    let t93 = -(M_W * (t88 + (t86 + (t80 + t84)))) - t39 * t89 - u_2 * D / t91
-        - v * L / t92 - u_2 * (w * Y) / (t91 * t92) - M_F * (q_2 * w - r * v)
-        - T::lit(4.0) * t41;
-    let t94 = t14 * t16;
-    let t95 = t92 * Y / t91 - M_W * (t61 + t74) - t43 * t89 - w * D / t91
-        - M_F * (p * v - q_2 * u_2) - T::lit(4.0) * t44;
-    let t96 = t16 * t26;
-    let t97 = T::lit(0.7648421872844885) * r;
-    let t98 = T::lit(0.644217687237691) * p;
-    let t99 = I1 - I3;
-    let t100 = ((Iz - Ix) * (r * p) + My - t22 * t61 - t25 * t74 - t93 * t94 - t95 * t96
+    let t37 = theta.sin();
+    let t38 = psi.cos();
+    let t39 = t37 * psi.sin() * phi.cos() - theta.cos() * phi.sin();
+    let t40 = u_2 * u_2 + v * v;
+    let t41 = t40.sqrt();
+    let t42 = (t40 + w * w).sqrt();
+    let t43 = M_F * g;
+    let t44 = M_W * g;
+    let t45 = t44 * t37 * t38;
+    let t46 = t44 * t39;
+    let t47 = T::lit(0.7648421872844885) * p;
+    let t48 = T::lit(0.644217687237691) * r;
+    let t49 = t47 - t48;
+    let t50 = T::lit(0.644217687237691) * p;
+    let t51 = T::lit(0.7648421872844885) * r;
+    let t52 = t50 + t51;
+    let t53 = q_2 * t3;
+    let t54 = T::lit(0.644217687237691) * Delta1_dot;
+    let t55 = v + T::lit(0.3) * r;
+    let t56 = t55 - t3 * t49;
+    let t57 = T::lit(0.3) * q_2;
+    let t58 = T::lit(0.7648421872844885) * Delta1_dot;
+    let t59 = w - t57;
+    let t60 = q_2 * t4;
+    let t61 = Delta1_dot + Delta2_dot;
+    let t62 = T::lit(0.644217687237691) * t61;
+    let t63 = t55 - t4 * t49;
+    let t64 = T::lit(0.7648421872844885) * t61;
+    let t65 = t47 + t48;
+    let t66 = t51 - t50;
+    let t67 = r * t56;
+    let t68 = p * t56;
+    let t69 = r * t63;
+    let t70 = p * t63;
+    let t71 = q_2 * (t59 - t58 - T::lit(0.644217687237691) * t53);
+    let t72 = q_2 * (u_2 + T::lit(0.7648421872844885) * t53 - t54);
+    let t73 = q_2 * Delta1_dot;
+    let t74 = q_2 * (t59 - t64 - T::lit(0.644217687237691) * t60);
+    let t75 = q_2 * (u_2 + T::lit(0.7648421872844885) * t60 - t62);
+    let t76 = q_2 * (-Delta1_dot - Delta2_dot);
+    let t77 = T::lit(0.644217687237691) * Delta1_ddot;
+    let t78 = T::lit(0.7648421872844885) * t73;
+    let t79 = t71 - t77 - t67 - t78;
+    let t80 = Delta1_ddot + Delta2_ddot;
+    let t81 = T::lit(0.644217687237691) * t80;
+    let t82 = t74 + T::lit(0.7648421872844885) * t76 - t81 - t69;
+    let t83 = T::lit(0.7648421872844885) * Delta1_ddot;
+    let t84 = T::lit(0.644217687237691) * t73;
+    let t85 = t68 + t84 - t83 - t72;
+    let t86 = T::lit(0.7648421872844885) * t80;
+    let t87 = t70 - t86 - t75 - T::lit(0.644217687237691) * t76;
+    let t88 = q_2 * t7;
+    let t89 = t55 - t65 * t7;
+    let t90 = q_2 * t9;
+    let t91 = t55 - t65 * t9;
+    let t92 = r * t89;
+    let t93 = p * t89;
+    let t94 = r * t91;
+    let t95 = q_2 * (w + t58 + T::lit(0.644217687237691) * t88 - t57);
+    let t96 = q_2 * (u_2 + T::lit(0.7648421872844885) * t88 - t54);
+    let t97 = q_2 * (w + t64 + T::lit(0.644217687237691) * t90 - t57);
+    let t98 = q_2 * (u_2 + T::lit(0.7648421872844885) * t90 - t62);
+    let t99 = q_2 * t61;
+    let t100 = t78 + t95 - t77 - t92;
+    let t101 = t97 + T::lit(0.7648421872844885) * t99 - t81 - t94;
+    let t102 = -(t43 * t37 * t38) - D * u_2 / t42 - L * v / t41
+        - Y * u_2 * w / (t41 * t42) - M_F * (w * q_2 - v * r) - M_W * t79 - M_W * t82
+        - M_W * t100 - M_W * t101 - T::lit(4.0) * t45;
+    let t103 = t83 + t84 + t93 - t96;
+    let t104 = t86 + p * t91;
+    let t105 = t104 + T::lit(0.644217687237691) * t99 - t98;
+    let t106 = Y * t41 / t42 - t43 * t39 - D * w / t42 - M_F * (v * p - u_2 * q_2)
+        - M_W * t85 - M_W * t87 - M_W * t103 - M_W * t105 - T::lit(4.0) * t46;
+    let t107 = t16 * t12;
+    let t108 = t16 * t25;
+    let t109 = My + Iz * p * r - Ix * p * r - t23 * t85 - t24 * t87 - t23 * t103
+        - t24 * t105 - t107 * t102 - t108 * t106
         - T::lit(2.0)
-            * (t44 * (t21 + t24)
-                + (t99 * (t58 * (t97 - t98)) + t99 * (t52 * (t97 + t98))))
+            * (t46 * t20 + t46 * t22 + I1 * t49 * t52 + I1 * t65 * t66 - I3 * t49 * t52
+                - I3 * t65 * t66)
         - T::lit(0.7648421872844885)
-            * (t12 * t80
-                + (t13 * t84
-                    + (t11 * t86 + (t41 * (t7 + (t6 + (t3 + t4))) + t10 * t88)))))
-        * (T::lit(1.0) / t28);
-    let t101 = t6 * t100;
-    let t102 = t16 * t93 - t94 * t100;
-    let t103 = t68 + t7 * t100;
-    let t104 = M_W * (t102 + T::lit(0.7648421872844885) * t103 - t83);
-    let t105 = T::lit(0.3) * t100 - (t16 * t95 - t96 * t100);
-    let t106 = M_W * (t69 - T::lit(0.644217687237691) * t103 - t105);
-    let t107 = t46 + t4 * t100;
-    let t108 = t70 + t3 * t100;
-    let t109 = M_W * (T::lit(0.644217687237691) * t108 - t73 - t105);
-    let t110 = M_W * (t102 + (t87 + T::lit(0.7648421872844885) * t108));
+            * (t45 * t3 + t45 * t4 + t5 * t79 + t6 * t82 + t45 * t7 + t45 * t9
+                + t10 * t100 + t11 * t101);
+    let t110 = T::lit(1.0) / t27;
+    let t111 = t16 * t106;
+    let t112 = t108 * t110 * t109;
+    let t113 = t16 * t102;
+    let t114 = t107 * t110 * t109;
+    let t115 = t3 * t110 * t109;
+    let t116 = T::lit(0.3) * (t110 * t109);
+    let t117 = t76 + t4 * t110 * t109;
+    let t118 = t73 + t7 * t110 * t109;
+    let t119 = t99 + t9 * t110 * t109;
+    let t120 = M_W * (t74 + t113 + T::lit(0.7648421872844885) * t117 - t81 - t69 - t114);
+    let t121 = M_W
+        * (t70 + t111 - t86 - t75 - t112 - T::lit(0.644217687237691) * t117 - t116);
+    let t122 = T::lit(1.288435374475382) * t45;
+    let t123 = T::lit(1.529684374568977) * t46;
+    let t124 = M_W * (t97 + t113 + T::lit(0.7648421872844885) * t119 - t81 - t94 - t114);
+    let t125 = M_W
+        * (t104 + t111 + T::lit(0.644217687237691) * t119 - t98 - t112 - t116);
+    let t126 = t123
+        + T::lit(0.7648421872844885)
+            * (M_W
+                * (t83 + T::lit(0.644217687237691) * t118 + t93 + t111 - t96 - t112
+                    - t116) + t125) - t122;
     Ok([
-        -t42 - t45
+        -t122 - t123
             - T::lit(0.644217687237691)
-                * (M_W * (T::lit(0.7648421872844885) * (t101 - t46) + t102 - t78) + t104)
+                * (M_W
+                    * (t71 + t113 + T::lit(0.7648421872844885) * (t115 - t73) - t77 - t67
+                        - t114) + t120)
             - T::lit(0.7648421872844885)
-                * (M_W * (T::lit(0.644217687237691) * (t46 - t101) - t56 - t105) + t106),
-        -(T::lit(0.644217687237691) * (t41 + t104))
-            - T::lit(0.7648421872844885) * (t44 + t106),
-        t45
-            + T::lit(0.7648421872844885)
-                * (M_W * (T::lit(0.644217687237691) * t107 - t60 - t105) + t109) - t42
+                * (M_W
+                    * (t68 + t111 + T::lit(0.644217687237691) * (t73 - t115) - t83 - t72
+                        - t112 - t116) + t121),
+        -(T::lit(0.644217687237691) * (t45 + t120))
+            - T::lit(0.7648421872844885) * (t46 + t121),
+        t126
             - T::lit(0.644217687237691)
-                * (M_W * (T::lit(0.7648421872844885) * t107 + (t85 + t102)) + t110),
-        T::lit(0.7648421872844885) * (t44 + t109)
-            - T::lit(0.644217687237691) * (t41 + t110),
+                * (M_W
+                    * (T::lit(0.7648421872844885) * t118 + t95 + t113 - t77 - t92 - t114)
+                    + t124),
+        T::lit(0.7648421872844885) * (t46 + t125)
+            - T::lit(0.644217687237691) * (t45 + t124),
     ])
 }
 /// The declared outputs.
@@ -892,380 +915,377 @@ pub fn jacobian_state<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta1 + Delta2;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta1 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
+    let t8 = Delta1 + Delta2;
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = M_W * t7;
+    let t11 = M_W * t9;
+    let t12 = T::lit(0.7648421872844885) * (t5 + t6 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
-    if !T::positive(t19) {
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - T::pivot_tolerance() * t15;
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t20 = Delta1 * T::lit(0.644217687237691);
-    let t21 = t20 + T::lit(0.279795918513922);
-    let t22 = M_W * t21;
-    let t23 = t2 * T::lit(0.644217687237691);
-    let t24 = t23 + T::lit(0.7286868029811451);
-    let t25 = M_W * t24;
-    let t26 = T::lit(2.0) * (t22 + t25);
-    let t27 = T::lit(4.0) * I2;
-    let t28 = t27 + (Iy + (t8 + T::lit(2.0) * (M_W * (t21 * t21 + t24 * t24))));
-    let t29 = t28 - t16 * (t14 * t14 + t26 * t26);
-    let t30 = t29 - T::pivot_tolerance() * t28;
-    if !T::positive(t30) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * t8;
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = M_W * t20;
+    let t24 = M_W * t22;
+    let t25 = T::lit(2.0) * (t23 + t24);
+    let t26 = Iy + T::lit(4.0) * I2 + t14
+        + T::lit(2.0) * (M_W * (t20 * t20) + M_W * (t22 * t22));
+    let t27 = t26 - t16 * (t12 * t12) - t16 * (t25 * t25);
+    let t28 = t27 - T::pivot_tolerance() * t26;
+    if !T::positive(t28) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t31 = -t20 - T::lit(0.279795918513922);
-    let t32 = -t23 - T::lit(0.7286868029811451);
-    let t33 = T::lit(1.6600657141995179) * I1
-        + (Iz
-            + (T::lit(2.0) * (M_W * (t31 * t31 + t32 * t32))
-                + I3 * T::lit(2.3399342858004823)));
-    let t34 = M_W * t31;
-    let t35 = M_W * t32;
-    let t36 = T::lit(2.0) * (t34 + t35);
-    let t37 = t16 * t36;
-    let t38 = -(T::lit(0.7648421872844885)
-        * (t13 * t32 + (t12 * t31 + (t3 * t35 + t4 * t34)))) - t17 * t36;
-    let t39 = T::lit(1.0) / t18;
-    let t40 = t38 * t39;
-    let t41 = t33 - t36 * t37 - t38 * t40;
-    let t42 = t41 - T::pivot_tolerance() * t33;
-    if !T::positive(t42) {
+    let t29 = -t19 - T::lit(0.279795918513922);
+    let t30 = -t21 - T::lit(0.7286868029811451);
+    let t31 = M_W * t29;
+    let t32 = M_W * t30;
+    let t33 = T::lit(2.0) * (t31 + t32);
+    let t34 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t29 * t29) + M_W * (t30 * t30));
+    let t35 = t16 * t13;
+    let t36 = -(T::lit(0.7648421872844885) * (t5 * t29 + t6 * t30 + t31 * t7 + t32 * t9))
+        - t35 * t33;
+    let t37 = T::lit(1.0) / t17;
+    let t38 = t34 - t16 * (t33 * t33) - t37 * (t36 * t36);
+    let t39 = t38 - T::pivot_tolerance() * t34;
+    if !T::positive(t39) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t43 = psi.cos();
-    let t44 = t43.abs() - T::singular_tolerance();
-    if !T::positive(t44) {
+    let t40 = psi.cos();
+    let t41 = t40.abs() - T::singular_tolerance();
+    if !T::positive(t41) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t45 = theta.cos();
-    let t46 = phi.cos();
-    let t47 = t45 * t46;
-    let t48 = phi.sin();
-    let t49 = theta.sin();
-    let t50 = psi.sin();
-    let t51 = t49 * t50;
-    let t52 = t48 * t51;
-    let t53 = -t47 - t52;
-    let t54 = t45 * t48;
-    let t55 = t46 * t51;
-    let t56 = t49 * u_2;
-    let t57 = t43 * t45;
-    let t58 = v * t48 + t46 * w;
-    let t59 = t45 * u_2;
-    let t60 = t45 * t50;
-    let t61 = t48 * t49 + t46 * t60;
-    let t62 = t46 * t49;
-    let t63 = t48 * t60;
-    let t64 = t63 - t62;
-    let t65 = t43 * t49;
-    let t66 = t55 - t54;
-    let t67 = t48 * q_2;
-    let t68 = t46 * r;
-    let t69 = t67 + t68;
-    let t70 = T::lit(1.0) / t43;
-    let t71 = t46 * q_2 - t48 * r;
-    let t72 = psi.tan();
-    let t73 = M_F * g;
-    let t74 = M_W * g;
-    let t75 = t57 * t74;
-    let t76 = t16 * (-(t57 * t73) - T::lit(4.0) * t75);
-    let t77 = t61 * t74;
-    let t78 = t21 + t24;
-    let t79 = t3 + t4;
-    let t80 = t79 + (t6 + t7);
-    let t81 = t16 * (-(t61 * t73) - T::lit(4.0) * t77);
-    let t82 = -(T::lit(2.0) * (t77 * t78)) - T::lit(0.7648421872844885) * (t75 * t80)
-        - t14 * t76 - t26 * t81;
-    let t83 = T::lit(1.0) / t29;
-    let t84 = t14 * t16;
-    let t85 = t83 * t84;
-    let t86 = t49 * t73;
-    let t87 = t49 * t74;
-    let t88 = t50 * t87;
-    let t89 = t16 * (t50 * t86 + T::lit(4.0) * t88);
-    let t90 = t43 * t87;
-    let t91 = t46 * t90;
-    let t92 = t43 * t86;
-    let t93 = t16 * (-(t46 * t92) - T::lit(4.0) * t91);
-    let t94 = T::lit(0.7648421872844885) * (t80 * t88) - T::lit(2.0) * (t78 * t91)
-        - t14 * t89 - t26 * t93;
-    let t95 = t16 * -(t53 * (t73 + T::lit(4.0) * t74));
-    let t96 = -(T::lit(2.0) * (t78 * (t53 * t74))) - t26 * t95;
-    let t97 = w * Y;
-    let t98 = u_2 * u_2;
-    let t99 = t97 * t98;
-    let t100 = v * v;
-    let t101 = t98 + t100;
-    let t102 = w * w;
-    let t103 = (t101 + t102).sqrt();
-    let t104 = t103 * (t103 * t103);
-    let t105 = t101.sqrt();
-    let t106 = t104 * t105;
-    let t107 = t105 * (t105 * t105);
-    let t108 = t103 * t107;
-    let t109 = u_2 * (v * L) / t107;
-    let t110 = D / t103;
-    let t111 = t103 * t105;
-    let t112 = t110 + t97 / t111;
-    let t113 = t16 * (t109 + (t98 * D / t104 + (t99 / t106 + t99 / t108)) - t112);
-    let t114 = M_W * q_2;
-    let t115 = u_2 * Y;
-    let t116 = T::lit(4.0) * t114 + (t115 / t111 + M_F * q_2);
-    let t117 = u_2 * D;
-    let t118 = w * t117 / t104;
-    let t119 = t16 * (t116 + t118 - t105 * t115 / t104);
-    let t120 = T::lit(2.0) * (t78 * t114) - t14 * t113 - t26 * t119;
-    let t121 = M_W * r;
-    let t122 = T::lit(4.0) * t121 - (L / t105 - M_F * r);
-    let t123 = v * w;
-    let t124 = t115 * t123;
-    let t125 = t124 / t106 + (v * t117 / t104 + t124 / t108);
-    let t126 = t16 * (t125 + (t122 + t100 * L / t107));
-    let t127 = t6 * t121;
-    let t128 = t7 * t121;
-    let t129 = T::lit(0.7648421872844885) * (t128 + (t79 * t121 + t127));
-    let t130 = M_W * p;
-    let t131 = t21 * t130;
-    let t132 = t24 * t130;
-    let t133 = D * t123 / t104;
-    let t134 = v * Y;
-    let t135 = T::lit(4.0) * t130 - (t134 / t111 - M_F * p);
-    let t136 = t16 * (t133 - t105 * t134 / t104 - t135);
-    let t137 = t129 - T::lit(2.0) * (t131 + t132) - t14 * t126 - t26 * t136;
-    let t138 = t16 * (t118 + t102 * t115 / t106 - t116);
-    let t139 = t16 * (t102 * D / t104 - t110 - t97 * t105 / t104);
-    let t140 = -(T::lit(0.7648421872844885) * (t80 * t114)) - t14 * t138 - t26 * t139;
-    let t141 = Delta1 * T::lit(0.7648421872844885);
-    let t142 = t141 + T::lit(0.6883579685560397);
-    let t143 = t2 * T::lit(0.7648421872844885);
-    let t144 = t143 + T::lit(1.2213000046558713);
-    let t145 = -t143 - T::lit(1.2213000046558713);
-    let t146 = t121 * t145;
-    let t147 = -t141 - T::lit(0.6883579685560397);
-    let t148 = t121 * t147;
-    let t149 = t148 + (t121 * (t142 + t144) + t146);
-    let t150 = T::lit(0.7648421872844885) * p;
-    let t151 = T::lit(0.644217687237691) * r;
-    let t152 = t150 - t151;
-    let t153 = v + r * T::lit(0.3);
-    let t154 = t6 * t152 - t153;
-    let t155 = t150 + t151;
-    let t156 = t4 * t155 - t153;
-    let t157 = p * t142 - t154 + (p * t147 - t156);
-    let t158 = t7 * t152 - t153;
-    let t159 = t3 * t155 - t153;
-    let t160 = p * t144 - t158 + (p * t145 - t159);
-    let t161 = I1 * t155;
-    let t162 = t161 - I3 * t155;
-    let t163 = I1 * t152;
-    let t164 = t163 - I3 * t152;
-    let t165 = Iz * r;
-    let t166 = T::lit(0.644217687237691) * p;
-    let t167 = T::lit(0.7648421872844885) * r;
-    let t168 = t166 + t167;
-    let t169 = I3 * t168;
-    let t170 = I1 * t168 - t169;
-    let t171 = t167 - t166;
-    let t172 = I3 * t171;
-    let t173 = I1 * t171 - t172;
-    let t174 = t16 * t26;
-    let t175 = M_F * v;
-    let t176 = -(M_W * (t157 + t160)) - t175;
-    let t177 = T::lit(1.529684374568977) * (-t170 - t173)
-        + (t165
-            + (T::lit(0.7648421872844885)
-                * (t128 * t144 + (t127 * t142 + (t3 * t146 + t4 * t148)))
-                + T::lit(1.288435374475382) * (t162 - t164))) - t22 * t157 - t25 * t160
-        - Ix * r - t84 * t149 - t174 * t176;
-    let t178 = w + t21 * q_2;
-    let t179 = q_2 * T::lit(0.3);
-    let t180 = T::lit(1.529684374568977) * Delta1_dot;
-    let t181 = t6 * q_2;
-    let t182 = T::lit(0.644217687237691) * t181;
-    let t183 = t178 - (t179 + t180) - t182;
-    let t184 = w + t24 * q_2;
-    let t185 = Delta1_dot + Delta2_dot;
-    let t186 = T::lit(1.529684374568977) * t185;
-    let t187 = t7 * q_2;
-    let t188 = T::lit(0.644217687237691) * t187;
-    let t189 = t184 - (t179 + t186) - t188;
-    let t190 = t4 * q_2;
-    let t191 = t180 + T::lit(0.644217687237691) * t190;
-    let t192 = t191 - (t179 - t178);
-    let t193 = t3 * q_2;
-    let t194 = t186 + T::lit(0.644217687237691) * t193;
-    let t195 = t194 - (t179 - t184);
-    let t196 = M_F * w;
-    let t197 = -(M_W * (t195 + (t192 + (t183 + t189)))) - t196;
-    let t198 = T::lit(1.288435374475382) * Delta1_dot;
-    let t199 = t198 - u_2;
-    let t200 = T::lit(0.7648421872844885) * t181;
-    let t201 = T::lit(0.7648421872844885) * t190;
-    let t202 = t199 - q_2 * t147 - t200 + (t199 - q_2 * t142 - t201);
-    let t203 = T::lit(1.288435374475382) * t185;
-    let t204 = t203 - u_2;
-    let t205 = T::lit(0.7648421872844885) * t187;
-    let t206 = T::lit(0.7648421872844885) * t193;
-    let t207 = t204 - q_2 * t145 - t205 + (t204 - q_2 * t144 - t206);
-    let t208 = M_F * u_2;
-    let t209 = t208 - M_W * (t202 + t207);
-    let t210 = -(t22 * t202) - t25 * t207 - t84 * t197 - t174 * t209
-        - T::lit(0.7648421872844885)
-            * (t13 * t189 + (t12 * t183 + (t10 * t195 + t11 * t192)));
-    let t211 = t31 * r;
-    let t212 = t154 - t211;
-    let t213 = t32 * r;
-    let t214 = t158 - t213;
-    let t215 = t156 - t211;
-    let t216 = t159 - t213;
-    let t217 = t175 - M_W * (t216 + (t215 + (t212 + t214)));
-    let t218 = Ix * p;
-    let t219 = t31 + t32;
-    let t220 = T::lit(2.0) * (t130 * t219);
-    let t221 = -t220;
-    let t222 = T::lit(1.288435374475382) * (t170 - t173)
-        + (T::lit(1.529684374568977) * (-t164 - t162) + Iz * p) - t218 - t84 * t217
-        - t174 * t221 - T::lit(2.0) * (t31 * t131 + t32 * t132)
-        - T::lit(0.7648421872844885)
-            * (t13 * t214 + (t12 * t212 + (t10 * t216 + t11 * t215)));
-    let t223 = t64 * t74;
-    let t224 = t16 * (-(t64 * t73) - T::lit(4.0) * t223);
-    let t225 = T::lit(0.7648421872844885) * (t80 * t223) - t15 * t224;
-    let t226 = -(T::lit(2.0) * (t219 * t223)) - t36 * t224 - t40 * t225;
-    let t227 = T::lit(1.0) / t41;
-    let t228 = t40 * t227;
-    let t229 = t39 * t225 - t226 * t228;
-    let t230 = t37 * t227;
-    let t231 = t48 * t90;
-    let t232 = t16 * (-(t48 * t92) - T::lit(4.0) * t231);
-    let t233 = T::lit(0.7648421872844885) * (t80 * t231) - t15 * t232;
-    let t234 = -(T::lit(2.0) * (t219 * t231)) - t36 * t232 - t40 * t233;
-    let t235 = t39 * t233 - t228 * t234;
-    let t236 = t66 * t74;
-    let t237 = t16 * (-(t66 * t73) - T::lit(4.0) * t236);
-    let t238 = T::lit(0.7648421872844885) * (t80 * t236) - t15 * t237;
-    let t239 = -(T::lit(2.0) * (t219 * t236)) - t36 * t237 - t40 * t238;
-    let t240 = t39 * t238 - t228 * t239;
-    let t241 = t16 * (t125 - t98 * L / t107 - t122);
-    let t242 = t129 - t15 * t241;
-    let t243 = -(T::lit(2.0) * (t121 * t219)) - t36 * t241 - t40 * t242;
-    let t244 = t39 * t242 - t228 * t243;
-    let t245 = t97 * t100;
-    let t246 = t16 * (t245 / t108 + (t245 / t106 + t100 * D / t104) - t112 - t109);
-    let t247 = t246 * (t15 * t39);
-    let t248 = t38 * t247 - t36 * t246;
-    let t249 = -(t228 * t248) - t247;
-    let t250 = t16 * (t133 + (t135 + t102 * t134 / t106));
-    let t251 = -(T::lit(0.7648421872844885) * (t80 * t130)) - t15 * t250;
-    let t252 = t220 - t36 * t250 - t40 * t251;
-    let t253 = t39 * t251 - t228 * t252;
-    let t254 = w - t179;
-    let t255 = t180 + t182 - t254;
-    let t256 = t179 - w;
-    let t257 = t256 - t191;
-    let t258 = t255 + t257;
-    let t259 = t186 + t188 - t254;
-    let t260 = t256 - t194;
-    let t261 = t259 + t260;
-    let t262 = t196 - M_W * (t258 + t261);
-    let t263 = T::lit(0.7648421872844885)
-        * (t13 * t259 + (t12 * t255 + (t10 * t260 + t11 * t257))) - t17 * t262;
-    let t264 = I1 * q_2;
-    let t265 = I3 * q_2;
-    let t266 = Iy * q_2 + t27 * q_2;
-    let t267 = T::lit(1.6600657141995179) * t265
-        + (T::lit(2.3399342858004823) * t264 + Ix * q_2) - t34 * t258 - t35 * t261 - t266
-        - t37 * t262 - t40 * t263;
-    let t268 = t39 * t263 - t228 * t267;
-    let t269 = t21 * p;
-    let t270 = r * t147 - t269;
-    let t271 = r * t142 - t269;
-    let t272 = t270 + t271;
-    let t273 = t24 * p;
-    let t274 = r * t145 - t273;
-    let t275 = r * t144 - t273;
-    let t276 = t274 + t275;
-    let t277 = -(M_W * (t272 + t276));
-    let t278 = I2 * t168;
-    let t279 = I2 * t171;
-    let t280 = I2 * t155;
-    let t281 = I2 * t152;
-    let t282 = T::lit(1.288435374475382) * (t163 - t161 + t280 - t281)
-        + (Iy * r
-            + (T::lit(0.7648421872844885)
-                * (t13 * t274 + (t12 * t270 + (t10 * t275 + t11 * t271)))
-                + T::lit(1.529684374568977) * (t278 + t279 - (t169 + t172)))) - t165
-        - t17 * t277;
-    let t283 = T::lit(1.529684374568977) * (t161 + t163 - t281 - t280)
-        + (t218 + T::lit(1.288435374475382) * (t279 + (t169 - t172) - t278)) - t34 * t272
-        - t35 * t276 - Iy * p - t37 * t277 - t40 * t282;
-    let t284 = t39 * t282 - t228 * t283;
-    let t285 = u_2 - t198;
-    let t286 = t200 + t285;
-    let t287 = t201 + t285;
-    let t288 = t286 + t287;
-    let t289 = u_2 - t203;
-    let t290 = t205 + t289;
-    let t291 = t206 + t289;
-    let t292 = t290 + t291;
-    let t293 = -(M_W * (t288 + t292)) - t208;
-    let t294 = t266
+    let t42 = theta.cos();
+    let t43 = theta.sin();
+    let t44 = psi.sin();
+    let t45 = phi.cos();
+    let t46 = phi.sin();
+    let t47 = t42 * t44;
+    let t48 = t47 * t46;
+    let t49 = t43 * t45;
+    let t50 = t48 - t49;
+    let t51 = t43 * t46 + t47 * t45;
+    let t52 = t42 * t45;
+    let t53 = t43 * t44;
+    let t54 = t53 * t46;
+    let t55 = t53 * t45;
+    let t56 = t42 * t46;
+    let t57 = t55 - t56;
+    let t58 = u_2 * t42;
+    let t59 = u_2 * t43;
+    let t60 = q_2 * t46;
+    let t61 = r * t45;
+    let t62 = t60 + t61;
+    let t63 = q_2 * t45 - r * t46;
+    let t64 = psi.tan();
+    let t65 = u_2 * u_2;
+    let t66 = v * v;
+    let t67 = t65 + t66;
+    let t68 = w * w;
+    let t69 = M_F * g;
+    let t70 = M_W * g;
+    let t71 = t70 * t57;
+    let t72 = Ix * p;
+    let t73 = Iy * q_2;
+    let t74 = Iz * r;
+    let t75 = T::lit(0.7648421872844885) * p;
+    let t76 = T::lit(0.644217687237691) * r;
+    let t77 = t75 - t76;
+    let t78 = T::lit(0.644217687237691) * p;
+    let t79 = T::lit(0.7648421872844885) * r;
+    let t80 = t78 + t79;
+    let t81 = t3 * t77;
+    let t82 = q_2 * t3;
+    let t83 = t4 * t77;
+    let t84 = q_2 * t4;
+    let t85 = t75 + t76;
+    let t86 = t79 - t78;
+    let t87 = t70 * t42 * t40;
+    let t88 = t70 * t50;
+    let t89 = t70 * t51;
+    let t90 = t16 * (-(t69 * t51) - T::lit(4.0) * t89);
+    let t91 = t16 * (-(t69 * t50) - T::lit(4.0) * t88);
+    let t92 = t16 * (-(t69 * t42 * t40) - T::lit(4.0) * t87);
+    let t93 = t69 * t43;
+    let t94 = t70 * t43;
+    let t95 = t94 * t44;
+    let t96 = t93 * t40;
+    let t97 = t94 * t40;
+    let t98 = t97 * t46;
+    let t99 = t97 * t45;
+    let t100 = t16 * (-(t96 * t45) - T::lit(4.0) * t99);
+    let t101 = t16 * (-(t96 * t46) - T::lit(4.0) * t98);
+    let t102 = t16 * (t93 * t44 + T::lit(4.0) * t95);
+    let t103 = -t52 - t54;
+    let t104 = t16 * (-(t69 * t103) - T::lit(4.0) * (t70 * t103));
+    let t105 = (-(t69 * t57) - T::lit(4.0) * t71) * t16;
+    let t106 = (t67 + t68).sqrt();
+    let t107 = D / t106;
+    let t108 = t106 * (t106 * t106);
+    let t109 = t67.sqrt();
+    let t110 = t109 * (t109 * t109);
+    let t111 = L * u_2 * v / t110;
+    let t112 = Y * w;
+    let t113 = t109 * t106;
+    let t114 = t112 / t113;
+    let t115 = Y * t65 * w;
+    let t116 = t110 * t106;
+    let t117 = t109 * t108;
+    let t118 = L / t109;
+    let t119 = D * u_2;
+    let t120 = t119 * v / t108;
+    let t121 = Y * u_2;
+    let t122 = t121 * v * w;
+    let t123 = t122 / t116;
+    let t124 = t122 / t117;
+    let t125 = M_F * r;
+    let t126 = M_W * r;
+    let t127 = T::lit(4.0) * t126;
+    let t128 = t121 / t113;
+    let t129 = t119 * w / t108;
+    let t130 = M_F * q_2;
+    let t131 = M_W * q_2;
+    let t132 = T::lit(4.0) * t131;
+    let t133 = t126 * t3;
+    let t134 = t126 * t4;
+    let t135 = t16 * (t128 + t129 + t130 + t132 - t121 * t109 / t108);
+    let t136 = t16 * (t118 + t120 + t123 + t124 - L * t65 / t110 - t125 - t127);
+    let t137 = t16 * (D * t65 / t108 + t111 + t115 / t116 + t115 / t117 - t107 - t114);
+    let t138 = Y * t66 * w;
+    let t139 = Y * v;
+    let t140 = t139 / t113;
+    let t141 = D * v * w / t108;
+    let t142 = M_F * p;
+    let t143 = M_W * p;
+    let t144 = T::lit(4.0) * t143;
+    let t145 = t143 * t20;
+    let t146 = t143 * t22;
+    let t147 = t16 * (t140 + t141 - t139 * t109 / t108 - t142 - t144);
+    let t148 = t16 * (D * t66 / t108 + t138 / t116 + t138 / t117 - t107 - t111 - t114);
+    let t149 = t16 * (t120 + t123 + t124 + t125 + L * t66 / t110 + t127 - t118);
+    let t150 = t16 * (D * t68 / t108 - t107 - t112 * t109 / t108);
+    let t151 = t16 * (t141 + t142 + t139 * t68 / t117 + t144 - t140);
+    let t152 = t16 * (t129 + t121 * t68 / t117 - t128 - t130 - t132);
+    let t153 = T::lit(0.7648421872844885) * Delta1;
+    let t154 = -t153 - T::lit(0.6883579685560397);
+    let t155 = t153 + T::lit(0.6883579685560397);
+    let t156 = T::lit(0.7648421872844885) * t8;
+    let t157 = -t156 - T::lit(1.2213000046558713);
+    let t158 = t156 + T::lit(1.2213000046558713);
+    let t159 = M_F * w;
+    let t160 = T::lit(0.3) * q_2;
+    let t161 = T::lit(1.529684374568977) * Delta1_dot;
+    let t162 = T::lit(0.644217687237691) * t82;
+    let t163 = t160 + t161 + t162 - w;
+    let t164 = Delta1_dot + Delta2_dot;
+    let t165 = T::lit(1.529684374568977) * t164;
+    let t166 = T::lit(0.644217687237691) * t84;
+    let t167 = t160 + t165 + t166 - w;
+    let t168 = M_F * v;
+    let t169 = T::lit(0.3) * r;
+    let t170 = v + p * t155 + t169 - t81;
+    let t171 = v + p * t158 + t169 - t83;
+    let t172 = I3 * q_2;
+    let t173 = I1 * q_2;
+    let t174 = I1 * t80;
+    let t175 = I1 * t77;
+    let t176 = I3 * t80;
+    let t177 = I3 * t77;
+    let t178 = I1 * t86;
+    let t179 = I1 * t85;
+    let t180 = I3 * t86;
+    let t181 = I3 * t85;
+    let t182 = w + q_2 * t20;
+    let t183 = t182 - t160 - t161 - t162;
+    let t184 = w + q_2 * t22;
+    let t185 = t184 - t160 - t165 - t166;
+    let t186 = p * t20;
+    let t187 = p * t22;
+    let t188 = r * t154 - t186;
+    let t189 = r * t157 - t187;
+    let t190 = M_F * u_2;
+    let t191 = T::lit(1.288435374475382) * Delta1_dot;
+    let t192 = T::lit(0.7648421872844885) * t82;
+    let t193 = t191 - u_2;
+    let t194 = t193 - q_2 * t154 - t192;
+    let t195 = T::lit(1.288435374475382) * t164;
+    let t196 = T::lit(0.7648421872844885) * t84;
+    let t197 = t195 - u_2;
+    let t198 = t197 - q_2 * t157 - t196;
+    let t199 = I2 * t80;
+    let t200 = I2 * t77;
+    let t201 = I2 * t86;
+    let t202 = I2 * t85;
+    let t203 = r * t29;
+    let t204 = r * t30;
+    let t205 = t81 - v - t203 - t169;
+    let t206 = t83 - v - t204 - t169;
+    let t207 = u_2 + t192 - t191;
+    let t208 = u_2 + t196 - t195;
+    let t209 = T::lit(1.0) / t40;
+    let t210 = t85 * t7;
+    let t211 = q_2 * t7;
+    let t212 = t85 * t9;
+    let t213 = q_2 * t9;
+    let t214 = T::lit(0.7648421872844885) * (t88 * t3 + t88 * t4 + t88 * t7 + t88 * t9)
+        - t91 * t13;
+    let t215 = -(T::lit(2.0) * (t89 * t20 + t89 * t22))
+        - T::lit(0.7648421872844885) * (t87 * t3 + t87 * t4 + t87 * t7 + t87 * t9)
+        - t92 * t12 - t90 * t25;
+    let t216 = t37 * t36;
+    let t217 = -(T::lit(2.0) * (t88 * t29 + t88 * t30)) - t91 * t33 - t216 * t214;
+    let t218 = T::lit(1.0) / t38;
+    let t219 = T::lit(1.0) / t27;
+    let t220 = t216 * t218;
+    let t221 = t37 * t214 - t220 * t217;
+    let t222 = t16 * t25;
+    let t223 = t222 * t219;
+    let t224 = t16 * t33;
+    let t225 = t224 * t218;
+    let t226 = t16 * t12;
+    let t227 = t226 * t219;
+    let t228 = T::lit(0.7648421872844885) * (t98 * t3 + t98 * t4 + t98 * t7 + t98 * t9)
+        - t101 * t13;
+    let t229 = T::lit(0.7648421872844885) * (t95 * t3 + t95 * t4 + t95 * t7 + t95 * t9)
+        - T::lit(2.0) * (t99 * t20 + t99 * t22) - t102 * t12 - t100 * t25;
+    let t230 = -(T::lit(2.0) * (t98 * t29 + t98 * t30)) - t101 * t33 - t216 * t228;
+    let t231 = t37 * t228 - t220 * t230;
+    let t232 = T::lit(0.7648421872844885) * (t71 * t3 + t71 * t4 + t71 * t7 + t71 * t9)
+        - t105 * t13;
+    let t233 = -(T::lit(2.0) * (t70 * t20 * t103 + t70 * t22 * t103)) - t104 * t25;
+    let t234 = -(T::lit(2.0) * (t71 * t29 + t71 * t30)) - t105 * t33 - t216 * t232;
+    let t235 = t37 * t232 - t220 * t234;
+    let t236 = T::lit(0.7648421872844885) * (t133 + t134 + t126 * t7 + t126 * t9);
+    let t237 = t236 - t136 * t13;
+    let t238 = T::lit(2.0) * (t131 * t20 + t131 * t22) - t137 * t12 - t135 * t25;
+    let t239 = -(T::lit(2.0) * (t126 * t29 + t126 * t30)) - t136 * t33 - t216 * t237;
+    let t240 = t37 * t237 - t220 * t239;
+    let t241 = t236 - T::lit(2.0) * (t145 + t146) - t149 * t12 - t147 * t25;
+    let t242 = t148 * t13 * t37;
+    let t243 = t242 * t36 - t148 * t33;
+    let t244 = -(t220 * t243) - t242;
+    let t245 = -(T::lit(0.7648421872844885)
+        * (t143 * t3 + t143 * t4 + t143 * t7 + t143 * t9)) - t151 * t13;
+    let t246 = -(T::lit(0.7648421872844885)
+        * (t131 * t3 + t131 * t4 + t131 * t7 + t131 * t9)) - t152 * t12 - t150 * t25;
+    let t247 = T::lit(2.0) * (t143 * t29 + t143 * t30);
+    let t248 = t247 - t151 * t33 - t216 * t245;
+    let t249 = t37 * t245 - t220 * t248;
+    let t250 = t126 * t154;
+    let t251 = t126 * t157;
+    let t252 = t126 * t155 + t126 * t158 + t250 + t251;
+    let t253 = T::lit(0.644217687237691) * t211;
+    let t254 = t160 - w;
+    let t255 = t254 - t161 - t253;
+    let t256 = T::lit(0.644217687237691) * t213;
+    let t257 = t254 - t165 - t256;
+    let t258 = t159 - M_W * t163 - M_W * t167 - M_W * t255 - M_W * t257;
+    let t259 = v + p * t154 + t169 - t210;
+    let t260 = v + p * t157 + t169 - t212;
+    let t261 = -t168 - M_W * t170 - M_W * t171 - M_W * t259 - M_W * t260;
+    let t262 = T::lit(0.7648421872844885)
+        * (t5 * t163 + t6 * t167 + t10 * t255 + t11 * t257) - t35 * t258;
+    let t263 = t74 + T::lit(1.529684374568977) * (t176 + t180 - t174 - t178)
+        + T::lit(1.288435374475382) * (t177 + t179 - t175 - t181)
         + T::lit(0.7648421872844885)
-            * (t13 * t290 + (t12 * t286 + (t10 * t291 + t11 * t287))) - Iz * q_2
-        - t17 * t293 - T::lit(2.3399342858004823) * t265
-        - T::lit(1.6600657141995179) * t264;
-    let t295 = -(t34 * t288) - t35 * t292 - t37 * t293 - t40 * t294;
-    let t296 = t39 * t294 - t228 * t295;
-    let t297 = t83 * t174;
+            * (t133 * t155 + t134 * t158 + t250 * t7 + t251 * t9) - Ix * r - t23 * t170
+        - t24 * t171 - t23 * t259 - t24 * t260 - t226 * t252;
+    let t264 = t263 - t222 * t261;
+    let t265 = T::lit(4.0) * (I2 * q_2);
+    let t266 = Ix * q_2 + T::lit(1.6600657141995179) * t172
+        + T::lit(2.3399342858004823) * t173 - t73 - t31 * t163 - t32 * t167 - t31 * t255
+        - t32 * t257 - t224 * t258 - t216 * t262 - t265;
+    let t267 = t37 * t262 - t220 * t266;
+    let t268 = t182 + t161 + t253 - t160;
+    let t269 = t184 + t165 + t256 - t160;
+    let t270 = -t159 - M_W * t183 - M_W * t185 - M_W * t268 - M_W * t269;
+    let t271 = r * t155 - t186;
+    let t272 = r * t158 - t187;
+    let t273 = -(M_W * t188) - M_W * t189 - M_W * t271 - M_W * t272;
+    let t274 = T::lit(0.7648421872844885) * t211;
+    let t275 = t193 - q_2 * t155 - t274;
+    let t276 = T::lit(0.7648421872844885) * t213;
+    let t277 = t197 - q_2 * t158 - t276;
+    let t278 = t190 - M_W * t194 - M_W * t198 - M_W * t275 - M_W * t277;
+    let t279 = Iy * r + T::lit(1.288435374475382) * (t175 + t202 - t179 - t200)
+        + T::lit(1.529684374568977) * (t199 + t201 - t176 - t180)
+        + T::lit(0.7648421872844885) * (t5 * t188 + t6 * t189 + t10 * t271 + t11 * t272)
+        - t74 - t35 * t273;
+    let t280 = -(t23 * t194) - t24 * t198 - t23 * t275 - t24 * t277 - t226 * t270
+        - t222 * t278
+        - T::lit(0.7648421872844885) * (t5 * t183 + t6 * t185 + t10 * t268 + t11 * t269);
+    let t281 = t72 + T::lit(1.529684374568977) * (t175 + t179 - t200 - t202)
+        + T::lit(1.288435374475382) * (t176 + t201 - t180 - t199) - Iy * p - t31 * t188
+        - t32 * t189 - t31 * t271 - t32 * t272 - t224 * t273 - t216 * t279;
+    let t282 = t37 * t279 - t220 * t281;
+    let t283 = t210 - v - t203 - t169;
+    let t284 = t212 - v - t204 - t169;
+    let t285 = t168 - M_W * t205 - M_W * t206 - M_W * t283 - M_W * t284;
+    let t286 = u_2 + t274 - t191;
+    let t287 = u_2 + t276 - t195;
+    let t288 = -t190 - M_W * t207 - M_W * t208 - M_W * t286 - M_W * t287;
+    let t289 = -t247;
+    let t290 = t73 + t265
+        + T::lit(0.7648421872844885) * (t5 * t207 + t6 * t208 + t10 * t286 + t11 * t287)
+        - Iz * q_2 - t35 * t288 - T::lit(2.3399342858004823) * t172
+        - T::lit(1.6600657141995179) * t173;
+    let t291 = Iz * p + T::lit(1.288435374475382) * (t174 + t180 - t176 - t178)
+        + T::lit(1.529684374568977) * (t177 + t181 - t175 - t179) - t72 - t226 * t285
+        - t222 * t289 - T::lit(2.0) * (t145 * t29 + t146 * t30)
+        - T::lit(0.7648421872844885) * (t5 * t205 + t6 * t206 + t10 * t283 + t11 * t284);
+    let t292 = -(t31 * t207) - t32 * t208 - t31 * t286 - t32 * t287 - t224 * t288
+        - t216 * t290;
+    let t293 = t37 * t290 - t220 * t292;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t53 + w * (t54 - t55) - t43 * t56,
-            t57 * t58 - t50 * t59,
-            v * t61 + w * (t62 - t63),
+            v * t103 + w * (t56 - t55) - t59 * t40,
+            v * t42 * t40 * t46 + w * t42 * t40 * t45 - t58 * t44,
+            v * t51 + w * (t49 - t48),
+            t42 * t40,
+            t50,
+            t51,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t58 * t40 + v * t50 + w * t51,
+            v * t43 * t40 * t46 + w * t43 * t40 * t45 - t59 * t44,
+            v * t57 + w * t103,
+            t43 * t40,
+            t52 + t54,
             t57,
-            t64,
-            t61,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            v * t64 + (w * t61 + t43 * t59),
-            t58 * t65 - t50 * t56,
-            v * t66 + t53 * w,
-            t65,
-            t47 + t52,
-            t66,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -1275,11 +1295,11 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t50 * t58) - t43 * u_2,
-            t43 * (v * t46 - t48 * w),
-            -t50,
-            t43 * t48,
-            t43 * t46,
+            -(v * t44 * t46) - w * t44 * t45 - u_2 * t40,
+            v * t40 * t45 - w * t40 * t46,
+            -t44,
+            t40 * t46,
+            t40 * t45,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -1289,14 +1309,14 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t70 * (t70 * (t50 * t69)),
-            t70 * t71,
+            t209 * t209 * t44 * t62,
+            t209 * t63,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t48 * t70,
-            t46 * t70,
+            t209 * t46,
+            t209 * t45,
         ],
         [
             T::lit(0.0),
@@ -1304,111 +1324,111 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t67 - t68,
+            -t60 - t61,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t46,
-            -t48,
+            t45,
+            -t46,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t69 * (T::lit(1.0) + t72 * t72),
-            t71 * t72,
+            t62 * (t64 * t64 + T::lit(1.0)),
+            t63 * t64,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            t48 * t72,
-            t46 * t72,
+            t46 * t64,
+            t45 * t64,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t76 - t82 * t85,
-            t89 - t85 * t94,
-            -(t85 * t96),
-            t113 - t85 * t120,
-            t126 - t85 * t137,
-            t138 - t85 * t140,
-            t16 * t149 - t85 * t177,
-            t16 * t197 - t85 * t210,
-            t16 * t217 - t85 * t222,
+            t92 - t227 * t215,
+            t102 - t227 * t229,
+            -(t227 * t233),
+            t137 - t227 * t238,
+            t149 - t227 * t241,
+            t152 - t227 * t246,
+            t16 * t252 - t227 * t264,
+            t16 * t270 - t227 * t280,
+            t16 * t285 - t227 * t291,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t224 - t17 * t229 - t226 * t230,
-            t232 - t17 * t235 - t230 * t234,
-            t237 - t17 * t240 - t230 * t239,
-            t241 - t17 * t244 - t230 * t243,
-            t246 - t17 * t249 - t230 * t248,
-            t250 - t17 * t253 - t230 * t252,
-            t16 * t262 - t17 * t268 - t230 * t267,
-            t16 * t277 - t17 * t284 - t230 * t283,
-            t16 * t293 - t17 * t296 - t230 * t295,
+            t91 - t35 * t221 - t225 * t217,
+            t101 - t35 * t231 - t225 * t230,
+            t105 - t35 * t235 - t225 * t234,
+            t136 - t35 * t240 - t225 * t239,
+            t148 - t35 * t244 - t225 * t243,
+            t151 - t35 * t249 - t225 * t248,
+            t16 * t258 - t35 * t267 - t225 * t266,
+            t16 * t273 - t35 * t282 - t225 * t281,
+            t16 * t288 - t35 * t293 - t225 * t292,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t81 - t82 * t297,
-            t93 - t94 * t297,
-            t95 - t96 * t297,
-            t119 - t120 * t297,
-            t136 - t137 * t297,
-            t139 - t140 * t297,
-            t16 * t176 - t177 * t297,
-            t16 * t209 - t210 * t297,
-            t16 * t221 - t222 * t297,
+            t90 - t223 * t215,
+            t100 - t223 * t229,
+            t104 - t223 * t233,
+            t135 - t223 * t238,
+            t147 - t223 * t241,
+            t150 - t223 * t246,
+            t16 * t261 - t223 * t264,
+            t16 * t278 - t223 * t280,
+            t16 * t289 - t223 * t291,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t229,
+            t221,
+            t231,
             t235,
             t240,
             t244,
             t249,
-            t253,
-            t268,
-            t284,
-            t296,
+            t267,
+            t282,
+            t293,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t82 * t83,
-            t83 * t94,
-            t83 * t96,
-            t83 * t120,
-            t83 * t137,
-            t83 * t140,
-            t83 * t177,
-            t83 * t210,
-            t83 * t222,
+            t219 * t215,
+            t219 * t229,
+            t219 * t233,
+            t219 * t238,
+            t219 * t241,
+            t219 * t246,
+            t219 * t264,
+            t219 * t280,
+            t219 * t291,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t226 * t227,
-            t227 * t234,
-            t227 * t239,
-            t227 * t243,
-            t227 * t248,
-            t227 * t252,
-            t227 * t267,
-            t227 * t283,
-            t227 * t295,
+            t218 * t217,
+            t218 * t230,
+            t218 * t234,
+            t218 * t239,
+            t218 * t243,
+            t218 * t248,
+            t218 * t266,
+            t218 * t281,
+            t218 * t292,
         ],
     ])
 }
@@ -2026,100 +2046,93 @@ pub fn jacobian_inputs<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta1 + Delta2;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = M_W * t3;
-    let t5 = Delta1 + T::lit(0.9);
-    let t6 = M_W * t5;
-    let t7 = -Delta1;
-    let t8 = t7 - T::lit(0.9);
-    let t9 = M_W * t8;
-    let t10 = t7 - Delta2 - T::lit(1.5968);
-    let t11 = M_W * t10;
-    let t12 = T::lit(0.5849835714501206) * (t10 * t11 + (t8 * t9 + (t3 * t4 + t5 * t6)));
-    let t13 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t12 + T::lit(1.6600657141995179) * I3));
-    let t14 = T::lit(0.7648421872844885) * (t11 + (t9 + (t4 + t6)));
-    let t15 = -t14;
-    let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t13 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t13;
-    if !T::positive(t19) {
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
+    let t8 = Delta1 + Delta2;
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = T::lit(0.7648421872844885) * (t5 + t6 + M_W * t7 + M_W * t9);
+    let t11 = -t10;
+    let t12 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t13 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t12;
+    let t14 = T::lit(1.0) / t0;
+    let t15 = t13 - t14 * (t11 * t11);
+    let t16 = t15 - T::pivot_tolerance() * t13;
+    if !T::positive(t16) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t20 = Delta1 * T::lit(0.644217687237691);
-    let t21 = t20 + T::lit(0.279795918513922);
-    let t22 = M_W * t21;
-    let t23 = t2 * T::lit(0.644217687237691);
-    let t24 = t23 + T::lit(0.7286868029811451);
-    let t25 = M_W * t24;
-    let t26 = T::lit(4.0) * I2 + (Iy + (t12 + T::lit(2.0) * (t21 * t22 + t24 * t25)));
-    let t27 = t14 * t14;
-    let t28 = T::lit(2.0) * (t22 + t25);
-    let t29 = t16 * t28;
-    let t30 = t26 - t16 * t27 - t28 * t29;
-    let t31 = t30 - T::pivot_tolerance() * t26;
-    if !T::positive(t31) {
+    let t17 = T::lit(0.644217687237691) * Delta1;
+    let t18 = t17 + T::lit(0.279795918513922);
+    let t19 = T::lit(0.644217687237691) * t8;
+    let t20 = t19 + T::lit(0.7286868029811451);
+    let t21 = T::lit(2.0) * (M_W * t18 + M_W * t20);
+    let t22 = Iy + T::lit(4.0) * I2 + t12
+        + T::lit(2.0) * (M_W * (t18 * t18) + M_W * (t20 * t20));
+    let t23 = t10 * t10;
+    let t24 = t22 - t14 * t23 - t14 * (t21 * t21);
+    let t25 = t24 - T::pivot_tolerance() * t22;
+    if !T::positive(t25) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t32 = -t20 - T::lit(0.279795918513922);
-    let t33 = M_W * t32;
-    let t34 = -t23 - T::lit(0.7286868029811451);
-    let t35 = M_W * t34;
-    let t36 = T::lit(1.6600657141995179) * I1
-        + (Iz
-            + (T::lit(2.0) * (t32 * t33 + t34 * t35) + I3 * T::lit(2.3399342858004823)));
-    let t37 = T::lit(2.0) * (t33 + t35);
-    let t38 = t16 * t37;
-    let t39 = T::lit(1.0) / t18;
-    let t40 = -(T::lit(0.7648421872844885)
-        * (t11 * t34 + (t9 * t32 + (t3 * t35 + t5 * t33)))) - t17 * t37;
-    let t41 = t39 * (t40 * t40);
-    let t42 = t36 - t37 * t38 - t41;
-    let t43 = t42 - T::pivot_tolerance() * t36;
-    if !T::positive(t43) {
+    let t26 = -t17 - T::lit(0.279795918513922);
+    let t27 = -t19 - T::lit(0.7286868029811451);
+    let t28 = M_W * t26;
+    let t29 = M_W * t27;
+    let t30 = T::lit(2.0) * (t28 + t29);
+    let t31 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t26 * t26) + M_W * (t27 * t27));
+    let t32 = t14 * t11;
+    let t33 = -(T::lit(0.7648421872844885) * (t5 * t26 + t6 * t27 + t28 * t7 + t29 * t9))
+        - t32 * t30;
+    let t34 = T::lit(1.0) / t15;
+    let t35 = t33 * t33;
+    let t36 = t31 - t14 * (t30 * t30) - t34 * t35;
+    let t37 = t36 - T::pivot_tolerance() * t31;
+    if !T::positive(t37) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t44 = t16 * u_2;
-    let t45 = u_2 * u_2 + v * v;
-    let t46 = (t45 + w * w).sqrt();
-    let t47 = t16 * w;
-    let t48 = t14 * t44 / t46 + t28 * t47 / t46;
-    let t49 = T::lit(1.0) / t30;
-    let t50 = t14 * t49;
-    let t51 = t16 * t50;
-    let t52 = t16 * v;
-    let t53 = t45.sqrt();
-    let t54 = t16 * t52;
-    let t55 = u_2 * t47;
-    let t56 = t46 * t53;
-    let t57 = t16 * t53;
-    let t58 = t14 * t55 / t56 - t28 * t57 / t46;
-    let t59 = t15 * t39;
-    let t60 = t52 * t59;
-    let t61 = t37 * t52 / t46 - t40 * t60 / t46;
-    let t62 = T::lit(1.0) / t42;
-    let t63 = t39 * t62;
-    let t64 = t40 * t63;
-    let t65 = t60 / t46 - t61 * t64;
-    let t66 = t38 * t62;
-    let t67 = t44 * t59;
-    let t68 = t40 * t67 / t53 - t37 * t44 / t53;
-    let t69 = -(t64 * t68) - t67 / t53;
-    let t70 = w * t52;
-    let t71 = t59 * t70;
-    let t72 = t37 * t70 / t56 - t40 * t71 / t56;
-    let t73 = t71 / t56 - t64 * t72;
-    let t74 = t39 + t41 * t63;
-    let t75 = t29 * t49;
-    let t76 = -t64;
+    let t38 = u_2 * u_2 + v * v;
+    let t39 = (t38 + w * w).sqrt();
+    let t40 = w * t14;
+    let t41 = v * t14;
+    let t42 = u_2 * t14;
+    let t43 = t38.sqrt();
+    let t44 = t43 * t14;
+    let t45 = v * w * t14;
+    let t46 = t43 * t39;
+    let t47 = u_2 * w * t14;
+    let t48 = t42 * t10 / t39 + t40 * t21 / t39;
+    let t49 = t41 * t11 * t34;
+    let t50 = t41 * t30 / t39 - t49 * t33 / t39;
+    let t51 = T::lit(1.0) / t36;
+    let t52 = T::lit(1.0) / t24;
+    let t53 = t34 * t33 * t51;
+    let t54 = t49 / t39 - t53 * t50;
+    let t55 = t14 * t21 * t52;
+    let t56 = t14 * t30;
+    let t57 = t56 * t51;
+    let t58 = t14 * t10 * t52;
+    let t59 = t42 * t11 * t34;
+    let t60 = t59 * t33 / t43 - t42 * t30 / t43;
+    let t61 = -(t53 * t60) - t59 / t43;
+    let t62 = v * (t14 * t14);
+    let t63 = t47 * t10 / t46 - t44 * t21 / t39;
+    let t64 = t45 * t11 * t34;
+    let t65 = t45 * t30 / t46 - t64 * t33 / t46;
+    let t66 = t64 / t46 - t53 * t65;
+    let t67 = -(T::lit(1.0) * t53);
+    let t68 = T::lit(1.0) * (t34 + t34 * t34 * t35 * t51);
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -2128,32 +2141,39 @@ pub fn jacobian_inputs<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
-            -(t44 / t46) - t48 * t51,
-            -(t52 / t53) - t27 * (t49 * t54) / t53,
-            -(t55 / t56) - t51 * t58,
+            -(t42 / t39) - t58 * t48,
+            -(t41 / t43) - t62 * t23 * t52 / t43,
+            -(t47 / t46) - t58 * t63,
             T::lit(0.0),
-            -t51,
+            -(T::lit(1.0) * t58),
             T::lit(0.0),
         ],
         [
-            -(t52 / t46) - t17 * t65 - t61 * t66,
-            t44 / t53 - t17 * t69 - t66 * t68,
-            -(t70 / t56) - t17 * t73 - t66 * t72,
-            t38 * t64 - t17 * t74,
+            -(t41 / t39) - t32 * t54 - t57 * t50,
+            t42 / t43 - t32 * t61 - t57 * t60,
+            -(t45 / t46) - t32 * t66 - t57 * t65,
+            T::lit(1.0) * (t56 * t34 * t33 * t51) - t32 * t68,
             T::lit(0.0),
-            t17 * t64 - t66,
+            T::lit(1.0) * (t32 * t34 * t33 * t51 - t57),
         ],
         [
-            -(t47 / t46) - t48 * t75,
-            -(t54 * (t28 * t50) / t53),
-            t57 / t46 - t58 * t75,
+            -(t40 / t39) - t55 * t48,
+            -(t62 * t10 * t21 * t52 / t43),
+            t44 / t39 - t55 * t63,
             T::lit(0.0),
-            -t75,
+            -(T::lit(1.0) * t55),
             T::lit(0.0),
         ],
-        [t65, t69, t73, t74, T::lit(0.0), t76],
-        [t48 * t49, t50 * t52 / t53, t49 * t58, T::lit(0.0), t49, T::lit(0.0)],
-        [t61 * t62, t62 * t68, t62 * t72, t76, T::lit(0.0), t62],
+        [t54, t61, t66, t68, T::lit(0.0), t67],
+        [
+            t52 * t48,
+            t41 * t10 * t52 / t43,
+            t52 * t63,
+            T::lit(0.0),
+            T::lit(1.0) * t52,
+            T::lit(0.0),
+        ],
+        [t51 * t50, t51 * t60, t51 * t65, t67, T::lit(0.0), T::lit(1.0) * t51],
     ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.

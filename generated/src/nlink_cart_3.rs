@@ -85,25 +85,25 @@ pub fn mass_matrix<T: Real>(
     let [_, q1, q2, q3] = *q;
     let [m0, m, l, _] = *params;
     let t0 = q1.cos();
-    let t1 = m * l;
-    let t2 = t1 * (T::lit(3.0) * t0);
-    let t3 = q2.cos();
-    let t4 = t1 * (T::lit(2.0) * t3);
-    let t5 = q3.cos();
-    let t6 = t1 * t5;
-    let t7 = l * t1;
-    let t8 = t0 * t7;
-    let t9 = q2.sin();
-    let t10 = t7 * q1.sin();
-    let t11 = T::lit(2.0) * (t3 * t8 + t9 * t10);
-    let t12 = q3.sin();
-    let t13 = t5 * t8 + t10 * t12;
-    let t14 = t7 * (t3 * t5 + t9 * t12);
+    let t1 = q2.cos();
+    let t2 = q2.sin();
+    let t3 = q3.cos();
+    let t4 = q3.sin();
+    let t5 = m * l;
+    let t6 = T::lit(3.0) * (t5 * t0);
+    let t7 = T::lit(2.0) * (t5 * t1);
+    let t8 = t5 * t3;
+    let t9 = m * (l * l);
+    let t10 = t9 * t0;
+    let t11 = t9 * q1.sin();
+    let t12 = T::lit(2.0) * (t10 * t1 + t11 * t2);
+    let t13 = t10 * t3 + t11 * t4;
+    let t14 = t9 * t1 * t3 + t9 * t2 * t4;
     [
-        [m0 + T::lit(3.0) * m, t2, t4, t6],
-        [t2, T::lit(3.0) * t7, t11, t13],
-        [t4, t11, T::lit(2.0) * t7, t14],
-        [t6, t13, t14, t7],
+        [m0 + T::lit(3.0) * m, t6, t7, t8],
+        [t6, T::lit(3.0) * t9, t12, t13],
+        [t7, t12, T::lit(2.0) * t9, t14],
+        [t8, t13, t14, t9],
     ]
 }
 /// Forcing f(q, u, t) of Kane's equations M u̇ = f.
@@ -120,30 +120,31 @@ pub fn forcing<T: Real>(
     let [_, u1, u2, u3] = *u;
     let [_, m, l, g] = *params;
     let [F] = *inputs;
-    let t0 = q1.sin();
-    let t1 = u1 * u1;
-    let t2 = l * t1;
+    let t0 = q1.cos();
+    let t1 = q1.sin();
+    let t2 = q2.cos();
     let t3 = q2.sin();
-    let t4 = u2 * (l * u2);
-    let t5 = -(t0 * t2) - t3 * t4;
-    let t6 = q3.sin();
-    let t7 = u3 * (l * u3);
-    let t8 = t5 - t6 * t7;
-    let t9 = t5 + t8;
-    let t10 = m * l;
-    let t11 = t0 * t10;
-    let t12 = q1.cos();
-    let t13 = q2.cos();
-    let t14 = t2 * t12 + t4 * t13;
-    let t15 = q3.cos();
-    let t16 = t14 + t7 * t15;
-    let t17 = t14 + t16;
-    let t18 = t10 * g;
+    let t4 = q3.cos();
+    let t5 = q3.sin();
+    let t6 = m * l;
+    let t7 = t6 * g;
+    let t8 = u1 * u1;
+    let t9 = l * t8;
+    let t10 = l * (u2 * u2);
+    let t11 = l * (u3 * u3);
+    let t12 = -(t9 * t1) - t10 * t3;
+    let t13 = t12 - t11 * t5;
+    let t14 = t9 * t0 + t10 * t2;
+    let t15 = t6 * t0;
+    let t16 = t6 * t1;
+    let t17 = t14 + t11 * t4;
+    let t18 = t6 * t2;
+    let t19 = t6 * t3;
     [
-        F + t1 * t11 - m * t9,
-        -(t9 * (t10 * t12)) - t11 * t17 - t18 * (t0 * T::lit(3.0)),
-        -(t9 * (t10 * t13)) - t17 * (t3 * t10) - t18 * (t3 * T::lit(2.0)),
-        -(t6 * (t18 + t10 * t16)) - t10 * (t8 * t15),
+        F + t6 * t8 * t1 - m * t12 - m * t13,
+        -(T::lit(3.0) * (t7 * t1)) - t15 * t12 - t16 * t14 - t15 * t13 - t16 * t17,
+        -(T::lit(2.0) * (t7 * t3)) - t18 * t12 - t19 * t14 - t18 * t13 - t19 * t17,
+        -(t7 * t5) - t6 * t4 * t13 - t6 * t5 * t17,
     ]
 }
 /// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
@@ -180,31 +181,31 @@ pub fn udot<T: Real>(
             index: 0,
         });
     }
-    let t2 = m * (l * l);
-    let t3 = T::pivot_tolerance() * t2;
-    let t4 = t2 - t3;
+    let t2 = q1.cos();
+    let t3 = l * l;
+    let t4 = m * t3;
     let t5 = T::lit(1.0) / t0;
-    let t6 = m * t2;
-    let t7 = t5 * t6;
-    let t8 = q1.cos();
-    let t9 = t8 * (t8 * (T::lit(9.0) * t7));
-    let t10 = T::lit(3.0) * t4 - t9;
+    let t6 = m * m * t3;
+    let t7 = t4 * T::pivot_tolerance();
+    let t8 = t4 - t7;
+    let t9 = T::lit(9.0) * (t6 * (t2 * t2) * t5);
+    let t10 = T::lit(3.0) * t8 - t9;
     if !T::positive(t10) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t11 = q2.cos();
-    let t12 = t2 * t8;
+    let t11 = q1.sin();
+    let t12 = q2.cos();
     let t13 = q2.sin();
-    let t14 = q1.sin();
-    let t15 = t2 * t14;
-    let t16 = t6 * t8;
-    let t17 = T::lit(2.0) * (t11 * t12 + t13 * t15) - t16 * (T::lit(6.0) * (t5 * t11));
-    let t18 = T::lit(1.0) / (T::lit(3.0) * t2 - t9);
-    let t19 = t17 * t18;
-    let t20 = t17 * t19 + t11 * (t11 * (t7 * T::lit(4.0)));
-    let t21 = t4 * T::lit(2.0) - t20;
+    let t14 = t4 * t2;
+    let t15 = t4 * t11;
+    let t16 = t6 * t2;
+    let t17 = T::lit(2.0) * (t14 * t12 + t15 * t13) - T::lit(6.0) * (t16 * t12 * t5);
+    let t18 = T::lit(1.0) / (T::lit(3.0) * t4 - t9);
+    let t19 = t18 * (t17 * t17);
+    let t20 = T::lit(4.0) * (t6 * (t12 * t12) * t5);
+    let t21 = T::lit(2.0) * t8 - t19 - t20;
     if !T::positive(t21) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
@@ -212,50 +213,54 @@ pub fn udot<T: Real>(
     }
     let t22 = q3.cos();
     let t23 = q3.sin();
-    let t24 = t22 * (t12 - T::lit(3.0) * (t5 * t16)) + t15 * t23;
-    let t25 = t18 * t24;
-    let t26 = (t2 - t7 * T::lit(2.0)) * (t11 * t22) + t13 * (t2 * t23) - t19 * t24;
-    let t27 = T::lit(1.0) / (t2 * T::lit(2.0) - t20);
-    let t28 = t26 * t27;
-    let t29 = t2 - t22 * (t7 * t22) - t24 * t25 - t26 * t28;
-    let t30 = t29 - t3;
-    if !T::positive(t30) {
+    let t24 = t14 * t22 + t15 * t23 - T::lit(3.0) * (t16 * t22 * t5);
+    let t25 = t18 * t17;
+    let t26 = t4 * t12 * t22 + t4 * t13 * t23 - t25 * t24
+        - T::lit(2.0) * (t6 * t12 * t22 * t5);
+    let t27 = T::lit(1.0) / (T::lit(2.0) * t4 - t19 - t20);
+    let t28 = t4 - t6 * (t22 * t22) * t5 - t18 * (t24 * t24) - t27 * (t26 * t26);
+    let t29 = t28 - t7;
+    if !T::positive(t29) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t31 = u1 * u1;
-    let t32 = l * t31;
-    let t33 = u2 * (l * u2);
-    let t34 = -(t14 * t32) - t13 * t33;
-    let t35 = u3 * (l * u3);
-    let t36 = t34 - t23 * t35;
-    let t37 = t34 + t36;
-    let t38 = m * l;
-    let t39 = t14 * t38;
-    let t40 = F + t31 * t39 - m * t37;
-    let t41 = t38 * g;
-    let t42 = t8 * t32 + t11 * t33;
-    let t43 = t22 * t35 + t42;
-    let t44 = t22 * t38;
-    let t45 = t5 * t44;
-    let t46 = t8 * t38;
-    let t47 = t42 + t43;
-    let t48 = t5 * t46;
-    let t49 = -(t37 * t46) - t39 * t47 - T::lit(3.0) * (t14 * t41 + t40 * t48);
-    let t50 = t11 * t38;
-    let t51 = t5 * t50;
-    let t52 = -(t37 * t50) - t47 * (t13 * t38) - T::lit(2.0) * (t13 * t41 + t40 * t51)
-        - t19 * t49;
-    let t53 = (-(t23 * (t41 + t38 * t43)) - t36 * t44 - t40 * t45 - t25 * t49
-        - t28 * t52) * (T::lit(1.0) / t29);
-    let t54 = t27 * t52 - t28 * t53;
-    let t55 = t18 * t49 - t19 * t54 - t25 * t53;
+    let t30 = m * l;
+    let t31 = t30 * g;
+    let t32 = u1 * u1;
+    let t33 = l * t32;
+    let t34 = l * (u2 * u2);
+    let t35 = l * (u3 * u3);
+    let t36 = -(t33 * t11) - t34 * t13;
+    let t37 = t36 - t35 * t23;
+    let t38 = F + t30 * t32 * t11 - m * t36 - m * t37;
+    let t39 = t33 * t2 + t34 * t12;
+    let t40 = t30 * t2;
+    let t41 = t30 * t11;
+    let t42 = t39 + t35 * t22;
+    let t43 = t30 * t12;
+    let t44 = t30 * t13;
+    let t45 = t30 * t22;
+    let t46 = t40 * t5;
+    let t47 = -(T::lit(3.0) * (t31 * t11 + t46 * t38)) - t40 * t36 - t41 * t39
+        - t40 * t37 - t41 * t42;
+    let t48 = t43 * t5;
+    let t49 = -(T::lit(2.0) * (t31 * t13 + t48 * t38)) - t43 * t36 - t44 * t39
+        - t43 * t37 - t44 * t42 - t25 * t47;
+    let t50 = t45 * t5;
+    let t51 = t18 * t24;
+    let t52 = t27 * t26;
+    let t53 = -(t31 * t23) - t45 * t37 - t30 * t23 * t42 - t50 * t38 - t51 * t47
+        - t52 * t49;
+    let t54 = T::lit(1.0) / t28;
+    let t55 = t27 * t49 - t52 * t54 * t53;
+    let t56 = t18 * t47 - t25 * t55 - t51 * t54 * t53;
     Ok([
-        t5 * t40 - t45 * t53 - t55 * (T::lit(3.0) * t48) - t54 * (T::lit(2.0) * t51),
+        t5 * t38 - t50 * t54 * t53 - T::lit(3.0) * (t46 * t56)
+            - T::lit(2.0) * (t48 * t55),
+        t56,
         t55,
-        t54,
-        t53,
+        t54 * t53,
     ])
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -334,170 +339,167 @@ pub fn jacobian_state<T: Real>(
             index: 0,
         });
     }
-    let t2 = m * (l * l);
-    let t3 = T::pivot_tolerance() * t2;
-    let t4 = t2 - t3;
-    let t5 = T::lit(1.0) / t0;
-    let t6 = m * t2;
-    let t7 = t5 * t6;
-    let t8 = q1.cos();
-    let t9 = t8 * t8;
-    let t10 = t9 * (T::lit(9.0) * t7);
-    let t11 = T::lit(3.0) * t4 - t10;
+    let t2 = q1.cos();
+    let t3 = l * l;
+    let t4 = m * t3;
+    let t5 = t2 * t2;
+    let t6 = T::lit(1.0) / t0;
+    let t7 = m * m * t3;
+    let t8 = t4 * T::pivot_tolerance();
+    let t9 = t4 - t8;
+    let t10 = T::lit(9.0) * (t7 * t5 * t6);
+    let t11 = T::lit(3.0) * t9 - t10;
     if !T::positive(t11) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t12 = q2.cos();
-    let t13 = t2 * t8;
+    let t12 = q1.sin();
+    let t13 = q2.cos();
     let t14 = q2.sin();
-    let t15 = q1.sin();
-    let t16 = t2 * t15;
-    let t17 = t5 * t12;
-    let t18 = t6 * t8;
-    let t19 = T::lit(2.0) * (t12 * t13 + t14 * t16) - t18 * (T::lit(6.0) * t17);
-    let t20 = T::lit(1.0) / (T::lit(3.0) * t2 - t10);
-    let t21 = t19 * t20;
-    let t22 = t12 * t12;
-    let t23 = t19 * t21 + t22 * (t7 * T::lit(4.0));
-    let t24 = t4 * T::lit(2.0) - t23;
-    if !T::positive(t24) {
+    let t15 = t4 * t2;
+    let t16 = t4 * t12;
+    let t17 = t7 * t2;
+    let t18 = T::lit(2.0) * (t15 * t13 + t16 * t14) - T::lit(6.0) * (t17 * t13 * t6);
+    let t19 = T::lit(1.0) / (T::lit(3.0) * t4 - t10);
+    let t20 = t19 * (t18 * t18);
+    let t21 = t13 * t13;
+    let t22 = T::lit(4.0) * (t7 * t21 * t6);
+    let t23 = T::lit(2.0) * t9 - t20 - t22;
+    if !T::positive(t23) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t25 = q3.cos();
-    let t26 = t25 * t25;
-    let t27 = q3.sin();
-    let t28 = t25 * (t13 - T::lit(3.0) * (t5 * t18)) + t16 * t27;
-    let t29 = t20 * t28;
-    let t30 = t2 * t12;
-    let t31 = t2 * t14;
-    let t32 = t25 * (t30 - t6 * (T::lit(2.0) * t17)) + t27 * t31 - t21 * t28;
-    let t33 = T::lit(1.0) / (t2 * T::lit(2.0) - t23);
-    let t34 = t32 * t33;
-    let t35 = t2 - t7 * t26 - t28 * t29 - t32 * t34;
-    let t36 = t35 - t3;
-    if !T::positive(t36) {
+    let t24 = q3.cos();
+    let t25 = q3.sin();
+    let t26 = t4 * t13;
+    let t27 = t4 * t14;
+    let t28 = t15 * t24 + t16 * t25 - T::lit(3.0) * (t17 * t24 * t6);
+    let t29 = t19 * t18;
+    let t30 = t26 * t24 + t27 * t25 - t29 * t28 - T::lit(2.0) * (t7 * t13 * t24 * t6);
+    let t31 = t24 * t24;
+    let t32 = T::lit(1.0) / (T::lit(2.0) * t4 - t20 - t22);
+    let t33 = t4 - t7 * t31 * t6 - t19 * (t28 * t28) - t32 * (t30 * t30);
+    let t34 = t33 - t8;
+    if !T::positive(t34) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t37 = m * l;
-    let t38 = u1 * u1;
-    let t39 = t37 * t38;
-    let t40 = t15 * t37;
-    let t41 = t8 * t37;
-    let t42 = l * t38;
-    let t43 = u2 * u2;
-    let t44 = l * t43;
-    let t45 = -(t15 * t42) - t14 * t44;
-    let t46 = u3 * u3;
-    let t47 = l * t46;
-    let t48 = t45 - t27 * t47;
-    let t49 = t45 + t48;
-    let t50 = t8 * t42 + t12 * t44;
-    let t51 = t50 + t25 * t47;
-    let t52 = t50 + t51;
-    let t53 = t37 * g;
-    let t54 = F + t15 * t39 - m * t49;
-    let t55 = t5 * t41;
-    let t56 = -(t41 * t49) - t40 * t52 - T::lit(3.0) * (t15 * t53 + t54 * t55);
-    let t57 = t12 * t37;
-    let t58 = t14 * t37;
-    let t59 = t5 * t57;
-    let t60 = -(t49 * t57) - t52 * t58 - T::lit(2.0) * (t14 * t53 + t54 * t59)
-        - t21 * t56;
-    let t61 = t25 * t37;
-    let t62 = t27 * t37;
-    let t63 = t5 * t61;
-    let t64 = -(t27 * t53) - t48 * t61 - t51 * t62 - t54 * t63 - t29 * t56 - t34 * t60;
-    let t65 = T::lit(1.0) / t35;
-    let t66 = t34 * t65;
-    let t67 = t33 * t60 - t64 * t66;
-    let t68 = t29 * t65;
-    let t69 = t20 * t56 - t21 * t67 - t64 * t68;
-    let t70 = T::lit(3.0) * (t8 * t39 + t40 * t69);
-    let t71 = t63 * t65;
-    let t72 = t2 * t38;
-    let t73 = t8 * t72;
-    let t74 = t15 * t72;
-    let t75 = t13 * t27;
-    let t76 = t16 * t25;
-    let t77 = t75 - t76;
-    let t78 = T::lit(3.0) * t55;
-    let t79 = T::lit(2.0) * t59;
-    let t80 = t5 * t54 - t64 * t71 - t69 * t78 - t67 * t79;
-    let t81 = t13 * t14;
-    let t82 = t12 * t16;
-    let t83 = T::lit(2.0) * (t81 - t82);
-    let t84 = t64 * t65;
-    let t85 = t40 * t49 + T::lit(2.0) * (t72 * (t9 + t15 * t15)) - t41 * t52
-        - T::lit(3.0) * (t8 * t53 + t55 * t70 - t40 * t80) - t67 * t83 - t77 * t84;
-    let t86 = T::lit(2.0) * (t12 * t73 + t14 * t74 - t59 * t70) - t69 * t83 - t21 * t85;
-    let t87 = t25 * t73 + t27 * t74 - t69 * t77 - t63 * t70 - t29 * t85 - t34 * t86;
-    let t88 = t33 * t86 - t66 * t87;
-    let t89 = t20 * t85 - t21 * t88 - t68 * t87;
-    let t90 = T::lit(2.0) * (t43 * t57 + t58 * t67);
-    let t91 = t2 * t43;
-    let t92 = t12 * t25 + t14 * t27;
-    let t93 = t27 * t30;
-    let t94 = t25 * t31;
-    let t95 = t93 - t94;
-    let t96 = T::lit(2.0) * (t82 - t81);
-    let t97 = T::lit(2.0) * (t91 * (t8 * t12 + t14 * t15)) - t67 * t96 - t78 * t90;
-    let t98 = t49 * t58
-        + T::lit(2.0) * (t91 * (t22 + t14 * t14) + t58 * t80 - t12 * t53 - t59 * t90)
-        - t52 * t57 - t69 * t96 - t84 * t95 - t21 * t97;
-    let t99 = t91 * t92 - t67 * t95 - t63 * t90 - t29 * t97 - t34 * t98;
-    let t100 = t33 * t98 - t66 * t99;
-    let t101 = t20 * t97 - t21 * t100 - t68 * t99;
-    let t102 = t46 * t61 + t62 * t84;
-    let t103 = t2 * t46;
-    let t104 = t76 - t75;
-    let t105 = t94 - t93;
-    let t106 = t103 * (t8 * t25 + t15 * t27) - t84 * t104 - t78 * t102;
-    let t107 = t92 * t103 - t84 * t105 - t21 * t106 - t79 * t102;
-    let t108 = t62 * (t48 + t80) + t103 * (t26 + t27 * t27) - t25 * t53 - t51 * t61
-        - t69 * t104 - t67 * t105 - t63 * t102 - t29 * t106 - t34 * t107;
-    let t109 = t33 * t107 - t66 * t108;
-    let t110 = t20 * t106 - t21 * t109 - t68 * t108;
-    let t111 = t5 * T::lit(6.0);
-    let t112 = t2 * u1;
-    let t113 = t15 * t112;
-    let t114 = t8 * t112;
-    let t115 = t15 * (t6 * u1);
-    let t116 = T::lit(18.0) * (t5 * t8 * (t20 * t115));
-    let t117 = T::lit(4.0) * (t12 * t113 - t14 * t114) + t19 * t116
-        - t115 * (t17 * T::lit(12.0));
-    let t118 = T::lit(2.0) * (t25 * t113 - t27 * t114) + t28 * t116 - t34 * t117
-        - t115 * (t25 * t111);
-    let t119 = t33 * t117 - t66 * t118;
-    let t120 = -(t21 * t119) - t68 * t118 - t116;
-    let t121 = t5 * t14;
-    let t122 = T::lit(4.0) * t121;
-    let t123 = t2 * u2;
-    let t124 = t14 * t25;
-    let t125 = t12 * t27;
-    let t126 = t6 * u2;
-    let t127 = T::lit(4.0) * (t123 * (t8 * t14 - t12 * t15))
-        - t121 * t126 * (t8 * T::lit(12.0));
-    let t128 = -(t21 * t127) - t14 * t126 * (t17 * T::lit(8.0));
-    let t129 = T::lit(2.0) * (t123 * (t124 - t125)) - t29 * t127 - t34 * t128
-        - t126 * (t25 * t122);
-    let t130 = t33 * t128 - t66 * t129;
-    let t131 = t20 * t127 - t21 * t130 - t68 * t129;
-    let t132 = t5 * t27;
-    let t133 = t2 * u3;
-    let t134 = t6 * u3;
-    let t135 = t27 * t134;
-    let t136 = T::lit(2.0) * (t133 * (t8 * t27 - t15 * t25)) - t8 * (t111 * t135);
-    let t137 = T::lit(2.0) * (t133 * (t125 - t124)) - t21 * t136
-        - t135 * (t17 * T::lit(4.0));
-    let t138 = -(t29 * t136) - t34 * t137 - t134 * (t25 * (T::lit(2.0) * t132));
-    let t139 = t33 * t137 - t66 * t138;
-    let t140 = t20 * t136 - t21 * t139 - t68 * t138;
+    let t35 = m * l;
+    let t36 = t35 * g;
+    let t37 = u1 * u1;
+    let t38 = l * t37;
+    let t39 = u2 * u2;
+    let t40 = l * t39;
+    let t41 = u3 * u3;
+    let t42 = l * t41;
+    let t43 = -(t38 * t12) - t40 * t14;
+    let t44 = t43 - t42 * t25;
+    let t45 = t35 * t37;
+    let t46 = F + t45 * t12 - m * t43 - m * t44;
+    let t47 = t38 * t2 + t40 * t13;
+    let t48 = t35 * t2;
+    let t49 = t35 * t12;
+    let t50 = t47 + t42 * t24;
+    let t51 = t35 * t13;
+    let t52 = t35 * t14;
+    let t53 = t35 * t24;
+    let t54 = t35 * t25;
+    let t55 = t48 * t6;
+    let t56 = -(T::lit(3.0) * (t36 * t12 + t55 * t46)) - t48 * t43 - t49 * t47
+        - t48 * t44 - t49 * t50;
+    let t57 = t51 * t6;
+    let t58 = -(T::lit(2.0) * (t36 * t14 + t57 * t46)) - t51 * t43 - t52 * t47
+        - t51 * t44 - t52 * t50 - t29 * t56;
+    let t59 = t53 * t6;
+    let t60 = t19 * t28;
+    let t61 = t32 * t30;
+    let t62 = -(t36 * t25) - t53 * t44 - t54 * t50 - t59 * t46 - t60 * t56 - t61 * t58;
+    let t63 = T::lit(1.0) / t33;
+    let t64 = t61 * t63;
+    let t65 = t32 * t58 - t64 * t62;
+    let t66 = t60 * t63;
+    let t67 = t19 * t56 - t29 * t65 - t66 * t62;
+    let t68 = t59 * t63;
+    let t69 = t6 * t46 - t68 * t62 - T::lit(3.0) * (t55 * t67)
+        - T::lit(2.0) * (t57 * t65);
+    let t70 = t4 * t37;
+    let t71 = t16 * t13;
+    let t72 = t15 * t14;
+    let t73 = T::lit(2.0) * (t72 - t71);
+    let t74 = t16 * t24;
+    let t75 = t15 * t25;
+    let t76 = t75 - t74;
+    let t77 = t70 * t2;
+    let t78 = t70 * t12;
+    let t79 = T::lit(3.0) * (t45 * t2 + t49 * t67);
+    let t80 = t63 * t62;
+    let t81 = t49 * t43 + t49 * t44 + T::lit(2.0) * (t70 * t5 + t70 * (t12 * t12))
+        - T::lit(3.0) * (t36 * t2 + t55 * t79 - t49 * t69) - t48 * t47 - t48 * t50
+        - t65 * t73 - t80 * t76;
+    let t82 = T::lit(2.0) * (t77 * t13 + t78 * t14 - t57 * t79) - t67 * t73 - t29 * t81;
+    let t83 = t77 * t24 + t78 * t25 - t67 * t76 - t59 * t79 - t60 * t81 - t61 * t82;
+    let t84 = t32 * t82 - t64 * t83;
+    let t85 = t19 * t81 - t29 * t84 - t66 * t83;
+    let t86 = t4 * t39;
+    let t87 = T::lit(2.0) * (t71 - t72);
+    let t88 = t27 * t24;
+    let t89 = t26 * t25;
+    let t90 = t89 - t88;
+    let t91 = T::lit(2.0) * (t35 * t39 * t13 + t52 * t65);
+    let t92 = T::lit(2.0) * (t86 * t2 * t13 + t86 * t12 * t14) - t65 * t87
+        - T::lit(3.0) * (t55 * t91);
+    let t93 = T::lit(2.0)
+        * (t86 * t21 + t86 * (t14 * t14) + t52 * t69 - t36 * t13 - t57 * t91) + t52 * t43
+        + t52 * t44 - t51 * t47 - t51 * t50 - t67 * t87 - t80 * t90;
+    let t94 = t93 - t29 * t92;
+    let t95 = t86 * t13 * t24 + t86 * t14 * t25 - t65 * t90 - t59 * t91 - t60 * t92
+        - t61 * t94;
+    let t96 = t32 * t94 - t64 * t95;
+    let t97 = t19 * t92 - t29 * t96 - t66 * t95;
+    let t98 = t4 * t41;
+    let t99 = t74 - t75;
+    let t100 = t88 - t89;
+    let t101 = t35 * t41 * t24 + t54 * t63 * t62;
+    let t102 = t98 * t2 * t24 + t98 * t12 * t25 - t80 * t99 - T::lit(3.0) * (t55 * t101);
+    let t103 = t98 * t13 * t24 + t98 * t14 * t25 - t80 * t100 - t29 * t102
+        - T::lit(2.0) * (t57 * t101);
+    let t104 = t54 * t44 + t98 * t31 + t98 * (t25 * t25) + t54 * t69 - t36 * t24
+        - t53 * t50 - t67 * t99 - t65 * t100 - t59 * t101 - t60 * t102 - t61 * t103;
+    let t105 = t32 * t103 - t64 * t104;
+    let t106 = t19 * t102 - t29 * t105 - t66 * t104;
+    let t107 = t4 * u1;
+    let t108 = t107 * t12;
+    let t109 = t107 * t2;
+    let t110 = t7 * u1;
+    let t111 = t110 * t12;
+    let t112 = t110 * t2 * t12 * t6 * t19;
+    let t113 = T::lit(4.0) * (t108 * t13 - t109 * t14) + T::lit(18.0) * (t112 * t18)
+        - T::lit(12.0) * (t111 * t13 * t6);
+    let t114 = T::lit(2.0) * (t108 * t24 - t109 * t25) + T::lit(18.0) * (t112 * t28)
+        - t61 * t113 - T::lit(6.0) * (t111 * t24 * t6);
+    let t115 = t32 * t113 - t64 * t114;
+    let t116 = -(t29 * t115) - t66 * t114 - T::lit(18.0) * t112;
+    let t117 = t4 * u2;
+    let t118 = t7 * u2;
+    let t119 = T::lit(4.0) * (t117 * t2 * t14 - t117 * t12 * t13)
+        - T::lit(12.0) * (t118 * t2 * t14 * t6);
+    let t120 = -(t29 * t119) - T::lit(8.0) * (t118 * t13 * t14 * t6);
+    let t121 = T::lit(2.0) * (t117 * t14 * t24 - t117 * t13 * t25) - t60 * t119
+        - t61 * t120 - T::lit(4.0) * (t118 * t14 * t24 * t6);
+    let t122 = t32 * t120 - t64 * t121;
+    let t123 = t19 * t119 - t29 * t122 - t66 * t121;
+    let t124 = t4 * u3;
+    let t125 = t7 * u3;
+    let t126 = T::lit(2.0) * (t124 * t2 * t25 - t124 * t12 * t24)
+        - T::lit(6.0) * (t125 * t2 * t25 * t6);
+    let t127 = T::lit(2.0) * (t124 * t13 * t25 - t124 * t14 * t24) - t29 * t126
+        - T::lit(4.0) * (t125 * t13 * t25 * t6);
+    let t128 = -(t60 * t126) - t61 * t127 - T::lit(2.0) * (t125 * t24 * t25 * t6);
+    let t129 = t32 * t127 - t64 * t128;
+    let t130 = t19 * t126 - t29 * t129 - t66 * t128;
     Ok([
         [
             T::lit(0.0),
@@ -541,25 +543,29 @@ pub fn jacobian_state<T: Real>(
         ],
         [
             T::lit(0.0),
-            t5 * t70 - t71 * t87 - t78 * t89 - t79 * t88,
-            t5 * t90 - t71 * t99 - t78 * t101 - t79 * t100,
-            t5 * t102 - t71 * t108 - t78 * t110 - t79 * t109,
+            t6 * t79 - t68 * t83 - T::lit(3.0) * (t55 * t85) - T::lit(2.0) * (t57 * t84),
+            t6 * t91 - t68 * t95 - T::lit(3.0) * (t55 * t97) - T::lit(2.0) * (t57 * t96),
+            t6 * t101 - t68 * t104 - T::lit(3.0) * (t55 * t106)
+                - T::lit(2.0) * (t57 * t105),
             T::lit(0.0),
-            u1 * (t40 * t111) - t71 * t118 - t78 * t120 - t79 * t119,
-            t37 * (u2 * t122) - t71 * t129 - t78 * t131 - t79 * t130,
-            T::lit(2.0) * (t37 * (u3 * t132) - t59 * t139) - t71 * t138 - t78 * t140,
+            T::lit(6.0) * (t35 * u1 * t12 * t6) - t68 * t114 - T::lit(3.0) * (t55 * t116)
+                - T::lit(2.0) * (t57 * t115),
+            T::lit(4.0) * (t35 * u2 * t14 * t6) - t68 * t121 - T::lit(3.0) * (t55 * t123)
+                - T::lit(2.0) * (t57 * t122),
+            T::lit(2.0) * (t35 * u3 * t25 * t6 - t57 * t129) - t68 * t128
+                - T::lit(3.0) * (t55 * t130),
         ],
-        [T::lit(0.0), t89, t101, t110, T::lit(0.0), t120, t131, t140],
-        [T::lit(0.0), t88, t100, t109, T::lit(0.0), t119, t130, t139],
+        [T::lit(0.0), t85, t97, t106, T::lit(0.0), t116, t123, t130],
+        [T::lit(0.0), t84, t96, t105, T::lit(0.0), t115, t122, t129],
         [
             T::lit(0.0),
-            t65 * t87,
-            t65 * t99,
-            t65 * t108,
+            t63 * t83,
+            t63 * t95,
+            t63 * t104,
             T::lit(0.0),
-            t65 * t118,
-            t65 * t129,
-            t65 * t138,
+            t63 * t114,
+            t63 * t121,
+            t63 * t128,
         ],
     ])
 }
@@ -867,69 +873,69 @@ pub fn jacobian_inputs<T: Real>(
             index: 0,
         });
     }
-    let t2 = m * (l * l);
-    let t3 = T::pivot_tolerance() * t2;
-    let t4 = t2 - t3;
+    let t2 = q1.cos();
+    let t3 = l * l;
+    let t4 = m * t3;
     let t5 = T::lit(1.0) / t0;
-    let t6 = m * t2;
-    let t7 = t5 * t6;
-    let t8 = q1.cos();
-    let t9 = t8 * (t8 * (T::lit(9.0) * t7));
-    let t10 = T::lit(3.0) * t4 - t9;
+    let t6 = m * m * t3;
+    let t7 = t4 * T::pivot_tolerance();
+    let t8 = t4 - t7;
+    let t9 = T::lit(9.0) * (t6 * (t2 * t2) * t5);
+    let t10 = T::lit(3.0) * t8 - t9;
     if !T::positive(t10) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
     let t11 = q2.cos();
-    let t12 = t2 * t8;
-    let t13 = q2.sin();
-    let t14 = t2 * q1.sin();
-    let t15 = t5 * t11;
-    let t16 = t6 * t8;
-    let t17 = T::lit(2.0) * (t11 * t12 + t13 * t14) - t16 * (T::lit(6.0) * t15);
-    let t18 = T::lit(1.0) / (T::lit(3.0) * t2 - t9);
-    let t19 = t17 * t18;
-    let t20 = t17 * t19 + t11 * (t11 * (t7 * T::lit(4.0)));
-    let t21 = t4 * T::lit(2.0) - t20;
-    if !T::positive(t21) {
+    let t12 = q2.sin();
+    let t13 = t4 * t2;
+    let t14 = t4 * q1.sin();
+    let t15 = t6 * t2;
+    let t16 = T::lit(2.0) * (t13 * t11 + t14 * t12) - T::lit(6.0) * (t15 * t11 * t5);
+    let t17 = T::lit(1.0) / (T::lit(3.0) * t4 - t9);
+    let t18 = t17 * (t16 * t16);
+    let t19 = T::lit(4.0) * (t6 * (t11 * t11) * t5);
+    let t20 = T::lit(2.0) * t8 - t18 - t19;
+    if !T::positive(t20) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t22 = q3.cos();
-    let t23 = q3.sin();
-    let t24 = t22 * (t12 - T::lit(3.0) * (t5 * t16)) + t14 * t23;
-    let t25 = t18 * t24;
-    let t26 = (t2 - t7 * T::lit(2.0)) * (t11 * t22) + t13 * (t2 * t23) - t19 * t24;
-    let t27 = T::lit(1.0) / (t2 * T::lit(2.0) - t20);
-    let t28 = t26 * t27;
-    let t29 = t2 - t22 * (t7 * t22) - t24 * t25 - t26 * t28;
-    let t30 = t29 - t3;
-    if !T::positive(t30) {
+    let t21 = q3.cos();
+    let t22 = q3.sin();
+    let t23 = t13 * t21 + t14 * t22 - T::lit(3.0) * (t15 * t21 * t5);
+    let t24 = t17 * t16;
+    let t25 = t4 * t11 * t21 + t4 * t12 * t22 - t24 * t23
+        - T::lit(2.0) * (t6 * t11 * t21 * t5);
+    let t26 = T::lit(1.0) / (T::lit(2.0) * t4 - t18 - t19);
+    let t27 = t4 - t6 * (t21 * t21) * t5 - t17 * (t23 * t23) - t26 * (t25 * t25);
+    let t28 = t27 - t7;
+    if !T::positive(t28) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t31 = m * l;
-    let t32 = t5 * t31;
-    let t33 = t8 * t32;
-    let t34 = T::lit(3.0) * (t18 * t33);
-    let t35 = t22 * t32;
-    let t36 = T::lit(2.0) * (t15 * t31);
-    let t37 = t17 * t34 - t36;
-    let t38 = (t24 * t34 - t35 - t28 * t37) * (T::lit(1.0) / t29);
-    let t39 = t27 * t37 - t28 * t38;
-    let t40 = -(t19 * t39) - t25 * t38 - t34;
+    let t29 = m * l;
+    let t30 = t29 * t21 * t5;
+    let t31 = t29 * t11 * t5;
+    let t32 = t29 * t2 * t5;
+    let t33 = t32 * t17;
+    let t34 = T::lit(3.0) * (t33 * t16) - T::lit(2.0) * t31;
+    let t35 = t26 * t25;
+    let t36 = T::lit(3.0) * (t33 * t23) - t30 - t35 * t34;
+    let t37 = T::lit(1.0) / t27;
+    let t38 = t26 * t34 - t35 * t37 * t36;
+    let t39 = -(t24 * t38) - t17 * t23 * t37 * t36 - T::lit(3.0) * t33;
     Ok([
         [T::lit(0.0)],
         [T::lit(0.0)],
         [T::lit(0.0)],
         [T::lit(0.0)],
-        [t5 - t35 * t38 - t40 * (T::lit(3.0) * t33) - t36 * t39],
-        [t40],
+        [t5 - t30 * t37 * t36 - T::lit(3.0) * (t32 * t39) - T::lit(2.0) * (t31 * t38)],
         [t39],
         [t38],
+        [t37 * t36],
     ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.

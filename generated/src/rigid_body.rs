@@ -136,14 +136,14 @@ pub fn forcing<T: Real>(
     let [m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g] = *params;
     let [X, Y, Z, L, M, N] = *inputs;
     let t0 = m * g;
-    let t1 = theta.cos() * t0;
+    let t1 = t0 * theta.cos();
     let t2 = Ixx * p - Ixy * q_2 - Ixz * r;
     let t3 = Iyy * q_2 - Ixy * p - Iyz * r;
     let t4 = Izz * r - Ixz * p - Iyz * q_2;
     [
-        X - theta.sin() * t0 - m * (w * q_2 - v * r),
-        Y + phi.sin() * t1 - m * (u_2 * r - w * p),
-        Z + phi.cos() * t1 - m * (v * p - u_2 * q_2),
+        X - t0 * theta.sin() - m * (w * q_2 - v * r),
+        Y + t1 * phi.sin() - m * (u_2 * r - w * p),
+        Z + t1 * phi.cos() - m * (v * p - u_2 * q_2),
         L + r * t3 - q_2 * t4,
         M + p * t4 - r * t2,
         N + q_2 * t2 - p * t3,
@@ -168,22 +168,21 @@ pub fn qdot<T: Real>(
             index: 0,
         });
     }
-    let t2 = psi.sin();
-    let t3 = phi.sin();
-    let t4 = phi.cos();
-    let t5 = psi.cos();
-    let t6 = theta.sin();
-    let t7 = t5 * t6;
-    let t8 = t0 * u_2;
-    let t9 = t2 * t6;
-    let t10 = t3 * q_2 + t4 * r;
+    let t2 = psi.cos();
+    let t3 = psi.sin();
+    let t4 = theta.sin();
+    let t5 = phi.cos();
+    let t6 = phi.sin();
+    let t7 = t2 * t4;
+    let t8 = t3 * t4;
+    let t9 = q_2 * t6 + r * t5;
     Ok([
-        v * (t3 * t7 - t2 * t4) + (w * (t2 * t3 + t4 * t7) + t5 * t8),
-        v * (t4 * t5 + t3 * t9) + (w * (t4 * t9 - t3 * t5) + t2 * t8),
-        t0 * (t3 * v + w * t4) - t6 * u_2,
-        p + t10 * theta.tan(),
-        t4 * q_2 - t3 * r,
-        t10 / t0,
+        u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
+        u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
+        v * t0 * t6 + w * t0 * t5 - u_2 * t4,
+        p + t9 * theta.tan(),
+        q_2 * t5 - r * t6,
+        t9 / t0,
     ])
 }
 /// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
@@ -206,49 +205,50 @@ pub fn udot<T: Real>(
             index: 0,
         });
     }
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
-    if !T::positive(t5) {
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t6 = t2 * Ixz;
-    let t7 = -Iyz - t3 * Ixz;
-    let t8 = T::lit(1.0) / t4;
-    let t9 = t7 * t8;
-    let t10 = Izz - Ixz * t6 - t7 * t9;
-    let t11 = t10 - T::pivot_tolerance() * Izz;
-    if !T::positive(t11) {
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = Izz - t2 * (Ixz * Ixz) - t7 * (t6 * t6);
+    let t9 = t8 - Izz * T::pivot_tolerance();
+    if !T::positive(t9) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t12 = m * g;
-    let t13 = T::lit(1.0) / m;
-    let t14 = t12 * theta.cos();
-    let t15 = Iyy * q_2 - Ixy * p - Iyz * r;
-    let t16 = Izz * r - Ixz * p - Iyz * q_2;
-    let t17 = L + r * t15 - q_2 * t16;
-    let t18 = Ixx * p - Ixy * q_2 - Ixz * r;
-    let t19 = p * t16 + (t3 * t17 + M) - r * t18;
-    let t20 = (q_2 * t18 + (t6 * t17 + N) - p * t15 - t9 * t19) * (T::lit(1.0) / t10);
-    let t21 = t8 * t19 - t9 * t20;
+    let t10 = m * g;
+    let t11 = t10 * theta.cos();
+    let t12 = Ixx * p - Ixy * q_2 - Ixz * r;
+    let t13 = Iyy * q_2 - Ixy * p - Iyz * r;
+    let t14 = Izz * r - Ixz * p - Iyz * q_2;
+    let t15 = L + r * t13 - q_2 * t14;
+    let t16 = M + p * t14 + t5 * t15 - r * t12;
+    let t17 = t2 * Ixz;
+    let t18 = t7 * t6;
+    let t19 = N + q_2 * t12 + t17 * t15 - p * t13 - t18 * t16;
+    let t20 = T::lit(1.0) / t8;
+    let t21 = t7 * t16 - t18 * t20 * t19;
+    let t22 = T::lit(1.0) / m;
     Ok([
-        (X - theta.sin() * t12 - m * (w * q_2 - v * r)) * t13,
-        t13 * (Y + phi.sin() * t14 - m * (r * u_2 - w * p)),
-        t13 * (Z + t14 * phi.cos() - m * (v * p - q_2 * u_2)),
-        t3 * t21 + (t6 * t20 + t2 * t17),
+        t22 * (X - t10 * theta.sin() - m * (w * q_2 - v * r)),
+        t22 * (Y + t11 * phi.sin() - m * (u_2 * r - w * p)),
+        t22 * (Z + t11 * phi.cos() - m * (v * p - u_2 * q_2)),
+        t2 * t15 + t5 * t21 + t17 * t20 * t19,
         t21,
-        t20,
+        t20 * t19,
     ])
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -328,107 +328,104 @@ pub fn jacobian_state<T: Real>(
             index: 0,
         });
     }
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
-    if !T::positive(t5) {
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t6 = t2 * Ixz;
-    let t7 = -Iyz - t3 * Ixz;
-    let t8 = T::lit(1.0) / t4;
-    let t9 = t7 * t8;
-    let t10 = Izz - Ixz * t6 - t7 * t9;
-    let t11 = t10 - T::pivot_tolerance() * Izz;
-    if !T::positive(t11) {
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = Izz - t2 * (Ixz * Ixz) - t7 * (t6 * t6);
+    let t9 = t8 - Izz * T::pivot_tolerance();
+    if !T::positive(t9) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t12 = theta.cos();
-    let t13 = t12.abs() - T::singular_tolerance();
-    if !T::positive(t13) {
+    let t10 = theta.cos();
+    let t11 = t10.abs() - T::singular_tolerance();
+    if !T::positive(t11) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t14 = psi.sin();
-    let t15 = phi.sin();
-    let t16 = phi.cos();
-    let t17 = psi.cos();
-    let t18 = theta.sin();
-    let t19 = t17 * t18;
-    let t20 = t14 * t15 + t16 * t19;
-    let t21 = t14 * t16;
-    let t22 = t15 * t19;
-    let t23 = t12 * t17;
-    let t24 = v * t15 + t16 * w;
-    let t25 = t17 * u_2;
-    let t26 = t16 * t17;
-    let t27 = t14 * t18;
-    let t28 = t15 * t27;
-    let t29 = -t26 - t28;
-    let t30 = t15 * t17;
-    let t31 = t16 * t27;
-    let t32 = t14 * u_2;
-    let t33 = t22 - t21;
-    let t34 = t31 - t30;
-    let t35 = t12 * t14;
-    let t36 = theta.tan();
-    let t37 = t16 * q_2 - t15 * r;
-    let t38 = t15 * q_2;
-    let t39 = t16 * r;
-    let t40 = t38 + t39;
-    let t41 = T::lit(1.0) / t12;
-    let t42 = t12 * g;
-    let t43 = t18 * g;
-    let t44 = Ixy * p;
-    let t45 = Ixz * q_2;
-    let t46 = Ixy * r;
-    let t47 = t45 - t46;
-    let t48 = Iyz * r;
-    let t49 = Iyy * q_2;
-    let t50 = Izz * r;
-    let t51 = Iyz * q_2;
-    let t52 = Ixz * p;
-    let t53 = t50 + t3 * t47 - t51 - Ixx * r - T::lit(2.0) * t52;
-    let t54 = Ixx * q_2 + (t48 + (T::lit(2.0) * t44 + t6 * t47)) - t49 - t9 * t53;
-    let t55 = T::lit(1.0) / t10;
-    let t56 = t6 * t55;
-    let t57 = t9 * t55;
-    let t58 = t8 * t53 - t54 * t57;
-    let t59 = Ixx * p;
-    let t60 = Iyy * r + (t52 + T::lit(2.0) * t51) - t50;
-    let t61 = Ixz * r;
-    let t62 = Iyz * p;
-    let t63 = t46 + t3 * t60 - t62;
-    let t64 = Ixy * q_2;
-    let t65 = t59 + t6 * t60 - t61 - Iyy * p - t9 * t63 - T::lit(2.0) * t64;
-    let t66 = t8 * t63 - t57 * t65;
-    let t67 = t49 - t44 - Izz * q_2 - T::lit(2.0) * t48;
-    let t68 = Izz * p + (t64 + (T::lit(2.0) * t61 + t3 * t67)) - t59;
-    let t69 = t62 + t6 * t67 - t45 - t9 * t68;
-    let t70 = t8 * t68 - t57 * t69;
+    let t12 = psi.cos();
+    let t13 = psi.sin();
+    let t14 = theta.sin();
+    let t15 = phi.cos();
+    let t16 = phi.sin();
+    let t17 = t12 * t14;
+    let t18 = t17 * t16;
+    let t19 = t13 * t15;
+    let t20 = t18 - t19;
+    let t21 = t13 * t16 + t17 * t15;
+    let t22 = t12 * t15;
+    let t23 = t13 * t14;
+    let t24 = t23 * t16;
+    let t25 = t23 * t15;
+    let t26 = t12 * t16;
+    let t27 = t25 - t26;
+    let t28 = u_2 * t12;
+    let t29 = u_2 * t13;
+    let t30 = q_2 * t16;
+    let t31 = r * t15;
+    let t32 = t30 + t31;
+    let t33 = theta.tan();
+    let t34 = q_2 * t15 - r * t16;
+    let t35 = Ixx * p;
+    let t36 = Ixy * q_2;
+    let t37 = Ixz * r;
+    let t38 = Iyy * q_2;
+    let t39 = Ixy * p;
+    let t40 = Iyz * r;
+    let t41 = Izz * r;
+    let t42 = Ixz * p;
+    let t43 = Iyz * q_2;
+    let t44 = g * t10;
+    let t45 = g * t14;
+    let t46 = Ixz * q_2;
+    let t47 = Ixy * r;
+    let t48 = t46 - t47;
+    let t49 = t41 + t5 * t48 - t43 - Ixx * r - T::lit(2.0) * t42;
+    let t50 = t2 * Ixz;
+    let t51 = t7 * t6;
+    let t52 = t40 + Ixx * q_2 + t50 * t48 + T::lit(2.0) * t39 - t38 - t51 * t49;
+    let t53 = T::lit(1.0) / t8;
+    let t54 = t51 * t53;
+    let t55 = t7 * t49 - t54 * t52;
+    let t56 = t50 * t53;
+    let t57 = t42 + Iyy * r + T::lit(2.0) * t43 - t41;
+    let t58 = Iyz * p;
+    let t59 = t47 + t5 * t57 - t58;
+    let t60 = t35 + t50 * t57 - t37 - Iyy * p - t51 * t59 - T::lit(2.0) * t36;
+    let t61 = t7 * t59 - t54 * t60;
+    let t62 = t38 - t39 - Izz * q_2 - T::lit(2.0) * t40;
+    let t63 = t36 + Izz * p + t5 * t62 + T::lit(2.0) * t37 - t35;
+    let t64 = t58 + t50 * t62 - t46 - t51 * t63;
+    let t65 = t7 * t63 - t54 * t64;
+    let t66 = -t22 - t24;
+    let t67 = T::lit(1.0) / t10;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t20 + w * (t21 - t22),
-            t23 * t24 - t18 * t25,
-            v * t29 + w * (t30 - t31) - t12 * t32,
-            t23,
-            t33,
+            v * t21 + w * (t19 - t18),
+            v * t12 * t10 * t16 + w * t12 * t10 * t15 - t28 * t14,
+            v * t66 + w * (t26 - t25) - t29 * t10,
+            t12 * t10,
             t20,
+            t21,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -437,12 +434,12 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t34 + w * t29,
-            t24 * t35 - t18 * t32,
-            v * t33 + (t20 * w + t12 * t25),
-            t35,
-            t26 + t28,
-            t34,
+            v * t27 + w * t66,
+            v * t13 * t10 * t16 + w * t13 * t10 * t15 - t29 * t14,
+            t28 * t10 + v * t20 + w * t21,
+            t13 * t10,
+            t22 + t24,
+            t27,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -451,12 +448,12 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t12 * (v * t16 - t15 * w),
-            -(t18 * t24) - t12 * u_2,
+            v * t10 * t15 - w * t10 * t16,
+            -(v * t14 * t16) - w * t14 * t15 - u_2 * t10,
             T::lit(0.0),
-            -t18,
-            t12 * t15,
-            t12 * t16,
+            -t14,
+            t10 * t16,
+            t10 * t15,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -465,50 +462,50 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t36 * t37,
-            t40 * (T::lit(1.0) + t36 * t36),
+            t33 * t34,
+            t32 * (t33 * t33 + T::lit(1.0)),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            t15 * t36,
-            t16 * t36,
+            t16 * t33,
+            t15 * t33,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t38 - t39,
+            -t30 - t31,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t16,
-            -t15,
+            t15,
+            -t16,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t37 * t41,
-            t41 * (t41 * (t18 * t40)),
+            t67 * t34,
+            t67 * t67 * t14 * t32,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t15 * t41,
-            t16 * t41,
+            t67 * t16,
+            t67 * t15,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -t42,
+            -t44,
             T::lit(0.0),
             T::lit(0.0),
             r,
@@ -521,8 +518,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t16 * t42,
-            -(t15 * t43),
+            t44 * t15,
+            -(t45 * t16),
             T::lit(0.0),
             -r,
             T::lit(0.0),
@@ -535,8 +532,8 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t15 * t42),
-            -(t16 * t43),
+            -(t44 * t16),
+            -(t45 * t15),
             T::lit(0.0),
             q_2,
             -p,
@@ -555,9 +552,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3 * t58 + (t54 * t56 + t2 * t47),
-            t3 * t66 + (t56 * t65 + t2 * t60),
-            t3 * t70 + (t56 * t69 + t2 * t67),
+            t2 * t48 + t5 * t55 + t56 * t52,
+            t2 * t57 + t5 * t61 + t56 * t60,
+            t2 * t62 + t5 * t65 + t56 * t64,
         ],
         [
             T::lit(0.0),
@@ -569,9 +566,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t58,
-            t66,
-            t70,
+            t55,
+            t61,
+            t65,
         ],
         [
             T::lit(0.0),
@@ -583,9 +580,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t54 * t55,
-            t55 * t65,
-            t55 * t69,
+            t53 * t52,
+            t53 * t60,
+            t53 * t64,
         ],
     ])
 }
@@ -852,43 +849,42 @@ pub fn jacobian_inputs<T: Real>(
             index: 0,
         });
     }
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
-    if !T::positive(t5) {
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t6 = t2 * Ixz;
-    let t7 = T::lit(1.0) / t4;
-    let t8 = -Iyz - t3 * Ixz;
-    let t9 = t7 * (t8 * t8);
-    let t10 = Izz - Ixz * t6 - t9;
-    let t11 = t10 - T::pivot_tolerance() * Izz;
-    if !T::positive(t11) {
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = t6 * t6;
+    let t9 = Izz - t2 * (Ixz * Ixz) - t7 * t8;
+    let t10 = t9 - Izz * T::pivot_tolerance();
+    if !T::positive(t10) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t12 = T::lit(1.0) / m;
-    let t13 = t3 * t7;
-    let t14 = t8 * t13;
-    let t15 = t6 - t14;
-    let t16 = T::lit(1.0) / t10;
-    let t17 = t6 * t16;
-    let t18 = t7 * t16;
-    let t19 = t8 * t18;
-    let t20 = t13 - t15 * t19;
-    let t21 = t7 + t9 * t18;
-    let t22 = -t19;
+    let t11 = T::lit(1.0) / m;
+    let t12 = T::lit(1.0) / t9;
+    let t13 = t2 * Ixz;
+    let t14 = t5 * t7;
+    let t15 = t14 * t6;
+    let t16 = t13 - t15;
+    let t17 = t7 * t6 * t12;
+    let t18 = t14 - t17 * t16;
+    let t19 = t13 * t12;
+    let t20 = -t17;
+    let t21 = t7 + t7 * t7 * t8 * t12;
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -896,19 +892,19 @@ pub fn jacobian_inputs<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [t12, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [T::lit(0.0), t12, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [T::lit(0.0), T::lit(0.0), t12, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [t11, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), t11, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), t11, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3 * t20 + (t2 + t15 * t17),
-            t3 * t21 - t6 * t19,
-            t17 - t14 * t16,
+            t2 + t5 * t18 + t19 * t16,
+            t5 * t21 - t13 * t7 * t6 * t12,
+            t19 - t15 * t12,
         ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t20, t21, t22],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t15 * t16, t22, t16],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t18, t21, t20],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t12 * t16, t20, t12],
     ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.

@@ -167,17 +167,16 @@ pub fn forcing<T: Real>(
     let [m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g] = *params;
     let [X, Y, Z, L, M, N] = *inputs;
     let t0 = m * g;
-    let t1 = T::lit(2.0) * t0;
-    let t2 = q_2 * Iyy - p * Ixy - r * Iyz;
-    let t3 = r * Izz - p * Ixz - q_2 * Iyz;
-    let t4 = p * Ixx - q_2 * Ixy - r * Ixz;
+    let t1 = Ixx * p - Ixy * q_2 - Ixz * r;
+    let t2 = Iyy * q_2 - Ixy * p - Iyz * r;
+    let t3 = Izz * r - Ixz * p - Iyz * q_2;
     [
-        X + t1 * (e1 * e3 - e0 * e2) - m * (w * q_2 - v * r),
-        Y + t1 * (e3 * e2 + e1 * e0) - m * (r * u_2 - w * p),
-        Z + t0 * (e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2) - m * (v * p - q_2 * u_2),
+        X + t0 * (T::lit(2.0) * (e1 * e3 - e0 * e2)) - m * (w * q_2 - v * r),
+        Y + t0 * (T::lit(2.0) * (e2 * e3 + e0 * e1)) - m * (u_2 * r - w * p),
+        Z + t0 * (e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2) - m * (v * p - u_2 * q_2),
         L + r * t2 - q_2 * t3,
-        M + p * t3 - r * t4,
-        N + q_2 * t4 - p * t2,
+        M + p * t3 - r * t1,
+        N + q_2 * t1 - p * t2,
     ]
 }
 /// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
@@ -192,26 +191,24 @@ pub fn qdot<T: Real>(
 ) -> [T; 7] {
     let [_, _, _, e0, e1, e2, e3] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
-    let t0 = w * T::lit(2.0);
-    let t1 = e1 * e3;
-    let t2 = e0 * e2;
-    let t3 = e0 * e0;
-    let t4 = e2 * e2;
-    let t5 = e1 * e1;
-    let t6 = e3 * e3;
-    let t7 = T::lit(2.0) * v;
-    let t8 = e1 * e2;
-    let t9 = e3 * e0;
-    let t10 = e3 * e2;
-    let t11 = e1 * e0;
-    let t12 = T::lit(2.0) * u_2;
-    let t13 = t3 - t5;
-    let t14 = t4 - t6;
+    let t0 = e0 * e0;
+    let t1 = e1 * e1;
+    let t2 = e2 * e2;
+    let t3 = e3 * e3;
+    let t4 = e1 * e2;
+    let t5 = e0 * e3;
+    let t6 = e1 * e3;
+    let t7 = e0 * e2;
+    let t8 = e2 * e3;
+    let t9 = e0 * e1;
     [
-        t7 * (t8 - t9) + (t0 * (t1 + t2) + u_2 * (t3 - t4 + (t5 - t6))),
-        v * (t13 + t14) + (t0 * (t10 - t11) + t12 * (t8 + t9)),
-        t7 * (t10 + t11) + (w * (t13 - t14) + t12 * (t1 - t2)),
-        (e2 * q_2 + (e3 * r + e1 * p)) * T::lit(-0.5),
+        u_2 * (t0 + t1 - t2 - t3) + v * (T::lit(2.0) * (t4 - t5))
+            + w * (T::lit(2.0) * (t6 + t7)),
+        u_2 * (T::lit(2.0) * (t4 + t5)) + v * (t0 + t2 - t1 - t3)
+            + w * (T::lit(2.0) * (t8 - t9)),
+        u_2 * (T::lit(2.0) * (t6 - t7)) + v * (T::lit(2.0) * (t8 + t9))
+            + w * (t0 + t3 - t1 - t2),
+        -(T::lit(0.5) * (e1 * p + e2 * q_2 + e3 * r)),
         T::lit(0.5) * (e0 * p + e2 * r - e3 * q_2),
         T::lit(0.5) * (e3 * p + e0 * q_2 - e1 * r),
         T::lit(0.5) * (e1 * q_2 + e0 * r - e2 * p),
@@ -237,51 +234,51 @@ pub fn udot<T: Real>(
             index: 0,
         });
     }
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
-    if !T::positive(t5) {
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t6 = t2 * Ixz;
-    let t7 = -Iyz - t3 * Ixz;
-    let t8 = T::lit(1.0) / t4;
-    let t9 = t7 * t8;
-    let t10 = Izz - Ixz * t6 - t7 * t9;
-    let t11 = t10 - T::pivot_tolerance() * Izz;
-    if !T::positive(t11) {
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = Izz - t2 * (Ixz * Ixz) - t7 * (t6 * t6);
+    let t9 = t8 - Izz * T::pivot_tolerance();
+    if !T::positive(t9) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t12 = m * g;
-    let t13 = T::lit(2.0) * t12;
-    let t14 = T::lit(1.0) / m;
-    let t15 = Iyy * q_2 - Ixy * p - Iyz * r;
-    let t16 = Izz * r - Ixz * p - Iyz * q_2;
-    let t17 = L + r * t15 - q_2 * t16;
-    let t18 = Ixx * p - Ixy * q_2 - Ixz * r;
-    let t19 = p * t16 + (t3 * t17 + M) - r * t18;
-    let t20 = (q_2 * t18 + (t6 * t17 + N) - p * t15 - t9 * t19) * (T::lit(1.0) / t10);
-    let t21 = t8 * t19 - t9 * t20;
+    let t10 = m * g;
+    let t11 = Ixx * p - Ixy * q_2 - Ixz * r;
+    let t12 = Iyy * q_2 - Ixy * p - Iyz * r;
+    let t13 = Izz * r - Ixz * p - Iyz * q_2;
+    let t14 = L + r * t12 - q_2 * t13;
+    let t15 = M + p * t13 + t5 * t14 - r * t11;
+    let t16 = t2 * Ixz;
+    let t17 = t7 * t6;
+    let t18 = N + q_2 * t11 + t16 * t14 - p * t12 - t17 * t15;
+    let t19 = T::lit(1.0) / t8;
+    let t20 = t7 * t15 - t17 * t19 * t18;
+    let t21 = T::lit(1.0) / m;
     Ok([
-        (X + t13 * (e1 * e3 - e0 * e2) - m * (w * q_2 - v * r)) * t14,
-        t14 * (Y + t13 * (e3 * e2 + e1 * e0) - m * (r * u_2 - w * p)),
-        t14
-            * (Z + t12 * (e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2)
-                - m * (v * p - q_2 * u_2)),
-        t3 * t21 + (t6 * t20 + t2 * t17),
-        t21,
+        t21 * (X + t10 * (T::lit(2.0) * (e1 * e3 - e0 * e2)) - m * (w * q_2 - v * r)),
+        t21 * (Y + t10 * (T::lit(2.0) * (e2 * e3 + e0 * e1)) - m * (u_2 * r - w * p)),
+        t21
+            * (Z + t10 * (e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2)
+                - m * (v * p - u_2 * q_2)),
+        t2 * t14 + t5 * t20 + t16 * t19 * t18,
         t20,
+        t19 * t18,
     ])
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -353,35 +350,33 @@ pub fn outputs<T: Real>(
     _inputs: &[T; 6],
 ) -> [T; 12] {
     let [_, _, _, e0, e1, e2, e3] = *q;
-    let t0 = e2 * e3;
-    let t1 = e0 * e1;
-    let t2 = T::lit(2.0) * (t0 + t1);
-    let t3 = e0 * e0;
-    let t4 = e1 * e1;
-    let t5 = t3 - t4;
-    let t6 = e2 * e2;
-    let t7 = e3 * e3;
-    let t8 = t6 - t7;
-    let t9 = t5 - t8;
-    let t10 = e2 * e0;
-    let t11 = e3 * e1;
-    let t12 = t3 - t6 + (t4 - t7);
-    let t13 = e2 * e1;
-    let t14 = e3 * e0;
-    let t15 = T::lit(2.0) * (t13 + t14);
+    let t0 = e0 * e0;
+    let t1 = e1 * e1;
+    let t2 = e2 * e2;
+    let t3 = e3 * e3;
+    let t4 = t0 + t1 - t2 - t3;
+    let t5 = t0 + t3 - t1 - t2;
+    let t6 = e1 * e2;
+    let t7 = e0 * e3;
+    let t8 = e1 * e3;
+    let t9 = e0 * e2;
+    let t10 = T::lit(2.0) * (t6 + t7);
+    let t11 = e2 * e3;
+    let t12 = e0 * e1;
+    let t13 = T::lit(2.0) * (t11 + t12);
     [
-        t2.atan2(t9),
-        (T::lit(2.0) * (t10 - t11)).atan2((t12 * t12 + t15 * t15).sqrt()),
-        t15.atan2(t12),
-        t12,
-        T::lit(2.0) * (t13 - t14),
-        T::lit(2.0) * (t10 + t11),
-        t15,
-        t5 + t8,
-        T::lit(2.0) * (t0 - t1),
-        T::lit(2.0) * (t11 - t10),
-        t2,
-        t9,
+        t13.atan2(t5),
+        (T::lit(2.0) * (t9 - t8)).atan2((t4 * t4 + t10 * t10).sqrt()),
+        t10.atan2(t4),
+        t4,
+        T::lit(2.0) * (t6 - t7),
+        T::lit(2.0) * (t8 + t9),
+        t10,
+        t0 + t2 - t1 - t3,
+        T::lit(2.0) * (t11 - t12),
+        T::lit(2.0) * (t8 - t9),
+        t13,
+        t5,
     ]
 }
 /// q with every quaternion (Euler parameters) divided by its norm, the other coordinates unchanged: renormalise the state with it after an integration step if the drift of the norm matters (the equations integrate ė = ½ e ⊗ ω without enforcing |e| = 1).
@@ -395,7 +390,7 @@ pub fn normalized_q<T: Real>(
     _inputs: &[T; 6],
 ) -> [T; 7] {
     let [x, y, z, e0, e1, e2, e3] = *q;
-    let t0 = (e3 * e3 + (e2 * e2 + (e0 * e0 + e1 * e1))).sqrt();
+    let t0 = (e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3).sqrt();
     [x, y, z, e0 / t0, e1 / t0, e2 / t0, e3 / t0]
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -417,106 +412,103 @@ pub fn jacobian_state<T: Real>(
             index: 0,
         });
     }
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
-    if !T::positive(t5) {
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t6 = t2 * Ixz;
-    let t7 = -Iyz - t3 * Ixz;
-    let t8 = T::lit(1.0) / t4;
-    let t9 = t7 * t8;
-    let t10 = Izz - Ixz * t6 - t7 * t9;
-    let t11 = t10 - T::pivot_tolerance() * Izz;
-    if !T::positive(t11) {
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = Izz - t2 * (Ixz * Ixz) - t7 * (t6 * t6);
+    let t9 = t8 - Izz * T::pivot_tolerance();
+    if !T::positive(t9) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t12 = T::lit(2.0) * (e0 * u_2 + e2 * w - e3 * v);
-    let t13 = T::lit(2.0) * (e2 * v + (w * e3 + u_2 * e1));
-    let t14 = T::lit(2.0) * (v * e1 + e0 * w - u_2 * e2);
-    let t15 = T::lit(2.0) * (u_2 * e3 + e0 * v - w * e1);
-    let t16 = e0 * e0;
-    let t17 = e2 * e2;
-    let t18 = e1 * e1;
-    let t19 = e3 * e3;
-    let t20 = e2 * e1;
-    let t21 = e0 * e3;
-    let t22 = e3 * e1;
-    let t23 = e0 * e2;
-    let t24 = t16 - t18;
-    let t25 = t17 - t19;
-    let t26 = e2 * e3;
-    let t27 = e0 * e1;
-    let t28 = T::lit(0.5) * p;
-    let t29 = -t28;
-    let t30 = T::lit(0.5) * q_2;
-    let t31 = -t30;
-    let t32 = T::lit(0.5) * r;
-    let t33 = -t32;
-    let t34 = e1 * T::lit(0.5);
-    let t35 = -t34;
-    let t36 = e2 * T::lit(0.5);
-    let t37 = -t36;
-    let t38 = e3 * T::lit(0.5);
-    let t39 = -t38;
-    let t40 = e0 * T::lit(0.5);
-    let t41 = T::lit(2.0) * g;
-    let t42 = e2 * t41;
-    let t43 = -t42;
-    let t44 = e3 * t41;
-    let t45 = e0 * t41;
-    let t46 = e1 * t41;
-    let t47 = Ixy * p;
-    let t48 = Ixz * q_2;
-    let t49 = Ixy * r;
-    let t50 = t48 - t49;
-    let t51 = Iyz * r;
-    let t52 = Iyy * q_2;
-    let t53 = Izz * r;
-    let t54 = Iyz * q_2;
-    let t55 = Ixz * p;
-    let t56 = t53 + t3 * t50 - t54 - Ixx * r - T::lit(2.0) * t55;
-    let t57 = Ixx * q_2 + (t51 + (T::lit(2.0) * t47 + t6 * t50)) - t52 - t9 * t56;
-    let t58 = T::lit(1.0) / t10;
-    let t59 = t6 * t58;
-    let t60 = t9 * t58;
-    let t61 = t8 * t56 - t57 * t60;
-    let t62 = Ixx * p;
-    let t63 = Iyy * r + (t55 + T::lit(2.0) * t54) - t53;
-    let t64 = Ixz * r;
-    let t65 = Iyz * p;
-    let t66 = t49 + t3 * t63 - t65;
-    let t67 = Ixy * q_2;
-    let t68 = t62 + t6 * t63 - t64 - Iyy * p - t9 * t66 - T::lit(2.0) * t67;
-    let t69 = t8 * t66 - t60 * t68;
-    let t70 = t52 - t47 - Izz * q_2 - T::lit(2.0) * t51;
-    let t71 = Izz * p + (t67 + (T::lit(2.0) * t64 + t3 * t70)) - t62;
-    let t72 = t65 + t6 * t70 - t48 - t9 * t71;
-    let t73 = t8 * t71 - t60 * t72;
+    let t10 = e0 * e0;
+    let t11 = e1 * e1;
+    let t12 = e2 * e2;
+    let t13 = e3 * e3;
+    let t14 = e1 * e2;
+    let t15 = e0 * e3;
+    let t16 = e1 * e3;
+    let t17 = e0 * e2;
+    let t18 = e2 * e3;
+    let t19 = e0 * e1;
+    let t20 = Ixx * p;
+    let t21 = Ixy * q_2;
+    let t22 = Ixz * r;
+    let t23 = Iyy * q_2;
+    let t24 = Ixy * p;
+    let t25 = Iyz * r;
+    let t26 = Izz * r;
+    let t27 = Ixz * p;
+    let t28 = Iyz * q_2;
+    let t29 = T::lit(2.0) * (g * e0);
+    let t30 = T::lit(2.0) * (g * e1);
+    let t31 = T::lit(2.0) * (g * e2);
+    let t32 = -t31;
+    let t33 = T::lit(2.0) * (g * e3);
+    let t34 = Ixz * q_2;
+    let t35 = Ixy * r;
+    let t36 = t34 - t35;
+    let t37 = t26 + t5 * t36 - t28 - Ixx * r - T::lit(2.0) * t27;
+    let t38 = t2 * Ixz;
+    let t39 = t7 * t6;
+    let t40 = t25 + Ixx * q_2 + t38 * t36 + T::lit(2.0) * t24 - t23 - t39 * t37;
+    let t41 = T::lit(1.0) / t8;
+    let t42 = t39 * t41;
+    let t43 = t7 * t37 - t42 * t40;
+    let t44 = t38 * t41;
+    let t45 = t27 + Iyy * r + T::lit(2.0) * t28 - t26;
+    let t46 = Iyz * p;
+    let t47 = t35 + t5 * t45 - t46;
+    let t48 = t20 + t38 * t45 - t22 - Iyy * p - t39 * t47 - T::lit(2.0) * t21;
+    let t49 = t7 * t47 - t42 * t48;
+    let t50 = t23 - t24 - Izz * q_2 - T::lit(2.0) * t25;
+    let t51 = t21 + Izz * p + t5 * t50 + T::lit(2.0) * t22 - t20;
+    let t52 = t46 + t38 * t50 - t34 - t39 * t51;
+    let t53 = t7 * t51 - t42 * t52;
+    let t54 = T::lit(2.0) * (e0 * u_2 + e2 * w - e3 * v);
+    let t55 = T::lit(2.0) * (e1 * u_2 + e2 * v + e3 * w);
+    let t56 = T::lit(2.0) * (e1 * v + e0 * w - e2 * u_2);
+    let t57 = T::lit(2.0) * (e3 * u_2 + e0 * v - e1 * w);
+    let t58 = T::lit(0.5) * p;
+    let t59 = -t58;
+    let t60 = T::lit(0.5) * q_2;
+    let t61 = -t60;
+    let t62 = T::lit(0.5) * r;
+    let t63 = -t62;
+    let t64 = T::lit(0.5) * e1;
+    let t65 = -t64;
+    let t66 = T::lit(0.5) * e2;
+    let t67 = -t66;
+    let t68 = T::lit(0.5) * e3;
+    let t69 = -t68;
+    let t70 = T::lit(0.5) * e0;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t12,
-            t13,
-            t14,
-            -t15,
-            t16 - t17 + (t18 - t19),
-            T::lit(2.0) * (t20 - t21),
-            T::lit(2.0) * (t22 + t23),
+            t54,
+            t55,
+            t56,
+            -t57,
+            t10 + t11 - t12 - t13,
+            T::lit(2.0) * (t14 - t15),
+            T::lit(2.0) * (t16 + t17),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -525,13 +517,13 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t15,
-            -t14,
-            t13,
-            t12,
-            T::lit(2.0) * (t20 + t21),
-            t24 + t25,
-            T::lit(2.0) * (t26 - t27),
+            t57,
+            -t56,
+            t55,
+            t54,
+            T::lit(2.0) * (t14 + t15),
+            t10 + t12 - t11 - t13,
+            T::lit(2.0) * (t18 - t19),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -540,13 +532,13 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t14,
-            t15,
-            -t12,
-            t13,
-            T::lit(2.0) * (t22 - t23),
-            T::lit(2.0) * (t26 + t27),
-            t24 - t25,
+            t56,
+            t57,
+            -t54,
+            t55,
+            T::lit(2.0) * (t16 - t17),
+            T::lit(2.0) * (t18 + t19),
+            t10 + t13 - t11 - t12,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -556,69 +548,69 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t29,
-            t31,
-            t33,
+            t59,
+            t61,
+            t63,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t35,
-            t37,
-            t39,
+            t65,
+            t67,
+            t69,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t28,
+            t58,
+            T::lit(0.0),
+            t62,
+            t61,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t70,
+            t69,
+            t66,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t60,
+            t63,
+            T::lit(0.0),
+            t58,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t68,
+            t70,
+            t65,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t62,
+            t60,
+            t59,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t67,
+            t64,
+            t70,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
             T::lit(0.0),
             t32,
-            t31,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t40,
-            t39,
-            t36,
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t30,
             t33,
-            T::lit(0.0),
-            t28,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t38,
-            t40,
-            t35,
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t32,
+            -t29,
             t30,
-            t29,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t37,
-            t34,
-            t40,
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t43,
-            t44,
-            -t45,
-            t46,
             T::lit(0.0),
             r,
             -q_2,
@@ -630,10 +622,10 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t46,
-            t45,
-            t44,
-            t42,
+            t30,
+            t29,
+            t33,
+            t31,
             -r,
             T::lit(0.0),
             p,
@@ -645,10 +637,10 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t45,
-            -t46,
-            t43,
-            t44,
+            t29,
+            -t30,
+            t32,
+            t33,
             q_2,
             -p,
             T::lit(0.0),
@@ -667,9 +659,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3 * t61 + (t57 * t59 + t2 * t50),
-            t3 * t69 + (t59 * t68 + t2 * t63),
-            t3 * t73 + (t59 * t72 + t2 * t70),
+            t2 * t36 + t5 * t43 + t44 * t40,
+            t2 * t45 + t5 * t49 + t44 * t48,
+            t2 * t50 + t5 * t53 + t44 * t52,
         ],
         [
             T::lit(0.0),
@@ -682,9 +674,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t61,
-            t69,
-            t73,
+            t43,
+            t49,
+            t53,
         ],
         [
             T::lit(0.0),
@@ -697,9 +689,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t57 * t58,
-            t58 * t68,
-            t58 * t72,
+            t41 * t40,
+            t41 * t48,
+            t41 * t52,
         ],
     ])
 }
@@ -952,43 +944,42 @@ pub fn jacobian_inputs<T: Real>(
             index: 0,
         });
     }
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
-    if !T::positive(t5) {
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t6 = t2 * Ixz;
-    let t7 = T::lit(1.0) / t4;
-    let t8 = -Iyz - t3 * Ixz;
-    let t9 = t7 * (t8 * t8);
-    let t10 = Izz - Ixz * t6 - t9;
-    let t11 = t10 - T::pivot_tolerance() * Izz;
-    if !T::positive(t11) {
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = t6 * t6;
+    let t9 = Izz - t2 * (Ixz * Ixz) - t7 * t8;
+    let t10 = t9 - Izz * T::pivot_tolerance();
+    if !T::positive(t10) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t12 = T::lit(1.0) / m;
-    let t13 = t3 * t7;
-    let t14 = t8 * t13;
-    let t15 = t6 - t14;
-    let t16 = T::lit(1.0) / t10;
-    let t17 = t6 * t16;
-    let t18 = t7 * t16;
-    let t19 = t8 * t18;
-    let t20 = t13 - t15 * t19;
-    let t21 = t7 + t9 * t18;
-    let t22 = -t19;
+    let t11 = T::lit(1.0) / m;
+    let t12 = T::lit(1.0) / t9;
+    let t13 = t2 * Ixz;
+    let t14 = t5 * t7;
+    let t15 = t14 * t6;
+    let t16 = t13 - t15;
+    let t17 = t7 * t6 * t12;
+    let t18 = t14 - t17 * t16;
+    let t19 = t13 * t12;
+    let t20 = -t17;
+    let t21 = t7 + t7 * t7 * t8 * t12;
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -997,19 +988,19 @@ pub fn jacobian_inputs<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [t12, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [T::lit(0.0), t12, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [T::lit(0.0), T::lit(0.0), t12, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [t11, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), t11, T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), t11, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3 * t20 + (t2 + t15 * t17),
-            t3 * t21 - t6 * t19,
-            t17 - t14 * t16,
+            t2 + t5 * t18 + t19 * t16,
+            t5 * t21 - t13 * t7 * t6 * t12,
+            t19 - t15 * t12,
         ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t20, t21, t22],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t15 * t16, t22, t16],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t18, t21, t20],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t12 * t16, t20, t12],
     ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.

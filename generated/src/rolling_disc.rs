@@ -89,40 +89,40 @@ pub fn mass_matrix<T: Real>(
 ) -> [[T; 3]; 3] {
     let [q1, q2, _, _, _] = *q;
     let [m, R, _] = *params;
-    let t0 = m * R;
-    let t1 = R * t0;
-    let t2 = q2.sin();
-    let t3 = q2.cos();
-    let t4 = T::lit(1.0) / t3;
-    let t5 = q2.tan();
-    let t6 = t2 * (t4 - t2 * t5);
-    let t7 = q1.cos();
-    let t8 = R * t7;
-    let t9 = t5 * (t3 * t3);
-    let t10 = t6 * t8 - t8 * t9;
-    let t11 = q1.sin();
-    let t12 = t0 * t11;
-    let t13 = t3 * t12;
-    let t14 = R * t11;
-    let t15 = t6 * t14;
-    let t16 = t9 * t14;
-    let t17 = t15 - t16;
-    let t18 = t0 * t7;
-    let t19 = t3 * t18;
-    let t20 = t2 * t4;
-    let t21 = t20 - t5;
-    let t22 = t21 * T::lit(0.5);
-    let t23 = t1 * t22;
-    let t24 = t12 * t17 + t10 * t18;
-    let t25 = t10 - t8 * t20;
-    let t26 = t15 - t14 * t20 - t16;
+    let t0 = q1.cos();
+    let t1 = q1.sin();
+    let t2 = q2.cos();
+    let t3 = q2.sin();
+    let t4 = m * (R * R);
+    let t5 = T::lit(1.0) / t2;
+    let t6 = q2.tan();
+    let t7 = R * t0;
+    let t8 = R * t1;
+    let t9 = t5 * t3 - t6;
+    let t10 = t5 - t3 * t6;
+    let t11 = t7 * t3 * t10;
+    let t12 = t2 * t2;
+    let t13 = t7 * t12 * t6;
+    let t14 = t11 - t7 * t5 * t3 - t13;
+    let t15 = t8 * t12 * t6;
+    let t16 = t8 * t3 * t10;
+    let t17 = t16 - t8 * t5 * t3 - t15;
+    let t18 = t11 - t13;
+    let t19 = t16 - t15;
+    let t20 = m * R;
+    let t21 = t20 * t0;
+    let t22 = t21 * t2;
+    let t23 = t20 * t1;
+    let t24 = t23 * t2;
+    let t25 = T::lit(0.5) * (t4 * t9);
     [
-        [T::lit(1.25) * t1, T::lit(0.0), t10 * t13 - t17 * t19],
-        [T::lit(0.0), t1 * T::lit(1.5), t23 + t24],
+        [T::lit(1.25) * t4, T::lit(0.0), t24 * t18 - t22 * t19],
+        [T::lit(0.0), T::lit(1.5) * t4, t25 + t21 * t18 + t23 * t19],
         [
-            t13 * t25 - t19 * t26,
-            t18 * t25 + (t23 + (t1 * t20 + t12 * t26)),
-            t1 * (T::lit(0.25) + t21 * t22) + (t20 * t24 + m * (t17 * t26 + t10 * t25)),
+            t24 * t14 - t22 * t17,
+            t25 + t21 * t14 + t23 * t17 + t4 * t5 * t3,
+            T::lit(0.25) * t4 + T::lit(0.5) * (t4 * (t9 * t9)) + t21 * t5 * t3 * t18
+                + t23 * t5 * t3 * t19 + m * t14 * t18 + m * t17 * t19,
         ],
     ]
 }
@@ -139,76 +139,72 @@ pub fn forcing<T: Real>(
     let [q1, q2, _, _, _] = *q;
     let [u1, u2, u3] = *u;
     let [m, R, g] = *params;
-    let t0 = q2.cos();
-    let t1 = q2.sin();
-    let t2 = q1.cos();
-    let t3 = u1 * u1;
-    let t4 = T::lit(1.0) / t0;
-    let t5 = t4 * t4;
-    let t6 = u3 * u3;
-    let t7 = R * t3 + t5 * (R * t6);
-    let t8 = q1.sin();
-    let t9 = R * u1;
-    let t10 = u3 * t9;
-    let t11 = t1 * t1;
-    let t12 = t5 * t11;
-    let t13 = T::lit(2.0) + t12;
-    let t14 = q2.tan();
-    let t15 = T::lit(2.0) * t14;
-    let t16 = t8 * t9;
-    let t17 = t0 * t16;
-    let t18 = t4 - t1 * t14;
-    let t19 = R * u3;
-    let t20 = t2 * t19;
-    let t21 = t4 * t20;
-    let t22 = T::lit(1.0) + t14 * t14;
-    let t23 = t0 * t0;
-    let t24 = T::lit(1.0) + t12;
-    let t25 = t22 * t23 + t24;
-    let t26 = R * t8;
-    let t27 = t1 * t26;
-    let t28 = u1 * (t1 * (t5 - t22) - t0 * t14);
-    let t29 = t0 * t20;
-    let t30 = u2 * (t29 + t11 * t21)
-        + (u3
-            * (t17 * t18 + (t1 * (t15 * t17 + t18 * t21 - t5 * t20) + t27 * t28)
-                - t16 * t25 - t14 * t29) + (t7 * (t1 * t2) + t8 * t10 * t13));
-    let t31 = R * m;
-    let t32 = t2 * t31;
-    let t33 = t2 * t9;
-    let t34 = t0 * t33;
-    let t35 = t8 * t19;
-    let t36 = t4 * t35;
-    let t37 = t0 * t35;
-    let t38 = t2 * R;
-    let t39 = t1 * t38;
-    let t40 = u2 * (-(t11 * t36) - t37)
-        + (t13 * (t2 * t10)
-            + u3
-                * (t18 * t34
-                    + (t28 * t39 + (t1 * (t15 * t34 + t5 * t35 - t18 * t36) + t14 * t37))
-                    - t25 * t33)) - t7 * (t1 * t8);
-    let t41 = t8 * t31;
-    let t42 = R * t31;
-    let t43 = t1 * t4;
-    let t44 = t43 - t14;
-    let t45 = u2 + u3 * t44;
-    let t46 = u3 * t45;
-    let t47 = t23 * t38;
-    let t48 = t23 * t26;
-    let t49 = u1 * u3;
-    let t50 = T::lit(0.5) * (t42 * (t49 * (t24 - t22)));
-    let t51 = u1 * t45;
+    let t0 = q1.cos();
+    let t1 = q1.sin();
+    let t2 = q2.cos();
+    let t3 = q2.sin();
+    let t4 = T::lit(1.0) / t2;
+    let t5 = q2.tan();
+    let t6 = m * R;
+    let t7 = R * t0;
+    let t8 = R * t1;
+    let t9 = t4 * t4;
+    let t10 = t3 * t3;
+    let t11 = R * u1;
+    let t12 = t11 * u3;
+    let t13 = t12 * t0;
+    let t14 = u3 * u3;
+    let t15 = R * t14;
+    let t16 = u1 * u1;
+    let t17 = R * t16;
+    let t18 = t12 * t1;
+    let t19 = u2 + u3 * t4 * t3 - u3 * t5;
+    let t20 = t5 * t5 + T::lit(1.0);
+    let t21 = u1 * u3;
+    let t22 = m * (R * R);
+    let t23 = t2 * t2;
+    let t24 = t7 * t23;
+    let t25 = t4 - t3 * t5;
+    let t26 = t7 * t3;
+    let t27 = t8 * t23;
+    let t28 = t8 * t3;
+    let t29 = t11 * t0;
+    let t30 = R * u3;
+    let t31 = t30 * t1;
+    let t32 = t30 * t0;
+    let t33 = t11 * t1;
+    let t34 = t31 * t4;
+    let t35 = t31 * t2;
+    let t36 = u1 * t9 * t3 - u1 * t2 * t5 - u1 * t3 * t20;
+    let t37 = t29 * t2;
+    let t38 = t32 * t2;
+    let t39 = t32 * t4;
+    let t40 = t33 * t2;
+    let t41 = t13 * t9 * t10 + u2 * (-(t34 * t10) - t35)
+        + u3
+            * (t31 * t9 * t3 + t37 * t25 + t26 * t36 + t35 * t5
+                + T::lit(2.0) * (t37 * t3 * t5) - t29 * t9 * t10 - t29 - t34 * t3 * t25
+                - t29 * t23 * t20) + T::lit(2.0) * t13;
+    let t42 = t41 - t15 * t1 * t9 * t3 - t17 * t1 * t3;
+    let t43 = t15 * t0 * t9 * t3 + t18 * t9 * t10 + t17 * t0 * t3
+        + u2 * (t38 + t39 * t10)
+        + u3
+            * (t39 * t3 * t25 + t40 * t25 + t28 * t36 + T::lit(2.0) * (t40 * t3 * t5)
+                - t32 * t9 * t3 - t33 * t9 * t10 - t33 - t38 * t5 - t33 * t23 * t20)
+        + T::lit(2.0) * t18;
+    let t44 = t6 * t0;
+    let t45 = t6 * t1;
+    let t46 = t21 * t9 * t10 + t21 - t21 * t20;
     [
-        t31 * (t1 * g)
-            + (t0 * (t30 * t32 - t40 * t41 - t42 * (t1 * t3))
-                + T::lit(0.25) * (t42 * (t46 - (t6 * t43 - t46)))),
-        -(m * (t40 * (t11 * t38 + t47) + t30 * (t48 + t11 * t26))) - t50,
-        -(t43 * (t32 * t40 + t30 * t41))
-            - m
-                * (t40 * (t18 * t39 - t38 * t43 - t14 * t47)
-                    + t30 * (t18 * t27 - t26 * t43 - t14 * t48))
-            - T::lit(0.25) * (t42 * (t51 + (t51 - t43 * t49))) - t44 * t50,
+        t6 * g * t3 + t44 * t2 * t43
+            + T::lit(0.25) * (t22 * u3 * t19 - t22 * (t14 * t4 * t3 - u3 * t19))
+            - t45 * t2 * t42 - t22 * t16 * t2 * t3,
+        -(T::lit(0.5) * (t22 * t46)) - m * (t7 * t10 + t24) * t42
+            - m * (t27 + t8 * t10) * t43,
+        -(T::lit(0.25) * (t22 * u1 * t19 + t22 * (u1 * t19 - t21 * t4 * t3)))
+            - T::lit(0.5) * (t22 * (t4 * t3 - t5) * t46) - t44 * t4 * t3 * t42
+            - t45 * t4 * t3 * t43 - m * (t26 * t25 - t7 * t4 * t3 - t24 * t5) * t42
+            - m * (t28 * t25 - t8 * t4 * t3 - t27 * t5) * t43,
     ]
 }
 /// Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator: `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
@@ -231,22 +227,22 @@ pub fn qdot<T: Real>(
             index: 0,
         });
     }
-    let t2 = T::lit(1.0) / t0;
-    let t3 = q2.tan();
-    let t4 = R * q1.cos();
-    let t5 = q2.sin();
-    let t6 = t5 * t5;
-    let t7 = t0 * t0;
-    let t8 = t4 * t7;
-    let t9 = t2 - t3 * t5 - t2;
-    let t10 = R * q1.sin();
-    let t11 = t7 * t10;
+    let t2 = q2.sin();
+    let t3 = T::lit(1.0) / t0;
+    let t4 = q2.tan();
+    let t5 = R * q1.cos();
+    let t6 = R * q1.sin();
+    let t7 = t2 * t2;
+    let t8 = t0 * t0;
+    let t9 = t5 * t8;
+    let t10 = t3 - t2 * t4;
+    let t11 = t6 * t8;
     Ok([
-        u3 * t2,
+        u3 * t3,
         u1,
-        u2 - u3 * t3,
-        u2 * (t4 * t6 + t8) + u3 * (t9 * (t4 * t5) - t3 * t8),
-        u2 * (t11 + t6 * t10) + u3 * (t9 * (t5 * t10) - t3 * t11),
+        u2 - u3 * t4,
+        u2 * (t5 * t7 + t9) + u3 * (t5 * t2 * t10 - t5 * t3 * t2 - t9 * t4),
+        u2 * (t11 + t6 * t7) + u3 * (t6 * t2 * t10 - t6 * t3 * t2 - t11 * t4),
     ])
 }
 /// u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
@@ -262,126 +258,127 @@ pub fn udot<T: Real>(
     let [q1, q2, _, _, _] = *q;
     let [u1, u2, u3] = *u;
     let [m, R, g] = *params;
-    let t0 = m * R;
-    let t1 = R * t0;
-    let t2 = t1 - t1 * T::pivot_tolerance();
-    let t3 = T::lit(1.25) * t2;
-    if !T::positive(t3) {
+    let t0 = m * (R * R);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    let t2 = T::lit(1.25) * t1;
+    if !T::positive(t2) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t4 = t2 * T::lit(1.5);
-    if !T::positive(t4) {
+    let t3 = T::lit(1.5) * t1;
+    if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t5 = q2.cos();
-    let t6 = T::lit(1.0) / t5;
+    let t4 = q1.cos();
+    let t5 = q1.sin();
+    let t6 = q2.cos();
     let t7 = q2.sin();
-    let t8 = q2.tan();
-    let t9 = t6 - t7 * t8;
-    let t10 = q1.sin();
-    let t11 = R * t10;
-    let t12 = t7 * t11;
-    let t13 = t9 * t12;
-    let t14 = t5 * t5;
-    let t15 = t11 * t14;
-    let t16 = t8 * t15;
-    let t17 = t6 * t7;
-    let t18 = t13 - t11 * t17 - t16;
-    let t19 = t0 * t10;
-    let t20 = m * t18 + t17 * t19;
-    let t21 = q1.cos();
-    let t22 = R * t21;
-    let t23 = t7 * t22;
-    let t24 = t14 * t22;
-    let t25 = t9 * t23 - t8 * t24;
-    let t26 = t25 - t17 * t22;
-    let t27 = t0 * t21;
-    let t28 = m * t26 + t17 * t27;
-    let t29 = t17 - t8;
-    let t30 = t1 * (T::lit(0.25) + t29 * (T::lit(0.5) * t29))
-        + ((t13 - t16) * t20 + t25 * t28);
-    let t31 = t5 * t19;
-    let t32 = t5 * t27;
-    let t33 = t26 * t31 - t18 * t32;
-    let t34 = T::lit(1.0) / R;
-    let t35 = t34 * (T::lit(1.0) / m * t34);
-    let t36 = t33 * t35;
-    let t37 = t33 * T::lit(0.8);
-    let t38 = t30 - t36 * t37;
-    let t39 = T::lit(0.5) * (t1 * t29);
-    let t40 = t39 + (t26 * t27 + (t1 * t17 + t18 * t19));
-    let t41 = t35 * t40;
-    let t42 = t40 * T::lit(0.6666666666666666);
-    let t43 = t41 * t42;
-    let t44 = t38 - T::pivot_tolerance() * t30 - t43;
+    let t8 = T::lit(1.0) / t6;
+    let t9 = q2.tan();
+    let t10 = R * t4;
+    let t11 = R * t5;
+    let t12 = t8 * t7 - t9;
+    let t13 = t8 - t7 * t9;
+    let t14 = t10 * t7;
+    let t15 = t14 * t13;
+    let t16 = t6 * t6;
+    let t17 = t10 * t16;
+    let t18 = t17 * t9;
+    let t19 = t15 - t10 * t8 * t7 - t18;
+    let t20 = t11 * t16;
+    let t21 = t20 * t9;
+    let t22 = t11 * t7;
+    let t23 = t22 * t13;
+    let t24 = t23 - t11 * t8 * t7 - t21;
+    let t25 = t15 - t18;
+    let t26 = t23 - t21;
+    let t27 = t0 * t12;
+    let t28 = m * R;
+    let t29 = t28 * t5;
+    let t30 = t29 * t6;
+    let t31 = t28 * t4;
+    let t32 = t31 * t6;
+    let t33 = t30 * t19 - t32 * t24;
+    let t34 = T::lit(0.5) * t27 + t31 * t19 + t29 * t24 + t0 * t8 * t7;
+    let t35 = t31 * t8 * t7;
+    let t36 = t29 * t8 * t7;
+    let t37 = m * t19;
+    let t38 = m * t24;
+    let t39 = T::lit(0.25) * t0 + T::lit(0.5) * (t0 * (t12 * t12)) + t35 * t25
+        + t36 * t26 + t37 * t25 + t38 * t26;
+    let t40 = T::lit(1.0) / R;
+    let t41 = T::lit(1.0) / m * (t40 * t40);
+    let t42 = T::lit(0.8) * (t41 * (t33 * t33));
+    let t43 = T::lit(0.6666666666666666) * (t41 * (t34 * t34));
+    let t44 = t39 - t39 * T::pivot_tolerance() - t42 - t43;
     if !T::positive(t44) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t45 = t5.abs() - T::singular_tolerance();
+    let t45 = t6.abs() - T::singular_tolerance();
     if !T::positive(t45) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t46 = u1 * u1;
-    let t47 = t29 * u3 + u2;
-    let t48 = u3 * t47;
-    let t49 = u3 * u3;
-    let t50 = t6 * t6;
-    let t51 = R * t46 + t50 * (R * t49);
-    let t52 = R * u1;
-    let t53 = u3 * t52;
-    let t54 = t7 * t7;
-    let t55 = t50 * t54;
-    let t56 = T::lit(2.0) + t55;
-    let t57 = t8 * T::lit(2.0);
-    let t58 = t10 * t52;
-    let t59 = t5 * t58;
+    let t46 = t8 * t8;
+    let t47 = t7 * t7;
+    let t48 = R * u1;
+    let t49 = t48 * u3;
+    let t50 = t49 * t4;
+    let t51 = u3 * u3;
+    let t52 = R * t51;
+    let t53 = u1 * u1;
+    let t54 = R * t53;
+    let t55 = t49 * t5;
+    let t56 = u2 + u3 * t8 * t7 - u3 * t9;
+    let t57 = t9 * t9 + T::lit(1.0);
+    let t58 = u1 * u3;
+    let t59 = t48 * t4;
     let t60 = R * u3;
-    let t61 = t21 * t60;
-    let t62 = t6 * t61;
-    let t63 = T::lit(1.0) + t8 * t8;
-    let t64 = T::lit(1.0) + t55;
-    let t65 = t14 * t63 + t64;
-    let t66 = u1 * (t7 * (t50 - t63) - t5 * t8);
-    let t67 = t5 * t61;
-    let t68 = u2 * (t67 + t54 * t62)
-        + (u3
-            * (t9 * t59 + (t7 * (t57 * t59 + t9 * t62 - t50 * t61) + t12 * t66)
-                - t58 * t65 - t8 * t67) + (t51 * (t7 * t21) + t10 * t53 * t56));
-    let t69 = t21 * t52;
-    let t70 = t5 * t69;
-    let t71 = t10 * t60;
-    let t72 = t6 * t71;
-    let t73 = t5 * t71;
-    let t74 = u2 * (-(t54 * t72) - t73)
-        + (t56 * (t21 * t53)
-            + u3
-                * (t9 * t70
-                    + (t23 * t66 + (t7 * (t57 * t70 + t50 * t71 - t9 * t72) + t8 * t73))
-                    - t65 * t69)) - t51 * (t7 * t10);
-    let t75 = t35
-        * (t32 * t68
-            + (t7 * (t0 * g - t46 * (t1 * t5))
-                + T::lit(0.25) * (t1 * (t48 - (t17 * t49 - t48)))) - t31 * t74);
-    let t76 = u1 * t47;
-    let t77 = u1 * u3;
-    let t78 = t77 * (t64 - t63);
-    let t79 = t35
-        * (-(m * (t74 * (t24 + t22 * t54) + t68 * (t15 + t11 * t54)))
-            - t78 * (t1 * T::lit(0.5)));
-    let t80 = (-(t28 * t74) - t20 * t68 - T::lit(0.25) * (t1 * (t76 + (t76 - t17 * t77)))
-        - t39 * t78 - t37 * t75 - t42 * t79) * (T::lit(1.0) / (t38 - t43));
+    let t61 = t60 * t5;
+    let t62 = t60 * t4;
+    let t63 = t48 * t5;
+    let t64 = t61 * t8;
+    let t65 = t61 * t6;
+    let t66 = u1 * t46 * t7 - u1 * t6 * t9 - u1 * t7 * t57;
+    let t67 = t59 * t6;
+    let t68 = t62 * t6;
+    let t69 = t62 * t8;
+    let t70 = t63 * t6;
+    let t71 = t50 * t46 * t47 + u2 * (-(t64 * t47) - t65)
+        + u3
+            * (t61 * t46 * t7 + t67 * t13 + t14 * t66 + t65 * t9
+                + T::lit(2.0) * (t67 * t7 * t9) - t59 * t46 * t47 - t59 - t64 * t7 * t13
+                - t59 * t16 * t57) + T::lit(2.0) * t50;
+    let t72 = t71 - t52 * t5 * t46 * t7 - t54 * t5 * t7;
+    let t73 = t52 * t4 * t46 * t7 + t55 * t46 * t47 + t54 * t4 * t7
+        + u2 * (t68 + t69 * t47)
+        + u3
+            * (t69 * t7 * t13 + t70 * t13 + t22 * t66 + T::lit(2.0) * (t70 * t7 * t9)
+                - t62 * t46 * t7 - t63 * t46 * t47 - t63 - t68 * t9 - t63 * t16 * t57)
+        + T::lit(2.0) * t55;
+    let t74 = t58 * t46 * t47 + t58 - t58 * t57;
+    let t75 = t41
+        * (t28 * g * t7 + t32 * t73
+            + T::lit(0.25) * (t0 * u3 * t56 - t0 * (t51 * t8 * t7 - u3 * t56))
+            - t30 * t72 - t0 * t53 * t6 * t7);
+    let t76 = t41
+        * (-(T::lit(0.5) * (t0 * t74)) - m * (t10 * t47 + t17) * t72
+            - m * (t20 + t11 * t47) * t73);
+    let t77 = -(T::lit(0.25) * (t0 * u1 * t56 + t0 * (u1 * t56 - t58 * t8 * t7)))
+        - T::lit(0.5) * (t27 * t74) - t35 * t72 - t36 * t73 - t37 * t72 - t38 * t73
+        - T::lit(0.8) * (t75 * t33);
+    let t78 = t77 - T::lit(0.6666666666666666) * (t76 * t34);
+    let t79 = T::lit(1.0) / (t39 - t42 - t43);
     Ok([
-        T::lit(0.8) * (t75 - t36 * t80),
-        T::lit(0.6666666666666666) * (t79 - t41 * t80),
-        t80,
+        T::lit(0.8) * (t75 - t41 * t33 * t79 * t78),
+        T::lit(0.6666666666666666) * (t76 - t41 * t34 * t79 * t78),
+        t79 * t78,
     ])
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -438,19 +435,19 @@ pub fn dependent_speeds<T: Real>(
             index: 0,
         });
     }
-    let t2 = R * q1.cos();
-    let t3 = q2.sin();
-    let t4 = t3 * t3;
-    let t5 = t0 * t0;
-    let t6 = t2 * t5;
-    let t7 = T::lit(1.0) / t0;
-    let t8 = q2.tan();
-    let t9 = t7 - t3 * t8 - t7;
-    let t10 = R * q1.sin();
-    let t11 = t5 * t10;
+    let t2 = q2.sin();
+    let t3 = T::lit(1.0) / t0;
+    let t4 = q2.tan();
+    let t5 = R * q1.cos();
+    let t6 = R * q1.sin();
+    let t7 = t2 * t2;
+    let t8 = t0 * t0;
+    let t9 = t5 * t8;
+    let t10 = t3 - t2 * t4;
+    let t11 = t6 * t8;
     Ok([
-        u2 * (t2 * t4 + t6) + u3 * (t9 * (t2 * t3) - t6 * t8),
-        u2 * (t11 + t4 * t10) + u3 * (t9 * (t3 * t10) - t8 * t11),
+        u2 * (t5 * t7 + t9) + u3 * (t5 * t2 * t10 - t5 * t3 * t2 - t9 * t4),
+        u2 * (t11 + t6 * t7) + u3 * (t6 * t2 * t10 - t6 * t3 * t2 - t11 * t4),
     ])
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
@@ -466,296 +463,300 @@ pub fn jacobian_state<T: Real>(
     let [q1, q2, _, _, _] = *q;
     let [u1, u2, u3] = *u;
     let [m, R, g] = *params;
-    let t0 = m * R;
-    let t1 = R * t0;
-    let t2 = t1 - t1 * T::pivot_tolerance();
-    let t3 = T::lit(1.25) * t2;
-    if !T::positive(t3) {
+    let t0 = m * (R * R);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    let t2 = T::lit(1.25) * t1;
+    if !T::positive(t2) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t4 = t2 * T::lit(1.5);
-    if !T::positive(t4) {
+    let t3 = T::lit(1.5) * t1;
+    if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t5 = q2.cos();
-    let t6 = T::lit(1.0) / t5;
+    let t4 = q1.cos();
+    let t5 = q1.sin();
+    let t6 = q2.cos();
     let t7 = q2.sin();
-    let t8 = q2.tan();
-    let t9 = t6 - t7 * t8;
-    let t10 = q1.sin();
-    let t11 = R * t10;
-    let t12 = t7 * t11;
-    let t13 = t9 * t12;
-    let t14 = t5 * t5;
-    let t15 = t11 * t14;
-    let t16 = t8 * t15;
-    let t17 = t13 - t16;
-    let t18 = t6 * t11;
-    let t19 = t7 * t18;
-    let t20 = t16 - t13;
-    let t21 = -t19 - t20;
-    let t22 = m * t21;
-    let t23 = t6 * t7;
-    let t24 = t0 * t10;
-    let t25 = t22 + t23 * t24;
-    let t26 = q1.cos();
-    let t27 = R * t26;
-    let t28 = t7 * t27;
-    let t29 = t14 * t27;
-    let t30 = t9 * t28 - t8 * t29;
-    let t31 = t6 * t27;
-    let t32 = t7 * t31;
-    let t33 = t30 - t32;
-    let t34 = m * t33;
-    let t35 = t0 * t26;
-    let t36 = t23 * t35;
-    let t37 = t34 + t36;
-    let t38 = t23 - t8;
-    let t39 = t1 * (T::lit(0.25) + t38 * (T::lit(0.5) * t38)) + (t17 * t25 + t30 * t37);
-    let t40 = t5 * t24;
-    let t41 = t5 * t35;
-    let t42 = t33 * t40 - t21 * t41;
-    let t43 = T::lit(1.0) / R;
-    let t44 = t43 * (T::lit(1.0) / m * t43);
-    let t45 = t42 * t44;
-    let t46 = t42 * T::lit(0.8);
-    let t47 = t39 - t45 * t46;
-    let t48 = t1 * t38;
-    let t49 = T::lit(0.5) * t48;
-    let t50 = t49 + (t33 * t35 + (t1 * t23 + t21 * t24));
-    let t51 = t44 * t50;
-    let t52 = t50 * T::lit(0.6666666666666666);
-    let t53 = t51 * t52;
-    let t54 = t47 - T::pivot_tolerance() * t39 - t53;
-    if !T::positive(t54) {
+    let t8 = T::lit(1.0) / t6;
+    let t9 = q2.tan();
+    let t10 = R * t4;
+    let t11 = t10 * t8;
+    let t12 = t11 * t7;
+    let t13 = R * t5;
+    let t14 = t13 * t8;
+    let t15 = t14 * t7;
+    let t16 = t8 * t7 - t9;
+    let t17 = t8 - t7 * t9;
+    let t18 = t10 * t7;
+    let t19 = t18 * t17;
+    let t20 = t6 * t6;
+    let t21 = t10 * t20;
+    let t22 = t21 * t9;
+    let t23 = t19 - t12 - t22;
+    let t24 = t13 * t20;
+    let t25 = t24 * t9;
+    let t26 = t13 * t7;
+    let t27 = t26 * t17;
+    let t28 = t27 - t15 - t25;
+    let t29 = t19 - t22;
+    let t30 = t27 - t25;
+    let t31 = t0 * t16;
+    let t32 = m * R;
+    let t33 = t32 * t5;
+    let t34 = t33 * t6;
+    let t35 = t32 * t4;
+    let t36 = t35 * t6;
+    let t37 = t34 * t23 - t36 * t28;
+    let t38 = T::lit(0.5) * t31 + t35 * t23 + t33 * t28 + t0 * t8 * t7;
+    let t39 = t35 * t8 * t7;
+    let t40 = t33 * t8 * t7;
+    let t41 = m * t23;
+    let t42 = m * t28;
+    let t43 = T::lit(0.25) * t0 + T::lit(0.5) * (t0 * (t16 * t16)) + t39 * t29
+        + t40 * t30 + t41 * t29 + t42 * t30;
+    let t44 = T::lit(1.0) / R;
+    let t45 = T::lit(1.0) / m * (t44 * t44);
+    let t46 = T::lit(0.8) * (t45 * (t37 * t37));
+    let t47 = T::lit(0.6666666666666666) * (t45 * (t38 * t38));
+    let t48 = t43 - t43 * T::pivot_tolerance() - t46 - t47;
+    if !T::positive(t48) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t55 = t5.abs() - T::singular_tolerance();
-    if !T::positive(t55) {
+    let t49 = t6.abs() - T::singular_tolerance();
+    if !T::positive(t49) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t56 = t6 * t6;
-    let t57 = u3 * t56;
-    let t58 = t8 * t8;
-    let t59 = T::lit(1.0) + t58;
-    let t60 = u3 * t59;
-    let t61 = t7 * t7;
-    let t62 = t11 * t61;
-    let t63 = -t15 - t62;
-    let t64 = t19 + t20;
-    let t65 = t5 * t27;
-    let t66 = t8 * T::lit(2.0);
-    let t67 = t9 + t7 * t66;
-    let t68 = t7 * (t56 - t59) - t5 * t8;
-    let t69 = t65 * t67 + t28 * t68;
-    let t70 = t29 * t59;
-    let t71 = t27 * t56;
-    let t72 = t69 - t27 - t70 - t61 * t71;
-    let t73 = u3 * t72;
-    let t74 = t29 + t27 * t61;
-    let t75 = t5 * t11;
-    let t76 = t67 * t75 + t12 * t68;
-    let t77 = t15 * t59;
-    let t78 = t11 * t56;
-    let t79 = t76 - t11 - t77 - t61 * t78;
-    let t80 = u3 * t79;
-    let t81 = t15 + t62;
-    let t82 = t56 * u1;
-    let t83 = t5 * u1;
-    let t84 = t7 * u1;
-    let t85 = t7 * t82 - t8 * t83 - t59 * t84;
-    let t86 = R * u1;
-    let t87 = t10 * t86;
-    let t88 = t5 * t87;
-    let t89 = t7 * t88;
-    let t90 = R * u3;
-    let t91 = t26 * t90;
-    let t92 = t5 * t91;
-    let t93 = t14 * t87;
-    let t94 = t6 * t91;
-    let t95 = t7 * t94;
-    let t96 = t12 * t85 + t66 * t89 - (t8 * t92 + t59 * t93 - (t9 * t95 + t9 * t88));
-    let t97 = t56 * t61;
-    let t98 = t56 * t91;
-    let t99 = t87 + t7 * t98;
-    let t100 = t87 * t97 + t99;
-    let t101 = t61 * t94;
-    let t102 = t92 + t101;
-    let t103 = u3 * u3;
-    let t104 = R * t103;
-    let t105 = t26 * t104;
-    let t106 = u3 * t86;
-    let t107 = t10 * t106;
-    let t108 = u1 * u1;
-    let t109 = R * t108;
-    let t110 = t26 * t109;
-    let t111 = t105 * (t7 * t56) + t97 * t107 + (t7 * t110 + T::lit(2.0) * t107);
-    let t112 = t111 + (u3 * (t96 - t100) + u2 * t102);
-    let t113 = t112 + (u2 * (-t92 - t101) + u3 * (t100 - t96) - t111);
-    let t114 = t17 + t20;
-    let t115 = t26 * t106;
-    let t116 = t10 * t104;
-    let t117 = t10 * t109;
-    let t118 = t10 * t90;
-    let t119 = t5 * t118;
-    let t120 = t26 * t86;
-    let t121 = t5 * t120;
-    let t122 = t7 * t121;
-    let t123 = t6 * t118;
-    let t124 = t7 * t123;
-    let t125 = t14 * t120;
-    let t126 = t8 * t119 + t66 * t122
-        + (t9 * t121 + t28 * t85 - (t9 * t124 + t59 * t125));
-    let t127 = t56 * t118;
-    let t128 = t120 - t7 * t127;
-    let t129 = -(t61 * t123) - t119;
-    let t130 = u2 * t129 + (t115 * (T::lit(2.0) + t97) + u3 * (t126 - t97 * t120 - t128))
-        - t7 * (t56 * t116 + t117);
-    let t131 = u2 - t8 * u3;
-    let t132 = t23 * u3;
-    let t133 = t131 + t132;
-    let t134 = t1 * u1;
-    let t135 = u3 * u1;
-    let t136 = t23 * t135;
-    let t137 = t135 + t97 * t135;
-    let t138 = t137 - t59 * t135;
-    let t139 = t0 * g;
-    let t140 = t1 * t108;
-    let t141 = t1 * u3;
-    let t142 = t44
-        * (t41 * t112
-            + (t7 * (t139 - t5 * t140)
-                + T::lit(0.25) * (t133 * t141 - t1 * (t23 * t103 - u3 * t133)))
-            - t40 * t130);
-    let t143 = t1 * t138;
-    let t144 = m * t74;
-    let t145 = m * t81;
-    let t146 = t44 * (-(T::lit(0.5) * t143) - t130 * t144 - t112 * t145);
-    let t147 = -(t37 * t130) - t25 * t112
-        - T::lit(0.25) * (t133 * t134 + t1 * (u1 * t133 - t136)) - t49 * t138
-        - t46 * t142 - t52 * t146;
-    let t148 = T::lit(1.0) / (t47 - t53);
-    let t149 = t147 * t148;
-    let t150 = -(t40 * t113) - t40 * t114 * t149;
-    let t151 = t45 * t148;
-    let t152 = t22 + m * t64;
-    let t153 = T::lit(0.8) * (t142 - t147 * t151);
-    let t154 = t21 + t64;
-    let t155 = t51 * t148;
-    let t156 = T::lit(0.6666666666666666) * (t146 - t147 * t155);
-    let t157 = t45 * T::lit(0.8);
-    let t158 = t51 * T::lit(0.6666666666666666);
-    let t159 = -(t130 * (t145 + m * t63)) - t113 * t144 - t149 * (t35 * t114);
-    let t160 = -(t36 * t113) - t130 * t152 - t34 * t113 - t153 * (t40 * t154)
-        - t156 * (t35 * t154) - t149 * (t20 * t37 + (t30 * t152 + t17 * t37))
-        - t150 * t157 - t158 * t159;
-    let t161 = u3 + t57 * t61 - t60;
-    let t162 = t7 * t24;
-    let t163 = t6 * t56;
-    let t164 = t7 * t61;
-    let t165 = t163 * t164;
-    let t166 = t23 + t165;
-    let t167 = t61 * t163;
-    let t168 = t91 - t7 * t87;
-    let t169 = t61 * t98;
-    let t170 = t6 * u1;
-    let t171 = t8 * t84;
-    let t172 = t170 + t171 - T::lit(2.0) * (t59 * (t83 + t171) - u1 * t167);
-    let t173 = t7 * t91;
-    let t174 = t8 * t61;
-    let t175 = t8 * t93;
-    let t176 = T::lit(2.0) * (t107 * t166 + t105 * t167)
-        + u3
-            * (t8 * t173
-                + (t75 * t85
-                    + (t12 * t172
-                        + (t68 * (t88 + t95)
-                            + (t9 * (t168 + t169) + t59 * (t89 * T::lit(4.0) - t92)))))
-                - t94
-                - T::lit(2.0)
-                    * (t91 * t167 + (t87 * (t165 + (t23 + t174)) + t59 * t175) - t175));
-    let t177 = t5 * t110 + (t6 * t105 + (u2 * (t173 + t98 * t164) + t176));
-    let t178 = t7 * t35;
-    let t179 = t61 * t127;
-    let t180 = t118 + t7 * t120;
-    let t181 = t8 * t125;
-    let t182 = t7 * t118;
-    let t183 = u3
-        * (t123
-            + (t65 * t85
-                + (t28 * t172
-                    + (t59 * (t119 + t122 * T::lit(4.0)) + t68 * (t121 - t124))))
-            - t9 * (t179 + t180)
+    let t50 = u3 * t9;
+    let t51 = u3 * t8 * t7;
+    let t52 = t13 * t6;
+    let t53 = t10 * t6;
+    let t54 = t32 * g;
+    let t55 = t8 * t8;
+    let t56 = t7 * t7;
+    let t57 = R * u1;
+    let t58 = t57 * u3;
+    let t59 = t58 * t4;
+    let t60 = u3 * u3;
+    let t61 = R * t60;
+    let t62 = t61 * t5;
+    let t63 = u1 * u1;
+    let t64 = R * t63;
+    let t65 = t64 * t5;
+    let t66 = t61 * t4;
+    let t67 = t66 * t55 * t7;
+    let t68 = t58 * t5;
+    let t69 = t68 * t55 * t56;
+    let t70 = t64 * t4;
+    let t71 = t70 * t7;
+    let t72 = u2 + t51 - t50;
+    let t73 = t9 * t9;
+    let t74 = t73 + T::lit(1.0);
+    let t75 = u1 * u3;
+    let t76 = t75 * t55 * t56;
+    let t77 = t75 * t8 * t7;
+    let t78 = t0 * u1;
+    let t79 = t0 * t72;
+    let t80 = t0 * u3;
+    let t81 = t10 * t56 + t21;
+    let t82 = t13 * t56;
+    let t83 = -t24 - t82;
+    let t84 = t24 + t82;
+    let t85 = t15 + t25 - t27;
+    let t86 = u1 * t55;
+    let t87 = t57 * t4;
+    let t88 = R * u3;
+    let t89 = t88 * t5;
+    let t90 = t89 * t55;
+    let t91 = t90 * t7;
+    let t92 = t88 * t4;
+    let t93 = t92 * t55;
+    let t94 = t93 * t7;
+    let t95 = t57 * t5;
+    let t96 = t95 * t55 * t56;
+    let t97 = t89 * t8;
+    let t98 = t89 * t6;
+    let t99 = -(t97 * t56) - t98;
+    let t100 = u1 * t6;
+    let t101 = u1 * t7;
+    let t102 = t86 * t7 - t100 * t9 - t101 * t74;
+    let t103 = t87 * t6;
+    let t104 = t103 * t17;
+    let t105 = t18 * t102;
+    let t106 = t97 * t7;
+    let t107 = t106 * t17;
+    let t108 = t87 * t20;
+    let t109 = t108 * t74;
+    let t110 = t98 * t9;
+    let t111 = t103 * t7;
+    let t112 = T::lit(2.0) * (t111 * t9);
+    let t113 = t92 * t6;
+    let t114 = t92 * t8;
+    let t115 = t114 * t56;
+    let t116 = t113 + t115;
+    let t117 = t113 * t9;
+    let t118 = t95 * t20;
+    let t119 = t118 * t74;
+    let t120 = t95 * t6;
+    let t121 = t120 * t7;
+    let t122 = t114 * t7;
+    let t123 = t122 * t17;
+    let t124 = t120 * t17;
+    let t125 = t26 * t102;
+    let t126 = T::lit(2.0) * (t121 * t9);
+    let t127 = t59 * t55 * t56 + u2 * t99
+        + u3 * (t91 + t104 + t105 + t110 + t112 - t87 * t55 * t56 - t87 - t107 - t109)
+        + T::lit(2.0) * t59 - t62 * t55 * t7 - t65 * t7;
+    let t128 = T::lit(2.0) * t68;
+    let t129 = t67 + t69 + t71 + u2 * t116
+        + u3 * (t123 + t124 + t125 + t126 - t94 - t96 - t95 - t117 - t119) + t128;
+    let t130 = t0 * t63;
+    let t131 = t76 + t75 - t75 * t74;
+    let t132 = t0 * t131;
+    let t133 = m * t81;
+    let t134 = m * t84;
+    let t135 = t45
+        * (t54 * t7 + t36 * t129
+            + T::lit(0.25) * (t80 * t72 - t0 * (t60 * t8 * t7 - u3 * t72)) - t34 * t127
+            - t130 * t6 * t7);
+    let t136 = t45 * (-(T::lit(0.5) * t132) - t133 * t127 - t134 * t129);
+    let t137 = -(T::lit(0.25) * (t78 * t72 + t0 * (u1 * t72 - t77)))
+        - T::lit(0.5) * (t31 * t131) - t39 * t127 - t40 * t129 - t41 * t127 - t42 * t129
+        - T::lit(0.8) * (t135 * t37);
+    let t138 = t137 - T::lit(0.6666666666666666) * (t136 * t38);
+    let t139 = T::lit(1.0) / (t43 - t46 - t47);
+    let t140 = t45 * t38;
+    let t141 = t140 * t139;
+    let t142 = T::lit(0.6666666666666666) * (t136 - t141 * t138);
+    let t143 = t45 * t37;
+    let t144 = t143 * t139;
+    let t145 = T::lit(0.8) * (t135 - t144 * t138);
+    let t146 = u2 * (-t113 - t115)
+        + u3 * (t94 + t96 + t95 + t117 + t119 - t123 - t124 - t125 - t126) - t67 - t69
+        - t71;
+    let t147 = t146 - t128;
+    let t148 = t25 - t27;
+    let t149 = m * t85;
+    let t150 = t139 * t138;
+    let t151 = -(t34 * t129) - t34 * t147 - t150 * (t34 * t30 + t34 * t148);
+    let t152 = -(m * t83 * t127) - t133 * t147 - t133 * t129 - t134 * t127
+        - t150 * (t35 * t148 + t35 * t30);
+    let t153 = -(t39 * t147) - t39 * t129 - t149 * t127 - t41 * t147 - t41 * t129
+        - t42 * t127 - t145 * (t34 * t85 + t34 * t28) - t142 * (t35 * t85 + t35 * t28)
+        - t150
+            * (t39 * t148 + t39 * t30 + t149 * t29 + t41 * t148 + t41 * t30 + t42 * t29)
+        - T::lit(0.8) * (t143 * t151) - T::lit(0.6666666666666666) * (t140 * t152);
+    let t154 = u3 * t74;
+    let t155 = u3 * t55;
+    let t156 = t8 * t55;
+    let t157 = t7 * t56;
+    let t158 = u3 + t155 * t56 - t154;
+    let t159 = t55 * t7 - t6 * t9 - t7 * t74;
+    let t160 = u1 * t8;
+    let t161 = t89 * t7;
+    let t162 = t101 * t9;
+    let t163 = t160 + t162 - T::lit(2.0) * (t100 * t74 + t162 * t74 - u1 * t156 * t56);
+    let t164 = t87 * t7;
+    let t165 = t90 * t56;
+    let t166 = t108 * t9;
+    let t167 = t97 + t103 * t159 + t53 * t102 + t18 * t163 + t98 * t74
+        + T::lit(4.0) * (t111 * t74)
+        - T::lit(2.0)
+            * (t87 * t156 * t157 + t87 * t8 * t7 + t166 * t74 + t87 * t56 * t9
+                - t89 * t156 * t56 - t166) - t164 * t17 - t165 * t17 - t89 * t17
+        - t106 * t159;
+    let t168 = t92 * t7;
+    let t169 = t118 * t9;
+    let t170 = t93 * t56;
+    let t171 = t95 * t7;
+    let t172 = u3
+        * (t168 * t9 + t170 * t17 + t92 * t17 + t122 * t159 + t120 * t159 + t52 * t102
+            + t26 * t163 + T::lit(4.0) * (t121 * t74) - t114 - t113 * t74 - t171 * t17
             - T::lit(2.0)
-                * (t120 * (t23 + (t165 + t174)) + t59 * t181 - t118 * t167 - t181)
-            - t8 * t182) + u2 * (-(t127 * t164) - t182);
-    let t184 = T::lit(2.0) * (t115 * t166 - t116 * t167) + t183 - t6 * t116 - t5 * t117;
-    let t185 = t69 - t70;
-    let t186 = t76 - t77;
-    let t187 = t41 * t177
-        + (t5 * t139
-            + (t130 * t162
-                + (t140 * (t61 - t14)
-                    + T::lit(0.25)
-                        * (t141 * t161 - t1 * (t103 + t97 * t103 - u3 * t161)))))
-        - t112 * t178 - t40 * t184
-        - t149 * (t17 * t178 + t40 * t185 - t41 * t186 - t30 * t162);
-    let t188 = t35 + t35 * t97 + m * t72;
-    let t189 = t24 + t24 * t97 + m * t79;
-    let t190 = t97 - t58;
-    let t191 = T::lit(2.0) * (t136 + t135 * (t165 - t8 * t59));
-    let t192 = t1 * T::lit(0.5);
-    let t193 = t190 * t192;
-    let t194 = -(t191 * t192) - t144 * t184 - t145 * t177
-        - t149 * (t193 + (t24 * t186 + t35 * t185));
-    let t195 = -(t130 * t188) - t112 * t189 - t37 * t184 - t25 * t177
-        - T::lit(0.25) * (t134 * t161 + t1 * (u1 * t161 - t137))
-        - T::lit(0.5) * (t143 * t190 + t48 * t191)
-        - t153 * (t40 * t72 + t21 * t178 - t33 * t162 - t41 * t79)
-        - t156 * (t35 * t72 + (t1 + (t24 * t79 + (t193 + t1 * t97))))
-        - t149 * (t48 * t190 + (t37 * t185 + (t25 * t186 + (t17 * t189 + t30 * t188))))
-        - t157 * t187 - t158 * t194;
-    let t196 = t80 + (t179 + T::lit(2.0) * t180);
-    let t197 = t73 + (t169 + T::lit(2.0) * t168);
-    let t198 = t41 * t196 - t40 * t197 - t134 * (t5 * (t7 * T::lit(2.0)));
-    let t199 = t1 * t133;
-    let t200 = -(t161 * t192) - t144 * t197 - t145 * t196;
-    let t201 = -(t37 * t197) - t25 * t196 - T::lit(0.25) * (t199 + t1 * t131)
-        - t49 * t161 - t157 * t198 - t158 * t200;
-    let t202 = t41 * t102 + T::lit(0.5) * t141 - t40 * t129;
-    let t203 = -(t129 * t144) - t102 * t145;
-    let t204 = -(t37 * t129) - t25 * t102 - T::lit(0.5) * t134 - t157 * t202
-        - t158 * t203;
-    let t205 = t99
-        + (t96 + (u3 * (t9 * t32 - t7 * t71 - t8 * t65) + u2 * (t65 + t31 * t61)));
-    let t206 = t128
-        + (t126 + (u3 * (t7 * t78 + t8 * t75 - t9 * t19) + u2 * (-t75 - t18 * t61)));
-    let t207 = t41 * t205
-        + T::lit(0.25) * (t199 + t38 * t141 - t1 * (t132 - t131 - t38 * u3))
-        - t40 * t206;
-    let t208 = u1 + t61 * t82 - t59 * u1;
-    let t209 = -(t192 * t208) - t144 * t206 - t145 * t205;
-    let t210 = -(t37 * t206) - t25 * t205
-        - T::lit(0.25) * (t38 * t134 + t1 * (t38 * u1 - t7 * t170)) - t49 * t208
-        - t157 * t207 - t158 * t209;
+                * (t92 * t156 * t56 + t95 * t156 * t157 + t95 * t8 * t7 + t169 * t74
+                    + t95 * t56 * t9 - t169));
+    let t173 = T::lit(2.0) * (t59 * t156 * t157 + t59 * t8 * t7 - t62 * t156 * t56)
+        + u2 * (-(t90 * t157) - t161) + u3 * (t167 - t161 * t9) - t62 * t8 - t65 * t6;
+    let t174 = t66 * t8 + t70 * t6 + u2 * (t168 + t93 * t157) + t172
+        + T::lit(2.0) * (t66 * t156 * t56 + t68 * t156 * t157 + t68 * t8 * t7);
+    let t175 = t35 * t7;
+    let t176 = t33 * t7;
+    let t177 = t21 * t74;
+    let t178 = t24 * t74;
+    let t179 = t53 * t17 + t18 * t159 + T::lit(2.0) * (t53 * t7 * t9);
+    let t180 = t179 - t177;
+    let t181 = t52 * t17 + t26 * t159 + T::lit(2.0) * (t52 * t7 * t9);
+    let t182 = t181 - t178;
+    let t183 = T::lit(2.0) * (t77 + t75 * t156 * t157 - t75 * t9 * t74);
+    let t184 = t55 * t56 - t73;
+    let t185 = T::lit(0.5) * (t0 * t184);
+    let t186 = t10 * t55;
+    let t187 = t13 * t55;
+    let t188 = t179 - t10 - t177 - t186 * t56;
+    let t189 = t181 - t13 - t178 - t187 * t56;
+    let t190 = t35 * t55 * t56;
+    let t191 = t33 * t55 * t56;
+    let t192 = t54 * t6 + t36 * t174 + t176 * t127 + t130 * t56
+        + T::lit(0.25) * (t80 * t158 - t0 * (t60 * t55 * t56 + t60 - u3 * t158))
+        - t175 * t129 - t34 * t173 - t130 * t20
+        - t150 * (t175 * t30 + t34 * t180 - t36 * t182 - t176 * t29);
+    let t193 = -(T::lit(0.5) * (t0 * t183)) - t133 * t173 - t134 * t174
+        - t150 * (t185 + t35 * t180 + t33 * t182);
+    let t194 = -(T::lit(0.25) * (t78 * t158 + t0 * (u1 * t158 - t76 - t75)))
+        - T::lit(0.5) * (t132 * t184 + t31 * t183) - t190 * t127 - t35 * t127
+        - t39 * t173 - t191 * t129;
+    let t195 = t194 - t33 * t129 - t40 * t174 - m * t127 * t188 - t41 * t173
+        - m * t129 * t189 - t42 * t174
+        - t145 * (t34 * t188 + t175 * t28 - t176 * t23 - t36 * t189)
+        - t142 * (t0 + t35 * t188 + t33 * t189 + t0 * t55 * t56 + t185)
+        - t150
+            * (t35 * t29 + t33 * t30 + t31 * t184 + t190 * t29 + t39 * t180 + t191 * t30
+                + t40 * t182 + m * t29 * t188 + t41 * t180 + m * t30 * t189
+                + t42 * t182);
+    let t196 = t195 - T::lit(0.8) * (t143 * t192)
+        - T::lit(0.6666666666666666) * (t140 * t193);
+    let t197 = u3 * t188;
+    let t198 = u3 * t189;
+    let t199 = t170 + t197 + T::lit(2.0) * (t92 - t171);
+    let t200 = t165 + t198 + T::lit(2.0) * (t89 + t164);
+    let t201 = t36 * t200 - t34 * t199 - T::lit(2.0) * (t78 * t6 * t7);
+    let t202 = -(T::lit(0.5) * (t0 * t158)) - t133 * t199 - t134 * t200;
+    let t203 = -(T::lit(0.25) * (t79 + t0 * (u2 - t50))) - T::lit(0.5) * (t31 * t158)
+        - t39 * t199 - t40 * t200 - t41 * t199 - t42 * t200 - T::lit(0.8) * (t143 * t201)
+        - T::lit(0.6666666666666666) * (t140 * t202);
+    let t204 = T::lit(0.5) * t80 + t36 * t116 - t34 * t99;
+    let t205 = -(t133 * t99) - t134 * t116;
+    let t206 = -(T::lit(0.5) * t78) - t39 * t99 - t40 * t116 - t41 * t99 - t42 * t116
+        - T::lit(0.8) * (t143 * t204) - T::lit(0.6666666666666666) * (t140 * t205);
+    let t207 = t87 + t104 + t105 + t110 + u2 * (-t52 - t14 * t56)
+        + u3 * (t187 * t7 + t52 * t9 - t15 * t17) + t112 - t91 - t107 - t109;
+    let t208 = t94 + t95 + t123 + t124 + t125 + u2 * (t53 + t11 * t56)
+        + u3 * (t12 * t17 - t186 * t7 - t53 * t9) + t126 - t117 - t119;
+    let t209 = T::lit(0.25) * (t79 + t80 * t16 - t0 * (t50 + t51 - u2 - u3 * t16))
+        + t36 * t208 - t34 * t207;
+    let t210 = u1 + t86 * t56 - u1 * t74;
+    let t211 = -(T::lit(0.5) * (t0 * t210)) - t133 * t207 - t134 * t208;
+    let t212 = -(T::lit(0.25) * (t78 * t16 + t0 * (u1 * t16 - t160 * t7)))
+        - T::lit(0.5) * (t31 * t210) - t39 * t207 - t40 * t208 - t41 * t207 - t42 * t208
+        - T::lit(0.8) * (t143 * t209);
+    let t213 = t212 - T::lit(0.6666666666666666) * (t140 * t211);
     Ok([
         [
             T::lit(0.0),
-            t7 * t57,
+            t155 * t7,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t6,
+            t8,
         ],
         [
             T::lit(0.0),
@@ -769,63 +770,63 @@ pub fn jacobian_state<T: Real>(
         ],
         [
             T::lit(0.0),
-            -t60,
+            -t154,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
-            -t8,
+            -t9,
         ],
         [
-            u2 * t63 + u3 * t64,
-            t73,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t74,
-            t33,
-        ],
-        [
-            u2 * t74 + t33 * u3,
-            t80,
+            u2 * t83 + u3 * t85,
+            t197,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             t81,
-            t21,
+            t23,
         ],
         [
-            T::lit(0.8) * (t44 * t150 - t151 * t160),
-            T::lit(0.8) * (t44 * t187 - t151 * t195),
+            u2 * t81 + u3 * t23,
+            t198,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            T::lit(0.8) * (t44 * t198 - t151 * t201),
-            T::lit(0.8) * (t44 * t202 - t151 * t204),
-            T::lit(0.8) * (t44 * t207 - t151 * t210),
+            T::lit(0.0),
+            t84,
+            t28,
         ],
         [
-            T::lit(0.6666666666666666) * (t44 * t159 - t155 * t160),
-            T::lit(0.6666666666666666) * (t44 * t194 - t155 * t195),
+            T::lit(0.8) * (t45 * t151 - t144 * t153),
+            T::lit(0.8) * (t45 * t192 - t144 * t196),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            T::lit(0.6666666666666666) * (t44 * t200 - t155 * t201),
-            T::lit(0.6666666666666666) * (t44 * t203 - t155 * t204),
-            T::lit(0.6666666666666666) * (t44 * t209 - t155 * t210),
+            T::lit(0.8) * (t45 * t201 - t144 * t203),
+            T::lit(0.8) * (t45 * t204 - t144 * t206),
+            T::lit(0.8) * (t45 * t209 - t144 * t213),
         ],
         [
-            t148 * t160,
-            t148 * t195,
+            T::lit(0.6666666666666666) * (t45 * t152 - t141 * t153),
+            T::lit(0.6666666666666666) * (t45 * t193 - t141 * t196),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t148 * t201,
-            t148 * t204,
-            t148 * t210,
+            T::lit(0.6666666666666666) * (t45 * t202 - t141 * t203),
+            T::lit(0.6666666666666666) * (t45 * t205 - t141 * t206),
+            T::lit(0.6666666666666666) * (t45 * t211 - t141 * t213),
+        ],
+        [
+            t139 * t153,
+            t139 * t196,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t139 * t203,
+            t139 * t206,
+            t139 * t213,
         ],
     ])
 }

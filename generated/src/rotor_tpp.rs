@@ -118,133 +118,144 @@ pub fn forcing<T: Real>(
     let [gamma, epsilon, kbeta, K1, mbeta, _, _] = *params;
     let [mu, mu_y, lambda, theta0, theta_t, A1s, B1s, p_bar, q_bar, pdot_bar, qdot_bar,
     nz_bar] = *inputs;
-    let t0 = epsilon * epsilon;
-    let t1 = t0 * t0;
-    let t2 = gamma * epsilon;
-    let t3 = t0 * t2;
-    let t4 = mu * mu;
-    let t5 = mu_y * mu_y;
-    let t6 = gamma * t1;
-    let t7 = t3 * mu;
-    let t8 = t3 * mu_y;
-    let t9 = gamma * t4;
-    let t10 = gamma * t5;
-    let t11 = gamma * mu;
-    let t12 = gamma * mu_y;
-    let t13 = gamma * t0;
-    let t14 = t9 + t4 * t13;
-    let t15 = t10 + t5 * t13;
-    let t16 = t2 * t4;
-    let t17 = t2 * t5;
-    let t18 = t16 + t17;
-    let t19 = t2 * mu_y;
-    let t20 = t2 * mu;
-    let t21 = T::lit(0.041666666666666664) * t6;
-    let t22 = t2 * T::lit(0.3333333333333333) + t21;
-    let t23 = gamma * T::lit(0.125) + t13 * T::lit(0.25) - t22;
-    let t24 = gamma * K1;
-    let t25 = t13 * K1;
-    let t26 = t4 * t24 + t4 * t25;
-    let t27 = t5 * t24 + t5 * t25;
-    let t28 = epsilon * mbeta;
-    let t29 = t2 * K1;
-    let t30 = kbeta + t28 - (T::lit(0.16666666666666666) * t29 - t21 * K1);
-    let t31 = t5 * t29;
-    let t32 = t4 * t29;
-    let t33 = mu_y * t13;
-    let t34 = t33 - t19;
-    let t35 = t12 - t8;
-    let t36 = t3 * K1;
-    let t37 = mu_y * t36;
-    let t38 = mu * t13;
-    let t39 = mu_y * t29;
-    let t40 = mu_y * t24;
-    let t41 = t20 - t38;
-    let t42 = t7 - t11;
-    let t43 = mu * t29;
-    let t44 = mu * t24;
-    let t45 = mu * t36;
-    let t46 = mbeta * nz_bar
-        + (T::lit(0.125)
-            * (theta0 * (t15 + (gamma + t14)) + q_bar * t19 - theta_t * (t2 + t18)
-                - p_bar * t20)
-            + (T::lit(0.16666666666666666)
-                * (gamma * lambda + A1s * t12 - t11 * B1s - t2 * theta0)
-                + (T::lit(0.08333333333333333)
-                    * (p_bar * t11 + (t3 * lambda + (theta_t * (t9 + t10) + t8 * A1s))
-                        - q_bar * t12 - t7 * B1s)
-                    + ((t1 * (T::lit(0.025) * epsilon) + T::lit(0.1)) * (theta_t * gamma)
-                        + T::lit(0.041666666666666664)
-                            * (p_bar * t7 + ((t4 + t5) * (theta_t * t3) + theta0 * t6)
-                                - q_bar * t8)))))
-        - T::lit(0.25) * (t2 * lambda + (theta0 * t18 + A1s * t19) - B1s * t20);
-    let t47 = T::lit(0.08333333333333333) * (theta_t * t6);
-    let t48 = mu_y * t20;
-    let t49 = T::lit(0.25) * t48;
-    let t50 = mu_y * t38 + mu_y * t11;
-    let t51 = mu_y * t43;
-    let t52 = T::lit(0.0625) * (t14 - t15);
-    let t53 = mu_y * t44 - t17 + (t16 + t25 * (mu * mu_y));
-    let t54 = theta0 + lambda;
-    let t55 = T::lit(0.3333333333333333) * (theta0 * t12 - theta_t * t19)
-        + (T::lit(0.25) * (theta_t * t12 + (lambda * (t12 + t33) + B1s * t48))
-            + (T::lit(0.1875) * (A1s * t15)
-                + (T::lit(0.0625) * (A1s * t14)
-                    + (T::lit(0.16666666666666666) * (t2 * (q_bar - A1s) + theta0 * t8)
-                        + (mu_y * t47
-                            + T::lit(0.041666666666666664) * (t6 * (A1s - q_bar)))))))
-        - T::lit(2.0) * (p_bar + (b1_d + p_bar * t28)) - qdot_bar - t28 * qdot_bar;
-    let t56 = t55 - a0_d * (t34 * T::lit(0.5) + T::lit(0.16666666666666666) * t35)
+    let t0 = epsilon * mbeta;
+    let t1 = gamma * epsilon;
+    let t2 = t1 * mu_y;
+    let t3 = t1 * mu;
+    let t4 = t3 * mu_y;
+    let t5 = t1 * K1;
+    let t6 = t5 * mu_y;
+    let t7 = t5 * mu;
+    let t8 = t7 * mu_y;
+    let t9 = gamma * mu_y;
+    let t10 = mu_y * mu_y;
+    let t11 = gamma * t10;
+    let t12 = gamma * mu;
+    let t13 = t12 * mu_y;
+    let t14 = mu * mu;
+    let t15 = gamma * t14;
+    let t16 = gamma * K1;
+    let t17 = t16 * mu_y;
+    let t18 = t16 * t10;
+    let t19 = t16 * mu;
+    let t20 = t19 * mu_y;
+    let t21 = t16 * t14;
+    let t22 = t1 * t10;
+    let t23 = t1 * t14;
+    let t24 = t5 * t10;
+    let t25 = t5 * t14;
+    let t26 = epsilon * epsilon;
+    let t27 = gamma * t26;
+    let t28 = t27 * mu_y;
+    let t29 = t27 * t10;
+    let t30 = t27 * mu;
+    let t31 = t30 * mu_y;
+    let t32 = t27 * t14;
+    let t33 = t27 * K1;
+    let t34 = t33 * t10;
+    let t35 = t33 * mu * mu_y;
+    let t36 = t33 * t14;
+    let t37 = gamma * (epsilon * t26);
+    let t38 = t37 * mu_y;
+    let t39 = t37 * mu;
+    let t40 = t37 * K1;
+    let t41 = t40 * mu_y;
+    let t42 = t40 * mu;
+    let t43 = t26 * t26;
+    let t44 = gamma * t43;
+    let t45 = T::lit(0.3333333333333333) * t1;
+    let t46 = T::lit(0.041666666666666664) * t44;
+    let t47 = T::lit(0.125) * gamma + T::lit(0.25) * t27 - t45 - t46;
+    let t48 = T::lit(0.16666666666666666) * t5;
+    let t49 = T::lit(0.041666666666666664) * (t44 * K1);
+    let t50 = kbeta + t0;
+    let t51 = t28 - t2;
+    let t52 = t9 - t38;
+    let t53 = t3 - t30;
+    let t54 = t39 - t12;
+    let t55 = T::lit(0.25) * t4;
+    let t56 = t18 + t34;
+    let t57 = t21 + t36;
+    let t58 = T::lit(0.0625) * (t15 + t32 - t11 - t29);
+    let t59 = mbeta * nz_bar + T::lit(0.1) * (gamma * theta_t)
+        + T::lit(0.125)
+            * (gamma * theta0 + t11 * theta0 + t15 * theta0 + t2 * q_bar + t29 * theta0
+                + t32 * theta0 - t1 * theta_t - t22 * theta_t - t3 * p_bar
+                - t23 * theta_t);
+    let t60 = t59
+        + T::lit(0.16666666666666666)
+            * (gamma * lambda + t9 * A1s - t12 * B1s - t1 * theta0)
+        + T::lit(0.08333333333333333)
+            * (t11 * theta_t + t12 * p_bar + t15 * theta_t + t37 * lambda + t38 * A1s
+                - t9 * q_bar - t39 * B1s)
+        + T::lit(0.041666666666666664)
+            * (t37 * t10 * theta_t + t39 * p_bar + t37 * t14 * theta_t + t44 * theta0
+                - t38 * q_bar) + T::lit(0.025) * (gamma * (epsilon * t43) * theta_t)
+        - T::lit(0.25)
+            * (t2 * A1s + t1 * lambda + t22 * theta0 + t23 * theta0 - t3 * B1s);
+    let t61 = t60 - a0_d * t47
         - a0
-            * (T::lit(0.16666666666666666) * (t37 - t11)
-                + (T::lit(0.3333333333333333) * t40 + t20 * T::lit(0.25))
-                - t39 * T::lit(0.5) - t7 * T::lit(0.08333333333333333)) - t23 * a1_d
-        - a1
-            * (t49 + (t30 + (t26 * T::lit(0.0625) + t27 * T::lit(0.1875)))
-                - T::lit(0.125) * (t32 + t50 - t24) - t31 * T::lit(0.375))
-        - b1 * (T::lit(0.25) * (t13 + t51) + t52 - T::lit(0.125) * (t53 - gamma) - t22)
-        - T::lit(0.125) * (gamma * q_bar + (B1s * t50 + A1s * (t16 - gamma)))
-        - T::lit(0.5) * (t19 * t54);
-    let t57 = B1s - p_bar;
-    let t58 = T::lit(0.5) * (t20 * t54)
-        + (T::lit(2.0) * (q_bar + (a1_d + q_bar * t28))
-            + (T::lit(0.0625) * (B1s * t15)
-                + (T::lit(0.3333333333333333) * (theta_t * t20 - theta0 * t11)
-                    + (T::lit(0.041666666666666664) * (t6 * t57)
-                        + T::lit(0.1875) * (B1s * t14))))) - pdot_bar - t28 * pdot_bar
-        - a0_d * (t41 * T::lit(0.5) + T::lit(0.16666666666666666) * t42)
+            * (t50 + T::lit(0.125) * (t16 + t18 + t21 + t34 + t36) + t49 - t48
+                - T::lit(0.25) * (t24 + t25) + T::lit(1.0))
+        - a1_d * (T::lit(0.25) * t51 + T::lit(0.08333333333333333) * t52);
+    let t62 = T::lit(0.25) * (t4 * B1s + t9 * theta_t + t9 * lambda + t28 * lambda)
+        + T::lit(0.3333333333333333) * (t9 * theta0 - t2 * theta_t)
+        + T::lit(0.1875) * (t11 * A1s + t29 * A1s)
+        + T::lit(0.0625) * (t15 * A1s + t32 * A1s)
+        + T::lit(0.16666666666666666) * (t1 * q_bar + t38 * theta0 - t1 * A1s)
+        + T::lit(0.041666666666666664) * (t44 * A1s - t44 * q_bar)
+        + T::lit(0.08333333333333333) * (t44 * mu_y * theta_t)
+        - T::lit(2.0) * (b1_d + p_bar + t0 * p_bar);
+    let t63 = t62 - qdot_bar - t0 * qdot_bar
+        - a0_d * (T::lit(0.5) * t51 + T::lit(0.16666666666666666) * t52)
         - a0
-            * (t19 * T::lit(0.25) + t43 * T::lit(0.5)
-                - T::lit(0.16666666666666666) * (t12 + t45)
-                - T::lit(0.3333333333333333) * t44 - t8 * T::lit(0.08333333333333333))
+            * (T::lit(0.25) * t3 + T::lit(0.16666666666666666) * (t41 - t12)
+                + T::lit(0.3333333333333333) * t17 - T::lit(0.5) * t6
+                - T::lit(0.08333333333333333) * t39) - a1_d * t47
         - a1
-            * (T::lit(0.25) * (t51 - t13) + (t22 + t52) - T::lit(0.125) * (gamma + t53));
-    let t59 = t58 - t23 * b1_d
+            * (t50 + t55 + T::lit(0.1875) * t56 + T::lit(0.0625) * t57 + t49 - t48
+                - T::lit(0.125) * (t13 + t25 + t31 - t16) - T::lit(0.375) * t24)
         - b1
-            * (T::lit(0.125) * (t24 + t50 - t31)
-                + (t30 + (t26 * T::lit(0.1875) + t27 * T::lit(0.0625))) - t49
-                - t32 * T::lit(0.375))
-        - T::lit(0.25) * (lambda * (t11 + t38) + theta_t * t11 - A1s * t48)
-        - T::lit(0.125) * (gamma * p_bar + (A1s * t50 + B1s * (t17 - gamma)))
-        - T::lit(0.16666666666666666) * (t2 * t57 + theta0 * t7)
-        - t16 * (B1s * T::lit(0.375));
+            * (T::lit(0.25) * (t8 + t27) + t58
+                - T::lit(0.125) * (t20 + t23 + t35 - gamma - t22) - t45 - t46)
+        - T::lit(0.125)
+            * (gamma * q_bar + t13 * B1s + t23 * A1s + t31 * B1s - gamma * A1s)
+        - T::lit(0.5) * (t2 * theta0 + t2 * lambda);
+    let t64 = T::lit(2.0) * (a1_d + q_bar + t0 * q_bar)
+        + T::lit(0.5) * (t3 * theta0 + t3 * lambda)
+        + T::lit(0.0625) * (t11 * B1s + t29 * B1s)
+        + T::lit(0.3333333333333333) * (t3 * theta_t - t12 * theta0)
+        + T::lit(0.1875) * (t15 * B1s + t32 * B1s)
+        + T::lit(0.041666666666666664) * (t44 * B1s - t44 * p_bar) - pdot_bar
+        - t0 * pdot_bar - a0_d * (T::lit(0.5) * t53 + T::lit(0.16666666666666666) * t54)
+        - a0
+            * (T::lit(0.25) * t2 + T::lit(0.5) * t7
+                - T::lit(0.16666666666666666) * (t9 + t42)
+                - T::lit(0.3333333333333333) * t19 - T::lit(0.08333333333333333) * t38);
+    let t65 = t64
+        - a1
+            * (t45 + T::lit(0.25) * (t8 - t27) + t58 + t46
+                - T::lit(0.125) * (gamma + t20 + t23 + t35 - t22)) - b1_d * t47
+        - b1
+            * (t50 + T::lit(0.125) * (t13 + t16 + t31 - t24) + T::lit(0.0625) * t56
+                + T::lit(0.1875) * t57 + t49 - t55 - t48 - T::lit(0.375) * t25);
     [
-        t46 - a0_d * t23
-            - a0
-                * (T::lit(1.0) + (T::lit(0.125) * (t27 + (t24 + t26)) + t30)
-                    - T::lit(0.25) * (t31 + t32))
-            - a1_d * (T::lit(0.25) * t34 + T::lit(0.08333333333333333) * t35)
+        t61
             - a1
-                * (T::lit(0.16666666666666666) * t40
-                    + (T::lit(0.08333333333333333) * t37 + T::lit(0.25) * (t38 - t39))
-                    - T::lit(0.125) * (t7 + t20))
-            - b1_d * (T::lit(0.25) * t41 + T::lit(0.08333333333333333) * t42)
+                * (T::lit(0.25) * (t30 - t6) + T::lit(0.16666666666666666) * t17
+                    + T::lit(0.08333333333333333) * t41 - T::lit(0.125) * (t3 + t39))
+            - b1_d * (T::lit(0.25) * t53 + T::lit(0.08333333333333333) * t54)
             - b1
-                * (T::lit(0.25) * (t33 + t43) - T::lit(0.125) * (t8 + t19)
-                    - T::lit(0.16666666666666666) * t44
-                    - T::lit(0.08333333333333333) * t45),
-        t56 - t17 * (A1s * T::lit(0.375)),
-        t59 - mu * t47,
+                * (T::lit(0.25) * (t7 + t28) - T::lit(0.125) * (t2 + t38)
+                    - T::lit(0.16666666666666666) * t19
+                    - T::lit(0.08333333333333333) * t42),
+        t63 - T::lit(0.375) * (t22 * A1s),
+        t65 - T::lit(0.25) * (t12 * theta_t + t12 * lambda + t30 * lambda - t4 * A1s)
+            - T::lit(0.125)
+                * (gamma * p_bar + t13 * A1s + t22 * B1s + t31 * A1s - gamma * B1s)
+            - T::lit(0.16666666666666666) * (t1 * B1s + t39 * theta0 - t1 * p_bar)
+            - T::lit(0.375) * (t23 * B1s)
+            - T::lit(0.08333333333333333) * (t44 * mu * theta_t),
     ]
 }
 /// a′ (per rad of azimuth).
@@ -271,133 +282,144 @@ pub fn udot<T: Real>(
     let [gamma, epsilon, kbeta, K1, mbeta, _, _] = *params;
     let [mu, mu_y, lambda, theta0, theta_t, A1s, B1s, p_bar, q_bar, pdot_bar, qdot_bar,
     nz_bar] = *inputs;
-    let t0 = epsilon * epsilon;
-    let t1 = t0 * t0;
-    let t2 = gamma * epsilon;
-    let t3 = t0 * t2;
-    let t4 = mu * mu;
-    let t5 = mu_y * mu_y;
-    let t6 = gamma * t1;
-    let t7 = t3 * mu;
-    let t8 = t3 * mu_y;
-    let t9 = gamma * t4;
-    let t10 = gamma * t5;
-    let t11 = gamma * mu;
-    let t12 = gamma * mu_y;
-    let t13 = gamma * t0;
-    let t14 = t9 + t4 * t13;
-    let t15 = t10 + t5 * t13;
-    let t16 = t2 * t4;
-    let t17 = t2 * t5;
-    let t18 = t16 + t17;
-    let t19 = t2 * mu_y;
-    let t20 = t2 * mu;
-    let t21 = T::lit(0.041666666666666664) * t6;
-    let t22 = t2 * T::lit(0.3333333333333333) + t21;
-    let t23 = gamma * T::lit(0.125) + t13 * T::lit(0.25) - t22;
-    let t24 = gamma * K1;
-    let t25 = t13 * K1;
-    let t26 = t4 * t24 + t4 * t25;
-    let t27 = t5 * t24 + t5 * t25;
-    let t28 = epsilon * mbeta;
-    let t29 = t2 * K1;
-    let t30 = kbeta + t28 - (T::lit(0.16666666666666666) * t29 - t21 * K1);
-    let t31 = t5 * t29;
-    let t32 = t4 * t29;
-    let t33 = mu_y * t13;
-    let t34 = t33 - t19;
-    let t35 = t12 - t8;
-    let t36 = t3 * K1;
-    let t37 = mu_y * t36;
-    let t38 = mu * t13;
-    let t39 = mu_y * t29;
-    let t40 = mu_y * t24;
-    let t41 = t20 - t38;
-    let t42 = t7 - t11;
-    let t43 = mu * t29;
-    let t44 = mu * t24;
-    let t45 = mu * t36;
-    let t46 = mbeta * nz_bar
-        + (T::lit(0.125)
-            * (theta0 * (t15 + (gamma + t14)) + q_bar * t19 - theta_t * (t2 + t18)
-                - p_bar * t20)
-            + (T::lit(0.16666666666666666)
-                * (gamma * lambda + A1s * t12 - t11 * B1s - t2 * theta0)
-                + (T::lit(0.08333333333333333)
-                    * (p_bar * t11 + (t3 * lambda + (theta_t * (t9 + t10) + t8 * A1s))
-                        - q_bar * t12 - t7 * B1s)
-                    + ((t1 * (T::lit(0.025) * epsilon) + T::lit(0.1)) * (theta_t * gamma)
-                        + T::lit(0.041666666666666664)
-                            * (p_bar * t7 + ((t4 + t5) * (theta_t * t3) + theta0 * t6)
-                                - q_bar * t8)))))
-        - T::lit(0.25) * (t2 * lambda + (theta0 * t18 + A1s * t19) - B1s * t20);
-    let t47 = T::lit(0.08333333333333333) * (theta_t * t6);
-    let t48 = mu_y * t20;
-    let t49 = T::lit(0.25) * t48;
-    let t50 = mu_y * t38 + mu_y * t11;
-    let t51 = mu_y * t43;
-    let t52 = T::lit(0.0625) * (t14 - t15);
-    let t53 = mu_y * t44 - t17 + (t16 + t25 * (mu * mu_y));
-    let t54 = theta0 + lambda;
-    let t55 = T::lit(0.3333333333333333) * (theta0 * t12 - theta_t * t19)
-        + (T::lit(0.25) * (theta_t * t12 + (lambda * (t12 + t33) + B1s * t48))
-            + (T::lit(0.1875) * (A1s * t15)
-                + (T::lit(0.0625) * (A1s * t14)
-                    + (T::lit(0.16666666666666666) * (t2 * (q_bar - A1s) + theta0 * t8)
-                        + (mu_y * t47
-                            + T::lit(0.041666666666666664) * (t6 * (A1s - q_bar)))))))
-        - T::lit(2.0) * (p_bar + (b1_d + p_bar * t28)) - qdot_bar - t28 * qdot_bar;
-    let t56 = t55 - a0_d * (t34 * T::lit(0.5) + T::lit(0.16666666666666666) * t35)
+    let t0 = epsilon * mbeta;
+    let t1 = gamma * epsilon;
+    let t2 = t1 * mu_y;
+    let t3 = t1 * mu;
+    let t4 = t3 * mu_y;
+    let t5 = t1 * K1;
+    let t6 = t5 * mu_y;
+    let t7 = t5 * mu;
+    let t8 = t7 * mu_y;
+    let t9 = gamma * mu_y;
+    let t10 = mu_y * mu_y;
+    let t11 = gamma * t10;
+    let t12 = gamma * mu;
+    let t13 = t12 * mu_y;
+    let t14 = mu * mu;
+    let t15 = gamma * t14;
+    let t16 = gamma * K1;
+    let t17 = t16 * mu_y;
+    let t18 = t16 * t10;
+    let t19 = t16 * mu;
+    let t20 = t19 * mu_y;
+    let t21 = t16 * t14;
+    let t22 = t1 * t10;
+    let t23 = t1 * t14;
+    let t24 = t5 * t10;
+    let t25 = t5 * t14;
+    let t26 = epsilon * epsilon;
+    let t27 = gamma * t26;
+    let t28 = t27 * mu_y;
+    let t29 = t27 * t10;
+    let t30 = t27 * mu;
+    let t31 = t30 * mu_y;
+    let t32 = t27 * t14;
+    let t33 = t27 * K1;
+    let t34 = t33 * t10;
+    let t35 = t33 * mu * mu_y;
+    let t36 = t33 * t14;
+    let t37 = gamma * (epsilon * t26);
+    let t38 = t37 * mu_y;
+    let t39 = t37 * mu;
+    let t40 = t37 * K1;
+    let t41 = t40 * mu_y;
+    let t42 = t40 * mu;
+    let t43 = t26 * t26;
+    let t44 = gamma * t43;
+    let t45 = T::lit(0.3333333333333333) * t1;
+    let t46 = T::lit(0.041666666666666664) * t44;
+    let t47 = T::lit(0.125) * gamma + T::lit(0.25) * t27 - t45 - t46;
+    let t48 = T::lit(0.16666666666666666) * t5;
+    let t49 = T::lit(0.041666666666666664) * (t44 * K1);
+    let t50 = kbeta + t0;
+    let t51 = t28 - t2;
+    let t52 = t9 - t38;
+    let t53 = t3 - t30;
+    let t54 = t39 - t12;
+    let t55 = T::lit(0.25) * t4;
+    let t56 = t18 + t34;
+    let t57 = t21 + t36;
+    let t58 = T::lit(0.0625) * (t15 + t32 - t11 - t29);
+    let t59 = mbeta * nz_bar + T::lit(0.1) * (gamma * theta_t)
+        + T::lit(0.125)
+            * (gamma * theta0 + t11 * theta0 + t15 * theta0 + t2 * q_bar + t29 * theta0
+                + t32 * theta0 - t1 * theta_t - t22 * theta_t - t3 * p_bar
+                - t23 * theta_t);
+    let t60 = t59
+        + T::lit(0.16666666666666666)
+            * (gamma * lambda + t9 * A1s - t12 * B1s - t1 * theta0)
+        + T::lit(0.08333333333333333)
+            * (t11 * theta_t + t12 * p_bar + t15 * theta_t + t37 * lambda + t38 * A1s
+                - t9 * q_bar - t39 * B1s)
+        + T::lit(0.041666666666666664)
+            * (t37 * t10 * theta_t + t39 * p_bar + t37 * t14 * theta_t + t44 * theta0
+                - t38 * q_bar) + T::lit(0.025) * (gamma * (epsilon * t43) * theta_t)
+        - T::lit(0.25)
+            * (t2 * A1s + t1 * lambda + t22 * theta0 + t23 * theta0 - t3 * B1s);
+    let t61 = t60 - a0_d * t47
         - a0
-            * (T::lit(0.16666666666666666) * (t37 - t11)
-                + (T::lit(0.3333333333333333) * t40 + t20 * T::lit(0.25))
-                - t39 * T::lit(0.5) - t7 * T::lit(0.08333333333333333)) - t23 * a1_d
-        - a1
-            * (t49 + (t30 + (t26 * T::lit(0.0625) + t27 * T::lit(0.1875)))
-                - T::lit(0.125) * (t32 + t50 - t24) - t31 * T::lit(0.375))
-        - b1 * (T::lit(0.25) * (t13 + t51) + t52 - T::lit(0.125) * (t53 - gamma) - t22)
-        - T::lit(0.125) * (gamma * q_bar + (B1s * t50 + A1s * (t16 - gamma)))
-        - T::lit(0.5) * (t19 * t54);
-    let t57 = B1s - p_bar;
-    let t58 = T::lit(0.5) * (t20 * t54)
-        + (T::lit(2.0) * (q_bar + (a1_d + q_bar * t28))
-            + (T::lit(0.0625) * (B1s * t15)
-                + (T::lit(0.3333333333333333) * (theta_t * t20 - theta0 * t11)
-                    + (T::lit(0.041666666666666664) * (t6 * t57)
-                        + T::lit(0.1875) * (B1s * t14))))) - pdot_bar - t28 * pdot_bar
-        - a0_d * (t41 * T::lit(0.5) + T::lit(0.16666666666666666) * t42)
+            * (t50 + T::lit(0.125) * (t16 + t18 + t21 + t34 + t36) + t49 - t48
+                - T::lit(0.25) * (t24 + t25) + T::lit(1.0))
+        - a1_d * (T::lit(0.25) * t51 + T::lit(0.08333333333333333) * t52);
+    let t62 = T::lit(0.25) * (t4 * B1s + t9 * theta_t + t9 * lambda + t28 * lambda)
+        + T::lit(0.3333333333333333) * (t9 * theta0 - t2 * theta_t)
+        + T::lit(0.1875) * (t11 * A1s + t29 * A1s)
+        + T::lit(0.0625) * (t15 * A1s + t32 * A1s)
+        + T::lit(0.16666666666666666) * (t1 * q_bar + t38 * theta0 - t1 * A1s)
+        + T::lit(0.041666666666666664) * (t44 * A1s - t44 * q_bar)
+        + T::lit(0.08333333333333333) * (t44 * mu_y * theta_t)
+        - T::lit(2.0) * (b1_d + p_bar + t0 * p_bar);
+    let t63 = t62 - qdot_bar - t0 * qdot_bar
+        - a0_d * (T::lit(0.5) * t51 + T::lit(0.16666666666666666) * t52)
         - a0
-            * (t19 * T::lit(0.25) + t43 * T::lit(0.5)
-                - T::lit(0.16666666666666666) * (t12 + t45)
-                - T::lit(0.3333333333333333) * t44 - t8 * T::lit(0.08333333333333333))
+            * (T::lit(0.25) * t3 + T::lit(0.16666666666666666) * (t41 - t12)
+                + T::lit(0.3333333333333333) * t17 - T::lit(0.5) * t6
+                - T::lit(0.08333333333333333) * t39) - a1_d * t47
         - a1
-            * (T::lit(0.25) * (t51 - t13) + (t22 + t52) - T::lit(0.125) * (gamma + t53));
-    let t59 = t58 - t23 * b1_d
+            * (t50 + t55 + T::lit(0.1875) * t56 + T::lit(0.0625) * t57 + t49 - t48
+                - T::lit(0.125) * (t13 + t25 + t31 - t16) - T::lit(0.375) * t24)
         - b1
-            * (T::lit(0.125) * (t24 + t50 - t31)
-                + (t30 + (t26 * T::lit(0.1875) + t27 * T::lit(0.0625))) - t49
-                - t32 * T::lit(0.375))
-        - T::lit(0.25) * (lambda * (t11 + t38) + theta_t * t11 - A1s * t48)
-        - T::lit(0.125) * (gamma * p_bar + (A1s * t50 + B1s * (t17 - gamma)))
-        - T::lit(0.16666666666666666) * (t2 * t57 + theta0 * t7)
-        - t16 * (B1s * T::lit(0.375));
+            * (T::lit(0.25) * (t8 + t27) + t58
+                - T::lit(0.125) * (t20 + t23 + t35 - gamma - t22) - t45 - t46)
+        - T::lit(0.125)
+            * (gamma * q_bar + t13 * B1s + t23 * A1s + t31 * B1s - gamma * A1s)
+        - T::lit(0.5) * (t2 * theta0 + t2 * lambda);
+    let t64 = T::lit(2.0) * (a1_d + q_bar + t0 * q_bar)
+        + T::lit(0.5) * (t3 * theta0 + t3 * lambda)
+        + T::lit(0.0625) * (t11 * B1s + t29 * B1s)
+        + T::lit(0.3333333333333333) * (t3 * theta_t - t12 * theta0)
+        + T::lit(0.1875) * (t15 * B1s + t32 * B1s)
+        + T::lit(0.041666666666666664) * (t44 * B1s - t44 * p_bar) - pdot_bar
+        - t0 * pdot_bar - a0_d * (T::lit(0.5) * t53 + T::lit(0.16666666666666666) * t54)
+        - a0
+            * (T::lit(0.25) * t2 + T::lit(0.5) * t7
+                - T::lit(0.16666666666666666) * (t9 + t42)
+                - T::lit(0.3333333333333333) * t19 - T::lit(0.08333333333333333) * t38);
+    let t65 = t64
+        - a1
+            * (t45 + T::lit(0.25) * (t8 - t27) + t58 + t46
+                - T::lit(0.125) * (gamma + t20 + t23 + t35 - t22)) - b1_d * t47
+        - b1
+            * (t50 + T::lit(0.125) * (t13 + t16 + t31 - t24) + T::lit(0.0625) * t56
+                + T::lit(0.1875) * t57 + t49 - t55 - t48 - T::lit(0.375) * t25);
     [
-        t46 - a0_d * t23
-            - a0
-                * (T::lit(1.0) + (T::lit(0.125) * (t27 + (t24 + t26)) + t30)
-                    - T::lit(0.25) * (t31 + t32))
-            - a1_d * (T::lit(0.25) * t34 + T::lit(0.08333333333333333) * t35)
+        t61
             - a1
-                * (T::lit(0.16666666666666666) * t40
-                    + (T::lit(0.08333333333333333) * t37 + T::lit(0.25) * (t38 - t39))
-                    - T::lit(0.125) * (t7 + t20))
-            - b1_d * (T::lit(0.25) * t41 + T::lit(0.08333333333333333) * t42)
+                * (T::lit(0.25) * (t30 - t6) + T::lit(0.16666666666666666) * t17
+                    + T::lit(0.08333333333333333) * t41 - T::lit(0.125) * (t3 + t39))
+            - b1_d * (T::lit(0.25) * t53 + T::lit(0.08333333333333333) * t54)
             - b1
-                * (T::lit(0.25) * (t33 + t43) - T::lit(0.125) * (t8 + t19)
-                    - T::lit(0.16666666666666666) * t44
-                    - T::lit(0.08333333333333333) * t45),
-        t56 - t17 * (A1s * T::lit(0.375)),
-        t59 - mu * t47,
+                * (T::lit(0.25) * (t7 + t28) - T::lit(0.125) * (t2 + t38)
+                    - T::lit(0.16666666666666666) * t19
+                    - T::lit(0.08333333333333333) * t42),
+        t63 - T::lit(0.375) * (t22 * A1s),
+        t65 - T::lit(0.25) * (t12 * theta_t + t12 * lambda + t30 * lambda - t4 * A1s)
+            - T::lit(0.125)
+                * (gamma * p_bar + t13 * A1s + t22 * B1s + t31 * A1s - gamma * B1s)
+            - T::lit(0.16666666666666666) * (t1 * B1s + t39 * theta0 - t1 * p_bar)
+            - T::lit(0.375) * (t23 * B1s)
+            - T::lit(0.08333333333333333) * (t44 * mu * theta_t),
     ]
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
@@ -419,656 +441,641 @@ pub fn loads<T: Real>(
     let [gamma, epsilon, kbeta, K1, mbeta, mblade, delta_a] = *params;
     let [mu, mu_y, lambda, theta0, theta_t, A1s, B1s, p_bar, q_bar, pdot_bar, qdot_bar,
     nz_bar] = *inputs;
-    let t0 = mu_y * mu_y;
-    let t1 = epsilon * epsilon;
-    let t2 = gamma * t1;
-    let t3 = t0 * t2;
-    let t4 = mu * mu;
-    let t5 = t2 * t4;
-    let t6 = t3 + t5;
-    let t7 = mu_y * t2;
-    let t8 = gamma * b1_d;
-    let t9 = t1 * t8;
-    let t10 = mu * t8;
-    let t11 = mu * t9 + t10;
-    let t12 = theta_t * gamma;
-    let t13 = t1 * t1;
-    let t14 = gamma * t13;
-    let t15 = theta_t * t14;
-    let t16 = t12 - t15;
-    let t17 = mu_y * gamma;
-    let t18 = t0 * gamma;
-    let t19 = gamma * mu;
-    let t20 = gamma * t4;
-    let t21 = q_bar * t17 - theta_t * t18 - (p_bar * t19 + theta_t * t20);
-    let t22 = gamma * a1_d;
-    let t23 = t1 * t22;
-    let t24 = mu_y * t22;
-    let t25 = mu_y * t23 + t24;
-    let t26 = t2 * mu;
-    let t27 = gamma * a0;
-    let t28 = epsilon * t27;
-    let t29 = K1 * t28;
-    let t30 = K1 * t27;
-    let t31 = t29 - t30;
-    let t32 = gamma * a1;
-    let t33 = epsilon * t32;
-    let t34 = mu * t33;
-    let t35 = epsilon * t8;
-    let t36 = t34 - mu * t35;
-    let t37 = gamma * b1;
-    let t38 = epsilon * t37;
-    let t39 = epsilon * t22;
-    let t40 = mu_y * t38 + mu_y * t39;
-    let t41 = t36 + t40;
-    let t42 = gamma * a0_d;
-    let t43 = epsilon * t42;
-    let t44 = t2 * lambda;
-    let t45 = t18 * theta0 + t20 * theta0;
-    let t46 = gamma * lambda;
-    let t47 = t17 * A1s;
-    let t48 = t46 + t47;
-    let t49 = t19 * B1s;
-    let t50 = t49 - t26 * B1s;
-    let t51 = gamma * epsilon;
-    let t52 = t0 * t51;
-    let t53 = t4 * t51;
-    let t54 = theta0 * t52 + theta0 * t53;
-    let t55 = K1 * t32;
-    let t56 = t1 * t32;
-    let t57 = K1 * t56;
-    let t58 = mu_y * t55 - mu_y * t57;
-    let t59 = K1 * t37;
-    let t60 = t1 * t37;
-    let t61 = K1 * t60;
-    let t62 = mu * t61;
-    let t63 = mu * t59 - t62;
-    let t64 = t58 - t63;
-    let t65 = mu * t56;
-    let t66 = mu_y * t60;
-    let t67 = t65 + t66;
-    let t68 = t7 * A1s;
-    let t69 = epsilon * t1;
-    let t70 = t27 * t69;
-    let t71 = K1 * t70;
-    let t72 = t30 - t71;
-    let t73 = gamma * theta0;
-    let t74 = gamma * t69;
-    let t75 = t72 - (t73 - theta0 * t74);
-    let t76 = t42 * t69;
-    let t77 = T::lit(0.025) * (epsilon * t13);
-    let t78 = mu * t74;
-    let t79 = mu_y * t74;
-    let t80 = lambda * t74;
-    let t81 = mu_y * t51;
-    let t82 = mu * t51;
-    let t83 = t14 * T::lit(0.041666666666666664);
-    let t84 = t51 * T::lit(0.3333333333333333) + t83;
-    let t85 = T::lit(0.125) * gamma + t2 * T::lit(0.25) - t84;
-    let t86 = gamma * K1;
-    let t87 = t2 * K1;
-    let t88 = t4 * t86 + t4 * t87;
-    let t89 = t0 * t86 + t0 * t87;
-    let t90 = epsilon * mbeta;
-    let t91 = kbeta + t90;
-    let t92 = K1 * t51;
-    let t93 = t91 - (T::lit(0.16666666666666666) * t92 - K1 * t83);
-    let t94 = t0 * t92;
-    let t95 = t4 * t92;
-    let t96 = t7 - t81;
-    let t97 = t17 - t79;
-    let t98 = K1 * t74;
-    let t99 = mu_y * t98;
-    let t100 = mu_y * t92;
-    let t101 = mu_y * t86;
-    let t102 = t82 - t26;
-    let t103 = t78 - t19;
-    let t104 = mu * t92;
-    let t105 = mu * t86;
-    let t106 = mu * t98;
-    let t107 = t12 * T::lit(0.1)
-        + (mbeta * nz_bar
-            + (T::lit(0.125)
-                * (t45 + (t73 + (t6 * theta0 + q_bar * t81))
-                    - theta_t * (t53 + (t51 + t52)) - p_bar * t82)
-                + (T::lit(0.16666666666666666) * (-(t49 - t48) - theta0 * t51)
-                    + (T::lit(0.08333333333333333) * (A1s * t79 + t80 - t21 - B1s * t78)
-                        + (t12 * t77
-                            + T::lit(0.041666666666666664)
-                                * (p_bar * t78
-                                    + ((t0 + t4) * (theta_t * t74) + t14 * theta0)
-                                    - q_bar * t79))))));
-    let t108 = t107 - T::lit(0.25) * (lambda * t51 + (t54 + A1s * t81) - B1s * t82)
-        - a0_d * t85
-        - a0
-            * (T::lit(1.0) + (T::lit(0.125) * (t89 + (t86 + t88)) + t93)
-                - T::lit(0.25) * (t94 + t95))
-        - a1_d * (T::lit(0.25) * t96 + T::lit(0.08333333333333333) * t97)
-        - a1
-            * (T::lit(0.16666666666666666) * t101
-                + (T::lit(0.08333333333333333) * t99 + T::lit(0.25) * (t26 - t100))
-                - T::lit(0.125) * (t78 + t82))
-        - b1_d * (T::lit(0.25) * t102 + T::lit(0.08333333333333333) * t103)
-        - b1
-            * (T::lit(0.25) * (t7 + t104) - T::lit(0.125) * (t79 + t81)
-                - T::lit(0.16666666666666666) * t105
-                - T::lit(0.08333333333333333) * t106);
-    let t109 = T::lit(0.125)
-        * (t16 + (q_bar * t7 + t11) - theta_t * t6 - t21 - t25 - p_bar * t26)
-        + T::lit(0.25)
-            * (t48 + (t45 + (t43 - t44 + (t41 + (t0 * t31 + t4 * t31)))) - t50 - t54
-                - t64 - t67 - t68);
-    let t110 = a1_d * t32;
-    let t111 = epsilon * t110;
-    let t112 = b1_d * t37;
-    let t113 = epsilon * t112;
-    let t114 = mu_y * t27;
-    let t115 = mu_y * t28;
-    let t116 = t27 * a0_d;
-    let t117 = epsilon * t116;
-    let t118 = a1 * t42;
-    let t119 = epsilon * t118;
-    let t120 = b1_d * t42;
-    let t121 = t36 - t66;
-    let t122 = a1 * t32;
-    let t123 = t1 * t122;
-    let t124 = K1 * t123;
-    let t125 = b1 * t37;
-    let t126 = t1 * t125;
-    let t127 = K1 * t126;
-    let t128 = K1 * t113;
-    let t129 = mu_y * t56;
-    let t130 = K1 * t112;
-    let t131 = t1 * t112;
-    let t132 = t130 + K1 * t131;
-    let t133 = t75 + t76;
-    let t134 = t33 - t35;
-    let t135 = mu * t42 - t134;
-    let t136 = t70 - t27;
-    let t137 = t27 - t70;
-    let t138 = b1 * t42;
-    let t139 = b1_d * t27;
-    let t140 = K1 * t138 + K1 * t139;
-    let t141 = t27 * b1;
-    let t142 = a1_d * t27;
-    let t143 = t26 * lambda;
-    let t144 = t19 * lambda;
-    let t145 = mu * t43;
-    let t146 = t144 + t145;
-    let t147 = mu * t37;
-    let t148 = mu_y * t147;
-    let t149 = mu * t60;
-    let t150 = mu_y * t149;
-    let t151 = t148 - (t32 + t150);
-    let t152 = t0 * t56;
-    let t153 = t0 * t32;
-    let t154 = t143 - t146;
-    let t155 = a0 * t27;
-    let t156 = t1 * t155;
-    let t157 = t155 - t156;
-    let t158 = K1 * t116;
-    let t159 = t1 * t116;
-    let t160 = t157 - (t158 + K1 * t159);
-    let t161 = t32 * b1;
-    let t162 = K1 * t161;
-    let t163 = epsilon * t161;
-    let t164 = t162 - K1 * t163;
-    let t165 = mu_y * t37;
-    let t166 = mu * t32;
-    let t167 = t165 - t166;
-    let t168 = t43 + t46;
-    let t169 = t44 - t168;
-    let t170 = t1 * t42;
-    let t171 = mu * t170;
-    let t172 = K1 * t125;
-    let t173 = t27 * a1;
-    let t174 = t69 * t173;
-    let t175 = K1 * t174;
-    let t176 = epsilon * t173;
-    let t177 = K1 * t176;
-    let t178 = epsilon * t142;
-    let t179 = epsilon * t141;
-    let t180 = t69 * t118;
-    let t181 = epsilon * t139;
-    let t182 = epsilon * t138;
-    let t183 = K1 * t181 + K1 * t182;
-    let t184 = t180
-        + (t179
-            + (t178
-                + (t177
-                    + (t175
-                        + (lambda * (t56 + t61 - t59)
-                            + (mu_y * (t161 - t172 - t163)
-                                + (theta0 * (t135 + t171)
-                                    + (B1s * (t167 - t169)
-                                        + (theta_t * (t154 - t151 - (t152 - t153))
-                                            + mu * (t164 + (t122 + t160)))))))))));
-    let t185 = t123 + t126;
-    let t186 = epsilon * t125;
-    let t187 = a1_d * t37;
-    let t188 = epsilon * t187;
-    let t189 = b1_d * t32;
-    let t190 = epsilon * t189;
-    let t191 = epsilon * t122;
-    let t192 = t186 + t188 + (t190 - t191);
-    let t193 = K1 * t111;
-    let t194 = mu * t38;
-    let t195 = t194 - mu_y * t35 + (mu * t39 + mu_y * t33);
-    let t196 = K1 * t190 - K1 * t191 + (K1 * t186 + K1 * t188);
-    let t197 = t0 * t33;
-    let t198 = lambda * t82;
-    let t199 = mu_y * t194;
-    let t200 = mu * t29;
-    let t201 = mu * t30;
-    let t202 = mu_y * t32;
-    let t203 = t168 - t44;
-    let t204 = gamma * delta_a;
-    let t205 = t204 - t2 * delta_a;
-    let t206 = K1 * t117;
-    let t207 = mu_y * t70;
-    let t208 = t207 - t114;
-    let t209 = mu * t27;
-    let t210 = mu_y * t209;
-    let t211 = mu * t28;
-    let t212 = mu_y * t211;
-    let t213 = K1 * t173;
-    let t214 = K1 * t122;
-    let t215 = t213
-        + (B1s * (t210 - t212)
-            + (theta_t * t208
-                + (mu * (-t205 - t206)
-                    + (p_bar * t203
-                        + (A1s * (t0 * (t28 - t27) - t202)
-                            + (theta0 * (t146 + (t197 + (t148 - t153)) - t198 - t199)
-                                + lambda * (t8 + (t9 + t200) - t201)))))));
-    let t216 = mu * t57;
-    let t217 = t216 - t17 * B1s + (t19 * A1s + t7 * B1s)
-        - (t26 * A1s - mu_y * t59 + (mu_y * t61 + mu * t55));
-    let t218 = t147 - t149;
-    let t219 = K1 * t110;
-    let t220 = t1 * t110;
-    let t221 = t219 + K1 * t220;
-    let t222 = t1 * t187;
-    let t223 = t1 * t189;
-    let t224 = t187 + t222 + (t189 + t223);
-    let t225 = t47 - t68 - t58;
-    let t226 = mu_y * t8 + mu_y * t9 - (mu * t22 + mu * t23);
-    let t227 = K1 * t187 + K1 * t222 + (K1 * t189 + K1 * t223);
-    let t228 = mu_y * mu;
-    let t229 = K1 * t141;
-    let t230 = K1 * t179;
-    let t231 = t229 - t230;
-    let t232 = t173 - t176;
-    let t233 = t13 * t32;
-    let t234 = mu * t76;
-    let t235 = t8 * t69;
-    let t236 = t32 * t69;
-    let t237 = t69 * t141;
-    let t238 = t69 * t142;
-    let t239 = t237 + t238;
-    let t240 = t69 * t138;
-    let t241 = t69 * t139;
-    let t242 = K1 * t240 + K1 * t241;
-    let t243 = theta_t * T::lit(0.020833333333333332);
-    let t244 = t8 * t13;
-    let t245 = t112 + t131;
-    let t246 = theta0 * (t1 * t27) + (t116 + t159 + (K1 * t155 - K1 * t156));
-    let t247 = t110 + t220;
-    let t248 = t202 - t129;
-    let t249 = T::lit(0.125) * (t184 - t183)
-        + (T::lit(0.08333333333333333)
-            * (t140 + (A1s * t137 + (q_bar * t136 + (p_bar * t133 + theta_t * t135)))
-                - t8 * theta0 - t42 * B1s - t141 - t142)
-            + (T::lit(0.09375) * (p_bar * (t50 - t63) + t11 * B1s - mu * t132)
-                + (T::lit(0.1875)
-                    * (mu * t128 + (B1s * t121 + mu_y * (t124 + t127)) - A1s * t129)
-                    + (T::lit(0.16666666666666666)
-                        * (p_bar * t42 + (t120 + t32 * theta0) - t69 * t120)
-                        + (T::lit(0.625) * t119
-                            + (mu_y * (T::lit(0.3125) * t111 + T::lit(0.4375) * t113)
-                                + T::lit(0.75)
-                                    * (lambda * (t114 - t115) + mu_y * t117)))))));
-    let t250 = t249
-        - T::lit(0.0625)
-            * (theta_t * t8
-                + (t16 * p_bar
-                    + (B1s * (t65 - t40)
-                        + (mu_y * t196
-                            + (mu * (t185 - t192 - t193) + A1s * (t195 - t149))))))
-        - T::lit(0.25) * (mu_y * t214 + (t118 + t215))
-        - T::lit(0.03125)
-            * (t25 * B1s
-                + (A1s * t226
-                    + (p_bar * (t225 - (t65 - t166))
-                        + (q_bar * (t218 - t217) + mu * (t221 + t224)))) - mu_y * t227)
-        - T::lit(0.5)
-            * (epsilon * t120
-                + (lambda * t134
-                    + (t1 * (t118 - t120)
-                        + (t228 * (-t231 - t232) + t0 * (t179 + t213 - t141 - t177)))));
-    let t251 = t13 * t22;
-    let t252 = a1_d * t42;
-    let t253 = mu_y * t34;
-    let t254 = t4 * t37;
-    let t255 = mu_y * t166;
-    let t256 = lambda * t81;
-    let t257 = t17 * lambda;
-    let t258 = mu_y * t43;
-    let t259 = t257 + t258;
-    let t260 = t4 * t38;
-    let t261 = mu_y * t30;
-    let t262 = mu_y * t29;
-    let t263 = mu * t70;
-    let t264 = t263 - t209;
-    let t265 = mu * t172;
-    let t266 = t265
-        + (A1s * (t212 - t210)
-            + (theta_t * t264
-                + (q_bar * t203
-                    + (B1s * (t4 * (t27 - t28) - t147)
-                        + (mu_y * (t205 + t206)
-                            + (theta0 * (t256 + (t253 + (t254 - t255)) - t259 - t260)
-                                + lambda * (t22 + (t23 + t261) - t262)))))));
-    let t267 = t7 * lambda;
-    let t268 = t4 * t60;
-    let t269 = mu_y * t65;
-    let t270 = t255 - (t37 + t269);
-    let t271 = mu_y * t170;
-    let t272 = mu_y * t42;
-    let t273 = t38 + t39;
-    let t274 = t272 - t273;
-    let t275 = K1 * t178 + (t230 + K1 * t119);
-    let t276 = K1 * t237;
-    let t277 = t181 - t176;
-    let t278 = mu * t214;
-    let t279 = mu * t161;
-    let t280 = t278
-        + (t240
-            + (t277
-                + (t276
-                    + (t275
-                        + (lambda * (t55 + t60 - t57)
-                            + (theta0 * (t271 + t274)
-                                + (A1s * (t167 + t169)
-                                    + (theta_t * (t267 - t259 - (t268 - t254) - t270)
-                                        + mu_y * (t125 + t160 - t164)))))))));
-    let t281 = t139 - t173;
-    let t282 = K1 * t118 + K1 * t142;
-    let t283 = mu * t177;
-    let t284 = mu * t141;
-    let t285 = mu * t179;
-    let t286 = mu * t213;
-    let t287 = mu * t124;
-    let t288 = mu * t127;
-    let t289 = t37 * t69;
-    let t290 = t22 * t69;
-    let t291 = t13 * t37;
-    let t292 = mu_y * t76;
-    let t293 = t241 - t174;
-    let t294 = K1 * t180 + K1 * t238;
-    let t295 = T::lit(0.125) * (t279 + t280 - mu * t163)
-        + (T::lit(0.25) * (t266 - t138 - t229)
-            + (T::lit(0.03125)
-                * (B1s * t226
-                    + (mu * t227
-                        + (q_bar * (t63 - t50 - (t66 - t165))
-                            + (p_bar * (t248 - t217) + mu_y * (t224 - t132))))
-                    - t11 * A1s)
-                + (T::lit(0.09375) * (q_bar * t225 + t25 * A1s - mu_y * t221)
-                    + (T::lit(0.16666666666666666)
-                        * (t37 * theta0 + t69 * t252 - q_bar * t42 - t252)
-                        + (T::lit(0.375) * (mu * t246 + t37 * lambda - theta0 * t209)
-                            + (T::lit(0.15625) * (mu * t245 + p_bar * t218)
-                                + (t243 * t251
-                                    + (T::lit(0.625) * t182
-                                        + T::lit(0.21875)
-                                            * (mu * t247 + q_bar * (t166 - t65))))))))));
-    let t296 = t295 - mu * (T::lit(0.3125) * t113 + t111 * T::lit(0.4375))
-        - T::lit(0.0625)
-            * (q_bar * (t15 - t12)
-                + (A1s * t121
-                    + (mu * t196 + (mu_y * (t185 + t192 - t128) + B1s * (t129 - t195))))
-                - theta_t * t22)
-        - T::lit(0.08333333333333333)
-            * (t282
-                + (t281
-                    + (p_bar * t137
-                        + (B1s * t136 + (q_bar * t133 + theta_t * (t273 - t272)))))
-                - t22 * theta0 - t42 * A1s)
-        - T::lit(0.5)
-            * (lambda * t273
-                + (t1 * (t138 + t252)
-                    + (mu_y * (t283 + t284 - t285 - t286) + t4 * (t231 + t232)))
-                - epsilon * t252)
-        - T::lit(0.1875)
-            * (t288 + (A1s * (t40 - t65) + t287) - B1s * t149 - mu_y * t193);
-    let t297 = mu_y * t15;
-    let t298 = t14 * A1s;
-    let t299 = q_bar * t14;
-    let t300 = q_bar * t51 - A1s * t51;
-    let t301 = theta0 * t79;
-    let t302 = t5 * A1s;
-    let t303 = t3 * A1s;
-    let t304 = mu_y * t82;
-    let t305 = B1s * t304;
-    let t306 = theta_t * t17;
-    let t307 = t17 * theta0;
-    let t308 = theta_t * t81;
-    let t309 = p_bar * t90;
-    let t310 = T::lit(0.25) * t304;
-    let t311 = mu_y * t19;
-    let t312 = mu_y * t26;
-    let t313 = t311 + t312;
-    let t314 = mu_y * t104;
-    let t315 = T::lit(0.0625) * (t5 + t20 - t18 - t3);
-    let t316 = mu_y * t105 - t52 + (t53 + t87 * t228);
-    let t317 = B1s * t312;
-    let t318 = A1s * t53;
-    let t319 = gamma * A1s;
-    let t320 = t256 + theta0 * t81;
-    let t321 = A1s * t52;
-    let t322 = T::lit(0.3333333333333333) * (t307 - t308)
-        + (T::lit(0.25) * (t306 + (t305 + (t257 + t267)))
-            + (T::lit(0.1875) * (t18 * A1s + t303)
-                + (T::lit(0.0625) * (t20 * A1s + t302)
-                    + (T::lit(0.16666666666666666) * (t300 + t301)
-                        + (T::lit(0.08333333333333333) * t297
-                            + T::lit(0.041666666666666664) * (t298 - t299))))))
-        - T::lit(2.0) * (p_bar + (b1_d + t309)) - qdot_bar - t90 * qdot_bar
-        - a0_d * (t96 * T::lit(0.5) + T::lit(0.16666666666666666) * t97)
-        - a0
-            * (T::lit(0.16666666666666666) * (t99 - t19)
-                + (T::lit(0.3333333333333333) * t101 + T::lit(0.25) * t82)
-                - t100 * T::lit(0.5) - T::lit(0.08333333333333333) * t78);
-    let t323 = t322 - a1_d * t85
-        - a1
-            * (t310 + (t93 + (t88 * T::lit(0.0625) + t89 * T::lit(0.1875)))
-                - T::lit(0.125) * (t95 + t313 - t86) - t94 * T::lit(0.375))
-        - b1 * (T::lit(0.25) * (t2 + t314) + t315 - T::lit(0.125) * (t316 - gamma) - t84)
-        - T::lit(0.125) * (B1s * t311 + (gamma * q_bar + (t317 + t318)) - t319)
-        - T::lit(0.5) * t320 - T::lit(0.375) * t321;
-    let t324 = K1 * t33;
-    let t325 = t57 - t324;
-    let t326 = t0 * t60 - t268;
-    let t327 = t301 - mu_y * t71;
-    let t328 = K1 * t38;
-    let t329 = t253 - t258 + (t317 + (t211 + (t60 + (t23 + mu_y * (mu * t328 - t62)))))
-        - t305 - t269 - t292 - t263;
-    let t330 = t1 * mblade;
-    let t331 = t298 - K1 * t233;
-    let t332 = t251 + t291;
-    let t333 = T::lit(0.16666666666666666) * (t308 - t297)
-        + (T::lit(0.125) * t329
-            + (T::lit(0.25) * (t271 + t320 - t267 - t327 - t262)
-                + (T::lit(0.1875) * (t321 + t0 * t325 - t303)
-                    + (T::lit(0.5) * (a1 * t91 - t90 * t323)
-                        + T::lit(0.0625)
-                            * (t318 + (t4 * t325 + t0 * t38) - t302 - t260 - t326)))))
-        - t309;
-    let t334 = t14 * B1s;
-    let t335 = t14 * p_bar;
-    let t336 = t5 * B1s;
-    let t337 = theta_t * t82;
-    let t338 = t19 * theta0;
-    let t339 = t3 * B1s;
-    let t340 = q_bar * t90;
-    let t341 = t198 + theta0 * t82;
-    let t342 = theta_t * t19;
-    let t343 = A1s * t304;
-    let t344 = A1s * t312;
-    let t345 = B1s * t52;
-    let t346 = gamma * B1s;
-    let t347 = theta0 * t78;
-    let t348 = p_bar * t51 - B1s * t51;
-    let t349 = B1s * t53;
-    let t350 = mu * t15;
-    let t351 = T::lit(0.5) * t341
-        + (T::lit(2.0) * (q_bar + (a1_d + t340))
-            + (T::lit(0.0625) * (t18 * B1s + t339)
-                + (T::lit(0.3333333333333333) * (t337 - t338)
-                    + (T::lit(0.041666666666666664) * (t334 - t335)
-                        + T::lit(0.1875) * (t20 * B1s + t336))))) - pdot_bar
-        - t90 * pdot_bar
-        - a0_d * (t102 * T::lit(0.5) + T::lit(0.16666666666666666) * t103)
-        - a0
-            * (T::lit(0.25) * t81 + t104 * T::lit(0.5)
-                - T::lit(0.16666666666666666) * (t17 + t106)
-                - T::lit(0.3333333333333333) * t105 - T::lit(0.08333333333333333) * t79);
-    let t352 = t351
-        - a1
-            * (T::lit(0.25) * (t314 - t2) + (t84 + t315)
-                - T::lit(0.125) * (gamma + t316)) - b1_d * t85
-        - b1
-            * (T::lit(0.125) * (t86 + t313 - t94)
-                + (t93 + (t88 * T::lit(0.1875) + t89 * T::lit(0.0625))) - t310
-                - t95 * T::lit(0.375)) - T::lit(0.25) * (t144 + (t143 + t342) - t343)
-        - T::lit(0.125) * (A1s * t311 + (gamma * p_bar + (t344 + t345)) - t346)
-        - T::lit(0.16666666666666666) * (t347 - t348) - T::lit(0.375) * t349;
-    let t353 = t61 - t328;
-    let t354 = t152 - t4 * t56;
-    let t355 = t334 - K1 * t291;
-    let t356 = t150 + (t344 + (t115 + (t234 + (t9 + mu_y * (mu * t324 - t216))))) - t343
-        - (t199 - t145) - t207 - t56;
-    let t357 = t347 - mu * t71;
-    let t358 = q_bar * t330
-        + (a1_d * t90
-            + (T::lit(0.08333333333333333) * (t134 + t335 - t348 - t355 - t328)
-                + (T::lit(0.0625) * (t197 + (t345 + t0 * t353) - t339 - t4 * t33 - t354)
-                    + (T::lit(0.16666666666666666) * (t350 - t337)
-                        + (T::lit(0.1875) * (t349 + t4 * t353 - t336)
-                            + (T::lit(0.041666666666666664) * (t233 - t244)
-                                + T::lit(0.5)
-                                    * (b1 * t91
-                                        - t90 * (t352 - T::lit(0.08333333333333333) * t350))))))));
-    let t359 = a0_d * t42;
-    let t360 = t126 - t125;
-    let t361 = t123 - t122;
-    let t362 = a1_d * t22 + b1_d * t8;
-    let t363 = t362 + (t122 + t125);
-    let t364 = t244 - t233;
-    let t365 = t186
-        + (t191
-            + (t284
-                + (t206
-                    + (epsilon * t362
-                        + (mu * (t118 + t142)
-                            + (theta0 * (t80 - t168)
-                                + (lambda * (t72 + t76)
-                                    + (mu_y * (t138 + t281)
-                                        + (q_bar * (t273 - t264) + p_bar * (-t134 - t208))))))))));
-    let t366 = t286
-        + (theta0 * (t24 - t10)
-            + (theta_t * (-t40 - t36)
-                + (p_bar * (t201 + t357 - t338)
-                    + (q_bar * (t307 - t327 - t261)
-                        + (B1s * (t208 - t135)
-                            + (A1s * (t264 + t274)
-                                + (mu_y * (theta_t * t291 + (t240 + (t229 + t293)) - t282)
-                                    + mu * (theta_t * t233 + (t140 + (t180 + t239))))))))));
-    let t367 = t1 * t161;
-    let t368 = K1 * t367;
-    let t369 = q_bar * q_bar + p_bar * p_bar;
-    let t370 = gamma * t369
-        + (theta_t * (t10 - t24)
-            + (t4 * (t162 - t368)
-                + (t0 * (t368 - t162)
-                    + (B1s * (-t8 - t151)
-                        + (A1s * (t270 - t22)
-                            + (mu_y * (t265 + t287 - t288 - t278)
-                                + (q_bar * (t331 + (t55 + t297) - t319 - t306)
-                                    + p_bar * (t342 + (t59 + t355) - t346 - t350))))))));
-    let t371 = t157 - t205;
-    let t372 = t359 + (t187 - t189);
-    let t373 = mu * t183
-        + (B1s * t154
-            + (A1s * (t259 - t267)
-                + (t0 * t371
-                    + (t4 * t371
-                        + (lambda * (-t15 - t64)
-                            + (theta0 * (t41 - mu_y * t289 - mu * t236 - t42)
-                                + mu_y * (t279 - mu * t367 - t275)))))));
-    let t374 = T::lit(0.125)
-        * (t14 * delta_a
-            + (t185
-                + (t372
-                    + (t158
-                        + (p_bar * (t8 - t32)
-                            + (q_bar * (t22 + t37)
-                                + (t1 * t362 + (theta_t * t168 + t373))))))) - t204 - t283);
-    let t375 = T::lit(0.08333333333333333) * (t128 + (t193 + t366))
-        + (T::lit(0.16666666666666666) * t365
-            + (T::lit(0.020833333333333332)
-                * (B1s * t364
-                    + (A1s * t332
-                        + (t13 * (t363 - K1 * (t110 + t112))
-                            + theta_t * (mu_y * t251 - mu * t244))))
-                + (T::lit(0.03125)
-                    * (t4 * t360
-                        + (t0 * t361
-                            + (B1s * (t354 + t4 * t32 - t153)
-                                + A1s * (t254 + t326 - t0 * t37))))
-                    + (T::lit(0.09375) * (t0 * t360 + t4 * t361)
-                        + ((t77 + T::lit(0.1)) * (theta_t * t42)
-                            + T::lit(0.3333333333333333)
-                                * (t42 * lambda + (t188 + epsilon * t359) - t190))))))
-        - T::lit(0.0625) * (t363 + (t130 + (t219 + t370)) - t14 * t369);
-    let t376 = t375 - t374
+    let t0 = epsilon * mbeta;
+    let t1 = gamma * epsilon;
+    let t2 = t1 * mu_y;
+    let t3 = t1 * mu;
+    let t4 = t3 * mu_y;
+    let t5 = t4 * B1s;
+    let t6 = t4 * A1s;
+    let t7 = t1 * K1;
+    let t8 = t7 * mu_y;
+    let t9 = t7 * mu;
+    let t10 = t9 * mu_y;
+    let t11 = t0 * q_bar;
+    let t12 = t0 * p_bar;
+    let t13 = gamma * B1s;
+    let t14 = gamma * A1s;
+    let t15 = gamma * theta_t;
+    let t16 = gamma * theta0;
+    let t17 = gamma * lambda;
+    let t18 = gamma * mu_y;
+    let t19 = t18 * q_bar;
+    let t20 = t18 * A1s;
+    let t21 = t18 * theta_t;
+    let t22 = t18 * theta0;
+    let t23 = t18 * lambda;
+    let t24 = mu_y * mu_y;
+    let t25 = gamma * t24;
+    let t26 = t25 * theta_t;
+    let t27 = t25 * theta0;
+    let t28 = gamma * mu;
+    let t29 = t28 * p_bar;
+    let t30 = t28 * B1s;
+    let t31 = t28 * theta_t;
+    let t32 = t28 * theta0;
+    let t33 = t28 * lambda;
+    let t34 = t28 * mu_y;
+    let t35 = mu * mu;
+    let t36 = gamma * t35;
+    let t37 = t36 * theta_t;
+    let t38 = t36 * theta0;
+    let t39 = gamma * K1;
+    let t40 = t39 * mu_y;
+    let t41 = t39 * t24;
+    let t42 = t39 * mu;
+    let t43 = t42 * mu_y;
+    let t44 = t39 * t35;
+    let t45 = t1 * q_bar;
+    let t46 = t1 * p_bar;
+    let t47 = t1 * B1s;
+    let t48 = t1 * A1s;
+    let t49 = t2 * theta_t;
+    let t50 = t2 * lambda;
+    let t51 = t1 * t24;
+    let t52 = t51 * B1s;
+    let t53 = t51 * A1s;
+    let t54 = t51 * theta0;
+    let t55 = t3 * theta_t;
+    let t56 = t3 * lambda;
+    let t57 = t1 * t35;
+    let t58 = t57 * B1s;
+    let t59 = t57 * A1s;
+    let t60 = t57 * theta0;
+    let t61 = t7 * t24;
+    let t62 = t7 * t35;
+    let t63 = epsilon * epsilon;
+    let t64 = gamma * t63;
+    let t65 = t64 * mu_y;
+    let t66 = t65 * lambda;
+    let t67 = t64 * t24;
+    let t68 = t67 * B1s;
+    let t69 = t67 * A1s;
+    let t70 = t64 * mu;
+    let t71 = t70 * lambda;
+    let t72 = t70 * mu_y;
+    let t73 = t72 * B1s;
+    let t74 = t72 * A1s;
+    let t75 = t64 * t35;
+    let t76 = t75 * B1s;
+    let t77 = t75 * A1s;
+    let t78 = t64 * K1;
+    let t79 = t78 * t24;
+    let t80 = t78 * mu * mu_y;
+    let t81 = t78 * t35;
+    let t82 = epsilon * t63;
+    let t83 = gamma * t82;
+    let t84 = t83 * lambda;
+    let t85 = t83 * mu_y;
+    let t86 = t85 * theta0;
+    let t87 = t83 * mu;
+    let t88 = t87 * theta0;
+    let t89 = t83 * K1;
+    let t90 = t89 * mu_y;
+    let t91 = t89 * mu;
+    let t92 = t63 * t63;
+    let t93 = gamma * t92;
+    let t94 = t93 * q_bar;
+    let t95 = t93 * p_bar;
+    let t96 = t93 * B1s;
+    let t97 = t93 * A1s;
+    let t98 = t93 * mu_y * theta_t;
+    let t99 = t93 * mu * theta_t;
+    let t100 = epsilon * t92;
+    let t101 = a0_d * gamma;
+    let t102 = a0 * gamma;
+    let t103 = t102 * K1;
+    let t104 = t101 * epsilon;
+    let t105 = b1 * gamma;
+    let t106 = t105 * epsilon;
+    let t107 = t106 * mu;
+    let t108 = t107 * mu_y;
+    let t109 = a1 * gamma;
+    let t110 = t109 * epsilon;
+    let t111 = t110 * mu;
+    let t112 = t111 * mu_y;
+    let t113 = t106 * K1;
+    let t114 = t110 * K1;
+    let t115 = t102 * epsilon;
+    let t116 = t115 * K1;
+    let t117 = t105 * t63;
+    let t118 = t117 * mu;
+    let t119 = t118 * mu_y;
+    let t120 = t109 * t63;
+    let t121 = t120 * mu;
+    let t122 = t121 * mu_y;
+    let t123 = t117 * K1;
+    let t124 = t120 * K1;
+    let t125 = t105 * t92;
+    let t126 = t125 * K1;
+    let t127 = t109 * t92;
+    let t128 = t127 * K1;
+    let t129 = t109 * K1;
+    let t130 = t129 * mu_y;
+    let t131 = t105 * K1;
+    let t132 = t131 * mu;
+    let t133 = t104 * mu_y;
+    let t134 = t115 * mu_y;
+    let t135 = t106 * mu_y;
+    let t136 = t110 * t24;
+    let t137 = t104 * mu;
+    let t138 = t115 * mu;
+    let t139 = t106 * t35;
+    let t140 = t116 * mu_y;
+    let t141 = t116 * mu;
+    let t142 = t101 * t63;
+    let t143 = t142 * mu_y;
+    let t144 = t117 * t24;
+    let t145 = t120 * t24;
+    let t146 = t142 * mu;
+    let t147 = t117 * t35;
+    let t148 = t120 * t35;
+    let t149 = t123 * mu;
+    let t150 = t124 * mu;
+    let t151 = t101 * t82;
+    let t152 = t151 * mu_y;
+    let t153 = t102 * t82;
+    let t154 = t153 * mu_y;
+    let t155 = t151 * mu;
+    let t156 = t153 * mu;
+    let t157 = t153 * K1;
+    let t158 = t157 * mu_y;
+    let t159 = t157 * mu;
+    let t160 = b1_d * gamma;
+    let t161 = t160 * mu;
+    let t162 = t160 * epsilon;
+    let t163 = t162 * mu;
+    let t164 = t160 * t63;
+    let t165 = t164 * mu;
+    let t166 = t117 * mu_y;
+    let t167 = a1_d * gamma;
+    let t168 = t167 * mu_y;
+    let t169 = t167 * epsilon;
+    let t170 = t169 * mu_y;
+    let t171 = t167 * t63;
+    let t172 = t171 * mu_y;
+    let t173 = t167 * t92;
+    let t174 = t160 * t92;
+    let t175 = T::lit(0.3333333333333333) * t1;
+    let t176 = T::lit(0.041666666666666664) * t93;
+    let t177 = T::lit(0.125) * gamma + T::lit(0.25) * t64 - t175 - t176;
+    let t178 = T::lit(0.16666666666666666) * t7;
+    let t179 = T::lit(0.041666666666666664) * (t93 * K1);
+    let t180 = kbeta + t0;
+    let t181 = t65 - t2;
+    let t182 = t18 - t85;
+    let t183 = t3 - t70;
+    let t184 = t87 - t28;
+    let t185 = T::lit(0.25) * t4;
+    let t186 = t41 + t79;
+    let t187 = t44 + t81;
+    let t188 = T::lit(0.0625) * (t36 + t75 - t25 - t67);
+    let t189 = t64 * lambda;
+    let t190 = t65 * A1s;
+    let t191 = t70 * B1s;
+    let t192 = t83 * theta0;
+    let t193 = t93 * theta_t;
+    let t194 = t124 * mu_y;
+    let t195 = t18 * B1s;
+    let t196 = t28 * A1s;
+    let t197 = gamma * delta_a;
+    let t198 = t65 * B1s;
+    let t199 = t70 * A1s;
+    let t200 = t64 * delta_a;
+    let t201 = t160 * mu_y;
+    let t202 = t162 * mu_y;
+    let t203 = t164 * mu_y;
+    let t204 = t160 * t82;
+    let t205 = t105 * mu_y;
+    let t206 = t105 * mu;
+    let t207 = t206 * mu_y;
+    let t208 = t131 * mu_y;
+    let t209 = t123 * mu_y;
+    let t210 = b1 * b1_d * gamma;
+    let t211 = t210 * K1;
+    let t212 = t210 * epsilon;
+    let t213 = t212 * K1;
+    let t214 = t210 * t63;
+    let t215 = t214 * K1;
+    let t216 = b1 * b1 * gamma;
+    let t217 = t216 * K1;
+    let t218 = t216 * epsilon;
+    let t219 = t218 * K1;
+    let t220 = t216 * t63;
+    let t221 = t220 * K1;
+    let t222 = t167 * mu;
+    let t223 = t169 * mu;
+    let t224 = t171 * mu;
+    let t225 = a1_d * b1 * gamma;
+    let t226 = t225 * K1;
+    let t227 = t225 * epsilon;
+    let t228 = t227 * K1;
+    let t229 = t225 * t63;
+    let t230 = t229 * K1;
+    let t231 = t109 * mu_y;
+    let t232 = t109 * t24;
+    let t233 = t109 * mu;
+    let t234 = t129 * mu;
+    let t235 = t110 * mu_y;
+    let t236 = t120 * mu_y;
+    let t237 = t109 * t82;
+    let t238 = a1 * b1_d * gamma;
+    let t239 = t238 * K1;
+    let t240 = t238 * epsilon;
+    let t241 = t240 * K1;
+    let t242 = t238 * t63;
+    let t243 = t242 * K1;
+    let t244 = a1 * b1 * gamma;
+    let t245 = t244 * K1;
+    let t246 = t244 * epsilon;
+    let t247 = t246 * K1;
+    let t248 = a1 * a1_d * gamma;
+    let t249 = t248 * K1;
+    let t250 = t248 * epsilon;
+    let t251 = t250 * K1;
+    let t252 = t248 * t63;
+    let t253 = t252 * K1;
+    let t254 = a1 * a1 * gamma;
+    let t255 = t254 * K1;
+    let t256 = t254 * epsilon;
+    let t257 = t256 * K1;
+    let t258 = t254 * t63;
+    let t259 = t258 * K1;
+    let t260 = t101 * mu;
+    let t261 = a0_d * b1_d * gamma;
+    let t262 = a0_d * b1 * gamma;
+    let t263 = t262 * K1;
+    let t264 = t262 * epsilon;
+    let t265 = t264 * K1;
+    let t266 = t262 * t82;
+    let t267 = t266 * K1;
+    let t268 = a0_d * a1 * gamma;
+    let t269 = t268 * epsilon;
+    let t270 = t268 * t82;
+    let t271 = t102 * mu_y;
+    let t272 = t102 * mu;
+    let t273 = t272 * mu_y;
+    let t274 = t103 * mu;
+    let t275 = t138 * mu_y;
+    let t276 = t102 * t63;
+    let t277 = a0 * b1_d * gamma;
+    let t278 = t277 * K1;
+    let t279 = t277 * epsilon;
+    let t280 = t279 * K1;
+    let t281 = t277 * t82;
+    let t282 = t281 * K1;
+    let t283 = a0 * b1 * gamma;
+    let t284 = t283 * K1;
+    let t285 = t283 * epsilon;
+    let t286 = t285 * K1;
+    let t287 = t283 * t82;
+    let t288 = a0 * a1_d * gamma;
+    let t289 = t288 * epsilon;
+    let t290 = t288 * t82;
+    let t291 = a0 * a1 * gamma;
+    let t292 = t291 * K1;
+    let t293 = t291 * epsilon;
+    let t294 = t293 * K1;
+    let t295 = t291 * t82;
+    let t296 = t295 * K1;
+    let t297 = a0 * a0_d * gamma;
+    let t298 = t297 * K1;
+    let t299 = t297 * epsilon;
+    let t300 = t299 * K1;
+    let t301 = t297 * t63;
+    let t302 = t301 * K1;
+    let t303 = a0 * a0 * gamma;
+    let t304 = t303 * K1;
+    let t305 = t303 * t63;
+    let t306 = t305 * K1;
+    let t307 = t15 * p_bar + t160 * theta_t + t107 * A1s + t219 * mu_y + t220 * mu
+        + t223 * A1s + t228 * mu_y + t235 * A1s + t121 * B1s + t241 * mu_y + t256 * mu
+        + t258 * mu;
+    let t308 = T::lit(0.0625)
+        * (t307 - t193 * p_bar - t202 * A1s - t135 * B1s - t118 * A1s - t218 * mu
+            - t170 * B1s - t227 * mu - t240 * mu - t251 * mu - t257 * mu_y);
+    let t309 = t192 * p_bar + t162 * theta_t + t260 * theta_t + t151 * p_bar + t263
+        + t102 * A1s + t103 * p_bar + t153 * q_bar + t278 - t16 * p_bar - t160 * theta0
+        - t110 * theta_t;
+    let t310 = t17 * p_bar + t33 * theta0 + t200 * mu + t160 * lambda + t164 * lambda
+        + t207 * theta0 + t136 * theta0 + t255 * mu_y + t104 * p_bar + t137 * theta0
+        + t268 + t273 * B1s;
+    let t311 = t310 + t115 * t24 * A1s + t141 * lambda + t154 * theta_t + t292
+        - t197 * mu - t56 * theta0 - t189 * p_bar - t108 * theta0 - t231 * A1s
+        - t232 * theta0 - t271 * theta_t;
+    let t312 = t17 * B1s + t71 * theta_t + t162 * theta0 + t205 * B1s + t119 * theta_t
+        + t123 * lambda + t109 * theta_t + t232 * theta_t + t120 * lambda + t244 * mu_y
+        + t245 * mu + t254 * mu;
+    let t313 = t312 + t260 * theta0 + t104 * B1s + t146 * theta0 + t270 + t285 + t289
+        + t294 + t296 + t303 * mu - t33 * theta_t - t189 * B1s;
+    let t314 = t313 - t207 * theta_t - t131 * lambda - t217 * mu_y - t233 * B1s
+        - t110 * theta0 - t145 * theta_t - t246 * mu_y - t247 * mu - t137 * theta_t
+        - t265 - t280;
+    let t315 = t195 * q_bar + t20 * p_bar + t199 * q_bar + t201 * A1s + t203 * A1s
+        + t206 * q_bar + t209 * q_bar + t168 * B1s + t172 * B1s + t225 * mu + t229 * mu
+        + t233 * p_bar;
+    let t316 = t315 + t234 * q_bar + t194 * p_bar + t238 * mu + t242 * mu + t249 * mu
+        + t253 * mu - t196 * q_bar - t198 * q_bar - t190 * p_bar - t208 * q_bar
+        - t118 * q_bar;
+    let t317 = t110 * lambda + t261 * epsilon + t268 * t63 + t285 * t24
+        + t286 * mu * mu_y + t292 * t24 + t293 * mu * mu_y - t162 * lambda - t261 * t63
+        - t283 * t24 - t284 * mu * mu_y - t291 * mu * mu_y;
+    let t318 = T::lit(0.08333333333333333)
+        * (t309 - t101 * B1s - t102 * q_bar - t153 * A1s - t157 * p_bar - t283 - t288)
+        + T::lit(0.125) * (t314 - t298 * mu - t302 * mu - t305 * mu)
+        + T::lit(0.09375)
+            * (t30 * p_bar + t161 * B1s + t165 * B1s + t149 * p_bar - t191 * p_bar
+                - t132 * p_bar - t211 * mu - t215 * mu)
+        + T::lit(0.1875)
+            * (t213 * mu + t221 * mu_y + t111 * B1s + t259 * mu_y - t163 * B1s
+                - t166 * B1s - t236 * A1s) + T::lit(0.4375) * (t212 * mu_y);
+    let t319 = t318
+        + T::lit(0.16666666666666666)
+            * (t109 * theta0 + t101 * p_bar + t261 - t261 * t82)
+        + T::lit(0.3125) * (t250 * mu_y) + T::lit(0.625) * t269
+        + T::lit(0.75) * (t271 * lambda + t299 * mu_y - t134 * lambda) - t308
         - T::lit(0.25)
-            * (t222
-                + (t1 * t359
-                    + (t285
-                        + (lambda * lambda * (gamma - t2)
-                            + (mu * (t119 + t178)
-                                + (lambda * (t165 + t166 - t67) + mu_y * (t182 + t277))))))
-                - t223)
+            * (t311 - t102 * t24 * A1s - t274 * lambda - t275 * B1s - t300 * mu)
+        - T::lit(0.03125)
+            * (t316 - t222 * A1s - t224 * A1s - t226 * mu_y - t230 * mu_y - t130 * p_bar
+                - t121 * p_bar - t150 * q_bar - t239 * mu_y - t243 * mu_y);
+    let t320 = t319 - T::lit(0.5) * (t317 - t294 * t24)
         - T::lit(0.041666666666666664)
-            * (B1s * t234
-                + (p_bar * t364
-                    + (q_bar * t332
-                        + (mu * (theta0 * t235 - t242)
-                            + (t13 * (t158 - t42 * theta0 - t372)
-                                + mu_y * (t294 - theta0 * t290))))) - A1s * t292);
+            * (t204 * theta0 + t237 * theta0 + t127 * theta_t + t151 * B1s + t287 + t290
+                - t155 * theta_t - t267 - t282)
+        - T::lit(0.020833333333333332) * (t174 * theta_t);
+    let t321 = t105 * t35;
+    let t322 = t105 * t82;
+    let t323 = t217 * mu;
+    let t324 = t221 * mu;
+    let t325 = t167 * t82;
+    let t326 = t233 * mu_y;
+    let t327 = t244 * mu;
+    let t328 = t255 * mu;
+    let t329 = t259 * mu;
+    let t330 = t101 * mu_y;
+    let t331 = a0_d * a1_d * gamma;
+    let t332 = t268 * K1;
+    let t333 = t269 * K1;
+    let t334 = t270 * K1;
+    let t335 = t103 * mu_y;
+    let t336 = t283 * mu;
+    let t337 = t285 * mu;
+    let t338 = t287 * K1;
+    let t339 = t288 * K1;
+    let t340 = t289 * K1;
+    let t341 = t290 * K1;
+    let t342 = t292 * mu;
+    let t343 = t294 * mu;
+    let t344 = t193 * q_bar + t202 * B1s + t218 * mu_y + t219 * mu + t220 * mu_y
+        + t227 * mu_y + t228 * mu + t111 * A1s + t236 * B1s + t240 * mu_y + t241 * mu
+        + t258 * mu_y;
+    let t345 = T::lit(0.0625)
+        * (t344 - t15 * q_bar - t163 * A1s - t107 * B1s - t166 * A1s - t213 * mu_y
+            - t167 * theta_t - t223 * B1s - t235 * B1s - t256 * mu_y - t257 * mu);
+    let t346 = t192 * q_bar + t106 * theta_t + t169 * theta_t + t151 * q_bar + t332
+        + t102 * p_bar + t103 * q_bar + t153 * B1s + t277 + t339 - t16 * q_bar
+        - t167 * theta0;
+    let t347 = t17 * q_bar + t197 * mu_y + t50 * theta0 + t321 * theta0 + t323
+        + t167 * lambda + t171 * lambda + t112 * theta0 + t104 * q_bar + t102 * t35 * B1s
+        + t335 * lambda + t275 * A1s;
+    let t348 = t347 + t156 * theta_t + t300 * mu_y - t23 * theta0 - t189 * q_bar
+        - t200 * mu_y - t206 * B1s - t139 * theta0 - t326 * theta0 - t133 * theta0 - t262
+        - t272 * theta_t;
+    let t349 = t189 * A1s + t66 * theta_t + t105 * theta_t + t205 * A1s + t321 * theta_t
+        + t117 * lambda + t216 * mu_y + t129 * lambda + t122 * theta_t + t327
+        + t247 * mu_y + t328;
+    let t350 = t349 + t330 * theta0 + t143 * theta0 + t266 + t333 + t279 + t286 + t338
+        + t340 + t303 * mu_y - t17 * A1s - t23 * theta_t;
+    let t351 = t350 - t106 * theta0 - t147 * theta_t - t169 * theta0 - t233 * A1s
+        - t326 * theta_t - t124 * lambda - t245 * mu_y - t246 * mu - t104 * A1s
+        - t133 * theta_t - t293;
+    let t352 = t195 * p_bar + t191 * q_bar + t199 * p_bar + t201 * B1s + t203 * B1s
+        + t205 * q_bar + t132 * q_bar + t209 * p_bar + t225 * mu_y + t226 * mu
+        + t229 * mu_y + t230 * mu;
+    let t353 = t352 + t231 * p_bar + t234 * p_bar + t238 * mu_y + t239 * mu + t242 * mu_y
+        + t243 * mu - t30 * q_bar - t196 * p_bar - t198 * p_bar - t161 * A1s
+        - t165 * A1s;
+    let t354 = t106 * lambda + t169 * lambda + t262 * t63 + t331 * t63 + t336 * mu_y
+        + t284 * t35 + t291 * t35 + t343 * mu_y - t331 * epsilon - t337 * mu_y
+        - t286 * t35 - t342 * mu_y;
+    let t355 = T::lit(0.25)
+        * (t348 - t273 * A1s - t115 * t35 * B1s - t140 * lambda - t284)
+        + T::lit(0.125) * (t351 - t298 * mu_y - t302 * mu_y - t305 * mu_y)
+        + T::lit(0.03125)
+            * (t353 - t208 * p_bar - t166 * q_bar - t149 * q_bar - t211 * mu_y
+                - t215 * mu_y - t222 * B1s - t224 * B1s - t236 * p_bar - t150 * p_bar);
+    let t356 = t355
+        + T::lit(0.09375)
+            * (t20 * q_bar + t168 * A1s + t172 * A1s + t194 * q_bar - t190 * q_bar
+                - t130 * q_bar - t249 * mu_y - t253 * mu_y)
+        + T::lit(0.16666666666666666)
+            * (t105 * theta0 + t331 * t82 - t101 * q_bar - t331)
+        + T::lit(0.375)
+            * (t105 * lambda + t276 * mu * theta0 + t297 * mu + t301 * mu + t304 * mu
+                - t272 * theta0 - t306 * mu);
+    let t357 = t356
+        + T::lit(0.15625) * (t206 * p_bar + t210 * mu + t214 * mu - t118 * p_bar)
+        + T::lit(0.020833333333333332) * (t173 * theta_t)
+        + T::lit(0.21875) * (t233 * q_bar + t248 * mu + t252 * mu - t121 * q_bar)
+        + T::lit(0.625) * t264 - t345
+        - T::lit(0.08333333333333333)
+            * (t346 - t101 * A1s - t330 * theta_t - t102 * B1s - t153 * p_bar
+                - t157 * q_bar - t291) - T::lit(0.5) * (t354 - t293 * t35);
+    let t358 = t357
+        - T::lit(0.1875)
+            * (t135 * A1s + t324 + t170 * A1s + t329 - t118 * B1s - t121 * A1s
+                - t251 * mu_y)
+        - T::lit(0.041666666666666664)
+            * (t322 * theta0 + t125 * theta_t + t334 + t281 + t341 - t325 * theta0
+                - t151 * A1s - t152 * theta_t - t295) - T::lit(0.3125) * (t212 * mu);
+    let t359 = t63 * mblade;
+    let t360 = q_bar * q_bar;
+    let t361 = p_bar * p_bar;
+    let t362 = lambda * lambda;
+    let t363 = b1_d * b1_d * gamma;
+    let t364 = a1_d * a1_d * gamma;
+    let t365 = t244 * t63;
+    let t366 = t365 * K1;
+    let t367 = a0_d * a0_d * gamma;
+    let t368 = gamma * t360 + gamma * t361 + t31 * p_bar + t96 * p_bar + t97 * q_bar
+        + t98 * q_bar + t161 * theta_t + t363 + t131 * p_bar + t119 * B1s + t211 + t216;
+    let t369 = t368 + t323 * mu_y + t364 + t109 * B1s + t326 * A1s + t129 * q_bar
+        + t245 * t35 + t366 * t24 + t249 + t254 + t329 * mu_y - t13 * p_bar;
+    let t370 = t369 - t14 * q_bar - t21 * q_bar - t93 * t360 - t93 * t361 - t99 * p_bar
+        - t160 * B1s - t105 * A1s - t207 * B1s - t126 * p_bar - t324 * mu_y - t167 * A1s;
+    let t371 = t17 * theta_t + t23 * A1s + t71 * B1s + t200 * t24 + t200 * t35
+        + t93 * delta_a + t160 * p_bar + t363 * t63 + t105 * q_bar + t132 * lambda
+        + t135 * theta0 + t220;
+    let t372 = t371 + t167 * q_bar + t170 * theta0 + t225 + t364 * t63 + t111 * theta0
+        + t194 * lambda + t327 * mu_y + t258 + t104 * theta_t + t133 * A1s + t265 * mu;
+    let t373 = t372 + t367 + t280 * mu + t298 + t303 * t24 + t303 * t35 - t33 * B1s
+        - t197 - t197 * t24 - t197 * t35 - t66 * A1s - t93 * lambda * theta_t
+        - t163 * theta0;
+    let t374 = t373 - t149 * lambda - t322 * mu_y * theta0 - t109 * p_bar - t130 * lambda
+        - t237 * mu * theta0 - t238 - t365 * mu * mu_y - t101 * theta0 - t137 * B1s
+        - t333 * mu_y - t286 * mu_y;
+    let t375 = t84 * theta0 + t162 * p_bar + t363 * epsilon + t106 * q_bar + t218
+        + t169 * q_bar + t364 * epsilon + t256 + t151 * lambda + t262 * mu_y + t268 * mu
+        + t271 * p_bar;
+    let t376 = t375 + t272 * q_bar + t103 * lambda + t277 * mu_y + t336 + t288 * mu
+        + t300 - t17 * theta0 - t110 * p_bar - t104 * theta0 - t154 * p_bar
+        - t156 * q_bar;
+    let t377 = gamma * t362 + t205 * lambda + t229 + t233 * lambda + t264 * mu_y
+        + t269 * mu + t367 * t63 + t279 * mu_y + t337 + t289 * mu - t64 * t362
+        - t166 * lambda;
+    let t378 = t22 * q_bar + t88 * p_bar + t163 * theta_t + t125 * mu_y * theta_t + t213
+        + t168 * theta0 + t110 * B1s + t127 * mu * theta_t + t251 + t330 * A1s
+        + t263 * mu + t266 * mu_y;
+    let t379 = t378 + t270 * mu + t274 * p_bar + t154 * B1s + t156 * A1s + t158 * q_bar
+        + t278 * mu + t281 * mu_y + t284 * mu_y + t287 * mu + t290 * mu + t342;
+    let t380 = t379 - t32 * p_bar - t86 * q_bar - t161 * theta0 - t162 * B1s - t106 * A1s
+        - t135 * theta_t - t169 * A1s - t170 * theta_t - t111 * theta_t - t260 * B1s
+        - t332 * mu_y;
+    let t381 = t204 * mu * theta0 + t174 * p_bar + t125 * q_bar + t173 * q_bar
+        + t238 * t92 + t155 * B1s + t334 * mu_y + t341 * mu_y + t297 * t92 * K1
+        - t325 * mu_y * theta0 - t225 * t92;
+    let t382 = t174 * B1s + t363 * t92 + t125 * A1s + t216 * t92 + t173 * A1s
+        + t173 * mu_y * theta_t + t364 * t92 + t254 * t92 - t174 * mu * theta_t
+        - t210 * t92 * K1 - t127 * B1s - t248 * t92 * K1;
+    let t383 = t321 * A1s + t144 * A1s + t220 * t35 + t109 * t35 * B1s + t145 * B1s
+        + t258 * t24 - t105 * t24 * A1s - t147 * A1s - t216 * t35 - t232 * B1s
+        - t148 * B1s - t254 * t24;
+    let t384 = T::lit(0.16666666666666666) * (t376 - t157 * lambda - t291 * mu_y)
+        + T::lit(0.08333333333333333)
+            * (t380 - t271 * B1s - t272 * A1s - t335 * q_bar - t159 * p_bar - t339 * mu_y
+                - t295 * mu_y) + T::lit(0.020833333333333332) * t382
+        + T::lit(0.03125) * t383
+        + T::lit(0.09375) * (t220 * t24 + t258 * t35 - t216 * t24 - t254 * t35);
+    let t385 = t384
+        + T::lit(0.3333333333333333) * (t227 + t101 * lambda + t367 * epsilon - t240)
+        + T::lit(0.1) * (t101 * theta_t) + T::lit(0.025) * (t101 * t100 * theta_t)
+        - T::lit(0.0625)
+            * (t370 - t168 * theta_t - t122 * A1s - t128 * q_bar - t245 * t24
+                - t366 * t35 - t328 * mu_y)
+        - T::lit(0.125) * (t374 - t340 * mu_y - t343 - t305 * t24 - t305 * t35)
+        - T::lit(0.25) * (t377 - t121 * lambda - t242 - t293 * mu_y)
+        - T::lit(0.041666666666666664)
+            * (t381 - t127 * p_bar - t152 * A1s - t101 * t92 * theta0 - t267 * mu
+                - t367 * t92 - t282 * mu);
+    let t386 = t17 + t20;
+    let t387 = mbeta * nz_bar + T::lit(0.1) * t15
+        + T::lit(0.125)
+            * (t16 + t27 + t38 + t2 * q_bar + t67 * theta0 + t75 * theta0 - t1 * theta_t
+                - t51 * theta_t - t3 * p_bar - t57 * theta_t)
+        + T::lit(0.16666666666666666) * (t386 - t30 - t1 * theta0)
+        + T::lit(0.08333333333333333)
+            * (t26 + t29 + t37 + t84 + t85 * A1s - t19 - t87 * B1s);
+    let t388 = t387
+        + T::lit(0.041666666666666664)
+            * (t83 * t24 * theta_t + t87 * p_bar + t83 * t35 * theta_t + t93 * theta0
+                - t85 * q_bar) + T::lit(0.025) * (gamma * t100 * theta_t)
+        - T::lit(0.25) * (t2 * A1s + t1 * lambda + t54 + t60 - t3 * B1s) - a0_d * t177
+        - a0
+            * (t180 + T::lit(0.125) * (t39 + t41 + t44 + t79 + t81) + t179 - t178
+                - T::lit(0.25) * (t61 + t62) + T::lit(1.0))
+        - a1_d * (T::lit(0.25) * t181 + T::lit(0.08333333333333333) * t182);
+    let t389 = t2 * theta0 + t50;
+    let t390 = T::lit(0.25) * (t5 + t21 + t23 + t66)
+        + T::lit(0.3333333333333333) * (t22 - t49) + T::lit(0.1875) * (t25 * A1s + t69)
+        + T::lit(0.0625) * (t36 * A1s + t77)
+        + T::lit(0.16666666666666666) * (t45 + t86 - t48)
+        + T::lit(0.041666666666666664) * (t97 - t94) + T::lit(0.08333333333333333) * t98
+        - T::lit(2.0) * (b1_d + p_bar + t12) - qdot_bar - t0 * qdot_bar;
+    let t391 = t390 - a0_d * (T::lit(0.5) * t181 + T::lit(0.16666666666666666) * t182)
+        - a0
+            * (T::lit(0.25) * t3 + T::lit(0.16666666666666666) * (t90 - t28)
+                + T::lit(0.3333333333333333) * t40 - T::lit(0.5) * t8
+                - T::lit(0.08333333333333333) * t87) - a1_d * t177
+        - a1
+            * (t180 + t185 + T::lit(0.1875) * t186 + T::lit(0.0625) * t187 + t179 - t178
+                - T::lit(0.125) * (t34 + t62 + t72 - t39) - T::lit(0.375) * t61)
+        - b1
+            * (T::lit(0.25) * (t10 + t64) + t188
+                - T::lit(0.125) * (t43 + t57 + t80 - gamma - t51) - t175 - t176)
+        - T::lit(0.125) * (gamma * q_bar + t34 * B1s + t59 + t73 - t14)
+        - T::lit(0.5) * t389;
+    let t392 = t3 * theta0 + t56;
+    let t393 = T::lit(2.0) * (a1_d + q_bar + t11) + T::lit(0.5) * t392
+        + T::lit(0.0625) * (t25 * B1s + t68) + T::lit(0.3333333333333333) * (t55 - t32)
+        + T::lit(0.1875) * (t36 * B1s + t76) + T::lit(0.041666666666666664) * (t96 - t95)
+        - pdot_bar - t0 * pdot_bar
+        - a0_d * (T::lit(0.5) * t183 + T::lit(0.16666666666666666) * t184)
+        - a0
+            * (T::lit(0.25) * t2 + T::lit(0.5) * t9
+                - T::lit(0.16666666666666666) * (t18 + t91)
+                - T::lit(0.3333333333333333) * t42 - T::lit(0.08333333333333333) * t85);
+    let t394 = t393
+        - a1
+            * (t175 + T::lit(0.25) * (t10 - t64) + t188 + t176
+                - T::lit(0.125) * (gamma + t43 + t57 + t80 - t51)) - b1_d * t177
+        - b1
+            * (t180 + T::lit(0.125) * (t34 + t39 + t72 - t61) + T::lit(0.0625) * t186
+                + T::lit(0.1875) * t187 + t179 - t185 - t178 - T::lit(0.375) * t62);
+    let t395 = t15 + t26 + t29 + t37 + t161 + t165 + t65 * q_bar - t19 - t168 - t172
+        - t67 * theta_t - t70 * p_bar - t75 * theta_t - t193;
+    let t396 = t386 + t27 + t38 + t104 + t116 * t35 + t132 + t135 + t111 + t116 * t24
+        + t170 + t191 + t194 - t30 - t54;
+    let t397 = T::lit(0.125) * t395
+        + T::lit(0.25)
+            * (t396 - t60 - t103 * t35 - t130 - t103 * t24 - t163 - t166 - t121 - t189
+                - t190 - t149)
+        - T::lit(0.16666666666666666) * (t101 + t103 + t192 - t16 - t157);
+    let t398 = t73 + t112 + t113 * mu * mu_y + t138 + t117 + t171 - t5 - t122 - t133
+        - t149 * mu_y - t152 - t156;
+    let t399 = T::lit(0.125) * t398 + T::lit(0.16666666666666666) * (t49 - t98)
+        + T::lit(0.25) * (t389 + t143 + t158 - t66 - t86 - t140)
+        + T::lit(0.1875) * (t53 + t124 * t24 - t69 - t114 * t24)
+        + T::lit(0.0625)
+            * (t59 + t124 * t35 + t106 * t24 + t147 - t77 - t114 * t35 - t139 - t144)
+        + T::lit(0.5)
+            * (a1 * kbeta + a1 * epsilon * mbeta - t0 * (t391 - T::lit(0.375) * t53))
+        - t12 - t359 * p_bar;
+    let t400 = t74 + t119 + t114 * mu * mu_y + t134 + t137 + t155 + t164 - t6 - t108
+        - t150 * mu_y - t154 - t120;
+    let t401 = b1 * kbeta + b1 * epsilon * mbeta
+        - t0
+            * (t394 - T::lit(0.25) * (t31 + t33 + t71 - t6)
+                - T::lit(0.125) * (gamma * p_bar + t34 * A1s + t52 + t74 - t13)
+                - T::lit(0.16666666666666666) * (t47 + t88 - t46) - T::lit(0.375) * t58
+                - T::lit(0.08333333333333333) * t99);
+    let t402 = T::lit(0.125) * t400 + t11 + t359 * q_bar + a1_d * epsilon * mbeta
+        + T::lit(0.08333333333333333)
+            * (t47 + t95 + t126 + t110 - t46 - t96 - t113 - t162)
+        + T::lit(0.0625)
+            * (t52 + t136 + t148 + t123 * t24 - t68 - t110 * t35 - t113 * t24 - t145)
+        + T::lit(0.16666666666666666) * (t99 - t55)
+        + T::lit(0.1875) * (t58 + t123 * t35 - t76 - t113 * t35) + T::lit(0.5) * t401;
     [
-        t109 - T::lit(0.16666666666666666) * (t42 + t75)
-            - T::lit(0.08333333333333333) * t76 - mbeta * t108,
-        t250
-            - T::lit(0.041666666666666664)
-                * (B1s * t76
-                    + (t239 + (theta_t * (t233 - t234) + theta0 * (t235 + t236))) - t242)
-            - t243 * t244 - T::lit(0.21875) * (mu_y * t245 + p_bar * (t165 - t66))
-            - T::lit(0.375) * (mu_y * t246 - t32 * lambda - theta0 * t114)
-            - T::lit(0.15625) * (mu_y * t247 + q_bar * t248),
-        t296
-            - T::lit(0.041666666666666664)
-                * (t294 + (t293 + (theta0 * (t289 - t290) + theta_t * (t291 - t292)))
-                    - A1s * t76) - T::lit(0.75) * (lambda * (t209 - t211) + mu * t117),
-        t333 - p_bar * t330 - b1_d * t90
-            - T::lit(0.08333333333333333) * (t331 + (t300 + (t273 + t324)) - t299)
-            - T::lit(0.041666666666666664) * t332,
-        T::lit(0.125) * t356 + (t340 + t358)
-            - T::lit(0.25) * (t171 + t341 - t143 - t357 - t200),
-        t376 - t43 * (lambda * T::lit(0.5))
-            - T::lit(0.20833333333333334) * (mu_y * t276 + mu * t175),
+        t397 - T::lit(0.08333333333333333) * t151
+            - mbeta
+                * (t388
+                    - a1
+                        * (T::lit(0.25) * (t70 - t8) + T::lit(0.16666666666666666) * t40
+                            + T::lit(0.08333333333333333) * t90
+                            - T::lit(0.125) * (t3 + t87))
+                    - b1_d * (T::lit(0.25) * t183 + T::lit(0.08333333333333333) * t184)
+                    - b1
+                        * (T::lit(0.25) * (t9 + t65) - T::lit(0.125) * (t2 + t85)
+                            - T::lit(0.16666666666666666) * t42
+                            - T::lit(0.08333333333333333) * t91)),
+        t320
+            - T::lit(0.21875) * (t205 * p_bar + t210 * mu_y + t214 * mu_y - t166 * p_bar)
+            - T::lit(0.375)
+                * (t276 * mu_y * theta0 + t297 * mu_y + t301 * mu_y + t304 * mu_y
+                    - t109 * lambda - t271 * theta0 - t306 * mu_y)
+            - T::lit(0.15625)
+                * (t231 * q_bar + t248 * mu_y + t252 * mu_y - t236 * q_bar),
+        t358 - T::lit(0.4375) * (t250 * mu)
+            - T::lit(0.75) * (t272 * lambda + t299 * mu - t138 * lambda),
+        t399 - b1_d * epsilon * mbeta
+            - T::lit(0.08333333333333333)
+                * (t45 + t97 + t114 + t106 + t169 - t48 - t94 - t128)
+            - T::lit(0.041666666666666664) * (t125 + t173),
+        t402 + T::lit(0.041666666666666664) * (t127 - t174)
+            - T::lit(0.25) * (t392 + t146 + t159 - t71 - t88 - t141),
+        t385 - T::lit(0.5) * (t104 * lambda)
+            - T::lit(0.20833333333333334) * (t338 * mu_y + t296 * mu),
     ]
 }
 /// ∂[a′; a″]/∂[a; a′] = [[0, I], [−K, −D]] (row-major): its eigenvalues are the flapping modes per rev.
@@ -1081,87 +1088,97 @@ pub fn jacobian_state<T: Real>(
 ) -> [[T; 6]; 6] {
     let [gamma, epsilon, kbeta, K1, mbeta, _, _] = *params;
     let [mu, mu_y, _, _, _, _, _, _, _, _, _, _] = *inputs;
-    let t0 = gamma * epsilon;
-    let t1 = K1 * t0;
-    let t2 = mu_y * mu_y;
-    let t3 = t1 * t2;
-    let t4 = mu * mu;
-    let t5 = t1 * t4;
-    let t6 = epsilon * epsilon;
-    let t7 = gamma * t6;
-    let t8 = T::lit(0.041666666666666664) * (t6 * t7);
-    let t9 = kbeta + epsilon * mbeta - (t1 * T::lit(0.16666666666666666) - K1 * t8);
-    let t10 = K1 * gamma;
-    let t11 = K1 * t7;
-    let t12 = t4 * t10 + t4 * t11;
-    let t13 = t2 * t10 + t2 * t11;
-    let t14 = t0 * mu;
-    let t15 = epsilon * t7;
-    let t16 = mu * t15;
-    let t17 = t1 * mu_y;
-    let t18 = mu * t7;
-    let t19 = mu_y * t10;
-    let t20 = K1 * t15;
-    let t21 = mu_y * t20;
-    let t22 = mu * t20;
-    let t23 = t0 * mu_y;
-    let t24 = mu_y * t15;
-    let t25 = mu * t10;
-    let t26 = t1 * mu;
-    let t27 = mu_y * t7;
-    let t28 = t8 + t0 * T::lit(0.3333333333333333);
-    let t29 = t28 - gamma * T::lit(0.125) - T::lit(0.25) * t7;
-    let t30 = t23 - t27;
-    let t31 = gamma * mu_y;
-    let t32 = t24 - t31;
-    let t33 = t18 - t14;
-    let t34 = gamma * mu;
-    let t35 = t34 - t16;
-    let t36 = T::lit(0.25) * t14;
-    let t37 = mu_y * t34 + mu_y * t18;
-    let t38 = mu_y * t36;
-    let t39 = t2 - t4;
-    let t40 = T::lit(0.0625) * (gamma * t39 + t7 * t39);
-    let t41 = mu_y * t25 - t0 * t2 + (t0 * t4 + t11 * (mu_y * mu));
-    let t42 = mu_y * t26;
+    let t0 = epsilon * mbeta;
+    let t1 = gamma * epsilon;
+    let t2 = t1 * mu_y;
+    let t3 = t1 * mu;
+    let t4 = t1 * K1;
+    let t5 = t4 * mu_y;
+    let t6 = t4 * mu;
+    let t7 = t6 * mu_y;
+    let t8 = gamma * mu_y;
+    let t9 = mu_y * mu_y;
+    let t10 = gamma * mu;
+    let t11 = t10 * mu_y;
+    let t12 = mu * mu;
+    let t13 = gamma * K1;
+    let t14 = t13 * mu_y;
+    let t15 = t13 * t9;
+    let t16 = t13 * mu;
+    let t17 = t16 * mu_y;
+    let t18 = t13 * t12;
+    let t19 = t1 * t9;
+    let t20 = t1 * t12;
+    let t21 = t4 * t9;
+    let t22 = t4 * t12;
+    let t23 = epsilon * epsilon;
+    let t24 = gamma * t23;
+    let t25 = t24 * mu_y;
+    let t26 = t24 * mu;
+    let t27 = t26 * mu_y;
+    let t28 = t24 * K1;
+    let t29 = t28 * t9;
+    let t30 = t28 * mu * mu_y;
+    let t31 = t28 * t12;
+    let t32 = gamma * (epsilon * t23);
+    let t33 = t32 * mu_y;
+    let t34 = t32 * mu;
+    let t35 = t32 * K1;
+    let t36 = t35 * mu_y;
+    let t37 = t35 * mu;
+    let t38 = gamma * (t23 * t23);
+    let t39 = T::lit(0.3333333333333333) * t1;
+    let t40 = T::lit(0.041666666666666664) * t38;
+    let t41 = t39 + t40 - T::lit(0.125) * gamma - T::lit(0.25) * t24;
+    let t42 = T::lit(0.16666666666666666) * t4;
+    let t43 = T::lit(0.041666666666666664) * (t38 * K1);
+    let t44 = t2 - t25;
+    let t45 = t33 - t8;
+    let t46 = t26 - t3;
+    let t47 = t10 - t34;
+    let t48 = T::lit(0.25) * (t3 * mu_y);
+    let t49 = t15 + t29;
+    let t50 = t18 + t31;
+    let t51 = T::lit(0.0625) * (gamma * t9 + t24 * t9 - gamma * t12 - t24 * t12);
     [
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0)],
         [
-            T::lit(0.25) * (t3 + t5) - t9 - T::lit(0.125) * (t13 + (t10 + t12))
-                - T::lit(1.0),
-            T::lit(0.125) * (t14 + t16) + T::lit(0.25) * (t17 - t18)
-                - T::lit(0.16666666666666666) * t19 - T::lit(0.08333333333333333) * t21,
-            T::lit(0.16666666666666666) * t25
-                + (T::lit(0.08333333333333333) * t22 + T::lit(0.125) * (t23 + t24))
-                - T::lit(0.25) * (t26 + t27),
-            t29,
-            T::lit(0.25) * t30 + T::lit(0.08333333333333333) * t32,
-            T::lit(0.25) * t33 + T::lit(0.08333333333333333) * t35,
+            t42 + T::lit(0.25) * (t21 + t22) - kbeta - t0
+                - T::lit(0.125) * (t13 + t15 + t18 + t29 + t31) - t43 - T::lit(1.0),
+            T::lit(0.125) * (t3 + t34) + T::lit(0.25) * (t5 - t26)
+                - T::lit(0.16666666666666666) * t14 - T::lit(0.08333333333333333) * t36,
+            T::lit(0.125) * (t2 + t33) + T::lit(0.16666666666666666) * t16
+                + T::lit(0.08333333333333333) * t37 - T::lit(0.25) * (t6 + t25),
+            t41,
+            T::lit(0.25) * t44 + T::lit(0.08333333333333333) * t45,
+            T::lit(0.25) * t46 + T::lit(0.08333333333333333) * t47,
         ],
         [
-            T::lit(0.16666666666666666) * (t34 - t21)
-                + (t16 * T::lit(0.08333333333333333) + t17 * T::lit(0.5)) - t36
-                - t19 * T::lit(0.3333333333333333),
-            t3 * T::lit(0.375) + T::lit(0.125) * (t5 + t37 - t10) - t9 - t38
-                - t13 * T::lit(0.1875) - t12 * T::lit(0.0625),
-            T::lit(0.125) * (t41 - gamma) + (t28 + t40) - T::lit(0.25) * (t7 + t42),
-            t30 * T::lit(0.5) + T::lit(0.16666666666666666) * t32,
-            t29,
+            T::lit(0.5) * t5 + T::lit(0.16666666666666666) * (t10 - t36)
+                + T::lit(0.08333333333333333) * t34 - T::lit(0.25) * t3
+                - T::lit(0.3333333333333333) * t14,
+            t42 + T::lit(0.125) * (t11 + t22 + t27 - t13) + T::lit(0.375) * t21 - kbeta
+                - t0 - t48 - T::lit(0.1875) * t49 - T::lit(0.0625) * t50 - t43,
+            T::lit(0.125) * (t17 + t20 + t30 - gamma - t19) + t39 + t51 + t40
+                - T::lit(0.25) * (t7 + t24),
+            T::lit(0.5) * t44 + T::lit(0.16666666666666666) * t45,
+            t41,
             T::lit(-2.0),
         ],
         [
-            t25 * T::lit(0.3333333333333333)
-                + (T::lit(0.08333333333333333) * t24
-                    + T::lit(0.16666666666666666) * (t22 + t31)) - T::lit(0.25) * t23
-                - t26 * T::lit(0.5),
-            T::lit(0.25) * (t7 - t42) + (t40 + T::lit(0.125) * (gamma + t41)) - t28,
-            t38 + t5 * T::lit(0.375) - t9 - T::lit(0.125) * (t10 + t37 - t3)
-                - t13 * T::lit(0.0625) - t12 * T::lit(0.1875),
-            t33 * T::lit(0.5) + T::lit(0.16666666666666666) * t35,
+            T::lit(0.16666666666666666) * (t8 + t37) + T::lit(0.3333333333333333) * t16
+                + T::lit(0.08333333333333333) * t33 - T::lit(0.25) * t2
+                - T::lit(0.5) * t6,
+            T::lit(0.125) * (gamma + t17 + t20 + t30 - t19) + T::lit(0.25) * (t24 - t7)
+                + t51 - t39 - t40,
+            t48 + t42 + T::lit(0.375) * t22 - kbeta - t0
+                - T::lit(0.125) * (t11 + t13 + t27 - t21) - T::lit(0.0625) * t49
+                - T::lit(0.1875) * t50 - t43,
+            T::lit(0.5) * t46 + T::lit(0.16666666666666666) * t47,
             T::lit(2.0),
-            t29,
+            t41,
         ],
     ]
 }
@@ -1170,24 +1187,24 @@ pub fn jacobian_state<T: Real>(
 pub fn tpp_damping<T: Real>(params: &[T; 7], inputs: &[T; 12]) -> [[T; 3]; 3] {
     let [gamma, epsilon, _, _, _, _, _] = *params;
     let [mu, mu_y, _, _, _, _, _, _, _, _, _, _] = *inputs;
-    let t0 = epsilon * epsilon;
-    let t1 = gamma * t0;
-    let t2 = gamma * epsilon;
-    let t3 = gamma * (T::lit(0.125) - t0 * (T::lit(0.041666666666666664) * t0))
-        + T::lit(0.25) * t1 - T::lit(0.3333333333333333) * t2;
-    let t4 = mu_y * (t1 - t2);
-    let t5 = t0 * t2;
-    let t6 = mu_y * (gamma - t5);
-    let t7 = mu * (t2 - t1);
-    let t8 = mu * (t5 - gamma);
+    let t0 = gamma * epsilon;
+    let t1 = epsilon * epsilon;
+    let t2 = gamma * t1;
+    let t3 = gamma * (epsilon * t1);
+    let t4 = T::lit(0.125) * gamma + T::lit(0.25) * t2 - T::lit(0.3333333333333333) * t0
+        - T::lit(0.041666666666666664) * (gamma * (t1 * t1));
+    let t5 = t2 * mu_y - t0 * mu_y;
+    let t6 = gamma * mu_y - t3 * mu_y;
+    let t7 = t0 * mu - t2 * mu;
+    let t8 = t3 * mu - gamma * mu;
     [
         [
-            t3,
-            T::lit(0.25) * t4 + T::lit(0.08333333333333333) * t6,
+            t4,
+            T::lit(0.25) * t5 + T::lit(0.08333333333333333) * t6,
             T::lit(0.25) * t7 + T::lit(0.08333333333333333) * t8,
         ],
-        [t4 * T::lit(0.5) + t6 * T::lit(0.16666666666666666), t3, T::lit(2.0)],
-        [t7 * T::lit(0.5) + t8 * T::lit(0.16666666666666666), T::lit(-2.0), t3],
+        [T::lit(0.5) * t5 + T::lit(0.16666666666666666) * t6, t4, T::lit(2.0)],
+        [T::lit(0.5) * t7 + T::lit(0.16666666666666666) * t8, T::lit(-2.0), t4],
     ]
 }
 /// K (row-major).
@@ -1195,68 +1212,77 @@ pub fn tpp_damping<T: Real>(params: &[T; 7], inputs: &[T; 12]) -> [[T; 3]; 3] {
 pub fn tpp_stiffness<T: Real>(params: &[T; 7], inputs: &[T; 12]) -> [[T; 3]; 3] {
     let [gamma, epsilon, kbeta, K1, mbeta, _, _] = *params;
     let [mu, mu_y, _, _, _, _, _, _, _, _, _, _] = *inputs;
-    let t0 = mu * mu;
-    let t1 = gamma * K1;
-    let t2 = epsilon * epsilon;
-    let t3 = gamma * t2;
-    let t4 = K1 * t3;
-    let t5 = t0 * t1 + t0 * t4;
-    let t6 = mu_y * mu_y;
-    let t7 = t1 * t6 + t4 * t6;
-    let t8 = gamma * epsilon;
-    let t9 = K1 * t8;
-    let t10 = T::lit(0.041666666666666664) * (t2 * t3);
-    let t11 = kbeta + epsilon * mbeta - (T::lit(0.16666666666666666) * t9 - K1 * t10);
-    let t12 = t6 * t9;
-    let t13 = t0 * t9;
-    let t14 = epsilon * t3;
-    let t15 = K1 * t14;
-    let t16 = mu_y * t15;
-    let t17 = mu * t3;
-    let t18 = mu_y * t9;
-    let t19 = t1 * mu_y;
-    let t20 = mu * t8;
-    let t21 = mu * t14;
-    let t22 = mu * t9;
-    let t23 = mu_y * t8;
-    let t24 = mu_y * t14;
-    let t25 = mu * t1;
-    let t26 = mu * t15;
-    let t27 = T::lit(0.25) * t20;
-    let t28 = mu * gamma;
-    let t29 = mu_y * t27;
-    let t30 = mu_y * t28 + mu_y * t17;
-    let t31 = mu_y * t22;
-    let t32 = t0 - t6;
-    let t33 = T::lit(0.0625) * (gamma * t32 + t3 * t32);
-    let t34 = mu_y * t25 - t6 * t8 + (t0 * t8 + t4 * (mu * mu_y));
-    let t35 = t10 + t8 * T::lit(0.3333333333333333);
+    let t0 = gamma * epsilon;
+    let t1 = t0 * mu_y;
+    let t2 = t0 * mu;
+    let t3 = t0 * K1;
+    let t4 = t3 * mu_y;
+    let t5 = t3 * mu;
+    let t6 = t5 * mu_y;
+    let t7 = mu_y * mu_y;
+    let t8 = gamma * mu;
+    let t9 = t8 * mu_y;
+    let t10 = mu * mu;
+    let t11 = gamma * K1;
+    let t12 = t11 * mu_y;
+    let t13 = t11 * t7;
+    let t14 = t11 * mu;
+    let t15 = t14 * mu_y;
+    let t16 = t11 * t10;
+    let t17 = t0 * t7;
+    let t18 = t0 * t10;
+    let t19 = t3 * t7;
+    let t20 = t3 * t10;
+    let t21 = epsilon * epsilon;
+    let t22 = gamma * t21;
+    let t23 = t22 * mu;
+    let t24 = t23 * mu_y;
+    let t25 = t22 * K1;
+    let t26 = t25 * t7;
+    let t27 = t25 * mu * mu_y;
+    let t28 = t25 * t10;
+    let t29 = gamma * (epsilon * t21);
+    let t30 = t29 * mu_y;
+    let t31 = t29 * mu;
+    let t32 = t29 * K1;
+    let t33 = t32 * mu_y;
+    let t34 = t32 * mu;
+    let t35 = gamma * (t21 * t21);
+    let t36 = T::lit(0.16666666666666666) * t3;
+    let t37 = T::lit(0.041666666666666664) * (t35 * K1);
+    let t38 = kbeta + epsilon * mbeta;
+    let t39 = T::lit(0.25) * (t2 * mu_y);
+    let t40 = t13 + t26;
+    let t41 = t16 + t28;
+    let t42 = T::lit(0.3333333333333333) * t0;
+    let t43 = T::lit(0.0625) * (gamma * t10 + t22 * t10 - gamma * t7 - t22 * t7);
+    let t44 = T::lit(0.041666666666666664) * t35;
     [
         [
-            T::lit(1.0) + (T::lit(0.125) * (t7 + (t1 + t5)) + t11)
-                - T::lit(0.25) * (t12 + t13),
-            T::lit(0.16666666666666666) * t19
-                + (T::lit(0.08333333333333333) * t16 + T::lit(0.25) * (t17 - t18))
-                - T::lit(0.125) * (t20 + t21),
-            T::lit(0.25) * (t22 + t3 * mu_y) - T::lit(0.125) * (t23 + t24)
-                - T::lit(0.16666666666666666) * t25 - T::lit(0.08333333333333333) * t26,
+            t38 + T::lit(0.125) * (t11 + t13 + t16 + t26 + t28) + t37 - t36
+                - T::lit(0.25) * (t19 + t20) + T::lit(1.0),
+            T::lit(0.25) * (t23 - t4) + T::lit(0.16666666666666666) * t12
+                + T::lit(0.08333333333333333) * t33 - T::lit(0.125) * (t2 + t31),
+            T::lit(0.25) * (t5 + t22 * mu_y) - T::lit(0.125) * (t1 + t30)
+                - T::lit(0.16666666666666666) * t14 - T::lit(0.08333333333333333) * t34,
         ],
         [
-            T::lit(0.16666666666666666) * (t16 - t28)
-                + (t19 * T::lit(0.3333333333333333) + t27) - t18 * T::lit(0.5)
-                - T::lit(0.08333333333333333) * t21,
-            t29 + (t11 + (t5 * T::lit(0.0625) + t7 * T::lit(0.1875)))
-                - T::lit(0.125) * (t13 + t30 - t1) - t12 * T::lit(0.375),
-            T::lit(0.25) * (t3 + t31) + t33 - T::lit(0.125) * (t34 - gamma) - t35,
+            T::lit(0.25) * t2 + T::lit(0.16666666666666666) * (t33 - t8)
+                + T::lit(0.3333333333333333) * t12 - T::lit(0.5) * t4
+                - T::lit(0.08333333333333333) * t31,
+            t38 + t39 + T::lit(0.1875) * t40 + T::lit(0.0625) * t41 + t37 - t36
+                - T::lit(0.125) * (t9 + t20 + t24 - t11) - T::lit(0.375) * t19,
+            T::lit(0.25) * (t6 + t22) + t43
+                - T::lit(0.125) * (t15 + t18 + t27 - gamma - t17) - t42 - t44,
         ],
         [
-            T::lit(0.25) * t23 + t22 * T::lit(0.5)
-                - T::lit(0.16666666666666666) * (t26 + gamma * mu_y)
-                - t25 * T::lit(0.3333333333333333) - T::lit(0.08333333333333333) * t24,
-            T::lit(0.25) * (t31 - t3) + (t33 + t35) - T::lit(0.125) * (gamma + t34),
-            T::lit(0.125) * (t1 + t30 - t12)
-                + (t11 + (t5 * T::lit(0.1875) + t7 * T::lit(0.0625))) - t29
-                - t13 * T::lit(0.375),
+            T::lit(0.25) * t1 + T::lit(0.5) * t5
+                - T::lit(0.16666666666666666) * (gamma * mu_y + t34)
+                - T::lit(0.3333333333333333) * t14 - T::lit(0.08333333333333333) * t30,
+            t42 + T::lit(0.25) * (t6 - t22) + t43 + t44
+                - T::lit(0.125) * (gamma + t15 + t18 + t27 - t17),
+            t38 + T::lit(0.125) * (t9 + t11 + t24 - t19) + T::lit(0.0625) * t40
+                + T::lit(0.1875) * t41 + t37 - t39 - t36 - T::lit(0.375) * t20,
         ],
     ]
 }
@@ -1266,104 +1292,107 @@ pub fn tpp_forcing<T: Real>(params: &[T; 7], inputs: &[T; 12]) -> [T; 3] {
     let [gamma, epsilon, _, _, mbeta, _, _] = *params;
     let [mu, mu_y, lambda, theta0, theta_t, A1s, B1s, p_bar, q_bar, pdot_bar, qdot_bar,
     nz_bar] = *inputs;
-    let t0 = epsilon * epsilon;
-    let t1 = t0 * t0;
-    let t2 = gamma * epsilon;
-    let t3 = t0 * t2;
-    let t4 = mu * mu;
-    let t5 = mu_y * mu_y;
-    let t6 = gamma * t1;
-    let t7 = t3 * mu;
-    let t8 = t3 * mu_y;
-    let t9 = gamma * t4;
-    let t10 = gamma * t5;
-    let t11 = t9 + t10;
-    let t12 = gamma * mu;
-    let t13 = gamma * mu_y;
-    let t14 = gamma * t0;
-    let t15 = t4 * t14;
-    let t16 = t5 * t14;
-    let t17 = t2 * t4;
-    let t18 = t2 * t5;
-    let t19 = t17 + t18;
-    let t20 = t2 * mu_y;
-    let t21 = t2 * mu;
-    let t22 = mbeta * nz_bar
-        + (T::lit(0.125)
-            * (theta0 * (t11 + (gamma + (t15 + t16))) + q_bar * t20
-                - theta_t * (t2 + t19) - p_bar * t21)
-            + (T::lit(0.16666666666666666)
-                * (gamma * lambda + A1s * t13 - t12 * B1s - t2 * theta0)
-                + (T::lit(0.08333333333333333)
-                    * (p_bar * t12 + (t3 * lambda + (theta_t * t11 + t8 * A1s))
-                        - q_bar * t13 - t7 * B1s)
-                    + ((t1 * (T::lit(0.025) * epsilon) + T::lit(0.1)) * (theta_t * gamma)
-                        + T::lit(0.041666666666666664)
-                            * (p_bar * t7 + ((t4 + t5) * (theta_t * t3) + theta0 * t6)
-                                - q_bar * t8)))))
-        - T::lit(0.25) * (t2 * lambda + (theta0 * t19 + A1s * t20) - B1s * t21);
-    let t23 = T::lit(0.08333333333333333) * (theta_t * t6);
-    let t24 = t9 + t15;
-    let t25 = t10 + t16;
-    let t26 = mu_y * t21;
-    let t27 = epsilon * mbeta;
-    let t28 = mu * t14;
-    let t29 = mu_y * t28 + mu_y * t12;
-    let t30 = theta0 + lambda;
-    let t31 = T::lit(0.3333333333333333) * (theta0 * t13 - theta_t * t20)
-        + (T::lit(0.25) * (theta_t * t13 + (lambda * (t13 + mu_y * t14) + B1s * t26))
-            + (T::lit(0.1875) * (A1s * t25)
-                + (T::lit(0.0625) * (A1s * t24)
-                    + (T::lit(0.16666666666666666) * (t2 * (q_bar - A1s) + theta0 * t8)
-                        + (mu_y * t23
-                            + T::lit(0.041666666666666664) * (t6 * (A1s - q_bar)))))))
-        - T::lit(2.0) * (p_bar + p_bar * t27) - qdot_bar - t27 * qdot_bar;
-    let t32 = B1s - p_bar;
-    let t33 = T::lit(0.5) * (t21 * t30)
-        + (T::lit(2.0) * (q_bar + q_bar * t27)
-            + (T::lit(0.0625) * (B1s * t25)
-                + (T::lit(0.3333333333333333) * (theta_t * t21 - theta0 * t12)
-                    + (T::lit(0.041666666666666664) * (t6 * t32)
-                        + T::lit(0.1875) * (B1s * t24))))) - pdot_bar - t27 * pdot_bar
-        - T::lit(0.25) * (lambda * (t12 + t28) + theta_t * t12 - A1s * t26)
-        - T::lit(0.125) * (gamma * p_bar + (A1s * t29 + B1s * (t18 - gamma)))
-        - T::lit(0.16666666666666666) * (t2 * t32 + theta0 * t7);
+    let t0 = gamma * epsilon;
+    let t1 = t0 * mu_y;
+    let t2 = t0 * mu;
+    let t3 = t2 * mu_y;
+    let t4 = epsilon * mbeta;
+    let t5 = gamma * mu_y;
+    let t6 = mu_y * mu_y;
+    let t7 = gamma * t6;
+    let t8 = gamma * mu;
+    let t9 = t8 * mu_y;
+    let t10 = mu * mu;
+    let t11 = gamma * t10;
+    let t12 = t0 * t6;
+    let t13 = t0 * t10;
+    let t14 = epsilon * epsilon;
+    let t15 = gamma * t14;
+    let t16 = t15 * t6;
+    let t17 = t15 * mu;
+    let t18 = t17 * mu_y;
+    let t19 = t15 * t10;
+    let t20 = gamma * (epsilon * t14);
+    let t21 = t20 * mu_y;
+    let t22 = t20 * mu;
+    let t23 = t14 * t14;
+    let t24 = gamma * t23;
+    let t25 = mbeta * nz_bar + T::lit(0.1) * (gamma * theta_t)
+        + T::lit(0.125)
+            * (gamma * theta0 + t7 * theta0 + t11 * theta0 + t1 * q_bar + t16 * theta0
+                + t19 * theta0 - t0 * theta_t - t12 * theta_t - t2 * p_bar
+                - t13 * theta_t);
+    let t26 = t25
+        + T::lit(0.16666666666666666)
+            * (gamma * lambda + t5 * A1s - t8 * B1s - t0 * theta0)
+        + T::lit(0.08333333333333333)
+            * (t7 * theta_t + t8 * p_bar + t11 * theta_t + t20 * lambda + t21 * A1s
+                - t5 * q_bar - t22 * B1s)
+        + T::lit(0.041666666666666664)
+            * (t20 * t6 * theta_t + t22 * p_bar + t20 * t10 * theta_t + t24 * theta0
+                - t21 * q_bar) + T::lit(0.025) * (gamma * (epsilon * t23) * theta_t)
+        - T::lit(0.25)
+            * (t1 * A1s + t0 * lambda + t12 * theta0 + t13 * theta0 - t2 * B1s);
+    let t27 = T::lit(0.25)
+        * (t3 * B1s + t5 * theta_t + t5 * lambda + t15 * mu_y * lambda)
+        + T::lit(0.3333333333333333) * (t5 * theta0 - t1 * theta_t)
+        + T::lit(0.1875) * (t7 * A1s + t16 * A1s)
+        + T::lit(0.0625) * (t11 * A1s + t19 * A1s)
+        + T::lit(0.16666666666666666) * (t0 * q_bar + t21 * theta0 - t0 * A1s)
+        + T::lit(0.041666666666666664) * (t24 * A1s - t24 * q_bar)
+        + T::lit(0.08333333333333333) * (t24 * mu_y * theta_t)
+        - T::lit(2.0) * (p_bar + t4 * p_bar);
+    let t28 = T::lit(2.0) * (q_bar + t4 * q_bar)
+        + T::lit(0.5) * (t2 * theta0 + t2 * lambda)
+        + T::lit(0.0625) * (t7 * B1s + t16 * B1s)
+        + T::lit(0.3333333333333333) * (t2 * theta_t - t8 * theta0)
+        + T::lit(0.1875) * (t11 * B1s + t19 * B1s)
+        + T::lit(0.041666666666666664) * (t24 * B1s - t24 * p_bar) - pdot_bar
+        - t4 * pdot_bar
+        - T::lit(0.25) * (t8 * theta_t + t8 * lambda + t17 * lambda - t3 * A1s)
+        - T::lit(0.125)
+            * (gamma * p_bar + t9 * A1s + t12 * B1s + t18 * A1s - gamma * B1s);
     [
-        t22,
-        t31 - T::lit(0.125) * (gamma * q_bar + (B1s * t29 + A1s * (t17 - gamma)))
-            - T::lit(0.5) * (t20 * t30) - t18 * (A1s * T::lit(0.375)),
-        t33 - t17 * (B1s * T::lit(0.375)) - mu * t23,
+        t26,
+        t27 - qdot_bar - t4 * qdot_bar
+            - T::lit(0.125)
+                * (gamma * q_bar + t9 * B1s + t13 * A1s + t18 * B1s - gamma * A1s)
+            - T::lit(0.5) * (t1 * theta0 + t1 * lambda) - T::lit(0.375) * (t12 * A1s),
+        t28 - T::lit(0.16666666666666666) * (t0 * B1s + t22 * theta0 - t0 * p_bar)
+            - T::lit(0.375) * (t13 * B1s)
+            - T::lit(0.08333333333333333) * (t24 * mu * theta_t),
     ]
 }
 /// The hover control phasing G of the paper's (16)–(17) (row-major): the cyclic (A1s, B1s) = G (δ_A, δ_L) that gives the decoupled steady flapping a1 = δ_L, b1 = δ_A (k1 = k2 = 1; for other sensitivities scale column 0 by k2 and column 1 by k1).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn control_phasing<T: Real>(params: &[T; 7]) -> [[T; 2]; 2] {
     let [gamma, epsilon, kbeta, K1, mbeta, _, _] = *params;
-    let t0 = T::lit(0.125) * gamma;
-    let t1 = gamma * epsilon;
-    let t2 = t0 - T::lit(0.3333333333333333) * t1;
-    let t3 = epsilon * epsilon;
-    let t4 = gamma * t3;
-    let t5 = T::lit(0.041666666666666664) * (t3 * t4);
-    let t6 = T::lit(0.25) * t4 - t5;
-    let t7 = t0 + t5 - t1 * T::lit(0.16666666666666666);
-    let t8 = T::lit(1.0) / t7;
-    let t9 = t8 * (epsilon * mbeta + (t7 * K1 + kbeta));
-    [[(t2 + t6) * t8, t9], [t9, t8 * (-t2 - t6)]]
+    let t0 = gamma * epsilon;
+    let t1 = epsilon * epsilon;
+    let t2 = gamma * (t1 * t1);
+    let t3 = T::lit(0.125) * gamma;
+    let t4 = T::lit(0.3333333333333333) * t0;
+    let t5 = T::lit(0.25) * (gamma * t1);
+    let t6 = T::lit(0.041666666666666664) * t2;
+    let t7 = T::lit(1.0) / (t3 + t6 - T::lit(0.16666666666666666) * t0);
+    let t8 = (kbeta + epsilon * mbeta + T::lit(0.125) * (gamma * K1)
+        + T::lit(0.041666666666666664) * (t2 * K1)
+        - T::lit(0.16666666666666666) * (t0 * K1)) * t7;
+    [[(t3 + t5 - t4 - t6) * t7, t8], [t8, t7 * (t4 + t6 - t3 - t5)]]
 }
 /// tan φ = G₁₀/G₀₀, the control advance angle's tangent (the paper's (18)); independent of k1, k2.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
 pub fn control_advance<T: Real>(params: &[T; 7]) -> [T; 1] {
     let [gamma, epsilon, kbeta, K1, mbeta, _, _] = *params;
-    let t0 = epsilon * epsilon;
-    let t1 = T::lit(0.041666666666666664) * (t0 * (gamma * t0));
-    let t2 = gamma * epsilon;
+    let t0 = gamma * epsilon;
+    let t1 = epsilon * epsilon;
+    let t2 = gamma * (t1 * t1);
     [
-        (epsilon * mbeta
-            + (K1 * (t1 + gamma * T::lit(0.125) - T::lit(0.16666666666666666) * t2)
-                + kbeta))
-            / (gamma * (T::lit(0.125) + t0 * T::lit(0.25))
-                - t2 * T::lit(0.3333333333333333) - t1),
+        (kbeta + epsilon * mbeta + T::lit(0.125) * (gamma * K1)
+            + T::lit(0.041666666666666664) * (t2 * K1)
+            - T::lit(0.16666666666666666) * (t0 * K1))
+            / (T::lit(0.125) * gamma + T::lit(0.25) * (gamma * t1)
+                - T::lit(0.3333333333333333) * t0 - T::lit(0.041666666666666664) * t2),
     ]
 }
 /// [a′; a″] for ODE integration in ψ (calls `qdot` and `udot`).

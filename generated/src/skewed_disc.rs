@@ -92,7 +92,7 @@ pub fn mass_matrix<T: Real>(
     let [m, I, J, e, beta, _] = *params;
     let t0 = beta.cos();
     let t1 = beta.sin();
-    [[m * (e * e) + (J * (t0 * t0) + I * (t1 * t1))]]
+    [[J * (t0 * t0) + I * (t1 * t1) + m * (e * e)]]
 }
 /// Forcing f(q, u, t) of Kane's equations M u̇ = f.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -134,7 +134,7 @@ pub fn udot<T: Real>(
     let [Tz] = *inputs;
     let t0 = beta.cos();
     let t1 = beta.sin();
-    let t2 = m * (e * e) + (J * (t0 * t0) + I * (t1 * t1));
+    let t2 = J * (t0 * t0) + I * (t1 * t1) + m * (e * e);
     let t3 = t2 - t2 * T::pivot_tolerance();
     if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {
@@ -173,33 +173,31 @@ pub fn constraint_forces<T: Real>(
     let [u_2] = *u;
     let [m, I, J, e, beta, g] = *params;
     let [Tz] = *inputs;
-    let t0 = m * e;
-    let t1 = beta.cos();
-    let t2 = beta.sin();
-    let t3 = t2 * (I * t2) + (e * t0 + t1 * (J * t1));
-    let t4 = t3 - t3 * T::pivot_tolerance();
-    if !T::positive(t4) {
+    let t0 = beta.cos();
+    let t1 = beta.sin();
+    let t2 = J * (t0 * t0) + I * (t1 * t1) + m * (e * e);
+    let t3 = t2 - t2 * T::pivot_tolerance();
+    if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t5 = q_2.cos();
+    let t4 = q_2.cos();
+    let t5 = q_2.sin();
     let t6 = u_2 * u_2;
     let t7 = e * t6;
-    let t8 = T::lit(1.0) / t3;
-    let t9 = t8 * (e * Tz);
-    let t10 = q_2.sin();
-    let t11 = -(t5 * t7) - t9 * t10;
-    let t12 = m * t5;
-    let t13 = t5 * t9 - t7 * t10;
-    let t14 = m * t10;
-    let t15 = t1 * t2;
+    let t8 = T::lit(1.0) / t2;
+    let t9 = e * Tz;
+    let t10 = t9 * t4 * t8 - t7 * t5;
+    let t11 = -(t7 * t4) - t9 * t5 * t8;
+    let t12 = m * t4;
+    let t13 = m * t5;
     Ok([
-        t11 * t12 + t13 * t14,
-        t12 * t13 - t11 * t14,
+        t12 * t11 + t13 * t10,
+        t12 * t10 - t13 * t11,
         m * g,
-        (J - I) * (t6 * t15),
-        (I - J) * (Tz * (t8 * t15)) - t0 * g,
+        J * t6 * t0 * t1 - I * t6 * t0 * t1,
+        I * Tz * t0 * t1 * t8 - m * e * g - J * Tz * t0 * t1 * t8,
     ])
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -215,7 +213,7 @@ pub fn jacobian_state<T: Real>(
     let [m, I, J, e, beta, _] = *params;
     let t0 = beta.cos();
     let t1 = beta.sin();
-    let t2 = m * (e * e) + (J * (t0 * t0) + I * (t1 * t1));
+    let t2 = J * (t0 * t0) + I * (t1 * t1) + m * (e * e);
     let t3 = t2 - t2 * T::pivot_tolerance();
     if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {
@@ -281,7 +279,7 @@ pub fn jacobian_inputs<T: Real>(
     let [m, I, J, e, beta, _] = *params;
     let t0 = beta.cos();
     let t1 = beta.sin();
-    let t2 = m * (e * e) + (J * (t0 * t0) + I * (t1 * t1));
+    let t2 = J * (t0 * t0) + I * (t1 * t1) + m * (e * e);
     let t3 = t2 - t2 * T::pivot_tolerance();
     if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {

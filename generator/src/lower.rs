@@ -19,20 +19,12 @@
 //!   precedes every division it protects; their thresholds are
 //!   [`Tolerance`]s of the scalar type.
 //!
-//! - Then the n-ary passes ([`nary`]): products and sums flattened, sums of
-//!   products factored by their symbolic common factors ([`factor`]), and
-//!   binarised by the operand pair most shared across the program; kept
-//!   only where they shorten the program.
-//!
 //! The program is what gets emitted as Rust, and [`Program::eval`] runs it
 //! directly, so tests can check that lowering never changes a value.
 
 use crate::expr::{clamp, Context, Expr, Func, Node, Symbol};
 use std::collections::HashMap;
 use std::ops::Neg;
-
-mod factor;
-mod nary;
 
 /// A slot: the index of an operation in a [`Program`].
 pub type Slot = u32;
@@ -255,16 +247,17 @@ fn apply(op: &Op, g: &dyn Fn(Slot) -> f64, inputs: &[f64]) -> f64 {
     }
 }
 
-/// Ops in order, value-numbered (commutative operands ordered) and folded
-/// where every operand is a constant: how both the lowering and the
-/// n-ary passes' rebuild ([`nary`]) push operations.
-#[derive(Default)]
-struct Builder {
+struct Lowerer<'a> {
+    ctx: &'a Context,
+    input_index: HashMap<Symbol, u32>,
     ops: Vec<Op>,
     numbering: HashMap<Op, Slot>,
+    slot_of: HashMap<Expr, Slot>,
+    /// Bases with a negative integer power in two or more products.
+    shared_denominators: std::collections::HashSet<Expr>,
 }
 
-impl Builder {
+impl Lowerer<'_> {
     fn push(&mut self, op: Op) -> Slot {
         // fold operations on constants
         let operands = op.operands();
@@ -287,11 +280,6 @@ impl Builder {
             );
             return self.constant(x);
         }
-        let op = match op {
-            Op::Add(a, b) if b < a => Op::Add(b, a),
-            Op::Mul(a, b) if b < a => Op::Mul(b, a),
-            op => op,
-        };
         if let Some(&s) = self.numbering.get(&op) {
             return s;
         }
@@ -304,47 +292,6 @@ impl Builder {
     fn constant(&mut self, x: f64) -> Slot {
         let x = if x == 0.0 { 0.0 } else { x };
         self.push(Op::Const(x.to_bits()))
-    }
-
-    /// Σ pos − Σ neg, positive terms first (at least one term).
-    fn signed_sum(&mut self, pos: Vec<Slot>, mut neg: Vec<Slot>) -> Slot {
-        let mut acc = match pos.split_first() {
-            Some((&f, rest)) => rest.iter().fold(f, |a, &v| self.push(Op::Add(a, v))),
-            None => {
-                let f = neg.remove(0);
-                self.push(Op::Neg(f))
-            }
-        };
-        for v in neg {
-            acc = self.push(Op::Sub(acc, v));
-        }
-        acc
-    }
-
-    /// The factors multiplied in order (`None` for no factor).
-    fn product(&mut self, factors: &[Slot]) -> Option<Slot> {
-        let mut it = factors.iter().copied();
-        let first = it.next()?;
-        Some(it.fold(first, |acc, f| self.push(Op::Mul(acc, f))))
-    }
-}
-
-struct Lowerer<'a> {
-    ctx: &'a Context,
-    input_index: HashMap<Symbol, u32>,
-    b: Builder,
-    slot_of: HashMap<Expr, Slot>,
-    /// Bases with a negative integer power in two or more products.
-    shared_denominators: std::collections::HashSet<Expr>,
-}
-
-impl Lowerer<'_> {
-    fn push(&mut self, op: Op) -> Slot {
-        self.b.push(op)
-    }
-
-    fn constant(&mut self, x: f64) -> Slot {
-        self.b.constant(x)
     }
 
     fn powi(&mut self, b: Slot, n: u64) -> Slot {
@@ -370,12 +317,25 @@ impl Lowerer<'_> {
         }
     }
 
-    fn signed_sum(&mut self, pos: Vec<Slot>, neg: Vec<Slot>) -> Slot {
-        self.b.signed_sum(pos, neg)
+    /// Σ pos − Σ neg, positive terms first (at least one term).
+    fn signed_sum(&mut self, pos: Vec<Slot>, mut neg: Vec<Slot>) -> Slot {
+        let mut acc = match pos.split_first() {
+            Some((&f, rest)) => rest.iter().fold(f, |a, &v| self.push(Op::Add(a, v))),
+            None => {
+                let f = neg.remove(0);
+                self.push(Op::Neg(f))
+            }
+        };
+        for v in neg {
+            acc = self.push(Op::Sub(acc, v));
+        }
+        acc
     }
 
     fn product(&mut self, factors: &[Slot]) -> Option<Slot> {
-        self.b.product(factors)
+        let mut it = factors.iter().copied();
+        let first = it.next()?;
+        Some(it.fold(first, |acc, f| self.push(Op::Mul(acc, f))))
     }
 
     fn lower_node(&mut self, e: Expr) -> Result<Slot, LowerError> {
@@ -563,7 +523,8 @@ pub fn lower(
             .enumerate()
             .map(|(i, &s)| (s, i as u32))
             .collect(),
-        b: Builder::default(),
+        ops: Vec::new(),
+        numbering: HashMap::new(),
         slot_of: HashMap::new(),
         shared_denominators: Default::default(),
     };
@@ -627,11 +588,11 @@ pub fn lower(
         })
         .collect();
     let guards = guards.iter().map(|e| l.slot_of[e]).collect();
-    Ok(nary::optimise(Program {
+    Ok(Program {
         inputs: inputs.to_vec(),
-        ops: l.b.ops,
+        ops: l.ops,
         outputs,
         guards,
         guard_errors,
-    }))
+    })
 }

@@ -39,8 +39,8 @@ pub fn forcing<T: crate::batch::Lanes<L>, const L: usize>(
     let [ux] = *u;
     let [m, _, g] = *params;
     let t0 = T::lit(1.0) / y;
-    let t1 = t0 * x;
-    [-(t1 * -(m * (g + -((T::lit(1.0) + t1 * t1) * (t0 * (ux * ux))))))]
+    let t1 = ux * ux;
+    [-(x * t0 * (-(m * g) - m * (-(t0 * t1) - x * x * (t0 * (t0 * t0)) * t1)))]
 }
 /// Batched [`crate::cartesian_pendulum::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
@@ -57,8 +57,8 @@ pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
     let mut guards = crate::batch::Guards::<L>::new();
     let [x, y] = *q;
     let [ux] = *u;
-    let t0 = (y * T::lit(2.0)).abs();
-    let t1 = t0 - (t0 + (x * T::lit(2.0)).abs()) * T::singular_tolerance();
+    let t0 = (T::lit(2.0) * y).abs();
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
     guards
         .check(
             T::positive(t1),
@@ -93,21 +93,20 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 0,
             },
         );
-    let t2 = T::lit(1.0) / y;
-    let t3 = x * x * (t2 * t2);
-    let t4 = m + m * t3;
-    let t5 = t4 - t4 * T::pivot_tolerance();
+    let t2 = x * x;
+    let t3 = T::lit(1.0) / y;
+    let t4 = t3 * t3;
+    let t5 = m + m * t2 * t4;
+    let t6 = t5 - t5 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t5),
+            T::positive(t6),
             crate::real::KernelError::NonPositivePivot {
                 index: 0,
             },
         );
-    guards
-        .finish([
-            -(t2 * (x * -(m * (g + -((T::lit(1.0) + t3) * (t2 * (ux * ux)))))) / t4),
-        ])
+    let t7 = ux * ux;
+    guards.finish([-(x * t3 * (-(m * g) - m * (-(t3 * t7) - t2 * (t3 * t4) * t7)) / t5)])
 }
 /// Batched [`crate::cartesian_pendulum::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
@@ -145,8 +144,8 @@ pub fn dependent_speeds<T: crate::batch::Lanes<L>, const L: usize>(
     let mut guards = crate::batch::Guards::<L>::new();
     let [x, y] = *q;
     let [ux] = *u;
-    let t0 = (y * T::lit(2.0)).abs();
-    let t1 = t0 - (t0 + (x * T::lit(2.0)).abs()) * T::singular_tolerance();
+    let t0 = (T::lit(2.0) * y).abs();
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
     guards
         .check(
             T::positive(t1),

@@ -21,7 +21,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L_>, const L_: usize>(
 ) -> [[T; 1]; 1] {
     let [M, m, L, _] = *params;
     let [r, _, _] = *specified;
-    [[m * (r * r) + M * (L * L) * T::lit(0.3333333333333333)]]
+    [[T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r)]]
 }
 /// Batched [`crate::collar_pendulum::forcing`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
@@ -39,10 +39,10 @@ pub fn forcing<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [w] = *u;
     let [M, m, L, g] = *params;
     let [r, r_dot, _] = *specified;
-    let t0 = r * m;
+    let t0 = theta.sin();
     [
-        -((L * (T::lit(0.5) * M) + t0) * (theta.sin() * g))
-            - w * (t0 * (T::lit(2.0) * r_dot)),
+        -(T::lit(0.5) * (M * L * g * t0)) - m * g * r * t0
+            - T::lit(2.0) * (m * w * r * r_dot),
     ]
 }
 /// Batched [`crate::collar_pendulum::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -77,21 +77,20 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [w] = *u;
     let [M, m, L, g] = *params;
     let [r, r_dot, _] = *specified;
-    let t0 = r * m;
-    let t1 = M * L;
-    let t2 = r * t0 + L * (T::lit(0.3333333333333333) * t1);
-    let t3 = t2 - t2 * T::pivot_tolerance();
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t3),
+            T::positive(t1),
             crate::real::KernelError::NonPositivePivot {
                 index: 0,
             },
         );
+    let t2 = theta.sin();
     guards
         .finish([
-            (-((t0 + t1 * T::lit(0.5)) * (theta.sin() * g))
-                - w * (t0 * (T::lit(2.0) * r_dot))) / t2,
+            (-(T::lit(0.5) * (M * L * g * t2)) - m * g * r * t2
+                - T::lit(2.0) * (m * w * r * r_dot)) / t0,
         ])
 }
 /// Batched [`crate::collar_pendulum::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -132,30 +131,24 @@ pub fn constraint_forces<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [w] = *u;
     let [M, m, L, g] = *params;
     let [r, r_dot, r_ddot] = *specified;
-    let t0 = m * r;
-    let t1 = M * L;
-    let t2 = r * t0 + L * (T::lit(0.3333333333333333) * t1);
-    let t3 = t2 - t2 * T::pivot_tolerance();
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t3),
+            T::positive(t1),
             crate::real::KernelError::NonPositivePivot {
                 index: 0,
             },
         );
-    let t4 = m * g;
-    let t5 = theta.sin();
-    let t6 = t4 * t5;
-    let t7 = w * r_dot;
-    guards
-        .finish([
-            -(theta.cos() * t4) - m * (w * (r * w) - r_ddot),
-            t6
-                + m
-                    * (r
-                        * (-(t1 * (g * (t5 * T::lit(0.5)))) - r * t6
-                            - t7 * (t0 * T::lit(2.0))) / t2 + T::lit(2.0) * t7),
-        ])
+    let t2 = theta.sin();
+    let t3 = m * g;
+    let t4 = t3 * t2
+        + m
+            * (T::lit(2.0) * (w * r_dot)
+                + r
+                    * (-(T::lit(0.5) * (M * L * g * t2)) - t3 * r * t2
+                        - T::lit(2.0) * (m * w * r * r_dot)) / t0);
+    guards.finish([-(t3 * theta.cos()) - m * (w * w * r - r_ddot), t4])
 }
 /// Batched [`crate::collar_pendulum::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///

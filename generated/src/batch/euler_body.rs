@@ -12,26 +12,28 @@ pub fn rhs<T: crate::batch::Lanes<L>, const L: usize>(
 ) -> [T; 6] {
     let [_, _, _, p, q, r] = *x;
     let [Ixx, Iyy, Izz, Ixy, Iyz, Izx, g] = *params;
-    let t0 = Ixy * Iyz;
-    let t1 = t0 + Iyy * Izx;
-    let t2 = Ixx * p - Ixy * q - Izx * r;
-    let t3 = Iyy * q - Ixy * p - Iyz * r;
-    let t4 = Iyy * Ixx - Ixy * Ixy;
-    let t5 = Iyz * Iyz;
+    let t0 = Ixx * p - Ixy * q - Izx * r;
+    let t1 = Iyy * q - Ixy * p - Iyz * r;
+    let t2 = Izz * r - Izx * p - Iyz * q;
+    let t3 = Ixx * Iyy;
+    let t4 = Iyz * Iyz;
+    let t5 = Ixy * Ixy;
     let t6 = Izx * Izx;
-    let t7 = T::lit(1.0) / (Izz * t4 - Ixx * t5 - Iyy * t6 - t0 * (Izx * T::lit(2.0)));
-    let t8 = (q * t2 - p * t3) * t7;
-    let t9 = r * Izz - Izx * p - Iyz * q;
-    let t10 = t7 * (r * t3 - q * t9);
-    let t11 = Iyz * Izx + Ixy * Izz;
-    let t12 = t7 * (p * t9 - r * t2);
-    let t13 = Ixy * Izx + Iyz * Ixx;
+    let t7 = Ixy * Iyz;
+    let t8 = T::lit(1.0)
+        / (t3 * Izz - Ixx * t4 - Izz * t5 - Iyy * t6 - T::lit(2.0) * (t7 * Izx));
+    let t9 = (r * t1 - q * t2) * t8;
+    let t10 = Iyz * Izx + Izz * Ixy;
+    let t11 = (p * t2 - r * t0) * t8;
+    let t12 = t7 + Iyy * Izx;
+    let t13 = (q * t0 - p * t1) * t8;
+    let t14 = Ixy * Izx + Ixx * Iyz;
     [
         T::lit(0.0),
         T::lit(0.0),
         g,
-        t11 * t12 + (t1 * t8 + (Iyy * Izz - t5) * t10),
-        t12 * (Ixx * Izz - t6) + (t8 * t13 + t10 * t11),
-        t12 * t13 + (t4 * t8 + t1 * t10),
+        t9 * (Iyy * Izz - t4) + t11 * t10 + t13 * t12,
+        t9 * t10 + t11 * (Ixx * Izz - t6) + t13 * t14,
+        t9 * t12 + t11 * t14 + t13 * (t3 - t5),
     ]
 }

@@ -37,7 +37,7 @@ pub fn forcing<T: crate::batch::Lanes<L>, const L: usize>(
 ) -> [T; 1] {
     let [theta, T_] = *q;
     let [m, l, g, _] = *params;
-    [T_ - theta.sin() * (g * (m * l))]
+    [T_ - m * l * g * theta.sin()]
 }
 /// Batched [`crate::lagged_pendulum::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
@@ -72,17 +72,16 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
     let mut guards = crate::batch::Guards::<L>::new();
     let [theta, T_] = *q;
     let [m, l, g, _] = *params;
-    let t0 = m * l;
-    let t1 = l * t0;
-    let t2 = t1 - t1 * T::pivot_tolerance();
+    let t0 = m * (l * l);
+    let t1 = t0 - t0 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t2),
+            T::positive(t1),
             crate::real::KernelError::NonPositivePivot {
                 index: 0,
             },
         );
-    guards.finish([(T_ - t0 * (theta.sin() * g)) / t1])
+    guards.finish([(T_ - m * l * g * theta.sin()) / t0])
 }
 /// Batched [`crate::lagged_pendulum::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///

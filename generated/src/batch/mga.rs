@@ -23,69 +23,66 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
     let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, _] = *params;
     let [Delta1, _, _, Delta2, _, _, Delta3, _, _, Delta4, _, _] = *specified;
     let t0 = M_F + T::lit(4.0) * M_W;
-    let t1 = Delta3 + Delta4;
-    let t2 = T::lit(1.5968) + t1;
-    let t3 = M_W * t2;
+    let t1 = -Delta1;
+    let t2 = t1 - T::lit(0.9);
+    let t3 = t1 - Delta2 - T::lit(1.5968);
     let t4 = Delta3 + T::lit(0.9);
-    let t5 = M_W * t4;
-    let t6 = -Delta1;
-    let t7 = t6 - T::lit(0.9);
-    let t8 = M_W * t7;
-    let t9 = t6 - Delta2 - T::lit(1.5968);
-    let t10 = M_W * t9;
-    let t11 = T::lit(0.7648421872844885) * (t10 + (t8 + (t3 + t5)));
-    let t12 = -t11;
-    let t13 = t1 * T::lit(0.644217687237691);
-    let t14 = -t13 - T::lit(0.7286868029811451);
-    let t15 = Delta3 * T::lit(0.644217687237691);
-    let t16 = -t15 - T::lit(0.279795918513922);
-    let t17 = Delta1 * T::lit(0.644217687237691);
-    let t18 = -t17 - T::lit(0.279795918513922);
-    let t19 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t20 = -t19 - T::lit(0.7286868029811451);
-    let t21 = M_W * (t20 + (t18 + (t14 + t16)));
-    let t22 = t13 + T::lit(0.7286868029811451);
-    let t23 = t15 + T::lit(0.279795918513922);
-    let t24 = T::lit(0.279795918513922) + t17;
-    let t25 = T::lit(0.7286868029811451) + t19;
-    let t26 = M_W * (t25 + (t24 + (t22 + t23)));
+    let t5 = Delta3 + Delta4;
+    let t6 = t5 + T::lit(1.5968);
+    let t7 = T::lit(0.644217687237691) * Delta1;
+    let t8 = t7 + T::lit(0.279795918513922);
+    let t9 = -t7 - T::lit(0.279795918513922);
+    let t10 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t11 = t10 + T::lit(0.7286868029811451);
+    let t12 = -t10 - T::lit(0.7286868029811451);
+    let t13 = T::lit(0.644217687237691) * Delta3;
+    let t14 = t13 + T::lit(0.279795918513922);
+    let t15 = -t13 - T::lit(0.279795918513922);
+    let t16 = T::lit(0.644217687237691) * t5;
+    let t17 = t16 + T::lit(0.7286868029811451);
+    let t18 = -t16 - T::lit(0.7286868029811451);
+    let t19 = M_W * t2;
+    let t20 = M_W * t3;
+    let t21 = M_W * t4;
+    let t22 = M_W * t6;
+    let t23 = T::lit(0.7648421872844885) * (t19 + t20 + t21 + t22);
+    let t24 = -t23;
+    let t25 = M_W * t9 + M_W * t12 + M_W * t15 + M_W * t18;
+    let t26 = M_W * t8 + M_W * t11 + M_W * t14 + M_W * t17;
     let t27 = T::lit(0.5849835714501206)
-        * (M_W * (t9 * t9 + (t7 * t7 + (t2 * t2 + t4 * t4))));
-    let t28 = (t10 * t20 + (t8 * t18 + (t3 * t14 + t5 * t16)))
-        * T::lit(-0.7648421872844885);
+        * (M_W * (t2 * t2) + M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t6 * t6));
+    let t28 = -(T::lit(0.7648421872844885)
+        * (t19 * t9 + t20 * t12 + t21 * t15 + t22 * t18));
     [
-        [t0, T::lit(0.0), T::lit(0.0), T::lit(0.0), t11, T::lit(0.0)],
-        [T::lit(0.0), t0, T::lit(0.0), t12, T::lit(0.0), t21],
+        [t0, T::lit(0.0), T::lit(0.0), T::lit(0.0), t23, T::lit(0.0)],
+        [T::lit(0.0), t0, T::lit(0.0), t24, T::lit(0.0), t25],
         [T::lit(0.0), T::lit(0.0), t0, T::lit(0.0), t26, T::lit(0.0)],
         [
             T::lit(0.0),
-            t12,
+            t24,
             T::lit(0.0),
-            T::lit(2.3399342858004823) * I1
-                + (Ix + (t27 + T::lit(1.6600657141995179) * I3)),
+            Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3 + t27,
             T::lit(0.0),
             t28,
         ],
         [
-            t11,
+            t23,
             T::lit(0.0),
             t26,
             T::lit(0.0),
-            Iy
-                + (T::lit(4.0) * I2
-                    + (t27 + M_W * (t24 * t24 + (t25 * t25 + (t22 * t22 + t23 * t23))))),
+            Iy + M_W * (t8 * t8) + M_W * (t11 * t11) + M_W * (t14 * t14)
+                + M_W * (t17 * t17) + T::lit(4.0) * I2 + t27,
             T::lit(0.0),
         ],
         [
             T::lit(0.0),
-            t21,
+            t25,
             T::lit(0.0),
             t28,
             T::lit(0.0),
-            Iz
-                + (T::lit(1.6600657141995179) * I1
-                    + (M_W * (t18 * t18 + (t20 * t20 + (t14 * t14 + t16 * t16)))
-                        + I3 * T::lit(2.3399342858004823))),
+            Iz + M_W * (t9 * t9) + M_W * (t12 * t12) + M_W * (t15 * t15)
+                + M_W * (t18 * t18) + T::lit(1.6600657141995179) * I1
+                + T::lit(2.3399342858004823) * I3,
         ],
     ]
 }
@@ -107,139 +104,143 @@ pub fn forcing<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [Delta1, Delta1_dot, Delta1_ddot, Delta2, Delta2_dot, Delta2_ddot, Delta3,
     Delta3_dot, Delta3_ddot, Delta4, Delta4_dot, Delta4_ddot] = *specified;
     let [D, L, Y, Mx, My, Mz] = *inputs;
-    let t0 = w - q_2 * T::lit(0.3);
-    let t1 = -Delta1;
-    let t2 = t1 - T::lit(0.9);
-    let t3 = q_2 * t2;
-    let t4 = t0 - T::lit(0.7648421872844885) * Delta1_dot
-        - T::lit(0.644217687237691) * t3;
-    let t5 = v + T::lit(0.3) * r;
-    let t6 = T::lit(0.7648421872844885) * p;
-    let t7 = T::lit(0.644217687237691) * r;
-    let t8 = t6 - t7;
-    let t9 = t5 - t2 * t8;
-    let t10 = q_2 * Delta1_dot;
-    let t11 = q_2 * t4 - T::lit(0.644217687237691) * Delta1_ddot - r * t9
-        - T::lit(0.7648421872844885) * t10;
-    let t12 = Delta1_dot + Delta2_dot;
-    let t13 = t1 - Delta2 - T::lit(1.5968);
-    let t14 = q_2 * t13;
-    let t15 = t0 - T::lit(0.7648421872844885) * t12 - T::lit(0.644217687237691) * t14;
+    let t0 = theta.cos();
+    let t1 = theta.sin();
+    let t2 = psi.cos();
+    let t3 = phi.cos();
+    let t4 = phi.sin();
+    let t5 = t1 * psi.sin();
+    let t6 = t0 * t3 + t5 * t4;
+    let t7 = t5 * t3 - t0 * t4;
+    let t8 = u_2 * u_2 + v * v;
+    let t9 = t8.sqrt();
+    let t10 = (t8 + w * w).sqrt();
+    let t11 = M_F * g;
+    let t12 = M_W * g;
+    let t13 = t12 * t1 * t2;
+    let t14 = t12 * t6;
+    let t15 = t12 * t7;
     let t16 = -Delta1_dot - Delta2_dot;
-    let t17 = q_2 * t16;
-    let t18 = Delta1_ddot + Delta2_ddot;
-    let t19 = t5 - t8 * t13;
-    let t20 = q_2 * t15 + T::lit(0.7648421872844885) * t17
-        - T::lit(0.644217687237691) * t18 - r * t19;
-    let t21 = T::lit(0.9) + Delta3;
-    let t22 = q_2 * t21;
-    let t23 = T::lit(0.7648421872844885) * Delta3_dot
-        + (t0 + T::lit(0.644217687237691) * t22);
-    let t24 = q_2 * Delta3_dot;
-    let t25 = t6 + t7;
-    let t26 = t5 - t21 * t25;
-    let t27 = q_2 * t23 + T::lit(0.7648421872844885) * t24
-        - T::lit(0.644217687237691) * Delta3_ddot - r * t26;
-    let t28 = Delta3 + Delta4;
-    let t29 = T::lit(1.5968) + t28;
-    let t30 = q_2 * t29;
-    let t31 = Delta3_dot + Delta4_dot;
-    let t32 = T::lit(0.7648421872844885) * t31 + (t0 + T::lit(0.644217687237691) * t30);
-    let t33 = q_2 * t31;
-    let t34 = Delta3_ddot + Delta4_ddot;
-    let t35 = t5 - t25 * t29;
-    let t36 = q_2 * t32 + T::lit(0.7648421872844885) * t33
-        - T::lit(0.644217687237691) * t34 - r * t35;
-    let t37 = theta.sin();
-    let t38 = t37 * psi.cos();
-    let t39 = M_F * g;
-    let t40 = u_2 * u_2 + v * v;
-    let t41 = (t40 + w * w).sqrt();
-    let t42 = t40.sqrt();
-    let t43 = w * Y;
-    let t44 = t41 * t42;
-    let t45 = M_W * g;
-    let t46 = t38 * t45;
-    let t47 = u_2 + T::lit(0.7648421872844885) * t3
-        - Delta1_dot * T::lit(0.644217687237691);
-    let t48 = Delta1_dot * t8 + r * t47 - t4 * p;
-    let t49 = u_2 + T::lit(0.7648421872844885) * t14 - T::lit(0.644217687237691) * t12;
-    let t50 = r * t49 - t8 * t16 - p * t15;
-    let t51 = u_2 + T::lit(0.7648421872844885) * t22
+    let t17 = Delta3_dot + Delta4_dot;
+    let t18 = t9 * t10;
+    let t19 = Ix * p;
+    let t20 = -Delta1;
+    let t21 = t20 - T::lit(0.9);
+    let t22 = t20 - Delta2 - T::lit(1.5968);
+    let t23 = Delta3 + T::lit(0.9);
+    let t24 = Delta3 + Delta4;
+    let t25 = t24 + T::lit(1.5968);
+    let t26 = T::lit(0.7648421872844885) * p;
+    let t27 = T::lit(0.644217687237691) * r;
+    let t28 = t26 - t27;
+    let t29 = T::lit(0.644217687237691) * p;
+    let t30 = T::lit(0.7648421872844885) * r;
+    let t31 = t29 + t30;
+    let t32 = q_2 * t21;
+    let t33 = u_2 + T::lit(0.7648421872844885) * t32
+        - T::lit(0.644217687237691) * Delta1_dot;
+    let t34 = v + T::lit(0.3) * r;
+    let t35 = t34 - t21 * t28;
+    let t36 = T::lit(0.3) * q_2;
+    let t37 = w - t36;
+    let t38 = t37 - T::lit(0.7648421872844885) * Delta1_dot
+        - T::lit(0.644217687237691) * t32;
+    let t39 = T::lit(0.644217687237691) * Delta1;
+    let t40 = t39 + T::lit(0.279795918513922);
+    let t41 = -t39 - T::lit(0.279795918513922);
+    let t42 = q_2 * t22;
+    let t43 = Delta1_dot + Delta2_dot;
+    let t44 = u_2 + T::lit(0.7648421872844885) * t42 - T::lit(0.644217687237691) * t43;
+    let t45 = t34 - t22 * t28;
+    let t46 = t37 - T::lit(0.7648421872844885) * t43 - T::lit(0.644217687237691) * t42;
+    let t47 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t48 = t47 + T::lit(0.7286868029811451);
+    let t49 = -t47 - T::lit(0.7286868029811451);
+    let t50 = t26 + t27;
+    let t51 = t30 - t29;
+    let t52 = q_2 * t23;
+    let t53 = u_2 + T::lit(0.7648421872844885) * t52
         - T::lit(0.644217687237691) * Delta3_dot;
-    let t52 = r * t51 - Delta3_dot * t25 - p * t23;
-    let t53 = u_2 + T::lit(0.7648421872844885) * t30 - T::lit(0.644217687237691) * t31;
-    let t54 = r * t53 - t25 * t31 - p * t32;
-    let t55 = theta.cos();
-    let t56 = phi.cos();
-    let t57 = phi.sin();
-    let t58 = t37 * psi.sin();
-    let t59 = t55 * t56 + t57 * t58;
-    let t60 = t45 * t59;
-    let t61 = p * t9 + T::lit(0.644217687237691) * t10
-        - T::lit(0.7648421872844885) * Delta1_ddot - q_2 * t47;
-    let t62 = p * t19 - T::lit(0.7648421872844885) * t18 - q_2 * t49
-        - T::lit(0.644217687237691) * t17;
-    let t63 = T::lit(0.7648421872844885) * Delta3_ddot
-        + (T::lit(0.644217687237691) * t24 + p * t26) - q_2 * t51;
-    let t64 = T::lit(0.7648421872844885) * t34
-        + (T::lit(0.644217687237691) * t33 + p * t35) - q_2 * t53;
-    let t65 = t56 * t58 - t55 * t57;
-    let t66 = t45 * t65;
-    let t67 = t21 + t29 + (t2 + t13);
-    let t68 = M_W * t29;
-    let t69 = M_W * t21;
-    let t70 = M_W * t13;
-    let t71 = M_W * t2;
-    let t72 = q_2 * I2;
-    let t73 = q_2 * I1;
-    let t74 = t25 * t72 - t25 * t73;
-    let t75 = t8 * t72 - t8 * t73;
-    let t76 = T::lit(0.644217687237691) * p;
-    let t77 = T::lit(0.7648421872844885) * r;
-    let t78 = t76 + t77;
-    let t79 = q_2 * I3;
-    let t80 = t78 * t79 - t72 * t78;
-    let t81 = t77 - t76;
-    let t82 = t79 * t81 - t72 * t81;
-    let t83 = T::lit(0.644217687237691) * Delta1;
-    let t84 = t83 + T::lit(0.279795918513922);
-    let t85 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t86 = t85 + T::lit(0.7286868029811451);
-    let t87 = T::lit(0.644217687237691) * Delta3;
-    let t88 = T::lit(0.279795918513922) + t87;
-    let t89 = T::lit(0.644217687237691) * t28;
-    let t90 = T::lit(0.7286868029811451) + t89;
-    let t91 = p * Ix;
-    let t92 = I3 - I1;
-    let t93 = -t83 - T::lit(0.279795918513922);
-    let t94 = -t85 - T::lit(0.7286868029811451);
-    let t95 = -t87 - T::lit(0.279795918513922);
-    let t96 = -t89 - T::lit(0.7286868029811451);
+    let t54 = t34 - t23 * t50;
+    let t55 = w + T::lit(0.7648421872844885) * Delta3_dot
+        + T::lit(0.644217687237691) * t52 - t36;
+    let t56 = T::lit(0.644217687237691) * Delta3;
+    let t57 = t56 + T::lit(0.279795918513922);
+    let t58 = -t56 - T::lit(0.279795918513922);
+    let t59 = q_2 * t25;
+    let t60 = u_2 + T::lit(0.7648421872844885) * t59 - T::lit(0.644217687237691) * t17;
+    let t61 = t34 - t25 * t50;
+    let t62 = w + T::lit(0.7648421872844885) * t17 + T::lit(0.644217687237691) * t59
+        - t36;
+    let t63 = T::lit(0.644217687237691) * t24;
+    let t64 = t63 + T::lit(0.7286868029811451);
+    let t65 = -t63 - T::lit(0.7286868029811451);
+    let t66 = I3 * q_2;
+    let t67 = t66 * t31;
+    let t68 = I2 * q_2;
+    let t69 = t68 * t31;
+    let t70 = t68 * t28;
+    let t71 = I1 * q_2;
+    let t72 = t71 * t28;
+    let t73 = t66 * t51;
+    let t74 = t68 * t51;
+    let t75 = t68 * t50;
+    let t76 = t71 * t50;
+    let t77 = q_2 * Delta1_dot;
+    let t78 = q_2 * t16;
+    let t79 = q_2 * Delta3_dot;
+    let t80 = q_2 * t17;
+    let t81 = q_2 * t38 - T::lit(0.644217687237691) * Delta1_ddot - r * t35
+        - T::lit(0.7648421872844885) * t77;
+    let t82 = Delta1_ddot + Delta2_ddot;
+    let t83 = q_2 * t46 + T::lit(0.7648421872844885) * t78
+        - T::lit(0.644217687237691) * t82 - r * t45;
+    let t84 = q_2 * t55 + T::lit(0.7648421872844885) * t79
+        - T::lit(0.644217687237691) * Delta3_ddot - r * t54;
+    let t85 = Delta3_ddot + Delta4_ddot;
+    let t86 = q_2 * t62 + T::lit(0.7648421872844885) * t80
+        - T::lit(0.644217687237691) * t85 - r * t61;
+    let t87 = Delta1_dot * t28 + r * t33 - p * t38;
+    let t88 = r * t44 - t16 * t28 - p * t46;
+    let t89 = r * t53 - Delta3_dot * t50 - p * t55;
+    let t90 = r * t60 - t17 * t50 - p * t62;
+    let t91 = p * t35 + T::lit(0.644217687237691) * t77
+        - T::lit(0.7648421872844885) * Delta1_ddot - q_2 * t33;
+    let t92 = p * t45 - T::lit(0.7648421872844885) * t82 - q_2 * t44
+        - T::lit(0.644217687237691) * t78;
+    let t93 = T::lit(0.7648421872844885) * Delta3_ddot + p * t54
+        + T::lit(0.644217687237691) * t79 - q_2 * t53;
+    let t94 = T::lit(0.7648421872844885) * t85 + p * t61
+        + T::lit(0.644217687237691) * t80 - q_2 * t60;
+    let t95 = M_W * t21;
+    let t96 = M_W * t22;
+    let t97 = M_W * t23;
+    let t98 = M_W * t25;
+    let t99 = My + Iz * p * r
+        + T::lit(2.0)
+            * (I3 * t28 * t31 + I3 * t50 * t51 - I1 * t28 * t31 - I1 * t50 * t51)
+        - t19 * r - t15 * t40 - t15 * t48 - t15 * t57 - t15 * t64;
+    let t100 = Mz + t19 * q_2 + T::lit(1.288435374475382) * (t67 + t74 - t69 - t73)
+        + T::lit(1.529684374568977) * (t72 + t76 - t70 - t75) - Iy * p * q_2 - t14 * t41
+        - t14 * t49 - t14 * t58 - t14 * t65 - M_W * t41 * t87 - M_W * t49 * t88;
     [
-        -(M_W * (t36 + (t27 + (t11 + t20)))) - t38 * t39 - D * u_2 / t41 - v * L / t42
-            - u_2 * t43 / t44 - M_F * (q_2 * w - r * v) - T::lit(4.0) * t46,
-        u_2 * L / t42 - M_W * (t54 + (t52 + (t48 + t50))) - t39 * t59 - v * D / t41
-            - v * t43 / t44 - M_F * (r * u_2 - w * p) - T::lit(4.0) * t60,
-        t42 * Y / t41 - M_W * (t64 + (t63 + (t61 + t62))) - t39 * t65 - w * D / t41
-            - M_F * (v * p - q_2 * u_2) - T::lit(4.0) * t66,
-        Mx
-            + (T::lit(1.529684374568977) * (-t80 - t82)
-                + (T::lit(1.288435374475382) * (t74 - t75)
-                    + ((Iy - Iz) * (q_2 * r)
-                        + T::lit(0.7648421872844885)
-                            * (t48 * t71
-                                + (t50 * t70 + (t52 * t69 + (t60 * t67 + t54 * t68))))))),
-        My + (r * (p * Iz - t91) + T::lit(2.0) * (t92 * (t8 * t78) + t92 * (t25 * t81)))
-            - t66 * (t90 + (t88 + (t84 + t86)))
-            - M_W * (t64 * t90 + (t63 * t88 + (t61 * t84 + t62 * t86)))
+        -(t11 * t1 * t2) - D * u_2 / t10 - L * v / t9 - Y * u_2 * w / t18
+            - M_F * (w * q_2 - v * r) - M_W * t81 - M_W * t83 - M_W * t84 - M_W * t86
+            - T::lit(4.0) * t13,
+        L * u_2 / t9 - t11 * t6 - D * v / t10 - Y * v * w / t18 - M_F * (u_2 * r - w * p)
+            - M_W * t87 - M_W * t88 - M_W * t89 - M_W * t90 - T::lit(4.0) * t14,
+        Y * t9 / t10 - t11 * t7 - D * w / t10 - M_F * (v * p - u_2 * q_2) - M_W * t91
+            - M_W * t92 - M_W * t93 - M_W * t94 - T::lit(4.0) * t15,
+        Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t69 + t74 - t67 - t73)
+            + T::lit(1.288435374475382) * (t72 + t75 - t70 - t76)
+            + T::lit(0.7648421872844885)
+                * (t14 * t21 + t14 * t22 + t14 * t23 + t14 * t25 + t95 * t87 + t96 * t88
+                    + t97 * t89 + t98 * t90) - Iz * q_2 * r,
+        t99 - M_W * t40 * t91 - M_W * t48 * t92 - M_W * t57 * t93 - M_W * t64 * t94
             - T::lit(0.7648421872844885)
-                * (t11 * t71 + (t20 * t70 + (t27 * t69 + (t46 * t67 + t36 * t68)))),
-        Mz
-            + (T::lit(1.288435374475382) * (t80 - t82)
-                + (q_2 * (t91 - p * Iy) + T::lit(1.529684374568977) * (-t75 - t74)))
-            - t60 * (t96 + (t95 + (t93 + t94)))
-            - M_W * (t54 * t96 + (t52 * t95 + (t48 * t93 + t50 * t94))),
+                * (t13 * t21 + t13 * t22 + t13 * t23 + t13 * t25 + t95 * t81 + t96 * t83
+                    + t97 * t84 + t98 * t86),
+        t100 - M_W * t58 * t89 - M_W * t65 * t90,
     ]
 }
 /// Batched [`crate::mga::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -266,23 +267,22 @@ pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 0,
             },
         );
-    let t2 = theta.sin();
-    let t3 = phi.sin();
-    let t4 = phi.cos();
-    let t5 = theta.cos();
-    let t6 = psi.sin();
-    let t7 = t5 * t6;
-    let t8 = t0 * u_2;
-    let t9 = t2 * t6;
-    let t10 = t3 * q_2 + t4 * r;
+    let t2 = theta.cos();
+    let t3 = theta.sin();
+    let t4 = psi.sin();
+    let t5 = phi.cos();
+    let t6 = phi.sin();
+    let t7 = t2 * t4;
+    let t8 = t3 * t4;
+    let t9 = q_2 * t6 + r * t5;
     guards
         .finish([
-            v * (t3 * t7 - t2 * t4) + (w * (t2 * t3 + t4 * t7) + t5 * t8),
-            v * (t4 * t5 + t3 * t9) + (w * (t4 * t9 - t3 * t5) + t2 * t8),
-            t0 * (t3 * v + w * t4) - t6 * u_2,
-            t10 / t0,
-            t4 * q_2 - t3 * r,
-            p + t10 * psi.tan(),
+            u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
+            u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
+            v * t0 * t6 + w * t0 * t5 - u_2 * t4,
+            t9 / t0,
+            q_2 * t5 - r * t6,
+            p + t9 * psi.tan(),
         ])
 }
 /// Batched [`crate::mga::udot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -313,213 +313,212 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
                 index: 0,
             },
         );
-    let t2 = Delta3 + Delta4;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta3 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t19),
+            T::positive(t18),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
-    let t20 = t2 * T::lit(0.644217687237691);
-    let t21 = T::lit(0.7286868029811451) + t20;
-    let t22 = M_W * t21;
-    let t23 = Delta3 * T::lit(0.644217687237691);
-    let t24 = T::lit(0.279795918513922) + t23;
-    let t25 = M_W * t24;
-    let t26 = Delta1 * T::lit(0.644217687237691);
-    let t27 = T::lit(0.279795918513922) + t26;
-    let t28 = M_W * t27;
-    let t29 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t30 = T::lit(0.7286868029811451) + t29;
-    let t31 = M_W * t30;
-    let t32 = t31 + (t28 + (t22 + t25));
-    let t33 = Iy
-        + (T::lit(4.0) * I2
-            + (t8 + M_W * (t27 * t27 + (t30 * t30 + (t21 * t21 + t24 * t24)))));
-    let t34 = t33 - t16 * (t14 * t14 + t32 * t32);
-    let t35 = t34 - T::pivot_tolerance() * t33;
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = T::lit(0.644217687237691) * Delta3;
+    let t24 = t23 + T::lit(0.279795918513922);
+    let t25 = T::lit(0.644217687237691) * t6;
+    let t26 = t25 + T::lit(0.7286868029811451);
+    let t27 = M_W * t20;
+    let t28 = M_W * t22;
+    let t29 = M_W * t24;
+    let t30 = M_W * t26;
+    let t31 = t27 + t28 + t29 + t30;
+    let t32 = Iy + M_W * (t20 * t20) + M_W * (t22 * t22) + M_W * (t24 * t24)
+        + M_W * (t26 * t26) + T::lit(4.0) * I2 + t14;
+    let t33 = t32 - t16 * (t12 * t12) - t16 * (t31 * t31);
+    let t34 = t33 - t32 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t35),
+            T::positive(t34),
             crate::real::KernelError::NonPositivePivot {
                 index: 4,
             },
         );
-    let t36 = -t20 - T::lit(0.7286868029811451);
+    let t35 = -t19 - T::lit(0.279795918513922);
+    let t36 = -t21 - T::lit(0.7286868029811451);
     let t37 = -t23 - T::lit(0.279795918513922);
-    let t38 = -t29 - T::lit(0.7286868029811451);
-    let t39 = -t26 - T::lit(0.279795918513922);
-    let t40 = Iz
-        + (T::lit(1.6600657141995179) * I1
-            + (M_W * (t39 * t39 + (t38 * t38 + (t36 * t36 + t37 * t37)))
-                + I3 * T::lit(2.3399342858004823)));
-    let t41 = M_W * t36;
-    let t42 = M_W * t37;
-    let t43 = M_W * t39;
-    let t44 = M_W * t38;
-    let t45 = t44 + (t43 + (t41 + t42));
-    let t46 = t16 * t45;
-    let t47 = -(T::lit(0.7648421872844885)
-        * (t13 * t38 + (t12 * t39 + (t10 * t36 + t11 * t37)))) - t17 * t45;
-    let t48 = T::lit(1.0) / t18;
-    let t49 = t47 * t48;
-    let t50 = t40 - t45 * t46 - t47 * t49;
-    let t51 = t50 - T::pivot_tolerance() * t40;
+    let t38 = -t25 - T::lit(0.7286868029811451);
+    let t39 = M_W * t35;
+    let t40 = M_W * t36;
+    let t41 = M_W * t37;
+    let t42 = M_W * t38;
+    let t43 = t39 + t40 + t41 + t42;
+    let t44 = Iz + M_W * (t35 * t35) + M_W * (t36 * t36) + M_W * (t37 * t37)
+        + M_W * (t38 * t38) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t45 = t16 * t13;
+    let t46 = -(T::lit(0.7648421872844885)
+        * (t8 * t35 + t9 * t36 + t10 * t37 + t11 * t38)) - t45 * t43;
+    let t47 = T::lit(1.0) / t17;
+    let t48 = t44 - t16 * (t43 * t43) - t47 * (t46 * t46);
+    let t49 = t48 - t44 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t51),
+            T::positive(t49),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t52 = w - q_2 * T::lit(0.3);
-    let t53 = t6 * q_2;
-    let t54 = t52 - T::lit(0.7648421872844885) * Delta1_dot
-        - T::lit(0.644217687237691) * t53;
-    let t55 = v + T::lit(0.3) * r;
-    let t56 = T::lit(0.7648421872844885) * p;
-    let t57 = T::lit(0.644217687237691) * r;
-    let t58 = t56 - t57;
-    let t59 = t55 - t6 * t58;
-    let t60 = q_2 * Delta1_dot;
-    let t61 = q_2 * t54 - T::lit(0.644217687237691) * Delta1_ddot - r * t59
-        - T::lit(0.7648421872844885) * t60;
-    let t62 = Delta1_dot + Delta2_dot;
-    let t63 = t7 * q_2;
-    let t64 = t52 - T::lit(0.7648421872844885) * t62 - T::lit(0.644217687237691) * t63;
-    let t65 = -Delta1_dot - Delta2_dot;
-    let t66 = q_2 * t65;
-    let t67 = Delta1_ddot + Delta2_ddot;
-    let t68 = t55 - t7 * t58;
-    let t69 = q_2 * t64 + T::lit(0.7648421872844885) * t66
-        - T::lit(0.644217687237691) * t67 - r * t68;
-    let t70 = t4 * q_2;
-    let t71 = T::lit(0.7648421872844885) * Delta3_dot
-        + (t52 + T::lit(0.644217687237691) * t70);
-    let t72 = q_2 * Delta3_dot;
-    let t73 = t56 + t57;
-    let t74 = t55 - t4 * t73;
-    let t75 = q_2 * t71 + T::lit(0.7648421872844885) * t72
-        - T::lit(0.644217687237691) * Delta3_ddot - r * t74;
-    let t76 = t3 * q_2;
-    let t77 = Delta3_dot + Delta4_dot;
-    let t78 = T::lit(0.7648421872844885) * t77 + (t52 + T::lit(0.644217687237691) * t76);
-    let t79 = q_2 * t77;
-    let t80 = Delta3_ddot + Delta4_ddot;
-    let t81 = t55 - t3 * t73;
-    let t82 = q_2 * t78 + T::lit(0.7648421872844885) * t79
-        - T::lit(0.644217687237691) * t80 - r * t81;
-    let t83 = theta.sin();
-    let t84 = t83 * psi.cos();
-    let t85 = M_F * g;
-    let t86 = u_2 * u_2 + v * v;
-    let t87 = (t86 + w * w).sqrt();
-    let t88 = t86.sqrt();
-    let t89 = w * Y;
-    let t90 = t87 * t88;
-    let t91 = M_W * g;
-    let t92 = t84 * t91;
-    let t93 = -(M_W * (t82 + (t75 + (t61 + t69)))) - t84 * t85 - D * u_2 / t87
-        - v * L / t88 - u_2 * t89 / t90 - M_F * (q_2 * w - r * v) - T::lit(4.0) * t92;
-    let t94 = phi.cos();
-    let t95 = t83 * psi.sin();
-    let t96 = theta.cos();
-    let t97 = phi.sin();
-    let t98 = t94 * t95 - t96 * t97;
-    let t99 = t91 * t98;
-    let t100 = Ix * p;
-    let t101 = T::lit(0.644217687237691) * p;
-    let t102 = T::lit(0.7648421872844885) * r;
-    let t103 = t101 + t102;
-    let t104 = I3 - I1;
-    let t105 = t102 - t101;
-    let t106 = u_2 + T::lit(0.7648421872844885) * t53
+    let t50 = theta.cos();
+    let t51 = theta.sin();
+    let t52 = psi.cos();
+    let t53 = phi.cos();
+    let t54 = phi.sin();
+    let t55 = t51 * psi.sin();
+    let t56 = t50 * t53 + t55 * t54;
+    let t57 = t55 * t53 - t50 * t54;
+    let t58 = u_2 * u_2 + v * v;
+    let t59 = t58.sqrt();
+    let t60 = (t58 + w * w).sqrt();
+    let t61 = M_F * g;
+    let t62 = M_W * g;
+    let t63 = t62 * t51 * t52;
+    let t64 = t62 * t56;
+    let t65 = t62 * t57;
+    let t66 = -Delta1_dot - Delta2_dot;
+    let t67 = Delta3_dot + Delta4_dot;
+    let t68 = t59 * t60;
+    let t69 = Ix * p;
+    let t70 = T::lit(0.7648421872844885) * p;
+    let t71 = T::lit(0.644217687237691) * r;
+    let t72 = t70 - t71;
+    let t73 = T::lit(0.644217687237691) * p;
+    let t74 = T::lit(0.7648421872844885) * r;
+    let t75 = t73 + t74;
+    let t76 = q_2 * t3;
+    let t77 = u_2 + T::lit(0.7648421872844885) * t76
         - T::lit(0.644217687237691) * Delta1_dot;
-    let t107 = p * t59 + T::lit(0.644217687237691) * t60
-        - T::lit(0.7648421872844885) * Delta1_ddot - q_2 * t106;
-    let t108 = u_2 + T::lit(0.7648421872844885) * t63 - T::lit(0.644217687237691) * t62;
-    let t109 = p * t68 - T::lit(0.7648421872844885) * t67 - q_2 * t108
-        - T::lit(0.644217687237691) * t66;
-    let t110 = u_2 + T::lit(0.7648421872844885) * t70
+    let t78 = v + T::lit(0.3) * r;
+    let t79 = t78 - t3 * t72;
+    let t80 = T::lit(0.3) * q_2;
+    let t81 = w - t80;
+    let t82 = t81 - T::lit(0.7648421872844885) * Delta1_dot
+        - T::lit(0.644217687237691) * t76;
+    let t83 = q_2 * t4;
+    let t84 = Delta1_dot + Delta2_dot;
+    let t85 = u_2 + T::lit(0.7648421872844885) * t83 - T::lit(0.644217687237691) * t84;
+    let t86 = t78 - t4 * t72;
+    let t87 = t81 - T::lit(0.7648421872844885) * t84 - T::lit(0.644217687237691) * t83;
+    let t88 = t70 + t71;
+    let t89 = t74 - t73;
+    let t90 = q_2 * t5;
+    let t91 = u_2 + T::lit(0.7648421872844885) * t90
         - T::lit(0.644217687237691) * Delta3_dot;
-    let t111 = T::lit(0.7648421872844885) * Delta3_ddot
-        + (T::lit(0.644217687237691) * t72 + p * t74) - q_2 * t110;
-    let t112 = u_2 + T::lit(0.7648421872844885) * t76 - T::lit(0.644217687237691) * t77;
-    let t113 = T::lit(0.7648421872844885) * t80
-        + (T::lit(0.644217687237691) * t79 + p * t81) - q_2 * t112;
-    let t114 = t14 * t16;
-    let t115 = t88 * Y / t87 - M_W * (t113 + (t111 + (t107 + t109))) - t85 * t98
-        - w * D / t87 - M_F * (v * p - q_2 * u_2) - T::lit(4.0) * t99;
-    let t116 = t16 * t32;
-    let t117 = t3 + t4 + (t6 + t7);
-    let t118 = My
-        + (r * (Iz * p - t100)
-            + T::lit(2.0) * (t104 * (t58 * t103) + t104 * (t73 * t105)))
-        - t99 * (t21 + (t24 + (t27 + t30))) - t28 * t107 - t31 * t109 - t25 * t111
-        - t22 * t113 - t93 * t114 - t115 * t116;
-    let t119 = (t118
+    let t92 = t78 - t5 * t88;
+    let t93 = w + T::lit(0.7648421872844885) * Delta3_dot
+        + T::lit(0.644217687237691) * t90 - t80;
+    let t94 = q_2 * t7;
+    let t95 = u_2 + T::lit(0.7648421872844885) * t94 - T::lit(0.644217687237691) * t67;
+    let t96 = t78 - t7 * t88;
+    let t97 = w + T::lit(0.7648421872844885) * t67 + T::lit(0.644217687237691) * t94
+        - t80;
+    let t98 = I3 * q_2;
+    let t99 = t98 * t75;
+    let t100 = I2 * q_2;
+    let t101 = t100 * t75;
+    let t102 = t100 * t72;
+    let t103 = I1 * q_2;
+    let t104 = t103 * t72;
+    let t105 = t98 * t89;
+    let t106 = t100 * t89;
+    let t107 = t100 * t88;
+    let t108 = t103 * t88;
+    let t109 = q_2 * Delta1_dot;
+    let t110 = q_2 * t66;
+    let t111 = q_2 * Delta3_dot;
+    let t112 = q_2 * t67;
+    let t113 = q_2 * t82 - T::lit(0.644217687237691) * Delta1_ddot - r * t79
+        - T::lit(0.7648421872844885) * t109;
+    let t114 = Delta1_ddot + Delta2_ddot;
+    let t115 = q_2 * t87 + T::lit(0.7648421872844885) * t110
+        - T::lit(0.644217687237691) * t114 - r * t86;
+    let t116 = q_2 * t93 + T::lit(0.7648421872844885) * t111
+        - T::lit(0.644217687237691) * Delta3_ddot - r * t92;
+    let t117 = Delta3_ddot + Delta4_ddot;
+    let t118 = q_2 * t97 + T::lit(0.7648421872844885) * t112
+        - T::lit(0.644217687237691) * t117 - r * t96;
+    let t119 = -(t61 * t51 * t52) - D * u_2 / t60 - L * v / t59 - Y * u_2 * w / t68
+        - M_F * (w * q_2 - v * r) - M_W * t113 - M_W * t115 - M_W * t116 - M_W * t118
+        - T::lit(4.0) * t63;
+    let t120 = Delta1_dot * t72 + r * t77 - p * t82;
+    let t121 = r * t85 - t66 * t72 - p * t87;
+    let t122 = r * t91 - Delta3_dot * t88 - p * t93;
+    let t123 = r * t95 - t67 * t88 - p * t97;
+    let t124 = L * u_2 / t59 - t61 * t56 - D * v / t60 - Y * v * w / t68
+        - M_F * (u_2 * r - w * p) - M_W * t120 - M_W * t121 - M_W * t122 - M_W * t123
+        - T::lit(4.0) * t64;
+    let t125 = p * t79 + T::lit(0.644217687237691) * t109
+        - T::lit(0.7648421872844885) * Delta1_ddot - q_2 * t77;
+    let t126 = p * t86 - T::lit(0.7648421872844885) * t114 - q_2 * t85
+        - T::lit(0.644217687237691) * t110;
+    let t127 = T::lit(0.7648421872844885) * Delta3_ddot + p * t92
+        + T::lit(0.644217687237691) * t111 - q_2 * t91;
+    let t128 = T::lit(0.7648421872844885) * t117 + p * t96
+        + T::lit(0.644217687237691) * t112 - q_2 * t95;
+    let t129 = Y * t59 / t60 - t61 * t57 - D * w / t60 - M_F * (v * p - u_2 * q_2)
+        - M_W * t125 - M_W * t126 - M_W * t127 - M_W * t128 - T::lit(4.0) * t65;
+    let t130 = Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t101 + t106 - t99 - t105)
+        + T::lit(1.288435374475382) * (t104 + t107 - t102 - t108)
+        + T::lit(0.7648421872844885)
+            * (t64 * t3 + t64 * t4 + t64 * t5 + t64 * t7 + t8 * t120 + t9 * t121
+                + t10 * t122 + t11 * t123) - Iz * q_2 * r - t45 * t124;
+    let t131 = t16 * t12;
+    let t132 = t16 * t31;
+    let t133 = My + Iz * p * r
+        + T::lit(2.0)
+            * (I3 * t72 * t75 + I3 * t88 * t89 - I1 * t72 * t75 - I1 * t88 * t89)
+        - t69 * r - t65 * t20 - t65 * t22 - t65 * t24 - t65 * t26;
+    let t134 = t133 - t27 * t125 - t28 * t126 - t29 * t127 - t30 * t128 - t131 * t119
+        - t132 * t129
         - T::lit(0.7648421872844885)
-            * (t12 * t61 + (t13 * t69 + (t11 * t75 + (t92 * t117 + t10 * t82)))))
-        * (T::lit(1.0) / t34);
-    let t120 = Delta1_dot * t58 + r * t106 - t54 * p;
-    let t121 = r * t108 - t58 * t65 - p * t64;
-    let t122 = r * t110 - Delta3_dot * t73 - p * t71;
-    let t123 = r * t112 - t73 * t77 - p * t78;
-    let t124 = t94 * t96 + t95 * t97;
-    let t125 = t91 * t124;
-    let t126 = u_2 * L / t88 - M_W * (t123 + (t122 + (t120 + t121))) - t85 * t124
-        - v * D / t87 - v * t89 / t90 - M_F * (r * u_2 - w * p) - T::lit(4.0) * t125;
-    let t127 = I2 * q_2;
-    let t128 = I1 * q_2;
-    let t129 = t73 * t127 - t73 * t128;
-    let t130 = t58 * t127 - t58 * t128;
-    let t131 = I3 * q_2;
-    let t132 = t103 * t131 - t103 * t127;
-    let t133 = t105 * t131 - t105 * t127;
-    let t134 = Mx
-        + (T::lit(1.529684374568977) * (-t132 - t133)
-            + (T::lit(1.288435374475382) * (t129 - t130)
-                + ((Iy - Iz) * (q_2 * r)
-                    + T::lit(0.7648421872844885)
-                        * (t12 * t120
-                            + (t13 * t121
-                                + (t11 * t122 + (t117 * t125 + t10 * t123)))))))
-        - t17 * t126;
-    let t135 = Mz
-        + (T::lit(1.288435374475382) * (t132 - t133)
-            + (q_2 * (t100 - Iy * p) + T::lit(1.529684374568977) * (-t130 - t129)))
-        - t125 * (t36 + (t37 + (t38 + t39))) - t43 * t120 - t44 * t121 - t42 * t122
-        - t41 * t123 - t46 * t126;
-    let t136 = (t135 - t49 * t134) * (T::lit(1.0) / t50);
-    let t137 = t48 * t134 - t49 * t136;
+            * (t63 * t3 + t63 * t4 + t63 * t5 + t63 * t7 + t8 * t113 + t9 * t115
+                + t10 * t116 + t11 * t118);
+    let t135 = t16 * t43;
+    let t136 = t47 * t46;
+    let t137 = Mz + t69 * q_2 + T::lit(1.288435374475382) * (t99 + t106 - t101 - t105)
+        + T::lit(1.529684374568977) * (t104 + t108 - t102 - t107) - Iy * p * q_2
+        - t64 * t35 - t64 * t36 - t64 * t37 - t64 * t38 - t39 * t120 - t40 * t121;
+    let t138 = t137 - t41 * t122 - t42 * t123 - t135 * t124 - t136 * t130;
+    let t139 = T::lit(1.0) / t48;
+    let t140 = T::lit(1.0) / t33;
+    let t141 = t47 * t130 - t136 * t139 * t138;
     guards
         .finish([
-            t16 * t93 - t114 * t119,
-            t16 * t126 - t17 * t137 - t46 * t136,
-            t16 * t115 - t116 * t119,
-            t137,
-            t119,
-            t136,
+            t16 * t119 - t131 * t140 * t134,
+            t16 * t124 - t45 * t141 - t135 * t139 * t138,
+            t16 * t129 - t132 * t140 * t134,
+            t141,
+            t140 * t134,
+            t139 * t138,
         ])
 }
 /// Batched [`crate::mga::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -637,206 +636,212 @@ pub fn constraint_forces<T: crate::batch::Lanes<L_>, const L_: usize>(
                 index: 0,
             },
         );
-    let t2 = Delta3 + Delta4;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta3 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t19),
+            T::positive(t18),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
-    let t20 = t2 * T::lit(0.644217687237691);
-    let t21 = T::lit(0.7286868029811451) + t20;
-    let t22 = M_W * t21;
-    let t23 = Delta3 * T::lit(0.644217687237691);
-    let t24 = T::lit(0.279795918513922) + t23;
-    let t25 = M_W * t24;
-    let t26 = Delta1 * T::lit(0.644217687237691);
-    let t27 = T::lit(0.279795918513922) + t26;
-    let t28 = M_W * t27;
-    let t29 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t30 = T::lit(0.7286868029811451) + t29;
-    let t31 = M_W * t30;
-    let t32 = t31 + (t28 + (t22 + t25));
-    let t33 = Iy
-        + (T::lit(4.0) * I2
-            + (t8 + M_W * (t27 * t27 + (t30 * t30 + (t21 * t21 + t24 * t24)))));
-    let t34 = t33 - t16 * (t14 * t14 + t32 * t32);
-    let t35 = t34 - T::pivot_tolerance() * t33;
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = T::lit(0.644217687237691) * Delta3;
+    let t24 = t23 + T::lit(0.279795918513922);
+    let t25 = T::lit(0.644217687237691) * t6;
+    let t26 = t25 + T::lit(0.7286868029811451);
+    let t27 = M_W * t20;
+    let t28 = M_W * t22;
+    let t29 = M_W * t24;
+    let t30 = M_W * t26;
+    let t31 = t27 + t28 + t29 + t30;
+    let t32 = Iy + M_W * (t20 * t20) + M_W * (t22 * t22) + M_W * (t24 * t24)
+        + M_W * (t26 * t26) + T::lit(4.0) * I2 + t14;
+    let t33 = t32 - t16 * (t12 * t12) - t16 * (t31 * t31);
+    let t34 = t33 - t32 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t35),
+            T::positive(t34),
             crate::real::KernelError::NonPositivePivot {
                 index: 4,
             },
         );
-    let t36 = -t20 - T::lit(0.7286868029811451);
+    let t35 = -t19 - T::lit(0.279795918513922);
+    let t36 = -t21 - T::lit(0.7286868029811451);
     let t37 = -t23 - T::lit(0.279795918513922);
-    let t38 = -t29 - T::lit(0.7286868029811451);
-    let t39 = -t26 - T::lit(0.279795918513922);
-    let t40 = Iz
-        + (T::lit(1.6600657141995179) * I1
-            + (M_W * (t39 * t39 + (t38 * t38 + (t36 * t36 + t37 * t37)))
-                + I3 * T::lit(2.3399342858004823)));
-    let t41 = M_W * (t38 + (t39 + (t36 + t37)));
-    let t42 = -(T::lit(0.7648421872844885)
-        * (t13 * t38 + (t12 * t39 + (t10 * t36 + t11 * t37)))) - t17 * t41;
-    let t43 = t40 - t41 * (t16 * t41) - t42 * t42 / t18 - T::pivot_tolerance() * t40;
+    let t38 = -t25 - T::lit(0.7286868029811451);
+    let t39 = M_W * t35 + M_W * t36 + M_W * t37 + M_W * t38;
+    let t40 = Iz + M_W * (t35 * t35) + M_W * (t36 * t36) + M_W * (t37 * t37)
+        + M_W * (t38 * t38) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t41 = -(T::lit(0.7648421872844885)
+        * (t8 * t35 + t9 * t36 + t10 * t37 + t11 * t38)) - t16 * t13 * t39;
+    let t42 = t40 - t16 * (t39 * t39) - t41 * t41 / t17 - t40 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t43),
+            T::positive(t42),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t44 = theta.sin();
-    let t45 = t44 * psi.cos();
-    let t46 = M_W * g;
-    let t47 = t45 * t46;
-    let t48 = T::lit(1.288435374475382) * t47;
-    let t49 = psi.sin() * (t44 * phi.cos()) - theta.cos() * phi.sin();
-    let t50 = t46 * t49;
-    let t51 = T::lit(1.529684374568977) * t50;
-    let t52 = T::lit(0.644217687237691) * p;
-    let t53 = T::lit(0.7648421872844885) * r;
+    let t43 = theta.sin();
+    let t44 = psi.cos();
+    let t45 = t43 * psi.sin() * phi.cos() - theta.cos() * phi.sin();
+    let t46 = u_2 * u_2 + v * v;
+    let t47 = t46.sqrt();
+    let t48 = (t46 + w * w).sqrt();
+    let t49 = M_F * g;
+    let t50 = M_W * g;
+    let t51 = t50 * t43 * t44;
+    let t52 = t50 * t45;
+    let t53 = Delta3_dot + Delta4_dot;
     let t54 = T::lit(0.7648421872844885) * p;
     let t55 = T::lit(0.644217687237691) * r;
     let t56 = t54 - t55;
-    let t57 = I3 - I1;
-    let t58 = t54 + t55;
-    let t59 = q_2 * Delta1_dot;
-    let t60 = v + r * T::lit(0.3);
-    let t61 = t60 - t6 * t56;
-    let t62 = t6 * q_2;
-    let t63 = T::lit(0.7648421872844885) * Delta1_ddot
-        - (p * t61
-            - q_2
-                * (u_2 + T::lit(0.7648421872844885) * t62
-                    - T::lit(0.644217687237691) * Delta1_dot));
-    let t64 = T::lit(0.644217687237691) * t59 - t63;
-    let t65 = Delta1_ddot + Delta2_ddot;
-    let t66 = t60 - t7 * t56;
-    let t67 = t7 * q_2;
-    let t68 = Delta1_dot + Delta2_dot;
-    let t69 = q_2 * (-Delta1_dot - Delta2_dot);
-    let t70 = -(T::lit(0.7648421872844885) * t65
-        - (p * t66
-            - q_2
-                * (u_2 + T::lit(0.7648421872844885) * t67
-                    - T::lit(0.644217687237691) * t68)));
-    let t71 = t70 - T::lit(0.644217687237691) * t69;
-    let t72 = q_2 * Delta3_dot;
-    let t73 = t4 * q_2;
-    let t74 = t60 - t4 * t58;
-    let t75 = q_2
-        * (u_2 + T::lit(0.7648421872844885) * t73
-            - T::lit(0.644217687237691) * Delta3_dot)
-        - (p * t74 + T::lit(0.7648421872844885) * Delta3_ddot);
-    let t76 = T::lit(0.644217687237691) * t72 - t75;
-    let t77 = Delta3_dot + Delta4_dot;
-    let t78 = q_2 * t77;
-    let t79 = t3 * q_2;
-    let t80 = t60 - t3 * t58;
-    let t81 = Delta3_ddot + Delta4_ddot;
-    let t82 = q_2
-        * (u_2 + T::lit(0.7648421872844885) * t79 - T::lit(0.644217687237691) * t77)
-        - (p * t80 + T::lit(0.7648421872844885) * t81);
-    let t83 = T::lit(0.644217687237691) * t78 - t82;
-    let t84 = w - q_2 * T::lit(0.3);
-    let t85 = T::lit(0.644217687237691) * Delta1_ddot
-        + (r * t61
-            - q_2
-                * (t84 - T::lit(0.7648421872844885) * Delta1_dot
-                    - T::lit(0.644217687237691) * t62));
-    let t86 = -t85 - T::lit(0.7648421872844885) * t59;
-    let t87 = T::lit(0.644217687237691) * t65
-        + (r * t66
-            - q_2
-                * (t84 - T::lit(0.7648421872844885) * t68
-                    - T::lit(0.644217687237691) * t67));
-    let t88 = T::lit(0.7648421872844885) * t69 - t87;
-    let t89 = T::lit(0.644217687237691) * Delta3_ddot
-        + (r * t74
-            - q_2
-                * (T::lit(0.7648421872844885) * Delta3_dot
-                    + (t84 + T::lit(0.644217687237691) * t73)));
-    let t90 = T::lit(0.7648421872844885) * t72 - t89;
-    let t91 = T::lit(0.644217687237691) * t81
-        + (r * t80
-            - q_2
-                * (T::lit(0.7648421872844885) * t77
-                    + (t84 + T::lit(0.644217687237691) * t79)));
-    let t92 = T::lit(0.7648421872844885) * t78 - t91;
-    let t93 = M_F * g;
-    let t94 = u_2 * u_2 + v * v;
-    let t95 = (t94 + w * w).sqrt();
-    let t96 = t94.sqrt();
-    let t97 = -(M_W * (t92 + (t90 + (t86 + t88)))) - t45 * t93 - u_2 * D / t95
-        - v * L / t96 - u_2 * (w * Y) / (t95 * t96) - M_F * (q_2 * w - r * v)
-        - T::lit(4.0) * t47;
-    let t98 = t14 * t16;
-    let t99 = t96 * Y / t95 - M_W * (t83 + (t76 + (t64 + t71))) - t49 * t93 - w * D / t95
-        - M_F * (p * v - q_2 * u_2) - T::lit(4.0) * t50;
-    let t100 = t16 * t32;
-    let t101 = My
-        + ((Iz - Ix) * (r * p)
-            + T::lit(2.0) * (t57 * ((t52 + t53) * t56) + t57 * ((t53 - t52) * t58)))
-        - t50 * (t21 + (t24 + (t27 + t30))) - t28 * t64 - t31 * t71 - t25 * t76
-        - t22 * t83 - t97 * t98;
-    let t102 = (t101 - t99 * t100
+    let t57 = T::lit(0.644217687237691) * p;
+    let t58 = T::lit(0.7648421872844885) * r;
+    let t59 = t57 + t58;
+    let t60 = q_2 * t3;
+    let t61 = v + T::lit(0.3) * r;
+    let t62 = t61 - t3 * t56;
+    let t63 = T::lit(0.3) * q_2;
+    let t64 = w - t63;
+    let t65 = q_2 * t4;
+    let t66 = Delta1_dot + Delta2_dot;
+    let t67 = t61 - t4 * t56;
+    let t68 = t54 + t55;
+    let t69 = t58 - t57;
+    let t70 = q_2 * t5;
+    let t71 = t61 - t5 * t68;
+    let t72 = q_2 * t7;
+    let t73 = t61 - t7 * t68;
+    let t74 = r * t62;
+    let t75 = p * t62;
+    let t76 = r * t67;
+    let t77 = p * t67;
+    let t78 = r * t71;
+    let t79 = r * t73;
+    let t80 = q_2
+        * (t64 - T::lit(0.7648421872844885) * Delta1_dot
+            - T::lit(0.644217687237691) * t60);
+    let t81 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t60
+            - T::lit(0.644217687237691) * Delta1_dot);
+    let t82 = q_2 * Delta1_dot;
+    let t83 = q_2
+        * (t64 - T::lit(0.7648421872844885) * t66 - T::lit(0.644217687237691) * t65);
+    let t84 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t65 - T::lit(0.644217687237691) * t66);
+    let t85 = q_2 * (-Delta1_dot - Delta2_dot);
+    let t86 = q_2
+        * (w + T::lit(0.7648421872844885) * Delta3_dot + T::lit(0.644217687237691) * t70
+            - t63);
+    let t87 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t70
+            - T::lit(0.644217687237691) * Delta3_dot);
+    let t88 = q_2 * Delta3_dot;
+    let t89 = q_2
+        * (w + T::lit(0.7648421872844885) * t53 + T::lit(0.644217687237691) * t72 - t63);
+    let t90 = q_2
+        * (u_2 + T::lit(0.7648421872844885) * t72 - T::lit(0.644217687237691) * t53);
+    let t91 = q_2 * t53;
+    let t92 = T::lit(0.644217687237691) * Delta1_ddot;
+    let t93 = t80 - t92 - t74 - T::lit(0.7648421872844885) * t82;
+    let t94 = Delta1_ddot + Delta2_ddot;
+    let t95 = T::lit(0.644217687237691) * t94;
+    let t96 = t83 + T::lit(0.7648421872844885) * t85 - t95 - t76;
+    let t97 = T::lit(0.644217687237691) * Delta3_ddot;
+    let t98 = t86 + T::lit(0.7648421872844885) * t88 - t97 - t78;
+    let t99 = Delta3_ddot + Delta4_ddot;
+    let t100 = T::lit(0.644217687237691) * t99;
+    let t101 = t89 + T::lit(0.7648421872844885) * t91 - t100 - t79;
+    let t102 = -(t49 * t43 * t44) - D * u_2 / t48 - L * v / t47
+        - Y * u_2 * w / (t47 * t48) - M_F * (w * q_2 - v * r) - M_W * t93 - M_W * t96
+        - M_W * t98 - M_W * t101 - T::lit(4.0) * t51;
+    let t103 = T::lit(0.7648421872844885) * Delta1_ddot;
+    let t104 = t75 + T::lit(0.644217687237691) * t82 - t103 - t81;
+    let t105 = T::lit(0.7648421872844885) * t94;
+    let t106 = t77 - t105 - t84 - T::lit(0.644217687237691) * t85;
+    let t107 = T::lit(0.7648421872844885) * Delta3_ddot + p * t71;
+    let t108 = t107 + T::lit(0.644217687237691) * t88 - t87;
+    let t109 = T::lit(0.7648421872844885) * t99 + p * t73;
+    let t110 = t109 + T::lit(0.644217687237691) * t91 - t90;
+    let t111 = Y * t47 / t48 - t49 * t45 - D * w / t48 - M_F * (v * p - u_2 * q_2)
+        - M_W * t104 - M_W * t106 - M_W * t108 - M_W * t110 - T::lit(4.0) * t52;
+    let t112 = t16 * t12;
+    let t113 = t16 * t31;
+    let t114 = My + Iz * p * r
+        + T::lit(2.0)
+            * (I3 * t56 * t59 + I3 * t68 * t69 - I1 * t56 * t59 - I1 * t68 * t69)
+        - Ix * p * r - t52 * t20 - t52 * t22 - t52 * t24 - t52 * t26;
+    let t115 = t114 - t27 * t104 - t28 * t106 - t29 * t108 - t30 * t110 - t112 * t102
+        - t113 * t111
         - T::lit(0.7648421872844885)
-            * (t12 * t86
-                + (t13 * t88
-                    + (t11 * t90 + (t47 * (t7 + (t6 + (t3 + t4))) + t10 * t92)))))
-        * (T::lit(1.0) / t34);
-    let t103 = t6 * t102;
-    let t104 = t16 * t97 - t98 * t102;
-    let t105 = t69 + t7 * t102;
-    let t106 = M_W * (t104 + T::lit(0.7648421872844885) * t105 - t87);
-    let t107 = T::lit(0.3) * t102 - (t16 * t99 - t100 * t102);
-    let t108 = M_W * (t70 - T::lit(0.644217687237691) * t105 - t107);
-    let t109 = t72 + t4 * t102;
-    let t110 = t78 + t3 * t102;
-    let t111 = M_W * (T::lit(0.644217687237691) * t110 - t82 - t107);
-    let t112 = M_W * (t104 + T::lit(0.7648421872844885) * t110 - t91);
+            * (t51 * t3 + t51 * t4 + t51 * t5 + t51 * t7 + t8 * t93 + t9 * t96
+                + t10 * t98 + t11 * t101);
+    let t116 = T::lit(1.0) / t33;
+    let t117 = t16 * t111;
+    let t118 = t113 * t116 * t115;
+    let t119 = t16 * t102;
+    let t120 = t112 * t116 * t115;
+    let t121 = t3 * t116 * t115;
+    let t122 = T::lit(0.3) * (t116 * t115);
+    let t123 = t85 + t4 * t116 * t115;
+    let t124 = t88 + t5 * t116 * t115;
+    let t125 = t91 + t7 * t116 * t115;
+    let t126 = M_W * (t83 + t119 + T::lit(0.7648421872844885) * t123 - t95 - t76 - t120);
+    let t127 = M_W
+        * (t77 + t117 - t105 - t84 - t118 - T::lit(0.644217687237691) * t123 - t122);
+    let t128 = T::lit(1.288435374475382) * t51;
+    let t129 = T::lit(1.529684374568977) * t52;
+    let t130 = M_W
+        * (t89 + t119 + T::lit(0.7648421872844885) * t125 - t100 - t79 - t120);
+    let t131 = M_W
+        * (t109 + t117 + T::lit(0.644217687237691) * t125 - t90 - t118 - t122);
     guards
         .finish([
-            -t48 - t51
+            -t128 - t129
                 - T::lit(0.644217687237691)
-                    * (M_W * (T::lit(0.7648421872844885) * (t103 - t59) + t104 - t85)
-                        + t106)
+                    * (M_W
+                        * (t80 + t119 + T::lit(0.7648421872844885) * (t121 - t82) - t92
+                            - t74 - t120) + t126)
                 - T::lit(0.7648421872844885)
-                    * (M_W * (T::lit(0.644217687237691) * (t59 - t103) - t63 - t107)
-                        + t108),
-            -(T::lit(0.644217687237691) * (t47 + t106))
-                - T::lit(0.7648421872844885) * (t50 + t108),
-            t51
+                    * (M_W
+                        * (t75 + t117 + T::lit(0.644217687237691) * (t82 - t121) - t103
+                            - t81 - t118 - t122) + t127),
+            -(T::lit(0.644217687237691) * (t51 + t126))
+                - T::lit(0.7648421872844885) * (t52 + t127),
+            t129
                 + T::lit(0.7648421872844885)
-                    * (M_W * (T::lit(0.644217687237691) * t109 - t75 - t107) + t111)
-                - t48
+                    * (M_W
+                        * (t107 + t117 + T::lit(0.644217687237691) * t124 - t87 - t118
+                            - t122) + t131) - t128
                 - T::lit(0.644217687237691)
-                    * (M_W * (t104 + T::lit(0.7648421872844885) * t109 - t89) + t112),
-            T::lit(0.7648421872844885) * (t50 + t111)
-                - T::lit(0.644217687237691) * (t47 + t112),
+                    * (M_W
+                        * (t86 + t119 + T::lit(0.7648421872844885) * t124 - t97 - t78
+                            - t120) + t130),
+            T::lit(0.7648421872844885) * (t52 + t131)
+                - T::lit(0.644217687237691) * (t51 + t130),
         ])
 }
 /// Batched [`crate::mga::outputs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

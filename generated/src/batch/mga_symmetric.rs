@@ -23,64 +23,59 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
     let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, _] = *params;
     let [Delta1, _, _, Delta2, _, _] = *specified;
     let t0 = M_F + T::lit(4.0) * M_W;
-    let t1 = Delta1 + Delta2;
-    let t2 = T::lit(1.5968) + t1;
-    let t3 = M_W * t2;
-    let t4 = Delta1 + T::lit(0.9);
-    let t5 = M_W * t4;
-    let t6 = -Delta1;
-    let t7 = t6 - T::lit(0.9);
-    let t8 = M_W * t7;
-    let t9 = t6 - Delta2 - T::lit(1.5968);
-    let t10 = M_W * t9;
-    let t11 = T::lit(0.7648421872844885) * (t10 + (t8 + (t3 + t5)));
-    let t12 = -t11;
-    let t13 = Delta1 * T::lit(0.644217687237691);
-    let t14 = -t13 - T::lit(0.279795918513922);
-    let t15 = M_W * t14;
-    let t16 = t1 * T::lit(0.644217687237691);
-    let t17 = -t16 - T::lit(0.7286868029811451);
-    let t18 = M_W * t17;
-    let t19 = T::lit(2.0) * (t15 + t18);
-    let t20 = t13 + T::lit(0.279795918513922);
-    let t21 = M_W * t20;
-    let t22 = t16 + T::lit(0.7286868029811451);
-    let t23 = M_W * t22;
-    let t24 = T::lit(2.0) * (t21 + t23);
-    let t25 = T::lit(0.5849835714501206) * (t9 * t10 + (t7 * t8 + (t2 * t3 + t4 * t5)));
-    let t26 = (t10 * t17 + (t8 * t14 + (t2 * t18 + t4 * t15)))
-        * T::lit(-0.7648421872844885);
+    let t1 = -Delta1;
+    let t2 = t1 - T::lit(0.9);
+    let t3 = t1 - Delta2 - T::lit(1.5968);
+    let t4 = T::lit(0.644217687237691) * Delta1;
+    let t5 = t4 + T::lit(0.279795918513922);
+    let t6 = -t4 - T::lit(0.279795918513922);
+    let t7 = Delta1 + Delta2;
+    let t8 = T::lit(0.644217687237691) * t7;
+    let t9 = t8 + T::lit(0.7286868029811451);
+    let t10 = -t8 - T::lit(0.7286868029811451);
+    let t11 = M_W * t2;
+    let t12 = M_W * t3;
+    let t13 = M_W * t6;
+    let t14 = M_W * t10;
+    let t15 = Delta1 + T::lit(0.9);
+    let t16 = t7 + T::lit(1.5968);
+    let t17 = T::lit(0.7648421872844885) * (t11 + t12 + M_W * t15 + M_W * t16);
+    let t18 = -t17;
+    let t19 = T::lit(2.0) * (t13 + t14);
+    let t20 = T::lit(2.0) * (M_W * t5 + M_W * t9);
+    let t21 = T::lit(0.5849835714501206)
+        * (M_W * (t2 * t2) + M_W * (t3 * t3) + M_W * (t15 * t15) + M_W * (t16 * t16));
+    let t22 = -(T::lit(0.7648421872844885)
+        * (t11 * t6 + t12 * t10 + t13 * t15 + t14 * t16));
     [
-        [t0, T::lit(0.0), T::lit(0.0), T::lit(0.0), t11, T::lit(0.0)],
-        [T::lit(0.0), t0, T::lit(0.0), t12, T::lit(0.0), t19],
-        [T::lit(0.0), T::lit(0.0), t0, T::lit(0.0), t24, T::lit(0.0)],
+        [t0, T::lit(0.0), T::lit(0.0), T::lit(0.0), t17, T::lit(0.0)],
+        [T::lit(0.0), t0, T::lit(0.0), t18, T::lit(0.0), t19],
+        [T::lit(0.0), T::lit(0.0), t0, T::lit(0.0), t20, T::lit(0.0)],
         [
             T::lit(0.0),
-            t12,
+            t18,
             T::lit(0.0),
-            T::lit(2.3399342858004823) * I1
-                + (Ix + (t25 + T::lit(1.6600657141995179) * I3)),
+            Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3 + t21,
             T::lit(0.0),
-            t26,
+            t22,
         ],
         [
-            t11,
+            t17,
             T::lit(0.0),
-            t24,
+            t20,
             T::lit(0.0),
-            T::lit(4.0) * I2 + (Iy + (t25 + T::lit(2.0) * (t20 * t21 + t22 * t23))),
+            Iy + T::lit(4.0) * I2 + t21
+                + T::lit(2.0) * (M_W * (t5 * t5) + M_W * (t9 * t9)),
             T::lit(0.0),
         ],
         [
             T::lit(0.0),
             t19,
             T::lit(0.0),
-            t26,
+            t22,
             T::lit(0.0),
-            T::lit(1.6600657141995179) * I1
-                + (Iz
-                    + (T::lit(2.0) * (t14 * t15 + t17 * t18)
-                        + I3 * T::lit(2.3399342858004823))),
+            Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+                + T::lit(2.0) * (M_W * (t6 * t6) + M_W * (t10 * t10)),
         ],
     ]
 }
@@ -101,127 +96,134 @@ pub fn forcing<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [M_F, M_W, Ix, Iy, Iz, I1, I2, I3, g] = *params;
     let [Delta1, Delta1_dot, Delta1_ddot, Delta2, Delta2_dot, Delta2_ddot] = *specified;
     let [D, L, Y, Mx, My, Mz] = *inputs;
-    let t0 = w - q_2 * T::lit(0.3);
-    let t1 = T::lit(0.7648421872844885) * Delta1_dot;
-    let t2 = -Delta1;
-    let t3 = t2 - T::lit(0.9);
-    let t4 = q_2 * t3;
-    let t5 = t0 - t1 - T::lit(0.644217687237691) * t4;
-    let t6 = T::lit(0.644217687237691) * Delta1_ddot;
-    let t7 = v + T::lit(0.3) * r;
-    let t8 = T::lit(0.7648421872844885) * p;
-    let t9 = T::lit(0.644217687237691) * r;
-    let t10 = t8 - t9;
-    let t11 = t7 - t3 * t10;
-    let t12 = q_2 * Delta1_dot;
-    let t13 = T::lit(0.7648421872844885) * t12;
-    let t14 = q_2 * t5 - t6 - r * t11 - t13;
-    let t15 = Delta1_dot + Delta2_dot;
-    let t16 = T::lit(0.7648421872844885) * t15;
-    let t17 = t2 - Delta2 - T::lit(1.5968);
-    let t18 = q_2 * t17;
-    let t19 = t0 - t16 - T::lit(0.644217687237691) * t18;
-    let t20 = -Delta1_dot - Delta2_dot;
-    let t21 = q_2 * t20;
-    let t22 = Delta1_ddot + Delta2_ddot;
-    let t23 = T::lit(0.644217687237691) * t22;
-    let t24 = t7 - t10 * t17;
-    let t25 = q_2 * t19 + T::lit(0.7648421872844885) * t21 - t23 - r * t24;
-    let t26 = Delta1 + T::lit(0.9);
-    let t27 = q_2 * t26;
-    let t28 = t1 + (t0 + T::lit(0.644217687237691) * t27);
-    let t29 = t8 + t9;
-    let t30 = t7 - t26 * t29;
-    let t31 = t13 + q_2 * t28 - t6 - r * t30;
-    let t32 = Delta1 + Delta2;
-    let t33 = T::lit(1.5968) + t32;
-    let t34 = q_2 * t33;
-    let t35 = t16 + (t0 + T::lit(0.644217687237691) * t34);
-    let t36 = q_2 * t15;
-    let t37 = t7 - t29 * t33;
-    let t38 = q_2 * t35 + T::lit(0.7648421872844885) * t36 - t23 - r * t37;
-    let t39 = theta.sin();
-    let t40 = t39 * psi.cos();
-    let t41 = M_F * g;
-    let t42 = u_2 * u_2 + v * v;
-    let t43 = (t42 + w * w).sqrt();
-    let t44 = t42.sqrt();
-    let t45 = w * Y;
-    let t46 = t43 * t44;
-    let t47 = M_W * g;
-    let t48 = t40 * t47;
-    let t49 = u_2 - Delta1_dot * T::lit(0.644217687237691);
-    let t50 = t49 + T::lit(0.7648421872844885) * t4;
-    let t51 = Delta1_dot * t10 + r * t50 - t5 * p;
-    let t52 = t49 + T::lit(0.7648421872844885) * t27;
-    let t53 = r * t52 - Delta1_dot * t29 - p * t28;
-    let t54 = t51 + t53;
-    let t55 = u_2 - T::lit(0.644217687237691) * t15;
-    let t56 = t55 + T::lit(0.7648421872844885) * t18;
-    let t57 = r * t56 - t10 * t20 - p * t19;
-    let t58 = t55 + T::lit(0.7648421872844885) * t34;
-    let t59 = r * t58 - t15 * t29 - p * t35;
-    let t60 = t57 + t59;
-    let t61 = theta.cos();
-    let t62 = phi.cos();
-    let t63 = phi.sin();
-    let t64 = t39 * psi.sin();
-    let t65 = t61 * t62 + t63 * t64;
-    let t66 = t47 * t65;
-    let t67 = T::lit(0.644217687237691) * t12;
-    let t68 = T::lit(0.7648421872844885) * Delta1_ddot;
-    let t69 = p * t11 + t67 - t68 - q_2 * t50 + (t67 + (t68 + p * t30) - q_2 * t52);
-    let t70 = T::lit(0.7648421872844885) * t22;
-    let t71 = p * t24 - t70 - q_2 * t56 - T::lit(0.644217687237691) * t21
-        + (p * t37 + (t70 + T::lit(0.644217687237691) * t36) - q_2 * t58);
-    let t72 = t62 * t64 - t61 * t63;
-    let t73 = t47 * t72;
-    let t74 = t26 + t33 + (t3 + t17);
-    let t75 = M_W * t33;
-    let t76 = M_W * t26;
-    let t77 = M_W * t17;
-    let t78 = M_W * t3;
-    let t79 = q_2 * I2;
-    let t80 = q_2 * I1;
-    let t81 = t29 * t79 - t29 * t80;
-    let t82 = t10 * t79 - t10 * t80;
-    let t83 = T::lit(0.644217687237691) * p;
-    let t84 = T::lit(0.7648421872844885) * r;
-    let t85 = t83 + t84;
-    let t86 = q_2 * I3;
-    let t87 = t85 * t86 - t79 * t85;
-    let t88 = t84 - t83;
-    let t89 = t86 * t88 - t79 * t88;
-    let t90 = p * Ix;
-    let t91 = T::lit(0.644217687237691) * Delta1;
-    let t92 = t91 + T::lit(0.279795918513922);
-    let t93 = T::lit(0.644217687237691) * t32;
-    let t94 = t93 + T::lit(0.7286868029811451);
-    let t95 = I1 - I3;
-    let t96 = -t91 - T::lit(0.279795918513922);
-    let t97 = -t93 - T::lit(0.7286868029811451);
+    let t0 = theta.cos();
+    let t1 = theta.sin();
+    let t2 = psi.cos();
+    let t3 = phi.cos();
+    let t4 = phi.sin();
+    let t5 = t1 * psi.sin();
+    let t6 = t0 * t3 + t5 * t4;
+    let t7 = t5 * t3 - t0 * t4;
+    let t8 = u_2 * u_2 + v * v;
+    let t9 = t8.sqrt();
+    let t10 = (t8 + w * w).sqrt();
+    let t11 = M_F * g;
+    let t12 = M_W * g;
+    let t13 = t12 * t1 * t2;
+    let t14 = t12 * t6;
+    let t15 = t12 * t7;
+    let t16 = -Delta1_dot - Delta2_dot;
+    let t17 = t9 * t10;
+    let t18 = Ix * p;
+    let t19 = -Delta1;
+    let t20 = t19 - T::lit(0.9);
+    let t21 = t19 - Delta2 - T::lit(1.5968);
+    let t22 = T::lit(0.7648421872844885) * p;
+    let t23 = T::lit(0.644217687237691) * r;
+    let t24 = t22 - t23;
+    let t25 = T::lit(0.644217687237691) * p;
+    let t26 = T::lit(0.7648421872844885) * r;
+    let t27 = t25 + t26;
+    let t28 = q_2 * t20;
+    let t29 = T::lit(0.644217687237691) * Delta1_dot;
+    let t30 = u_2 + T::lit(0.7648421872844885) * t28 - t29;
+    let t31 = v + T::lit(0.3) * r;
+    let t32 = t31 - t20 * t24;
+    let t33 = T::lit(0.3) * q_2;
+    let t34 = T::lit(0.7648421872844885) * Delta1_dot;
+    let t35 = w - t33;
+    let t36 = t35 - t34 - T::lit(0.644217687237691) * t28;
+    let t37 = T::lit(0.644217687237691) * Delta1;
+    let t38 = t37 + T::lit(0.279795918513922);
+    let t39 = -t37 - T::lit(0.279795918513922);
+    let t40 = q_2 * t21;
+    let t41 = Delta1_dot + Delta2_dot;
+    let t42 = T::lit(0.644217687237691) * t41;
+    let t43 = u_2 + T::lit(0.7648421872844885) * t40 - t42;
+    let t44 = t31 - t21 * t24;
+    let t45 = T::lit(0.7648421872844885) * t41;
+    let t46 = t35 - t45 - T::lit(0.644217687237691) * t40;
+    let t47 = Delta1 + Delta2;
+    let t48 = T::lit(0.644217687237691) * t47;
+    let t49 = t48 + T::lit(0.7286868029811451);
+    let t50 = -t48 - T::lit(0.7286868029811451);
+    let t51 = t22 + t23;
+    let t52 = t26 - t25;
+    let t53 = I3 * q_2;
+    let t54 = t53 * t27;
+    let t55 = I2 * q_2;
+    let t56 = t55 * t27;
+    let t57 = t55 * t24;
+    let t58 = I1 * q_2;
+    let t59 = t58 * t24;
+    let t60 = t53 * t52;
+    let t61 = t55 * t52;
+    let t62 = t55 * t51;
+    let t63 = t58 * t51;
+    let t64 = q_2 * Delta1_dot;
+    let t65 = q_2 * t16;
+    let t66 = T::lit(0.644217687237691) * Delta1_ddot;
+    let t67 = T::lit(0.7648421872844885) * t64;
+    let t68 = q_2 * t36 - t66 - r * t32 - t67;
+    let t69 = Delta1_ddot + Delta2_ddot;
+    let t70 = T::lit(0.644217687237691) * t69;
+    let t71 = q_2 * t46 + T::lit(0.7648421872844885) * t65 - t70 - r * t44;
+    let t72 = Delta1_dot * t24 + r * t30 - p * t36;
+    let t73 = r * t43 - t16 * t24 - p * t46;
+    let t74 = T::lit(0.7648421872844885) * Delta1_ddot;
+    let t75 = T::lit(0.644217687237691) * t64;
+    let t76 = p * t32 + t75 - t74 - q_2 * t30;
+    let t77 = T::lit(0.7648421872844885) * t69;
+    let t78 = p * t44 - t77 - q_2 * t43 - T::lit(0.644217687237691) * t65;
+    let t79 = M_W * t20;
+    let t80 = M_W * t21;
+    let t81 = M_W * t38;
+    let t82 = M_W * t49;
+    let t83 = M_W * t39;
+    let t84 = M_W * t50;
+    let t85 = Delta1 + T::lit(0.9);
+    let t86 = t47 + T::lit(1.5968);
+    let t87 = q_2 * t85;
+    let t88 = u_2 + T::lit(0.7648421872844885) * t87 - t29;
+    let t89 = t31 - t51 * t85;
+    let t90 = w + t34 + T::lit(0.644217687237691) * t87 - t33;
+    let t91 = q_2 * t86;
+    let t92 = u_2 + T::lit(0.7648421872844885) * t91 - t42;
+    let t93 = t31 - t51 * t86;
+    let t94 = w + t45 + T::lit(0.644217687237691) * t91 - t33;
+    let t95 = q_2 * t41;
+    let t96 = t67 + q_2 * t90 - t66 - r * t89;
+    let t97 = q_2 * t94 + T::lit(0.7648421872844885) * t95 - t70 - r * t93;
+    let t98 = r * t88 - Delta1_dot * t51 - p * t90;
+    let t99 = r * t92 - t51 * t41 - p * t94;
+    let t100 = t74 + t75 + p * t89 - q_2 * t88;
+    let t101 = t77 + p * t93 + T::lit(0.644217687237691) * t95 - q_2 * t92;
+    let t102 = M_W * t85;
+    let t103 = M_W * t86;
     [
-        -(M_W * (t38 + (t31 + (t14 + t25)))) - t40 * t41 - D * u_2 / t43 - v * L / t44
-            - u_2 * t45 / t46 - M_F * (q_2 * w - r * v) - T::lit(4.0) * t48,
-        u_2 * L / t44 - M_W * (t54 + t60) - t41 * t65 - v * D / t43 - v * t45 / t46
-            - M_F * (r * u_2 - w * p) - T::lit(4.0) * t66,
-        t44 * Y / t43 - M_W * (t69 + t71) - t41 * t72 - w * D / t43
-            - M_F * (v * p - q_2 * u_2) - T::lit(4.0) * t73,
-        Mx
-            + (T::lit(1.529684374568977) * (-t87 - t89)
-                + (T::lit(1.288435374475382) * (t81 - t82)
-                    + ((Iy - Iz) * (q_2 * r)
-                        + T::lit(0.7648421872844885)
-                            * (t51 * t78
-                                + (t57 * t77 + (t53 * t76 + (t66 * t74 + t59 * t75))))))),
-        r * (p * Iz - t90) + My - t69 * (M_W * t92) - t71 * (M_W * t94)
-            - T::lit(2.0) * (t73 * (t92 + t94) + (t95 * (t29 * t88) + t95 * (t10 * t85)))
+        -(t11 * t1 * t2) - D * u_2 / t10 - L * v / t9 - Y * u_2 * w / t17
+            - M_F * (w * q_2 - v * r) - M_W * t68 - M_W * t71 - M_W * t96 - M_W * t97
+            - T::lit(4.0) * t13,
+        L * u_2 / t9 - t11 * t6 - D * v / t10 - Y * v * w / t17 - M_F * (u_2 * r - w * p)
+            - M_W * t72 - M_W * t73 - M_W * t98 - M_W * t99 - T::lit(4.0) * t14,
+        Y * t9 / t10 - t11 * t7 - D * w / t10 - M_F * (v * p - u_2 * q_2) - M_W * t76
+            - M_W * t78 - M_W * t100 - M_W * t101 - T::lit(4.0) * t15,
+        Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t56 + t61 - t54 - t60)
+            + T::lit(1.288435374475382) * (t59 + t62 - t57 - t63)
+            + T::lit(0.7648421872844885)
+                * (t14 * t20 + t14 * t21 + t79 * t72 + t80 * t73 + t14 * t85 + t14 * t86
+                    + t102 * t98 + t103 * t99) - Iz * q_2 * r,
+        My + Iz * p * r - t18 * r - t81 * t76 - t82 * t78 - t81 * t100 - t82 * t101
+            - T::lit(2.0)
+                * (t15 * t38 + t15 * t49 + I1 * t24 * t27 + I1 * t51 * t52
+                    - I3 * t24 * t27 - I3 * t51 * t52)
             - T::lit(0.7648421872844885)
-                * (t14 * t78 + (t25 * t77 + (t31 * t76 + (t48 * t74 + t38 * t75)))),
-        Mz
-            + (T::lit(1.288435374475382) * (t87 - t89)
-                + (q_2 * (t90 - p * Iy) + T::lit(1.529684374568977) * (-t82 - t81)))
-            - t54 * (M_W * t96) - t60 * (M_W * t97) - T::lit(2.0) * (t66 * (t96 + t97)),
+                * (t13 * t20 + t13 * t21 + t79 * t68 + t80 * t71 + t13 * t85 + t13 * t86
+                    + t102 * t96 + t103 * t97),
+        Mz + t18 * q_2 + T::lit(1.288435374475382) * (t54 + t61 - t56 - t60)
+            + T::lit(1.529684374568977) * (t59 + t63 - t57 - t62) - Iy * p * q_2
+            - t83 * t72 - t84 * t73 - t83 * t98 - t84 * t99
+            - T::lit(2.0) * (t14 * t39 + t14 * t50),
     ]
 }
 /// Batched [`crate::mga_symmetric::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -248,23 +250,22 @@ pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 0,
             },
         );
-    let t2 = theta.sin();
-    let t3 = phi.sin();
-    let t4 = phi.cos();
-    let t5 = theta.cos();
-    let t6 = psi.sin();
-    let t7 = t5 * t6;
-    let t8 = t0 * u_2;
-    let t9 = t2 * t6;
-    let t10 = t3 * q_2 + t4 * r;
+    let t2 = theta.cos();
+    let t3 = theta.sin();
+    let t4 = psi.sin();
+    let t5 = phi.cos();
+    let t6 = phi.sin();
+    let t7 = t2 * t4;
+    let t8 = t3 * t4;
+    let t9 = q_2 * t6 + r * t5;
     guards
         .finish([
-            v * (t3 * t7 - t2 * t4) + (w * (t2 * t3 + t4 * t7) + t5 * t8),
-            v * (t4 * t5 + t3 * t9) + (w * (t4 * t9 - t3 * t5) + t2 * t8),
-            t0 * (t3 * v + w * t4) - t6 * u_2,
-            t10 / t0,
-            t4 * q_2 - t3 * r,
-            p + t10 * psi.tan(),
+            u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
+            u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
+            v * t0 * t6 + w * t0 * t5 - u_2 * t4,
+            t9 / t0,
+            q_2 * t5 - r * t6,
+            p + t9 * psi.tan(),
         ])
 }
 /// Batched [`crate::mga_symmetric::udot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -294,194 +295,194 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
                 index: 0,
             },
         );
-    let t2 = Delta1 + Delta2;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta1 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
+    let t8 = Delta1 + Delta2;
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = M_W * t7;
+    let t11 = M_W * t9;
+    let t12 = T::lit(0.7648421872844885) * (t5 + t6 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - T::pivot_tolerance() * t15;
     guards
         .check(
-            T::positive(t19),
+            T::positive(t18),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
-    let t20 = Delta1 * T::lit(0.644217687237691);
-    let t21 = t20 + T::lit(0.279795918513922);
-    let t22 = M_W * t21;
-    let t23 = t2 * T::lit(0.644217687237691);
-    let t24 = t23 + T::lit(0.7286868029811451);
-    let t25 = M_W * t24;
-    let t26 = T::lit(2.0) * (t22 + t25);
-    let t27 = T::lit(4.0) * I2
-        + (Iy + (t8 + T::lit(2.0) * (M_W * (t21 * t21 + t24 * t24))));
-    let t28 = t27 - t16 * (t14 * t14 + t26 * t26);
-    let t29 = t28 - T::pivot_tolerance() * t27;
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * t8;
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = M_W * t20;
+    let t24 = M_W * t22;
+    let t25 = T::lit(2.0) * (t23 + t24);
+    let t26 = Iy + T::lit(4.0) * I2 + t14
+        + T::lit(2.0) * (M_W * (t20 * t20) + M_W * (t22 * t22));
+    let t27 = t26 - t16 * (t12 * t12) - t16 * (t25 * t25);
+    let t28 = t27 - T::pivot_tolerance() * t26;
     guards
         .check(
-            T::positive(t29),
+            T::positive(t28),
             crate::real::KernelError::NonPositivePivot {
                 index: 4,
             },
         );
-    let t30 = -t20 - T::lit(0.279795918513922);
-    let t31 = -t23 - T::lit(0.7286868029811451);
-    let t32 = T::lit(1.6600657141995179) * I1
-        + (Iz
-            + (T::lit(2.0) * (M_W * (t30 * t30 + t31 * t31))
-                + I3 * T::lit(2.3399342858004823)));
-    let t33 = M_W * t30;
-    let t34 = M_W * t31;
-    let t35 = T::lit(2.0) * (t33 + t34);
-    let t36 = t16 * t35;
-    let t37 = -(T::lit(0.7648421872844885)
-        * (t13 * t31 + (t12 * t30 + (t3 * t34 + t4 * t33)))) - t17 * t35;
-    let t38 = T::lit(1.0) / t18;
-    let t39 = t37 * t38;
-    let t40 = t32 - t35 * t36 - t37 * t39;
-    let t41 = t40 - T::pivot_tolerance() * t32;
+    let t29 = -t19 - T::lit(0.279795918513922);
+    let t30 = -t21 - T::lit(0.7286868029811451);
+    let t31 = M_W * t29;
+    let t32 = M_W * t30;
+    let t33 = T::lit(2.0) * (t31 + t32);
+    let t34 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t29 * t29) + M_W * (t30 * t30));
+    let t35 = t16 * t13;
+    let t36 = -(T::lit(0.7648421872844885) * (t5 * t29 + t6 * t30 + t31 * t7 + t32 * t9))
+        - t35 * t33;
+    let t37 = T::lit(1.0) / t17;
+    let t38 = t34 - t16 * (t33 * t33) - t37 * (t36 * t36);
+    let t39 = t38 - T::pivot_tolerance() * t34;
     guards
         .check(
-            T::positive(t41),
+            T::positive(t39),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t42 = w - q_2 * T::lit(0.3);
-    let t43 = T::lit(0.7648421872844885) * Delta1_dot;
-    let t44 = t6 * q_2;
-    let t45 = t42 - t43 - T::lit(0.644217687237691) * t44;
-    let t46 = T::lit(0.644217687237691) * Delta1_ddot;
-    let t47 = v + T::lit(0.3) * r;
-    let t48 = T::lit(0.7648421872844885) * p;
-    let t49 = T::lit(0.644217687237691) * r;
-    let t50 = t48 - t49;
-    let t51 = t47 - t6 * t50;
-    let t52 = q_2 * Delta1_dot;
-    let t53 = T::lit(0.7648421872844885) * t52;
-    let t54 = q_2 * t45 - t46 - r * t51 - t53;
-    let t55 = Delta1_dot + Delta2_dot;
-    let t56 = T::lit(0.7648421872844885) * t55;
-    let t57 = t7 * q_2;
-    let t58 = t42 - t56 - T::lit(0.644217687237691) * t57;
-    let t59 = -Delta1_dot - Delta2_dot;
-    let t60 = q_2 * t59;
-    let t61 = Delta1_ddot + Delta2_ddot;
-    let t62 = T::lit(0.644217687237691) * t61;
-    let t63 = t47 - t7 * t50;
-    let t64 = q_2 * t58 + T::lit(0.7648421872844885) * t60 - t62 - r * t63;
-    let t65 = t4 * q_2;
-    let t66 = t43 + (t42 + T::lit(0.644217687237691) * t65);
-    let t67 = t48 + t49;
-    let t68 = t47 - t4 * t67;
-    let t69 = t53 + q_2 * t66 - t46 - r * t68;
-    let t70 = t3 * q_2;
-    let t71 = t56 + (t42 + T::lit(0.644217687237691) * t70);
-    let t72 = q_2 * t55;
-    let t73 = t47 - t3 * t67;
-    let t74 = q_2 * t71 + T::lit(0.7648421872844885) * t72 - t62 - r * t73;
-    let t75 = theta.sin();
-    let t76 = t75 * psi.cos();
-    let t77 = M_F * g;
-    let t78 = u_2 * u_2 + v * v;
-    let t79 = (t78 + w * w).sqrt();
-    let t80 = t78.sqrt();
-    let t81 = w * Y;
-    let t82 = t79 * t80;
-    let t83 = M_W * g;
-    let t84 = t76 * t83;
-    let t85 = -(M_W * (t74 + (t69 + (t54 + t64)))) - t76 * t77 - D * u_2 / t79
-        - v * L / t80 - u_2 * t81 / t82 - M_F * (q_2 * w - r * v) - T::lit(4.0) * t84;
-    let t86 = Ix * p;
-    let t87 = T::lit(0.644217687237691) * t52;
-    let t88 = T::lit(0.7648421872844885) * Delta1_ddot;
-    let t89 = u_2 - T::lit(0.644217687237691) * Delta1_dot;
-    let t90 = t89 + T::lit(0.7648421872844885) * t44;
-    let t91 = t89 + T::lit(0.7648421872844885) * t65;
-    let t92 = p * t51 + t87 - t88 - q_2 * t90 + (t87 + (t88 + p * t68) - q_2 * t91);
-    let t93 = T::lit(0.7648421872844885) * t61;
-    let t94 = u_2 - T::lit(0.644217687237691) * t55;
-    let t95 = t94 + T::lit(0.7648421872844885) * t57;
-    let t96 = t94 + T::lit(0.7648421872844885) * t70;
-    let t97 = p * t63 - t93 - q_2 * t95 - T::lit(0.644217687237691) * t60
-        + (p * t73 + (t93 + T::lit(0.644217687237691) * t72) - q_2 * t96);
-    let t98 = t14 * t16;
-    let t99 = phi.cos();
-    let t100 = t75 * psi.sin();
-    let t101 = theta.cos();
-    let t102 = phi.sin();
-    let t103 = t99 * t100 - t101 * t102;
-    let t104 = t83 * t103;
-    let t105 = t80 * Y / t79 - M_W * (t92 + t97) - t77 * t103 - w * D / t79
-        - M_F * (v * p - q_2 * u_2) - T::lit(4.0) * t104;
-    let t106 = t16 * t26;
-    let t107 = T::lit(0.7648421872844885) * r;
-    let t108 = T::lit(0.644217687237691) * p;
-    let t109 = t107 - t108;
-    let t110 = I1 - I3;
-    let t111 = t107 + t108;
-    let t112 = t3 + t4 + (t6 + t7);
-    let t113 = (r * (Iz * p - t86) + My - t22 * t92 - t25 * t97 - t85 * t98 - t105 * t106
+    let t40 = theta.cos();
+    let t41 = theta.sin();
+    let t42 = psi.cos();
+    let t43 = phi.cos();
+    let t44 = phi.sin();
+    let t45 = t41 * psi.sin();
+    let t46 = t40 * t43 + t45 * t44;
+    let t47 = t45 * t43 - t40 * t44;
+    let t48 = u_2 * u_2 + v * v;
+    let t49 = t48.sqrt();
+    let t50 = (t48 + w * w).sqrt();
+    let t51 = M_F * g;
+    let t52 = M_W * g;
+    let t53 = t52 * t41 * t42;
+    let t54 = t52 * t46;
+    let t55 = t52 * t47;
+    let t56 = -Delta1_dot - Delta2_dot;
+    let t57 = t49 * t50;
+    let t58 = Ix * p;
+    let t59 = T::lit(0.7648421872844885) * p;
+    let t60 = T::lit(0.644217687237691) * r;
+    let t61 = t59 - t60;
+    let t62 = T::lit(0.644217687237691) * p;
+    let t63 = T::lit(0.7648421872844885) * r;
+    let t64 = t62 + t63;
+    let t65 = q_2 * t3;
+    let t66 = T::lit(0.644217687237691) * Delta1_dot;
+    let t67 = u_2 + T::lit(0.7648421872844885) * t65 - t66;
+    let t68 = v + T::lit(0.3) * r;
+    let t69 = t68 - t3 * t61;
+    let t70 = T::lit(0.3) * q_2;
+    let t71 = T::lit(0.7648421872844885) * Delta1_dot;
+    let t72 = w - t70;
+    let t73 = t72 - t71 - T::lit(0.644217687237691) * t65;
+    let t74 = q_2 * t4;
+    let t75 = Delta1_dot + Delta2_dot;
+    let t76 = T::lit(0.644217687237691) * t75;
+    let t77 = u_2 + T::lit(0.7648421872844885) * t74 - t76;
+    let t78 = t68 - t4 * t61;
+    let t79 = T::lit(0.7648421872844885) * t75;
+    let t80 = t72 - t79 - T::lit(0.644217687237691) * t74;
+    let t81 = t59 + t60;
+    let t82 = t63 - t62;
+    let t83 = I3 * q_2;
+    let t84 = t83 * t64;
+    let t85 = I2 * q_2;
+    let t86 = t85 * t64;
+    let t87 = t85 * t61;
+    let t88 = I1 * q_2;
+    let t89 = t88 * t61;
+    let t90 = t83 * t82;
+    let t91 = t85 * t82;
+    let t92 = t85 * t81;
+    let t93 = t88 * t81;
+    let t94 = q_2 * Delta1_dot;
+    let t95 = q_2 * t56;
+    let t96 = T::lit(0.644217687237691) * Delta1_ddot;
+    let t97 = T::lit(0.7648421872844885) * t94;
+    let t98 = q_2 * t73 - t96 - r * t69 - t97;
+    let t99 = Delta1_ddot + Delta2_ddot;
+    let t100 = T::lit(0.644217687237691) * t99;
+    let t101 = q_2 * t80 + T::lit(0.7648421872844885) * t95 - t100 - r * t78;
+    let t102 = Delta1_dot * t61 + r * t67 - p * t73;
+    let t103 = r * t77 - t56 * t61 - p * t80;
+    let t104 = T::lit(0.7648421872844885) * Delta1_ddot;
+    let t105 = T::lit(0.644217687237691) * t94;
+    let t106 = p * t69 + t105 - t104 - q_2 * t67;
+    let t107 = T::lit(0.7648421872844885) * t99;
+    let t108 = p * t78 - t107 - q_2 * t77 - T::lit(0.644217687237691) * t95;
+    let t109 = q_2 * t7;
+    let t110 = u_2 + T::lit(0.7648421872844885) * t109 - t66;
+    let t111 = t68 - t81 * t7;
+    let t112 = w + t71 + T::lit(0.644217687237691) * t109 - t70;
+    let t113 = q_2 * t9;
+    let t114 = u_2 + T::lit(0.7648421872844885) * t113 - t76;
+    let t115 = t68 - t81 * t9;
+    let t116 = w + t79 + T::lit(0.644217687237691) * t113 - t70;
+    let t117 = q_2 * t75;
+    let t118 = t97 + q_2 * t112 - t96 - r * t111;
+    let t119 = q_2 * t116 + T::lit(0.7648421872844885) * t117 - t100 - r * t115;
+    let t120 = -(t51 * t41 * t42) - D * u_2 / t50 - L * v / t49 - Y * u_2 * w / t57
+        - M_F * (w * q_2 - v * r) - M_W * t98 - M_W * t101 - M_W * t118 - M_W * t119
+        - T::lit(4.0) * t53;
+    let t121 = r * t110 - Delta1_dot * t81 - p * t112;
+    let t122 = r * t114 - t81 * t75 - p * t116;
+    let t123 = L * u_2 / t49 - t51 * t46 - D * v / t50 - Y * v * w / t57
+        - M_F * (u_2 * r - w * p) - M_W * t102 - M_W * t103 - M_W * t121 - M_W * t122
+        - T::lit(4.0) * t54;
+    let t124 = t104 + t105 + p * t111 - q_2 * t110;
+    let t125 = t107 + p * t115 + T::lit(0.644217687237691) * t117 - q_2 * t114;
+    let t126 = Y * t49 / t50 - t51 * t47 - D * w / t50 - M_F * (v * p - u_2 * q_2)
+        - M_W * t106 - M_W * t108 - M_W * t124 - M_W * t125 - T::lit(4.0) * t55;
+    let t127 = Mx + Iy * q_2 * r + T::lit(1.529684374568977) * (t86 + t91 - t84 - t90)
+        + T::lit(1.288435374475382) * (t89 + t92 - t87 - t93)
+        + T::lit(0.7648421872844885)
+            * (t54 * t3 + t54 * t4 + t5 * t102 + t6 * t103 + t54 * t7 + t54 * t9
+                + t10 * t121 + t11 * t122) - Iz * q_2 * r - t35 * t123;
+    let t128 = t16 * t12;
+    let t129 = t16 * t25;
+    let t130 = My + Iz * p * r - t58 * r - t23 * t106 - t24 * t108 - t23 * t124
+        - t24 * t125 - t128 * t120 - t129 * t126
         - T::lit(2.0)
-            * (t104 * (t21 + t24) + (t110 * (t67 * t109) + t110 * (t50 * t111)))
+            * (t55 * t20 + t55 * t22 + I1 * t61 * t64 + I1 * t81 * t82 - I3 * t61 * t64
+                - I3 * t81 * t82)
         - T::lit(0.7648421872844885)
-            * (t12 * t54 + (t13 * t64 + (t11 * t69 + (t84 * t112 + t10 * t74)))))
-        * (T::lit(1.0) / t28);
-    let t114 = Delta1_dot * t50 + r * t90 - t45 * p;
-    let t115 = r * t91 - Delta1_dot * t67 - p * t66;
-    let t116 = t114 + t115;
-    let t117 = r * t95 - t50 * t59 - p * t58;
-    let t118 = r * t96 - t55 * t67 - p * t71;
-    let t119 = t117 + t118;
-    let t120 = t99 * t101 + t100 * t102;
-    let t121 = t83 * t120;
-    let t122 = u_2 * L / t80 - M_W * (t116 + t119) - t77 * t120 - v * D / t79
-        - v * t81 / t82 - M_F * (r * u_2 - w * p) - T::lit(4.0) * t121;
-    let t123 = I2 * q_2;
-    let t124 = I1 * q_2;
-    let t125 = t67 * t123 - t67 * t124;
-    let t126 = t50 * t123 - t50 * t124;
-    let t127 = I3 * q_2;
-    let t128 = t111 * t127 - t111 * t123;
-    let t129 = t109 * t127 - t109 * t123;
-    let t130 = Mx
-        + (T::lit(1.529684374568977) * (-t128 - t129)
-            + (T::lit(1.288435374475382) * (t125 - t126)
-                + ((Iy - Iz) * (q_2 * r)
-                    + T::lit(0.7648421872844885)
-                        * (t12 * t114
-                            + (t13 * t117
-                                + (t11 * t115 + (t112 * t121 + t10 * t118)))))))
-        - t17 * t122;
-    let t131 = (Mz
-        + (T::lit(1.288435374475382) * (t128 - t129)
-            + (q_2 * (t86 - Iy * p) + T::lit(1.529684374568977) * (-t126 - t125)))
-        - t33 * t116 - t34 * t119 - t36 * t122 - t39 * t130
-        - T::lit(2.0) * (t121 * (t30 + t31))) * (T::lit(1.0) / t40);
-    let t132 = t38 * t130 - t39 * t131;
+            * (t53 * t3 + t53 * t4 + t5 * t98 + t6 * t101 + t53 * t7 + t53 * t9
+                + t10 * t118 + t11 * t119);
+    let t131 = t16 * t33;
+    let t132 = t37 * t36;
+    let t133 = Mz + t58 * q_2 + T::lit(1.288435374475382) * (t84 + t91 - t86 - t90)
+        + T::lit(1.529684374568977) * (t89 + t93 - t87 - t92) - Iy * p * q_2 - t31 * t102
+        - t32 * t103 - t31 * t121 - t32 * t122 - t131 * t123 - t132 * t127;
+    let t134 = t133 - T::lit(2.0) * (t54 * t29 + t54 * t30);
+    let t135 = T::lit(1.0) / t38;
+    let t136 = T::lit(1.0) / t27;
+    let t137 = t37 * t127 - t132 * t135 * t134;
     guards
         .finish([
-            t16 * t85 - t98 * t113,
-            t16 * t122 - t17 * t132 - t36 * t131,
-            t16 * t105 - t106 * t113,
-            t132,
-            t113,
-            t131,
+            t16 * t120 - t128 * t136 * t130,
+            t16 * t123 - t35 * t137 - t131 * t135 * t134,
+            t16 * t126 - t129 * t136 * t130,
+            t137,
+            t136 * t130,
+            t135 * t134,
         ])
 }
 /// Batched [`crate::mga_symmetric::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -598,174 +599,193 @@ pub fn constraint_forces<T: crate::batch::Lanes<L_>, const L_: usize>(
                 index: 0,
             },
         );
-    let t2 = Delta1 + Delta2;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta1 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
+    let t8 = Delta1 + Delta2;
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = M_W * t7;
+    let t11 = M_W * t9;
+    let t12 = T::lit(0.7648421872844885) * (t5 + t6 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - T::pivot_tolerance() * t15;
     guards
         .check(
-            T::positive(t19),
+            T::positive(t18),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
-    let t20 = Delta1 * T::lit(0.644217687237691);
-    let t21 = t20 + T::lit(0.279795918513922);
-    let t22 = M_W * t21;
-    let t23 = t2 * T::lit(0.644217687237691);
-    let t24 = t23 + T::lit(0.7286868029811451);
-    let t25 = M_W * t24;
-    let t26 = T::lit(2.0) * (t22 + t25);
-    let t27 = T::lit(4.0) * I2
-        + (Iy + (t8 + T::lit(2.0) * (M_W * (t21 * t21 + t24 * t24))));
-    let t28 = t27 - t16 * (t14 * t14 + t26 * t26);
-    let t29 = t28 - T::pivot_tolerance() * t27;
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * t8;
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = M_W * t20;
+    let t24 = M_W * t22;
+    let t25 = T::lit(2.0) * (t23 + t24);
+    let t26 = Iy + T::lit(4.0) * I2 + t14
+        + T::lit(2.0) * (M_W * (t20 * t20) + M_W * (t22 * t22));
+    let t27 = t26 - t16 * (t12 * t12) - t16 * (t25 * t25);
+    let t28 = t27 - T::pivot_tolerance() * t26;
     guards
         .check(
-            T::positive(t29),
+            T::positive(t28),
             crate::real::KernelError::NonPositivePivot {
                 index: 4,
             },
         );
-    let t30 = -t20 - T::lit(0.279795918513922);
-    let t31 = -t23 - T::lit(0.7286868029811451);
-    let t32 = T::lit(1.6600657141995179) * I1
-        + (Iz
-            + (T::lit(2.0) * (M_W * (t30 * t30 + t31 * t31))
-                + I3 * T::lit(2.3399342858004823)));
-    let t33 = M_W * t30;
-    let t34 = M_W * t31;
-    let t35 = T::lit(2.0) * (t33 + t34);
-    let t36 = -(T::lit(0.7648421872844885)
-        * (t13 * t31 + (t12 * t30 + (t3 * t34 + t4 * t33)))) - t17 * t35;
-    let t37 = t32 - t35 * (t16 * t35) - t36 * t36 / t18 - T::pivot_tolerance() * t32;
+    let t29 = -t19 - T::lit(0.279795918513922);
+    let t30 = -t21 - T::lit(0.7286868029811451);
+    let t31 = M_W * t29;
+    let t32 = M_W * t30;
+    let t33 = T::lit(2.0) * (t31 + t32);
+    let t34 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t29 * t29) + M_W * (t30 * t30));
+    let t35 = -(T::lit(0.7648421872844885) * (t5 * t29 + t6 * t30 + t31 * t7 + t32 * t9))
+        - t16 * t13 * t33;
+    let t36 = t34 - t16 * (t33 * t33) - t35 * t35 / t17 - T::pivot_tolerance() * t34;
     guards
         .check(
-            T::positive(t37),
+            T::positive(t36),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t38 = theta.sin();
-    let t39 = t38 * psi.cos();
-    let t40 = M_W * g;
-    let t41 = t39 * t40;
-    let t42 = T::lit(1.288435374475382) * t41;
-    let t43 = psi.sin() * (t38 * phi.cos()) - theta.cos() * phi.sin();
-    let t44 = t40 * t43;
-    let t45 = T::lit(1.529684374568977) * t44;
-    let t46 = q_2 * Delta1_dot;
-    let t47 = T::lit(0.644217687237691) * t46;
-    let t48 = T::lit(0.7648421872844885) * Delta1_ddot;
-    let t49 = v + r * T::lit(0.3);
-    let t50 = T::lit(0.7648421872844885) * p;
-    let t51 = T::lit(0.644217687237691) * r;
-    let t52 = t50 - t51;
-    let t53 = t49 - t6 * t52;
-    let t54 = u_2 - T::lit(0.644217687237691) * Delta1_dot;
-    let t55 = t6 * q_2;
-    let t56 = t48 - (p * t53 - q_2 * (t54 + T::lit(0.7648421872844885) * t55));
-    let t57 = t4 * q_2;
-    let t58 = t50 + t51;
-    let t59 = t49 - t4 * t58;
-    let t60 = q_2 * (t54 + T::lit(0.7648421872844885) * t57) - (t48 + p * t59);
-    let t61 = t47 - t56 + (t47 - t60);
-    let t62 = Delta1_ddot + Delta2_ddot;
-    let t63 = T::lit(0.7648421872844885) * t62;
-    let t64 = t49 - t7 * t52;
-    let t65 = Delta1_dot + Delta2_dot;
-    let t66 = u_2 - T::lit(0.644217687237691) * t65;
-    let t67 = t7 * q_2;
-    let t68 = q_2 * (-Delta1_dot - Delta2_dot);
-    let t69 = -(t63 - (p * t64 - q_2 * (t66 + T::lit(0.7648421872844885) * t67)));
-    let t70 = q_2 * t65;
-    let t71 = t3 * q_2;
-    let t72 = t49 - t3 * t58;
-    let t73 = q_2 * (t66 + T::lit(0.7648421872844885) * t71) - (t63 + p * t72);
-    let t74 = t69 - T::lit(0.644217687237691) * t68
-        + (T::lit(0.644217687237691) * t70 - t73);
-    let t75 = T::lit(0.644217687237691) * Delta1_ddot;
-    let t76 = w - q_2 * T::lit(0.3);
-    let t77 = T::lit(0.7648421872844885) * Delta1_dot;
-    let t78 = t75 + (r * t53 - q_2 * (t76 - t77 - T::lit(0.644217687237691) * t55));
-    let t79 = T::lit(0.7648421872844885) * t46;
-    let t80 = -t78 - t79;
-    let t81 = T::lit(0.644217687237691) * t62;
-    let t82 = T::lit(0.7648421872844885) * t65;
-    let t83 = t81 + (r * t64 - q_2 * (t76 - t82 - T::lit(0.644217687237691) * t67));
-    let t84 = T::lit(0.7648421872844885) * t68 - t83;
-    let t85 = q_2 * (t77 + (t76 + T::lit(0.644217687237691) * t57)) - (t75 + r * t59);
-    let t86 = t79 + t85;
-    let t87 = q_2 * (t82 + (t76 + T::lit(0.644217687237691) * t71)) - (t81 + r * t72);
-    let t88 = t87 + T::lit(0.7648421872844885) * t70;
-    let t89 = M_F * g;
-    let t90 = u_2 * u_2 + v * v;
-    let t91 = (t90 + w * w).sqrt();
-    let t92 = t90.sqrt();
-    let t93 = -(M_W * (t88 + (t86 + (t80 + t84)))) - t39 * t89 - u_2 * D / t91
-        - v * L / t92 - u_2 * (w * Y) / (t91 * t92) - M_F * (q_2 * w - r * v)
-        - T::lit(4.0) * t41;
-    let t94 = t14 * t16;
-    let t95 = t92 * Y / t91 - M_W * (t61 + t74) - t43 * t89 - w * D / t91
-        - M_F * (p * v - q_2 * u_2) - T::lit(4.0) * t44;
-    let t96 = t16 * t26;
-    let t97 = T::lit(0.7648421872844885) * r;
-    let t98 = T::lit(0.644217687237691) * p;
-    let t99 = I1 - I3;
-    let t100 = ((Iz - Ix) * (r * p) + My - t22 * t61 - t25 * t74 - t93 * t94 - t95 * t96
+    let t37 = theta.sin();
+    let t38 = psi.cos();
+    let t39 = t37 * psi.sin() * phi.cos() - theta.cos() * phi.sin();
+    let t40 = u_2 * u_2 + v * v;
+    let t41 = t40.sqrt();
+    let t42 = (t40 + w * w).sqrt();
+    let t43 = M_F * g;
+    let t44 = M_W * g;
+    let t45 = t44 * t37 * t38;
+    let t46 = t44 * t39;
+    let t47 = T::lit(0.7648421872844885) * p;
+    let t48 = T::lit(0.644217687237691) * r;
+    let t49 = t47 - t48;
+    let t50 = T::lit(0.644217687237691) * p;
+    let t51 = T::lit(0.7648421872844885) * r;
+    let t52 = t50 + t51;
+    let t53 = q_2 * t3;
+    let t54 = T::lit(0.644217687237691) * Delta1_dot;
+    let t55 = v + T::lit(0.3) * r;
+    let t56 = t55 - t3 * t49;
+    let t57 = T::lit(0.3) * q_2;
+    let t58 = T::lit(0.7648421872844885) * Delta1_dot;
+    let t59 = w - t57;
+    let t60 = q_2 * t4;
+    let t61 = Delta1_dot + Delta2_dot;
+    let t62 = T::lit(0.644217687237691) * t61;
+    let t63 = t55 - t4 * t49;
+    let t64 = T::lit(0.7648421872844885) * t61;
+    let t65 = t47 + t48;
+    let t66 = t51 - t50;
+    let t67 = r * t56;
+    let t68 = p * t56;
+    let t69 = r * t63;
+    let t70 = p * t63;
+    let t71 = q_2 * (t59 - t58 - T::lit(0.644217687237691) * t53);
+    let t72 = q_2 * (u_2 + T::lit(0.7648421872844885) * t53 - t54);
+    let t73 = q_2 * Delta1_dot;
+    let t74 = q_2 * (t59 - t64 - T::lit(0.644217687237691) * t60);
+    let t75 = q_2 * (u_2 + T::lit(0.7648421872844885) * t60 - t62);
+    let t76 = q_2 * (-Delta1_dot - Delta2_dot);
+    let t77 = T::lit(0.644217687237691) * Delta1_ddot;
+    let t78 = T::lit(0.7648421872844885) * t73;
+    let t79 = t71 - t77 - t67 - t78;
+    let t80 = Delta1_ddot + Delta2_ddot;
+    let t81 = T::lit(0.644217687237691) * t80;
+    let t82 = t74 + T::lit(0.7648421872844885) * t76 - t81 - t69;
+    let t83 = T::lit(0.7648421872844885) * Delta1_ddot;
+    let t84 = T::lit(0.644217687237691) * t73;
+    let t85 = t68 + t84 - t83 - t72;
+    let t86 = T::lit(0.7648421872844885) * t80;
+    let t87 = t70 - t86 - t75 - T::lit(0.644217687237691) * t76;
+    let t88 = q_2 * t7;
+    let t89 = t55 - t65 * t7;
+    let t90 = q_2 * t9;
+    let t91 = t55 - t65 * t9;
+    let t92 = r * t89;
+    let t93 = p * t89;
+    let t94 = r * t91;
+    let t95 = q_2 * (w + t58 + T::lit(0.644217687237691) * t88 - t57);
+    let t96 = q_2 * (u_2 + T::lit(0.7648421872844885) * t88 - t54);
+    let t97 = q_2 * (w + t64 + T::lit(0.644217687237691) * t90 - t57);
+    let t98 = q_2 * (u_2 + T::lit(0.7648421872844885) * t90 - t62);
+    let t99 = q_2 * t61;
+    let t100 = t78 + t95 - t77 - t92;
+    let t101 = t97 + T::lit(0.7648421872844885) * t99 - t81 - t94;
+    let t102 = -(t43 * t37 * t38) - D * u_2 / t42 - L * v / t41
+        - Y * u_2 * w / (t41 * t42) - M_F * (w * q_2 - v * r) - M_W * t79 - M_W * t82
+        - M_W * t100 - M_W * t101 - T::lit(4.0) * t45;
+    let t103 = t83 + t84 + t93 - t96;
+    let t104 = t86 + p * t91;
+    let t105 = t104 + T::lit(0.644217687237691) * t99 - t98;
+    let t106 = Y * t41 / t42 - t43 * t39 - D * w / t42 - M_F * (v * p - u_2 * q_2)
+        - M_W * t85 - M_W * t87 - M_W * t103 - M_W * t105 - T::lit(4.0) * t46;
+    let t107 = t16 * t12;
+    let t108 = t16 * t25;
+    let t109 = My + Iz * p * r - Ix * p * r - t23 * t85 - t24 * t87 - t23 * t103
+        - t24 * t105 - t107 * t102 - t108 * t106
         - T::lit(2.0)
-            * (t44 * (t21 + t24)
-                + (t99 * (t58 * (t97 - t98)) + t99 * (t52 * (t97 + t98))))
+            * (t46 * t20 + t46 * t22 + I1 * t49 * t52 + I1 * t65 * t66 - I3 * t49 * t52
+                - I3 * t65 * t66)
         - T::lit(0.7648421872844885)
-            * (t12 * t80
-                + (t13 * t84
-                    + (t11 * t86 + (t41 * (t7 + (t6 + (t3 + t4))) + t10 * t88)))))
-        * (T::lit(1.0) / t28);
-    let t101 = t6 * t100;
-    let t102 = t16 * t93 - t94 * t100;
-    let t103 = t68 + t7 * t100;
-    let t104 = M_W * (t102 + T::lit(0.7648421872844885) * t103 - t83);
-    let t105 = T::lit(0.3) * t100 - (t16 * t95 - t96 * t100);
-    let t106 = M_W * (t69 - T::lit(0.644217687237691) * t103 - t105);
-    let t107 = t46 + t4 * t100;
-    let t108 = t70 + t3 * t100;
-    let t109 = M_W * (T::lit(0.644217687237691) * t108 - t73 - t105);
-    let t110 = M_W * (t102 + (t87 + T::lit(0.7648421872844885) * t108));
+            * (t45 * t3 + t45 * t4 + t5 * t79 + t6 * t82 + t45 * t7 + t45 * t9
+                + t10 * t100 + t11 * t101);
+    let t110 = T::lit(1.0) / t27;
+    let t111 = t16 * t106;
+    let t112 = t108 * t110 * t109;
+    let t113 = t16 * t102;
+    let t114 = t107 * t110 * t109;
+    let t115 = t3 * t110 * t109;
+    let t116 = T::lit(0.3) * (t110 * t109);
+    let t117 = t76 + t4 * t110 * t109;
+    let t118 = t73 + t7 * t110 * t109;
+    let t119 = t99 + t9 * t110 * t109;
+    let t120 = M_W * (t74 + t113 + T::lit(0.7648421872844885) * t117 - t81 - t69 - t114);
+    let t121 = M_W
+        * (t70 + t111 - t86 - t75 - t112 - T::lit(0.644217687237691) * t117 - t116);
+    let t122 = T::lit(1.288435374475382) * t45;
+    let t123 = T::lit(1.529684374568977) * t46;
+    let t124 = M_W * (t97 + t113 + T::lit(0.7648421872844885) * t119 - t81 - t94 - t114);
+    let t125 = M_W
+        * (t104 + t111 + T::lit(0.644217687237691) * t119 - t98 - t112 - t116);
+    let t126 = t123
+        + T::lit(0.7648421872844885)
+            * (M_W
+                * (t83 + T::lit(0.644217687237691) * t118 + t93 + t111 - t96 - t112
+                    - t116) + t125) - t122;
     guards
         .finish([
-            -t42 - t45
+            -t122 - t123
                 - T::lit(0.644217687237691)
-                    * (M_W * (T::lit(0.7648421872844885) * (t101 - t46) + t102 - t78)
-                        + t104)
+                    * (M_W
+                        * (t71 + t113 + T::lit(0.7648421872844885) * (t115 - t73) - t77
+                            - t67 - t114) + t120)
                 - T::lit(0.7648421872844885)
-                    * (M_W * (T::lit(0.644217687237691) * (t46 - t101) - t56 - t105)
-                        + t106),
-            -(T::lit(0.644217687237691) * (t41 + t104))
-                - T::lit(0.7648421872844885) * (t44 + t106),
-            t45
-                + T::lit(0.7648421872844885)
-                    * (M_W * (T::lit(0.644217687237691) * t107 - t60 - t105) + t109)
-                - t42
+                    * (M_W
+                        * (t68 + t111 + T::lit(0.644217687237691) * (t73 - t115) - t83
+                            - t72 - t112 - t116) + t121),
+            -(T::lit(0.644217687237691) * (t45 + t120))
+                - T::lit(0.7648421872844885) * (t46 + t121),
+            t126
                 - T::lit(0.644217687237691)
-                    * (M_W * (T::lit(0.7648421872844885) * t107 + (t85 + t102)) + t110),
-            T::lit(0.7648421872844885) * (t44 + t109)
-                - T::lit(0.644217687237691) * (t41 + t110),
+                    * (M_W
+                        * (T::lit(0.7648421872844885) * t118 + t95 + t113 - t77 - t92
+                            - t114) + t124),
+            T::lit(0.7648421872844885) * (t46 + t125)
+                - T::lit(0.644217687237691) * (t45 + t124),
         ])
 }
 /// Batched [`crate::mga_symmetric::outputs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

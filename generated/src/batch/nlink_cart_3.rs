@@ -23,25 +23,25 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
     let [_, q1, q2, q3] = *q;
     let [m0, m, l, _] = *params;
     let t0 = q1.cos();
-    let t1 = m * l;
-    let t2 = t1 * (T::lit(3.0) * t0);
-    let t3 = q2.cos();
-    let t4 = t1 * (T::lit(2.0) * t3);
-    let t5 = q3.cos();
-    let t6 = t1 * t5;
-    let t7 = l * t1;
-    let t8 = t0 * t7;
-    let t9 = q2.sin();
-    let t10 = t7 * q1.sin();
-    let t11 = T::lit(2.0) * (t3 * t8 + t9 * t10);
-    let t12 = q3.sin();
-    let t13 = t5 * t8 + t10 * t12;
-    let t14 = t7 * (t3 * t5 + t9 * t12);
+    let t1 = q2.cos();
+    let t2 = q2.sin();
+    let t3 = q3.cos();
+    let t4 = q3.sin();
+    let t5 = m * l;
+    let t6 = T::lit(3.0) * (t5 * t0);
+    let t7 = T::lit(2.0) * (t5 * t1);
+    let t8 = t5 * t3;
+    let t9 = m * (l * l);
+    let t10 = t9 * t0;
+    let t11 = t9 * q1.sin();
+    let t12 = T::lit(2.0) * (t10 * t1 + t11 * t2);
+    let t13 = t10 * t3 + t11 * t4;
+    let t14 = t9 * t1 * t3 + t9 * t2 * t4;
     [
-        [m0 + T::lit(3.0) * m, t2, t4, t6],
-        [t2, T::lit(3.0) * t7, t11, t13],
-        [t4, t11, T::lit(2.0) * t7, t14],
-        [t6, t13, t14, t7],
+        [m0 + T::lit(3.0) * m, t6, t7, t8],
+        [t6, T::lit(3.0) * t9, t12, t13],
+        [t7, t12, T::lit(2.0) * t9, t14],
+        [t8, t13, t14, t9],
     ]
 }
 /// Batched [`crate::nlink_cart_3::forcing`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -60,30 +60,31 @@ pub fn forcing<T: crate::batch::Lanes<L>, const L: usize>(
     let [_, u1, u2, u3] = *u;
     let [_, m, l, g] = *params;
     let [F] = *inputs;
-    let t0 = q1.sin();
-    let t1 = u1 * u1;
-    let t2 = l * t1;
+    let t0 = q1.cos();
+    let t1 = q1.sin();
+    let t2 = q2.cos();
     let t3 = q2.sin();
-    let t4 = u2 * (l * u2);
-    let t5 = -(t0 * t2) - t3 * t4;
-    let t6 = q3.sin();
-    let t7 = u3 * (l * u3);
-    let t8 = t5 - t6 * t7;
-    let t9 = t5 + t8;
-    let t10 = m * l;
-    let t11 = t0 * t10;
-    let t12 = q1.cos();
-    let t13 = q2.cos();
-    let t14 = t2 * t12 + t4 * t13;
-    let t15 = q3.cos();
-    let t16 = t14 + t7 * t15;
-    let t17 = t14 + t16;
-    let t18 = t10 * g;
+    let t4 = q3.cos();
+    let t5 = q3.sin();
+    let t6 = m * l;
+    let t7 = t6 * g;
+    let t8 = u1 * u1;
+    let t9 = l * t8;
+    let t10 = l * (u2 * u2);
+    let t11 = l * (u3 * u3);
+    let t12 = -(t9 * t1) - t10 * t3;
+    let t13 = t12 - t11 * t5;
+    let t14 = t9 * t0 + t10 * t2;
+    let t15 = t6 * t0;
+    let t16 = t6 * t1;
+    let t17 = t14 + t11 * t4;
+    let t18 = t6 * t2;
+    let t19 = t6 * t3;
     [
-        F + t1 * t11 - m * t9,
-        -(t9 * (t10 * t12)) - t11 * t17 - t18 * (t0 * T::lit(3.0)),
-        -(t9 * (t10 * t13)) - t17 * (t3 * t10) - t18 * (t3 * T::lit(2.0)),
-        -(t6 * (t18 + t10 * t16)) - t10 * (t8 * t15),
+        F + t6 * t8 * t1 - m * t12 - m * t13,
+        -(T::lit(3.0) * (t7 * t1)) - t15 * t12 - t16 * t14 - t15 * t13 - t16 * t17,
+        -(T::lit(2.0) * (t7 * t3)) - t18 * t12 - t19 * t14 - t18 * t13 - t19 * t17,
+        -(t7 * t5) - t6 * t4 * t13 - t6 * t5 * t17,
     ]
 }
 /// Batched [`crate::nlink_cart_3::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -127,15 +128,15 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 0,
             },
         );
-    let t2 = m * (l * l);
-    let t3 = T::pivot_tolerance() * t2;
-    let t4 = t2 - t3;
+    let t2 = q1.cos();
+    let t3 = l * l;
+    let t4 = m * t3;
     let t5 = T::lit(1.0) / t0;
-    let t6 = m * t2;
-    let t7 = t5 * t6;
-    let t8 = q1.cos();
-    let t9 = t8 * (t8 * (T::lit(9.0) * t7));
-    let t10 = T::lit(3.0) * t4 - t9;
+    let t6 = m * m * t3;
+    let t7 = t4 * T::pivot_tolerance();
+    let t8 = t4 - t7;
+    let t9 = T::lit(9.0) * (t6 * (t2 * t2) * t5);
+    let t10 = T::lit(3.0) * t8 - t9;
     guards
         .check(
             T::positive(t10),
@@ -143,17 +144,17 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 1,
             },
         );
-    let t11 = q2.cos();
-    let t12 = t2 * t8;
+    let t11 = q1.sin();
+    let t12 = q2.cos();
     let t13 = q2.sin();
-    let t14 = q1.sin();
-    let t15 = t2 * t14;
-    let t16 = t6 * t8;
-    let t17 = T::lit(2.0) * (t11 * t12 + t13 * t15) - t16 * (T::lit(6.0) * (t5 * t11));
-    let t18 = T::lit(1.0) / (T::lit(3.0) * t2 - t9);
-    let t19 = t17 * t18;
-    let t20 = t17 * t19 + t11 * (t11 * (t7 * T::lit(4.0)));
-    let t21 = t4 * T::lit(2.0) - t20;
+    let t14 = t4 * t2;
+    let t15 = t4 * t11;
+    let t16 = t6 * t2;
+    let t17 = T::lit(2.0) * (t14 * t12 + t15 * t13) - T::lit(6.0) * (t16 * t12 * t5);
+    let t18 = T::lit(1.0) / (T::lit(3.0) * t4 - t9);
+    let t19 = t18 * (t17 * t17);
+    let t20 = T::lit(4.0) * (t6 * (t12 * t12) * t5);
+    let t21 = T::lit(2.0) * t8 - t19 - t20;
     guards
         .check(
             T::positive(t21),
@@ -163,53 +164,57 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
         );
     let t22 = q3.cos();
     let t23 = q3.sin();
-    let t24 = t22 * (t12 - T::lit(3.0) * (t5 * t16)) + t15 * t23;
-    let t25 = t18 * t24;
-    let t26 = (t2 - t7 * T::lit(2.0)) * (t11 * t22) + t13 * (t2 * t23) - t19 * t24;
-    let t27 = T::lit(1.0) / (t2 * T::lit(2.0) - t20);
-    let t28 = t26 * t27;
-    let t29 = t2 - t22 * (t7 * t22) - t24 * t25 - t26 * t28;
-    let t30 = t29 - t3;
+    let t24 = t14 * t22 + t15 * t23 - T::lit(3.0) * (t16 * t22 * t5);
+    let t25 = t18 * t17;
+    let t26 = t4 * t12 * t22 + t4 * t13 * t23 - t25 * t24
+        - T::lit(2.0) * (t6 * t12 * t22 * t5);
+    let t27 = T::lit(1.0) / (T::lit(2.0) * t4 - t19 - t20);
+    let t28 = t4 - t6 * (t22 * t22) * t5 - t18 * (t24 * t24) - t27 * (t26 * t26);
+    let t29 = t28 - t7;
     guards
         .check(
-            T::positive(t30),
+            T::positive(t29),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
-    let t31 = u1 * u1;
-    let t32 = l * t31;
-    let t33 = u2 * (l * u2);
-    let t34 = -(t14 * t32) - t13 * t33;
-    let t35 = u3 * (l * u3);
-    let t36 = t34 - t23 * t35;
-    let t37 = t34 + t36;
-    let t38 = m * l;
-    let t39 = t14 * t38;
-    let t40 = F + t31 * t39 - m * t37;
-    let t41 = t38 * g;
-    let t42 = t8 * t32 + t11 * t33;
-    let t43 = t22 * t35 + t42;
-    let t44 = t22 * t38;
-    let t45 = t5 * t44;
-    let t46 = t8 * t38;
-    let t47 = t42 + t43;
-    let t48 = t5 * t46;
-    let t49 = -(t37 * t46) - t39 * t47 - T::lit(3.0) * (t14 * t41 + t40 * t48);
-    let t50 = t11 * t38;
-    let t51 = t5 * t50;
-    let t52 = -(t37 * t50) - t47 * (t13 * t38) - T::lit(2.0) * (t13 * t41 + t40 * t51)
-        - t19 * t49;
-    let t53 = (-(t23 * (t41 + t38 * t43)) - t36 * t44 - t40 * t45 - t25 * t49
-        - t28 * t52) * (T::lit(1.0) / t29);
-    let t54 = t27 * t52 - t28 * t53;
-    let t55 = t18 * t49 - t19 * t54 - t25 * t53;
+    let t30 = m * l;
+    let t31 = t30 * g;
+    let t32 = u1 * u1;
+    let t33 = l * t32;
+    let t34 = l * (u2 * u2);
+    let t35 = l * (u3 * u3);
+    let t36 = -(t33 * t11) - t34 * t13;
+    let t37 = t36 - t35 * t23;
+    let t38 = F + t30 * t32 * t11 - m * t36 - m * t37;
+    let t39 = t33 * t2 + t34 * t12;
+    let t40 = t30 * t2;
+    let t41 = t30 * t11;
+    let t42 = t39 + t35 * t22;
+    let t43 = t30 * t12;
+    let t44 = t30 * t13;
+    let t45 = t30 * t22;
+    let t46 = t40 * t5;
+    let t47 = -(T::lit(3.0) * (t31 * t11 + t46 * t38)) - t40 * t36 - t41 * t39
+        - t40 * t37 - t41 * t42;
+    let t48 = t43 * t5;
+    let t49 = -(T::lit(2.0) * (t31 * t13 + t48 * t38)) - t43 * t36 - t44 * t39
+        - t43 * t37 - t44 * t42 - t25 * t47;
+    let t50 = t45 * t5;
+    let t51 = t18 * t24;
+    let t52 = t27 * t26;
+    let t53 = -(t31 * t23) - t45 * t37 - t30 * t23 * t42 - t50 * t38 - t51 * t47
+        - t52 * t49;
+    let t54 = T::lit(1.0) / t28;
+    let t55 = t27 * t49 - t52 * t54 * t53;
+    let t56 = t18 * t47 - t25 * t55 - t51 * t54 * t53;
     guards
         .finish([
-            t5 * t40 - t45 * t53 - t55 * (T::lit(3.0) * t48) - t54 * (T::lit(2.0) * t51),
+            t5 * t38 - t50 * t54 * t53 - T::lit(3.0) * (t46 * t56)
+                - T::lit(2.0) * (t48 * t55),
+            t56,
             t55,
-            t54,
-            t53,
+            t54 * t53,
         ])
 }
 /// Batched [`crate::nlink_cart_3::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

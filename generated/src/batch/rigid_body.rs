@@ -50,14 +50,14 @@ pub fn forcing<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g] = *params;
     let [X, Y, Z, L, M, N] = *inputs;
     let t0 = m * g;
-    let t1 = theta.cos() * t0;
+    let t1 = t0 * theta.cos();
     let t2 = Ixx * p - Ixy * q_2 - Ixz * r;
     let t3 = Iyy * q_2 - Ixy * p - Iyz * r;
     let t4 = Izz * r - Ixz * p - Iyz * q_2;
     [
-        X - theta.sin() * t0 - m * (w * q_2 - v * r),
-        Y + phi.sin() * t1 - m * (u_2 * r - w * p),
-        Z + phi.cos() * t1 - m * (v * p - u_2 * q_2),
+        X - t0 * theta.sin() - m * (w * q_2 - v * r),
+        Y + t1 * phi.sin() - m * (u_2 * r - w * p),
+        Z + t1 * phi.cos() - m * (v * p - u_2 * q_2),
         L + r * t3 - q_2 * t4,
         M + p * t4 - r * t2,
         N + q_2 * t2 - p * t3,
@@ -87,23 +87,22 @@ pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 0,
             },
         );
-    let t2 = psi.sin();
-    let t3 = phi.sin();
-    let t4 = phi.cos();
-    let t5 = psi.cos();
-    let t6 = theta.sin();
-    let t7 = t5 * t6;
-    let t8 = t0 * u_2;
-    let t9 = t2 * t6;
-    let t10 = t3 * q_2 + t4 * r;
+    let t2 = psi.cos();
+    let t3 = psi.sin();
+    let t4 = theta.sin();
+    let t5 = phi.cos();
+    let t6 = phi.sin();
+    let t7 = t2 * t4;
+    let t8 = t3 * t4;
+    let t9 = q_2 * t6 + r * t5;
     guards
         .finish([
-            v * (t3 * t7 - t2 * t4) + (w * (t2 * t3 + t4 * t7) + t5 * t8),
-            v * (t4 * t5 + t3 * t9) + (w * (t4 * t9 - t3 * t5) + t2 * t8),
-            t0 * (t3 * v + w * t4) - t6 * u_2,
-            p + t10 * theta.tan(),
-            t4 * q_2 - t3 * r,
-            t10 / t0,
+            u_2 * t2 * t0 + v * (t7 * t6 - t3 * t5) + w * (t3 * t6 + t7 * t5),
+            u_2 * t3 * t0 + v * (t2 * t5 + t8 * t6) + w * (t8 * t5 - t2 * t6),
+            v * t0 * t6 + w * t0 * t5 - u_2 * t4,
+            p + t9 * theta.tan(),
+            q_2 * t5 - r * t6,
+            t9 / t0,
         ])
 }
 /// Batched [`crate::rigid_body::udot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -131,7 +130,7 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
                 index: 0,
             },
         );
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     guards
         .check(
             T::positive(t1),
@@ -140,47 +139,48 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
             },
         );
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t5),
+            T::positive(t4),
             crate::real::KernelError::NonPositivePivot {
                 index: 4,
             },
         );
-    let t6 = t2 * Ixz;
-    let t7 = -Iyz - t3 * Ixz;
-    let t8 = T::lit(1.0) / t4;
-    let t9 = t7 * t8;
-    let t10 = Izz - Ixz * t6 - t7 * t9;
-    let t11 = t10 - T::pivot_tolerance() * Izz;
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = Izz - t2 * (Ixz * Ixz) - t7 * (t6 * t6);
+    let t9 = t8 - Izz * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t11),
+            T::positive(t9),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t12 = m * g;
-    let t13 = T::lit(1.0) / m;
-    let t14 = t12 * theta.cos();
-    let t15 = Iyy * q_2 - Ixy * p - Iyz * r;
-    let t16 = Izz * r - Ixz * p - Iyz * q_2;
-    let t17 = L + r * t15 - q_2 * t16;
-    let t18 = Ixx * p - Ixy * q_2 - Ixz * r;
-    let t19 = p * t16 + (t3 * t17 + M) - r * t18;
-    let t20 = (q_2 * t18 + (t6 * t17 + N) - p * t15 - t9 * t19) * (T::lit(1.0) / t10);
-    let t21 = t8 * t19 - t9 * t20;
+    let t10 = m * g;
+    let t11 = t10 * theta.cos();
+    let t12 = Ixx * p - Ixy * q_2 - Ixz * r;
+    let t13 = Iyy * q_2 - Ixy * p - Iyz * r;
+    let t14 = Izz * r - Ixz * p - Iyz * q_2;
+    let t15 = L + r * t13 - q_2 * t14;
+    let t16 = M + p * t14 + t5 * t15 - r * t12;
+    let t17 = t2 * Ixz;
+    let t18 = t7 * t6;
+    let t19 = N + q_2 * t12 + t17 * t15 - p * t13 - t18 * t16;
+    let t20 = T::lit(1.0) / t8;
+    let t21 = t7 * t16 - t18 * t20 * t19;
+    let t22 = T::lit(1.0) / m;
     guards
         .finish([
-            (X - theta.sin() * t12 - m * (w * q_2 - v * r)) * t13,
-            t13 * (Y + phi.sin() * t14 - m * (r * u_2 - w * p)),
-            t13 * (Z + t14 * phi.cos() - m * (v * p - q_2 * u_2)),
-            t3 * t21 + (t6 * t20 + t2 * t17),
+            t22 * (X - t10 * theta.sin() - m * (w * q_2 - v * r)),
+            t22 * (Y + t11 * phi.sin() - m * (u_2 * r - w * p)),
+            t22 * (Z + t11 * phi.cos() - m * (v * p - u_2 * q_2)),
+            t2 * t15 + t5 * t21 + t17 * t20 * t19,
             t21,
-            t20,
+            t20 * t19,
         ])
 }
 /// Batched [`crate::rigid_body::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

@@ -50,17 +50,16 @@ pub fn forcing<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [m, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, g] = *params;
     let [X, Y, Z, L, M, N] = *inputs;
     let t0 = m * g;
-    let t1 = T::lit(2.0) * t0;
-    let t2 = q_2 * Iyy - p * Ixy - r * Iyz;
-    let t3 = r * Izz - p * Ixz - q_2 * Iyz;
-    let t4 = p * Ixx - q_2 * Ixy - r * Ixz;
+    let t1 = Ixx * p - Ixy * q_2 - Ixz * r;
+    let t2 = Iyy * q_2 - Ixy * p - Iyz * r;
+    let t3 = Izz * r - Ixz * p - Iyz * q_2;
     [
-        X + t1 * (e1 * e3 - e0 * e2) - m * (w * q_2 - v * r),
-        Y + t1 * (e3 * e2 + e1 * e0) - m * (r * u_2 - w * p),
-        Z + t0 * (e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2) - m * (v * p - q_2 * u_2),
+        X + t0 * (T::lit(2.0) * (e1 * e3 - e0 * e2)) - m * (w * q_2 - v * r),
+        Y + t0 * (T::lit(2.0) * (e2 * e3 + e0 * e1)) - m * (u_2 * r - w * p),
+        Z + t0 * (e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2) - m * (v * p - u_2 * q_2),
         L + r * t2 - q_2 * t3,
-        M + p * t3 - r * t4,
-        N + q_2 * t4 - p * t2,
+        M + p * t3 - r * t1,
+        N + q_2 * t1 - p * t2,
     ]
 }
 /// Batched [`crate::rigid_body_quaternion::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -77,26 +76,24 @@ pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
 ) -> [T; 7] {
     let [_, _, _, e0, e1, e2, e3] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
-    let t0 = w * T::lit(2.0);
-    let t1 = e1 * e3;
-    let t2 = e0 * e2;
-    let t3 = e0 * e0;
-    let t4 = e2 * e2;
-    let t5 = e1 * e1;
-    let t6 = e3 * e3;
-    let t7 = T::lit(2.0) * v;
-    let t8 = e1 * e2;
-    let t9 = e3 * e0;
-    let t10 = e3 * e2;
-    let t11 = e1 * e0;
-    let t12 = T::lit(2.0) * u_2;
-    let t13 = t3 - t5;
-    let t14 = t4 - t6;
+    let t0 = e0 * e0;
+    let t1 = e1 * e1;
+    let t2 = e2 * e2;
+    let t3 = e3 * e3;
+    let t4 = e1 * e2;
+    let t5 = e0 * e3;
+    let t6 = e1 * e3;
+    let t7 = e0 * e2;
+    let t8 = e2 * e3;
+    let t9 = e0 * e1;
     [
-        t7 * (t8 - t9) + (t0 * (t1 + t2) + u_2 * (t3 - t4 + (t5 - t6))),
-        v * (t13 + t14) + (t0 * (t10 - t11) + t12 * (t8 + t9)),
-        t7 * (t10 + t11) + (w * (t13 - t14) + t12 * (t1 - t2)),
-        (e2 * q_2 + (e3 * r + e1 * p)) * T::lit(-0.5),
+        u_2 * (t0 + t1 - t2 - t3) + v * (T::lit(2.0) * (t4 - t5))
+            + w * (T::lit(2.0) * (t6 + t7)),
+        u_2 * (T::lit(2.0) * (t4 + t5)) + v * (t0 + t2 - t1 - t3)
+            + w * (T::lit(2.0) * (t8 - t9)),
+        u_2 * (T::lit(2.0) * (t6 - t7)) + v * (T::lit(2.0) * (t8 + t9))
+            + w * (t0 + t3 - t1 - t2),
+        -(T::lit(0.5) * (e1 * p + e2 * q_2 + e3 * r)),
         T::lit(0.5) * (e0 * p + e2 * r - e3 * q_2),
         T::lit(0.5) * (e3 * p + e0 * q_2 - e1 * r),
         T::lit(0.5) * (e1 * q_2 + e0 * r - e2 * p),
@@ -127,7 +124,7 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
                 index: 0,
             },
         );
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     guards
         .check(
             T::positive(t1),
@@ -136,49 +133,53 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
             },
         );
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t5),
+            T::positive(t4),
             crate::real::KernelError::NonPositivePivot {
                 index: 4,
             },
         );
-    let t6 = t2 * Ixz;
-    let t7 = -Iyz - t3 * Ixz;
-    let t8 = T::lit(1.0) / t4;
-    let t9 = t7 * t8;
-    let t10 = Izz - Ixz * t6 - t7 * t9;
-    let t11 = t10 - T::pivot_tolerance() * Izz;
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = Izz - t2 * (Ixz * Ixz) - t7 * (t6 * t6);
+    let t9 = t8 - Izz * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t11),
+            T::positive(t9),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t12 = m * g;
-    let t13 = T::lit(2.0) * t12;
-    let t14 = T::lit(1.0) / m;
-    let t15 = Iyy * q_2 - Ixy * p - Iyz * r;
-    let t16 = Izz * r - Ixz * p - Iyz * q_2;
-    let t17 = L + r * t15 - q_2 * t16;
-    let t18 = Ixx * p - Ixy * q_2 - Ixz * r;
-    let t19 = p * t16 + (t3 * t17 + M) - r * t18;
-    let t20 = (q_2 * t18 + (t6 * t17 + N) - p * t15 - t9 * t19) * (T::lit(1.0) / t10);
-    let t21 = t8 * t19 - t9 * t20;
+    let t10 = m * g;
+    let t11 = Ixx * p - Ixy * q_2 - Ixz * r;
+    let t12 = Iyy * q_2 - Ixy * p - Iyz * r;
+    let t13 = Izz * r - Ixz * p - Iyz * q_2;
+    let t14 = L + r * t12 - q_2 * t13;
+    let t15 = M + p * t13 + t5 * t14 - r * t11;
+    let t16 = t2 * Ixz;
+    let t17 = t7 * t6;
+    let t18 = N + q_2 * t11 + t16 * t14 - p * t12 - t17 * t15;
+    let t19 = T::lit(1.0) / t8;
+    let t20 = t7 * t15 - t17 * t19 * t18;
+    let t21 = T::lit(1.0) / m;
     guards
         .finish([
-            (X + t13 * (e1 * e3 - e0 * e2) - m * (w * q_2 - v * r)) * t14,
-            t14 * (Y + t13 * (e3 * e2 + e1 * e0) - m * (r * u_2 - w * p)),
-            t14
-                * (Z + t12 * (e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2)
-                    - m * (v * p - q_2 * u_2)),
-            t3 * t21 + (t6 * t20 + t2 * t17),
-            t21,
+            t21
+                * (X + t10 * (T::lit(2.0) * (e1 * e3 - e0 * e2))
+                    - m * (w * q_2 - v * r)),
+            t21
+                * (Y + t10 * (T::lit(2.0) * (e2 * e3 + e0 * e1))
+                    - m * (u_2 * r - w * p)),
+            t21
+                * (Z + t10 * (e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2)
+                    - m * (v * p - u_2 * q_2)),
+            t2 * t14 + t5 * t20 + t16 * t19 * t18,
             t20,
+            t19 * t18,
         ])
 }
 /// Batched [`crate::rigid_body_quaternion::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -275,35 +276,33 @@ pub fn outputs<T: crate::batch::Lanes<L>, const L: usize>(
     _inputs: &[T; 6],
 ) -> [T; 12] {
     let [_, _, _, e0, e1, e2, e3] = *q;
-    let t0 = e2 * e3;
-    let t1 = e0 * e1;
-    let t2 = T::lit(2.0) * (t0 + t1);
-    let t3 = e0 * e0;
-    let t4 = e1 * e1;
-    let t5 = t3 - t4;
-    let t6 = e2 * e2;
-    let t7 = e3 * e3;
-    let t8 = t6 - t7;
-    let t9 = t5 - t8;
-    let t10 = e2 * e0;
-    let t11 = e3 * e1;
-    let t12 = t3 - t6 + (t4 - t7);
-    let t13 = e2 * e1;
-    let t14 = e3 * e0;
-    let t15 = T::lit(2.0) * (t13 + t14);
+    let t0 = e0 * e0;
+    let t1 = e1 * e1;
+    let t2 = e2 * e2;
+    let t3 = e3 * e3;
+    let t4 = t0 + t1 - t2 - t3;
+    let t5 = t0 + t3 - t1 - t2;
+    let t6 = e1 * e2;
+    let t7 = e0 * e3;
+    let t8 = e1 * e3;
+    let t9 = e0 * e2;
+    let t10 = T::lit(2.0) * (t6 + t7);
+    let t11 = e2 * e3;
+    let t12 = e0 * e1;
+    let t13 = T::lit(2.0) * (t11 + t12);
     [
-        t2.atan2(t9),
-        (T::lit(2.0) * (t10 - t11)).atan2((t12 * t12 + t15 * t15).sqrt()),
-        t15.atan2(t12),
-        t12,
-        T::lit(2.0) * (t13 - t14),
-        T::lit(2.0) * (t10 + t11),
-        t15,
-        t5 + t8,
-        T::lit(2.0) * (t0 - t1),
-        T::lit(2.0) * (t11 - t10),
-        t2,
-        t9,
+        t13.atan2(t5),
+        (T::lit(2.0) * (t9 - t8)).atan2((t4 * t4 + t10 * t10).sqrt()),
+        t10.atan2(t4),
+        t4,
+        T::lit(2.0) * (t6 - t7),
+        T::lit(2.0) * (t8 + t9),
+        t10,
+        t0 + t2 - t1 - t3,
+        T::lit(2.0) * (t11 - t12),
+        T::lit(2.0) * (t8 - t9),
+        t13,
+        t5,
     ]
 }
 /// Batched [`crate::rigid_body_quaternion::normalized_q`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -319,7 +318,7 @@ pub fn normalized_q<T: crate::batch::Lanes<L>, const L: usize>(
     _inputs: &[T; 6],
 ) -> [T; 7] {
     let [x, y, z, e0, e1, e2, e3] = *q;
-    let t0 = (e3 * e3 + (e2 * e2 + (e0 * e0 + e1 * e1))).sqrt();
+    let t0 = (e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3).sqrt();
     [x, y, z, e0 / t0, e1 / t0, e2 / t0, e3 / t0]
 }
 /// Batched [`crate::rigid_body_quaternion::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

@@ -21,40 +21,40 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
 ) -> [[T; 3]; 3] {
     let [q1, q2, _, _, _] = *q;
     let [m, R, _] = *params;
-    let t0 = m * R;
-    let t1 = R * t0;
-    let t2 = q2.sin();
-    let t3 = q2.cos();
-    let t4 = T::lit(1.0) / t3;
-    let t5 = q2.tan();
-    let t6 = t2 * (t4 - t2 * t5);
-    let t7 = q1.cos();
-    let t8 = R * t7;
-    let t9 = t5 * (t3 * t3);
-    let t10 = t6 * t8 - t8 * t9;
-    let t11 = q1.sin();
-    let t12 = t0 * t11;
-    let t13 = t3 * t12;
-    let t14 = R * t11;
-    let t15 = t6 * t14;
-    let t16 = t9 * t14;
-    let t17 = t15 - t16;
-    let t18 = t0 * t7;
-    let t19 = t3 * t18;
-    let t20 = t2 * t4;
-    let t21 = t20 - t5;
-    let t22 = t21 * T::lit(0.5);
-    let t23 = t1 * t22;
-    let t24 = t12 * t17 + t10 * t18;
-    let t25 = t10 - t8 * t20;
-    let t26 = t15 - t14 * t20 - t16;
+    let t0 = q1.cos();
+    let t1 = q1.sin();
+    let t2 = q2.cos();
+    let t3 = q2.sin();
+    let t4 = m * (R * R);
+    let t5 = T::lit(1.0) / t2;
+    let t6 = q2.tan();
+    let t7 = R * t0;
+    let t8 = R * t1;
+    let t9 = t5 * t3 - t6;
+    let t10 = t5 - t3 * t6;
+    let t11 = t7 * t3 * t10;
+    let t12 = t2 * t2;
+    let t13 = t7 * t12 * t6;
+    let t14 = t11 - t7 * t5 * t3 - t13;
+    let t15 = t8 * t12 * t6;
+    let t16 = t8 * t3 * t10;
+    let t17 = t16 - t8 * t5 * t3 - t15;
+    let t18 = t11 - t13;
+    let t19 = t16 - t15;
+    let t20 = m * R;
+    let t21 = t20 * t0;
+    let t22 = t21 * t2;
+    let t23 = t20 * t1;
+    let t24 = t23 * t2;
+    let t25 = T::lit(0.5) * (t4 * t9);
     [
-        [T::lit(1.25) * t1, T::lit(0.0), t10 * t13 - t17 * t19],
-        [T::lit(0.0), t1 * T::lit(1.5), t23 + t24],
+        [T::lit(1.25) * t4, T::lit(0.0), t24 * t18 - t22 * t19],
+        [T::lit(0.0), T::lit(1.5) * t4, t25 + t21 * t18 + t23 * t19],
         [
-            t13 * t25 - t19 * t26,
-            t18 * t25 + (t23 + (t1 * t20 + t12 * t26)),
-            t1 * (T::lit(0.25) + t21 * t22) + (t20 * t24 + m * (t17 * t26 + t10 * t25)),
+            t24 * t14 - t22 * t17,
+            t25 + t21 * t14 + t23 * t17 + t4 * t5 * t3,
+            T::lit(0.25) * t4 + T::lit(0.5) * (t4 * (t9 * t9)) + t21 * t5 * t3 * t18
+                + t23 * t5 * t3 * t19 + m * t14 * t18 + m * t17 * t19,
         ],
     ]
 }
@@ -73,76 +73,72 @@ pub fn forcing<T: crate::batch::Lanes<L>, const L: usize>(
     let [q1, q2, _, _, _] = *q;
     let [u1, u2, u3] = *u;
     let [m, R, g] = *params;
-    let t0 = q2.cos();
-    let t1 = q2.sin();
-    let t2 = q1.cos();
-    let t3 = u1 * u1;
-    let t4 = T::lit(1.0) / t0;
-    let t5 = t4 * t4;
-    let t6 = u3 * u3;
-    let t7 = R * t3 + t5 * (R * t6);
-    let t8 = q1.sin();
-    let t9 = R * u1;
-    let t10 = u3 * t9;
-    let t11 = t1 * t1;
-    let t12 = t5 * t11;
-    let t13 = T::lit(2.0) + t12;
-    let t14 = q2.tan();
-    let t15 = T::lit(2.0) * t14;
-    let t16 = t8 * t9;
-    let t17 = t0 * t16;
-    let t18 = t4 - t1 * t14;
-    let t19 = R * u3;
-    let t20 = t2 * t19;
-    let t21 = t4 * t20;
-    let t22 = T::lit(1.0) + t14 * t14;
-    let t23 = t0 * t0;
-    let t24 = T::lit(1.0) + t12;
-    let t25 = t22 * t23 + t24;
-    let t26 = R * t8;
-    let t27 = t1 * t26;
-    let t28 = u1 * (t1 * (t5 - t22) - t0 * t14);
-    let t29 = t0 * t20;
-    let t30 = u2 * (t29 + t11 * t21)
-        + (u3
-            * (t17 * t18 + (t1 * (t15 * t17 + t18 * t21 - t5 * t20) + t27 * t28)
-                - t16 * t25 - t14 * t29) + (t7 * (t1 * t2) + t8 * t10 * t13));
-    let t31 = R * m;
-    let t32 = t2 * t31;
-    let t33 = t2 * t9;
-    let t34 = t0 * t33;
-    let t35 = t8 * t19;
-    let t36 = t4 * t35;
-    let t37 = t0 * t35;
-    let t38 = t2 * R;
-    let t39 = t1 * t38;
-    let t40 = u2 * (-(t11 * t36) - t37)
-        + (t13 * (t2 * t10)
-            + u3
-                * (t18 * t34
-                    + (t28 * t39 + (t1 * (t15 * t34 + t5 * t35 - t18 * t36) + t14 * t37))
-                    - t25 * t33)) - t7 * (t1 * t8);
-    let t41 = t8 * t31;
-    let t42 = R * t31;
-    let t43 = t1 * t4;
-    let t44 = t43 - t14;
-    let t45 = u2 + u3 * t44;
-    let t46 = u3 * t45;
-    let t47 = t23 * t38;
-    let t48 = t23 * t26;
-    let t49 = u1 * u3;
-    let t50 = T::lit(0.5) * (t42 * (t49 * (t24 - t22)));
-    let t51 = u1 * t45;
+    let t0 = q1.cos();
+    let t1 = q1.sin();
+    let t2 = q2.cos();
+    let t3 = q2.sin();
+    let t4 = T::lit(1.0) / t2;
+    let t5 = q2.tan();
+    let t6 = m * R;
+    let t7 = R * t0;
+    let t8 = R * t1;
+    let t9 = t4 * t4;
+    let t10 = t3 * t3;
+    let t11 = R * u1;
+    let t12 = t11 * u3;
+    let t13 = t12 * t0;
+    let t14 = u3 * u3;
+    let t15 = R * t14;
+    let t16 = u1 * u1;
+    let t17 = R * t16;
+    let t18 = t12 * t1;
+    let t19 = u2 + u3 * t4 * t3 - u3 * t5;
+    let t20 = t5 * t5 + T::lit(1.0);
+    let t21 = u1 * u3;
+    let t22 = m * (R * R);
+    let t23 = t2 * t2;
+    let t24 = t7 * t23;
+    let t25 = t4 - t3 * t5;
+    let t26 = t7 * t3;
+    let t27 = t8 * t23;
+    let t28 = t8 * t3;
+    let t29 = t11 * t0;
+    let t30 = R * u3;
+    let t31 = t30 * t1;
+    let t32 = t30 * t0;
+    let t33 = t11 * t1;
+    let t34 = t31 * t4;
+    let t35 = t31 * t2;
+    let t36 = u1 * t9 * t3 - u1 * t2 * t5 - u1 * t3 * t20;
+    let t37 = t29 * t2;
+    let t38 = t32 * t2;
+    let t39 = t32 * t4;
+    let t40 = t33 * t2;
+    let t41 = t13 * t9 * t10 + u2 * (-(t34 * t10) - t35)
+        + u3
+            * (t31 * t9 * t3 + t37 * t25 + t26 * t36 + t35 * t5
+                + T::lit(2.0) * (t37 * t3 * t5) - t29 * t9 * t10 - t29 - t34 * t3 * t25
+                - t29 * t23 * t20) + T::lit(2.0) * t13;
+    let t42 = t41 - t15 * t1 * t9 * t3 - t17 * t1 * t3;
+    let t43 = t15 * t0 * t9 * t3 + t18 * t9 * t10 + t17 * t0 * t3
+        + u2 * (t38 + t39 * t10)
+        + u3
+            * (t39 * t3 * t25 + t40 * t25 + t28 * t36 + T::lit(2.0) * (t40 * t3 * t5)
+                - t32 * t9 * t3 - t33 * t9 * t10 - t33 - t38 * t5 - t33 * t23 * t20)
+        + T::lit(2.0) * t18;
+    let t44 = t6 * t0;
+    let t45 = t6 * t1;
+    let t46 = t21 * t9 * t10 + t21 - t21 * t20;
     [
-        t31 * (t1 * g)
-            + (t0 * (t30 * t32 - t40 * t41 - t42 * (t1 * t3))
-                + T::lit(0.25) * (t42 * (t46 - (t6 * t43 - t46)))),
-        -(m * (t40 * (t11 * t38 + t47) + t30 * (t48 + t11 * t26))) - t50,
-        -(t43 * (t32 * t40 + t30 * t41))
-            - m
-                * (t40 * (t18 * t39 - t38 * t43 - t14 * t47)
-                    + t30 * (t18 * t27 - t26 * t43 - t14 * t48))
-            - T::lit(0.25) * (t42 * (t51 + (t51 - t43 * t49))) - t44 * t50,
+        t6 * g * t3 + t44 * t2 * t43
+            + T::lit(0.25) * (t22 * u3 * t19 - t22 * (t14 * t4 * t3 - u3 * t19))
+            - t45 * t2 * t42 - t22 * t16 * t2 * t3,
+        -(T::lit(0.5) * (t22 * t46)) - m * (t7 * t10 + t24) * t42
+            - m * (t27 + t8 * t10) * t43,
+        -(T::lit(0.25) * (t22 * u1 * t19 + t22 * (u1 * t19 - t21 * t4 * t3)))
+            - T::lit(0.5) * (t22 * (t4 * t3 - t5) * t46) - t44 * t4 * t3 * t42
+            - t45 * t4 * t3 * t43 - m * (t26 * t25 - t7 * t4 * t3 - t24 * t5) * t42
+            - m * (t28 * t25 - t8 * t4 * t3 - t27 * t5) * t43,
     ]
 }
 /// Batched [`crate::rolling_disc::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -170,23 +166,23 @@ pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 0,
             },
         );
-    let t2 = T::lit(1.0) / t0;
-    let t3 = q2.tan();
-    let t4 = R * q1.cos();
-    let t5 = q2.sin();
-    let t6 = t5 * t5;
-    let t7 = t0 * t0;
-    let t8 = t4 * t7;
-    let t9 = t2 - t3 * t5 - t2;
-    let t10 = R * q1.sin();
-    let t11 = t7 * t10;
+    let t2 = q2.sin();
+    let t3 = T::lit(1.0) / t0;
+    let t4 = q2.tan();
+    let t5 = R * q1.cos();
+    let t6 = R * q1.sin();
+    let t7 = t2 * t2;
+    let t8 = t0 * t0;
+    let t9 = t5 * t8;
+    let t10 = t3 - t2 * t4;
+    let t11 = t6 * t8;
     guards
         .finish([
-            u3 * t2,
+            u3 * t3,
             u1,
-            u2 - u3 * t3,
-            u2 * (t4 * t6 + t8) + u3 * (t9 * (t4 * t5) - t3 * t8),
-            u2 * (t11 + t6 * t10) + u3 * (t9 * (t5 * t10) - t3 * t11),
+            u2 - u3 * t4,
+            u2 * (t5 * t7 + t9) + u3 * (t5 * t2 * t10 - t5 * t3 * t2 - t9 * t4),
+            u2 * (t11 + t6 * t7) + u3 * (t6 * t2 * t10 - t6 * t3 * t2 - t11 * t4),
         ])
 }
 /// Batched [`crate::rolling_disc::udot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -205,66 +201,66 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
     let [q1, q2, _, _, _] = *q;
     let [u1, u2, u3] = *u;
     let [m, R, g] = *params;
-    let t0 = m * R;
-    let t1 = R * t0;
-    let t2 = t1 - t1 * T::pivot_tolerance();
-    let t3 = T::lit(1.25) * t2;
+    let t0 = m * (R * R);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    let t2 = T::lit(1.25) * t1;
     guards
         .check(
-            T::positive(t3),
+            T::positive(t2),
             crate::real::KernelError::NonPositivePivot {
                 index: 0,
             },
         );
-    let t4 = t2 * T::lit(1.5);
+    let t3 = T::lit(1.5) * t1;
     guards
         .check(
-            T::positive(t4),
+            T::positive(t3),
             crate::real::KernelError::NonPositivePivot {
                 index: 1,
             },
         );
-    let t5 = q2.cos();
-    let t6 = T::lit(1.0) / t5;
+    let t4 = q1.cos();
+    let t5 = q1.sin();
+    let t6 = q2.cos();
     let t7 = q2.sin();
-    let t8 = q2.tan();
-    let t9 = t6 - t7 * t8;
-    let t10 = q1.sin();
-    let t11 = R * t10;
-    let t12 = t7 * t11;
-    let t13 = t9 * t12;
-    let t14 = t5 * t5;
-    let t15 = t11 * t14;
-    let t16 = t8 * t15;
-    let t17 = t6 * t7;
-    let t18 = t13 - t11 * t17 - t16;
-    let t19 = t0 * t10;
-    let t20 = m * t18 + t17 * t19;
-    let t21 = q1.cos();
-    let t22 = R * t21;
-    let t23 = t7 * t22;
-    let t24 = t14 * t22;
-    let t25 = t9 * t23 - t8 * t24;
-    let t26 = t25 - t17 * t22;
-    let t27 = t0 * t21;
-    let t28 = m * t26 + t17 * t27;
-    let t29 = t17 - t8;
-    let t30 = t1 * (T::lit(0.25) + t29 * (T::lit(0.5) * t29))
-        + ((t13 - t16) * t20 + t25 * t28);
-    let t31 = t5 * t19;
-    let t32 = t5 * t27;
-    let t33 = t26 * t31 - t18 * t32;
-    let t34 = T::lit(1.0) / R;
-    let t35 = t34 * (T::lit(1.0) / m * t34);
-    let t36 = t33 * t35;
-    let t37 = t33 * T::lit(0.8);
-    let t38 = t30 - t36 * t37;
-    let t39 = T::lit(0.5) * (t1 * t29);
-    let t40 = t39 + (t26 * t27 + (t1 * t17 + t18 * t19));
-    let t41 = t35 * t40;
-    let t42 = t40 * T::lit(0.6666666666666666);
-    let t43 = t41 * t42;
-    let t44 = t38 - T::pivot_tolerance() * t30 - t43;
+    let t8 = T::lit(1.0) / t6;
+    let t9 = q2.tan();
+    let t10 = R * t4;
+    let t11 = R * t5;
+    let t12 = t8 * t7 - t9;
+    let t13 = t8 - t7 * t9;
+    let t14 = t10 * t7;
+    let t15 = t14 * t13;
+    let t16 = t6 * t6;
+    let t17 = t10 * t16;
+    let t18 = t17 * t9;
+    let t19 = t15 - t10 * t8 * t7 - t18;
+    let t20 = t11 * t16;
+    let t21 = t20 * t9;
+    let t22 = t11 * t7;
+    let t23 = t22 * t13;
+    let t24 = t23 - t11 * t8 * t7 - t21;
+    let t25 = t15 - t18;
+    let t26 = t23 - t21;
+    let t27 = t0 * t12;
+    let t28 = m * R;
+    let t29 = t28 * t5;
+    let t30 = t29 * t6;
+    let t31 = t28 * t4;
+    let t32 = t31 * t6;
+    let t33 = t30 * t19 - t32 * t24;
+    let t34 = T::lit(0.5) * t27 + t31 * t19 + t29 * t24 + t0 * t8 * t7;
+    let t35 = t31 * t8 * t7;
+    let t36 = t29 * t8 * t7;
+    let t37 = m * t19;
+    let t38 = m * t24;
+    let t39 = T::lit(0.25) * t0 + T::lit(0.5) * (t0 * (t12 * t12)) + t35 * t25
+        + t36 * t26 + t37 * t25 + t38 * t26;
+    let t40 = T::lit(1.0) / R;
+    let t41 = T::lit(1.0) / m * (t40 * t40);
+    let t42 = T::lit(0.8) * (t41 * (t33 * t33));
+    let t43 = T::lit(0.6666666666666666) * (t41 * (t34 * t34));
+    let t44 = t39 - t39 * T::pivot_tolerance() - t42 - t43;
     guards
         .check(
             T::positive(t44),
@@ -272,7 +268,7 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 2,
             },
         );
-    let t45 = t5.abs() - T::singular_tolerance();
+    let t45 = t6.abs() - T::singular_tolerance();
     guards
         .check(
             T::positive(t45),
@@ -280,60 +276,61 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 0,
             },
         );
-    let t46 = u1 * u1;
-    let t47 = t29 * u3 + u2;
-    let t48 = u3 * t47;
-    let t49 = u3 * u3;
-    let t50 = t6 * t6;
-    let t51 = R * t46 + t50 * (R * t49);
-    let t52 = R * u1;
-    let t53 = u3 * t52;
-    let t54 = t7 * t7;
-    let t55 = t50 * t54;
-    let t56 = T::lit(2.0) + t55;
-    let t57 = t8 * T::lit(2.0);
-    let t58 = t10 * t52;
-    let t59 = t5 * t58;
+    let t46 = t8 * t8;
+    let t47 = t7 * t7;
+    let t48 = R * u1;
+    let t49 = t48 * u3;
+    let t50 = t49 * t4;
+    let t51 = u3 * u3;
+    let t52 = R * t51;
+    let t53 = u1 * u1;
+    let t54 = R * t53;
+    let t55 = t49 * t5;
+    let t56 = u2 + u3 * t8 * t7 - u3 * t9;
+    let t57 = t9 * t9 + T::lit(1.0);
+    let t58 = u1 * u3;
+    let t59 = t48 * t4;
     let t60 = R * u3;
-    let t61 = t21 * t60;
-    let t62 = t6 * t61;
-    let t63 = T::lit(1.0) + t8 * t8;
-    let t64 = T::lit(1.0) + t55;
-    let t65 = t14 * t63 + t64;
-    let t66 = u1 * (t7 * (t50 - t63) - t5 * t8);
-    let t67 = t5 * t61;
-    let t68 = u2 * (t67 + t54 * t62)
-        + (u3
-            * (t9 * t59 + (t7 * (t57 * t59 + t9 * t62 - t50 * t61) + t12 * t66)
-                - t58 * t65 - t8 * t67) + (t51 * (t7 * t21) + t10 * t53 * t56));
-    let t69 = t21 * t52;
-    let t70 = t5 * t69;
-    let t71 = t10 * t60;
-    let t72 = t6 * t71;
-    let t73 = t5 * t71;
-    let t74 = u2 * (-(t54 * t72) - t73)
-        + (t56 * (t21 * t53)
-            + u3
-                * (t9 * t70
-                    + (t23 * t66 + (t7 * (t57 * t70 + t50 * t71 - t9 * t72) + t8 * t73))
-                    - t65 * t69)) - t51 * (t7 * t10);
-    let t75 = t35
-        * (t32 * t68
-            + (t7 * (t0 * g - t46 * (t1 * t5))
-                + T::lit(0.25) * (t1 * (t48 - (t17 * t49 - t48)))) - t31 * t74);
-    let t76 = u1 * t47;
-    let t77 = u1 * u3;
-    let t78 = t77 * (t64 - t63);
-    let t79 = t35
-        * (-(m * (t74 * (t24 + t22 * t54) + t68 * (t15 + t11 * t54)))
-            - t78 * (t1 * T::lit(0.5)));
-    let t80 = (-(t28 * t74) - t20 * t68 - T::lit(0.25) * (t1 * (t76 + (t76 - t17 * t77)))
-        - t39 * t78 - t37 * t75 - t42 * t79) * (T::lit(1.0) / (t38 - t43));
+    let t61 = t60 * t5;
+    let t62 = t60 * t4;
+    let t63 = t48 * t5;
+    let t64 = t61 * t8;
+    let t65 = t61 * t6;
+    let t66 = u1 * t46 * t7 - u1 * t6 * t9 - u1 * t7 * t57;
+    let t67 = t59 * t6;
+    let t68 = t62 * t6;
+    let t69 = t62 * t8;
+    let t70 = t63 * t6;
+    let t71 = t50 * t46 * t47 + u2 * (-(t64 * t47) - t65)
+        + u3
+            * (t61 * t46 * t7 + t67 * t13 + t14 * t66 + t65 * t9
+                + T::lit(2.0) * (t67 * t7 * t9) - t59 * t46 * t47 - t59 - t64 * t7 * t13
+                - t59 * t16 * t57) + T::lit(2.0) * t50;
+    let t72 = t71 - t52 * t5 * t46 * t7 - t54 * t5 * t7;
+    let t73 = t52 * t4 * t46 * t7 + t55 * t46 * t47 + t54 * t4 * t7
+        + u2 * (t68 + t69 * t47)
+        + u3
+            * (t69 * t7 * t13 + t70 * t13 + t22 * t66 + T::lit(2.0) * (t70 * t7 * t9)
+                - t62 * t46 * t7 - t63 * t46 * t47 - t63 - t68 * t9 - t63 * t16 * t57)
+        + T::lit(2.0) * t55;
+    let t74 = t58 * t46 * t47 + t58 - t58 * t57;
+    let t75 = t41
+        * (t28 * g * t7 + t32 * t73
+            + T::lit(0.25) * (t0 * u3 * t56 - t0 * (t51 * t8 * t7 - u3 * t56))
+            - t30 * t72 - t0 * t53 * t6 * t7);
+    let t76 = t41
+        * (-(T::lit(0.5) * (t0 * t74)) - m * (t10 * t47 + t17) * t72
+            - m * (t20 + t11 * t47) * t73);
+    let t77 = -(T::lit(0.25) * (t0 * u1 * t56 + t0 * (u1 * t56 - t58 * t8 * t7)))
+        - T::lit(0.5) * (t27 * t74) - t35 * t72 - t36 * t73 - t37 * t72 - t38 * t73
+        - T::lit(0.8) * (t75 * t33);
+    let t78 = t77 - T::lit(0.6666666666666666) * (t76 * t34);
+    let t79 = T::lit(1.0) / (t39 - t42 - t43);
     guards
         .finish([
-            T::lit(0.8) * (t75 - t36 * t80),
-            T::lit(0.6666666666666666) * (t79 - t41 * t80),
-            t80,
+            T::lit(0.8) * (t75 - t41 * t33 * t79 * t78),
+            T::lit(0.6666666666666666) * (t76 - t41 * t34 * t79 * t78),
+            t79 * t78,
         ])
 }
 /// Batched [`crate::rolling_disc::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -404,20 +401,20 @@ pub fn dependent_speeds<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 0,
             },
         );
-    let t2 = R * q1.cos();
-    let t3 = q2.sin();
-    let t4 = t3 * t3;
-    let t5 = t0 * t0;
-    let t6 = t2 * t5;
-    let t7 = T::lit(1.0) / t0;
-    let t8 = q2.tan();
-    let t9 = t7 - t3 * t8 - t7;
-    let t10 = R * q1.sin();
-    let t11 = t5 * t10;
+    let t2 = q2.sin();
+    let t3 = T::lit(1.0) / t0;
+    let t4 = q2.tan();
+    let t5 = R * q1.cos();
+    let t6 = R * q1.sin();
+    let t7 = t2 * t2;
+    let t8 = t0 * t0;
+    let t9 = t5 * t8;
+    let t10 = t3 - t2 * t4;
+    let t11 = t6 * t8;
     guards
         .finish([
-            u2 * (t2 * t4 + t6) + u3 * (t9 * (t2 * t3) - t6 * t8),
-            u2 * (t11 + t4 * t10) + u3 * (t9 * (t3 * t10) - t8 * t11),
+            u2 * (t5 * t7 + t9) + u3 * (t5 * t2 * t10 - t5 * t3 * t2 - t9 * t4),
+            u2 * (t11 + t6 * t7) + u3 * (t6 * t2 * t10 - t6 * t3 * t2 - t11 * t4),
         ])
 }
 /// Batched [`crate::rolling_disc::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

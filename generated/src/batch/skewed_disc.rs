@@ -23,7 +23,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
     let [m, I, J, e, beta, _] = *params;
     let t0 = beta.cos();
     let t1 = beta.sin();
-    [[m * (e * e) + (J * (t0 * t0) + I * (t1 * t1))]]
+    [[J * (t0 * t0) + I * (t1 * t1) + m * (e * e)]]
 }
 /// Batched [`crate::skewed_disc::forcing`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///
@@ -72,7 +72,7 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
     let [Tz] = *inputs;
     let t0 = beta.cos();
     let t1 = beta.sin();
-    let t2 = m * (e * e) + (J * (t0 * t0) + I * (t1 * t1));
+    let t2 = J * (t0 * t0) + I * (t1 * t1) + m * (e * e);
     let t3 = t2 - t2 * T::pivot_tolerance();
     guards
         .check(
@@ -121,36 +121,34 @@ pub fn constraint_forces<T: crate::batch::Lanes<L>, const L: usize>(
     let [u_2] = *u;
     let [m, I, J, e, beta, g] = *params;
     let [Tz] = *inputs;
-    let t0 = m * e;
-    let t1 = beta.cos();
-    let t2 = beta.sin();
-    let t3 = t2 * (I * t2) + (e * t0 + t1 * (J * t1));
-    let t4 = t3 - t3 * T::pivot_tolerance();
+    let t0 = beta.cos();
+    let t1 = beta.sin();
+    let t2 = J * (t0 * t0) + I * (t1 * t1) + m * (e * e);
+    let t3 = t2 - t2 * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t4),
+            T::positive(t3),
             crate::real::KernelError::NonPositivePivot {
                 index: 0,
             },
         );
-    let t5 = q_2.cos();
+    let t4 = q_2.cos();
+    let t5 = q_2.sin();
     let t6 = u_2 * u_2;
     let t7 = e * t6;
-    let t8 = T::lit(1.0) / t3;
-    let t9 = t8 * (e * Tz);
-    let t10 = q_2.sin();
-    let t11 = -(t5 * t7) - t9 * t10;
-    let t12 = m * t5;
-    let t13 = t5 * t9 - t7 * t10;
-    let t14 = m * t10;
-    let t15 = t1 * t2;
+    let t8 = T::lit(1.0) / t2;
+    let t9 = e * Tz;
+    let t10 = t9 * t4 * t8 - t7 * t5;
+    let t11 = -(t7 * t4) - t9 * t5 * t8;
+    let t12 = m * t4;
+    let t13 = m * t5;
     guards
         .finish([
-            t11 * t12 + t13 * t14,
-            t12 * t13 - t11 * t14,
+            t12 * t11 + t13 * t10,
+            t12 * t10 - t13 * t11,
             m * g,
-            (J - I) * (t6 * t15),
-            (I - J) * (Tz * (t8 * t15)) - t0 * g,
+            J * t6 * t0 * t1 - I * t6 * t0 * t1,
+            I * Tz * t0 * t1 * t8 - m * e * g - J * Tz * t0 * t1 * t8,
         ])
 }
 /// Batched [`crate::skewed_disc::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
