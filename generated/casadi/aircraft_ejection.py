@@ -85,21 +85,21 @@ def mass_matrix(t, q, u, params, specified, inputs):
         0.0,
         v7,
         v8,
-        ((v13 + (params[4] + v12)) - (params[0] * (v4 + v5))),
+        (((params[4] + v12) + v13) - (params[0] * (v4 + v5))),
         v0,
         v1,
         v6,
         0.0,
         v11,
         v0,
-        ((v14 + (params[5] + v12)) - (params[0] * (v3 + v5))),
+        (((params[5] + v12) + v14) - (params[0] * (v3 + v5))),
         v2,
         v9,
         v10,
         0.0,
         v1,
         v2,
-        ((v14 + (params[6] + v13)) - (params[0] * (v3 + v4))),
+        (((params[6] + v13) + v14) - (params[0] * (v3 + v4))),
     ]
     return _matrix(out, 6, 6)
 
@@ -107,66 +107,61 @@ def mass_matrix(t, q, u, params, specified, inputs):
 def forcing(t, q, u, params, specified, inputs):
     "Forcing f(q, u, t) of Kane's equations M u̇ = f."
     v0 = ((((q[3] * q[3]) + (q[6] * q[6])) - (q[4] * q[4])) - (q[5] * q[5]))
-    v1 = (((q[4] * q[6]) - (q[3] * q[5])) * 2.0)
+    v1 = (2.0 * ((q[4] * q[6]) - (q[3] * q[5])))
     v2 = (2.0 * ((q[5] * q[6]) + (q[3] * q[4])))
     v3 = (params[1] * params[1])
     v4 = (params[2] * params[2])
     v5 = (params[3] * params[3])
     v6 = (params[0] * params[1])
-    v7 = ((params[2] * v6) - params[7])
-    v8 = ((params[3] * v6) - params[9])
+    v7 = ((v6 * params[2]) - params[7])
+    v8 = ((v6 * params[3]) - params[9])
     v9 = (params[0] * params[2])
-    v10 = ((params[3] * v9) - params[8])
+    v10 = ((v9 * params[3]) - params[8])
     v11 = (params[0] * params[13])
     v12 = ((u[0] + (params[3] * u[4])) - (params[2] * u[5]))
     v13 = ((u[1] + (params[1] * u[5])) - (params[3] * u[3]))
     v14 = ((u[2] + (params[2] * u[3])) - (params[1] * u[4]))
-    v15 = (params[13] * v9)
+    v15 = (v9 * params[13])
     v16 = (params[0] * params[3])
-    v17 = (params[13] * v16)
-    v18 = (params[13] * v6)
+    v17 = (v16 * params[13])
+    v18 = (v6 * params[13])
     v19 = (params[11] * inputs[6])
     v20 = (params[12] * inputs[6])
     v21 = (params[10] * inputs[6])
     v22 = ((u[4] * v14) - (u[5] * v13))
     v23 = ((u[5] * v12) - (u[3] * v14))
     v24 = ((u[3] * v13) - (u[4] * v12))
-    v25 = ((u[5] * v8) + ((u[3] * (params[4] - (params[0] * (v4 + v5)))) + (u[4] * v7)))
-    v26 = ((u[5] * v10) + ((u[3] * v7) + (u[4] * (params[5] - (params[0] * (v3 + v5))))))
-    v27 = ((u[5] * (params[6] - (params[0] * (v3 + v4)))) + ((u[3] * v8) + (u[4] * v10)))
+    v25 = (((u[3] * (params[4] - (params[0] * (v4 + v5)))) + (u[4] * v7)) + (u[5] * v8))
+    v26 = (((u[3] * v7) + (u[4] * (params[5] - (params[0] * (v3 + v5))))) + (u[5] * v10))
+    v27 = (((u[3] * v8) + (u[4] * v10)) + (u[5] * (params[6] - (params[0] * (v3 + v4)))))
     out = [
-        (((v1 * v11) + (inputs[0] + (inputs[6] * inputs[7]))) - (params[0] * v22)),
-        (((v2 * v11) + (inputs[1] + (inputs[6] * inputs[8]))) - (params[0] * v23)),
-        (((v0 * v11) + (inputs[2] + (inputs[6] * inputs[9]))) - (params[0] * v24)),
-        ((((((v16 * v23) + ((u[5] * v26) + ((inputs[9] * v19) + (inputs[3] + (v0 * v15))))) - (v2 * v17)) - (inputs[8] * v20)) - (u[4] * v27)) - (v9 * v24)),
-        ((((((v6 * v24) + ((u[3] * v27) + ((inputs[7] * v20) + (inputs[4] + (v1 * v17))))) - (v0 * v18)) - (inputs[9] * v21)) - (u[5] * v25)) - (v16 * v22)),
-        ((((((v9 * v22) + ((u[4] * v25) + ((inputs[8] * v21) + (inputs[5] + (v2 * v18))))) - (v1 * v15)) - (inputs[7] * v19)) - (u[3] * v26)) - (v6 * v23)),
+        (((inputs[0] + (inputs[6] * inputs[7])) + (v11 * v1)) - (params[0] * v22)),
+        (((inputs[1] + (inputs[6] * inputs[8])) + (v11 * v2)) - (params[0] * v23)),
+        (((inputs[2] + (inputs[6] * inputs[9])) + (v11 * v0)) - (params[0] * v24)),
+        ((((((((inputs[3] + (v15 * v0)) + (v19 * inputs[9])) + (u[5] * v26)) + (v16 * v23)) - (v17 * v2)) - (v20 * inputs[8])) - (u[4] * v27)) - (v9 * v24)),
+        ((((((((inputs[4] + (v17 * v1)) + (v20 * inputs[7])) + (u[3] * v27)) + (v6 * v24)) - (v18 * v0)) - (v21 * inputs[9])) - (u[5] * v25)) - (v16 * v22)),
+        ((((((((inputs[5] + (v18 * v2)) + (v21 * inputs[8])) + (u[4] * v25)) + (v9 * v22)) - (v15 * v1)) - (v19 * inputs[7])) - (u[3] * v26)) - (v6 * v23)),
     ]
     return _vector(out)
 
 
 def qdot(t, q, u, params, specified, inputs):
     "Kinematic differential equations q̇ = W(q, t) u + w(q, t)."
-    v0 = (u[2] * 2.0)
-    v1 = (q[4] * q[6])
-    v2 = (q[3] * q[5])
-    v3 = (q[3] * q[3])
-    v4 = (q[5] * q[5])
-    v5 = (q[4] * q[4])
-    v6 = (q[6] * q[6])
-    v7 = (2.0 * u[1])
-    v8 = (q[4] * q[5])
-    v9 = (q[6] * q[3])
-    v10 = (q[6] * q[5])
-    v11 = (q[4] * q[3])
-    v12 = (2.0 * u[0])
-    v13 = (v3 - v5)
-    v14 = (v4 - v6)
+    v0 = (q[3] * q[3])
+    v1 = (q[4] * q[4])
+    v2 = (q[5] * q[5])
+    v3 = (q[6] * q[6])
+    v4 = (q[4] * q[5])
+    v5 = (q[3] * q[6])
+    v6 = (q[4] * q[6])
+    v7 = (q[3] * q[5])
+    v8 = (q[5] * q[6])
+    v9 = (q[3] * q[4])
     out = [
-        ((v7 * (v8 - v9)) + ((v0 * (v1 + v2)) + (u[0] * ((v3 - v4) + (v5 - v6))))),
-        ((u[1] * (v13 + v14)) + ((v0 * (v10 - v11)) + (v12 * (v8 + v9)))),
-        ((v7 * (v10 + v11)) + ((u[2] * (v13 - v14)) + (v12 * (v1 - v2)))),
-        (((q[5] * u[4]) + ((q[6] * u[5]) + (q[4] * u[3]))) * (-0.5)),
+        (((u[0] * (((v0 + v1) - v2) - v3)) + (u[1] * (2.0 * (v4 - v5)))) + (u[2] * (2.0 * (v6 + v7)))),
+        (((u[0] * (2.0 * (v4 + v5))) + (u[1] * (((v0 + v2) - v1) - v3))) + (u[2] * (2.0 * (v8 - v9)))),
+        (((u[0] * (2.0 * (v6 - v7))) + (u[1] * (2.0 * (v8 + v9)))) + (u[2] * (((v0 + v3) - v1) - v2))),
+        (-(0.5 * (((q[4] * u[3]) + (q[5] * u[4])) + (q[6] * u[5])))),
         (0.5 * (((q[3] * u[3]) + (q[5] * u[5])) - (q[6] * u[4]))),
         (0.5 * (((q[6] * u[3]) + (q[3] * u[4])) - (q[4] * u[5]))),
         (0.5 * (((q[4] * u[4]) + (q[3] * u[5])) - (q[5] * u[3]))),
@@ -179,63 +174,66 @@ def udot(t, q, u, params, specified, inputs):
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[4] - (params[0] * (v1 + v2)))
-    v4 = (params[0] * v1)
-    v5 = (params[0] * v2)
-    v6 = (params[1] * params[1])
-    v7 = (params[5] - (params[0] * (v2 + v6)))
-    v8 = (params[0] * params[1])
-    v9 = ((params[2] * v8) - params[7])
-    v10 = (1.0 / v3)
-    v11 = (v9 * v10)
-    v12 = (v7 - (v9 * v11))
-    v13 = (params[0] * v6)
-    v14 = (params[6] - (params[0] * (v1 + v6)))
-    v15 = ((params[3] * v8) - params[9])
-    v16 = (v10 * v15)
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = (params[5] - v8)
+    v14 = (v13 - (v12 * (v10 * v10)))
+    v15 = (params[0] * (v7 + v1))
+    v16 = ((v9 * params[3]) - params[9])
     v17 = (params[0] * params[2])
-    v18 = ((params[3] * v17) - params[8])
-    v19 = (v18 - (v11 * v15))
-    v20 = (1.0 / v12)
-    v21 = (v19 * v20)
-    v22 = ((v14 - (v15 * v16)) - (v19 * v21))
-    v23 = (2.0 * ((q[4] * q[6]) - (q[3] * q[5])))
-    v24 = (params[0] * params[13])
-    v25 = ((u[2] + (params[2] * u[3])) - (params[1] * u[4]))
-    v26 = ((u[1] + (params[1] * u[5])) - (params[3] * u[3]))
-    v27 = ((u[4] * v25) - (u[5] * v26))
-    v28 = (((inputs[6] * inputs[7]) + ((v23 * v24) + inputs[0])) - (params[0] * v27))
-    v29 = (1.0 / params[0])
-    v30 = ((v9 * u[4]) + ((v15 * u[5]) + (v3 * u[3])))
-    v31 = (inputs[6] * params[10])
-    v32 = (2.0 * ((q[6] * q[5]) + (q[4] * q[3])))
-    v33 = (v8 * params[13])
-    v34 = (v17 * params[13])
-    v35 = (inputs[6] * params[11])
-    v36 = ((v7 * u[4]) + ((v18 * u[5]) + (v9 * u[3])))
-    v37 = ((u[0] + (params[3] * u[4])) - (params[2] * u[5]))
-    v38 = ((u[5] * v37) - (u[3] * v25))
-    v39 = (((inputs[6] * inputs[8]) + ((v24 * v32) + inputs[1])) - (params[0] * v38))
-    v40 = (params[0] * params[3])
-    v41 = ((((q[3] * q[3]) + (q[6] * q[6])) - (q[4] * q[4])) - (q[5] * q[5]))
-    v42 = (params[13] * v40)
-    v43 = (inputs[6] * params[12])
-    v44 = ((v18 * u[4]) + ((v14 * u[5]) + (v15 * u[3])))
-    v45 = ((u[3] * v26) - (u[4] * v37))
-    v46 = (((inputs[6] * inputs[9]) + ((v24 * v41) + inputs[2])) - (params[0] * v45))
-    v47 = (((((((v34 * v41) + (inputs[3] + ((v35 * inputs[9]) + ((u[5] * v36) + ((params[3] * v39) + (v38 * v40)))))) - (v32 * v42)) - (inputs[8] * v43)) - (u[4] * v44)) - (v17 * v45)) - (params[2] * v46))
-    v48 = ((((((((v23 * v42) + (inputs[4] + ((inputs[7] * v43) + ((u[3] * v44) + ((params[1] * v46) + (v8 * v45)))))) - (v33 * v41)) - (v31 * inputs[9])) - (u[5] * v30)) - (v27 * v40)) - (params[3] * v28)) - (v11 * v47))
-    v49 = (((((((((v32 * v33) + (inputs[5] + ((inputs[8] * v31) + ((u[4] * v30) + ((params[2] * v28) + (v17 * v27)))))) - (v23 * v34)) - (inputs[7] * v35)) - (u[3] * v36)) - (v8 * v38)) - (params[1] * v39)) - (v16 * v47)) - (v21 * v48))
-    v50 = (v49 * (1.0 / v22))
-    v51 = ((v20 * v48) - (v21 * v50))
-    v52 = (((v10 * v47) - (v11 * v51)) - (v16 * v50))
+    v18 = (v12 * v10)
+    v19 = ((v17 * params[3]) - params[8])
+    v20 = (v19 - (v18 * v16))
+    v21 = (1.0 / v14)
+    v22 = (params[6] - v15)
+    v23 = ((v22 - (v12 * (v16 * v16))) - (v21 * (v20 * v20)))
+    v24 = ((((q[3] * q[3]) + (q[6] * q[6])) - (q[4] * q[4])) - (q[5] * q[5]))
+    v25 = (2.0 * ((q[4] * q[6]) - (q[3] * q[5])))
+    v26 = (2.0 * ((q[5] * q[6]) + (q[3] * q[4])))
+    v27 = (params[0] * params[13])
+    v28 = ((u[0] + (params[3] * u[4])) - (params[2] * u[5]))
+    v29 = ((u[1] + (params[1] * u[5])) - (params[3] * u[3]))
+    v30 = ((u[2] + (params[2] * u[3])) - (params[1] * u[4]))
+    v31 = (v17 * params[13])
+    v32 = (params[0] * params[3])
+    v33 = (v32 * params[13])
+    v34 = (v9 * params[13])
+    v35 = (params[11] * inputs[6])
+    v36 = (params[12] * inputs[6])
+    v37 = (params[10] * inputs[6])
+    v38 = ((u[4] * v30) - (u[5] * v29))
+    v39 = ((u[5] * v28) - (u[3] * v30))
+    v40 = ((u[3] * v29) - (u[4] * v28))
+    v41 = (((u[3] * v6) + (u[4] * v10)) + (u[5] * v16))
+    v42 = (((u[3] * v10) + (u[4] * v13)) + (u[5] * v19))
+    v43 = (((u[3] * v16) + (u[4] * v19)) + (u[5] * v22))
+    v44 = (((inputs[0] + (inputs[6] * inputs[7])) + (v27 * v25)) - (params[0] * v38))
+    v45 = (((inputs[1] + (inputs[6] * inputs[8])) + (v27 * v26)) - (params[0] * v39))
+    v46 = (((inputs[2] + (inputs[6] * inputs[9])) + (v27 * v24)) - (params[0] * v40))
+    v47 = ((((((((((inputs[3] + (v31 * v24)) + (v35 * inputs[9])) + (u[5] * v42)) + (v32 * v39)) + (params[3] * v45)) - (v33 * v26)) - (v36 * inputs[8])) - (u[4] * v43)) - (v17 * v40)) - (params[2] * v46))
+    v48 = (((((((((((inputs[4] + (v33 * v25)) + (v36 * inputs[7])) + (u[3] * v43)) + (v9 * v40)) + (params[1] * v46)) - (v34 * v24)) - (v37 * inputs[9])) - (u[5] * v41)) - (v32 * v38)) - (params[3] * v44)) - (v18 * v47))
+    v49 = (v12 * v16)
+    v50 = (v21 * v20)
+    v51 = ((((((((((((inputs[5] + (v34 * v26)) + (v37 * inputs[8])) + (u[4] * v41)) + (v17 * v38)) + (params[2] * v44)) - (v31 * v25)) - (v35 * inputs[7])) - (u[3] * v42)) - (v9 * v39)) - (params[1] * v45)) - (v49 * v47)) - (v50 * v48))
+    v52 = (1.0 / v23)
+    v53 = ((v21 * v48) - ((v50 * v52) * v51))
+    v54 = (((v12 * v47) - (v18 * v53)) - ((v49 * v52) * v51))
+    v55 = (1.0 / params[0])
     out = [
-        (((v28 * v29) + (params[2] * v50)) - (params[3] * v51)),
-        (((v29 * v39) + (params[3] * v52)) - (params[1] * v50)),
-        (((v29 * v46) + (params[1] * v51)) - (params[2] * v52)),
-        v52,
-        v51,
-        v50,
+        (((v55 * v44) + ((params[2] * v52) * v51)) - (params[3] * v53)),
+        (((v55 * v45) + (params[3] * v54)) - ((params[1] * v52) * v51)),
+        (((v55 * v46) + (params[1] * v53)) - (params[2] * v54)),
+        v54,
+        v53,
+        (v52 * v51),
     ]
     return _vector(out)
 
@@ -243,37 +241,38 @@ def udot(t, q, u, params, specified, inputs):
 def solve(m, f):
     "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = (1.0 / m[7])
-    v1 = (m[19] * v0)
-    v2 = (1.0 / m[14])
-    v3 = (m[20] * v2)
-    v4 = ((m[21] - (m[19] * v1)) - (m[20] * v3))
+    v1 = (1.0 / m[14])
+    v2 = ((m[21] - (v0 * (m[19] * m[19]))) - (v1 * (m[20] * m[20])))
+    v3 = (v1 * m[20])
+    v4 = (m[27] - (v3 * m[26]))
     v5 = (1.0 / m[0])
-    v6 = (m[24] * v5)
-    v7 = (v2 * m[26])
-    v8 = (m[27] - (v3 * m[26]))
-    v9 = (1.0 / v4)
-    v10 = (v8 * v9)
-    v11 = (((m[28] - (m[24] * v6)) - (m[26] * v7)) - (v8 * v10))
-    v12 = (v5 * m[30])
-    v13 = (v0 * m[31])
-    v14 = (m[33] - (v1 * m[31]))
-    v15 = (v9 * v14)
-    v16 = ((m[34] - (v6 * m[30])) - (v10 * v14))
-    v17 = (1.0 / v11)
-    v18 = (v16 * v17)
-    v19 = ((((m[35] - (m[30] * v12)) - (m[31] * v13)) - (v14 * v15)) - (v16 * v18))
-    v20 = ((f[3] - (v1 * f[1])) - (v3 * f[2]))
-    v21 = (((f[4] - (v6 * f[0])) - (v7 * f[2])) - (v10 * v20))
-    v22 = (((((f[5] - (v12 * f[0])) - (v13 * f[1])) - (v15 * v20)) - (v18 * v21)) * (1.0 / v19))
-    v23 = ((v17 * v21) - (v18 * v22))
-    v24 = (((v9 * v20) - (v10 * v23)) - (v15 * v22))
+    v6 = (1.0 / v2)
+    v7 = (((m[28] - (v5 * (m[24] * m[24]))) - (v1 * (m[26] * m[26]))) - (v6 * (v4 * v4)))
+    v8 = (v0 * m[19])
+    v9 = (m[33] - (v8 * m[31]))
+    v10 = (v5 * m[24])
+    v11 = (v6 * v4)
+    v12 = ((m[34] - (v10 * m[30])) - (v11 * v9))
+    v13 = (1.0 / v7)
+    v14 = ((((m[35] - (v5 * (m[30] * m[30]))) - (v0 * (m[31] * m[31]))) - (v6 * (v9 * v9))) - (v13 * (v12 * v12)))
+    v15 = ((f[3] - (v8 * f[1])) - (v3 * f[2]))
+    v16 = (v1 * m[26])
+    v17 = (((f[4] - (v10 * f[0])) - (v16 * f[2])) - (v11 * v15))
+    v18 = (v5 * m[30])
+    v19 = (v0 * m[31])
+    v20 = (v6 * v9)
+    v21 = (v13 * v12)
+    v22 = ((((f[5] - (v18 * f[0])) - (v19 * f[1])) - (v20 * v15)) - (v21 * v17))
+    v23 = (1.0 / v14)
+    v24 = ((v13 * v17) - ((v21 * v23) * v22))
+    v25 = (((v6 * v15) - (v11 * v24)) - ((v20 * v23) * v22))
     out = [
-        (((v5 * f[0]) - (v6 * v23)) - (v12 * v22)),
-        (((v0 * f[1]) - (v1 * v24)) - (v13 * v22)),
-        (((v2 * f[2]) - (v3 * v24)) - (v7 * v23)),
+        (((v5 * f[0]) - (v10 * v24)) - ((v18 * v23) * v22)),
+        (((v0 * f[1]) - (v8 * v25)) - ((v19 * v23) * v22)),
+        (((v1 * f[2]) - (v3 * v25)) - (v16 * v24)),
+        v25,
         v24,
-        v23,
-        v22,
+        (v23 * v22),
     ]
     return _vector(out)
 
@@ -283,66 +282,67 @@ def impulse_response(t, q, u, params, specified, inputs):
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[4] - (params[0] * (v1 + v2)))
-    v4 = (params[0] * v1)
-    v5 = (params[0] * v2)
-    v6 = (params[1] * params[1])
-    v7 = (params[5] - (params[0] * (v2 + v6)))
-    v8 = (params[0] * params[1])
-    v9 = ((params[2] * v8) - params[7])
-    v10 = (1.0 / v3)
-    v11 = (v9 * v10)
-    v12 = (v7 - (v9 * v11))
-    v13 = (params[0] * v6)
-    v14 = (params[6] - (params[0] * (v1 + v6)))
-    v15 = ((params[3] * v8) - params[9])
-    v16 = (v10 * v15)
-    v17 = (((params[2] * (params[0] * params[3])) - params[8]) - (v11 * v15))
-    v18 = (1.0 / v12)
-    v19 = (v17 * v18)
-    v20 = ((v14 - (v15 * v16)) - (v17 * v19))
-    v21 = (inputs[10] * (1.0 / params[0]))
-    v22 = (inputs[10] * ((inputs[9] * (params[11] - params[2])) + (inputs[8] * (params[3] - params[12]))))
-    v23 = ((inputs[10] * ((inputs[7] * (params[12] - params[3])) + (inputs[9] * (params[1] - params[10])))) - (v11 * v22))
-    v24 = ((((inputs[10] * ((inputs[8] * (params[10] - params[1])) + (inputs[7] * (params[2] - params[11])))) - (v16 * v22)) - (v19 * v23)) * (1.0 / v20))
-    v25 = ((v18 * v23) - (v19 * v24))
-    v26 = (((v10 * v22) - (v11 * v25)) - (v16 * v24))
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = ((params[5] - v8) - (v12 * (v10 * v10)))
+    v14 = (params[0] * (v7 + v1))
+    v15 = ((v9 * params[3]) - params[9])
+    v16 = (v12 * v10)
+    v17 = ((((params[0] * params[2]) * params[3]) - params[8]) - (v16 * v15))
+    v18 = (1.0 / v13)
+    v19 = (((params[6] - v14) - (v12 * (v15 * v15))) - (v18 * (v17 * v17)))
+    v20 = (((((params[11] * inputs[9]) * inputs[10]) + ((params[3] * inputs[8]) * inputs[10])) - ((params[12] * inputs[8]) * inputs[10])) - ((params[2] * inputs[9]) * inputs[10]))
+    v21 = ((((((params[12] * inputs[7]) * inputs[10]) + ((params[1] * inputs[9]) * inputs[10])) - ((params[10] * inputs[9]) * inputs[10])) - ((params[3] * inputs[7]) * inputs[10])) - (v16 * v20))
+    v22 = (v12 * v15)
+    v23 = (v18 * v17)
+    v24 = (((((((params[10] * inputs[8]) * inputs[10]) + ((params[2] * inputs[7]) * inputs[10])) - ((params[11] * inputs[7]) * inputs[10])) - ((params[1] * inputs[8]) * inputs[10])) - (v22 * v20)) - (v23 * v21))
+    v25 = (1.0 / v19)
+    v26 = ((v18 * v21) - ((v23 * v25) * v24))
+    v27 = (((v12 * v20) - (v16 * v26)) - ((v22 * v25) * v24))
+    v28 = (1.0 / params[0])
     out = [
-        (((v21 * inputs[7]) + (params[2] * v24)) - (params[3] * v25)),
-        (((v21 * inputs[8]) + (params[3] * v26)) - (params[1] * v24)),
-        (((v21 * inputs[9]) + (params[1] * v25)) - (params[2] * v26)),
+        ((((v28 * inputs[7]) * inputs[10]) + ((params[2] * v25) * v24)) - (params[3] * v26)),
+        ((((v28 * inputs[8]) * inputs[10]) + (params[3] * v27)) - ((params[1] * v25) * v24)),
+        ((((v28 * inputs[9]) * inputs[10]) + (params[1] * v26)) - (params[2] * v27)),
+        v27,
         v26,
-        v25,
-        v24,
+        (v25 * v24),
     ]
     return _vector(out)
 
 
 def mass_property_rates(t, q, u, params, specified, inputs):
     "Rates of the variable-mass bodies' mass properties (seed 001 eqs. 45–47): ṁ, the mass centre's velocity relative to the body, and the rates of the moments and products (∫xy dm) of inertia about the reference point, in the inertia's basis (names in the manifest group `mass_property_rates`)."
-    v0 = (inputs[6] * (1.0 / params[0]))
-    v1 = (params[11] * params[11])
-    v2 = (params[12] * params[12])
-    v3 = (params[10] * params[10])
-    v4 = (inputs[6] * params[10])
+    v0 = ((1.0 / params[0]) * inputs[6])
+    v1 = (params[10] * params[10])
+    v2 = (params[11] * params[11])
+    v3 = (params[12] * params[12])
     out = [
         inputs[6],
-        ((params[10] - params[1]) * v0),
+        (v0 * (params[10] - params[1])),
         (v0 * (params[11] - params[2])),
         (v0 * (params[12] - params[3])),
-        (inputs[6] * (v1 + v2)),
         (inputs[6] * (v2 + v3)),
         (inputs[6] * (v1 + v3)),
-        (params[11] * v4),
-        (params[12] * (inputs[6] * params[11])),
-        (params[12] * v4),
+        (inputs[6] * (v1 + v2)),
+        ((params[10] * params[11]) * inputs[6]),
+        ((params[11] * params[12]) * inputs[6]),
+        ((params[10] * params[12]) * inputs[6]),
     ]
     return _vector(out)
 
 
 def normalized_q(t, q, u, params, specified, inputs):
     "q with every quaternion (Euler parameters) divided by its norm, the other coordinates unchanged: renormalise the state with it after an integration step if the drift of the norm matters (the equations integrate ė = ½ e ⊗ ω without enforcing |e| = 1)."
-    v0 = ca.sqrt(((q[6] * q[6]) + ((q[5] * q[5]) + ((q[3] * q[3]) + (q[4] * q[4])))))
+    v0 = ca.sqrt(((((q[3] * q[3]) + (q[4] * q[4])) + (q[5] * q[5])) + (q[6] * q[6])))
     out = [
         q[0],
         q[1],
@@ -360,138 +360,138 @@ def jacobian_state(t, q, u, params, specified, inputs):
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[4] - (params[0] * (v1 + v2)))
-    v4 = (params[0] * v1)
-    v5 = (params[0] * v2)
-    v6 = (params[1] * params[1])
-    v7 = (params[5] - (params[0] * (v2 + v6)))
-    v8 = (params[0] * params[1])
-    v9 = ((params[2] * v8) - params[7])
-    v10 = (1.0 / v3)
-    v11 = (v9 * v10)
-    v12 = (v7 - (v9 * v11))
-    v13 = (params[0] * v6)
-    v14 = (params[6] - (params[0] * (v1 + v6)))
-    v15 = ((params[3] * v8) - params[9])
-    v16 = (v10 * v15)
-    v17 = ((params[2] * (params[0] * params[3])) - params[8])
-    v18 = (v17 - (v11 * v15))
-    v19 = (1.0 / v12)
-    v20 = (v18 * v19)
-    v21 = ((v14 - (v15 * v16)) - (v18 * v20))
-    v22 = (2.0 * (((q[3] * u[0]) + (q[5] * u[2])) - (q[6] * u[1])))
-    v23 = (2.0 * ((q[5] * u[1]) + ((u[2] * q[6]) + (u[0] * q[4]))))
-    v24 = (2.0 * (((u[1] * q[4]) + (q[3] * u[2])) - (u[0] * q[5])))
-    v25 = (2.0 * (((u[0] * q[6]) + (q[3] * u[1])) - (u[2] * q[4])))
-    v26 = (q[3] * q[3])
-    v27 = (q[5] * q[5])
-    v28 = (q[4] * q[4])
-    v29 = (q[6] * q[6])
-    v30 = (q[5] * q[4])
-    v31 = (q[3] * q[6])
-    v32 = (q[6] * q[4])
-    v33 = (q[3] * q[5])
-    v34 = (v26 - v28)
-    v35 = (v27 - v29)
-    v36 = (q[5] * q[6])
-    v37 = (q[3] * q[4])
-    v38 = (0.5 * u[3])
-    v39 = (-v38)
-    v40 = (0.5 * u[4])
-    v41 = (-v40)
-    v42 = (0.5 * u[5])
-    v43 = (-v42)
-    v44 = (q[4] * 0.5)
-    v45 = (-v44)
-    v46 = (q[5] * 0.5)
-    v47 = (-v46)
-    v48 = (q[6] * 0.5)
-    v49 = (-v48)
-    v50 = (q[3] * 0.5)
-    v51 = (2.0 * params[13])
-    v52 = (q[5] * v51)
-    v53 = (-v52)
-    v54 = (q[6] * v51)
-    v55 = (q[3] * v51)
-    v56 = (q[4] * v51)
-    v57 = (v9 * u[3])
-    v58 = (v7 * u[4])
-    v59 = (v17 * u[5])
-    v60 = (v9 * u[5])
-    v61 = (v15 * u[4])
-    v62 = (v60 - v61)
-    v63 = (v14 * u[5])
-    v64 = (v17 * u[4])
-    v65 = (v15 * u[3])
-    v66 = ((((2.0 * v65) + (v63 + v64)) - (v3 * u[5])) - (v11 * v62))
-    v67 = ((((((v3 * u[4]) - (2.0 * v57)) - v58) - v59) - (v16 * v62)) - (v20 * v66))
-    v68 = (1.0 / v21)
-    v69 = (params[2] * v68)
-    v70 = (params[2] * u[4])
-    v71 = (params[3] * u[5])
-    v72 = (v20 * v68)
-    v73 = ((v19 * v66) - (v67 * v72))
-    v74 = (v9 * u[4])
-    v75 = (v3 * u[3])
-    v76 = (v15 * u[5])
-    v77 = ((((v7 * u[5]) - v65) - v63) - (2.0 * v64))
-    v78 = (v17 * u[3])
-    v79 = ((v78 - v60) - (v11 * v77))
-    v80 = ((((v76 + ((2.0 * v74) + v75)) - (v7 * u[3])) - (v16 * v77)) - (v20 * v79))
-    v81 = (params[1] * u[4])
-    v82 = (params[2] * u[3])
-    v83 = ((v19 * v79) - (v72 * v80))
-    v84 = (params[1] * u[5])
-    v85 = ((v58 + (v57 + (2.0 * v59))) - (v14 * u[4]))
-    v86 = (((((v14 * u[3]) - v75) - v74) - (v11 * v85)) - (2.0 * v76))
-    v87 = (((v61 - v78) - (v16 * v85)) - (v20 * v86))
-    v88 = (params[3] * u[3])
-    v89 = ((v19 * v86) - (v72 * v87))
-    v90 = (v16 * v68)
-    v91 = (((v10 * v62) - (v11 * v73)) - (v67 * v90))
-    v92 = (params[1] * v68)
-    v93 = (((v10 * v77) - (v11 * v83)) - (v80 * v90))
-    v94 = (params[1] * u[3])
-    v95 = (((v10 * v85) - (v11 * v89)) - (v87 * v90))
-    v96 = (params[2] * u[5])
-    v97 = (params[3] * u[4])
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = (params[5] - v8)
+    v14 = (v13 - (v12 * (v10 * v10)))
+    v15 = (params[0] * (v7 + v1))
+    v16 = ((v9 * params[3]) - params[9])
+    v17 = (v12 * v10)
+    v18 = (((params[0] * params[2]) * params[3]) - params[8])
+    v19 = (v18 - (v17 * v16))
+    v20 = (1.0 / v14)
+    v21 = (params[6] - v15)
+    v22 = ((v21 - (v12 * (v16 * v16))) - (v20 * (v19 * v19)))
+    v23 = (q[3] * q[3])
+    v24 = (q[4] * q[4])
+    v25 = (q[5] * q[5])
+    v26 = (q[6] * q[6])
+    v27 = (q[4] * q[5])
+    v28 = (q[3] * q[6])
+    v29 = (q[4] * q[6])
+    v30 = (q[3] * q[5])
+    v31 = (q[5] * q[6])
+    v32 = (q[3] * q[4])
+    v33 = (params[3] * u[4])
+    v34 = (params[2] * u[5])
+    v35 = (params[1] * u[5])
+    v36 = (params[3] * u[3])
+    v37 = (params[2] * u[3])
+    v38 = (params[1] * u[4])
+    v39 = (u[3] * v6)
+    v40 = (u[4] * v10)
+    v41 = (u[5] * v16)
+    v42 = (u[3] * v10)
+    v43 = (u[4] * v13)
+    v44 = (u[5] * v18)
+    v45 = (u[3] * v16)
+    v46 = (u[4] * v18)
+    v47 = (u[5] * v21)
+    v48 = (2.0 * (params[13] * q[3]))
+    v49 = (2.0 * (params[13] * q[4]))
+    v50 = (2.0 * (params[13] * q[5]))
+    v51 = (-v50)
+    v52 = (2.0 * (params[13] * q[6]))
+    v53 = (params[2] * u[4])
+    v54 = (params[3] * u[5])
+    v55 = (u[4] * v16)
+    v56 = (u[5] * v10)
+    v57 = (v56 - v55)
+    v58 = (((((2.0 * v45) + v46) + v47) - (u[5] * v6)) - (v17 * v57))
+    v59 = (v12 * v16)
+    v60 = (v20 * v19)
+    v61 = ((((((u[4] * v6) - (2.0 * v42)) - v43) - v44) - (v59 * v57)) - (v60 * v58))
+    v62 = (1.0 / v22)
+    v63 = (v60 * v62)
+    v64 = ((v20 * v58) - (v63 * v61))
+    v65 = (v59 * v62)
+    v66 = (((v12 * v57) - (v17 * v64)) - (v65 * v61))
+    v67 = (params[1] * v62)
+    v68 = (params[2] * v62)
+    v69 = (params[1] * u[3])
+    v70 = (u[3] * v18)
+    v71 = ((((u[5] * v13) - v45) - v47) - (2.0 * v46))
+    v72 = ((v70 - v56) - (v17 * v71))
+    v73 = (((((v39 + v41) + (2.0 * v40)) - (u[3] * v13)) - (v59 * v71)) - (v60 * v72))
+    v74 = ((v20 * v72) - (v63 * v73))
+    v75 = (((v12 * v71) - (v17 * v74)) - (v65 * v73))
+    v76 = (((v42 + v43) + (2.0 * v44)) - (u[4] * v21))
+    v77 = (((((u[3] * v21) - v39) - v40) - (v17 * v76)) - (2.0 * v41))
+    v78 = (((v55 - v70) - (v59 * v76)) - (v60 * v77))
+    v79 = ((v20 * v77) - (v63 * v78))
+    v80 = (((v12 * v76) - (v17 * v79)) - (v65 * v78))
+    v81 = (2.0 * (((q[3] * u[0]) + (q[5] * u[2])) - (q[6] * u[1])))
+    v82 = (2.0 * (((q[4] * u[0]) + (q[5] * u[1])) + (q[6] * u[2])))
+    v83 = (2.0 * (((q[4] * u[1]) + (q[3] * u[2])) - (q[5] * u[0])))
+    v84 = (2.0 * (((q[6] * u[0]) + (q[3] * u[1])) - (q[4] * u[2])))
+    v85 = (0.5 * u[3])
+    v86 = (-v85)
+    v87 = (0.5 * u[4])
+    v88 = (-v87)
+    v89 = (0.5 * u[5])
+    v90 = (-v89)
+    v91 = (0.5 * q[4])
+    v92 = (-v91)
+    v93 = (0.5 * q[5])
+    v94 = (-v93)
+    v95 = (0.5 * q[6])
+    v96 = (-v95)
+    v97 = (0.5 * q[3])
     out = [
         0.0,
         0.0,
         0.0,
-        v22,
-        v23,
-        v24,
-        (-v25),
-        ((v26 - v27) + (v28 - v29)),
-        (2.0 * (v30 - v31)),
-        (2.0 * (v32 + v33)),
+        v81,
+        v82,
+        v83,
+        (-v84),
+        (((v23 + v24) - v25) - v26),
+        (2.0 * (v27 - v28)),
+        (2.0 * (v29 + v30)),
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        v25,
-        (-v24),
-        v23,
-        v22,
-        (2.0 * (v30 + v31)),
-        (v34 + v35),
-        (2.0 * (v36 - v37)),
+        v84,
+        (-v83),
+        v82,
+        v81,
+        (2.0 * (v27 + v28)),
+        (((v23 + v25) - v24) - v26),
+        (2.0 * (v31 - v32)),
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        v24,
-        v25,
-        (-v22),
-        v23,
-        (2.0 * (v32 - v33)),
-        (2.0 * (v36 + v37)),
-        (v34 - v35),
+        v83,
+        v84,
+        (-v81),
+        v82,
+        (2.0 * (v29 - v30)),
+        (2.0 * (v31 + v32)),
+        (((v23 + v26) - v24) - v25),
         0.0,
         0.0,
         0.0,
@@ -499,93 +499,93 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v39,
-        v41,
-        v43,
+        v86,
+        v88,
+        v90,
         0.0,
         0.0,
         0.0,
-        v45,
-        v47,
+        v92,
+        v94,
+        v96,
+        0.0,
+        0.0,
+        0.0,
+        v85,
+        0.0,
+        v89,
+        v88,
+        0.0,
+        0.0,
+        0.0,
+        v97,
+        v96,
+        v93,
+        0.0,
+        0.0,
+        0.0,
+        v87,
+        v90,
+        0.0,
+        v85,
+        0.0,
+        0.0,
+        0.0,
+        v95,
+        v97,
+        v92,
+        0.0,
+        0.0,
+        0.0,
+        v89,
+        v87,
+        v86,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v94,
+        v91,
+        v97,
+        0.0,
+        0.0,
+        0.0,
+        v51,
+        v52,
+        (-v48),
         v49,
         0.0,
+        u[5],
+        (-u[4]),
+        ((((v68 * v61) - v53) - v54) - (params[3] * v64)),
+        (((((v68 * v73) + (2.0 * v38)) - u[2]) - v37) - (params[3] * v74)),
+        ((((u[1] + (v68 * v78)) + (2.0 * v35)) - v36) - (params[3] * v79)),
         0.0,
         0.0,
-        v38,
         0.0,
-        v42,
-        v41,
-        0.0,
-        0.0,
-        0.0,
+        v49,
+        v48,
+        v52,
         v50,
-        v49,
-        v46,
+        (-u[5]),
         0.0,
-        0.0,
-        0.0,
-        v40,
-        v43,
-        0.0,
-        v38,
+        u[3],
+        ((((u[2] + (params[3] * v66)) + (2.0 * v37)) - v38) - (v67 * v61)),
+        ((((params[3] * v75) - v54) - v69) - (v67 * v73)),
+        (((((params[3] * v80) + (2.0 * v34)) - u[0]) - v33) - (v67 * v78)),
         0.0,
         0.0,
         0.0,
         v48,
-        v50,
-        v45,
-        0.0,
-        0.0,
-        0.0,
-        v42,
-        v40,
-        v39,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        v47,
-        v44,
-        v50,
-        0.0,
-        0.0,
-        0.0,
-        v53,
-        v54,
-        (-v55),
-        v56,
-        0.0,
-        u[5],
-        (-u[4]),
-        ((((v67 * v69) - v70) - v71) - (params[3] * v73)),
-        (((((v69 * v80) + (2.0 * v81)) - u[2]) - v82) - (params[3] * v83)),
-        ((((v69 * v87) + (u[1] + (2.0 * v84))) - v88) - (params[3] * v89)),
-        0.0,
-        0.0,
-        0.0,
-        v56,
-        v55,
-        v54,
+        (-v49),
+        v51,
         v52,
-        (-u[5]),
-        0.0,
-        u[3],
-        ((((params[3] * v91) + (u[2] + (2.0 * v82))) - v81) - (v67 * v92)),
-        ((((params[3] * v93) - v71) - v94) - (v80 * v92)),
-        (((((params[3] * v95) + (2.0 * v96)) - u[0]) - v97) - (v87 * v92)),
-        0.0,
-        0.0,
-        0.0,
-        v55,
-        (-v56),
-        v53,
-        v54,
         u[4],
         (-u[3]),
         0.0,
-        (((((params[1] * v73) + (2.0 * v88)) - u[1]) - v84) - (params[2] * v91)),
-        ((((params[1] * v83) + (u[0] + (2.0 * v97))) - v96) - (params[2] * v93)),
-        ((((params[1] * v89) - v70) - v94) - (params[2] * v95)),
+        (((((params[1] * v64) + (2.0 * v36)) - u[1]) - v35) - (params[2] * v66)),
+        ((((u[0] + (params[1] * v74)) + (2.0 * v33)) - v34) - (params[2] * v75)),
+        ((((params[1] * v79) - v53) - v69) - (params[2] * v80)),
         0.0,
         0.0,
         0.0,
@@ -596,9 +596,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v91,
-        v93,
-        v95,
+        v66,
+        v75,
+        v80,
         0.0,
         0.0,
         0.0,
@@ -609,9 +609,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        v73,
-        v83,
-        v89,
+        v64,
+        v74,
+        v79,
         0.0,
         0.0,
         0.0,
@@ -622,9 +622,9 @@ def jacobian_state(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        (v67 * v68),
-        (v68 * v80),
-        (v68 * v87),
+        (v62 * v61),
+        (v62 * v73),
+        (v62 * v78),
     ]
     return _matrix(out, 13, 13)
 
@@ -634,107 +634,106 @@ def jacobian_state_q(t, q, u, params, specified, inputs):
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[4] - (params[0] * (v1 + v2)))
-    v4 = (params[0] * v1)
-    v5 = (params[0] * v2)
-    v6 = (params[1] * params[1])
-    v7 = (params[5] - (params[0] * (v2 + v6)))
-    v8 = (params[0] * params[1])
-    v9 = ((params[2] * v8) - params[7])
-    v10 = (1.0 / v3)
-    v11 = (v9 * v10)
-    v12 = (v7 - (v9 * v11))
-    v13 = (params[0] * v6)
-    v14 = (params[6] - (params[0] * (v1 + v6)))
-    v15 = ((params[3] * v8) - params[9])
-    v16 = (((params[2] * (params[0] * params[3])) - params[8]) - (v11 * v15))
-    v17 = (2.0 * (((q[3] * u[0]) + (q[5] * u[2])) - (q[6] * u[1])))
-    v18 = (2.0 * ((q[5] * u[1]) + ((u[2] * q[6]) + (u[0] * q[4]))))
-    v19 = (2.0 * (((u[1] * q[4]) + (q[3] * u[2])) - (u[0] * q[5])))
-    v20 = (2.0 * (((u[0] * q[6]) + (q[3] * u[1])) - (u[2] * q[4])))
-    v21 = (0.5 * u[3])
-    v22 = (-v21)
-    v23 = (0.5 * u[4])
-    v24 = (-v23)
-    v25 = (0.5 * u[5])
-    v26 = (-v25)
-    v27 = (2.0 * params[13])
-    v28 = (q[5] * v27)
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = ((params[5] - v8) - (v12 * (v10 * v10)))
+    v14 = (params[0] * (v7 + v1))
+    v15 = ((v9 * params[3]) - params[9])
+    v16 = ((((params[0] * params[2]) * params[3]) - params[8]) - ((v12 * v10) * v15))
+    v17 = (2.0 * (params[13] * q[3]))
+    v18 = (2.0 * (params[13] * q[4]))
+    v19 = (2.0 * (params[13] * q[5]))
+    v20 = (-v19)
+    v21 = (2.0 * (params[13] * q[6]))
+    v22 = (2.0 * (((q[3] * u[0]) + (q[5] * u[2])) - (q[6] * u[1])))
+    v23 = (2.0 * (((q[4] * u[0]) + (q[5] * u[1])) + (q[6] * u[2])))
+    v24 = (2.0 * (((q[4] * u[1]) + (q[3] * u[2])) - (q[5] * u[0])))
+    v25 = (2.0 * (((q[6] * u[0]) + (q[3] * u[1])) - (q[4] * u[2])))
+    v26 = (0.5 * u[3])
+    v27 = (-v26)
+    v28 = (0.5 * u[4])
     v29 = (-v28)
-    v30 = (q[6] * v27)
-    v31 = (q[3] * v27)
-    v32 = (q[4] * v27)
+    v30 = (0.5 * u[5])
+    v31 = (-v30)
     out = [
         0.0,
         0.0,
         0.0,
-        v17,
-        v18,
-        v19,
-        (-v20),
+        v22,
+        v23,
+        v24,
+        (-v25),
+        0.0,
+        0.0,
+        0.0,
+        v25,
+        (-v24),
+        v23,
+        v22,
+        0.0,
+        0.0,
+        0.0,
+        v24,
+        v25,
+        (-v22),
+        v23,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v27,
+        v29,
+        v31,
+        0.0,
+        0.0,
+        0.0,
+        v26,
+        0.0,
+        v30,
+        v29,
+        0.0,
+        0.0,
+        0.0,
+        v28,
+        v31,
+        0.0,
+        v26,
+        0.0,
+        0.0,
+        0.0,
+        v30,
+        v28,
+        v27,
+        0.0,
         0.0,
         0.0,
         0.0,
         v20,
-        (-v19),
-        v18,
-        v17,
-        0.0,
-        0.0,
-        0.0,
-        v19,
-        v20,
+        v21,
         (-v17),
         v18,
         0.0,
         0.0,
         0.0,
-        0.0,
-        v22,
-        v24,
-        v26,
-        0.0,
-        0.0,
-        0.0,
+        v18,
+        v17,
         v21,
-        0.0,
-        v25,
-        v24,
+        v19,
         0.0,
         0.0,
         0.0,
-        v23,
-        v26,
-        0.0,
+        v17,
+        (-v18),
+        v20,
         v21,
-        0.0,
-        0.0,
-        0.0,
-        v25,
-        v23,
-        v22,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        v29,
-        v30,
-        (-v31),
-        v32,
-        0.0,
-        0.0,
-        0.0,
-        v32,
-        v31,
-        v30,
-        v28,
-        0.0,
-        0.0,
-        0.0,
-        v31,
-        (-v32),
-        v29,
-        v30,
         0.0,
         0.0,
         0.0,
@@ -765,164 +764,165 @@ def jacobian_state_u(t, q, u, params, specified, inputs):
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[4] - (params[0] * (v1 + v2)))
-    v4 = (params[0] * v1)
-    v5 = (params[0] * v2)
-    v6 = (params[1] * params[1])
-    v7 = (params[5] - (params[0] * (v2 + v6)))
-    v8 = (params[0] * params[1])
-    v9 = ((params[2] * v8) - params[7])
-    v10 = (1.0 / v3)
-    v11 = (v9 * v10)
-    v12 = (v7 - (v9 * v11))
-    v13 = (params[0] * v6)
-    v14 = (params[6] - (params[0] * (v1 + v6)))
-    v15 = ((params[3] * v8) - params[9])
-    v16 = (v10 * v15)
-    v17 = ((params[2] * (params[0] * params[3])) - params[8])
-    v18 = (v17 - (v11 * v15))
-    v19 = (1.0 / v12)
-    v20 = (v18 * v19)
-    v21 = ((v14 - (v15 * v16)) - (v18 * v20))
-    v22 = (q[3] * q[3])
-    v23 = (q[5] * q[5])
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = (params[5] - v8)
+    v14 = (v13 - (v12 * (v10 * v10)))
+    v15 = (params[0] * (v7 + v1))
+    v16 = ((v9 * params[3]) - params[9])
+    v17 = (v12 * v10)
+    v18 = (((params[0] * params[2]) * params[3]) - params[8])
+    v19 = (v18 - (v17 * v16))
+    v20 = (1.0 / v14)
+    v21 = (params[6] - v15)
+    v22 = ((v21 - (v12 * (v16 * v16))) - (v20 * (v19 * v19)))
+    v23 = (q[3] * q[3])
     v24 = (q[4] * q[4])
-    v25 = (q[6] * q[6])
-    v26 = (q[5] * q[4])
-    v27 = (q[3] * q[6])
-    v28 = (q[4] * q[6])
-    v29 = (q[3] * q[5])
-    v30 = (v22 - v24)
-    v31 = (v23 - v25)
-    v32 = (q[5] * q[6])
-    v33 = (q[3] * q[4])
-    v34 = (q[4] * 0.5)
-    v35 = (-v34)
-    v36 = (q[5] * 0.5)
-    v37 = (-v36)
-    v38 = (q[6] * 0.5)
-    v39 = (-v38)
-    v40 = (q[3] * 0.5)
-    v41 = (v9 * u[3])
-    v42 = (v7 * u[4])
-    v43 = (v17 * u[5])
-    v44 = (v9 * u[5])
-    v45 = (v15 * u[4])
-    v46 = (v44 - v45)
-    v47 = (v14 * u[5])
-    v48 = (v17 * u[4])
-    v49 = (v15 * u[3])
-    v50 = ((((2.0 * v49) + (v47 + v48)) - (v3 * u[5])) - (v11 * v46))
-    v51 = ((((((v3 * u[4]) - (2.0 * v41)) - v42) - v43) - (v16 * v46)) - (v20 * v50))
-    v52 = (1.0 / v21)
-    v53 = (params[2] * v52)
-    v54 = (params[2] * u[4])
-    v55 = (params[3] * u[5])
-    v56 = (v20 * v52)
-    v57 = ((v19 * v50) - (v51 * v56))
-    v58 = (v9 * u[4])
-    v59 = (v3 * u[3])
-    v60 = (v15 * u[5])
-    v61 = ((((v7 * u[5]) - v49) - v47) - (2.0 * v48))
-    v62 = (v17 * u[3])
-    v63 = ((v62 - v44) - (v11 * v61))
-    v64 = ((((v60 + ((2.0 * v58) + v59)) - (v7 * u[3])) - (v16 * v61)) - (v20 * v63))
-    v65 = (params[1] * u[4])
-    v66 = (params[2] * u[3])
-    v67 = ((v19 * v63) - (v56 * v64))
-    v68 = (params[1] * u[5])
-    v69 = ((v42 + (v41 + (2.0 * v43))) - (v14 * u[4]))
-    v70 = (((((v14 * u[3]) - v59) - v58) - (v11 * v69)) - (2.0 * v60))
-    v71 = (((v45 - v62) - (v16 * v69)) - (v20 * v70))
-    v72 = (params[3] * u[3])
-    v73 = ((v19 * v70) - (v56 * v71))
-    v74 = (v16 * v52)
-    v75 = (((v10 * v46) - (v11 * v57)) - (v51 * v74))
-    v76 = (params[1] * v52)
-    v77 = (((v10 * v61) - (v11 * v67)) - (v64 * v74))
-    v78 = (params[1] * u[3])
-    v79 = (((v10 * v69) - (v11 * v73)) - (v71 * v74))
-    v80 = (params[2] * u[5])
-    v81 = (params[3] * u[4])
+    v25 = (q[5] * q[5])
+    v26 = (q[6] * q[6])
+    v27 = (q[4] * q[5])
+    v28 = (q[3] * q[6])
+    v29 = (q[4] * q[6])
+    v30 = (q[3] * q[5])
+    v31 = (q[5] * q[6])
+    v32 = (q[3] * q[4])
+    v33 = (params[3] * u[4])
+    v34 = (params[2] * u[5])
+    v35 = (params[1] * u[5])
+    v36 = (params[3] * u[3])
+    v37 = (params[2] * u[3])
+    v38 = (params[1] * u[4])
+    v39 = (u[3] * v6)
+    v40 = (u[4] * v10)
+    v41 = (u[5] * v16)
+    v42 = (u[3] * v10)
+    v43 = (u[4] * v13)
+    v44 = (u[5] * v18)
+    v45 = (u[3] * v16)
+    v46 = (u[4] * v18)
+    v47 = (u[5] * v21)
+    v48 = (params[2] * u[4])
+    v49 = (params[3] * u[5])
+    v50 = (u[4] * v16)
+    v51 = (u[5] * v10)
+    v52 = (v51 - v50)
+    v53 = (((((2.0 * v45) + v46) + v47) - (u[5] * v6)) - (v17 * v52))
+    v54 = (v12 * v16)
+    v55 = (v20 * v19)
+    v56 = ((((((u[4] * v6) - (2.0 * v42)) - v43) - v44) - (v54 * v52)) - (v55 * v53))
+    v57 = (1.0 / v22)
+    v58 = (v55 * v57)
+    v59 = ((v20 * v53) - (v58 * v56))
+    v60 = (v54 * v57)
+    v61 = (((v12 * v52) - (v17 * v59)) - (v60 * v56))
+    v62 = (params[1] * v57)
+    v63 = (params[2] * v57)
+    v64 = (params[1] * u[3])
+    v65 = (u[3] * v18)
+    v66 = ((((u[5] * v13) - v45) - v47) - (2.0 * v46))
+    v67 = ((v65 - v51) - (v17 * v66))
+    v68 = (((((v39 + v41) + (2.0 * v40)) - (u[3] * v13)) - (v54 * v66)) - (v55 * v67))
+    v69 = ((v20 * v67) - (v58 * v68))
+    v70 = (((v12 * v66) - (v17 * v69)) - (v60 * v68))
+    v71 = (((v42 + v43) + (2.0 * v44)) - (u[4] * v21))
+    v72 = (((((u[3] * v21) - v39) - v40) - (v17 * v71)) - (2.0 * v41))
+    v73 = (((v50 - v65) - (v54 * v71)) - (v55 * v72))
+    v74 = ((v20 * v72) - (v58 * v73))
+    v75 = (((v12 * v71) - (v17 * v74)) - (v60 * v73))
+    v76 = (0.5 * q[4])
+    v77 = (-v76)
+    v78 = (0.5 * q[5])
+    v79 = (-v78)
+    v80 = (0.5 * q[6])
+    v81 = (-v80)
+    v82 = (0.5 * q[3])
     out = [
-        ((v22 - v23) + (v24 - v25)),
-        (2.0 * (v26 - v27)),
-        (2.0 * (v28 + v29)),
+        (((v23 + v24) - v25) - v26),
+        (2.0 * (v27 - v28)),
+        (2.0 * (v29 + v30)),
         0.0,
         0.0,
         0.0,
-        (2.0 * (v26 + v27)),
-        (v30 + v31),
-        (2.0 * (v32 - v33)),
+        (2.0 * (v27 + v28)),
+        (((v23 + v25) - v24) - v26),
+        (2.0 * (v31 - v32)),
         0.0,
         0.0,
         0.0,
-        (2.0 * (v28 - v29)),
-        (2.0 * (v32 + v33)),
-        (v30 - v31),
+        (2.0 * (v29 - v30)),
+        (2.0 * (v31 + v32)),
+        (((v23 + v26) - v24) - v25),
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        v35,
-        v37,
-        v39,
+        v77,
+        v79,
+        v81,
         0.0,
         0.0,
         0.0,
-        v40,
-        v39,
-        v36,
+        v82,
+        v81,
+        v78,
         0.0,
         0.0,
         0.0,
-        v38,
-        v40,
-        v35,
+        v80,
+        v82,
+        v77,
         0.0,
         0.0,
         0.0,
-        v37,
-        v34,
-        v40,
+        v79,
+        v76,
+        v82,
         0.0,
         u[5],
         (-u[4]),
-        ((((v51 * v53) - v54) - v55) - (params[3] * v57)),
-        (((((v53 * v64) + (2.0 * v65)) - u[2]) - v66) - (params[3] * v67)),
-        ((((v53 * v71) + ((2.0 * v68) + u[1])) - v72) - (params[3] * v73)),
+        ((((v63 * v56) - v48) - v49) - (params[3] * v59)),
+        (((((v63 * v68) + (2.0 * v38)) - u[2]) - v37) - (params[3] * v69)),
+        ((((u[1] + (v63 * v73)) + (2.0 * v35)) - v36) - (params[3] * v74)),
         (-u[5]),
         0.0,
         u[3],
-        ((((params[3] * v75) + (u[2] + (2.0 * v66))) - v65) - (v51 * v76)),
-        ((((params[3] * v77) - v55) - v78) - (v64 * v76)),
-        (((((params[3] * v79) + (2.0 * v80)) - u[0]) - v81) - (v71 * v76)),
+        ((((u[2] + (params[3] * v61)) + (2.0 * v37)) - v38) - (v62 * v56)),
+        ((((params[3] * v70) - v49) - v64) - (v62 * v68)),
+        (((((params[3] * v75) + (2.0 * v34)) - u[0]) - v33) - (v62 * v73)),
         u[4],
         (-u[3]),
         0.0,
-        (((((params[1] * v57) + (2.0 * v72)) - u[1]) - v68) - (params[2] * v75)),
-        ((((params[1] * v67) + (u[0] + (2.0 * v81))) - v80) - (params[2] * v77)),
-        ((((params[1] * v73) - v54) - v78) - (params[2] * v79)),
+        (((((params[1] * v59) + (2.0 * v36)) - u[1]) - v35) - (params[2] * v61)),
+        ((((u[0] + (params[1] * v69)) + (2.0 * v33)) - v34) - (params[2] * v70)),
+        ((((params[1] * v74) - v48) - v64) - (params[2] * v75)),
         0.0,
         0.0,
         0.0,
+        v61,
+        v70,
         v75,
-        v77,
-        v79,
         0.0,
         0.0,
         0.0,
-        v57,
-        v67,
-        v73,
+        v59,
+        v69,
+        v74,
         0.0,
         0.0,
         0.0,
-        (v51 * v52),
-        (v52 * v64),
-        (v52 * v71),
+        (v57 * v56),
+        (v57 * v68),
+        (v57 * v73),
     ]
     return _matrix(out, 13, 6)
 
@@ -932,78 +932,82 @@ def jacobian_inputs(t, q, u, params, specified, inputs):
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (params[2] * params[2])
     v2 = (params[3] * params[3])
-    v3 = (params[4] - (params[0] * (v1 + v2)))
-    v4 = (params[0] * v1)
-    v5 = (params[0] * v2)
-    v6 = (params[1] * params[1])
-    v7 = (params[5] - (params[0] * (v2 + v6)))
-    v8 = (params[0] * params[1])
-    v9 = ((params[2] * v8) - params[7])
-    v10 = (1.0 / v3)
-    v11 = (v9 * v10)
-    v12 = (v7 - (v9 * v11))
-    v13 = (params[0] * v6)
-    v14 = (params[6] - (params[0] * (v1 + v6)))
-    v15 = ((params[3] * v8) - params[9])
-    v16 = (v10 * v15)
-    v17 = (1.0 / v12)
-    v18 = (((params[2] * (params[0] * params[3])) - params[8]) - (v11 * v15))
-    v19 = (v17 * (v18 * v18))
-    v20 = ((v14 - (v15 * v16)) - v19)
+    v3 = (params[0] * (v1 + v2))
+    v4 = (params[0] * v2)
+    v5 = (params[0] * v1)
+    v6 = (params[4] - v3)
+    v7 = (params[1] * params[1])
+    v8 = (params[0] * (v7 + v2))
+    v9 = (params[0] * params[1])
+    v10 = ((v9 * params[2]) - params[7])
+    v11 = (params[0] * v7)
+    v12 = (1.0 / v6)
+    v13 = ((params[5] - v8) - (v12 * (v10 * v10)))
+    v14 = (params[0] * (v7 + v1))
+    v15 = ((v9 * params[3]) - params[9])
+    v16 = (v12 * v10)
+    v17 = ((((params[0] * params[2]) * params[3]) - params[8]) - (v16 * v15))
+    v18 = (1.0 / v13)
+    v19 = (v17 * v17)
+    v20 = (((params[6] - v14) - (v12 * (v15 * v15))) - (v18 * v19))
     v21 = (1.0 / params[0])
-    v22 = (params[3] * v17)
-    v23 = (v18 * v22)
-    v24 = (params[2] + v23)
-    v25 = (1.0 / v20)
-    v26 = (params[2] * v25)
-    v27 = (v17 * v18)
-    v28 = (v25 * v27)
-    v29 = ((-(v24 * v28)) - v22)
-    v30 = (params[3] * v10)
-    v31 = (v30 * (v9 * v17))
-    v32 = (((v18 * v31) - params[1]) - (v15 * v30))
-    v33 = ((-(v28 * v32)) - v31)
-    v34 = (params[2] * v10)
-    v35 = (params[1] + (v9 * v34))
-    v36 = ((v15 * v34) - (v27 * v35))
-    v37 = ((v17 * v35) - (v28 * v36))
-    v38 = (v11 * v17)
-    v39 = (v18 * v38)
-    v40 = (v39 - v16)
-    v41 = ((-(v28 * v40)) - v38)
-    v42 = (v17 + (v19 * (v17 * v25)))
-    v43 = ((inputs[9] * (params[11] - params[2])) + (inputs[8] * (params[3] - params[12])))
-    v44 = (((inputs[7] * (params[12] - params[3])) + (inputs[9] * (params[1] - params[10]))) - (v11 * v43))
-    v45 = ((((inputs[8] * (params[10] - params[1])) + (inputs[7] * (params[2] - params[11]))) - (v16 * v43)) - (v27 * v44))
-    v46 = ((v17 * v44) - (v28 * v45))
-    v47 = (v21 * inputs[6])
-    v48 = ((params[11] * inputs[6]) - (params[2] * inputs[6]))
-    v49 = (params[12] * inputs[6])
-    v50 = (params[3] * inputs[6])
-    v51 = (v49 - v50)
-    v52 = ((-v48) - (v27 * v51))
-    v53 = ((v17 * v51) - (v28 * v52))
-    v54 = (v50 - v49)
-    v55 = ((params[10] * inputs[6]) - (params[1] * inputs[6]))
-    v56 = ((v40 * v54) + v55)
-    v57 = ((-(v28 * v56)) - (v38 * v54))
-    v58 = ((-v55) - (v11 * v48))
-    v59 = ((-(v16 * v48)) - (v27 * v58))
-    v60 = ((v17 * v58) - (v28 * v59))
-    v61 = (v16 * v25)
-    v62 = ((-(v11 * v29)) - (v24 * v61))
-    v63 = (params[1] * v25)
-    v64 = ((v30 - (v11 * v33)) - (v32 * v61))
-    v65 = (((-(v11 * v37)) - (v36 * v61)) - v34)
-    v66 = ((v10 - (v11 * v41)) - (v40 * v61))
-    v67 = ((v27 * v61) - (v11 * v42))
-    v68 = (v27 * v63)
-    v69 = ((v25 * v39) - v61)
-    v70 = (((v10 * v43) - (v11 * v46)) - (v45 * v61))
-    v71 = ((-(v11 * v53)) - (v52 * v61))
-    v72 = (((v10 * v54) - (v11 * v57)) - (v56 * v61))
-    v73 = (((v10 * v48) - (v11 * v60)) - (v59 * v61))
-    v74 = (-v28)
+    v22 = (v21 * inputs[6])
+    v23 = (v12 * v15)
+    v24 = (1.0 / v20)
+    v25 = (params[3] * v18)
+    v26 = (v25 * v17)
+    v27 = (params[2] + v26)
+    v28 = (v18 * v17)
+    v29 = (v28 * v24)
+    v30 = ((-(v29 * v27)) - v25)
+    v31 = (v23 * v24)
+    v32 = ((-(v16 * v30)) - (v31 * v27))
+    v33 = (params[1] * v24)
+    v34 = (params[2] * v24)
+    v35 = (params[3] * v12)
+    v36 = ((v35 * v10) * v18)
+    v37 = (((v36 * v17) - params[1]) - (v35 * v15))
+    v38 = ((-(v29 * v37)) - v36)
+    v39 = ((v35 - (v16 * v38)) - (v31 * v37))
+    v40 = (params[2] * v12)
+    v41 = (params[1] + (v40 * v10))
+    v42 = ((v40 * v15) - (v28 * v41))
+    v43 = ((v18 * v41) - (v29 * v42))
+    v44 = (((-(v16 * v43)) - (v31 * v42)) - v40)
+    v45 = (v16 * v18)
+    v46 = (v45 * v17)
+    v47 = (v46 - v23)
+    v48 = ((-(v29 * v47)) - v45)
+    v49 = ((v12 - (v16 * v48)) - (v31 * v47))
+    v50 = (-v29)
+    v51 = (v18 + (((v18 * v18) * v19) * v24))
+    v52 = ((((v23 * v18) * v17) * v24) - (v16 * v51))
+    v53 = (((params[1] * v18) * v17) * v24)
+    v54 = ((v46 * v24) - v31)
+    v55 = ((((params[11] * inputs[9]) + (params[3] * inputs[8])) - (params[12] * inputs[8])) - (params[2] * inputs[9]))
+    v56 = (((((params[12] * inputs[7]) + (params[1] * inputs[9])) - (params[10] * inputs[9])) - (params[3] * inputs[7])) - (v16 * v55))
+    v57 = ((((((params[10] * inputs[8]) + (params[2] * inputs[7])) - (params[11] * inputs[7])) - (params[1] * inputs[8])) - (v23 * v55)) - (v28 * v56))
+    v58 = ((v18 * v56) - (v29 * v57))
+    v59 = (((v12 * v55) - (v16 * v58)) - (v31 * v57))
+    v60 = (params[12] * inputs[6])
+    v61 = (params[11] * inputs[6])
+    v62 = (params[3] * inputs[6])
+    v63 = (v60 - v62)
+    v64 = (params[2] * inputs[6])
+    v65 = ((v64 - v61) - (v28 * v63))
+    v66 = ((v18 * v63) - (v29 * v65))
+    v67 = ((-(v16 * v66)) - (v31 * v65))
+    v68 = (params[10] * inputs[6])
+    v69 = (v62 - v60)
+    v70 = (params[1] * inputs[6])
+    v71 = (((v68 + (v46 * v69)) - v70) - (v23 * v69))
+    v72 = ((-(v29 * v71)) - (v45 * v69))
+    v73 = (((v12 * v69) - (v16 * v72)) - (v31 * v71))
+    v74 = (v61 - v64)
+    v75 = ((v70 - v68) - (v16 * v74))
+    v76 = ((-(v23 * v74)) - (v28 * v75))
+    v77 = ((v18 * v75) - (v29 * v76))
+    v78 = (((v12 * v74) - (v16 * v77)) - (v31 * v76))
     out = [
         0.0,
         0.0,
@@ -1082,71 +1086,71 @@ def jacobian_inputs(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        ((v21 + (v24 * v26)) - (params[3] * v29)),
-        ((v26 * v32) - (params[3] * v33)),
-        ((v26 * v36) - (params[3] * v37)),
-        ((v26 * v40) - (params[3] * v41)),
-        ((-(params[3] * v42)) - (v26 * v27)),
-        (v26 + (v23 * v25)),
-        (((v21 * inputs[7]) + (v26 * v45)) - (params[3] * v46)),
-        ((v47 + (v26 * v52)) - (params[3] * v53)),
-        ((v26 * v56) - (params[3] * v57)),
-        ((v26 * v59) - (params[3] * v60)),
+        ((v21 + (v34 * v27)) - (params[3] * v30)),
+        ((v34 * v37) - (params[3] * v38)),
+        ((v34 * v42) - (params[3] * v43)),
+        ((v34 * v47) - (params[3] * v48)),
+        ((-(params[3] * v51)) - (((params[2] * v18) * v17) * v24)),
+        ((v26 * v24) + v34),
+        (((v21 * inputs[7]) + (v34 * v57)) - (params[3] * v58)),
+        ((v22 + (v34 * v65)) - (params[3] * v66)),
+        ((v34 * v71) - (params[3] * v72)),
+        ((v34 * v76) - (params[3] * v77)),
         0.0,
-        ((params[3] * v62) - (v24 * v63)),
-        ((v21 + (params[3] * v64)) - (v32 * v63)),
-        ((params[3] * v65) - (v36 * v63)),
-        ((params[3] * v66) - (v40 * v63)),
-        ((params[3] * v67) + v68),
-        ((params[3] * v69) - v63),
-        (((v21 * inputs[8]) + (params[3] * v70)) - (v45 * v63)),
-        ((params[3] * v71) - (v52 * v63)),
-        ((v47 + (params[3] * v72)) - (v56 * v63)),
-        ((params[3] * v73) - (v59 * v63)),
+        ((params[3] * v32) - (v33 * v27)),
+        ((v21 + (params[3] * v39)) - (v33 * v37)),
+        ((params[3] * v44) - (v33 * v42)),
+        ((params[3] * v49) - (v33 * v47)),
+        ((params[3] * v52) + v53),
+        ((params[3] * v54) - v33),
+        (((v21 * inputs[8]) + (params[3] * v59)) - (v33 * v57)),
+        ((params[3] * v67) - (v33 * v65)),
+        ((v22 + (params[3] * v73)) - (v33 * v71)),
+        ((params[3] * v78) - (v33 * v76)),
         0.0,
-        ((params[1] * v29) - (params[2] * v62)),
-        ((params[1] * v33) - (params[2] * v64)),
-        ((v21 + (params[1] * v37)) - (params[2] * v65)),
-        ((params[1] * v41) - (params[2] * v66)),
-        ((params[1] * v42) - (params[2] * v67)),
-        ((-v68) - (params[2] * v69)),
-        (((v21 * inputs[9]) + (params[1] * v46)) - (params[2] * v70)),
-        ((params[1] * v53) - (params[2] * v71)),
-        ((params[1] * v57) - (params[2] * v72)),
-        ((v47 + (params[1] * v60)) - (params[2] * v73)),
+        ((params[1] * v30) - (params[2] * v32)),
+        ((params[1] * v38) - (params[2] * v39)),
+        ((v21 + (params[1] * v43)) - (params[2] * v44)),
+        ((params[1] * v48) - (params[2] * v49)),
+        ((params[1] * v51) - (params[2] * v52)),
+        ((-v53) - (params[2] * v54)),
+        (((v21 * inputs[9]) + (params[1] * v58)) - (params[2] * v59)),
+        ((params[1] * v66) - (params[2] * v67)),
+        ((params[1] * v72) - (params[2] * v73)),
+        ((v22 + (params[1] * v77)) - (params[2] * v78)),
         0.0,
-        v62,
-        v64,
-        v65,
-        v66,
+        v32,
+        v39,
+        v44,
+        v49,
+        v52,
+        v54,
+        v59,
         v67,
-        v69,
-        v70,
-        v71,
-        v72,
         v73,
+        v78,
         0.0,
-        v29,
-        v33,
-        v37,
-        v41,
-        v42,
-        v74,
-        v46,
-        v53,
-        v57,
-        v60,
+        v30,
+        v38,
+        v43,
+        v48,
+        v51,
+        v50,
+        v58,
+        v66,
+        v72,
+        v77,
         0.0,
-        (v24 * v25),
-        (v25 * v32),
-        (v25 * v36),
-        (v25 * v40),
-        v74,
-        v25,
-        (v25 * v45),
-        (v25 * v52),
-        (v25 * v56),
-        (v25 * v59),
+        (v24 * v27),
+        (v24 * v37),
+        (v24 * v42),
+        (v24 * v47),
+        v50,
+        v24,
+        (v24 * v57),
+        (v24 * v65),
+        (v24 * v71),
+        (v24 * v76),
         0.0,
     ]
     return _matrix(out, 13, 11)

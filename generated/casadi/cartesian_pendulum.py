@@ -144,26 +144,24 @@ def jacobian_state(t, q, u, params, specified, inputs):
 def jacobian_state_q(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂q (row-major): the first 2 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale."
     v0 = ca.fabs((2.0 * q[1]))
-    v1 = (1.0 / q[1])
-    v2 = (v1 * v1)
-    v3 = (q[0] * q[0])
-    v4 = (params[0] * v3)
-    v5 = (params[0] + (v2 * v4))
-    v6 = (q[0] * v2)
-    v7 = (1.0 / v5)
-    v8 = (u[0] * u[0])
-    v9 = (v1 * v2)
-    v10 = (-(params[0] * (params[2] + (-(v8 * (v1 + (v3 * v9)))))))
-    v11 = (v7 * v10)
-    v12 = (v2 * v2)
-    v13 = (v3 * v12)
+    v1 = (q[0] * q[0])
+    v2 = (1.0 / q[1])
+    v3 = (v2 * v2)
+    v4 = (params[0] * v1)
+    v5 = (params[0] + (v4 * v3))
+    v6 = (u[0] * u[0])
+    v7 = (v2 * v3)
+    v8 = ((-(params[0] * params[2])) - (params[0] * ((-(v2 * v6)) - ((v1 * v7) * v6))))
+    v9 = (v3 * v3)
+    v10 = (1.0 / v5)
+    v11 = (q[0] * v3)
     out = [
         0.0,
         0.0,
-        (-(v1 * u[0])),
-        (u[0] * v6),
-        (v7 * ((2.0 * (v4 * ((v9 * v11) - (v8 * v12)))) - (v1 * v10))),
-        (v7 * ((((v1 * (v8 * (v2 + (3.0 * v13)))) - (v13 * (2.0 * v11))) * (q[0] * params[0])) + (v6 * v10))),
+        (-(v2 * u[0])),
+        (v11 * u[0]),
+        (v10 * ((2.0 * ((((v4 * v7) * v10) * v8) - ((v4 * v9) * v6))) - (v2 * v8))),
+        (v10 * (((v11 * v8) + (((params[0] * q[0]) * v2) * ((v3 * v6) + (3.0 * ((v1 * v9) * v6))))) - (2.0 * ((((params[0] * (q[0] * v1)) * v9) * v10) * v8)))),
     ]
     return _matrix(out, 3, 2)
 
@@ -171,15 +169,14 @@ def jacobian_state_q(t, q, u, params, specified, inputs):
 def jacobian_state_u(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: pivot 0 of the dependent-speed solve is within √ε of its row's scale."
     v0 = ca.fabs((2.0 * q[1]))
-    v1 = (2.0 * q[0])
+    v1 = (q[0] * q[0])
     v2 = (1.0 / q[1])
-    v3 = ((q[0] * q[0]) * (v2 * v2))
-    v4 = (params[0] + (params[0] * v3))
-    v5 = (v2 * u[0])
+    v3 = (v2 * v2)
+    v4 = (params[0] + ((params[0] * v1) * v3))
     out = [
         1.0,
         (-(q[0] * v2)),
-        ((-(params[0] * (v1 * (v2 * (v5 + (v3 * v5)))))) / v4),
+        ((((params[0] * q[0]) * v2) * (-(2.0 * ((v2 * u[0]) + ((v1 * (v2 * v3)) * u[0]))))) / v4),
     ]
     return _matrix(out, 3, 1)
 

@@ -113,23 +113,21 @@ def jacobian_state(t, q, u, params, specified, inputs):
 
 def jacobian_state_q(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂q (row-major): the first 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
-    v0 = (specified[0] * params[1])
-    v1 = (params[0] * params[2])
-    v2 = ((specified[0] * v0) + (params[2] * (0.3333333333333333 * v1)))
+    v0 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
+    v1 = ca.cos(q[0])
     out = [
         0.0,
-        ((-((v0 + (v1 * 0.5)) * (ca.cos(q[0]) * params[3]))) / v2),
+        (((-(0.5 * (((params[0] * params[2]) * params[3]) * v1))) - (((params[1] * params[3]) * specified[0]) * v1)) / v0),
     ]
     return _matrix(out, 2, 1)
 
 
 def jacobian_state_u(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
-    v0 = (params[1] * specified[0])
-    v1 = ((specified[0] * v0) + (params[2] * (params[2] * (0.3333333333333333 * params[0]))))
+    v0 = ((0.3333333333333333 * (params[0] * (params[2] * params[2]))) + (params[1] * (specified[0] * specified[0])))
     out = [
         1.0,
-        (-((v0 * (2.0 * specified[1])) / v1)),
+        (-((2.0 * ((params[1] * specified[0]) * specified[1])) / v0)),
     ]
     return _matrix(out, 2, 1)
 

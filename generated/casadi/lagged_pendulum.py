@@ -120,7 +120,7 @@ def jacobian_state_q(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         (-(1.0 / params[3])),
-        (-(ca.cos(q[0]) * (params[2] * v1))),
+        (-((v1 * params[2]) * ca.cos(q[0]))),
         ((v1 * v1) / params[0]),
     ]
     return _matrix(out, 3, 2)

@@ -164,23 +164,24 @@ def udot(t, q, u, params, specified, inputs):
 def solve(m, f):
     "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = (1.0 / m[21])
-    v1 = (m[27] * v0)
-    v2 = (m[28] - (m[27] * v1))
-    v3 = (v0 * m[33])
-    v4 = (m[34] - (v1 * m[33]))
-    v5 = (1.0 / v2)
-    v6 = (v4 * v5)
-    v7 = ((m[35] - (m[33] * v3)) - (v4 * v6))
-    v8 = (f[4] - (v1 * f[3]))
-    v9 = (((f[5] - (v3 * f[3])) - (v6 * v8)) * (1.0 / v7))
-    v10 = ((v5 * v8) - (v6 * v9))
+    v1 = (m[28] - (v0 * (m[27] * m[27])))
+    v2 = (v0 * m[27])
+    v3 = (m[34] - (v2 * m[33]))
+    v4 = (1.0 / v1)
+    v5 = ((m[35] - (v0 * (m[33] * m[33]))) - (v4 * (v3 * v3)))
+    v6 = (f[4] - (v2 * f[3]))
+    v7 = (v0 * m[33])
+    v8 = (v4 * v3)
+    v9 = ((f[5] - (v7 * f[3])) - (v8 * v6))
+    v10 = (1.0 / v5)
+    v11 = ((v4 * v6) - ((v8 * v10) * v9))
     out = [
         (f[0] / m[0]),
         (f[1] / m[7]),
         (f[2] / m[14]),
-        (((v0 * f[3]) - (v1 * v10)) - (v3 * v9)),
-        v10,
-        v9,
+        (((v0 * f[3]) - (v2 * v11)) - ((v7 * v10) * v9)),
+        v11,
+        (v10 * v9),
     ]
     return _vector(out)
 
@@ -404,88 +405,86 @@ def jacobian_state_q(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂q (row-major): the first 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (1.0 / params[1])
-    v2 = (params[4] * v1)
-    v3 = (params[2] - (params[4] * v2))
-    v4 = ((-params[5]) - (v2 * params[6]))
-    v5 = ca.cos(q[4])
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = ((-params[5]) - ((v1 * params[4]) * params[6]))
+    v4 = ca.cos(q[4])
+    v5 = ca.cos(q[5])
     v6 = ca.sin(q[5])
-    v7 = ca.sin(q[3])
+    v7 = ca.sin(q[4])
     v8 = ca.cos(q[3])
-    v9 = ca.cos(q[5])
-    v10 = ca.sin(q[4])
-    v11 = (v9 * v10)
-    v12 = ((v6 * v7) + (v8 * v11))
-    v13 = (v6 * v8)
-    v14 = (v7 * v11)
-    v15 = ((u[1] * v7) + (v8 * u[2]))
-    v16 = (v9 * u[0])
-    v17 = (v6 * v10)
-    v18 = ((-(v8 * v9)) - (v7 * v17))
-    v19 = (v7 * v9)
-    v20 = (v8 * v17)
-    v21 = (v6 * u[0])
+    v9 = ca.sin(q[3])
+    v10 = (v5 * v7)
+    v11 = (v10 * v9)
+    v12 = (v6 * v8)
+    v13 = ((v6 * v9) + (v10 * v8))
+    v14 = (v6 * v7)
+    v15 = (v14 * v8)
+    v16 = (v5 * v9)
+    v17 = (u[0] * v5)
+    v18 = (u[0] * v6)
+    v19 = (u[4] * v9)
+    v20 = (u[5] * v8)
+    v21 = (v19 + v20)
     v22 = ca.tan(q[4])
-    v23 = ((v8 * u[4]) - (v7 * u[5]))
-    v24 = (v7 * u[4])
-    v25 = (v8 * u[5])
-    v26 = (v24 + v25)
-    v27 = (1.0 / v5)
-    v28 = (v5 * params[7])
-    v29 = (v10 * params[7])
+    v23 = ((u[4] * v8) - (u[5] * v9))
+    v24 = (params[7] * v4)
+    v25 = (params[7] * v7)
+    v26 = ((-(v5 * v8)) - (v14 * v9))
+    v27 = (1.0 / v4)
     out = [
         0.0,
         0.0,
         0.0,
-        ((u[1] * v12) + (u[2] * (v13 - v14))),
-        ((v15 * (v5 * v9)) - (v10 * v16)),
-        (((u[1] * v18) + (u[2] * (v19 - v20))) - (v5 * v21)),
+        ((u[1] * v13) + (u[2] * (v12 - v11))),
+        (((((u[1] * v5) * v4) * v9) + (((u[2] * v5) * v4) * v8)) - (v17 * v7)),
+        (((u[1] * v26) + (u[2] * (v16 - v15))) - (v18 * v4)),
         0.0,
         0.0,
         0.0,
-        ((u[1] * (v20 - v19)) + (u[2] * v18)),
-        ((v15 * (v5 * v6)) - (v10 * v21)),
-        ((u[1] * (v14 - v13)) + ((v12 * u[2]) + (v5 * v16))),
+        ((u[1] * (v15 - v16)) + (u[2] * v26)),
+        (((((u[1] * v6) * v4) * v9) + (((u[2] * v6) * v4) * v8)) - (v18 * v7)),
+        (((v17 * v4) + (u[1] * (v11 - v12))) + (u[2] * v13)),
         0.0,
         0.0,
         0.0,
-        (v5 * ((u[1] * v8) - (v7 * u[2]))),
-        ((-(v10 * v15)) - (v5 * u[0])),
+        (((u[1] * v4) * v8) - ((u[2] * v4) * v9)),
+        (((-((u[1] * v7) * v9)) - ((u[2] * v7) * v8)) - (u[0] * v4)),
         0.0,
         0.0,
         0.0,
         0.0,
         (v22 * v23),
-        (v26 * (1.0 + (v22 * v22))),
+        (v21 * ((v22 * v22) + 1.0)),
         0.0,
         0.0,
         0.0,
         0.0,
-        ((-v24) - v25),
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        (v23 * v27),
-        (v27 * (v27 * (v10 * v26))),
+        ((-v19) - v20),
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        (-v28),
+        (v27 * v23),
+        (((v27 * v27) * v7) * v21),
         0.0,
         0.0,
         0.0,
         0.0,
-        (v8 * v28),
-        (-(v7 * v29)),
+        0.0,
+        (-v24),
         0.0,
         0.0,
         0.0,
         0.0,
-        (-(v7 * v28)),
-        (-(v8 * v29)),
+        (v24 * v8),
+        (-(v25 * v9)),
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (-(v24 * v9)),
+        (-(v25 * v8)),
         0.0,
         0.0,
         0.0,
@@ -513,66 +512,66 @@ def jacobian_state_u(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations)."
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (1.0 / params[1])
-    v2 = (params[4] * v1)
-    v3 = (params[2] - (params[4] * v2))
-    v4 = (v1 * params[6])
-    v5 = ((-params[5]) - (v2 * params[6]))
-    v6 = (1.0 / v3)
-    v7 = (v5 * v6)
-    v8 = ((params[3] - (params[6] * v4)) - (v5 * v7))
-    v9 = ca.cos(q[4])
-    v10 = ca.cos(q[5])
-    v11 = ca.sin(q[3])
-    v12 = ca.sin(q[4])
-    v13 = (v10 * v12)
-    v14 = ca.sin(q[5])
-    v15 = ca.cos(q[3])
-    v16 = (v12 * v14)
-    v17 = ca.tan(q[4])
-    v18 = (1.0 / v9)
-    v19 = (params[4] * u[3])
-    v20 = (params[6] * u[4])
-    v21 = (params[4] * u[5])
-    v22 = (v20 - v21)
-    v23 = (params[5] * u[5])
-    v24 = (params[2] * u[4])
-    v25 = (params[3] * u[5])
-    v26 = (params[5] * u[4])
-    v27 = (params[6] * u[3])
-    v28 = ((((v25 + (v2 * v22)) - v26) - (params[1] * u[5])) - (2.0 * v27))
-    v29 = ((((params[1] * u[4]) + (v23 + ((2.0 * v19) + (v4 * v22)))) - v24) - (v7 * v28))
-    v30 = (1.0 / v8)
-    v31 = (v4 * v30)
-    v32 = (v7 * v30)
-    v33 = ((v6 * v28) - (v29 * v32))
-    v34 = (params[1] * u[3])
-    v35 = (((params[2] * u[5]) + (v27 + (2.0 * v26))) - v25)
-    v36 = (params[6] * u[5])
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * (v4 * v4)))
+    v7 = ca.cos(q[4])
+    v8 = ca.cos(q[5])
+    v9 = ca.sin(q[5])
+    v10 = ca.sin(q[4])
+    v11 = ca.cos(q[3])
+    v12 = ca.sin(q[3])
+    v13 = (v8 * v10)
+    v14 = (v9 * v10)
+    v15 = ca.tan(q[4])
+    v16 = (params[1] * u[3])
+    v17 = (params[4] * u[4])
+    v18 = (params[6] * u[5])
+    v19 = (params[2] * u[4])
+    v20 = (params[4] * u[3])
+    v21 = (params[5] * u[5])
+    v22 = (params[3] * u[5])
+    v23 = (params[6] * u[3])
+    v24 = (params[5] * u[4])
+    v25 = (params[6] * u[4])
+    v26 = (params[4] * u[5])
+    v27 = (v25 - v26)
+    v28 = ((((v22 + (v3 * v27)) - v24) - (params[1] * u[5])) - (2.0 * v23))
+    v29 = (v1 * params[6])
+    v30 = (v5 * v4)
+    v31 = (((((v21 + (params[1] * u[4])) + (v29 * v27)) + (2.0 * v20)) - v19) - (v30 * v28))
+    v32 = (1.0 / v6)
+    v33 = (v30 * v32)
+    v34 = ((v5 * v28) - (v33 * v31))
+    v35 = (v29 * v32)
+    v36 = (((v23 + (params[2] * u[5])) + (2.0 * v24)) - v22)
     v37 = (params[5] * u[3])
-    v38 = ((v21 + (v2 * v35)) - v37)
-    v39 = (params[4] * u[4])
-    v40 = (((((v34 + (v4 * v35)) - v36) - (params[2] * u[3])) - (v7 * v38)) - (2.0 * v39))
-    v41 = ((v6 * v38) - (v32 * v40))
-    v42 = (((v24 - v19) - (params[3] * u[4])) - (2.0 * v23))
-    v43 = (((params[3] * u[3]) + (v39 + ((2.0 * v36) + (v2 * v42)))) - v34)
-    v44 = (((v37 + (v4 * v42)) - v20) - (v7 * v43))
-    v45 = ((v6 * v43) - (v32 * v44))
+    v38 = ((v26 + (v3 * v36)) - v37)
+    v39 = (((((v16 + (v29 * v36)) - v18) - (params[2] * u[3])) - (v30 * v38)) - (2.0 * v17))
+    v40 = ((v5 * v38) - (v33 * v39))
+    v41 = (((v19 - v20) - (params[3] * u[4])) - (2.0 * v21))
+    v42 = ((((v17 + (params[3] * u[3])) + (v3 * v41)) + (2.0 * v18)) - v16)
+    v43 = (((v37 + (v29 * v41)) - v25) - (v30 * v42))
+    v44 = ((v5 * v42) - (v33 * v43))
+    v45 = (1.0 / v7)
     out = [
-        (v9 * v10),
-        ((v11 * v13) - (v14 * v15)),
-        ((v11 * v14) + (v13 * v15)),
+        (v8 * v7),
+        ((v13 * v12) - (v9 * v11)),
+        ((v9 * v12) + (v13 * v11)),
         0.0,
         0.0,
         0.0,
-        (v9 * v14),
-        ((v10 * v15) + (v11 * v16)),
-        ((v15 * v16) - (v10 * v11)),
+        (v9 * v7),
+        ((v8 * v11) + (v14 * v12)),
+        ((v14 * v11) - (v8 * v12)),
         0.0,
         0.0,
         0.0,
-        (-v12),
-        (v9 * v11),
-        (v9 * v15),
+        (-v10),
+        (v7 * v12),
+        (v7 * v11),
         0.0,
         0.0,
         0.0,
@@ -580,20 +579,20 @@ def jacobian_state_u(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         1.0,
-        (v11 * v17),
-        (v15 * v17),
+        (v12 * v15),
+        (v11 * v15),
         0.0,
         0.0,
         0.0,
         0.0,
-        v15,
-        (-v11),
+        v11,
+        (-v12),
         0.0,
         0.0,
         0.0,
         0.0,
-        (v11 * v18),
-        (v15 * v18),
+        (v45 * v12),
+        (v45 * v11),
         0.0,
         u[5],
         (-u[4]),
@@ -615,21 +614,21 @@ def jacobian_state_u(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        ((v2 * v33) + ((v29 * v31) + (v1 * v22))),
-        ((v2 * v41) + ((v31 * v40) + (v1 * v35))),
-        ((v2 * v45) + ((v31 * v44) + (v1 * v42))),
+        (((v1 * v27) + (v3 * v34)) + (v35 * v31)),
+        (((v1 * v36) + (v3 * v40)) + (v35 * v39)),
+        (((v1 * v41) + (v3 * v44)) + (v35 * v43)),
         0.0,
         0.0,
         0.0,
-        v33,
-        v41,
-        v45,
+        v34,
+        v40,
+        v44,
         0.0,
         0.0,
         0.0,
-        (v29 * v30),
-        (v30 * v40),
-        (v30 * v44),
+        (v32 * v31),
+        (v32 * v39),
+        (v32 * v43),
     ]
     return _matrix(out, 12, 6)
 

@@ -166,23 +166,24 @@ def udot(t, q, u, params, specified, inputs):
 def solve(m, f):
     "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = (1.0 / m[21])
-    v1 = (m[27] * v0)
-    v2 = (m[28] - (m[27] * v1))
-    v3 = (v0 * m[33])
-    v4 = (m[34] - (v1 * m[33]))
-    v5 = (1.0 / v2)
-    v6 = (v4 * v5)
-    v7 = ((m[35] - (m[33] * v3)) - (v4 * v6))
-    v8 = (f[4] - (v1 * f[3]))
-    v9 = (((f[5] - (v3 * f[3])) - (v6 * v8)) * (1.0 / v7))
-    v10 = ((v5 * v8) - (v6 * v9))
+    v1 = (m[28] - (v0 * (m[27] * m[27])))
+    v2 = (v0 * m[27])
+    v3 = (m[34] - (v2 * m[33]))
+    v4 = (1.0 / v1)
+    v5 = ((m[35] - (v0 * (m[33] * m[33]))) - (v4 * (v3 * v3)))
+    v6 = (f[4] - (v2 * f[3]))
+    v7 = (v0 * m[33])
+    v8 = (v4 * v3)
+    v9 = ((f[5] - (v7 * f[3])) - (v8 * v6))
+    v10 = (1.0 / v5)
+    v11 = ((v4 * v6) - ((v8 * v10) * v9))
     out = [
         (f[0] / m[0]),
         (f[1] / m[7]),
         (f[2] / m[14]),
-        (((v0 * f[3]) - (v1 * v10)) - (v3 * v9)),
-        v10,
-        v9,
+        (((v0 * f[3]) - (v2 * v11)) - ((v7 * v10) * v9)),
+        v11,
+        (v10 * v9),
     ]
     return _vector(out)
 
@@ -483,96 +484,94 @@ def jacobian_state_q(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂q (row-major): the first 7 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (1.0 / params[1])
-    v2 = (params[4] * v1)
-    v3 = (params[2] - (params[4] * v2))
-    v4 = ((-params[5]) - (v2 * params[6]))
-    v5 = (2.0 * (((q[3] * u[0]) + (q[5] * u[2])) - (q[6] * u[1])))
-    v6 = (2.0 * ((q[5] * u[1]) + ((u[2] * q[6]) + (u[0] * q[4]))))
-    v7 = (2.0 * (((u[1] * q[4]) + (q[3] * u[2])) - (u[0] * q[5])))
-    v8 = (2.0 * (((u[0] * q[6]) + (q[3] * u[1])) - (u[2] * q[4])))
-    v9 = (0.5 * u[3])
-    v10 = (-v9)
-    v11 = (0.5 * u[4])
-    v12 = (-v11)
-    v13 = (0.5 * u[5])
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = ((-params[5]) - ((v1 * params[4]) * params[6]))
+    v4 = (2.0 * (params[7] * q[3]))
+    v5 = (2.0 * (params[7] * q[4]))
+    v6 = (2.0 * (params[7] * q[5]))
+    v7 = (-v6)
+    v8 = (2.0 * (params[7] * q[6]))
+    v9 = (2.0 * (((q[3] * u[0]) + (q[5] * u[2])) - (q[6] * u[1])))
+    v10 = (2.0 * (((q[4] * u[0]) + (q[5] * u[1])) + (q[6] * u[2])))
+    v11 = (2.0 * (((q[4] * u[1]) + (q[3] * u[2])) - (q[5] * u[0])))
+    v12 = (2.0 * (((q[6] * u[0]) + (q[3] * u[1])) - (q[4] * u[2])))
+    v13 = (0.5 * u[3])
     v14 = (-v13)
-    v15 = (2.0 * params[7])
-    v16 = (q[5] * v15)
-    v17 = (-v16)
-    v18 = (q[6] * v15)
-    v19 = (q[3] * v15)
-    v20 = (q[4] * v15)
+    v15 = (0.5 * u[4])
+    v16 = (-v15)
+    v17 = (0.5 * u[5])
+    v18 = (-v17)
     out = [
         0.0,
         0.0,
         0.0,
-        v5,
-        v6,
-        v7,
-        (-v8),
-        0.0,
-        0.0,
-        0.0,
-        v8,
-        (-v7),
-        v6,
-        v5,
-        0.0,
-        0.0,
-        0.0,
-        v7,
-        v8,
-        (-v5),
-        v6,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        v10,
-        v12,
-        v14,
-        0.0,
-        0.0,
-        0.0,
         v9,
-        0.0,
-        v13,
-        v12,
-        0.0,
-        0.0,
-        0.0,
+        v10,
         v11,
-        v14,
+        (-v12),
         0.0,
+        0.0,
+        0.0,
+        v12,
+        (-v11),
+        v10,
         v9,
         0.0,
         0.0,
         0.0,
-        v13,
         v11,
+        v12,
+        (-v9),
         v10,
         0.0,
         0.0,
         0.0,
+        0.0,
+        v14,
+        v16,
+        v18,
+        0.0,
+        0.0,
+        0.0,
+        v13,
         0.0,
         v17,
-        v18,
-        (-v19),
-        v20,
-        0.0,
-        0.0,
-        0.0,
-        v20,
-        v19,
-        v18,
         v16,
         0.0,
         0.0,
         0.0,
-        v19,
-        (-v20),
-        v17,
+        v15,
         v18,
+        0.0,
+        v13,
+        0.0,
+        0.0,
+        0.0,
+        v17,
+        v15,
+        v14,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        v7,
+        v8,
+        (-v4),
+        v5,
+        0.0,
+        0.0,
+        0.0,
+        v5,
+        v4,
+        v8,
+        v6,
+        0.0,
+        0.0,
+        0.0,
+        v4,
+        (-v5),
+        v7,
+        v8,
         0.0,
         0.0,
         0.0,
@@ -602,102 +601,100 @@ def jacobian_state_u(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = (params[0] - (params[0] * 1.4210854715202004e-14))
     v1 = (1.0 / params[1])
-    v2 = (params[4] * v1)
-    v3 = (params[2] - (params[4] * v2))
-    v4 = (v1 * params[6])
-    v5 = ((-params[5]) - (v2 * params[6]))
-    v6 = (1.0 / v3)
-    v7 = (v5 * v6)
-    v8 = ((params[3] - (params[6] * v4)) - (v5 * v7))
-    v9 = (q[3] * q[3])
-    v10 = (q[5] * q[5])
-    v11 = (q[4] * q[4])
-    v12 = (q[6] * q[6])
-    v13 = (q[5] * q[4])
-    v14 = (q[3] * q[6])
-    v15 = (q[4] * q[6])
-    v16 = (q[3] * q[5])
-    v17 = (v9 - v11)
-    v18 = (v10 - v12)
-    v19 = (q[5] * q[6])
-    v20 = (q[3] * q[4])
-    v21 = (q[4] * 0.5)
-    v22 = (-v21)
-    v23 = (q[5] * 0.5)
-    v24 = (-v23)
-    v25 = (q[6] * 0.5)
-    v26 = (-v25)
-    v27 = (q[3] * 0.5)
-    v28 = (params[4] * u[3])
-    v29 = (params[6] * u[4])
-    v30 = (params[4] * u[5])
-    v31 = (v29 - v30)
-    v32 = (params[5] * u[5])
-    v33 = (params[2] * u[4])
-    v34 = (params[3] * u[5])
-    v35 = (params[5] * u[4])
-    v36 = (params[6] * u[3])
-    v37 = ((((v34 + (v2 * v31)) - v35) - (params[1] * u[5])) - (2.0 * v36))
-    v38 = ((((params[1] * u[4]) + (v32 + ((2.0 * v28) + (v4 * v31)))) - v33) - (v7 * v37))
-    v39 = (1.0 / v8)
-    v40 = (v4 * v39)
-    v41 = (v7 * v39)
-    v42 = ((v6 * v37) - (v38 * v41))
-    v43 = (params[1] * u[3])
-    v44 = (((params[2] * u[5]) + (v36 + (2.0 * v35))) - v34)
-    v45 = (params[6] * u[5])
-    v46 = (params[5] * u[3])
-    v47 = ((v30 + (v2 * v44)) - v46)
-    v48 = (params[4] * u[4])
-    v49 = (((((v43 + (v4 * v44)) - v45) - (params[2] * u[3])) - (v7 * v47)) - (2.0 * v48))
-    v50 = ((v6 * v47) - (v41 * v49))
-    v51 = (((v33 - v28) - (params[3] * u[4])) - (2.0 * v32))
-    v52 = (((params[3] * u[3]) + (v48 + ((2.0 * v45) + (v2 * v51)))) - v43)
-    v53 = (((v46 + (v4 * v51)) - v29) - (v7 * v52))
-    v54 = ((v6 * v52) - (v41 * v53))
+    v2 = (params[2] - (v1 * (params[4] * params[4])))
+    v3 = (v1 * params[4])
+    v4 = ((-params[5]) - (v3 * params[6]))
+    v5 = (1.0 / v2)
+    v6 = ((params[3] - (v1 * (params[6] * params[6]))) - (v5 * (v4 * v4)))
+    v7 = (q[3] * q[3])
+    v8 = (q[4] * q[4])
+    v9 = (q[5] * q[5])
+    v10 = (q[6] * q[6])
+    v11 = (q[4] * q[5])
+    v12 = (q[3] * q[6])
+    v13 = (q[4] * q[6])
+    v14 = (q[3] * q[5])
+    v15 = (q[5] * q[6])
+    v16 = (q[3] * q[4])
+    v17 = (params[1] * u[3])
+    v18 = (params[4] * u[4])
+    v19 = (params[6] * u[5])
+    v20 = (params[2] * u[4])
+    v21 = (params[4] * u[3])
+    v22 = (params[5] * u[5])
+    v23 = (params[3] * u[5])
+    v24 = (params[6] * u[3])
+    v25 = (params[5] * u[4])
+    v26 = (params[6] * u[4])
+    v27 = (params[4] * u[5])
+    v28 = (v26 - v27)
+    v29 = ((((v23 + (v3 * v28)) - v25) - (params[1] * u[5])) - (2.0 * v24))
+    v30 = (v1 * params[6])
+    v31 = (v5 * v4)
+    v32 = (((((v22 + (params[1] * u[4])) + (v30 * v28)) + (2.0 * v21)) - v20) - (v31 * v29))
+    v33 = (1.0 / v6)
+    v34 = (v31 * v33)
+    v35 = ((v5 * v29) - (v34 * v32))
+    v36 = (v30 * v33)
+    v37 = (((v24 + (params[2] * u[5])) + (2.0 * v25)) - v23)
+    v38 = (params[5] * u[3])
+    v39 = ((v27 + (v3 * v37)) - v38)
+    v40 = (((((v17 + (v30 * v37)) - v19) - (params[2] * u[3])) - (v31 * v39)) - (2.0 * v18))
+    v41 = ((v5 * v39) - (v34 * v40))
+    v42 = (((v20 - v21) - (params[3] * u[4])) - (2.0 * v22))
+    v43 = ((((v18 + (params[3] * u[3])) + (v3 * v42)) + (2.0 * v19)) - v17)
+    v44 = (((v38 + (v30 * v42)) - v26) - (v31 * v43))
+    v45 = ((v5 * v43) - (v34 * v44))
+    v46 = (0.5 * q[4])
+    v47 = (-v46)
+    v48 = (0.5 * q[5])
+    v49 = (-v48)
+    v50 = (0.5 * q[6])
+    v51 = (-v50)
+    v52 = (0.5 * q[3])
     out = [
-        ((v9 - v10) + (v11 - v12)),
+        (((v7 + v8) - v9) - v10),
+        (2.0 * (v11 - v12)),
+        (2.0 * (v13 + v14)),
+        0.0,
+        0.0,
+        0.0,
+        (2.0 * (v11 + v12)),
+        (((v7 + v9) - v8) - v10),
+        (2.0 * (v15 - v16)),
+        0.0,
+        0.0,
+        0.0,
         (2.0 * (v13 - v14)),
         (2.0 * (v15 + v16)),
-        0.0,
-        0.0,
-        0.0,
-        (2.0 * (v13 + v14)),
-        (v17 + v18),
-        (2.0 * (v19 - v20)),
-        0.0,
-        0.0,
-        0.0,
-        (2.0 * (v15 - v16)),
-        (2.0 * (v19 + v20)),
-        (v17 - v18),
+        (((v7 + v10) - v8) - v9),
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
         0.0,
-        v22,
-        v24,
-        v26,
+        v47,
+        v49,
+        v51,
         0.0,
         0.0,
         0.0,
-        v27,
-        v26,
-        v23,
+        v52,
+        v51,
+        v48,
         0.0,
         0.0,
         0.0,
-        v25,
-        v27,
-        v22,
+        v50,
+        v52,
+        v47,
         0.0,
         0.0,
         0.0,
-        v24,
-        v21,
-        v27,
+        v49,
+        v46,
+        v52,
         0.0,
         u[5],
         (-u[4]),
@@ -719,21 +716,21 @@ def jacobian_state_u(t, q, u, params, specified, inputs):
         0.0,
         0.0,
         0.0,
-        ((v2 * v42) + ((v38 * v40) + (v1 * v31))),
-        ((v2 * v50) + ((v40 * v49) + (v1 * v44))),
-        ((v2 * v54) + ((v40 * v53) + (v1 * v51))),
+        (((v1 * v28) + (v3 * v35)) + (v36 * v32)),
+        (((v1 * v37) + (v3 * v41)) + (v36 * v40)),
+        (((v1 * v42) + (v3 * v45)) + (v36 * v44)),
         0.0,
         0.0,
         0.0,
-        v42,
-        v50,
-        v54,
+        v35,
+        v41,
+        v45,
         0.0,
         0.0,
         0.0,
-        (v38 * v39),
-        (v39 * v49),
-        (v39 * v53),
+        (v33 * v32),
+        (v33 * v40),
+        (v33 * v44),
     ]
     return _matrix(out, 13, 6)
 

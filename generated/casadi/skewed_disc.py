@@ -131,7 +131,7 @@ def jacobian_state_q(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂q (row-major): the first 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = ca.cos(params[4])
     v1 = ca.sin(params[4])
-    v2 = ((params[0] * (params[3] * params[3])) + ((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))))
+    v2 = (((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))) + (params[0] * (params[3] * params[3])))
     out = [
         0.0,
         0.0,
@@ -143,7 +143,7 @@ def jacobian_state_u(t, q, u, params, specified, inputs):
     "∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite)."
     v0 = ca.cos(params[4])
     v1 = ca.sin(params[4])
-    v2 = ((params[0] * (params[3] * params[3])) + ((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))))
+    v2 = (((params[2] * (v0 * v0)) + (params[1] * (v1 * v1))) + (params[0] * (params[3] * params[3])))
     out = [
         1.0,
         0.0,

@@ -177,9 +177,9 @@ pub fn mass_matrix<T: Real>(
         [m, T::lit(0.0), T::lit(0.0), T::lit(0.0), t6, t9],
         [T::lit(0.0), m, T::lit(0.0), t7, T::lit(0.0), t10],
         [T::lit(0.0), T::lit(0.0), m, t8, t11, T::lit(0.0)],
-        [T::lit(0.0), t7, t8, t13 + (Ixx + t12) - m * (t4 + t5), t0, t1],
-        [t6, T::lit(0.0), t11, t0, t14 + (Iyy + t12) - m * (t3 + t5), t2],
-        [t9, t10, T::lit(0.0), t1, t2, t14 + (Izz + t13) - m * (t3 + t4)],
+        [T::lit(0.0), t7, t8, Ixx + t12 + t13 - m * (t4 + t5), t0, t1],
+        [t6, T::lit(0.0), t11, t0, Iyy + t12 + t14 - m * (t3 + t5), t2],
+        [t9, t10, T::lit(0.0), t1, t2, Izz + t13 + t14 - m * (t3 + t4)],
     ]
 }
 /// Forcing f(q, u, t) of Kane's equations M u̇ = f.
@@ -197,43 +197,43 @@ pub fn forcing<T: Real>(
     let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, xe, ye, ze, g] = *params;
     let [X, Y, Z, L, M, N, mdot, VRx, VRy, VRz, _] = *inputs;
     let t0 = e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2;
-    let t1 = (e1 * e3 - e0 * e2) * T::lit(2.0);
+    let t1 = T::lit(2.0) * (e1 * e3 - e0 * e2);
     let t2 = T::lit(2.0) * (e2 * e3 + e0 * e1);
     let t3 = xcg * xcg;
     let t4 = ycg * ycg;
     let t5 = zcg * zcg;
     let t6 = m * xcg;
-    let t7 = ycg * t6 - Ixy;
-    let t8 = zcg * t6 - Ixz;
+    let t7 = t6 * ycg - Ixy;
+    let t8 = t6 * zcg - Ixz;
     let t9 = m * ycg;
-    let t10 = zcg * t9 - Iyz;
+    let t10 = t9 * zcg - Iyz;
     let t11 = m * g;
     let t12 = u_2 + zcg * q_2 - ycg * r;
     let t13 = v + xcg * r - zcg * p;
     let t14 = w + ycg * p - xcg * q_2;
-    let t15 = g * t9;
+    let t15 = t9 * g;
     let t16 = m * zcg;
-    let t17 = g * t16;
-    let t18 = g * t6;
+    let t17 = t16 * g;
+    let t18 = t6 * g;
     let t19 = ye * mdot;
     let t20 = ze * mdot;
     let t21 = xe * mdot;
     let t22 = q_2 * t14 - r * t13;
     let t23 = r * t12 - p * t14;
     let t24 = p * t13 - q_2 * t12;
-    let t25 = r * t8 + (p * (Ixx - m * (t4 + t5)) + q_2 * t7);
-    let t26 = r * t10 + (p * t7 + q_2 * (Iyy - m * (t3 + t5)));
-    let t27 = r * (Izz - m * (t3 + t4)) + (p * t8 + q_2 * t10);
+    let t25 = p * (Ixx - m * (t4 + t5)) + q_2 * t7 + r * t8;
+    let t26 = p * t7 + q_2 * (Iyy - m * (t3 + t5)) + r * t10;
+    let t27 = p * t8 + q_2 * t10 + r * (Izz - m * (t3 + t4));
     [
-        t1 * t11 + (X + mdot * VRx) - m * t22,
-        t2 * t11 + (Y + mdot * VRy) - m * t23,
-        t0 * t11 + (Z + mdot * VRz) - m * t24,
-        t16 * t23 + (r * t26 + (VRz * t19 + (L + t0 * t15))) - t2 * t17 - VRy * t20
-            - q_2 * t27 - t9 * t24,
-        t6 * t24 + (p * t27 + (VRx * t20 + (M + t1 * t17))) - t0 * t18 - VRz * t21
-            - r * t25 - t16 * t22,
-        t9 * t22 + (q_2 * t25 + (VRy * t21 + (N + t2 * t18))) - t1 * t15 - VRx * t19
-            - p * t26 - t6 * t23,
+        X + mdot * VRx + t11 * t1 - m * t22,
+        Y + mdot * VRy + t11 * t2 - m * t23,
+        Z + mdot * VRz + t11 * t0 - m * t24,
+        L + t15 * t0 + t19 * VRz + r * t26 + t16 * t23 - t17 * t2 - t20 * VRy - q_2 * t27
+            - t9 * t24,
+        M + t17 * t1 + t20 * VRx + p * t27 + t6 * t24 - t18 * t0 - t21 * VRz - r * t25
+            - t16 * t22,
+        N + t18 * t2 + t21 * VRy + q_2 * t25 + t9 * t22 - t15 * t1 - t19 * VRx - p * t26
+            - t6 * t23,
     ]
 }
 /// Kinematic differential equations q̇ = W(q, t) u + w(q, t).
@@ -248,26 +248,24 @@ pub fn qdot<T: Real>(
 ) -> [T; 7] {
     let [_, _, _, e0, e1, e2, e3] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
-    let t0 = w * T::lit(2.0);
-    let t1 = e1 * e3;
-    let t2 = e0 * e2;
-    let t3 = e0 * e0;
-    let t4 = e2 * e2;
-    let t5 = e1 * e1;
-    let t6 = e3 * e3;
-    let t7 = T::lit(2.0) * v;
-    let t8 = e1 * e2;
-    let t9 = e3 * e0;
-    let t10 = e3 * e2;
-    let t11 = e1 * e0;
-    let t12 = T::lit(2.0) * u_2;
-    let t13 = t3 - t5;
-    let t14 = t4 - t6;
+    let t0 = e0 * e0;
+    let t1 = e1 * e1;
+    let t2 = e2 * e2;
+    let t3 = e3 * e3;
+    let t4 = e1 * e2;
+    let t5 = e0 * e3;
+    let t6 = e1 * e3;
+    let t7 = e0 * e2;
+    let t8 = e2 * e3;
+    let t9 = e0 * e1;
     [
-        t7 * (t8 - t9) + (t0 * (t1 + t2) + u_2 * (t3 - t4 + (t5 - t6))),
-        v * (t13 + t14) + (t0 * (t10 - t11) + t12 * (t8 + t9)),
-        t7 * (t10 + t11) + (w * (t13 - t14) + t12 * (t1 - t2)),
-        (e2 * q_2 + (e3 * r + e1 * p)) * T::lit(-0.5),
+        u_2 * (t0 + t1 - t2 - t3) + v * (T::lit(2.0) * (t4 - t5))
+            + w * (T::lit(2.0) * (t6 + t7)),
+        u_2 * (T::lit(2.0) * (t4 + t5)) + v * (t0 + t2 - t1 - t3)
+            + w * (T::lit(2.0) * (t8 - t9)),
+        u_2 * (T::lit(2.0) * (t6 - t7)) + v * (T::lit(2.0) * (t8 + t9))
+            + w * (t0 + t3 - t1 - t2),
+        -(T::lit(0.5) * (e1 * p + e2 * q_2 + e3 * r)),
         T::lit(0.5) * (e0 * p + e2 * r - e3 * q_2),
         T::lit(0.5) * (e3 * p + e0 * q_2 - e1 * r),
         T::lit(0.5) * (e1 * q_2 + e0 * r - e2 * p),
@@ -295,84 +293,87 @@ pub fn udot<T: Real>(
     }
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = Ixx - m * (t1 + t2);
-    let t4 = m * t1;
-    let t5 = m * t2;
-    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
-    if !T::positive(t6) {
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t7 = xcg * xcg;
-    let t8 = Iyy - m * (t2 + t7);
-    let t9 = m * xcg;
-    let t10 = ycg * t9 - Ixy;
-    let t11 = T::lit(1.0) / t3;
-    let t12 = t10 * t11;
-    let t13 = t8 - t10 * t12;
-    let t14 = m * t7;
-    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
-    if !T::positive(t15) {
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9;
+    let t15 = t14 - t13 * (t11 * t11);
+    let t16 = t15 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    if !T::positive(t16) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t16 = Izz - m * (t1 + t7);
-    let t17 = zcg * t9 - Ixz;
-    let t18 = t11 * t17;
+    let t17 = m * (t8 + t1);
+    let t18 = t10 * zcg - Ixz;
     let t19 = m * ycg;
-    let t20 = zcg * t19 - Iyz;
-    let t21 = t20 - t12 * t17;
-    let t22 = T::lit(1.0) / t13;
-    let t23 = t21 * t22;
-    let t24 = t16 - t17 * t18 - t21 * t23;
-    let t25 = t24 - T::pivot_tolerance() * (t16 + (t4 + t14));
-    if !T::positive(t25) {
+    let t20 = t13 * t11;
+    let t21 = t19 * zcg - Iyz;
+    let t22 = t21 - t20 * t18;
+    let t23 = T::lit(1.0) / t15;
+    let t24 = Izz - t17;
+    let t25 = t24 - t13 * (t18 * t18) - t23 * (t22 * t22);
+    let t26 = t25 - (Izz + t5 + t12 - t17) * T::pivot_tolerance();
+    if !T::positive(t26) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t26 = T::lit(2.0) * (e1 * e3 - e0 * e2);
-    let t27 = m * g;
-    let t28 = w + ycg * p - xcg * q_2;
-    let t29 = v + xcg * r - zcg * p;
-    let t30 = q_2 * t28 - r * t29;
-    let t31 = mdot * VRx + (t26 * t27 + X) - m * t30;
-    let t32 = T::lit(1.0) / m;
-    let t33 = t10 * q_2 + (t17 * r + t3 * p);
-    let t34 = mdot * xe;
-    let t35 = T::lit(2.0) * (e3 * e2 + e1 * e0);
-    let t36 = t9 * g;
-    let t37 = t19 * g;
-    let t38 = mdot * ye;
-    let t39 = t8 * q_2 + (t20 * r + t10 * p);
-    let t40 = u_2 + zcg * q_2 - ycg * r;
-    let t41 = r * t40 - p * t28;
-    let t42 = mdot * VRy + (t27 * t35 + Y) - m * t41;
-    let t43 = m * zcg;
-    let t44 = e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2;
-    let t45 = g * t43;
-    let t46 = mdot * ze;
-    let t47 = t20 * q_2 + (t16 * r + t17 * p);
-    let t48 = p * t29 - q_2 * t40;
-    let t49 = mdot * VRz + (t27 * t44 + Z) - m * t48;
-    let t50 = t37 * t44 + (L + (t38 * VRz + (r * t39 + (zcg * t42 + t41 * t43))))
-        - t35 * t45 - VRy * t46 - q_2 * t47 - t19 * t48 - ycg * t49;
-    let t51 = t26 * t45 + (M + (VRx * t46 + (p * t47 + (xcg * t49 + t9 * t48))))
-        - t36 * t44 - t34 * VRz - r * t33 - t30 * t43 - zcg * t31 - t12 * t50;
-    let t52 = t35 * t36 + (N + (VRy * t34 + (q_2 * t33 + (ycg * t31 + t19 * t30))))
-        - t26 * t37 - VRx * t38 - p * t39 - t9 * t41 - xcg * t42 - t18 * t50;
-    let t53 = (t52 - t23 * t51) * (T::lit(1.0) / t24);
-    let t54 = t22 * t51 - t23 * t53;
-    let t55 = t11 * t50 - t12 * t54 - t18 * t53;
+    let t27 = e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2;
+    let t28 = T::lit(2.0) * (e1 * e3 - e0 * e2);
+    let t29 = T::lit(2.0) * (e2 * e3 + e0 * e1);
+    let t30 = m * g;
+    let t31 = u_2 + zcg * q_2 - ycg * r;
+    let t32 = v + xcg * r - zcg * p;
+    let t33 = w + ycg * p - xcg * q_2;
+    let t34 = t19 * g;
+    let t35 = m * zcg;
+    let t36 = t35 * g;
+    let t37 = t10 * g;
+    let t38 = ye * mdot;
+    let t39 = ze * mdot;
+    let t40 = xe * mdot;
+    let t41 = q_2 * t33 - r * t32;
+    let t42 = r * t31 - p * t33;
+    let t43 = p * t32 - q_2 * t31;
+    let t44 = p * t6 + q_2 * t11 + r * t18;
+    let t45 = p * t11 + q_2 * t14 + r * t21;
+    let t46 = p * t18 + q_2 * t21 + r * t24;
+    let t47 = X + mdot * VRx + t30 * t28 - m * t41;
+    let t48 = Y + mdot * VRy + t30 * t29 - m * t42;
+    let t49 = Z + mdot * VRz + t30 * t27 - m * t43;
+    let t50 = L + t34 * t27 + t38 * VRz + r * t45 + t35 * t42 + zcg * t48 - t36 * t29
+        - t39 * VRy - q_2 * t46 - t19 * t43 - ycg * t49;
+    let t51 = M + t36 * t28 + t39 * VRx + p * t46 + t10 * t43 + xcg * t49 - t37 * t27
+        - t40 * VRz - r * t44 - t35 * t41 - zcg * t47 - t20 * t50;
+    let t52 = t13 * t18;
+    let t53 = t23 * t22;
+    let t54 = N + t37 * t29 + t40 * VRy + q_2 * t44 + t19 * t41 + ycg * t47 - t34 * t28
+        - t38 * VRx - p * t45 - t10 * t42 - xcg * t48 - t52 * t50 - t53 * t51;
+    let t55 = T::lit(1.0) / t25;
+    let t56 = t23 * t51 - t53 * t55 * t54;
+    let t57 = t13 * t50 - t20 * t56 - t52 * t55 * t54;
+    let t58 = T::lit(1.0) / m;
     Ok([
-        t31 * t32 + ycg * t53 - zcg * t54,
-        t32 * t42 + zcg * t55 - xcg * t53,
-        t32 * t49 + xcg * t54 - ycg * t55,
-        t55,
-        t54,
-        t53,
+        t58 * t47 + ycg * t55 * t54 - zcg * t56,
+        t58 * t48 + zcg * t57 - xcg * t55 * t54,
+        t58 * t49 + xcg * t56 - ycg * t57,
+        t57,
+        t56,
+        t55 * t54,
     ])
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too. The LDLᵀ unrolled over the structure of this model's M. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -385,7 +386,7 @@ pub fn solve<T: Real>(
     m_3_2, m_3_3, _, _, m_4_0, _, m_4_2, m_4_3, m_4_4, _, m_5_0, m_5_1, _, m_5_3, m_5_4,
     m_5_5] = *m;
     let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
@@ -404,56 +405,57 @@ pub fn solve<T: Real>(
         });
     }
     let t3 = T::lit(1.0) / m_1_1;
-    let t4 = m_3_1 * t3;
-    let t5 = T::lit(1.0) / m_2_2;
-    let t6 = m_3_2 * t5;
-    let t7 = m_3_3 - m_3_1 * t4 - m_3_2 * t6;
-    let t8 = t7 - T::pivot_tolerance() * m_3_3;
-    if !T::positive(t8) {
+    let t4 = T::lit(1.0) / m_2_2;
+    let t5 = m_3_3 - t3 * (m_3_1 * m_3_1) - t4 * (m_3_2 * m_3_2);
+    let t6 = t5 - T::pivot_tolerance() * m_3_3;
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
+    let t7 = t4 * m_3_2;
+    let t8 = m_4_3 - t7 * m_4_2;
     let t9 = T::lit(1.0) / m_0_0;
-    let t10 = m_4_0 * t9;
-    let t11 = t5 * m_4_2;
-    let t12 = m_4_3 - t6 * m_4_2;
-    let t13 = T::lit(1.0) / t7;
-    let t14 = t12 * t13;
-    let t15 = m_4_4 - m_4_0 * t10 - m_4_2 * t11 - t12 * t14;
-    let t16 = t15 - T::pivot_tolerance() * m_4_4;
-    if !T::positive(t16) {
+    let t10 = T::lit(1.0) / t5;
+    let t11 = m_4_4 - t9 * (m_4_0 * m_4_0) - t4 * (m_4_2 * m_4_2) - t10 * (t8 * t8);
+    let t12 = t11 - T::pivot_tolerance() * m_4_4;
+    if !T::positive(t12) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t17 = t9 * m_5_0;
-    let t18 = t3 * m_5_1;
-    let t19 = m_5_3 - t4 * m_5_1;
-    let t20 = t13 * t19;
-    let t21 = m_5_4 - t10 * m_5_0 - t14 * t19;
-    let t22 = T::lit(1.0) / t15;
-    let t23 = t21 * t22;
-    let t24 = m_5_5 - m_5_0 * t17 - m_5_1 * t18 - t19 * t20 - t21 * t23;
-    let t25 = t24 - T::pivot_tolerance() * m_5_5;
-    if !T::positive(t25) {
+    let t13 = t3 * m_3_1;
+    let t14 = m_5_3 - t13 * m_5_1;
+    let t15 = t9 * m_4_0;
+    let t16 = t10 * t8;
+    let t17 = m_5_4 - t15 * m_5_0 - t16 * t14;
+    let t18 = T::lit(1.0) / t11;
+    let t19 = m_5_5 - t9 * (m_5_0 * m_5_0) - t3 * (m_5_1 * m_5_1) - t10 * (t14 * t14)
+        - t18 * (t17 * t17);
+    let t20 = t19 - T::pivot_tolerance() * m_5_5;
+    if !T::positive(t20) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t26 = f_3 - t4 * f_1 - t6 * f_2;
-    let t27 = f_4 - t10 * f_0 - t11 * f_2 - t14 * t26;
-    let t28 = (f_5 - t17 * f_0 - t18 * f_1 - t20 * t26 - t23 * t27)
-        * (T::lit(1.0) / t24);
-    let t29 = t22 * t27 - t23 * t28;
-    let t30 = t13 * t26 - t14 * t29 - t20 * t28;
+    let t21 = f_3 - t13 * f_1 - t7 * f_2;
+    let t22 = t4 * m_4_2;
+    let t23 = f_4 - t15 * f_0 - t22 * f_2 - t16 * t21;
+    let t24 = t9 * m_5_0;
+    let t25 = t3 * m_5_1;
+    let t26 = t10 * t14;
+    let t27 = t18 * t17;
+    let t28 = f_5 - t24 * f_0 - t25 * f_1 - t26 * t21 - t27 * t23;
+    let t29 = T::lit(1.0) / t19;
+    let t30 = t18 * t23 - t27 * t29 * t28;
+    let t31 = t10 * t21 - t16 * t30 - t26 * t29 * t28;
     Ok([
-        t9 * f_0 - t10 * t29 - t17 * t28,
-        t3 * f_1 - t4 * t30 - t18 * t28,
-        t5 * f_2 - t6 * t30 - t11 * t29,
+        t9 * f_0 - t15 * t30 - t24 * t29 * t28,
+        t3 * f_1 - t13 * t31 - t25 * t29 * t28,
+        t4 * f_2 - t7 * t31 - t22 * t30,
+        t31,
         t30,
-        t29,
-        t28,
+        t29 * t28,
     ])
 }
 /// The jump Δu = M⁻¹ Σ v_r·J of the speeds caused by the declared impulses (with the mass properties before the impulse). `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -476,56 +478,59 @@ pub fn impulse_response<T: Real>(
     }
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = Ixx - m * (t1 + t2);
-    let t4 = m * t1;
-    let t5 = m * t2;
-    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
-    if !T::positive(t6) {
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t7 = xcg * xcg;
-    let t8 = Iyy - m * (t2 + t7);
-    let t9 = m * xcg;
-    let t10 = ycg * t9 - Ixy;
-    let t11 = T::lit(1.0) / t3;
-    let t12 = t10 * t11;
-    let t13 = t8 - t10 * t12;
-    let t14 = m * t7;
-    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9 - t13 * (t11 * t11);
+    let t15 = t14 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
     if !T::positive(t15) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t16 = Izz - m * (t1 + t7);
-    let t17 = zcg * t9 - Ixz;
-    let t18 = t11 * t17;
-    let t19 = ycg * (m * zcg) - Iyz - t12 * t17;
-    let t20 = T::lit(1.0) / t13;
-    let t21 = t19 * t20;
-    let t22 = t16 - t17 * t18 - t19 * t21;
-    let t23 = t22 - T::pivot_tolerance() * (t16 + (t4 + t14));
-    if !T::positive(t23) {
+    let t16 = m * (t8 + t1);
+    let t17 = t10 * zcg - Ixz;
+    let t18 = t13 * t11;
+    let t19 = m * ycg * zcg - Iyz - t18 * t17;
+    let t20 = T::lit(1.0) / t14;
+    let t21 = Izz - t16 - t13 * (t17 * t17) - t20 * (t19 * t19);
+    let t22 = t21 - (Izz + t5 + t12 - t16) * T::pivot_tolerance();
+    if !T::positive(t22) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t24 = dm * (T::lit(1.0) / m);
-    let t25 = dm * (VRz * (ye - ycg) + VRy * (zcg - ze));
-    let t26 = dm * (VRx * (ze - zcg) + VRz * (xcg - xe)) - t12 * t25;
-    let t27 = (dm * (VRy * (xe - xcg) + VRx * (ycg - ye)) - t18 * t25 - t21 * t26)
-        * (T::lit(1.0) / t22);
-    let t28 = t20 * t26 - t21 * t27;
-    let t29 = t11 * t25 - t12 * t28 - t18 * t27;
+    let t23 = ye * VRz * dm + zcg * VRy * dm - ze * VRy * dm - ycg * VRz * dm;
+    let t24 = ze * VRx * dm + xcg * VRz * dm - xe * VRz * dm - zcg * VRx * dm
+        - t18 * t23;
+    let t25 = t13 * t17;
+    let t26 = t20 * t19;
+    let t27 = xe * VRy * dm + ycg * VRx * dm - ye * VRx * dm - xcg * VRy * dm - t25 * t23
+        - t26 * t24;
+    let t28 = T::lit(1.0) / t21;
+    let t29 = t20 * t24 - t26 * t28 * t27;
+    let t30 = t13 * t23 - t18 * t29 - t25 * t28 * t27;
+    let t31 = T::lit(1.0) / m;
     Ok([
-        t24 * VRx + ycg * t27 - zcg * t28,
-        t24 * VRy + zcg * t29 - xcg * t27,
-        t24 * VRz + xcg * t28 - ycg * t29,
+        t31 * VRx * dm + ycg * t28 * t27 - zcg * t29,
+        t31 * VRy * dm + zcg * t30 - xcg * t28 * t27,
+        t31 * VRz * dm + xcg * t29 - ycg * t30,
+        t30,
         t29,
-        t28,
-        t27,
+        t28 * t27,
     ])
 }
 /// Rates of the variable-mass bodies' mass properties (seed 001 eqs. 45–47): ṁ, the mass centre's velocity relative to the body, and the rates of the moments and products (∫xy dm) of inertia about the reference point, in the inertia's basis (names in the manifest group `mass_property_rates`).
@@ -540,22 +545,21 @@ pub fn mass_property_rates<T: Real>(
 ) -> [T; 10] {
     let [m, xcg, ycg, zcg, _, _, _, _, _, _, xe, ye, ze, _] = *params;
     let [_, _, _, _, _, _, mdot, _, _, _, _] = *inputs;
-    let t0 = mdot * (T::lit(1.0) / m);
-    let t1 = ye * ye;
-    let t2 = ze * ze;
-    let t3 = xe * xe;
-    let t4 = mdot * xe;
+    let t0 = T::lit(1.0) / m * mdot;
+    let t1 = xe * xe;
+    let t2 = ye * ye;
+    let t3 = ze * ze;
     [
         mdot,
-        (xe - xcg) * t0,
+        t0 * (xe - xcg),
         t0 * (ye - ycg),
         t0 * (ze - zcg),
-        mdot * (t1 + t2),
         mdot * (t2 + t3),
         mdot * (t1 + t3),
-        ye * t4,
-        ze * (mdot * ye),
-        ze * t4,
+        mdot * (t1 + t2),
+        xe * ye * mdot,
+        ye * ze * mdot,
+        xe * ze * mdot,
     ]
 }
 /// q with every quaternion (Euler parameters) divided by its norm, the other coordinates unchanged: renormalise the state with it after an integration step if the drift of the norm matters (the equations integrate ė = ½ e ⊗ ω without enforcing |e| = 1).
@@ -569,7 +573,7 @@ pub fn normalized_q<T: Real>(
     _inputs: &[T; 11],
 ) -> [T; 7] {
     let [x, y, z, e0, e1, e2, e3] = *q;
-    let t0 = (e3 * e3 + (e2 * e2 + (e0 * e0 + e1 * e1))).sqrt();
+    let t0 = (e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3).sqrt();
     [x, y, z, e0 / t0, e1 / t0, e2 / t0, e3 / t0]
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -593,131 +597,131 @@ pub fn jacobian_state<T: Real>(
     }
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = Ixx - m * (t1 + t2);
-    let t4 = m * t1;
-    let t5 = m * t2;
-    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
-    if !T::positive(t6) {
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t7 = xcg * xcg;
-    let t8 = Iyy - m * (t2 + t7);
-    let t9 = m * xcg;
-    let t10 = ycg * t9 - Ixy;
-    let t11 = T::lit(1.0) / t3;
-    let t12 = t10 * t11;
-    let t13 = t8 - t10 * t12;
-    let t14 = m * t7;
-    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
-    if !T::positive(t15) {
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9;
+    let t15 = t14 - t13 * (t11 * t11);
+    let t16 = t15 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    if !T::positive(t16) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t16 = Izz - m * (t1 + t7);
-    let t17 = zcg * t9 - Ixz;
-    let t18 = t11 * t17;
-    let t19 = ycg * (m * zcg) - Iyz;
-    let t20 = t19 - t12 * t17;
-    let t21 = T::lit(1.0) / t13;
-    let t22 = t20 * t21;
-    let t23 = t16 - t17 * t18 - t20 * t22;
-    let t24 = t23 - T::pivot_tolerance() * (t16 + (t4 + t14));
-    if !T::positive(t24) {
+    let t17 = m * (t8 + t1);
+    let t18 = t10 * zcg - Ixz;
+    let t19 = t13 * t11;
+    let t20 = m * ycg * zcg - Iyz;
+    let t21 = t20 - t19 * t18;
+    let t22 = T::lit(1.0) / t15;
+    let t23 = Izz - t17;
+    let t24 = t23 - t13 * (t18 * t18) - t22 * (t21 * t21);
+    let t25 = t24 - (Izz + t5 + t12 - t17) * T::pivot_tolerance();
+    if !T::positive(t25) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t25 = T::lit(2.0) * (e0 * u_2 + e2 * w - e3 * v);
-    let t26 = T::lit(2.0) * (e2 * v + (w * e3 + u_2 * e1));
-    let t27 = T::lit(2.0) * (v * e1 + e0 * w - u_2 * e2);
-    let t28 = T::lit(2.0) * (u_2 * e3 + e0 * v - w * e1);
-    let t29 = e0 * e0;
-    let t30 = e2 * e2;
-    let t31 = e1 * e1;
-    let t32 = e3 * e3;
-    let t33 = e2 * e1;
-    let t34 = e0 * e3;
-    let t35 = e3 * e1;
-    let t36 = e0 * e2;
-    let t37 = t29 - t31;
-    let t38 = t30 - t32;
-    let t39 = e2 * e3;
-    let t40 = e0 * e1;
-    let t41 = T::lit(0.5) * p;
-    let t42 = -t41;
-    let t43 = T::lit(0.5) * q_2;
-    let t44 = -t43;
-    let t45 = T::lit(0.5) * r;
-    let t46 = -t45;
-    let t47 = e1 * T::lit(0.5);
-    let t48 = -t47;
-    let t49 = e2 * T::lit(0.5);
-    let t50 = -t49;
-    let t51 = e3 * T::lit(0.5);
-    let t52 = -t51;
-    let t53 = e0 * T::lit(0.5);
-    let t54 = T::lit(2.0) * g;
-    let t55 = e2 * t54;
-    let t56 = -t55;
-    let t57 = e3 * t54;
-    let t58 = e0 * t54;
-    let t59 = e1 * t54;
-    let t60 = t10 * p;
-    let t61 = t8 * q_2;
-    let t62 = t19 * r;
-    let t63 = t10 * r;
-    let t64 = t17 * q_2;
-    let t65 = t63 - t64;
-    let t66 = t16 * r;
-    let t67 = t19 * q_2;
-    let t68 = t17 * p;
-    let t69 = T::lit(2.0) * t68 + (t66 + t67) - t3 * r - t12 * t65;
-    let t70 = t3 * q_2 - T::lit(2.0) * t60 - t61 - t62 - t18 * t65 - t22 * t69;
-    let t71 = T::lit(1.0) / t23;
-    let t72 = ycg * t71;
-    let t73 = ycg * q_2;
-    let t74 = zcg * r;
-    let t75 = t22 * t71;
-    let t76 = t21 * t69 - t70 * t75;
-    let t77 = t10 * q_2;
-    let t78 = t3 * p;
-    let t79 = t17 * r;
-    let t80 = t8 * r - t68 - t66 - T::lit(2.0) * t67;
-    let t81 = t19 * p;
-    let t82 = t81 - t63 - t12 * t80;
-    let t83 = t79 + (T::lit(2.0) * t77 + t78) - t8 * p - t18 * t80 - t22 * t82;
-    let t84 = xcg * q_2;
-    let t85 = ycg * p;
-    let t86 = t21 * t82 - t75 * t83;
-    let t87 = xcg * r;
-    let t88 = t61 + (t60 + T::lit(2.0) * t62) - t16 * q_2;
-    let t89 = t16 * p - t78 - t77 - t12 * t88 - T::lit(2.0) * t79;
-    let t90 = t64 - t81 - t18 * t88 - t22 * t89;
-    let t91 = zcg * p;
-    let t92 = t21 * t89 - t75 * t90;
-    let t93 = t18 * t71;
-    let t94 = t11 * t65 - t12 * t76 - t70 * t93;
-    let t95 = xcg * t71;
-    let t96 = t11 * t80 - t12 * t86 - t83 * t93;
-    let t97 = xcg * p;
-    let t98 = t11 * t88 - t12 * t92 - t90 * t93;
-    let t99 = ycg * r;
-    let t100 = zcg * q_2;
+    let t26 = e0 * e0;
+    let t27 = e1 * e1;
+    let t28 = e2 * e2;
+    let t29 = e3 * e3;
+    let t30 = e1 * e2;
+    let t31 = e0 * e3;
+    let t32 = e1 * e3;
+    let t33 = e0 * e2;
+    let t34 = e2 * e3;
+    let t35 = e0 * e1;
+    let t36 = zcg * q_2;
+    let t37 = ycg * r;
+    let t38 = xcg * r;
+    let t39 = zcg * p;
+    let t40 = ycg * p;
+    let t41 = xcg * q_2;
+    let t42 = p * t6;
+    let t43 = q_2 * t11;
+    let t44 = r * t18;
+    let t45 = p * t11;
+    let t46 = q_2 * t14;
+    let t47 = r * t20;
+    let t48 = p * t18;
+    let t49 = q_2 * t20;
+    let t50 = r * t23;
+    let t51 = T::lit(2.0) * (g * e0);
+    let t52 = T::lit(2.0) * (g * e1);
+    let t53 = T::lit(2.0) * (g * e2);
+    let t54 = -t53;
+    let t55 = T::lit(2.0) * (g * e3);
+    let t56 = ycg * q_2;
+    let t57 = zcg * r;
+    let t58 = q_2 * t18;
+    let t59 = r * t11;
+    let t60 = t59 - t58;
+    let t61 = T::lit(2.0) * t48 + t49 + t50 - r * t6 - t19 * t60;
+    let t62 = t13 * t18;
+    let t63 = t22 * t21;
+    let t64 = q_2 * t6 - T::lit(2.0) * t45 - t46 - t47 - t62 * t60 - t63 * t61;
+    let t65 = T::lit(1.0) / t24;
+    let t66 = t63 * t65;
+    let t67 = t22 * t61 - t66 * t64;
+    let t68 = t62 * t65;
+    let t69 = t13 * t60 - t19 * t67 - t68 * t64;
+    let t70 = xcg * t65;
+    let t71 = ycg * t65;
+    let t72 = xcg * p;
+    let t73 = p * t20;
+    let t74 = r * t14 - t48 - t50 - T::lit(2.0) * t49;
+    let t75 = t73 - t59 - t19 * t74;
+    let t76 = t42 + t44 + T::lit(2.0) * t43 - p * t14 - t62 * t74 - t63 * t75;
+    let t77 = t22 * t75 - t66 * t76;
+    let t78 = t13 * t74 - t19 * t77 - t68 * t76;
+    let t79 = t45 + t46 + T::lit(2.0) * t47 - q_2 * t23;
+    let t80 = p * t23 - t42 - t43 - t19 * t79 - T::lit(2.0) * t44;
+    let t81 = t58 - t73 - t62 * t79 - t63 * t80;
+    let t82 = t22 * t80 - t66 * t81;
+    let t83 = t13 * t79 - t19 * t82 - t68 * t81;
+    let t84 = T::lit(2.0) * (e0 * u_2 + e2 * w - e3 * v);
+    let t85 = T::lit(2.0) * (e1 * u_2 + e2 * v + e3 * w);
+    let t86 = T::lit(2.0) * (e1 * v + e0 * w - e2 * u_2);
+    let t87 = T::lit(2.0) * (e3 * u_2 + e0 * v - e1 * w);
+    let t88 = T::lit(0.5) * p;
+    let t89 = -t88;
+    let t90 = T::lit(0.5) * q_2;
+    let t91 = -t90;
+    let t92 = T::lit(0.5) * r;
+    let t93 = -t92;
+    let t94 = T::lit(0.5) * e1;
+    let t95 = -t94;
+    let t96 = T::lit(0.5) * e2;
+    let t97 = -t96;
+    let t98 = T::lit(0.5) * e3;
+    let t99 = -t98;
+    let t100 = T::lit(0.5) * e0;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t25,
-            t26,
-            t27,
-            -t28,
-            t29 - t30 + (t31 - t32),
-            T::lit(2.0) * (t33 - t34),
-            T::lit(2.0) * (t35 + t36),
+            t84,
+            t85,
+            t86,
+            -t87,
+            t26 + t27 - t28 - t29,
+            T::lit(2.0) * (t30 - t31),
+            T::lit(2.0) * (t32 + t33),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -726,13 +730,13 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t28,
-            -t27,
-            t26,
-            t25,
-            T::lit(2.0) * (t33 + t34),
-            t37 + t38,
-            T::lit(2.0) * (t39 - t40),
+            t87,
+            -t86,
+            t85,
+            t84,
+            T::lit(2.0) * (t30 + t31),
+            t26 + t28 - t27 - t29,
+            T::lit(2.0) * (t34 - t35),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -741,13 +745,13 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t27,
-            t28,
-            -t25,
-            t26,
-            T::lit(2.0) * (t35 - t36),
-            T::lit(2.0) * (t39 + t40),
-            t37 - t38,
+            t86,
+            t87,
+            -t84,
+            t85,
+            T::lit(2.0) * (t32 - t33),
+            T::lit(2.0) * (t34 + t35),
+            t26 + t29 - t27 - t28,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -757,105 +761,105 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t42,
-            t44,
-            t46,
+            t89,
+            t91,
+            t93,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t48,
-            t50,
+            t95,
+            t97,
+            t99,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t88,
+            T::lit(0.0),
+            t92,
+            t91,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t100,
+            t99,
+            t96,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t90,
+            t93,
+            T::lit(0.0),
+            t88,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t98,
+            t100,
+            t95,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t92,
+            t90,
+            t89,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t97,
+            t94,
+            t100,
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t54,
+            t55,
+            -t51,
             t52,
+            T::lit(0.0),
+            r,
+            -q_2,
+            t71 * t64 - t56 - t57 - zcg * t67,
+            t71 * t76 + T::lit(2.0) * t41 - w - t40 - zcg * t77,
+            v + t71 * t81 + T::lit(2.0) * t38 - t39 - zcg * t82,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t41,
-            T::lit(0.0),
-            t45,
-            t44,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
+            t52,
+            t51,
+            t55,
             t53,
-            t52,
-            t49,
+            -r,
+            T::lit(0.0),
+            p,
+            w + zcg * t69 + T::lit(2.0) * t40 - t41 - t70 * t64,
+            zcg * t78 - t57 - t72 - t70 * t76,
+            zcg * t83 + T::lit(2.0) * t37 - u_2 - t36 - t70 * t81,
         ],
         [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t43,
-            t46,
-            T::lit(0.0),
-            t41,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             t51,
-            t53,
-            t48,
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t45,
-            t43,
-            t42,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t50,
-            t47,
-            t53,
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t56,
-            t57,
-            -t58,
-            t59,
-            T::lit(0.0),
-            r,
-            -q_2,
-            t70 * t72 - t73 - t74 - zcg * t76,
-            t72 * t83 + T::lit(2.0) * t84 - w - t85 - zcg * t86,
-            t72 * t90 + (v + T::lit(2.0) * t87) - t91 - zcg * t92,
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t59,
-            t58,
-            t57,
+            -t52,
+            t54,
             t55,
-            -r,
-            T::lit(0.0),
-            p,
-            zcg * t94 + (w + T::lit(2.0) * t85) - t84 - t70 * t95,
-            zcg * t96 - t74 - t97 - t83 * t95,
-            zcg * t98 + T::lit(2.0) * t99 - u_2 - t100 - t90 * t95,
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t58,
-            -t59,
-            t56,
-            t57,
             q_2,
             -p,
             T::lit(0.0),
-            xcg * t76 + T::lit(2.0) * t91 - v - t87 - ycg * t94,
-            xcg * t86 + (u_2 + T::lit(2.0) * t100) - t99 - ycg * t96,
-            xcg * t92 - t73 - t97 - ycg * t98,
+            xcg * t67 + T::lit(2.0) * t39 - v - t38 - ycg * t69,
+            u_2 + xcg * t77 + T::lit(2.0) * t36 - t37 - ycg * t78,
+            xcg * t82 - t56 - t72 - ycg * t83,
         ],
         [
             T::lit(0.0),
@@ -868,9 +872,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t94,
-            t96,
-            t98,
+            t69,
+            t78,
+            t83,
         ],
         [
             T::lit(0.0),
@@ -883,9 +887,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t76,
-            t86,
-            t92,
+            t67,
+            t77,
+            t82,
         ],
         [
             T::lit(0.0),
@@ -898,9 +902,9 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t70 * t71,
-            t71 * t83,
-            t71 * t90,
+            t65 * t64,
+            t65 * t76,
+            t65 * t81,
         ],
     ])
 }
@@ -925,66 +929,65 @@ pub fn jacobian_state_q<T: Real>(
     }
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = Ixx - m * (t1 + t2);
-    let t4 = m * t1;
-    let t5 = m * t2;
-    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
-    if !T::positive(t6) {
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t7 = xcg * xcg;
-    let t8 = Iyy - m * (t2 + t7);
-    let t9 = m * xcg;
-    let t10 = ycg * t9 - Ixy;
-    let t11 = T::lit(1.0) / t3;
-    let t12 = t10 * t11;
-    let t13 = t8 - t10 * t12;
-    let t14 = m * t7;
-    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9 - t13 * (t11 * t11);
+    let t15 = t14 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
     if !T::positive(t15) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t16 = Izz - m * (t1 + t7);
-    let t17 = zcg * t9 - Ixz;
-    let t18 = ycg * (m * zcg) - Iyz - t12 * t17;
-    let t19 = t16 - t17 * (t11 * t17) - t18 * t18 / t13
-        - T::pivot_tolerance() * (t16 + (t4 + t14));
+    let t16 = m * (t8 + t1);
+    let t17 = t10 * zcg - Ixz;
+    let t18 = m * ycg * zcg - Iyz - t13 * t11 * t17;
+    let t19 = Izz - t16 - t13 * (t17 * t17) - t18 * t18 / t14
+        - (Izz + t5 + t12 - t16) * T::pivot_tolerance();
     if !T::positive(t19) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t20 = T::lit(2.0) * (e0 * u_2 + e2 * w - e3 * v);
-    let t21 = T::lit(2.0) * (e2 * v + (w * e3 + u_2 * e1));
-    let t22 = T::lit(2.0) * (v * e1 + e0 * w - u_2 * e2);
-    let t23 = T::lit(2.0) * (u_2 * e3 + e0 * v - w * e1);
-    let t24 = T::lit(0.5) * p;
-    let t25 = -t24;
-    let t26 = T::lit(0.5) * q_2;
-    let t27 = -t26;
-    let t28 = T::lit(0.5) * r;
-    let t29 = -t28;
-    let t30 = T::lit(2.0) * g;
-    let t31 = e2 * t30;
+    let t20 = T::lit(2.0) * (g * e0);
+    let t21 = T::lit(2.0) * (g * e1);
+    let t22 = T::lit(2.0) * (g * e2);
+    let t23 = -t22;
+    let t24 = T::lit(2.0) * (g * e3);
+    let t25 = T::lit(2.0) * (e0 * u_2 + e2 * w - e3 * v);
+    let t26 = T::lit(2.0) * (e1 * u_2 + e2 * v + e3 * w);
+    let t27 = T::lit(2.0) * (e1 * v + e0 * w - e2 * u_2);
+    let t28 = T::lit(2.0) * (e3 * u_2 + e0 * v - e1 * w);
+    let t29 = T::lit(0.5) * p;
+    let t30 = -t29;
+    let t31 = T::lit(0.5) * q_2;
     let t32 = -t31;
-    let t33 = e3 * t30;
-    let t34 = e0 * t30;
-    let t35 = e1 * t30;
+    let t33 = T::lit(0.5) * r;
+    let t34 = -t33;
     Ok([
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t20, t21, t22, -t23],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t23, -t22, t21, t20],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t22, t23, -t20, t21],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t25, t27, t29],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t24, T::lit(0.0), t28, t27],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t26, t29, T::lit(0.0), t24],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t28, t26, t25, T::lit(0.0)],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t32, t33, -t34, t35],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t35, t34, t33, t31],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t34, -t35, t32, t33],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t25, t26, t27, -t28],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t28, -t27, t26, t25],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t27, t28, -t25, t26],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t30, t32, t34],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t29, T::lit(0.0), t33, t32],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t31, t34, T::lit(0.0), t29],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t33, t31, t30, T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t23, t24, -t20, t21],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t21, t20, t24, t22],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t20, -t21, t23, t24],
         [
             T::lit(0.0),
             T::lit(0.0),
@@ -1035,159 +1038,160 @@ pub fn jacobian_state_u<T: Real>(
     }
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = Ixx - m * (t1 + t2);
-    let t4 = m * t1;
-    let t5 = m * t2;
-    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
-    if !T::positive(t6) {
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t7 = xcg * xcg;
-    let t8 = Iyy - m * (t2 + t7);
-    let t9 = m * xcg;
-    let t10 = ycg * t9 - Ixy;
-    let t11 = T::lit(1.0) / t3;
-    let t12 = t10 * t11;
-    let t13 = t8 - t10 * t12;
-    let t14 = m * t7;
-    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
-    if !T::positive(t15) {
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9;
+    let t15 = t14 - t13 * (t11 * t11);
+    let t16 = t15 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
+    if !T::positive(t16) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t16 = Izz - m * (t1 + t7);
-    let t17 = zcg * t9 - Ixz;
-    let t18 = t11 * t17;
-    let t19 = ycg * (m * zcg) - Iyz;
-    let t20 = t19 - t12 * t17;
-    let t21 = T::lit(1.0) / t13;
-    let t22 = t20 * t21;
-    let t23 = t16 - t17 * t18 - t20 * t22;
-    let t24 = t23 - T::pivot_tolerance() * (t16 + (t4 + t14));
-    if !T::positive(t24) {
+    let t17 = m * (t8 + t1);
+    let t18 = t10 * zcg - Ixz;
+    let t19 = t13 * t11;
+    let t20 = m * ycg * zcg - Iyz;
+    let t21 = t20 - t19 * t18;
+    let t22 = T::lit(1.0) / t15;
+    let t23 = Izz - t17;
+    let t24 = t23 - t13 * (t18 * t18) - t22 * (t21 * t21);
+    let t25 = t24 - (Izz + t5 + t12 - t17) * T::pivot_tolerance();
+    if !T::positive(t25) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t25 = e0 * e0;
-    let t26 = e2 * e2;
+    let t26 = e0 * e0;
     let t27 = e1 * e1;
-    let t28 = e3 * e3;
-    let t29 = e2 * e1;
-    let t30 = e0 * e3;
-    let t31 = e1 * e3;
-    let t32 = e0 * e2;
-    let t33 = t25 - t27;
-    let t34 = t26 - t28;
-    let t35 = e2 * e3;
-    let t36 = e0 * e1;
-    let t37 = e1 * T::lit(0.5);
-    let t38 = -t37;
-    let t39 = e2 * T::lit(0.5);
-    let t40 = -t39;
-    let t41 = e3 * T::lit(0.5);
-    let t42 = -t41;
-    let t43 = e0 * T::lit(0.5);
-    let t44 = t10 * p;
-    let t45 = t8 * q_2;
-    let t46 = t19 * r;
-    let t47 = t10 * r;
-    let t48 = t17 * q_2;
-    let t49 = t47 - t48;
-    let t50 = t16 * r;
-    let t51 = t19 * q_2;
-    let t52 = t17 * p;
-    let t53 = T::lit(2.0) * t52 + (t50 + t51) - t3 * r - t12 * t49;
-    let t54 = t3 * q_2 - T::lit(2.0) * t44 - t45 - t46 - t18 * t49 - t22 * t53;
-    let t55 = T::lit(1.0) / t23;
-    let t56 = ycg * t55;
-    let t57 = ycg * q_2;
-    let t58 = zcg * r;
-    let t59 = t22 * t55;
-    let t60 = t21 * t53 - t54 * t59;
-    let t61 = t10 * q_2;
-    let t62 = t3 * p;
-    let t63 = t17 * r;
-    let t64 = t8 * r - t52 - t50 - T::lit(2.0) * t51;
-    let t65 = t19 * p;
-    let t66 = t65 - t47 - t12 * t64;
-    let t67 = t63 + (T::lit(2.0) * t61 + t62) - t8 * p - t18 * t64 - t22 * t66;
-    let t68 = xcg * q_2;
-    let t69 = ycg * p;
-    let t70 = t21 * t66 - t59 * t67;
-    let t71 = xcg * r;
-    let t72 = t45 + (t44 + T::lit(2.0) * t46) - t16 * q_2;
-    let t73 = t16 * p - t62 - t61 - t12 * t72 - T::lit(2.0) * t63;
-    let t74 = t48 - t65 - t18 * t72 - t22 * t73;
-    let t75 = zcg * p;
-    let t76 = t21 * t73 - t59 * t74;
-    let t77 = t18 * t55;
-    let t78 = t11 * t49 - t12 * t60 - t54 * t77;
-    let t79 = xcg * t55;
-    let t80 = t11 * t64 - t12 * t70 - t67 * t77;
-    let t81 = xcg * p;
-    let t82 = t11 * t72 - t12 * t76 - t74 * t77;
-    let t83 = ycg * r;
-    let t84 = zcg * q_2;
+    let t28 = e2 * e2;
+    let t29 = e3 * e3;
+    let t30 = e1 * e2;
+    let t31 = e0 * e3;
+    let t32 = e1 * e3;
+    let t33 = e0 * e2;
+    let t34 = e2 * e3;
+    let t35 = e0 * e1;
+    let t36 = zcg * q_2;
+    let t37 = ycg * r;
+    let t38 = xcg * r;
+    let t39 = zcg * p;
+    let t40 = ycg * p;
+    let t41 = xcg * q_2;
+    let t42 = p * t6;
+    let t43 = q_2 * t11;
+    let t44 = r * t18;
+    let t45 = p * t11;
+    let t46 = q_2 * t14;
+    let t47 = r * t20;
+    let t48 = p * t18;
+    let t49 = q_2 * t20;
+    let t50 = r * t23;
+    let t51 = ycg * q_2;
+    let t52 = zcg * r;
+    let t53 = q_2 * t18;
+    let t54 = r * t11;
+    let t55 = t54 - t53;
+    let t56 = T::lit(2.0) * t48 + t49 + t50 - r * t6 - t19 * t55;
+    let t57 = t13 * t18;
+    let t58 = t22 * t21;
+    let t59 = q_2 * t6 - T::lit(2.0) * t45 - t46 - t47 - t57 * t55 - t58 * t56;
+    let t60 = T::lit(1.0) / t24;
+    let t61 = t58 * t60;
+    let t62 = t22 * t56 - t61 * t59;
+    let t63 = t57 * t60;
+    let t64 = t13 * t55 - t19 * t62 - t63 * t59;
+    let t65 = xcg * t60;
+    let t66 = ycg * t60;
+    let t67 = xcg * p;
+    let t68 = p * t20;
+    let t69 = r * t14 - t48 - t50 - T::lit(2.0) * t49;
+    let t70 = t68 - t54 - t19 * t69;
+    let t71 = t42 + t44 + T::lit(2.0) * t43 - p * t14 - t57 * t69 - t58 * t70;
+    let t72 = t22 * t70 - t61 * t71;
+    let t73 = t13 * t69 - t19 * t72 - t63 * t71;
+    let t74 = t45 + t46 + T::lit(2.0) * t47 - q_2 * t23;
+    let t75 = p * t23 - t42 - t43 - t19 * t74 - T::lit(2.0) * t44;
+    let t76 = t53 - t68 - t57 * t74 - t58 * t75;
+    let t77 = t22 * t75 - t61 * t76;
+    let t78 = t13 * t74 - t19 * t77 - t63 * t76;
+    let t79 = T::lit(0.5) * e1;
+    let t80 = -t79;
+    let t81 = T::lit(0.5) * e2;
+    let t82 = -t81;
+    let t83 = T::lit(0.5) * e3;
+    let t84 = -t83;
+    let t85 = T::lit(0.5) * e0;
     Ok([
         [
-            t25 - t26 + (t27 - t28),
-            T::lit(2.0) * (t29 - t30),
-            T::lit(2.0) * (t31 + t32),
+            t26 + t27 - t28 - t29,
+            T::lit(2.0) * (t30 - t31),
+            T::lit(2.0) * (t32 + t33),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
         [
-            T::lit(2.0) * (t29 + t30),
-            t33 + t34,
-            T::lit(2.0) * (t35 - t36),
+            T::lit(2.0) * (t30 + t31),
+            t26 + t28 - t27 - t29,
+            T::lit(2.0) * (t34 - t35),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
         [
-            T::lit(2.0) * (t31 - t32),
-            T::lit(2.0) * (t35 + t36),
-            t33 - t34,
+            T::lit(2.0) * (t32 - t33),
+            T::lit(2.0) * (t34 + t35),
+            t26 + t29 - t27 - t28,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t38, t40, t42],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t43, t42, t39],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t41, t43, t38],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t40, t37, t43],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t80, t82, t84],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t85, t84, t81],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t83, t85, t80],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t82, t79, t85],
         [
             T::lit(0.0),
             r,
             -q_2,
-            t54 * t56 - t57 - t58 - zcg * t60,
-            t56 * t67 + T::lit(2.0) * t68 - w - t69 - zcg * t70,
-            t56 * t74 + (T::lit(2.0) * t71 + v) - t75 - zcg * t76,
+            t66 * t59 - t51 - t52 - zcg * t62,
+            t66 * t71 + T::lit(2.0) * t41 - w - t40 - zcg * t72,
+            v + t66 * t76 + T::lit(2.0) * t38 - t39 - zcg * t77,
         ],
         [
             -r,
             T::lit(0.0),
             p,
-            zcg * t78 + (w + T::lit(2.0) * t69) - t68 - t54 * t79,
-            zcg * t80 - t58 - t81 - t67 * t79,
-            zcg * t82 + T::lit(2.0) * t83 - u_2 - t84 - t74 * t79,
+            w + zcg * t64 + T::lit(2.0) * t40 - t41 - t65 * t59,
+            zcg * t73 - t52 - t67 - t65 * t71,
+            zcg * t78 + T::lit(2.0) * t37 - u_2 - t36 - t65 * t76,
         ],
         [
             q_2,
             -p,
             T::lit(0.0),
-            xcg * t60 + T::lit(2.0) * t75 - v - t71 - ycg * t78,
-            xcg * t70 + (u_2 + T::lit(2.0) * t84) - t83 - ycg * t80,
-            xcg * t76 - t57 - t81 - ycg * t82,
+            xcg * t62 + T::lit(2.0) * t39 - v - t38 - ycg * t64,
+            u_2 + xcg * t72 + T::lit(2.0) * t36 - t37 - ycg * t73,
+            xcg * t77 - t51 - t67 - ycg * t78,
         ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t78, t80, t82],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t60, t70, t76],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t54 * t55, t55 * t67, t55 * t74],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t64, t73, t78],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t62, t72, t77],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t60 * t59, t60 * t71, t60 * t76],
     ])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -1210,96 +1214,100 @@ pub fn jacobian_inputs<T: Real>(
     }
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = Ixx - m * (t1 + t2);
-    let t4 = m * t1;
-    let t5 = m * t2;
-    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
-    if !T::positive(t6) {
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
+    if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t7 = xcg * xcg;
-    let t8 = Iyy - m * (t2 + t7);
-    let t9 = m * xcg;
-    let t10 = ycg * t9 - Ixy;
-    let t11 = T::lit(1.0) / t3;
-    let t12 = t10 * t11;
-    let t13 = t8 - t10 * t12;
-    let t14 = m * t7;
-    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9 - t13 * (t11 * t11);
+    let t15 = t14 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
     if !T::positive(t15) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t16 = Izz - m * (t1 + t7);
-    let t17 = zcg * t9 - Ixz;
-    let t18 = t11 * t17;
-    let t19 = T::lit(1.0) / t13;
-    let t20 = ycg * (m * zcg) - Iyz - t12 * t17;
-    let t21 = t19 * (t20 * t20);
-    let t22 = t16 - t17 * t18 - t21;
-    let t23 = t22 - T::pivot_tolerance() * (t16 + (t4 + t14));
+    let t16 = m * (t8 + t1);
+    let t17 = t10 * zcg - Ixz;
+    let t18 = t13 * t11;
+    let t19 = m * ycg * zcg - Iyz - t18 * t17;
+    let t20 = T::lit(1.0) / t14;
+    let t21 = t19 * t19;
+    let t22 = Izz - t16 - t13 * (t17 * t17) - t20 * t21;
+    let t23 = t22 - (Izz + t5 + t12 - t16) * T::pivot_tolerance();
     if !T::positive(t23) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
     let t24 = T::lit(1.0) / m;
-    let t25 = zcg * t19;
-    let t26 = t20 * t25;
-    let t27 = ycg + t26;
-    let t28 = T::lit(1.0) / t22;
-    let t29 = ycg * t28;
-    let t30 = t19 * t20;
-    let t31 = t28 * t30;
-    let t32 = -(t27 * t31) - t25;
-    let t33 = zcg * t11;
-    let t34 = t33 * (t10 * t19);
-    let t35 = t20 * t34 - xcg - t17 * t33;
-    let t36 = -(t31 * t35) - t34;
-    let t37 = ycg * t11;
-    let t38 = xcg + t10 * t37;
-    let t39 = t17 * t37 - t30 * t38;
-    let t40 = t19 * t38 - t31 * t39;
-    let t41 = t12 * t19;
-    let t42 = t20 * t41;
-    let t43 = t42 - t18;
-    let t44 = -(t31 * t43) - t41;
-    let t45 = t19 + t21 * (t19 * t28);
-    let t46 = VRz * (ye - ycg) + VRy * (zcg - ze);
-    let t47 = VRx * (ze - zcg) + VRz * (xcg - xe) - t12 * t46;
-    let t48 = VRy * (xe - xcg) + VRx * (ycg - ye) - t18 * t46 - t30 * t47;
-    let t49 = t19 * t47 - t31 * t48;
-    let t50 = t24 * mdot;
-    let t51 = ye * mdot - ycg * mdot;
-    let t52 = ze * mdot;
-    let t53 = zcg * mdot;
-    let t54 = t52 - t53;
-    let t55 = -t51 - t30 * t54;
-    let t56 = t19 * t54 - t31 * t55;
-    let t57 = t53 - t52;
-    let t58 = xe * mdot - xcg * mdot;
-    let t59 = t43 * t57 + t58;
-    let t60 = -(t31 * t59) - t41 * t57;
-    let t61 = -t58 - t12 * t51;
-    let t62 = -(t18 * t51) - t30 * t61;
-    let t63 = t19 * t61 - t31 * t62;
-    let t64 = t18 * t28;
-    let t65 = -(t12 * t32) - t27 * t64;
-    let t66 = xcg * t28;
-    let t67 = t33 - t12 * t36 - t35 * t64;
-    let t68 = -(t12 * t40) - t39 * t64 - t37;
-    let t69 = t11 - t12 * t44 - t43 * t64;
-    let t70 = t30 * t64 - t12 * t45;
-    let t71 = t30 * t66;
-    let t72 = t28 * t42 - t64;
-    let t73 = t11 * t46 - t12 * t49 - t48 * t64;
-    let t74 = -(t12 * t56) - t55 * t64;
-    let t75 = t11 * t57 - t12 * t60 - t59 * t64;
-    let t76 = t11 * t51 - t12 * t63 - t62 * t64;
-    let t77 = -t31;
+    let t25 = t24 * mdot;
+    let t26 = t13 * t17;
+    let t27 = T::lit(1.0) / t22;
+    let t28 = zcg * t20;
+    let t29 = t28 * t19;
+    let t30 = ycg + t29;
+    let t31 = t20 * t19;
+    let t32 = t31 * t27;
+    let t33 = -(t32 * t30) - t28;
+    let t34 = t26 * t27;
+    let t35 = -(t18 * t33) - t34 * t30;
+    let t36 = xcg * t27;
+    let t37 = ycg * t27;
+    let t38 = zcg * t13;
+    let t39 = t38 * t11 * t20;
+    let t40 = t39 * t19 - xcg - t38 * t17;
+    let t41 = -(t32 * t40) - t39;
+    let t42 = t38 - t18 * t41 - t34 * t40;
+    let t43 = ycg * t13;
+    let t44 = xcg + t43 * t11;
+    let t45 = t43 * t17 - t31 * t44;
+    let t46 = t20 * t44 - t32 * t45;
+    let t47 = -(t18 * t46) - t34 * t45 - t43;
+    let t48 = t18 * t20;
+    let t49 = t48 * t19;
+    let t50 = t49 - t26;
+    let t51 = -(t32 * t50) - t48;
+    let t52 = t13 - t18 * t51 - t34 * t50;
+    let t53 = -t32;
+    let t54 = t20 + t20 * t20 * t21 * t27;
+    let t55 = t26 * t20 * t19 * t27 - t18 * t54;
+    let t56 = xcg * t20 * t19 * t27;
+    let t57 = t49 * t27 - t34;
+    let t58 = ye * VRz + zcg * VRy - ze * VRy - ycg * VRz;
+    let t59 = ze * VRx + xcg * VRz - xe * VRz - zcg * VRx - t18 * t58;
+    let t60 = xe * VRy + ycg * VRx - ye * VRx - xcg * VRy - t26 * t58 - t31 * t59;
+    let t61 = t20 * t59 - t32 * t60;
+    let t62 = t13 * t58 - t18 * t61 - t34 * t60;
+    let t63 = ze * mdot;
+    let t64 = ye * mdot;
+    let t65 = zcg * mdot;
+    let t66 = t63 - t65;
+    let t67 = ycg * mdot;
+    let t68 = t67 - t64 - t31 * t66;
+    let t69 = t20 * t66 - t32 * t68;
+    let t70 = -(t18 * t69) - t34 * t68;
+    let t71 = xe * mdot;
+    let t72 = t65 - t63;
+    let t73 = xcg * mdot;
+    let t74 = t71 + t49 * t72 - t73 - t26 * t72;
+    let t75 = -(t32 * t74) - t48 * t72;
+    let t76 = t13 * t72 - t18 * t75 - t34 * t74;
+    let t77 = t64 - t67;
+    let t78 = t73 - t71 - t18 * t77;
+    let t79 = -(t26 * t77) - t31 * t78;
+    let t80 = t20 * t78 - t32 * t79;
+    let t81 = t13 * t77 - t18 * t80 - t34 * t79;
     Ok([
         [
             T::lit(0.0),
@@ -1393,57 +1401,57 @@ pub fn jacobian_inputs<T: Real>(
             T::lit(0.0),
         ],
         [
-            t24 + t27 * t29 - zcg * t32,
-            t29 * t35 - zcg * t36,
-            t29 * t39 - zcg * t40,
-            t29 * t43 - zcg * t44,
-            -(zcg * t45) - t29 * t30,
-            t29 + t26 * t28,
-            t24 * VRx + t29 * t48 - zcg * t49,
-            t50 + t29 * t55 - zcg * t56,
-            t29 * t59 - zcg * t60,
-            t29 * t62 - zcg * t63,
+            t24 + t37 * t30 - zcg * t33,
+            t37 * t40 - zcg * t41,
+            t37 * t45 - zcg * t46,
+            t37 * t50 - zcg * t51,
+            -(zcg * t54) - ycg * t20 * t19 * t27,
+            t29 * t27 + t37,
+            t24 * VRx + t37 * t60 - zcg * t61,
+            t25 + t37 * t68 - zcg * t69,
+            t37 * t74 - zcg * t75,
+            t37 * t79 - zcg * t80,
             T::lit(0.0),
         ],
         [
-            zcg * t65 - t27 * t66,
-            t24 + zcg * t67 - t35 * t66,
-            zcg * t68 - t39 * t66,
-            zcg * t69 - t43 * t66,
-            zcg * t70 + t71,
-            zcg * t72 - t66,
-            t24 * VRy + zcg * t73 - t48 * t66,
-            zcg * t74 - t55 * t66,
-            t50 + zcg * t75 - t59 * t66,
-            zcg * t76 - t62 * t66,
+            zcg * t35 - t36 * t30,
+            t24 + zcg * t42 - t36 * t40,
+            zcg * t47 - t36 * t45,
+            zcg * t52 - t36 * t50,
+            zcg * t55 + t56,
+            zcg * t57 - t36,
+            t24 * VRy + zcg * t62 - t36 * t60,
+            zcg * t70 - t36 * t68,
+            t25 + zcg * t76 - t36 * t74,
+            zcg * t81 - t36 * t79,
             T::lit(0.0),
         ],
         [
-            xcg * t32 - ycg * t65,
-            xcg * t36 - ycg * t67,
-            t24 + xcg * t40 - ycg * t68,
-            xcg * t44 - ycg * t69,
-            xcg * t45 - ycg * t70,
-            -t71 - ycg * t72,
-            t24 * VRz + xcg * t49 - ycg * t73,
-            xcg * t56 - ycg * t74,
-            xcg * t60 - ycg * t75,
-            t50 + xcg * t63 - ycg * t76,
+            xcg * t33 - ycg * t35,
+            xcg * t41 - ycg * t42,
+            t24 + xcg * t46 - ycg * t47,
+            xcg * t51 - ycg * t52,
+            xcg * t54 - ycg * t55,
+            -t56 - ycg * t57,
+            t24 * VRz + xcg * t61 - ycg * t62,
+            xcg * t69 - ycg * t70,
+            xcg * t75 - ycg * t76,
+            t25 + xcg * t80 - ycg * t81,
             T::lit(0.0),
         ],
-        [t65, t67, t68, t69, t70, t72, t73, t74, t75, t76, T::lit(0.0)],
-        [t32, t36, t40, t44, t45, t77, t49, t56, t60, t63, T::lit(0.0)],
+        [t35, t42, t47, t52, t55, t57, t62, t70, t76, t81, T::lit(0.0)],
+        [t33, t41, t46, t51, t54, t53, t61, t69, t75, t80, T::lit(0.0)],
         [
-            t27 * t28,
-            t28 * t35,
-            t28 * t39,
-            t28 * t43,
-            t77,
-            t28,
-            t28 * t48,
-            t28 * t55,
-            t28 * t59,
-            t28 * t62,
+            t27 * t30,
+            t27 * t40,
+            t27 * t45,
+            t27 * t50,
+            t53,
+            t27,
+            t27 * t60,
+            t27 * t68,
+            t27 * t74,
+            t27 * t79,
             T::lit(0.0),
         ],
     ])

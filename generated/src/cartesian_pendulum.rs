@@ -280,33 +280,31 @@ pub fn jacobian_state_q<T: Real>(
             index: 0,
         });
     }
-    let t2 = T::lit(1.0) / y;
-    let t3 = t2 * t2;
-    let t4 = x * x;
-    let t5 = m * t4;
-    let t6 = m + t3 * t5;
+    let t2 = x * x;
+    let t3 = T::lit(1.0) / y;
+    let t4 = t3 * t3;
+    let t5 = m * t2;
+    let t6 = m + t5 * t4;
     let t7 = t6 - t6 * T::pivot_tolerance();
     if !T::positive(t7) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t8 = x * t3;
-    let t9 = T::lit(1.0) / t6;
-    let t10 = ux * ux;
-    let t11 = t2 * t3;
-    let t12 = -(m * (g + -(t10 * (t2 + t4 * t11))));
-    let t13 = t9 * t12;
-    let t14 = t3 * t3;
-    let t15 = t4 * t14;
+    let t8 = ux * ux;
+    let t9 = t3 * t4;
+    let t10 = -(m * g) - m * (-(t3 * t8) - t2 * t9 * t8);
+    let t11 = t4 * t4;
+    let t12 = T::lit(1.0) / t6;
+    let t13 = x * t4;
     Ok([
         [T::lit(0.0), T::lit(0.0)],
-        [-(t2 * ux), ux * t8],
+        [-(t3 * ux), t13 * ux],
         [
-            t9 * (T::lit(2.0) * (t5 * (t11 * t13 - t10 * t14)) - t2 * t12),
-            t9
-                * ((t2 * (t10 * (t3 + T::lit(3.0) * t15)) - t15 * (T::lit(2.0) * t13))
-                    * (x * m) + t8 * t12),
+            t12 * (T::lit(2.0) * (t5 * t9 * t12 * t10 - t5 * t11 * t8) - t3 * t10),
+            t12
+                * (t13 * t10 + m * x * t3 * (t4 * t8 + T::lit(3.0) * (t2 * t11 * t8))
+                    - T::lit(2.0) * (m * (x * t2) * t11 * t12 * t10)),
         ],
     ])
 }
@@ -324,24 +322,27 @@ pub fn jacobian_state_u<T: Real>(
     let [ux] = *u;
     let [m, _, _] = *params;
     let t0 = (T::lit(2.0) * y).abs();
-    let t1 = T::lit(2.0) * x;
-    let t2 = t0 - (t0 + t1.abs()) * T::singular_tolerance();
-    if !T::positive(t2) {
+    let t1 = t0 - (t0 + (T::lit(2.0) * x).abs()) * T::singular_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
+    let t2 = x * x;
     let t3 = T::lit(1.0) / y;
-    let t4 = x * x * (t3 * t3);
-    let t5 = m + m * t4;
+    let t4 = t3 * t3;
+    let t5 = m + m * t2 * t4;
     let t6 = t5 - t5 * T::pivot_tolerance();
     if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t7 = t3 * ux;
-    Ok([[T::lit(1.0)], [-(x * t3)], [-(m * (t1 * (t3 * (t7 + t4 * t7)))) / t5]])
+    Ok([
+        [T::lit(1.0)],
+        [-(x * t3)],
+        [m * x * t3 * -(T::lit(2.0) * (t3 * ux + t2 * (t3 * t4) * ux)) / t5],
+    ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
 pub fn rhs<T: Real>(

@@ -237,16 +237,15 @@ pub fn jacobian_state_q<T: Real>(
     let [theta] = *q;
     let [M, m, L, g] = *params;
     let [r, _, _] = *specified;
-    let t0 = r * m;
-    let t1 = M * L;
-    let t2 = r * t0 + L * (T::lit(0.3333333333333333) * t1);
-    let t3 = t2 - t2 * T::pivot_tolerance();
-    if !T::positive(t3) {
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    Ok([[T::lit(0.0)], [-((t0 + t1 * T::lit(0.5)) * (theta.cos() * g)) / t2]])
+    let t2 = theta.cos();
+    Ok([[T::lit(0.0)], [(-(T::lit(0.5) * (M * L * g * t2)) - m * g * r * t2) / t0]])
 }
 /// ∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -260,15 +259,14 @@ pub fn jacobian_state_u<T: Real>(
 ) -> Result<[[T; 1]; 2], crate::real::KernelError> {
     let [M, m, L, _] = *params;
     let [r, r_dot, _] = *specified;
-    let t0 = m * r;
-    let t1 = r * t0 + L * (L * (T::lit(0.3333333333333333) * M));
-    let t2 = t1 - t1 * T::pivot_tolerance();
-    if !T::positive(t2) {
+    let t0 = T::lit(0.3333333333333333) * (M * (L * L)) + m * (r * r);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    Ok([[T::lit(1.0)], [-(t0 * (T::lit(2.0) * r_dot) / t1)]])
+    Ok([[T::lit(1.0)], [-(T::lit(2.0) * (m * r * r_dot) / t0)]])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.
 pub fn rhs<T: Real>(

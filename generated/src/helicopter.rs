@@ -223,23 +223,20 @@ pub fn mass_matrix<T: Real>(
     let [m, Ixx, Iyy, Izz, Ixz, _, _, Nb, R, Omega, _, _, I_beta, epsilon, _, _, M_beta,
     _, _, _, i_s, x_h, y_h, z_h, teeter, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _,
     _] = *params;
-    let t0 = i_s.sin();
-    let t1 = Nb * M_beta;
-    let t2 = i_s.cos();
-    let t3 = -Ixz;
-    let t4 = t1 * y_h;
-    let t5 = R * epsilon;
-    let t6 = T::lit(0.5) * (t1 * t5);
-    let t7 = t0 * z_h;
-    let t8 = t2 * x_h;
-    let t9 = T::lit(1.0) - teeter;
-    let t10 = M_beta * (T::lit(1.0) / I_beta);
-    let t11 = t9 * t10;
-    let t12 = t9 * (y_h * t10);
-    let t13 = T::lit(1.0) / Omega;
-    let t14 = t13 * t13;
-    let t15 = t14 + t14 * (t5 * t10);
-    let t16 = Omega * Omega;
+    let t0 = -Ixz;
+    let t1 = i_s.cos();
+    let t2 = i_s.sin();
+    let t3 = T::lit(1.0) / Omega;
+    let t4 = t3 * t3;
+    let t5 = -teeter + T::lit(1.0);
+    let t6 = Nb * M_beta;
+    let t7 = t6 * y_h;
+    let t8 = T::lit(1.0) / I_beta;
+    let t9 = R * t4 * t8 * epsilon * M_beta;
+    let t10 = Nb * R * epsilon * M_beta;
+    let t11 = t8 * M_beta;
+    let t12 = t11 * y_h;
+    let t13 = Omega * Omega;
     [
         [
             m,
@@ -248,7 +245,7 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t0 * t1,
+            t6 * t2,
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -270,7 +267,7 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t1 * t2),
+            -(t6 * t1),
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -280,10 +277,10 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             Ixx,
             T::lit(0.0),
-            t3,
-            -(t2 * t4),
+            t0,
+            -(t7 * t1),
             T::lit(0.0),
-            t2 * t6,
+            T::lit(0.5) * (t10 * t1),
         ],
         [
             T::lit(0.0),
@@ -292,28 +289,28 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             Iyy,
             T::lit(0.0),
-            t1 * (t7 + t8),
-            t6,
+            t6 * z_h * t2 + t6 * x_h * t1,
+            T::lit(0.5) * t10,
             T::lit(0.0),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3,
+            t0,
             T::lit(0.0),
             Izz,
-            -(t0 * t4),
+            -(t7 * t2),
             T::lit(0.0),
-            t0 * t6,
+            T::lit(0.5) * (t10 * t2),
         ],
         [
-            t0 * t11,
+            t11 * t2 * t5,
             T::lit(0.0),
-            -(t2 * t11),
-            -(t2 * t12),
-            -(t11 * (-t8 - t7)),
-            -(t0 * t12),
+            -(t11 * t1 * t5),
+            -(t12 * t1 * t5),
+            -(t11 * t5 * (-(x_h * t1) - z_h * t2)),
+            -(t12 * t2 * t5),
             T::lit(1.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -323,7 +320,7 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t15 * t16,
+            t13 * (t4 + t9),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -333,9 +330,9 @@ pub fn mass_matrix<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t16 * (t2 * t15),
+            t13 * (t4 * t1 + t9 * t1),
             T::lit(0.0),
-            t16 * (t0 * t15),
+            t13 * (t4 * t2 + t9 * t2),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -357,887 +354,1000 @@ pub fn forcing<T: Real>(
     sigma_t, a_t, x_t, z_t, S_x, S_y, S_z, S_ht, a_ht, x_ht, alpha_ht, S_vf, a_vf, x_vf,
     z_vf] = *params;
     let [theta0, A1s, B1s, theta_tr] = *inputs;
-    let t0 = i_s.sin();
-    let t1 = Omega * Omega;
-    let t2 = T::lit(1.0) / R;
-    let t3 = t1 * (Nb * I_beta);
-    let t4 = t2 * t3;
-    let t5 = t0 * t4;
-    let t6 = T::lit(1.0) / I_beta;
-    let t7 = chord * t6;
-    let t8 = R * R;
-    let t9 = rho * t8;
-    let t10 = t8 * t9;
-    let t11 = t7 * (a * t10);
-    let t12 = epsilon * epsilon;
-    let t13 = t11 * t12;
-    let t14 = i_s.cos();
-    let t15 = y_h * p - x_h * q_2;
-    let t16 = t15 + w;
-    let t17 = q_2 * z_h - y_h * r;
-    let t18 = t17 + u_2;
-    let t19 = T::lit(1.0) / Omega;
-    let t20 = (t14 * t16 - t0 * t18) * t19;
-    let t21 = t11 * t19;
-    let t22 = epsilon * t21;
-    let t23 = a0_dot * t22;
-    let t24 = t0 * t16 + t14 * t18;
-    let t25 = t7 * a;
-    let t26 = R * t9;
-    let t27 = t19 * t26;
-    let t28 = t25 * t27;
-    let t29 = epsilon * t28;
-    let t30 = a1 * t29;
-    let t31 = t24 * t30;
-    let t32 = x_h * r - p * z_h;
-    let t33 = v + t32;
-    let t34 = t33 * b1;
-    let t35 = t12 * t28;
-    let t36 = t34 * t35;
-    let t37 = t24 * t24;
-    let t38 = t19 * t19;
-    let t39 = t9 * t38;
-    let t40 = t25 * t39;
-    let t41 = K1 * t40;
-    let t42 = a0 * t41;
-    let t43 = t33 * t33;
-    let t44 = t29 * t34 + (t37 * t42 + t42 * t43);
-    let t45 = t24 * b1_dot;
-    let t46 = t26 * (t7 * (a * t38));
-    let t47 = epsilon * t46;
-    let t48 = t24 * a1;
-    let t49 = t35 * t48;
-    let t50 = t33 * a1_dot;
-    let t51 = epsilon * t40;
-    let t52 = theta0 * t51;
-    let t53 = t45 * t47 + t49 + (t47 * t50 + (t43 * t52 + t37 * t52));
-    let t54 = t28 * B1s;
-    let t55 = t28 * A1s;
-    let t56 = t24 * t54 + t33 * t55;
-    let t57 = t24 * b1;
-    let t58 = t35 * K1;
-    let t59 = t56 + (t57 * t58 + t58 * (a1 * t33));
-    let t60 = t23 + t31 + (t36 - (t59 + (t44 + t53)));
-    let t61 = t28 * K1;
-    let t62 = a1 * t61;
-    let t63 = t57 * t61 + t33 * t62;
-    let t64 = t35 * B1s;
-    let t65 = t35 * A1s;
-    let t66 = t63 + (t24 * t64 + t33 * t65);
-    let t67 = t40 * theta0;
-    let t68 = t43 * t67 + t37 * t67;
-    let t69 = K1 * t51;
-    let t70 = a0 * t69;
-    let t71 = t37 * t70 + t43 * t70;
-    let t72 = t66 + (t68 + t71);
-    let t73 = epsilon * t12;
-    let t74 = t21 * t73;
-    let t75 = a0_dot * t74;
-    let t76 = t12 * t40;
-    let t77 = theta_t * t76;
-    let t78 = t37 + t43;
-    let t79 = q_2 * t46;
-    let t80 = t40 * theta_t;
-    let t81 = t14 * p + t0 * r;
-    let t82 = t24 * t81;
-    let t83 = t33 * t79 + t46 * t50 + (t43 * t80 + t46 * t82 + (t37 * t80 + t45 * t46));
-    let t84 = t12 * t46;
-    let t85 = t45 * t84 + t50 * t84;
-    let t86 = t11 * theta_t;
-    let t87 = t12 * t12;
-    let t88 = t11 * t87;
-    let t89 = theta_t * t88;
-    let t90 = t86 - t89;
-    let t91 = q_2 * t84;
-    let t92 = t11 * t73;
-    let t93 = theta0 * t92;
-    let t94 = a0 * t92;
-    let t95 = K1 * t94;
-    let t96 = t93 - t95;
-    let t97 = a0_dot * t21;
-    let t98 = t11 * theta0;
-    let t99 = t11 * K1;
-    let t100 = a0 * t99;
-    let t101 = t98 - t100;
-    let t102 = t97 - t101;
-    let t103 = T::lit(0.08333333333333333) * t75
-        - (T::lit(0.125) * (t90 + (t83 + t85) - t77 * t78 - t82 * t84 - t33 * t91)
-            - T::lit(0.16666666666666666) * (t96 + t102));
-    let t104 = t2 * t2;
-    let t105 = t104 * t104;
-    let t106 = T::lit(1.0) / T::PI();
-    let t107 = Nb * (T::lit(1.0) / rho);
-    let t108 = t107 * (I_beta * t2 * (t105 * t106));
-    let t109 = (-(T::lit(0.25) * (-t60 - t72)) - t103) * t108;
-    let t110 = t11 - t13;
-    let t111 = T::lit(0.25) * t110;
-    let t112 = t109 + t104 * (I_beta * t105 * (t106 * t107 * (t20 * t111)));
-    let t113 = (T::lit(0.5) * (T::lit(0.0000000001) + t112 * t112).sqrt()).sqrt();
-    let t114 = t2 * t20 - t113;
-    let t115 = t108 * t111;
-    let t116 = t109 + t114 * t115;
-    let t117 = t78 * (t38 * t104);
-    let t118 = (t114 * t114 + t117).sqrt();
-    let t119 = (T::lit(0.5) * (t116 / t118) - t113)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t118 - t114 * t116 / (t118 * (t118 * t118))));
-    let t120 = t114 - t119;
-    let t121 = t109 + t115 * t120;
-    let t122 = (t117 + t120 * t120).sqrt();
-    let t123 = t113 + t119;
-    let t124 = (T::lit(0.5) * (t121 / t122) - t123)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t122 - t120 * t121 / (t122 * (t122 * t122))));
-    let t125 = t120 - t124;
-    let t126 = t109 + t115 * t125;
-    let t127 = (t117 + t125 * t125).sqrt();
-    let t128 = (T::lit(0.5) * (t126 / t127) - t123 - t124)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t127 - t125 * t126 / (t127 * (t127 * t127))));
-    let t129 = t125 - t128;
-    let t130 = t109 + t115 * t129;
-    let t131 = (t117 + t129 * t129).sqrt();
-    let t132 = t123 + (t124 + t128);
-    let t133 = (T::lit(0.5) * (t130 / t131) - t132)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t131 - t129 * t130 / (t131 * (t131 * t131))));
-    let t134 = t129 - t133;
-    let t135 = t109 + t115 * t134;
-    let t136 = (t117 + t134 * t134).sqrt();
-    let t137 = (T::lit(0.5) * (t135 / t136) - t132 - t133)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t136 - t134 * t135 / (t136 * (t136 * t136))));
-    let t138 = t134 - t137;
-    let t139 = t109 + t115 * t138;
-    let t140 = (t117 + t138 * t138).sqrt();
-    let t141 = t133 + t137;
-    let t142 = (T::lit(0.5) * (t139 / t140) - t132 - t141)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t140 - t138 * t139 / (t140 * (t140 * t140))));
-    let t143 = t138 - t142;
-    let t144 = t109 + t115 * t143;
-    let t145 = (t117 + t143 * t143).sqrt();
-    let t146 = t132 + (t141 + t142);
-    let t147 = (T::lit(0.5) * (t144 / t145) - t146)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t145 - t143 * t144 / (t145 * (t145 * t145))));
-    let t148 = t143 - t147;
-    let t149 = t109 + t115 * t148;
-    let t150 = (t117 + t148 * t148).sqrt();
-    let t151 = t148
-        - (T::lit(0.5) * (t149 / t150) - t146 - t147)
-            / (T::lit(1.0)
-                + T::lit(0.5) * (t115 / t150 - t148 * t149 / (t150 * (t150 * t150))));
-    let t152 = t11 * t151;
-    let t153 = -(T::lit(0.25) * (t13 * t151 - t60 - t72 - t152)) - t103;
-    let t154 = t5 * t153;
-    let t155 = theta.sin();
-    let t156 = m * g;
-    let t157 = q_2 * w - r * v;
-    let t158 = b1 * t47;
-    let t159 = b1_dot * t158;
-    let t160 = a1 * t47;
-    let t161 = a1_dot * t160;
-    let t162 = a0 * a0;
-    let t163 = t28 * theta0;
-    let t164 = a0 * t46;
-    let t165 = a0_dot * t84;
-    let t166 = t61 * t162 - t58 * t162
-        - (a0 * t163 - t35 * (a0 * theta0) - (a0_dot * t164 + a0 * t165));
-    let t167 = t11 * a1;
-    let t168 = a1 * t46;
-    let t169 = a1 * t84;
-    let t170 = a1 * t79 - a1 * t91 + (a1_dot * t168 + a1_dot * t169);
-    let t171 = b1 * t46;
-    let t172 = b1 * t84;
-    let t173 = t81 * (t171 - t172) + (b1_dot * t171 + b1_dot * t172);
-    let t174 = a0_dot * T::lit(0.625);
-    let t175 = t22 * a1;
-    let t176 = t11 * t38;
-    let t177 = a0_dot * t176;
-    let t178 = t73 * t176;
-    let t179 = a0_dot * t178;
-    let t180 = a1 * a1;
-    let t181 = b1 * b1;
-    let t182 = a1 * t65 - t58 * t180 + (b1 * t64 - t58 * t181);
-    let t183 = t29 * B1s;
-    let t184 = a1 * t183;
-    let t185 = t47 * B1s;
-    let t186 = K1 * t47;
-    let t187 = b1 * t186;
-    let t188 = b1_dot * t185 - b1_dot * t187;
-    let t189 = b1 * t80 - b1 * t77;
-    let t190 = t151 * (t35 * theta_t);
-    let t191 = t29 * K1;
-    let t192 = a1 * t191;
-    let t193 = b1 * t62 - b1 * t192;
-    let t194 = t46 * theta0;
-    let t195 = t47 * theta_t;
-    let t196 = K1 * t46;
-    let t197 = a0 * t196;
-    let t198 = K1 * t84;
-    let t199 = t35 * t162 - (a0_dot * t194 - a0_dot * t195)
-        - (theta0 * t165 - a0_dot * t197 - (t198 * (a0_dot * a0) - t28 * t162));
-    let t200 = t13 * K1;
-    let t201 = t11 * B1s;
-    let t202 = t201 - b1 * t99;
-    let t203 = t28 * theta_t;
-    let t204 = t13 * a1;
-    let t205 = t24 * t203 - t204;
-    let t206 = t11 * epsilon;
-    let t207 = K1 * t206;
-    let t208 = theta0 * t206 - a0 * t207;
-    let t209 = t75 - (t208 - (t86 + t95));
-    let t210 = b1 * t54 - t61 * t181;
-    let t211 = a1 * t28;
-    let t212 = b1 * t211 - t30 * b1;
-    let t213 = t22 * B1s;
-    let t214 = t22 * K1;
-    let t215 = b1 * t214;
-    let t216 = a1 * t80 - a1 * t77;
-    let t217 = t22 * theta0;
-    let t218 = a0 * t214;
-    let t219 = t22 * a0;
-    let t220 = a0 * t206;
-    let t221 = b1_dot * (t217 - t218)
-        + (t43 * t216
-            + (a0_dot * (t213 - t215)
-                + (t33 * (-t210 - t212)
-                    + (a1 * t209
-                        + (t24
-                            * (t193 + (t28 * t180 + (t33 * t189 + t190)) - a1 * t54
-                                - t199) + t151 * (b1 * t200 + t202 - t205 - t13 * B1s))))));
-    let t222 = theta0 * t74;
-    let t223 = K1 * t74;
-    let t224 = a0 * t223;
-    let t225 = t222 - t224;
-    let t226 = t21 * theta0;
-    let t227 = t21 * K1;
-    let t228 = t226 - a0 * t227;
-    let t229 = q_2 * t21;
-    let t230 = t11 * A1s;
-    let t231 = t229 - t230;
-    let t232 = t22 * theta_t;
-    let t233 = t232 - t228;
-    let t234 = b1 * t227;
-    let t235 = t21 * B1s;
-    let t236 = t234 - t235;
-    let t237 = t46 * theta_t;
-    let t238 = a0_dot * t237;
-    let t239 = theta_t * t206;
-    let t240 = t11 * a0;
-    let t241 = t21 * a0;
-    let t242 = T::lit(0.08333333333333333)
-        * (t24 * t238
-            + (a0_dot * t236
-                + (b1_dot * t233
-                    + (t81 * (t179 + t225 - t228)
-                        + a0 * (q_2 * t74 - t231 - A1s * t92)))) - a1 * t239 - b1 * t240
-            - a1_dot * t241);
-    let t243 = t46 * B1s;
-    let t244 = B1s * t84;
-    let t245 = t243 - t244;
-    let t246 = b1 * t196;
-    let t247 = b1 * t198;
-    let t248 = t246 - t247;
-    let t249 = b1_dot * t243 + b1_dot * t244 - (b1_dot * t246 + b1_dot * t247);
-    let t250 = t29 * A1s;
-    let t251 = t47 * A1s;
-    let t252 = b1 * t250 + a1_dot * t251;
-    let t253 = b1 * t65 - t35 * t181 - (a1 * t64 + t35 * t180);
-    let t254 = t29 * t181 + a1_dot * t158 + (b1_dot * t160 - t29 * t180);
-    let t255 = a1 * t186;
-    let t256 = a1_dot * t255;
-    let t257 = b1_dot * t251 + b1 * t183 - (t181 * t191 - a1_dot * t185)
-        - (a1_dot * t187 + a1 * t250 + (b1_dot * t255 - t180 * t191));
-    let t258 = t21 * theta_t;
-    let t259 = t21 * t87;
-    let t260 = theta_t * t259;
-    let t261 = a1 * t196;
-    let t262 = a1 * t198;
-    let t263 = t261 - t262;
-    let t264 = t46 * A1s;
-    let t265 = A1s * t84;
-    let t266 = t264 - t265;
-    let t267 = q_2 * t196;
-    let t268 = q_2 * t198;
-    let t269 = a1_dot * t246 + a1_dot * t247 + (b1_dot * t261 + b1_dot * t262)
-        - (q_2 * t243 - q_2 * t244 + (b1_dot * t264 + b1_dot * t265)
-            - (b1 * t267 - b1 * t268 - (a1_dot * t243 + a1_dot * t244)));
-    let t270 = t168 - t169;
-    let t271 = b1_dot * t168 + b1_dot * t169
-        + (b1 * t79 - b1 * t91 + (a1_dot * t171 + a1_dot * t172));
-    let t272 = a1 * t267 - a1 * t268 + (a1_dot * t261 + a1_dot * t262);
-    let t273 = q_2 * t264 - q_2 * t265 + (a1_dot * t264 + a1_dot * t265);
-    let t274 = a0 * t191;
-    let t275 = t24 * t274;
-    let t276 = t12 * t21;
-    let t277 = b1_dot * t276;
-    let t278 = a0 * t61;
-    let t279 = t24 * t163 - t24 * t278;
-    let t280 = t21 * t81 + t21 * b1_dot;
-    let t281 = t29 * theta0;
-    let t282 = t24 * t281;
-    let t283 = b1 * t67 - b1 * t52;
-    let t284 = t40 * B1s;
-    let t285 = t51 * B1s;
-    let t286 = a0 * t284 - a0 * t285;
-    let t287 = t47 * theta0;
-    let t288 = a0 * t186;
-    let t289 = a0_dot * t287 - a0_dot * t288;
-    let t290 = t7 * t27;
-    let t291 = t12 * delta;
-    let t292 = delta * t290 - t290 * t291;
-    let t293 = t28 * t73;
-    let t294 = a0 * t293;
-    let t295 = a0 * t203 - theta_t * t294;
-    let t296 = a1 * t55 - t61 * t180;
-    let t297 = a1 * t67 - a1 * t52;
-    let t298 = t40 * A1s;
-    let t299 = t51 * A1s;
-    let t300 = a0 * t298 - a0 * t299;
-    let t301 = t21 * a1;
-    let t302 = epsilon * t176;
-    let t303 = a0_dot * t302;
-    let t304 = T::lit(0.25)
-        * (t81 * t303
-            + (a0_dot * t301
-                + (a1 * t100
-                    + (t43 * (-t297 - t300)
-                        + (t33 * (t295 + t296)
-                            + (t151 * (t280 + (t279 + (t275 + t277)) - t282 - t81 * t276)
-                                + t24 * (t33 * (-t283 - t286) + t289 - t292)))))));
-    let t305 = t89 + t93;
-    let t306 = a0 * t74;
-    let t307 = t46 * t73;
-    let t308 = a0_dot * t307;
-    let t309 = theta_t * t308;
-    let t310 = t260 * T::lit(0.020833333333333332);
-    let t311 = t24 * t33;
-    let t312 = a0 * t40;
-    let t313 = a0 * t51;
-    let t314 = a1 * t312 - a1 * t313 + (b1 * t42 - b1 * t70);
-    let t315 = a1 * t42 - a1 * t70 - (b1 * t312 - b1 * t313);
-    let t316 = a1 * t206;
-    let t317 = t22 * b1_dot;
-    let t318 = t12 * t176;
-    let t319 = a0_dot * t318;
-    let t320 = a1 * t276;
-    let t321 = t28 * a0;
-    let t322 = t33 * t321;
-    let t323 = t29 * a0;
-    let t324 = t33 * t323;
-    let t325 = a0 * t47;
-    let t326 = a0_dot * t325;
-    let t327 = T::lit(0.09375) * (t24 * (t81 * (t245 - t248) + t249))
-        + (t242
-            + (T::lit(0.125) * (b1 * t220 + (a1_dot * t219 + t221))
-                + (T::lit(0.1875) * (t33 * t182 + t24 * (t184 - t188))
-                    + (T::lit(0.16666666666666666)
-                        * (t81 * t177 + (b1_dot * (t177 - t179) + a1 * t98))
-                        + (t174 * t175
-                            + (T::lit(0.21875) * (t33 * t173)
-                                + (T::lit(0.375) * (t33 * t166 + t151 * t167)
-                                    + T::lit(0.15625) * (t33 * t170))))))))
-        - t33 * (T::lit(0.4375) * t159 + T::lit(0.3125) * t161)
-        - T::lit(0.0625)
-            * (b1_dot * t258
-                + (t81 * (t258 - t260)
-                    + (t24 * (t252 - t253 - t254 - t256) + t33 * t257)));
-    let t328 = t327
-        - T::lit(0.03125)
-            * (t33 * (t81 * (t263 - t266) + t269)
-                + t24 * (t272 + (t81 * t270 + t271) - t273)) - t304
-        - T::lit(0.041666666666666664)
-            * (B1s * t75
-                + (a1_dot * t306
-                    + (b1_dot * t225 + (b1 * (t94 - a0_dot * t223) + a1 * t305)))
-                - t24 * t309) - b1_dot * t310
-        - T::lit(0.5)
-            * (a0_dot * t320
-                + (b1_dot * (t303 - t319)
-                    + (t151 * (t316 - t317) + (t311 * t314 + t43 * t315))));
-    let t329 = t328 - T::lit(0.75) * (t151 * (t322 - t324) + t33 * t326);
-    let t330 = t4 * t14;
-    let t331 = t329 * t330;
-    let t332 = u_2 * u_2 + T::lit(0.01);
-    let t333 = rho * (v * v + (w * w + t332)).sqrt();
-    let t334 = theta.cos();
-    let t335 = t156 * t334;
-    let t336 = t11 * b1;
-    let t337 = t22 * b1;
-    let t338 = t33 * t274;
-    let t339 = t33 * t163 - t33 * t278;
-    let t340 = a1_dot * t276;
-    let t341 = t21 * a1_dot;
-    let t342 = t33 * t281;
-    let t343 = q_2 * t302;
-    let t344 = t21 * b1;
-    let t345 = q_2 * t176;
-    let t346 = q_2 + a1_dot;
-    let t347 = t33 * t203;
-    let t348 = t13 * b1;
-    let t349 = a1 * t99;
-    let t350 = t218 - t217;
-    let t351 = a1 * t214 - t22 * A1s;
-    let t352 = t37 * t189
-        + (a0_dot * t351
-            + (a1_dot * t350
-                + (t24 * (t212 - t296)
-                    + (b1 * t209
-                        + (t33
-                            * (t193 + (t199 + t24 * t216) - b1 * t55 - t28 * t181 - t190)
-                            + t151
-                                * (t13 * A1s + (t347 + t348) - (t230 - t349)
-                                    - a1 * t200))))));
-    let t353 = q_2 * t227;
-    let t354 = t21 * A1s;
-    let t355 = t354 - a1 * t227;
-    let t356 = b1_dot + t81;
-    let t357 = b1 * t239
-        + (t33 * t238
-            + (q_2 * (t222 - t226)
-                + (t241 * t356
-                    + (a0_dot * (q_2 * t178 - t355)
-                        + (a0 * (B1s * t92 + t353 - t201 - q_2 * t223)
-                            + a1_dot * t233))))) - t81 * t306;
-    let t358 = t22 * a1_dot + b1 * t206;
-    let t359 = b1 * t276;
-    let t360 = t24 * t321;
-    let t361 = t24 * t323;
-    let t362 = T::lit(0.25)
-        * (a0_dot * (t343 - t344)
-            + (t37 * (t283 + t286)
-                + (t33 * (t289 - t292)
-                    + (t151 * (t229 + t341 + (t340 + (t338 + t339)) - q_2 * t276 - t342)
-                        + t24 * (t33 * (t297 + t300) - t210 - t295)))) - b1 * t100)
-        + (T::lit(0.1875) * (t24 * t182 + t33 * (t252 - t256))
-            + (a1_dot * t310
-                + (T::lit(0.21875) * (t24 * t170)
-                    + (t174 * t337
-                        + (T::lit(0.09375) * (t33 * (t272 - t273))
-                            + T::lit(0.375) * (t24 * t166 + t151 * t336))))));
-    let t363 = T::lit(0.125) * (b1_dot * t219 + t352 - a1 * t220)
-        + (T::lit(0.0625)
-            * (t258 * t346 + (t33 * (t188 + t254 - t253 - t184) + t24 * t257)
-                - q_2 * t260)
-            + (T::lit(0.16666666666666666)
-                * (a1_dot * (t179 - t177) + b1 * t98 - a0_dot * t345)
-                + (T::lit(0.15625) * (t24 * t173) + t362)))
-        - t24 * (t159 * T::lit(0.3125) + T::lit(0.4375) * t161)
-        - T::lit(0.08333333333333333) * (t357 - a1 * t240)
-        - T::lit(0.03125)
-            * (t33 * (t249 + (t271 + t81 * (t245 + t270 - t248)))
-                + t24 * (t81 * (t266 - t263) - t269));
-    let t364 = t363
-        - T::lit(0.041666666666666664)
-            * (b1_dot * t306
-                + (t33 * t309
-                    + (b1 * t305
-                        + (a1_dot * (t224 - t222) + a0_dot * (a1 * t223 - A1s * t74))))
-                - a1 * t94)
-        - T::lit(0.5)
-            * (a0_dot * t359
-                + (a1_dot * (t319 - t303) + (t151 * t358 + (t311 * t315 + t37 * t314))))
-        - T::lit(0.75) * (t151 * (t360 - t361) + t24 * t326);
-    let t365 = t4 * t364;
-    let t366 = u_2 + q_2 * z_vf;
-    let t367 = (v + r * x_vf - p * z_vf) * (T::lit(0.01) + t366 * t366).sqrt()
-        * (S_vf * (rho * a_vf));
-    let t368 = u_2 + q_2 * z_t;
-    let t369 = w - q_2 * x_t;
-    let t370 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
-    let t371 = t370 * ((t368 * t368 + t369 * t369) * t370);
-    let t372 = theta_tr * (T::lit(0.5) * t371 + T::lit(0.3333333333333333));
-    let t373 = t370 * (p * z_t - v - r * x_t);
-    let t374 = t372 + T::lit(0.5) * t373;
-    let t375 = sigma_t * a_t;
-    let t376 = (T::lit(0.5)
-        * (T::lit(0.0000000001) + t375 * (t375 * (t374 * (T::lit(0.25) * t374)))).sqrt())
+    let t0 = theta.cos();
+    let t1 = theta.sin();
+    let t2 = phi.cos();
+    let t3 = i_s.cos();
+    let t4 = i_s.sin();
+    let t5 = T::lit(1.0) / R_t;
+    let t6 = T::lit(1.0) / Omega_t;
+    let t7 = t5 * t6 * (z_t * p - v - x_t * r);
+    let t8 = u_2 + z_t * q_2;
+    let t9 = w - x_t * q_2;
+    let t10 = t5 * t5 * (t6 * t6) * (t8 * t8 + t9 * t9);
+    let t11 = theta_tr * (T::lit(0.5) * t10 + T::lit(0.3333333333333333));
+    let t12 = T::lit(0.5) * t7 + t11;
+    let t13 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t12 * t12))
+            + T::lit(0.0000000001))
+            .sqrt())
         .sqrt();
-    let t377 = t373 - t376;
-    let t378 = t375 * (t372 + T::lit(0.5) * t377);
-    let t379 = (t371 + t377 * t377).sqrt();
-    let t380 = (T::lit(0.25) * (t378 / t379) - t376)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t379)
-            - T::lit(0.25) * (t377 * t378 / (t379 * (t379 * t379))));
-    let t381 = t376 + t380;
-    let t382 = t375 * (t372 - T::lit(0.5) * (t381 - t373));
-    let t383 = t377 - t380;
-    let t384 = (t371 + t383 * t383).sqrt();
-    let t385 = (T::lit(0.25) * (t382 / t384) - t381)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t384)
-            - T::lit(0.25) * (t382 * t383 / (t384 * (t384 * t384))));
-    let t386 = t381 + t385;
-    let t387 = t375 * (t372 - T::lit(0.5) * (t386 - t373));
-    let t388 = t383 - t385;
-    let t389 = (t371 + t388 * t388).sqrt();
-    let t390 = (T::lit(0.25) * (t387 / t389) - t386)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t389)
-            - T::lit(0.25) * (t387 * t388 / (t389 * (t389 * t389))));
-    let t391 = t386 + t390;
-    let t392 = t375 * (t372 - T::lit(0.5) * (t391 - t373));
-    let t393 = t388 - t390;
-    let t394 = (t371 + t393 * t393).sqrt();
-    let t395 = t381 + (t385 + t390);
-    let t396 = (T::lit(0.25) * (t392 / t394) - t395)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t394)
-            - T::lit(0.25) * (t392 * t393 / (t394 * (t394 * t394))));
-    let t397 = t391 + t396;
-    let t398 = t375 * (t372 - T::lit(0.5) * (t397 - t373));
-    let t399 = t393 - t396;
-    let t400 = (t371 + t399 * t399).sqrt();
-    let t401 = (T::lit(0.25) * (t398 / t400) - t395 - t396)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t400)
-            - T::lit(0.25) * (t398 * t399 / (t400 * (t400 * t400))));
-    let t402 = t397 + t401;
-    let t403 = t375 * (t372 - T::lit(0.5) * (t402 - t373));
-    let t404 = t399 - t401;
-    let t405 = (t371 + t404 * t404).sqrt();
-    let t406 = t396 + t401;
-    let t407 = (T::lit(0.25) * (t403 / t405) - t395 - t406)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t405)
-            - T::lit(0.25) * (t403 * t404 / (t405 * (t405 * t405))));
-    let t408 = t402 + t407;
-    let t409 = t375 * (t372 - T::lit(0.5) * (t408 - t373));
-    let t410 = t404 - t407;
-    let t411 = (t371 + t410 * t410).sqrt();
-    let t412 = t395 + (t406 + t407);
-    let t413 = (T::lit(0.25) * (t409 / t411) - t412)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t411)
-            - T::lit(0.25) * (t409 * t410 / (t411 * (t411 * t411))));
-    let t414 = t408 + t413;
-    let t415 = t375 * (t372 - T::lit(0.5) * (t414 - t373));
-    let t416 = t410 - t413;
-    let t417 = (t371 + t416 * t416).sqrt();
-    let t418 = R_t * R_t;
-    let t419 = T::PI()
-        * (t372
-            - T::lit(0.5)
-                * (t414
-                    + (T::lit(0.25) * (t415 / t417) - t412 - t413)
-                        / (T::lit(1.0) + T::lit(0.125) * (t375 / t417)
-                            - T::lit(0.25) * (t415 * t416 / (t417 * (t417 * t417))))
-                    - t373)) * (t418 * (t418 * (rho * (Omega_t * (Omega_t * t375)))));
-    let t420 = phi.cos();
-    let t421 = p * v - q_2 * u_2;
-    let t422 = t5 * t329;
-    let t423 = t153 * t330;
-    let t424 = (w + u_2 * alpha_ht - q_2 * x_ht) * t332.sqrt();
-    let t425 = S_ht * (rho * a_ht);
-    let t426 = r * Izz - p * Ixz;
-    let t427 = t3 * t14;
-    let t428 = a1 * t88;
-    let t429 = b1_dot * t259;
-    let t430 = t33 * t294;
-    let t431 = K1 * t76;
-    let t432 = a1 * t431;
-    let t433 = A1s * t76;
-    let t434 = b1 * t76;
-    let t435 = t311 * t432 - (t311 * t433 + t311 * t434);
-    let t436 = t299 * t311;
-    let t437 = b1 * t51;
-    let t438 = t311 * t437;
-    let t439 = a0_dot * t47;
-    let t440 = t24 * t439;
-    let t441 = t24 * t308;
-    let t442 = a1 * t69;
-    let t443 = t311 * t442;
-    let t444 = t6 * t38;
-    let t445 = K_beta * t444;
-    let t446 = R * epsilon;
-    let t447 = t6 * M_beta * t446;
-    let t448 = b1 * t445 + b1 * t447;
-    let t449 = b1 * t69;
-    let t450 = t37 * t285 - t37 * t449;
-    let t451 = B1s * t76;
-    let t452 = b1 * t431;
-    let t453 = t37 * t451 - t37 * t452;
-    let t454 = t87 * t203;
-    let t455 = t24 * t454;
-    let t456 = t29 * theta_t;
-    let t457 = t24 * t456;
-    let t458 = a1 * t51;
-    let t459 = t43 * t285 + t43 * t458 - (t37 * t458 + t43 * t449);
-    let t460 = a1 * t76;
-    let t461 = t43 * t451 + t43 * t460 - (t37 * t460 + t43 * t452);
-    let t462 = K1 * t88;
-    let t463 = B1s * t88;
-    let t464 = b1 * t462 + (t81 * t259 - t463);
-    let t465 = B1s * t206;
-    let t466 = b1 * t207 + (t22 * t81 - t465);
-    let t467 = t317 - t316;
-    let t468 = t6 * t19;
-    let t469 = t446 * (M_beta * t468);
-    let t470 = q_2 * t469;
-    let t471 = t8 * (t468 * (t12 * m_blade));
-    let t472 = t24 * t151;
-    let t473 = t282 + t24 * t165 - (t275 - t29 * t472);
-    let t474 = theta0 * t293;
-    let t475 = K1 * t293;
-    let t476 = a0 * t475;
-    let t477 = t24 * t474 - t24 * t476;
-    let t478 = t35 * t472;
-    let t479 = T::lit(0.08333333333333333) * (t464 - t466 - t467)
-        + (T::lit(0.0625) * (t459 - t461)
-            + (T::lit(0.16666666666666666) * (t455 - t457)
-                + (T::lit(0.1875) * (t450 - t453)
-                    + (T::lit(0.5) * t448
-                        + (T::lit(0.041666666666666664) * (t428 - t429)
-                            + T::lit(0.125)
-                                * (t441
-                                    + (t440 + (t277 - t204 + (t436 + t438 + (t430 + t435))))
-                                    - (t324 + t443)))))));
-    let t480 = q_2 * t471 + (t470 + (a1_dot * t469 + t479))
-        - T::lit(0.25) * (t473 - t477 - t478);
-    let t481 = -t422 - t423;
-    let t482 = epsilon * t87 * T::lit(0.025);
-    let t483 = a0_dot * a0_dot;
-    let t484 = t76 * t181;
-    let t485 = t40 * t181;
-    let t486 = t76 * t180;
-    let t487 = t40 * t180;
-    let t488 = b1 * t298 - b1 * t433 + (a1 * t284 - a1 * t451);
-    let t489 = A1s * t259;
-    let t490 = K1 * t259;
-    let t491 = a1 * t490;
-    let t492 = t87 * t237;
-    let t493 = B1s * t259 - b1 * t490;
-    let t494 = t180 + t181;
-    let t495 = t87 * t176;
-    let t496 = a1_dot * a1_dot + b1_dot * b1_dot;
-    let t497 = A1s * t88;
-    let t498 = B1s * t293;
-    let t499 = K1 * t307;
-    let t500 = t278 - (t456 - t454);
-    let t501 = t194 - t197;
-    let t502 = t195 - t501;
-    let t503 = theta0 * t307;
-    let t504 = a0 * t307;
-    let t505 = t503 - a0 * t499;
-    let t506 = A1s * t293;
-    let t507 = A1s * t206;
-    let t508 = a1_dot * t351
-        + (t33
-            * (a1 * t294
-                + (q_2 * (t503 - t194)
-                    + (a0_dot * (t261 - t264)
-                        + (a1_dot * t502
-                            + (a0 * (t54 + t267 - t498 - q_2 * t499)
-                                + b1 * (-t308 - t500))))) - b1_dot * t504)
-            + t24
-                * (b1 * t294
-                    + (a1_dot * t504
-                        + (a0_dot * (t246 - t243)
-                            + (a0 * (t506 - t55)
-                                + (b1_dot * t502
-                                    + (a1 * (t308 + t500) + t81 * (t505 - t501))))))));
-    let t509 = q_2 * t307;
-    let t510 = q_2 * t22;
-    let t511 = b1 * t510
-        + (a1_dot * t343
-            + (t206 * t494
-                + (a0_dot * t350
-                    + (t302 * (t496 + b1_dot * t81)
-                        + (t24
-                            * (a0_dot * t168
-                                + (b1 * t321 + (a0 * (t79 - t509) + a1_dot * t164)))
-                            + (t151 * (t75 + t96 - t101)
-                                + t33
-                                    * (t81 * (t504 - t164) + a1 * t321 - a0_dot * t171
-                                        - b1_dot * t164)))))));
-    let t512 = q_2 * q_2 + t81 * t81;
-    let t513 = b1 * t432;
-    let t514 = a1 * t41;
-    let t515 = b1 * t514;
-    let t516 = a1_dot * (t33 * t237 - t355)
-        + (t81 * (t234 + t493 - t235)
-            + (t176 * (t496 + t512)
-                + (t24
-                    * (t33
-                        * (b1 * (t284 - t451)
-                            + (t431 * (t181 - t180)
-                                + (t41 * (t180 - t181) + a1 * (t433 - t298)))) + t237 * t356
-                        - t81 * t492)
-                    + q_2 * (t489 + t33 * (t237 - t492) - t354 - t491))));
-    let t517 = a1 * t40;
-    let t518 = t281 - t474;
-    let t519 = t288 - t287;
-    let t520 = t7 * t39;
-    let t521 = t40 * t162 - t76 * t162 - (delta * t520 - t291 * t520);
-    let t522 = t43 * t521
-        + (t37 * t521
-            + (a1_dot * (t345 + (t344 + t33 * t519))
-                + (t24 * (a1 * (t518 - t274) + b1_dot * t519)
-                    + (a0_dot
-                        * (t232 + (t33 * (t255 - t251) + t24 * (t187 - t185)) - t228)
-                        + (t151 * (t66 + t90 - t59)
-                            + b1
-                                * (t229 + t33 * (t274 + t24 * (t460 - t517) - t518)))))));
-    let t523 = a1 * t259;
-    let t524 = q_2 * t259;
-    let t525 = b1 * t524
-        + (b1_dot * (t81 * t495 + (t24 * t505 + t523))
-            + (a0_dot
-                * (a0 * t490
-                    + (t33 * (A1s * t307 - a1 * t499) + t24 * (B1s * t307 - b1 * t499))
-                    - theta0 * t259) + a1_dot * (t33 * t505 + q_2 * t495 - b1 * t259)))
-        - t81 * t523 - t483 * t495;
-    let t526 = T::lit(0.16666666666666666) * (t511 - t81 * t175)
-        + (T::lit(0.08333333333333333)
-            * (a1 * t465 + (b1_dot * (t215 - t213) + t508) - b1 * t507)
-            + (T::lit(0.020833333333333332)
-                * (b1 * t497
-                    + (t495 * t496
-                        + (t88 * t494
-                            + (a1_dot * (t489 - t491 - t33 * t492)
-                                + b1_dot * (t493 - t24 * t492)))) - a1 * t463)
-                + (T::lit(0.03125)
-                    * (t43 * (t486 - t488 - t487) + t37 * (t484 + t488 - t485))
-                    + (T::lit(0.09375) * (t43 * (t484 - t485) + t37 * (t486 - t487))
-                        + (T::lit(0.3333333333333333)
-                            * (t302 * t483 + (t97 * t151 + a1_dot * t337)
-                                - b1_dot * t175)
-                            + (a0_dot * (t258 * t482 + t258 * T::lit(0.1))
-                                + T::lit(0.20833333333333334) * (t476 * (t34 - t48))))))))
-        - T::lit(0.0625)
-            * (b1_dot * t236
-                + (t37 * (t515 - t513)
-                    + (t43 * (t513 - t515) + (t11 * t494 + (a1 * (t201 + t353) + t516))))
-                - t495 * t512 - b1 * t230);
-    let t527 = t526
-        - T::lit(0.125)
-            * (t176 * t483
-                + (t318 * t496
-                    + (t13 * t494
-                        + (b1_dot * (t81 * t176 - t301)
-                            + ((t87 - T::lit(1.0)) * (delta * (t7 * t10)) + t522))))
-                - t81 * t301) - T::lit(0.041666666666666664) * t525
+    let t14 = t7 - t13;
+    let t15 = T::lit(0.5) * t14 + t11;
+    let t16 = (t10 + t14 * t14).sqrt();
+    let t17 = sigma_t * a_t;
+    let t18 = (T::lit(0.25) * (t17 * t15 / t16) - t13)
+        / (T::lit(0.125) * (t17 / t16)
+            - T::lit(0.25) * (t17 * t14 * t15 / (t16 * (t16 * t16))) + T::lit(1.0));
+    let t19 = t14 - t18;
+    let t20 = t13 + t18;
+    let t21 = t11 - T::lit(0.5) * (t20 - t7);
+    let t22 = (t10 + t19 * t19).sqrt();
+    let t23 = (T::lit(0.25) * (t17 * t21 / t22) - t13 - t18)
+        / (T::lit(0.125) * (t17 / t22)
+            - T::lit(0.25) * (t17 * t19 * t21 / (t22 * (t22 * t22))) + T::lit(1.0));
+    let t24 = t19 - t23;
+    let t25 = t20 + t23;
+    let t26 = t11 - T::lit(0.5) * (t25 - t7);
+    let t27 = (t10 + t24 * t24).sqrt();
+    let t28 = (T::lit(0.25) * (t17 * t26 / t27) - t13 - t18 - t23)
+        / (T::lit(0.125) * (t17 / t27)
+            - T::lit(0.25) * (t17 * t24 * t26 / (t27 * (t27 * t27))) + T::lit(1.0));
+    let t29 = t24 - t28;
+    let t30 = t25 + t28;
+    let t31 = t11 - T::lit(0.5) * (t30 - t7);
+    let t32 = (t10 + t29 * t29).sqrt();
+    let t33 = (T::lit(0.25) * (t17 * t31 / t32) - t13 - t18 - t23 - t28)
+        / (T::lit(0.125) * (t17 / t32)
+            - T::lit(0.25) * (t17 * t29 * t31 / (t32 * (t32 * t32))) + T::lit(1.0));
+    let t34 = t29 - t33;
+    let t35 = t30 + t33;
+    let t36 = t11 - T::lit(0.5) * (t35 - t7);
+    let t37 = (t10 + t34 * t34).sqrt();
+    let t38 = (T::lit(0.25) * (t17 * t36 / t37) - t13 - t18 - t23 - t28 - t33)
+        / (T::lit(0.125) * (t17 / t37)
+            - T::lit(0.25) * (t17 * t34 * t36 / (t37 * (t37 * t37))) + T::lit(1.0));
+    let t39 = t34 - t38;
+    let t40 = t35 + t38;
+    let t41 = t11 - T::lit(0.5) * (t40 - t7);
+    let t42 = (t10 + t39 * t39).sqrt();
+    let t43 = (T::lit(0.25) * (t17 * t41 / t42) - t13 - t18 - t23 - t28 - t33 - t38)
+        / (T::lit(0.125) * (t17 / t42)
+            - T::lit(0.25) * (t17 * t39 * t41 / (t42 * (t42 * t42))) + T::lit(1.0));
+    let t44 = t39 - t43;
+    let t45 = t40 + t43;
+    let t46 = t11 - T::lit(0.5) * (t45 - t7);
+    let t47 = (t10 + t44 * t44).sqrt();
+    let t48 = (T::lit(0.25) * (t17 * t46 / t47) - t13 - t18 - t23 - t28 - t33 - t38
+        - t43)
+        / (T::lit(0.125) * (t17 / t47)
+            - T::lit(0.25) * (t17 * t44 * t46 / (t47 * (t47 * t47))) + T::lit(1.0));
+    let t49 = t44 - t48;
+    let t50 = t45 + t48;
+    let t51 = t11 - T::lit(0.5) * (t50 - t7);
+    let t52 = (t10 + t49 * t49).sqrt();
+    let t53 = t50
+        + (T::lit(0.25) * (t17 * t51 / t52) - t13 - t18 - t23 - t28 - t33 - t38 - t43
+            - t48)
+            / (T::lit(0.125) * (t17 / t52)
+                - T::lit(0.25) * (t17 * t49 * t51 / (t52 * (t52 * t52))) + T::lit(1.0));
+    let t54 = t11 - T::lit(0.5) * (t53 - t7);
+    let t55 = u_2 * u_2;
+    let t56 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t57 = u_2 + z_vf * q_2;
+    let t58 = v + x_vf * r - z_vf * p;
+    let t59 = R * R;
+    let t60 = T::lit(1.0) / I_beta;
+    let t61 = rho * (t59 * t59);
+    let t62 = t61 * a * chord * t60;
+    let t63 = m * g;
+    let t64 = t63 * t0;
+    let t65 = (t55 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t66 = (t55 + T::lit(0.01)).sqrt();
+    let t67 = rho * S_ht * a_ht;
+    let t68 = (t57 * t57 + T::lit(0.01)).sqrt();
+    let t69 = rho * S_vf * a_vf;
+    let t70 = R_t * R_t;
+    let t71 = rho * (t70 * t70) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t72 = z_h * q_2 - y_h * r;
+    let t73 = x_h * r;
+    let t74 = z_h * p;
+    let t75 = t73 - t74;
+    let t76 = y_h * p - x_h * q_2;
+    let t77 = v + t73 - t74;
+    let t78 = w * q_2 - v * r;
+    let t79 = v * p - u_2 * q_2;
+    let t80 = Ixx * p - Ixz * r;
+    let t81 = Izz * r - Ixz * p;
+    let t82 = p * t3 + r * t4;
+    let t83 = t3 * t72 + t4 * t76 + u_2 * t3 + w * t4;
+    let t84 = t3 * t76 + w * t3 - t4 * t72 - u_2 * t4;
+    let t85 = T::lit(1.0) / R;
+    let t86 = T::lit(1.0) / Omega;
+    let t87 = rho * (R * t59);
+    let t88 = t87 * t86;
+    let t89 = t88 * a * chord * t60;
+    let t90 = t89 * epsilon;
+    let t91 = t90 * theta0;
+    let t92 = t91 * t83;
+    let t93 = R * t86 * t60 * epsilon * M_beta;
+    let t94 = t93 * q_2;
+    let t95 = t93 * t82;
+    let t96 = t61 * t86 * a * chord * t60;
+    let t97 = t96 * q_2;
+    let t98 = t96 * t82;
+    let t99 = t62 * B1s;
+    let t100 = t62 * A1s;
+    let t101 = t62 * theta_t;
+    let t102 = t62 * theta0;
+    let t103 = t85 * t85;
+    let t104 = t86 * t86;
+    let t105 = t77 * t77;
+    let t106 = t103 * t104;
+    let t107 = rho * t59 * t104;
+    let t108 = t107 * a * chord * t60;
+    let t109 = t108 * B1s;
+    let t110 = t108 * A1s;
+    let t111 = t108 * theta_t;
+    let t112 = t111 * t105;
+    let t113 = t108 * theta0;
+    let t114 = t113 * t105;
+    let t115 = t87 * t104 * a * chord * t60;
+    let t116 = t115 * t82 * t83;
+    let t117 = t89 * B1s;
+    let t118 = t117 * t83;
+    let t119 = t89 * theta_t;
+    let t120 = t119 * t83;
+    let t121 = t89 * theta0;
+    let t122 = t121 * t83;
+    let t123 = t83 * t83;
+    let t124 = t111 * t123;
+    let t125 = t113 * t123;
+    let t126 = t96 * epsilon;
+    let t127 = t126 * q_2;
+    let t128 = t126 * t82;
+    let t129 = t62 * epsilon;
+    let t130 = t129 * B1s;
+    let t131 = t129 * A1s;
+    let t132 = t129 * theta_t;
+    let t133 = t129 * theta0;
+    let t134 = t108 * epsilon;
+    let t135 = t134 * B1s;
+    let t136 = t135 * t105;
+    let t137 = t134 * A1s;
+    let t138 = t137 * t105;
+    let t139 = t134 * theta_t;
+    let t140 = t134 * theta0;
+    let t141 = t140 * t105;
+    let t142 = t115 * epsilon;
+    let t143 = t90 * B1s;
+    let t144 = t90 * theta_t;
+    let t145 = t144 * t83;
+    let t146 = t135 * t123;
+    let t147 = t137 * t123;
+    let t148 = t140 * t123;
+    let t149 = epsilon * epsilon;
+    let t150 = t108 * t149;
+    let t151 = t150 * B1s;
+    let t152 = t151 * t105;
+    let t153 = t150 * A1s;
+    let t154 = t153 * t105;
+    let t155 = t150 * theta0;
+    let t156 = t151 * t123;
+    let t157 = t153 * t123;
+    let t158 = epsilon * t149;
+    let t159 = t108 * t158 * theta_t;
+    let t160 = t115 * t158;
+    let t161 = t89 * t158;
+    let t162 = t161 * B1s;
+    let t163 = t161 * theta0;
+    let t164 = t163 * t83;
+    let t165 = t149 * t149;
+    let t166 = t96 * t165;
+    let t167 = t166 * q_2;
+    let t168 = t166 * t82;
+    let t169 = t62 * t165;
+    let t170 = t169 * B1s;
+    let t171 = t169 * A1s;
+    let t172 = t89 * t165 * theta_t;
+    let t173 = t172 * t83;
+    let t174 = epsilon * t165;
+    let t175 = t104 * t60;
+    let t176 = t175 * K_beta;
+    let t177 = t176 * b1;
+    let t178 = t176 * a1;
+    let t179 = R * t60 * epsilon * M_beta;
+    let t180 = t179 * b1;
+    let t181 = t179 * a1;
+    let t182 = t96 * a0_dot;
+    let t183 = t62 * K1;
+    let t184 = t183 * a0;
+    let t185 = t183 * b1;
+    let t186 = t183 * a1;
+    let t187 = t108 * K1;
+    let t188 = t187 * a0;
+    let t189 = t188 * t123;
+    let t190 = t187 * b1;
+    let t191 = t187 * a1;
+    let t192 = t126 * a0_dot;
+    let t193 = t129 * K1;
+    let t194 = t193 * a0;
+    let t195 = t193 * b1;
+    let t196 = t193 * a1;
+    let t197 = t134 * K1;
+    let t198 = t197 * a0;
+    let t199 = t198 * t123;
+    let t200 = t197 * b1;
+    let t201 = t200 * t123;
+    let t202 = t197 * a1;
+    let t203 = t202 * t123;
+    let t204 = t96 * t149;
+    let t205 = t150 * K1;
+    let t206 = t205 * a0;
+    let t207 = t205 * b1;
+    let t208 = t207 * t123;
+    let t209 = t205 * a1;
+    let t210 = t209 * t123;
+    let t211 = t169 * K1;
+    let t212 = t211 * b1;
+    let t213 = t211 * a1;
+    let t214 = t108 * b1;
+    let t215 = t108 * a1;
+    let t216 = t115 * a0_dot;
+    let t217 = t89 * a0;
+    let t218 = t217 * t83;
+    let t219 = t188 * t105;
+    let t220 = t89 * K1;
+    let t221 = t220 * a0;
+    let t222 = t221 * t83;
+    let t223 = t220 * b1 * t83;
+    let t224 = t134 * b1;
+    let t225 = t224 * t105;
+    let t226 = t134 * a1;
+    let t227 = t226 * t105;
+    let t228 = t142 * a0_dot;
+    let t229 = t228 * t83;
+    let t230 = t90 * a0;
+    let t231 = t230 * t83;
+    let t232 = t90 * a1;
+    let t233 = t232 * t83;
+    let t234 = t224 * t123;
+    let t235 = t226 * t123;
+    let t236 = t198 * t105;
+    let t237 = t200 * t105;
+    let t238 = t202 * t105;
+    let t239 = t90 * K1;
+    let t240 = t239 * a0;
+    let t241 = t240 * t83;
+    let t242 = t150 * b1;
+    let t243 = t242 * t105;
+    let t244 = t150 * a1;
+    let t245 = t244 * t105;
+    let t246 = t115 * t149;
+    let t247 = t246 * a0_dot;
+    let t248 = t242 * t123;
+    let t249 = t244 * t123;
+    let t250 = t207 * t105;
+    let t251 = t209 * t105;
+    let t252 = t160 * a0_dot;
+    let t253 = t252 * t83;
+    let t254 = t161 * a0;
+    let t255 = t254 * t83;
+    let t256 = t161 * K1;
+    let t257 = t256 * a0;
+    let t258 = t257 * t83;
+    let t259 = t115 * b1_dot * t83;
+    let t260 = t142 * b1_dot * t83;
+    let t261 = t246 * b1_dot * t83;
+    let t262 = t89 * t149;
+    let t263 = t262 * a1 * t83;
+    let t264 = t90 * A1s;
+    let t265 = t115 * q_2;
+    let t266 = t265 * t77;
+    let t267 = t89 * A1s;
+    let t268 = t267 * t77;
+    let t269 = t160 * q_2;
+    let t270 = t161 * A1s;
+    let t271 = t220 * a1;
+    let t272 = t271 * t77;
+    let t273 = t90 * b1 * t77;
+    let t274 = t239 * a1;
+    let t275 = t262 * b1 * t77;
+    let t276 = t115 * a1_dot * t77;
+    let t277 = t142 * a1_dot * t77;
+    let t278 = t246 * a1_dot * t77;
+    let t279 = t62 * b1;
+    let t280 = t129 * b1;
+    let t281 = t62 * t149;
+    let t282 = t281 * b1;
+    let t283 = t169 * b1;
+    let t284 = t96 * a1_dot;
+    let t285 = t126 * a1_dot;
+    let t286 = t204 * a1_dot;
+    let t287 = t166 * a1_dot;
+    let t288 = t119 * t77;
+    let t289 = t121 * t77;
+    let t290 = t144 * t77;
+    let t291 = t91 * t77;
+    let t292 = t151 * t77 * t83;
+    let t293 = t163 * t77;
+    let t294 = t172 * t77;
+    let t295 = t226 * t77 * t83;
+    let t296 = t244 * t77 * t83;
+    let t297 = t200 * t77 * t83;
+    let t298 = t221 * t77;
+    let t299 = t228 * t77;
+    let t300 = t240 * t77;
+    let t301 = t207 * t77 * t83;
+    let t302 = t252 * t77;
+    let t303 = t257 * t77;
+    let t304 = t96 * b1_dot;
+    let t305 = t126 * b1_dot;
+    let t306 = t204 * b1_dot;
+    let t307 = t166 * b1_dot;
+    let t308 = t62 * a1;
+    let t309 = t129 * a1;
+    let t310 = t281 * a1;
+    let t311 = t169 * a1;
+    let t312 = t137 * t77 * t83;
+    let t313 = t153 * t77 * t83;
+    let t314 = t224 * t77 * t83;
+    let t315 = t242 * t77 * t83;
+    let t316 = t202 * t77 * t83;
+    let t317 = t217 * t77;
+    let t318 = t230 * t77;
+    let t319 = t209 * t77 * t83;
+    let t320 = t254 * t77;
+    let t321 = t150 * theta_t;
+    let t322 = t262 * B1s;
+    let t323 = t322 * t83;
+    let t324 = t62 * t158;
+    let t325 = t324 * theta0;
+    let t326 = t169 * theta_t;
+    let t327 = t262 * K1;
+    let t328 = t327 * b1 * t83;
+    let t329 = t96 * t158;
+    let t330 = t329 * a0_dot;
+    let t331 = t324 * K1 * a0;
+    let t332 = t246 * q_2;
+    let t333 = t262 * A1s;
+    let t334 = t333 * t77;
+    let t335 = t327 * a1 * t77;
+    let t336 = t96 * theta_t;
+    let t337 = t96 * theta0;
+    let t338 = t115 * B1s;
+    let t339 = t115 * A1s;
+    let t340 = t339 * q_2;
+    let t341 = t88 * chord * t60;
+    let t342 = t341 * delta;
+    let t343 = t246 * B1s;
+    let t344 = t246 * A1s;
+    let t345 = t344 * q_2;
+    let t346 = t341 * t149 * delta;
+    let t347 = t329 * theta0;
+    let t348 = t166 * theta_t;
+    let t349 = t338 * b1_dot;
+    let t350 = t126 * theta_t;
+    let t351 = t126 * theta0;
+    let t352 = t142 * B1s;
+    let t353 = t352 * b1_dot;
+    let t354 = t343 * b1_dot;
+    let t355 = t265 * b1;
+    let t356 = t115 * K1;
+    let t357 = t356 * b1;
+    let t358 = t264 * b1;
+    let t359 = t332 * b1;
+    let t360 = t333 * b1;
+    let t361 = t246 * K1;
+    let t362 = t361 * b1;
+    let t363 = t357 * b1_dot;
+    let t364 = t142 * K1;
+    let t365 = t364 * b1;
+    let t366 = t365 * b1_dot;
+    let t367 = t362 * b1_dot;
+    let t368 = b1 * b1;
+    let t369 = t90 * t368;
+    let t370 = t262 * t368;
+    let t371 = t339 * a1_dot;
+    let t372 = t142 * A1s;
+    let t373 = t372 * a1_dot;
+    let t374 = t344 * a1_dot;
+    let t375 = t115 * b1;
+    let t376 = t375 * a1_dot;
+    let t377 = t142 * b1;
+    let t378 = t377 * a1_dot;
+    let t379 = t246 * b1;
+    let t380 = t379 * a1_dot;
+    let t381 = t111 * a1;
+    let t382 = t113 * a1;
+    let t383 = t115 * a1;
+    let t384 = t356 * q_2;
+    let t385 = t384 * a1;
+    let t386 = t140 * a1;
+    let t387 = t143 * a1;
+    let t388 = t321 * a1;
+    let t389 = t246 * a1;
+    let t390 = t322 * a1;
+    let t391 = t361 * q_2;
+    let t392 = t391 * a1;
+    let t393 = t383 * b1_dot;
+    let t394 = t142 * a1;
+    let t395 = t394 * b1_dot;
+    let t396 = t389 * b1_dot;
+    let t397 = t271 * b1;
+    let t398 = t274 * b1;
+    let t399 = t356 * a1;
+    let t400 = t399 * a1_dot;
+    let t401 = t364 * a1;
+    let t402 = t401 * a1_dot;
+    let t403 = t361 * a1;
+    let t404 = t403 * a1_dot;
+    let t405 = a1 * a1;
+    let t406 = t90 * t405;
+    let t407 = t262 * t405;
+    let t408 = t61 * t104 * a * chord * t60;
+    let t409 = t408 * a0_dot;
+    let t410 = t96 * B1s;
+    let t411 = t115 * theta_t;
+    let t412 = t411 * a0_dot;
+    let t413 = t115 * theta0;
+    let t414 = t413 * a0_dot;
+    let t415 = t408 * epsilon;
+    let t416 = t415 * a0_dot;
+    let t417 = t126 * B1s;
+    let t418 = t142 * theta_t;
+    let t419 = t418 * a0_dot;
+    let t420 = t142 * theta0;
+    let t421 = t420 * a0_dot;
+    let t422 = t246 * theta0 * a0_dot;
+    let t423 = t408 * t158;
+    let t424 = t423 * a0_dot;
+    let t425 = t160 * theta_t * a0_dot;
+    let t426 = t408 * t149;
+    let t427 = t426 * a0_dot;
+    let t428 = t96 * K1;
+    let t429 = t428 * b1;
+    let t430 = t126 * K1;
+    let t431 = t430 * b1;
+    let t432 = t329 * K1;
+    let t433 = t96 * a1;
+    let t434 = t126 * a1;
+    let t435 = t204 * a1;
+    let t436 = t110 * a0;
+    let t437 = t428 * a0;
+    let t438 = t137 * a0;
+    let t439 = t432 * a0;
+    let t440 = t430 * a0;
+    let t441 = t62 * a0;
+    let t442 = t108 * a0;
+    let t443 = t442 * b1;
+    let t444 = t129 * a0;
+    let t445 = t134 * a0;
+    let t446 = t445 * b1;
+    let t447 = t324 * a0;
+    let t448 = t96 * a0;
+    let t449 = t126 * a0;
+    let t450 = t329 * a0;
+    let t451 = t188 * a1;
+    let t452 = t198 * a1;
+    let t453 = t356 * a0;
+    let t454 = t453 * a0_dot;
+    let t455 = t364 * a0;
+    let t456 = t455 * a0_dot;
+    let t457 = t361 * a0 * a0_dot;
+    let t458 = a0 * a0;
+    let t459 = t89 * t458;
+    let t460 = t262 * t458;
+    let t461 = t338 * q_2;
+    let t462 = t343 * q_2;
+    let t463 = t339 * b1_dot;
+    let t464 = t372 * b1_dot;
+    let t465 = t344 * b1_dot;
+    let t466 = t117 * b1;
+    let t467 = t111 * b1;
+    let t468 = t113 * b1;
+    let t469 = t384 * b1;
+    let t470 = t143 * b1;
+    let t471 = t140 * b1;
+    let t472 = t322 * b1;
+    let t473 = t321 * b1;
+    let t474 = t391 * b1;
+    let t475 = t375 * b1_dot;
+    let t476 = t377 * b1_dot;
+    let t477 = t379 * b1_dot;
+    let t478 = t220 * t368;
+    let t479 = t239 * t368;
+    let t480 = t327 * t368;
+    let t481 = t338 * a1_dot;
+    let t482 = t352 * a1_dot;
+    let t483 = t343 * a1_dot;
+    let t484 = t357 * a1_dot;
+    let t485 = t365 * a1_dot;
+    let t486 = t362 * a1_dot;
+    let t487 = t265 * a1;
+    let t488 = t267 * a1;
+    let t489 = t264 * a1;
+    let t490 = t332 * a1;
+    let t491 = t333 * a1;
+    let t492 = t399 * b1_dot;
+    let t493 = t401 * b1_dot;
+    let t494 = t403 * b1_dot;
+    let t495 = t89 * a1;
+    let t496 = t495 * b1;
+    let t497 = t232 * b1;
+    let t498 = t383 * a1_dot;
+    let t499 = t394 * a1_dot;
+    let t500 = t389 * a1_dot;
+    let t501 = t220 * t405;
+    let t502 = t239 * t405;
+    let t503 = t327 * t405;
+    let t504 = t119 * a0;
+    let t505 = t121 * a0;
+    let t506 = t109 * a0;
+    let t507 = t135 * a0;
+    let t508 = t262 * theta0 * a0;
+    let t509 = t161 * theta_t * a0;
+    let t510 = t188 * b1;
+    let t511 = t198 * b1;
+    let t512 = t442 * a1;
+    let t513 = t445 * a1;
+    let t514 = t115 * a0;
+    let t515 = t514 * a0_dot;
+    let t516 = t142 * a0;
+    let t517 = t516 * a0_dot;
+    let t518 = t246 * a0 * a0_dot;
+    let t519 = t220 * t458;
+    let t520 = t327 * t458;
+    let t521 = t408 * q_2;
+    let t522 = t96 * A1s;
+    let t523 = t415 * q_2;
+    let t524 = t126 * A1s;
+    let t525 = t96 * b1;
+    let t526 = t126 * b1;
+    let t527 = t204 * b1;
+    let t528 = t428 * a1;
+    let t529 = t430 * a1;
+    let t530 = t428 * q_2;
+    let t531 = t59 * t86 * t60 * t149 * m_blade;
+    let t532 = q_2 * q_2;
+    let t533 = t82 * t82;
+    let t534 = t61 * chord * t60;
+    let t535 = t107 * chord * t60;
+    let t536 = t535 * delta;
+    let t537 = t535 * t149 * delta;
+    let t538 = t160 * theta0;
+    let t539 = t408 * t165;
+    let t540 = t166 * B1s;
+    let t541 = t166 * A1s;
+    let t542 = t115 * t165 * theta_t;
+    let t543 = b1_dot * b1_dot;
+    let t544 = t110 * b1;
+    let t545 = t153 * b1;
+    let t546 = t166 * K1;
+    let t547 = t546 * b1;
+    let t548 = t108 * t368;
+    let t549 = t150 * t368;
+    let t550 = a1_dot * a1_dot;
+    let t551 = t109 * a1;
+    let t552 = t151 * a1;
+    let t553 = t166 * a1;
+    let t554 = t191 * b1;
+    let t555 = t209 * b1;
+    let t556 = t108 * t405;
+    let t557 = t150 * t405;
+    let t558 = t160 * K1;
+    let t559 = a0_dot * a0_dot;
+    let t560 = t558 * a0;
+    let t561 = t160 * a0;
+    let t562 = t108 * t458;
+    let t563 = t150 * t458;
+    let t564 = T::lit(0.25) * (t62 - t281);
+    let t565 = t101 + t112 + t116 + t124 + t259 + t261 + t266 + t276 + t278 - t321 * t105
+        - t246 * t82 * t83 - t321 * t123 - t326 - t332 * t77;
+    let t566 = t118 + t141 + t148 + t189 + t219 + t260 + t263 + t268 + t273 + t277 + t328
+        + t335;
+    let t567 = T::lit(0.08333333333333333) * t330;
+    let t568 = T::lit(0.125) * t565
+        - T::lit(0.16666666666666666) * (t182 + t184 + t325 - t102 - t331);
+    let t569 = t568
         - T::lit(0.25)
-            * (a1_dot * t359
-                + (t318 * t483
-                    + (t110 * (t151 * t151)
-                        + (t33 * (a1 * t323 - a0_dot * t158 - b1_dot * t325)
-                            + (t151 * (t24 * t211 - (t49 - t36) - t28 * t34)
-                                + t24 * (a0_dot * t160 + (a1_dot * t325 + b1 * t323))))))
-                - b1_dot * t320);
-    let t528 = t527 - t151 * (T::lit(0.5) * t23);
-    let t529 = t0 * t3;
-    let t530 = t154 - t331;
-    let t531 = t33 * t454;
-    let t532 = t33 * t456;
-    let t533 = t33 * t308;
-    let t534 = t311 * t452 - (t311 * t451 - t311 * t460);
-    let t535 = t33 * t439;
-    let t536 = t348 + (t361 + (t340 + t285 * t311)) - (t311 * t458 + t311 * t449);
-    let t537 = t24 * t294;
-    let t538 = a1 * t445 + a1 * t447;
-    let t539 = t43 * t299 - t43 * t442;
-    let t540 = t43 * t433 - t43 * t432;
-    let t541 = t37 * t299 - t37 * t442 + (t43 * t437 - t37 * t437);
-    let t542 = t37 * t433 - t37 * t432 + (t43 * t434 - t37 * t434);
-    let t543 = t81 * t469;
-    let t544 = a1 * t207 + (t510 - t507);
-    let t545 = a1 * t462 + (t524 - t497);
-    let t546 = b1 * t88 + a1_dot * t259;
-    let t547 = t33 * t151;
-    let t548 = t342 + t33 * t165 - (t338 - t29 * t547);
-    let t549 = t33 * t474 - t33 * t476;
-    let t550 = t35 * t547;
-    let t551 = T::lit(0.0625) * (t541 - t542)
-        + (T::lit(0.1875) * (t539 - t540)
-            + (T::lit(0.5) * t538
-                + (T::lit(0.16666666666666666) * (t531 - t532)
-                    + T::lit(0.125) * (t536 + (t535 + (t533 + t534)) - t537)))) - t543
-        - t81 * t471 - b1_dot * t469
-        - T::lit(0.08333333333333333) * (t358 + t544 - t545);
-    let t552 = p * Ixx - r * Ixz;
-    let t553 = a0 * t431 + (t51 * theta_t - theta0 * t76);
-    let t554 = a0 * (t445 + (T::lit(1.0) + t447))
-        + T::lit(0.25)
-            * (a0_dot * t276
-                + (t53
-                    + (t151 * t206 + (t33 * (t192 - t250) + t24 * (b1 * t191 - t183))))
-                - t71 - t85 - t36);
-    let t555 = T::lit(0.125)
-        * (t239
-            + (t102
-                + (t44
-                    + (t24 * (t47 * t81 - a1 * t293)
-                        + (t33 * (b1 * t293 + q_2 * t47) + (t43 * t553 + t37 * t553)))))
-            - t68 - t31) + t554;
-    let t556 = t555
-        - t444
-            * (M_beta
-                * (t14 * (t421 + (p * t32 - q_2 * t17) - t334 * (g * t420))
-                    - t0 * (t155 * g + (t157 + (q_2 * t15 - r * t32)))))
-        - t86 * T::lit(0.1)
+            * (t566 - t114 - t125 - t192 - t199 - t223 - t233 - t236 - t272 - t275 - t323
+                - t334);
+    let t570 = t103 * t103;
+    let t571 = T::lit(1.0) / T::PI();
+    let t572 = T::lit(1.0) / rho * Nb;
+    let t573 = t572 * (t85 * t570) * I_beta * t571;
+    let t574 = t573 * (t569 - t567);
+    let t575 = t574 + t572 * (t103 * t570) * t86 * I_beta * t571 * t84 * t564;
+    let t576 = (T::lit(0.5) * (t575 * t575 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t577 = t85 * t86 * t84 - t576;
+    let t578 = t106 * t105 + t106 * t123;
+    let t579 = t573 * t564;
+    let t580 = t574 + t579 * t577;
+    let t581 = (t578 + t577 * t577).sqrt();
+    let t582 = (T::lit(0.5) * (t580 / t581) - t576)
+        / (T::lit(0.5) * (t579 / t581 - t577 * t580 / (t581 * (t581 * t581)))
+            + T::lit(1.0));
+    let t583 = t577 - t582;
+    let t584 = t574 + t579 * t583;
+    let t585 = (t578 + t583 * t583).sqrt();
+    let t586 = (T::lit(0.5) * (t584 / t585) - t576 - t582)
+        / (T::lit(0.5) * (t579 / t585 - t583 * t584 / (t585 * (t585 * t585)))
+            + T::lit(1.0));
+    let t587 = t583 - t586;
+    let t588 = t574 + t579 * t587;
+    let t589 = (t578 + t587 * t587).sqrt();
+    let t590 = (T::lit(0.5) * (t588 / t589) - t576 - t582 - t586)
+        / (T::lit(0.5) * (t579 / t589 - t587 * t588 / (t589 * (t589 * t589)))
+            + T::lit(1.0));
+    let t591 = t587 - t590;
+    let t592 = t574 + t579 * t591;
+    let t593 = (t578 + t591 * t591).sqrt();
+    let t594 = (T::lit(0.5) * (t592 / t593) - t576 - t582 - t586 - t590)
+        / (T::lit(0.5) * (t579 / t593 - t591 * t592 / (t593 * (t593 * t593)))
+            + T::lit(1.0));
+    let t595 = t591 - t594;
+    let t596 = t574 + t579 * t595;
+    let t597 = (t578 + t595 * t595).sqrt();
+    let t598 = (T::lit(0.5) * (t596 / t597) - t576 - t582 - t586 - t590 - t594)
+        / (T::lit(0.5) * (t579 / t597 - t595 * t596 / (t597 * (t597 * t597)))
+            + T::lit(1.0));
+    let t599 = t595 - t598;
+    let t600 = t574 + t579 * t599;
+    let t601 = (t578 + t599 * t599).sqrt();
+    let t602 = (T::lit(0.5) * (t600 / t601) - t576 - t582 - t586 - t590 - t594 - t598)
+        / (T::lit(0.5) * (t579 / t601 - t599 * t600 / (t601 * (t601 * t601)))
+            + T::lit(1.0));
+    let t603 = t599 - t602;
+    let t604 = t574 + t579 * t603;
+    let t605 = (t578 + t603 * t603).sqrt();
+    let t606 = (T::lit(0.5) * (t604 / t605) - t576 - t582 - t586 - t590 - t594 - t598
+        - t602)
+        / (T::lit(0.5) * (t579 / t605 - t603 * t604 / (t605 * (t605 * t605)))
+            + T::lit(1.0));
+    let t607 = t603 - t606;
+    let t608 = t574 + t579 * t607;
+    let t609 = (t578 + t607 * t607).sqrt();
+    let t610 = t607
+        - (T::lit(0.5) * (t608 / t609) - t576 - t582 - t586 - t590 - t594 - t598 - t602
+            - t606)
+            / (T::lit(0.5) * (t579 / t609 - t607 * t608 / (t609 * (t609 * t609)))
+                + T::lit(1.0));
+    let t611 = t62 * t610;
+    let t612 = t90 * t83 * t610;
+    let t613 = t262 * t83 * t610;
+    let t614 = t90 * t77 * t610;
+    let t615 = t262 * t77 * t610;
+    let t616 = t262 * theta_t;
+    let t617 = t281 * K1;
+    let t618 = t336 * t82 + t336 * b1_dot + t358 * t83 + t370 * t83 + t373 * t83
+        + t390 * t83 + t406 * t83 + t407 * t83 + t464 * t77 + t470 * t77 + t482 * t77
+        + t502 * t77;
+    let t619 = t347 * t82 + t350 * b1_dot + t412 * t83 + t424 * t82 + t429 * a0_dot
+        + t100 * a0 + t437 * t82 + t329 * q_2 * a0 + t437 * b1_dot - t337 * t82
+        - t337 * b1_dot - t132 * a1;
+    let t620 = t345 * t83 + t355 * t83 + t376 * t83 + t380 * t83 + t383 * t82 * t83
+        + t385 * t83 + t393 * t83 + t396 * t83 + t400 * t83 + t404 * t83 + t462 * t77
+        + t344 * t77 * t82 + t469 * t77;
+    let t621 = t620 + t484 * t77 + t486 * t77 + t399 * t77 * t82 + t492 * t77
+        + t494 * t77 - t340 * t83 - t359 * t83 - t371 * t83 - t374 * t83
+        - t389 * t82 * t83 - t392 * t83 - t461 * t77;
+    let t622 = t346 * t83 + t386 * t105 + t416 * t82 + t421 * t83 + t433 * a0_dot
+        + t438 * t105 + t184 * a1 + t471 * t77 * t83 + t488 * t77 + t504 * t77
+        + t507 * t77 * t83 + t98 * t610 + t122 * t610;
+    let t623 = t622 + t304 * t610 + t306 * t610 + t241 * t610 - t342 * t83 - t382 * t105
+        - t436 * t105 - t456 * t83 - t468 * t77 * t83 - t501 * t77 - t506 * t77 * t83
+        - t509 * t77 - t92 * t610;
+    let t624 = t351 * b1_dot + t101 * a1 + t381 * t105 + t397 * t83 + t89 * t405 * t83
+        + t414 * t83 + t417 * a0_dot + t422 * t83 + t329 * a1 * a0_dot + t444 * b1
+        + t449 * a1_dot + t194 * a1;
+    let t625 = t624 + t331 * a1 + t459 * t83 + t467 * t77 * t83 + t478 * t77 + t497 * t77
+        + t99 * t610 + t616 * t83 * t610 + t617 * b1 * t610 + t310 * t610
+        - t117 * a1 * t83 - t133 * a1;
+    let t626 = t625 - t388 * t105 - t398 * t83 - t419 * t83 - t431 * a0_dot
+        - t440 * b1_dot - t454 * t83 - t457 * t83 - t460 * t83 - t466 * t77
+        - t473 * t77 * t83 - t496 * t77 - t120 * t610;
+    let t627 = t416 * b1_dot + t435 * a0_dot + t446 * t105 + t451 * t105
+        + t510 * t77 * t83 + t512 * t77 * t83 + t309 * t610 - t427 * b1_dot - t443 * t105
+        - t452 * t105 - t511 * t77 * t83 - t513 * t77 * t83;
+    let t628 = T::lit(0.08333333333333333)
+        * (t619 - t410 * a0_dot - t97 * a0 - t324 * A1s * a0 - t439 * t82 - t441 * b1
+            - t448 * a1_dot)
+        + T::lit(0.09375)
+            * (t338 * t82 * t83 + t349 * t83 + t354 * t83 + t362 * t82 * t83
+                - t343 * t82 * t83 - t357 * t82 * t83 - t363 * t83 - t367 * t83)
+        + T::lit(0.125) * (t626 - t281 * B1s * t610 - t185 * t610)
+        + T::lit(0.1875)
+            * (t366 * t83 + t387 * t83 + t472 * t77 + t491 * t77 - t353 * t83
+                - t480 * t77 - t503 * t77);
+    let t629 = t628
+        + T::lit(0.16666666666666666)
+            * (t102 * a1 + t409 * t82 + t409 * b1_dot - t424 * b1_dot)
+        + T::lit(0.625) * (t434 * a0_dot)
+        + T::lit(0.21875)
+            * (t375 * t77 * t82 + t475 * t77 + t477 * t77 - t379 * t77 * t82)
+        + T::lit(0.15625) * (t487 * t77 + t498 * t77 + t500 * t77 - t490 * t77)
+        + T::lit(0.375)
+            * (t508 * t77 + t515 * t77 + t518 * t77 + t519 * t77 + t308 * t610
+                - t505 * t77 - t520 * t77)
+        - T::lit(0.0625)
+            * (t618 - t348 * t82 - t360 * t83 - t369 * t83 - t378 * t83 - t395 * t83
+                - t402 * t83 - t479 * t77 - t485 * t77 - t489 * t77 - t493 * t77);
+    let t630 = t629
+        - T::lit(0.03125)
+            * (t621 - t339 * t77 * t82 - t463 * t77 - t465 * t77 - t474 * t77
+                - t481 * t77 - t483 * t77 - t403 * t77 * t82)
+        - T::lit(0.25) * (t623 - t204 * t82 * t610 - t222 * t610)
+        - T::lit(0.041666666666666664)
+            * (t347 * b1_dot + t325 * a1 + t326 * a1 + t329 * B1s * a0_dot + t447 * b1
+                + t450 * a1_dot - t425 * t83 - t432 * b1 * a0_dot - t439 * b1_dot);
+    let t631 = t630 - T::lit(0.020833333333333332) * (t348 * b1_dot)
+        - T::lit(0.5) * (t627 - t305 * t610) - T::lit(0.4375) * (t476 * t77)
+        - T::lit(0.3125) * (t499 * t77)
+        - T::lit(0.75) * (t517 * t77 + t317 * t610 - t318 * t610);
+    let t632 = t336 * q_2 + t464 * t83 + t470 * t83 + t336 * a1_dot + t482 * t83
+        + t502 * t83 + t353 * t77 + t369 * t77 + t370 * t77 + t378 * t77 + t390 * t77
+        + t395 * t77;
+    let t633 = t347 * q_2 + t132 * b1 + t350 * a1_dot + t423 * q_2 * a0_dot
+        + t528 * a0_dot + t448 * t82 + t530 * a0 + t324 * B1s * a0 + t448 * b1_dot
+        + t437 * a1_dot + t412 * t77 - t337 * q_2;
+    let t634 = t461 * t83 + t339 * t82 * t83 + t463 * t83 + t465 * t83 + t474 * t83
+        + t481 * t83 + t483 * t83 + t403 * t82 * t83 + t338 * t77 * t82 + t349 * t77
+        + t354 * t77 + t355 * t77;
+    let t635 = t634 + t362 * t77 * t82 + t376 * t77 + t380 * t77 + t383 * t77 * t82
+        + t393 * t77 + t396 * t77 - t462 * t83 - t344 * t82 * t83 - t469 * t83
+        - t484 * t83 - t486 * t83;
+    let t636 = t101 * b1 + t467 * t123 + t496 * t83 + t501 * t83 + t329 * b1 * a0_dot
+        + t529 * a0_dot + t449 * b1_dot + t194 * b1 + t331 * b1 + t440 * a1_dot
+        + t381 * t77 * t83 + t397 * t77;
+    let t637 = t636 + t419 * t77 + t454 * t77 + t457 * t77 + t460 * t77
+        + t281 * A1s * t610 + t282 * t610 + t186 * t610 + t288 * t610 - t133 * b1
+        - t473 * t123 - t351 * a1_dot - t488 * t83;
+    let t638 = t637 - t497 * t83 - t524 * a0_dot - t444 * a1 - t267 * b1 * t77
+        - t89 * t368 * t77 - t388 * t77 * t83 - t398 * t77 - t414 * t77 - t422 * t77
+        - t459 * t77 - t100 * t610 - t617 * a1 * t610;
+    let t639 = t468 * t123 + t478 * t83 + t523 * a0_dot + t506 * t123 + t509 * t83
+        + t346 * t77 + t382 * t77 * t83 + t421 * t77 + t436 * t77 * t83 + t97 * t610
+        + t284 * t610 + t286 * t610 + t289 * t610;
+    let t640 = t639 + t300 * t610 - t466 * t83 - t471 * t123 - t525 * a0_dot - t504 * t83
+        - t507 * t123 - t184 * b1 - t342 * t77 - t386 * t77 * t83 - t438 * t77 * t83
+        - t456 * t77 - t204 * q_2 * t610;
+    let t641 = t527 * a0_dot + t427 * a1_dot + t510 * t123 + t512 * t123
+        + t446 * t77 * t83 + t451 * t77 * t83 + t280 * t610 + t285 * t610 - t416 * a1_dot
+        - t511 * t123 - t513 * t123 - t443 * t77 * t83;
+    let t642 = T::lit(0.0625)
+        * (t632 + t407 * t77 - t348 * q_2 - t479 * t83 - t485 * t83 - t489 * t83
+            - t493 * t83 - t360 * t77 - t366 * t77 - t387 * t77 - t406 * t77)
+        + T::lit(0.125) * (t638 - t616 * t77 * t610);
+    let t643 = t642
+        + T::lit(0.16666666666666666)
+            * (t102 * b1 + t424 * a1_dot - t521 * a0_dot - t409 * a1_dot)
+        + T::lit(0.15625)
+            * (t375 * t82 * t83 + t475 * t83 + t477 * t83 - t379 * t82 * t83)
+        + T::lit(0.25) * (t640 - t291 * t610 - t298 * t610)
+        + T::lit(0.1875)
+            * (t472 * t83 + t491 * t83 + t358 * t77 + t373 * t77 - t480 * t83
+                - t503 * t83 - t402 * t77)
+        + T::lit(0.020833333333333332) * (t348 * a1_dot)
+        + T::lit(0.21875) * (t487 * t83 + t498 * t83 + t500 * t83 - t490 * t83)
+        + T::lit(0.625) * (t526 * a0_dot);
+    let t644 = t643
+        + T::lit(0.375)
+            * (t508 * t83 + t515 * t83 + t518 * t83 + t519 * t83 + t279 * t610
+                - t505 * t83 - t520 * t83)
+        + T::lit(0.09375)
+            * (t345 * t77 + t385 * t77 + t400 * t77 + t404 * t77 - t340 * t77
+                - t371 * t77 - t374 * t77 - t392 * t77)
         - T::lit(0.08333333333333333)
-            * (t83
-                + (t92 * t151
-                    + (t33 * (a1 * t475 - t506 - a1_dot * t307)
-                        + t24 * (b1 * t475 - t498 - b1_dot * t307))))
-        - T::lit(0.16666666666666666) * (t63 + t152 - t56 - t208);
-    let t557 = (T::lit(1.0) - teeter)
-        * (t1
-            * (t556
-                - T::lit(0.041666666666666664)
-                    * (t82 * t307
-                        + (theta0 * t88
-                            + (a0_dot * t259 + (t78 * (t73 * t80) + t33 * t509)))
-                        - a0 * t462) - t86 * t482 - t23 * T::lit(0.3333333333333333)));
-    let t558 = b1 * t40;
-    let t559 = t298 - t514;
-    let t560 = b1 * t41;
-    let t561 = t284 - t560;
-    let t562 = a0_dot * t46;
-    let t563 = T::lit(0.125)
-        * (t541 + (t231 + (t349 + (t336 + (t341 + (t534 + t311 * (t517 - t561)))))))
-        + (T::lit(2.0) * (t543 + t19 * t356)
-            + (T::lit(0.1875) * (t43 * (t514 - t298) - t540)
-                + (T::lit(0.0625) * (t37 * (t558 - t559) - t542 - t43 * t558)
-                    + (T::lit(0.375) * t539
-                        + (t538
-                            + (T::lit(0.08333333333333333) * (t531 - t537)
-                                + T::lit(0.25) * (t536 + (t347 + (t550 + t28 * t547)))))))))
-        - T::lit(0.16666666666666666) * (t544 + (t360 + t33 * t562) - t549 - t533);
-    let t564 = T::lit(0.25)
-        * (t277 + t436 + (t205 + (t438 - t443 + (t478 + t28 * t472))) - t324)
-        + (T::lit(0.0625) * (t43 * (-t561 - t517) + t37 * t517 - t461)
-            + (T::lit(0.1875) * (t37 * (t560 - t284) - t453)
-                + (T::lit(0.16666666666666666)
-                    * (t477 + (t322 + t441) - t466 - t24 * t562)
-                    + (T::lit(0.375) * t450
-                        + (T::lit(0.041666666666666664) * (t428 + t464 - t429)
-                            + (t448 + T::lit(0.08333333333333333) * (t430 + t455)))))))
-        - T::lit(2.0) * (t470 + t19 * t346) - T::lit(0.5) * (t473 - t440)
-        - T::lit(0.125) * (t202 + (t167 + t311 * (t558 + t559)) - t280 - t459 - t435)
-        - T::lit(0.3333333333333333) * (t457 + t467 - t279);
+            * (t633 - t337 * a1_dot - t522 * a0_dot - t99 * a0 - t450 * t82
+                - t432 * q_2 * a0 - t441 * a1)
+        - T::lit(0.03125)
+            * (t635 - t399 * t82 * t83 - t492 * t83 - t494 * t83 - t343 * t77 * t82
+                - t357 * t77 * t82 - t359 * t77 - t363 * t77 - t367 * t77
+                - t389 * t77 * t82);
+    let t645 = t644
+        - T::lit(0.041666666666666664)
+            * (t325 * b1 + t326 * b1 + t432 * a1 * a0_dot + t450 * b1_dot + t439 * a1_dot
+                + t425 * t77 - t347 * a1_dot - t329 * A1s * a0_dot - t447 * a1)
+        - T::lit(0.3125) * (t476 * t83);
+    let t646 = t645 - T::lit(0.4375) * (t499 * t83)
+        - T::lit(0.5) * (t641 - t452 * t77 * t83)
+        - T::lit(0.75) * (t517 * t83 + t218 * t610 - t231 * t610);
+    let t647 = t610 * t610;
+    let t648 = t408 * t532 + t408 * t533 + t411 * t82 * t83 + t540 * t82 + t541 * q_2
+        + t411 * b1_dot * t83 + t408 * t543 + t429 * t82 + t429 * b1_dot + t62 * t368
+        + t408 * t550 + t99 * a1 + t530 * a1;
+    let t649 = t648 + t554 * t123 + t555 * t105 + t528 * a1_dot + t62 * t405
+        + t411 * q_2 * t77 + t109 * b1 * t77 * t83 + t205 * t368 * t77 * t83
+        + t411 * a1_dot * t77 + t153 * a1 * t77 * t83 + t187 * t405 * t77 * t83
+        - t410 * t82 - t522 * q_2;
+    let t650 = t649 - t539 * t532 - t539 * t533 - t542 * t82 * t83 - t410 * b1_dot
+        - t100 * b1 - t547 * t82 - t522 * a1_dot - t546 * q_2 * a1 - t554 * t105
+        - t555 * t123 - t542 * q_2 * t77 - t151 * b1 * t77 * t83;
+    let t651 = t538 * t82 * t83 + t418 * b1_dot * t83 + t431 * b1_dot + t130 * a1
+        + t172 * a1 * t83 + t529 * a1_dot + t357 * a0_dot * t83
+        + t160 * a1 * a0_dot * t83 + t453 * t82 * t83 + t270 * a0 * t83
+        + t453 * b1_dot * t83;
+    let t652 = t651 + t254 * b1 * t83 + t561 * a1_dot * t83 + t221 * a1 * t83
+        + t538 * q_2 * t77 + t144 * b1 * t77 + t418 * a1_dot * t77 + t399 * a0_dot * t77
+        + t117 * a0 * t77 + t384 * a0 * t77 + t453 * a1_dot * t77;
+    let t653 = t652 + t254 * a1 * t77 - t413 * t82 * t83 - t413 * b1_dot * t83
+        - t417 * b1_dot - t131 * b1 - t524 * a1_dot - t144 * a1 * t83
+        - t338 * a0_dot * t83 - t267 * a0 * t83 - t560 * t82 * t83;
+    let t654 = T::lit(0.08333333333333333)
+        * (t653 - t413 * q_2 * t77 - t172 * b1 * t77 - t413 * a1_dot * t77
+            - t339 * a0_dot * t77 - t160 * b1 * a0_dot * t77 - t162 * a0 * t77
+            - t558 * q_2 * a0 * t77 - t561 * b1_dot * t77 - t221 * b1 * t77);
+    let t655 = t537 * t105 + t537 * t123 + t534 * t165 * delta + t408 * b1_dot * t82
+        + t426 * t543 + t97 * b1 + t281 * t368 + t521 * a1_dot + t525 * a1_dot
+        + t426 * t550 + t91 * a1 * t83 + t281 * t405 + t350 * a0_dot;
+    let t656 = t655 + t365 * a0_dot * t83 + t408 * t559 + t455 * b1_dot * t83
+        + t437 * a0_dot + t562 * t105 + t562 * t123 + t163 * b1 * t77
+        + t244 * b1 * t77 * t83 + t401 * a0_dot * t77 + t240 * b1 * t77;
+    let t657 = t656 + t455 * a1_dot * t77 + t101 * t610 + t323 * t610 + t223 * t610
+        + t334 * t610 + t272 * t610 - t534 * delta - t536 * t105 - t536 * t123
+        - t420 * b1_dot * t83;
+    let t658 = t657 - t433 * t82 - t163 * a1 * t83 - t433 * b1_dot - t337 * a0_dot
+        - t352 * a0_dot * t83 - t240 * a1 * t83 - t563 * t105 - t563 * t123
+        - t91 * b1 * t77 - t420 * a1_dot * t77 - t215 * b1 * t77 * t83;
+    let t659 = t415 * b1_dot * t82 + t415 * t543 + t127 * b1 + t129 * t368
+        + t523 * a1_dot + t415 * t550 + t129 * t405 + t383 * a0_dot * t83
+        + t265 * a0 * t83 + t217 * b1 * t83 + t514 * a1_dot * t83;
+    let t660 = t659 + t440 * a0_dot + t561 * t77 * t82 + t217 * a1 * t77 + t325 * t610
+        + t330 * t610 + t184 * t610 - t434 * t82 - t351 * a0_dot - t269 * a0 * t83
+        - t375 * a0_dot * t77 - t514 * t77 * t82;
+    let t661 = t538 * b1_dot * t83 + t539 * b1_dot * t82 + t167 * b1
+        + t539 * q_2 * a1_dot + t553 * b1_dot + t160 * B1s * a0_dot * t83
+        + t546 * a0 * a0_dot + t538 * a1_dot * t77 + t160 * A1s * a0_dot * t77
+        - t166 * b1 * a1_dot - t553 * t82;
+    let t662 = t540 * b1_dot + t539 * t543 + t171 * b1 + t169 * t368 + t541 * a1_dot
+        + t539 * t550 + t169 * t405 - t542 * b1_dot * t83 - t547 * b1_dot - t170 * a1
+        - t546 * a1 * a1_dot - t542 * a1_dot * t77;
+    let t663 = T::lit(0.03125)
+        * (t544 * t123 + t545 * t105 + t549 * t123 + t551 * t123 + t552 * t105
+            + t557 * t105 - t544 * t105 - t545 * t123 - t548 * t123 - t551 * t105
+            - t552 * t123 - t556 * t105);
+    let t664 = t527 * a1_dot + t394 * a0_dot * t83 + t426 * t559 + t230 * b1 * t83
+        + t516 * a1_dot * t83 + t230 * a1 * t77 + t62 * t647 + t495 * t83 * t610
+        + t275 * t610 - t435 * b1_dot - t377 * a0_dot * t77;
+    let t665 = t654
+        + T::lit(0.16666666666666666)
+            * (t660 - t514 * b1_dot * t77 - t102 * t610 - t331 * t610)
+        + T::lit(0.020833333333333332) * t662 + t663
+        + T::lit(0.09375) * (t549 * t105 + t557 * t123 - t548 * t105 - t556 * t123)
+        + T::lit(0.3333333333333333)
+            * (t526 * a1_dot + t415 * t559 + t182 * t610 - t434 * b1_dot)
+        + T::lit(0.1) * (t336 * a0_dot);
+    let t666 = t665 + T::lit(0.025) * (t96 * t174 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t257 * b1 * t77 - t257 * a1 * t83)
+        - T::lit(0.0625)
+            * (t650 - t187 * t368 * t77 * t83 - t110 * a1 * t77 * t83
+                - t205 * t405 * t77 * t83)
+        - T::lit(0.125)
+            * (t658 - t372 * a0_dot * t77 - t118 * t610 - t326 * t610 - t328 * t610
+                - t268 * t610 - t335 * t610)
+        - T::lit(0.041666666666666664)
+            * (t661 - t166 * theta0 * a0_dot - t558 * b1 * a0_dot * t83 - t539 * t559
+                - t560 * b1_dot * t83 - t558 * a1 * a0_dot * t77 - t560 * a1_dot * t77)
+        - T::lit(0.25)
+            * (t664 - t516 * b1_dot * t77 - t281 * t647 - t263 * t610
+                - t89 * b1 * t77 * t610);
+    let t667 = t666 - T::lit(0.5) * (t192 * t610);
+    let t668 = Omega * Omega;
+    let t669 = Nb * t85 * t668 * I_beta;
+    let t670 = t669 * t3;
+    let t671 = t670 * t631;
+    let t672 = t669 * t4;
+    let t673 = t672 * t631;
+    let t674 = Nb * t668 * I_beta;
+    let t675 = t674 * t4;
+    let t676 = t674 * t3;
+    let t677 = t566 + t281 * t610 - t114 - t125 - t192 - t199 - t223 - t233 - t236 - t272
+        - t275 - t323 - t334;
+    let t678 = t568 - T::lit(0.25) * (t677 - t611) - t567;
+    let t679 = t672 * t678;
+    let t680 = t670 * t678;
+    let t681 = t92 + t247 * t83;
+    let t682 = t94 + t531 * q_2 + t93 * a1_dot
+        + T::lit(0.08333333333333333)
+            * (t130 + t168 + t212 + t309 - t128 - t170 - t195 - t305)
+        + T::lit(0.0625) * (t136 + t227 + t249 + t250 - t152 - t235 - t237 - t245)
+        + T::lit(0.16666666666666666) * (t173 - t145)
+        + T::lit(0.1875) * (t146 + t208 - t156 - t201) + T::lit(0.5) * (t177 + t180);
+    let t683 = t682
+        + T::lit(0.125)
+            * (t229 + t253 + t306 + t312 + t314 + t319 + t320 - t310 - t313 - t315 - t316
+                - t318);
+    let t684 = t683 + T::lit(0.041666666666666664) * (t311 - t307)
+        - T::lit(0.25) * (t681 + t258 + t612 - t164 - t241 - t613);
+    let t685 = -t673 - t680;
+    let t686 = t231 + t282 + t286 + t135 * t77 * t83;
+    let t687 = t291 + t247 * t77;
+    let t688 = T::lit(0.1875) * (t138 + t251 - t154 - t238)
+        + T::lit(0.0625) * (t147 + t210 + t225 + t248 - t157 - t203 - t234 - t243)
+        + T::lit(0.5) * (t178 + t181)
+        + T::lit(0.125) * (t686 + t296 + t299 + t301 + t302 - t255 - t292 - t295 - t297)
+        + T::lit(0.16666666666666666) * (t294 - t290) - t95;
+    let t689 = t679 - t671;
+    let t690 = T::lit(0.5) * (t67 * x_ht * t66 * t56) + p * t81
+        + t674
+            * (t688 - t531 * t82 - t93 * b1_dot
+                - T::lit(0.08333333333333333)
+                    * (t127 + t171 + t196 + t280 + t285 - t131 - t167 - t213)
+                - T::lit(0.041666666666666664) * (t283 + t287)
+                - T::lit(0.25) * (t687 + t303 + t614 - t293 - t300 - t615));
+    let t691 = t132 + t139 * t105 + t142 * t82 * t83 + t139 * t123 + t182 + t184 + t189
+        + t206 * t123 + t219 + t206 * t105 + t142 * q_2 * t77 + t273 + t161 * b1 * t77;
+    let t692 = t112 + t116 + t124 + t256 * b1 * t83 + t259 + t266 + t256 * a1 * t77
+        + t276 + t324 * t610 - t162 * t83 - t160 * b1_dot * t83 - t270 * t77
+        - t160 * a1_dot * t77;
+    let t693 = t141 + t148 + t204 * a0_dot + t239 * b1 * t83 + t260 + t263 + t274 * t77
+        + t277 + t129 * t610 - t143 * t83 - t199 - t236 - t261;
+    let t694 = a0 + t176 * a0 + t179 * a0
+        + T::lit(0.125)
+            * (t691 - t102 - t114 - t125 - t155 * t105 - t155 * t123 - t233
+                - t161 * a1 * t83) + T::lit(0.25) * (t693 - t264 * t77 - t275 - t278)
+        - t175 * M_beta
+            * (t3 * (p * t75 - q_2 * t72) + t3 * t79 - t4 * (q_2 * t76 - r * t75)
+                - t4 * t78 - g * t1 * t4 - g * t0 * t2 * t3) - T::lit(0.1) * t101
+        - T::lit(0.08333333333333333) * t692;
+    let t695 = t668 * (-teeter + T::lit(1.0))
+        * (t694
+            - T::lit(0.16666666666666666)
+                * (t194 + t223 + t272 + t611 - t118 - t133 - t268)
+            - T::lit(0.041666666666666664)
+                * (t159 * t105 + t160 * t82 * t83 + t159 * t123 + t169 * theta0
+                    + t166 * a0_dot + t269 * t77 - t211 * a0)
+            - T::lit(0.025) * (t62 * t174 * theta_t)
+            - T::lit(0.3333333333333333) * t192);
+    let t696 = t97 + t147 + t186 + t225 + t279 + t284 + t215 * t77 * t83 + t296
+        + t190 * t77 * t83 + t301 - t100 - t203 - t234 - t109 * t77 * t83;
+    let t697 = T::lit(2.0) * (t86 * t82 + t86 * b1_dot + t95)
+        + T::lit(0.125) * (t696 - t292)
+        + T::lit(0.1875) * (t191 * t105 + t251 - t110 * t105 - t154)
+        + T::lit(0.0625)
+            * (t191 * t123 + t210 + t214 * t123 + t248 - t110 * t123 - t157 - t214 * t105
+                - t243) + T::lit(0.375) * (t138 - t238) + t178 + t181;
+    let t698 = t697
+        + T::lit(0.25) * (t686 + t288 + t89 * t77 * t610 + t615 - t295 - t297)
+        + T::lit(0.08333333333333333) * (t294 - t255)
+        - T::lit(0.16666666666666666)
+            * (t127 + t196 + t218 + t216 * t77 + t303 - t131 - t293 - t302)
+        - T::lit(0.041666666666666664) * (t171 + t283 + t287 - t167 - t213)
+        - T::lit(0.3333333333333333) * (t280 + t285 + t290 + t298 - t289)
+        - T::lit(0.5) * (t687 + t614 - t299 - t300);
+    let t699 = t99 + t235 + t237 + t308 + t110 * t77 * t83 + t313 + t214 * t77 * t83
+        + t315 - t98 - t136 - t185 - t227 - t304 - t191 * t77 * t83;
+    let t700 = T::lit(0.0625)
+        * (t215 * t123 + t190 * t105 + t249 + t250 - t109 * t105 - t152 - t215 * t105
+            - t245)
+        + T::lit(0.25)
+            * (t120 + t306 + t312 + t314 + t89 * t83 * t610 + t613 - t310 - t316 - t318)
+        + T::lit(0.1875) * (t190 * t123 + t208 - t109 * t123 - t156)
+        + T::lit(0.16666666666666666)
+            * (t130 + t164 + t253 + t317 - t128 - t195 - t216 * t83 - t258)
+        + T::lit(0.375) * (t146 - t201);
+    let t701 = t700 + T::lit(0.041666666666666664) * (t168 + t212 + t311 - t170 - t307)
+        + T::lit(0.08333333333333333) * (t173 + t320) + t177 + t180
+        - T::lit(2.0) * (t86 * q_2 + t86 * a1_dot + t94)
+        - T::lit(0.5) * (t681 + t612 - t229 - t241) - T::lit(0.125) * (t699 - t319)
+        - T::lit(0.3333333333333333) * (t145 + t222 + t305 - t122 - t309);
     [
-        t154 - t155 * t156 - m * t157 - t331 - S_x * (t333 * (u_2 * T::lit(0.5))),
-        phi.sin() * t335 + t365 - m * (r * u_2 - p * w)
-            - T::lit(0.5) * (S_y * (v * t333) + t367 - t419),
-        t335 * t420 - m * t421 - t422 - t423
-            - T::lit(0.5) * (S_z * (w * t333) + t424 * t425),
-        T::lit(0.5) * (z_vf * t367 - z_t * t419)
-            + (y_h * t481 + (q_2 * (r * Iyy - t426) + t427 * t480)) - z_h * t365
-            - t528 * t529,
-        t425 * (x_ht * (T::lit(0.5) * t424))
-            + (p * t426
-                + (z_h * t530
-                    + t3
-                        * (t551 - T::lit(0.041666666666666664) * t546
-                            - T::lit(0.25) * (t548 - t549 - t550)))) - r * t552
-            - x_h * t481,
-        T::lit(0.5) * (x_t * t419 - x_vf * t367)
-            + (x_h * t365 + (t427 * t528 + (q_2 * (t552 - p * Iyy) + t480 * t529)))
-            - y_h * t530,
-        -t557,
-        -(t1
-            * (t563 - T::lit(0.041666666666666664) * (t546 - t545)
-                - T::lit(0.3333333333333333) * (t358 + t532 - t339)
-                - T::lit(0.5) * (t548 - t535))),
-        -(t1 * t564),
+        t679 - t63 * t1 - m * t78 - t671 - T::lit(0.5) * (rho * S_x * u_2 * t65),
+        t64 * phi.sin() + t669 * t646 - m * (u_2 * r - w * p)
+            - T::lit(0.5)
+                * (rho * S_y * v * t65 + t69 * t68 * t58 - t71 * t54 * T::PI()),
+        t64 * t2 - m * t79 - t673 - t680
+            - T::lit(0.5) * (rho * S_z * w * t65 + t67 * t66 * t56),
+        T::lit(0.5) * (t69 * z_vf * t68 * t58 - t71 * z_t * t54 * T::PI())
+            + Iyy * q_2 * r + y_h * t685 + t676 * t684 - q_2 * t81 - t669 * z_h * t646
+            - t675 * t667,
+        t690 + z_h * t689 - r * t80 - x_h * t685,
+        T::lit(0.5) * (t71 * x_t * t54 * T::PI() - t69 * x_vf * t68 * t58) + q_2 * t80
+            + t669 * x_h * t646 + t676 * t667 + t675 * t684 - Iyy * p * q_2 - y_h * t689,
+        -t695,
+        -(t668 * t698),
+        -(t668 * t701),
     ]
 }
 /// Kinematics: the vehicle's coordinate rates, then the flapping rates.
@@ -1250,23 +1360,22 @@ pub fn qdot<T: Real>(
 ) -> [T; 9] {
     let [_, _, _, phi, theta, psi, _, _, _] = *q;
     let [u_2, v, w, p, q_2, r, a0_dot, a1_dot, b1_dot] = *u;
-    let t0 = psi.sin();
-    let t1 = phi.sin();
-    let t2 = phi.cos();
-    let t3 = psi.cos();
-    let t4 = theta.sin();
-    let t5 = t3 * t4;
-    let t6 = theta.cos();
-    let t7 = u_2 * t6;
-    let t8 = t0 * t4;
-    let t9 = t1 * q_2 + t2 * r;
+    let t0 = psi.cos();
+    let t1 = psi.sin();
+    let t2 = theta.cos();
+    let t3 = theta.sin();
+    let t4 = phi.cos();
+    let t5 = phi.sin();
+    let t6 = t0 * t3;
+    let t7 = t1 * t3;
+    let t8 = q_2 * t5 + r * t4;
     [
-        v * (t1 * t5 - t0 * t2) + (w * (t0 * t1 + t2 * t5) + t3 * t7),
-        v * (t2 * t3 + t1 * t8) + (w * (t2 * t8 - t1 * t3) + t0 * t7),
-        t6 * (t1 * v + w * t2) - t4 * u_2,
-        p + t9 * theta.tan(),
-        t2 * q_2 - t1 * r,
-        t9 / t6,
+        u_2 * t0 * t2 + v * (t6 * t5 - t1 * t4) + w * (t1 * t5 + t6 * t4),
+        u_2 * t1 * t2 + v * (t0 * t4 + t7 * t5) + w * (t7 * t4 - t0 * t5),
+        v * t2 * t5 + w * t2 * t4 - u_2 * t3,
+        p + t8 * theta.tan(),
+        q_2 * t4 - r * t5,
+        t8 / t2,
         a0_dot,
         a1_dot,
         b1_dot,
@@ -1306,993 +1415,1107 @@ pub fn udot<T: Real>(
         });
     }
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Ixz * t3;
-    let t5 = Izz - Ixz * t4;
-    let t6 = t5.abs();
-    if !T::positive(t6) {
+    let t4 = Izz - t3 * (Ixz * Ixz);
+    let t5 = t4.abs();
+    if !T::positive(t5) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t7 = T::lit(1.0) - teeter;
-    let t8 = T::lit(1.0) / I_beta;
-    let t9 = M_beta * M_beta;
-    let t10 = t8 * t9;
-    let t11 = T::lit(1.0) / m;
-    let t12 = i_s.sin();
-    let t13 = i_s.cos();
-    let t14 = t13 * t13;
-    let t15 = t14 * y_h;
-    let t16 = t3 * Nb;
-    let t17 = M_beta * Nb;
-    let t18 = t12 * z_h;
-    let t19 = t13 * x_h;
-    let t20 = t17 * (t18 + t19);
-    let t21 = -t19 - t18;
-    let t22 = t20 * t21;
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
+    let t8 = -teeter + T::lit(1.0);
+    let t9 = Nb * M_beta;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
+    let t11 = t9 * y_h;
+    let t12 = -(x_h * t6) - z_h * t7;
+    let t13 = T::lit(1.0) / I_beta;
+    let t14 = T::lit(1.0) / m;
+    let t15 = M_beta * M_beta;
+    let t16 = t14 * Nb * t13 * t15;
+    let t17 = t6 * t6;
+    let t18 = t3 * Ixz;
+    let t19 = t18 * Nb;
+    let t20 = -(t11 * t7) - t19 * M_beta * y_h * t6;
+    let t21 = -(t13 * M_beta * y_h * t7 * t8) - t18 * t13 * M_beta * y_h * t6 * t8;
+    let t22 = t3 * Nb;
     let t23 = T::lit(1.0) / Iyy;
-    let t24 = t8 * M_beta;
-    let t25 = t7 * t23 * t24;
-    let t26 = -((t12 + t4 * t13) * (t24 * (t7 * y_h)));
-    let t27 = y_h * t17;
-    let t28 = t13 * (t4 * Nb);
-    let t29 = M_beta * y_h;
-    let t30 = -(t12 * t27) - t28 * t29;
-    let t31 = T::lit(1.0) / t5;
-    let t32 = t30 * t31;
-    let t33 = T::lit(1.0) + t22 * t25
-        - t7 * (t11 * (t10 * Nb) * (t12 * t12 + t14) + t10 * (t15 * (y_h * t16)))
-        - t26 * t32;
-    let t34 = t33.abs();
-    if !T::positive(t34) {
+    let t24 = t23 * t13 * M_beta * t8;
+    let t25 = T::lit(1.0) / t4;
+    let t26 = t25 * t20;
+    let t27 = t24 * t10 * t12 - t16 * (t7 * t7) * t8 - t16 * t17 * t8
+        - t22 * t13 * t15 * (y_h * y_h) * t17 * t8 - t26 * t21 + T::lit(1.0);
+    let t28 = t27.abs();
+    if !T::positive(t28) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t35 = T::lit(1.0) / t33;
-    let t36 = T::lit(1.0) / Omega;
-    let t37 = t36 * t36;
-    let t38 = t24 * (R * epsilon);
-    let t39 = t37 + t37 * t38;
-    let t40 = Omega * Omega;
-    let t41 = t23 * t40;
-    let t42 = t39 * t41;
-    let t43 = t8 * epsilon * (t7 * t9);
-    let t44 = Nb * R;
-    let t45 = t35 * (t23 * (t44 * (t43 * (t22 * t42))));
-    let t46 = M_beta * epsilon;
-    let t47 = t23 * t44;
-    let t48 = T::lit(1.0) + T::lit(0.5) * (t45 - t47 * (t39 * t40 * t46));
-    let t49 = t48.abs();
-    if !T::positive(t49) {
+    let t29 = T::lit(1.0) / Omega;
+    let t30 = t29 * t29;
+    let t31 = R * t30 * t13 * epsilon * M_beta;
+    let t32 = t30 + t31;
+    let t33 = Omega * Omega;
+    let t34 = t23 * Nb * R;
+    let t35 = T::lit(1.0) / t27;
+    let t36 = t23 * t23 * Nb * R * t33 * t13 * epsilon * t15 * t8 * t10 * t12 * t32;
+    let t37 = T::lit(0.5) * (t36 * t35 - t34 * t33 * epsilon * M_beta * t32)
+        + T::lit(1.0);
+    let t38 = t37.abs();
+    if !T::positive(t38) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t50 = T::lit(1.0) / t48;
-    let t51 = t16 * R;
-    let t52 = t44 * t46;
-    let t53 = T::lit(0.5) * (t12 * t52 + R * (t28 * t46));
-    let t54 = t31 * t53;
-    let t55 = t51 * (t43 * (t15 * T::lit(0.5))) - t26 * t54;
-    let t56 = t13 * t39;
-    let t57 = t56 * (t13 * t40);
-    let t58 = t40 * (t12 * t39 + t4 * t56);
-    let t59 = t35 * (t16 * (t29 * t57) - t32 * t58);
-    let t60 = T::lit(1.0) + T::lit(0.5) * (t45 * (t59 * (t50 * t55)) - t51 * (t46 * t57))
-        - t54 * t58 - t55 * t59;
-    let t61 = t60.abs();
-    if !T::positive(t61) {
+    let t39 = Nb * R * epsilon * M_beta;
+    let t40 = t30 * t6 + t31 * t6;
+    let t41 = T::lit(0.5) * (t39 * t7 + t19 * R * epsilon * M_beta * t6);
+    let t42 = t22 * R;
+    let t43 = t33 * (t30 * t7 + t31 * t7) + t18 * t33 * t40;
+    let t44 = t25 * t41;
+    let t45 = T::lit(0.5) * (t42 * t13 * epsilon * t15 * y_h * t17 * t8) - t44 * t21;
+    let t46 = t22 * t33 * M_beta * y_h * t6 * t40 - t26 * t43;
+    let t47 = T::lit(1.0) / t37;
+    let t48 = T::lit(0.5)
+        * (t36 * (t35 * t35) * t45 * t46 * t47 - t42 * t33 * epsilon * M_beta * t6 * t40)
+        - t44 * t43 - t35 * t45 * t46 + T::lit(1.0);
+    let t49 = t48.abs();
+    if !T::positive(t49) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
-    let t62 = T::lit(1.0) / R;
-    let t63 = I_beta * t62;
-    let t64 = Nb * t40;
-    let t65 = t63 * t64;
-    let t66 = t12 * t65;
-    let t67 = t8 * chord;
-    let t68 = R * R;
-    let t69 = rho * t68;
-    let t70 = t68 * t69;
-    let t71 = t67 * (a * t70);
-    let t72 = epsilon * epsilon;
-    let t73 = t71 * t72;
-    let t74 = y_h * p - x_h * q_2;
-    let t75 = t74 + w;
-    let t76 = z_h * q_2 - y_h * r;
-    let t77 = t76 + u_2;
-    let t78 = t36 * (t13 * t75 - t12 * t77);
-    let t79 = t36 * t71;
-    let t80 = epsilon * t79;
-    let t81 = a0_dot * t80;
-    let t82 = t12 * t75 + t13 * t77;
-    let t83 = t67 * a;
-    let t84 = R * t69;
-    let t85 = t36 * t84;
-    let t86 = t83 * t85;
-    let t87 = epsilon * t86;
-    let t88 = a1 * t87;
-    let t89 = t82 * t88;
-    let t90 = x_h * r - z_h * p;
-    let t91 = v + t90;
-    let t92 = t91 * b1;
-    let t93 = t72 * t86;
-    let t94 = t92 * t93;
-    let t95 = t82 * t82;
-    let t96 = t37 * t69;
-    let t97 = t83 * t96;
-    let t98 = K1 * t97;
-    let t99 = a0 * t98;
-    let t100 = t91 * t91;
-    let t101 = t87 * t92 + (t95 * t99 + t99 * t100);
-    let t102 = t82 * b1_dot;
-    let t103 = t84 * (t67 * (t37 * a));
-    let t104 = epsilon * t103;
-    let t105 = t82 * a1;
-    let t106 = t93 * t105;
-    let t107 = t91 * a1_dot;
-    let t108 = epsilon * t97;
-    let t109 = theta0 * t108;
-    let t110 = t102 * t104 + t106 + (t104 * t107 + (t100 * t109 + t95 * t109));
-    let t111 = t86 * B1s;
-    let t112 = t86 * A1s;
-    let t113 = t82 * t111 + t91 * t112;
-    let t114 = t82 * b1;
-    let t115 = t93 * K1;
-    let t116 = t113 + (t114 * t115 + t115 * (a1 * t91));
-    let t117 = t81 + t89 + (t94 - (t116 + (t101 + t110)));
-    let t118 = t86 * K1;
-    let t119 = a1 * t118;
-    let t120 = t114 * t118 + t91 * t119;
-    let t121 = t93 * B1s;
-    let t122 = t93 * A1s;
-    let t123 = t120 + (t82 * t121 + t91 * t122);
-    let t124 = t97 * theta0;
-    let t125 = t100 * t124 + t95 * t124;
-    let t126 = K1 * t108;
-    let t127 = a0 * t126;
-    let t128 = t95 * t127 + t100 * t127;
-    let t129 = t123 + (t125 + t128);
-    let t130 = epsilon * t72;
-    let t131 = t79 * t130;
-    let t132 = a0_dot * t131;
-    let t133 = t72 * t97;
-    let t134 = theta_t * t133;
-    let t135 = t95 + t100;
-    let t136 = q_2 * t103;
-    let t137 = t97 * theta_t;
-    let t138 = t13 * p + t12 * r;
-    let t139 = t82 * t138;
-    let t140 = t91 * t136 + t103 * t107
-        + (t100 * t137 + t103 * t139 + (t95 * t137 + t102 * t103));
-    let t141 = t72 * t103;
-    let t142 = t102 * t141 + t107 * t141;
-    let t143 = t71 * theta_t;
-    let t144 = t72 * t72;
-    let t145 = t71 * t144;
-    let t146 = theta_t * t145;
-    let t147 = t143 - t146;
-    let t148 = q_2 * t141;
-    let t149 = t71 * t130;
-    let t150 = theta0 * t149;
-    let t151 = a0 * t149;
-    let t152 = K1 * t151;
-    let t153 = t150 - t152;
-    let t154 = a0_dot * t79;
-    let t155 = t71 * theta0;
-    let t156 = t71 * K1;
-    let t157 = a0 * t156;
-    let t158 = t155 - t157;
-    let t159 = t154 - t158;
-    let t160 = T::lit(0.08333333333333333) * t132
-        - (T::lit(0.125)
-            * (t147 + (t140 + t142) - t134 * t135 - t139 * t141 - t91 * t148)
-            - T::lit(0.16666666666666666) * (t153 + t159));
-    let t161 = t62 * t62;
-    let t162 = t161 * t161;
-    let t163 = T::lit(1.0) / T::PI();
-    let t164 = Nb * (T::lit(1.0) / rho);
-    let t165 = t164 * (t63 * (t162 * t163));
-    let t166 = (-(T::lit(0.25) * (-t117 - t129)) - t160) * t165;
-    let t167 = t71 - t73;
-    let t168 = T::lit(0.25) * t167;
-    let t169 = t166 + t161 * (t78 * (I_beta * t162 * (t168 * (t163 * t164))));
-    let t170 = (T::lit(0.5) * (T::lit(0.0000000001) + t169 * t169).sqrt()).sqrt();
-    let t171 = t62 * t78 - t170;
-    let t172 = t165 * t168;
-    let t173 = t166 + t171 * t172;
-    let t174 = t135 * (t37 * t161);
-    let t175 = (t171 * t171 + t174).sqrt();
-    let t176 = (T::lit(0.5) * (t173 / t175) - t170)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t175 - t171 * t173 / (t175 * (t175 * t175))));
-    let t177 = t171 - t176;
-    let t178 = t166 + t172 * t177;
-    let t179 = (t174 + t177 * t177).sqrt();
-    let t180 = t170 + t176;
-    let t181 = (T::lit(0.5) * (t178 / t179) - t180)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t179 - t177 * t178 / (t179 * (t179 * t179))));
-    let t182 = t177 - t181;
-    let t183 = t166 + t172 * t182;
-    let t184 = (t174 + t182 * t182).sqrt();
-    let t185 = (T::lit(0.5) * (t183 / t184) - t180 - t181)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t184 - t182 * t183 / (t184 * (t184 * t184))));
-    let t186 = t182 - t185;
-    let t187 = t166 + t172 * t186;
-    let t188 = (t174 + t186 * t186).sqrt();
-    let t189 = t180 + (t181 + t185);
-    let t190 = (T::lit(0.5) * (t187 / t188) - t189)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t188 - t186 * t187 / (t188 * (t188 * t188))));
-    let t191 = t186 - t190;
-    let t192 = t166 + t172 * t191;
-    let t193 = (t174 + t191 * t191).sqrt();
-    let t194 = (T::lit(0.5) * (t192 / t193) - t189 - t190)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t193 - t191 * t192 / (t193 * (t193 * t193))));
-    let t195 = t191 - t194;
-    let t196 = t166 + t172 * t195;
-    let t197 = (t174 + t195 * t195).sqrt();
-    let t198 = t190 + t194;
-    let t199 = (T::lit(0.5) * (t196 / t197) - t189 - t198)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t197 - t195 * t196 / (t197 * (t197 * t197))));
-    let t200 = t195 - t199;
-    let t201 = t166 + t172 * t200;
-    let t202 = (t174 + t200 * t200).sqrt();
-    let t203 = t189 + (t198 + t199);
-    let t204 = (T::lit(0.5) * (t201 / t202) - t203)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t202 - t200 * t201 / (t202 * (t202 * t202))));
-    let t205 = t200 - t204;
-    let t206 = t166 + t172 * t205;
-    let t207 = (t174 + t205 * t205).sqrt();
-    let t208 = t205
-        - (T::lit(0.5) * (t206 / t207) - t203 - t204)
-            / (T::lit(1.0)
-                + T::lit(0.5) * (t172 / t207 - t205 * t206 / (t207 * (t207 * t207))));
-    let t209 = t71 * t208;
-    let t210 = -(T::lit(0.25) * (t73 * t208 - t117 - t129 - t209)) - t160;
-    let t211 = t66 * t210;
-    let t212 = theta.sin();
-    let t213 = m * g;
-    let t214 = q_2 * w - r * v;
-    let t215 = b1 * t104;
-    let t216 = b1_dot * t215;
-    let t217 = a1 * t104;
-    let t218 = a1_dot * t217;
-    let t219 = a0 * a0;
-    let t220 = t86 * theta0;
-    let t221 = a0 * t103;
-    let t222 = a0_dot * t141;
-    let t223 = t118 * t219 - t115 * t219
-        - (a0 * t220 - t93 * (a0 * theta0) - (a0_dot * t221 + a0 * t222));
-    let t224 = t71 * a1;
-    let t225 = a1 * t103;
-    let t226 = a1 * t141;
-    let t227 = a1 * t136 - a1 * t148 + (a1_dot * t225 + a1_dot * t226);
-    let t228 = b1 * t103;
-    let t229 = b1 * t141;
-    let t230 = t138 * (t228 - t229) + (b1_dot * t228 + b1_dot * t229);
-    let t231 = a0_dot * T::lit(0.625);
-    let t232 = t80 * a1;
-    let t233 = t37 * t71;
-    let t234 = a0_dot * t233;
-    let t235 = t130 * t233;
-    let t236 = a0_dot * t235;
-    let t237 = a1 * a1;
-    let t238 = b1 * b1;
-    let t239 = a1 * t122 - t115 * t237 + (b1 * t121 - t115 * t238);
-    let t240 = t87 * B1s;
-    let t241 = a1 * t240;
-    let t242 = t104 * B1s;
-    let t243 = K1 * t104;
-    let t244 = b1 * t243;
-    let t245 = b1_dot * t242 - b1_dot * t244;
-    let t246 = b1 * t137 - b1 * t134;
-    let t247 = t208 * (t93 * theta_t);
-    let t248 = t87 * K1;
-    let t249 = a1 * t248;
-    let t250 = b1 * t119 - b1 * t249;
-    let t251 = t103 * theta0;
-    let t252 = t104 * theta_t;
-    let t253 = K1 * t103;
-    let t254 = a0 * t253;
-    let t255 = K1 * t141;
-    let t256 = t93 * t219 - (a0_dot * t251 - a0_dot * t252)
-        - (theta0 * t222 - a0_dot * t254 - (t255 * (a0_dot * a0) - t86 * t219));
-    let t257 = t73 * K1;
-    let t258 = t71 * B1s;
-    let t259 = t258 - b1 * t156;
-    let t260 = t86 * theta_t;
-    let t261 = t73 * a1;
-    let t262 = t82 * t260 - t261;
-    let t263 = epsilon * t71;
-    let t264 = K1 * t263;
-    let t265 = theta0 * t263 - a0 * t264;
-    let t266 = t132 - (t265 - (t143 + t152));
-    let t267 = b1 * t111 - t118 * t238;
-    let t268 = a1 * t86;
-    let t269 = b1 * t268 - t88 * b1;
-    let t270 = t80 * B1s;
-    let t271 = t80 * K1;
-    let t272 = b1 * t271;
-    let t273 = a1 * t137 - a1 * t134;
-    let t274 = t80 * theta0;
-    let t275 = a0 * t271;
-    let t276 = t80 * a0;
-    let t277 = a0 * t263;
-    let t278 = b1_dot * (t274 - t275)
-        + (t100 * t273
-            + (a0_dot * (t270 - t272)
-                + (t91 * (-t267 - t269)
-                    + (a1 * t266
-                        + (t82
-                            * (t250 + (t86 * t237 + (t91 * t246 + t247)) - a1 * t111
-                                - t256) + t208 * (b1 * t257 + t259 - t262 - t73 * B1s))))));
-    let t279 = theta0 * t131;
-    let t280 = K1 * t131;
-    let t281 = a0 * t280;
-    let t282 = t279 - t281;
-    let t283 = t79 * theta0;
-    let t284 = t79 * K1;
-    let t285 = t283 - a0 * t284;
-    let t286 = q_2 * t79;
-    let t287 = t71 * A1s;
-    let t288 = t286 - t287;
-    let t289 = t80 * theta_t;
-    let t290 = t289 - t285;
-    let t291 = b1 * t284;
-    let t292 = t79 * B1s;
-    let t293 = t291 - t292;
-    let t294 = t103 * theta_t;
-    let t295 = a0_dot * t294;
-    let t296 = theta_t * t263;
-    let t297 = t71 * a0;
-    let t298 = t79 * a0;
-    let t299 = T::lit(0.08333333333333333)
-        * (t82 * t295
-            + (a0_dot * t293
-                + (b1_dot * t290
-                    + (t138 * (t236 + t282 - t285)
-                        + a0 * (q_2 * t131 - t288 - A1s * t149)))) - a1 * t296
-            - b1 * t297 - a1_dot * t298);
-    let t300 = t103 * B1s;
-    let t301 = B1s * t141;
-    let t302 = t300 - t301;
-    let t303 = b1 * t253;
-    let t304 = b1 * t255;
-    let t305 = t303 - t304;
-    let t306 = b1_dot * t300 + b1_dot * t301 - (b1_dot * t303 + b1_dot * t304);
-    let t307 = t87 * A1s;
-    let t308 = t104 * A1s;
-    let t309 = b1 * t307 + a1_dot * t308;
-    let t310 = b1 * t122 - t93 * t238 - (a1 * t121 + t93 * t237);
-    let t311 = t87 * t238 + a1_dot * t215 + (b1_dot * t217 - t87 * t237);
-    let t312 = a1 * t243;
-    let t313 = a1_dot * t312;
-    let t314 = b1_dot * t308 + b1 * t240 - (t238 * t248 - a1_dot * t242)
-        - (a1_dot * t244 + a1 * t307 + (b1_dot * t312 - t237 * t248));
-    let t315 = t79 * theta_t;
-    let t316 = t79 * t144;
-    let t317 = theta_t * t316;
-    let t318 = a1 * t253;
-    let t319 = a1 * t255;
-    let t320 = t318 - t319;
-    let t321 = t103 * A1s;
-    let t322 = A1s * t141;
-    let t323 = t321 - t322;
-    let t324 = q_2 * t253;
-    let t325 = q_2 * t255;
-    let t326 = a1_dot * t303 + a1_dot * t304 + (b1_dot * t318 + b1_dot * t319)
-        - (q_2 * t300 - q_2 * t301 + (b1_dot * t321 + b1_dot * t322)
-            - (b1 * t324 - b1 * t325 - (a1_dot * t300 + a1_dot * t301)));
-    let t327 = t225 - t226;
-    let t328 = b1_dot * t225 + b1_dot * t226
-        + (b1 * t136 - b1 * t148 + (a1_dot * t228 + a1_dot * t229));
-    let t329 = a1 * t324 - a1 * t325 + (a1_dot * t318 + a1_dot * t319);
-    let t330 = q_2 * t321 - q_2 * t322 + (a1_dot * t321 + a1_dot * t322);
-    let t331 = a0 * t248;
-    let t332 = t82 * t331;
-    let t333 = t72 * t79;
-    let t334 = b1_dot * t333;
-    let t335 = a0 * t118;
-    let t336 = t82 * t220 - t82 * t335;
-    let t337 = t79 * t138 + t79 * b1_dot;
-    let t338 = t87 * theta0;
-    let t339 = t82 * t338;
-    let t340 = b1 * t124 - b1 * t109;
-    let t341 = t97 * B1s;
-    let t342 = t108 * B1s;
-    let t343 = a0 * t341 - a0 * t342;
-    let t344 = t104 * theta0;
-    let t345 = a0 * t243;
-    let t346 = a0_dot * t344 - a0_dot * t345;
-    let t347 = t67 * t85;
-    let t348 = t72 * delta;
-    let t349 = delta * t347 - t347 * t348;
-    let t350 = t86 * t130;
-    let t351 = a0 * t350;
-    let t352 = a0 * t260 - theta_t * t351;
-    let t353 = a1 * t112 - t118 * t237;
-    let t354 = a1 * t124 - a1 * t109;
-    let t355 = t97 * A1s;
-    let t356 = t108 * A1s;
-    let t357 = a0 * t355 - a0 * t356;
-    let t358 = t79 * a1;
-    let t359 = epsilon * t233;
-    let t360 = a0_dot * t359;
-    let t361 = T::lit(0.25)
-        * (t138 * t360
-            + (a0_dot * t358
-                + (a1 * t157
-                    + (t100 * (-t354 - t357)
-                        + (t91 * (t352 + t353)
-                            + (t208
-                                * (t337 + (t336 + (t332 + t334)) - t339 - t138 * t333)
-                                + t82 * (t91 * (-t340 - t343) + t346 - t349)))))));
-    let t362 = t146 + t150;
-    let t363 = a0 * t131;
-    let t364 = t103 * t130;
-    let t365 = a0_dot * t364;
-    let t366 = theta_t * t365;
-    let t367 = t317 * T::lit(0.020833333333333332);
-    let t368 = t82 * t91;
-    let t369 = a0 * t97;
-    let t370 = a0 * t108;
-    let t371 = a1 * t369 - a1 * t370 + (b1 * t99 - b1 * t127);
-    let t372 = a1 * t99 - a1 * t127 - (b1 * t369 - b1 * t370);
-    let t373 = a1 * t263;
-    let t374 = t80 * b1_dot;
-    let t375 = t72 * t233;
-    let t376 = a0_dot * t375;
-    let t377 = a1 * t333;
-    let t378 = t86 * a0;
-    let t379 = t91 * t378;
-    let t380 = t87 * a0;
-    let t381 = t91 * t380;
-    let t382 = a0 * t104;
-    let t383 = a0_dot * t382;
-    let t384 = T::lit(0.09375) * (t82 * (t138 * (t302 - t305) + t306))
-        + (t299
-            + (T::lit(0.125) * (b1 * t277 + (a1_dot * t276 + t278))
-                + (T::lit(0.1875) * (t91 * t239 + t82 * (t241 - t245))
-                    + (T::lit(0.16666666666666666)
-                        * (t138 * t234 + (b1_dot * (t234 - t236) + a1 * t155))
-                        + (t231 * t232
-                            + (T::lit(0.21875) * (t91 * t230)
-                                + (T::lit(0.375) * (t91 * t223 + t208 * t224)
-                                    + T::lit(0.15625) * (t91 * t227))))))))
-        - t91 * (T::lit(0.4375) * t216 + T::lit(0.3125) * t218)
-        - T::lit(0.0625)
-            * (b1_dot * t315
-                + (t138 * (t315 - t317)
-                    + (t82 * (t309 - t310 - t311 - t313) + t91 * t314)));
-    let t385 = t384
-        - T::lit(0.03125)
-            * (t91 * (t138 * (t320 - t323) + t326)
-                + t82 * (t329 + (t138 * t327 + t328) - t330)) - t361
-        - T::lit(0.041666666666666664)
-            * (B1s * t132
-                + (a1_dot * t363
-                    + (b1_dot * t282 + (b1 * (t151 - a0_dot * t280) + a1 * t362)))
-                - t82 * t366) - b1_dot * t367
-        - T::lit(0.5)
-            * (a0_dot * t377
-                + (b1_dot * (t360 - t376)
-                    + (t208 * (t373 - t374) + (t368 * t371 + t100 * t372))));
-    let t386 = t385 - T::lit(0.75) * (t208 * (t379 - t381) + t91 * t383);
-    let t387 = t13 * t65;
-    let t388 = t386 * t387;
-    let t389 = t211 - t212 * t213 - m * t214 - t388;
-    let t390 = t66 * t386;
-    let t391 = t210 * t387;
-    let t392 = t390 + t391;
-    let t393 = u_2 * u_2 + T::lit(0.01);
-    let t394 = rho * (v * v + (w * w + t393)).sqrt();
-    let t395 = (w + u_2 * alpha_ht - q_2 * x_ht) * t393.sqrt();
-    let t396 = S_ht * (rho * a_ht);
-    let t397 = phi.cos();
-    let t398 = theta.cos();
-    let t399 = t213 * t398;
-    let t400 = p * v - q_2 * u_2;
-    let t401 = T::lit(0.5) * (S_z * (w * t394) + t395 * t396) - (t397 * t399 - m * t400);
-    let t402 = t11 * t24;
-    let t403 = -t390 - t391;
-    let t404 = I_beta * t64;
-    let t405 = t13 * t404;
-    let t406 = a1 * t145;
-    let t407 = b1_dot * t316;
-    let t408 = t91 * t351;
-    let t409 = K1 * t133;
-    let t410 = a1 * t409;
-    let t411 = A1s * t133;
-    let t412 = b1 * t133;
-    let t413 = t368 * t410 - (t368 * t411 + t368 * t412);
-    let t414 = t356 * t368;
-    let t415 = b1 * t108;
-    let t416 = t368 * t415;
-    let t417 = a0_dot * t104;
-    let t418 = t82 * t417;
-    let t419 = t82 * t365;
-    let t420 = a1 * t126;
-    let t421 = t368 * t420;
-    let t422 = t8 * t37;
-    let t423 = K_beta * t422;
-    let t424 = b1 * t423 + t38 * b1;
-    let t425 = b1 * t126;
-    let t426 = t95 * t342 - t95 * t425;
-    let t427 = B1s * t133;
-    let t428 = b1 * t409;
-    let t429 = t95 * t427 - t95 * t428;
-    let t430 = t144 * t260;
-    let t431 = t82 * t430;
-    let t432 = t87 * theta_t;
-    let t433 = t82 * t432;
-    let t434 = a1 * t108;
-    let t435 = t100 * t342 + t100 * t434 - (t95 * t434 + t100 * t425);
-    let t436 = a1 * t133;
-    let t437 = t100 * t427 + t100 * t436 - (t95 * t436 + t100 * t428);
-    let t438 = K1 * t145;
-    let t439 = B1s * t145;
-    let t440 = b1 * t438 + (t138 * t316 - t439);
-    let t441 = B1s * t263;
-    let t442 = b1 * t264 + (t80 * t138 - t441);
-    let t443 = t374 - t373;
-    let t444 = t36 * t38;
-    let t445 = q_2 * t444;
-    let t446 = t68 * (t8 * t36 * (t72 * m_blade));
-    let t447 = t82 * t208;
-    let t448 = t339 + t82 * t222 - (t332 - t87 * t447);
-    let t449 = theta0 * t350;
-    let t450 = K1 * t350;
-    let t451 = a0 * t450;
-    let t452 = t82 * t449 - t82 * t451;
-    let t453 = t93 * t447;
-    let t454 = T::lit(0.08333333333333333) * (t440 - t442 - t443)
-        + (T::lit(0.0625) * (t435 - t437)
-            + (T::lit(0.16666666666666666) * (t431 - t433)
-                + (T::lit(0.1875) * (t426 - t429)
-                    + (T::lit(0.5) * t424
-                        + (T::lit(0.041666666666666664) * (t406 - t407)
-                            + T::lit(0.125)
-                                * (t419
-                                    + (t418 + (t334 - t261 + (t414 + t416 + (t408 + t413))))
-                                    - (t381 + t421)))))));
-    let t455 = q_2 * t446 + (t445 + (a1_dot * t444 + t454))
-        - T::lit(0.25) * (t448 - t452 - t453);
-    let t456 = Izz * r - Ixz * p;
-    let t457 = t71 * b1;
-    let t458 = t80 * b1;
-    let t459 = t91 * t331;
-    let t460 = t91 * t220 - t91 * t335;
-    let t461 = a1_dot * t333;
-    let t462 = t79 * a1_dot;
-    let t463 = t91 * t338;
-    let t464 = q_2 * t359;
-    let t465 = t79 * b1;
-    let t466 = q_2 * t233;
-    let t467 = q_2 + a1_dot;
-    let t468 = t91 * t260;
-    let t469 = t73 * b1;
-    let t470 = a1 * t156;
-    let t471 = t275 - t274;
-    let t472 = a1 * t271 - t80 * A1s;
-    let t473 = t95 * t246
-        + (a0_dot * t472
-            + (a1_dot * t471
-                + (t82 * (t269 - t353)
-                    + (b1 * t266
-                        + (t91
-                            * (t250 + (t256 + t82 * t273) - b1 * t112 - t86 * t238
-                                - t247)
-                            + t208
-                                * (t73 * A1s + (t468 + t469) - (t287 - t470)
-                                    - a1 * t257))))));
-    let t474 = q_2 * t284;
-    let t475 = t79 * A1s;
-    let t476 = t475 - a1 * t284;
-    let t477 = b1_dot + t138;
-    let t478 = b1 * t296
-        + (t91 * t295
-            + (q_2 * (t279 - t283)
-                + (t298 * t477
-                    + (a0_dot * (q_2 * t235 - t476)
-                        + (a0 * (B1s * t149 + t474 - t258 - q_2 * t280)
-                            + a1_dot * t290))))) - t138 * t363;
-    let t479 = t80 * a1_dot + b1 * t263;
-    let t480 = b1 * t333;
-    let t481 = t82 * t378;
-    let t482 = t82 * t380;
-    let t483 = T::lit(0.25)
-        * (a0_dot * (t464 - t465)
-            + (t95 * (t340 + t343)
-                + (t91 * (t346 - t349)
-                    + (t208 * (t286 + t462 + (t461 + (t459 + t460)) - q_2 * t333 - t463)
-                        + t82 * (t91 * (t354 + t357) - t267 - t352)))) - b1 * t157)
-        + (T::lit(0.1875) * (t82 * t239 + t91 * (t309 - t313))
-            + (a1_dot * t367
-                + (T::lit(0.21875) * (t82 * t227)
-                    + (t231 * t458
-                        + (T::lit(0.09375) * (t91 * (t329 - t330))
-                            + T::lit(0.375) * (t82 * t223 + t208 * t457))))));
-    let t484 = T::lit(0.125) * (b1_dot * t276 + t473 - a1 * t277)
-        + (T::lit(0.0625)
-            * (t315 * t467 + (t91 * (t245 + t311 - t310 - t241) + t82 * t314)
-                - q_2 * t317)
-            + (T::lit(0.16666666666666666)
-                * (a1_dot * (t236 - t234) + b1 * t155 - a0_dot * t466)
-                + (T::lit(0.15625) * (t82 * t230) + t483)))
-        - t82 * (t216 * T::lit(0.3125) + T::lit(0.4375) * t218)
-        - T::lit(0.08333333333333333) * (t478 - a1 * t297)
-        - T::lit(0.03125)
-            * (t91 * (t306 + (t328 + t138 * (t302 + t327 - t305)))
-                + t82 * (t138 * (t323 - t320) - t326));
-    let t485 = t484
-        - T::lit(0.041666666666666664)
-            * (b1_dot * t363
-                + (t91 * t366
-                    + (b1 * t362
-                        + (a1_dot * (t281 - t279) + a0_dot * (a1 * t280 - A1s * t131))))
-                - a1 * t151)
-        - T::lit(0.5)
-            * (a0_dot * t480
-                + (a1_dot * (t376 - t360) + (t208 * t479 + (t368 * t372 + t95 * t371))))
-        - T::lit(0.75) * (t208 * (t481 - t482) + t82 * t383);
-    let t486 = t65 * t485;
-    let t487 = epsilon * t144 * T::lit(0.025);
-    let t488 = a0_dot * a0_dot;
-    let t489 = t133 * t238;
-    let t490 = t97 * t238;
-    let t491 = t133 * t237;
-    let t492 = t97 * t237;
-    let t493 = b1 * t355 - b1 * t411 + (a1 * t341 - a1 * t427);
-    let t494 = A1s * t316;
-    let t495 = K1 * t316;
-    let t496 = a1 * t495;
-    let t497 = t144 * t294;
-    let t498 = B1s * t316 - b1 * t495;
-    let t499 = t237 + t238;
-    let t500 = t144 * t233;
-    let t501 = a1_dot * a1_dot + b1_dot * b1_dot;
-    let t502 = A1s * t145;
-    let t503 = B1s * t350;
-    let t504 = K1 * t364;
-    let t505 = t335 - (t432 - t430);
-    let t506 = t251 - t254;
-    let t507 = t252 - t506;
-    let t508 = theta0 * t364;
-    let t509 = a0 * t364;
-    let t510 = t508 - a0 * t504;
-    let t511 = A1s * t350;
-    let t512 = A1s * t263;
-    let t513 = a1_dot * t472
-        + (t91
-            * (a1 * t351
-                + (q_2 * (t508 - t251)
-                    + (a0_dot * (t318 - t321)
-                        + (a1_dot * t507
-                            + (a0 * (t111 + t324 - t503 - q_2 * t504)
-                                + b1 * (-t365 - t505))))) - b1_dot * t509)
-            + t82
-                * (b1 * t351
-                    + (a1_dot * t509
-                        + (a0_dot * (t303 - t300)
-                            + (a0 * (t511 - t112)
-                                + (b1_dot * t507
-                                    + (a1 * (t365 + t505) + t138 * (t510 - t506))))))));
-    let t514 = q_2 * t364;
-    let t515 = q_2 * t80;
-    let t516 = b1 * t515
-        + (a1_dot * t464
-            + (t263 * t499
-                + (a0_dot * t471
-                    + (t359 * (t501 + b1_dot * t138)
-                        + (t82
-                            * (a0_dot * t225
-                                + (b1 * t378 + (a0 * (t136 - t514) + a1_dot * t221)))
-                            + (t208 * (t132 + t153 - t158)
-                                + t91
-                                    * (t138 * (t509 - t221) + a1 * t378 - a0_dot * t228
-                                        - b1_dot * t221)))))));
-    let t517 = q_2 * q_2 + t138 * t138;
-    let t518 = b1 * t410;
-    let t519 = a1 * t98;
-    let t520 = b1 * t519;
-    let t521 = a1_dot * (t91 * t294 - t476)
-        + (t138 * (t291 + t498 - t292)
-            + (t233 * (t501 + t517)
-                + (t82
-                    * (t91
-                        * (b1 * (t341 - t427)
-                            + (t409 * (t238 - t237)
-                                + (t98 * (t237 - t238) + a1 * (t411 - t355)))) + t294 * t477
-                        - t138 * t497)
-                    + q_2 * (t494 + t91 * (t294 - t497) - t475 - t496))));
-    let t522 = a1 * t97;
-    let t523 = t338 - t449;
-    let t524 = t345 - t344;
-    let t525 = t67 * t96;
-    let t526 = t97 * t219 - t133 * t219 - (delta * t525 - t348 * t525);
-    let t527 = t100 * t526
-        + (t95 * t526
-            + (a1_dot * (t466 + (t465 + t91 * t524))
-                + (t82 * (a1 * (t523 - t331) + b1_dot * t524)
-                    + (a0_dot
-                        * (t289 + (t91 * (t312 - t308) + t82 * (t244 - t242)) - t285)
-                        + (t208 * (t123 + t147 - t116)
-                            + b1
-                                * (t286 + t91 * (t331 + t82 * (t436 - t522) - t523)))))));
-    let t528 = a1 * t316;
-    let t529 = q_2 * t316;
-    let t530 = b1 * t529
-        + (b1_dot * (t138 * t500 + (t82 * t510 + t528))
-            + (a0_dot
-                * (a0 * t495
-                    + (t91 * (A1s * t364 - a1 * t504) + t82 * (B1s * t364 - b1 * t504))
-                    - theta0 * t316) + a1_dot * (t91 * t510 + q_2 * t500 - b1 * t316)))
-        - t138 * t528 - t488 * t500;
-    let t531 = T::lit(0.16666666666666666) * (t516 - t138 * t232)
-        + (T::lit(0.08333333333333333)
-            * (a1 * t441 + (b1_dot * (t272 - t270) + t513) - b1 * t512)
-            + (T::lit(0.020833333333333332)
-                * (b1 * t502
-                    + (t500 * t501
-                        + (t145 * t499
-                            + (a1_dot * (t494 - t496 - t91 * t497)
-                                + b1_dot * (t498 - t82 * t497)))) - a1 * t439)
-                + (T::lit(0.03125)
-                    * (t100 * (t491 - t493 - t492) + t95 * (t489 + t493 - t490))
-                    + (T::lit(0.09375) * (t100 * (t489 - t490) + t95 * (t491 - t492))
-                        + (T::lit(0.3333333333333333)
-                            * (t359 * t488 + (t154 * t208 + a1_dot * t458)
-                                - b1_dot * t232)
-                            + (a0_dot * (t315 * t487 + t315 * T::lit(0.1))
-                                + T::lit(0.20833333333333334) * (t451 * (t92 - t105))))))))
-        - T::lit(0.0625)
-            * (b1_dot * t293
-                + (t95 * (t520 - t518)
-                    + (t100 * (t518 - t520)
-                        + (t71 * t499 + (a1 * (t258 + t474) + t521)))) - t500 * t517
-                - b1 * t287);
-    let t532 = t531
-        - T::lit(0.125)
-            * (t233 * t488
-                + (t375 * t501
-                    + (t73 * t499
-                        + (b1_dot * (t138 * t233 - t358)
-                            + ((t144 - T::lit(1.0)) * (delta * (t67 * t70)) + t527))))
-                - t138 * t358) - T::lit(0.041666666666666664) * t530
-        - T::lit(0.25)
-            * (a1_dot * t480
-                + (t375 * t488
-                    + (t167 * (t208 * t208)
-                        + (t91 * (a1 * t380 - a0_dot * t215 - b1_dot * t382)
-                            + (t208 * (t82 * t268 - (t106 - t94) - t86 * t92)
-                                + t82 * (a0_dot * t217 + (a1_dot * t382 + b1 * t380))))))
-                - b1_dot * t377);
-    let t533 = t532 - t208 * (T::lit(0.5) * t81);
-    let t534 = t12 * t404;
-    let t535 = y_h * t403 + t405 * t455
-        - (q_2 * t456 - q_2 * (Iyy * r) + (z_h * t486 + t533 * t534));
-    let t536 = u_2 + q_2 * z_vf;
-    let t537 = S_vf * (rho * a_vf)
-        * ((v + r * x_vf - p * z_vf) * (T::lit(0.01) + t536 * t536).sqrt());
-    let t538 = sigma_t * a_t;
-    let t539 = R_t * R_t;
-    let t540 = u_2 + q_2 * z_t;
-    let t541 = w - q_2 * x_t;
-    let t542 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
-    let t543 = t542 * ((t540 * t540 + t541 * t541) * t542);
-    let t544 = theta_tr * (T::lit(0.3333333333333333) + T::lit(0.5) * t543);
-    let t545 = t542 * (p * z_t - v - r * x_t);
-    let t546 = t544 + T::lit(0.5) * t545;
-    let t547 = (T::lit(0.5)
-        * (T::lit(0.0000000001) + t538 * (t538 * (t546 * (T::lit(0.25) * t546)))).sqrt())
+    let t50 = theta.cos();
+    let t51 = theta.sin();
+    let t52 = phi.cos();
+    let t53 = T::lit(1.0) / R_t;
+    let t54 = T::lit(1.0) / Omega_t;
+    let t55 = t53 * t54 * (z_t * p - v - x_t * r);
+    let t56 = u_2 + z_t * q_2;
+    let t57 = w - x_t * q_2;
+    let t58 = t53 * t53 * (t54 * t54) * (t56 * t56 + t57 * t57);
+    let t59 = theta_tr * (T::lit(0.5) * t58 + T::lit(0.3333333333333333));
+    let t60 = T::lit(0.5) * t55 + t59;
+    let t61 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t60 * t60))
+            + T::lit(0.0000000001))
+            .sqrt())
         .sqrt();
-    let t548 = t545 - t547;
-    let t549 = t538 * (t544 + T::lit(0.5) * t548);
-    let t550 = (t543 + t548 * t548).sqrt();
-    let t551 = (T::lit(0.25) * (t549 / t550) - t547)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t550)
-            - T::lit(0.25) * (t548 * t549 / (t550 * (t550 * t550))));
-    let t552 = t547 + t551;
-    let t553 = t538 * (t544 - T::lit(0.5) * (t552 - t545));
-    let t554 = t548 - t551;
-    let t555 = (t543 + t554 * t554).sqrt();
-    let t556 = (T::lit(0.25) * (t553 / t555) - t552)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t555)
-            - T::lit(0.25) * (t553 * t554 / (t555 * (t555 * t555))));
-    let t557 = t552 + t556;
-    let t558 = t538 * (t544 - T::lit(0.5) * (t557 - t545));
-    let t559 = t554 - t556;
-    let t560 = (t543 + t559 * t559).sqrt();
-    let t561 = (T::lit(0.25) * (t558 / t560) - t557)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t560)
-            - T::lit(0.25) * (t558 * t559 / (t560 * (t560 * t560))));
-    let t562 = t557 + t561;
-    let t563 = t538 * (t544 - T::lit(0.5) * (t562 - t545));
-    let t564 = t559 - t561;
-    let t565 = (t543 + t564 * t564).sqrt();
-    let t566 = t552 + (t556 + t561);
-    let t567 = (T::lit(0.25) * (t563 / t565) - t566)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t565)
-            - T::lit(0.25) * (t563 * t564 / (t565 * (t565 * t565))));
-    let t568 = t562 + t567;
-    let t569 = t538 * (t544 - T::lit(0.5) * (t568 - t545));
-    let t570 = t564 - t567;
-    let t571 = (t543 + t570 * t570).sqrt();
-    let t572 = (T::lit(0.25) * (t569 / t571) - t566 - t567)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t571)
-            - T::lit(0.25) * (t569 * t570 / (t571 * (t571 * t571))));
-    let t573 = t568 + t572;
-    let t574 = t538 * (t544 - T::lit(0.5) * (t573 - t545));
-    let t575 = t570 - t572;
-    let t576 = (t543 + t575 * t575).sqrt();
-    let t577 = t567 + t572;
-    let t578 = (T::lit(0.25) * (t574 / t576) - t566 - t577)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t576)
-            - T::lit(0.25) * (t574 * t575 / (t576 * (t576 * t576))));
-    let t579 = t573 + t578;
-    let t580 = t538 * (t544 - T::lit(0.5) * (t579 - t545));
-    let t581 = t575 - t578;
-    let t582 = (t543 + t581 * t581).sqrt();
-    let t583 = t566 + (t577 + t578);
-    let t584 = (T::lit(0.25) * (t580 / t582) - t583)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t582)
-            - T::lit(0.25) * (t580 * t581 / (t582 * (t582 * t582))));
-    let t585 = t579 + t584;
-    let t586 = t538 * (t544 - T::lit(0.5) * (t585 - t545));
-    let t587 = t581 - t584;
-    let t588 = (t543 + t587 * t587).sqrt();
-    let t589 = t539 * (t539 * (rho * (Omega_t * (t538 * Omega_t))))
-        * (T::PI()
-            * (t544
-                - T::lit(0.5)
-                    * (t585
-                        + (T::lit(0.25) * (t586 / t588) - t583 - t584)
-                            / (T::lit(1.0) + T::lit(0.125) * (t538 / t588)
-                                - T::lit(0.25) * (t586 * t587 / (t588 * (t588 * t588))))
-                        - t545)));
-    let t590 = z_vf * t537 - z_t * t589;
-    let t591 = t535 + T::lit(0.5) * t590;
-    let t592 = t3 * t591;
-    let t593 = a0 * t409 + (t108 * theta_t - theta0 * t133);
-    let t594 = a0 * (t423 + (T::lit(1.0) + t38))
-        + T::lit(0.25)
-            * (a0_dot * t333
-                + (t110
-                    + (t208 * t263 + (t91 * (t249 - t307) + t82 * (b1 * t248 - t240))))
-                - t128 - t142 - t94);
-    let t595 = T::lit(0.125)
-        * (t296
-            + (t159
-                + (t101
-                    + (t82 * (t104 * t138 - a1 * t350)
-                        + (t91 * (b1 * t350 + q_2 * t104)
-                            + (t100 * t593 + t95 * t593))))) - t125 - t89) + t594;
-    let t596 = t595
-        - t422
-            * (M_beta
-                * (t13 * (t400 + (p * t90 - q_2 * t76) - t398 * (g * t397))
-                    - t12 * (t212 * g + (t214 + (q_2 * t74 - r * t90)))))
-        - t143 * T::lit(0.1)
+    let t62 = t55 - t61;
+    let t63 = T::lit(0.5) * t62 + t59;
+    let t64 = (t58 + t62 * t62).sqrt();
+    let t65 = sigma_t * a_t;
+    let t66 = (T::lit(0.25) * (t65 * t63 / t64) - t61)
+        / (T::lit(0.125) * (t65 / t64)
+            - T::lit(0.25) * (t65 * t62 * t63 / (t64 * (t64 * t64))) + T::lit(1.0));
+    let t67 = t62 - t66;
+    let t68 = t61 + t66;
+    let t69 = t59 - T::lit(0.5) * (t68 - t55);
+    let t70 = (t58 + t67 * t67).sqrt();
+    let t71 = (T::lit(0.25) * (t65 * t69 / t70) - t61 - t66)
+        / (T::lit(0.125) * (t65 / t70)
+            - T::lit(0.25) * (t65 * t67 * t69 / (t70 * (t70 * t70))) + T::lit(1.0));
+    let t72 = t67 - t71;
+    let t73 = t68 + t71;
+    let t74 = t59 - T::lit(0.5) * (t73 - t55);
+    let t75 = (t58 + t72 * t72).sqrt();
+    let t76 = (T::lit(0.25) * (t65 * t74 / t75) - t61 - t66 - t71)
+        / (T::lit(0.125) * (t65 / t75)
+            - T::lit(0.25) * (t65 * t72 * t74 / (t75 * (t75 * t75))) + T::lit(1.0));
+    let t77 = t72 - t76;
+    let t78 = t73 + t76;
+    let t79 = t59 - T::lit(0.5) * (t78 - t55);
+    let t80 = (t58 + t77 * t77).sqrt();
+    let t81 = (T::lit(0.25) * (t65 * t79 / t80) - t61 - t66 - t71 - t76)
+        / (T::lit(0.125) * (t65 / t80)
+            - T::lit(0.25) * (t65 * t77 * t79 / (t80 * (t80 * t80))) + T::lit(1.0));
+    let t82 = t77 - t81;
+    let t83 = t78 + t81;
+    let t84 = t59 - T::lit(0.5) * (t83 - t55);
+    let t85 = (t58 + t82 * t82).sqrt();
+    let t86 = (T::lit(0.25) * (t65 * t84 / t85) - t61 - t66 - t71 - t76 - t81)
+        / (T::lit(0.125) * (t65 / t85)
+            - T::lit(0.25) * (t65 * t82 * t84 / (t85 * (t85 * t85))) + T::lit(1.0));
+    let t87 = t82 - t86;
+    let t88 = t83 + t86;
+    let t89 = t59 - T::lit(0.5) * (t88 - t55);
+    let t90 = (t58 + t87 * t87).sqrt();
+    let t91 = (T::lit(0.25) * (t65 * t89 / t90) - t61 - t66 - t71 - t76 - t81 - t86)
+        / (T::lit(0.125) * (t65 / t90)
+            - T::lit(0.25) * (t65 * t87 * t89 / (t90 * (t90 * t90))) + T::lit(1.0));
+    let t92 = t87 - t91;
+    let t93 = t88 + t91;
+    let t94 = t59 - T::lit(0.5) * (t93 - t55);
+    let t95 = (t58 + t92 * t92).sqrt();
+    let t96 = (T::lit(0.25) * (t65 * t94 / t95) - t61 - t66 - t71 - t76 - t81 - t86
+        - t91)
+        / (T::lit(0.125) * (t65 / t95)
+            - T::lit(0.25) * (t65 * t92 * t94 / (t95 * (t95 * t95))) + T::lit(1.0));
+    let t97 = t92 - t96;
+    let t98 = t93 + t96;
+    let t99 = t59 - T::lit(0.5) * (t98 - t55);
+    let t100 = (t58 + t97 * t97).sqrt();
+    let t101 = t98
+        + (T::lit(0.25) * (t65 * t99 / t100) - t61 - t66 - t71 - t76 - t81 - t86 - t91
+            - t96)
+            / (T::lit(0.125) * (t65 / t100)
+                - T::lit(0.25) * (t65 * t97 * t99 / (t100 * (t100 * t100)))
+                + T::lit(1.0));
+    let t102 = t59 - T::lit(0.5) * (t101 - t55);
+    let t103 = u_2 * u_2;
+    let t104 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t105 = u_2 + z_vf * q_2;
+    let t106 = v + x_vf * r - z_vf * p;
+    let t107 = R * R;
+    let t108 = rho * (t107 * t107);
+    let t109 = t108 * a * chord * t13;
+    let t110 = m * g;
+    let t111 = t110 * t50;
+    let t112 = t111 * t52;
+    let t113 = (t103 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t114 = (t103 + T::lit(0.01)).sqrt();
+    let t115 = rho * S_ht * a_ht;
+    let t116 = t115 * x_ht * t114 * t104;
+    let t117 = (t105 * t105 + T::lit(0.01)).sqrt();
+    let t118 = rho * S_vf * a_vf;
+    let t119 = t118 * z_vf * t117 * t106;
+    let t120 = R_t * R_t;
+    let t121 = rho * (t120 * t120) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t122 = t121 * z_t * t102 * T::PI();
+    let t123 = z_h * q_2 - y_h * r;
+    let t124 = x_h * r;
+    let t125 = z_h * p;
+    let t126 = t124 - t125;
+    let t127 = y_h * p - x_h * q_2;
+    let t128 = v + t124 - t125;
+    let t129 = w * q_2 - v * r;
+    let t130 = v * p - u_2 * q_2;
+    let t131 = Ixx * p - Ixz * r;
+    let t132 = Izz * r - Ixz * p;
+    let t133 = q_2 * t132;
+    let t134 = Iyy * q_2 * r;
+    let t135 = r * t131;
+    let t136 = p * t132;
+    let t137 = m * t130;
+    let t138 = p * t6 + r * t7;
+    let t139 = t6 * t123 + t7 * t127 + u_2 * t6 + w * t7;
+    let t140 = t6 * t127 + w * t6 - t7 * t123 - u_2 * t7;
+    let t141 = T::lit(1.0) / R;
+    let t142 = rho * (R * t107);
+    let t143 = t142 * t29;
+    let t144 = t143 * a * chord * t13;
+    let t145 = t144 * epsilon;
+    let t146 = t145 * theta0;
+    let t147 = t146 * t139;
+    let t148 = R * t29 * t13 * epsilon * M_beta;
+    let t149 = t148 * q_2;
+    let t150 = t148 * t138;
+    let t151 = t108 * t29 * a * chord * t13;
+    let t152 = t151 * q_2;
+    let t153 = t151 * t138;
+    let t154 = t109 * B1s;
+    let t155 = t109 * A1s;
+    let t156 = t109 * theta_t;
+    let t157 = t109 * theta0;
+    let t158 = t141 * t141;
+    let t159 = t128 * t128;
+    let t160 = t158 * t30;
+    let t161 = rho * t107 * t30;
+    let t162 = t161 * a * chord * t13;
+    let t163 = t162 * B1s;
+    let t164 = t162 * A1s;
+    let t165 = t162 * theta_t;
+    let t166 = t165 * t159;
+    let t167 = t162 * theta0;
+    let t168 = t167 * t159;
+    let t169 = t142 * t30 * a * chord * t13;
+    let t170 = t169 * t138 * t139;
+    let t171 = t144 * B1s;
+    let t172 = t171 * t139;
+    let t173 = t144 * theta_t;
+    let t174 = t173 * t139;
+    let t175 = t144 * theta0;
+    let t176 = t175 * t139;
+    let t177 = t139 * t139;
+    let t178 = t165 * t177;
+    let t179 = t167 * t177;
+    let t180 = t151 * epsilon;
+    let t181 = t180 * q_2;
+    let t182 = t180 * t138;
+    let t183 = t109 * epsilon;
+    let t184 = t183 * B1s;
+    let t185 = t183 * A1s;
+    let t186 = t183 * theta_t;
+    let t187 = t183 * theta0;
+    let t188 = t162 * epsilon;
+    let t189 = t188 * B1s;
+    let t190 = t189 * t159;
+    let t191 = t188 * A1s;
+    let t192 = t191 * t159;
+    let t193 = t188 * theta_t;
+    let t194 = t188 * theta0;
+    let t195 = t194 * t159;
+    let t196 = t169 * epsilon;
+    let t197 = t145 * B1s;
+    let t198 = t145 * theta_t;
+    let t199 = t198 * t139;
+    let t200 = t189 * t177;
+    let t201 = t191 * t177;
+    let t202 = t194 * t177;
+    let t203 = epsilon * epsilon;
+    let t204 = t162 * t203;
+    let t205 = t204 * B1s;
+    let t206 = t205 * t159;
+    let t207 = t204 * A1s;
+    let t208 = t207 * t159;
+    let t209 = t204 * theta0;
+    let t210 = t205 * t177;
+    let t211 = t207 * t177;
+    let t212 = epsilon * t203;
+    let t213 = t162 * t212 * theta_t;
+    let t214 = t169 * t212;
+    let t215 = t144 * t212;
+    let t216 = t215 * B1s;
+    let t217 = t215 * theta0;
+    let t218 = t217 * t139;
+    let t219 = t203 * t203;
+    let t220 = t151 * t219;
+    let t221 = t220 * q_2;
+    let t222 = t220 * t138;
+    let t223 = t109 * t219;
+    let t224 = t223 * B1s;
+    let t225 = t223 * A1s;
+    let t226 = t144 * t219 * theta_t;
+    let t227 = t226 * t139;
+    let t228 = epsilon * t219;
+    let t229 = t30 * t13;
+    let t230 = t229 * K_beta;
+    let t231 = t230 * b1;
+    let t232 = t230 * a1;
+    let t233 = R * t13 * epsilon * M_beta;
+    let t234 = t233 * b1;
+    let t235 = t233 * a1;
+    let t236 = t151 * a0_dot;
+    let t237 = t109 * K1;
+    let t238 = t237 * a0;
+    let t239 = t237 * b1;
+    let t240 = t237 * a1;
+    let t241 = t162 * K1;
+    let t242 = t241 * a0;
+    let t243 = t242 * t177;
+    let t244 = t241 * b1;
+    let t245 = t241 * a1;
+    let t246 = t180 * a0_dot;
+    let t247 = t183 * K1;
+    let t248 = t247 * a0;
+    let t249 = t247 * b1;
+    let t250 = t247 * a1;
+    let t251 = t188 * K1;
+    let t252 = t251 * a0;
+    let t253 = t252 * t177;
+    let t254 = t251 * b1;
+    let t255 = t254 * t177;
+    let t256 = t251 * a1;
+    let t257 = t256 * t177;
+    let t258 = t151 * t203;
+    let t259 = t204 * K1;
+    let t260 = t259 * a0;
+    let t261 = t259 * b1;
+    let t262 = t261 * t177;
+    let t263 = t259 * a1;
+    let t264 = t263 * t177;
+    let t265 = t223 * K1;
+    let t266 = t265 * b1;
+    let t267 = t265 * a1;
+    let t268 = t162 * b1;
+    let t269 = t162 * a1;
+    let t270 = t169 * a0_dot;
+    let t271 = t144 * a0;
+    let t272 = t271 * t139;
+    let t273 = t242 * t159;
+    let t274 = t144 * K1;
+    let t275 = t274 * a0;
+    let t276 = t275 * t139;
+    let t277 = t274 * b1 * t139;
+    let t278 = t188 * b1;
+    let t279 = t278 * t159;
+    let t280 = t188 * a1;
+    let t281 = t280 * t159;
+    let t282 = t196 * a0_dot;
+    let t283 = t282 * t139;
+    let t284 = t145 * a0;
+    let t285 = t284 * t139;
+    let t286 = t145 * a1;
+    let t287 = t286 * t139;
+    let t288 = t278 * t177;
+    let t289 = t280 * t177;
+    let t290 = t252 * t159;
+    let t291 = t254 * t159;
+    let t292 = t256 * t159;
+    let t293 = t145 * K1;
+    let t294 = t293 * a0;
+    let t295 = t294 * t139;
+    let t296 = t204 * b1;
+    let t297 = t296 * t159;
+    let t298 = t204 * a1;
+    let t299 = t298 * t159;
+    let t300 = t169 * t203;
+    let t301 = t300 * a0_dot;
+    let t302 = t296 * t177;
+    let t303 = t298 * t177;
+    let t304 = t261 * t159;
+    let t305 = t263 * t159;
+    let t306 = t214 * a0_dot;
+    let t307 = t306 * t139;
+    let t308 = t215 * a0;
+    let t309 = t308 * t139;
+    let t310 = t215 * K1;
+    let t311 = t310 * a0;
+    let t312 = t311 * t139;
+    let t313 = t169 * b1_dot * t139;
+    let t314 = t196 * b1_dot * t139;
+    let t315 = t300 * b1_dot * t139;
+    let t316 = t144 * t203;
+    let t317 = t316 * a1 * t139;
+    let t318 = t145 * A1s;
+    let t319 = t169 * q_2;
+    let t320 = t319 * t128;
+    let t321 = t144 * A1s;
+    let t322 = t321 * t128;
+    let t323 = t214 * q_2;
+    let t324 = t215 * A1s;
+    let t325 = t274 * a1;
+    let t326 = t325 * t128;
+    let t327 = t145 * b1 * t128;
+    let t328 = t293 * a1;
+    let t329 = t316 * b1 * t128;
+    let t330 = t169 * a1_dot * t128;
+    let t331 = t196 * a1_dot * t128;
+    let t332 = t300 * a1_dot * t128;
+    let t333 = t109 * b1;
+    let t334 = t183 * b1;
+    let t335 = t109 * t203;
+    let t336 = t335 * b1;
+    let t337 = t223 * b1;
+    let t338 = t151 * a1_dot;
+    let t339 = t180 * a1_dot;
+    let t340 = t258 * a1_dot;
+    let t341 = t220 * a1_dot;
+    let t342 = t173 * t128;
+    let t343 = t175 * t128;
+    let t344 = t198 * t128;
+    let t345 = t146 * t128;
+    let t346 = t205 * t128 * t139;
+    let t347 = t217 * t128;
+    let t348 = t226 * t128;
+    let t349 = t280 * t128 * t139;
+    let t350 = t298 * t128 * t139;
+    let t351 = t254 * t128 * t139;
+    let t352 = t275 * t128;
+    let t353 = t282 * t128;
+    let t354 = t294 * t128;
+    let t355 = t261 * t128 * t139;
+    let t356 = t306 * t128;
+    let t357 = t311 * t128;
+    let t358 = t151 * b1_dot;
+    let t359 = t180 * b1_dot;
+    let t360 = t258 * b1_dot;
+    let t361 = t220 * b1_dot;
+    let t362 = t109 * a1;
+    let t363 = t183 * a1;
+    let t364 = t335 * a1;
+    let t365 = t223 * a1;
+    let t366 = t191 * t128 * t139;
+    let t367 = t207 * t128 * t139;
+    let t368 = t278 * t128 * t139;
+    let t369 = t296 * t128 * t139;
+    let t370 = t256 * t128 * t139;
+    let t371 = t271 * t128;
+    let t372 = t284 * t128;
+    let t373 = t263 * t128 * t139;
+    let t374 = t308 * t128;
+    let t375 = t204 * theta_t;
+    let t376 = t316 * B1s;
+    let t377 = t376 * t139;
+    let t378 = t109 * t212;
+    let t379 = t378 * theta0;
+    let t380 = t223 * theta_t;
+    let t381 = t316 * K1;
+    let t382 = t381 * b1 * t139;
+    let t383 = t151 * t212;
+    let t384 = t383 * a0_dot;
+    let t385 = t378 * K1 * a0;
+    let t386 = t300 * q_2;
+    let t387 = t316 * A1s;
+    let t388 = t387 * t128;
+    let t389 = t381 * a1 * t128;
+    let t390 = t151 * theta_t;
+    let t391 = t151 * theta0;
+    let t392 = t169 * B1s;
+    let t393 = t169 * A1s;
+    let t394 = t393 * q_2;
+    let t395 = t143 * chord * t13;
+    let t396 = t395 * delta;
+    let t397 = t300 * B1s;
+    let t398 = t300 * A1s;
+    let t399 = t398 * q_2;
+    let t400 = t395 * t203 * delta;
+    let t401 = t383 * theta0;
+    let t402 = t220 * theta_t;
+    let t403 = t392 * b1_dot;
+    let t404 = t180 * theta_t;
+    let t405 = t180 * theta0;
+    let t406 = t196 * B1s;
+    let t407 = t406 * b1_dot;
+    let t408 = t397 * b1_dot;
+    let t409 = t319 * b1;
+    let t410 = t169 * K1;
+    let t411 = t410 * b1;
+    let t412 = t318 * b1;
+    let t413 = t386 * b1;
+    let t414 = t387 * b1;
+    let t415 = t300 * K1;
+    let t416 = t415 * b1;
+    let t417 = t411 * b1_dot;
+    let t418 = t196 * K1;
+    let t419 = t418 * b1;
+    let t420 = t419 * b1_dot;
+    let t421 = t416 * b1_dot;
+    let t422 = b1 * b1;
+    let t423 = t145 * t422;
+    let t424 = t316 * t422;
+    let t425 = t393 * a1_dot;
+    let t426 = t196 * A1s;
+    let t427 = t426 * a1_dot;
+    let t428 = t398 * a1_dot;
+    let t429 = t169 * b1;
+    let t430 = t429 * a1_dot;
+    let t431 = t196 * b1;
+    let t432 = t431 * a1_dot;
+    let t433 = t300 * b1;
+    let t434 = t433 * a1_dot;
+    let t435 = t165 * a1;
+    let t436 = t167 * a1;
+    let t437 = t169 * a1;
+    let t438 = t410 * q_2;
+    let t439 = t438 * a1;
+    let t440 = t194 * a1;
+    let t441 = t197 * a1;
+    let t442 = t375 * a1;
+    let t443 = t300 * a1;
+    let t444 = t376 * a1;
+    let t445 = t415 * q_2;
+    let t446 = t445 * a1;
+    let t447 = t437 * b1_dot;
+    let t448 = t196 * a1;
+    let t449 = t448 * b1_dot;
+    let t450 = t443 * b1_dot;
+    let t451 = t325 * b1;
+    let t452 = t328 * b1;
+    let t453 = t410 * a1;
+    let t454 = t453 * a1_dot;
+    let t455 = t418 * a1;
+    let t456 = t455 * a1_dot;
+    let t457 = t415 * a1;
+    let t458 = t457 * a1_dot;
+    let t459 = a1 * a1;
+    let t460 = t145 * t459;
+    let t461 = t316 * t459;
+    let t462 = t108 * t30 * a * chord * t13;
+    let t463 = t462 * a0_dot;
+    let t464 = t151 * B1s;
+    let t465 = t169 * theta_t;
+    let t466 = t465 * a0_dot;
+    let t467 = t169 * theta0;
+    let t468 = t467 * a0_dot;
+    let t469 = t462 * epsilon;
+    let t470 = t469 * a0_dot;
+    let t471 = t180 * B1s;
+    let t472 = t196 * theta_t;
+    let t473 = t472 * a0_dot;
+    let t474 = t196 * theta0;
+    let t475 = t474 * a0_dot;
+    let t476 = t300 * theta0 * a0_dot;
+    let t477 = t462 * t212;
+    let t478 = t477 * a0_dot;
+    let t479 = t214 * theta_t * a0_dot;
+    let t480 = t462 * t203;
+    let t481 = t480 * a0_dot;
+    let t482 = t151 * K1;
+    let t483 = t482 * b1;
+    let t484 = t180 * K1;
+    let t485 = t484 * b1;
+    let t486 = t383 * K1;
+    let t487 = t151 * a1;
+    let t488 = t180 * a1;
+    let t489 = t258 * a1;
+    let t490 = t164 * a0;
+    let t491 = t482 * a0;
+    let t492 = t191 * a0;
+    let t493 = t486 * a0;
+    let t494 = t484 * a0;
+    let t495 = t109 * a0;
+    let t496 = t162 * a0;
+    let t497 = t496 * b1;
+    let t498 = t183 * a0;
+    let t499 = t188 * a0;
+    let t500 = t499 * b1;
+    let t501 = t378 * a0;
+    let t502 = t151 * a0;
+    let t503 = t180 * a0;
+    let t504 = t383 * a0;
+    let t505 = t242 * a1;
+    let t506 = t252 * a1;
+    let t507 = t410 * a0;
+    let t508 = t507 * a0_dot;
+    let t509 = t418 * a0;
+    let t510 = t509 * a0_dot;
+    let t511 = t415 * a0 * a0_dot;
+    let t512 = a0 * a0;
+    let t513 = t144 * t512;
+    let t514 = t316 * t512;
+    let t515 = t392 * q_2;
+    let t516 = t397 * q_2;
+    let t517 = t393 * b1_dot;
+    let t518 = t426 * b1_dot;
+    let t519 = t398 * b1_dot;
+    let t520 = t171 * b1;
+    let t521 = t165 * b1;
+    let t522 = t167 * b1;
+    let t523 = t438 * b1;
+    let t524 = t197 * b1;
+    let t525 = t194 * b1;
+    let t526 = t376 * b1;
+    let t527 = t375 * b1;
+    let t528 = t445 * b1;
+    let t529 = t429 * b1_dot;
+    let t530 = t431 * b1_dot;
+    let t531 = t433 * b1_dot;
+    let t532 = t274 * t422;
+    let t533 = t293 * t422;
+    let t534 = t381 * t422;
+    let t535 = t392 * a1_dot;
+    let t536 = t406 * a1_dot;
+    let t537 = t397 * a1_dot;
+    let t538 = t411 * a1_dot;
+    let t539 = t419 * a1_dot;
+    let t540 = t416 * a1_dot;
+    let t541 = t319 * a1;
+    let t542 = t321 * a1;
+    let t543 = t318 * a1;
+    let t544 = t386 * a1;
+    let t545 = t387 * a1;
+    let t546 = t453 * b1_dot;
+    let t547 = t455 * b1_dot;
+    let t548 = t457 * b1_dot;
+    let t549 = t144 * a1;
+    let t550 = t549 * b1;
+    let t551 = t286 * b1;
+    let t552 = t437 * a1_dot;
+    let t553 = t448 * a1_dot;
+    let t554 = t443 * a1_dot;
+    let t555 = t274 * t459;
+    let t556 = t293 * t459;
+    let t557 = t381 * t459;
+    let t558 = t173 * a0;
+    let t559 = t175 * a0;
+    let t560 = t163 * a0;
+    let t561 = t189 * a0;
+    let t562 = t316 * theta0 * a0;
+    let t563 = t215 * theta_t * a0;
+    let t564 = t242 * b1;
+    let t565 = t252 * b1;
+    let t566 = t496 * a1;
+    let t567 = t499 * a1;
+    let t568 = t169 * a0;
+    let t569 = t568 * a0_dot;
+    let t570 = t196 * a0;
+    let t571 = t570 * a0_dot;
+    let t572 = t300 * a0 * a0_dot;
+    let t573 = t274 * t512;
+    let t574 = t381 * t512;
+    let t575 = t462 * q_2;
+    let t576 = t151 * A1s;
+    let t577 = t469 * q_2;
+    let t578 = t180 * A1s;
+    let t579 = t151 * b1;
+    let t580 = t180 * b1;
+    let t581 = t258 * b1;
+    let t582 = t482 * a1;
+    let t583 = t484 * a1;
+    let t584 = t482 * q_2;
+    let t585 = t107 * t29 * t13 * t203 * m_blade;
+    let t586 = q_2 * q_2;
+    let t587 = t138 * t138;
+    let t588 = t108 * chord * t13;
+    let t589 = t161 * chord * t13;
+    let t590 = t589 * delta;
+    let t591 = t589 * t203 * delta;
+    let t592 = t214 * theta0;
+    let t593 = t462 * t219;
+    let t594 = t220 * B1s;
+    let t595 = t220 * A1s;
+    let t596 = t169 * t219 * theta_t;
+    let t597 = b1_dot * b1_dot;
+    let t598 = t164 * b1;
+    let t599 = t207 * b1;
+    let t600 = t220 * K1;
+    let t601 = t600 * b1;
+    let t602 = t162 * t422;
+    let t603 = t204 * t422;
+    let t604 = a1_dot * a1_dot;
+    let t605 = t163 * a1;
+    let t606 = t205 * a1;
+    let t607 = t220 * a1;
+    let t608 = t245 * b1;
+    let t609 = t263 * b1;
+    let t610 = t162 * t459;
+    let t611 = t204 * t459;
+    let t612 = t214 * K1;
+    let t613 = a0_dot * a0_dot;
+    let t614 = t612 * a0;
+    let t615 = t214 * a0;
+    let t616 = t162 * t512;
+    let t617 = t204 * t512;
+    let t618 = T::lit(0.25) * (t109 - t335);
+    let t619 = t156 + t166 + t170 + t178 + t313 + t315 + t320 + t330 + t332 - t375 * t159
+        - t300 * t138 * t139 - t375 * t177 - t380 - t386 * t128;
+    let t620 = t172 + t195 + t202 + t243 + t273 + t314 + t317 + t322 + t327 + t331 + t382
+        + t389;
+    let t621 = T::lit(0.08333333333333333) * t384;
+    let t622 = T::lit(0.125) * t619
+        - T::lit(0.16666666666666666) * (t236 + t238 + t379 - t157 - t385);
+    let t623 = t622
+        - T::lit(0.25)
+            * (t620 - t168 - t179 - t246 - t253 - t277 - t287 - t290 - t326 - t329 - t377
+                - t388);
+    let t624 = t158 * t158;
+    let t625 = T::lit(1.0) / T::PI();
+    let t626 = T::lit(1.0) / rho * Nb;
+    let t627 = t626 * (t141 * t624) * I_beta * t625;
+    let t628 = t627 * (t623 - t621);
+    let t629 = t628 + t626 * (t158 * t624) * t29 * I_beta * t625 * t140 * t618;
+    let t630 = (T::lit(0.5) * (t629 * t629 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t631 = t141 * t29 * t140 - t630;
+    let t632 = t160 * t159 + t160 * t177;
+    let t633 = t627 * t618;
+    let t634 = t628 + t633 * t631;
+    let t635 = (t632 + t631 * t631).sqrt();
+    let t636 = (T::lit(0.5) * (t634 / t635) - t630)
+        / (T::lit(0.5) * (t633 / t635 - t631 * t634 / (t635 * (t635 * t635)))
+            + T::lit(1.0));
+    let t637 = t631 - t636;
+    let t638 = t628 + t633 * t637;
+    let t639 = (t632 + t637 * t637).sqrt();
+    let t640 = (T::lit(0.5) * (t638 / t639) - t630 - t636)
+        / (T::lit(0.5) * (t633 / t639 - t637 * t638 / (t639 * (t639 * t639)))
+            + T::lit(1.0));
+    let t641 = t637 - t640;
+    let t642 = t628 + t633 * t641;
+    let t643 = (t632 + t641 * t641).sqrt();
+    let t644 = (T::lit(0.5) * (t642 / t643) - t630 - t636 - t640)
+        / (T::lit(0.5) * (t633 / t643 - t641 * t642 / (t643 * (t643 * t643)))
+            + T::lit(1.0));
+    let t645 = t641 - t644;
+    let t646 = t628 + t633 * t645;
+    let t647 = (t632 + t645 * t645).sqrt();
+    let t648 = (T::lit(0.5) * (t646 / t647) - t630 - t636 - t640 - t644)
+        / (T::lit(0.5) * (t633 / t647 - t645 * t646 / (t647 * (t647 * t647)))
+            + T::lit(1.0));
+    let t649 = t645 - t648;
+    let t650 = t628 + t633 * t649;
+    let t651 = (t632 + t649 * t649).sqrt();
+    let t652 = (T::lit(0.5) * (t650 / t651) - t630 - t636 - t640 - t644 - t648)
+        / (T::lit(0.5) * (t633 / t651 - t649 * t650 / (t651 * (t651 * t651)))
+            + T::lit(1.0));
+    let t653 = t649 - t652;
+    let t654 = t628 + t633 * t653;
+    let t655 = (t632 + t653 * t653).sqrt();
+    let t656 = (T::lit(0.5) * (t654 / t655) - t630 - t636 - t640 - t644 - t648 - t652)
+        / (T::lit(0.5) * (t633 / t655 - t653 * t654 / (t655 * (t655 * t655)))
+            + T::lit(1.0));
+    let t657 = t653 - t656;
+    let t658 = t628 + t633 * t657;
+    let t659 = (t632 + t657 * t657).sqrt();
+    let t660 = (T::lit(0.5) * (t658 / t659) - t630 - t636 - t640 - t644 - t648 - t652
+        - t656)
+        / (T::lit(0.5) * (t633 / t659 - t657 * t658 / (t659 * (t659 * t659)))
+            + T::lit(1.0));
+    let t661 = t657 - t660;
+    let t662 = t628 + t633 * t661;
+    let t663 = (t632 + t661 * t661).sqrt();
+    let t664 = t661
+        - (T::lit(0.5) * (t662 / t663) - t630 - t636 - t640 - t644 - t648 - t652 - t656
+            - t660)
+            / (T::lit(0.5) * (t633 / t663 - t661 * t662 / (t663 * (t663 * t663)))
+                + T::lit(1.0));
+    let t665 = t109 * t664;
+    let t666 = t145 * t139 * t664;
+    let t667 = t316 * t139 * t664;
+    let t668 = t145 * t128 * t664;
+    let t669 = t316 * t128 * t664;
+    let t670 = t316 * theta_t;
+    let t671 = t335 * K1;
+    let t672 = t390 * t138 + t390 * b1_dot + t412 * t139 + t424 * t139 + t427 * t139
+        + t444 * t139 + t460 * t139 + t461 * t139 + t518 * t128 + t524 * t128
+        + t536 * t128 + t556 * t128;
+    let t673 = t401 * t138 + t404 * b1_dot + t466 * t139 + t478 * t138 + t483 * a0_dot
+        + t155 * a0 + t491 * t138 + t383 * q_2 * a0 + t491 * b1_dot - t391 * t138
+        - t391 * b1_dot - t186 * a1;
+    let t674 = t399 * t139 + t409 * t139 + t430 * t139 + t434 * t139 + t437 * t138 * t139
+        + t439 * t139 + t447 * t139 + t450 * t139 + t454 * t139 + t458 * t139
+        + t516 * t128 + t398 * t128 * t138 + t523 * t128;
+    let t675 = t674 + t538 * t128 + t540 * t128 + t453 * t128 * t138 + t546 * t128
+        + t548 * t128 - t394 * t139 - t413 * t139 - t425 * t139 - t428 * t139
+        - t443 * t138 * t139 - t446 * t139 - t515 * t128;
+    let t676 = t400 * t139 + t440 * t159 + t470 * t138 + t475 * t139 + t487 * a0_dot
+        + t492 * t159 + t238 * a1 + t525 * t128 * t139 + t542 * t128 + t558 * t128
+        + t561 * t128 * t139 + t153 * t664 + t176 * t664;
+    let t677 = t676 + t358 * t664 + t360 * t664 + t295 * t664 - t396 * t139 - t436 * t159
+        - t490 * t159 - t510 * t139 - t522 * t128 * t139 - t555 * t128
+        - t560 * t128 * t139 - t563 * t128 - t147 * t664;
+    let t678 = t405 * b1_dot + t156 * a1 + t435 * t159 + t451 * t139 + t144 * t459 * t139
+        + t468 * t139 + t471 * a0_dot + t476 * t139 + t383 * a1 * a0_dot + t498 * b1
+        + t503 * a1_dot + t248 * a1;
+    let t679 = t678 + t385 * a1 + t513 * t139 + t521 * t128 * t139 + t532 * t128
+        + t551 * t128 + t154 * t664 + t670 * t139 * t664 + t671 * b1 * t664 + t364 * t664
+        - t171 * a1 * t139 - t187 * a1;
+    let t680 = t679 - t442 * t159 - t452 * t139 - t473 * t139 - t485 * a0_dot
+        - t494 * b1_dot - t508 * t139 - t511 * t139 - t514 * t139 - t520 * t128
+        - t527 * t128 * t139 - t550 * t128 - t174 * t664;
+    let t681 = t470 * b1_dot + t489 * a0_dot + t500 * t159 + t505 * t159
+        + t564 * t128 * t139 + t566 * t128 * t139 + t363 * t664 - t481 * b1_dot
+        - t497 * t159 - t506 * t159 - t565 * t128 * t139 - t567 * t128 * t139;
+    let t682 = T::lit(0.08333333333333333)
+        * (t673 - t464 * a0_dot - t152 * a0 - t378 * A1s * a0 - t493 * t138 - t495 * b1
+            - t502 * a1_dot)
+        + T::lit(0.09375)
+            * (t392 * t138 * t139 + t403 * t139 + t408 * t139 + t416 * t138 * t139
+                - t397 * t138 * t139 - t411 * t138 * t139 - t417 * t139 - t421 * t139)
+        + T::lit(0.125) * (t680 - t335 * B1s * t664 - t239 * t664)
+        + T::lit(0.1875)
+            * (t420 * t139 + t441 * t139 + t526 * t128 + t545 * t128 - t407 * t139
+                - t534 * t128 - t557 * t128);
+    let t683 = t682
+        + T::lit(0.16666666666666666)
+            * (t157 * a1 + t463 * t138 + t463 * b1_dot - t478 * b1_dot)
+        + T::lit(0.625) * (t488 * a0_dot)
+        + T::lit(0.21875)
+            * (t429 * t128 * t138 + t529 * t128 + t531 * t128 - t433 * t128 * t138)
+        + T::lit(0.15625) * (t541 * t128 + t552 * t128 + t554 * t128 - t544 * t128)
+        + T::lit(0.375)
+            * (t562 * t128 + t569 * t128 + t572 * t128 + t573 * t128 + t362 * t664
+                - t559 * t128 - t574 * t128)
+        - T::lit(0.0625)
+            * (t672 - t402 * t138 - t414 * t139 - t423 * t139 - t432 * t139 - t449 * t139
+                - t456 * t139 - t533 * t128 - t539 * t128 - t543 * t128 - t547 * t128);
+    let t684 = t683
+        - T::lit(0.03125)
+            * (t675 - t393 * t128 * t138 - t517 * t128 - t519 * t128 - t528 * t128
+                - t535 * t128 - t537 * t128 - t457 * t128 * t138)
+        - T::lit(0.25) * (t677 - t258 * t138 * t664 - t276 * t664)
+        - T::lit(0.041666666666666664)
+            * (t401 * b1_dot + t379 * a1 + t380 * a1 + t383 * B1s * a0_dot + t501 * b1
+                + t504 * a1_dot - t479 * t139 - t486 * b1 * a0_dot - t493 * b1_dot);
+    let t685 = t684 - T::lit(0.020833333333333332) * (t402 * b1_dot)
+        - T::lit(0.5) * (t681 - t359 * t664) - T::lit(0.4375) * (t530 * t128)
+        - T::lit(0.3125) * (t553 * t128)
+        - T::lit(0.75) * (t571 * t128 + t371 * t664 - t372 * t664);
+    let t686 = t390 * q_2 + t518 * t139 + t524 * t139 + t390 * a1_dot + t536 * t139
+        + t556 * t139 + t407 * t128 + t423 * t128 + t424 * t128 + t432 * t128
+        + t444 * t128 + t449 * t128;
+    let t687 = t401 * q_2 + t186 * b1 + t404 * a1_dot + t477 * q_2 * a0_dot
+        + t582 * a0_dot + t502 * t138 + t584 * a0 + t378 * B1s * a0 + t502 * b1_dot
+        + t491 * a1_dot + t466 * t128 - t391 * q_2;
+    let t688 = t515 * t139 + t393 * t138 * t139 + t517 * t139 + t519 * t139 + t528 * t139
+        + t535 * t139 + t537 * t139 + t457 * t138 * t139 + t392 * t128 * t138
+        + t403 * t128 + t408 * t128 + t409 * t128;
+    let t689 = t688 + t416 * t128 * t138 + t430 * t128 + t434 * t128 + t437 * t128 * t138
+        + t447 * t128 + t450 * t128 - t516 * t139 - t398 * t138 * t139 - t523 * t139
+        - t538 * t139 - t540 * t139;
+    let t690 = t156 * b1 + t521 * t177 + t550 * t139 + t555 * t139 + t383 * b1 * a0_dot
+        + t583 * a0_dot + t503 * b1_dot + t248 * b1 + t385 * b1 + t494 * a1_dot
+        + t435 * t128 * t139 + t451 * t128;
+    let t691 = t690 + t473 * t128 + t508 * t128 + t511 * t128 + t514 * t128
+        + t335 * A1s * t664 + t336 * t664 + t240 * t664 + t342 * t664 - t187 * b1
+        - t527 * t177 - t405 * a1_dot - t542 * t139;
+    let t692 = t691 - t551 * t139 - t578 * a0_dot - t498 * a1 - t321 * b1 * t128
+        - t144 * t422 * t128 - t442 * t128 * t139 - t452 * t128 - t468 * t128
+        - t476 * t128 - t513 * t128 - t155 * t664 - t671 * a1 * t664;
+    let t693 = t522 * t177 + t532 * t139 + t577 * a0_dot + t560 * t177 + t563 * t139
+        + t400 * t128 + t436 * t128 * t139 + t475 * t128 + t490 * t128 * t139
+        + t152 * t664 + t338 * t664 + t340 * t664 + t343 * t664;
+    let t694 = t693 + t354 * t664 - t520 * t139 - t525 * t177 - t579 * a0_dot
+        - t558 * t139 - t561 * t177 - t238 * b1 - t396 * t128 - t440 * t128 * t139
+        - t492 * t128 * t139 - t510 * t128 - t258 * q_2 * t664;
+    let t695 = t581 * a0_dot + t481 * a1_dot + t564 * t177 + t566 * t177
+        + t500 * t128 * t139 + t505 * t128 * t139 + t334 * t664 + t339 * t664
+        - t470 * a1_dot - t565 * t177 - t567 * t177 - t497 * t128 * t139;
+    let t696 = T::lit(0.0625)
+        * (t686 + t461 * t128 - t402 * q_2 - t533 * t139 - t539 * t139 - t543 * t139
+            - t547 * t139 - t414 * t128 - t420 * t128 - t441 * t128 - t460 * t128)
+        + T::lit(0.125) * (t692 - t670 * t128 * t664);
+    let t697 = t696
+        + T::lit(0.16666666666666666)
+            * (t157 * b1 + t478 * a1_dot - t575 * a0_dot - t463 * a1_dot)
+        + T::lit(0.15625)
+            * (t429 * t138 * t139 + t529 * t139 + t531 * t139 - t433 * t138 * t139)
+        + T::lit(0.25) * (t694 - t345 * t664 - t352 * t664)
+        + T::lit(0.1875)
+            * (t526 * t139 + t545 * t139 + t412 * t128 + t427 * t128 - t534 * t139
+                - t557 * t139 - t456 * t128)
+        + T::lit(0.020833333333333332) * (t402 * a1_dot)
+        + T::lit(0.21875) * (t541 * t139 + t552 * t139 + t554 * t139 - t544 * t139)
+        + T::lit(0.625) * (t580 * a0_dot);
+    let t698 = t697
+        + T::lit(0.375)
+            * (t562 * t139 + t569 * t139 + t572 * t139 + t573 * t139 + t333 * t664
+                - t559 * t139 - t574 * t139)
+        + T::lit(0.09375)
+            * (t399 * t128 + t439 * t128 + t454 * t128 + t458 * t128 - t394 * t128
+                - t425 * t128 - t428 * t128 - t446 * t128)
         - T::lit(0.08333333333333333)
-            * (t140
-                + (t149 * t208
-                    + (t91 * (a1 * t450 - t511 - a1_dot * t364)
-                        + t82 * (b1 * t450 - t503 - b1_dot * t364))))
-        - T::lit(0.16666666666666666) * (t120 + t209 - t113 - t265);
-    let t597 = S_x * (t394 * (T::lit(0.5) * u_2));
-    let t598 = t13 * ((-t392 - t401) * t402 + t592 * (y_h * t24))
-        - t40
-            * (t596
-                - T::lit(0.041666666666666664)
-                    * (t139 * t364
-                        + (theta0 * t145
-                            + (a0_dot * t316 + (t135 * (t130 * t137) + t91 * t514)))
-                        - a0 * t438) - t143 * t487 - t81 * T::lit(0.3333333333333333));
-    let t599 = t91 * t430;
-    let t600 = t91 * t432;
-    let t601 = t91 * t365;
-    let t602 = t368 * t428 - (t368 * t427 - t368 * t436);
-    let t603 = t91 * t417;
-    let t604 = t469 + (t482 + (t461 + t342 * t368)) - (t368 * t434 + t368 * t425);
-    let t605 = t82 * t351;
-    let t606 = a1 * t423 + t38 * a1;
-    let t607 = t100 * t356 - t100 * t420;
-    let t608 = t100 * t411 - t100 * t410;
-    let t609 = t95 * t356 - t95 * t420 + (t100 * t415 - t95 * t415);
-    let t610 = t95 * t411 - t95 * t410 + (t100 * t412 - t95 * t412);
-    let t611 = t138 * t444;
-    let t612 = a1 * t264 + (t515 - t512);
-    let t613 = a1 * t438 + (t529 - t502);
-    let t614 = b1 * t145 + a1_dot * t316;
-    let t615 = t91 * t208;
-    let t616 = t463 + t91 * t222 - (t459 - t87 * t615);
-    let t617 = t91 * t449 - t91 * t451;
-    let t618 = t93 * t615;
-    let t619 = T::lit(0.0625) * (t609 - t610)
-        + (T::lit(0.1875) * (t607 - t608)
-            + (T::lit(0.5) * t606
-                + (T::lit(0.16666666666666666) * (t599 - t600)
-                    + T::lit(0.125) * (t604 + (t603 + (t601 + t602)) - t605)))) - t611
-        - t138 * t446 - b1_dot * t444
-        - T::lit(0.08333333333333333) * (t479 + t612 - t613);
-    let t620 = t211 - t388;
-    let t621 = Ixx * p - Ixz * r;
-    let t622 = t404
-        * (t619 - T::lit(0.041666666666666664) * t614
-            - T::lit(0.25) * (t616 - t617 - t618)) + z_h * t620
-        - (x_h * t403 + (r * t621 - p * t456));
-    let t623 = t396 * (x_ht * t395);
-    let t624 = t622 + T::lit(0.5) * t623;
-    let t625 = T::lit(0.5) * (x_t * t589 - x_vf * t537)
-        + (x_h * t486
-            + (t405 * t533 + (t455 * t534 + (q_2 * (t621 - Iyy * p) + t4 * t591))))
-        - y_h * t620;
-    let t626 = t31 * t625;
-    let t627 = t7 * (t598 - t12 * (t402 * (t389 - t597))) + t624 * (t21 * t25)
-        - t26 * t626;
-    let t628 = t41 * (t35 * (t20 * t39));
-    let t629 = b1 * t97;
-    let t630 = t355 - t519;
-    let t631 = b1 * t98;
-    let t632 = t341 - t631;
-    let t633 = a0_dot * t103;
-    let t634 = T::lit(0.125)
-        * (t609 + (t288 + (t470 + (t457 + (t462 + (t602 + t368 * (t522 - t632)))))))
-        + (T::lit(2.0) * (t611 + t36 * t477)
-            + (T::lit(0.1875) * (t100 * (t519 - t355) - t608)
-                + (T::lit(0.0625) * (t95 * (t629 - t630) - t610 - t100 * t629)
-                    + (T::lit(0.375) * t607
-                        + (t606
-                            + (T::lit(0.08333333333333333) * (t599 - t605)
-                                + T::lit(0.25) * (t604 + (t468 + (t618 + t86 * t615)))))))))
-        - T::lit(0.16666666666666666) * (t612 + (t481 + t91 * t633) - t617 - t601);
-    let t635 = t627 * t628
-        - t40
-            * (t634 - T::lit(0.041666666666666664) * (t614 - t613)
-                - T::lit(0.3333333333333333) * (t479 + t600 - t460)
-                - T::lit(0.5) * (t616 - t603)) - t42 * t624;
-    let t636 = t47 * (t21 * t43);
-    let t637 = T::lit(0.25)
-        * (t334 + t414 + (t262 + (t416 - t421 + (t453 + t86 * t447))) - t381)
-        + (T::lit(0.0625) * (t100 * (-t632 - t522) + t95 * t522 - t437)
-            + (T::lit(0.1875) * (t95 * (t631 - t341) - t429)
-                + (T::lit(0.16666666666666666)
-                    * (t452 + (t379 + t419) - t442 - t82 * t633)
-                    + (T::lit(0.375) * t426
-                        + (T::lit(0.041666666666666664) * (t406 + t440 - t407)
-                            + (t424 + T::lit(0.08333333333333333) * (t408 + t431)))))))
-        - T::lit(2.0) * (t445 + t36 * t467) - T::lit(0.5) * (t448 - t418)
-        - T::lit(0.125) * (t259 + (t224 + t368 * (t629 + t630)) - t337 - t435 - t413)
-        - T::lit(0.3333333333333333) * (t433 + t443 - t336);
-    let t638 = (t59 * (t636 * (T::lit(0.5) * t50 * t635) - t627)
-        - t40 * (t637 + t56 * t592) - t58 * t626) * (T::lit(1.0) / t60);
-    let t639 = t55 * t638;
-    let t640 = t50 * (t635 - t628 * t639);
-    let t641 = t35 * (t627 - t639 - T::lit(0.5) * t636 * t640);
-    let t642 = t13 * t641;
-    let t643 = t31 * (t625 - t30 * t641 - t53 * t638);
+            * (t687 - t391 * a1_dot - t576 * a0_dot - t154 * a0 - t504 * t138
+                - t486 * q_2 * a0 - t495 * a1)
+        - T::lit(0.03125)
+            * (t689 - t453 * t138 * t139 - t546 * t139 - t548 * t139 - t397 * t128 * t138
+                - t411 * t128 * t138 - t413 * t128 - t417 * t128 - t421 * t128
+                - t443 * t128 * t138);
+    let t699 = t698
+        - T::lit(0.041666666666666664)
+            * (t379 * b1 + t380 * b1 + t486 * a1 * a0_dot + t504 * b1_dot + t493 * a1_dot
+                + t479 * t128 - t401 * a1_dot - t383 * A1s * a0_dot - t501 * a1)
+        - T::lit(0.3125) * (t530 * t139);
+    let t700 = t699 - T::lit(0.4375) * (t553 * t139)
+        - T::lit(0.5) * (t695 - t506 * t128 * t139)
+        - T::lit(0.75) * (t571 * t139 + t272 * t664 - t285 * t664);
+    let t701 = t664 * t664;
+    let t702 = t462 * t586 + t462 * t587 + t465 * t138 * t139 + t594 * t138 + t595 * q_2
+        + t465 * b1_dot * t139 + t462 * t597 + t483 * t138 + t483 * b1_dot + t109 * t422
+        + t462 * t604 + t154 * a1 + t584 * a1;
+    let t703 = t702 + t608 * t177 + t609 * t159 + t582 * a1_dot + t109 * t459
+        + t465 * q_2 * t128 + t163 * b1 * t128 * t139 + t259 * t422 * t128 * t139
+        + t465 * a1_dot * t128 + t207 * a1 * t128 * t139 + t241 * t459 * t128 * t139
+        - t464 * t138 - t576 * q_2;
+    let t704 = t703 - t593 * t586 - t593 * t587 - t596 * t138 * t139 - t464 * b1_dot
+        - t155 * b1 - t601 * t138 - t576 * a1_dot - t600 * q_2 * a1 - t608 * t159
+        - t609 * t177 - t596 * q_2 * t128 - t205 * b1 * t128 * t139;
+    let t705 = t592 * t138 * t139 + t472 * b1_dot * t139 + t485 * b1_dot + t184 * a1
+        + t226 * a1 * t139 + t583 * a1_dot + t411 * a0_dot * t139
+        + t214 * a1 * a0_dot * t139 + t507 * t138 * t139 + t324 * a0 * t139
+        + t507 * b1_dot * t139;
+    let t706 = t705 + t308 * b1 * t139 + t615 * a1_dot * t139 + t275 * a1 * t139
+        + t592 * q_2 * t128 + t198 * b1 * t128 + t472 * a1_dot * t128
+        + t453 * a0_dot * t128 + t171 * a0 * t128 + t438 * a0 * t128
+        + t507 * a1_dot * t128;
+    let t707 = t706 + t308 * a1 * t128 - t467 * t138 * t139 - t467 * b1_dot * t139
+        - t471 * b1_dot - t185 * b1 - t578 * a1_dot - t198 * a1 * t139
+        - t392 * a0_dot * t139 - t321 * a0 * t139 - t614 * t138 * t139;
+    let t708 = T::lit(0.08333333333333333)
+        * (t707 - t467 * q_2 * t128 - t226 * b1 * t128 - t467 * a1_dot * t128
+            - t393 * a0_dot * t128 - t214 * b1 * a0_dot * t128 - t216 * a0 * t128
+            - t612 * q_2 * a0 * t128 - t615 * b1_dot * t128 - t275 * b1 * t128);
+    let t709 = t591 * t159 + t591 * t177 + t588 * t219 * delta + t462 * b1_dot * t138
+        + t480 * t597 + t152 * b1 + t335 * t422 + t575 * a1_dot + t579 * a1_dot
+        + t480 * t604 + t146 * a1 * t139 + t335 * t459 + t404 * a0_dot;
+    let t710 = t709 + t419 * a0_dot * t139 + t462 * t613 + t509 * b1_dot * t139
+        + t491 * a0_dot + t616 * t159 + t616 * t177 + t217 * b1 * t128
+        + t298 * b1 * t128 * t139 + t455 * a0_dot * t128 + t294 * b1 * t128;
+    let t711 = t710 + t509 * a1_dot * t128 + t156 * t664 + t377 * t664 + t277 * t664
+        + t388 * t664 + t326 * t664 - t588 * delta - t590 * t159 - t590 * t177
+        - t474 * b1_dot * t139;
+    let t712 = t711 - t487 * t138 - t217 * a1 * t139 - t487 * b1_dot - t391 * a0_dot
+        - t406 * a0_dot * t139 - t294 * a1 * t139 - t617 * t159 - t617 * t177
+        - t146 * b1 * t128 - t474 * a1_dot * t128 - t269 * b1 * t128 * t139;
+    let t713 = t469 * b1_dot * t138 + t469 * t597 + t181 * b1 + t183 * t422
+        + t577 * a1_dot + t469 * t604 + t183 * t459 + t437 * a0_dot * t139
+        + t319 * a0 * t139 + t271 * b1 * t139 + t568 * a1_dot * t139;
+    let t714 = t713 + t494 * a0_dot + t615 * t128 * t138 + t271 * a1 * t128 + t379 * t664
+        + t384 * t664 + t238 * t664 - t488 * t138 - t405 * a0_dot - t323 * a0 * t139
+        - t429 * a0_dot * t128 - t568 * t128 * t138;
+    let t715 = t592 * b1_dot * t139 + t593 * b1_dot * t138 + t221 * b1
+        + t593 * q_2 * a1_dot + t607 * b1_dot + t214 * B1s * a0_dot * t139
+        + t600 * a0 * a0_dot + t592 * a1_dot * t128 + t214 * A1s * a0_dot * t128
+        - t220 * b1 * a1_dot - t607 * t138;
+    let t716 = t594 * b1_dot + t593 * t597 + t225 * b1 + t223 * t422 + t595 * a1_dot
+        + t593 * t604 + t223 * t459 - t596 * b1_dot * t139 - t601 * b1_dot - t224 * a1
+        - t600 * a1 * a1_dot - t596 * a1_dot * t128;
+    let t717 = T::lit(0.03125)
+        * (t598 * t177 + t599 * t159 + t603 * t177 + t605 * t177 + t606 * t159
+            + t611 * t159 - t598 * t159 - t599 * t177 - t602 * t177 - t605 * t159
+            - t606 * t177 - t610 * t159);
+    let t718 = t581 * a1_dot + t448 * a0_dot * t139 + t480 * t613 + t284 * b1 * t139
+        + t570 * a1_dot * t139 + t284 * a1 * t128 + t109 * t701 + t549 * t139 * t664
+        + t329 * t664 - t489 * b1_dot - t431 * a0_dot * t128;
+    let t719 = t708
+        + T::lit(0.16666666666666666)
+            * (t714 - t568 * b1_dot * t128 - t157 * t664 - t385 * t664)
+        + T::lit(0.020833333333333332) * t716 + t717
+        + T::lit(0.09375) * (t603 * t159 + t611 * t177 - t602 * t159 - t610 * t177)
+        + T::lit(0.3333333333333333)
+            * (t580 * a1_dot + t469 * t613 + t236 * t664 - t488 * b1_dot)
+        + T::lit(0.1) * (t390 * a0_dot);
+    let t720 = t719 + T::lit(0.025) * (t151 * t228 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t311 * b1 * t128 - t311 * a1 * t139)
+        - T::lit(0.0625)
+            * (t704 - t241 * t422 * t128 * t139 - t164 * a1 * t128 * t139
+                - t259 * t459 * t128 * t139)
+        - T::lit(0.125)
+            * (t712 - t426 * a0_dot * t128 - t172 * t664 - t380 * t664 - t382 * t664
+                - t322 * t664 - t389 * t664)
+        - T::lit(0.041666666666666664)
+            * (t715 - t220 * theta0 * a0_dot - t612 * b1 * a0_dot * t139 - t593 * t613
+                - t614 * b1_dot * t139 - t612 * a1 * a0_dot * t128
+                - t614 * a1_dot * t128)
+        - T::lit(0.25)
+            * (t718 - t570 * b1_dot * t128 - t335 * t701 - t317 * t664
+                - t144 * b1 * t128 * t664);
+    let t721 = t720 - T::lit(0.5) * (t246 * t664);
+    let t722 = Nb * t141 * t33 * I_beta;
+    let t723 = t722 * t6;
+    let t724 = t723 * t685;
+    let t725 = t722 * t7;
+    let t726 = t725 * t685;
+    let t727 = t722 * z_h * t700;
+    let t728 = Nb * t33 * I_beta;
+    let t729 = t728 * t7;
+    let t730 = t729 * t721;
+    let t731 = t728 * t6;
+    let t732 = t620 + t335 * t664 - t168 - t179 - t246 - t253 - t277 - t287 - t290 - t326
+        - t329 - t377 - t388;
+    let t733 = t622 - T::lit(0.25) * (t732 - t665) - t621;
+    let t734 = t725 * t733;
+    let t735 = T::lit(0.5) * (rho * S_x * u_2 * t113);
+    let t736 = t734 - t110 * t51 - m * t129 - t724;
+    let t737 = t723 * t733;
+    let t738 = T::lit(0.5) * (rho * S_z * w * t113 + t115 * t114 * t104);
+    let t739 = t147 + t301 * t139;
+    let t740 = t149 + t585 * q_2 + t148 * a1_dot
+        + T::lit(0.08333333333333333)
+            * (t184 + t222 + t266 + t363 - t182 - t224 - t249 - t359)
+        + T::lit(0.0625) * (t190 + t281 + t303 + t304 - t206 - t289 - t291 - t299)
+        + T::lit(0.16666666666666666) * (t227 - t199)
+        + T::lit(0.1875) * (t200 + t262 - t210 - t255) + T::lit(0.5) * (t231 + t234);
+    let t741 = t740
+        + T::lit(0.125)
+            * (t283 + t307 + t360 + t366 + t368 + t373 + t374 - t364 - t367 - t369 - t370
+                - t372);
+    let t742 = t741 + T::lit(0.041666666666666664) * (t365 - t361)
+        - T::lit(0.25) * (t739 + t312 + t666 - t218 - t295 - t667);
+    let t743 = -t726 - t737;
+    let t744 = y_h * t743;
+    let t745 = t731 * t742;
+    let t746 = T::lit(0.5) * (t119 - t122) + t134 + t744 + t745 - t133 - t727 - t730;
+    let t747 = t285 + t336 + t340 + t189 * t128 * t139;
+    let t748 = t345 + t301 * t128;
+    let t749 = T::lit(0.1875) * (t192 + t305 - t208 - t292)
+        + T::lit(0.0625) * (t201 + t264 + t279 + t302 - t211 - t257 - t288 - t297)
+        + T::lit(0.5) * (t232 + t235)
+        + T::lit(0.125) * (t747 + t350 + t353 + t355 + t356 - t309 - t346 - t349 - t351)
+        + T::lit(0.16666666666666666) * (t348 - t344) - t150;
+    let t750 = t728
+        * (t749 - t585 * t138 - t148 * b1_dot
+            - T::lit(0.08333333333333333)
+                * (t181 + t225 + t250 + t334 + t339 - t185 - t221 - t267)
+            - T::lit(0.041666666666666664) * (t337 + t341)
+            - T::lit(0.25) * (t748 + t357 + t668 - t347 - t354 - t669));
+    let t751 = t734 - t724;
+    let t752 = z_h * t751;
+    let t753 = x_h * t743;
+    let t754 = T::lit(0.5) * t116 + t136 + t750 + t752 - t135 - t753;
+    let t755 = t186 + t193 * t159 + t196 * t138 * t139 + t193 * t177 + t236 + t238 + t243
+        + t260 * t177 + t273 + t260 * t159 + t196 * q_2 * t128 + t327 + t215 * b1 * t128;
+    let t756 = t166 + t170 + t178 + t310 * b1 * t139 + t313 + t320 + t310 * a1 * t128
+        + t330 + t378 * t664 - t216 * t139 - t214 * b1_dot * t139 - t324 * t128
+        - t214 * a1_dot * t128;
+    let t757 = t195 + t202 + t258 * a0_dot + t293 * b1 * t139 + t314 + t317 + t328 * t128
+        + t331 + t183 * t664 - t197 * t139 - t253 - t290 - t315;
+    let t758 = a0 + t230 * a0 + t233 * a0
+        + T::lit(0.125)
+            * (t755 - t157 - t168 - t179 - t209 * t159 - t209 * t177 - t287
+                - t215 * a1 * t139) + T::lit(0.25) * (t757 - t318 * t128 - t329 - t332)
+        - t229 * M_beta
+            * (t6 * (p * t126 - q_2 * t123) + t6 * t130 - t7 * (q_2 * t127 - r * t126)
+                - t7 * t129 - g * t51 * t7 - g * t50 * t52 * t6) - T::lit(0.1) * t156
+        - T::lit(0.08333333333333333) * t756;
+    let t759 = t33 * t8
+        * (t758
+            - T::lit(0.16666666666666666)
+                * (t248 + t277 + t326 + t665 - t172 - t187 - t322)
+            - T::lit(0.041666666666666664)
+                * (t213 * t159 + t214 * t138 * t139 + t213 * t177 + t223 * theta0
+                    + t220 * a0_dot + t323 * t128 - t265 * a0)
+            - T::lit(0.025) * (t109 * t228 * theta_t)
+            - T::lit(0.3333333333333333) * t246);
+    let t760 = t152 + t201 + t240 + t279 + t333 + t338 + t269 * t128 * t139 + t350
+        + t244 * t128 * t139 + t355 - t155 - t257 - t288 - t163 * t128 * t139;
+    let t761 = T::lit(2.0) * (t29 * t138 + t29 * b1_dot + t150)
+        + T::lit(0.125) * (t760 - t346)
+        + T::lit(0.1875) * (t245 * t159 + t305 - t164 * t159 - t208)
+        + T::lit(0.0625)
+            * (t245 * t177 + t264 + t268 * t177 + t302 - t164 * t177 - t211 - t268 * t159
+                - t297) + T::lit(0.375) * (t192 - t292) + t232 + t235;
+    let t762 = t761
+        + T::lit(0.25) * (t747 + t342 + t144 * t128 * t664 + t669 - t349 - t351)
+        + T::lit(0.08333333333333333) * (t348 - t309)
+        - T::lit(0.16666666666666666)
+            * (t181 + t250 + t272 + t270 * t128 + t357 - t185 - t347 - t356)
+        - T::lit(0.041666666666666664) * (t225 + t337 + t341 - t221 - t267)
+        - T::lit(0.3333333333333333) * (t334 + t339 + t344 + t352 - t343)
+        - T::lit(0.5) * (t748 + t668 - t353 - t354);
+    let t763 = t154 + t289 + t291 + t362 + t164 * t128 * t139 + t367 + t268 * t128 * t139
+        + t369 - t153 - t190 - t239 - t281 - t358 - t245 * t128 * t139;
+    let t764 = T::lit(0.0625)
+        * (t269 * t177 + t244 * t159 + t303 + t304 - t163 * t159 - t206 - t269 * t159
+            - t299)
+        + T::lit(0.25)
+            * (t174 + t360 + t366 + t368 + t144 * t139 * t664 + t667 - t364 - t370
+                - t372) + T::lit(0.1875) * (t244 * t177 + t262 - t163 * t177 - t210)
+        + T::lit(0.16666666666666666)
+            * (t184 + t218 + t307 + t371 - t182 - t249 - t270 * t139 - t312)
+        + T::lit(0.375) * (t200 - t255);
+    let t765 = t764 + T::lit(0.041666666666666664) * (t222 + t266 + t365 - t224 - t361)
+        + T::lit(0.08333333333333333) * (t227 + t374) + t231 + t234
+        - T::lit(2.0) * (t29 * q_2 + t29 * a1_dot + t149)
+        - T::lit(0.5) * (t739 + t666 - t283 - t295) - T::lit(0.125) * (t763 - t373)
+        - T::lit(0.3333333333333333) * (t199 + t276 + t359 - t176 - t363);
+    let t766 = t14 * t13 * M_beta;
+    let t767 = T::lit(0.5) * (t121 * x_t * t102 * T::PI() - t118 * x_vf * t117 * t106)
+        + q_2 * t131 + t722 * x_h * t700 + t731 * t721 + t729 * t742 + t18 * t746
+        - Iyy * p * q_2 - y_h * t751;
+    let t768 = t23 * t33;
+    let t769 = t25 * t767;
+    let t770 = t766 * t6 * t8 * (t112 - t137 - t726 - t737 - t738)
+        + t3 * t13 * M_beta * y_h * t6 * t8 * t746 + t24 * t754 * t12 - t759
+        - t766 * t7 * t8 * (t736 - t735) - t769 * t21;
+    let t771 = t768 * t10 * t32 * t35;
+    let t772 = t771 * t770 - t33 * t762 - t768 * t754 * t32;
+    let t773 = t34 * t13 * epsilon * t15 * t8 * t12;
+    let t774 = T::lit(0.5) * (t773 * t35 * t46 * t47 * t772) - t33 * t765
+        - t3 * t33 * t746 * t40 - t769 * t43 - t35 * t770 * t46;
+    let t775 = T::lit(1.0) / t48;
+    let t776 = t772 - t771 * t45 * t775 * t774;
+    let t777 = t770 - t45 * t775 * t774 - T::lit(0.5) * (t773 * t47 * t776);
+    let t778 = t767 - t20 * t35 * t777 - t41 * t775 * t774;
     Ok([
-        t11 * (t389 - t17 * (t12 * t641) - t597),
-        t11
-            * (t486 + t399 * phi.sin() - m * (r * u_2 - p * w)
-                - T::lit(0.5) * (t537 + S_y * (v * t394) - t589)),
-        t11 * (t17 * t642 - t392 - t401),
+        t14 * (t736 - t9 * t7 * t35 * t777 - t735),
+        t14
+            * (t111 * phi.sin() + t722 * t700 - m * (u_2 * r - w * p)
+                - T::lit(0.5)
+                    * (rho * S_y * v * t113 + t118 * t117 * t106
+                        - t121 * t102 * T::PI())),
+        t14 * (t112 + t9 * t6 * t35 * t777 - t137 - t726 - t737 - t738),
         t3
-            * (t535 + (t27 * t642 + Ixz * t643)
-                - T::lit(0.5) * (t52 * (t13 * t638) - t590)),
-        t23 * (t622 + T::lit(0.5) * (t623 - t52 * t640) - t20 * t641),
-        t643,
-        t641,
-        t640,
-        t638,
+            * (t134 + t744 + t745 + Ixz * t25 * t778 + t11 * t6 * t35 * t777
+                - T::lit(0.5) * (t122 + t39 * t6 * t775 * t774 - t119) - t133 - t727
+                - t730),
+        t23
+            * (T::lit(0.5) * (t116 - t39 * t47 * t776) + t136 + t750 + t752 - t135 - t753
+                - t10 * t35 * t777),
+        t25 * t778,
+        t35 * t777,
+        t47 * t776,
+        t775 * t774,
     ])
 }
 /// u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; the entries that are numbers in this model's M are not read) and `f` (as `forcing` returns it), by Gaussian elimination over the structure of this model's M: compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart. `Err(SingularConfiguration { index })` if pivot `index` of the elimination is within √ε of its row's scale.
@@ -2315,14 +2538,14 @@ pub fn solve<T: Real>(
         });
     }
     let t2 = m_1_1.abs();
-    let t3 = t2 - T::singular_tolerance() * t2;
+    let t3 = t2 - t2 * T::singular_tolerance();
     if !T::positive(t3) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 1,
         });
     }
     let t4 = m_2_2.abs();
-    let t5 = t4 - T::singular_tolerance() * (t4 + m_2_6.abs());
+    let t5 = t4 - (t4 + m_2_6.abs()) * T::singular_tolerance();
     if !T::positive(t5) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 2,
@@ -2330,104 +2553,104 @@ pub fn solve<T: Real>(
     }
     let t6 = m_3_3.abs();
     let t7 = t6
-        - T::singular_tolerance() * (m_3_5.abs() + (t6 + (m_3_8.abs() + m_3_6.abs())));
+        - (t6 + m_3_5.abs() + m_3_6.abs() + m_3_8.abs()) * T::singular_tolerance();
     if !T::positive(t7) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 3,
         });
     }
     let t8 = m_4_4.abs();
-    let t9 = t8 - T::singular_tolerance() * (m_4_6.abs() + (t8 + m_4_7.abs()));
+    let t9 = t8 - (t8 + m_4_6.abs() + m_4_7.abs()) * T::singular_tolerance();
     if !T::positive(t9) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 4,
         });
     }
     let t10 = T::lit(1.0) / m_3_3;
-    let t11 = m_3_5 * t10;
-    let t12 = m_5_5 - m_5_3 * t11;
-    let t13 = t12.abs();
-    let t14 = m_3_8 * t10;
-    let t15 = m_5_8 - m_5_3 * t14;
-    let t16 = m_3_6 * t10;
-    let t17 = m_5_6 - m_5_3 * t16;
-    let t18 = t13 - T::singular_tolerance() * (t17.abs() + (t13 + t15.abs()));
+    let t11 = t10 * m_3_5;
+    let t12 = m_5_5 - t11 * m_5_3;
+    let t13 = t10 * m_3_6;
+    let t14 = m_5_6 - t13 * m_5_3;
+    let t15 = t10 * m_3_8;
+    let t16 = m_5_8 - t15 * m_5_3;
+    let t17 = t12.abs();
+    let t18 = t17 - (t17 + t14.abs() + t16.abs()) * T::singular_tolerance();
     if !T::positive(t18) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 5,
         });
     }
     let t19 = T::lit(1.0) / m_0_0;
-    let t20 = m_6_0 * t19;
-    let t21 = T::lit(1.0) / m_2_2;
-    let t22 = m_6_2 * t21;
+    let t20 = T::lit(1.0) / m_2_2;
+    let t21 = m_6_5 - t11 * m_6_3;
+    let t22 = t15 * m_6_3;
     let t23 = T::lit(1.0) / m_4_4;
-    let t24 = m_4_6 * t23;
-    let t25 = m_6_4 * t24;
-    let t26 = m_6_5 - t11 * m_6_3;
+    let t24 = t23 * m_4_6;
+    let t25 = t23 * m_4_7;
+    let t26 = t25 * m_6_4;
     let t27 = T::lit(1.0) / t12;
-    let t28 = t17 * t27;
-    let t29 = T::lit(1.0) - m_0_6 * t20 - m_2_6 * t22 - t16 * m_6_3 - t25 - t26 * t28;
-    let t30 = t29.abs();
-    let t31 = t14 * m_6_3;
-    let t32 = t15 * t27;
-    let t33 = t26 * t32;
-    let t34 = m_4_7 * t23;
-    let t35 = m_6_4 * t34;
-    let t36 = t30 - T::singular_tolerance() * (t35.abs() + (t30 + (t31 + t33).abs()));
-    if !T::positive(t36) {
+    let t28 = t27 * t14;
+    let t29 = -(t19 * m_0_6 * m_6_0) - t20 * m_2_6 * m_6_2 - t13 * m_6_3 - t24 * m_6_4
+        - t28 * t21 + T::lit(1.0);
+    let t30 = t27 * t16;
+    let t31 = t30 * t21;
+    let t32 = t29.abs();
+    let t33 = t32 - (t32 + t26.abs() + (t22 + t31).abs()) * T::singular_tolerance();
+    if !T::positive(t33) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 6,
         });
     }
-    let t37 = t34 * m_7_4;
-    let t38 = T::lit(1.0) / t29;
-    let t39 = t38 * (t25 * t37);
-    let t40 = T::lit(1.0) - t37 - t39;
-    let t41 = t40.abs();
-    let t42 = -t31 - t33;
-    let t43 = t38 * (t24 * m_7_4);
-    let t44 = t42 * t43;
-    let t45 = t41 - T::singular_tolerance() * (t41 + t44.abs());
-    if !T::positive(t45) {
+    let t34 = -t22 - t31;
+    let t35 = T::lit(1.0) / t29;
+    let t36 = t23 * t23 * m_4_6 * m_4_7 * m_6_4 * m_7_4;
+    let t37 = -(t25 * m_7_4) - t36 * t35 + T::lit(1.0);
+    let t38 = t24 * m_7_4 * t35;
+    let t39 = t38 * t34;
+    let t40 = t37.abs();
+    let t41 = t40 - (t40 + t39.abs()) * T::singular_tolerance();
+    if !T::positive(t41) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 7,
         });
     }
-    let t46 = m_8_5 - t11 * m_8_3;
-    let t47 = t38 * (-(t16 * m_8_3) - t28 * t46);
-    let t48 = T::lit(1.0) / t40;
-    let t49 = T::lit(1.0) - (T::lit(1.0) + t39 * t48) * (t42 * t47) - t14 * m_8_3
-        - t32 * t46;
-    let t50 = t49.abs();
-    let t51 = t50 - T::singular_tolerance() * t50;
-    if !T::positive(t51) {
+    let t42 = m_8_5 - t11 * m_8_3;
+    let t43 = -(t13 * m_8_3) - t28 * t42;
+    let t44 = T::lit(1.0) / t37;
+    let t45 = -(t15 * m_8_3) - t30 * t42 - t35 * t34 * t43
+        - t36 * (t35 * t35) * t34 * t43 * t44 + T::lit(1.0);
+    let t46 = t45.abs();
+    let t47 = t46 - t46 * T::singular_tolerance();
+    if !T::positive(t47) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 8,
         });
     }
-    let t52 = t10 * f_3;
-    let t53 = f_6 - t20 * f_0 - (t22 * f_2 + m_6_3 * t52);
-    let t54 = f_5 - m_5_3 * t52;
-    let t55 = t27 * t54;
-    let t56 = f_4 * (m_6_4 * t23) + t26 * t55;
-    let t57 = t53 - t56;
-    let t58 = f_7 + t43 * t57 - f_4 * (t23 * m_7_4);
-    let t59 = (f_8 - t47 * (t57 + t35 * (t48 * t58)) - m_8_3 * t52 - t46 * t55)
-        * (T::lit(1.0) / t49);
-    let t60 = t48 * (t58 - t44 * t59);
-    let t61 = t38 * (t53 + t35 * t60 - t56 - t42 * t59);
-    let t62 = t27 * (t54 - t17 * t61 - t15 * t59);
+    let t48 = t19 * m_6_0 * f_0;
+    let t49 = t20 * m_6_2 * f_2;
+    let t50 = f_5 - t10 * m_5_3 * f_3;
+    let t51 = t10 * m_6_3 * f_3;
+    let t52 = t23 * m_6_4 * f_4;
+    let t53 = t27 * t50;
+    let t54 = t53 * t21;
+    let t55 = f_6 - t48 - t49 - t51 - t52 - t54;
+    let t56 = f_7 + t38 * t55 - t23 * m_7_4 * f_4;
+    let t57 = f_8 - t10 * m_8_3 * f_3 - t53 * t42 - t35 * t55 * t43
+        - t26 * t35 * t43 * t44 * t56;
+    let t58 = T::lit(1.0) / t45;
+    let t59 = t56 - t39 * t58 * t57;
+    let t60 = f_6 + t26 * t44 * t59 - t48 - t49 - t51 - t52 - t54 - t34 * t58 * t57;
+    let t61 = t50 - t14 * t35 * t60 - t16 * t58 * t57;
     Ok([
-        t19 * (f_0 - m_0_6 * t61),
+        t19 * (f_0 - m_0_6 * t35 * t60),
         f_1 / m_1_1,
-        t21 * (f_2 - m_2_6 * t61),
-        t10 * (f_3 - m_3_5 * t62 - m_3_6 * t61 - m_3_8 * t59),
-        t23 * (f_4 - m_4_6 * t61 - m_4_7 * t60),
-        t62,
-        t61,
-        t60,
-        t59,
+        t20 * (f_2 - m_2_6 * t35 * t60),
+        t10 * (f_3 - m_3_5 * t27 * t61 - m_3_6 * t35 * t60 - m_3_8 * t58 * t57),
+        t23 * (f_4 - m_4_6 * t35 * t60 - m_4_7 * t44 * t59),
+        t27 * t61,
+        t35 * t60,
+        t44 * t59,
+        t58 * t57,
     ])
 }
 /// The declared outputs at u̇ from `udot`. `Err` if a pivot of the elimination of M vanishes.
@@ -2464,1000 +2687,1114 @@ pub fn outputs<T: Real>(
         });
     }
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Ixz * t3;
-    let t5 = Izz - Ixz * t4;
-    let t6 = t5.abs();
-    if !T::positive(t6) {
+    let t4 = Izz - t3 * (Ixz * Ixz);
+    let t5 = t4.abs();
+    if !T::positive(t5) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t7 = T::lit(1.0) - teeter;
-    let t8 = T::lit(1.0) / I_beta;
-    let t9 = M_beta * M_beta;
-    let t10 = t8 * t9;
-    let t11 = T::lit(1.0) / m;
-    let t12 = i_s.sin();
-    let t13 = i_s.cos();
-    let t14 = t13 * t13;
-    let t15 = t14 * y_h;
-    let t16 = t3 * Nb;
-    let t17 = M_beta * Nb;
-    let t18 = t12 * z_h;
-    let t19 = t13 * x_h;
-    let t20 = t17 * (t18 + t19);
-    let t21 = -t19 - t18;
-    let t22 = t20 * t21;
-    let t23 = T::lit(1.0) / Iyy;
-    let t24 = t8 * M_beta;
-    let t25 = t7 * t23 * t24;
-    let t26 = -((t12 + t4 * t13) * (t24 * (t7 * y_h)));
-    let t27 = t4 * Nb;
-    let t28 = T::lit(1.0) / t5;
-    let t29 = -(y_h * (t12 * t17 + M_beta * t13 * t27)) * t28;
-    let t30 = T::lit(1.0) + t22 * t25
-        - t7 * (t11 * (t10 * Nb) * (t12 * t12 + t14) + t10 * (t15 * (y_h * t16)))
-        - t26 * t29;
-    let t31 = t30.abs();
-    if !T::positive(t31) {
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
+    let t8 = -teeter + T::lit(1.0);
+    let t9 = Nb * M_beta;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
+    let t11 = -(x_h * t6) - z_h * t7;
+    let t12 = T::lit(1.0) / I_beta;
+    let t13 = T::lit(1.0) / m;
+    let t14 = M_beta * M_beta;
+    let t15 = t13 * Nb * t12 * t14;
+    let t16 = t6 * t6;
+    let t17 = t3 * Ixz;
+    let t18 = t17 * Nb;
+    let t19 = -(t12 * M_beta * y_h * t7 * t8) - t17 * t12 * M_beta * y_h * t6 * t8;
+    let t20 = t3 * Nb;
+    let t21 = T::lit(1.0) / Iyy;
+    let t22 = t21 * t12 * M_beta * t8;
+    let t23 = T::lit(1.0) / t4;
+    let t24 = t23 * (-(t9 * y_h * t7) - t18 * M_beta * y_h * t6);
+    let t25 = t22 * t10 * t11 - t15 * (t7 * t7) * t8 - t15 * t16 * t8
+        - t20 * t12 * t14 * (y_h * y_h) * t16 * t8 - t24 * t19 + T::lit(1.0);
+    let t26 = t25.abs();
+    if !T::positive(t26) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t32 = T::lit(1.0) / t30;
-    let t33 = T::lit(1.0) / Omega;
-    let t34 = t33 * t33;
-    let t35 = M_beta * epsilon;
-    let t36 = t34 * (t8 * R);
-    let t37 = t35 * t36;
-    let t38 = t34 + t37;
-    let t39 = t7 * t8;
-    let t40 = epsilon * R;
-    let t41 = Omega * Omega;
-    let t42 = Nb * t41;
-    let t43 = t32 * (t23 * (t23 * (t42 * (t40 * (t9 * (t39 * (t22 * t38)))))));
-    let t44 = R * (Nb * t23);
-    let t45 = T::lit(1.0) + T::lit(0.5) * (t43 - t44 * (t35 * (t38 * t41)));
-    let t46 = t45.abs();
-    if !T::positive(t46) {
+    let t27 = T::lit(1.0) / Omega;
+    let t28 = t27 * t27;
+    let t29 = R * t28 * t12;
+    let t30 = t29 * epsilon * M_beta;
+    let t31 = t28 + t30;
+    let t32 = Omega * Omega;
+    let t33 = t21 * Nb * R;
+    let t34 = T::lit(1.0) / t25;
+    let t35 = t21 * t21 * Nb * R * t32 * t12 * epsilon * t14 * t8 * t10 * t11 * t31;
+    let t36 = T::lit(0.5) * (t35 * t34 - t33 * t32 * epsilon * M_beta * t31)
+        + T::lit(1.0);
+    let t37 = t36.abs();
+    if !T::positive(t37) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t47 = T::lit(1.0) / t45;
-    let t48 = t39 * (t9 * epsilon);
-    let t49 = t16 * R;
-    let t50 = (Nb * t12 + t13 * t27) * (t35 * R) * (t28 * T::lit(0.5));
-    let t51 = t49 * (t15 * (T::lit(0.5) * t48)) - t26 * t50;
-    let t52 = t13 * t38;
-    let t53 = t52 * (t13 * t41);
-    let t54 = t41 * (t12 * t38 + t4 * t52);
-    let t55 = t32 * (t16 * (t53 * (M_beta * y_h)) - t29 * t54);
-    let t56 = T::lit(1.0) + T::lit(0.5) * (t43 * (t55 * (t47 * t51)) - t49 * (t35 * t53))
-        - t50 * t54 - t51 * t55;
-    let t57 = t56.abs();
-    if !T::positive(t57) {
+    let t38 = t28 * t6 + t30 * t6;
+    let t39 = t20 * R;
+    let t40 = t32 * (t28 * t7 + t30 * t7) + t17 * t32 * t38;
+    let t41 = t23
+        * (T::lit(0.5)
+            * (Nb * R * epsilon * M_beta * t7 + t18 * R * epsilon * M_beta * t6));
+    let t42 = T::lit(0.5) * (t39 * t12 * epsilon * t14 * y_h * t16 * t8) - t41 * t19;
+    let t43 = t20 * t32 * M_beta * y_h * t6 * t38 - t24 * t40;
+    let t44 = T::lit(1.0) / t36;
+    let t45 = T::lit(0.5)
+        * (t35 * (t34 * t34) * t42 * t43 * t44 - t39 * t32 * epsilon * M_beta * t6 * t38)
+        - t41 * t40 - t34 * t42 * t43 + T::lit(1.0);
+    let t46 = t45.abs();
+    if !T::positive(t46) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
-    let t58 = T::lit(1.0) / R;
-    let t59 = I_beta * t58;
-    let t60 = t42 * t59;
-    let t61 = t8 * chord;
-    let t62 = R * R;
-    let t63 = rho * t62;
-    let t64 = t62 * t63;
-    let t65 = t61 * (a * t64);
-    let t66 = epsilon * epsilon;
-    let t67 = t65 * t66;
-    let t68 = y_h * p - x_h * q_2;
-    let t69 = t68 + w;
-    let t70 = z_h * q_2 - y_h * r;
-    let t71 = t70 + u_2;
-    let t72 = t13 * t69 - t12 * t71;
-    let t73 = t33 * t58;
-    let t74 = t33 * t65;
-    let t75 = epsilon * t74;
-    let t76 = a0_dot * t75;
-    let t77 = t12 * t69 + t13 * t71;
-    let t78 = t61 * a;
-    let t79 = R * t63;
-    let t80 = t33 * t79;
-    let t81 = t78 * t80;
-    let t82 = epsilon * t81;
-    let t83 = a1 * t82;
-    let t84 = t77 * t83;
-    let t85 = x_h * r - z_h * p;
-    let t86 = v + t85;
-    let t87 = t86 * b1;
-    let t88 = t66 * t81;
-    let t89 = t87 * t88;
-    let t90 = t77 * t77;
-    let t91 = t34 * t63;
-    let t92 = t78 * t91;
-    let t93 = K1 * t92;
-    let t94 = a0 * t93;
-    let t95 = t86 * t86;
-    let t96 = t82 * t87 + (t90 * t94 + t94 * t95);
-    let t97 = t77 * b1_dot;
-    let t98 = t79 * (t61 * (t34 * a));
-    let t99 = epsilon * t98;
-    let t100 = t77 * a1;
-    let t101 = t88 * t100;
-    let t102 = t86 * a1_dot;
-    let t103 = epsilon * t92;
-    let t104 = theta0 * t103;
-    let t105 = t97 * t99 + t101 + (t99 * t102 + (t95 * t104 + t90 * t104));
-    let t106 = t81 * B1s;
-    let t107 = t81 * A1s;
-    let t108 = t77 * t106 + t86 * t107;
-    let t109 = t77 * b1;
-    let t110 = t88 * K1;
-    let t111 = t108 + (t109 * t110 + t110 * (a1 * t86));
-    let t112 = t76 + t84 + (t89 - (t111 + (t96 + t105)));
-    let t113 = t81 * K1;
-    let t114 = a1 * t113;
-    let t115 = t109 * t113 + t86 * t114;
-    let t116 = t88 * B1s;
-    let t117 = t88 * A1s;
-    let t118 = t115 + (t77 * t116 + t86 * t117);
-    let t119 = t92 * theta0;
-    let t120 = t95 * t119 + t90 * t119;
-    let t121 = K1 * t103;
-    let t122 = a0 * t121;
-    let t123 = t90 * t122 + t95 * t122;
-    let t124 = t118 + (t120 + t123);
-    let t125 = epsilon * t66;
-    let t126 = t74 * t125;
-    let t127 = a0_dot * t126;
-    let t128 = t66 * t92;
-    let t129 = theta_t * t128;
-    let t130 = t90 + t95;
-    let t131 = q_2 * t98;
-    let t132 = t92 * theta_t;
-    let t133 = t13 * p + t12 * r;
-    let t134 = t77 * t133;
-    let t135 = t86 * t131 + t98 * t102
-        + (t95 * t132 + t98 * t134 + (t90 * t132 + t97 * t98));
-    let t136 = t66 * t98;
-    let t137 = t97 * t136 + t102 * t136;
-    let t138 = t65 * theta_t;
-    let t139 = t66 * t66;
-    let t140 = t65 * t139;
-    let t141 = theta_t * t140;
-    let t142 = t138 - t141;
-    let t143 = q_2 * t136;
-    let t144 = t65 * t125;
-    let t145 = theta0 * t144;
-    let t146 = a0 * t144;
-    let t147 = K1 * t146;
-    let t148 = t145 - t147;
-    let t149 = a0_dot * t74;
-    let t150 = t65 * theta0;
-    let t151 = t65 * K1;
-    let t152 = a0 * t151;
-    let t153 = t150 - t152;
-    let t154 = t149 - t153;
-    let t155 = T::lit(0.08333333333333333) * t127
-        - (T::lit(0.125)
-            * (t142 + (t135 + t137) - t129 * t130 - t134 * t136 - t86 * t143)
-            - T::lit(0.16666666666666666) * (t148 + t154));
-    let t156 = t58 * t58;
-    let t157 = t156 * t156;
-    let t158 = T::lit(1.0) / T::PI();
-    let t159 = Nb * (T::lit(1.0) / rho);
-    let t160 = t159 * (t59 * (t157 * t158));
-    let t161 = (-(T::lit(0.25) * (-t112 - t124)) - t155) * t160;
-    let t162 = t65 - t67;
-    let t163 = T::lit(0.25) * t162;
-    let t164 = t161 + t156 * (t33 * (I_beta * t157 * (t158 * t159 * (t72 * t163))));
-    let t165 = (T::lit(0.5) * (T::lit(0.0000000001) + t164 * t164).sqrt()).sqrt();
-    let t166 = t72 * t73 - t165;
-    let t167 = t160 * t163;
-    let t168 = t161 + t166 * t167;
-    let t169 = t130 * (t34 * t156);
-    let t170 = (t166 * t166 + t169).sqrt();
-    let t171 = (T::lit(0.5) * (t168 / t170) - t165)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t170 - t166 * t168 / (t170 * (t170 * t170))));
-    let t172 = t166 - t171;
-    let t173 = t161 + t167 * t172;
-    let t174 = (t169 + t172 * t172).sqrt();
-    let t175 = t165 + t171;
-    let t176 = (T::lit(0.5) * (t173 / t174) - t175)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t174 - t172 * t173 / (t174 * (t174 * t174))));
-    let t177 = t172 - t176;
-    let t178 = t161 + t167 * t177;
-    let t179 = (t169 + t177 * t177).sqrt();
-    let t180 = (T::lit(0.5) * (t178 / t179) - t175 - t176)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t179 - t177 * t178 / (t179 * (t179 * t179))));
-    let t181 = t177 - t180;
-    let t182 = t161 + t167 * t181;
-    let t183 = (t169 + t181 * t181).sqrt();
-    let t184 = t175 + (t176 + t180);
-    let t185 = (T::lit(0.5) * (t182 / t183) - t184)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t183 - t181 * t182 / (t183 * (t183 * t183))));
-    let t186 = t181 - t185;
-    let t187 = t161 + t167 * t186;
-    let t188 = (t169 + t186 * t186).sqrt();
-    let t189 = (T::lit(0.5) * (t187 / t188) - t184 - t185)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t188 - t186 * t187 / (t188 * (t188 * t188))));
-    let t190 = t186 - t189;
-    let t191 = t161 + t167 * t190;
-    let t192 = (t169 + t190 * t190).sqrt();
-    let t193 = t185 + t189;
-    let t194 = t184 + t193;
-    let t195 = (T::lit(0.5) * (t191 / t192) - t194)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t192 - t190 * t191 / (t192 * (t192 * t192))));
-    let t196 = t190 - t195;
-    let t197 = t161 + t167 * t196;
-    let t198 = (t169 + t196 * t196).sqrt();
-    let t199 = (T::lit(0.5) * (t197 / t198) - t194 - t195)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t198 - t196 * t197 / (t198 * (t198 * t198))));
-    let t200 = t196 - t199;
-    let t201 = t161 + t167 * t200;
-    let t202 = (t169 + t200 * t200).sqrt();
-    let t203 = t184 + (t193 + (t195 + t199));
-    let t204 = (T::lit(0.5) * (t201 / t202) - t203)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t202 - t200 * t201 / (t202 * (t202 * t202))));
-    let t205 = t200 - t204;
-    let t206 = t65 * t205;
-    let t207 = -(T::lit(0.25) * (t67 * t205 - t112 - t124 - t206)) - t155;
-    let t208 = theta.cos() * phi.cos();
-    let t209 = m * g;
-    let t210 = p * v - q_2 * u_2;
-    let t211 = b1 * t99;
-    let t212 = b1_dot * t211;
-    let t213 = a1 * t99;
-    let t214 = a1_dot * t213;
-    let t215 = a0 * a0;
-    let t216 = t81 * theta0;
-    let t217 = a0 * t98;
-    let t218 = a0_dot * t136;
-    let t219 = t113 * t215 - t110 * t215
-        - (a0 * t216 - t88 * (a0 * theta0) - (a0_dot * t217 + a0 * t218));
-    let t220 = t65 * a1;
-    let t221 = a1 * t98;
-    let t222 = a1 * t136;
-    let t223 = a1 * t131 - a1 * t143 + (a1_dot * t221 + a1_dot * t222);
-    let t224 = b1 * t98;
-    let t225 = b1 * t136;
-    let t226 = t133 * (t224 - t225) + (b1_dot * t224 + b1_dot * t225);
-    let t227 = a0_dot * T::lit(0.625);
-    let t228 = t75 * a1;
-    let t229 = t34 * t65;
-    let t230 = a0_dot * t229;
-    let t231 = t125 * t229;
-    let t232 = a0_dot * t231;
-    let t233 = a1 * a1;
-    let t234 = b1 * b1;
-    let t235 = a1 * t117 - t110 * t233 + (b1 * t116 - t110 * t234);
-    let t236 = t82 * B1s;
-    let t237 = a1 * t236;
-    let t238 = t99 * B1s;
-    let t239 = K1 * t99;
-    let t240 = b1 * t239;
-    let t241 = b1_dot * t238 - b1_dot * t240;
-    let t242 = b1 * t132 - b1 * t129;
-    let t243 = t205 * (t88 * theta_t);
-    let t244 = t82 * K1;
-    let t245 = a1 * t244;
-    let t246 = b1 * t114 - b1 * t245;
-    let t247 = t98 * theta0;
-    let t248 = t99 * theta_t;
-    let t249 = K1 * t98;
-    let t250 = a0 * t249;
-    let t251 = K1 * t136;
-    let t252 = t88 * t215 - (a0_dot * t247 - a0_dot * t248)
-        - (theta0 * t218 - a0_dot * t250 - (t251 * (a0_dot * a0) - t81 * t215));
-    let t253 = t67 * K1;
-    let t254 = t65 * B1s;
-    let t255 = t254 - b1 * t151;
-    let t256 = t81 * theta_t;
-    let t257 = t67 * a1;
-    let t258 = t77 * t256 - t257;
-    let t259 = epsilon * t65;
-    let t260 = K1 * t259;
-    let t261 = theta0 * t259 - a0 * t260;
-    let t262 = t127 - (t261 - (t138 + t147));
-    let t263 = b1 * t106 - t113 * t234;
-    let t264 = a1 * t81;
-    let t265 = b1 * t264 - t83 * b1;
-    let t266 = t75 * B1s;
-    let t267 = t75 * K1;
-    let t268 = b1 * t267;
-    let t269 = a1 * t132 - a1 * t129;
-    let t270 = t75 * theta0;
-    let t271 = a0 * t267;
-    let t272 = t75 * a0;
-    let t273 = a0 * t259;
-    let t274 = b1_dot * (t270 - t271)
-        + (t95 * t269
-            + (a0_dot * (t266 - t268)
-                + (t86 * (-t263 - t265)
-                    + (a1 * t262
-                        + (t77
-                            * (t246 + (t81 * t233 + (t86 * t242 + t243)) - a1 * t106
-                                - t252) + t205 * (b1 * t253 + t255 - t258 - t67 * B1s))))));
-    let t275 = theta0 * t126;
-    let t276 = K1 * t126;
-    let t277 = a0 * t276;
-    let t278 = t275 - t277;
-    let t279 = t74 * theta0;
-    let t280 = t74 * K1;
-    let t281 = t279 - a0 * t280;
-    let t282 = q_2 * t74;
-    let t283 = t65 * A1s;
-    let t284 = t282 - t283;
-    let t285 = t75 * theta_t;
-    let t286 = t285 - t281;
-    let t287 = b1 * t280;
-    let t288 = t74 * B1s;
-    let t289 = t287 - t288;
-    let t290 = t98 * theta_t;
-    let t291 = a0_dot * t290;
-    let t292 = theta_t * t259;
-    let t293 = t65 * a0;
-    let t294 = t74 * a0;
-    let t295 = T::lit(0.08333333333333333)
-        * (t77 * t291
-            + (a0_dot * t289
-                + (b1_dot * t286
-                    + (t133 * (t232 + t278 - t281)
-                        + a0 * (q_2 * t126 - t284 - A1s * t144)))) - a1 * t292
-            - b1 * t293 - a1_dot * t294);
-    let t296 = t98 * B1s;
-    let t297 = B1s * t136;
-    let t298 = t296 - t297;
-    let t299 = b1 * t249;
-    let t300 = b1 * t251;
-    let t301 = t299 - t300;
-    let t302 = b1_dot * t296 + b1_dot * t297 - (b1_dot * t299 + b1_dot * t300);
-    let t303 = t82 * A1s;
-    let t304 = t99 * A1s;
-    let t305 = b1 * t303 + a1_dot * t304;
-    let t306 = b1 * t117 - t88 * t234 - (a1 * t116 + t88 * t233);
-    let t307 = t82 * t234 + a1_dot * t211 + (b1_dot * t213 - t82 * t233);
-    let t308 = a1 * t239;
-    let t309 = a1_dot * t308;
-    let t310 = b1_dot * t304 + b1 * t236 - (t234 * t244 - a1_dot * t238)
-        - (a1_dot * t240 + a1 * t303 + (b1_dot * t308 - t233 * t244));
-    let t311 = t74 * theta_t;
-    let t312 = t74 * t139;
-    let t313 = theta_t * t312;
-    let t314 = a1 * t249;
-    let t315 = a1 * t251;
-    let t316 = t314 - t315;
-    let t317 = t98 * A1s;
-    let t318 = A1s * t136;
-    let t319 = t317 - t318;
-    let t320 = q_2 * t249;
-    let t321 = q_2 * t251;
-    let t322 = a1_dot * t299 + a1_dot * t300 + (b1_dot * t314 + b1_dot * t315)
-        - (q_2 * t296 - q_2 * t297 + (b1_dot * t317 + b1_dot * t318)
-            - (b1 * t320 - b1 * t321 - (a1_dot * t296 + a1_dot * t297)));
-    let t323 = t221 - t222;
-    let t324 = b1_dot * t221 + b1_dot * t222
-        + (b1 * t131 - b1 * t143 + (a1_dot * t224 + a1_dot * t225));
-    let t325 = a1 * t320 - a1 * t321 + (a1_dot * t314 + a1_dot * t315);
-    let t326 = q_2 * t317 - q_2 * t318 + (a1_dot * t317 + a1_dot * t318);
-    let t327 = a0 * t244;
-    let t328 = t77 * t327;
-    let t329 = t66 * t74;
-    let t330 = b1_dot * t329;
-    let t331 = a0 * t113;
-    let t332 = t77 * t216 - t77 * t331;
-    let t333 = t74 * t133 + t74 * b1_dot;
-    let t334 = t82 * theta0;
-    let t335 = t77 * t334;
-    let t336 = b1 * t119 - b1 * t104;
-    let t337 = t92 * B1s;
-    let t338 = t103 * B1s;
-    let t339 = a0 * t337 - a0 * t338;
-    let t340 = t99 * theta0;
-    let t341 = a0 * t239;
-    let t342 = a0_dot * t340 - a0_dot * t341;
-    let t343 = t61 * t80;
-    let t344 = t66 * delta;
-    let t345 = delta * t343 - t343 * t344;
-    let t346 = t81 * t125;
-    let t347 = a0 * t346;
-    let t348 = a0 * t256 - theta_t * t347;
-    let t349 = a1 * t107 - t113 * t233;
-    let t350 = a1 * t119 - a1 * t104;
-    let t351 = t92 * A1s;
-    let t352 = t103 * A1s;
-    let t353 = a0 * t351 - a0 * t352;
-    let t354 = t74 * a1;
-    let t355 = epsilon * t229;
-    let t356 = a0_dot * t355;
-    let t357 = T::lit(0.25)
-        * (t133 * t356
-            + (a0_dot * t354
-                + (a1 * t152
-                    + (t95 * (-t350 - t353)
-                        + (t86 * (t348 + t349)
-                            + (t205
-                                * (t333 + (t332 + (t328 + t330)) - t335 - t133 * t329)
-                                + t77 * (t86 * (-t336 - t339) + t342 - t345)))))));
-    let t358 = t141 + t145;
-    let t359 = a0 * t126;
-    let t360 = t98 * t125;
-    let t361 = a0_dot * t360;
-    let t362 = theta_t * t361;
-    let t363 = t313 * T::lit(0.020833333333333332);
-    let t364 = t77 * t86;
-    let t365 = a0 * t92;
-    let t366 = a0 * t103;
-    let t367 = a1 * t365 - a1 * t366 + (b1 * t94 - b1 * t122);
-    let t368 = a1 * t94 - a1 * t122 - (b1 * t365 - b1 * t366);
-    let t369 = a1 * t259;
-    let t370 = t75 * b1_dot;
-    let t371 = t66 * t229;
-    let t372 = a0_dot * t371;
-    let t373 = a1 * t329;
-    let t374 = t81 * a0;
-    let t375 = t86 * t374;
-    let t376 = t82 * a0;
-    let t377 = t86 * t376;
-    let t378 = a0 * t99;
-    let t379 = a0_dot * t378;
-    let t380 = T::lit(0.09375) * (t77 * (t133 * (t298 - t301) + t302))
-        + (t295
-            + (T::lit(0.125) * (b1 * t273 + (a1_dot * t272 + t274))
-                + (T::lit(0.1875) * (t86 * t235 + t77 * (t237 - t241))
-                    + (T::lit(0.16666666666666666)
-                        * (t133 * t230 + (b1_dot * (t230 - t232) + a1 * t150))
-                        + (t227 * t228
-                            + (T::lit(0.21875) * (t86 * t226)
-                                + (T::lit(0.375) * (t86 * t219 + t205 * t220)
-                                    + T::lit(0.15625) * (t86 * t223))))))))
-        - t86 * (T::lit(0.4375) * t212 + T::lit(0.3125) * t214)
-        - T::lit(0.0625)
-            * (b1_dot * t311
-                + (t133 * (t311 - t313)
-                    + (t77 * (t305 - t306 - t307 - t309) + t86 * t310)));
-    let t381 = t380
-        - T::lit(0.03125)
-            * (t86 * (t133 * (t316 - t319) + t322)
-                + t77 * (t325 + (t133 * t323 + t324) - t326)) - t357
-        - T::lit(0.041666666666666664)
-            * (B1s * t127
-                + (a1_dot * t359
-                    + (b1_dot * t278 + (b1 * (t146 - a0_dot * t276) + a1 * t358)))
-                - t77 * t362) - b1_dot * t363
-        - T::lit(0.5)
-            * (a0_dot * t373
-                + (b1_dot * (t356 - t372)
-                    + (t205 * (t369 - t370) + (t364 * t367 + t95 * t368))));
-    let t382 = t381 - T::lit(0.75) * (t205 * (t375 - t377) + t86 * t379);
-    let t383 = t12 * t60;
-    let t384 = t382 * t383;
-    let t385 = t13 * t60;
-    let t386 = t207 * t385;
-    let t387 = u_2 * u_2 + T::lit(0.01);
-    let t388 = rho * (v * v + (w * w + t387)).sqrt();
-    let t389 = (w + u_2 * alpha_ht - q_2 * x_ht) * t387.sqrt();
-    let t390 = S_ht * (rho * a_ht);
-    let t391 = t11 * t24;
-    let t392 = Izz * r - Ixz * p;
-    let t393 = I_beta * t42;
-    let t394 = t13 * t393;
-    let t395 = t8 * t34;
-    let t396 = K_beta * t395;
-    let t397 = t24 * t40;
-    let t398 = b1 * t396 + b1 * t397;
-    let t399 = t77 * t205;
-    let t400 = t335 + t77 * t218 - (t328 - t82 * t399);
-    let t401 = theta0 * t346;
-    let t402 = K1 * t346;
-    let t403 = a0 * t402;
-    let t404 = t77 * t401 - t77 * t403;
-    let t405 = t88 * t399;
-    let t406 = t86 * t347;
-    let t407 = K1 * t128;
-    let t408 = a1 * t407;
-    let t409 = A1s * t128;
-    let t410 = b1 * t128;
-    let t411 = t364 * t408 - (t364 * t409 + t364 * t410);
-    let t412 = t352 * t364;
-    let t413 = b1 * t103;
-    let t414 = t364 * t413;
-    let t415 = a0_dot * t99;
-    let t416 = t77 * t415;
-    let t417 = t77 * t361;
-    let t418 = a1 * t121;
-    let t419 = t364 * t418;
-    let t420 = a1 * t140;
-    let t421 = b1_dot * t312;
-    let t422 = b1 * t121;
-    let t423 = t90 * t338 - t90 * t422;
-    let t424 = B1s * t128;
-    let t425 = b1 * t407;
-    let t426 = t90 * t424 - t90 * t425;
-    let t427 = t139 * t256;
-    let t428 = t77 * t427;
-    let t429 = t82 * theta_t;
-    let t430 = t77 * t429;
-    let t431 = a1 * t103;
-    let t432 = t95 * t338 + t95 * t431 - (t90 * t431 + t95 * t422);
-    let t433 = a1 * t128;
-    let t434 = t95 * t424 + t95 * t433 - (t90 * t433 + t95 * t425);
-    let t435 = K1 * t140;
-    let t436 = B1s * t140;
-    let t437 = b1 * t435 + (t133 * t312 - t436);
-    let t438 = B1s * t259;
-    let t439 = b1 * t260 + (t75 * t133 - t438);
-    let t440 = t370 - t369;
-    let t441 = t33 * t397;
-    let t442 = q_2 * t441;
-    let t443 = t62 * (t8 * t33 * (t66 * m_blade));
-    let t444 = T::lit(0.25) * (t400 - t404 - t405)
-        - T::lit(0.125)
-            * (t417 + (t416 + (t330 - t257 + (t412 + t414 + (t406 + t411))))
-                - (t377 + t419))
-        - (T::lit(0.041666666666666664) * (t420 - t421)
-            + (q_2 * t443
-                + (t442
-                    + (a1_dot * t441
-                        + (T::lit(0.08333333333333333) * (t437 - t439 - t440)
-                            + (T::lit(0.0625) * (t432 - t434)
-                                + (T::lit(0.1875) * (t423 - t426)
-                                    + T::lit(0.16666666666666666) * (t428 - t430))))))));
-    let t445 = T::lit(0.5) * t398 - t444;
-    let t446 = -t384;
-    let t447 = t446 - t386;
-    let t448 = u_2 + q_2 * z_vf;
-    let t449 = S_vf * (rho * a_vf)
-        * ((v + r * x_vf - p * z_vf) * (T::lit(0.01) + t448 * t448).sqrt());
-    let t450 = sigma_t * a_t;
-    let t451 = R_t * R_t;
-    let t452 = u_2 + q_2 * z_t;
-    let t453 = w - q_2 * x_t;
-    let t454 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
-    let t455 = t454 * ((t452 * t452 + t453 * t453) * t454);
-    let t456 = theta_tr * (T::lit(0.5) * t455 + T::lit(0.3333333333333333));
-    let t457 = t454 * (p * z_t - v - r * x_t);
-    let t458 = t456 + T::lit(0.5) * t457;
-    let t459 = (T::lit(0.5)
-        * (T::lit(0.0000000001) + t450 * (t450 * (t458 * (T::lit(0.25) * t458)))).sqrt())
+    let t47 = theta.cos();
+    let t48 = theta.sin();
+    let t49 = phi.cos();
+    let t50 = T::lit(1.0) / R_t;
+    let t51 = T::lit(1.0) / Omega_t;
+    let t52 = t50 * t51 * (z_t * p - v - x_t * r);
+    let t53 = u_2 + z_t * q_2;
+    let t54 = w - x_t * q_2;
+    let t55 = t50 * t50 * (t51 * t51) * (t53 * t53 + t54 * t54);
+    let t56 = theta_tr * (T::lit(0.5) * t55 + T::lit(0.3333333333333333));
+    let t57 = T::lit(0.5) * t52 + t56;
+    let t58 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t57 * t57))
+            + T::lit(0.0000000001))
+            .sqrt())
         .sqrt();
-    let t460 = t457 - t459;
-    let t461 = t450 * (t456 + T::lit(0.5) * t460);
-    let t462 = (t455 + t460 * t460).sqrt();
-    let t463 = (T::lit(0.25) * (t461 / t462) - t459)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t462)
-            - T::lit(0.25) * (t460 * t461 / (t462 * (t462 * t462))));
-    let t464 = t459 + t463;
-    let t465 = t450 * (t456 - T::lit(0.5) * (t464 - t457));
-    let t466 = t460 - t463;
-    let t467 = (t455 + t466 * t466).sqrt();
-    let t468 = (T::lit(0.25) * (t465 / t467) - t464)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t467)
-            - T::lit(0.25) * (t465 * t466 / (t467 * (t467 * t467))));
-    let t469 = t464 + t468;
-    let t470 = t450 * (t456 - T::lit(0.5) * (t469 - t457));
-    let t471 = t466 - t468;
-    let t472 = (t455 + t471 * t471).sqrt();
-    let t473 = (T::lit(0.25) * (t470 / t472) - t469)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t472)
-            - T::lit(0.25) * (t470 * t471 / (t472 * (t472 * t472))));
-    let t474 = t469 + t473;
-    let t475 = t450 * (t456 - T::lit(0.5) * (t474 - t457));
-    let t476 = t471 - t473;
-    let t477 = (t455 + t476 * t476).sqrt();
-    let t478 = t464 + (t468 + t473);
-    let t479 = (T::lit(0.25) * (t475 / t477) - t478)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t477)
-            - T::lit(0.25) * (t475 * t476 / (t477 * (t477 * t477))));
-    let t480 = t474 + t479;
-    let t481 = t450 * (t456 - T::lit(0.5) * (t480 - t457));
-    let t482 = t476 - t479;
-    let t483 = (t455 + t482 * t482).sqrt();
-    let t484 = (T::lit(0.25) * (t481 / t483) - t478 - t479)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t483)
-            - T::lit(0.25) * (t481 * t482 / (t483 * (t483 * t483))));
-    let t485 = t480 + t484;
-    let t486 = t450 * (t456 - T::lit(0.5) * (t485 - t457));
-    let t487 = t482 - t484;
-    let t488 = (t455 + t487 * t487).sqrt();
-    let t489 = t479 + t484;
-    let t490 = (T::lit(0.25) * (t486 / t488) - t478 - t489)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t488)
-            - T::lit(0.25) * (t486 * t487 / (t488 * (t488 * t488))));
-    let t491 = t485 + t490;
-    let t492 = t450 * (t456 - T::lit(0.5) * (t491 - t457));
-    let t493 = t487 - t490;
-    let t494 = (t455 + t493 * t493).sqrt();
-    let t495 = t478 + (t489 + t490);
-    let t496 = (T::lit(0.25) * (t492 / t494) - t495)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t494)
-            - T::lit(0.25) * (t492 * t493 / (t494 * (t494 * t494))));
-    let t497 = t491 + t496;
-    let t498 = t450 * (t456 - T::lit(0.5) * (t497 - t457));
-    let t499 = t493 - t496;
-    let t500 = (t455 + t499 * t499).sqrt();
-    let t501 = t451 * (t451 * (rho * (Omega_t * (t450 * Omega_t))))
-        * (T::PI()
-            * (t456
-                - T::lit(0.5)
-                    * (t497
-                        + (T::lit(0.25) * (t498 / t500) - t495 - t496)
-                            / (T::lit(1.0) + T::lit(0.125) * (t450 / t500)
-                                - T::lit(0.25) * (t498 * t499 / (t500 * (t500 * t500))))
-                        - t457)));
-    let t502 = t65 * b1;
-    let t503 = t75 * b1;
-    let t504 = t86 * t327;
-    let t505 = t86 * t216 - t86 * t331;
-    let t506 = a1_dot * t329;
-    let t507 = t74 * a1_dot;
-    let t508 = t86 * t334;
-    let t509 = q_2 * t355;
-    let t510 = t74 * b1;
-    let t511 = q_2 * t229;
-    let t512 = q_2 + a1_dot;
-    let t513 = t86 * t256;
-    let t514 = t67 * b1;
-    let t515 = a1 * t151;
-    let t516 = t271 - t270;
-    let t517 = a1 * t267 - t75 * A1s;
-    let t518 = t90 * t242
-        + (a0_dot * t517
-            + (a1_dot * t516
-                + (t77 * (t265 - t349)
-                    + (b1 * t262
-                        + (t86
-                            * (t246 + (t252 + t77 * t269) - b1 * t107 - t81 * t234
-                                - t243)
-                            + t205
-                                * (t67 * A1s + (t513 + t514) - (t283 - t515)
-                                    - a1 * t253))))));
-    let t519 = q_2 * t280;
-    let t520 = t74 * A1s;
-    let t521 = t520 - a1 * t280;
-    let t522 = b1_dot + t133;
-    let t523 = b1 * t292
-        + (t86 * t291
-            + (q_2 * (t275 - t279)
-                + (t294 * t522
-                    + (a0_dot * (q_2 * t231 - t521)
-                        + (a0 * (B1s * t144 + t519 - t254 - q_2 * t276)
-                            + a1_dot * t286))))) - t133 * t359;
-    let t524 = t75 * a1_dot + b1 * t259;
-    let t525 = b1 * t329;
-    let t526 = t77 * t374;
-    let t527 = t77 * t376;
-    let t528 = T::lit(0.25)
-        * (a0_dot * (t509 - t510)
-            + (t90 * (t336 + t339)
-                + (t86 * (t342 - t345)
-                    + (t205 * (t282 + t507 + (t506 + (t504 + t505)) - q_2 * t329 - t508)
-                        + t77 * (t86 * (t350 + t353) - t263 - t348)))) - b1 * t152)
-        + (T::lit(0.1875) * (t77 * t235 + t86 * (t305 - t309))
-            + (a1_dot * t363
-                + (T::lit(0.21875) * (t77 * t223)
-                    + (t227 * t503
-                        + (T::lit(0.09375) * (t86 * (t325 - t326))
-                            + T::lit(0.375) * (t77 * t219 + t205 * t502))))));
-    let t529 = T::lit(0.125) * (b1_dot * t272 + t518 - a1 * t273)
-        + (T::lit(0.0625)
-            * (t311 * t512 + (t86 * (t241 + t307 - t306 - t237) + t77 * t310)
-                - q_2 * t313)
-            + (T::lit(0.16666666666666666)
-                * (a1_dot * (t232 - t230) + b1 * t150 - a0_dot * t511)
-                + (T::lit(0.15625) * (t77 * t226) + t528)))
-        - t77 * (t212 * T::lit(0.3125) + T::lit(0.4375) * t214)
-        - T::lit(0.08333333333333333) * (t523 - a1 * t293)
-        - T::lit(0.03125)
-            * (t86 * (t302 + (t324 + t133 * (t298 + t323 - t301)))
-                + t77 * (t133 * (t319 - t316) - t322));
-    let t530 = t529
-        - T::lit(0.041666666666666664)
-            * (b1_dot * t359
-                + (t86 * t362
-                    + (b1 * t358
-                        + (a1_dot * (t277 - t275) + a0_dot * (a1 * t276 - A1s * t126))))
-                - a1 * t146)
-        - T::lit(0.5)
-            * (a0_dot * t525
-                + (a1_dot * (t372 - t356) + (t205 * t524 + (t364 * t368 + t90 * t367))))
-        - T::lit(0.75) * (t205 * (t526 - t527) + t77 * t379);
-    let t531 = t60 * t530;
-    let t532 = epsilon * t139 * T::lit(0.025);
-    let t533 = a0_dot * a0_dot;
-    let t534 = t128 * t234;
-    let t535 = t92 * t234;
-    let t536 = t128 * t233;
-    let t537 = t92 * t233;
-    let t538 = b1 * t351 - b1 * t409 + (a1 * t337 - a1 * t424);
-    let t539 = A1s * t312;
-    let t540 = K1 * t312;
-    let t541 = a1 * t540;
-    let t542 = t139 * t290;
-    let t543 = B1s * t312 - b1 * t540;
-    let t544 = t233 + t234;
-    let t545 = t139 * t229;
-    let t546 = a1_dot * a1_dot + b1_dot * b1_dot;
-    let t547 = A1s * t140;
-    let t548 = B1s * t346;
-    let t549 = K1 * t360;
-    let t550 = t331 - (t429 - t427);
-    let t551 = t247 - t250;
-    let t552 = t248 - t551;
-    let t553 = theta0 * t360;
-    let t554 = a0 * t360;
-    let t555 = t553 - a0 * t549;
-    let t556 = A1s * t346;
-    let t557 = A1s * t259;
-    let t558 = a1_dot * t517
-        + (t86
-            * (a1 * t347
-                + (q_2 * (t553 - t247)
-                    + (a0_dot * (t314 - t317)
-                        + (a1_dot * t552
-                            + (a0 * (t106 + t320 - t548 - q_2 * t549)
-                                + b1 * (-t361 - t550))))) - b1_dot * t554)
-            + t77
-                * (b1 * t347
-                    + (a1_dot * t554
-                        + (a0_dot * (t299 - t296)
-                            + (a0 * (t556 - t107)
-                                + (b1_dot * t552
-                                    + (a1 * (t361 + t550) + t133 * (t555 - t551))))))));
-    let t559 = q_2 * t360;
-    let t560 = q_2 * t75;
-    let t561 = b1 * t560
-        + (a1_dot * t509
-            + (t259 * t544
-                + (a0_dot * t516
-                    + (t355 * (t546 + b1_dot * t133)
-                        + (t77
-                            * (a0_dot * t221
-                                + (b1 * t374 + (a0 * (t131 - t559) + a1_dot * t217)))
-                            + (t205 * (t127 + t148 - t153)
-                                + t86
-                                    * (t133 * (t554 - t217) + a1 * t374 - a0_dot * t224
-                                        - b1_dot * t217)))))));
-    let t562 = q_2 * q_2 + t133 * t133;
-    let t563 = b1 * t408;
-    let t564 = a1 * t93;
-    let t565 = b1 * t564;
-    let t566 = a1_dot * (t86 * t290 - t521)
-        + (t133 * (t287 + t543 - t288)
-            + (t229 * (t546 + t562)
-                + (t77
-                    * (t86
-                        * (b1 * (t337 - t424)
-                            + (t407 * (t234 - t233)
-                                + (t93 * (t233 - t234) + a1 * (t409 - t351)))) + t290 * t522
-                        - t133 * t542)
-                    + q_2 * (t539 + t86 * (t290 - t542) - t520 - t541))));
-    let t567 = a1 * t92;
-    let t568 = t334 - t401;
-    let t569 = t341 - t340;
-    let t570 = t61 * t91;
-    let t571 = t92 * t215 - t128 * t215 - (delta * t570 - t344 * t570);
-    let t572 = t95 * t571
-        + (t90 * t571
-            + (a1_dot * (t511 + (t510 + t86 * t569))
-                + (t77 * (a1 * (t568 - t327) + b1_dot * t569)
-                    + (a0_dot
-                        * (t285 + (t86 * (t308 - t304) + t77 * (t240 - t238)) - t281)
-                        + (t205 * (t118 + t142 - t111)
-                            + b1
-                                * (t282 + t86 * (t327 + t77 * (t433 - t567) - t568)))))));
-    let t573 = a1 * t312;
-    let t574 = q_2 * t312;
-    let t575 = b1 * t574
-        + (b1_dot * (t133 * t545 + (t77 * t555 + t573))
-            + (a0_dot
-                * (a0 * t540
-                    + (t86 * (A1s * t360 - a1 * t549) + t77 * (B1s * t360 - b1 * t549))
-                    - theta0 * t312) + a1_dot * (t86 * t555 + q_2 * t545 - b1 * t312)))
-        - t133 * t573 - t533 * t545;
-    let t576 = t205 * t205;
-    let t577 = T::lit(0.16666666666666666) * (t561 - t133 * t228)
-        + (T::lit(0.08333333333333333)
-            * (a1 * t438 + (b1_dot * (t268 - t266) + t558) - b1 * t557)
-            + (T::lit(0.020833333333333332)
-                * (b1 * t547
-                    + (t545 * t546
-                        + (t140 * t544
-                            + (a1_dot * (t539 - t541 - t86 * t542)
-                                + b1_dot * (t543 - t77 * t542)))) - a1 * t436)
-                + (T::lit(0.03125)
-                    * (t95 * (t536 - t538 - t537) + t90 * (t534 + t538 - t535))
-                    + (T::lit(0.09375) * (t95 * (t534 - t535) + t90 * (t536 - t537))
-                        + (T::lit(0.3333333333333333)
-                            * (t355 * t533 + (t149 * t205 + a1_dot * t503)
-                                - b1_dot * t228)
-                            + (a0_dot * (t311 * t532 + t311 * T::lit(0.1))
-                                + T::lit(0.20833333333333334) * (t403 * (t87 - t100))))))))
-        - T::lit(0.0625)
-            * (b1_dot * t289
-                + (t90 * (t565 - t563)
-                    + (t95 * (t563 - t565) + (t65 * t544 + (a1 * (t254 + t519) + t566))))
-                - t545 * t562 - b1 * t283);
-    let t578 = t577
-        - T::lit(0.125)
-            * (t229 * t533
-                + (t371 * t546
-                    + (t67 * t544
-                        + (b1_dot * (t133 * t229 - t354)
-                            + ((t139 - T::lit(1.0)) * (delta * (t61 * t64)) + t572))))
-                - t133 * t354) - T::lit(0.041666666666666664) * t575
+    let t59 = t52 - t58;
+    let t60 = T::lit(0.5) * t59 + t56;
+    let t61 = (t55 + t59 * t59).sqrt();
+    let t62 = sigma_t * a_t;
+    let t63 = (T::lit(0.25) * (t62 * t60 / t61) - t58)
+        / (T::lit(0.125) * (t62 / t61)
+            - T::lit(0.25) * (t62 * t59 * t60 / (t61 * (t61 * t61))) + T::lit(1.0));
+    let t64 = t59 - t63;
+    let t65 = t58 + t63;
+    let t66 = t56 - T::lit(0.5) * (t65 - t52);
+    let t67 = (t55 + t64 * t64).sqrt();
+    let t68 = (T::lit(0.25) * (t62 * t66 / t67) - t58 - t63)
+        / (T::lit(0.125) * (t62 / t67)
+            - T::lit(0.25) * (t62 * t64 * t66 / (t67 * (t67 * t67))) + T::lit(1.0));
+    let t69 = t64 - t68;
+    let t70 = t65 + t68;
+    let t71 = t56 - T::lit(0.5) * (t70 - t52);
+    let t72 = (t55 + t69 * t69).sqrt();
+    let t73 = (T::lit(0.25) * (t62 * t71 / t72) - t58 - t63 - t68)
+        / (T::lit(0.125) * (t62 / t72)
+            - T::lit(0.25) * (t62 * t69 * t71 / (t72 * (t72 * t72))) + T::lit(1.0));
+    let t74 = t69 - t73;
+    let t75 = t70 + t73;
+    let t76 = t56 - T::lit(0.5) * (t75 - t52);
+    let t77 = (t55 + t74 * t74).sqrt();
+    let t78 = (T::lit(0.25) * (t62 * t76 / t77) - t58 - t63 - t68 - t73)
+        / (T::lit(0.125) * (t62 / t77)
+            - T::lit(0.25) * (t62 * t74 * t76 / (t77 * (t77 * t77))) + T::lit(1.0));
+    let t79 = t74 - t78;
+    let t80 = t75 + t78;
+    let t81 = t56 - T::lit(0.5) * (t80 - t52);
+    let t82 = (t55 + t79 * t79).sqrt();
+    let t83 = (T::lit(0.25) * (t62 * t81 / t82) - t58 - t63 - t68 - t73 - t78)
+        / (T::lit(0.125) * (t62 / t82)
+            - T::lit(0.25) * (t62 * t79 * t81 / (t82 * (t82 * t82))) + T::lit(1.0));
+    let t84 = t79 - t83;
+    let t85 = t80 + t83;
+    let t86 = t56 - T::lit(0.5) * (t85 - t52);
+    let t87 = (t55 + t84 * t84).sqrt();
+    let t88 = (T::lit(0.25) * (t62 * t86 / t87) - t58 - t63 - t68 - t73 - t78 - t83)
+        / (T::lit(0.125) * (t62 / t87)
+            - T::lit(0.25) * (t62 * t84 * t86 / (t87 * (t87 * t87))) + T::lit(1.0));
+    let t89 = t84 - t88;
+    let t90 = t85 + t88;
+    let t91 = t56 - T::lit(0.5) * (t90 - t52);
+    let t92 = (t55 + t89 * t89).sqrt();
+    let t93 = (T::lit(0.25) * (t62 * t91 / t92) - t58 - t63 - t68 - t73 - t78 - t83
+        - t88)
+        / (T::lit(0.125) * (t62 / t92)
+            - T::lit(0.25) * (t62 * t89 * t91 / (t92 * (t92 * t92))) + T::lit(1.0));
+    let t94 = t89 - t93;
+    let t95 = t90 + t93;
+    let t96 = t56 - T::lit(0.5) * (t95 - t52);
+    let t97 = (t55 + t94 * t94).sqrt();
+    let t98 = t95
+        + (T::lit(0.25) * (t62 * t96 / t97) - t58 - t63 - t68 - t73 - t78 - t83 - t88
+            - t93)
+            / (T::lit(0.125) * (t62 / t97)
+                - T::lit(0.25) * (t62 * t94 * t96 / (t97 * (t97 * t97))) + T::lit(1.0));
+    let t99 = t56 - T::lit(0.5) * (t98 - t52);
+    let t100 = u_2 * u_2;
+    let t101 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t102 = u_2 + z_vf * q_2;
+    let t103 = v + x_vf * r - z_vf * p;
+    let t104 = R_t * R_t;
+    let t105 = rho * (t104 * t104) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t106 = R * R;
+    let t107 = rho * (t106 * t106);
+    let t108 = t107 * a * chord * t12;
+    let t109 = m * g;
+    let t110 = (t100 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t111 = (t100 + T::lit(0.01)).sqrt();
+    let t112 = rho * S_ht * a_ht;
+    let t113 = (t102 * t102 + T::lit(0.01)).sqrt();
+    let t114 = rho * S_vf * a_vf;
+    let t115 = z_h * q_2 - y_h * r;
+    let t116 = x_h * r;
+    let t117 = z_h * p;
+    let t118 = t116 - t117;
+    let t119 = y_h * p - x_h * q_2;
+    let t120 = v + t116 - t117;
+    let t121 = w * q_2 - v * r;
+    let t122 = v * p - u_2 * q_2;
+    let t123 = Ixx * p - Ixz * r;
+    let t124 = Izz * r - Ixz * p;
+    let t125 = p * t6 + r * t7;
+    let t126 = t6 * t115 + t7 * t119 + u_2 * t6 + w * t7;
+    let t127 = t6 * t119 + w * t6 - t7 * t115 - u_2 * t7;
+    let t128 = T::lit(1.0) / R;
+    let t129 = t128 * t27;
+    let t130 = rho * (R * t106);
+    let t131 = t130 * t27;
+    let t132 = t131 * a * chord * t12;
+    let t133 = t132 * epsilon;
+    let t134 = t133 * theta0;
+    let t135 = t134 * t126;
+    let t136 = R * t27 * t12 * epsilon * M_beta;
+    let t137 = t136 * q_2;
+    let t138 = t136 * t125;
+    let t139 = t107 * t27 * a * chord * t12;
+    let t140 = t139 * q_2;
+    let t141 = t139 * t125;
+    let t142 = t108 * B1s;
+    let t143 = t108 * A1s;
+    let t144 = t108 * theta_t;
+    let t145 = t108 * theta0;
+    let t146 = t128 * t128;
+    let t147 = t120 * t120;
+    let t148 = t146 * t28;
+    let t149 = rho * t106 * t28;
+    let t150 = t149 * a * chord * t12;
+    let t151 = t150 * B1s;
+    let t152 = t150 * A1s;
+    let t153 = t150 * theta_t;
+    let t154 = t153 * t147;
+    let t155 = t150 * theta0;
+    let t156 = t155 * t147;
+    let t157 = t130 * t28 * a * chord * t12;
+    let t158 = t157 * t125 * t126;
+    let t159 = t132 * B1s;
+    let t160 = t159 * t126;
+    let t161 = t132 * theta_t;
+    let t162 = t161 * t126;
+    let t163 = t132 * theta0;
+    let t164 = t163 * t126;
+    let t165 = t126 * t126;
+    let t166 = t153 * t165;
+    let t167 = t155 * t165;
+    let t168 = t139 * epsilon;
+    let t169 = t168 * q_2;
+    let t170 = t168 * t125;
+    let t171 = t108 * epsilon;
+    let t172 = t171 * B1s;
+    let t173 = t171 * A1s;
+    let t174 = t171 * theta_t;
+    let t175 = t171 * theta0;
+    let t176 = t150 * epsilon;
+    let t177 = t176 * B1s;
+    let t178 = t177 * t147;
+    let t179 = t176 * A1s;
+    let t180 = t179 * t147;
+    let t181 = t176 * theta_t;
+    let t182 = t176 * theta0;
+    let t183 = t182 * t147;
+    let t184 = t157 * epsilon;
+    let t185 = t133 * B1s;
+    let t186 = t133 * theta_t;
+    let t187 = t186 * t126;
+    let t188 = t177 * t165;
+    let t189 = t179 * t165;
+    let t190 = t182 * t165;
+    let t191 = epsilon * epsilon;
+    let t192 = t150 * t191;
+    let t193 = t192 * B1s;
+    let t194 = t193 * t147;
+    let t195 = t192 * A1s;
+    let t196 = t195 * t147;
+    let t197 = t192 * theta0;
+    let t198 = t193 * t165;
+    let t199 = t195 * t165;
+    let t200 = epsilon * t191;
+    let t201 = t150 * t200 * theta_t;
+    let t202 = t157 * t200;
+    let t203 = t132 * t200;
+    let t204 = t203 * B1s;
+    let t205 = t203 * theta0;
+    let t206 = t205 * t126;
+    let t207 = t191 * t191;
+    let t208 = t139 * t207;
+    let t209 = t208 * q_2;
+    let t210 = t208 * t125;
+    let t211 = t108 * t207;
+    let t212 = t211 * B1s;
+    let t213 = t211 * A1s;
+    let t214 = t132 * t207 * theta_t;
+    let t215 = t214 * t126;
+    let t216 = epsilon * t207;
+    let t217 = t28 * t12;
+    let t218 = t217 * K_beta;
+    let t219 = t218 * b1;
+    let t220 = t218 * a1;
+    let t221 = R * t12 * epsilon * M_beta;
+    let t222 = t221 * b1;
+    let t223 = t221 * a1;
+    let t224 = t139 * a0_dot;
+    let t225 = t108 * K1;
+    let t226 = t225 * a0;
+    let t227 = t225 * b1;
+    let t228 = t225 * a1;
+    let t229 = t150 * K1;
+    let t230 = t229 * a0;
+    let t231 = t230 * t165;
+    let t232 = t229 * b1;
+    let t233 = t229 * a1;
+    let t234 = t168 * a0_dot;
+    let t235 = t171 * K1;
+    let t236 = t235 * a0;
+    let t237 = t235 * b1;
+    let t238 = t235 * a1;
+    let t239 = t176 * K1;
+    let t240 = t239 * a0;
+    let t241 = t240 * t165;
+    let t242 = t239 * b1;
+    let t243 = t242 * t165;
+    let t244 = t239 * a1;
+    let t245 = t244 * t165;
+    let t246 = t139 * t191;
+    let t247 = t192 * K1;
+    let t248 = t247 * a0;
+    let t249 = t247 * b1;
+    let t250 = t249 * t165;
+    let t251 = t247 * a1;
+    let t252 = t251 * t165;
+    let t253 = t211 * K1;
+    let t254 = t253 * b1;
+    let t255 = t253 * a1;
+    let t256 = t150 * b1;
+    let t257 = t150 * a1;
+    let t258 = t157 * a0_dot;
+    let t259 = t132 * a0;
+    let t260 = t259 * t126;
+    let t261 = t230 * t147;
+    let t262 = t132 * K1;
+    let t263 = t262 * a0;
+    let t264 = t263 * t126;
+    let t265 = t262 * b1 * t126;
+    let t266 = t176 * b1;
+    let t267 = t266 * t147;
+    let t268 = t176 * a1;
+    let t269 = t268 * t147;
+    let t270 = t184 * a0_dot;
+    let t271 = t270 * t126;
+    let t272 = t133 * a0;
+    let t273 = t272 * t126;
+    let t274 = t133 * a1;
+    let t275 = t274 * t126;
+    let t276 = t266 * t165;
+    let t277 = t268 * t165;
+    let t278 = t240 * t147;
+    let t279 = t242 * t147;
+    let t280 = t244 * t147;
+    let t281 = t133 * K1;
+    let t282 = t281 * a0;
+    let t283 = t282 * t126;
+    let t284 = t192 * b1;
+    let t285 = t284 * t147;
+    let t286 = t192 * a1;
+    let t287 = t286 * t147;
+    let t288 = t157 * t191;
+    let t289 = t288 * a0_dot;
+    let t290 = t284 * t165;
+    let t291 = t286 * t165;
+    let t292 = t249 * t147;
+    let t293 = t251 * t147;
+    let t294 = t202 * a0_dot;
+    let t295 = t294 * t126;
+    let t296 = t203 * a0;
+    let t297 = t296 * t126;
+    let t298 = t203 * K1;
+    let t299 = t298 * a0;
+    let t300 = t299 * t126;
+    let t301 = t157 * b1_dot * t126;
+    let t302 = t184 * b1_dot * t126;
+    let t303 = t288 * b1_dot * t126;
+    let t304 = t132 * t191;
+    let t305 = t304 * a1 * t126;
+    let t306 = t133 * A1s;
+    let t307 = t157 * q_2;
+    let t308 = t307 * t120;
+    let t309 = t132 * A1s;
+    let t310 = t309 * t120;
+    let t311 = t202 * q_2;
+    let t312 = t203 * A1s;
+    let t313 = t262 * a1;
+    let t314 = t313 * t120;
+    let t315 = t133 * b1 * t120;
+    let t316 = t281 * a1;
+    let t317 = t304 * b1 * t120;
+    let t318 = t157 * a1_dot * t120;
+    let t319 = t184 * a1_dot * t120;
+    let t320 = t288 * a1_dot * t120;
+    let t321 = t108 * b1;
+    let t322 = t171 * b1;
+    let t323 = t108 * t191;
+    let t324 = t323 * b1;
+    let t325 = t211 * b1;
+    let t326 = t139 * a1_dot;
+    let t327 = t168 * a1_dot;
+    let t328 = t246 * a1_dot;
+    let t329 = t208 * a1_dot;
+    let t330 = t161 * t120;
+    let t331 = t163 * t120;
+    let t332 = t186 * t120;
+    let t333 = t134 * t120;
+    let t334 = t193 * t120 * t126;
+    let t335 = t205 * t120;
+    let t336 = t214 * t120;
+    let t337 = t268 * t120 * t126;
+    let t338 = t286 * t120 * t126;
+    let t339 = t242 * t120 * t126;
+    let t340 = t263 * t120;
+    let t341 = t270 * t120;
+    let t342 = t282 * t120;
+    let t343 = t249 * t120 * t126;
+    let t344 = t294 * t120;
+    let t345 = t299 * t120;
+    let t346 = t139 * b1_dot;
+    let t347 = t168 * b1_dot;
+    let t348 = t246 * b1_dot;
+    let t349 = t208 * b1_dot;
+    let t350 = t108 * a1;
+    let t351 = t171 * a1;
+    let t352 = t323 * a1;
+    let t353 = t211 * a1;
+    let t354 = t179 * t120 * t126;
+    let t355 = t195 * t120 * t126;
+    let t356 = t266 * t120 * t126;
+    let t357 = t284 * t120 * t126;
+    let t358 = t244 * t120 * t126;
+    let t359 = t259 * t120;
+    let t360 = t272 * t120;
+    let t361 = t251 * t120 * t126;
+    let t362 = t296 * t120;
+    let t363 = t192 * theta_t;
+    let t364 = t304 * B1s;
+    let t365 = t364 * t126;
+    let t366 = t108 * t200;
+    let t367 = t366 * theta0;
+    let t368 = t211 * theta_t;
+    let t369 = t304 * K1;
+    let t370 = t369 * b1 * t126;
+    let t371 = t139 * t200;
+    let t372 = t371 * a0_dot;
+    let t373 = t366 * K1 * a0;
+    let t374 = t288 * q_2;
+    let t375 = t304 * A1s;
+    let t376 = t375 * t120;
+    let t377 = t369 * a1 * t120;
+    let t378 = t139 * theta_t;
+    let t379 = t139 * theta0;
+    let t380 = t157 * B1s;
+    let t381 = t157 * A1s;
+    let t382 = t381 * q_2;
+    let t383 = t131 * chord * t12;
+    let t384 = t383 * delta;
+    let t385 = t288 * B1s;
+    let t386 = t288 * A1s;
+    let t387 = t386 * q_2;
+    let t388 = t383 * t191 * delta;
+    let t389 = t371 * theta0;
+    let t390 = t208 * theta_t;
+    let t391 = t380 * b1_dot;
+    let t392 = t168 * theta_t;
+    let t393 = t168 * theta0;
+    let t394 = t184 * B1s;
+    let t395 = t394 * b1_dot;
+    let t396 = t385 * b1_dot;
+    let t397 = t307 * b1;
+    let t398 = t157 * K1;
+    let t399 = t398 * b1;
+    let t400 = t306 * b1;
+    let t401 = t374 * b1;
+    let t402 = t375 * b1;
+    let t403 = t288 * K1;
+    let t404 = t403 * b1;
+    let t405 = t399 * b1_dot;
+    let t406 = t184 * K1;
+    let t407 = t406 * b1;
+    let t408 = t407 * b1_dot;
+    let t409 = t404 * b1_dot;
+    let t410 = b1 * b1;
+    let t411 = t133 * t410;
+    let t412 = t304 * t410;
+    let t413 = t381 * a1_dot;
+    let t414 = t184 * A1s;
+    let t415 = t414 * a1_dot;
+    let t416 = t386 * a1_dot;
+    let t417 = t157 * b1;
+    let t418 = t417 * a1_dot;
+    let t419 = t184 * b1;
+    let t420 = t419 * a1_dot;
+    let t421 = t288 * b1;
+    let t422 = t421 * a1_dot;
+    let t423 = t153 * a1;
+    let t424 = t155 * a1;
+    let t425 = t157 * a1;
+    let t426 = t398 * q_2;
+    let t427 = t426 * a1;
+    let t428 = t182 * a1;
+    let t429 = t185 * a1;
+    let t430 = t363 * a1;
+    let t431 = t288 * a1;
+    let t432 = t364 * a1;
+    let t433 = t403 * q_2;
+    let t434 = t433 * a1;
+    let t435 = t425 * b1_dot;
+    let t436 = t184 * a1;
+    let t437 = t436 * b1_dot;
+    let t438 = t431 * b1_dot;
+    let t439 = t313 * b1;
+    let t440 = t316 * b1;
+    let t441 = t398 * a1;
+    let t442 = t441 * a1_dot;
+    let t443 = t406 * a1;
+    let t444 = t443 * a1_dot;
+    let t445 = t403 * a1;
+    let t446 = t445 * a1_dot;
+    let t447 = a1 * a1;
+    let t448 = t133 * t447;
+    let t449 = t304 * t447;
+    let t450 = t107 * t28 * a * chord * t12;
+    let t451 = t450 * a0_dot;
+    let t452 = t139 * B1s;
+    let t453 = t157 * theta_t;
+    let t454 = t453 * a0_dot;
+    let t455 = t157 * theta0;
+    let t456 = t455 * a0_dot;
+    let t457 = t450 * epsilon;
+    let t458 = t457 * a0_dot;
+    let t459 = t168 * B1s;
+    let t460 = t184 * theta_t;
+    let t461 = t460 * a0_dot;
+    let t462 = t184 * theta0;
+    let t463 = t462 * a0_dot;
+    let t464 = t288 * theta0 * a0_dot;
+    let t465 = t450 * t200;
+    let t466 = t465 * a0_dot;
+    let t467 = t202 * theta_t * a0_dot;
+    let t468 = t450 * t191;
+    let t469 = t468 * a0_dot;
+    let t470 = t139 * K1;
+    let t471 = t470 * b1;
+    let t472 = t168 * K1;
+    let t473 = t472 * b1;
+    let t474 = t371 * K1;
+    let t475 = t139 * a1;
+    let t476 = t168 * a1;
+    let t477 = t246 * a1;
+    let t478 = t152 * a0;
+    let t479 = t470 * a0;
+    let t480 = t179 * a0;
+    let t481 = t474 * a0;
+    let t482 = t472 * a0;
+    let t483 = t108 * a0;
+    let t484 = t150 * a0;
+    let t485 = t484 * b1;
+    let t486 = t171 * a0;
+    let t487 = t176 * a0;
+    let t488 = t487 * b1;
+    let t489 = t366 * a0;
+    let t490 = t139 * a0;
+    let t491 = t168 * a0;
+    let t492 = t371 * a0;
+    let t493 = t230 * a1;
+    let t494 = t240 * a1;
+    let t495 = t398 * a0;
+    let t496 = t495 * a0_dot;
+    let t497 = t406 * a0;
+    let t498 = t497 * a0_dot;
+    let t499 = t403 * a0 * a0_dot;
+    let t500 = a0 * a0;
+    let t501 = t132 * t500;
+    let t502 = t304 * t500;
+    let t503 = t380 * q_2;
+    let t504 = t385 * q_2;
+    let t505 = t381 * b1_dot;
+    let t506 = t414 * b1_dot;
+    let t507 = t386 * b1_dot;
+    let t508 = t159 * b1;
+    let t509 = t153 * b1;
+    let t510 = t155 * b1;
+    let t511 = t426 * b1;
+    let t512 = t185 * b1;
+    let t513 = t182 * b1;
+    let t514 = t364 * b1;
+    let t515 = t363 * b1;
+    let t516 = t433 * b1;
+    let t517 = t417 * b1_dot;
+    let t518 = t419 * b1_dot;
+    let t519 = t421 * b1_dot;
+    let t520 = t262 * t410;
+    let t521 = t281 * t410;
+    let t522 = t369 * t410;
+    let t523 = t380 * a1_dot;
+    let t524 = t394 * a1_dot;
+    let t525 = t385 * a1_dot;
+    let t526 = t399 * a1_dot;
+    let t527 = t407 * a1_dot;
+    let t528 = t404 * a1_dot;
+    let t529 = t307 * a1;
+    let t530 = t309 * a1;
+    let t531 = t306 * a1;
+    let t532 = t374 * a1;
+    let t533 = t375 * a1;
+    let t534 = t441 * b1_dot;
+    let t535 = t443 * b1_dot;
+    let t536 = t445 * b1_dot;
+    let t537 = t132 * a1;
+    let t538 = t537 * b1;
+    let t539 = t274 * b1;
+    let t540 = t425 * a1_dot;
+    let t541 = t436 * a1_dot;
+    let t542 = t431 * a1_dot;
+    let t543 = t262 * t447;
+    let t544 = t281 * t447;
+    let t545 = t369 * t447;
+    let t546 = t161 * a0;
+    let t547 = t163 * a0;
+    let t548 = t151 * a0;
+    let t549 = t177 * a0;
+    let t550 = t304 * theta0 * a0;
+    let t551 = t203 * theta_t * a0;
+    let t552 = t230 * b1;
+    let t553 = t240 * b1;
+    let t554 = t484 * a1;
+    let t555 = t487 * a1;
+    let t556 = t157 * a0;
+    let t557 = t556 * a0_dot;
+    let t558 = t184 * a0;
+    let t559 = t558 * a0_dot;
+    let t560 = t288 * a0 * a0_dot;
+    let t561 = t262 * t500;
+    let t562 = t369 * t500;
+    let t563 = t450 * q_2;
+    let t564 = t139 * A1s;
+    let t565 = t457 * q_2;
+    let t566 = t168 * A1s;
+    let t567 = t139 * b1;
+    let t568 = t168 * b1;
+    let t569 = t246 * b1;
+    let t570 = t470 * a1;
+    let t571 = t472 * a1;
+    let t572 = t470 * q_2;
+    let t573 = t106 * t27 * t12 * t191 * m_blade;
+    let t574 = t573 * t125;
+    let t575 = t136 * b1_dot;
+    let t576 = q_2 * q_2;
+    let t577 = t125 * t125;
+    let t578 = t107 * chord * t12;
+    let t579 = t149 * chord * t12;
+    let t580 = t579 * delta;
+    let t581 = t579 * t191 * delta;
+    let t582 = t202 * theta0;
+    let t583 = t450 * t207;
+    let t584 = t208 * B1s;
+    let t585 = t208 * A1s;
+    let t586 = t157 * t207 * theta_t;
+    let t587 = b1_dot * b1_dot;
+    let t588 = t152 * b1;
+    let t589 = t195 * b1;
+    let t590 = t208 * K1;
+    let t591 = t590 * b1;
+    let t592 = t150 * t410;
+    let t593 = t192 * t410;
+    let t594 = a1_dot * a1_dot;
+    let t595 = t151 * a1;
+    let t596 = t193 * a1;
+    let t597 = t208 * a1;
+    let t598 = t233 * b1;
+    let t599 = t251 * b1;
+    let t600 = t150 * t447;
+    let t601 = t192 * t447;
+    let t602 = t202 * K1;
+    let t603 = a0_dot * a0_dot;
+    let t604 = t602 * a0;
+    let t605 = t202 * a0;
+    let t606 = t150 * t500;
+    let t607 = t192 * t500;
+    let t608 = T::lit(0.25) * (t108 - t323);
+    let t609 = t144 + t154 + t158 + t166 + t301 + t303 + t308 + t318 + t320 - t363 * t147
+        - t288 * t125 * t126 - t363 * t165 - t368 - t374 * t120;
+    let t610 = t160 + t183 + t190 + t231 + t261 + t302 + t305 + t310 + t315 + t319 + t370
+        + t377;
+    let t611 = T::lit(0.08333333333333333) * t372;
+    let t612 = T::lit(0.125) * t609
+        - T::lit(0.16666666666666666) * (t224 + t226 + t367 - t145 - t373);
+    let t613 = t612
         - T::lit(0.25)
-            * (a1_dot * t525
-                + (t371 * t533
-                    + (t162 * t576
-                        + (t86 * (a1 * t376 - a0_dot * t211 - b1_dot * t378)
-                            + (t205 * (t77 * t264 - (t101 - t89) - t81 * t87)
-                                + t77 * (a0_dot * t213 + (a1_dot * t378 + b1 * t376))))))
-                - b1_dot * t373);
-    let t579 = t578 - t205 * (T::lit(0.5) * t76);
-    let t580 = t12 * t393;
-    let t581 = z_h * t531 + t579 * t580;
-    let t582 = T::lit(0.5) * (z_vf * t449 - z_t * t501)
-        + (y_h * t447 + (q_2 * (Iyy * r - t392) + t394 * t445)) - t581;
-    let t583 = t3 * t582;
-    let t584 = a0 * t407 + (t103 * theta_t - theta0 * t128);
-    let t585 = q_2 * w - r * v;
-    let t586 = theta.sin();
-    let t587 = a0 * (t396 + (T::lit(1.0) + t397))
-        + T::lit(0.25)
-            * (a0_dot * t329
-                + (t105
-                    + (t205 * t259 + (t86 * (t245 - t303) + t77 * (b1 * t244 - t236))))
-                - t123 - t137 - t89);
-    let t588 = T::lit(0.125)
-        * (t292
-            + (t154
-                + (t96
-                    + (t77 * (t99 * t133 - a1 * t346)
-                        + (t86 * (b1 * t346 + q_2 * t99) + (t95 * t584 + t90 * t584)))))
-            - t120 - t84) + t587;
-    let t589 = t588
-        - t395
-            * (M_beta
-                * (t13 * (t210 + (p * t85 - q_2 * t70) - t208 * g)
-                    - t12 * (g * t586 + (q_2 * t68 - r * t85 + t585))))
-        - t138 * T::lit(0.1)
+            * (t610 - t156 - t167 - t234 - t241 - t265 - t275 - t278 - t314 - t317 - t365
+                - t376);
+    let t614 = t146 * t146;
+    let t615 = T::lit(1.0) / T::PI();
+    let t616 = T::lit(1.0) / rho * Nb;
+    let t617 = t616 * (t128 * t614) * I_beta * t615;
+    let t618 = t617 * (t613 - t611);
+    let t619 = t618 + t616 * (t146 * t614) * t27 * I_beta * t615 * t127 * t608;
+    let t620 = (T::lit(0.5) * (t619 * t619 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t621 = t129 * t127 - t620;
+    let t622 = t148 * t147 + t148 * t165;
+    let t623 = t617 * t608;
+    let t624 = t618 + t623 * t621;
+    let t625 = (t622 + t621 * t621).sqrt();
+    let t626 = (T::lit(0.5) * (t624 / t625) - t620)
+        / (T::lit(0.5) * (t623 / t625 - t621 * t624 / (t625 * (t625 * t625)))
+            + T::lit(1.0));
+    let t627 = t621 - t626;
+    let t628 = t618 + t623 * t627;
+    let t629 = (t622 + t627 * t627).sqrt();
+    let t630 = (T::lit(0.5) * (t628 / t629) - t620 - t626)
+        / (T::lit(0.5) * (t623 / t629 - t627 * t628 / (t629 * (t629 * t629)))
+            + T::lit(1.0));
+    let t631 = t627 - t630;
+    let t632 = t618 + t623 * t631;
+    let t633 = (t622 + t631 * t631).sqrt();
+    let t634 = (T::lit(0.5) * (t632 / t633) - t620 - t626 - t630)
+        / (T::lit(0.5) * (t623 / t633 - t631 * t632 / (t633 * (t633 * t633)))
+            + T::lit(1.0));
+    let t635 = t631 - t634;
+    let t636 = t618 + t623 * t635;
+    let t637 = (t622 + t635 * t635).sqrt();
+    let t638 = (T::lit(0.5) * (t636 / t637) - t620 - t626 - t630 - t634)
+        / (T::lit(0.5) * (t623 / t637 - t635 * t636 / (t637 * (t637 * t637)))
+            + T::lit(1.0));
+    let t639 = t635 - t638;
+    let t640 = t618 + t623 * t639;
+    let t641 = (t622 + t639 * t639).sqrt();
+    let t642 = (T::lit(0.5) * (t640 / t641) - t620 - t626 - t630 - t634 - t638)
+        / (T::lit(0.5) * (t623 / t641 - t639 * t640 / (t641 * (t641 * t641)))
+            + T::lit(1.0));
+    let t643 = t639 - t642;
+    let t644 = t618 + t623 * t643;
+    let t645 = (t622 + t643 * t643).sqrt();
+    let t646 = (T::lit(0.5) * (t644 / t645) - t620 - t626 - t630 - t634 - t638 - t642)
+        / (T::lit(0.5) * (t623 / t645 - t643 * t644 / (t645 * (t645 * t645)))
+            + T::lit(1.0));
+    let t647 = t643 - t646;
+    let t648 = t618 + t623 * t647;
+    let t649 = (t622 + t647 * t647).sqrt();
+    let t650 = (T::lit(0.5) * (t648 / t649) - t620 - t626 - t630 - t634 - t638 - t642
+        - t646)
+        / (T::lit(0.5) * (t623 / t649 - t647 * t648 / (t649 * (t649 * t649)))
+            + T::lit(1.0));
+    let t651 = t647 - t650;
+    let t652 = t618 + t623 * t651;
+    let t653 = (t622 + t651 * t651).sqrt();
+    let t654 = (T::lit(0.5) * (t652 / t653) - t620 - t626 - t630 - t634 - t638 - t642
+        - t646 - t650)
+        / (T::lit(0.5) * (t623 / t653 - t651 * t652 / (t653 * (t653 * t653)))
+            + T::lit(1.0));
+    let t655 = t651 - t654;
+    let t656 = t655 * t655;
+    let t657 = T::lit(0.5) * ((t618 + t623 * t655) / (t622 + t656).sqrt()) - t620 - t626
+        - t630 - t634 - t638 - t642 - t646 - t650 - t654;
+    let t658 = t108 * t655;
+    let t659 = t133 * t126 * t655;
+    let t660 = t304 * t126 * t655;
+    let t661 = t133 * t120 * t655;
+    let t662 = t304 * t120 * t655;
+    let t663 = t304 * theta_t;
+    let t664 = t323 * K1;
+    let t665 = t378 * t125 + t378 * b1_dot + t400 * t126 + t412 * t126 + t415 * t126
+        + t432 * t126 + t448 * t126 + t449 * t126 + t506 * t120 + t512 * t120
+        + t524 * t120 + t544 * t120;
+    let t666 = t389 * t125 + t392 * b1_dot + t454 * t126 + t466 * t125 + t471 * a0_dot
+        + t143 * a0 + t479 * t125 + t371 * q_2 * a0 + t479 * b1_dot - t379 * t125
+        - t379 * b1_dot - t174 * a1;
+    let t667 = t387 * t126 + t397 * t126 + t418 * t126 + t422 * t126 + t425 * t125 * t126
+        + t427 * t126 + t435 * t126 + t438 * t126 + t442 * t126 + t446 * t126
+        + t504 * t120 + t386 * t120 * t125 + t511 * t120;
+    let t668 = t667 + t526 * t120 + t528 * t120 + t441 * t120 * t125 + t534 * t120
+        + t536 * t120 - t382 * t126 - t401 * t126 - t413 * t126 - t416 * t126
+        - t431 * t125 * t126 - t434 * t126 - t503 * t120;
+    let t669 = t388 * t126 + t428 * t147 + t458 * t125 + t463 * t126 + t475 * a0_dot
+        + t480 * t147 + t226 * a1 + t513 * t120 * t126 + t530 * t120 + t546 * t120
+        + t549 * t120 * t126 + t141 * t655 + t164 * t655;
+    let t670 = t669 + t346 * t655 + t348 * t655 + t283 * t655 - t384 * t126 - t424 * t147
+        - t478 * t147 - t498 * t126 - t510 * t120 * t126 - t543 * t120
+        - t548 * t120 * t126 - t551 * t120 - t135 * t655;
+    let t671 = t393 * b1_dot + t144 * a1 + t423 * t147 + t439 * t126 + t132 * t447 * t126
+        + t456 * t126 + t459 * a0_dot + t464 * t126 + t371 * a1 * a0_dot + t486 * b1
+        + t491 * a1_dot + t236 * a1;
+    let t672 = t671 + t373 * a1 + t501 * t126 + t509 * t120 * t126 + t520 * t120
+        + t539 * t120 + t142 * t655 + t663 * t126 * t655 + t664 * b1 * t655 + t352 * t655
+        - t159 * a1 * t126 - t175 * a1;
+    let t673 = t672 - t430 * t147 - t440 * t126 - t461 * t126 - t473 * a0_dot
+        - t482 * b1_dot - t496 * t126 - t499 * t126 - t502 * t126 - t508 * t120
+        - t515 * t120 * t126 - t538 * t120 - t162 * t655;
+    let t674 = t458 * b1_dot + t477 * a0_dot + t488 * t147 + t493 * t147
+        + t552 * t120 * t126 + t554 * t120 * t126 + t351 * t655 - t469 * b1_dot
+        - t485 * t147 - t494 * t147 - t553 * t120 * t126 - t555 * t120 * t126;
+    let t675 = T::lit(0.08333333333333333)
+        * (t666 - t452 * a0_dot - t140 * a0 - t366 * A1s * a0 - t481 * t125 - t483 * b1
+            - t490 * a1_dot)
+        + T::lit(0.09375)
+            * (t380 * t125 * t126 + t391 * t126 + t396 * t126 + t404 * t125 * t126
+                - t385 * t125 * t126 - t399 * t125 * t126 - t405 * t126 - t409 * t126)
+        + T::lit(0.125) * (t673 - t323 * B1s * t655 - t227 * t655)
+        + T::lit(0.1875)
+            * (t408 * t126 + t429 * t126 + t514 * t120 + t533 * t120 - t395 * t126
+                - t522 * t120 - t545 * t120);
+    let t676 = t675
+        + T::lit(0.16666666666666666)
+            * (t145 * a1 + t451 * t125 + t451 * b1_dot - t466 * b1_dot)
+        + T::lit(0.625) * (t476 * a0_dot)
+        + T::lit(0.21875)
+            * (t417 * t120 * t125 + t517 * t120 + t519 * t120 - t421 * t120 * t125)
+        + T::lit(0.15625) * (t529 * t120 + t540 * t120 + t542 * t120 - t532 * t120)
+        + T::lit(0.375)
+            * (t550 * t120 + t557 * t120 + t560 * t120 + t561 * t120 + t350 * t655
+                - t547 * t120 - t562 * t120)
+        - T::lit(0.0625)
+            * (t665 - t390 * t125 - t402 * t126 - t411 * t126 - t420 * t126 - t437 * t126
+                - t444 * t126 - t521 * t120 - t527 * t120 - t531 * t120 - t535 * t120);
+    let t677 = t676
+        - T::lit(0.03125)
+            * (t668 - t381 * t120 * t125 - t505 * t120 - t507 * t120 - t516 * t120
+                - t523 * t120 - t525 * t120 - t445 * t120 * t125)
+        - T::lit(0.25) * (t670 - t246 * t125 * t655 - t264 * t655)
+        - T::lit(0.041666666666666664)
+            * (t389 * b1_dot + t367 * a1 + t368 * a1 + t371 * B1s * a0_dot + t489 * b1
+                + t492 * a1_dot - t467 * t126 - t474 * b1 * a0_dot - t481 * b1_dot);
+    let t678 = t677 - T::lit(0.020833333333333332) * (t390 * b1_dot)
+        - T::lit(0.5) * (t674 - t347 * t655) - T::lit(0.4375) * (t518 * t120)
+        - T::lit(0.3125) * (t541 * t120)
+        - T::lit(0.75) * (t559 * t120 + t359 * t655 - t360 * t655);
+    let t679 = t378 * q_2 + t506 * t126 + t512 * t126 + t378 * a1_dot + t524 * t126
+        + t544 * t126 + t395 * t120 + t411 * t120 + t412 * t120 + t420 * t120
+        + t432 * t120 + t437 * t120;
+    let t680 = t389 * q_2 + t174 * b1 + t392 * a1_dot + t465 * q_2 * a0_dot
+        + t570 * a0_dot + t490 * t125 + t572 * a0 + t366 * B1s * a0 + t490 * b1_dot
+        + t479 * a1_dot + t454 * t120 - t379 * q_2;
+    let t681 = t503 * t126 + t381 * t125 * t126 + t505 * t126 + t507 * t126 + t516 * t126
+        + t523 * t126 + t525 * t126 + t445 * t125 * t126 + t380 * t120 * t125
+        + t391 * t120 + t396 * t120 + t397 * t120;
+    let t682 = t681 + t404 * t120 * t125 + t418 * t120 + t422 * t120 + t425 * t120 * t125
+        + t435 * t120 + t438 * t120 - t504 * t126 - t386 * t125 * t126 - t511 * t126
+        - t526 * t126 - t528 * t126;
+    let t683 = t144 * b1 + t509 * t165 + t538 * t126 + t543 * t126 + t371 * b1 * a0_dot
+        + t571 * a0_dot + t491 * b1_dot + t236 * b1 + t373 * b1 + t482 * a1_dot
+        + t423 * t120 * t126 + t439 * t120;
+    let t684 = t683 + t461 * t120 + t496 * t120 + t499 * t120 + t502 * t120
+        + t323 * A1s * t655 + t324 * t655 + t228 * t655 + t330 * t655 - t175 * b1
+        - t515 * t165 - t393 * a1_dot - t530 * t126;
+    let t685 = t684 - t539 * t126 - t566 * a0_dot - t486 * a1 - t309 * b1 * t120
+        - t132 * t410 * t120 - t430 * t120 * t126 - t440 * t120 - t456 * t120
+        - t464 * t120 - t501 * t120 - t143 * t655 - t664 * a1 * t655;
+    let t686 = t510 * t165 + t520 * t126 + t565 * a0_dot + t548 * t165 + t551 * t126
+        + t388 * t120 + t424 * t120 * t126 + t463 * t120 + t478 * t120 * t126
+        + t140 * t655 + t326 * t655 + t328 * t655 + t331 * t655;
+    let t687 = t686 + t342 * t655 - t508 * t126 - t513 * t165 - t567 * a0_dot
+        - t546 * t126 - t549 * t165 - t226 * b1 - t384 * t120 - t428 * t120 * t126
+        - t480 * t120 * t126 - t498 * t120 - t246 * q_2 * t655;
+    let t688 = t569 * a0_dot + t469 * a1_dot + t552 * t165 + t554 * t165
+        + t488 * t120 * t126 + t493 * t120 * t126 + t322 * t655 + t327 * t655
+        - t458 * a1_dot - t553 * t165 - t555 * t165 - t485 * t120 * t126;
+    let t689 = T::lit(0.0625)
+        * (t679 + t449 * t120 - t390 * q_2 - t521 * t126 - t527 * t126 - t531 * t126
+            - t535 * t126 - t402 * t120 - t408 * t120 - t429 * t120 - t448 * t120)
+        + T::lit(0.125) * (t685 - t663 * t120 * t655);
+    let t690 = t689
+        + T::lit(0.16666666666666666)
+            * (t145 * b1 + t466 * a1_dot - t563 * a0_dot - t451 * a1_dot)
+        + T::lit(0.15625)
+            * (t417 * t125 * t126 + t517 * t126 + t519 * t126 - t421 * t125 * t126)
+        + T::lit(0.25) * (t687 - t333 * t655 - t340 * t655)
+        + T::lit(0.1875)
+            * (t514 * t126 + t533 * t126 + t400 * t120 + t415 * t120 - t522 * t126
+                - t545 * t126 - t444 * t120)
+        + T::lit(0.020833333333333332) * (t390 * a1_dot)
+        + T::lit(0.21875) * (t529 * t126 + t540 * t126 + t542 * t126 - t532 * t126)
+        + T::lit(0.625) * (t568 * a0_dot);
+    let t691 = t690
+        + T::lit(0.375)
+            * (t550 * t126 + t557 * t126 + t560 * t126 + t561 * t126 + t321 * t655
+                - t547 * t126 - t562 * t126)
+        + T::lit(0.09375)
+            * (t387 * t120 + t427 * t120 + t442 * t120 + t446 * t120 - t382 * t120
+                - t413 * t120 - t416 * t120 - t434 * t120)
         - T::lit(0.08333333333333333)
-            * (t135
-                + (t144 * t205
-                    + (t86 * (a1 * t402 - t556 - a1_dot * t360)
-                        + t77 * (b1 * t402 - t548 - b1_dot * t360))))
-        - T::lit(0.16666666666666666) * (t115 + t206 - t108 - t261);
-    let t590 = t207 * t383;
-    let t591 = t382 * t385;
-    let t592 = t13
-        * ((t208 * t209 - m * t210 - t384 - t386
-            - T::lit(0.5) * (S_z * (w * t388) + t389 * t390)) * t391
-            + t583 * (y_h * t24))
-        - t41
-            * (t589
-                - T::lit(0.041666666666666664)
-                    * (t134 * t360
-                        + (theta0 * t140
-                            + (a0_dot * t312 + (t130 * (t125 * t132) + t86 * t559)))
-                        - a0 * t435) - t138 * t532 - t76 * T::lit(0.3333333333333333));
-    let t593 = t590 - t591;
-    let t594 = a1 * t396 + a1 * t397;
-    let t595 = a1 * t260 + (t560 - t557);
-    let t596 = a1 * t435 + (t574 - t547);
-    let t597 = t86 * t361;
-    let t598 = t364 * t425 - (t364 * t424 - t364 * t433);
-    let t599 = t86 * t415;
-    let t600 = t514 + (t527 + (t506 + t338 * t364)) - (t364 * t431 + t364 * t422);
-    let t601 = t77 * t347;
-    let t602 = b1 * t140 + a1_dot * t312;
-    let t603 = t86 * t427;
-    let t604 = t86 * t429;
-    let t605 = t86 * t205;
-    let t606 = t508 + t86 * t218 - (t504 - t82 * t605);
-    let t607 = t86 * t401 - t86 * t403;
-    let t608 = t88 * t605;
-    let t609 = t95 * t352 - t95 * t418;
-    let t610 = t95 * t409 - t95 * t408;
-    let t611 = t90 * t352 - t90 * t418 + (t95 * t413 - t90 * t413);
-    let t612 = t90 * t409 - t90 * t408 + (t95 * t410 - t90 * t410);
-    let t613 = t133 * t441;
-    let t614 = b1_dot * t441 + T::lit(0.08333333333333333) * (t524 + t595 - t596)
-        - (T::lit(0.125) * (t600 + (t599 + (t597 + t598)) - t601)
-            - T::lit(0.041666666666666664) * t602)
-        - (T::lit(0.16666666666666666) * (t603 - t604)
-            - T::lit(0.25) * (t606 - t607 - t608)
-            + (T::lit(0.1875) * (t609 - t610) + T::lit(0.0625) * (t611 - t612)
-                - (t613 + t133 * t443)));
-    let t615 = Ixx * p - Ixz * r;
-    let t616 = t390 * (x_ht * (T::lit(0.5) * t389))
-        + (p * t392 + (z_h * t593 + t393 * (T::lit(0.5) * t594 - t614))) - r * t615
-        - x_h * t447;
-    let t617 = x_h * t531 + t394 * t579;
-    let t618 = t28
-        * (T::lit(0.5) * (x_t * t501 - x_vf * t449)
-            + (t617 + (t445 * t580 + (q_2 * (t615 - Iyy * p) + t4 * t582)))
-            - y_h * t593);
-    let t619 = t7
-        * (t592
-            - t12
-                * (t391
-                    * (t590 - t209 * t586 - m * t585 - t591
-                        - S_x * (t388 * (T::lit(0.5) * u_2))))) + t616 * (t21 * t25)
-        - t26 * t618;
-    let t620 = t23 * t41;
-    let t621 = t620 * (t32 * (t20 * t38));
-    let t622 = b1 * t92;
-    let t623 = t351 - t564;
-    let t624 = b1 * t93;
-    let t625 = t337 - t624;
-    let t626 = a0_dot * t98;
-    let t627 = T::lit(0.125)
-        * (t611 + (t284 + (t515 + (t502 + (t507 + (t598 + t364 * (t567 - t625)))))))
-        + (T::lit(2.0) * (t613 + t33 * t522)
-            + (T::lit(0.1875) * (t95 * (t564 - t351) - t610)
-                + (T::lit(0.0625) * (t90 * (t622 - t623) - t612 - t95 * t622)
-                    + (T::lit(0.375) * t609
-                        + (t594
-                            + (T::lit(0.08333333333333333) * (t603 - t601)
-                                + T::lit(0.25) * (t600 + (t513 + (t608 + t81 * t605)))))))))
-        - T::lit(0.16666666666666666) * (t595 + (t526 + t86 * t626) - t607 - t597);
-    let t628 = t619 * t621
-        - t41
-            * (t627 - T::lit(0.041666666666666664) * (t602 - t596)
-                - T::lit(0.3333333333333333) * (t524 + t604 - t505)
-                - T::lit(0.5) * (t606 - t599)) - t616 * (t38 * t620);
-    let t629 = t44 * (t21 * t48) * (T::lit(0.5) * t47);
-    let t630 = T::lit(0.25)
-        * (t330 + t412 + (t258 + (t414 - t419 + (t405 + t81 * t399))) - t377)
-        + (T::lit(0.0625) * (t95 * (-t625 - t567) + t90 * t567 - t434)
-            + (T::lit(0.1875) * (t90 * (t624 - t337) - t426)
-                + (T::lit(0.16666666666666666)
-                    * (t404 + (t375 + t417) - t439 - t77 * t626)
-                    + (T::lit(0.375) * t423
-                        + (T::lit(0.041666666666666664) * (t420 + t437 - t421)
-                            + (t398 + T::lit(0.08333333333333333) * (t406 + t428)))))))
-        - T::lit(2.0) * (t442 + t33 * t512) - T::lit(0.5) * (t400 - t416)
-        - T::lit(0.125) * (t255 + (t220 + t364 * (t622 + t623)) - t333 - t432 - t411)
-        - T::lit(0.3333333333333333) * (t430 + t440 - t332);
-    let t631 = (t55 * (t628 * t629 - t619) - t41 * (t630 + t52 * t583) - t54 * t618)
-        * (T::lit(1.0) / t56);
-    let t632 = t51 * t631;
-    let t633 = t628 - t621 * t632;
-    let t634 = t207 - t36 * (M_beta * (t32 * (t619 - t632 - t629 * t633)));
-    let t635 = t393 * (T::lit(0.5) * (t594 - t37 * (t47 * t633)) - t614);
-    let t636 = T::lit(0.5) * (t398 - t37 * t631) - t444;
-    let t637 = t383 * t634 - t591;
-    let t638 = t446 - t385 * t634;
+            * (t680 - t379 * a1_dot - t564 * a0_dot - t142 * a0 - t492 * t125
+                - t474 * q_2 * a0 - t483 * a1)
+        - T::lit(0.03125)
+            * (t682 - t441 * t125 * t126 - t534 * t126 - t536 * t126 - t385 * t120 * t125
+                - t399 * t120 * t125 - t401 * t120 - t405 * t120 - t409 * t120
+                - t431 * t120 * t125);
+    let t692 = t691
+        - T::lit(0.041666666666666664)
+            * (t367 * b1 + t368 * b1 + t474 * a1 * a0_dot + t492 * b1_dot + t481 * a1_dot
+                + t467 * t120 - t389 * a1_dot - t371 * A1s * a0_dot - t489 * a1)
+        - T::lit(0.3125) * (t518 * t126);
+    let t693 = t692 - T::lit(0.4375) * (t541 * t126)
+        - T::lit(0.5) * (t688 - t494 * t120 * t126)
+        - T::lit(0.75) * (t559 * t126 + t260 * t655 - t273 * t655);
+    let t694 = t450 * t576 + t450 * t577 + t453 * t125 * t126 + t584 * t125 + t585 * q_2
+        + t453 * b1_dot * t126 + t450 * t587 + t471 * t125 + t471 * b1_dot + t108 * t410
+        + t450 * t594 + t142 * a1 + t572 * a1;
+    let t695 = t694 + t598 * t165 + t599 * t147 + t570 * a1_dot + t108 * t447
+        + t453 * q_2 * t120 + t151 * b1 * t120 * t126 + t247 * t410 * t120 * t126
+        + t453 * a1_dot * t120 + t195 * a1 * t120 * t126 + t229 * t447 * t120 * t126
+        - t452 * t125 - t564 * q_2;
+    let t696 = t695 - t583 * t576 - t583 * t577 - t586 * t125 * t126 - t452 * b1_dot
+        - t143 * b1 - t591 * t125 - t564 * a1_dot - t590 * q_2 * a1 - t598 * t147
+        - t599 * t165 - t586 * q_2 * t120 - t193 * b1 * t120 * t126;
+    let t697 = t582 * t125 * t126 + t460 * b1_dot * t126 + t473 * b1_dot + t172 * a1
+        + t214 * a1 * t126 + t571 * a1_dot + t399 * a0_dot * t126
+        + t202 * a1 * a0_dot * t126 + t495 * t125 * t126 + t312 * a0 * t126
+        + t495 * b1_dot * t126;
+    let t698 = t697 + t296 * b1 * t126 + t605 * a1_dot * t126 + t263 * a1 * t126
+        + t582 * q_2 * t120 + t186 * b1 * t120 + t460 * a1_dot * t120
+        + t441 * a0_dot * t120 + t159 * a0 * t120 + t426 * a0 * t120
+        + t495 * a1_dot * t120;
+    let t699 = t698 + t296 * a1 * t120 - t455 * t125 * t126 - t455 * b1_dot * t126
+        - t459 * b1_dot - t173 * b1 - t566 * a1_dot - t186 * a1 * t126
+        - t380 * a0_dot * t126 - t309 * a0 * t126 - t604 * t125 * t126;
+    let t700 = T::lit(0.08333333333333333)
+        * (t699 - t455 * q_2 * t120 - t214 * b1 * t120 - t455 * a1_dot * t120
+            - t381 * a0_dot * t120 - t202 * b1 * a0_dot * t120 - t204 * a0 * t120
+            - t602 * q_2 * a0 * t120 - t605 * b1_dot * t120 - t263 * b1 * t120);
+    let t701 = t581 * t147 + t581 * t165 + t578 * t207 * delta + t450 * b1_dot * t125
+        + t468 * t587 + t140 * b1 + t323 * t410 + t563 * a1_dot + t567 * a1_dot
+        + t468 * t594 + t134 * a1 * t126 + t323 * t447 + t392 * a0_dot;
+    let t702 = t701 + t407 * a0_dot * t126 + t450 * t603 + t497 * b1_dot * t126
+        + t479 * a0_dot + t606 * t147 + t606 * t165 + t205 * b1 * t120
+        + t286 * b1 * t120 * t126 + t443 * a0_dot * t120 + t282 * b1 * t120;
+    let t703 = t702 + t497 * a1_dot * t120 + t144 * t655 + t365 * t655 + t265 * t655
+        + t376 * t655 + t314 * t655 - t578 * delta - t580 * t147 - t580 * t165
+        - t462 * b1_dot * t126;
+    let t704 = t703 - t475 * t125 - t205 * a1 * t126 - t475 * b1_dot - t379 * a0_dot
+        - t394 * a0_dot * t126 - t282 * a1 * t126 - t607 * t147 - t607 * t165
+        - t134 * b1 * t120 - t462 * a1_dot * t120 - t257 * b1 * t120 * t126;
+    let t705 = t457 * b1_dot * t125 + t457 * t587 + t169 * b1 + t171 * t410
+        + t565 * a1_dot + t457 * t594 + t171 * t447 + t425 * a0_dot * t126
+        + t307 * a0 * t126 + t259 * b1 * t126 + t556 * a1_dot * t126;
+    let t706 = t705 + t482 * a0_dot + t605 * t120 * t125 + t259 * a1 * t120 + t367 * t655
+        + t372 * t655 + t226 * t655 - t476 * t125 - t393 * a0_dot - t311 * a0 * t126
+        - t417 * a0_dot * t120 - t556 * t120 * t125;
+    let t707 = t582 * b1_dot * t126 + t583 * b1_dot * t125 + t209 * b1
+        + t583 * q_2 * a1_dot + t597 * b1_dot + t202 * B1s * a0_dot * t126
+        + t590 * a0 * a0_dot + t582 * a1_dot * t120 + t202 * A1s * a0_dot * t120
+        - t208 * b1 * a1_dot - t597 * t125;
+    let t708 = t584 * b1_dot + t583 * t587 + t213 * b1 + t211 * t410 + t585 * a1_dot
+        + t583 * t594 + t211 * t447 - t586 * b1_dot * t126 - t591 * b1_dot - t212 * a1
+        - t590 * a1 * a1_dot - t586 * a1_dot * t120;
+    let t709 = T::lit(0.03125)
+        * (t588 * t165 + t589 * t147 + t593 * t165 + t595 * t165 + t596 * t147
+            + t601 * t147 - t588 * t147 - t589 * t165 - t592 * t165 - t595 * t147
+            - t596 * t165 - t600 * t147);
+    let t710 = t569 * a1_dot + t436 * a0_dot * t126 + t468 * t603 + t272 * b1 * t126
+        + t558 * a1_dot * t126 + t272 * a1 * t120 + t108 * t656 + t537 * t126 * t655
+        + t317 * t655 - t477 * b1_dot - t419 * a0_dot * t120;
+    let t711 = t700
+        + T::lit(0.16666666666666666)
+            * (t706 - t556 * b1_dot * t120 - t145 * t655 - t373 * t655)
+        + T::lit(0.020833333333333332) * t708 + t709
+        + T::lit(0.09375) * (t593 * t147 + t601 * t165 - t592 * t147 - t600 * t165)
+        + T::lit(0.3333333333333333)
+            * (t568 * a1_dot + t457 * t603 + t224 * t655 - t476 * b1_dot)
+        + T::lit(0.1) * (t378 * a0_dot);
+    let t712 = t711 + T::lit(0.025) * (t139 * t216 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t299 * b1 * t120 - t299 * a1 * t126)
+        - T::lit(0.0625)
+            * (t696 - t229 * t410 * t120 * t126 - t152 * a1 * t120 * t126
+                - t247 * t447 * t120 * t126)
+        - T::lit(0.125)
+            * (t704 - t414 * a0_dot * t120 - t160 * t655 - t368 * t655 - t370 * t655
+                - t310 * t655 - t377 * t655)
+        - T::lit(0.041666666666666664)
+            * (t707 - t208 * theta0 * a0_dot - t602 * b1 * a0_dot * t126 - t583 * t603
+                - t604 * b1_dot * t126 - t602 * a1 * a0_dot * t120
+                - t604 * a1_dot * t120)
+        - T::lit(0.25)
+            * (t710 - t558 * b1_dot * t120 - t323 * t656 - t305 * t655
+                - t132 * b1 * t120 * t655);
+    let t713 = t712 - T::lit(0.5) * (t234 * t655);
+    let t714 = Nb * t128 * t32 * I_beta;
+    let t715 = t714 * t693;
+    let t716 = Nb * t32 * I_beta;
+    let t717 = t714 * t6;
+    let t718 = t717 * t678;
+    let t719 = t714 * t7;
+    let t720 = t719 * t678;
+    let t721 = t714 * z_h * t693;
+    let t722 = t716 * t7;
+    let t723 = t722 * t713;
+    let t724 = t714 * x_h * t693;
+    let t725 = t716 * t6;
+    let t726 = t725 * t713;
+    let t727 = t610 + t323 * t655 - t156 - t167 - t234 - t241 - t265 - t275 - t278 - t314
+        - t317 - t365 - t376;
+    let t728 = t612 - T::lit(0.25) * (t727 - t658) - t611;
+    let t729 = t719 * t728;
+    let t730 = t717 * t728;
+    let t731 = t135 + t289 * t126;
+    let t732 = T::lit(0.25) * (t731 + t300 + t659 - t206 - t283 - t660);
+    let t733 = t219 + t222;
+    let t734 = T::lit(0.125)
+        * (t271 + t295 + t348 + t354 + t356 + t361 + t362 - t352 - t355 - t357 - t358
+            - t360);
+    let t735 = T::lit(0.041666666666666664) * (t353 - t349);
+    let t736 = t137 + t573 * q_2 + t136 * a1_dot
+        + T::lit(0.08333333333333333)
+            * (t172 + t210 + t254 + t351 - t170 - t212 - t237 - t347)
+        + T::lit(0.0625) * (t178 + t269 + t291 + t292 - t194 - t277 - t279 - t287)
+        + T::lit(0.16666666666666666) * (t215 - t187)
+        + T::lit(0.1875) * (t188 + t250 - t198 - t243);
+    let t737 = t736 + T::lit(0.5) * t733 + t734 + t735 - t732;
+    let t738 = -t720;
+    let t739 = t738 - t730;
+    let t740 = T::lit(0.5) * (t114 * z_vf * t113 * t103 - t105 * z_t * t99 * T::PI())
+        + Iyy * q_2 * r + y_h * t739 + t725 * t737 - q_2 * t124 - t721 - t723;
+    let t741 = T::lit(0.08333333333333333)
+        * (t169 + t213 + t238 + t322 + t327 - t173 - t209 - t255);
+    let t742 = t220 + t223;
+    let t743 = t273 + t324 + t328 + t177 * t120 * t126;
+    let t744 = T::lit(0.125)
+        * (t743 + t338 + t341 + t343 + t344 - t297 - t334 - t337 - t339);
+    let t745 = T::lit(0.041666666666666664) * (t325 + t329);
+    let t746 = T::lit(0.16666666666666666) * (t336 - t332);
+    let t747 = t333 + t289 * t120;
+    let t748 = T::lit(0.25) * (t747 + t345 + t661 - t335 - t342 - t662);
+    let t749 = T::lit(0.1875) * (t180 + t293 - t196 - t280)
+        + T::lit(0.0625) * (t189 + t252 + t267 + t290 - t199 - t245 - t276 - t285);
+    let t750 = t729 - t718;
+    let t751 = T::lit(0.5) * (t112 * x_ht * t111 * t101) + p * t124
+        + t716
+            * (t749 + T::lit(0.5) * t742 + t744 + t746 - t138 - t574 - t575 - t741 - t745
+                - t748);
+    let t752 = t751 + z_h * t750 - r * t123 - x_h * t739;
+    let t753 = t174 + t181 * t147 + t184 * t125 * t126 + t181 * t165 + t224 + t226 + t231
+        + t248 * t165 + t261 + t248 * t147 + t184 * q_2 * t120 + t315 + t203 * b1 * t120;
+    let t754 = t154 + t158 + t166 + t298 * b1 * t126 + t301 + t308 + t298 * a1 * t120
+        + t318 + t366 * t655 - t204 * t126 - t202 * b1_dot * t126 - t312 * t120
+        - t202 * a1_dot * t120;
+    let t755 = t183 + t190 + t246 * a0_dot + t281 * b1 * t126 + t302 + t305 + t316 * t120
+        + t319 + t171 * t655 - t185 * t126 - t241 - t278 - t303;
+    let t756 = a0 + t218 * a0 + t221 * a0
+        + T::lit(0.125)
+            * (t753 - t145 - t156 - t167 - t197 * t147 - t197 * t165 - t275
+                - t203 * a1 * t126) + T::lit(0.25) * (t755 - t306 * t120 - t317 - t320)
+        - t217 * M_beta
+            * (t6 * (p * t118 - q_2 * t115) + t6 * t122 - t7 * (q_2 * t119 - r * t118)
+                - t7 * t121 - g * t48 * t7 - g * t47 * t49 * t6) - T::lit(0.1) * t144
+        - T::lit(0.08333333333333333) * t754;
+    let t757 = t32 * t8
+        * (t756
+            - T::lit(0.16666666666666666)
+                * (t236 + t265 + t314 + t658 - t160 - t175 - t310)
+            - T::lit(0.041666666666666664)
+                * (t201 * t147 + t202 * t125 * t126 + t201 * t165 + t211 * theta0
+                    + t208 * a0_dot + t311 * t120 - t253 * a0)
+            - T::lit(0.025) * (t108 * t216 * theta_t)
+            - T::lit(0.3333333333333333) * t234);
+    let t758 = t140 + t189 + t228 + t267 + t321 + t326 + t257 * t120 * t126 + t338
+        + t232 * t120 * t126 + t343 - t143 - t245 - t276 - t151 * t120 * t126;
+    let t759 = T::lit(2.0) * (t27 * t125 + t27 * b1_dot + t138)
+        + T::lit(0.125) * (t758 - t334)
+        + T::lit(0.1875) * (t233 * t147 + t293 - t152 * t147 - t196)
+        + T::lit(0.0625)
+            * (t233 * t165 + t252 + t256 * t165 + t290 - t152 * t165 - t199 - t256 * t147
+                - t285) + T::lit(0.375) * (t180 - t280) + t220 + t223;
+    let t760 = t759
+        + T::lit(0.25) * (t743 + t330 + t132 * t120 * t655 + t662 - t337 - t339)
+        + T::lit(0.08333333333333333) * (t336 - t297)
+        - T::lit(0.16666666666666666)
+            * (t169 + t238 + t260 + t258 * t120 + t345 - t173 - t335 - t344)
+        - T::lit(0.041666666666666664) * (t213 + t325 + t329 - t209 - t255)
+        - T::lit(0.3333333333333333) * (t322 + t327 + t332 + t340 - t331)
+        - T::lit(0.5) * (t747 + t661 - t341 - t342);
+    let t761 = t142 + t277 + t279 + t350 + t152 * t120 * t126 + t355 + t256 * t120 * t126
+        + t357 - t141 - t178 - t227 - t269 - t346 - t233 * t120 * t126;
+    let t762 = T::lit(0.0625)
+        * (t257 * t165 + t232 * t147 + t291 + t292 - t151 * t147 - t194 - t257 * t147
+            - t287)
+        + T::lit(0.25)
+            * (t162 + t348 + t354 + t356 + t132 * t126 * t655 + t660 - t352 - t358
+                - t360) + T::lit(0.1875) * (t232 * t165 + t250 - t151 * t165 - t198)
+        + T::lit(0.16666666666666666)
+            * (t172 + t206 + t295 + t359 - t170 - t237 - t258 * t126 - t300)
+        + T::lit(0.375) * (t188 - t243);
+    let t763 = t762 + T::lit(0.041666666666666664) * (t210 + t254 + t353 - t212 - t349)
+        + T::lit(0.08333333333333333) * (t215 + t362) + t219 + t222
+        - T::lit(2.0) * (t27 * q_2 + t27 * a1_dot + t137)
+        - T::lit(0.5) * (t731 + t659 - t271 - t283) - T::lit(0.125) * (t761 - t361)
+        - T::lit(0.3333333333333333) * (t187 + t264 + t347 - t164 - t351);
+    let t764 = t13 * t12 * M_beta;
+    let t765 = T::lit(0.5) * (t105 * x_t * t99 * T::PI() - t114 * x_vf * t113 * t103)
+        + q_2 * t123 + t724 + t726 + t722 * t737 + t17 * t740 - Iyy * p * q_2
+        - y_h * t750;
+    let t766 = t21 * t32;
+    let t767 = t23 * t765;
+    let t768 = t764 * t6 * t8
+        * (t109 * t47 * t49 - m * t122 - t720 - t730
+            - T::lit(0.5) * (rho * S_z * w * t110 + t112 * t111 * t101))
+        + t3 * t12 * M_beta * y_h * t6 * t8 * t740 + t22 * t752 * t11 - t757
+        - t764 * t7 * t8
+            * (t729 - t109 * t48 - m * t121 - t718
+                - T::lit(0.5) * (rho * S_x * u_2 * t110)) - t767 * t19;
+    let t769 = t766 * t10 * t31 * t34;
+    let t770 = t769 * t768 - t32 * t760 - t766 * t752 * t31;
+    let t771 = t33 * t12 * epsilon * t14 * t8 * t11;
+    let t772 = T::lit(0.5) * (t771 * t34 * t43 * t44 * t770) - t32 * t763
+        - t3 * t32 * t740 * t38 - t767 * t40 - t34 * t768 * t43;
+    let t773 = T::lit(1.0) / t45;
+    let t774 = t770 - t769 * t42 * t773 * t772;
+    let t775 = t728
+        - t29 * M_beta * t34
+            * (t768 - t42 * t773 * t772 - T::lit(0.5) * (t771 * t44 * t774));
+    let t776 = t749 + T::lit(0.5) * (t742 - t30 * t44 * t774) + t744 + t746 - t138 - t574
+        - t575 - t741 - t745 - t748;
+    let t777 = t736 + T::lit(0.5) * (t733 - t30 * t773 * t772) + t734 + t735 - t732;
+    let t778 = t716 * t776;
+    let t779 = t738 - t717 * t775;
+    let t780 = t719 * t775 - t718;
     Ok([
-        t60 * t634,
-        t60 * t382,
-        t531,
-        t635,
-        t393 * t636,
-        t393 * t579,
-        t205,
-        T::lit(0.5) * ((t161 + t167 * t205) / (t169 + t576).sqrt()) - t203 - t204,
-        t73 * t77,
-        -(t73 * t86),
-        t160 * t634,
-        T::lit(0.5) * t501,
-        Omega * (t42 * (I_beta * t579)),
-        t637,
-        t531,
-        t638,
-        y_h * t638 + t394 * t636 - t581,
-        t635 + z_h * t637 - x_h * t638,
-        t617 + t580 * t636 - y_h * t637,
+        t714 * t775,
+        t714 * t678,
+        t715,
+        t778,
+        t716 * t777,
+        t716 * t713,
+        t655,
+        t657,
+        t129 * t126,
+        -(t129 * t120),
+        t617 * t775,
+        T::lit(0.5) * (t105 * t99 * T::PI()),
+        Nb * (Omega * t32) * I_beta * t713,
+        t780,
+        t715,
+        t779,
+        y_h * t779 + t725 * t777 - t721 - t723,
+        t778 + z_h * t780 - x_h * t779,
+        t724 + t726 + t722 * t777 - y_h * t780,
     ])
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), = [∂q̇/∂x; M⁻¹ ∂f/∂x] (M is constant). `Err` if a pivot of the elimination of M vanishes.
@@ -3494,5151 +3831,5843 @@ pub fn jacobian_state<T: Real>(
         });
     }
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Ixz * t3;
-    let t5 = Izz - Ixz * t4;
-    let t6 = t5.abs();
-    if !T::positive(t6) {
+    let t4 = Izz - t3 * (Ixz * Ixz);
+    let t5 = t4.abs();
+    if !T::positive(t5) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t7 = T::lit(1.0) - teeter;
-    let t8 = T::lit(1.0) / I_beta;
-    let t9 = M_beta * M_beta;
-    let t10 = t8 * t9;
-    let t11 = T::lit(1.0) / m;
-    let t12 = Nb * t11;
-    let t13 = i_s.sin();
-    let t14 = i_s.cos();
-    let t15 = t14 * t14;
-    let t16 = t3 * Nb;
-    let t17 = y_h * t16;
-    let t18 = M_beta * Nb;
-    let t19 = t13 * z_h;
-    let t20 = t14 * x_h;
-    let t21 = t18 * (t19 + t20);
-    let t22 = -t20 - t19;
-    let t23 = t21 * t22;
-    let t24 = T::lit(1.0) / Iyy;
-    let t25 = t8 * M_beta;
-    let t26 = t7 * t24 * t25;
-    let t27 = t7 * y_h;
-    let t28 = -(t27 * (t13 * t25 + t4 * (t14 * t25)));
-    let t29 = y_h * t18;
-    let t30 = M_beta * t14;
-    let t31 = t4 * Nb;
-    let t32 = -(t13 * t29) - t31 * (y_h * t30);
-    let t33 = T::lit(1.0) / t5;
-    let t34 = t32 * t33;
-    let t35 = T::lit(1.0) + t23 * t26
-        - t7 * (t10 * t12 * (t13 * t13 + t15) + t10 * (t15 * y_h * t17)) - t28 * t34;
-    let t36 = t35.abs();
-    if !T::positive(t36) {
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
+    let t8 = -teeter + T::lit(1.0);
+    let t9 = Nb * M_beta;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
+    let t11 = t9 * y_h;
+    let t12 = -(x_h * t6) - z_h * t7;
+    let t13 = T::lit(1.0) / I_beta;
+    let t14 = t13 * M_beta;
+    let t15 = T::lit(1.0) / m;
+    let t16 = M_beta * M_beta;
+    let t17 = t15 * Nb;
+    let t18 = t17 * t13 * t16;
+    let t19 = t6 * t6;
+    let t20 = t3 * Ixz;
+    let t21 = t20 * Nb;
+    let t22 = -(t11 * t7) - t21 * M_beta * y_h * t6;
+    let t23 = -(t14 * y_h * t7 * t8) - t20 * t13 * M_beta * y_h * t6 * t8;
+    let t24 = t3 * Nb;
+    let t25 = T::lit(1.0) / Iyy;
+    let t26 = t25 * t13 * M_beta * t8;
+    let t27 = T::lit(1.0) / t4;
+    let t28 = t27 * t22;
+    let t29 = t26 * t10 * t12 - t18 * (t7 * t7) * t8 - t18 * t19 * t8
+        - t24 * t13 * t16 * (y_h * y_h) * t19 * t8 - t28 * t23 + T::lit(1.0);
+    let t30 = t29.abs();
+    if !T::positive(t30) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t37 = T::lit(1.0) / t35;
-    let t38 = T::lit(1.0) / Omega;
-    let t39 = t38 * t38;
-    let t40 = t25 * (R * epsilon);
-    let t41 = t39 + t39 * t40;
-    let t42 = Omega * Omega;
-    let t43 = t24 * t42;
-    let t44 = t41 * t43;
-    let t45 = t8 * epsilon;
-    let t46 = t45 * (t7 * t9);
-    let t47 = Nb * R;
-    let t48 = t24 * (t47 * (t46 * (t23 * t44)));
-    let t49 = M_beta * epsilon;
-    let t50 = t24 * t47;
-    let t51 = T::lit(1.0) + T::lit(0.5) * (t37 * t48 - t50 * (t41 * t42 * t49));
-    let t52 = t51.abs();
-    if !T::positive(t52) {
+    let t31 = T::lit(1.0) / Omega;
+    let t32 = t31 * t31;
+    let t33 = R * t32 * t13 * epsilon * M_beta;
+    let t34 = t32 + t33;
+    let t35 = Omega * Omega;
+    let t36 = t25 * Nb * R;
+    let t37 = T::lit(1.0) / t29;
+    let t38 = t25 * t25 * Nb * R * t35 * t13 * epsilon * t16 * t8 * t10 * t12 * t34;
+    let t39 = T::lit(0.5) * (t38 * t37 - t36 * t35 * epsilon * M_beta * t34)
+        + T::lit(1.0);
+    let t40 = t39.abs();
+    if !T::positive(t40) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t53 = t14 * t41;
-    let t54 = t42 * t53;
-    let t55 = t42 * (t13 * t41 + t4 * t53);
-    let t56 = t54 * (t17 * t30) - t34 * t55;
-    let t57 = T::lit(1.0) / t51;
-    let t58 = t16 * R;
-    let t59 = t47 * t49;
-    let t60 = T::lit(0.5) * (t13 * t59 + R * (t49 * (t14 * t31)));
-    let t61 = t33 * t60;
-    let t62 = t58 * (t45 * (t9 * t15 * (t27 * T::lit(0.5)))) - t28 * t61;
-    let t63 = t48 * (t37 * t37);
-    let t64 = t37 * t56;
-    let t65 = T::lit(1.0)
-        + T::lit(0.5) * (t63 * (t56 * t57 * t62) - t58 * (t54 * (t14 * t49))) - t55 * t61
-        - t62 * t64;
-    let t66 = t65.abs();
-    if !T::positive(t66) {
+    let t41 = Nb * R * epsilon * M_beta;
+    let t42 = t32 * t6 + t33 * t6;
+    let t43 = T::lit(0.5) * (t41 * t7 + t21 * R * epsilon * M_beta * t6);
+    let t44 = t24 * R;
+    let t45 = t35 * (t32 * t7 + t33 * t7) + t20 * t35 * t42;
+    let t46 = t27 * t43;
+    let t47 = T::lit(0.5) * (t44 * t13 * epsilon * t16 * y_h * t19 * t8) - t46 * t23;
+    let t48 = t24 * t35 * M_beta * y_h * t6 * t42 - t28 * t45;
+    let t49 = t37 * t37;
+    let t50 = T::lit(1.0) / t39;
+    let t51 = T::lit(0.5)
+        * (t38 * t49 * t47 * t48 * t50 - t44 * t35 * epsilon * M_beta * t6 * t42)
+        - t46 * t45 - t37 * t47 * t48 + T::lit(1.0);
+    let t52 = t51.abs();
+    if !T::positive(t52) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
-    let t67 = psi.sin();
-    let t68 = phi.sin();
-    let t69 = phi.cos();
-    let t70 = psi.cos();
-    let t71 = theta.sin();
+    let t53 = psi.cos();
+    let t54 = psi.sin();
+    let t55 = theta.cos();
+    let t56 = theta.sin();
+    let t57 = phi.cos();
+    let t58 = phi.sin();
+    let t59 = t53 * t56;
+    let t60 = t59 * t58;
+    let t61 = t54 * t57;
+    let t62 = t60 - t61;
+    let t63 = t54 * t58 + t59 * t57;
+    let t64 = t53 * t57;
+    let t65 = t54 * t56;
+    let t66 = t65 * t58;
+    let t67 = t65 * t57;
+    let t68 = t53 * t58;
+    let t69 = t67 - t68;
+    let t70 = T::lit(1.0) / R_t;
+    let t71 = T::lit(1.0) / Omega_t;
     let t72 = t70 * t71;
-    let t73 = t67 * t68 + t69 * t72;
-    let t74 = t67 * t69;
-    let t75 = t68 * t72;
-    let t76 = theta.cos();
-    let t77 = t70 * t76;
-    let t78 = v * t68 + t69 * w;
-    let t79 = t70 * u_2;
-    let t80 = t69 * t70;
-    let t81 = t67 * t71;
-    let t82 = t68 * t81;
-    let t83 = -t80 - t82;
-    let t84 = t68 * t70;
-    let t85 = t69 * t81;
-    let t86 = t67 * u_2;
-    let t87 = t75 - t74;
-    let t88 = t85 - t84;
-    let t89 = t67 * t76;
-    let t90 = theta.tan();
-    let t91 = t69 * q_2 - t68 * r;
-    let t92 = t68 * q_2;
-    let t93 = t69 * r;
-    let t94 = t92 + t93;
-    let t95 = T::lit(1.0) / t76;
-    let t96 = m * g;
-    let t97 = t14 * t69;
-    let t98 = t71 * g;
-    let t99 = t76 * g;
-    let t100 = t7 * (t25 * g * (t13 * t76 - t71 * t97) + t25 * (t97 * t98 - t13 * t99));
-    let t101 = (t63 * (T::lit(0.5) * t57) - t37) * (t56 * t100);
-    let t102 = T::lit(1.0) / t65;
-    let t103 = t62 * t102;
-    let t104 = t57 * (t50 * (t22 * t46));
-    let t105 = T::lit(0.5) * t104;
-    let t106 = t37 * (t43 * (t21 * t41));
-    let t107 = t103 * t106;
-    let t108 = t100 * t106 - t101 * t107;
-    let t109 = t100 - t101 * t103 - t105 * t108;
-    let t110 = t18 * (t13 * t37);
-    let t111 = t8 * chord;
-    let t112 = R * R;
-    let t113 = rho * t112;
-    let t114 = t111 * (a * (t112 * t113));
-    let t115 = epsilon * epsilon;
-    let t116 = epsilon * t115;
-    let t117 = t114 * t116;
-    let t118 = K1 * t117;
-    let t119 = K1 * t114;
-    let t120 = T::lit(0.16666666666666666) * (t118 - t119);
-    let t121 = t14 * u_2 + t13 * w;
-    let t122 = z_h * q_2;
-    let t123 = y_h * r;
-    let t124 = t122 - t123;
-    let t125 = y_h * p;
-    let t126 = x_h * q_2;
-    let t127 = t125 - t126;
-    let t128 = t13 * t127 + (t121 + t14 * t124);
-    let t129 = t128 * t128;
-    let t130 = t111 * a;
-    let t131 = t39 * t113;
-    let t132 = t130 * t131;
-    let t133 = epsilon * t132;
-    let t134 = K1 * t133;
+    let t73 = t72 * (z_t * p - v - x_t * r);
+    let t74 = u_2 + z_t * q_2;
+    let t75 = w - x_t * q_2;
+    let t76 = t70 * t70 * (t71 * t71);
+    let t77 = t76 * (t74 * t74 + t75 * t75);
+    let t78 = theta_tr * (T::lit(0.5) * t77 + T::lit(0.3333333333333333));
+    let t79 = T::lit(0.5) * t73 + t78;
+    let t80 = sigma_t * sigma_t;
+    let t81 = a_t * a_t;
+    let t82 = T::lit(0.25) * (t80 * t81 * (t79 * t79)) + T::lit(0.0000000001);
+    let t83 = (T::lit(0.5) * t82.sqrt()).sqrt();
+    let t84 = t73 - t83;
+    let t85 = T::lit(0.5) * t84 + t78;
+    let t86 = t84 * t84;
+    let t87 = (t77 + t86).sqrt();
+    let t88 = sigma_t * a_t;
+    let t89 = t88 * t85;
+    let t90 = T::lit(0.25) * (t89 / t87) - t83;
+    let t91 = t87 * t87;
+    let t92 = t87 * t91;
+    let t93 = t88 * t84;
+    let t94 = t93 * t85;
+    let t95 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t87) - T::lit(0.25) * (t94 / t92) + T::lit(1.0));
+    let t96 = t90 * t95;
+    let t97 = t84 - t96;
+    let t98 = t83 + t96;
+    let t99 = t78 - T::lit(0.5) * (t98 - t73);
+    let t100 = t97 * t97;
+    let t101 = (t77 + t100).sqrt();
+    let t102 = t88 * t99;
+    let t103 = T::lit(0.25) * (t102 / t101) - t83 - t96;
+    let t104 = t101 * t101;
+    let t105 = t101 * t104;
+    let t106 = t88 * t97;
+    let t107 = t106 * t99;
+    let t108 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t101) - T::lit(0.25) * (t107 / t105) + T::lit(1.0));
+    let t109 = t103 * t108;
+    let t110 = t97 - t109;
+    let t111 = t98 + t109;
+    let t112 = t78 - T::lit(0.5) * (t111 - t73);
+    let t113 = t110 * t110;
+    let t114 = (t77 + t113).sqrt();
+    let t115 = t88 * t112;
+    let t116 = T::lit(0.25) * (t115 / t114) - t83 - t96 - t109;
+    let t117 = t114 * t114;
+    let t118 = t114 * t117;
+    let t119 = t88 * t110;
+    let t120 = t119 * t112;
+    let t121 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t114) - T::lit(0.25) * (t120 / t118) + T::lit(1.0));
+    let t122 = t116 * t121;
+    let t123 = t110 - t122;
+    let t124 = t111 + t122;
+    let t125 = t78 - T::lit(0.5) * (t124 - t73);
+    let t126 = t123 * t123;
+    let t127 = (t77 + t126).sqrt();
+    let t128 = t88 * t125;
+    let t129 = T::lit(0.25) * (t128 / t127) - t83 - t96 - t109 - t122;
+    let t130 = t127 * t127;
+    let t131 = t127 * t130;
+    let t132 = t88 * t123;
+    let t133 = t132 * t125;
+    let t134 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t127) - T::lit(0.25) * (t133 / t131) + T::lit(1.0));
     let t135 = t129 * t134;
-    let t136 = x_h * r;
-    let t137 = z_h * p;
-    let t138 = v + t136 - t137;
-    let t139 = t138 * t138;
-    let t140 = t134 * t139;
-    let t141 = t135 + t140;
-    let t142 = t114 * t115;
-    let t143 = T::lit(0.25) * (t114 - t142);
-    let t144 = T::lit(1.0) / R;
-    let t145 = t144 * t144;
-    let t146 = t145 * t145;
-    let t147 = T::lit(1.0) / T::PI();
-    let t148 = T::lit(1.0) / rho;
-    let t149 = Nb * t148;
-    let t150 = t149 * (I_beta * t144 * (t146 * t147));
-    let t151 = t143 * t150;
-    let t152 = t14 * (w + t127) - t13 * (u_2 + t124);
-    let t153 = t38 * t144;
-    let t154 = R * t113;
-    let t155 = t154 * (t111 * (t39 * a));
-    let t156 = q_2 * t155;
-    let t157 = t155 * a1_dot;
-    let t158 = t115 * t155;
-    let t159 = a1_dot * t158;
-    let t160 = q_2 * t158;
-    let t161 = t138 * t156 + t138 * t157 + (t138 * t159 - t138 * t160);
-    let t162 = t158 * b1_dot;
-    let t163 = t128 * t162;
-    let t164 = t132 * theta_t;
-    let t165 = t115 * t132;
-    let t166 = theta_t * t165;
-    let t167 = t129 * t164 - t129 * t166;
-    let t168 = t14 * p + t13 * r;
-    let t169 = t155 * t168;
-    let t170 = t155 * b1_dot;
-    let t171 = t128 * t169 + t128 * t170;
-    let t172 = t114 * theta_t;
-    let t173 = t139 * t166 - (t172 + t139 * t164);
-    let t174 = t158 * t168;
-    let t175 = t128 * t174;
-    let t176 = t115 * t115;
-    let t177 = t114 * t176;
-    let t178 = theta_t * t177;
-    let t179 = t38 * t114;
-    let t180 = a0_dot * t179;
-    let t181 = t114 * theta0;
-    let t182 = t119 * a0;
-    let t183 = t117 * theta0;
-    let t184 = t118 * a0;
-    let t185 = t181 - t182 - (t183 - t184);
-    let t186 = epsilon * t155;
-    let t187 = a1_dot * t186;
-    let t188 = t138 * t187;
-    let t189 = t38 * t154;
-    let t190 = t130 * t189;
-    let t191 = t115 * t190;
-    let t192 = a1 * t191;
-    let t193 = t128 * t192;
-    let t194 = t191 * b1;
-    let t195 = t138 * t194;
-    let t196 = t193 - t195;
-    let t197 = b1_dot * t186;
-    let t198 = t128 * t197;
-    let t199 = K1 * t132;
-    let t200 = a0 * t199;
-    let t201 = t134 * a0;
-    let t202 = t139 * t200 - t139 * t201;
-    let t203 = t129 * t200 - t129 * t201;
-    let t204 = t190 * B1s;
-    let t205 = t128 * t204;
-    let t206 = K1 * t190;
-    let t207 = b1 * t206;
-    let t208 = t128 * t207;
-    let t209 = t205 - t208;
-    let t210 = t190 * A1s;
-    let t211 = t138 * t210;
-    let t212 = a1 * t206;
-    let t213 = t138 * t212;
-    let t214 = t211 - t213;
-    let t215 = t191 * B1s;
-    let t216 = t128 * t215;
-    let t217 = K1 * t191;
-    let t218 = b1 * t217;
-    let t219 = t128 * t218;
-    let t220 = t191 * A1s;
-    let t221 = t138 * t220;
-    let t222 = a1 * t217;
-    let t223 = t138 * t222;
-    let t224 = t209 + t214 - (t216 - t219 + (t221 - t223));
-    let t225 = t132 * theta0;
-    let t226 = t133 * theta0;
-    let t227 = t139 * t225 - t139 * t226;
-    let t228 = t129 * t225;
-    let t229 = t129 * t226;
-    let t230 = epsilon * t179;
-    let t231 = a0_dot * t230;
-    let t232 = epsilon * t190;
-    let t233 = a1 * t232;
-    let t234 = b1 * t232;
-    let t235 = t128 * t233 - t138 * t234;
-    let t236 = t116 * t179;
-    let t237 = a0_dot * t236;
-    let t238 = t150
-        * (T::lit(0.125) * (t171 + (t167 + (t161 + t163)) - t173 - t175 - t178)
-            - T::lit(0.16666666666666666) * (t180 - t185)
+    let t136 = t123 - t135;
+    let t137 = t124 + t135;
+    let t138 = t78 - T::lit(0.5) * (t137 - t73);
+    let t139 = t136 * t136;
+    let t140 = (t77 + t139).sqrt();
+    let t141 = t88 * t138;
+    let t142 = T::lit(0.25) * (t141 / t140) - t83 - t96 - t109 - t122 - t135;
+    let t143 = t140 * t140;
+    let t144 = t140 * t143;
+    let t145 = t88 * t136;
+    let t146 = t145 * t138;
+    let t147 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t140) - T::lit(0.25) * (t146 / t144) + T::lit(1.0));
+    let t148 = t142 * t147;
+    let t149 = t136 - t148;
+    let t150 = t137 + t148;
+    let t151 = t78 - T::lit(0.5) * (t150 - t73);
+    let t152 = t149 * t149;
+    let t153 = (t77 + t152).sqrt();
+    let t154 = t88 * t151;
+    let t155 = T::lit(0.25) * (t154 / t153) - t83 - t96 - t109 - t122 - t135 - t148;
+    let t156 = t153 * t153;
+    let t157 = t153 * t156;
+    let t158 = t88 * t149;
+    let t159 = t158 * t151;
+    let t160 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t153) - T::lit(0.25) * (t159 / t157) + T::lit(1.0));
+    let t161 = t155 * t160;
+    let t162 = t149 - t161;
+    let t163 = t150 + t161;
+    let t164 = t78 - T::lit(0.5) * (t163 - t73);
+    let t165 = t162 * t162;
+    let t166 = (t77 + t165).sqrt();
+    let t167 = t88 * t164;
+    let t168 = T::lit(0.25) * (t167 / t166) - t83 - t96 - t109 - t122 - t135 - t148
+        - t161;
+    let t169 = t166 * t166;
+    let t170 = t166 * t169;
+    let t171 = t88 * t162;
+    let t172 = t171 * t164;
+    let t173 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t166) - T::lit(0.25) * (t172 / t170) + T::lit(1.0));
+    let t174 = t168 * t173;
+    let t175 = t162 - t174;
+    let t176 = t78 - T::lit(0.5) * (t163 + t174 - t73);
+    let t177 = t175 * t175;
+    let t178 = (t77 + t177).sqrt();
+    let t179 = t88 * t176;
+    let t180 = t178 * t178;
+    let t181 = t178 * t180;
+    let t182 = t88 * t175;
+    let t183 = t182 * t176;
+    let t184 = u_2 * t53;
+    let t185 = u_2 * t54;
+    let t186 = q_2 * t58;
+    let t187 = r * t57;
+    let t188 = t186 + t187;
+    let t189 = theta.tan();
+    let t190 = q_2 * t57 - r * t58;
+    let t191 = u_2 * u_2;
+    let t192 = v * v;
+    let t193 = w * w;
+    let t194 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t195 = u_2 + z_vf * q_2;
+    let t196 = v + x_vf * r - z_vf * p;
+    let t197 = R * R;
+    let t198 = rho * (t197 * t197);
+    let t199 = t198 * a * chord * t13;
+    let t200 = t32 * t13;
+    let t201 = z_h * q_2;
+    let t202 = y_h * r;
+    let t203 = t201 - t202;
+    let t204 = x_h * r;
+    let t205 = z_h * p;
+    let t206 = y_h * p;
+    let t207 = x_h * q_2;
+    let t208 = t206 - t207;
+    let t209 = v + t204 - t205;
+    let t210 = Ixx * p;
+    let t211 = Ixz * r;
+    let t212 = Iyy * q_2;
+    let t213 = Izz * r;
+    let t214 = Ixz * p;
+    let t215 = p * t6 + r * t7;
+    let t216 = u_2 * t6;
+    let t217 = w * t7;
+    let t218 = t6 * t203 + t7 * t208 + t216 + t217;
+    let t219 = t6 * t208 + w * t6 - t7 * t203 - u_2 * t7;
+    let t220 = g * t55;
+    let t221 = T::lit(1.0) / R;
+    let t222 = t221 * t31;
+    let t223 = rho * (R * t197);
+    let t224 = t223 * t31;
+    let t225 = t224 * a * chord * t13;
+    let t226 = t225 * epsilon;
+    let t227 = t226 * theta0;
+    let t228 = t227 * t218;
+    let t229 = t198 * t31 * a * chord * t13;
+    let t230 = t229 * q_2;
+    let t231 = t229 * t215;
+    let t232 = t199 * B1s;
+    let t233 = t199 * A1s;
+    let t234 = t199 * theta_t;
+    let t235 = t199 * theta0;
+    let t236 = t221 * t221;
+    let t237 = t209 * t209;
+    let t238 = t236 * t32;
+    let t239 = rho * t197 * t32;
+    let t240 = t239 * a * chord * t13;
+    let t241 = t240 * B1s;
+    let t242 = t240 * A1s;
+    let t243 = t242 * t237;
+    let t244 = t240 * theta_t;
+    let t245 = t240 * theta0;
+    let t246 = t245 * t237;
+    let t247 = t223 * t32 * a * chord * t13;
+    let t248 = t247 * t215;
+    let t249 = t248 * t218;
+    let t250 = t225 * B1s;
+    let t251 = t250 * t218;
+    let t252 = t225 * theta_t;
+    let t253 = t252 * t218;
+    let t254 = t225 * theta0;
+    let t255 = t254 * t218;
+    let t256 = t218 * t218;
+    let t257 = t241 * t256;
+    let t258 = t244 * t256;
+    let t259 = t245 * t256;
+    let t260 = t229 * epsilon;
+    let t261 = t199 * epsilon;
+    let t262 = t261 * theta0;
+    let t263 = t240 * epsilon;
+    let t264 = t263 * A1s;
+    let t265 = t263 * theta0;
+    let t266 = t265 * t237;
+    let t267 = t226 * B1s;
+    let t268 = t267 * t218;
+    let t269 = t226 * theta_t;
+    let t270 = t263 * B1s;
+    let t271 = t265 * t256;
+    let t272 = epsilon * epsilon;
+    let t273 = t240 * t272;
+    let t274 = t273 * B1s;
+    let t275 = t273 * A1s;
+    let t276 = epsilon * t272;
+    let t277 = t225 * t276;
+    let t278 = t277 * theta0;
+    let t279 = t272 * t272;
+    let t280 = t229 * t279;
+    let t281 = t199 * t279;
+    let t282 = t225 * t279 * theta_t;
+    let t283 = t229 * a0_dot;
+    let t284 = t199 * K1;
+    let t285 = t284 * a0;
+    let t286 = t284 * b1;
+    let t287 = t284 * a1;
+    let t288 = t240 * K1;
+    let t289 = t288 * a0;
+    let t290 = t289 * t256;
+    let t291 = t288 * b1;
+    let t292 = t291 * t256;
+    let t293 = t288 * a1;
+    let t294 = t260 * a0_dot;
+    let t295 = t261 * K1;
+    let t296 = t295 * a0;
+    let t297 = t263 * K1;
+    let t298 = t297 * a0;
+    let t299 = t298 * t256;
+    let t300 = t297 * b1;
+    let t301 = t229 * t272;
+    let t302 = t301 * a0_dot;
+    let t303 = t273 * K1;
+    let t304 = t303 * b1;
+    let t305 = t303 * a1;
+    let t306 = t240 * b1;
+    let t307 = t306 * t237;
+    let t308 = t240 * a1;
+    let t309 = t247 * a0_dot;
+    let t310 = t309 * t218;
+    let t311 = t225 * a0;
+    let t312 = t311 * t218;
+    let t313 = t308 * t256;
+    let t314 = t289 * t237;
+    let t315 = t293 * t237;
+    let t316 = t225 * K1;
+    let t317 = t316 * a0;
+    let t318 = t317 * t218;
+    let t319 = t316 * b1;
+    let t320 = t319 * t218;
+    let t321 = t263 * b1;
+    let t322 = t247 * epsilon;
+    let t323 = t322 * a0_dot;
+    let t324 = t323 * t218;
+    let t325 = t226 * a0;
+    let t326 = t325 * t218;
+    let t327 = t226 * a1;
+    let t328 = t327 * t218;
+    let t329 = t263 * a1;
+    let t330 = t298 * t237;
+    let t331 = t297 * a1;
+    let t332 = t226 * K1;
+    let t333 = t332 * a0;
+    let t334 = t333 * t218;
+    let t335 = t332 * b1;
+    let t336 = t335 * t218;
+    let t337 = t273 * b1;
+    let t338 = t273 * a1;
+    let t339 = t247 * t272;
+    let t340 = t339 * a0_dot;
+    let t341 = t247 * t276;
+    let t342 = t341 * a0_dot;
+    let t343 = t277 * a0;
+    let t344 = t277 * K1;
+    let t345 = t344 * a0;
+    let t346 = t247 * b1_dot;
+    let t347 = t346 * t218;
+    let t348 = t322 * b1_dot;
+    let t349 = t348 * t218;
+    let t350 = t339 * b1_dot;
+    let t351 = t350 * t218;
+    let t352 = t225 * t272;
+    let t353 = t352 * a1;
+    let t354 = t353 * t218;
+    let t355 = t226 * A1s;
+    let t356 = t355 * t209;
+    let t357 = t247 * q_2;
+    let t358 = t357 * t209;
+    let t359 = t225 * A1s;
+    let t360 = t359 * t209;
+    let t361 = t316 * a1;
+    let t362 = t361 * t209;
+    let t363 = t226 * b1;
+    let t364 = t363 * t209;
+    let t365 = t332 * a1;
+    let t366 = t365 * t209;
+    let t367 = t352 * b1;
+    let t368 = t367 * t209;
+    let t369 = t247 * a1_dot;
+    let t370 = t369 * t209;
+    let t371 = t322 * a1_dot;
+    let t372 = t371 * t209;
+    let t373 = t339 * a1_dot;
+    let t374 = t373 * t209;
+    let t375 = t199 * b1;
+    let t376 = t261 * b1;
+    let t377 = t199 * t272;
+    let t378 = t377 * b1;
+    let t379 = t229 * a1_dot;
+    let t380 = t260 * a1_dot;
+    let t381 = t301 * a1_dot;
+    let t382 = t270 * t209;
+    let t383 = t252 * t209;
+    let t384 = t254 * t209;
+    let t385 = t241 * t209;
+    let t386 = t385 * t218;
+    let t387 = t227 * t209;
+    let t388 = t274 * t209;
+    let t389 = t308 * t209;
+    let t390 = t389 * t218;
+    let t391 = t329 * t209;
+    let t392 = t338 * t209;
+    let t393 = t300 * t209;
+    let t394 = t309 * t209;
+    let t395 = t317 * t209;
+    let t396 = t291 * t209;
+    let t397 = t396 * t218;
+    let t398 = t323 * t209;
+    let t399 = t333 * t209;
+    let t400 = t304 * t209;
+    let t401 = t229 * b1_dot;
+    let t402 = t260 * b1_dot;
+    let t403 = t301 * b1_dot;
+    let t404 = t199 * a1;
+    let t405 = t261 * a1;
+    let t406 = t377 * a1;
+    let t407 = t264 * t209;
+    let t408 = t242 * t209;
+    let t409 = t408 * t218;
+    let t410 = t275 * t209;
+    let t411 = t306 * t209;
+    let t412 = t411 * t218;
+    let t413 = t321 * t209;
+    let t414 = t337 * t209;
+    let t415 = t331 * t209;
+    let t416 = t311 * t209;
+    let t417 = t293 * t209;
+    let t418 = t417 * t218;
+    let t419 = t325 * t209;
+    let t420 = t305 * t209;
+    let t421 = t273 * theta_t;
+    let t422 = t421 * t237;
+    let t423 = t339 * t215;
+    let t424 = t423 * t218;
+    let t425 = t352 * B1s;
+    let t426 = t425 * t218;
+    let t427 = t421 * t256;
+    let t428 = t199 * t276;
+    let t429 = t428 * theta0;
+    let t430 = t281 * theta_t;
+    let t431 = t352 * K1;
+    let t432 = t431 * b1;
+    let t433 = t432 * t218;
+    let t434 = t229 * t276;
+    let t435 = t434 * a0_dot;
+    let t436 = t428 * K1;
+    let t437 = t436 * a0;
+    let t438 = t339 * q_2;
+    let t439 = t438 * t209;
+    let t440 = t352 * A1s;
+    let t441 = t440 * t209;
+    let t442 = t431 * a1;
+    let t443 = t442 * t209;
+    let t444 = T::lit(0.25) * (t199 - t377);
+    let t445 = t234 + t244 * t237;
+    let t446 = T::lit(0.125)
+        * (t445 + t249 + t258 + t347 + t351 + t358 + t370 + t374 - t422 - t424 - t427
+            - t430 - t439);
+    let t447 = t251 + t266 + t271 + t290 + t314 + t349 + t354 + t360 + t364 + t372 + t433
+        + t443 - t246 - t259;
+    let t448 = T::lit(1.0) / rho;
+    let t449 = t236 * t236;
+    let t450 = T::lit(1.0) / T::PI();
+    let t451 = t448 * Nb;
+    let t452 = t451 * (t221 * t449) * I_beta * t450;
+    let t453 = t452
+        * (t446 - T::lit(0.16666666666666666) * (t283 + t285 + t429 - t235 - t437)
             - T::lit(0.25)
-                * (t224 + (t203 + (t202 + (t198 + (t188 + t196)))) - t227 - (t228 - t229)
-                    - t231 - t235) - T::lit(0.08333333333333333) * t237);
-    let t239 = t149 * (I_beta * t146);
-    let t240 = t145 * (t38 * t239);
-    let t241 = t143 * (t147 * t240);
-    let t242 = t238 + t152 * t241;
-    let t243 = T::lit(0.0000000001) + t242 * t242;
-    let t244 = (T::lit(0.5) * t243.sqrt()).sqrt();
-    let t245 = t152 * t153 - t244;
-    let t246 = t245 * t245;
-    let t247 = t39 * t145;
-    let t248 = t129 + t139;
-    let t249 = t247 * t248;
-    let t250 = (t246 + t249).sqrt();
-    let t251 = t238 + t151 * t245;
-    let t252 = t245 * t251;
-    let t253 = t250 * t250;
-    let t254 = t250 * t253;
-    let t255 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t151 / t250 - t252 / t254));
-    let t256 = t129 * t199;
-    let t257 = t139 * t199;
-    let t258 = t256 + t257;
-    let t259 = t120 + T::lit(0.25) * (t141 - t258);
-    let t260 = t150 * t259;
-    let t261 = T::lit(1.0) / t243 * (t242 * t244);
-    let t262 = t143 * t147;
-    let t263 = I_beta * Nb;
-    let t264 = t239 * (t263 * (t148 * (t145 * t146 * (t147 * (t261 * t262)))));
-    let t265 = T::lit(0.5) * t264;
-    let t266 = t260 - t259 * t265;
-    let t267 = t150 * t261;
-    let t268 = t259 * t267;
-    let t269 = t245 * t267;
-    let t270 = t251 * t269;
-    let t271 = t255
-        * (T::lit(0.5) * (t266 / t250 - t268) + T::lit(0.25) * (t259 * t270 / t254));
-    let t272 = t255 * (T::lit(0.5) * (t251 / t250) - t244);
-    let t273 = t245 - t272;
-    let t274 = t273 * t273;
-    let t275 = (t249 + t274).sqrt();
-    let t276 = t151 * t273;
-    let t277 = t238 + t276;
-    let t278 = t273 * t277;
-    let t279 = t275 * t275;
-    let t280 = t275 * t279;
-    let t281 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t151 / t275 - t278 / t280));
-    let t282 = t245 * t264;
-    let t283 = t251 * t267;
-    let t284 = t246 * t283;
-    let t285 = t253 * t254;
-    let t286 = t255 * t272;
-    let t287 = (T::lit(0.25) * (t259 * t282 / t254 + t259 * t283 / t254)
-        - T::lit(0.5) * (t245 * t266 / t254) - T::lit(0.75) * (t259 * t284 / t285))
-        * t286;
-    let t288 = T::lit(0.5) * t268;
-    let t289 = t287 - (t271 + t288);
-    let t290 = t260 + t151 * t289;
-    let t291 = t271
-        + t281 * (t287 - T::lit(0.5) * (t268 + t278 * t289 / t280 - t290 / t275) - t271);
-    let t292 = t244 + t272;
-    let t293 = t281 * (T::lit(0.5) * (t277 / t275) - t292);
-    let t294 = t273 - t293;
-    let t295 = t294 * t294;
-    let t296 = (t249 + t295).sqrt();
-    let t297 = t151 * t294;
-    let t298 = t238 + t297;
-    let t299 = t294 * t298;
-    let t300 = t296 * t296;
-    let t301 = t296 * t300;
-    let t302 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t151 / t296 - t299 / t301));
-    let t303 = t274 * t277;
-    let t304 = t279 * t280;
-    let t305 = t281 * t293;
-    let t306 = t287
-        + (T::lit(1.5) * (t289 * t303 / t304)
-            - T::lit(0.5)
-                * (t277 * t289 / t280 + (t273 * t290 / t280 + t276 * t289 / t280)))
-            * t305;
-    let t307 = t306 - (t288 + t291);
-    let t308 = t260 + t151 * t307;
-    let t309 = t302
-        * (t306 - T::lit(0.5) * (t268 + t299 * t307 / t301 - t308 / t296) - t291);
-    let t310 = t302 * (T::lit(0.5) * (t298 / t296) - t292 - t293);
-    let t311 = t294 - t310;
-    let t312 = t311 * t311;
-    let t313 = (t249 + t312).sqrt();
-    let t314 = t151 * t311;
-    let t315 = t238 + t314;
-    let t316 = t311 * t315;
-    let t317 = t313 * t313;
-    let t318 = t313 * t317;
-    let t319 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t151 / t313 - t316 / t318));
-    let t320 = t295 * t298;
-    let t321 = t300 * t301;
-    let t322 = t302 * t310;
-    let t323 = t306
-        + (T::lit(1.5) * (t307 * t320 / t321)
-            - T::lit(0.5)
-                * (t298 * t307 / t301 + (t294 * t308 / t301 + t297 * t307 / t301)))
-            * t322;
-    let t324 = t323 - (t288 + t309) - t291;
-    let t325 = t260 + t151 * t324;
-    let t326 = t291
-        + (t309
-            + t319
-                * (-(T::lit(0.5) * (t268 + t316 * t324 / t318 - t325 / t313)) - t291
-                    - (t309 - t323)));
-    let t327 = t292 + (t293 + t310);
-    let t328 = t319 * (T::lit(0.5) * (t315 / t313) - t327);
-    let t329 = t311 - t328;
-    let t330 = t329 * t329;
-    let t331 = (t249 + t330).sqrt();
-    let t332 = t151 * t329;
-    let t333 = t238 + t332;
-    let t334 = t329 * t333;
-    let t335 = t331 * t331;
-    let t336 = t331 * t335;
-    let t337 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t151 / t331 - t334 / t336));
-    let t338 = t312 * t315;
-    let t339 = t317 * t318;
-    let t340 = t319 * t328;
-    let t341 = t323
-        + (T::lit(1.5) * (t324 * t338 / t339)
-            - T::lit(0.5)
-                * (t315 * t324 / t318 + (t311 * t325 / t318 + t314 * t324 / t318)))
-            * t340;
-    let t342 = t341 - t326;
-    let t343 = t342 - t288;
-    let t344 = t260 + t151 * t343;
-    let t345 = t337 * (t342 - T::lit(0.5) * (t268 + t334 * t343 / t336 - t344 / t331));
-    let t346 = t337 * (T::lit(0.5) * (t333 / t331) - t327 - t328);
-    let t347 = t329 - t346;
-    let t348 = t347 * t347;
-    let t349 = (t249 + t348).sqrt();
-    let t350 = t151 * t347;
-    let t351 = t238 + t350;
-    let t352 = t347 * t351;
-    let t353 = t349 * t349;
-    let t354 = t349 * t353;
-    let t355 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t151 / t349 - t352 / t354));
-    let t356 = t330 * t333;
-    let t357 = t335 * t336;
-    let t358 = t337 * t346;
-    let t359 = t341
-        + (T::lit(1.5) * (t343 * t356 / t357)
-            - T::lit(0.5)
-                * (t333 * t343 / t336 + (t329 * t344 / t336 + t332 * t343 / t336)))
-            * t358;
-    let t360 = t359 - (t288 + t345) - t326;
-    let t361 = t260 + t151 * t360;
-    let t362 = t345
-        + t355
-            * (-(T::lit(0.5) * (t268 + t352 * t360 / t354 - t361 / t349)) - t326
-                - (t345 - t359));
-    let t363 = t326 + (t288 + t362);
-    let t364 = t328 + t346;
-    let t365 = t355 * (T::lit(0.5) * (t351 / t349) - t327 - t364);
-    let t366 = t347 - t365;
-    let t367 = t366 * t366;
-    let t368 = (t249 + t367).sqrt();
-    let t369 = t151 * t366;
-    let t370 = t238 + t369;
-    let t371 = t366 * t370;
-    let t372 = t368 * t368;
-    let t373 = t368 * t372;
-    let t374 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t151 / t368 - t371 / t373));
-    let t375 = t348 * t351;
-    let t376 = t353 * t354;
-    let t377 = t355 * t365;
-    let t378 = t359
-        + (T::lit(1.5) * (t360 * t375 / t376)
-            - T::lit(0.5)
-                * (t351 * t360 / t354 + (t347 * t361 / t354 + t350 * t360 / t354)))
-            * t377;
-    let t379 = t378 - t363;
-    let t380 = t260 + t151 * t379;
-    let t381 = t367 * t370;
-    let t382 = t372 * t373;
-    let t383 = t327 + (t364 + t365);
-    let t384 = t374 * (T::lit(0.5) * (t370 / t368) - t383);
-    let t385 = t374 * t384;
-    let t386 = t374
-        * (t378 - t362 - T::lit(0.5) * (t268 + t371 * t379 / t373 - t380 / t368) - t326)
-        - (t378
-            + (T::lit(1.5) * (t379 * t381 / t382)
+                * (t447 - t294 - t299 - t320 - t328 - t330 - t362 - t368 - t426 - t441)
+            - T::lit(0.08333333333333333) * t435);
+    let t454 = t451 * (t236 * t449) * t31 * I_beta;
+    let t455 = t454 * t450;
+    let t456 = t453 + t455 * t219 * t444;
+    let t457 = t456 * t456 + T::lit(0.0000000001);
+    let t458 = (T::lit(0.5) * t457.sqrt()).sqrt();
+    let t459 = t222 * t219 - t458;
+    let t460 = t459 * t459;
+    let t461 = t238 * t237 + t238 * t256;
+    let t462 = t452 * t444;
+    let t463 = t453 + t462 * t459;
+    let t464 = (t461 + t460).sqrt();
+    let t465 = T::lit(0.5) * (t463 / t464) - t458;
+    let t466 = t464 * t464;
+    let t467 = t464 * t466;
+    let t468 = t459 * t463;
+    let t469 = T::lit(1.0) / (T::lit(0.5) * (t462 / t464 - t468 / t467) + T::lit(1.0));
+    let t470 = t465 * t469;
+    let t471 = t459 - t470;
+    let t472 = t471 * t471;
+    let t473 = t462 * t471;
+    let t474 = t453 + t473;
+    let t475 = (t461 + t472).sqrt();
+    let t476 = T::lit(0.5) * (t474 / t475) - t458 - t470;
+    let t477 = t475 * t475;
+    let t478 = t475 * t477;
+    let t479 = t471 * t474;
+    let t480 = T::lit(1.0) / (T::lit(0.5) * (t462 / t475 - t479 / t478) + T::lit(1.0));
+    let t481 = t476 * t480;
+    let t482 = t471 - t481;
+    let t483 = t482 * t482;
+    let t484 = t462 * t482;
+    let t485 = t453 + t484;
+    let t486 = (t461 + t483).sqrt();
+    let t487 = T::lit(0.5) * (t485 / t486) - t458 - t470 - t481;
+    let t488 = t486 * t486;
+    let t489 = t486 * t488;
+    let t490 = t482 * t485;
+    let t491 = T::lit(1.0) / (T::lit(0.5) * (t462 / t486 - t490 / t489) + T::lit(1.0));
+    let t492 = t487 * t491;
+    let t493 = t482 - t492;
+    let t494 = t493 * t493;
+    let t495 = t462 * t493;
+    let t496 = t453 + t495;
+    let t497 = (t461 + t494).sqrt();
+    let t498 = T::lit(0.5) * (t496 / t497) - t458 - t470 - t481 - t492;
+    let t499 = t497 * t497;
+    let t500 = t497 * t499;
+    let t501 = t493 * t496;
+    let t502 = T::lit(1.0) / (T::lit(0.5) * (t462 / t497 - t501 / t500) + T::lit(1.0));
+    let t503 = t498 * t502;
+    let t504 = t493 - t503;
+    let t505 = t504 * t504;
+    let t506 = t462 * t504;
+    let t507 = t453 + t506;
+    let t508 = (t461 + t505).sqrt();
+    let t509 = T::lit(0.5) * (t507 / t508) - t458 - t470 - t481 - t492 - t503;
+    let t510 = t508 * t508;
+    let t511 = t508 * t510;
+    let t512 = t504 * t507;
+    let t513 = T::lit(1.0) / (T::lit(0.5) * (t462 / t508 - t512 / t511) + T::lit(1.0));
+    let t514 = t509 * t513;
+    let t515 = t504 - t514;
+    let t516 = t515 * t515;
+    let t517 = t462 * t515;
+    let t518 = t453 + t517;
+    let t519 = (t461 + t516).sqrt();
+    let t520 = T::lit(0.5) * (t518 / t519) - t458 - t470 - t481 - t492 - t503 - t514;
+    let t521 = t519 * t519;
+    let t522 = t519 * t521;
+    let t523 = t515 * t518;
+    let t524 = T::lit(1.0) / (T::lit(0.5) * (t462 / t519 - t523 / t522) + T::lit(1.0));
+    let t525 = t520 * t524;
+    let t526 = t515 - t525;
+    let t527 = t526 * t526;
+    let t528 = t462 * t526;
+    let t529 = t453 + t528;
+    let t530 = (t461 + t527).sqrt();
+    let t531 = T::lit(0.5) * (t529 / t530) - t458 - t470 - t481 - t492 - t503 - t514
+        - t525;
+    let t532 = t530 * t530;
+    let t533 = t530 * t532;
+    let t534 = t526 * t529;
+    let t535 = T::lit(1.0) / (T::lit(0.5) * (t462 / t530 - t534 / t533) + T::lit(1.0));
+    let t536 = t531 * t535;
+    let t537 = t526 - t536;
+    let t538 = t537 * t537;
+    let t539 = t462 * t537;
+    let t540 = t453 + t539;
+    let t541 = (t461 + t538).sqrt();
+    let t542 = T::lit(0.5) * (t540 / t541) - t458 - t470 - t481 - t492 - t503 - t514
+        - t525 - t536;
+    let t543 = t541 * t541;
+    let t544 = t541 * t543;
+    let t545 = t537 * t540;
+    let t546 = T::lit(1.0) / (T::lit(0.5) * (t462 / t541 - t545 / t544) + T::lit(1.0));
+    let t547 = t537 - t542 * t546;
+    let t548 = t199 * t547;
+    let t549 = t225 * t218;
+    let t550 = t549 * t547;
+    let t551 = t261 * t547;
+    let t552 = t226 * t218;
+    let t553 = t352 * t218;
+    let t554 = t225 * t209;
+    let t555 = t554 * t547;
+    let t556 = t226 * t209;
+    let t557 = t352 * t209;
+    let t558 = t377 * t547;
+    let t559 = m * g;
+    let t560 = g * t56;
+    let t561 = t288 * t256;
+    let t562 = t297 * t256;
+    let t563 = t288 * t237;
+    let t564 = t297 * t237;
+    let t565 = t229 * K1;
+    let t566 = t565 * t215;
+    let t567 = t434 * K1;
+    let t568 = t565 * b1_dot;
+    let t569 = t260 * K1;
+    let t570 = t569 * b1_dot;
+    let t571 = t247 * K1;
+    let t572 = t571 * a0_dot;
+    let t573 = t572 * t218;
+    let t574 = t322 * K1;
+    let t575 = t574 * a0_dot;
+    let t576 = t575 * t218;
+    let t577 = t339 * K1;
+    let t578 = t577 * a0_dot;
+    let t579 = t352 * a0;
+    let t580 = t352 * theta0;
+    let t581 = t277 * theta_t;
+    let t582 = t431 * a0;
+    let t583 = T::lit(0.16666666666666666) * (t436 - t284);
+    let t584 = t562 + t564;
+    let t585 = t583 + T::lit(0.25) * (t584 - t561 - t563);
+    let t586 = t452 * t585;
+    let t587 = T::lit(1.0) / t457;
+    let t588 = t452 * t456 * t587 * t458;
+    let t589 = t588 * t585;
+    let t590 = t448 * t448 * (Nb * Nb) * (t236 * (t449 * t449)) * (I_beta * I_beta)
+        * (t450 * t450) * t444 * t456 * t587 * t458;
+    let t591 = t586 - T::lit(0.5) * (t590 * t585);
+    let t592 = t588 * t459;
+    let t593 = t592 * t463;
+    let t594 = t590 * t459;
+    let t595 = t588 * t463;
+    let t596 = t464 * (t466 * t466);
+    let t597 = t588 * t460 * t463;
+    let t598 = t469
+        * (T::lit(0.5) * (t591 / t464 - t589) + T::lit(0.25) * (t593 * t585 / t467));
+    let t599 = t465 * (t469 * t469);
+    let t600 = t599
+        * (T::lit(0.25) * (t594 * t585 / t467 + t595 * t585 / t467)
+            - T::lit(0.5) * (t459 * t591 / t467) - T::lit(0.75) * (t597 * t585 / t596));
+    let t601 = T::lit(0.5) * t589;
+    let t602 = t600 - t601 - t598;
+    let t603 = t586 + t462 * t602;
+    let t604 = t475 * (t477 * t477);
+    let t605 = t472 * t474;
+    let t606 = t480
+        * (t600 - T::lit(0.5) * (t589 + t479 * t602 / t478 - t603 / t475) - t598);
+    let t607 = t476 * (t480 * t480);
+    let t608 = t600
+        + t607
+            * (T::lit(1.5) * (t605 * t602 / t604)
                 - T::lit(0.5)
-                    * (t370 * t379 / t373 + (t366 * t380 / t373 + t369 * t379 / t373)))
-                * t385);
-    let t387 = -t363 - t386;
-    let t388 = t366 - t384;
-    let t389 = t388 * t388;
-    let t390 = t151 * t388;
-    let t391 = t238 + t390;
-    let t392 = t389 * t391;
-    let t393 = (t249 + t389).sqrt();
-    let t394 = t393 * t393;
-    let t395 = t393 * t394;
-    let t396 = t394 * t395;
-    let t397 = t260 + t151 * t387;
-    let t398 = t388 * t391;
-    let t399 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t151 / t393 - t398 / t395));
-    let t400 = (T::lit(0.5) * (t391 / t393) - t383 - t384) * t399;
-    let t401 = t399 * t400;
-    let t402 = (T::lit(1.5) * (t387 * t392 / t396)
-        - T::lit(0.5) * (t387 * t391 / t395 + (t388 * t397 / t395 + t387 * t390 / t395)))
-        * t401 - t363 - t386
-        - t399
-            * (-(T::lit(0.5) * (t268 + t387 * t398 / t395 - t397 / t393)) - t326
-                - (t362 + t386));
-    let t403 = t114 * t402;
-    let t404 = t120 + T::lit(0.25) * (t141 + t403 - t258 - t142 * t402);
-    let t405 = t263 * (t42 * t144);
-    let t406 = t13 * t405;
-    let t407 = theta0 * t191;
-    let t408 = t158 * a0_dot;
-    let t409 = t407 + t408;
-    let t410 = t114 * a1;
-    let t411 = t155 * a0_dot;
-    let t412 = t138 * t411;
-    let t413 = theta0 * t190;
-    let t414 = t138 * t413;
-    let t415 = K1 * t142;
-    let t416 = theta_t * t190;
-    let t417 = t128 * t416 + t119 * b1;
-    let t418 = t114 * B1s;
-    let t419 = t142 * a1;
-    let t420 = theta_t * t191;
-    let t421 = b1 * t415 - t417 + (t418 + t419 - (t142 * B1s - t128 * t420));
-    let t422 = epsilon * t114;
-    let t423 = K1 * t422;
-    let t424 = t118 + t423;
-    let t425 = a1_dot * t230 + b1 * t422;
-    let t426 = K1 * t230;
-    let t427 = K1 * t155;
-    let t428 = a0_dot * t427;
-    let t429 = b1_dot * t426 + t128 * t428;
-    let t430 = K1 * t158;
-    let t431 = a0_dot * t430;
-    let t432 = b1_dot * t230;
-    let t433 = a1 * t422;
-    let t434 = t432 - t433;
-    let t435 = t134 * b1;
-    let t436 = t138 * t435;
-    let t437 = t133 * a1;
-    let t438 = t138 * t437;
-    let t439 = t134 * a1;
-    let t440 = t133 * b1;
-    let t441 = t132 * b1;
-    let t442 = t139 * t441;
-    let t443 = a1 * t199;
-    let t444 = t139 * t443;
-    let t445 = t132 * a1;
-    let t446 = t138 * t445;
-    let t447 = b1 * t199;
-    let t448 = t138 * t447;
-    let t449 = t128 * t446 + t128 * t448;
-    let t450 = K1 * t236;
-    let t451 = q_2 * t179 + a1_dot * t179;
-    let t452 = t114 * b1;
-    let t453 = t451 + t452;
-    let t454 = t114 * A1s;
-    let t455 = K1 * t179;
-    let t456 = t168 * t455 + b1_dot * t455;
-    let t457 = t128 * t413;
-    let t458 = a0 * t206;
-    let t459 = t128 * t458;
-    let t460 = t115 * t179;
-    let t461 = b1_dot * t460;
-    let t462 = t168 * t179 + b1_dot * t179;
-    let t463 = theta0 * t232;
-    let t464 = K1 * t232;
-    let t465 = a0 * t464;
-    let t466 = t462 - (t128 * t463 - t128 * t465);
-    let t467 = t457 - t459 + (t461 - t168 * t460) + t466;
-    let t468 = a0 * t191;
-    let t469 = t133 * B1s;
-    let t470 = t138 * t469;
-    let t471 = t388 - t400;
-    let t472 = t128 * t464;
-    let t473 = t133 * A1s;
-    let t474 = t119 * a1 + t138 * t416;
-    let t475 = t132 * A1s;
-    let t476 = t139 * t475;
-    let t477 = a0 * t190;
-    let t478 = t128 * t477;
-    let t479 = t132 * B1s;
-    let t480 = t138 * t479;
-    let t481 = t128 * t480;
-    let t482 = K1 * t186;
-    let t483 = a0_dot * t482;
-    let t484 = t128 * t206;
-    let t485 = t128 * t483 + t471 * t484;
-    let t486 = t116 * t190;
-    let t487 = theta_t * t486;
-    let t488 = t138 * t477;
-    let t489 = a0 * t232;
-    let t490 = t138 * t489;
-    let t491 = t488 - t490;
-    let t492 = a0 * t217;
-    let t493 = a0_dot * t186;
-    let t494 = t138 * t190;
-    let t495 = t138 * t493 + t471 * t494;
-    let t496 = t138 * t458;
-    let t497 = t138 * t232;
-    let t498 = T::lit(0.5)
-        * (t442 + (t139 * (t439 - t440) + (t402 * t434 + t128 * (t436 + t438))) - t444
-            - t449)
-        + (T::lit(0.375) * (t412 + (t138 * t409 + t402 * t410) - t414)
-            + T::lit(0.125) * (t425 + (t402 * t421 + a1 * t424) - t429 - t128 * t431))
-        - T::lit(0.08333333333333333)
-            * (t453 + (t168 * t450 + t117 * A1s) - t454 - t456 - q_2 * t236)
-        - T::lit(0.25)
-            * (t474
-                + (t139 * t473 + (t471 * t472 + (t402 * t467 + t128 * (t468 + t470))))
-                - t476 - t478 - t481 - t485 - t138 * t487);
-    let t499 = t498
-        - T::lit(0.75) * (t495 + (t402 * t491 + t138 * t492) - t496 - t471 * t497)
-        - T::lit(0.041666666666666664) * (t117 * b1 + a1_dot * t236 - b1_dot * t450);
-    let t500 = t14 * t405;
-    let t501 = t404 * t406 - t499 * t500;
-    let t502 = t42 * t263;
-    let t503 = t128 * t232;
-    let t504 = t128 * t486;
-    let t505 = t138 * t464;
-    let t506 = t505 - t402 * t497;
-    let t507 = t138 * t191;
-    let t508 = t402 * t507;
-    let t509 = K1 * t486;
-    let t510 = t138 * t509;
-    let t511 = t406 * t499;
-    let t512 = t404 * t500;
-    let t513 = -t511 - t512;
-    let t514 = t502
-        * (T::lit(0.125) * (t503 - t504) + T::lit(0.25) * (t506 + t508 - t510))
-        + z_h * t501 - x_h * t513;
-    let t515 = t22 * t26;
-    let t516 = t11 * t25;
-    let t517 = t7 * t14 * t516;
-    let t518 = t472 - t402 * t503;
-    let t519 = t128 * t191;
-    let t520 = t402 * t519;
-    let t521 = t128 * t509;
-    let t522 = t138 * t486;
-    let t523 = T::lit(0.25) * (t518 + t520 - t521) + T::lit(0.125) * (t522 - t497);
-    let t524 = t14 * t502;
-    let t525 = y_h * t513 + t523 * t524;
-    let t526 = t142 * b1;
-    let t527 = -(t454 - t526 - (t142 * A1s - a1 * t415)) - (t138 * t420 - t474);
-    let t528 = a1_dot * t426 + t138 * t428;
-    let t529 = a1_dot * t460;
-    let t530 = t414 + t529 - (t496 + q_2 * t460);
-    let t531 = t138 * t463 - t138 * t465;
-    let t532 = t451 - t531;
-    let t533 = t530 + t532;
-    let t534 = t138 * t473;
-    let t535 = t129 * t479;
-    let t536 = t138 * t475;
-    let t537 = t128 * t536;
-    let t538 = t138 * t206;
-    let t539 = t138 * t483 + t471 * t538;
-    let t540 = t128 * t411;
-    let t541 = q_2 * t455 + a1_dot * t455;
-    let t542 = t138 * t440;
-    let t543 = t138 * t439;
-    let t544 = t129 * t447;
-    let t545 = t129 * t445;
-    let t546 = t138 * t441;
-    let t547 = t138 * t443;
-    let t548 = t128 * t546 - t128 * t547;
-    let t549 = t128 * t489;
-    let t550 = t478 - t549;
-    let t551 = t128 * t190;
-    let t552 = t128 * t493 + t471 * t551;
-    let t553 = T::lit(0.125)
-        * (t434 + (t528 + (t138 * t431 + (t402 * t527 + b1 * t424))))
-        + T::lit(0.25)
-            * (t537
-                + (t535
-                    + (t138 * t468
-                        + (t471 * t505 + (t402 * t533 + t128 * (t487 - t534))))) - t417
-                - t129 * t469 - t488 - t539);
-    let t554 = T::lit(0.375) * (t540 + (t128 * t409 + t402 * t452) - t457) + t553
-        - T::lit(0.08333333333333333)
-            * (t117 * B1s + t541 - t418 - (t410 - t462) - t168 * t236 - q_2 * t450)
-        - T::lit(0.5)
-            * (t545 + (t544 + (t402 * t425 + t128 * (t542 - t543)))
-                - t129 * (t435 + t437) - t548)
-        - T::lit(0.75) * (t552 + (t402 * t550 + t128 * t492) - t459 - t471 * t503)
-        - T::lit(0.041666666666666664) * (b1_dot * t236 + a1_dot * t450 - t117 * a1);
-    let t555 = z_h * t405;
-    let t556 = t180 * T::lit(0.3333333333333333);
-    let t557 = b1 * t509;
-    let t558 = a1 * t509;
-    let t559 = t116 * t155;
-    let t560 = K1 * t559;
-    let t561 = t176 * t179;
-    let t562 = K1 * t561;
-    let t563 = t237 - t185;
-    let t564 = a1 * t190;
-    let t565 = t138 * t564;
-    let t566 = t138 * t559;
-    let t567 = t128 * t156 + t128 * t157;
-    let t568 = t190 * b1;
-    let t569 = a0_dot * t426 + t119 * t471;
-    let t570 = t128 * t568 + t569;
-    let t571 = q_2 * t559;
-    let t572 = t138 * t155;
-    let t573 = t168 * t572 + t138 * t170;
-    let t574 = a1 * t486;
-    let t575 = B1s * t486;
-    let t576 = t575 + b1_dot * t559;
-    let t577 = q_2 * t560;
-    let t578 = b1 * t486;
-    let t579 = A1s * t486;
-    let t580 = t579 + a1_dot * t559;
-    let t581 = q_2 * t427;
-    let t582 = a1_dot * t427;
-    let t583 = t138 * t581 + t138 * t582;
-    let t584 = t138 * t204;
-    let t585 = t128 * t212;
-    let t586 = t128 * t168;
-    let t587 = b1_dot * t427;
-    let t588 = t427 * t586 + t128 * t587;
-    let t589 = t128 * t210;
-    let t590 = t138 * t207;
-    let t591 = t172 - t178;
-    let t592 = t591 - t224;
-    let t593 = a1_dot * t482;
-    let t594 = t138 * t593;
-    let t595 = b1_dot * t482;
-    let t596 = t128 * t595;
-    let t597 = a0_dot * t455;
-    let t598 = a1 * t464;
-    let t599 = b1 * t464;
-    let t600 = t128 * t598 - t138 * t599;
-    let t601 = t128 * t564;
-    let t602 = t138 * t568;
-    let t603 = t601 - t602;
-    let t604 = t603 - t196;
-    let t605 = t132 * a0;
-    let t606 = t129 * t605;
-    let t607 = t139 * t605;
-    let t608 = t128 * t234 + t138 * t233;
-    let t609 = t128 * t187;
-    let t610 = t138 * t197;
-    let t611 = t114 * t471;
-    let t612 = t142 * t471;
-    let t613 = t231 + t611 - t612;
-    let t614 = T::lit(0.08333333333333333)
-        * (t588
-            + (t585
-                + (t584
-                    + (t583
-                        + (t138 * (t574 - t576 - t577)
-                            + t128 * (t578 + t580 - t168 * t560))))) - t589 - t590)
-        + (T::lit(0.16666666666666666)
-            * (t570 + (t567 + (t168 * t566 + (t402 * t563 + t565))) - t128 * t571 - t573
-                - t118 * t471)
-            + (T::lit(0.041666666666666664)
-                * (t560 * (t128 * b1_dot + t138 * a1_dot) - a0_dot * t562)
-                + (t402 * t556
-                    + T::lit(0.20833333333333334) * (t138 * t557 - t128 * t558))))
-        - T::lit(0.125) * (t597 + (t596 + (t402 * t592 + t594)) - t600);
-    let t615 = t614
-        - T::lit(0.25)
-            * (t609 + (t608 + (t607 + (t402 * t604 + t606))) - t248 * (t165 * a0) - t610)
-        - T::lit(0.5) * (t402 * t613);
-    let t616 = t13 * t502;
-    let t617 = t554 * t555 + t615 * t616;
-    let t618 = t525 - t617;
-    let t619 = t3 * (t25 * (t7 * (t14 * y_h)));
-    let t620 = K1 * t177;
-    let t621 = t8 * t39;
-    let t622 = t40 + K_beta * t621;
-    let t623 = T::lit(0.041666666666666664) * t620 + t622;
-    let t624 = K1 * t165;
-    let t625 = t139 * t624;
-    let t626 = t129 * t624;
-    let t627 = t117 * T::lit(0.08333333333333333);
-    let t628 = t7 * t42;
-    let t629 = t516 * (t7 * t13);
-    let t630 = x_h * t405;
-    let t631 = t524 * t615 + (t554 * t630 + (t4 * t618 + t523 * t616)) - y_h * t501;
-    let t632 = t33 * t631;
-    let t633 = t618 * t619 + (t514 * t515 + t513 * t517)
-        - (T::lit(0.125) * (t258 + (t119 + (t625 + t626))) + (T::lit(1.0) + t623)
-            - T::lit(0.25) * (t141 - t402 * t422)
-            - T::lit(0.16666666666666666) * (t403 + t423) - t402 * t627) * t628
-        - t501 * t629 - t28 * t632;
-    let t634 = T::lit(0.5) * (t64 * t104);
-    let t635 = t106 * t633
-        - t42
-            * (T::lit(0.25) * (t508 + (t503 + t402 * t494)) + T::lit(0.5) * t506
-                - T::lit(0.08333333333333333) * t504
-                - T::lit(0.16666666666666666) * (t510 + t551)
-                - t538 * T::lit(0.3333333333333333)) - t44 * t514;
-    let t636 = t3 * t54;
-    let t637 = t634 * t635
-        - t42
-            * (T::lit(0.16666666666666666) * (t494 - t521)
-                + (T::lit(0.5) * t518
-                    + (T::lit(0.08333333333333333) * t522
-                        + T::lit(0.25) * (t520 + t402 * t551 - t497)))
-                - t484 * T::lit(0.3333333333333333)) - t618 * t636 - t55 * t632
-        - t64 * t633;
-    let t638 = t635 - t107 * t637;
-    let t639 = t633 - t103 * t637 - t105 * t638;
-    let t640 = t503 + t538;
-    let t641 = t138 * t217;
-    let t642 = t519 + t641;
-    let t643 = T::lit(0.25) * (t640 - t642);
-    let t644 = t150 * t643;
-    let t645 = t644 - t265 * t643;
-    let t646 = t267 * t643;
-    let t647 = t255
-        * (T::lit(0.5) * (t645 / t250 - t646) + T::lit(0.25) * (t270 * t643 / t254));
-    let t648 = t286
-        * (T::lit(0.25) * (t282 * t643 / t254 + t283 * t643 / t254)
-            - T::lit(0.5) * (t245 * t645 / t254) - T::lit(0.75) * (t284 * t643 / t285));
-    let t649 = T::lit(0.5) * t646;
-    let t650 = t648 - (t647 + t649);
-    let t651 = t644 + t151 * t650;
-    let t652 = t647
-        + t281 * (t648 - T::lit(0.5) * (t646 + t278 * t650 / t280 - t651 / t275) - t647);
-    let t653 = t648
-        + t305
-            * (T::lit(1.5) * (t303 * t650 / t304)
+                    * (t473 * t602 / t478 + t474 * t602 / t478 + t471 * t603 / t478));
+    let t609 = t608 - t601 - t598 - t606;
+    let t610 = t586 + t462 * t609;
+    let t611 = t486 * (t488 * t488);
+    let t612 = t483 * t485;
+    let t613 = t491
+        * (t608 - T::lit(0.5) * (t589 + t490 * t609 / t489 - t610 / t486) - t598 - t606);
+    let t614 = t487 * (t491 * t491);
+    let t615 = t608
+        + t614
+            * (T::lit(1.5) * (t612 * t609 / t611)
                 - T::lit(0.5)
-                    * (t277 * t650 / t280 + (t273 * t651 / t280 + t276 * t650 / t280)));
-    let t654 = t653 - (t649 + t652);
-    let t655 = t644 + t151 * t654;
-    let t656 = t302
-        * (t653 - T::lit(0.5) * (t646 + t299 * t654 / t301 - t655 / t296) - t652);
-    let t657 = t653
-        + t322
-            * (T::lit(1.5) * (t320 * t654 / t321)
+                    * (t484 * t609 / t489 + t485 * t609 / t489 + t482 * t610 / t489));
+    let t616 = t615 - t601 - t598 - t606 - t613;
+    let t617 = t586 + t462 * t616;
+    let t618 = t497 * (t499 * t499);
+    let t619 = t494 * t496;
+    let t620 = t502
+        * (t615 - T::lit(0.5) * (t589 + t501 * t616 / t500 - t617 / t497) - t598 - t606
+            - t613);
+    let t621 = t498 * (t502 * t502);
+    let t622 = t615
+        + t621
+            * (T::lit(1.5) * (t619 * t616 / t618)
                 - T::lit(0.5)
-                    * (t298 * t654 / t301 + (t294 * t655 / t301 + t297 * t654 / t301)));
-    let t658 = t657 - (t649 + t656) - t652;
-    let t659 = t644 + t151 * t658;
-    let t660 = t652
-        + (t656
-            + t319
-                * (-(T::lit(0.5) * (t646 + t316 * t658 / t318 - t659 / t313)) - t652
-                    - (t656 - t657)));
-    let t661 = t657
-        + t340
-            * (T::lit(1.5) * (t338 * t658 / t339)
+                    * (t495 * t616 / t500 + t496 * t616 / t500 + t493 * t617 / t500));
+    let t623 = t622 - t601 - t598 - t606 - t613 - t620;
+    let t624 = t586 + t462 * t623;
+    let t625 = t508 * (t510 * t510);
+    let t626 = t505 * t507;
+    let t627 = t513
+        * (t622 - T::lit(0.5) * (t589 + t512 * t623 / t511 - t624 / t508) - t598 - t606
+            - t613 - t620);
+    let t628 = t509 * (t513 * t513);
+    let t629 = t622
+        + t628
+            * (T::lit(1.5) * (t626 * t623 / t625)
                 - T::lit(0.5)
-                    * (t315 * t658 / t318 + (t311 * t659 / t318 + t314 * t658 / t318)));
-    let t662 = t661 - t660;
-    let t663 = t662 - t649;
-    let t664 = t644 + t151 * t663;
-    let t665 = t337 * (t662 - T::lit(0.5) * (t646 + t334 * t663 / t336 - t664 / t331));
-    let t666 = t661
-        + t358
-            * (T::lit(1.5) * (t356 * t663 / t357)
+                    * (t506 * t623 / t511 + t507 * t623 / t511 + t504 * t624 / t511));
+    let t630 = t629 - t601 - t598 - t606 - t613 - t620 - t627;
+    let t631 = t586 + t462 * t630;
+    let t632 = t519 * (t521 * t521);
+    let t633 = t516 * t518;
+    let t634 = t524
+        * (t629 - T::lit(0.5) * (t589 + t523 * t630 / t522 - t631 / t519) - t598 - t606
+            - t613 - t620 - t627);
+    let t635 = t520 * (t524 * t524);
+    let t636 = t629
+        + t635
+            * (T::lit(1.5) * (t633 * t630 / t632)
                 - T::lit(0.5)
-                    * (t333 * t663 / t336 + (t329 * t664 / t336 + t332 * t663 / t336)));
-    let t667 = t666 - (t649 + t665) - t660;
-    let t668 = t644 + t151 * t667;
-    let t669 = t665
-        + t355
-            * (-(T::lit(0.5) * (t646 + t352 * t667 / t354 - t668 / t349)) - t660
-                - (t665 - t666));
-    let t670 = t660 + (t649 + t669);
-    let t671 = t666
-        + t377
-            * (T::lit(1.5) * (t375 * t667 / t376)
+                    * (t517 * t630 / t522 + t518 * t630 / t522 + t515 * t631 / t522));
+    let t637 = t636 - t601 - t598 - t606 - t613 - t620 - t627 - t634;
+    let t638 = t586 + t462 * t637;
+    let t639 = t530 * (t532 * t532);
+    let t640 = t527 * t529;
+    let t641 = t535
+        * (t636 - T::lit(0.5) * (t589 + t534 * t637 / t533 - t638 / t530) - t598 - t606
+            - t613 - t620 - t627 - t634);
+    let t642 = t531 * (t535 * t535);
+    let t643 = t636
+        + t642
+            * (T::lit(1.5) * (t640 * t637 / t639)
                 - T::lit(0.5)
-                    * (t351 * t667 / t354 + (t347 * t668 / t354 + t350 * t667 / t354)));
-    let t672 = t671 - t670;
-    let t673 = t644 + t151 * t672;
-    let t674 = t374
-        * (t671 - t669 - T::lit(0.5) * (t646 + t371 * t672 / t373 - t673 / t368) - t660)
-        - (t671
-            + t385
-                * (T::lit(1.5) * (t381 * t672 / t382)
-                    - T::lit(0.5)
-                        * (t370 * t672 / t373
-                            + (t366 * t673 / t373 + t369 * t672 / t373))));
-    let t675 = -t670 - t674;
-    let t676 = t644 + t151 * t675;
-    let t677 = t401
-        * (T::lit(1.5) * (t392 * t675 / t396)
-            - T::lit(0.5)
-                * (t391 * t675 / t395 + (t388 * t676 / t395 + t390 * t675 / t395)))
-        - t670 - t674
-        - t399
-            * (-(T::lit(0.5) * (t646 + t398 * t675 / t395 - t676 / t393)) - t660
-                - (t669 + t674));
-    let t678 = t114 * t677;
-    let t679 = T::lit(0.25) * (t640 + t678 - t642 - t142 * t677);
-    let t680 = t490 - t488;
-    let t681 = t128 * t593 + t138 * t595;
-    let t682 = A1s * t232;
-    let t683 = t138 * t682;
-    let t684 = B1s * t232;
-    let t685 = t128 * t684;
-    let t686 = theta0 * t422 - a0 * t423 + (t128 * t599 + t138 * t598)
-        - (t184 + t237 + (t612 - t235));
-    let t687 = T::lit(0.08333333333333333) * t422;
-    let t688 = T::lit(0.16666666666666666) * t181 - theta_t * t687
-        + (t231 * T::lit(0.625) - T::lit(0.041666666666666664) * (t178 + t183));
-    let t689 = t180 + t182;
-    let t690 = q_2 * t430;
-    let t691 = a1_dot * t430;
-    let t692 = t138 * t168;
-    let t693 = b1_dot * t430;
-    let t694 = t128 * t581 - t128 * t690 + (t128 * t582 + t128 * t691)
-        + (t427 * t692 - t430 * t692 + (t138 * t587 + t138 * t693));
-    let t695 = t163 + t171;
-    let t696 = t433 - t432;
-    let t697 = t128 * t138;
-    let t698 = t133 * a0;
-    let t699 = t605 * t697 - t697 * t698;
-    let t700 = a0_dot * t460 + t422 * t471;
-    let t701 = t688
-        + (T::lit(0.125) * (t421 * t677 - t209 - t686 - (t193 + t602) - t173)
-            + (T::lit(0.1875) * (t221 + t685)
-                + (T::lit(0.0625) * (t683 + (t681 + (t198 - t216)))
-                    + (t161 * T::lit(0.15625)
-                        + (T::lit(0.75) * (t677 * t680)
-                            + T::lit(0.375) * (t611 + t410 * t677 - t223))))))
-        - T::lit(0.25) * (t689 + (t467 * t677 + (t211 - t601)) - t227)
-        - T::lit(0.03125) * (t694 + t695 - t175)
-        - T::lit(0.5) * (t202 + (t700 + (t677 * t696 + t699)) - t213);
-    let t702 = t701 - t188 * T::lit(0.3125);
-    let t703 = t406 * t679 - t500 * t702;
-    let t704 = t507 * t677;
-    let t705 = t497 * t677;
-    let t706 = t165 * t697;
-    let t707 = t133 * t697;
-    let t708 = t625 - t140;
-    let t709 = T::lit(0.5) * t622 + T::lit(0.08333333333333333) * (t620 - t423);
-    let t710 = t626 - t135;
-    let t711 = t406 * t702;
-    let t712 = t500 * t679;
-    let t713 = -t711 - t712;
-    let t714 = t502
-        * (T::lit(0.0625) * t710
-            + (t709
-                + (T::lit(0.1875) * t708
-                    + (T::lit(0.25) * (t704 - t705) + T::lit(0.125) * (t706 - t707)))))
-        + z_h * t703 - x_h * t713;
-    let t715 = t519 * t677;
-    let t716 = t503 * t677;
-    let t717 = t133 * t139 - t129 * t133;
-    let t718 = t139 * t165 - t129 * t165;
-    let t719 = T::lit(0.0625) * (t717 - t718);
-    let t720 = t177 * T::lit(0.041666666666666664);
-    let t721 = t687 + t720;
-    let t722 = t134 * t697;
-    let t723 = t142 + t722;
-    let t724 = t624 * t697;
-    let t725 = t721 + (T::lit(0.25) * (t715 - t716) + t719)
-        - T::lit(0.125) * (t723 - t724);
-    let t726 = y_h * t713 + t524 * t725;
-    let t727 = t549 - t478;
-    let t728 = t117 * a0;
-    let t729 = a0_dot * t450;
-    let t730 = t128 * t220;
-    let t731 = t138 * t690 - t138 * t691;
-    let t732 = t114 * a0;
-    let t733 = t138 * t225;
-    let t734 = t138 * t226;
-    let t735 = t128 * t733 - t128 * t734;
-    let t736 = t138 * t158;
-    let t737 = t168 * t736 - t138 * t162;
-    let t738 = t588 + t128 * t693;
-    let t739 = t430 * t586;
-    let t740 = t128 * t160 - t128 * t159;
-    let t741 = t138 * t164;
-    let t742 = t138 * t166;
-    let t743 = t128 * t741 - t128 * t742;
-    let t744 = a0 * t422 + t415 * t471 + (t608 - t600);
-    let t745 = t128 * t682 + t138 * t684;
-    let t746 = t138 * t215;
-    let t747 = t138 * t200;
-    let t748 = t138 * t201;
-    let t749 = t128 * t747 - t128 * t748;
-    let t750 = T::lit(0.125)
-        * (t570 + (t590 + (t743 + (t527 * t677 + t138 * t192))) - t589 - t744)
-        + (T::lit(0.21875) * (t567 - t740)
-            + (T::lit(0.03125) * (t737 + t738 - t573 - t739)
-                + (T::lit(0.25) * (t735 + (t585 + t533 * t677))
-                    + (T::lit(0.08333333333333333) * (t732 - t597)
-                        + (T::lit(0.09375) * (t583 - t731)
-                            + (T::lit(0.1875) * (t730 - t594)
-                                + (T::lit(0.375) * (t452 * t677 - t128 * t222)
-                                    + (T::lit(0.75) * (t677 * t727)
-                                        + T::lit(0.041666666666666664) * (t728 - t729)))))))))
-        - T::lit(0.0625) * (t596 + t745 - t610 - t746) - t609 * T::lit(0.4375);
-    let t751 = t750 - T::lit(0.5) * (t749 + (t606 + t425 * t677) - t129 * t698);
-    let t752 = t165 * a1;
-    let t753 = a0_dot * t560;
-    let t754 = a0_dot * t559;
-    let t755 = theta_t * t232;
-    let t756 = theta_t * t176;
-    let t757 = t190 * t756;
-    let t758 = t755 - t757;
-    let t759 = a0 * t486;
-    let t760 = t224 - t591;
-    let t761 = a1 * t624;
-    let t762 = t138 * t761;
-    let t763 = theta0 * t486;
-    let t764 = t165 * b1;
-    let t765 = t138 * t764;
-    let t766 = t165 * B1s;
-    let t767 = b1 * t624;
-    let t768 = t165 * A1s;
-    let t769 = t138 * t768;
-    let t770 = a0 * t509;
-    let t771 = T::lit(0.20833333333333334) * t770;
-    let t772 = T::lit(0.03125) * (t535 + t139 * (t766 - t479) - t129 * t766)
-        + (T::lit(0.125)
-            * (t466
-                + (t548 + (t471 * t641 + (t677 * t760 + t128 * (t762 + t763 - t765))))
-                - t410 - t539)
-            + (T::lit(0.16666666666666666) * (t488 + (t540 + t563 * t677) - t168 * t230)
-                + (T::lit(0.08333333333333333)
-                    * (B1s * t422
-                        + (t459 + (t138 * t759 + (t528 + t128 * (t754 - t758)))))
-                    + (T::lit(0.041666666666666664)
-                        * (t177 * a1 + (t561 * (t168 - b1_dot) + t138 * t753))
-                        + (T::lit(0.3333333333333333) * (t180 * t677 - t434)
-                            + T::lit(0.1875) * (t129 * t752 - t545))))))
-        - T::lit(0.0625)
-            * (t544
-                + (t418 + (t128 * t769 + (t541 + t139 * (t445 + t767 - t447 - t752))))
-                - t129 * t767 - t537 - q_2 * t562);
-    let t773 = t772 - T::lit(0.020833333333333332) * (t177 * B1s + a1_dot * t562)
-        - T::lit(0.25) * (t419 + (t552 + (t490 + t604 * t677)) - t461 - t471 * t519)
-        - t128 * t771 - T::lit(0.5) * (t613 * t677);
-    let t774 = t555 * t751 + t616 * t773;
-    let t775 = t726 - t774;
-    let t776 = t524 * t773 + (t630 * t751 + (t4 * t775 + t616 * t725)) - y_h * t703;
-    let t777 = t33 * t776;
-    let t778 = t619 * t775 + (t515 * t714 + t517 * t713)
-        - t628
-            * (T::lit(0.25) * (t505 + (t519 + t422 * t677))
-                - T::lit(0.125) * (t503 + t504)
-                - T::lit(0.08333333333333333) * (t510 + t117 * t677)
-                - T::lit(0.16666666666666666) * (t538 + t678)) - t629 * t703
-        - t28 * t777;
-    let t779 = t257 + t625;
-    let t780 = t256 + t626;
-    let t781 = t706 + t132 * t697;
-    let t782 = T::lit(0.16666666666666666) * t423 - t623;
-    let t783 = t106 * t778
-        - t42
-            * (T::lit(0.125) * (t119 + t781 - t135)
-                + (T::lit(0.0625) * t780
-                    + (T::lit(0.25) * (t704 + t494 * t677 - t707)
-                        + T::lit(0.1875) * t779)) - t140 * T::lit(0.375) - t782
-                - T::lit(0.5) * t705) - t44 * t714;
-    let t784 = t720 + t422 * T::lit(0.3333333333333333);
-    let t785 = T::lit(0.0625) * (t132 * (t129 - t139) - t718);
-    let t786 = t717 + (t724 + t199 * t697);
-    let t787 = t634 * t783
-        - t42
-            * (T::lit(0.25) * (t715 + t551 * t677 - t723)
-                + (T::lit(0.125) * (t786 - t114) + (t784 + t785)) - T::lit(0.5) * t716)
-        - t636 * t775 - t55 * t777 - t64 * t778;
-    let t788 = t783 - t107 * t787;
-    let t789 = t778 - t103 * t787 - t105 * t788;
-    let t790 = t484 + t507;
-    let t791 = t128 * t217;
-    let t792 = t497 + t791;
-    let t793 = T::lit(0.25) * (t790 - t792);
-    let t794 = t150 * t793;
-    let t795 = t794 - t265 * t793;
-    let t796 = t267 * t793;
-    let t797 = t255
-        * (T::lit(0.5) * (t795 / t250 - t796) + T::lit(0.25) * (t270 * t793 / t254));
-    let t798 = t286
-        * (T::lit(0.25) * (t282 * t793 / t254 + t283 * t793 / t254)
-            - T::lit(0.5) * (t245 * t795 / t254) - T::lit(0.75) * (t284 * t793 / t285));
-    let t799 = T::lit(0.5) * t796;
-    let t800 = t798 - (t797 + t799);
-    let t801 = t794 + t151 * t800;
-    let t802 = t797
-        + t281 * (t798 - T::lit(0.5) * (t796 + t278 * t800 / t280 - t801 / t275) - t797);
-    let t803 = t798
-        + t305
-            * (T::lit(1.5) * (t303 * t800 / t304)
+                    * (t528 * t637 / t533 + t529 * t637 / t533 + t526 * t638 / t533));
+    let t644 = t643 - t601 - t598 - t606 - t613 - t620 - t627 - t634 - t641;
+    let t645 = t586 + t462 * t644;
+    let t646 = t643 - T::lit(0.5) * (t589 + t545 * t644 / t544 - t645 / t541) - t598
+        - t606 - t613 - t620 - t627 - t634 - t641;
+    let t647 = t541 * (t543 * t543);
+    let t648 = t538 * t540;
+    let t649 = t542 * (t546 * t546);
+    let t650 = t643
+        + t649
+            * (T::lit(1.5) * (t648 * t644 / t647)
                 - T::lit(0.5)
-                    * (t277 * t800 / t280 + (t273 * t801 / t280 + t276 * t800 / t280)));
-    let t804 = t803 - (t799 + t802);
-    let t805 = t794 + t151 * t804;
-    let t806 = t302
-        * (t803 - T::lit(0.5) * (t796 + t299 * t804 / t301 - t805 / t296) - t802);
-    let t807 = t803
-        + t322
-            * (T::lit(1.5) * (t320 * t804 / t321)
-                - T::lit(0.5)
-                    * (t298 * t804 / t301 + (t294 * t805 / t301 + t297 * t804 / t301)));
-    let t808 = t807 - (t799 + t806) - t802;
-    let t809 = t794 + t151 * t808;
-    let t810 = t802
-        + (t806
-            + t319
-                * (-(T::lit(0.5) * (t796 + t316 * t808 / t318 - t809 / t313)) - t802
-                    - (t806 - t807)));
-    let t811 = t807
-        + t340
-            * (T::lit(1.5) * (t338 * t808 / t339)
-                - T::lit(0.5)
-                    * (t315 * t808 / t318 + (t311 * t809 / t318 + t314 * t808 / t318)));
-    let t812 = t811 - t810;
-    let t813 = t812 - t799;
-    let t814 = t794 + t151 * t813;
-    let t815 = t337 * (t812 - T::lit(0.5) * (t796 + t334 * t813 / t336 - t814 / t331));
-    let t816 = t811
-        + t358
-            * (T::lit(1.5) * (t356 * t813 / t357)
-                - T::lit(0.5)
-                    * (t333 * t813 / t336 + (t329 * t814 / t336 + t332 * t813 / t336)));
-    let t817 = t816 - (t799 + t815) - t810;
-    let t818 = t794 + t151 * t817;
-    let t819 = t815
-        + t355
-            * (-(T::lit(0.5) * (t796 + t352 * t817 / t354 - t818 / t349)) - t810
-                - (t815 - t816));
-    let t820 = t810 + (t799 + t819);
-    let t821 = t816
-        + t377
-            * (T::lit(1.5) * (t375 * t817 / t376)
-                - T::lit(0.5)
-                    * (t351 * t817 / t354 + (t347 * t818 / t354 + t350 * t817 / t354)));
-    let t822 = t821 - t820;
-    let t823 = t794 + t151 * t822;
-    let t824 = t374
-        * (t821 - t819 - T::lit(0.5) * (t796 + t371 * t822 / t373 - t823 / t368) - t810)
-        - (t821
-            + t385
-                * (T::lit(1.5) * (t381 * t822 / t382)
-                    - T::lit(0.5)
-                        * (t370 * t822 / t373
-                            + (t366 * t823 / t373 + t369 * t822 / t373))));
-    let t825 = -t820 - t824;
-    let t826 = t794 + t151 * t825;
-    let t827 = t401
-        * (T::lit(1.5) * (t392 * t825 / t396)
-            - T::lit(0.5)
-                * (t391 * t825 / t395 + (t388 * t826 / t395 + t390 * t825 / t395)))
-        - t820 - t824
-        - t399
-            * (-(T::lit(0.5) * (t796 + t398 * t825 / t395 - t826 / t393)) - t810
-                - (t819 + t824));
-    let t828 = t114 * t827;
-    let t829 = T::lit(0.25) * (t790 + t828 - t792 - t142 * t827);
-    let t830 = T::lit(0.125)
-        * (t585 + (t744 + (t743 + t421 * t827)) - t584 - (t565 + t569) - t128 * t194)
-        + (T::lit(0.1875) * (t596 + t746)
-            + (T::lit(0.0625) * (t594 + (t609 + t730) - t745)
-                + (T::lit(0.08333333333333333) * (t597 - t732)
-                    + (T::lit(0.5) * (t607 + t434 * t827 - t749 - t139 * t698)
-                        + (T::lit(0.21875) * (t573 - t737)
-                            + (T::lit(0.041666666666666664) * (t729 - t728)
-                                + (T::lit(0.75) * (t680 * t827)
-                                    + T::lit(0.375) * (t410 * t827 - t138 * t218))))))))
-        - T::lit(0.03125) * (t567 + t583 - t740 - t731)
-        - T::lit(0.09375) * (t738 - t739);
-    let t831 = t830 - t610 * T::lit(0.4375) - T::lit(0.25) * (t467 * t827 - t590 - t735);
-    let t832 = t406 * t829 - t500 * t831;
-    let t833 = t507 * t827;
-    let t834 = t497 * t827;
-    let t835 = t142 - t722;
-    let t836 = t406 * t831;
-    let t837 = t500 * t829;
-    let t838 = -t836 - t837;
-    let t839 = t502
-        * (T::lit(0.125) * (t724 + t835) + (t719 + T::lit(0.25) * (t833 - t834)) - t721)
-        + z_h * t832 - x_h * t838;
-    let t840 = t519 * t827;
-    let t841 = t503 * t827;
-    let t842 = T::lit(0.1875) * t710
-        + (t709
-            + (T::lit(0.0625) * t708
-                + (T::lit(0.25) * (t840 - t841) + T::lit(0.125) * (t707 - t706))));
-    let t843 = y_h * t838 + t524 * t842;
-    let t844 = T::lit(0.125)
-        * (t167 + (t172 + (t527 * t827 + (t195 + t601))) - t686 - t214)
-        + (t688
-            + (T::lit(0.15625) * (t695 - t175)
-                + (T::lit(0.1875) * (t216 + t683)
-                    + (T::lit(0.03125) * (t694 - t161)
-                        + (T::lit(0.75) * (t727 * t827)
-                            + T::lit(0.375) * (t611 + t452 * t827 - t219))))))
-        - T::lit(0.25) * (t229 + (t205 - t228 + (t689 + (t602 + t827 * (-t532 - t530)))))
-        - T::lit(0.0625) * (t681 - t685 - (t188 - t221))
-        - T::lit(0.5) * (t700 + (t203 + t425 * t827) - t208 - t699);
-    let t845 = t844 - t198 * T::lit(0.3125);
-    let t846 = t138 * t766;
-    let t847 = t138 * t767;
-    let t848 = t138 * t752;
-    let t849 = T::lit(0.0625)
-        * (t454
-            + (t444 + (t128 * t846 + (t129 * (t761 + t764 - t443 - t441) + t168 * t562)))
-            - t139 * t761 - t481 - t456)
-        + (T::lit(0.16666666666666666) * (t478 + (t563 * t827 + q_2 * t230) - t412)
-            + (T::lit(0.08333333333333333)
-                * (t128 * t759 + (t429 + t138 * (t758 - t754)) - A1s * t422 - t496)
-                + (T::lit(0.041666666666666664)
-                    * (t177 * b1 + (t561 * (a1_dot - q_2) + t128 * t753))
-                    + (T::lit(0.020833333333333332) * (t177 * A1s - b1_dot * t562)
-                        + (T::lit(0.1875) * (t139 * t764 - t442)
-                            + (t138 * t771
-                                + T::lit(0.3333333333333333) * (t425 + t180 * t827)))))));
-    let t850 = T::lit(0.03125) * (t129 * (t475 - t768) + t139 * t768 - t476) + t849
-        - T::lit(0.125)
-            * (t453 + (t138 * t763 + (t485 + (t592 * t827 + t128 * (t847 + t848))))
-                - t531 - t449 - t471 * t791)
-        - T::lit(0.25) * (t526 + (t549 + (t529 + (t604 * t827 + t471 * t507))) - t495)
-        - T::lit(0.5) * (t613 * t827);
-    let t851 = t555 * t845 + t616 * t850;
-    let t852 = t843 - t851;
-    let t853 = t524 * t850 + (t630 * t845 + (t4 * t852 + t616 * t842)) - y_h * t832;
-    let t854 = t33 * t853;
-    let t855 = t619 * t852 + (t515 * t839 + t517 * t838)
-        - t628
-            * (T::lit(0.25) * (t472 + t422 * t827 - t507) + T::lit(0.125) * (t497 + t522)
-                - T::lit(0.08333333333333333) * (t521 + t117 * t827)
-                - T::lit(0.16666666666666666) * (t484 + t828)) - t629 * t832
-        - t28 * t854;
-    let t856 = t106 * t855
-        - t42
-            * (T::lit(0.25) * (t833 + (t835 + t494 * t827))
-                + (t785 + T::lit(0.125) * (t114 + t786)) - t784 - T::lit(0.5) * t834)
-        - t44 * t839;
-    let t857 = t634 * t856
-        - t42
-            * (T::lit(0.1875) * t780
-                + (T::lit(0.25) * (t840 + (t707 + t551 * t827)) + T::lit(0.0625) * t779)
-                - T::lit(0.125) * (t140 + t781 - t119) - t135 * T::lit(0.375) - t782
-                - T::lit(0.5) * t841) - t636 * t852;
-    let t858 = t857 - t55 * t854 - t64 * t855;
-    let t859 = t856 - t107 * t858;
-    let t860 = t855 - t103 * t858 - t105 * t859;
-    let t861 = t14 * t162;
-    let t862 = t14 * t155;
-    let t863 = t168 * t862 + t14 * t170;
-    let t864 = t14 * t158;
-    let t865 = t14 * t128;
-    let t866 = t225 * t865 - t200 * t865;
-    let t867 = t226 * t865 - t201 * t865;
-    let t868 = T::lit(0.125) * (t861 + t863 - t168 * t864) + T::lit(0.5) * (t866 - t867);
-    let t869 = t14 * t204;
-    let t870 = t869 + t14 * t218;
-    let t871 = t14 * t192;
-    let t872 = t14 * t197 + t871;
-    let t873 = t14 * t207;
-    let t874 = t164 * t865 + t873;
-    let t875 = t872 + (t166 * t865 + t870) - t874;
-    let t876 = t247 * t865;
-    let t877 = t14 * t233;
-    let t878 = t14 * t215;
-    let t879 = t877 + t878;
-    let t880 = t150 * (t868 - T::lit(0.25) * (t875 - t879));
-    let t881 = t13 * t153;
-    let t882 = t13 * t262;
-    let t883 = t261 * (t880 - t240 * t882);
-    let t884 = T::lit(0.5) * t883;
-    let t885 = -t881 - t884;
-    let t886 = t880 + t151 * t885;
-    let t887 = T::lit(2.0) * (t876 + t245 * t885);
-    let t888 = t255
-        * (T::lit(0.5) * (t886 / t250 - t883) - T::lit(0.25) * (t251 * t887 / t254));
-    let t889 = t881 + t884;
-    let t890 = t286
-        * (T::lit(0.75) * (t252 * t887 / t285) - T::lit(0.25) * (t151 * t887 / t254)
-            - T::lit(0.5) * (t251 * t885 / t254 + t245 * t886 / t254));
-    let t891 = t888 - t890;
-    let t892 = -t889 - t891;
-    let t893 = t880 + t151 * t892;
-    let t894 = T::lit(2.0) * (t876 + t273 * t892);
-    let t895 = t888
-        + t281
-            * (T::lit(0.5) * (t893 / t275 - t883) - t891
-                - T::lit(0.25) * (t277 * t894 / t280));
-    let t896 = t890
-        + t305
-            * (T::lit(0.75) * (t278 * t894 / t304) - T::lit(0.25) * (t151 * t894 / t280)
-                - T::lit(0.5) * (t277 * t892 / t280 + t273 * t893 / t280));
-    let t897 = t896 - t895;
-    let t898 = t897 - t889;
-    let t899 = t880 + t151 * t898;
-    let t900 = T::lit(2.0) * (t876 + t294 * t898);
-    let t901 = t302
-        * (t897 + T::lit(0.5) * (t899 / t296 - t883)
-            - T::lit(0.25) * (t298 * t900 / t301));
-    let t902 = t322
-        * (T::lit(0.75) * (t299 * t900 / t321) - T::lit(0.25) * (t151 * t900 / t301)
-            - T::lit(0.5) * (t298 * t898 / t301 + t294 * t899 / t301));
-    let t903 = t896 + t902;
-    let t904 = t903 - (t889 + t895) - t901;
-    let t905 = t880 + t151 * t904;
-    let t906 = T::lit(2.0) * (t876 + t311 * t904);
-    let t907 = t895
-        + (t901
-            + t319
-                * (t897 + T::lit(0.5) * (t905 / t313 - t883) - (t901 - t902)
-                    - T::lit(0.25) * (t315 * t906 / t318)));
-    let t908 = t340
-        * (T::lit(0.75) * (t316 * t906 / t339) - T::lit(0.25) * (t151 * t906 / t318)
-            - T::lit(0.5) * (t315 * t904 / t318 + t311 * t905 / t318));
-    let t909 = t903 + t908;
-    let t910 = t889 + t907;
-    let t911 = t909 - t910;
-    let t912 = t880 + t151 * t911;
-    let t913 = t907 - (t896 + (t902 + t908));
-    let t914 = T::lit(2.0) * (t876 + t329 * t911);
-    let t915 = t337
-        * (T::lit(0.5) * (t912 / t331 - t883) - t913
-            - T::lit(0.25) * (t333 * t914 / t336));
-    let t916 = t358
-        * (T::lit(0.75) * (t334 * t914 / t357) - T::lit(0.25) * (t151 * t914 / t336)
-            - T::lit(0.5) * (t333 * t911 / t336 + t329 * t912 / t336));
-    let t917 = t909 + t916;
-    let t918 = t917 - t910 - t915;
-    let t919 = t880 + t151 * t918;
-    let t920 = T::lit(2.0) * (t876 + t347 * t918);
-    let t921 = t915
-        + t355
-            * (T::lit(0.5) * (t919 / t349 - t883) - t913 - (t915 - t916)
-                - T::lit(0.25) * (t351 * t920 / t354));
-    let t922 = t907 + (t889 + t921);
-    let t923 = t377
-        * (T::lit(0.75) * (t352 * t920 / t376) - T::lit(0.25) * (t151 * t920 / t354)
-            - T::lit(0.5) * (t351 * t918 / t354 + t347 * t919 / t354));
-    let t924 = t917 + t923;
-    let t925 = t924 - t922;
-    let t926 = t880 + t151 * t925;
-    let t927 = t913 + (t921 - (t916 + t923));
-    let t928 = T::lit(2.0) * (t876 + t366 * t925);
-    let t929 = t374
-        * (T::lit(0.5) * (t926 / t368 - t883) - t927
-            - T::lit(0.25) * (t370 * t928 / t373));
-    let t930 = t385
-        * (T::lit(0.75) * (t371 * t928 / t382) - T::lit(0.25) * (t151 * t928 / t373)
-            - T::lit(0.5) * (t370 * t925 / t373 + t366 * t926 / t373));
-    let t931 = t929 - (t924 + t930);
-    let t932 = -t922 - t931;
-    let t933 = T::lit(2.0) * (t876 + t388 * t932);
-    let t934 = t880 + t151 * t932;
-    let t935 = t401
-        * (T::lit(0.75) * (t398 * t933 / t396) - T::lit(0.25) * (t151 * t933 / t395)
-            - T::lit(0.5) * (t391 * t932 / t395 + t388 * t934 / t395)) - t922 - t931
-        - t399
-            * (t930 + T::lit(0.5) * (t934 / t393 - t883) - t927 - t929
-                - T::lit(0.25) * (t391 * t933 / t395));
-    let t936 = t114 * t935;
-    let t937 = t868 - T::lit(0.25) * (t875 + t142 * t935 - t879 - t936);
-    let t938 = t406 * t937;
-    let t939 = w * w;
-    let t940 = u_2 * u_2;
-    let t941 = t940 + T::lit(0.01);
-    let t942 = v * v;
-    let t943 = (t942 + (t939 + t941)).sqrt();
-    let t944 = rho * S_x;
-    let t945 = theta_t * t559;
-    let t946 = a0_dot * t945;
-    let t947 = T::lit(0.041666666666666664) * t946;
-    let t948 = t155 * theta_t;
-    let t949 = a0_dot * t948;
-    let t950 = T::lit(0.08333333333333333) * t949;
-    let t951 = t947 + t950;
-    let t952 = T::lit(0.375) * t410;
-    let t953 = b1 * t200;
-    let t954 = b1 * t201;
-    let t955 = a1 * t605;
-    let t956 = a1 * t698;
-    let t957 = -(t14 * t953 - t14 * t954) - (t14 * t955 - t14 * t956);
-    let t958 = t420 * t471;
-    let t959 = a0 * a0;
-    let t960 = t191 * t959;
-    let t961 = a1 * a1;
-    let t962 = a1 * t204 - t190 * t961;
-    let t963 = t155 * theta0;
-    let t964 = theta_t * t186;
-    let t965 = t158 * theta0;
-    let t966 = a0 * t427;
-    let t967 = a0_dot * t963 - a0_dot * t964 + (a0_dot * t965 - a0_dot * t966);
-    let t968 = b1 * t212 - b1 * t598;
-    let t969 = a0 * t430;
-    let t970 = a0_dot * t969 - t190 * t959;
-    let t971 = t967 + (t968 - t970);
-    let t972 = t958 - (t960 + t962 - t971);
-    let t973 = t164 * b1;
-    let t974 = t166 * b1;
-    let t975 = t14 * t973 - t14 * t974;
-    let t976 = t14 * t416;
-    let t977 = t155 * B1s;
-    let t978 = t158 * B1s;
-    let t979 = t14 * t977 - t14 * t978;
-    let t980 = b1 * t427;
-    let t981 = b1 * t430;
-    let t982 = t14 * t980 - t14 * t981;
-    let t983 = t979 - t982;
-    let t984 = b1_dot * t977 + b1_dot * t978 - (b1_dot * t980 + b1_dot * t981);
-    let t985 = a1 * t684;
-    let t986 = t186 * B1s;
-    let t987 = b1 * t482;
-    let t988 = b1_dot * t986 - b1_dot * t987;
-    let t989 = t985 - t988;
-    let t990 = t155 * a1;
-    let t991 = t158 * a1;
-    let t992 = b1_dot * t990 + b1_dot * t991;
-    let t993 = a1 * t427;
-    let t994 = a1 * t430;
-    let t995 = a1 * t581 - a1 * t690 + (a1_dot * t993 + a1_dot * t994);
-    let t996 = t155 * A1s;
-    let t997 = t158 * A1s;
-    let t998 = q_2 * t996 - q_2 * t997 + (a1_dot * t996 + a1_dot * t997);
-    let t999 = t155 * b1;
-    let t1000 = t158 * b1;
-    let t1001 = t156 * b1 - t160 * b1 + (a1_dot * t999 + a1_dot * t1000);
-    let t1002 = t998 - t1001;
-    let t1003 = t992 + t995 - t1002;
-    let t1004 = t14 * t990 - t14 * t991;
-    let t1005 = t14 * t465;
-    let t1006 = t14 * t413 - t14 * t458;
-    let t1007 = t14 * t463;
-    let t1008 = b1 * t225;
-    let t1009 = b1 * t226;
-    let t1010 = a0 * t479;
-    let t1011 = a0 * t469;
-    let t1012 = -(t14 * t1008 - t14 * t1009) - (t14 * t1010 - t14 * t1011);
-    let t1013 = theta0 * t186;
-    let t1014 = a0 * t482;
-    let t1015 = a0_dot * t1013 - a0_dot * t1014;
-    let t1016 = t111 * t189;
-    let t1017 = delta * t1016;
-    let t1018 = t115 * delta;
-    let t1019 = t1016 * t1018;
-    let t1020 = t1017 - t1019;
-    let t1021 = t1015 - t1020;
-    let t1022 = b1 * b1;
-    let t1023 = b1 * t220 - t191 * t1022 - (a1 * t215 + t191 * t961);
-    let t1024 = t186 * b1;
-    let t1025 = t186 * a1;
-    let t1026 = t232 * t1022 + a1_dot * t1024 + (b1_dot * t1025 - t232 * t961);
-    let t1027 = a1 * t482;
-    let t1028 = a1_dot * t1027;
-    let t1029 = t186 * A1s;
-    let t1030 = b1 * t682 + a1_dot * t1029;
-    let t1031 = -(t1023 + t1026) - (t1028 - t1030);
-    let t1032 = T::lit(0.1875) * (t14 * t989)
-        + (T::lit(0.09375) * (t168 * t983 + t14 * t984)
-            + (T::lit(0.125) * (t138 * t975 + (t14 * t972 + t421 * t935) - t471 * t976)
-                + (T::lit(0.5) * (t138 * t957 + t434 * t935)
-                    + (t935 * t952 + (t14 * t951 + T::lit(0.75) * (t680 * t935))))))
-        - T::lit(0.03125) * (t14 * t1003 + t168 * t1004)
-        - T::lit(0.25)
-            * (t14 * t1021
-                + (t138 * t1012 + (t467 * t935 + t471 * (t1005 + t1006 - t1007))))
-        - T::lit(0.0625) * (t14 * t1031);
-    let t1033 = t500 * t1032;
-    let t1034 = t938 - T::lit(0.5) * (t943 * t944 + t940 * t944 / t943) - t1033;
-    let t1035 = u_2 * (w + u_2 * alpha_ht - q_2 * x_ht);
-    let t1036 = S_ht * (rho * a_ht);
-    let t1037 = x_ht * t1036;
-    let t1038 = t941.sqrt();
-    let t1039 = t1037 * t1038;
-    let t1040 = t1035 * t1037 / t1038 + alpha_ht * t1039;
-    let t1041 = t406 * t1032;
-    let t1042 = t500 * t937;
-    let t1043 = -t1041 - t1042;
-    let t1044 = t14 * t752;
-    let t1045 = t14 * t767;
-    let t1046 = t14 * t768;
-    let t1047 = t14 * t761;
-    let t1048 = t14 * t764;
-    let t1049 = t14 * t766;
-    let t1050 = t138 * t1044 + t138 * t1045
-        - (t128 * t1046 - t128 * t1047 - (t128 * t1048 - t138 * t1049));
-    let t1051 = t14 * t759;
-    let t1052 = t14 * t435;
-    let t1053 = t14 * t489;
-    let t1054 = t14 * t473;
-    let t1055 = t14 * t439;
-    let t1056 = t14 * t440;
-    let t1057 = t14 * t469;
-    let t1058 = t14 * t437;
-    let t1059 = t138 * t1052 - (t1053 + t128 * t1054)
-        + (t128 * t1055 + t128 * t1056 - (t138 * t1057 - t138 * t1058));
-    let t1060 = t507 * t935;
-    let t1061 = t497 * t935;
-    let t1062 = t938 - t1033;
-    let t1063 = x_h * t1043
-        - (t502
-            * (T::lit(0.125) * (t1050 - t1051 - t1059) + T::lit(0.25) * (t1060 - t1061))
-            + z_h * t1062);
-    let t1064 = T::lit(0.5) * t1040 - t1063;
-    let t1065 = m * q_2;
-    let t1066 = t1065 - t1041;
-    let t1067 = t1036 * t1038;
-    let t1068 = rho * S_z;
-    let t1069 = t1042
+                    * (t539 * t644 / t544 + t540 * t644 / t544 + t537 * t645 / t544))
+        - t601 - t598 - t606 - t613 - t620;
+    let t651 = t650 - t627 - t634 - t641 - t546 * t646;
+    let t652 = t199 * t651;
+    let t653 = t301 * t215;
+    let t654 = t377 * B1s;
+    let t655 = t352 * theta_t;
+    let t656 = t655 * t218;
+    let t657 = t377 * K1;
+    let t658 = t657 * b1;
+    let t659 = t316 * t218;
+    let t660 = t659 * t547;
+    let t661 = t332 * t218;
+    let t662 = t230 + t375 + t379;
+    let t663 = t264 * t237 + t287 + t382 * t218 + t383 + t579 * t218 + t231 * t651
+        + t255 * t651 + t401 * t651 + t403 * t651 + t661 * t547 + t334 * t651 - t243
+        - t312;
+    let t664 = t295 * a1 + t376 + t380 + t436 * a1 + t232 * t651 + t656 * t651
+        + t658 * t651 + t406 * t651 - t570 - t573 - t578 * t218 - t253 * t651;
+    let t665 = T::lit(0.125) * (t664 - t654 * t651 - t286 * t651)
         + T::lit(0.5)
-            * (t1035 * t1036 / t1038 + (alpha_ht * t1067 + t1068 * (w * u_2) / t943));
-    let t1070 = t14 * t754;
-    let t1071 = t14 * t493;
-    let t1072 = t128 * t1044 - t138 * t1046 - (t138 * t1048 - t138 * t1047);
-    let t1073 = t128 * t1058 - t138 * t1054 - (t138 * t1056 - t138 * t1055);
-    let t1074 = t14 * t757;
-    let t1075 = t14 * t755;
-    let t1076 = t128 * t1057 - t128 * t1052;
-    let t1077 = t128 * t1049 - t128 * t1045;
-    let t1078 = t14 * t763 - t14 * t770;
-    let t1079 = t14 * t471;
-    let t1080 = t1005 - t232 * t1079 - (t503 * t935 + (t1007 + t14 * t408));
-    let t1081 = t191 * t1079 + t519 * t935;
-    let t1082 = T::lit(0.375) * (t1076 - t1077)
-        + (T::lit(0.125) * (t1072 + (t1070 + t1071) - t1073)
-            + T::lit(0.16666666666666666) * (t1074 - t1075))
-        - T::lit(0.25) * (-t1078 - t1080 - t1081);
-    let t1083 = v + r * x_vf - p * z_vf;
-    let t1084 = u_2 + q_2 * z_vf;
-    let t1085 = t1083 * (T::lit(2.0) * t1084);
-    let t1086 = S_vf * (rho * a_vf);
-    let t1087 = z_vf * t1086;
-    let t1088 = (T::lit(0.01) + t1084 * t1084).sqrt();
-    let t1089 = b1_dot * t1024;
-    let t1090 = T::lit(0.3125) * t1089;
-    let t1091 = a1_dot * t1025;
-    let t1092 = T::lit(0.4375) * t1091;
-    let t1093 = t1090 + t1092;
-    let t1094 = t206 * t959 - t217 * t959;
-    let t1095 = t155 * a0;
-    let t1096 = t158 * a0;
-    let t1097 = a0 * t413 - a0 * t407 - (a0_dot * t1095 + a0_dot * t1096);
-    let t1098 = t1094 - t1097;
-    let t1099 = t164 * a1;
-    let t1100 = t166 * a1;
-    let t1101 = t1099 - t1100;
-    let t1102 = a1 * t210 - t206 * t961;
-    let t1103 = b1 * t564 - b1 * t233;
-    let t1104 = t1102 - t1103;
-    let t1105 = t138 * t1101 - t1104;
-    let t1106 = t156 * a1 - t160 * a1 + (a1_dot * t990 + a1_dot * t991);
-    let t1107 = b1 * t215 - t217 * t1022 + (a1 * t220 - t217 * t961);
-    let t1108 = a0 * t475;
-    let t1109 = a0 * t473;
-    let t1110 = a1 * t225;
-    let t1111 = a1 * t226;
-    let t1112 = t1108 - t1109 + (t1110 - t1111);
-    let t1113 = b1 * t204 - t206 * t1022;
-    let t1114 = a0 * t487;
-    let t1115 = a0 * t416 - t1114;
-    let t1116 = t1113 + t1115;
-    let t1117 = t138 * t1112 - t1116;
-    let t1118 = b1_dot * t1000 + b1_dot * t999;
-    let t1119 = t14 * t999;
-    let t1120 = t14 * t1000;
-    let t1121 = t1119 - t1120;
-    let t1122 = a1_dot * t980 + a1_dot * t981 + (b1_dot * t993 + b1_dot * t994);
-    let t1123 = q_2 * t977 - q_2 * t978 + (b1_dot * t996 + b1_dot * t997)
-        - (b1 * t581 - b1 * t690 - (a1_dot * t977 + a1_dot * t978));
-    let t1124 = t1122 - t1123;
-    let t1125 = t14 * t993 - t14 * t994 - (t14 * t996 - t14 * t997);
-    let t1126 = b1_dot * t1029 + b1 * t684 - (t464 * t1022 - a1_dot * t986);
-    let t1127 = a1_dot * t987 + a1 * t682 + (b1_dot * t1027 - t464 * t961);
-    let t1128 = t1126 - t1127;
-    let t1129 = t14 * t138;
-    let t1130 = a1 * t200;
-    let t1131 = a1 * t201;
-    let t1132 = b1 * t605;
-    let t1133 = b1 * t698;
-    let t1134 = t1130 - t1131 - (t1132 - t1133);
-    let t1135 = t14 * t477;
-    let t1136 = a0 * t186;
-    let t1137 = a0_dot * t1136;
-    let t1138 = T::lit(0.0625) * (t14 * t1128)
-        + (T::lit(0.03125) * (t14 * t1124 + t168 * t1125)
-            + (T::lit(0.15625) * (t14 * t1118 + t168 * t1121)
-                + (T::lit(0.25) * (t128 * t975 + (t533 * t935 + t14 * t1117))
-                    + (T::lit(0.1875) * (t14 * t1107)
-                        + (T::lit(0.21875) * (t14 * t1106)
-                            + (T::lit(0.125) * (t527 * t935 + t14 * t1105)
-                                + (t128 * t957
-                                    + T::lit(0.375) * (t14 * t1098 + t452 * t935))))))))
-        - t14 * t1093 - T::lit(0.5) * (t425 * t935 + (t1129 * t1134 + t128 * t1012));
-    let t1139 = t1138
-        - T::lit(0.75) * (t14 * t1137 + (t550 * t935 + t471 * (t1135 - t1053)));
-    let t1140 = t155 * t756;
-    let t1141 = T::lit(0.020833333333333332) * (b1_dot * t1140)
-        + T::lit(0.20833333333333334) * (a1 * t770);
-    let t1142 = a1_dot * t1095 + (a0_dot * t990 + t156 * a0) - (a0 * t571 - b1 * t477);
-    let t1143 = t165 * t961;
-    let t1144 = t132 * t961;
-    let t1145 = t1143 - t1144;
-    let t1146 = b1 * t560;
-    let t1147 = a0 * t560;
-    let t1148 = a0_dot * t1146 + b1_dot * t1147;
-    let t1149 = theta0 * t559;
-    let t1150 = B1s * t559;
-    let t1151 = b1_dot * t1149 + a0_dot * t1150;
-    let t1152 = t1148 - t1151;
-    let t1153 = a0 * t559;
-    let t1154 = b1 * t759 + a1_dot * t1153
-        + (a1 * t458 - (b1_dot * t963 - b1_dot * t964));
-    let t1155 = a1 * t559;
-    let t1156 = a1 * t755 - a1 * t757 + (a0_dot * t977 - a0_dot * t980)
-        - (a0_dot * t1155 - a0 * t210 + (a0 * t579 + b1_dot * t966));
-    let t1157 = t1154 - t1156;
-    let t1158 = t14 * t966 - t14 * t1147 - (t14 * t963 - t14 * t1149);
-    let t1159 = b1 * t445;
-    let t1160 = b1 * t752;
-    let t1161 = b1 * t761;
-    let t1162 = b1 * t443;
-    let t1163 = t1161 - t1162;
-    let t1164 = a1 * t465 + (b1_dot * t1013 - a1 * t463)
-        + (a1 * t763 + a0_dot * t986 - (a0_dot * t987 + b1_dot * t1014));
-    let t1165 = t1164 + (t138 * (t1159 - t1160) + t128 * t1163);
-    let t1166 = b1 * t479 - b1 * t766 - (t199 * t1022 - t624 * t1022)
-        - (a1 * t475 - a1 * t768 - (t199 * t961 - t624 * t961));
-    let t1167 = t132 * t1022;
-    let t1168 = t165 * t1022;
-    let t1169 = b1 * t475 - b1 * t768 + (a1 * t479 - a1 * t766);
-    let t1170 = b1_dot * t948;
-    let t1171 = t138 * t1166 + t128 * (t1167 - t1168 - t1169);
-    let t1172 = t1170 + t1171;
-    let t1173 = t14 * t948 - t14 * t1140;
-    let t1174 = t132 * t959 - t165 * t959;
-    let t1175 = t111 * t131;
-    let t1176 = delta * t1175;
-    let t1177 = t1018 * t1175;
-    let t1178 = t1176 - t1177;
-    let t1179 = t128 * (t1174 - t1178);
-    let t1180 = a1_dot * t1136 + (a0_dot * t1025 + b1 * t489);
-    let t1181 = t1180 + (t1179 + t471 * t564);
-    let t1182 = T::lit(0.125)
-        * (t471 * (t870 - (t873 + t878)) + (t14 * t1165 + t760 * t935))
-        + (T::lit(0.08333333333333333) * (t14 * t1157 + t168 * t1158)
-            + (T::lit(0.041666666666666664) * (t14 * t1152)
-                + (T::lit(0.1875) * (t865 * t1145)
-                    + (t556 * t935
-                        + T::lit(0.16666666666666666) * (t563 * t935 + t14 * t1142)))))
-        - t14 * t1141 - T::lit(0.0625) * (t14 * t1172 + t168 * t1173)
-        - T::lit(0.25) * (t14 * t1181 + t604 * t935 - t471 * t871)
-        - T::lit(0.5) * (t613 * t935);
-    let t1183 = T::lit(0.25) * (t1085 * t1087 / t1088) + (t524 * t1082 + y_h * t1043)
-        - (t555 * t1139 + t616 * t1182);
-    let t1184 = u_2 + q_2 * z_t;
-    let t1185 = w - q_2 * x_t;
-    let t1186 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
-    let t1187 = t1186 * t1186;
-    let t1188 = (t1184 * t1184 + t1185 * t1185) * t1187;
-    let t1189 = theta_tr * (T::lit(0.3333333333333333) + T::lit(0.5) * t1188);
-    let t1190 = t1186 * (p * z_t - v - r * x_t);
-    let t1191 = t1189 + T::lit(0.5) * t1190;
-    let t1192 = sigma_t * sigma_t * (a_t * a_t);
-    let t1193 = T::lit(0.0000000001) + t1192 * (t1191 * (T::lit(0.25) * t1191));
-    let t1194 = (T::lit(0.5) * t1193.sqrt()).sqrt();
-    let t1195 = t1190 - t1194;
-    let t1196 = t1189 + T::lit(0.5) * t1195;
-    let t1197 = sigma_t * a_t;
-    let t1198 = t1196 * t1197;
-    let t1199 = t1195 * t1195;
-    let t1200 = (t1188 + t1199).sqrt();
-    let t1201 = t1195 * t1197;
-    let t1202 = t1196 * t1201;
-    let t1203 = t1200 * t1200;
-    let t1204 = t1200 * t1203;
-    let t1205 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t1197 / t1200)
-            - T::lit(0.25) * (t1202 / t1204));
-    let t1206 = (T::lit(0.25) * (t1198 / t1200) - t1194) * t1205;
-    let t1207 = t1194 + t1206;
-    let t1208 = t1189 - T::lit(0.5) * (t1207 - t1190);
-    let t1209 = t1197 * t1208;
-    let t1210 = t1195 - t1206;
-    let t1211 = t1210 * t1210;
-    let t1212 = (t1188 + t1211).sqrt();
-    let t1213 = t1197 * t1210;
-    let t1214 = t1208 * t1213;
-    let t1215 = t1212 * t1212;
-    let t1216 = t1212 * t1215;
-    let t1217 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t1197 / t1212)
-            - T::lit(0.25) * (t1214 / t1216));
-    let t1218 = (T::lit(0.25) * (t1209 / t1212) - t1207) * t1217;
-    let t1219 = t1207 + t1218;
-    let t1220 = t1189 - T::lit(0.5) * (t1219 - t1190);
-    let t1221 = t1197 * t1220;
-    let t1222 = t1210 - t1218;
-    let t1223 = t1222 * t1222;
-    let t1224 = (t1188 + t1223).sqrt();
-    let t1225 = t1197 * t1222;
-    let t1226 = t1220 * t1225;
-    let t1227 = t1224 * t1224;
-    let t1228 = t1224 * t1227;
-    let t1229 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t1197 / t1224)
-            - T::lit(0.25) * (t1226 / t1228));
-    let t1230 = (T::lit(0.25) * (t1221 / t1224) - t1219) * t1229;
-    let t1231 = t1219 + t1230;
-    let t1232 = t1189 - T::lit(0.5) * (t1231 - t1190);
-    let t1233 = t1197 * t1232;
-    let t1234 = t1222 - t1230;
-    let t1235 = t1234 * t1234;
-    let t1236 = (t1188 + t1235).sqrt();
-    let t1237 = t1207 + (t1218 + t1230);
-    let t1238 = t1197 * t1234;
-    let t1239 = t1232 * t1238;
-    let t1240 = t1236 * t1236;
-    let t1241 = t1236 * t1240;
-    let t1242 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t1197 / t1236)
-            - T::lit(0.25) * (t1239 / t1241));
-    let t1243 = (T::lit(0.25) * (t1233 / t1236) - t1237) * t1242;
-    let t1244 = t1231 + t1243;
-    let t1245 = t1189 - T::lit(0.5) * (t1244 - t1190);
-    let t1246 = t1197 * t1245;
-    let t1247 = t1234 - t1243;
-    let t1248 = t1247 * t1247;
-    let t1249 = (t1188 + t1248).sqrt();
-    let t1250 = t1197 * t1247;
-    let t1251 = t1245 * t1250;
-    let t1252 = t1249 * t1249;
-    let t1253 = t1249 * t1252;
-    let t1254 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t1197 / t1249)
-            - T::lit(0.25) * (t1251 / t1253));
-    let t1255 = (T::lit(0.25) * (t1246 / t1249) - t1237 - t1243) * t1254;
-    let t1256 = t1244 + t1255;
-    let t1257 = t1189 - T::lit(0.5) * (t1256 - t1190);
-    let t1258 = t1197 * t1257;
-    let t1259 = t1247 - t1255;
-    let t1260 = t1259 * t1259;
-    let t1261 = (t1188 + t1260).sqrt();
-    let t1262 = t1243 + t1255;
-    let t1263 = t1197 * t1259;
-    let t1264 = t1257 * t1263;
-    let t1265 = t1261 * t1261;
-    let t1266 = t1261 * t1265;
-    let t1267 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t1197 / t1261)
-            - T::lit(0.25) * (t1264 / t1266));
-    let t1268 = (T::lit(0.25) * (t1258 / t1261) - t1237 - t1262) * t1267;
-    let t1269 = t1256 + t1268;
-    let t1270 = t1189 - T::lit(0.5) * (t1269 - t1190);
-    let t1271 = t1197 * t1270;
-    let t1272 = t1259 - t1268;
-    let t1273 = t1272 * t1272;
-    let t1274 = (t1188 + t1273).sqrt();
-    let t1275 = t1237 + (t1262 + t1268);
-    let t1276 = t1197 * t1272;
-    let t1277 = t1270 * t1276;
-    let t1278 = t1274 * t1274;
-    let t1279 = t1274 * t1278;
-    let t1280 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t1197 / t1274)
-            - T::lit(0.25) * (t1277 / t1279));
-    let t1281 = (T::lit(0.25) * (t1271 / t1274) - t1275) * t1280;
-    let t1282 = t1189 - T::lit(0.5) * (t1269 + t1281 - t1190);
-    let t1283 = t1272 - t1281;
-    let t1284 = t1197 * t1283;
-    let t1285 = t1282 * t1284;
-    let t1286 = T::lit(2.0) * t1184;
-    let t1287 = t1187 * t1286;
-    let t1288 = T::lit(2.0) * t1283;
-    let t1289 = t1191 * t1194;
-    let t1290 = t1192 * t1289;
-    let t1291 = theta_tr * t1187;
-    let t1292 = T::lit(1.0) / t1193;
-    let t1293 = t1291 * t1292;
-    let t1294 = t1293 * (t1198 * t1290);
-    let t1295 = t1290 * t1293;
-    let t1296 = T::lit(0.125) * (t1195 * t1295);
-    let t1297 = t1287 - t1286 * t1296;
-    let t1298 = t1203 * t1204;
-    let t1299 = t1286 * t1291;
-    let t1300 = t1286 * t1295;
-    let t1301 = T::lit(0.03125) * t1300;
-    let t1302 = T::lit(0.5) * t1299 - t1301;
-    let t1303 = t1205 * t1206;
-    let t1304 = (T::lit(0.015625) * (t1286 * t1294 / t1204)
-        + T::lit(0.375) * (t1202 * t1297 / t1298)
-        - T::lit(0.0625) * (t1197 * t1297 / t1204)
-        - T::lit(0.25) * (t1201 * t1302 / t1204)) * t1303;
-    let t1305 = T::lit(2.0) * t1210;
-    let t1306 = T::lit(0.0625) * t1300;
-    let t1307 = t1205
-        * (T::lit(0.25) * (t1197 * t1302 / t1200) - t1306
-            - T::lit(0.125) * (t1198 * t1297 / t1204));
-    let t1308 = t1306 + t1307;
-    let t1309 = t1304 - t1308;
-    let t1310 = t1287 + t1305 * t1309;
-    let t1311 = t1215 * t1216;
-    let t1312 = t1299 + t1304;
-    let t1313 = T::lit(0.5) * (t1312 - t1307) - t1301;
-    let t1314 = t1217 * t1218;
-    let t1315 = (T::lit(0.375) * (t1214 * t1310 / t1311)
-        - T::lit(0.0625) * (t1197 * t1310 / t1216)
-        - T::lit(0.25) * (t1209 * t1309 / t1216 + t1213 * t1313 / t1216)) * t1314;
-    let t1316 = t1304 + t1315;
-    let t1317 = T::lit(2.0) * t1222;
-    let t1318 = t1306 - t1316;
-    let t1319 = t1307
-        + t1217
-            * (t1304 + T::lit(0.25) * (t1197 * t1313 / t1212) - t1308
-                - T::lit(0.125) * (t1209 * t1310 / t1216));
-    let t1320 = -t1318 - t1319;
-    let t1321 = t1287 + t1317 * t1320;
-    let t1322 = t1227 * t1228;
-    let t1323 = t1312 + t1315;
-    let t1324 = T::lit(0.5) * (t1323 - t1319) - t1301;
-    let t1325 = t1229 * t1230;
-    let t1326 = (T::lit(0.375) * (t1226 * t1321 / t1322)
-        - T::lit(0.0625) * (t1197 * t1321 / t1228)
-        - T::lit(0.25) * (t1221 * t1320 / t1228 + t1225 * t1324 / t1228)) * t1325;
-    let t1327 = t1316 + t1326;
-    let t1328 = T::lit(2.0) * t1234;
-    let t1329 = t1327 - t1319;
-    let t1330 = t1229
-        * (T::lit(0.25) * (t1197 * t1324 / t1224) - t1318 - t1319
-            - T::lit(0.125) * (t1221 * t1321 / t1228));
-    let t1331 = t1306 + t1330;
-    let t1332 = t1329 - t1331;
-    let t1333 = t1287 + t1328 * t1332;
-    let t1334 = t1240 * t1241;
-    let t1335 = t1323 + t1326;
-    let t1336 = T::lit(0.5) * (t1335 - t1319 - t1330) - t1301;
-    let t1337 = t1242 * t1243;
-    let t1338 = (T::lit(0.375) * (t1239 * t1333 / t1334)
-        - T::lit(0.0625) * (t1197 * t1333 / t1241)
-        - T::lit(0.25) * (t1233 * t1332 / t1241 + t1238 * t1336 / t1241)) * t1337;
-    let t1339 = t1327 + t1338;
-    let t1340 = T::lit(2.0) * t1247;
-    let t1341 = t1306 - t1339;
-    let t1342 = t1319
-        + (t1330
-            + t1242
-                * (t1329 + T::lit(0.25) * (t1197 * t1336 / t1236) - t1331
-                    - T::lit(0.125) * (t1233 * t1333 / t1241)));
-    let t1343 = -t1341 - t1342;
-    let t1344 = t1287 + t1340 * t1343;
-    let t1345 = t1252 * t1253;
-    let t1346 = t1335 + t1338;
-    let t1347 = T::lit(0.5) * (t1346 - t1342) - t1301;
-    let t1348 = t1254 * t1255;
-    let t1349 = (T::lit(0.375) * (t1251 * t1344 / t1345)
-        - T::lit(0.0625) * (t1197 * t1344 / t1253)
-        - T::lit(0.25) * (t1246 * t1343 / t1253 + t1250 * t1347 / t1253)) * t1348;
-    let t1350 = t1339 + t1349;
-    let t1351 = T::lit(2.0) * t1259;
-    let t1352 = t1254
-        * (T::lit(0.25) * (t1197 * t1347 / t1249) - t1341 - t1342
-            - T::lit(0.125) * (t1246 * t1344 / t1253));
-    let t1353 = t1350 - (t1306 + t1352);
-    let t1354 = t1353 - t1342;
-    let t1355 = t1287 + t1351 * t1354;
-    let t1356 = t1265 * t1266;
-    let t1357 = t1346 + t1349;
-    let t1358 = T::lit(0.5) * (t1357 - t1342 - t1352) - t1301;
-    let t1359 = t1267 * t1268;
-    let t1360 = (T::lit(0.375) * (t1264 * t1355 / t1356)
-        - T::lit(0.0625) * (t1197 * t1355 / t1266)
-        - T::lit(0.25) * (t1258 * t1354 / t1266 + t1263 * t1358 / t1266)) * t1359;
-    let t1361 = t1350 + t1360;
-    let t1362 = T::lit(2.0) * t1272;
-    let t1363 = t1352
-        + t1267
-            * (t1353 + T::lit(0.25) * (t1197 * t1358 / t1261) - t1342
-                - T::lit(0.125) * (t1258 * t1355 / t1266));
-    let t1364 = t1363 + (t1306 - t1361);
-    let t1365 = -t1342;
-    let t1366 = t1365 - t1364;
-    let t1367 = t1287 + t1362 * t1366;
-    let t1368 = t1278 * t1279;
-    let t1369 = t1357 + t1360;
-    let t1370 = T::lit(0.5) * (t1369 - t1342 - t1363) - t1301;
-    let t1371 = t1280 * t1281;
-    let t1372 = (T::lit(0.375) * (t1277 * t1367 / t1368)
-        - T::lit(0.0625) * (t1197 * t1367 / t1279)
-        - T::lit(0.25) * (t1271 * t1366 / t1279 + t1276 * t1370 / t1279)) * t1371;
-    let t1373 = t1361 + t1372 - t1363;
-    let t1374 = t1280
-        * (T::lit(0.25) * (t1197 * t1370 / t1274) - t1342 - t1364
-            - T::lit(0.125) * (t1271 * t1367 / t1279));
-    let t1375 = t1342 + (t1306 + t1374);
-    let t1376 = t1373 - t1375;
-    let t1377 = t1287 + t1288 * t1376;
-    let t1378 = t1283 * t1283;
-    let t1379 = (t1188 + t1378).sqrt();
-    let t1380 = t1379 * t1379;
-    let t1381 = t1379 * t1380;
-    let t1382 = t1380 * t1381;
-    let t1383 = t1197 * t1282;
-    let t1384 = t1363 + (t1374 - (t1369 + t1372));
-    let t1385 = T::lit(0.5) * (t1365 - t1384) - t1301;
-    let t1386 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t1197 / t1379)
-            - T::lit(0.25) * (t1285 / t1381));
-    let t1387 = t1386 * ((T::lit(0.25) * (t1383 / t1379) - t1275 - t1281) * t1386);
-    let t1388 = T::lit(0.5)
-        * ((T::lit(0.375) * (t1285 * t1377 / t1382)
-            - T::lit(0.0625) * (t1197 * t1377 / t1381)
-            - T::lit(0.25) * (t1376 * t1383 / t1381 + t1284 * t1385 / t1381)) * t1387
-            - t1342 - t1384
-            - t1386
-                * (t1373 + T::lit(0.25) * (t1197 * t1385 / t1379) - t1375
-                    - T::lit(0.125) * (t1377 * t1383 / t1381))) - t1301;
-    let t1389 = R_t * R_t;
-    let t1390 = T::PI() * (t1389 * (t1389 * (rho * (Omega_t * (Omega_t * t1197)))));
-    let t1391 = z_t * t1390;
-    let t1392 = t1388 * t1391;
-    let t1393 = t1183 - T::lit(0.5) * t1392;
-    let t1394 = M_beta * t621;
-    let t1395 = q_2 * t1394;
-    let t1396 = t133 * theta_t;
-    let t1397 = a0 * t624 + (t1396 - t165 * theta0);
-    let t1398 = t128 * t1397 - (t684 - t599);
-    let t1399 = t116 * t164;
-    let t1400 = t557 - t576 + t128 * t1399;
-    let t1401 = t14 * t186;
-    let t1402 = t168 * T::lit(0.041666666666666664);
-    let t1403 = t14 * t559;
-    let t1404 = t628
-        * (T::lit(0.5) * t867
-            + (t14 * t1395
-                + T::lit(0.25) * (t872 + (t14 * t1398 + t422 * t935) - t866 - t861))
-            - T::lit(0.08333333333333333) * (t863 + (t14 * t1400 + t117 * t935))
-            - T::lit(0.16666666666666666) * (t874 + t936 - t869)
-            - T::lit(0.125) * (t877 + t14 * t574 - t168 * t1401) - t1402 * t1403);
-    let t1405 = x_t * t1390;
-    let t1406 = T::lit(0.5) * t1405;
-    let t1407 = x_vf * t1086;
-    let t1408 = t1388 * t1406
-        + (t630 * t1139 + (t524 * t1182 + (t4 * t1393 + t616 * t1082)))
-        - T::lit(0.25) * (t1085 * t1407 / t1088) - y_h * t1062;
-    let t1409 = t33 * t1408;
-    let t1410 = t619 * t1393 + (t515 * t1064 + t517 * (t1066 - t1069)) - t1404
-        - t629 * t1034 - t28 * t1409;
-    let t1411 = t14 * t447;
-    let t1412 = t14 * t445;
-    let t1413 = t14 * t479;
-    let t1414 = t14 * t441;
-    let t1415 = t14 * t475 - t14 * t443;
-    let t1416 = t106 * t1410
-        - t42
-            * (T::lit(0.25) * (t1060 + t494 * t935 - t1059)
-                + T::lit(0.125)
-                    * (t1050 + (t138 * (t1411 + t1412 - t1413) + t128 * (t1414 - t1415)))
-                - T::lit(0.08333333333333333) * t1051 - T::lit(0.5) * t1061
-                - T::lit(0.16666666666666666) * t1135) - t44 * t1064;
-    let t1417 = T::lit(0.375) * (t128 * (t1411 - t1413) - t1077)
-        + (T::lit(0.75) * t1076
-            + (T::lit(0.16666666666666666) * (t1070 + t1078 - t14 * t411)
-                + (T::lit(0.08333333333333333) * t1074
-                    + (T::lit(0.125) * (t1072 + (t138 * (-t1415 - t1414) + t128 * t1412))
-                        + T::lit(0.25)
-                            * (t1081 + (t976 + (t551 * t935 + t190 * t1079)) - t1073)))))
-        - T::lit(0.5) * (-t1071 - t1080) - T::lit(0.3333333333333333) * (t1075 - t1006);
-    let t1418 = t634 * t1416 - t42 * t1417 - t636 * t1393 - t55 * t1409 - t64 * t1410;
-    let t1419 = t1416 - t107 * t1418;
-    let t1420 = t1410 - t103 * t1418 - t105 * t1419;
-    let t1421 = m * r;
-    let t1422 = t733 - t747;
-    let t1423 = t734 - t748;
-    let t1424 = t156 + t157;
-    let t1425 = T::lit(0.5) * (t1422 - t1423) + T::lit(0.125) * (t159 + t1424 - t160);
-    let t1426 = t210 + t222;
-    let t1427 = t212 + t220;
-    let t1428 = t234 + (t1426 + (t187 + t742)) - t1427;
-    let t1429 = t194 + t741;
-    let t1430 = t1425 - T::lit(0.25) * (t1428 - t1429);
-    let t1431 = t138 * t247;
-    let t1432 = T::lit(2.0) * t1431 - t269 * t1430;
-    let t1433 = t150 * t1430;
-    let t1434 = t1433 - t265 * t1430;
-    let t1435 = t286
-        * (T::lit(0.25) * (t283 * t1430 / t254 - t151 * t1432 / t254)
-            + T::lit(0.75) * (t252 * t1432 / t285)
-            - T::lit(0.5) * (t245 * t1434 / t254));
-    let t1436 = t267 * t1430;
-    let t1437 = T::lit(0.5) * t1436;
-    let t1438 = t255
-        * (T::lit(0.5) * (t1434 / t250 - t1436) - T::lit(0.25) * (t251 * t1432 / t254));
-    let t1439 = t1438 - t1435;
-    let t1440 = -t1437 - t1439;
-    let t1441 = T::lit(2.0) * (t1431 + t273 * t1440);
-    let t1442 = t1433 + t151 * t1440;
-    let t1443 = t1435
-        + t305
-            * (T::lit(0.75) * (t278 * t1441 / t304)
-                - T::lit(0.25) * (t151 * t1441 / t280)
-                - T::lit(0.5) * (t277 * t1440 / t280 + t273 * t1442 / t280));
-    let t1444 = t1438
-        + t281
-            * (T::lit(0.5) * (t1442 / t275 - t1436) - t1439
-                - T::lit(0.25) * (t277 * t1441 / t280));
-    let t1445 = t1443 - t1444;
-    let t1446 = t1445 - t1437;
-    let t1447 = T::lit(2.0) * (t1431 + t294 * t1446);
-    let t1448 = t1433 + t151 * t1446;
-    let t1449 = t322
-        * (T::lit(0.75) * (t299 * t1447 / t321) - T::lit(0.25) * (t151 * t1447 / t301)
-            - T::lit(0.5) * (t298 * t1446 / t301 + t294 * t1448 / t301));
-    let t1450 = t1443 + t1449;
-    let t1451 = t302
-        * (t1445 + T::lit(0.5) * (t1448 / t296 - t1436)
-            - T::lit(0.25) * (t298 * t1447 / t301));
-    let t1452 = t1450 - (t1437 + t1451) - t1444;
-    let t1453 = T::lit(2.0) * (t1431 + t311 * t1452);
-    let t1454 = t1433 + t151 * t1452;
-    let t1455 = t340
-        * (T::lit(0.75) * (t316 * t1453 / t339) - T::lit(0.25) * (t151 * t1453 / t318)
-            - T::lit(0.5) * (t315 * t1452 / t318 + t311 * t1454 / t318));
-    let t1456 = t1450 + t1455;
-    let t1457 = t1444
-        + (t1451
-            + t319
-                * (t1445 + T::lit(0.5) * (t1454 / t313 - t1436) - (t1451 - t1449)
-                    - T::lit(0.25) * (t315 * t1453 / t318)));
-    let t1458 = t1437 + t1457;
-    let t1459 = t1456 - t1458;
-    let t1460 = T::lit(2.0) * (t1431 + t329 * t1459);
-    let t1461 = t1433 + t151 * t1459;
-    let t1462 = t358
-        * (T::lit(0.75) * (t334 * t1460 / t357) - T::lit(0.25) * (t151 * t1460 / t336)
-            - T::lit(0.5) * (t333 * t1459 / t336 + t329 * t1461 / t336));
-    let t1463 = t1456 + t1462;
-    let t1464 = t1457 - (t1443 + (t1449 + t1455));
-    let t1465 = t337
-        * (T::lit(0.5) * (t1461 / t331 - t1436) - t1464
-            - T::lit(0.25) * (t333 * t1460 / t336));
-    let t1466 = t1463 - (t1437 + t1465) - t1457;
-    let t1467 = T::lit(2.0) * (t1431 + t347 * t1466);
-    let t1468 = t1433 + t151 * t1466;
-    let t1469 = t377
-        * (T::lit(0.75) * (t352 * t1467 / t376) - T::lit(0.25) * (t151 * t1467 / t354)
-            - T::lit(0.5) * (t351 * t1466 / t354 + t347 * t1468 / t354));
-    let t1470 = t1463 + t1469;
-    let t1471 = t1465
-        + t355
-            * (T::lit(0.5) * (t1468 / t349 - t1436) - t1464 - (t1465 - t1462)
-                - T::lit(0.25) * (t351 * t1467 / t354));
-    let t1472 = t1470 - t1458 - t1471;
-    let t1473 = T::lit(2.0) * (t1431 + t366 * t1472);
-    let t1474 = t1433 + t151 * t1472;
-    let t1475 = t385
-        * (T::lit(0.75) * (t371 * t1473 / t382) - T::lit(0.25) * (t151 * t1473 / t373)
-            - T::lit(0.5) * (t370 * t1472 / t373 + t366 * t1474 / t373));
-    let t1476 = t1470 + t1475 - t1471;
-    let t1477 = t1464 + (t1471 - (t1462 + t1469));
-    let t1478 = t374
-        * (T::lit(0.5) * (t1474 / t368 - t1436) - t1477
-            - T::lit(0.25) * (t370 * t1473 / t373));
-    let t1479 = t1457 + (t1437 + t1478);
-    let t1480 = t1476 - t1479;
-    let t1481 = T::lit(2.0) * (t1431 + t388 * t1480);
-    let t1482 = t1433 + t151 * t1480;
-    let t1483 = t1476
-        + t401
-            * (T::lit(0.75) * (t398 * t1481 / t396)
-                - T::lit(0.25) * (t151 * t1481 / t395)
-                - T::lit(0.5) * (t391 * t1480 / t395 + t388 * t1482 / t395)) - t1479
-        - t399
-            * (t1475 + T::lit(0.5) * (t1482 / t393 - t1436) - t1477 - t1478
-                - T::lit(0.25) * (t391 * t1481 / t395));
-    let t1484 = t114 * t1483;
-    let t1485 = t1425 - T::lit(0.25) * (t1428 + t142 * t1483 - t1429 - t1484);
-    let t1486 = t406 * t1485;
-    let t1487 = t128 * t973 - t128 * t974;
-    let t1488 = t1118 + (t168 * t999 - t168 * t1000);
-    let t1489 = t1122 - (t168 * t996 - t168 * t997 - (t168 * t993 - t168 * t994));
-    let t1490 = t138 * t1132 - t138 * t1133 - (t138 * t1130 - t138 * t1131);
-    let t1491 = t138 * t1110 - t138 * t1111 + (t138 * t1108 - t138 * t1109);
-    let t1492 = t128 * t953 - t128 * t954 + (t128 * t955 - t128 * t956);
-    let t1493 = t138 * t1099 - t138 * t1100;
-    let t1494 = t128 * t1008 - t128 * t1009 + (t128 * t1010 - t128 * t1011);
-    let t1495 = t1137 + t471 * t477;
-    let t1496 = t471 * t489;
-    let t1497 = T::lit(0.5) * (t434 * t1483 + t1491 - t1492)
-        + (t1490
-            + (T::lit(0.03125) * (t1123 - t1489)
-                + (T::lit(0.0625) * (t1127 - t1126)
-                    + (T::lit(0.21875) * t1488
-                        + (T::lit(0.125) * (t421 * t1483 - (t1113 - t1487) - t1103)
-                            + (T::lit(0.1875) * t1107
-                                + (T::lit(0.375) * (t1094 + t410 * t1483 - t1097)
-                                    + T::lit(0.15625) * t1106)))))))
-        - T::lit(0.25) * (t1102 + (t1115 + t467 * t1483) - t1493 - t1494);
-    let t1498 = t1497 - T::lit(0.4375) * t1089 - T::lit(0.3125) * t1091
-        - T::lit(0.75) * (t491 * t1483 + t1495 - t1496);
-    let t1499 = t500 * t1498;
-    let t1500 = t1421 + t1486 - t1499;
-    let t1501 = t534 - t543;
-    let t1502 = t769 - t762;
-    let t1503 = t128 * t469;
-    let t1504 = t128 * t437;
-    let t1505 = t128 * t435;
-    let t1506 = t542 + t1503 - (t1504 + t1505);
-    let t1507 = t128 * t766;
-    let t1508 = t128 * t752;
-    let t1509 = t128 * t767;
-    let t1510 = t765 + t1507 - (t1508 + t1509);
-    let t1511 = t232 * t471;
-    let t1512 = t497 * t1483;
-    let t1513 = t408 + t463;
-    let t1514 = t465 + t763;
-    let t1515 = t191 * t471;
-    let t1516 = t1515 + t507 * t1483;
-    let t1517 = t1486 - t1499;
-    let t1518 = t406 * t1498;
-    let t1519 = t500 * t1485;
-    let t1520 = -t1518 - t1519;
-    let t1521 = t502
-        * (T::lit(0.125) * (t1506 + (t493 + t754) - t1510)
-            + (T::lit(0.16666666666666666) * (t757 - t755)
-                + T::lit(0.375) * (t1501 - t1502))
-            - T::lit(0.25) * (t1513 + (t770 + (t1511 + t1512)) - t1514 - t1516))
-        + z_h * t1517 - x_h * t1520;
-    let t1522 = m * p;
-    let t1523 = t1518 + t1522;
-    let t1524 = v * w;
-    let t1525 = t1519 + T::lit(0.5) * (t1068 * t1524 / t943);
-    let t1526 = t1087 * t1088;
-    let t1527 = t1289 * (t1292 * (t1186 * t1192));
-    let t1528 = T::lit(0.03125) * t1527;
-    let t1529 = T::lit(0.0625) * t1527;
-    let t1530 = t1529 - t1186;
-    let t1531 = t1198 * t1199;
-    let t1532 = t1528 - T::lit(0.5) * t1186;
-    let t1533 = t1303
-        * (T::lit(0.75) * (t1530 * t1531 / t1298)
-            - T::lit(0.125) * (t1201 * t1530 / t1204)
-            - T::lit(0.25) * (t1198 * t1530 / t1204 + t1201 * t1532 / t1204));
-    let t1534 = t1529 + t1533;
-    let t1535 = t1205
-        * (t1529 + T::lit(0.25) * (t1197 * t1532 / t1200 - t1202 * t1530 / t1204));
-    let t1536 = t1186 + t1535;
-    let t1537 = t1534 - t1536;
-    let t1538 = t1209 * t1211;
-    let t1539 = t1528 - T::lit(0.5) * (t1536 - t1533);
-    let t1540 = t1314
-        * (T::lit(0.75) * (t1537 * t1538 / t1311)
-            - T::lit(0.125) * (t1213 * t1537 / t1216)
-            - T::lit(0.25) * (t1209 * t1537 / t1216 + t1213 * t1539 / t1216));
-    let t1541 = t1533 + t1540;
-    let t1542 = t1217
-        * (t1534 + T::lit(0.25) * (t1197 * t1539 / t1212 - t1214 * t1537 / t1216)
-            - t1535);
-    let t1543 = t1535 + t1542;
-    let t1544 = t1186 - t1529;
-    let t1545 = t1543 + t1544;
-    let t1546 = t1541 - t1545;
-    let t1547 = t1221 * t1223;
-    let t1548 = t1536 + t1542;
-    let t1549 = t1528 - T::lit(0.5) * (t1548 - t1541);
-    let t1550 = t1325
-        * (T::lit(0.75) * (t1546 * t1547 / t1322)
-            - T::lit(0.125) * (t1225 * t1546 / t1228)
-            - T::lit(0.25) * (t1221 * t1546 / t1228 + t1225 * t1549 / t1228));
-    let t1551 = t1541 + t1550;
-    let t1552 = t1534 + t1540;
-    let t1553 = t1229
-        * (T::lit(0.25) * (t1197 * t1549 / t1224 - t1226 * t1546 / t1228) + t1552
-            - t1543);
-    let t1554 = t1551 - t1545 - t1553;
-    let t1555 = t1233 * t1235;
-    let t1556 = t1548 + t1553;
-    let t1557 = t1528 - T::lit(0.5) * (t1556 - t1551);
-    let t1558 = t1337
-        * (T::lit(0.75) * (t1554 * t1555 / t1334)
-            - T::lit(0.125) * (t1238 * t1554 / t1241)
-            - T::lit(0.25) * (t1233 * t1554 / t1241 + t1238 * t1557 / t1241));
-    let t1559 = t1541 + (t1550 + t1558);
-    let t1560 = t1551 + t1558;
-    let t1561 = t1550 + t1552;
-    let t1562 = t1242
-        * (T::lit(0.25) * (t1197 * t1557 / t1236 - t1239 * t1554 / t1241) + t1561
-            - (t1543 + t1553));
-    let t1563 = t1543 + (t1553 + t1562);
-    let t1564 = t1560 - (t1544 + t1563);
-    let t1565 = t1246 * t1248;
-    let t1566 = t1556 + t1562;
-    let t1567 = t1528 - T::lit(0.5) * (t1566 - t1559);
-    let t1568 = t1348
-        * (T::lit(0.75) * (t1564 * t1565 / t1345)
-            - T::lit(0.125) * (t1250 * t1564 / t1253)
-            - T::lit(0.25) * (t1246 * t1564 / t1253 + t1250 * t1567 / t1253));
-    let t1569 = t1560 + t1568;
-    let t1570 = t1558 + t1561;
-    let t1571 = t1254
-        * (T::lit(0.25) * (t1197 * t1567 / t1249 - t1251 * t1564 / t1253) + t1570
-            - t1563);
-    let t1572 = t1563 + t1571;
-    let t1573 = t1569 - t1544 - t1572;
-    let t1574 = t1258 * t1260;
-    let t1575 = t1566 + t1571;
-    let t1576 = t1528 - T::lit(0.5) * (t1575 - t1559 - t1568);
-    let t1577 = t1359
-        * (T::lit(0.75) * (t1573 * t1574 / t1356)
-            - T::lit(0.125) * (t1263 * t1573 / t1266)
-            - T::lit(0.25) * (t1258 * t1573 / t1266 + t1263 * t1576 / t1266));
-    let t1578 = t1568 + t1577;
-    let t1579 = t1568 + t1570;
-    let t1580 = t1267
-        * (T::lit(0.25) * (t1197 * t1576 / t1261 - t1264 * t1573 / t1266) + t1579
-            - t1572);
-    let t1581 = t1571 + t1580;
-    let t1582 = -(t1563 - (t1569 + t1577 - t1544));
-    let t1583 = t1582 - t1581;
-    let t1584 = t1271 * t1273;
-    let t1585 = t1575 + t1580;
-    let t1586 = t1528 - T::lit(0.5) * (t1585 - t1559 - t1578);
-    let t1587 = t1371
-        * (T::lit(0.75) * (t1583 * t1584 / t1368)
-            - T::lit(0.125) * (t1276 * t1583 / t1279)
-            - T::lit(0.25) * (t1271 * t1583 / t1279 + t1276 * t1586 / t1279));
-    let t1588 = t1563 - (t1577 + t1579 - t1581);
-    let t1589 = t1280
-        * (T::lit(0.25) * (t1197 * t1586 / t1274 - t1277 * t1583 / t1279) - t1588);
-    let t1590 = t1578 + (t1587 - (t1585 + t1589));
-    let t1591 = t1528 - T::lit(0.5) * (-t1559 - t1590);
-    let t1592 = t1589 - t1587;
-    let t1593 = t1582 - (t1581 + t1592);
-    let t1594 = t1378 * t1383;
-    let t1595 = t1528
-        - T::lit(0.5)
-            * (t1386
-                * (T::lit(0.25) * (t1197 * t1591 / t1379 - t1285 * t1593 / t1381) - t1588
-                    - t1592) - t1559 - t1590
-                - t1387
-                    * (T::lit(0.75) * (t1593 * t1594 / t1382)
-                        - T::lit(0.125) * (t1284 * t1593 / t1381)
-                        - T::lit(0.25)
-                            * (t1383 * t1593 / t1381 + t1284 * t1591 / t1381)));
-    let t1596 = t1526 - t1391 * t1595;
-    let t1597 = T::lit(0.375) * t452;
-    let t1598 = t960 + t416 * t471;
-    let t1599 = t1020 - t1015
-        - (t413 * t471 - t463 * t471 - (t458 * t471 - t465 * t471));
-    let t1600 = t992 + (t168 * t990 - t168 * t991);
-    let t1601 = t168 * t977 - t168 * t978 - (t168 * t980 - t168 * t981);
-    let t1602 = T::lit(0.25) * (t533 * t1483 + t128 * t1112 - t1599)
-        + (T::lit(0.09375) * (t995 - t998)
-            + (T::lit(0.0625) * (t988 + t1026 - t1023 - t985)
-                + (T::lit(0.125)
-                    * (t968 + (t1598 + (t527 * t1483 + t128 * t1101)) - b1 * t210
-                        - t190 * t1022 - t967 - (t958 - t970))
-                    + (T::lit(0.1875) * (t1030 - t1028)
-                        + (T::lit(0.75) * (t727 * t1483) + t1483 * t1597)))));
-    let t1603 = t1602 - T::lit(0.03125) * (t1601 + (t984 + (t1001 + t1600))) - t950
-        - t947 - T::lit(0.5) * (t128 * t1134 + t425 * t1483);
-    let t1604 = t1153 - t1095;
-    let t1605 = a1 * t560 - A1s * t559;
-    let t1606 = t196 - t603;
-    let t1607 = q_2 + a1_dot;
-    let t1608 = t1160 - t1159;
-    let t1609 = b1 * t559;
-    let t1610 = t963 - t966;
-    let t1611 = T::lit(0.1875) * (t138 * (t1168 - t1167))
-        + (T::lit(0.25)
-            * (a0_dot * t1024
-                + (b1_dot * t1136
-                    + (t471 * (t568 - t194) + (t1483 * t1606 + t138 * (t1178 - t1174))))
-                - a1 * t489)
-            + (T::lit(0.041666666666666664) * (a0_dot * t1605 + a1_dot * (t1147 - t1149))
-                + (T::lit(0.16666666666666666)
-                    * (a1 * t477 + (t563 * t1483 + t168 * t1604) - a0_dot * t999
-                        - b1_dot * t1095) + (t556 * t1483 + b1 * t771))))
-        - T::lit(0.0625)
-            * (t948 * t1607 + (t128 * t1166 + t138 * (t1144 + t1169 - t1143))
-                - q_2 * t1140)
-        - T::lit(0.125)
-            * (t138 * t1163
-                + (t128 * t1608
-                    + (a0_dot * (t1027 - t1029)
-                        + (a1_dot * (t1014 - t1013)
-                            + (b1 * (t1514 - t463)
-                                + (t592 * t1483 + t471 * (t1427 - t1426)))))))
+            * (t307 + t331 * t237 + t391 * t218 + t393 * t218 + t402 * t651 - t315
+                - t321 * t237 - t390 - t397 - t405 * t651)
+        + T::lit(0.375) * (t394 + t340 * t209 + t580 * t209 + t404 * t651 - t384);
+    let t666 = t665
         - T::lit(0.08333333333333333)
-            * (b1_dot * t1153
-                + (q_2 * (t963 - t1149)
-                    + (a1_dot * (t1610 - t964)
-                        + (a0_dot * (t996 + t1609 - t993)
-                            + (a0 * (t575 + t577 - t204 - t581) + b1 * (t458 - t758)))))
-                - a1 * t759);
-    let t1612 = t1611 - t1140 * (a1_dot * T::lit(0.020833333333333332))
-        - T::lit(0.5) * (t613 * t1483);
-    let t1613 = t128 * t764;
-    let t1614 = t128 * t761;
-    let t1615 = t128 * t768;
-    let t1616 = t1613 - t1614 + (t846 + t848 - (t847 - t1615));
-    let t1617 = t128 * t439;
-    let t1618 = t128 * t473;
-    let t1619 = t128 * t440;
-    let t1620 = t1617 - (t438 + t470) + (t436 + t489 - (t1618 + t1619));
-    let t1621 = t519 * t1483;
-    let t1622 = t503 * t1483;
-    let t1623 = T::lit(0.125) * (t759 - t1616 - t1620) + T::lit(0.25) * (t1621 - t1622);
-    let t1624 = t555 * t1603 + t616 * t1612 - (y_h * t1520 + t524 * t1623);
-    let t1625 = T::lit(0.5) * t1596 - t1624;
-    let t1626 = t138 * t1399;
-    let t1627 = T::lit(0.5) * t1423
-        + (T::lit(0.125) * (q_2 * t186 + (t234 + t578))
-            + T::lit(0.25)
-                * (t187 + (t598 + (t138 * t1397 + t422 * t1483)) - t1422 - t194 - t159
-                    - t682))
-        - T::lit(0.16666666666666666) * (t1484 + (t212 + t741) - t210)
-        - T::lit(0.08333333333333333) * (t1626 + (t1424 + (t558 + t117 * t1483)) - t580);
-    let t1628 = u_2 * t944;
-    let t1629 = T::lit(0.5) * (v * t1628 / t943);
-    let t1630 = t1088 * t1407;
-    let t1631 = T::lit(0.5) * (t1405 * t1595 - t1630)
-        + (t630 * t1603 + (t524 * t1612 + (t4 * t1625 + t616 * t1623))) - y_h * t1517;
-    let t1632 = t33 * t1631;
-    let t1633 = t619 * t1625 + (t515 * t1521 + t517 * (-t1523 - t1525))
-        - t628 * (t1627 - T::lit(0.041666666666666664) * t571 - t168 * t1394)
-        - t629 * (t1500 - t1629) - t28 * t1632;
-    let t1634 = t128 * t447;
-    let t1635 = t546 - t128 * t445;
-    let t1636 = t128 * t479;
-    let t1637 = t416 + t190 * t471;
-    let t1638 = t536 - t547;
-    let t1639 = t106 * t1633
-        - t42
-            * (T::lit(0.375) * (-t1502 - t1638)
-                + (T::lit(0.75) * t1501
-                    + (T::lit(0.25) * (t1506 + (t1516 + (t494 * t1483 + t1637)))
-                        + (T::lit(0.125) * (t1634 - t1510 - t1635 - t1636)
-                            + (T::lit(0.08333333333333333) * t757
-                                + T::lit(0.16666666666666666)
-                                    * (t754 + (t763 - t770) - t411)))))
-                - T::lit(0.3333333333333333) * (t458 + t755 - t413)
-                - T::lit(0.5) * (t1512 + t1513 - t493 - (t465 - t1511)));
-    let t1640 = t1639 - t44 * t1521;
-    let t1641 = t446 + t128 * t441;
-    let t1642 = t480 - t448 + (t128 * t475 - t128 * t443);
-    let t1643 = t634 * t1640
-        - t42
-            * (T::lit(0.08333333333333333) * t759
-                + (T::lit(0.16666666666666666) * t477
-                    + T::lit(0.25) * (t1621 + t551 * t1483 - t1620))
-                - T::lit(0.125) * (t1616 + (t1641 + t1642)) - T::lit(0.5) * t1622)
-        - t636 * t1625 - t55 * t1632 - t64 * t1633;
-    let t1644 = t1640 - t107 * t1643;
-    let t1645 = t1633 - t103 * t1643 - t105 * t1644;
-    let t1646 = t13 * t162;
-    let t1647 = t13 * t155;
-    let t1648 = t168 * t1647 + t13 * t170;
-    let t1649 = t13 * t158;
-    let t1650 = t13 * t128;
-    let t1651 = t225 * t1650 - t200 * t1650;
-    let t1652 = t226 * t1650 - t201 * t1650;
-    let t1653 = T::lit(0.125) * (t1646 + t1648 - t168 * t1649)
-        + T::lit(0.5) * (t1651 - t1652);
-    let t1654 = t13 * t204;
-    let t1655 = t1654 + t13 * t218;
-    let t1656 = t13 * t192;
-    let t1657 = t13 * t197 + t1656;
-    let t1658 = t13 * t207;
-    let t1659 = t164 * t1650 + t1658;
-    let t1660 = t1657 + (t166 * t1650 + t1655) - t1659;
-    let t1661 = t14 * t153;
-    let t1662 = t247 * t1650;
-    let t1663 = t13 * t233;
-    let t1664 = t13 * t215;
-    let t1665 = t1663 + t1664;
-    let t1666 = t150 * (t1653 - T::lit(0.25) * (t1660 - t1665));
-    let t1667 = t14 * t262;
-    let t1668 = t261 * (t1666 + t240 * t1667);
-    let t1669 = T::lit(0.5) * t1668;
-    let t1670 = t1661 - t1669;
-    let t1671 = T::lit(2.0) * (t1662 + t245 * t1670);
-    let t1672 = t1666 + t151 * t1670;
-    let t1673 = t286
-        * (T::lit(0.75) * (t252 * t1671 / t285) - T::lit(0.25) * (t151 * t1671 / t254)
-            - T::lit(0.5) * (t251 * t1670 / t254 + t245 * t1672 / t254));
-    let t1674 = t1661 + t1673;
-    let t1675 = t255
-        * (T::lit(0.5) * (t1672 / t250 - t1668) - T::lit(0.25) * (t251 * t1671 / t254));
-    let t1676 = t1674 - (t1669 + t1675);
-    let t1677 = T::lit(2.0) * (t1662 + t273 * t1676);
-    let t1678 = t1666 + t151 * t1676;
-    let t1679 = t305
-        * (T::lit(0.75) * (t278 * t1677 / t304) - T::lit(0.25) * (t151 * t1677 / t280)
-            - T::lit(0.5) * (t277 * t1676 / t280 + t273 * t1678 / t280));
-    let t1680 = t1674 + t1679;
-    let t1681 = t1675
-        + t281
-            * (T::lit(0.5) * (t1678 / t275 - t1668) - (t1675 - t1673)
-                - T::lit(0.25) * (t277 * t1677 / t280));
-    let t1682 = t1680 - (t1669 + t1681);
-    let t1683 = T::lit(2.0) * (t1662 + t294 * t1682);
-    let t1684 = t1666 + t151 * t1682;
-    let t1685 = t322
-        * (T::lit(0.75) * (t299 * t1683 / t321) - T::lit(0.25) * (t151 * t1683 / t301)
-            - T::lit(0.5) * (t298 * t1682 / t301 + t294 * t1684 / t301));
-    let t1686 = t1680 + t1685;
-    let t1687 = t1673 + t1679;
-    let t1688 = t1681 - t1687;
-    let t1689 = t302
-        * (T::lit(0.5) * (t1684 / t296 - t1668) - t1688
-            - T::lit(0.25) * (t298 * t1683 / t301));
-    let t1690 = t1686 - t1681 - (t1669 + t1689);
-    let t1691 = T::lit(2.0) * (t1662 + t311 * t1690);
-    let t1692 = t1666 + t151 * t1690;
-    let t1693 = t340
-        * (T::lit(0.75) * (t316 * t1691 / t339) - T::lit(0.25) * (t151 * t1691 / t318)
-            - T::lit(0.5) * (t315 * t1690 / t318 + t311 * t1692 / t318));
-    let t1694 = t1686 + t1693;
-    let t1695 = t1681
-        + (t1689
-            + t319
-                * (T::lit(0.5) * (t1692 / t313 - t1668) - t1688 - (t1689 - t1685)
-                    - T::lit(0.25) * (t315 * t1691 / t318)));
-    let t1696 = t1669 + t1695;
-    let t1697 = t1694 - t1696;
-    let t1698 = T::lit(2.0) * (t1662 + t329 * t1697);
-    let t1699 = t1666 + t151 * t1697;
-    let t1700 = t358
-        * (T::lit(0.75) * (t334 * t1698 / t357) - T::lit(0.25) * (t151 * t1698 / t336)
-            - T::lit(0.5) * (t333 * t1697 / t336 + t329 * t1699 / t336));
-    let t1701 = t1694 + t1700;
-    let t1702 = t1695 - (t1687 + (t1685 + t1693));
-    let t1703 = t337
-        * (T::lit(0.5) * (t1699 / t331 - t1668) - t1702
-            - T::lit(0.25) * (t333 * t1698 / t336));
-    let t1704 = t1701 - t1695 - (t1669 + t1703);
-    let t1705 = T::lit(2.0) * (t1662 + t347 * t1704);
-    let t1706 = t1666 + t151 * t1704;
-    let t1707 = t377
-        * (T::lit(0.75) * (t352 * t1705 / t376) - T::lit(0.25) * (t151 * t1705 / t354)
-            - T::lit(0.5) * (t351 * t1704 / t354 + t347 * t1706 / t354));
-    let t1708 = t1701 + t1707;
-    let t1709 = t1703
-        + t355
-            * (T::lit(0.5) * (t1706 / t349 - t1668) - t1702 - (t1703 - t1700)
-                - T::lit(0.25) * (t351 * t1705 / t354));
-    let t1710 = t1708 - t1709 - t1696;
-    let t1711 = T::lit(2.0) * (t1662 + t366 * t1710);
-    let t1712 = t1666 + t151 * t1710;
-    let t1713 = t385
-        * (T::lit(0.75) * (t371 * t1711 / t382) - T::lit(0.25) * (t151 * t1711 / t373)
-            - T::lit(0.5) * (t370 * t1710 / t373 + t366 * t1712 / t373));
-    let t1714 = t1708 + t1713 - t1709;
-    let t1715 = t1702 + (t1709 - (t1700 + t1707));
-    let t1716 = t374
-        * (T::lit(0.5) * (t1712 / t368 - t1668) - t1715
-            - T::lit(0.25) * (t370 * t1711 / t373));
-    let t1717 = t1695 + (t1669 + t1716);
-    let t1718 = t1714 - t1717;
-    let t1719 = T::lit(2.0) * (t1662 + t388 * t1718);
-    let t1720 = t1666 + t151 * t1718;
-    let t1721 = t1714
-        + t401
-            * (T::lit(0.75) * (t398 * t1719 / t396)
-                - T::lit(0.25) * (t151 * t1719 / t395)
-                - T::lit(0.5) * (t391 * t1718 / t395 + t388 * t1720 / t395))
-        - t399
-            * (t1713 + T::lit(0.5) * (t1720 / t393 - t1668) - t1715 - t1716
-                - T::lit(0.25) * (t391 * t1719 / t395)) - t1717;
-    let t1722 = t114 * t1721;
-    let t1723 = t1653 - T::lit(0.25) * (t1660 + t142 * t1721 - t1665 - t1722);
-    let t1724 = t406 * t1723;
-    let t1725 = -(t13 * t953 - t13 * t954) - (t13 * t955 - t13 * t956);
-    let t1726 = t13 * t973 - t13 * t974;
-    let t1727 = t13 * t416;
-    let t1728 = t13 * t977 - t13 * t978;
-    let t1729 = t13 * t980 - t13 * t981;
-    let t1730 = t1728 - t1729;
-    let t1731 = t13 * t990;
-    let t1732 = t13 * t991;
-    let t1733 = t1731 - t1732;
-    let t1734 = t13 * t465;
-    let t1735 = t13 * t413 - t13 * t458;
-    let t1736 = t13 * t463;
-    let t1737 = -(t13 * t1008 - t13 * t1009) - (t13 * t1010 - t13 * t1011);
-    let t1738 = T::lit(0.1875) * (t13 * t989)
-        + (T::lit(0.09375) * (t168 * t1730 + t13 * t984)
-            + (T::lit(0.125)
-                * (t138 * t1726 + (t13 * t972 + t421 * t1721) - t471 * t1727)
-                + (T::lit(0.5) * (t138 * t1725 + t434 * t1721)
-                    + (t952 * t1721 + (t13 * t951 + T::lit(0.75) * (t680 * t1721))))))
-        - T::lit(0.03125) * (t13 * t1003 + t168 * t1733)
+            * (t662 + t428 * A1s + t567 * t215 - t233 - t566 - t434 * q_2 - t568)
         - T::lit(0.25)
-            * (t13 * t1021
-                + (t138 * t1737 + (t467 * t1721 + t471 * (t1734 + t1735 - t1736))))
-        - T::lit(0.0625) * (t13 * t1031);
-    let t1739 = t500 * t1738;
-    let t1740 = t1724 - t1065 - t1739;
-    let t1741 = T::lit(0.5) * t1039;
-    let t1742 = t406 * t1738;
-    let t1743 = t500 * t1723;
-    let t1744 = -t1742 - t1743;
-    let t1745 = t13 * t752;
-    let t1746 = t13 * t767;
-    let t1747 = t13 * t768;
-    let t1748 = t13 * t761;
-    let t1749 = t13 * t764;
-    let t1750 = t13 * t766;
-    let t1751 = t138 * t1745 + t138 * t1746
-        - (t128 * t1747 - t128 * t1748 - (t128 * t1749 - t138 * t1750));
-    let t1752 = t13 * t759;
-    let t1753 = t13 * t435;
-    let t1754 = t13 * t489;
-    let t1755 = t13 * t473;
-    let t1756 = t13 * t439;
-    let t1757 = t13 * t440;
-    let t1758 = t13 * t469;
-    let t1759 = t13 * t437;
-    let t1760 = t138 * t1753 - (t1754 + t128 * t1755)
-        + (t128 * t1756 + t128 * t1757 - (t138 * t1758 - t138 * t1759));
-    let t1761 = t507 * t1721;
-    let t1762 = t497 * t1721;
-    let t1763 = t1724 - t1739;
-    let t1764 = x_h * t1744
-        - (t502
-            * (T::lit(0.125) * (t1751 - t1752 - t1760) + T::lit(0.25) * (t1761 - t1762))
-            + z_h * t1763);
-    let t1765 = t1741 - t1764;
-    let t1766 = T::lit(0.5) * (t939 * t1068 / t943 + (t1067 + t943 * t1068));
-    let t1767 = t1742 + t1743;
-    let t1768 = t13 * t754;
-    let t1769 = t13 * t493;
-    let t1770 = t128 * t1745 - t138 * t1747 - (t138 * t1749 - t138 * t1748);
-    let t1771 = t128 * t1759 - t138 * t1755 - (t138 * t1757 - t138 * t1756);
-    let t1772 = t13 * t757;
-    let t1773 = t13 * t755;
-    let t1774 = t128 * t1758 - t128 * t1753;
-    let t1775 = t128 * t1750 - t128 * t1746;
-    let t1776 = t13 * t763 - t13 * t770;
-    let t1777 = t13 * t471;
-    let t1778 = t1734 - t232 * t1777 - (t503 * t1721 + (t1736 + t13 * t408));
-    let t1779 = t191 * t1777 + t519 * t1721;
-    let t1780 = T::lit(0.375) * (t1774 - t1775)
-        + (T::lit(0.125) * (t1770 + (t1768 + t1769) - t1771)
-            + T::lit(0.16666666666666666) * (t1772 - t1773))
-        - T::lit(0.25) * (-t1776 - t1778 - t1779);
-    let t1781 = t13 * t999;
-    let t1782 = t13 * t1000;
-    let t1783 = t1781 - t1782;
-    let t1784 = t13 * t993 - t13 * t994;
-    let t1785 = t13 * t996 - t13 * t997;
-    let t1786 = t13 * t138;
-    let t1787 = t13 * t477;
-    let t1788 = T::lit(0.0625) * (t13 * t1128)
-        + (T::lit(0.03125) * (t13 * t1124 + t168 * (t1784 - t1785))
-            + (T::lit(0.15625) * (t13 * t1118 + t168 * t1783)
-                + (T::lit(0.25) * (t128 * t1726 + (t533 * t1721 + t13 * t1117))
-                    + (T::lit(0.1875) * (t13 * t1107)
-                        + (T::lit(0.21875) * (t13 * t1106)
-                            + (T::lit(0.125) * (t527 * t1721 + t13 * t1105)
-                                + (t128 * t1725
-                                    + T::lit(0.375) * (t13 * t1098 + t452 * t1721))))))))
-        - t13 * t1093 - T::lit(0.5) * (t425 * t1721 + (t1134 * t1786 + t128 * t1737));
-    let t1789 = t1788
-        - T::lit(0.75) * (t13 * t1137 + (t550 * t1721 + t471 * (t1787 - t1754)));
-    let t1790 = t13 * t966 - t13 * t1147;
-    let t1791 = t13 * t963 - t13 * t1149;
-    let t1792 = t13 * t948 - t13 * t1140;
-    let t1793 = T::lit(0.125)
-        * (t471 * (t1655 - (t1658 + t1664)) + (t13 * t1165 + t760 * t1721))
-        + (T::lit(0.08333333333333333) * (t13 * t1157 + t168 * (t1790 - t1791))
-            + (T::lit(0.041666666666666664) * (t13 * t1152)
-                + (T::lit(0.1875) * (t1145 * t1650)
-                    + (t556 * t1721
-                        + T::lit(0.16666666666666666) * (t563 * t1721 + t13 * t1142)))))
-        - t13 * t1141 - T::lit(0.0625) * (t13 * t1172 + t168 * t1792)
-        - T::lit(0.25) * (t13 * t1181 + t604 * t1721 - t471 * t1656)
-        - T::lit(0.5) * (t613 * t1721);
-    let t1794 = y_h * t1744 + t524 * t1780 - (t555 * t1789 + t616 * t1793);
-    let t1795 = T::lit(2.0) * t1185;
-    let t1796 = t1187 * t1795;
-    let t1797 = t1796 - t1296 * t1795;
-    let t1798 = t1291 * t1795;
-    let t1799 = t1295 * t1795;
-    let t1800 = T::lit(0.03125) * t1799;
-    let t1801 = T::lit(0.5) * t1798 - t1800;
-    let t1802 = t1303
-        * (T::lit(0.015625) * (t1294 * t1795 / t1204)
-            + T::lit(0.375) * (t1202 * t1797 / t1298)
-            - T::lit(0.0625) * (t1197 * t1797 / t1204)
-            - T::lit(0.25) * (t1201 * t1801 / t1204));
-    let t1803 = T::lit(0.0625) * t1799;
-    let t1804 = t1205
-        * (T::lit(0.25) * (t1197 * t1801 / t1200) - t1803
-            - T::lit(0.125) * (t1198 * t1797 / t1204));
-    let t1805 = t1803 + t1804;
-    let t1806 = t1802 - t1805;
-    let t1807 = t1796 + t1305 * t1806;
-    let t1808 = t1798 + t1802;
-    let t1809 = T::lit(0.5) * (t1808 - t1804) - t1800;
-    let t1810 = t1314
-        * (T::lit(0.375) * (t1214 * t1807 / t1311)
-            - T::lit(0.0625) * (t1197 * t1807 / t1216)
-            - T::lit(0.25) * (t1209 * t1806 / t1216 + t1213 * t1809 / t1216));
-    let t1811 = t1802 + t1810;
-    let t1812 = t1803 - t1811;
-    let t1813 = t1804
-        + t1217
-            * (t1802 + T::lit(0.25) * (t1197 * t1809 / t1212) - t1805
-                - T::lit(0.125) * (t1209 * t1807 / t1216));
-    let t1814 = -t1812 - t1813;
-    let t1815 = t1796 + t1317 * t1814;
-    let t1816 = t1808 + t1810;
-    let t1817 = T::lit(0.5) * (t1816 - t1813) - t1800;
-    let t1818 = t1325
-        * (T::lit(0.375) * (t1226 * t1815 / t1322)
-            - T::lit(0.0625) * (t1197 * t1815 / t1228)
-            - T::lit(0.25) * (t1221 * t1814 / t1228 + t1225 * t1817 / t1228));
-    let t1819 = t1811 + t1818;
-    let t1820 = t1819 - t1813;
-    let t1821 = t1229
-        * (T::lit(0.25) * (t1197 * t1817 / t1224) - t1812 - t1813
-            - T::lit(0.125) * (t1221 * t1815 / t1228));
-    let t1822 = t1803 + t1821;
-    let t1823 = t1820 - t1822;
-    let t1824 = t1796 + t1328 * t1823;
-    let t1825 = t1816 + t1818;
-    let t1826 = T::lit(0.5) * (t1825 - t1813 - t1821) - t1800;
-    let t1827 = t1337
-        * (T::lit(0.375) * (t1239 * t1824 / t1334)
-            - T::lit(0.0625) * (t1197 * t1824 / t1241)
-            - T::lit(0.25) * (t1233 * t1823 / t1241 + t1238 * t1826 / t1241));
-    let t1828 = t1819 + t1827;
-    let t1829 = t1803 - t1828;
-    let t1830 = t1813
-        + (t1821
-            + t1242
-                * (t1820 + T::lit(0.25) * (t1197 * t1826 / t1236) - t1822
-                    - T::lit(0.125) * (t1233 * t1824 / t1241)));
-    let t1831 = -t1829 - t1830;
-    let t1832 = t1796 + t1340 * t1831;
-    let t1833 = t1825 + t1827;
-    let t1834 = T::lit(0.5) * (t1833 - t1830) - t1800;
-    let t1835 = t1348
-        * (T::lit(0.375) * (t1251 * t1832 / t1345)
-            - T::lit(0.0625) * (t1197 * t1832 / t1253)
-            - T::lit(0.25) * (t1246 * t1831 / t1253 + t1250 * t1834 / t1253));
-    let t1836 = t1828 + t1835;
-    let t1837 = t1254
-        * (T::lit(0.25) * (t1197 * t1834 / t1249) - t1829 - t1830
-            - T::lit(0.125) * (t1246 * t1832 / t1253));
-    let t1838 = t1836 - (t1803 + t1837);
-    let t1839 = t1838 - t1830;
-    let t1840 = t1796 + t1351 * t1839;
-    let t1841 = t1833 + t1835;
-    let t1842 = T::lit(0.5) * (t1841 - t1830 - t1837) - t1800;
-    let t1843 = t1359
-        * (T::lit(0.375) * (t1264 * t1840 / t1356)
-            - T::lit(0.0625) * (t1197 * t1840 / t1266)
-            - T::lit(0.25) * (t1258 * t1839 / t1266 + t1263 * t1842 / t1266));
-    let t1844 = t1836 + t1843;
-    let t1845 = t1837
-        + t1267
-            * (t1838 + T::lit(0.25) * (t1197 * t1842 / t1261) - t1830
-                - T::lit(0.125) * (t1258 * t1840 / t1266));
-    let t1846 = t1845 + (t1803 - t1844);
-    let t1847 = -t1830;
-    let t1848 = t1847 - t1846;
-    let t1849 = t1796 + t1362 * t1848;
-    let t1850 = t1841 + t1843;
-    let t1851 = T::lit(0.5) * (t1850 - t1830 - t1845) - t1800;
-    let t1852 = t1371
-        * (T::lit(0.375) * (t1277 * t1849 / t1368)
-            - T::lit(0.0625) * (t1197 * t1849 / t1279)
-            - T::lit(0.25) * (t1271 * t1848 / t1279 + t1276 * t1851 / t1279));
-    let t1853 = t1844 + t1852 - t1845;
-    let t1854 = t1280
-        * (T::lit(0.25) * (t1197 * t1851 / t1274) - t1830 - t1846
-            - T::lit(0.125) * (t1271 * t1849 / t1279));
-    let t1855 = t1830 + (t1803 + t1854);
-    let t1856 = t1853 - t1855;
-    let t1857 = t1796 + t1288 * t1856;
-    let t1858 = t1845 + (t1854 - (t1850 + t1852));
-    let t1859 = T::lit(0.5) * (t1847 - t1858) - t1800;
-    let t1860 = T::lit(0.5)
-        * (t1387
-            * (T::lit(0.375) * (t1285 * t1857 / t1382)
-                - T::lit(0.0625) * (t1197 * t1857 / t1381)
-                - T::lit(0.25) * (t1383 * t1856 / t1381 + t1284 * t1859 / t1381)) - t1830
-            - t1858
-            - t1386
-                * (t1853 + T::lit(0.25) * (t1197 * t1859 / t1379) - t1855
-                    - T::lit(0.125) * (t1383 * t1857 / t1381))) - t1800;
-    let t1861 = t1391 * t1860;
-    let t1862 = t1794 - T::lit(0.5) * t1861;
-    let t1863 = t13 * t186;
-    let t1864 = t13 * t559;
-    let t1865 = t628
-        * (T::lit(0.5) * t1652
-            + (t13 * t1395
-                + T::lit(0.25) * (t1657 + (t13 * t1398 + t422 * t1721) - t1651 - t1646))
-            - T::lit(0.08333333333333333) * (t1648 + (t13 * t1400 + t117 * t1721))
-            - T::lit(0.16666666666666666) * (t1659 + t1722 - t1654)
-            - T::lit(0.125) * (t1663 + t13 * t574 - t168 * t1863) - t1402 * t1864);
-    let t1866 = T::lit(0.5) * (w * t1628 / t943);
-    let t1867 = t1406 * t1860
-        + (t630 * t1789 + (t524 * t1793 + (t4 * t1862 + t616 * t1780))) - y_h * t1763;
-    let t1868 = t33 * t1867;
-    let t1869 = t619 * t1862 + (t515 * t1765 + t517 * (-t1766 - t1767)) - t1865
-        - t629 * (t1740 - t1866) - t28 * t1868;
-    let t1870 = t13 * t447;
-    let t1871 = t13 * t445;
-    let t1872 = t13 * t479;
-    let t1873 = t13 * t441;
-    let t1874 = t13 * t475 - t13 * t443;
-    let t1875 = t106 * t1869
-        - t42
-            * (T::lit(0.25) * (t1761 + t494 * t1721 - t1760)
-                + T::lit(0.125)
-                    * (t1751 + (t138 * (t1870 + t1871 - t1872) + t128 * (t1873 - t1874)))
-                - T::lit(0.08333333333333333) * t1752 - T::lit(0.5) * t1762
-                - T::lit(0.16666666666666666) * t1787) - t44 * t1765;
-    let t1876 = T::lit(0.375) * (t128 * (t1870 - t1872) - t1775)
-        + (T::lit(0.75) * t1774
-            + (T::lit(0.16666666666666666) * (t1768 + t1776 - t13 * t411)
-                + (T::lit(0.08333333333333333) * t1772
-                    + (T::lit(0.125) * (t1770 + (t138 * (-t1874 - t1873) + t128 * t1871))
-                        + T::lit(0.25)
-                            * (t1779 + (t1727 + (t551 * t1721 + t190 * t1777))
-                                - t1771))))) - T::lit(0.5) * (-t1769 - t1778)
-        - T::lit(0.3333333333333333) * (t1773 - t1735);
-    let t1877 = t634 * t1875 - t42 * t1876 - t636 * t1862 - t55 * t1868 - t64 * t1869;
-    let t1878 = t1875 - t107 * t1877;
-    let t1879 = t1869 - t103 * t1877 - t105 * t1878;
-    let t1880 = y_h * t134;
-    let t1881 = a0 * t1880;
-    let t1882 = z_h * t134;
-    let t1883 = a0 * t1882;
-    let t1884 = t1650 * t1881 - t138 * t1883;
-    let t1885 = z_h * t133;
-    let t1886 = theta0 * t1885;
-    let t1887 = y_h * t133;
-    let t1888 = theta0 * t1887;
-    let t1889 = t138 * t1886 - t1650 * t1888;
-    let t1890 = z_h * t132;
-    let t1891 = theta0 * t1890;
-    let t1892 = y_h * t132;
-    let t1893 = theta0 * t1892;
-    let t1894 = y_h * t199;
-    let t1895 = a0 * t1894;
-    let t1896 = z_h * t199;
-    let t1897 = a0 * t1896;
-    let t1898 = t138 * t1891 - t1650 * t1893 + (t1650 * t1895 - t138 * t1897);
-    let t1899 = z_h * t158;
-    let t1900 = q_2 * t1899;
-    let t1901 = y_h * t158;
-    let t1902 = b1_dot * t1901;
-    let t1903 = t13 * t1902 - a1_dot * t1899;
-    let t1904 = y_h * t155;
-    let t1905 = b1_dot * t1904;
-    let t1906 = z_h * t155;
-    let t1907 = q_2 * t1906;
-    let t1908 = t13 * (t1905 + t168 * t1904) + t128 * t862 - (t1907 + a1_dot * t1906);
-    let t1909 = t13 * t168;
-    let t1910 = T::lit(0.5) * (t1884 + t1889 - t1898)
-        + T::lit(0.125) * (t1908 + (t1900 + t1903) - t128 * t864 - t1901 * t1909);
-    let t1911 = y_h * t153;
-    let t1912 = t14 * t1911;
-    let t1913 = y_h * t191;
-    let t1914 = a1 * t1913;
-    let t1915 = z_h * t191;
-    let t1916 = t13 * t1914 + b1 * t1915;
-    let t1917 = z_h * t164;
-    let t1918 = t138 * t1917;
-    let t1919 = y_h * t186;
-    let t1920 = b1_dot * t1919;
-    let t1921 = t13 * t1920;
-    let t1922 = t1916 + (t1918 + t1921);
-    let t1923 = y_h * t166;
-    let t1924 = z_h * t217;
-    let t1925 = z_h * t190;
-    let t1926 = A1s * t1925;
-    let t1927 = B1s * t1913;
-    let t1928 = a1 * t1924 + (t1926 + t13 * t1927);
-    let t1929 = z_h * t166;
-    let t1930 = z_h * t186;
-    let t1931 = a1_dot * t1930;
-    let t1932 = y_h * t232;
-    let t1933 = a1 * t1932;
-    let t1934 = z_h * t232;
-    let t1935 = t13 * t1933 + b1 * t1934;
-    let t1936 = y_h * t164;
-    let t1937 = y_h * t206;
-    let t1938 = b1 * t1937;
-    let t1939 = t13 * t1938;
-    let t1940 = t1650 * t1936 + t1939;
-    let t1941 = y_h * t190;
-    let t1942 = B1s * t1941;
-    let t1943 = z_h * t206;
-    let t1944 = a1 * t1943;
-    let t1945 = t13 * t1942 + t1944;
-    let t1946 = y_h * t217;
-    let t1947 = b1 * t1946;
-    let t1948 = A1s * t1915;
-    let t1949 = t1945 + (t13 * t1947 + t1948);
-    let t1950 = t1650 * t1923 - (t1940 + (t1935 + (t1931 + (t1928 + t138 * t1929))))
-        + t1949;
-    let t1951 = t150 * (t1910 + T::lit(0.25) * (-t1922 - t1950));
-    let t1952 = y_h * t240;
-    let t1953 = t261 * (t1951 + t1667 * t1952);
-    let t1954 = T::lit(0.5) * t1953;
-    let t1955 = t1912 - t1954;
-    let t1956 = y_h * t247;
-    let t1957 = z_h * t1431 - t1650 * t1956;
-    let t1958 = T::lit(2.0) * (t245 * t1955 - t1957);
-    let t1959 = t1951 + t151 * t1955;
-    let t1960 = t286
-        * (T::lit(0.75) * (t252 * t1958 / t285) - T::lit(0.25) * (t151 * t1958 / t254)
-            - T::lit(0.5) * (t251 * t1955 / t254 + t245 * t1959 / t254));
-    let t1961 = t1912 + t1960;
-    let t1962 = t255
-        * (T::lit(0.5) * (t1959 / t250 - t1953) - T::lit(0.25) * (t251 * t1958 / t254));
-    let t1963 = t1961 - (t1954 + t1962);
-    let t1964 = T::lit(2.0) * (t273 * t1963 - t1957);
-    let t1965 = t1951 + t151 * t1963;
-    let t1966 = t305
-        * (T::lit(0.75) * (t278 * t1964 / t304) - T::lit(0.25) * (t151 * t1964 / t280)
-            - T::lit(0.5) * (t277 * t1963 / t280 + t273 * t1965 / t280));
-    let t1967 = t1961 + t1966;
-    let t1968 = t1962
-        + t281
-            * (T::lit(0.5) * (t1965 / t275 - t1953) - (t1962 - t1960)
-                - T::lit(0.25) * (t277 * t1964 / t280));
-    let t1969 = t1967 - (t1954 + t1968);
-    let t1970 = T::lit(2.0) * (t294 * t1969 - t1957);
-    let t1971 = t1951 + t151 * t1969;
-    let t1972 = t322
-        * (T::lit(0.75) * (t299 * t1970 / t321) - T::lit(0.25) * (t151 * t1970 / t301)
-            - T::lit(0.5) * (t298 * t1969 / t301 + t294 * t1971 / t301));
-    let t1973 = t1967 + t1972;
-    let t1974 = t1960 + t1966;
-    let t1975 = t1968 - t1974;
-    let t1976 = t302
-        * (T::lit(0.5) * (t1971 / t296 - t1953) - t1975
-            - T::lit(0.25) * (t298 * t1970 / t301));
-    let t1977 = t1973 - t1968 - (t1954 + t1976);
-    let t1978 = T::lit(2.0) * (t311 * t1977 - t1957);
-    let t1979 = t1951 + t151 * t1977;
-    let t1980 = t340
-        * (T::lit(0.75) * (t316 * t1978 / t339) - T::lit(0.25) * (t151 * t1978 / t318)
-            - T::lit(0.5) * (t315 * t1977 / t318 + t311 * t1979 / t318));
-    let t1981 = t1973 + t1980;
-    let t1982 = t1968
-        + (t1976
-            + t319
-                * (T::lit(0.5) * (t1979 / t313 - t1953) - t1975 - (t1976 - t1972)
-                    - T::lit(0.25) * (t315 * t1978 / t318)));
-    let t1983 = t1954 + t1982;
-    let t1984 = t1981 - t1983;
-    let t1985 = T::lit(2.0) * (t329 * t1984 - t1957);
-    let t1986 = t1951 + t151 * t1984;
-    let t1987 = t358
-        * (T::lit(0.75) * (t334 * t1985 / t357) - T::lit(0.25) * (t151 * t1985 / t336)
-            - T::lit(0.5) * (t333 * t1984 / t336 + t329 * t1986 / t336));
-    let t1988 = t1981 + t1987;
-    let t1989 = t1982 - (t1974 + (t1972 + t1980));
-    let t1990 = t337
-        * (T::lit(0.5) * (t1986 / t331 - t1953) - t1989
-            - T::lit(0.25) * (t333 * t1985 / t336));
-    let t1991 = t1988 - t1982 - (t1954 + t1990);
-    let t1992 = T::lit(2.0) * (t347 * t1991 - t1957);
-    let t1993 = t1951 + t151 * t1991;
-    let t1994 = t377
-        * (T::lit(0.75) * (t352 * t1992 / t376) - T::lit(0.25) * (t151 * t1992 / t354)
-            - T::lit(0.5) * (t351 * t1991 / t354 + t347 * t1993 / t354));
-    let t1995 = t1988 + t1994;
-    let t1996 = t1990
-        + t355
-            * (T::lit(0.5) * (t1993 / t349 - t1953) - t1989 - (t1990 - t1987)
-                - T::lit(0.25) * (t351 * t1992 / t354));
-    let t1997 = t1995 - t1996 - t1983;
-    let t1998 = T::lit(2.0) * (t366 * t1997 - t1957);
-    let t1999 = t1951 + t151 * t1997;
-    let t2000 = t385
-        * (T::lit(0.75) * (t371 * t1998 / t382) - T::lit(0.25) * (t151 * t1998 / t373)
-            - T::lit(0.5) * (t370 * t1997 / t373 + t366 * t1999 / t373));
-    let t2001 = t1995 + t2000 - t1996;
-    let t2002 = t1989 + (t1996 - (t1987 + t1994));
-    let t2003 = t374
-        * (T::lit(0.5) * (t1999 / t368 - t1953) - t2002
-            - T::lit(0.25) * (t370 * t1998 / t373));
-    let t2004 = t1982 + (t1954 + t2003);
-    let t2005 = t2001 - t2004;
-    let t2006 = T::lit(2.0) * (t388 * t2005 - t1957);
-    let t2007 = t1951 + t151 * t2005;
-    let t2008 = t2001
-        + t401
-            * (T::lit(0.75) * (t398 * t2006 / t396)
-                - T::lit(0.25) * (t151 * t2006 / t395)
-                - T::lit(0.5) * (t391 * t2005 / t395 + t388 * t2007 / t395))
-        - t399
-            * (t2000 + T::lit(0.5) * (t2007 / t393 - t1953) - t2002 - t2003
-                - T::lit(0.25) * (t391 * t2006 / t395)) - t2004;
-    let t2009 = t114 * t2008;
-    let t2010 = t1910 + T::lit(0.25) * (t2009 - t1922 - t1950 - t142 * t2008);
-    let t2011 = a1 * t1897 - a1 * t1883;
-    let t2012 = a0 * t1890;
-    let t2013 = a0 * t1885;
-    let t2014 = b1 * t2012 - b1 * t2013;
-    let t2015 = a0 * t1925;
-    let t2016 = a0 * t1934;
-    let t2017 = a0 * t1930;
-    let t2018 = a1_dot * T::lit(0.3125);
-    let t2019 = a1 * t1930;
-    let t2020 = b1_dot * T::lit(0.4375);
-    let t2021 = b1 * t1930;
-    let t2022 = T::lit(0.041666666666666664) * (y_h * t946);
-    let t2023 = t39 * t114;
-    let t2024 = a0_dot * t2023;
-    let t2025 = T::lit(0.16666666666666666) * t2024;
-    let t2026 = t471 * (y_h * t420);
-    let t2027 = a0_dot * t1901;
-    let t2028 = y_h * t427;
-    let t2029 = a0 * t2028;
-    let t2030 = y_h * t430;
-    let t2031 = a1 * b1;
-    let t2032 = y_h * t464;
-    let t2033 = theta0 * t1904;
-    let t2034 = y_h * t964;
-    let t2035 = theta0 * t2027 - a0_dot * t2029 - (t2030 * (a0_dot * a0) - t959 * t1941)
-        - (t959 * t1913 + (a1 * t1942 - t1937 * t2031)
-            + (t2031 * t2032 - t961 * t1941 - (a0_dot * t2033 - a0_dot * t2034)));
-    let t2036 = B1s * t1925;
-    let t2037 = b1 * t1936;
-    let t2038 = b1 * t1923;
-    let t2039 = t13 * t2037 - t13 * t2038;
-    let t2040 = y_h * t416;
-    let t2041 = t13 * t2040;
-    let t2042 = A1s * t1890;
-    let t2043 = A1s * t1885;
-    let t2044 = a1 * t1891 - a1 * t1886 + (a0 * t2042 - a0 * t2043);
-    let t2045 = b1 * t1895;
-    let t2046 = b1 * t1881;
-    let t2047 = t13 * t2045 - t13 * t2046;
-    let t2048 = a0 * t1892;
-    let t2049 = a1 * t2048;
-    let t2050 = a0 * t1887;
-    let t2051 = a1 * t2050;
-    let t2052 = t13 * t2049 - t13 * t2051;
-    let t2053 = B1s * t1932;
-    let t2054 = B1s * t1919;
-    let t2055 = y_h * t482;
-    let t2056 = b1 * t2055;
-    let t2057 = a1 * t2053 - (b1_dot * t2054 - b1_dot * t2056);
-    let t2058 = t961 + t1022;
-    let t2059 = B1s * t1915;
-    let t2060 = a0 * t455;
-    let t2061 = theta0 * t236;
-    let t2062 = a0 * t450;
-    let t2063 = t2061 - t2062;
-    let t2064 = t179 * theta0;
-    let t2065 = t116 * t2023;
-    let t2066 = a0_dot * t2065;
-    let t2067 = t2060 + t2063 - (t2064 - t2066);
-    let t2068 = y_h * t948;
-    let t2069 = a0_dot * t2068;
-    let t2070 = B1s * t1904;
-    let t2071 = B1s * t1901;
-    let t2072 = t2070 - t2071;
-    let t2073 = b1 * t2028;
-    let t2074 = b1 * t2030;
-    let t2075 = t2073 - t2074;
-    let t2076 = b1_dot * t2070 + b1_dot * t2071 - (b1_dot * t2073 + b1_dot * t2074);
-    let t2077 = A1s * t1932;
-    let t2078 = A1s * t1913;
-    let t2079 = A1s * t1919;
-    let t2080 = b1 * t1919;
-    let t2081 = a1 * t1919;
-    let t2082 = a1 * t2055;
-    let t2083 = t961 * t1913 + (b1 * t2077 - b1 * t2078)
-        - (t1022 * t1932 - t1022 * t1913 - (a1_dot * t2079 - a1_dot * t2080))
-        + (a1 * t1927 - b1_dot * t2081 - (a1_dot * t2082 - t961 * t1932));
-    let t2084 = z_h * t482;
-    let t2085 = a1 * t2084;
-    let t2086 = A1s * t1930;
-    let t2087 = t2085 - t2086;
-    let t2088 = b1 * t2084;
-    let t2089 = B1s * t1930;
-    let t2090 = z_h * t464;
-    let t2091 = t1022 - t961;
-    let t2092 = theta_t * t179;
-    let t2093 = theta_t * t561;
-    let t2094 = t2092 - t2093;
-    let t2095 = A1s * t1934;
-    let t2096 = B1s * t1934;
-    let t2097 = a1 * t1904;
-    let t2098 = a1 * t1901;
-    let t2099 = a1 * t2028;
-    let t2100 = a1 * t2030;
-    let t2101 = A1s * t1904;
-    let t2102 = A1s * t1901;
-    let t2103 = q_2 * t1904;
-    let t2104 = q_2 * t1901;
-    let t2105 = b1 * t1904;
-    let t2106 = b1 * t1901;
-    let t2107 = q_2 * t2028;
-    let t2108 = q_2 * t2030;
-    let t2109 = t168 * (t2097 - t2098)
-        + (a1_dot * t2099 + a1_dot * t2100
-            - (q_2 * t2101 - q_2 * t2102 - (b1 * t2103 - b1 * t2104))
-            - (a1_dot * t2101 + a1_dot * t2102 - (a1_dot * t2105 + a1_dot * t2106)
-                - (a1 * t2107 - a1 * t2108 + (b1_dot * t2097 + b1_dot * t2098))));
-    let t2110 = A1s * t1906;
-    let t2111 = z_h * t427;
-    let t2112 = t2110 - a1 * t2111;
-    let t2113 = A1s * t1899;
-    let t2114 = z_h * t430;
-    let t2115 = t2113 - a1 * t2114;
-    let t2116 = B1s * t1899;
-    let t2117 = t2116 - b1 * t2114;
-    let t2118 = B1s * t1906;
-    let t2119 = t2118 - b1 * t2111;
-    let t2120 = t2112 + t2115;
-    let t2121 = q_2 * t2111;
-    let t2122 = q_2 * t2114 - t2121;
-    let t2123 = a0 * t2032;
-    let t2124 = t13 * t2123;
-    let t2125 = theta0 * t1941;
-    let t2126 = a0 * t1937;
-    let t2127 = t13 * t2125 - t13 * t2126;
-    let t2128 = t14 * t179;
-    let t2129 = theta0 * t1932;
-    let t2130 = t13 * t2129;
-    let t2131 = a1 * t1917;
-    let t2132 = a1 * t1929;
-    let t2133 = b1 * t1893;
-    let t2134 = b1 * t1888;
-    let t2135 = B1s * t1892;
-    let t2136 = a0 * t2135;
-    let t2137 = B1s * t1887;
-    let t2138 = a0 * t2137;
-    let t2139 = t13 * t2133 - t13 * t2134 + (t13 * t2136 - t13 * t2138);
-    let t2140 = B1s * t1890;
-    let t2141 = B1s * t1885;
-    let t2142 = z_h * t416;
-    let t2143 = theta0 * t1919;
-    let t2144 = a0 * t2055;
-    let t2145 = a0_dot * t2143 - a0_dot * t2144;
-    let t2146 = y_h * t1017 - y_h * t1019;
-    let t2147 = epsilon * t2023;
-    let t2148 = a0_dot * t2147;
-    let t2149 = t14 * t2148
-        + (t961 * t1943
-            + ((t1891 - t1886) * (t128 * b1)
-                + (t13 * (t2145 - t2146)
-                    + (a0 * (t128 * (t2140 - t2141) + z_h * t487 - t2142)
-                        + (t138 * (t2131 - t2132 - t2139)
-                            + (t467 * t2008
-                                + t471
-                                    * (t2128 + (t2124 + t2127) - t2130 - t14 * t460)))))))
-        - a1 * t1926;
-    let t2150 = b1 * t1899;
-    let t2151 = b1 * t1906;
-    let t2152 = t2150 + t2151;
-    let t2153 = a1 * t1899;
-    let t2154 = a1 * t1906;
-    let t2155 = t2153 + t2154;
-    let t2156 = t1907 - t1900;
-    let t2157 = a0_dot * t1899;
-    let t2158 = theta0 * t1925;
-    let t2159 = a0 * t1906;
-    let t2160 = T::lit(0.1875) * (t13 * t2057 + t1924 * t2058 - b1 * t2059 - a1 * t1948)
-        + (T::lit(0.5)
-            * (t434 * t2008
-                + (t138 * (-t2044 - t2047 - t2052)
-                    + t128 * (a1 * (t2012 - t2013) + b1 * (t1897 - t1883))))
-            + (T::lit(0.125)
-                * (t138 * t2039
-                    + (b1 * (t2036 + (a1 * (t1925 - t1934) + t128 * (t1929 - t1917)))
-                        + (t13 * (t2026 + t2035) + t421 * t2008)) - t1022 * t1943
-                    - t471 * t2041)
-                + (t14 * t2025
-                    + (t13 * t2022
-                        + (t2020 * t2021
-                            + (t2018 * t2019
-                                + (t138 * (t2011 - t2014)
-                                    + T::lit(0.75)
-                                        * (a0_dot * t2017
-                                            + (t680 * t2008 + t471 * (t2015 - t2016))))))))));
-    let t2161 = T::lit(0.09375) * (t13 * (t168 * (t2072 - t2075) + t2076) + t128 * t983)
-        + (T::lit(0.08333333333333333) * (t14 * t2067 + t13 * t2069) + t2160)
-        - T::lit(0.0625)
-            * (a1 * t2095
-                + (t14 * t2094
-                    + (t2090 * t2091
-                        + (a1_dot * (t2088 - t2089) + (t13 * t2083 + b1_dot * t2087))))
-                - b1 * t2096)
-        - T::lit(0.03125)
-            * (t128 * t1004
-                + (q_2 * (t2118 - t2116)
-                    + (b1 * t2122
-                        + (b1_dot * t2120
-                            + (a1_dot * (t2117 + t2119)
-                                + (t138 * t1125
-                                    + (t13 * t2109 + t168 * (t2112 - t2115))))))))
-        - T::lit(0.25) * t2149
-        - T::lit(0.21875)
-            * (t138 * (t1120 - t1119) + (b1_dot * t2152 + t168 * (t2151 - t2150)));
-    let t2162 = t2161 - T::lit(0.15625) * (a1_dot * t2155 + a1 * t2156)
-        - T::lit(0.375)
-            * (a0_dot * t2159
-                + (a0 * (t2157 + theta0 * t1915 - t2158) + t959 * (t1943 - t1924))
-                - t410 * t2008);
-    let t2163 = t406 * t2010 - t500 * t2162;
-    let t2164 = Izz * r;
-    let t2165 = t507 * t2008 - t471 * t1915;
-    let t2166 = z_h * t509;
-    let t2167 = a0 * t2166;
-    let t2168 = theta0 * t1934;
-    let t2169 = t2157 + t2168;
-    let t2170 = a0 * t2090;
-    let t2171 = z_h * t486;
-    let t2172 = theta0 * t2171;
-    let t2173 = t497 * t2008;
-    let t2174 = t471 * t1934;
-    let t2175 = z_h * t165;
-    let t2176 = A1s * t2175;
-    let t2177 = z_h * t624;
-    let t2178 = a1 * t2177;
-    let t2179 = t138 * t2176 - t138 * t2178;
-    let t2180 = a1 * t1882;
-    let t2181 = t138 * t2180;
-    let t2182 = t138 * t2043;
-    let t2183 = z_h * t755;
-    let t2184 = z_h * t757;
-    let t2185 = t2183 - t2184;
-    let t2186 = t38 * t40;
-    let t2187 = t14 * t2186;
-    let t2188 = t112 * (t8 * t38 * (t115 * m_blade));
-    let t2189 = z_h * t559;
-    let t2190 = a0_dot * t2189;
-    let t2191 = a0_dot * t1930;
-    let t2192 = y_h * t165;
-    let t2193 = B1s * t2192;
-    let t2194 = t13 * t2193;
-    let t2195 = B1s * t2175;
-    let t2196 = a1 * t2192;
-    let t2197 = t13 * t2196;
-    let t2198 = a1 * t2175;
-    let t2199 = y_h * t624;
-    let t2200 = b1 * t2199;
-    let t2201 = t13 * t2200;
-    let t2202 = b1 * t2177;
-    let t2203 = A1s * t2192;
-    let t2204 = t13 * t2203;
-    let t2205 = a1 * t2199;
-    let t2206 = t13 * t2205;
-    let t2207 = b1 * t2175;
-    let t2208 = b1 * t2192;
-    let t2209 = t13 * t2208;
-    let t2210 = t138 * t2194 - t128 * t2195 - (t138 * t2197 - t128 * t2198)
-        - (t138 * t2201 - t128 * t2202
-            - (t128 * t2204 - t128 * t2206 - (t138 * t2207 + t128 * t2209)));
-    let t2211 = a1 * t1887;
-    let t2212 = t13 * t2211;
-    let t2213 = a1 * t1885;
-    let t2214 = b1 * t1880;
-    let t2215 = t13 * t2214;
-    let t2216 = b1 * t1882;
-    let t2217 = a0 * t1932;
-    let t2218 = t13 * t2217;
-    let t2219 = A1s * t1887;
-    let t2220 = t13 * t2219;
-    let t2221 = a1 * t1880;
-    let t2222 = t13 * t2221;
-    let t2223 = b1 * t1885;
-    let t2224 = b1 * t1887;
-    let t2225 = t13 * t2224;
-    let t2226 = t13 * t2137;
-    let t2227 = t128 * t2141 + t138 * t2212 - (t128 * t2213 - t138 * t2215)
-        - (t128 * t2216 + (t2218 + t128 * t2220)
-            - (t128 * t2222 + t138 * t2223 + (t128 * t2225 - t138 * t2226)));
-    let t2228 = y_h * t486;
-    let t2229 = a0 * t2228;
-    let t2230 = t13 * t2229;
-    let t2231 = t406 * t2162;
-    let t2232 = t500 * t2010;
-    let t2233 = -t2231 - t2232;
-    let t2234 = t502
-        * (T::lit(0.16666666666666666) * t2185
-            + (T::lit(0.25)
-                * (t2169 + (t2165 + t2167) - (t2170 + t2172) - (t2173 - t2174))
-                + T::lit(0.375) * (t2179 + t2181 - t2182)) - t2187 - t14 * t2188
-            - T::lit(0.125) * (t2230 + (t2227 + (t2210 + (t2190 + t2191)))))
-        + (z_h * t2163 + t2164) - Ixx * r;
-    let t2235 = t2234 - x_h * t2233;
-    let t2236 = Ixz * p;
-    let t2237 = T::lit(2.0) * t2236;
-    let t2238 = t2235 - t2237;
-    let t2239 = m * v;
-    let t2240 = t2231 + t2239;
-    let t2241 = t128 * t2226 - t128 * t2215;
-    let t2242 = t128 * t2194 - t128 * t2201;
-    let t2243 = y_h * t757;
-    let t2244 = t13 * t2243;
-    let t2245 = y_h * t755;
-    let t2246 = t13 * t2245;
-    let t2247 = t14 * t561;
-    let t2248 = t14 * t230;
-    let t2249 = y_h * t559;
-    let t2250 = a0_dot * t2249;
-    let t2251 = t13 * t2250;
-    let t2252 = a0_dot * t1919;
-    let t2253 = t13 * t2252;
-    let t2254 = t128 * t2043 - t138 * t2225 + (t128 * t2223 + t138 * t2222)
-        - (t128 * t2180 + (t2016 - t138 * t2141)
-            - (t138 * t2213 + t128 * t2212 - (t138 * t2216 + t138 * t2220)));
-    let t2255 = t138 * t2204 - t128 * t2176 + (t138 * t2209 - t128 * t2207)
-        - (t138 * t2206 - t128 * t2178
-            + (t138 * t2195 + t138 * t2198 + (t128 * t2197 - t138 * t2202)));
-    let t2256 = a0 * t2171;
-    let t2257 = theta0 * t2228;
-    let t2258 = y_h * t509;
-    let t2259 = a0 * t2258;
-    let t2260 = t13 * t2257 - t13 * t2259;
-    let t2261 = t2124 - t1777 * t1932 - (t503 * t2008 + (t2130 + t13 * t2027));
-    let t2262 = t1777 * t1913 + t519 * t2008;
-    let t2263 = T::lit(0.125) * (t2251 + t2253 - t2254 - t2255 - t2256)
-        + (T::lit(0.08333333333333333) * (t2247 - t2248)
-            + (T::lit(0.375) * (t2241 - t2242)
-                + T::lit(0.16666666666666666) * (t2244 - t2246)))
-        - T::lit(0.25) * (-t2260 - t2261 - t2262);
-    let t2264 = Ixz * q_2;
-    let t2265 = T::lit(0.3125) * (b1_dot * t2080) + T::lit(0.4375) * (a1_dot * t2081);
-    let t2266 = a0 * t1904;
-    let t2267 = t959 * t1937 - t959 * t1946
-        - (a0 * t2125 - t1913 * (theta0 * a0) - (a0_dot * t2266 + a0 * t2027));
-    let t2268 = a0 * t236;
-    let t2269 = t179 * a0;
-    let t2270 = z_h * t948;
-    let t2271 = a1 * t1936;
-    let t2272 = a1 * t1923;
-    let t2273 = A1s * t1941;
-    let t2274 = a1 * t1941;
-    let t2275 = a1 * t2273 - b1 * t2274 + (b1 * t1933 - t961 * t1937);
-    let t2276 = theta0 * t1906;
-    let t2277 = t2276 - z_h * t964;
-    let t2278 = a0 * t2111;
-    let t2279 = a1 * t2090;
-    let t2280 = T::lit(0.125)
-        * (t1022 * t1925
-            + (t128 * (t2132 - t2131)
-                + (t959 * (t1925 - t1915)
-                    + (t471 * (z_h * t420 - t2142)
-                        + (b1 * (t2279 + (t1926 - t1944))
-                            + (a0_dot * (theta0 * t1899 + t2277 - t2278 - a0 * t2114)
-                                + (t527 * t2008
-                                    + t13 * (t138 * (t2271 - t2272) - t2275))))))));
-    let t2281 = a1 * t2103 - a1 * t2104 + (a1_dot * t2097 + a1_dot * t2098);
-    let t2282 = A1s * t1892;
-    let t2283 = a0 * t2282 - a0 * t2219;
-    let t2284 = a1 * t1893 - a1 * t1888;
-    let t2285 = b1 * t1942 - t1022 * t1937 + (a0 * t2040 - y_h * t1114);
-    let t2286 = t2168 - t2170;
-    let t2287 = a0 * t1943;
-    let t2288 = t2158 - t2287;
-    let t2289 = a0 * t2084 - theta0 * t1930;
-    let t2290 = t168 * (t2099 - t2100 - (t2101 - t2102))
-        + (a1_dot * t2073 + a1_dot * t2074 + (b1_dot * t2099 + b1_dot * t2100)
-            - (q_2 * t2070 - q_2 * t2071 + (b1_dot * t2101 + b1_dot * t2102)
-                - (b1 * t2107 - b1 * t2108 - (a1_dot * t2070 + a1_dot * t2071))));
-    let t2291 = t168 * (t2105 - t2106) + (b1_dot * t2105 + b1_dot * t2106);
-    let t2292 = a1_dot * t2056 + a1 * t2077 + (b1_dot * t2082 - t961 * t2032)
-        - (b1_dot * t2079 + b1 * t2053 - (t1022 * t2032 - a1_dot * t2054));
-    let t2293 = a1 * t1895 - a1 * t1881;
-    let t2294 = b1 * t2048 - b1 * t2050;
-    let t2295 = -(b1 * t1927 - t1022 * t1946) - (a1 * t2078 - t961 * t1946);
-    let t2296 = a0 * t1941;
-    let t2297 = t13 * t2296;
-    let t2298 = a0 * t1919;
-    let t2299 = a0_dot * t2298;
-    let t2300 = T::lit(0.15625) * (t13 * t2291 + t128 * t1121)
-        + (T::lit(0.03125)
-            * (b1 * t2156
-                + (a1_dot * t2152
-                    + (t128 * t1125
-                        + (t168 * (t2119 + t2154 - t2117 - t2153)
-                            + (t138 * (t982 - t979 - t1004)
-                                + (t13 * t2290 + b1_dot * (t2119 + (t2117 + t2155))))))))
-            + (T::lit(0.25)
-                * (z_h * t1020
-                    + (a0_dot * t2289
-                        + (t471 * (t2286 - t2288)
-                            + (t128 * (t2039 - t2044)
-                                + (t533 * t2008
-                                    + t13 * (t138 * (t2283 + t2284) - t2285))))))
-                + (T::lit(0.21875) * (t13 * t2281)
-                    + (t2280
-                        + (T::lit(0.08333333333333333)
-                            * (t14 * (t2268 - t2269) + a0_dot * t2270)
-                            + (T::lit(0.375) * (t13 * t2267 + t452 * t2008)
-                                + (T::lit(0.09375)
-                                    * (q_2 * (t2110 - t2113) + (a1_dot * t2120 + a1 * t2122))
-                                    + (t128 * (-t2047 - t2052) + z_h * t947))))))));
-    let t2301 = t2300 - t13 * t2265
-        - T::lit(0.0625)
-            * (a1_dot * t2021
-                + (t1022 * (t1915 + t1934)
-                    + (a1 * (t2059 - t2096)
-                        + (t961 * (t1915 - t1934)
-                            + (t13 * t2292 + b1_dot * (t2019 + t2089 - t2088)))))
-                - b1 * t1948)
-        - T::lit(0.5)
-            * (t425 * t2008 + (t128 * (t2014 - t2139 - t2011) + t1786 * (t2293 - t2294)))
-        - T::lit(0.1875) * (b1 * t2095 + (t13 * t2295 + a1_dot * (t2086 - t2085)));
-    let t2302 = t2301
-        - T::lit(0.75) * (t13 * t2299 + (t550 * t2008 + t471 * (t2297 - t2218)));
-    let t2303 = t138 * t1022;
-    let t2304 = t1890 - t2175;
-    let t2305 = t961 * t2192;
-    let t2306 = t961 * t1892;
-    let t2307 = z_h * t1140;
-    let t2308 = y_h * t1140;
-    let t2309 = b1_dot * t2308;
-    let t2310 = y_h * t560;
-    let t2311 = a0 * t2310;
-    let t2312 = t2310 * (a0_dot * b1) + b1_dot * t2311;
-    let t2313 = theta0 * t2249;
-    let t2314 = b1_dot * t2313 + B1s * t2250;
-    let t2315 = z_h * t560;
-    let t2316 = theta0 * t2189;
-    let t2317 = a1 * t561;
-    let t2318 = t176 * t2023;
-    let t2319 = b1_dot * t2318;
-    let t2320 = t2317 - t2319;
-    let t2321 = a0 * t2249;
-    let t2322 = a1_dot * t2266 + (a0_dot * t2097 + a0 * t2103)
-        - (q_2 * t2321 - b1 * t2296);
-    let t2323 = b1_dot * t2147;
-    let t2324 = a1 * t230;
-    let t2325 = t2323 - t2324;
-    let t2326 = b1_dot + t168;
-    let t2327 = a0 * t2189;
-    let t2328 = t168 * (t2313 - t2311 - (t2033 - t2029))
-        + (b1 * t2229 + a1_dot * t2321 + (a1 * t2126 - (b1_dot * t2033 - b1_dot * t2034))
-            - (a1 * t2245 - a1 * t2243 + (a0_dot * t2070 - a0_dot * t2073)
-                - (a1 * t2250 - a0 * t2273 + (A1s * t2229 + b1_dot * t2029))));
-    let t2329 = b1_dot * t2327
-        + (a0_dot * t2112
-            + (q_2 * (t2276 - t2316)
-                + (a1_dot * (t2277 - t2278)
-                    + (t128 * t1158
-                        + (a0 * (q_2 * t2315 + B1s * t2171 - t2036 - t2121)
-                            + (t13 * t2328 + b1 * (t2190 + t2287 - t2185)))))))
-        - a1 * t2256;
-    let t2330 = a1 * t1894;
-    let t2331 = a1 * t1892;
-    let t2332 = a1 * t2123 + (b1_dot * t2143 - a1 * t2129)
-        + (a1 * t2257 + a0_dot * t2054 - (a0_dot * t2056 + b1_dot * t2144))
-        + (t128 * (b1 * t2205 - b1 * t2330) + t138 * (b1 * t2331 - b1 * t2196));
-    let t2333 = a1 * t1890;
-    let t2334 = a1 * t1896;
-    let t2335 = b1_dot * t2023;
-    let t2336 = t179 * a1;
-    let t2337 = t2335 - t2336;
-    let t2338 = a1 * t2282 - a1 * t2203 - (t961 * t1894 - t961 * t2199);
-    let t2339 = b1 * t2135 - b1 * t2193 - (t1022 * t1894 - t1022 * t2199);
-    let t2340 = a1 * t2135 - a1 * t2193;
-    let t2341 = b1 * t2282 - b1 * t2203 - (t1022 * t1892 - t1022 * t2192);
-    let t2342 = b1_dot * t2068;
-    let t2343 = t2140 - t2195;
-    let t2344 = t179 * B1s - b1 * t455;
-    let t2345 = B1s * t561 - b1 * t562;
-    let t2346 = t2344 - t2345;
-    let t2347 = T::lit(0.0625)
-        * (t1607 * t2270
-            + (t14 * t2346
-                + (t138 * (b1 * (t2042 - t2176) + (t961 * t2304 + a1 * t2343))
-                    + (t13
-                        * (t168 * (t2308 - t2068)
-                            + (t138 * (t2338 - t2339) + t128 * (t2340 + t2341)) - t2342)
-                        + t128
-                            * (b1 * t2343
-                                + (t1022 * (t2177 - t1896)
-                                    + (t961 * (t1896 - t2177) + a1 * (t2176 - t2042)))
-                                - t1173)))) - q_2 * t2307);
-    let t2348 = a1_dot * t2298 + (a0_dot * t2081 + b1 * t2217)
-        + (t128 * (t959 * t1892 - t959 * t2192 - (y_h * t1176 - y_h * t1177))
-            + t471 * t2274);
-    let t2349 = a1 * t2259;
-    let t2350 = t2347
-        + (T::lit(0.125)
-            * (a0_dot * t2087
-                + (a1_dot * t2289
-                    + (t14 * (t168 * (t2318 - t2023) - t2337)
-                        + (b1
-                            * (t2172 + (t128 * (t2198 - t2333) + t138 * (t2178 - t2334))
-                                - t2286)
-                            + (t471 * (t1949 - t1939 - t1928)
-                                + (t13 * t2332 + t760 * t2008))))))
-            + (T::lit(0.08333333333333333) * t2329
-                + (T::lit(0.16666666666666666)
-                    * (a0_dot * t2151
-                        + (t2159 * t2326
-                            + (t14 * (t138 * t1604 + t2325)
-                                + (t563 * t2008 + t13 * t2322))) - t168 * t2327
-                        - a1 * t2015)
-                    + (T::lit(0.041666666666666664)
-                        * (t14 * t2320
-                            + (a1_dot * (t2316 - a0 * t2315)
-                                + (t13 * (t2312 - t2314)
-                                    + a0_dot * (A1s * t2189 - a1 * t2315))))
-                        + (T::lit(0.020833333333333332) * (a1_dot * t2307 - t13 * t2309)
-                            + (t556 * t2008
-                                + T::lit(0.1875)
-                                    * (t2303 * t2304 + t1650 * (t2305 - t2306))))))));
-    let t2351 = t2350
-        - T::lit(0.25)
-            * (a0_dot * t2021
-                + (b1_dot * t2017
-                    + (t471 * (b1 * t1925 - t1916)
-                        + (t138 * (t959 * (t2175 - t1890) + z_h * t1178)
-                            + (t13 * t2348 + t604 * t2008)))) - a1 * t2016)
-        - T::lit(0.20833333333333334) * (t13 * t2349 + b1 * t2167)
-        - T::lit(0.5) * (t613 * t2008);
-    let t2352 = y_h * t2233 + (t524 * t2263 + t2264) - (t555 * t2302 + t616 * t2351);
-    let t2353 = z_vf * t1087;
-    let t2354 = z_t * t1186;
-    let t2355 = z_t * t1527;
-    let t2356 = T::lit(0.03125) * t2355;
-    let t2357 = T::lit(0.5) * t2354 - t2356;
-    let t2358 = T::lit(0.0625) * t2355;
-    let t2359 = t2354 - t2358;
-    let t2360 = t1205
-        * (T::lit(0.25) * (t1197 * t2357 / t1200 - t1202 * t2359 / t1204) - t2358);
-    let t2361 = t1303
-        * (T::lit(0.75) * (t1531 * t2359 / t1298)
-            - T::lit(0.125) * (t1201 * t2359 / t1204)
-            - T::lit(0.25) * (t1198 * t2359 / t1204 + t1201 * t2357 / t1204));
-    let t2362 = t2354 + t2361;
-    let t2363 = t2362 - t2360;
-    let t2364 = T::lit(0.5) * t2363 - t2356;
-    let t2365 = t2363 - t2358;
-    let t2366 = t2360
-        + t1217
-            * (t2361 + T::lit(0.25) * (t1197 * t2364 / t1212 - t1214 * t2365 / t1216)
-                - (t2358 + t2360));
-    let t2367 = t1314
-        * (T::lit(0.75) * (t1538 * t2365 / t1311)
-            - T::lit(0.125) * (t1213 * t2365 / t1216)
-            - T::lit(0.25) * (t1209 * t2365 / t1216 + t1213 * t2364 / t1216));
-    let t2368 = t2362 + t2367;
-    let t2369 = t2368 - t2366;
-    let t2370 = T::lit(0.5) * t2369 - t2356;
-    let t2371 = t2369 - t2358;
-    let t2372 = t2361 + t2367;
-    let t2373 = t1229
-        * (T::lit(0.25) * (t1197 * t2370 / t1224 - t1226 * t2371 / t1228) + t2372
-            - (t2358 + t2366));
-    let t2374 = t1325
-        * (T::lit(0.75) * (t1547 * t2371 / t1322)
-            - T::lit(0.125) * (t1225 * t2371 / t1228)
-            - T::lit(0.25) * (t1221 * t2371 / t1228 + t1225 * t2370 / t1228));
-    let t2375 = t2368 + t2374;
-    let t2376 = t2375 - t2366 - t2373;
-    let t2377 = T::lit(0.5) * t2376 - t2356;
-    let t2378 = t2376 - t2358;
-    let t2379 = t2372 + t2374;
-    let t2380 = t2366
-        + (t2373
-            + t1242
-                * (T::lit(0.25) * (t1197 * t2377 / t1236 - t1239 * t2378 / t1241) + t2379
-                    - (t2358 + t2373) - t2366));
-    let t2381 = t1337
-        * (T::lit(0.75) * (t1555 * t2378 / t1334)
-            - T::lit(0.125) * (t1238 * t2378 / t1241)
-            - T::lit(0.25) * (t1233 * t2378 / t1241 + t1238 * t2377 / t1241));
-    let t2382 = t2375 + t2381;
-    let t2383 = t2382 - t2380;
-    let t2384 = T::lit(0.5) * t2383 - t2356;
-    let t2385 = t2383 - t2358;
-    let t2386 = t2379 + t2381;
-    let t2387 = t1254
-        * (T::lit(0.25) * (t1197 * t2384 / t1249 - t1251 * t2385 / t1253) + t2386 - t2358
-            - t2380);
-    let t2388 = t1348
-        * (T::lit(0.75) * (t1565 * t2385 / t1345)
-            - T::lit(0.125) * (t1250 * t2385 / t1253)
-            - T::lit(0.25) * (t1246 * t2385 / t1253 + t1250 * t2384 / t1253));
-    let t2389 = t2382 + t2388;
-    let t2390 = t2389 - t2380 - t2387;
-    let t2391 = T::lit(0.5) * t2390 - t2356;
-    let t2392 = t2390 - t2358;
-    let t2393 = t2386 + t2388;
-    let t2394 = t2387
-        + t1267
-            * (T::lit(0.25) * (t1197 * t2391 / t1261 - t1264 * t2392 / t1266) + t2393
-                - (t2358 + t2387) - t2380);
-    let t2395 = t1359
-        * (T::lit(0.75) * (t1574 * t2392 / t1356)
-            - T::lit(0.125) * (t1263 * t2392 / t1266)
-            - T::lit(0.25) * (t1258 * t2392 / t1266 + t1263 * t2391 / t1266));
-    let t2396 = t2389 + t2395;
-    let t2397 = t2396 - t2380 - t2394;
-    let t2398 = T::lit(0.5) * t2397 - t2356;
-    let t2399 = t2397 - t2358;
-    let t2400 = t2380 + (t2394 + (t2358 - (t2393 + t2395)));
-    let t2401 = t1280
-        * (T::lit(0.25) * (t1197 * t2398 / t1274 - t1277 * t2399 / t1279) - t2400);
-    let t2402 = t1371
-        * (T::lit(0.75) * (t1584 * t2399 / t1368)
-            - T::lit(0.125) * (t1276 * t2399 / t1279)
-            - T::lit(0.25) * (t1271 * t2399 / t1279 + t1276 * t2398 / t1279));
-    let t2403 = t2394 + (t2401 - (t2396 + t2402));
-    let t2404 = -t2380 - t2403;
-    let t2405 = t2404 - t2358;
-    let t2406 = T::lit(0.5) * t2404 - t2356;
-    let t2407 = T::lit(0.5)
-        * (t1387
-            * (T::lit(0.75) * (t1594 * t2405 / t1382)
-                - T::lit(0.125) * (t1284 * t2405 / t1381)
-                - T::lit(0.25) * (t1383 * t2405 / t1381 + t1284 * t2406 / t1381)) - t2380
-            - t2403
-            - t1386
-                * (t2402 + T::lit(0.25) * (t1197 * t2406 / t1379 - t1285 * t2405 / t1381)
-                    - t2400 - t2401)) - t2356;
-    let t2408 = t1088 * t2353 + t1391 * t2407;
-    let t2409 = t2352 - T::lit(0.5) * t2408;
-    let t2410 = t128 * (a0 * t2199 + (y_h * t1396 - theta0 * t2192))
-        - (t2053 - b1 * t2032);
-    let t2411 = t1898
-        + (t1921
-            + (t1916
-                + (t2095
-                    + (t422 * t2008
-                        + (t13 * t2410
-                            + t138 * (theta0 * t2175 - z_h * t1396 - a0 * t2177))))))
-        - t1903 - t1931;
-    let t2412 = t128 * (y_h * t1399);
-    let t2413 = b1_dot * t2249 + (B1s * t2228 - b1 * t2258);
-    let t2414 = a1 * t2228 - t168 * t1919;
-    let t2415 = y_h * q_2;
-    let t2416 = T::lit(0.25) * (t2411 - t2279) + T::lit(0.5) * (-t1889 - t1884)
-        - T::lit(0.16666666666666666) * (t1926 + t1940 - (t1918 - t2009) - t1945)
+            * (t663 - t386 - t576 - t581 * t209 - t228 * t651 - t653 * t651 - t660
+                - t318 * t651)
+        - T::lit(0.75)
+            * (t398 + t555 + t582 * t209 + t416 * t651 - t395 - t556 * t547
+                - t419 * t651)
+        - T::lit(0.041666666666666664) * (t428 * b1 + t434 * a1_dot - t567 * b1_dot);
+    let t667 = Nb * t221 * t35 * I_beta;
+    let t668 = t667 * t6;
+    let t669 = t583 + T::lit(0.25) * (t584 + t652 - t561 - t563 - t377 * t651);
+    let t670 = t667 * t7;
+    let t671 = t670 * t669 - t668 * t666;
+    let t672 = t565 * q_2;
+    let t673 = t565 * a1_dot;
+    let t674 = t569 * a1_dot;
+    let t675 = t572 * t209;
+    let t676 = t575 * t209;
+    let t677 = t301 * q_2;
+    let t678 = t377 * A1s;
+    let t679 = t657 * a1;
+    let t680 = t655 * t209;
+    let t681 = t316 * t209;
+    let t682 = t681 * t547;
+    let t683 = t332 * t209;
+    let t684 = t257 + t409 + t581 * t218 + t579 * t209 + t230 * t651 + t379 * t651
+        + t381 * t651 + t384 * t651 + t683 * t547 + t399 * t651 - t253 - t270 * t256
+        - t286 - t407 * t218;
+    let t685 = t295 * b1 + t402 + t436 * b1 + t674 + t675 + t578 * t209 + t678 * t651
+        + t378 * t651 + t287 * t651 + t383 * t651 - t405 - t233 * t651;
+    let t686 = T::lit(0.25)
+        * (t684 - t416 - t676 - t677 * t651 - t387 * t651 - t682 - t395 * t651)
+        + T::lit(0.375) * (t310 + t340 * t218 + t580 * t218 + t375 * t651 - t255)
+        + T::lit(0.125) * (t685 - t679 * t651 - t680 * t651)
         - T::lit(0.08333333333333333)
-            * (t1908
-                + (A1s * t2171
-                    + (a1_dot * t2189 + (t13 * (t2412 - t2413) + t117 * t2008)))
-                - z_h * t1626 - a1 * t2166)
-        - T::lit(0.125)
-            * (t1935 + (q_2 * t1930 + (t13 * t2414 + b1 * t2171)) - t128 * t1401)
-        - T::lit(0.041666666666666664) * (t128 * t1403 + t1909 * t2249 - q_2 * t2189)
-        - t1394 * (t14 * (v + (t136 - t137 * T::lit(2.0))) - t13 * (t2415 + z_h * r));
-    let t2417 = z_vf * t1407;
-    let t2418 = t1088 * t2417;
-    let t2419 = Iyy * q_2;
-    let t2420 = t630 * t2302
-        + (Ixx * q_2
-            + (t524 * t2351
-                + (t616 * t2263 + (T::lit(0.5) * (t2418 + t1405 * t2407) + t4 * t2409))))
-        - t2419 - y_h * t2163;
-    let t2421 = t33 * t2420;
-    let t2422 = t619 * t2409 + (t515 * t2238 + t517 * (-t2240 - t2232)) - t628 * t2416
-        - t629 * t2163 - t28 * t2421;
-    let t2423 = t2140 - t13 * t2282 + (t13 * t2330 - b1 * t1896);
-    let t2424 = b1 * t1892;
-    let t2425 = t2333 - t13 * t2424;
-    let t2426 = b1 * t1894;
-    let t2427 = t13 * t2426;
-    let t2428 = b1 * t1890 + t13 * t2331;
-    let t2429 = t13 * t2135;
-    let t2430 = t2042 - t2334;
-    let t2431 = T::lit(0.75) * (t2181 - t2182)
-        + (T::lit(2.0) * (t2187 + t14 * t38)
-            + (T::lit(0.375) * (t2179 + t138 * t2430)
-                + (T::lit(0.125)
-                    * (t128 * (t2423 - t2425) + t138 * (t2427 + t2428 - t2429) - t2210)
-                    + (T::lit(0.5) * (t2169 + t2174 - t2191 - (t2170 + t2173))
-                        + T::lit(0.3333333333333333) * (t2183 - t2288)))))
-        - T::lit(0.25) * (t2227 + (t2142 + t471 * t1925) - t2165 - t494 * t2008)
-        - T::lit(0.08333333333333333) * (t2184 + t2230)
-        - T::lit(0.16666666666666666)
-            * (t2190 + (t2297 + (t2172 - t2167)) - a0_dot * t1906);
-    let t2432 = t106 * t2422 - t42 * t2431 - t44 * t2238;
-    let t2433 = a0_dot * t1904;
-    let t2434 = t42
-        * (T::lit(0.75) * t2241
-            + (T::lit(0.25) * (t2262 + (t2041 + (t551 * t2008 + t1777 * t1941)) - t2254)
-                + (T::lit(0.125)
-                    * (t2128 + (t138 * (t2423 + t2425) + t128 * (t2428 + t2430)) - t2255)
-                    + (T::lit(0.375) * (t128 * (t2427 - t2429) - t2242)
-                        + (T::lit(0.08333333333333333) * (t2244 - t2256)
-                            + T::lit(0.041666666666666664) * t2247))))
-            - T::lit(0.5) * (-t2253 - t2261)
-            - T::lit(0.16666666666666666)
-                * (t2248 + (t2015 + t13 * t2433) - t2260 - t2251)
-            - T::lit(0.3333333333333333) * (t2246 - t2127));
-    let t2435 = t634 * t2432 - t2434 - t636 * t2409 - t55 * t2421 - t64 * t2422;
-    let t2436 = t2432 - t107 * t2435;
-    let t2437 = t2422 - t103 * t2435 - t105 * t2436;
-    let t2438 = t14 * z_h - t13 * x_h;
-    let t2439 = t572 + t2438 * (t169 + t170);
-    let t2440 = t162 * t2438;
-    let t2441 = t128 * t2438;
-    let t2442 = t225 * t2441 - t200 * t2441;
-    let t2443 = t226 * t2441 - t201 * t2441;
-    let t2444 = T::lit(0.125) * (t2439 + t2440 - t174 * t2438 - t736)
-        + T::lit(0.5) * (t2442 - t2443);
-    let t2445 = t204 * t2438;
-    let t2446 = t197 * t2438 + t192 * t2438;
-    let t2447 = t164 * t2441 + t207 * t2438;
-    let t2448 = t2446 + (t2438 * (t218 + t128 * t166) + t2445) - t2447;
-    let t2449 = t22 * t153;
-    let t2450 = t247 * t2441;
-    let t2451 = t233 * t2438;
-    let t2452 = t2451 + t215 * t2438;
-    let t2453 = t150 * (t2444 - T::lit(0.25) * (t2448 - t2452));
-    let t2454 = t261 * (t2453 + t22 * t241);
-    let t2455 = T::lit(0.5) * t2454;
-    let t2456 = t2449 - t2455;
-    let t2457 = T::lit(2.0) * (t2450 + t245 * t2456);
-    let t2458 = t2453 + t151 * t2456;
-    let t2459 = t286
-        * (T::lit(0.75) * (t252 * t2457 / t285) - T::lit(0.25) * (t151 * t2457 / t254)
-            - T::lit(0.5) * (t251 * t2456 / t254 + t245 * t2458 / t254));
-    let t2460 = t2449 + t2459;
-    let t2461 = t255
-        * (T::lit(0.5) * (t2458 / t250 - t2454) - T::lit(0.25) * (t251 * t2457 / t254));
-    let t2462 = t2460 - (t2455 + t2461);
-    let t2463 = T::lit(2.0) * (t2450 + t273 * t2462);
-    let t2464 = t2453 + t151 * t2462;
-    let t2465 = t305
-        * (T::lit(0.75) * (t278 * t2463 / t304) - T::lit(0.25) * (t151 * t2463 / t280)
-            - T::lit(0.5) * (t277 * t2462 / t280 + t273 * t2464 / t280));
-    let t2466 = t2460 + t2465;
-    let t2467 = t2461
-        + t281
-            * (T::lit(0.5) * (t2464 / t275 - t2454) - (t2461 - t2459)
-                - T::lit(0.25) * (t277 * t2463 / t280));
-    let t2468 = t2466 - (t2455 + t2467);
-    let t2469 = T::lit(2.0) * (t2450 + t294 * t2468);
-    let t2470 = t2453 + t151 * t2468;
-    let t2471 = t322
-        * (T::lit(0.75) * (t299 * t2469 / t321) - T::lit(0.25) * (t151 * t2469 / t301)
-            - T::lit(0.5) * (t298 * t2468 / t301 + t294 * t2470 / t301));
-    let t2472 = t2466 + t2471;
-    let t2473 = t2459 + t2465;
-    let t2474 = t2467 - t2473;
-    let t2475 = t302
-        * (T::lit(0.5) * (t2470 / t296 - t2454) - t2474
-            - T::lit(0.25) * (t298 * t2469 / t301));
-    let t2476 = t2472 - t2467 - (t2455 + t2475);
-    let t2477 = T::lit(2.0) * (t2450 + t311 * t2476);
-    let t2478 = t2453 + t151 * t2476;
-    let t2479 = t340
-        * (T::lit(0.75) * (t316 * t2477 / t339) - T::lit(0.25) * (t151 * t2477 / t318)
-            - T::lit(0.5) * (t315 * t2476 / t318 + t311 * t2478 / t318));
-    let t2480 = t2472 + t2479;
-    let t2481 = t2467
-        + (t2475
-            + t319
-                * (T::lit(0.5) * (t2478 / t313 - t2454) - t2474 - (t2475 - t2471)
-                    - T::lit(0.25) * (t315 * t2477 / t318)));
-    let t2482 = t2455 + t2481;
-    let t2483 = t2480 - t2482;
-    let t2484 = T::lit(2.0) * (t2450 + t329 * t2483);
-    let t2485 = t2453 + t151 * t2483;
-    let t2486 = t358
-        * (T::lit(0.75) * (t334 * t2484 / t357) - T::lit(0.25) * (t151 * t2484 / t336)
-            - T::lit(0.5) * (t333 * t2483 / t336 + t329 * t2485 / t336));
-    let t2487 = t2480 + t2486;
-    let t2488 = t2481 - (t2473 + (t2471 + t2479));
-    let t2489 = t337
-        * (T::lit(0.5) * (t2485 / t331 - t2454) - t2488
-            - T::lit(0.25) * (t333 * t2484 / t336));
-    let t2490 = t2487 - t2481 - (t2455 + t2489);
-    let t2491 = T::lit(2.0) * (t2450 + t347 * t2490);
-    let t2492 = t2453 + t151 * t2490;
-    let t2493 = t377
-        * (T::lit(0.75) * (t352 * t2491 / t376) - T::lit(0.25) * (t151 * t2491 / t354)
-            - T::lit(0.5) * (t351 * t2490 / t354 + t347 * t2492 / t354));
-    let t2494 = t2487 + t2493;
-    let t2495 = t2489
-        + t355
-            * (T::lit(0.5) * (t2492 / t349 - t2454) - t2488 - (t2489 - t2486)
-                - T::lit(0.25) * (t351 * t2491 / t354));
-    let t2496 = t2494 - t2495 - t2482;
-    let t2497 = T::lit(2.0) * (t2450 + t366 * t2496);
-    let t2498 = t2453 + t151 * t2496;
-    let t2499 = t385
-        * (T::lit(0.75) * (t371 * t2497 / t382) - T::lit(0.25) * (t151 * t2497 / t373)
-            - T::lit(0.5) * (t370 * t2496 / t373 + t366 * t2498 / t373));
-    let t2500 = t2494 + t2499 - t2495;
-    let t2501 = t2488 + (t2495 - (t2486 + t2493));
-    let t2502 = t374
-        * (T::lit(0.5) * (t2498 / t368 - t2454) - t2501
-            - T::lit(0.25) * (t370 * t2497 / t373));
-    let t2503 = t2481 + (t2455 + t2502);
-    let t2504 = t2500 - t2503;
-    let t2505 = T::lit(2.0) * (t2450 + t388 * t2504);
-    let t2506 = t2453 + t151 * t2504;
-    let t2507 = t2500
-        + t401
-            * (T::lit(0.75) * (t398 * t2505 / t396)
-                - T::lit(0.25) * (t151 * t2505 / t395)
-                - T::lit(0.5) * (t391 * t2504 / t395 + t388 * t2506 / t395))
-        - t399
-            * (t2499 + T::lit(0.5) * (t2506 / t393 - t2454) - t2501 - t2502
-                - T::lit(0.25) * (t391 * t2505 / t395)) - t2503;
-    let t2508 = t114 * t2507;
-    let t2509 = t2444 - T::lit(0.25) * (t2448 + t142 * t2507 - t2452 - t2508);
-    let t2510 = t406 * t2509;
-    let t2511 = m * w;
-    let t2512 = t138 * t990;
-    let t2513 = t138 * t991;
-    let t2514 = t2269 - t2268;
-    let t2515 = t128 * t999;
-    let t2516 = t128 * t997 - t128 * t994 + (t138 * t978 - t138 * t981);
-    let t2517 = t128 * t996 - t128 * t993 + (t138 * t977 - t138 * t980);
-    let t2518 = t128 * t1000;
-    let t2519 = T::lit(0.1875) * (t989 * t2438)
-        + (T::lit(0.09375) * (t2438 * (t984 + t1601))
-            + (T::lit(0.125)
-                * (t2438 * (t971 + (t138 * (t973 - t974) + (t958 - t1598)) - t962)
-                    + t421 * t2507)
-                + (T::lit(0.08333333333333333) * (t949 * t2438 - t2514)
-                    + (t947 * t2438
-                        + (T::lit(0.15625) * (t2512 - t2513)
-                            + (T::lit(0.5)
-                                * ((t954 + t956 - t953 - t955) * (t138 * t2438)
-                                    + t434 * t2507)
-                                + (T::lit(0.75) * (t680 * t2507) + t952 * t2507)))))));
-    let t2520 = t2519
-        - T::lit(0.03125)
-            * (t2516 + (t2438 * (t995 + t1600 - t1002) + t2515) - t2517 - t2518)
-        - T::lit(0.25)
-            * (t2438 * (t138 * (t1009 + t1011 - t1008 - t1010) - t1599) + t467 * t2507)
-        - T::lit(0.0625) * (t1031 * t2438);
-    let t2521 = t500 * t2520;
-    let t2522 = t2510 - t2511 - t2521;
-    let t2523 = x_ht * (x_ht * t1067);
-    let t2524 = t406 * t2520;
-    let t2525 = t500 * t2509;
-    let t2526 = -t2524 - t2525;
-    let t2527 = t507 * t2507;
-    let t2528 = t497 * t2507;
-    let t2529 = t848 * t2438 + t847 * t2438
-        - (t1615 * t2438 - t1614 * t2438 - (t1613 * t2438 - t846 * t2438));
-    let t2530 = t759 * t2438;
-    let t2531 = t436 * t2438 - (t1618 * t2438 - t1617 * t2438)
-        - (t489 * t2438 - t1619 * t2438 + (t470 * t2438 - t438 * t2438));
-    let t2532 = t2510 - t2521;
-    let t2533 = x_h * t2526
-        - (t502
-            * (T::lit(0.125) * (t2529 - t2530 - t2531)
-                + (T::lit(0.25) * (t2527 - t2528)
-                    + T::lit(0.08333333333333333) * (t561 - t230))) + z_h * t2532);
-    let t2534 = -(T::lit(0.5) * t2523) - t2533;
-    let t2535 = m * u_2;
-    let t2536 = t1741 + t2535;
-    let t2537 = t2524 + t2525;
-    let t2538 = t1083 * t1084;
-    let t2539 = T::lit(2.0) * (z_t * t1184 - x_t * t1185);
-    let t2540 = t1187 * t2539;
-    let t2541 = t2540 - t1296 * t2539;
-    let t2542 = t1291 * t2539;
-    let t2543 = t1295 * t2539;
-    let t2544 = T::lit(0.03125) * t2543;
-    let t2545 = T::lit(0.5) * t2542 - t2544;
-    let t2546 = t1303
-        * (T::lit(0.015625) * (t1294 * t2539 / t1204)
-            + T::lit(0.375) * (t1202 * t2541 / t1298)
-            - T::lit(0.0625) * (t1197 * t2541 / t1204)
-            - T::lit(0.25) * (t1201 * t2545 / t1204));
-    let t2547 = T::lit(0.0625) * t2543;
-    let t2548 = t1205
-        * (T::lit(0.25) * (t1197 * t2545 / t1200) - t2547
-            - T::lit(0.125) * (t1198 * t2541 / t1204));
-    let t2549 = t2547 + t2548;
-    let t2550 = t2546 - t2549;
-    let t2551 = t2540 + t1305 * t2550;
-    let t2552 = t2542 + t2546;
-    let t2553 = T::lit(0.5) * (t2552 - t2548) - t2544;
-    let t2554 = t1314
-        * (T::lit(0.375) * (t1214 * t2551 / t1311)
-            - T::lit(0.0625) * (t1197 * t2551 / t1216)
-            - T::lit(0.25) * (t1209 * t2550 / t1216 + t1213 * t2553 / t1216));
-    let t2555 = t2546 + t2554;
-    let t2556 = t2547 - t2555;
-    let t2557 = t2548
-        + t1217
-            * (t2546 + T::lit(0.25) * (t1197 * t2553 / t1212) - t2549
-                - T::lit(0.125) * (t1209 * t2551 / t1216));
-    let t2558 = -t2556 - t2557;
-    let t2559 = t2540 + t1317 * t2558;
-    let t2560 = t2552 + t2554;
-    let t2561 = T::lit(0.5) * (t2560 - t2557) - t2544;
-    let t2562 = t1325
-        * (T::lit(0.375) * (t1226 * t2559 / t1322)
-            - T::lit(0.0625) * (t1197 * t2559 / t1228)
-            - T::lit(0.25) * (t1221 * t2558 / t1228 + t1225 * t2561 / t1228));
-    let t2563 = t2555 + t2562;
-    let t2564 = t2563 - t2557;
-    let t2565 = t1229
-        * (T::lit(0.25) * (t1197 * t2561 / t1224) - t2556 - t2557
-            - T::lit(0.125) * (t1221 * t2559 / t1228));
-    let t2566 = t2547 + t2565;
-    let t2567 = t2564 - t2566;
-    let t2568 = t2540 + t1328 * t2567;
-    let t2569 = t2560 + t2562;
-    let t2570 = T::lit(0.5) * (t2569 - t2557 - t2565) - t2544;
-    let t2571 = t1337
-        * (T::lit(0.375) * (t1239 * t2568 / t1334)
-            - T::lit(0.0625) * (t1197 * t2568 / t1241)
-            - T::lit(0.25) * (t1233 * t2567 / t1241 + t1238 * t2570 / t1241));
-    let t2572 = t2563 + t2571;
-    let t2573 = t2547 - t2572;
-    let t2574 = t2557
-        + (t2565
-            + t1242
-                * (t2564 + T::lit(0.25) * (t1197 * t2570 / t1236) - t2566
-                    - T::lit(0.125) * (t1233 * t2568 / t1241)));
-    let t2575 = -t2573 - t2574;
-    let t2576 = t2540 + t1340 * t2575;
-    let t2577 = t2569 + t2571;
-    let t2578 = T::lit(0.5) * (t2577 - t2574) - t2544;
-    let t2579 = t1348
-        * (T::lit(0.375) * (t1251 * t2576 / t1345)
-            - T::lit(0.0625) * (t1197 * t2576 / t1253)
-            - T::lit(0.25) * (t1246 * t2575 / t1253 + t1250 * t2578 / t1253));
-    let t2580 = t2572 + t2579;
-    let t2581 = t1254
-        * (T::lit(0.25) * (t1197 * t2578 / t1249) - t2573 - t2574
-            - T::lit(0.125) * (t1246 * t2576 / t1253));
-    let t2582 = t2580 - (t2547 + t2581);
-    let t2583 = t2582 - t2574;
-    let t2584 = t2540 + t1351 * t2583;
-    let t2585 = t2577 + t2579;
-    let t2586 = T::lit(0.5) * (t2585 - t2574 - t2581) - t2544;
-    let t2587 = t1359
-        * (T::lit(0.375) * (t1264 * t2584 / t1356)
-            - T::lit(0.0625) * (t1197 * t2584 / t1266)
-            - T::lit(0.25) * (t1258 * t2583 / t1266 + t1263 * t2586 / t1266));
-    let t2588 = t2580 + t2587;
-    let t2589 = t2581
-        + t1267
-            * (t2582 + T::lit(0.25) * (t1197 * t2586 / t1261) - t2574
-                - T::lit(0.125) * (t1258 * t2584 / t1266));
-    let t2590 = t2589 + (t2547 - t2588);
-    let t2591 = -t2574;
-    let t2592 = t2591 - t2590;
-    let t2593 = t2540 + t1362 * t2592;
-    let t2594 = t2585 + t2587;
-    let t2595 = T::lit(0.5) * (t2594 - t2574 - t2589) - t2544;
-    let t2596 = t1371
-        * (T::lit(0.375) * (t1277 * t2593 / t1368)
-            - T::lit(0.0625) * (t1197 * t2593 / t1279)
-            - T::lit(0.25) * (t1271 * t2592 / t1279 + t1276 * t2595 / t1279));
-    let t2597 = t2588 + t2596 - t2589;
-    let t2598 = t1280
-        * (T::lit(0.25) * (t1197 * t2595 / t1274) - t2574 - t2590
-            - T::lit(0.125) * (t1271 * t2593 / t1279));
-    let t2599 = t2574 + (t2547 + t2598);
-    let t2600 = t2597 - t2599;
-    let t2601 = t2540 + t1288 * t2600;
-    let t2602 = t2589 + (t2598 - (t2594 + t2596));
-    let t2603 = T::lit(0.5) * (t2591 - t2602) - t2544;
-    let t2604 = T::lit(0.5)
-        * (t1387
-            * (T::lit(0.375) * (t1285 * t2601 / t1382)
-                - T::lit(0.0625) * (t1197 * t2601 / t1381)
-                - T::lit(0.25) * (t1383 * t2600 / t1381 + t1284 * t2603 / t1381)) - t2574
-            - t2602
-            - t1386
-                * (t2597 + T::lit(0.25) * (t1197 * t2603 / t1379) - t2599
-                    - T::lit(0.125) * (t1383 * t2601 / t1381))) - t2544;
-    let t2605 = t2353 * t2538 / t1088 - t1391 * t2604;
-    let t2606 = t138 * t997 - t138 * t994;
-    let t2607 = t138 * t996 - t138 * t993;
-    let t2608 = t128 * t990;
-    let t2609 = t128 * t991;
-    let t2610 = t179 * t471;
-    let t2611 = t460 * t471;
-    let t2612 = t128 * t978;
-    let t2613 = t128 * t977;
-    let t2614 = t128 * t980;
-    let t2615 = t2613 - t2614;
-    let t2616 = t128 * t981;
-    let t2617 = t138 * t1000;
-    let t2618 = t138 * t999;
-    let t2619 = T::lit(0.03125)
-        * (t2438 * (t1489 - t1123) + t2612 - t2615 - (t2616 - t2617) - t2618)
-        + (T::lit(0.0625) * (t2094 + t1128 * t2438)
-            + (T::lit(0.15625) * (t1488 * t2438)
-                + (T::lit(0.25)
-                    * (t2148 + (t2610 + (t2438 * (t1487 + t1491 - t1116) + t533 * t2507))
-                        - t2611)
-                    + (T::lit(0.1875) * (t1107 * t2438)
-                        + (T::lit(0.21875) * (t1106 * t2438 + t2608 - t2609)
-                            + (T::lit(0.125) * (t527 * t2507 + t2438 * (t1493 - t1104))
-                                + (T::lit(0.375) * (t1098 * t2438 + t452 * t2507)
-                                    + (t2438 * (-t1090 - t1092 - t1492)
-                                        + T::lit(0.09375) * (t2606 - t2607)))))))));
-    let t2620 = t2619 - T::lit(0.08333333333333333) * t2067
-        - T::lit(0.5) * (t2438 * (-t1494 - t1490) + t425 * t2507) - t2025
-        - T::lit(0.75) * (t2438 * (t1495 - t1496) + t550 * t2507);
-    let t2621 = t1149 - t1147;
-    let t2622 = t138 * t1149 - t138 * t1147;
-    let t2623 = t138 * t963 - t138 * t966;
-    let t2624 = t128 * t1095;
-    let t2625 = b1 * t230;
-    let t2626 = a1_dot * t2147;
-    let t2627 = t2625 + t2626;
-    let t2628 = t128 * t1153;
-    let t2629 = q_2 * t2023 + a1_dot * t2023;
-    let t2630 = t179 * b1;
-    let t2631 = t2629 + t2630;
-    let t2632 = q_2 * t2318;
-    let t2633 = A1s * t561 - a1 * t562;
-    let t2634 = t179 * A1s;
-    let t2635 = a1 * t455 + t138 * t948;
-    let t2636 = t2634 - t2635;
-    let t2637 = t138 * t1140;
-    let t2638 = b1 * t561 + a1_dot * t2318;
-    let t2639 = T::lit(0.16666666666666666)
-        * (t2627 + (t2624 + (t563 * t2507 + t1142 * t2438)) - t2628)
-        + (T::lit(0.08333333333333333)
-            * (t2438 * (t1154 + t168 * (t2621 - t1610) - t1156) + t2622 - t2623)
-            + (t556 * t2507 + T::lit(0.1875) * (t1145 * t2441))) - t1141 * t2438
-        - T::lit(0.125)
-            * (t2631
-                + (t2438
-                    * (t128 * (t1162 - t1161)
-                        + (t471 * (t207 + t215 - t204 - t218) + t138 * t1608) - t1164)
-                    + t592 * t2507) - t2632);
-    let t2640 = t2639
-        - T::lit(0.0625)
-            * (t2438 * (t1170 + (t1171 + t168 * (t948 - t1140))) + t2633 - t2636 - t2637)
-        - T::lit(0.25)
-            * (t2438 * (t1180 + (t1179 + t471 * (t564 - t192))) + t604 * t2507)
-        - T::lit(0.041666666666666664) * (t2438 * (t1151 - t1148) + t2638)
-        - T::lit(0.5) * (t613 * t2507);
-    let t2641 = t754 * t2438;
-    let t2642 = t493 * t2438;
-    let t2643 = t1508 * t2438 - t769 * t2438 - (t765 * t2438 - t762 * t2438);
-    let t2644 = t1504 * t2438 - t534 * t2438 - (t542 * t2438 - t543 * t2438);
-    let t2645 = t1503 * t2438 - t1505 * t2438;
-    let t2646 = t1507 * t2438 - t1509 * t2438;
-    let t2647 = t757 * t2438;
-    let t2648 = t755 * t2438;
-    let t2649 = t763 * t2438 - t770 * t2438;
-    let t2650 = t465 * t2438 - t1511 * t2438 - (t503 * t2507 + t1513 * t2438);
-    let t2651 = t1515 * t2438 + t519 * t2507;
-    let t2652 = t2188
-        + (t2186
-            + (T::lit(0.16666666666666666) * (t2647 - t2648)
-                + (T::lit(0.125) * (t2643 + (t2641 + t2642) - t2644)
-                    + T::lit(0.375) * (t2645 - t2646))))
-        - T::lit(0.25) * (-t2649 - t2650 - t2651);
-    let t2653 = t2164 + t555 * t2620
-        + (t616 * t2640 - (Iyy * r + (t2236 + (t524 * t2652 + y_h * t2526))));
-    let t2654 = T::lit(0.5) * t2605 - t2653;
-    let t2655 = t138 * t186;
-    let t2656 = t628
-        * (T::lit(0.5) * t2443
-            + (T::lit(0.125) * (t2438 * (t168 * t186 - t574) + t2655 - t2451)
-                + T::lit(0.25)
-                    * (t2446 + (t1398 * t2438 + t422 * t2507) - t2442 - t2440))
-            - T::lit(0.08333333333333333) * (t2439 + (t1400 * t2438 + t117 * t2507))
-            - T::lit(0.16666666666666666) * (t2447 + t2508 - t2445)
-            - T::lit(0.041666666666666664) * (t566 + t559 * (t168 * t2438))
-            - t1394
-                * (t14 * (t123 - t122 * T::lit(2.0)) - t121
-                    - t13 * (t125 - t126 * T::lit(2.0))));
-    let t2657 = Ixx * p;
-    let t2658 = Ixz * r;
-    let t2659 = t630 * t2620
-        + (t2657
-            + (t524 * t2640
-                + (t616 * t2652
-                    + (T::lit(0.5) * (t1405 * t2604 - t2417 * t2538 / t1088)
-                        + t4 * t2654)))) - t2658 - Iyy * p - y_h * t2532;
-    let t2660 = t33 * t2659;
-    let t2661 = t619 * t2654 + (t515 * t2534 + t517 * (t2536 - t2537)) - t2656
-        - t629 * t2522 - t28 * t2660;
-    let t2662 = T::lit(0.041666666666666664) * t561;
-    let t2663 = t106 * t2661
-        - t42
-            * (T::lit(0.125) * (t2529 + (t179 + t2438 * (t1641 - t1642)))
-                + (t2662 + T::lit(0.25) * (t2527 + t494 * t2507 - t2531))
-                - T::lit(0.16666666666666666) * (t230 + t477 * t2438)
-                - T::lit(0.08333333333333333) * t2530 - T::lit(0.5) * t2528)
-        - t44 * t2534;
-    let t2664 = T::lit(0.375) * (t2438 * (t1634 - t1636) - t2646)
-        + (T::lit(0.75) * t2645
-            + (T::lit(0.16666666666666666) * (t2641 + t2649 - t411 * t2438)
-                + (T::lit(0.08333333333333333) * t2647
-                    + (T::lit(0.125) * (t2643 + t2438 * (-t1638 - t1635))
-                        + T::lit(0.25)
-                            * (t2651 + (t1637 * t2438 + t551 * t2507) - t2644)))))
-        - T::lit(2.0) * (t38 + t2186) - T::lit(0.5) * (-t2642 - t2650)
-        - T::lit(0.3333333333333333) * (t2648 + t2438 * (t458 - t413));
-    let t2665 = t634 * t2663 - t42 * t2664 - t636 * t2654 - t55 * t2660 - t64 * t2661;
-    let t2666 = t2663 - t107 * t2665;
-    let t2667 = t2661 - t103 * t2665 - t105 * t2666;
-    let t2668 = x_h * t132;
-    let t2669 = theta0 * t2668;
-    let t2670 = x_h * t199;
-    let t2671 = a0 * t2670;
-    let t2672 = t138 * t2669 - t865 * t1893 + (t865 * t1895 - t138 * t2671);
-    let t2673 = x_h * t133;
-    let t2674 = theta0 * t2673;
-    let t2675 = t138 * t2674 - t865 * t1888;
-    let t2676 = x_h * t134;
-    let t2677 = a0 * t2676;
-    let t2678 = t865 * t1881 - t138 * t2677;
-    let t2679 = t14 * t168;
-    let t2680 = x_h * t155;
-    let t2681 = q_2 * t2680;
-    let t2682 = t2681 + (a1_dot * t2680 + t128 * t1647) - (t1904 * t2679 + t14 * t1905);
-    let t2683 = x_h * t158;
-    let t2684 = t14 * t1902 - a1_dot * t2683;
-    let t2685 = q_2 * t2683;
-    let t2686 = T::lit(0.5) * (t2672 - t2675 - t2678)
-        + T::lit(0.125) * (t1901 * t2679 + t2682 - t2684 - t128 * t1649 - t2685);
-    let t2687 = t13 * t1911;
-    let t2688 = x_h * t1431 - t865 * t1956;
-    let t2689 = x_h * t232;
-    let t2690 = t14 * t1933 + b1 * t2689;
-    let t2691 = t865 * t1936;
-    let t2692 = x_h * t186;
-    let t2693 = a1_dot * t2692;
-    let t2694 = t2690 + (t2691 + t2693);
-    let t2695 = x_h * t166;
-    let t2696 = x_h * t191;
-    let t2697 = A1s * t2696;
-    let t2698 = x_h * t206;
-    let t2699 = a1 * t2698;
-    let t2700 = t2697 + (t2699 + t14 * t1947);
-    let t2701 = t14 * t1914 + b1 * t2696;
-    let t2702 = t14 * t1920 + t2701;
-    let t2703 = x_h * t164;
-    let t2704 = t14 * t1942;
-    let t2705 = t138 * t2703 + t2704;
-    let t2706 = x_h * t190;
-    let t2707 = A1s * t2706;
-    let t2708 = t14 * t1938 + t2707;
-    let t2709 = x_h * t217;
-    let t2710 = t2708 + (t14 * t1927 + a1 * t2709);
-    let t2711 = t138 * t2695 - (t2705 + (t2702 + (t2700 + t865 * t1923))) + t2710;
-    let t2712 = t150 * (t2686 + T::lit(0.25) * (-t2694 - t2711));
-    let t2713 = t261 * (t2712 + t882 * t1952);
-    let t2714 = T::lit(0.5) * t2713;
-    let t2715 = t2687 - t2714;
-    let t2716 = T::lit(2.0) * (t2688 + t245 * t2715);
-    let t2717 = t2712 + t151 * t2715;
-    let t2718 = t286
-        * (T::lit(0.75) * (t252 * t2716 / t285) - T::lit(0.25) * (t151 * t2716 / t254)
-            - T::lit(0.5) * (t251 * t2715 / t254 + t245 * t2717 / t254));
-    let t2719 = t2687 + t2718;
-    let t2720 = t255
-        * (T::lit(0.5) * (t2717 / t250 - t2713) - T::lit(0.25) * (t251 * t2716 / t254));
-    let t2721 = t2719 - (t2714 + t2720);
-    let t2722 = T::lit(2.0) * (t2688 + t273 * t2721);
-    let t2723 = t2712 + t151 * t2721;
-    let t2724 = t305
-        * (T::lit(0.75) * (t278 * t2722 / t304) - T::lit(0.25) * (t151 * t2722 / t280)
-            - T::lit(0.5) * (t277 * t2721 / t280 + t273 * t2723 / t280));
-    let t2725 = t2719 + t2724;
-    let t2726 = t2720
-        + t281
-            * (T::lit(0.5) * (t2723 / t275 - t2713) - (t2720 - t2718)
-                - T::lit(0.25) * (t277 * t2722 / t280));
-    let t2727 = t2725 - (t2714 + t2726);
-    let t2728 = T::lit(2.0) * (t2688 + t294 * t2727);
-    let t2729 = t2712 + t151 * t2727;
-    let t2730 = t322
-        * (T::lit(0.75) * (t299 * t2728 / t321) - T::lit(0.25) * (t151 * t2728 / t301)
-            - T::lit(0.5) * (t298 * t2727 / t301 + t294 * t2729 / t301));
-    let t2731 = t2725 + t2730;
-    let t2732 = t2718 + t2724;
-    let t2733 = t2726 - t2732;
-    let t2734 = t302
-        * (T::lit(0.5) * (t2729 / t296 - t2713) - t2733
-            - T::lit(0.25) * (t298 * t2728 / t301));
-    let t2735 = t2731 - t2726 - (t2714 + t2734);
-    let t2736 = T::lit(2.0) * (t2688 + t311 * t2735);
-    let t2737 = t2712 + t151 * t2735;
-    let t2738 = t340
-        * (T::lit(0.75) * (t316 * t2736 / t339) - T::lit(0.25) * (t151 * t2736 / t318)
-            - T::lit(0.5) * (t315 * t2735 / t318 + t311 * t2737 / t318));
-    let t2739 = t2731 + t2738;
-    let t2740 = t2726
-        + (t2734
-            + t319
-                * (T::lit(0.5) * (t2737 / t313 - t2713) - t2733 - (t2734 - t2730)
-                    - T::lit(0.25) * (t315 * t2736 / t318)));
-    let t2741 = t2714 + t2740;
-    let t2742 = t2739 - t2741;
-    let t2743 = T::lit(2.0) * (t2688 + t329 * t2742);
-    let t2744 = t2712 + t151 * t2742;
-    let t2745 = t358
-        * (T::lit(0.75) * (t334 * t2743 / t357) - T::lit(0.25) * (t151 * t2743 / t336)
-            - T::lit(0.5) * (t333 * t2742 / t336 + t329 * t2744 / t336));
-    let t2746 = t2739 + t2745;
-    let t2747 = t2740 - (t2732 + (t2730 + t2738));
-    let t2748 = t337
-        * (T::lit(0.5) * (t2744 / t331 - t2713) - t2747
-            - T::lit(0.25) * (t333 * t2743 / t336));
-    let t2749 = t2746 - t2740 - (t2714 + t2748);
-    let t2750 = T::lit(2.0) * (t2688 + t347 * t2749);
-    let t2751 = t2712 + t151 * t2749;
-    let t2752 = t377
-        * (T::lit(0.75) * (t352 * t2750 / t376) - T::lit(0.25) * (t151 * t2750 / t354)
-            - T::lit(0.5) * (t351 * t2749 / t354 + t347 * t2751 / t354));
-    let t2753 = t2746 + t2752;
-    let t2754 = t2748
-        + t355
-            * (T::lit(0.5) * (t2751 / t349 - t2713) - t2747 - (t2748 - t2745)
-                - T::lit(0.25) * (t351 * t2750 / t354));
-    let t2755 = t2753 - t2754 - t2741;
-    let t2756 = T::lit(2.0) * (t2688 + t366 * t2755);
-    let t2757 = t2712 + t151 * t2755;
-    let t2758 = t385
-        * (T::lit(0.75) * (t371 * t2756 / t382) - T::lit(0.25) * (t151 * t2756 / t373)
-            - T::lit(0.5) * (t370 * t2755 / t373 + t366 * t2757 / t373));
-    let t2759 = t2753 + t2758 - t2754;
-    let t2760 = t2747 + (t2754 - (t2745 + t2752));
-    let t2761 = t374
-        * (T::lit(0.5) * (t2757 / t368 - t2713) - t2760
-            - T::lit(0.25) * (t370 * t2756 / t373));
-    let t2762 = t2740 + (t2714 + t2761);
-    let t2763 = t2759 - t2762;
-    let t2764 = T::lit(2.0) * (t2688 + t388 * t2763);
-    let t2765 = t2712 + t151 * t2763;
-    let t2766 = t2759
-        + t401
-            * (T::lit(0.75) * (t398 * t2764 / t396)
-                - T::lit(0.25) * (t151 * t2764 / t395)
-                - T::lit(0.5) * (t391 * t2763 / t395 + t388 * t2765 / t395))
-        - t399
-            * (t2758 + T::lit(0.5) * (t2765 / t393 - t2713) - t2760 - t2761
-                - T::lit(0.25) * (t391 * t2764 / t395)) - t2762;
-    let t2767 = t114 * t2766;
-    let t2768 = t2686 + T::lit(0.25) * (t2767 - t2694 - t2711 - t142 * t2766);
-    let t2769 = t406 * t2768;
-    let t2770 = a0 * t2668;
-    let t2771 = a0 * t2673;
-    let t2772 = b1 * t2770 - b1 * t2771;
-    let t2773 = a1 * t2671 - a1 * t2677;
-    let t2774 = a0_dot * t2683;
-    let t2775 = theta0 * t2706;
-    let t2776 = a0 * t2680;
-    let t2777 = a1 * t2683;
-    let t2778 = a1 * t2680;
-    let t2779 = t2777 + t2778;
-    let t2780 = t2681 - t2685;
-    let t2781 = b1 * t2683;
-    let t2782 = b1 * t2680;
-    let t2783 = t2781 + t2782;
-    let t2784 = B1s * t2706;
-    let t2785 = t14 * t2038;
-    let t2786 = t14 * t2037;
-    let t2787 = t14 * t2040;
-    let t2788 = A1s * t2668;
-    let t2789 = A1s * t2673;
-    let t2790 = a1 * t2669 - a1 * t2674 + (a0 * t2788 - a0 * t2789);
-    let t2791 = t14 * t2049 - t14 * t2051 + (t14 * t2045 - t14 * t2046);
-    let t2792 = t1785 - t1784;
-    let t2793 = A1s * t2680;
-    let t2794 = x_h * t427;
-    let t2795 = t2793 - a1 * t2794;
-    let t2796 = A1s * t2683;
-    let t2797 = x_h * t430;
-    let t2798 = t2796 - a1 * t2797;
-    let t2799 = B1s * t2683;
-    let t2800 = t2799 - b1 * t2797;
-    let t2801 = B1s * t2680;
-    let t2802 = t2801 - b1 * t2794;
-    let t2803 = q_2 * t2797;
-    let t2804 = q_2 * t2794;
-    let t2805 = x_h * t482;
-    let t2806 = a1 * t2805;
-    let t2807 = A1s * t2692;
-    let t2808 = t2806 - t2807;
-    let t2809 = b1 * t2805;
-    let t2810 = B1s * t2692;
-    let t2811 = x_h * t464;
-    let t2812 = A1s * t2689;
-    let t2813 = B1s * t2689;
-    let t2814 = t14 * t2129;
-    let t2815 = t13 * t179;
-    let t2816 = t14 * t2125 - t14 * t2126;
-    let t2817 = t14 * t2123;
-    let t2818 = t14 * t2133 - t14 * t2134 + (t14 * t2136 - t14 * t2138);
-    let t2819 = a1 * t2703 - a1 * t2695;
-    let t2820 = B1s * t2673;
-    let t2821 = B1s * t2668;
-    let t2822 = x_h * t416;
-    let t2823 = t13 * t2148
-        + (a1 * t2707
-            + (a0 * (t2822 - x_h * t487)
-                + (t14 * (t2146 - t2145)
-                    + (t128 * (a0 * (t2820 - t2821) + b1 * (t2674 - t2669))
-                        + (t138 * (t2818 - t2819)
-                            + (t467 * t2766
-                                + t471 * (t2814 + t2815 - t2816 - t13 * t460 - t2817)))))))
-        - t961 * t2698;
-    let t2824 = B1s * t2696;
-    let t2825 = b1 * t2692;
-    let t2826 = a1 * t2692;
-    let t2827 = a0 * t2706;
-    let t2828 = a0 * t2689;
-    let t2829 = a0 * t2692;
-    let t2830 = t13 * t2025
-        + (T::lit(0.21875) * (t138 * t1783 + (b1_dot * t2783 + t168 * (t2782 - t2781)))
-            + (T::lit(0.15625) * (a1_dot * t2779 + a1 * t2780)
-                + (t138 * (t2772 - t2773)
-                    + T::lit(0.375)
-                        * (a0_dot * t2776
-                            + (t410 * t2766
-                                + (a0 * (t2774 + theta0 * t2696 - t2775)
-                                    + t959 * (t2698 - t2709)))))));
-    let t2831 = T::lit(0.03125)
-        * (t128 * (t1732 - t1731)
-            + (q_2 * (t2801 - t2799)
-                + (b1 * (t2803 - t2804)
-                    + (b1_dot * (t2795 + t2798)
-                        + (a1_dot * (t2800 + t2802)
-                            + (t168 * (t2795 - t2798)
-                                + (t14 * t2109 + t138 * t2792)))))))
-        + (T::lit(0.5)
-            * (t434 * t2766
-                + (t138 * (t2790 + t2791)
-                    + t128 * (a1 * (t2771 - t2770) + b1 * (t2677 - t2671))))
-            + (T::lit(0.125)
-                * (t1022 * t2698
-                    + (t471 * t2787
-                        + (t138 * (t2785 - t2786)
-                            + (b1
-                                * (a1 * (t2689 - t2706) + t128 * (t2703 - t2695) - t2784)
-                                + (t14 * (-t2035 - t2026) + t421 * t2766))))) + t2830));
-    let t2832 = T::lit(0.08333333333333333) * (t13 * t2067 - t14 * t2069)
-        + (T::lit(0.0625)
-            * (a1 * t2812
-                + (t13 * (t2093 - t2092)
-                    + (t2091 * t2811
-                        + (a1_dot * (t2809 - t2810) + (t14 * t2083 + b1_dot * t2808))))
-                - b1 * t2813)
-            + (T::lit(0.09375) * (t14 * (t168 * (t2075 - t2072) - t2076) + t128 * t1730)
-                + t2831)) - T::lit(0.25) * t2823
-        - T::lit(0.1875) * (t14 * t2057 + t2058 * t2709 - b1 * t2824 - a1 * t2697);
-    let t2833 = t2832 - t14 * t2022 - t2020 * t2825 - t2018 * t2826
-        - T::lit(0.75) * (a0_dot * t2829 + (t491 * t2766 + t471 * (t2827 - t2828)));
-    let t2834 = t500 * t2833;
-    let t2835 = t2239 + t2769 - t2834;
-    let t2836 = t2769 - t2834;
-    let t2837 = x_h * t757;
-    let t2838 = x_h * t755;
-    let t2839 = a1 * t2676;
-    let t2840 = t138 * t2789 - t138 * t2839;
-    let t2841 = x_h * t165;
-    let t2842 = A1s * t2841;
-    let t2843 = x_h * t624;
-    let t2844 = a1 * t2843;
-    let t2845 = t138 * t2842 - t138 * t2844;
-    let t2846 = x_h * t559;
-    let t2847 = a0_dot * t2846;
-    let t2848 = a0_dot * t2692;
-    let t2849 = t14 * t2229;
-    let t2850 = t14 * t2137;
-    let t2851 = a1 * t2673;
-    let t2852 = t14 * t2211;
-    let t2853 = b1 * t2676;
-    let t2854 = t14 * t2214;
-    let t2855 = t14 * t2217;
-    let t2856 = t14 * t2219;
-    let t2857 = t14 * t2221;
-    let t2858 = b1 * t2673;
-    let t2859 = t14 * t2224;
-    let t2860 = t138 * t2850 + t128 * t2851 - (t138 * t2852 - t128 * t2853)
-        - (t138 * t2854 - (t2855 + t128 * t2856)
-            + (t128 * t2857 + t138 * t2858 + (t128 * t2859 + t128 * t2820)));
-    let t2861 = B1s * t2841;
-    let t2862 = t14 * t2193;
-    let t2863 = a1 * t2841;
-    let t2864 = t14 * t2196;
-    let t2865 = b1 * t2843;
-    let t2866 = t14 * t2200;
-    let t2867 = t14 * t2203;
-    let t2868 = t14 * t2205;
-    let t2869 = b1 * t2841;
-    let t2870 = t14 * t2208;
-    let t2871 = t128 * t2861 - t138 * t2862 - (t128 * t2863 - t138 * t2864)
-        - (t128 * t2865 - t138 * t2866
-            + (t128 * t2867 - t128 * t2868 - (t138 * t2869 + t128 * t2870)));
-    let t2872 = t13 * t2186;
-    let t2873 = t471 * t2689;
-    let t2874 = t497 * t2766;
-    let t2875 = x_h * t509;
-    let t2876 = a0 * t2875;
-    let t2877 = theta0 * t2689;
-    let t2878 = t2774 + t2877;
-    let t2879 = a0 * t2811;
-    let t2880 = x_h * t486;
-    let t2881 = theta0 * t2880;
-    let t2882 = t471 * t2696 + t507 * t2766;
-    let t2883 = t406 * t2833;
-    let t2884 = t500 * t2768;
-    let t2885 = -t2883 - t2884;
-    let t2886 = t502
-        * (T::lit(0.125) * (t2849 + (t2847 + t2848) - t2860 - t2871)
-            + (T::lit(0.16666666666666666) * (t2837 - t2838)
-                + T::lit(0.375) * (t2840 - t2845)) - t2872 - t13 * t2188
-            - T::lit(0.25) * (t2878 + (t2873 + t2874 + t2876) - (t2879 + t2881) - t2882))
-        + (Izz * p + (T::lit(2.0) * t2658 + z_h * t2836)) - t2657 - x_h * t2885;
-    let t2887 = x_t * t1527;
-    let t2888 = T::lit(0.03125) * t2887;
-    let t2889 = T::lit(0.0625) * t2887;
-    let t2890 = x_t * t1186;
-    let t2891 = t2889 - t2890;
-    let t2892 = t2888 - T::lit(0.5) * t2890;
-    let t2893 = t1303
-        * (T::lit(0.75) * (t1531 * t2891 / t1298)
-            - T::lit(0.125) * (t1201 * t2891 / t1204)
-            - T::lit(0.25) * (t1198 * t2891 / t1204 + t1201 * t2892 / t1204));
-    let t2894 = t2889 + t2893;
-    let t2895 = t1205
-        * (t2889 + T::lit(0.25) * (t1197 * t2892 / t1200 - t1202 * t2891 / t1204));
-    let t2896 = t2890 + t2895;
-    let t2897 = t2894 - t2896;
-    let t2898 = t2888 - T::lit(0.5) * (t2896 - t2893);
-    let t2899 = t1314
-        * (T::lit(0.75) * (t1538 * t2897 / t1311)
-            - T::lit(0.125) * (t1213 * t2897 / t1216)
-            - T::lit(0.25) * (t1209 * t2897 / t1216 + t1213 * t2898 / t1216));
-    let t2900 = t2893 + t2899;
-    let t2901 = t1217
-        * (t2894 + T::lit(0.25) * (t1197 * t2898 / t1212 - t1214 * t2897 / t1216)
-            - t2895);
-    let t2902 = t2895 + t2901;
-    let t2903 = t2890 - t2889;
-    let t2904 = t2902 + t2903;
-    let t2905 = t2900 - t2904;
-    let t2906 = t2896 + t2901;
-    let t2907 = t2888 - T::lit(0.5) * (t2906 - t2900);
-    let t2908 = t1325
-        * (T::lit(0.75) * (t1547 * t2905 / t1322)
-            - T::lit(0.125) * (t1225 * t2905 / t1228)
-            - T::lit(0.25) * (t1221 * t2905 / t1228 + t1225 * t2907 / t1228));
-    let t2909 = t2900 + t2908;
-    let t2910 = t2894 + t2899;
-    let t2911 = t1229
-        * (T::lit(0.25) * (t1197 * t2907 / t1224 - t1226 * t2905 / t1228) + t2910
-            - t2902);
-    let t2912 = t2909 - t2904 - t2911;
-    let t2913 = t2906 + t2911;
-    let t2914 = t2888 - T::lit(0.5) * (t2913 - t2909);
-    let t2915 = t1337
-        * (T::lit(0.75) * (t1555 * t2912 / t1334)
-            - T::lit(0.125) * (t1238 * t2912 / t1241)
-            - T::lit(0.25) * (t1233 * t2912 / t1241 + t1238 * t2914 / t1241));
-    let t2916 = t2900 + (t2908 + t2915);
-    let t2917 = t2909 + t2915;
-    let t2918 = t2908 + t2910;
-    let t2919 = t1242
-        * (T::lit(0.25) * (t1197 * t2914 / t1236 - t1239 * t2912 / t1241) + t2918
-            - (t2902 + t2911));
-    let t2920 = t2902 + (t2911 + t2919);
-    let t2921 = t2917 - (t2903 + t2920);
-    let t2922 = t2913 + t2919;
-    let t2923 = t2888 - T::lit(0.5) * (t2922 - t2916);
-    let t2924 = t1348
-        * (T::lit(0.75) * (t1565 * t2921 / t1345)
-            - T::lit(0.125) * (t1250 * t2921 / t1253)
-            - T::lit(0.25) * (t1246 * t2921 / t1253 + t1250 * t2923 / t1253));
-    let t2925 = t2917 + t2924;
-    let t2926 = t2915 + t2918;
-    let t2927 = t1254
-        * (T::lit(0.25) * (t1197 * t2923 / t1249 - t1251 * t2921 / t1253) + t2926
-            - t2920);
-    let t2928 = t2920 + t2927;
-    let t2929 = t2925 - t2903 - t2928;
-    let t2930 = t2922 + t2927;
-    let t2931 = t2888 - T::lit(0.5) * (t2930 - t2916 - t2924);
-    let t2932 = t1359
-        * (T::lit(0.75) * (t1574 * t2929 / t1356)
-            - T::lit(0.125) * (t1263 * t2929 / t1266)
-            - T::lit(0.25) * (t1258 * t2929 / t1266 + t1263 * t2931 / t1266));
-    let t2933 = t2924 + t2932;
-    let t2934 = t2924 + t2926;
-    let t2935 = t1267
-        * (T::lit(0.25) * (t1197 * t2931 / t1261 - t1264 * t2929 / t1266) + t2934
-            - t2928);
-    let t2936 = t2927 + t2935;
-    let t2937 = -(t2920 - (t2925 + t2932 - t2903));
-    let t2938 = t2937 - t2936;
-    let t2939 = t2930 + t2935;
-    let t2940 = t2888 - T::lit(0.5) * (t2939 - t2916 - t2933);
-    let t2941 = t1371
-        * (T::lit(0.75) * (t1584 * t2938 / t1368)
-            - T::lit(0.125) * (t1276 * t2938 / t1279)
-            - T::lit(0.25) * (t1271 * t2938 / t1279 + t1276 * t2940 / t1279));
-    let t2942 = t2920 - (t2932 + t2934 - t2936);
-    let t2943 = t1280
-        * (T::lit(0.25) * (t1197 * t2940 / t1274 - t1277 * t2938 / t1279) - t2942);
-    let t2944 = t2933 + (t2941 - (t2939 + t2943));
-    let t2945 = t2888 - T::lit(0.5) * (-t2916 - t2944);
-    let t2946 = t2943 - t2941;
-    let t2947 = t2937 - (t2936 + t2946);
-    let t2948 = t2888
+            * (t231 + t401 + t672 + t428 * B1s + t673 - t232 - t404 - t434 * t215
+                - t567 * q_2)
         - T::lit(0.5)
-            * (t1386
-                * (T::lit(0.25) * (t1197 * t2945 / t1379 - t1285 * t2947 / t1381) - t2942
-                    - t2946) - t2916 - t2944
-                - t1387
-                    * (T::lit(0.75) * (t1594 * t2947 / t1382)
-                        - T::lit(0.125) * (t1284 * t2947 / t1381)
-                        - T::lit(0.25)
-                            * (t1383 * t2947 / t1381 + t1284 * t2945 / t1381)));
-    let t2949 = t2418 - t1391 * t2948;
-    let t2950 = t14 * t2296;
-    let t2951 = a0 * t2794;
-    let t2952 = theta0 * t2680;
-    let t2953 = t2952 - x_h * t964;
-    let t2954 = a1 * t2811;
-    let t2955 = T::lit(0.125)
-        * (t128 * t2819
-            + (t959 * (t2696 - t2706)
-                + (t471 * (t2822 - x_h * t420)
-                    + (b1 * (-(t2707 - t2699) - t2954)
-                        + (a0_dot * (a0 * t2797 + t2951 - t2953 - theta0 * t2683)
-                            + (t527 * t2766 + t14 * (t2275 + t138 * (t2272 - t2271)))))))
-            - t1022 * t2706);
-    let t2956 = a0 * t2698;
-    let t2957 = t2775 - t2956;
-    let t2958 = t2877 - t2879;
-    let t2959 = theta0 * t2692;
-    let t2960 = a0 * t2805;
-    let t2961 = x_h * t948;
-    let t2962 = T::lit(0.25)
-        * (x_h * (t1019 - t1017)
-            + (a0_dot * (t2959 - t2960)
-                + (t471 * (t2957 - t2958)
-                    + (t128 * (t2785 + t2790 - t2786)
-                        + (t533 * t2766 + t14 * (t2285 + t138 * (-t2284 - t2283)))))))
-        + (T::lit(0.0625)
-            * (a1_dot * t2825
-                + (t1022 * (t2689 + t2696)
-                    + (a1 * (t2824 - t2813)
-                        + (t961 * (t2696 - t2689)
-                            + (t14 * t2292 + b1_dot * (t2810 + t2826 - t2809)))))
-                - b1 * t2697)
-            + (T::lit(0.1875) * (b1 * t2812 + (t14 * t2295 + a1_dot * (t2807 - t2806)))
-                + (t2955
-                    + (T::lit(0.75)
-                        * (t14 * t2299 + (t727 * t2766 + t471 * (t2950 - t2855)))
-                        + (T::lit(0.09375)
-                            * (a1 * (t2804 - t2803)
-                                + (a1_dot * (-t2795 - t2798) + q_2 * (t2796 - t2793)))
-                            + (t128 * t2791 + t14 * t2265))))))
+            * (t292 + t313 + t413 * t218 + t418 + t376 * t651 + t380 * t651 - t300 * t256
+                - t329 * t256 - t412 - t415 * t218)
+        - T::lit(0.75)
+            * (t324 + t550 + t582 * t218 + t312 * t651 - t318 - t552 * t547
+                - t326 * t651)
+        - T::lit(0.041666666666666664) * (t434 * b1_dot + t567 * a1_dot - t428 * a1);
+    let t687 = t670 * t666;
+    let t688 = t668 * t669;
+    let t689 = -t687 - t688;
+    let t690 = t344 * t218;
+    let t691 = t277 * t209;
+    let t692 = t357 * t218;
+    let t693 = t359 * t218;
+    let t694 = t571 * t215 * t218;
+    let t695 = t341 * q_2;
+    let t696 = t277 * A1s;
+    let t697 = t341 * K1;
+    let t698 = t571 * b1_dot;
+    let t699 = t698 * t218;
+    let t700 = t574 * b1_dot;
+    let t701 = t700 * t218;
+    let t702 = t225 * b1;
+    let t703 = t702 * t218;
+    let t704 = t363 * t218;
+    let t705 = t277 * b1;
+    let t706 = t369 * t218;
+    let t707 = t371 * t218;
+    let t708 = t341 * a1_dot;
+    let t709 = t361 * t218;
+    let t710 = t365 * t218;
+    let t711 = t344 * a1;
+    let t712 = t565 * a0_dot;
+    let t713 = t569 * a0_dot;
+    let t714 = t280 * K1;
+    let t715 = t240 * a0;
+    let t716 = t715 * t237;
+    let t717 = t715 * t256;
+    let t718 = t273 * a0;
+    let t719 = t247 * t209;
+    let t720 = t719 * t215;
+    let t721 = t250 * t209;
+    let t722 = t571 * q_2;
+    let t723 = t722 * t209;
+    let t724 = t341 * t209;
+    let t725 = t277 * B1s;
+    let t726 = t697 * q_2;
+    let t727 = t346 * t209;
+    let t728 = t348 * t209;
+    let t729 = t341 * b1_dot;
+    let t730 = t319 * t209;
+    let t731 = t335 * t209;
+    let t732 = t344 * b1;
+    let t733 = t571 * a1_dot;
+    let t734 = t733 * t209;
+    let t735 = t574 * a1_dot;
+    let t736 = t735 * t209;
+    let t737 = t225 * a1;
+    let t738 = t737 * t209;
+    let t739 = t327 * t209;
+    let t740 = t277 * a1;
+    let t741 = t552 * t651;
+    let t742 = t553 * t651;
+    let t743 = t737 * t218;
+    let t744 = t284 * t547;
+    let t745 = t702 * t209;
+    let t746 = t692 + t703 + t706 + t713 + t724 * t215 + t738 + t429 * t651 + t435 * t651
+        + t744 + t285 * t651 - t695 * t218 - t720 - t727 - t235 * t651;
+    let t747 = t694 + t696 * t218 + t699 + t705 * t218 + t708 * t218 + t709 + t721 + t723
+        + t734 + t740 * t209 - t693 - t697 * t215 * t218 - t725 * t209;
+    let t748 = t701 + t712 + t731 + t736 + t234 * t651 + t426 * t651 + t320 * t651
+        + t441 * t651 + t362 * t651 - t710 - t251 * t651 - t430 * t651 - t433 * t651
+        - t360 * t651;
+    let t749 = T::lit(0.16666666666666666) * (t746 - t436 * t547 - t437 * t651)
+        + T::lit(0.08333333333333333) * (t747 - t726 * t209 - t729 * t209 - t730)
+        + T::lit(0.041666666666666664)
+            * (t697 * b1_dot * t218 + t697 * a1_dot * t209 - t714 * a0_dot)
+        + T::lit(0.20833333333333334) * (t732 * t209 - t711 * t218)
+        + T::lit(0.3333333333333333) * (t283 * t651)
+        - T::lit(0.125) * (t748 - t443 * t651)
+        - T::lit(0.25)
+            * (t704 + t707 + t716 + t717 + t739 + t743 * t651 + t368 * t651 - t718 * t237
+                - t718 * t256 - t728 - t354 * t651 - t745 * t651);
+    let t750 = t749 - T::lit(0.5) * (t548 * t651 + t294 * t651 - t558 * t651);
+    let t751 = t667 * z_h;
+    let t752 = t751 * t686;
+    let t753 = Nb * t35 * I_beta;
+    let t754 = t753 * t7;
+    let t755 = t754 * t750;
+    let t756 = T::lit(0.25) * (t661 + t742 - t690 - t741)
+        + T::lit(0.125) * (t691 - t556);
+    let t757 = t753 * t6;
+    let t758 = y_h * t689 + t757 * t756;
+    let t759 = t758 - t752 - t755;
+    let t760 = t277 * t218;
+    let t761 = t344 * t209;
+    let t762 = t556 * t651;
+    let t763 = t557 * t651;
+    let t764 = t753
+        * (T::lit(0.125) * (t552 - t760) + T::lit(0.25) * (t683 + t763 - t761 - t762))
+        + z_h * t671 - x_h * t689;
+    let t765 = t667 * x_h;
+    let t766 = t303 * t256;
+    let t767 = t281 * K1;
+    let t768 = t303 * t237;
+    let t769 = T::lit(0.041666666666666664) * t767;
+    let t770 = t200 * K_beta + R * t13 * epsilon * M_beta;
+    let t771 = t35 * t8;
+    let t772 = t431 * t209;
+    let t773 = t722 * t218;
+    let t774 = t577 * q_2;
+    let t775 = t774 * t218;
+    let t776 = t733 * t218;
+    let t777 = t735 * t218;
+    let t778 = t577 * a1_dot;
+    let t779 = t778 * t218;
+    let t780 = t571 * t209 * t215;
+    let t781 = t577 * t209 * t215;
+    let t782 = t698 * t209;
+    let t783 = t700 * t209;
+    let t784 = t577 * b1_dot;
+    let t785 = t784 * t209;
+    let t786 = t715 * t209 * t218;
+    let t787 = t263 * a0;
+    let t788 = t787 * t209 * t218;
+    let t789 = t552 + t681;
+    let t790 = T::lit(0.25) * (t789 - t553 - t772);
+    let t791 = t452 * t790;
+    let t792 = t588 * t790;
+    let t793 = t791 - T::lit(0.5) * (t590 * t790);
+    let t794 = t469
+        * (T::lit(0.5) * (t793 / t464 - t792) + T::lit(0.25) * (t593 * t790 / t467));
+    let t795 = t599
+        * (T::lit(0.25) * (t594 * t790 / t467 + t595 * t790 / t467)
+            - T::lit(0.5) * (t459 * t793 / t467) - T::lit(0.75) * (t597 * t790 / t596));
+    let t796 = T::lit(0.5) * t792;
+    let t797 = t795 - t796 - t794;
+    let t798 = t791 + t462 * t797;
+    let t799 = t480
+        * (t795 - T::lit(0.5) * (t792 + t479 * t797 / t478 - t798 / t475) - t794);
+    let t800 = t795
+        + t607
+            * (T::lit(1.5) * (t605 * t797 / t604)
+                - T::lit(0.5)
+                    * (t473 * t797 / t478 + t474 * t797 / t478 + t471 * t798 / t478));
+    let t801 = t800 - t796 - t794 - t799;
+    let t802 = t791 + t462 * t801;
+    let t803 = t491
+        * (t800 - T::lit(0.5) * (t792 + t490 * t801 / t489 - t802 / t486) - t794 - t799);
+    let t804 = t800
+        + t614
+            * (T::lit(1.5) * (t612 * t801 / t611)
+                - T::lit(0.5)
+                    * (t484 * t801 / t489 + t485 * t801 / t489 + t482 * t802 / t489));
+    let t805 = t804 - t796 - t794 - t799 - t803;
+    let t806 = t791 + t462 * t805;
+    let t807 = t502
+        * (t804 - T::lit(0.5) * (t792 + t501 * t805 / t500 - t806 / t497) - t794 - t799
+            - t803);
+    let t808 = t804
+        + t621
+            * (T::lit(1.5) * (t619 * t805 / t618)
+                - T::lit(0.5)
+                    * (t495 * t805 / t500 + t496 * t805 / t500 + t493 * t806 / t500));
+    let t809 = t808 - t796 - t794 - t799 - t803 - t807;
+    let t810 = t791 + t462 * t809;
+    let t811 = t513
+        * (t808 - T::lit(0.5) * (t792 + t512 * t809 / t511 - t810 / t508) - t794 - t799
+            - t803 - t807);
+    let t812 = t808
+        + t628
+            * (T::lit(1.5) * (t626 * t809 / t625)
+                - T::lit(0.5)
+                    * (t506 * t809 / t511 + t507 * t809 / t511 + t504 * t810 / t511));
+    let t813 = t812 - t796 - t794 - t799 - t803 - t807 - t811;
+    let t814 = t791 + t462 * t813;
+    let t815 = t524
+        * (t812 - T::lit(0.5) * (t792 + t523 * t813 / t522 - t814 / t519) - t794 - t799
+            - t803 - t807 - t811);
+    let t816 = t812
+        + t635
+            * (T::lit(1.5) * (t633 * t813 / t632)
+                - T::lit(0.5)
+                    * (t517 * t813 / t522 + t518 * t813 / t522 + t515 * t814 / t522));
+    let t817 = t816 - t796 - t794 - t799 - t803 - t807 - t811 - t815;
+    let t818 = t791 + t462 * t817;
+    let t819 = t535
+        * (t816 - T::lit(0.5) * (t792 + t534 * t817 / t533 - t818 / t530) - t794 - t799
+            - t803 - t807 - t811 - t815);
+    let t820 = t816
+        + t642
+            * (T::lit(1.5) * (t640 * t817 / t639)
+                - T::lit(0.5)
+                    * (t528 * t817 / t533 + t529 * t817 / t533 + t526 * t818 / t533));
+    let t821 = t820 - t796 - t794 - t799 - t803 - t807 - t811 - t815 - t819;
+    let t822 = t791 + t462 * t821;
+    let t823 = t820 - T::lit(0.5) * (t792 + t545 * t821 / t544 - t822 / t541) - t794
+        - t799 - t803 - t807 - t811 - t815 - t819;
+    let t824 = t820
+        + t649
+            * (T::lit(1.5) * (t648 * t821 / t647)
+                - T::lit(0.5)
+                    * (t539 * t821 / t544 + t540 * t821 / t544 + t537 * t822 / t544))
+        - t796 - t794 - t799 - t803 - t807;
+    let t825 = t824 - t811 - t815 - t819 - t546 * t823;
+    let t826 = t199 * t825;
+    let t827 = t445 + t296 + t320 + t364 + t435 + t437 + t558 + t232 * t825 + t656 * t825
+        + t658 * t825 + t406 * t825 - t251 - t262 - t328;
+    let t828 = T::lit(0.16666666666666666) * t235;
+    let t829 = t266 + t283 + t285 + t360 + t231 * t825 + t255 * t825 + t401 * t825
+        + t403 * t825 + t334 * t825 - t246 - t743 - t228 * t825 - t653 * t825
+        - t318 * t825;
+    let t830 = t249 + t347 + t351;
+    let t831 = T::lit(0.08333333333333333) * (t261 * theta_t);
+    let t832 = T::lit(0.625) * t294;
+    let t833 = T::lit(0.041666666666666664) * (t429 + t430);
+    let t834 = T::lit(0.125)
+        * (t827 - t336 - t354 - t366 - t422 - t745 - t253 * t825 - t654 * t825
+            - t286 * t825) + t828 + T::lit(0.1875) * (t268 + t441) + t832
+        + T::lit(0.0625) * (t349 + t356 + t777 + t783 - t426);
+    let t835 = t834 + T::lit(0.15625) * (t358 + t370 + t374 - t439)
+        + T::lit(0.375) * (t548 + t404 * t825 - t443)
+        + T::lit(0.75) * (t419 * t825 - t416 * t825) - T::lit(0.25) * t829
         - T::lit(0.03125)
-            * (b1 * t2780
-                + (a1_dot * t2783
-                    + (t128 * t2792
-                        + (t168 * (t2778 + t2802 - t2800 - t2777)
-                            + (t138 * (t1728 + t1733 - t1729)
-                                + (t14 * t2290 + b1_dot * (t2802 + (t2779 + t2800))))))));
-    let t2963 = t2962 - T::lit(0.15625) * (t14 * t2291 + t128 * (t1782 - t1781))
+            * (t830 + t773 + t776 + t779 + t780 + t782 + t785 - t424 - t775 - t781)
+        - t831
         - T::lit(0.5)
-            * (t425 * t2766 + (t128 * (t2773 + t2818 - t2772) + t1129 * (t2294 - t2293)))
-        - T::lit(0.21875) * (t14 * t2281)
-        - T::lit(0.08333333333333333) * (t13 * t2514 + a0_dot * t2961)
-        - T::lit(0.375) * (t14 * t2267 - t452 * t2766) - x_h * t947;
-    let t2964 = t2841 - t2668;
-    let t2965 = x_h * t1140;
-    let t2966 = x_h * t560;
-    let t2967 = theta0 * t2846;
-    let t2968 = t2861 - t2821;
-    let t2969 = T::lit(0.0625)
-        * (q_2 * (t2965 - t2961)
-            + (t13 * t2346
-                + (t138 * (b1 * (t2842 - t2788) + (t961 * t2964 + a1 * t2968))
-                    + (t14
-                        * (t2342
-                            + (t168 * (t2068 - t2308)
-                                + (t138 * (t2339 - t2338) + t128 * (-t2341 - t2340))))
-                        + t128
-                            * (b1 * t2968
-                                + (t1022 * (t2670 - t2843)
-                                    + (t961 * (t2843 - t2670) + a1 * (t2788 - t2842)))
-                                - t1792)))) - a1_dot * t2961);
-    let t2970 = a1 * t2668;
-    let t2971 = a1 * t2670;
-    let t2972 = a0 * t2846;
-    let t2973 = a0 * t2880;
-    let t2974 = b1_dot * t2972
-        + (a0_dot * t2795
-            + (q_2 * (t2952 - t2967)
-                + (a1_dot * (t2953 - t2951)
-                    + (t128 * (t1791 - t1790)
-                        + (a0 * (q_2 * t2966 + B1s * t2880 - t2784 - t2804)
-                            + (t14 * t2328 + b1 * (t2837 + (t2847 + t2956) - t2838)))))))
-        - a1 * t2973;
-    let t2975 = T::lit(0.25)
-        * (a0_dot * t2825
-            + (b1_dot * t2829
-                + (t471 * (b1 * t2706 - t2701)
-                    + (t138 * (t959 * t2964 + x_h * t1178)
-                        + (t14 * t2348 + t1606 * t2766)))) - a1 * t2828)
-        + (t2969
-            + (T::lit(0.041666666666666664)
-                * (t13 * t2320
-                    + (a0_dot * (a1 * t2966 - A1s * t2846)
-                        + (t14 * (t2314 - t2312) + a1_dot * (a0 * t2966 - t2967))))
-                + (T::lit(0.020833333333333332) * (t14 * t2309 - a1_dot * t2965)
-                    + (T::lit(0.1875) * (t2303 * t2964 + t865 * (t2306 - t2305))
-                        + (t556 * t2766
-                            + T::lit(0.20833333333333334)
-                                * (t14 * t2349 + b1 * t2876))))))
-        - T::lit(0.125)
-            * (a0_dot * t2808
-                + (a1_dot * (t2960 - t2959)
-                    + (t13 * (t2337 + t168 * (t2023 - t2318))
-                        + (b1
-                            * (t2881 + (t128 * (t2863 - t2970) + t138 * (t2844 - t2971))
-                                - t2958)
-                            + (t471 * (t2700 + t2704 - t2710)
-                                + (t14 * t2332 + t592 * t2766))))))
-        - T::lit(0.08333333333333333) * t2974;
-    let t2976 = t2975
-        - T::lit(0.16666666666666666)
-            * (a0_dot * t2782
-                + (t2326 * t2776
-                    + (t13 * (t138 * (t1095 - t1153) - t2325)
-                        + (t2766 * (t185 - t237) + t14 * t2322))) - t168 * t2972
-                - a1 * t2827) - T::lit(0.5) * (t613 * t2766);
-    let t2977 = t128 * t2862 - t128 * t2866;
-    let t2978 = t128 * t2854;
-    let t2979 = t128 * t2850;
-    let t2980 = t14 * t2245;
-    let t2981 = t14 * t2243;
-    let t2982 = t519 * t2766 - t1079 * t1913;
-    let t2983 = t14 * t2257 - t14 * t2259;
-    let t2984 = t2817 + t503 * t2766 - (t1079 * t1932 + (t2814 + t14 * t2027));
-    let t2985 = t13 * t561;
-    let t2986 = t13 * t230;
-    let t2987 = t128 * t2842 - t138 * t2867 + (t128 * t2869 - t138 * t2870)
-        - (t128 * t2844 - t138 * t2868
-            - (t138 * t2861 + t138 * t2863 + (t128 * t2864 - t138 * t2865)));
-    let t2988 = t138 * t2856 - t128 * t2858 + (t138 * t2859 + t128 * t2839)
-        - (t138 * t2857 - (t2828 - t138 * t2820)
-            + (t138 * t2851 + t128 * t2852 - (t138 * t2853 - t128 * t2789)));
-    let t2989 = t14 * t2250;
-    let t2990 = t14 * t2252;
-    let t2991 = T::lit(0.08333333333333333) * (t2985 - t2986)
-        + (T::lit(0.25) * (t2982 - t2983 - t2984)
-            + (T::lit(0.375) * (t2977 + t2978 - t2979)
-                + T::lit(0.16666666666666666) * (t2980 - t2981)))
-        - T::lit(0.125) * (t2990 + (t2989 + (t2987 + t2988)) - t2973);
-    let t2992 = Izz * q_2 + t555 * t2963
-        + (t616 * t2976 - (y_h * t2885 + (t2419 + t524 * t2991)));
-    let t2993 = T::lit(0.5) * t2949 - t2992;
-    let t2994 = t2672
-        + (t2702
-            + (t2812
-                + (t14 * t2410 + t138 * (theta0 * t2841 - x_h * t1396 - a0 * t2843))))
-        - t2684 - t2693 - t2954 - t422 * t2766;
-    let t2995 = T::lit(0.5) * (t2675 + t2678)
+            * (t302 + t314 + t551 + t786 + t405 * t825 - t330 - t362 - t788
+                - t402 * t825);
+    let t836 = t835 - T::lit(0.3125) * t372 - t833;
+    let t837 = T::lit(0.25) * (t789 + t826 - t553 - t772 - t377 * t825);
+    let t838 = t670 * t837 - t668 * t836;
+    let t839 = t355 * t218;
+    let t840 = t438 * t218;
+    let t841 = t440 * t218;
+    let t842 = t577 * t215 * t218;
+    let t843 = t373 * t218;
+    let t844 = t567 * a0_dot;
+    let t845 = t199 * a0;
+    let t846 = t261 * a0;
+    let t847 = t428 * a0;
+    let t848 = t244 * t209;
+    let t849 = t848 * t218;
+    let t850 = t245 * t209;
+    let t851 = t850 * t218;
+    let t852 = t267 * t209;
+    let t853 = t265 * t209;
+    let t854 = t853 * t218;
+    let t855 = t339 * t209;
+    let t856 = t855 * t215;
+    let t857 = t425 * t209;
+    let t858 = t421 * t209;
+    let t859 = t858 * t218;
+    let t860 = t774 * t209;
+    let t861 = t350 * t209;
+    let t862 = t778 * t209;
+    let t863 = t289 * t209;
+    let t864 = t863 * t218;
+    let t865 = t298 * t209;
+    let t866 = t865 * t218;
+    let t867 = t657 * t547;
+    let t868 = t692 + t706;
+    let t869 = t703 + t710 + t713 + t730 + t744 + t849 + t353 * t209 + t678 * t825
+        + t378 * t825 + t287 * t825 + t383 * t825 - t693 - t704 - t731;
+    let t870 = t694 + t699 + t784 * t218;
+    let t871 = T::lit(0.21875) * (t868 + t843 - t840)
         + T::lit(0.125)
-            * (t2690 + (t128 * t1863 + (q_2 * t2692 + (t14 * t2414 + b1 * t2880))))
-        - T::lit(0.16666666666666666) * (t2699 + t2705 - (t2691 - t2767) - t2708)
-        - T::lit(0.25) * t2994
+            * (t869 - t739 - t846 - t859 - t233 * t825 - t867 - t679 * t825
+                - t680 * t825)
+        + T::lit(0.03125) * (t870 + t856 - t720 - t727 - t842 - t861)
+        + T::lit(0.25)
+            * (t709 + t851 + t230 * t825 + t379 * t825 + t381 * t825 + t384 * t825
+                + t399 * t825 - t854 - t677 * t825 - t387 * t825 - t395 * t825)
+        + T::lit(0.08333333333333333) * (t845 - t712);
+    let t872 = t871 + T::lit(0.09375) * (t723 + t734 + t862 - t860)
+        + T::lit(0.1875) * (t841 - t736) + T::lit(0.375) * (t375 * t825 - t442 * t218)
+        + T::lit(0.041666666666666664) * (t847 - t844)
+        + T::lit(0.75) * (t326 * t825 - t312 * t825)
+        - T::lit(0.0625) * (t701 + t839 + t852 - t728 - t857) - T::lit(0.4375) * t707
+        - T::lit(0.5) * (t717 + t864 + t376 * t825 + t380 * t825 - t787 * t256 - t866);
+    let t873 = t670 * t836;
+    let t874 = t668 * t837;
+    let t875 = -t873 - t874;
+    let t876 = t263 * t237;
+    let t877 = t263 * t256;
+    let t878 = t273 * t237;
+    let t879 = t273 * t256;
+    let t880 = t297 * t209 * t218;
+    let t881 = t303 * t209 * t218;
+    let t882 = t697 * a0_dot;
+    let t883 = t552 * t825;
+    let t884 = t553 * t825;
+    let t885 = t231 + t278 * t218 + t334 + t401 + t412 + t420 * t218 + t251 * t825
+        + t430 * t825 + t433 * t825 + t360 * t825 + t772 * t547 + t443 * t825 - t228;
+    let t886 = T::lit(0.125)
+        * (t885 - t404 - t414 * t218 - t418 - t676 - t682 - t234 * t825 - t426 * t825
+            - t320 * t825 - t441 * t825 - t362 * t825)
+        + T::lit(0.03125) * (t257 + t274 * t237 - t241 * t237 - t274 * t256)
+        + T::lit(0.16666666666666666)
+            * (t310 + t416 + t429 * t825 + t435 * t825 + t285 * t825 - t260 * t215
+                - t235 * t825 - t437 * t825);
+    let t887 = t886
+        + T::lit(0.08333333333333333)
+            * (t261 * B1s + t282 * t218 + t318 + t342 * t218 + t343 * t209 + t674 + t675
+                - t269 * t218)
+        + T::lit(0.041666666666666664)
+            * (t280 * t215 + t281 * a1 + t882 * t209 - t280 * b1_dot)
+        + T::lit(0.1875) * (t338 * t256 - t313);
+    let t888 = t887 + T::lit(0.3333333333333333) * (t405 + t283 * t825 - t402)
+        - T::lit(0.0625)
+            * (t232 + t292 + t308 * t237 + t304 * t237 + t410 * t218 + t672 + t673
+                - t304 * t256 - t291 * t237 - t338 * t237 - t409 - t714 * q_2);
+    let t889 = t888 - T::lit(0.020833333333333332) * (t281 * B1s + t714 * a1_dot)
+        - T::lit(0.25)
+            * (t324 + t406 + t419 + t550 + t743 * t825 + t368 * t825 - t403 - t553 * t547
+                - t354 * t825 - t745 * t825)
+        - T::lit(0.20833333333333334) * (t345 * t218)
+        - T::lit(0.5) * (t548 * t825 + t294 * t825 - t558 * t825);
+    let t890 = t751 * t872;
+    let t891 = t754 * t889;
+    let t892 = T::lit(0.0625) * (t876 + t879 - t877 - t878);
+    let t893 = T::lit(0.08333333333333333) * t261;
+    let t894 = T::lit(0.041666666666666664) * t281;
+    let t895 = t892 + t893 + t894 + T::lit(0.25) * (t884 - t883)
+        - T::lit(0.125) * (t377 + t880 - t881);
+    let t896 = y_h * t875 + t757 * t895;
+    let t897 = t896 - t890 - t891;
+    let t898 = t263 * t209 * t218;
+    let t899 = t273 * t209 * t218;
+    let t900 = t556 * t825;
+    let t901 = t557 * t825;
+    let t902 = T::lit(0.5) * t770;
+    let t903 = t766 - t562;
+    let t904 = t768 - t564;
+    let t905 = T::lit(0.08333333333333333) * (t767 - t295);
+    let t906 = t753
+        * (t902 + T::lit(0.0625) * t903 + T::lit(0.1875) * t904 + t905
+            + T::lit(0.125) * (t899 - t898) + T::lit(0.25) * (t901 - t900)) + z_h * t838
+        - x_h * t875;
+    let t907 = t240 * t209 * t218;
+    let t908 = t561 + t766;
+    let t909 = t563 + t768;
+    let t910 = T::lit(0.16666666666666666) * t295;
+    let t911 = t35
+        * (t770 + T::lit(0.125) * (t284 + t899 + t907 - t562) + T::lit(0.0625) * t908
+            + T::lit(0.1875) * t909 + t769 + T::lit(0.25) * (t901 + t554 * t825 - t898)
+            - T::lit(0.375) * t564 - t910 - T::lit(0.5) * t900);
+    let t912 = t288 * t209 * t218;
+    let t913 = T::lit(0.0625) * (t879 + t240 * t256 - t878 - t240 * t237);
+    let t914 = T::lit(0.3333333333333333) * t261;
+    let t915 = t431 * t218;
+    let t916 = t659 + t557;
+    let t917 = T::lit(0.25) * (t916 - t556 - t915);
+    let t918 = t452 * t917;
+    let t919 = t588 * t917;
+    let t920 = t918 - T::lit(0.5) * (t590 * t917);
+    let t921 = t469
+        * (T::lit(0.5) * (t920 / t464 - t919) + T::lit(0.25) * (t593 * t917 / t467));
+    let t922 = t599
+        * (T::lit(0.25) * (t594 * t917 / t467 + t595 * t917 / t467)
+            - T::lit(0.5) * (t459 * t920 / t467) - T::lit(0.75) * (t597 * t917 / t596));
+    let t923 = T::lit(0.5) * t919;
+    let t924 = t922 - t923 - t921;
+    let t925 = t918 + t462 * t924;
+    let t926 = t480
+        * (t922 - T::lit(0.5) * (t919 + t479 * t924 / t478 - t925 / t475) - t921);
+    let t927 = t922
+        + t607
+            * (T::lit(1.5) * (t605 * t924 / t604)
+                - T::lit(0.5)
+                    * (t473 * t924 / t478 + t474 * t924 / t478 + t471 * t925 / t478));
+    let t928 = t927 - t923 - t921 - t926;
+    let t929 = t918 + t462 * t928;
+    let t930 = t491
+        * (t927 - T::lit(0.5) * (t919 + t490 * t928 / t489 - t929 / t486) - t921 - t926);
+    let t931 = t927
+        + t614
+            * (T::lit(1.5) * (t612 * t928 / t611)
+                - T::lit(0.5)
+                    * (t484 * t928 / t489 + t485 * t928 / t489 + t482 * t929 / t489));
+    let t932 = t931 - t923 - t921 - t926 - t930;
+    let t933 = t918 + t462 * t932;
+    let t934 = t502
+        * (t931 - T::lit(0.5) * (t919 + t501 * t932 / t500 - t933 / t497) - t921 - t926
+            - t930);
+    let t935 = t931
+        + t621
+            * (T::lit(1.5) * (t619 * t932 / t618)
+                - T::lit(0.5)
+                    * (t495 * t932 / t500 + t496 * t932 / t500 + t493 * t933 / t500));
+    let t936 = t935 - t923 - t921 - t926 - t930 - t934;
+    let t937 = t918 + t462 * t936;
+    let t938 = t513
+        * (t935 - T::lit(0.5) * (t919 + t512 * t936 / t511 - t937 / t508) - t921 - t926
+            - t930 - t934);
+    let t939 = t935
+        + t628
+            * (T::lit(1.5) * (t626 * t936 / t625)
+                - T::lit(0.5)
+                    * (t506 * t936 / t511 + t507 * t936 / t511 + t504 * t937 / t511));
+    let t940 = t939 - t923 - t921 - t926 - t930 - t934 - t938;
+    let t941 = t918 + t462 * t940;
+    let t942 = t524
+        * (t939 - T::lit(0.5) * (t919 + t523 * t940 / t522 - t941 / t519) - t921 - t926
+            - t930 - t934 - t938);
+    let t943 = t939
+        + t635
+            * (T::lit(1.5) * (t633 * t940 / t632)
+                - T::lit(0.5)
+                    * (t517 * t940 / t522 + t518 * t940 / t522 + t515 * t941 / t522));
+    let t944 = t943 - t923 - t921 - t926 - t930 - t934 - t938 - t942;
+    let t945 = t918 + t462 * t944;
+    let t946 = t535
+        * (t943 - T::lit(0.5) * (t919 + t534 * t944 / t533 - t945 / t530) - t921 - t926
+            - t930 - t934 - t938 - t942);
+    let t947 = t943
+        + t642
+            * (T::lit(1.5) * (t640 * t944 / t639)
+                - T::lit(0.5)
+                    * (t528 * t944 / t533 + t529 * t944 / t533 + t526 * t945 / t533));
+    let t948 = t947 - t923 - t921 - t926 - t930 - t934 - t938 - t942 - t946;
+    let t949 = t918 + t462 * t948;
+    let t950 = t947 - T::lit(0.5) * (t919 + t545 * t948 / t544 - t949 / t541) - t921
+        - t926 - t930 - t934 - t938 - t942 - t946;
+    let t951 = t947
+        + t649
+            * (T::lit(1.5) * (t648 * t948 / t647)
+                - T::lit(0.5)
+                    * (t539 * t948 / t544 + t540 * t948 / t544 + t537 * t949 / t544))
+        - t923 - t921 - t926 - t930 - t934;
+    let t952 = t951 - t938 - t942 - t946 - t546 * t950;
+    let t953 = t199 * t952;
+    let t954 = t704 + t709 + t731 + t739 + t846 + t849 + t867 + t232 * t952 + t656 * t952
+        + t658 * t952 + t406 * t952 - t710 - t713 - t721;
+    let t955 = T::lit(0.1875) * (t701 + t857)
+        + T::lit(0.125)
+            * (t954 - t738 - t744 - t859 - t367 * t218 - t253 * t952 - t654 * t952
+                - t286 * t952) + T::lit(0.0625) * (t707 + t736 + t841 - t839 - t852)
+        + T::lit(0.08333333333333333) * (t712 - t845)
+        + T::lit(0.5) * (t716 + t866 + t402 * t952 - t864 - t787 * t237 - t405 * t952)
+        + T::lit(0.21875) * (t720 + t727 + t861 - t856);
+    let t956 = t955 + T::lit(0.041666666666666664) * (t844 - t847)
+        + T::lit(0.375) * (t404 * t952 - t432 * t209)
+        + T::lit(0.75) * (t419 * t952 - t416 * t952)
+        - T::lit(0.03125) * (t868 + t723 + t734 + t843 + t862 - t840 - t860)
+        - T::lit(0.09375) * (t870 - t842) - T::lit(0.4375) * t728
+        - T::lit(0.25)
+            * (t854 + t231 * t952 + t255 * t952 + t401 * t952 + t403 * t952 + t334 * t952
+                - t730 - t851 - t228 * t952 - t653 * t952 - t318 * t952);
+    let t957 = T::lit(0.25) * (t916 + t953 - t556 - t915 - t377 * t952);
+    let t958 = t670 * t957 - t668 * t956;
+    let t959 = t234 + t258 + t296 + t362 + t364 + t368 + t435 + t437 + t558 + t743
+        + t678 * t952 + t378 * t952 + t287 * t952 + t383 * t952;
+    let t960 = t251 + t271 + t283 + t285 + t745 + t677 * t952 + t387 * t952 + t395 * t952
+        - t259 - t230 * t952 - t379 * t952 - t381 * t952 - t384 * t952 - t399 * t952;
+    let t961 = T::lit(0.125)
+        * (t959 - t262 - t328 - t336 - t360 - t366 - t427 - t233 * t952 - t679 * t952
+            - t680 * t952) + t828 + T::lit(0.15625) * (t830 - t424) + t832;
+    let t962 = t961 + T::lit(0.1875) * (t356 + t426)
+        + T::lit(0.03125)
+            * (t439 + t773 + t776 + t779 + t780 + t782 + t785 - t358 - t370 - t374 - t775
+                - t781);
+    let t963 = t962 + T::lit(0.375) * (t548 + t375 * t952 - t433)
+        + T::lit(0.75) * (t326 * t952 - t312 * t952) - T::lit(0.25) * t960 - t831
+        - T::lit(0.0625) * (t441 + t777 + t783 - t268 - t372)
+        - T::lit(0.5)
+            * (t290 + t302 + t551 + t788 + t376 * t952 + t380 * t952 - t299 - t320
+                - t786) - T::lit(0.3125) * t349 - t833;
+    let t964 = t670 * t956;
+    let t965 = t668 * t957;
+    let t966 = -t964 - t965;
+    let t967 = t552 * t952;
+    let t968 = t553 * t952;
+    let t969 = t662 + t278 * t209 + t392 * t218 + t399 + t400 * t218 + t576 + t660
+        + t234 * t952 + t426 * t952 + t320 * t952 + t441 * t952 + t362 * t952 - t387;
+    let t970 = T::lit(0.0625)
+        * (t233 + t305 * t256 + t315 + t337 * t256 + t388 * t218 + t714 * t215
+            - t293 * t256 - t306 * t256 - t305 * t237 - t386 - t566 - t568);
+    let t971 = t970 + T::lit(0.03125) * (t242 * t256 + t275 * t237 - t243 - t275 * t256)
+        + T::lit(0.16666666666666666)
+            * (t260 * q_2 + t312 + t429 * t952 + t435 * t952 + t285 * t952 - t394
+                - t235 * t952 - t437 * t952)
+        + T::lit(0.08333333333333333)
+            * (t343 * t218 + t269 * t209 + t570 + t573 - t261 * A1s - t282 * t209 - t395
+                - t342 * t209)
+        + T::lit(0.041666666666666664)
+            * (t281 * b1 + t280 * a1_dot + t882 * t218 - t280 * q_2);
+    let t972 = t971 + T::lit(0.020833333333333332) * (t281 * A1s - t714 * b1_dot)
+        + T::lit(0.1875) * (t337 * t237 - t307)
+        + T::lit(0.3333333333333333) * (t376 + t380 + t283 * t952)
+        + T::lit(0.20833333333333334) * (t345 * t209)
+        - T::lit(0.125)
+            * (t969 - t390 - t397 - t251 * t952 - t430 * t952 - t915 * t547 - t433 * t952
+                - t360 * t952 - t443 * t952)
+        - T::lit(0.25)
+            * (t326 + t378 + t381 + t557 * t547 + t743 * t952 + t368 * t952 - t398 - t555
+                - t354 * t952 - t745 * t952)
+        - T::lit(0.5) * (t548 * t952 + t294 * t952 - t558 * t952);
+    let t973 = t751 * t963;
+    let t974 = t754 * t972;
+    let t975 = t902 + T::lit(0.1875) * t903 + T::lit(0.0625) * t904 + t905
+        + T::lit(0.125) * (t898 - t899) + T::lit(0.25) * (t968 - t967);
+    let t976 = y_h * t966 + t757 * t975;
+    let t977 = t976 - t973 - t974;
+    let t978 = t556 * t952;
+    let t979 = t557 * t952;
+    let t980 = t753
+        * (T::lit(0.125) * (t377 + t881 - t880) + t892 + T::lit(0.25) * (t979 - t978)
+            - t893 - t894) + z_h * t958 - x_h * t966;
+    let t981 = (t191 + t192 + t193 + T::lit(0.01)).sqrt();
+    let t982 = rho * S_x;
+    let t983 = t222 * t7;
+    let t984 = t247 * t6;
+    let t985 = t250 * t6;
+    let t986 = t238 * t6 * t218;
+    let t987 = t244 * t6 * t218;
+    let t988 = t245 * t6 * t218;
+    let t989 = t265 * t6 * t218;
+    let t990 = t289 * t6 * t218;
+    let t991 = t298 * t6 * t218;
+    let t992 = t319 * t6;
+    let t993 = t327 * t6;
+    let t994 = t348 * t6;
+    let t995 = t350 * t6;
+    let t996 = t353 * t6;
+    let t997 = t339 * t6;
+    let t998 = t425 * t6;
+    let t999 = t432 * t6;
+    let t1000 = t247 * B1s;
+    let t1001 = t1000 * t6;
+    let t1002 = t247 * A1s;
+    let t1003 = t1002 * q_2;
+    let t1004 = t224 * chord * t13;
+    let t1005 = t1004 * delta;
+    let t1006 = t339 * B1s;
+    let t1007 = t1006 * t6;
+    let t1008 = t339 * A1s;
+    let t1009 = t1008 * q_2;
+    let t1010 = t1004 * t272 * delta;
+    let t1011 = t1000 * b1_dot;
+    let t1012 = t322 * B1s;
+    let t1013 = t1012 * b1_dot;
+    let t1014 = t1006 * b1_dot;
+    let t1015 = t357 * b1;
+    let t1016 = t571 * b1;
+    let t1017 = t1016 * t6;
+    let t1018 = t355 * b1;
+    let t1019 = t438 * b1;
+    let t1020 = t440 * b1;
+    let t1021 = t577 * b1;
+    let t1022 = t1021 * t6;
+    let t1023 = t1016 * b1_dot;
+    let t1024 = t574 * b1;
+    let t1025 = t1024 * b1_dot;
+    let t1026 = t1021 * b1_dot;
+    let t1027 = b1 * b1;
+    let t1028 = t226 * t1027;
+    let t1029 = t352 * t1027;
+    let t1030 = t1002 * a1_dot;
+    let t1031 = t322 * A1s;
+    let t1032 = t1031 * a1_dot;
+    let t1033 = t1008 * a1_dot;
+    let t1034 = t247 * b1;
+    let t1035 = t1034 * a1_dot;
+    let t1036 = t322 * b1;
+    let t1037 = t1036 * a1_dot;
+    let t1038 = t339 * b1;
+    let t1039 = t1038 * a1_dot;
+    let t1040 = t247 * a1;
+    let t1041 = t1040 * t6;
+    let t1042 = t250 * a1;
+    let t1043 = t722 * a1;
+    let t1044 = t267 * a1;
+    let t1045 = t339 * a1;
+    let t1046 = t1045 * t6;
+    let t1047 = t425 * a1;
+    let t1048 = t774 * a1;
+    let t1049 = t1040 * b1_dot;
+    let t1050 = t322 * a1;
+    let t1051 = t1050 * b1_dot;
+    let t1052 = t1045 * b1_dot;
+    let t1053 = t361 * b1;
+    let t1054 = t365 * b1;
+    let t1055 = t571 * a1;
+    let t1056 = t1055 * a1_dot;
+    let t1057 = t574 * a1;
+    let t1058 = t1057 * a1_dot;
+    let t1059 = t577 * a1;
+    let t1060 = t1059 * a1_dot;
+    let t1061 = a1 * a1;
+    let t1062 = t225 * t1061;
+    let t1063 = t226 * t1061;
+    let t1064 = t352 * t1061;
+    let t1065 = t247 * theta_t;
+    let t1066 = t1065 * a0_dot;
+    let t1067 = t247 * theta0;
+    let t1068 = t1067 * a0_dot;
+    let t1069 = t322 * theta_t;
+    let t1070 = t1069 * a0_dot;
+    let t1071 = t322 * theta0;
+    let t1072 = t1071 * a0_dot;
+    let t1073 = t339 * theta0;
+    let t1074 = t1073 * a0_dot;
+    let t1075 = t341 * theta_t;
+    let t1076 = t1075 * a0_dot;
+    let t1077 = t571 * a0;
+    let t1078 = t1077 * a0_dot;
+    let t1079 = t574 * a0;
+    let t1080 = t1079 * a0_dot;
+    let t1081 = t577 * a0;
+    let t1082 = t1081 * a0_dot;
+    let t1083 = a0 * a0;
+    let t1084 = t225 * t1083;
+    let t1085 = t352 * t1083;
+    let t1086 = t244 * b1;
+    let t1087 = t1086 * t6;
+    let t1088 = t245 * b1;
+    let t1089 = t1088 * t6;
+    let t1090 = t265 * b1;
+    let t1091 = t1090 * t6;
+    let t1092 = t421 * b1;
+    let t1093 = t1092 * t6;
+    let t1094 = t241 * a0;
+    let t1095 = t1094 * t6;
+    let t1096 = t270 * a0;
+    let t1097 = t1096 * t6;
+    let t1098 = t289 * b1;
+    let t1099 = t1098 * t6;
+    let t1100 = t298 * b1;
+    let t1101 = t1100 * t6;
+    let t1102 = t715 * a1;
+    let t1103 = t1102 * t6;
+    let t1104 = t787 * a1;
+    let t1105 = t1104 * t6;
+    let t1106 = t984 * t215 + t346 * t6;
+    let t1107 = t985 + t994 + t996 + t421 * t6 * t218 + t999;
+    let t1108 = T::lit(0.125) * (t1106 + t995 - t997 * t215)
+        + T::lit(0.5) * (t988 + t991 - t989 - t990);
+    let t1109 = t452 * (t1108 - T::lit(0.25) * (t1107 - t987 - t992 - t993 - t998));
+    let t1110 = t456 * t587 * t458;
+    let t1111 = t1110 * (t1109 - t454 * t7 * t450 * t444);
+    let t1112 = T::lit(0.5) * t1111;
+    let t1113 = -t983 - t1112;
+    let t1114 = T::lit(2.0) * (t986 + t459 * t1113);
+    let t1115 = t1109 + t462 * t1113;
+    let t1116 = t469
+        * (T::lit(0.5) * (t1115 / t464 - t1111) - T::lit(0.25) * (t463 * t1114 / t467));
+    let t1117 = t599
+        * (T::lit(0.75) * (t468 * t1114 / t596) - T::lit(0.25) * (t462 * t1114 / t467)
+            - T::lit(0.5) * (t463 * t1113 / t467 + t459 * t1115 / t467));
+    let t1118 = t1117 - t983 - t1116 - t1112;
+    let t1119 = T::lit(2.0) * (t986 + t471 * t1118);
+    let t1120 = t1109 + t462 * t1118;
+    let t1121 = t480
+        * (T::lit(0.5) * (t1120 / t475 - t1111) + t1117 - t1116
+            - T::lit(0.25) * (t474 * t1119 / t478));
+    let t1122 = t607
+        * (T::lit(0.75) * (t479 * t1119 / t604) - T::lit(0.25) * (t462 * t1119 / t478)
+            - T::lit(0.5) * (t474 * t1118 / t478 + t471 * t1120 / t478));
+    let t1123 = t1117 + t1122;
+    let t1124 = t1123 - t983 - t1116 - t1121 - t1112;
+    let t1125 = T::lit(2.0) * (t986 + t482 * t1124);
+    let t1126 = t1109 + t462 * t1124;
+    let t1127 = t491
+        * (T::lit(0.5) * (t1126 / t486 - t1111) + t1117 + t1122 - t1116 - t1121
+            - T::lit(0.25) * (t485 * t1125 / t489));
+    let t1128 = t614
+        * (T::lit(0.75) * (t490 * t1125 / t611) - T::lit(0.25) * (t462 * t1125 / t489)
+            - T::lit(0.5) * (t485 * t1124 / t489 + t482 * t1126 / t489));
+    let t1129 = t1123 + t1128;
+    let t1130 = t1129 - t983 - t1116 - t1121 - t1127 - t1112;
+    let t1131 = T::lit(2.0) * (t986 + t493 * t1130);
+    let t1132 = t1109 + t462 * t1130;
+    let t1133 = t502
+        * (T::lit(0.5) * (t1132 / t497 - t1111) + t1117 + t1122 + t1128 - t1116 - t1121
+            - t1127 - T::lit(0.25) * (t496 * t1131 / t500));
+    let t1134 = t621
+        * (T::lit(0.75) * (t501 * t1131 / t618) - T::lit(0.25) * (t462 * t1131 / t500)
+            - T::lit(0.5) * (t496 * t1130 / t500 + t493 * t1132 / t500));
+    let t1135 = t1129 + t1134;
+    let t1136 = t1135 - t983 - t1116 - t1121 - t1127 - t1133 - t1112;
+    let t1137 = T::lit(2.0) * (t986 + t504 * t1136);
+    let t1138 = t1109 + t462 * t1136;
+    let t1139 = t513
+        * (T::lit(0.5) * (t1138 / t508 - t1111) + t1117 + t1122 + t1128 + t1134 - t1116
+            - t1121 - t1127 - t1133 - T::lit(0.25) * (t507 * t1137 / t511));
+    let t1140 = t628
+        * (T::lit(0.75) * (t512 * t1137 / t625) - T::lit(0.25) * (t462 * t1137 / t511)
+            - T::lit(0.5) * (t507 * t1136 / t511 + t504 * t1138 / t511));
+    let t1141 = t1135 + t1140;
+    let t1142 = t1141 - t983 - t1116 - t1121 - t1127 - t1133 - t1139 - t1112;
+    let t1143 = T::lit(2.0) * (t986 + t515 * t1142);
+    let t1144 = t1109 + t462 * t1142;
+    let t1145 = T::lit(0.5) * (t1144 / t519 - t1111) + t1117 + t1122 + t1128 + t1134
+        + t1140 - t1116 - t1121 - t1127 - t1133 - t1139;
+    let t1146 = t524 * (t1145 - T::lit(0.25) * (t518 * t1143 / t522));
+    let t1147 = t635
+        * (T::lit(0.75) * (t523 * t1143 / t632) - T::lit(0.25) * (t462 * t1143 / t522)
+            - T::lit(0.5) * (t518 * t1142 / t522 + t515 * t1144 / t522));
+    let t1148 = t1141 + t1147;
+    let t1149 = t1148 - t983 - t1116 - t1121 - t1127 - t1133 - t1139 - t1146 - t1112;
+    let t1150 = T::lit(2.0) * (t986 + t526 * t1149);
+    let t1151 = t1109 + t462 * t1149;
+    let t1152 = T::lit(0.5) * (t1151 / t530 - t1111) + t1117 + t1122 + t1128 + t1134
+        + t1140 + t1147 - t1116 - t1121 - t1127 - t1133;
+    let t1153 = t535 * (t1152 - t1139 - t1146 - T::lit(0.25) * (t529 * t1150 / t533));
+    let t1154 = t642
+        * (T::lit(0.75) * (t534 * t1150 / t639) - T::lit(0.25) * (t462 * t1150 / t533)
+            - T::lit(0.5) * (t529 * t1149 / t533 + t526 * t1151 / t533));
+    let t1155 = t1148 + t1154;
+    let t1156 = t1155 - t983 - t1116 - t1121 - t1127 - t1133 - t1139 - t1146 - t1153
+        - t1112;
+    let t1157 = T::lit(2.0) * (t986 + t537 * t1156);
+    let t1158 = t1109 + t462 * t1156;
+    let t1159 = T::lit(0.5) * (t1158 / t541 - t1111) + t1117 + t1122 + t1128 + t1134
+        + t1140 + t1147 + t1154 - t1116 - t1121 - t1127;
+    let t1160 = t1155
+        + t649
+            * (T::lit(0.75) * (t545 * t1157 / t647)
+                - T::lit(0.25) * (t462 * t1157 / t544)
+                - T::lit(0.5) * (t540 * t1156 / t544 + t537 * t1158 / t544)) - t983
+        - t1116 - t1121 - t1127 - t1133 - t1139;
+    let t1161 = t1160 - t1146 - t1153
+        - t546
+            * (t1159 - t1133 - t1139 - t1146 - t1153
+                - T::lit(0.25) * (t540 * t1157 / t544)) - t1112;
+    let t1162 = t199 * t1161;
+    let t1163 = t252 * t6;
+    let t1164 = t254 * t6;
+    let t1165 = t227 * t6;
+    let t1166 = t317 * t6;
+    let t1167 = t333 * t6;
+    let t1168 = t1009 * t6 + t1015 * t6 + t1035 * t6 + t1039 * t6 + t1041 * t215
+        + t1043 * t6 + t1049 * t6 + t1052 * t6 + t1056 * t6 + t1060 * t6 - t1003 * t6
+        - t1019 * t6 - t1030 * t6;
+    let t1169 = t1010 * t6 + t1072 * t6 + t1091 * t209 + t1097 * t209 + t231 * t1161
+        + t1164 * t547 + t255 * t1161 + t401 * t1161 + t403 * t1161 + t1167 * t547
+        + t334 * t1161 - t1005 * t6 - t1080 * t6;
+    let t1170 = t1053 * t6 + t1062 * t6 + t1068 * t6 + t1074 * t6 + t1084 * t6
+        + t1087 * t209 + t232 * t1161 + t655 * t6 * t547 + t656 * t1161 + t658 * t1161
+        + t406 * t1161 - t1042 * t6 - t1054 * t6;
+    let t1171 = T::lit(0.09375)
+        * (t1001 * t215 + t1011 * t6 + t1014 * t6 + t1022 * t215 - t1007 * t215
+            - t1017 * t215 - t1023 * t6 - t1026 * t6)
+        + T::lit(0.1875) * (t1025 * t6 + t1044 * t6 - t1013 * t6)
+        + T::lit(0.125)
+            * (t1170 - t1070 * t6 - t1078 * t6 - t1082 * t6 - t1085 * t6 - t1093 * t209
+                - t1163 * t547 - t253 * t1161 - t654 * t1161 - t286 * t1161)
+        + T::lit(0.08333333333333333) * (t1066 * t6);
+    let t1172 = t1171 + T::lit(0.041666666666666664) * (t1076 * t6)
+        + T::lit(0.5)
+            * (t1101 * t209 + t1105 * t209 + t402 * t1161 - t1099 * t209 - t1103 * t209
+                - t405 * t1161) + T::lit(0.375) * (t404 * t1161)
+        + T::lit(0.75) * (t419 * t1161 - t416 * t1161)
+        - T::lit(0.03125) * (t1168 - t1033 * t6 - t1046 * t215 - t1048 * t6)
+        - T::lit(0.25)
+            * (t1169 - t1089 * t209 - t1095 * t209 - t1165 * t547 - t228 * t1161
+                - t653 * t1161 - t1166 * t547 - t318 * t1161)
+        - T::lit(0.0625)
+            * (t1018 * t6 + t1029 * t6 + t1032 * t6 + t1047 * t6 + t1063 * t6
+                + t1064 * t6 - t1020 * t6 - t1028 * t6 - t1037 * t6 - t1051 * t6
+                - t1058 * t6);
+    let t1173 = t668 * t1172;
+    let t1174 = t1108
+        - T::lit(0.25) * (t1107 + t377 * t1161 - t987 - t992 - t993 - t998 - t1162);
+    let t1175 = t670 * t1174;
+    let t1176 = t1175 - T::lit(0.5) * (t982 * t981 + t982 * t191 / t981) - t1173;
+    let t1177 = T::lit(2.0) * t74;
+    let t1178 = t76 * t1177;
+    let t1179 = t76 * theta_tr;
+    let t1180 = t1179 * t1177;
+    let t1181 = T::lit(1.0) / t82;
+    let t1182 = t76 * t80 * t81 * theta_tr * t79 * t1181 * t83;
+    let t1183 = t1182 * t1177;
+    let t1184 = T::lit(0.03125) * t1183;
+    let t1185 = T::lit(0.5) * t1180 - t1184;
+    let t1186 = t1182 * t84;
+    let t1187 = t1178 - T::lit(0.125) * (t1186 * t1177);
+    let t1188 = T::lit(0.0625) * t1183;
+    let t1189 = t76 * (sigma_t * t80) * (a_t * t81) * theta_tr * t79 * t1181 * t83 * t85;
+    let t1190 = t87 * (t91 * t91);
+    let t1191 = t95
+        * (T::lit(0.25) * (t88 * t1185 / t87) - t1188
+            - T::lit(0.125) * (t89 * t1187 / t92));
+    let t1192 = t90 * (t95 * t95);
+    let t1193 = t1192
+        * (T::lit(0.015625) * (t1189 * t1177 / t92)
+            + T::lit(0.375) * (t94 * t1187 / t1190)
+            - T::lit(0.0625) * (t88 * t1187 / t92) - T::lit(0.25) * (t93 * t1185 / t92));
+    let t1194 = t1193 - t1188 - t1191;
+    let t1195 = t1180 + t1193;
+    let t1196 = T::lit(0.5) * (t1195 - t1191) - t1184;
+    let t1197 = t1178 + T::lit(2.0) * (t97 * t1194);
+    let t1198 = t101 * (t104 * t104);
+    let t1199 = t108
+        * (t1193 + T::lit(0.25) * (t88 * t1196 / t101) - t1188 - t1191
+            - T::lit(0.125) * (t102 * t1197 / t105));
+    let t1200 = t103 * (t108 * t108);
+    let t1201 = t1200
+        * (T::lit(0.375) * (t107 * t1197 / t1198) - T::lit(0.0625) * (t88 * t1197 / t105)
+            - T::lit(0.25) * (t102 * t1194 / t105 + t106 * t1196 / t105));
+    let t1202 = t1193 + t1201;
+    let t1203 = t1202 - t1188 - t1191 - t1199;
+    let t1204 = t1195 + t1201;
+    let t1205 = T::lit(0.5) * (t1204 - t1191 - t1199) - t1184;
+    let t1206 = t1178 + T::lit(2.0) * (t110 * t1203);
+    let t1207 = t114 * (t117 * t117);
+    let t1208 = t121
+        * (t1202 + T::lit(0.25) * (t88 * t1205 / t114) - t1188 - t1191 - t1199
+            - T::lit(0.125) * (t115 * t1206 / t118));
+    let t1209 = t116 * (t121 * t121);
+    let t1210 = t1209
+        * (T::lit(0.375) * (t120 * t1206 / t1207) - T::lit(0.0625) * (t88 * t1206 / t118)
+            - T::lit(0.25) * (t115 * t1203 / t118 + t119 * t1205 / t118));
+    let t1211 = t1202 + t1210;
+    let t1212 = t1211 - t1188 - t1191 - t1199 - t1208;
+    let t1213 = t1204 + t1210;
+    let t1214 = T::lit(0.5) * (t1213 - t1191 - t1199 - t1208) - t1184;
+    let t1215 = t1178 + T::lit(2.0) * (t123 * t1212);
+    let t1216 = t127 * (t130 * t130);
+    let t1217 = t134
+        * (t1211 + T::lit(0.25) * (t88 * t1214 / t127) - t1188 - t1191 - t1199 - t1208
+            - T::lit(0.125) * (t128 * t1215 / t131));
+    let t1218 = t129 * (t134 * t134);
+    let t1219 = t1218
+        * (T::lit(0.375) * (t133 * t1215 / t1216) - T::lit(0.0625) * (t88 * t1215 / t131)
+            - T::lit(0.25) * (t128 * t1212 / t131 + t132 * t1214 / t131));
+    let t1220 = t1211 + t1219;
+    let t1221 = t1220 - t1188 - t1191 - t1199 - t1208 - t1217;
+    let t1222 = t1213 + t1219;
+    let t1223 = T::lit(0.5) * (t1222 - t1191 - t1199 - t1208 - t1217) - t1184;
+    let t1224 = t1178 + T::lit(2.0) * (t136 * t1221);
+    let t1225 = t140 * (t143 * t143);
+    let t1226 = t147
+        * (t1220 + T::lit(0.25) * (t88 * t1223 / t140) - t1188 - t1191 - t1199 - t1208
+            - t1217 - T::lit(0.125) * (t141 * t1224 / t144));
+    let t1227 = t142 * (t147 * t147);
+    let t1228 = t1227
+        * (T::lit(0.375) * (t146 * t1224 / t1225) - T::lit(0.0625) * (t88 * t1224 / t144)
+            - T::lit(0.25) * (t141 * t1221 / t144 + t145 * t1223 / t144));
+    let t1229 = t1220 + t1228;
+    let t1230 = t1229 - t1188 - t1191 - t1199 - t1208 - t1217 - t1226;
+    let t1231 = t1222 + t1228;
+    let t1232 = T::lit(0.5) * (t1231 - t1191 - t1199 - t1208 - t1217 - t1226) - t1184;
+    let t1233 = t1178 + T::lit(2.0) * (t149 * t1230);
+    let t1234 = t153 * (t156 * t156);
+    let t1235 = t160
+        * (t1229 + T::lit(0.25) * (t88 * t1232 / t153) - t1188 - t1191 - t1199 - t1208
+            - t1217 - t1226 - T::lit(0.125) * (t154 * t1233 / t157));
+    let t1236 = t155 * (t160 * t160);
+    let t1237 = t1236
+        * (T::lit(0.375) * (t159 * t1233 / t1234) - T::lit(0.0625) * (t88 * t1233 / t157)
+            - T::lit(0.25) * (t154 * t1230 / t157 + t158 * t1232 / t157));
+    let t1238 = t1229 + t1237;
+    let t1239 = t1238 - t1188 - t1191 - t1199 - t1208 - t1217 - t1226 - t1235;
+    let t1240 = t1231 + t1237;
+    let t1241 = T::lit(0.5) * (t1240 - t1191 - t1199 - t1208 - t1217 - t1226 - t1235)
+        - t1184;
+    let t1242 = t1178 + T::lit(2.0) * (t162 * t1239);
+    let t1243 = t166 * (t169 * t169);
+    let t1244 = t173
+        * (t1238 + T::lit(0.25) * (t88 * t1241 / t166) - t1188 - t1191 - t1199 - t1208
+            - t1217 - t1226 - t1235 - T::lit(0.125) * (t167 * t1242 / t170));
+    let t1245 = t168 * (t173 * t173);
+    let t1246 = t1245
+        * (T::lit(0.375) * (t172 * t1242 / t1243) - T::lit(0.0625) * (t88 * t1242 / t170)
+            - T::lit(0.25) * (t167 * t1239 / t170 + t171 * t1241 / t170));
+    let t1247 = t1238 + t1246;
+    let t1248 = t1247 - t1188 - t1191 - t1199 - t1208 - t1217 - t1226 - t1235 - t1244;
+    let t1249 = t1240 + t1246;
+    let t1250 = T::lit(0.5)
+        * (t1249 - t1191 - t1199 - t1208 - t1217 - t1226 - t1235 - t1244) - t1184;
+    let t1251 = t1178 + T::lit(2.0) * (t175 * t1248);
+    let t1252 = t1247 + T::lit(0.25) * (t88 * t1250 / t178) - t1188 - t1191 - t1199
+        - t1208 - t1217 - t1226 - t1235 - t1244 - T::lit(0.125) * (t179 * t1251 / t181);
+    let t1253 = t178 * (t180 * t180);
+    let t1254 = T::lit(1.0)
+        / (T::lit(0.125) * (t88 / t178) - T::lit(0.25) * (t183 / t181) + T::lit(1.0));
+    let t1255 = (T::lit(0.25) * (t179 / t178) - t83 - t96 - t109 - t122 - t135 - t148
+        - t161 - t174) * (t1254 * t1254);
+    let t1256 = t1249
+        + t1255
+            * (T::lit(0.375) * (t183 * t1251 / t1253)
+                - T::lit(0.0625) * (t88 * t1251 / t181)
+                - T::lit(0.25) * (t179 * t1248 / t181 + t182 * t1250 / t181)) - t1191
+        - t1199 - t1208 - t1217 - t1226 - t1235;
+    let t1257 = T::lit(0.5) * (t1256 - t1244 - t1254 * t1252) - t1184;
+    let t1258 = T::lit(2.0) * t195;
+    let t1259 = rho * S_y;
+    let t1260 = (t195 * t195 + T::lit(0.01)).sqrt();
+    let t1261 = rho * S_vf * a_vf;
+    let t1262 = R_t * R_t;
+    let t1263 = rho * (t1262 * t1262) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t1264 = t1263 * T::PI();
+    let t1265 = m * r;
+    let t1266 = t1000 * q_2;
+    let t1267 = t1002 * t6;
+    let t1268 = t1006 * q_2;
+    let t1269 = t1008 * t6;
+    let t1270 = t1002 * b1_dot;
+    let t1271 = t1031 * b1_dot;
+    let t1272 = t1008 * b1_dot;
+    let t1273 = t1034 * t6;
+    let t1274 = t250 * b1;
+    let t1275 = t722 * b1;
+    let t1276 = t267 * b1;
+    let t1277 = t1038 * t6;
+    let t1278 = t425 * b1;
+    let t1279 = t774 * b1;
+    let t1280 = t1034 * b1_dot;
+    let t1281 = t1036 * b1_dot;
+    let t1282 = t1038 * b1_dot;
+    let t1283 = t316 * t1027;
+    let t1284 = t332 * t1027;
+    let t1285 = t431 * t1027;
+    let t1286 = t1000 * a1_dot;
+    let t1287 = t1012 * a1_dot;
+    let t1288 = t1006 * a1_dot;
+    let t1289 = t1016 * a1_dot;
+    let t1290 = t1024 * a1_dot;
+    let t1291 = t1021 * a1_dot;
+    let t1292 = t357 * a1;
+    let t1293 = t359 * a1;
+    let t1294 = t1055 * t6;
+    let t1295 = t355 * a1;
+    let t1296 = t438 * a1;
+    let t1297 = t440 * a1;
+    let t1298 = t1059 * t6;
+    let t1299 = t1055 * b1_dot;
+    let t1300 = t1057 * b1_dot;
+    let t1301 = t1059 * b1_dot;
+    let t1302 = t737 * b1;
+    let t1303 = t327 * b1;
+    let t1304 = t1040 * a1_dot;
+    let t1305 = t1050 * a1_dot;
+    let t1306 = t1045 * a1_dot;
+    let t1307 = t316 * t1061;
+    let t1308 = t332 * t1061;
+    let t1309 = t431 * t1061;
+    let t1310 = t252 * a0;
+    let t1311 = t254 * a0;
+    let t1312 = t580 * a0;
+    let t1313 = t581 * a0;
+    let t1314 = t247 * a0;
+    let t1315 = t1314 * a0_dot;
+    let t1316 = t322 * a0;
+    let t1317 = t1316 * a0_dot;
+    let t1318 = t339 * a0;
+    let t1319 = t1318 * a0_dot;
+    let t1320 = t316 * t1083;
+    let t1321 = t431 * t1083;
+    let t1322 = t244 * a1;
+    let t1323 = t245 * a1;
+    let t1324 = t265 * a1;
+    let t1325 = t421 * a1;
+    let t1326 = t242 * a0;
+    let t1327 = t264 * a0;
+    let t1328 = t715 * b1;
+    let t1329 = t787 * b1;
+    let t1330 = t289 * a1;
+    let t1331 = t298 * a1;
+    let t1332 = t311 * t6;
+    let t1333 = t325 * t6;
+    let t1334 = t1268 * t6 + t1269 * t215 + t1275 * t6 + t1289 * t6 + t1291 * t6
+        + t1294 * t215 + t1299 * t6 + t1301 * t6 - t1266 * t6 - t1267 * t215 - t1270 * t6
+        - t1272 * t6 - t1279 * t6;
+    let t1335 = t1087 * t218 + t1283 * t6 + t1313 * t6 + t1323 * t6 * t209
+        + t1326 * t6 * t209 + t230 * t1161 + t379 * t1161 + t381 * t1161 + t384 * t1161
+        + t399 * t1161 - t1274 * t6 - t1093 * t218 - t1310 * t6;
+    let t1336 = t1302 * t6 + t1307 * t6 + t1322 * t6 * t209 + t678 * t1161 + t378 * t1161
+        + t287 * t1161 + t383 * t1161 - t1293 * t6 - t1303 * t6 - t1325 * t6 * t209
+        - t233 * t1161 - t679 * t1161 - t680 * t1161;
+    let t1337 = T::lit(0.03125) * (t1334 - t1286 * t6 - t1288 * t6 - t1298 * t215)
+        + T::lit(0.0625)
+            * (t1271 * t6 + t1276 * t6 + t1287 * t6 + t1308 * t6 - t1284 * t6
+                - t1290 * t6 - t1295 * t6 - t1300 * t6)
+        + T::lit(0.15625) * (t1273 * t215 + t1280 * t6 + t1282 * t6 - t1277 * t215)
+        + T::lit(0.25)
+            * (t1335 - t1324 * t6 * t209 - t1327 * t6 * t209 - t677 * t1161
+                - t387 * t1161 - t395 * t1161)
+        + T::lit(0.1875) * (t1278 * t6 + t1297 * t6 - t1285 * t6 - t1309 * t6);
+    let t1338 = t1337
+        + T::lit(0.21875) * (t1292 * t6 + t1304 * t6 + t1306 * t6 - t1296 * t6)
+        + T::lit(0.125) * t1336
+        + T::lit(0.375)
+            * (t1312 * t6 + t1315 * t6 + t1319 * t6 + t1320 * t6 + t375 * t1161
+                - t1311 * t6 - t1321 * t6) + t1101 * t218 + t1105 * t218
+        - T::lit(0.5)
+            * (t1091 * t218 + t1097 * t218 + t1329 * t6 * t209 + t1330 * t6 * t209
+                + t376 * t1161 + t380 * t1161 - t1089 * t218 - t1095 * t218
+                - t1328 * t6 * t209 - t1331 * t6 * t209) - T::lit(0.3125) * (t1281 * t6);
+    let t1339 = t1338 - T::lit(0.4375) * (t1305 * t6) - t1099 * t218 - t1103 * t218
+        - T::lit(0.75)
+            * (t1317 * t6 + t1332 * t547 + t312 * t1161 - t1333 * t547 - t326 * t1161);
+    let t1340 = rho * S_z;
+    let t1341 = (t191 + T::lit(0.01)).sqrt();
+    let t1342 = rho * S_ht * a_ht;
+    let t1343 = m * q_2;
+    let t1344 = t670 * t1172;
+    let t1345 = t668 * t1174;
+    let t1346 = T::lit(0.5)
+        * (t1340 * u_2 * w / t981 + t1342 * u_2 * t194 / t1341
+            + t1342 * alpha_ht * t1341);
+    let t1347 = t1261 * z_vf;
+    let t1348 = t1263 * z_t * T::PI();
+    let t1349 = t1348 * t1257;
+    let t1350 = t269 * t6;
+    let t1351 = t270 * t6;
+    let t1352 = t1351 * t218;
+    let t1353 = t274 * t6;
+    let t1354 = t1353 * t218;
+    let t1355 = t278 * t6;
+    let t1356 = t282 * t6;
+    let t1357 = t300 * t6;
+    let t1358 = t1357 * t218;
+    let t1359 = t304 * t6;
+    let t1360 = t1359 * t218;
+    let t1361 = t323 * t6;
+    let t1362 = t329 * t6;
+    let t1363 = t1362 * t218;
+    let t1364 = t338 * t6;
+    let t1365 = t1364 * t218;
+    let t1366 = t342 * t6;
+    let t1367 = t345 * t6;
+    let t1368 = t264 * t6;
+    let t1369 = t1368 * t209;
+    let t1370 = t275 * t6;
+    let t1371 = t1370 * t209;
+    let t1372 = t321 * t6;
+    let t1373 = t1372 * t209;
+    let t1374 = t337 * t6;
+    let t1375 = t1374 * t209;
+    let t1376 = t331 * t6;
+    let t1377 = t1376 * t209;
+    let t1378 = t305 * t6;
+    let t1379 = t1378 * t209;
+    let t1380 = t1065 * t6;
+    let t1381 = t1067 * t6;
+    let t1382 = t239 * chord * t13;
+    let t1383 = t1382 * delta;
+    let t1384 = t1382 * t272 * delta;
+    let t1385 = t341 * theta0;
+    let t1386 = t1385 * t6;
+    let t1387 = t247 * t279 * theta_t;
+    let t1388 = t1387 * t6;
+    let t1389 = t1065 * b1_dot;
+    let t1390 = t1067 * b1_dot;
+    let t1391 = t1069 * b1_dot;
+    let t1392 = t1071 * b1_dot;
+    let t1393 = t1385 * b1_dot;
+    let t1394 = t1387 * b1_dot;
+    let t1395 = t242 * b1;
+    let t1396 = t275 * b1;
+    let t1397 = t240 * t1027;
+    let t1398 = t273 * t1027;
+    let t1399 = t241 * a1;
+    let t1400 = t269 * a1;
+    let t1401 = t227 * a1;
+    let t1402 = t274 * a1;
+    let t1403 = t278 * a1;
+    let t1404 = t282 * a1;
+    let t1405 = t293 * b1;
+    let t1406 = t305 * b1;
+    let t1407 = t240 * t1061;
+    let t1408 = t273 * t1061;
+    let t1409 = t1000 * a0_dot;
+    let t1410 = t1012 * a0_dot;
+    let t1411 = t341 * B1s;
+    let t1412 = t1411 * a0_dot;
+    let t1413 = t1016 * a0_dot;
+    let t1414 = t1024 * a0_dot;
+    let t1415 = t697 * b1;
+    let t1416 = t1415 * a0_dot;
+    let t1417 = t1040 * a0_dot;
+    let t1418 = t1050 * a0_dot;
+    let t1419 = t341 * a1;
+    let t1420 = t1419 * a0_dot;
+    let t1421 = t357 * a0;
+    let t1422 = t359 * a0;
+    let t1423 = t1077 * t6;
+    let t1424 = t695 * a0;
+    let t1425 = t696 * a0;
+    let t1426 = t697 * a0;
+    let t1427 = t1426 * t6;
+    let t1428 = t1077 * b1_dot;
+    let t1429 = t1079 * b1_dot;
+    let t1430 = t1426 * b1_dot;
+    let t1431 = t311 * b1;
+    let t1432 = t325 * b1;
+    let t1433 = t343 * b1;
+    let t1434 = t1314 * a1_dot;
+    let t1435 = t1316 * a1_dot;
+    let t1436 = t341 * a0;
+    let t1437 = t1436 * a1_dot;
+    let t1438 = t317 * a1;
+    let t1439 = t333 * a1;
+    let t1440 = t345 * a1;
+    let t1441 = t240 * t1083;
+    let t1442 = t273 * t1083;
+    let t1443 = t241 * b1;
+    let t1444 = t274 * b1;
+    let t1445 = t288 * t1027;
+    let t1446 = t303 * t1027;
+    let t1447 = t242 * a1;
+    let t1448 = t275 * a1;
+    let t1449 = t308 * b1;
+    let t1450 = t338 * b1;
+    let t1451 = t288 * t1061;
+    let t1452 = t303 * t1061;
+    let t1453 = t226 * t6 * t547;
+    let t1454 = t552 * t1161;
+    let t1455 = t352 * t6 * t547;
+    let t1456 = t553 * t1161;
+    let t1457 = t1380 * t215 + t1389 * t6 + t1396 * t6 * t218 + t1397 * t6 * t218
+        + t1402 * t6 * t218 + t1443 * t6 * t209 + t1446 * t6 * t209 + t1448 * t6 * t209
+        + t1451 * t6 * t209 - t1388 * t215 - t1395 * t6 * t218 - t1398 * t6 * t218
+        - t1399 * t6 * t218;
+    let t1458 = t1386 * t215 + t1391 * t6 + t1404 * t6 + t1413 * t6 + t1420 * t6
+        + t1423 * t215 + t1425 * t6 + t1428 * t6 + t1433 * t6 + t1437 * t6 + t1438 * t6
+        - t1381 * t215 - t1390 * t6;
+    let t1459 = t1384 * t6 * t218 + t1418 * t6 + t1432 * t6 + t1435 * t6
+        + t1441 * t6 * t218 + t737 * t6 * t547 + t743 * t1161 + t368 * t1161
+        - t1383 * t6 * t218 - t1442 * t6 * t218 - t996 * t547 - t354 * t1161;
+    let t1460 = t1392 * t6 + t1403 * t6 + t1406 * t6 * t218 + t1410 * t6 + t1439 * t6
+        + t1449 * t6 * t209 + t985 * t547 + t251 * t1161 + t430 * t1161 + t999 * t547
+        + t433 * t1161 + t360 * t1161 + t443 * t1161;
+    let t1461 = t1460 - t1401 * t6 - t1405 * t6 * t218 - t1414 * t6 - t1429 * t6
+        - t1450 * t6 * t209 - t234 * t1161 - t998 * t547 - t426 * t1161 - t992 * t547
+        - t320 * t1161 - t441 * t1161 - t362 * t1161;
+    let t1462 = T::lit(0.08333333333333333)
+        * (t1458 - t1400 * t6 - t1409 * t6 - t1422 * t6 - t1427 * t215)
+        + T::lit(0.125) * t1461
+        + T::lit(0.041666666666666664)
+            * (t1416 * t6 + t1430 * t6 - t1393 * t6 - t1412 * t6)
+        + T::lit(0.1875) * (t1408 * t6 * t218 - t1407 * t6 * t218)
+        + T::lit(0.16666666666666666)
+            * (t1417 * t6 + t1421 * t6 + t1431 * t6 + t1434 * t6 + t429 * t1161
+                + t435 * t1161 + t285 * t1161 - t1424 * t6 - t235 * t1161 - t437 * t1161)
+        + T::lit(0.3333333333333333) * (t283 * t1161);
+    let t1463 = t1462
+        - T::lit(0.0625)
+            * (t1457 - t1444 * t6 * t209 - t1445 * t6 * t209 - t1447 * t6 * t209
+                - t1452 * t6 * t209) - T::lit(0.25) * (t1459 - t745 * t1161)
+        - T::lit(0.020833333333333332) * (t1394 * t6)
+        - T::lit(0.20833333333333334) * (t1440 * t6)
+        - T::lit(0.5) * (t548 * t1161 + t294 * t1161 - t558 * t1161);
+    let t1464 = t751 * t1339;
+    let t1465 = t754 * t1463;
+    let t1466 = t1165 + t340 * t6;
+    let t1467 = T::lit(0.16666666666666666) * (t1356 - t1350)
+        + T::lit(0.375) * (t1352 + t1360 - t1354 - t1358)
+        + T::lit(0.125)
+            * (t1361 + t1365 + t1366 + t1369 + t1373 + t1379 - t1363 - t1371 - t1375
+                - t1377)
+        - T::lit(0.25) * (t1466 + t1367 + t1453 + t1454 - t1355 - t1167 - t1455 - t1456);
+    let t1468 = -t1344 - t1345;
+    let t1469 = T::lit(0.25) * (t1347 * t196 * t1258 / t1260) + y_h * t1468
+        + t757 * t1467;
+    let t1470 = t1469 - T::lit(0.5) * t1349 - t1464 - t1465;
+    let t1471 = t1342 * x_ht;
+    let t1472 = t1368 * t218;
+    let t1473 = t1370 * t218;
+    let t1474 = t1376 * t218;
+    let t1475 = t1378 * t218;
+    let t1476 = t1372 * t218;
+    let t1477 = t1374 * t218;
+    let t1478 = t343 * t6;
+    let t1479 = t1351 * t209;
+    let t1480 = t1353 * t209;
+    let t1481 = t1362 * t209;
+    let t1482 = t1364 * t209;
+    let t1483 = t1357 * t209;
+    let t1484 = t1359 * t209;
+    let t1485 = t556 * t1161;
+    let t1486 = t557 * t1161;
+    let t1487 = t1472 + t1475 + t1333 + t1477 + t1479 + t1482 + t1484 - t1473 - t1474
+        - t1476 - t1478 - t1480 - t1481 - t1483;
+    let t1488 = t753 * (T::lit(0.125) * t1487 + T::lit(0.25) * (t1486 - t1485));
+    let t1489 = t1175 - t1173;
+    let t1490 = z_h * t1489;
+    let t1491 = x_h * t1468;
+    let t1492 = t1471 * u_2 * t194 / t1341 + t1471 * alpha_ht * t1341;
+    let t1493 = T::lit(0.5) * t1492 + t1488 + t1490 - t1491;
+    let t1494 = t1261 * x_vf;
+    let t1495 = t1263 * x_t * T::PI();
+    let t1496 = t322 * t6;
+    let t1497 = t263 * theta_t;
+    let t1498 = t273 * theta0;
+    let t1499 = t341 * t6;
+    let t1500 = t240 * t276 * theta_t;
+    let t1501 = t303 * a0;
+    let t1502 = t200 * M_beta;
+    let t1503 = t1502 * q_2;
+    let t1504 = T::lit(0.25)
+        * (t990 + t994 + t996 + t1497 * t6 * t218 + t1501 * t6 * t218 + t335 * t6
+            + t261 * t1161 - t988 - t995 - t267 * t6 - t1498 * t6 * t218)
+        + T::lit(0.5) * (t989 - t991) + t1503 * t6;
+    let t1505 = t771
+        * (t1504
+            - T::lit(0.08333333333333333)
+                * (t1106 + t1500 * t6 * t218 + t732 * t6 + t428 * t1161 - t725 * t6
+                    - t729 * t6)
+            - T::lit(0.16666666666666666) * (t987 + t992 + t1162 - t985)
+            - T::lit(0.125) * (t993 + t740 * t6 - t1496 * t215)
+            - T::lit(0.041666666666666664) * (t1499 * t215));
+    let t1506 = t242 * t6;
+    let t1507 = t293 * t6;
+    let t1508 = t306 * t6;
+    let t1509 = t241 * t6;
+    let t1510 = t308 * t6;
+    let t1511 = t291 * t6;
+    let t1512 = T::lit(0.25)
+        * (t1472 + t1333 + t1479 + t1486 + t554 * t1161 - t1474 - t1476 - t1481 - t1483)
+        + T::lit(0.125)
+            * (t1475 + t1477 + t1482 + t1484 + t1507 * t218 + t1508 * t218 + t1510 * t209
+                + t1511 * t209 - t1473 - t1480 - t1506 * t218 - t1509 * t209);
+    let t1513 = T::lit(0.75) * (t1352 - t1358)
+        + T::lit(0.375) * (t1360 + t1511 * t218 - t1354 - t1509 * t218)
+        + T::lit(0.16666666666666666) * (t1355 + t1366 - t1367 - t309 * t6)
+        + T::lit(0.08333333333333333) * t1356
+        + T::lit(0.25)
+            * (t1369 + t1373 + t1455 + t1456 + t1163 + t225 * t6 * t547 + t549 * t1161
+                - t1363 - t1377)
+        + T::lit(0.125)
+            * (t1365 + t1379 + t1510 * t218 + t1507 * t209 - t1371 - t1375 - t1506 * t209
+                - t1508 * t209) - T::lit(0.5) * (t1466 + t1453 + t1454 - t1361 - t1167)
+        - T::lit(0.3333333333333333) * (t1350 + t1166 - t1164);
+    let t1514 = t982 * u_2;
+    let t1515 = t238 * t209;
+    let t1516 = t1322 * t209;
+    let t1517 = t1323 * t209;
+    let t1518 = t1324 * t209;
+    let t1519 = t1325 * t209;
+    let t1520 = t1326 * t209;
+    let t1521 = t1327 * t209;
+    let t1522 = t1328 * t209;
+    let t1523 = t1329 * t209;
+    let t1524 = t1330 * t209;
+    let t1525 = t1331 * t209;
+    let t1526 = t1002 * t215;
+    let t1527 = t1008 * t215;
+    let t1528 = t1034 * t215;
+    let t1529 = t1086 * t218;
+    let t1530 = t1088 * t218;
+    let t1531 = t1090 * t218;
+    let t1532 = t1038 * t215;
+    let t1533 = t1092 * t218;
+    let t1534 = t1055 * t215;
+    let t1535 = t1059 * t215;
+    let t1536 = t1094 * t218;
+    let t1537 = t1096 * t218;
+    let t1538 = t1098 * t218;
+    let t1539 = t1100 * t218;
+    let t1540 = t1102 * t218;
+    let t1541 = t1104 * t218;
+    let t1542 = t359 + t363 + t371 + t858 + t442;
+    let t1543 = t357 + t369;
+    let t1544 = T::lit(0.5) * (t850 + t865 - t853 - t863)
+        + T::lit(0.125) * (t1543 + t373 - t438);
+    let t1545 = t1544 - T::lit(0.25) * (t1542 - t848 - t361 - t367 - t440);
+    let t1546 = t452 * t1545;
+    let t1547 = t588 * t1545;
+    let t1548 = T::lit(2.0) * t1515 - t592 * t1545;
+    let t1549 = t1546 - T::lit(0.5) * (t590 * t1545);
+    let t1550 = t469
+        * (T::lit(0.5) * (t1549 / t464 - t1547) - T::lit(0.25) * (t463 * t1548 / t467));
+    let t1551 = t599
+        * (T::lit(0.25) * (t595 * t1545 / t467 - t462 * t1548 / t467)
+            + T::lit(0.75) * (t468 * t1548 / t596)
+            - T::lit(0.5) * (t459 * t1549 / t467));
+    let t1552 = T::lit(0.5) * t1547;
+    let t1553 = t1551 - t1552 - t1550;
+    let t1554 = T::lit(2.0) * (t1515 + t471 * t1553);
+    let t1555 = t1546 + t462 * t1553;
+    let t1556 = t480
+        * (T::lit(0.5) * (t1555 / t475 - t1547) + t1551 - t1550
+            - T::lit(0.25) * (t474 * t1554 / t478));
+    let t1557 = t607
+        * (T::lit(0.75) * (t479 * t1554 / t604) - T::lit(0.25) * (t462 * t1554 / t478)
+            - T::lit(0.5) * (t474 * t1553 / t478 + t471 * t1555 / t478));
+    let t1558 = t1551 + t1557;
+    let t1559 = t1558 - t1552 - t1550 - t1556;
+    let t1560 = T::lit(2.0) * (t1515 + t482 * t1559);
+    let t1561 = t1546 + t462 * t1559;
+    let t1562 = t491
+        * (T::lit(0.5) * (t1561 / t486 - t1547) + t1551 + t1557 - t1550 - t1556
+            - T::lit(0.25) * (t485 * t1560 / t489));
+    let t1563 = t614
+        * (T::lit(0.75) * (t490 * t1560 / t611) - T::lit(0.25) * (t462 * t1560 / t489)
+            - T::lit(0.5) * (t485 * t1559 / t489 + t482 * t1561 / t489));
+    let t1564 = t1558 + t1563;
+    let t1565 = t1564 - t1552 - t1550 - t1556 - t1562;
+    let t1566 = T::lit(2.0) * (t1515 + t493 * t1565);
+    let t1567 = t1546 + t462 * t1565;
+    let t1568 = t502
+        * (T::lit(0.5) * (t1567 / t497 - t1547) + t1551 + t1557 + t1563 - t1550 - t1556
+            - t1562 - T::lit(0.25) * (t496 * t1566 / t500));
+    let t1569 = t621
+        * (T::lit(0.75) * (t501 * t1566 / t618) - T::lit(0.25) * (t462 * t1566 / t500)
+            - T::lit(0.5) * (t496 * t1565 / t500 + t493 * t1567 / t500));
+    let t1570 = t1564 + t1569;
+    let t1571 = t1570 - t1552 - t1550 - t1556 - t1562 - t1568;
+    let t1572 = T::lit(2.0) * (t1515 + t504 * t1571);
+    let t1573 = t1546 + t462 * t1571;
+    let t1574 = t513
+        * (T::lit(0.5) * (t1573 / t508 - t1547) + t1551 + t1557 + t1563 + t1569 - t1550
+            - t1556 - t1562 - t1568 - T::lit(0.25) * (t507 * t1572 / t511));
+    let t1575 = t628
+        * (T::lit(0.75) * (t512 * t1572 / t625) - T::lit(0.25) * (t462 * t1572 / t511)
+            - T::lit(0.5) * (t507 * t1571 / t511 + t504 * t1573 / t511));
+    let t1576 = t1570 + t1575;
+    let t1577 = t1576 - t1552 - t1550 - t1556 - t1562 - t1568 - t1574;
+    let t1578 = T::lit(2.0) * (t1515 + t515 * t1577);
+    let t1579 = t1546 + t462 * t1577;
+    let t1580 = T::lit(0.5) * (t1579 / t519 - t1547) + t1551 + t1557 + t1563 + t1569
+        + t1575 - t1550 - t1556 - t1562 - t1568 - t1574;
+    let t1581 = t524 * (t1580 - T::lit(0.25) * (t518 * t1578 / t522));
+    let t1582 = t635
+        * (T::lit(0.75) * (t523 * t1578 / t632) - T::lit(0.25) * (t462 * t1578 / t522)
+            - T::lit(0.5) * (t518 * t1577 / t522 + t515 * t1579 / t522));
+    let t1583 = t1576 + t1582;
+    let t1584 = t1583 - t1552 - t1550 - t1556 - t1562 - t1568 - t1574 - t1581;
+    let t1585 = T::lit(2.0) * (t1515 + t526 * t1584);
+    let t1586 = t1546 + t462 * t1584;
+    let t1587 = T::lit(0.5) * (t1586 / t530 - t1547) + t1551 + t1557 + t1563 + t1569
+        + t1575 + t1582 - t1550 - t1556 - t1562 - t1568;
+    let t1588 = t535 * (t1587 - t1574 - t1581 - T::lit(0.25) * (t529 * t1585 / t533));
+    let t1589 = t642
+        * (T::lit(0.75) * (t534 * t1585 / t639) - T::lit(0.25) * (t462 * t1585 / t533)
+            - T::lit(0.5) * (t529 * t1584 / t533 + t526 * t1586 / t533));
+    let t1590 = t1583 + t1589;
+    let t1591 = t1590 - t1552 - t1550 - t1556 - t1562 - t1568 - t1574 - t1581 - t1588;
+    let t1592 = T::lit(2.0) * (t1515 + t537 * t1591);
+    let t1593 = t1546 + t462 * t1591;
+    let t1594 = T::lit(0.5) * (t1593 / t541 - t1547) + t1551 + t1557 + t1563 + t1569
+        + t1575 + t1582 + t1589 - t1550 - t1556 - t1562;
+    let t1595 = t1590
+        + t649
+            * (T::lit(0.75) * (t545 * t1592 / t647)
+                - T::lit(0.25) * (t462 * t1592 / t544)
+                - T::lit(0.5) * (t540 * t1591 / t544 + t537 * t1593 / t544)) - t1552
+        - t1550 - t1556 - t1562 - t1568 - t1574;
+    let t1596 = t1595 - t1581 - t1588
+        - t546
+            * (t1594 - t1568 - t1574 - t1581 - t1588
+                - T::lit(0.25) * (t540 * t1592 / t544));
+    let t1597 = t199 * t1596;
+    let t1598 = t311 * t547;
+    let t1599 = t325 * t547;
+    let t1600 = t1519 + t1531 + t1293 + t1310 + t1537 + t231 * t1596 + t255 * t1596
+        + t401 * t1596 + t403 * t1596 + t334 * t1596 - t1516 - t1530 - t1307 - t1536;
+    let t1601 = t1266 + t1526 + t1270 + t1272 + t1279 + t1286 + t1288 + t1535 - t1268
+        - t1527 - t1275 - t1289 - t1291 - t1534;
+    let t1602 = T::lit(0.125)
+        * (t1529 + t1283 + t1303 + t232 * t1596 + t656 * t1596 + t658 * t1596
+            + t406 * t1596 - t1274 - t1533 - t1302 - t253 * t1596 - t654 * t1596
+            - t286 * t1596);
+    let t1603 = T::lit(0.5)
+        * (t1517 + t1520 + t1539 + t1541 + t402 * t1596 - t1518 - t1521 - t1538 - t1540
+            - t405 * t1596) + t1522 + t1525 + T::lit(0.03125) * (t1601 - t1299 - t1301);
+    let t1604 = t1603
+        + T::lit(0.0625)
+            * (t1284 + t1290 + t1295 + t1300 - t1271 - t1276 - t1287 - t1308)
+        + T::lit(0.21875) * (t1528 + t1280 + t1282 - t1532) + t1602
+        + T::lit(0.1875) * (t1278 + t1297 - t1285 - t1309)
+        + T::lit(0.15625) * (t1292 + t1304 + t1306 - t1296);
+    let t1605 = t1604
+        + T::lit(0.375) * (t1312 + t1315 + t1319 + t1320 + t404 * t1596 - t1311 - t1321)
+        - T::lit(0.25) * (t1600 - t1313 - t228 * t1596 - t653 * t1596 - t318 * t1596)
+        - t1523 - t1524 - T::lit(0.4375) * t1281 - T::lit(0.3125) * t1305;
+    let t1606 = t1605
+        - T::lit(0.75) * (t1317 + t1598 + t416 * t1596 - t1599 - t419 * t1596);
+    let t1607 = t668 * t1606;
+    let t1608 = t1544
+        - T::lit(0.25) * (t1542 + t377 * t1596 - t848 - t361 - t367 - t440 - t1597);
+    let t1609 = t670 * t1608;
+    let t1610 = T::lit(0.5) * (t1514 * v / t981);
+    let t1611 = t1265 + t1609 - t1607;
+    let t1612 = t72 * t80 * t81;
+    let t1613 = t1612 * t79 * t1181 * t83;
+    let t1614 = T::lit(0.0625) * t1613;
+    let t1615 = t1614 - t72;
+    let t1616 = T::lit(0.03125) * t1613;
+    let t1617 = t1616 - T::lit(0.5) * t72;
+    let t1618 = t88 * t86 * t85;
+    let t1619 = t95 * (t1614 + T::lit(0.25) * (t88 * t1617 / t87 - t94 * t1615 / t92));
+    let t1620 = t1192
+        * (T::lit(0.75) * (t1618 * t1615 / t1190) - T::lit(0.125) * (t93 * t1615 / t92)
+            - T::lit(0.25) * (t89 * t1615 / t92 + t93 * t1617 / t92));
+    let t1621 = t1620 + t1614 - t72 - t1619;
+    let t1622 = t72 + t1619;
+    let t1623 = t1616 - T::lit(0.5) * (t1622 - t1620);
+    let t1624 = t1614 + t1620;
+    let t1625 = t88 * t100 * t99;
+    let t1626 = t108
+        * (t1624 + T::lit(0.25) * (t88 * t1623 / t101 - t107 * t1621 / t105) - t1619);
+    let t1627 = t1200
+        * (T::lit(0.75) * (t1625 * t1621 / t1198) - T::lit(0.125) * (t106 * t1621 / t105)
+            - T::lit(0.25) * (t102 * t1621 / t105 + t106 * t1623 / t105));
+    let t1628 = t1620 + t1627;
+    let t1629 = t1628 + t1614 - t72 - t1619 - t1626;
+    let t1630 = t1622 + t1626;
+    let t1631 = t1616 - T::lit(0.5) * (t1630 - t1620 - t1627);
+    let t1632 = t1624 + t1627;
+    let t1633 = t88 * t113 * t112;
+    let t1634 = t121
+        * (t1632 + T::lit(0.25) * (t88 * t1631 / t114 - t120 * t1629 / t118) - t1619
+            - t1626);
+    let t1635 = t1209
+        * (T::lit(0.75) * (t1633 * t1629 / t1207) - T::lit(0.125) * (t119 * t1629 / t118)
+            - T::lit(0.25) * (t115 * t1629 / t118 + t119 * t1631 / t118));
+    let t1636 = t1628 + t1635;
+    let t1637 = t1636 + t1614 - t72 - t1619 - t1626 - t1634;
+    let t1638 = t1630 + t1634;
+    let t1639 = t1616 - T::lit(0.5) * (t1638 - t1620 - t1627 - t1635);
+    let t1640 = t1632 + t1635;
+    let t1641 = t88 * t126 * t125;
+    let t1642 = t134
+        * (t1640 + T::lit(0.25) * (t88 * t1639 / t127 - t133 * t1637 / t131) - t1619
+            - t1626 - t1634);
+    let t1643 = t1218
+        * (T::lit(0.75) * (t1641 * t1637 / t1216) - T::lit(0.125) * (t132 * t1637 / t131)
+            - T::lit(0.25) * (t128 * t1637 / t131 + t132 * t1639 / t131));
+    let t1644 = t1636 + t1643;
+    let t1645 = t1644 + t1614 - t72 - t1619 - t1626 - t1634 - t1642;
+    let t1646 = t1638 + t1642;
+    let t1647 = t1616 - T::lit(0.5) * (t1646 - t1620 - t1627 - t1635 - t1643);
+    let t1648 = t1640 + t1643;
+    let t1649 = t88 * t139 * t138;
+    let t1650 = t147
+        * (t1648 + T::lit(0.25) * (t88 * t1647 / t140 - t146 * t1645 / t144) - t1619
+            - t1626 - t1634 - t1642);
+    let t1651 = t1227
+        * (T::lit(0.75) * (t1649 * t1645 / t1225) - T::lit(0.125) * (t145 * t1645 / t144)
+            - T::lit(0.25) * (t141 * t1645 / t144 + t145 * t1647 / t144));
+    let t1652 = t1644 + t1651;
+    let t1653 = t1652 + t1614 - t72 - t1619 - t1626 - t1634 - t1642 - t1650;
+    let t1654 = t1646 + t1650;
+    let t1655 = t1616 - T::lit(0.5) * (t1654 - t1620 - t1627 - t1635 - t1643 - t1651);
+    let t1656 = t1648 + t1651;
+    let t1657 = t88 * t152 * t151;
+    let t1658 = t160
+        * (t1656 + T::lit(0.25) * (t88 * t1655 / t153 - t159 * t1653 / t157) - t1619
+            - t1626 - t1634 - t1642 - t1650);
+    let t1659 = t1236
+        * (T::lit(0.75) * (t1657 * t1653 / t1234) - T::lit(0.125) * (t158 * t1653 / t157)
+            - T::lit(0.25) * (t154 * t1653 / t157 + t158 * t1655 / t157));
+    let t1660 = t1652 + t1659;
+    let t1661 = t1660 + t1614 - t72 - t1619 - t1626 - t1634 - t1642 - t1650 - t1658;
+    let t1662 = t1654 + t1658;
+    let t1663 = t1616
+        - T::lit(0.5) * (t1662 - t1620 - t1627 - t1635 - t1643 - t1651 - t1659);
+    let t1664 = t1656 + t1659;
+    let t1665 = t88 * t165 * t164;
+    let t1666 = t173
+        * (t1664 + T::lit(0.25) * (t88 * t1663 / t166 - t172 * t1661 / t170) - t1619
+            - t1626 - t1634 - t1642 - t1650 - t1658);
+    let t1667 = t1245
+        * (T::lit(0.75) * (t1665 * t1661 / t1243) - T::lit(0.125) * (t171 * t1661 / t170)
+            - T::lit(0.25) * (t167 * t1661 / t170 + t171 * t1663 / t170));
+    let t1668 = t1660 + t1667 + t1614 - t72 - t1619 - t1626 - t1634 - t1642 - t1650
+        - t1658 - t1666;
+    let t1669 = t1662 + t1666;
+    let t1670 = t1616
+        - T::lit(0.5) * (t1669 - t1620 - t1627 - t1635 - t1643 - t1651 - t1659 - t1667);
+    let t1671 = t88 * t177 * t176;
+    let t1672 = t1254
+        * (t1664 + t1667 + T::lit(0.25) * (t88 * t1670 / t178 - t183 * t1668 / t181)
+            - t1619 - t1626 - t1634 - t1642 - t1650 - t1658 - t1666);
+    let t1673 = t1616
+        - T::lit(0.5)
+            * (t1669 + t1672 - t1620 - t1627 - t1635 - t1643 - t1651 - t1659 - t1667
+                - t1255
+                    * (T::lit(0.75) * (t1671 * t1668 / t1253)
+                        - T::lit(0.125) * (t182 * t1668 / t181)
+                        - T::lit(0.25) * (t179 * t1668 / t181 + t182 * t1670 / t181)));
+    let t1674 = t1000 * t215;
+    let t1675 = t1006 * t215;
+    let t1676 = t1016 * t215;
+    let t1677 = t1021 * t215;
+    let t1678 = t1040 * t215;
+    let t1679 = t1045 * t215;
+    let t1680 = t252 * t547;
+    let t1681 = t254 * t547;
+    let t1682 = t227 * t547;
+    let t1683 = t655 * t547;
+    let t1684 = t317 * t547;
+    let t1685 = t333 * t547;
+    let t1686 = t1674 + t1011 + t1014 + t1015 + t1677 + t1035 + t1039 + t1678 + t1049
+        + t1052 - t1675 - t1676 - t1019 - t1023;
+    let t1687 = t1010 + t1323 * t218 + t1072 + t1326 * t218 + t230 * t1596 + t379 * t1596
+        + t381 * t1596 + t1681 + t384 * t1596 + t1685 + t399 * t1596 - t1005
+        - t1324 * t218;
+    let t1688 = t1322 * t218 + t1053 + t1070 + t1078 + t1082 + t1085 + t678 * t1596
+        + t378 * t1596 + t287 * t1596 + t1680 + t383 * t1596 - t359 * b1 - t225 * t1027;
+    let t1689 = T::lit(0.09375)
+        * (t1009 + t1043 + t1056 + t1060 - t1003 - t1030 - t1033 - t1048)
+        + T::lit(0.25)
+            * (t1687 - t1327 * t218 - t1080 - t677 * t1596 - t1682 - t387 * t1596 - t1684
+                - t395 * t1596)
+        + T::lit(0.0625)
+            * (t1013 + t1028 + t1029 + t1037 + t1047 + t1051 + t1064 - t1020 - t1025
+                - t1044 - t1063)
+        + T::lit(0.125)
+            * (t1688 - t1325 * t218 - t1054 - t1068 - t1074 - t1084 - t233 * t1596
+                - t679 * t1596 - t1683 - t680 * t1596);
+    let t1690 = t1689 + T::lit(0.1875) * (t1018 + t1032 - t1058)
+        + T::lit(0.375) * (t375 * t1596) + T::lit(0.75) * (t326 * t1596 - t312 * t1596)
+        - T::lit(0.03125) * (t1686 - t1026 - t1679) - T::lit(0.08333333333333333) * t1066
+        - T::lit(0.041666666666666664) * t1076
+        - T::lit(0.5)
+            * (t1329 * t218 + t1330 * t218 + t376 * t1596 + t380 * t1596 - t1328 * t218
+                - t1331 * t218);
+    let t1691 = m * p;
+    let t1692 = t670 * t1606;
+    let t1693 = t668 * t1608;
+    let t1694 = T::lit(0.5) * (t1340 * v * w / t981);
+    let t1695 = t1347 * t1260;
+    let t1696 = t1348 * t1673;
+    let t1697 = t264 * t218;
+    let t1698 = t275 * t218;
+    let t1699 = t321 * t218;
+    let t1700 = t337 * t218;
+    let t1701 = t331 * t218;
+    let t1702 = t305 * t218;
+    let t1703 = t341 * A1s;
+    let t1704 = t341 * b1;
+    let t1705 = t697 * a1;
+    let t1706 = t552 * t1596;
+    let t1707 = t553 * t1596;
+    let t1708 = t1383 * t209 + t1442 * t209 + t1036 * a0_dot + t1316 * b1_dot
+        + t354 * t1596 + t702 * t547 + t745 * t1596 - t1384 * t209 - t1441 * t209
+        - t325 * a1 - t743 * t1596 - t367 * t547 - t368 * t1596;
+    let t1709 = t1395 * t209 + t1399 * t209 + t1407 * t209 + t1065 * q_2 + t1443 * t218
+        + t1446 * t218 + t1065 * a1_dot + t1448 * t218 + t1451 * t218 - t1396 * t209
+        - t1402 * t209 - t1408 * t209 - t1387 * q_2;
+    let t1710 = t1406 * t209 + t278 * b1 + t1450 * t218 + t1057 * a0_dot + t333 * b1
+        + t1079 * a1_dot + t234 * t1596 + t426 * t1596 + t320 * t1596 + t440 * t547
+        + t441 * t1596 + t361 * t547;
+    let t1711 = t1710 + t362 * t1596 - t1405 * t209 - t227 * b1 - t1071 * a1_dot
+        - t1449 * t218 - t1031 * a0_dot - t251 * t1596 - t430 * t1596 - t433 * t1596
+        - t359 * t547 - t360 * t1596 - t442 * t547;
+    let t1712 = t1067 * q_2 + t282 * b1 + t1067 * a1_dot + t1002 * a0_dot
+        + t1704 * a0_dot + t725 * a0 + t726 * a0 + t1436 * b1_dot + t317 * b1
+        - t1385 * q_2 - t269 * b1 - t1069 * a1_dot;
+    let t1713 = T::lit(0.25) * t1708 + T::lit(0.1875) * (t1398 * t209 - t1397 * t209)
+        + T::lit(0.041666666666666664)
+            * (t1705 * a0_dot + t1426 * a1_dot - t1385 * a1_dot - t1703 * a0_dot)
+        + T::lit(0.16666666666666666)
+            * (t1436 * t215 + t311 * a1 + t429 * t1596 + t435 * t1596 + t285 * t1596
+                - t1034 * a0_dot - t1314 * t215 - t1314 * b1_dot - t235 * t1596
+                - t437 * t1596);
+    let t1714 = t1713 + T::lit(0.20833333333333334) * (t345 * b1)
+        + T::lit(0.3333333333333333) * (t283 * t1596)
+        - T::lit(0.0625)
+            * (t1709 - t1444 * t218 - t1445 * t218 - t1447 * t218 - t1452 * t218)
+        - T::lit(0.125) * (t1711 - t443 * t1596)
         - T::lit(0.08333333333333333)
-            * (x_h * t1626
-                + (t2682 + (a1 * t2875 + (t14 * (t2413 - t2412) + t117 * t2766)))
-                - A1s * t2880 - a1_dot * t2846)
-        - T::lit(0.041666666666666664) * (t128 * t1864 + q_2 * t2846 - t2249 * t2679)
-        - t1394 * (t13 * (v - (t137 - t136 * T::lit(2.0))) + t14 * (t2415 + x_h * p));
-    let t2996 = t524 * t2976
-        + (t630 * t2963
-            + (t616 * t2991
-                + (T::lit(0.5) * (t1405 * t2948 - x_vf * t1630) + t4 * t2993))) - t2264
-        - y_h * t2836;
-    let t2997 = t33 * t2996;
-    let t2998 = t619 * t2993 + (t515 * t2886 + t517 * t2885) - t628 * t2995
-        - t629 * t2835 - t28 * t2997;
-    let t2999 = t2821 - t14 * t2282 + (t14 * t2330 - b1 * t2670);
-    let t3000 = t2970 - t14 * t2424;
-    let t3001 = b1 * t2668 + t14 * t2331;
-    let t3002 = t14 * t2135 - t14 * t2426;
-    let t3003 = T::lit(0.75) * t2840
-        + (T::lit(2.0) * (t2872 + t13 * t38)
-            + (T::lit(0.25) * (t2882 + (t2822 + (t494 * t2766 + t471 * t2706)) - t2860)
-                + (T::lit(0.375) * (t138 * (t2971 - t2788) - t2845)
-                    + (T::lit(0.16666666666666666)
-                        * (t2847 + (t2950 + (t2881 - t2876)) - a0_dot * t2680)
-                        + T::lit(0.08333333333333333) * (t2837 + t2849)))))
-        - T::lit(0.125) * (t2871 + (t128 * (t2999 - t3000) + t138 * (t3001 - t3002)))
-        - T::lit(0.3333333333333333) * (t2838 - t2957)
-        - T::lit(0.5) * (t2874 + t2878 - t2848 - (t2879 - t2873));
-    let t3004 = t106 * t2998 - t42 * t3003 - t44 * t2886;
-    let t3005 = t634 * t3004
-        - t42
-            * (T::lit(0.16666666666666666)
-                * (t2827 + t14 * t2433 - t2986 - t2983 - t2989)
-                + (T::lit(0.5) * (-t2990 - t2984)
-                    + (T::lit(0.25)
-                        * (t2982 + t551 * t2766 - t2988 - t2787 - t1079 * t1941)
-                        + (T::lit(0.3333333333333333) * (t2980 - t2816)
-                            + (T::lit(0.75) * (t2978 - t2979)
-                                + (T::lit(0.375) * (t2977 + t128 * t3002)
-                                    + (T::lit(0.08333333333333333) * (t2973 - t2981)
-                                        + T::lit(0.041666666666666664) * t2985))))))
+            * (t1712 - t1055 * a0_dot - t250 * a0 - t722 * a0 - t1077 * a1_dot
+                - t343 * a1) - T::lit(0.020833333333333332) * (t1387 * a1_dot)
+        - T::lit(0.5) * (t548 * t1596 + t294 * t1596 - t558 * t1596);
+    let t1715 = t751 * t1690;
+    let t1716 = t754 * t1714;
+    let t1717 = t382 + t391;
+    let t1718 = T::lit(0.125)
+        * (t1717 + t400 + t1697 + t1699 + t1702 + t343 - t388 - t393 - t392 - t1698
+            - t1700 - t1701 - t325);
+    let t1719 = t1718 + T::lit(0.25) * (t1707 - t1706);
+    let t1720 = -t1692 - t1693;
+    let t1721 = y_h * t1720;
+    let t1722 = t757 * t1719;
+    let t1723 = T::lit(0.5) * (t1695 - t1696) + t1721 + t1722 - t1715 - t1716;
+    let t1724 = t270 * t218;
+    let t1725 = t274 * t218;
+    let t1726 = t329 * t218;
+    let t1727 = t338 * t218;
+    let t1728 = t300 * t218;
+    let t1729 = t304 * t218;
+    let t1730 = t226 * t547;
+    let t1731 = t556 * t1596;
+    let t1732 = t352 * t547;
+    let t1733 = t557 * t1596;
+    let t1734 = t413 + t1724;
+    let t1735 = t227 + t340;
+    let t1736 = t753
+        * (T::lit(0.375) * (t407 + t420 - t410 - t415)
+            + T::lit(0.125)
+                * (t1734 + t1727 + t323 + t1729 + t342 - t414 - t1725 - t1726 - t1728)
+            + T::lit(0.16666666666666666) * (t282 - t269)
+            - T::lit(0.25)
+                * (t1735 + t345 + t1730 + t1731 - t278 - t333 - t1732 - t1733));
+    let t1737 = t1609 - t1607;
+    let t1738 = t1736 + z_h * t1737 - x_h * t1720;
+    let t1739 = t1494 * t1260;
+    let t1740 = T::lit(0.25)
+        * (t863 + t371 + t1497 * t209 + t1501 * t209 + t365 + t261 * t1596 - t850 - t367
+            - t373 - t1498 * t209 - t355) + T::lit(0.5) * (t853 - t865)
+        + T::lit(0.125) * (t363 + t322 * q_2 + t705);
+    let t1741 = t241 * t218;
+    let t1742 = t308 * t218;
+    let t1743 = t291 * t218;
+    let t1744 = t225 * t547;
+    let t1745 = T::lit(0.75) * (t407 - t415)
+        + T::lit(0.375) * (t420 + t417 - t410 - t408)
+        + T::lit(0.25)
+            * (t1734 + t1732 + t1733 + t252 + t1744 + t554 * t1596 - t1726 - t1728)
+        + T::lit(0.125) * (t1727 + t1729 + t1742 + t1743 - t414 - t1725 - t411 - t1741)
+        + T::lit(0.16666666666666666) * (t278 + t342 - t345 - t309)
+        + T::lit(0.08333333333333333) * t282
+        - T::lit(0.3333333333333333) * (t269 + t317 - t254);
+    let t1746 = t242 * t218;
+    let t1747 = t306 * t218;
+    let t1748 = t293 * t218;
+    let t1749 = T::lit(0.25)
+        * (t1717 + t1697 + t1699 + t1707 + t549 * t1596 - t393 - t1701 - t325)
+        + T::lit(0.08333333333333333) * t343 + T::lit(0.16666666666666666) * t311
+        - T::lit(0.125)
+            * (t388 + t392 + t1698 + t1700 + t385 + t389 + t1746 + t1747 - t400 - t1702
+                - t396 - t1748);
+    let t1750 = t222 * t6;
+    let t1751 = t247 * t7;
+    let t1752 = t250 * t7;
+    let t1753 = t238 * t7 * t218;
+    let t1754 = t244 * t7 * t218;
+    let t1755 = t245 * t7 * t218;
+    let t1756 = t265 * t7 * t218;
+    let t1757 = t289 * t7 * t218;
+    let t1758 = t298 * t7 * t218;
+    let t1759 = t319 * t7;
+    let t1760 = t327 * t7;
+    let t1761 = t348 * t7;
+    let t1762 = t350 * t7;
+    let t1763 = t353 * t7;
+    let t1764 = t339 * t7;
+    let t1765 = t425 * t7;
+    let t1766 = t432 * t7;
+    let t1767 = t1000 * t7;
+    let t1768 = t1006 * t7;
+    let t1769 = t1016 * t7;
+    let t1770 = t1021 * t7;
+    let t1771 = t1040 * t7;
+    let t1772 = t1045 * t7;
+    let t1773 = t1086 * t7;
+    let t1774 = t1088 * t7;
+    let t1775 = t1090 * t7;
+    let t1776 = t1092 * t7;
+    let t1777 = t1094 * t7;
+    let t1778 = t1096 * t7;
+    let t1779 = t1098 * t7;
+    let t1780 = t1100 * t7;
+    let t1781 = t1102 * t7;
+    let t1782 = t1104 * t7;
+    let t1783 = t1751 * t215 + t346 * t7;
+    let t1784 = t1752 + t1761 + t1763 + t421 * t7 * t218 + t1766;
+    let t1785 = T::lit(0.125) * (t1783 + t1762 - t1764 * t215)
+        + T::lit(0.5) * (t1755 + t1758 - t1756 - t1757);
+    let t1786 = t452 * (t1785 - T::lit(0.25) * (t1784 - t1754 - t1759 - t1760 - t1765));
+    let t1787 = t1110 * (t1786 + t454 * t6 * t450 * t444);
+    let t1788 = T::lit(0.5) * t1787;
+    let t1789 = t1750 - t1788;
+    let t1790 = T::lit(2.0) * (t1753 + t459 * t1789);
+    let t1791 = t1786 + t462 * t1789;
+    let t1792 = t469
+        * (T::lit(0.5) * (t1791 / t464 - t1787) - T::lit(0.25) * (t463 * t1790 / t467));
+    let t1793 = t599
+        * (T::lit(0.75) * (t468 * t1790 / t596) - T::lit(0.25) * (t462 * t1790 / t467)
+            - T::lit(0.5) * (t463 * t1789 / t467 + t459 * t1791 / t467));
+    let t1794 = t1750 + t1793;
+    let t1795 = t1794 - t1792 - t1788;
+    let t1796 = T::lit(2.0) * (t1753 + t471 * t1795);
+    let t1797 = t1786 + t462 * t1795;
+    let t1798 = t480
+        * (T::lit(0.5) * (t1797 / t475 - t1787) + t1793 - t1792
+            - T::lit(0.25) * (t474 * t1796 / t478));
+    let t1799 = t607
+        * (T::lit(0.75) * (t479 * t1796 / t604) - T::lit(0.25) * (t462 * t1796 / t478)
+            - T::lit(0.5) * (t474 * t1795 / t478 + t471 * t1797 / t478));
+    let t1800 = t1794 + t1799;
+    let t1801 = t1800 - t1792 - t1798 - t1788;
+    let t1802 = T::lit(2.0) * (t1753 + t482 * t1801);
+    let t1803 = t1786 + t462 * t1801;
+    let t1804 = t491
+        * (T::lit(0.5) * (t1803 / t486 - t1787) + t1793 + t1799 - t1792 - t1798
+            - T::lit(0.25) * (t485 * t1802 / t489));
+    let t1805 = t614
+        * (T::lit(0.75) * (t490 * t1802 / t611) - T::lit(0.25) * (t462 * t1802 / t489)
+            - T::lit(0.5) * (t485 * t1801 / t489 + t482 * t1803 / t489));
+    let t1806 = t1800 + t1805;
+    let t1807 = t1806 - t1792 - t1798 - t1804 - t1788;
+    let t1808 = T::lit(2.0) * (t1753 + t493 * t1807);
+    let t1809 = t1786 + t462 * t1807;
+    let t1810 = t502
+        * (T::lit(0.5) * (t1809 / t497 - t1787) + t1793 + t1799 + t1805 - t1792 - t1798
+            - t1804 - T::lit(0.25) * (t496 * t1808 / t500));
+    let t1811 = t621
+        * (T::lit(0.75) * (t501 * t1808 / t618) - T::lit(0.25) * (t462 * t1808 / t500)
+            - T::lit(0.5) * (t496 * t1807 / t500 + t493 * t1809 / t500));
+    let t1812 = t1806 + t1811;
+    let t1813 = t1812 - t1792 - t1798 - t1804 - t1810 - t1788;
+    let t1814 = T::lit(2.0) * (t1753 + t504 * t1813);
+    let t1815 = t1786 + t462 * t1813;
+    let t1816 = t513
+        * (T::lit(0.5) * (t1815 / t508 - t1787) + t1793 + t1799 + t1805 + t1811 - t1792
+            - t1798 - t1804 - t1810 - T::lit(0.25) * (t507 * t1814 / t511));
+    let t1817 = t628
+        * (T::lit(0.75) * (t512 * t1814 / t625) - T::lit(0.25) * (t462 * t1814 / t511)
+            - T::lit(0.5) * (t507 * t1813 / t511 + t504 * t1815 / t511));
+    let t1818 = t1812 + t1817;
+    let t1819 = t1818 - t1792 - t1798 - t1804 - t1810 - t1816 - t1788;
+    let t1820 = T::lit(2.0) * (t1753 + t515 * t1819);
+    let t1821 = t1786 + t462 * t1819;
+    let t1822 = T::lit(0.5) * (t1821 / t519 - t1787) + t1793 + t1799 + t1805 + t1811
+        + t1817 - t1792 - t1798 - t1804 - t1810 - t1816;
+    let t1823 = t524 * (t1822 - T::lit(0.25) * (t518 * t1820 / t522));
+    let t1824 = t635
+        * (T::lit(0.75) * (t523 * t1820 / t632) - T::lit(0.25) * (t462 * t1820 / t522)
+            - T::lit(0.5) * (t518 * t1819 / t522 + t515 * t1821 / t522));
+    let t1825 = t1818 + t1824;
+    let t1826 = t1825 - t1792 - t1798 - t1804 - t1810 - t1816 - t1823 - t1788;
+    let t1827 = T::lit(2.0) * (t1753 + t526 * t1826);
+    let t1828 = t1786 + t462 * t1826;
+    let t1829 = T::lit(0.5) * (t1828 / t530 - t1787) + t1793 + t1799 + t1805 + t1811
+        + t1817 + t1824 - t1792 - t1798 - t1804 - t1810;
+    let t1830 = t535 * (t1829 - t1816 - t1823 - T::lit(0.25) * (t529 * t1827 / t533));
+    let t1831 = t642
+        * (T::lit(0.75) * (t534 * t1827 / t639) - T::lit(0.25) * (t462 * t1827 / t533)
+            - T::lit(0.5) * (t529 * t1826 / t533 + t526 * t1828 / t533));
+    let t1832 = t1825 + t1831;
+    let t1833 = t1832 - t1792 - t1798 - t1804 - t1810 - t1816 - t1823 - t1830 - t1788;
+    let t1834 = T::lit(2.0) * (t1753 + t537 * t1833);
+    let t1835 = t1786 + t462 * t1833;
+    let t1836 = T::lit(0.5) * (t1835 / t541 - t1787) + t1793 + t1799 + t1805 + t1811
+        + t1817 + t1824 + t1831 - t1792 - t1798 - t1804;
+    let t1837 = t1832
+        + t649
+            * (T::lit(0.75) * (t545 * t1834 / t647)
+                - T::lit(0.25) * (t462 * t1834 / t544)
+                - T::lit(0.5) * (t540 * t1833 / t544 + t537 * t1835 / t544)) - t1792
+        - t1798 - t1804 - t1810 - t1816 - t1823;
+    let t1838 = t1837 - t1830
+        - t546
+            * (t1836 - t1810 - t1816 - t1823 - t1830
+                - T::lit(0.25) * (t540 * t1834 / t544)) - t1788;
+    let t1839 = t199 * t1838;
+    let t1840 = t252 * t7;
+    let t1841 = t254 * t7;
+    let t1842 = t227 * t7;
+    let t1843 = t317 * t7;
+    let t1844 = t333 * t7;
+    let t1845 = t1009 * t7 + t1015 * t7 + t1035 * t7 + t1039 * t7 + t1771 * t215
+        + t1043 * t7 + t1049 * t7 + t1052 * t7 + t1056 * t7 + t1060 * t7 - t1003 * t7
+        - t1019 * t7 - t1030 * t7;
+    let t1846 = t1010 * t7 + t1072 * t7 + t1775 * t209 + t1778 * t209 + t231 * t1838
+        + t1841 * t547 + t255 * t1838 + t401 * t1838 + t403 * t1838 + t1844 * t547
+        + t334 * t1838 - t1005 * t7 - t1080 * t7;
+    let t1847 = t1053 * t7 + t1062 * t7 + t1068 * t7 + t1074 * t7 + t1084 * t7
+        + t1773 * t209 + t232 * t1838 + t655 * t7 * t547 + t656 * t1838 + t658 * t1838
+        + t406 * t1838 - t1042 * t7 - t1054 * t7;
+    let t1848 = T::lit(0.09375)
+        * (t1767 * t215 + t1011 * t7 + t1014 * t7 + t1770 * t215 - t1768 * t215
+            - t1769 * t215 - t1023 * t7 - t1026 * t7)
+        + T::lit(0.1875) * (t1025 * t7 + t1044 * t7 - t1013 * t7)
+        + T::lit(0.125)
+            * (t1847 - t1070 * t7 - t1078 * t7 - t1082 * t7 - t1085 * t7 - t1776 * t209
+                - t1840 * t547 - t253 * t1838 - t654 * t1838 - t286 * t1838)
+        + T::lit(0.08333333333333333) * (t1066 * t7);
+    let t1849 = t1848 + T::lit(0.041666666666666664) * (t1076 * t7)
+        + T::lit(0.5)
+            * (t1780 * t209 + t1782 * t209 + t402 * t1838 - t1779 * t209 - t1781 * t209
+                - t405 * t1838) + T::lit(0.375) * (t404 * t1838)
+        + T::lit(0.75) * (t419 * t1838 - t416 * t1838)
+        - T::lit(0.03125) * (t1845 - t1033 * t7 - t1772 * t215 - t1048 * t7)
+        - T::lit(0.25)
+            * (t1846 - t1774 * t209 - t1777 * t209 - t1842 * t547 - t228 * t1838
+                - t653 * t1838 - t1843 * t547 - t318 * t1838)
+        - T::lit(0.0625)
+            * (t1018 * t7 + t1029 * t7 + t1032 * t7 + t1047 * t7 + t1063 * t7
+                + t1064 * t7 - t1020 * t7 - t1028 * t7 - t1037 * t7 - t1051 * t7
+                - t1058 * t7);
+    let t1850 = t668 * t1849;
+    let t1851 = t1785
+        - T::lit(0.25) * (t1784 + t377 * t1838 - t1754 - t1759 - t1760 - t1765 - t1839);
+    let t1852 = t670 * t1851;
+    let t1853 = T::lit(0.5) * (t1514 * w / t981);
+    let t1854 = t1852 - t1343 - t1850;
+    let t1855 = T::lit(2.0) * t75;
+    let t1856 = t76 * t1855;
+    let t1857 = t1179 * t1855;
+    let t1858 = t1182 * t1855;
+    let t1859 = T::lit(0.03125) * t1858;
+    let t1860 = T::lit(0.5) * t1857 - t1859;
+    let t1861 = t1856 - T::lit(0.125) * (t1186 * t1855);
+    let t1862 = T::lit(0.0625) * t1858;
+    let t1863 = t95
+        * (T::lit(0.25) * (t88 * t1860 / t87) - t1862
+            - T::lit(0.125) * (t89 * t1861 / t92));
+    let t1864 = t1192
+        * (T::lit(0.015625) * (t1189 * t1855 / t92)
+            + T::lit(0.375) * (t94 * t1861 / t1190)
+            - T::lit(0.0625) * (t88 * t1861 / t92) - T::lit(0.25) * (t93 * t1860 / t92));
+    let t1865 = t1864 - t1862 - t1863;
+    let t1866 = t1857 + t1864;
+    let t1867 = T::lit(0.5) * (t1866 - t1863) - t1859;
+    let t1868 = t1856 + T::lit(2.0) * (t97 * t1865);
+    let t1869 = t108
+        * (t1864 + T::lit(0.25) * (t88 * t1867 / t101) - t1862 - t1863
+            - T::lit(0.125) * (t102 * t1868 / t105));
+    let t1870 = t1200
+        * (T::lit(0.375) * (t107 * t1868 / t1198) - T::lit(0.0625) * (t88 * t1868 / t105)
+            - T::lit(0.25) * (t102 * t1865 / t105 + t106 * t1867 / t105));
+    let t1871 = t1864 + t1870;
+    let t1872 = t1871 - t1862 - t1863 - t1869;
+    let t1873 = t1866 + t1870;
+    let t1874 = T::lit(0.5) * (t1873 - t1863 - t1869) - t1859;
+    let t1875 = t1856 + T::lit(2.0) * (t110 * t1872);
+    let t1876 = t121
+        * (t1871 + T::lit(0.25) * (t88 * t1874 / t114) - t1862 - t1863 - t1869
+            - T::lit(0.125) * (t115 * t1875 / t118));
+    let t1877 = t1209
+        * (T::lit(0.375) * (t120 * t1875 / t1207) - T::lit(0.0625) * (t88 * t1875 / t118)
+            - T::lit(0.25) * (t115 * t1872 / t118 + t119 * t1874 / t118));
+    let t1878 = t1871 + t1877;
+    let t1879 = t1878 - t1862 - t1863 - t1869 - t1876;
+    let t1880 = t1873 + t1877;
+    let t1881 = T::lit(0.5) * (t1880 - t1863 - t1869 - t1876) - t1859;
+    let t1882 = t1856 + T::lit(2.0) * (t123 * t1879);
+    let t1883 = t134
+        * (t1878 + T::lit(0.25) * (t88 * t1881 / t127) - t1862 - t1863 - t1869 - t1876
+            - T::lit(0.125) * (t128 * t1882 / t131));
+    let t1884 = t1218
+        * (T::lit(0.375) * (t133 * t1882 / t1216) - T::lit(0.0625) * (t88 * t1882 / t131)
+            - T::lit(0.25) * (t128 * t1879 / t131 + t132 * t1881 / t131));
+    let t1885 = t1878 + t1884;
+    let t1886 = t1885 - t1862 - t1863 - t1869 - t1876 - t1883;
+    let t1887 = t1880 + t1884;
+    let t1888 = T::lit(0.5) * (t1887 - t1863 - t1869 - t1876 - t1883) - t1859;
+    let t1889 = t1856 + T::lit(2.0) * (t136 * t1886);
+    let t1890 = t147
+        * (t1885 + T::lit(0.25) * (t88 * t1888 / t140) - t1862 - t1863 - t1869 - t1876
+            - t1883 - T::lit(0.125) * (t141 * t1889 / t144));
+    let t1891 = t1227
+        * (T::lit(0.375) * (t146 * t1889 / t1225) - T::lit(0.0625) * (t88 * t1889 / t144)
+            - T::lit(0.25) * (t141 * t1886 / t144 + t145 * t1888 / t144));
+    let t1892 = t1885 + t1891;
+    let t1893 = t1892 - t1862 - t1863 - t1869 - t1876 - t1883 - t1890;
+    let t1894 = t1887 + t1891;
+    let t1895 = T::lit(0.5) * (t1894 - t1863 - t1869 - t1876 - t1883 - t1890) - t1859;
+    let t1896 = t1856 + T::lit(2.0) * (t149 * t1893);
+    let t1897 = t160
+        * (t1892 + T::lit(0.25) * (t88 * t1895 / t153) - t1862 - t1863 - t1869 - t1876
+            - t1883 - t1890 - T::lit(0.125) * (t154 * t1896 / t157));
+    let t1898 = t1236
+        * (T::lit(0.375) * (t159 * t1896 / t1234) - T::lit(0.0625) * (t88 * t1896 / t157)
+            - T::lit(0.25) * (t154 * t1893 / t157 + t158 * t1895 / t157));
+    let t1899 = t1892 + t1898;
+    let t1900 = t1899 - t1862 - t1863 - t1869 - t1876 - t1883 - t1890 - t1897;
+    let t1901 = t1894 + t1898;
+    let t1902 = T::lit(0.5) * (t1901 - t1863 - t1869 - t1876 - t1883 - t1890 - t1897)
+        - t1859;
+    let t1903 = t1856 + T::lit(2.0) * (t162 * t1900);
+    let t1904 = t173
+        * (t1899 + T::lit(0.25) * (t88 * t1902 / t166) - t1862 - t1863 - t1869 - t1876
+            - t1883 - t1890 - t1897 - T::lit(0.125) * (t167 * t1903 / t170));
+    let t1905 = t1245
+        * (T::lit(0.375) * (t172 * t1903 / t1243) - T::lit(0.0625) * (t88 * t1903 / t170)
+            - T::lit(0.25) * (t167 * t1900 / t170 + t171 * t1902 / t170));
+    let t1906 = t1899 + t1905;
+    let t1907 = t1906 - t1862 - t1863 - t1869 - t1876 - t1883 - t1890 - t1897 - t1904;
+    let t1908 = t1901 + t1905;
+    let t1909 = T::lit(0.5)
+        * (t1908 - t1863 - t1869 - t1876 - t1883 - t1890 - t1897 - t1904) - t1859;
+    let t1910 = t1856 + T::lit(2.0) * (t175 * t1907);
+    let t1911 = t1906 + T::lit(0.25) * (t88 * t1909 / t178) - t1862 - t1863 - t1869
+        - t1876 - t1883 - t1890 - t1897 - t1904 - T::lit(0.125) * (t179 * t1910 / t181);
+    let t1912 = t1908
+        + t1255
+            * (T::lit(0.375) * (t183 * t1910 / t1253)
+                - T::lit(0.0625) * (t88 * t1910 / t181)
+                - T::lit(0.25) * (t179 * t1907 / t181 + t182 * t1909 / t181)) - t1863
+        - t1869 - t1876 - t1883 - t1890 - t1897;
+    let t1913 = T::lit(0.5) * (t1912 - t1904 - t1254 * t1911) - t1859;
+    let t1914 = t1002 * t7;
+    let t1915 = t1008 * t7;
+    let t1916 = t1034 * t7;
+    let t1917 = t1038 * t7;
+    let t1918 = t1055 * t7;
+    let t1919 = t1059 * t7;
+    let t1920 = t311 * t7;
+    let t1921 = t325 * t7;
+    let t1922 = t1268 * t7 + t1915 * t215 + t1275 * t7 + t1289 * t7 + t1291 * t7
+        + t1918 * t215 + t1299 * t7 + t1301 * t7 - t1266 * t7 - t1914 * t215 - t1270 * t7
+        - t1272 * t7 - t1279 * t7;
+    let t1923 = t1773 * t218 + t1283 * t7 + t1313 * t7 + t1323 * t7 * t209
+        + t1326 * t7 * t209 + t230 * t1838 + t379 * t1838 + t381 * t1838 + t384 * t1838
+        + t399 * t1838 - t1274 * t7 - t1776 * t218 - t1310 * t7;
+    let t1924 = t1302 * t7 + t1307 * t7 + t1322 * t7 * t209 + t678 * t1838 + t378 * t1838
+        + t287 * t1838 + t383 * t1838 - t1293 * t7 - t1303 * t7 - t1325 * t7 * t209
+        - t233 * t1838 - t679 * t1838 - t680 * t1838;
+    let t1925 = T::lit(0.03125) * (t1922 - t1286 * t7 - t1288 * t7 - t1919 * t215)
+        + T::lit(0.0625)
+            * (t1271 * t7 + t1276 * t7 + t1287 * t7 + t1308 * t7 - t1284 * t7
+                - t1290 * t7 - t1295 * t7 - t1300 * t7)
+        + T::lit(0.15625) * (t1916 * t215 + t1280 * t7 + t1282 * t7 - t1917 * t215)
+        + T::lit(0.25)
+            * (t1923 - t1324 * t7 * t209 - t1327 * t7 * t209 - t677 * t1838
+                - t387 * t1838 - t395 * t1838)
+        + T::lit(0.1875) * (t1278 * t7 + t1297 * t7 - t1285 * t7 - t1309 * t7);
+    let t1926 = t1925
+        + T::lit(0.21875) * (t1292 * t7 + t1304 * t7 + t1306 * t7 - t1296 * t7)
+        + T::lit(0.125) * t1924
+        + T::lit(0.375)
+            * (t1312 * t7 + t1315 * t7 + t1319 * t7 + t1320 * t7 + t375 * t1838
+                - t1311 * t7 - t1321 * t7) + t1780 * t218 + t1782 * t218
+        - T::lit(0.5)
+            * (t1775 * t218 + t1778 * t218 + t1329 * t7 * t209 + t1330 * t7 * t209
+                + t376 * t1838 + t380 * t1838 - t1774 * t218 - t1777 * t218
+                - t1328 * t7 * t209 - t1331 * t7 * t209) - T::lit(0.3125) * (t1281 * t7);
+    let t1927 = t1926 - T::lit(0.4375) * (t1305 * t7) - t1779 * t218 - t1781 * t218
+        - T::lit(0.75)
+            * (t1317 * t7 + t1920 * t547 + t312 * t1838 - t1921 * t547 - t326 * t1838);
+    let t1928 = t670 * t1849;
+    let t1929 = t668 * t1851;
+    let t1930 = T::lit(0.5) * (t1340 * t981 + t1340 * t193 / t981 + t1342 * t1341);
+    let t1931 = t1348 * t1913;
+    let t1932 = t269 * t7;
+    let t1933 = t270 * t7;
+    let t1934 = t1933 * t218;
+    let t1935 = t274 * t7;
+    let t1936 = t1935 * t218;
+    let t1937 = t278 * t7;
+    let t1938 = t282 * t7;
+    let t1939 = t300 * t7;
+    let t1940 = t1939 * t218;
+    let t1941 = t304 * t7;
+    let t1942 = t1941 * t218;
+    let t1943 = t323 * t7;
+    let t1944 = t329 * t7;
+    let t1945 = t1944 * t218;
+    let t1946 = t338 * t7;
+    let t1947 = t1946 * t218;
+    let t1948 = t342 * t7;
+    let t1949 = t345 * t7;
+    let t1950 = t264 * t7;
+    let t1951 = t1950 * t209;
+    let t1952 = t275 * t7;
+    let t1953 = t1952 * t209;
+    let t1954 = t321 * t7;
+    let t1955 = t1954 * t209;
+    let t1956 = t337 * t7;
+    let t1957 = t1956 * t209;
+    let t1958 = t331 * t7;
+    let t1959 = t1958 * t209;
+    let t1960 = t305 * t7;
+    let t1961 = t1960 * t209;
+    let t1962 = t1065 * t7;
+    let t1963 = t1067 * t7;
+    let t1964 = t1385 * t7;
+    let t1965 = t1387 * t7;
+    let t1966 = t1077 * t7;
+    let t1967 = t1426 * t7;
+    let t1968 = t226 * t7 * t547;
+    let t1969 = t552 * t1838;
+    let t1970 = t352 * t7 * t547;
+    let t1971 = t553 * t1838;
+    let t1972 = t1962 * t215 + t1389 * t7 + t1396 * t7 * t218 + t1397 * t7 * t218
+        + t1402 * t7 * t218 + t1443 * t7 * t209 + t1446 * t7 * t209 + t1448 * t7 * t209
+        + t1451 * t7 * t209 - t1965 * t215 - t1395 * t7 * t218 - t1398 * t7 * t218
+        - t1399 * t7 * t218;
+    let t1973 = t1964 * t215 + t1391 * t7 + t1404 * t7 + t1413 * t7 + t1420 * t7
+        + t1966 * t215 + t1425 * t7 + t1428 * t7 + t1433 * t7 + t1437 * t7 + t1438 * t7
+        - t1963 * t215 - t1390 * t7;
+    let t1974 = t1384 * t7 * t218 + t1418 * t7 + t1432 * t7 + t1435 * t7
+        + t1441 * t7 * t218 + t737 * t7 * t547 + t743 * t1838 + t368 * t1838
+        - t1383 * t7 * t218 - t1442 * t7 * t218 - t1763 * t547 - t354 * t1838;
+    let t1975 = t1392 * t7 + t1403 * t7 + t1406 * t7 * t218 + t1410 * t7 + t1439 * t7
+        + t1449 * t7 * t209 + t1752 * t547 + t251 * t1838 + t430 * t1838 + t1766 * t547
+        + t433 * t1838 + t360 * t1838 + t443 * t1838;
+    let t1976 = t1975 - t1401 * t7 - t1405 * t7 * t218 - t1414 * t7 - t1429 * t7
+        - t1450 * t7 * t209 - t234 * t1838 - t1765 * t547 - t426 * t1838 - t1759 * t547
+        - t320 * t1838 - t441 * t1838 - t362 * t1838;
+    let t1977 = T::lit(0.08333333333333333)
+        * (t1973 - t1400 * t7 - t1409 * t7 - t1422 * t7 - t1967 * t215)
+        + T::lit(0.125) * t1976
+        + T::lit(0.041666666666666664)
+            * (t1416 * t7 + t1430 * t7 - t1393 * t7 - t1412 * t7)
+        + T::lit(0.1875) * (t1408 * t7 * t218 - t1407 * t7 * t218)
+        + T::lit(0.16666666666666666)
+            * (t1417 * t7 + t1421 * t7 + t1431 * t7 + t1434 * t7 + t429 * t1838
+                + t435 * t1838 + t285 * t1838 - t1424 * t7 - t235 * t1838 - t437 * t1838)
+        + T::lit(0.3333333333333333) * (t283 * t1838);
+    let t1978 = t1977
+        - T::lit(0.0625)
+            * (t1972 - t1444 * t7 * t209 - t1445 * t7 * t209 - t1447 * t7 * t209
+                - t1452 * t7 * t209) - T::lit(0.25) * (t1974 - t745 * t1838)
+        - T::lit(0.020833333333333332) * (t1394 * t7)
+        - T::lit(0.20833333333333334) * (t1440 * t7)
+        - T::lit(0.5) * (t548 * t1838 + t294 * t1838 - t558 * t1838);
+    let t1979 = t751 * t1927;
+    let t1980 = t754 * t1978;
+    let t1981 = t1842 + t340 * t7;
+    let t1982 = T::lit(0.16666666666666666) * (t1938 - t1932)
+        + T::lit(0.375) * (t1934 + t1942 - t1936 - t1940)
+        + T::lit(0.125)
+            * (t1943 + t1947 + t1948 + t1951 + t1955 + t1961 - t1945 - t1953 - t1957
+                - t1959)
+        - T::lit(0.25) * (t1981 + t1949 + t1968 + t1969 - t1937 - t1844 - t1970 - t1971);
+    let t1983 = -t1928 - t1929;
+    let t1984 = y_h * t1983 + t757 * t1982;
+    let t1985 = t1984 - T::lit(0.5) * t1931 - t1979 - t1980;
+    let t1986 = t1471 * t1341;
+    let t1987 = t1950 * t218;
+    let t1988 = t1952 * t218;
+    let t1989 = t1958 * t218;
+    let t1990 = t1960 * t218;
+    let t1991 = t1954 * t218;
+    let t1992 = t1956 * t218;
+    let t1993 = t343 * t7;
+    let t1994 = t1933 * t209;
+    let t1995 = t1935 * t209;
+    let t1996 = t1944 * t209;
+    let t1997 = t1946 * t209;
+    let t1998 = t1939 * t209;
+    let t1999 = t1941 * t209;
+    let t2000 = t556 * t1838;
+    let t2001 = t557 * t1838;
+    let t2002 = t1987 + t1990 + t1921 + t1992 + t1994 + t1997 + t1999 - t1988 - t1989
+        - t1991 - t1993 - t1995 - t1996 - t1998;
+    let t2003 = t753 * (T::lit(0.125) * t2002 + T::lit(0.25) * (t2001 - t2000));
+    let t2004 = t1852 - t1850;
+    let t2005 = z_h * t2004;
+    let t2006 = x_h * t1983;
+    let t2007 = T::lit(0.5) * t1986;
+    let t2008 = t2007 + t2003 + t2005 - t2006;
+    let t2009 = t322 * t7;
+    let t2010 = t341 * t7;
+    let t2011 = T::lit(0.25)
+        * (t1757 + t1761 + t1763 + t1497 * t7 * t218 + t1501 * t7 * t218 + t335 * t7
+            + t261 * t1838 - t1755 - t1762 - t267 * t7 - t1498 * t7 * t218)
+        + T::lit(0.5) * (t1756 - t1758) + t1503 * t7;
+    let t2012 = t771
+        * (t2011
+            - T::lit(0.08333333333333333)
+                * (t1783 + t1500 * t7 * t218 + t732 * t7 + t428 * t1838 - t725 * t7
+                    - t729 * t7)
+            - T::lit(0.16666666666666666) * (t1754 + t1759 + t1839 - t1752)
+            - T::lit(0.125) * (t1760 + t740 * t7 - t2009 * t215)
+            - T::lit(0.041666666666666664) * (t2010 * t215));
+    let t2013 = t242 * t7;
+    let t2014 = t293 * t7;
+    let t2015 = t306 * t7;
+    let t2016 = t241 * t7;
+    let t2017 = t308 * t7;
+    let t2018 = t291 * t7;
+    let t2019 = T::lit(0.25)
+        * (t1987 + t1921 + t1994 + t2001 + t554 * t1838 - t1989 - t1991 - t1996 - t1998)
+        + T::lit(0.125)
+            * (t1990 + t1992 + t1997 + t1999 + t2014 * t218 + t2015 * t218 + t2017 * t209
+                + t2018 * t209 - t1988 - t1995 - t2013 * t218 - t2016 * t209);
+    let t2020 = T::lit(0.75) * (t1934 - t1940)
+        + T::lit(0.375) * (t1942 + t2018 * t218 - t1936 - t2016 * t218)
+        + T::lit(0.16666666666666666) * (t1937 + t1948 - t1949 - t309 * t7)
+        + T::lit(0.08333333333333333) * t1938
+        + T::lit(0.25)
+            * (t1951 + t1955 + t1970 + t1971 + t1840 + t225 * t7 * t547 + t549 * t1838
+                - t1945 - t1959)
+        + T::lit(0.125)
+            * (t1947 + t1961 + t2017 * t218 + t2014 * t209 - t1953 - t1957 - t2013 * t209
+                - t2015 * t209) - T::lit(0.5) * (t1981 + t1968 + t1969 - t1943 - t1844)
+        - T::lit(0.3333333333333333) * (t1932 + t1843 - t1841);
+    let t2021 = t222 * y_h;
+    let t2022 = t2021 * t6;
+    let t2023 = t238 * z_h * t209;
+    let t2024 = t244 * z_h;
+    let t2025 = t2024 * t209;
+    let t2026 = t240 * z_h;
+    let t2027 = t2026 * theta0;
+    let t2028 = t2027 * t209;
+    let t2029 = t247 * y_h;
+    let t2030 = t225 * y_h;
+    let t2031 = t2030 * B1s;
+    let t2032 = t2031 * t7;
+    let t2033 = t238 * y_h;
+    let t2034 = t2033 * t7 * t218;
+    let t2035 = t244 * y_h;
+    let t2036 = t240 * y_h;
+    let t2037 = t2036 * theta0;
+    let t2038 = t2037 * t7 * t218;
+    let t2039 = t263 * z_h;
+    let t2040 = t2039 * theta0;
+    let t2041 = t2040 * t209;
+    let t2042 = t263 * y_h;
+    let t2043 = t2042 * theta0;
+    let t2044 = t2043 * t7 * t218;
+    let t2045 = t288 * y_h;
+    let t2046 = t2045 * a0;
+    let t2047 = t2046 * t7 * t218;
+    let t2048 = t297 * y_h;
+    let t2049 = t2048 * a0;
+    let t2050 = t2049 * t7 * t218;
+    let t2051 = t288 * z_h;
+    let t2052 = t2051 * a0;
+    let t2053 = t2052 * t209;
+    let t2054 = t316 * y_h;
+    let t2055 = t2054 * b1;
+    let t2056 = t2055 * t7;
+    let t2057 = t226 * y_h;
+    let t2058 = t2057 * a1;
+    let t2059 = t2058 * t7;
+    let t2060 = t297 * z_h;
+    let t2061 = t2060 * a0;
+    let t2062 = t2061 * t209;
+    let t2063 = t2029 * b1_dot;
+    let t2064 = t322 * y_h;
+    let t2065 = t2064 * b1_dot;
+    let t2066 = t2065 * t7;
+    let t2067 = t339 * y_h;
+    let t2068 = t2067 * b1_dot;
+    let t2069 = t2068 * t7;
+    let t2070 = t352 * y_h;
+    let t2071 = t2070 * a1;
+    let t2072 = t2071 * t7;
+    let t2073 = t247 * z_h;
+    let t2074 = t2073 * q_2;
+    let t2075 = t225 * z_h;
+    let t2076 = t2075 * A1s;
+    let t2077 = t316 * z_h;
+    let t2078 = t2077 * a1;
+    let t2079 = t226 * z_h;
+    let t2080 = t2079 * b1;
+    let t2081 = t352 * z_h;
+    let t2082 = t2081 * b1;
+    let t2083 = t2073 * a1_dot;
+    let t2084 = t322 * z_h;
+    let t2085 = t2084 * a1_dot;
+    let t2086 = t339 * z_h;
+    let t2087 = t2086 * a1_dot;
+    let t2088 = t421 * z_h;
+    let t2089 = t2070 * B1s;
+    let t2090 = t2089 * t7;
+    let t2091 = t421 * y_h;
+    let t2092 = t2091 * t7 * t218;
+    let t2093 = t431 * y_h;
+    let t2094 = t2093 * b1;
+    let t2095 = t2094 * t7;
+    let t2096 = t2086 * q_2;
+    let t2097 = t2081 * A1s;
+    let t2098 = t431 * z_h;
+    let t2099 = t2098 * a1;
+    let t2100 = t229 * theta_t;
+    let t2101 = t229 * theta0;
+    let t2102 = t2029 * B1s;
+    let t2103 = t2029 * A1s;
+    let t2104 = t2103 * q_2;
+    let t2105 = t1005 * y_h;
+    let t2106 = t2067 * B1s;
+    let t2107 = t2067 * A1s;
+    let t2108 = t2107 * q_2;
+    let t2109 = t1010 * y_h;
+    let t2110 = t434 * theta0;
+    let t2111 = t280 * theta_t;
+    let t2112 = t2102 * b1_dot;
+    let t2113 = t2064 * B1s;
+    let t2114 = t2113 * b1_dot;
+    let t2115 = t2106 * b1_dot;
+    let t2116 = t2029 * q_2;
+    let t2117 = t2116 * b1;
+    let t2118 = t571 * y_h;
+    let t2119 = t2118 * b1;
+    let t2120 = t2057 * A1s;
+    let t2121 = t2120 * b1;
+    let t2122 = t2067 * q_2;
+    let t2123 = t2122 * b1;
+    let t2124 = t2070 * A1s;
+    let t2125 = t2124 * b1;
+    let t2126 = t577 * y_h;
+    let t2127 = t2126 * b1;
+    let t2128 = t2119 * b1_dot;
+    let t2129 = t574 * y_h;
+    let t2130 = t2129 * b1;
+    let t2131 = t2130 * b1_dot;
+    let t2132 = t2127 * b1_dot;
+    let t2133 = t2057 * t1027;
+    let t2134 = t2070 * t1027;
+    let t2135 = t2103 * a1_dot;
+    let t2136 = t2064 * A1s;
+    let t2137 = t2136 * a1_dot;
+    let t2138 = t2107 * a1_dot;
+    let t2139 = t2029 * b1;
+    let t2140 = t2139 * a1_dot;
+    let t2141 = t2064 * b1;
+    let t2142 = t2141 * a1_dot;
+    let t2143 = t2067 * b1;
+    let t2144 = t2143 * a1_dot;
+    let t2145 = t2024 * a1;
+    let t2146 = t2027 * a1;
+    let t2147 = t2029 * a1;
+    let t2148 = t2031 * a1;
+    let t2149 = t2118 * q_2;
+    let t2150 = t2149 * a1;
+    let t2151 = t2040 * a1;
+    let t2152 = t2057 * B1s;
+    let t2153 = t2152 * a1;
+    let t2154 = t2088 * a1;
+    let t2155 = t2067 * a1;
+    let t2156 = t2089 * a1;
+    let t2157 = t2126 * q_2;
+    let t2158 = t2157 * a1;
+    let t2159 = t2147 * b1_dot;
+    let t2160 = t2064 * a1;
+    let t2161 = t2160 * b1_dot;
+    let t2162 = t2155 * b1_dot;
+    let t2163 = t2054 * a1 * b1;
+    let t2164 = t332 * y_h;
+    let t2165 = t2164 * a1 * b1;
+    let t2166 = t2118 * a1;
+    let t2167 = t2166 * a1_dot;
+    let t2168 = t2129 * a1;
+    let t2169 = t2168 * a1_dot;
+    let t2170 = t2126 * a1;
+    let t2171 = t2170 * a1_dot;
+    let t2172 = t2030 * t1061;
+    let t2173 = t2057 * t1061;
+    let t2174 = t2070 * t1061;
+    let t2175 = t198 * t32 * a * chord * t13;
+    let t2176 = t2175 * a0_dot;
+    let t2177 = t1065 * y_h;
+    let t2178 = t2177 * a0_dot;
+    let t2179 = t2029 * theta0;
+    let t2180 = t2179 * a0_dot;
+    let t2181 = t2175 * epsilon;
+    let t2182 = t2181 * a0_dot;
+    let t2183 = t1069 * y_h;
+    let t2184 = t2183 * a0_dot;
+    let t2185 = t2064 * theta0;
+    let t2186 = t2185 * a0_dot;
+    let t2187 = t2067 * theta0 * a0_dot;
+    let t2188 = t2175 * t276;
+    let t2189 = t2188 * a0_dot;
+    let t2190 = t1075 * y_h * a0_dot;
+    let t2191 = t2026 * A1s;
+    let t2192 = t2191 * a0;
+    let t2193 = t565 * a0;
+    let t2194 = t2039 * A1s;
+    let t2195 = t2194 * a0;
+    let t2196 = t567 * a0;
+    let t2197 = t2026 * a0;
+    let t2198 = t2197 * b1;
+    let t2199 = t2039 * a0;
+    let t2200 = t2199 * b1;
+    let t2201 = t2052 * a1;
+    let t2202 = t2061 * a1;
+    let t2203 = t2118 * a0;
+    let t2204 = t2203 * a0_dot;
+    let t2205 = t2129 * a0;
+    let t2206 = t2205 * a0_dot;
+    let t2207 = t2126 * a0 * a0_dot;
+    let t2208 = t2030 * t1083;
+    let t2209 = t2070 * t1083;
+    let t2210 = t2073 * B1s;
+    let t2211 = t2073 * A1s;
+    let t2212 = t2086 * B1s;
+    let t2213 = t2086 * A1s;
+    let t2214 = t2084 * A1s;
+    let t2215 = t2073 * b1;
+    let t2216 = t2075 * B1s;
+    let t2217 = t2035 * b1;
+    let t2218 = t2217 * t7;
+    let t2219 = t2037 * b1;
+    let t2220 = t2219 * t7;
+    let t2221 = t571 * z_h;
+    let t2222 = t2221 * q_2;
+    let t2223 = t2079 * B1s;
+    let t2224 = t2043 * b1;
+    let t2225 = t2224 * t7;
+    let t2226 = t2086 * b1;
+    let t2227 = t2081 * B1s;
+    let t2228 = t2091 * b1;
+    let t2229 = t2228 * t7;
+    let t2230 = t577 * z_h;
+    let t2231 = t2230 * q_2;
+    let t2232 = t2084 * b1;
+    let t2233 = t332 * z_h;
+    let t2234 = t2084 * B1s;
+    let t2235 = t2221 * b1;
+    let t2236 = t574 * z_h;
+    let t2237 = t2236 * b1;
+    let t2238 = t2230 * b1;
+    let t2239 = t2221 * a1;
+    let t2240 = t2079 * A1s;
+    let t2241 = t2230 * a1;
+    let t2242 = t2236 * a1;
+    let t2243 = t2073 * a1;
+    let t2244 = t2084 * a1;
+    let t2245 = t2086 * a1;
+    let t2246 = t252 * z_h;
+    let t2247 = t2075 * theta0;
+    let t2248 = t2036 * B1s;
+    let t2249 = t2248 * a0;
+    let t2250 = t2249 * t7;
+    let t2251 = t2026 * B1s;
+    let t2252 = t2042 * B1s;
+    let t2253 = t2252 * a0;
+    let t2254 = t2253 * t7;
+    let t2255 = t2039 * B1s;
+    let t2256 = t2046 * b1;
+    let t2257 = t2256 * t7;
+    let t2258 = t2049 * b1;
+    let t2259 = t2258 * t7;
+    let t2260 = t2036 * a0;
+    let t2261 = t2260 * a1;
+    let t2262 = t2261 * t7;
+    let t2263 = t2042 * a0;
+    let t2264 = t2263 * a1;
+    let t2265 = t2264 * t7;
+    let t2266 = t2073 * a0;
+    let t2267 = t2084 * a0;
+    let t2268 = t2035 * t7 * t218 + t2056;
+    let t2269 = t2268 + t2059 + t2076 + t2080 + t2085 + t2088 * t209 + t2090 + t2099;
+    let t2270 = T::lit(0.5)
+        * (t2038 + t2041 + t2050 + t2053 - t2028 - t2044 - t2047 - t2062);
+    let t2271 = t984 * t218 + t2029 * t7 * t215 + t2063 * t7;
+    let t2272 = T::lit(0.125)
+        * (t2271 + t2069 + t2096 - t2074 - t2083 - t2087 - t997 * t218
+            - t2067 * t7 * t215);
+    let t2273 = t452
+        * (T::lit(0.25)
+            * (t2269 - t2025 - t2032 - t2066 - t2072 - t2078 - t2082 - t2092 - t2095
+                - t2097) + t2270 + t2272);
+    let t2274 = t454 * y_h;
+    let t2275 = t1110 * (t2273 + t2274 * t6 * t450 * t444);
+    let t2276 = T::lit(0.5) * t2275;
+    let t2277 = t2022 - t2276;
+    let t2278 = T::lit(2.0) * (t2034 + t459 * t2277 - t2023);
+    let t2279 = t2273 + t462 * t2277;
+    let t2280 = t469
+        * (T::lit(0.5) * (t2279 / t464 - t2275) - T::lit(0.25) * (t463 * t2278 / t467));
+    let t2281 = t599
+        * (T::lit(0.75) * (t468 * t2278 / t596) - T::lit(0.25) * (t462 * t2278 / t467)
+            - T::lit(0.5) * (t463 * t2277 / t467 + t459 * t2279 / t467));
+    let t2282 = t2022 + t2281;
+    let t2283 = t2282 - t2280 - t2276;
+    let t2284 = T::lit(2.0) * (t2034 + t471 * t2283 - t2023);
+    let t2285 = t2273 + t462 * t2283;
+    let t2286 = t480
+        * (T::lit(0.5) * (t2285 / t475 - t2275) + t2281 - t2280
+            - T::lit(0.25) * (t474 * t2284 / t478));
+    let t2287 = t607
+        * (T::lit(0.75) * (t479 * t2284 / t604) - T::lit(0.25) * (t462 * t2284 / t478)
+            - T::lit(0.5) * (t474 * t2283 / t478 + t471 * t2285 / t478));
+    let t2288 = t2282 + t2287;
+    let t2289 = t2288 - t2280 - t2286 - t2276;
+    let t2290 = T::lit(2.0) * (t2034 + t482 * t2289 - t2023);
+    let t2291 = t2273 + t462 * t2289;
+    let t2292 = t491
+        * (T::lit(0.5) * (t2291 / t486 - t2275) + t2281 + t2287 - t2280 - t2286
+            - T::lit(0.25) * (t485 * t2290 / t489));
+    let t2293 = t614
+        * (T::lit(0.75) * (t490 * t2290 / t611) - T::lit(0.25) * (t462 * t2290 / t489)
+            - T::lit(0.5) * (t485 * t2289 / t489 + t482 * t2291 / t489));
+    let t2294 = t2288 + t2293;
+    let t2295 = t2294 - t2280 - t2286 - t2292 - t2276;
+    let t2296 = T::lit(2.0) * (t2034 + t493 * t2295 - t2023);
+    let t2297 = t2273 + t462 * t2295;
+    let t2298 = t502
+        * (T::lit(0.5) * (t2297 / t497 - t2275) + t2281 + t2287 + t2293 - t2280 - t2286
+            - t2292 - T::lit(0.25) * (t496 * t2296 / t500));
+    let t2299 = t621
+        * (T::lit(0.75) * (t501 * t2296 / t618) - T::lit(0.25) * (t462 * t2296 / t500)
+            - T::lit(0.5) * (t496 * t2295 / t500 + t493 * t2297 / t500));
+    let t2300 = t2294 + t2299;
+    let t2301 = t2300 - t2280 - t2286 - t2292 - t2298 - t2276;
+    let t2302 = T::lit(2.0) * (t2034 + t504 * t2301 - t2023);
+    let t2303 = t2273 + t462 * t2301;
+    let t2304 = t513
+        * (T::lit(0.5) * (t2303 / t508 - t2275) + t2281 + t2287 + t2293 + t2299 - t2280
+            - t2286 - t2292 - t2298 - T::lit(0.25) * (t507 * t2302 / t511));
+    let t2305 = t628
+        * (T::lit(0.75) * (t512 * t2302 / t625) - T::lit(0.25) * (t462 * t2302 / t511)
+            - T::lit(0.5) * (t507 * t2301 / t511 + t504 * t2303 / t511));
+    let t2306 = t2300 + t2305;
+    let t2307 = t2306 - t2280 - t2286 - t2292 - t2298 - t2304 - t2276;
+    let t2308 = T::lit(2.0) * (t2034 + t515 * t2307 - t2023);
+    let t2309 = t2273 + t462 * t2307;
+    let t2310 = T::lit(0.5) * (t2309 / t519 - t2275) + t2281 + t2287 + t2293 + t2299
+        + t2305 - t2280 - t2286 - t2292 - t2298 - t2304;
+    let t2311 = t524 * (t2310 - T::lit(0.25) * (t518 * t2308 / t522));
+    let t2312 = t635
+        * (T::lit(0.75) * (t523 * t2308 / t632) - T::lit(0.25) * (t462 * t2308 / t522)
+            - T::lit(0.5) * (t518 * t2307 / t522 + t515 * t2309 / t522));
+    let t2313 = t2306 + t2312;
+    let t2314 = t2313 - t2280 - t2286 - t2292 - t2298 - t2304 - t2311 - t2276;
+    let t2315 = T::lit(2.0) * (t2034 + t526 * t2314 - t2023);
+    let t2316 = t2273 + t462 * t2314;
+    let t2317 = T::lit(0.5) * (t2316 / t530 - t2275) + t2281 + t2287 + t2293 + t2299
+        + t2305 + t2312 - t2280 - t2286 - t2292 - t2298;
+    let t2318 = t535 * (t2317 - t2304 - t2311 - T::lit(0.25) * (t529 * t2315 / t533));
+    let t2319 = t642
+        * (T::lit(0.75) * (t534 * t2315 / t639) - T::lit(0.25) * (t462 * t2315 / t533)
+            - T::lit(0.5) * (t529 * t2314 / t533 + t526 * t2316 / t533));
+    let t2320 = t2313 + t2319;
+    let t2321 = t2320 - t2280 - t2286 - t2292 - t2298 - t2304 - t2311 - t2318 - t2276;
+    let t2322 = T::lit(2.0) * (t2034 + t537 * t2321 - t2023);
+    let t2323 = t2273 + t462 * t2321;
+    let t2324 = T::lit(0.5) * (t2323 / t541 - t2275) + t2281 + t2287 + t2293 + t2299
+        + t2305 + t2312 + t2319 - t2280 - t2286 - t2292;
+    let t2325 = t2320
+        + t649
+            * (T::lit(0.75) * (t545 * t2322 / t647)
+                - T::lit(0.25) * (t462 * t2322 / t544)
+                - T::lit(0.5) * (t540 * t2321 / t544 + t537 * t2323 / t544)) - t2280
+        - t2286 - t2292 - t2298 - t2304 - t2311;
+    let t2326 = t2325 - t2318
+        - t546
+            * (t2324 - t2298 - t2304 - t2311 - t2318
+                - T::lit(0.25) * (t540 * t2322 / t544)) - t2276;
+    let t2327 = t199 * t2326;
+    let t2328 = t229 * t6;
+    let t2329 = t252 * y_h;
+    let t2330 = t2329 * t7;
+    let t2331 = t2030 * theta0;
+    let t2332 = t2331 * t7;
+    let t2333 = t2057 * theta0;
+    let t2334 = t2333 * t7;
+    let t2335 = t655 * y_h;
+    let t2336 = t2054 * a0;
+    let t2337 = t2336 * t7;
+    let t2338 = t2164 * a0;
+    let t2339 = t2338 * t7;
+    let t2340 = t2075 * a0;
+    let t2341 = t2079 * a0;
+    let t2342 = t2100 * t6 + t2121 * t7 + t2134 * t7 + t2137 * t7 + t2156 * t7
+        + t2173 * t7 + t2174 * t7 + t2233 * t1027 + t2237 * a1_dot + t2240 * a1
+        + t2242 * b1_dot - t2111 * t6 - t2125 * t7;
+    let t2343 = t1001 * t218 + t2102 * t7 * t215 + t2112 * t7 + t2115 * t7 + t1022 * t218
+        + t2127 * t7 * t215 - t1007 * t218 - t2106 * t7 * t215 - t1017 * t218
+        - t2119 * t7 * t215 - t2128 * t7 - t2132 * t7;
+    let t2344 = t2108 * t7 + t2117 * t7 + t2140 * t7 + t2144 * t7 + t1041 * t218
+        + t2147 * t7 * t215 + t2150 * t7 + t2159 * t7 + t2162 * t7 + t2167 * t7
+        + t2171 * t7 + t2210 * q_2 + t2211 * t215;
+    let t2345 = t2344 + t1269 * t209 + t2211 * b1_dot + t2213 * b1_dot + t2231 * b1
+        + t2210 * a1_dot + t2212 * a1_dot + t1294 * t209 + t2241 * t215 - t2104 * t7
+        - t2123 * t7 - t2135 * t7 - t2138 * t7;
+    let t2346 = t2345 - t1046 * t218 - t2155 * t7 * t215 - t2158 * t7 - t1267 * t209
+        - t2212 * q_2 - t2213 * t215 - t2222 * b1 - t2235 * a1_dot - t2238 * a1_dot
+        - t2239 * t215 - t1298 * t209 - t2239 * b1_dot;
+    let t2347 = t2109 * t7 + t2145 * t209 + t2182 * t6 + t2186 * t7 + t2027 * b1 * t218
+        + t2225 * t209 + t2077 * t1061 + t2251 * a0 * t218 + t2254 * t209
+        + t581 * z_h * a0 + t2328 * t547 + t231 * t2326 + t2332 * t547;
+    let t2348 = t2347 + t255 * t2326 + t401 * t2326 + t403 * t2326 + t2339 * t547
+        + t334 * t2326 - t2105 * t7 - t2154 * t209 - t2206 * t7 - t2220 * t209
+        - t2040 * b1 * t218 - t2076 * a1 - t2246 * a0;
+    let t2349 = t2151 * t209 + t2195 * t209 + t2052 * b1 * t218 + t2259 * t209
+        + t2197 * a1 * t218 + t2265 * t209 + t402 * t2326 - t2146 * t209 - t2192 * t209
+        - t2257 * t209 - t2061 * b1 * t218 - t2262 * t209;
+    let t2350 = t2163 * t7 + t2172 * t7 + t2180 * t7 + t2187 * t7 + t2208 * t7
+        + t2216 * b1 + t2218 * t209 + t2088 * b1 * t218 + t2075 * a1 * b1 + t232 * t2326
+        + t2335 * t7 * t547 + t656 * t2326 + t658 * t2326;
+    let t2351 = t2350 + t406 * t2326 - t2148 * t7 - t2165 * t7 - t2184 * t7 - t2204 * t7
+        - t2207 * t7 - t2209 * t7 - t2024 * b1 * t218 - t2229 * t209 - t2077 * t1027
+        - t2079 * a1 * b1 - t2330 * t547;
+    let t2352 = T::lit(0.08333333333333333)
+        * (t2110 * t6 + t2178 * t7 + t2189 * t6 + t2193 * t6 - t2101 * t6 - t2196 * t6)
+        + T::lit(0.09375) * t2343
+        + T::lit(0.1875)
+            * (t2131 * t7 + t2153 * t7 + t2098 * t1027 + t2098 * t1061 - t2114 * t7
+                - t2227 * b1 - t2097 * a1)
+        + T::lit(0.5) * (t2349 - t2199 * a1 * t218 - t405 * t2326)
+        + T::lit(0.125) * (t2351 - t253 * t2326 - t654 * t2326 - t286 * t2326)
+        + T::lit(0.16666666666666666) * (t2176 * t6)
+        + T::lit(0.041666666666666664) * (t2190 * t7);
+    let t2353 = t2352 + t2200 * t209 + t2201 * t209 + T::lit(0.4375) * (t2232 * b1_dot)
+        + T::lit(0.3125) * (t2244 * a1_dot)
+        + T::lit(0.75)
+            * (t2267 * a0_dot + t2340 * t547 + t419 * t2326 - t416 * t2326
+                - t2341 * t547)
+        - T::lit(0.0625)
+            * (t2342 - t2133 * t7 - t2142 * t7 - t2161 * t7 - t2169 * t7 - t2214 * b1_dot
+                - t2223 * b1 - t2234 * a1_dot - t2233 * t1061)
+        - T::lit(0.03125) * (t2346 - t2241 * b1_dot)
+        - T::lit(0.25)
+            * (t2348 - t2250 * t209 - t2255 * a0 * t218 - t2334 * t547 - t228 * t2326
+                - t301 * t6 * t547 - t653 * t2326 - t2337 * t547 - t318 * t2326);
+    let t2354 = t2353 - t2198 * t209 - t2202 * t209
+        - T::lit(0.21875)
+            * (t2215 * t215 + t1277 * t209 + t2215 * b1_dot + t2226 * b1_dot
+                - t1273 * t209 - t2226 * t215)
+        - T::lit(0.15625) * (t2074 * a1 + t2243 * a1_dot + t2245 * a1_dot - t2096 * a1)
+        - T::lit(0.375)
+            * (t2081 * theta0 * a0 + t2266 * a0_dot + t2086 * a0 * a0_dot + t2077 * t1083
+                - t2247 * a0 - t2098 * t1083 - t404 * t2326);
+    let t2355 = T::lit(0.25)
+        * (t2269 + t2327 - t2025 - t2032 - t2066 - t2072 - t2078 - t2082 - t2092 - t2095
+            - t2097 - t377 * t2326) + t2270;
+    let t2356 = t2355 + t2272;
+    let t2357 = t670 * t2356 - t668 * t2354;
+    let t2358 = t72 * z_t;
+    let t2359 = t1612 * z_t * t79 * t1181 * t83;
+    let t2360 = T::lit(0.0625) * t2359;
+    let t2361 = t2358 - t2360;
+    let t2362 = T::lit(0.03125) * t2359;
+    let t2363 = T::lit(0.5) * t2358 - t2362;
+    let t2364 = t95 * (T::lit(0.25) * (t88 * t2363 / t87 - t94 * t2361 / t92) - t2360);
+    let t2365 = t1192
+        * (T::lit(0.75) * (t1618 * t2361 / t1190) - T::lit(0.125) * (t93 * t2361 / t92)
+            - T::lit(0.25) * (t89 * t2361 / t92 + t93 * t2363 / t92));
+    let t2366 = t2358 + t2365;
+    let t2367 = t2366 - t2364;
+    let t2368 = t2367 - t2360;
+    let t2369 = T::lit(0.5) * t2367 - t2362;
+    let t2370 = t108
+        * (t2365 + T::lit(0.25) * (t88 * t2369 / t101 - t107 * t2368 / t105) - t2360
+            - t2364);
+    let t2371 = t1200
+        * (T::lit(0.75) * (t1625 * t2368 / t1198) - T::lit(0.125) * (t106 * t2368 / t105)
+            - T::lit(0.25) * (t102 * t2368 / t105 + t106 * t2369 / t105));
+    let t2372 = t2366 + t2371;
+    let t2373 = t2372 - t2364 - t2370;
+    let t2374 = t2373 - t2360;
+    let t2375 = T::lit(0.5) * t2373 - t2362;
+    let t2376 = t2365 + t2371;
+    let t2377 = t121
+        * (t2376 + T::lit(0.25) * (t88 * t2375 / t114 - t120 * t2374 / t118) - t2360
+            - t2364 - t2370);
+    let t2378 = t1209
+        * (T::lit(0.75) * (t1633 * t2374 / t1207) - T::lit(0.125) * (t119 * t2374 / t118)
+            - T::lit(0.25) * (t115 * t2374 / t118 + t119 * t2375 / t118));
+    let t2379 = t2372 + t2378;
+    let t2380 = t2379 - t2364 - t2370 - t2377;
+    let t2381 = t2380 - t2360;
+    let t2382 = T::lit(0.5) * t2380 - t2362;
+    let t2383 = t2376 + t2378;
+    let t2384 = t134
+        * (t2383 + T::lit(0.25) * (t88 * t2382 / t127 - t133 * t2381 / t131) - t2360
+            - t2364 - t2370 - t2377);
+    let t2385 = t1218
+        * (T::lit(0.75) * (t1641 * t2381 / t1216) - T::lit(0.125) * (t132 * t2381 / t131)
+            - T::lit(0.25) * (t128 * t2381 / t131 + t132 * t2382 / t131));
+    let t2386 = t2379 + t2385;
+    let t2387 = t2386 - t2364 - t2370 - t2377 - t2384;
+    let t2388 = t2387 - t2360;
+    let t2389 = T::lit(0.5) * t2387 - t2362;
+    let t2390 = t2383 + t2385;
+    let t2391 = t147
+        * (t2390 + T::lit(0.25) * (t88 * t2389 / t140 - t146 * t2388 / t144) - t2360
+            - t2364 - t2370 - t2377 - t2384);
+    let t2392 = t1227
+        * (T::lit(0.75) * (t1649 * t2388 / t1225) - T::lit(0.125) * (t145 * t2388 / t144)
+            - T::lit(0.25) * (t141 * t2388 / t144 + t145 * t2389 / t144));
+    let t2393 = t2386 + t2392;
+    let t2394 = t2393 - t2364 - t2370 - t2377 - t2384 - t2391;
+    let t2395 = t2394 - t2360;
+    let t2396 = T::lit(0.5) * t2394 - t2362;
+    let t2397 = t2390 + t2392;
+    let t2398 = t160
+        * (t2397 + T::lit(0.25) * (t88 * t2396 / t153 - t159 * t2395 / t157) - t2360
+            - t2364 - t2370 - t2377 - t2384 - t2391);
+    let t2399 = t1236
+        * (T::lit(0.75) * (t1657 * t2395 / t1234) - T::lit(0.125) * (t158 * t2395 / t157)
+            - T::lit(0.25) * (t154 * t2395 / t157 + t158 * t2396 / t157));
+    let t2400 = t2393 + t2399;
+    let t2401 = t2400 - t2364 - t2370 - t2377 - t2384 - t2391 - t2398;
+    let t2402 = t2401 - t2360;
+    let t2403 = T::lit(0.5) * t2401 - t2362;
+    let t2404 = t2397 + t2399;
+    let t2405 = t173
+        * (t2404 + T::lit(0.25) * (t88 * t2403 / t166 - t172 * t2402 / t170) - t2360
+            - t2364 - t2370 - t2377 - t2384 - t2391 - t2398);
+    let t2406 = t1245
+        * (T::lit(0.75) * (t1665 * t2402 / t1243) - T::lit(0.125) * (t171 * t2402 / t170)
+            - T::lit(0.25) * (t167 * t2402 / t170 + t171 * t2403 / t170));
+    let t2407 = t2400 + t2406;
+    let t2408 = t2407 - t2364 - t2370 - t2377 - t2384 - t2391 - t2398 - t2405;
+    let t2409 = t2408 - t2360;
+    let t2410 = T::lit(0.5) * t2408 - t2362;
+    let t2411 = t2404 + t2406 + T::lit(0.25) * (t88 * t2410 / t178 - t183 * t2409 / t181)
+        - t2360 - t2364 - t2370 - t2377 - t2384 - t2391 - t2398 - t2405;
+    let t2412 = t2407
+        + t1255
+            * (T::lit(0.75) * (t1671 * t2409 / t1253)
+                - T::lit(0.125) * (t182 * t2409 / t181)
+                - T::lit(0.25) * (t179 * t2409 / t181 + t182 * t2410 / t181)) - t2364
+        - t2370 - t2377 - t2384 - t2391 - t2398;
+    let t2413 = T::lit(0.5) * (t2412 - t2405 - t1254 * t2411) - t2362;
+    let t2414 = m * w;
+    let t2415 = t2102 * q_2;
+    let t2416 = t2106 * q_2;
+    let t2417 = t2103 * b1_dot;
+    let t2418 = t2136 * b1_dot;
+    let t2419 = t2107 * b1_dot;
+    let t2420 = t2031 * b1;
+    let t2421 = t2149 * b1;
+    let t2422 = t2152 * b1;
+    let t2423 = t2089 * b1;
+    let t2424 = t2157 * b1;
+    let t2425 = t2139 * b1_dot;
+    let t2426 = t2141 * b1_dot;
+    let t2427 = t2143 * b1_dot;
+    let t2428 = t2054 * t1027;
+    let t2429 = t2164 * t1027;
+    let t2430 = t2093 * t1027;
+    let t2431 = t2102 * a1_dot;
+    let t2432 = t2113 * a1_dot;
+    let t2433 = t2106 * a1_dot;
+    let t2434 = t2119 * a1_dot;
+    let t2435 = t2130 * a1_dot;
+    let t2436 = t2127 * a1_dot;
+    let t2437 = t2116 * a1;
+    let t2438 = t2030 * A1s;
+    let t2439 = t2438 * a1;
+    let t2440 = t2120 * a1;
+    let t2441 = t2122 * a1;
+    let t2442 = t2124 * a1;
+    let t2443 = t2166 * b1_dot;
+    let t2444 = t2168 * b1_dot;
+    let t2445 = t2170 * b1_dot;
+    let t2446 = t2030 * a1;
+    let t2447 = t2446 * b1;
+    let t2448 = t2058 * b1;
+    let t2449 = t2147 * a1_dot;
+    let t2450 = t2160 * a1_dot;
+    let t2451 = t2155 * a1_dot;
+    let t2452 = t2054 * t1061;
+    let t2453 = t2164 * t1061;
+    let t2454 = t2093 * t1061;
+    let t2455 = t229 * a0;
+    let t2456 = t2329 * a0;
+    let t2457 = t2331 * a0;
+    let t2458 = t2070 * theta0 * a0;
+    let t2459 = t434 * a0;
+    let t2460 = t581 * y_h * a0;
+    let t2461 = t2029 * a0;
+    let t2462 = t2461 * a0_dot;
+    let t2463 = t2064 * a0;
+    let t2464 = t2463 * a0_dot;
+    let t2465 = t2067 * a0 * a0_dot;
+    let t2466 = t2054 * t1083;
+    let t2467 = t2093 * t1083;
+    let t2468 = t2035 * a1;
+    let t2469 = t2037 * a1;
+    let t2470 = t2043 * a1;
+    let t2471 = t2091 * a1;
+    let t2472 = t2233 * a1;
+    let t2473 = t1065 * z_h;
+    let t2474 = t2073 * theta0;
+    let t2475 = t1069 * z_h;
+    let t2476 = t2084 * theta0;
+    let t2477 = t2036 * A1s;
+    let t2478 = t2477 * a0;
+    let t2479 = t2042 * A1s;
+    let t2480 = t2479 * a0;
+    let t2481 = t2260 * b1;
+    let t2482 = t2263 * b1;
+    let t2483 = t2046 * a1;
+    let t2484 = t2049 * a1;
+    let t2485 = t2221 * a0;
+    let t2486 = t2236 * a0;
+    let t2487 = t2030 * a0;
+    let t2488 = t2487 * t7;
+    let t2489 = t2057 * a0;
+    let t2490 = t2489 * t7;
+    let t2491 = t2079 * theta0;
+    let t2492 = t2077 * a0;
+    let t2493 = t2233 * a0;
+    let t2494 = t2416 * t7 + t1269 * t218 + t2107 * t7 * t215 + t2421 * t7 + t2434 * t7
+        + t2436 * t7 + t1294 * t218 + t2166 * t7 * t215 + t2443 * t7 + t2445 * t7
+        + t2210 * t215 + t1007 * t209 + t2210 * b1_dot;
+    let t2495 = t2494 + t2212 * b1_dot + t2074 * b1 + t1017 * t209 + t2238 * t215
+        + t2215 * a1_dot + t2226 * a1_dot + t2243 * t215 + t1046 * t209 + t2243 * b1_dot
+        + t2245 * b1_dot - t2415 * t7;
+    let t2496 = t2495 - t1267 * t218 - t2103 * t7 * t215 - t2417 * t7 - t2419 * t7
+        - t2424 * t7 - t2431 * t7 - t2433 * t7 - t1298 * t218 - t2170 * t7 * t215
+        - t1001 * t209 - t2212 * t215 - t2235 * t215;
+    let t2497 = t2429 * t7 + t2435 * t7 + t2440 * t7 + t2444 * t7 + t2234 * b1_dot
+        + t2079 * t1027 + t2081 * t1027 + t2232 * a1_dot + t2227 * a1 + t2244 * b1_dot
+        + t2081 * t1061 - t2418 * t7 - t2422 * t7;
+    let t2498 = t2218 * t218 + t2428 * t7 + t2460 * t7 + t1005 * z_h + t2469 * t7 * t209
+        + t2151 * t218 + t2478 * t7 * t209 + t2195 * t218 + t2486 * a0_dot + t230 * t2326
+        + t379 * t2326 + t381 * t2326 + t384 * t2326;
+    let t2499 = t2498 + t2491 * t547 + t2492 * t547 + t399 * t2326 - t2420 * t7
+        - t2229 * t218 - t2456 * t7 - t1010 * z_h - t2146 * t218 - t2470 * t7 * t209
+        - t2476 * a0_dot - t2192 * t218 - t2480 * t7 * t209;
+    let t2500 = t2225 * t218 + t2254 * t218 + t2198 * t218 + t2482 * t7 * t209
+        + t2483 * t7 * t209 + t2202 * t218 + t376 * t2326 + t380 * t2326 - t2220 * t218
+        - t2250 * t218 - t2481 * t7 * t209 - t2200 * t218 - t2201 * t218;
+    let t2501 = t2447 * t7 + t2452 * t7 + t2076 * b1 + t2075 * t1027 + t2468 * t7 * t209
+        + t2154 * t218 + t2472 * b1 + t2474 * a0_dot + t2086 * theta0 * a0_dot
+        + t2075 * t1083 + t678 * t2326 + t378 * t2326 + t287 * t2326;
+    let t2502 = t2501 + t383 * t2326 + t655 * z_h * t547 - t2439 * t7 - t2448 * t7
+        - t2145 * t218 - t2471 * t7 * t209 - t2078 * b1 - t2475 * a0_dot - t2485 * a0_dot
+        - t2230 * a0 * a0_dot - t2081 * t1083;
+    let t2503 = T::lit(0.03125)
+        * (t2496 - t2096 * b1 - t1022 * t209 - t2235 * b1_dot - t2238 * b1_dot
+            - t1041 * t209 - t2245 * t215)
+        + T::lit(0.15625)
+            * (t1273 * t218 + t2139 * t7 * t215 + t2425 * t7 + t2427 * t7 - t1277 * t218
+                - t2143 * t7 * t215)
+        + T::lit(0.25)
+            * (t2499 - t677 * t2326 - t2247 * t547 - t387 * t2326 - t395 * t2326
+                - t2493 * t547)
+        + T::lit(0.21875) * (t2437 * t7 + t2449 * t7 + t2451 * t7 - t2441 * t7)
+        + T::lit(0.125)
+            * (t2502 - t233 * t2326 - t679 * t2326 - t2246 * t547 - t680 * t2326);
+    let t2504 = t2503
+        + T::lit(0.08333333333333333) * (t2459 * t6 + t2473 * a0_dot - t2455 * t6)
+        + T::lit(0.375)
+            * (t2458 * t7 + t2462 * t7 + t2465 * t7 + t2466 * t7 + t375 * t2326
+                - t2457 * t7 - t2467 * t7) + t2259 * t218 + t2265 * t218
+        + T::lit(0.09375)
+            * (t2211 * q_2 + t2211 * a1_dot + t2213 * a1_dot + t2231 * a1 - t2213 * q_2
+                - t2222 * a1 - t2239 * a1_dot - t2241 * a1_dot)
+        + T::lit(0.041666666666666664) * (t1075 * z_h * a0_dot);
+    let t2505 = t2504
+        - T::lit(0.0625)
+            * (t2497 - t2432 * t7 - t2453 * t7 - t2097 * b1 - t2237 * b1_dot - t2223 * a1
+                - t2079 * t1061) - T::lit(0.5) * (t2500 - t2484 * t7 * t209)
+        - T::lit(0.1875)
+            * (t2430 * t7 + t2454 * t7 + t2240 * b1 + t2214 * a1_dot - t2423 * t7
+                - t2442 * t7 - t2242 * a1_dot) - T::lit(0.3125) * (t2426 * t7)
+        - T::lit(0.4375) * (t2450 * t7);
+    let t2506 = t2505 - t2257 * t218 - t2262 * t218
+        - T::lit(0.75)
+            * (t2464 * t7 + t2488 * t547 + t312 * t2326 - t2490 * t547 - t326 * t2326);
+    let t2507 = m * v;
+    let t2508 = t670 * t2354;
+    let t2509 = t668 * t2356;
+    let t2510 = t1261 * (z_vf * z_vf);
+    let t2511 = Ixz * q_2;
+    let t2512 = t260 * t6;
+    let t2513 = t2255 * t209;
+    let t2514 = t269 * y_h;
+    let t2515 = t2514 * t7;
+    let t2516 = t2252 * t7;
+    let t2517 = t2516 * t218;
+    let t2518 = t273 * z_h;
+    let t2519 = t2518 * B1s;
+    let t2520 = t2519 * t209;
+    let t2521 = t273 * y_h;
+    let t2522 = t2521 * B1s;
+    let t2523 = t2522 * t7;
+    let t2524 = t2523 * t218;
+    let t2525 = t277 * y_h;
+    let t2526 = t2525 * theta0;
+    let t2527 = t2526 * t7;
+    let t2528 = t280 * t6;
+    let t2529 = t282 * y_h;
+    let t2530 = t2529 * t7;
+    let t2531 = t2048 * b1;
+    let t2532 = t2531 * t7;
+    let t2533 = t2532 * t218;
+    let t2534 = t303 * y_h;
+    let t2535 = t2534 * b1;
+    let t2536 = t2535 * t7;
+    let t2537 = t2536 * t218;
+    let t2538 = t2039 * a1;
+    let t2539 = t2538 * t209;
+    let t2540 = t2064 * a0_dot;
+    let t2541 = t2540 * t7;
+    let t2542 = t2042 * a1;
+    let t2543 = t2542 * t7;
+    let t2544 = t2543 * t218;
+    let t2545 = t2060 * b1;
+    let t2546 = t2545 * t209;
+    let t2547 = t2518 * a1;
+    let t2548 = t2547 * t209;
+    let t2549 = t2067 * a0_dot;
+    let t2550 = t2521 * a1;
+    let t2551 = t2550 * t7;
+    let t2552 = t2551 * t218;
+    let t2553 = t303 * z_h;
+    let t2554 = t2553 * b1;
+    let t2555 = t2554 * t209;
+    let t2556 = t341 * y_h;
+    let t2557 = t2556 * a0_dot;
+    let t2558 = t2557 * t7;
+    let t2559 = t344 * y_h;
+    let t2560 = t2559 * a0;
+    let t2561 = t2560 * t7;
+    let t2562 = t2479 * t7;
+    let t2563 = t2562 * t209;
+    let t2564 = t2194 * t218;
+    let t2565 = t2521 * A1s;
+    let t2566 = t2565 * t7;
+    let t2567 = t2566 * t209;
+    let t2568 = t2518 * A1s;
+    let t2569 = t2568 * t218;
+    let t2570 = t2042 * b1;
+    let t2571 = t2570 * t7;
+    let t2572 = t2571 * t209;
+    let t2573 = t2039 * b1;
+    let t2574 = t2573 * t218;
+    let t2575 = t2521 * b1;
+    let t2576 = t2575 * t7;
+    let t2577 = t2576 * t209;
+    let t2578 = t2518 * b1;
+    let t2579 = t2578 * t218;
+    let t2580 = t2048 * a1;
+    let t2581 = t2580 * t7;
+    let t2582 = t2581 * t209;
+    let t2583 = t2060 * a1;
+    let t2584 = t2583 * t218;
+    let t2585 = t2534 * a1;
+    let t2586 = t2585 * t7;
+    let t2587 = t2586 * t209;
+    let t2588 = t2553 * a1;
+    let t2589 = t2588 * t218;
+    let t2590 = t277 * z_h;
+    let t2591 = t2590 * a0;
+    let t2592 = t229 * B1s;
+    let t2593 = t1383 * y_h;
+    let t2594 = t1384 * y_h;
+    let t2595 = t2556 * theta0;
+    let t2596 = t2175 * t279;
+    let t2597 = t280 * B1s;
+    let t2598 = t1387 * y_h;
+    let t2599 = t2175 * b1_dot;
+    let t2600 = t2177 * b1_dot;
+    let t2601 = t2179 * b1_dot;
+    let t2602 = t2181 * b1_dot;
+    let t2603 = t2183 * b1_dot;
+    let t2604 = t2185 * b1_dot;
+    let t2605 = t2595 * b1_dot;
+    let t2606 = t2596 * b1_dot;
+    let t2607 = t2598 * b1_dot;
+    let t2608 = t2477 * b1;
+    let t2609 = t565 * b1;
+    let t2610 = t2565 * b1;
+    let t2611 = t714 * b1;
+    let t2612 = t2036 * t1027;
+    let t2613 = t2521 * t1027;
+    let t2614 = t229 * a1;
+    let t2615 = t2248 * a1;
+    let t2616 = t260 * a1;
+    let t2617 = t2514 * a1;
+    let t2618 = t2333 * a1;
+    let t2619 = t2522 * a1;
+    let t2620 = t2526 * a1;
+    let t2621 = t280 * a1;
+    let t2622 = t2529 * a1;
+    let t2623 = t2051 * a1;
+    let t2624 = t2045 * a1;
+    let t2625 = t2624 * b1;
+    let t2626 = t2585 * b1;
+    let t2627 = t2036 * t1061;
+    let t2628 = t2521 * t1061;
+    let t2629 = t2102 * a0_dot;
+    let t2630 = t2113 * a0_dot;
+    let t2631 = t2556 * B1s * a0_dot;
+    let t2632 = t2119 * a0_dot;
+    let t2633 = t2130 * a0_dot;
+    let t2634 = t697 * y_h;
+    let t2635 = t2634 * b1 * a0_dot;
+    let t2636 = t2147 * a0_dot;
+    let t2637 = t2160 * a0_dot;
+    let t2638 = t2556 * a1 * a0_dot;
+    let t2639 = t2116 * a0;
+    let t2640 = t2438 * a0;
+    let t2641 = t2556 * q_2 * a0;
+    let t2642 = t2525 * A1s * a0;
+    let t2643 = t2634 * a0;
+    let t2644 = t2203 * b1_dot;
+    let t2645 = t2205 * b1_dot;
+    let t2646 = t2643 * b1_dot;
+    let t2647 = t2487 * b1;
+    let t2648 = t2489 * b1;
+    let t2649 = t2525 * a0;
+    let t2650 = t2649 * b1;
+    let t2651 = t2461 * a1_dot;
+    let t2652 = t2463 * a1_dot;
+    let t2653 = t2556 * a0 * a1_dot;
+    let t2654 = t2336 * a1;
+    let t2655 = t2338 * a1;
+    let t2656 = t2560 * a1;
+    let t2657 = t2036 * t1083;
+    let t2658 = t2521 * t1083;
+    let t2659 = t341 * z_h;
+    let t2660 = t2659 * theta0;
+    let t2661 = t1387 * z_h;
+    let t2662 = t2248 * b1;
+    let t2663 = t269 * z_h;
+    let t2664 = t2522 * b1;
+    let t2665 = t2590 * theta0;
+    let t2666 = t282 * z_h;
+    let t2667 = t2045 * t1027;
+    let t2668 = t2534 * t1027;
+    let t2669 = t2477 * a1;
+    let t2670 = t2565 * a1;
+    let t2671 = t2036 * a1;
+    let t2672 = t2671 * b1;
+    let t2673 = t2026 * a1;
+    let t2674 = t2550 * b1;
+    let t2675 = t2045 * t1061;
+    let t2676 = t2534 * t1061;
+    let t2677 = t697 * z_h;
+    let t2678 = t2659 * a0;
+    let t2679 = t344 * z_h;
+    let t2680 = t2679 * a0;
+    let t2681 = t2057 * t7 * t547;
+    let t2682 = t552 * t2326;
+    let t2683 = t2070 * t7 * t547;
+    let t2684 = t553 * t2326;
+    let t2685 = t2596 * t6 * t215 + t2604 * t7 + t2614 * t6 + t2620 * t7
+        + t2588 * b1 * t209 + t2626 * t7 * t218 + t2630 * t7 + t2655 * t7 + t2665 * b1
+        + t2672 * t7 * t209 + t2547 * b1 * t218 + t2242 * a0_dot;
+    let t2686 = t2685 + t2493 * b1 + t2486 * a1_dot + t2032 * t547 + t251 * t2326
+        + t430 * t2326 + t2095 * t547 + t433 * t2326 + t360 * t2326 + t2097 * t547
+        + t2078 * t547 + t443 * t2326;
+    let t2687 = t2686 - t2175 * t6 * t215 - t2599 * t6 - t2618 * t7 - t2623 * b1 * t209
+        - t2625 * t7 * t218 - t2633 * t7 - t2645 * t7 - t2491 * b1 - t2476 * a1_dot
+        - t2673 * b1 * t218 - t2674 * t7 * t209;
+    let t2688 = T::lit(0.125)
+        * (t2687 - t2214 * a0_dot - t234 * t2326 - t2090 * t547 - t426 * t2326
+            - t2056 * t547 - t320 * t2326 - t2076 * t547 - t441 * t2326 - t362 * t2326
+            - t2099 * t547);
+    let t2689 = t2592 * t6 + t1388 * t218 + t2598 * t7 * t215 + t2191 * b1 * t209
+        + t2608 * t7 * t218 + t2611 * t6 + t2613 * t7 * t218 + t2251 * a1 * t209
+        + t2615 * t7 * t218 + t2026 * t1061 * t209 + t2473 * q_2 + t2251 * b1 * t218
+        + t2664 * t7 * t209;
+    let t2690 = t2689 + t2667 * t7 * t209 + t2553 * t1027 * t218 + t2473 * a1_dot
+        + t2669 * t7 * t209 + t2568 * a1 * t218 + t2051 * t1061 * t218
+        + t2676 * t7 * t209 - t1380 * t218 - t2177 * t7 * t215 - t2597 * t6 - t2600 * t7;
+    let t2691 = t2690 - t2609 * t6 - t2568 * b1 * t209 - t2610 * t7 * t218
+        - t2612 * t7 * t218 - t2519 * a1 * t209 - t2619 * t7 * t218
+        - t2518 * t1061 * t209 - t2661 * q_2 - t2662 * t7 * t209 - t2519 * b1 * t218
+        - t2051 * t1027 * t218;
+    let t2692 = t1386 * t218 + t2595 * t7 * t215 + t2603 * t7 + t2622 * t7 + t2632 * t7
+        + t2638 * t7 + t1423 * t218 + t2203 * t7 * t215 + t2642 * t7 + t2644 * t7
+        + t2650 * t7 + t2653 * t7;
+    let t2693 = t2692 + t2654 * t7 + t2474 * q_2 + t2666 * b1 + t2474 * a1_dot
+        + t2211 * a0_dot + t2659 * b1 * a0_dot + t2590 * B1s * a0 + t2677 * q_2 * a0
+        + t2678 * b1_dot + t2492 * b1 - t1381 * t218 - t2179 * t7 * t215;
+    let t2694 = t2693 - t2601 * t7 - t2617 * t7 - t2629 * t7 - t2640 * t7 - t1427 * t218
+        - t2643 * t7 * t215 - t2660 * q_2 - t2663 * b1 - t2475 * a1_dot - t2239 * a0_dot
+        - t2216 * a0 - t2222 * a0;
+    let t2695 = t1383 * z_h * t209 + t2594 * t7 * t218 + t2637 * t7 + t2648 * t7
+        + t2652 * t7 + t2657 * t7 * t218 + t2518 * t1083 * t209 + t2232 * a0_dot
+        + t2267 * b1_dot + t2446 * t7 * t547 + t743 * t2326;
+    let t2696 = t2695 + t2075 * b1 * t547 + t368 * t2326 - t2593 * t7 * t218
+        - t1384 * z_h * t209 - t2026 * t1083 * t209 - t2658 * t7 * t218 - t2341 * a1
+        - t2072 * t547 - t354 * t2326 - t745 * t2326;
+    let t2697 = t2602 * t6 + t2636 * t7 + t2639 * t7 + t2647 * t7 + t2651 * t7
+        + t2215 * a0_dot + t2266 * t215 + t1436 * t6 * t209 + t2266 * b1_dot
+        + t429 * t2326 + t435 * t2326 + t285 * t2326 - t2616 * t6;
+    let t2698 = t2688
+        + T::lit(0.0625)
+            * (t2691 - t2668 * t7 * t209 - t2191 * a1 * t218 - t2670 * t7 * t209
+                - t2675 * t7 * t209 - t2553 * t1061 * t218)
+        + T::lit(0.08333333333333333) * (t2694 - t2485 * a1_dot - t2591 * a1)
+        + T::lit(0.16666666666666666)
+            * (t2697 - t2641 * t7 - t1314 * t6 * t209 - t2678 * t215 - t2340 * a1
+                - t235 * t2326 - t437 * t2326)
+        + T::lit(0.041666666666666664)
+            * (t2621 * t6 + t2635 * t7 + t2646 * t7 + t2660 * a1_dot
+                + t2659 * A1s * a0_dot - t2605 * t7 - t2606 * t6 - t2631 * t7
+                - t2677 * a1 * a0_dot - t2677 * a0 * a1_dot)
+        + T::lit(0.020833333333333332) * (t2661 * a1_dot - t2607 * t7);
+    let t2699 = t2698
+        + T::lit(0.1875)
+            * (t2026 * t1027 * t209 + t2628 * t7 * t218 - t2518 * t1027 * t209
+                - t2627 * t7 * t218) + T::lit(0.3333333333333333) * (t283 * t2326)
+        - T::lit(0.25) * (t2696 - t2082 * t547)
+        - T::lit(0.20833333333333334) * (t2656 * t7 + t2680 * b1)
+        - T::lit(0.5) * (t548 * t2326 + t294 * t2326 - t558 * t2326);
+    let t2700 = t751 * t2506;
+    let t2701 = t754 * t2699;
+    let t2702 = t2334 + t2549 * t7;
+    let t2703 = t2520 + t2541 + t2546 + t2548 + t2552 + t2558 + t2563 + t2569 + t2572
+        + t2579 + t2584 + t2341 + t2587 - t2513;
+    let t2704 = T::lit(0.08333333333333333) * (t2528 - t2512)
+        + T::lit(0.125)
+            * (t2703 - t2539 - t2544 - t2555 - t2564 - t2567 - t2574 - t2577 - t2582
+                - t2589 - t2591) + T::lit(0.16666666666666666) * (t2530 - t2515);
+    let t2705 = t2704 + T::lit(0.375) * (t2517 + t2537 - t2524 - t2533)
+        - T::lit(0.25) * (t2702 + t2561 + t2681 + t2682 - t2527 - t2339 - t2683 - t2684);
+    let t2706 = -t2508 - t2509;
+    let t2707 = t2510 * t1260 + t1348 * t2413;
+    let t2708 = t2511 + y_h * t2706 + t757 * t2705;
+    let t2709 = t2708 - T::lit(0.5) * t2707 - t2700 - t2701;
+    let t2710 = R * t31 * t13 * epsilon * M_beta;
+    let t2711 = t2710 * t6;
+    let t2712 = t2194 * t209;
+    let t2713 = t2562 * t218;
+    let t2714 = t2568 * t209;
+    let t2715 = t2566 * t218;
+    let t2716 = t2581 * t218;
+    let t2717 = t2586 * t218;
+    let t2718 = t2573 * t209;
+    let t2719 = t2571 * t218;
+    let t2720 = t2583 * t209;
+    let t2721 = t2578 * t209;
+    let t2722 = t2576 * t218;
+    let t2723 = t2588 * t209;
+    let t2724 = t2649 * t7;
+    let t2725 = t2516 * t209;
+    let t2726 = t2255 * t218;
+    let t2727 = t2523 * t209;
+    let t2728 = t2519 * t218;
+    let t2729 = t2543 * t209;
+    let t2730 = t2538 * t218;
+    let t2731 = t2551 * t209;
+    let t2732 = t2547 * t218;
+    let t2733 = t2532 * t209;
+    let t2734 = t2545 * t218;
+    let t2735 = t2084 * a0_dot;
+    let t2736 = t2536 * t209;
+    let t2737 = t2554 * t218;
+    let t2738 = t2659 * a0_dot;
+    let t2739 = t197 * t31 * t13 * t272 * m_blade;
+    let t2740 = t556 * t2326;
+    let t2741 = t2079 * t547;
+    let t2742 = t557 * t2326;
+    let t2743 = t2081 * t547;
+    let t2744 = t2715 + t2716 + t2718 + t2719 + t2724 + t2726 + t2727 + t2729 + t2732
+        + t2733 + t2735 + t2737 + t2738 - t2713;
+    let t2745 = t2491 + t2086 * a0_dot;
+    let t2746 = t753
+        * (T::lit(0.375) * (t2714 + t2720 - t2712 - t2723)
+            + T::lit(0.16666666666666666) * (t2663 - t2666)
+            + T::lit(0.25)
+                * (t2745 + t2680 + t2741 + t2742 - t2665 - t2493 - t2740 - t2743) - t2711
+            - t2739 * t6
+            - T::lit(0.125)
+                * (t2744 - t2717 - t2490 - t2721 - t2722 - t2725 - t2728 - t2730 - t2731
+                    - t2734 - t2736));
+    let t2747 = T::lit(2.0) * t214;
+    let t2748 = t213 + t2746 + z_h * t2357 - Ixx * r - x_h * t2706;
+    let t2749 = t2748 - t2747;
+    let t2750 = t1494 * z_vf;
+    let t2751 = t2750 * t1260;
+    let t2752 = y_h * q_2;
+    let t2753 = t1497 * y_h;
+    let t2754 = t2521 * theta0;
+    let t2755 = t2525 * B1s;
+    let t2756 = t1500 * y_h;
+    let t2757 = t2534 * a0;
+    let t2758 = t2164 * b1;
+    let t2759 = t2525 * a1;
+    let t2760 = t2559 * b1;
+    let t2761 = t2556 * b1_dot;
+    let t2762 = t2028 + t2047 + t2066 + t2072 + t2082 + t2087 + t2753 * t7 * t218
+        + t2518 * theta0 * t209 + t2757 * t7 * t218 + t2758 * t7 + t2240 + t261 * t2326
+        - t2038 - t2053;
+    let t2763 = t2271 + t2756 * t7 * t218 + t2760 * t7 + t2590 * A1s + t2659 * a1_dot
+        + t428 * t2326 - t2074 - t2083 - t1500 * z_h * t209 - t2755 * t7 - t2761 * t7
+        - t2679 * a1;
+    let t2764 = T::lit(0.25)
+        * (t2762 - t2069 - t2085 - t1497 * z_h * t209 - t2152 * t7 - t2754 * t7 * t218
+            - t2553 * a0 * t209 - t2472) + T::lit(0.5) * (t2044 + t2062 - t2041 - t2050)
+        - T::lit(0.16666666666666666) * (t2268 + t2076 + t2327 - t2025 - t2032 - t2078)
+        - T::lit(0.08333333333333333) * t2763
+        - T::lit(0.125)
+            * (t2059 + t2080 + t2759 * t7 + t2084 * q_2 + t2590 * b1 - t1496 * t218
+                - t2064 * t7 * t215);
+    let t2765 = t2477 * t7;
+    let t2766 = t2624 * t7;
+    let t2767 = t2026 * b1;
+    let t2768 = t2036 * b1;
+    let t2769 = t2768 * t7;
+    let t2770 = t2248 * t7;
+    let t2771 = t2671 * t7;
+    let t2772 = t2045 * b1;
+    let t2773 = t2772 * t7;
+    let t2774 = t2051 * b1;
+    let t2775 = t2716 + t2718 + t2719 + t2726 + t2729 + t2733 + t2743 + t2246
+        + t2075 * t547 - t2713 - t2490 - t2725 - t2730 - t2734;
+    let t2776 = t2717 + t2721 + t2722 + t2728 + t2731 + t2736 + t2766 * t218
+        + t2767 * t209 + t2769 * t218 + t2251 * t218 + t2771 * t209 + t2773 * t209
+        - t2715 - t2727;
+    let t2777 = T::lit(2.0) * (t2711 + t31 * t6) + T::lit(0.75) * (t2720 - t2712)
+        + T::lit(0.375) * (t2714 + t2191 * t209 - t2723 - t2623 * t209)
+        + T::lit(0.125)
+            * (t2776 - t2732 - t2737 - t2765 * t218 - t2770 * t209 - t2673 * t218
+                - t2774 * t218) + T::lit(0.3333333333333333) * (t2663 + t2492 - t2247)
+        + T::lit(0.5) * (t2745 + t2741 - t2735 - t2493 - t2740)
+        - T::lit(0.25) * (t2775 - t2742 - t554 * t2326)
+        - T::lit(0.08333333333333333) * (t2724 + t2666)
+        - T::lit(0.16666666666666666) * (t2665 + t2738 + t2488 - t2680 - t2073 * a0_dot);
+    let t2778 = t2029 * a0_dot;
+    let t2779 = t2546 + t2563 + t2572 + t2584 + t2341 + t2683 + t2684 + t2330
+        + t2030 * t7 * t547 + t549 * t2326 - t2513 - t2539 - t2544 - t2564;
+    let t2780 = t2520 + t2548 + t2552 + t2569 + t2579 + t2587 + t2328 + t2251 * t209
+        + t2673 * t209 + t2771 * t218 + t2191 * t218 + t2767 * t218 + t2766 * t209
+        - t2555;
+    let t2781 = T::lit(0.25) * (t2779 - t2574 - t2582) + T::lit(0.75) * (t2517 - t2533)
+        + T::lit(0.125)
+            * (t2780 - t2567 - t2577 - t2589 - t2774 * t209 - t2765 * t209 - t2769 * t209
+                - t2623 * t218)
+        + T::lit(0.375) * (t2537 + t2773 * t218 - t2524 - t2770 * t218)
+        + T::lit(0.041666666666666664) * t2528
+        + T::lit(0.08333333333333333) * (t2530 - t2591)
+        - T::lit(0.5) * (t2702 + t2681 + t2682 - t2541 - t2339);
+    let t2782 = z_h * t6 - x_h * t7;
+    let t2783 = t222 * t12;
+    let t2784 = t250 * t2782;
+    let t2785 = t238 * t218 * t2782;
+    let t2786 = t244 * t218 * t2782;
+    let t2787 = t245 * t218 * t2782;
+    let t2788 = t265 * t218 * t2782;
+    let t2789 = t289 * t218 * t2782;
+    let t2790 = t298 * t218 * t2782;
+    let t2791 = t319 * t2782;
+    let t2792 = t327 * t2782;
+    let t2793 = t348 * t2782;
+    let t2794 = t350 * t2782;
+    let t2795 = t353 * t2782;
+    let t2796 = t425 * t2782;
+    let t2797 = t1002 * t218;
+    let t2798 = t1008 * t218;
+    let t2799 = t1034 * t218;
+    let t2800 = t1038 * t218;
+    let t2801 = t1055 * t218;
+    let t2802 = t1059 * t218;
+    let t2803 = t1000 * t209;
+    let t2804 = t1006 * t209;
+    let t2805 = t1016 * t209;
+    let t2806 = t1021 * t209;
+    let t2807 = t1040 * t209;
+    let t2808 = t1045 * t209;
+    let t2809 = t248 * t2782 + t346 * t2782;
+    let t2810 = t2784 + t2793 + t2795 + t421 * t218 * t2782 + t432 * t2782;
+    let t2811 = T::lit(0.125) * (t2809 + t2794 + t719 - t423 * t2782 - t855)
+        + T::lit(0.5) * (t2787 + t2790 - t2788 - t2789);
+    let t2812 = t452 * (t2811 - T::lit(0.25) * (t2810 - t2786 - t2791 - t2792 - t2796));
+    let t2813 = t1110 * (t2812 + t455 * t444 * t12);
+    let t2814 = T::lit(0.5) * t2813;
+    let t2815 = t2783 - t2814;
+    let t2816 = T::lit(2.0) * (t2785 + t459 * t2815);
+    let t2817 = t2812 + t462 * t2815;
+    let t2818 = t469
+        * (T::lit(0.5) * (t2817 / t464 - t2813) - T::lit(0.25) * (t463 * t2816 / t467));
+    let t2819 = t599
+        * (T::lit(0.75) * (t468 * t2816 / t596) - T::lit(0.25) * (t462 * t2816 / t467)
+            - T::lit(0.5) * (t463 * t2815 / t467 + t459 * t2817 / t467));
+    let t2820 = t2783 + t2819;
+    let t2821 = t2820 - t2818 - t2814;
+    let t2822 = T::lit(2.0) * (t2785 + t471 * t2821);
+    let t2823 = t2812 + t462 * t2821;
+    let t2824 = t480
+        * (T::lit(0.5) * (t2823 / t475 - t2813) + t2819 - t2818
+            - T::lit(0.25) * (t474 * t2822 / t478));
+    let t2825 = t607
+        * (T::lit(0.75) * (t479 * t2822 / t604) - T::lit(0.25) * (t462 * t2822 / t478)
+            - T::lit(0.5) * (t474 * t2821 / t478 + t471 * t2823 / t478));
+    let t2826 = t2820 + t2825;
+    let t2827 = t2826 - t2818 - t2824 - t2814;
+    let t2828 = T::lit(2.0) * (t2785 + t482 * t2827);
+    let t2829 = t2812 + t462 * t2827;
+    let t2830 = t491
+        * (T::lit(0.5) * (t2829 / t486 - t2813) + t2819 + t2825 - t2818 - t2824
+            - T::lit(0.25) * (t485 * t2828 / t489));
+    let t2831 = t614
+        * (T::lit(0.75) * (t490 * t2828 / t611) - T::lit(0.25) * (t462 * t2828 / t489)
+            - T::lit(0.5) * (t485 * t2827 / t489 + t482 * t2829 / t489));
+    let t2832 = t2826 + t2831;
+    let t2833 = t2832 - t2818 - t2824 - t2830 - t2814;
+    let t2834 = T::lit(2.0) * (t2785 + t493 * t2833);
+    let t2835 = t2812 + t462 * t2833;
+    let t2836 = t502
+        * (T::lit(0.5) * (t2835 / t497 - t2813) + t2819 + t2825 + t2831 - t2818 - t2824
+            - t2830 - T::lit(0.25) * (t496 * t2834 / t500));
+    let t2837 = t621
+        * (T::lit(0.75) * (t501 * t2834 / t618) - T::lit(0.25) * (t462 * t2834 / t500)
+            - T::lit(0.5) * (t496 * t2833 / t500 + t493 * t2835 / t500));
+    let t2838 = t2832 + t2837;
+    let t2839 = t2838 - t2818 - t2824 - t2830 - t2836 - t2814;
+    let t2840 = T::lit(2.0) * (t2785 + t504 * t2839);
+    let t2841 = t2812 + t462 * t2839;
+    let t2842 = t513
+        * (T::lit(0.5) * (t2841 / t508 - t2813) + t2819 + t2825 + t2831 + t2837 - t2818
+            - t2824 - t2830 - t2836 - T::lit(0.25) * (t507 * t2840 / t511));
+    let t2843 = t628
+        * (T::lit(0.75) * (t512 * t2840 / t625) - T::lit(0.25) * (t462 * t2840 / t511)
+            - T::lit(0.5) * (t507 * t2839 / t511 + t504 * t2841 / t511));
+    let t2844 = t2838 + t2843;
+    let t2845 = t2844 - t2818 - t2824 - t2830 - t2836 - t2842 - t2814;
+    let t2846 = T::lit(2.0) * (t2785 + t515 * t2845);
+    let t2847 = t2812 + t462 * t2845;
+    let t2848 = T::lit(0.5) * (t2847 / t519 - t2813) + t2819 + t2825 + t2831 + t2837
+        + t2843 - t2818 - t2824 - t2830 - t2836 - t2842;
+    let t2849 = t524 * (t2848 - T::lit(0.25) * (t518 * t2846 / t522));
+    let t2850 = t635
+        * (T::lit(0.75) * (t523 * t2846 / t632) - T::lit(0.25) * (t462 * t2846 / t522)
+            - T::lit(0.5) * (t518 * t2845 / t522 + t515 * t2847 / t522));
+    let t2851 = t2844 + t2850;
+    let t2852 = t2851 - t2818 - t2824 - t2830 - t2836 - t2842 - t2849 - t2814;
+    let t2853 = T::lit(2.0) * (t2785 + t526 * t2852);
+    let t2854 = t2812 + t462 * t2852;
+    let t2855 = T::lit(0.5) * (t2854 / t530 - t2813) + t2819 + t2825 + t2831 + t2837
+        + t2843 + t2850 - t2818 - t2824 - t2830 - t2836;
+    let t2856 = t535 * (t2855 - t2842 - t2849 - T::lit(0.25) * (t529 * t2853 / t533));
+    let t2857 = t642
+        * (T::lit(0.75) * (t534 * t2853 / t639) - T::lit(0.25) * (t462 * t2853 / t533)
+            - T::lit(0.5) * (t529 * t2852 / t533 + t526 * t2854 / t533));
+    let t2858 = t2851 + t2857;
+    let t2859 = t2858 - t2818 - t2824 - t2830 - t2836 - t2842 - t2849 - t2856 - t2814;
+    let t2860 = T::lit(2.0) * (t2785 + t537 * t2859);
+    let t2861 = t2812 + t462 * t2859;
+    let t2862 = T::lit(0.5) * (t2861 / t541 - t2813) + t2819 + t2825 + t2831 + t2837
+        + t2843 + t2850 + t2857 - t2818 - t2824 - t2830;
+    let t2863 = t2858
+        + t649
+            * (T::lit(0.75) * (t545 * t2860 / t647)
+                - T::lit(0.25) * (t462 * t2860 / t544)
+                - T::lit(0.5) * (t540 * t2859 / t544 + t537 * t2861 / t544)) - t2818
+        - t2824 - t2830 - t2836 - t2842 - t2849;
+    let t2864 = t2863 - t2856
+        - t546
+            * (t2862 - t2836 - t2842 - t2849 - t2856
+                - T::lit(0.25) * (t540 * t2860 / t544)) - t2814;
+    let t2865 = t199 * t2864;
+    let t2866 = t2798 + t1009 * t2782 + t2799 + t1015 * t2782 + t1035 * t2782
+        + t1039 * t2782 + t1678 * t2782 + t2801 + t1043 * t2782 + t1049 * t2782
+        + t1052 * t2782 + t1056 * t2782 + t1060 * t2782;
+    let t2867 = t2866 + t2804 + t2805 - t2797 - t1003 * t2782 - t2800 - t1019 * t2782
+        - t1030 * t2782 - t1033 * t2782 - t1679 * t2782 - t2802 - t1048 * t2782 - t2803
+        - t2806;
+    let t2868 = t1010 * t2782 + t1072 * t2782 + t1090 * t209 * t2782
+        + t1096 * t209 * t2782 + t231 * t2864 + t1681 * t2782 + t255 * t2864
+        + t401 * t2864 + t403 * t2864 + t1685 * t2782 + t334 * t2864 - t1005 * t2782
+        - t1080 * t2782;
+    let t2869 = t1053 * t2782 + t1062 * t2782 + t1068 * t2782 + t1074 * t2782
+        + t1084 * t2782 + t1086 * t209 * t2782 + t232 * t2864 + t1683 * t2782
+        + t656 * t2864 + t658 * t2864 + t406 * t2864 - t1042 * t2782 - t1054 * t2782;
+    let t2870 = T::lit(0.09375)
+        * (t1674 * t2782 + t1011 * t2782 + t1014 * t2782 + t1677 * t2782 - t1675 * t2782
+            - t1676 * t2782 - t1023 * t2782 - t1026 * t2782)
+        + T::lit(0.1875) * (t1025 * t2782 + t1044 * t2782 - t1013 * t2782)
+        + T::lit(0.125)
+            * (t2869 - t1070 * t2782 - t1078 * t2782 - t1082 * t2782 - t1085 * t2782
+                - t1092 * t209 * t2782 - t1680 * t2782 - t253 * t2864 - t654 * t2864
+                - t286 * t2864)
+        + T::lit(0.08333333333333333) * (t1066 * t2782 + t2459 - t2455);
+    let t2871 = t2870 + T::lit(0.041666666666666664) * (t1076 * t2782)
+        + T::lit(0.15625) * (t2807 - t2808)
+        + T::lit(0.5)
+            * (t1100 * t209 * t2782 + t1104 * t209 * t2782 + t402 * t2864
+                - t1098 * t209 * t2782 - t1102 * t209 * t2782 - t405 * t2864)
+        + T::lit(0.375) * (t404 * t2864) + T::lit(0.75) * (t419 * t2864 - t416 * t2864)
+        - T::lit(0.03125) * t2867
+        - T::lit(0.25)
+            * (t2868 - t1088 * t209 * t2782 - t1094 * t209 * t2782 - t1682 * t2782
+                - t228 * t2864 - t653 * t2864 - t1684 * t2782 - t318 * t2864);
+    let t2872 = t2871
+        - T::lit(0.0625)
+            * (t1018 * t2782 + t1029 * t2782 + t1032 * t2782 + t1047 * t2782
+                + t1063 * t2782 + t1064 * t2782 - t1020 * t2782 - t1028 * t2782
+                - t1037 * t2782 - t1051 * t2782 - t1058 * t2782);
+    let t2873 = t668 * t2872;
+    let t2874 = t2811
+        - T::lit(0.25) * (t2810 + t377 * t2864 - t2786 - t2791 - t2792 - t2796 - t2865);
+    let t2875 = t670 * t2874;
+    let t2876 = t2875 - t2414 - t2873;
+    let t2877 = T::lit(2.0) * (z_t * t74 - x_t * t75);
+    let t2878 = t76 * t2877;
+    let t2879 = t1179 * t2877;
+    let t2880 = t1182 * t2877;
+    let t2881 = T::lit(0.03125) * t2880;
+    let t2882 = T::lit(0.5) * t2879 - t2881;
+    let t2883 = t2878 - T::lit(0.125) * (t1186 * t2877);
+    let t2884 = T::lit(0.0625) * t2880;
+    let t2885 = t95
+        * (T::lit(0.25) * (t88 * t2882 / t87) - t2884
+            - T::lit(0.125) * (t89 * t2883 / t92));
+    let t2886 = t1192
+        * (T::lit(0.015625) * (t1189 * t2877 / t92)
+            + T::lit(0.375) * (t94 * t2883 / t1190)
+            - T::lit(0.0625) * (t88 * t2883 / t92) - T::lit(0.25) * (t93 * t2882 / t92));
+    let t2887 = t2886 - t2884 - t2885;
+    let t2888 = t2879 + t2886;
+    let t2889 = T::lit(0.5) * (t2888 - t2885) - t2881;
+    let t2890 = t2878 + T::lit(2.0) * (t97 * t2887);
+    let t2891 = t108
+        * (t2886 + T::lit(0.25) * (t88 * t2889 / t101) - t2884 - t2885
+            - T::lit(0.125) * (t102 * t2890 / t105));
+    let t2892 = t1200
+        * (T::lit(0.375) * (t107 * t2890 / t1198) - T::lit(0.0625) * (t88 * t2890 / t105)
+            - T::lit(0.25) * (t102 * t2887 / t105 + t106 * t2889 / t105));
+    let t2893 = t2886 + t2892;
+    let t2894 = t2893 - t2884 - t2885 - t2891;
+    let t2895 = t2888 + t2892;
+    let t2896 = T::lit(0.5) * (t2895 - t2885 - t2891) - t2881;
+    let t2897 = t2878 + T::lit(2.0) * (t110 * t2894);
+    let t2898 = t121
+        * (t2893 + T::lit(0.25) * (t88 * t2896 / t114) - t2884 - t2885 - t2891
+            - T::lit(0.125) * (t115 * t2897 / t118));
+    let t2899 = t1209
+        * (T::lit(0.375) * (t120 * t2897 / t1207) - T::lit(0.0625) * (t88 * t2897 / t118)
+            - T::lit(0.25) * (t115 * t2894 / t118 + t119 * t2896 / t118));
+    let t2900 = t2893 + t2899;
+    let t2901 = t2900 - t2884 - t2885 - t2891 - t2898;
+    let t2902 = t2895 + t2899;
+    let t2903 = T::lit(0.5) * (t2902 - t2885 - t2891 - t2898) - t2881;
+    let t2904 = t2878 + T::lit(2.0) * (t123 * t2901);
+    let t2905 = t134
+        * (t2900 + T::lit(0.25) * (t88 * t2903 / t127) - t2884 - t2885 - t2891 - t2898
+            - T::lit(0.125) * (t128 * t2904 / t131));
+    let t2906 = t1218
+        * (T::lit(0.375) * (t133 * t2904 / t1216) - T::lit(0.0625) * (t88 * t2904 / t131)
+            - T::lit(0.25) * (t128 * t2901 / t131 + t132 * t2903 / t131));
+    let t2907 = t2900 + t2906;
+    let t2908 = t2907 - t2884 - t2885 - t2891 - t2898 - t2905;
+    let t2909 = t2902 + t2906;
+    let t2910 = T::lit(0.5) * (t2909 - t2885 - t2891 - t2898 - t2905) - t2881;
+    let t2911 = t2878 + T::lit(2.0) * (t136 * t2908);
+    let t2912 = t147
+        * (t2907 + T::lit(0.25) * (t88 * t2910 / t140) - t2884 - t2885 - t2891 - t2898
+            - t2905 - T::lit(0.125) * (t141 * t2911 / t144));
+    let t2913 = t1227
+        * (T::lit(0.375) * (t146 * t2911 / t1225) - T::lit(0.0625) * (t88 * t2911 / t144)
+            - T::lit(0.25) * (t141 * t2908 / t144 + t145 * t2910 / t144));
+    let t2914 = t2907 + t2913;
+    let t2915 = t2914 - t2884 - t2885 - t2891 - t2898 - t2905 - t2912;
+    let t2916 = t2909 + t2913;
+    let t2917 = T::lit(0.5) * (t2916 - t2885 - t2891 - t2898 - t2905 - t2912) - t2881;
+    let t2918 = t2878 + T::lit(2.0) * (t149 * t2915);
+    let t2919 = t160
+        * (t2914 + T::lit(0.25) * (t88 * t2917 / t153) - t2884 - t2885 - t2891 - t2898
+            - t2905 - t2912 - T::lit(0.125) * (t154 * t2918 / t157));
+    let t2920 = t1236
+        * (T::lit(0.375) * (t159 * t2918 / t1234) - T::lit(0.0625) * (t88 * t2918 / t157)
+            - T::lit(0.25) * (t154 * t2915 / t157 + t158 * t2917 / t157));
+    let t2921 = t2914 + t2920;
+    let t2922 = t2921 - t2884 - t2885 - t2891 - t2898 - t2905 - t2912 - t2919;
+    let t2923 = t2916 + t2920;
+    let t2924 = T::lit(0.5) * (t2923 - t2885 - t2891 - t2898 - t2905 - t2912 - t2919)
+        - t2881;
+    let t2925 = t2878 + T::lit(2.0) * (t162 * t2922);
+    let t2926 = t173
+        * (t2921 + T::lit(0.25) * (t88 * t2924 / t166) - t2884 - t2885 - t2891 - t2898
+            - t2905 - t2912 - t2919 - T::lit(0.125) * (t167 * t2925 / t170));
+    let t2927 = t1245
+        * (T::lit(0.375) * (t172 * t2925 / t1243) - T::lit(0.0625) * (t88 * t2925 / t170)
+            - T::lit(0.25) * (t167 * t2922 / t170 + t171 * t2924 / t170));
+    let t2928 = t2921 + t2927;
+    let t2929 = t2928 - t2884 - t2885 - t2891 - t2898 - t2905 - t2912 - t2919 - t2926;
+    let t2930 = t2923 + t2927;
+    let t2931 = T::lit(0.5)
+        * (t2930 - t2885 - t2891 - t2898 - t2905 - t2912 - t2919 - t2926) - t2881;
+    let t2932 = t2878 + T::lit(2.0) * (t175 * t2929);
+    let t2933 = t2928 + T::lit(0.25) * (t88 * t2931 / t178) - t2884 - t2885 - t2891
+        - t2898 - t2905 - t2912 - t2919 - t2926 - T::lit(0.125) * (t179 * t2932 / t181);
+    let t2934 = t2930
+        + t1255
+            * (T::lit(0.375) * (t183 * t2932 / t1253)
+                - T::lit(0.0625) * (t88 * t2932 / t181)
+                - T::lit(0.25) * (t179 * t2929 / t181 + t182 * t2931 / t181)) - t2885
+        - t2891 - t2898 - t2905 - t2912 - t2919;
+    let t2935 = T::lit(0.5) * (t2934 - t2926 - t1254 * t2933) - t2881;
+    let t2936 = t1000 * t218;
+    let t2937 = t1006 * t218;
+    let t2938 = t1016 * t218;
+    let t2939 = t1021 * t218;
+    let t2940 = t1040 * t218;
+    let t2941 = t1045 * t218;
+    let t2942 = t1002 * t209;
+    let t2943 = t1008 * t209;
+    let t2944 = t1034 * t209;
+    let t2945 = t1038 * t209;
+    let t2946 = t1055 * t209;
+    let t2947 = t1059 * t209;
+    let t2948 = t229 * t547;
+    let t2949 = t301 * t547;
+    let t2950 = t2937 + t1268 * t2782 + t1527 * t2782 + t2938 + t1275 * t2782
+        + t1289 * t2782 + t1291 * t2782 + t1534 * t2782 + t1299 * t2782 + t1301 * t2782
+        + t2945 - t2936 - t1266 * t2782;
+    let t2951 = t1529 * t2782 + t1283 * t2782 + t2182 + t1313 * t2782 + t1517 * t2782
+        + t1520 * t2782 + t2948 + t230 * t2864 + t379 * t2864 + t381 * t2864
+        + t384 * t2864 + t399 * t2864 - t1274 * t2782;
+    let t2952 = t1302 * t2782 + t1307 * t2782 + t1516 * t2782 + t678 * t2864
+        + t378 * t2864 + t287 * t2864 + t383 * t2864 - t1293 * t2782 - t1303 * t2782
+        - t1519 * t2782 - t233 * t2864 - t679 * t2864 - t680 * t2864;
+    let t2953 = T::lit(0.0625)
+        * (t2100 + t1271 * t2782 + t1276 * t2782 + t1287 * t2782 + t1308 * t2782 - t2111
+            - t1284 * t2782 - t1290 * t2782 - t1295 * t2782 - t1300 * t2782)
+        + T::lit(0.03125)
+            * (t2950 - t1526 * t2782 - t1270 * t2782 - t1272 * t2782 - t2939
+                - t1279 * t2782 - t1286 * t2782 - t1288 * t2782 - t1535 * t2782 - t2944)
+        + T::lit(0.15625)
+            * (t1528 * t2782 + t1280 * t2782 + t1282 * t2782 - t1532 * t2782);
+    let t2954 = t2953
+        + T::lit(0.25)
+            * (t2951 - t1533 * t2782 - t1310 * t2782 - t1518 * t2782 - t1521 * t2782
+                - t2949 - t677 * t2864 - t387 * t2864 - t395 * t2864)
+        + T::lit(0.1875)
+            * (t1278 * t2782 + t1297 * t2782 - t1285 * t2782 - t1309 * t2782)
+        + T::lit(0.21875)
+            * (t2940 + t1292 * t2782 + t1304 * t2782 + t1306 * t2782 - t2941
+                - t1296 * t2782);
+    let t2955 = t2954 + T::lit(0.125) * t2952
+        + T::lit(0.375)
+            * (t1312 * t2782 + t1315 * t2782 + t1319 * t2782 + t1320 * t2782
+                + t375 * t2864 - t1311 * t2782 - t1321 * t2782) + t1539 * t2782
+        + t1541 * t2782 + T::lit(0.09375) * (t2943 + t2946 - t2942 - t2947)
+        - T::lit(0.08333333333333333) * (t2110 + t2189 + t2193 - t2101 - t2196);
+    let t2956 = t2955
+        - T::lit(0.5)
+            * (t1531 * t2782 + t1537 * t2782 + t1523 * t2782 + t1524 * t2782
+                + t376 * t2864 + t380 * t2864 - t1530 * t2782 - t1536 * t2782
+                - t1522 * t2782 - t1525 * t2782) - T::lit(0.3125) * (t1281 * t2782);
+    let t2957 = t2956 - T::lit(0.4375) * (t1305 * t2782)
+        - T::lit(0.16666666666666666) * t2176 - t1538 * t2782 - t1540 * t2782
+        - T::lit(0.75)
+            * (t1317 * t2782 + t1598 * t2782 + t312 * t2864 - t1599 * t2782
+                - t326 * t2864);
+    let t2958 = m * u_2;
+    let t2959 = t670 * t2872;
+    let t2960 = t668 * t2874;
+    let t2961 = t2007 + t2958;
+    let t2962 = t2510 * t195 * t196 / t1260;
+    let t2963 = t1348 * t2935;
+    let t2964 = t269 * t2782;
+    let t2965 = t1724 * t2782;
+    let t2966 = t1725 * t2782;
+    let t2967 = t278 * t2782;
+    let t2968 = t282 * t2782;
+    let t2969 = t1728 * t2782;
+    let t2970 = t1729 * t2782;
+    let t2971 = t323 * t2782;
+    let t2972 = t1726 * t2782;
+    let t2973 = t333 * t2782;
+    let t2974 = t1727 * t2782;
+    let t2975 = t342 * t2782;
+    let t2976 = t345 * t2782;
+    let t2977 = t407 * t2782;
+    let t2978 = t410 * t2782;
+    let t2979 = t413 * t2782;
+    let t2980 = t414 * t2782;
+    let t2981 = t415 * t2782;
+    let t2982 = t420 * t2782;
+    let t2983 = t2175 * q_2;
+    let t2984 = t229 * A1s;
+    let t2985 = t2596 * q_2;
+    let t2986 = t280 * A1s;
+    let t2987 = t229 * b1;
+    let t2988 = t260 * b1;
+    let t2989 = t280 * b1;
+    let t2990 = t2175 * a1_dot;
+    let t2991 = t2181 * a1_dot;
+    let t2992 = t2596 * a1_dot;
+    let t2993 = t565 * a1;
+    let t2994 = t714 * a1;
+    let t2995 = t1314 * t218;
+    let t2996 = t1436 * t218;
+    let t2997 = t1065 * t209;
+    let t2998 = t1067 * t209;
+    let t2999 = t1385 * t209;
+    let t3000 = t1387 * t209;
+    let t3001 = t1077 * t209;
+    let t3002 = t1426 * t209;
+    let t3003 = t1730 * t2782;
+    let t3004 = t552 * t2864;
+    let t3005 = t1732 * t2782;
+    let t3006 = t553 * t2864;
+    let t3007 = t2983 + t2987 + t2990;
+    let t3008 = t3007 + t1401 * t2782 + t1405 * t218 * t2782 + t1414 * t2782
+        + t1429 * t2782 + t1450 * t209 * t2782 + t234 * t2864 + t425 * t547 * t2782
+        + t426 * t2864 + t319 * t547 * t2782 + t320 * t2864 + t441 * t2864
+        + t362 * t2864;
+    let t3009 = t3008 - t2985 - t1392 * t2782 - t1403 * t2782 - t1406 * t218 * t2782
+        - t1410 * t2782 - t1439 * t2782 - t1449 * t209 * t2782 - t250 * t547 * t2782
+        - t251 * t2864 - t430 * t2864 - t432 * t547 * t2782 - t433 * t2864
+        - t360 * t2864;
+    let t3010 = t1065 * t215 * t2782 + t2986 + t1389 * t2782 + t1396 * t218 * t2782
+        + t1397 * t218 * t2782 + t2993 + t1402 * t218 * t2782 + t2997
+        + t1443 * t209 * t2782 + t1446 * t209 * t2782 + t1448 * t209 * t2782
+        + t1451 * t209 * t2782;
+    let t3011 = T::lit(0.0625)
+        * (t3010 - t2984 - t1387 * t215 * t2782 - t1395 * t218 * t2782
+            - t1398 * t218 * t2782 - t1399 * t218 * t2782 - t2994 - t3000
+            - t1444 * t209 * t2782 - t1445 * t209 * t2782 - t1447 * t209 * t2782
+            - t1452 * t209 * t2782);
+    let t3012 = t1385 * t215 * t2782 + t1391 * t2782 + t1404 * t2782 + t1413 * t2782
+        + t1420 * t2782 + t1077 * t215 * t2782 + t1425 * t2782 + t1428 * t2782
+        + t1433 * t2782 + t1437 * t2782 + t1438 * t2782 + t2999;
+    let t3013 = t1384 * t218 * t2782 + t1418 * t2782 + t1432 * t2782 + t1435 * t2782
+        + t1441 * t218 * t2782 + t737 * t547 * t2782 + t743 * t2864 + t368 * t2864
+        - t1383 * t218 * t2782 - t1442 * t218 * t2782 - t353 * t547 * t2782
+        - t354 * t2864;
+    let t3014 = t2988 + t2991;
+    let t3015 = t3014 + t1417 * t2782 + t2995 + t1421 * t2782 + t1431 * t2782
+        + t1434 * t2782 + t429 * t2864 + t435 * t2864 + t285 * t2864 - t2996
+        - t1424 * t2782 - t235 * t2864 - t437 * t2864;
+    let t3016 = T::lit(0.08333333333333333)
+        * (t3012 + t3001 - t1067 * t215 * t2782 - t1390 * t2782 - t1400 * t2782
+            - t1409 * t2782 - t1422 * t2782 - t1426 * t215 * t2782 - t2998 - t3002)
+        + T::lit(0.16666666666666666) * t3015
+        + T::lit(0.1875) * (t1408 * t218 * t2782 - t1407 * t218 * t2782);
+    let t3017 = t3016 + T::lit(0.3333333333333333) * (t283 * t2864)
+        - T::lit(0.125) * (t3009 - t443 * t2864) - t3011
+        - T::lit(0.25) * (t3013 - t745 * t2864)
+        - T::lit(0.041666666666666664)
+            * (t1393 * t2782 + t2989 + t2992 + t1412 * t2782 - t1416 * t2782
+                - t1430 * t2782) - T::lit(0.020833333333333332) * (t1394 * t2782)
+        - T::lit(0.20833333333333334) * (t1440 * t2782)
+        - T::lit(0.5) * (t548 * t2864 + t294 * t2864 - t558 * t2864);
+    let t3018 = t751 * t2957;
+    let t3019 = t754 * t3017;
+    let t3020 = t227 * t2782 + t340 * t2782;
+    let t3021 = t2710 + t2739 + T::lit(0.16666666666666666) * (t2968 - t2964)
+        + T::lit(0.375) * (t2965 + t2970 - t2966 - t2969)
+        + T::lit(0.125)
+            * (t2971 + t2974 + t2975 + t2977 + t2979 + t2982 - t2972 - t2978 - t2980
+                - t2981)
+        - T::lit(0.25) * (t3020 + t2976 + t3003 + t3004 - t2967 - t2973 - t3005 - t3006);
+    let t3022 = -t2959 - t2960;
+    let t3023 = t214 + Iyy * r + y_h * t3022 + t757 * t3021;
+    let t3024 = t3023 + T::lit(0.5) * (t2962 - t2963) - t213 - t3018 - t3019;
+    let t3025 = t1342 * (x_ht * x_ht) * t1341;
+    let t3026 = t1697 * t2782;
+    let t3027 = t1698 * t2782;
+    let t3028 = t1701 * t2782;
+    let t3029 = t1702 * t2782;
+    let t3030 = t325 * t2782;
+    let t3031 = t1699 * t2782;
+    let t3032 = t1700 * t2782;
+    let t3033 = t343 * t2782;
+    let t3034 = t382 * t2782;
+    let t3035 = t388 * t2782;
+    let t3036 = t391 * t2782;
+    let t3037 = t392 * t2782;
+    let t3038 = t393 * t2782;
+    let t3039 = t400 * t2782;
+    let t3040 = t556 * t2864;
+    let t3041 = t557 * t2864;
+    let t3042 = t3026 + t3029 + t3030 + t3032 + t3034 + t3037 + t3039 - t3027 - t3028
+        - t3031 - t3033 - t3035 - t3036 - t3038;
+    let t3043 = t2875 - t2873;
+    let t3044 = x_h * t3022;
+    let t3045 = t753
+        * (T::lit(0.08333333333333333) * (t280 - t260) + T::lit(0.125) * t3042
+            + T::lit(0.25) * (t3041 - t3040)) + z_h * t3043;
+    let t3046 = t3045 - T::lit(0.5) * t3025 - t3044;
+    let t3047 = t322 * t209;
+    let t3048 = T::lit(0.25)
+        * (t2789 + t2793 + t2795 + t1497 * t218 * t2782 + t1501 * t218 * t2782
+            + t335 * t2782 + t261 * t2864 - t2787 - t2794 - t267 * t2782
+            - t1498 * t218 * t2782) + T::lit(0.5) * (t2788 - t2790)
+        + T::lit(0.125) * (t322 * t215 * t2782 + t3047 - t2792 - t740 * t2782);
+    let t3049 = t771
+        * (t3048
+            - T::lit(0.08333333333333333)
+                * (t2809 + t719 + t1500 * t218 * t2782 + t732 * t2782 + t428 * t2864
+                    - t725 * t2782 - t729 * t2782)
+            - T::lit(0.16666666666666666) * (t2786 + t2791 + t2865 - t2784)
+            - T::lit(0.041666666666666664) * (t341 * t215 * t2782 + t724)
+            - t1502
+                * (t6 * (t202 - T::lit(2.0) * t201) - t216 - t217
+                    - t7 * (t206 - T::lit(2.0) * t207)));
+    let t3050 = T::lit(0.125)
+        * (t3029 + t3032 + t3037 + t3039 + t229 + t1748 * t2782 + t1747 * t2782
+            + t389 * t2782 + t396 * t2782 - t3027 - t3035 - t1746 * t2782
+            - t385 * t2782);
+    let t3051 = T::lit(0.041666666666666664) * t280;
+    let t3052 = T::lit(0.25)
+        * (t3026 + t3030 + t3034 + t3041 + t554 * t2864 - t3028 - t3031 - t3036 - t3038)
+        + t3050 + t3051 - T::lit(0.16666666666666666) * (t260 + t311 * t2782)
+        - T::lit(0.08333333333333333) * t3033;
+    let t3053 = T::lit(0.75) * (t2965 - t2969)
+        + T::lit(0.375) * (t2970 + t1743 * t2782 - t2966 - t1741 * t2782)
+        + T::lit(0.16666666666666666) * (t2967 + t2975 - t2976 - t309 * t2782)
+        + T::lit(0.08333333333333333) * t2968
+        + T::lit(0.25)
+            * (t2977 + t2979 + t3005 + t3006 + t252 * t2782 + t1744 * t2782
+                + t549 * t2864 - t2972 - t2981)
+        + T::lit(0.125)
+            * (t2974 + t2982 + t1742 * t2782 + t417 * t2782 - t2978 - t2980
+                - t408 * t2782 - t411 * t2782) - T::lit(2.0) * (t31 + t2710)
+        - T::lit(0.5) * (t3020 + t3003 + t3004 - t2971 - t2973);
+    let t3054 = t2021 * t7;
+    let t3055 = t238 * x_h * t209;
+    let t3056 = t244 * x_h;
+    let t3057 = t240 * x_h;
+    let t3058 = t3057 * theta0;
+    let t3059 = t3058 * t209;
+    let t3060 = t2029 * t6 * t215;
+    let t3061 = t2031 * t6;
+    let t3062 = t2033 * t6 * t218;
+    let t3063 = t2035 * t6 * t218;
+    let t3064 = t2037 * t6 * t218;
+    let t3065 = t263 * x_h;
+    let t3066 = t3065 * theta0;
+    let t3067 = t3066 * t209;
+    let t3068 = t2043 * t6 * t218;
+    let t3069 = t2046 * t6 * t218;
+    let t3070 = t2049 * t6 * t218;
+    let t3071 = t288 * x_h;
+    let t3072 = t3071 * a0;
+    let t3073 = t3072 * t209;
+    let t3074 = t2055 * t6;
+    let t3075 = t2058 * t6;
+    let t3076 = t297 * x_h;
+    let t3077 = t3076 * a0;
+    let t3078 = t3077 * t209;
+    let t3079 = t2063 * t6;
+    let t3080 = t2065 * t6;
+    let t3081 = t2068 * t6;
+    let t3082 = t2071 * t6;
+    let t3083 = t247 * x_h;
+    let t3084 = t3083 * q_2;
+    let t3085 = t225 * x_h;
+    let t3086 = t3085 * A1s;
+    let t3087 = t316 * x_h;
+    let t3088 = t3087 * a1;
+    let t3089 = t226 * x_h;
+    let t3090 = t3089 * b1;
+    let t3091 = t352 * x_h;
+    let t3092 = t3091 * b1;
+    let t3093 = t322 * x_h;
+    let t3094 = t3093 * a1_dot;
+    let t3095 = t339 * x_h;
+    let t3096 = t3095 * a1_dot;
+    let t3097 = t421 * x_h;
+    let t3098 = t3097 * t209;
+    let t3099 = t2089 * t6;
+    let t3100 = t2094 * t6;
+    let t3101 = t3095 * q_2;
+    let t3102 = t3091 * A1s;
+    let t3103 = t431 * x_h;
+    let t3104 = t3103 * a1;
+    let t3105 = t3056 * a1;
+    let t3106 = t3058 * a1;
+    let t3107 = t3066 * a1;
+    let t3108 = t3097 * a1;
+    let t3109 = t3057 * A1s;
+    let t3110 = t3109 * a0;
+    let t3111 = t3065 * A1s;
+    let t3112 = t3111 * a0;
+    let t3113 = t3057 * a0;
+    let t3114 = t3113 * b1;
+    let t3115 = t3065 * a0;
+    let t3116 = t3115 * b1;
+    let t3117 = t3072 * a1;
+    let t3118 = t3077 * a1;
+    let t3119 = t3083 * B1s;
+    let t3120 = t3083 * A1s;
+    let t3121 = t3095 * B1s;
+    let t3122 = t3095 * A1s;
+    let t3123 = t3093 * A1s;
+    let t3124 = t3083 * b1;
+    let t3125 = t3085 * B1s;
+    let t3126 = t2217 * t6;
+    let t3127 = t2219 * t6;
+    let t3128 = t571 * x_h;
+    let t3129 = t3128 * q_2;
+    let t3130 = t3089 * B1s;
+    let t3131 = t2224 * t6;
+    let t3132 = t3095 * b1;
+    let t3133 = t3091 * B1s;
+    let t3134 = t2228 * t6;
+    let t3135 = t577 * x_h;
+    let t3136 = t3135 * q_2;
+    let t3137 = t3093 * b1;
+    let t3138 = t332 * x_h;
+    let t3139 = t3093 * B1s;
+    let t3140 = t3128 * b1;
+    let t3141 = t574 * x_h;
+    let t3142 = t3141 * b1;
+    let t3143 = t3135 * b1;
+    let t3144 = t3128 * a1;
+    let t3145 = t3089 * A1s;
+    let t3146 = t3135 * a1;
+    let t3147 = t3141 * a1;
+    let t3148 = t3083 * a1;
+    let t3149 = t3093 * a1;
+    let t3150 = t3095 * a1;
+    let t3151 = t252 * x_h;
+    let t3152 = t3085 * theta0;
+    let t3153 = t3057 * B1s;
+    let t3154 = t2249 * t6;
+    let t3155 = t3065 * B1s;
+    let t3156 = t2253 * t6;
+    let t3157 = t2256 * t6;
+    let t3158 = t2258 * t6;
+    let t3159 = t2261 * t6;
+    let t3160 = t2264 * t6;
+    let t3161 = t3083 * a0;
+    let t3162 = t3093 * a0;
+    let t3163 = t3056 * t209 + t3061;
+    let t3164 = t3163 + t3080 + t3082 + t3088 + t3092 + t2091 * t6 * t218 + t3100
+        + t3102;
+    let t3165 = T::lit(0.5)
+        * (t3059 + t3068 + t3069 + t3078 - t3064 - t3067 - t3070 - t3073);
+    let t3166 = t1751 * t218 + t3084 + t3083 * a1_dot;
+    let t3167 = T::lit(0.125)
+        * (t3166 + t3096 + t2067 * t6 * t215 - t3060 - t3079 - t3081 - t1764 * t218
+            - t3101);
+    let t3168 = t452
+        * (T::lit(0.25)
+            * (t3164 - t3063 - t3074 - t3075 - t3086 - t3090 - t3094 - t3098 - t3099
+                - t3104) + t3165 + t3167);
+    let t3169 = t1110 * (t3168 + t2274 * t7 * t450 * t444);
+    let t3170 = T::lit(0.5) * t3169;
+    let t3171 = t3054 - t3170;
+    let t3172 = T::lit(2.0) * (t3055 + t459 * t3171 - t3062);
+    let t3173 = t3168 + t462 * t3171;
+    let t3174 = t469
+        * (T::lit(0.5) * (t3173 / t464 - t3169) - T::lit(0.25) * (t463 * t3172 / t467));
+    let t3175 = t599
+        * (T::lit(0.75) * (t468 * t3172 / t596) - T::lit(0.25) * (t462 * t3172 / t467)
+            - T::lit(0.5) * (t463 * t3171 / t467 + t459 * t3173 / t467));
+    let t3176 = t3054 + t3175;
+    let t3177 = t3176 - t3174 - t3170;
+    let t3178 = T::lit(2.0) * (t3055 + t471 * t3177 - t3062);
+    let t3179 = t3168 + t462 * t3177;
+    let t3180 = t480
+        * (T::lit(0.5) * (t3179 / t475 - t3169) + t3175 - t3174
+            - T::lit(0.25) * (t474 * t3178 / t478));
+    let t3181 = t607
+        * (T::lit(0.75) * (t479 * t3178 / t604) - T::lit(0.25) * (t462 * t3178 / t478)
+            - T::lit(0.5) * (t474 * t3177 / t478 + t471 * t3179 / t478));
+    let t3182 = t3176 + t3181;
+    let t3183 = t3182 - t3174 - t3180 - t3170;
+    let t3184 = T::lit(2.0) * (t3055 + t482 * t3183 - t3062);
+    let t3185 = t3168 + t462 * t3183;
+    let t3186 = t491
+        * (T::lit(0.5) * (t3185 / t486 - t3169) + t3175 + t3181 - t3174 - t3180
+            - T::lit(0.25) * (t485 * t3184 / t489));
+    let t3187 = t614
+        * (T::lit(0.75) * (t490 * t3184 / t611) - T::lit(0.25) * (t462 * t3184 / t489)
+            - T::lit(0.5) * (t485 * t3183 / t489 + t482 * t3185 / t489));
+    let t3188 = t3182 + t3187;
+    let t3189 = t3188 - t3174 - t3180 - t3186 - t3170;
+    let t3190 = T::lit(2.0) * (t3055 + t493 * t3189 - t3062);
+    let t3191 = t3168 + t462 * t3189;
+    let t3192 = t502
+        * (T::lit(0.5) * (t3191 / t497 - t3169) + t3175 + t3181 + t3187 - t3174 - t3180
+            - t3186 - T::lit(0.25) * (t496 * t3190 / t500));
+    let t3193 = t621
+        * (T::lit(0.75) * (t501 * t3190 / t618) - T::lit(0.25) * (t462 * t3190 / t500)
+            - T::lit(0.5) * (t496 * t3189 / t500 + t493 * t3191 / t500));
+    let t3194 = t3188 + t3193;
+    let t3195 = t3194 - t3174 - t3180 - t3186 - t3192 - t3170;
+    let t3196 = T::lit(2.0) * (t3055 + t504 * t3195 - t3062);
+    let t3197 = t3168 + t462 * t3195;
+    let t3198 = t513
+        * (T::lit(0.5) * (t3197 / t508 - t3169) + t3175 + t3181 + t3187 + t3193 - t3174
+            - t3180 - t3186 - t3192 - T::lit(0.25) * (t507 * t3196 / t511));
+    let t3199 = t628
+        * (T::lit(0.75) * (t512 * t3196 / t625) - T::lit(0.25) * (t462 * t3196 / t511)
+            - T::lit(0.5) * (t507 * t3195 / t511 + t504 * t3197 / t511));
+    let t3200 = t3194 + t3199;
+    let t3201 = t3200 - t3174 - t3180 - t3186 - t3192 - t3198 - t3170;
+    let t3202 = T::lit(2.0) * (t3055 + t515 * t3201 - t3062);
+    let t3203 = t3168 + t462 * t3201;
+    let t3204 = T::lit(0.5) * (t3203 / t519 - t3169) + t3175 + t3181 + t3187 + t3193
+        + t3199 - t3174 - t3180 - t3186 - t3192 - t3198;
+    let t3205 = t524 * (t3204 - T::lit(0.25) * (t518 * t3202 / t522));
+    let t3206 = t635
+        * (T::lit(0.75) * (t523 * t3202 / t632) - T::lit(0.25) * (t462 * t3202 / t522)
+            - T::lit(0.5) * (t518 * t3201 / t522 + t515 * t3203 / t522));
+    let t3207 = t3200 + t3206;
+    let t3208 = t3207 - t3174 - t3180 - t3186 - t3192 - t3198 - t3205 - t3170;
+    let t3209 = T::lit(2.0) * (t3055 + t526 * t3208 - t3062);
+    let t3210 = t3168 + t462 * t3208;
+    let t3211 = T::lit(0.5) * (t3210 / t530 - t3169) + t3175 + t3181 + t3187 + t3193
+        + t3199 + t3206 - t3174 - t3180 - t3186 - t3192;
+    let t3212 = t535 * (t3211 - t3198 - t3205 - T::lit(0.25) * (t529 * t3209 / t533));
+    let t3213 = t642
+        * (T::lit(0.75) * (t534 * t3209 / t639) - T::lit(0.25) * (t462 * t3209 / t533)
+            - T::lit(0.5) * (t529 * t3208 / t533 + t526 * t3210 / t533));
+    let t3214 = t3207 + t3213;
+    let t3215 = t3214 - t3174 - t3180 - t3186 - t3192 - t3198 - t3205 - t3212 - t3170;
+    let t3216 = T::lit(2.0) * (t3055 + t537 * t3215 - t3062);
+    let t3217 = t3168 + t462 * t3215;
+    let t3218 = T::lit(0.5) * (t3217 / t541 - t3169) + t3175 + t3181 + t3187 + t3193
+        + t3199 + t3206 + t3213 - t3174 - t3180 - t3186;
+    let t3219 = t3214
+        + t649
+            * (T::lit(0.75) * (t545 * t3216 / t647)
+                - T::lit(0.25) * (t462 * t3216 / t544)
+                - T::lit(0.5) * (t540 * t3215 / t544 + t537 * t3217 / t544)) - t3174
+        - t3180 - t3186 - t3192 - t3198 - t3205;
+    let t3220 = t3219 - t3212
+        - t546
+            * (t3218 - t3192 - t3198 - t3205 - t3212
+                - T::lit(0.25) * (t540 * t3216 / t544)) - t3170;
+    let t3221 = t199 * t3220;
+    let t3222 = t229 * t7;
+    let t3223 = t2329 * t6;
+    let t3224 = t2331 * t6;
+    let t3225 = t2333 * t6;
+    let t3226 = t2336 * t6;
+    let t3227 = t2338 * t6;
+    let t3228 = t3085 * a0;
+    let t3229 = t3089 * a0;
+    let t3230 = t2111 * t7 + t2121 * t6 + t2134 * t6 + t2137 * t6 + t2156 * t6
+        + t2173 * t6 + t2174 * t6 + t3138 * t1027 + t3142 * a1_dot + t3145 * a1
+        + t3147 * b1_dot - t2100 * t7 - t2125 * t6;
+    let t3231 = t1767 * t218 + t2106 * t6 * t215 + t2119 * t6 * t215 + t1770 * t218
+        + t2128 * t6 + t2132 * t6 - t2102 * t6 * t215 - t1768 * t218 - t2112 * t6
+        - t2115 * t6 - t1769 * t218 - t2127 * t6 * t215;
+    let t3232 = t2108 * t6 + t2117 * t6 + t2140 * t6 + t2144 * t6 + t2147 * t6 * t215
+        + t2150 * t6 + t1772 * t218 + t2159 * t6 + t2162 * t6 + t2167 * t6 + t2171 * t6
+        + t3119 * q_2 + t3120 * t215;
+    let t3233 = t3232 + t1914 * t209 + t3120 * b1_dot + t3122 * b1_dot + t3136 * b1
+        + t3119 * a1_dot + t3121 * a1_dot + t3146 * t215 + t1919 * t209 - t2104 * t6
+        - t2123 * t6 - t2135 * t6 - t2138 * t6;
+    let t3234 = t3233 - t1771 * t218 - t2155 * t6 * t215 - t2158 * t6 - t3121 * q_2
+        - t3122 * t215 - t1915 * t209 - t3129 * b1 - t3140 * a1_dot - t3143 * a1_dot
+        - t3144 * t215 - t1918 * t209 - t3144 * b1_dot;
+    let t3235 = t2105 * t6 + t3108 * t209 + t2182 * t7 + t2206 * t6 + t3127 * t209
+        + t3066 * b1 * t218 + t3086 * a1 + t3151 * a0 + t3154 * t209 + t3155 * a0 * t218
+        + t3222 * t547 + t231 * t3220 + t255 * t3220;
+    let t3236 = t3235 + t3225 * t547 + t401 * t3220 + t403 * t3220 + t3226 * t547
+        + t334 * t3220 - t2109 * t6 - t3105 * t209 - t2186 * t6 - t3058 * b1 * t218
+        - t3131 * t209 - t3087 * t1061 - t3153 * a0 * t218;
+    let t3237 = t3106 * t209 + t3110 * t209 + t3157 * t209 + t3077 * b1 * t218
+        + t3159 * t209 + t3115 * a1 * t218 + t402 * t3220 - t3107 * t209 - t3112 * t209
+        - t3072 * b1 * t218 - t3158 * t209 - t3113 * a1 * t218 - t3160 * t209;
+    let t3238 = t2148 * t6 + t2165 * t6 + t2184 * t6 + t2204 * t6 + t2207 * t6
+        + t2209 * t6 + t3056 * b1 * t218 + t3134 * t209 + t3087 * t1027 + t3089 * a1 * b1
+        + t232 * t3220 + t3223 * t547 + t656 * t3220;
+    let t3239 = t3238 + t658 * t3220 + t406 * t3220 - t2163 * t6 - t2172 * t6
+        - t2180 * t6 - t2187 * t6 - t2208 * t6 - t3125 * b1 - t3126 * t209
+        - t3097 * b1 * t218 - t3085 * a1 * b1 - t253 * t3220;
+    let t3240 = T::lit(0.0625)
+        * (t3230 - t2133 * t6 - t2142 * t6 - t2161 * t6 - t2169 * t6 - t3123 * b1_dot
+            - t3130 * b1 - t3139 * a1_dot - t3138 * t1061)
+        + T::lit(0.08333333333333333)
+            * (t2110 * t7 + t2189 * t7 + t2193 * t7 - t2101 * t7 - t2178 * t6
+                - t2196 * t7) + T::lit(0.09375) * t3231
+        + T::lit(0.03125) * (t3234 - t3146 * b1_dot);
+    let t3241 = t3240 + T::lit(0.5) * (t3237 - t405 * t3220)
+        + T::lit(0.125) * (t3239 - t654 * t3220 - t2335 * t6 * t547 - t286 * t3220)
+        + T::lit(0.16666666666666666) * (t2176 * t7) + t3114 * t209 + t3118 * t209
+        + T::lit(0.21875)
+            * (t3124 * t215 + t1916 * t209 + t3124 * b1_dot + t3132 * b1_dot
+                - t3132 * t215 - t1917 * t209)
+        + T::lit(0.15625) * (t3084 * a1 + t3148 * a1_dot + t3150 * a1_dot - t3101 * a1)
+        + T::lit(0.375)
+            * (t3091 * theta0 * a0 + t3161 * a0_dot + t3095 * a0 * a0_dot + t3087 * t1083
+                + t404 * t3220 - t3152 * a0 - t3103 * t1083)
+        - T::lit(0.25)
+            * (t3236 - t3156 * t209 - t581 * x_h * a0 - t3224 * t547 - t228 * t3220
+                - t301 * t7 * t547 - t653 * t3220 - t318 * t3220 - t3227 * t547);
+    let t3242 = t3241
+        - T::lit(0.1875)
+            * (t2131 * t6 + t2153 * t6 + t3103 * t1027 + t3103 * t1061 - t2114 * t6
+                - t3133 * b1 - t3102 * a1) - T::lit(0.041666666666666664) * (t2190 * t6)
+        - t3116 * t209 - t3117 * t209 - T::lit(0.4375) * (t3137 * b1_dot);
+    let t3243 = t3242 - T::lit(0.3125) * (t3149 * a1_dot)
+        - T::lit(0.75)
+            * (t3162 * a0_dot + t3228 * t547 + t416 * t3220 - t3229 * t547
+                - t419 * t3220);
+    let t3244 = t668 * t3243;
+    let t3245 = T::lit(0.25)
+        * (t3164 + t3221 - t3063 - t3074 - t3075 - t3086 - t3090 - t3094 - t3098 - t3099
+            - t3104 - t377 * t3220) + t3165;
+    let t3246 = t3245 + t3167;
+    let t3247 = t670 * t3246;
+    let t3248 = t2507 + t3247 - t3244;
+    let t3249 = t72 * x_t;
+    let t3250 = t1612 * x_t * t79 * t1181 * t83;
+    let t3251 = T::lit(0.0625) * t3250;
+    let t3252 = t3251 - t3249;
+    let t3253 = T::lit(0.03125) * t3250;
+    let t3254 = t3253 - T::lit(0.5) * t3249;
+    let t3255 = t95 * (t3251 + T::lit(0.25) * (t88 * t3254 / t87 - t94 * t3252 / t92));
+    let t3256 = t1192
+        * (T::lit(0.75) * (t1618 * t3252 / t1190) - T::lit(0.125) * (t93 * t3252 / t92)
+            - T::lit(0.25) * (t89 * t3252 / t92 + t93 * t3254 / t92));
+    let t3257 = t3256 + t3251 - t3249 - t3255;
+    let t3258 = t3249 + t3255;
+    let t3259 = t3253 - T::lit(0.5) * (t3258 - t3256);
+    let t3260 = t3251 + t3256;
+    let t3261 = t108
+        * (t3260 + T::lit(0.25) * (t88 * t3259 / t101 - t107 * t3257 / t105) - t3255);
+    let t3262 = t1200
+        * (T::lit(0.75) * (t1625 * t3257 / t1198) - T::lit(0.125) * (t106 * t3257 / t105)
+            - T::lit(0.25) * (t102 * t3257 / t105 + t106 * t3259 / t105));
+    let t3263 = t3256 + t3262;
+    let t3264 = t3263 + t3251 - t3249 - t3255 - t3261;
+    let t3265 = t3258 + t3261;
+    let t3266 = t3253 - T::lit(0.5) * (t3265 - t3256 - t3262);
+    let t3267 = t3260 + t3262;
+    let t3268 = t121
+        * (t3267 + T::lit(0.25) * (t88 * t3266 / t114 - t120 * t3264 / t118) - t3255
+            - t3261);
+    let t3269 = t1209
+        * (T::lit(0.75) * (t1633 * t3264 / t1207) - T::lit(0.125) * (t119 * t3264 / t118)
+            - T::lit(0.25) * (t115 * t3264 / t118 + t119 * t3266 / t118));
+    let t3270 = t3263 + t3269;
+    let t3271 = t3270 + t3251 - t3249 - t3255 - t3261 - t3268;
+    let t3272 = t3265 + t3268;
+    let t3273 = t3253 - T::lit(0.5) * (t3272 - t3256 - t3262 - t3269);
+    let t3274 = t3267 + t3269;
+    let t3275 = t134
+        * (t3274 + T::lit(0.25) * (t88 * t3273 / t127 - t133 * t3271 / t131) - t3255
+            - t3261 - t3268);
+    let t3276 = t1218
+        * (T::lit(0.75) * (t1641 * t3271 / t1216) - T::lit(0.125) * (t132 * t3271 / t131)
+            - T::lit(0.25) * (t128 * t3271 / t131 + t132 * t3273 / t131));
+    let t3277 = t3270 + t3276;
+    let t3278 = t3277 + t3251 - t3249 - t3255 - t3261 - t3268 - t3275;
+    let t3279 = t3272 + t3275;
+    let t3280 = t3253 - T::lit(0.5) * (t3279 - t3256 - t3262 - t3269 - t3276);
+    let t3281 = t3274 + t3276;
+    let t3282 = t147
+        * (t3281 + T::lit(0.25) * (t88 * t3280 / t140 - t146 * t3278 / t144) - t3255
+            - t3261 - t3268 - t3275);
+    let t3283 = t1227
+        * (T::lit(0.75) * (t1649 * t3278 / t1225) - T::lit(0.125) * (t145 * t3278 / t144)
+            - T::lit(0.25) * (t141 * t3278 / t144 + t145 * t3280 / t144));
+    let t3284 = t3277 + t3283;
+    let t3285 = t3284 + t3251 - t3249 - t3255 - t3261 - t3268 - t3275 - t3282;
+    let t3286 = t3279 + t3282;
+    let t3287 = t3253 - T::lit(0.5) * (t3286 - t3256 - t3262 - t3269 - t3276 - t3283);
+    let t3288 = t3281 + t3283;
+    let t3289 = t160
+        * (t3288 + T::lit(0.25) * (t88 * t3287 / t153 - t159 * t3285 / t157) - t3255
+            - t3261 - t3268 - t3275 - t3282);
+    let t3290 = t1236
+        * (T::lit(0.75) * (t1657 * t3285 / t1234) - T::lit(0.125) * (t158 * t3285 / t157)
+            - T::lit(0.25) * (t154 * t3285 / t157 + t158 * t3287 / t157));
+    let t3291 = t3284 + t3290;
+    let t3292 = t3291 + t3251 - t3249 - t3255 - t3261 - t3268 - t3275 - t3282 - t3289;
+    let t3293 = t3286 + t3289;
+    let t3294 = t3253
+        - T::lit(0.5) * (t3293 - t3256 - t3262 - t3269 - t3276 - t3283 - t3290);
+    let t3295 = t3288 + t3290;
+    let t3296 = t173
+        * (t3295 + T::lit(0.25) * (t88 * t3294 / t166 - t172 * t3292 / t170) - t3255
+            - t3261 - t3268 - t3275 - t3282 - t3289);
+    let t3297 = t1245
+        * (T::lit(0.75) * (t1665 * t3292 / t1243) - T::lit(0.125) * (t171 * t3292 / t170)
+            - T::lit(0.25) * (t167 * t3292 / t170 + t171 * t3294 / t170));
+    let t3298 = t3291 + t3297 + t3251 - t3249 - t3255 - t3261 - t3268 - t3275 - t3282
+        - t3289 - t3296;
+    let t3299 = t3293 + t3296;
+    let t3300 = t3253
+        - T::lit(0.5) * (t3299 - t3256 - t3262 - t3269 - t3276 - t3283 - t3290 - t3297);
+    let t3301 = t1254
+        * (t3295 + t3297 + T::lit(0.25) * (t88 * t3300 / t178 - t183 * t3298 / t181)
+            - t3255 - t3261 - t3268 - t3275 - t3282 - t3289 - t3296);
+    let t3302 = t3253
+        - T::lit(0.5)
+            * (t3299 + t3301 - t3256 - t3262 - t3269 - t3276 - t3283 - t3290 - t3297
+                - t1255
+                    * (T::lit(0.75) * (t1671 * t3298 / t1253)
+                        - T::lit(0.125) * (t182 * t3298 / t181)
+                        - T::lit(0.25) * (t179 * t3298 / t181 + t182 * t3300 / t181)));
+    let t3303 = t3138 * a1;
+    let t3304 = t1065 * x_h;
+    let t3305 = t3083 * theta0;
+    let t3306 = t1069 * x_h;
+    let t3307 = t3093 * theta0;
+    let t3308 = t3128 * a0;
+    let t3309 = t3141 * a0;
+    let t3310 = t2487 * t6;
+    let t3311 = t2489 * t6;
+    let t3312 = t3089 * theta0;
+    let t3313 = t3087 * a0;
+    let t3314 = t3138 * a0;
+    let t3315 = t1914 * t218 + t2416 * t6 + t2107 * t6 * t215 + t2421 * t6 + t2434 * t6
+        + t2436 * t6 + t2166 * t6 * t215 + t1919 * t218 + t2443 * t6 + t2445 * t6
+        + t3119 * t215 + t1767 * t209 + t3119 * b1_dot;
+    let t3316 = t3315 + t3121 * b1_dot + t3084 * b1 + t3143 * t215 + t1770 * t209
+        + t3124 * a1_dot + t3132 * a1_dot + t3148 * t215 + t1771 * t209 + t3148 * b1_dot
+        + t3150 * b1_dot - t2415 * t6;
+    let t3317 = t3316 - t2103 * t6 * t215 - t1915 * t218 - t2417 * t6 - t2419 * t6
+        - t2424 * t6 - t2431 * t6 - t2433 * t6 - t1918 * t218 - t2170 * t6 * t215
+        - t3121 * t215 - t1768 * t209;
+    let t3318 = t2429 * t6 + t2435 * t6 + t2440 * t6 + t2444 * t6 + t3139 * b1_dot
+        + t3089 * t1027 + t3091 * t1027 + t3137 * a1_dot + t3133 * a1 + t3149 * b1_dot
+        + t3091 * t1061 - t2418 * t6 - t2422 * t6;
+    let t3319 = t2420 * t6 + t3134 * t218 + t2456 * t6 + t1010 * x_h + t3106 * t218
+        + t2470 * t6 * t209 + t3307 * a0_dot + t3110 * t218 + t2480 * t6 * t209
+        + t230 * t3220 + t379 * t3220 + t381 * t3220 + t3152 * t547;
+    let t3320 = t3319 + t384 * t3220 + t3314 * t547 + t399 * t3220 - t3126 * t218
+        - t2428 * t6 - t2460 * t6 - t1005 * x_h - t2469 * t6 * t209 - t3107 * t218
+        - t2478 * t6 * t209 - t3112 * t218 - t3309 * a0_dot;
+    let t3321 = t3127 * t218 + t3154 * t218 + t2481 * t6 * t209 + t3116 * t218
+        + t3117 * t218 + t2484 * t6 * t209 + t376 * t3220 + t380 * t3220 - t3131 * t218
+        - t3156 * t218 - t3114 * t218 - t2482 * t6 * t209 - t2483 * t6 * t209;
+    let t3322 = t2439 * t6 + t2448 * t6 + t3105 * t218 + t2471 * t6 * t209 + t3088 * b1
+        + t3306 * a0_dot + t3308 * a0_dot + t3135 * a0 * a0_dot + t3091 * t1083
+        + t678 * t3220 + t378 * t3220 + t287 * t3220 + t3151 * t547;
+    let t3323 = t3322 + t383 * t3220 - t2447 * t6 - t2452 * t6 - t3086 * b1
+        - t3085 * t1027 - t2468 * t6 * t209 - t3108 * t218 - t3303 * b1 - t3305 * a0_dot
+        - t3095 * theta0 * a0_dot - t3085 * t1083 - t233 * t3220;
+    let t3324 = T::lit(0.0625)
+        * (t3318 - t2432 * t6 - t2453 * t6 - t3102 * b1 - t3142 * b1_dot - t3130 * a1
+            - t3089 * t1061)
+        + T::lit(0.25)
+            * (t3320 - t677 * t3220 - t3312 * t547 - t387 * t3220 - t3313 * t547
+                - t395 * t3220)
+        + T::lit(0.1875)
+            * (t2430 * t6 + t2454 * t6 + t3145 * b1 + t3123 * a1_dot - t2423 * t6
+                - t2442 * t6 - t3147 * a1_dot) + T::lit(0.3125) * (t2426 * t6)
+        + T::lit(0.125) * (t3323 - t679 * t3220 - t655 * x_h * t547 - t680 * t3220)
+        + T::lit(0.4375) * (t2450 * t6);
+    let t3325 = t3324 + t3157 * t218 + t3159 * t218
+        + T::lit(0.75)
+            * (t2464 * t6 + t3310 * t547 + t326 * t3220 - t312 * t3220 - t3311 * t547)
+        + T::lit(0.09375)
+            * (t3122 * q_2 + t3129 * a1 + t3144 * a1_dot + t3146 * a1_dot - t3120 * q_2
+                - t3120 * a1_dot - t3122 * a1_dot - t3136 * a1)
+        - T::lit(0.03125)
+            * (t3317 - t3140 * t215 - t1769 * t209 - t3101 * b1 - t3140 * b1_dot
+                - t3143 * b1_dot - t3150 * t215 - t1772 * t209)
+        - T::lit(0.15625)
+            * (t2139 * t6 * t215 + t1917 * t218 + t2425 * t6 + t2427 * t6 - t1916 * t218
+                - t2143 * t6 * t215);
+    let t3326 = t3325 - T::lit(0.5) * (t3321 - t3118 * t218)
+        - T::lit(0.21875) * (t2437 * t6 + t2449 * t6 + t2451 * t6 - t2441 * t6)
+        - T::lit(0.08333333333333333) * (t2455 * t7 + t3304 * a0_dot - t2459 * t7)
+        - T::lit(0.375)
+            * (t2458 * t6 + t2462 * t6 + t2465 * t6 + t2466 * t6 - t2457 * t6
+                - t2467 * t6 - t375 * t3220) - t3158 * t218 - t3160 * t218
+        - T::lit(0.041666666666666664) * (t1075 * x_h * a0_dot);
+    let t3327 = t670 * t3243;
+    let t3328 = t668 * t3246;
+    let t3329 = -t3327 - t3328;
+    let t3330 = t1348 * t3302;
+    let t3331 = Izz * q_2;
+    let t3332 = t260 * t7;
+    let t3333 = t3155 * t209;
+    let t3334 = t2514 * t6;
+    let t3335 = t2252 * t6;
+    let t3336 = t3335 * t218;
+    let t3337 = t273 * x_h;
+    let t3338 = t3337 * B1s;
+    let t3339 = t3338 * t209;
+    let t3340 = t2522 * t6;
+    let t3341 = t3340 * t218;
+    let t3342 = t2526 * t6;
+    let t3343 = t280 * t7;
+    let t3344 = t2529 * t6;
+    let t3345 = t2531 * t6;
+    let t3346 = t3345 * t218;
+    let t3347 = t2535 * t6;
+    let t3348 = t3347 * t218;
+    let t3349 = t3065 * a1;
+    let t3350 = t3349 * t209;
+    let t3351 = t2540 * t6;
+    let t3352 = t2542 * t6;
+    let t3353 = t3352 * t218;
+    let t3354 = t3076 * b1;
+    let t3355 = t3354 * t209;
+    let t3356 = t3337 * a1;
+    let t3357 = t3356 * t209;
+    let t3358 = t2550 * t6;
+    let t3359 = t3358 * t218;
+    let t3360 = t303 * x_h;
+    let t3361 = t3360 * b1;
+    let t3362 = t3361 * t209;
+    let t3363 = t2557 * t6;
+    let t3364 = t2560 * t6;
+    let t3365 = t3111 * t218;
+    let t3366 = t2479 * t6;
+    let t3367 = t3366 * t209;
+    let t3368 = t3337 * A1s;
+    let t3369 = t3368 * t218;
+    let t3370 = t2565 * t6;
+    let t3371 = t3370 * t209;
+    let t3372 = t3065 * b1;
+    let t3373 = t3372 * t218;
+    let t3374 = t2570 * t6;
+    let t3375 = t3374 * t209;
+    let t3376 = t3337 * b1;
+    let t3377 = t3376 * t218;
+    let t3378 = t2575 * t6;
+    let t3379 = t3378 * t209;
+    let t3380 = t3076 * a1;
+    let t3381 = t3380 * t218;
+    let t3382 = t2580 * t6;
+    let t3383 = t3382 * t209;
+    let t3384 = t3360 * a1;
+    let t3385 = t3384 * t218;
+    let t3386 = t2585 * t6;
+    let t3387 = t3386 * t209;
+    let t3388 = t277 * x_h;
+    let t3389 = t3388 * a0;
+    let t3390 = t3071 * a1;
+    let t3391 = t341 * x_h;
+    let t3392 = t3391 * theta0;
+    let t3393 = t1387 * x_h;
+    let t3394 = t269 * x_h;
+    let t3395 = t3388 * theta0;
+    let t3396 = t282 * x_h;
+    let t3397 = t3057 * a1;
+    let t3398 = t697 * x_h;
+    let t3399 = t3391 * a0;
+    let t3400 = t344 * x_h;
+    let t3401 = t3400 * a0;
+    let t3402 = t552 * t3220;
+    let t3403 = t2057 * t6 * t547;
+    let t3404 = t553 * t3220;
+    let t3405 = t2070 * t6 * t547;
+    let t3406 = t2175 * t7 * t215 + t2599 * t7 + t2604 * t6 + t2620 * t6
+        + t3384 * b1 * t209 + t2626 * t6 * t218 + t2630 * t6 + t2655 * t6 + t3395 * b1
+        + t2672 * t6 * t209 + t3356 * b1 * t218 + t3147 * a0_dot;
+    let t3407 = t3406 + t3314 * b1 + t3309 * a1_dot + t234 * t3220 + t3061 * t547
+        + t426 * t3220 + t320 * t3220 + t3100 * t547 + t3102 * t547 + t441 * t3220
+        + t3088 * t547 + t362 * t3220;
+    let t3408 = t3407 - t2596 * t7 * t215 - t2614 * t7 - t2618 * t6 - t3390 * b1 * t209
+        - t2625 * t6 * t218 - t2633 * t6 - t2645 * t6 - t3312 * b1 - t3307 * a1_dot
+        - t3397 * b1 * t218 - t2674 * t6 * t209;
+    let t3409 = T::lit(0.125)
+        * (t3408 - t3123 * a0_dot - t251 * t3220 - t3099 * t547 - t430 * t3220
+            - t3074 * t547 - t433 * t3220 - t3086 * t547 - t360 * t3220 - t3104 * t547
+            - t443 * t3220);
+    let t3410 = t2592 * t7 + t2177 * t6 * t215 + t1965 * t218 + t2600 * t6
+        + t3368 * b1 * t209 + t2610 * t6 * t218 + t2611 * t7 + t2612 * t6 * t218
+        + t3338 * a1 * t209 + t2619 * t6 * t218 + t3337 * t1061 * t209 + t3393 * q_2;
+    let t3411 = t3410 + t2662 * t6 * t209 + t3338 * b1 * t218 + t3071 * t1027 * t218
+        + t2668 * t6 * t209 + t3109 * a1 * t218 + t2670 * t6 * t209 + t2675 * t6 * t209
+        + t3360 * t1061 * t218 - t1962 * t218 - t2597 * t7 - t2598 * t6 * t215;
+    let t3412 = t3411 - t3109 * b1 * t209 - t2608 * t6 * t218 - t2609 * t7
+        - t2613 * t6 * t218 - t3153 * a1 * t209 - t2615 * t6 * t218
+        - t3057 * t1061 * t209 - t3304 * q_2 - t3153 * b1 * t218 - t2664 * t6 * t209;
+    let t3413 = t1963 * t218 + t2595 * t6 * t215 + t2603 * t6 + t2622 * t6 + t2632 * t6
+        + t2638 * t6 + t2203 * t6 * t215 + t2642 * t6 + t1967 * t218 + t2644 * t6
+        + t2650 * t6 + t2653 * t6;
+    let t3414 = t3413 + t2654 * t6 + t3305 * q_2 + t3396 * b1 + t3305 * a1_dot
+        + t3120 * a0_dot + t3391 * b1 * a0_dot + t3388 * B1s * a0 + t3398 * q_2 * a0
+        + t3399 * b1_dot + t3313 * b1 - t2179 * t6 * t215 - t1964 * t218;
+    let t3415 = t3414 - t2601 * t6 - t2617 * t6 - t2629 * t6 - t2640 * t6 - t1966 * t218
+        - t2643 * t6 * t215 - t3392 * q_2 - t3394 * b1 - t3306 * a1_dot - t3144 * a0_dot
+        - t3125 * a0 - t3129 * a0;
+    let t3416 = t1383 * x_h * t209 + t2594 * t6 * t218 + t2637 * t6 + t2648 * t6
+        + t2652 * t6 + t2657 * t6 * t218 + t3337 * t1083 * t209 + t3137 * a0_dot
+        + t3162 * b1_dot + t2446 * t6 * t547 + t354 * t3220;
+    let t3417 = t3416 + t3085 * b1 * t547 + t745 * t3220 - t2593 * t6 * t218
+        - t1384 * x_h * t209 - t3057 * t1083 * t209 - t2658 * t6 * t218 - t3229 * a1
+        - t743 * t3220 - t3082 * t547 - t3092 * t547;
+    let t3418 = t2616 * t7 + t2636 * t6 + t2639 * t6 + t2647 * t6 + t2651 * t6
+        + t3124 * a0_dot + t3161 * t215 + t1314 * t7 * t209 + t3161 * b1_dot
+        + t235 * t3220 + t437 * t3220 - t2602 * t7 - t2641 * t6;
+    let t3419 = T::lit(0.0625)
+        * (t3412 - t2667 * t6 * t209 - t3360 * t1027 * t218 - t3304 * a1_dot
+            - t2669 * t6 * t209 - t3368 * a1 * t218 - t3071 * t1061 * t218
+            - t2676 * t6 * t209) + T::lit(0.25) * (t3417 - t368 * t3220)
+        + T::lit(0.041666666666666664)
+            * (t2605 * t6 + t2621 * t7 + t2631 * t6 + t3398 * a1 * a0_dot
+                + t3398 * a0 * a1_dot - t2606 * t7 - t2635 * t6 - t2646 * t6
+                - t3392 * a1_dot - t3391 * A1s * a0_dot)
+        + T::lit(0.020833333333333332) * (t2607 * t6 - t3393 * a1_dot);
+    let t3420 = t3419
+        + T::lit(0.1875)
+            * (t3337 * t1027 * t209 + t2627 * t6 * t218 - t3057 * t1027 * t209
+                - t2628 * t6 * t218)
+        + T::lit(0.20833333333333334) * (t2656 * t6 + t3401 * b1)
+        + T::lit(0.3333333333333333) * (t283 * t3220) - t3409
+        - T::lit(0.08333333333333333) * (t3415 - t3308 * a1_dot - t3389 * a1)
+        - T::lit(0.16666666666666666)
+            * (t3418 - t3399 * t215 - t1436 * t7 * t209 - t3228 * a1 - t429 * t3220
+                - t435 * t3220 - t285 * t3220)
+        - T::lit(0.5) * (t548 * t3220 + t294 * t3220 - t558 * t3220);
+    let t3421 = t751 * t3326;
+    let t3422 = t754 * t3420;
+    let t3423 = t3225 + t2549 * t6;
+    let t3424 = t3339 + t3351 + t3355 + t3357 + t3359 + t3363 + t3367 + t3369 + t3375
+        + t3377 + t3381 + t3229 + t3387 - t3333;
+    let t3425 = T::lit(0.25)
+        * (t3423 + t3364 + t3403 + t3404 - t3342 - t3227 - t3402 - t3405)
+        + T::lit(0.08333333333333333) * (t3343 - t3332)
+        + T::lit(0.16666666666666666) * (t3334 - t3344)
+        + T::lit(0.375) * (t3341 + t3346 - t3336 - t3348)
+        - T::lit(0.125)
+            * (t3424 - t3350 - t3353 - t3362 - t3365 - t3371 - t3373 - t3379 - t3383
+                - t3385 - t3389);
+    let t3426 = t212 + y_h * t3329 + t757 * t3425;
+    let t3427 = t3426 + T::lit(0.5) * (t2751 - t3330) - t3331 - t3421 - t3422;
+    let t3428 = t2710 * t7;
+    let t3429 = t3111 * t209;
+    let t3430 = t3366 * t218;
+    let t3431 = t3368 * t209;
+    let t3432 = t3370 * t218;
+    let t3433 = t3382 * t218;
+    let t3434 = t3386 * t218;
+    let t3435 = t3372 * t209;
+    let t3436 = t3374 * t218;
+    let t3437 = t3380 * t209;
+    let t3438 = t3376 * t209;
+    let t3439 = t3378 * t218;
+    let t3440 = t3384 * t209;
+    let t3441 = t2649 * t6;
+    let t3442 = t3155 * t218;
+    let t3443 = t3335 * t209;
+    let t3444 = t3338 * t218;
+    let t3445 = t3340 * t209;
+    let t3446 = t3349 * t218;
+    let t3447 = t3352 * t209;
+    let t3448 = t3356 * t218;
+    let t3449 = t3358 * t209;
+    let t3450 = t3354 * t218;
+    let t3451 = t3345 * t209;
+    let t3452 = t3093 * a0_dot;
+    let t3453 = t3361 * t218;
+    let t3454 = t3347 * t209;
+    let t3455 = t3391 * a0_dot;
+    let t3456 = t3089 * t547;
+    let t3457 = t556 * t3220;
+    let t3458 = t3091 * t547;
+    let t3459 = t557 * t3220;
+    let t3460 = t3432 + t3433 + t3435 + t3436 + t3441 + t3442 + t3445 + t3447 + t3448
+        + t3451 + t3452 + t3453 + t3455 - t3430;
+    let t3461 = t3312 + t3095 * a0_dot;
+    let t3462 = T::lit(0.375) * (t3429 + t3440 - t3431 - t3437)
+        + T::lit(0.125)
+            * (t3460 - t3434 - t3311 - t3438 - t3439 - t3443 - t3444 - t3446 - t3449
+                - t3450 - t3454) + T::lit(0.16666666666666666) * (t3396 - t3394);
+    let t3463 = t3247 - t3244;
+    let t3464 = Izz * p
+        + t753
+            * (t3462 - t3428 - t2739 * t7
+                - T::lit(0.25)
+                    * (t3461 + t3401 + t3456 + t3457 - t3395 - t3314 - t3458 - t3459))
+        + z_h * t3463 + T::lit(2.0) * t211;
+    let t3465 = t3464 - t210 - x_h * t3329;
+    let t3466 = t3059 + t3069 + t3080 + t3082 + t3092 + t3096 + t2753 * t6 * t218
+        + t3337 * theta0 * t209 + t2757 * t6 * t218 + t2758 * t6 + t3145 - t3064 - t3073
+        - t3081;
+    let t3467 = t3166 + t1500 * x_h * t209 + t2755 * t6 + t2761 * t6 + t3400 * a1
+        + t428 * t3220 - t3060 - t3079 - t2756 * t6 * t218 - t2760 * t6 - t3388 * A1s;
+    let t3468 = T::lit(0.5) * (t3067 + t3070 - t3068 - t3078)
+        + T::lit(0.125)
+            * (t3075 + t3090 + t2009 * t218 + t2759 * t6 + t3093 * q_2 + t3388 * b1
+                - t2064 * t6 * t215)
+        - T::lit(0.16666666666666666) * (t3163 + t3088 + t3221 - t3063 - t3074 - t3086)
+        - T::lit(0.25)
+            * (t3466 - t3094 - t1497 * x_h * t209 - t2152 * t6 - t2754 * t6 * t218
+                - t3360 * a0 * t209 - t3303 - t261 * t3220)
+        - T::lit(0.08333333333333333) * (t3467 - t3391 * a1_dot)
+        - T::lit(0.041666666666666664)
+            * (t2010 * t218 + t3391 * q_2 - t2556 * t6 * t215);
+    let t3469 = t2477 * t6;
+    let t3470 = t2624 * t6;
+    let t3471 = t3057 * b1;
+    let t3472 = t2768 * t6;
+    let t3473 = t2248 * t6;
+    let t3474 = t2671 * t6;
+    let t3475 = t3071 * b1;
+    let t3476 = t2772 * t6;
+    let t3477 = t3433 + t3435 + t3436 + t3442 + t3447 + t3451 + t3458 + t3459 + t3151
+        + t3085 * t547 + t554 * t3220 - t3430 - t3311 - t3443;
+    let t3478 = t3434 + t3438 + t3439 + t3444 + t3449 + t3454 + t3470 * t218
+        + t3471 * t209 + t3472 * t218 + t3153 * t218 + t3474 * t209 + t3476 * t209
+        - t3432 - t3445;
+    let t3479 = t3333 + t3350 + t3353 + t3365 + t3373 + t3383 + t3404 + t549 * t3220
+        - t3355 - t3367 - t3375 - t3381 - t3229 - t3405;
+    let t3480 = t3339 + t3357 + t3359 + t3369 + t3377 + t3387 + t3153 * t209
+        + t3397 * t209 + t3474 * t218 + t3109 * t218 + t3471 * t218 + t3470 * t209
+        - t3362 - t3371;
+    let t3481 = T::lit(0.5) * (t3423 + t3403 - t3351 - t3227 - t3402)
+        + T::lit(0.16666666666666666)
+            * (t3364 + t2778 * t6 + t3228 - t3332 - t3342 - t3363)
+        + T::lit(0.25) * (t3479 - t3223 - t2030 * t6 * t547)
+        + T::lit(0.3333333333333333) * (t3334 + t3226 - t3224)
+        + T::lit(0.75) * (t3346 - t3336)
+        + T::lit(0.375) * (t3341 + t3473 * t218 - t3348 - t3476 * t218)
+        + T::lit(0.041666666666666664) * t3343;
+    let t3482 = t1065 * t218;
+    let t3483 = t1067 * t218;
+    let t3484 = t2181 * t215;
+    let t3485 = t260 * B1s;
+    let t3486 = t1069 * t218;
+    let t3487 = t1071 * t218;
+    let t3488 = t2175 * t272;
+    let t3489 = t3488 * b1_dot;
+    let t3490 = t569 * b1;
+    let t3491 = t301 * a1;
+    let t3492 = t1077 * t218;
+    let t3493 = t1079 * t218;
+    let t3494 = t1314 * t209;
+    let t3495 = t1316 * t209;
+    let t3496 = T::lit(0.16666666666666666) * t229;
+    let t3497 = T::lit(0.08333333333333333) * t434;
+    let t3498 = T::lit(0.25) * t260 - t3496 - t3497;
+    let t3499 = t452 * t3498;
+    let t3500 = t588 * t3498;
+    let t3501 = t3499 - T::lit(0.5) * (t590 * t3498);
+    let t3502 = t469
+        * (T::lit(0.5) * (t3501 / t464 - t3500) + T::lit(0.25) * (t593 * t3498 / t467));
+    let t3503 = t599
+        * (T::lit(0.25) * (t594 * t3498 / t467 + t595 * t3498 / t467)
+            - T::lit(0.5) * (t459 * t3501 / t467)
+            - T::lit(0.75) * (t597 * t3498 / t596));
+    let t3504 = T::lit(0.5) * t3500;
+    let t3505 = t3503 - t3504 - t3502;
+    let t3506 = t3499 + t462 * t3505;
+    let t3507 = t480
+        * (t3503 - T::lit(0.5) * (t3500 + t479 * t3505 / t478 - t3506 / t475) - t3502);
+    let t3508 = t3503
+        + t607
+            * (T::lit(1.5) * (t605 * t3505 / t604)
+                - T::lit(0.5)
+                    * (t473 * t3505 / t478 + t474 * t3505 / t478 + t471 * t3506 / t478));
+    let t3509 = t3508 - t3504 - t3502 - t3507;
+    let t3510 = t3499 + t462 * t3509;
+    let t3511 = t491
+        * (t3508 - T::lit(0.5) * (t3500 + t490 * t3509 / t489 - t3510 / t486) - t3502
+            - t3507);
+    let t3512 = t3508
+        + t614
+            * (T::lit(1.5) * (t612 * t3509 / t611)
+                - T::lit(0.5)
+                    * (t484 * t3509 / t489 + t485 * t3509 / t489 + t482 * t3510 / t489));
+    let t3513 = t3512 - t3504 - t3502 - t3507 - t3511;
+    let t3514 = t3499 + t462 * t3513;
+    let t3515 = t502
+        * (t3512 - T::lit(0.5) * (t3500 + t501 * t3513 / t500 - t3514 / t497) - t3502
+            - t3507 - t3511);
+    let t3516 = t3512
+        + t621
+            * (T::lit(1.5) * (t619 * t3513 / t618)
+                - T::lit(0.5)
+                    * (t495 * t3513 / t500 + t496 * t3513 / t500 + t493 * t3514 / t500));
+    let t3517 = t3516 - t3504 - t3502 - t3507 - t3511 - t3515;
+    let t3518 = t3499 + t462 * t3517;
+    let t3519 = t513
+        * (t3516 - T::lit(0.5) * (t3500 + t512 * t3517 / t511 - t3518 / t508) - t3502
+            - t3507 - t3511 - t3515);
+    let t3520 = t3516
+        + t628
+            * (T::lit(1.5) * (t626 * t3517 / t625)
+                - T::lit(0.5)
+                    * (t506 * t3517 / t511 + t507 * t3517 / t511 + t504 * t3518 / t511));
+    let t3521 = t3520 - t3504 - t3502 - t3507 - t3511 - t3515 - t3519;
+    let t3522 = t3499 + t462 * t3521;
+    let t3523 = t524
+        * (t3520 - T::lit(0.5) * (t3500 + t523 * t3521 / t522 - t3522 / t519) - t3502
+            - t3507 - t3511 - t3515 - t3519);
+    let t3524 = t3520
+        + t635
+            * (T::lit(1.5) * (t633 * t3521 / t632)
+                - T::lit(0.5)
+                    * (t517 * t3521 / t522 + t518 * t3521 / t522 + t515 * t3522 / t522));
+    let t3525 = t3524 - t3504 - t3502 - t3507 - t3511 - t3515 - t3519 - t3523;
+    let t3526 = t3499 + t462 * t3525;
+    let t3527 = t535
+        * (t3524 - T::lit(0.5) * (t3500 + t534 * t3525 / t533 - t3526 / t530) - t3502
+            - t3507 - t3511 - t3515 - t3519 - t3523);
+    let t3528 = t3524
+        + t642
+            * (T::lit(1.5) * (t640 * t3525 / t639)
+                - T::lit(0.5)
+                    * (t528 * t3525 / t533 + t529 * t3525 / t533 + t526 * t3526 / t533));
+    let t3529 = t3528 - t3504 - t3502 - t3507 - t3511 - t3515 - t3519 - t3523 - t3527;
+    let t3530 = t3499 + t462 * t3529;
+    let t3531 = t3528 - T::lit(0.5) * (t3500 + t545 * t3529 / t544 - t3530 / t541)
+        - t3502 - t3507 - t3511 - t3515 - t3519 - t3523 - t3527;
+    let t3532 = t3528
+        + t649
+            * (T::lit(1.5) * (t648 * t3529 / t647)
+                - T::lit(0.5)
+                    * (t539 * t3529 / t544 + t540 * t3529 / t544 + t537 * t3530 / t544))
+        - t3504 - t3502 - t3507 - t3511 - t3515;
+    let t3533 = t3532 - t3519 - t3523 - t3527 - t546 * t3531;
+    let t3534 = t199 * t3533;
+    let t3535 = t2175 * t215 + t2599;
+    let t3536 = t3483 + t3485 + t1073 * t218 + t434 * a1 + t232 * t3533 + t656 * t3533
+        + t658 * t3533 + t406 * t3533 - t3486 - t3490 - t3492 - t1081 * t218
+        - t253 * t3533 - t654 * t3533;
+    let t3537 = T::lit(0.16666666666666666) * (t3535 - t2188 * b1_dot)
+        + T::lit(0.08333333333333333) * (t3482 + t2188 * t215 + t2609 - t2592)
+        + T::lit(0.125) * (t3536 - t286 * t3533)
+        + T::lit(0.041666666666666664) * (t1075 * t218 + t567 * b1 - t434 * B1s)
+        + T::lit(0.625) * t2616 + T::lit(0.375) * (t3494 + t1318 * t209 + t404 * t3533)
+        - T::lit(0.25)
+            * (t3484 + t3487 + t2614 + t231 * t3533 + t255 * t3533 + t401 * t3533
+                + t403 * t3533 + t334 * t3533 - t3493 - t228 * t3533 - t653 * t3533
+                - t318 * t3533);
+    let t3538 = t3537
+        - T::lit(0.5) * (t2602 + t3491 + t405 * t3533 - t3489 - t402 * t3533)
+        - T::lit(0.75) * (t3495 + t416 * t3533 - t419 * t3533);
+    let t3539 = T::lit(0.25) * (t260 + t3534 - t377 * t3533) - t3496 - t3497;
+    let t3540 = t670 * t3539 - t668 * t3538;
+    let t3541 = t2181 * q_2;
+    let t3542 = t260 * A1s;
+    let t3543 = t569 * a1;
+    let t3544 = t1316 * t218;
+    let t3545 = t1069 * t209;
+    let t3546 = t1071 * t209;
+    let t3547 = t1079 * t209;
+    let t3548 = t2993 + t2997;
+    let t3549 = t301 * b1 + t3488 * a1_dot;
+    let t3550 = t3001 + t434 * b1 + t3543 + t3545 + t1081 * t209 + t678 * t3533
+        + t378 * t3533 + t287 * t3533 + t383 * t3533 - t2998 - t3542 - t1073 * t209;
+    let t3551 = T::lit(0.25)
+        * (t3541 + t3546 + t230 * t3533 + t379 * t3533 + t381 * t3533 + t384 * t3533
+            + t399 * t3533 - t2987 - t3547 - t677 * t3533 - t387 * t3533 - t395 * t3533)
+        + T::lit(0.625) * t2988;
+    let t3552 = t3551 + T::lit(0.375) * (t2995 + t1318 * t218 + t375 * t3533)
+        + T::lit(0.125) * (t3550 - t233 * t3533 - t679 * t3533 - t680 * t3533)
+        - T::lit(0.16666666666666666) * (t2983 + t2990 - t2188 * a1_dot)
+        - T::lit(0.08333333333333333) * (t3548 + t2188 * q_2 - t2984)
+        - T::lit(0.5) * (t3549 + t376 * t3533 + t380 * t3533 - t2991)
+        - T::lit(0.041666666666666664) * (t567 * a1 + t1075 * t209 - t434 * A1s)
+        - T::lit(0.75) * (t3544 + t312 * t3533 - t326 * t3533);
+    let t3553 = t670 * t3538;
+    let t3554 = t668 * t3539;
+    let t3555 = -t3553 - t3554;
+    let t3556 = t322 * t218;
+    let t3557 = t339 * t218;
+    let t3558 = t341 * t218;
+    let t3559 = t260 * theta0;
+    let t3560 = t1012 * t218;
+    let t3561 = t1024 * t218;
+    let t3562 = t1050 * t218;
+    let t3563 = t3488 * a0_dot;
+    let t3564 = t569 * a0;
+    let t3565 = t1031 * t209;
+    let t3566 = t1036 * t209;
+    let t3567 = t1057 * t209;
+    let t3568 = t553 * t3533;
+    let t3569 = t260 * t547;
+    let t3570 = t2193 + t260 * theta_t;
+    let t3571 = t3570 + t3561 + t3567 + t234 * t3533 + t426 * t3533 + t320 * t3533
+        + t441 * t3533 + t362 * t3533 - t2101 - t3560 - t3565 - t251 * t3533
+        - t430 * t3533 - t433 * t3533;
+    let t3572 = T::lit(0.1) * t2100
+        + T::lit(0.08333333333333333)
+            * (t2938 + t2946 + t1419 * t218 + t2596 * a0_dot - t2936 - t2942
+                - t1704 * t209)
+        + T::lit(0.16666666666666666)
+            * (t2940 + t3564 + t429 * t3533 + t434 * t547 + t435 * t3533 + t285 * t3533
+                - t2944 - t3559 - t235 * t3533 - t437 * t3533)
+        + T::lit(0.6666666666666666) * t2182
+        + T::lit(0.3333333333333333) * (t2948 + t283 * t3533);
+    let t3573 = t3572
+        + T::lit(0.041666666666666664)
+            * (t280 * theta0 + t1415 * t218 + t1705 * t209 - t1411 * t218 - t714 * a0
+                - t1703 * t209) + T::lit(0.025) * (t229 * (epsilon * t279) * theta_t)
+        - T::lit(0.125) * (t3571 - t360 * t3533 - t443 * t3533)
+        - T::lit(0.25)
+            * (t2176 + t3562 + t743 * t3533 + t368 * t3533 - t3566 - t354 * t3533
+                - t745 * t3533)
+        - T::lit(0.5) * (t3563 + t548 * t3533 + t3569 + t294 * t3533 - t558 * t3533);
+    let t3574 = t751 * t3552;
+    let t3575 = t754 * t3573;
+    let t3576 = t3557 + t552 * t3533;
+    let t3577 = T::lit(0.125) * (t3556 + t3558) - T::lit(0.25) * (t3576 - t3568);
+    let t3578 = y_h * t3555 + t757 * t3577;
+    let t3579 = t3578 - t3574 - t3575;
+    let t3580 = t557 * t3533;
+    let t3581 = t855 + t556 * t3533;
+    let t3582 = t753 * (T::lit(0.125) * (t3047 + t724) - T::lit(0.25) * (t3581 - t3580))
+        + z_h * t3540 - x_h * t3555;
+    let t3583 = T::lit(0.3333333333333333) * t260;
+    let t3584 = T::lit(0.125) * t229;
+    let t3585 = t247 * t218;
+    let t3586 = t1031 * t218;
+    let t3587 = t1036 * t218;
+    let t3588 = t1057 * t218;
+    let t3589 = t260 * a0;
+    let t3590 = t1012 * t209;
+    let t3591 = t1024 * t209;
+    let t3592 = t1050 * t209;
+    let t3593 = T::lit(0.125) * (t719 + t855);
+    let t3594 = t3593 - T::lit(0.25) * t3047;
+    let t3595 = t452 * t3594;
+    let t3596 = t588 * t3594;
+    let t3597 = t3595 - T::lit(0.5) * (t590 * t3594);
+    let t3598 = t469
+        * (T::lit(0.5) * (t3597 / t464 - t3596) + T::lit(0.25) * (t593 * t3594 / t467));
+    let t3599 = t599
+        * (T::lit(0.25) * (t594 * t3594 / t467 + t595 * t3594 / t467)
+            - T::lit(0.5) * (t459 * t3597 / t467)
+            - T::lit(0.75) * (t597 * t3594 / t596));
+    let t3600 = T::lit(0.5) * t3596;
+    let t3601 = t3599 - t3600 - t3598;
+    let t3602 = t3595 + t462 * t3601;
+    let t3603 = t480
+        * (t3599 - T::lit(0.5) * (t3596 + t479 * t3601 / t478 - t3602 / t475) - t3598);
+    let t3604 = t3599
+        + t607
+            * (T::lit(1.5) * (t605 * t3601 / t604)
+                - T::lit(0.5)
+                    * (t473 * t3601 / t478 + t474 * t3601 / t478 + t471 * t3602 / t478));
+    let t3605 = t3604 - t3600 - t3598 - t3603;
+    let t3606 = t3595 + t462 * t3605;
+    let t3607 = t491
+        * (t3604 - T::lit(0.5) * (t3596 + t490 * t3605 / t489 - t3606 / t486) - t3598
+            - t3603);
+    let t3608 = t3604
+        + t614
+            * (T::lit(1.5) * (t612 * t3605 / t611)
+                - T::lit(0.5)
+                    * (t484 * t3605 / t489 + t485 * t3605 / t489 + t482 * t3606 / t489));
+    let t3609 = t3608 - t3600 - t3598 - t3603 - t3607;
+    let t3610 = t3595 + t462 * t3609;
+    let t3611 = t502
+        * (t3608 - T::lit(0.5) * (t3596 + t501 * t3609 / t500 - t3610 / t497) - t3598
+            - t3603 - t3607);
+    let t3612 = t3608
+        + t621
+            * (T::lit(1.5) * (t619 * t3609 / t618)
+                - T::lit(0.5)
+                    * (t495 * t3609 / t500 + t496 * t3609 / t500 + t493 * t3610 / t500));
+    let t3613 = t3612 - t3600 - t3598 - t3603 - t3607 - t3611;
+    let t3614 = t3595 + t462 * t3613;
+    let t3615 = t513
+        * (t3612 - T::lit(0.5) * (t3596 + t512 * t3613 / t511 - t3614 / t508) - t3598
+            - t3603 - t3607 - t3611);
+    let t3616 = t3612
+        + t628
+            * (T::lit(1.5) * (t626 * t3613 / t625)
+                - T::lit(0.5)
+                    * (t506 * t3613 / t511 + t507 * t3613 / t511 + t504 * t3614 / t511));
+    let t3617 = t3616 - t3600 - t3598 - t3603 - t3607 - t3611 - t3615;
+    let t3618 = t3595 + t462 * t3617;
+    let t3619 = t524
+        * (t3616 - T::lit(0.5) * (t3596 + t523 * t3617 / t522 - t3618 / t519) - t3598
+            - t3603 - t3607 - t3611 - t3615);
+    let t3620 = t3616
+        + t635
+            * (T::lit(1.5) * (t633 * t3617 / t632)
+                - T::lit(0.5)
+                    * (t517 * t3617 / t522 + t518 * t3617 / t522 + t515 * t3618 / t522));
+    let t3621 = t3620 - t3600 - t3598 - t3603 - t3607 - t3611 - t3615 - t3619;
+    let t3622 = t3595 + t462 * t3621;
+    let t3623 = t535
+        * (t3620 - T::lit(0.5) * (t3596 + t534 * t3621 / t533 - t3622 / t530) - t3598
+            - t3603 - t3607 - t3611 - t3615 - t3619);
+    let t3624 = t3620
+        + t642
+            * (T::lit(1.5) * (t640 * t3621 / t639)
+                - T::lit(0.5)
+                    * (t528 * t3621 / t533 + t529 * t3621 / t533 + t526 * t3622 / t533));
+    let t3625 = t3624 - t3600 - t3598 - t3603 - t3607 - t3611 - t3615 - t3619 - t3623;
+    let t3626 = t3595 + t462 * t3625;
+    let t3627 = t3624 - T::lit(0.5) * (t3596 + t545 * t3625 / t544 - t3626 / t541)
+        - t3598 - t3603 - t3607 - t3611 - t3615 - t3619 - t3623;
+    let t3628 = t3624
+        + t649
+            * (T::lit(1.5) * (t648 * t3625 / t647)
+                - T::lit(0.5)
+                    * (t539 * t3625 / t544 + t540 * t3625 / t544 + t537 * t3626 / t544))
+        - t3600 - t3598 - t3603 - t3607 - t3611;
+    let t3629 = t3628 - t3615 - t3619 - t3623 - t546 * t3627;
+    let t3630 = t199 * t3629;
+    let t3631 = t2799 + t2800;
+    let t3632 = T::lit(0.08333333333333333) * t2455;
+    let t3633 = T::lit(0.041666666666666664) * t2459;
+    let t3634 = T::lit(0.15625) * (t2807 + t2808)
+        + T::lit(0.0625) * (t3587 + t3588 + t3591 - t3586 - t3590)
+        + T::lit(0.125)
+            * (t3589 + t232 * t3629 + t656 * t3629 + t658 * t3629 + t406 * t3629
+                - t253 * t3629 - t654 * t3629 - t286 * t3629)
+        + T::lit(0.5) * (t402 * t3629 - t405 * t3629) + T::lit(0.375) * (t404 * t3629)
+        + T::lit(0.75) * (t419 * t3629 - t416 * t3629);
+    let t3635 = t3634
+        - T::lit(0.03125)
+            * (t3631 + t2801 + t2802 + t2805 + t2806 - t2797 - t2798 - t2803 - t2804)
+        - t3632 - t3633 - T::lit(0.3125) * t3592;
+    let t3636 = t3635
+        - T::lit(0.25)
+            * (t231 * t3629 + t255 * t3629 + t401 * t3629 + t403 * t3629 + t334 * t3629
+                - t228 * t3629 - t653 * t3629 - t318 * t3629);
+    let t3637 = t3593 - T::lit(0.25) * (t3047 + t377 * t3629 - t3630);
+    let t3638 = t670 * t3637 - t668 * t3636;
+    let t3639 = T::lit(0.08333333333333333) * (t3570 - t2101);
+    let t3640 = t2936 + t2937;
+    let t3641 = T::lit(0.020833333333333332) * t2111;
+    let t3642 = t2940 + t2941;
+    let t3643 = t3563 + t3569;
+    let t3644 = t2948 + t2949;
+    let t3645 = T::lit(0.0625) * (t2100 + t3560 + t3566 - t3561)
+        + T::lit(0.041666666666666664) * (t2110 - t2196) + t3641
+        + T::lit(0.21875) * t3642 + T::lit(0.16666666666666666) * (t2189 - t2176)
+        + T::lit(0.09375) * (t2946 + t2947 - t2942 - t2943)
+        + T::lit(0.25)
+            * (t3644 + t230 * t3629 + t379 * t3629 + t381 * t3629 + t384 * t3629
+                + t399 * t3629 - t677 * t3629 - t387 * t3629 - t395 * t3629)
+        + T::lit(0.125)
+            * (t3564 + t678 * t3629 + t378 * t3629 + t287 * t3629 + t383 * t3629 - t3559
+                - t233 * t3629 - t679 * t3629 - t680 * t3629)
+        + T::lit(0.1875) * (t3565 - t3567);
+    let t3646 = t3645 + T::lit(0.375) * (t375 * t3629)
+        + T::lit(0.75) * (t326 * t3629 - t312 * t3629) - t3639
+        - T::lit(0.03125) * (t3640 + t2944 + t2945 - t2938 - t2939)
+        - T::lit(0.5) * (t3643 + t376 * t3629 + t380 * t3629 - t2182)
+        - T::lit(0.4375) * t3562;
+    let t3647 = t670 * t3636;
+    let t3648 = t668 * t3637;
+    let t3649 = -t3647 - t3648;
+    let t3650 = t552 * t3629;
+    let t3651 = t553 * t3629;
+    let t3652 = T::lit(0.125)
+        * (t3007 + t3547 + t234 * t3629 + t426 * t3629 + t320 * t3629 + t441 * t3629
+            + t362 * t3629 - t3546 - t251 * t3629 - t430 * t3629 - t433 * t3629
+            - t360 * t3629 - t443 * t3629);
+    let t3653 = T::lit(0.041666666666666664) * (t2989 + t2992 + t3002 - t2985 - t2999)
+        + T::lit(0.3333333333333333) * (t3014 + t283 * t3629)
+        + T::lit(0.16666666666666666)
+            * (t2995 + t3541 + t429 * t3629 + t435 * t3629 + t285 * t3629 - t235 * t3629
+                - t437 * t3629)
+        + T::lit(0.08333333333333333) * (t2996 + t3001 + t3543 + t3545 - t2998 - t3542)
+        - t3652 - T::lit(0.0625) * (t3548 - t2984)
+        - T::lit(0.020833333333333332) * (t2994 + t3000 - t2986)
+        - T::lit(0.25)
+            * (t3549 + t3544 + t743 * t3629 + t368 * t3629 - t354 * t3629
+                - t745 * t3629);
+    let t3654 = t3653 - T::lit(0.5) * (t548 * t3629 + t294 * t3629 - t558 * t3629);
+    let t3655 = t751 * t3646;
+    let t3656 = t754 * t3654;
+    let t3657 = t2710 + T::lit(0.25) * (t3651 - t3650);
+    let t3658 = y_h * t3649 + t757 * t3657;
+    let t3659 = t3658 - t3655 - t3656;
+    let t3660 = t556 * t3629;
+    let t3661 = t557 * t3629;
+    let t3662 = T::lit(0.08333333333333333) * t260;
+    let t3663 = T::lit(0.125) * t301;
+    let t3664 = t753 * (t3663 + T::lit(0.25) * (t3661 - t3660) - t3662 - t3051)
+        + z_h * t3638 - x_h * t3649;
+    let t3665 = T::lit(2.0) * t31;
+    let t3666 = T::lit(0.125) * (t3557 + t3585);
+    let t3667 = t3666 - T::lit(0.25) * t3556;
+    let t3668 = t452 * t3667;
+    let t3669 = t588 * t3667;
+    let t3670 = t3668 - T::lit(0.5) * (t590 * t3667);
+    let t3671 = t469
+        * (T::lit(0.5) * (t3670 / t464 - t3669) + T::lit(0.25) * (t593 * t3667 / t467));
+    let t3672 = t599
+        * (T::lit(0.25) * (t594 * t3667 / t467 + t595 * t3667 / t467)
+            - T::lit(0.5) * (t459 * t3670 / t467)
+            - T::lit(0.75) * (t597 * t3667 / t596));
+    let t3673 = T::lit(0.5) * t3669;
+    let t3674 = t3672 - t3673 - t3671;
+    let t3675 = t3668 + t462 * t3674;
+    let t3676 = t480
+        * (t3672 - T::lit(0.5) * (t3669 + t479 * t3674 / t478 - t3675 / t475) - t3671);
+    let t3677 = t3672
+        + t607
+            * (T::lit(1.5) * (t605 * t3674 / t604)
+                - T::lit(0.5)
+                    * (t473 * t3674 / t478 + t474 * t3674 / t478 + t471 * t3675 / t478));
+    let t3678 = t3677 - t3673 - t3671 - t3676;
+    let t3679 = t3668 + t462 * t3678;
+    let t3680 = t491
+        * (t3677 - T::lit(0.5) * (t3669 + t490 * t3678 / t489 - t3679 / t486) - t3671
+            - t3676);
+    let t3681 = t3677
+        + t614
+            * (T::lit(1.5) * (t612 * t3678 / t611)
+                - T::lit(0.5)
+                    * (t484 * t3678 / t489 + t485 * t3678 / t489 + t482 * t3679 / t489));
+    let t3682 = t3681 - t3673 - t3671 - t3676 - t3680;
+    let t3683 = t3668 + t462 * t3682;
+    let t3684 = t502
+        * (t3681 - T::lit(0.5) * (t3669 + t501 * t3682 / t500 - t3683 / t497) - t3671
+            - t3676 - t3680);
+    let t3685 = t3681
+        + t621
+            * (T::lit(1.5) * (t619 * t3682 / t618)
+                - T::lit(0.5)
+                    * (t495 * t3682 / t500 + t496 * t3682 / t500 + t493 * t3683 / t500));
+    let t3686 = t3685 - t3673 - t3671 - t3676 - t3680 - t3684;
+    let t3687 = t3668 + t462 * t3686;
+    let t3688 = t513
+        * (t3685 - T::lit(0.5) * (t3669 + t512 * t3686 / t511 - t3687 / t508) - t3671
+            - t3676 - t3680 - t3684);
+    let t3689 = t3685
+        + t628
+            * (T::lit(1.5) * (t626 * t3686 / t625)
+                - T::lit(0.5)
+                    * (t506 * t3686 / t511 + t507 * t3686 / t511 + t504 * t3687 / t511));
+    let t3690 = t3689 - t3673 - t3671 - t3676 - t3680 - t3684 - t3688;
+    let t3691 = t3668 + t462 * t3690;
+    let t3692 = t524
+        * (t3689 - T::lit(0.5) * (t3669 + t523 * t3690 / t522 - t3691 / t519) - t3671
+            - t3676 - t3680 - t3684 - t3688);
+    let t3693 = t3689
+        + t635
+            * (T::lit(1.5) * (t633 * t3690 / t632)
+                - T::lit(0.5)
+                    * (t517 * t3690 / t522 + t518 * t3690 / t522 + t515 * t3691 / t522));
+    let t3694 = t3693 - t3673 - t3671 - t3676 - t3680 - t3684 - t3688 - t3692;
+    let t3695 = t3668 + t462 * t3694;
+    let t3696 = t535
+        * (t3693 - T::lit(0.5) * (t3669 + t534 * t3694 / t533 - t3695 / t530) - t3671
+            - t3676 - t3680 - t3684 - t3688 - t3692);
+    let t3697 = t3693
+        + t642
+            * (T::lit(1.5) * (t640 * t3694 / t639)
+                - T::lit(0.5)
+                    * (t528 * t3694 / t533 + t529 * t3694 / t533 + t526 * t3695 / t533));
+    let t3698 = t3697 - t3673 - t3671 - t3676 - t3680 - t3684 - t3688 - t3692 - t3696;
+    let t3699 = t3668 + t462 * t3698;
+    let t3700 = t3697 - T::lit(0.5) * (t3669 + t545 * t3698 / t544 - t3699 / t541)
+        - t3671 - t3676 - t3680 - t3684 - t3688 - t3692 - t3696;
+    let t3701 = t3697
+        + t649
+            * (T::lit(1.5) * (t648 * t3698 / t647)
+                - T::lit(0.5)
+                    * (t539 * t3698 / t544 + t540 * t3698 / t544 + t537 * t3699 / t544))
+        - t3673 - t3671 - t3676 - t3680 - t3684;
+    let t3702 = t3701 - t3688 - t3692 - t3696 - t546 * t3700;
+    let t3703 = t199 * t3702;
+    let t3704 = T::lit(0.0625) * (t3562 + t3567 - t2100 - t3565) + t3639
+        + T::lit(0.09375) * (t3640 - t2938 - t2939)
+        + T::lit(0.041666666666666664) * (t2196 - t2110)
+        + T::lit(0.16666666666666666) * (t2176 - t2189)
+        + T::lit(0.5) * (t3643 + t402 * t3702 - t2182 - t405 * t3702)
+        + T::lit(0.21875) * (t2944 + t2945)
+        + T::lit(0.125)
+            * (t3559 + t232 * t3702 + t656 * t3702 + t658 * t3702 + t406 * t3702 - t3564
+                - t253 * t3702 - t654 * t3702 - t286 * t3702)
+        + T::lit(0.1875) * (t3561 - t3560) + T::lit(0.375) * (t404 * t3702);
+    let t3705 = t3704 + T::lit(0.75) * (t419 * t3702 - t416 * t3702) - t3641
+        - T::lit(0.03125) * (t3642 + t2946 + t2947 - t2942 - t2943)
+        - T::lit(0.25)
+            * (t3644 + t231 * t3702 + t255 * t3702 + t401 * t3702 + t403 * t3702
+                + t334 * t3702 - t228 * t3702 - t653 * t3702 - t318 * t3702)
+        - T::lit(0.4375) * t3566;
+    let t3706 = t3666 - T::lit(0.25) * (t3556 + t377 * t3702 - t3703);
+    let t3707 = t670 * t3706 - t668 * t3705;
+    let t3708 = T::lit(0.15625) * t3631
+        + T::lit(0.0625) * (t3586 + t3590 + t3592 - t3588 - t3591)
+        + T::lit(0.125)
+            * (t3589 + t678 * t3702 + t378 * t3702 + t287 * t3702 + t383 * t3702
+                - t233 * t3702 - t679 * t3702 - t680 * t3702)
+        + T::lit(0.25)
+            * (t230 * t3702 + t379 * t3702 + t381 * t3702 + t384 * t3702 + t399 * t3702
+                - t677 * t3702 - t387 * t3702 - t395 * t3702)
+        + T::lit(0.375) * (t375 * t3702) + T::lit(0.75) * (t326 * t3702 - t312 * t3702);
+    let t3709 = t3708
+        - T::lit(0.03125)
+            * (t2797 + t2798 + t2803 + t2804 + t2807 + t2808 - t2801 - t2802 - t2805
+                - t2806) - t3632 - t3633;
+    let t3710 = t3709 - T::lit(0.3125) * t3587
+        - T::lit(0.5) * (t376 * t3702 + t380 * t3702);
+    let t3711 = t670 * t3705;
+    let t3712 = t668 * t3706;
+    let t3713 = -t3711 - t3712;
+    let t3714 = t552 * t3702;
+    let t3715 = t553 * t3702;
+    let t3716 = t3535 + t3493 + t234 * t3702 + t426 * t3702 + t320 * t3702 + t441 * t3702
+        + t362 * t3702 - t3487 - t2614 - t251 * t3702 - t430 * t3702 - t433 * t3702
+        - t360 * t3702 - t443 * t3702;
+    let t3717 = T::lit(0.08333333333333333)
+        * (t3486 + t3490 + t3492 - t3483 - t3485 - t1436 * t209)
+        + T::lit(0.16666666666666666)
+            * (t3484 + t429 * t3702 + t435 * t3702 + t285 * t3702 - t3494 - t235 * t3702
+                - t437 * t3702)
+        + T::lit(0.3333333333333333) * (t2602 + t283 * t3702 - t2616)
+        + T::lit(0.25)
+            * (t3491 + t3495 + t354 * t3702 + t745 * t3702 - t3489 - t743 * t3702
+                - t368 * t3702) - T::lit(0.125) * t3716
+        - T::lit(0.0625) * (t3482 + t2609 - t2592);
+    let t3718 = t3717
+        - T::lit(0.041666666666666664)
+            * (t1385 * t218 + t2596 * t215 + t2621 - t2606 - t1426 * t218)
+        - T::lit(0.020833333333333332) * (t1387 * t218 + t2611 - t2597)
+        - T::lit(0.5) * (t548 * t3702 + t294 * t3702 - t558 * t3702);
+    let t3719 = t751 * t3710;
+    let t3720 = t754 * t3718;
+    let t3721 = t3663 + T::lit(0.25) * (t3715 - t3714) - t3662 - t3051;
+    let t3722 = y_h * t3713 + t757 * t3721;
+    let t3723 = t3722 - t3719 - t3720;
+    let t3724 = t556 * t3702;
+    let t3725 = t557 * t3702;
+    let t3726 = t753 * (T::lit(0.25) * (t3725 - t3724) - t2710) + z_h * t3707
+        - x_h * t3713;
+    let t3727 = g * t13 * M_beta;
+    let t3728 = t15 * t13 * M_beta;
+    let t3729 = t3728 * t7 * t8;
+    let t3730 = t14 * t8 * (t560 * t57 * t6 - t220 * t7) + t3727 * t55 * t7 * t8
+        - t3727 * t56 * t57 * t6 * t8;
+    let t3731 = t3728 * t6 * t8;
+    let t3732 = t765 * t686 + t757 * t750 + t754 * t756 + t20 * t759 - y_h * t671;
+    let t3733 = t765 * t872 + t757 * t889 + t754 * t895 + t20 * t897 - y_h * t838;
+    let t3734 = t765 * t963 + t757 * t972 + t754 * t975 + t20 * t977 - y_h * t958;
+    let t3735 = T::lit(0.5) * (t1495 * t1257) + t765 * t1339 + t757 * t1463
+        + t754 * t1467 + t20 * t1470 - T::lit(0.25) * (t1494 * t196 * t1258 / t1260)
+        - y_h * t1489;
+    let t3736 = T::lit(0.5) * (t1495 * t1673 - t1739) + t765 * t1690 + t757 * t1714
+        + t754 * t1719 + t20 * t1723 - y_h * t1737;
+    let t3737 = T::lit(0.5) * (t1495 * t1913) + t765 * t1927 + t757 * t1978
+        + t754 * t1982 + t20 * t1985 - y_h * t2004;
+    let t3738 = Ixx * q_2 + t765 * t2506 + t757 * t2699 + t754 * t2705 + t20 * t2709
+        + T::lit(0.5) * (t2751 + t1495 * t2413) - t212 - y_h * t2357;
+    let t3739 = t210 + t765 * t2957 + t757 * t3017 + t754 * t3021 + t20 * t3024
+        + T::lit(0.5) * (t1495 * t2935 - t2750 * t195 * t196 / t1260) - t211 - Iyy * p
+        - y_h * t3043;
+    let t3740 = t765 * t3326 + t757 * t3420 + t754 * t3425 + t20 * t3427
+        + T::lit(0.5) * (t1495 * t3302 - t1261 * (x_vf * x_vf) * t1260) - t2511
+        - y_h * t3463;
+    let t3741 = t765 * t3552 + t757 * t3573 + t754 * t3577 + t20 * t3579 - y_h * t3540;
+    let t3742 = t765 * t3646 + t757 * t3654 + t754 * t3657 + t20 * t3659 - y_h * t3638;
+    let t3743 = t765 * t3710 + t757 * t3718 + t754 * t3721 + t20 * t3723 - y_h * t3707;
+    let t3744 = t3 * t13 * M_beta * y_h * t6 * t8;
+    let t3745 = t3 * t35 * t42;
+    let t3746 = t26 * t12;
+    let t3747 = t25 * t35;
+    let t3748 = t3747 * t34;
+    let t3749 = t27 * t3732;
+    let t3750 = t3731 * t689 + t3744 * t759 + t3746 * t764
+        - t771
+            * (t770 + T::lit(0.125) * (t284 + t561 + t563 + t766 + t768) + t769
+                - T::lit(0.25) * (t584 - t261 * t651)
+                - T::lit(0.16666666666666666) * (t652 + t295)
+                - T::lit(0.08333333333333333) * (t428 * t651) + T::lit(1.0));
+    let t3751 = t3750 - t3729 * t671 - t3749 * t23;
+    let t3752 = t27 * t3733;
+    let t3753 = t3731 * t875 + t3744 * t897 + t3746 * t906
+        - t771
+            * (T::lit(0.25) * (t683 + t553 + t261 * t825) - T::lit(0.125) * (t552 + t760)
+                - T::lit(0.08333333333333333) * (t761 + t428 * t825)
+                - T::lit(0.16666666666666666) * (t681 + t826)) - t3729 * t838
+        - t3752 * t23;
+    let t3754 = t27 * t3734;
+    let t3755 = t3731 * t966 + t3744 * t977 + t3746 * t980
+        - t771
+            * (T::lit(0.25) * (t661 + t261 * t952 - t557) + T::lit(0.125) * (t556 + t691)
+                - T::lit(0.08333333333333333) * (t690 + t428 * t952)
+                - T::lit(0.16666666666666666) * (t659 + t953)) - t3729 * t958
+        - t3754 * t23;
+    let t3756 = t27 * t3735;
+    let t3757 = t3731 * (t1343 - t1346 - t1344 - t1345) + t3744 * t1470 + t3746 * t1493
+        - t1505 - t3729 * t1176 - t3756 * t23;
+    let t3758 = t27 * t3736;
+    let t3759 = t3731 * (-t1694 - t1691 - t1692 - t1693) + t3744 * t1723 + t3746 * t1738
+        - t771
+            * (t1740 - T::lit(0.16666666666666666) * (t848 + t361 + t1597 - t359)
+                - T::lit(0.08333333333333333)
+                    * (t1543 + t1500 * t209 + t711 + t428 * t1596 - t696 - t708)
+                - T::lit(0.041666666666666664) * t695 - t1502 * t215)
+        - t3729 * (t1611 - t1610);
+    let t3760 = t3759 - t3758 * t23;
+    let t3761 = t27 * t3737;
+    let t3762 = t3731 * (-t1930 - t1928 - t1929) + t3744 * t1985 + t3746 * t2008 - t2012
+        - t3729 * (t1854 - t1853) - t3761 * t23;
+    let t3763 = t27 * t3738;
+    let t3764 = t3731 * (-t2507 - t2508 - t2509) + t3744 * t2709 + t3746 * t2749
+        - t771
+            * (t2764
+                - T::lit(0.041666666666666664)
+                    * (t1499 * t218 + t2556 * t7 * t215 - t2659 * q_2)
+                - t1502
+                    * (t6 * (t204 - T::lit(2.0) * t205) + v * t6
+                        - t7 * (t2752 + z_h * r))) - t3729 * t2357 - t3763 * t23;
+    let t3765 = t27 * t3739;
+    let t3766 = t3731 * (t2961 - t2959 - t2960) + t3744 * t3024 + t3746 * t3046 - t3049
+        - t3729 * t2876 - t3765 * t23;
+    let t3767 = t27 * t3740;
+    let t3768 = t3731 * t3329 + t3744 * t3427 + t3746 * t3465
+        - t771
+            * (t3468
+                - t1502
+                    * (t6 * (t2752 + x_h * p) + v * t7
+                        - t7 * (t205 - T::lit(2.0) * t204))) - t3729 * t3248
+        - t3767 * t23;
+    let t3769 = t27 * t3741;
+    let t3770 = t3731 * t3555 + t3744 * t3579 + t3746 * t3582
+        - t771
+            * (t3584 + T::lit(0.25) * (t301 + t261 * t3533) - t3583 - t3051
+                - T::lit(0.16666666666666666) * t3534
+                - T::lit(0.08333333333333333) * (t428 * t3533)) - t3729 * t3540
+        - t3769 * t23;
+    let t3771 = t27 * t3742;
+    let t3772 = t3731 * t3649 + t3744 * t3659 + t3746 * t3664
+        - t771
+            * (T::lit(0.25) * (t3047 + t261 * t3629 - t855)
+                - T::lit(0.08333333333333333) * (t719 + t428 * t3629 - t724)
+                - T::lit(0.16666666666666666) * t3630) - t3729 * t3638 - t3771 * t23;
+    let t3773 = t27 * t3743;
+    let t3774 = t3731 * t3713 + t3744 * t3723 + t3746 * t3726
+        - t771
+            * (T::lit(0.25) * (t3556 + t261 * t3702 - t3557)
+                - T::lit(0.08333333333333333) * (t3585 + t428 * t3702 - t3558)
+                - T::lit(0.16666666666666666) * t3703) - t3729 * t3707 - t3773 * t23;
+    let t3775 = t3747 * t10 * t34;
+    let t3776 = t3775 * t37;
+    let t3777 = t3776 * t3751
+        - t35
+            * (T::lit(0.25) * (t552 + t763 + t554 * t651) + T::lit(0.5) * (t683 - t762)
+                - T::lit(0.08333333333333333) * t760
+                - T::lit(0.16666666666666666) * (t761 + t549)
+                - T::lit(0.3333333333333333) * t681) - t3748 * t764;
+    let t3778 = t3776 * t3753 - t911 - t3748 * t906;
+    let t3779 = t3776 * t3755
+        - t35
+            * (T::lit(0.125) * (t199 + t876 + t881 + t912 - t877)
+                + T::lit(0.25) * (t377 + t979 + t554 * t952 - t880) + t913 - t914 - t894
+                - T::lit(0.5) * t978) - t3748 * t980;
+    let t3780 = t3776 * t3757
+        - t35
+            * (t1512 - T::lit(0.08333333333333333) * t1478 - T::lit(0.5) * t1485
+                - T::lit(0.16666666666666666) * t1332) - t3748 * t1493;
+    let t3781 = t3776 * t3760
+        - t35 * (t1745 - T::lit(0.5) * (t1735 + t1730 + t1731 - t323 - t333))
+        - t3748 * t1738;
+    let t3782 = t3776 * t3762
+        - t35
+            * (t2019 - T::lit(0.08333333333333333) * t1993 - T::lit(0.5) * t2000
+                - T::lit(0.16666666666666666) * t1920) - t3748 * t2008;
+    let t3783 = t3776 * t3764 - t35 * t2777 - t3748 * t2749;
+    let t3784 = t3776 * t3766 - t35 * (t3052 - T::lit(0.5) * t3040) - t3748 * t3046;
+    let t3785 = t3776 * t3768
+        - t35
+            * (T::lit(2.0) * (t3428 + t31 * t7) + T::lit(0.75) * (t3429 - t3437)
+                + T::lit(0.25) * (t3477 - t3446 - t3450)
+                + T::lit(0.375) * (t3440 + t3390 * t209 - t3431 - t3109 * t209)
+                + T::lit(0.08333333333333333) * (t3441 + t3396)
+                + T::lit(0.16666666666666666)
+                    * (t3395 + t3455 + t3310 - t3401 - t3083 * a0_dot)
                 - T::lit(0.125)
-                    * (t2987 + (t138 * (t2999 + t3000) + t128 * (t2788 + t3001 - t2971))
-                        - t2815)) - t636 * t2993;
-    let t3006 = t3005 - t55 * t2997 - t64 * t2998;
-    let t3007 = t3004 - t107 * t3006;
-    let t3008 = t2998 - t103 * t3006 - t105 * t3007;
-    let t3009 = T::lit(0.16666666666666666) * t179 + T::lit(0.08333333333333333) * t236;
-    let t3010 = T::lit(0.25) * t230 - t3009;
-    let t3011 = t150 * t3010;
-    let t3012 = t3011 - t265 * t3010;
-    let t3013 = t267 * t3010;
-    let t3014 = t255
-        * (T::lit(0.5) * (t3012 / t250 - t3013) + T::lit(0.25) * (t270 * t3010 / t254));
-    let t3015 = t286
-        * (T::lit(0.25) * (t282 * t3010 / t254 + t283 * t3010 / t254)
-            - T::lit(0.5) * (t245 * t3012 / t254)
-            - T::lit(0.75) * (t284 * t3010 / t285));
-    let t3016 = T::lit(0.5) * t3013;
-    let t3017 = t3015 - (t3014 + t3016);
-    let t3018 = t3011 + t151 * t3017;
-    let t3019 = t3014
-        + t281
-            * (t3015 - T::lit(0.5) * (t3013 + t278 * t3017 / t280 - t3018 / t275)
-                - t3014);
-    let t3020 = t3015
-        + t305
-            * (T::lit(1.5) * (t303 * t3017 / t304)
-                - T::lit(0.5)
-                    * (t277 * t3017 / t280
-                        + (t273 * t3018 / t280 + t276 * t3017 / t280)));
-    let t3021 = t3020 - (t3016 + t3019);
-    let t3022 = t3011 + t151 * t3021;
-    let t3023 = t302
-        * (t3020 - T::lit(0.5) * (t3013 + t299 * t3021 / t301 - t3022 / t296) - t3019);
-    let t3024 = t3020
-        + t322
-            * (T::lit(1.5) * (t320 * t3021 / t321)
-                - T::lit(0.5)
-                    * (t298 * t3021 / t301
-                        + (t294 * t3022 / t301 + t297 * t3021 / t301)));
-    let t3025 = t3024 - (t3016 + t3023) - t3019;
-    let t3026 = t3011 + t151 * t3025;
-    let t3027 = t3019
-        + (t3023
-            + t319
-                * (-(T::lit(0.5) * (t3013 + t316 * t3025 / t318 - t3026 / t313)) - t3019
-                    - (t3023 - t3024)));
-    let t3028 = t3024
-        + t340
-            * (T::lit(1.5) * (t338 * t3025 / t339)
-                - T::lit(0.5)
-                    * (t315 * t3025 / t318
-                        + (t311 * t3026 / t318 + t314 * t3025 / t318)));
-    let t3029 = t3028 - t3027;
-    let t3030 = t3029 - t3016;
-    let t3031 = t3011 + t151 * t3030;
-    let t3032 = t337
-        * (t3029 - T::lit(0.5) * (t3013 + t334 * t3030 / t336 - t3031 / t331));
-    let t3033 = t3028
-        + t358
-            * (T::lit(1.5) * (t356 * t3030 / t357)
-                - T::lit(0.5)
-                    * (t333 * t3030 / t336
-                        + (t329 * t3031 / t336 + t332 * t3030 / t336)));
-    let t3034 = t3033 - (t3016 + t3032) - t3027;
-    let t3035 = t3011 + t151 * t3034;
-    let t3036 = t3032
-        + t355
-            * (-(T::lit(0.5) * (t3013 + t352 * t3034 / t354 - t3035 / t349)) - t3027
-                - (t3032 - t3033));
-    let t3037 = t3027 + (t3016 + t3036);
-    let t3038 = t3033
-        + t377
-            * (T::lit(1.5) * (t375 * t3034 / t376)
-                - T::lit(0.5)
-                    * (t351 * t3034 / t354
-                        + (t347 * t3035 / t354 + t350 * t3034 / t354)));
-    let t3039 = t3038 - t3037;
-    let t3040 = t3011 + t151 * t3039;
-    let t3041 = t374
-        * (t3038 - t3036 - T::lit(0.5) * (t3013 + t371 * t3039 / t373 - t3040 / t368)
-            - t3027)
-        - (t3038
-            + t385
-                * (T::lit(1.5) * (t381 * t3039 / t382)
-                    - T::lit(0.5)
-                        * (t370 * t3039 / t373
-                            + (t366 * t3040 / t373 + t369 * t3039 / t373))));
-    let t3042 = -t3037 - t3041;
-    let t3043 = t3011 + t151 * t3042;
-    let t3044 = t401
-        * (T::lit(1.5) * (t392 * t3042 / t396)
-            - T::lit(0.5)
-                * (t391 * t3042 / t395 + (t388 * t3043 / t395 + t390 * t3042 / t395)))
-        - t3037 - t3041
-        - t399
-            * (-(T::lit(0.5) * (t3013 + t398 * t3042 / t395 - t3043 / t393)) - t3027
-                - (t3036 + t3041));
-    let t3045 = t114 * t3044;
-    let t3046 = T::lit(0.25) * (t230 + t3045 - t142 * t3044) - t3009;
-    let t3047 = t138 * t1095;
-    let t3048 = t128 * t964 + b1 * t426 + (t128 * t966 - (t128 * t963 + B1s * t230));
-    let t3049 = t2335 + t168 * t2023;
-    let t3050 = t128 * t948;
-    let t3051 = t168 * t2147;
-    let t3052 = t128 * t1014 - (t2336 + t128 * t1013);
-    let t3053 = t115 * t2023;
-    let t3054 = b1_dot * t3053 - a1 * t460;
-    let t3055 = t138 * t1136;
-    let t3056 = T::lit(0.08333333333333333) * (t3050 + t168 * t2065 - t2344)
-        + (T::lit(0.16666666666666666) * (t3049 - b1_dot * t2065)
-            + (T::lit(0.125)
-                * (a1 * t236 + (t421 * t3044 + t128 * (t965 - t969)) - t3048)
-                + (T::lit(0.041666666666666664) * (t128 * t945 + b1 * t450 - B1s * t236)
-                    + (T::lit(0.375) * (t138 * t1096 + (t410 * t3044 + t3047))
-                        + T::lit(0.625) * t2324))))
-        - T::lit(0.25) * (t467 * t3044 + t3051 - t3052)
-        - T::lit(0.5) * (t2323 + t696 * t3044 - t3054)
-        - T::lit(0.75) * (t491 * t3044 + t3055);
-    let t3057 = t406 * t3046 - t500 * t3056;
-    let t3058 = t736 + t497 * t3044;
-    let t3059 = t507 * t3044;
-    let t3060 = t406 * t3056;
-    let t3061 = t500 * t3046;
-    let t3062 = -t3060 - t3061;
-    let t3063 = t502 * (T::lit(0.125) * (t566 + t2655) - T::lit(0.25) * (t3058 - t3059))
-        + z_h * t3057 - x_h * t3062;
-    let t3064 = t128 * t186;
-    let t3065 = t128 * t559;
-    let t3066 = t128 * t158;
-    let t3067 = t3066 + t503 * t3044;
-    let t3068 = t519 * t3044;
-    let t3069 = T::lit(0.125) * (t3064 + t3065) - T::lit(0.25) * (t3067 - t3068);
-    let t3070 = y_h * t3062 + t524 * t3069;
-    let t3071 = A1s * t230 - a1 * t426 - (t138 * t964 - t2623);
-    let t3072 = q_2 * t2147;
-    let t3073 = t138 * t1013 - t138 * t1014;
-    let t3074 = b1 * t460 + a1_dot * t3053;
-    let t3075 = t128 * t1136;
-    let t3076 = T::lit(0.625) * t2625
-        + (T::lit(0.25) * (t3073 + (t533 * t3044 + t3072) - t2630)
-            + (T::lit(0.125)
-                * (b1 * t236 + (t527 * t3044 + t138 * (t969 - t965)) - t3071)
-                + T::lit(0.375) * (t128 * t1096 + (t2624 + t452 * t3044))))
-        - T::lit(0.16666666666666666) * (t2629 - a1_dot * t2065)
-        - T::lit(0.08333333333333333) * (q_2 * t2065 - t2636)
-        - T::lit(0.5) * (t425 * t3044 + t3074 - t2626)
-        - T::lit(0.041666666666666664) * (a1 * t450 + t138 * t945 - A1s * t236);
-    let t3077 = t3076 - T::lit(0.75) * (t550 * t3044 + t3075);
-    let t3078 = theta0 * t230 - a0 * t426;
-    let t3079 = t2060 + theta_t * t230;
-    let t3080 = t128 * t986;
-    let t3081 = t128 * t987;
-    let t3082 = t3080 - t3081;
-    let t3083 = t138 * t1029 - t138 * t1027;
-    let t3084 = t128 * t1025;
-    let t3085 = t138 * t1024;
-    let t3086 = a0_dot * t3053 + t230 * t471;
-    let t3087 = T::lit(0.08333333333333333)
-        * (a0_dot * t2318 + t128 * t1155 - t2615 - t2607 - t138 * t1609)
-        + (t2092 * T::lit(0.1)
-            + (T::lit(0.16666666666666666)
-                * (t2608 + (t563 * t3044 + t236 * t471) - t2618 - t3078)
-                + (t2148 * T::lit(0.6666666666666666)
-                    + (T::lit(0.3333333333333333) * (t2610 + t180 * t3044)
-                        + (t230 * (t756 * T::lit(0.025))
-                            + T::lit(0.041666666666666664)
-                                * (theta0 * t561 + (t138 * t1605 + t128 * (t1146 - t1150))
-                                    - a0 * t562))))))
-        - T::lit(0.125) * (t592 * t3044 + t3079 - t2064 - t3082 - t3083);
-    let t3088 = t3087 - T::lit(0.25) * (t3084 + (t2024 + t604 * t3044) - t3085)
-        - T::lit(0.5) * (t613 * t3044 + t3086);
-    let t3089 = t555 * t3077 + t616 * t3088;
-    let t3090 = t3070 - t3089;
-    let t3091 = T::lit(0.125) * t179 - (t2662 + t230 * T::lit(0.3333333333333333));
-    let t3092 = t524 * t3088 + (t630 * t3077 + (t4 * t3090 + t616 * t3069))
-        - y_h * t3057;
-    let t3093 = t33 * t3092;
-    let t3094 = t619 * t3090 + (t515 * t3063 + t517 * t3062)
-        - t628
-            * (t3091 + T::lit(0.25) * (t460 + t422 * t3044)
-                - T::lit(0.16666666666666666) * t3045 - t627 * t3044) - t629 * t3057
-        - t28 * t3093;
-    let t3095 = t106 * t3094
-        - t42
-            * (T::lit(0.16666666666666666) * (t566 - t572)
-                + T::lit(0.25) * (t3059 + t494 * t3044) - T::lit(0.5) * (t3058 - t2655))
-        - t44 * t3063;
-    let t3096 = t128 * t155;
-    let t3097 = t3065 - t3096;
-    let t3098 = t634 * t3095
-        - t42
-            * (T::lit(0.16666666666666666) * t3097
-                + T::lit(0.25) * (t3068 + t551 * t3044) - T::lit(0.5) * (t3067 - t3064))
-        - t636 * t3090 - t55 * t3093 - t64 * t3094;
-    let t3099 = t3095 - t107 * t3098;
-    let t3100 = t3094 - t103 * t3098 - t105 * t3099;
-    let t3101 = T::lit(0.125) * (t572 + t736);
-    let t3102 = t3101 - T::lit(0.25) * t2655;
-    let t3103 = t150 * t3102;
-    let t3104 = t3103 - t265 * t3102;
-    let t3105 = t267 * t3102;
-    let t3106 = t255
-        * (T::lit(0.5) * (t3104 / t250 - t3105) + T::lit(0.25) * (t270 * t3102 / t254));
-    let t3107 = t286
-        * (T::lit(0.25) * (t282 * t3102 / t254 + t283 * t3102 / t254)
-            - T::lit(0.5) * (t245 * t3104 / t254)
-            - T::lit(0.75) * (t284 * t3102 / t285));
-    let t3108 = T::lit(0.5) * t3105;
-    let t3109 = t3107 - (t3106 + t3108);
-    let t3110 = t3103 + t151 * t3109;
-    let t3111 = t3106
-        + t281
-            * (t3107 - T::lit(0.5) * (t3105 + t278 * t3109 / t280 - t3110 / t275)
-                - t3106);
-    let t3112 = t3107
-        + t305
-            * (T::lit(1.5) * (t303 * t3109 / t304)
-                - T::lit(0.5)
-                    * (t277 * t3109 / t280
-                        + (t273 * t3110 / t280 + t276 * t3109 / t280)));
-    let t3113 = t3112 - (t3108 + t3111);
-    let t3114 = t3103 + t151 * t3113;
-    let t3115 = t302
-        * (t3112 - T::lit(0.5) * (t3105 + t299 * t3113 / t301 - t3114 / t296) - t3111);
-    let t3116 = t3112
-        + t322
-            * (T::lit(1.5) * (t320 * t3113 / t321)
-                - T::lit(0.5)
-                    * (t298 * t3113 / t301
-                        + (t294 * t3114 / t301 + t297 * t3113 / t301)));
-    let t3117 = t3116 - (t3108 + t3115) - t3111;
-    let t3118 = t3103 + t151 * t3117;
-    let t3119 = t3111
-        + (t3115
-            + t319
-                * (-(T::lit(0.5) * (t3105 + t316 * t3117 / t318 - t3118 / t313)) - t3111
-                    - (t3115 - t3116)));
-    let t3120 = t3116
-        + t340
-            * (T::lit(1.5) * (t338 * t3117 / t339)
-                - T::lit(0.5)
-                    * (t315 * t3117 / t318
-                        + (t311 * t3118 / t318 + t314 * t3117 / t318)));
-    let t3121 = t3120 - t3119;
-    let t3122 = t3121 - t3108;
-    let t3123 = t3103 + t151 * t3122;
-    let t3124 = t337
-        * (t3121 - T::lit(0.5) * (t3105 + t334 * t3122 / t336 - t3123 / t331));
-    let t3125 = t3120
-        + t358
-            * (T::lit(1.5) * (t356 * t3122 / t357)
-                - T::lit(0.5)
-                    * (t333 * t3122 / t336
-                        + (t329 * t3123 / t336 + t332 * t3122 / t336)));
-    let t3126 = t3125 - (t3108 + t3124) - t3119;
-    let t3127 = t3103 + t151 * t3126;
-    let t3128 = t3124
-        + t355
-            * (-(T::lit(0.5) * (t3105 + t352 * t3126 / t354 - t3127 / t349)) - t3119
-                - (t3124 - t3125));
-    let t3129 = t3119 + (t3108 + t3128);
-    let t3130 = t3125
-        + t377
-            * (T::lit(1.5) * (t375 * t3126 / t376)
-                - T::lit(0.5)
-                    * (t351 * t3126 / t354
-                        + (t347 * t3127 / t354 + t350 * t3126 / t354)));
-    let t3131 = t3130 - t3129;
-    let t3132 = t3103 + t151 * t3131;
-    let t3133 = t374
-        * (t3130 - t3128 - T::lit(0.5) * (t3105 + t371 * t3131 / t373 - t3132 / t368)
-            - t3119)
-        - (t3130
-            + t385
-                * (T::lit(1.5) * (t381 * t3131 / t382)
-                    - T::lit(0.5)
-                        * (t370 * t3131 / t373
-                            + (t366 * t3132 / t373 + t369 * t3131 / t373))));
-    let t3134 = -t3129 - t3133;
-    let t3135 = t3103 + t151 * t3134;
-    let t3136 = t401
-        * (T::lit(1.5) * (t392 * t3134 / t396)
-            - T::lit(0.5)
-                * (t391 * t3134 / t395 + (t388 * t3135 / t395 + t390 * t3134 / t395)))
-        - t3129 - t3133
-        - t399
-            * (-(T::lit(0.5) * (t3105 + t398 * t3134 / t395 - t3135 / t393)) - t3119
-                - (t3128 + t3133));
-    let t3137 = t114 * t3136;
-    let t3138 = t3101 - T::lit(0.25) * (t2655 + t142 * t3136 - t3137);
-    let t3139 = a0 * t230;
-    let t3140 = t2512 + t2513;
-    let t3141 = t128 * t1024;
-    let t3142 = t128 * t1029 - t128 * t1027 + (t138 * t986 - t138 * t987);
-    let t3143 = t2515 + t2518;
-    let t3144 = t2516 + t2517;
-    let t3145 = T::lit(0.08333333333333333) * t2269
-        + T::lit(0.041666666666666664) * t2268;
-    let t3146 = t138 * t1025;
-    let t3147 = T::lit(0.0625) * (t3141 - t3142)
-        + (T::lit(0.15625) * t3140
-            + (T::lit(0.125) * (t421 * t3136 + t3139)
-                + (T::lit(0.5) * (t434 * t3136)
-                    + (T::lit(0.75) * (t680 * t3136) + t952 * t3136))))
-        - T::lit(0.03125) * (t3143 - t3144) - t3145 - T::lit(0.3125) * t3146
-        - T::lit(0.25) * (t467 * t3136);
-    let t3148 = t406 * t3138 - t500 * t3147;
-    let t3149 = T::lit(0.125) * t460 - (t2662 + t230 * T::lit(0.08333333333333333));
-    let t3150 = t507 * t3136;
-    let t3151 = t497 * t3136;
-    let t3152 = t406 * t3147;
-    let t3153 = t500 * t3138;
-    let t3154 = -t3152 - t3153;
-    let t3155 = t502 * (t3149 + T::lit(0.25) * (t3150 - t3151)) + z_h * t3148
-        - x_h * t3154;
-    let t3156 = t519 * t3136;
-    let t3157 = t503 * t3136;
-    let t3158 = t2186 + T::lit(0.25) * (t3156 - t3157);
-    let t3159 = y_h * t3154 + t524 * t3158;
-    let t3160 = t2610 + t2611;
-    let t3161 = t2608 + t2609;
-    let t3162 = T::lit(0.08333333333333333) * (t3079 - t2064)
-        - T::lit(0.020833333333333332) * t2093;
-    let t3163 = t2617 + t2618;
-    let t3164 = t2612 + t2613;
-    let t3165 = t2614 + t2616;
-    let t3166 = t2148 - t3086;
-    let t3167 = T::lit(0.041666666666666664) * t2063
-        + (T::lit(0.0625) * (t3082 + (t2092 + t3085))
-            + (T::lit(0.21875) * t3161
-                + (T::lit(0.16666666666666666) * (t2066 - t2024)
-                    + (T::lit(0.09375) * (-t2607 - t2606)
-                        + (T::lit(0.25) * (t533 * t3136 + t3160)
-                            + (T::lit(0.125) * (t527 * t3136 - t3078)
-                                + (T::lit(0.1875) * t3083
-                                    + (T::lit(0.75) * (t727 * t3136) + t1597 * t3136))))))))
-        - t3162 - T::lit(0.03125) * (t3163 + t3164 - t3165);
-    let t3168 = t3167 - T::lit(0.5) * (t425 * t3136 - t3166) - T::lit(0.4375) * t3084;
-    let t3169 = T::lit(0.3333333333333333) * (t2627 + t180 * t3136)
-        + (T::lit(0.041666666666666664) * (t2638 - t2632 - t2622)
-            + (T::lit(0.08333333333333333) * (t2628 - t3071)
-                + T::lit(0.16666666666666666) * (t3072 + (t2624 + t563 * t3136))))
-        - T::lit(0.125) * (t2631 + t592 * t3136 - t3073)
-        - T::lit(0.0625) * (t2635 - t2634)
-        - T::lit(0.020833333333333332) * (t2637 - t2633)
-        - T::lit(0.25) * (t3074 + (t3075 + t604 * t3136)) - T::lit(0.5) * (t613 * t3136);
-    let t3170 = t555 * t3168 + t616 * t3169;
-    let t3171 = t3159 - t3170;
-    let t3172 = t524 * t3169 + (t630 * t3168 + (t4 * t3171 + t616 * t3158))
-        - y_h * t3148;
-    let t3173 = t33 * t3172;
-    let t3174 = t619 * t3171 + (t515 * t3155 + t517 * t3154)
-        - t628
-            * (T::lit(0.25) * (t2655 + t422 * t3136 - t736)
-                - T::lit(0.08333333333333333) * (t572 + t117 * t3136 - t566)
-                - T::lit(0.16666666666666666) * t3137) - t629 * t3148 - t28 * t3173;
-    let t3175 = t106 * t3174
-        - t42
-            * (t3091 + T::lit(0.25) * (t3150 + (t460 + t494 * t3136))
-                - T::lit(0.5) * t3151) - t44 * t3155;
-    let t3176 = t38 * T::lit(2.0);
-    let t3177 = t634 * t3175
-        - t42 * (T::lit(0.25) * (t3156 + t551 * t3136) - t3176 - T::lit(0.5) * t3157)
-        - t636 * t3171 - t55 * t3173 - t64 * t3174;
-    let t3178 = t3175 - t107 * t3177;
-    let t3179 = t3174 - t103 * t3177 - t105 * t3178;
-    let t3180 = T::lit(0.125) * (t3066 + t3096);
-    let t3181 = t3180 - T::lit(0.25) * t3064;
-    let t3182 = t150 * t3181;
-    let t3183 = t3182 - t265 * t3181;
-    let t3184 = t267 * t3181;
-    let t3185 = t255
-        * (T::lit(0.5) * (t3183 / t250 - t3184) + T::lit(0.25) * (t270 * t3181 / t254));
-    let t3186 = t286
-        * (T::lit(0.25) * (t282 * t3181 / t254 + t283 * t3181 / t254)
-            - T::lit(0.5) * (t245 * t3183 / t254)
-            - T::lit(0.75) * (t284 * t3181 / t285));
-    let t3187 = T::lit(0.5) * t3184;
-    let t3188 = t3186 - (t3185 + t3187);
-    let t3189 = t3182 + t151 * t3188;
-    let t3190 = t3185
-        + t281
-            * (t3186 - T::lit(0.5) * (t3184 + t278 * t3188 / t280 - t3189 / t275)
-                - t3185);
-    let t3191 = t3186
-        + t305
-            * (T::lit(1.5) * (t303 * t3188 / t304)
-                - T::lit(0.5)
-                    * (t277 * t3188 / t280
-                        + (t273 * t3189 / t280 + t276 * t3188 / t280)));
-    let t3192 = t3191 - (t3187 + t3190);
-    let t3193 = t3182 + t151 * t3192;
-    let t3194 = t302
-        * (t3191 - T::lit(0.5) * (t3184 + t299 * t3192 / t301 - t3193 / t296) - t3190);
-    let t3195 = t3191
-        + t322
-            * (T::lit(1.5) * (t320 * t3192 / t321)
-                - T::lit(0.5)
-                    * (t298 * t3192 / t301
-                        + (t294 * t3193 / t301 + t297 * t3192 / t301)));
-    let t3196 = t3195 - (t3187 + t3194) - t3190;
-    let t3197 = t3182 + t151 * t3196;
-    let t3198 = t3190
-        + (t3194
-            + t319
-                * (-(T::lit(0.5) * (t3184 + t316 * t3196 / t318 - t3197 / t313)) - t3190
-                    - (t3194 - t3195)));
-    let t3199 = t3195
-        + t340
-            * (T::lit(1.5) * (t338 * t3196 / t339)
-                - T::lit(0.5)
-                    * (t315 * t3196 / t318
-                        + (t311 * t3197 / t318 + t314 * t3196 / t318)));
-    let t3200 = t3199 - t3198;
-    let t3201 = t3200 - t3187;
-    let t3202 = t3182 + t151 * t3201;
-    let t3203 = t337
-        * (t3200 - T::lit(0.5) * (t3184 + t334 * t3201 / t336 - t3202 / t331));
-    let t3204 = t3199
-        + t358
-            * (T::lit(1.5) * (t356 * t3201 / t357)
-                - T::lit(0.5)
-                    * (t333 * t3201 / t336
-                        + (t329 * t3202 / t336 + t332 * t3201 / t336)));
-    let t3205 = t3204 - (t3187 + t3203) - t3198;
-    let t3206 = t3182 + t151 * t3205;
-    let t3207 = t3203
-        + t355
-            * (-(T::lit(0.5) * (t3184 + t352 * t3205 / t354 - t3206 / t349)) - t3198
-                - (t3203 - t3204));
-    let t3208 = t3198 + (t3187 + t3207);
-    let t3209 = t3204
-        + t377
-            * (T::lit(1.5) * (t375 * t3205 / t376)
-                - T::lit(0.5)
-                    * (t351 * t3205 / t354
-                        + (t347 * t3206 / t354 + t350 * t3205 / t354)));
-    let t3210 = t3209 - t3208;
-    let t3211 = t3182 + t151 * t3210;
-    let t3212 = t374
-        * (t3209 - t3207 - T::lit(0.5) * (t3184 + t371 * t3210 / t373 - t3211 / t368)
-            - t3198)
-        - (t3209
-            + t385
-                * (T::lit(1.5) * (t381 * t3210 / t382)
-                    - T::lit(0.5)
-                        * (t370 * t3210 / t373
-                            + (t366 * t3211 / t373 + t369 * t3210 / t373))));
-    let t3213 = -t3208 - t3212;
-    let t3214 = t3182 + t151 * t3213;
-    let t3215 = t401
-        * (T::lit(1.5) * (t392 * t3213 / t396)
-            - T::lit(0.5)
-                * (t391 * t3213 / t395 + (t388 * t3214 / t395 + t390 * t3213 / t395)))
-        - t3208 - t3212
-        - t399
-            * (-(T::lit(0.5) * (t3184 + t398 * t3213 / t395 - t3214 / t393)) - t3198
-                - (t3207 + t3212));
-    let t3216 = t114 * t3215;
-    let t3217 = t3180 - T::lit(0.25) * (t3064 + t142 * t3215 - t3216);
-    let t3218 = T::lit(0.0625) * (t3084 - t2092 - t3083)
-        + (t3162
-            + (T::lit(0.09375) * (t3164 - t3165)
-                + (T::lit(0.041666666666666664) * (t2062 - t2061)
-                    + (T::lit(0.16666666666666666) * (t2024 - t2066)
-                        + (T::lit(0.5) * (t434 * t3215 - t3166)
-                            + (T::lit(0.21875) * t3163
-                                + (T::lit(0.125) * (t3078 + t421 * t3215)
-                                    + (T::lit(0.1875) * (t3081 - t3080)
-                                        + (T::lit(0.75) * (t680 * t3215) + t952 * t3215)))))))))
-        - T::lit(0.03125) * (t3161 - t2607 - t2606);
-    let t3219 = t3218 - T::lit(0.25) * (t3160 + t467 * t3215) - T::lit(0.4375) * t3085;
-    let t3220 = t406 * t3217 - t500 * t3219;
-    let t3221 = t507 * t3215;
-    let t3222 = t497 * t3215;
-    let t3223 = t406 * t3219;
-    let t3224 = t500 * t3217;
-    let t3225 = -t3223 - t3224;
-    let t3226 = t502 * (T::lit(0.25) * (t3221 - t3222) - t2186) + z_h * t3220
-        - x_h * t3225;
-    let t3227 = t519 * t3215;
-    let t3228 = t503 * t3215;
-    let t3229 = t3149 + T::lit(0.25) * (t3227 - t3228);
-    let t3230 = y_h * t3225 + t524 * t3229;
-    let t3231 = T::lit(0.0625) * (t3142 + t3146)
-        + (T::lit(0.15625) * t3143
-            + (T::lit(0.125) * (t3139 + t527 * t3215)
-                + (T::lit(0.25) * (t533 * t3215)
-                    + (T::lit(0.75) * (t727 * t3215) + t1597 * t3215))))
-        - T::lit(0.03125) * (t3140 + t3144) - t3145 - T::lit(0.3125) * t3141
-        - T::lit(0.5) * (t425 * t3215);
-    let t3232 = T::lit(0.16666666666666666) * (t3051 + t563 * t3215 - t3047)
-        + (T::lit(0.08333333333333333) * (t3048 - t138 * t1153)
-            + (T::lit(0.25) * (t3055 + t1606 * t3215 - t3054)
-                + T::lit(0.3333333333333333) * (t2325 + t180 * t3215)))
-        - T::lit(0.125) * (t3049 + (t3052 + t592 * t3215))
-        - T::lit(0.0625) * (t3050 - t2344)
-        - T::lit(0.041666666666666664) * (t168 * t2318 + (t2317 + t128 * t2621) - t2319)
-        - T::lit(0.020833333333333332) * (t128 * t1140 - t2345)
-        - T::lit(0.5) * (t613 * t3215);
-    let t3233 = t555 * t3231 + t616 * t3232;
-    let t3234 = t3230 - t3233;
-    let t3235 = t524 * t3232 + (t630 * t3231 + (t4 * t3234 + t616 * t3229))
-        - y_h * t3220;
-    let t3236 = t33 * t3235;
-    let t3237 = t619 * t3234 + (t515 * t3226 + t517 * t3225)
-        - t628
-            * (T::lit(0.25) * (t3064 + t422 * t3215 - t3066)
-                - T::lit(0.08333333333333333) * (t117 * t3215 - t3097)
-                - T::lit(0.16666666666666666) * t3216) - t629 * t3220 - t28 * t3236;
-    let t3238 = t106 * t3237
-        - t42 * (t3176 + T::lit(0.25) * (t3221 + t494 * t3215) - T::lit(0.5) * t3222)
-        - t44 * t3226;
-    let t3239 = t634 * t3238
-        - t42
-            * (t3091 + T::lit(0.25) * (t3227 + (t460 + t551 * t3215))
-                - T::lit(0.5) * t3228) - t636 * t3234 - t55 * t3236 - t64 * t3237;
-    let t3240 = t3238 - t107 * t3239;
-    let t3241 = t3237 - t103 * t3239 - t105 * t3240;
-    let t3242 = t144 * (t12 * (I_beta * t42));
-    let t3243 = rho * S_y;
-    let t3244 = t14 * t37;
-    let t3245 = t18 * t3244;
-    let t3246 = t32 * t37;
-    let t3247 = t60 * t102;
-    let t3248 = -(t109 * t3246) - t101 * t3247;
-    let t3249 = Ixz * t33;
-    let t3250 = t29 * t3244;
-    let t3251 = t59 * (t14 * t102);
-    let t3252 = T::lit(0.5) * t3251;
-    let t3253 = t631 - t639 * t3246 - t637 * t3247;
-    let t3254 = t776 - t789 * t3246 - t787 * t3247;
-    let t3255 = t853 - t860 * t3246 - t858 * t3247;
-    let t3256 = t1408 - t1420 * t3246 - t1418 * t3247;
-    let t3257 = t1631 - t1645 * t3246 - t1643 * t3247;
-    let t3258 = t1867 - t1879 * t3246 - t1877 * t3247;
-    let t3259 = t2420 - t2437 * t3246 - t2435 * t3247;
-    let t3260 = t2659 - t2667 * t3246 - t2665 * t3247;
-    let t3261 = t2996 - t3008 * t3246 - t3006 * t3247;
-    let t3262 = t3092 - t3100 * t3246 - t3098 * t3247;
-    let t3263 = t3172 - t3179 * t3246 - t3177 * t3247;
-    let t3264 = t3235 - t3241 * t3246 - t3239 * t3247;
-    let t3265 = t21 * t37;
-    let t3266 = t57 * t59;
-    let t3267 = T::lit(0.5) * t3266;
+                    * (t3478 - t3448 - t3453 - t3469 * t218 - t3473 * t209 - t3397 * t218
+                        - t3475 * t218)
+                - T::lit(0.3333333333333333) * (t3394 + t3313 - t3152)
+                - T::lit(0.5) * (t3461 + t3456 + t3457 - t3452 - t3314));
+    let t3786 = t3785 - t3748 * t3465;
+    let t3787 = t3776 * t3770
+        - t35
+            * (T::lit(0.16666666666666666) * (t724 - t719)
+                + T::lit(0.25) * (t3580 + t554 * t3533) - T::lit(0.5) * (t3581 - t3047))
+        - t3748 * t3582;
+    let t3788 = t3776 * t3772
+        - t35
+            * (t3584 + T::lit(0.25) * (t301 + t3661 + t554 * t3629) - t3583 - t3051
+                - T::lit(0.5) * t3660) - t3748 * t3664;
+    let t3789 = t3776 * t3774
+        - t35 * (t3665 + T::lit(0.25) * (t3725 + t554 * t3702) - T::lit(0.5) * t3724)
+        - t3748 * t3726;
+    let t3790 = T::lit(0.5) * (t38 * t3730 * t49 * t48 * t50) - t3730 * t37 * t48;
+    let t3791 = t36 * t13 * epsilon * t16 * t8 * t12;
+    let t3792 = t3791 * t37 * t48 * t50;
+    let t3793 = T::lit(0.5) * (t3792 * t3777)
+        - t35
+            * (T::lit(0.5) * (t661 - t741) + T::lit(0.16666666666666666) * (t554 - t690)
+                + T::lit(0.25) * (t742 + t549 * t651 - t556)
+                + T::lit(0.08333333333333333) * t691 - T::lit(0.3333333333333333) * t659)
+        - t3745 * t759 - t3749 * t45 - t37 * t3751 * t48;
+    let t3794 = T::lit(0.5) * (t3792 * t3778)
+        - t35
+            * (T::lit(0.125) * (t876 + t881 + t912 - t199 - t877)
+                + T::lit(0.25) * (t884 + t549 * t825 - t377 - t880) + t913 + t914 + t894
+                - T::lit(0.5) * t883) - t3745 * t897;
+    let t3795 = t3794 - t3752 * t45 - t37 * t3753 * t48;
+    let t3796 = T::lit(0.5) * (t3792 * t3779)
+        - t35
+            * (t770 + T::lit(0.1875) * t908 + T::lit(0.0625) * t909 + t769
+                + T::lit(0.25) * (t898 + t968 + t549 * t952)
+                - T::lit(0.125) * (t564 + t899 + t907 - t284) - T::lit(0.375) * t562
+                - t910 - T::lit(0.5) * t967) - t3745 * t977;
+    let t3797 = t3796 - t3754 * t45 - t37 * t3755 * t48;
+    let t3798 = T::lit(0.5) * (t3792 * t3780) - t35 * t1513 - t3745 * t1470 - t3756 * t45
+        - t37 * t3757 * t48;
+    let t3799 = T::lit(0.5) * (t3792 * t3781) - t35 * (t1749 - T::lit(0.5) * t1706)
+        - t3745 * t1723 - t3758 * t45 - t37 * t3760 * t48;
+    let t3800 = T::lit(0.5) * (t3792 * t3782) - t35 * t2020 - t3745 * t1985 - t3761 * t45
+        - t37 * t3762 * t48;
+    let t3801 = T::lit(0.5) * (t3792 * t3783)
+        - t35
+            * (t2781
+                - T::lit(0.16666666666666666)
+                    * (t2512 + t2561 + t2778 * t7 + t2340 - t2527 - t2558)
+                - T::lit(0.3333333333333333) * (t2515 + t2337 - t2332)) - t3745 * t2709
+        - t3763 * t45 - t37 * t3764 * t48;
+    let t3802 = T::lit(0.5) * (t3792 * t3784)
+        - t35
+            * (t3053
+                - T::lit(0.3333333333333333) * (t2964 + t317 * t2782 - t254 * t2782))
+        - t3745 * t3024 - t3765 * t45 - t37 * t3766 * t48;
+    let t3803 = T::lit(0.5) * (t3792 * t3786)
+        - t35
+            * (t3481 + T::lit(0.08333333333333333) * (t3389 - t3344)
+                - T::lit(0.125)
+                    * (t3480 - t3379 - t3385 - t3222 - t3475 * t209 - t3469 * t209
+                        - t3472 * t209 - t3390 * t218)) - t3745 * t3427 - t3767 * t45;
+    let t3804 = t3803 - t37 * t3768 * t48;
+    let t3805 = T::lit(0.5) * (t3792 * t3787)
+        - t35
+            * (T::lit(0.16666666666666666) * (t3558 - t3585)
+                + T::lit(0.25) * (t3568 + t549 * t3533) - T::lit(0.5) * (t3576 - t3556))
+        - t3745 * t3579 - t3769 * t45 - t37 * t3770 * t48;
+    let t3806 = T::lit(0.5) * (t3792 * t3788)
+        - t35 * (T::lit(0.25) * (t3651 + t549 * t3629) - t3665 - T::lit(0.5) * t3650)
+        - t3745 * t3659 - t3771 * t45 - t37 * t3772 * t48;
+    let t3807 = T::lit(0.5) * (t3792 * t3789)
+        - t35
+            * (t3584 + T::lit(0.25) * (t301 + t3715 + t549 * t3702) - t3583 - t3051
+                - T::lit(0.5) * t3714) - t3745 * t3723 - t3773 * t45 - t37 * t3774 * t48;
+    let t3808 = T::lit(1.0) / t51;
+    let t3809 = t3776 * t47 * t3808;
+    let t3810 = t3775 * t3730 * t37 - t3809 * t3790;
+    let t3811 = t3777 - t3809 * t3793;
+    let t3812 = t3778 - t3809 * t3795;
+    let t3813 = t3779 - t3809 * t3797;
+    let t3814 = t3780 - t3809 * t3798;
+    let t3815 = t3781 - t3809 * t3799;
+    let t3816 = t3782 - t3809 * t3800;
+    let t3817 = t3783 - t3809 * t3801;
+    let t3818 = t3784 - t3809 * t3802;
+    let t3819 = t3786 - t3809 * t3804;
+    let t3820 = t3787 - t3809 * t3805;
+    let t3821 = t3788 - t3809 * t3806;
+    let t3822 = t3789 - t3809 * t3807;
+    let t3823 = t47 * t3808;
+    let t3824 = t3791 * t50;
+    let t3825 = t3730 - t3823 * t3790 - T::lit(0.5) * (t3824 * t3810);
+    let t3826 = t3751 - t3823 * t3793 - T::lit(0.5) * (t3824 * t3811);
+    let t3827 = t3753 - t3823 * t3795 - T::lit(0.5) * (t3824 * t3812);
+    let t3828 = t3755 - t3823 * t3797 - T::lit(0.5) * (t3824 * t3813);
+    let t3829 = t3757 - t3823 * t3798 - T::lit(0.5) * (t3824 * t3814);
+    let t3830 = t3760 - t3823 * t3799 - T::lit(0.5) * (t3824 * t3815);
+    let t3831 = t3762 - t3823 * t3800 - T::lit(0.5) * (t3824 * t3816);
+    let t3832 = t3764 - t3823 * t3801 - T::lit(0.5) * (t3824 * t3817);
+    let t3833 = t3766 - t3823 * t3802 - T::lit(0.5) * (t3824 * t3818);
+    let t3834 = t3768 - t3823 * t3804 - T::lit(0.5) * (t3824 * t3819);
+    let t3835 = t3770 - t3823 * t3805 - T::lit(0.5) * (t3824 * t3820);
+    let t3836 = t3772 - t3823 * t3806 - T::lit(0.5) * (t3824 * t3821);
+    let t3837 = t3774 - t3823 * t3807 - T::lit(0.5) * (t3824 * t3822);
+    let t3838 = t22 * t37;
+    let t3839 = t43 * t3808;
+    let t3840 = -(t3838 * t3825) - t3839 * t3790;
+    let t3841 = t3732 - t3838 * t3826 - t3839 * t3793;
+    let t3842 = t3733 - t3838 * t3827 - t3839 * t3795;
+    let t3843 = t3734 - t3838 * t3828 - t3839 * t3797;
+    let t3844 = t3735 - t3838 * t3829 - t3839 * t3798;
+    let t3845 = t3736 - t3838 * t3830 - t3839 * t3799;
+    let t3846 = t3737 - t3838 * t3831 - t3839 * t3800;
+    let t3847 = t3738 - t3838 * t3832 - t3839 * t3801;
+    let t3848 = t3739 - t3838 * t3833 - t3839 * t3802;
+    let t3849 = t3740 - t3838 * t3834 - t3839 * t3804;
+    let t3850 = t3741 - t3838 * t3835 - t3839 * t3805;
+    let t3851 = t3742 - t3838 * t3836 - t3839 * t3806;
+    let t3852 = t3743 - t3838 * t3837 - t3839 * t3807;
+    let t3853 = t10 * t37;
+    let t3854 = t41 * t50;
+    let t3855 = Ixz * t27;
+    let t3856 = t11 * t6 * t37;
+    let t3857 = t41 * t6 * t3808;
+    let t3858 = t9 * t6 * t37;
+    let t3859 = t17 * t221 * t35 * I_beta;
+    let t3860 = t9 * t7 * t37;
+    let t3861 = -t64 - t66;
+    let t3862 = T::lit(1.0) / t55;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t73 + w * (t74 - t75),
-            t77 * t78 - t71 * t79,
-            v * t83 + w * (t84 - t85) - t76 * t86,
+            v * t63 + w * (t61 - t60),
+            v * t53 * t55 * t58 + w * t53 * t55 * t57 - t184 * t56,
+            v * t3861 + w * (t68 - t67) - t185 * t55,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t77,
-            t87,
-            t73,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            v * t88 + w * t83,
-            t78 * t89 - t71 * t86,
-            v * t87 + (t73 * w + t76 * t79),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t89,
-            t80 + t82,
-            t88,
+            t53 * t55,
+            t62,
+            t63,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -8650,58 +9679,18 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t76 * (v * t69 - t68 * w),
-            -(t71 * t78) - t76 * u_2,
+            v * t69 + w * t3861,
+            v * t54 * t55 * t58 + w * t54 * t55 * t57 - t185 * t56,
+            t184 * t55 + v * t62 + w * t63,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            T::lit(0.0),
-            -t71,
-            t68 * t76,
-            t69 * t76,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t90 * t91,
-            t94 * (T::lit(1.0) + t90 * t90),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(1.0),
-            t68 * t90,
-            t69 * t90,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            -t92 - t93,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
+            t54 * t55,
+            t64 + t66,
             t69,
-            -t68,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -8710,8 +9699,47 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t91 * t95,
-            t95 * (t95 * (t71 * t94)),
+            v * t55 * t57 - w * t55 * t58,
+            -(v * t56 * t58) - w * t56 * t57 - u_2 * t55,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            -t56,
+            t55 * t58,
+            t55 * t57,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t189 * t190,
+            t188 * (t189 * t189 + T::lit(1.0)),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(1.0),
+            t58 * t189,
+            t57 * t189,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            -t186 - t187,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -8720,8 +9748,29 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t68 * t95,
-            t69 * t95,
+            T::lit(0.0),
+            t57,
+            -t58,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t3862 * t190,
+            t3862 * t3862 * t56 * t188,
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t3862 * t58,
+            t3862 * t57,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -8791,201 +9840,220 @@ pub fn jacobian_state<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t11 * (-(t76 * t96) - t109 * t110),
+            t15 * (-(t559 * t55) - t3860 * t3825),
             T::lit(0.0),
-            t11 * (t501 - t110 * t639),
-            t11 * (t703 - t110 * t789),
-            t11 * (t832 - t110 * t860),
-            t11 * (t1034 - t110 * t1420),
-            t11 * (t1500 - t110 * t1645 - t1629),
-            t11 * (t1740 - t110 * t1879 - t1866),
-            t11 * (t2163 - t110 * t2437),
-            t11 * (t2522 - t110 * t2667),
-            t11 * (t2835 - t110 * t3008),
-            t11 * (t3057 - t110 * t3100),
-            t11 * (t3148 - t110 * t3179),
-            t11 * (t3220 - t110 * t3241),
+            t15 * (t671 - t3860 * t3826),
+            t15 * (t838 - t3860 * t3827),
+            t15 * (t958 - t3860 * t3828),
+            t15 * (t1176 - t3860 * t3829),
+            t15 * (t1611 - t3860 * t3830 - t1610),
+            t15 * (t1854 - t3860 * t3831 - t1853),
+            t15 * (t2357 - t3860 * t3832),
+            t15 * (t2876 - t3860 * t3833),
+            t15 * (t3248 - t3860 * t3834),
+            t15 * (t3540 - t3860 * t3835),
+            t15 * (t3638 - t3860 * t3836),
+            t15 * (t3707 - t3860 * t3837),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t69 * t99,
-            -(t68 * t98),
+            t220 * t57,
+            -(t560 * t58),
             T::lit(0.0),
-            t554 * t3242,
-            t751 * t3242,
-            t845 * t3242,
-            t11
-                * (t405 * t1139
-                    + T::lit(0.5) * (t1388 * t1390 - t3243 * (v * u_2) / t943)
-                    - T::lit(0.25) * (t1085 * t1086 / t1088) - t1421),
-            t11
-                * (t405 * t1603
+            t3859 * t686,
+            t3859 * t872,
+            t3859 * t963,
+            t15
+                * (T::lit(0.5) * (t1264 * t1257 - t1259 * u_2 * v / t981) + t667 * t1339
+                    - T::lit(0.25) * (t1261 * t196 * t1258 / t1260) - t1265),
+            t15
+                * (t667 * t1690
                     - T::lit(0.5)
-                        * (t942 * t3243 / t943 + (t1086 * t1088 + t943 * t3243)
-                            - t1390 * t1595)),
-            t11
-                * (t405 * t1789
-                    + (t1522 + T::lit(0.5) * (t1390 * t1860 - t1524 * t3243 / t943))),
-            t11 * (T::lit(0.5) * (t1526 + t1390 * t2407) + (t2511 + t405 * t2302)),
-            t11 * (t405 * t2620 + T::lit(0.5) * (t1390 * t2604 - t1087 * t2538 / t1088)),
-            t11 * (t405 * t2963 + T::lit(0.5) * (t1390 * t2948 - t1630) - t2535),
-            t3077 * t3242,
-            t3168 * t3242,
-            t3231 * t3242,
+                        * (t1259 * t981 + t1259 * t192 / t981 + t1261 * t1260
+                            - t1264 * t1673)),
+            t15
+                * (t1691 + t667 * t1927
+                    + T::lit(0.5) * (t1264 * t1913 - t1259 * v * w / t981)),
+            t15 * (T::lit(0.5) * (t1695 + t1264 * t2413) + t2414 + t667 * t2506),
+            t15
+                * (T::lit(0.5) * (t1264 * t2935 - t1347 * t195 * t196 / t1260)
+                    + t667 * t2957),
+            t15 * (T::lit(0.5) * (t1264 * t3302 - t1739) + t667 * t3326 - t2958),
+            t3859 * t3552,
+            t3859 * t3646,
+            t3859 * t3710,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t68 * t99),
-            t11 * (t109 * t3245 - t96 * (t69 * t71)),
+            -(t220 * t58),
+            t15 * (t3858 * t3825 - t559 * t56 * t57),
             T::lit(0.0),
-            t11 * (t639 * t3245 - t511 - t512),
-            t11 * (t789 * t3245 - t711 - t712),
-            t11 * (t860 * t3245 - t836 - t837),
-            t11 * (t1066 + t1420 * t3245 - t1069),
-            t11 * (t1645 * t3245 - t1523 - t1525),
-            t11 * (t1879 * t3245 - t1766 - t1767),
-            t11 * (t2437 * t3245 - t2240 - t2232),
-            t11 * (t2536 + t2667 * t3245 - t2537),
-            t11 * (t3008 * t3245 - t2883 - t2884),
-            t11 * (t3100 * t3245 - t3060 - t3061),
-            t11 * (t3179 * t3245 - t3152 - t3153),
-            t11 * (t3241 * t3245 - t3223 - t3224),
+            t15 * (t3858 * t3826 - t687 - t688),
+            t15 * (t3858 * t3827 - t873 - t874),
+            t15 * (t3858 * t3828 - t964 - t965),
+            t15 * (t1343 + t3858 * t3829 - t1346 - t1344 - t1345),
+            t15 * (t3858 * t3830 - t1694 - t1691 - t1692 - t1693),
+            t15 * (t3858 * t3831 - t1930 - t1928 - t1929),
+            t15 * (t3858 * t3832 - t2507 - t2508 - t2509),
+            t15 * (t2961 + t3858 * t3833 - t2959 - t2960),
+            t15 * (t3858 * t3834 - t3327 - t3328),
+            t15 * (t3858 * t3835 - t3553 - t3554),
+            t15 * (t3858 * t3836 - t3647 - t3648),
+            t15 * (t3858 * t3837 - t3711 - t3712),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3 * (t3248 * t3249 + t109 * t3250 - t101 * t3252),
+            t3 * (t3855 * t3840 + t3856 * t3825 - T::lit(0.5) * (t3857 * t3790)),
             T::lit(0.0),
-            t3 * (t3249 * t3253 + (t525 + t639 * t3250) - t617 - t637 * t3252),
-            t3 * (t3249 * t3254 + (t726 + t789 * t3250) - t774 - t787 * t3252),
-            t3 * (t3249 * t3255 + (t843 + t860 * t3250) - t851 - t858 * t3252),
             t3
-                * (t3249 * t3256 + (t1183 + t1420 * t3250)
-                    - T::lit(0.5) * (t1392 + t1418 * t3251)),
+                * (t758 + t3855 * t3841 + t3856 * t3826 - t752 - t755
+                    - T::lit(0.5) * (t3857 * t3793)),
             t3
-                * (t1645 * t3250 + t3249 * t3257 - T::lit(0.5) * (t1643 * t3251 - t1596)
-                    - t1624),
+                * (t896 + t3855 * t3842 + t3856 * t3827 - t890 - t891
+                    - T::lit(0.5) * (t3857 * t3795)),
             t3
-                * (t3249 * t3258 + (t1794 + t1879 * t3250)
-                    - T::lit(0.5) * (t1861 + t1877 * t3251)),
+                * (t976 + t3855 * t3843 + t3856 * t3828 - t973 - t974
+                    - T::lit(0.5) * (t3857 * t3797)),
             t3
-                * (t3249 * t3259 + (t2352 + t2437 * t3250)
-                    - T::lit(0.5) * (t2408 + t2435 * t3251)),
+                * (t1469 + t3855 * t3844 + t3856 * t3829
+                    - T::lit(0.5) * (t1349 + t3857 * t3798) - t1464 - t1465),
             t3
-                * (t2667 * t3250 + t3249 * t3260 - t2653
-                    - T::lit(0.5) * (t2665 * t3251 - t2605)),
+                * (t1721 + t1722 + t3855 * t3845 + t3856 * t3830
+                    - T::lit(0.5) * (t1696 + t3857 * t3799 - t1695) - t1715 - t1716),
             t3
-                * (t3008 * t3250 + t3249 * t3261 - t2992
-                    - T::lit(0.5) * (t3006 * t3251 - t2949)),
-            t3 * (t3249 * t3262 + (t3070 + t3100 * t3250) - t3089 - t3098 * t3252),
-            t3 * (t3249 * t3263 + (t3159 + t3179 * t3250) - t3170 - t3177 * t3252),
-            t3 * (t3249 * t3264 + (t3230 + t3241 * t3250) - t3233 - t3239 * t3252),
+                * (t1984 + t3855 * t3846 + t3856 * t3831
+                    - T::lit(0.5) * (t1931 + t3857 * t3800) - t1979 - t1980),
+            t3
+                * (t2708 + t3855 * t3847 + t3856 * t3832
+                    - T::lit(0.5) * (t2707 + t3857 * t3801) - t2700 - t2701),
+            t3
+                * (t3023 + t3855 * t3848 + t3856 * t3833 - t213 - t3018 - t3019
+                    - T::lit(0.5) * (t2963 + t3857 * t3802 - t2962)),
+            t3
+                * (t3426 + t3855 * t3849 + t3856 * t3834 - t3331 - t3421 - t3422
+                    - T::lit(0.5) * (t3330 + t3857 * t3804 - t2751)),
+            t3
+                * (t3578 + t3855 * t3850 + t3856 * t3835 - t3574 - t3575
+                    - T::lit(0.5) * (t3857 * t3805)),
+            t3
+                * (t3658 + t3855 * t3851 + t3856 * t3836 - t3655 - t3656
+                    - T::lit(0.5) * (t3857 * t3806)),
+            t3
+                * (t3722 + t3855 * t3852 + t3856 * t3837 - t3719 - t3720
+                    - T::lit(0.5) * (t3857 * t3807)),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t24 * (-(t109 * t3265) - t108 * t3267),
+            t25 * (-(t3853 * t3825) - T::lit(0.5) * (t3854 * t3810)),
             T::lit(0.0),
-            t24 * (t514 - t639 * t3265 - t638 * t3267),
-            t24 * (t714 - t789 * t3265 - t788 * t3267),
-            t24 * (t839 - t860 * t3265 - t859 * t3267),
-            t24 * (T::lit(0.5) * (t1040 - t1419 * t3266) - t1063 - t1420 * t3265),
-            t24 * (t1521 - t1645 * t3265 - t1644 * t3267),
-            t24 * (T::lit(0.5) * (t1039 - t1878 * t3266) - t1764 - t1879 * t3265),
-            t24 * (t2235 - t2437 * t3265 - t2237 - t2436 * t3267),
-            t24 * (-(T::lit(0.5) * (t2523 + t2666 * t3266)) - t2533 - t2667 * t3265),
-            t24 * (t2886 - t3008 * t3265 - t3007 * t3267),
-            t24 * (t3063 - t3100 * t3265 - t3099 * t3267),
-            t24 * (t3155 - t3179 * t3265 - t3178 * t3267),
-            t24 * (t3226 - t3241 * t3265 - t3240 * t3267),
+            t25 * (t764 - t3853 * t3826 - T::lit(0.5) * (t3854 * t3811)),
+            t25 * (t906 - t3853 * t3827 - T::lit(0.5) * (t3854 * t3812)),
+            t25 * (t980 - t3853 * t3828 - T::lit(0.5) * (t3854 * t3813)),
+            t25
+                * (T::lit(0.5) * (t1492 - t3854 * t3814) + t1488 + t1490 - t1491
+                    - t3853 * t3829),
+            t25 * (t1738 - t3853 * t3830 - T::lit(0.5) * (t3854 * t3815)),
+            t25
+                * (T::lit(0.5) * (t1986 - t3854 * t3816) + t2003 + t2005 - t2006
+                    - t3853 * t3831),
+            t25 * (t2748 - t3853 * t3832 - t2747 - T::lit(0.5) * (t3854 * t3817)),
+            t25
+                * (t3045 - T::lit(0.5) * (t3025 + t3854 * t3818) - t3044
+                    - t3853 * t3833),
+            t25 * (t3465 - t3853 * t3834 - T::lit(0.5) * (t3854 * t3819)),
+            t25 * (t3582 - t3853 * t3835 - T::lit(0.5) * (t3854 * t3820)),
+            t25 * (t3664 - t3853 * t3836 - T::lit(0.5) * (t3854 * t3821)),
+            t25 * (t3726 - t3853 * t3837 - T::lit(0.5) * (t3854 * t3822)),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t33 * t3248,
+            t27 * t3840,
             T::lit(0.0),
-            t33 * t3253,
-            t33 * t3254,
-            t33 * t3255,
-            t33 * t3256,
-            t33 * t3257,
-            t33 * t3258,
-            t33 * t3259,
-            t33 * t3260,
-            t33 * t3261,
-            t33 * t3262,
-            t33 * t3263,
-            t33 * t3264,
+            t27 * t3841,
+            t27 * t3842,
+            t27 * t3843,
+            t27 * t3844,
+            t27 * t3845,
+            t27 * t3846,
+            t27 * t3847,
+            t27 * t3848,
+            t27 * t3849,
+            t27 * t3850,
+            t27 * t3851,
+            t27 * t3852,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t37 * t109,
+            t37 * t3825,
             T::lit(0.0),
-            t37 * t639,
-            t37 * t789,
-            t37 * t860,
-            t37 * t1420,
-            t37 * t1645,
-            t37 * t1879,
-            t37 * t2437,
-            t37 * t2667,
-            t37 * t3008,
-            t37 * t3100,
-            t37 * t3179,
-            t37 * t3241,
+            t37 * t3826,
+            t37 * t3827,
+            t37 * t3828,
+            t37 * t3829,
+            t37 * t3830,
+            t37 * t3831,
+            t37 * t3832,
+            t37 * t3833,
+            t37 * t3834,
+            t37 * t3835,
+            t37 * t3836,
+            t37 * t3837,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t57 * t108,
+            t50 * t3810,
             T::lit(0.0),
-            t57 * t638,
-            t57 * t788,
-            t57 * t859,
-            t57 * t1419,
-            t57 * t1644,
-            t57 * t1878,
-            t57 * t2436,
-            t57 * t2666,
-            t57 * t3007,
-            t57 * t3099,
-            t57 * t3178,
-            t57 * t3240,
+            t50 * t3811,
+            t50 * t3812,
+            t50 * t3813,
+            t50 * t3814,
+            t50 * t3815,
+            t50 * t3816,
+            t50 * t3817,
+            t50 * t3818,
+            t50 * t3819,
+            t50 * t3820,
+            t50 * t3821,
+            t50 * t3822,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t101 * t102,
+            t3808 * t3790,
             T::lit(0.0),
-            t102 * t637,
-            t102 * t787,
-            t102 * t858,
-            t102 * t1418,
-            t102 * t1643,
-            t102 * t1877,
-            t102 * t2435,
-            t102 * t2665,
-            t102 * t3006,
-            t102 * t3098,
-            t102 * t3177,
-            t102 * t3239,
+            t3808 * t3793,
+            t3808 * t3795,
+            t3808 * t3797,
+            t3808 * t3798,
+            t3808 * t3799,
+            t3808 * t3800,
+            t3808 * t3801,
+            t3808 * t3802,
+            t3808 * t3804,
+            t3808 * t3805,
+            t3808 * t3806,
+            t3808 * t3807,
         ],
     ])
 }
@@ -9022,1125 +10090,1174 @@ pub fn jacobian_inputs<T: Real>(
         });
     }
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Ixz * t3;
-    let t5 = Izz - Ixz * t4;
-    let t6 = t5.abs();
-    if !T::positive(t6) {
+    let t4 = Izz - t3 * (Ixz * Ixz);
+    let t5 = t4.abs();
+    if !T::positive(t5) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t7 = T::lit(1.0) - teeter;
-    let t8 = T::lit(1.0) / I_beta;
-    let t9 = M_beta * M_beta;
-    let t10 = T::lit(1.0) / m;
-    let t11 = Nb * t10;
-    let t12 = i_s.sin();
-    let t13 = i_s.cos();
-    let t14 = t13 * t13;
-    let t15 = t3 * Nb;
-    let t16 = M_beta * Nb;
-    let t17 = t12 * z_h;
-    let t18 = t13 * x_h;
-    let t19 = t16 * (t17 + t18);
-    let t20 = -t18 - t17;
-    let t21 = t19 * t20;
-    let t22 = T::lit(1.0) / Iyy;
-    let t23 = t7 * t8;
-    let t24 = t22 * t23;
-    let t25 = M_beta * t24;
-    let t26 = -((t12 + t4 * t13) * (t23 * (M_beta * y_h)));
-    let t27 = y_h * t16;
-    let t28 = M_beta * t13;
-    let t29 = y_h * t28;
-    let t30 = t4 * Nb;
-    let t31 = -(t12 * t27) - t29 * t30;
-    let t32 = T::lit(1.0) / t5;
-    let t33 = t31 * t32;
-    let t34 = T::lit(1.0) + t21 * t25
-        - t7
-            * (t8 * t9 * t11 * (t12 * t12 + t14) + t15 * (t9 * y_h * (t14 * (t8 * y_h))))
-        - t26 * t33;
-    let t35 = t34.abs();
-    if !T::positive(t35) {
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
+    let t8 = -teeter + T::lit(1.0);
+    let t9 = Nb * M_beta;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
+    let t11 = t9 * y_h;
+    let t12 = -(x_h * t6) - z_h * t7;
+    let t13 = T::lit(1.0) / I_beta;
+    let t14 = T::lit(1.0) / m;
+    let t15 = M_beta * M_beta;
+    let t16 = t14 * Nb;
+    let t17 = t16 * t13 * t15;
+    let t18 = t6 * t6;
+    let t19 = t3 * Ixz;
+    let t20 = t19 * Nb;
+    let t21 = -(t11 * t7) - t20 * M_beta * y_h * t6;
+    let t22 = -(t13 * M_beta * y_h * t7 * t8) - t19 * t13 * M_beta * y_h * t6 * t8;
+    let t23 = t3 * Nb;
+    let t24 = T::lit(1.0) / Iyy;
+    let t25 = t24 * t13 * M_beta * t8;
+    let t26 = T::lit(1.0) / t4;
+    let t27 = t26 * t21;
+    let t28 = t25 * t10 * t12 - t17 * (t7 * t7) * t8 - t17 * t18 * t8
+        - t23 * t13 * t15 * (y_h * y_h) * t18 * t8 - t27 * t22 + T::lit(1.0);
+    let t29 = t28.abs();
+    if !T::positive(t29) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 6,
         });
     }
-    let t36 = T::lit(1.0) / t34;
-    let t37 = T::lit(1.0) / Omega;
-    let t38 = t37 * t37;
-    let t39 = t8 * M_beta;
-    let t40 = R * epsilon;
-    let t41 = t38 + t38 * (t39 * t40);
-    let t42 = Omega * Omega;
-    let t43 = t36 * (t22 * (t24 * (Nb * t42 * (t40 * (t9 * (t21 * t41))))));
-    let t44 = M_beta * epsilon;
-    let t45 = Nb * R;
-    let t46 = t22 * t45;
-    let t47 = T::lit(1.0) + T::lit(0.5) * (t43 - t46 * (t41 * t42 * t44));
-    let t48 = t47.abs();
-    if !T::positive(t48) {
+    let t30 = T::lit(1.0) / Omega;
+    let t31 = t30 * t30;
+    let t32 = R * t31 * t13 * epsilon * M_beta;
+    let t33 = t31 + t32;
+    let t34 = Omega * Omega;
+    let t35 = t24 * Nb * R;
+    let t36 = T::lit(1.0) / t28;
+    let t37 = t24 * t24 * Nb * R * t34 * t13 * epsilon * t15 * t8 * t10 * t12 * t33;
+    let t38 = T::lit(0.5) * (t37 * t36 - t35 * t34 * epsilon * M_beta * t33)
+        + T::lit(1.0);
+    let t39 = t38.abs();
+    if !T::positive(t39) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 7,
         });
     }
-    let t49 = t23 * (t9 * epsilon);
-    let t50 = t15 * R;
-    let t51 = t44 * t45;
-    let t52 = T::lit(0.5) * (t12 * t51 + t40 * (t28 * t30));
-    let t53 = t32 * t52;
-    let t54 = t50 * (t14 * y_h * (T::lit(0.5) * t49)) - t26 * t53;
-    let t55 = t13 * t41;
-    let t56 = t42 * t55;
-    let t57 = t28 * t56;
-    let t58 = t42 * (t12 * t41 + t4 * t55);
-    let t59 = y_h * t15 * t57 - t33 * t58;
-    let t60 = T::lit(1.0) / t47;
-    let t61 = t36 * t43 * (t59 * t60);
-    let t62 = t36 * t59;
-    let t63 = T::lit(1.0) + T::lit(0.5) * (t54 * t61 - t57 * (epsilon * t50)) - t53 * t58
-        - t54 * t62;
-    let t64 = t63.abs();
-    if !T::positive(t64) {
+    let t40 = Nb * R * epsilon * M_beta;
+    let t41 = t31 * t6 + t32 * t6;
+    let t42 = T::lit(0.5) * (t40 * t7 + t20 * R * epsilon * M_beta * t6);
+    let t43 = t23 * R;
+    let t44 = t34 * (t31 * t7 + t32 * t7) + t19 * t34 * t41;
+    let t45 = t26 * t42;
+    let t46 = T::lit(0.5) * (t43 * t13 * epsilon * t15 * y_h * t18 * t8) - t45 * t22;
+    let t47 = t23 * t34 * M_beta * y_h * t6 * t41 - t27 * t44;
+    let t48 = T::lit(1.0) / t38;
+    let t49 = t37 * (t36 * t36);
+    let t50 = T::lit(0.5)
+        * (t49 * t46 * t47 * t48 - t43 * t34 * epsilon * M_beta * t6 * t41) - t45 * t44
+        - t36 * t46 * t47 + T::lit(1.0);
+    let t51 = t50.abs();
+    if !T::positive(t51) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 8,
         });
     }
-    let t65 = t8 * a;
-    let t66 = R * R;
-    let t67 = rho * t66;
-    let t68 = t66 * t67;
-    let t69 = t65 * (chord * t68);
-    let t70 = epsilon * epsilon;
-    let t71 = epsilon * t70;
-    let t72 = t69 * t71;
-    let t73 = t69 - t72;
-    let t74 = T::lit(0.16666666666666666) * t73;
-    let t75 = v + x_h * r - z_h * p;
-    let t76 = t75 * t75;
-    let t77 = t38 * chord;
-    let t78 = t67 * (t65 * t77);
-    let t79 = t76 * t78;
-    let t80 = w + (y_h * p - x_h * q_2);
-    let t81 = u_2 + (z_h * q_2 - y_h * r);
-    let t82 = t12 * t80 + t13 * t81;
-    let t83 = t82 * t82;
-    let t84 = t78 * t83;
-    let t85 = t79 + t84;
-    let t86 = t69 * t70;
-    let t87 = T::lit(0.25) * (t69 - t86);
-    let t88 = T::lit(1.0) / R;
-    let t89 = T::lit(1.0) / rho;
-    let t90 = Nb * t89;
-    let t91 = t88 * t88;
-    let t92 = t91 * t91;
-    let t93 = T::lit(1.0) / T::PI();
-    let t94 = t92 * t93;
-    let t95 = I_beta * t88 * (t90 * t94);
-    let t96 = t87 * t95;
-    let t97 = t37 * (t13 * t80 - t12 * t81);
-    let t98 = t76 + t83;
-    let t99 = t70 * t78;
-    let t100 = t65 * (R * t67);
-    let t101 = t77 * t100;
-    let t102 = t70 * t101;
-    let t103 = a1_dot * t102;
-    let t104 = q_2 * t102;
-    let t105 = t75 * t103 - t75 * t104;
-    let t106 = t102 * b1_dot;
-    let t107 = t13 * p + t12 * r;
-    let t108 = t82 * t107;
-    let t109 = t82 * t106 - t102 * t108;
-    let t110 = t101 * b1_dot;
-    let t111 = t101 * t108 + t82 * t110;
-    let t112 = q_2 * t101;
-    let t113 = a1_dot * t101;
-    let t114 = t75 * t112 + t75 * t113;
-    let t115 = t111 + t114;
-    let t116 = t70 * t70;
-    let t117 = t69 * t116;
-    let t118 = t69 * theta_t - theta_t * t117;
-    let t119 = t37 * chord;
-    let t120 = t68 * (t65 * t119);
-    let t121 = a0_dot * t120;
-    let t122 = t69 * K1;
-    let t123 = a0 * K1;
-    let t124 = t69 * theta0 - a0 * t122 - (t72 * theta0 - t72 * t123);
-    let t125 = epsilon * t78;
-    let t126 = t78 * t123 - t123 * t125 - (t78 * theta0 - theta0 * t125);
-    let t127 = t100 * t119;
-    let t128 = t70 * t127;
-    let t129 = a1 * t128;
-    let t130 = t82 * t129;
-    let t131 = t128 * b1;
-    let t132 = t75 * t131;
-    let t133 = t130 - t132;
-    let t134 = t82 * B1s;
-    let t135 = t82 * b1;
-    let t136 = K1 * t127;
-    let t137 = t75 * A1s;
-    let t138 = t75 * a1;
-    let t139 = K1 * t128;
-    let t140 = t127 * t134 - t135 * t136 + (t127 * t137 - t136 * t138)
-        - (t128 * t134 - t135 * t139 + (t128 * t137 - t138 * t139));
-    let t141 = epsilon * t120;
-    let t142 = a0_dot * t141;
-    let t143 = epsilon * t127;
-    let t144 = a1 * t143;
-    let t145 = epsilon * t101;
-    let t146 = b1_dot * t145;
-    let t147 = t82 * t144 - t82 * t146;
-    let t148 = b1 * t143;
-    let t149 = a1_dot * t145;
-    let t150 = t75 * t148 + t75 * t149;
-    let t151 = t147 - t150;
-    let t152 = t71 * t120;
-    let t153 = a0_dot * t152;
-    let t154 = t95
-        * (T::lit(0.125)
-            * (t118 + (t115 + (t109 + (t78 * theta_t * t98 + t105)))
-                - t98 * (theta_t * t99)) - T::lit(0.16666666666666666) * (t121 - t124)
-            - T::lit(0.25) * (t140 + (t133 + (t76 * t126 + t83 * t126)) - t142 - t151)
-            - T::lit(0.08333333333333333) * t153);
-    let t155 = t90 * t93 * (I_beta * t92 * (t87 * t91));
-    let t156 = t154 + t97 * t155;
-    let t157 = T::lit(0.0000000001) + t156 * t156;
-    let t158 = (T::lit(0.5) * t157.sqrt()).sqrt();
-    let t159 = t88 * t97 - t158;
-    let t160 = t159 * t159;
-    let t161 = t98 * (t38 * t91);
-    let t162 = (t160 + t161).sqrt();
-    let t163 = t154 + t96 * t159;
-    let t164 = t162 * t162;
-    let t165 = t162 * t164;
-    let t166 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.5) * (t96 / t162 - t159 * t163 / t165));
-    let t167 = t76 * t125;
-    let t168 = t83 * t125;
-    let t169 = t167 + t168;
-    let t170 = t74 + T::lit(0.25) * (t85 - t169);
-    let t171 = t95 * t170;
-    let t172 = T::lit(1.0) / t157 * (t156 * t158);
-    let t173 = I_beta * Nb;
-    let t174 = t173 * (t89 * (t94 * (t155 * t172)));
-    let t175 = T::lit(0.5) * t174;
-    let t176 = t171 - t170 * t175;
-    let t177 = t95 * t172;
-    let t178 = t170 * t177;
-    let t179 = t163 * t177;
-    let t180 = t159 * t179;
-    let t181 = t166
-        * (T::lit(0.5) * (t176 / t162 - t178) + T::lit(0.25) * (t170 * t180 / t165));
-    let t182 = t166 * (T::lit(0.5) * (t163 / t162) - t158);
-    let t183 = t159 - t182;
-    let t184 = t183 * t183;
-    let t185 = (t161 + t184).sqrt();
-    let t186 = t96 * t183;
-    let t187 = t154 + t186;
-    let t188 = t183 * t187;
-    let t189 = t185 * t185;
-    let t190 = t185 * t189;
-    let t191 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t185 - t188 / t190));
-    let t192 = t159 * t174;
-    let t193 = t160 * t179;
-    let t194 = t164 * t165;
-    let t195 = t166 * t182;
-    let t196 = (T::lit(0.25) * (t170 * t192 / t165 + t170 * t179 / t165)
-        - T::lit(0.5) * (t159 * t176 / t165) - T::lit(0.75) * (t170 * t193 / t194))
-        * t195;
-    let t197 = T::lit(0.5) * t178;
-    let t198 = t196 - (t181 + t197);
-    let t199 = t171 + t96 * t198;
-    let t200 = t181
-        + t191 * (t196 - T::lit(0.5) * (t178 + t188 * t198 / t190 - t199 / t185) - t181);
-    let t201 = t158 + t182;
-    let t202 = t191 * (T::lit(0.5) * (t187 / t185) - t201);
-    let t203 = t183 - t202;
-    let t204 = t203 * t203;
-    let t205 = (t161 + t204).sqrt();
-    let t206 = t96 * t203;
-    let t207 = t154 + t206;
-    let t208 = t203 * t207;
-    let t209 = t205 * t205;
-    let t210 = t205 * t209;
-    let t211 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t205 - t208 / t210));
-    let t212 = t184 * t187;
-    let t213 = t189 * t190;
-    let t214 = t191 * t202;
-    let t215 = t196
-        + (T::lit(1.5) * (t198 * t212 / t213)
-            - T::lit(0.5)
-                * (t187 * t198 / t190 + (t183 * t199 / t190 + t186 * t198 / t190)))
-            * t214;
-    let t216 = t215 - (t197 + t200);
-    let t217 = t171 + t96 * t216;
-    let t218 = t211
-        * (t215 - T::lit(0.5) * (t178 + t208 * t216 / t210 - t217 / t205) - t200);
-    let t219 = t211 * (T::lit(0.5) * (t207 / t205) - t201 - t202);
-    let t220 = t203 - t219;
-    let t221 = t220 * t220;
-    let t222 = (t161 + t221).sqrt();
-    let t223 = t96 * t220;
-    let t224 = t154 + t223;
-    let t225 = t220 * t224;
-    let t226 = t222 * t222;
-    let t227 = t222 * t226;
-    let t228 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t222 - t225 / t227));
-    let t229 = t204 * t207;
-    let t230 = t209 * t210;
-    let t231 = t211 * t219;
-    let t232 = t215
-        + (T::lit(1.5) * (t216 * t229 / t230)
-            - T::lit(0.5)
-                * (t207 * t216 / t210 + (t203 * t217 / t210 + t206 * t216 / t210)))
-            * t231;
-    let t233 = t232 - (t197 + t218) - t200;
-    let t234 = t171 + t96 * t233;
-    let t235 = t200
-        + (t218
-            + t228
-                * (-(T::lit(0.5) * (t178 + t225 * t233 / t227 - t234 / t222)) - t200
-                    - (t218 - t232)));
-    let t236 = t201 + (t202 + t219);
-    let t237 = t228 * (T::lit(0.5) * (t224 / t222) - t236);
-    let t238 = t220 - t237;
-    let t239 = t238 * t238;
-    let t240 = (t161 + t239).sqrt();
-    let t241 = t96 * t238;
-    let t242 = t154 + t241;
-    let t243 = t238 * t242;
-    let t244 = t240 * t240;
-    let t245 = t240 * t244;
-    let t246 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t240 - t243 / t245));
-    let t247 = t221 * t224;
-    let t248 = t226 * t227;
-    let t249 = t228 * t237;
-    let t250 = t232
-        + (T::lit(1.5) * (t233 * t247 / t248)
-            - T::lit(0.5)
-                * (t224 * t233 / t227 + (t220 * t234 / t227 + t223 * t233 / t227)))
-            * t249;
-    let t251 = t250 - t235;
-    let t252 = t251 - t197;
-    let t253 = t171 + t96 * t252;
-    let t254 = t246 * (t251 - T::lit(0.5) * (t178 + t243 * t252 / t245 - t253 / t240));
-    let t255 = t246 * (T::lit(0.5) * (t242 / t240) - t236 - t237);
-    let t256 = t238 - t255;
-    let t257 = t256 * t256;
-    let t258 = (t161 + t257).sqrt();
-    let t259 = t96 * t256;
-    let t260 = t154 + t259;
-    let t261 = t256 * t260;
-    let t262 = t258 * t258;
-    let t263 = t258 * t262;
-    let t264 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t258 - t261 / t263));
-    let t265 = t239 * t242;
-    let t266 = t244 * t245;
-    let t267 = t246 * t255;
-    let t268 = t250
-        + (T::lit(1.5) * (t252 * t265 / t266)
-            - T::lit(0.5)
-                * (t242 * t252 / t245 + (t238 * t253 / t245 + t241 * t252 / t245)))
-            * t267;
-    let t269 = t268 - (t197 + t254) - t235;
-    let t270 = t171 + t96 * t269;
-    let t271 = t254
-        + t264
-            * (-(T::lit(0.5) * (t178 + t261 * t269 / t263 - t270 / t258)) - t235
-                - (t254 - t268));
-    let t272 = t235 + (t197 + t271);
-    let t273 = t237 + t255;
-    let t274 = t264 * (T::lit(0.5) * (t260 / t258) - t236 - t273);
-    let t275 = t256 - t274;
-    let t276 = t275 * t275;
-    let t277 = (t161 + t276).sqrt();
-    let t278 = t96 * t275;
-    let t279 = t154 + t278;
-    let t280 = t275 * t279;
-    let t281 = t277 * t277;
-    let t282 = t277 * t281;
-    let t283 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t277 - t280 / t282));
-    let t284 = t257 * t260;
-    let t285 = t262 * t263;
-    let t286 = t264 * t274;
-    let t287 = t268
-        + (T::lit(1.5) * (t269 * t284 / t285)
-            - T::lit(0.5)
-                * (t260 * t269 / t263 + (t256 * t270 / t263 + t259 * t269 / t263)))
-            * t286;
-    let t288 = t287 - t272;
-    let t289 = t171 + t96 * t288;
-    let t290 = t276 * t279;
-    let t291 = t281 * t282;
-    let t292 = t236 + (t273 + t274);
-    let t293 = t283 * (T::lit(0.5) * (t279 / t277) - t292);
-    let t294 = t283 * t293;
-    let t295 = t283
-        * (t287 - t271 - T::lit(0.5) * (t178 + t280 * t288 / t282 - t289 / t277) - t235)
-        - (t287
-            + (T::lit(1.5) * (t288 * t290 / t291)
-                - T::lit(0.5)
-                    * (t279 * t288 / t282 + (t275 * t289 / t282 + t278 * t288 / t282)))
-                * t294);
-    let t296 = -t272 - t295;
-    let t297 = t275 - t293;
-    let t298 = t297 * t297;
-    let t299 = t96 * t297;
-    let t300 = t154 + t299;
-    let t301 = t298 * t300;
-    let t302 = (t161 + t298).sqrt();
-    let t303 = t302 * t302;
-    let t304 = t302 * t303;
-    let t305 = t303 * t304;
-    let t306 = t171 + t96 * t296;
-    let t307 = t297 * t300;
-    let t308 = T::lit(1.0) / (T::lit(1.0) + T::lit(0.5) * (t96 / t302 - t307 / t304));
-    let t309 = (T::lit(0.5) * (t300 / t302) - t292 - t293) * t308;
-    let t310 = t308 * t309;
-    let t311 = (T::lit(1.5) * (t296 * t301 / t305)
-        - T::lit(0.5) * (t296 * t300 / t304 + (t297 * t306 / t304 + t296 * t299 / t304)))
-        * t310 - t272 - t295
-        - t308
-            * (-(T::lit(0.5) * (t178 + t296 * t307 / t304 - t306 / t302)) - t235
-                - (t271 + t295));
-    let t312 = t69 * t311;
-    let t313 = t74 + T::lit(0.25) * (t85 + t312 - t169 - t86 * t311);
-    let t314 = t173 * (t42 * t88);
-    let t315 = t12 * t314;
-    let t316 = a0 * t143;
-    let t317 = a0 * t127;
-    let t318 = t75 * t317;
-    let t319 = t75 * t316 - t318;
-    let t320 = epsilon * t69;
-    let t321 = b1_dot * t141 - a1 * t320;
-    let t322 = a0 * t128;
-    let t323 = t69 * a1;
-    let t324 = theta_t * t127;
-    let t325 = theta_t * t128;
-    let t326 = t86 * K1;
-    let t327 = t86 * a1 + (t69 * B1s - t82 * t324)
-        - (t86 * B1s - t82 * t325 + (t122 * b1 - b1 * t326));
-    let t328 = t101 * a0_dot;
-    let t329 = t321 + t82 * t328;
-    let t330 = t102 * a0_dot;
-    let t331 = t107 * t120 + b1_dot * t120;
-    let t332 = theta0 * t127;
-    let t333 = theta0 * t143;
-    let t334 = t70 * t120;
-    let t335 = a0 * t136;
-    let t336 = t123 * t143;
-    let t337 = t331 + (t82 * t332 - t82 * t333)
-        - (t107 * t334 - b1_dot * t334 + (t82 * t335 - t82 * t336));
-    let t338 = t75 * t82;
-    let t339 = t125 * b1;
-    let t340 = t125 * a1;
-    let t341 = a0_dot * t145;
-    let t342 = t297 - t309;
-    let t343 = t82 * t127;
-    let t344 = t82 * t341 + t342 * t343;
-    let t345 = t78 * a1;
-    let t346 = t76 * t345;
-    let t347 = t78 * b1;
-    let t348 = t338 * t347;
-    let t349 = t82 * t143;
-    let t350 = T::lit(0.16666666666666666) * t323
-        + (T::lit(0.125) * (t82 * t330 + (t311 * t327 + t329))
-            + (T::lit(0.375) * (t75 * t322 + t311 * t323 - t318)
-                + (T::lit(0.75) * (t311 * t319) + T::lit(0.5) * (t311 * t321))))
-        - T::lit(0.08333333333333333) * (t331 - t107 * t152)
+    let t52 = T::lit(1.0) / R_t;
+    let t53 = T::lit(1.0) / Omega_t;
+    let t54 = t52 * t53 * (z_t * p - v - x_t * r);
+    let t55 = u_2 + z_t * q_2;
+    let t56 = w - x_t * q_2;
+    let t57 = t52 * t52 * (t53 * t53) * (t55 * t55 + t56 * t56);
+    let t58 = T::lit(0.5) * t57;
+    let t59 = t58 + T::lit(0.3333333333333333);
+    let t60 = theta_tr * t59;
+    let t61 = T::lit(0.5) * t54 + t60;
+    let t62 = sigma_t * sigma_t;
+    let t63 = a_t * a_t;
+    let t64 = t62 * t63;
+    let t65 = T::lit(0.25) * (t64 * (t61 * t61)) + T::lit(0.0000000001);
+    let t66 = (T::lit(0.5) * t65.sqrt()).sqrt();
+    let t67 = t54 - t66;
+    let t68 = T::lit(0.5) * t67 + t60;
+    let t69 = t67 * t67;
+    let t70 = (t57 + t69).sqrt();
+    let t71 = sigma_t * a_t;
+    let t72 = T::lit(0.25) * (t71 * t68 / t70) - t66;
+    let t73 = t70 * t70;
+    let t74 = t70 * t73;
+    let t75 = t71 * t67;
+    let t76 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t70) - T::lit(0.25) * (t75 * t68 / t74) + T::lit(1.0));
+    let t77 = t72 * t76;
+    let t78 = t67 - t77;
+    let t79 = t66 + t77;
+    let t80 = t60 - T::lit(0.5) * (t79 - t54);
+    let t81 = t78 * t78;
+    let t82 = (t57 + t81).sqrt();
+    let t83 = t71 * t80;
+    let t84 = T::lit(0.25) * (t83 / t82) - t66 - t77;
+    let t85 = t82 * t82;
+    let t86 = t82 * t85;
+    let t87 = t71 * t78;
+    let t88 = t87 * t80;
+    let t89 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t82) - T::lit(0.25) * (t88 / t86) + T::lit(1.0));
+    let t90 = t84 * t89;
+    let t91 = t78 - t90;
+    let t92 = t79 + t90;
+    let t93 = t60 - T::lit(0.5) * (t92 - t54);
+    let t94 = t91 * t91;
+    let t95 = (t57 + t94).sqrt();
+    let t96 = t71 * t93;
+    let t97 = T::lit(0.25) * (t96 / t95) - t66 - t77 - t90;
+    let t98 = t95 * t95;
+    let t99 = t95 * t98;
+    let t100 = t71 * t91;
+    let t101 = t100 * t93;
+    let t102 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t95) - T::lit(0.25) * (t101 / t99) + T::lit(1.0));
+    let t103 = t97 * t102;
+    let t104 = t91 - t103;
+    let t105 = t92 + t103;
+    let t106 = t60 - T::lit(0.5) * (t105 - t54);
+    let t107 = t104 * t104;
+    let t108 = (t57 + t107).sqrt();
+    let t109 = t71 * t106;
+    let t110 = T::lit(0.25) * (t109 / t108) - t66 - t77 - t90 - t103;
+    let t111 = t108 * t108;
+    let t112 = t108 * t111;
+    let t113 = t71 * t104;
+    let t114 = t113 * t106;
+    let t115 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t108) - T::lit(0.25) * (t114 / t112) + T::lit(1.0));
+    let t116 = t110 * t115;
+    let t117 = t104 - t116;
+    let t118 = t105 + t116;
+    let t119 = t60 - T::lit(0.5) * (t118 - t54);
+    let t120 = t117 * t117;
+    let t121 = (t57 + t120).sqrt();
+    let t122 = t71 * t119;
+    let t123 = T::lit(0.25) * (t122 / t121) - t66 - t77 - t90 - t103 - t116;
+    let t124 = t121 * t121;
+    let t125 = t121 * t124;
+    let t126 = t71 * t117;
+    let t127 = t126 * t119;
+    let t128 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t121) - T::lit(0.25) * (t127 / t125) + T::lit(1.0));
+    let t129 = t123 * t128;
+    let t130 = t117 - t129;
+    let t131 = t118 + t129;
+    let t132 = t60 - T::lit(0.5) * (t131 - t54);
+    let t133 = t130 * t130;
+    let t134 = (t57 + t133).sqrt();
+    let t135 = t71 * t132;
+    let t136 = T::lit(0.25) * (t135 / t134) - t66 - t77 - t90 - t103 - t116 - t129;
+    let t137 = t134 * t134;
+    let t138 = t134 * t137;
+    let t139 = t71 * t130;
+    let t140 = t139 * t132;
+    let t141 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t134) - T::lit(0.25) * (t140 / t138) + T::lit(1.0));
+    let t142 = t136 * t141;
+    let t143 = t130 - t142;
+    let t144 = t131 + t142;
+    let t145 = t60 - T::lit(0.5) * (t144 - t54);
+    let t146 = t143 * t143;
+    let t147 = (t57 + t146).sqrt();
+    let t148 = t71 * t145;
+    let t149 = T::lit(0.25) * (t148 / t147) - t66 - t77 - t90 - t103 - t116 - t129
+        - t142;
+    let t150 = t147 * t147;
+    let t151 = t147 * t150;
+    let t152 = t71 * t143;
+    let t153 = t152 * t145;
+    let t154 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t147) - T::lit(0.25) * (t153 / t151) + T::lit(1.0));
+    let t155 = t149 * t154;
+    let t156 = t143 - t155;
+    let t157 = t60 - T::lit(0.5) * (t144 + t155 - t54);
+    let t158 = t156 * t156;
+    let t159 = (t57 + t158).sqrt();
+    let t160 = t71 * t157;
+    let t161 = t159 * t159;
+    let t162 = t159 * t161;
+    let t163 = t71 * t156;
+    let t164 = t163 * t157;
+    let t165 = R * R;
+    let t166 = rho * (t165 * t165);
+    let t167 = t166 * a * chord * t13;
+    let t168 = z_h * q_2 - y_h * r;
+    let t169 = y_h * p - x_h * q_2;
+    let t170 = v + x_h * r - z_h * p;
+    let t171 = p * t6 + r * t7;
+    let t172 = t6 * t168 + t7 * t169 + u_2 * t6 + w * t7;
+    let t173 = t6 * t169 + w * t6 - t7 * t168 - u_2 * t7;
+    let t174 = T::lit(1.0) / R;
+    let t175 = t166 * t30 * a * chord * t13;
+    let t176 = t175 * q_2;
+    let t177 = t175 * t171;
+    let t178 = t167 * theta_t;
+    let t179 = t167 * theta0;
+    let t180 = t174 * t174;
+    let t181 = t170 * t170;
+    let t182 = t180 * t31;
+    let t183 = rho * t165 * t31 * a * chord * t13;
+    let t184 = t183 * theta_t;
+    let t185 = t183 * theta0;
+    let t186 = rho * (R * t165);
+    let t187 = t186 * t31 * a * chord * t13;
+    let t188 = t187 * t171 * t172;
+    let t189 = t186 * t30 * a * chord * t13;
+    let t190 = t189 * B1s * t172;
+    let t191 = t172 * t172;
+    let t192 = t183 * epsilon;
+    let t193 = t192 * theta0;
+    let t194 = epsilon * epsilon;
+    let t195 = epsilon * t194;
+    let t196 = t187 * t195;
+    let t197 = t194 * t194;
+    let t198 = t175 * t197;
+    let t199 = t175 * a0_dot;
+    let t200 = t167 * K1;
+    let t201 = t200 * a0;
+    let t202 = t183 * K1 * a0;
+    let t203 = t175 * epsilon;
+    let t204 = t203 * a0_dot;
+    let t205 = t192 * K1 * a0;
+    let t206 = t183 * b1;
+    let t207 = t183 * a1;
+    let t208 = t207 * t181;
+    let t209 = t187 * a0_dot;
+    let t210 = t209 * t172;
+    let t211 = t189 * a0;
+    let t212 = t211 * t172;
+    let t213 = t206 * t191;
+    let t214 = t189 * K1;
+    let t215 = t214 * b1 * t172;
+    let t216 = t192 * a1;
+    let t217 = t187 * epsilon;
+    let t218 = t217 * a0_dot;
+    let t219 = t218 * t172;
+    let t220 = t189 * epsilon;
+    let t221 = t220 * a1;
+    let t222 = t221 * t172;
+    let t223 = t192 * b1;
+    let t224 = t183 * t194;
+    let t225 = t224 * b1;
+    let t226 = t224 * a1;
+    let t227 = t187 * t194;
+    let t228 = t227 * a0_dot;
+    let t229 = t196 * a0_dot;
+    let t230 = t189 * t195;
+    let t231 = t230 * a0;
+    let t232 = t187 * b1_dot;
+    let t233 = t232 * t172;
+    let t234 = t217 * b1_dot;
+    let t235 = t234 * t172;
+    let t236 = t227 * b1_dot;
+    let t237 = t236 * t172;
+    let t238 = t189 * t194;
+    let t239 = t238 * a1;
+    let t240 = t239 * t172;
+    let t241 = t187 * q_2;
+    let t242 = t241 * t170;
+    let t243 = t189 * A1s * t170;
+    let t244 = t214 * a1 * t170;
+    let t245 = t220 * b1;
+    let t246 = t245 * t170;
+    let t247 = t238 * b1;
+    let t248 = t247 * t170;
+    let t249 = t187 * a1_dot;
+    let t250 = t249 * t170;
+    let t251 = t217 * a1_dot;
+    let t252 = t251 * t170;
+    let t253 = t227 * a1_dot;
+    let t254 = t253 * t170;
+    let t255 = t167 * b1;
+    let t256 = t167 * epsilon;
+    let t257 = t256 * b1;
+    let t258 = t167 * t197;
+    let t259 = t175 * a1_dot;
+    let t260 = t203 * a1_dot;
+    let t261 = t207 * t170 * t172;
+    let t262 = t209 * t170;
+    let t263 = t218 * t170;
+    let t264 = t175 * b1_dot;
+    let t265 = t203 * b1_dot;
+    let t266 = t167 * a1;
+    let t267 = t256 * a1;
+    let t268 = t206 * t170 * t172;
+    let t269 = t211 * t170;
+    let t270 = t224 * theta_t;
+    let t271 = t227 * t171 * t172;
+    let t272 = t238 * B1s * t172;
+    let t273 = t167 * t195;
+    let t274 = t273 * theta0;
+    let t275 = t258 * theta_t;
+    let t276 = t238 * K1;
+    let t277 = t276 * b1 * t172;
+    let t278 = t175 * t195;
+    let t279 = t278 * a0_dot;
+    let t280 = t273 * K1 * a0;
+    let t281 = t227 * q_2;
+    let t282 = t281 * t170;
+    let t283 = t238 * A1s * t170;
+    let t284 = t276 * a1 * t170;
+    let t285 = t167 * t194;
+    let t286 = T::lit(0.25) * (t167 - t285);
+    let t287 = t178 + t184 * t181 + t188 + t184 * t191 + t233 + t237 + t242 + t250 + t254
+        - t270 * t181 - t271 - t270 * t191 - t275;
+    let t288 = t190 + t193 * t181 + t193 * t191 + t202 * t191 + t202 * t181 + t235 + t240
+        + t243 + t246 + t252 + t277 + t284 - t185 * t181;
+    let t289 = T::lit(0.125) * (t287 - t282)
+        - T::lit(0.16666666666666666) * (t199 + t201 + t274 - t179 - t280)
         - T::lit(0.25)
-            * (t344 + (t76 * t340 + (t311 * t337 + t338 * t339)) - t346 - t348
-                - t342 * t349)
-        - T::lit(0.041666666666666664) * (b1_dot * t152 + t72 * a1);
-    let t351 = t13 * t314;
-    let t352 = t313 * t315 - t350 * t351;
-    let t353 = t42 * t173;
-    let t354 = t71 * t127;
-    let t355 = t75 * t354;
-    let t356 = t75 * t128;
-    let t357 = t311 * t356;
-    let t358 = t75 * t143;
-    let t359 = t358 + t311 * t358;
-    let t360 = t315 * t350;
-    let t361 = t313 * t351;
-    let t362 = -t360 - t361;
-    let t363 = (t355 + t357 - t359) * (T::lit(0.25) * t353) + z_h * t352 - x_h * t362;
-    let t364 = t20 * t25;
-    let t365 = t10 * t39;
-    let t366 = t7 * t13 * t365;
-    let t367 = t82 * t354;
-    let t368 = t82 * t128;
-    let t369 = t311 * t368;
-    let t370 = t349 + t311 * t349;
-    let t371 = T::lit(0.25) * (t367 + t369 - t370);
-    let t372 = t13 * t353;
-    let t373 = y_h * t362 + t371 * t372;
-    let t374 = t82 * t317;
-    let t375 = t82 * t316 - t374;
-    let t376 = t69 * b1;
-    let t377 = q_2 * t120 + a1_dot * t120;
-    let t378 = t75 * t332 - t75 * t333 - (t75 * t335 - t75 * t336)
-        + (t377 - (q_2 * t334 - a1_dot * t334));
-    let t379 = t75 * t127;
-    let t380 = t75 * t341 + t342 * t379;
-    let t381 = t83 * t347;
-    let t382 = t338 * t345;
-    let t383 = t75 * t325 + (t69 * A1s - t86 * A1s);
-    let t384 = t86 * b1 + t122 * a1 - (a1 * t326 - t75 * t324);
-    let t385 = t383 - t384;
-    let t386 = b1 * t320 + a1_dot * t141;
-    let t387 = t75 * t328 + t386;
-    let t388 = T::lit(0.375) * (t82 * t322 + t311 * t376 - t374)
-        + (T::lit(0.08333333333333333) * (t377 - q_2 * t152)
-            + (T::lit(0.25)
-                * (t382 + (t381 + (t311 * t378 + t380)) - t83 * t339 - t338 * t340
-                    - t342 * t358)
-                + (T::lit(0.16666666666666666) * t376
-                    + (T::lit(0.75) * (t311 * t375)
-                        + T::lit(0.041666666666666664) * (a1_dot * t152 - t72 * b1)))))
-        - T::lit(0.125) * (t387 + (t311 * t385 + t75 * t330))
-        - T::lit(0.5) * (t311 * t386);
-    let t389 = z_h * t314;
-    let t390 = t121 * T::lit(0.3333333333333333);
-    let t391 = a1 * t127;
-    let t392 = t82 * t391;
-    let t393 = t127 * b1;
-    let t394 = t75 * t393;
-    let t395 = t133 - (t392 - t394);
-    let t396 = t140 - t118;
-    let t397 = t153 - t124;
-    let t398 = t142 + t69 * t342;
-    let t399 = t71 * t101;
-    let t400 = t116 * t120;
-    let t401 = t86 * t342;
-    let t402 = t398 - t401;
-    let t403 = T::lit(0.16666666666666666) * (t311 * t397 + t72 * t342 - t398)
-        + (T::lit(0.125) * (t121 + (t311 * t396 + t354 * (t82 * a1 - t75 * b1)) - t151)
-            + (t311 * t390 + T::lit(0.25) * (t311 * t395)))
-        - T::lit(0.08333333333333333) * (t115 - t399 * (t108 + t75 * q_2))
+            * (t288 - t185 * t191 - t204 - t205 * t191 - t215 - t222 - t205 * t181 - t244
+                - t248 - t272 - t283);
+    let t290 = T::lit(1.0) / rho;
+    let t291 = t180 * t180;
+    let t292 = T::lit(1.0) / T::PI();
+    let t293 = t290 * Nb;
+    let t294 = t293 * (t174 * t291) * I_beta * t292;
+    let t295 = t294 * (t289 - T::lit(0.08333333333333333) * t279);
+    let t296 = t295 + t293 * (t180 * t291) * t30 * I_beta * t292 * t173 * t286;
+    let t297 = t296 * t296 + T::lit(0.0000000001);
+    let t298 = (T::lit(0.5) * t297.sqrt()).sqrt();
+    let t299 = t174 * t30 * t173 - t298;
+    let t300 = t299 * t299;
+    let t301 = t182 * t181 + t182 * t191;
+    let t302 = t294 * t286;
+    let t303 = t295 + t302 * t299;
+    let t304 = (t301 + t300).sqrt();
+    let t305 = T::lit(0.5) * (t303 / t304) - t298;
+    let t306 = t304 * t304;
+    let t307 = t304 * t306;
+    let t308 = T::lit(1.0)
+        / (T::lit(0.5) * (t302 / t304 - t299 * t303 / t307) + T::lit(1.0));
+    let t309 = t305 * t308;
+    let t310 = t299 - t309;
+    let t311 = t310 * t310;
+    let t312 = t302 * t310;
+    let t313 = t295 + t312;
+    let t314 = (t301 + t311).sqrt();
+    let t315 = T::lit(0.5) * (t313 / t314) - t298 - t309;
+    let t316 = t314 * t314;
+    let t317 = t314 * t316;
+    let t318 = t310 * t313;
+    let t319 = T::lit(1.0) / (T::lit(0.5) * (t302 / t314 - t318 / t317) + T::lit(1.0));
+    let t320 = t315 * t319;
+    let t321 = t310 - t320;
+    let t322 = t321 * t321;
+    let t323 = t302 * t321;
+    let t324 = t295 + t323;
+    let t325 = (t301 + t322).sqrt();
+    let t326 = T::lit(0.5) * (t324 / t325) - t298 - t309 - t320;
+    let t327 = t325 * t325;
+    let t328 = t325 * t327;
+    let t329 = t321 * t324;
+    let t330 = T::lit(1.0) / (T::lit(0.5) * (t302 / t325 - t329 / t328) + T::lit(1.0));
+    let t331 = t326 * t330;
+    let t332 = t321 - t331;
+    let t333 = t332 * t332;
+    let t334 = t302 * t332;
+    let t335 = t295 + t334;
+    let t336 = (t301 + t333).sqrt();
+    let t337 = T::lit(0.5) * (t335 / t336) - t298 - t309 - t320 - t331;
+    let t338 = t336 * t336;
+    let t339 = t336 * t338;
+    let t340 = t332 * t335;
+    let t341 = T::lit(1.0) / (T::lit(0.5) * (t302 / t336 - t340 / t339) + T::lit(1.0));
+    let t342 = t337 * t341;
+    let t343 = t332 - t342;
+    let t344 = t343 * t343;
+    let t345 = t302 * t343;
+    let t346 = t295 + t345;
+    let t347 = (t301 + t344).sqrt();
+    let t348 = T::lit(0.5) * (t346 / t347) - t298 - t309 - t320 - t331 - t342;
+    let t349 = t347 * t347;
+    let t350 = t347 * t349;
+    let t351 = t343 * t346;
+    let t352 = T::lit(1.0) / (T::lit(0.5) * (t302 / t347 - t351 / t350) + T::lit(1.0));
+    let t353 = t348 * t352;
+    let t354 = t343 - t353;
+    let t355 = t354 * t354;
+    let t356 = t302 * t354;
+    let t357 = t295 + t356;
+    let t358 = (t301 + t355).sqrt();
+    let t359 = T::lit(0.5) * (t357 / t358) - t298 - t309 - t320 - t331 - t342 - t353;
+    let t360 = t358 * t358;
+    let t361 = t358 * t360;
+    let t362 = t354 * t357;
+    let t363 = T::lit(1.0) / (T::lit(0.5) * (t302 / t358 - t362 / t361) + T::lit(1.0));
+    let t364 = t359 * t363;
+    let t365 = t354 - t364;
+    let t366 = t365 * t365;
+    let t367 = t302 * t365;
+    let t368 = t295 + t367;
+    let t369 = (t301 + t366).sqrt();
+    let t370 = T::lit(0.5) * (t368 / t369) - t298 - t309 - t320 - t331 - t342 - t353
+        - t364;
+    let t371 = t369 * t369;
+    let t372 = t369 * t371;
+    let t373 = t365 * t368;
+    let t374 = T::lit(1.0) / (T::lit(0.5) * (t302 / t369 - t373 / t372) + T::lit(1.0));
+    let t375 = t370 * t374;
+    let t376 = t365 - t375;
+    let t377 = t376 * t376;
+    let t378 = t302 * t376;
+    let t379 = t295 + t378;
+    let t380 = (t301 + t377).sqrt();
+    let t381 = T::lit(0.5) * (t379 / t380) - t298 - t309 - t320 - t331 - t342 - t353
+        - t364 - t375;
+    let t382 = t380 * t380;
+    let t383 = t380 * t382;
+    let t384 = t376 * t379;
+    let t385 = T::lit(1.0) / (T::lit(0.5) * (t302 / t380 - t384 / t383) + T::lit(1.0));
+    let t386 = t376 - t381 * t385;
+    let t387 = t167 * t386;
+    let t388 = t189 * t172;
+    let t389 = t388 * t386;
+    let t390 = t220 * t172;
+    let t391 = t238 * t172;
+    let t392 = t189 * t170;
+    let t393 = t392 * t386;
+    let t394 = t220 * t170;
+    let t395 = t238 * t170;
+    let t396 = t285 * t386;
+    let t397 = t238 * a0;
+    let t398 = t230 * t170;
+    let t399 = t189 * b1;
+    let t400 = t183 * a0;
+    let t401 = t189 * a1;
+    let t402 = t221 * t170;
+    let t403 = t230 * t172;
+    let t404 = t401 * t172;
+    let t405 = t399 * t170;
+    let t406 = t400 * t170 * t172;
+    let t407 = t192 * a0;
+    let t408 = t407 * t170 * t172;
+    let t409 = t239 * t170;
+    let t410 = t192 * t181;
+    let t411 = t192 * t191;
+    let t412 = t224 * t181;
+    let t413 = t224 * t191;
+    let t414 = t192 * t170 * t172;
+    let t415 = t224 * t170 * t172;
+    let t416 = t183 * t181;
+    let t417 = t183 * t191;
+    let t418 = t247 * t172;
+    let t419 = T::lit(0.16666666666666666) * (t167 - t273);
+    let t420 = t416 + t417;
+    let t421 = t419 + T::lit(0.25) * (t420 - t410 - t411);
+    let t422 = t294 * t421;
+    let t423 = T::lit(1.0) / t297;
+    let t424 = t294 * t296 * t423 * t298;
+    let t425 = t424 * t421;
+    let t426 = t290 * t290 * (Nb * Nb) * (t180 * (t291 * t291)) * (I_beta * I_beta)
+        * (t292 * t292) * t286 * t296 * t423 * t298;
+    let t427 = t422 - T::lit(0.5) * (t426 * t421);
+    let t428 = t424 * t299 * t303;
+    let t429 = t426 * t299;
+    let t430 = t424 * t303;
+    let t431 = t304 * (t306 * t306);
+    let t432 = t424 * t300 * t303;
+    let t433 = t308
+        * (T::lit(0.5) * (t427 / t304 - t425) + T::lit(0.25) * (t428 * t421 / t307));
+    let t434 = t305 * (t308 * t308);
+    let t435 = t434
+        * (T::lit(0.25) * (t429 * t421 / t307 + t430 * t421 / t307)
+            - T::lit(0.5) * (t299 * t427 / t307) - T::lit(0.75) * (t432 * t421 / t431));
+    let t436 = T::lit(0.5) * t425;
+    let t437 = t435 - t436 - t433;
+    let t438 = t422 + t302 * t437;
+    let t439 = t314 * (t316 * t316);
+    let t440 = t311 * t313;
+    let t441 = t319
+        * (t435 - T::lit(0.5) * (t425 + t318 * t437 / t317 - t438 / t314) - t433);
+    let t442 = t315 * (t319 * t319);
+    let t443 = t435
+        + t442
+            * (T::lit(1.5) * (t440 * t437 / t439)
+                - T::lit(0.5)
+                    * (t312 * t437 / t317 + t313 * t437 / t317 + t310 * t438 / t317));
+    let t444 = t443 - t436 - t433 - t441;
+    let t445 = t422 + t302 * t444;
+    let t446 = t325 * (t327 * t327);
+    let t447 = t322 * t324;
+    let t448 = t330
+        * (t443 - T::lit(0.5) * (t425 + t329 * t444 / t328 - t445 / t325) - t433 - t441);
+    let t449 = t326 * (t330 * t330);
+    let t450 = t443
+        + t449
+            * (T::lit(1.5) * (t447 * t444 / t446)
+                - T::lit(0.5)
+                    * (t323 * t444 / t328 + t324 * t444 / t328 + t321 * t445 / t328));
+    let t451 = t450 - t436 - t433 - t441 - t448;
+    let t452 = t422 + t302 * t451;
+    let t453 = t336 * (t338 * t338);
+    let t454 = t333 * t335;
+    let t455 = t341
+        * (t450 - T::lit(0.5) * (t425 + t340 * t451 / t339 - t452 / t336) - t433 - t441
+            - t448);
+    let t456 = t337 * (t341 * t341);
+    let t457 = t450
+        + t456
+            * (T::lit(1.5) * (t454 * t451 / t453)
+                - T::lit(0.5)
+                    * (t334 * t451 / t339 + t335 * t451 / t339 + t332 * t452 / t339));
+    let t458 = t457 - t436 - t433 - t441 - t448 - t455;
+    let t459 = t422 + t302 * t458;
+    let t460 = t347 * (t349 * t349);
+    let t461 = t344 * t346;
+    let t462 = t352
+        * (t457 - T::lit(0.5) * (t425 + t351 * t458 / t350 - t459 / t347) - t433 - t441
+            - t448 - t455);
+    let t463 = t348 * (t352 * t352);
+    let t464 = t457
+        + t463
+            * (T::lit(1.5) * (t461 * t458 / t460)
+                - T::lit(0.5)
+                    * (t345 * t458 / t350 + t346 * t458 / t350 + t343 * t459 / t350));
+    let t465 = t464 - t436 - t433 - t441 - t448 - t455 - t462;
+    let t466 = t422 + t302 * t465;
+    let t467 = t358 * (t360 * t360);
+    let t468 = t355 * t357;
+    let t469 = t363
+        * (t464 - T::lit(0.5) * (t425 + t362 * t465 / t361 - t466 / t358) - t433 - t441
+            - t448 - t455 - t462);
+    let t470 = t359 * (t363 * t363);
+    let t471 = t464
+        + t470
+            * (T::lit(1.5) * (t468 * t465 / t467)
+                - T::lit(0.5)
+                    * (t356 * t465 / t361 + t357 * t465 / t361 + t354 * t466 / t361));
+    let t472 = t471 - t436 - t433 - t441 - t448 - t455 - t462 - t469;
+    let t473 = t422 + t302 * t472;
+    let t474 = t369 * (t371 * t371);
+    let t475 = t366 * t368;
+    let t476 = t374
+        * (t471 - T::lit(0.5) * (t425 + t373 * t472 / t372 - t473 / t369) - t433 - t441
+            - t448 - t455 - t462 - t469);
+    let t477 = t370 * (t374 * t374);
+    let t478 = t471
+        + t477
+            * (T::lit(1.5) * (t475 * t472 / t474)
+                - T::lit(0.5)
+                    * (t367 * t472 / t372 + t368 * t472 / t372 + t365 * t473 / t372));
+    let t479 = t478 - t436 - t433 - t441 - t448 - t455 - t462 - t469 - t476;
+    let t480 = t422 + t302 * t479;
+    let t481 = t478 - T::lit(0.5) * (t425 + t384 * t479 / t383 - t480 / t380) - t433
+        - t441 - t448 - t455 - t462 - t469 - t476;
+    let t482 = t380 * (t382 * t382);
+    let t483 = t377 * t379;
+    let t484 = t381 * (t385 * t385);
+    let t485 = t478
+        + t484
+            * (T::lit(1.5) * (t483 * t479 / t482)
+                - T::lit(0.5)
+                    * (t378 * t479 / t383 + t379 * t479 / t383 + t376 * t480 / t383))
+        - t436 - t433 - t441 - t448 - t455;
+    let t486 = t485 - t462 - t469 - t476 - t385 * t481;
+    let t487 = t167 * t486;
+    let t488 = t167 * B1s;
+    let t489 = t189 * theta_t;
+    let t490 = t489 * t172;
+    let t491 = t189 * theta0;
+    let t492 = t491 * t172;
+    let t493 = t220 * theta0;
+    let t494 = t493 * t172;
+    let t495 = t175 * t194;
+    let t496 = t495 * t171;
+    let t497 = t285 * B1s;
+    let t498 = t238 * theta_t;
+    let t499 = t498 * t172;
+    let t500 = t495 * b1_dot;
+    let t501 = t200 * b1;
+    let t502 = t285 * K1;
+    let t503 = t502 * b1;
+    let t504 = t285 * a1;
+    let t505 = t214 * a0;
+    let t506 = t505 * t172;
+    let t507 = t220 * K1 * a0;
+    let t508 = t507 * t172;
+    let t509 = t220 * a0;
+    let t510 = t509 * t170;
+    let t511 = t177 + t264;
+    let t512 = t216 * t181 + t219 + t223 * t170 * t172 + t389 + t177 * t486 + t492 * t486
+        + t264 * t486 + t500 * t486 + t508 * t486 - t208 - t268 - t390 * t386
+        - t494 * t486;
+    let t513 = T::lit(0.125)
+        * (t210 + t228 * t172 + t265 + t488 * t486 + t499 * t486 + t503 * t486
+            + t504 * t486 - t267 - t490 * t486 - t497 * t486 - t501 * t486)
+        + T::lit(0.16666666666666666) * t266;
+    let t514 = t513 + T::lit(0.375) * (t397 * t170 + t266 * t486 - t269)
+        + T::lit(0.5) * (t265 * t486 - t267 * t486)
+        + T::lit(0.75) * (t510 * t486 - t269 * t486)
+        - T::lit(0.08333333333333333) * (t511 - t278 * t171)
+        - T::lit(0.25) * (t512 - t496 * t486 - t506 * t486)
+        - T::lit(0.041666666666666664) * (t278 * b1_dot + t273 * a1);
+    let t515 = Nb * t174 * t34 * I_beta;
+    let t516 = t515 * t6;
+    let t517 = t419 + T::lit(0.25) * (t420 + t487 - t410 - t411 - t285 * t486);
+    let t518 = t515 * t7;
+    let t519 = t518 * t517 - t516 * t514;
+    let t520 = t167 * A1s;
+    let t521 = t495 * q_2;
+    let t522 = t285 * A1s;
+    let t523 = t285 * b1;
+    let t524 = t495 * a1_dot;
+    let t525 = t200 * a1;
+    let t526 = t502 * a1;
+    let t527 = t509 * t172;
+    let t528 = t489 * t170;
+    let t529 = t491 * t170;
+    let t530 = t493 * t170;
+    let t531 = t498 * t170;
+    let t532 = t505 * t170;
+    let t533 = t507 * t170;
+    let t534 = t213 + t261 + t263 + t393 + t176 * t486 + t259 * t486 + t524 * t486
+        + t529 * t486 + t533 * t486 - t223 * t191 - t216 * t170 * t172 - t394 * t386
+        - t521 * t486 - t530 * t486;
+    let t535 = T::lit(0.08333333333333333) * (t176 + t259 - t278 * q_2)
+        + T::lit(0.375) * (t397 * t172 + t255 * t486 - t212)
+        + T::lit(0.25) * (t534 - t532 * t486) + T::lit(0.16666666666666666) * t255
+        + T::lit(0.041666666666666664) * (t278 * a1_dot - t273 * b1)
+        + T::lit(0.75) * (t527 * t486 - t212 * t486)
+        - T::lit(0.125)
+            * (t257 + t260 + t262 + t228 * t170 + t520 * t486 + t526 * t486 + t531 * t486
+                - t522 * t486 - t523 * t486 - t525 * t486 - t528 * t486)
+        - T::lit(0.5) * (t257 * t486 + t260 * t486);
+    let t536 = t518 * t514;
+    let t537 = t516 * t517;
+    let t538 = -t536 - t537;
+    let t539 = t390 * t486;
+    let t540 = t391 * t486;
+    let t541 = t188 + t233;
+    let t542 = t199 + t230 * a1 * t172 + t235 + t246 + t252 + t190 * t486 + t275 * t486
+        + t277 * t486 + t243 * t486 + t284 * t486 - t222;
+    let t543 = T::lit(0.125)
+        * (t542 - t230 * b1 * t170 - t178 * t486 - t272 * t486 - t215 * t486
+            - t283 * t486 - t244 * t486)
+        + T::lit(0.16666666666666666)
+            * (t273 * t386 + t274 * t486 + t279 * t486 + t201 * t486 - t204 - t387
+                - t179 * t486 - t280 * t486)
+        + T::lit(0.25) * (t240 * t486 + t405 * t486 - t404 * t486 - t248 * t486)
+        + T::lit(0.3333333333333333) * (t199 * t486);
+    let t544 = t543
+        - T::lit(0.08333333333333333)
+            * (t541 + t242 + t250 - t196 * t171 * t172 - t196 * q_2 * t170)
         - T::lit(0.041666666666666664)
-            * (t399 * (t82 * b1_dot + t75 * a1_dot) - a0_dot * t400)
-        - T::lit(0.5) * (t311 * t402);
-    let t404 = t12 * t353;
-    let t405 = t388 * t389 + t403 * t404;
-    let t406 = t373 - t405;
-    let t407 = t23 * t29;
-    let t408 = t3 * t407;
-    let t409 = t83 * t99;
-    let t410 = t84 + t409;
-    let t411 = t76 * t99;
-    let t412 = t79 + t411;
-    let t413 = t117 * T::lit(0.041666666666666664);
-    let t414 = t7 * t42;
-    let t415 = t365 * (t7 * t12);
-    let t416 = x_h * t314;
-    let t417 = t372 * t403 + (t388 * t416 + (t4 * t406 + t371 * t404)) - y_h * t352;
-    let t418 = t32 * t417;
-    let t419 = t406 * t408 + (t363 * t364 + t362 * t366)
-        - (T::lit(0.25) * (t169 + t311 * t320)
-            + T::lit(0.16666666666666666) * (t320 - t312)
-            - T::lit(0.125) * (t412 + (t69 + t410)) - t413
-            - t311 * (t72 * T::lit(0.08333333333333333))) * t414 - t352 * t415
-        - t26 * t418;
-    let t420 = t60 * (t46 * (t20 * t49));
-    let t421 = T::lit(0.5) * (t62 * t420);
-    let t422 = t22 * t42;
-    let t423 = t422 * (t36 * (t19 * t41));
-    let t424 = t41 * t422;
-    let t425 = t419 * t423
-        - t42
-            * (t379 * T::lit(0.3333333333333333)
-                + (T::lit(0.25) * (t357 + t311 * t379)
-                    + T::lit(0.16666666666666666) * t355) - T::lit(0.5) * t359)
-        - t363 * t424;
-    let t426 = t3 * t56;
-    let t427 = t421 * t425
-        - t42
-            * (t343 * T::lit(0.3333333333333333)
-                + (T::lit(0.25) * (t369 + t311 * t343)
-                    + T::lit(0.16666666666666666) * t367) - T::lit(0.5) * t370)
-        - t406 * t426 - t58 * t418 - t62 * t419;
-    let t428 = T::lit(1.0) / t63;
-    let t429 = t54 * t428;
-    let t430 = T::lit(0.5) * t420;
-    let t431 = t423 * t429;
-    let t432 = t425 - t427 * t431;
-    let t433 = t419 - t427 * t429 - t430 * t432;
-    let t434 = t16 * (t12 * t36);
-    let t435 = T::lit(0.25) * (t356 - t379);
-    let t436 = t95 * t435;
-    let t437 = t436 - t175 * t435;
-    let t438 = t177 * t435;
-    let t439 = t166
-        * (T::lit(0.5) * (t437 / t162 - t438) + T::lit(0.25) * (t180 * t435 / t165));
-    let t440 = t195
-        * (T::lit(0.25) * (t192 * t435 / t165 + t179 * t435 / t165)
-            - T::lit(0.5) * (t159 * t437 / t165) - T::lit(0.75) * (t193 * t435 / t194));
-    let t441 = T::lit(0.5) * t438;
-    let t442 = t440 - (t439 + t441);
-    let t443 = t436 + t96 * t442;
-    let t444 = t439
-        + t191 * (t440 - T::lit(0.5) * (t438 + t188 * t442 / t190 - t443 / t185) - t439);
-    let t445 = t440
-        + t214
-            * (T::lit(1.5) * (t212 * t442 / t213)
+            * (t196 * b1_dot * t172 + t196 * a1_dot * t170 - t198 * a0_dot)
+        - T::lit(0.5) * (t387 * t486 + t204 * t486 - t396 * t486);
+    let t545 = t515 * z_h;
+    let t546 = t545 * t535;
+    let t547 = Nb * t34 * I_beta;
+    let t548 = t547 * t7;
+    let t549 = t548 * t544;
+    let t550 = T::lit(0.25) * (t403 + t540 - t390 - t539);
+    let t551 = t547 * t6;
+    let t552 = y_h * t538 + t551 * t550;
+    let t553 = t552 - t546 - t549;
+    let t554 = t394 * t486;
+    let t555 = t395 * t486;
+    let t556 = t547 * (T::lit(0.25) * (t398 + t555 - t394 - t554)) + z_h * t519
+        - x_h * t538;
+    let t557 = t515 * x_h;
+    let t558 = T::lit(0.041666666666666664) * t258;
+    let t559 = t34 * t8;
+    let t560 = T::lit(0.25) * (t395 - t392);
+    let t561 = t294 * t560;
+    let t562 = t424 * t560;
+    let t563 = t561 - T::lit(0.5) * (t426 * t560);
+    let t564 = t308
+        * (T::lit(0.5) * (t563 / t304 - t562) + T::lit(0.25) * (t428 * t560 / t307));
+    let t565 = t434
+        * (T::lit(0.25) * (t429 * t560 / t307 + t430 * t560 / t307)
+            - T::lit(0.5) * (t299 * t563 / t307) - T::lit(0.75) * (t432 * t560 / t431));
+    let t566 = T::lit(0.5) * t562;
+    let t567 = t565 - t566 - t564;
+    let t568 = t561 + t302 * t567;
+    let t569 = t319
+        * (t565 - T::lit(0.5) * (t562 + t318 * t567 / t317 - t568 / t314) - t564);
+    let t570 = t565
+        + t442
+            * (T::lit(1.5) * (t440 * t567 / t439)
                 - T::lit(0.5)
-                    * (t187 * t442 / t190 + (t183 * t443 / t190 + t186 * t442 / t190)));
-    let t446 = t445 - (t441 + t444);
-    let t447 = t436 + t96 * t446;
-    let t448 = t211
-        * (t445 - T::lit(0.5) * (t438 + t208 * t446 / t210 - t447 / t205) - t444);
-    let t449 = t445
-        + t231
-            * (T::lit(1.5) * (t229 * t446 / t230)
+                    * (t312 * t567 / t317 + t313 * t567 / t317 + t310 * t568 / t317));
+    let t571 = t570 - t566 - t564 - t569;
+    let t572 = t561 + t302 * t571;
+    let t573 = t330
+        * (t570 - T::lit(0.5) * (t562 + t329 * t571 / t328 - t572 / t325) - t564 - t569);
+    let t574 = t570
+        + t449
+            * (T::lit(1.5) * (t447 * t571 / t446)
                 - T::lit(0.5)
-                    * (t207 * t446 / t210 + (t203 * t447 / t210 + t206 * t446 / t210)));
-    let t450 = t449 - (t441 + t448) - t444;
-    let t451 = t436 + t96 * t450;
-    let t452 = t444
-        + (t448
-            + t228
-                * (-(T::lit(0.5) * (t438 + t225 * t450 / t227 - t451 / t222)) - t444
-                    - (t448 - t449)));
-    let t453 = t449
-        + t249
-            * (T::lit(1.5) * (t247 * t450 / t248)
+                    * (t323 * t571 / t328 + t324 * t571 / t328 + t321 * t572 / t328));
+    let t575 = t574 - t566 - t564 - t569 - t573;
+    let t576 = t561 + t302 * t575;
+    let t577 = t341
+        * (t574 - T::lit(0.5) * (t562 + t340 * t575 / t339 - t576 / t336) - t564 - t569
+            - t573);
+    let t578 = t574
+        + t456
+            * (T::lit(1.5) * (t454 * t575 / t453)
                 - T::lit(0.5)
-                    * (t224 * t450 / t227 + (t220 * t451 / t227 + t223 * t450 / t227)));
-    let t454 = t453 - t452;
-    let t455 = t454 - t441;
-    let t456 = t436 + t96 * t455;
-    let t457 = t246 * (t454 - T::lit(0.5) * (t438 + t243 * t455 / t245 - t456 / t240));
-    let t458 = t453
-        + t267
-            * (T::lit(1.5) * (t265 * t455 / t266)
+                    * (t334 * t575 / t339 + t335 * t575 / t339 + t332 * t576 / t339));
+    let t579 = t578 - t566 - t564 - t569 - t573 - t577;
+    let t580 = t561 + t302 * t579;
+    let t581 = t352
+        * (t578 - T::lit(0.5) * (t562 + t351 * t579 / t350 - t580 / t347) - t564 - t569
+            - t573 - t577);
+    let t582 = t578
+        + t463
+            * (T::lit(1.5) * (t461 * t579 / t460)
                 - T::lit(0.5)
-                    * (t242 * t455 / t245 + (t238 * t456 / t245 + t241 * t455 / t245)));
-    let t459 = t458 - (t441 + t457) - t452;
-    let t460 = t436 + t96 * t459;
-    let t461 = t457
-        + t264
-            * (-(T::lit(0.5) * (t438 + t261 * t459 / t263 - t460 / t258)) - t452
-                - (t457 - t458));
-    let t462 = t452 + (t441 + t461);
-    let t463 = t458
-        + t286
-            * (T::lit(1.5) * (t284 * t459 / t285)
+                    * (t345 * t579 / t350 + t346 * t579 / t350 + t343 * t580 / t350));
+    let t583 = t582 - t566 - t564 - t569 - t573 - t577 - t581;
+    let t584 = t561 + t302 * t583;
+    let t585 = t363
+        * (t582 - T::lit(0.5) * (t562 + t362 * t583 / t361 - t584 / t358) - t564 - t569
+            - t573 - t577 - t581);
+    let t586 = t582
+        + t470
+            * (T::lit(1.5) * (t468 * t583 / t467)
                 - T::lit(0.5)
-                    * (t260 * t459 / t263 + (t256 * t460 / t263 + t259 * t459 / t263)));
-    let t464 = t463 - t462;
-    let t465 = t436 + t96 * t464;
-    let t466 = t283
-        * (t463 - t461 - T::lit(0.5) * (t438 + t280 * t464 / t282 - t465 / t277) - t452)
-        - (t463
-            + t294
-                * (T::lit(1.5) * (t290 * t464 / t291)
-                    - T::lit(0.5)
-                        * (t279 * t464 / t282
-                            + (t275 * t465 / t282 + t278 * t464 / t282))));
-    let t467 = -t462 - t466;
-    let t468 = t436 + t96 * t467;
-    let t469 = t310
-        * (T::lit(1.5) * (t301 * t467 / t305)
-            - T::lit(0.5)
-                * (t300 * t467 / t304 + (t297 * t468 / t304 + t299 * t467 / t304)))
-        - t462 - t466
-        - t308
-            * (-(T::lit(0.5) * (t438 + t307 * t467 / t304 - t468 / t302)) - t452
-                - (t461 + t466));
-    let t470 = t379 - t69 * t469;
-    let t471 = T::lit(0.25) * (t356 - t470 - t86 * t469);
-    let t472 = T::lit(0.375) * t323;
-    let t473 = t75 * t129;
-    let t474 = T::lit(0.03125)
-        * (t75 * (t110 + (t106 + t107 * (t101 - t102)))
-            + t82 * (t113 + (t103 + t112) - t104));
-    let t475 = T::lit(0.08333333333333333) * (t73 * a0);
-    let t476 = t75 * t144 - (t82 * (t148 + t149) + t75 * t146);
-    let t477 = t82 * t131;
-    let t478 = a0 * t125;
-    let t479 = t78 * a0;
-    let t480 = t475
-        + (t474
-            + (T::lit(0.1875) * t473
-                + (T::lit(0.125) * (t327 * t469)
-                    + (T::lit(0.5) * (t321 * t469)
-                        + (T::lit(0.75) * (t319 * t469) + t469 * t472)))))
-        - T::lit(0.0625) * (-t476 - t477)
-        - T::lit(0.25) * (t75 * t391 + (t337 * t469 + t76 * (t478 - t479)));
-    let t481 = t315 * t471 - t351 * t480;
-    let t482 = t356 * t469;
-    let t483 = t358 * t469;
-    let t484 = T::lit(0.08333333333333333) * (t320 - t117);
-    let t485 = t167 - t411;
-    let t486 = t168 - t409;
-    let t487 = t315 * t480;
-    let t488 = t351 * t471;
-    let t489 = -t487 - t488;
-    let t490 = t353
-        * (T::lit(0.0625) * t486
-            + (T::lit(0.1875) * t485 + (T::lit(0.25) * (t482 - t483) + t484)))
-        + z_h * t481 - x_h * t489;
-    let t491 = t125 * t338;
-    let t492 = t99 * t338;
-    let t493 = T::lit(0.125) * (t491 - t492);
-    let t494 = t368 * t469;
-    let t495 = t349 * t469;
-    let t496 = t493 + T::lit(0.25) * (t494 - t495);
-    let t497 = y_h * t489 + t372 * t496;
-    let t498 = T::lit(0.375) * t376;
-    let t499 = t338 * t479 - t338 * t478;
-    let t500 = t121 * T::lit(0.08333333333333333) + t153 * T::lit(0.041666666666666664);
-    let t501 = t130 + t150;
-    let t502 = t109 + t111;
-    let t503 = t392 + t394;
-    let t504 = t401 - t398;
-    let t505 = t132 + t147;
-    let t506 = t105 + t114;
-    let t507 = T::lit(0.1875) * t501
-        + (t500
-            + (T::lit(0.25) * (t378 * t469 + t499)
-                + (T::lit(0.75) * (t375 * t469) + t469 * t498))) - T::lit(0.03125) * t502
-        - T::lit(0.125) * (t385 * t469 + t503 - t504) - T::lit(0.0625) * t505
-        - T::lit(0.09375) * t506 - T::lit(0.5) * (t386 * t469);
-    let t508 = t99 * a1;
-    let t509 = t99 * b1;
-    let t510 = a0 * t354;
-    let t511 = T::lit(0.041666666666666664) * (a0_dot * t399);
-    let t512 = T::lit(0.03125) * (t381 + t76 * (t509 - t347) - t83 * t509)
-        + (T::lit(0.0625) * (t376 + (t377 + t382) - q_2 * t400 - t338 * t508)
-            + (T::lit(0.020833333333333332) * (t117 * b1 + a1_dot * t400)
-                + (T::lit(0.125) * (t380 + t396 * t469 - t342 * t356)
-                    + (T::lit(0.16666666666666666) * (t397 * t469)
-                        + (t390 * t469 + T::lit(0.25) * (t395 * t469))))))
-        - T::lit(0.08333333333333333) * (t374 + t387 - t82 * t510) - t75 * t511
-        - T::lit(0.5) * (t402 * t469);
-    let t513 = t389 * t507 + t404 * t512;
-    let t514 = t497 - t513;
-    let t515 = t372 * t512 + (t416 * t507 + (t4 * t514 + t404 * t496)) - y_h * t481;
-    let t516 = t32 * t515;
-    let t517 = t408 * t514 + (t364 * t490 + t366 * t489)
-        - t414
-            * (T::lit(0.08333333333333333) * (t355 - t72 * t469)
-                + (T::lit(0.16666666666666666) * t470
-                    + T::lit(0.25) * (t320 * t469 - t358))) - t415 * t481 - t26 * t516;
-    let t518 = t413 - T::lit(0.16666666666666666) * t320;
-    let t519 = t423 * t517
-        - t42
-            * (t167 * T::lit(0.375)
-                + (T::lit(0.25) * (t482 + t379 * t469) + T::lit(0.125) * (t168 - t69))
-                - t412 * T::lit(0.1875) - t410 * T::lit(0.0625) - t518
-                - T::lit(0.5) * t483) - t424 * t490;
-    let t520 = T::lit(0.125) * (t492 + t78 * t338);
-    let t521 = t421 * t519
-        - t42
-            * (T::lit(0.25) * (t494 + (t491 + t343 * t469)) - t520 - T::lit(0.5) * t495)
-        - t426 * t514 - t58 * t516 - t62 * t517;
-    let t522 = t519 - t431 * t521;
-    let t523 = t517 - t429 * t521 - t430 * t522;
-    let t524 = T::lit(0.25) * (t368 - t343);
-    let t525 = t95 * t524;
-    let t526 = t525 - t175 * t524;
-    let t527 = t177 * t524;
-    let t528 = t166
-        * (T::lit(0.5) * (t526 / t162 - t527) + T::lit(0.25) * (t180 * t524 / t165));
-    let t529 = t195
-        * (T::lit(0.25) * (t192 * t524 / t165 + t179 * t524 / t165)
-            - T::lit(0.5) * (t159 * t526 / t165) - T::lit(0.75) * (t193 * t524 / t194));
-    let t530 = T::lit(0.5) * t527;
-    let t531 = t529 - (t528 + t530);
-    let t532 = t525 + t96 * t531;
-    let t533 = t528
-        + t191 * (t529 - T::lit(0.5) * (t527 + t188 * t531 / t190 - t532 / t185) - t528);
-    let t534 = t529
-        + t214
-            * (T::lit(1.5) * (t212 * t531 / t213)
+                    * (t356 * t583 / t361 + t357 * t583 / t361 + t354 * t584 / t361));
+    let t587 = t586 - t566 - t564 - t569 - t573 - t577 - t581 - t585;
+    let t588 = t561 + t302 * t587;
+    let t589 = t374
+        * (t586 - T::lit(0.5) * (t562 + t373 * t587 / t372 - t588 / t369) - t564 - t569
+            - t573 - t577 - t581 - t585);
+    let t590 = t586
+        + t477
+            * (T::lit(1.5) * (t475 * t587 / t474)
                 - T::lit(0.5)
-                    * (t187 * t531 / t190 + (t183 * t532 / t190 + t186 * t531 / t190)));
-    let t535 = t534 - (t530 + t533);
-    let t536 = t525 + t96 * t535;
-    let t537 = t211
-        * (t534 - T::lit(0.5) * (t527 + t208 * t535 / t210 - t536 / t205) - t533);
-    let t538 = t534
-        + t231
-            * (T::lit(1.5) * (t229 * t535 / t230)
+                    * (t367 * t587 / t372 + t368 * t587 / t372 + t365 * t588 / t372));
+    let t591 = t590 - t566 - t564 - t569 - t573 - t577 - t581 - t585 - t589;
+    let t592 = t561 + t302 * t591;
+    let t593 = t590 - T::lit(0.5) * (t562 + t384 * t591 / t383 - t592 / t380) - t564
+        - t569 - t573 - t577 - t581 - t585 - t589;
+    let t594 = t590
+        + t484
+            * (T::lit(1.5) * (t483 * t591 / t482)
                 - T::lit(0.5)
-                    * (t207 * t535 / t210 + (t203 * t536 / t210 + t206 * t535 / t210)));
-    let t539 = t538 - (t530 + t537) - t533;
-    let t540 = t525 + t96 * t539;
-    let t541 = t533
-        + (t537
-            + t228
-                * (-(T::lit(0.5) * (t527 + t225 * t539 / t227 - t540 / t222)) - t533
-                    - (t537 - t538)));
-    let t542 = t538
-        + t249
-            * (T::lit(1.5) * (t247 * t539 / t248)
+                    * (t378 * t591 / t383 + t379 * t591 / t383 + t376 * t592 / t383))
+        - t566 - t564 - t569 - t573 - t577;
+    let t595 = t594 - t581 - t585 - t589 - t385 * t593;
+    let t596 = t167 * t595;
+    let t597 = T::lit(0.03125)
+        * (t241 * t172 + t249 * t172 + t187 * t170 * t171 + t232 * t170 + t253 * t172
+            + t236 * t170 - t281 * t172 - t227 * t170 * t171);
+    let t598 = t245 * t172 + t251 * t172 + t234 * t170;
+    let t599 = T::lit(0.08333333333333333) * (t167 * a0 - t273 * a0);
+    let t600 = t597 + t599 + T::lit(0.1875) * t409
+        + T::lit(0.125)
+            * (t488 * t595 + t499 * t595 + t503 * t595 + t504 * t595 - t490 * t595
+                - t497 * t595 - t501 * t595) + T::lit(0.5) * (t265 * t595 - t267 * t595)
+        + T::lit(0.375) * (t266 * t595) + T::lit(0.75) * (t510 * t595 - t269 * t595)
+        - T::lit(0.0625) * (t598 - t402 - t418);
+    let t601 = t600
+        - T::lit(0.25)
+            * (t401 * t170 + t407 * t181 + t177 * t595 + t492 * t595 + t264 * t595
+                + t500 * t595 + t508 * t595 - t400 * t181 - t494 * t595 - t496 * t595
+                - t506 * t595);
+    let t602 = T::lit(0.25) * (t395 + t596 - t392 - t285 * t595);
+    let t603 = t518 * t602 - t516 * t601;
+    let t604 = t541 + t237 - t271;
+    let t605 = T::lit(0.08333333333333333) * t199;
+    let t606 = t204 + t387;
+    let t607 = t222 + t248 - t235;
+    let t608 = t240 + t246 + t252;
+    let t609 = t242 + t250 + t254 - t282;
+    let t610 = T::lit(0.041666666666666664) * t279;
+    let t611 = t605 + T::lit(0.1875) * t608 + t610
+        + T::lit(0.25)
+            * (t406 + t176 * t595 + t259 * t595 + t524 * t595 + t529 * t595 + t533 * t595
+                - t408 - t521 * t595 - t530 * t595 - t532 * t595)
+        + T::lit(0.375) * (t255 * t595);
+    let t612 = t611 + T::lit(0.75) * (t527 * t595 - t212 * t595) - T::lit(0.03125) * t604
+        - T::lit(0.125)
+            * (t606 + t404 + t405 + t520 * t595 + t526 * t595 + t531 * t595 - t396
+                - t522 * t595 - t523 * t595 - t525 * t595 - t528 * t595)
+        - T::lit(0.0625) * t607;
+    let t613 = t612 - T::lit(0.09375) * t609 - T::lit(0.5) * (t257 * t595 + t260 * t595);
+    let t614 = t518 * t601;
+    let t615 = t516 * t602;
+    let t616 = -t614 - t615;
+    let t617 = t390 * t595;
+    let t618 = t391 * t595;
+    let t619 = T::lit(0.125)
+        * (t263 + t393 + t190 * t595 + t275 * t595 + t277 * t595 + t243 * t595
+            + t284 * t595 - t395 * t386 - t178 * t595 - t272 * t595 - t215 * t595
+            - t283 * t595 - t244 * t595);
+    let t620 = T::lit(0.0625)
+        * (t176 + t255 + t259 + t261 - t198 * q_2 - t226 * t170 * t172)
+        + T::lit(0.03125) * (t213 + t225 * t181 - t206 * t181 - t225 * t191)
+        + T::lit(0.020833333333333332) * (t258 * b1 + t198 * a1_dot) + t619
+        + T::lit(0.16666666666666666)
+            * (t274 * t595 + t279 * t595 + t201 * t595 - t179 * t595 - t280 * t595)
+        + T::lit(0.25) * (t240 * t595 + t405 * t595 - t404 * t595 - t248 * t595)
+        + T::lit(0.3333333333333333) * (t199 * t595)
+        - T::lit(0.08333333333333333) * (t212 + t257 + t260 + t262 - t231 * t172);
+    let t621 = t620 - T::lit(0.041666666666666664) * (t229 * t170)
+        - T::lit(0.5) * (t387 * t595 + t204 * t595 - t396 * t595);
+    let t622 = t545 * t613;
+    let t623 = t548 * t621;
+    let t624 = T::lit(0.125) * (t414 - t415);
+    let t625 = t624 + T::lit(0.25) * (t618 - t617);
+    let t626 = y_h * t616 + t551 * t625;
+    let t627 = t626 - t622 - t623;
+    let t628 = t394 * t595;
+    let t629 = t395 * t595;
+    let t630 = t410 - t412;
+    let t631 = t411 - t413;
+    let t632 = T::lit(0.08333333333333333) * (t256 - t258);
+    let t633 = t547
+        * (T::lit(0.1875) * t630 + T::lit(0.0625) * t631 + t632
+            + T::lit(0.25) * (t629 - t628)) + z_h * t603 - x_h * t616;
+    let t634 = t412 + t416;
+    let t635 = t413 + t417;
+    let t636 = T::lit(0.16666666666666666) * t256;
+    let t637 = T::lit(0.125) * (t415 + t183 * t170 * t172);
+    let t638 = T::lit(0.25) * (t391 - t388);
+    let t639 = t294 * t638;
+    let t640 = t424 * t638;
+    let t641 = t639 - T::lit(0.5) * (t426 * t638);
+    let t642 = t308
+        * (T::lit(0.5) * (t641 / t304 - t640) + T::lit(0.25) * (t428 * t638 / t307));
+    let t643 = t434
+        * (T::lit(0.25) * (t429 * t638 / t307 + t430 * t638 / t307)
+            - T::lit(0.5) * (t299 * t641 / t307) - T::lit(0.75) * (t432 * t638 / t431));
+    let t644 = T::lit(0.5) * t640;
+    let t645 = t643 - t644 - t642;
+    let t646 = t639 + t302 * t645;
+    let t647 = t319
+        * (t643 - T::lit(0.5) * (t640 + t318 * t645 / t317 - t646 / t314) - t642);
+    let t648 = t643
+        + t442
+            * (T::lit(1.5) * (t440 * t645 / t439)
                 - T::lit(0.5)
-                    * (t224 * t539 / t227 + (t220 * t540 / t227 + t223 * t539 / t227)));
-    let t543 = t542 - t541;
-    let t544 = t543 - t530;
-    let t545 = t525 + t96 * t544;
-    let t546 = t246 * (t543 - T::lit(0.5) * (t527 + t243 * t544 / t245 - t545 / t240));
-    let t547 = t542
-        + t267
-            * (T::lit(1.5) * (t265 * t544 / t266)
+                    * (t312 * t645 / t317 + t313 * t645 / t317 + t310 * t646 / t317));
+    let t649 = t648 - t644 - t642 - t647;
+    let t650 = t639 + t302 * t649;
+    let t651 = t330
+        * (t648 - T::lit(0.5) * (t640 + t329 * t649 / t328 - t650 / t325) - t642 - t647);
+    let t652 = t648
+        + t449
+            * (T::lit(1.5) * (t447 * t649 / t446)
                 - T::lit(0.5)
-                    * (t242 * t544 / t245 + (t238 * t545 / t245 + t241 * t544 / t245)));
-    let t548 = t547 - (t530 + t546) - t541;
-    let t549 = t525 + t96 * t548;
-    let t550 = t546
-        + t264
-            * (-(T::lit(0.5) * (t527 + t261 * t548 / t263 - t549 / t258)) - t541
-                - (t546 - t547));
-    let t551 = t541 + (t530 + t550);
-    let t552 = t547
-        + t286
-            * (T::lit(1.5) * (t284 * t548 / t285)
+                    * (t323 * t649 / t328 + t324 * t649 / t328 + t321 * t650 / t328));
+    let t653 = t652 - t644 - t642 - t647 - t651;
+    let t654 = t639 + t302 * t653;
+    let t655 = t341
+        * (t652 - T::lit(0.5) * (t640 + t340 * t653 / t339 - t654 / t336) - t642 - t647
+            - t651);
+    let t656 = t652
+        + t456
+            * (T::lit(1.5) * (t454 * t653 / t453)
                 - T::lit(0.5)
-                    * (t260 * t548 / t263 + (t256 * t549 / t263 + t259 * t548 / t263)));
-    let t553 = t552 - t551;
-    let t554 = t525 + t96 * t553;
-    let t555 = t283
-        * (t552 - t550 - T::lit(0.5) * (t527 + t280 * t553 / t282 - t554 / t277) - t541)
-        - (t552
-            + t294
-                * (T::lit(1.5) * (t290 * t553 / t291)
-                    - T::lit(0.5)
-                        * (t279 * t553 / t282
-                            + (t275 * t554 / t282 + t278 * t553 / t282))));
-    let t556 = -t551 - t555;
-    let t557 = t525 + t96 * t556;
-    let t558 = t310
-        * (T::lit(1.5) * (t301 * t556 / t305)
-            - T::lit(0.5)
-                * (t300 * t556 / t304 + (t297 * t557 / t304 + t299 * t556 / t304)))
-        - t551 - t555
-        - t308
-            * (-(T::lit(0.5) * (t527 + t307 * t556 / t304 - t557 / t302)) - t541
-                - (t550 + t555));
-    let t559 = t343 - t69 * t558;
-    let t560 = T::lit(0.25) * (t368 - t559 - t86 * t558);
-    let t561 = T::lit(0.125) * (t327 * t558 - t504 - t503)
-        + (t502 * T::lit(0.09375)
-            + (T::lit(0.1875) * t505
-                + (T::lit(0.03125) * t506
-                    + (T::lit(0.5) * (t321 * t558)
-                        + (T::lit(0.75) * (t319 * t558) + t472 * t558))))) - t500
-        - T::lit(0.0625) * t501 - T::lit(0.25) * (t337 * t558 - t499);
-    let t562 = t315 * t560 - t351 * t561;
-    let t563 = t356 * t558;
-    let t564 = t358 * t558;
-    let t565 = t315 * t561;
-    let t566 = t351 * t560;
-    let t567 = -t565 - t566;
-    let t568 = t353 * (t493 + T::lit(0.25) * (t563 - t564)) + z_h * t562 - x_h * t567;
-    let t569 = t368 * t558;
-    let t570 = t349 * t558;
-    let t571 = T::lit(0.1875) * t486
-        + (T::lit(0.0625) * t485 + (t484 + T::lit(0.25) * (t569 - t570)));
-    let t572 = y_h * t567 + t372 * t571;
-    let t573 = T::lit(0.0625) * (t473 - t476)
-        + (T::lit(0.25) * (t378 * t558 + t83 * (t479 - t478) - t82 * t393)
-            + (t475
-                + (T::lit(0.1875) * t477
-                    + (T::lit(0.125) * (t558 * (t384 - t383))
-                        + (T::lit(0.75) * (t375 * t558) + t498 * t558))))) - t474
-        - T::lit(0.5) * (t386 * t558);
-    let t574 = T::lit(0.03125) * (t83 * (t345 - t508) + t76 * t508 - t346)
-        + (T::lit(0.0625) * (t331 + t338 * t509 - t107 * t400 - t323 - t348)
-            + (T::lit(0.125) * (t344 + t396 * t558 - t342 * t368)
-                + (T::lit(0.020833333333333332) * (b1_dot * t400 - t117 * a1)
-                    + (T::lit(0.16666666666666666) * (t397 * t558)
-                        + (t390 * t558 + T::lit(0.25) * (t395 * t558))))))
-        - T::lit(0.08333333333333333) * (t329 + t75 * t510 - t318) - t82 * t511
-        - T::lit(0.5) * (t402 * t558);
-    let t575 = t389 * t573 + t404 * t574;
-    let t576 = t572 - t575;
-    let t577 = t372 * t574 + (t416 * t573 + (t4 * t576 + t404 * t571)) - y_h * t562;
-    let t578 = t32 * t577;
-    let t579 = t408 * t576 + (t364 * t568 + t366 * t567)
-        - t414
-            * (T::lit(0.08333333333333333) * (t367 - t72 * t558)
-                + (T::lit(0.16666666666666666) * t559
-                    + T::lit(0.25) * (t320 * t558 - t349))) - t415 * t562 - t26 * t578;
-    let t580 = t423 * t579
-        - t42
-            * (T::lit(0.25) * (t563 + (t491 + t379 * t558)) - t520 - T::lit(0.5) * t564)
-        - t424 * t568;
-    let t581 = t421 * t580
-        - t42
-            * (t168 * T::lit(0.375)
-                + (T::lit(0.25) * (t569 + t343 * t558) + T::lit(0.125) * (t167 - t69))
-                - t412 * T::lit(0.0625) - t410 * T::lit(0.1875) - t518
-                - T::lit(0.5) * t570) - t426 * t576 - t58 * t578;
-    let t582 = t581 - t62 * t579;
-    let t583 = t580 - t431 * t582;
-    let t584 = t579 - t429 * t582 - t430 * t583;
-    let t585 = sigma_t * a_t;
-    let t586 = R_t * R_t;
-    let t587 = t585 * (t586 * t586 * (Omega_t * Omega_t));
-    let t588 = u_2 + q_2 * z_t;
-    let t589 = w - q_2 * x_t;
-    let t590 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
-    let t591 = t590 * ((t588 * t588 + t589 * t589) * t590);
-    let t592 = T::lit(0.5) * t591;
-    let t593 = T::lit(0.3333333333333333) + t592;
-    let t594 = theta_tr * t593;
-    let t595 = t590 * (p * z_t - v - r * x_t);
-    let t596 = t594 + T::lit(0.5) * t595;
-    let t597 = sigma_t * sigma_t * (a_t * a_t);
-    let t598 = T::lit(0.0000000001) + t596 * (T::lit(0.25) * (t596 * t597));
-    let t599 = (T::lit(0.5) * t598.sqrt()).sqrt();
-    let t600 = t599 * (T::lit(1.0) / t598);
-    let t601 = t597 * (t593 * t596);
-    let t602 = t600 * t601;
-    let t603 = T::lit(0.3333333333333333) - T::lit(0.0625) * t602;
-    let t604 = t595 - t599;
-    let t605 = t594 + T::lit(0.5) * t604;
-    let t606 = t604 * t604;
-    let t607 = (t591 + t606).sqrt();
-    let t608 = t585 * t604;
-    let t609 = t607 * t607;
-    let t610 = t607 * t609;
-    let t611 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t585 / t607)
-            - T::lit(0.25) * (t605 * t608 / t610));
-    let t612 = (T::lit(0.25) * (t585 * t605 / t607) - t599) * t611;
-    let t613 = t604 - t612;
-    let t614 = t599 + t612;
-    let t615 = t594 - T::lit(0.5) * (t614 - t595);
-    let t616 = t585 * t615;
-    let t617 = t613 * t613;
-    let t618 = (t591 + t617).sqrt();
-    let t619 = t585 * t613;
-    let t620 = t615 * t619;
-    let t621 = t618 * t618;
-    let t622 = t618 * t621;
-    let t623 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t585 / t618) - T::lit(0.25) * (t620 / t622));
-    let t624 = (T::lit(0.25) * (t616 / t618) - t614) * t623;
-    let t625 = t613 - t624;
-    let t626 = t614 + t624;
-    let t627 = t594 - T::lit(0.5) * (t626 - t595);
-    let t628 = t585 * t627;
-    let t629 = t625 * t625;
-    let t630 = (t591 + t629).sqrt();
-    let t631 = t585 * t625;
-    let t632 = t627 * t631;
-    let t633 = t630 * t630;
-    let t634 = t630 * t633;
-    let t635 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t585 / t630) - T::lit(0.25) * (t632 / t634));
-    let t636 = (T::lit(0.25) * (t628 / t630) - t626) * t635;
-    let t637 = t625 - t636;
-    let t638 = t626 + t636;
-    let t639 = t594 - T::lit(0.5) * (t638 - t595);
-    let t640 = t585 * t639;
-    let t641 = t637 * t637;
-    let t642 = (t591 + t641).sqrt();
-    let t643 = t614 + (t624 + t636);
-    let t644 = t585 * t637;
-    let t645 = t639 * t644;
-    let t646 = t642 * t642;
-    let t647 = t642 * t646;
-    let t648 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t585 / t642) - T::lit(0.25) * (t645 / t647));
-    let t649 = (T::lit(0.25) * (t640 / t642) - t643) * t648;
-    let t650 = t637 - t649;
-    let t651 = t638 + t649;
-    let t652 = t594 - T::lit(0.5) * (t651 - t595);
-    let t653 = t585 * t652;
-    let t654 = t650 * t650;
-    let t655 = (t591 + t654).sqrt();
-    let t656 = t585 * t650;
-    let t657 = t652 * t656;
-    let t658 = t655 * t655;
-    let t659 = t655 * t658;
-    let t660 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t585 / t655) - T::lit(0.25) * (t657 / t659));
-    let t661 = (T::lit(0.25) * (t653 / t655) - t643 - t649) * t660;
-    let t662 = t650 - t661;
-    let t663 = t651 + t661;
-    let t664 = t594 - T::lit(0.5) * (t663 - t595);
-    let t665 = t585 * t664;
-    let t666 = t662 * t662;
-    let t667 = (t591 + t666).sqrt();
-    let t668 = t649 + t661;
-    let t669 = t585 * t662;
-    let t670 = t664 * t669;
-    let t671 = t667 * t667;
-    let t672 = t667 * t671;
-    let t673 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t585 / t667) - T::lit(0.25) * (t670 / t672));
-    let t674 = (T::lit(0.25) * (t665 / t667) - t643 - t668) * t673;
-    let t675 = t662 - t674;
-    let t676 = t663 + t674;
-    let t677 = t594 - T::lit(0.5) * (t676 - t595);
-    let t678 = t585 * t677;
-    let t679 = t675 * t675;
-    let t680 = (t591 + t679).sqrt();
-    let t681 = t643 + (t668 + t674);
-    let t682 = t585 * t675;
-    let t683 = t677 * t682;
-    let t684 = t680 * t680;
-    let t685 = t680 * t684;
-    let t686 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t585 / t680) - T::lit(0.25) * (t683 / t685));
-    let t687 = (T::lit(0.25) * (t678 / t680) - t681) * t686;
-    let t688 = t675 - t687;
-    let t689 = t688 * t688;
-    let t690 = (t591 + t689).sqrt();
-    let t691 = t594 - T::lit(0.5) * (t676 + t687 - t595);
-    let t692 = t585 * t688;
-    let t693 = t691 * t692;
-    let t694 = t690 * t690;
-    let t695 = t690 * t694;
-    let t696 = T::lit(1.0)
-        / (T::lit(1.0) + T::lit(0.125) * (t585 / t690) - T::lit(0.25) * (t693 / t695));
-    let t697 = t585 * t691;
-    let t698 = t601 * (t585 * t600);
-    let t699 = t604 * t698;
-    let t700 = t605 * t698;
-    let t701 = t592 + t603;
-    let t702 = t611
-        * (t612
-            * (T::lit(0.015625) * (t699 / t610) + T::lit(0.03125) * (t700 / t610)
-                - T::lit(0.25) * (t608 * t701 / t610)
-                - T::lit(0.09375) * (t606 * t700 / (t609 * t610))));
-    let t703 = T::lit(0.125) * t602;
-    let t704 = t611
-        * (T::lit(0.25) * (t585 * t701 / t607) + T::lit(0.03125) * (t605 * t699 / t610)
+                    * (t334 * t653 / t339 + t335 * t653 / t339 + t332 * t654 / t339));
+    let t657 = t656 - t644 - t642 - t647 - t651 - t655;
+    let t658 = t639 + t302 * t657;
+    let t659 = t352
+        * (t656 - T::lit(0.5) * (t640 + t351 * t657 / t350 - t658 / t347) - t642 - t647
+            - t651 - t655);
+    let t660 = t656
+        + t463
+            * (T::lit(1.5) * (t461 * t657 / t460)
+                - T::lit(0.5)
+                    * (t345 * t657 / t350 + t346 * t657 / t350 + t343 * t658 / t350));
+    let t661 = t660 - t644 - t642 - t647 - t651 - t655 - t659;
+    let t662 = t639 + t302 * t661;
+    let t663 = t363
+        * (t660 - T::lit(0.5) * (t640 + t362 * t661 / t361 - t662 / t358) - t642 - t647
+            - t651 - t655 - t659);
+    let t664 = t660
+        + t470
+            * (T::lit(1.5) * (t468 * t661 / t467)
+                - T::lit(0.5)
+                    * (t356 * t661 / t361 + t357 * t661 / t361 + t354 * t662 / t361));
+    let t665 = t664 - t644 - t642 - t647 - t651 - t655 - t659 - t663;
+    let t666 = t639 + t302 * t665;
+    let t667 = t374
+        * (t664 - T::lit(0.5) * (t640 + t373 * t665 / t372 - t666 / t369) - t642 - t647
+            - t651 - t655 - t659 - t663);
+    let t668 = t664
+        + t477
+            * (T::lit(1.5) * (t475 * t665 / t474)
+                - T::lit(0.5)
+                    * (t367 * t665 / t372 + t368 * t665 / t372 + t365 * t666 / t372));
+    let t669 = t668 - t644 - t642 - t647 - t651 - t655 - t659 - t663 - t667;
+    let t670 = t639 + t302 * t669;
+    let t671 = t668 - T::lit(0.5) * (t640 + t384 * t669 / t383 - t670 / t380) - t642
+        - t647 - t651 - t655 - t659 - t663 - t667;
+    let t672 = t668
+        + t484
+            * (T::lit(1.5) * (t483 * t669 / t482)
+                - T::lit(0.5)
+                    * (t378 * t669 / t383 + t379 * t669 / t383 + t376 * t670 / t383))
+        - t644 - t642 - t647 - t651 - t655;
+    let t673 = t672 - t659 - t663 - t667 - t385 * t671;
+    let t674 = t167 * t673;
+    let t675 = T::lit(0.09375) * t604
+        + T::lit(0.125)
+            * (t606 + t488 * t673 + t499 * t673 + t503 * t673 + t504 * t673 - t396 - t404
+                - t405 - t490 * t673 - t497 * t673 - t501 * t673);
+    let t676 = t675 + T::lit(0.1875) * t607 + T::lit(0.03125) * t609
+        + T::lit(0.5) * (t265 * t673 - t267 * t673) + T::lit(0.375) * (t266 * t673)
+        + T::lit(0.75) * (t510 * t673 - t269 * t673) - t605 - T::lit(0.0625) * t608
+        - t610
+        - T::lit(0.25)
+            * (t408 + t177 * t673 + t492 * t673 + t264 * t673 + t500 * t673 + t508 * t673
+                - t406 - t494 * t673 - t496 * t673 - t506 * t673);
+    let t677 = T::lit(0.25) * (t391 + t674 - t388 - t285 * t673);
+    let t678 = t518 * t677 - t516 * t676;
+    let t679 = T::lit(0.25)
+        * (t400 * t191 + t176 * t673 + t259 * t673 + t524 * t673 + t529 * t673
+            + t533 * t673 - t399 * t172 - t407 * t191 - t521 * t673 - t530 * t673
+            - t532 * t673) + T::lit(0.0625) * (t598 + t409 - t402);
+    let t680 = t679 + t599 + T::lit(0.1875) * t418
+        + T::lit(0.125)
+            * (t522 * t673 + t523 * t673 + t525 * t673 + t528 * t673 - t520 * t673
+                - t526 * t673 - t531 * t673) + T::lit(0.375) * (t255 * t673)
+        + T::lit(0.75) * (t527 * t673 - t212 * t673) - t597
+        - T::lit(0.5) * (t257 * t673 + t260 * t673);
+    let t681 = t518 * t676;
+    let t682 = t516 * t677;
+    let t683 = -t681 - t682;
+    let t684 = t390 * t673;
+    let t685 = t391 * t673;
+    let t686 = T::lit(0.125)
+        * (t219 + t389 + t190 * t673 + t275 * t673 + t277 * t673 + t243 * t673
+            + t284 * t673 - t391 * t386 - t178 * t673 - t272 * t673 - t215 * t673
+            - t283 * t673 - t244 * t673);
+    let t687 = T::lit(0.0625) * (t511 + t225 * t170 * t172 - t198 * t171 - t266 - t268)
+        + T::lit(0.03125) * (t207 * t191 + t226 * t181 - t208 - t226 * t191) + t686
+        + T::lit(0.020833333333333332) * (t198 * b1_dot - t258 * a1)
+        + T::lit(0.16666666666666666)
+            * (t274 * t673 + t279 * t673 + t201 * t673 - t179 * t673 - t280 * t673)
+        + T::lit(0.25) * (t240 * t673 + t405 * t673 - t404 * t673 - t248 * t673)
+        + T::lit(0.3333333333333333) * (t199 * t673);
+    let t688 = t687
+        - T::lit(0.08333333333333333) * (t210 + t265 + t231 * t170 - t267 - t269)
+        - T::lit(0.041666666666666664) * (t229 * t172)
+        - T::lit(0.5) * (t387 * t673 + t204 * t673 - t396 * t673);
+    let t689 = t545 * t680;
+    let t690 = t548 * t688;
+    let t691 = T::lit(0.0625) * t630 + T::lit(0.1875) * t631 + t632
+        + T::lit(0.25) * (t685 - t684);
+    let t692 = y_h * t683 + t551 * t691;
+    let t693 = t692 - t689 - t690;
+    let t694 = t394 * t673;
+    let t695 = t395 * t673;
+    let t696 = t547 * (t624 + T::lit(0.25) * (t695 - t694)) + z_h * t678 - x_h * t683;
+    let t697 = T::lit(1.0) / t65;
+    let t698 = t64 * t59 * t61 * t697 * t66;
+    let t699 = T::lit(0.0625) * t698;
+    let t700 = t58 - t699 + T::lit(0.3333333333333333);
+    let t701 = sigma_t * t62 * (a_t * t63) * t59 * t61 * t697 * t66;
+    let t702 = t701 * t67;
+    let t703 = T::lit(0.125) * t698;
+    let t704 = t76
+        * (T::lit(0.25) * (t71 * t700 / t70) + T::lit(0.03125) * (t702 * t68 / t74)
             - t703);
-    let t705 = t703 + t704;
-    let t706 = t702 - t705;
-    let t707 = t616 * t706;
-    let t708 = t591 + t702;
-    let t709 = t603 + T::lit(0.5) * (t708 - t704);
-    let t710 = t623
-        * (t624
-            * (T::lit(0.75) * (t617 * t707 / (t621 * t622))
-                - T::lit(0.125) * (t619 * t706 / t622)
-                - T::lit(0.25) * (t707 / t622 + t619 * t709 / t622)));
-    let t711 = t702 + t710;
-    let t712 = t703 - t711;
-    let t713 = t704
-        + t623
-            * (t702 + T::lit(0.25) * (t585 * t709 / t618 - t620 * t706 / t622) - t705);
-    let t714 = -t712 - t713;
-    let t715 = t628 * t714;
-    let t716 = t708 + t710;
-    let t717 = t603 + T::lit(0.5) * (t716 - t713);
-    let t718 = t635
-        * (t636
-            * (T::lit(0.75) * (t629 * t715 / (t633 * t634))
-                - T::lit(0.125) * (t631 * t714 / t634)
-                - T::lit(0.25) * (t715 / t634 + t631 * t717 / t634)));
-    let t719 = t711 + t718;
-    let t720 = t719 - t713;
-    let t721 = t635
-        * (T::lit(0.25) * (t585 * t717 / t630 - t632 * t714 / t634) - t712 - t713);
-    let t722 = t703 + t721;
-    let t723 = t720 - t722;
-    let t724 = t640 * t723;
-    let t725 = t716 + t718;
-    let t726 = t603 + T::lit(0.5) * (t725 - t713 - t721);
-    let t727 = t648
-        * (t649
-            * (T::lit(0.75) * (t641 * t724 / (t646 * t647))
-                - T::lit(0.125) * (t644 * t723 / t647)
-                - T::lit(0.25) * (t724 / t647 + t644 * t726 / t647)));
-    let t728 = t719 + t727;
-    let t729 = t703 - t728;
-    let t730 = t713
-        + (t721
-            + t648
-                * (t720 + T::lit(0.25) * (t585 * t726 / t642 - t645 * t723 / t647)
-                    - t722));
-    let t731 = -t729 - t730;
-    let t732 = t653 * t731;
-    let t733 = t725 + t727;
-    let t734 = t603 + T::lit(0.5) * (t733 - t730);
-    let t735 = t660
-        * (t661
-            * (T::lit(0.75) * (t654 * t732 / (t658 * t659))
-                - T::lit(0.125) * (t656 * t731 / t659)
-                - T::lit(0.25) * (t732 / t659 + t656 * t734 / t659)));
-    let t736 = t728 + t735;
-    let t737 = t660
-        * (T::lit(0.25) * (t585 * t734 / t655 - t657 * t731 / t659) - t729 - t730);
-    let t738 = t736 - (t703 + t737);
-    let t739 = t738 - t730;
-    let t740 = t665 * t739;
-    let t741 = t733 + t735;
-    let t742 = t603 + T::lit(0.5) * (t741 - t730 - t737);
-    let t743 = t673
-        * (t674
-            * (T::lit(0.75) * (t666 * t740 / (t671 * t672))
-                - T::lit(0.125) * (t669 * t739 / t672)
-                - T::lit(0.25) * (t740 / t672 + t669 * t742 / t672)));
-    let t744 = t736 + t743;
-    let t745 = t737
-        + t673
-            * (t738 + T::lit(0.25) * (t585 * t742 / t667 - t670 * t739 / t672) - t730);
-    let t746 = t745 + (t703 - t744);
-    let t747 = -t730;
-    let t748 = t747 - t746;
-    let t749 = t678 * t748;
-    let t750 = t741 + t743;
-    let t751 = t603 + T::lit(0.5) * (t750 - t730 - t745);
-    let t752 = t686
-        * (t687
-            * (T::lit(0.75) * (t679 * t749 / (t684 * t685))
-                - T::lit(0.125) * (t682 * t748 / t685)
-                - T::lit(0.25) * (t749 / t685 + t682 * t751 / t685)));
-    let t753 = t744 + t752 - t745;
-    let t754 = t686
-        * (T::lit(0.25) * (t585 * t751 / t680 - t683 * t748 / t685) - t730 - t746);
-    let t755 = t730 + (t703 + t754);
-    let t756 = t753 - t755;
-    let t757 = t697 * t756;
-    let t758 = t745 + (t754 - (t750 + t752));
-    let t759 = t603 + T::lit(0.5) * (t747 - t758);
-    let t760 = t603
-        + T::lit(0.5)
-            * (t696
-                * (t696
-                    * ((T::lit(0.75) * (t689 * t757 / (t694 * t695))
-                        - T::lit(0.125) * (t692 * t756 / t695)
-                        - T::lit(0.25) * (t757 / t695 + t692 * t759 / t695))
-                        * (T::lit(0.25) * (t697 / t690) - t681 - t687))
-                    - (t753 + T::lit(0.25) * (t585 * t759 / t690 - t693 * t756 / t695)
-                        - t755)) - t730 - t758);
-    let t761 = T::PI() * t760;
-    let t762 = t587 * (t761 * (z_t * (t3 * rho)));
-    let t763 = t407 * t762;
-    let t764 = rho * t587;
-    let t765 = T::lit(0.5) * (t761 * (x_t * t764 - t764 * (t4 * z_t)));
-    let t766 = t32 * t765;
-    let t767 = t26 * t766;
-    let t768 = -(T::lit(0.5) * t763) - t767;
-    let t769 = T::lit(0.5) * (t56 * t762 + t61 * t768) - t58 * t766 - t62 * t768;
-    let t770 = t423 * t768 - t431 * t769;
-    let t771 = -(T::lit(0.5) * (t763 + t420 * t770)) - t767 - t429 * t769;
-    let t772 = t36 * t771;
-    let t773 = M_beta * t11;
-    let t774 = t88 * (t11 * (I_beta * t42));
-    let t775 = t13 * t36;
-    let t776 = t16 * t775;
-    let t777 = t27 * t775;
-    let t778 = t31 * t36;
-    let t779 = t52 * t428;
-    let t780 = t417 - t433 * t778 - t427 * t779;
-    let t781 = Ixz * t32;
-    let t782 = t51 * (t13 * t428);
-    let t783 = T::lit(0.5) * t782;
-    let t784 = t515 - t523 * t778 - t521 * t779;
-    let t785 = t577 - t584 * t778 - t582 * t779;
-    let t786 = t765 - t771 * t778 - t769 * t779;
-    let t787 = t19 * t36;
-    let t788 = T::lit(0.5) * (t51 * t60);
+    let t705 = t72 * (t76 * t76)
+        * (T::lit(0.015625) * (t702 / t74) + T::lit(0.03125) * (t701 * t68 / t74)
+            - T::lit(0.25) * (t75 * t700 / t74)
+            - T::lit(0.09375) * (t701 * t69 * t68 / (t70 * (t73 * t73))));
+    let t706 = t705 - t703 - t704;
+    let t707 = t57 + t705;
+    let t708 = T::lit(0.5) * (t707 - t704) - t699 + T::lit(0.3333333333333333);
+    let t709 = t89
+        * (t705 + T::lit(0.25) * (t71 * t708 / t82 - t88 * t706 / t86) - t703 - t704);
+    let t710 = t84 * (t89 * t89)
+        * (T::lit(0.75) * (t71 * t81 * t80 * t706 / (t82 * (t85 * t85)))
+            - T::lit(0.125) * (t87 * t706 / t86)
+            - T::lit(0.25) * (t83 * t706 / t86 + t87 * t708 / t86));
+    let t711 = t705 + t710;
+    let t712 = t711 - t703 - t704 - t709;
+    let t713 = t707 + t710;
+    let t714 = T::lit(0.5) * (t713 - t704 - t709) - t699 + T::lit(0.3333333333333333);
+    let t715 = t102
+        * (t711 + T::lit(0.25) * (t71 * t714 / t95 - t101 * t712 / t99) - t703 - t704
+            - t709);
+    let t716 = t97 * (t102 * t102)
+        * (T::lit(0.75) * (t71 * t94 * t93 * t712 / (t95 * (t98 * t98)))
+            - T::lit(0.125) * (t100 * t712 / t99)
+            - T::lit(0.25) * (t96 * t712 / t99 + t100 * t714 / t99));
+    let t717 = t711 + t716;
+    let t718 = t717 - t703 - t704 - t709 - t715;
+    let t719 = t713 + t716;
+    let t720 = T::lit(0.5) * (t719 - t704 - t709 - t715) - t699
+        + T::lit(0.3333333333333333);
+    let t721 = t115
+        * (t717 + T::lit(0.25) * (t71 * t720 / t108 - t114 * t718 / t112) - t703 - t704
+            - t709 - t715);
+    let t722 = t110 * (t115 * t115)
+        * (T::lit(0.75) * (t71 * t107 * t106 * t718 / (t108 * (t111 * t111)))
+            - T::lit(0.125) * (t113 * t718 / t112)
+            - T::lit(0.25) * (t109 * t718 / t112 + t113 * t720 / t112));
+    let t723 = t717 + t722;
+    let t724 = t723 - t703 - t704 - t709 - t715 - t721;
+    let t725 = t719 + t722;
+    let t726 = T::lit(0.5) * (t725 - t704 - t709 - t715 - t721) - t699
+        + T::lit(0.3333333333333333);
+    let t727 = t128
+        * (t723 + T::lit(0.25) * (t71 * t726 / t121 - t127 * t724 / t125) - t703 - t704
+            - t709 - t715 - t721);
+    let t728 = t123 * (t128 * t128)
+        * (T::lit(0.75) * (t71 * t120 * t119 * t724 / (t121 * (t124 * t124)))
+            - T::lit(0.125) * (t126 * t724 / t125)
+            - T::lit(0.25) * (t122 * t724 / t125 + t126 * t726 / t125));
+    let t729 = t723 + t728;
+    let t730 = t729 - t703 - t704 - t709 - t715 - t721 - t727;
+    let t731 = t725 + t728;
+    let t732 = T::lit(0.5) * (t731 - t704 - t709 - t715 - t721 - t727) - t699
+        + T::lit(0.3333333333333333);
+    let t733 = t141
+        * (t729 + T::lit(0.25) * (t71 * t732 / t134 - t140 * t730 / t138) - t703 - t704
+            - t709 - t715 - t721 - t727);
+    let t734 = t136 * (t141 * t141)
+        * (T::lit(0.75) * (t71 * t133 * t132 * t730 / (t134 * (t137 * t137)))
+            - T::lit(0.125) * (t139 * t730 / t138)
+            - T::lit(0.25) * (t135 * t730 / t138 + t139 * t732 / t138));
+    let t735 = t729 + t734;
+    let t736 = t735 - t703 - t704 - t709 - t715 - t721 - t727 - t733;
+    let t737 = t731 + t734;
+    let t738 = T::lit(0.5) * (t737 - t704 - t709 - t715 - t721 - t727 - t733) - t699
+        + T::lit(0.3333333333333333);
+    let t739 = t154
+        * (t735 + T::lit(0.25) * (t71 * t738 / t147 - t153 * t736 / t151) - t703 - t704
+            - t709 - t715 - t721 - t727 - t733);
+    let t740 = t149 * (t154 * t154)
+        * (T::lit(0.75) * (t71 * t146 * t145 * t736 / (t147 * (t150 * t150)))
+            - T::lit(0.125) * (t152 * t736 / t151)
+            - T::lit(0.25) * (t148 * t736 / t151 + t152 * t738 / t151));
+    let t741 = t735 + t740;
+    let t742 = t741 - t703 - t704 - t709 - t715 - t721 - t727 - t733 - t739;
+    let t743 = t737 + t740;
+    let t744 = T::lit(0.5) * (t743 - t704 - t709 - t715 - t721 - t727 - t733 - t739)
+        - t699 + T::lit(0.3333333333333333);
+    let t745 = t741 + T::lit(0.25) * (t71 * t744 / t159 - t164 * t742 / t162) - t703
+        - t704 - t709 - t715 - t721 - t727 - t733 - t739;
+    let t746 = T::lit(1.0)
+        / (T::lit(0.125) * (t71 / t159) - T::lit(0.25) * (t164 / t162) + T::lit(1.0));
+    let t747 = t743
+        + (T::lit(0.25) * (t160 / t159) - t66 - t77 - t90 - t103 - t116 - t129 - t142
+            - t155) * (t746 * t746)
+            * (T::lit(0.75) * (t71 * t158 * t157 * t742 / (t159 * (t161 * t161)))
+                - T::lit(0.125) * (t163 * t742 / t162)
+                - T::lit(0.25) * (t160 * t742 / t162 + t163 * t744 / t162));
+    let t748 = T::lit(0.5)
+        * (t747 - t704 - t709 - t715 - t721 - t727 - t733 - t739 - t746 * t745) - t699
+        + T::lit(0.3333333333333333);
+    let t749 = R_t * R_t;
+    let t750 = t749 * t749;
+    let t751 = Omega_t * Omega_t;
+    let t752 = rho * t750 * t751 * sigma_t * a_t;
+    let t753 = t14 * t13 * M_beta;
+    let t754 = t753 * t7 * t8;
+    let t755 = t753 * t6 * t8;
+    let t756 = t557 * t535 + t551 * t544 + t548 * t550 + t19 * t553 - y_h * t519;
+    let t757 = t557 * t613 + t551 * t621 + t548 * t625 + t19 * t627 - y_h * t603;
+    let t758 = t557 * t680 + t551 * t688 + t548 * t691 + t19 * t693 - y_h * t678;
+    let t759 = T::lit(0.5)
+        * (t752 * x_t * T::PI() * t748
+            - t19 * rho * t750 * t751 * sigma_t * a_t * z_t * T::PI() * t748);
+    let t760 = t3 * t13 * M_beta * y_h * t6 * t8;
+    let t761 = t3 * rho;
+    let t762 = t761 * t13 * M_beta * y_h * t750 * t751 * sigma_t * a_t * z_t * t6
+        * T::PI() * t8 * t748;
+    let t763 = t3 * t34 * t41;
+    let t764 = t25 * t12;
+    let t765 = t24 * t34;
+    let t766 = t765 * t33;
+    let t767 = t26 * t756;
+    let t768 = t755 * t538 + t760 * t553 + t764 * t556
+        - t559
+            * (T::lit(0.25) * (t410 + t411 + t256 * t486)
+                + T::lit(0.16666666666666666) * (t256 - t487)
+                - T::lit(0.125) * (t167 + t412 + t413 + t416 + t417) - t558
+                - T::lit(0.08333333333333333) * (t273 * t486)) - t754 * t519
+        - t767 * t22;
+    let t769 = t26 * t757;
+    let t770 = t755 * t616 + t760 * t627 + t764 * t633
+        - t559
+            * (T::lit(0.25) * (t256 * t595 - t394)
+                + T::lit(0.08333333333333333) * (t398 - t273 * t595)
+                + T::lit(0.16666666666666666) * (t392 - t596)) - t754 * t603
+        - t769 * t22;
+    let t771 = t26 * t758;
+    let t772 = t755 * t683 + t760 * t693 + t764 * t696
+        - t559
+            * (T::lit(0.25) * (t256 * t673 - t390)
+                + T::lit(0.08333333333333333) * (t403 - t273 * t673)
+                + T::lit(0.16666666666666666) * (t388 - t674)) - t754 * t678
+        - t771 * t22;
+    let t773 = t26 * t759;
+    let t774 = t773 * t22;
+    let t775 = -(T::lit(0.5) * t762) - t774;
+    let t776 = t765 * t10 * t33 * t36;
+    let t777 = t776 * t768
+        - t34
+            * (T::lit(0.16666666666666666) * t398 + T::lit(0.3333333333333333) * t392
+                + T::lit(0.25) * (t555 + t392 * t486) - T::lit(0.5) * (t394 + t554))
+        - t766 * t556;
+    let t778 = t776 * t770
+        - t34
+            * (T::lit(0.125) * (t411 - t167) + T::lit(0.375) * t410 + t636
+                + T::lit(0.25) * (t629 + t392 * t595) - T::lit(0.1875) * t634
+                - T::lit(0.0625) * t635 - t558 - T::lit(0.5) * t628) - t766 * t633;
+    let t779 = t776 * t772
+        - t34 * (T::lit(0.25) * (t414 + t695 + t392 * t673) - t637 - T::lit(0.5) * t694)
+        - t766 * t696;
+    let t780 = t35 * t13 * epsilon * t15 * t8 * t12;
+    let t781 = t780 * t36 * t47 * t48;
+    let t782 = T::lit(0.5) * (t781 * t777)
+        - t34
+            * (T::lit(0.16666666666666666) * t403 + T::lit(0.3333333333333333) * t388
+                + T::lit(0.25) * (t540 + t388 * t486) - T::lit(0.5) * (t390 + t539))
+        - t763 * t553 - t767 * t44 - t36 * t768 * t47;
+    let t783 = T::lit(0.5) * (t781 * t778)
+        - t34 * (T::lit(0.25) * (t414 + t618 + t388 * t595) - t637 - T::lit(0.5) * t617)
+        - t763 * t627 - t769 * t44 - t36 * t770 * t47;
+    let t784 = T::lit(0.5) * (t781 * t779)
+        - t34
+            * (T::lit(0.125) * (t410 - t167) + T::lit(0.375) * t411 + t636
+                + T::lit(0.25) * (t685 + t388 * t673) - T::lit(0.0625) * t634
+                - T::lit(0.1875) * t635 - t558 - T::lit(0.5) * t684) - t763 * t693
+        - t771 * t44;
+    let t785 = t784 - t36 * t772 * t47;
+    let t786 = T::lit(0.5)
+        * (t761 * t34 * t750 * t751 * sigma_t * a_t * z_t * T::PI() * t41 * t748
+            + t49 * t775 * t47 * t48) - t773 * t44 - t36 * t775 * t47;
+    let t787 = T::lit(1.0) / t50;
+    let t788 = t776 * t46 * t787;
+    let t789 = t777 - t788 * t782;
+    let t790 = t778 - t788 * t783;
+    let t791 = t779 - t788 * t785;
+    let t792 = t776 * t775 - t788 * t786;
+    let t793 = t46 * t787;
+    let t794 = t780 * t48;
+    let t795 = t768 - t793 * t782 - T::lit(0.5) * (t794 * t789);
+    let t796 = t770 - t793 * t783 - T::lit(0.5) * (t794 * t790);
+    let t797 = t772 - t793 * t785 - T::lit(0.5) * (t794 * t791);
+    let t798 = -(T::lit(0.5) * (t762 + t794 * t792)) - t774 - t793 * t786;
+    let t799 = t21 * t36;
+    let t800 = t42 * t787;
+    let t801 = t756 - t799 * t795 - t800 * t782;
+    let t802 = t757 - t799 * t796 - t800 * t783;
+    let t803 = t758 - t799 * t797 - t800 * t785;
+    let t804 = t759 - t799 * t798 - t800 * t786;
+    let t805 = t10 * t36;
+    let t806 = t40 * t48;
+    let t807 = Ixz * t26;
+    let t808 = t11 * t6 * t36;
+    let t809 = t40 * t6 * t787;
+    let t810 = t9 * t6 * t36;
+    let t811 = t16 * M_beta;
+    let t812 = t16 * t174 * t34 * I_beta;
+    let t813 = t9 * t7 * t36;
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -10152,36 +11269,47 @@ pub fn jacobian_inputs<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
-            t10 * (t352 - t433 * t434),
-            t10 * (t481 - t434 * t523),
-            t10 * (t562 - t434 * t584),
-            -(t773 * (t12 * t772)),
-        ],
-        [t388 * t774, t507 * t774, t573 * t774, t764 * (t10 * (T::lit(0.5) * t761))],
-        [
-            t10 * (t433 * t776 - t360 - t361),
-            t10 * (t523 * t776 - t487 - t488),
-            t10 * (t584 * t776 - t565 - t566),
-            t775 * (t771 * t773),
+            t14 * (t519 - t813 * t795),
+            t14 * (t603 - t813 * t796),
+            t14 * (t678 - t813 * t797),
+            -(t811 * t7 * t36 * t798),
         ],
         [
-            t3 * (t780 * t781 + (t373 + t433 * t777) - t405 - t427 * t783),
-            t3 * (t781 * t784 + (t497 + t523 * t777) - t513 - t521 * t783),
-            t3 * (t781 * t785 + (t572 + t584 * t777) - t575 - t582 * t783),
+            t812 * t535,
+            t812 * t613,
+            t812 * t680,
+            T::lit(0.5) * (t14 * rho * t750 * t751 * sigma_t * a_t * T::PI() * t748),
+        ],
+        [
+            t14 * (t810 * t795 - t536 - t537),
+            t14 * (t810 * t796 - t614 - t615),
+            t14 * (t810 * t797 - t681 - t682),
+            t811 * t6 * t36 * t798,
+        ],
+        [
             t3
-                * (t781 * t786 + t771 * t777
-                    - T::lit(0.5) * (t764 * (z_t * t761) + t769 * t782)),
+                * (t552 + t807 * t801 + t808 * t795 - t546 - t549
+                    - T::lit(0.5) * (t809 * t782)),
+            t3
+                * (t626 + t807 * t802 + t808 * t796 - t622 - t623
+                    - T::lit(0.5) * (t809 * t783)),
+            t3
+                * (t692 + t807 * t803 + t808 * t797 - t689 - t690
+                    - T::lit(0.5) * (t809 * t785)),
+            t3
+                * (t807 * t804 + t808 * t798
+                    - T::lit(0.5) * (t752 * z_t * T::PI() * t748 + t809 * t786)),
         ],
         [
-            t22 * (t363 - t433 * t787 - t432 * t788),
-            t22 * (t490 - t523 * t787 - t522 * t788),
-            t22 * (t568 - t584 * t787 - t583 * t788),
-            t22 * (-(t771 * t787) - t770 * t788),
+            t24 * (t556 - t805 * t795 - T::lit(0.5) * (t806 * t789)),
+            t24 * (t633 - t805 * t796 - T::lit(0.5) * (t806 * t790)),
+            t24 * (t696 - t805 * t797 - T::lit(0.5) * (t806 * t791)),
+            t24 * (-(t805 * t798) - T::lit(0.5) * (t806 * t792)),
         ],
-        [t32 * t780, t32 * t784, t32 * t785, t32 * t786],
-        [t36 * t433, t36 * t523, t36 * t584, t772],
-        [t60 * t432, t60 * t522, t60 * t583, t60 * t770],
-        [t427 * t428, t428 * t521, t428 * t582, t428 * t769],
+        [t26 * t801, t26 * t802, t26 * t803, t26 * t804],
+        [t36 * t795, t36 * t796, t36 * t797, t36 * t798],
+        [t48 * t789, t48 * t790, t48 * t791, t48 * t792],
+        [t787 * t782, t787 * t783, t787 * t785, t787 * t786],
     ])
 }
 /// State derivative [q̇; u̇] (calls `qdot` and `udot`); `Err` as `udot`.

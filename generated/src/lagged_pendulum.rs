@@ -219,7 +219,7 @@ pub fn jacobian_state_q<T: Real>(
     Ok([
         [T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), -(T::lit(1.0) / tau)],
-        [-(theta.cos() * (g * t2)), t2 * t2 / m],
+        [-(t2 * g * theta.cos()), t2 * t2 / m],
     ])
 }
 /// ∂[q̇; u̇]/∂u (row-major): the last 1 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).

@@ -661,7 +661,7 @@ pub fn solve<T: Real>(
     let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, m_3_1, _,
     m_3_3, _, _, m_4_0, _, m_4_2, _, m_4_4, _, _, m_5_1, _, m_5_3, _, m_5_5] = *m;
     let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
@@ -680,47 +680,49 @@ pub fn solve<T: Real>(
         });
     }
     let t3 = T::lit(1.0) / m_1_1;
-    let t4 = m_3_1 * t3;
-    let t5 = m_3_3 - m_3_1 * t4;
-    let t6 = t5 - T::pivot_tolerance() * m_3_3;
-    if !T::positive(t6) {
+    let t4 = m_3_3 - t3 * (m_3_1 * m_3_1);
+    let t5 = t4 - T::pivot_tolerance() * m_3_3;
+    if !T::positive(t5) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t7 = T::lit(1.0) / m_0_0;
-    let t8 = m_4_0 * t7;
-    let t9 = T::lit(1.0) / m_2_2;
-    let t10 = m_4_2 * t9;
-    let t11 = m_4_4 - m_4_0 * t8 - m_4_2 * t10;
-    let t12 = t11 - T::pivot_tolerance() * m_4_4;
-    if !T::positive(t12) {
+    let t6 = T::lit(1.0) / m_0_0;
+    let t7 = T::lit(1.0) / m_2_2;
+    let t8 = m_4_4 - t6 * (m_4_0 * m_4_0) - t7 * (m_4_2 * m_4_2);
+    let t9 = t8 - T::pivot_tolerance() * m_4_4;
+    if !T::positive(t9) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t13 = t3 * m_5_1;
-    let t14 = m_5_3 - t4 * m_5_1;
-    let t15 = T::lit(1.0) / t5;
-    let t16 = t14 * t15;
-    let t17 = m_5_5 - m_5_1 * t13 - t14 * t16;
-    let t18 = t17 - T::pivot_tolerance() * m_5_5;
-    if !T::positive(t18) {
+    let t10 = t3 * m_3_1;
+    let t11 = m_5_3 - t10 * m_5_1;
+    let t12 = T::lit(1.0) / t4;
+    let t13 = m_5_5 - t3 * (m_5_1 * m_5_1) - t12 * (t11 * t11);
+    let t14 = t13 - T::pivot_tolerance() * m_5_5;
+    if !T::positive(t14) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t19 = (f_4 - t8 * f_0 - t10 * f_2) * (T::lit(1.0) / t11);
-    let t20 = f_3 - t4 * f_1;
-    let t21 = (f_5 - t13 * f_1 - t16 * t20) * (T::lit(1.0) / t17);
-    let t22 = t15 * t20 - t16 * t21;
+    let t15 = f_3 - t10 * f_1;
+    let t16 = t6 * m_4_0;
+    let t17 = t7 * m_4_2;
+    let t18 = f_4 - t16 * f_0 - t17 * f_2;
+    let t19 = t3 * m_5_1;
+    let t20 = t12 * t11;
+    let t21 = f_5 - t19 * f_1 - t20 * t15;
+    let t22 = T::lit(1.0) / t13;
+    let t23 = T::lit(1.0) / t8;
+    let t24 = t12 * t15 - t20 * t22 * t21;
     Ok([
-        t7 * f_0 - t8 * t19,
-        t3 * f_1 - t4 * t22 - t13 * t21,
-        t9 * f_2 - t10 * t19,
-        t22,
-        t19,
-        t21,
+        t6 * f_0 - t16 * t23 * t18,
+        t3 * f_1 - t10 * t24 - t19 * t22 * t21,
+        t7 * f_2 - t17 * t23 * t18,
+        t24,
+        t23 * t18,
+        t22 * t21,
     ])
 }
 /// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
@@ -1551,218 +1553,216 @@ pub fn jacobian_state_q<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta3 + Delta4;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta3 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
-    if !T::positive(t19) {
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t20 = Delta3 * T::lit(0.644217687237691);
-    let t21 = T::lit(0.279795918513922) + t20;
-    let t22 = t2 * T::lit(0.644217687237691);
-    let t23 = T::lit(0.7286868029811451) + t22;
-    let t24 = Delta1 * T::lit(0.644217687237691);
-    let t25 = T::lit(0.279795918513922) + t24;
-    let t26 = T::lit(0.644217687237691) * (Delta1 + Delta2);
-    let t27 = T::lit(0.7286868029811451) + t26;
-    let t28 = t21 + t23 + (t25 + t27);
-    let t29 = M_W * t28;
-    let t30 = Iy
-        + (T::lit(4.0) * I2
-            + (t8 + M_W * (t25 * t25 + (t27 * t27 + (t23 * t23 + t21 * t21)))));
-    let t31 = t30 - t16 * (t14 * t14 + t29 * t29);
-    let t32 = t31 - T::pivot_tolerance() * t30;
-    if !T::positive(t32) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * (Delta1 + Delta2);
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = T::lit(0.644217687237691) * Delta3;
+    let t24 = t23 + T::lit(0.279795918513922);
+    let t25 = T::lit(0.644217687237691) * t6;
+    let t26 = t25 + T::lit(0.7286868029811451);
+    let t27 = M_W * t20 + M_W * t22 + M_W * t24 + M_W * t26;
+    let t28 = Iy + M_W * (t20 * t20) + M_W * (t22 * t22) + M_W * (t24 * t24)
+        + M_W * (t26 * t26) + T::lit(4.0) * I2 + t14;
+    let t29 = t28 - t16 * (t12 * t12) - t16 * (t27 * t27);
+    let t30 = t29 - t28 * T::pivot_tolerance();
+    if !T::positive(t30) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t33 = -t22 - T::lit(0.7286868029811451);
-    let t34 = -t20 - T::lit(0.279795918513922);
-    let t35 = -t26 - T::lit(0.7286868029811451);
-    let t36 = -t24 - T::lit(0.279795918513922);
-    let t37 = Iz
-        + (T::lit(1.6600657141995179) * I1
-            + (M_W * (t36 * t36 + (t35 * t35 + (t33 * t33 + t34 * t34)))
-                + I3 * T::lit(2.3399342858004823)));
-    let t38 = t33 + t34 + (t35 + t36);
-    let t39 = M_W * t38;
-    let t40 = t16 * t39;
-    let t41 = -(T::lit(0.7648421872844885)
-        * (t13 * t35 + (t12 * t36 + (t10 * t33 + t11 * t34)))) - t17 * t39;
-    let t42 = T::lit(1.0) / t18;
-    let t43 = t41 * t42;
-    let t44 = t37 - t39 * t40 - t41 * t43;
-    let t45 = t44 - T::pivot_tolerance() * t37;
-    if !T::positive(t45) {
+    let t31 = -t19 - T::lit(0.279795918513922);
+    let t32 = -t21 - T::lit(0.7286868029811451);
+    let t33 = -t23 - T::lit(0.279795918513922);
+    let t34 = -t25 - T::lit(0.7286868029811451);
+    let t35 = M_W * t31 + M_W * t32 + M_W * t33 + M_W * t34;
+    let t36 = Iz + M_W * (t31 * t31) + M_W * (t32 * t32) + M_W * (t33 * t33)
+        + M_W * (t34 * t34) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t37 = t16 * t13;
+    let t38 = -(T::lit(0.7648421872844885)
+        * (t8 * t31 + t9 * t32 + t10 * t33 + t11 * t34)) - t37 * t35;
+    let t39 = T::lit(1.0) / t17;
+    let t40 = t36 - t16 * (t35 * t35) - t39 * (t38 * t38);
+    let t41 = t40 - t36 * T::pivot_tolerance();
+    if !T::positive(t41) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t46 = psi.cos();
-    let t47 = t46.abs() - T::singular_tolerance();
-    if !T::positive(t47) {
+    let t42 = psi.cos();
+    let t43 = t42.abs() - T::singular_tolerance();
+    if !T::positive(t43) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t48 = theta.cos();
-    let t49 = phi.cos();
-    let t50 = phi.sin();
-    let t51 = theta.sin();
-    let t52 = psi.sin();
-    let t53 = t51 * t52;
-    let t54 = -(t48 * t49) - t50 * t53;
-    let t55 = t48 * t50;
-    let t56 = t49 * t53;
-    let t57 = t51 * u_2;
-    let t58 = t46 * t48;
-    let t59 = v * t50 + t49 * w;
-    let t60 = t48 * u_2;
-    let t61 = t48 * t52;
-    let t62 = t50 * t51 + t49 * t61;
-    let t63 = t49 * t51;
-    let t64 = t50 * t61;
-    let t65 = t64 - t63;
-    let t66 = t56 - t55;
-    let t67 = t50 * q_2;
-    let t68 = t49 * r;
-    let t69 = t67 + t68;
-    let t70 = T::lit(1.0) / t46;
-    let t71 = t49 * q_2 - t50 * r;
-    let t72 = psi.tan();
-    let t73 = M_F * g;
-    let t74 = M_W * g;
-    let t75 = t58 * t74;
-    let t76 = -(t58 * t73) - T::lit(4.0) * t75;
-    let t77 = t62 * t74;
-    let t78 = t14 * t16;
-    let t79 = -(t62 * t73) - T::lit(4.0) * t77;
-    let t80 = t16 * t29;
-    let t81 = t3 + t4 + (t6 + t7);
-    let t82 = -(t28 * t77) - t76 * t78 - t79 * t80
-        - T::lit(0.7648421872844885) * (t75 * t81);
-    let t83 = T::lit(1.0) / t31;
-    let t84 = t78 * t83;
-    let t85 = t51 * t73;
-    let t86 = t51 * t74;
-    let t87 = t52 * t86;
-    let t88 = t52 * t85 + T::lit(4.0) * t87;
-    let t89 = t46 * t86;
-    let t90 = t49 * t89;
-    let t91 = t46 * t85;
-    let t92 = -(t49 * t91) - T::lit(4.0) * t90;
-    let t93 = T::lit(0.7648421872844885) * (t81 * t87) - t28 * t90 - t78 * t88
-        - t80 * t92;
-    let t94 = -(t54 * (t73 + T::lit(4.0) * t74));
-    let t95 = -(t28 * (t54 * t74)) - t80 * t94;
-    let t96 = t65 * t74;
-    let t97 = -(t65 * t73) - T::lit(4.0) * t96;
-    let t98 = T::lit(0.7648421872844885) * (t81 * t96) - t17 * t97;
-    let t99 = -(t38 * t96) - t40 * t97 - t43 * t98;
-    let t100 = T::lit(1.0) / t44;
-    let t101 = t43 * t100;
-    let t102 = t42 * t98 - t99 * t101;
-    let t103 = t40 * t100;
-    let t104 = t50 * t89;
-    let t105 = -(t50 * t91) - T::lit(4.0) * t104;
-    let t106 = T::lit(0.7648421872844885) * (t81 * t104) - t17 * t105;
-    let t107 = -(t38 * t104) - t40 * t105 - t43 * t106;
-    let t108 = t42 * t106 - t101 * t107;
-    let t109 = t66 * t74;
-    let t110 = t16 * (-(t66 * t73) - T::lit(4.0) * t109);
-    let t111 = T::lit(0.7648421872844885) * (t81 * t109) - t15 * t110;
-    let t112 = -(t38 * t109) - t39 * t110 - t43 * t111;
-    let t113 = t42 * t111 - t101 * t112;
-    let t114 = t80 * t83;
+    let t44 = theta.cos();
+    let t45 = theta.sin();
+    let t46 = psi.sin();
+    let t47 = phi.cos();
+    let t48 = phi.sin();
+    let t49 = t44 * t46;
+    let t50 = t49 * t48;
+    let t51 = t45 * t47;
+    let t52 = t50 - t51;
+    let t53 = t45 * t48 + t49 * t47;
+    let t54 = t45 * t46;
+    let t55 = t54 * t47;
+    let t56 = t44 * t48;
+    let t57 = t55 - t56;
+    let t58 = u_2 * t44;
+    let t59 = u_2 * t45;
+    let t60 = q_2 * t48;
+    let t61 = r * t47;
+    let t62 = t60 + t61;
+    let t63 = q_2 * t47 - r * t48;
+    let t64 = psi.tan();
+    let t65 = M_F * g;
+    let t66 = M_W * g;
+    let t67 = t66 * t57;
+    let t68 = t66 * t44 * t42;
+    let t69 = -(t65 * t44 * t42) - T::lit(4.0) * t68;
+    let t70 = t66 * t52;
+    let t71 = -(t65 * t52) - T::lit(4.0) * t70;
+    let t72 = t66 * t53;
+    let t73 = -(t65 * t53) - T::lit(4.0) * t72;
+    let t74 = T::lit(0.7648421872844885) * (t70 * t3 + t70 * t4 + t70 * t5 + t70 * t7)
+        - t37 * t71;
+    let t75 = t16 * t12;
+    let t76 = t16 * t27;
+    let t77 = -(t72 * t20) - t72 * t22 - t72 * t24 - t72 * t26 - t75 * t69 - t76 * t73
+        - T::lit(0.7648421872844885) * (t68 * t3 + t68 * t4 + t68 * t5 + t68 * t7);
+    let t78 = t16 * t35;
+    let t79 = t39 * t38;
+    let t80 = -(t70 * t31) - t70 * t32 - t70 * t33 - t70 * t34 - t78 * t71 - t79 * t74;
+    let t81 = T::lit(1.0) / t40;
+    let t82 = T::lit(1.0) / t29;
+    let t83 = t79 * t81;
+    let t84 = t39 * t74 - t83 * t80;
+    let t85 = t76 * t82;
+    let t86 = t78 * t81;
+    let t87 = t75 * t82;
+    let t88 = t65 * t45;
+    let t89 = t66 * t45;
+    let t90 = t89 * t46;
+    let t91 = t88 * t46 + T::lit(4.0) * t90;
+    let t92 = t88 * t42;
+    let t93 = t89 * t42;
+    let t94 = t93 * t48;
+    let t95 = -(t92 * t48) - T::lit(4.0) * t94;
+    let t96 = t93 * t47;
+    let t97 = -(t92 * t47) - T::lit(4.0) * t96;
+    let t98 = T::lit(0.7648421872844885) * (t94 * t3 + t94 * t4 + t94 * t5 + t94 * t7)
+        - t37 * t95;
+    let t99 = T::lit(0.7648421872844885) * (t90 * t3 + t90 * t4 + t90 * t5 + t90 * t7)
+        - t96 * t20 - t96 * t22 - t96 * t24 - t96 * t26 - t75 * t91 - t76 * t97;
+    let t100 = -(t94 * t31) - t94 * t32 - t94 * t33 - t94 * t34 - t78 * t95 - t79 * t98;
+    let t101 = t39 * t98 - t83 * t100;
+    let t102 = -(t44 * t47) - t54 * t48;
+    let t103 = -(t65 * t102) - T::lit(4.0) * (t66 * t102);
+    let t104 = (-(t65 * t57) - T::lit(4.0) * t67) * t16;
+    let t105 = T::lit(0.7648421872844885) * (t67 * t3 + t67 * t4 + t67 * t5 + t67 * t7)
+        - t104 * t13;
+    let t106 = -(t66 * t20 * t102) - t66 * t22 * t102 - t66 * t24 * t102
+        - t66 * t26 * t102 - t76 * t103;
+    let t107 = -(t67 * t31) - t67 * t32 - t67 * t33 - t67 * t34 - t104 * t35
+        - t79 * t105;
+    let t108 = t39 * t105 - t83 * t107;
+    let t109 = T::lit(1.0) / t42;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t54 + w * (t55 - t56) - t46 * t57,
-            t58 * t59 - t52 * t60,
-            v * t62 + w * (t63 - t64),
+            v * t102 + w * (t56 - t55) - t59 * t42,
+            v * t44 * t42 * t48 + w * t44 * t42 * t47 - t58 * t46,
+            v * t53 + w * (t51 - t50),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t65 + (w * t62 + t46 * t60),
-            t59 * (t46 * t51) - t52 * t57,
-            v * t66 + t54 * w,
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            -(t52 * t59) - t46 * u_2,
-            t46 * (v * t49 - t50 * w),
+            t58 * t42 + v * t52 + w * t53,
+            v * t45 * t42 * t48 + w * t45 * t42 * t47 - t59 * t46,
+            v * t57 + w * t102,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t70 * (t70 * (t52 * t69)),
-            t70 * t71,
-        ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), -t67 - t68],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t69 * (T::lit(1.0) + t72 * t72),
-            t71 * t72,
+            -(v * t46 * t48) - w * t46 * t47 - u_2 * t42,
+            v * t42 * t47 - w * t42 * t48,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t16 * t76 - t82 * t84,
-            t16 * t88 - t84 * t93,
-            -(t84 * t95),
+            T::lit(0.0),
+            t109 * t109 * t46 * t62,
+            t109 * t63,
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), -t60 - t61],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t62 * (t64 * t64 + T::lit(1.0)),
+            t63 * t64,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t16 * t97 - t17 * t102 - t99 * t103,
-            t16 * t105 - t17 * t108 - t103 * t107,
-            t110 - t17 * t113 - t103 * t112,
+            t16 * t69 - t87 * t77,
+            t16 * t91 - t87 * t99,
+            -(t87 * t106),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t16 * t79 - t82 * t114,
-            t16 * t92 - t93 * t114,
-            t16 * t94 - t95 * t114,
+            t16 * t71 - t37 * t84 - t86 * t80,
+            t16 * t95 - t37 * t101 - t86 * t100,
+            t104 - t37 * t108 - t86 * t107,
         ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t102, t108, t113],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t82 * t83, t83 * t93, t83 * t95],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t99 * t100, t100 * t107, t100 * t112],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t16 * t73 - t85 * t77,
+            t16 * t97 - t85 * t99,
+            t16 * t103 - t85 * t106,
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t84, t101, t108],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t82 * t77, t82 * t99, t82 * t106],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t81 * t80, t81 * t100, t81 * t107],
     ])
 }
 /// ∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
@@ -1788,359 +1788,369 @@ pub fn jacobian_state_u<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta3 + Delta4;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta3 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = Delta3 + T::lit(0.9);
+    let t6 = Delta3 + Delta4;
+    let t7 = t6 + T::lit(1.5968);
+    let t8 = M_W * t3;
+    let t9 = M_W * t4;
+    let t10 = M_W * t5;
+    let t11 = M_W * t7;
+    let t12 = T::lit(0.7648421872844885) * (t8 + t9 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t5 * t5) + M_W * (t7 * t7));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
-    if !T::positive(t19) {
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - t15 * T::pivot_tolerance();
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t20 = t2 * T::lit(0.644217687237691);
-    let t21 = T::lit(0.7286868029811451) + t20;
-    let t22 = M_W * t21;
-    let t23 = Delta3 * T::lit(0.644217687237691);
-    let t24 = T::lit(0.279795918513922) + t23;
-    let t25 = M_W * t24;
-    let t26 = Delta1 * T::lit(0.644217687237691);
-    let t27 = T::lit(0.279795918513922) + t26;
-    let t28 = M_W * t27;
-    let t29 = Delta1 + Delta2;
-    let t30 = T::lit(0.644217687237691) * t29;
-    let t31 = T::lit(0.7286868029811451) + t30;
-    let t32 = M_W * t31;
-    let t33 = t32 + (t28 + (t22 + t25));
-    let t34 = T::lit(4.0) * I2;
-    let t35 = Iy
-        + (t34 + (t8 + M_W * (t27 * t27 + (t31 * t31 + (t21 * t21 + t24 * t24)))));
-    let t36 = t35 - t16 * (t14 * t14 + t33 * t33);
-    let t37 = t36 - T::pivot_tolerance() * t35;
-    if !T::positive(t37) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = Delta1 + Delta2;
+    let t22 = T::lit(0.644217687237691) * t21;
+    let t23 = t22 + T::lit(0.7286868029811451);
+    let t24 = T::lit(0.644217687237691) * Delta3;
+    let t25 = t24 + T::lit(0.279795918513922);
+    let t26 = T::lit(0.644217687237691) * t6;
+    let t27 = t26 + T::lit(0.7286868029811451);
+    let t28 = M_W * t20;
+    let t29 = M_W * t23;
+    let t30 = M_W * t25;
+    let t31 = M_W * t27;
+    let t32 = t28 + t29 + t30 + t31;
+    let t33 = Iy + M_W * (t20 * t20) + M_W * (t23 * t23) + M_W * (t25 * t25)
+        + M_W * (t27 * t27) + T::lit(4.0) * I2 + t14;
+    let t34 = t33 - t16 * (t12 * t12) - t16 * (t32 * t32);
+    let t35 = t34 - t33 * T::pivot_tolerance();
+    if !T::positive(t35) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t38 = -t20 - T::lit(0.7286868029811451);
-    let t39 = -t23 - T::lit(0.279795918513922);
-    let t40 = -t30 - T::lit(0.7286868029811451);
-    let t41 = -t26 - T::lit(0.279795918513922);
-    let t42 = Iz
-        + (T::lit(1.6600657141995179) * I1
-            + (M_W * (t41 * t41 + (t40 * t40 + (t38 * t38 + t39 * t39)))
-                + I3 * T::lit(2.3399342858004823)));
-    let t43 = M_W * t38;
-    let t44 = M_W * t39;
-    let t45 = M_W * t41;
-    let t46 = M_W * t40;
-    let t47 = t46 + (t45 + (t43 + t44));
-    let t48 = t16 * t47;
-    let t49 = -(T::lit(0.7648421872844885)
-        * (t13 * t40 + (t12 * t41 + (t10 * t38 + t11 * t39)))) - t17 * t47;
-    let t50 = T::lit(1.0) / t18;
-    let t51 = t49 * t50;
-    let t52 = t42 - t47 * t48 - t49 * t51;
-    let t53 = t52 - T::pivot_tolerance() * t42;
-    if !T::positive(t53) {
+    let t36 = -t19 - T::lit(0.279795918513922);
+    let t37 = -t22 - T::lit(0.7286868029811451);
+    let t38 = -t24 - T::lit(0.279795918513922);
+    let t39 = -t26 - T::lit(0.7286868029811451);
+    let t40 = M_W * t36;
+    let t41 = M_W * t37;
+    let t42 = M_W * t38;
+    let t43 = M_W * t39;
+    let t44 = t40 + t41 + t42 + t43;
+    let t45 = Iz + M_W * (t36 * t36) + M_W * (t37 * t37) + M_W * (t38 * t38)
+        + M_W * (t39 * t39) + T::lit(1.6600657141995179) * I1
+        + T::lit(2.3399342858004823) * I3;
+    let t46 = t16 * t13;
+    let t47 = -(T::lit(0.7648421872844885)
+        * (t8 * t36 + t9 * t37 + t10 * t38 + t11 * t39)) - t46 * t44;
+    let t48 = T::lit(1.0) / t17;
+    let t49 = t45 - t16 * (t44 * t44) - t48 * (t47 * t47);
+    let t50 = t49 - t45 * T::pivot_tolerance();
+    if !T::positive(t50) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t54 = psi.cos();
-    let t55 = t54.abs() - T::singular_tolerance();
-    if !T::positive(t55) {
+    let t51 = psi.cos();
+    let t52 = t51.abs() - T::singular_tolerance();
+    if !T::positive(t52) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t56 = theta.cos();
+    let t53 = theta.cos();
+    let t54 = theta.sin();
+    let t55 = psi.sin();
+    let t56 = phi.cos();
     let t57 = phi.sin();
-    let t58 = psi.sin();
-    let t59 = t56 * t58;
-    let t60 = theta.sin();
-    let t61 = phi.cos();
-    let t62 = t58 * t60;
-    let t63 = T::lit(1.0) / t54;
-    let t64 = psi.tan();
-    let t65 = Y * w;
-    let t66 = u_2 * u_2;
-    let t67 = t65 * t66;
-    let t68 = v * v;
-    let t69 = t66 + t68;
-    let t70 = w * w;
-    let t71 = (t69 + t70).sqrt();
-    let t72 = t71 * (t71 * t71);
-    let t73 = t69.sqrt();
-    let t74 = t72 * t73;
-    let t75 = t73 * (t73 * t73);
-    let t76 = t71 * t75;
-    let t77 = u_2 * (v * L) / t75;
-    let t78 = D / t71;
-    let t79 = t71 * t73;
-    let t80 = t78 + t65 / t79;
-    let t81 = t77 + (t66 * D / t72 + (t67 / t74 + t67 / t76)) - t80;
-    let t82 = M_W * q_2;
-    let t83 = t14 * t16;
-    let t84 = Y * u_2;
-    let t85 = T::lit(4.0) * t82 + (t84 / t79 + M_F * q_2);
-    let t86 = u_2 * D;
-    let t87 = w * t86 / t72;
-    let t88 = t85 + t87 - t73 * t84 / t72;
-    let t89 = t16 * t33;
-    let t90 = t82 * (t31 + (t27 + (t21 + t24))) - t81 * t83 - t88 * t89;
-    let t91 = T::lit(1.0) / t36;
-    let t92 = t83 * t91;
-    let t93 = M_W * r;
-    let t94 = T::lit(4.0) * t93 - (L / t73 - M_F * r);
-    let t95 = w * v;
-    let t96 = t84 * t95;
-    let t97 = t96 / t74 + (v * t86 / t72 + t96 / t76);
-    let t98 = t97 + (t94 + t68 * L / t75);
-    let t99 = t3 * t93;
-    let t100 = t4 * t93;
-    let t101 = t6 * t93;
-    let t102 = t7 * t93;
-    let t103 = T::lit(0.7648421872844885) * (t102 + (t101 + (t99 + t100)));
-    let t104 = M_W * p;
-    let t105 = t21 * t104;
-    let t106 = t24 * t104;
-    let t107 = t27 * t104;
-    let t108 = t31 * t104;
-    let t109 = D * t95 / t72;
-    let t110 = Y * v;
-    let t111 = T::lit(4.0) * t104 - (t110 / t79 - M_F * p);
-    let t112 = t109 - t73 * t110 / t72 - t111;
-    let t113 = t103 - (t108 + (t107 + (t105 + t106))) - t83 * t98 - t89 * t112;
-    let t114 = t87 + t70 * t84 / t74 - t85;
-    let t115 = t3 + t4 + (t6 + t7);
-    let t116 = t70 * D / t72 - t78 - t65 * t73 / t72;
-    let t117 = -(T::lit(0.7648421872844885) * (t82 * t115)) - t83 * t114 - t89 * t116;
-    let t118 = t2 * T::lit(0.7648421872844885);
-    let t119 = -t118 - T::lit(1.2213000046558713);
-    let t120 = Delta3 * T::lit(0.7648421872844885);
-    let t121 = -t120 - T::lit(0.6883579685560397);
-    let t122 = Delta1 * T::lit(0.7648421872844885);
-    let t123 = T::lit(0.6883579685560397) + t122;
-    let t124 = T::lit(0.7648421872844885) * t29;
-    let t125 = T::lit(1.2213000046558713) + t124;
-    let t126 = t93 * (t125 + (t123 + (t119 + t121)));
-    let t127 = T::lit(0.7648421872844885) * p;
-    let t128 = T::lit(0.644217687237691) * r;
-    let t129 = t127 + t128;
-    let t130 = I1 * t129;
-    let t131 = t130 - I3 * t129;
-    let t132 = t127 - t128;
-    let t133 = I1 * t132;
-    let t134 = t133 - I3 * t132;
-    let t135 = Iz * r;
-    let t136 = T::lit(0.644217687237691) * p;
-    let t137 = T::lit(0.7648421872844885) * r;
-    let t138 = t136 + t137;
-    let t139 = I3 * t138;
-    let t140 = I1 * t138 - t139;
-    let t141 = t137 - t136;
-    let t142 = I3 * t141;
-    let t143 = I1 * t141 - t142;
-    let t144 = v + r * T::lit(0.3);
-    let t145 = t6 * t132 - t144;
-    let t146 = p * t123 - t145;
-    let t147 = t7 * t132 - t144;
-    let t148 = p * t125 - t147;
-    let t149 = t4 * t129 - t144;
-    let t150 = p * t121 - t149;
-    let t151 = t3 * t129 - t144;
-    let t152 = p * t119 - t151;
-    let t153 = M_F * v;
-    let t154 = -(M_W * (t152 + (t150 + (t146 + t148)))) - t153;
-    let t155 = T::lit(1.529684374568977) * (-t140 - t143)
-        + (t135
-            + (T::lit(0.7648421872844885)
-                * (t102 * t125 + (t101 * t123 + (t99 * t119 + t100 * t121)))
-                + T::lit(1.288435374475382) * (t131 - t134))) - Ix * r - t28 * t146
-        - t32 * t148 - t25 * t150 - t22 * t152;
-    let t156 = t155 - t83 * t126 - t89 * t154;
-    let t157 = q_2 * T::lit(0.3);
-    let t158 = w - t157;
-    let t159 = t6 * q_2;
-    let t160 = T::lit(1.529684374568977) * Delta1_dot + T::lit(0.644217687237691) * t159;
-    let t161 = t158 + t27 * q_2 - t160;
-    let t162 = Delta1_dot + Delta2_dot;
-    let t163 = t7 * q_2;
-    let t164 = T::lit(1.529684374568977) * t162 + T::lit(0.644217687237691) * t163;
-    let t165 = t158 + t31 * q_2 - t164;
-    let t166 = t4 * q_2;
-    let t167 = T::lit(1.529684374568977) * Delta3_dot + T::lit(0.644217687237691) * t166;
-    let t168 = t24 * q_2 + (t158 + t167);
-    let t169 = Delta3_dot + Delta4_dot;
-    let t170 = t3 * q_2;
-    let t171 = T::lit(1.529684374568977) * t169 + T::lit(0.644217687237691) * t170;
-    let t172 = t21 * q_2 + (t158 + t171);
-    let t173 = M_F * w;
-    let t174 = -(M_W * (t172 + (t168 + (t161 + t165)))) - t173;
-    let t175 = u_2 - T::lit(1.288435374475382) * Delta1_dot;
-    let t176 = -t122 - T::lit(0.6883579685560397);
-    let t177 = T::lit(0.7648421872844885) * t159;
-    let t178 = -t175 - q_2 * t176 - t177;
-    let t179 = u_2 - T::lit(1.288435374475382) * t162;
-    let t180 = -t124 - T::lit(1.2213000046558713);
-    let t181 = T::lit(0.7648421872844885) * t163;
-    let t182 = -t179 - q_2 * t180 - t181;
-    let t183 = u_2 - T::lit(1.288435374475382) * Delta3_dot;
-    let t184 = t120 + T::lit(0.6883579685560397);
-    let t185 = T::lit(0.7648421872844885) * t166;
-    let t186 = -t183 - q_2 * t184 - t185;
-    let t187 = u_2 - T::lit(1.288435374475382) * t169;
-    let t188 = t118 + T::lit(1.2213000046558713);
-    let t189 = T::lit(0.7648421872844885) * t170;
-    let t190 = -t187 - q_2 * t188 - t189;
-    let t191 = M_F * u_2;
-    let t192 = t191 - M_W * (t190 + (t186 + (t178 + t182)));
-    let t193 = -(t28 * t178) - t32 * t182 - t25 * t186 - t22 * t190 - t83 * t174
-        - t89 * t192
-        - T::lit(0.7648421872844885)
-            * (t13 * t165 + (t12 * t161 + (t10 * t172 + t11 * t168)));
-    let t194 = t145 - t41 * r;
-    let t195 = t147 - t40 * r;
-    let t196 = t149 - t39 * r;
-    let t197 = t151 - t38 * r;
-    let t198 = t153 - M_W * (t197 + (t196 + (t194 + t195)));
-    let t199 = Ix * p;
-    let t200 = t41 * t104 + t40 * t104;
-    let t201 = t39 * t104 + t38 * t104;
-    let t202 = -t200 - t201;
-    let t203 = T::lit(1.288435374475382) * (t140 - t143)
-        + (T::lit(1.529684374568977) * (-t134 - t131) + Iz * p) - t199 - t41 * t107
-        - t40 * t108 - t39 * t106 - t38 * t105 - t83 * t198 - t89 * t202
-        - T::lit(0.7648421872844885)
-            * (t13 * t195 + (t12 * t194 + (t10 * t197 + t11 * t196)));
-    let t204 = t97 - t66 * L / t75 - t94;
-    let t205 = t103 - t17 * t204;
-    let t206 = -(t93 * (t40 + (t41 + (t38 + t39)))) - t48 * t204 - t51 * t205;
-    let t207 = T::lit(1.0) / t52;
-    let t208 = t51 * t207;
-    let t209 = t50 * t205 - t206 * t208;
-    let t210 = t48 * t207;
-    let t211 = t65 * t68;
-    let t212 = t211 / t76 + (t211 / t74 + t68 * D / t72) - t80 - t77;
-    let t213 = t17 * t50;
-    let t214 = t212 * (t49 * t213 - t48);
-    let t215 = -(t208 * t214) - t212 * t213;
-    let t216 = t109 + (t111 + t70 * t110 / t74);
-    let t217 = -(T::lit(0.7648421872844885) * (t104 * t115)) - t17 * t216;
-    let t218 = t200 + t201 - t48 * t216 - t51 * t217;
-    let t219 = t50 * t217 - t208 * t218;
-    let t220 = t160 - t158;
-    let t221 = t164 - t158;
-    let t222 = t157 - w;
-    let t223 = t222 - t167;
-    let t224 = t222 - t171;
-    let t225 = t173 - M_W * (t224 + (t223 + (t220 + t221)));
-    let t226 = T::lit(0.7648421872844885)
-        * (t13 * t221 + (t12 * t220 + (t10 * t224 + t11 * t223))) - t17 * t225;
-    let t227 = I1 * q_2;
-    let t228 = I3 * q_2;
-    let t229 = Iy * q_2 + t34 * q_2;
-    let t230 = T::lit(1.6600657141995179) * t228
-        + (T::lit(2.3399342858004823) * t227 + Ix * q_2) - t229 - t45 * t220 - t46 * t221
-        - t44 * t223 - t43 * t224 - t48 * t225 - t51 * t226;
-    let t231 = t50 * t226 - t208 * t230;
-    let t232 = r * t176 - t27 * p;
-    let t233 = r * t180 - t31 * p;
-    let t234 = r * t184 - t24 * p;
-    let t235 = r * t188 - t21 * p;
-    let t236 = -(M_W * (t235 + (t234 + (t232 + t233))));
-    let t237 = I2 * t138;
-    let t238 = I2 * t141;
-    let t239 = I2 * t129;
-    let t240 = I2 * t132;
-    let t241 = T::lit(1.288435374475382) * (t133 - t130 + t239 - t240)
-        + (Iy * r
-            + (T::lit(0.7648421872844885)
-                * (t13 * t233 + (t12 * t232 + (t10 * t235 + t11 * t234)))
-                + T::lit(1.529684374568977) * (t237 + t238 - (t139 + t142)))) - t135
-        - t17 * t236;
-    let t242 = T::lit(1.529684374568977) * (t130 + t133 - t240 - t239)
-        + (t199 + T::lit(1.288435374475382) * (t238 + (t139 - t142) - t237)) - Iy * p
-        - t45 * t232 - t46 * t233 - t44 * t234 - t43 * t235 - t48 * t236 - t51 * t241;
-    let t243 = t50 * t241 - t208 * t242;
-    let t244 = t175 + t177;
-    let t245 = t179 + t181;
-    let t246 = t183 + t185;
-    let t247 = t187 + t189;
-    let t248 = -(M_W * (t247 + (t246 + (t244 + t245)))) - t191;
-    let t249 = t229
+    let t58 = t53 * t55;
+    let t59 = t54 * t55;
+    let t60 = psi.tan();
+    let t61 = u_2 * u_2;
+    let t62 = v * v;
+    let t63 = t61 + t62;
+    let t64 = w * w;
+    let t65 = Ix * p;
+    let t66 = Iy * q_2;
+    let t67 = Iz * r;
+    let t68 = T::lit(0.7648421872844885) * p;
+    let t69 = T::lit(0.644217687237691) * r;
+    let t70 = t68 - t69;
+    let t71 = T::lit(0.644217687237691) * p;
+    let t72 = T::lit(0.7648421872844885) * r;
+    let t73 = t71 + t72;
+    let t74 = t3 * t70;
+    let t75 = q_2 * t3;
+    let t76 = t4 * t70;
+    let t77 = q_2 * t4;
+    let t78 = t68 + t69;
+    let t79 = t72 - t71;
+    let t80 = t5 * t78;
+    let t81 = q_2 * t5;
+    let t82 = t7 * t78;
+    let t83 = q_2 * t7;
+    let t84 = (t63 + t64).sqrt();
+    let t85 = D / t84;
+    let t86 = t84 * (t84 * t84);
+    let t87 = t63.sqrt();
+    let t88 = t87 * (t87 * t87);
+    let t89 = L * u_2 * v / t88;
+    let t90 = Y * w;
+    let t91 = t87 * t84;
+    let t92 = t90 / t91;
+    let t93 = Y * t61 * w;
+    let t94 = t88 * t84;
+    let t95 = t87 * t86;
+    let t96 = D * t61 / t86 + t89 + t93 / t94 + t93 / t95 - t85 - t92;
+    let t97 = L / t87;
+    let t98 = D * u_2;
+    let t99 = t98 * v / t86;
+    let t100 = Y * u_2;
+    let t101 = t100 * v * w;
+    let t102 = t101 / t94;
+    let t103 = t101 / t95;
+    let t104 = M_F * r;
+    let t105 = M_W * r;
+    let t106 = T::lit(4.0) * t105;
+    let t107 = t97 + t99 + t102 + t103 - L * t61 / t88 - t104 - t106;
+    let t108 = t100 / t91;
+    let t109 = t98 * w / t86;
+    let t110 = M_F * q_2;
+    let t111 = M_W * q_2;
+    let t112 = T::lit(4.0) * t111;
+    let t113 = t108 + t109 + t110 + t112 - t100 * t87 / t86;
+    let t114 = t105 * t3;
+    let t115 = t105 * t4;
+    let t116 = t105 * t5;
+    let t117 = t105 * t7;
+    let t118 = T::lit(0.7648421872844885) * (t114 + t115 + t116 + t117);
+    let t119 = t118 - t46 * t107;
+    let t120 = t16 * t12;
+    let t121 = t16 * t32;
+    let t122 = T::lit(1.0) * (t111 * t20 + t111 * t23 + t111 * t25 + t111 * t27)
+        - t120 * t96 - t121 * t113;
+    let t123 = t16 * t44;
+    let t124 = t48 * t47;
+    let t125 = -(T::lit(1.0) * (t105 * t36 + t105 * t37 + t105 * t38 + t105 * t39))
+        - t123 * t107 - t124 * t119;
+    let t126 = T::lit(1.0) / t49;
+    let t127 = T::lit(1.0) / t34;
+    let t128 = t124 * t126;
+    let t129 = t48 * t119 - t128 * t125;
+    let t130 = t121 * t127;
+    let t131 = t123 * t126;
+    let t132 = t120 * t127;
+    let t133 = t99 + t102 + t103 + t104 + L * t62 / t88 + t106 - t97;
+    let t134 = Y * t62 * w;
+    let t135 = D * t62 / t86 + t134 / t94 + t134 / t95 - t85 - t89 - t92;
+    let t136 = Y * v;
+    let t137 = t136 / t91;
+    let t138 = D * v * w / t86;
+    let t139 = M_F * p;
+    let t140 = M_W * p;
+    let t141 = T::lit(4.0) * t140;
+    let t142 = t137 + t138 - t136 * t87 / t86 - t139 - t141;
+    let t143 = t140 * t20;
+    let t144 = t140 * t23;
+    let t145 = t140 * t25;
+    let t146 = t140 * t27;
+    let t147 = t118 - T::lit(1.0) * (t143 + t144 + t145 + t146) - t120 * t133
+        - t121 * t142;
+    let t148 = t46 * t48;
+    let t149 = t148 * t47 * t135 - t123 * t135;
+    let t150 = -(t128 * t149) - t148 * t135;
+    let t151 = t109 + t100 * t64 / t95 - t108 - t110 - t112;
+    let t152 = t138 + t139 + t136 * t64 / t95 + t141 - t137;
+    let t153 = D * t64 / t86 - t85 - t90 * t87 / t86;
+    let t154 = t140 * t36;
+    let t155 = t140 * t37;
+    let t156 = t140 * t38;
+    let t157 = t140 * t39;
+    let t158 = -(T::lit(0.7648421872844885)
+        * (t140 * t3 + t140 * t4 + t140 * t5 + t140 * t7)) - t46 * t152;
+    let t159 = -(T::lit(0.7648421872844885)
+        * (t111 * t3 + t111 * t4 + t111 * t5 + t111 * t7)) - t120 * t151 - t121 * t153;
+    let t160 = T::lit(1.0) * (t154 + t155 + t156 + t157) - t123 * t152 - t124 * t158;
+    let t161 = t48 * t158 - t128 * t160;
+    let t162 = T::lit(0.7648421872844885) * Delta1;
+    let t163 = -t162 - T::lit(0.6883579685560397);
+    let t164 = t162 + T::lit(0.6883579685560397);
+    let t165 = T::lit(0.7648421872844885) * t21;
+    let t166 = -t165 - T::lit(1.2213000046558713);
+    let t167 = t165 + T::lit(1.2213000046558713);
+    let t168 = T::lit(0.7648421872844885) * Delta3;
+    let t169 = t168 + T::lit(0.6883579685560397);
+    let t170 = -t168 - T::lit(0.6883579685560397);
+    let t171 = T::lit(0.7648421872844885) * t6;
+    let t172 = t171 + T::lit(1.2213000046558713);
+    let t173 = -t171 - T::lit(1.2213000046558713);
+    let t174 = t105 * t164 + t105 * t167 + t105 * t170 + t105 * t173;
+    let t175 = M_F * w;
+    let t176 = T::lit(0.3) * q_2;
+    let t177 = T::lit(1.529684374568977) * Delta1_dot;
+    let t178 = T::lit(0.644217687237691) * t75;
+    let t179 = t176 + t177 + t178 - w;
+    let t180 = Delta1_dot + Delta2_dot;
+    let t181 = T::lit(1.529684374568977) * t180;
+    let t182 = T::lit(0.644217687237691) * t77;
+    let t183 = t176 + t181 + t182 - w;
+    let t184 = T::lit(1.529684374568977) * Delta3_dot;
+    let t185 = T::lit(0.644217687237691) * t81;
+    let t186 = t176 - w;
+    let t187 = t186 - t184 - t185;
+    let t188 = Delta3_dot + Delta4_dot;
+    let t189 = T::lit(1.529684374568977) * t188;
+    let t190 = T::lit(0.644217687237691) * t83;
+    let t191 = t186 - t189 - t190;
+    let t192 = t175 - M_W * t179 - M_W * t183 - M_W * t187 - M_W * t191;
+    let t193 = M_F * v;
+    let t194 = T::lit(0.3) * r;
+    let t195 = v + p * t164 + t194 - t74;
+    let t196 = v + p * t167 + t194 - t76;
+    let t197 = v + p * t170 + t194 - t80;
+    let t198 = v + p * t173 + t194 - t82;
+    let t199 = -t193 - M_W * t195 - M_W * t196 - M_W * t197 - M_W * t198;
+    let t200 = I3 * q_2;
+    let t201 = I1 * q_2;
+    let t202 = I1 * t73;
+    let t203 = I1 * t70;
+    let t204 = I3 * t73;
+    let t205 = I3 * t70;
+    let t206 = I1 * t79;
+    let t207 = I1 * t78;
+    let t208 = I3 * t79;
+    let t209 = I3 * t78;
+    let t210 = T::lit(0.7648421872844885)
+        * (t8 * t179 + t9 * t183 + t10 * t187 + t11 * t191) - t46 * t192;
+    let t211 = t67 + T::lit(1.529684374568977) * (t204 + t208 - t202 - t206)
+        + T::lit(1.288435374475382) * (t205 + t207 - t203 - t209)
         + T::lit(0.7648421872844885)
-            * (t13 * t245 + (t12 * t244 + (t10 * t247 + t11 * t246))) - Iz * q_2
-        - t17 * t248 - T::lit(2.3399342858004823) * t228
-        - T::lit(1.6600657141995179) * t227;
-    let t250 = -(t45 * t244) - t46 * t245 - t44 * t246 - t43 * t247 - t48 * t248
-        - t51 * t249;
-    let t251 = t50 * t249 - t208 * t250;
-    let t252 = t89 * t91;
+            * (t114 * t164 + t115 * t167 + t116 * t170 + t117 * t173) - Ix * r
+        - t28 * t195 - t29 * t196 - t30 * t197 - t31 * t198 - t120 * t174;
+    let t212 = t211 - t121 * t199;
+    let t213 = T::lit(4.0) * (I2 * q_2);
+    let t214 = Ix * q_2 + T::lit(1.6600657141995179) * t200
+        + T::lit(2.3399342858004823) * t201 - t66 - t40 * t179 - t41 * t183 - t42 * t187
+        - t43 * t191 - t123 * t192 - t124 * t210 - t213;
+    let t215 = t48 * t210 - t128 * t214;
+    let t216 = w + q_2 * t20 - t176 - t177 - t178;
+    let t217 = w + q_2 * t23 - t176 - t181 - t182;
+    let t218 = w + q_2 * t25 + t184 + t185 - t176;
+    let t219 = w + q_2 * t27 + t189 + t190 - t176;
+    let t220 = -t175 - M_W * t216 - M_W * t217 - M_W * t218 - M_W * t219;
+    let t221 = r * t163 - p * t20;
+    let t222 = r * t166 - p * t23;
+    let t223 = r * t169 - p * t25;
+    let t224 = r * t172 - p * t27;
+    let t225 = -(M_W * t221) - M_W * t222 - M_W * t223 - M_W * t224;
+    let t226 = M_F * u_2;
+    let t227 = T::lit(1.288435374475382) * Delta1_dot;
+    let t228 = T::lit(0.7648421872844885) * t75;
+    let t229 = t227 - u_2 - q_2 * t163 - t228;
+    let t230 = T::lit(1.288435374475382) * t180;
+    let t231 = T::lit(0.7648421872844885) * t77;
+    let t232 = t230 - u_2 - q_2 * t166 - t231;
+    let t233 = T::lit(1.288435374475382) * Delta3_dot;
+    let t234 = T::lit(0.7648421872844885) * t81;
+    let t235 = t233 - u_2 - q_2 * t169 - t234;
+    let t236 = T::lit(1.288435374475382) * t188;
+    let t237 = T::lit(0.7648421872844885) * t83;
+    let t238 = t236 - u_2 - q_2 * t172 - t237;
+    let t239 = t226 - M_W * t229 - M_W * t232 - M_W * t235 - M_W * t238;
+    let t240 = I2 * t73;
+    let t241 = I2 * t70;
+    let t242 = I2 * t79;
+    let t243 = I2 * t78;
+    let t244 = Iy * r + T::lit(1.288435374475382) * (t203 + t243 - t207 - t241)
+        + T::lit(1.529684374568977) * (t240 + t242 - t204 - t208)
+        + T::lit(0.7648421872844885) * (t8 * t221 + t9 * t222 + t10 * t223 + t11 * t224)
+        - t67 - t46 * t225;
+    let t245 = -(t28 * t229) - t29 * t232 - t30 * t235 - t31 * t238 - t120 * t220
+        - t121 * t239
+        - T::lit(0.7648421872844885) * (t8 * t216 + t9 * t217 + t10 * t218 + t11 * t219);
+    let t246 = t65 + T::lit(1.529684374568977) * (t203 + t207 - t241 - t243)
+        + T::lit(1.288435374475382) * (t204 + t242 - t208 - t240) - Iy * p - t40 * t221
+        - t41 * t222 - t42 * t223 - t43 * t224 - t123 * t225 - t124 * t244;
+    let t247 = t48 * t244 - t128 * t246;
+    let t248 = t74 - v - r * t36 - t194;
+    let t249 = t76 - v - r * t37 - t194;
+    let t250 = t80 - v - r * t38 - t194;
+    let t251 = t82 - v - r * t39 - t194;
+    let t252 = t193 - M_W * t248 - M_W * t249 - M_W * t250 - M_W * t251;
+    let t253 = u_2 + t228 - t227;
+    let t254 = u_2 + t231 - t230;
+    let t255 = u_2 + t234 - t233;
+    let t256 = u_2 + t237 - t236;
+    let t257 = -t226 - M_W * t253 - M_W * t254 - M_W * t255 - M_W * t256;
+    let t258 = -t154 - t155 - t156 - t157;
+    let t259 = t66 + t213
+        + T::lit(0.7648421872844885) * (t8 * t253 + t9 * t254 + t10 * t255 + t11 * t256)
+        - Iz * q_2 - t46 * t257 - T::lit(2.3399342858004823) * t200
+        - T::lit(1.6600657141995179) * t201;
+    let t260 = Iz * p + T::lit(1.288435374475382) * (t202 + t208 - t204 - t206)
+        + T::lit(1.529684374568977) * (t205 + t209 - t203 - t207) - t65 - t143 * t36
+        - t144 * t37 - t145 * t38 - t146 * t39 - t120 * t252 - t121 * t258;
+    let t261 = t260
+        - T::lit(0.7648421872844885) * (t8 * t248 + t9 * t249 + t10 * t250 + t11 * t251);
+    let t262 = -(t40 * t253) - t41 * t254 - t42 * t255 - t43 * t256 - t123 * t257
+        - t124 * t259;
+    let t263 = t48 * t259 - t128 * t262;
+    let t264 = T::lit(1.0) / t51;
     Ok([
         [
-            t54 * t56,
-            t57 * t59 - t60 * t61,
-            t57 * t60 + t59 * t61,
+            t53 * t51,
+            t58 * t57 - t54 * t56,
+            t54 * t57 + t58 * t56,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
         [
-            t54 * t60,
-            t56 * t61 + t57 * t62,
-            t61 * t62 - t56 * t57,
+            t54 * t51,
+            t53 * t56 + t59 * t57,
+            t59 * t56 - t53 * t57,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
-        [-t58, t54 * t57, t54 * t61, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t57 * t63, t61 * t63],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t61, -t57],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), t57 * t64, t61 * t64],
+        [-t55, t51 * t57, t51 * t56, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t264 * t57, t264 * t56],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t56, -t57],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), t57 * t60, t56 * t60],
         [
-            t16 * t81 - t90 * t92,
-            t16 * t98 - t92 * t113,
-            t16 * t114 - t92 * t117,
-            t16 * t126 - t92 * t156,
-            t16 * t174 - t92 * t193,
-            t16 * t198 - t92 * t203,
+            t16 * t96 - t132 * t122,
+            t16 * t133 - t132 * t147,
+            t16 * t151 - t132 * t159,
+            t16 * t174 - t132 * t212,
+            t16 * t220 - t132 * t245,
+            t16 * t252 - t132 * t261,
         ],
         [
-            t16 * t204 - t17 * t209 - t206 * t210,
-            t16 * t212 - t17 * t215 - t210 * t214,
-            t16 * t216 - t17 * t219 - t210 * t218,
-            t16 * t225 - t17 * t231 - t210 * t230,
-            t16 * t236 - t17 * t243 - t210 * t242,
-            t16 * t248 - t17 * t251 - t210 * t250,
+            t16 * t107 - t46 * t129 - t131 * t125,
+            t16 * t135 - t46 * t150 - t131 * t149,
+            t16 * t152 - t46 * t161 - t131 * t160,
+            t16 * t192 - t46 * t215 - t131 * t214,
+            t16 * t225 - t46 * t247 - t131 * t246,
+            t16 * t257 - t46 * t263 - t131 * t262,
         ],
         [
-            t16 * t88 - t90 * t252,
-            t16 * t112 - t113 * t252,
-            t16 * t116 - t117 * t252,
-            t16 * t154 - t156 * t252,
-            t16 * t192 - t193 * t252,
-            t16 * t202 - t203 * t252,
+            t16 * t113 - t130 * t122,
+            t16 * t142 - t130 * t147,
+            t16 * t153 - t130 * t159,
+            t16 * t199 - t130 * t212,
+            t16 * t239 - t130 * t245,
+            t16 * t258 - t130 * t261,
         ],
-        [t209, t215, t219, t231, t243, t251],
-        [t90 * t91, t91 * t113, t91 * t117, t91 * t156, t91 * t193, t91 * t203],
-        [t206 * t207, t207 * t214, t207 * t218, t207 * t230, t207 * t242, t207 * t250],
+        [t129, t150, t161, t215, t247, t263],
+        [t127 * t122, t127 * t147, t127 * t159, t127 * t212, t127 * t245, t127 * t261],
+        [t126 * t125, t126 * t149, t126 * t160, t126 * t214, t126 * t246, t126 * t262],
     ])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).

@@ -613,7 +613,7 @@ pub fn solve<T: Real>(
     let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, m_3_1, _,
     m_3_3, _, _, m_4_0, _, m_4_2, _, m_4_4, _, _, m_5_1, _, m_5_3, _, m_5_5] = *m;
     let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
@@ -632,47 +632,49 @@ pub fn solve<T: Real>(
         });
     }
     let t3 = T::lit(1.0) / m_1_1;
-    let t4 = m_3_1 * t3;
-    let t5 = m_3_3 - m_3_1 * t4;
-    let t6 = t5 - T::pivot_tolerance() * m_3_3;
-    if !T::positive(t6) {
+    let t4 = m_3_3 - t3 * (m_3_1 * m_3_1);
+    let t5 = t4 - T::pivot_tolerance() * m_3_3;
+    if !T::positive(t5) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t7 = T::lit(1.0) / m_0_0;
-    let t8 = m_4_0 * t7;
-    let t9 = T::lit(1.0) / m_2_2;
-    let t10 = m_4_2 * t9;
-    let t11 = m_4_4 - m_4_0 * t8 - m_4_2 * t10;
-    let t12 = t11 - T::pivot_tolerance() * m_4_4;
-    if !T::positive(t12) {
+    let t6 = T::lit(1.0) / m_0_0;
+    let t7 = T::lit(1.0) / m_2_2;
+    let t8 = m_4_4 - t6 * (m_4_0 * m_4_0) - t7 * (m_4_2 * m_4_2);
+    let t9 = t8 - T::pivot_tolerance() * m_4_4;
+    if !T::positive(t9) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t13 = t3 * m_5_1;
-    let t14 = m_5_3 - t4 * m_5_1;
-    let t15 = T::lit(1.0) / t5;
-    let t16 = t14 * t15;
-    let t17 = m_5_5 - m_5_1 * t13 - t14 * t16;
-    let t18 = t17 - T::pivot_tolerance() * m_5_5;
-    if !T::positive(t18) {
+    let t10 = t3 * m_3_1;
+    let t11 = m_5_3 - t10 * m_5_1;
+    let t12 = T::lit(1.0) / t4;
+    let t13 = m_5_5 - t3 * (m_5_1 * m_5_1) - t12 * (t11 * t11);
+    let t14 = t13 - T::pivot_tolerance() * m_5_5;
+    if !T::positive(t14) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t19 = (f_4 - t8 * f_0 - t10 * f_2) * (T::lit(1.0) / t11);
-    let t20 = f_3 - t4 * f_1;
-    let t21 = (f_5 - t13 * f_1 - t16 * t20) * (T::lit(1.0) / t17);
-    let t22 = t15 * t20 - t16 * t21;
+    let t15 = f_3 - t10 * f_1;
+    let t16 = t6 * m_4_0;
+    let t17 = t7 * m_4_2;
+    let t18 = f_4 - t16 * f_0 - t17 * f_2;
+    let t19 = t3 * m_5_1;
+    let t20 = t12 * t11;
+    let t21 = f_5 - t19 * f_1 - t20 * t15;
+    let t22 = T::lit(1.0) / t13;
+    let t23 = T::lit(1.0) / t8;
+    let t24 = t12 * t15 - t20 * t22 * t21;
     Ok([
-        t7 * f_0 - t8 * t19,
-        t3 * f_1 - t4 * t22 - t13 * t21,
-        t9 * f_2 - t10 * t19,
-        t22,
-        t19,
-        t21,
+        t6 * f_0 - t16 * t23 * t18,
+        t3 * f_1 - t10 * t24 - t19 * t22 * t21,
+        t7 * f_2 - t17 * t23 * t18,
+        t24,
+        t23 * t18,
+        t22 * t21,
     ])
 }
 /// Constraint-force magnitudes from the auxiliary speeds' equations, at u̇ from `udot`. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
@@ -1453,211 +1455,205 @@ pub fn jacobian_state_q<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta1 + Delta2;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta1 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = t3 + t4;
-    let t11 = M_W * t6;
-    let t12 = M_W * t7;
-    let t13 = T::lit(0.7648421872844885) * (t12 + (M_W * t10 + t11));
-    let t14 = -t13;
-    let t15 = T::lit(1.0) / t0;
-    let t16 = t14 * t15;
-    let t17 = t9 - t14 * t16;
-    let t18 = t17 - T::pivot_tolerance() * t9;
-    if !T::positive(t18) {
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
+    let t8 = Delta1 + Delta2;
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = T::lit(0.7648421872844885) * (t5 + t6 + M_W * t7 + M_W * t9);
+    let t11 = -t10;
+    let t12 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t13 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t12;
+    let t14 = T::lit(1.0) / t0;
+    let t15 = t13 - t14 * (t11 * t11);
+    let t16 = t15 - T::pivot_tolerance() * t13;
+    if !T::positive(t16) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t19 = Delta1 * T::lit(0.644217687237691);
-    let t20 = t19 + T::lit(0.279795918513922);
-    let t21 = t2 * T::lit(0.644217687237691);
-    let t22 = t21 + T::lit(0.7286868029811451);
-    let t23 = t20 + t22;
-    let t24 = T::lit(2.0) * (M_W * t23);
-    let t25 = T::lit(4.0) * I2
-        + (Iy + (t8 + T::lit(2.0) * (M_W * (t20 * t20 + t22 * t22))));
-    let t26 = t25 - t15 * (t13 * t13 + t24 * t24);
-    let t27 = t26 - T::pivot_tolerance() * t25;
-    if !T::positive(t27) {
+    let t17 = T::lit(0.644217687237691) * Delta1;
+    let t18 = t17 + T::lit(0.279795918513922);
+    let t19 = T::lit(0.644217687237691) * t8;
+    let t20 = t19 + T::lit(0.7286868029811451);
+    let t21 = T::lit(2.0) * (M_W * t18 + M_W * t20);
+    let t22 = Iy + T::lit(4.0) * I2 + t12
+        + T::lit(2.0) * (M_W * (t18 * t18) + M_W * (t20 * t20));
+    let t23 = t22 - t14 * (t10 * t10) - t14 * (t21 * t21);
+    let t24 = t23 - T::pivot_tolerance() * t22;
+    if !T::positive(t24) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t28 = -t19 - T::lit(0.279795918513922);
-    let t29 = -t21 - T::lit(0.7286868029811451);
-    let t30 = T::lit(1.6600657141995179) * I1
-        + (Iz
-            + (T::lit(2.0) * (M_W * (t28 * t28 + t29 * t29))
-                + I3 * T::lit(2.3399342858004823)));
-    let t31 = M_W * t28;
-    let t32 = M_W * t29;
-    let t33 = T::lit(2.0) * (t31 + t32);
-    let t34 = t15 * t33;
-    let t35 = -(T::lit(0.7648421872844885)
-        * (t12 * t29 + (t11 * t28 + (t3 * t32 + t4 * t31)))) - t16 * t33;
-    let t36 = T::lit(1.0) / t17;
-    let t37 = t35 * t36;
-    let t38 = t30 - t33 * t34 - t35 * t37;
-    let t39 = t38 - T::pivot_tolerance() * t30;
-    if !T::positive(t39) {
+    let t25 = -t17 - T::lit(0.279795918513922);
+    let t26 = -t19 - T::lit(0.7286868029811451);
+    let t27 = M_W * t25;
+    let t28 = M_W * t26;
+    let t29 = T::lit(2.0) * (t27 + t28);
+    let t30 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t25 * t25) + M_W * (t26 * t26));
+    let t31 = t14 * t11;
+    let t32 = -(T::lit(0.7648421872844885) * (t5 * t25 + t6 * t26 + t27 * t7 + t28 * t9))
+        - t31 * t29;
+    let t33 = T::lit(1.0) / t15;
+    let t34 = t30 - t14 * (t29 * t29) - t33 * (t32 * t32);
+    let t35 = t34 - T::pivot_tolerance() * t30;
+    if !T::positive(t35) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t40 = psi.cos();
-    let t41 = t40.abs() - T::singular_tolerance();
-    if !T::positive(t41) {
+    let t36 = psi.cos();
+    let t37 = t36.abs() - T::singular_tolerance();
+    if !T::positive(t37) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t42 = theta.cos();
-    let t43 = phi.cos();
-    let t44 = phi.sin();
-    let t45 = theta.sin();
-    let t46 = psi.sin();
-    let t47 = t45 * t46;
-    let t48 = -(t42 * t43) - t44 * t47;
-    let t49 = t42 * t44;
-    let t50 = t43 * t47;
-    let t51 = t45 * u_2;
-    let t52 = t40 * t42;
-    let t53 = v * t44 + t43 * w;
-    let t54 = t42 * u_2;
-    let t55 = t42 * t46;
-    let t56 = t44 * t45 + t43 * t55;
-    let t57 = t43 * t45;
-    let t58 = t44 * t55;
-    let t59 = t58 - t57;
-    let t60 = t50 - t49;
-    let t61 = t44 * q_2;
-    let t62 = t43 * r;
-    let t63 = t61 + t62;
-    let t64 = T::lit(1.0) / t40;
-    let t65 = t43 * q_2 - t44 * r;
-    let t66 = psi.tan();
-    let t67 = M_F * g;
-    let t68 = M_W * g;
-    let t69 = t52 * t68;
-    let t70 = t15 * (-(t52 * t67) - T::lit(4.0) * t69);
-    let t71 = t56 * t68;
-    let t72 = t10 + (t6 + t7);
-    let t73 = t15 * (-(t56 * t67) - T::lit(4.0) * t71);
-    let t74 = -(T::lit(2.0) * (t23 * t71)) - T::lit(0.7648421872844885) * (t69 * t72)
-        - t13 * t70 - t24 * t73;
-    let t75 = T::lit(1.0) / t26;
-    let t76 = t15 * t75;
-    let t77 = t13 * t76;
-    let t78 = t45 * t67;
-    let t79 = t45 * t68;
-    let t80 = t46 * t79;
-    let t81 = t15 * (t46 * t78 + T::lit(4.0) * t80);
-    let t82 = t40 * t79;
-    let t83 = t43 * t82;
-    let t84 = t40 * t78;
-    let t85 = t15 * (-(t43 * t84) - T::lit(4.0) * t83);
-    let t86 = T::lit(0.7648421872844885) * (t72 * t80) - T::lit(2.0) * (t23 * t83)
-        - t13 * t81 - t24 * t85;
-    let t87 = t15 * -(t48 * (t67 + T::lit(4.0) * t68));
-    let t88 = -(T::lit(2.0) * (t23 * (t48 * t68))) - t24 * t87;
-    let t89 = t59 * t68;
-    let t90 = t15 * (-(t59 * t67) - T::lit(4.0) * t89);
-    let t91 = T::lit(0.7648421872844885) * (t72 * t89) - t14 * t90;
-    let t92 = t28 + t29;
-    let t93 = -(T::lit(2.0) * (t89 * t92)) - t33 * t90 - t37 * t91;
-    let t94 = T::lit(1.0) / t38;
-    let t95 = t37 * t94;
-    let t96 = t36 * t91 - t93 * t95;
-    let t97 = t34 * t94;
-    let t98 = t44 * t82;
-    let t99 = t15 * (-(t44 * t84) - T::lit(4.0) * t98);
-    let t100 = T::lit(0.7648421872844885) * (t72 * t98) - t14 * t99;
-    let t101 = -(T::lit(2.0) * (t92 * t98)) - t33 * t99 - t37 * t100;
-    let t102 = t36 * t100 - t95 * t101;
-    let t103 = t60 * t68;
-    let t104 = t15 * (-(t60 * t67) - T::lit(4.0) * t103);
-    let t105 = T::lit(0.7648421872844885) * (t72 * t103) - t14 * t104;
-    let t106 = -(T::lit(2.0) * (t92 * t103)) - t33 * t104 - t37 * t105;
-    let t107 = t36 * t105 - t95 * t106;
-    let t108 = t24 * t76;
+    let t38 = theta.cos();
+    let t39 = theta.sin();
+    let t40 = psi.sin();
+    let t41 = phi.cos();
+    let t42 = phi.sin();
+    let t43 = t38 * t40;
+    let t44 = t43 * t42;
+    let t45 = t39 * t41;
+    let t46 = t44 - t45;
+    let t47 = t39 * t42 + t43 * t41;
+    let t48 = t39 * t40;
+    let t49 = t48 * t41;
+    let t50 = t38 * t42;
+    let t51 = t49 - t50;
+    let t52 = u_2 * t38;
+    let t53 = u_2 * t39;
+    let t54 = q_2 * t42;
+    let t55 = r * t41;
+    let t56 = t54 + t55;
+    let t57 = q_2 * t41 - r * t42;
+    let t58 = psi.tan();
+    let t59 = M_F * g;
+    let t60 = M_W * g;
+    let t61 = t60 * t51;
+    let t62 = t60 * t38 * t36;
+    let t63 = t60 * t46;
+    let t64 = t60 * t47;
+    let t65 = t14 * (-(t59 * t47) - T::lit(4.0) * t64);
+    let t66 = t14 * (-(t59 * t46) - T::lit(4.0) * t63);
+    let t67 = t14 * (-(t59 * t38 * t36) - T::lit(4.0) * t62);
+    let t68 = t59 * t39;
+    let t69 = t60 * t39;
+    let t70 = t69 * t40;
+    let t71 = t68 * t36;
+    let t72 = t69 * t36;
+    let t73 = t72 * t42;
+    let t74 = t72 * t41;
+    let t75 = t14 * (-(t71 * t41) - T::lit(4.0) * t74);
+    let t76 = t14 * (-(t71 * t42) - T::lit(4.0) * t73);
+    let t77 = t14 * (t68 * t40 + T::lit(4.0) * t70);
+    let t78 = -(t38 * t41) - t48 * t42;
+    let t79 = t14 * (-(t59 * t78) - T::lit(4.0) * (t60 * t78));
+    let t80 = (-(t59 * t51) - T::lit(4.0) * t61) * t14;
+    let t81 = T::lit(1.0) / t36;
+    let t82 = T::lit(0.7648421872844885) * (t63 * t3 + t63 * t4 + t63 * t7 + t63 * t9)
+        - t66 * t11;
+    let t83 = -(T::lit(2.0) * (t64 * t18 + t64 * t20))
+        - T::lit(0.7648421872844885) * (t62 * t3 + t62 * t4 + t62 * t7 + t62 * t9)
+        - t67 * t10 - t65 * t21;
+    let t84 = t33 * t32;
+    let t85 = -(T::lit(2.0) * (t63 * t25 + t63 * t26)) - t66 * t29 - t84 * t82;
+    let t86 = T::lit(1.0) / t34;
+    let t87 = T::lit(1.0) / t23;
+    let t88 = t84 * t86;
+    let t89 = t33 * t82 - t88 * t85;
+    let t90 = t14 * t21 * t87;
+    let t91 = t14 * t29 * t86;
+    let t92 = t14 * t10 * t87;
+    let t93 = T::lit(0.7648421872844885) * (t73 * t3 + t73 * t4 + t73 * t7 + t73 * t9)
+        - t76 * t11;
+    let t94 = T::lit(0.7648421872844885) * (t70 * t3 + t70 * t4 + t70 * t7 + t70 * t9)
+        - T::lit(2.0) * (t74 * t18 + t74 * t20) - t77 * t10 - t75 * t21;
+    let t95 = -(T::lit(2.0) * (t73 * t25 + t73 * t26)) - t76 * t29 - t84 * t93;
+    let t96 = t33 * t93 - t88 * t95;
+    let t97 = T::lit(0.7648421872844885) * (t61 * t3 + t61 * t4 + t61 * t7 + t61 * t9)
+        - t80 * t11;
+    let t98 = -(T::lit(2.0) * (t60 * t18 * t78 + t60 * t20 * t78)) - t79 * t21;
+    let t99 = -(T::lit(2.0) * (t61 * t25 + t61 * t26)) - t80 * t29 - t84 * t97;
+    let t100 = t33 * t97 - t88 * t99;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t48 + w * (t49 - t50) - t40 * t51,
-            t52 * t53 - t46 * t54,
-            v * t56 + w * (t57 - t58),
+            v * t78 + w * (t50 - t49) - t53 * t36,
+            v * t38 * t36 * t42 + w * t38 * t36 * t41 - t52 * t40,
+            v * t47 + w * (t45 - t44),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t59 + (w * t56 + t40 * t54),
-            t53 * (t40 * t45) - t46 * t51,
-            v * t60 + t48 * w,
-        ],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            -(t46 * t53) - t40 * u_2,
-            t40 * (v * t43 - t44 * w),
+            t52 * t36 + v * t46 + w * t47,
+            v * t39 * t36 * t42 + w * t39 * t36 * t41 - t53 * t40,
+            v * t51 + w * t78,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t64 * (t64 * (t46 * t63)),
-            t64 * t65,
-        ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), -t61 - t62],
-        [
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-            t63 * (T::lit(1.0) + t66 * t66),
-            t65 * t66,
+            -(v * t40 * t42) - w * t40 * t41 - u_2 * t36,
+            v * t36 * t41 - w * t36 * t42,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t70 - t74 * t77,
-            t81 - t77 * t86,
-            -(t77 * t88),
+            T::lit(0.0),
+            t81 * t81 * t40 * t56,
+            t81 * t57,
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), -t54 - t55],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t56 * (t58 * t58 + T::lit(1.0)),
+            t57 * t58,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t90 - t16 * t96 - t93 * t97,
-            t99 - t16 * t102 - t97 * t101,
-            t104 - t16 * t107 - t97 * t106,
+            t67 - t92 * t83,
+            t77 - t92 * t94,
+            -(t92 * t98),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t73 - t74 * t108,
-            t85 - t86 * t108,
-            t87 - t88 * t108,
+            t66 - t31 * t89 - t91 * t85,
+            t76 - t31 * t96 - t91 * t95,
+            t80 - t31 * t100 - t91 * t99,
         ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t96, t102, t107],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t74 * t75, t75 * t86, t75 * t88],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t93 * t94, t94 * t101, t94 * t106],
+        [
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+            t65 - t90 * t83,
+            t75 - t90 * t94,
+            t79 - t90 * t98,
+        ],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t89, t96, t100],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t87 * t83, t87 * t94, t87 * t98],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t86 * t85, t86 * t95, t86 * t99],
     ])
 }
 /// ∂[q̇; u̇]/∂u (row-major): the last 6 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).
@@ -1682,348 +1678,344 @@ pub fn jacobian_state_u<T: Real>(
             index: 0,
         });
     }
-    let t2 = Delta1 + Delta2;
-    let t3 = T::lit(1.5968) + t2;
-    let t4 = Delta1 + T::lit(0.9);
-    let t5 = -Delta1;
-    let t6 = t5 - T::lit(0.9);
-    let t7 = t5 - Delta2 - T::lit(1.5968);
-    let t8 = T::lit(0.5849835714501206)
-        * (M_W * (t7 * t7 + (t6 * t6 + (t3 * t3 + t4 * t4))));
-    let t9 = T::lit(2.3399342858004823) * I1
-        + (Ix + (t8 + T::lit(1.6600657141995179) * I3));
-    let t10 = M_W * t3;
-    let t11 = M_W * t4;
-    let t12 = M_W * t6;
-    let t13 = M_W * t7;
-    let t14 = T::lit(0.7648421872844885) * (t13 + (t12 + (t10 + t11)));
-    let t15 = -t14;
+    let t2 = -Delta1;
+    let t3 = t2 - T::lit(0.9);
+    let t4 = t2 - Delta2 - T::lit(1.5968);
+    let t5 = M_W * t3;
+    let t6 = M_W * t4;
+    let t7 = Delta1 + T::lit(0.9);
+    let t8 = Delta1 + Delta2;
+    let t9 = t8 + T::lit(1.5968);
+    let t10 = M_W * t7;
+    let t11 = M_W * t9;
+    let t12 = T::lit(0.7648421872844885) * (t5 + t6 + t10 + t11);
+    let t13 = -t12;
+    let t14 = T::lit(0.5849835714501206)
+        * (M_W * (t3 * t3) + M_W * (t4 * t4) + M_W * (t7 * t7) + M_W * (t9 * t9));
+    let t15 = Ix + T::lit(2.3399342858004823) * I1 + T::lit(1.6600657141995179) * I3
+        + t14;
     let t16 = T::lit(1.0) / t0;
-    let t17 = t15 * t16;
-    let t18 = t9 - t15 * t17;
-    let t19 = t18 - T::pivot_tolerance() * t9;
-    if !T::positive(t19) {
+    let t17 = t15 - t16 * (t13 * t13);
+    let t18 = t17 - T::pivot_tolerance() * t15;
+    if !T::positive(t18) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t20 = Delta1 * T::lit(0.644217687237691);
-    let t21 = t20 + T::lit(0.279795918513922);
-    let t22 = M_W * t21;
-    let t23 = t2 * T::lit(0.644217687237691);
-    let t24 = t23 + T::lit(0.7286868029811451);
-    let t25 = M_W * t24;
-    let t26 = T::lit(2.0) * (t22 + t25);
-    let t27 = T::lit(4.0) * I2;
-    let t28 = t27 + (Iy + (t8 + T::lit(2.0) * (M_W * (t21 * t21 + t24 * t24))));
-    let t29 = t28 - t16 * (t14 * t14 + t26 * t26);
-    let t30 = t29 - T::pivot_tolerance() * t28;
-    if !T::positive(t30) {
+    let t19 = T::lit(0.644217687237691) * Delta1;
+    let t20 = t19 + T::lit(0.279795918513922);
+    let t21 = T::lit(0.644217687237691) * t8;
+    let t22 = t21 + T::lit(0.7286868029811451);
+    let t23 = M_W * t20;
+    let t24 = M_W * t22;
+    let t25 = T::lit(2.0) * (t23 + t24);
+    let t26 = Iy + T::lit(4.0) * I2 + t14
+        + T::lit(2.0) * (M_W * (t20 * t20) + M_W * (t22 * t22));
+    let t27 = t26 - t16 * (t12 * t12) - t16 * (t25 * t25);
+    let t28 = t27 - T::pivot_tolerance() * t26;
+    if !T::positive(t28) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t31 = -t20 - T::lit(0.279795918513922);
-    let t32 = -t23 - T::lit(0.7286868029811451);
-    let t33 = T::lit(1.6600657141995179) * I1
-        + (Iz
-            + (T::lit(2.0) * (M_W * (t31 * t31 + t32 * t32))
-                + I3 * T::lit(2.3399342858004823)));
-    let t34 = M_W * t31;
-    let t35 = M_W * t32;
-    let t36 = T::lit(2.0) * (t34 + t35);
-    let t37 = t16 * t36;
-    let t38 = -(T::lit(0.7648421872844885)
-        * (t13 * t32 + (t12 * t31 + (t3 * t35 + t4 * t34)))) - t17 * t36;
-    let t39 = T::lit(1.0) / t18;
-    let t40 = t38 * t39;
-    let t41 = t33 - t36 * t37 - t38 * t40;
-    let t42 = t41 - T::pivot_tolerance() * t33;
-    if !T::positive(t42) {
+    let t29 = -t19 - T::lit(0.279795918513922);
+    let t30 = -t21 - T::lit(0.7286868029811451);
+    let t31 = M_W * t29;
+    let t32 = M_W * t30;
+    let t33 = T::lit(2.0) * (t31 + t32);
+    let t34 = Iz + T::lit(1.6600657141995179) * I1 + T::lit(2.3399342858004823) * I3
+        + T::lit(2.0) * (M_W * (t29 * t29) + M_W * (t30 * t30));
+    let t35 = t16 * t13;
+    let t36 = -(T::lit(0.7648421872844885) * (t5 * t29 + t6 * t30 + t31 * t7 + t32 * t9))
+        - t35 * t33;
+    let t37 = T::lit(1.0) / t17;
+    let t38 = t34 - t16 * (t33 * t33) - t37 * (t36 * t36);
+    let t39 = t38 - T::pivot_tolerance() * t34;
+    if !T::positive(t39) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t43 = psi.cos();
-    let t44 = t43.abs() - T::singular_tolerance();
-    if !T::positive(t44) {
+    let t40 = psi.cos();
+    let t41 = t40.abs() - T::singular_tolerance();
+    if !T::positive(t41) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t45 = theta.cos();
+    let t42 = theta.cos();
+    let t43 = theta.sin();
+    let t44 = psi.sin();
+    let t45 = phi.cos();
     let t46 = phi.sin();
-    let t47 = psi.sin();
-    let t48 = t45 * t47;
-    let t49 = theta.sin();
-    let t50 = phi.cos();
-    let t51 = t47 * t49;
-    let t52 = T::lit(1.0) / t43;
-    let t53 = psi.tan();
-    let t54 = Y * w;
-    let t55 = u_2 * u_2;
-    let t56 = t54 * t55;
-    let t57 = v * v;
-    let t58 = t55 + t57;
-    let t59 = w * w;
-    let t60 = (t58 + t59).sqrt();
-    let t61 = t60 * (t60 * t60);
-    let t62 = t58.sqrt();
-    let t63 = t61 * t62;
-    let t64 = t62 * (t62 * t62);
-    let t65 = t60 * t64;
-    let t66 = u_2 * (v * L) / t64;
-    let t67 = D / t60;
-    let t68 = t60 * t62;
-    let t69 = t67 + t54 / t68;
-    let t70 = t16 * (t66 + (t55 * D / t61 + (t56 / t63 + t56 / t65)) - t69);
-    let t71 = M_W * q_2;
-    let t72 = Y * u_2;
-    let t73 = T::lit(4.0) * t71 + (t72 / t68 + M_F * q_2);
-    let t74 = u_2 * D;
-    let t75 = w * t74 / t61;
-    let t76 = t16 * (t73 + t75 - t62 * t72 / t61);
-    let t77 = T::lit(2.0) * (t71 * (t21 + t24)) - t14 * t70 - t26 * t76;
-    let t78 = T::lit(1.0) / t29;
-    let t79 = t14 * t16;
-    let t80 = t78 * t79;
-    let t81 = M_W * r;
-    let t82 = T::lit(4.0) * t81 - (L / t62 - M_F * r);
-    let t83 = w * v;
-    let t84 = t72 * t83;
-    let t85 = t84 / t63 + (v * t74 / t61 + t84 / t65);
-    let t86 = t16 * (t85 + (t82 + t57 * L / t64));
-    let t87 = t3 + t4;
-    let t88 = t6 * t81;
-    let t89 = t7 * t81;
-    let t90 = T::lit(0.7648421872844885) * (t89 + (t81 * t87 + t88));
-    let t91 = M_W * p;
-    let t92 = t21 * t91;
-    let t93 = t24 * t91;
-    let t94 = D * t83 / t61;
-    let t95 = Y * v;
-    let t96 = T::lit(4.0) * t91 - (t95 / t68 - M_F * p);
-    let t97 = t16 * (t94 - t62 * t95 / t61 - t96);
-    let t98 = t90 - T::lit(2.0) * (t92 + t93) - t14 * t86 - t26 * t97;
-    let t99 = t16 * (t75 + t59 * t72 / t63 - t73);
-    let t100 = t87 + (t6 + t7);
-    let t101 = t16 * (t59 * D / t61 - t67 - t54 * t62 / t61);
-    let t102 = -(T::lit(0.7648421872844885) * (t71 * t100)) - t14 * t99 - t26 * t101;
-    let t103 = Delta1 * T::lit(0.7648421872844885);
-    let t104 = t103 + T::lit(0.6883579685560397);
-    let t105 = t2 * T::lit(0.7648421872844885);
-    let t106 = t105 + T::lit(1.2213000046558713);
-    let t107 = -t105 - T::lit(1.2213000046558713);
-    let t108 = t81 * t107;
-    let t109 = -t103 - T::lit(0.6883579685560397);
-    let t110 = t81 * t109;
-    let t111 = t110 + (t81 * (t104 + t106) + t108);
-    let t112 = T::lit(0.7648421872844885) * p;
-    let t113 = T::lit(0.644217687237691) * r;
-    let t114 = t112 - t113;
-    let t115 = v + r * T::lit(0.3);
-    let t116 = t6 * t114 - t115;
-    let t117 = t112 + t113;
-    let t118 = t4 * t117 - t115;
-    let t119 = p * t104 - t116 + (p * t109 - t118);
-    let t120 = t7 * t114 - t115;
-    let t121 = t3 * t117 - t115;
-    let t122 = p * t106 - t120 + (p * t107 - t121);
-    let t123 = I1 * t117;
-    let t124 = t123 - I3 * t117;
-    let t125 = I1 * t114;
-    let t126 = t125 - I3 * t114;
-    let t127 = Iz * r;
-    let t128 = T::lit(0.644217687237691) * p;
-    let t129 = T::lit(0.7648421872844885) * r;
-    let t130 = t128 + t129;
-    let t131 = I3 * t130;
-    let t132 = I1 * t130 - t131;
-    let t133 = t129 - t128;
-    let t134 = I3 * t133;
-    let t135 = I1 * t133 - t134;
-    let t136 = t16 * t26;
-    let t137 = M_F * v;
-    let t138 = -(M_W * (t119 + t122)) - t137;
-    let t139 = T::lit(1.529684374568977) * (-t132 - t135)
-        + (t127
-            + (T::lit(0.7648421872844885)
-                * (t89 * t106 + (t88 * t104 + (t3 * t108 + t4 * t110)))
-                + T::lit(1.288435374475382) * (t124 - t126))) - t22 * t119 - t25 * t122
-        - Ix * r - t79 * t111 - t136 * t138;
-    let t140 = w + t21 * q_2;
-    let t141 = q_2 * T::lit(0.3);
-    let t142 = T::lit(1.529684374568977) * Delta1_dot;
-    let t143 = t6 * q_2;
-    let t144 = T::lit(0.644217687237691) * t143;
-    let t145 = t140 - (t141 + t142) - t144;
-    let t146 = w + t24 * q_2;
-    let t147 = Delta1_dot + Delta2_dot;
-    let t148 = T::lit(1.529684374568977) * t147;
-    let t149 = t7 * q_2;
-    let t150 = T::lit(0.644217687237691) * t149;
-    let t151 = t146 - (t141 + t148) - t150;
-    let t152 = t4 * q_2;
-    let t153 = t142 + T::lit(0.644217687237691) * t152;
-    let t154 = t153 - (t141 - t140);
-    let t155 = t3 * q_2;
-    let t156 = t148 + T::lit(0.644217687237691) * t155;
-    let t157 = t156 - (t141 - t146);
-    let t158 = M_F * w;
-    let t159 = -(M_W * (t157 + (t154 + (t145 + t151)))) - t158;
-    let t160 = T::lit(1.288435374475382) * Delta1_dot;
-    let t161 = t160 - u_2;
-    let t162 = T::lit(0.7648421872844885) * t143;
-    let t163 = T::lit(0.7648421872844885) * t152;
-    let t164 = t161 - q_2 * t109 - t162 + (t161 - q_2 * t104 - t163);
-    let t165 = T::lit(1.288435374475382) * t147;
-    let t166 = t165 - u_2;
-    let t167 = T::lit(0.7648421872844885) * t149;
-    let t168 = T::lit(0.7648421872844885) * t155;
-    let t169 = t166 - q_2 * t107 - t167 + (t166 - q_2 * t106 - t168);
-    let t170 = M_F * u_2;
-    let t171 = t170 - M_W * (t164 + t169);
-    let t172 = -(t22 * t164) - t25 * t169 - t79 * t159 - t136 * t171
-        - T::lit(0.7648421872844885)
-            * (t13 * t151 + (t12 * t145 + (t10 * t157 + t11 * t154)));
-    let t173 = t31 * r;
-    let t174 = t116 - t173;
-    let t175 = t32 * r;
-    let t176 = t120 - t175;
-    let t177 = t118 - t173;
-    let t178 = t121 - t175;
-    let t179 = t137 - M_W * (t178 + (t177 + (t174 + t176)));
-    let t180 = Ix * p;
-    let t181 = t31 + t32;
-    let t182 = T::lit(2.0) * (t91 * t181);
-    let t183 = -t182;
-    let t184 = T::lit(1.288435374475382) * (t132 - t135)
-        + (T::lit(1.529684374568977) * (-t126 - t124) + Iz * p) - t180 - t79 * t179
-        - t136 * t183 - T::lit(2.0) * (t31 * t92 + t32 * t93)
-        - T::lit(0.7648421872844885)
-            * (t13 * t176 + (t12 * t174 + (t10 * t178 + t11 * t177)));
-    let t185 = t16 * (t85 - t55 * L / t64 - t82);
-    let t186 = t90 - t15 * t185;
-    let t187 = -(T::lit(2.0) * (t81 * t181)) - t36 * t185 - t40 * t186;
-    let t188 = T::lit(1.0) / t41;
-    let t189 = t40 * t188;
-    let t190 = t39 * t186 - t187 * t189;
-    let t191 = t37 * t188;
-    let t192 = t54 * t57;
-    let t193 = t16 * (t192 / t65 + (t192 / t63 + t57 * D / t61) - t69 - t66);
-    let t194 = t193 * (t15 * t39);
-    let t195 = t38 * t194 - t36 * t193;
-    let t196 = -(t189 * t195) - t194;
-    let t197 = t16 * (t94 + (t96 + t59 * t95 / t63));
-    let t198 = -(T::lit(0.7648421872844885) * (t91 * t100)) - t15 * t197;
-    let t199 = t182 - t36 * t197 - t40 * t198;
-    let t200 = t39 * t198 - t189 * t199;
-    let t201 = w - t141;
-    let t202 = t142 + t144 - t201;
-    let t203 = t141 - w;
-    let t204 = t203 - t153;
-    let t205 = t202 + t204;
-    let t206 = t148 + t150 - t201;
-    let t207 = t203 - t156;
-    let t208 = t206 + t207;
-    let t209 = t158 - M_W * (t205 + t208);
-    let t210 = T::lit(0.7648421872844885)
-        * (t13 * t206 + (t12 * t202 + (t10 * t207 + t11 * t204))) - t17 * t209;
-    let t211 = I1 * q_2;
-    let t212 = I3 * q_2;
-    let t213 = Iy * q_2 + t27 * q_2;
-    let t214 = T::lit(1.6600657141995179) * t212
-        + (T::lit(2.3399342858004823) * t211 + Ix * q_2) - t34 * t205 - t35 * t208 - t213
-        - t37 * t209 - t40 * t210;
-    let t215 = t39 * t210 - t189 * t214;
-    let t216 = t21 * p;
-    let t217 = r * t109 - t216;
-    let t218 = r * t104 - t216;
-    let t219 = t217 + t218;
-    let t220 = t24 * p;
-    let t221 = r * t107 - t220;
-    let t222 = r * t106 - t220;
-    let t223 = t221 + t222;
-    let t224 = -(M_W * (t219 + t223));
-    let t225 = I2 * t130;
-    let t226 = I2 * t133;
-    let t227 = I2 * t117;
-    let t228 = I2 * t114;
-    let t229 = T::lit(1.288435374475382) * (t125 - t123 + t227 - t228)
-        + (Iy * r
-            + (T::lit(0.7648421872844885)
-                * (t13 * t221 + (t12 * t217 + (t10 * t222 + t11 * t218)))
-                + T::lit(1.529684374568977) * (t225 + t226 - (t131 + t134)))) - t127
-        - t17 * t224;
-    let t230 = T::lit(1.529684374568977) * (t123 + t125 - t228 - t227)
-        + (t180 + T::lit(1.288435374475382) * (t226 + (t131 - t134) - t225)) - t34 * t219
-        - t35 * t223 - Iy * p - t37 * t224 - t40 * t229;
-    let t231 = t39 * t229 - t189 * t230;
-    let t232 = u_2 - t160;
-    let t233 = t162 + t232;
-    let t234 = t163 + t232;
-    let t235 = t233 + t234;
-    let t236 = u_2 - t165;
-    let t237 = t167 + t236;
-    let t238 = t168 + t236;
-    let t239 = t237 + t238;
-    let t240 = -(M_W * (t235 + t239)) - t170;
-    let t241 = t213
-        + T::lit(0.7648421872844885)
-            * (t13 * t237 + (t12 * t233 + (t10 * t238 + t11 * t234))) - Iz * q_2
-        - t17 * t240 - T::lit(2.3399342858004823) * t212
-        - T::lit(1.6600657141995179) * t211;
-    let t242 = -(t34 * t235) - t35 * t239 - t37 * t240 - t40 * t241;
-    let t243 = t39 * t241 - t189 * t242;
-    let t244 = t78 * t136;
+    let t47 = t42 * t44;
+    let t48 = t43 * t44;
+    let t49 = psi.tan();
+    let t50 = u_2 * u_2;
+    let t51 = v * v;
+    let t52 = t50 + t51;
+    let t53 = w * w;
+    let t54 = Ix * p;
+    let t55 = Iy * q_2;
+    let t56 = Iz * r;
+    let t57 = T::lit(0.7648421872844885) * p;
+    let t58 = T::lit(0.644217687237691) * r;
+    let t59 = t57 - t58;
+    let t60 = T::lit(0.644217687237691) * p;
+    let t61 = T::lit(0.7648421872844885) * r;
+    let t62 = t60 + t61;
+    let t63 = t3 * t59;
+    let t64 = q_2 * t3;
+    let t65 = t4 * t59;
+    let t66 = q_2 * t4;
+    let t67 = t57 + t58;
+    let t68 = t61 - t60;
+    let t69 = (t52 + t53).sqrt();
+    let t70 = D / t69;
+    let t71 = t69 * (t69 * t69);
+    let t72 = t52.sqrt();
+    let t73 = t72 * (t72 * t72);
+    let t74 = L * u_2 * v / t73;
+    let t75 = Y * w;
+    let t76 = t72 * t69;
+    let t77 = t75 / t76;
+    let t78 = Y * t50 * w;
+    let t79 = t73 * t69;
+    let t80 = t72 * t71;
+    let t81 = L / t72;
+    let t82 = D * u_2;
+    let t83 = t82 * v / t71;
+    let t84 = Y * u_2;
+    let t85 = t84 * v * w;
+    let t86 = t85 / t79;
+    let t87 = t85 / t80;
+    let t88 = M_F * r;
+    let t89 = M_W * r;
+    let t90 = T::lit(4.0) * t89;
+    let t91 = t84 / t76;
+    let t92 = t82 * w / t71;
+    let t93 = M_F * q_2;
+    let t94 = M_W * q_2;
+    let t95 = T::lit(4.0) * t94;
+    let t96 = t89 * t3;
+    let t97 = t89 * t4;
+    let t98 = t16 * (t91 + t92 + t93 + t95 - t84 * t72 / t71);
+    let t99 = t16 * (t81 + t83 + t86 + t87 - L * t50 / t73 - t88 - t90);
+    let t100 = t16 * (D * t50 / t71 + t74 + t78 / t79 + t78 / t80 - t70 - t77);
+    let t101 = Y * t51 * w;
+    let t102 = Y * v;
+    let t103 = t102 / t76;
+    let t104 = D * v * w / t71;
+    let t105 = M_F * p;
+    let t106 = M_W * p;
+    let t107 = T::lit(4.0) * t106;
+    let t108 = t106 * t20;
+    let t109 = t106 * t22;
+    let t110 = t16 * (t103 + t104 - t102 * t72 / t71 - t105 - t107);
+    let t111 = t16 * (D * t51 / t71 + t101 / t79 + t101 / t80 - t70 - t74 - t77);
+    let t112 = t16 * (t83 + t86 + t87 + t88 + L * t51 / t73 + t90 - t81);
+    let t113 = t16 * (D * t53 / t71 - t70 - t75 * t72 / t71);
+    let t114 = t16 * (t104 + t105 + t102 * t53 / t80 + t107 - t103);
+    let t115 = t16 * (t92 + t84 * t53 / t80 - t91 - t93 - t95);
+    let t116 = T::lit(0.7648421872844885) * Delta1;
+    let t117 = -t116 - T::lit(0.6883579685560397);
+    let t118 = t116 + T::lit(0.6883579685560397);
+    let t119 = T::lit(0.7648421872844885) * t8;
+    let t120 = -t119 - T::lit(1.2213000046558713);
+    let t121 = t119 + T::lit(1.2213000046558713);
+    let t122 = M_F * w;
+    let t123 = T::lit(0.3) * q_2;
+    let t124 = T::lit(1.529684374568977) * Delta1_dot;
+    let t125 = T::lit(0.644217687237691) * t64;
+    let t126 = t123 + t124 + t125 - w;
+    let t127 = Delta1_dot + Delta2_dot;
+    let t128 = T::lit(1.529684374568977) * t127;
+    let t129 = T::lit(0.644217687237691) * t66;
+    let t130 = t123 + t128 + t129 - w;
+    let t131 = M_F * v;
+    let t132 = T::lit(0.3) * r;
+    let t133 = v + p * t118 + t132 - t63;
+    let t134 = v + p * t121 + t132 - t65;
+    let t135 = I3 * q_2;
+    let t136 = I1 * q_2;
+    let t137 = I1 * t62;
+    let t138 = I1 * t59;
+    let t139 = I3 * t62;
+    let t140 = I3 * t59;
+    let t141 = I1 * t68;
+    let t142 = I1 * t67;
+    let t143 = I3 * t68;
+    let t144 = I3 * t67;
+    let t145 = w + q_2 * t20;
+    let t146 = t145 - t123 - t124 - t125;
+    let t147 = w + q_2 * t22;
+    let t148 = t147 - t123 - t128 - t129;
+    let t149 = p * t20;
+    let t150 = p * t22;
+    let t151 = r * t117 - t149;
+    let t152 = r * t120 - t150;
+    let t153 = M_F * u_2;
+    let t154 = T::lit(1.288435374475382) * Delta1_dot;
+    let t155 = T::lit(0.7648421872844885) * t64;
+    let t156 = t154 - u_2;
+    let t157 = t156 - q_2 * t117 - t155;
+    let t158 = T::lit(1.288435374475382) * t127;
+    let t159 = T::lit(0.7648421872844885) * t66;
+    let t160 = t158 - u_2;
+    let t161 = t160 - q_2 * t120 - t159;
+    let t162 = I2 * t62;
+    let t163 = I2 * t59;
+    let t164 = I2 * t68;
+    let t165 = I2 * t67;
+    let t166 = r * t29;
+    let t167 = r * t30;
+    let t168 = t63 - v - t166 - t132;
+    let t169 = t65 - v - t167 - t132;
+    let t170 = u_2 + t155 - t154;
+    let t171 = u_2 + t159 - t158;
+    let t172 = T::lit(1.0) / t40;
+    let t173 = t67 * t7;
+    let t174 = q_2 * t7;
+    let t175 = t67 * t9;
+    let t176 = q_2 * t9;
+    let t177 = T::lit(0.7648421872844885) * (t96 + t97 + t89 * t7 + t89 * t9);
+    let t178 = t177 - t99 * t13;
+    let t179 = T::lit(2.0) * (t94 * t20 + t94 * t22) - t100 * t12 - t98 * t25;
+    let t180 = t37 * t36;
+    let t181 = -(T::lit(2.0) * (t89 * t29 + t89 * t30)) - t99 * t33 - t180 * t178;
+    let t182 = T::lit(1.0) / t38;
+    let t183 = T::lit(1.0) / t27;
+    let t184 = t180 * t182;
+    let t185 = t37 * t178 - t184 * t181;
+    let t186 = t16 * t25;
+    let t187 = t186 * t183;
+    let t188 = t16 * t33;
+    let t189 = t188 * t182;
+    let t190 = t16 * t12;
+    let t191 = t190 * t183;
+    let t192 = t177 - T::lit(2.0) * (t108 + t109) - t112 * t12 - t110 * t25;
+    let t193 = t111 * t13 * t37;
+    let t194 = t193 * t36 - t111 * t33;
+    let t195 = -(t184 * t194) - t193;
+    let t196 = -(T::lit(0.7648421872844885)
+        * (t106 * t3 + t106 * t4 + t106 * t7 + t106 * t9)) - t114 * t13;
+    let t197 = -(T::lit(0.7648421872844885)
+        * (t94 * t3 + t94 * t4 + t94 * t7 + t94 * t9)) - t115 * t12 - t113 * t25;
+    let t198 = T::lit(2.0) * (t106 * t29 + t106 * t30);
+    let t199 = t198 - t114 * t33 - t180 * t196;
+    let t200 = t37 * t196 - t184 * t199;
+    let t201 = t89 * t117;
+    let t202 = t89 * t120;
+    let t203 = t89 * t118 + t89 * t121 + t201 + t202;
+    let t204 = T::lit(0.644217687237691) * t174;
+    let t205 = t123 - w;
+    let t206 = t205 - t124 - t204;
+    let t207 = T::lit(0.644217687237691) * t176;
+    let t208 = t205 - t128 - t207;
+    let t209 = t122 - M_W * t126 - M_W * t130 - M_W * t206 - M_W * t208;
+    let t210 = v + p * t117 + t132 - t173;
+    let t211 = v + p * t120 + t132 - t175;
+    let t212 = -t131 - M_W * t133 - M_W * t134 - M_W * t210 - M_W * t211;
+    let t213 = T::lit(0.7648421872844885)
+        * (t5 * t126 + t6 * t130 + t10 * t206 + t11 * t208) - t35 * t209;
+    let t214 = t56 + T::lit(1.529684374568977) * (t139 + t143 - t137 - t141)
+        + T::lit(1.288435374475382) * (t140 + t142 - t138 - t144)
+        + T::lit(0.7648421872844885) * (t96 * t118 + t97 * t121 + t201 * t7 + t202 * t9)
+        - Ix * r - t23 * t133 - t24 * t134 - t23 * t210 - t24 * t211 - t190 * t203;
+    let t215 = t214 - t186 * t212;
+    let t216 = T::lit(4.0) * (I2 * q_2);
+    let t217 = Ix * q_2 + T::lit(1.6600657141995179) * t135
+        + T::lit(2.3399342858004823) * t136 - t55 - t31 * t126 - t32 * t130 - t31 * t206
+        - t32 * t208 - t188 * t209 - t180 * t213 - t216;
+    let t218 = t37 * t213 - t184 * t217;
+    let t219 = t145 + t124 + t204 - t123;
+    let t220 = t147 + t128 + t207 - t123;
+    let t221 = -t122 - M_W * t146 - M_W * t148 - M_W * t219 - M_W * t220;
+    let t222 = r * t118 - t149;
+    let t223 = r * t121 - t150;
+    let t224 = -(M_W * t151) - M_W * t152 - M_W * t222 - M_W * t223;
+    let t225 = T::lit(0.7648421872844885) * t174;
+    let t226 = t156 - q_2 * t118 - t225;
+    let t227 = T::lit(0.7648421872844885) * t176;
+    let t228 = t160 - q_2 * t121 - t227;
+    let t229 = t153 - M_W * t157 - M_W * t161 - M_W * t226 - M_W * t228;
+    let t230 = Iy * r + T::lit(1.288435374475382) * (t138 + t165 - t142 - t163)
+        + T::lit(1.529684374568977) * (t162 + t164 - t139 - t143)
+        + T::lit(0.7648421872844885) * (t5 * t151 + t6 * t152 + t10 * t222 + t11 * t223)
+        - t56 - t35 * t224;
+    let t231 = -(t23 * t157) - t24 * t161 - t23 * t226 - t24 * t228 - t190 * t221
+        - t186 * t229
+        - T::lit(0.7648421872844885) * (t5 * t146 + t6 * t148 + t10 * t219 + t11 * t220);
+    let t232 = t54 + T::lit(1.529684374568977) * (t138 + t142 - t163 - t165)
+        + T::lit(1.288435374475382) * (t139 + t164 - t143 - t162) - Iy * p - t31 * t151
+        - t32 * t152 - t31 * t222 - t32 * t223 - t188 * t224 - t180 * t230;
+    let t233 = t37 * t230 - t184 * t232;
+    let t234 = t173 - v - t166 - t132;
+    let t235 = t175 - v - t167 - t132;
+    let t236 = t131 - M_W * t168 - M_W * t169 - M_W * t234 - M_W * t235;
+    let t237 = u_2 + t225 - t154;
+    let t238 = u_2 + t227 - t158;
+    let t239 = -t153 - M_W * t170 - M_W * t171 - M_W * t237 - M_W * t238;
+    let t240 = -t198;
+    let t241 = t55 + t216
+        + T::lit(0.7648421872844885) * (t5 * t170 + t6 * t171 + t10 * t237 + t11 * t238)
+        - Iz * q_2 - t35 * t239 - T::lit(2.3399342858004823) * t135
+        - T::lit(1.6600657141995179) * t136;
+    let t242 = Iz * p + T::lit(1.288435374475382) * (t137 + t143 - t139 - t141)
+        + T::lit(1.529684374568977) * (t140 + t144 - t138 - t142) - t54 - t190 * t236
+        - t186 * t240 - T::lit(2.0) * (t108 * t29 + t109 * t30)
+        - T::lit(0.7648421872844885) * (t5 * t168 + t6 * t169 + t10 * t234 + t11 * t235);
+    let t243 = -(t31 * t170) - t32 * t171 - t31 * t237 - t32 * t238 - t188 * t239
+        - t180 * t241;
+    let t244 = t37 * t241 - t184 * t243;
     Ok([
         [
-            t43 * t45,
-            t46 * t48 - t49 * t50,
-            t46 * t49 + t48 * t50,
+            t42 * t40,
+            t47 * t46 - t43 * t45,
+            t43 * t46 + t47 * t45,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
         [
-            t43 * t49,
-            t45 * t50 + t46 * t51,
-            t50 * t51 - t45 * t46,
+            t43 * t40,
+            t42 * t45 + t48 * t46,
+            t48 * t45 - t42 * t46,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
-        [-t47, t43 * t46, t43 * t50, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t46 * t52, t50 * t52],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t50, -t46],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), t46 * t53, t50 * t53],
+        [-t44, t40 * t46, t40 * t45, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t172 * t46, t172 * t45],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t45, -t46],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), t46 * t49, t45 * t49],
         [
-            t70 - t77 * t80,
-            t86 - t80 * t98,
-            t99 - t80 * t102,
-            t16 * t111 - t80 * t139,
-            t16 * t159 - t80 * t172,
-            t16 * t179 - t80 * t184,
+            t100 - t191 * t179,
+            t112 - t191 * t192,
+            t115 - t191 * t197,
+            t16 * t203 - t191 * t215,
+            t16 * t221 - t191 * t231,
+            t16 * t236 - t191 * t242,
         ],
         [
-            t185 - t17 * t190 - t187 * t191,
-            t193 - t17 * t196 - t191 * t195,
-            t197 - t17 * t200 - t191 * t199,
-            t16 * t209 - t17 * t215 - t191 * t214,
-            t16 * t224 - t17 * t231 - t191 * t230,
-            t16 * t240 - t17 * t243 - t191 * t242,
+            t99 - t35 * t185 - t189 * t181,
+            t111 - t35 * t195 - t189 * t194,
+            t114 - t35 * t200 - t189 * t199,
+            t16 * t209 - t35 * t218 - t189 * t217,
+            t16 * t224 - t35 * t233 - t189 * t232,
+            t16 * t239 - t35 * t244 - t189 * t243,
         ],
         [
-            t76 - t77 * t244,
-            t97 - t98 * t244,
-            t101 - t102 * t244,
-            t16 * t138 - t139 * t244,
-            t16 * t171 - t172 * t244,
-            t16 * t183 - t184 * t244,
+            t98 - t187 * t179,
+            t110 - t187 * t192,
+            t113 - t187 * t197,
+            t16 * t212 - t187 * t215,
+            t16 * t229 - t187 * t231,
+            t16 * t240 - t187 * t242,
         ],
-        [t190, t196, t200, t215, t231, t243],
-        [t77 * t78, t78 * t98, t78 * t102, t78 * t139, t78 * t172, t78 * t184],
-        [t187 * t188, t188 * t195, t188 * t199, t188 * t214, t188 * t230, t188 * t242],
+        [t185, t195, t200, t218, t233, t244],
+        [t183 * t179, t183 * t192, t183 * t197, t183 * t215, t183 * t231, t183 * t242],
+        [t182 * t181, t182 * t194, t182 * t199, t182 * t217, t182 * t232, t182 * t243],
     ])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(psi)| ≤ √ε (a denominator of the kinematic equations).

@@ -272,51 +272,52 @@ pub fn solve<T: Real>(
     let [m_0_0, _, _, _, m_1_0, m_1_1, _, _, m_2_0, m_2_1, m_2_2, _, m_3_0, m_3_1, m_3_2,
     m_3_3] = *m;
     let [f_0, f_1, f_2, f_3] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
     let t1 = T::lit(1.0) / m_0_0;
-    let t2 = m_1_0 * t1;
-    let t3 = m_1_1 - m_1_0 * t2;
-    let t4 = t3 - T::pivot_tolerance() * m_1_1;
-    if !T::positive(t4) {
+    let t2 = m_1_1 - t1 * (m_1_0 * m_1_0);
+    let t3 = t2 - T::pivot_tolerance() * m_1_1;
+    if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t5 = t1 * m_2_0;
-    let t6 = m_2_1 - t2 * m_2_0;
-    let t7 = T::lit(1.0) / t3;
-    let t8 = t6 * t7;
-    let t9 = m_2_2 - m_2_0 * t5 - t6 * t8;
-    let t10 = t9 - T::pivot_tolerance() * m_2_2;
-    if !T::positive(t10) {
+    let t4 = t1 * m_1_0;
+    let t5 = m_2_1 - t4 * m_2_0;
+    let t6 = T::lit(1.0) / t2;
+    let t7 = m_2_2 - t1 * (m_2_0 * m_2_0) - t6 * (t5 * t5);
+    let t8 = t7 - T::pivot_tolerance() * m_2_2;
+    if !T::positive(t8) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t11 = t1 * m_3_0;
-    let t12 = m_3_1 - t2 * m_3_0;
-    let t13 = t7 * t12;
-    let t14 = m_3_2 - t5 * m_3_0 - t8 * t12;
-    let t15 = T::lit(1.0) / t9;
-    let t16 = t14 * t15;
-    let t17 = m_3_3 - m_3_0 * t11 - t12 * t13 - t14 * t16;
-    let t18 = t17 - T::pivot_tolerance() * m_3_3;
-    if !T::positive(t18) {
+    let t9 = m_3_1 - t4 * m_3_0;
+    let t10 = t1 * m_2_0;
+    let t11 = t6 * t5;
+    let t12 = m_3_2 - t10 * m_3_0 - t11 * t9;
+    let t13 = T::lit(1.0) / t7;
+    let t14 = m_3_3 - t1 * (m_3_0 * m_3_0) - t6 * (t9 * t9) - t13 * (t12 * t12);
+    let t15 = t14 - T::pivot_tolerance() * m_3_3;
+    if !T::positive(t15) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t19 = f_1 - t2 * f_0;
-    let t20 = f_2 - t5 * f_0 - t8 * t19;
-    let t21 = (f_3 - t11 * f_0 - t13 * t19 - t16 * t20) * (T::lit(1.0) / t17);
-    let t22 = t15 * t20 - t16 * t21;
-    let t23 = t7 * t19 - t8 * t22 - t13 * t21;
-    Ok([t1 * f_0 - t2 * t23 - t5 * t22 - t11 * t21, t23, t22, t21])
+    let t16 = f_1 - t4 * f_0;
+    let t17 = f_2 - t10 * f_0 - t11 * t16;
+    let t18 = t1 * m_3_0;
+    let t19 = t6 * t9;
+    let t20 = t13 * t12;
+    let t21 = f_3 - t18 * f_0 - t19 * t16 - t20 * t17;
+    let t22 = T::lit(1.0) / t14;
+    let t23 = t13 * t17 - t20 * t22 * t21;
+    let t24 = t6 * t16 - t11 * t23 - t19 * t22 * t21;
+    Ok([t1 * f_0 - t4 * t24 - t10 * t23 - t18 * t22 * t21, t24, t23, t22 * t21])
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -590,134 +591,137 @@ pub fn jacobian_state_q<T: Real>(
             index: 0,
         });
     }
-    let t2 = m * (l * l);
-    let t3 = T::pivot_tolerance() * t2;
-    let t4 = t2 - t3;
-    let t5 = T::lit(1.0) / t0;
-    let t6 = m * t2;
-    let t7 = t5 * t6;
-    let t8 = q1.cos();
-    let t9 = t8 * t8;
-    let t10 = t9 * (T::lit(9.0) * t7);
-    let t11 = T::lit(3.0) * t4 - t10;
+    let t2 = q1.cos();
+    let t3 = l * l;
+    let t4 = m * t3;
+    let t5 = t2 * t2;
+    let t6 = T::lit(1.0) / t0;
+    let t7 = m * m * t3;
+    let t8 = t4 * T::pivot_tolerance();
+    let t9 = t4 - t8;
+    let t10 = T::lit(9.0) * (t7 * t5 * t6);
+    let t11 = T::lit(3.0) * t9 - t10;
     if !T::positive(t11) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t12 = q2.cos();
-    let t13 = t2 * t8;
+    let t12 = q1.sin();
+    let t13 = q2.cos();
     let t14 = q2.sin();
-    let t15 = q1.sin();
-    let t16 = t2 * t15;
-    let t17 = t6 * t8;
-    let t18 = T::lit(2.0) * (t12 * t13 + t14 * t16) - t17 * (T::lit(6.0) * (t5 * t12));
-    let t19 = T::lit(1.0) / (T::lit(3.0) * t2 - t10);
-    let t20 = t18 * t19;
-    let t21 = t12 * t12;
-    let t22 = t18 * t20 + t21 * (t7 * T::lit(4.0));
-    let t23 = t4 * T::lit(2.0) - t22;
+    let t15 = t4 * t2;
+    let t16 = t4 * t12;
+    let t17 = t7 * t2;
+    let t18 = T::lit(2.0) * (t15 * t13 + t16 * t14) - T::lit(6.0) * (t17 * t13 * t6);
+    let t19 = T::lit(1.0) / (T::lit(3.0) * t4 - t10);
+    let t20 = t19 * (t18 * t18);
+    let t21 = t13 * t13;
+    let t22 = T::lit(4.0) * (t7 * t21 * t6);
+    let t23 = T::lit(2.0) * t9 - t20 - t22;
     if !T::positive(t23) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
     let t24 = q3.cos();
-    let t25 = t24 * t24;
-    let t26 = q3.sin();
-    let t27 = t24 * (t13 - T::lit(3.0) * (t5 * t17)) + t16 * t26;
-    let t28 = t19 * t27;
-    let t29 = t2 * t12;
-    let t30 = t2 * t14;
-    let t31 = t24 * (t29 - t12 * (t7 * T::lit(2.0))) + t26 * t30 - t20 * t27;
-    let t32 = T::lit(1.0) / (t2 * T::lit(2.0) - t22);
-    let t33 = t31 * t32;
-    let t34 = t2 - t7 * t25 - t27 * t28 - t31 * t33;
-    let t35 = t34 - t3;
-    if !T::positive(t35) {
+    let t25 = q3.sin();
+    let t26 = t4 * t13;
+    let t27 = t4 * t14;
+    let t28 = t15 * t24 + t16 * t25 - T::lit(3.0) * (t17 * t24 * t6);
+    let t29 = t19 * t18;
+    let t30 = t26 * t24 + t27 * t25 - t29 * t28 - T::lit(2.0) * (t7 * t13 * t24 * t6);
+    let t31 = t24 * t24;
+    let t32 = T::lit(1.0) / (T::lit(2.0) * t4 - t20 - t22);
+    let t33 = t4 - t7 * t31 * t6 - t19 * (t28 * t28) - t32 * (t30 * t30);
+    let t34 = t33 - t8;
+    if !T::positive(t34) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t36 = m * l;
+    let t35 = m * l;
+    let t36 = t35 * g;
     let t37 = u1 * u1;
-    let t38 = t36 * t37;
-    let t39 = t15 * t36;
-    let t40 = t8 * t36;
-    let t41 = l * t37;
-    let t42 = u2 * u2;
-    let t43 = l * t42;
-    let t44 = -(t15 * t41) - t14 * t43;
-    let t45 = u3 * u3;
-    let t46 = l * t45;
-    let t47 = t44 - t26 * t46;
-    let t48 = t44 + t47;
-    let t49 = t8 * t41 + t12 * t43;
-    let t50 = t49 + t24 * t46;
-    let t51 = t49 + t50;
-    let t52 = t36 * g;
-    let t53 = F + t15 * t38 - m * t48;
-    let t54 = t5 * t40;
-    let t55 = -(t40 * t48) - t39 * t51 - T::lit(3.0) * (t15 * t52 + t53 * t54);
-    let t56 = t12 * t36;
-    let t57 = t14 * t36;
-    let t58 = t5 * t56;
-    let t59 = -(t48 * t56) - t51 * t57 - T::lit(2.0) * (t14 * t52 + t53 * t58)
-        - t20 * t55;
-    let t60 = t24 * t36;
-    let t61 = t26 * t36;
-    let t62 = t5 * t60;
-    let t63 = -(t26 * t52) - t47 * t60 - t50 * t61 - t53 * t62 - t28 * t55 - t33 * t59;
-    let t64 = T::lit(1.0) / t34;
-    let t65 = t33 * t64;
-    let t66 = t32 * t59 - t63 * t65;
-    let t67 = t28 * t64;
-    let t68 = t19 * t55 - t20 * t66 - t63 * t67;
-    let t69 = T::lit(3.0) * (t8 * t38 + t39 * t68);
-    let t70 = t62 * t64;
-    let t71 = t2 * t37;
-    let t72 = t8 * t71;
-    let t73 = t15 * t71;
-    let t74 = t13 * t26;
-    let t75 = t16 * t24;
-    let t76 = t74 - t75;
-    let t77 = T::lit(3.0) * t54;
-    let t78 = T::lit(2.0) * t58;
-    let t79 = t5 * t53 - t63 * t70 - t68 * t77 - t66 * t78;
-    let t80 = t13 * t14;
-    let t81 = t12 * t16;
-    let t82 = T::lit(2.0) * (t80 - t81);
-    let t83 = t63 * t64;
-    let t84 = t39 * t48 + T::lit(2.0) * (t71 * (t9 + t15 * t15)) - t40 * t51
-        - T::lit(3.0) * (t8 * t52 + t54 * t69 - t39 * t79) - t66 * t82 - t76 * t83;
-    let t85 = T::lit(2.0) * (t12 * t72 + t14 * t73 - t58 * t69) - t68 * t82 - t20 * t84;
-    let t86 = t24 * t72 + t26 * t73 - t68 * t76 - t62 * t69 - t28 * t84 - t33 * t85;
-    let t87 = t32 * t85 - t65 * t86;
-    let t88 = t19 * t84 - t20 * t87 - t67 * t86;
-    let t89 = T::lit(2.0) * (t42 * t56 + t57 * t66);
-    let t90 = t2 * t42;
-    let t91 = t12 * t24 + t14 * t26;
-    let t92 = t26 * t29;
-    let t93 = t24 * t30;
-    let t94 = t92 - t93;
-    let t95 = T::lit(2.0) * (t81 - t80);
-    let t96 = T::lit(2.0) * (t90 * (t8 * t12 + t14 * t15)) - t66 * t95 - t77 * t89;
-    let t97 = t48 * t57
-        + T::lit(2.0) * (t90 * (t21 + t14 * t14) + t57 * t79 - t12 * t52 - t58 * t89)
-        - t51 * t56 - t68 * t95 - t83 * t94 - t20 * t96;
-    let t98 = t90 * t91 - t66 * t94 - t62 * t89 - t28 * t96 - t33 * t97;
-    let t99 = t32 * t97 - t65 * t98;
-    let t100 = t19 * t96 - t20 * t99 - t67 * t98;
-    let t101 = t45 * t60 + t61 * t83;
-    let t102 = t2 * t45;
-    let t103 = t75 - t74;
-    let t104 = t93 - t92;
-    let t105 = t102 * (t8 * t24 + t15 * t26) - t83 * t103 - t77 * t101;
-    let t106 = t91 * t102 - t83 * t104 - t20 * t105 - t78 * t101;
-    let t107 = t61 * (t47 + t79) + t102 * (t25 + t26 * t26) - t24 * t52 - t50 * t60
-        - t68 * t103 - t66 * t104 - t62 * t101 - t28 * t105 - t33 * t106;
-    let t108 = t32 * t106 - t65 * t107;
-    let t109 = t19 * t105 - t20 * t108 - t67 * t107;
+    let t38 = l * t37;
+    let t39 = u2 * u2;
+    let t40 = l * t39;
+    let t41 = u3 * u3;
+    let t42 = l * t41;
+    let t43 = -(t38 * t12) - t40 * t14;
+    let t44 = t43 - t42 * t25;
+    let t45 = t35 * t37;
+    let t46 = F + t45 * t12 - m * t43 - m * t44;
+    let t47 = t38 * t2 + t40 * t13;
+    let t48 = t35 * t2;
+    let t49 = t35 * t12;
+    let t50 = t47 + t42 * t24;
+    let t51 = t35 * t13;
+    let t52 = t35 * t14;
+    let t53 = t35 * t24;
+    let t54 = t35 * t25;
+    let t55 = t48 * t6;
+    let t56 = -(T::lit(3.0) * (t36 * t12 + t55 * t46)) - t48 * t43 - t49 * t47
+        - t48 * t44 - t49 * t50;
+    let t57 = t51 * t6;
+    let t58 = -(T::lit(2.0) * (t36 * t14 + t57 * t46)) - t51 * t43 - t52 * t47
+        - t51 * t44 - t52 * t50 - t29 * t56;
+    let t59 = t53 * t6;
+    let t60 = t19 * t28;
+    let t61 = t32 * t30;
+    let t62 = -(t36 * t25) - t53 * t44 - t54 * t50 - t59 * t46 - t60 * t56 - t61 * t58;
+    let t63 = T::lit(1.0) / t33;
+    let t64 = t61 * t63;
+    let t65 = t32 * t58 - t64 * t62;
+    let t66 = t60 * t63;
+    let t67 = t19 * t56 - t29 * t65 - t66 * t62;
+    let t68 = t59 * t63;
+    let t69 = t6 * t46 - t68 * t62 - T::lit(3.0) * (t55 * t67)
+        - T::lit(2.0) * (t57 * t65);
+    let t70 = t4 * t37;
+    let t71 = t16 * t13;
+    let t72 = t15 * t14;
+    let t73 = T::lit(2.0) * (t72 - t71);
+    let t74 = t16 * t24;
+    let t75 = t15 * t25;
+    let t76 = t75 - t74;
+    let t77 = t70 * t2;
+    let t78 = t70 * t12;
+    let t79 = T::lit(3.0) * (t45 * t2 + t49 * t67);
+    let t80 = t63 * t62;
+    let t81 = t49 * t43 + t49 * t44 + T::lit(2.0) * (t70 * t5 + t70 * (t12 * t12))
+        - T::lit(3.0) * (t36 * t2 + t55 * t79 - t49 * t69) - t48 * t47 - t48 * t50
+        - t65 * t73 - t80 * t76;
+    let t82 = T::lit(2.0) * (t77 * t13 + t78 * t14 - t57 * t79) - t67 * t73 - t29 * t81;
+    let t83 = t77 * t24 + t78 * t25 - t67 * t76 - t59 * t79 - t60 * t81 - t61 * t82;
+    let t84 = t32 * t82 - t64 * t83;
+    let t85 = t19 * t81 - t29 * t84 - t66 * t83;
+    let t86 = t4 * t39;
+    let t87 = T::lit(2.0) * (t71 - t72);
+    let t88 = t27 * t24;
+    let t89 = t26 * t25;
+    let t90 = t89 - t88;
+    let t91 = T::lit(2.0) * (t35 * t39 * t13 + t52 * t65);
+    let t92 = T::lit(2.0) * (t86 * t2 * t13 + t86 * t12 * t14) - t65 * t87
+        - T::lit(3.0) * (t55 * t91);
+    let t93 = T::lit(2.0)
+        * (t86 * t21 + t86 * (t14 * t14) + t52 * t69 - t36 * t13 - t57 * t91) + t52 * t43
+        + t52 * t44 - t51 * t47 - t51 * t50 - t67 * t87 - t80 * t90;
+    let t94 = t93 - t29 * t92;
+    let t95 = t86 * t13 * t24 + t86 * t14 * t25 - t65 * t90 - t59 * t91 - t60 * t92
+        - t61 * t94;
+    let t96 = t32 * t94 - t64 * t95;
+    let t97 = t19 * t92 - t29 * t96 - t66 * t95;
+    let t98 = t4 * t41;
+    let t99 = t74 - t75;
+    let t100 = t88 - t89;
+    let t101 = t35 * t41 * t24 + t54 * t63 * t62;
+    let t102 = t98 * t2 * t24 + t98 * t12 * t25 - t80 * t99 - T::lit(3.0) * (t55 * t101);
+    let t103 = t98 * t13 * t24 + t98 * t14 * t25 - t80 * t100 - t29 * t102
+        - T::lit(2.0) * (t57 * t101);
+    let t104 = t54 * t44 + t98 * t31 + t98 * (t25 * t25) + t54 * t69 - t36 * t24
+        - t53 * t50 - t67 * t99 - t65 * t100 - t59 * t101 - t60 * t102 - t61 * t103;
+    let t105 = t32 * t103 - t64 * t104;
+    let t106 = t19 * t102 - t29 * t105 - t66 * t104;
     Ok([
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -725,13 +729,14 @@ pub fn jacobian_state_q<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
             T::lit(0.0),
-            t5 * t69 - t70 * t86 - t77 * t88 - t78 * t87,
-            t5 * t89 - t70 * t98 - t77 * t100 - t78 * t99,
-            t5 * t101 - t70 * t107 - t77 * t109 - t78 * t108,
+            t6 * t79 - t68 * t83 - T::lit(3.0) * (t55 * t85) - T::lit(2.0) * (t57 * t84),
+            t6 * t91 - t68 * t95 - T::lit(3.0) * (t55 * t97) - T::lit(2.0) * (t57 * t96),
+            t6 * t101 - t68 * t104 - T::lit(3.0) * (t55 * t106)
+                - T::lit(2.0) * (t57 * t105),
         ],
-        [T::lit(0.0), t88, t100, t109],
-        [T::lit(0.0), t87, t99, t108],
-        [T::lit(0.0), t64 * t86, t64 * t98, t64 * t107],
+        [T::lit(0.0), t85, t97, t106],
+        [T::lit(0.0), t84, t96, t105],
+        [T::lit(0.0), t63 * t83, t63 * t95, t63 * t104],
     ])
 }
 /// ∂[q̇; u̇]/∂u (row-major): the last 4 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).
@@ -754,90 +759,89 @@ pub fn jacobian_state_u<T: Real>(
             index: 0,
         });
     }
-    let t2 = m * (l * l);
-    let t3 = T::pivot_tolerance() * t2;
-    let t4 = t2 - t3;
-    let t5 = q1.cos();
-    let t6 = T::lit(1.0) / t0;
-    let t7 = t5 * t6;
-    let t8 = m * t2;
-    let t9 = t5 * t8;
-    let t10 = t9 * (T::lit(9.0) * t7);
-    let t11 = T::lit(3.0) * t4 - t10;
-    if !T::positive(t11) {
+    let t2 = q1.cos();
+    let t3 = l * l;
+    let t4 = m * t3;
+    let t5 = T::lit(1.0) / t0;
+    let t6 = m * m * t3;
+    let t7 = t4 * T::pivot_tolerance();
+    let t8 = t4 - t7;
+    let t9 = T::lit(9.0) * (t6 * (t2 * t2) * t5);
+    let t10 = T::lit(3.0) * t8 - t9;
+    if !T::positive(t10) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
+    let t11 = q1.sin();
     let t12 = q2.cos();
-    let t13 = t2 * t5;
-    let t14 = q2.sin();
-    let t15 = q1.sin();
-    let t16 = t2 * t15;
-    let t17 = t6 * t12;
-    let t18 = T::lit(2.0) * (t12 * t13 + t14 * t16) - t9 * (T::lit(6.0) * t17);
-    let t19 = T::lit(1.0) / (T::lit(3.0) * t2 - t10);
-    let t20 = t18 * t19;
-    let t21 = t18 * t20 + t12 * T::lit(4.0) * (t8 * t17);
-    let t22 = t4 * T::lit(2.0) - t21;
-    if !T::positive(t22) {
+    let t13 = q2.sin();
+    let t14 = t4 * t2;
+    let t15 = t4 * t11;
+    let t16 = t6 * t2;
+    let t17 = T::lit(2.0) * (t14 * t12 + t15 * t13) - T::lit(6.0) * (t16 * t12 * t5);
+    let t18 = T::lit(1.0) / (T::lit(3.0) * t4 - t9);
+    let t19 = t18 * (t17 * t17);
+    let t20 = T::lit(4.0) * (t6 * (t12 * t12) * t5);
+    let t21 = T::lit(2.0) * t8 - t19 - t20;
+    if !T::positive(t21) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t23 = q3.cos();
-    let t24 = t6 * t23;
-    let t25 = q3.sin();
-    let t26 = t23 * (t13 - T::lit(3.0) * (t6 * t9)) + t16 * t25;
-    let t27 = t19 * t26;
-    let t28 = (t2 - T::lit(2.0) * (t6 * t8)) * (t12 * t23) + t14 * (t2 * t25)
-        - t20 * t26;
-    let t29 = T::lit(1.0) / (t2 * T::lit(2.0) - t21);
-    let t30 = t28 * t29;
-    let t31 = t2 - t23 * (t8 * t24) - t26 * t27 - t28 * t30;
-    let t32 = t31 - t3;
-    if !T::positive(t32) {
+    let t22 = q3.cos();
+    let t23 = q3.sin();
+    let t24 = t14 * t22 + t15 * t23 - T::lit(3.0) * (t16 * t22 * t5);
+    let t25 = t18 * t17;
+    let t26 = t4 * t12 * t22 + t4 * t13 * t23 - t25 * t24
+        - T::lit(2.0) * (t6 * t12 * t22 * t5);
+    let t27 = T::lit(1.0) / (T::lit(2.0) * t4 - t19 - t20);
+    let t28 = t4 - t6 * (t22 * t22) * t5 - t18 * (t24 * t24) - t27 * (t26 * t26);
+    let t29 = t28 - t7;
+    if !T::positive(t29) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
-    let t33 = m * l;
-    let t34 = t6 * t33;
-    let t35 = t2 * u1;
-    let t36 = t15 * t35;
-    let t37 = t5 * t35;
-    let t38 = t15 * (t8 * u1);
-    let t39 = T::lit(18.0) * (t7 * (t19 * t38));
-    let t40 = T::lit(4.0) * (t12 * t36 - t14 * t37) + t18 * t39
-        - t38 * (t17 * T::lit(12.0));
-    let t41 = T::lit(2.0) * (t23 * t36 - t25 * t37) + t26 * t39 - t30 * t40
-        - t38 * (T::lit(6.0) * t24);
-    let t42 = T::lit(1.0) / t31;
-    let t43 = t23 * (t34 * t42);
-    let t44 = T::lit(3.0) * (t5 * t34);
-    let t45 = t30 * t42;
-    let t46 = t29 * t40 - t41 * t45;
-    let t47 = t27 * t42;
-    let t48 = -(t20 * t46) - t41 * t47 - t39;
-    let t49 = t17 * t33;
-    let t50 = T::lit(2.0) * t49;
-    let t51 = t2 * u2;
-    let t52 = t14 * t23;
-    let t53 = t12 * t25;
-    let t54 = t14 * (t8 * u2);
-    let t55 = T::lit(4.0) * (t51 * (t5 * t14 - t12 * t15)) - t7 * (T::lit(12.0) * t54);
-    let t56 = -(t20 * t55) - t54 * (t17 * T::lit(8.0));
-    let t57 = T::lit(2.0) * (t51 * (t52 - t53)) - t27 * t55 - t30 * t56
-        - t54 * (T::lit(4.0) * t24);
-    let t58 = t29 * t56 - t45 * t57;
-    let t59 = t19 * t55 - t20 * t58 - t47 * t57;
-    let t60 = t2 * u3;
-    let t61 = t25 * (t8 * u3);
-    let t62 = T::lit(2.0) * (t60 * (t5 * t25 - t15 * t23)) - t7 * (T::lit(6.0) * t61);
-    let t63 = T::lit(2.0) * (t60 * (t53 - t52)) - t20 * t62 - t61 * (t17 * T::lit(4.0));
-    let t64 = -(t27 * t62) - t30 * t63 - t61 * (T::lit(2.0) * t24);
-    let t65 = t29 * t63 - t45 * t64;
-    let t66 = t19 * t62 - t20 * t65 - t47 * t64;
+    let t30 = t4 * u1;
+    let t31 = t30 * t11;
+    let t32 = t30 * t2;
+    let t33 = t6 * u1;
+    let t34 = t33 * t11;
+    let t35 = t33 * t2 * t11 * t5 * t18;
+    let t36 = T::lit(4.0) * (t31 * t12 - t32 * t13) + T::lit(18.0) * (t35 * t17)
+        - T::lit(12.0) * (t34 * t12 * t5);
+    let t37 = t27 * t26;
+    let t38 = T::lit(2.0) * (t31 * t22 - t32 * t23) + T::lit(18.0) * (t35 * t24)
+        - t37 * t36 - T::lit(6.0) * (t34 * t22 * t5);
+    let t39 = T::lit(1.0) / t28;
+    let t40 = t37 * t39;
+    let t41 = t27 * t36 - t40 * t38;
+    let t42 = t18 * t24;
+    let t43 = t42 * t39;
+    let t44 = -(t25 * t41) - t43 * t38 - T::lit(18.0) * t35;
+    let t45 = m * l;
+    let t46 = t45 * t22 * t5 * t39;
+    let t47 = t45 * t2 * t5;
+    let t48 = t45 * t12 * t5;
+    let t49 = t4 * u2;
+    let t50 = t6 * u2;
+    let t51 = T::lit(4.0) * (t49 * t2 * t13 - t49 * t11 * t12)
+        - T::lit(12.0) * (t50 * t2 * t13 * t5);
+    let t52 = -(t25 * t51) - T::lit(8.0) * (t50 * t12 * t13 * t5);
+    let t53 = T::lit(2.0) * (t49 * t13 * t22 - t49 * t12 * t23) - t42 * t51 - t37 * t52
+        - T::lit(4.0) * (t50 * t13 * t22 * t5);
+    let t54 = t27 * t52 - t40 * t53;
+    let t55 = t18 * t51 - t25 * t54 - t43 * t53;
+    let t56 = t4 * u3;
+    let t57 = t6 * u3;
+    let t58 = T::lit(2.0) * (t56 * t2 * t23 - t56 * t11 * t22)
+        - T::lit(6.0) * (t57 * t2 * t23 * t5);
+    let t59 = T::lit(2.0) * (t56 * t12 * t23 - t56 * t13 * t22) - t25 * t58
+        - T::lit(4.0) * (t57 * t12 * t23 * t5);
+    let t60 = -(t42 * t58) - t37 * t59 - T::lit(2.0) * (t57 * t22 * t23 * t5);
+    let t61 = t27 * t59 - t40 * t60;
+    let t62 = t18 * t58 - t25 * t61 - t43 * t60;
     Ok([
         [T::lit(1.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(1.0), T::lit(0.0), T::lit(0.0)],
@@ -845,13 +849,16 @@ pub fn jacobian_state_u<T: Real>(
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0)],
         [
             T::lit(0.0),
-            u1 * (t15 * (T::lit(6.0) * t34)) - t41 * t43 - t44 * t48 - t46 * t50,
-            u2 * (t34 * (t14 * T::lit(4.0))) - t43 * t57 - t44 * t59 - t50 * t58,
-            T::lit(2.0) * (u3 * (t25 * t34) - t49 * t65) - t43 * t64 - t44 * t66,
+            T::lit(6.0) * (t45 * u1 * t11 * t5) - t46 * t38 - T::lit(3.0) * (t47 * t44)
+                - T::lit(2.0) * (t48 * t41),
+            T::lit(4.0) * (t45 * u2 * t13 * t5) - t46 * t53 - T::lit(3.0) * (t47 * t55)
+                - T::lit(2.0) * (t48 * t54),
+            T::lit(2.0) * (t45 * u3 * t23 * t5 - t48 * t61) - t46 * t60
+                - T::lit(3.0) * (t47 * t62),
         ],
-        [T::lit(0.0), t48, t59, t66],
-        [T::lit(0.0), t46, t58, t65],
-        [T::lit(0.0), t41 * t42, t42 * t57, t42 * t64],
+        [T::lit(0.0), t44, t55, t62],
+        [T::lit(0.0), t41, t54, t61],
+        [T::lit(0.0), t39 * t38, t39 * t53, t39 * t60],
     ])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).

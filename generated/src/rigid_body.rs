@@ -260,7 +260,7 @@ pub fn solve<T: Real>(
     let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, _, _,
     m_3_3, _, _, _, _, _, m_4_3, m_4_4, _, _, _, _, m_5_3, m_5_4, m_5_5] = *m;
     let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
@@ -285,29 +285,37 @@ pub fn solve<T: Real>(
         });
     }
     let t4 = T::lit(1.0) / m_3_3;
-    let t5 = m_4_3 * t4;
-    let t6 = m_4_4 - m_4_3 * t5;
-    let t7 = t6 - T::pivot_tolerance() * m_4_4;
-    if !T::positive(t7) {
+    let t5 = m_4_4 - t4 * (m_4_3 * m_4_3);
+    let t6 = t5 - T::pivot_tolerance() * m_4_4;
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t8 = t4 * m_5_3;
-    let t9 = m_5_4 - t5 * m_5_3;
-    let t10 = T::lit(1.0) / t6;
-    let t11 = t9 * t10;
-    let t12 = m_5_5 - m_5_3 * t8 - t9 * t11;
-    let t13 = t12 - T::pivot_tolerance() * m_5_5;
-    if !T::positive(t13) {
+    let t7 = t4 * m_4_3;
+    let t8 = m_5_4 - t7 * m_5_3;
+    let t9 = T::lit(1.0) / t5;
+    let t10 = m_5_5 - t4 * (m_5_3 * m_5_3) - t9 * (t8 * t8);
+    let t11 = t10 - T::pivot_tolerance() * m_5_5;
+    if !T::positive(t11) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t14 = f_4 - t5 * f_3;
-    let t15 = (f_5 - t8 * f_3 - t11 * t14) * (T::lit(1.0) / t12);
-    let t16 = t10 * t14 - t11 * t15;
-    Ok([f_0 / m_0_0, f_1 / m_1_1, f_2 / m_2_2, t4 * f_3 - t5 * t16 - t8 * t15, t16, t15])
+    let t12 = f_4 - t7 * f_3;
+    let t13 = t4 * m_5_3;
+    let t14 = t9 * t8;
+    let t15 = f_5 - t13 * f_3 - t14 * t12;
+    let t16 = T::lit(1.0) / t10;
+    let t17 = t9 * t12 - t14 * t16 * t15;
+    Ok([
+        f_0 / m_0_0,
+        f_1 / m_1_1,
+        f_2 / m_2_2,
+        t4 * f_3 - t7 * t17 - t13 * t16 * t15,
+        t17,
+        t16 * t15,
+    ])
 }
 /// ∂[q̇; u̇]/∂[q; u] (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -605,82 +613,80 @@ pub fn jacobian_state_q<T: Real>(
             index: 0,
         });
     }
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
-    if !T::positive(t5) {
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t6 = -Iyz - t3 * Ixz;
-    let t7 = Izz - Ixz * (t2 * Ixz) - t6 * t6 / t4 - T::pivot_tolerance() * Izz;
-    if !T::positive(t7) {
+    let t5 = -Iyz - t2 * Ixy * Ixz;
+    let t6 = Izz - t2 * (Ixz * Ixz) - t5 * t5 / t3 - Izz * T::pivot_tolerance();
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t8 = theta.cos();
-    let t9 = t8.abs() - T::singular_tolerance();
-    if !T::positive(t9) {
+    let t7 = theta.cos();
+    let t8 = t7.abs() - T::singular_tolerance();
+    if !T::positive(t8) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
+    let t9 = psi.cos();
     let t10 = psi.sin();
-    let t11 = phi.sin();
+    let t11 = theta.sin();
     let t12 = phi.cos();
-    let t13 = psi.cos();
-    let t14 = theta.sin();
-    let t15 = t13 * t14;
-    let t16 = t10 * t11 + t12 * t15;
-    let t17 = t10 * t12;
-    let t18 = t11 * t15;
-    let t19 = v * t11 + t12 * w;
-    let t20 = t13 * u_2;
-    let t21 = t10 * t14;
-    let t22 = -(t12 * t13) - t11 * t21;
-    let t23 = t11 * t13;
-    let t24 = t12 * t21;
-    let t25 = t10 * u_2;
+    let t13 = phi.sin();
+    let t14 = t9 * t11;
+    let t15 = t14 * t13;
+    let t16 = t10 * t12;
+    let t17 = t10 * t13 + t14 * t12;
+    let t18 = t10 * t11;
+    let t19 = t18 * t12;
+    let t20 = t9 * t13;
+    let t21 = u_2 * t9;
+    let t22 = u_2 * t10;
+    let t23 = q_2 * t13;
+    let t24 = r * t12;
+    let t25 = t23 + t24;
     let t26 = theta.tan();
-    let t27 = t12 * q_2 - t11 * r;
-    let t28 = t11 * q_2;
-    let t29 = t12 * r;
-    let t30 = t28 + t29;
-    let t31 = T::lit(1.0) / t8;
-    let t32 = t8 * g;
-    let t33 = t14 * g;
+    let t27 = q_2 * t12 - r * t13;
+    let t28 = g * t7;
+    let t29 = g * t11;
+    let t30 = -(t9 * t12) - t18 * t13;
+    let t31 = T::lit(1.0) / t7;
     Ok([
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * t16 + w * (t17 - t18),
-            t19 * (t8 * t13) - t14 * t20,
-            v * t22 + w * (t23 - t24) - t8 * t25,
+            v * t17 + w * (t16 - t15),
+            v * t9 * t7 * t13 + w * t9 * t7 * t12 - t21 * t11,
+            v * t30 + w * (t20 - t19) - t22 * t7,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            v * (t24 - t23) + w * t22,
-            t19 * (t8 * t10) - t14 * t25,
-            v * (t18 - t17) + (t16 * w + t8 * t20),
+            v * (t19 - t20) + w * t30,
+            v * t10 * t7 * t13 + w * t10 * t7 * t12 - t22 * t11,
+            t21 * t7 + v * (t15 - t16) + w * t17,
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t8 * (v * t12 - t11 * w),
-            -(t14 * t19) - t8 * u_2,
+            v * t7 * t12 - w * t7 * t13,
+            -(v * t11 * t13) - w * t11 * t12 - u_2 * t7,
             T::lit(0.0),
         ],
         [
@@ -688,21 +694,21 @@ pub fn jacobian_state_q<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             t26 * t27,
-            t30 * (T::lit(1.0) + t26 * t26),
+            t25 * (t26 * t26 + T::lit(1.0)),
             T::lit(0.0),
         ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), -t28 - t29, T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), -t23 - t24, T::lit(0.0), T::lit(0.0)],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t27 * t31,
-            t31 * (t31 * (t14 * t30)),
+            t31 * t27,
+            t31 * t31 * t11 * t25,
             T::lit(0.0),
         ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), -t32, T::lit(0.0)],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t12 * t32, -(t11 * t33), T::lit(0.0)],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), -(t11 * t32), -(t12 * t33), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), -t28, T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t28 * t12, -(t29 * t13), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), -(t28 * t13), -(t29 * t12), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
@@ -727,96 +733,96 @@ pub fn jacobian_state_u<T: Real>(
             index: 0,
         });
     }
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
-    if !T::positive(t5) {
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t6 = t2 * Ixz;
-    let t7 = -Iyz - t3 * Ixz;
-    let t8 = T::lit(1.0) / t4;
-    let t9 = t7 * t8;
-    let t10 = Izz - Ixz * t6 - t7 * t9;
-    let t11 = t10 - T::pivot_tolerance() * Izz;
-    if !T::positive(t11) {
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = Izz - t2 * (Ixz * Ixz) - t7 * (t6 * t6);
+    let t9 = t8 - Izz * T::pivot_tolerance();
+    if !T::positive(t9) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t12 = theta.cos();
-    let t13 = t12.abs() - T::singular_tolerance();
-    if !T::positive(t13) {
+    let t10 = theta.cos();
+    let t11 = t10.abs() - T::singular_tolerance();
+    if !T::positive(t11) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t14 = psi.cos();
-    let t15 = phi.sin();
-    let t16 = theta.sin();
-    let t17 = t14 * t16;
-    let t18 = psi.sin();
-    let t19 = phi.cos();
-    let t20 = t16 * t18;
-    let t21 = theta.tan();
-    let t22 = T::lit(1.0) / t12;
-    let t23 = Ixy * p;
-    let t24 = Ixz * q_2;
-    let t25 = Ixy * r;
-    let t26 = t24 - t25;
-    let t27 = Iyz * r;
-    let t28 = Iyy * q_2;
-    let t29 = Izz * r;
-    let t30 = Iyz * q_2;
-    let t31 = Ixz * p;
-    let t32 = t29 + t3 * t26 - t30 - Ixx * r - T::lit(2.0) * t31;
-    let t33 = Ixx * q_2 + (t27 + (T::lit(2.0) * t23 + t6 * t26)) - t28 - t9 * t32;
-    let t34 = T::lit(1.0) / t10;
-    let t35 = t6 * t34;
-    let t36 = t9 * t34;
-    let t37 = t8 * t32 - t33 * t36;
-    let t38 = Ixx * p;
-    let t39 = Iyy * r + (t31 + T::lit(2.0) * t30) - t29;
-    let t40 = Ixz * r;
+    let t12 = psi.cos();
+    let t13 = psi.sin();
+    let t14 = theta.sin();
+    let t15 = phi.cos();
+    let t16 = phi.sin();
+    let t17 = t12 * t14;
+    let t18 = t13 * t14;
+    let t19 = theta.tan();
+    let t20 = Ixx * p;
+    let t21 = Ixy * q_2;
+    let t22 = Ixz * r;
+    let t23 = Iyy * q_2;
+    let t24 = Ixy * p;
+    let t25 = Iyz * r;
+    let t26 = Izz * r;
+    let t27 = Ixz * p;
+    let t28 = Iyz * q_2;
+    let t29 = Ixz * q_2;
+    let t30 = Ixy * r;
+    let t31 = t29 - t30;
+    let t32 = t26 + t5 * t31 - t28 - Ixx * r - T::lit(2.0) * t27;
+    let t33 = t2 * Ixz;
+    let t34 = t7 * t6;
+    let t35 = t25 + Ixx * q_2 + t33 * t31 + T::lit(2.0) * t24 - t23 - t34 * t32;
+    let t36 = T::lit(1.0) / t8;
+    let t37 = t34 * t36;
+    let t38 = t7 * t32 - t37 * t35;
+    let t39 = t33 * t36;
+    let t40 = t27 + Iyy * r + T::lit(2.0) * t28 - t26;
     let t41 = Iyz * p;
-    let t42 = t25 + t3 * t39 - t41;
-    let t43 = Ixy * q_2;
-    let t44 = t38 + t6 * t39 - t40 - Iyy * p - t9 * t42 - T::lit(2.0) * t43;
-    let t45 = t8 * t42 - t36 * t44;
-    let t46 = t28 - t23 - Izz * q_2 - T::lit(2.0) * t27;
-    let t47 = Izz * p + (t43 + (T::lit(2.0) * t40 + t3 * t46)) - t38;
-    let t48 = t41 + t6 * t46 - t24 - t9 * t47;
-    let t49 = t8 * t47 - t36 * t48;
+    let t42 = t30 + t5 * t40 - t41;
+    let t43 = t20 + t33 * t40 - t22 - Iyy * p - t34 * t42 - T::lit(2.0) * t21;
+    let t44 = t7 * t42 - t37 * t43;
+    let t45 = t23 - t24 - Izz * q_2 - T::lit(2.0) * t25;
+    let t46 = t21 + Izz * p + t5 * t45 + T::lit(2.0) * t22 - t20;
+    let t47 = t41 + t33 * t45 - t29 - t34 * t46;
+    let t48 = t7 * t46 - t37 * t47;
+    let t49 = T::lit(1.0) / t10;
     Ok([
         [
-            t12 * t14,
-            t15 * t17 - t18 * t19,
-            t15 * t18 + t17 * t19,
+            t12 * t10,
+            t17 * t16 - t13 * t15,
+            t13 * t16 + t17 * t15,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
         [
-            t12 * t18,
-            t14 * t19 + t15 * t20,
-            t19 * t20 - t14 * t15,
+            t13 * t10,
+            t12 * t15 + t18 * t16,
+            t18 * t15 - t12 * t16,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
-        [-t16, t12 * t15, t12 * t19, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), t15 * t21, t19 * t21],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t19, -t15],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t15 * t22, t19 * t22],
+        [-t14, t10 * t16, t10 * t15, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(1.0), t16 * t19, t15 * t19],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t15, -t16],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t49 * t16, t49 * t15],
         [T::lit(0.0), r, -q_2, T::lit(0.0), -w, v],
         [-r, T::lit(0.0), p, w, T::lit(0.0), -u_2],
         [q_2, -p, T::lit(0.0), -v, u_2, T::lit(0.0)],
@@ -824,12 +830,12 @@ pub fn jacobian_state_u<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3 * t37 + (t33 * t35 + t2 * t26),
-            t3 * t45 + (t35 * t44 + t2 * t39),
-            t3 * t49 + (t35 * t48 + t2 * t46),
+            t2 * t31 + t5 * t38 + t39 * t35,
+            t2 * t40 + t5 * t44 + t39 * t43,
+            t2 * t45 + t5 * t48 + t39 * t47,
         ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t37, t45, t49],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t33 * t34, t34 * t44, t34 * t48],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t38, t44, t48],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t36 * t35, t36 * t43, t36 * t47],
     ])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(theta)| ≤ √ε (a denominator of the kinematic equations).

@@ -290,7 +290,7 @@ pub fn solve<T: Real>(
     let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, _, _,
     m_3_3, _, _, _, _, _, m_4_3, m_4_4, _, _, _, _, m_5_3, m_5_4, m_5_5] = *m;
     let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
@@ -315,29 +315,37 @@ pub fn solve<T: Real>(
         });
     }
     let t4 = T::lit(1.0) / m_3_3;
-    let t5 = m_4_3 * t4;
-    let t6 = m_4_4 - m_4_3 * t5;
-    let t7 = t6 - T::pivot_tolerance() * m_4_4;
-    if !T::positive(t7) {
+    let t5 = m_4_4 - t4 * (m_4_3 * m_4_3);
+    let t6 = t5 - T::pivot_tolerance() * m_4_4;
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t8 = t4 * m_5_3;
-    let t9 = m_5_4 - t5 * m_5_3;
-    let t10 = T::lit(1.0) / t6;
-    let t11 = t9 * t10;
-    let t12 = m_5_5 - m_5_3 * t8 - t9 * t11;
-    let t13 = t12 - T::pivot_tolerance() * m_5_5;
-    if !T::positive(t13) {
+    let t7 = t4 * m_4_3;
+    let t8 = m_5_4 - t7 * m_5_3;
+    let t9 = T::lit(1.0) / t5;
+    let t10 = m_5_5 - t4 * (m_5_3 * m_5_3) - t9 * (t8 * t8);
+    let t11 = t10 - T::pivot_tolerance() * m_5_5;
+    if !T::positive(t11) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t14 = f_4 - t5 * f_3;
-    let t15 = (f_5 - t8 * f_3 - t11 * t14) * (T::lit(1.0) / t12);
-    let t16 = t10 * t14 - t11 * t15;
-    Ok([f_0 / m_0_0, f_1 / m_1_1, f_2 / m_2_2, t4 * f_3 - t5 * t16 - t8 * t15, t16, t15])
+    let t12 = f_4 - t7 * f_3;
+    let t13 = t4 * m_5_3;
+    let t14 = t9 * t8;
+    let t15 = f_5 - t13 * f_3 - t14 * t12;
+    let t16 = T::lit(1.0) / t10;
+    let t17 = t9 * t12 - t14 * t16 * t15;
+    Ok([
+        f_0 / m_0_0,
+        f_1 / m_1_1,
+        f_2 / m_2_2,
+        t4 * f_3 - t7 * t17 - t13 * t16 * t15,
+        t17,
+        t16 * t15,
+    ])
 }
 /// The declared outputs.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -714,55 +722,53 @@ pub fn jacobian_state_q<T: Real>(
             index: 0,
         });
     }
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
-    if !T::positive(t5) {
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t6 = -Iyz - t3 * Ixz;
-    let t7 = Izz - Ixz * (t2 * Ixz) - t6 * t6 / t4 - T::pivot_tolerance() * Izz;
-    if !T::positive(t7) {
+    let t5 = -Iyz - t2 * Ixy * Ixz;
+    let t6 = Izz - t2 * (Ixz * Ixz) - t5 * t5 / t3 - Izz * T::pivot_tolerance();
+    if !T::positive(t6) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t8 = T::lit(2.0) * (e0 * u_2 + e2 * w - e3 * v);
-    let t9 = T::lit(2.0) * (e2 * v + (w * e3 + u_2 * e1));
-    let t10 = T::lit(2.0) * (v * e1 + e0 * w - u_2 * e2);
-    let t11 = T::lit(2.0) * (u_2 * e3 + e0 * v - w * e1);
-    let t12 = T::lit(0.5) * p;
-    let t13 = -t12;
-    let t14 = T::lit(0.5) * q_2;
-    let t15 = -t14;
-    let t16 = T::lit(0.5) * r;
+    let t7 = T::lit(2.0) * (g * e0);
+    let t8 = T::lit(2.0) * (g * e1);
+    let t9 = T::lit(2.0) * (g * e2);
+    let t10 = -t9;
+    let t11 = T::lit(2.0) * (g * e3);
+    let t12 = T::lit(2.0) * (e0 * u_2 + e2 * w - e3 * v);
+    let t13 = T::lit(2.0) * (e1 * u_2 + e2 * v + e3 * w);
+    let t14 = T::lit(2.0) * (e1 * v + e0 * w - e2 * u_2);
+    let t15 = T::lit(2.0) * (e3 * u_2 + e0 * v - e1 * w);
+    let t16 = T::lit(0.5) * p;
     let t17 = -t16;
-    let t18 = T::lit(2.0) * g;
-    let t19 = e2 * t18;
-    let t20 = -t19;
-    let t21 = e3 * t18;
-    let t22 = e0 * t18;
-    let t23 = e1 * t18;
+    let t18 = T::lit(0.5) * q_2;
+    let t19 = -t18;
+    let t20 = T::lit(0.5) * r;
+    let t21 = -t20;
     Ok([
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t8, t9, t10, -t11],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t11, -t10, t9, t8],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t10, t11, -t8, t9],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t13, t15, t17],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t12, T::lit(0.0), t16, t15],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t14, t17, T::lit(0.0), t12],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t16, t14, t13, T::lit(0.0)],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t20, t21, -t22, t23],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t23, t22, t21, t19],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t22, -t23, t20, t21],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t12, t13, t14, -t15],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t15, -t14, t13, t12],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t14, t15, -t12, t13],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), t17, t19, t21],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t16, T::lit(0.0), t20, t19],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t18, t21, T::lit(0.0), t16],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t20, t18, t17, T::lit(0.0)],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t10, t11, -t7, t8],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t8, t7, t11, t9],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t7, -t8, t10, t11],
         [
             T::lit(0.0),
             T::lit(0.0),
@@ -811,107 +817,105 @@ pub fn jacobian_state_u<T: Real>(
             index: 0,
         });
     }
-    let t1 = Ixx - T::pivot_tolerance() * Ixx;
+    let t1 = Ixx - Ixx * T::pivot_tolerance();
     if !T::positive(t1) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 3,
         });
     }
     let t2 = T::lit(1.0) / Ixx;
-    let t3 = Ixy * t2;
-    let t4 = Iyy - Ixy * t3;
-    let t5 = t4 - T::pivot_tolerance() * Iyy;
-    if !T::positive(t5) {
+    let t3 = Iyy - t2 * (Ixy * Ixy);
+    let t4 = t3 - Iyy * T::pivot_tolerance();
+    if !T::positive(t4) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 4,
         });
     }
-    let t6 = t2 * Ixz;
-    let t7 = -Iyz - t3 * Ixz;
-    let t8 = T::lit(1.0) / t4;
-    let t9 = t7 * t8;
-    let t10 = Izz - Ixz * t6 - t7 * t9;
-    let t11 = t10 - T::pivot_tolerance() * Izz;
-    if !T::positive(t11) {
+    let t5 = t2 * Ixy;
+    let t6 = -Iyz - t5 * Ixz;
+    let t7 = T::lit(1.0) / t3;
+    let t8 = Izz - t2 * (Ixz * Ixz) - t7 * (t6 * t6);
+    let t9 = t8 - Izz * T::pivot_tolerance();
+    if !T::positive(t9) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 5,
         });
     }
-    let t12 = e0 * e0;
-    let t13 = e2 * e2;
-    let t14 = e1 * e1;
-    let t15 = e3 * e3;
-    let t16 = e2 * e1;
-    let t17 = e0 * e3;
-    let t18 = e1 * e3;
-    let t19 = e0 * e2;
-    let t20 = t12 - t14;
-    let t21 = t13 - t15;
-    let t22 = e2 * e3;
-    let t23 = e0 * e1;
-    let t24 = e1 * T::lit(0.5);
-    let t25 = -t24;
-    let t26 = e2 * T::lit(0.5);
-    let t27 = -t26;
-    let t28 = e3 * T::lit(0.5);
-    let t29 = -t28;
-    let t30 = e0 * T::lit(0.5);
-    let t31 = Ixy * p;
-    let t32 = Ixz * q_2;
-    let t33 = Ixy * r;
-    let t34 = t32 - t33;
-    let t35 = Iyz * r;
-    let t36 = Iyy * q_2;
-    let t37 = Izz * r;
-    let t38 = Iyz * q_2;
-    let t39 = Ixz * p;
-    let t40 = t37 + t3 * t34 - t38 - Ixx * r - T::lit(2.0) * t39;
-    let t41 = Ixx * q_2 + (t35 + (T::lit(2.0) * t31 + t6 * t34)) - t36 - t9 * t40;
-    let t42 = T::lit(1.0) / t10;
-    let t43 = t6 * t42;
-    let t44 = t9 * t42;
-    let t45 = t8 * t40 - t41 * t44;
-    let t46 = Ixx * p;
-    let t47 = Iyy * r + (t39 + T::lit(2.0) * t38) - t37;
-    let t48 = Ixz * r;
-    let t49 = Iyz * p;
-    let t50 = t33 + t3 * t47 - t49;
-    let t51 = Ixy * q_2;
-    let t52 = t46 + t6 * t47 - t48 - Iyy * p - t9 * t50 - T::lit(2.0) * t51;
-    let t53 = t8 * t50 - t44 * t52;
-    let t54 = t36 - t31 - Izz * q_2 - T::lit(2.0) * t35;
-    let t55 = Izz * p + (t51 + (T::lit(2.0) * t48 + t3 * t54)) - t46;
-    let t56 = t49 + t6 * t54 - t32 - t9 * t55;
-    let t57 = t8 * t55 - t44 * t56;
+    let t10 = e0 * e0;
+    let t11 = e1 * e1;
+    let t12 = e2 * e2;
+    let t13 = e3 * e3;
+    let t14 = e1 * e2;
+    let t15 = e0 * e3;
+    let t16 = e1 * e3;
+    let t17 = e0 * e2;
+    let t18 = e2 * e3;
+    let t19 = e0 * e1;
+    let t20 = Ixx * p;
+    let t21 = Ixy * q_2;
+    let t22 = Ixz * r;
+    let t23 = Iyy * q_2;
+    let t24 = Ixy * p;
+    let t25 = Iyz * r;
+    let t26 = Izz * r;
+    let t27 = Ixz * p;
+    let t28 = Iyz * q_2;
+    let t29 = Ixz * q_2;
+    let t30 = Ixy * r;
+    let t31 = t29 - t30;
+    let t32 = t26 + t5 * t31 - t28 - Ixx * r - T::lit(2.0) * t27;
+    let t33 = t2 * Ixz;
+    let t34 = t7 * t6;
+    let t35 = t25 + Ixx * q_2 + t33 * t31 + T::lit(2.0) * t24 - t23 - t34 * t32;
+    let t36 = T::lit(1.0) / t8;
+    let t37 = t34 * t36;
+    let t38 = t7 * t32 - t37 * t35;
+    let t39 = t33 * t36;
+    let t40 = t27 + Iyy * r + T::lit(2.0) * t28 - t26;
+    let t41 = Iyz * p;
+    let t42 = t30 + t5 * t40 - t41;
+    let t43 = t20 + t33 * t40 - t22 - Iyy * p - t34 * t42 - T::lit(2.0) * t21;
+    let t44 = t7 * t42 - t37 * t43;
+    let t45 = t23 - t24 - Izz * q_2 - T::lit(2.0) * t25;
+    let t46 = t21 + Izz * p + t5 * t45 + T::lit(2.0) * t22 - t20;
+    let t47 = t41 + t33 * t45 - t29 - t34 * t46;
+    let t48 = t7 * t46 - t37 * t47;
+    let t49 = T::lit(0.5) * e1;
+    let t50 = -t49;
+    let t51 = T::lit(0.5) * e2;
+    let t52 = -t51;
+    let t53 = T::lit(0.5) * e3;
+    let t54 = -t53;
+    let t55 = T::lit(0.5) * e0;
     Ok([
         [
-            t12 - t13 + (t14 - t15),
+            t10 + t11 - t12 - t13,
+            T::lit(2.0) * (t14 - t15),
+            T::lit(2.0) * (t16 + t17),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
+            T::lit(2.0) * (t14 + t15),
+            t10 + t12 - t11 - t13,
+            T::lit(2.0) * (t18 - t19),
+            T::lit(0.0),
+            T::lit(0.0),
+            T::lit(0.0),
+        ],
+        [
             T::lit(2.0) * (t16 - t17),
             T::lit(2.0) * (t18 + t19),
+            t10 + t13 - t11 - t12,
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
-        [
-            T::lit(2.0) * (t16 + t17),
-            t20 + t21,
-            T::lit(2.0) * (t22 - t23),
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [
-            T::lit(2.0) * (t18 - t19),
-            T::lit(2.0) * (t22 + t23),
-            t20 - t21,
-            T::lit(0.0),
-            T::lit(0.0),
-            T::lit(0.0),
-        ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t25, t27, t29],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t30, t29, t26],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t28, t30, t25],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t27, t24, t30],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t50, t52, t54],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t55, t54, t51],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t53, t55, t50],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t52, t49, t55],
         [T::lit(0.0), r, -q_2, T::lit(0.0), -w, v],
         [-r, T::lit(0.0), p, w, T::lit(0.0), -u_2],
         [q_2, -p, T::lit(0.0), -v, u_2, T::lit(0.0)],
@@ -919,12 +923,12 @@ pub fn jacobian_state_u<T: Real>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3 * t45 + (t41 * t43 + t2 * t34),
-            t3 * t53 + (t43 * t52 + t2 * t47),
-            t3 * t57 + (t43 * t56 + t2 * t54),
+            t2 * t31 + t5 * t38 + t39 * t35,
+            t2 * t40 + t5 * t44 + t39 * t43,
+            t2 * t45 + t5 * t48 + t39 * t47,
         ],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t45, t53, t57],
-        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t41 * t42, t42 * t52, t42 * t56],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t38, t44, t48],
+        [T::lit(0.0), T::lit(0.0), T::lit(0.0), t36 * t35, t36 * t43, t36 * t47],
     ])
 }
 /// ∂[q̇; u̇]/∂inputs (row-major), for linearisation. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).

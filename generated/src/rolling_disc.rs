@@ -389,7 +389,7 @@ pub fn solve<T: Real>(
 ) -> Result<[T; 3], crate::real::KernelError> {
     let [m_0_0, _, _, _, m_1_1, _, m_2_0, m_2_1, m_2_2] = *m;
     let [f_0, f_1, f_2] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     if !T::positive(t0) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
@@ -402,18 +402,19 @@ pub fn solve<T: Real>(
         });
     }
     let t2 = T::lit(1.0) / m_0_0;
-    let t3 = m_2_0 * t2;
-    let t4 = T::lit(1.0) / m_1_1;
-    let t5 = m_2_1 * t4;
-    let t6 = m_2_2 - m_2_0 * t3 - m_2_1 * t5;
-    let t7 = t6 - T::pivot_tolerance() * m_2_2;
-    if !T::positive(t7) {
+    let t3 = T::lit(1.0) / m_1_1;
+    let t4 = m_2_2 - t2 * (m_2_0 * m_2_0) - t3 * (m_2_1 * m_2_1);
+    let t5 = t4 - T::pivot_tolerance() * m_2_2;
+    if !T::positive(t5) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t8 = (f_2 - t3 * f_0 - t5 * f_1) * (T::lit(1.0) / t6);
-    Ok([t2 * f_0 - t3 * t8, t4 * f_1 - t5 * t8, t8])
+    let t6 = t2 * m_2_0;
+    let t7 = t3 * m_2_1;
+    let t8 = f_2 - t6 * f_0 - t7 * f_1;
+    let t9 = T::lit(1.0) / t4;
+    Ok([t2 * f_0 - t6 * t9 * t8, t3 * f_1 - t7 * t9 * t8, t9 * t8])
 }
 /// The dependent speeds u_dep = A(q, t) u + b(q, t) that satisfy the constraints; `Err` if a pivot of their solve vanishes.
 #[allow(clippy::excessive_precision, clippy::approx_constant)]
@@ -843,266 +844,265 @@ pub fn jacobian_state_q<T: Real>(
     let [q1, q2, _, _, _] = *q;
     let [u1, u2, u3] = *u;
     let [m, R, g] = *params;
-    let t0 = m * R;
-    let t1 = R * t0;
-    let t2 = t1 - t1 * T::pivot_tolerance();
-    let t3 = T::lit(1.25) * t2;
-    if !T::positive(t3) {
+    let t0 = m * (R * R);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    let t2 = T::lit(1.25) * t1;
+    if !T::positive(t2) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t4 = t2 * T::lit(1.5);
-    if !T::positive(t4) {
+    let t3 = T::lit(1.5) * t1;
+    if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t5 = q2.cos();
-    let t6 = T::lit(1.0) / t5;
+    let t4 = q1.cos();
+    let t5 = q1.sin();
+    let t6 = q2.cos();
     let t7 = q2.sin();
-    let t8 = q2.tan();
-    let t9 = t7 * t8;
-    let t10 = t6 - t9;
-    let t11 = q1.sin();
-    let t12 = R * t11;
-    let t13 = t7 * t12;
-    let t14 = t10 * t13;
-    let t15 = t5 * t5;
-    let t16 = t12 * t15;
-    let t17 = t8 * t16;
-    let t18 = t14 - t17;
-    let t19 = t6 * t7;
-    let t20 = t12 * t19;
-    let t21 = t17 - t14;
-    let t22 = -t20 - t21;
-    let t23 = m * t22;
-    let t24 = t0 * t11;
-    let t25 = t23 + t19 * t24;
-    let t26 = q1.cos();
-    let t27 = R * t26;
-    let t28 = t7 * t27;
-    let t29 = t15 * t27;
-    let t30 = t10 * t28 - t8 * t29;
-    let t31 = t30 - t19 * t27;
-    let t32 = m * t31;
-    let t33 = t0 * t26;
-    let t34 = t19 * t33;
-    let t35 = t32 + t34;
-    let t36 = t19 - t8;
-    let t37 = t1 * (T::lit(0.25) + t36 * (T::lit(0.5) * t36)) + (t18 * t25 + t30 * t35);
-    let t38 = t5 * t24;
-    let t39 = t5 * t33;
-    let t40 = t31 * t38 - t22 * t39;
+    let t8 = T::lit(1.0) / t6;
+    let t9 = q2.tan();
+    let t10 = R * t4;
+    let t11 = R * t5;
+    let t12 = t11 * t8 * t7;
+    let t13 = t8 * t7 - t9;
+    let t14 = t8 - t7 * t9;
+    let t15 = t10 * t7;
+    let t16 = t15 * t14;
+    let t17 = t6 * t6;
+    let t18 = t10 * t17;
+    let t19 = t18 * t9;
+    let t20 = t16 - t10 * t8 * t7 - t19;
+    let t21 = t11 * t17;
+    let t22 = t21 * t9;
+    let t23 = t11 * t7;
+    let t24 = t23 * t14;
+    let t25 = t24 - t12 - t22;
+    let t26 = t16 - t19;
+    let t27 = t24 - t22;
+    let t28 = t0 * t13;
+    let t29 = m * R;
+    let t30 = t29 * t5;
+    let t31 = t30 * t6;
+    let t32 = t29 * t4;
+    let t33 = t32 * t6;
+    let t34 = t31 * t20 - t33 * t25;
+    let t35 = T::lit(0.5) * t28 + t32 * t20 + t30 * t25 + t0 * t8 * t7;
+    let t36 = t32 * t8 * t7;
+    let t37 = t30 * t8 * t7;
+    let t38 = m * t20;
+    let t39 = m * t25;
+    let t40 = T::lit(0.25) * t0 + T::lit(0.5) * (t0 * (t13 * t13)) + t36 * t26
+        + t37 * t27 + t38 * t26 + t39 * t27;
     let t41 = T::lit(1.0) / R;
-    let t42 = t41 * (T::lit(1.0) / m * t41);
-    let t43 = t40 * t42;
-    let t44 = t40 * T::lit(0.8);
-    let t45 = t37 - t43 * t44;
-    let t46 = t1 * t36;
-    let t47 = T::lit(0.5) * t46;
-    let t48 = t47 + (t31 * t33 + (t1 * t19 + t22 * t24));
-    let t49 = t42 * t48;
-    let t50 = t48 * T::lit(0.6666666666666666);
-    let t51 = t49 * t50;
-    let t52 = t45 - T::pivot_tolerance() * t37 - t51;
-    if !T::positive(t52) {
+    let t42 = T::lit(1.0) / m * (t41 * t41);
+    let t43 = T::lit(0.8) * (t42 * (t34 * t34));
+    let t44 = T::lit(0.6666666666666666) * (t42 * (t35 * t35));
+    let t45 = t40 - t40 * T::pivot_tolerance() - t43 - t44;
+    if !T::positive(t45) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t53 = t5.abs() - T::singular_tolerance();
-    if !T::positive(t53) {
+    let t46 = t6.abs() - T::singular_tolerance();
+    if !T::positive(t46) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t54 = t6 * t6;
-    let t55 = u3 * t54;
-    let t56 = t8 * t8;
-    let t57 = T::lit(1.0) + t56;
-    let t58 = u3 * t57;
-    let t59 = t7 * t7;
-    let t60 = t12 * t59;
-    let t61 = -t16 - t60;
-    let t62 = t20 + t21;
-    let t63 = t5 * t27;
-    let t64 = t10 + t9 * T::lit(2.0);
-    let t65 = t7 * (t54 - t57) - t5 * t8;
-    let t66 = t63 * t64 + t28 * t65;
-    let t67 = t29 * t57;
-    let t68 = t54 * t59;
-    let t69 = t66 - t27 - t67 - t27 * t68;
-    let t70 = t29 + t27 * t59;
-    let t71 = t5 * t12;
-    let t72 = t64 * t71 + t13 * t65;
-    let t73 = t16 * t57;
-    let t74 = t72 - t12 - t73 - t12 * t68;
-    let t75 = R * u1;
-    let t76 = t11 * t75;
-    let t77 = t5 * t76;
-    let t78 = t7 * u1;
-    let t79 = t5 * u1;
-    let t80 = t54 * t78 - t8 * t79 - t57 * t78;
-    let t81 = t7 * t77;
-    let t82 = R * u3;
-    let t83 = t26 * t82;
-    let t84 = t54 * t83;
-    let t85 = t10 * t77 + t13 * t80 + (t81 * (t8 * T::lit(2.0)) - (t76 + t7 * t84));
-    let t86 = t5 * t83;
-    let t87 = t15 * t76;
-    let t88 = t6 * t83;
-    let t89 = t7 * t88;
-    let t90 = t68 * t76 + t8 * t86 + (t57 * t87 - t10 * t89);
-    let t91 = t59 * t88;
-    let t92 = u3 * u3;
-    let t93 = R * t92;
-    let t94 = t26 * t93;
-    let t95 = u3 * t75;
-    let t96 = t11 * t95;
-    let t97 = u1 * u1;
-    let t98 = R * t97;
-    let t99 = t26 * t98;
-    let t100 = t94 * (t7 * t54) + t68 * t96 + (t7 * t99 + T::lit(2.0) * t96);
-    let t101 = t100 + (u3 * (t85 - t90) + u2 * (t86 + t91));
-    let t102 = t101 + (u2 * (-t86 - t91) + u3 * (t90 - t85) - t100);
-    let t103 = t18 + t21;
-    let t104 = t26 * t95;
-    let t105 = t11 * t93;
-    let t106 = t11 * t98;
-    let t107 = t26 * t75;
-    let t108 = t5 * t107;
-    let t109 = t7 * t108;
-    let t110 = t11 * t82;
-    let t111 = t5 * t110;
-    let t112 = t6 * t110;
-    let t113 = t108 - t7 * t112;
-    let t114 = t54 * t110;
-    let t115 = t15 * t107;
-    let t116 = u2 * (-(t59 * t112) - t111)
-        + (t104 * (T::lit(2.0) + t68)
-            + u3
-                * (t7 * t114
-                    + (t28 * t80 + (t8 * (T::lit(2.0) * t109 + t111) + t10 * t113))
-                    - t68 * t107 - t107 - t57 * t115));
-    let t117 = t116 - t7 * (t54 * t105 + t106);
-    let t118 = u2 + t36 * u3;
-    let t119 = t1 * u1;
-    let t120 = u3 * u1;
-    let t121 = t19 * t120;
-    let t122 = t120 + t68 * t120;
-    let t123 = t122 - t57 * t120;
-    let t124 = t0 * g;
-    let t125 = t1 * t97;
-    let t126 = t1 * u3;
-    let t127 = t42
-        * (t39 * t101
-            + (t7 * (t124 - t5 * t125)
-                + T::lit(0.25) * (t118 * t126 - t1 * (t19 * t92 - u3 * t118)))
-            - t38 * t117);
-    let t128 = t1 * t123;
-    let t129 = m * t70;
-    let t130 = m * (t16 + t60);
-    let t131 = t42 * (-(T::lit(0.5) * t128) - t117 * t129 - t101 * t130);
-    let t132 = -(t35 * t117) - t25 * t101
-        - T::lit(0.25) * (t118 * t119 + t1 * (u1 * t118 - t121)) - t47 * t123
-        - t44 * t127 - t50 * t131;
-    let t133 = T::lit(1.0) / (t45 - t51);
-    let t134 = t132 * t133;
-    let t135 = -(t38 * t102) - t38 * t103 * t134;
-    let t136 = t43 * t133;
-    let t137 = t23 + m * t62;
-    let t138 = T::lit(0.8) * (t127 - t132 * t136);
-    let t139 = t22 + t62;
-    let t140 = t49 * t133;
-    let t141 = T::lit(0.6666666666666666) * (t131 - t132 * t140);
-    let t142 = t43 * T::lit(0.8);
-    let t143 = t49 * T::lit(0.6666666666666666);
-    let t144 = -(t117 * (t130 + m * t61)) - t102 * t129 - t134 * (t33 * t103);
-    let t145 = -(t34 * t102) - t117 * t137 - t32 * t102 - t138 * (t38 * t139)
-        - t141 * (t33 * t139) - t134 * (t21 * t35 + (t30 * t137 + t18 * t35))
-        - t135 * t142 - t143 * t144;
-    let t146 = u3 + t55 * t59 - t58;
-    let t147 = t7 * t24;
-    let t148 = t6 * t54;
-    let t149 = t7 * t59;
-    let t150 = t148 * t149;
-    let t151 = t19 + t150;
-    let t152 = t59 * t148;
-    let t153 = t8 * t78;
-    let t154 = t6 * u1 + t153 - T::lit(2.0) * (t57 * (t79 + t153) - u1 * t152);
-    let t155 = t7 * t83;
-    let t156 = t8 * t59;
-    let t157 = t8 * t87;
-    let t158 = T::lit(2.0) * (t96 * t151 + t94 * t152)
+    let t47 = t29 * g;
+    let t48 = t8 * t8;
+    let t49 = t7 * t7;
+    let t50 = R * u1;
+    let t51 = t50 * u3;
+    let t52 = t51 * t4;
+    let t53 = u3 * u3;
+    let t54 = R * t53;
+    let t55 = t54 * t5;
+    let t56 = u1 * u1;
+    let t57 = R * t56;
+    let t58 = t57 * t5;
+    let t59 = t54 * t4;
+    let t60 = t59 * t48 * t7;
+    let t61 = t51 * t5;
+    let t62 = t61 * t48 * t49;
+    let t63 = t57 * t4;
+    let t64 = t63 * t7;
+    let t65 = u2 + u3 * t8 * t7 - u3 * t9;
+    let t66 = t9 * t9;
+    let t67 = t66 + T::lit(1.0);
+    let t68 = u1 * u3;
+    let t69 = t68 * t48 * t49;
+    let t70 = t68 * t8 * t7;
+    let t71 = t0 * u3;
+    let t72 = t0 * u1;
+    let t73 = t10 * t49 + t18;
+    let t74 = t11 * t49;
+    let t75 = -t21 - t74;
+    let t76 = t12 + t22 - t24;
+    let t77 = t50 * t4;
+    let t78 = R * u3;
+    let t79 = t78 * t5;
+    let t80 = t79 * t48;
+    let t81 = t78 * t4;
+    let t82 = t81 * t48;
+    let t83 = t82 * t7;
+    let t84 = t50 * t5;
+    let t85 = t84 * t48 * t49;
+    let t86 = t79 * t8;
+    let t87 = t79 * t6;
+    let t88 = u1 * t6;
+    let t89 = u1 * t7;
+    let t90 = u1 * t48 * t7 - t88 * t9 - t89 * t67;
+    let t91 = t77 * t6;
+    let t92 = t86 * t7;
+    let t93 = t77 * t17;
+    let t94 = t91 * t7;
+    let t95 = t81 * t6;
+    let t96 = t81 * t8;
+    let t97 = t96 * t49;
+    let t98 = t95 * t9;
+    let t99 = t84 * t17;
+    let t100 = t99 * t67;
+    let t101 = t84 * t6;
+    let t102 = t101 * t7;
+    let t103 = t96 * t7;
+    let t104 = t103 * t14;
+    let t105 = t101 * t14;
+    let t106 = t23 * t90;
+    let t107 = T::lit(2.0) * (t102 * t9);
+    let t108 = t52 * t48 * t49 + u2 * (-(t86 * t49) - t87)
         + u3
-            * (t8 * t155
-                + (t71 * t80
-                    + (t13 * t154
-                        + (t65 * (t77 + t89)
-                            + (t10 * (t83 + t59 * t84 - t7 * t76)
-                                + t57 * (t81 * T::lit(4.0) - t86))))) - t88
-                - T::lit(2.0)
-                    * (t83 * t152 + (t76 * (t150 + (t19 + t156)) + t57 * t157) - t157));
-    let t159 = t5 * t99 + (t6 * t94 + (u2 * (t155 + t84 * t149) + t158));
-    let t160 = t7 * t33;
-    let t161 = t8 * t115;
-    let t162 = t7 * t110;
-    let t163 = u3
-        * (t112
-            + (t63 * t80
-                + (t28 * t154 + (t57 * (t111 + t109 * T::lit(4.0)) + t65 * t113)))
-            - t10 * (t110 + (t7 * t107 + t59 * t114))
-            - T::lit(2.0)
-                * (t107 * (t19 + (t150 + t156)) + t57 * t161 - t110 * t152 - t161)
-            - t8 * t162) + u2 * (-(t114 * t149) - t162);
-    let t164 = T::lit(2.0) * (t104 * t151 - t105 * t152) + t163 - t6 * t105 - t5 * t106;
-    let t165 = t66 - t67;
-    let t166 = t72 - t73;
-    let t167 = t39 * t159
-        + (t5 * t124
-            + (t117 * t147
-                + (t125 * (t59 - t15)
-                    + T::lit(0.25)
-                        * (t126 * t146 - t1 * (t92 + t68 * t92 - u3 * t146)))))
-        - t101 * t160 - t38 * t164
-        - t134 * (t18 * t160 + t38 * t165 - t39 * t166 - t30 * t147);
-    let t168 = t33 + t33 * t68 + m * t69;
-    let t169 = t24 + t24 * t68 + m * t74;
-    let t170 = t68 - t56;
-    let t171 = T::lit(2.0) * (t121 + t120 * (t150 - t8 * t57));
-    let t172 = t1 * T::lit(0.5);
-    let t173 = t170 * t172;
-    let t174 = -(t171 * t172) - t129 * t164 - t130 * t159
-        - t134 * (t173 + (t24 * t166 + t33 * t165));
-    let t175 = -(t117 * t168) - t101 * t169 - t35 * t164 - t25 * t159
-        - T::lit(0.25) * (t119 * t146 + t1 * (u1 * t146 - t122))
-        - T::lit(0.5) * (t128 * t170 + t46 * t171)
-        - t138 * (t38 * t69 + t22 * t160 - t31 * t147 - t39 * t74)
-        - t141 * (t33 * t69 + (t1 + (t24 * t74 + (t173 + t1 * t68))))
-        - t134 * (t46 * t170 + (t35 * t165 + (t25 * t166 + (t18 * t169 + t30 * t168))))
-        - t142 * t167 - t143 * t174;
+            * (t80 * t7 + t91 * t14 + t15 * t90 + t87 * t9 + T::lit(2.0) * (t94 * t9)
+                - t77 * t48 * t49 - t77 - t92 * t14 - t93 * t67) + T::lit(2.0) * t52
+        - t55 * t48 * t7;
+    let t109 = t108 - t58 * t7;
+    let t110 = T::lit(2.0) * t61;
+    let t111 = t60 + t62 + t64 + u2 * (t95 + t97)
+        + u3 * (t104 + t105 + t106 + t107 - t83 - t85 - t84 - t98 - t100) + t110;
+    let t112 = t0 * t56;
+    let t113 = t69 + t68 - t68 * t67;
+    let t114 = t0 * t113;
+    let t115 = m * t73;
+    let t116 = m * (t21 + t74);
+    let t117 = t42
+        * (t47 * t7 + t33 * t111
+            + T::lit(0.25) * (t71 * t65 - t0 * (t53 * t8 * t7 - u3 * t65)) - t31 * t109
+            - t112 * t6 * t7);
+    let t118 = t42 * (-(T::lit(0.5) * t114) - t115 * t109 - t116 * t111);
+    let t119 = -(T::lit(0.25) * (t72 * t65 + t0 * (u1 * t65 - t70)))
+        - T::lit(0.5) * (t28 * t113) - t36 * t109 - t37 * t111 - t38 * t109 - t39 * t111
+        - T::lit(0.8) * (t117 * t34);
+    let t120 = t119 - T::lit(0.6666666666666666) * (t118 * t35);
+    let t121 = T::lit(1.0) / (t40 - t43 - t44);
+    let t122 = t42 * t35;
+    let t123 = t122 * t121;
+    let t124 = T::lit(0.6666666666666666) * (t118 - t123 * t120);
+    let t125 = t42 * t34;
+    let t126 = t125 * t121;
+    let t127 = T::lit(0.8) * (t117 - t126 * t120);
+    let t128 = u2 * (-t95 - t97)
+        + u3 * (t83 + t85 + t84 + t98 + t100 - t104 - t105 - t106 - t107) - t60 - t62
+        - t64;
+    let t129 = t128 - t110;
+    let t130 = t22 - t24;
+    let t131 = m * t76;
+    let t132 = t121 * t120;
+    let t133 = -(t31 * t111) - t31 * t129 - t132 * (t31 * t27 + t31 * t130);
+    let t134 = -(m * t75 * t109) - t115 * t129 - t115 * t111 - t116 * t109
+        - t132 * (t32 * t130 + t32 * t27);
+    let t135 = -(t36 * t129) - t36 * t111 - t131 * t109 - t38 * t129 - t38 * t111
+        - t39 * t109 - t127 * (t31 * t76 + t31 * t25) - t124 * (t32 * t76 + t32 * t25)
+        - t132
+            * (t36 * t130 + t36 * t27 + t131 * t26 + t38 * t130 + t38 * t27 + t39 * t26)
+        - T::lit(0.8) * (t125 * t133) - T::lit(0.6666666666666666) * (t122 * t134);
+    let t136 = u3 * t67;
+    let t137 = u3 * t48;
+    let t138 = t8 * t48;
+    let t139 = t7 * t49;
+    let t140 = u3 + t137 * t49 - t136;
+    let t141 = t48 * t7 - t6 * t9 - t7 * t67;
+    let t142 = t79 * t7;
+    let t143 = t89 * t9;
+    let t144 = u1 * t8 + t143 - T::lit(2.0) * (t88 * t67 + t143 * t67 - u1 * t138 * t49);
+    let t145 = t10 * t6;
+    let t146 = t93 * t9;
+    let t147 = t86 + t91 * t141 + t145 * t90 + t15 * t144 + t87 * t67
+        + T::lit(4.0) * (t94 * t67)
+        - T::lit(2.0)
+            * (t77 * t138 * t139 + t77 * t8 * t7 + t146 * t67 + t77 * t49 * t9
+                - t79 * t138 * t49 - t146) - t77 * t7 * t14 - t80 * t49 * t14 - t79 * t14
+        - t92 * t141;
+    let t148 = t81 * t7;
+    let t149 = t99 * t9;
+    let t150 = t11 * t6;
+    let t151 = t148 * t9 + t82 * t49 * t14 + t81 * t14 + t103 * t141 + t101 * t141
+        + t150 * t90 + t23 * t144 + T::lit(4.0) * (t102 * t67) - t96 - t95 * t67
+        - t84 * t7 * t14
+        - T::lit(2.0)
+            * (t81 * t138 * t49 + t84 * t138 * t139 + t84 * t8 * t7 + t149 * t67
+                + t84 * t49 * t9 - t149);
+    let t152 = T::lit(2.0) * (t52 * t138 * t139 + t52 * t8 * t7 - t55 * t138 * t49)
+        + u2 * (-(t80 * t139) - t142) + u3 * (t147 - t142 * t9) - t55 * t8 - t58 * t6;
+    let t153 = t59 * t8 + t63 * t6 + u2 * (t148 + t82 * t139) + u3 * t151
+        + T::lit(2.0) * (t59 * t138 * t49 + t61 * t138 * t139 + t61 * t8 * t7);
+    let t154 = t32 * t7;
+    let t155 = t30 * t7;
+    let t156 = t18 * t67;
+    let t157 = t21 * t67;
+    let t158 = t145 * t14 + t15 * t141 + T::lit(2.0) * (t145 * t7 * t9);
+    let t159 = t158 - t156;
+    let t160 = t150 * t14 + t23 * t141 + T::lit(2.0) * (t150 * t7 * t9);
+    let t161 = t160 - t157;
+    let t162 = T::lit(2.0) * (t70 + t68 * t138 * t139 - t68 * t9 * t67);
+    let t163 = t48 * t49 - t66;
+    let t164 = T::lit(0.5) * (t0 * t163);
+    let t165 = t158 - t10 - t156 - t10 * t48 * t49;
+    let t166 = t160 - t11 - t157 - t11 * t48 * t49;
+    let t167 = t32 * t48 * t49;
+    let t168 = t30 * t48 * t49;
+    let t169 = t47 * t6 + t33 * t153 + t155 * t109 + t112 * t49
+        + T::lit(0.25) * (t71 * t140 - t0 * (t53 * t48 * t49 + t53 - u3 * t140))
+        - t154 * t111 - t31 * t152 - t112 * t17
+        - t132 * (t154 * t27 + t31 * t159 - t33 * t161 - t155 * t26);
+    let t170 = -(T::lit(0.5) * (t0 * t162)) - t115 * t152 - t116 * t153
+        - t132 * (t164 + t32 * t159 + t30 * t161);
+    let t171 = -(T::lit(0.25) * (t72 * t140 + t0 * (u1 * t140 - t69 - t68)))
+        - T::lit(0.5) * (t114 * t163 + t28 * t162) - t167 * t109 - t32 * t109
+        - t36 * t152 - t168 * t111;
+    let t172 = t171 - t30 * t111 - t37 * t153 - m * t109 * t165 - t38 * t152
+        - m * t111 * t166 - t39 * t153
+        - t127 * (t31 * t165 + t154 * t25 - t155 * t20 - t33 * t166)
+        - t124 * (t0 + t32 * t165 + t30 * t166 + t0 * t48 * t49 + t164)
+        - t132
+            * (t32 * t26 + t30 * t27 + t28 * t163 + t167 * t26 + t36 * t159 + t168 * t27
+                + t37 * t161 + m * t26 * t165 + t38 * t159 + m * t27 * t166
+                + t39 * t161);
+    let t173 = t172 - T::lit(0.8) * (t125 * t169)
+        - T::lit(0.6666666666666666) * (t122 * t170);
     Ok([
-        [T::lit(0.0), t7 * t55, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), t137 * t7, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [T::lit(0.0), -t58, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [u2 * t61 + u3 * t62, u3 * t69, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
-        [u2 * t70 + t31 * u3, u3 * t74, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [T::lit(0.0), -t136, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [u2 * t75 + u3 * t76, u3 * t165, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [u2 * t73 + u3 * t20, u3 * t166, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
         [
-            T::lit(0.8) * (t42 * t135 - t136 * t145),
-            T::lit(0.8) * (t42 * t167 - t136 * t175),
+            T::lit(0.8) * (t42 * t133 - t126 * t135),
+            T::lit(0.8) * (t42 * t169 - t126 * t173),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
         [
-            T::lit(0.6666666666666666) * (t42 * t144 - t140 * t145),
-            T::lit(0.6666666666666666) * (t42 * t174 - t140 * t175),
+            T::lit(0.6666666666666666) * (t42 * t134 - t123 * t135),
+            T::lit(0.6666666666666666) * (t42 * t170 - t123 * t173),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
         ],
-        [t133 * t145, t133 * t175, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
+        [t121 * t135, t121 * t173, T::lit(0.0), T::lit(0.0), T::lit(0.0)],
     ])
 }
 /// ∂[q̇; u̇]/∂u (row-major): the last 3 columns of `jacobian_state`, as a kernel of its own. `Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite). `SingularConfiguration { index: 0 }`: |cos(q2)| ≤ √ε (a denominator of the kinematic equations).
@@ -1118,171 +1118,166 @@ pub fn jacobian_state_u<T: Real>(
     let [q1, q2, _, _, _] = *q;
     let [u1, u2, u3] = *u;
     let [m, R, _] = *params;
-    let t0 = m * R;
-    let t1 = R * t0;
-    let t2 = t1 - t1 * T::pivot_tolerance();
-    let t3 = T::lit(1.25) * t2;
-    if !T::positive(t3) {
+    let t0 = m * (R * R);
+    let t1 = t0 - t0 * T::pivot_tolerance();
+    let t2 = T::lit(1.25) * t1;
+    if !T::positive(t2) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 0,
         });
     }
-    let t4 = t2 * T::lit(1.5);
-    if !T::positive(t4) {
+    let t3 = T::lit(1.5) * t1;
+    if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 1,
         });
     }
-    let t5 = q2.cos();
-    let t6 = T::lit(1.0) / t5;
+    let t4 = q1.cos();
+    let t5 = q1.sin();
+    let t6 = q2.cos();
     let t7 = q2.sin();
-    let t8 = q2.tan();
-    let t9 = t6 - t7 * t8;
-    let t10 = q1.sin();
-    let t11 = R * t10;
-    let t12 = t7 * t11;
-    let t13 = t9 * t12;
-    let t14 = t5 * t5;
-    let t15 = t11 * t14;
-    let t16 = t8 * t15;
-    let t17 = t6 * t11;
-    let t18 = t7 * t17;
-    let t19 = t13 - t18 - t16;
-    let t20 = t6 * t7;
-    let t21 = t0 * t10;
-    let t22 = m * t19 + t20 * t21;
-    let t23 = q1.cos();
-    let t24 = R * t23;
-    let t25 = t7 * t24;
-    let t26 = t14 * t24;
-    let t27 = t9 * t25 - t8 * t26;
-    let t28 = t6 * t24;
-    let t29 = t7 * t28;
-    let t30 = t27 - t29;
-    let t31 = t0 * t23;
-    let t32 = m * t30 + t20 * t31;
-    let t33 = t20 - t8;
-    let t34 = t1 * (T::lit(0.25) + t33 * (T::lit(0.5) * t33))
-        + ((t13 - t16) * t22 + t27 * t32);
-    let t35 = t5 * t21;
-    let t36 = t5 * t31;
-    let t37 = t30 * t35 - t19 * t36;
-    let t38 = T::lit(1.0) / R;
-    let t39 = t38 * (T::lit(1.0) / m * t38);
-    let t40 = t37 * t39;
-    let t41 = T::lit(0.8) * t40;
-    let t42 = t34 - t37 * t41;
-    let t43 = T::lit(0.5) * (t1 * t33);
-    let t44 = t43 + (t30 * t31 + (t1 * t20 + t19 * t21));
-    let t45 = t39 * t44;
-    let t46 = T::lit(0.6666666666666666) * t45;
-    let t47 = t44 * t46;
-    let t48 = t42 - T::pivot_tolerance() * t34 - t47;
+    let t8 = T::lit(1.0) / t6;
+    let t9 = q2.tan();
+    let t10 = R * t4;
+    let t11 = t10 * t8;
+    let t12 = t11 * t7;
+    let t13 = R * t5;
+    let t14 = t13 * t8;
+    let t15 = t14 * t7;
+    let t16 = t8 * t7 - t9;
+    let t17 = t8 - t7 * t9;
+    let t18 = t10 * t7;
+    let t19 = t18 * t17;
+    let t20 = t6 * t6;
+    let t21 = t10 * t20;
+    let t22 = t21 * t9;
+    let t23 = t19 - t12 - t22;
+    let t24 = t13 * t20;
+    let t25 = t24 * t9;
+    let t26 = t13 * t7;
+    let t27 = t26 * t17;
+    let t28 = t27 - t15 - t25;
+    let t29 = t19 - t22;
+    let t30 = t27 - t25;
+    let t31 = t0 * t16;
+    let t32 = m * R;
+    let t33 = t32 * t5;
+    let t34 = t33 * t6;
+    let t35 = t32 * t4;
+    let t36 = t35 * t6;
+    let t37 = t34 * t23 - t36 * t28;
+    let t38 = T::lit(0.5) * t31 + t35 * t23 + t33 * t28 + t0 * t8 * t7;
+    let t39 = t35 * t8 * t7;
+    let t40 = t33 * t8 * t7;
+    let t41 = m * t23;
+    let t42 = m * t28;
+    let t43 = T::lit(0.25) * t0 + T::lit(0.5) * (t0 * (t16 * t16)) + t39 * t29
+        + t40 * t30 + t41 * t29 + t42 * t30;
+    let t44 = T::lit(1.0) / R;
+    let t45 = T::lit(1.0) / m * (t44 * t44);
+    let t46 = T::lit(0.8) * (t45 * (t37 * t37));
+    let t47 = T::lit(0.6666666666666666) * (t45 * (t38 * t38));
+    let t48 = t43 - t43 * T::pivot_tolerance() - t46 - t47;
     if !T::positive(t48) {
         return Err(crate::real::KernelError::NonPositivePivot {
             index: 2,
         });
     }
-    let t49 = t5.abs() - T::singular_tolerance();
+    let t49 = t6.abs() - T::singular_tolerance();
     if !T::positive(t49) {
         return Err(crate::real::KernelError::SingularConfiguration {
             index: 0,
         });
     }
-    let t50 = t7 * t7;
-    let t51 = t26 + t24 * t50;
-    let t52 = t15 + t11 * t50;
-    let t53 = R * u3;
-    let t54 = t10 * t53;
-    let t55 = R * u1;
-    let t56 = t23 * t55;
-    let t57 = t6 * t6;
-    let t58 = t54 * t57;
-    let t59 = t5 * t11;
-    let t60 = t8 * T::lit(2.0);
-    let t61 = t9 + t7 * t60;
-    let t62 = T::lit(1.0) + t8 * t8;
-    let t63 = t5 * t8;
-    let t64 = t7 * (t57 - t62) - t63;
-    let t65 = t11 * t57;
-    let t66 = u3 * (t59 * t61 + t12 * t64 - t11 - t15 * t62 - t50 * t65)
-        + (T::lit(2.0) * (t54 + t7 * t56) + t50 * t58);
-    let t67 = t23 * t53;
-    let t68 = t10 * t55;
-    let t69 = t57 * t67;
-    let t70 = t5 * t24;
-    let t71 = t24 * t57;
-    let t72 = u3 * (t61 * t70 + t25 * t64 - t24 - t26 * t62 - t50 * t71)
-        + (T::lit(2.0) * (t67 - t7 * t68) + t50 * t69);
-    let t73 = t1 * u1;
-    let t74 = t36 * t66 - t35 * t72 - t73 * (t5 * (t7 * T::lit(2.0)));
-    let t75 = u2 - t8 * u3;
-    let t76 = t20 * u3;
-    let t77 = t1 * (t75 + t76);
-    let t78 = u3 * (T::lit(1.0) + t50 * t57 - t62);
-    let t79 = t1 * T::lit(0.5);
-    let t80 = m * t51;
-    let t81 = m * t52;
-    let t82 = -(t78 * t79) - t72 * t80 - t66 * t81;
-    let t83 = -(t32 * t72) - t22 * t66 - T::lit(0.25) * (t77 + t1 * t75) - t43 * t78
-        - t41 * t74 - t46 * t82;
-    let t84 = T::lit(1.0) / (t42 - t47);
-    let t85 = t40 * t84;
-    let t86 = t5 * t67;
-    let t87 = t6 * t67;
-    let t88 = t86 + t50 * t87;
-    let t89 = t1 * u3;
-    let t90 = t6 * t54;
-    let t91 = t5 * t54;
-    let t92 = -(t50 * t90) - t91;
-    let t93 = t36 * t88 + T::lit(0.5) * t89 - t35 * t92;
-    let t94 = -(t80 * t92) - t81 * t88;
-    let t95 = -(t32 * t92) - t22 * t88 - T::lit(0.5) * t73 - t41 * t93 - t46 * t94;
-    let t96 = t5 * t68;
-    let t97 = u1 * t57;
-    let t98 = u1 * t62;
-    let t99 = t7 * (t97 - t98) - u1 * t63;
-    let t100 = t14 * t62;
-    let t101 = t68
-        + (t9 * t96
-            + (t12 * t99
-                + (u2 * (t70 + t28 * t50)
-                    + (t7 * (t69 + (t60 * t96 + t9 * t87))
-                        + u3 * (t9 * t29 - t7 * t71 - t8 * t70))))) - t8 * t86
-        - t68 * t100;
-    let t102 = t5 * t56;
-    let t103 = t9 * t102
-        + (t56
-            + (t25 * t99
-                + (t8 * t91
-                    + (u2 * (-t59 - t17 * t50)
-                        + (t7 * (t60 * t102 - t58 - t9 * t90)
-                            + u3 * (t7 * t65 + t8 * t59 - t9 * t18)))))) - t56 * t100;
-    let t104 = t36 * t101
-        + T::lit(0.25) * (t77 + t33 * t89 - t1 * (t76 - t75 - t33 * u3)) - t35 * t103;
-    let t105 = u1 + t50 * t97 - t98;
-    let t106 = -(t79 * t105) - t80 * t103 - t81 * t101;
-    let t107 = -(t32 * t103) - t22 * t101
-        - T::lit(0.25) * (t33 * t73 + t1 * (u1 * (t33 - t20))) - t43 * t105 - t41 * t104
-        - t46 * t106;
-    let t108 = t45 * t84;
+    let t50 = u3 * t9;
+    let t51 = u3 * t8 * t7;
+    let t52 = t13 * t6;
+    let t53 = t10 * t6;
+    let t54 = t9 * t9 + T::lit(1.0);
+    let t55 = t0 * u1;
+    let t56 = t0 * (u2 + t51 - t50);
+    let t57 = t0 * u3;
+    let t58 = t7 * t7;
+    let t59 = t10 * t58 + t21;
+    let t60 = t24 + t13 * t58;
+    let t61 = t8 * t8;
+    let t62 = u1 * t61;
+    let t63 = R * u1;
+    let t64 = t63 * t4;
+    let t65 = R * u3;
+    let t66 = t65 * t5;
+    let t67 = t66 * t61;
+    let t68 = t65 * t4;
+    let t69 = t68 * t61;
+    let t70 = t63 * t5;
+    let t71 = t66 * t8;
+    let t72 = t66 * t6;
+    let t73 = -(t71 * t58) - t72;
+    let t74 = t62 * t7 - u1 * t6 * t9 - u1 * t7 * t54;
+    let t75 = t64 * t6;
+    let t76 = t68 * t6;
+    let t77 = t68 * t8;
+    let t78 = t76 + t77 * t58;
+    let t79 = t70 * t6;
+    let t80 = u3 + u3 * t61 * t58 - u3 * t54;
+    let t81 = t61 * t7 - t6 * t9 - t7 * t54;
+    let t82 = t10 * t61;
+    let t83 = t13 * t61;
+    let t84 = t69 * t58
+        + u3
+            * (t53 * t17 + t18 * t81 + T::lit(2.0) * (t53 * t7 * t9) - t10 - t21 * t54
+                - t82 * t58) + T::lit(2.0) * (t68 - t70 * t7);
+    let t85 = t67 * t58
+        + u3
+            * (t52 * t17 + t26 * t81 + T::lit(2.0) * (t52 * t7 * t9) - t13 - t24 * t54
+                - t83 * t58) + T::lit(2.0) * (t66 + t64 * t7);
+    let t86 = t36 * t85 - t34 * t84 - T::lit(2.0) * (t55 * t6 * t7);
+    let t87 = m * t59;
+    let t88 = m * t60;
+    let t89 = -(T::lit(0.5) * (t0 * t80)) - t87 * t84 - t88 * t85;
+    let t90 = t45 * t37;
+    let t91 = t45 * t38;
+    let t92 = -(T::lit(0.25) * (t56 + t0 * (u2 - t50))) - T::lit(0.5) * (t31 * t80)
+        - t39 * t84 - t40 * t85 - t41 * t84 - t42 * t85 - T::lit(0.8) * (t90 * t86)
+        - T::lit(0.6666666666666666) * (t91 * t89);
+    let t93 = T::lit(1.0) / (t43 - t46 - t47);
+    let t94 = t91 * t93;
+    let t95 = t90 * t93;
+    let t96 = T::lit(0.5) * t57 + t36 * t78 - t34 * t73;
+    let t97 = -(t87 * t73) - t88 * t78;
+    let t98 = -(T::lit(0.5) * t55) - t39 * t73 - t40 * t78 - t41 * t73 - t42 * t78
+        - T::lit(0.8) * (t90 * t96) - T::lit(0.6666666666666666) * (t91 * t97);
+    let t99 = t64 + t75 * t17 + t18 * t74 + t72 * t9 + u2 * (-t52 - t14 * t58)
+        + u3 * (t83 * t7 + t52 * t9 - t15 * t17) + T::lit(2.0) * (t75 * t7 * t9)
+        - t67 * t7 - t71 * t7 * t17 - t64 * t20 * t54;
+    let t100 = t69 * t7 + t70 + t77 * t7 * t17 + t79 * t17 + t26 * t74
+        + u2 * (t53 + t11 * t58) + u3 * (t12 * t17 - t82 * t7 - t53 * t9)
+        + T::lit(2.0) * (t79 * t7 * t9) - t76 * t9 - t70 * t20 * t54;
+    let t101 = T::lit(0.25) * (t56 + t57 * t16 - t0 * (t50 + t51 - u2 - u3 * t16))
+        + t36 * t100 - t34 * t99;
+    let t102 = u1 + t62 * t58 - u1 * t54;
+    let t103 = -(T::lit(0.5) * (t0 * t102)) - t87 * t99 - t88 * t100;
+    let t104 = -(T::lit(0.25) * (t55 * t16 + t0 * (u1 * t16 - u1 * t8 * t7)))
+        - T::lit(0.5) * (t31 * t102) - t39 * t99 - t40 * t100 - t41 * t99 - t42 * t100;
+    let t105 = t104 - T::lit(0.8) * (t90 * t101)
+        - T::lit(0.6666666666666666) * (t91 * t103);
     Ok([
-        [T::lit(0.0), T::lit(0.0), t6],
+        [T::lit(0.0), T::lit(0.0), t8],
         [T::lit(1.0), T::lit(0.0), T::lit(0.0)],
-        [T::lit(0.0), T::lit(1.0), -t8],
-        [T::lit(0.0), t51, t30],
-        [T::lit(0.0), t52, t19],
+        [T::lit(0.0), T::lit(1.0), -t9],
+        [T::lit(0.0), t59, t23],
+        [T::lit(0.0), t60, t28],
         [
-            T::lit(0.8) * (t39 * t74 - t83 * t85),
-            T::lit(0.8) * (t39 * t93 - t85 * t95),
-            T::lit(0.8) * (t39 * t104 - t85 * t107),
+            T::lit(0.8) * (t45 * t86 - t95 * t92),
+            T::lit(0.8) * (t45 * t96 - t95 * t98),
+            T::lit(0.8) * (t45 * t101 - t95 * t105),
         ],
         [
-            T::lit(0.6666666666666666) * (t39 * t82 - t83 * t108),
-            T::lit(0.6666666666666666) * (t39 * t94 - t95 * t108),
-            T::lit(0.6666666666666666) * (t39 * t106 - t107 * t108),
+            T::lit(0.6666666666666666) * (t45 * t89 - t94 * t92),
+            T::lit(0.6666666666666666) * (t45 * t97 - t94 * t98),
+            T::lit(0.6666666666666666) * (t45 * t103 - t94 * t105),
         ],
-        [t83 * t84, t84 * t95, t84 * t107],
+        [t93 * t92, t93 * t98, t93 * t105],
     ])
 }
 /// State derivative [q̇; u̇] for ODE integration (calls `qdot` and `udot`); `Err` as `udot`.

@@ -235,7 +235,7 @@ pub fn jacobian_state_q<T: Real>(
     let [m, I, J, e, beta, _] = *params;
     let t0 = beta.cos();
     let t1 = beta.sin();
-    let t2 = m * (e * e) + (J * (t0 * t0) + I * (t1 * t1));
+    let t2 = J * (t0 * t0) + I * (t1 * t1) + m * (e * e);
     let t3 = t2 - t2 * T::pivot_tolerance();
     if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {
@@ -257,7 +257,7 @@ pub fn jacobian_state_u<T: Real>(
     let [m, I, J, e, beta, _] = *params;
     let t0 = beta.cos();
     let t1 = beta.sin();
-    let t2 = m * (e * e) + (J * (t0 * t0) + I * (t1 * t1));
+    let t2 = J * (t0 * t0) + I * (t1 * t1) + m * (e * e);
     let t3 = t2 - t2 * T::pivot_tolerance();
     if !T::positive(t3) {
         return Err(crate::real::KernelError::NonPositivePivot {

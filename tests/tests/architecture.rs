@@ -239,14 +239,15 @@ fn the_generator_depends_on_no_crate_of_ours_nor_a_command_line() {
 }
 
 /// The front end never generates code: it names only the declaration API
-/// (`mechanics`, and `rotor`'s component for a `rotor` item), the model it
-/// produces (`model`) and the shared types; the macro links the front end
+/// (`mechanics`, `rotor`'s component for a `rotor` item, `newton` for an
+/// `implicit` unknown), the model it produces (`model`) and the shared
+/// types (`Node` to read a symbol); the macro links the front end
 /// without its interpreter, so not the engine.
 #[test]
 fn the_front_end_declares_and_never_emits() {
     assert_names_only_of_the_generator(
         "lang/src",
-        &["mechanics", "rotor", "model", "Error", "Expr", "Context"],
+        &["mechanics", "rotor", "newton", "model", "Error", "Expr", "Context", "Node"],
     );
     assert!(
         !dependencies("derive").contains("kanegen"),

@@ -40,9 +40,9 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
         [m, T::lit(0.0), T::lit(0.0), T::lit(0.0), t6, t9],
         [T::lit(0.0), m, T::lit(0.0), t7, T::lit(0.0), t10],
         [T::lit(0.0), T::lit(0.0), m, t8, t11, T::lit(0.0)],
-        [T::lit(0.0), t7, t8, t13 + (Ixx + t12) - m * (t4 + t5), t0, t1],
-        [t6, T::lit(0.0), t11, t0, t14 + (Iyy + t12) - m * (t3 + t5), t2],
-        [t9, t10, T::lit(0.0), t1, t2, t14 + (Izz + t13) - m * (t3 + t4)],
+        [T::lit(0.0), t7, t8, Ixx + t12 + t13 - m * (t4 + t5), t0, t1],
+        [t6, T::lit(0.0), t11, t0, Iyy + t12 + t14 - m * (t3 + t5), t2],
+        [t9, t10, T::lit(0.0), t1, t2, Izz + t13 + t14 - m * (t3 + t4)],
     ]
 }
 /// Batched [`crate::aircraft_ejection::forcing`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -62,43 +62,43 @@ pub fn forcing<T: crate::batch::Lanes<L_>, const L_: usize>(
     let [m, xcg, ycg, zcg, Ixx, Iyy, Izz, Ixy, Iyz, Ixz, xe, ye, ze, g] = *params;
     let [X, Y, Z, L, M, N, mdot, VRx, VRy, VRz, _] = *inputs;
     let t0 = e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2;
-    let t1 = (e1 * e3 - e0 * e2) * T::lit(2.0);
+    let t1 = T::lit(2.0) * (e1 * e3 - e0 * e2);
     let t2 = T::lit(2.0) * (e2 * e3 + e0 * e1);
     let t3 = xcg * xcg;
     let t4 = ycg * ycg;
     let t5 = zcg * zcg;
     let t6 = m * xcg;
-    let t7 = ycg * t6 - Ixy;
-    let t8 = zcg * t6 - Ixz;
+    let t7 = t6 * ycg - Ixy;
+    let t8 = t6 * zcg - Ixz;
     let t9 = m * ycg;
-    let t10 = zcg * t9 - Iyz;
+    let t10 = t9 * zcg - Iyz;
     let t11 = m * g;
     let t12 = u_2 + zcg * q_2 - ycg * r;
     let t13 = v + xcg * r - zcg * p;
     let t14 = w + ycg * p - xcg * q_2;
-    let t15 = g * t9;
+    let t15 = t9 * g;
     let t16 = m * zcg;
-    let t17 = g * t16;
-    let t18 = g * t6;
+    let t17 = t16 * g;
+    let t18 = t6 * g;
     let t19 = ye * mdot;
     let t20 = ze * mdot;
     let t21 = xe * mdot;
     let t22 = q_2 * t14 - r * t13;
     let t23 = r * t12 - p * t14;
     let t24 = p * t13 - q_2 * t12;
-    let t25 = r * t8 + (p * (Ixx - m * (t4 + t5)) + q_2 * t7);
-    let t26 = r * t10 + (p * t7 + q_2 * (Iyy - m * (t3 + t5)));
-    let t27 = r * (Izz - m * (t3 + t4)) + (p * t8 + q_2 * t10);
+    let t25 = p * (Ixx - m * (t4 + t5)) + q_2 * t7 + r * t8;
+    let t26 = p * t7 + q_2 * (Iyy - m * (t3 + t5)) + r * t10;
+    let t27 = p * t8 + q_2 * t10 + r * (Izz - m * (t3 + t4));
     [
-        t1 * t11 + (X + mdot * VRx) - m * t22,
-        t2 * t11 + (Y + mdot * VRy) - m * t23,
-        t0 * t11 + (Z + mdot * VRz) - m * t24,
-        t16 * t23 + (r * t26 + (VRz * t19 + (L + t0 * t15))) - t2 * t17 - VRy * t20
-            - q_2 * t27 - t9 * t24,
-        t6 * t24 + (p * t27 + (VRx * t20 + (M + t1 * t17))) - t0 * t18 - VRz * t21
-            - r * t25 - t16 * t22,
-        t9 * t22 + (q_2 * t25 + (VRy * t21 + (N + t2 * t18))) - t1 * t15 - VRx * t19
-            - p * t26 - t6 * t23,
+        X + mdot * VRx + t11 * t1 - m * t22,
+        Y + mdot * VRy + t11 * t2 - m * t23,
+        Z + mdot * VRz + t11 * t0 - m * t24,
+        L + t15 * t0 + t19 * VRz + r * t26 + t16 * t23 - t17 * t2 - t20 * VRy - q_2 * t27
+            - t9 * t24,
+        M + t17 * t1 + t20 * VRx + p * t27 + t6 * t24 - t18 * t0 - t21 * VRz - r * t25
+            - t16 * t22,
+        N + t18 * t2 + t21 * VRy + q_2 * t25 + t9 * t22 - t15 * t1 - t19 * VRx - p * t26
+            - t6 * t23,
     ]
 }
 /// Batched [`crate::aircraft_ejection::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -115,26 +115,24 @@ pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
 ) -> [T; 7] {
     let [_, _, _, e0, e1, e2, e3] = *q;
     let [u_2, v, w, p, q_2, r] = *u;
-    let t0 = w * T::lit(2.0);
-    let t1 = e1 * e3;
-    let t2 = e0 * e2;
-    let t3 = e0 * e0;
-    let t4 = e2 * e2;
-    let t5 = e1 * e1;
-    let t6 = e3 * e3;
-    let t7 = T::lit(2.0) * v;
-    let t8 = e1 * e2;
-    let t9 = e3 * e0;
-    let t10 = e3 * e2;
-    let t11 = e1 * e0;
-    let t12 = T::lit(2.0) * u_2;
-    let t13 = t3 - t5;
-    let t14 = t4 - t6;
+    let t0 = e0 * e0;
+    let t1 = e1 * e1;
+    let t2 = e2 * e2;
+    let t3 = e3 * e3;
+    let t4 = e1 * e2;
+    let t5 = e0 * e3;
+    let t6 = e1 * e3;
+    let t7 = e0 * e2;
+    let t8 = e2 * e3;
+    let t9 = e0 * e1;
     [
-        t7 * (t8 - t9) + (t0 * (t1 + t2) + u_2 * (t3 - t4 + (t5 - t6))),
-        v * (t13 + t14) + (t0 * (t10 - t11) + t12 * (t8 + t9)),
-        t7 * (t10 + t11) + (w * (t13 - t14) + t12 * (t1 - t2)),
-        (e2 * q_2 + (e3 * r + e1 * p)) * T::lit(-0.5),
+        u_2 * (t0 + t1 - t2 - t3) + v * (T::lit(2.0) * (t4 - t5))
+            + w * (T::lit(2.0) * (t6 + t7)),
+        u_2 * (T::lit(2.0) * (t4 + t5)) + v * (t0 + t2 - t1 - t3)
+            + w * (T::lit(2.0) * (t8 - t9)),
+        u_2 * (T::lit(2.0) * (t6 - t7)) + v * (T::lit(2.0) * (t8 + t9))
+            + w * (t0 + t3 - t1 - t2),
+        -(T::lit(0.5) * (e1 * p + e2 * q_2 + e3 * r)),
         T::lit(0.5) * (e0 * p + e2 * r - e3 * q_2),
         T::lit(0.5) * (e3 * p + e0 * q_2 - e1 * r),
         T::lit(0.5) * (e1 * q_2 + e0 * r - e2 * p),
@@ -167,91 +165,94 @@ pub fn udot<T: crate::batch::Lanes<L_>, const L_: usize>(
         );
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = Ixx - m * (t1 + t2);
-    let t4 = m * t1;
-    let t5 = m * t2;
-    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t6),
+            T::positive(t7),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
-    let t7 = xcg * xcg;
-    let t8 = Iyy - m * (t2 + t7);
-    let t9 = m * xcg;
-    let t10 = ycg * t9 - Ixy;
-    let t11 = T::lit(1.0) / t3;
-    let t12 = t10 * t11;
-    let t13 = t8 - t10 * t12;
-    let t14 = m * t7;
-    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9;
+    let t15 = t14 - t13 * (t11 * t11);
+    let t16 = t15 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t15),
+            T::positive(t16),
             crate::real::KernelError::NonPositivePivot {
                 index: 4,
             },
         );
-    let t16 = Izz - m * (t1 + t7);
-    let t17 = zcg * t9 - Ixz;
-    let t18 = t11 * t17;
+    let t17 = m * (t8 + t1);
+    let t18 = t10 * zcg - Ixz;
     let t19 = m * ycg;
-    let t20 = zcg * t19 - Iyz;
-    let t21 = t20 - t12 * t17;
-    let t22 = T::lit(1.0) / t13;
-    let t23 = t21 * t22;
-    let t24 = t16 - t17 * t18 - t21 * t23;
-    let t25 = t24 - T::pivot_tolerance() * (t16 + (t4 + t14));
+    let t20 = t13 * t11;
+    let t21 = t19 * zcg - Iyz;
+    let t22 = t21 - t20 * t18;
+    let t23 = T::lit(1.0) / t15;
+    let t24 = Izz - t17;
+    let t25 = t24 - t13 * (t18 * t18) - t23 * (t22 * t22);
+    let t26 = t25 - (Izz + t5 + t12 - t17) * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t25),
+            T::positive(t26),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t26 = T::lit(2.0) * (e1 * e3 - e0 * e2);
-    let t27 = m * g;
-    let t28 = w + ycg * p - xcg * q_2;
-    let t29 = v + xcg * r - zcg * p;
-    let t30 = q_2 * t28 - r * t29;
-    let t31 = mdot * VRx + (t26 * t27 + X) - m * t30;
-    let t32 = T::lit(1.0) / m;
-    let t33 = t10 * q_2 + (t17 * r + t3 * p);
-    let t34 = mdot * xe;
-    let t35 = T::lit(2.0) * (e3 * e2 + e1 * e0);
-    let t36 = t9 * g;
-    let t37 = t19 * g;
-    let t38 = mdot * ye;
-    let t39 = t8 * q_2 + (t20 * r + t10 * p);
-    let t40 = u_2 + zcg * q_2 - ycg * r;
-    let t41 = r * t40 - p * t28;
-    let t42 = mdot * VRy + (t27 * t35 + Y) - m * t41;
-    let t43 = m * zcg;
-    let t44 = e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2;
-    let t45 = g * t43;
-    let t46 = mdot * ze;
-    let t47 = t20 * q_2 + (t16 * r + t17 * p);
-    let t48 = p * t29 - q_2 * t40;
-    let t49 = mdot * VRz + (t27 * t44 + Z) - m * t48;
-    let t50 = t37 * t44 + (L + (t38 * VRz + (r * t39 + (zcg * t42 + t41 * t43))))
-        - t35 * t45 - VRy * t46 - q_2 * t47 - t19 * t48 - ycg * t49;
-    let t51 = t26 * t45 + (M + (VRx * t46 + (p * t47 + (xcg * t49 + t9 * t48))))
-        - t36 * t44 - t34 * VRz - r * t33 - t30 * t43 - zcg * t31 - t12 * t50;
-    let t52 = t35 * t36 + (N + (VRy * t34 + (q_2 * t33 + (ycg * t31 + t19 * t30))))
-        - t26 * t37 - VRx * t38 - p * t39 - t9 * t41 - xcg * t42 - t18 * t50;
-    let t53 = (t52 - t23 * t51) * (T::lit(1.0) / t24);
-    let t54 = t22 * t51 - t23 * t53;
-    let t55 = t11 * t50 - t12 * t54 - t18 * t53;
+    let t27 = e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2;
+    let t28 = T::lit(2.0) * (e1 * e3 - e0 * e2);
+    let t29 = T::lit(2.0) * (e2 * e3 + e0 * e1);
+    let t30 = m * g;
+    let t31 = u_2 + zcg * q_2 - ycg * r;
+    let t32 = v + xcg * r - zcg * p;
+    let t33 = w + ycg * p - xcg * q_2;
+    let t34 = t19 * g;
+    let t35 = m * zcg;
+    let t36 = t35 * g;
+    let t37 = t10 * g;
+    let t38 = ye * mdot;
+    let t39 = ze * mdot;
+    let t40 = xe * mdot;
+    let t41 = q_2 * t33 - r * t32;
+    let t42 = r * t31 - p * t33;
+    let t43 = p * t32 - q_2 * t31;
+    let t44 = p * t6 + q_2 * t11 + r * t18;
+    let t45 = p * t11 + q_2 * t14 + r * t21;
+    let t46 = p * t18 + q_2 * t21 + r * t24;
+    let t47 = X + mdot * VRx + t30 * t28 - m * t41;
+    let t48 = Y + mdot * VRy + t30 * t29 - m * t42;
+    let t49 = Z + mdot * VRz + t30 * t27 - m * t43;
+    let t50 = L + t34 * t27 + t38 * VRz + r * t45 + t35 * t42 + zcg * t48 - t36 * t29
+        - t39 * VRy - q_2 * t46 - t19 * t43 - ycg * t49;
+    let t51 = M + t36 * t28 + t39 * VRx + p * t46 + t10 * t43 + xcg * t49 - t37 * t27
+        - t40 * VRz - r * t44 - t35 * t41 - zcg * t47 - t20 * t50;
+    let t52 = t13 * t18;
+    let t53 = t23 * t22;
+    let t54 = N + t37 * t29 + t40 * VRy + q_2 * t44 + t19 * t41 + ycg * t47 - t34 * t28
+        - t38 * VRx - p * t45 - t10 * t42 - xcg * t48 - t52 * t50 - t53 * t51;
+    let t55 = T::lit(1.0) / t25;
+    let t56 = t23 * t51 - t53 * t55 * t54;
+    let t57 = t13 * t50 - t20 * t56 - t52 * t55 * t54;
+    let t58 = T::lit(1.0) / m;
     guards
         .finish([
-            t31 * t32 + ycg * t53 - zcg * t54,
-            t32 * t42 + zcg * t55 - xcg * t53,
-            t32 * t49 + xcg * t54 - ycg * t55,
-            t55,
-            t54,
-            t53,
+            t58 * t47 + ycg * t55 * t54 - zcg * t56,
+            t58 * t48 + zcg * t57 - xcg * t55 * t54,
+            t58 * t49 + xcg * t56 - ycg * t57,
+            t57,
+            t56,
+            t55 * t54,
         ])
 }
 /// Batched [`crate::aircraft_ejection::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -267,7 +268,7 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
     m_3_2, m_3_3, _, _, m_4_0, _, m_4_2, m_4_3, m_4_4, _, m_5_0, m_5_1, _, m_5_3, m_5_4,
     m_5_5] = *m;
     let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     guards
         .check(
             T::positive(t0),
@@ -292,63 +293,64 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t3 = T::lit(1.0) / m_1_1;
-    let t4 = m_3_1 * t3;
-    let t5 = T::lit(1.0) / m_2_2;
-    let t6 = m_3_2 * t5;
-    let t7 = m_3_3 - m_3_1 * t4 - m_3_2 * t6;
-    let t8 = t7 - T::pivot_tolerance() * m_3_3;
+    let t4 = T::lit(1.0) / m_2_2;
+    let t5 = m_3_3 - t3 * (m_3_1 * m_3_1) - t4 * (m_3_2 * m_3_2);
+    let t6 = t5 - T::pivot_tolerance() * m_3_3;
     guards
         .check(
-            T::positive(t8),
+            T::positive(t6),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
+    let t7 = t4 * m_3_2;
+    let t8 = m_4_3 - t7 * m_4_2;
     let t9 = T::lit(1.0) / m_0_0;
-    let t10 = m_4_0 * t9;
-    let t11 = t5 * m_4_2;
-    let t12 = m_4_3 - t6 * m_4_2;
-    let t13 = T::lit(1.0) / t7;
-    let t14 = t12 * t13;
-    let t15 = m_4_4 - m_4_0 * t10 - m_4_2 * t11 - t12 * t14;
-    let t16 = t15 - T::pivot_tolerance() * m_4_4;
+    let t10 = T::lit(1.0) / t5;
+    let t11 = m_4_4 - t9 * (m_4_0 * m_4_0) - t4 * (m_4_2 * m_4_2) - t10 * (t8 * t8);
+    let t12 = t11 - T::pivot_tolerance() * m_4_4;
     guards
         .check(
-            T::positive(t16),
+            T::positive(t12),
             crate::real::KernelError::NonPositivePivot {
                 index: 4,
             },
         );
-    let t17 = t9 * m_5_0;
-    let t18 = t3 * m_5_1;
-    let t19 = m_5_3 - t4 * m_5_1;
-    let t20 = t13 * t19;
-    let t21 = m_5_4 - t10 * m_5_0 - t14 * t19;
-    let t22 = T::lit(1.0) / t15;
-    let t23 = t21 * t22;
-    let t24 = m_5_5 - m_5_0 * t17 - m_5_1 * t18 - t19 * t20 - t21 * t23;
-    let t25 = t24 - T::pivot_tolerance() * m_5_5;
+    let t13 = t3 * m_3_1;
+    let t14 = m_5_3 - t13 * m_5_1;
+    let t15 = t9 * m_4_0;
+    let t16 = t10 * t8;
+    let t17 = m_5_4 - t15 * m_5_0 - t16 * t14;
+    let t18 = T::lit(1.0) / t11;
+    let t19 = m_5_5 - t9 * (m_5_0 * m_5_0) - t3 * (m_5_1 * m_5_1) - t10 * (t14 * t14)
+        - t18 * (t17 * t17);
+    let t20 = t19 - T::pivot_tolerance() * m_5_5;
     guards
         .check(
-            T::positive(t25),
+            T::positive(t20),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t26 = f_3 - t4 * f_1 - t6 * f_2;
-    let t27 = f_4 - t10 * f_0 - t11 * f_2 - t14 * t26;
-    let t28 = (f_5 - t17 * f_0 - t18 * f_1 - t20 * t26 - t23 * t27)
-        * (T::lit(1.0) / t24);
-    let t29 = t22 * t27 - t23 * t28;
-    let t30 = t13 * t26 - t14 * t29 - t20 * t28;
+    let t21 = f_3 - t13 * f_1 - t7 * f_2;
+    let t22 = t4 * m_4_2;
+    let t23 = f_4 - t15 * f_0 - t22 * f_2 - t16 * t21;
+    let t24 = t9 * m_5_0;
+    let t25 = t3 * m_5_1;
+    let t26 = t10 * t14;
+    let t27 = t18 * t17;
+    let t28 = f_5 - t24 * f_0 - t25 * f_1 - t26 * t21 - t27 * t23;
+    let t29 = T::lit(1.0) / t19;
+    let t30 = t18 * t23 - t27 * t29 * t28;
+    let t31 = t10 * t21 - t16 * t30 - t26 * t29 * t28;
     guards
         .finish([
-            t9 * f_0 - t10 * t29 - t17 * t28,
-            t3 * f_1 - t4 * t30 - t18 * t28,
-            t5 * f_2 - t6 * t30 - t11 * t29,
+            t9 * f_0 - t15 * t30 - t24 * t29 * t28,
+            t3 * f_1 - t13 * t31 - t25 * t29 * t28,
+            t4 * f_2 - t7 * t31 - t22 * t30,
+            t31,
             t30,
-            t29,
-            t28,
+            t29 * t28,
         ])
 }
 /// Batched [`crate::aircraft_ejection::impulse_response`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -376,26 +378,26 @@ pub fn impulse_response<T: crate::batch::Lanes<L>, const L: usize>(
         );
     let t1 = ycg * ycg;
     let t2 = zcg * zcg;
-    let t3 = Ixx - m * (t1 + t2);
-    let t4 = m * t1;
-    let t5 = m * t2;
-    let t6 = t3 - T::pivot_tolerance() * (t5 + (t3 + t4));
+    let t3 = m * (t1 + t2);
+    let t4 = m * t2;
+    let t5 = m * t1;
+    let t6 = Ixx - t3;
+    let t7 = t6 - (Ixx + t4 + t5 - t3) * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t6),
+            T::positive(t7),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
-    let t7 = xcg * xcg;
-    let t8 = Iyy - m * (t2 + t7);
-    let t9 = m * xcg;
-    let t10 = ycg * t9 - Ixy;
-    let t11 = T::lit(1.0) / t3;
-    let t12 = t10 * t11;
-    let t13 = t8 - t10 * t12;
-    let t14 = m * t7;
-    let t15 = t13 - T::pivot_tolerance() * (t8 + (t5 + t14));
+    let t8 = xcg * xcg;
+    let t9 = m * (t8 + t2);
+    let t10 = m * xcg;
+    let t11 = t10 * ycg - Ixy;
+    let t12 = m * t8;
+    let t13 = T::lit(1.0) / t6;
+    let t14 = Iyy - t9 - t13 * (t11 * t11);
+    let t15 = t14 - (Iyy + t4 + t12 - t9) * T::pivot_tolerance();
     guards
         .check(
             T::positive(t15),
@@ -403,36 +405,39 @@ pub fn impulse_response<T: crate::batch::Lanes<L>, const L: usize>(
                 index: 4,
             },
         );
-    let t16 = Izz - m * (t1 + t7);
-    let t17 = zcg * t9 - Ixz;
-    let t18 = t11 * t17;
-    let t19 = ycg * (m * zcg) - Iyz - t12 * t17;
-    let t20 = T::lit(1.0) / t13;
-    let t21 = t19 * t20;
-    let t22 = t16 - t17 * t18 - t19 * t21;
-    let t23 = t22 - T::pivot_tolerance() * (t16 + (t4 + t14));
+    let t16 = m * (t8 + t1);
+    let t17 = t10 * zcg - Ixz;
+    let t18 = t13 * t11;
+    let t19 = m * ycg * zcg - Iyz - t18 * t17;
+    let t20 = T::lit(1.0) / t14;
+    let t21 = Izz - t16 - t13 * (t17 * t17) - t20 * (t19 * t19);
+    let t22 = t21 - (Izz + t5 + t12 - t16) * T::pivot_tolerance();
     guards
         .check(
-            T::positive(t23),
+            T::positive(t22),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t24 = dm * (T::lit(1.0) / m);
-    let t25 = dm * (VRz * (ye - ycg) + VRy * (zcg - ze));
-    let t26 = dm * (VRx * (ze - zcg) + VRz * (xcg - xe)) - t12 * t25;
-    let t27 = (dm * (VRy * (xe - xcg) + VRx * (ycg - ye)) - t18 * t25 - t21 * t26)
-        * (T::lit(1.0) / t22);
-    let t28 = t20 * t26 - t21 * t27;
-    let t29 = t11 * t25 - t12 * t28 - t18 * t27;
+    let t23 = ye * VRz * dm + zcg * VRy * dm - ze * VRy * dm - ycg * VRz * dm;
+    let t24 = ze * VRx * dm + xcg * VRz * dm - xe * VRz * dm - zcg * VRx * dm
+        - t18 * t23;
+    let t25 = t13 * t17;
+    let t26 = t20 * t19;
+    let t27 = xe * VRy * dm + ycg * VRx * dm - ye * VRx * dm - xcg * VRy * dm - t25 * t23
+        - t26 * t24;
+    let t28 = T::lit(1.0) / t21;
+    let t29 = t20 * t24 - t26 * t28 * t27;
+    let t30 = t13 * t23 - t18 * t29 - t25 * t28 * t27;
+    let t31 = T::lit(1.0) / m;
     guards
         .finish([
-            t24 * VRx + ycg * t27 - zcg * t28,
-            t24 * VRy + zcg * t29 - xcg * t27,
-            t24 * VRz + xcg * t28 - ycg * t29,
+            t31 * VRx * dm + ycg * t28 * t27 - zcg * t29,
+            t31 * VRy * dm + zcg * t30 - xcg * t28 * t27,
+            t31 * VRz * dm + xcg * t29 - ycg * t30,
+            t30,
             t29,
-            t28,
-            t27,
+            t28 * t27,
         ])
 }
 /// Batched [`crate::aircraft_ejection::mass_property_rates`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -449,22 +454,21 @@ pub fn mass_property_rates<T: crate::batch::Lanes<L>, const L: usize>(
 ) -> [T; 10] {
     let [m, xcg, ycg, zcg, _, _, _, _, _, _, xe, ye, ze, _] = *params;
     let [_, _, _, _, _, _, mdot, _, _, _, _] = *inputs;
-    let t0 = mdot * (T::lit(1.0) / m);
-    let t1 = ye * ye;
-    let t2 = ze * ze;
-    let t3 = xe * xe;
-    let t4 = mdot * xe;
+    let t0 = T::lit(1.0) / m * mdot;
+    let t1 = xe * xe;
+    let t2 = ye * ye;
+    let t3 = ze * ze;
     [
         mdot,
-        (xe - xcg) * t0,
+        t0 * (xe - xcg),
         t0 * (ye - ycg),
         t0 * (ze - zcg),
-        mdot * (t1 + t2),
         mdot * (t2 + t3),
         mdot * (t1 + t3),
-        ye * t4,
-        ze * (mdot * ye),
-        ze * t4,
+        mdot * (t1 + t2),
+        xe * ye * mdot,
+        ye * ze * mdot,
+        xe * ze * mdot,
     ]
 }
 /// Batched [`crate::aircraft_ejection::normalized_q`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -480,7 +484,7 @@ pub fn normalized_q<T: crate::batch::Lanes<L>, const L: usize>(
     _inputs: &[T; 11],
 ) -> [T; 7] {
     let [x, y, z, e0, e1, e2, e3] = *q;
-    let t0 = (e3 * e3 + (e2 * e2 + (e0 * e0 + e1 * e1))).sqrt();
+    let t0 = (e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3).sqrt();
     [x, y, z, e0 / t0, e1 / t0, e2 / t0, e3 / t0]
 }
 /// Batched [`crate::aircraft_ejection::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

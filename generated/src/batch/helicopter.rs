@@ -19,23 +19,20 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
     let [m, Ixx, Iyy, Izz, Ixz, _, _, Nb, R, Omega, _, _, I_beta, epsilon, _, _, M_beta,
     _, _, _, i_s, x_h, y_h, z_h, teeter, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _,
     _] = *params;
-    let t0 = i_s.sin();
-    let t1 = Nb * M_beta;
-    let t2 = i_s.cos();
-    let t3 = -Ixz;
-    let t4 = t1 * y_h;
-    let t5 = R * epsilon;
-    let t6 = T::lit(0.5) * (t1 * t5);
-    let t7 = t0 * z_h;
-    let t8 = t2 * x_h;
-    let t9 = T::lit(1.0) - teeter;
-    let t10 = M_beta * (T::lit(1.0) / I_beta);
-    let t11 = t9 * t10;
-    let t12 = t9 * (y_h * t10);
-    let t13 = T::lit(1.0) / Omega;
-    let t14 = t13 * t13;
-    let t15 = t14 + t14 * (t5 * t10);
-    let t16 = Omega * Omega;
+    let t0 = -Ixz;
+    let t1 = i_s.cos();
+    let t2 = i_s.sin();
+    let t3 = T::lit(1.0) / Omega;
+    let t4 = t3 * t3;
+    let t5 = -teeter + T::lit(1.0);
+    let t6 = Nb * M_beta;
+    let t7 = t6 * y_h;
+    let t8 = T::lit(1.0) / I_beta;
+    let t9 = R * t4 * t8 * epsilon * M_beta;
+    let t10 = Nb * R * epsilon * M_beta;
+    let t11 = t8 * M_beta;
+    let t12 = t11 * y_h;
+    let t13 = Omega * Omega;
     [
         [
             m,
@@ -44,7 +41,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t0 * t1,
+            t6 * t2,
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -66,7 +63,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            -(t1 * t2),
+            -(t6 * t1),
             T::lit(0.0),
             T::lit(0.0),
         ],
@@ -76,10 +73,10 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             Ixx,
             T::lit(0.0),
-            t3,
-            -(t2 * t4),
+            t0,
+            -(t7 * t1),
             T::lit(0.0),
-            t2 * t6,
+            T::lit(0.5) * (t10 * t1),
         ],
         [
             T::lit(0.0),
@@ -88,28 +85,28 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             Iyy,
             T::lit(0.0),
-            t1 * (t7 + t8),
-            t6,
+            t6 * z_h * t2 + t6 * x_h * t1,
+            T::lit(0.5) * t10,
             T::lit(0.0),
         ],
         [
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t3,
+            t0,
             T::lit(0.0),
             Izz,
-            -(t0 * t4),
+            -(t7 * t2),
             T::lit(0.0),
-            t0 * t6,
+            T::lit(0.5) * (t10 * t2),
         ],
         [
-            t0 * t11,
+            t11 * t2 * t5,
             T::lit(0.0),
-            -(t2 * t11),
-            -(t2 * t12),
-            -(t11 * (-t8 - t7)),
-            -(t0 * t12),
+            -(t11 * t1 * t5),
+            -(t12 * t1 * t5),
+            -(t11 * t5 * (-(x_h * t1) - z_h * t2)),
+            -(t12 * t2 * t5),
             T::lit(1.0),
             T::lit(0.0),
             T::lit(0.0),
@@ -119,7 +116,7 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t15 * t16,
+            t13 * (t4 + t9),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -129,9 +126,9 @@ pub fn mass_matrix<T: crate::batch::Lanes<L>, const L: usize>(
             T::lit(0.0),
             T::lit(0.0),
             T::lit(0.0),
-            t16 * (t2 * t15),
+            t13 * (t4 * t1 + t9 * t1),
             T::lit(0.0),
-            t16 * (t0 * t15),
+            t13 * (t4 * t2 + t9 * t2),
             T::lit(0.0),
             T::lit(0.0),
             T::lit(1.0),
@@ -155,887 +152,1000 @@ pub fn forcing<T: crate::batch::Lanes<L>, const L: usize>(
     sigma_t, a_t, x_t, z_t, S_x, S_y, S_z, S_ht, a_ht, x_ht, alpha_ht, S_vf, a_vf, x_vf,
     z_vf] = *params;
     let [theta0, A1s, B1s, theta_tr] = *inputs;
-    let t0 = i_s.sin();
-    let t1 = Omega * Omega;
-    let t2 = T::lit(1.0) / R;
-    let t3 = t1 * (Nb * I_beta);
-    let t4 = t2 * t3;
-    let t5 = t0 * t4;
-    let t6 = T::lit(1.0) / I_beta;
-    let t7 = chord * t6;
-    let t8 = R * R;
-    let t9 = rho * t8;
-    let t10 = t8 * t9;
-    let t11 = t7 * (a * t10);
-    let t12 = epsilon * epsilon;
-    let t13 = t11 * t12;
-    let t14 = i_s.cos();
-    let t15 = y_h * p - x_h * q_2;
-    let t16 = t15 + w;
-    let t17 = q_2 * z_h - y_h * r;
-    let t18 = t17 + u_2;
-    let t19 = T::lit(1.0) / Omega;
-    let t20 = (t14 * t16 - t0 * t18) * t19;
-    let t21 = t11 * t19;
-    let t22 = epsilon * t21;
-    let t23 = a0_dot * t22;
-    let t24 = t0 * t16 + t14 * t18;
-    let t25 = t7 * a;
-    let t26 = R * t9;
-    let t27 = t19 * t26;
-    let t28 = t25 * t27;
-    let t29 = epsilon * t28;
-    let t30 = a1 * t29;
-    let t31 = t24 * t30;
-    let t32 = x_h * r - p * z_h;
-    let t33 = v + t32;
-    let t34 = t33 * b1;
-    let t35 = t12 * t28;
-    let t36 = t34 * t35;
-    let t37 = t24 * t24;
-    let t38 = t19 * t19;
-    let t39 = t9 * t38;
-    let t40 = t25 * t39;
-    let t41 = K1 * t40;
-    let t42 = a0 * t41;
-    let t43 = t33 * t33;
-    let t44 = t29 * t34 + (t37 * t42 + t42 * t43);
-    let t45 = t24 * b1_dot;
-    let t46 = t26 * (t7 * (a * t38));
-    let t47 = epsilon * t46;
-    let t48 = t24 * a1;
-    let t49 = t35 * t48;
-    let t50 = t33 * a1_dot;
-    let t51 = epsilon * t40;
-    let t52 = theta0 * t51;
-    let t53 = t45 * t47 + t49 + (t47 * t50 + (t43 * t52 + t37 * t52));
-    let t54 = t28 * B1s;
-    let t55 = t28 * A1s;
-    let t56 = t24 * t54 + t33 * t55;
-    let t57 = t24 * b1;
-    let t58 = t35 * K1;
-    let t59 = t56 + (t57 * t58 + t58 * (a1 * t33));
-    let t60 = t23 + t31 + (t36 - (t59 + (t44 + t53)));
-    let t61 = t28 * K1;
-    let t62 = a1 * t61;
-    let t63 = t57 * t61 + t33 * t62;
-    let t64 = t35 * B1s;
-    let t65 = t35 * A1s;
-    let t66 = t63 + (t24 * t64 + t33 * t65);
-    let t67 = t40 * theta0;
-    let t68 = t43 * t67 + t37 * t67;
-    let t69 = K1 * t51;
-    let t70 = a0 * t69;
-    let t71 = t37 * t70 + t43 * t70;
-    let t72 = t66 + (t68 + t71);
-    let t73 = epsilon * t12;
-    let t74 = t21 * t73;
-    let t75 = a0_dot * t74;
-    let t76 = t12 * t40;
-    let t77 = theta_t * t76;
-    let t78 = t37 + t43;
-    let t79 = q_2 * t46;
-    let t80 = t40 * theta_t;
-    let t81 = t14 * p + t0 * r;
-    let t82 = t24 * t81;
-    let t83 = t33 * t79 + t46 * t50 + (t43 * t80 + t46 * t82 + (t37 * t80 + t45 * t46));
-    let t84 = t12 * t46;
-    let t85 = t45 * t84 + t50 * t84;
-    let t86 = t11 * theta_t;
-    let t87 = t12 * t12;
-    let t88 = t11 * t87;
-    let t89 = theta_t * t88;
-    let t90 = t86 - t89;
-    let t91 = q_2 * t84;
-    let t92 = t11 * t73;
-    let t93 = theta0 * t92;
-    let t94 = a0 * t92;
-    let t95 = K1 * t94;
-    let t96 = t93 - t95;
-    let t97 = a0_dot * t21;
-    let t98 = t11 * theta0;
-    let t99 = t11 * K1;
-    let t100 = a0 * t99;
-    let t101 = t98 - t100;
-    let t102 = t97 - t101;
-    let t103 = T::lit(0.08333333333333333) * t75
-        - (T::lit(0.125) * (t90 + (t83 + t85) - t77 * t78 - t82 * t84 - t33 * t91)
-            - T::lit(0.16666666666666666) * (t96 + t102));
-    let t104 = t2 * t2;
-    let t105 = t104 * t104;
-    let t106 = T::lit(1.0) / T::PI();
-    let t107 = Nb * (T::lit(1.0) / rho);
-    let t108 = t107 * (I_beta * t2 * (t105 * t106));
-    let t109 = (-(T::lit(0.25) * (-t60 - t72)) - t103) * t108;
-    let t110 = t11 - t13;
-    let t111 = T::lit(0.25) * t110;
-    let t112 = t109 + t104 * (I_beta * t105 * (t106 * t107 * (t20 * t111)));
-    let t113 = (T::lit(0.5) * (T::lit(0.0000000001) + t112 * t112).sqrt()).sqrt();
-    let t114 = t2 * t20 - t113;
-    let t115 = t108 * t111;
-    let t116 = t109 + t114 * t115;
-    let t117 = t78 * (t38 * t104);
-    let t118 = (t114 * t114 + t117).sqrt();
-    let t119 = (T::lit(0.5) * (t116 / t118) - t113)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t118 - t114 * t116 / (t118 * (t118 * t118))));
-    let t120 = t114 - t119;
-    let t121 = t109 + t115 * t120;
-    let t122 = (t117 + t120 * t120).sqrt();
-    let t123 = t113 + t119;
-    let t124 = (T::lit(0.5) * (t121 / t122) - t123)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t122 - t120 * t121 / (t122 * (t122 * t122))));
-    let t125 = t120 - t124;
-    let t126 = t109 + t115 * t125;
-    let t127 = (t117 + t125 * t125).sqrt();
-    let t128 = (T::lit(0.5) * (t126 / t127) - t123 - t124)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t127 - t125 * t126 / (t127 * (t127 * t127))));
-    let t129 = t125 - t128;
-    let t130 = t109 + t115 * t129;
-    let t131 = (t117 + t129 * t129).sqrt();
-    let t132 = t123 + (t124 + t128);
-    let t133 = (T::lit(0.5) * (t130 / t131) - t132)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t131 - t129 * t130 / (t131 * (t131 * t131))));
-    let t134 = t129 - t133;
-    let t135 = t109 + t115 * t134;
-    let t136 = (t117 + t134 * t134).sqrt();
-    let t137 = (T::lit(0.5) * (t135 / t136) - t132 - t133)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t136 - t134 * t135 / (t136 * (t136 * t136))));
-    let t138 = t134 - t137;
-    let t139 = t109 + t115 * t138;
-    let t140 = (t117 + t138 * t138).sqrt();
-    let t141 = t133 + t137;
-    let t142 = (T::lit(0.5) * (t139 / t140) - t132 - t141)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t140 - t138 * t139 / (t140 * (t140 * t140))));
-    let t143 = t138 - t142;
-    let t144 = t109 + t115 * t143;
-    let t145 = (t117 + t143 * t143).sqrt();
-    let t146 = t132 + (t141 + t142);
-    let t147 = (T::lit(0.5) * (t144 / t145) - t146)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t115 / t145 - t143 * t144 / (t145 * (t145 * t145))));
-    let t148 = t143 - t147;
-    let t149 = t109 + t115 * t148;
-    let t150 = (t117 + t148 * t148).sqrt();
-    let t151 = t148
-        - (T::lit(0.5) * (t149 / t150) - t146 - t147)
-            / (T::lit(1.0)
-                + T::lit(0.5) * (t115 / t150 - t148 * t149 / (t150 * (t150 * t150))));
-    let t152 = t11 * t151;
-    let t153 = -(T::lit(0.25) * (t13 * t151 - t60 - t72 - t152)) - t103;
-    let t154 = t5 * t153;
-    let t155 = theta.sin();
-    let t156 = m * g;
-    let t157 = q_2 * w - r * v;
-    let t158 = b1 * t47;
-    let t159 = b1_dot * t158;
-    let t160 = a1 * t47;
-    let t161 = a1_dot * t160;
-    let t162 = a0 * a0;
-    let t163 = t28 * theta0;
-    let t164 = a0 * t46;
-    let t165 = a0_dot * t84;
-    let t166 = t61 * t162 - t58 * t162
-        - (a0 * t163 - t35 * (a0 * theta0) - (a0_dot * t164 + a0 * t165));
-    let t167 = t11 * a1;
-    let t168 = a1 * t46;
-    let t169 = a1 * t84;
-    let t170 = a1 * t79 - a1 * t91 + (a1_dot * t168 + a1_dot * t169);
-    let t171 = b1 * t46;
-    let t172 = b1 * t84;
-    let t173 = t81 * (t171 - t172) + (b1_dot * t171 + b1_dot * t172);
-    let t174 = a0_dot * T::lit(0.625);
-    let t175 = t22 * a1;
-    let t176 = t11 * t38;
-    let t177 = a0_dot * t176;
-    let t178 = t73 * t176;
-    let t179 = a0_dot * t178;
-    let t180 = a1 * a1;
-    let t181 = b1 * b1;
-    let t182 = a1 * t65 - t58 * t180 + (b1 * t64 - t58 * t181);
-    let t183 = t29 * B1s;
-    let t184 = a1 * t183;
-    let t185 = t47 * B1s;
-    let t186 = K1 * t47;
-    let t187 = b1 * t186;
-    let t188 = b1_dot * t185 - b1_dot * t187;
-    let t189 = b1 * t80 - b1 * t77;
-    let t190 = t151 * (t35 * theta_t);
-    let t191 = t29 * K1;
-    let t192 = a1 * t191;
-    let t193 = b1 * t62 - b1 * t192;
-    let t194 = t46 * theta0;
-    let t195 = t47 * theta_t;
-    let t196 = K1 * t46;
-    let t197 = a0 * t196;
-    let t198 = K1 * t84;
-    let t199 = t35 * t162 - (a0_dot * t194 - a0_dot * t195)
-        - (theta0 * t165 - a0_dot * t197 - (t198 * (a0_dot * a0) - t28 * t162));
-    let t200 = t13 * K1;
-    let t201 = t11 * B1s;
-    let t202 = t201 - b1 * t99;
-    let t203 = t28 * theta_t;
-    let t204 = t13 * a1;
-    let t205 = t24 * t203 - t204;
-    let t206 = t11 * epsilon;
-    let t207 = K1 * t206;
-    let t208 = theta0 * t206 - a0 * t207;
-    let t209 = t75 - (t208 - (t86 + t95));
-    let t210 = b1 * t54 - t61 * t181;
-    let t211 = a1 * t28;
-    let t212 = b1 * t211 - t30 * b1;
-    let t213 = t22 * B1s;
-    let t214 = t22 * K1;
-    let t215 = b1 * t214;
-    let t216 = a1 * t80 - a1 * t77;
-    let t217 = t22 * theta0;
-    let t218 = a0 * t214;
-    let t219 = t22 * a0;
-    let t220 = a0 * t206;
-    let t221 = b1_dot * (t217 - t218)
-        + (t43 * t216
-            + (a0_dot * (t213 - t215)
-                + (t33 * (-t210 - t212)
-                    + (a1 * t209
-                        + (t24
-                            * (t193 + (t28 * t180 + (t33 * t189 + t190)) - a1 * t54
-                                - t199) + t151 * (b1 * t200 + t202 - t205 - t13 * B1s))))));
-    let t222 = theta0 * t74;
-    let t223 = K1 * t74;
-    let t224 = a0 * t223;
-    let t225 = t222 - t224;
-    let t226 = t21 * theta0;
-    let t227 = t21 * K1;
-    let t228 = t226 - a0 * t227;
-    let t229 = q_2 * t21;
-    let t230 = t11 * A1s;
-    let t231 = t229 - t230;
-    let t232 = t22 * theta_t;
-    let t233 = t232 - t228;
-    let t234 = b1 * t227;
-    let t235 = t21 * B1s;
-    let t236 = t234 - t235;
-    let t237 = t46 * theta_t;
-    let t238 = a0_dot * t237;
-    let t239 = theta_t * t206;
-    let t240 = t11 * a0;
-    let t241 = t21 * a0;
-    let t242 = T::lit(0.08333333333333333)
-        * (t24 * t238
-            + (a0_dot * t236
-                + (b1_dot * t233
-                    + (t81 * (t179 + t225 - t228)
-                        + a0 * (q_2 * t74 - t231 - A1s * t92)))) - a1 * t239 - b1 * t240
-            - a1_dot * t241);
-    let t243 = t46 * B1s;
-    let t244 = B1s * t84;
-    let t245 = t243 - t244;
-    let t246 = b1 * t196;
-    let t247 = b1 * t198;
-    let t248 = t246 - t247;
-    let t249 = b1_dot * t243 + b1_dot * t244 - (b1_dot * t246 + b1_dot * t247);
-    let t250 = t29 * A1s;
-    let t251 = t47 * A1s;
-    let t252 = b1 * t250 + a1_dot * t251;
-    let t253 = b1 * t65 - t35 * t181 - (a1 * t64 + t35 * t180);
-    let t254 = t29 * t181 + a1_dot * t158 + (b1_dot * t160 - t29 * t180);
-    let t255 = a1 * t186;
-    let t256 = a1_dot * t255;
-    let t257 = b1_dot * t251 + b1 * t183 - (t181 * t191 - a1_dot * t185)
-        - (a1_dot * t187 + a1 * t250 + (b1_dot * t255 - t180 * t191));
-    let t258 = t21 * theta_t;
-    let t259 = t21 * t87;
-    let t260 = theta_t * t259;
-    let t261 = a1 * t196;
-    let t262 = a1 * t198;
-    let t263 = t261 - t262;
-    let t264 = t46 * A1s;
-    let t265 = A1s * t84;
-    let t266 = t264 - t265;
-    let t267 = q_2 * t196;
-    let t268 = q_2 * t198;
-    let t269 = a1_dot * t246 + a1_dot * t247 + (b1_dot * t261 + b1_dot * t262)
-        - (q_2 * t243 - q_2 * t244 + (b1_dot * t264 + b1_dot * t265)
-            - (b1 * t267 - b1 * t268 - (a1_dot * t243 + a1_dot * t244)));
-    let t270 = t168 - t169;
-    let t271 = b1_dot * t168 + b1_dot * t169
-        + (b1 * t79 - b1 * t91 + (a1_dot * t171 + a1_dot * t172));
-    let t272 = a1 * t267 - a1 * t268 + (a1_dot * t261 + a1_dot * t262);
-    let t273 = q_2 * t264 - q_2 * t265 + (a1_dot * t264 + a1_dot * t265);
-    let t274 = a0 * t191;
-    let t275 = t24 * t274;
-    let t276 = t12 * t21;
-    let t277 = b1_dot * t276;
-    let t278 = a0 * t61;
-    let t279 = t24 * t163 - t24 * t278;
-    let t280 = t21 * t81 + t21 * b1_dot;
-    let t281 = t29 * theta0;
-    let t282 = t24 * t281;
-    let t283 = b1 * t67 - b1 * t52;
-    let t284 = t40 * B1s;
-    let t285 = t51 * B1s;
-    let t286 = a0 * t284 - a0 * t285;
-    let t287 = t47 * theta0;
-    let t288 = a0 * t186;
-    let t289 = a0_dot * t287 - a0_dot * t288;
-    let t290 = t7 * t27;
-    let t291 = t12 * delta;
-    let t292 = delta * t290 - t290 * t291;
-    let t293 = t28 * t73;
-    let t294 = a0 * t293;
-    let t295 = a0 * t203 - theta_t * t294;
-    let t296 = a1 * t55 - t61 * t180;
-    let t297 = a1 * t67 - a1 * t52;
-    let t298 = t40 * A1s;
-    let t299 = t51 * A1s;
-    let t300 = a0 * t298 - a0 * t299;
-    let t301 = t21 * a1;
-    let t302 = epsilon * t176;
-    let t303 = a0_dot * t302;
-    let t304 = T::lit(0.25)
-        * (t81 * t303
-            + (a0_dot * t301
-                + (a1 * t100
-                    + (t43 * (-t297 - t300)
-                        + (t33 * (t295 + t296)
-                            + (t151 * (t280 + (t279 + (t275 + t277)) - t282 - t81 * t276)
-                                + t24 * (t33 * (-t283 - t286) + t289 - t292)))))));
-    let t305 = t89 + t93;
-    let t306 = a0 * t74;
-    let t307 = t46 * t73;
-    let t308 = a0_dot * t307;
-    let t309 = theta_t * t308;
-    let t310 = t260 * T::lit(0.020833333333333332);
-    let t311 = t24 * t33;
-    let t312 = a0 * t40;
-    let t313 = a0 * t51;
-    let t314 = a1 * t312 - a1 * t313 + (b1 * t42 - b1 * t70);
-    let t315 = a1 * t42 - a1 * t70 - (b1 * t312 - b1 * t313);
-    let t316 = a1 * t206;
-    let t317 = t22 * b1_dot;
-    let t318 = t12 * t176;
-    let t319 = a0_dot * t318;
-    let t320 = a1 * t276;
-    let t321 = t28 * a0;
-    let t322 = t33 * t321;
-    let t323 = t29 * a0;
-    let t324 = t33 * t323;
-    let t325 = a0 * t47;
-    let t326 = a0_dot * t325;
-    let t327 = T::lit(0.09375) * (t24 * (t81 * (t245 - t248) + t249))
-        + (t242
-            + (T::lit(0.125) * (b1 * t220 + (a1_dot * t219 + t221))
-                + (T::lit(0.1875) * (t33 * t182 + t24 * (t184 - t188))
-                    + (T::lit(0.16666666666666666)
-                        * (t81 * t177 + (b1_dot * (t177 - t179) + a1 * t98))
-                        + (t174 * t175
-                            + (T::lit(0.21875) * (t33 * t173)
-                                + (T::lit(0.375) * (t33 * t166 + t151 * t167)
-                                    + T::lit(0.15625) * (t33 * t170))))))))
-        - t33 * (T::lit(0.4375) * t159 + T::lit(0.3125) * t161)
-        - T::lit(0.0625)
-            * (b1_dot * t258
-                + (t81 * (t258 - t260)
-                    + (t24 * (t252 - t253 - t254 - t256) + t33 * t257)));
-    let t328 = t327
-        - T::lit(0.03125)
-            * (t33 * (t81 * (t263 - t266) + t269)
-                + t24 * (t272 + (t81 * t270 + t271) - t273)) - t304
-        - T::lit(0.041666666666666664)
-            * (B1s * t75
-                + (a1_dot * t306
-                    + (b1_dot * t225 + (b1 * (t94 - a0_dot * t223) + a1 * t305)))
-                - t24 * t309) - b1_dot * t310
-        - T::lit(0.5)
-            * (a0_dot * t320
-                + (b1_dot * (t303 - t319)
-                    + (t151 * (t316 - t317) + (t311 * t314 + t43 * t315))));
-    let t329 = t328 - T::lit(0.75) * (t151 * (t322 - t324) + t33 * t326);
-    let t330 = t4 * t14;
-    let t331 = t329 * t330;
-    let t332 = u_2 * u_2 + T::lit(0.01);
-    let t333 = rho * (v * v + (w * w + t332)).sqrt();
-    let t334 = theta.cos();
-    let t335 = t156 * t334;
-    let t336 = t11 * b1;
-    let t337 = t22 * b1;
-    let t338 = t33 * t274;
-    let t339 = t33 * t163 - t33 * t278;
-    let t340 = a1_dot * t276;
-    let t341 = t21 * a1_dot;
-    let t342 = t33 * t281;
-    let t343 = q_2 * t302;
-    let t344 = t21 * b1;
-    let t345 = q_2 * t176;
-    let t346 = q_2 + a1_dot;
-    let t347 = t33 * t203;
-    let t348 = t13 * b1;
-    let t349 = a1 * t99;
-    let t350 = t218 - t217;
-    let t351 = a1 * t214 - t22 * A1s;
-    let t352 = t37 * t189
-        + (a0_dot * t351
-            + (a1_dot * t350
-                + (t24 * (t212 - t296)
-                    + (b1 * t209
-                        + (t33
-                            * (t193 + (t199 + t24 * t216) - b1 * t55 - t28 * t181 - t190)
-                            + t151
-                                * (t13 * A1s + (t347 + t348) - (t230 - t349)
-                                    - a1 * t200))))));
-    let t353 = q_2 * t227;
-    let t354 = t21 * A1s;
-    let t355 = t354 - a1 * t227;
-    let t356 = b1_dot + t81;
-    let t357 = b1 * t239
-        + (t33 * t238
-            + (q_2 * (t222 - t226)
-                + (t241 * t356
-                    + (a0_dot * (q_2 * t178 - t355)
-                        + (a0 * (B1s * t92 + t353 - t201 - q_2 * t223)
-                            + a1_dot * t233))))) - t81 * t306;
-    let t358 = t22 * a1_dot + b1 * t206;
-    let t359 = b1 * t276;
-    let t360 = t24 * t321;
-    let t361 = t24 * t323;
-    let t362 = T::lit(0.25)
-        * (a0_dot * (t343 - t344)
-            + (t37 * (t283 + t286)
-                + (t33 * (t289 - t292)
-                    + (t151 * (t229 + t341 + (t340 + (t338 + t339)) - q_2 * t276 - t342)
-                        + t24 * (t33 * (t297 + t300) - t210 - t295)))) - b1 * t100)
-        + (T::lit(0.1875) * (t24 * t182 + t33 * (t252 - t256))
-            + (a1_dot * t310
-                + (T::lit(0.21875) * (t24 * t170)
-                    + (t174 * t337
-                        + (T::lit(0.09375) * (t33 * (t272 - t273))
-                            + T::lit(0.375) * (t24 * t166 + t151 * t336))))));
-    let t363 = T::lit(0.125) * (b1_dot * t219 + t352 - a1 * t220)
-        + (T::lit(0.0625)
-            * (t258 * t346 + (t33 * (t188 + t254 - t253 - t184) + t24 * t257)
-                - q_2 * t260)
-            + (T::lit(0.16666666666666666)
-                * (a1_dot * (t179 - t177) + b1 * t98 - a0_dot * t345)
-                + (T::lit(0.15625) * (t24 * t173) + t362)))
-        - t24 * (t159 * T::lit(0.3125) + T::lit(0.4375) * t161)
-        - T::lit(0.08333333333333333) * (t357 - a1 * t240)
-        - T::lit(0.03125)
-            * (t33 * (t249 + (t271 + t81 * (t245 + t270 - t248)))
-                + t24 * (t81 * (t266 - t263) - t269));
-    let t364 = t363
-        - T::lit(0.041666666666666664)
-            * (b1_dot * t306
-                + (t33 * t309
-                    + (b1 * t305
-                        + (a1_dot * (t224 - t222) + a0_dot * (a1 * t223 - A1s * t74))))
-                - a1 * t94)
-        - T::lit(0.5)
-            * (a0_dot * t359
-                + (a1_dot * (t319 - t303) + (t151 * t358 + (t311 * t315 + t37 * t314))))
-        - T::lit(0.75) * (t151 * (t360 - t361) + t24 * t326);
-    let t365 = t4 * t364;
-    let t366 = u_2 + q_2 * z_vf;
-    let t367 = (v + r * x_vf - p * z_vf) * (T::lit(0.01) + t366 * t366).sqrt()
-        * (S_vf * (rho * a_vf));
-    let t368 = u_2 + q_2 * z_t;
-    let t369 = w - q_2 * x_t;
-    let t370 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
-    let t371 = t370 * ((t368 * t368 + t369 * t369) * t370);
-    let t372 = theta_tr * (T::lit(0.5) * t371 + T::lit(0.3333333333333333));
-    let t373 = t370 * (p * z_t - v - r * x_t);
-    let t374 = t372 + T::lit(0.5) * t373;
-    let t375 = sigma_t * a_t;
-    let t376 = (T::lit(0.5)
-        * (T::lit(0.0000000001) + t375 * (t375 * (t374 * (T::lit(0.25) * t374)))).sqrt())
+    let t0 = theta.cos();
+    let t1 = theta.sin();
+    let t2 = phi.cos();
+    let t3 = i_s.cos();
+    let t4 = i_s.sin();
+    let t5 = T::lit(1.0) / R_t;
+    let t6 = T::lit(1.0) / Omega_t;
+    let t7 = t5 * t6 * (z_t * p - v - x_t * r);
+    let t8 = u_2 + z_t * q_2;
+    let t9 = w - x_t * q_2;
+    let t10 = t5 * t5 * (t6 * t6) * (t8 * t8 + t9 * t9);
+    let t11 = theta_tr * (T::lit(0.5) * t10 + T::lit(0.3333333333333333));
+    let t12 = T::lit(0.5) * t7 + t11;
+    let t13 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t12 * t12))
+            + T::lit(0.0000000001))
+            .sqrt())
         .sqrt();
-    let t377 = t373 - t376;
-    let t378 = t375 * (t372 + T::lit(0.5) * t377);
-    let t379 = (t371 + t377 * t377).sqrt();
-    let t380 = (T::lit(0.25) * (t378 / t379) - t376)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t379)
-            - T::lit(0.25) * (t377 * t378 / (t379 * (t379 * t379))));
-    let t381 = t376 + t380;
-    let t382 = t375 * (t372 - T::lit(0.5) * (t381 - t373));
-    let t383 = t377 - t380;
-    let t384 = (t371 + t383 * t383).sqrt();
-    let t385 = (T::lit(0.25) * (t382 / t384) - t381)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t384)
-            - T::lit(0.25) * (t382 * t383 / (t384 * (t384 * t384))));
-    let t386 = t381 + t385;
-    let t387 = t375 * (t372 - T::lit(0.5) * (t386 - t373));
-    let t388 = t383 - t385;
-    let t389 = (t371 + t388 * t388).sqrt();
-    let t390 = (T::lit(0.25) * (t387 / t389) - t386)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t389)
-            - T::lit(0.25) * (t387 * t388 / (t389 * (t389 * t389))));
-    let t391 = t386 + t390;
-    let t392 = t375 * (t372 - T::lit(0.5) * (t391 - t373));
-    let t393 = t388 - t390;
-    let t394 = (t371 + t393 * t393).sqrt();
-    let t395 = t381 + (t385 + t390);
-    let t396 = (T::lit(0.25) * (t392 / t394) - t395)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t394)
-            - T::lit(0.25) * (t392 * t393 / (t394 * (t394 * t394))));
-    let t397 = t391 + t396;
-    let t398 = t375 * (t372 - T::lit(0.5) * (t397 - t373));
-    let t399 = t393 - t396;
-    let t400 = (t371 + t399 * t399).sqrt();
-    let t401 = (T::lit(0.25) * (t398 / t400) - t395 - t396)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t400)
-            - T::lit(0.25) * (t398 * t399 / (t400 * (t400 * t400))));
-    let t402 = t397 + t401;
-    let t403 = t375 * (t372 - T::lit(0.5) * (t402 - t373));
-    let t404 = t399 - t401;
-    let t405 = (t371 + t404 * t404).sqrt();
-    let t406 = t396 + t401;
-    let t407 = (T::lit(0.25) * (t403 / t405) - t395 - t406)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t405)
-            - T::lit(0.25) * (t403 * t404 / (t405 * (t405 * t405))));
-    let t408 = t402 + t407;
-    let t409 = t375 * (t372 - T::lit(0.5) * (t408 - t373));
-    let t410 = t404 - t407;
-    let t411 = (t371 + t410 * t410).sqrt();
-    let t412 = t395 + (t406 + t407);
-    let t413 = (T::lit(0.25) * (t409 / t411) - t412)
-        / (T::lit(1.0) + T::lit(0.125) * (t375 / t411)
-            - T::lit(0.25) * (t409 * t410 / (t411 * (t411 * t411))));
-    let t414 = t408 + t413;
-    let t415 = t375 * (t372 - T::lit(0.5) * (t414 - t373));
-    let t416 = t410 - t413;
-    let t417 = (t371 + t416 * t416).sqrt();
-    let t418 = R_t * R_t;
-    let t419 = T::PI()
-        * (t372
-            - T::lit(0.5)
-                * (t414
-                    + (T::lit(0.25) * (t415 / t417) - t412 - t413)
-                        / (T::lit(1.0) + T::lit(0.125) * (t375 / t417)
-                            - T::lit(0.25) * (t415 * t416 / (t417 * (t417 * t417))))
-                    - t373)) * (t418 * (t418 * (rho * (Omega_t * (Omega_t * t375)))));
-    let t420 = phi.cos();
-    let t421 = p * v - q_2 * u_2;
-    let t422 = t5 * t329;
-    let t423 = t153 * t330;
-    let t424 = (w + u_2 * alpha_ht - q_2 * x_ht) * t332.sqrt();
-    let t425 = S_ht * (rho * a_ht);
-    let t426 = r * Izz - p * Ixz;
-    let t427 = t3 * t14;
-    let t428 = a1 * t88;
-    let t429 = b1_dot * t259;
-    let t430 = t33 * t294;
-    let t431 = K1 * t76;
-    let t432 = a1 * t431;
-    let t433 = A1s * t76;
-    let t434 = b1 * t76;
-    let t435 = t311 * t432 - (t311 * t433 + t311 * t434);
-    let t436 = t299 * t311;
-    let t437 = b1 * t51;
-    let t438 = t311 * t437;
-    let t439 = a0_dot * t47;
-    let t440 = t24 * t439;
-    let t441 = t24 * t308;
-    let t442 = a1 * t69;
-    let t443 = t311 * t442;
-    let t444 = t6 * t38;
-    let t445 = K_beta * t444;
-    let t446 = R * epsilon;
-    let t447 = t6 * M_beta * t446;
-    let t448 = b1 * t445 + b1 * t447;
-    let t449 = b1 * t69;
-    let t450 = t37 * t285 - t37 * t449;
-    let t451 = B1s * t76;
-    let t452 = b1 * t431;
-    let t453 = t37 * t451 - t37 * t452;
-    let t454 = t87 * t203;
-    let t455 = t24 * t454;
-    let t456 = t29 * theta_t;
-    let t457 = t24 * t456;
-    let t458 = a1 * t51;
-    let t459 = t43 * t285 + t43 * t458 - (t37 * t458 + t43 * t449);
-    let t460 = a1 * t76;
-    let t461 = t43 * t451 + t43 * t460 - (t37 * t460 + t43 * t452);
-    let t462 = K1 * t88;
-    let t463 = B1s * t88;
-    let t464 = b1 * t462 + (t81 * t259 - t463);
-    let t465 = B1s * t206;
-    let t466 = b1 * t207 + (t22 * t81 - t465);
-    let t467 = t317 - t316;
-    let t468 = t6 * t19;
-    let t469 = t446 * (M_beta * t468);
-    let t470 = q_2 * t469;
-    let t471 = t8 * (t468 * (t12 * m_blade));
-    let t472 = t24 * t151;
-    let t473 = t282 + t24 * t165 - (t275 - t29 * t472);
-    let t474 = theta0 * t293;
-    let t475 = K1 * t293;
-    let t476 = a0 * t475;
-    let t477 = t24 * t474 - t24 * t476;
-    let t478 = t35 * t472;
-    let t479 = T::lit(0.08333333333333333) * (t464 - t466 - t467)
-        + (T::lit(0.0625) * (t459 - t461)
-            + (T::lit(0.16666666666666666) * (t455 - t457)
-                + (T::lit(0.1875) * (t450 - t453)
-                    + (T::lit(0.5) * t448
-                        + (T::lit(0.041666666666666664) * (t428 - t429)
-                            + T::lit(0.125)
-                                * (t441
-                                    + (t440 + (t277 - t204 + (t436 + t438 + (t430 + t435))))
-                                    - (t324 + t443)))))));
-    let t480 = q_2 * t471 + (t470 + (a1_dot * t469 + t479))
-        - T::lit(0.25) * (t473 - t477 - t478);
-    let t481 = -t422 - t423;
-    let t482 = epsilon * t87 * T::lit(0.025);
-    let t483 = a0_dot * a0_dot;
-    let t484 = t76 * t181;
-    let t485 = t40 * t181;
-    let t486 = t76 * t180;
-    let t487 = t40 * t180;
-    let t488 = b1 * t298 - b1 * t433 + (a1 * t284 - a1 * t451);
-    let t489 = A1s * t259;
-    let t490 = K1 * t259;
-    let t491 = a1 * t490;
-    let t492 = t87 * t237;
-    let t493 = B1s * t259 - b1 * t490;
-    let t494 = t180 + t181;
-    let t495 = t87 * t176;
-    let t496 = a1_dot * a1_dot + b1_dot * b1_dot;
-    let t497 = A1s * t88;
-    let t498 = B1s * t293;
-    let t499 = K1 * t307;
-    let t500 = t278 - (t456 - t454);
-    let t501 = t194 - t197;
-    let t502 = t195 - t501;
-    let t503 = theta0 * t307;
-    let t504 = a0 * t307;
-    let t505 = t503 - a0 * t499;
-    let t506 = A1s * t293;
-    let t507 = A1s * t206;
-    let t508 = a1_dot * t351
-        + (t33
-            * (a1 * t294
-                + (q_2 * (t503 - t194)
-                    + (a0_dot * (t261 - t264)
-                        + (a1_dot * t502
-                            + (a0 * (t54 + t267 - t498 - q_2 * t499)
-                                + b1 * (-t308 - t500))))) - b1_dot * t504)
-            + t24
-                * (b1 * t294
-                    + (a1_dot * t504
-                        + (a0_dot * (t246 - t243)
-                            + (a0 * (t506 - t55)
-                                + (b1_dot * t502
-                                    + (a1 * (t308 + t500) + t81 * (t505 - t501))))))));
-    let t509 = q_2 * t307;
-    let t510 = q_2 * t22;
-    let t511 = b1 * t510
-        + (a1_dot * t343
-            + (t206 * t494
-                + (a0_dot * t350
-                    + (t302 * (t496 + b1_dot * t81)
-                        + (t24
-                            * (a0_dot * t168
-                                + (b1 * t321 + (a0 * (t79 - t509) + a1_dot * t164)))
-                            + (t151 * (t75 + t96 - t101)
-                                + t33
-                                    * (t81 * (t504 - t164) + a1 * t321 - a0_dot * t171
-                                        - b1_dot * t164)))))));
-    let t512 = q_2 * q_2 + t81 * t81;
-    let t513 = b1 * t432;
-    let t514 = a1 * t41;
-    let t515 = b1 * t514;
-    let t516 = a1_dot * (t33 * t237 - t355)
-        + (t81 * (t234 + t493 - t235)
-            + (t176 * (t496 + t512)
-                + (t24
-                    * (t33
-                        * (b1 * (t284 - t451)
-                            + (t431 * (t181 - t180)
-                                + (t41 * (t180 - t181) + a1 * (t433 - t298)))) + t237 * t356
-                        - t81 * t492)
-                    + q_2 * (t489 + t33 * (t237 - t492) - t354 - t491))));
-    let t517 = a1 * t40;
-    let t518 = t281 - t474;
-    let t519 = t288 - t287;
-    let t520 = t7 * t39;
-    let t521 = t40 * t162 - t76 * t162 - (delta * t520 - t291 * t520);
-    let t522 = t43 * t521
-        + (t37 * t521
-            + (a1_dot * (t345 + (t344 + t33 * t519))
-                + (t24 * (a1 * (t518 - t274) + b1_dot * t519)
-                    + (a0_dot
-                        * (t232 + (t33 * (t255 - t251) + t24 * (t187 - t185)) - t228)
-                        + (t151 * (t66 + t90 - t59)
-                            + b1
-                                * (t229 + t33 * (t274 + t24 * (t460 - t517) - t518)))))));
-    let t523 = a1 * t259;
-    let t524 = q_2 * t259;
-    let t525 = b1 * t524
-        + (b1_dot * (t81 * t495 + (t24 * t505 + t523))
-            + (a0_dot
-                * (a0 * t490
-                    + (t33 * (A1s * t307 - a1 * t499) + t24 * (B1s * t307 - b1 * t499))
-                    - theta0 * t259) + a1_dot * (t33 * t505 + q_2 * t495 - b1 * t259)))
-        - t81 * t523 - t483 * t495;
-    let t526 = T::lit(0.16666666666666666) * (t511 - t81 * t175)
-        + (T::lit(0.08333333333333333)
-            * (a1 * t465 + (b1_dot * (t215 - t213) + t508) - b1 * t507)
-            + (T::lit(0.020833333333333332)
-                * (b1 * t497
-                    + (t495 * t496
-                        + (t88 * t494
-                            + (a1_dot * (t489 - t491 - t33 * t492)
-                                + b1_dot * (t493 - t24 * t492)))) - a1 * t463)
-                + (T::lit(0.03125)
-                    * (t43 * (t486 - t488 - t487) + t37 * (t484 + t488 - t485))
-                    + (T::lit(0.09375) * (t43 * (t484 - t485) + t37 * (t486 - t487))
-                        + (T::lit(0.3333333333333333)
-                            * (t302 * t483 + (t97 * t151 + a1_dot * t337)
-                                - b1_dot * t175)
-                            + (a0_dot * (t258 * t482 + t258 * T::lit(0.1))
-                                + T::lit(0.20833333333333334) * (t476 * (t34 - t48))))))))
-        - T::lit(0.0625)
-            * (b1_dot * t236
-                + (t37 * (t515 - t513)
-                    + (t43 * (t513 - t515) + (t11 * t494 + (a1 * (t201 + t353) + t516))))
-                - t495 * t512 - b1 * t230);
-    let t527 = t526
-        - T::lit(0.125)
-            * (t176 * t483
-                + (t318 * t496
-                    + (t13 * t494
-                        + (b1_dot * (t81 * t176 - t301)
-                            + ((t87 - T::lit(1.0)) * (delta * (t7 * t10)) + t522))))
-                - t81 * t301) - T::lit(0.041666666666666664) * t525
+    let t14 = t7 - t13;
+    let t15 = T::lit(0.5) * t14 + t11;
+    let t16 = (t10 + t14 * t14).sqrt();
+    let t17 = sigma_t * a_t;
+    let t18 = (T::lit(0.25) * (t17 * t15 / t16) - t13)
+        / (T::lit(0.125) * (t17 / t16)
+            - T::lit(0.25) * (t17 * t14 * t15 / (t16 * (t16 * t16))) + T::lit(1.0));
+    let t19 = t14 - t18;
+    let t20 = t13 + t18;
+    let t21 = t11 - T::lit(0.5) * (t20 - t7);
+    let t22 = (t10 + t19 * t19).sqrt();
+    let t23 = (T::lit(0.25) * (t17 * t21 / t22) - t13 - t18)
+        / (T::lit(0.125) * (t17 / t22)
+            - T::lit(0.25) * (t17 * t19 * t21 / (t22 * (t22 * t22))) + T::lit(1.0));
+    let t24 = t19 - t23;
+    let t25 = t20 + t23;
+    let t26 = t11 - T::lit(0.5) * (t25 - t7);
+    let t27 = (t10 + t24 * t24).sqrt();
+    let t28 = (T::lit(0.25) * (t17 * t26 / t27) - t13 - t18 - t23)
+        / (T::lit(0.125) * (t17 / t27)
+            - T::lit(0.25) * (t17 * t24 * t26 / (t27 * (t27 * t27))) + T::lit(1.0));
+    let t29 = t24 - t28;
+    let t30 = t25 + t28;
+    let t31 = t11 - T::lit(0.5) * (t30 - t7);
+    let t32 = (t10 + t29 * t29).sqrt();
+    let t33 = (T::lit(0.25) * (t17 * t31 / t32) - t13 - t18 - t23 - t28)
+        / (T::lit(0.125) * (t17 / t32)
+            - T::lit(0.25) * (t17 * t29 * t31 / (t32 * (t32 * t32))) + T::lit(1.0));
+    let t34 = t29 - t33;
+    let t35 = t30 + t33;
+    let t36 = t11 - T::lit(0.5) * (t35 - t7);
+    let t37 = (t10 + t34 * t34).sqrt();
+    let t38 = (T::lit(0.25) * (t17 * t36 / t37) - t13 - t18 - t23 - t28 - t33)
+        / (T::lit(0.125) * (t17 / t37)
+            - T::lit(0.25) * (t17 * t34 * t36 / (t37 * (t37 * t37))) + T::lit(1.0));
+    let t39 = t34 - t38;
+    let t40 = t35 + t38;
+    let t41 = t11 - T::lit(0.5) * (t40 - t7);
+    let t42 = (t10 + t39 * t39).sqrt();
+    let t43 = (T::lit(0.25) * (t17 * t41 / t42) - t13 - t18 - t23 - t28 - t33 - t38)
+        / (T::lit(0.125) * (t17 / t42)
+            - T::lit(0.25) * (t17 * t39 * t41 / (t42 * (t42 * t42))) + T::lit(1.0));
+    let t44 = t39 - t43;
+    let t45 = t40 + t43;
+    let t46 = t11 - T::lit(0.5) * (t45 - t7);
+    let t47 = (t10 + t44 * t44).sqrt();
+    let t48 = (T::lit(0.25) * (t17 * t46 / t47) - t13 - t18 - t23 - t28 - t33 - t38
+        - t43)
+        / (T::lit(0.125) * (t17 / t47)
+            - T::lit(0.25) * (t17 * t44 * t46 / (t47 * (t47 * t47))) + T::lit(1.0));
+    let t49 = t44 - t48;
+    let t50 = t45 + t48;
+    let t51 = t11 - T::lit(0.5) * (t50 - t7);
+    let t52 = (t10 + t49 * t49).sqrt();
+    let t53 = t50
+        + (T::lit(0.25) * (t17 * t51 / t52) - t13 - t18 - t23 - t28 - t33 - t38 - t43
+            - t48)
+            / (T::lit(0.125) * (t17 / t52)
+                - T::lit(0.25) * (t17 * t49 * t51 / (t52 * (t52 * t52))) + T::lit(1.0));
+    let t54 = t11 - T::lit(0.5) * (t53 - t7);
+    let t55 = u_2 * u_2;
+    let t56 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t57 = u_2 + z_vf * q_2;
+    let t58 = v + x_vf * r - z_vf * p;
+    let t59 = R * R;
+    let t60 = T::lit(1.0) / I_beta;
+    let t61 = rho * (t59 * t59);
+    let t62 = t61 * a * chord * t60;
+    let t63 = m * g;
+    let t64 = t63 * t0;
+    let t65 = (t55 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t66 = (t55 + T::lit(0.01)).sqrt();
+    let t67 = rho * S_ht * a_ht;
+    let t68 = (t57 * t57 + T::lit(0.01)).sqrt();
+    let t69 = rho * S_vf * a_vf;
+    let t70 = R_t * R_t;
+    let t71 = rho * (t70 * t70) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t72 = z_h * q_2 - y_h * r;
+    let t73 = x_h * r;
+    let t74 = z_h * p;
+    let t75 = t73 - t74;
+    let t76 = y_h * p - x_h * q_2;
+    let t77 = v + t73 - t74;
+    let t78 = w * q_2 - v * r;
+    let t79 = v * p - u_2 * q_2;
+    let t80 = Ixx * p - Ixz * r;
+    let t81 = Izz * r - Ixz * p;
+    let t82 = p * t3 + r * t4;
+    let t83 = t3 * t72 + t4 * t76 + u_2 * t3 + w * t4;
+    let t84 = t3 * t76 + w * t3 - t4 * t72 - u_2 * t4;
+    let t85 = T::lit(1.0) / R;
+    let t86 = T::lit(1.0) / Omega;
+    let t87 = rho * (R * t59);
+    let t88 = t87 * t86;
+    let t89 = t88 * a * chord * t60;
+    let t90 = t89 * epsilon;
+    let t91 = t90 * theta0;
+    let t92 = t91 * t83;
+    let t93 = R * t86 * t60 * epsilon * M_beta;
+    let t94 = t93 * q_2;
+    let t95 = t93 * t82;
+    let t96 = t61 * t86 * a * chord * t60;
+    let t97 = t96 * q_2;
+    let t98 = t96 * t82;
+    let t99 = t62 * B1s;
+    let t100 = t62 * A1s;
+    let t101 = t62 * theta_t;
+    let t102 = t62 * theta0;
+    let t103 = t85 * t85;
+    let t104 = t86 * t86;
+    let t105 = t77 * t77;
+    let t106 = t103 * t104;
+    let t107 = rho * t59 * t104;
+    let t108 = t107 * a * chord * t60;
+    let t109 = t108 * B1s;
+    let t110 = t108 * A1s;
+    let t111 = t108 * theta_t;
+    let t112 = t111 * t105;
+    let t113 = t108 * theta0;
+    let t114 = t113 * t105;
+    let t115 = t87 * t104 * a * chord * t60;
+    let t116 = t115 * t82 * t83;
+    let t117 = t89 * B1s;
+    let t118 = t117 * t83;
+    let t119 = t89 * theta_t;
+    let t120 = t119 * t83;
+    let t121 = t89 * theta0;
+    let t122 = t121 * t83;
+    let t123 = t83 * t83;
+    let t124 = t111 * t123;
+    let t125 = t113 * t123;
+    let t126 = t96 * epsilon;
+    let t127 = t126 * q_2;
+    let t128 = t126 * t82;
+    let t129 = t62 * epsilon;
+    let t130 = t129 * B1s;
+    let t131 = t129 * A1s;
+    let t132 = t129 * theta_t;
+    let t133 = t129 * theta0;
+    let t134 = t108 * epsilon;
+    let t135 = t134 * B1s;
+    let t136 = t135 * t105;
+    let t137 = t134 * A1s;
+    let t138 = t137 * t105;
+    let t139 = t134 * theta_t;
+    let t140 = t134 * theta0;
+    let t141 = t140 * t105;
+    let t142 = t115 * epsilon;
+    let t143 = t90 * B1s;
+    let t144 = t90 * theta_t;
+    let t145 = t144 * t83;
+    let t146 = t135 * t123;
+    let t147 = t137 * t123;
+    let t148 = t140 * t123;
+    let t149 = epsilon * epsilon;
+    let t150 = t108 * t149;
+    let t151 = t150 * B1s;
+    let t152 = t151 * t105;
+    let t153 = t150 * A1s;
+    let t154 = t153 * t105;
+    let t155 = t150 * theta0;
+    let t156 = t151 * t123;
+    let t157 = t153 * t123;
+    let t158 = epsilon * t149;
+    let t159 = t108 * t158 * theta_t;
+    let t160 = t115 * t158;
+    let t161 = t89 * t158;
+    let t162 = t161 * B1s;
+    let t163 = t161 * theta0;
+    let t164 = t163 * t83;
+    let t165 = t149 * t149;
+    let t166 = t96 * t165;
+    let t167 = t166 * q_2;
+    let t168 = t166 * t82;
+    let t169 = t62 * t165;
+    let t170 = t169 * B1s;
+    let t171 = t169 * A1s;
+    let t172 = t89 * t165 * theta_t;
+    let t173 = t172 * t83;
+    let t174 = epsilon * t165;
+    let t175 = t104 * t60;
+    let t176 = t175 * K_beta;
+    let t177 = t176 * b1;
+    let t178 = t176 * a1;
+    let t179 = R * t60 * epsilon * M_beta;
+    let t180 = t179 * b1;
+    let t181 = t179 * a1;
+    let t182 = t96 * a0_dot;
+    let t183 = t62 * K1;
+    let t184 = t183 * a0;
+    let t185 = t183 * b1;
+    let t186 = t183 * a1;
+    let t187 = t108 * K1;
+    let t188 = t187 * a0;
+    let t189 = t188 * t123;
+    let t190 = t187 * b1;
+    let t191 = t187 * a1;
+    let t192 = t126 * a0_dot;
+    let t193 = t129 * K1;
+    let t194 = t193 * a0;
+    let t195 = t193 * b1;
+    let t196 = t193 * a1;
+    let t197 = t134 * K1;
+    let t198 = t197 * a0;
+    let t199 = t198 * t123;
+    let t200 = t197 * b1;
+    let t201 = t200 * t123;
+    let t202 = t197 * a1;
+    let t203 = t202 * t123;
+    let t204 = t96 * t149;
+    let t205 = t150 * K1;
+    let t206 = t205 * a0;
+    let t207 = t205 * b1;
+    let t208 = t207 * t123;
+    let t209 = t205 * a1;
+    let t210 = t209 * t123;
+    let t211 = t169 * K1;
+    let t212 = t211 * b1;
+    let t213 = t211 * a1;
+    let t214 = t108 * b1;
+    let t215 = t108 * a1;
+    let t216 = t115 * a0_dot;
+    let t217 = t89 * a0;
+    let t218 = t217 * t83;
+    let t219 = t188 * t105;
+    let t220 = t89 * K1;
+    let t221 = t220 * a0;
+    let t222 = t221 * t83;
+    let t223 = t220 * b1 * t83;
+    let t224 = t134 * b1;
+    let t225 = t224 * t105;
+    let t226 = t134 * a1;
+    let t227 = t226 * t105;
+    let t228 = t142 * a0_dot;
+    let t229 = t228 * t83;
+    let t230 = t90 * a0;
+    let t231 = t230 * t83;
+    let t232 = t90 * a1;
+    let t233 = t232 * t83;
+    let t234 = t224 * t123;
+    let t235 = t226 * t123;
+    let t236 = t198 * t105;
+    let t237 = t200 * t105;
+    let t238 = t202 * t105;
+    let t239 = t90 * K1;
+    let t240 = t239 * a0;
+    let t241 = t240 * t83;
+    let t242 = t150 * b1;
+    let t243 = t242 * t105;
+    let t244 = t150 * a1;
+    let t245 = t244 * t105;
+    let t246 = t115 * t149;
+    let t247 = t246 * a0_dot;
+    let t248 = t242 * t123;
+    let t249 = t244 * t123;
+    let t250 = t207 * t105;
+    let t251 = t209 * t105;
+    let t252 = t160 * a0_dot;
+    let t253 = t252 * t83;
+    let t254 = t161 * a0;
+    let t255 = t254 * t83;
+    let t256 = t161 * K1;
+    let t257 = t256 * a0;
+    let t258 = t257 * t83;
+    let t259 = t115 * b1_dot * t83;
+    let t260 = t142 * b1_dot * t83;
+    let t261 = t246 * b1_dot * t83;
+    let t262 = t89 * t149;
+    let t263 = t262 * a1 * t83;
+    let t264 = t90 * A1s;
+    let t265 = t115 * q_2;
+    let t266 = t265 * t77;
+    let t267 = t89 * A1s;
+    let t268 = t267 * t77;
+    let t269 = t160 * q_2;
+    let t270 = t161 * A1s;
+    let t271 = t220 * a1;
+    let t272 = t271 * t77;
+    let t273 = t90 * b1 * t77;
+    let t274 = t239 * a1;
+    let t275 = t262 * b1 * t77;
+    let t276 = t115 * a1_dot * t77;
+    let t277 = t142 * a1_dot * t77;
+    let t278 = t246 * a1_dot * t77;
+    let t279 = t62 * b1;
+    let t280 = t129 * b1;
+    let t281 = t62 * t149;
+    let t282 = t281 * b1;
+    let t283 = t169 * b1;
+    let t284 = t96 * a1_dot;
+    let t285 = t126 * a1_dot;
+    let t286 = t204 * a1_dot;
+    let t287 = t166 * a1_dot;
+    let t288 = t119 * t77;
+    let t289 = t121 * t77;
+    let t290 = t144 * t77;
+    let t291 = t91 * t77;
+    let t292 = t151 * t77 * t83;
+    let t293 = t163 * t77;
+    let t294 = t172 * t77;
+    let t295 = t226 * t77 * t83;
+    let t296 = t244 * t77 * t83;
+    let t297 = t200 * t77 * t83;
+    let t298 = t221 * t77;
+    let t299 = t228 * t77;
+    let t300 = t240 * t77;
+    let t301 = t207 * t77 * t83;
+    let t302 = t252 * t77;
+    let t303 = t257 * t77;
+    let t304 = t96 * b1_dot;
+    let t305 = t126 * b1_dot;
+    let t306 = t204 * b1_dot;
+    let t307 = t166 * b1_dot;
+    let t308 = t62 * a1;
+    let t309 = t129 * a1;
+    let t310 = t281 * a1;
+    let t311 = t169 * a1;
+    let t312 = t137 * t77 * t83;
+    let t313 = t153 * t77 * t83;
+    let t314 = t224 * t77 * t83;
+    let t315 = t242 * t77 * t83;
+    let t316 = t202 * t77 * t83;
+    let t317 = t217 * t77;
+    let t318 = t230 * t77;
+    let t319 = t209 * t77 * t83;
+    let t320 = t254 * t77;
+    let t321 = t150 * theta_t;
+    let t322 = t262 * B1s;
+    let t323 = t322 * t83;
+    let t324 = t62 * t158;
+    let t325 = t324 * theta0;
+    let t326 = t169 * theta_t;
+    let t327 = t262 * K1;
+    let t328 = t327 * b1 * t83;
+    let t329 = t96 * t158;
+    let t330 = t329 * a0_dot;
+    let t331 = t324 * K1 * a0;
+    let t332 = t246 * q_2;
+    let t333 = t262 * A1s;
+    let t334 = t333 * t77;
+    let t335 = t327 * a1 * t77;
+    let t336 = t96 * theta_t;
+    let t337 = t96 * theta0;
+    let t338 = t115 * B1s;
+    let t339 = t115 * A1s;
+    let t340 = t339 * q_2;
+    let t341 = t88 * chord * t60;
+    let t342 = t341 * delta;
+    let t343 = t246 * B1s;
+    let t344 = t246 * A1s;
+    let t345 = t344 * q_2;
+    let t346 = t341 * t149 * delta;
+    let t347 = t329 * theta0;
+    let t348 = t166 * theta_t;
+    let t349 = t338 * b1_dot;
+    let t350 = t126 * theta_t;
+    let t351 = t126 * theta0;
+    let t352 = t142 * B1s;
+    let t353 = t352 * b1_dot;
+    let t354 = t343 * b1_dot;
+    let t355 = t265 * b1;
+    let t356 = t115 * K1;
+    let t357 = t356 * b1;
+    let t358 = t264 * b1;
+    let t359 = t332 * b1;
+    let t360 = t333 * b1;
+    let t361 = t246 * K1;
+    let t362 = t361 * b1;
+    let t363 = t357 * b1_dot;
+    let t364 = t142 * K1;
+    let t365 = t364 * b1;
+    let t366 = t365 * b1_dot;
+    let t367 = t362 * b1_dot;
+    let t368 = b1 * b1;
+    let t369 = t90 * t368;
+    let t370 = t262 * t368;
+    let t371 = t339 * a1_dot;
+    let t372 = t142 * A1s;
+    let t373 = t372 * a1_dot;
+    let t374 = t344 * a1_dot;
+    let t375 = t115 * b1;
+    let t376 = t375 * a1_dot;
+    let t377 = t142 * b1;
+    let t378 = t377 * a1_dot;
+    let t379 = t246 * b1;
+    let t380 = t379 * a1_dot;
+    let t381 = t111 * a1;
+    let t382 = t113 * a1;
+    let t383 = t115 * a1;
+    let t384 = t356 * q_2;
+    let t385 = t384 * a1;
+    let t386 = t140 * a1;
+    let t387 = t143 * a1;
+    let t388 = t321 * a1;
+    let t389 = t246 * a1;
+    let t390 = t322 * a1;
+    let t391 = t361 * q_2;
+    let t392 = t391 * a1;
+    let t393 = t383 * b1_dot;
+    let t394 = t142 * a1;
+    let t395 = t394 * b1_dot;
+    let t396 = t389 * b1_dot;
+    let t397 = t271 * b1;
+    let t398 = t274 * b1;
+    let t399 = t356 * a1;
+    let t400 = t399 * a1_dot;
+    let t401 = t364 * a1;
+    let t402 = t401 * a1_dot;
+    let t403 = t361 * a1;
+    let t404 = t403 * a1_dot;
+    let t405 = a1 * a1;
+    let t406 = t90 * t405;
+    let t407 = t262 * t405;
+    let t408 = t61 * t104 * a * chord * t60;
+    let t409 = t408 * a0_dot;
+    let t410 = t96 * B1s;
+    let t411 = t115 * theta_t;
+    let t412 = t411 * a0_dot;
+    let t413 = t115 * theta0;
+    let t414 = t413 * a0_dot;
+    let t415 = t408 * epsilon;
+    let t416 = t415 * a0_dot;
+    let t417 = t126 * B1s;
+    let t418 = t142 * theta_t;
+    let t419 = t418 * a0_dot;
+    let t420 = t142 * theta0;
+    let t421 = t420 * a0_dot;
+    let t422 = t246 * theta0 * a0_dot;
+    let t423 = t408 * t158;
+    let t424 = t423 * a0_dot;
+    let t425 = t160 * theta_t * a0_dot;
+    let t426 = t408 * t149;
+    let t427 = t426 * a0_dot;
+    let t428 = t96 * K1;
+    let t429 = t428 * b1;
+    let t430 = t126 * K1;
+    let t431 = t430 * b1;
+    let t432 = t329 * K1;
+    let t433 = t96 * a1;
+    let t434 = t126 * a1;
+    let t435 = t204 * a1;
+    let t436 = t110 * a0;
+    let t437 = t428 * a0;
+    let t438 = t137 * a0;
+    let t439 = t432 * a0;
+    let t440 = t430 * a0;
+    let t441 = t62 * a0;
+    let t442 = t108 * a0;
+    let t443 = t442 * b1;
+    let t444 = t129 * a0;
+    let t445 = t134 * a0;
+    let t446 = t445 * b1;
+    let t447 = t324 * a0;
+    let t448 = t96 * a0;
+    let t449 = t126 * a0;
+    let t450 = t329 * a0;
+    let t451 = t188 * a1;
+    let t452 = t198 * a1;
+    let t453 = t356 * a0;
+    let t454 = t453 * a0_dot;
+    let t455 = t364 * a0;
+    let t456 = t455 * a0_dot;
+    let t457 = t361 * a0 * a0_dot;
+    let t458 = a0 * a0;
+    let t459 = t89 * t458;
+    let t460 = t262 * t458;
+    let t461 = t338 * q_2;
+    let t462 = t343 * q_2;
+    let t463 = t339 * b1_dot;
+    let t464 = t372 * b1_dot;
+    let t465 = t344 * b1_dot;
+    let t466 = t117 * b1;
+    let t467 = t111 * b1;
+    let t468 = t113 * b1;
+    let t469 = t384 * b1;
+    let t470 = t143 * b1;
+    let t471 = t140 * b1;
+    let t472 = t322 * b1;
+    let t473 = t321 * b1;
+    let t474 = t391 * b1;
+    let t475 = t375 * b1_dot;
+    let t476 = t377 * b1_dot;
+    let t477 = t379 * b1_dot;
+    let t478 = t220 * t368;
+    let t479 = t239 * t368;
+    let t480 = t327 * t368;
+    let t481 = t338 * a1_dot;
+    let t482 = t352 * a1_dot;
+    let t483 = t343 * a1_dot;
+    let t484 = t357 * a1_dot;
+    let t485 = t365 * a1_dot;
+    let t486 = t362 * a1_dot;
+    let t487 = t265 * a1;
+    let t488 = t267 * a1;
+    let t489 = t264 * a1;
+    let t490 = t332 * a1;
+    let t491 = t333 * a1;
+    let t492 = t399 * b1_dot;
+    let t493 = t401 * b1_dot;
+    let t494 = t403 * b1_dot;
+    let t495 = t89 * a1;
+    let t496 = t495 * b1;
+    let t497 = t232 * b1;
+    let t498 = t383 * a1_dot;
+    let t499 = t394 * a1_dot;
+    let t500 = t389 * a1_dot;
+    let t501 = t220 * t405;
+    let t502 = t239 * t405;
+    let t503 = t327 * t405;
+    let t504 = t119 * a0;
+    let t505 = t121 * a0;
+    let t506 = t109 * a0;
+    let t507 = t135 * a0;
+    let t508 = t262 * theta0 * a0;
+    let t509 = t161 * theta_t * a0;
+    let t510 = t188 * b1;
+    let t511 = t198 * b1;
+    let t512 = t442 * a1;
+    let t513 = t445 * a1;
+    let t514 = t115 * a0;
+    let t515 = t514 * a0_dot;
+    let t516 = t142 * a0;
+    let t517 = t516 * a0_dot;
+    let t518 = t246 * a0 * a0_dot;
+    let t519 = t220 * t458;
+    let t520 = t327 * t458;
+    let t521 = t408 * q_2;
+    let t522 = t96 * A1s;
+    let t523 = t415 * q_2;
+    let t524 = t126 * A1s;
+    let t525 = t96 * b1;
+    let t526 = t126 * b1;
+    let t527 = t204 * b1;
+    let t528 = t428 * a1;
+    let t529 = t430 * a1;
+    let t530 = t428 * q_2;
+    let t531 = t59 * t86 * t60 * t149 * m_blade;
+    let t532 = q_2 * q_2;
+    let t533 = t82 * t82;
+    let t534 = t61 * chord * t60;
+    let t535 = t107 * chord * t60;
+    let t536 = t535 * delta;
+    let t537 = t535 * t149 * delta;
+    let t538 = t160 * theta0;
+    let t539 = t408 * t165;
+    let t540 = t166 * B1s;
+    let t541 = t166 * A1s;
+    let t542 = t115 * t165 * theta_t;
+    let t543 = b1_dot * b1_dot;
+    let t544 = t110 * b1;
+    let t545 = t153 * b1;
+    let t546 = t166 * K1;
+    let t547 = t546 * b1;
+    let t548 = t108 * t368;
+    let t549 = t150 * t368;
+    let t550 = a1_dot * a1_dot;
+    let t551 = t109 * a1;
+    let t552 = t151 * a1;
+    let t553 = t166 * a1;
+    let t554 = t191 * b1;
+    let t555 = t209 * b1;
+    let t556 = t108 * t405;
+    let t557 = t150 * t405;
+    let t558 = t160 * K1;
+    let t559 = a0_dot * a0_dot;
+    let t560 = t558 * a0;
+    let t561 = t160 * a0;
+    let t562 = t108 * t458;
+    let t563 = t150 * t458;
+    let t564 = T::lit(0.25) * (t62 - t281);
+    let t565 = t101 + t112 + t116 + t124 + t259 + t261 + t266 + t276 + t278 - t321 * t105
+        - t246 * t82 * t83 - t321 * t123 - t326 - t332 * t77;
+    let t566 = t118 + t141 + t148 + t189 + t219 + t260 + t263 + t268 + t273 + t277 + t328
+        + t335;
+    let t567 = T::lit(0.08333333333333333) * t330;
+    let t568 = T::lit(0.125) * t565
+        - T::lit(0.16666666666666666) * (t182 + t184 + t325 - t102 - t331);
+    let t569 = t568
         - T::lit(0.25)
-            * (a1_dot * t359
-                + (t318 * t483
-                    + (t110 * (t151 * t151)
-                        + (t33 * (a1 * t323 - a0_dot * t158 - b1_dot * t325)
-                            + (t151 * (t24 * t211 - (t49 - t36) - t28 * t34)
-                                + t24 * (a0_dot * t160 + (a1_dot * t325 + b1 * t323))))))
-                - b1_dot * t320);
-    let t528 = t527 - t151 * (T::lit(0.5) * t23);
-    let t529 = t0 * t3;
-    let t530 = t154 - t331;
-    let t531 = t33 * t454;
-    let t532 = t33 * t456;
-    let t533 = t33 * t308;
-    let t534 = t311 * t452 - (t311 * t451 - t311 * t460);
-    let t535 = t33 * t439;
-    let t536 = t348 + (t361 + (t340 + t285 * t311)) - (t311 * t458 + t311 * t449);
-    let t537 = t24 * t294;
-    let t538 = a1 * t445 + a1 * t447;
-    let t539 = t43 * t299 - t43 * t442;
-    let t540 = t43 * t433 - t43 * t432;
-    let t541 = t37 * t299 - t37 * t442 + (t43 * t437 - t37 * t437);
-    let t542 = t37 * t433 - t37 * t432 + (t43 * t434 - t37 * t434);
-    let t543 = t81 * t469;
-    let t544 = a1 * t207 + (t510 - t507);
-    let t545 = a1 * t462 + (t524 - t497);
-    let t546 = b1 * t88 + a1_dot * t259;
-    let t547 = t33 * t151;
-    let t548 = t342 + t33 * t165 - (t338 - t29 * t547);
-    let t549 = t33 * t474 - t33 * t476;
-    let t550 = t35 * t547;
-    let t551 = T::lit(0.0625) * (t541 - t542)
-        + (T::lit(0.1875) * (t539 - t540)
-            + (T::lit(0.5) * t538
-                + (T::lit(0.16666666666666666) * (t531 - t532)
-                    + T::lit(0.125) * (t536 + (t535 + (t533 + t534)) - t537)))) - t543
-        - t81 * t471 - b1_dot * t469
-        - T::lit(0.08333333333333333) * (t358 + t544 - t545);
-    let t552 = p * Ixx - r * Ixz;
-    let t553 = a0 * t431 + (t51 * theta_t - theta0 * t76);
-    let t554 = a0 * (t445 + (T::lit(1.0) + t447))
-        + T::lit(0.25)
-            * (a0_dot * t276
-                + (t53
-                    + (t151 * t206 + (t33 * (t192 - t250) + t24 * (b1 * t191 - t183))))
-                - t71 - t85 - t36);
-    let t555 = T::lit(0.125)
-        * (t239
-            + (t102
-                + (t44
-                    + (t24 * (t47 * t81 - a1 * t293)
-                        + (t33 * (b1 * t293 + q_2 * t47) + (t43 * t553 + t37 * t553)))))
-            - t68 - t31) + t554;
-    let t556 = t555
-        - t444
-            * (M_beta
-                * (t14 * (t421 + (p * t32 - q_2 * t17) - t334 * (g * t420))
-                    - t0 * (t155 * g + (t157 + (q_2 * t15 - r * t32)))))
-        - t86 * T::lit(0.1)
+            * (t566 - t114 - t125 - t192 - t199 - t223 - t233 - t236 - t272 - t275 - t323
+                - t334);
+    let t570 = t103 * t103;
+    let t571 = T::lit(1.0) / T::PI();
+    let t572 = T::lit(1.0) / rho * Nb;
+    let t573 = t572 * (t85 * t570) * I_beta * t571;
+    let t574 = t573 * (t569 - t567);
+    let t575 = t574 + t572 * (t103 * t570) * t86 * I_beta * t571 * t84 * t564;
+    let t576 = (T::lit(0.5) * (t575 * t575 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t577 = t85 * t86 * t84 - t576;
+    let t578 = t106 * t105 + t106 * t123;
+    let t579 = t573 * t564;
+    let t580 = t574 + t579 * t577;
+    let t581 = (t578 + t577 * t577).sqrt();
+    let t582 = (T::lit(0.5) * (t580 / t581) - t576)
+        / (T::lit(0.5) * (t579 / t581 - t577 * t580 / (t581 * (t581 * t581)))
+            + T::lit(1.0));
+    let t583 = t577 - t582;
+    let t584 = t574 + t579 * t583;
+    let t585 = (t578 + t583 * t583).sqrt();
+    let t586 = (T::lit(0.5) * (t584 / t585) - t576 - t582)
+        / (T::lit(0.5) * (t579 / t585 - t583 * t584 / (t585 * (t585 * t585)))
+            + T::lit(1.0));
+    let t587 = t583 - t586;
+    let t588 = t574 + t579 * t587;
+    let t589 = (t578 + t587 * t587).sqrt();
+    let t590 = (T::lit(0.5) * (t588 / t589) - t576 - t582 - t586)
+        / (T::lit(0.5) * (t579 / t589 - t587 * t588 / (t589 * (t589 * t589)))
+            + T::lit(1.0));
+    let t591 = t587 - t590;
+    let t592 = t574 + t579 * t591;
+    let t593 = (t578 + t591 * t591).sqrt();
+    let t594 = (T::lit(0.5) * (t592 / t593) - t576 - t582 - t586 - t590)
+        / (T::lit(0.5) * (t579 / t593 - t591 * t592 / (t593 * (t593 * t593)))
+            + T::lit(1.0));
+    let t595 = t591 - t594;
+    let t596 = t574 + t579 * t595;
+    let t597 = (t578 + t595 * t595).sqrt();
+    let t598 = (T::lit(0.5) * (t596 / t597) - t576 - t582 - t586 - t590 - t594)
+        / (T::lit(0.5) * (t579 / t597 - t595 * t596 / (t597 * (t597 * t597)))
+            + T::lit(1.0));
+    let t599 = t595 - t598;
+    let t600 = t574 + t579 * t599;
+    let t601 = (t578 + t599 * t599).sqrt();
+    let t602 = (T::lit(0.5) * (t600 / t601) - t576 - t582 - t586 - t590 - t594 - t598)
+        / (T::lit(0.5) * (t579 / t601 - t599 * t600 / (t601 * (t601 * t601)))
+            + T::lit(1.0));
+    let t603 = t599 - t602;
+    let t604 = t574 + t579 * t603;
+    let t605 = (t578 + t603 * t603).sqrt();
+    let t606 = (T::lit(0.5) * (t604 / t605) - t576 - t582 - t586 - t590 - t594 - t598
+        - t602)
+        / (T::lit(0.5) * (t579 / t605 - t603 * t604 / (t605 * (t605 * t605)))
+            + T::lit(1.0));
+    let t607 = t603 - t606;
+    let t608 = t574 + t579 * t607;
+    let t609 = (t578 + t607 * t607).sqrt();
+    let t610 = t607
+        - (T::lit(0.5) * (t608 / t609) - t576 - t582 - t586 - t590 - t594 - t598 - t602
+            - t606)
+            / (T::lit(0.5) * (t579 / t609 - t607 * t608 / (t609 * (t609 * t609)))
+                + T::lit(1.0));
+    let t611 = t62 * t610;
+    let t612 = t90 * t83 * t610;
+    let t613 = t262 * t83 * t610;
+    let t614 = t90 * t77 * t610;
+    let t615 = t262 * t77 * t610;
+    let t616 = t262 * theta_t;
+    let t617 = t281 * K1;
+    let t618 = t336 * t82 + t336 * b1_dot + t358 * t83 + t370 * t83 + t373 * t83
+        + t390 * t83 + t406 * t83 + t407 * t83 + t464 * t77 + t470 * t77 + t482 * t77
+        + t502 * t77;
+    let t619 = t347 * t82 + t350 * b1_dot + t412 * t83 + t424 * t82 + t429 * a0_dot
+        + t100 * a0 + t437 * t82 + t329 * q_2 * a0 + t437 * b1_dot - t337 * t82
+        - t337 * b1_dot - t132 * a1;
+    let t620 = t345 * t83 + t355 * t83 + t376 * t83 + t380 * t83 + t383 * t82 * t83
+        + t385 * t83 + t393 * t83 + t396 * t83 + t400 * t83 + t404 * t83 + t462 * t77
+        + t344 * t77 * t82 + t469 * t77;
+    let t621 = t620 + t484 * t77 + t486 * t77 + t399 * t77 * t82 + t492 * t77
+        + t494 * t77 - t340 * t83 - t359 * t83 - t371 * t83 - t374 * t83
+        - t389 * t82 * t83 - t392 * t83 - t461 * t77;
+    let t622 = t346 * t83 + t386 * t105 + t416 * t82 + t421 * t83 + t433 * a0_dot
+        + t438 * t105 + t184 * a1 + t471 * t77 * t83 + t488 * t77 + t504 * t77
+        + t507 * t77 * t83 + t98 * t610 + t122 * t610;
+    let t623 = t622 + t304 * t610 + t306 * t610 + t241 * t610 - t342 * t83 - t382 * t105
+        - t436 * t105 - t456 * t83 - t468 * t77 * t83 - t501 * t77 - t506 * t77 * t83
+        - t509 * t77 - t92 * t610;
+    let t624 = t351 * b1_dot + t101 * a1 + t381 * t105 + t397 * t83 + t89 * t405 * t83
+        + t414 * t83 + t417 * a0_dot + t422 * t83 + t329 * a1 * a0_dot + t444 * b1
+        + t449 * a1_dot + t194 * a1;
+    let t625 = t624 + t331 * a1 + t459 * t83 + t467 * t77 * t83 + t478 * t77 + t497 * t77
+        + t99 * t610 + t616 * t83 * t610 + t617 * b1 * t610 + t310 * t610
+        - t117 * a1 * t83 - t133 * a1;
+    let t626 = t625 - t388 * t105 - t398 * t83 - t419 * t83 - t431 * a0_dot
+        - t440 * b1_dot - t454 * t83 - t457 * t83 - t460 * t83 - t466 * t77
+        - t473 * t77 * t83 - t496 * t77 - t120 * t610;
+    let t627 = t416 * b1_dot + t435 * a0_dot + t446 * t105 + t451 * t105
+        + t510 * t77 * t83 + t512 * t77 * t83 + t309 * t610 - t427 * b1_dot - t443 * t105
+        - t452 * t105 - t511 * t77 * t83 - t513 * t77 * t83;
+    let t628 = T::lit(0.08333333333333333)
+        * (t619 - t410 * a0_dot - t97 * a0 - t324 * A1s * a0 - t439 * t82 - t441 * b1
+            - t448 * a1_dot)
+        + T::lit(0.09375)
+            * (t338 * t82 * t83 + t349 * t83 + t354 * t83 + t362 * t82 * t83
+                - t343 * t82 * t83 - t357 * t82 * t83 - t363 * t83 - t367 * t83)
+        + T::lit(0.125) * (t626 - t281 * B1s * t610 - t185 * t610)
+        + T::lit(0.1875)
+            * (t366 * t83 + t387 * t83 + t472 * t77 + t491 * t77 - t353 * t83
+                - t480 * t77 - t503 * t77);
+    let t629 = t628
+        + T::lit(0.16666666666666666)
+            * (t102 * a1 + t409 * t82 + t409 * b1_dot - t424 * b1_dot)
+        + T::lit(0.625) * (t434 * a0_dot)
+        + T::lit(0.21875)
+            * (t375 * t77 * t82 + t475 * t77 + t477 * t77 - t379 * t77 * t82)
+        + T::lit(0.15625) * (t487 * t77 + t498 * t77 + t500 * t77 - t490 * t77)
+        + T::lit(0.375)
+            * (t508 * t77 + t515 * t77 + t518 * t77 + t519 * t77 + t308 * t610
+                - t505 * t77 - t520 * t77)
+        - T::lit(0.0625)
+            * (t618 - t348 * t82 - t360 * t83 - t369 * t83 - t378 * t83 - t395 * t83
+                - t402 * t83 - t479 * t77 - t485 * t77 - t489 * t77 - t493 * t77);
+    let t630 = t629
+        - T::lit(0.03125)
+            * (t621 - t339 * t77 * t82 - t463 * t77 - t465 * t77 - t474 * t77
+                - t481 * t77 - t483 * t77 - t403 * t77 * t82)
+        - T::lit(0.25) * (t623 - t204 * t82 * t610 - t222 * t610)
+        - T::lit(0.041666666666666664)
+            * (t347 * b1_dot + t325 * a1 + t326 * a1 + t329 * B1s * a0_dot + t447 * b1
+                + t450 * a1_dot - t425 * t83 - t432 * b1 * a0_dot - t439 * b1_dot);
+    let t631 = t630 - T::lit(0.020833333333333332) * (t348 * b1_dot)
+        - T::lit(0.5) * (t627 - t305 * t610) - T::lit(0.4375) * (t476 * t77)
+        - T::lit(0.3125) * (t499 * t77)
+        - T::lit(0.75) * (t517 * t77 + t317 * t610 - t318 * t610);
+    let t632 = t336 * q_2 + t464 * t83 + t470 * t83 + t336 * a1_dot + t482 * t83
+        + t502 * t83 + t353 * t77 + t369 * t77 + t370 * t77 + t378 * t77 + t390 * t77
+        + t395 * t77;
+    let t633 = t347 * q_2 + t132 * b1 + t350 * a1_dot + t423 * q_2 * a0_dot
+        + t528 * a0_dot + t448 * t82 + t530 * a0 + t324 * B1s * a0 + t448 * b1_dot
+        + t437 * a1_dot + t412 * t77 - t337 * q_2;
+    let t634 = t461 * t83 + t339 * t82 * t83 + t463 * t83 + t465 * t83 + t474 * t83
+        + t481 * t83 + t483 * t83 + t403 * t82 * t83 + t338 * t77 * t82 + t349 * t77
+        + t354 * t77 + t355 * t77;
+    let t635 = t634 + t362 * t77 * t82 + t376 * t77 + t380 * t77 + t383 * t77 * t82
+        + t393 * t77 + t396 * t77 - t462 * t83 - t344 * t82 * t83 - t469 * t83
+        - t484 * t83 - t486 * t83;
+    let t636 = t101 * b1 + t467 * t123 + t496 * t83 + t501 * t83 + t329 * b1 * a0_dot
+        + t529 * a0_dot + t449 * b1_dot + t194 * b1 + t331 * b1 + t440 * a1_dot
+        + t381 * t77 * t83 + t397 * t77;
+    let t637 = t636 + t419 * t77 + t454 * t77 + t457 * t77 + t460 * t77
+        + t281 * A1s * t610 + t282 * t610 + t186 * t610 + t288 * t610 - t133 * b1
+        - t473 * t123 - t351 * a1_dot - t488 * t83;
+    let t638 = t637 - t497 * t83 - t524 * a0_dot - t444 * a1 - t267 * b1 * t77
+        - t89 * t368 * t77 - t388 * t77 * t83 - t398 * t77 - t414 * t77 - t422 * t77
+        - t459 * t77 - t100 * t610 - t617 * a1 * t610;
+    let t639 = t468 * t123 + t478 * t83 + t523 * a0_dot + t506 * t123 + t509 * t83
+        + t346 * t77 + t382 * t77 * t83 + t421 * t77 + t436 * t77 * t83 + t97 * t610
+        + t284 * t610 + t286 * t610 + t289 * t610;
+    let t640 = t639 + t300 * t610 - t466 * t83 - t471 * t123 - t525 * a0_dot - t504 * t83
+        - t507 * t123 - t184 * b1 - t342 * t77 - t386 * t77 * t83 - t438 * t77 * t83
+        - t456 * t77 - t204 * q_2 * t610;
+    let t641 = t527 * a0_dot + t427 * a1_dot + t510 * t123 + t512 * t123
+        + t446 * t77 * t83 + t451 * t77 * t83 + t280 * t610 + t285 * t610 - t416 * a1_dot
+        - t511 * t123 - t513 * t123 - t443 * t77 * t83;
+    let t642 = T::lit(0.0625)
+        * (t632 + t407 * t77 - t348 * q_2 - t479 * t83 - t485 * t83 - t489 * t83
+            - t493 * t83 - t360 * t77 - t366 * t77 - t387 * t77 - t406 * t77)
+        + T::lit(0.125) * (t638 - t616 * t77 * t610);
+    let t643 = t642
+        + T::lit(0.16666666666666666)
+            * (t102 * b1 + t424 * a1_dot - t521 * a0_dot - t409 * a1_dot)
+        + T::lit(0.15625)
+            * (t375 * t82 * t83 + t475 * t83 + t477 * t83 - t379 * t82 * t83)
+        + T::lit(0.25) * (t640 - t291 * t610 - t298 * t610)
+        + T::lit(0.1875)
+            * (t472 * t83 + t491 * t83 + t358 * t77 + t373 * t77 - t480 * t83
+                - t503 * t83 - t402 * t77)
+        + T::lit(0.020833333333333332) * (t348 * a1_dot)
+        + T::lit(0.21875) * (t487 * t83 + t498 * t83 + t500 * t83 - t490 * t83)
+        + T::lit(0.625) * (t526 * a0_dot);
+    let t644 = t643
+        + T::lit(0.375)
+            * (t508 * t83 + t515 * t83 + t518 * t83 + t519 * t83 + t279 * t610
+                - t505 * t83 - t520 * t83)
+        + T::lit(0.09375)
+            * (t345 * t77 + t385 * t77 + t400 * t77 + t404 * t77 - t340 * t77
+                - t371 * t77 - t374 * t77 - t392 * t77)
         - T::lit(0.08333333333333333)
-            * (t83
-                + (t92 * t151
-                    + (t33 * (a1 * t475 - t506 - a1_dot * t307)
-                        + t24 * (b1 * t475 - t498 - b1_dot * t307))))
-        - T::lit(0.16666666666666666) * (t63 + t152 - t56 - t208);
-    let t557 = (T::lit(1.0) - teeter)
-        * (t1
-            * (t556
-                - T::lit(0.041666666666666664)
-                    * (t82 * t307
-                        + (theta0 * t88
-                            + (a0_dot * t259 + (t78 * (t73 * t80) + t33 * t509)))
-                        - a0 * t462) - t86 * t482 - t23 * T::lit(0.3333333333333333)));
-    let t558 = b1 * t40;
-    let t559 = t298 - t514;
-    let t560 = b1 * t41;
-    let t561 = t284 - t560;
-    let t562 = a0_dot * t46;
-    let t563 = T::lit(0.125)
-        * (t541 + (t231 + (t349 + (t336 + (t341 + (t534 + t311 * (t517 - t561)))))))
-        + (T::lit(2.0) * (t543 + t19 * t356)
-            + (T::lit(0.1875) * (t43 * (t514 - t298) - t540)
-                + (T::lit(0.0625) * (t37 * (t558 - t559) - t542 - t43 * t558)
-                    + (T::lit(0.375) * t539
-                        + (t538
-                            + (T::lit(0.08333333333333333) * (t531 - t537)
-                                + T::lit(0.25) * (t536 + (t347 + (t550 + t28 * t547)))))))))
-        - T::lit(0.16666666666666666) * (t544 + (t360 + t33 * t562) - t549 - t533);
-    let t564 = T::lit(0.25)
-        * (t277 + t436 + (t205 + (t438 - t443 + (t478 + t28 * t472))) - t324)
-        + (T::lit(0.0625) * (t43 * (-t561 - t517) + t37 * t517 - t461)
-            + (T::lit(0.1875) * (t37 * (t560 - t284) - t453)
-                + (T::lit(0.16666666666666666)
-                    * (t477 + (t322 + t441) - t466 - t24 * t562)
-                    + (T::lit(0.375) * t450
-                        + (T::lit(0.041666666666666664) * (t428 + t464 - t429)
-                            + (t448 + T::lit(0.08333333333333333) * (t430 + t455)))))))
-        - T::lit(2.0) * (t470 + t19 * t346) - T::lit(0.5) * (t473 - t440)
-        - T::lit(0.125) * (t202 + (t167 + t311 * (t558 + t559)) - t280 - t459 - t435)
-        - T::lit(0.3333333333333333) * (t457 + t467 - t279);
+            * (t633 - t337 * a1_dot - t522 * a0_dot - t99 * a0 - t450 * t82
+                - t432 * q_2 * a0 - t441 * a1)
+        - T::lit(0.03125)
+            * (t635 - t399 * t82 * t83 - t492 * t83 - t494 * t83 - t343 * t77 * t82
+                - t357 * t77 * t82 - t359 * t77 - t363 * t77 - t367 * t77
+                - t389 * t77 * t82);
+    let t645 = t644
+        - T::lit(0.041666666666666664)
+            * (t325 * b1 + t326 * b1 + t432 * a1 * a0_dot + t450 * b1_dot + t439 * a1_dot
+                + t425 * t77 - t347 * a1_dot - t329 * A1s * a0_dot - t447 * a1)
+        - T::lit(0.3125) * (t476 * t83);
+    let t646 = t645 - T::lit(0.4375) * (t499 * t83)
+        - T::lit(0.5) * (t641 - t452 * t77 * t83)
+        - T::lit(0.75) * (t517 * t83 + t218 * t610 - t231 * t610);
+    let t647 = t610 * t610;
+    let t648 = t408 * t532 + t408 * t533 + t411 * t82 * t83 + t540 * t82 + t541 * q_2
+        + t411 * b1_dot * t83 + t408 * t543 + t429 * t82 + t429 * b1_dot + t62 * t368
+        + t408 * t550 + t99 * a1 + t530 * a1;
+    let t649 = t648 + t554 * t123 + t555 * t105 + t528 * a1_dot + t62 * t405
+        + t411 * q_2 * t77 + t109 * b1 * t77 * t83 + t205 * t368 * t77 * t83
+        + t411 * a1_dot * t77 + t153 * a1 * t77 * t83 + t187 * t405 * t77 * t83
+        - t410 * t82 - t522 * q_2;
+    let t650 = t649 - t539 * t532 - t539 * t533 - t542 * t82 * t83 - t410 * b1_dot
+        - t100 * b1 - t547 * t82 - t522 * a1_dot - t546 * q_2 * a1 - t554 * t105
+        - t555 * t123 - t542 * q_2 * t77 - t151 * b1 * t77 * t83;
+    let t651 = t538 * t82 * t83 + t418 * b1_dot * t83 + t431 * b1_dot + t130 * a1
+        + t172 * a1 * t83 + t529 * a1_dot + t357 * a0_dot * t83
+        + t160 * a1 * a0_dot * t83 + t453 * t82 * t83 + t270 * a0 * t83
+        + t453 * b1_dot * t83;
+    let t652 = t651 + t254 * b1 * t83 + t561 * a1_dot * t83 + t221 * a1 * t83
+        + t538 * q_2 * t77 + t144 * b1 * t77 + t418 * a1_dot * t77 + t399 * a0_dot * t77
+        + t117 * a0 * t77 + t384 * a0 * t77 + t453 * a1_dot * t77;
+    let t653 = t652 + t254 * a1 * t77 - t413 * t82 * t83 - t413 * b1_dot * t83
+        - t417 * b1_dot - t131 * b1 - t524 * a1_dot - t144 * a1 * t83
+        - t338 * a0_dot * t83 - t267 * a0 * t83 - t560 * t82 * t83;
+    let t654 = T::lit(0.08333333333333333)
+        * (t653 - t413 * q_2 * t77 - t172 * b1 * t77 - t413 * a1_dot * t77
+            - t339 * a0_dot * t77 - t160 * b1 * a0_dot * t77 - t162 * a0 * t77
+            - t558 * q_2 * a0 * t77 - t561 * b1_dot * t77 - t221 * b1 * t77);
+    let t655 = t537 * t105 + t537 * t123 + t534 * t165 * delta + t408 * b1_dot * t82
+        + t426 * t543 + t97 * b1 + t281 * t368 + t521 * a1_dot + t525 * a1_dot
+        + t426 * t550 + t91 * a1 * t83 + t281 * t405 + t350 * a0_dot;
+    let t656 = t655 + t365 * a0_dot * t83 + t408 * t559 + t455 * b1_dot * t83
+        + t437 * a0_dot + t562 * t105 + t562 * t123 + t163 * b1 * t77
+        + t244 * b1 * t77 * t83 + t401 * a0_dot * t77 + t240 * b1 * t77;
+    let t657 = t656 + t455 * a1_dot * t77 + t101 * t610 + t323 * t610 + t223 * t610
+        + t334 * t610 + t272 * t610 - t534 * delta - t536 * t105 - t536 * t123
+        - t420 * b1_dot * t83;
+    let t658 = t657 - t433 * t82 - t163 * a1 * t83 - t433 * b1_dot - t337 * a0_dot
+        - t352 * a0_dot * t83 - t240 * a1 * t83 - t563 * t105 - t563 * t123
+        - t91 * b1 * t77 - t420 * a1_dot * t77 - t215 * b1 * t77 * t83;
+    let t659 = t415 * b1_dot * t82 + t415 * t543 + t127 * b1 + t129 * t368
+        + t523 * a1_dot + t415 * t550 + t129 * t405 + t383 * a0_dot * t83
+        + t265 * a0 * t83 + t217 * b1 * t83 + t514 * a1_dot * t83;
+    let t660 = t659 + t440 * a0_dot + t561 * t77 * t82 + t217 * a1 * t77 + t325 * t610
+        + t330 * t610 + t184 * t610 - t434 * t82 - t351 * a0_dot - t269 * a0 * t83
+        - t375 * a0_dot * t77 - t514 * t77 * t82;
+    let t661 = t538 * b1_dot * t83 + t539 * b1_dot * t82 + t167 * b1
+        + t539 * q_2 * a1_dot + t553 * b1_dot + t160 * B1s * a0_dot * t83
+        + t546 * a0 * a0_dot + t538 * a1_dot * t77 + t160 * A1s * a0_dot * t77
+        - t166 * b1 * a1_dot - t553 * t82;
+    let t662 = t540 * b1_dot + t539 * t543 + t171 * b1 + t169 * t368 + t541 * a1_dot
+        + t539 * t550 + t169 * t405 - t542 * b1_dot * t83 - t547 * b1_dot - t170 * a1
+        - t546 * a1 * a1_dot - t542 * a1_dot * t77;
+    let t663 = T::lit(0.03125)
+        * (t544 * t123 + t545 * t105 + t549 * t123 + t551 * t123 + t552 * t105
+            + t557 * t105 - t544 * t105 - t545 * t123 - t548 * t123 - t551 * t105
+            - t552 * t123 - t556 * t105);
+    let t664 = t527 * a1_dot + t394 * a0_dot * t83 + t426 * t559 + t230 * b1 * t83
+        + t516 * a1_dot * t83 + t230 * a1 * t77 + t62 * t647 + t495 * t83 * t610
+        + t275 * t610 - t435 * b1_dot - t377 * a0_dot * t77;
+    let t665 = t654
+        + T::lit(0.16666666666666666)
+            * (t660 - t514 * b1_dot * t77 - t102 * t610 - t331 * t610)
+        + T::lit(0.020833333333333332) * t662 + t663
+        + T::lit(0.09375) * (t549 * t105 + t557 * t123 - t548 * t105 - t556 * t123)
+        + T::lit(0.3333333333333333)
+            * (t526 * a1_dot + t415 * t559 + t182 * t610 - t434 * b1_dot)
+        + T::lit(0.1) * (t336 * a0_dot);
+    let t666 = t665 + T::lit(0.025) * (t96 * t174 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t257 * b1 * t77 - t257 * a1 * t83)
+        - T::lit(0.0625)
+            * (t650 - t187 * t368 * t77 * t83 - t110 * a1 * t77 * t83
+                - t205 * t405 * t77 * t83)
+        - T::lit(0.125)
+            * (t658 - t372 * a0_dot * t77 - t118 * t610 - t326 * t610 - t328 * t610
+                - t268 * t610 - t335 * t610)
+        - T::lit(0.041666666666666664)
+            * (t661 - t166 * theta0 * a0_dot - t558 * b1 * a0_dot * t83 - t539 * t559
+                - t560 * b1_dot * t83 - t558 * a1 * a0_dot * t77 - t560 * a1_dot * t77)
+        - T::lit(0.25)
+            * (t664 - t516 * b1_dot * t77 - t281 * t647 - t263 * t610
+                - t89 * b1 * t77 * t610);
+    let t667 = t666 - T::lit(0.5) * (t192 * t610);
+    let t668 = Omega * Omega;
+    let t669 = Nb * t85 * t668 * I_beta;
+    let t670 = t669 * t3;
+    let t671 = t670 * t631;
+    let t672 = t669 * t4;
+    let t673 = t672 * t631;
+    let t674 = Nb * t668 * I_beta;
+    let t675 = t674 * t4;
+    let t676 = t674 * t3;
+    let t677 = t566 + t281 * t610 - t114 - t125 - t192 - t199 - t223 - t233 - t236 - t272
+        - t275 - t323 - t334;
+    let t678 = t568 - T::lit(0.25) * (t677 - t611) - t567;
+    let t679 = t672 * t678;
+    let t680 = t670 * t678;
+    let t681 = t92 + t247 * t83;
+    let t682 = t94 + t531 * q_2 + t93 * a1_dot
+        + T::lit(0.08333333333333333)
+            * (t130 + t168 + t212 + t309 - t128 - t170 - t195 - t305)
+        + T::lit(0.0625) * (t136 + t227 + t249 + t250 - t152 - t235 - t237 - t245)
+        + T::lit(0.16666666666666666) * (t173 - t145)
+        + T::lit(0.1875) * (t146 + t208 - t156 - t201) + T::lit(0.5) * (t177 + t180);
+    let t683 = t682
+        + T::lit(0.125)
+            * (t229 + t253 + t306 + t312 + t314 + t319 + t320 - t310 - t313 - t315 - t316
+                - t318);
+    let t684 = t683 + T::lit(0.041666666666666664) * (t311 - t307)
+        - T::lit(0.25) * (t681 + t258 + t612 - t164 - t241 - t613);
+    let t685 = -t673 - t680;
+    let t686 = t231 + t282 + t286 + t135 * t77 * t83;
+    let t687 = t291 + t247 * t77;
+    let t688 = T::lit(0.1875) * (t138 + t251 - t154 - t238)
+        + T::lit(0.0625) * (t147 + t210 + t225 + t248 - t157 - t203 - t234 - t243)
+        + T::lit(0.5) * (t178 + t181)
+        + T::lit(0.125) * (t686 + t296 + t299 + t301 + t302 - t255 - t292 - t295 - t297)
+        + T::lit(0.16666666666666666) * (t294 - t290) - t95;
+    let t689 = t679 - t671;
+    let t690 = T::lit(0.5) * (t67 * x_ht * t66 * t56) + p * t81
+        + t674
+            * (t688 - t531 * t82 - t93 * b1_dot
+                - T::lit(0.08333333333333333)
+                    * (t127 + t171 + t196 + t280 + t285 - t131 - t167 - t213)
+                - T::lit(0.041666666666666664) * (t283 + t287)
+                - T::lit(0.25) * (t687 + t303 + t614 - t293 - t300 - t615));
+    let t691 = t132 + t139 * t105 + t142 * t82 * t83 + t139 * t123 + t182 + t184 + t189
+        + t206 * t123 + t219 + t206 * t105 + t142 * q_2 * t77 + t273 + t161 * b1 * t77;
+    let t692 = t112 + t116 + t124 + t256 * b1 * t83 + t259 + t266 + t256 * a1 * t77
+        + t276 + t324 * t610 - t162 * t83 - t160 * b1_dot * t83 - t270 * t77
+        - t160 * a1_dot * t77;
+    let t693 = t141 + t148 + t204 * a0_dot + t239 * b1 * t83 + t260 + t263 + t274 * t77
+        + t277 + t129 * t610 - t143 * t83 - t199 - t236 - t261;
+    let t694 = a0 + t176 * a0 + t179 * a0
+        + T::lit(0.125)
+            * (t691 - t102 - t114 - t125 - t155 * t105 - t155 * t123 - t233
+                - t161 * a1 * t83) + T::lit(0.25) * (t693 - t264 * t77 - t275 - t278)
+        - t175 * M_beta
+            * (t3 * (p * t75 - q_2 * t72) + t3 * t79 - t4 * (q_2 * t76 - r * t75)
+                - t4 * t78 - g * t1 * t4 - g * t0 * t2 * t3) - T::lit(0.1) * t101
+        - T::lit(0.08333333333333333) * t692;
+    let t695 = t668 * (-teeter + T::lit(1.0))
+        * (t694
+            - T::lit(0.16666666666666666)
+                * (t194 + t223 + t272 + t611 - t118 - t133 - t268)
+            - T::lit(0.041666666666666664)
+                * (t159 * t105 + t160 * t82 * t83 + t159 * t123 + t169 * theta0
+                    + t166 * a0_dot + t269 * t77 - t211 * a0)
+            - T::lit(0.025) * (t62 * t174 * theta_t)
+            - T::lit(0.3333333333333333) * t192);
+    let t696 = t97 + t147 + t186 + t225 + t279 + t284 + t215 * t77 * t83 + t296
+        + t190 * t77 * t83 + t301 - t100 - t203 - t234 - t109 * t77 * t83;
+    let t697 = T::lit(2.0) * (t86 * t82 + t86 * b1_dot + t95)
+        + T::lit(0.125) * (t696 - t292)
+        + T::lit(0.1875) * (t191 * t105 + t251 - t110 * t105 - t154)
+        + T::lit(0.0625)
+            * (t191 * t123 + t210 + t214 * t123 + t248 - t110 * t123 - t157 - t214 * t105
+                - t243) + T::lit(0.375) * (t138 - t238) + t178 + t181;
+    let t698 = t697
+        + T::lit(0.25) * (t686 + t288 + t89 * t77 * t610 + t615 - t295 - t297)
+        + T::lit(0.08333333333333333) * (t294 - t255)
+        - T::lit(0.16666666666666666)
+            * (t127 + t196 + t218 + t216 * t77 + t303 - t131 - t293 - t302)
+        - T::lit(0.041666666666666664) * (t171 + t283 + t287 - t167 - t213)
+        - T::lit(0.3333333333333333) * (t280 + t285 + t290 + t298 - t289)
+        - T::lit(0.5) * (t687 + t614 - t299 - t300);
+    let t699 = t99 + t235 + t237 + t308 + t110 * t77 * t83 + t313 + t214 * t77 * t83
+        + t315 - t98 - t136 - t185 - t227 - t304 - t191 * t77 * t83;
+    let t700 = T::lit(0.0625)
+        * (t215 * t123 + t190 * t105 + t249 + t250 - t109 * t105 - t152 - t215 * t105
+            - t245)
+        + T::lit(0.25)
+            * (t120 + t306 + t312 + t314 + t89 * t83 * t610 + t613 - t310 - t316 - t318)
+        + T::lit(0.1875) * (t190 * t123 + t208 - t109 * t123 - t156)
+        + T::lit(0.16666666666666666)
+            * (t130 + t164 + t253 + t317 - t128 - t195 - t216 * t83 - t258)
+        + T::lit(0.375) * (t146 - t201);
+    let t701 = t700 + T::lit(0.041666666666666664) * (t168 + t212 + t311 - t170 - t307)
+        + T::lit(0.08333333333333333) * (t173 + t320) + t177 + t180
+        - T::lit(2.0) * (t86 * q_2 + t86 * a1_dot + t94)
+        - T::lit(0.5) * (t681 + t612 - t229 - t241) - T::lit(0.125) * (t699 - t319)
+        - T::lit(0.3333333333333333) * (t145 + t222 + t305 - t122 - t309);
     [
-        t154 - t155 * t156 - m * t157 - t331 - S_x * (t333 * (u_2 * T::lit(0.5))),
-        phi.sin() * t335 + t365 - m * (r * u_2 - p * w)
-            - T::lit(0.5) * (S_y * (v * t333) + t367 - t419),
-        t335 * t420 - m * t421 - t422 - t423
-            - T::lit(0.5) * (S_z * (w * t333) + t424 * t425),
-        T::lit(0.5) * (z_vf * t367 - z_t * t419)
-            + (y_h * t481 + (q_2 * (r * Iyy - t426) + t427 * t480)) - z_h * t365
-            - t528 * t529,
-        t425 * (x_ht * (T::lit(0.5) * t424))
-            + (p * t426
-                + (z_h * t530
-                    + t3
-                        * (t551 - T::lit(0.041666666666666664) * t546
-                            - T::lit(0.25) * (t548 - t549 - t550)))) - r * t552
-            - x_h * t481,
-        T::lit(0.5) * (x_t * t419 - x_vf * t367)
-            + (x_h * t365 + (t427 * t528 + (q_2 * (t552 - p * Iyy) + t480 * t529)))
-            - y_h * t530,
-        -t557,
-        -(t1
-            * (t563 - T::lit(0.041666666666666664) * (t546 - t545)
-                - T::lit(0.3333333333333333) * (t358 + t532 - t339)
-                - T::lit(0.5) * (t548 - t535))),
-        -(t1 * t564),
+        t679 - t63 * t1 - m * t78 - t671 - T::lit(0.5) * (rho * S_x * u_2 * t65),
+        t64 * phi.sin() + t669 * t646 - m * (u_2 * r - w * p)
+            - T::lit(0.5)
+                * (rho * S_y * v * t65 + t69 * t68 * t58 - t71 * t54 * T::PI()),
+        t64 * t2 - m * t79 - t673 - t680
+            - T::lit(0.5) * (rho * S_z * w * t65 + t67 * t66 * t56),
+        T::lit(0.5) * (t69 * z_vf * t68 * t58 - t71 * z_t * t54 * T::PI())
+            + Iyy * q_2 * r + y_h * t685 + t676 * t684 - q_2 * t81 - t669 * z_h * t646
+            - t675 * t667,
+        t690 + z_h * t689 - r * t80 - x_h * t685,
+        T::lit(0.5) * (t71 * x_t * t54 * T::PI() - t69 * x_vf * t68 * t58) + q_2 * t80
+            + t669 * x_h * t646 + t676 * t667 + t675 * t684 - Iyy * p * q_2 - y_h * t689,
+        -t695,
+        -(t668 * t698),
+        -(t668 * t701),
     ]
 }
 /// Batched [`crate::helicopter::qdot`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -1050,23 +1160,22 @@ pub fn qdot<T: crate::batch::Lanes<L>, const L: usize>(
 ) -> [T; 9] {
     let [_, _, _, phi, theta, psi, _, _, _] = *q;
     let [u_2, v, w, p, q_2, r, a0_dot, a1_dot, b1_dot] = *u;
-    let t0 = psi.sin();
-    let t1 = phi.sin();
-    let t2 = phi.cos();
-    let t3 = psi.cos();
-    let t4 = theta.sin();
-    let t5 = t3 * t4;
-    let t6 = theta.cos();
-    let t7 = u_2 * t6;
-    let t8 = t0 * t4;
-    let t9 = t1 * q_2 + t2 * r;
+    let t0 = psi.cos();
+    let t1 = psi.sin();
+    let t2 = theta.cos();
+    let t3 = theta.sin();
+    let t4 = phi.cos();
+    let t5 = phi.sin();
+    let t6 = t0 * t3;
+    let t7 = t1 * t3;
+    let t8 = q_2 * t5 + r * t4;
     [
-        v * (t1 * t5 - t0 * t2) + (w * (t0 * t1 + t2 * t5) + t3 * t7),
-        v * (t2 * t3 + t1 * t8) + (w * (t2 * t8 - t1 * t3) + t0 * t7),
-        t6 * (t1 * v + w * t2) - t4 * u_2,
-        p + t9 * theta.tan(),
-        t2 * q_2 - t1 * r,
-        t9 / t6,
+        u_2 * t0 * t2 + v * (t6 * t5 - t1 * t4) + w * (t1 * t5 + t6 * t4),
+        u_2 * t1 * t2 + v * (t0 * t4 + t7 * t5) + w * (t7 * t4 - t0 * t5),
+        v * t2 * t5 + w * t2 * t4 - u_2 * t3,
+        p + t8 * theta.tan(),
+        q_2 * t4 - r * t5,
+        t8 / t2,
         a0_dot,
         a1_dot,
         b1_dot,
@@ -1115,1002 +1224,1116 @@ pub fn udot<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Ixz * t3;
-    let t5 = Izz - Ixz * t4;
-    let t6 = t5.abs();
+    let t4 = Izz - t3 * (Ixz * Ixz);
+    let t5 = t4.abs();
     guards
         .check(
-            T::positive(t6),
+            T::positive(t5),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t7 = T::lit(1.0) - teeter;
-    let t8 = T::lit(1.0) / I_beta;
-    let t9 = M_beta * M_beta;
-    let t10 = t8 * t9;
-    let t11 = T::lit(1.0) / m;
-    let t12 = i_s.sin();
-    let t13 = i_s.cos();
-    let t14 = t13 * t13;
-    let t15 = t14 * y_h;
-    let t16 = t3 * Nb;
-    let t17 = M_beta * Nb;
-    let t18 = t12 * z_h;
-    let t19 = t13 * x_h;
-    let t20 = t17 * (t18 + t19);
-    let t21 = -t19 - t18;
-    let t22 = t20 * t21;
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
+    let t8 = -teeter + T::lit(1.0);
+    let t9 = Nb * M_beta;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
+    let t11 = t9 * y_h;
+    let t12 = -(x_h * t6) - z_h * t7;
+    let t13 = T::lit(1.0) / I_beta;
+    let t14 = T::lit(1.0) / m;
+    let t15 = M_beta * M_beta;
+    let t16 = t14 * Nb * t13 * t15;
+    let t17 = t6 * t6;
+    let t18 = t3 * Ixz;
+    let t19 = t18 * Nb;
+    let t20 = -(t11 * t7) - t19 * M_beta * y_h * t6;
+    let t21 = -(t13 * M_beta * y_h * t7 * t8) - t18 * t13 * M_beta * y_h * t6 * t8;
+    let t22 = t3 * Nb;
     let t23 = T::lit(1.0) / Iyy;
-    let t24 = t8 * M_beta;
-    let t25 = t7 * t23 * t24;
-    let t26 = -((t12 + t4 * t13) * (t24 * (t7 * y_h)));
-    let t27 = y_h * t17;
-    let t28 = t13 * (t4 * Nb);
-    let t29 = M_beta * y_h;
-    let t30 = -(t12 * t27) - t28 * t29;
-    let t31 = T::lit(1.0) / t5;
-    let t32 = t30 * t31;
-    let t33 = T::lit(1.0) + t22 * t25
-        - t7 * (t11 * (t10 * Nb) * (t12 * t12 + t14) + t10 * (t15 * (y_h * t16)))
-        - t26 * t32;
-    let t34 = t33.abs();
+    let t24 = t23 * t13 * M_beta * t8;
+    let t25 = T::lit(1.0) / t4;
+    let t26 = t25 * t20;
+    let t27 = t24 * t10 * t12 - t16 * (t7 * t7) * t8 - t16 * t17 * t8
+        - t22 * t13 * t15 * (y_h * y_h) * t17 * t8 - t26 * t21 + T::lit(1.0);
+    let t28 = t27.abs();
     guards
         .check(
-            T::positive(t34),
+            T::positive(t28),
             crate::real::KernelError::NonPositivePivot {
                 index: 6,
             },
         );
-    let t35 = T::lit(1.0) / t33;
-    let t36 = T::lit(1.0) / Omega;
-    let t37 = t36 * t36;
-    let t38 = t24 * (R * epsilon);
-    let t39 = t37 + t37 * t38;
-    let t40 = Omega * Omega;
-    let t41 = t23 * t40;
-    let t42 = t39 * t41;
-    let t43 = t8 * epsilon * (t7 * t9);
-    let t44 = Nb * R;
-    let t45 = t35 * (t23 * (t44 * (t43 * (t22 * t42))));
-    let t46 = M_beta * epsilon;
-    let t47 = t23 * t44;
-    let t48 = T::lit(1.0) + T::lit(0.5) * (t45 - t47 * (t39 * t40 * t46));
+    let t29 = T::lit(1.0) / Omega;
+    let t30 = t29 * t29;
+    let t31 = R * t30 * t13 * epsilon * M_beta;
+    let t32 = t30 + t31;
+    let t33 = Omega * Omega;
+    let t34 = t23 * Nb * R;
+    let t35 = T::lit(1.0) / t27;
+    let t36 = t23 * t23 * Nb * R * t33 * t13 * epsilon * t15 * t8 * t10 * t12 * t32;
+    let t37 = T::lit(0.5) * (t36 * t35 - t34 * t33 * epsilon * M_beta * t32)
+        + T::lit(1.0);
+    let t38 = t37.abs();
+    guards
+        .check(
+            T::positive(t38),
+            crate::real::KernelError::NonPositivePivot {
+                index: 7,
+            },
+        );
+    let t39 = Nb * R * epsilon * M_beta;
+    let t40 = t30 * t6 + t31 * t6;
+    let t41 = T::lit(0.5) * (t39 * t7 + t19 * R * epsilon * M_beta * t6);
+    let t42 = t22 * R;
+    let t43 = t33 * (t30 * t7 + t31 * t7) + t18 * t33 * t40;
+    let t44 = t25 * t41;
+    let t45 = T::lit(0.5) * (t42 * t13 * epsilon * t15 * y_h * t17 * t8) - t44 * t21;
+    let t46 = t22 * t33 * M_beta * y_h * t6 * t40 - t26 * t43;
+    let t47 = T::lit(1.0) / t37;
+    let t48 = T::lit(0.5)
+        * (t36 * (t35 * t35) * t45 * t46 * t47 - t42 * t33 * epsilon * M_beta * t6 * t40)
+        - t44 * t43 - t35 * t45 * t46 + T::lit(1.0);
     let t49 = t48.abs();
     guards
         .check(
             T::positive(t49),
             crate::real::KernelError::NonPositivePivot {
-                index: 7,
-            },
-        );
-    let t50 = T::lit(1.0) / t48;
-    let t51 = t16 * R;
-    let t52 = t44 * t46;
-    let t53 = T::lit(0.5) * (t12 * t52 + R * (t28 * t46));
-    let t54 = t31 * t53;
-    let t55 = t51 * (t43 * (t15 * T::lit(0.5))) - t26 * t54;
-    let t56 = t13 * t39;
-    let t57 = t56 * (t13 * t40);
-    let t58 = t40 * (t12 * t39 + t4 * t56);
-    let t59 = t35 * (t16 * (t29 * t57) - t32 * t58);
-    let t60 = T::lit(1.0) + T::lit(0.5) * (t45 * (t59 * (t50 * t55)) - t51 * (t46 * t57))
-        - t54 * t58 - t55 * t59;
-    let t61 = t60.abs();
-    guards
-        .check(
-            T::positive(t61),
-            crate::real::KernelError::NonPositivePivot {
                 index: 8,
             },
         );
-    let t62 = T::lit(1.0) / R;
-    let t63 = I_beta * t62;
-    let t64 = Nb * t40;
-    let t65 = t63 * t64;
-    let t66 = t12 * t65;
-    let t67 = t8 * chord;
-    let t68 = R * R;
-    let t69 = rho * t68;
-    let t70 = t68 * t69;
-    let t71 = t67 * (a * t70);
-    let t72 = epsilon * epsilon;
-    let t73 = t71 * t72;
-    let t74 = y_h * p - x_h * q_2;
-    let t75 = t74 + w;
-    let t76 = z_h * q_2 - y_h * r;
-    let t77 = t76 + u_2;
-    let t78 = t36 * (t13 * t75 - t12 * t77);
-    let t79 = t36 * t71;
-    let t80 = epsilon * t79;
-    let t81 = a0_dot * t80;
-    let t82 = t12 * t75 + t13 * t77;
-    let t83 = t67 * a;
-    let t84 = R * t69;
-    let t85 = t36 * t84;
-    let t86 = t83 * t85;
-    let t87 = epsilon * t86;
-    let t88 = a1 * t87;
-    let t89 = t82 * t88;
-    let t90 = x_h * r - z_h * p;
-    let t91 = v + t90;
-    let t92 = t91 * b1;
-    let t93 = t72 * t86;
-    let t94 = t92 * t93;
-    let t95 = t82 * t82;
-    let t96 = t37 * t69;
-    let t97 = t83 * t96;
-    let t98 = K1 * t97;
-    let t99 = a0 * t98;
-    let t100 = t91 * t91;
-    let t101 = t87 * t92 + (t95 * t99 + t99 * t100);
-    let t102 = t82 * b1_dot;
-    let t103 = t84 * (t67 * (t37 * a));
-    let t104 = epsilon * t103;
-    let t105 = t82 * a1;
-    let t106 = t93 * t105;
-    let t107 = t91 * a1_dot;
-    let t108 = epsilon * t97;
-    let t109 = theta0 * t108;
-    let t110 = t102 * t104 + t106 + (t104 * t107 + (t100 * t109 + t95 * t109));
-    let t111 = t86 * B1s;
-    let t112 = t86 * A1s;
-    let t113 = t82 * t111 + t91 * t112;
-    let t114 = t82 * b1;
-    let t115 = t93 * K1;
-    let t116 = t113 + (t114 * t115 + t115 * (a1 * t91));
-    let t117 = t81 + t89 + (t94 - (t116 + (t101 + t110)));
-    let t118 = t86 * K1;
-    let t119 = a1 * t118;
-    let t120 = t114 * t118 + t91 * t119;
-    let t121 = t93 * B1s;
-    let t122 = t93 * A1s;
-    let t123 = t120 + (t82 * t121 + t91 * t122);
-    let t124 = t97 * theta0;
-    let t125 = t100 * t124 + t95 * t124;
-    let t126 = K1 * t108;
-    let t127 = a0 * t126;
-    let t128 = t95 * t127 + t100 * t127;
-    let t129 = t123 + (t125 + t128);
-    let t130 = epsilon * t72;
-    let t131 = t79 * t130;
-    let t132 = a0_dot * t131;
-    let t133 = t72 * t97;
-    let t134 = theta_t * t133;
-    let t135 = t95 + t100;
-    let t136 = q_2 * t103;
-    let t137 = t97 * theta_t;
-    let t138 = t13 * p + t12 * r;
-    let t139 = t82 * t138;
-    let t140 = t91 * t136 + t103 * t107
-        + (t100 * t137 + t103 * t139 + (t95 * t137 + t102 * t103));
-    let t141 = t72 * t103;
-    let t142 = t102 * t141 + t107 * t141;
-    let t143 = t71 * theta_t;
-    let t144 = t72 * t72;
-    let t145 = t71 * t144;
-    let t146 = theta_t * t145;
-    let t147 = t143 - t146;
-    let t148 = q_2 * t141;
-    let t149 = t71 * t130;
-    let t150 = theta0 * t149;
-    let t151 = a0 * t149;
-    let t152 = K1 * t151;
-    let t153 = t150 - t152;
-    let t154 = a0_dot * t79;
-    let t155 = t71 * theta0;
-    let t156 = t71 * K1;
-    let t157 = a0 * t156;
-    let t158 = t155 - t157;
-    let t159 = t154 - t158;
-    let t160 = T::lit(0.08333333333333333) * t132
-        - (T::lit(0.125)
-            * (t147 + (t140 + t142) - t134 * t135 - t139 * t141 - t91 * t148)
-            - T::lit(0.16666666666666666) * (t153 + t159));
-    let t161 = t62 * t62;
-    let t162 = t161 * t161;
-    let t163 = T::lit(1.0) / T::PI();
-    let t164 = Nb * (T::lit(1.0) / rho);
-    let t165 = t164 * (t63 * (t162 * t163));
-    let t166 = (-(T::lit(0.25) * (-t117 - t129)) - t160) * t165;
-    let t167 = t71 - t73;
-    let t168 = T::lit(0.25) * t167;
-    let t169 = t166 + t161 * (t78 * (I_beta * t162 * (t168 * (t163 * t164))));
-    let t170 = (T::lit(0.5) * (T::lit(0.0000000001) + t169 * t169).sqrt()).sqrt();
-    let t171 = t62 * t78 - t170;
-    let t172 = t165 * t168;
-    let t173 = t166 + t171 * t172;
-    let t174 = t135 * (t37 * t161);
-    let t175 = (t171 * t171 + t174).sqrt();
-    let t176 = (T::lit(0.5) * (t173 / t175) - t170)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t175 - t171 * t173 / (t175 * (t175 * t175))));
-    let t177 = t171 - t176;
-    let t178 = t166 + t172 * t177;
-    let t179 = (t174 + t177 * t177).sqrt();
-    let t180 = t170 + t176;
-    let t181 = (T::lit(0.5) * (t178 / t179) - t180)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t179 - t177 * t178 / (t179 * (t179 * t179))));
-    let t182 = t177 - t181;
-    let t183 = t166 + t172 * t182;
-    let t184 = (t174 + t182 * t182).sqrt();
-    let t185 = (T::lit(0.5) * (t183 / t184) - t180 - t181)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t184 - t182 * t183 / (t184 * (t184 * t184))));
-    let t186 = t182 - t185;
-    let t187 = t166 + t172 * t186;
-    let t188 = (t174 + t186 * t186).sqrt();
-    let t189 = t180 + (t181 + t185);
-    let t190 = (T::lit(0.5) * (t187 / t188) - t189)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t188 - t186 * t187 / (t188 * (t188 * t188))));
-    let t191 = t186 - t190;
-    let t192 = t166 + t172 * t191;
-    let t193 = (t174 + t191 * t191).sqrt();
-    let t194 = (T::lit(0.5) * (t192 / t193) - t189 - t190)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t193 - t191 * t192 / (t193 * (t193 * t193))));
-    let t195 = t191 - t194;
-    let t196 = t166 + t172 * t195;
-    let t197 = (t174 + t195 * t195).sqrt();
-    let t198 = t190 + t194;
-    let t199 = (T::lit(0.5) * (t196 / t197) - t189 - t198)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t197 - t195 * t196 / (t197 * (t197 * t197))));
-    let t200 = t195 - t199;
-    let t201 = t166 + t172 * t200;
-    let t202 = (t174 + t200 * t200).sqrt();
-    let t203 = t189 + (t198 + t199);
-    let t204 = (T::lit(0.5) * (t201 / t202) - t203)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t172 / t202 - t200 * t201 / (t202 * (t202 * t202))));
-    let t205 = t200 - t204;
-    let t206 = t166 + t172 * t205;
-    let t207 = (t174 + t205 * t205).sqrt();
-    let t208 = t205
-        - (T::lit(0.5) * (t206 / t207) - t203 - t204)
-            / (T::lit(1.0)
-                + T::lit(0.5) * (t172 / t207 - t205 * t206 / (t207 * (t207 * t207))));
-    let t209 = t71 * t208;
-    let t210 = -(T::lit(0.25) * (t73 * t208 - t117 - t129 - t209)) - t160;
-    let t211 = t66 * t210;
-    let t212 = theta.sin();
-    let t213 = m * g;
-    let t214 = q_2 * w - r * v;
-    let t215 = b1 * t104;
-    let t216 = b1_dot * t215;
-    let t217 = a1 * t104;
-    let t218 = a1_dot * t217;
-    let t219 = a0 * a0;
-    let t220 = t86 * theta0;
-    let t221 = a0 * t103;
-    let t222 = a0_dot * t141;
-    let t223 = t118 * t219 - t115 * t219
-        - (a0 * t220 - t93 * (a0 * theta0) - (a0_dot * t221 + a0 * t222));
-    let t224 = t71 * a1;
-    let t225 = a1 * t103;
-    let t226 = a1 * t141;
-    let t227 = a1 * t136 - a1 * t148 + (a1_dot * t225 + a1_dot * t226);
-    let t228 = b1 * t103;
-    let t229 = b1 * t141;
-    let t230 = t138 * (t228 - t229) + (b1_dot * t228 + b1_dot * t229);
-    let t231 = a0_dot * T::lit(0.625);
-    let t232 = t80 * a1;
-    let t233 = t37 * t71;
-    let t234 = a0_dot * t233;
-    let t235 = t130 * t233;
-    let t236 = a0_dot * t235;
-    let t237 = a1 * a1;
-    let t238 = b1 * b1;
-    let t239 = a1 * t122 - t115 * t237 + (b1 * t121 - t115 * t238);
-    let t240 = t87 * B1s;
-    let t241 = a1 * t240;
-    let t242 = t104 * B1s;
-    let t243 = K1 * t104;
-    let t244 = b1 * t243;
-    let t245 = b1_dot * t242 - b1_dot * t244;
-    let t246 = b1 * t137 - b1 * t134;
-    let t247 = t208 * (t93 * theta_t);
-    let t248 = t87 * K1;
-    let t249 = a1 * t248;
-    let t250 = b1 * t119 - b1 * t249;
-    let t251 = t103 * theta0;
-    let t252 = t104 * theta_t;
-    let t253 = K1 * t103;
-    let t254 = a0 * t253;
-    let t255 = K1 * t141;
-    let t256 = t93 * t219 - (a0_dot * t251 - a0_dot * t252)
-        - (theta0 * t222 - a0_dot * t254 - (t255 * (a0_dot * a0) - t86 * t219));
-    let t257 = t73 * K1;
-    let t258 = t71 * B1s;
-    let t259 = t258 - b1 * t156;
-    let t260 = t86 * theta_t;
-    let t261 = t73 * a1;
-    let t262 = t82 * t260 - t261;
-    let t263 = epsilon * t71;
-    let t264 = K1 * t263;
-    let t265 = theta0 * t263 - a0 * t264;
-    let t266 = t132 - (t265 - (t143 + t152));
-    let t267 = b1 * t111 - t118 * t238;
-    let t268 = a1 * t86;
-    let t269 = b1 * t268 - t88 * b1;
-    let t270 = t80 * B1s;
-    let t271 = t80 * K1;
-    let t272 = b1 * t271;
-    let t273 = a1 * t137 - a1 * t134;
-    let t274 = t80 * theta0;
-    let t275 = a0 * t271;
-    let t276 = t80 * a0;
-    let t277 = a0 * t263;
-    let t278 = b1_dot * (t274 - t275)
-        + (t100 * t273
-            + (a0_dot * (t270 - t272)
-                + (t91 * (-t267 - t269)
-                    + (a1 * t266
-                        + (t82
-                            * (t250 + (t86 * t237 + (t91 * t246 + t247)) - a1 * t111
-                                - t256) + t208 * (b1 * t257 + t259 - t262 - t73 * B1s))))));
-    let t279 = theta0 * t131;
-    let t280 = K1 * t131;
-    let t281 = a0 * t280;
-    let t282 = t279 - t281;
-    let t283 = t79 * theta0;
-    let t284 = t79 * K1;
-    let t285 = t283 - a0 * t284;
-    let t286 = q_2 * t79;
-    let t287 = t71 * A1s;
-    let t288 = t286 - t287;
-    let t289 = t80 * theta_t;
-    let t290 = t289 - t285;
-    let t291 = b1 * t284;
-    let t292 = t79 * B1s;
-    let t293 = t291 - t292;
-    let t294 = t103 * theta_t;
-    let t295 = a0_dot * t294;
-    let t296 = theta_t * t263;
-    let t297 = t71 * a0;
-    let t298 = t79 * a0;
-    let t299 = T::lit(0.08333333333333333)
-        * (t82 * t295
-            + (a0_dot * t293
-                + (b1_dot * t290
-                    + (t138 * (t236 + t282 - t285)
-                        + a0 * (q_2 * t131 - t288 - A1s * t149)))) - a1 * t296
-            - b1 * t297 - a1_dot * t298);
-    let t300 = t103 * B1s;
-    let t301 = B1s * t141;
-    let t302 = t300 - t301;
-    let t303 = b1 * t253;
-    let t304 = b1 * t255;
-    let t305 = t303 - t304;
-    let t306 = b1_dot * t300 + b1_dot * t301 - (b1_dot * t303 + b1_dot * t304);
-    let t307 = t87 * A1s;
-    let t308 = t104 * A1s;
-    let t309 = b1 * t307 + a1_dot * t308;
-    let t310 = b1 * t122 - t93 * t238 - (a1 * t121 + t93 * t237);
-    let t311 = t87 * t238 + a1_dot * t215 + (b1_dot * t217 - t87 * t237);
-    let t312 = a1 * t243;
-    let t313 = a1_dot * t312;
-    let t314 = b1_dot * t308 + b1 * t240 - (t238 * t248 - a1_dot * t242)
-        - (a1_dot * t244 + a1 * t307 + (b1_dot * t312 - t237 * t248));
-    let t315 = t79 * theta_t;
-    let t316 = t79 * t144;
-    let t317 = theta_t * t316;
-    let t318 = a1 * t253;
-    let t319 = a1 * t255;
-    let t320 = t318 - t319;
-    let t321 = t103 * A1s;
-    let t322 = A1s * t141;
-    let t323 = t321 - t322;
-    let t324 = q_2 * t253;
-    let t325 = q_2 * t255;
-    let t326 = a1_dot * t303 + a1_dot * t304 + (b1_dot * t318 + b1_dot * t319)
-        - (q_2 * t300 - q_2 * t301 + (b1_dot * t321 + b1_dot * t322)
-            - (b1 * t324 - b1 * t325 - (a1_dot * t300 + a1_dot * t301)));
-    let t327 = t225 - t226;
-    let t328 = b1_dot * t225 + b1_dot * t226
-        + (b1 * t136 - b1 * t148 + (a1_dot * t228 + a1_dot * t229));
-    let t329 = a1 * t324 - a1 * t325 + (a1_dot * t318 + a1_dot * t319);
-    let t330 = q_2 * t321 - q_2 * t322 + (a1_dot * t321 + a1_dot * t322);
-    let t331 = a0 * t248;
-    let t332 = t82 * t331;
-    let t333 = t72 * t79;
-    let t334 = b1_dot * t333;
-    let t335 = a0 * t118;
-    let t336 = t82 * t220 - t82 * t335;
-    let t337 = t79 * t138 + t79 * b1_dot;
-    let t338 = t87 * theta0;
-    let t339 = t82 * t338;
-    let t340 = b1 * t124 - b1 * t109;
-    let t341 = t97 * B1s;
-    let t342 = t108 * B1s;
-    let t343 = a0 * t341 - a0 * t342;
-    let t344 = t104 * theta0;
-    let t345 = a0 * t243;
-    let t346 = a0_dot * t344 - a0_dot * t345;
-    let t347 = t67 * t85;
-    let t348 = t72 * delta;
-    let t349 = delta * t347 - t347 * t348;
-    let t350 = t86 * t130;
-    let t351 = a0 * t350;
-    let t352 = a0 * t260 - theta_t * t351;
-    let t353 = a1 * t112 - t118 * t237;
-    let t354 = a1 * t124 - a1 * t109;
-    let t355 = t97 * A1s;
-    let t356 = t108 * A1s;
-    let t357 = a0 * t355 - a0 * t356;
-    let t358 = t79 * a1;
-    let t359 = epsilon * t233;
-    let t360 = a0_dot * t359;
-    let t361 = T::lit(0.25)
-        * (t138 * t360
-            + (a0_dot * t358
-                + (a1 * t157
-                    + (t100 * (-t354 - t357)
-                        + (t91 * (t352 + t353)
-                            + (t208
-                                * (t337 + (t336 + (t332 + t334)) - t339 - t138 * t333)
-                                + t82 * (t91 * (-t340 - t343) + t346 - t349)))))));
-    let t362 = t146 + t150;
-    let t363 = a0 * t131;
-    let t364 = t103 * t130;
-    let t365 = a0_dot * t364;
-    let t366 = theta_t * t365;
-    let t367 = t317 * T::lit(0.020833333333333332);
-    let t368 = t82 * t91;
-    let t369 = a0 * t97;
-    let t370 = a0 * t108;
-    let t371 = a1 * t369 - a1 * t370 + (b1 * t99 - b1 * t127);
-    let t372 = a1 * t99 - a1 * t127 - (b1 * t369 - b1 * t370);
-    let t373 = a1 * t263;
-    let t374 = t80 * b1_dot;
-    let t375 = t72 * t233;
-    let t376 = a0_dot * t375;
-    let t377 = a1 * t333;
-    let t378 = t86 * a0;
-    let t379 = t91 * t378;
-    let t380 = t87 * a0;
-    let t381 = t91 * t380;
-    let t382 = a0 * t104;
-    let t383 = a0_dot * t382;
-    let t384 = T::lit(0.09375) * (t82 * (t138 * (t302 - t305) + t306))
-        + (t299
-            + (T::lit(0.125) * (b1 * t277 + (a1_dot * t276 + t278))
-                + (T::lit(0.1875) * (t91 * t239 + t82 * (t241 - t245))
-                    + (T::lit(0.16666666666666666)
-                        * (t138 * t234 + (b1_dot * (t234 - t236) + a1 * t155))
-                        + (t231 * t232
-                            + (T::lit(0.21875) * (t91 * t230)
-                                + (T::lit(0.375) * (t91 * t223 + t208 * t224)
-                                    + T::lit(0.15625) * (t91 * t227))))))))
-        - t91 * (T::lit(0.4375) * t216 + T::lit(0.3125) * t218)
-        - T::lit(0.0625)
-            * (b1_dot * t315
-                + (t138 * (t315 - t317)
-                    + (t82 * (t309 - t310 - t311 - t313) + t91 * t314)));
-    let t385 = t384
-        - T::lit(0.03125)
-            * (t91 * (t138 * (t320 - t323) + t326)
-                + t82 * (t329 + (t138 * t327 + t328) - t330)) - t361
-        - T::lit(0.041666666666666664)
-            * (B1s * t132
-                + (a1_dot * t363
-                    + (b1_dot * t282 + (b1 * (t151 - a0_dot * t280) + a1 * t362)))
-                - t82 * t366) - b1_dot * t367
-        - T::lit(0.5)
-            * (a0_dot * t377
-                + (b1_dot * (t360 - t376)
-                    + (t208 * (t373 - t374) + (t368 * t371 + t100 * t372))));
-    let t386 = t385 - T::lit(0.75) * (t208 * (t379 - t381) + t91 * t383);
-    let t387 = t13 * t65;
-    let t388 = t386 * t387;
-    let t389 = t211 - t212 * t213 - m * t214 - t388;
-    let t390 = t66 * t386;
-    let t391 = t210 * t387;
-    let t392 = t390 + t391;
-    let t393 = u_2 * u_2 + T::lit(0.01);
-    let t394 = rho * (v * v + (w * w + t393)).sqrt();
-    let t395 = (w + u_2 * alpha_ht - q_2 * x_ht) * t393.sqrt();
-    let t396 = S_ht * (rho * a_ht);
-    let t397 = phi.cos();
-    let t398 = theta.cos();
-    let t399 = t213 * t398;
-    let t400 = p * v - q_2 * u_2;
-    let t401 = T::lit(0.5) * (S_z * (w * t394) + t395 * t396) - (t397 * t399 - m * t400);
-    let t402 = t11 * t24;
-    let t403 = -t390 - t391;
-    let t404 = I_beta * t64;
-    let t405 = t13 * t404;
-    let t406 = a1 * t145;
-    let t407 = b1_dot * t316;
-    let t408 = t91 * t351;
-    let t409 = K1 * t133;
-    let t410 = a1 * t409;
-    let t411 = A1s * t133;
-    let t412 = b1 * t133;
-    let t413 = t368 * t410 - (t368 * t411 + t368 * t412);
-    let t414 = t356 * t368;
-    let t415 = b1 * t108;
-    let t416 = t368 * t415;
-    let t417 = a0_dot * t104;
-    let t418 = t82 * t417;
-    let t419 = t82 * t365;
-    let t420 = a1 * t126;
-    let t421 = t368 * t420;
-    let t422 = t8 * t37;
-    let t423 = K_beta * t422;
-    let t424 = b1 * t423 + t38 * b1;
-    let t425 = b1 * t126;
-    let t426 = t95 * t342 - t95 * t425;
-    let t427 = B1s * t133;
-    let t428 = b1 * t409;
-    let t429 = t95 * t427 - t95 * t428;
-    let t430 = t144 * t260;
-    let t431 = t82 * t430;
-    let t432 = t87 * theta_t;
-    let t433 = t82 * t432;
-    let t434 = a1 * t108;
-    let t435 = t100 * t342 + t100 * t434 - (t95 * t434 + t100 * t425);
-    let t436 = a1 * t133;
-    let t437 = t100 * t427 + t100 * t436 - (t95 * t436 + t100 * t428);
-    let t438 = K1 * t145;
-    let t439 = B1s * t145;
-    let t440 = b1 * t438 + (t138 * t316 - t439);
-    let t441 = B1s * t263;
-    let t442 = b1 * t264 + (t80 * t138 - t441);
-    let t443 = t374 - t373;
-    let t444 = t36 * t38;
-    let t445 = q_2 * t444;
-    let t446 = t68 * (t8 * t36 * (t72 * m_blade));
-    let t447 = t82 * t208;
-    let t448 = t339 + t82 * t222 - (t332 - t87 * t447);
-    let t449 = theta0 * t350;
-    let t450 = K1 * t350;
-    let t451 = a0 * t450;
-    let t452 = t82 * t449 - t82 * t451;
-    let t453 = t93 * t447;
-    let t454 = T::lit(0.08333333333333333) * (t440 - t442 - t443)
-        + (T::lit(0.0625) * (t435 - t437)
-            + (T::lit(0.16666666666666666) * (t431 - t433)
-                + (T::lit(0.1875) * (t426 - t429)
-                    + (T::lit(0.5) * t424
-                        + (T::lit(0.041666666666666664) * (t406 - t407)
-                            + T::lit(0.125)
-                                * (t419
-                                    + (t418 + (t334 - t261 + (t414 + t416 + (t408 + t413))))
-                                    - (t381 + t421)))))));
-    let t455 = q_2 * t446 + (t445 + (a1_dot * t444 + t454))
-        - T::lit(0.25) * (t448 - t452 - t453);
-    let t456 = Izz * r - Ixz * p;
-    let t457 = t71 * b1;
-    let t458 = t80 * b1;
-    let t459 = t91 * t331;
-    let t460 = t91 * t220 - t91 * t335;
-    let t461 = a1_dot * t333;
-    let t462 = t79 * a1_dot;
-    let t463 = t91 * t338;
-    let t464 = q_2 * t359;
-    let t465 = t79 * b1;
-    let t466 = q_2 * t233;
-    let t467 = q_2 + a1_dot;
-    let t468 = t91 * t260;
-    let t469 = t73 * b1;
-    let t470 = a1 * t156;
-    let t471 = t275 - t274;
-    let t472 = a1 * t271 - t80 * A1s;
-    let t473 = t95 * t246
-        + (a0_dot * t472
-            + (a1_dot * t471
-                + (t82 * (t269 - t353)
-                    + (b1 * t266
-                        + (t91
-                            * (t250 + (t256 + t82 * t273) - b1 * t112 - t86 * t238
-                                - t247)
-                            + t208
-                                * (t73 * A1s + (t468 + t469) - (t287 - t470)
-                                    - a1 * t257))))));
-    let t474 = q_2 * t284;
-    let t475 = t79 * A1s;
-    let t476 = t475 - a1 * t284;
-    let t477 = b1_dot + t138;
-    let t478 = b1 * t296
-        + (t91 * t295
-            + (q_2 * (t279 - t283)
-                + (t298 * t477
-                    + (a0_dot * (q_2 * t235 - t476)
-                        + (a0 * (B1s * t149 + t474 - t258 - q_2 * t280)
-                            + a1_dot * t290))))) - t138 * t363;
-    let t479 = t80 * a1_dot + b1 * t263;
-    let t480 = b1 * t333;
-    let t481 = t82 * t378;
-    let t482 = t82 * t380;
-    let t483 = T::lit(0.25)
-        * (a0_dot * (t464 - t465)
-            + (t95 * (t340 + t343)
-                + (t91 * (t346 - t349)
-                    + (t208 * (t286 + t462 + (t461 + (t459 + t460)) - q_2 * t333 - t463)
-                        + t82 * (t91 * (t354 + t357) - t267 - t352)))) - b1 * t157)
-        + (T::lit(0.1875) * (t82 * t239 + t91 * (t309 - t313))
-            + (a1_dot * t367
-                + (T::lit(0.21875) * (t82 * t227)
-                    + (t231 * t458
-                        + (T::lit(0.09375) * (t91 * (t329 - t330))
-                            + T::lit(0.375) * (t82 * t223 + t208 * t457))))));
-    let t484 = T::lit(0.125) * (b1_dot * t276 + t473 - a1 * t277)
-        + (T::lit(0.0625)
-            * (t315 * t467 + (t91 * (t245 + t311 - t310 - t241) + t82 * t314)
-                - q_2 * t317)
-            + (T::lit(0.16666666666666666)
-                * (a1_dot * (t236 - t234) + b1 * t155 - a0_dot * t466)
-                + (T::lit(0.15625) * (t82 * t230) + t483)))
-        - t82 * (t216 * T::lit(0.3125) + T::lit(0.4375) * t218)
-        - T::lit(0.08333333333333333) * (t478 - a1 * t297)
-        - T::lit(0.03125)
-            * (t91 * (t306 + (t328 + t138 * (t302 + t327 - t305)))
-                + t82 * (t138 * (t323 - t320) - t326));
-    let t485 = t484
-        - T::lit(0.041666666666666664)
-            * (b1_dot * t363
-                + (t91 * t366
-                    + (b1 * t362
-                        + (a1_dot * (t281 - t279) + a0_dot * (a1 * t280 - A1s * t131))))
-                - a1 * t151)
-        - T::lit(0.5)
-            * (a0_dot * t480
-                + (a1_dot * (t376 - t360) + (t208 * t479 + (t368 * t372 + t95 * t371))))
-        - T::lit(0.75) * (t208 * (t481 - t482) + t82 * t383);
-    let t486 = t65 * t485;
-    let t487 = epsilon * t144 * T::lit(0.025);
-    let t488 = a0_dot * a0_dot;
-    let t489 = t133 * t238;
-    let t490 = t97 * t238;
-    let t491 = t133 * t237;
-    let t492 = t97 * t237;
-    let t493 = b1 * t355 - b1 * t411 + (a1 * t341 - a1 * t427);
-    let t494 = A1s * t316;
-    let t495 = K1 * t316;
-    let t496 = a1 * t495;
-    let t497 = t144 * t294;
-    let t498 = B1s * t316 - b1 * t495;
-    let t499 = t237 + t238;
-    let t500 = t144 * t233;
-    let t501 = a1_dot * a1_dot + b1_dot * b1_dot;
-    let t502 = A1s * t145;
-    let t503 = B1s * t350;
-    let t504 = K1 * t364;
-    let t505 = t335 - (t432 - t430);
-    let t506 = t251 - t254;
-    let t507 = t252 - t506;
-    let t508 = theta0 * t364;
-    let t509 = a0 * t364;
-    let t510 = t508 - a0 * t504;
-    let t511 = A1s * t350;
-    let t512 = A1s * t263;
-    let t513 = a1_dot * t472
-        + (t91
-            * (a1 * t351
-                + (q_2 * (t508 - t251)
-                    + (a0_dot * (t318 - t321)
-                        + (a1_dot * t507
-                            + (a0 * (t111 + t324 - t503 - q_2 * t504)
-                                + b1 * (-t365 - t505))))) - b1_dot * t509)
-            + t82
-                * (b1 * t351
-                    + (a1_dot * t509
-                        + (a0_dot * (t303 - t300)
-                            + (a0 * (t511 - t112)
-                                + (b1_dot * t507
-                                    + (a1 * (t365 + t505) + t138 * (t510 - t506))))))));
-    let t514 = q_2 * t364;
-    let t515 = q_2 * t80;
-    let t516 = b1 * t515
-        + (a1_dot * t464
-            + (t263 * t499
-                + (a0_dot * t471
-                    + (t359 * (t501 + b1_dot * t138)
-                        + (t82
-                            * (a0_dot * t225
-                                + (b1 * t378 + (a0 * (t136 - t514) + a1_dot * t221)))
-                            + (t208 * (t132 + t153 - t158)
-                                + t91
-                                    * (t138 * (t509 - t221) + a1 * t378 - a0_dot * t228
-                                        - b1_dot * t221)))))));
-    let t517 = q_2 * q_2 + t138 * t138;
-    let t518 = b1 * t410;
-    let t519 = a1 * t98;
-    let t520 = b1 * t519;
-    let t521 = a1_dot * (t91 * t294 - t476)
-        + (t138 * (t291 + t498 - t292)
-            + (t233 * (t501 + t517)
-                + (t82
-                    * (t91
-                        * (b1 * (t341 - t427)
-                            + (t409 * (t238 - t237)
-                                + (t98 * (t237 - t238) + a1 * (t411 - t355)))) + t294 * t477
-                        - t138 * t497)
-                    + q_2 * (t494 + t91 * (t294 - t497) - t475 - t496))));
-    let t522 = a1 * t97;
-    let t523 = t338 - t449;
-    let t524 = t345 - t344;
-    let t525 = t67 * t96;
-    let t526 = t97 * t219 - t133 * t219 - (delta * t525 - t348 * t525);
-    let t527 = t100 * t526
-        + (t95 * t526
-            + (a1_dot * (t466 + (t465 + t91 * t524))
-                + (t82 * (a1 * (t523 - t331) + b1_dot * t524)
-                    + (a0_dot
-                        * (t289 + (t91 * (t312 - t308) + t82 * (t244 - t242)) - t285)
-                        + (t208 * (t123 + t147 - t116)
-                            + b1
-                                * (t286 + t91 * (t331 + t82 * (t436 - t522) - t523)))))));
-    let t528 = a1 * t316;
-    let t529 = q_2 * t316;
-    let t530 = b1 * t529
-        + (b1_dot * (t138 * t500 + (t82 * t510 + t528))
-            + (a0_dot
-                * (a0 * t495
-                    + (t91 * (A1s * t364 - a1 * t504) + t82 * (B1s * t364 - b1 * t504))
-                    - theta0 * t316) + a1_dot * (t91 * t510 + q_2 * t500 - b1 * t316)))
-        - t138 * t528 - t488 * t500;
-    let t531 = T::lit(0.16666666666666666) * (t516 - t138 * t232)
-        + (T::lit(0.08333333333333333)
-            * (a1 * t441 + (b1_dot * (t272 - t270) + t513) - b1 * t512)
-            + (T::lit(0.020833333333333332)
-                * (b1 * t502
-                    + (t500 * t501
-                        + (t145 * t499
-                            + (a1_dot * (t494 - t496 - t91 * t497)
-                                + b1_dot * (t498 - t82 * t497)))) - a1 * t439)
-                + (T::lit(0.03125)
-                    * (t100 * (t491 - t493 - t492) + t95 * (t489 + t493 - t490))
-                    + (T::lit(0.09375) * (t100 * (t489 - t490) + t95 * (t491 - t492))
-                        + (T::lit(0.3333333333333333)
-                            * (t359 * t488 + (t154 * t208 + a1_dot * t458)
-                                - b1_dot * t232)
-                            + (a0_dot * (t315 * t487 + t315 * T::lit(0.1))
-                                + T::lit(0.20833333333333334) * (t451 * (t92 - t105))))))))
-        - T::lit(0.0625)
-            * (b1_dot * t293
-                + (t95 * (t520 - t518)
-                    + (t100 * (t518 - t520)
-                        + (t71 * t499 + (a1 * (t258 + t474) + t521)))) - t500 * t517
-                - b1 * t287);
-    let t532 = t531
-        - T::lit(0.125)
-            * (t233 * t488
-                + (t375 * t501
-                    + (t73 * t499
-                        + (b1_dot * (t138 * t233 - t358)
-                            + ((t144 - T::lit(1.0)) * (delta * (t67 * t70)) + t527))))
-                - t138 * t358) - T::lit(0.041666666666666664) * t530
-        - T::lit(0.25)
-            * (a1_dot * t480
-                + (t375 * t488
-                    + (t167 * (t208 * t208)
-                        + (t91 * (a1 * t380 - a0_dot * t215 - b1_dot * t382)
-                            + (t208 * (t82 * t268 - (t106 - t94) - t86 * t92)
-                                + t82 * (a0_dot * t217 + (a1_dot * t382 + b1 * t380))))))
-                - b1_dot * t377);
-    let t533 = t532 - t208 * (T::lit(0.5) * t81);
-    let t534 = t12 * t404;
-    let t535 = y_h * t403 + t405 * t455
-        - (q_2 * t456 - q_2 * (Iyy * r) + (z_h * t486 + t533 * t534));
-    let t536 = u_2 + q_2 * z_vf;
-    let t537 = S_vf * (rho * a_vf)
-        * ((v + r * x_vf - p * z_vf) * (T::lit(0.01) + t536 * t536).sqrt());
-    let t538 = sigma_t * a_t;
-    let t539 = R_t * R_t;
-    let t540 = u_2 + q_2 * z_t;
-    let t541 = w - q_2 * x_t;
-    let t542 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
-    let t543 = t542 * ((t540 * t540 + t541 * t541) * t542);
-    let t544 = theta_tr * (T::lit(0.3333333333333333) + T::lit(0.5) * t543);
-    let t545 = t542 * (p * z_t - v - r * x_t);
-    let t546 = t544 + T::lit(0.5) * t545;
-    let t547 = (T::lit(0.5)
-        * (T::lit(0.0000000001) + t538 * (t538 * (t546 * (T::lit(0.25) * t546)))).sqrt())
+    let t50 = theta.cos();
+    let t51 = theta.sin();
+    let t52 = phi.cos();
+    let t53 = T::lit(1.0) / R_t;
+    let t54 = T::lit(1.0) / Omega_t;
+    let t55 = t53 * t54 * (z_t * p - v - x_t * r);
+    let t56 = u_2 + z_t * q_2;
+    let t57 = w - x_t * q_2;
+    let t58 = t53 * t53 * (t54 * t54) * (t56 * t56 + t57 * t57);
+    let t59 = theta_tr * (T::lit(0.5) * t58 + T::lit(0.3333333333333333));
+    let t60 = T::lit(0.5) * t55 + t59;
+    let t61 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t60 * t60))
+            + T::lit(0.0000000001))
+            .sqrt())
         .sqrt();
-    let t548 = t545 - t547;
-    let t549 = t538 * (t544 + T::lit(0.5) * t548);
-    let t550 = (t543 + t548 * t548).sqrt();
-    let t551 = (T::lit(0.25) * (t549 / t550) - t547)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t550)
-            - T::lit(0.25) * (t548 * t549 / (t550 * (t550 * t550))));
-    let t552 = t547 + t551;
-    let t553 = t538 * (t544 - T::lit(0.5) * (t552 - t545));
-    let t554 = t548 - t551;
-    let t555 = (t543 + t554 * t554).sqrt();
-    let t556 = (T::lit(0.25) * (t553 / t555) - t552)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t555)
-            - T::lit(0.25) * (t553 * t554 / (t555 * (t555 * t555))));
-    let t557 = t552 + t556;
-    let t558 = t538 * (t544 - T::lit(0.5) * (t557 - t545));
-    let t559 = t554 - t556;
-    let t560 = (t543 + t559 * t559).sqrt();
-    let t561 = (T::lit(0.25) * (t558 / t560) - t557)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t560)
-            - T::lit(0.25) * (t558 * t559 / (t560 * (t560 * t560))));
-    let t562 = t557 + t561;
-    let t563 = t538 * (t544 - T::lit(0.5) * (t562 - t545));
-    let t564 = t559 - t561;
-    let t565 = (t543 + t564 * t564).sqrt();
-    let t566 = t552 + (t556 + t561);
-    let t567 = (T::lit(0.25) * (t563 / t565) - t566)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t565)
-            - T::lit(0.25) * (t563 * t564 / (t565 * (t565 * t565))));
-    let t568 = t562 + t567;
-    let t569 = t538 * (t544 - T::lit(0.5) * (t568 - t545));
-    let t570 = t564 - t567;
-    let t571 = (t543 + t570 * t570).sqrt();
-    let t572 = (T::lit(0.25) * (t569 / t571) - t566 - t567)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t571)
-            - T::lit(0.25) * (t569 * t570 / (t571 * (t571 * t571))));
-    let t573 = t568 + t572;
-    let t574 = t538 * (t544 - T::lit(0.5) * (t573 - t545));
-    let t575 = t570 - t572;
-    let t576 = (t543 + t575 * t575).sqrt();
-    let t577 = t567 + t572;
-    let t578 = (T::lit(0.25) * (t574 / t576) - t566 - t577)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t576)
-            - T::lit(0.25) * (t574 * t575 / (t576 * (t576 * t576))));
-    let t579 = t573 + t578;
-    let t580 = t538 * (t544 - T::lit(0.5) * (t579 - t545));
-    let t581 = t575 - t578;
-    let t582 = (t543 + t581 * t581).sqrt();
-    let t583 = t566 + (t577 + t578);
-    let t584 = (T::lit(0.25) * (t580 / t582) - t583)
-        / (T::lit(1.0) + T::lit(0.125) * (t538 / t582)
-            - T::lit(0.25) * (t580 * t581 / (t582 * (t582 * t582))));
-    let t585 = t579 + t584;
-    let t586 = t538 * (t544 - T::lit(0.5) * (t585 - t545));
-    let t587 = t581 - t584;
-    let t588 = (t543 + t587 * t587).sqrt();
-    let t589 = t539 * (t539 * (rho * (Omega_t * (t538 * Omega_t))))
-        * (T::PI()
-            * (t544
-                - T::lit(0.5)
-                    * (t585
-                        + (T::lit(0.25) * (t586 / t588) - t583 - t584)
-                            / (T::lit(1.0) + T::lit(0.125) * (t538 / t588)
-                                - T::lit(0.25) * (t586 * t587 / (t588 * (t588 * t588))))
-                        - t545)));
-    let t590 = z_vf * t537 - z_t * t589;
-    let t591 = t535 + T::lit(0.5) * t590;
-    let t592 = t3 * t591;
-    let t593 = a0 * t409 + (t108 * theta_t - theta0 * t133);
-    let t594 = a0 * (t423 + (T::lit(1.0) + t38))
-        + T::lit(0.25)
-            * (a0_dot * t333
-                + (t110
-                    + (t208 * t263 + (t91 * (t249 - t307) + t82 * (b1 * t248 - t240))))
-                - t128 - t142 - t94);
-    let t595 = T::lit(0.125)
-        * (t296
-            + (t159
-                + (t101
-                    + (t82 * (t104 * t138 - a1 * t350)
-                        + (t91 * (b1 * t350 + q_2 * t104)
-                            + (t100 * t593 + t95 * t593))))) - t125 - t89) + t594;
-    let t596 = t595
-        - t422
-            * (M_beta
-                * (t13 * (t400 + (p * t90 - q_2 * t76) - t398 * (g * t397))
-                    - t12 * (t212 * g + (t214 + (q_2 * t74 - r * t90)))))
-        - t143 * T::lit(0.1)
+    let t62 = t55 - t61;
+    let t63 = T::lit(0.5) * t62 + t59;
+    let t64 = (t58 + t62 * t62).sqrt();
+    let t65 = sigma_t * a_t;
+    let t66 = (T::lit(0.25) * (t65 * t63 / t64) - t61)
+        / (T::lit(0.125) * (t65 / t64)
+            - T::lit(0.25) * (t65 * t62 * t63 / (t64 * (t64 * t64))) + T::lit(1.0));
+    let t67 = t62 - t66;
+    let t68 = t61 + t66;
+    let t69 = t59 - T::lit(0.5) * (t68 - t55);
+    let t70 = (t58 + t67 * t67).sqrt();
+    let t71 = (T::lit(0.25) * (t65 * t69 / t70) - t61 - t66)
+        / (T::lit(0.125) * (t65 / t70)
+            - T::lit(0.25) * (t65 * t67 * t69 / (t70 * (t70 * t70))) + T::lit(1.0));
+    let t72 = t67 - t71;
+    let t73 = t68 + t71;
+    let t74 = t59 - T::lit(0.5) * (t73 - t55);
+    let t75 = (t58 + t72 * t72).sqrt();
+    let t76 = (T::lit(0.25) * (t65 * t74 / t75) - t61 - t66 - t71)
+        / (T::lit(0.125) * (t65 / t75)
+            - T::lit(0.25) * (t65 * t72 * t74 / (t75 * (t75 * t75))) + T::lit(1.0));
+    let t77 = t72 - t76;
+    let t78 = t73 + t76;
+    let t79 = t59 - T::lit(0.5) * (t78 - t55);
+    let t80 = (t58 + t77 * t77).sqrt();
+    let t81 = (T::lit(0.25) * (t65 * t79 / t80) - t61 - t66 - t71 - t76)
+        / (T::lit(0.125) * (t65 / t80)
+            - T::lit(0.25) * (t65 * t77 * t79 / (t80 * (t80 * t80))) + T::lit(1.0));
+    let t82 = t77 - t81;
+    let t83 = t78 + t81;
+    let t84 = t59 - T::lit(0.5) * (t83 - t55);
+    let t85 = (t58 + t82 * t82).sqrt();
+    let t86 = (T::lit(0.25) * (t65 * t84 / t85) - t61 - t66 - t71 - t76 - t81)
+        / (T::lit(0.125) * (t65 / t85)
+            - T::lit(0.25) * (t65 * t82 * t84 / (t85 * (t85 * t85))) + T::lit(1.0));
+    let t87 = t82 - t86;
+    let t88 = t83 + t86;
+    let t89 = t59 - T::lit(0.5) * (t88 - t55);
+    let t90 = (t58 + t87 * t87).sqrt();
+    let t91 = (T::lit(0.25) * (t65 * t89 / t90) - t61 - t66 - t71 - t76 - t81 - t86)
+        / (T::lit(0.125) * (t65 / t90)
+            - T::lit(0.25) * (t65 * t87 * t89 / (t90 * (t90 * t90))) + T::lit(1.0));
+    let t92 = t87 - t91;
+    let t93 = t88 + t91;
+    let t94 = t59 - T::lit(0.5) * (t93 - t55);
+    let t95 = (t58 + t92 * t92).sqrt();
+    let t96 = (T::lit(0.25) * (t65 * t94 / t95) - t61 - t66 - t71 - t76 - t81 - t86
+        - t91)
+        / (T::lit(0.125) * (t65 / t95)
+            - T::lit(0.25) * (t65 * t92 * t94 / (t95 * (t95 * t95))) + T::lit(1.0));
+    let t97 = t92 - t96;
+    let t98 = t93 + t96;
+    let t99 = t59 - T::lit(0.5) * (t98 - t55);
+    let t100 = (t58 + t97 * t97).sqrt();
+    let t101 = t98
+        + (T::lit(0.25) * (t65 * t99 / t100) - t61 - t66 - t71 - t76 - t81 - t86 - t91
+            - t96)
+            / (T::lit(0.125) * (t65 / t100)
+                - T::lit(0.25) * (t65 * t97 * t99 / (t100 * (t100 * t100)))
+                + T::lit(1.0));
+    let t102 = t59 - T::lit(0.5) * (t101 - t55);
+    let t103 = u_2 * u_2;
+    let t104 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t105 = u_2 + z_vf * q_2;
+    let t106 = v + x_vf * r - z_vf * p;
+    let t107 = R * R;
+    let t108 = rho * (t107 * t107);
+    let t109 = t108 * a * chord * t13;
+    let t110 = m * g;
+    let t111 = t110 * t50;
+    let t112 = t111 * t52;
+    let t113 = (t103 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t114 = (t103 + T::lit(0.01)).sqrt();
+    let t115 = rho * S_ht * a_ht;
+    let t116 = t115 * x_ht * t114 * t104;
+    let t117 = (t105 * t105 + T::lit(0.01)).sqrt();
+    let t118 = rho * S_vf * a_vf;
+    let t119 = t118 * z_vf * t117 * t106;
+    let t120 = R_t * R_t;
+    let t121 = rho * (t120 * t120) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t122 = t121 * z_t * t102 * T::PI();
+    let t123 = z_h * q_2 - y_h * r;
+    let t124 = x_h * r;
+    let t125 = z_h * p;
+    let t126 = t124 - t125;
+    let t127 = y_h * p - x_h * q_2;
+    let t128 = v + t124 - t125;
+    let t129 = w * q_2 - v * r;
+    let t130 = v * p - u_2 * q_2;
+    let t131 = Ixx * p - Ixz * r;
+    let t132 = Izz * r - Ixz * p;
+    let t133 = q_2 * t132;
+    let t134 = Iyy * q_2 * r;
+    let t135 = r * t131;
+    let t136 = p * t132;
+    let t137 = m * t130;
+    let t138 = p * t6 + r * t7;
+    let t139 = t6 * t123 + t7 * t127 + u_2 * t6 + w * t7;
+    let t140 = t6 * t127 + w * t6 - t7 * t123 - u_2 * t7;
+    let t141 = T::lit(1.0) / R;
+    let t142 = rho * (R * t107);
+    let t143 = t142 * t29;
+    let t144 = t143 * a * chord * t13;
+    let t145 = t144 * epsilon;
+    let t146 = t145 * theta0;
+    let t147 = t146 * t139;
+    let t148 = R * t29 * t13 * epsilon * M_beta;
+    let t149 = t148 * q_2;
+    let t150 = t148 * t138;
+    let t151 = t108 * t29 * a * chord * t13;
+    let t152 = t151 * q_2;
+    let t153 = t151 * t138;
+    let t154 = t109 * B1s;
+    let t155 = t109 * A1s;
+    let t156 = t109 * theta_t;
+    let t157 = t109 * theta0;
+    let t158 = t141 * t141;
+    let t159 = t128 * t128;
+    let t160 = t158 * t30;
+    let t161 = rho * t107 * t30;
+    let t162 = t161 * a * chord * t13;
+    let t163 = t162 * B1s;
+    let t164 = t162 * A1s;
+    let t165 = t162 * theta_t;
+    let t166 = t165 * t159;
+    let t167 = t162 * theta0;
+    let t168 = t167 * t159;
+    let t169 = t142 * t30 * a * chord * t13;
+    let t170 = t169 * t138 * t139;
+    let t171 = t144 * B1s;
+    let t172 = t171 * t139;
+    let t173 = t144 * theta_t;
+    let t174 = t173 * t139;
+    let t175 = t144 * theta0;
+    let t176 = t175 * t139;
+    let t177 = t139 * t139;
+    let t178 = t165 * t177;
+    let t179 = t167 * t177;
+    let t180 = t151 * epsilon;
+    let t181 = t180 * q_2;
+    let t182 = t180 * t138;
+    let t183 = t109 * epsilon;
+    let t184 = t183 * B1s;
+    let t185 = t183 * A1s;
+    let t186 = t183 * theta_t;
+    let t187 = t183 * theta0;
+    let t188 = t162 * epsilon;
+    let t189 = t188 * B1s;
+    let t190 = t189 * t159;
+    let t191 = t188 * A1s;
+    let t192 = t191 * t159;
+    let t193 = t188 * theta_t;
+    let t194 = t188 * theta0;
+    let t195 = t194 * t159;
+    let t196 = t169 * epsilon;
+    let t197 = t145 * B1s;
+    let t198 = t145 * theta_t;
+    let t199 = t198 * t139;
+    let t200 = t189 * t177;
+    let t201 = t191 * t177;
+    let t202 = t194 * t177;
+    let t203 = epsilon * epsilon;
+    let t204 = t162 * t203;
+    let t205 = t204 * B1s;
+    let t206 = t205 * t159;
+    let t207 = t204 * A1s;
+    let t208 = t207 * t159;
+    let t209 = t204 * theta0;
+    let t210 = t205 * t177;
+    let t211 = t207 * t177;
+    let t212 = epsilon * t203;
+    let t213 = t162 * t212 * theta_t;
+    let t214 = t169 * t212;
+    let t215 = t144 * t212;
+    let t216 = t215 * B1s;
+    let t217 = t215 * theta0;
+    let t218 = t217 * t139;
+    let t219 = t203 * t203;
+    let t220 = t151 * t219;
+    let t221 = t220 * q_2;
+    let t222 = t220 * t138;
+    let t223 = t109 * t219;
+    let t224 = t223 * B1s;
+    let t225 = t223 * A1s;
+    let t226 = t144 * t219 * theta_t;
+    let t227 = t226 * t139;
+    let t228 = epsilon * t219;
+    let t229 = t30 * t13;
+    let t230 = t229 * K_beta;
+    let t231 = t230 * b1;
+    let t232 = t230 * a1;
+    let t233 = R * t13 * epsilon * M_beta;
+    let t234 = t233 * b1;
+    let t235 = t233 * a1;
+    let t236 = t151 * a0_dot;
+    let t237 = t109 * K1;
+    let t238 = t237 * a0;
+    let t239 = t237 * b1;
+    let t240 = t237 * a1;
+    let t241 = t162 * K1;
+    let t242 = t241 * a0;
+    let t243 = t242 * t177;
+    let t244 = t241 * b1;
+    let t245 = t241 * a1;
+    let t246 = t180 * a0_dot;
+    let t247 = t183 * K1;
+    let t248 = t247 * a0;
+    let t249 = t247 * b1;
+    let t250 = t247 * a1;
+    let t251 = t188 * K1;
+    let t252 = t251 * a0;
+    let t253 = t252 * t177;
+    let t254 = t251 * b1;
+    let t255 = t254 * t177;
+    let t256 = t251 * a1;
+    let t257 = t256 * t177;
+    let t258 = t151 * t203;
+    let t259 = t204 * K1;
+    let t260 = t259 * a0;
+    let t261 = t259 * b1;
+    let t262 = t261 * t177;
+    let t263 = t259 * a1;
+    let t264 = t263 * t177;
+    let t265 = t223 * K1;
+    let t266 = t265 * b1;
+    let t267 = t265 * a1;
+    let t268 = t162 * b1;
+    let t269 = t162 * a1;
+    let t270 = t169 * a0_dot;
+    let t271 = t144 * a0;
+    let t272 = t271 * t139;
+    let t273 = t242 * t159;
+    let t274 = t144 * K1;
+    let t275 = t274 * a0;
+    let t276 = t275 * t139;
+    let t277 = t274 * b1 * t139;
+    let t278 = t188 * b1;
+    let t279 = t278 * t159;
+    let t280 = t188 * a1;
+    let t281 = t280 * t159;
+    let t282 = t196 * a0_dot;
+    let t283 = t282 * t139;
+    let t284 = t145 * a0;
+    let t285 = t284 * t139;
+    let t286 = t145 * a1;
+    let t287 = t286 * t139;
+    let t288 = t278 * t177;
+    let t289 = t280 * t177;
+    let t290 = t252 * t159;
+    let t291 = t254 * t159;
+    let t292 = t256 * t159;
+    let t293 = t145 * K1;
+    let t294 = t293 * a0;
+    let t295 = t294 * t139;
+    let t296 = t204 * b1;
+    let t297 = t296 * t159;
+    let t298 = t204 * a1;
+    let t299 = t298 * t159;
+    let t300 = t169 * t203;
+    let t301 = t300 * a0_dot;
+    let t302 = t296 * t177;
+    let t303 = t298 * t177;
+    let t304 = t261 * t159;
+    let t305 = t263 * t159;
+    let t306 = t214 * a0_dot;
+    let t307 = t306 * t139;
+    let t308 = t215 * a0;
+    let t309 = t308 * t139;
+    let t310 = t215 * K1;
+    let t311 = t310 * a0;
+    let t312 = t311 * t139;
+    let t313 = t169 * b1_dot * t139;
+    let t314 = t196 * b1_dot * t139;
+    let t315 = t300 * b1_dot * t139;
+    let t316 = t144 * t203;
+    let t317 = t316 * a1 * t139;
+    let t318 = t145 * A1s;
+    let t319 = t169 * q_2;
+    let t320 = t319 * t128;
+    let t321 = t144 * A1s;
+    let t322 = t321 * t128;
+    let t323 = t214 * q_2;
+    let t324 = t215 * A1s;
+    let t325 = t274 * a1;
+    let t326 = t325 * t128;
+    let t327 = t145 * b1 * t128;
+    let t328 = t293 * a1;
+    let t329 = t316 * b1 * t128;
+    let t330 = t169 * a1_dot * t128;
+    let t331 = t196 * a1_dot * t128;
+    let t332 = t300 * a1_dot * t128;
+    let t333 = t109 * b1;
+    let t334 = t183 * b1;
+    let t335 = t109 * t203;
+    let t336 = t335 * b1;
+    let t337 = t223 * b1;
+    let t338 = t151 * a1_dot;
+    let t339 = t180 * a1_dot;
+    let t340 = t258 * a1_dot;
+    let t341 = t220 * a1_dot;
+    let t342 = t173 * t128;
+    let t343 = t175 * t128;
+    let t344 = t198 * t128;
+    let t345 = t146 * t128;
+    let t346 = t205 * t128 * t139;
+    let t347 = t217 * t128;
+    let t348 = t226 * t128;
+    let t349 = t280 * t128 * t139;
+    let t350 = t298 * t128 * t139;
+    let t351 = t254 * t128 * t139;
+    let t352 = t275 * t128;
+    let t353 = t282 * t128;
+    let t354 = t294 * t128;
+    let t355 = t261 * t128 * t139;
+    let t356 = t306 * t128;
+    let t357 = t311 * t128;
+    let t358 = t151 * b1_dot;
+    let t359 = t180 * b1_dot;
+    let t360 = t258 * b1_dot;
+    let t361 = t220 * b1_dot;
+    let t362 = t109 * a1;
+    let t363 = t183 * a1;
+    let t364 = t335 * a1;
+    let t365 = t223 * a1;
+    let t366 = t191 * t128 * t139;
+    let t367 = t207 * t128 * t139;
+    let t368 = t278 * t128 * t139;
+    let t369 = t296 * t128 * t139;
+    let t370 = t256 * t128 * t139;
+    let t371 = t271 * t128;
+    let t372 = t284 * t128;
+    let t373 = t263 * t128 * t139;
+    let t374 = t308 * t128;
+    let t375 = t204 * theta_t;
+    let t376 = t316 * B1s;
+    let t377 = t376 * t139;
+    let t378 = t109 * t212;
+    let t379 = t378 * theta0;
+    let t380 = t223 * theta_t;
+    let t381 = t316 * K1;
+    let t382 = t381 * b1 * t139;
+    let t383 = t151 * t212;
+    let t384 = t383 * a0_dot;
+    let t385 = t378 * K1 * a0;
+    let t386 = t300 * q_2;
+    let t387 = t316 * A1s;
+    let t388 = t387 * t128;
+    let t389 = t381 * a1 * t128;
+    let t390 = t151 * theta_t;
+    let t391 = t151 * theta0;
+    let t392 = t169 * B1s;
+    let t393 = t169 * A1s;
+    let t394 = t393 * q_2;
+    let t395 = t143 * chord * t13;
+    let t396 = t395 * delta;
+    let t397 = t300 * B1s;
+    let t398 = t300 * A1s;
+    let t399 = t398 * q_2;
+    let t400 = t395 * t203 * delta;
+    let t401 = t383 * theta0;
+    let t402 = t220 * theta_t;
+    let t403 = t392 * b1_dot;
+    let t404 = t180 * theta_t;
+    let t405 = t180 * theta0;
+    let t406 = t196 * B1s;
+    let t407 = t406 * b1_dot;
+    let t408 = t397 * b1_dot;
+    let t409 = t319 * b1;
+    let t410 = t169 * K1;
+    let t411 = t410 * b1;
+    let t412 = t318 * b1;
+    let t413 = t386 * b1;
+    let t414 = t387 * b1;
+    let t415 = t300 * K1;
+    let t416 = t415 * b1;
+    let t417 = t411 * b1_dot;
+    let t418 = t196 * K1;
+    let t419 = t418 * b1;
+    let t420 = t419 * b1_dot;
+    let t421 = t416 * b1_dot;
+    let t422 = b1 * b1;
+    let t423 = t145 * t422;
+    let t424 = t316 * t422;
+    let t425 = t393 * a1_dot;
+    let t426 = t196 * A1s;
+    let t427 = t426 * a1_dot;
+    let t428 = t398 * a1_dot;
+    let t429 = t169 * b1;
+    let t430 = t429 * a1_dot;
+    let t431 = t196 * b1;
+    let t432 = t431 * a1_dot;
+    let t433 = t300 * b1;
+    let t434 = t433 * a1_dot;
+    let t435 = t165 * a1;
+    let t436 = t167 * a1;
+    let t437 = t169 * a1;
+    let t438 = t410 * q_2;
+    let t439 = t438 * a1;
+    let t440 = t194 * a1;
+    let t441 = t197 * a1;
+    let t442 = t375 * a1;
+    let t443 = t300 * a1;
+    let t444 = t376 * a1;
+    let t445 = t415 * q_2;
+    let t446 = t445 * a1;
+    let t447 = t437 * b1_dot;
+    let t448 = t196 * a1;
+    let t449 = t448 * b1_dot;
+    let t450 = t443 * b1_dot;
+    let t451 = t325 * b1;
+    let t452 = t328 * b1;
+    let t453 = t410 * a1;
+    let t454 = t453 * a1_dot;
+    let t455 = t418 * a1;
+    let t456 = t455 * a1_dot;
+    let t457 = t415 * a1;
+    let t458 = t457 * a1_dot;
+    let t459 = a1 * a1;
+    let t460 = t145 * t459;
+    let t461 = t316 * t459;
+    let t462 = t108 * t30 * a * chord * t13;
+    let t463 = t462 * a0_dot;
+    let t464 = t151 * B1s;
+    let t465 = t169 * theta_t;
+    let t466 = t465 * a0_dot;
+    let t467 = t169 * theta0;
+    let t468 = t467 * a0_dot;
+    let t469 = t462 * epsilon;
+    let t470 = t469 * a0_dot;
+    let t471 = t180 * B1s;
+    let t472 = t196 * theta_t;
+    let t473 = t472 * a0_dot;
+    let t474 = t196 * theta0;
+    let t475 = t474 * a0_dot;
+    let t476 = t300 * theta0 * a0_dot;
+    let t477 = t462 * t212;
+    let t478 = t477 * a0_dot;
+    let t479 = t214 * theta_t * a0_dot;
+    let t480 = t462 * t203;
+    let t481 = t480 * a0_dot;
+    let t482 = t151 * K1;
+    let t483 = t482 * b1;
+    let t484 = t180 * K1;
+    let t485 = t484 * b1;
+    let t486 = t383 * K1;
+    let t487 = t151 * a1;
+    let t488 = t180 * a1;
+    let t489 = t258 * a1;
+    let t490 = t164 * a0;
+    let t491 = t482 * a0;
+    let t492 = t191 * a0;
+    let t493 = t486 * a0;
+    let t494 = t484 * a0;
+    let t495 = t109 * a0;
+    let t496 = t162 * a0;
+    let t497 = t496 * b1;
+    let t498 = t183 * a0;
+    let t499 = t188 * a0;
+    let t500 = t499 * b1;
+    let t501 = t378 * a0;
+    let t502 = t151 * a0;
+    let t503 = t180 * a0;
+    let t504 = t383 * a0;
+    let t505 = t242 * a1;
+    let t506 = t252 * a1;
+    let t507 = t410 * a0;
+    let t508 = t507 * a0_dot;
+    let t509 = t418 * a0;
+    let t510 = t509 * a0_dot;
+    let t511 = t415 * a0 * a0_dot;
+    let t512 = a0 * a0;
+    let t513 = t144 * t512;
+    let t514 = t316 * t512;
+    let t515 = t392 * q_2;
+    let t516 = t397 * q_2;
+    let t517 = t393 * b1_dot;
+    let t518 = t426 * b1_dot;
+    let t519 = t398 * b1_dot;
+    let t520 = t171 * b1;
+    let t521 = t165 * b1;
+    let t522 = t167 * b1;
+    let t523 = t438 * b1;
+    let t524 = t197 * b1;
+    let t525 = t194 * b1;
+    let t526 = t376 * b1;
+    let t527 = t375 * b1;
+    let t528 = t445 * b1;
+    let t529 = t429 * b1_dot;
+    let t530 = t431 * b1_dot;
+    let t531 = t433 * b1_dot;
+    let t532 = t274 * t422;
+    let t533 = t293 * t422;
+    let t534 = t381 * t422;
+    let t535 = t392 * a1_dot;
+    let t536 = t406 * a1_dot;
+    let t537 = t397 * a1_dot;
+    let t538 = t411 * a1_dot;
+    let t539 = t419 * a1_dot;
+    let t540 = t416 * a1_dot;
+    let t541 = t319 * a1;
+    let t542 = t321 * a1;
+    let t543 = t318 * a1;
+    let t544 = t386 * a1;
+    let t545 = t387 * a1;
+    let t546 = t453 * b1_dot;
+    let t547 = t455 * b1_dot;
+    let t548 = t457 * b1_dot;
+    let t549 = t144 * a1;
+    let t550 = t549 * b1;
+    let t551 = t286 * b1;
+    let t552 = t437 * a1_dot;
+    let t553 = t448 * a1_dot;
+    let t554 = t443 * a1_dot;
+    let t555 = t274 * t459;
+    let t556 = t293 * t459;
+    let t557 = t381 * t459;
+    let t558 = t173 * a0;
+    let t559 = t175 * a0;
+    let t560 = t163 * a0;
+    let t561 = t189 * a0;
+    let t562 = t316 * theta0 * a0;
+    let t563 = t215 * theta_t * a0;
+    let t564 = t242 * b1;
+    let t565 = t252 * b1;
+    let t566 = t496 * a1;
+    let t567 = t499 * a1;
+    let t568 = t169 * a0;
+    let t569 = t568 * a0_dot;
+    let t570 = t196 * a0;
+    let t571 = t570 * a0_dot;
+    let t572 = t300 * a0 * a0_dot;
+    let t573 = t274 * t512;
+    let t574 = t381 * t512;
+    let t575 = t462 * q_2;
+    let t576 = t151 * A1s;
+    let t577 = t469 * q_2;
+    let t578 = t180 * A1s;
+    let t579 = t151 * b1;
+    let t580 = t180 * b1;
+    let t581 = t258 * b1;
+    let t582 = t482 * a1;
+    let t583 = t484 * a1;
+    let t584 = t482 * q_2;
+    let t585 = t107 * t29 * t13 * t203 * m_blade;
+    let t586 = q_2 * q_2;
+    let t587 = t138 * t138;
+    let t588 = t108 * chord * t13;
+    let t589 = t161 * chord * t13;
+    let t590 = t589 * delta;
+    let t591 = t589 * t203 * delta;
+    let t592 = t214 * theta0;
+    let t593 = t462 * t219;
+    let t594 = t220 * B1s;
+    let t595 = t220 * A1s;
+    let t596 = t169 * t219 * theta_t;
+    let t597 = b1_dot * b1_dot;
+    let t598 = t164 * b1;
+    let t599 = t207 * b1;
+    let t600 = t220 * K1;
+    let t601 = t600 * b1;
+    let t602 = t162 * t422;
+    let t603 = t204 * t422;
+    let t604 = a1_dot * a1_dot;
+    let t605 = t163 * a1;
+    let t606 = t205 * a1;
+    let t607 = t220 * a1;
+    let t608 = t245 * b1;
+    let t609 = t263 * b1;
+    let t610 = t162 * t459;
+    let t611 = t204 * t459;
+    let t612 = t214 * K1;
+    let t613 = a0_dot * a0_dot;
+    let t614 = t612 * a0;
+    let t615 = t214 * a0;
+    let t616 = t162 * t512;
+    let t617 = t204 * t512;
+    let t618 = T::lit(0.25) * (t109 - t335);
+    let t619 = t156 + t166 + t170 + t178 + t313 + t315 + t320 + t330 + t332 - t375 * t159
+        - t300 * t138 * t139 - t375 * t177 - t380 - t386 * t128;
+    let t620 = t172 + t195 + t202 + t243 + t273 + t314 + t317 + t322 + t327 + t331 + t382
+        + t389;
+    let t621 = T::lit(0.08333333333333333) * t384;
+    let t622 = T::lit(0.125) * t619
+        - T::lit(0.16666666666666666) * (t236 + t238 + t379 - t157 - t385);
+    let t623 = t622
+        - T::lit(0.25)
+            * (t620 - t168 - t179 - t246 - t253 - t277 - t287 - t290 - t326 - t329 - t377
+                - t388);
+    let t624 = t158 * t158;
+    let t625 = T::lit(1.0) / T::PI();
+    let t626 = T::lit(1.0) / rho * Nb;
+    let t627 = t626 * (t141 * t624) * I_beta * t625;
+    let t628 = t627 * (t623 - t621);
+    let t629 = t628 + t626 * (t158 * t624) * t29 * I_beta * t625 * t140 * t618;
+    let t630 = (T::lit(0.5) * (t629 * t629 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t631 = t141 * t29 * t140 - t630;
+    let t632 = t160 * t159 + t160 * t177;
+    let t633 = t627 * t618;
+    let t634 = t628 + t633 * t631;
+    let t635 = (t632 + t631 * t631).sqrt();
+    let t636 = (T::lit(0.5) * (t634 / t635) - t630)
+        / (T::lit(0.5) * (t633 / t635 - t631 * t634 / (t635 * (t635 * t635)))
+            + T::lit(1.0));
+    let t637 = t631 - t636;
+    let t638 = t628 + t633 * t637;
+    let t639 = (t632 + t637 * t637).sqrt();
+    let t640 = (T::lit(0.5) * (t638 / t639) - t630 - t636)
+        / (T::lit(0.5) * (t633 / t639 - t637 * t638 / (t639 * (t639 * t639)))
+            + T::lit(1.0));
+    let t641 = t637 - t640;
+    let t642 = t628 + t633 * t641;
+    let t643 = (t632 + t641 * t641).sqrt();
+    let t644 = (T::lit(0.5) * (t642 / t643) - t630 - t636 - t640)
+        / (T::lit(0.5) * (t633 / t643 - t641 * t642 / (t643 * (t643 * t643)))
+            + T::lit(1.0));
+    let t645 = t641 - t644;
+    let t646 = t628 + t633 * t645;
+    let t647 = (t632 + t645 * t645).sqrt();
+    let t648 = (T::lit(0.5) * (t646 / t647) - t630 - t636 - t640 - t644)
+        / (T::lit(0.5) * (t633 / t647 - t645 * t646 / (t647 * (t647 * t647)))
+            + T::lit(1.0));
+    let t649 = t645 - t648;
+    let t650 = t628 + t633 * t649;
+    let t651 = (t632 + t649 * t649).sqrt();
+    let t652 = (T::lit(0.5) * (t650 / t651) - t630 - t636 - t640 - t644 - t648)
+        / (T::lit(0.5) * (t633 / t651 - t649 * t650 / (t651 * (t651 * t651)))
+            + T::lit(1.0));
+    let t653 = t649 - t652;
+    let t654 = t628 + t633 * t653;
+    let t655 = (t632 + t653 * t653).sqrt();
+    let t656 = (T::lit(0.5) * (t654 / t655) - t630 - t636 - t640 - t644 - t648 - t652)
+        / (T::lit(0.5) * (t633 / t655 - t653 * t654 / (t655 * (t655 * t655)))
+            + T::lit(1.0));
+    let t657 = t653 - t656;
+    let t658 = t628 + t633 * t657;
+    let t659 = (t632 + t657 * t657).sqrt();
+    let t660 = (T::lit(0.5) * (t658 / t659) - t630 - t636 - t640 - t644 - t648 - t652
+        - t656)
+        / (T::lit(0.5) * (t633 / t659 - t657 * t658 / (t659 * (t659 * t659)))
+            + T::lit(1.0));
+    let t661 = t657 - t660;
+    let t662 = t628 + t633 * t661;
+    let t663 = (t632 + t661 * t661).sqrt();
+    let t664 = t661
+        - (T::lit(0.5) * (t662 / t663) - t630 - t636 - t640 - t644 - t648 - t652 - t656
+            - t660)
+            / (T::lit(0.5) * (t633 / t663 - t661 * t662 / (t663 * (t663 * t663)))
+                + T::lit(1.0));
+    let t665 = t109 * t664;
+    let t666 = t145 * t139 * t664;
+    let t667 = t316 * t139 * t664;
+    let t668 = t145 * t128 * t664;
+    let t669 = t316 * t128 * t664;
+    let t670 = t316 * theta_t;
+    let t671 = t335 * K1;
+    let t672 = t390 * t138 + t390 * b1_dot + t412 * t139 + t424 * t139 + t427 * t139
+        + t444 * t139 + t460 * t139 + t461 * t139 + t518 * t128 + t524 * t128
+        + t536 * t128 + t556 * t128;
+    let t673 = t401 * t138 + t404 * b1_dot + t466 * t139 + t478 * t138 + t483 * a0_dot
+        + t155 * a0 + t491 * t138 + t383 * q_2 * a0 + t491 * b1_dot - t391 * t138
+        - t391 * b1_dot - t186 * a1;
+    let t674 = t399 * t139 + t409 * t139 + t430 * t139 + t434 * t139 + t437 * t138 * t139
+        + t439 * t139 + t447 * t139 + t450 * t139 + t454 * t139 + t458 * t139
+        + t516 * t128 + t398 * t128 * t138 + t523 * t128;
+    let t675 = t674 + t538 * t128 + t540 * t128 + t453 * t128 * t138 + t546 * t128
+        + t548 * t128 - t394 * t139 - t413 * t139 - t425 * t139 - t428 * t139
+        - t443 * t138 * t139 - t446 * t139 - t515 * t128;
+    let t676 = t400 * t139 + t440 * t159 + t470 * t138 + t475 * t139 + t487 * a0_dot
+        + t492 * t159 + t238 * a1 + t525 * t128 * t139 + t542 * t128 + t558 * t128
+        + t561 * t128 * t139 + t153 * t664 + t176 * t664;
+    let t677 = t676 + t358 * t664 + t360 * t664 + t295 * t664 - t396 * t139 - t436 * t159
+        - t490 * t159 - t510 * t139 - t522 * t128 * t139 - t555 * t128
+        - t560 * t128 * t139 - t563 * t128 - t147 * t664;
+    let t678 = t405 * b1_dot + t156 * a1 + t435 * t159 + t451 * t139 + t144 * t459 * t139
+        + t468 * t139 + t471 * a0_dot + t476 * t139 + t383 * a1 * a0_dot + t498 * b1
+        + t503 * a1_dot + t248 * a1;
+    let t679 = t678 + t385 * a1 + t513 * t139 + t521 * t128 * t139 + t532 * t128
+        + t551 * t128 + t154 * t664 + t670 * t139 * t664 + t671 * b1 * t664 + t364 * t664
+        - t171 * a1 * t139 - t187 * a1;
+    let t680 = t679 - t442 * t159 - t452 * t139 - t473 * t139 - t485 * a0_dot
+        - t494 * b1_dot - t508 * t139 - t511 * t139 - t514 * t139 - t520 * t128
+        - t527 * t128 * t139 - t550 * t128 - t174 * t664;
+    let t681 = t470 * b1_dot + t489 * a0_dot + t500 * t159 + t505 * t159
+        + t564 * t128 * t139 + t566 * t128 * t139 + t363 * t664 - t481 * b1_dot
+        - t497 * t159 - t506 * t159 - t565 * t128 * t139 - t567 * t128 * t139;
+    let t682 = T::lit(0.08333333333333333)
+        * (t673 - t464 * a0_dot - t152 * a0 - t378 * A1s * a0 - t493 * t138 - t495 * b1
+            - t502 * a1_dot)
+        + T::lit(0.09375)
+            * (t392 * t138 * t139 + t403 * t139 + t408 * t139 + t416 * t138 * t139
+                - t397 * t138 * t139 - t411 * t138 * t139 - t417 * t139 - t421 * t139)
+        + T::lit(0.125) * (t680 - t335 * B1s * t664 - t239 * t664)
+        + T::lit(0.1875)
+            * (t420 * t139 + t441 * t139 + t526 * t128 + t545 * t128 - t407 * t139
+                - t534 * t128 - t557 * t128);
+    let t683 = t682
+        + T::lit(0.16666666666666666)
+            * (t157 * a1 + t463 * t138 + t463 * b1_dot - t478 * b1_dot)
+        + T::lit(0.625) * (t488 * a0_dot)
+        + T::lit(0.21875)
+            * (t429 * t128 * t138 + t529 * t128 + t531 * t128 - t433 * t128 * t138)
+        + T::lit(0.15625) * (t541 * t128 + t552 * t128 + t554 * t128 - t544 * t128)
+        + T::lit(0.375)
+            * (t562 * t128 + t569 * t128 + t572 * t128 + t573 * t128 + t362 * t664
+                - t559 * t128 - t574 * t128)
+        - T::lit(0.0625)
+            * (t672 - t402 * t138 - t414 * t139 - t423 * t139 - t432 * t139 - t449 * t139
+                - t456 * t139 - t533 * t128 - t539 * t128 - t543 * t128 - t547 * t128);
+    let t684 = t683
+        - T::lit(0.03125)
+            * (t675 - t393 * t128 * t138 - t517 * t128 - t519 * t128 - t528 * t128
+                - t535 * t128 - t537 * t128 - t457 * t128 * t138)
+        - T::lit(0.25) * (t677 - t258 * t138 * t664 - t276 * t664)
+        - T::lit(0.041666666666666664)
+            * (t401 * b1_dot + t379 * a1 + t380 * a1 + t383 * B1s * a0_dot + t501 * b1
+                + t504 * a1_dot - t479 * t139 - t486 * b1 * a0_dot - t493 * b1_dot);
+    let t685 = t684 - T::lit(0.020833333333333332) * (t402 * b1_dot)
+        - T::lit(0.5) * (t681 - t359 * t664) - T::lit(0.4375) * (t530 * t128)
+        - T::lit(0.3125) * (t553 * t128)
+        - T::lit(0.75) * (t571 * t128 + t371 * t664 - t372 * t664);
+    let t686 = t390 * q_2 + t518 * t139 + t524 * t139 + t390 * a1_dot + t536 * t139
+        + t556 * t139 + t407 * t128 + t423 * t128 + t424 * t128 + t432 * t128
+        + t444 * t128 + t449 * t128;
+    let t687 = t401 * q_2 + t186 * b1 + t404 * a1_dot + t477 * q_2 * a0_dot
+        + t582 * a0_dot + t502 * t138 + t584 * a0 + t378 * B1s * a0 + t502 * b1_dot
+        + t491 * a1_dot + t466 * t128 - t391 * q_2;
+    let t688 = t515 * t139 + t393 * t138 * t139 + t517 * t139 + t519 * t139 + t528 * t139
+        + t535 * t139 + t537 * t139 + t457 * t138 * t139 + t392 * t128 * t138
+        + t403 * t128 + t408 * t128 + t409 * t128;
+    let t689 = t688 + t416 * t128 * t138 + t430 * t128 + t434 * t128 + t437 * t128 * t138
+        + t447 * t128 + t450 * t128 - t516 * t139 - t398 * t138 * t139 - t523 * t139
+        - t538 * t139 - t540 * t139;
+    let t690 = t156 * b1 + t521 * t177 + t550 * t139 + t555 * t139 + t383 * b1 * a0_dot
+        + t583 * a0_dot + t503 * b1_dot + t248 * b1 + t385 * b1 + t494 * a1_dot
+        + t435 * t128 * t139 + t451 * t128;
+    let t691 = t690 + t473 * t128 + t508 * t128 + t511 * t128 + t514 * t128
+        + t335 * A1s * t664 + t336 * t664 + t240 * t664 + t342 * t664 - t187 * b1
+        - t527 * t177 - t405 * a1_dot - t542 * t139;
+    let t692 = t691 - t551 * t139 - t578 * a0_dot - t498 * a1 - t321 * b1 * t128
+        - t144 * t422 * t128 - t442 * t128 * t139 - t452 * t128 - t468 * t128
+        - t476 * t128 - t513 * t128 - t155 * t664 - t671 * a1 * t664;
+    let t693 = t522 * t177 + t532 * t139 + t577 * a0_dot + t560 * t177 + t563 * t139
+        + t400 * t128 + t436 * t128 * t139 + t475 * t128 + t490 * t128 * t139
+        + t152 * t664 + t338 * t664 + t340 * t664 + t343 * t664;
+    let t694 = t693 + t354 * t664 - t520 * t139 - t525 * t177 - t579 * a0_dot
+        - t558 * t139 - t561 * t177 - t238 * b1 - t396 * t128 - t440 * t128 * t139
+        - t492 * t128 * t139 - t510 * t128 - t258 * q_2 * t664;
+    let t695 = t581 * a0_dot + t481 * a1_dot + t564 * t177 + t566 * t177
+        + t500 * t128 * t139 + t505 * t128 * t139 + t334 * t664 + t339 * t664
+        - t470 * a1_dot - t565 * t177 - t567 * t177 - t497 * t128 * t139;
+    let t696 = T::lit(0.0625)
+        * (t686 + t461 * t128 - t402 * q_2 - t533 * t139 - t539 * t139 - t543 * t139
+            - t547 * t139 - t414 * t128 - t420 * t128 - t441 * t128 - t460 * t128)
+        + T::lit(0.125) * (t692 - t670 * t128 * t664);
+    let t697 = t696
+        + T::lit(0.16666666666666666)
+            * (t157 * b1 + t478 * a1_dot - t575 * a0_dot - t463 * a1_dot)
+        + T::lit(0.15625)
+            * (t429 * t138 * t139 + t529 * t139 + t531 * t139 - t433 * t138 * t139)
+        + T::lit(0.25) * (t694 - t345 * t664 - t352 * t664)
+        + T::lit(0.1875)
+            * (t526 * t139 + t545 * t139 + t412 * t128 + t427 * t128 - t534 * t139
+                - t557 * t139 - t456 * t128)
+        + T::lit(0.020833333333333332) * (t402 * a1_dot)
+        + T::lit(0.21875) * (t541 * t139 + t552 * t139 + t554 * t139 - t544 * t139)
+        + T::lit(0.625) * (t580 * a0_dot);
+    let t698 = t697
+        + T::lit(0.375)
+            * (t562 * t139 + t569 * t139 + t572 * t139 + t573 * t139 + t333 * t664
+                - t559 * t139 - t574 * t139)
+        + T::lit(0.09375)
+            * (t399 * t128 + t439 * t128 + t454 * t128 + t458 * t128 - t394 * t128
+                - t425 * t128 - t428 * t128 - t446 * t128)
         - T::lit(0.08333333333333333)
-            * (t140
-                + (t149 * t208
-                    + (t91 * (a1 * t450 - t511 - a1_dot * t364)
-                        + t82 * (b1 * t450 - t503 - b1_dot * t364))))
-        - T::lit(0.16666666666666666) * (t120 + t209 - t113 - t265);
-    let t597 = S_x * (t394 * (T::lit(0.5) * u_2));
-    let t598 = t13 * ((-t392 - t401) * t402 + t592 * (y_h * t24))
-        - t40
-            * (t596
-                - T::lit(0.041666666666666664)
-                    * (t139 * t364
-                        + (theta0 * t145
-                            + (a0_dot * t316 + (t135 * (t130 * t137) + t91 * t514)))
-                        - a0 * t438) - t143 * t487 - t81 * T::lit(0.3333333333333333));
-    let t599 = t91 * t430;
-    let t600 = t91 * t432;
-    let t601 = t91 * t365;
-    let t602 = t368 * t428 - (t368 * t427 - t368 * t436);
-    let t603 = t91 * t417;
-    let t604 = t469 + (t482 + (t461 + t342 * t368)) - (t368 * t434 + t368 * t425);
-    let t605 = t82 * t351;
-    let t606 = a1 * t423 + t38 * a1;
-    let t607 = t100 * t356 - t100 * t420;
-    let t608 = t100 * t411 - t100 * t410;
-    let t609 = t95 * t356 - t95 * t420 + (t100 * t415 - t95 * t415);
-    let t610 = t95 * t411 - t95 * t410 + (t100 * t412 - t95 * t412);
-    let t611 = t138 * t444;
-    let t612 = a1 * t264 + (t515 - t512);
-    let t613 = a1 * t438 + (t529 - t502);
-    let t614 = b1 * t145 + a1_dot * t316;
-    let t615 = t91 * t208;
-    let t616 = t463 + t91 * t222 - (t459 - t87 * t615);
-    let t617 = t91 * t449 - t91 * t451;
-    let t618 = t93 * t615;
-    let t619 = T::lit(0.0625) * (t609 - t610)
-        + (T::lit(0.1875) * (t607 - t608)
-            + (T::lit(0.5) * t606
-                + (T::lit(0.16666666666666666) * (t599 - t600)
-                    + T::lit(0.125) * (t604 + (t603 + (t601 + t602)) - t605)))) - t611
-        - t138 * t446 - b1_dot * t444
-        - T::lit(0.08333333333333333) * (t479 + t612 - t613);
-    let t620 = t211 - t388;
-    let t621 = Ixx * p - Ixz * r;
-    let t622 = t404
-        * (t619 - T::lit(0.041666666666666664) * t614
-            - T::lit(0.25) * (t616 - t617 - t618)) + z_h * t620
-        - (x_h * t403 + (r * t621 - p * t456));
-    let t623 = t396 * (x_ht * t395);
-    let t624 = t622 + T::lit(0.5) * t623;
-    let t625 = T::lit(0.5) * (x_t * t589 - x_vf * t537)
-        + (x_h * t486
-            + (t405 * t533 + (t455 * t534 + (q_2 * (t621 - Iyy * p) + t4 * t591))))
-        - y_h * t620;
-    let t626 = t31 * t625;
-    let t627 = t7 * (t598 - t12 * (t402 * (t389 - t597))) + t624 * (t21 * t25)
-        - t26 * t626;
-    let t628 = t41 * (t35 * (t20 * t39));
-    let t629 = b1 * t97;
-    let t630 = t355 - t519;
-    let t631 = b1 * t98;
-    let t632 = t341 - t631;
-    let t633 = a0_dot * t103;
-    let t634 = T::lit(0.125)
-        * (t609 + (t288 + (t470 + (t457 + (t462 + (t602 + t368 * (t522 - t632)))))))
-        + (T::lit(2.0) * (t611 + t36 * t477)
-            + (T::lit(0.1875) * (t100 * (t519 - t355) - t608)
-                + (T::lit(0.0625) * (t95 * (t629 - t630) - t610 - t100 * t629)
-                    + (T::lit(0.375) * t607
-                        + (t606
-                            + (T::lit(0.08333333333333333) * (t599 - t605)
-                                + T::lit(0.25) * (t604 + (t468 + (t618 + t86 * t615)))))))))
-        - T::lit(0.16666666666666666) * (t612 + (t481 + t91 * t633) - t617 - t601);
-    let t635 = t627 * t628
-        - t40
-            * (t634 - T::lit(0.041666666666666664) * (t614 - t613)
-                - T::lit(0.3333333333333333) * (t479 + t600 - t460)
-                - T::lit(0.5) * (t616 - t603)) - t42 * t624;
-    let t636 = t47 * (t21 * t43);
-    let t637 = T::lit(0.25)
-        * (t334 + t414 + (t262 + (t416 - t421 + (t453 + t86 * t447))) - t381)
-        + (T::lit(0.0625) * (t100 * (-t632 - t522) + t95 * t522 - t437)
-            + (T::lit(0.1875) * (t95 * (t631 - t341) - t429)
-                + (T::lit(0.16666666666666666)
-                    * (t452 + (t379 + t419) - t442 - t82 * t633)
-                    + (T::lit(0.375) * t426
-                        + (T::lit(0.041666666666666664) * (t406 + t440 - t407)
-                            + (t424 + T::lit(0.08333333333333333) * (t408 + t431)))))))
-        - T::lit(2.0) * (t445 + t36 * t467) - T::lit(0.5) * (t448 - t418)
-        - T::lit(0.125) * (t259 + (t224 + t368 * (t629 + t630)) - t337 - t435 - t413)
-        - T::lit(0.3333333333333333) * (t433 + t443 - t336);
-    let t638 = (t59 * (t636 * (T::lit(0.5) * t50 * t635) - t627)
-        - t40 * (t637 + t56 * t592) - t58 * t626) * (T::lit(1.0) / t60);
-    let t639 = t55 * t638;
-    let t640 = t50 * (t635 - t628 * t639);
-    let t641 = t35 * (t627 - t639 - T::lit(0.5) * t636 * t640);
-    let t642 = t13 * t641;
-    let t643 = t31 * (t625 - t30 * t641 - t53 * t638);
+            * (t687 - t391 * a1_dot - t576 * a0_dot - t154 * a0 - t504 * t138
+                - t486 * q_2 * a0 - t495 * a1)
+        - T::lit(0.03125)
+            * (t689 - t453 * t138 * t139 - t546 * t139 - t548 * t139 - t397 * t128 * t138
+                - t411 * t128 * t138 - t413 * t128 - t417 * t128 - t421 * t128
+                - t443 * t128 * t138);
+    let t699 = t698
+        - T::lit(0.041666666666666664)
+            * (t379 * b1 + t380 * b1 + t486 * a1 * a0_dot + t504 * b1_dot + t493 * a1_dot
+                + t479 * t128 - t401 * a1_dot - t383 * A1s * a0_dot - t501 * a1)
+        - T::lit(0.3125) * (t530 * t139);
+    let t700 = t699 - T::lit(0.4375) * (t553 * t139)
+        - T::lit(0.5) * (t695 - t506 * t128 * t139)
+        - T::lit(0.75) * (t571 * t139 + t272 * t664 - t285 * t664);
+    let t701 = t664 * t664;
+    let t702 = t462 * t586 + t462 * t587 + t465 * t138 * t139 + t594 * t138 + t595 * q_2
+        + t465 * b1_dot * t139 + t462 * t597 + t483 * t138 + t483 * b1_dot + t109 * t422
+        + t462 * t604 + t154 * a1 + t584 * a1;
+    let t703 = t702 + t608 * t177 + t609 * t159 + t582 * a1_dot + t109 * t459
+        + t465 * q_2 * t128 + t163 * b1 * t128 * t139 + t259 * t422 * t128 * t139
+        + t465 * a1_dot * t128 + t207 * a1 * t128 * t139 + t241 * t459 * t128 * t139
+        - t464 * t138 - t576 * q_2;
+    let t704 = t703 - t593 * t586 - t593 * t587 - t596 * t138 * t139 - t464 * b1_dot
+        - t155 * b1 - t601 * t138 - t576 * a1_dot - t600 * q_2 * a1 - t608 * t159
+        - t609 * t177 - t596 * q_2 * t128 - t205 * b1 * t128 * t139;
+    let t705 = t592 * t138 * t139 + t472 * b1_dot * t139 + t485 * b1_dot + t184 * a1
+        + t226 * a1 * t139 + t583 * a1_dot + t411 * a0_dot * t139
+        + t214 * a1 * a0_dot * t139 + t507 * t138 * t139 + t324 * a0 * t139
+        + t507 * b1_dot * t139;
+    let t706 = t705 + t308 * b1 * t139 + t615 * a1_dot * t139 + t275 * a1 * t139
+        + t592 * q_2 * t128 + t198 * b1 * t128 + t472 * a1_dot * t128
+        + t453 * a0_dot * t128 + t171 * a0 * t128 + t438 * a0 * t128
+        + t507 * a1_dot * t128;
+    let t707 = t706 + t308 * a1 * t128 - t467 * t138 * t139 - t467 * b1_dot * t139
+        - t471 * b1_dot - t185 * b1 - t578 * a1_dot - t198 * a1 * t139
+        - t392 * a0_dot * t139 - t321 * a0 * t139 - t614 * t138 * t139;
+    let t708 = T::lit(0.08333333333333333)
+        * (t707 - t467 * q_2 * t128 - t226 * b1 * t128 - t467 * a1_dot * t128
+            - t393 * a0_dot * t128 - t214 * b1 * a0_dot * t128 - t216 * a0 * t128
+            - t612 * q_2 * a0 * t128 - t615 * b1_dot * t128 - t275 * b1 * t128);
+    let t709 = t591 * t159 + t591 * t177 + t588 * t219 * delta + t462 * b1_dot * t138
+        + t480 * t597 + t152 * b1 + t335 * t422 + t575 * a1_dot + t579 * a1_dot
+        + t480 * t604 + t146 * a1 * t139 + t335 * t459 + t404 * a0_dot;
+    let t710 = t709 + t419 * a0_dot * t139 + t462 * t613 + t509 * b1_dot * t139
+        + t491 * a0_dot + t616 * t159 + t616 * t177 + t217 * b1 * t128
+        + t298 * b1 * t128 * t139 + t455 * a0_dot * t128 + t294 * b1 * t128;
+    let t711 = t710 + t509 * a1_dot * t128 + t156 * t664 + t377 * t664 + t277 * t664
+        + t388 * t664 + t326 * t664 - t588 * delta - t590 * t159 - t590 * t177
+        - t474 * b1_dot * t139;
+    let t712 = t711 - t487 * t138 - t217 * a1 * t139 - t487 * b1_dot - t391 * a0_dot
+        - t406 * a0_dot * t139 - t294 * a1 * t139 - t617 * t159 - t617 * t177
+        - t146 * b1 * t128 - t474 * a1_dot * t128 - t269 * b1 * t128 * t139;
+    let t713 = t469 * b1_dot * t138 + t469 * t597 + t181 * b1 + t183 * t422
+        + t577 * a1_dot + t469 * t604 + t183 * t459 + t437 * a0_dot * t139
+        + t319 * a0 * t139 + t271 * b1 * t139 + t568 * a1_dot * t139;
+    let t714 = t713 + t494 * a0_dot + t615 * t128 * t138 + t271 * a1 * t128 + t379 * t664
+        + t384 * t664 + t238 * t664 - t488 * t138 - t405 * a0_dot - t323 * a0 * t139
+        - t429 * a0_dot * t128 - t568 * t128 * t138;
+    let t715 = t592 * b1_dot * t139 + t593 * b1_dot * t138 + t221 * b1
+        + t593 * q_2 * a1_dot + t607 * b1_dot + t214 * B1s * a0_dot * t139
+        + t600 * a0 * a0_dot + t592 * a1_dot * t128 + t214 * A1s * a0_dot * t128
+        - t220 * b1 * a1_dot - t607 * t138;
+    let t716 = t594 * b1_dot + t593 * t597 + t225 * b1 + t223 * t422 + t595 * a1_dot
+        + t593 * t604 + t223 * t459 - t596 * b1_dot * t139 - t601 * b1_dot - t224 * a1
+        - t600 * a1 * a1_dot - t596 * a1_dot * t128;
+    let t717 = T::lit(0.03125)
+        * (t598 * t177 + t599 * t159 + t603 * t177 + t605 * t177 + t606 * t159
+            + t611 * t159 - t598 * t159 - t599 * t177 - t602 * t177 - t605 * t159
+            - t606 * t177 - t610 * t159);
+    let t718 = t581 * a1_dot + t448 * a0_dot * t139 + t480 * t613 + t284 * b1 * t139
+        + t570 * a1_dot * t139 + t284 * a1 * t128 + t109 * t701 + t549 * t139 * t664
+        + t329 * t664 - t489 * b1_dot - t431 * a0_dot * t128;
+    let t719 = t708
+        + T::lit(0.16666666666666666)
+            * (t714 - t568 * b1_dot * t128 - t157 * t664 - t385 * t664)
+        + T::lit(0.020833333333333332) * t716 + t717
+        + T::lit(0.09375) * (t603 * t159 + t611 * t177 - t602 * t159 - t610 * t177)
+        + T::lit(0.3333333333333333)
+            * (t580 * a1_dot + t469 * t613 + t236 * t664 - t488 * b1_dot)
+        + T::lit(0.1) * (t390 * a0_dot);
+    let t720 = t719 + T::lit(0.025) * (t151 * t228 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t311 * b1 * t128 - t311 * a1 * t139)
+        - T::lit(0.0625)
+            * (t704 - t241 * t422 * t128 * t139 - t164 * a1 * t128 * t139
+                - t259 * t459 * t128 * t139)
+        - T::lit(0.125)
+            * (t712 - t426 * a0_dot * t128 - t172 * t664 - t380 * t664 - t382 * t664
+                - t322 * t664 - t389 * t664)
+        - T::lit(0.041666666666666664)
+            * (t715 - t220 * theta0 * a0_dot - t612 * b1 * a0_dot * t139 - t593 * t613
+                - t614 * b1_dot * t139 - t612 * a1 * a0_dot * t128
+                - t614 * a1_dot * t128)
+        - T::lit(0.25)
+            * (t718 - t570 * b1_dot * t128 - t335 * t701 - t317 * t664
+                - t144 * b1 * t128 * t664);
+    let t721 = t720 - T::lit(0.5) * (t246 * t664);
+    let t722 = Nb * t141 * t33 * I_beta;
+    let t723 = t722 * t6;
+    let t724 = t723 * t685;
+    let t725 = t722 * t7;
+    let t726 = t725 * t685;
+    let t727 = t722 * z_h * t700;
+    let t728 = Nb * t33 * I_beta;
+    let t729 = t728 * t7;
+    let t730 = t729 * t721;
+    let t731 = t728 * t6;
+    let t732 = t620 + t335 * t664 - t168 - t179 - t246 - t253 - t277 - t287 - t290 - t326
+        - t329 - t377 - t388;
+    let t733 = t622 - T::lit(0.25) * (t732 - t665) - t621;
+    let t734 = t725 * t733;
+    let t735 = T::lit(0.5) * (rho * S_x * u_2 * t113);
+    let t736 = t734 - t110 * t51 - m * t129 - t724;
+    let t737 = t723 * t733;
+    let t738 = T::lit(0.5) * (rho * S_z * w * t113 + t115 * t114 * t104);
+    let t739 = t147 + t301 * t139;
+    let t740 = t149 + t585 * q_2 + t148 * a1_dot
+        + T::lit(0.08333333333333333)
+            * (t184 + t222 + t266 + t363 - t182 - t224 - t249 - t359)
+        + T::lit(0.0625) * (t190 + t281 + t303 + t304 - t206 - t289 - t291 - t299)
+        + T::lit(0.16666666666666666) * (t227 - t199)
+        + T::lit(0.1875) * (t200 + t262 - t210 - t255) + T::lit(0.5) * (t231 + t234);
+    let t741 = t740
+        + T::lit(0.125)
+            * (t283 + t307 + t360 + t366 + t368 + t373 + t374 - t364 - t367 - t369 - t370
+                - t372);
+    let t742 = t741 + T::lit(0.041666666666666664) * (t365 - t361)
+        - T::lit(0.25) * (t739 + t312 + t666 - t218 - t295 - t667);
+    let t743 = -t726 - t737;
+    let t744 = y_h * t743;
+    let t745 = t731 * t742;
+    let t746 = T::lit(0.5) * (t119 - t122) + t134 + t744 + t745 - t133 - t727 - t730;
+    let t747 = t285 + t336 + t340 + t189 * t128 * t139;
+    let t748 = t345 + t301 * t128;
+    let t749 = T::lit(0.1875) * (t192 + t305 - t208 - t292)
+        + T::lit(0.0625) * (t201 + t264 + t279 + t302 - t211 - t257 - t288 - t297)
+        + T::lit(0.5) * (t232 + t235)
+        + T::lit(0.125) * (t747 + t350 + t353 + t355 + t356 - t309 - t346 - t349 - t351)
+        + T::lit(0.16666666666666666) * (t348 - t344) - t150;
+    let t750 = t728
+        * (t749 - t585 * t138 - t148 * b1_dot
+            - T::lit(0.08333333333333333)
+                * (t181 + t225 + t250 + t334 + t339 - t185 - t221 - t267)
+            - T::lit(0.041666666666666664) * (t337 + t341)
+            - T::lit(0.25) * (t748 + t357 + t668 - t347 - t354 - t669));
+    let t751 = t734 - t724;
+    let t752 = z_h * t751;
+    let t753 = x_h * t743;
+    let t754 = T::lit(0.5) * t116 + t136 + t750 + t752 - t135 - t753;
+    let t755 = t186 + t193 * t159 + t196 * t138 * t139 + t193 * t177 + t236 + t238 + t243
+        + t260 * t177 + t273 + t260 * t159 + t196 * q_2 * t128 + t327 + t215 * b1 * t128;
+    let t756 = t166 + t170 + t178 + t310 * b1 * t139 + t313 + t320 + t310 * a1 * t128
+        + t330 + t378 * t664 - t216 * t139 - t214 * b1_dot * t139 - t324 * t128
+        - t214 * a1_dot * t128;
+    let t757 = t195 + t202 + t258 * a0_dot + t293 * b1 * t139 + t314 + t317 + t328 * t128
+        + t331 + t183 * t664 - t197 * t139 - t253 - t290 - t315;
+    let t758 = a0 + t230 * a0 + t233 * a0
+        + T::lit(0.125)
+            * (t755 - t157 - t168 - t179 - t209 * t159 - t209 * t177 - t287
+                - t215 * a1 * t139) + T::lit(0.25) * (t757 - t318 * t128 - t329 - t332)
+        - t229 * M_beta
+            * (t6 * (p * t126 - q_2 * t123) + t6 * t130 - t7 * (q_2 * t127 - r * t126)
+                - t7 * t129 - g * t51 * t7 - g * t50 * t52 * t6) - T::lit(0.1) * t156
+        - T::lit(0.08333333333333333) * t756;
+    let t759 = t33 * t8
+        * (t758
+            - T::lit(0.16666666666666666)
+                * (t248 + t277 + t326 + t665 - t172 - t187 - t322)
+            - T::lit(0.041666666666666664)
+                * (t213 * t159 + t214 * t138 * t139 + t213 * t177 + t223 * theta0
+                    + t220 * a0_dot + t323 * t128 - t265 * a0)
+            - T::lit(0.025) * (t109 * t228 * theta_t)
+            - T::lit(0.3333333333333333) * t246);
+    let t760 = t152 + t201 + t240 + t279 + t333 + t338 + t269 * t128 * t139 + t350
+        + t244 * t128 * t139 + t355 - t155 - t257 - t288 - t163 * t128 * t139;
+    let t761 = T::lit(2.0) * (t29 * t138 + t29 * b1_dot + t150)
+        + T::lit(0.125) * (t760 - t346)
+        + T::lit(0.1875) * (t245 * t159 + t305 - t164 * t159 - t208)
+        + T::lit(0.0625)
+            * (t245 * t177 + t264 + t268 * t177 + t302 - t164 * t177 - t211 - t268 * t159
+                - t297) + T::lit(0.375) * (t192 - t292) + t232 + t235;
+    let t762 = t761
+        + T::lit(0.25) * (t747 + t342 + t144 * t128 * t664 + t669 - t349 - t351)
+        + T::lit(0.08333333333333333) * (t348 - t309)
+        - T::lit(0.16666666666666666)
+            * (t181 + t250 + t272 + t270 * t128 + t357 - t185 - t347 - t356)
+        - T::lit(0.041666666666666664) * (t225 + t337 + t341 - t221 - t267)
+        - T::lit(0.3333333333333333) * (t334 + t339 + t344 + t352 - t343)
+        - T::lit(0.5) * (t748 + t668 - t353 - t354);
+    let t763 = t154 + t289 + t291 + t362 + t164 * t128 * t139 + t367 + t268 * t128 * t139
+        + t369 - t153 - t190 - t239 - t281 - t358 - t245 * t128 * t139;
+    let t764 = T::lit(0.0625)
+        * (t269 * t177 + t244 * t159 + t303 + t304 - t163 * t159 - t206 - t269 * t159
+            - t299)
+        + T::lit(0.25)
+            * (t174 + t360 + t366 + t368 + t144 * t139 * t664 + t667 - t364 - t370
+                - t372) + T::lit(0.1875) * (t244 * t177 + t262 - t163 * t177 - t210)
+        + T::lit(0.16666666666666666)
+            * (t184 + t218 + t307 + t371 - t182 - t249 - t270 * t139 - t312)
+        + T::lit(0.375) * (t200 - t255);
+    let t765 = t764 + T::lit(0.041666666666666664) * (t222 + t266 + t365 - t224 - t361)
+        + T::lit(0.08333333333333333) * (t227 + t374) + t231 + t234
+        - T::lit(2.0) * (t29 * q_2 + t29 * a1_dot + t149)
+        - T::lit(0.5) * (t739 + t666 - t283 - t295) - T::lit(0.125) * (t763 - t373)
+        - T::lit(0.3333333333333333) * (t199 + t276 + t359 - t176 - t363);
+    let t766 = t14 * t13 * M_beta;
+    let t767 = T::lit(0.5) * (t121 * x_t * t102 * T::PI() - t118 * x_vf * t117 * t106)
+        + q_2 * t131 + t722 * x_h * t700 + t731 * t721 + t729 * t742 + t18 * t746
+        - Iyy * p * q_2 - y_h * t751;
+    let t768 = t23 * t33;
+    let t769 = t25 * t767;
+    let t770 = t766 * t6 * t8 * (t112 - t137 - t726 - t737 - t738)
+        + t3 * t13 * M_beta * y_h * t6 * t8 * t746 + t24 * t754 * t12 - t759
+        - t766 * t7 * t8 * (t736 - t735) - t769 * t21;
+    let t771 = t768 * t10 * t32 * t35;
+    let t772 = t771 * t770 - t33 * t762 - t768 * t754 * t32;
+    let t773 = t34 * t13 * epsilon * t15 * t8 * t12;
+    let t774 = T::lit(0.5) * (t773 * t35 * t46 * t47 * t772) - t33 * t765
+        - t3 * t33 * t746 * t40 - t769 * t43 - t35 * t770 * t46;
+    let t775 = T::lit(1.0) / t48;
+    let t776 = t772 - t771 * t45 * t775 * t774;
+    let t777 = t770 - t45 * t775 * t774 - T::lit(0.5) * (t773 * t47 * t776);
+    let t778 = t767 - t20 * t35 * t777 - t41 * t775 * t774;
     guards
         .finish([
-            t11 * (t389 - t17 * (t12 * t641) - t597),
-            t11
-                * (t486 + t399 * phi.sin() - m * (r * u_2 - p * w)
-                    - T::lit(0.5) * (t537 + S_y * (v * t394) - t589)),
-            t11 * (t17 * t642 - t392 - t401),
+            t14 * (t736 - t9 * t7 * t35 * t777 - t735),
+            t14
+                * (t111 * phi.sin() + t722 * t700 - m * (u_2 * r - w * p)
+                    - T::lit(0.5)
+                        * (rho * S_y * v * t113 + t118 * t117 * t106
+                            - t121 * t102 * T::PI())),
+            t14 * (t112 + t9 * t6 * t35 * t777 - t137 - t726 - t737 - t738),
             t3
-                * (t535 + (t27 * t642 + Ixz * t643)
-                    - T::lit(0.5) * (t52 * (t13 * t638) - t590)),
-            t23 * (t622 + T::lit(0.5) * (t623 - t52 * t640) - t20 * t641),
-            t643,
-            t641,
-            t640,
-            t638,
+                * (t134 + t744 + t745 + Ixz * t25 * t778 + t11 * t6 * t35 * t777
+                    - T::lit(0.5) * (t122 + t39 * t6 * t775 * t774 - t119) - t133 - t727
+                    - t730),
+            t23
+                * (T::lit(0.5) * (t116 - t39 * t47 * t776) + t136 + t750 + t752 - t135
+                    - t753 - t10 * t35 * t777),
+            t25 * t778,
+            t35 * t777,
+            t47 * t776,
+            t775 * t774,
         ])
 }
 /// Batched [`crate::helicopter::solve`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -2138,7 +2361,7 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t2 = m_1_1.abs();
-    let t3 = t2 - T::singular_tolerance() * t2;
+    let t3 = t2 - t2 * T::singular_tolerance();
     guards
         .check(
             T::positive(t3),
@@ -2147,7 +2370,7 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t4 = m_2_2.abs();
-    let t5 = t4 - T::singular_tolerance() * (t4 + m_2_6.abs());
+    let t5 = t4 - (t4 + m_2_6.abs()) * T::singular_tolerance();
     guards
         .check(
             T::positive(t5),
@@ -2157,7 +2380,7 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
         );
     let t6 = m_3_3.abs();
     let t7 = t6
-        - T::singular_tolerance() * (m_3_5.abs() + (t6 + (m_3_8.abs() + m_3_6.abs())));
+        - (t6 + m_3_5.abs() + m_3_6.abs() + m_3_8.abs()) * T::singular_tolerance();
     guards
         .check(
             T::positive(t7),
@@ -2166,7 +2389,7 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t8 = m_4_4.abs();
-    let t9 = t8 - T::singular_tolerance() * (m_4_6.abs() + (t8 + m_4_7.abs()));
+    let t9 = t8 - (t8 + m_4_6.abs() + m_4_7.abs()) * T::singular_tolerance();
     guards
         .check(
             T::positive(t9),
@@ -2175,14 +2398,14 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t10 = T::lit(1.0) / m_3_3;
-    let t11 = m_3_5 * t10;
-    let t12 = m_5_5 - m_5_3 * t11;
-    let t13 = t12.abs();
-    let t14 = m_3_8 * t10;
-    let t15 = m_5_8 - m_5_3 * t14;
-    let t16 = m_3_6 * t10;
-    let t17 = m_5_6 - m_5_3 * t16;
-    let t18 = t13 - T::singular_tolerance() * (t17.abs() + (t13 + t15.abs()));
+    let t11 = t10 * m_3_5;
+    let t12 = m_5_5 - t11 * m_5_3;
+    let t13 = t10 * m_3_6;
+    let t14 = m_5_6 - t13 * m_5_3;
+    let t15 = t10 * m_3_8;
+    let t16 = m_5_8 - t15 * m_5_3;
+    let t17 = t12.abs();
+    let t18 = t17 - (t17 + t14.abs() + t16.abs()) * T::singular_tolerance();
     guards
         .check(
             T::positive(t18),
@@ -2191,83 +2414,83 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t19 = T::lit(1.0) / m_0_0;
-    let t20 = m_6_0 * t19;
-    let t21 = T::lit(1.0) / m_2_2;
-    let t22 = m_6_2 * t21;
+    let t20 = T::lit(1.0) / m_2_2;
+    let t21 = m_6_5 - t11 * m_6_3;
+    let t22 = t15 * m_6_3;
     let t23 = T::lit(1.0) / m_4_4;
-    let t24 = m_4_6 * t23;
-    let t25 = m_6_4 * t24;
-    let t26 = m_6_5 - t11 * m_6_3;
+    let t24 = t23 * m_4_6;
+    let t25 = t23 * m_4_7;
+    let t26 = t25 * m_6_4;
     let t27 = T::lit(1.0) / t12;
-    let t28 = t17 * t27;
-    let t29 = T::lit(1.0) - m_0_6 * t20 - m_2_6 * t22 - t16 * m_6_3 - t25 - t26 * t28;
-    let t30 = t29.abs();
-    let t31 = t14 * m_6_3;
-    let t32 = t15 * t27;
-    let t33 = t26 * t32;
-    let t34 = m_4_7 * t23;
-    let t35 = m_6_4 * t34;
-    let t36 = t30 - T::singular_tolerance() * (t35.abs() + (t30 + (t31 + t33).abs()));
+    let t28 = t27 * t14;
+    let t29 = -(t19 * m_0_6 * m_6_0) - t20 * m_2_6 * m_6_2 - t13 * m_6_3 - t24 * m_6_4
+        - t28 * t21 + T::lit(1.0);
+    let t30 = t27 * t16;
+    let t31 = t30 * t21;
+    let t32 = t29.abs();
+    let t33 = t32 - (t32 + t26.abs() + (t22 + t31).abs()) * T::singular_tolerance();
     guards
         .check(
-            T::positive(t36),
+            T::positive(t33),
             crate::real::KernelError::SingularConfiguration {
                 index: 6,
             },
         );
-    let t37 = t34 * m_7_4;
-    let t38 = T::lit(1.0) / t29;
-    let t39 = t38 * (t25 * t37);
-    let t40 = T::lit(1.0) - t37 - t39;
-    let t41 = t40.abs();
-    let t42 = -t31 - t33;
-    let t43 = t38 * (t24 * m_7_4);
-    let t44 = t42 * t43;
-    let t45 = t41 - T::singular_tolerance() * (t41 + t44.abs());
+    let t34 = -t22 - t31;
+    let t35 = T::lit(1.0) / t29;
+    let t36 = t23 * t23 * m_4_6 * m_4_7 * m_6_4 * m_7_4;
+    let t37 = -(t25 * m_7_4) - t36 * t35 + T::lit(1.0);
+    let t38 = t24 * m_7_4 * t35;
+    let t39 = t38 * t34;
+    let t40 = t37.abs();
+    let t41 = t40 - (t40 + t39.abs()) * T::singular_tolerance();
     guards
         .check(
-            T::positive(t45),
+            T::positive(t41),
             crate::real::KernelError::SingularConfiguration {
                 index: 7,
             },
         );
-    let t46 = m_8_5 - t11 * m_8_3;
-    let t47 = t38 * (-(t16 * m_8_3) - t28 * t46);
-    let t48 = T::lit(1.0) / t40;
-    let t49 = T::lit(1.0) - (T::lit(1.0) + t39 * t48) * (t42 * t47) - t14 * m_8_3
-        - t32 * t46;
-    let t50 = t49.abs();
-    let t51 = t50 - T::singular_tolerance() * t50;
+    let t42 = m_8_5 - t11 * m_8_3;
+    let t43 = -(t13 * m_8_3) - t28 * t42;
+    let t44 = T::lit(1.0) / t37;
+    let t45 = -(t15 * m_8_3) - t30 * t42 - t35 * t34 * t43
+        - t36 * (t35 * t35) * t34 * t43 * t44 + T::lit(1.0);
+    let t46 = t45.abs();
+    let t47 = t46 - t46 * T::singular_tolerance();
     guards
         .check(
-            T::positive(t51),
+            T::positive(t47),
             crate::real::KernelError::SingularConfiguration {
                 index: 8,
             },
         );
-    let t52 = t10 * f_3;
-    let t53 = f_6 - t20 * f_0 - (t22 * f_2 + m_6_3 * t52);
-    let t54 = f_5 - m_5_3 * t52;
-    let t55 = t27 * t54;
-    let t56 = f_4 * (m_6_4 * t23) + t26 * t55;
-    let t57 = t53 - t56;
-    let t58 = f_7 + t43 * t57 - f_4 * (t23 * m_7_4);
-    let t59 = (f_8 - t47 * (t57 + t35 * (t48 * t58)) - m_8_3 * t52 - t46 * t55)
-        * (T::lit(1.0) / t49);
-    let t60 = t48 * (t58 - t44 * t59);
-    let t61 = t38 * (t53 + t35 * t60 - t56 - t42 * t59);
-    let t62 = t27 * (t54 - t17 * t61 - t15 * t59);
+    let t48 = t19 * m_6_0 * f_0;
+    let t49 = t20 * m_6_2 * f_2;
+    let t50 = f_5 - t10 * m_5_3 * f_3;
+    let t51 = t10 * m_6_3 * f_3;
+    let t52 = t23 * m_6_4 * f_4;
+    let t53 = t27 * t50;
+    let t54 = t53 * t21;
+    let t55 = f_6 - t48 - t49 - t51 - t52 - t54;
+    let t56 = f_7 + t38 * t55 - t23 * m_7_4 * f_4;
+    let t57 = f_8 - t10 * m_8_3 * f_3 - t53 * t42 - t35 * t55 * t43
+        - t26 * t35 * t43 * t44 * t56;
+    let t58 = T::lit(1.0) / t45;
+    let t59 = t56 - t39 * t58 * t57;
+    let t60 = f_6 + t26 * t44 * t59 - t48 - t49 - t51 - t52 - t54 - t34 * t58 * t57;
+    let t61 = t50 - t14 * t35 * t60 - t16 * t58 * t57;
     guards
         .finish([
-            t19 * (f_0 - m_0_6 * t61),
+            t19 * (f_0 - m_0_6 * t35 * t60),
             f_1 / m_1_1,
-            t21 * (f_2 - m_2_6 * t61),
-            t10 * (f_3 - m_3_5 * t62 - m_3_6 * t61 - m_3_8 * t59),
-            t23 * (f_4 - m_4_6 * t61 - m_4_7 * t60),
-            t62,
-            t61,
-            t60,
-            t59,
+            t20 * (f_2 - m_2_6 * t35 * t60),
+            t10 * (f_3 - m_3_5 * t27 * t61 - m_3_6 * t35 * t60 - m_3_8 * t58 * t57),
+            t23 * (f_4 - m_4_6 * t35 * t60 - m_4_7 * t44 * t59),
+            t27 * t61,
+            t35 * t60,
+            t44 * t59,
+            t58 * t57,
         ])
 }
 /// Batched [`crate::helicopter::outputs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
@@ -2313,1009 +2536,1123 @@ pub fn outputs<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t3 = T::lit(1.0) / Ixx;
-    let t4 = Ixz * t3;
-    let t5 = Izz - Ixz * t4;
-    let t6 = t5.abs();
+    let t4 = Izz - t3 * (Ixz * Ixz);
+    let t5 = t4.abs();
     guards
         .check(
-            T::positive(t6),
+            T::positive(t5),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t7 = T::lit(1.0) - teeter;
-    let t8 = T::lit(1.0) / I_beta;
-    let t9 = M_beta * M_beta;
-    let t10 = t8 * t9;
-    let t11 = T::lit(1.0) / m;
-    let t12 = i_s.sin();
-    let t13 = i_s.cos();
-    let t14 = t13 * t13;
-    let t15 = t14 * y_h;
-    let t16 = t3 * Nb;
-    let t17 = M_beta * Nb;
-    let t18 = t12 * z_h;
-    let t19 = t13 * x_h;
-    let t20 = t17 * (t18 + t19);
-    let t21 = -t19 - t18;
-    let t22 = t20 * t21;
-    let t23 = T::lit(1.0) / Iyy;
-    let t24 = t8 * M_beta;
-    let t25 = t7 * t23 * t24;
-    let t26 = -((t12 + t4 * t13) * (t24 * (t7 * y_h)));
-    let t27 = t4 * Nb;
-    let t28 = T::lit(1.0) / t5;
-    let t29 = -(y_h * (t12 * t17 + M_beta * t13 * t27)) * t28;
-    let t30 = T::lit(1.0) + t22 * t25
-        - t7 * (t11 * (t10 * Nb) * (t12 * t12 + t14) + t10 * (t15 * (y_h * t16)))
-        - t26 * t29;
-    let t31 = t30.abs();
+    let t6 = i_s.cos();
+    let t7 = i_s.sin();
+    let t8 = -teeter + T::lit(1.0);
+    let t9 = Nb * M_beta;
+    let t10 = t9 * z_h * t7 + t9 * x_h * t6;
+    let t11 = -(x_h * t6) - z_h * t7;
+    let t12 = T::lit(1.0) / I_beta;
+    let t13 = T::lit(1.0) / m;
+    let t14 = M_beta * M_beta;
+    let t15 = t13 * Nb * t12 * t14;
+    let t16 = t6 * t6;
+    let t17 = t3 * Ixz;
+    let t18 = t17 * Nb;
+    let t19 = -(t12 * M_beta * y_h * t7 * t8) - t17 * t12 * M_beta * y_h * t6 * t8;
+    let t20 = t3 * Nb;
+    let t21 = T::lit(1.0) / Iyy;
+    let t22 = t21 * t12 * M_beta * t8;
+    let t23 = T::lit(1.0) / t4;
+    let t24 = t23 * (-(t9 * y_h * t7) - t18 * M_beta * y_h * t6);
+    let t25 = t22 * t10 * t11 - t15 * (t7 * t7) * t8 - t15 * t16 * t8
+        - t20 * t12 * t14 * (y_h * y_h) * t16 * t8 - t24 * t19 + T::lit(1.0);
+    let t26 = t25.abs();
     guards
         .check(
-            T::positive(t31),
+            T::positive(t26),
             crate::real::KernelError::NonPositivePivot {
                 index: 6,
             },
         );
-    let t32 = T::lit(1.0) / t30;
-    let t33 = T::lit(1.0) / Omega;
-    let t34 = t33 * t33;
-    let t35 = M_beta * epsilon;
-    let t36 = t34 * (t8 * R);
-    let t37 = t35 * t36;
-    let t38 = t34 + t37;
-    let t39 = t7 * t8;
-    let t40 = epsilon * R;
-    let t41 = Omega * Omega;
-    let t42 = Nb * t41;
-    let t43 = t32 * (t23 * (t23 * (t42 * (t40 * (t9 * (t39 * (t22 * t38)))))));
-    let t44 = R * (Nb * t23);
-    let t45 = T::lit(1.0) + T::lit(0.5) * (t43 - t44 * (t35 * (t38 * t41)));
+    let t27 = T::lit(1.0) / Omega;
+    let t28 = t27 * t27;
+    let t29 = R * t28 * t12;
+    let t30 = t29 * epsilon * M_beta;
+    let t31 = t28 + t30;
+    let t32 = Omega * Omega;
+    let t33 = t21 * Nb * R;
+    let t34 = T::lit(1.0) / t25;
+    let t35 = t21 * t21 * Nb * R * t32 * t12 * epsilon * t14 * t8 * t10 * t11 * t31;
+    let t36 = T::lit(0.5) * (t35 * t34 - t33 * t32 * epsilon * M_beta * t31)
+        + T::lit(1.0);
+    let t37 = t36.abs();
+    guards
+        .check(
+            T::positive(t37),
+            crate::real::KernelError::NonPositivePivot {
+                index: 7,
+            },
+        );
+    let t38 = t28 * t6 + t30 * t6;
+    let t39 = t20 * R;
+    let t40 = t32 * (t28 * t7 + t30 * t7) + t17 * t32 * t38;
+    let t41 = t23
+        * (T::lit(0.5)
+            * (Nb * R * epsilon * M_beta * t7 + t18 * R * epsilon * M_beta * t6));
+    let t42 = T::lit(0.5) * (t39 * t12 * epsilon * t14 * y_h * t16 * t8) - t41 * t19;
+    let t43 = t20 * t32 * M_beta * y_h * t6 * t38 - t24 * t40;
+    let t44 = T::lit(1.0) / t36;
+    let t45 = T::lit(0.5)
+        * (t35 * (t34 * t34) * t42 * t43 * t44 - t39 * t32 * epsilon * M_beta * t6 * t38)
+        - t41 * t40 - t34 * t42 * t43 + T::lit(1.0);
     let t46 = t45.abs();
     guards
         .check(
             T::positive(t46),
             crate::real::KernelError::NonPositivePivot {
-                index: 7,
-            },
-        );
-    let t47 = T::lit(1.0) / t45;
-    let t48 = t39 * (t9 * epsilon);
-    let t49 = t16 * R;
-    let t50 = (Nb * t12 + t13 * t27) * (t35 * R) * (t28 * T::lit(0.5));
-    let t51 = t49 * (t15 * (T::lit(0.5) * t48)) - t26 * t50;
-    let t52 = t13 * t38;
-    let t53 = t52 * (t13 * t41);
-    let t54 = t41 * (t12 * t38 + t4 * t52);
-    let t55 = t32 * (t16 * (t53 * (M_beta * y_h)) - t29 * t54);
-    let t56 = T::lit(1.0) + T::lit(0.5) * (t43 * (t55 * (t47 * t51)) - t49 * (t35 * t53))
-        - t50 * t54 - t51 * t55;
-    let t57 = t56.abs();
-    guards
-        .check(
-            T::positive(t57),
-            crate::real::KernelError::NonPositivePivot {
                 index: 8,
             },
         );
-    let t58 = T::lit(1.0) / R;
-    let t59 = I_beta * t58;
-    let t60 = t42 * t59;
-    let t61 = t8 * chord;
-    let t62 = R * R;
-    let t63 = rho * t62;
-    let t64 = t62 * t63;
-    let t65 = t61 * (a * t64);
-    let t66 = epsilon * epsilon;
-    let t67 = t65 * t66;
-    let t68 = y_h * p - x_h * q_2;
-    let t69 = t68 + w;
-    let t70 = z_h * q_2 - y_h * r;
-    let t71 = t70 + u_2;
-    let t72 = t13 * t69 - t12 * t71;
-    let t73 = t33 * t58;
-    let t74 = t33 * t65;
-    let t75 = epsilon * t74;
-    let t76 = a0_dot * t75;
-    let t77 = t12 * t69 + t13 * t71;
-    let t78 = t61 * a;
-    let t79 = R * t63;
-    let t80 = t33 * t79;
-    let t81 = t78 * t80;
-    let t82 = epsilon * t81;
-    let t83 = a1 * t82;
-    let t84 = t77 * t83;
-    let t85 = x_h * r - z_h * p;
-    let t86 = v + t85;
-    let t87 = t86 * b1;
-    let t88 = t66 * t81;
-    let t89 = t87 * t88;
-    let t90 = t77 * t77;
-    let t91 = t34 * t63;
-    let t92 = t78 * t91;
-    let t93 = K1 * t92;
-    let t94 = a0 * t93;
-    let t95 = t86 * t86;
-    let t96 = t82 * t87 + (t90 * t94 + t94 * t95);
-    let t97 = t77 * b1_dot;
-    let t98 = t79 * (t61 * (t34 * a));
-    let t99 = epsilon * t98;
-    let t100 = t77 * a1;
-    let t101 = t88 * t100;
-    let t102 = t86 * a1_dot;
-    let t103 = epsilon * t92;
-    let t104 = theta0 * t103;
-    let t105 = t97 * t99 + t101 + (t99 * t102 + (t95 * t104 + t90 * t104));
-    let t106 = t81 * B1s;
-    let t107 = t81 * A1s;
-    let t108 = t77 * t106 + t86 * t107;
-    let t109 = t77 * b1;
-    let t110 = t88 * K1;
-    let t111 = t108 + (t109 * t110 + t110 * (a1 * t86));
-    let t112 = t76 + t84 + (t89 - (t111 + (t96 + t105)));
-    let t113 = t81 * K1;
-    let t114 = a1 * t113;
-    let t115 = t109 * t113 + t86 * t114;
-    let t116 = t88 * B1s;
-    let t117 = t88 * A1s;
-    let t118 = t115 + (t77 * t116 + t86 * t117);
-    let t119 = t92 * theta0;
-    let t120 = t95 * t119 + t90 * t119;
-    let t121 = K1 * t103;
-    let t122 = a0 * t121;
-    let t123 = t90 * t122 + t95 * t122;
-    let t124 = t118 + (t120 + t123);
-    let t125 = epsilon * t66;
-    let t126 = t74 * t125;
-    let t127 = a0_dot * t126;
-    let t128 = t66 * t92;
-    let t129 = theta_t * t128;
-    let t130 = t90 + t95;
-    let t131 = q_2 * t98;
-    let t132 = t92 * theta_t;
-    let t133 = t13 * p + t12 * r;
-    let t134 = t77 * t133;
-    let t135 = t86 * t131 + t98 * t102
-        + (t95 * t132 + t98 * t134 + (t90 * t132 + t97 * t98));
-    let t136 = t66 * t98;
-    let t137 = t97 * t136 + t102 * t136;
-    let t138 = t65 * theta_t;
-    let t139 = t66 * t66;
-    let t140 = t65 * t139;
-    let t141 = theta_t * t140;
-    let t142 = t138 - t141;
-    let t143 = q_2 * t136;
-    let t144 = t65 * t125;
-    let t145 = theta0 * t144;
-    let t146 = a0 * t144;
-    let t147 = K1 * t146;
-    let t148 = t145 - t147;
-    let t149 = a0_dot * t74;
-    let t150 = t65 * theta0;
-    let t151 = t65 * K1;
-    let t152 = a0 * t151;
-    let t153 = t150 - t152;
-    let t154 = t149 - t153;
-    let t155 = T::lit(0.08333333333333333) * t127
-        - (T::lit(0.125)
-            * (t142 + (t135 + t137) - t129 * t130 - t134 * t136 - t86 * t143)
-            - T::lit(0.16666666666666666) * (t148 + t154));
-    let t156 = t58 * t58;
-    let t157 = t156 * t156;
-    let t158 = T::lit(1.0) / T::PI();
-    let t159 = Nb * (T::lit(1.0) / rho);
-    let t160 = t159 * (t59 * (t157 * t158));
-    let t161 = (-(T::lit(0.25) * (-t112 - t124)) - t155) * t160;
-    let t162 = t65 - t67;
-    let t163 = T::lit(0.25) * t162;
-    let t164 = t161 + t156 * (t33 * (I_beta * t157 * (t158 * t159 * (t72 * t163))));
-    let t165 = (T::lit(0.5) * (T::lit(0.0000000001) + t164 * t164).sqrt()).sqrt();
-    let t166 = t72 * t73 - t165;
-    let t167 = t160 * t163;
-    let t168 = t161 + t166 * t167;
-    let t169 = t130 * (t34 * t156);
-    let t170 = (t166 * t166 + t169).sqrt();
-    let t171 = (T::lit(0.5) * (t168 / t170) - t165)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t170 - t166 * t168 / (t170 * (t170 * t170))));
-    let t172 = t166 - t171;
-    let t173 = t161 + t167 * t172;
-    let t174 = (t169 + t172 * t172).sqrt();
-    let t175 = t165 + t171;
-    let t176 = (T::lit(0.5) * (t173 / t174) - t175)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t174 - t172 * t173 / (t174 * (t174 * t174))));
-    let t177 = t172 - t176;
-    let t178 = t161 + t167 * t177;
-    let t179 = (t169 + t177 * t177).sqrt();
-    let t180 = (T::lit(0.5) * (t178 / t179) - t175 - t176)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t179 - t177 * t178 / (t179 * (t179 * t179))));
-    let t181 = t177 - t180;
-    let t182 = t161 + t167 * t181;
-    let t183 = (t169 + t181 * t181).sqrt();
-    let t184 = t175 + (t176 + t180);
-    let t185 = (T::lit(0.5) * (t182 / t183) - t184)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t183 - t181 * t182 / (t183 * (t183 * t183))));
-    let t186 = t181 - t185;
-    let t187 = t161 + t167 * t186;
-    let t188 = (t169 + t186 * t186).sqrt();
-    let t189 = (T::lit(0.5) * (t187 / t188) - t184 - t185)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t188 - t186 * t187 / (t188 * (t188 * t188))));
-    let t190 = t186 - t189;
-    let t191 = t161 + t167 * t190;
-    let t192 = (t169 + t190 * t190).sqrt();
-    let t193 = t185 + t189;
-    let t194 = t184 + t193;
-    let t195 = (T::lit(0.5) * (t191 / t192) - t194)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t192 - t190 * t191 / (t192 * (t192 * t192))));
-    let t196 = t190 - t195;
-    let t197 = t161 + t167 * t196;
-    let t198 = (t169 + t196 * t196).sqrt();
-    let t199 = (T::lit(0.5) * (t197 / t198) - t194 - t195)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t198 - t196 * t197 / (t198 * (t198 * t198))));
-    let t200 = t196 - t199;
-    let t201 = t161 + t167 * t200;
-    let t202 = (t169 + t200 * t200).sqrt();
-    let t203 = t184 + (t193 + (t195 + t199));
-    let t204 = (T::lit(0.5) * (t201 / t202) - t203)
-        / (T::lit(1.0)
-            + T::lit(0.5) * (t167 / t202 - t200 * t201 / (t202 * (t202 * t202))));
-    let t205 = t200 - t204;
-    let t206 = t65 * t205;
-    let t207 = -(T::lit(0.25) * (t67 * t205 - t112 - t124 - t206)) - t155;
-    let t208 = theta.cos() * phi.cos();
-    let t209 = m * g;
-    let t210 = p * v - q_2 * u_2;
-    let t211 = b1 * t99;
-    let t212 = b1_dot * t211;
-    let t213 = a1 * t99;
-    let t214 = a1_dot * t213;
-    let t215 = a0 * a0;
-    let t216 = t81 * theta0;
-    let t217 = a0 * t98;
-    let t218 = a0_dot * t136;
-    let t219 = t113 * t215 - t110 * t215
-        - (a0 * t216 - t88 * (a0 * theta0) - (a0_dot * t217 + a0 * t218));
-    let t220 = t65 * a1;
-    let t221 = a1 * t98;
-    let t222 = a1 * t136;
-    let t223 = a1 * t131 - a1 * t143 + (a1_dot * t221 + a1_dot * t222);
-    let t224 = b1 * t98;
-    let t225 = b1 * t136;
-    let t226 = t133 * (t224 - t225) + (b1_dot * t224 + b1_dot * t225);
-    let t227 = a0_dot * T::lit(0.625);
-    let t228 = t75 * a1;
-    let t229 = t34 * t65;
-    let t230 = a0_dot * t229;
-    let t231 = t125 * t229;
-    let t232 = a0_dot * t231;
-    let t233 = a1 * a1;
-    let t234 = b1 * b1;
-    let t235 = a1 * t117 - t110 * t233 + (b1 * t116 - t110 * t234);
-    let t236 = t82 * B1s;
-    let t237 = a1 * t236;
-    let t238 = t99 * B1s;
-    let t239 = K1 * t99;
-    let t240 = b1 * t239;
-    let t241 = b1_dot * t238 - b1_dot * t240;
-    let t242 = b1 * t132 - b1 * t129;
-    let t243 = t205 * (t88 * theta_t);
-    let t244 = t82 * K1;
-    let t245 = a1 * t244;
-    let t246 = b1 * t114 - b1 * t245;
-    let t247 = t98 * theta0;
-    let t248 = t99 * theta_t;
-    let t249 = K1 * t98;
-    let t250 = a0 * t249;
-    let t251 = K1 * t136;
-    let t252 = t88 * t215 - (a0_dot * t247 - a0_dot * t248)
-        - (theta0 * t218 - a0_dot * t250 - (t251 * (a0_dot * a0) - t81 * t215));
-    let t253 = t67 * K1;
-    let t254 = t65 * B1s;
-    let t255 = t254 - b1 * t151;
-    let t256 = t81 * theta_t;
-    let t257 = t67 * a1;
-    let t258 = t77 * t256 - t257;
-    let t259 = epsilon * t65;
-    let t260 = K1 * t259;
-    let t261 = theta0 * t259 - a0 * t260;
-    let t262 = t127 - (t261 - (t138 + t147));
-    let t263 = b1 * t106 - t113 * t234;
-    let t264 = a1 * t81;
-    let t265 = b1 * t264 - t83 * b1;
-    let t266 = t75 * B1s;
-    let t267 = t75 * K1;
-    let t268 = b1 * t267;
-    let t269 = a1 * t132 - a1 * t129;
-    let t270 = t75 * theta0;
-    let t271 = a0 * t267;
-    let t272 = t75 * a0;
-    let t273 = a0 * t259;
-    let t274 = b1_dot * (t270 - t271)
-        + (t95 * t269
-            + (a0_dot * (t266 - t268)
-                + (t86 * (-t263 - t265)
-                    + (a1 * t262
-                        + (t77
-                            * (t246 + (t81 * t233 + (t86 * t242 + t243)) - a1 * t106
-                                - t252) + t205 * (b1 * t253 + t255 - t258 - t67 * B1s))))));
-    let t275 = theta0 * t126;
-    let t276 = K1 * t126;
-    let t277 = a0 * t276;
-    let t278 = t275 - t277;
-    let t279 = t74 * theta0;
-    let t280 = t74 * K1;
-    let t281 = t279 - a0 * t280;
-    let t282 = q_2 * t74;
-    let t283 = t65 * A1s;
-    let t284 = t282 - t283;
-    let t285 = t75 * theta_t;
-    let t286 = t285 - t281;
-    let t287 = b1 * t280;
-    let t288 = t74 * B1s;
-    let t289 = t287 - t288;
-    let t290 = t98 * theta_t;
-    let t291 = a0_dot * t290;
-    let t292 = theta_t * t259;
-    let t293 = t65 * a0;
-    let t294 = t74 * a0;
-    let t295 = T::lit(0.08333333333333333)
-        * (t77 * t291
-            + (a0_dot * t289
-                + (b1_dot * t286
-                    + (t133 * (t232 + t278 - t281)
-                        + a0 * (q_2 * t126 - t284 - A1s * t144)))) - a1 * t292
-            - b1 * t293 - a1_dot * t294);
-    let t296 = t98 * B1s;
-    let t297 = B1s * t136;
-    let t298 = t296 - t297;
-    let t299 = b1 * t249;
-    let t300 = b1 * t251;
-    let t301 = t299 - t300;
-    let t302 = b1_dot * t296 + b1_dot * t297 - (b1_dot * t299 + b1_dot * t300);
-    let t303 = t82 * A1s;
-    let t304 = t99 * A1s;
-    let t305 = b1 * t303 + a1_dot * t304;
-    let t306 = b1 * t117 - t88 * t234 - (a1 * t116 + t88 * t233);
-    let t307 = t82 * t234 + a1_dot * t211 + (b1_dot * t213 - t82 * t233);
-    let t308 = a1 * t239;
-    let t309 = a1_dot * t308;
-    let t310 = b1_dot * t304 + b1 * t236 - (t234 * t244 - a1_dot * t238)
-        - (a1_dot * t240 + a1 * t303 + (b1_dot * t308 - t233 * t244));
-    let t311 = t74 * theta_t;
-    let t312 = t74 * t139;
-    let t313 = theta_t * t312;
-    let t314 = a1 * t249;
-    let t315 = a1 * t251;
-    let t316 = t314 - t315;
-    let t317 = t98 * A1s;
-    let t318 = A1s * t136;
-    let t319 = t317 - t318;
-    let t320 = q_2 * t249;
-    let t321 = q_2 * t251;
-    let t322 = a1_dot * t299 + a1_dot * t300 + (b1_dot * t314 + b1_dot * t315)
-        - (q_2 * t296 - q_2 * t297 + (b1_dot * t317 + b1_dot * t318)
-            - (b1 * t320 - b1 * t321 - (a1_dot * t296 + a1_dot * t297)));
-    let t323 = t221 - t222;
-    let t324 = b1_dot * t221 + b1_dot * t222
-        + (b1 * t131 - b1 * t143 + (a1_dot * t224 + a1_dot * t225));
-    let t325 = a1 * t320 - a1 * t321 + (a1_dot * t314 + a1_dot * t315);
-    let t326 = q_2 * t317 - q_2 * t318 + (a1_dot * t317 + a1_dot * t318);
-    let t327 = a0 * t244;
-    let t328 = t77 * t327;
-    let t329 = t66 * t74;
-    let t330 = b1_dot * t329;
-    let t331 = a0 * t113;
-    let t332 = t77 * t216 - t77 * t331;
-    let t333 = t74 * t133 + t74 * b1_dot;
-    let t334 = t82 * theta0;
-    let t335 = t77 * t334;
-    let t336 = b1 * t119 - b1 * t104;
-    let t337 = t92 * B1s;
-    let t338 = t103 * B1s;
-    let t339 = a0 * t337 - a0 * t338;
-    let t340 = t99 * theta0;
-    let t341 = a0 * t239;
-    let t342 = a0_dot * t340 - a0_dot * t341;
-    let t343 = t61 * t80;
-    let t344 = t66 * delta;
-    let t345 = delta * t343 - t343 * t344;
-    let t346 = t81 * t125;
-    let t347 = a0 * t346;
-    let t348 = a0 * t256 - theta_t * t347;
-    let t349 = a1 * t107 - t113 * t233;
-    let t350 = a1 * t119 - a1 * t104;
-    let t351 = t92 * A1s;
-    let t352 = t103 * A1s;
-    let t353 = a0 * t351 - a0 * t352;
-    let t354 = t74 * a1;
-    let t355 = epsilon * t229;
-    let t356 = a0_dot * t355;
-    let t357 = T::lit(0.25)
-        * (t133 * t356
-            + (a0_dot * t354
-                + (a1 * t152
-                    + (t95 * (-t350 - t353)
-                        + (t86 * (t348 + t349)
-                            + (t205
-                                * (t333 + (t332 + (t328 + t330)) - t335 - t133 * t329)
-                                + t77 * (t86 * (-t336 - t339) + t342 - t345)))))));
-    let t358 = t141 + t145;
-    let t359 = a0 * t126;
-    let t360 = t98 * t125;
-    let t361 = a0_dot * t360;
-    let t362 = theta_t * t361;
-    let t363 = t313 * T::lit(0.020833333333333332);
-    let t364 = t77 * t86;
-    let t365 = a0 * t92;
-    let t366 = a0 * t103;
-    let t367 = a1 * t365 - a1 * t366 + (b1 * t94 - b1 * t122);
-    let t368 = a1 * t94 - a1 * t122 - (b1 * t365 - b1 * t366);
-    let t369 = a1 * t259;
-    let t370 = t75 * b1_dot;
-    let t371 = t66 * t229;
-    let t372 = a0_dot * t371;
-    let t373 = a1 * t329;
-    let t374 = t81 * a0;
-    let t375 = t86 * t374;
-    let t376 = t82 * a0;
-    let t377 = t86 * t376;
-    let t378 = a0 * t99;
-    let t379 = a0_dot * t378;
-    let t380 = T::lit(0.09375) * (t77 * (t133 * (t298 - t301) + t302))
-        + (t295
-            + (T::lit(0.125) * (b1 * t273 + (a1_dot * t272 + t274))
-                + (T::lit(0.1875) * (t86 * t235 + t77 * (t237 - t241))
-                    + (T::lit(0.16666666666666666)
-                        * (t133 * t230 + (b1_dot * (t230 - t232) + a1 * t150))
-                        + (t227 * t228
-                            + (T::lit(0.21875) * (t86 * t226)
-                                + (T::lit(0.375) * (t86 * t219 + t205 * t220)
-                                    + T::lit(0.15625) * (t86 * t223))))))))
-        - t86 * (T::lit(0.4375) * t212 + T::lit(0.3125) * t214)
-        - T::lit(0.0625)
-            * (b1_dot * t311
-                + (t133 * (t311 - t313)
-                    + (t77 * (t305 - t306 - t307 - t309) + t86 * t310)));
-    let t381 = t380
-        - T::lit(0.03125)
-            * (t86 * (t133 * (t316 - t319) + t322)
-                + t77 * (t325 + (t133 * t323 + t324) - t326)) - t357
-        - T::lit(0.041666666666666664)
-            * (B1s * t127
-                + (a1_dot * t359
-                    + (b1_dot * t278 + (b1 * (t146 - a0_dot * t276) + a1 * t358)))
-                - t77 * t362) - b1_dot * t363
-        - T::lit(0.5)
-            * (a0_dot * t373
-                + (b1_dot * (t356 - t372)
-                    + (t205 * (t369 - t370) + (t364 * t367 + t95 * t368))));
-    let t382 = t381 - T::lit(0.75) * (t205 * (t375 - t377) + t86 * t379);
-    let t383 = t12 * t60;
-    let t384 = t382 * t383;
-    let t385 = t13 * t60;
-    let t386 = t207 * t385;
-    let t387 = u_2 * u_2 + T::lit(0.01);
-    let t388 = rho * (v * v + (w * w + t387)).sqrt();
-    let t389 = (w + u_2 * alpha_ht - q_2 * x_ht) * t387.sqrt();
-    let t390 = S_ht * (rho * a_ht);
-    let t391 = t11 * t24;
-    let t392 = Izz * r - Ixz * p;
-    let t393 = I_beta * t42;
-    let t394 = t13 * t393;
-    let t395 = t8 * t34;
-    let t396 = K_beta * t395;
-    let t397 = t24 * t40;
-    let t398 = b1 * t396 + b1 * t397;
-    let t399 = t77 * t205;
-    let t400 = t335 + t77 * t218 - (t328 - t82 * t399);
-    let t401 = theta0 * t346;
-    let t402 = K1 * t346;
-    let t403 = a0 * t402;
-    let t404 = t77 * t401 - t77 * t403;
-    let t405 = t88 * t399;
-    let t406 = t86 * t347;
-    let t407 = K1 * t128;
-    let t408 = a1 * t407;
-    let t409 = A1s * t128;
-    let t410 = b1 * t128;
-    let t411 = t364 * t408 - (t364 * t409 + t364 * t410);
-    let t412 = t352 * t364;
-    let t413 = b1 * t103;
-    let t414 = t364 * t413;
-    let t415 = a0_dot * t99;
-    let t416 = t77 * t415;
-    let t417 = t77 * t361;
-    let t418 = a1 * t121;
-    let t419 = t364 * t418;
-    let t420 = a1 * t140;
-    let t421 = b1_dot * t312;
-    let t422 = b1 * t121;
-    let t423 = t90 * t338 - t90 * t422;
-    let t424 = B1s * t128;
-    let t425 = b1 * t407;
-    let t426 = t90 * t424 - t90 * t425;
-    let t427 = t139 * t256;
-    let t428 = t77 * t427;
-    let t429 = t82 * theta_t;
-    let t430 = t77 * t429;
-    let t431 = a1 * t103;
-    let t432 = t95 * t338 + t95 * t431 - (t90 * t431 + t95 * t422);
-    let t433 = a1 * t128;
-    let t434 = t95 * t424 + t95 * t433 - (t90 * t433 + t95 * t425);
-    let t435 = K1 * t140;
-    let t436 = B1s * t140;
-    let t437 = b1 * t435 + (t133 * t312 - t436);
-    let t438 = B1s * t259;
-    let t439 = b1 * t260 + (t75 * t133 - t438);
-    let t440 = t370 - t369;
-    let t441 = t33 * t397;
-    let t442 = q_2 * t441;
-    let t443 = t62 * (t8 * t33 * (t66 * m_blade));
-    let t444 = T::lit(0.25) * (t400 - t404 - t405)
-        - T::lit(0.125)
-            * (t417 + (t416 + (t330 - t257 + (t412 + t414 + (t406 + t411))))
-                - (t377 + t419))
-        - (T::lit(0.041666666666666664) * (t420 - t421)
-            + (q_2 * t443
-                + (t442
-                    + (a1_dot * t441
-                        + (T::lit(0.08333333333333333) * (t437 - t439 - t440)
-                            + (T::lit(0.0625) * (t432 - t434)
-                                + (T::lit(0.1875) * (t423 - t426)
-                                    + T::lit(0.16666666666666666) * (t428 - t430))))))));
-    let t445 = T::lit(0.5) * t398 - t444;
-    let t446 = -t384;
-    let t447 = t446 - t386;
-    let t448 = u_2 + q_2 * z_vf;
-    let t449 = S_vf * (rho * a_vf)
-        * ((v + r * x_vf - p * z_vf) * (T::lit(0.01) + t448 * t448).sqrt());
-    let t450 = sigma_t * a_t;
-    let t451 = R_t * R_t;
-    let t452 = u_2 + q_2 * z_t;
-    let t453 = w - q_2 * x_t;
-    let t454 = T::lit(1.0) / R_t * (T::lit(1.0) / Omega_t);
-    let t455 = t454 * ((t452 * t452 + t453 * t453) * t454);
-    let t456 = theta_tr * (T::lit(0.5) * t455 + T::lit(0.3333333333333333));
-    let t457 = t454 * (p * z_t - v - r * x_t);
-    let t458 = t456 + T::lit(0.5) * t457;
-    let t459 = (T::lit(0.5)
-        * (T::lit(0.0000000001) + t450 * (t450 * (t458 * (T::lit(0.25) * t458)))).sqrt())
+    let t47 = theta.cos();
+    let t48 = theta.sin();
+    let t49 = phi.cos();
+    let t50 = T::lit(1.0) / R_t;
+    let t51 = T::lit(1.0) / Omega_t;
+    let t52 = t50 * t51 * (z_t * p - v - x_t * r);
+    let t53 = u_2 + z_t * q_2;
+    let t54 = w - x_t * q_2;
+    let t55 = t50 * t50 * (t51 * t51) * (t53 * t53 + t54 * t54);
+    let t56 = theta_tr * (T::lit(0.5) * t55 + T::lit(0.3333333333333333));
+    let t57 = T::lit(0.5) * t52 + t56;
+    let t58 = (T::lit(0.5)
+        * (T::lit(0.25) * (sigma_t * sigma_t * (a_t * a_t) * (t57 * t57))
+            + T::lit(0.0000000001))
+            .sqrt())
         .sqrt();
-    let t460 = t457 - t459;
-    let t461 = t450 * (t456 + T::lit(0.5) * t460);
-    let t462 = (t455 + t460 * t460).sqrt();
-    let t463 = (T::lit(0.25) * (t461 / t462) - t459)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t462)
-            - T::lit(0.25) * (t460 * t461 / (t462 * (t462 * t462))));
-    let t464 = t459 + t463;
-    let t465 = t450 * (t456 - T::lit(0.5) * (t464 - t457));
-    let t466 = t460 - t463;
-    let t467 = (t455 + t466 * t466).sqrt();
-    let t468 = (T::lit(0.25) * (t465 / t467) - t464)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t467)
-            - T::lit(0.25) * (t465 * t466 / (t467 * (t467 * t467))));
-    let t469 = t464 + t468;
-    let t470 = t450 * (t456 - T::lit(0.5) * (t469 - t457));
-    let t471 = t466 - t468;
-    let t472 = (t455 + t471 * t471).sqrt();
-    let t473 = (T::lit(0.25) * (t470 / t472) - t469)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t472)
-            - T::lit(0.25) * (t470 * t471 / (t472 * (t472 * t472))));
-    let t474 = t469 + t473;
-    let t475 = t450 * (t456 - T::lit(0.5) * (t474 - t457));
-    let t476 = t471 - t473;
-    let t477 = (t455 + t476 * t476).sqrt();
-    let t478 = t464 + (t468 + t473);
-    let t479 = (T::lit(0.25) * (t475 / t477) - t478)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t477)
-            - T::lit(0.25) * (t475 * t476 / (t477 * (t477 * t477))));
-    let t480 = t474 + t479;
-    let t481 = t450 * (t456 - T::lit(0.5) * (t480 - t457));
-    let t482 = t476 - t479;
-    let t483 = (t455 + t482 * t482).sqrt();
-    let t484 = (T::lit(0.25) * (t481 / t483) - t478 - t479)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t483)
-            - T::lit(0.25) * (t481 * t482 / (t483 * (t483 * t483))));
-    let t485 = t480 + t484;
-    let t486 = t450 * (t456 - T::lit(0.5) * (t485 - t457));
-    let t487 = t482 - t484;
-    let t488 = (t455 + t487 * t487).sqrt();
-    let t489 = t479 + t484;
-    let t490 = (T::lit(0.25) * (t486 / t488) - t478 - t489)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t488)
-            - T::lit(0.25) * (t486 * t487 / (t488 * (t488 * t488))));
-    let t491 = t485 + t490;
-    let t492 = t450 * (t456 - T::lit(0.5) * (t491 - t457));
-    let t493 = t487 - t490;
-    let t494 = (t455 + t493 * t493).sqrt();
-    let t495 = t478 + (t489 + t490);
-    let t496 = (T::lit(0.25) * (t492 / t494) - t495)
-        / (T::lit(1.0) + T::lit(0.125) * (t450 / t494)
-            - T::lit(0.25) * (t492 * t493 / (t494 * (t494 * t494))));
-    let t497 = t491 + t496;
-    let t498 = t450 * (t456 - T::lit(0.5) * (t497 - t457));
-    let t499 = t493 - t496;
-    let t500 = (t455 + t499 * t499).sqrt();
-    let t501 = t451 * (t451 * (rho * (Omega_t * (t450 * Omega_t))))
-        * (T::PI()
-            * (t456
-                - T::lit(0.5)
-                    * (t497
-                        + (T::lit(0.25) * (t498 / t500) - t495 - t496)
-                            / (T::lit(1.0) + T::lit(0.125) * (t450 / t500)
-                                - T::lit(0.25) * (t498 * t499 / (t500 * (t500 * t500))))
-                        - t457)));
-    let t502 = t65 * b1;
-    let t503 = t75 * b1;
-    let t504 = t86 * t327;
-    let t505 = t86 * t216 - t86 * t331;
-    let t506 = a1_dot * t329;
-    let t507 = t74 * a1_dot;
-    let t508 = t86 * t334;
-    let t509 = q_2 * t355;
-    let t510 = t74 * b1;
-    let t511 = q_2 * t229;
-    let t512 = q_2 + a1_dot;
-    let t513 = t86 * t256;
-    let t514 = t67 * b1;
-    let t515 = a1 * t151;
-    let t516 = t271 - t270;
-    let t517 = a1 * t267 - t75 * A1s;
-    let t518 = t90 * t242
-        + (a0_dot * t517
-            + (a1_dot * t516
-                + (t77 * (t265 - t349)
-                    + (b1 * t262
-                        + (t86
-                            * (t246 + (t252 + t77 * t269) - b1 * t107 - t81 * t234
-                                - t243)
-                            + t205
-                                * (t67 * A1s + (t513 + t514) - (t283 - t515)
-                                    - a1 * t253))))));
-    let t519 = q_2 * t280;
-    let t520 = t74 * A1s;
-    let t521 = t520 - a1 * t280;
-    let t522 = b1_dot + t133;
-    let t523 = b1 * t292
-        + (t86 * t291
-            + (q_2 * (t275 - t279)
-                + (t294 * t522
-                    + (a0_dot * (q_2 * t231 - t521)
-                        + (a0 * (B1s * t144 + t519 - t254 - q_2 * t276)
-                            + a1_dot * t286))))) - t133 * t359;
-    let t524 = t75 * a1_dot + b1 * t259;
-    let t525 = b1 * t329;
-    let t526 = t77 * t374;
-    let t527 = t77 * t376;
-    let t528 = T::lit(0.25)
-        * (a0_dot * (t509 - t510)
-            + (t90 * (t336 + t339)
-                + (t86 * (t342 - t345)
-                    + (t205 * (t282 + t507 + (t506 + (t504 + t505)) - q_2 * t329 - t508)
-                        + t77 * (t86 * (t350 + t353) - t263 - t348)))) - b1 * t152)
-        + (T::lit(0.1875) * (t77 * t235 + t86 * (t305 - t309))
-            + (a1_dot * t363
-                + (T::lit(0.21875) * (t77 * t223)
-                    + (t227 * t503
-                        + (T::lit(0.09375) * (t86 * (t325 - t326))
-                            + T::lit(0.375) * (t77 * t219 + t205 * t502))))));
-    let t529 = T::lit(0.125) * (b1_dot * t272 + t518 - a1 * t273)
-        + (T::lit(0.0625)
-            * (t311 * t512 + (t86 * (t241 + t307 - t306 - t237) + t77 * t310)
-                - q_2 * t313)
-            + (T::lit(0.16666666666666666)
-                * (a1_dot * (t232 - t230) + b1 * t150 - a0_dot * t511)
-                + (T::lit(0.15625) * (t77 * t226) + t528)))
-        - t77 * (t212 * T::lit(0.3125) + T::lit(0.4375) * t214)
-        - T::lit(0.08333333333333333) * (t523 - a1 * t293)
-        - T::lit(0.03125)
-            * (t86 * (t302 + (t324 + t133 * (t298 + t323 - t301)))
-                + t77 * (t133 * (t319 - t316) - t322));
-    let t530 = t529
-        - T::lit(0.041666666666666664)
-            * (b1_dot * t359
-                + (t86 * t362
-                    + (b1 * t358
-                        + (a1_dot * (t277 - t275) + a0_dot * (a1 * t276 - A1s * t126))))
-                - a1 * t146)
-        - T::lit(0.5)
-            * (a0_dot * t525
-                + (a1_dot * (t372 - t356) + (t205 * t524 + (t364 * t368 + t90 * t367))))
-        - T::lit(0.75) * (t205 * (t526 - t527) + t77 * t379);
-    let t531 = t60 * t530;
-    let t532 = epsilon * t139 * T::lit(0.025);
-    let t533 = a0_dot * a0_dot;
-    let t534 = t128 * t234;
-    let t535 = t92 * t234;
-    let t536 = t128 * t233;
-    let t537 = t92 * t233;
-    let t538 = b1 * t351 - b1 * t409 + (a1 * t337 - a1 * t424);
-    let t539 = A1s * t312;
-    let t540 = K1 * t312;
-    let t541 = a1 * t540;
-    let t542 = t139 * t290;
-    let t543 = B1s * t312 - b1 * t540;
-    let t544 = t233 + t234;
-    let t545 = t139 * t229;
-    let t546 = a1_dot * a1_dot + b1_dot * b1_dot;
-    let t547 = A1s * t140;
-    let t548 = B1s * t346;
-    let t549 = K1 * t360;
-    let t550 = t331 - (t429 - t427);
-    let t551 = t247 - t250;
-    let t552 = t248 - t551;
-    let t553 = theta0 * t360;
-    let t554 = a0 * t360;
-    let t555 = t553 - a0 * t549;
-    let t556 = A1s * t346;
-    let t557 = A1s * t259;
-    let t558 = a1_dot * t517
-        + (t86
-            * (a1 * t347
-                + (q_2 * (t553 - t247)
-                    + (a0_dot * (t314 - t317)
-                        + (a1_dot * t552
-                            + (a0 * (t106 + t320 - t548 - q_2 * t549)
-                                + b1 * (-t361 - t550))))) - b1_dot * t554)
-            + t77
-                * (b1 * t347
-                    + (a1_dot * t554
-                        + (a0_dot * (t299 - t296)
-                            + (a0 * (t556 - t107)
-                                + (b1_dot * t552
-                                    + (a1 * (t361 + t550) + t133 * (t555 - t551))))))));
-    let t559 = q_2 * t360;
-    let t560 = q_2 * t75;
-    let t561 = b1 * t560
-        + (a1_dot * t509
-            + (t259 * t544
-                + (a0_dot * t516
-                    + (t355 * (t546 + b1_dot * t133)
-                        + (t77
-                            * (a0_dot * t221
-                                + (b1 * t374 + (a0 * (t131 - t559) + a1_dot * t217)))
-                            + (t205 * (t127 + t148 - t153)
-                                + t86
-                                    * (t133 * (t554 - t217) + a1 * t374 - a0_dot * t224
-                                        - b1_dot * t217)))))));
-    let t562 = q_2 * q_2 + t133 * t133;
-    let t563 = b1 * t408;
-    let t564 = a1 * t93;
-    let t565 = b1 * t564;
-    let t566 = a1_dot * (t86 * t290 - t521)
-        + (t133 * (t287 + t543 - t288)
-            + (t229 * (t546 + t562)
-                + (t77
-                    * (t86
-                        * (b1 * (t337 - t424)
-                            + (t407 * (t234 - t233)
-                                + (t93 * (t233 - t234) + a1 * (t409 - t351)))) + t290 * t522
-                        - t133 * t542)
-                    + q_2 * (t539 + t86 * (t290 - t542) - t520 - t541))));
-    let t567 = a1 * t92;
-    let t568 = t334 - t401;
-    let t569 = t341 - t340;
-    let t570 = t61 * t91;
-    let t571 = t92 * t215 - t128 * t215 - (delta * t570 - t344 * t570);
-    let t572 = t95 * t571
-        + (t90 * t571
-            + (a1_dot * (t511 + (t510 + t86 * t569))
-                + (t77 * (a1 * (t568 - t327) + b1_dot * t569)
-                    + (a0_dot
-                        * (t285 + (t86 * (t308 - t304) + t77 * (t240 - t238)) - t281)
-                        + (t205 * (t118 + t142 - t111)
-                            + b1
-                                * (t282 + t86 * (t327 + t77 * (t433 - t567) - t568)))))));
-    let t573 = a1 * t312;
-    let t574 = q_2 * t312;
-    let t575 = b1 * t574
-        + (b1_dot * (t133 * t545 + (t77 * t555 + t573))
-            + (a0_dot
-                * (a0 * t540
-                    + (t86 * (A1s * t360 - a1 * t549) + t77 * (B1s * t360 - b1 * t549))
-                    - theta0 * t312) + a1_dot * (t86 * t555 + q_2 * t545 - b1 * t312)))
-        - t133 * t573 - t533 * t545;
-    let t576 = t205 * t205;
-    let t577 = T::lit(0.16666666666666666) * (t561 - t133 * t228)
-        + (T::lit(0.08333333333333333)
-            * (a1 * t438 + (b1_dot * (t268 - t266) + t558) - b1 * t557)
-            + (T::lit(0.020833333333333332)
-                * (b1 * t547
-                    + (t545 * t546
-                        + (t140 * t544
-                            + (a1_dot * (t539 - t541 - t86 * t542)
-                                + b1_dot * (t543 - t77 * t542)))) - a1 * t436)
-                + (T::lit(0.03125)
-                    * (t95 * (t536 - t538 - t537) + t90 * (t534 + t538 - t535))
-                    + (T::lit(0.09375) * (t95 * (t534 - t535) + t90 * (t536 - t537))
-                        + (T::lit(0.3333333333333333)
-                            * (t355 * t533 + (t149 * t205 + a1_dot * t503)
-                                - b1_dot * t228)
-                            + (a0_dot * (t311 * t532 + t311 * T::lit(0.1))
-                                + T::lit(0.20833333333333334) * (t403 * (t87 - t100))))))))
-        - T::lit(0.0625)
-            * (b1_dot * t289
-                + (t90 * (t565 - t563)
-                    + (t95 * (t563 - t565) + (t65 * t544 + (a1 * (t254 + t519) + t566))))
-                - t545 * t562 - b1 * t283);
-    let t578 = t577
-        - T::lit(0.125)
-            * (t229 * t533
-                + (t371 * t546
-                    + (t67 * t544
-                        + (b1_dot * (t133 * t229 - t354)
-                            + ((t139 - T::lit(1.0)) * (delta * (t61 * t64)) + t572))))
-                - t133 * t354) - T::lit(0.041666666666666664) * t575
+    let t59 = t52 - t58;
+    let t60 = T::lit(0.5) * t59 + t56;
+    let t61 = (t55 + t59 * t59).sqrt();
+    let t62 = sigma_t * a_t;
+    let t63 = (T::lit(0.25) * (t62 * t60 / t61) - t58)
+        / (T::lit(0.125) * (t62 / t61)
+            - T::lit(0.25) * (t62 * t59 * t60 / (t61 * (t61 * t61))) + T::lit(1.0));
+    let t64 = t59 - t63;
+    let t65 = t58 + t63;
+    let t66 = t56 - T::lit(0.5) * (t65 - t52);
+    let t67 = (t55 + t64 * t64).sqrt();
+    let t68 = (T::lit(0.25) * (t62 * t66 / t67) - t58 - t63)
+        / (T::lit(0.125) * (t62 / t67)
+            - T::lit(0.25) * (t62 * t64 * t66 / (t67 * (t67 * t67))) + T::lit(1.0));
+    let t69 = t64 - t68;
+    let t70 = t65 + t68;
+    let t71 = t56 - T::lit(0.5) * (t70 - t52);
+    let t72 = (t55 + t69 * t69).sqrt();
+    let t73 = (T::lit(0.25) * (t62 * t71 / t72) - t58 - t63 - t68)
+        / (T::lit(0.125) * (t62 / t72)
+            - T::lit(0.25) * (t62 * t69 * t71 / (t72 * (t72 * t72))) + T::lit(1.0));
+    let t74 = t69 - t73;
+    let t75 = t70 + t73;
+    let t76 = t56 - T::lit(0.5) * (t75 - t52);
+    let t77 = (t55 + t74 * t74).sqrt();
+    let t78 = (T::lit(0.25) * (t62 * t76 / t77) - t58 - t63 - t68 - t73)
+        / (T::lit(0.125) * (t62 / t77)
+            - T::lit(0.25) * (t62 * t74 * t76 / (t77 * (t77 * t77))) + T::lit(1.0));
+    let t79 = t74 - t78;
+    let t80 = t75 + t78;
+    let t81 = t56 - T::lit(0.5) * (t80 - t52);
+    let t82 = (t55 + t79 * t79).sqrt();
+    let t83 = (T::lit(0.25) * (t62 * t81 / t82) - t58 - t63 - t68 - t73 - t78)
+        / (T::lit(0.125) * (t62 / t82)
+            - T::lit(0.25) * (t62 * t79 * t81 / (t82 * (t82 * t82))) + T::lit(1.0));
+    let t84 = t79 - t83;
+    let t85 = t80 + t83;
+    let t86 = t56 - T::lit(0.5) * (t85 - t52);
+    let t87 = (t55 + t84 * t84).sqrt();
+    let t88 = (T::lit(0.25) * (t62 * t86 / t87) - t58 - t63 - t68 - t73 - t78 - t83)
+        / (T::lit(0.125) * (t62 / t87)
+            - T::lit(0.25) * (t62 * t84 * t86 / (t87 * (t87 * t87))) + T::lit(1.0));
+    let t89 = t84 - t88;
+    let t90 = t85 + t88;
+    let t91 = t56 - T::lit(0.5) * (t90 - t52);
+    let t92 = (t55 + t89 * t89).sqrt();
+    let t93 = (T::lit(0.25) * (t62 * t91 / t92) - t58 - t63 - t68 - t73 - t78 - t83
+        - t88)
+        / (T::lit(0.125) * (t62 / t92)
+            - T::lit(0.25) * (t62 * t89 * t91 / (t92 * (t92 * t92))) + T::lit(1.0));
+    let t94 = t89 - t93;
+    let t95 = t90 + t93;
+    let t96 = t56 - T::lit(0.5) * (t95 - t52);
+    let t97 = (t55 + t94 * t94).sqrt();
+    let t98 = t95
+        + (T::lit(0.25) * (t62 * t96 / t97) - t58 - t63 - t68 - t73 - t78 - t83 - t88
+            - t93)
+            / (T::lit(0.125) * (t62 / t97)
+                - T::lit(0.25) * (t62 * t94 * t96 / (t97 * (t97 * t97))) + T::lit(1.0));
+    let t99 = t56 - T::lit(0.5) * (t98 - t52);
+    let t100 = u_2 * u_2;
+    let t101 = w + alpha_ht * u_2 - x_ht * q_2;
+    let t102 = u_2 + z_vf * q_2;
+    let t103 = v + x_vf * r - z_vf * p;
+    let t104 = R_t * R_t;
+    let t105 = rho * (t104 * t104) * (Omega_t * Omega_t) * sigma_t * a_t;
+    let t106 = R * R;
+    let t107 = rho * (t106 * t106);
+    let t108 = t107 * a * chord * t12;
+    let t109 = m * g;
+    let t110 = (t100 + v * v + w * w + T::lit(0.01)).sqrt();
+    let t111 = (t100 + T::lit(0.01)).sqrt();
+    let t112 = rho * S_ht * a_ht;
+    let t113 = (t102 * t102 + T::lit(0.01)).sqrt();
+    let t114 = rho * S_vf * a_vf;
+    let t115 = z_h * q_2 - y_h * r;
+    let t116 = x_h * r;
+    let t117 = z_h * p;
+    let t118 = t116 - t117;
+    let t119 = y_h * p - x_h * q_2;
+    let t120 = v + t116 - t117;
+    let t121 = w * q_2 - v * r;
+    let t122 = v * p - u_2 * q_2;
+    let t123 = Ixx * p - Ixz * r;
+    let t124 = Izz * r - Ixz * p;
+    let t125 = p * t6 + r * t7;
+    let t126 = t6 * t115 + t7 * t119 + u_2 * t6 + w * t7;
+    let t127 = t6 * t119 + w * t6 - t7 * t115 - u_2 * t7;
+    let t128 = T::lit(1.0) / R;
+    let t129 = t128 * t27;
+    let t130 = rho * (R * t106);
+    let t131 = t130 * t27;
+    let t132 = t131 * a * chord * t12;
+    let t133 = t132 * epsilon;
+    let t134 = t133 * theta0;
+    let t135 = t134 * t126;
+    let t136 = R * t27 * t12 * epsilon * M_beta;
+    let t137 = t136 * q_2;
+    let t138 = t136 * t125;
+    let t139 = t107 * t27 * a * chord * t12;
+    let t140 = t139 * q_2;
+    let t141 = t139 * t125;
+    let t142 = t108 * B1s;
+    let t143 = t108 * A1s;
+    let t144 = t108 * theta_t;
+    let t145 = t108 * theta0;
+    let t146 = t128 * t128;
+    let t147 = t120 * t120;
+    let t148 = t146 * t28;
+    let t149 = rho * t106 * t28;
+    let t150 = t149 * a * chord * t12;
+    let t151 = t150 * B1s;
+    let t152 = t150 * A1s;
+    let t153 = t150 * theta_t;
+    let t154 = t153 * t147;
+    let t155 = t150 * theta0;
+    let t156 = t155 * t147;
+    let t157 = t130 * t28 * a * chord * t12;
+    let t158 = t157 * t125 * t126;
+    let t159 = t132 * B1s;
+    let t160 = t159 * t126;
+    let t161 = t132 * theta_t;
+    let t162 = t161 * t126;
+    let t163 = t132 * theta0;
+    let t164 = t163 * t126;
+    let t165 = t126 * t126;
+    let t166 = t153 * t165;
+    let t167 = t155 * t165;
+    let t168 = t139 * epsilon;
+    let t169 = t168 * q_2;
+    let t170 = t168 * t125;
+    let t171 = t108 * epsilon;
+    let t172 = t171 * B1s;
+    let t173 = t171 * A1s;
+    let t174 = t171 * theta_t;
+    let t175 = t171 * theta0;
+    let t176 = t150 * epsilon;
+    let t177 = t176 * B1s;
+    let t178 = t177 * t147;
+    let t179 = t176 * A1s;
+    let t180 = t179 * t147;
+    let t181 = t176 * theta_t;
+    let t182 = t176 * theta0;
+    let t183 = t182 * t147;
+    let t184 = t157 * epsilon;
+    let t185 = t133 * B1s;
+    let t186 = t133 * theta_t;
+    let t187 = t186 * t126;
+    let t188 = t177 * t165;
+    let t189 = t179 * t165;
+    let t190 = t182 * t165;
+    let t191 = epsilon * epsilon;
+    let t192 = t150 * t191;
+    let t193 = t192 * B1s;
+    let t194 = t193 * t147;
+    let t195 = t192 * A1s;
+    let t196 = t195 * t147;
+    let t197 = t192 * theta0;
+    let t198 = t193 * t165;
+    let t199 = t195 * t165;
+    let t200 = epsilon * t191;
+    let t201 = t150 * t200 * theta_t;
+    let t202 = t157 * t200;
+    let t203 = t132 * t200;
+    let t204 = t203 * B1s;
+    let t205 = t203 * theta0;
+    let t206 = t205 * t126;
+    let t207 = t191 * t191;
+    let t208 = t139 * t207;
+    let t209 = t208 * q_2;
+    let t210 = t208 * t125;
+    let t211 = t108 * t207;
+    let t212 = t211 * B1s;
+    let t213 = t211 * A1s;
+    let t214 = t132 * t207 * theta_t;
+    let t215 = t214 * t126;
+    let t216 = epsilon * t207;
+    let t217 = t28 * t12;
+    let t218 = t217 * K_beta;
+    let t219 = t218 * b1;
+    let t220 = t218 * a1;
+    let t221 = R * t12 * epsilon * M_beta;
+    let t222 = t221 * b1;
+    let t223 = t221 * a1;
+    let t224 = t139 * a0_dot;
+    let t225 = t108 * K1;
+    let t226 = t225 * a0;
+    let t227 = t225 * b1;
+    let t228 = t225 * a1;
+    let t229 = t150 * K1;
+    let t230 = t229 * a0;
+    let t231 = t230 * t165;
+    let t232 = t229 * b1;
+    let t233 = t229 * a1;
+    let t234 = t168 * a0_dot;
+    let t235 = t171 * K1;
+    let t236 = t235 * a0;
+    let t237 = t235 * b1;
+    let t238 = t235 * a1;
+    let t239 = t176 * K1;
+    let t240 = t239 * a0;
+    let t241 = t240 * t165;
+    let t242 = t239 * b1;
+    let t243 = t242 * t165;
+    let t244 = t239 * a1;
+    let t245 = t244 * t165;
+    let t246 = t139 * t191;
+    let t247 = t192 * K1;
+    let t248 = t247 * a0;
+    let t249 = t247 * b1;
+    let t250 = t249 * t165;
+    let t251 = t247 * a1;
+    let t252 = t251 * t165;
+    let t253 = t211 * K1;
+    let t254 = t253 * b1;
+    let t255 = t253 * a1;
+    let t256 = t150 * b1;
+    let t257 = t150 * a1;
+    let t258 = t157 * a0_dot;
+    let t259 = t132 * a0;
+    let t260 = t259 * t126;
+    let t261 = t230 * t147;
+    let t262 = t132 * K1;
+    let t263 = t262 * a0;
+    let t264 = t263 * t126;
+    let t265 = t262 * b1 * t126;
+    let t266 = t176 * b1;
+    let t267 = t266 * t147;
+    let t268 = t176 * a1;
+    let t269 = t268 * t147;
+    let t270 = t184 * a0_dot;
+    let t271 = t270 * t126;
+    let t272 = t133 * a0;
+    let t273 = t272 * t126;
+    let t274 = t133 * a1;
+    let t275 = t274 * t126;
+    let t276 = t266 * t165;
+    let t277 = t268 * t165;
+    let t278 = t240 * t147;
+    let t279 = t242 * t147;
+    let t280 = t244 * t147;
+    let t281 = t133 * K1;
+    let t282 = t281 * a0;
+    let t283 = t282 * t126;
+    let t284 = t192 * b1;
+    let t285 = t284 * t147;
+    let t286 = t192 * a1;
+    let t287 = t286 * t147;
+    let t288 = t157 * t191;
+    let t289 = t288 * a0_dot;
+    let t290 = t284 * t165;
+    let t291 = t286 * t165;
+    let t292 = t249 * t147;
+    let t293 = t251 * t147;
+    let t294 = t202 * a0_dot;
+    let t295 = t294 * t126;
+    let t296 = t203 * a0;
+    let t297 = t296 * t126;
+    let t298 = t203 * K1;
+    let t299 = t298 * a0;
+    let t300 = t299 * t126;
+    let t301 = t157 * b1_dot * t126;
+    let t302 = t184 * b1_dot * t126;
+    let t303 = t288 * b1_dot * t126;
+    let t304 = t132 * t191;
+    let t305 = t304 * a1 * t126;
+    let t306 = t133 * A1s;
+    let t307 = t157 * q_2;
+    let t308 = t307 * t120;
+    let t309 = t132 * A1s;
+    let t310 = t309 * t120;
+    let t311 = t202 * q_2;
+    let t312 = t203 * A1s;
+    let t313 = t262 * a1;
+    let t314 = t313 * t120;
+    let t315 = t133 * b1 * t120;
+    let t316 = t281 * a1;
+    let t317 = t304 * b1 * t120;
+    let t318 = t157 * a1_dot * t120;
+    let t319 = t184 * a1_dot * t120;
+    let t320 = t288 * a1_dot * t120;
+    let t321 = t108 * b1;
+    let t322 = t171 * b1;
+    let t323 = t108 * t191;
+    let t324 = t323 * b1;
+    let t325 = t211 * b1;
+    let t326 = t139 * a1_dot;
+    let t327 = t168 * a1_dot;
+    let t328 = t246 * a1_dot;
+    let t329 = t208 * a1_dot;
+    let t330 = t161 * t120;
+    let t331 = t163 * t120;
+    let t332 = t186 * t120;
+    let t333 = t134 * t120;
+    let t334 = t193 * t120 * t126;
+    let t335 = t205 * t120;
+    let t336 = t214 * t120;
+    let t337 = t268 * t120 * t126;
+    let t338 = t286 * t120 * t126;
+    let t339 = t242 * t120 * t126;
+    let t340 = t263 * t120;
+    let t341 = t270 * t120;
+    let t342 = t282 * t120;
+    let t343 = t249 * t120 * t126;
+    let t344 = t294 * t120;
+    let t345 = t299 * t120;
+    let t346 = t139 * b1_dot;
+    let t347 = t168 * b1_dot;
+    let t348 = t246 * b1_dot;
+    let t349 = t208 * b1_dot;
+    let t350 = t108 * a1;
+    let t351 = t171 * a1;
+    let t352 = t323 * a1;
+    let t353 = t211 * a1;
+    let t354 = t179 * t120 * t126;
+    let t355 = t195 * t120 * t126;
+    let t356 = t266 * t120 * t126;
+    let t357 = t284 * t120 * t126;
+    let t358 = t244 * t120 * t126;
+    let t359 = t259 * t120;
+    let t360 = t272 * t120;
+    let t361 = t251 * t120 * t126;
+    let t362 = t296 * t120;
+    let t363 = t192 * theta_t;
+    let t364 = t304 * B1s;
+    let t365 = t364 * t126;
+    let t366 = t108 * t200;
+    let t367 = t366 * theta0;
+    let t368 = t211 * theta_t;
+    let t369 = t304 * K1;
+    let t370 = t369 * b1 * t126;
+    let t371 = t139 * t200;
+    let t372 = t371 * a0_dot;
+    let t373 = t366 * K1 * a0;
+    let t374 = t288 * q_2;
+    let t375 = t304 * A1s;
+    let t376 = t375 * t120;
+    let t377 = t369 * a1 * t120;
+    let t378 = t139 * theta_t;
+    let t379 = t139 * theta0;
+    let t380 = t157 * B1s;
+    let t381 = t157 * A1s;
+    let t382 = t381 * q_2;
+    let t383 = t131 * chord * t12;
+    let t384 = t383 * delta;
+    let t385 = t288 * B1s;
+    let t386 = t288 * A1s;
+    let t387 = t386 * q_2;
+    let t388 = t383 * t191 * delta;
+    let t389 = t371 * theta0;
+    let t390 = t208 * theta_t;
+    let t391 = t380 * b1_dot;
+    let t392 = t168 * theta_t;
+    let t393 = t168 * theta0;
+    let t394 = t184 * B1s;
+    let t395 = t394 * b1_dot;
+    let t396 = t385 * b1_dot;
+    let t397 = t307 * b1;
+    let t398 = t157 * K1;
+    let t399 = t398 * b1;
+    let t400 = t306 * b1;
+    let t401 = t374 * b1;
+    let t402 = t375 * b1;
+    let t403 = t288 * K1;
+    let t404 = t403 * b1;
+    let t405 = t399 * b1_dot;
+    let t406 = t184 * K1;
+    let t407 = t406 * b1;
+    let t408 = t407 * b1_dot;
+    let t409 = t404 * b1_dot;
+    let t410 = b1 * b1;
+    let t411 = t133 * t410;
+    let t412 = t304 * t410;
+    let t413 = t381 * a1_dot;
+    let t414 = t184 * A1s;
+    let t415 = t414 * a1_dot;
+    let t416 = t386 * a1_dot;
+    let t417 = t157 * b1;
+    let t418 = t417 * a1_dot;
+    let t419 = t184 * b1;
+    let t420 = t419 * a1_dot;
+    let t421 = t288 * b1;
+    let t422 = t421 * a1_dot;
+    let t423 = t153 * a1;
+    let t424 = t155 * a1;
+    let t425 = t157 * a1;
+    let t426 = t398 * q_2;
+    let t427 = t426 * a1;
+    let t428 = t182 * a1;
+    let t429 = t185 * a1;
+    let t430 = t363 * a1;
+    let t431 = t288 * a1;
+    let t432 = t364 * a1;
+    let t433 = t403 * q_2;
+    let t434 = t433 * a1;
+    let t435 = t425 * b1_dot;
+    let t436 = t184 * a1;
+    let t437 = t436 * b1_dot;
+    let t438 = t431 * b1_dot;
+    let t439 = t313 * b1;
+    let t440 = t316 * b1;
+    let t441 = t398 * a1;
+    let t442 = t441 * a1_dot;
+    let t443 = t406 * a1;
+    let t444 = t443 * a1_dot;
+    let t445 = t403 * a1;
+    let t446 = t445 * a1_dot;
+    let t447 = a1 * a1;
+    let t448 = t133 * t447;
+    let t449 = t304 * t447;
+    let t450 = t107 * t28 * a * chord * t12;
+    let t451 = t450 * a0_dot;
+    let t452 = t139 * B1s;
+    let t453 = t157 * theta_t;
+    let t454 = t453 * a0_dot;
+    let t455 = t157 * theta0;
+    let t456 = t455 * a0_dot;
+    let t457 = t450 * epsilon;
+    let t458 = t457 * a0_dot;
+    let t459 = t168 * B1s;
+    let t460 = t184 * theta_t;
+    let t461 = t460 * a0_dot;
+    let t462 = t184 * theta0;
+    let t463 = t462 * a0_dot;
+    let t464 = t288 * theta0 * a0_dot;
+    let t465 = t450 * t200;
+    let t466 = t465 * a0_dot;
+    let t467 = t202 * theta_t * a0_dot;
+    let t468 = t450 * t191;
+    let t469 = t468 * a0_dot;
+    let t470 = t139 * K1;
+    let t471 = t470 * b1;
+    let t472 = t168 * K1;
+    let t473 = t472 * b1;
+    let t474 = t371 * K1;
+    let t475 = t139 * a1;
+    let t476 = t168 * a1;
+    let t477 = t246 * a1;
+    let t478 = t152 * a0;
+    let t479 = t470 * a0;
+    let t480 = t179 * a0;
+    let t481 = t474 * a0;
+    let t482 = t472 * a0;
+    let t483 = t108 * a0;
+    let t484 = t150 * a0;
+    let t485 = t484 * b1;
+    let t486 = t171 * a0;
+    let t487 = t176 * a0;
+    let t488 = t487 * b1;
+    let t489 = t366 * a0;
+    let t490 = t139 * a0;
+    let t491 = t168 * a0;
+    let t492 = t371 * a0;
+    let t493 = t230 * a1;
+    let t494 = t240 * a1;
+    let t495 = t398 * a0;
+    let t496 = t495 * a0_dot;
+    let t497 = t406 * a0;
+    let t498 = t497 * a0_dot;
+    let t499 = t403 * a0 * a0_dot;
+    let t500 = a0 * a0;
+    let t501 = t132 * t500;
+    let t502 = t304 * t500;
+    let t503 = t380 * q_2;
+    let t504 = t385 * q_2;
+    let t505 = t381 * b1_dot;
+    let t506 = t414 * b1_dot;
+    let t507 = t386 * b1_dot;
+    let t508 = t159 * b1;
+    let t509 = t153 * b1;
+    let t510 = t155 * b1;
+    let t511 = t426 * b1;
+    let t512 = t185 * b1;
+    let t513 = t182 * b1;
+    let t514 = t364 * b1;
+    let t515 = t363 * b1;
+    let t516 = t433 * b1;
+    let t517 = t417 * b1_dot;
+    let t518 = t419 * b1_dot;
+    let t519 = t421 * b1_dot;
+    let t520 = t262 * t410;
+    let t521 = t281 * t410;
+    let t522 = t369 * t410;
+    let t523 = t380 * a1_dot;
+    let t524 = t394 * a1_dot;
+    let t525 = t385 * a1_dot;
+    let t526 = t399 * a1_dot;
+    let t527 = t407 * a1_dot;
+    let t528 = t404 * a1_dot;
+    let t529 = t307 * a1;
+    let t530 = t309 * a1;
+    let t531 = t306 * a1;
+    let t532 = t374 * a1;
+    let t533 = t375 * a1;
+    let t534 = t441 * b1_dot;
+    let t535 = t443 * b1_dot;
+    let t536 = t445 * b1_dot;
+    let t537 = t132 * a1;
+    let t538 = t537 * b1;
+    let t539 = t274 * b1;
+    let t540 = t425 * a1_dot;
+    let t541 = t436 * a1_dot;
+    let t542 = t431 * a1_dot;
+    let t543 = t262 * t447;
+    let t544 = t281 * t447;
+    let t545 = t369 * t447;
+    let t546 = t161 * a0;
+    let t547 = t163 * a0;
+    let t548 = t151 * a0;
+    let t549 = t177 * a0;
+    let t550 = t304 * theta0 * a0;
+    let t551 = t203 * theta_t * a0;
+    let t552 = t230 * b1;
+    let t553 = t240 * b1;
+    let t554 = t484 * a1;
+    let t555 = t487 * a1;
+    let t556 = t157 * a0;
+    let t557 = t556 * a0_dot;
+    let t558 = t184 * a0;
+    let t559 = t558 * a0_dot;
+    let t560 = t288 * a0 * a0_dot;
+    let t561 = t262 * t500;
+    let t562 = t369 * t500;
+    let t563 = t450 * q_2;
+    let t564 = t139 * A1s;
+    let t565 = t457 * q_2;
+    let t566 = t168 * A1s;
+    let t567 = t139 * b1;
+    let t568 = t168 * b1;
+    let t569 = t246 * b1;
+    let t570 = t470 * a1;
+    let t571 = t472 * a1;
+    let t572 = t470 * q_2;
+    let t573 = t106 * t27 * t12 * t191 * m_blade;
+    let t574 = t573 * t125;
+    let t575 = t136 * b1_dot;
+    let t576 = q_2 * q_2;
+    let t577 = t125 * t125;
+    let t578 = t107 * chord * t12;
+    let t579 = t149 * chord * t12;
+    let t580 = t579 * delta;
+    let t581 = t579 * t191 * delta;
+    let t582 = t202 * theta0;
+    let t583 = t450 * t207;
+    let t584 = t208 * B1s;
+    let t585 = t208 * A1s;
+    let t586 = t157 * t207 * theta_t;
+    let t587 = b1_dot * b1_dot;
+    let t588 = t152 * b1;
+    let t589 = t195 * b1;
+    let t590 = t208 * K1;
+    let t591 = t590 * b1;
+    let t592 = t150 * t410;
+    let t593 = t192 * t410;
+    let t594 = a1_dot * a1_dot;
+    let t595 = t151 * a1;
+    let t596 = t193 * a1;
+    let t597 = t208 * a1;
+    let t598 = t233 * b1;
+    let t599 = t251 * b1;
+    let t600 = t150 * t447;
+    let t601 = t192 * t447;
+    let t602 = t202 * K1;
+    let t603 = a0_dot * a0_dot;
+    let t604 = t602 * a0;
+    let t605 = t202 * a0;
+    let t606 = t150 * t500;
+    let t607 = t192 * t500;
+    let t608 = T::lit(0.25) * (t108 - t323);
+    let t609 = t144 + t154 + t158 + t166 + t301 + t303 + t308 + t318 + t320 - t363 * t147
+        - t288 * t125 * t126 - t363 * t165 - t368 - t374 * t120;
+    let t610 = t160 + t183 + t190 + t231 + t261 + t302 + t305 + t310 + t315 + t319 + t370
+        + t377;
+    let t611 = T::lit(0.08333333333333333) * t372;
+    let t612 = T::lit(0.125) * t609
+        - T::lit(0.16666666666666666) * (t224 + t226 + t367 - t145 - t373);
+    let t613 = t612
         - T::lit(0.25)
-            * (a1_dot * t525
-                + (t371 * t533
-                    + (t162 * t576
-                        + (t86 * (a1 * t376 - a0_dot * t211 - b1_dot * t378)
-                            + (t205 * (t77 * t264 - (t101 - t89) - t81 * t87)
-                                + t77 * (a0_dot * t213 + (a1_dot * t378 + b1 * t376))))))
-                - b1_dot * t373);
-    let t579 = t578 - t205 * (T::lit(0.5) * t76);
-    let t580 = t12 * t393;
-    let t581 = z_h * t531 + t579 * t580;
-    let t582 = T::lit(0.5) * (z_vf * t449 - z_t * t501)
-        + (y_h * t447 + (q_2 * (Iyy * r - t392) + t394 * t445)) - t581;
-    let t583 = t3 * t582;
-    let t584 = a0 * t407 + (t103 * theta_t - theta0 * t128);
-    let t585 = q_2 * w - r * v;
-    let t586 = theta.sin();
-    let t587 = a0 * (t396 + (T::lit(1.0) + t397))
-        + T::lit(0.25)
-            * (a0_dot * t329
-                + (t105
-                    + (t205 * t259 + (t86 * (t245 - t303) + t77 * (b1 * t244 - t236))))
-                - t123 - t137 - t89);
-    let t588 = T::lit(0.125)
-        * (t292
-            + (t154
-                + (t96
-                    + (t77 * (t99 * t133 - a1 * t346)
-                        + (t86 * (b1 * t346 + q_2 * t99) + (t95 * t584 + t90 * t584)))))
-            - t120 - t84) + t587;
-    let t589 = t588
-        - t395
-            * (M_beta
-                * (t13 * (t210 + (p * t85 - q_2 * t70) - t208 * g)
-                    - t12 * (g * t586 + (q_2 * t68 - r * t85 + t585))))
-        - t138 * T::lit(0.1)
+            * (t610 - t156 - t167 - t234 - t241 - t265 - t275 - t278 - t314 - t317 - t365
+                - t376);
+    let t614 = t146 * t146;
+    let t615 = T::lit(1.0) / T::PI();
+    let t616 = T::lit(1.0) / rho * Nb;
+    let t617 = t616 * (t128 * t614) * I_beta * t615;
+    let t618 = t617 * (t613 - t611);
+    let t619 = t618 + t616 * (t146 * t614) * t27 * I_beta * t615 * t127 * t608;
+    let t620 = (T::lit(0.5) * (t619 * t619 + T::lit(0.0000000001)).sqrt()).sqrt();
+    let t621 = t129 * t127 - t620;
+    let t622 = t148 * t147 + t148 * t165;
+    let t623 = t617 * t608;
+    let t624 = t618 + t623 * t621;
+    let t625 = (t622 + t621 * t621).sqrt();
+    let t626 = (T::lit(0.5) * (t624 / t625) - t620)
+        / (T::lit(0.5) * (t623 / t625 - t621 * t624 / (t625 * (t625 * t625)))
+            + T::lit(1.0));
+    let t627 = t621 - t626;
+    let t628 = t618 + t623 * t627;
+    let t629 = (t622 + t627 * t627).sqrt();
+    let t630 = (T::lit(0.5) * (t628 / t629) - t620 - t626)
+        / (T::lit(0.5) * (t623 / t629 - t627 * t628 / (t629 * (t629 * t629)))
+            + T::lit(1.0));
+    let t631 = t627 - t630;
+    let t632 = t618 + t623 * t631;
+    let t633 = (t622 + t631 * t631).sqrt();
+    let t634 = (T::lit(0.5) * (t632 / t633) - t620 - t626 - t630)
+        / (T::lit(0.5) * (t623 / t633 - t631 * t632 / (t633 * (t633 * t633)))
+            + T::lit(1.0));
+    let t635 = t631 - t634;
+    let t636 = t618 + t623 * t635;
+    let t637 = (t622 + t635 * t635).sqrt();
+    let t638 = (T::lit(0.5) * (t636 / t637) - t620 - t626 - t630 - t634)
+        / (T::lit(0.5) * (t623 / t637 - t635 * t636 / (t637 * (t637 * t637)))
+            + T::lit(1.0));
+    let t639 = t635 - t638;
+    let t640 = t618 + t623 * t639;
+    let t641 = (t622 + t639 * t639).sqrt();
+    let t642 = (T::lit(0.5) * (t640 / t641) - t620 - t626 - t630 - t634 - t638)
+        / (T::lit(0.5) * (t623 / t641 - t639 * t640 / (t641 * (t641 * t641)))
+            + T::lit(1.0));
+    let t643 = t639 - t642;
+    let t644 = t618 + t623 * t643;
+    let t645 = (t622 + t643 * t643).sqrt();
+    let t646 = (T::lit(0.5) * (t644 / t645) - t620 - t626 - t630 - t634 - t638 - t642)
+        / (T::lit(0.5) * (t623 / t645 - t643 * t644 / (t645 * (t645 * t645)))
+            + T::lit(1.0));
+    let t647 = t643 - t646;
+    let t648 = t618 + t623 * t647;
+    let t649 = (t622 + t647 * t647).sqrt();
+    let t650 = (T::lit(0.5) * (t648 / t649) - t620 - t626 - t630 - t634 - t638 - t642
+        - t646)
+        / (T::lit(0.5) * (t623 / t649 - t647 * t648 / (t649 * (t649 * t649)))
+            + T::lit(1.0));
+    let t651 = t647 - t650;
+    let t652 = t618 + t623 * t651;
+    let t653 = (t622 + t651 * t651).sqrt();
+    let t654 = (T::lit(0.5) * (t652 / t653) - t620 - t626 - t630 - t634 - t638 - t642
+        - t646 - t650)
+        / (T::lit(0.5) * (t623 / t653 - t651 * t652 / (t653 * (t653 * t653)))
+            + T::lit(1.0));
+    let t655 = t651 - t654;
+    let t656 = t655 * t655;
+    let t657 = T::lit(0.5) * ((t618 + t623 * t655) / (t622 + t656).sqrt()) - t620 - t626
+        - t630 - t634 - t638 - t642 - t646 - t650 - t654;
+    let t658 = t108 * t655;
+    let t659 = t133 * t126 * t655;
+    let t660 = t304 * t126 * t655;
+    let t661 = t133 * t120 * t655;
+    let t662 = t304 * t120 * t655;
+    let t663 = t304 * theta_t;
+    let t664 = t323 * K1;
+    let t665 = t378 * t125 + t378 * b1_dot + t400 * t126 + t412 * t126 + t415 * t126
+        + t432 * t126 + t448 * t126 + t449 * t126 + t506 * t120 + t512 * t120
+        + t524 * t120 + t544 * t120;
+    let t666 = t389 * t125 + t392 * b1_dot + t454 * t126 + t466 * t125 + t471 * a0_dot
+        + t143 * a0 + t479 * t125 + t371 * q_2 * a0 + t479 * b1_dot - t379 * t125
+        - t379 * b1_dot - t174 * a1;
+    let t667 = t387 * t126 + t397 * t126 + t418 * t126 + t422 * t126 + t425 * t125 * t126
+        + t427 * t126 + t435 * t126 + t438 * t126 + t442 * t126 + t446 * t126
+        + t504 * t120 + t386 * t120 * t125 + t511 * t120;
+    let t668 = t667 + t526 * t120 + t528 * t120 + t441 * t120 * t125 + t534 * t120
+        + t536 * t120 - t382 * t126 - t401 * t126 - t413 * t126 - t416 * t126
+        - t431 * t125 * t126 - t434 * t126 - t503 * t120;
+    let t669 = t388 * t126 + t428 * t147 + t458 * t125 + t463 * t126 + t475 * a0_dot
+        + t480 * t147 + t226 * a1 + t513 * t120 * t126 + t530 * t120 + t546 * t120
+        + t549 * t120 * t126 + t141 * t655 + t164 * t655;
+    let t670 = t669 + t346 * t655 + t348 * t655 + t283 * t655 - t384 * t126 - t424 * t147
+        - t478 * t147 - t498 * t126 - t510 * t120 * t126 - t543 * t120
+        - t548 * t120 * t126 - t551 * t120 - t135 * t655;
+    let t671 = t393 * b1_dot + t144 * a1 + t423 * t147 + t439 * t126 + t132 * t447 * t126
+        + t456 * t126 + t459 * a0_dot + t464 * t126 + t371 * a1 * a0_dot + t486 * b1
+        + t491 * a1_dot + t236 * a1;
+    let t672 = t671 + t373 * a1 + t501 * t126 + t509 * t120 * t126 + t520 * t120
+        + t539 * t120 + t142 * t655 + t663 * t126 * t655 + t664 * b1 * t655 + t352 * t655
+        - t159 * a1 * t126 - t175 * a1;
+    let t673 = t672 - t430 * t147 - t440 * t126 - t461 * t126 - t473 * a0_dot
+        - t482 * b1_dot - t496 * t126 - t499 * t126 - t502 * t126 - t508 * t120
+        - t515 * t120 * t126 - t538 * t120 - t162 * t655;
+    let t674 = t458 * b1_dot + t477 * a0_dot + t488 * t147 + t493 * t147
+        + t552 * t120 * t126 + t554 * t120 * t126 + t351 * t655 - t469 * b1_dot
+        - t485 * t147 - t494 * t147 - t553 * t120 * t126 - t555 * t120 * t126;
+    let t675 = T::lit(0.08333333333333333)
+        * (t666 - t452 * a0_dot - t140 * a0 - t366 * A1s * a0 - t481 * t125 - t483 * b1
+            - t490 * a1_dot)
+        + T::lit(0.09375)
+            * (t380 * t125 * t126 + t391 * t126 + t396 * t126 + t404 * t125 * t126
+                - t385 * t125 * t126 - t399 * t125 * t126 - t405 * t126 - t409 * t126)
+        + T::lit(0.125) * (t673 - t323 * B1s * t655 - t227 * t655)
+        + T::lit(0.1875)
+            * (t408 * t126 + t429 * t126 + t514 * t120 + t533 * t120 - t395 * t126
+                - t522 * t120 - t545 * t120);
+    let t676 = t675
+        + T::lit(0.16666666666666666)
+            * (t145 * a1 + t451 * t125 + t451 * b1_dot - t466 * b1_dot)
+        + T::lit(0.625) * (t476 * a0_dot)
+        + T::lit(0.21875)
+            * (t417 * t120 * t125 + t517 * t120 + t519 * t120 - t421 * t120 * t125)
+        + T::lit(0.15625) * (t529 * t120 + t540 * t120 + t542 * t120 - t532 * t120)
+        + T::lit(0.375)
+            * (t550 * t120 + t557 * t120 + t560 * t120 + t561 * t120 + t350 * t655
+                - t547 * t120 - t562 * t120)
+        - T::lit(0.0625)
+            * (t665 - t390 * t125 - t402 * t126 - t411 * t126 - t420 * t126 - t437 * t126
+                - t444 * t126 - t521 * t120 - t527 * t120 - t531 * t120 - t535 * t120);
+    let t677 = t676
+        - T::lit(0.03125)
+            * (t668 - t381 * t120 * t125 - t505 * t120 - t507 * t120 - t516 * t120
+                - t523 * t120 - t525 * t120 - t445 * t120 * t125)
+        - T::lit(0.25) * (t670 - t246 * t125 * t655 - t264 * t655)
+        - T::lit(0.041666666666666664)
+            * (t389 * b1_dot + t367 * a1 + t368 * a1 + t371 * B1s * a0_dot + t489 * b1
+                + t492 * a1_dot - t467 * t126 - t474 * b1 * a0_dot - t481 * b1_dot);
+    let t678 = t677 - T::lit(0.020833333333333332) * (t390 * b1_dot)
+        - T::lit(0.5) * (t674 - t347 * t655) - T::lit(0.4375) * (t518 * t120)
+        - T::lit(0.3125) * (t541 * t120)
+        - T::lit(0.75) * (t559 * t120 + t359 * t655 - t360 * t655);
+    let t679 = t378 * q_2 + t506 * t126 + t512 * t126 + t378 * a1_dot + t524 * t126
+        + t544 * t126 + t395 * t120 + t411 * t120 + t412 * t120 + t420 * t120
+        + t432 * t120 + t437 * t120;
+    let t680 = t389 * q_2 + t174 * b1 + t392 * a1_dot + t465 * q_2 * a0_dot
+        + t570 * a0_dot + t490 * t125 + t572 * a0 + t366 * B1s * a0 + t490 * b1_dot
+        + t479 * a1_dot + t454 * t120 - t379 * q_2;
+    let t681 = t503 * t126 + t381 * t125 * t126 + t505 * t126 + t507 * t126 + t516 * t126
+        + t523 * t126 + t525 * t126 + t445 * t125 * t126 + t380 * t120 * t125
+        + t391 * t120 + t396 * t120 + t397 * t120;
+    let t682 = t681 + t404 * t120 * t125 + t418 * t120 + t422 * t120 + t425 * t120 * t125
+        + t435 * t120 + t438 * t120 - t504 * t126 - t386 * t125 * t126 - t511 * t126
+        - t526 * t126 - t528 * t126;
+    let t683 = t144 * b1 + t509 * t165 + t538 * t126 + t543 * t126 + t371 * b1 * a0_dot
+        + t571 * a0_dot + t491 * b1_dot + t236 * b1 + t373 * b1 + t482 * a1_dot
+        + t423 * t120 * t126 + t439 * t120;
+    let t684 = t683 + t461 * t120 + t496 * t120 + t499 * t120 + t502 * t120
+        + t323 * A1s * t655 + t324 * t655 + t228 * t655 + t330 * t655 - t175 * b1
+        - t515 * t165 - t393 * a1_dot - t530 * t126;
+    let t685 = t684 - t539 * t126 - t566 * a0_dot - t486 * a1 - t309 * b1 * t120
+        - t132 * t410 * t120 - t430 * t120 * t126 - t440 * t120 - t456 * t120
+        - t464 * t120 - t501 * t120 - t143 * t655 - t664 * a1 * t655;
+    let t686 = t510 * t165 + t520 * t126 + t565 * a0_dot + t548 * t165 + t551 * t126
+        + t388 * t120 + t424 * t120 * t126 + t463 * t120 + t478 * t120 * t126
+        + t140 * t655 + t326 * t655 + t328 * t655 + t331 * t655;
+    let t687 = t686 + t342 * t655 - t508 * t126 - t513 * t165 - t567 * a0_dot
+        - t546 * t126 - t549 * t165 - t226 * b1 - t384 * t120 - t428 * t120 * t126
+        - t480 * t120 * t126 - t498 * t120 - t246 * q_2 * t655;
+    let t688 = t569 * a0_dot + t469 * a1_dot + t552 * t165 + t554 * t165
+        + t488 * t120 * t126 + t493 * t120 * t126 + t322 * t655 + t327 * t655
+        - t458 * a1_dot - t553 * t165 - t555 * t165 - t485 * t120 * t126;
+    let t689 = T::lit(0.0625)
+        * (t679 + t449 * t120 - t390 * q_2 - t521 * t126 - t527 * t126 - t531 * t126
+            - t535 * t126 - t402 * t120 - t408 * t120 - t429 * t120 - t448 * t120)
+        + T::lit(0.125) * (t685 - t663 * t120 * t655);
+    let t690 = t689
+        + T::lit(0.16666666666666666)
+            * (t145 * b1 + t466 * a1_dot - t563 * a0_dot - t451 * a1_dot)
+        + T::lit(0.15625)
+            * (t417 * t125 * t126 + t517 * t126 + t519 * t126 - t421 * t125 * t126)
+        + T::lit(0.25) * (t687 - t333 * t655 - t340 * t655)
+        + T::lit(0.1875)
+            * (t514 * t126 + t533 * t126 + t400 * t120 + t415 * t120 - t522 * t126
+                - t545 * t126 - t444 * t120)
+        + T::lit(0.020833333333333332) * (t390 * a1_dot)
+        + T::lit(0.21875) * (t529 * t126 + t540 * t126 + t542 * t126 - t532 * t126)
+        + T::lit(0.625) * (t568 * a0_dot);
+    let t691 = t690
+        + T::lit(0.375)
+            * (t550 * t126 + t557 * t126 + t560 * t126 + t561 * t126 + t321 * t655
+                - t547 * t126 - t562 * t126)
+        + T::lit(0.09375)
+            * (t387 * t120 + t427 * t120 + t442 * t120 + t446 * t120 - t382 * t120
+                - t413 * t120 - t416 * t120 - t434 * t120)
         - T::lit(0.08333333333333333)
-            * (t135
-                + (t144 * t205
-                    + (t86 * (a1 * t402 - t556 - a1_dot * t360)
-                        + t77 * (b1 * t402 - t548 - b1_dot * t360))))
-        - T::lit(0.16666666666666666) * (t115 + t206 - t108 - t261);
-    let t590 = t207 * t383;
-    let t591 = t382 * t385;
-    let t592 = t13
-        * ((t208 * t209 - m * t210 - t384 - t386
-            - T::lit(0.5) * (S_z * (w * t388) + t389 * t390)) * t391
-            + t583 * (y_h * t24))
-        - t41
-            * (t589
-                - T::lit(0.041666666666666664)
-                    * (t134 * t360
-                        + (theta0 * t140
-                            + (a0_dot * t312 + (t130 * (t125 * t132) + t86 * t559)))
-                        - a0 * t435) - t138 * t532 - t76 * T::lit(0.3333333333333333));
-    let t593 = t590 - t591;
-    let t594 = a1 * t396 + a1 * t397;
-    let t595 = a1 * t260 + (t560 - t557);
-    let t596 = a1 * t435 + (t574 - t547);
-    let t597 = t86 * t361;
-    let t598 = t364 * t425 - (t364 * t424 - t364 * t433);
-    let t599 = t86 * t415;
-    let t600 = t514 + (t527 + (t506 + t338 * t364)) - (t364 * t431 + t364 * t422);
-    let t601 = t77 * t347;
-    let t602 = b1 * t140 + a1_dot * t312;
-    let t603 = t86 * t427;
-    let t604 = t86 * t429;
-    let t605 = t86 * t205;
-    let t606 = t508 + t86 * t218 - (t504 - t82 * t605);
-    let t607 = t86 * t401 - t86 * t403;
-    let t608 = t88 * t605;
-    let t609 = t95 * t352 - t95 * t418;
-    let t610 = t95 * t409 - t95 * t408;
-    let t611 = t90 * t352 - t90 * t418 + (t95 * t413 - t90 * t413);
-    let t612 = t90 * t409 - t90 * t408 + (t95 * t410 - t90 * t410);
-    let t613 = t133 * t441;
-    let t614 = b1_dot * t441 + T::lit(0.08333333333333333) * (t524 + t595 - t596)
-        - (T::lit(0.125) * (t600 + (t599 + (t597 + t598)) - t601)
-            - T::lit(0.041666666666666664) * t602)
-        - (T::lit(0.16666666666666666) * (t603 - t604)
-            - T::lit(0.25) * (t606 - t607 - t608)
-            + (T::lit(0.1875) * (t609 - t610) + T::lit(0.0625) * (t611 - t612)
-                - (t613 + t133 * t443)));
-    let t615 = Ixx * p - Ixz * r;
-    let t616 = t390 * (x_ht * (T::lit(0.5) * t389))
-        + (p * t392 + (z_h * t593 + t393 * (T::lit(0.5) * t594 - t614))) - r * t615
-        - x_h * t447;
-    let t617 = x_h * t531 + t394 * t579;
-    let t618 = t28
-        * (T::lit(0.5) * (x_t * t501 - x_vf * t449)
-            + (t617 + (t445 * t580 + (q_2 * (t615 - Iyy * p) + t4 * t582)))
-            - y_h * t593);
-    let t619 = t7
-        * (t592
-            - t12
-                * (t391
-                    * (t590 - t209 * t586 - m * t585 - t591
-                        - S_x * (t388 * (T::lit(0.5) * u_2))))) + t616 * (t21 * t25)
-        - t26 * t618;
-    let t620 = t23 * t41;
-    let t621 = t620 * (t32 * (t20 * t38));
-    let t622 = b1 * t92;
-    let t623 = t351 - t564;
-    let t624 = b1 * t93;
-    let t625 = t337 - t624;
-    let t626 = a0_dot * t98;
-    let t627 = T::lit(0.125)
-        * (t611 + (t284 + (t515 + (t502 + (t507 + (t598 + t364 * (t567 - t625)))))))
-        + (T::lit(2.0) * (t613 + t33 * t522)
-            + (T::lit(0.1875) * (t95 * (t564 - t351) - t610)
-                + (T::lit(0.0625) * (t90 * (t622 - t623) - t612 - t95 * t622)
-                    + (T::lit(0.375) * t609
-                        + (t594
-                            + (T::lit(0.08333333333333333) * (t603 - t601)
-                                + T::lit(0.25) * (t600 + (t513 + (t608 + t81 * t605)))))))))
-        - T::lit(0.16666666666666666) * (t595 + (t526 + t86 * t626) - t607 - t597);
-    let t628 = t619 * t621
-        - t41
-            * (t627 - T::lit(0.041666666666666664) * (t602 - t596)
-                - T::lit(0.3333333333333333) * (t524 + t604 - t505)
-                - T::lit(0.5) * (t606 - t599)) - t616 * (t38 * t620);
-    let t629 = t44 * (t21 * t48) * (T::lit(0.5) * t47);
-    let t630 = T::lit(0.25)
-        * (t330 + t412 + (t258 + (t414 - t419 + (t405 + t81 * t399))) - t377)
-        + (T::lit(0.0625) * (t95 * (-t625 - t567) + t90 * t567 - t434)
-            + (T::lit(0.1875) * (t90 * (t624 - t337) - t426)
-                + (T::lit(0.16666666666666666)
-                    * (t404 + (t375 + t417) - t439 - t77 * t626)
-                    + (T::lit(0.375) * t423
-                        + (T::lit(0.041666666666666664) * (t420 + t437 - t421)
-                            + (t398 + T::lit(0.08333333333333333) * (t406 + t428)))))))
-        - T::lit(2.0) * (t442 + t33 * t512) - T::lit(0.5) * (t400 - t416)
-        - T::lit(0.125) * (t255 + (t220 + t364 * (t622 + t623)) - t333 - t432 - t411)
-        - T::lit(0.3333333333333333) * (t430 + t440 - t332);
-    let t631 = (t55 * (t628 * t629 - t619) - t41 * (t630 + t52 * t583) - t54 * t618)
-        * (T::lit(1.0) / t56);
-    let t632 = t51 * t631;
-    let t633 = t628 - t621 * t632;
-    let t634 = t207 - t36 * (M_beta * (t32 * (t619 - t632 - t629 * t633)));
-    let t635 = t393 * (T::lit(0.5) * (t594 - t37 * (t47 * t633)) - t614);
-    let t636 = T::lit(0.5) * (t398 - t37 * t631) - t444;
-    let t637 = t383 * t634 - t591;
-    let t638 = t446 - t385 * t634;
+            * (t680 - t379 * a1_dot - t564 * a0_dot - t142 * a0 - t492 * t125
+                - t474 * q_2 * a0 - t483 * a1)
+        - T::lit(0.03125)
+            * (t682 - t441 * t125 * t126 - t534 * t126 - t536 * t126 - t385 * t120 * t125
+                - t399 * t120 * t125 - t401 * t120 - t405 * t120 - t409 * t120
+                - t431 * t120 * t125);
+    let t692 = t691
+        - T::lit(0.041666666666666664)
+            * (t367 * b1 + t368 * b1 + t474 * a1 * a0_dot + t492 * b1_dot + t481 * a1_dot
+                + t467 * t120 - t389 * a1_dot - t371 * A1s * a0_dot - t489 * a1)
+        - T::lit(0.3125) * (t518 * t126);
+    let t693 = t692 - T::lit(0.4375) * (t541 * t126)
+        - T::lit(0.5) * (t688 - t494 * t120 * t126)
+        - T::lit(0.75) * (t559 * t126 + t260 * t655 - t273 * t655);
+    let t694 = t450 * t576 + t450 * t577 + t453 * t125 * t126 + t584 * t125 + t585 * q_2
+        + t453 * b1_dot * t126 + t450 * t587 + t471 * t125 + t471 * b1_dot + t108 * t410
+        + t450 * t594 + t142 * a1 + t572 * a1;
+    let t695 = t694 + t598 * t165 + t599 * t147 + t570 * a1_dot + t108 * t447
+        + t453 * q_2 * t120 + t151 * b1 * t120 * t126 + t247 * t410 * t120 * t126
+        + t453 * a1_dot * t120 + t195 * a1 * t120 * t126 + t229 * t447 * t120 * t126
+        - t452 * t125 - t564 * q_2;
+    let t696 = t695 - t583 * t576 - t583 * t577 - t586 * t125 * t126 - t452 * b1_dot
+        - t143 * b1 - t591 * t125 - t564 * a1_dot - t590 * q_2 * a1 - t598 * t147
+        - t599 * t165 - t586 * q_2 * t120 - t193 * b1 * t120 * t126;
+    let t697 = t582 * t125 * t126 + t460 * b1_dot * t126 + t473 * b1_dot + t172 * a1
+        + t214 * a1 * t126 + t571 * a1_dot + t399 * a0_dot * t126
+        + t202 * a1 * a0_dot * t126 + t495 * t125 * t126 + t312 * a0 * t126
+        + t495 * b1_dot * t126;
+    let t698 = t697 + t296 * b1 * t126 + t605 * a1_dot * t126 + t263 * a1 * t126
+        + t582 * q_2 * t120 + t186 * b1 * t120 + t460 * a1_dot * t120
+        + t441 * a0_dot * t120 + t159 * a0 * t120 + t426 * a0 * t120
+        + t495 * a1_dot * t120;
+    let t699 = t698 + t296 * a1 * t120 - t455 * t125 * t126 - t455 * b1_dot * t126
+        - t459 * b1_dot - t173 * b1 - t566 * a1_dot - t186 * a1 * t126
+        - t380 * a0_dot * t126 - t309 * a0 * t126 - t604 * t125 * t126;
+    let t700 = T::lit(0.08333333333333333)
+        * (t699 - t455 * q_2 * t120 - t214 * b1 * t120 - t455 * a1_dot * t120
+            - t381 * a0_dot * t120 - t202 * b1 * a0_dot * t120 - t204 * a0 * t120
+            - t602 * q_2 * a0 * t120 - t605 * b1_dot * t120 - t263 * b1 * t120);
+    let t701 = t581 * t147 + t581 * t165 + t578 * t207 * delta + t450 * b1_dot * t125
+        + t468 * t587 + t140 * b1 + t323 * t410 + t563 * a1_dot + t567 * a1_dot
+        + t468 * t594 + t134 * a1 * t126 + t323 * t447 + t392 * a0_dot;
+    let t702 = t701 + t407 * a0_dot * t126 + t450 * t603 + t497 * b1_dot * t126
+        + t479 * a0_dot + t606 * t147 + t606 * t165 + t205 * b1 * t120
+        + t286 * b1 * t120 * t126 + t443 * a0_dot * t120 + t282 * b1 * t120;
+    let t703 = t702 + t497 * a1_dot * t120 + t144 * t655 + t365 * t655 + t265 * t655
+        + t376 * t655 + t314 * t655 - t578 * delta - t580 * t147 - t580 * t165
+        - t462 * b1_dot * t126;
+    let t704 = t703 - t475 * t125 - t205 * a1 * t126 - t475 * b1_dot - t379 * a0_dot
+        - t394 * a0_dot * t126 - t282 * a1 * t126 - t607 * t147 - t607 * t165
+        - t134 * b1 * t120 - t462 * a1_dot * t120 - t257 * b1 * t120 * t126;
+    let t705 = t457 * b1_dot * t125 + t457 * t587 + t169 * b1 + t171 * t410
+        + t565 * a1_dot + t457 * t594 + t171 * t447 + t425 * a0_dot * t126
+        + t307 * a0 * t126 + t259 * b1 * t126 + t556 * a1_dot * t126;
+    let t706 = t705 + t482 * a0_dot + t605 * t120 * t125 + t259 * a1 * t120 + t367 * t655
+        + t372 * t655 + t226 * t655 - t476 * t125 - t393 * a0_dot - t311 * a0 * t126
+        - t417 * a0_dot * t120 - t556 * t120 * t125;
+    let t707 = t582 * b1_dot * t126 + t583 * b1_dot * t125 + t209 * b1
+        + t583 * q_2 * a1_dot + t597 * b1_dot + t202 * B1s * a0_dot * t126
+        + t590 * a0 * a0_dot + t582 * a1_dot * t120 + t202 * A1s * a0_dot * t120
+        - t208 * b1 * a1_dot - t597 * t125;
+    let t708 = t584 * b1_dot + t583 * t587 + t213 * b1 + t211 * t410 + t585 * a1_dot
+        + t583 * t594 + t211 * t447 - t586 * b1_dot * t126 - t591 * b1_dot - t212 * a1
+        - t590 * a1 * a1_dot - t586 * a1_dot * t120;
+    let t709 = T::lit(0.03125)
+        * (t588 * t165 + t589 * t147 + t593 * t165 + t595 * t165 + t596 * t147
+            + t601 * t147 - t588 * t147 - t589 * t165 - t592 * t165 - t595 * t147
+            - t596 * t165 - t600 * t147);
+    let t710 = t569 * a1_dot + t436 * a0_dot * t126 + t468 * t603 + t272 * b1 * t126
+        + t558 * a1_dot * t126 + t272 * a1 * t120 + t108 * t656 + t537 * t126 * t655
+        + t317 * t655 - t477 * b1_dot - t419 * a0_dot * t120;
+    let t711 = t700
+        + T::lit(0.16666666666666666)
+            * (t706 - t556 * b1_dot * t120 - t145 * t655 - t373 * t655)
+        + T::lit(0.020833333333333332) * t708 + t709
+        + T::lit(0.09375) * (t593 * t147 + t601 * t165 - t592 * t147 - t600 * t165)
+        + T::lit(0.3333333333333333)
+            * (t568 * a1_dot + t457 * t603 + t224 * t655 - t476 * b1_dot)
+        + T::lit(0.1) * (t378 * a0_dot);
+    let t712 = t711 + T::lit(0.025) * (t139 * t216 * theta_t * a0_dot)
+        + T::lit(0.20833333333333334) * (t299 * b1 * t120 - t299 * a1 * t126)
+        - T::lit(0.0625)
+            * (t696 - t229 * t410 * t120 * t126 - t152 * a1 * t120 * t126
+                - t247 * t447 * t120 * t126)
+        - T::lit(0.125)
+            * (t704 - t414 * a0_dot * t120 - t160 * t655 - t368 * t655 - t370 * t655
+                - t310 * t655 - t377 * t655)
+        - T::lit(0.041666666666666664)
+            * (t707 - t208 * theta0 * a0_dot - t602 * b1 * a0_dot * t126 - t583 * t603
+                - t604 * b1_dot * t126 - t602 * a1 * a0_dot * t120
+                - t604 * a1_dot * t120)
+        - T::lit(0.25)
+            * (t710 - t558 * b1_dot * t120 - t323 * t656 - t305 * t655
+                - t132 * b1 * t120 * t655);
+    let t713 = t712 - T::lit(0.5) * (t234 * t655);
+    let t714 = Nb * t128 * t32 * I_beta;
+    let t715 = t714 * t693;
+    let t716 = Nb * t32 * I_beta;
+    let t717 = t714 * t6;
+    let t718 = t717 * t678;
+    let t719 = t714 * t7;
+    let t720 = t719 * t678;
+    let t721 = t714 * z_h * t693;
+    let t722 = t716 * t7;
+    let t723 = t722 * t713;
+    let t724 = t714 * x_h * t693;
+    let t725 = t716 * t6;
+    let t726 = t725 * t713;
+    let t727 = t610 + t323 * t655 - t156 - t167 - t234 - t241 - t265 - t275 - t278 - t314
+        - t317 - t365 - t376;
+    let t728 = t612 - T::lit(0.25) * (t727 - t658) - t611;
+    let t729 = t719 * t728;
+    let t730 = t717 * t728;
+    let t731 = t135 + t289 * t126;
+    let t732 = T::lit(0.25) * (t731 + t300 + t659 - t206 - t283 - t660);
+    let t733 = t219 + t222;
+    let t734 = T::lit(0.125)
+        * (t271 + t295 + t348 + t354 + t356 + t361 + t362 - t352 - t355 - t357 - t358
+            - t360);
+    let t735 = T::lit(0.041666666666666664) * (t353 - t349);
+    let t736 = t137 + t573 * q_2 + t136 * a1_dot
+        + T::lit(0.08333333333333333)
+            * (t172 + t210 + t254 + t351 - t170 - t212 - t237 - t347)
+        + T::lit(0.0625) * (t178 + t269 + t291 + t292 - t194 - t277 - t279 - t287)
+        + T::lit(0.16666666666666666) * (t215 - t187)
+        + T::lit(0.1875) * (t188 + t250 - t198 - t243);
+    let t737 = t736 + T::lit(0.5) * t733 + t734 + t735 - t732;
+    let t738 = -t720;
+    let t739 = t738 - t730;
+    let t740 = T::lit(0.5) * (t114 * z_vf * t113 * t103 - t105 * z_t * t99 * T::PI())
+        + Iyy * q_2 * r + y_h * t739 + t725 * t737 - q_2 * t124 - t721 - t723;
+    let t741 = T::lit(0.08333333333333333)
+        * (t169 + t213 + t238 + t322 + t327 - t173 - t209 - t255);
+    let t742 = t220 + t223;
+    let t743 = t273 + t324 + t328 + t177 * t120 * t126;
+    let t744 = T::lit(0.125)
+        * (t743 + t338 + t341 + t343 + t344 - t297 - t334 - t337 - t339);
+    let t745 = T::lit(0.041666666666666664) * (t325 + t329);
+    let t746 = T::lit(0.16666666666666666) * (t336 - t332);
+    let t747 = t333 + t289 * t120;
+    let t748 = T::lit(0.25) * (t747 + t345 + t661 - t335 - t342 - t662);
+    let t749 = T::lit(0.1875) * (t180 + t293 - t196 - t280)
+        + T::lit(0.0625) * (t189 + t252 + t267 + t290 - t199 - t245 - t276 - t285);
+    let t750 = t729 - t718;
+    let t751 = T::lit(0.5) * (t112 * x_ht * t111 * t101) + p * t124
+        + t716
+            * (t749 + T::lit(0.5) * t742 + t744 + t746 - t138 - t574 - t575 - t741 - t745
+                - t748);
+    let t752 = t751 + z_h * t750 - r * t123 - x_h * t739;
+    let t753 = t174 + t181 * t147 + t184 * t125 * t126 + t181 * t165 + t224 + t226 + t231
+        + t248 * t165 + t261 + t248 * t147 + t184 * q_2 * t120 + t315 + t203 * b1 * t120;
+    let t754 = t154 + t158 + t166 + t298 * b1 * t126 + t301 + t308 + t298 * a1 * t120
+        + t318 + t366 * t655 - t204 * t126 - t202 * b1_dot * t126 - t312 * t120
+        - t202 * a1_dot * t120;
+    let t755 = t183 + t190 + t246 * a0_dot + t281 * b1 * t126 + t302 + t305 + t316 * t120
+        + t319 + t171 * t655 - t185 * t126 - t241 - t278 - t303;
+    let t756 = a0 + t218 * a0 + t221 * a0
+        + T::lit(0.125)
+            * (t753 - t145 - t156 - t167 - t197 * t147 - t197 * t165 - t275
+                - t203 * a1 * t126) + T::lit(0.25) * (t755 - t306 * t120 - t317 - t320)
+        - t217 * M_beta
+            * (t6 * (p * t118 - q_2 * t115) + t6 * t122 - t7 * (q_2 * t119 - r * t118)
+                - t7 * t121 - g * t48 * t7 - g * t47 * t49 * t6) - T::lit(0.1) * t144
+        - T::lit(0.08333333333333333) * t754;
+    let t757 = t32 * t8
+        * (t756
+            - T::lit(0.16666666666666666)
+                * (t236 + t265 + t314 + t658 - t160 - t175 - t310)
+            - T::lit(0.041666666666666664)
+                * (t201 * t147 + t202 * t125 * t126 + t201 * t165 + t211 * theta0
+                    + t208 * a0_dot + t311 * t120 - t253 * a0)
+            - T::lit(0.025) * (t108 * t216 * theta_t)
+            - T::lit(0.3333333333333333) * t234);
+    let t758 = t140 + t189 + t228 + t267 + t321 + t326 + t257 * t120 * t126 + t338
+        + t232 * t120 * t126 + t343 - t143 - t245 - t276 - t151 * t120 * t126;
+    let t759 = T::lit(2.0) * (t27 * t125 + t27 * b1_dot + t138)
+        + T::lit(0.125) * (t758 - t334)
+        + T::lit(0.1875) * (t233 * t147 + t293 - t152 * t147 - t196)
+        + T::lit(0.0625)
+            * (t233 * t165 + t252 + t256 * t165 + t290 - t152 * t165 - t199 - t256 * t147
+                - t285) + T::lit(0.375) * (t180 - t280) + t220 + t223;
+    let t760 = t759
+        + T::lit(0.25) * (t743 + t330 + t132 * t120 * t655 + t662 - t337 - t339)
+        + T::lit(0.08333333333333333) * (t336 - t297)
+        - T::lit(0.16666666666666666)
+            * (t169 + t238 + t260 + t258 * t120 + t345 - t173 - t335 - t344)
+        - T::lit(0.041666666666666664) * (t213 + t325 + t329 - t209 - t255)
+        - T::lit(0.3333333333333333) * (t322 + t327 + t332 + t340 - t331)
+        - T::lit(0.5) * (t747 + t661 - t341 - t342);
+    let t761 = t142 + t277 + t279 + t350 + t152 * t120 * t126 + t355 + t256 * t120 * t126
+        + t357 - t141 - t178 - t227 - t269 - t346 - t233 * t120 * t126;
+    let t762 = T::lit(0.0625)
+        * (t257 * t165 + t232 * t147 + t291 + t292 - t151 * t147 - t194 - t257 * t147
+            - t287)
+        + T::lit(0.25)
+            * (t162 + t348 + t354 + t356 + t132 * t126 * t655 + t660 - t352 - t358
+                - t360) + T::lit(0.1875) * (t232 * t165 + t250 - t151 * t165 - t198)
+        + T::lit(0.16666666666666666)
+            * (t172 + t206 + t295 + t359 - t170 - t237 - t258 * t126 - t300)
+        + T::lit(0.375) * (t188 - t243);
+    let t763 = t762 + T::lit(0.041666666666666664) * (t210 + t254 + t353 - t212 - t349)
+        + T::lit(0.08333333333333333) * (t215 + t362) + t219 + t222
+        - T::lit(2.0) * (t27 * q_2 + t27 * a1_dot + t137)
+        - T::lit(0.5) * (t731 + t659 - t271 - t283) - T::lit(0.125) * (t761 - t361)
+        - T::lit(0.3333333333333333) * (t187 + t264 + t347 - t164 - t351);
+    let t764 = t13 * t12 * M_beta;
+    let t765 = T::lit(0.5) * (t105 * x_t * t99 * T::PI() - t114 * x_vf * t113 * t103)
+        + q_2 * t123 + t724 + t726 + t722 * t737 + t17 * t740 - Iyy * p * q_2
+        - y_h * t750;
+    let t766 = t21 * t32;
+    let t767 = t23 * t765;
+    let t768 = t764 * t6 * t8
+        * (t109 * t47 * t49 - m * t122 - t720 - t730
+            - T::lit(0.5) * (rho * S_z * w * t110 + t112 * t111 * t101))
+        + t3 * t12 * M_beta * y_h * t6 * t8 * t740 + t22 * t752 * t11 - t757
+        - t764 * t7 * t8
+            * (t729 - t109 * t48 - m * t121 - t718
+                - T::lit(0.5) * (rho * S_x * u_2 * t110)) - t767 * t19;
+    let t769 = t766 * t10 * t31 * t34;
+    let t770 = t769 * t768 - t32 * t760 - t766 * t752 * t31;
+    let t771 = t33 * t12 * epsilon * t14 * t8 * t11;
+    let t772 = T::lit(0.5) * (t771 * t34 * t43 * t44 * t770) - t32 * t763
+        - t3 * t32 * t740 * t38 - t767 * t40 - t34 * t768 * t43;
+    let t773 = T::lit(1.0) / t45;
+    let t774 = t770 - t769 * t42 * t773 * t772;
+    let t775 = t728
+        - t29 * M_beta * t34
+            * (t768 - t42 * t773 * t772 - T::lit(0.5) * (t771 * t44 * t774));
+    let t776 = t749 + T::lit(0.5) * (t742 - t30 * t44 * t774) + t744 + t746 - t138 - t574
+        - t575 - t741 - t745 - t748;
+    let t777 = t736 + T::lit(0.5) * (t733 - t30 * t773 * t772) + t734 + t735 - t732;
+    let t778 = t716 * t776;
+    let t779 = t738 - t717 * t775;
+    let t780 = t719 * t775 - t718;
     guards
         .finish([
-            t60 * t634,
-            t60 * t382,
-            t531,
-            t635,
-            t393 * t636,
-            t393 * t579,
-            t205,
-            T::lit(0.5) * ((t161 + t167 * t205) / (t169 + t576).sqrt()) - t203 - t204,
-            t73 * t77,
-            -(t73 * t86),
-            t160 * t634,
-            T::lit(0.5) * t501,
-            Omega * (t42 * (I_beta * t579)),
-            t637,
-            t531,
-            t638,
-            y_h * t638 + t394 * t636 - t581,
-            t635 + z_h * t637 - x_h * t638,
-            t617 + t580 * t636 - y_h * t637,
+            t714 * t775,
+            t714 * t678,
+            t715,
+            t778,
+            t716 * t777,
+            t716 * t713,
+            t655,
+            t657,
+            t129 * t126,
+            -(t129 * t120),
+            t617 * t775,
+            T::lit(0.5) * (t105 * t99 * T::PI()),
+            Nb * (Omega * t32) * I_beta * t713,
+            t780,
+            t715,
+            t779,
+            y_h * t779 + t725 * t777 - t721 - t723,
+            t778 + z_h * t780 - x_h * t779,
+            t724 + t726 + t722 * t777 - y_h * t780,
         ])
 }
 /// Batched [`crate::helicopter::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

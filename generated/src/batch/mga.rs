@@ -533,7 +533,7 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
     let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, m_3_1, _,
     m_3_3, _, _, m_4_0, _, m_4_2, _, m_4_4, _, _, m_5_1, _, m_5_3, _, m_5_5] = *m;
     let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     guards
         .check(
             T::positive(t0),
@@ -558,54 +558,56 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t3 = T::lit(1.0) / m_1_1;
-    let t4 = m_3_1 * t3;
-    let t5 = m_3_3 - m_3_1 * t4;
-    let t6 = t5 - T::pivot_tolerance() * m_3_3;
+    let t4 = m_3_3 - t3 * (m_3_1 * m_3_1);
+    let t5 = t4 - T::pivot_tolerance() * m_3_3;
     guards
         .check(
-            T::positive(t6),
+            T::positive(t5),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
-    let t7 = T::lit(1.0) / m_0_0;
-    let t8 = m_4_0 * t7;
-    let t9 = T::lit(1.0) / m_2_2;
-    let t10 = m_4_2 * t9;
-    let t11 = m_4_4 - m_4_0 * t8 - m_4_2 * t10;
-    let t12 = t11 - T::pivot_tolerance() * m_4_4;
+    let t6 = T::lit(1.0) / m_0_0;
+    let t7 = T::lit(1.0) / m_2_2;
+    let t8 = m_4_4 - t6 * (m_4_0 * m_4_0) - t7 * (m_4_2 * m_4_2);
+    let t9 = t8 - T::pivot_tolerance() * m_4_4;
     guards
         .check(
-            T::positive(t12),
+            T::positive(t9),
             crate::real::KernelError::NonPositivePivot {
                 index: 4,
             },
         );
-    let t13 = t3 * m_5_1;
-    let t14 = m_5_3 - t4 * m_5_1;
-    let t15 = T::lit(1.0) / t5;
-    let t16 = t14 * t15;
-    let t17 = m_5_5 - m_5_1 * t13 - t14 * t16;
-    let t18 = t17 - T::pivot_tolerance() * m_5_5;
+    let t10 = t3 * m_3_1;
+    let t11 = m_5_3 - t10 * m_5_1;
+    let t12 = T::lit(1.0) / t4;
+    let t13 = m_5_5 - t3 * (m_5_1 * m_5_1) - t12 * (t11 * t11);
+    let t14 = t13 - T::pivot_tolerance() * m_5_5;
     guards
         .check(
-            T::positive(t18),
+            T::positive(t14),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t19 = (f_4 - t8 * f_0 - t10 * f_2) * (T::lit(1.0) / t11);
-    let t20 = f_3 - t4 * f_1;
-    let t21 = (f_5 - t13 * f_1 - t16 * t20) * (T::lit(1.0) / t17);
-    let t22 = t15 * t20 - t16 * t21;
+    let t15 = f_3 - t10 * f_1;
+    let t16 = t6 * m_4_0;
+    let t17 = t7 * m_4_2;
+    let t18 = f_4 - t16 * f_0 - t17 * f_2;
+    let t19 = t3 * m_5_1;
+    let t20 = t12 * t11;
+    let t21 = f_5 - t19 * f_1 - t20 * t15;
+    let t22 = T::lit(1.0) / t13;
+    let t23 = T::lit(1.0) / t8;
+    let t24 = t12 * t15 - t20 * t22 * t21;
     guards
         .finish([
-            t7 * f_0 - t8 * t19,
-            t3 * f_1 - t4 * t22 - t13 * t21,
-            t9 * f_2 - t10 * t19,
-            t22,
-            t19,
-            t21,
+            t6 * f_0 - t16 * t23 * t18,
+            t3 * f_1 - t10 * t24 - t19 * t22 * t21,
+            t7 * f_2 - t17 * t23 * t18,
+            t24,
+            t23 * t18,
+            t22 * t21,
         ])
 }
 /// Batched [`crate::mga::constraint_forces`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

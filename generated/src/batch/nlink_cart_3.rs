@@ -229,7 +229,7 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
     let [m_0_0, _, _, _, m_1_0, m_1_1, _, _, m_2_0, m_2_1, m_2_2, _, m_3_0, m_3_1, m_3_2,
     m_3_3] = *m;
     let [f_0, f_1, f_2, f_3] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     guards
         .check(
             T::positive(t0),
@@ -238,50 +238,52 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t1 = T::lit(1.0) / m_0_0;
-    let t2 = m_1_0 * t1;
-    let t3 = m_1_1 - m_1_0 * t2;
-    let t4 = t3 - T::pivot_tolerance() * m_1_1;
+    let t2 = m_1_1 - t1 * (m_1_0 * m_1_0);
+    let t3 = t2 - T::pivot_tolerance() * m_1_1;
     guards
         .check(
-            T::positive(t4),
+            T::positive(t3),
             crate::real::KernelError::NonPositivePivot {
                 index: 1,
             },
         );
-    let t5 = t1 * m_2_0;
-    let t6 = m_2_1 - t2 * m_2_0;
-    let t7 = T::lit(1.0) / t3;
-    let t8 = t6 * t7;
-    let t9 = m_2_2 - m_2_0 * t5 - t6 * t8;
-    let t10 = t9 - T::pivot_tolerance() * m_2_2;
+    let t4 = t1 * m_1_0;
+    let t5 = m_2_1 - t4 * m_2_0;
+    let t6 = T::lit(1.0) / t2;
+    let t7 = m_2_2 - t1 * (m_2_0 * m_2_0) - t6 * (t5 * t5);
+    let t8 = t7 - T::pivot_tolerance() * m_2_2;
     guards
         .check(
-            T::positive(t10),
+            T::positive(t8),
             crate::real::KernelError::NonPositivePivot {
                 index: 2,
             },
         );
-    let t11 = t1 * m_3_0;
-    let t12 = m_3_1 - t2 * m_3_0;
-    let t13 = t7 * t12;
-    let t14 = m_3_2 - t5 * m_3_0 - t8 * t12;
-    let t15 = T::lit(1.0) / t9;
-    let t16 = t14 * t15;
-    let t17 = m_3_3 - m_3_0 * t11 - t12 * t13 - t14 * t16;
-    let t18 = t17 - T::pivot_tolerance() * m_3_3;
+    let t9 = m_3_1 - t4 * m_3_0;
+    let t10 = t1 * m_2_0;
+    let t11 = t6 * t5;
+    let t12 = m_3_2 - t10 * m_3_0 - t11 * t9;
+    let t13 = T::lit(1.0) / t7;
+    let t14 = m_3_3 - t1 * (m_3_0 * m_3_0) - t6 * (t9 * t9) - t13 * (t12 * t12);
+    let t15 = t14 - T::pivot_tolerance() * m_3_3;
     guards
         .check(
-            T::positive(t18),
+            T::positive(t15),
             crate::real::KernelError::NonPositivePivot {
                 index: 3,
             },
         );
-    let t19 = f_1 - t2 * f_0;
-    let t20 = f_2 - t5 * f_0 - t8 * t19;
-    let t21 = (f_3 - t11 * f_0 - t13 * t19 - t16 * t20) * (T::lit(1.0) / t17);
-    let t22 = t15 * t20 - t16 * t21;
-    let t23 = t7 * t19 - t8 * t22 - t13 * t21;
-    guards.finish([t1 * f_0 - t2 * t23 - t5 * t22 - t11 * t21, t23, t22, t21])
+    let t16 = f_1 - t4 * f_0;
+    let t17 = f_2 - t10 * f_0 - t11 * t16;
+    let t18 = t1 * m_3_0;
+    let t19 = t6 * t9;
+    let t20 = t13 * t12;
+    let t21 = f_3 - t18 * f_0 - t19 * t16 - t20 * t17;
+    let t22 = T::lit(1.0) / t14;
+    let t23 = t13 * t17 - t20 * t22 * t21;
+    let t24 = t6 * t16 - t11 * t23 - t19 * t22 * t21;
+    guards
+        .finish([t1 * f_0 - t4 * t24 - t10 * t23 - t18 * t22 * t21, t24, t23, t22 * t21])
 }
 /// Batched [`crate::nlink_cart_3::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///

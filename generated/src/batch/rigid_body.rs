@@ -195,7 +195,7 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
     let [m_0_0, _, _, _, _, _, _, m_1_1, _, _, _, _, _, _, m_2_2, _, _, _, _, _, _,
     m_3_3, _, _, _, _, _, m_4_3, m_4_4, _, _, _, _, m_5_3, m_5_4, m_5_5] = *m;
     let [f_0, f_1, f_2, f_3, f_4, f_5] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     guards
         .check(
             T::positive(t0),
@@ -228,40 +228,41 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t4 = T::lit(1.0) / m_3_3;
-    let t5 = m_4_3 * t4;
-    let t6 = m_4_4 - m_4_3 * t5;
-    let t7 = t6 - T::pivot_tolerance() * m_4_4;
+    let t5 = m_4_4 - t4 * (m_4_3 * m_4_3);
+    let t6 = t5 - T::pivot_tolerance() * m_4_4;
     guards
         .check(
-            T::positive(t7),
+            T::positive(t6),
             crate::real::KernelError::NonPositivePivot {
                 index: 4,
             },
         );
-    let t8 = t4 * m_5_3;
-    let t9 = m_5_4 - t5 * m_5_3;
-    let t10 = T::lit(1.0) / t6;
-    let t11 = t9 * t10;
-    let t12 = m_5_5 - m_5_3 * t8 - t9 * t11;
-    let t13 = t12 - T::pivot_tolerance() * m_5_5;
+    let t7 = t4 * m_4_3;
+    let t8 = m_5_4 - t7 * m_5_3;
+    let t9 = T::lit(1.0) / t5;
+    let t10 = m_5_5 - t4 * (m_5_3 * m_5_3) - t9 * (t8 * t8);
+    let t11 = t10 - T::pivot_tolerance() * m_5_5;
     guards
         .check(
-            T::positive(t13),
+            T::positive(t11),
             crate::real::KernelError::NonPositivePivot {
                 index: 5,
             },
         );
-    let t14 = f_4 - t5 * f_3;
-    let t15 = (f_5 - t8 * f_3 - t11 * t14) * (T::lit(1.0) / t12);
-    let t16 = t10 * t14 - t11 * t15;
+    let t12 = f_4 - t7 * f_3;
+    let t13 = t4 * m_5_3;
+    let t14 = t9 * t8;
+    let t15 = f_5 - t13 * f_3 - t14 * t12;
+    let t16 = T::lit(1.0) / t10;
+    let t17 = t9 * t12 - t14 * t16 * t15;
     guards
         .finish([
             f_0 / m_0_0,
             f_1 / m_1_1,
             f_2 / m_2_2,
-            t4 * f_3 - t5 * t16 - t8 * t15,
-            t16,
-            t15,
+            t4 * f_3 - t7 * t17 - t13 * t16 * t15,
+            t17,
+            t16 * t15,
         ])
 }
 /// Batched [`crate::rigid_body::rhs`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).

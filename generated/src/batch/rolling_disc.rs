@@ -344,7 +344,7 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
     let mut guards = crate::batch::Guards::<L>::new();
     let [m_0_0, _, _, _, m_1_1, _, m_2_0, m_2_1, m_2_2] = *m;
     let [f_0, f_1, f_2] = *f;
-    let t0 = m_0_0 - m_0_0 * T::pivot_tolerance();
+    let t0 = m_0_0 - T::pivot_tolerance() * m_0_0;
     guards
         .check(
             T::positive(t0),
@@ -361,20 +361,21 @@ pub fn solve<T: crate::batch::Lanes<L>, const L: usize>(
             },
         );
     let t2 = T::lit(1.0) / m_0_0;
-    let t3 = m_2_0 * t2;
-    let t4 = T::lit(1.0) / m_1_1;
-    let t5 = m_2_1 * t4;
-    let t6 = m_2_2 - m_2_0 * t3 - m_2_1 * t5;
-    let t7 = t6 - T::pivot_tolerance() * m_2_2;
+    let t3 = T::lit(1.0) / m_1_1;
+    let t4 = m_2_2 - t2 * (m_2_0 * m_2_0) - t3 * (m_2_1 * m_2_1);
+    let t5 = t4 - T::pivot_tolerance() * m_2_2;
     guards
         .check(
-            T::positive(t7),
+            T::positive(t5),
             crate::real::KernelError::NonPositivePivot {
                 index: 2,
             },
         );
-    let t8 = (f_2 - t3 * f_0 - t5 * f_1) * (T::lit(1.0) / t6);
-    guards.finish([t2 * f_0 - t3 * t8, t4 * f_1 - t5 * t8, t8])
+    let t6 = t2 * m_2_0;
+    let t7 = t3 * m_2_1;
+    let t8 = f_2 - t6 * f_0 - t7 * f_1;
+    let t9 = T::lit(1.0) / t4;
+    guards.finish([t2 * f_0 - t6 * t9 * t8, t3 * f_1 - t7 * t9 * t8, t9 * t8])
 }
 /// Batched [`crate::rolling_disc::dependent_speeds`]: `L` states per call, state i in lane i of every argument (see [`crate::batch`]).
 ///

@@ -415,9 +415,31 @@ impl System {
             )
         };
         let mut kernels = vec![
-            kernel("mass_matrix", "Mass matrix M(q, t) of Kane's equations M u̇ = f (row-major, symmetric).", Shape::Matrix(n, n), d.m_flat, vec![]),
-            kernel("forcing", "Forcing f(q, u, t) of Kane's equations M u̇ = f.", Shape::Vector(n), d.f, vec![]),
-            kernel("qdot", &if qdot_guards.is_empty() { "Kinematic differential equations q̇ = W(q, t) u + w(q, t).".to_string() } else { format!("Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator:{singular_doc}") }, Shape::Vector(nq), d.qd, qdot_guards),
+            kernel(
+                "mass_matrix",
+                "Mass matrix M(q, t) of Kane's equations M u̇ = f (row-major, symmetric).",
+                Shape::Matrix(n, n),
+                d.m_flat,
+                vec![],
+            ),
+            kernel(
+                "forcing",
+                "Forcing f(q, u, t) of Kane's equations M u̇ = f.",
+                Shape::Vector(n),
+                d.f,
+                vec![],
+            ),
+            kernel(
+                "qdot",
+                &if qdot_guards.is_empty() {
+                    "Kinematic differential equations q̇ = W(q, t) u + w(q, t).".to_string()
+                } else {
+                    format!("Kinematic differential equations q̇ = W(q, t) u + w(q, t); `Err` before any division by a vanishing denominator:{singular_doc}")
+                },
+                Shape::Vector(nq),
+                d.qd,
+                qdot_guards,
+            ),
             kernel("udot", &udot_doc, Shape::Vector(n), d.udot, udot_guards_k),
         ];
         if looped {
