@@ -247,7 +247,16 @@ fn the_generator_depends_on_no_crate_of_ours_nor_a_command_line() {
 fn the_front_end_declares_and_never_emits() {
     assert_names_only_of_the_generator(
         "lang/src",
-        &["mechanics", "rotor", "newton", "model", "Error", "Expr", "Context", "Node"],
+        &[
+            "mechanics",
+            "rotor",
+            "newton",
+            "model",
+            "Error",
+            "Expr",
+            "Context",
+            "Node",
+        ],
     );
     assert!(
         !dependencies("derive").contains("kanegen"),

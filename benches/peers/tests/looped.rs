@@ -172,12 +172,12 @@ fn a_singular_mass_matrix_is_the_unrolled_pivot_error() {
         kg::nlink_cart_64_looped::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
         Some(want)
     );
-    // the recursion: the tip's pivot D = 0 makes every pivot towards the
-    // root NaN, so the first speed's (the cart's) is reported
-    let first = KernelError::NonPositivePivot { index: 0 };
+    // the recursion runs from the tip towards the root and reports the
+    // first pivot it finds failing: the massless tip's D = 0 (speed 64)
+    let tip = KernelError::NonPositivePivot { index: 64 };
     assert_eq!(
         kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
-        Some(first)
+        Some(tip)
     );
     // and in f32
     let pf = [2.0f32, 0.0, 0.4, 9.81];
@@ -187,17 +187,18 @@ fn a_singular_mass_matrix_is_the_unrolled_pivot_error() {
     );
     assert_eq!(
         kg::nlink_cart_64::udot::<f32>(0.0, &[0.3; 65], &[0.1; 65], &pf, &[], &[1.0]).err(),
-        Some(first)
+        Some(tip)
     );
-    // no cart mass either: pivot 0
+    // no cart mass either: the looped LDLᵀ's pivot 0; the recursion still
+    // meets the massless tip first
     let p = [0.0, 0.0, 0.4, 9.81];
     assert_eq!(
         kg::nlink_cart_64_looped::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
-        Some(first)
+        Some(KernelError::NonPositivePivot { index: 0 })
     );
     assert_eq!(
         kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
-        Some(first)
+        Some(tip)
     );
     // two links folded onto each other are not singular (point masses at
     // distinct joints): the kernel returns Ok there
@@ -219,7 +220,8 @@ fn a_nan_state_fails_the_pivot_guard() {
     let got = kg::nlink_cart_32_looped::udot::<f64>(0.0, &q, &[0.1; 33], &p, &[], &[1.0]);
     // row 5 of M (cos(q₅ − qⱼ)) is NaN: pivots 0…4 pass, pivot 5 fails
     assert_eq!(got.err(), Some(KernelError::NonPositivePivot { index: 5 }));
-    // the recursion: joint 5's D is NaN, and so every D towards the root
+    // the recursion, from the tip towards the root: joint 5's D is the
+    // first NaN it meets (and every D nearer the root is NaN too)
     let got = kg::nlink_cart_32::udot::<f64>(0.0, &q, &[0.1; 33], &p, &[], &[1.0]);
-    assert_eq!(got.err(), Some(KernelError::NonPositivePivot { index: 0 }));
+    assert_eq!(got.err(), Some(KernelError::NonPositivePivot { index: 5 }));
 }

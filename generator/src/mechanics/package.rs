@@ -408,7 +408,7 @@ impl System {
         let singular_doc = singular_doc(c, d.constraint_guards.len(), &d.kinematic_denominators);
         let guard_doc = format!("`Err(NonPositivePivot {{ index }})` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).{singular_doc}");
         let udot_doc = if recursive {
-            format!("u̇ = M⁻¹ f by the articulated-body recursion over the tree of particles, O(n) straight-line code (`kanegen::mechanics::recursive`). `Err(NonPositivePivot {{ index }})` if the recursion's pivot D of the joint speed `index` moves is not > 0 (the first such speed in speed order: a failed pivot makes the pivots of the joints nearer the root NaN).{singular_doc}")
+            format!("u̇ = M⁻¹ f by the articulated-body recursion over the tree of particles, O(n) straight-line code (`kanegen::mechanics::recursive`). `Err(NonPositivePivot {{ index }})` if the recursion's pivot D of the joint speed `index` moves is not > 0 (the first the recursion meets, from the tips towards the root: the joint at fault; a failed pivot makes the pivots of the joints nearer the root NaN).{singular_doc}")
         } else {
             format!(
                 "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. {guard_doc}"
