@@ -384,8 +384,7 @@ impl System {
                 }
             };
         let ns = states.len();
-        // the kinematic guards join a kernel whose outputs divide by one of
-        // their denominators (all of them, so that indices are model-wide)
+        // kinematic guards (all, for model-wide indices) join kernels dividing by one
         let kin = (
             &d.kinematic_denominators[..],
             &d.kinematic_guards[..],
@@ -407,13 +406,7 @@ impl System {
         let jac_input_guards = guarded(c, &jac_inputs, &d.udot_guards, kin);
         let singular_doc = singular_doc(c, d.constraint_guards.len(), &d.kinematic_denominators);
         let guard_doc = format!("`Err(NonPositivePivot {{ index }})` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).{singular_doc}");
-        let udot_doc = if recursive {
-            format!("u̇ = M⁻¹ f by the articulated-body recursion over the tree of particles, O(n) straight-line code (`kanegen::mechanics::recursive`). `Err(NonPositivePivot {{ index }})` if the recursion's pivot D of the joint speed `index` moves is not > 0 (the first the recursion meets, from the tips towards the root: the joint at fault; a failed pivot makes the pivots of the joints nearer the root NaN).{singular_doc}")
-        } else {
-            format!(
-                "u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. {guard_doc}"
-            )
-        };
+        let udot_doc = udot_doc(recursive, &guard_doc, &singular_doc);
         let mut kernels = vec![
             kernel(
                 "mass_matrix",
@@ -860,4 +853,13 @@ fn composites(has_mass_rates: bool) -> Vec<CompositeSpec> {
         });
     }
     composites
+}
+
+/// `udot`'s documentation: the recursion's, or the unrolled LDLᵀ's.
+fn udot_doc(recursive: bool, guard_doc: &str, singular_doc: &str) -> String {
+    if recursive {
+        format!("u̇ = M⁻¹ f by the articulated-body recursion over the tree of particles, O(n) straight-line code (`kanegen::mechanics::recursive`). `Err(NonPositivePivot {{ index }})` if the recursion's pivot D of the joint speed `index` moves is not > 0 (the first the recursion meets, from the tips towards the root: the joint at fault; a failed pivot makes the pivots of the joints nearer the root NaN).{singular_doc}")
+    } else {
+        format!("u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the structure of M. {guard_doc}")
+    }
 }
