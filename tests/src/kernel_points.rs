@@ -50,17 +50,37 @@ pub fn draw_values<'a>(
     kernels: impl IntoIterator<Item = &'a KernelSpec>,
 ) -> BTreeMap<String, Vec<f64>> {
     let mut values = BTreeMap::new();
+    let mut solve_args = Vec::new();
     for k in kernels {
         for a in &k.args {
             let n = if a.scalar { 1 } else { a.symbols.len() };
-            if !values.contains_key(&a.name) {
+            if SOLVE_ARGS.contains(&a.name.as_str()) {
+                solve_args.push((a.name.clone(), n));
+            } else if !values.contains_key(&a.name) {
                 let v = draw(rng, &a.name, n);
                 values.insert(a.name.clone(), v);
             }
         }
     }
+    // `solve`'s m and f from a stream of their own, seeded by this point's
+    // other values: adding `solve` to a model leaves its other draws as
+    // they were
+    let seed = values
+        .values()
+        .flatten()
+        .fold(0x5eed_u64, |h, x| h.rotate_left(7) ^ x.to_bits());
+    let mut own = TestRng::new(seed);
+    for (name, n) in solve_args {
+        if !values.contains_key(&name) {
+            let v = draw(&mut own, &name, n);
+            values.insert(name, v);
+        }
+    }
     values
 }
+
+/// The arguments of the `solve` kernel (a given M and f).
+const SOLVE_ARGS: [&str; 2] = ["m", "f"];
 
 /// The arguments of the compiled Kane kernels at one point.
 #[derive(Clone, Debug, Default)]
