@@ -20,6 +20,7 @@ use kanegen::model::Model;
 use kanegen_kernels::registry;
 use kanegen_kernels::registry::{Arguments, Evaluate, Evaluation, ModelKernels};
 use kanegen_kernels::KernelError;
+use std::collections::btree_map::Entry;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -71,9 +72,9 @@ pub fn draw_values<'a>(
         .fold(0x5eed_u64, |h, x| h.rotate_left(7) ^ x.to_bits());
     let mut own = TestRng::new(seed);
     for (name, n) in solve_args {
-        if !values.contains_key(&name) {
-            let v = draw(&mut own, &name, n);
-            values.insert(name, v);
+        if let Entry::Vacant(slot) = values.entry(name) {
+            let v = draw(&mut own, slot.key(), n);
+            slot.insert(v);
         }
     }
     values
