@@ -46,6 +46,17 @@ pub struct ChannelMargins {
 /// Bisection of the largest value of `param` that still settles, within
 /// `[lo, hi]` (geometric for gains, arithmetic for delays): (last settled,
 /// first unsettled).
+///
+/// The estimate assumes "settles" is monotonic in `param`; for the α
+/// channel's gain it is not. When seed 001's aircraft moved to quaternion
+/// attitude (2026-12-20) the α-channel k_c went from 17.31 to 34.80 with
+/// the manoeuvre tables unchanged: k = 16 does not settle, 17–34 do, and a
+/// change of 1e-12 relative in k moves the tail error by about 1e-3. The
+/// bisection's first point, k = 22.6, settled with the quaternion plant and
+/// not with the Euler-angle one, which recovered θ through `asin` near 90°,
+/// so the two took different halves. The figure this returns is the upper
+/// edge of the settling interval the bisection happens to walk into, not
+/// the smallest gain that fails: read the gain margin as fragile.
 fn critical(
     base: &RunSpec,
     baseline: f64,
