@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "aircraft_ejection"
-DECLARATION_HASH = "3f6829db3c80911e"
+DECLARATION_HASH = "8d2d753c76d1ce8a"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 14, False), ("specified", 0, False), ("inputs", 11, False)], (6, 6)),

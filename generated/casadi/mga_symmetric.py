@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "mga_symmetric"
-DECLARATION_HASH = "c24291ea4581961b"
+DECLARATION_HASH = "6b584f3060f88f48"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 9, False), ("specified", 6, False), ("inputs", 6, False)], (6, 6)),

@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "rigid_body"
-DECLARATION_HASH = "115c0da0e815498c"
+DECLARATION_HASH = "cd57e2e178713959"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("t", 1, True), ("q", 6, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (6, 6)),

@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "rigid_body_quaternion"
-DECLARATION_HASH = "04a23c67c242bf7b"
+DECLARATION_HASH = "676c7303d0e9b519"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("t", 1, True), ("q", 7, False), ("u", 6, False), ("params", 8, False), ("specified", 0, False), ("inputs", 6, False)], (6, 6)),

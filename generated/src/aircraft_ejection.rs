@@ -136,7 +136,7 @@ pub mod mass_property_rates {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "aircraft_ejection",
-    declaration_hash: "3f6829db3c80911e",
+    declaration_hash: "8d2d753c76d1ce8a",
     n_q: 7,
     n_u: 6,
     n_params: 14,

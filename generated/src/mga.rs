@@ -150,7 +150,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "mga",
-    declaration_hash: "c24291ea4581961b",
+    declaration_hash: "6b584f3060f88f48",
     n_q: 6,
     n_u: 6,
     n_params: 9,

@@ -87,7 +87,7 @@ pub mod inputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "rigid_body",
-    declaration_hash: "115c0da0e815498c",
+    declaration_hash: "cd57e2e178713959",
     n_q: 6,
     n_u: 6,
     n_params: 8,

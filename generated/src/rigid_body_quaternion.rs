@@ -118,7 +118,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "rigid_body_quaternion",
-    declaration_hash: "04a23c67c242bf7b",
+    declaration_hash: "676c7303d0e9b519",
     n_q: 7,
     n_u: 6,
     n_params: 8,

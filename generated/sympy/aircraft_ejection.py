@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "aircraft_ejection"
-DECLARATION_HASH = "3f6829db3c80911e"
+DECLARATION_HASH = "8d2d753c76d1ce8a"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "t": ["t"],

@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "mga_symmetric"
-DECLARATION_HASH = "c24291ea4581961b"
+DECLARATION_HASH = "6b584f3060f88f48"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "t": ["t"],

@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "rigid_body"
-DECLARATION_HASH = "115c0da0e815498c"
+DECLARATION_HASH = "cd57e2e178713959"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "t": ["t"],

@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "rigid_body_quaternion"
-DECLARATION_HASH = "04a23c67c242bf7b"
+DECLARATION_HASH = "676c7303d0e9b519"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "t": ["t"],

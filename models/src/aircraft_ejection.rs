@@ -69,8 +69,6 @@ kanegen_derive::model! {
 
     // the position rates: o's velocity in N's basis
     kinematics {
-        dot(x) = dot(velocity(o), N.x);
-        dot(y) = dot(velocity(o), N.y);
-        dot(z) = dot(velocity(o), N.z);
+        dot([x, y, z]) = velocity(o) in N;
     }
 }

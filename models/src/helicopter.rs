@@ -48,12 +48,8 @@ kanegen_derive::model! {
     body airframe { mass: m, centre: G, frame: B,
         inertia: [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0, Izz]] in B }
     kinematics {
-        dot(x) = dot(velocity(G), N.x);
-        dot(y) = dot(velocity(G), N.y);
-        dot(z) = dot(velocity(G), N.z);
-        dot(phi) = p + (q * sin(phi) + r * cos(phi)) * tan(theta);
-        dot(theta) = q * cos(phi) - r * sin(phi);
-        dot(psi) = (q * sin(phi) + r * cos(phi)) / cos(theta);
+        dot([x, y, z]) = velocity(G) in N;
+        dot([phi, theta, psi]) = euler_rates(B);
     }
     gravity [0, 0, g] in N;
 

@@ -35,13 +35,9 @@ kanegen_derive::model! {
 
     kinematics {
         // position rates: the body-axis velocity in N's basis
-        dot(x) = dot(velocity(G), N.x);
-        dot(y) = dot(velocity(G), N.y);
-        dot(z) = dot(velocity(G), N.z);
+        dot([x, y, z]) = velocity(G) in N;
         // 3-2-1 Euler-angle rates from the body rates
-        dot(phi) = p + (q * sin(phi) + r * cos(phi)) * tan(theta);
-        dot(theta) = q * cos(phi) - r * sin(phi);
-        dot(psi) = (q * sin(phi) + r * cos(phi)) / cos(theta);
+        dot([phi, theta, psi]) = euler_rates(B);
     }
 
     gravity [0, 0, g] in N;

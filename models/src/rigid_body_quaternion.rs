@@ -42,9 +42,7 @@ kanegen_derive::model! {
 
     // the position rates: G's velocity in N's basis
     kinematics {
-        dot(x) = dot(velocity(G), N.x);
-        dot(y) = dot(velocity(G), N.y);
-        dot(z) = dot(velocity(G), N.z);
+        dot([x, y, z]) = velocity(G) in N;
     }
 
     // 3-2-1 Euler angles (ψ about z, θ about y′, φ about x″) from the DCM

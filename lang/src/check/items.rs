@@ -1,8 +1,9 @@
 //! Pass 2: one function per statement kind, in declaration order — frames,
-//! points, bodies and particles (phase 2), kinematic equations (phase 3),
-//! gravity, loads, constraint forces and torques, ejections, impulses and
-//! auxiliary (angular) velocities (phase 4), constraints, dependent speeds
-//! and outputs (phase 5) — each typing its expressions and producing its
+//! points, bodies and particles (phase 2), kinematic equations (phase 3,
+//! in `kinematics.rs`), gravity, loads, constraint forces and torques,
+//! ejections, impulses and auxiliary (angular) velocities (phase 4),
+//! constraints, dependent speeds and outputs (phase 5) — each typing its
+//! expressions and producing its
 //! part of the checked model. A `quaternion` frame gives its Euler
 //! parameters' rates (the engine derives them; a stand-in with the same
 //! speeds serves the structural checks).
@@ -11,7 +12,7 @@ use super::names::distance;
 use super::names::Declared;
 use super::types::{t_name, Geometry, T};
 use super::{err_at, error, kind_name, validate, Checker, Kind, Phase};
-use crate::ast::{self, BinOp, ConstraintLoad, Expr, Field, FrameDef, Item, KinEq, Sp};
+use crate::ast::{self, BinOp, ConstraintLoad, Expr, Field, FrameDef, Item, Sp};
 use crate::ir::{Closing, Load, Orientation, ScalarKind, Step, S, V};
 use proc_macro2::Span;
 use std::collections::HashMap;
@@ -28,6 +29,8 @@ pub(super) struct Statements<'a> {
     /// is: its rate comes from the engine (`kin` holds a stand-in with the
     /// same speeds, for the structural checks).
     pub(super) kin_given: Vec<Option<String>>,
+    /// Whether a coordinate's rate is from a `dot([…]) = …` shorthand.
+    pub(super) kin_listed: Vec<bool>,
     /// Constraint torques applied (slots), with the frame they act on and
     /// its name's token.
     pub(super) applied_ct: Vec<(usize, usize, Span)>,
@@ -62,6 +65,7 @@ impl<'a> Statements<'a> {
             kin: (0..coordinates).map(|_| None).collect(),
             kin_first: vec![None; coordinates],
             kin_given: vec![None; coordinates],
+            kin_listed: vec![false; coordinates],
             applied_ct: Vec::new(),
             aux_angular: Vec::new(),
             parents: HashMap::new(),
@@ -552,76 +556,6 @@ impl<'a> Statements<'a> {
                 mass,
                 at,
             });
-        }
-    }
-
-    fn kinematics(&mut self, c: &mut Checker, d: &Declared<'_>, eqs: &[KinEq]) {
-        for eq in eqs {
-            let target = match &eq.lhs {
-                Expr::Call { func, args, .. } if func == "dot" => match args.as_slice() {
-                    [Expr::Name(id)] => Some(id),
-                    _ => None,
-                },
-                _ => None,
-            };
-            let rate = c.scalar(&eq.rhs, Phase::Kinematics);
-            let Some(id) = target else {
-                c.push(error(
-                    eq.lhs.sp(),
-                    "the left-hand side of a kinematic equation is `dot(q)` for a coordinate q",
-                ));
-                continue;
-            };
-            let Some((kind, _)) = c.lookup(id, "a coordinate or state", false) else {
-                continue;
-            };
-            let index = match kind {
-                Kind::Scalar(ScalarKind::Coordinate, _) => {
-                    d.coordinates.iter().position(|x| x.name == *id)
-                }
-                Kind::Scalar(ScalarKind::State, _) => d
-                    .states
-                    .iter()
-                    .position(|x| x.name == *id)
-                    .map(|k| d.coordinates.len() + k),
-                _ => {
-                    c.push(err_at(
-                        id.span(),
-                        format!(
-                            "`{id}` is {}, not a coordinate: kinematic equations give `dot(q)` of the \
-                             coordinates (declare it in `coordinates`)",
-                            kind_name(kind)
-                        ),
-                    ));
-                    continue;
-                }
-            };
-            let Some(index) = index else {
-                continue;
-            };
-            if let Some(Some(_)) = self.kin_first.get(index) {
-                let msg = match self.kin_given.get(index).cloned().flatten() {
-                    Some(f) => format!(
-                        "`{id}` is an Euler parameter of the quaternion frame `{f}`, whose rates \
-                         (½ e ⊗ ω) are derived: remove this equation"
-                    ),
-                    None if index >= d.coordinates.len() => format!(
-                        "a second equation for the state `{id}`: each first-order state has exactly \
-                         one `dot({id}) = …;` (remove one)"
-                    ),
-                    None => format!(
-                        "a second kinematic equation for `{id}`: each coordinate has exactly one"
-                    ),
-                };
-                c.push(err_at(id.span(), msg));
-                continue;
-            }
-            if let Some(slot) = self.kin_first.get_mut(index) {
-                *slot = Some(id.span());
-            }
-            if let (Some(slot), Some(rate)) = (self.kin.get_mut(index), rate) {
-                *slot = Some(rate);
-            }
         }
     }
 

@@ -9,7 +9,8 @@
 //!
 //! Split by what each part does (the layout of serde_derive's internals):
 //! [`names`] (pass 1: every declaration; lookups), [`types`] (expressions),
-//! [`items`] (pass 2: one function per statement kind), [`uses`] (the
+//! [`items`] (pass 2: one function per statement kind; the kinematic
+//! equations and their shorthands in [`kinematics`]), [`uses`] (the
 //! counts and uses that need every statement) and [`validate`] (literal
 //! values and the structure of the kinematic map). [`check`] runs them in
 //! that order.
@@ -20,6 +21,7 @@
 
 mod implicit;
 mod items;
+mod kinematics;
 mod names;
 mod rotor;
 mod types;

@@ -279,6 +279,9 @@ pub(super) struct Declared<'a> {
     pub(super) ctorques: Vec<(&'a Decl, usize)>,
     /// First-order states, in order (after the coordinates in `q`).
     pub(super) states: Vec<&'a Decl>,
+    /// The frames but the inertial one, in order (`Kind::Frame(k)` is
+    /// `frames[k - 1]`).
+    pub(super) frames: Vec<&'a ast::FrameDecl>,
 }
 
 /// Pass 1: every declaration, in the slot order of the kernels (parameters
@@ -299,6 +302,7 @@ pub(super) fn declare_all<'a>(c: &mut Checker, model: &'a ast::Model) -> Declare
         cforces: Vec::new(),
         ctorques: Vec::new(),
         states: Vec::new(),
+        frames: Vec::new(),
     };
     for (i, item) in model.items.iter().enumerate() {
         singleton_or_kernel_scalar(c, &mut d, i, item);
@@ -429,12 +433,13 @@ fn singleton_or_kernel_scalar<'a>(c: &mut Checker, d: &mut Declared<'a>, i: usiz
 }
 
 /// Frames, points, bodies, particles, `let`s and outputs.
-fn geometry_or_definition(c: &mut Checker, d: &mut Declared<'_>, i: usize, item: &Item) {
+fn geometry_or_definition<'a>(c: &mut Checker, d: &mut Declared<'a>, i: usize, item: &'a Item) {
     match item {
-        Item::Frame(ast::FrameDecl { name, .. }) => {
+        Item::Frame(frame) => {
             let k = c.frames;
             c.frames += 1;
-            c.declare(name, Kind::Frame(k), i);
+            c.declare(&frame.name, Kind::Frame(k), i);
+            d.frames.push(frame);
         }
         Item::Point(ast::PointDecl { name, .. }) => {
             let k = c.points;

@@ -504,6 +504,17 @@ impl Checker {
                 let i = self.geometry_call(func, args, close, phase, Geometry::Frame, true)?;
                 Some(T::V(V::AngularVelocity(i)))
             }
+            "euler_rates" => {
+                self.push(error(
+                    Sp {
+                        lo: func.span(),
+                        hi: close,
+                    },
+                    "`euler_rates(B)` is the three angle rates of a `sequence` frame: it is only the \
+                     right-hand side of `dot([phi, theta, psi]) = euler_rates(B);` in `kinematics`",
+                ));
+                None
+            }
             "diag" => {
                 let [a, b, c] = self.args_n(func, args, close, 3, "diag(a, b, c)")? else {
                     return None;
