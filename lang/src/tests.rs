@@ -874,3 +874,90 @@ fn quaternion_frames_states_and_constraint_torques_reach_the_kernels() {
         Some(["Rx", "Ry", "Rz", "Mx", "My"].map(String::from).to_vec())
     );
 }
+
+/// A free body for the kinematic shorthands, its frame and kinematics given.
+fn free_body(frame: &str, kinematics: &str) -> String {
+    format!(
+        "{HEAD}
+        coordinates x \"m\", y \"m\", z \"m\", phi \"rad\", theta \"rad\", psi \"rad\";
+        speeds u \"m/s\", v \"m/s\", w \"m/s\", p \"rad/s\", q \"rad/s\", r \"rad/s\";
+        {frame}
+        point G with velocity [u, v, w] in B;
+        body b {{ mass: m, centre: G, frame: B, inertia: diag(m, m, m) in B }}
+        kinematics {{ {kinematics} }}"
+    )
+}
+
+/// The shorthands' mistakes beyond the trybuild cases: each is an error
+/// naming what to write, and the right declarations check.
+#[test]
+fn kinematic_shorthand_mistakes() {
+    let seq = "frame B = sequence(N, z psi, y theta, x phi) with angular velocity [p, q, r];";
+    let pos = "dot([x, y, z]) = velocity(G) in N;";
+    let euler = "dot([phi, theta, psi]) = euler_rates(B);";
+    assert!(check_str(&free_body(seq, &format!("{pos} {euler}"))).is_ok());
+    // any order, and a component list in the frame
+    assert!(check_str(&free_body(
+        seq,
+        "dot([x, y, z]) = [u, v, w] in N; dot([psi, phi, theta]) = euler_rates(B);"
+    ))
+    .is_ok());
+    let rotate = "frame A = rotate(N, z, psi); frame B = sequence(A, y theta, x phi) with angular velocity [p, q, r];";
+    assert_error(
+        &free_body(
+            rotate,
+            &format!("{pos} dot([phi, theta, psi]) = euler_rates(A);"),
+        ),
+        "but `A` is a `rotate` frame",
+    );
+    assert_error(
+        &free_body(
+            rotate,
+            &format!("{pos} dot([phi, theta, psi]) = euler_rates(B);"),
+        ),
+        "takes a sequence of three rotations, and `B`'s has 2",
+    );
+    assert_error(
+        &free_body(
+            seq,
+            &format!("{pos} dot([phi, theta, psi]) = euler_rates(N);"),
+        ),
+        "but `N` is the inertial frame",
+    );
+    assert_error(
+        &free_body(
+            "frame B = sequence(N, z psi, y theta, x 2 * phi) with angular velocity [p, q, r];",
+            &format!("{pos} {euler}"),
+        ),
+        "so each is a coordinate's name",
+    );
+    assert_error(
+        &free_body(seq, &format!("{pos} dot([phi, theta]) = euler_rates(B); dot(psi) = r;")),
+        "lists the three angles of `B`'s sequence, `psi`, `theta` and `phi` (in any order), found 2",
+    );
+    assert_error(
+        &free_body(seq, &format!("{euler} dot([x, y, z]) = velocity(G);")),
+        "gives three rates at once",
+    );
+    assert_error(
+        &free_body(
+            seq,
+            &format!("{euler} dot([x, y, 2 * z]) = velocity(G) in N;"),
+        ),
+        "lists coordinates by their names",
+    );
+    assert_error(
+        &free_body(
+            seq,
+            &format!("{pos} {euler} dot([x, y, z]) = velocity(G) in N;"),
+        ),
+        "a second kinematic equation for `x`",
+    );
+    assert_error(
+        &free_body(
+            seq,
+            &format!("{pos} dot(phi) = euler_rates(B); dot(theta) = q; dot(psi) = r;"),
+        ),
+        "it is only the right-hand side of `dot([phi, theta, psi]) = euler_rates(B);`",
+    );
+}

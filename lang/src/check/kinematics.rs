@@ -144,7 +144,7 @@ impl Statements<'_> {
         }
         let rates = match rhs {
             Expr::Call { func, args, close } if func == "euler_rates" => {
-                euler_call(c, d, sp, &names, func, args, *close)
+                euler_call(c, d, sp, &mut names, func, args, *close)
             }
             Expr::In(inner, f) => components(c, sp, &names, rhs, inner, f),
             _ => {
@@ -209,12 +209,13 @@ fn components(
 
 /// The rates of `dot([…]) = euler_rates(B);`, in the listed order: the
 /// listed coordinates must be B's three sequence angles (in any order);
-/// `None` after a mistake.
+/// `None` after a mistake (and a listed coordinate that is not one of the
+/// angles is taken out of `names`, so that it has no second error).
 fn euler_call(
     c: &mut Checker,
     d: &Declared<'_>,
     sp: Sp,
-    names: &[&Ident],
+    names: &mut Vec<&Ident>,
     func: &Ident,
     args: &[Expr],
     close: Span,
@@ -362,27 +363,24 @@ fn euler_call(
         return None;
     }
     let mut out = Vec::with_capacity(3);
-    let mut ok = true;
-    for n in names {
-        match written.iter().position(|a| *a == *n) {
-            Some(k) => out.push(rates[k].clone()),
-            // (a name that is not a coordinate is `rate`'s error)
-            None if !d.coordinates.iter().any(|x| x.name == **n) => ok = false,
-            None => {
-                ok = false;
-                c.push(err_at(
-                    n.span(),
-                    format!(
-                        "`{n}` is not an angle of `{id}`'s sequence: `dot([…]) = \
-                         euler_rates({id})` lists {list} (in any order)"
-                    ),
-                ));
-            }
+    names.retain(|n| match written.iter().position(|a| a == n) {
+        Some(k) => {
+            out.push(rates[k].clone());
+            true
         }
-    }
-    if !ok {
-        return None;
-    }
+        // (a name that is not a coordinate is `rate`'s error)
+        None if !d.coordinates.iter().any(|x| x.name == **n) => true,
+        None => {
+            c.push(err_at(
+                n.span(),
+                format!(
+                    "`{n}` is not an angle of `{id}`'s sequence: `dot([…]) = euler_rates({id})` \
+                     lists {list} (in any order)"
+                ),
+            ));
+            false
+        }
+    });
     out.try_into().ok()
 }
 
