@@ -40,12 +40,10 @@ kanegen_derive::model! {
     body WR2 { mass: M_W, centre: CR2, frame: WR, inertia: diag(I1, I2, I3) in WR }
 
     kinematics {
-        dot(x) = dot(velocity(O1), N.x);
-        dot(y) = dot(velocity(O1), N.y);
-        dot(z) = dot(velocity(O1), N.z);
-        dot(theta) = (q * sin(phi) + r * cos(phi)) / cos(psi);
-        dot(psi) = q * cos(phi) - r * sin(phi);
-        dot(phi) = p + tan(psi) * (q * sin(phi) + r * cos(phi));
+        // O1's velocity in N's basis; the rates of B's angles (z theta, y psi,
+        // x phi) from its body rates
+        dot([x, y, z]) = velocity(O1) in N;
+        dot([theta, psi, phi]) = euler_rates(B);
     }
 
     gravity [0, -g, 0] in N;
