@@ -961,3 +961,15 @@ fn kinematic_shorthand_mistakes() {
         "it is only the right-hand side of `dot([phi, theta, psi]) = euler_rates(B);`",
     );
 }
+
+/// A list element that is not a name is one error, not a count error too.
+#[test]
+fn a_listed_expression_is_one_error() {
+    let seq = "frame B = sequence(N, z psi, y theta, x phi) with angular velocity [p, q, r];";
+    let e = errors_of(&free_body(
+        seq,
+        "dot([phi, theta, psi]) = euler_rates(B); dot([x, y, 2 * z]) = velocity(G) in N;",
+    ));
+    assert!(e.contains("lists coordinates by their names"), "{e}");
+    assert!(!e.contains("found 2"), "{e}");
+}

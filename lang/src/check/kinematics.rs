@@ -144,9 +144,9 @@ impl Statements<'_> {
         }
         let rates = match rhs {
             Expr::Call { func, args, close } if func == "euler_rates" => {
-                euler_call(c, d, sp, &mut names, func, args, *close)
+                euler_call(c, d, (sp, items.len()), &mut names, func, args, *close)
             }
-            Expr::In(inner, f) => components(c, sp, &names, rhs, inner, f),
+            Expr::In(inner, f) => components(c, (sp, items.len()), rhs, inner, f),
             _ => {
                 let _ = c.infer(rhs, Phase::Kinematics);
                 c.push(error(
@@ -170,11 +170,11 @@ impl Statements<'_> {
 
 /// The rates of `dot([a, b, c]) = v in F;`: `dot(v, F.x)`, `dot(v, F.y)`,
 /// `dot(v, F.z)` (or `a`, `b`, `c` of a component list `[a, b, c] in F`),
-/// in the listed order; `None` after a mistake.
+/// in the listed order (`sp` the list's brackets, `listed` how many
+/// elements it holds); `None` after a mistake.
 fn components(
     c: &mut Checker,
-    sp: Sp,
-    names: &[&Ident],
+    (sp, listed): (Sp, usize),
     rhs: &Expr,
     inner: &Expr,
     f: &Ident,
@@ -193,13 +193,12 @@ fn components(
                 .map(|a| S::Dot(Box::new(v.clone()), Box::new(V::Unit(frame, a)))),
         )
     };
-    if names.len() != 3 {
+    if listed != 3 {
         c.push(error(
             sp,
             format!(
                 "`dot([…]) = v in {f}` gives the three components of a vector: list three \
-                 coordinates, found {} (for fewer, write `dot(x) = dot(v, {f}.x);` for each)",
-                names.len()
+                 coordinates, found {listed} (for fewer, write `dot(x) = dot(v, {f}.x);` for each)"
             ),
         ));
         return None;
@@ -210,11 +209,12 @@ fn components(
 /// The rates of `dot([…]) = euler_rates(B);`, in the listed order: the
 /// listed coordinates must be B's three sequence angles (in any order);
 /// `None` after a mistake (and a listed coordinate that is not one of the
-/// angles is taken out of `names`, so that it has no second error).
+/// angles is taken out of `names`, so that it has no second error; `sp`
+/// the list's brackets, `listed` how many elements it holds).
 fn euler_call(
     c: &mut Checker,
     d: &Declared<'_>,
-    sp: Sp,
+    (sp, listed): (Sp, usize),
     names: &mut Vec<&Ident>,
     func: &Ident,
     args: &[Expr],
@@ -351,13 +351,12 @@ fn euler_call(
         ));
         return None;
     };
-    if names.len() != 3 {
+    if listed != 3 {
         c.push(error(
             sp,
             format!(
                 "`dot([…]) = euler_rates({id})` lists the three angles of `{id}`'s sequence, \
-                 {list} (in any order), found {}",
-                names.len()
+                 {list} (in any order), found {listed}"
             ),
         ));
         return None;
