@@ -519,6 +519,7 @@ const VOCABULARY: &[&str] = &[
     "diag",
     "position",
     "angular_velocity",
+    "euler_rates",
     "sin",
     "atan2",
     "in",
