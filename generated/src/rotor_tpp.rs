@@ -80,7 +80,7 @@ pub mod inputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "rotor_tpp",
-    declaration_hash: "85e3536f70b36463",
+    declaration_hash: "dd97a4b62a3d1aff",
     n_q: 3,
     n_u: 3,
     n_params: 7,

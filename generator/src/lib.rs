@@ -54,6 +54,7 @@ pub mod registry;
 pub mod report;
 pub mod rotor;
 pub mod rust;
+pub mod series;
 pub mod support;
 pub mod sympy;
 

@@ -34,8 +34,9 @@
 //! [`super::package`]). Rigid bodies with inertia need the 6-D spatial
 //! form of the same recursion (not built yet).
 
+use super::vector::{dot3, mat_vec3};
 use super::{Load, PointId, System, Vector};
-use crate::expr::{Context, Expr, Symbol};
+use crate::expr::{Expr, Symbol};
 use std::collections::HashMap;
 
 /// Why a system's u̇ cannot be had by the particle-tree recursion.
@@ -100,19 +101,6 @@ struct Joint {
     d: Expr,
     dinv: Expr,
     script_u: Expr,
-}
-
-fn dot(c: &mut Context, a: &[Expr; 3], b: &[Expr; 3]) -> Expr {
-    let t: Vec<Expr> = (0..3).map(|i| c.mul(a[i], b[i])).collect();
-    c.add_all(t)
-}
-
-fn mat_vec(c: &mut Context, m: &Mat3, v: &[Expr; 3]) -> [Expr; 3] {
-    let mut out = [v[0]; 3];
-    for (i, o) in out.iter_mut().enumerate() {
-        *o = dot(c, &m[i], v);
-    }
-    out
 }
 
 impl System {
@@ -317,9 +305,9 @@ impl System {
             let (ia, pa) = (inertia[i], bias[i]);
             let (ia_up, pa_up) = match nd.speed {
                 Some((_, s)) => {
-                    let u = mat_vec(c, &ia, &s);
-                    let d = dot(c, &s, &u);
-                    let sp = dot(c, &s, &pa);
+                    let u = mat_vec3(c, &ia, &s);
+                    let d = dot3(c, &s, &u);
+                    let sp = dot3(c, &s, &pa);
                     let script_u = c.neg(sp);
                     let dinv = c.powi(d, -1);
                     joint[i] = Some(Joint {
@@ -337,7 +325,7 @@ impl System {
                             up[r][k] = c.mul(dinv, inner);
                         }
                     }
-                    let iac = mat_vec(c, &up, &nd.c);
+                    let iac = mat_vec3(c, &up, &nd.c);
                     let mut p_up = [zero; 3];
                     for r in 0..3 {
                         let sum = c.add(pa[r], iac[r]);
@@ -349,7 +337,7 @@ impl System {
                     (up, p_up)
                 }
                 None => {
-                    let iac = mat_vec(c, &ia, &nd.c);
+                    let iac = mat_vec3(c, &ia, &nd.c);
                     let p_up: [Expr; 3] = std::array::from_fn(|r| c.add(pa[r], iac[r]));
                     (ia, p_up)
                 }
@@ -380,7 +368,7 @@ impl System {
                         script_u,
                     }),
                 ) => {
-                    let ua = dot(c, &u, &a1);
+                    let ua = dot3(c, &u, &a1);
                     let r = c.sub(script_u, ua);
                     udot[k] = c.mul(dinv, r);
                     pivots[k] = d;

@@ -9,9 +9,57 @@
 //! exactly those two as a [`Vectors`] view. Kinematics (positions,
 //! velocities, angular velocities, time derivatives) depend on the
 //! declaration and stay on [`System`].
+//!
+//! Below that sits the algebra of component triples in one basis, plain
+//! `[Expr; 3]` with no frames ([`add3`], [`sub3`], [`scale3`], [`dot3`],
+//! [`cross3`], [`mat_vec3`]): what [`Vectors`] uses once it has chosen a
+//! basis, and what the articulated-body recursion and the rotor layer
+//! (which work in one basis throughout) use directly.
 
 use super::{Axis, Frame, FrameId, System};
 use crate::expr::{Context, Expr};
+
+/// a + b, componentwise.
+pub fn add3(c: &mut Context, a: &[Expr; 3], b: &[Expr; 3]) -> [Expr; 3] {
+    [c.add(a[0], b[0]), c.add(a[1], b[1]), c.add(a[2], b[2])]
+}
+
+/// a − b, componentwise.
+pub fn sub3(c: &mut Context, a: &[Expr; 3], b: &[Expr; 3]) -> [Expr; 3] {
+    [c.sub(a[0], b[0]), c.sub(a[1], b[1]), c.sub(a[2], b[2])]
+}
+
+/// a k for a scalar k.
+pub fn scale3(c: &mut Context, a: &[Expr; 3], k: Expr) -> [Expr; 3] {
+    [c.mul(a[0], k), c.mul(a[1], k), c.mul(a[2], k)]
+}
+
+/// a · b of components in one basis.
+pub fn dot3(c: &mut Context, a: &[Expr; 3], b: &[Expr; 3]) -> Expr {
+    let t: Vec<Expr> = (0..3).map(|i| c.mul(a[i], b[i])).collect();
+    c.add_all(t)
+}
+
+/// a × b of components in one (right-handed) basis.
+pub fn cross3(c: &mut Context, a: &[Expr; 3], b: &[Expr; 3]) -> [Expr; 3] {
+    let mut out = [a[0]; 3];
+    for (i, o) in out.iter_mut().enumerate() {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        let p = c.mul(a[j], b[k]);
+        let q = c.mul(a[k], b[j]);
+        *o = c.sub(p, q);
+    }
+    out
+}
+
+/// m v for a 3×3 matrix given by rows.
+pub fn mat_vec3(c: &mut Context, m: &[[Expr; 3]; 3], v: &[Expr; 3]) -> [Expr; 3] {
+    let mut out = [v[0]; 3];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = dot3(c, &m[i], v);
+    }
+    out
+}
 
 /// A vector: a sum of blocks of components, each in the basis of one frame.
 #[derive(Clone, Debug, Default)]
@@ -88,15 +136,12 @@ impl Vectors<'_> {
         v: &[Expr; 3],
         transpose: bool,
     ) -> [Expr; 3] {
-        let c = &mut *self.ctx;
-        let mut out = [v[0]; 3];
-        for (i, o) in out.iter_mut().enumerate() {
-            let terms: Vec<Expr> = (0..3)
-                .map(|j| c.mul(if transpose { m[j][i] } else { m[i][j] }, v[j]))
-                .collect();
-            *o = c.add_all(terms);
-        }
-        out
+        let m = if transpose {
+            [0, 1, 2].map(|i| [m[0][i], m[1][i], m[2][i]])
+        } else {
+            *m
+        };
+        mat_vec3(self.ctx, &m, v)
     }
 
     /// Components of `c` (in frame `from`) in the basis of frame `to`, through
@@ -155,17 +200,9 @@ impl Vectors<'_> {
         self.ctx.add_all(terms)
     }
 
-    /// a×b of components in one basis.
+    /// a×b of components in one basis ([`cross3`] on this arena).
     pub(super) fn cross3(&mut self, a: &[Expr; 3], b: &[Expr; 3]) -> [Expr; 3] {
-        let c = &mut *self.ctx;
-        let mut out = [a[0]; 3];
-        for (i, o) in out.iter_mut().enumerate() {
-            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-            let p = c.mul(a[j], b[k]);
-            let q = c.mul(a[k], b[j]);
-            *o = c.sub(p, q);
-        }
-        out
+        cross3(self.ctx, a, b)
     }
 
     /// The unit vector along `axis` of frame `f`.

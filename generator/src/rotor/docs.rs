@@ -155,7 +155,7 @@ impl Printer<'_> {
         let vars: Vec<Expr> = match levels.first() {
             Some(v) => v.clone(),
             None => {
-                let mut v = super::symbols_of(self.c, &[e]);
+                let mut v = crate::series::symbols_of(self.c, &[e]);
                 v.sort_by_key(|&x| (self.sort_key(x), x));
                 v
             }

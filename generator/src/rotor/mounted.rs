@@ -22,11 +22,12 @@
 //! (1 holds the coning). All rows are linear in the accelerations with a
 //! constant, non-symmetric M, solved by Gaussian elimination.
 
-use super::{derive, names, transplant, Options};
+use super::{derive, names, Options};
 use crate::emit::{ArgSpec, CompositeSpec, KernelSpec, Shape};
 use crate::expr::{Context, Expr, Node, Symbol};
 use crate::mechanics::{gauss_solve, FrameId, Load, ModelInfo, Param, PointId, System, Vector};
 use crate::model::{fingerprint, Group, Model, Signal};
+use crate::series::transplant;
 use std::collections::HashMap;
 
 /// The vehicle-side description of a mounted rotor: where it is, its
