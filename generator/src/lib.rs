@@ -4,13 +4,17 @@
 //! Layers, bottom up (see ARCHITECTURE.md):
 //! - [`number`], [`expr`]: the hash-consed expression arena and its canonical
 //!   constructors;
-//! - [`calculus`], [`poly`], [`print`](mod@print): differentiation, substitution,
-//!   interpretation, `simplify`, the polynomial view, printing;
+//! - [`calculus`], [`poly`], [`series`], [`print`](mod@print): differentiation,
+//!   substitution, interpretation, `simplify`, the polynomial view, series
+//!   truncation and copying expressions between contexts, printing;
 //! - [`lower`], [`emit`]: lowering to a CSE'd straight-line program and Rust
 //!   emission;
 //! - [`mechanics`]: frames, bodies, loads and Kane's method;
-//! - [`rotor`]: Chen's rotor by harmonic balance, its documents and modes;
 //! - [`model`]: a model ready for emission;
+//! - [`rotor`]: a layer on the engine, not part of it — Chen's rotor by
+//!   harmonic balance, as a model of its own or mounted on a
+//!   [`mechanics::System`], its document and modes; no engine module imports
+//!   it (only [`codegen`] writes its document);
 //! - [`files`]: generated files — headers, layouts, the freshness check and
 //!   the all-or-nothing writer (the leaf of the output layers);
 //! - [`lowered`]: a model lowered once, with one signature per kernel;

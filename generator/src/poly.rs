@@ -3,7 +3,7 @@
 //! `sin ψ`) with expression coefficients; exact integrals of such
 //! polynomials; truncation by total order in designated small quantities.
 //!
-//! Harmonic balance (the rotor module) is built on this: the projection
+//! Harmonic balance is built on this: the projection
 //! ∫₀^{2π} cosᵐψ sinⁿψ dψ has a closed form and radial integrals of
 //! polynomials in x are exact, so no quadrature error enters the derived
 //! equations.

@@ -7,7 +7,9 @@
 //! - no function longer than [`MAX_FN_LINES`] lines outside generated code
 //!   (the justified exceptions are listed in [`LONG_FN_EXCEPTIONS`]);
 //! - no `Result<_, String>` in library crates (typed errors instead);
-//! - no import circle among the generator's top-level modules.
+//! - no import circle among the generator's top-level modules;
+//! - the engine knows nothing of rotors: no generator module imports the
+//!   rotor layer but the orchestration above it ([`ROTOR_USERS`]).
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -424,6 +426,42 @@ fn no_import_circles_in_the_generator() {
             cycle.join(" → ")
         );
     }
+}
+
+/// The generator's modules above the rotor layer, the only ones that may
+/// import it: the orchestration, which writes the rotor's document.
+const ROTOR_USERS: &[&str] = &["codegen"];
+
+/// The rotor layer (`generator/src/rotor.rs` and `rotor/`) sits on the
+/// engine: it imports the engine's modules, and no engine module imports
+/// it (ARCHITECTURE.md's "the engine knows nothing of rotors").
+#[test]
+fn the_engine_knows_nothing_of_rotors() {
+    let graph = generator_module_graph();
+    let rotor = graph.get("rotor").expect("the rotor layer is a module");
+    for engine in ["expr", "series", "mechanics", "model"] {
+        assert!(
+            rotor.contains(engine),
+            "the scanner sees the rotor layer import `{engine}`: {rotor:?}"
+        );
+    }
+    let users: Vec<&String> = graph
+        .iter()
+        .filter(|(_, deps)| deps.contains("rotor"))
+        .map(|(m, _)| m)
+        .collect();
+    assert!(
+        users.iter().any(|m| m.as_str() == "codegen"),
+        "the scanner sees codegen write the rotor's document: {users:?}"
+    );
+    let engine: Vec<&&String> = users
+        .iter()
+        .filter(|m| !ROTOR_USERS.contains(&m.as_str()))
+        .collect();
+    assert!(
+        engine.is_empty(),
+        "engine modules importing the rotor layer: {engine:?}"
+    );
 }
 
 /// The codemap: the part of ARCHITECTURE.md under `## Codemap` up to the next

@@ -253,6 +253,66 @@ mod tests {
     use super::super::Axis;
     use crate::expr::Symbol;
 
+    /// The component algebra satisfies identities it does not use:
+    /// a × (b × c) = b (a·c) − c (a·b), (a × b)·a = 0, a − b + b = a, and
+    /// m v for a rotation about z by θ turns (1, 0, 0) to (cos θ, sin θ, 0);
+    /// checked by evaluation at fixed values.
+    #[test]
+    fn component_algebra_meets_the_vector_identities() {
+        use super::{add3, cross3, dot3, mat_vec3, scale3, sub3};
+        let mut c = crate::expr::Context::new();
+        let names = ["a0", "a1", "a2", "b0", "b1", "b2", "c0", "c1", "c2"];
+        let values = [0.3, -1.1, 2.0, 0.7, 0.25, -0.4, 1.5, -0.9, 0.6];
+        let v: Vec<crate::Expr> = names.iter().map(|n| c.var(n)).collect();
+        let (a, b, cc) = ([v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]);
+        let bxc = cross3(&mut c, &b, &cc);
+        let lhs = cross3(&mut c, &a, &bxc);
+        let ac = dot3(&mut c, &a, &cc);
+        let ab = dot3(&mut c, &a, &b);
+        let r1 = scale3(&mut c, &b, ac);
+        let r2 = scale3(&mut c, &cc, ab);
+        let rhs = sub3(&mut c, &r1, &r2);
+        let axb = cross3(&mut c, &a, &b);
+        let perp = dot3(&mut c, &axb, &a);
+        let amb = sub3(&mut c, &a, &b);
+        let back = add3(&mut c, &amb, &b);
+        let theta = c.var("theta");
+        let (ct, st) = (c.cos(theta), c.sin(theta));
+        let (zero, one) = (c.zero(), c.one());
+        let mst = c.neg(st);
+        let turned = mat_vec3(
+            &mut c,
+            &[[ct, mst, zero], [st, ct, zero], [zero, zero, one]],
+            &[one, zero, zero],
+        );
+        let env = |s: Symbol| {
+            let n = c.symbol_name(s);
+            names
+                .iter()
+                .position(|&m| m == n)
+                .map_or(0.8, |i| values[i])
+        };
+        let ev = |e: crate::Expr| c.eval(e, &env);
+        for i in 0..3 {
+            assert!(
+                (ev(lhs[i]) - ev(rhs[i])).abs() < 1e-14,
+                "BAC-CAB, component {i}"
+            );
+            assert!(
+                (ev(back[i]) - values[i]).abs() < 1e-15,
+                "a − b + b, component {i}"
+            );
+        }
+        assert!(ev(perp).abs() < 1e-15, "(a × b)·a = {}", ev(perp));
+        let want = [0.8f64.cos(), 0.8f64.sin(), 0.0];
+        for i in 0..3 {
+            assert!(
+                (ev(turned[i]) - want[i]).abs() < 1e-15,
+                "rotation, component {i}"
+            );
+        }
+    }
+
     /// Frame A turned by θ about N's z: the products of the unit vectors
     /// across the two frames are those of the rotation (a_x·n_x = cos θ,
     /// a_x·n_y = sin θ, a_x × a_y = a_z = n_z, n_x × a_x = sin θ n_z), and
