@@ -4,6 +4,16 @@
 //! dynamics, the paper's missing equation (1)), the rotor loads summed
 //! exactly over N blades, and the control phasing (16)–(18).
 //!
+//! This is a layer on the engine, not part of it: it uses the arena, the
+//! series operations ([`crate::series`]), the component vector algebra
+//! ([`crate::mechanics::vector`]) and the polynomial view, and no engine
+//! module uses it. Its parts, by what they do: [`symbols`], [`blade`] (the
+//! element, the radial and mass integrals, the flapping equation),
+//! [`balance`] (harmonic balance and blade sums), [`loads`], [`teeter`],
+//! [`phasing`], [`component`] (a rotor alone as a model), [`mounted`] (a
+//! rotor on a vehicle), [`modes`] and [`docs`](mod@docs); this file keeps
+//! [`Options`] and [`derive`], the steps in order.
+//!
 //! # The blade
 //!
 //! A rigid blade on a flapping hinge at ε = e/R from the shaft, with a
