@@ -10,8 +10,8 @@
 //! velocities, angular velocities, time derivatives) depend on the
 //! declaration and stay on [`System`].
 //!
-//! Below that sits the algebra of component triples in one basis, plain
-//! `[Expr; 3]` with no frames ([`add3`], [`sub3`], [`scale3`], [`dot3`],
+//! Below that sits the algebra of component triples in one basis,
+//! [`Components`] with no frames ([`add3`], [`sub3`], [`scale3`], [`dot3`],
 //! [`cross3`], [`mat_vec3`]): what [`Vectors`] uses once it has chosen a
 //! basis, and what the articulated-body recursion and the rotor layer
 //! (which work in one basis throughout) use directly.
@@ -19,29 +19,33 @@
 use super::{Axis, Frame, FrameId, System};
 use crate::expr::{Context, Expr};
 
+/// The components of a vector in one basis (the component algebra's
+/// operand).
+pub type Components = [Expr; 3];
+
 /// a + b, componentwise.
-pub fn add3(c: &mut Context, a: &[Expr; 3], b: &[Expr; 3]) -> [Expr; 3] {
+pub fn add3(c: &mut Context, a: &Components, b: &Components) -> Components {
     [c.add(a[0], b[0]), c.add(a[1], b[1]), c.add(a[2], b[2])]
 }
 
 /// a − b, componentwise.
-pub fn sub3(c: &mut Context, a: &[Expr; 3], b: &[Expr; 3]) -> [Expr; 3] {
+pub fn sub3(c: &mut Context, a: &Components, b: &Components) -> Components {
     [c.sub(a[0], b[0]), c.sub(a[1], b[1]), c.sub(a[2], b[2])]
 }
 
 /// a k for a scalar k.
-pub fn scale3(c: &mut Context, a: &[Expr; 3], k: Expr) -> [Expr; 3] {
+pub fn scale3(c: &mut Context, a: &Components, k: Expr) -> Components {
     [c.mul(a[0], k), c.mul(a[1], k), c.mul(a[2], k)]
 }
 
 /// a · b of components in one basis.
-pub fn dot3(c: &mut Context, a: &[Expr; 3], b: &[Expr; 3]) -> Expr {
+pub fn dot3(c: &mut Context, a: &Components, b: &Components) -> Expr {
     let t: Vec<Expr> = (0..3).map(|i| c.mul(a[i], b[i])).collect();
     c.add_all(t)
 }
 
 /// a × b of components in one (right-handed) basis.
-pub fn cross3(c: &mut Context, a: &[Expr; 3], b: &[Expr; 3]) -> [Expr; 3] {
+pub fn cross3(c: &mut Context, a: &Components, b: &Components) -> Components {
     let mut out = [a[0]; 3];
     for (i, o) in out.iter_mut().enumerate() {
         let (j, k) = ((i + 1) % 3, (i + 2) % 3);
@@ -53,7 +57,7 @@ pub fn cross3(c: &mut Context, a: &[Expr; 3], b: &[Expr; 3]) -> [Expr; 3] {
 }
 
 /// m v for a 3×3 matrix given by rows.
-pub fn mat_vec3(c: &mut Context, m: &[[Expr; 3]; 3], v: &[Expr; 3]) -> [Expr; 3] {
+pub fn mat_vec3(c: &mut Context, m: &[Components; 3], v: &Components) -> Components {
     let mut out = [v[0]; 3];
     for (i, o) in out.iter_mut().enumerate() {
         *o = dot3(c, &m[i], v);

@@ -6,7 +6,7 @@
 use super::balance::expanded_in_azimuth;
 use super::{Options, RotorSymbols};
 use crate::expr::{Context, Expr, Symbol};
-use crate::mechanics::vector::{add3, cross3, dot3, scale3, sub3};
+use crate::mechanics::vector::{add3, cross3, dot3, scale3, sub3, Components};
 use crate::series::truncate;
 use std::collections::HashMap;
 
@@ -15,13 +15,13 @@ use std::collections::HashMap;
 #[derive(Clone, Debug)]
 pub struct Element {
     /// Position r̄ of the element relative to the hub centre.
-    pub position: [Expr; 3],
+    pub position: Components,
     /// Unit span vector e_s (from the hinge along the blade).
-    pub span: [Expr; 3],
+    pub span: Components,
     /// Unit tangential vector e_t (direction of rotation).
-    pub tangential: [Expr; 3],
+    pub tangential: Components,
     /// Unit flap normal n.
-    pub normal: [Expr; 3],
+    pub normal: Components,
     /// Ū_T: air speed at the element from ahead (per ΩR).
     pub ut: Expr,
     /// Ū_P: air speed up through the element (per ΩR).
@@ -29,12 +29,12 @@ pub struct Element {
     /// Blade pitch θ.
     pub theta: Expr,
     /// Aerodynamic force per unit span per ½ρac(ΩR)²: f_n n + f_t e_t.
-    pub aero_force: [Expr; 3],
+    pub aero_force: Components,
     /// Relative and Coriolis acceleration r̄″ + 2ω̄×r̄′ (per Ω²R).
-    pub accel_relative: [Expr; 3],
+    pub accel_relative: Components,
     /// Transport acceleration ω̄′×r̄ + ω̄×(ω̄×r̄) + hub normal acceleration
     /// less gravity (per Ω²R).
-    pub accel_transport: [Expr; 3],
+    pub accel_transport: Components,
 }
 
 /// The blade element of the module documentation.
