@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "rotor_tpp"
-DECLARATION_HASH = "9e7c4bd2af9bfaa3"
+DECLARATION_HASH = "35ead926ca182869"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("q", 3, False), ("u", 3, False), ("params", 7, False), ("inputs", 12, False)], (3, 3)),

@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "15391674b809ba8f",
+    declaration_hash: "ce6c27dcc3b653a7",
     n_q: 9,
     n_u: 9,
     n_params: 42,

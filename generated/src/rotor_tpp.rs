@@ -80,7 +80,7 @@ pub mod inputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "rotor_tpp",
-    declaration_hash: "9e7c4bd2af9bfaa3",
+    declaration_hash: "35ead926ca182869",
     n_q: 3,
     n_u: 3,
     n_params: 7,

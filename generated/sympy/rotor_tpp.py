@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "rotor_tpp"
-DECLARATION_HASH = "9e7c4bd2af9bfaa3"
+DECLARATION_HASH = "35ead926ca182869"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "q": ["a0", "a1", "b1"],

@@ -10,9 +10,9 @@
 //! module uses it. Its parts, by what they do: [`symbols`], [`blade`] (the
 //! element, the radial and mass integrals, the flapping equation),
 //! [`balance`] (harmonic balance and blade sums), [`loads`], [`teeter`],
-//! [`phasing`], [`component`] (a rotor alone as a model), [`mounted`] (a
+//! [`phasing`], [`component`](mod@component) (a rotor alone as a model), [`mounted`] (a
 //! rotor on a vehicle), [`modes`] and [`docs`](mod@docs); this file keeps
-//! [`Options`] and [`derive`], the steps in order.
+//! [`Options`] and [`derive`](fn@derive), the steps in order.
 //!
 //! # The blade
 //!

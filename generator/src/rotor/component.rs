@@ -96,7 +96,7 @@ fn identity_solve(
 }
 
 /// A rotor alone as a model: the exact (in ε) harmonic-balance derivation
-/// ([`derive`] with [`Options::EXACT`]) moved into the model's context under
+/// ([`derive`](fn@derive) with [`Options::EXACT`]) moved into the model's context under
 /// the declaration's names ([`transplant`]), with the tip-path-plane
 /// equations a″ = f − D a′ − K a as its dynamics and the kernels `loads`
 /// (per blade, a″ from the dynamics), `jacobian_state`, `tpp_damping`,
