@@ -9,9 +9,61 @@
 //! exactly those two as a [`Vectors`] view. Kinematics (positions,
 //! velocities, angular velocities, time derivatives) depend on the
 //! declaration and stay on [`System`].
+//!
+//! Below that sits the algebra of component triples in one basis,
+//! [`Components`] with no frames ([`add3`], [`sub3`], [`scale3`], [`dot3`],
+//! [`cross3`], [`mat_vec3`]): what [`Vectors`] uses once it has chosen a
+//! basis, and what the articulated-body recursion and the rotor layer
+//! (which work in one basis throughout) use directly.
 
 use super::{Axis, Frame, FrameId, System};
 use crate::expr::{Context, Expr};
+
+/// The components of a vector in one basis (the component algebra's
+/// operand).
+pub type Components = [Expr; 3];
+
+/// a + b, componentwise.
+pub fn add3(c: &mut Context, a: &Components, b: &Components) -> Components {
+    [c.add(a[0], b[0]), c.add(a[1], b[1]), c.add(a[2], b[2])]
+}
+
+/// a − b, componentwise.
+pub fn sub3(c: &mut Context, a: &Components, b: &Components) -> Components {
+    [c.sub(a[0], b[0]), c.sub(a[1], b[1]), c.sub(a[2], b[2])]
+}
+
+/// a k for a scalar k.
+pub fn scale3(c: &mut Context, a: &Components, k: Expr) -> Components {
+    [c.mul(a[0], k), c.mul(a[1], k), c.mul(a[2], k)]
+}
+
+/// a · b of components in one basis.
+pub fn dot3(c: &mut Context, a: &Components, b: &Components) -> Expr {
+    let t: Vec<Expr> = (0..3).map(|i| c.mul(a[i], b[i])).collect();
+    c.add_all(t)
+}
+
+/// a × b of components in one (right-handed) basis.
+pub fn cross3(c: &mut Context, a: &Components, b: &Components) -> Components {
+    let mut out = [a[0]; 3];
+    for (i, o) in out.iter_mut().enumerate() {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        let p = c.mul(a[j], b[k]);
+        let q = c.mul(a[k], b[j]);
+        *o = c.sub(p, q);
+    }
+    out
+}
+
+/// m v for a 3×3 matrix given by rows.
+pub fn mat_vec3(c: &mut Context, m: &[Components; 3], v: &Components) -> Components {
+    let mut out = [v[0]; 3];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = dot3(c, &m[i], v);
+    }
+    out
+}
 
 /// A vector: a sum of blocks of components, each in the basis of one frame.
 #[derive(Clone, Debug, Default)]
@@ -88,15 +140,12 @@ impl Vectors<'_> {
         v: &[Expr; 3],
         transpose: bool,
     ) -> [Expr; 3] {
-        let c = &mut *self.ctx;
-        let mut out = [v[0]; 3];
-        for (i, o) in out.iter_mut().enumerate() {
-            let terms: Vec<Expr> = (0..3)
-                .map(|j| c.mul(if transpose { m[j][i] } else { m[i][j] }, v[j]))
-                .collect();
-            *o = c.add_all(terms);
-        }
-        out
+        let m = if transpose {
+            [0, 1, 2].map(|i| [m[0][i], m[1][i], m[2][i]])
+        } else {
+            *m
+        };
+        mat_vec3(self.ctx, &m, v)
     }
 
     /// Components of `c` (in frame `from`) in the basis of frame `to`, through
@@ -155,17 +204,9 @@ impl Vectors<'_> {
         self.ctx.add_all(terms)
     }
 
-    /// a×b of components in one basis.
+    /// a×b of components in one basis ([`cross3`] on this arena).
     pub(super) fn cross3(&mut self, a: &[Expr; 3], b: &[Expr; 3]) -> [Expr; 3] {
-        let c = &mut *self.ctx;
-        let mut out = [a[0]; 3];
-        for (i, o) in out.iter_mut().enumerate() {
-            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-            let p = c.mul(a[j], b[k]);
-            let q = c.mul(a[k], b[j]);
-            *o = c.sub(p, q);
-        }
-        out
+        cross3(self.ctx, a, b)
     }
 
     /// The unit vector along `axis` of frame `f`.
@@ -215,6 +256,66 @@ impl Vectors<'_> {
 mod tests {
     use super::super::Axis;
     use crate::expr::Symbol;
+
+    /// The component algebra satisfies identities it does not use:
+    /// a × (b × c) = b (a·c) − c (a·b), (a × b)·a = 0, a − b + b = a, and
+    /// m v for a rotation about z by θ turns (1, 0, 0) to (cos θ, sin θ, 0);
+    /// checked by evaluation at fixed values.
+    #[test]
+    fn component_algebra_meets_the_vector_identities() {
+        use super::{add3, cross3, dot3, mat_vec3, scale3, sub3};
+        let mut c = crate::expr::Context::new();
+        let names = ["a0", "a1", "a2", "b0", "b1", "b2", "c0", "c1", "c2"];
+        let values = [0.3, -1.1, 2.0, 0.7, 0.25, -0.4, 1.5, -0.9, 0.6];
+        let v: Vec<crate::Expr> = names.iter().map(|n| c.var(n)).collect();
+        let (a, b, cc) = ([v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]);
+        let bxc = cross3(&mut c, &b, &cc);
+        let lhs = cross3(&mut c, &a, &bxc);
+        let ac = dot3(&mut c, &a, &cc);
+        let ab = dot3(&mut c, &a, &b);
+        let r1 = scale3(&mut c, &b, ac);
+        let r2 = scale3(&mut c, &cc, ab);
+        let rhs = sub3(&mut c, &r1, &r2);
+        let axb = cross3(&mut c, &a, &b);
+        let perp = dot3(&mut c, &axb, &a);
+        let amb = sub3(&mut c, &a, &b);
+        let back = add3(&mut c, &amb, &b);
+        let theta = c.var("theta");
+        let (ct, st) = (c.cos(theta), c.sin(theta));
+        let (zero, one) = (c.zero(), c.one());
+        let mst = c.neg(st);
+        let turned = mat_vec3(
+            &mut c,
+            &[[ct, mst, zero], [st, ct, zero], [zero, zero, one]],
+            &[one, zero, zero],
+        );
+        let env = |s: Symbol| {
+            let n = c.symbol_name(s);
+            names
+                .iter()
+                .position(|&m| m == n)
+                .map_or(0.8, |i| values[i])
+        };
+        let ev = |e: crate::Expr| c.eval(e, &env);
+        for i in 0..3 {
+            assert!(
+                (ev(lhs[i]) - ev(rhs[i])).abs() < 1e-14,
+                "BAC-CAB, component {i}"
+            );
+            assert!(
+                (ev(back[i]) - values[i]).abs() < 1e-15,
+                "a − b + b, component {i}"
+            );
+        }
+        assert!(ev(perp).abs() < 1e-15, "(a × b)·a = {}", ev(perp));
+        let want = [0.8f64.cos(), 0.8f64.sin(), 0.0];
+        for i in 0..3 {
+            assert!(
+                (ev(turned[i]) - want[i]).abs() < 1e-15,
+                "rotation, component {i}"
+            );
+        }
+    }
 
     /// Frame A turned by θ about N's z: the products of the unit vectors
     /// across the two frames are those of the rotation (a_x·n_x = cos θ,
