@@ -413,13 +413,7 @@ pub fn powi_f64(x: f64, n: i32) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// A context with the variables x and y.
-    fn xy() -> (Context, Expr, Expr) {
-        let mut c = Context::new();
-        let (x, y) = (c.var("x"), c.var("y"));
-        (c, x, y)
-    }
+    use crate::expr::tests::x_and_y as xy;
 
     #[test]
     fn diff_of_product_and_chain() {

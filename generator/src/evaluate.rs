@@ -297,11 +297,7 @@ fn resolve(model: &str, args: &[Argument], path: &Path) -> Result<Vec<Vec<f64>>,
         return Err(file_err(format!(
             "key{} given twice: {} (each name once)",
             if repeated.len() > 1 { "s" } else { "" },
-            repeated
-                .iter()
-                .map(|k| format!("`{k}`"))
-                .collect::<Vec<_>>()
-                .join(", ")
+            crate::print::code_list(&repeated)
         )));
     }
     let keys = Keys::new(args);

@@ -746,7 +746,7 @@ impl Context {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     /// sin, cos, tan of atan2 are rewritten without transcendental calls
@@ -780,8 +780,8 @@ mod tests {
         }
     }
 
-    /// A context with the symbols `x` and `y`.
-    fn x_and_y() -> (Context, Expr, Expr) {
+    /// A context with the symbols `x` and `y` (also the calculus tests').
+    pub(crate) fn x_and_y() -> (Context, Expr, Expr) {
         let mut c = Context::new();
         let (x, y) = (c.var("x"), c.var("y"));
         (c, x, y)

@@ -1,9 +1,19 @@
 //! Human-readable printing of expressions (error messages, docs, debugging).
-//! Recursive, so meant for expressions of readable size.
+//! Recursive, so meant for expressions of readable size. Also
+//! [`code_list`], names as a Markdown code list.
 
 use crate::expr::{Context, Expr, Node};
 use crate::number::Number;
 use std::ops::Neg;
+
+/// `names` as Markdown code, comma-separated: "`a`, `b`".
+pub fn code_list<T: std::fmt::Display>(names: impl IntoIterator<Item = T>) -> String {
+    names
+        .into_iter()
+        .map(|n| format!("`{n}`"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
 
 fn number(n: Number) -> String {
     match n {

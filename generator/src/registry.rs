@@ -216,11 +216,7 @@ pub fn entry(lowered: &LoweredModel<'_>) -> (TokenStream, Vec<syn::ItemFn>) {
          slices must have the lengths of [`KERNELS`]; `Err(KernelError::Length)`\n\
          for a slice of another length, the kernels' own errors otherwise.\n\
          Nothing is written unless every kernel succeeds.",
-        REGISTRY_KERNELS
-            .iter()
-            .map(|k| format!("`{k}`"))
-            .collect::<Vec<_>>()
-            .join(", ")
+        crate::print::code_list(REGISTRY_KERNELS)
     );
     let fn_doc = doc_attrs(&fn_doc);
     let item: syn::ItemFn = syn::parse_quote! {

@@ -431,11 +431,7 @@ pub fn markdown(layout: &Layout, model: &mut Model) -> String {
         let _ = writeln!(
             out,
             "## Other kernels\n\nComputed from the equations above, not printed: {}.",
-            others
-                .iter()
-                .map(|n| format!("`{n}`"))
-                .collect::<Vec<_>>()
-                .join(", ")
+            crate::print::code_list(&others)
         );
     }
     out

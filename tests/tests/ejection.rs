@@ -225,9 +225,9 @@ fn matches_eq49_and_newton_euler_at_1000_random_states() {
     let (mut worst49, mut worst_ne) = (Worst::located(), Worst::located());
     for_random_cases(0x5eed_0001, 1000, |_, c| {
         let got = generated_udot(&c.mp, &c.s, &c.port, c.force, c.moment, c.mdot);
-        let loads = Loads::new(c.mdot, c.force, c.moment, G);
-        let a49 = accelerations_eq49(&c.mp, &c.s, &c.port, &loads);
-        let ane = accelerations_newton_euler(&c.mp, &c.s, &c.port, &loads);
+        let loads = Loads::new(c.port, c.mdot, c.force, c.moment, G);
+        let a49 = accelerations_eq49(&c.mp, &c.s, &loads);
+        let ane = accelerations_newton_euler(&c.mp, &c.s, &loads);
         let scale = error_floor(&a49, 0.0);
         worst49.merge(worst_rel_err(&got, &a49, scale));
         worst_ne.merge(worst_rel_err(&got, &ane, scale));
@@ -448,8 +448,7 @@ fn shifted_cg_formulation_agrees_on_the_same_motion() {
         let shifted = ej::accelerations_shifted_cg(
             &mp,
             &ej::shifted_cg_state(&s, mp.cg),
-            &case.port,
-            &Loads::new(0.0, force, moment, G),
+            &Loads::new(case.port, 0.0, force, moment, G),
         );
         // the CG's body-axis velocity is V + ω × r_cg (eq. 64), r_cg fixed
         // after the ejection: its derivative is V̇ + ω̇ × r_cg

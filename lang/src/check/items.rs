@@ -852,11 +852,7 @@ impl<'a, 'n> Fields<'a, 'n> {
     ) -> Fields<'a, 'n> {
         let mut given: HashMap<String, &Field> = HashMap::new();
         let mut suggested = Vec::new();
-        let list = known
-            .iter()
-            .map(|k| format!("`{k}`"))
-            .collect::<Vec<_>>()
-            .join(", ");
+        let list = super::CodeList(known);
         for f in fs {
             let n = f.name.to_string();
             if !known.contains(&n.as_str()) {

@@ -45,6 +45,19 @@ fn err_at(span: Span, msg: impl std::fmt::Display) -> syn::Error {
     syn::Error::new(span, msg)
 }
 
+/// Names as Markdown code, comma-separated ("`a`, `b`"), for messages.
+struct CodeList<'a, T>(&'a [T]);
+
+impl<T: std::fmt::Display> std::fmt::Display for CodeList<'_, T> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for (i, name) in self.0.iter().enumerate() {
+            let sep = if i == 0 { "" } else { ", " };
+            write!(f, "{sep}`{name}`")?;
+        }
+        Ok(())
+    }
+}
+
 /// What a name is.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 enum Kind {

@@ -44,11 +44,7 @@ const FIELDS: [(&str, Role, usize, usize); 17] = [
 ];
 
 fn field_list() -> String {
-    FIELDS
-        .iter()
-        .map(|f| format!("`{}`", f.0))
-        .collect::<Vec<_>>()
-        .join(", ")
+    super::CodeList(&FIELDS.map(|f| f.0)).to_string()
 }
 
 /// The names a field's value gives, or why it is not `n` names.
@@ -170,17 +166,17 @@ pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<i
             }
         }
     }
-    let missing: Vec<String> = FIELDS
+    let missing: Vec<&str> = FIELDS
         .iter()
-        .filter(|x| !seen.iter().any(|s| s == x.0))
-        .map(|x| format!("`{}`", x.0))
+        .map(|x| x.0)
+        .filter(|x| !seen.iter().any(|s| s == x))
         .collect();
     if !missing.is_empty() {
         c.push(err_at(
             name.span(),
             format!(
                 "rotor `{name}` lacks {}: a rotor gives every one of {}",
-                missing.join(", "),
+                super::CodeList(&missing),
                 field_list()
             ),
         ));
@@ -267,11 +263,7 @@ pub(super) fn check_mounted(c: &mut Checker, name: &Ident, fields: &[Field]) -> 
                 f.name.span(),
                 format!(
                     "unknown field `{key}` of a rotor with a `hub` (mounted on the vehicle): it has {}",
-                    allowed
-                        .iter()
-                        .map(|x| format!("`{x}`"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    super::CodeList(&allowed)
                 ),
             ));
             ok = false;
@@ -328,17 +320,17 @@ pub(super) fn check_mounted(c: &mut Checker, name: &Ident, fields: &[Field]) -> 
             }
         }
     }
-    let missing: Vec<String> = allowed
+    let missing: Vec<&str> = allowed
         .iter()
-        .filter(|x| !seen.iter().any(|s| s == *x))
-        .map(|x| format!("`{x}`"))
+        .copied()
+        .filter(|x| !seen.iter().any(|s| s == x))
         .collect();
     if !missing.is_empty() {
         c.push(err_at(
             name.span(),
             format!(
                 "rotor `{name}` (mounted: it has a `hub`) lacks {}",
-                missing.join(", ")
+                super::CodeList(&missing)
             ),
         ));
         return None;

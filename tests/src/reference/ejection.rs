@@ -362,10 +362,13 @@ pub fn gravity_moment_eq51(mp: &MassProperties, state: &[f64; 12], g: f64) -> Ve
 }
 
 /// The loads on the body besides its inertia: the mass flow `mdot` (ṁ ≤ 0
-/// while mass leaves), the non-gravitational force and moment about `o` in
-/// body axes (`F_A + F_T`, `M_A + M_T`), and the magnitude `g` of gravity.
+/// while mass leaves) out of `port`, the non-gravitational force and moment
+/// about `o` in body axes (`F_A + F_T`, `M_A + M_T`), and the magnitude `g`
+/// of gravity.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Loads {
+    /// Where the mass flow leaves and how fast (its loads vanish with ṁ).
+    pub port: Port,
     /// ṁ (kg/s).
     pub mdot: f64,
     /// Non-gravitational force, body axes.
@@ -377,14 +380,20 @@ pub struct Loads {
 }
 
 impl Loads {
-    /// Gravity alone: no mass flow, no other force or moment.
+    /// Gravity alone: no mass flow (so no port: one at `o`, at rest), no
+    /// other force or moment.
     pub const fn gravity_only(g: f64) -> Self {
-        Self::new(0.0, [0.0; 3], [0.0; 3], g)
+        let port = Port {
+            r_e: [0.0; 3],
+            v_rel: [0.0; 3],
+        };
+        Self::new(port, 0.0, [0.0; 3], [0.0; 3], g)
     }
 
     /// The loads from their parts.
-    pub const fn new(mdot: f64, force: Vec3, moment_o: Vec3, g: f64) -> Self {
+    pub const fn new(port: Port, mdot: f64, force: Vec3, moment_o: Vec3, g: f64) -> Self {
         Self {
+            port,
             mdot,
             force,
             moment_o,
@@ -399,12 +408,7 @@ impl Loads {
 /// `loads.force` and `loads.moment_o` (about `o`) are the
 /// non-gravitational loads in body axes (`F_A + F_T`, `M_A + M_T`); gravity
 /// is added by (50) and (51) with `loads.g` its magnitude. Returns `(u̇, v̇, ẇ, ṗ, q̇, ṙ)`.
-pub fn accelerations_eq49(
-    mp: &MassProperties,
-    state: &[f64; 12],
-    port: &Port,
-    loads: &Loads,
-) -> [f64; 6] {
+pub fn accelerations_eq49(mp: &MassProperties, state: &[f64; 12], loads: &Loads) -> [f64; 6] {
     let (m, mdot) = (mp.m, loads.mdot);
     let [x, y, z] = mp.cg;
     let i = &mp.inertia_o;
@@ -413,8 +417,8 @@ pub fn accelerations_eq49(
     let (ixy, ixz, iyz) = (-i[0][1], -i[0][2], -i[1][2]);
     let [u, v, w] = [state[6], state[7], state[8]];
     let [p, q, r] = [state[9], state[10], state[11]];
-    let [xe, ye, ze] = port.r_e;
-    let [vrx, vry, vrz] = port.v_rel;
+    let [xe, ye, ze] = loads.port.r_e;
+    let [vrx, vry, vrz] = loads.port.v_rel;
     let fg = gravity_force_eq50(mp, state, loads.g);
     let mg = gravity_moment_eq51(mp, state, loads.g);
     let f = add(loads.force, fg);
@@ -468,10 +472,9 @@ pub fn accelerations_eq49(
 pub fn accelerations_newton_euler(
     mp: &MassProperties,
     state: &[f64; 12],
-    port: &Port,
     loads: &Loads,
 ) -> [f64; 6] {
-    let m = mp.m;
+    let (m, port) = (mp.m, &loads.port);
     let rc = mp.cg;
     let (vel, om) = velocity_and_rate(state);
     let weight = scale(gravity_body(state, loads.g), m);
@@ -515,17 +518,12 @@ pub fn stack(vdot: Vec3, wdot: Vec3) -> [f64; 6] {
 /// The full 12-state derivative `[ẋ, ẏ, ż, φ̇, θ̇, ψ̇, u̇, v̇, ẇ, ṗ, q̇, ṙ]`:
 /// Earth velocity of `o` `Cᵀ V`, the 3-2-1 Euler-angle rates and the
 /// accelerations of [`accelerations_newton_euler`].
-pub fn state_derivative(
-    mp: &MassProperties,
-    state: &[f64; 12],
-    port: &Port,
-    loads: &Loads,
-) -> [f64; 12] {
+pub fn state_derivative(mp: &MassProperties, state: &[f64; 12], loads: &Loads) -> [f64; 12] {
     let c = dcm(state);
     let (vel, om) = velocity_and_rate(state);
     let xd = mat_vec(&transpose(&c), vel);
     let er = euler_rates(state[3], state[4], om);
-    let a = accelerations_newton_euler(mp, state, port, loads);
+    let a = accelerations_newton_euler(mp, state, loads);
     [
         xd[0], xd[1], xd[2], er[0], er[1], er[2], a[0], a[1], a[2], a[3], a[4], a[5],
     ]
@@ -682,10 +680,9 @@ pub fn shifted_cg_state(state: &[f64; 12], cg: Vec3) -> [f64; 12] {
 pub fn accelerations_shifted_cg(
     mp: &MassProperties,
     state_cg: &[f64; 12],
-    port: &Port,
     loads: &Loads,
 ) -> [f64; 6] {
-    let (m, rc) = (mp.m, mp.cg);
+    let (m, rc, port) = (mp.m, mp.cg, &loads.port);
     let (vc, om) = velocity_and_rate(state_cg);
     let arm = sub(port.r_e, rc);
     let thrust = scale(add(port.v_rel, cross(om, arm)), loads.mdot);
@@ -1015,9 +1012,9 @@ mod tests {
             let (mp, s, port) = random_body(rng);
             let (mdot, f, mo) = random_flow_and_loads(rng);
             let g = rng.uniform(0.0, 10.0);
-            let loads = Loads::new(mdot, f, mo, g);
-            let a49 = accelerations_eq49(&mp, &s, &port, &loads);
-            let ane = accelerations_newton_euler(&mp, &s, &port, &loads);
+            let loads = Loads::new(port, mdot, f, mo, g);
+            let a49 = accelerations_eq49(&mp, &s, &loads);
+            let ane = accelerations_newton_euler(&mp, &s, &loads);
             max_rel_diff(&a49, &ane)
         });
         // the aircraft-scale store case as well
@@ -1027,10 +1024,10 @@ mod tests {
             s[6] += 200.0;
             let f = rng.vec3(-3e5, 3e5);
             let mo = rng.vec3(-3e5, 3e5);
-            let loads = Loads::new(-900.0, f, mo, 9.80665);
+            let loads = Loads::new(case.port, -900.0, f, mo, 9.80665);
             let diff = |mp: &MassProperties| {
-                let a49 = accelerations_eq49(mp, &s, &case.port, &loads);
-                let ane = accelerations_newton_euler(mp, &s, &case.port, &loads);
+                let a49 = accelerations_eq49(mp, &s, &loads);
+                let ane = accelerations_newton_euler(mp, &s, &loads);
                 max_rel_diff(&a49, &ane)
             };
             nan_max(diff(&case.before), diff(&case.after))
@@ -1064,8 +1061,8 @@ mod tests {
                 mo,
             );
             let expect = stack(vd, wd);
-            let a49 = accelerations_eq49(&mp, &s, &port, &Loads::new(0.0, f, mo, g));
-            let ane = accelerations_newton_euler(&mp, &s, &port, &Loads::new(0.0, f, mo, g));
+            let a49 = accelerations_eq49(&mp, &s, &Loads::new(port, 0.0, f, mo, g));
+            let ane = accelerations_newton_euler(&mp, &s, &Loads::new(port, 0.0, f, mo, g));
             nan_max(max_rel_diff(&a49, &expect), max_rel_diff(&ane, &expect))
         });
         assert_worst("r_cg = 0, ṁ = 0 vs Appendix A rigid body:", worst, 1e-14);
@@ -1083,10 +1080,10 @@ mod tests {
                 ..random_port(rng)
             };
             let (f, mo) = (rng.vec3(-5.0, 5.0), rng.vec3(-5.0, 5.0));
-            let a0 = accelerations_newton_euler(&mp, &s, &port, &Loads::new(0.0, f, mo, 9.81));
+            let a0 = accelerations_newton_euler(&mp, &s, &Loads::new(port, 0.0, f, mo, 9.81));
             for a in [
-                accelerations_newton_euler(&mp, &s, &port, &Loads::new(-7.0, f, mo, 9.81)),
-                accelerations_eq49(&mp, &s, &port, &Loads::new(-7.0, f, mo, 9.81)),
+                accelerations_newton_euler(&mp, &s, &Loads::new(port, -7.0, f, mo, 9.81)),
+                accelerations_eq49(&mp, &s, &Loads::new(port, -7.0, f, mo, 9.81)),
             ] {
                 assert!(max_rel_diff(&a, &a0) < 1e-12);
             }
@@ -1101,7 +1098,11 @@ mod tests {
         let g = 9.80665;
         for_draws(10, 200, |rng| {
             let (mp, s, port) = random_body(rng);
-            let a = accelerations_eq49(&mp, &s, &port, &Loads::gravity_only(g));
+            let loads = Loads {
+                port,
+                ..Loads::gravity_only(g)
+            };
+            let a = accelerations_eq49(&mp, &s, &loads);
             let (vel, om) = velocity_and_rate(&s);
             let (vd, wd) = ([a[0], a[1], a[2]], [a[3], a[4], a[5]]);
             let a_o = add(vd, cross(om, vel));
@@ -1131,9 +1132,13 @@ mod tests {
                 + mp.m * dot(vel, cross(om, mp.cg))
                 + 0.5 * dot(om, mat_vec(&mp.inertia_o, om))
         };
+        let loads = Loads {
+            port,
+            ..Loads::gravity_only(0.0)
+        };
         let f = |s: &[f64; 12]| -> [f64; 12] {
-            let mut d = state_derivative(&mp, s, &port, &Loads::gravity_only(0.0));
-            let a = accelerations_eq49(&mp, s, &port, &Loads::gravity_only(0.0));
+            let mut d = state_derivative(&mp, s, &loads);
+            let a = accelerations_eq49(&mp, s, &loads);
             d[6..].copy_from_slice(&a);
             d
         };
@@ -1195,9 +1200,9 @@ mod tests {
     /// accumulated fluxes `∫ −ṁ v_e` and `∫ −ṁ r_p × v_e`.
     fn ejecting_rhs(x: &[f64; NA], port: &Port, mdot: f64, use_eq49: bool) -> [f64; NA] {
         let (mp, s, _, _) = unpack(x);
-        let mut sd = state_derivative(&mp, &s, port, &Loads::new(mdot, [0.0; 3], [0.0; 3], 0.0));
+        let mut sd = state_derivative(&mp, &s, &Loads::new(*port, mdot, [0.0; 3], [0.0; 3], 0.0));
         if use_eq49 {
-            let a = accelerations_eq49(&mp, &s, port, &Loads::new(mdot, [0.0; 3], [0.0; 3], 0.0));
+            let a = accelerations_eq49(&mp, &s, &Loads::new(*port, mdot, [0.0; 3], [0.0; 3], 0.0));
             sd[6..].copy_from_slice(&a);
         }
         let (md, rd, id) = mass_property_rates(&mp, port, mdot);
@@ -1293,15 +1298,15 @@ mod tests {
             // the jump is substantial
             assert!(norm(sub(p1, p0)) > 0.05 * norm(p0));
             // then coast 2 s
+            let coasting = Loads {
+                port,
+                ..Loads::gravity_only(0.0)
+            };
             let mut x = s1;
             let mut worst: f64 = 0.0;
             let mut max_theta: f64 = 0.0;
             for _ in 0..2000 {
-                x = rk4_step(
-                    |y| state_derivative(&mp1, y, &port, &Loads::gravity_only(0.0)),
-                    &x,
-                    1e-3,
-                );
+                x = rk4_step(|y| state_derivative(&mp1, y, &coasting), &x, 1e-3);
                 let (p, h) = momenta(&mp1, &x);
                 max_theta = nan_max(max_theta, x[4].abs());
                 worst = nan_max(worst, norm(sub(add(p, ps), p0)) / norm(p0));
@@ -1466,7 +1471,11 @@ mod tests {
             ];
             assert!(norm(sub(v1, printed)) < 1e-13 * (1.0 + norm(v1)));
             assert!(norm(sub(v1, add([s[6], s[7], s[8]], cross(om, mp.cg)))) < 1e-12);
-            let f = |y: &[f64; 12]| state_derivative(&mp, y, &port, &Loads::gravity_only(9.8));
+            let loads = Loads {
+                port,
+                ..Loads::gravity_only(9.8)
+            };
+            let f = |y: &[f64; 12]| state_derivative(&mp, y, &loads);
             let h = 1e-4;
             let (sp, sm) = (rk4_step(f, &s, h), rk4_step(f, &s, -h));
             let (cp, cm) = (shifted_cg_state(&sp, mp.cg), shifted_cg_state(&sm, mp.cg));
@@ -1491,7 +1500,7 @@ mod tests {
             let (mp, s, port) = random_body(rng);
             let (mdot, f, mo) = random_flow_and_loads(rng);
             let g = 9.81;
-            let a = accelerations_newton_euler(&mp, &s, &port, &Loads::new(mdot, f, mo, g));
+            let a = accelerations_newton_euler(&mp, &s, &Loads::new(port, mdot, f, mo, g));
             let om = [s[9], s[10], s[11]];
             let wd = [a[3], a[4], a[5]];
             let (_, rcg_dot, _) = mass_property_rates(&mp, &port, mdot);
@@ -1501,18 +1510,18 @@ mod tests {
             );
             let expect = stack(vd_cg, wd);
             let sc = shifted_cg_state(&s, mp.cg);
-            let got = accelerations_shifted_cg(&mp, &sc, &port, &Loads::new(mdot, f, mo, g));
+            let got = accelerations_shifted_cg(&mp, &sc, &Loads::new(port, mdot, f, mo, g));
             let transported = max_rel_diff(&got, &expect);
 
             // the printed reading: right with ṁ = 0 and no force
-            let a0 = accelerations_newton_euler(&mp, &s, &port, &Loads::new(0.0, [0.0; 3], mo, g));
+            let a0 = accelerations_newton_euler(&mp, &s, &Loads::new(port, 0.0, [0.0; 3], mo, g));
             let wd0 = [a0[3], a0[4], a0[5]];
             let vd0 = add([a0[0], a0[1], a0[2]], cross(wd0, mp.cg));
             let printed = accelerations_shifted_cg_as_printed(&mp, &sc, [0.0; 3], mo, g);
             let e0 = stack(vd0, wd0);
             let printed_reading = max_rel_diff(&printed, &e0);
             // ...and with a force it misses I_cg⁻¹ (r_cg × F) in ω̇
-            let full = accelerations_shifted_cg(&mp, &sc, &port, &Loads::new(0.0, f, mo, g));
+            let full = accelerations_shifted_cg(&mp, &sc, &Loads::new(port, 0.0, f, mo, g));
             let printed = accelerations_shifted_cg_as_printed(&mp, &sc, f, mo, g);
             let miss = mat_vec(&inverse3(&mp.inertia_cg()), cross(mp.cg, f));
             for k in 0..3 {
@@ -1545,18 +1554,9 @@ mod tests {
             let mut sc = s;
             sc[6..12].copy_from_slice(&x[12..18]);
             let mut d = [0.0; N];
-            d[..12].copy_from_slice(&state_derivative(
-                &mp,
-                &s,
-                &port,
-                &Loads::new(mdot, f, mo, g),
-            ));
-            d[12..18].copy_from_slice(&accelerations_shifted_cg(
-                &mp,
-                &sc,
-                &port,
-                &Loads::new(mdot, f, mo, g),
-            ));
+            let loads = Loads::new(port, mdot, f, mo, g);
+            d[..12].copy_from_slice(&state_derivative(&mp, &s, &loads));
+            d[12..18].copy_from_slice(&accelerations_shifted_cg(&mp, &sc, &loads));
             let (md, rd, id) = mass_property_rates(&mp, &port, mdot);
             write_mass_properties(md, rd, &id, &mut d[18..]);
             d
