@@ -279,12 +279,7 @@ pub(crate) fn binding(name: impl std::fmt::Display, used: bool) -> TokenStream {
 /// more than its deepest operand (`depth` by slot, 0 for a slot bound to
 /// a variable).
 pub(crate) fn inlined_depth(op: &Op, depth: &[u32]) -> u32 {
-    1 + op
-        .operands()
-        .iter()
-        .map(|&a| depth[a as usize])
-        .max()
-        .unwrap_or(0)
+    1 + op.operands().map(|a| depth[a as usize]).max().unwrap_or(0)
 }
 
 /// The kernel's method for a function: its own name, but for `clamp`
@@ -366,21 +361,17 @@ fn parameters(
     (params, destructure)
 }
 
-/// The early return of guard `k` on the value `v`: the kernel error its
+/// The early return of a guard on the value `v`: the kernel error its
 /// kind names (an LDLᵀ pivot, or a singular configuration).
-fn guard_stmt(program: &Program, k: usize, v: syn::Expr) -> syn::Stmt {
-    let error: syn::Expr = match program.guard_errors.get(k) {
-        Some(GuardError::Singular(j)) => {
-            let jl = Literal::usize_unsuffixed(*j);
+fn guard_stmt(error: GuardError, v: syn::Expr) -> syn::Stmt {
+    let error: syn::Expr = match error {
+        GuardError::Singular(j) => {
+            let jl = Literal::usize_unsuffixed(j);
             syn::parse_quote!(crate::real::KernelError::SingularConfiguration { index: #jl })
         }
-        Some(GuardError::Pivot(j)) => {
-            let jl = Literal::usize_unsuffixed(*j);
+        GuardError::Pivot(j) => {
+            let jl = Literal::usize_unsuffixed(j);
             syn::parse_quote!(crate::real::KernelError::NonPositivePivot { index: #jl })
-        }
-        None => {
-            let kl = Literal::usize_unsuffixed(k);
-            syn::parse_quote!(crate::real::KernelError::NonPositivePivot { index: #kl })
         }
     };
     syn::parse_quote! {
@@ -490,7 +481,7 @@ fn emit_program(ctx: &Context, spec: &KernelSpec, program: &Program) -> syn::Ite
         };
         if let Some(k) = guard {
             let v = value.clone();
-            body.push(guard_stmt(program, k, v));
+            body.push(guard_stmt(program.guards[k].error, v));
         }
         expr.push(Some((value, if shared { PREC_ATOM } else { prec })));
     }

@@ -127,21 +127,20 @@ pub enum GuardError {
 }
 
 impl Op {
-    /// The operand slots.
-    pub fn operands(&self) -> Vec<Slot> {
-        match *self {
-            Op::Input(_) | Op::Const(_) | Op::Pi | Op::Tolerance(_) => vec![],
-            Op::Neg(a) | Op::Sqrt(a) | Op::Call1(_, a) => vec![a],
+    /// The operand slots, in order (without allocating).
+    pub fn operands(&self) -> impl Iterator<Item = Slot> {
+        let (slots, n) = match *self {
+            Op::Input(_) | Op::Const(_) | Op::Pi | Op::Tolerance(_) => ([0; 3], 0),
+            Op::Neg(a) | Op::Sqrt(a) | Op::Call1(_, a) => ([a, 0, 0], 1),
             Op::Add(a, b)
             | Op::Sub(a, b)
             | Op::Mul(a, b)
             | Op::Div(a, b)
             | Op::Powf(a, b)
-            | Op::Atan2(a, b) => {
-                vec![a, b]
-            }
-            Op::Clamp(a, b, c) => vec![a, b, c],
-        }
+            | Op::Atan2(a, b) => ([a, b, 0], 2),
+            Op::Clamp(a, b, c) => ([a, b, c], 3),
+        };
+        slots.into_iter().take(n)
     }
 
     /// True for leaves (inputs and constants), which cost nothing.
@@ -162,7 +161,7 @@ pub enum LowerError {
 }
 
 /// A straight-line program.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug)]
 pub struct Program {
     /// The inputs, in order: `Op::Input(i)` reads `inputs[i]`.
     pub inputs: Vec<Symbol>,
@@ -170,12 +169,19 @@ pub struct Program {
     pub ops: Vec<Op>,
     /// The output slots.
     pub outputs: Vec<Slot>,
-    /// Slots that must be strictly positive, checked where computed (each
+    /// The run-time guards, checked where their slots are computed (each
     /// guard's operations are lowered before anything else that uses them,
     /// so the check precedes the divisions it protects).
-    pub guards: Vec<Slot>,
-    /// The error each guard reports, in guard order.
-    pub guard_errors: Vec<GuardError>,
+    pub guards: Vec<Guard>,
+}
+
+/// A run-time guard of a [`Program`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Guard {
+    /// The slot that must be strictly positive.
+    pub slot: Slot,
+    /// The error the kernel returns when it is not.
+    pub error: GuardError,
 }
 
 impl Program {
@@ -209,7 +215,7 @@ impl Program {
             .iter()
             .enumerate()
             .rev()
-            .map(|(k, &s)| (s, k))
+            .map(|(k, g)| (g.slot, k))
             .collect()
     }
 
@@ -221,7 +227,12 @@ impl Program {
                 n[a as usize] += 1;
             }
         }
-        for &s in self.outputs.iter().chain(&self.guards) {
+        for s in self
+            .outputs
+            .iter()
+            .copied()
+            .chain(self.guards.iter().map(|g| g.slot))
+        {
             n[s as usize] += 1;
         }
         n
@@ -260,11 +271,10 @@ struct Lowerer<'a> {
 impl Lowerer<'_> {
     fn push(&mut self, op: Op) -> Slot {
         // fold operations on constants
-        let operands = op.operands();
         if !op.is_leaf()
-            && operands
-                .iter()
-                .all(|&s| matches!(self.ops[s as usize], Op::Const(_)))
+            && op
+                .operands()
+                .all(|s| matches!(self.ops[s as usize], Op::Const(_)))
         {
             let ops = &self.ops;
             let x = apply(
@@ -571,7 +581,7 @@ pub fn lower(
     // configurations in the model-wide order the guards list them)
     let singular = Tolerance::Singular.symbol_name();
     let (mut pivots, mut singulars) = (0, 0);
-    let guard_errors = guards
+    let guards = guards
         .iter()
         .map(|&g| {
             let is_singular = ctx
@@ -584,15 +594,16 @@ pub fn lower(
                 (&mut pivots, GuardError::Pivot)
             };
             *count += 1;
-            error(*count - 1)
+            Guard {
+                slot: l.slot_of[&g],
+                error: error(*count - 1),
+            }
         })
         .collect();
-    let guards = guards.iter().map(|e| l.slot_of[e]).collect();
     Ok(Program {
         inputs: inputs.to_vec(),
         ops: l.ops,
         outputs,
         guards,
-        guard_errors,
     })
 }

@@ -103,7 +103,7 @@ pub struct PartialRow {
 
 /// What a Kane model was declared with, captured at `into_model` time (in
 /// the model's context, parameters baked as in the kernels).
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct Mechanics {
     /// Frames.
     pub frames: Vec<Described>,

@@ -4,8 +4,8 @@
 //!
 //! - [`draw`] and [`draw_values`]: one value per argument group (positive
 //!   parameters over two decades, small specified functions, t in [0, 10]);
-//! - [`Point`] and [`evaluate_compiled`]: M (row-major), f, q̇ and u̇ of the
-//!   compiled kernels through the generated registry's `evaluate`;
+//! - [`arguments`] and [`evaluate_compiled`]: M (row-major), f, q̇ and u̇ of
+//!   the compiled kernels through the generated registry's `evaluate`;
 //! - [`expected_values`]: every kernel's values at a point, the compiled
 //!   ones where the registry reaches them;
 //! - [`python_with`]: the Python the peers' tests run (`$KANEGEN_PYTHON`,
@@ -83,48 +83,18 @@ pub fn draw_values<'a>(
 /// The arguments of the `solve` kernel (a given M and f).
 const SOLVE_ARGS: [&str; 2] = ["m", "f"];
 
-/// The arguments of the compiled Kane kernels at one point.
-#[derive(Clone, Debug, Default)]
-pub struct Point {
-    /// Time.
-    pub t: f64,
-    /// Coordinates.
-    pub q: Vec<f64>,
-    /// Speeds.
-    pub u: Vec<f64>,
-    /// Parameters.
-    pub params: Vec<f64>,
-    /// Specified functions (value, rate, acceleration each).
-    pub specified: Vec<f64>,
-    /// Inputs.
-    pub inputs: Vec<f64>,
-}
-
-impl Point {
-    /// The point of [`draw_values`]' values (a group no kernel takes is
-    /// empty; t is 0 if none takes it).
-    pub fn from_values(values: &BTreeMap<String, Vec<f64>>) -> Point {
-        let v = |n: &str| values.get(n).cloned().unwrap_or_default();
-        Point {
-            t: v("t").first().copied().unwrap_or(0.0),
-            q: v("q"),
-            u: v("u"),
-            params: v("params"),
-            specified: v("specified"),
-            inputs: v("inputs"),
-        }
-    }
-
-    /// The registry's arguments, borrowing this point.
-    pub fn arguments(&self) -> Arguments<'_> {
-        Arguments {
-            t: self.t,
-            q: &self.q,
-            u: &self.u,
-            params: &self.params,
-            specified: &self.specified,
-            inputs: &self.inputs,
-        }
+/// The registry's arguments at a point of [`draw_values`]' values,
+/// borrowing them (a group no kernel takes is empty; t is 0 if none takes
+/// it).
+pub fn arguments(values: &BTreeMap<String, Vec<f64>>) -> Arguments<'_> {
+    let v = |n: &str| values.get(n).map_or(&[][..], Vec::as_slice);
+    Arguments {
+        t: v("t").first().copied().unwrap_or(0.0),
+        q: v("q"),
+        u: v("u"),
+        params: v("params"),
+        specified: v("specified"),
+        inputs: v("inputs"),
     }
 }
 
@@ -133,7 +103,7 @@ impl Point {
 pub fn evaluate_compiled(
     compiled: &ModelKernels,
     evaluate: Evaluate,
-    point: &Point,
+    point: &Arguments<'_>,
 ) -> Result<[Vec<f64>; 4], KernelError> {
     let n = compiled.n_u;
     let (mut m, mut f, mut qd, mut ud) = (
@@ -148,7 +118,7 @@ pub fn evaluate_compiled(
         qdot: &mut qd,
         udot: &mut ud,
     };
-    evaluate(&point.arguments(), &mut out)?;
+    evaluate(point, &mut out)?;
     Ok([m, f, qd, ud])
 }
 
@@ -173,7 +143,7 @@ pub fn expected_values(
         want.insert(k.name.clone(), p.eval(&flat).ok()?);
     }
     if let Some((c, evaluate)) = compiled {
-        let [m, f, qd, ud] = evaluate_compiled(c, evaluate, &Point::from_values(values))
+        let [m, f, qd, ud] = evaluate_compiled(c, evaluate, &arguments(values))
             .expect("the interpreter's pivots were positive");
         want.insert("mass_matrix".into(), m);
         want.insert("forcing".into(), f);

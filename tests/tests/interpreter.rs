@@ -12,7 +12,7 @@
 use kanegen::Symbol;
 use kanegen_compare::Worst;
 use kanegen_kernels::registry;
-use kanegen_tests::kernel_points::{draw, evaluate_compiled, Point};
+use kanegen_tests::kernel_points::{draw, evaluate_compiled};
 use kanegen_tests::reference::TestRng;
 use std::collections::HashMap;
 
@@ -47,25 +47,23 @@ fn compiled_kernels_agree_with_the_interpreter() {
             samples += 1;
             // positive parameters over two decades (masses, lengths,
             // inertias, g; products of inertia then vary in sign-free size)
-            let point = Point {
-                t: rng.uniform(0.0, 10.0),
-                q: draw(&mut rng, "q", compiled.n_q),
-                u: draw(&mut rng, "u", compiled.n_u),
-                params: draw(&mut rng, "params", compiled.n_params),
-                specified: draw(&mut rng, "specified", compiled.n_specified),
-                inputs: draw(&mut rng, "inputs", compiled.n_inputs),
+            let t = rng.uniform(0.0, 10.0);
+            let q = draw(&mut rng, "q", compiled.n_q);
+            let u = draw(&mut rng, "u", compiled.n_u);
+            let params = draw(&mut rng, "params", compiled.n_params);
+            let specified = draw(&mut rng, "specified", compiled.n_specified);
+            let inputs = draw(&mut rng, "inputs", compiled.n_inputs);
+            let point = registry::Arguments {
+                t,
+                q: &q,
+                u: &u,
+                params: &params,
+                specified: &specified,
+                inputs: &inputs,
             };
             let Ok([m, f, qd, ud]) = evaluate_compiled(compiled, evaluate, &point) else {
                 continue;
             };
-            let Point {
-                t,
-                q,
-                u,
-                params,
-                specified,
-                inputs,
-            } = &point;
             ok += 1;
             let compiled_values = [&m, &f, &qd, &ud];
             for (name, got) in KERNELS.iter().zip(compiled_values) {
@@ -73,12 +71,12 @@ fn compiled_kernels_agree_with_the_interpreter() {
                 // arguments by name: a uniform kernel takes any of these
                 let by_name = |name: &str| -> &[f64] {
                     match name {
-                        "t" => std::slice::from_ref(t),
-                        "q" => q,
-                        "u" => u,
-                        "params" => params,
-                        "specified" => specified,
-                        "inputs" => inputs,
+                        "t" => std::slice::from_ref(&point.t),
+                        "q" => point.q,
+                        "u" => point.u,
+                        "params" => point.params,
+                        "specified" => point.specified,
+                        "inputs" => point.inputs,
                         other => panic!("{}: unexpected argument {other}", entry.name),
                     }
                 };

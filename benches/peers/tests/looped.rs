@@ -153,53 +153,40 @@ looped_equals_unrolled!(
     65
 );
 
+/// The error of kernel module `$m`'s `udot` over `$t` at `(q, u, p)` (input
+/// F = 1, no specified functions).
+macro_rules! udot_err {
+    ($m:ident::<$t:ty>($q:expr, $u:expr, $p:expr)) => {
+        kg::$m::udot::<$t>(0.0, $q, $u, $p, &[], &[1.0]).err()
+    };
+}
+
 #[test]
 fn a_singular_mass_matrix_is_the_unrolled_pivot_error() {
     // bobs without mass: M is singular from the first link on (pivot 1)
     let (q, u) = ([0.3; 9], [0.1; 9]);
     let p = [2.0, 0.0, 0.4, 9.81];
-    let want = KernelError::NonPositivePivot { index: 1 };
-    assert_eq!(
-        kg::nlink_cart_8::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
-        Some(want)
-    );
-    assert_eq!(
-        kg::nlink_cart_8_looped::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
-        Some(want)
-    );
+    let want = Some(KernelError::NonPositivePivot { index: 1 });
+    assert_eq!(udot_err!(nlink_cart_8::<f64>(&q, &u, &p)), want);
+    assert_eq!(udot_err!(nlink_cart_8_looped::<f64>(&q, &u, &p)), want);
     let (q, u) = ([0.3; 65], [0.1; 65]);
-    assert_eq!(
-        kg::nlink_cart_64_looped::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
-        Some(want)
-    );
+    assert_eq!(udot_err!(nlink_cart_64_looped::<f64>(&q, &u, &p)), want);
     // the recursion runs from the tip towards the root and reports the
     // first pivot it finds failing: the massless tip's D = 0 (speed 64)
-    let tip = KernelError::NonPositivePivot { index: 64 };
-    assert_eq!(
-        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
-        Some(tip)
-    );
+    let tip = Some(KernelError::NonPositivePivot { index: 64 });
+    assert_eq!(udot_err!(nlink_cart_64::<f64>(&q, &u, &p)), tip);
     // and in f32
-    let pf = [2.0f32, 0.0, 0.4, 9.81];
-    assert_eq!(
-        kg::nlink_cart_64_looped::udot::<f32>(0.0, &[0.3; 65], &[0.1; 65], &pf, &[], &[1.0]).err(),
-        Some(want)
-    );
-    assert_eq!(
-        kg::nlink_cart_64::udot::<f32>(0.0, &[0.3; 65], &[0.1; 65], &pf, &[], &[1.0]).err(),
-        Some(tip)
-    );
+    let (qf, uf, pf) = ([0.3f32; 65], [0.1f32; 65], [2.0f32, 0.0, 0.4, 9.81]);
+    assert_eq!(udot_err!(nlink_cart_64_looped::<f32>(&qf, &uf, &pf)), want);
+    assert_eq!(udot_err!(nlink_cart_64::<f32>(&qf, &uf, &pf)), tip);
     // no cart mass either: the looped LDLᵀ's pivot 0; the recursion still
     // meets the massless tip first
     let p = [0.0, 0.0, 0.4, 9.81];
     assert_eq!(
-        kg::nlink_cart_64_looped::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
+        udot_err!(nlink_cart_64_looped::<f64>(&q, &u, &p)),
         Some(KernelError::NonPositivePivot { index: 0 })
     );
-    assert_eq!(
-        kg::nlink_cart_64::udot::<f64>(0.0, &q, &u, &p, &[], &[1.0]).err(),
-        Some(tip)
-    );
+    assert_eq!(udot_err!(nlink_cart_64::<f64>(&q, &u, &p)), tip);
     // two links folded onto each other are not singular (point masses at
     // distinct joints): the kernel returns Ok there
     let mut q = [0.0; 65];

@@ -166,17 +166,11 @@ pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<i
             }
         }
     }
-    let missing: Vec<&str> = FIELDS
-        .iter()
-        .map(|x| x.0)
-        .filter(|x| !seen.iter().any(|s| s == x))
-        .collect();
-    if !missing.is_empty() {
+    if let Some(missing) = missing(FIELDS.map(|f| f.0), &seen) {
         c.push(err_at(
             name.span(),
             format!(
-                "rotor `{name}` lacks {}: a rotor gives every one of {}",
-                super::CodeList(&missing),
+                "rotor `{name}` lacks {missing}: a rotor gives every one of {}",
                 field_list()
             ),
         ));
@@ -197,6 +191,16 @@ pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<i
         inputs: i.try_into().ok()?,
         flapping: fl.try_into().ok()?,
     })
+}
+
+/// The fields of `all` not among those `seen`, as a code list; `None` if
+/// each was given.
+fn missing(all: impl IntoIterator<Item = &'static str>, seen: &[String]) -> Option<String> {
+    let missing: Vec<&str> = all
+        .into_iter()
+        .filter(|x| !seen.iter().any(|s| s == x))
+        .collect();
+    (!missing.is_empty()).then(|| super::CodeList(&missing).to_string())
 }
 
 /// Whether a field is given for the first time (reports a repeat).
@@ -320,18 +324,10 @@ pub(super) fn check_mounted(c: &mut Checker, name: &Ident, fields: &[Field]) -> 
             }
         }
     }
-    let missing: Vec<&str> = allowed
-        .iter()
-        .copied()
-        .filter(|x| !seen.iter().any(|s| s == x))
-        .collect();
-    if !missing.is_empty() {
+    if let Some(missing) = missing(allowed, &seen) {
         c.push(err_at(
             name.span(),
-            format!(
-                "rotor `{name}` (mounted: it has a `hub`) lacks {}",
-                super::CodeList(&missing)
-            ),
+            format!("rotor `{name}` (mounted: it has a `hub`) lacks {missing}"),
         ));
         return None;
     }
