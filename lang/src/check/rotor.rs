@@ -44,11 +44,7 @@ const FIELDS: [(&str, Role, usize, usize); 17] = [
 ];
 
 fn field_list() -> String {
-    FIELDS
-        .iter()
-        .map(|f| format!("`{}`", f.0))
-        .collect::<Vec<_>>()
-        .join(", ")
+    super::CodeList(&FIELDS.map(|f| f.0)).to_string()
 }
 
 /// The names a field's value gives, or why it is not `n` names.
@@ -170,17 +166,11 @@ pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<i
             }
         }
     }
-    let missing: Vec<String> = FIELDS
-        .iter()
-        .filter(|x| !seen.iter().any(|s| s == x.0))
-        .map(|x| format!("`{}`", x.0))
-        .collect();
-    if !missing.is_empty() {
+    if let Some(missing) = missing(FIELDS.map(|f| f.0), &seen) {
         c.push(err_at(
             name.span(),
             format!(
-                "rotor `{name}` lacks {}: a rotor gives every one of {}",
-                missing.join(", "),
+                "rotor `{name}` lacks {missing}: a rotor gives every one of {}",
                 field_list()
             ),
         ));
@@ -201,6 +191,16 @@ pub(super) fn check(c: &mut Checker, name: &Ident, fields: &[Field]) -> Option<i
         inputs: i.try_into().ok()?,
         flapping: fl.try_into().ok()?,
     })
+}
+
+/// The fields of `all` not among those `seen`, as a code list; `None` if
+/// each was given.
+fn missing(all: impl IntoIterator<Item = &'static str>, seen: &[String]) -> Option<String> {
+    let missing: Vec<&str> = all
+        .into_iter()
+        .filter(|x| !seen.iter().any(|s| s == x))
+        .collect();
+    (!missing.is_empty()).then(|| super::CodeList(&missing).to_string())
 }
 
 /// Whether a field is given for the first time (reports a repeat).
@@ -267,11 +267,7 @@ pub(super) fn check_mounted(c: &mut Checker, name: &Ident, fields: &[Field]) -> 
                 f.name.span(),
                 format!(
                     "unknown field `{key}` of a rotor with a `hub` (mounted on the vehicle): it has {}",
-                    allowed
-                        .iter()
-                        .map(|x| format!("`{x}`"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    super::CodeList(&allowed)
                 ),
             ));
             ok = false;
@@ -328,18 +324,10 @@ pub(super) fn check_mounted(c: &mut Checker, name: &Ident, fields: &[Field]) -> 
             }
         }
     }
-    let missing: Vec<String> = allowed
-        .iter()
-        .filter(|x| !seen.iter().any(|s| s == *x))
-        .map(|x| format!("`{x}`"))
-        .collect();
-    if !missing.is_empty() {
+    if let Some(missing) = missing(allowed, &seen) {
         c.push(err_at(
             name.span(),
-            format!(
-                "rotor `{name}` (mounted: it has a `hub`) lacks {}",
-                missing.join(", ")
-            ),
+            format!("rotor `{name}` (mounted: it has a `hub`) lacks {missing}"),
         ));
         return None;
     }
