@@ -4,6 +4,7 @@ pub mod kernel_points;
 pub mod random_expr;
 
 pub mod reference;
+pub mod twin;
 
 /// Prints a comparison's report and asserts that both sides evaluated at
 /// every sample and that every channel is within `tol` relative.

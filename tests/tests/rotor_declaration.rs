@@ -6,21 +6,12 @@
 //! 1000 seeded random states to 1e-12 relative (floor 1), errors reduced
 //! through kanegen-compare (NaN fails).
 
-// the frozen copy names `crate::real` and `crate::registry`, as in the
-// kernels crate it was generated for
-mod real {
-    pub use kanegen_kernels::real::*;
-}
-mod registry {
-    pub use kanegen_kernels::registry::*;
-}
-#[allow(dead_code, clippy::all)]
-#[path = "../fixtures/rotor_tpp_frozen.rs"]
-mod frozen;
+kanegen_tests::frozen_twin!("../fixtures/rotor_tpp_frozen.rs");
 
-use kanegen_compare::{worst_rel_err, Worst};
+use kanegen_compare::Worst;
 use kanegen_kernels::rotor_tpp as now;
 use kanegen_tests::reference::TestRng;
+use kanegen_tests::twin::{assert_each_within, flat, record_rel_err};
 
 type Args = ([f64; 3], [f64; 3], [f64; 7], [f64; 12]);
 
@@ -46,10 +37,6 @@ fn sample(rng: &mut TestRng) -> Args {
     (q, v, p, i)
 }
 
-fn flat<const R: usize, const C: usize>(m: [[f64; C]; R]) -> Vec<f64> {
-    m.iter().flatten().copied().collect()
-}
-
 fn vec<const N: usize>(v: [f64; N]) -> Vec<f64> {
     v.to_vec()
 }
@@ -72,16 +59,7 @@ fn declared_rotor_kernels_equal_the_frozen_hand_built_ones() {
     let mut rng = TestRng::new(13);
     let mut worst: Vec<(&str, Worst)> = Vec::new();
     let mut record = |name: &'static str, got: Vec<f64>, want: Vec<f64>| {
-        assert_eq!(got.len(), want.len(), "{name}: output count");
-        let w = worst_rel_err(&got, &want, 1.0);
-        match worst.iter_mut().find(|(n, _)| *n == name) {
-            Some((_, acc)) => acc.record(w.value()),
-            None => {
-                let mut acc = Worst::new();
-                acc.record(w.value());
-                worst.push((name, acc));
-            }
-        }
+        record_rel_err(&mut worst, name, (&got, &want), 1.0)
     };
     for _ in 0..1000 {
         let (q, u, p, i) = sample(&mut rng);
@@ -92,18 +70,17 @@ fn declared_rotor_kernels_equal_the_frozen_hand_built_ones() {
         record_kernels!(record, (&p), flat control_phasing, vec control_advance);
     }
     assert_eq!(worst.len(), 12);
-    for (name, w) in &worst {
-        assert_eq!(w.count(), 1000, "{name}");
-        w.assert_within(1e-12, name);
-    }
+    assert_each_within("declared vs frozen", &worst, 1000, 1e-12);
 }
 
 #[test]
 fn the_layouts_are_the_frozen_ones() {
-    assert_eq!(now::KERNELS.name, frozen::KERNELS.name);
-    assert_eq!(now::q::LEN, frozen::q::LEN);
-    assert_eq!(now::params::LEN, frozen::params::LEN);
-    assert_eq!(now::inputs::LEN, frozen::inputs::LEN);
-    assert_eq!(now::inputs::NZ_BAR, frozen::inputs::NZ_BAR);
-    assert_eq!(now::params::DELTA_A, frozen::params::DELTA_A);
+    kanegen_tests::assert_layout_frozen!(
+        KERNELS.name,
+        q::LEN,
+        params::LEN,
+        inputs::LEN,
+        inputs::NZ_BAR,
+        params::DELTA_A,
+    );
 }
