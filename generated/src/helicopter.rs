@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "c76a541b20c1d888",
+    declaration_hash: "c09e62be2d4dff3d",
     n_q: 9,
     n_u: 9,
     n_params: 42,

@@ -42,16 +42,9 @@ pub struct Mount<'a> {
     pub shaft: FrameId,
     /// Uniform gravity, if the vehicle has it (it enters the normal load).
     pub gravity: Option<Vector>,
-    /// Ω, R, the number of blades, I_β (blade flap inertia), ρ.
-    pub speed: Expr,
-    /// R.
-    pub radius: Expr,
-    /// N.
-    pub blades: Expr,
-    /// I_β.
-    pub blade_inertia: Expr,
-    /// ρ.
-    pub density: Expr,
+    /// The dimensional properties Ω, R, the number of blades N, I_β
+    /// (blade flap inertia) and ρ.
+    pub dimensional: [Expr; 5],
     /// γ, ε, K̄β, K1, mβ, m_blade, δ/a (as [`super::COMPONENT_PARAMS`]).
     pub params: [Expr; 7],
     /// θ0, θt, A1s, B1s.
@@ -123,17 +116,18 @@ fn hub_motion(s: &mut System, r: &Mount<'_>, udot: &[Symbol]) -> HubMotion {
     let wd = s.vectors().express(&wdot, r.shaft);
     let along = s.vectors().express(&rel, r.shaft)[2];
     let c = &mut s.ctx;
-    let omr = c.mul(r.speed, r.radius);
+    let [speed, radius, ..] = r.dimensional;
+    let omr = c.mul(speed, radius);
     let inv_omr = c.powi(omr, -1);
-    let inv_om = c.powi(r.speed, -1);
-    let inv_om2 = c.powi(r.speed, -2);
+    let inv_om = c.powi(speed, -1);
+    let inv_om2 = c.powi(speed, -2);
     let mu = c.mul(v[0], inv_omr);
     let mu_y = {
         let t = c.mul(v[1], inv_omr);
         c.neg(t)
     };
     let mu_z = c.mul(v[2], inv_omr);
-    let inv_r = c.powi(r.radius, -1);
+    let inv_r = c.powi(radius, -1);
     HubMotion {
         wind: [mu, mu_y, mu_z],
         rates: [c.mul(wc[0], inv_om), c.mul(wc[1], inv_om)],
@@ -152,8 +146,9 @@ fn rotor_in(
     acc: &[Expr; 3],
 ) -> (Vec<Expr>, Vec<Expr>) {
     let d = derive(Options::EXACT);
-    let inv_om = c.powi(r.speed, -1);
-    let inv_om2 = c.powi(r.speed, -2);
+    let [speed, ..] = r.dimensional;
+    let inv_om = c.powi(speed, -1);
+    let inv_om2 = c.powi(speed, -2);
     let mut rename: HashMap<&str, Expr> = super::COMPONENT_PARAMS
         .iter()
         .copied()
@@ -242,13 +237,14 @@ pub fn couple(
     let lam_sym = c.symbol(&format!("{}.lambda", r.name));
     let lam = c.sym(lam_sym);
     let (tpp, loads_nd) = rotor_in(c, r, &hub, lam, &acc_r);
-    let o2 = c.powi(r.speed, 2);
-    let ib_om2 = c.mul(r.blade_inertia, o2);
+    let [speed, radius, blades, blade_inertia, _] = r.dimensional;
+    let o2 = c.powi(speed, 2);
+    let ib_om2 = c.mul(blade_inertia, o2);
     let force_scale = {
-        let t = c.mul(r.blades, ib_om2);
-        c.div(t, r.radius)
+        let t = c.mul(blades, ib_om2);
+        c.div(t, radius)
     };
-    let moment_scale = c.mul(r.blades, ib_om2);
+    let moment_scale = c.mul(blades, ib_om2);
     let thrust_aero = c.subst(loads_nd[0], &no_acc);
     let (lambda, lam_residual) = momentum_inflow(c, r, hub.wind, thrust_aero, force_scale, lam_sym)
         .ok_or_else(|| model_error(&info, "the rotor's thrust is not linear in λ".into()))?;
@@ -377,10 +373,12 @@ pub fn couple(
     package(
         s,
         r,
-        info,
-        params,
-        inputs,
-        outputs,
+        Declared {
+            info,
+            params,
+            inputs,
+            outputs,
+        },
         Kernels {
             q: q_all,
             u: u_all,
@@ -414,11 +412,12 @@ fn momentum_inflow(
     let zero = c.zero();
     // C_T = T/(ρπR²(ΩR)²)
     let pi = c.pi();
+    let [speed, radius, _, _, density] = r.dimensional;
     let ct_per_thrust = {
-        let r2 = c.powi(r.radius, 2);
-        let omr = c.mul(r.speed, r.radius);
+        let r2 = c.powi(radius, 2);
+        let omr = c.mul(speed, radius);
         let omr2 = c.powi(omr, 2);
-        let den = c.mul_all([r.density, pi, r2, omr2]);
+        let den = c.mul_all([density, pi, r2, omr2]);
         c.powi(den, -1)
     };
     let ct_lam = c.mul_all([thrust_aero, force_scale, ct_per_thrust]);
@@ -482,32 +481,28 @@ struct Kernels {
     size: usize,
 }
 
+/// What [`couple`] was called with, passed on to [`package`].
+struct Declared<'a> {
+    info: ModelInfo<'a>,
+    params: &'a [Param],
+    inputs: &'a [Param],
+    outputs: &'a [(String, Option<String>)],
+}
+
 /// The model: kernels (baked parameters as numbers), groups, `rhs`.
 fn package(
     mut s: System,
     r: &Mount<'_>,
-    info: ModelInfo<'_>,
-    params: &[Param],
-    inputs: &[Param],
-    outputs: &[(String, Option<String>)],
+    d: Declared<'_>,
     k: Kernels,
 ) -> Result<Model, crate::Error> {
+    let Declared {
+        info,
+        params,
+        inputs,
+        outputs,
+    } = d;
     let c = &mut s.ctx;
-    let Kernels {
-        q: q_all,
-        u: u_all,
-        params: p_names,
-        inputs: input_syms,
-        mass_matrix: m_flat,
-        forcing,
-        qdot,
-        udot,
-        outputs: outs,
-        jacobian_state: jac_state,
-        jacobian_inputs: jac_inputs,
-        guards,
-        size,
-    } = k;
     // baked parameters become numbers
     let bake: HashMap<Symbol, Expr> = params
         .iter()
@@ -520,27 +515,27 @@ fn package(
         symbols,
         scalar: false,
     };
-    let p_syms: Vec<Symbol> = p_names.iter().map(|x| c.symbol(x)).collect();
+    let p_syms: Vec<Symbol> = k.params.iter().map(|x| c.symbol(x)).collect();
     let args = vec![
-        arg("q", q_all.clone()),
-        arg("u", u_all.clone()),
+        arg("q", k.q.clone()),
+        arg("u", k.u.clone()),
         arg("params", p_syms),
-        arg("inputs", input_syms.clone()),
+        arg("inputs", k.inputs.clone()),
     ];
     let mut kernels = Vec::new();
-    let size_s = 2 * size;
-    let ni = input_syms.len();
+    let size_s = 2 * k.size;
+    let ni = k.inputs.len();
     for (name, doc, shape, outputs, guarded) in [
-        ("mass_matrix", "M of M u̇ = f (row-major, constant, not symmetric: the vehicle's Kane mass matrix and the rotor's inertial couplings).".to_string(), Shape::Matrix(size, size), m_flat, false),
-        ("forcing", "f of M u̇ = f.".to_string(), Shape::Vector(size), forcing, false),
-        ("qdot", "Kinematics: the vehicle's coordinate rates, then the flapping rates.".to_string(), Shape::Vector(size), qdot, false),
-        ("udot", format!("u̇ = M⁻¹ f by Gaussian elimination. {GUARD_DOC}"), Shape::Vector(size), udot, true),
-        ("outputs", format!("The declared outputs at u̇ from `udot`. {GUARD_DOC}"), Shape::Vector(outs.len()), outs, true),
-        ("jacobian_state", format!("∂[q̇; u̇]/∂[q; u] (row-major), = [∂q̇/∂x; M⁻¹ ∂f/∂x] (M is constant). {GUARD_DOC}"), Shape::Matrix(size_s, size_s), jac_state, true),
-        ("jacobian_inputs", format!("∂[q̇; u̇]/∂inputs (row-major). {GUARD_DOC}"), Shape::Matrix(size_s, ni), jac_inputs, true),
+        ("mass_matrix", "M of M u̇ = f (row-major, constant, not symmetric: the vehicle's Kane mass matrix and the rotor's inertial couplings).".to_string(), Shape::Matrix(k.size, k.size), k.mass_matrix, false),
+        ("forcing", "f of M u̇ = f.".to_string(), Shape::Vector(k.size), k.forcing, false),
+        ("qdot", "Kinematics: the vehicle's coordinate rates, then the flapping rates.".to_string(), Shape::Vector(k.size), k.qdot, false),
+        ("udot", format!("u̇ = M⁻¹ f by Gaussian elimination. {GUARD_DOC}"), Shape::Vector(k.size), k.udot, true),
+        ("outputs", format!("The declared outputs at u̇ from `udot`. {GUARD_DOC}"), Shape::Vector(k.outputs.len()), k.outputs, true),
+        ("jacobian_state", format!("∂[q̇; u̇]/∂[q; u] (row-major), = [∂q̇/∂x; M⁻¹ ∂f/∂x] (M is constant). {GUARD_DOC}"), Shape::Matrix(size_s, size_s), k.jacobian_state, true),
+        ("jacobian_inputs", format!("∂[q̇; u̇]/∂inputs (row-major). {GUARD_DOC}"), Shape::Matrix(size_s, ni), k.jacobian_inputs, true),
     ] {
         let outputs = bake_all(c, outputs);
-        let guards = if guarded { bake_all(c, guards.clone()) } else { vec![] };
+        let guards = if guarded { bake_all(c, k.guards.clone()) } else { vec![] };
         kernels.push(KernelSpec {
             name: name.into(),
             doc,
@@ -553,7 +548,7 @@ fn package(
         if name == "udot" {
             // M u̇ = f solved alone, over the (baked) structure of M
             let m = &kernels[0].outputs;
-            let rows: Vec<Vec<Expr>> = m.chunks(size).map(<[Expr]>::to_vec).collect();
+            let rows: Vec<Vec<Expr>> = m.chunks(k.size).map(<[Expr]>::to_vec).collect();
             let solve = crate::mechanics::solve::gauss_kernel(c, &rows).ok_or_else(|| {
                 model_error(&info, "the mass matrix is structurally singular".into())
             })?;
@@ -596,12 +591,12 @@ fn package(
                 "Coordinates, then the rotor `{}`'s tip-path-plane flapping (hub-body)",
                 r.name
             ),
-            members: named(&s.ctx, &q_all, &state_unit),
+            members: named(&s.ctx, &k.q, &state_unit),
         },
         Group {
             name: "u".into(),
             description: "Speeds, then the flapping rates".into(),
-            members: named(&s.ctx, &u_all, &state_unit),
+            members: named(&s.ctx, &k.u, &state_unit),
         },
         Group {
             name: "params".into(),
