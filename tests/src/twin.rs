@@ -16,53 +16,22 @@ use kanegen_compare::Worst;
 /// `tan` only to about f64's 1e-16 (to avoid where that matters).
 pub type Dd = twofloat::TwoFloat;
 
-/// The `crate::real` a frozen kernel copy names: the kernels crate's
-/// [`Real`](real::Real), re-stated so that it can also be implemented for
-/// [`Dd`] (the kernels crate's own trait cannot be implemented outside it
-/// for a type from another crate), and its error type.
+/// The `crate::real` a frozen kernel copy names: its error type, and of
+/// the kernels crate's `Real` the part the frozen copies call (`lit`,
+/// `positive`), re-stated so that it can also be implemented for [`Dd`]
+/// (the kernels crate's own trait cannot be implemented outside it for a
+/// type from another crate).
 pub mod real {
     pub use kanegen_kernels::real::KernelError;
-    use num_traits::{Float, FloatConst};
 
-    /// The kernels' scalar, as `kanegen_kernels::real::Real` defines it.
-    pub trait Real: Float + FloatConst + 'static {
+    /// The frozen kernels' scalar.
+    pub trait Real: num_traits::Float + num_traits::FloatConst + 'static {
         /// A literal constant, rounded to this precision.
         fn lit(x: f64) -> Self;
 
-        /// sign(x): −1, 0 or 1 (NaN stays NaN).
-        fn sign(self) -> Self {
-            if self > Self::zero() {
-                Self::one()
-            } else if self < Self::zero() {
-                -Self::one()
-            } else {
-                self
-            }
-        }
-
-        /// min(max(x, lo), hi).
-        fn saturate(self, lo: Self, hi: Self) -> Self {
-            let y = if self < lo { lo } else { self };
-            if y > hi {
-                hi
-            } else {
-                y
-            }
-        }
-
-        /// True if strictly positive (false for NaN): the guard test.
+        /// The guards' test: strictly positive (false for NaN).
         fn positive(x: Self) -> bool {
             x > Self::zero()
-        }
-
-        /// The pivot guards' relative threshold, 64 ε.
-        fn pivot_tolerance() -> Self {
-            Self::epsilon() * Self::lit(64.0)
-        }
-
-        /// The singular-configuration guards' threshold, √ε.
-        fn singular_tolerance() -> Self {
-            Self::epsilon().sqrt()
         }
     }
 
@@ -80,7 +49,7 @@ pub mod real {
 
     impl Real for super::Dd {
         fn lit(x: f64) -> Self {
-            super::Dd::from(x)
+            Self::from(x)
         }
     }
 }
