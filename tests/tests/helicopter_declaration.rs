@@ -27,7 +27,13 @@
 //! to an ulp): at g = 0.087 both builds agree bit for bit in the Jacobians
 //! and are both 1.5e-11 off the truth; at g = −0.61 the frozen build is up
 //! to 6.5e-12 off it and the declared one up to 1.05e-11 (2.4 times the
-//! frozen's), while the two differ by 4.8e-12 at the state itself. There
+//! frozen's), while the two differ by 4.8e-12 at the state itself. The
+//! difference does not come from how the inflow is solved: writing the
+//! Newton slope as the hand build did (g′ = 1 + c1/(2s) − C_T λ/(2s³)) or
+//! C_T as T̄ N I_β/(ρπR⁵) regenerates bit-identical kernels (the engine's
+//! canonical forms); it comes from upstream, the hub kinematics being
+//! rounded differently — at g = −0.61 the builds' μ differ by one ulp —
+//! and amplified about 10⁴-fold by the unsettled iteration. There
 //! the builds are asserted within [`UNSETTLED_TOLERANCE`] of each other and
 //! the declared one no less accurate than the frozen one to a factor
 //! [`ACCURACY_RATIO`]. The random state distribution is not narrowed:
