@@ -31,9 +31,10 @@
 //! difference does not come from how the inflow is solved: writing the
 //! Newton slope as the hand build did (g′ = 1 + c1/(2s) − C_T λ/(2s³)) or
 //! C_T as T̄ N I_β/(ρπR⁵) regenerates bit-identical kernels (the engine's
-//! canonical forms); it comes from upstream, the hub kinematics being
-//! rounded differently — at g = −0.61 the builds' μ differ by one ulp —
-//! and amplified about 10⁴-fold by the unsettled iteration. There
+//! canonical forms). The iteration's inputs are rounded differently
+//! upstream (the hub kinematics: at g = −0.61 the builds' μ differ by one
+//! ulp), and the unsettled iteration amplifies such differences about
+//! 10⁴-fold (λ: 1.9e-12 apart). There
 //! the builds are asserted within [`UNSETTLED_TOLERANCE`] of each other and
 //! the declared one no less accurate than the frozen one to a factor
 //! [`ACCURACY_RATIO`]. The random state distribution is not narrowed:
