@@ -13,7 +13,7 @@ The LDLT pivot guards of the Rust kernels are not checked here.
 import casadi as ca
 
 MODEL = "helicopter"
-DECLARATION_HASH = "b8311e867f153152"
+DECLARATION_HASH = "ba5321bff10bba20"
 # kernel: (arguments as (name, length, scalar), result shape)
 KERNELS = {
     "mass_matrix": ([("q", 9, False), ("u", 9, False), ("params", 42, False), ("inputs", 4, False)], (9, 9)),

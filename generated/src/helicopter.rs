@@ -201,7 +201,7 @@ pub mod outputs {
 /// Registry descriptor: lengths of the adapter's slices, and the adapter.
 pub const KERNELS: crate::registry::ModelKernels = crate::registry::ModelKernels {
     name: "helicopter",
-    declaration_hash: "b8311e867f153152",
+    declaration_hash: "ba5321bff10bba20",
     n_q: 9,
     n_u: 9,
     n_params: 42,

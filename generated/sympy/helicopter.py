@@ -18,7 +18,7 @@ kernels are not checked; the Jacobian kernels are left out (use `.jacobian`).
 import sympy as sp
 
 MODEL = "helicopter"
-DECLARATION_HASH = "b8311e867f153152"
+DECLARATION_HASH = "ba5321bff10bba20"
 # argument group: manifest names, in order
 ARGUMENTS = {
     "q": ["x", "y", "z", "phi", "theta", "psi", "a0", "a1", "b1"],

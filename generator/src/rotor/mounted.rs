@@ -622,7 +622,7 @@ fn package(
         declaration_hash: fingerprint(&format!(
             "{}{}{}",
             info.declaration,
-            include_str!("../rotor.rs"),
+            super::SOURCE,
             include_str!("mounted.rs")
         )),
         states: size_s,
