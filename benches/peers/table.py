@@ -146,18 +146,19 @@ def main():
 
     strongest(medians, ops, fig, models)
 
-    print("\n### Large n-link carts: kanegen's derivation + emission, operations; looped `udot` against Pinocchio's ABA\n")
-    print("| n | kanegen derive + lower + emit | target < 2 s | kanegen `udot` operations | kanegen `udot` (looped) | Pinocchio `aba` | kanegen / Pinocchio | ahead |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("\n### Large n-link carts: kanegen's derivation + emission, operations; `udot` (the recursion, and the looped solve) against Pinocchio's ABA\n")
+    print("| n | kanegen derive + lower + emit | target < 2 s | kanegen `udot` operations | kanegen `udot` (recursion) | looped `udot` | Pinocchio `aba` | kanegen / Pinocchio | ahead |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for m in large:
         n = m.rsplit("_", 1)[1]
         d = medians.get(f"derive/nlink_large_and_emit/{n}")
         ok = "met" if d is not None and d < 2.0 else "**missed**"
         k = medians.get(f"nlink_large/kanegen_udot_{n}")
+        lo = medians.get(f"nlink_large/udot_looped_{n}")
         p = medians.get(f"nlink_large/pinocchio_aba_{n}")
         r = ratio(k, p)
         ahead = "—" if k is None or p is None else ("yes" if k < p else "**no**")
-        print(f"| {n} | {fmt_t(d)} | {ok} | {ops[m].get('udot', '—')} | {fmt_t(k)} | {fmt_t(p)} | {r} | {ahead} |")
+        print(f"| {n} | {fmt_t(d)} | {ok} | {ops[m].get('udot', '—')} | {fmt_t(k)} | {fmt_t(lo)} | {fmt_t(p)} | {r} | {ahead} |")
 
     print("\n### `udot` unrolled against looped at one size (the threshold `LOOPED_FROM`)\n")
     print("| n | unrolled | looped | looped / unrolled | Pinocchio `aba` | looped / Pinocchio |")
