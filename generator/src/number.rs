@@ -47,6 +47,16 @@ impl Hash for Number {
 fn gcd(mut a: i128, mut b: i128) -> i128 {
     a = a.abs();
     b = b.abs();
+    // the common case, both within 64 bits: the same Euclid in u64, whose
+    // remainder is one instruction (i128's is a library call)
+    if let (Ok(mut x), Ok(mut y)) = (u64::try_from(a), u64::try_from(b)) {
+        while y != 0 {
+            let t = x % y;
+            x = y;
+            y = t;
+        }
+        return i128::from(x);
+    }
     while b != 0 {
         let t = a % b;
         a = b;
@@ -146,6 +156,12 @@ impl Number {
     /// Sum (exact where it fits).
     fn sum(self, o: Number) -> Number {
         if let (Number::Rat(a, b), Number::Rat(c, d)) = (self, o) {
+            // integers (the common case): no gcd, the same result
+            if b == 1 && d == 1 {
+                if let Some(s) = a.checked_add(c) {
+                    return Number::Rat(s, 1);
+                }
+            }
             let r = (|| {
                 let g = gcd(b, d);
                 let l = (b / g).checked_mul(d)?;
@@ -163,6 +179,12 @@ impl Number {
     /// Product (exact where it fits).
     fn product(self, o: Number) -> Number {
         if let (Number::Rat(a, b), Number::Rat(c, d)) = (self, o) {
+            // integers (the common case): no gcd, the same result
+            if b == 1 && d == 1 {
+                if let Some(n) = a.checked_mul(c) {
+                    return Number::Rat(n, 1);
+                }
+            }
             let r = (|| {
                 let g1 = gcd(a, d).max(1);
                 let g2 = gcd(c, b).max(1);
@@ -288,5 +310,23 @@ mod tests {
             Number::Float(x) => assert!(x > 1e38),
             other => panic!("expected float, got {other:?}"),
         }
+        match Number::Rat(i128::MAX, 1) + Number::int(1) {
+            Number::Float(x) => assert!(x > 1e38),
+            other => panic!("expected float, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn integers_and_wide_rationals_reduce_alike() {
+        // the integer fast paths
+        assert_eq!(Number::int(-6) * Number::int(7), Number::Rat(-42, 1));
+        assert_eq!(Number::int(-6) + Number::int(7), Number::ONE);
+        // gcd within 64 bits and beyond: 3·2⁷⁰ / (9·2⁶⁵) = 32/3
+        assert_eq!(Number::rational(6 << 40, 4 << 40), Number::Rat(3, 2));
+        assert_eq!(Number::rational(3 << 70, 9 << 65), Number::Rat(32, 3));
+        assert_eq!(
+            Number::rational(1, 3 << 64) * Number::int(3),
+            Number::Rat(1, 1 << 64)
+        );
     }
 }
