@@ -9,10 +9,12 @@
 //! 3. Derives with kanegen and emits into `OUT_DIR` the kernels the
 //!    benchmark needs beyond the generated crate: the n-link pendulum on a
 //!    cart for each n of [`NS`] (`kanegen_models::nlink::build`, the API
-//!    build the `nlink` benchmark times) and the MGA with runtime geometry
+//!    build the `nlink` benchmark times; from n = 8 on, `udot` by the
+//!    articulated-body recursion) and the MGA with runtime geometry
 //!    (`src/mga_runtime_geometry.rs`, a declaration); the large members
-//!    [`LARGE_NS`] (`udot` by the articulated-body recursion) and, for
-//!    comparison, [`LOOPED_NS`] with the looped `udot` switched on. No generated code is
+//!    [`LARGE_NS`] (`udot` by the recursion too) and, for comparison,
+//!    [`LOOPED_NS`] with the looped `udot` switched on and [`UNROLLED_NS`]
+//!    with the unrolled LDLᵀ `udot` put back. No generated code is
 //!    edited by hand: the emitted module is the generator's, with its
 //!    module-level doc and attributes dropped so that it can be `include!`d.
 
@@ -43,6 +45,14 @@ const LARGE_NS: [usize; 3] = [32, 48, 64];
 /// (`kanegen::mechanics::recursive`); and to test them equal
 /// (`tests/looped.rs`).
 const LOOPED_NS: [usize; 7] = [8, 12, 16, 24, 32, 48, 64];
+
+/// Members also emitted with the unrolled LDLᵀ `udot`
+/// (`nlink_cart_<n>_unrolled`, `kanegen::mechanics::use_unrolled_udot`): to
+/// time it against the articulated-body recursion these members get
+/// from `kanegen::mechanics::recursive::RECURSIVE_FROM` speeds on (the
+/// measurement behind that threshold), and to test them equal
+/// (`tests/looped.rs`).
+const UNROLLED_NS: [usize; 4] = [8, 12, 16, 24];
 
 fn emit(model: &kanegen::model::Model, out: &Path) {
     let (files, _, _) = kanegen::codegen::emit_model(model).expect("emits");
@@ -163,6 +173,12 @@ fn main() {
         let mut model = kanegen_models::nlink::build(n, false).expect("derives");
         kanegen::looped::use_looped_udot(&mut model).expect("has udot");
         model.name = format!("{}_looped", model.name);
+        emit(&model, &out);
+    }
+    for n in UNROLLED_NS {
+        let mut model = kanegen_models::nlink::build(n, false).expect("derives");
+        kanegen::mechanics::use_unrolled_udot(&mut model).expect("has udot");
+        model.name = format!("{}_unrolled", model.name);
         emit(&model, &out);
     }
     emit(&mga_runtime_geometry::build().expect("derives"), &out);

@@ -7,7 +7,9 @@
 //! and its derivation over a dense M grows about as n⁵; the looped solve
 //! is O(n²) code (M's entries and f), n³/6 multiply-adds at run time and
 //! nothing symbolic beyond M and f. Which one a model gets is chosen by its
-//! number of speeds, [`LOOPED_FROM`]; [`use_looped_udot`] switches an
+//! number of speeds, [`LOOPED_FROM`]; [`use_looped_udot`] (and
+//! [`crate::mechanics::use_unrolled_udot`], back to the unrolled LDLᵀ)
+//! switches an
 //! already packaged model (to compare the two at one size).
 //!
 //! A looped kernel is a [`KernelSpec`] of [`KernelForm::LoopedSolve`]: its
@@ -85,33 +87,12 @@ pub enum SwitchError {
 /// articulated-body recursion's — which the loop replaces): the same model
 /// with the other form of u̇, to compare the two.
 pub fn use_looped_udot(model: &mut Model) -> Result<(), SwitchError> {
-    let find = |model: &Model, kernel: &'static str| {
-        model
-            .kernels
-            .iter()
-            .position(|k| k.name == kernel)
-            .ok_or_else(|| SwitchError::Missing {
-                model: model.name.clone(),
-                kernel,
-            })
-    };
     let (mi, fi, ui) = (
         find(model, "mass_matrix")?,
         find(model, "forcing")?,
         find(model, "udot")?,
     );
-    let singular = Tolerance::Singular.symbol_name();
-    let c = &model.ctx;
-    let guards: Vec<Expr> = model.kernels[ui]
-        .guards
-        .iter()
-        .copied()
-        .filter(|&g| {
-            c.free_symbols(&[g])
-                .iter()
-                .any(|&s| c.symbol_name(s) == singular)
-        })
-        .collect();
+    let guards = singular_guards(model, ui);
     let doc = udot_doc("`Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).");
     let k = udot_kernel(
         &model.kernels[ui],
@@ -122,6 +103,35 @@ pub fn use_looped_udot(model: &mut Model) -> Result<(), SwitchError> {
     );
     model.kernels[ui] = k;
     Ok(())
+}
+
+/// The kernel of `model` named `kernel`.
+pub(crate) fn find(model: &Model, kernel: &'static str) -> Result<usize, SwitchError> {
+    model
+        .kernels
+        .iter()
+        .position(|k| k.name == kernel)
+        .ok_or_else(|| SwitchError::Missing {
+            model: model.name.clone(),
+            kernel,
+        })
+}
+
+/// Kernel `k`'s singular-configuration guards (those relative to
+/// [`Tolerance::Singular`]).
+pub(crate) fn singular_guards(model: &Model, k: usize) -> Vec<Expr> {
+    let singular = Tolerance::Singular.symbol_name();
+    let c = &model.ctx;
+    model.kernels[k]
+        .guards
+        .iter()
+        .copied()
+        .filter(|&g| {
+            c.free_symbols(&[g])
+                .iter()
+                .any(|&s| c.symbol_name(s) == singular)
+        })
+        .collect()
 }
 
 /// Operations of the looped solve of n speeds, counted as the loop runs

@@ -116,9 +116,11 @@ const LARGE_NS: [usize; 3] = kanegen_peers::LARGE_NS;
 
 /// kanegen's `udot` on the large n-link carts (`kanegen_udot_<n>`: the
 /// recursion; `udot_looped_<n>`: the looped solve; both beside Pinocchio's
-/// ABA in one run) and on n = 8…24 in two forms (`udot_looped_<n>` beside
+/// ABA in one run) and on n = 8…24 in three forms (`udot_looped_<n>` beside
 /// `udot_unrolled_<n>`: the measurement behind
-/// `kanegen::looped::LOOPED_FROM`).
+/// `kanegen::looped::LOOPED_FROM`; `udot_recursive_<n>`, these members' own
+/// `udot`, beside `udot_unrolled_<n>`: the measurement behind
+/// `kanegen::mechanics::recursive::RECURSIVE_FROM`).
 mod nlink_large {
     use super::*;
     type Args<const N: usize> = (f64, [f64; N], [f64; N], [f64; 4], [f64; 0], [f64; 1]);
@@ -160,10 +162,14 @@ mod nlink_large {
     udot!(udot_looped_12, nlink_cart_12_looped, 13);
     udot!(udot_looped_16, nlink_cart_16_looped, 17);
     udot!(udot_looped_24, nlink_cart_24_looped, 25);
-    udot!(udot_unrolled_8, nlink_cart_8, 9);
-    udot!(udot_unrolled_12, nlink_cart_12, 13);
-    udot!(udot_unrolled_16, nlink_cart_16, 17);
-    udot!(udot_unrolled_24, nlink_cart_24, 25);
+    udot!(udot_unrolled_8, nlink_cart_8_unrolled, 9);
+    udot!(udot_unrolled_12, nlink_cart_12_unrolled, 13);
+    udot!(udot_unrolled_16, nlink_cart_16_unrolled, 17);
+    udot!(udot_unrolled_24, nlink_cart_24_unrolled, 25);
+    udot!(udot_recursive_8, nlink_cart_8, 9);
+    udot!(udot_recursive_12, nlink_cart_12, 13);
+    udot!(udot_recursive_16, nlink_cart_16, 17);
+    udot!(udot_recursive_24, nlink_cart_24, 25);
 
     #[cfg(pinocchio)]
     fn bench<const N: usize>(b: Bencher) {

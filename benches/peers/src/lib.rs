@@ -6,7 +6,8 @@
 //! - [`kanegen`]: kanegen's kernels. The registered `nlink_cart_3` and `mga`
 //!   come from the committed crate `kanegen-kernels`; the other n-link sizes
 //!   (up to n = 64, whose `udot` is the looped solve of `kanegen::looped`,
-//!   and n = 8…24 with that `udot` too, `nlink_cart_<n>_looped`) and the
+//!   and n = 8…24 with that `udot` too, `nlink_cart_<n>_looped`, and with
+//!   the unrolled LDLᵀ `udot`, `nlink_cart_<n>_unrolled`) and the
 //!   runtime-geometry MGA are derived and emitted by `build.rs`.
 //! - [`sympy`]: SymPy's `KanesMethod` + `sympy.cse`, printed as Rust by
 //!   `derive.py` (committed in `gen/sympy/`).
@@ -97,6 +98,25 @@ pub mod kanegen {
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_32_looped.rs"));
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_48_looped.rs"));
     include!(concat!(env!("OUT_DIR"), "/kanegen_nlink_cart_64_looped.rs"));
+    // members switched back to the unrolled LDLᵀ `udot`
+    // (`kanegen::mechanics::use_unrolled_udot`), to compare it with the
+    // recursion they get (`kanegen::mechanics::recursive::RECURSIVE_FROM`)
+    include!(concat!(
+        env!("OUT_DIR"),
+        "/kanegen_nlink_cart_8_unrolled.rs"
+    ));
+    include!(concat!(
+        env!("OUT_DIR"),
+        "/kanegen_nlink_cart_12_unrolled.rs"
+    ));
+    include!(concat!(
+        env!("OUT_DIR"),
+        "/kanegen_nlink_cart_16_unrolled.rs"
+    ));
+    include!(concat!(
+        env!("OUT_DIR"),
+        "/kanegen_nlink_cart_24_unrolled.rs"
+    ));
 }
 
 /// The large n-link members (kernels in [`kanegen`], `udot` by the

@@ -1,11 +1,14 @@
-//! The two large-system forms of `udot` compute what the unrolled symbolic
+//! The two other forms of `udot` compute what the unrolled symbolic
 //! LDLᵀ computes. The looped `udot` (`kanegen::looped`: M and f
 //! straight-line, then `real::ldlt_solve`): the n-link carts n = 8…24
-//! switched to it (`nlink_cart_<n>_looped`) against the same members'
-//! unrolled `udot`, and at n = 32, 48, 64 against M⁻¹ f by `nalgebra`'s LU
-//! over kanegen's own M and f (`lu.rs`). The articulated-body recursion
-//! (`kanegen::mechanics::recursive`, the large members' own `udot`): at
-//! n = 32, 48, 64 against the looped `udot` and against the LU. 1000 seeded
+//! switched to it (`nlink_cart_<n>_looped`) against the same members
+//! switched to the unrolled `udot` (`nlink_cart_<n>_unrolled`), and at
+//! n = 32, 48, 64 against M⁻¹ f by `nalgebra`'s LU over kanegen's own M and
+//! f (`lu.rs`). The articulated-body recursion
+//! (`kanegen::mechanics::recursive`, the own `udot` of every member from
+//! `RECURSIVE_FROM` speeds on): at n = 8…24 against the unrolled `udot`,
+//! at n = 32, 48, 64 against the looped `udot`, and at every n against the
+//! LU. 1000 seeded
 //! random states each, to 1e-10 relative through `kanegen-compare`. A
 //! singular M is the `NonPositivePivot` error (the looped form at the
 //! unrolled kernels' index), and a NaN fails.
@@ -87,25 +90,25 @@ macro_rules! looped_equals_unrolled {
 looped_equals_unrolled!(
     looped_equals_unrolled_8,
     nlink_cart_8_looped,
-    nlink_cart_8,
+    nlink_cart_8_unrolled,
     9
 );
 looped_equals_unrolled!(
     looped_equals_unrolled_12,
     nlink_cart_12_looped,
-    nlink_cart_12,
+    nlink_cart_12_unrolled,
     13
 );
 looped_equals_unrolled!(
     looped_equals_unrolled_16,
     nlink_cart_16_looped,
-    nlink_cart_16,
+    nlink_cart_16_unrolled,
     17
 );
 looped_equals_unrolled!(
     looped_equals_unrolled_24,
     nlink_cart_24_looped,
-    nlink_cart_24,
+    nlink_cart_24_unrolled,
     25
 );
 
@@ -129,11 +132,42 @@ macro_rules! looped_equals_lu {
 looped_equals_lu!(looped_equals_lu_32, nlink_cart_32_looped, 33);
 looped_equals_lu!(looped_equals_lu_48, nlink_cart_48_looped, 49);
 looped_equals_lu!(looped_equals_lu_64, nlink_cart_64_looped, 65);
-// the recursion (the large members' own `udot`) against nalgebra's LU
+// the recursion (the own `udot` of every member from
+// `kanegen::mechanics::recursive::RECURSIVE_FROM` speeds on) against
+// nalgebra's LU
+looped_equals_lu!(recursive_equals_lu_8, nlink_cart_8, 9);
+looped_equals_lu!(recursive_equals_lu_12, nlink_cart_12, 13);
+looped_equals_lu!(recursive_equals_lu_16, nlink_cart_16, 17);
+looped_equals_lu!(recursive_equals_lu_24, nlink_cart_24, 25);
 looped_equals_lu!(recursive_equals_lu_32, nlink_cart_32, 33);
 looped_equals_lu!(recursive_equals_lu_48, nlink_cart_48, 49);
 looped_equals_lu!(recursive_equals_lu_64, nlink_cart_64, 65);
-// and against the looped solve of the same member
+// and against the unrolled LDLᵀ (n ≤ 24) or the looped solve of the same
+// member
+looped_equals_unrolled!(
+    recursive_equals_unrolled_8,
+    nlink_cart_8,
+    nlink_cart_8_unrolled,
+    9
+);
+looped_equals_unrolled!(
+    recursive_equals_unrolled_12,
+    nlink_cart_12,
+    nlink_cart_12_unrolled,
+    13
+);
+looped_equals_unrolled!(
+    recursive_equals_unrolled_16,
+    nlink_cart_16,
+    nlink_cart_16_unrolled,
+    17
+);
+looped_equals_unrolled!(
+    recursive_equals_unrolled_24,
+    nlink_cart_24,
+    nlink_cart_24_unrolled,
+    25
+);
 looped_equals_unrolled!(
     recursive_equals_looped_32,
     nlink_cart_32,
@@ -167,8 +201,13 @@ fn a_singular_mass_matrix_is_the_unrolled_pivot_error() {
     let (q, u) = ([0.3; 9], [0.1; 9]);
     let p = [2.0, 0.0, 0.4, 9.81];
     let want = Some(KernelError::NonPositivePivot { index: 1 });
-    assert_eq!(udot_err!(nlink_cart_8::<f64>(&q, &u, &p)), want);
+    assert_eq!(udot_err!(nlink_cart_8_unrolled::<f64>(&q, &u, &p)), want);
     assert_eq!(udot_err!(nlink_cart_8_looped::<f64>(&q, &u, &p)), want);
+    // (the recursion, n = 8's own `udot`: the massless tip, speed 8)
+    assert_eq!(
+        udot_err!(nlink_cart_8::<f64>(&q, &u, &p)),
+        Some(KernelError::NonPositivePivot { index: 8 })
+    );
     let (q, u) = ([0.3; 65], [0.1; 65]);
     assert_eq!(udot_err!(nlink_cart_64_looped::<f64>(&q, &u, &p)), want);
     // the recursion runs from the tip towards the root and reports the

@@ -35,7 +35,7 @@ pub mod vector;
 
 pub use kane::Equations;
 pub use linalg::{gauss_solve, ldlt_solve, Ldlt};
-pub use package::{ModelInfo, Param};
+pub use package::{use_unrolled_udot, ModelInfo, Param};
 pub use vector::{Vector, Vectors};
 
 use crate::expr::{Context, Expr, Symbol};

@@ -10,12 +10,13 @@
 //! - `mass_matrix`, `forcing`: M(q, t) and f(q, u, t) of M u̇ = f;
 //! - `qdot`: the kinematic differential equations;
 //! - `udot`: u̇ = M⁻¹ f by an LDLᵀ factorisation unrolled over the
-//!   structure of M, `Err` on a non-positive pivot; for a model of at
-//!   least [`crate::looped::LOOPED_FROM`] speeds that needs u̇ only
-//!   numerically (no Jacobians, constraint forces or impulses), the
-//!   articulated-body recursion if the model is a tree of particles on
-//!   one-speed joints ([`super::recursive`], O(n) code), else M and f then
-//!   a looped LDLᵀ ([`crate::looped`]), with the same errors;
+//!   structure of M, `Err` on a non-positive pivot; for a model that
+//!   needs u̇ only numerically (no Jacobians, constraint forces or
+//!   impulses), the articulated-body recursion if the model is a tree of
+//!   particles on one-speed joints of at least
+//!   [`super::recursive::RECURSIVE_FROM`] speeds ([`super::recursive`],
+//!   O(n) code), else, from [`crate::looped::LOOPED_FROM`] speeds on, M
+//!   and f then a looped LDLᵀ ([`crate::looped`]), with the same errors;
 //! - `dependent_speeds` (with constraints), `constraint_forces` (with
 //!   auxiliary speeds), `configuration_residuals` (with holonomic
 //!   constraints), `outputs` (with declared outputs);
@@ -187,13 +188,12 @@ impl System {
         let jacobians = self.jacobians;
         let n = eqs.speeds.len();
         let nq = self.q.len();
-        // a large model whose u̇ is needed only numerically gets no symbolic
-        // LDLᵀ: the order-n recursion if it is a tree of particles on
-        // one-speed joints (`super::recursive`), else the looped solve
-        let large = n >= crate::looped::LOOPED_FROM
-            && !jacobians
-            && eqs.impulse.is_none()
-            && eqs.constraint_forces.is_empty();
+        // a model whose u̇ is needed only numerically gets no symbolic LDLᵀ
+        // if it is large enough: the order-n recursion from
+        // `super::recursive::RECURSIVE_FROM` speeds on if it is a tree of
+        // particles on one-speed joints (`super::recursive`), else the
+        // looped solve from `crate::looped::LOOPED_FROM` on
+        let numeric = !jacobians && eqs.impulse.is_none() && eqs.constraint_forces.is_empty();
         let c = &mut self.ctx;
 
         // bake parameters into everything at once
@@ -245,11 +245,12 @@ impl System {
         let m: Vec<Vec<Expr>> = m_flat.chunks(n.max(1)).map(|r| r.to_vec()).collect();
         // (after M and f are built: the recursion's nodes come after theirs
         // in the arena, so M's and f's kernels are those of the looped form)
-        let tree = if large {
+        let tree = if numeric && n >= super::recursive::RECURSIVE_FROM {
             self.recursive_udot().ok()
         } else {
             None
         };
+        let large = tree.is_some() || (numeric && n >= crate::looped::LOOPED_FROM);
         let c = &mut self.ctx;
         let tree = tree.map(|t| (c.subst_many(&t.udot, &bake), c.subst_many(&t.pivots, &bake)));
         let (factors, udot) = if large {
@@ -853,6 +854,42 @@ fn composites(has_mass_rates: bool) -> Vec<CompositeSpec> {
         });
     }
     composites
+}
+
+/// Replaces `udot` of a packaged model by the LDLᵀ unrolled over its own
+/// `mass_matrix` and solved for its `forcing` ([`Ldlt`], the form
+/// [`System::derive`] gives below [`super::recursive::RECURSIVE_FROM`]),
+/// keeping `udot`'s singular-configuration guards and putting the unrolled
+/// pivots' guards before them: the same model with the other form of u̇,
+/// to compare the unrolled LDLᵀ with the articulated-body recursion at one
+/// size (as [`crate::looped::use_looped_udot`] does for the looped solve).
+pub fn use_unrolled_udot(model: &mut Model) -> Result<(), crate::looped::SwitchError> {
+    use crate::looped::{find, singular_guards};
+    let (mi, fi, ui) = (
+        find(model, "mass_matrix")?,
+        find(model, "forcing")?,
+        find(model, "udot")?,
+    );
+    let singular = singular_guards(model, ui);
+    let n = model.kernels[fi].outputs.len();
+    let m: Vec<Vec<Expr>> = model.kernels[mi]
+        .outputs
+        .chunks(n.max(1))
+        .map(|r| r.to_vec())
+        .collect();
+    let f = model.kernels[fi].outputs.clone();
+    let c = &mut model.ctx;
+    let factors = Ldlt::factor(c, &m);
+    let udot = factors.solve(c, &f);
+    let mut guards = factors.pivot_guards(c, &m);
+    guards.extend(singular);
+    let guard_doc = "`Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).";
+    let k = &mut model.kernels[ui];
+    k.doc = udot_doc(false, guard_doc, "");
+    k.outputs = udot;
+    k.guards = guards;
+    k.form = Default::default();
+    Ok(())
 }
 
 /// `udot`'s documentation: the recursion's, or the unrolled LDLᵀ's.

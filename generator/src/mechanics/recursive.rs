@@ -39,6 +39,24 @@ use super::{Load, PointId, System, Vector};
 use crate::expr::{Expr, Symbol};
 use std::collections::HashMap;
 
+/// Systems of at least this many speeds that need u̇ only numerically
+/// (no Jacobians, constraint forces or impulses) get `udot` by this
+/// recursion when they are trees of particles on one-speed joints; below
+/// it, and for every other system, the unrolled LDLᵀ (and from
+/// [`crate::looped::LOOPED_FROM`] on, the looped solve). See
+/// [`super::package`].
+///
+/// Why 9: measured on the n-link carts (BENCHMARKS.md, issue 17; the
+/// peers bench's `nlink_large::udot_recursive_<n>` beside
+/// `udot_unrolled_<n>`, the same member with the unrolled LDLᵀ put back by
+/// [`super::use_unrolled_udot`]), the recursion is the faster at
+/// every size timed, n = 8, 12, 16, 24 links (9 … 25 speeds): 250 against
+/// 267 ns at n = 8, 0.37× at n = 24 (817 ns against 2.22 µs), the gap
+/// growing as the LDLᵀ's n³/6 against the recursion's O(n). Below 8 links
+/// it was not timed, so the unrolled LDLᵀ stays there. Registered models
+/// all derive their Jacobians, so this changes none of their kernels.
+pub const RECURSIVE_FROM: usize = 9;
+
 /// Why a system's u̇ cannot be had by the particle-tree recursion.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum RecursiveError {
