@@ -153,50 +153,59 @@ impl Number {
         }
     }
 
+    /// `self ∘ o`, exact where it fits: two integers through `integer` (the
+    /// common case, no gcd; the same result as the rational rule), other
+    /// rationals through `rational`, and otherwise (or on overflow) `float`.
+    fn combine(
+        self,
+        o: Number,
+        integer: impl Fn(i128, i128) -> Option<i128>,
+        rational: impl Fn(i128, i128, i128, i128) -> Option<Number>,
+        float: impl Fn(f64, f64) -> f64,
+    ) -> Number {
+        if let (Number::Rat(a, b), Number::Rat(c, d)) = (self, o) {
+            let exact = if b == 1 && d == 1 {
+                integer(a, c).map(|n| Number::Rat(n, 1))
+            } else {
+                None
+            };
+            if let Some(r) = exact.or_else(|| rational(a, b, c, d)) {
+                return r;
+            }
+        }
+        Number::float(float(self.to_f64(), o.to_f64()))
+    }
+
     /// Sum (exact where it fits).
     fn sum(self, o: Number) -> Number {
-        if let (Number::Rat(a, b), Number::Rat(c, d)) = (self, o) {
-            // integers (the common case): no gcd, the same result
-            if b == 1 && d == 1 {
-                if let Some(s) = a.checked_add(c) {
-                    return Number::Rat(s, 1);
-                }
-            }
-            let r = (|| {
+        self.combine(
+            o,
+            i128::checked_add,
+            |a, b, c, d| {
                 let g = gcd(b, d);
                 let l = (b / g).checked_mul(d)?;
                 let x = a.checked_mul(l / b)?;
                 let y = c.checked_mul(l / d)?;
                 Some(Number::rational(x.checked_add(y)?, l))
-            })();
-            if let Some(r) = r {
-                return r;
-            }
-        }
-        Number::float(self.to_f64() + o.to_f64())
+            },
+            |x, y| x + y,
+        )
     }
 
     /// Product (exact where it fits).
     fn product(self, o: Number) -> Number {
-        if let (Number::Rat(a, b), Number::Rat(c, d)) = (self, o) {
-            // integers (the common case): no gcd, the same result
-            if b == 1 && d == 1 {
-                if let Some(n) = a.checked_mul(c) {
-                    return Number::Rat(n, 1);
-                }
-            }
-            let r = (|| {
+        self.combine(
+            o,
+            i128::checked_mul,
+            |a, b, c, d| {
                 let g1 = gcd(a, d).max(1);
                 let g2 = gcd(c, b).max(1);
                 let n = (a / g1).checked_mul(c / g2)?;
                 let m = (b / g2).checked_mul(d / g1)?;
                 Some(Number::rational(n, m))
-            })();
-            if let Some(r) = r {
-                return r;
-            }
-        }
-        Number::float(self.to_f64() * o.to_f64())
+            },
+            |x, y| x * y,
+        )
     }
 
     /// Reciprocal (1/0 gives an infinite float).
