@@ -21,7 +21,7 @@
 
 use crate::emit::{KernelSpec, Shape};
 use crate::expr::Expr;
-use crate::lower::Tolerance;
+use crate::lower::{Tolerance, PIVOT_ERROR_DOC};
 use crate::model::Model;
 
 pub use crate::emit::KernelForm;
@@ -93,7 +93,7 @@ pub fn use_looped_udot(model: &mut Model) -> Result<(), SwitchError> {
         find(model, "udot")?,
     );
     let guards = singular_guards(model, ui);
-    let doc = udot_doc("`Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).");
+    let doc = udot_doc(PIVOT_ERROR_DOC);
     let k = udot_kernel(
         &model.kernels[ui],
         &model.kernels[mi].outputs,

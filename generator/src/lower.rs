@@ -62,6 +62,10 @@ pub enum Op {
     Tolerance(Tolerance),
 }
 
+/// The documented error of a kernel whose LDLᵀ pivots are guarded by
+/// [`Tolerance::Pivot`] (unrolled, looped or `solve`).
+pub const PIVOT_ERROR_DOC: &str = "`Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).";
+
 /// The relative tolerances of the kernels' run-time guards. Each is a
 /// constant of the scalar type the kernel computes in (`Real::epsilon()`
 /// based, so that `f32` kernels get an `f32` threshold), written in a guard

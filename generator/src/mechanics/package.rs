@@ -34,6 +34,7 @@
 use super::{Ldlt, System};
 use crate::emit::{ArgSpec, CompositeSpec, KernelSpec, Shape};
 use crate::expr::{Context, Expr, Symbol};
+use crate::lower::PIVOT_ERROR_DOC;
 use crate::model::{
     fingerprint, BodySummary, Described, Group, Mechanics, Model, PartialRow, Signal,
 };
@@ -406,7 +407,7 @@ impl System {
         let jac_state_guards = guarded(c, &jac_state, &d.udot_guards, kin);
         let jac_input_guards = guarded(c, &jac_inputs, &d.udot_guards, kin);
         let singular_doc = singular_doc(c, d.constraint_guards.len(), &d.kinematic_denominators);
-        let guard_doc = format!("`Err(NonPositivePivot {{ index }})` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).{singular_doc}");
+        let guard_doc = format!("{PIVOT_ERROR_DOC}{singular_doc}");
         let udot_doc = udot_doc(recursive, &guard_doc, &singular_doc);
         let mut kernels = vec![
             kernel(
@@ -883,9 +884,8 @@ pub fn use_unrolled_udot(model: &mut Model) -> Result<(), crate::looped::SwitchE
     let udot = factors.solve(c, &f);
     let mut guards = factors.pivot_guards(c, &m);
     guards.extend(singular);
-    let guard_doc = "`Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).";
     let k = &mut model.kernels[ui];
-    k.doc = udot_doc(false, guard_doc, "");
+    k.doc = udot_doc(false, PIVOT_ERROR_DOC, "");
     k.outputs = udot;
     k.guards = guards;
     k.form = Default::default();

@@ -21,6 +21,7 @@
 use super::linalg::{gauss_solve_scaled, Ldlt};
 use crate::emit::{ArgSpec, KernelForm, KernelSpec, Shape};
 use crate::expr::{Context, Expr, Symbol};
+use crate::lower::PIVOT_ERROR_DOC;
 
 /// The kernel's name.
 pub const NAME: &str = "solve";
@@ -99,7 +100,7 @@ pub fn ldlt_kernel(c: &mut Context, model_m: &[Vec<Expr>]) -> KernelSpec {
     let n = model_m.len();
     let (args, m, f) = arguments(c, model_m, true);
     let common = "u̇ = M⁻¹ f for a given `m` (n × n, row-major, as `mass_matrix` returns it; only its lower triangle is read, and not the entries that are numbers in this model's M) and `f` (as `forcing` returns it): compose `mass_matrix`, `forcing` and `solve` instead of `udot` to keep the pieces apart or to use M elsewhere too.";
-    let errors = "`Err(NonPositivePivot { index })` if the LDLᵀ pivot of speed `index` is not > 64 ε·M_kk (M not numerically positive definite).";
+    let errors = PIVOT_ERROR_DOC;
     if n >= crate::looped::LOOPED_FROM {
         let m_flat: Vec<Expr> = m.iter().flatten().copied().collect();
         return KernelSpec {
