@@ -37,6 +37,7 @@ use kanegen_kernels::aircraft_ejection::{self as now, inputs, params};
 use kanegen_tests::error_floor;
 use kanegen_tests::reference::attitude::{self, Quat};
 use kanegen_tests::reference::TestRng;
+use kanegen_tests::twin::{flat, record_named};
 
 /// Speeds (6), the Euler model's coordinates (6) and the quaternion
 /// model's (7).
@@ -190,16 +191,11 @@ impl Tally {
     fn record(&mut self, name: &'static str, got: &[f64], want: &[f64], scale: f64) {
         assert_eq!(got.len(), want.len(), "{name}: output count");
         let floor = error_floor(want, nan_max(1.0, scale));
-        let acc = match self.0.iter().position(|(n, _)| *n == name) {
-            Some(k) => &mut self.0[k].1,
-            None => {
-                self.0.push((name, Worst::new()));
-                &mut self.0.last_mut().expect("just pushed").1
-            }
-        };
+        let mut call = Worst::new();
         for (g, w) in got.iter().zip(want) {
-            acc.record(rel_err(*g, *w, floor));
+            call.record(rel_err(*g, *w, floor));
         }
+        record_named(&mut self.0, name, call.value());
     }
 
     /// A kernel's output (`got`, the quaternion model's) against `want`.
@@ -217,11 +213,10 @@ fn quaternion_kernels_equal_the_frozen_euler_ones_through_the_attitude_mapping()
         let jac = attitude::jacobian(x.angles);
         let a = (&x.quat_q, &x.u, &x.p, &[], &x.i);
         let b = (&x.euler_q, &x.u, &x.p, &[], &x.i);
-        let flat = |m: &[[f64; NU]; NU]| m.iter().flatten().copied().collect::<Vec<f64>>();
         tally.record_output(
             "mass_matrix",
-            &flat(&now::mass_matrix(0.0, a.0, a.1, a.2, a.3, a.4)),
-            &flat(&frozen::mass_matrix(0.0, b.0, b.1, b.2, b.3, b.4)),
+            &flat(now::mass_matrix(0.0, a.0, a.1, a.2, a.3, a.4)),
+            &flat(frozen::mass_matrix(0.0, b.0, b.1, b.2, b.3, b.4)),
         );
         tally.record_output(
             "forcing",
